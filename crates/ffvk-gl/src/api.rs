@@ -1,0 +1,311 @@
+//! The GL-named interface that legacy code (and every conformance scene) is written against.
+//!
+//! Two implementations exist: ffvk's own context (Vulkan underneath) and the real-GL
+//! reference backend (`ffvk-ref`, Mesa llvmpipe through EGL). A scene written once as
+//! `fn(&mut dyn Gl)` renders through both, which is how ffvk is judged against real GL.
+//!
+//! Names follow GL with the `gl` prefix dropped and snake case (`glTexImage2D` →
+//! [`Gl::tex_image_2d`]); arguments keep GL's types and raw enum values ([`crate::consts`]),
+//! so a port is mostly mechanical. GLU helpers carry a `glu_` prefix.
+//!
+//! Client memory: GL keeps the *pointer* given to `glVertexPointer` and reads it at draw
+//! time. Rust slices cannot outlive the call safely, so the `*_pointer` calls here copy the
+//! array they are given; code that rewrites an array between the pointer call and the draw
+//! must call the pointer function again. Pixel data is passed as bytes (`&[u8]`) for every
+//! `type`; FLOAT data is the native-endian bytes of the `f32`s.
+
+/// GL enum value.
+pub type GLenum = u32;
+/// GL bit mask.
+pub type GLbitfield = u32;
+
+/// The subset of OpenGL 1.x–2.1 (compatibility profile) that ffvk implements.
+pub trait Gl {
+    // ---- errors and sync -------------------------------------------------------------
+    /// glGetError: returns and clears the first recorded error (NO_ERROR when none).
+    fn get_error(&mut self) -> GLenum;
+    /// glFinish: waits until all issued work is complete.
+    fn finish(&mut self);
+    /// glFlush.
+    fn flush(&mut self);
+
+    // ---- enables and queries -----------------------------------------------------------
+    /// glEnable.
+    fn enable(&mut self, cap: GLenum);
+    /// glDisable.
+    fn disable(&mut self, cap: GLenum);
+    /// glIsEnabled.
+    fn is_enabled(&mut self, cap: GLenum) -> bool;
+    /// glGetIntegerv (as many values as the query returns).
+    fn get_integer_v(&mut self, pname: GLenum) -> Vec<i32>;
+    /// glGetFloatv.
+    fn get_float_v(&mut self, pname: GLenum) -> Vec<f32>;
+    /// glPushAttrib.
+    fn push_attrib(&mut self, mask: GLbitfield);
+    /// glPopAttrib.
+    fn pop_attrib(&mut self);
+
+    // ---- framebuffer and raster state --------------------------------------------------
+    /// glClearColor.
+    fn clear_color(&mut self, r: f32, g: f32, b: f32, a: f32);
+    /// glClearDepth.
+    fn clear_depth(&mut self, d: f64);
+    /// glClear.
+    fn clear(&mut self, mask: GLbitfield);
+    /// glViewport.
+    fn viewport(&mut self, x: i32, y: i32, w: i32, h: i32);
+    /// glDepthRange.
+    fn depth_range(&mut self, near: f64, far: f64);
+    /// glScissor.
+    fn scissor(&mut self, x: i32, y: i32, w: i32, h: i32);
+    /// glDepthFunc.
+    fn depth_func(&mut self, func: GLenum);
+    /// glDepthMask.
+    fn depth_mask(&mut self, flag: bool);
+    /// glColorMask.
+    fn color_mask(&mut self, r: bool, g: bool, b: bool, a: bool);
+    /// glCullFace.
+    fn cull_face(&mut self, mode: GLenum);
+    /// glFrontFace.
+    fn front_face(&mut self, mode: GLenum);
+    /// glShadeModel.
+    fn shade_model(&mut self, mode: GLenum);
+    /// glBlendFunc.
+    fn blend_func(&mut self, sfactor: GLenum, dfactor: GLenum);
+    /// glAlphaFunc.
+    fn alpha_func(&mut self, func: GLenum, reference: f32);
+    /// glPointSize.
+    fn point_size(&mut self, size: f32);
+    /// glLineWidth.
+    fn line_width(&mut self, width: f32);
+    /// glPolygonMode.
+    fn polygon_mode(&mut self, face: GLenum, mode: GLenum);
+    /// glHint (accepted, no effect on output).
+    fn hint(&mut self, target: GLenum, mode: GLenum);
+
+    // ---- transforms --------------------------------------------------------------------
+    /// glMatrixMode.
+    fn matrix_mode(&mut self, mode: GLenum);
+    /// glLoadIdentity.
+    fn load_identity(&mut self);
+    /// glLoadMatrixf (column-major, as GL).
+    fn load_matrix_f(&mut self, m: &[f32; 16]);
+    /// glLoadMatrixd.
+    fn load_matrix_d(&mut self, m: &[f64; 16]);
+    /// glMultMatrixf.
+    fn mult_matrix_f(&mut self, m: &[f32; 16]);
+    /// glMultMatrixd.
+    fn mult_matrix_d(&mut self, m: &[f64; 16]);
+    /// glTranslatef.
+    fn translate_f(&mut self, x: f32, y: f32, z: f32);
+    /// glRotatef (degrees).
+    fn rotate_f(&mut self, angle: f32, x: f32, y: f32, z: f32);
+    /// glScalef.
+    fn scale_f(&mut self, x: f32, y: f32, z: f32);
+    /// glFrustum.
+    fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64);
+    /// glOrtho.
+    fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64);
+    /// glPushMatrix.
+    fn push_matrix(&mut self);
+    /// glPopMatrix.
+    fn pop_matrix(&mut self);
+    /// gluPerspective.
+    fn glu_perspective(&mut self, fovy: f64, aspect: f64, near: f64, far: f64);
+    /// gluLookAt.
+    #[allow(clippy::too_many_arguments)]
+    fn glu_look_at(&mut self, ex: f64, ey: f64, ez: f64, cx: f64, cy: f64, cz: f64, ux: f64, uy: f64, uz: f64);
+    /// gluOrtho2D.
+    fn glu_ortho_2d(&mut self, l: f64, r: f64, b: f64, t: f64);
+
+    // ---- immediate mode ----------------------------------------------------------------
+    /// glBegin.
+    fn begin(&mut self, mode: GLenum);
+    /// glEnd.
+    fn end(&mut self);
+    /// glVertex2f.
+    fn vertex2f(&mut self, x: f32, y: f32);
+    /// glVertex3f.
+    fn vertex3f(&mut self, x: f32, y: f32, z: f32);
+    /// glVertex4f.
+    fn vertex4f(&mut self, x: f32, y: f32, z: f32, w: f32);
+    /// glNormal3f.
+    fn normal3f(&mut self, x: f32, y: f32, z: f32);
+    /// glColor3f.
+    fn color3f(&mut self, r: f32, g: f32, b: f32);
+    /// glColor4f.
+    fn color4f(&mut self, r: f32, g: f32, b: f32, a: f32);
+    /// glColor4ub.
+    fn color4ub(&mut self, r: u8, g: u8, b: u8, a: u8);
+    /// glTexCoord1f.
+    fn tex_coord1f(&mut self, s: f32);
+    /// glTexCoord2f.
+    fn tex_coord2f(&mut self, s: f32, t: f32);
+    /// glTexCoord3f.
+    fn tex_coord3f(&mut self, s: f32, t: f32, r: f32);
+    /// glTexCoord4f.
+    fn tex_coord4f(&mut self, s: f32, t: f32, r: f32, q: f32);
+    /// glMultiTexCoord4f (use s,t,0,1 for the 2f form).
+    fn multi_tex_coord4f(&mut self, unit: GLenum, s: f32, t: f32, r: f32, q: f32);
+
+    // ---- vertex arrays -----------------------------------------------------------------
+    /// glEnableClientState.
+    fn enable_client_state(&mut self, array: GLenum);
+    /// glDisableClientState.
+    fn disable_client_state(&mut self, array: GLenum);
+    /// glVertexPointer with FLOAT data (copied, see the module docs); `stride` in bytes.
+    fn vertex_pointer(&mut self, size: i32, stride: i32, data: &[f32]);
+    /// glNormalPointer with FLOAT data.
+    fn normal_pointer(&mut self, stride: i32, data: &[f32]);
+    /// glColorPointer with FLOAT data.
+    fn color_pointer(&mut self, size: i32, stride: i32, data: &[f32]);
+    /// glTexCoordPointer with FLOAT data, for the client-active texture unit.
+    fn tex_coord_pointer(&mut self, size: i32, stride: i32, data: &[f32]);
+    /// glClientActiveTexture.
+    fn client_active_texture(&mut self, unit: GLenum);
+    /// glDrawArrays.
+    fn draw_arrays(&mut self, mode: GLenum, first: i32, count: i32);
+    /// glDrawElements with UNSIGNED_INT indices.
+    fn draw_elements_u32(&mut self, mode: GLenum, indices: &[u32]);
+    /// glDrawElements with UNSIGNED_SHORT indices.
+    fn draw_elements_u16(&mut self, mode: GLenum, indices: &[u16]);
+
+    // ---- display lists -----------------------------------------------------------------
+    /// glGenLists.
+    fn gen_lists(&mut self, range: i32) -> u32;
+    /// glNewList.
+    fn new_list(&mut self, list: u32, mode: GLenum);
+    /// glEndList.
+    fn end_list(&mut self);
+    /// glCallList.
+    fn call_list(&mut self, list: u32);
+    /// glDeleteLists.
+    fn delete_lists(&mut self, list: u32, range: i32);
+    /// glIsList.
+    fn is_list(&mut self, list: u32) -> bool;
+
+    // ---- lighting ----------------------------------------------------------------------
+    /// glLightfv (GL_POSITION and GL_SPOT_DIRECTION are transformed by the current modelview).
+    fn light_fv(&mut self, light: GLenum, pname: GLenum, params: &[f32]);
+    /// glLightf.
+    fn light_f(&mut self, light: GLenum, pname: GLenum, param: f32);
+    /// glLightModelfv.
+    fn light_model_fv(&mut self, pname: GLenum, params: &[f32]);
+    /// glLightModeli.
+    fn light_model_i(&mut self, pname: GLenum, param: i32);
+    /// glMaterialfv.
+    fn material_fv(&mut self, face: GLenum, pname: GLenum, params: &[f32]);
+    /// glMaterialf.
+    fn material_f(&mut self, face: GLenum, pname: GLenum, param: f32);
+    /// glColorMaterial.
+    fn color_material(&mut self, face: GLenum, mode: GLenum);
+
+    // ---- textures ----------------------------------------------------------------------
+    /// glGenTextures.
+    fn gen_textures(&mut self, n: i32) -> Vec<u32>;
+    /// glDeleteTextures.
+    fn delete_textures(&mut self, names: &[u32]);
+    /// glBindTexture.
+    fn bind_texture(&mut self, target: GLenum, name: u32);
+    /// glIsTexture.
+    fn is_texture(&mut self, name: u32) -> bool;
+    /// glActiveTexture.
+    fn active_texture(&mut self, unit: GLenum);
+    /// glPixelStorei.
+    fn pixel_store_i(&mut self, pname: GLenum, param: i32);
+    /// glTexImage2D; `pixels` None = undefined contents.
+    #[allow(clippy::too_many_arguments)]
+    fn tex_image_2d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal_format: i32,
+        width: i32,
+        height: i32,
+        border: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: Option<&[u8]>,
+    );
+    /// glTexSubImage2D.
+    #[allow(clippy::too_many_arguments)]
+    fn tex_sub_image_2d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        xoffset: i32,
+        yoffset: i32,
+        width: i32,
+        height: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: &[u8],
+    );
+    /// glCopyTexImage2D from the read framebuffer (lower-left origin).
+    #[allow(clippy::too_many_arguments)]
+    fn copy_tex_image_2d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal_format: GLenum,
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+        border: i32,
+    );
+    /// glCopyTexSubImage2D.
+    #[allow(clippy::too_many_arguments)]
+    fn copy_tex_sub_image_2d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        xoffset: i32,
+        yoffset: i32,
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+    );
+    /// glTexParameteri.
+    fn tex_parameter_i(&mut self, target: GLenum, pname: GLenum, param: i32);
+    /// glTexParameterf.
+    fn tex_parameter_f(&mut self, target: GLenum, pname: GLenum, param: f32);
+    /// glTexParameterfv (TEXTURE_BORDER_COLOR and scalars).
+    fn tex_parameter_fv(&mut self, target: GLenum, pname: GLenum, params: &[f32]);
+    /// glTexEnvi.
+    fn tex_env_i(&mut self, target: GLenum, pname: GLenum, param: i32);
+    /// glTexEnvf.
+    fn tex_env_f(&mut self, target: GLenum, pname: GLenum, param: f32);
+    /// glTexEnvfv (TEXTURE_ENV_COLOR).
+    fn tex_env_fv(&mut self, target: GLenum, pname: GLenum, params: &[f32]);
+    /// glTexGeni.
+    fn tex_gen_i(&mut self, coord: GLenum, pname: GLenum, param: i32);
+    /// glTexGenfv (OBJECT_PLANE, EYE_PLANE).
+    fn tex_gen_fv(&mut self, coord: GLenum, pname: GLenum, params: &[f32]);
+    /// glGenerateMipmap (GL 3.0 / ARB_framebuffer_object; on Mesa also in compatibility).
+    fn generate_mipmap(&mut self, target: GLenum);
+    /// gluBuild2DMipmaps; returns GLU's error code (0 on success).
+    #[allow(clippy::too_many_arguments)]
+    fn glu_build_2d_mipmaps(
+        &mut self,
+        target: GLenum,
+        internal_format: i32,
+        width: i32,
+        height: i32,
+        format: GLenum,
+        ty: GLenum,
+        data: &[u8],
+    ) -> i32;
+
+    // ---- pixels ------------------------------------------------------------------------
+    /// glReadPixels into a new vector (rows bottom-first, as GL), honouring PACK_ALIGNMENT.
+    #[allow(clippy::too_many_arguments)]
+    fn read_pixels(&mut self, x: i32, y: i32, w: i32, h: i32, format: GLenum, ty: GLenum) -> Vec<u8>;
+    /// glRasterPos3f.
+    fn raster_pos3f(&mut self, x: f32, y: f32, z: f32);
+    /// glWindowPos2i.
+    fn window_pos2i(&mut self, x: i32, y: i32);
+    /// glDrawPixels.
+    fn draw_pixels(&mut self, w: i32, h: i32, format: GLenum, ty: GLenum, pixels: &[u8]);
+}

@@ -1,0 +1,126 @@
+//! glPushAttrib / glPopAttrib for the CURRENT, ENABLE, LIGHTING, TEXTURE, TRANSFORM,
+//! VIEWPORT, COLOR_BUFFER, DEPTH_BUFFER, POLYGON, SCISSOR and PIXEL_MODE groups.
+//!
+//! Each push stores a snapshot of the state structs the mask touches; pop restores those
+//! groups field-wise, leaving the others alone.
+
+use crate::consts as gl;
+use crate::context::{Backend, GlContext};
+use crate::state::{Current, Lighting, Raster, Transform};
+use crate::GLbitfield;
+
+/// GL_MAX_ATTRIB_STACK_DEPTH (Mesa: 16).
+pub const MAX_DEPTH: usize = 16;
+
+/// One pushed entry.
+#[derive(Clone, Debug)]
+pub(crate) struct Saved {
+    mask: GLbitfield,
+    current: Current,
+    raster: Raster,
+    lighting: Lighting,
+    transform_mode: u32,
+    viewport: ([i32; 4], [f32; 2]),
+    units: Vec<crate::state::TexUnit>,
+    active: usize,
+}
+
+/// glPushAttrib.
+pub(crate) fn push<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
+    if ctx.attrib_stack.len() >= MAX_DEPTH {
+        return ctx.set_error(gl::STACK_OVERFLOW);
+    }
+    ctx.attrib_stack.push(Saved {
+        mask,
+        current: ctx.current,
+        raster: ctx.raster.clone(),
+        lighting: ctx.lighting.clone(),
+        transform_mode: ctx.transform.mode,
+        viewport: (ctx.transform.viewport, ctx.transform.depth_range),
+        units: ctx.textures.units.to_vec(),
+        active: ctx.textures.active,
+    });
+}
+
+/// glPopAttrib.
+pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
+    let Some(s) = ctx.attrib_stack.pop() else { return ctx.set_error(gl::STACK_UNDERFLOW) };
+    let m = s.mask;
+    let has = |bit: GLbitfield| m & bit != 0;
+    if has(gl::CURRENT_BIT) {
+        ctx.current = s.current;
+    }
+    let r = &mut ctx.raster;
+    if has(gl::ENABLE_BIT) {
+        r.fixed.depth_test = s.raster.fixed.depth_test;
+        r.blend_enabled = s.raster.blend_enabled;
+        r.cull_enabled = s.raster.cull_enabled;
+        r.alpha_test = s.raster.alpha_test;
+        r.scissor_test = s.raster.scissor_test;
+        let l = &mut ctx.lighting;
+        l.enabled = s.lighting.enabled;
+        l.light_enabled = s.lighting.light_enabled;
+        l.color_material = s.lighting.color_material;
+        l.normalize = s.lighting.normalize;
+        l.rescale_normal = s.lighting.rescale_normal;
+        for (u, su) in ctx.textures.units.iter_mut().zip(&s.units) {
+            u.enabled_2d = su.enabled_2d;
+            u.enabled_cube = su.enabled_cube;
+            for (g, sg) in u.texgen.iter_mut().zip(&su.texgen) {
+                g.enabled = sg.enabled;
+            }
+        }
+    }
+    let r = &mut ctx.raster;
+    if has(gl::COLOR_BUFFER_BIT) {
+        r.blend_enabled = s.raster.blend_enabled;
+        r.blend_func = s.raster.blend_func;
+        r.alpha_test = s.raster.alpha_test;
+        r.alpha_func = s.raster.alpha_func;
+        r.alpha_ref = s.raster.alpha_ref;
+        r.clear_color = s.raster.clear_color;
+        r.fixed.color_mask = s.raster.fixed.color_mask;
+    }
+    if has(gl::DEPTH_BUFFER_BIT) {
+        r.fixed.depth_test = s.raster.fixed.depth_test;
+        r.fixed.depth_func = s.raster.fixed.depth_func;
+        r.fixed.depth_mask = s.raster.fixed.depth_mask;
+        r.clear_depth = s.raster.clear_depth;
+    }
+    if has(gl::POLYGON_BIT) {
+        r.cull_enabled = s.raster.cull_enabled;
+        r.cull_face = s.raster.cull_face;
+        r.fixed.front_face = s.raster.fixed.front_face;
+        r.fixed.polygon_mode = s.raster.fixed.polygon_mode;
+    }
+    if has(gl::SCISSOR_BIT) {
+        r.scissor_test = s.raster.scissor_test;
+        r.scissor = s.raster.scissor;
+    }
+    if has(gl::LIGHTING_BIT) {
+        r.shade_model = s.raster.shade_model;
+        ctx.lighting = s.lighting.clone();
+    }
+    if has(gl::POINT_BIT) {
+        ctx.raster.point_size = s.raster.point_size;
+    }
+    if has(gl::LINE_BIT) {
+        ctx.raster.line_width = s.raster.line_width;
+    }
+    if has(gl::TRANSFORM_BIT) {
+        ctx.transform.mode = s.transform_mode;
+        ctx.lighting.normalize = s.lighting.normalize;
+        ctx.lighting.rescale_normal = s.lighting.rescale_normal;
+    }
+    if has(gl::VIEWPORT_BIT) {
+        (ctx.transform.viewport, ctx.transform.depth_range) = s.viewport;
+    }
+    if has(gl::TEXTURE_BIT) {
+        for (u, su) in ctx.textures.units.iter_mut().zip(s.units) {
+            *u = su;
+        }
+        ctx.textures.active = s.active;
+    }
+    let _ = Transform::new;
+    ctx.dirty();
+}

@@ -1,0 +1,287 @@
+//! The frame command list: GL work recorded with its values captured, translated to
+//! Vulkan by a backend at flush points (read-back, finish, swap, a needed copy).
+//!
+//! Draws share an `Arc<DrawState>` while no state changes, so a backend can batch runs of
+//! draws with equal state by pointer comparison.
+
+use std::sync::Arc;
+
+use bytemuck::{Pod, Zeroable};
+
+use crate::pixels::BaseFormat;
+use crate::texture::{Completeness, TexParams, TexTarget};
+use crate::GLenum;
+
+/// The one vertex format every draw uses (interleaved, 108 bytes).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct Vertex {
+    /// Object-space position.
+    pub position: [f32; 4],
+    /// Normal.
+    pub normal: [f32; 3],
+    /// Primary colour.
+    pub color: [f32; 4],
+    /// Texture coordinates per unit.
+    pub tex: [[f32; 4]; 4],
+}
+
+/// Per-draw uniform values, laid out exactly as `glsl/common.glsl`'s std140 block.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct DrawUniforms {
+    /// Projection × modelview.
+    pub mvp: [f32; 16],
+    /// Modelview.
+    pub modelview: [f32; 16],
+    /// Inverse transpose of the modelview.
+    pub normal_matrix: [f32; 16],
+    /// Texture matrices.
+    pub texmat: [[f32; 16]; 4],
+    /// Object planes [unit*4+coord].
+    pub obj_plane: [[f32; 4]; 16],
+    /// Eye planes (pre-transformed).
+    pub eye_plane: [[f32; 4]; 16],
+    /// TEXTURE_ENV_COLOR per unit.
+    pub env_color: [[f32; 4]; 4],
+    /// Light ambient.
+    pub light_ambient: [[f32; 4]; 8],
+    /// Light diffuse.
+    pub light_diffuse: [[f32; 4]; 8],
+    /// Light specular.
+    pub light_specular: [[f32; 4]; 8],
+    /// Light position (eye space).
+    pub light_position: [[f32; 4]; 8],
+    /// Spot direction (eye) and cos(cutoff) (−2 for 180°).
+    pub light_spot: [[f32; 4]; 8],
+    /// Attenuation k0, k1, k2 and spot exponent.
+    pub light_atten: [[f32; 4]; 8],
+    /// Material emission front/back.
+    pub mat_emission: [[f32; 4]; 2],
+    /// Material ambient.
+    pub mat_ambient: [[f32; 4]; 2],
+    /// Material diffuse.
+    pub mat_diffuse: [[f32; 4]; 2],
+    /// Material specular.
+    pub mat_specular: [[f32; 4]; 2],
+    /// Shininess front (x) and back (y).
+    pub mat_shininess: [f32; 4],
+    /// Light-model ambient.
+    pub scene_ambient: [f32; 4],
+    /// Alpha reference, rescale factor, point size.
+    pub misc: [f32; 4],
+}
+
+/// Primitive class after GL primitive assembly (quads, strips, fans, loops and polygons
+/// are decomposed on the CPU with GL's provoking vertex kept last).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Prim {
+    /// Triangle list.
+    Triangles,
+    /// Line list.
+    Lines,
+    /// Point list.
+    Points,
+}
+
+/// Fixed raster state of a draw (everything a pipeline bakes in).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct RasterState {
+    /// GL_DEPTH_TEST.
+    pub depth_test: bool,
+    /// glDepthFunc.
+    pub depth_func: GLenum,
+    /// glDepthMask.
+    pub depth_mask: bool,
+    /// glBlendFunc when GL_BLEND is on.
+    pub blend: Option<(GLenum, GLenum)>,
+    /// glCullFace when GL_CULL_FACE is on.
+    pub cull: Option<GLenum>,
+    /// glFrontFace.
+    pub front_face: GLenum,
+    /// glColorMask.
+    pub color_mask: [bool; 4],
+    /// glPolygonMode for front and back.
+    pub polygon_mode: [GLenum; 2],
+}
+
+/// One texture unit as a draw sees it, after target precedence and completeness.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BoundUnit {
+    /// Backend texture identity.
+    pub id: u64,
+    /// Target sampled.
+    pub target: TexTarget,
+    /// Levels sampled and base format.
+    pub levels: Completeness,
+    /// Texture parameters.
+    pub params: TexParams,
+    /// GL_TEXTURE_ENV_MODE.
+    pub env_mode: GLenum,
+    /// Texgen mode per coordinate where enabled.
+    pub texgen: [Option<GLenum>; 4],
+    /// The unit's texture matrix is not the identity.
+    pub texmat: bool,
+    /// Unit LOD bias (TEXTURE_FILTER_CONTROL).
+    pub unit_lod_bias: f32,
+    /// GL_TEXTURE_CUBE_MAP_SEAMLESS.
+    pub seamless: bool,
+}
+
+/// Lighting shape of a draw.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct LightingShape {
+    /// GL_LIGHTING.
+    pub enabled: bool,
+    /// Enabled lights.
+    pub mask: u8,
+    /// Two-sided.
+    pub two_side: bool,
+    /// Local viewer.
+    pub local_viewer: bool,
+    /// Separate specular colour.
+    pub separate_specular: bool,
+    /// GL_COLOR_MATERIAL (face, mode) when enabled.
+    pub color_material: Option<(GLenum, GLenum)>,
+}
+
+/// Everything a draw needs, captured at draw time.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DrawState {
+    /// Uniform values.
+    pub uniforms: DrawUniforms,
+    /// Units.
+    pub units: [Option<BoundUnit>; 4],
+    /// Lighting.
+    pub lighting: LightingShape,
+    /// GL_NORMALIZE.
+    pub normalize: bool,
+    /// GL_RESCALE_NORMAL.
+    pub rescale_normal: bool,
+    /// Alpha-test function when GL_ALPHA_TEST is on.
+    pub alpha_func: Option<GLenum>,
+    /// SHADE_MODEL FLAT.
+    pub flat: bool,
+    /// Raster state.
+    pub raster: RasterState,
+    /// glViewport.
+    pub viewport: [i32; 4],
+    /// glDepthRange.
+    pub depth_range: [f32; 2],
+    /// Scissor rectangle when GL_SCISSOR_TEST is on.
+    pub scissor: Option<[i32; 4]>,
+}
+
+/// A recorded command.
+#[derive(Clone, Debug)]
+pub enum Cmd {
+    /// glClear, with the state that affects it.
+    Clear {
+        /// Colour value when COLOR_BUFFER_BIT.
+        color: Option<[f32; 4]>,
+        /// Depth value when DEPTH_BUFFER_BIT (and the depth mask is on).
+        depth: Option<f32>,
+        /// Scissor rectangle when the scissor test is on.
+        scissor: Option<[i32; 4]>,
+        /// Colour mask.
+        color_mask: [bool; 4],
+    },
+    /// A draw of `count` vertices from the list's vertex array.
+    Draw {
+        /// Primitive class.
+        prim: Prim,
+        /// First vertex in [`CommandList::vertices`].
+        first: u32,
+        /// Vertex count.
+        count: u32,
+        /// State.
+        state: Arc<DrawState>,
+    },
+    /// (Re)allocates a texture's image chain anchored at level-0 size `size`.
+    TexAlloc {
+        /// Texture.
+        id: u64,
+        /// Kind.
+        target: TexTarget,
+        /// Level-0 size.
+        size: (u32, u32),
+    },
+    /// Uploads RGBA8 storage texels (rows bottom-first) into a region of one level.
+    TexUpload {
+        /// Texture.
+        id: u64,
+        /// Face (0 for 2D).
+        face: u32,
+        /// Level.
+        level: u32,
+        /// Offset of the region.
+        offset: (u32, u32),
+        /// Size of the region.
+        size: (u32, u32),
+        /// Texels.
+        data: Vec<u8>,
+    },
+    /// glCopyTex(Sub)Image2D from the framebuffer.
+    CopyTex {
+        /// Texture.
+        id: u64,
+        /// Face.
+        face: u32,
+        /// Level.
+        level: u32,
+        /// Destination offset.
+        offset: (u32, u32),
+        /// Source rectangle x, y, w, h (GL window coordinates, already clipped).
+        src: [i32; 4],
+        /// Base format of the destination (governs which channels survive).
+        base: BaseFormat,
+    },
+    /// Regenerates levels base+1..=last from the base level (GPU blit chain).
+    GenerateMipmap {
+        /// Texture.
+        id: u64,
+        /// Base level.
+        base: u32,
+        /// Last level.
+        last: u32,
+    },
+    /// glDrawPixels: RGBA8 rows bottom-first written at window position (x, y).
+    DrawPixels {
+        /// Lower-left x.
+        x: i32,
+        /// Lower-left y.
+        y: i32,
+        /// Width.
+        w: u32,
+        /// Height.
+        h: u32,
+        /// Pixels.
+        data: Vec<u8>,
+    },
+    /// The texture's name was deleted: free its resources once unused.
+    DeleteTexture {
+        /// Texture.
+        id: u64,
+    },
+}
+
+/// The commands and vertices of one frame.
+#[derive(Default, Debug)]
+pub struct CommandList {
+    /// Commands in GL order.
+    pub cmds: Vec<Cmd>,
+    /// Vertices referenced by draws.
+    pub vertices: Vec<Vertex>,
+}
+
+impl CommandList {
+    /// Whether nothing is recorded.
+    pub fn is_empty(&self) -> bool {
+        self.cmds.is_empty()
+    }
+    /// Clears for reuse, keeping capacity (no steady-state allocation).
+    pub fn reset(&mut self) {
+        self.cmds.clear();
+        self.vertices.clear();
+    }
+}

@@ -1,0 +1,305 @@
+//! The GL context: state, the error model, the command list and the backend it flushes to.
+//!
+//! Error model (GL 2.1 §2.5): a failing call records its error and has no other effect;
+//! the first error is kept until glGetError reads it.
+
+use std::sync::Arc;
+
+use glam::{Mat4, Vec4};
+
+use crate::cmd::{BoundUnit, CommandList, DrawState, DrawUniforms, LightingShape, Prim, Vertex};
+use crate::consts as gl;
+use crate::state::*;
+use crate::texture::{TexTarget, TextureObject};
+use crate::GLenum;
+
+/// What a backend can fail with; mapped to GL_OUT_OF_MEMORY where GL would report it.
+#[derive(Debug, thiserror::Error)]
+pub enum BackendError {
+    /// Device or host memory exhausted.
+    #[error("out of memory: {0}")]
+    OutOfMemory(String),
+    /// The device was lost; the context is unusable.
+    #[error("device lost")]
+    DeviceLost,
+    /// Anything else (shader compile failure, driver error).
+    #[error("{0}")]
+    Other(String),
+}
+
+/// The executor of command lists (ffvk's Vulkan renderer, or a null backend in tests).
+pub trait Backend {
+    /// Executes and clears the recorded work (a flush point).
+    fn execute(&mut self, list: &mut CommandList) -> Result<(), BackendError>;
+    /// Executes pending work, then reads `[x, y, w, h]` of the colour buffer as RGBA8,
+    /// rows bottom-first (GL order). The rectangle lies inside the framebuffer.
+    fn read_rgba8(&mut self, list: &mut CommandList, rect: [i32; 4]) -> Result<Vec<u8>, BackendError>;
+    /// Executes pending work and waits for the device.
+    fn finish(&mut self, list: &mut CommandList) -> Result<(), BackendError>;
+    /// Size of the default framebuffer.
+    fn framebuffer_size(&self) -> (u32, u32);
+}
+
+/// A GL context over a backend. Implements [`crate::Gl`].
+pub struct GlContext<B: Backend> {
+    pub(crate) error: GLenum,
+    pub(crate) transform: Transform,
+    pub(crate) raster: Raster,
+    pub(crate) lighting: Lighting,
+    pub(crate) textures: Textures,
+    pub(crate) current: Current,
+    pub(crate) client: ClientState,
+    pub(crate) immediate: Immediate,
+    pub(crate) list: CommandList,
+    /// Draw state shared by draws until something changes (then rebuilt).
+    pub(crate) draw_state: Option<Arc<DrawState>>,
+    pub(crate) backend: B,
+    /// Set when the backend failed irrecoverably (device lost): calls become no-ops.
+    pub(crate) lost: bool,
+    pub(crate) last_backend_error: Option<String>,
+    pub(crate) attrib_stack: Vec<crate::attrib::Saved>,
+    pub(crate) lists: crate::lists::Lists,
+    pub(crate) raster_pos: RasterPos,
+}
+
+impl<B: Backend> GlContext<B> {
+    /// A context in GL's initial state, with the viewport covering the framebuffer.
+    pub fn new(backend: B) -> Self {
+        let (w, h) = backend.framebuffer_size();
+        let (w, h) = (w as i32, h as i32);
+        let mut textures = Textures { next_id: 1, next_name: 1, ..Textures::default() };
+        for (name, target) in [(0, TexTarget::Tex2D), (DEFAULT_CUBE, TexTarget::Cube)] {
+            let mut t = TextureObject::new(textures.next_id);
+            textures.next_id += 1;
+            t.set_target(target);
+            textures.objects.insert(name, t);
+        }
+        Self {
+            error: gl::NO_ERROR,
+            transform: Transform::new(w, h),
+            raster: Raster::new(w, h),
+            lighting: Lighting::default(),
+            textures,
+            current: Current::default(),
+            client: ClientState::default(),
+            immediate: Immediate::default(),
+            list: CommandList::default(),
+            draw_state: None,
+            backend,
+            lost: false,
+            last_backend_error: None,
+            attrib_stack: Vec::new(),
+            lists: crate::lists::Lists::default(),
+            raster_pos: RasterPos { window: [0.0; 3], valid: true },
+        }
+    }
+
+    /// The backend (e.g. to reach the renderer's statistics).
+    pub fn backend(&self) -> &B {
+        &self.backend
+    }
+
+    /// Mutable access to the backend.
+    pub fn backend_mut(&mut self) -> &mut B {
+        &mut self.backend
+    }
+
+    /// The last backend failure's message (device lost, shader failure, ...).
+    pub fn last_backend_error(&self) -> Option<&str> {
+        self.last_backend_error.as_deref()
+    }
+
+    /// Records `e` unless an error is already pending.
+    pub(crate) fn set_error(&mut self, e: GLenum) {
+        if self.error == gl::NO_ERROR {
+            self.error = e;
+        }
+    }
+
+    /// Records INVALID_OPERATION and returns true inside glBegin/glEnd.
+    pub(crate) fn in_begin(&mut self) -> bool {
+        if self.immediate.mode.is_some() {
+            self.set_error(gl::INVALID_OPERATION);
+            true
+        } else {
+            false
+        }
+    }
+
+    /// Any state that draws capture changed.
+    pub(crate) fn dirty(&mut self) {
+        self.draw_state = None;
+    }
+
+    pub(crate) fn backend_result(&mut self, r: Result<(), BackendError>) {
+        if let Err(e) = r {
+            match e {
+                BackendError::OutOfMemory(_) => self.set_error(gl::OUT_OF_MEMORY),
+                BackendError::DeviceLost => {
+                    self.lost = true;
+                    self.set_error(gl::OUT_OF_MEMORY)
+                }
+                BackendError::Other(_) => self.set_error(gl::OUT_OF_MEMORY),
+            }
+            log::error!("ffvk: {e}");
+            self.last_backend_error = Some(e.to_string());
+        }
+    }
+
+    /// Flush point: hands recorded work to the backend.
+    pub fn flush_commands(&mut self) {
+        if self.lost || self.list.is_empty() {
+            return;
+        }
+        let r = self.backend.execute(&mut self.list);
+        self.list.reset();
+        self.backend_result(r);
+    }
+
+    /// The matrix stack selected by glMatrixMode (texture: the active unit's).
+    pub(crate) fn stack(&mut self) -> &mut crate::matrix::Stack {
+        match self.transform.mode {
+            gl::PROJECTION => &mut self.transform.projection,
+            gl::TEXTURE => &mut self.transform.texture[self.textures.active],
+            _ => &mut self.transform.modelview,
+        }
+    }
+
+    /// The texture object a unit has bound to `target`.
+    pub(crate) fn bound_object(&self, unit: usize, target: TexTarget) -> Option<&TextureObject> {
+        let u = &self.textures.units[unit];
+        let name = match target {
+            TexTarget::Tex2D => u.bound_2d,
+            TexTarget::Cube if u.bound_cube == 0 => DEFAULT_CUBE,
+            TexTarget::Cube => u.bound_cube,
+        };
+        self.textures.objects.get(&name)
+    }
+
+    /// Resolves a unit as Mesa does: the highest enabled *complete* target wins.
+    fn resolve_unit(&self, i: usize) -> Option<BoundUnit> {
+        let u = &self.textures.units[i];
+        let order = [(u.enabled_cube, TexTarget::Cube), (u.enabled_2d, TexTarget::Tex2D)];
+        for (enabled, target) in order {
+            if !enabled {
+                continue;
+            }
+            let Some(obj) = self.bound_object(i, target) else { continue };
+            let Some(levels) = obj.completeness() else { continue };
+            let texgen = std::array::from_fn(|c| u.texgen[c].enabled.then_some(u.texgen[c].mode));
+            return Some(BoundUnit {
+                id: obj.id,
+                target,
+                levels,
+                params: obj.params,
+                env_mode: u.env_mode,
+                texgen,
+                texmat: !is_identity(&self.transform.texture[i].top()),
+                unit_lod_bias: u.lod_bias,
+                seamless: self.raster.cube_seamless,
+            });
+        }
+        None
+    }
+
+    fn build_draw_state(&self) -> DrawState {
+        let mv = self.transform.modelview.top();
+        let proj = self.transform.projection.top();
+        let inv = mv.inverse();
+        let l = &self.lighting;
+        let mut u: DrawUniforms = bytemuck::Zeroable::zeroed();
+        u.mvp = (proj * mv).to_cols_array();
+        u.modelview = mv.to_cols_array();
+        u.normal_matrix = inv.transpose().to_cols_array();
+        for i in 0..UNITS {
+            u.texmat[i] = self.transform.texture[i].top().to_cols_array();
+            let unit = &self.textures.units[i];
+            for c in 0..4 {
+                u.obj_plane[i * 4 + c] = unit.texgen[c].object_plane.to_array();
+                u.eye_plane[i * 4 + c] = unit.texgen[c].eye_plane.to_array();
+            }
+            u.env_color[i] = unit.env_color;
+        }
+        for (i, light) in l.lights.iter().enumerate() {
+            u.light_ambient[i] = light.ambient.to_array();
+            u.light_diffuse[i] = light.diffuse.to_array();
+            u.light_specular[i] = light.specular.to_array();
+            u.light_position[i] = light.position.to_array();
+            let cos = if light.spot_cutoff == 180.0 { -2.0 } else { light.spot_cutoff.to_radians().cos() };
+            u.light_spot[i] = light.spot_direction.extend(cos).to_array();
+            let [k0, k1, k2] = light.attenuation;
+            u.light_atten[i] = [k0, k1, k2, light.spot_exponent];
+        }
+        for f in 0..2 {
+            let m = &l.material[f];
+            u.mat_emission[f] = m.emission.to_array();
+            u.mat_ambient[f] = m.ambient.to_array();
+            u.mat_diffuse[f] = m.diffuse.to_array();
+            u.mat_specular[f] = m.specular.to_array();
+        }
+        u.mat_shininess = [l.material[0].shininess, l.material[1].shininess, 0.0, 0.0];
+        u.scene_ambient = l.model_ambient.to_array();
+        // RESCALE_NORMAL factor: 1/|third column of the inverse's upper 3x3| (GL 2.1 §2.11.3).
+        let row = glam::Vec3::new(inv.x_axis.z, inv.y_axis.z, inv.z_axis.z);
+        let f = if row.length() > 0.0 { 1.0 / row.length() } else { 1.0 };
+        u.misc = [self.raster.alpha_ref, f, self.raster.point_size, 0.0];
+
+        let mask = l.light_enabled.iter().enumerate().fold(0u8, |m, (i, &e)| if e { m | 1 << i } else { m });
+        let r = &self.raster;
+        let mut fixed = r.fixed;
+        fixed.blend = r.blend_enabled.then_some(r.blend_func);
+        fixed.cull = r.cull_enabled.then_some(r.cull_face);
+        DrawState {
+            uniforms: u,
+            units: std::array::from_fn(|i| self.resolve_unit(i)),
+            lighting: LightingShape {
+                enabled: l.enabled,
+                mask,
+                two_side: l.two_side,
+                local_viewer: l.local_viewer,
+                separate_specular: l.separate_specular,
+                color_material: l.color_material.then_some((l.color_material_face, l.color_material_mode)),
+            },
+            normalize: l.normalize,
+            rescale_normal: l.rescale_normal,
+            alpha_func: (r.alpha_test && r.alpha_func != gl::ALWAYS).then_some(r.alpha_func),
+            flat: r.shade_model == gl::FLAT,
+            raster: fixed,
+            viewport: self.transform.viewport,
+            depth_range: self.transform.depth_range,
+            scissor: r.scissor_test.then_some(r.scissor),
+        }
+    }
+
+    /// Appends a draw of `vertices` (already assembled into `prim`) to the command list.
+    pub(crate) fn emit_draw(&mut self, prim: Prim, vertices: &[Vertex]) {
+        if vertices.is_empty() || self.lost || !crate::lists::capture(&mut self.lists, prim, vertices) {
+            return;
+        }
+        let state = match &self.draw_state {
+            Some(s) => s.clone(),
+            None => {
+                let s = Arc::new(self.build_draw_state());
+                self.draw_state = Some(s.clone());
+                s
+            }
+        };
+        let first = self.list.vertices.len() as u32;
+        self.list.vertices.extend_from_slice(vertices);
+        self.list.cmds.push(crate::cmd::Cmd::Draw { prim, first, count: vertices.len() as u32, state });
+        // Keep command lists bounded for programs that never reach a flush point.
+        if self.list.vertices.len() > 1 << 20 {
+            self.flush_commands();
+        }
+    }
+
+    /// The current vertex with the given position (immediate mode).
+    pub(crate) fn vertex_at(&self, p: Vec4) -> Vertex {
+        Vertex { position: p.to_array(), normal: self.current.normal, color: self.current.color, tex: self.current.tex }
+    }
+
+    /// Eye-space transform of a light position or plane at specification time.
+    pub(crate) fn modelview(&self) -> Mat4 {
+        self.transform.modelview.top()
+    }
+}

@@ -1,0 +1,66 @@
+//! glRasterPos, glWindowPos and glDrawPixels.
+//!
+//! DrawPixels writes the converted image straight into the colour buffer at the raster
+//! position (pixel zoom 1); fragment operations (depth test, texturing) are not applied
+//! to its fragments, which covers how legacy programs put images on screen.
+
+use glam::Vec4;
+
+use crate::cmd::Cmd;
+use crate::consts as gl;
+use crate::context::{Backend, GlContext};
+use crate::pixels::{self, BaseFormat};
+use crate::GLenum;
+
+/// glRasterPos4f: object → window coordinates through the current matrices.
+pub(crate) fn raster_pos<B: Backend>(ctx: &mut GlContext<B>, p: Vec4) {
+    if ctx.in_begin() {
+        return;
+    }
+    let clip = ctx.transform.projection.top() * ctx.transform.modelview.top() * p;
+    let inside = clip.x.abs() <= clip.w && clip.y.abs() <= clip.w && clip.z.abs() <= clip.w && clip.w > 0.0;
+    let ndc = clip.truncate() / clip.w;
+    let [vx, vy, vw, vh] = ctx.transform.viewport;
+    let [n, f] = ctx.transform.depth_range;
+    ctx.raster_pos.window = [
+        vx as f32 + (ndc.x + 1.0) * vw as f32 / 2.0,
+        vy as f32 + (ndc.y + 1.0) * vh as f32 / 2.0,
+        n + (ndc.z + 1.0) * (f - n) / 2.0,
+    ];
+    ctx.raster_pos.valid = inside;
+}
+
+/// glWindowPos2f.
+pub(crate) fn window_pos<B: Backend>(ctx: &mut GlContext<B>, x: f32, y: f32) {
+    if ctx.in_begin() {
+        return;
+    }
+    ctx.raster_pos.window = [x, y, ctx.transform.depth_range[0]];
+    ctx.raster_pos.valid = true;
+}
+
+/// glDrawPixels.
+pub(crate) fn draw_pixels<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, format: GLenum, ty: GLenum, px: &[u8]) {
+    if ctx.in_begin() {
+        return;
+    }
+    if w < 0 || h < 0 {
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
+    if let Err(e) = crate::texcalls::check_format_type(format, ty) {
+        return ctx.set_error(e);
+    }
+    if !ctx.raster_pos.valid || w == 0 || h == 0 {
+        return;
+    }
+    let (wu, hu) = (w as usize, h as usize);
+    let need = pixels::image_size(&ctx.textures.unpack, wu, hu, format, ty).unwrap_or(usize::MAX);
+    if px.len() < need {
+        return ctx.set_error(gl::INVALID_OPERATION);
+    }
+    let rgba = pixels::unpack_to_storage(&ctx.textures.unpack, wu, hu, format, ty, px, BaseFormat::Rgba);
+    // GL takes the raster position's integer part as the lower-left corner.
+    let [x, y, _] = ctx.raster_pos.window;
+    let (x, y) = (x.floor() as i32, y.floor() as i32);
+    ctx.list.cmds.push(Cmd::DrawPixels { x, y, w: w as u32, h: h as u32, data: rgba });
+}

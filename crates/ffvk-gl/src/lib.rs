@@ -1,0 +1,31 @@
+//! GL-facing half of ffvk, pure Rust (nothing here knows Vulkan):
+//! - [`consts`]: GL tokens with real GL's values;
+//! - [`Gl`]: the GL-named interface legacy code and every conformance scene use;
+//! - [`GlContext`]: the fixed-function state machine and GL error model over a
+//!   [`Backend`] that executes the recorded [`cmd::CommandList`];
+//! - GLU helpers (matrices, gluBuild2DMipmaps) and pixel transfer.
+#![warn(missing_docs)]
+
+pub mod api;
+mod assemble;
+mod attrib;
+pub mod cmd;
+pub mod consts;
+mod context;
+mod drawpix;
+mod facade;
+mod glu;
+mod lighting;
+mod lists;
+pub mod matrix;
+pub mod pixels;
+mod query;
+pub mod state;
+mod texcalls;
+mod texcopy;
+mod texparams;
+pub mod texture;
+mod vertex;
+
+pub use api::{GLbitfield, GLenum, Gl};
+pub use context::{Backend, BackendError, GlContext};

@@ -1,0 +1,293 @@
+//! Client pixel transfer: unpacking user images (format, type, UNPACK_* state) into
+//! RGBA, base-format conversion, and packing for glReadPixels.
+//!
+//! Storage convention: every texture is stored as RGBA8 with the base format already
+//! expanded (L → (L,L,L,1), A → (0,0,0,A), LA → (L,L,L,A), I → (I,I,I,I), RGB → (R,G,B,1)).
+//! Sampling then needs no view swizzles (which would break custom border colours), and
+//! the texture environment is lowered per base format on the CPU.
+
+use crate::consts as gl;
+use crate::GLenum;
+
+/// Base internal format of a texture image (GL 2.1 table 3.15).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum BaseFormat {
+    /// ALPHA.
+    Alpha,
+    /// LUMINANCE.
+    Luminance,
+    /// LUMINANCE_ALPHA.
+    LuminanceAlpha,
+    /// INTENSITY.
+    Intensity,
+    /// RGB.
+    Rgb,
+    /// RGBA.
+    Rgba,
+}
+
+impl BaseFormat {
+    /// The base format of a glTexImage internal format; None = INVALID_VALUE/ENUM.
+    pub fn from_internal(internal: i32) -> Option<Self> {
+        use BaseFormat::*;
+        Some(match internal as u32 {
+            1 | gl::LUMINANCE | gl::LUMINANCE4 | gl::LUMINANCE8 | gl::LUMINANCE12 | gl::LUMINANCE16 => Luminance,
+            2
+            | gl::LUMINANCE_ALPHA
+            | gl::LUMINANCE4_ALPHA4
+            | gl::LUMINANCE6_ALPHA2
+            | gl::LUMINANCE8_ALPHA8
+            | gl::LUMINANCE12_ALPHA4
+            | gl::LUMINANCE12_ALPHA12
+            | gl::LUMINANCE16_ALPHA16 => LuminanceAlpha,
+            3 | gl::RGB | gl::R3_G3_B2 | gl::RGB4 | gl::RGB5 | gl::RGB8 | gl::RGB10 | gl::RGB12 | gl::RGB16 => Rgb,
+            4 | gl::RGBA | gl::RGBA2 | gl::RGBA4 | gl::RGB5_A1 | gl::RGBA8 | gl::RGB10_A2 | gl::RGBA12 | gl::RGBA16 => {
+                Rgba
+            }
+            gl::ALPHA | gl::ALPHA4 | gl::ALPHA8 | gl::ALPHA12 | gl::ALPHA16 => Alpha,
+            gl::INTENSITY | gl::INTENSITY4 | gl::INTENSITY8 | gl::INTENSITY12 | gl::INTENSITY16 => Intensity,
+            _ => return None,
+        })
+    }
+
+    /// The GL enum of this base format.
+    pub fn gl_enum(self) -> GLenum {
+        match self {
+            BaseFormat::Alpha => gl::ALPHA,
+            BaseFormat::Luminance => gl::LUMINANCE,
+            BaseFormat::LuminanceAlpha => gl::LUMINANCE_ALPHA,
+            BaseFormat::Intensity => gl::INTENSITY,
+            BaseFormat::Rgb => gl::RGB,
+            BaseFormat::Rgba => gl::RGBA,
+        }
+    }
+
+    /// Converts an RGBA colour to this base format and expands it back to RGBA storage
+    /// (used for texels and for the border colour, GL 2.1 §3.8.8).
+    pub fn expand(self, c: [f32; 4]) -> [f32; 4] {
+        let [r, g, b, a] = c;
+        match self {
+            BaseFormat::Alpha => [0.0, 0.0, 0.0, a],
+            BaseFormat::Luminance => [r, r, r, 1.0],
+            BaseFormat::LuminanceAlpha => [r, r, r, a],
+            BaseFormat::Intensity => [r, r, r, r],
+            BaseFormat::Rgb => [r, g, b, 1.0],
+            BaseFormat::Rgba => [r, g, b, a],
+        }
+    }
+}
+
+/// GL_UNPACK_* / GL_PACK_* state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PixelStore {
+    /// Row alignment: 1, 2, 4 or 8.
+    pub alignment: i32,
+    /// Row length in pixels (0 = width).
+    pub row_length: i32,
+    /// Rows skipped.
+    pub skip_rows: i32,
+    /// Pixels skipped per row.
+    pub skip_pixels: i32,
+}
+
+impl Default for PixelStore {
+    fn default() -> Self {
+        Self { alignment: 4, row_length: 0, skip_rows: 0, skip_pixels: 0 }
+    }
+}
+
+/// Components of a client format; None = not a valid client format.
+pub fn format_components(format: GLenum) -> Option<usize> {
+    Some(match format {
+        gl::RED | gl::GREEN | gl::BLUE | gl::ALPHA | gl::LUMINANCE => 1,
+        gl::LUMINANCE_ALPHA => 2,
+        gl::RGB | gl::BGR => 3,
+        gl::RGBA | gl::BGRA => 4,
+        _ => return None,
+    })
+}
+
+/// Bytes per component of a client type; None = not supported.
+pub fn type_size(ty: GLenum) -> Option<usize> {
+    Some(match ty {
+        gl::UNSIGNED_BYTE | gl::BYTE => 1,
+        gl::UNSIGNED_SHORT | gl::SHORT => 2,
+        gl::UNSIGNED_INT | gl::INT | gl::FLOAT => 4,
+        _ => return None,
+    })
+}
+
+/// Whether `ty` names a GL pixel type at all (else INVALID_ENUM).
+pub fn is_pixel_type(ty: GLenum) -> bool {
+    type_size(ty).is_some() || matches!(ty, gl::BITMAP | gl::UNSIGNED_BYTE_3_3_2 | gl::UNSIGNED_SHORT_5_6_5)
+}
+
+/// Bytes a client image of w×h needs under `store` (for bounds checks).
+pub fn image_size(store: &PixelStore, w: usize, h: usize, format: GLenum, ty: GLenum) -> Option<usize> {
+    let px = format_components(format)? * type_size(ty)?;
+    let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
+    let align = store.alignment.max(1) as usize;
+    let row_bytes = (row_len * px).div_ceil(align) * align;
+    if w == 0 || h == 0 {
+        return Some(0);
+    }
+    Some(row_bytes * (store.skip_rows as usize + h - 1) + (store.skip_pixels as usize + w) * px)
+}
+
+fn component(data: &[u8], at: usize, ty: GLenum) -> f32 {
+    let b = |n: usize| data.get(at..at + n);
+    match ty {
+        gl::UNSIGNED_BYTE => b(1).map_or(0.0, |v| v[0] as f32 / 255.0),
+        gl::BYTE => b(1).map_or(0.0, |v| ((v[0] as i8) as f32 / 127.0).max(-1.0)),
+        gl::UNSIGNED_SHORT => b(2).map_or(0.0, |v| u16::from_ne_bytes([v[0], v[1]]) as f32 / 65535.0),
+        gl::SHORT => b(2).map_or(0.0, |v| (i16::from_ne_bytes([v[0], v[1]]) as f32 / 32767.0).max(-1.0)),
+        gl::UNSIGNED_INT => b(4).map_or(0.0, |v| u32::from_ne_bytes([v[0], v[1], v[2], v[3]]) as f32 / 4294967295.0),
+        gl::INT => b(4).map_or(0.0, |v| (i32::from_ne_bytes([v[0], v[1], v[2], v[3]]) as f32 / 2147483647.0).max(-1.0)),
+        gl::FLOAT => b(4).map_or(0.0, |v| f32::from_ne_bytes([v[0], v[1], v[2], v[3]])),
+        _ => 0.0,
+    }
+}
+
+/// Mesa's float → ubyte: clamp, scale, round to nearest.
+pub fn to_unorm8(f: f32) -> u8 {
+    (f.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+}
+
+/// Unpacks a client image into RGBA8 storage of `base`, rows bottom-first as given.
+/// The caller has checked `data` holds [`image_size`] bytes.
+pub fn unpack_to_storage(
+    store: &PixelStore,
+    w: usize,
+    h: usize,
+    format: GLenum,
+    ty: GLenum,
+    data: &[u8],
+    base: BaseFormat,
+) -> Vec<u8> {
+    let comps = format_components(format).unwrap_or(4);
+    let tsize = type_size(ty).unwrap_or(1);
+    let px = comps * tsize;
+    let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
+    let align = store.alignment.max(1) as usize;
+    let row_bytes = (row_len * px).div_ceil(align) * align;
+    let mut out = Vec::with_capacity(w * h * 4);
+    for y in 0..h {
+        let row = (store.skip_rows as usize + y) * row_bytes + store.skip_pixels as usize * px;
+        for x in 0..w {
+            let at = row + x * px;
+            let c = |i: usize| component(data, at + i * tsize, ty);
+            let rgba = match format {
+                gl::RED => [c(0), 0.0, 0.0, 1.0],
+                gl::GREEN => [0.0, c(0), 0.0, 1.0],
+                gl::BLUE => [0.0, 0.0, c(0), 1.0],
+                gl::ALPHA => [0.0, 0.0, 0.0, c(0)],
+                gl::LUMINANCE => [c(0), c(0), c(0), 1.0],
+                gl::LUMINANCE_ALPHA => [c(0), c(0), c(0), c(1)],
+                gl::RGB => [c(0), c(1), c(2), 1.0],
+                gl::BGR => [c(2), c(1), c(0), 1.0],
+                gl::BGRA => [c(2), c(1), c(0), c(3)],
+                _ => [c(0), c(1), c(2), c(3)],
+            };
+            out.extend(base.expand(rgba).map(to_unorm8));
+        }
+    }
+    out
+}
+
+/// Packs RGBA8 pixels (bottom-first rows) into the client format for glReadPixels.
+/// LUMINANCE is R+G+B clamped, as GL 2.1 §4.3.2 says.
+pub fn pack_from_rgba8(
+    store: &PixelStore,
+    w: usize,
+    h: usize,
+    format: GLenum,
+    ty: GLenum,
+    rgba: &[u8],
+) -> Option<Vec<u8>> {
+    let comps = format_components(format)?;
+    let tsize = type_size(ty)?;
+    let px = comps * tsize;
+    let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
+    let align = store.alignment.max(1) as usize;
+    let row_bytes = (row_len * px).div_ceil(align) * align;
+    let total = image_size(store, w, h, format, ty)?;
+    let mut out = vec![0u8; total];
+    for y in 0..h {
+        let row = (store.skip_rows as usize + y) * row_bytes + store.skip_pixels as usize * px;
+        for x in 0..w {
+            let s = rgba.get((y * w + x) * 4..(y * w + x) * 4 + 4)?;
+            let f = |i: usize| s[i] as f32 / 255.0;
+            let vals: Vec<f32> = match format {
+                gl::RED => vec![f(0)],
+                gl::GREEN => vec![f(1)],
+                gl::BLUE => vec![f(2)],
+                gl::ALPHA => vec![f(3)],
+                gl::LUMINANCE => vec![(f(0) + f(1) + f(2)).min(1.0)],
+                gl::LUMINANCE_ALPHA => vec![(f(0) + f(1) + f(2)).min(1.0), f(3)],
+                gl::RGB => vec![f(0), f(1), f(2)],
+                gl::BGR => vec![f(2), f(1), f(0)],
+                gl::BGRA => vec![f(2), f(1), f(0), f(3)],
+                _ => vec![f(0), f(1), f(2), f(3)],
+            };
+            for (i, v) in vals.iter().enumerate() {
+                let at = row + x * px + i * tsize;
+                let dst = out.get_mut(at..at + tsize)?;
+                match ty {
+                    gl::UNSIGNED_BYTE => dst[0] = to_unorm8(*v),
+                    gl::FLOAT => dst.copy_from_slice(&v.to_ne_bytes()),
+                    gl::UNSIGNED_SHORT => dst.copy_from_slice(&((v * 65535.0 + 0.5) as u16).to_ne_bytes()),
+                    gl::UNSIGNED_INT => dst.copy_from_slice(&((*v as f64 * 4294967295.0 + 0.5) as u32).to_ne_bytes()),
+                    _ => dst[0] = to_unorm8(*v),
+                }
+            }
+        }
+    }
+    Some(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unpack_alignment_and_skip() {
+        // 3x2 RGB bytes with alignment 4: rows are 9 bytes padded to 12.
+        let mut data = vec![0u8; 24];
+        data[12..15].copy_from_slice(&[10, 20, 30]);
+        let s = PixelStore::default();
+        assert_eq!(image_size(&s, 3, 2, gl::RGB, gl::UNSIGNED_BYTE), Some(21));
+        let out = unpack_to_storage(&s, 3, 2, gl::RGB, gl::UNSIGNED_BYTE, &data, BaseFormat::Rgb);
+        assert_eq!(&out[12..16], &[10, 20, 30, 255]);
+        let s = PixelStore { skip_pixels: 1, ..s };
+        let out =
+            unpack_to_storage(&s, 2, 1, gl::RGB, gl::UNSIGNED_BYTE, &[0, 0, 0, 1, 2, 3, 4, 5, 6], BaseFormat::Rgba);
+        assert_eq!(&out[..4], &[1, 2, 3, 255]);
+    }
+
+    #[test]
+    fn base_formats_expand() {
+        let out = unpack_to_storage(
+            &PixelStore::default(),
+            1,
+            1,
+            gl::RGBA,
+            gl::UNSIGNED_BYTE,
+            &[200, 100, 50, 25],
+            BaseFormat::Luminance,
+        );
+        assert_eq!(out, vec![200, 200, 200, 255]);
+        let out = unpack_to_storage(
+            &PixelStore::default(),
+            1,
+            1,
+            gl::RGBA,
+            gl::UNSIGNED_BYTE,
+            &[200, 100, 50, 25],
+            BaseFormat::Alpha,
+        );
+        assert_eq!(out, vec![0, 0, 0, 25]);
+        let f: Vec<u8> = [0.5f32, 1.0, 0.0, 2.0].iter().flat_map(|v| v.to_ne_bytes()).collect();
+        let out = unpack_to_storage(&PixelStore::default(), 1, 1, gl::RGBA, gl::FLOAT, &f, BaseFormat::Rgba);
+        assert_eq!(out, vec![128, 255, 0, 255]);
+    }
+}

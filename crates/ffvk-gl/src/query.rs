@@ -1,0 +1,111 @@
+//! glIsEnabled and glGet* for the state ffvk keeps (values as floats; the facade converts).
+
+use crate::consts as gl;
+use crate::context::{Backend, GlContext};
+use crate::matrix::{MODELVIEW_DEPTH, PROJECTION_DEPTH, TEXTURE_DEPTH};
+use crate::texture::{MAX_CUBE_SIZE, MAX_TEXTURE_SIZE};
+use crate::GLenum;
+
+/// glIsEnabled; None = INVALID_ENUM.
+pub(crate) fn is_enabled<B: Backend>(ctx: &GlContext<B>, cap: GLenum) -> Option<bool> {
+    let r = &ctx.raster;
+    let l = &ctx.lighting;
+    let u = &ctx.textures.units[ctx.textures.active];
+    Some(match cap {
+        gl::DEPTH_TEST => r.fixed.depth_test,
+        gl::BLEND => r.blend_enabled,
+        gl::CULL_FACE => r.cull_enabled,
+        gl::ALPHA_TEST => r.alpha_test,
+        gl::SCISSOR_TEST => r.scissor_test,
+        gl::LIGHTING => l.enabled,
+        c if (gl::LIGHT0..gl::LIGHT0 + 8).contains(&c) => l.light_enabled[(c - gl::LIGHT0) as usize],
+        gl::COLOR_MATERIAL => l.color_material,
+        gl::NORMALIZE => l.normalize,
+        gl::RESCALE_NORMAL => l.rescale_normal,
+        gl::TEXTURE_2D => u.enabled_2d,
+        gl::TEXTURE_CUBE_MAP => u.enabled_cube,
+        gl::TEXTURE_GEN_S | gl::TEXTURE_GEN_T | gl::TEXTURE_GEN_R | gl::TEXTURE_GEN_Q => {
+            u.texgen[(cap - gl::TEXTURE_GEN_S) as usize].enabled
+        }
+        gl::TEXTURE_CUBE_MAP_SEAMLESS => r.cube_seamless,
+        gl::VERTEX_ARRAY => ctx.client.vertex.enabled,
+        gl::NORMAL_ARRAY => ctx.client.normal.enabled,
+        gl::COLOR_ARRAY => ctx.client.color.enabled,
+        gl::TEXTURE_COORD_ARRAY => ctx.client.tex[ctx.client.active].enabled,
+        gl::DITHER => true,
+        gl::TEXTURE_1D | gl::FOG | gl::STENCIL_TEST | gl::POLYGON_OFFSET_FILL | gl::POINT_SMOOTH | gl::LINE_SMOOTH => {
+            false
+        }
+        _ => return None,
+    })
+}
+
+fn b(v: bool) -> f32 {
+    v as u32 as f32
+}
+
+/// glGet*; None = INVALID_ENUM.
+pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f32>> {
+    let t = &ctx.transform;
+    let r = &ctx.raster;
+    let tex = &ctx.textures;
+    let unit = tex.active;
+    let one = |v: f32| Some(vec![v]);
+    match pname {
+        gl::VIEWPORT => Some(t.viewport.iter().map(|&v| v as f32).collect()),
+        gl::DEPTH_RANGE => Some(t.depth_range.to_vec()),
+        gl::MODELVIEW_MATRIX => Some(t.modelview.top().to_cols_array().to_vec()),
+        gl::PROJECTION_MATRIX => Some(t.projection.top().to_cols_array().to_vec()),
+        gl::TEXTURE_MATRIX => Some(t.texture[unit].top().to_cols_array().to_vec()),
+        gl::MATRIX_MODE => one(t.mode as f32),
+        gl::MODELVIEW_STACK_DEPTH => one(t.modelview.depth() as f32),
+        gl::PROJECTION_STACK_DEPTH => one(t.projection.depth() as f32),
+        gl::TEXTURE_STACK_DEPTH => one(t.texture[unit].depth() as f32),
+        gl::MAX_MODELVIEW_STACK_DEPTH => one(MODELVIEW_DEPTH as f32),
+        gl::MAX_PROJECTION_STACK_DEPTH => one(PROJECTION_DEPTH as f32),
+        gl::MAX_TEXTURE_STACK_DEPTH => one(TEXTURE_DEPTH as f32),
+        gl::MAX_TEXTURE_SIZE => one(MAX_TEXTURE_SIZE as f32),
+        gl::MAX_CUBE_MAP_TEXTURE_SIZE => one(MAX_CUBE_SIZE as f32),
+        gl::MAX_TEXTURE_UNITS => one(crate::state::UNITS as f32),
+        gl::MAX_LIGHTS => one(crate::state::LIGHTS as f32),
+        gl::MAX_TEXTURE_LOD_BIAS => one(16.0),
+        gl::MAX_ATTRIB_STACK_DEPTH => one(crate::attrib::MAX_DEPTH as f32),
+        gl::CURRENT_COLOR => Some(ctx.current.color.to_vec()),
+        gl::CURRENT_NORMAL => Some(ctx.current.normal.to_vec()),
+        gl::CURRENT_TEXTURE_COORDS => Some(ctx.current.tex[unit].to_vec()),
+        gl::COLOR_CLEAR_VALUE => Some(r.clear_color.to_vec()),
+        gl::DEPTH_CLEAR_VALUE => one(r.clear_depth),
+        gl::DEPTH_FUNC => one(r.fixed.depth_func as f32),
+        gl::DEPTH_WRITEMASK => one(b(r.fixed.depth_mask)),
+        gl::COLOR_WRITEMASK => Some(r.fixed.color_mask.iter().map(|&m| b(m)).collect()),
+        gl::SHADE_MODEL => one(r.shade_model as f32),
+        gl::CULL_FACE_MODE => one(r.cull_face as f32),
+        gl::FRONT_FACE => one(r.fixed.front_face as f32),
+        gl::BLEND_SRC => one(r.blend_func.0 as f32),
+        gl::BLEND_DST => one(r.blend_func.1 as f32),
+        gl::ALPHA_TEST_FUNC => one(r.alpha_func as f32),
+        gl::ALPHA_TEST_REF => one(r.alpha_ref),
+        gl::SCISSOR_BOX => Some(r.scissor.iter().map(|&v| v as f32).collect()),
+        gl::POINT_SIZE => one(r.point_size),
+        gl::LINE_WIDTH => one(r.line_width),
+        gl::TEXTURE_BINDING_2D => one(tex.units[unit].bound_2d as f32),
+        gl::TEXTURE_BINDING_CUBE_MAP => one(tex.units[unit].bound_cube as f32),
+        gl::ACTIVE_TEXTURE => one((gl::TEXTURE0 + unit as u32) as f32),
+        gl::CLIENT_ACTIVE_TEXTURE => one((gl::TEXTURE0 + ctx.client.active as u32) as f32),
+        gl::UNPACK_ALIGNMENT => one(tex.unpack.alignment as f32),
+        gl::UNPACK_ROW_LENGTH => one(tex.unpack.row_length as f32),
+        gl::UNPACK_SKIP_ROWS => one(tex.unpack.skip_rows as f32),
+        gl::UNPACK_SKIP_PIXELS => one(tex.unpack.skip_pixels as f32),
+        gl::PACK_ALIGNMENT => one(tex.pack.alignment as f32),
+        gl::PACK_ROW_LENGTH => one(tex.pack.row_length as f32),
+        gl::PACK_SKIP_ROWS => one(tex.pack.skip_rows as f32),
+        gl::PACK_SKIP_PIXELS => one(tex.pack.skip_pixels as f32),
+        gl::LIGHT_MODEL_AMBIENT => Some(ctx.lighting.model_ambient.to_array().to_vec()),
+        gl::LIGHT_MODEL_TWO_SIDE => one(b(ctx.lighting.two_side)),
+        gl::LIGHT_MODEL_LOCAL_VIEWER => one(b(ctx.lighting.local_viewer)),
+        gl::LIST_INDEX => one(ctx.lists.compiling.as_ref().map_or(0, |c| c.0) as f32),
+        gl::RED_BITS | gl::GREEN_BITS | gl::BLUE_BITS | gl::ALPHA_BITS => one(8.0),
+        gl::DEPTH_BITS => one(24.0),
+        _ => None,
+    }
+}

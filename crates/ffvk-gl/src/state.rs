@@ -1,0 +1,399 @@
+//! The fixed-function state a GL context keeps, with GL 2.1's initial values.
+
+use std::collections::HashMap;
+
+use glam::{Mat4, Vec4};
+
+use crate::cmd::{RasterState, Vertex};
+use crate::consts as gl;
+use crate::matrix::{Stack, MODELVIEW_DEPTH, PROJECTION_DEPTH, TEXTURE_DEPTH};
+use crate::pixels::PixelStore;
+use crate::texture::TextureObject;
+use crate::GLenum;
+
+/// Texture units (GL_MAX_TEXTURE_UNITS).
+pub const UNITS: usize = 4;
+/// Lights (GL_MAX_LIGHTS).
+pub const LIGHTS: usize = 8;
+
+/// One light source (GL 2.1 table 6.10 defaults).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Light {
+    /// Ambient.
+    pub ambient: Vec4,
+    /// Diffuse.
+    pub diffuse: Vec4,
+    /// Specular.
+    pub specular: Vec4,
+    /// Position in eye space (transformed at specification time).
+    pub position: Vec4,
+    /// Spot direction in eye space.
+    pub spot_direction: glam::Vec3,
+    /// Spot exponent.
+    pub spot_exponent: f32,
+    /// Spot cutoff in degrees (180 = no spot).
+    pub spot_cutoff: f32,
+    /// Constant, linear, quadratic attenuation.
+    pub attenuation: [f32; 3],
+}
+
+impl Light {
+    /// Initial state of GL_LIGHTi.
+    pub fn initial(i: usize) -> Self {
+        let white = if i == 0 { Vec4::ONE } else { Vec4::new(0.0, 0.0, 0.0, 1.0) };
+        Self {
+            ambient: Vec4::new(0.0, 0.0, 0.0, 1.0),
+            diffuse: white,
+            specular: white,
+            position: Vec4::new(0.0, 0.0, 1.0, 0.0),
+            spot_direction: glam::Vec3::new(0.0, 0.0, -1.0),
+            spot_exponent: 0.0,
+            spot_cutoff: 180.0,
+            attenuation: [1.0, 0.0, 0.0],
+        }
+    }
+}
+
+/// Material of one face.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Material {
+    /// Ambient.
+    pub ambient: Vec4,
+    /// Diffuse.
+    pub diffuse: Vec4,
+    /// Specular.
+    pub specular: Vec4,
+    /// Emission.
+    pub emission: Vec4,
+    /// Shininess.
+    pub shininess: f32,
+}
+
+impl Default for Material {
+    fn default() -> Self {
+        Self {
+            ambient: Vec4::new(0.2, 0.2, 0.2, 1.0),
+            diffuse: Vec4::new(0.8, 0.8, 0.8, 1.0),
+            specular: Vec4::new(0.0, 0.0, 0.0, 1.0),
+            emission: Vec4::new(0.0, 0.0, 0.0, 1.0),
+            shininess: 0.0,
+        }
+    }
+}
+
+/// Lighting state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Lighting {
+    /// GL_LIGHTING.
+    pub enabled: bool,
+    /// GL_LIGHTi enables.
+    pub light_enabled: [bool; LIGHTS],
+    /// Lights.
+    pub lights: [Light; LIGHTS],
+    /// Front and back material.
+    pub material: [Material; 2],
+    /// GL_LIGHT_MODEL_AMBIENT.
+    pub model_ambient: Vec4,
+    /// GL_LIGHT_MODEL_LOCAL_VIEWER.
+    pub local_viewer: bool,
+    /// GL_LIGHT_MODEL_TWO_SIDE.
+    pub two_side: bool,
+    /// GL_LIGHT_MODEL_COLOR_CONTROL is SEPARATE_SPECULAR_COLOR.
+    pub separate_specular: bool,
+    /// GL_COLOR_MATERIAL enabled.
+    pub color_material: bool,
+    /// glColorMaterial face and mode.
+    pub color_material_face: GLenum,
+    /// glColorMaterial mode.
+    pub color_material_mode: GLenum,
+    /// GL_NORMALIZE.
+    pub normalize: bool,
+    /// GL_RESCALE_NORMAL.
+    pub rescale_normal: bool,
+}
+
+impl Default for Lighting {
+    fn default() -> Self {
+        Self {
+            enabled: false,
+            light_enabled: [false; LIGHTS],
+            lights: std::array::from_fn(Light::initial),
+            material: [Material::default(); 2],
+            model_ambient: Vec4::new(0.2, 0.2, 0.2, 1.0),
+            local_viewer: false,
+            two_side: false,
+            separate_specular: false,
+            color_material: false,
+            color_material_face: gl::FRONT_AND_BACK,
+            color_material_mode: gl::AMBIENT_AND_DIFFUSE,
+            normalize: false,
+            rescale_normal: false,
+        }
+    }
+}
+
+/// Texgen state of one coordinate.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TexGenCoord {
+    /// GL_TEXTURE_GEN_x enabled.
+    pub enabled: bool,
+    /// GL_TEXTURE_GEN_MODE.
+    pub mode: GLenum,
+    /// GL_OBJECT_PLANE.
+    pub object_plane: Vec4,
+    /// GL_EYE_PLANE, stored multiplied by the inverse modelview of specification time.
+    pub eye_plane: Vec4,
+}
+
+/// One texture unit's server state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TexUnit {
+    /// Name bound to TEXTURE_2D (0 = default object).
+    pub bound_2d: u32,
+    /// Name bound to TEXTURE_CUBE_MAP.
+    pub bound_cube: u32,
+    /// GL_TEXTURE_2D enabled.
+    pub enabled_2d: bool,
+    /// GL_TEXTURE_CUBE_MAP enabled.
+    pub enabled_cube: bool,
+    /// GL_TEXTURE_ENV_MODE.
+    pub env_mode: GLenum,
+    /// GL_TEXTURE_ENV_COLOR.
+    pub env_color: [f32; 4],
+    /// GL_TEXTURE_LOD_BIAS of TEXTURE_FILTER_CONTROL.
+    pub lod_bias: f32,
+    /// s, t, r, q.
+    pub texgen: [TexGenCoord; 4],
+}
+
+impl Default for TexUnit {
+    fn default() -> Self {
+        let coord = |i: usize| TexGenCoord {
+            enabled: false,
+            mode: gl::EYE_LINEAR,
+            object_plane: match i {
+                0 => Vec4::X,
+                1 => Vec4::Y,
+                _ => Vec4::ZERO,
+            },
+            eye_plane: match i {
+                0 => Vec4::X,
+                1 => Vec4::Y,
+                _ => Vec4::ZERO,
+            },
+        };
+        Self {
+            bound_2d: 0,
+            bound_cube: 0,
+            enabled_2d: false,
+            enabled_cube: false,
+            env_mode: gl::MODULATE,
+            env_color: [0.0; 4],
+            lod_bias: 0.0,
+            texgen: std::array::from_fn(coord),
+        }
+    }
+}
+
+/// Matrix stacks and the current mode.
+#[derive(Clone, Debug)]
+pub struct Transform {
+    /// GL_MATRIX_MODE.
+    pub mode: GLenum,
+    /// Modelview stack.
+    pub modelview: Stack,
+    /// Projection stack.
+    pub projection: Stack,
+    /// Texture stacks per unit.
+    pub texture: [Stack; UNITS],
+    /// glViewport.
+    pub viewport: [i32; 4],
+    /// glDepthRange.
+    pub depth_range: [f32; 2],
+}
+
+impl Transform {
+    /// Initial state for a framebuffer of `w`×`h`.
+    pub fn new(w: i32, h: i32) -> Self {
+        Self {
+            mode: gl::MODELVIEW,
+            modelview: Stack::new(MODELVIEW_DEPTH),
+            projection: Stack::new(PROJECTION_DEPTH),
+            texture: std::array::from_fn(|_| Stack::new(TEXTURE_DEPTH)),
+            viewport: [0, 0, w, h],
+            depth_range: [0.0, 1.0],
+        }
+    }
+}
+
+/// Per-fragment and framebuffer state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Raster {
+    /// Pipeline-baked state.
+    pub fixed: RasterState,
+    /// GL_DEPTH_TEST etc. are folded into `fixed`; GL_BLEND's factors are kept here.
+    pub blend_enabled: bool,
+    /// glBlendFunc.
+    pub blend_func: (GLenum, GLenum),
+    /// GL_CULL_FACE.
+    pub cull_enabled: bool,
+    /// glCullFace.
+    pub cull_face: GLenum,
+    /// GL_ALPHA_TEST.
+    pub alpha_test: bool,
+    /// glAlphaFunc.
+    pub alpha_func: GLenum,
+    /// Alpha reference (clamped to [0,1]).
+    pub alpha_ref: f32,
+    /// GL_SCISSOR_TEST.
+    pub scissor_test: bool,
+    /// glScissor.
+    pub scissor: [i32; 4],
+    /// glShadeModel.
+    pub shade_model: GLenum,
+    /// glClearColor (clamped).
+    pub clear_color: [f32; 4],
+    /// glClearDepth (clamped).
+    pub clear_depth: f32,
+    /// glPointSize.
+    pub point_size: f32,
+    /// glLineWidth.
+    pub line_width: f32,
+    /// GL_TEXTURE_CUBE_MAP_SEAMLESS.
+    pub cube_seamless: bool,
+}
+
+impl Raster {
+    /// Initial state for a framebuffer of `w`×`h`.
+    pub fn new(w: i32, h: i32) -> Self {
+        Self {
+            fixed: RasterState {
+                depth_test: false,
+                depth_func: gl::LESS,
+                depth_mask: true,
+                blend: None,
+                cull: None,
+                front_face: gl::CCW,
+                color_mask: [true; 4],
+                polygon_mode: [gl::FILL; 2],
+            },
+            blend_enabled: false,
+            blend_func: (gl::ONE, gl::ZERO),
+            cull_enabled: false,
+            cull_face: gl::BACK,
+            alpha_test: false,
+            alpha_func: gl::ALWAYS,
+            alpha_ref: 0.0,
+            scissor_test: false,
+            scissor: [0, 0, w, h],
+            shade_model: gl::SMOOTH,
+            clear_color: [0.0; 4],
+            clear_depth: 1.0,
+            point_size: 1.0,
+            line_width: 1.0,
+            cube_seamless: false,
+        }
+    }
+}
+
+/// One client array (copied at the pointer call, see [`crate::api`]).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ClientArray {
+    /// Enabled with glEnableClientState.
+    pub enabled: bool,
+    /// Components per element.
+    pub size: usize,
+    /// Stride in floats (0 = tightly packed).
+    pub stride: usize,
+    /// The data.
+    pub data: Vec<f32>,
+}
+
+impl ClientArray {
+    /// Element `i` as up to 4 floats, or None past the end.
+    pub fn get(&self, i: usize, default: [f32; 4]) -> Option<[f32; 4]> {
+        let stride = if self.stride == 0 { self.size } else { self.stride };
+        let at = i.checked_mul(stride)?;
+        let s = self.data.get(at..at + self.size)?;
+        let mut out = default;
+        out[..self.size].copy_from_slice(s);
+        Some(out)
+    }
+}
+
+/// Client-side vertex-array state.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ClientState {
+    /// GL_VERTEX_ARRAY.
+    pub vertex: ClientArray,
+    /// GL_NORMAL_ARRAY.
+    pub normal: ClientArray,
+    /// GL_COLOR_ARRAY.
+    pub color: ClientArray,
+    /// GL_TEXTURE_COORD_ARRAY per unit.
+    pub tex: [ClientArray; UNITS],
+    /// glClientActiveTexture index.
+    pub active: usize,
+}
+
+/// The current vertex attributes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Current {
+    /// Colour.
+    pub color: [f32; 4],
+    /// Normal.
+    pub normal: [f32; 3],
+    /// Texture coordinates per unit.
+    pub tex: [[f32; 4]; UNITS],
+}
+
+impl Default for Current {
+    fn default() -> Self {
+        Self { color: [1.0; 4], normal: [0.0, 0.0, 1.0], tex: [[0.0, 0.0, 0.0, 1.0]; UNITS] }
+    }
+}
+
+/// Texture objects and unit bindings.
+#[derive(Clone, Debug, Default)]
+pub struct Textures {
+    /// Named objects (0 = the default objects, one per kind, stored under names 0 and u32::MAX).
+    pub objects: HashMap<u32, TextureObject>,
+    /// Units.
+    pub units: [TexUnit; UNITS],
+    /// glActiveTexture index.
+    pub active: usize,
+    /// Next backend id.
+    pub next_id: u64,
+    /// Next name glGenTextures hands out.
+    pub next_name: u32,
+    /// Pixel unpack state.
+    pub unpack: PixelStore,
+    /// Pixel pack state.
+    pub pack: PixelStore,
+}
+
+/// Name under which the default cube-map object is stored (name 0 is the default 2D one).
+pub const DEFAULT_CUBE: u32 = u32::MAX;
+
+/// Immediate-mode state between glBegin and glEnd.
+#[derive(Clone, Debug, Default)]
+pub struct Immediate {
+    /// glBegin mode while inside Begin/End.
+    pub mode: Option<GLenum>,
+    /// Vertices of the current primitive.
+    pub vertices: Vec<Vertex>,
+}
+
+/// glRasterPos state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RasterPos {
+    /// Window position.
+    pub window: [f32; 3],
+    /// Valid.
+    pub valid: bool,
+}
+
+/// Identity check used to keep texture matrices out of the key when they do nothing.
+pub fn is_identity(m: &Mat4) -> bool {
+    *m == Mat4::IDENTITY
+}

@@ -1,0 +1,343 @@
+//! Texture objects and image specification: glGen/Delete/BindTexture, glTexImage2D,
+//! glTexSubImage2D, glPixelStorei, glGenerateMipmap and GENERATE_MIPMAP.
+
+use crate::cmd::Cmd;
+use crate::consts as gl;
+use crate::context::{Backend, GlContext};
+use crate::pixels::{self, BaseFormat};
+use crate::state::DEFAULT_CUBE;
+use crate::texture::{image_target, Level, TexTarget, TextureObject, MAX_LEVELS, MAX_TEXTURE_SIZE};
+use crate::GLenum;
+
+/// glGenTextures.
+pub(crate) fn gen_textures<B: Backend>(ctx: &mut GlContext<B>, n: i32) -> Vec<u32> {
+    if ctx.in_begin() {
+        return Vec::new();
+    }
+    if n < 0 {
+        ctx.set_error(gl::INVALID_VALUE);
+        return Vec::new();
+    }
+    let mut names = Vec::with_capacity(n as usize);
+    while names.len() < n as usize {
+        let name = ctx.textures.next_name;
+        ctx.textures.next_name = ctx.textures.next_name.wrapping_add(1).max(1);
+        if name == DEFAULT_CUBE || ctx.textures.objects.contains_key(&name) {
+            continue;
+        }
+        // Generated names are reserved but have no kind until first bound.
+        let id = ctx.textures.next_id;
+        ctx.textures.next_id += 1;
+        ctx.textures.objects.insert(name, TextureObject::new(id));
+        names.push(name);
+    }
+    names
+}
+
+/// glDeleteTextures: bindings revert to the default object; the backend frees the image
+/// once in-flight frames are done with it.
+pub(crate) fn delete_textures<B: Backend>(ctx: &mut GlContext<B>, names: &[u32]) {
+    if ctx.in_begin() {
+        return;
+    }
+    for &name in names {
+        if name == 0 || name == DEFAULT_CUBE {
+            continue;
+        }
+        let Some(obj) = ctx.textures.objects.remove(&name) else { continue };
+        for u in ctx.textures.units.iter_mut() {
+            if u.bound_2d == name {
+                u.bound_2d = 0;
+            }
+            if u.bound_cube == name {
+                u.bound_cube = 0;
+            }
+        }
+        ctx.list.cmds.push(Cmd::DeleteTexture { id: obj.id });
+    }
+    ctx.dirty();
+}
+
+/// glBindTexture.
+pub(crate) fn bind_texture<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, name: u32) {
+    if ctx.in_begin() {
+        return;
+    }
+    let Some(t) = TexTarget::from_gl(target) else { return ctx.set_error(gl::INVALID_ENUM) };
+    if name == DEFAULT_CUBE {
+        // Reserved internally; GL would accept it, but no program uses 2^32-1.
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
+    if name != 0 {
+        let id = ctx.textures.next_id;
+        let obj = ctx.textures.objects.entry(name).or_insert_with(|| TextureObject::new(id));
+        if obj.id == id {
+            ctx.textures.next_id += 1;
+        }
+        match obj.target {
+            Some(k) if k != t => return ctx.set_error(gl::INVALID_OPERATION),
+            _ => obj.set_target(t),
+        }
+    }
+    let u = &mut ctx.textures.units[ctx.textures.active];
+    match t {
+        TexTarget::Tex2D => u.bound_2d = name,
+        TexTarget::Cube => u.bound_cube = name,
+    }
+    ctx.dirty();
+}
+
+/// The object bound to `t` on the active unit (mutable).
+pub(crate) fn active_object<B: Backend>(ctx: &mut GlContext<B>, t: TexTarget) -> Option<&mut TextureObject> {
+    let u = &ctx.textures.units[ctx.textures.active];
+    let name = match t {
+        TexTarget::Tex2D => u.bound_2d,
+        TexTarget::Cube if u.bound_cube == 0 => DEFAULT_CUBE,
+        TexTarget::Cube => u.bound_cube,
+    };
+    ctx.textures.objects.get_mut(&name)
+}
+
+/// glPixelStorei.
+pub(crate) fn pixel_store<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum, param: i32) {
+    if ctx.in_begin() {
+        return;
+    }
+    let t = &mut ctx.textures;
+    let (store, what) = match pname {
+        gl::UNPACK_ALIGNMENT | gl::UNPACK_ROW_LENGTH | gl::UNPACK_SKIP_ROWS | gl::UNPACK_SKIP_PIXELS => {
+            (&mut t.unpack, pname)
+        }
+        gl::PACK_ALIGNMENT | gl::PACK_ROW_LENGTH | gl::PACK_SKIP_ROWS | gl::PACK_SKIP_PIXELS => (&mut t.pack, pname),
+        gl::UNPACK_SWAP_BYTES | gl::UNPACK_LSB_FIRST | gl::PACK_SWAP_BYTES | gl::PACK_LSB_FIRST => {
+            if param != 0 {
+                log::warn!("ffvk: byte swapping in pixel transfers is not implemented");
+            }
+            return;
+        }
+        gl::UNPACK_IMAGE_HEIGHT | gl::UNPACK_SKIP_IMAGES | gl::PACK_IMAGE_HEIGHT | gl::PACK_SKIP_IMAGES => {
+            if param < 0 {
+                ctx.set_error(gl::INVALID_VALUE);
+            }
+            return;
+        }
+        _ => return ctx.set_error(gl::INVALID_ENUM),
+    };
+    match what {
+        gl::UNPACK_ALIGNMENT | gl::PACK_ALIGNMENT => {
+            if ![1, 2, 4, 8].contains(&param) {
+                return ctx.set_error(gl::INVALID_VALUE);
+            }
+            store.alignment = param;
+        }
+        _ if param < 0 => ctx.set_error(gl::INVALID_VALUE),
+        gl::UNPACK_ROW_LENGTH | gl::PACK_ROW_LENGTH => store.row_length = param,
+        gl::UNPACK_SKIP_ROWS | gl::PACK_SKIP_ROWS => store.skip_rows = param,
+        _ => store.skip_pixels = param,
+    }
+}
+
+/// Checks format and type of a client image: INVALID_ENUM for unknown ones.
+pub(crate) fn check_format_type(format: GLenum, ty: GLenum) -> Result<(), GLenum> {
+    let fmt_ok = pixels::format_components(format).is_some()
+        || matches!(format, gl::COLOR_INDEX | gl::DEPTH_COMPONENT | gl::STENCIL_INDEX);
+    if !fmt_ok || !pixels::is_pixel_type(ty) {
+        return Err(gl::INVALID_ENUM);
+    }
+    if pixels::format_components(format).is_none() || pixels::type_size(ty).is_none() {
+        // Valid GL enums ffvk does not convert (packed types, depth, colour index).
+        return Err(gl::INVALID_OPERATION);
+    }
+    Ok(())
+}
+
+/// Common validation of a level specification; returns (kind, face).
+pub(crate) fn check_level(
+    target: GLenum,
+    level: i32,
+    w: i32,
+    h: i32,
+    border: i32,
+) -> Result<(TexTarget, usize), GLenum> {
+    let (t, face) = image_target(target).ok_or(gl::INVALID_ENUM)?;
+    let max = MAX_TEXTURE_SIZE;
+    if level < 0 || level as usize >= MAX_LEVELS {
+        return Err(gl::INVALID_VALUE);
+    }
+    if w < 0 || h < 0 || w > max >> level || h > max >> level || border != 0 {
+        return Err(gl::INVALID_VALUE);
+    }
+    if t == TexTarget::Cube && w != h {
+        return Err(gl::INVALID_VALUE);
+    }
+    Ok((t, face))
+}
+
+/// Records a level definition, reallocating the backing chain when its anchor moves.
+pub(crate) fn define_level<B: Backend>(
+    ctx: &mut GlContext<B>,
+    t: TexTarget,
+    face: usize,
+    level: usize,
+    lvl: Option<Level>,
+) -> Option<u64> {
+    let obj = active_object(ctx, t)?;
+    let before = obj.chain_anchor();
+    obj.faces[face][level] = lvl;
+    let after = obj.chain_anchor();
+    let id = obj.id;
+    if let (Some(size), true) = (after, before != after) {
+        ctx.list.cmds.push(Cmd::TexAlloc { id, target: t, size });
+    }
+    ctx.dirty();
+    Some(id)
+}
+
+/// Regenerates levels after a base-level change when GENERATE_MIPMAP is set.
+pub(crate) fn auto_mipmap<B: Backend>(ctx: &mut GlContext<B>, t: TexTarget, level: usize) {
+    let Some(obj) = active_object(ctx, t) else { return };
+    if !obj.params.generate_mipmap || level != obj.params.base_level.max(0) as usize {
+        return;
+    }
+    generate_levels(ctx, t);
+}
+
+/// Defines levels base+1..=q from the base level's size and records their generation.
+pub(crate) fn generate_levels<B: Backend>(ctx: &mut GlContext<B>, t: TexTarget) {
+    let Some(obj) = active_object(ctx, t) else { return };
+    let base = obj.params.base_level.max(0) as usize;
+    let Some(b) = obj.level(0, base).copied() else { return };
+    let p = base + (b.width.max(b.height) as f32).log2().floor() as usize;
+    let q = p.min(obj.params.max_level.max(0) as usize).min(MAX_LEVELS - 1);
+    for face in 0..obj.faces.len() {
+        for level in base + 1..=q {
+            let s = level - base;
+            obj.faces[face][level] = Some(Level { width: (b.width >> s).max(1), height: (b.height >> s).max(1), ..b });
+        }
+    }
+    let id = obj.id;
+    if q > base {
+        ctx.list.cmds.push(Cmd::GenerateMipmap { id, base: base as u32, last: q as u32 });
+    }
+    ctx.dirty();
+}
+
+/// glTexImage2D.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn tex_image_2d<B: Backend>(
+    ctx: &mut GlContext<B>,
+    target: GLenum,
+    level: i32,
+    internal: i32,
+    (w, h): (i32, i32),
+    border: i32,
+    format: GLenum,
+    ty: GLenum,
+    pixels: Option<&[u8]>,
+) {
+    if ctx.in_begin() {
+        return;
+    }
+    let (t, face) = match image_target(target) {
+        Some(v) => v,
+        None => return ctx.set_error(gl::INVALID_ENUM),
+    };
+    if let Err(e) = check_format_type(format, ty) {
+        return ctx.set_error(e);
+    }
+    let Some(base) = BaseFormat::from_internal(internal) else { return ctx.set_error(gl::INVALID_VALUE) };
+    if let Err(e) = check_level(target, level, w, h, border) {
+        return ctx.set_error(e);
+    }
+    let (wu, hu) = (w as usize, h as usize);
+    let data = match pixels {
+        Some(p) => {
+            let need = pixels::image_size(&ctx.textures.unpack, wu, hu, format, ty).unwrap_or(usize::MAX);
+            if p.len() < need {
+                // Real GL would read past the client's buffer; refuse instead.
+                return ctx.set_error(gl::INVALID_OPERATION);
+            }
+            Some(pixels::unpack_to_storage(&ctx.textures.unpack, wu, hu, format, ty, p, base))
+        }
+        None => None,
+    };
+    let lvl = (w > 0 && h > 0).then_some(Level { width: w as u32, height: h as u32, base, internal });
+    let Some(id) = define_level(ctx, t, face, level as usize, lvl) else { return };
+    if let (Some(data), Some(_)) = (data, lvl) {
+        ctx.list.cmds.push(Cmd::TexUpload {
+            id,
+            face: face as u32,
+            level: level as u32,
+            offset: (0, 0),
+            size: (w as u32, h as u32),
+            data,
+        });
+    }
+    auto_mipmap(ctx, t, level as usize);
+}
+
+/// glTexSubImage2D.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn tex_sub_image_2d<B: Backend>(
+    ctx: &mut GlContext<B>,
+    target: GLenum,
+    level: i32,
+    (x, y): (i32, i32),
+    (w, h): (i32, i32),
+    format: GLenum,
+    ty: GLenum,
+    pixels: &[u8],
+) {
+    if ctx.in_begin() {
+        return;
+    }
+    let Some((t, face)) = image_target(target) else { return ctx.set_error(gl::INVALID_ENUM) };
+    if let Err(e) = check_format_type(format, ty) {
+        return ctx.set_error(e);
+    }
+    if level < 0 || level as usize >= MAX_LEVELS || w < 0 || h < 0 {
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
+    let Some(obj) = active_object(ctx, t) else { return ctx.set_error(gl::INVALID_OPERATION) };
+    let Some(l) = obj.level(face, level as usize).copied() else { return ctx.set_error(gl::INVALID_OPERATION) };
+    if x < 0 || y < 0 || x + w > l.width as i32 || y + h > l.height as i32 {
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
+    let id = obj.id;
+    if w == 0 || h == 0 {
+        return;
+    }
+    let (wu, hu) = (w as usize, h as usize);
+    let need = pixels::image_size(&ctx.textures.unpack, wu, hu, format, ty).unwrap_or(usize::MAX);
+    if pixels.len() < need {
+        return ctx.set_error(gl::INVALID_OPERATION);
+    }
+    let data = pixels::unpack_to_storage(&ctx.textures.unpack, wu, hu, format, ty, pixels, l.base);
+    ctx.list.cmds.push(Cmd::TexUpload {
+        id,
+        face: face as u32,
+        level: level as u32,
+        offset: (x as u32, y as u32),
+        size: (w as u32, h as u32),
+        data,
+    });
+    auto_mipmap(ctx, t, level as usize);
+}
+
+/// glGenerateMipmap.
+pub(crate) fn generate_mipmap<B: Backend>(ctx: &mut GlContext<B>, target: GLenum) {
+    if ctx.in_begin() {
+        return;
+    }
+    let Some(t) = TexTarget::from_gl(target) else { return ctx.set_error(gl::INVALID_ENUM) };
+    let Some(obj) = active_object(ctx, t) else { return };
+    if t == TexTarget::Cube {
+        let base = obj.params.base_level.max(0) as usize;
+        let l0 = obj.level(0, base).copied();
+        let cube_ok = l0.is_some() && (0..6).all(|f| obj.level(f, base).copied() == l0);
+        if !cube_ok {
+            return ctx.set_error(gl::INVALID_OPERATION);
+        }
+    }
+    generate_levels(ctx, t);
+}

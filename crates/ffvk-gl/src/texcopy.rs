@@ -1,0 +1,119 @@
+//! Framebuffer reads: glCopyTexImage2D, glCopyTexSubImage2D (recorded as GPU copies) and
+//! glReadPixels. Source rectangles use GL's lower-left origin and are clipped to the
+//! framebuffer; texels outside the source stay undefined as GL says (ffvk: unchanged).
+
+use crate::cmd::Cmd;
+use crate::consts as gl;
+use crate::context::{Backend, GlContext};
+use crate::pixels::{self, BaseFormat};
+use crate::texcalls::{active_object, auto_mipmap, check_level, define_level};
+use crate::texture::{image_target, Level, MAX_LEVELS};
+use crate::GLenum;
+
+/// Clips a source rect against the framebuffer; returns (dst offset delta, clipped rect).
+fn clip(fb: (u32, u32), [x, y, w, h]: [i32; 4]) -> Option<((u32, u32), [i32; 4])> {
+    let (x0, y0) = (x.max(0), y.max(0));
+    let (x1, y1) = ((x + w).min(fb.0 as i32), (y + h).min(fb.1 as i32));
+    (x1 > x0 && y1 > y0).then(|| (((x0 - x) as u32, (y0 - y) as u32), [x0, y0, x1 - x0, y1 - y0]))
+}
+
+/// glCopyTexImage2D.
+pub(crate) fn copy_tex_image_2d<B: Backend>(
+    ctx: &mut GlContext<B>,
+    target: GLenum,
+    level: i32,
+    internal: GLenum,
+    rect: [i32; 4],
+    border: i32,
+) {
+    if ctx.in_begin() {
+        return;
+    }
+    if image_target(target).is_none() {
+        return ctx.set_error(gl::INVALID_ENUM);
+    }
+    // GL 2.1: internalformat may not be 1, 2, 3 or 4 here.
+    let base = match internal {
+        1..=4 => None,
+        f => BaseFormat::from_internal(f as i32),
+    };
+    let Some(base) = base else { return ctx.set_error(gl::INVALID_VALUE) };
+    let [_, _, w, h] = rect;
+    let (t, face) = match check_level(target, level, w, h, border) {
+        Ok(v) => v,
+        Err(e) => return ctx.set_error(e),
+    };
+    let lvl = (w > 0 && h > 0).then_some(Level { width: w as u32, height: h as u32, base, internal: internal as i32 });
+    let Some(id) = define_level(ctx, t, face, level as usize, lvl) else { return };
+    if let Some((delta, src)) = clip(ctx.backend.framebuffer_size(), rect) {
+        ctx.list.cmds.push(Cmd::CopyTex { id, face: face as u32, level: level as u32, offset: delta, src, base });
+    }
+    auto_mipmap(ctx, t, level as usize);
+}
+
+/// glCopyTexSubImage2D.
+pub(crate) fn copy_tex_sub_image_2d<B: Backend>(
+    ctx: &mut GlContext<B>,
+    target: GLenum,
+    level: i32,
+    (xo, yo): (i32, i32),
+    rect: [i32; 4],
+) {
+    if ctx.in_begin() {
+        return;
+    }
+    let Some((t, face)) = image_target(target) else { return ctx.set_error(gl::INVALID_ENUM) };
+    let [_, _, w, h] = rect;
+    if level < 0 || level as usize >= MAX_LEVELS || w < 0 || h < 0 {
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
+    let fb = ctx.backend.framebuffer_size();
+    let Some(obj) = active_object(ctx, t) else { return ctx.set_error(gl::INVALID_OPERATION) };
+    let Some(l) = obj.level(face, level as usize).copied() else { return ctx.set_error(gl::INVALID_OPERATION) };
+    if xo < 0 || yo < 0 || xo + w > l.width as i32 || yo + h > l.height as i32 {
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
+    let id = obj.id;
+    if let Some(((dx, dy), src)) = clip(fb, rect) {
+        let offset = (xo as u32 + dx, yo as u32 + dy);
+        ctx.list.cmds.push(Cmd::CopyTex { id, face: face as u32, level: level as u32, offset, src, base: l.base });
+    }
+    auto_mipmap(ctx, t, level as usize);
+}
+
+/// glReadPixels.
+pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], format: GLenum, ty: GLenum) -> Vec<u8> {
+    if ctx.in_begin() {
+        return Vec::new();
+    }
+    let [x, y, w, h] = rect;
+    if w < 0 || h < 0 {
+        ctx.set_error(gl::INVALID_VALUE);
+        return Vec::new();
+    }
+    if let Err(e) = crate::texcalls::check_format_type(format, ty) {
+        ctx.set_error(e);
+        return Vec::new();
+    }
+    let (wu, hu) = (w as usize, h as usize);
+    let mut rgba = vec![0u8; wu * hu * 4];
+    if let Some(((dx, dy), src)) = clip(ctx.backend.framebuffer_size(), rect) {
+        match ctx.backend.read_rgba8(&mut ctx.list, src) {
+            Ok(px) => {
+                let sw = src[2] as usize;
+                for row in 0..src[3] as usize {
+                    let from = row * sw * 4;
+                    let to = ((row + dy as usize) * wu + dx as usize) * 4;
+                    rgba[to..to + sw * 4].copy_from_slice(&px[from..from + sw * 4]);
+                }
+            }
+            Err(e) => {
+                ctx.list.reset();
+                ctx.backend_result(Err(e));
+            }
+        }
+        ctx.list.reset();
+    }
+    let _ = (x, y);
+    pixels::pack_from_rgba8(&ctx.textures.pack, wu, hu, format, ty, &rgba).unwrap_or_default()
+}

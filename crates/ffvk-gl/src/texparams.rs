@@ -1,0 +1,198 @@
+//! glTexParameter, glTexEnv and glTexGen with Mesa's validation.
+
+use glam::Vec4;
+
+use crate::consts as gl;
+use crate::context::{Backend, GlContext};
+use crate::texcalls::active_object;
+use crate::texture::TexTarget;
+use crate::GLenum;
+
+fn enum_param(p: &[f32], int: Option<i32>) -> GLenum {
+    int.map(|i| i as u32).unwrap_or_else(|| p.first().copied().unwrap_or(-1.0) as i64 as u32)
+}
+
+/// glTexParameter{i,f,fv}.
+pub(crate) fn tex_parameter<B: Backend>(
+    ctx: &mut GlContext<B>,
+    target: GLenum,
+    pname: GLenum,
+    p: &[f32],
+    int: Option<i32>,
+) {
+    if ctx.in_begin() {
+        return;
+    }
+    let Some(t) = TexTarget::from_gl(target) else { return ctx.set_error(gl::INVALID_ENUM) };
+    let Some(&first) = p.first() else { return ctx.set_error(gl::INVALID_VALUE) };
+    let e = enum_param(p, int);
+    let Some(obj) = active_object(ctx, t) else { return };
+    let prm = &mut obj.params;
+    let err = match pname {
+        gl::TEXTURE_MIN_FILTER => match e {
+            gl::NEAREST
+            | gl::LINEAR
+            | gl::NEAREST_MIPMAP_NEAREST
+            | gl::LINEAR_MIPMAP_NEAREST
+            | gl::NEAREST_MIPMAP_LINEAR
+            | gl::LINEAR_MIPMAP_LINEAR => {
+                prm.min_filter = e;
+                None
+            }
+            _ => Some(gl::INVALID_ENUM),
+        },
+        gl::TEXTURE_MAG_FILTER => match e {
+            gl::NEAREST | gl::LINEAR => {
+                prm.mag_filter = e;
+                None
+            }
+            _ => Some(gl::INVALID_ENUM),
+        },
+        gl::TEXTURE_WRAP_S | gl::TEXTURE_WRAP_T | gl::TEXTURE_WRAP_R => match e {
+            gl::REPEAT | gl::CLAMP | gl::CLAMP_TO_EDGE | gl::CLAMP_TO_BORDER | gl::MIRRORED_REPEAT => {
+                let i = match pname {
+                    gl::TEXTURE_WRAP_S => 0,
+                    gl::TEXTURE_WRAP_T => 1,
+                    _ => 2,
+                };
+                prm.wrap[i] = e;
+                None
+            }
+            _ => Some(gl::INVALID_ENUM),
+        },
+        gl::TEXTURE_BORDER_COLOR => {
+            if p.len() < 4 {
+                Some(gl::INVALID_VALUE)
+            } else {
+                prm.border = [p[0], p[1], p[2], p[3]].map(crate::facade::clamp01);
+                None
+            }
+        }
+        gl::TEXTURE_MIN_LOD => {
+            prm.min_lod = first;
+            None
+        }
+        gl::TEXTURE_MAX_LOD => {
+            prm.max_lod = first;
+            None
+        }
+        gl::TEXTURE_BASE_LEVEL => {
+            if first < 0.0 {
+                Some(gl::INVALID_VALUE)
+            } else {
+                prm.base_level = first as i32;
+                None
+            }
+        }
+        gl::TEXTURE_MAX_LEVEL => {
+            if first < 0.0 {
+                Some(gl::INVALID_VALUE)
+            } else {
+                prm.max_level = first as i32;
+                None
+            }
+        }
+        gl::TEXTURE_LOD_BIAS => {
+            prm.lod_bias = first;
+            None
+        }
+        gl::GENERATE_MIPMAP => {
+            prm.generate_mipmap = first != 0.0;
+            None
+        }
+        gl::TEXTURE_PRIORITY => None,
+        _ => Some(gl::INVALID_ENUM),
+    };
+    match err {
+        Some(e) => ctx.set_error(e),
+        None => ctx.dirty(),
+    }
+}
+
+/// glTexEnv{i,f,fv}.
+pub(crate) fn tex_env<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, pname: GLenum, p: &[f32], int: Option<i32>) {
+    if ctx.in_begin() {
+        return;
+    }
+    let Some(&first) = p.first() else { return ctx.set_error(gl::INVALID_VALUE) };
+    let unit = &mut ctx.textures.units[ctx.textures.active];
+    let err = match (target, pname) {
+        (gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE) => match enum_param(p, int) {
+            m @ (gl::MODULATE | gl::REPLACE | gl::DECAL | gl::BLEND | gl::ADD) => {
+                unit.env_mode = m;
+                None
+            }
+            gl::COMBINE => {
+                log::warn!("ffvk: GL_COMBINE is not implemented yet; treated as MODULATE");
+                unit.env_mode = gl::MODULATE;
+                None
+            }
+            _ => Some(gl::INVALID_ENUM),
+        },
+        (gl::TEXTURE_ENV, gl::TEXTURE_ENV_COLOR) => {
+            if p.len() < 4 {
+                Some(gl::INVALID_VALUE)
+            } else {
+                unit.env_color = [p[0], p[1], p[2], p[3]].map(crate::facade::clamp01);
+                None
+            }
+        }
+        (gl::TEXTURE_FILTER_CONTROL, gl::TEXTURE_LOD_BIAS) => {
+            unit.lod_bias = first;
+            None
+        }
+        _ => Some(gl::INVALID_ENUM),
+    };
+    match err {
+        Some(e) => ctx.set_error(e),
+        None => ctx.dirty(),
+    }
+}
+
+/// glTexGen{i,fv}.
+pub(crate) fn tex_gen<B: Backend>(ctx: &mut GlContext<B>, coord: GLenum, pname: GLenum, p: &[f32], int: Option<i32>) {
+    if ctx.in_begin() {
+        return;
+    }
+    let c = match coord {
+        gl::S => 0,
+        gl::T => 1,
+        gl::R => 2,
+        gl::Q => 3,
+        _ => return ctx.set_error(gl::INVALID_ENUM),
+    };
+    if p.is_empty() {
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
+    let inv = ctx.modelview().inverse();
+    let g = &mut ctx.textures.units[ctx.textures.active].texgen[c];
+    match pname {
+        gl::TEXTURE_GEN_MODE => {
+            let m = enum_param(p, int);
+            let ok = match m {
+                gl::OBJECT_LINEAR | gl::EYE_LINEAR => true,
+                gl::SPHERE_MAP => c < 2,
+                gl::REFLECTION_MAP | gl::NORMAL_MAP => c < 3,
+                _ => false,
+            };
+            if !ok {
+                return ctx.set_error(gl::INVALID_ENUM);
+            }
+            g.mode = m;
+        }
+        gl::OBJECT_PLANE | gl::EYE_PLANE => {
+            if p.len() < 4 {
+                return ctx.set_error(gl::INVALID_VALUE);
+            }
+            let v = Vec4::new(p[0], p[1], p[2], p[3]);
+            if pname == gl::OBJECT_PLANE {
+                g.object_plane = v;
+            } else {
+                // (p1..p4)·M⁻¹ of the modelview current now (GL 2.1 §2.11.4).
+                g.eye_plane = inv.transpose() * v;
+            }
+        }
+        _ => return ctx.set_error(gl::INVALID_ENUM),
+    }
+    ctx.dirty();
+}

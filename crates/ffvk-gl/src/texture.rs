@@ -1,0 +1,251 @@
+//! Texture objects: per-face, per-level image metadata, parameters and GL 2.1's
+//! completeness rules (§3.8.10). Texel data lives with the backend; this is the GL state.
+
+use crate::consts as gl;
+use crate::pixels::BaseFormat;
+use crate::GLenum;
+
+/// Number of mip levels ffvk tracks (GL_MAX_TEXTURE_SIZE = 2^(MAX_LEVELS-1)).
+pub const MAX_LEVELS: usize = 14;
+/// GL_MAX_TEXTURE_SIZE.
+pub const MAX_TEXTURE_SIZE: i32 = 1 << (MAX_LEVELS - 1);
+/// GL_MAX_CUBE_MAP_TEXTURE_SIZE.
+pub const MAX_CUBE_SIZE: i32 = MAX_TEXTURE_SIZE;
+
+/// The kind of a texture object (fixed by its first bind).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum TexTarget {
+    /// GL_TEXTURE_2D.
+    Tex2D,
+    /// GL_TEXTURE_CUBE_MAP.
+    Cube,
+}
+
+impl TexTarget {
+    /// From a bind target; None = INVALID_ENUM.
+    pub fn from_gl(target: GLenum) -> Option<Self> {
+        match target {
+            gl::TEXTURE_2D => Some(Self::Tex2D),
+            gl::TEXTURE_CUBE_MAP => Some(Self::Cube),
+            _ => None,
+        }
+    }
+    /// Number of faces.
+    pub fn faces(self) -> usize {
+        match self {
+            Self::Tex2D => 1,
+            Self::Cube => 6,
+        }
+    }
+}
+
+/// An image target of glTexImage2D: the object kind plus the face.
+pub fn image_target(target: GLenum) -> Option<(TexTarget, usize)> {
+    match target {
+        gl::TEXTURE_2D => Some((TexTarget::Tex2D, 0)),
+        t if (gl::TEXTURE_CUBE_MAP_POSITIVE_X..=gl::TEXTURE_CUBE_MAP_NEGATIVE_Z).contains(&t) => {
+            Some((TexTarget::Cube, (t - gl::TEXTURE_CUBE_MAP_POSITIVE_X) as usize))
+        }
+        _ => None,
+    }
+}
+
+/// One level image.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Level {
+    /// Width.
+    pub width: u32,
+    /// Height.
+    pub height: u32,
+    /// Base internal format.
+    pub base: BaseFormat,
+    /// The internal format as given (for queries).
+    pub internal: i32,
+}
+
+/// Texture parameters (GL 2.1 table 6.16, defaults per p.181).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TexParams {
+    /// GL_TEXTURE_MIN_FILTER.
+    pub min_filter: GLenum,
+    /// GL_TEXTURE_MAG_FILTER.
+    pub mag_filter: GLenum,
+    /// GL_TEXTURE_WRAP_S, _T, _R.
+    pub wrap: [GLenum; 3],
+    /// GL_TEXTURE_BORDER_COLOR (clamped to [0,1] as GL 2.1 stores it).
+    pub border: [f32; 4],
+    /// GL_TEXTURE_MIN_LOD.
+    pub min_lod: f32,
+    /// GL_TEXTURE_MAX_LOD.
+    pub max_lod: f32,
+    /// GL_TEXTURE_BASE_LEVEL.
+    pub base_level: i32,
+    /// GL_TEXTURE_MAX_LEVEL.
+    pub max_level: i32,
+    /// GL_TEXTURE_LOD_BIAS (object part).
+    pub lod_bias: f32,
+    /// GL_GENERATE_MIPMAP.
+    pub generate_mipmap: bool,
+}
+
+impl Default for TexParams {
+    fn default() -> Self {
+        Self {
+            min_filter: gl::NEAREST_MIPMAP_LINEAR,
+            mag_filter: gl::LINEAR,
+            wrap: [gl::REPEAT; 3],
+            border: [0.0; 4],
+            min_lod: -1000.0,
+            max_lod: 1000.0,
+            base_level: 0,
+            max_level: 1000,
+            lod_bias: 0.0,
+            generate_mipmap: false,
+        }
+    }
+}
+
+impl TexParams {
+    /// Whether the MIN filter uses mip-maps.
+    pub fn mipmapped(&self) -> bool {
+        !matches!(self.min_filter, gl::NEAREST | gl::LINEAR)
+    }
+}
+
+/// A texture object.
+#[derive(Clone, Debug)]
+pub struct TextureObject {
+    /// Backend identity: never reused, unlike GL names.
+    pub id: u64,
+    /// Kind, once bound.
+    pub target: Option<TexTarget>,
+    /// `faces[face][level]`.
+    pub faces: Vec<Vec<Option<Level>>>,
+    /// Parameters.
+    pub params: TexParams,
+}
+
+/// The level range a complete texture samples.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Completeness {
+    /// levelbase.
+    pub base: u32,
+    /// q: the last level sampled (= base when not mip-mapped).
+    pub last: u32,
+    /// Base format of the levelbase image.
+    pub format: BaseFormat,
+    /// levelbase size.
+    pub size: (u32, u32),
+}
+
+impl TextureObject {
+    /// A fresh object without a kind.
+    pub fn new(id: u64) -> Self {
+        Self { id, target: None, faces: Vec::new(), params: TexParams::default() }
+    }
+
+    /// Fixes the kind at first bind.
+    pub fn set_target(&mut self, t: TexTarget) {
+        if self.target.is_none() {
+            self.target = Some(t);
+            self.faces = vec![vec![None; MAX_LEVELS]; t.faces()];
+        }
+    }
+
+    /// The level image, if specified.
+    pub fn level(&self, face: usize, level: usize) -> Option<&Level> {
+        self.faces.get(face)?.get(level)?.as_ref()
+    }
+
+    /// GL 2.1 §3.8.10 completeness (cube completeness for cube maps) for the current
+    /// parameters; None = incomplete (fixed function: the unit is disabled).
+    pub fn completeness(&self) -> Option<Completeness> {
+        let p = &self.params;
+        if p.base_level < 0 || p.base_level as usize >= MAX_LEVELS || p.base_level > p.max_level {
+            return None;
+        }
+        let base = p.base_level as usize;
+        let b = *self.level(0, base)?;
+        if b.width == 0 || b.height == 0 {
+            return None;
+        }
+        let nfaces = self.faces.len();
+        for f in 1..nfaces {
+            let l = self.level(f, base)?;
+            if l.width != b.width || l.height != b.height || l.base != b.base || l.width != l.height {
+                return None;
+            }
+        }
+        if nfaces == 6 && b.width != b.height {
+            return None;
+        }
+        let mut last = base;
+        if p.mipmapped() {
+            let p_max = base + (b.width.max(b.height) as f32).log2().floor() as usize;
+            let q = p_max.min(p.max_level.max(0) as usize).min(MAX_LEVELS - 1);
+            for level in base..=q {
+                let shift = level - base;
+                let (w, h) = ((b.width >> shift).max(1), (b.height >> shift).max(1));
+                for f in 0..nfaces {
+                    let l = self.level(f, level)?;
+                    if l.width != w || l.height != h || l.base != b.base {
+                        return None;
+                    }
+                }
+            }
+            last = q;
+        }
+        Some(Completeness { base: base as u32, last: last as u32, format: b.base, size: (b.width, b.height) })
+    }
+
+    /// Size of level 0 of the backing image chain implied by a level image: the backend
+    /// allocates a full chain anchored there.
+    pub fn chain_anchor(&self) -> Option<(u32, u32)> {
+        for face in &self.faces {
+            for (level, l) in face.iter().enumerate() {
+                if let Some(l) = l {
+                    return Some((l.width << level, l.height << level));
+                }
+            }
+        }
+        None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lvl(w: u32, h: u32) -> Option<Level> {
+        Some(Level { width: w, height: h, base: BaseFormat::Rgba, internal: gl::RGBA as i32 })
+    }
+
+    #[test]
+    fn default_min_filter_needs_full_chain() {
+        let mut t = TextureObject::new(1);
+        t.set_target(TexTarget::Tex2D);
+        t.faces[0][0] = lvl(4, 4);
+        assert!(t.completeness().is_none(), "only level 0 with NEAREST_MIPMAP_LINEAR is incomplete");
+        t.faces[0][1] = lvl(2, 2);
+        t.faces[0][2] = lvl(1, 1);
+        assert_eq!(t.completeness().map(|c| c.last), Some(2));
+        t.params.max_level = 1;
+        assert_eq!(t.completeness().map(|c| c.last), Some(1));
+        t.params.min_filter = gl::LINEAR;
+        t.faces[0][1] = lvl(3, 3);
+        assert_eq!(t.completeness().map(|c| c.last), Some(0));
+    }
+
+    #[test]
+    fn cube_needs_square_equal_faces() {
+        let mut t = TextureObject::new(1);
+        t.set_target(TexTarget::Cube);
+        t.params.min_filter = gl::NEAREST;
+        for f in 0..6 {
+            t.faces[f][0] = lvl(8, 8);
+        }
+        assert!(t.completeness().is_some());
+        t.faces[3][0] = lvl(4, 4);
+        assert!(t.completeness().is_none());
+    }
+}

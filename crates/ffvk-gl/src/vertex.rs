@@ -1,0 +1,76 @@
+//! Vertex submission: immediate mode and client vertex arrays (glDrawArrays /
+//! glDrawElements), both ending in the same primitive assembly.
+
+use glam::Vec4;
+
+use crate::assemble::assemble;
+use crate::cmd::Vertex;
+use crate::consts as gl;
+use crate::context::{Backend, GlContext};
+use crate::state::ClientArray;
+use crate::GLenum;
+
+/// Stores a copied client array (stride in bytes → floats).
+pub(crate) fn set_array(a: &mut ClientArray, size: i32, stride: i32, data: &[f32]) {
+    a.size = size as usize;
+    a.stride = stride as usize / 4;
+    a.data.clear();
+    a.data.extend_from_slice(data);
+}
+
+/// glEnable/DisableClientState.
+pub(crate) fn client_state<B: Backend>(ctx: &mut GlContext<B>, array: GLenum, on: bool) {
+    if ctx.in_begin() {
+        return;
+    }
+    let c = &mut ctx.client;
+    match array {
+        gl::VERTEX_ARRAY => c.vertex.enabled = on,
+        gl::NORMAL_ARRAY => c.normal.enabled = on,
+        gl::COLOR_ARRAY => c.color.enabled = on,
+        gl::TEXTURE_COORD_ARRAY => c.tex[c.active].enabled = on,
+        gl::INDEX_ARRAY | gl::EDGE_FLAG_ARRAY => {}
+        _ => ctx.set_error(gl::INVALID_ENUM),
+    }
+}
+
+/// Assembles and records `verts` drawn with `mode`.
+pub(crate) fn draw_vertices<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, verts: &[Vertex]) {
+    let mut out = Vec::with_capacity(verts.len() * 3 / 2 + 3);
+    let prim = assemble(mode, verts, ctx.raster.shade_model == gl::FLAT, &mut out);
+    ctx.emit_draw(prim, &out);
+}
+
+/// Draws the enabled arrays at `indices`. Arrays that are disabled take the current value;
+/// an index past an array's end is skipped with INVALID_OPERATION-free behaviour (GL leaves
+/// it undefined; ffvk draws nothing for the whole call and logs).
+pub(crate) fn draw_indexed<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, indices: &[u32]) {
+    let c = &ctx.client;
+    if !c.vertex.enabled {
+        return;
+    }
+    let cur = ctx.current;
+    let mut verts = Vec::with_capacity(indices.len());
+    for &i in indices {
+        let i = i as usize;
+        let Some(p) = c.vertex.get(i, [0.0, 0.0, 0.0, 1.0]) else {
+            log::warn!("ffvk: vertex index {i} is past the end of the vertex array; draw skipped");
+            return;
+        };
+        let mut v = ctx.vertex_at(Vec4::from_array(p));
+        if c.normal.enabled {
+            let n = c.normal.get(i, [0.0; 4]).unwrap_or([0.0; 4]);
+            v.normal = [n[0], n[1], n[2]];
+        }
+        if c.color.enabled {
+            v.color = c.color.get(i, [0.0, 0.0, 0.0, 1.0]).unwrap_or(cur.color);
+        }
+        for (u, t) in c.tex.iter().enumerate() {
+            if t.enabled {
+                v.tex[u] = t.get(i, [0.0, 0.0, 0.0, 1.0]).unwrap_or(cur.tex[u]);
+            }
+        }
+        verts.push(v);
+    }
+    draw_vertices(ctx, mode, &verts);
+}

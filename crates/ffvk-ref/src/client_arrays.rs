@@ -1,0 +1,138 @@
+//! Copies of the client vertex arrays GL points at.
+//!
+//! GL keeps the *pointer* passed to `gl*Pointer` and dereferences it at draw time, while
+//! the trait's slices die when the call returns; RefGl therefore owns a copy per array
+//! (and per client texture unit) and hands GL the copy's address. A copy is replaced only
+//! once GL has accepted the new pointer, so GL never holds a pointer to freed memory.
+
+/// Which fixed-function array a copy feeds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum ArrayKind {
+    Vertex,
+    Normal,
+    Color,
+    /// Texture coordinates of the given client texture unit (0-based).
+    TexCoord(usize),
+}
+
+/// One owned array and the layout GL was told about.
+#[derive(Debug)]
+pub(crate) struct ClientArray {
+    data: Vec<f32>,
+    size: i32,
+    stride: i32,
+}
+
+impl ClientArray {
+    /// Copies `data` for use with `size` floats per vertex and a byte `stride`.
+    pub(crate) fn new(size: i32, stride: i32, data: &[f32]) -> Self {
+        ClientArray { data: data.to_vec(), size, stride }
+    }
+
+    /// Address handed to GL; stays valid while `self` lives (the heap block never moves).
+    pub(crate) fn ptr(&self) -> *const f32 {
+        self.data.as_ptr()
+    }
+
+    /// How many whole vertices GL can read from the copy without running past its end.
+    pub(crate) fn vertex_capacity(&self) -> usize {
+        let elem = usize::try_from(self.size).unwrap_or(0) * 4;
+        let stride = match usize::try_from(self.stride) {
+            Ok(0) | Err(_) => elem,
+            Ok(s) => s,
+        };
+        let bytes = self.data.len() * 4;
+        if elem == 0 || bytes < elem {
+            0
+        } else {
+            // stride is never 0 here (0 means tightly packed: `elem`).
+            (bytes - elem).checked_div(stride).map_or(usize::MAX, |n| n + 1)
+        }
+    }
+}
+
+/// Whether GL will accept a FLOAT array of this layout (GL 2.1 §2.8): GL rejects bad sizes
+/// and negative strides with INVALID_VALUE and keeps its previous pointer.
+pub(crate) fn gl_accepts(kind: ArrayKind, size: i32, stride: i32) -> bool {
+    let size_ok = match kind {
+        ArrayKind::Vertex => (2..=4).contains(&size),
+        ArrayKind::Normal => size == 3,
+        ArrayKind::Color => (3..=4).contains(&size),
+        ArrayKind::TexCoord(_) => (1..=4).contains(&size),
+    };
+    size_ok && stride >= 0
+}
+
+/// All owned arrays.
+#[derive(Debug, Default)]
+pub(crate) struct ClientArrays {
+    vertex: Option<ClientArray>,
+    normal: Option<ClientArray>,
+    color: Option<ClientArray>,
+    tex_coords: Vec<Option<ClientArray>>,
+}
+
+impl ClientArrays {
+    /// The copy GL currently points at for `kind`, if any.
+    pub(crate) fn get(&self, kind: ArrayKind) -> Option<&ClientArray> {
+        match kind {
+            ArrayKind::Vertex => self.vertex.as_ref(),
+            ArrayKind::Normal => self.normal.as_ref(),
+            ArrayKind::Color => self.color.as_ref(),
+            ArrayKind::TexCoord(unit) => self.tex_coords.get(unit).and_then(Option::as_ref),
+        }
+    }
+
+    /// Records that GL now points at `array` for `kind`, freeing the previous copy.
+    pub(crate) fn set(&mut self, kind: ArrayKind, array: ClientArray) {
+        let slot = match kind {
+            ArrayKind::Vertex => &mut self.vertex,
+            ArrayKind::Normal => &mut self.normal,
+            ArrayKind::Color => &mut self.color,
+            ArrayKind::TexCoord(unit) => {
+                if self.tex_coords.len() <= unit {
+                    self.tex_coords.resize_with(unit + 1, || None);
+                }
+                &mut self.tex_coords[unit]
+            }
+        };
+        *slot = Some(array);
+    }
+
+    /// Removes and returns `kind`'s copy.
+    pub(crate) fn take(&mut self, kind: ArrayKind) -> Option<ClientArray> {
+        match kind {
+            ArrayKind::Vertex => self.vertex.take(),
+            ArrayKind::Normal => self.normal.take(),
+            ArrayKind::Color => self.color.take(),
+            ArrayKind::TexCoord(unit) => self.tex_coords.get_mut(unit).and_then(Option::take),
+        }
+    }
+
+    /// Vertices available from `kind`'s copy (0 when GL has no pointer from us).
+    pub(crate) fn capacity(&self, kind: ArrayKind) -> usize {
+        self.get(kind).map_or(0, ClientArray::vertex_capacity)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn capacity_honours_stride() {
+        assert_eq!(ClientArray::new(3, 0, &[0.0; 9]).vertex_capacity(), 3);
+        // Interleaved xyz + rgb: 24-byte stride, last vertex needs only its 12 bytes.
+        assert_eq!(ClientArray::new(3, 24, &[0.0; 15]).vertex_capacity(), 3);
+        assert_eq!(ClientArray::new(4, 0, &[0.0; 3]).vertex_capacity(), 0);
+        assert_eq!(ClientArray::new(2, 0, &[]).vertex_capacity(), 0);
+    }
+
+    #[test]
+    fn acceptance() {
+        assert!(gl_accepts(ArrayKind::Vertex, 3, 0));
+        assert!(!gl_accepts(ArrayKind::Vertex, 1, 0));
+        assert!(!gl_accepts(ArrayKind::Color, 4, -4));
+        assert!(gl_accepts(ArrayKind::TexCoord(2), 1, 8));
+    }
+}

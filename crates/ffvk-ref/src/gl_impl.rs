@@ -1,0 +1,474 @@
+//! `impl ffvk_gl::Gl for RefGl`: each call goes straight to the real GL function.
+//!
+//! Calls with only scalar arguments go through [`call!`]; those that hand GL pointers
+//! are delegated to the area modules (`draw`, `pixels`, `state`), which size or own the
+//! memory GL touches.
+
+use crate::client_arrays::ArrayKind;
+use crate::RefGl;
+use ffvk_gl::consts as c;
+use ffvk_gl::{GLbitfield, GLenum, Gl};
+
+/// Calls a GL entry point whose arguments are all plain values (no pointers).
+macro_rules! call {
+    ($self:ident.$f:ident($($arg:expr),* $(,)?)) => {{
+        let g = $self.current();
+        // SAFETY: the context is current (`current` ensures it) and the entry point was
+        // loaded at creation; no argument is a pointer, and GL validates values itself,
+        // recording errors such as INVALID_ENUM rather than misbehaving.
+        unsafe { g.$f($($arg),*) }
+    }};
+}
+
+/// `params` copied into a fixed buffer, zero-filled, so GL may read the up to 4 values a
+/// `gl*fv` pname takes even when the caller passed fewer.
+fn padded(params: &[f32]) -> [f32; 16] {
+    let mut out = [0.0; 16];
+    let n = params.len().min(out.len());
+    out[..n].copy_from_slice(&params[..n]);
+    out
+}
+
+/// GL booleans.
+fn b(v: bool) -> u8 {
+    u8::from(v)
+}
+
+impl Gl for RefGl {
+    fn get_error(&mut self) -> GLenum {
+        call!(self.GetError())
+    }
+    fn finish(&mut self) {
+        call!(self.Finish())
+    }
+    fn flush(&mut self) {
+        call!(self.Flush())
+    }
+
+    fn enable(&mut self, cap: GLenum) {
+        call!(self.Enable(cap))
+    }
+    fn disable(&mut self, cap: GLenum) {
+        call!(self.Disable(cap))
+    }
+    fn is_enabled(&mut self, cap: GLenum) -> bool {
+        call!(self.IsEnabled(cap)) != 0
+    }
+    fn get_integer_v(&mut self, pname: GLenum) -> Vec<i32> {
+        self.get_integer_v_impl(pname)
+    }
+    fn get_float_v(&mut self, pname: GLenum) -> Vec<f32> {
+        self.get_float_v_impl(pname)
+    }
+    fn push_attrib(&mut self, mask: GLbitfield) {
+        call!(self.PushAttrib(mask))
+    }
+    fn pop_attrib(&mut self) {
+        call!(self.PopAttrib())
+    }
+
+    fn clear_color(&mut self, r: f32, g: f32, bl: f32, a: f32) {
+        call!(self.ClearColor(r, g, bl, a))
+    }
+    fn clear_depth(&mut self, d: f64) {
+        call!(self.ClearDepth(d))
+    }
+    fn clear(&mut self, mask: GLbitfield) {
+        call!(self.Clear(mask))
+    }
+    fn viewport(&mut self, x: i32, y: i32, w: i32, h: i32) {
+        call!(self.Viewport(x, y, w, h))
+    }
+    fn depth_range(&mut self, near: f64, far: f64) {
+        call!(self.DepthRange(near, far))
+    }
+    fn scissor(&mut self, x: i32, y: i32, w: i32, h: i32) {
+        call!(self.Scissor(x, y, w, h))
+    }
+    fn depth_func(&mut self, func: GLenum) {
+        call!(self.DepthFunc(func))
+    }
+    fn depth_mask(&mut self, flag: bool) {
+        call!(self.DepthMask(b(flag)))
+    }
+    fn color_mask(&mut self, r: bool, g: bool, bl: bool, a: bool) {
+        call!(self.ColorMask(b(r), b(g), b(bl), b(a)))
+    }
+    fn cull_face(&mut self, mode: GLenum) {
+        call!(self.CullFace(mode))
+    }
+    fn front_face(&mut self, mode: GLenum) {
+        call!(self.FrontFace(mode))
+    }
+    fn shade_model(&mut self, mode: GLenum) {
+        call!(self.ShadeModel(mode))
+    }
+    fn blend_func(&mut self, sfactor: GLenum, dfactor: GLenum) {
+        call!(self.BlendFunc(sfactor, dfactor))
+    }
+    fn alpha_func(&mut self, func: GLenum, reference: f32) {
+        call!(self.AlphaFunc(func, reference))
+    }
+    fn point_size(&mut self, size: f32) {
+        call!(self.PointSize(size))
+    }
+    fn line_width(&mut self, width: f32) {
+        call!(self.LineWidth(width))
+    }
+    fn polygon_mode(&mut self, face: GLenum, mode: GLenum) {
+        call!(self.PolygonMode(face, mode))
+    }
+    fn hint(&mut self, target: GLenum, mode: GLenum) {
+        call!(self.Hint(target, mode))
+    }
+
+    fn matrix_mode(&mut self, mode: GLenum) {
+        call!(self.MatrixMode(mode))
+    }
+    fn load_identity(&mut self) {
+        call!(self.LoadIdentity())
+    }
+    fn load_matrix_f(&mut self, m: &[f32; 16]) {
+        let g = self.current();
+        // SAFETY: context current; GL reads exactly the 16 values `m` holds.
+        unsafe { g.LoadMatrixf(m.as_ptr()) }
+    }
+    fn load_matrix_d(&mut self, m: &[f64; 16]) {
+        let g = self.current();
+        // SAFETY: context current; GL reads exactly the 16 values `m` holds.
+        unsafe { g.LoadMatrixd(m.as_ptr()) }
+    }
+    fn mult_matrix_f(&mut self, m: &[f32; 16]) {
+        let g = self.current();
+        // SAFETY: context current; GL reads exactly the 16 values `m` holds.
+        unsafe { g.MultMatrixf(m.as_ptr()) }
+    }
+    fn mult_matrix_d(&mut self, m: &[f64; 16]) {
+        let g = self.current();
+        // SAFETY: context current; GL reads exactly the 16 values `m` holds.
+        unsafe { g.MultMatrixd(m.as_ptr()) }
+    }
+    fn translate_f(&mut self, x: f32, y: f32, z: f32) {
+        call!(self.Translatef(x, y, z))
+    }
+    fn rotate_f(&mut self, angle: f32, x: f32, y: f32, z: f32) {
+        call!(self.Rotatef(angle, x, y, z))
+    }
+    fn scale_f(&mut self, x: f32, y: f32, z: f32) {
+        call!(self.Scalef(x, y, z))
+    }
+    fn frustum(&mut self, l: f64, r: f64, bo: f64, t: f64, n: f64, f: f64) {
+        call!(self.Frustum(l, r, bo, t, n, f))
+    }
+    fn ortho(&mut self, l: f64, r: f64, bo: f64, t: f64, n: f64, f: f64) {
+        call!(self.Ortho(l, r, bo, t, n, f))
+    }
+    fn push_matrix(&mut self) {
+        call!(self.PushMatrix())
+    }
+    fn pop_matrix(&mut self) {
+        call!(self.PopMatrix())
+    }
+    fn glu_perspective(&mut self, fovy: f64, aspect: f64, near: f64, far: f64) {
+        self.current();
+        // SAFETY: our context is current, so libGLU's GL calls (through libglvnd) reach
+        // it; the arguments are plain doubles.
+        unsafe { (self.glu.perspective)(fovy, aspect, near, far) }
+    }
+    fn glu_look_at(&mut self, ex: f64, ey: f64, ez: f64, cx: f64, cy: f64, cz: f64, ux: f64, uy: f64, uz: f64) {
+        self.current();
+        // SAFETY: as for glu_perspective: context current, plain doubles.
+        unsafe { (self.glu.look_at)(ex, ey, ez, cx, cy, cz, ux, uy, uz) }
+    }
+    fn glu_ortho_2d(&mut self, l: f64, r: f64, bo: f64, t: f64) {
+        self.current();
+        // SAFETY: as for glu_perspective: context current, plain doubles.
+        unsafe { (self.glu.ortho_2d)(l, r, bo, t) }
+    }
+
+    fn begin(&mut self, mode: GLenum) {
+        call!(self.Begin(mode));
+        // Only valid primitive modes enter the glBegin/glEnd state.
+        self.in_begin_end |= mode <= c::POLYGON;
+    }
+    fn end(&mut self) {
+        call!(self.End());
+        self.in_begin_end = false;
+    }
+    fn vertex2f(&mut self, x: f32, y: f32) {
+        call!(self.Vertex2f(x, y))
+    }
+    fn vertex3f(&mut self, x: f32, y: f32, z: f32) {
+        call!(self.Vertex3f(x, y, z))
+    }
+    fn vertex4f(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        call!(self.Vertex4f(x, y, z, w))
+    }
+    fn normal3f(&mut self, x: f32, y: f32, z: f32) {
+        call!(self.Normal3f(x, y, z))
+    }
+    fn color3f(&mut self, r: f32, g: f32, bl: f32) {
+        call!(self.Color3f(r, g, bl))
+    }
+    fn color4f(&mut self, r: f32, g: f32, bl: f32, a: f32) {
+        call!(self.Color4f(r, g, bl, a))
+    }
+    fn color4ub(&mut self, r: u8, g: u8, bl: u8, a: u8) {
+        call!(self.Color4ub(r, g, bl, a))
+    }
+    fn tex_coord1f(&mut self, s: f32) {
+        call!(self.TexCoord1f(s))
+    }
+    fn tex_coord2f(&mut self, s: f32, t: f32) {
+        call!(self.TexCoord2f(s, t))
+    }
+    fn tex_coord3f(&mut self, s: f32, t: f32, r: f32) {
+        call!(self.TexCoord3f(s, t, r))
+    }
+    fn tex_coord4f(&mut self, s: f32, t: f32, r: f32, q: f32) {
+        call!(self.TexCoord4f(s, t, r, q))
+    }
+    fn multi_tex_coord4f(&mut self, unit: GLenum, s: f32, t: f32, r: f32, q: f32) {
+        call!(self.MultiTexCoord4f(unit, s, t, r, q))
+    }
+
+    fn enable_client_state(&mut self, array: GLenum) {
+        call!(self.EnableClientState(array))
+    }
+    fn disable_client_state(&mut self, array: GLenum) {
+        call!(self.DisableClientState(array))
+    }
+    fn vertex_pointer(&mut self, size: i32, stride: i32, data: &[f32]) {
+        self.set_array(ArrayKind::Vertex, size, stride, data)
+    }
+    fn normal_pointer(&mut self, stride: i32, data: &[f32]) {
+        self.set_array(ArrayKind::Normal, 3, stride, data)
+    }
+    fn color_pointer(&mut self, size: i32, stride: i32, data: &[f32]) {
+        self.set_array(ArrayKind::Color, size, stride, data)
+    }
+    fn tex_coord_pointer(&mut self, size: i32, stride: i32, data: &[f32]) {
+        self.set_array(ArrayKind::TexCoord(self.client_unit_hint), size, stride, data)
+    }
+    fn client_active_texture(&mut self, unit: GLenum) {
+        call!(self.ClientActiveTexture(unit));
+        // Remembered for pointer calls made where GL cannot be queried (see set_array).
+        if let Some(u) = unit.checked_sub(c::TEXTURE0).filter(|&u| u < self.max_tex_coords) {
+            self.client_unit_hint = u as usize;
+        }
+    }
+    fn draw_arrays(&mut self, mode: GLenum, first: i32, count: i32) {
+        self.checked_draw_arrays(mode, first, count)
+    }
+    fn draw_elements_u32(&mut self, mode: GLenum, indices: &[u32]) {
+        let max = indices.iter().max().map(|&i| u64::from(i));
+        self.checked_draw_elements(mode, c::UNSIGNED_INT, indices.as_ptr().cast(), indices.len(), max)
+    }
+    fn draw_elements_u16(&mut self, mode: GLenum, indices: &[u16]) {
+        let max = indices.iter().max().map(|&i| u64::from(i));
+        self.checked_draw_elements(mode, c::UNSIGNED_SHORT, indices.as_ptr().cast(), indices.len(), max)
+    }
+
+    fn gen_lists(&mut self, range: i32) -> u32 {
+        call!(self.GenLists(range))
+    }
+    fn new_list(&mut self, list: u32, mode: GLenum) {
+        call!(self.NewList(list, mode))
+    }
+    fn end_list(&mut self) {
+        call!(self.EndList())
+    }
+    fn call_list(&mut self, list: u32) {
+        call!(self.CallList(list))
+    }
+    fn delete_lists(&mut self, list: u32, range: i32) {
+        call!(self.DeleteLists(list, range))
+    }
+    fn is_list(&mut self, list: u32) -> bool {
+        call!(self.IsList(list)) != 0
+    }
+
+    fn light_fv(&mut self, light: GLenum, pname: GLenum, params: &[f32]) {
+        let p = padded(params);
+        let g = self.current();
+        // SAFETY: context current; GL reads at most 4 floats, `p` holds 16.
+        unsafe { g.Lightfv(light, pname, p.as_ptr()) }
+    }
+    fn light_f(&mut self, light: GLenum, pname: GLenum, param: f32) {
+        call!(self.Lightf(light, pname, param))
+    }
+    fn light_model_fv(&mut self, pname: GLenum, params: &[f32]) {
+        let p = padded(params);
+        let g = self.current();
+        // SAFETY: context current; GL reads at most 4 floats, `p` holds 16.
+        unsafe { g.LightModelfv(pname, p.as_ptr()) }
+    }
+    fn light_model_i(&mut self, pname: GLenum, param: i32) {
+        call!(self.LightModeli(pname, param))
+    }
+    fn material_fv(&mut self, face: GLenum, pname: GLenum, params: &[f32]) {
+        let p = padded(params);
+        let g = self.current();
+        // SAFETY: context current; GL reads at most 4 floats, `p` holds 16.
+        unsafe { g.Materialfv(face, pname, p.as_ptr()) }
+    }
+    fn material_f(&mut self, face: GLenum, pname: GLenum, param: f32) {
+        call!(self.Materialf(face, pname, param))
+    }
+    fn color_material(&mut self, face: GLenum, mode: GLenum) {
+        call!(self.ColorMaterial(face, mode))
+    }
+
+    fn gen_textures(&mut self, n: i32) -> Vec<u32> {
+        let mut names = Vec::new();
+        let len = usize::try_from(n).unwrap_or(0);
+        if names.try_reserve_exact(len).is_err() {
+            log::warn!("ffvk-ref: glGenTextures({n}) too large; skipped");
+            return names;
+        }
+        names.resize(len, 0);
+        let g = self.current();
+        // SAFETY: context current; GL writes `n` names (none when n < 0, which it rejects)
+        // and `names` holds max(n, 0).
+        unsafe { g.GenTextures(n, names.as_mut_ptr()) };
+        names
+    }
+    fn delete_textures(&mut self, names: &[u32]) {
+        let n = i32::try_from(names.len()).unwrap_or(i32::MAX);
+        let g = self.current();
+        // SAFETY: context current; GL reads `n` <= names.len() names.
+        unsafe { g.DeleteTextures(n, names.as_ptr()) }
+    }
+    fn bind_texture(&mut self, target: GLenum, name: u32) {
+        call!(self.BindTexture(target, name))
+    }
+    fn is_texture(&mut self, name: u32) -> bool {
+        call!(self.IsTexture(name)) != 0
+    }
+    fn active_texture(&mut self, unit: GLenum) {
+        call!(self.ActiveTexture(unit))
+    }
+    fn pixel_store_i(&mut self, pname: GLenum, param: i32) {
+        call!(self.PixelStorei(pname, param))
+    }
+    fn tex_image_2d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal_format: i32,
+        width: i32,
+        height: i32,
+        border: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: Option<&[u8]>,
+    ) {
+        self.tex_image_2d_impl(target, level, internal_format, width, height, border, format, ty, pixels)
+    }
+    fn tex_sub_image_2d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        xoffset: i32,
+        yoffset: i32,
+        width: i32,
+        height: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: &[u8],
+    ) {
+        self.tex_sub_image_2d_impl(target, level, xoffset, yoffset, width, height, format, ty, pixels)
+    }
+    fn copy_tex_image_2d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal_format: GLenum,
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+        border: i32,
+    ) {
+        call!(self.CopyTexImage2D(target, level, internal_format, x, y, width, height, border))
+    }
+    fn copy_tex_sub_image_2d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        xoffset: i32,
+        yoffset: i32,
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+    ) {
+        call!(self.CopyTexSubImage2D(target, level, xoffset, yoffset, x, y, width, height))
+    }
+    fn tex_parameter_i(&mut self, target: GLenum, pname: GLenum, param: i32) {
+        call!(self.TexParameteri(target, pname, param))
+    }
+    fn tex_parameter_f(&mut self, target: GLenum, pname: GLenum, param: f32) {
+        call!(self.TexParameterf(target, pname, param))
+    }
+    fn tex_parameter_fv(&mut self, target: GLenum, pname: GLenum, params: &[f32]) {
+        let p = padded(params);
+        let g = self.current();
+        // SAFETY: context current; GL reads at most 4 floats, `p` holds 16.
+        unsafe { g.TexParameterfv(target, pname, p.as_ptr()) }
+    }
+    fn tex_env_i(&mut self, target: GLenum, pname: GLenum, param: i32) {
+        call!(self.TexEnvi(target, pname, param))
+    }
+    fn tex_env_f(&mut self, target: GLenum, pname: GLenum, param: f32) {
+        call!(self.TexEnvf(target, pname, param))
+    }
+    fn tex_env_fv(&mut self, target: GLenum, pname: GLenum, params: &[f32]) {
+        let p = padded(params);
+        let g = self.current();
+        // SAFETY: context current; GL reads at most 4 floats, `p` holds 16.
+        unsafe { g.TexEnvfv(target, pname, p.as_ptr()) }
+    }
+    fn tex_gen_i(&mut self, coord: GLenum, pname: GLenum, param: i32) {
+        call!(self.TexGeni(coord, pname, param))
+    }
+    fn tex_gen_fv(&mut self, coord: GLenum, pname: GLenum, params: &[f32]) {
+        let p = padded(params);
+        let g = self.current();
+        // SAFETY: context current; GL reads at most 4 floats, `p` holds 16.
+        unsafe { g.TexGenfv(coord, pname, p.as_ptr()) }
+    }
+    fn generate_mipmap(&mut self, target: GLenum) {
+        // gl_generator falls back to glGenerateMipmapEXT when the ARB/core name is absent.
+        if self.gl.GenerateMipmap.is_loaded() {
+            call!(self.GenerateMipmap(target))
+        } else {
+            log::warn!("ffvk-ref: glGenerateMipmap unavailable; ignored");
+        }
+    }
+    fn glu_build_2d_mipmaps(
+        &mut self,
+        target: GLenum,
+        internal_format: i32,
+        width: i32,
+        height: i32,
+        format: GLenum,
+        ty: GLenum,
+        data: &[u8],
+    ) -> i32 {
+        self.glu_build_2d_mipmaps_impl(target, internal_format, width, height, format, ty, data)
+    }
+
+    fn read_pixels(&mut self, x: i32, y: i32, w: i32, h: i32, format: GLenum, ty: GLenum) -> Vec<u8> {
+        self.read_pixels_impl(x, y, w, h, format, ty)
+    }
+    fn raster_pos3f(&mut self, x: f32, y: f32, z: f32) {
+        call!(self.RasterPos3f(x, y, z))
+    }
+    fn window_pos2i(&mut self, x: i32, y: i32) {
+        call!(self.WindowPos2i(x, y))
+    }
+    fn draw_pixels(&mut self, w: i32, h: i32, format: GLenum, ty: GLenum, pixels: &[u8]) {
+        self.draw_pixels_impl(w, h, format, ty, pixels)
+    }
+}

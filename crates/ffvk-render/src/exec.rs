@@ -1,0 +1,401 @@
+//! Translation of a command list into Vulkan commands.
+//!
+//! Clears and draws between two transfer commands form a *segment*, recorded as one
+//! dynamic rendering. Before it begins, every texture the segment samples is moved to
+//! SHADER_READ_ONLY and the attachments to their attachment layouts (barriers derived from
+//! the tracked state). Inside, consecutive draws with the same `Arc<DrawState>`, primitive
+//! class and contiguous vertices are merged into one `vkCmdDraw`.
+
+use std::sync::Arc;
+
+use ffvk_gl::cmd::{BoundUnit, Cmd, CommandList, DrawState, Prim, Vertex};
+use ffvk_gl::texture::TexTarget;
+use ffvk_shadergen::Stage;
+use ffvk_vk::{
+    vk, DescriptorWrite, GraphicsDesc, Load, Pipeline, Range, Recorder, Sampler, ShaderModule, Usage, VertexAttribute,
+    ViewKey,
+};
+
+use crate::keys::{shader_key, PipelineKey};
+use crate::{conv, textures, RenderError, Renderer};
+
+/// A draw's resolved descriptors.
+struct Bound {
+    state: *const DrawState,
+    pipeline: PipelineKey,
+    uniform_offset: u64,
+    textures: [Option<(vk::ImageView, vk::Sampler)>; 4],
+}
+
+fn vertex_attributes(key: &ffvk_shadergen::ShaderKey) -> Vec<VertexAttribute> {
+    let f4 = vk::Format::R32G32B32A32_SFLOAT;
+    let mut a = vec![
+        VertexAttribute { location: 0, format: f4, offset: 0 },
+        VertexAttribute { location: 1, format: vk::Format::R32G32B32_SFLOAT, offset: 16 },
+        VertexAttribute { location: 2, format: f4, offset: 28 },
+    ];
+    for i in 0..4 {
+        a.push(VertexAttribute { location: 3 + i, format: f4, offset: 44 + 16 * i });
+    }
+    // Bind only what the shader reads: unread attributes draw a validation warning.
+    a.retain(|v| key.uses_attribute(v.location));
+    a
+}
+
+fn rect(x: i32, y: i32, w: i32, h: i32, fb: (u32, u32)) -> vk::Rect2D {
+    let (x0, y0) = (x.clamp(0, fb.0 as i32), y.clamp(0, fb.1 as i32));
+    let x1 = x.saturating_add(w.max(0)).clamp(0, fb.0 as i32);
+    let y1 = y.saturating_add(h.max(0)).clamp(0, fb.1 as i32);
+    vk::Rect2D {
+        offset: vk::Offset2D { x: x0, y: y0 },
+        extent: vk::Extent2D { width: (x1 - x0) as u32, height: (y1 - y0) as u32 },
+    }
+}
+
+impl Renderer {
+    /// Records the list into the current frame (no submission).
+    pub(crate) fn record(&mut self, list: &mut CommandList) -> Result<(), RenderError> {
+        if list.cmds.is_empty() {
+            return Ok(());
+        }
+        let fresh = !self.frames.is_recording();
+        let rec = self.frames.recorder()?;
+        let slot = self.frames.slot();
+        if fresh {
+            self.rings[slot].rewind();
+        }
+        let vbase = if list.vertices.is_empty() {
+            0
+        } else {
+            let bytes: &[u8] = bytemuck::cast_slice(&list.vertices);
+            self.rings[slot].vertices.push(
+                &self.device,
+                &mut self.frames,
+                bytes,
+                std::mem::size_of::<Vertex>() as u64,
+            )?
+        };
+        let mut i = 0;
+        while i < list.cmds.len() {
+            if matches!(list.cmds[i], Cmd::Clear { .. } | Cmd::Draw { .. }) {
+                let end = list.cmds[i..]
+                    .iter()
+                    .position(|c| !matches!(c, Cmd::Clear { .. } | Cmd::Draw { .. }))
+                    .map_or(list.cmds.len(), |p| i + p);
+                self.render_segment(&rec, &list.cmds[i..end], vbase)?;
+                i = end;
+            } else {
+                self.transfer(&rec, &list.cmds[i])?;
+                i += 1;
+            }
+        }
+        list.reset();
+        Ok(())
+    }
+
+    fn transfer(&mut self, rec: &Recorder, cmd: &Cmd) -> Result<(), RenderError> {
+        let slot = self.frames.slot();
+        match cmd {
+            Cmd::TexAlloc { id, target, size } => {
+                self.textures.alloc(&self.device, &mut self.frames, *id, *target, *size)?;
+            }
+            Cmd::TexUpload { id, face, level, offset, size, data } => {
+                if let Some(tex) = self.textures.get_mut(*id) {
+                    let rings = &mut self.rings[slot];
+                    textures::upload(
+                        &self.device,
+                        &mut self.frames,
+                        rings,
+                        rec,
+                        tex,
+                        *face,
+                        *level,
+                        *offset,
+                        *size,
+                        data,
+                    )?;
+                }
+            }
+            Cmd::CopyTex { id, face, level, offset, src, .. } => {
+                let Some(tex) = self.textures.get_mut(*id) else { return Ok(()) };
+                let (lw, lh) = tex.image.level_extent(*level);
+                let w = (src[2] as u32).min(lw.saturating_sub(offset.0));
+                let h = (src[3] as u32).min(lh.saturating_sub(offset.1));
+                if *level >= tex.image.desc().levels || w == 0 || h == 0 {
+                    return Ok(());
+                }
+                let mut b = Vec::new();
+                self.target.color.transition(Range::one(0, 0), Usage::TransferSrc, &mut b);
+                tex.image.transition(Range::one(*level, *face), Usage::TransferDst, &mut b);
+                rec.barriers(&b);
+                let dst = (offset.0 as i32, offset.1 as i32);
+                rec.copy_image(&self.target.color, 0, 0, (src[0], src[1]), &tex.image, *level, *face, dst, (w, h));
+            }
+            Cmd::GenerateMipmap { id, base, last } => {
+                if let Some(tex) = self.textures.get_mut(*id) {
+                    textures::generate_mipmaps(rec, tex, *base, *last);
+                }
+            }
+            Cmd::DeleteTexture { id } => self.textures.delete(&mut self.frames, *id),
+            Cmd::DrawPixels { x, y, w, h, data } => self.draw_pixels(rec, (*x, *y), (*w, *h), data)?,
+            Cmd::Clear { .. } | Cmd::Draw { .. } => {}
+        }
+        Ok(())
+    }
+
+    fn draw_pixels(
+        &mut self,
+        rec: &Recorder,
+        (x, y): (i32, i32),
+        (w, h): (u32, u32),
+        data: &[u8],
+    ) -> Result<(), RenderError> {
+        let fb = (self.target.width(), self.target.height());
+        let r = rect(x, y, w as i32, h as i32, fb);
+        if r.extent.width == 0 || r.extent.height == 0 {
+            return Ok(());
+        }
+        let (dx, dy) = ((r.offset.x - x) as usize, (r.offset.y - y) as usize);
+        let mut clipped = Vec::with_capacity((r.extent.width * r.extent.height * 4) as usize);
+        for row in 0..r.extent.height as usize {
+            let start = ((row + dy) * w as usize + dx) * 4;
+            clipped.extend_from_slice(&data[start..start + r.extent.width as usize * 4]);
+        }
+        let slot = self.frames.slot();
+        let at = self.rings[slot].staging.push(&self.device, &mut self.frames, &clipped, 16)?;
+        let mut b = Vec::new();
+        self.target.color.transition(Range::one(0, 0), Usage::TransferDst, &mut b);
+        rec.barriers(&b);
+        let buf = self.rings[slot].staging.buffer();
+        let extent = (r.extent.width, r.extent.height);
+        rec.copy_buffer_to_image(buf, at, &self.target.color, 0, 0, (r.offset.x, r.offset.y), extent);
+        Ok(())
+    }
+
+    fn render_segment(&mut self, rec: &Recorder, cmds: &[Cmd], vbase: u64) -> Result<(), RenderError> {
+        let fb = (self.target.width(), self.target.height());
+        let full = rect(0, 0, fb.0 as i32, fb.1 as i32, fb);
+        // Resolve every distinct draw state first: texture transitions must precede the rendering.
+        let mut bound: Vec<Bound> = Vec::new();
+        let mut barriers = Vec::new();
+        for c in cmds {
+            if let Cmd::Draw { prim, state, .. } = c {
+                let ptr = Arc::as_ptr(state);
+                if bound.last().is_some_and(|b| b.state == ptr && b.pipeline.prim == *prim) {
+                    continue;
+                }
+                let b = self.bind(state, *prim, &mut barriers)?;
+                bound.push(b);
+            }
+        }
+        self.target.color.transition(Range::one(0, 0), Usage::ColorAttachment, &mut barriers);
+        self.target.depth.transition(Range::one(0, 0), Usage::DepthAttachment, &mut barriers);
+        rec.barriers(&barriers);
+
+        // A leading unscissored full clear becomes the load operation.
+        let (mut load_c, mut load_d, mut skip) = (Load::Keep, Load::Keep, 0);
+        if let Some(Cmd::Clear { color, depth, scissor: None, color_mask }) = cmds.first() {
+            if color_mask.iter().all(|&m| m) || color.is_none() {
+                if let Some(c) = color {
+                    load_c = Load::Clear(*c);
+                }
+                if let Some(d) = depth {
+                    load_d = Load::Clear(*d);
+                }
+                skip = 1;
+            }
+        }
+        let color_view = self.target.color.view_2d(0, 0)?;
+        let depth_view = self.target.depth.view_2d(0, 0)?;
+        rec.begin_rendering(Some((color_view, load_c)), Some((depth_view, load_d)), full);
+        self.stats.renderings += 1;
+
+        let slot = self.frames.slot();
+        let mut bi = 0usize;
+        let mut current_pipeline: Option<PipelineKey> = None;
+        let mut current_state: *const DrawState = std::ptr::null();
+        let mut vertex_bound = false;
+        let mut i = skip;
+        while i < cmds.len() {
+            match &cmds[i] {
+                Cmd::Clear { color, depth, scissor, color_mask } => {
+                    if color.is_some() && !color_mask.iter().all(|&m| m) {
+                        log::warn!("ffvk: glClear with a partial colour mask clears all channels");
+                    }
+                    let r = scissor.map_or(full, |[x, y, w, h]| rect(x, y, w, h, fb));
+                    rec.clear_attachments(*color, *depth, r);
+                    i += 1;
+                }
+                Cmd::Draw { prim, first, count, state } => {
+                    // Merge the run of draws that share state and follow each other in memory.
+                    let (first, mut count) = (*first, *count);
+                    let mut j = i + 1;
+                    while let Some(Cmd::Draw { prim: p2, first: f2, count: c2, state: s2 }) = cmds.get(j) {
+                        if p2 != prim || !Arc::ptr_eq(s2, state) || *f2 != first + count {
+                            break;
+                        }
+                        count += c2;
+                        j += 1;
+                    }
+                    self.stats.gl_draws += (j - i) as u64;
+                    let ptr = Arc::as_ptr(state);
+                    while bound[bi].state != ptr || bound[bi].pipeline.prim != *prim {
+                        bi += 1;
+                    }
+                    let b = &bound[bi];
+                    if current_pipeline != Some(b.pipeline) {
+                        let Some(p) = self.pipelines.get(&b.pipeline) else { return Ok(()) };
+                        rec.bind_pipeline(p);
+                        current_pipeline = Some(b.pipeline);
+                    }
+                    if current_state != ptr {
+                        let [vx, vy, vw, vh] = state.viewport;
+                        let [n, f] = state.depth_range;
+                        rec.set_viewport(vx as f32, vy as f32, vw as f32, vh as f32, n, f);
+                        rec.set_scissor(state.scissor.map_or(full, |[x, y, w, h]| rect(x, y, w, h, fb)));
+                        let ubo = self.rings[slot].uniforms.buffer();
+                        let size = std::mem::size_of::<ffvk_gl::cmd::DrawUniforms>() as u64;
+                        let mut writes = vec![DescriptorWrite::Uniform {
+                            binding: 0,
+                            buffer: ubo,
+                            offset: b.uniform_offset,
+                            range: size,
+                        }];
+                        for (u, t) in b.textures.iter().enumerate() {
+                            if let Some((view, sampler)) = t {
+                                writes.push(DescriptorWrite::Texture {
+                                    binding: 1 + u as u32,
+                                    view: *view,
+                                    sampler: *sampler,
+                                });
+                            }
+                        }
+                        rec.push_descriptors(&self.layout, &writes);
+                        current_state = ptr;
+                    }
+                    if !vertex_bound {
+                        rec.bind_vertex_buffer(self.rings[slot].vertices.buffer(), vbase);
+                        vertex_bound = true;
+                    }
+                    let scissor_empty = state.scissor.is_some_and(|[_, _, w, h]| w <= 0 || h <= 0);
+                    if state.viewport[2] > 0 && state.viewport[3] > 0 && !scissor_empty {
+                        rec.draw(count, first, 1);
+                        self.stats.vk_draws += 1;
+                    }
+                    i = j;
+                }
+                _ => i += 1,
+            }
+        }
+        rec.end_rendering();
+        Ok(())
+    }
+
+    /// Resolves one draw state: pipeline (created on first use), uniforms, textures.
+    fn bind(
+        &mut self,
+        state: &DrawState,
+        prim: Prim,
+        barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
+    ) -> Result<Bound, RenderError> {
+        let key = PipelineKey { shader: shader_key(state, prim), raster: state.raster, prim };
+        if !self.pipelines.contains_key(&key) {
+            let p = self.create_pipeline(&key)?;
+            self.pipelines.insert(key, p);
+            self.stats.pipelines += 1;
+        }
+        let slot = self.frames.slot();
+        let align = self.device.caps().ubo_align;
+        let bytes = bytemuck::bytes_of(&state.uniforms);
+        let uniform_offset = self.rings[slot].uniforms.push(&self.device, &mut self.frames, bytes, align)?;
+        let mut tex = [None; 4];
+        for (i, u) in state.units.iter().enumerate() {
+            if let Some(u) = u {
+                tex[i] = self.bind_texture(u, barriers)?;
+            }
+        }
+        Ok(Bound { state, pipeline: key, uniform_offset, textures: tex })
+    }
+
+    fn bind_texture(
+        &mut self,
+        u: &BoundUnit,
+        barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
+    ) -> Result<Option<(vk::ImageView, vk::Sampler)>, RenderError> {
+        let Some(tex) = self.textures.get_mut(u.id) else { return Ok(None) };
+        let desc = *tex.image.desc();
+        let base = u.levels.base.min(desc.levels - 1);
+        let levels = (u.levels.last.min(desc.levels - 1) - base) + 1;
+        let layers = desc.layers;
+        tex.image.transition(Range { base_level: base, levels, base_layer: 0, layers }, Usage::Sampled, barriers);
+        let ty = if tex.target == TexTarget::Cube { vk::ImageViewType::CUBE } else { vk::ImageViewType::TYPE_2D };
+        let view = tex.image.view(ViewKey {
+            ty,
+            base_level: base,
+            levels,
+            base_layer: 0,
+            layers,
+            swizzle: [vk::ComponentSwizzle::IDENTITY; 4],
+        })?;
+        let sd = conv::sampler(u, self.device.caps().max_sampler_lod_bias);
+        if !self.samplers.contains_key(&sd) {
+            self.samplers.insert(sd, Sampler::new(&self.device, &sd)?);
+        }
+        let sampler = self.samplers[&sd].handle();
+        Ok(Some((view, sampler)))
+    }
+
+    fn create_pipeline(&mut self, key: &PipelineKey) -> Result<Pipeline, RenderError> {
+        if !self.modules.contains_key(&key.shader) {
+            let vs = self.compiler.spirv(Stage::Vertex, &key.shader)?;
+            let fs = self.compiler.spirv(Stage::Fragment, &key.shader)?;
+            let m = (ShaderModule::new(&self.device, &vs)?, ShaderModule::new(&self.device, &fs)?);
+            self.modules.insert(key.shader, m);
+        }
+        let (vs, fs) = &self.modules[&key.shader];
+        let r = &key.raster;
+        let caps = self.device.caps();
+        let desc = GraphicsDesc {
+            topology: conv::topology(key.prim),
+            polygon_mode: if key.prim == Prim::Triangles { conv::polygon_mode(r) } else { vk::PolygonMode::FILL },
+            cull: if key.prim == Prim::Triangles { conv::cull(r.cull) } else { vk::CullModeFlags::NONE },
+            front_face: conv::front_face(r.front_face),
+            depth_test: r.depth_test,
+            // GL: with the depth test off, depth is not written either.
+            depth_write: r.depth_test && r.depth_mask,
+            depth_compare: conv::compare(r.depth_func),
+            blend: conv::blend(r.blend),
+            color_write: conv::color_mask(r.color_mask),
+            color_format: crate::target::COLOR_FORMAT,
+            depth_format: self.target.depth_format(),
+            stride: std::mem::size_of::<Vertex>() as u32,
+            attributes: vertex_attributes(&key.shader),
+            provoking_last: caps.provoking_vertex_last,
+            negative_one_to_one: caps.depth_clip_control,
+        };
+        Ok(Pipeline::new(&self.device, &self.layout, vs, fs, &desc)?)
+    }
+
+    /// Reads a rectangle of the colour buffer (after everything recorded), bottom row first.
+    pub(crate) fn read_back(&mut self, [x, y, w, h]: [i32; 4]) -> Result<Vec<u8>, RenderError> {
+        let size = (w.max(0) as u64 * h.max(0) as u64 * 4).max(4);
+        if self.readback.as_ref().is_none_or(|b| b.size() < size) {
+            let b = ffvk_vk::Buffer::new(&self.device, "readback", size, vk::BufferUsageFlags::TRANSFER_DST, true)?;
+            if let Some(old) = self.readback.replace(b) {
+                self.frames.retire(old);
+            }
+        }
+        let rec = self.frames.recorder()?;
+        let mut barriers = Vec::new();
+        self.target.color.transition(Range::one(0, 0), Usage::TransferSrc, &mut barriers);
+        rec.barriers(&barriers);
+        if let Some(buf) = &self.readback {
+            rec.copy_image_to_buffer(&self.target.color, 0, 0, (x, y), (w as u32, h as u32), buf, 0);
+        }
+        self.frames.submit(Default::default())?;
+        self.stats.submits += 1;
+        self.frames.finish()?;
+        let n = (w.max(0) * h.max(0) * 4) as usize;
+        Ok(self.readback.as_ref().and_then(|b| b.mapped_ref()).map(|m| m[..n].to_vec()).unwrap_or_default())
+    }
+}

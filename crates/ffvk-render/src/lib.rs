@@ -1,0 +1,169 @@
+//! ffvk's Vulkan renderer: executes a frame's [`ffvk_gl::cmd::CommandList`] on
+//! [`ffvk_vk`], implementing [`ffvk_gl::Backend`].
+//!
+//! Per flush: vertices are streamed into the slot's ring once; runs of clears and draws
+//! become one dynamic rendering (textures they sample are transitioned first); transfer
+//! commands (uploads, copies, mip generation) go between renderings. Shader modules,
+//! pipelines and samplers are cached by key; nothing is allocated per draw in the steady
+//! state.
+#![warn(missing_docs)]
+
+mod conv;
+mod exec;
+mod keys;
+mod present;
+mod stream;
+mod target;
+mod textures;
+
+use std::collections::HashMap;
+use std::sync::Arc;
+
+use ffvk_gl::cmd::CommandList;
+use ffvk_gl::{Backend, BackendError};
+use ffvk_shadergen::{ShaderCompiler, ShaderError, ShaderKey};
+use ffvk_vk::{Device, Frames, Pipeline, PipelineLayout, Sampler, SamplerDesc, ShaderModule, VkError};
+
+pub use keys::{lower_env, PipelineKey};
+pub use target::Target;
+
+/// Renderer failures.
+#[derive(Debug, thiserror::Error)]
+pub enum RenderError {
+    /// From the Vulkan layer.
+    #[error(transparent)]
+    Vk(#[from] VkError),
+    /// From shader generation.
+    #[error(transparent)]
+    Shader(#[from] ShaderError),
+}
+
+impl From<RenderError> for BackendError {
+    fn from(e: RenderError) -> Self {
+        match e {
+            RenderError::Vk(VkError::OutOfMemory { what, detail }) => {
+                BackendError::OutOfMemory(format!("{what}: {detail}"))
+            }
+            RenderError::Vk(VkError::DeviceLost) => BackendError::DeviceLost,
+            e => BackendError::Other(e.to_string()),
+        }
+    }
+}
+
+/// Counters for tests and benchmarks.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Stats {
+    /// GL draws recorded.
+    pub gl_draws: u64,
+    /// Vulkan draws issued (after batching).
+    pub vk_draws: u64,
+    /// Pipelines created.
+    pub pipelines: u64,
+    /// Renderings begun.
+    pub renderings: u64,
+    /// Submissions.
+    pub submits: u64,
+}
+
+/// The Vulkan backend of a GL context.
+pub struct Renderer {
+    pub(crate) compiler: ShaderCompiler,
+    pub(crate) modules: HashMap<ShaderKey, (ShaderModule, ShaderModule)>,
+    pub(crate) pipelines: HashMap<PipelineKey, Pipeline>,
+    pub(crate) samplers: HashMap<SamplerDesc, Sampler>,
+    pub(crate) textures: textures::TextureTable,
+    pub(crate) rings: Vec<stream::SlotRings>,
+    pub(crate) readback: Option<ffvk_vk::Buffer>,
+    pub(crate) target: Target,
+    pub(crate) stats: Stats,
+    // Declared before `layout` and `device`: dropped first, after waiting for the GPU.
+    pub(crate) frames: Frames,
+    pub(crate) layout: PipelineLayout,
+    pub(crate) device: Arc<Device>,
+}
+
+/// Frames in flight.
+pub const FRAMES_IN_FLIGHT: usize = 2;
+
+impl Renderer {
+    /// A renderer drawing into an offscreen framebuffer of `width`×`height`.
+    pub fn new(device: &Arc<Device>, width: u32, height: u32) -> Result<Self, RenderError> {
+        let frames = Frames::new(device, FRAMES_IN_FLIGHT)?;
+        let layout = PipelineLayout::new(device, ffvk_shadergen::MAX_UNITS as u32)?;
+        let target = Target::new(device, width, height)?;
+        let mut rings = Vec::new();
+        for _ in 0..FRAMES_IN_FLIGHT {
+            rings.push(stream::SlotRings::new(device)?);
+        }
+        Ok(Self {
+            compiler: ShaderCompiler::new()?,
+            modules: HashMap::new(),
+            pipelines: HashMap::new(),
+            samplers: HashMap::new(),
+            textures: textures::TextureTable::default(),
+            rings,
+            readback: None,
+            target,
+            stats: Stats::default(),
+            frames,
+            layout,
+            device: device.clone(),
+        })
+    }
+
+    /// The device.
+    pub fn device(&self) -> &Arc<Device> {
+        &self.device
+    }
+
+    /// Counters.
+    pub fn stats(&self) -> Stats {
+        self.stats
+    }
+
+    /// Number of live texture images.
+    pub fn live_textures(&self) -> usize {
+        self.textures.len()
+    }
+
+    /// The framebuffer (for presentation and copies by the windowing layer).
+    pub fn target_mut(&mut self) -> &mut Target {
+        &mut self.target
+    }
+
+    /// The frame ring (for swapchain submission by the windowing layer).
+    pub fn frames_mut(&mut self) -> &mut Frames {
+        &mut self.frames
+    }
+}
+
+impl Backend for Renderer {
+    fn execute(&mut self, list: &mut CommandList) -> Result<(), BackendError> {
+        self.record(list)?;
+        self.frames.submit(Default::default()).map_err(RenderError::from)?;
+        self.stats.submits += 1;
+        Ok(())
+    }
+
+    fn read_rgba8(&mut self, list: &mut CommandList, rect: [i32; 4]) -> Result<Vec<u8>, BackendError> {
+        self.record(list)?;
+        Ok(self.read_back(rect)?)
+    }
+
+    fn finish(&mut self, list: &mut CommandList) -> Result<(), BackendError> {
+        self.record(list)?;
+        self.frames.finish().map_err(RenderError::from)?;
+        Ok(())
+    }
+
+    fn framebuffer_size(&self) -> (u32, u32) {
+        (self.target.width(), self.target.height())
+    }
+}
+
+impl Drop for Renderer {
+    fn drop(&mut self) {
+        // Wait for the GPU before any cached object is destroyed.
+        let _ = self.frames.finish();
+    }
+}

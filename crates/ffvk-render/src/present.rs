@@ -1,0 +1,1 @@
+//! Presentation of the framebuffer into a swapchain image.

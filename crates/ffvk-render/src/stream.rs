@@ -1,0 +1,80 @@
+//! Per-frame streaming buffers (vertices, uniforms, staging texels). Each frame slot owns
+//! its rings; a ring is rewound when its slot starts recording again, i.e. after that
+//! slot's fence was waited on. A ring that runs out grows to the next power of two; the old
+//! buffer is retired through the frame ring, so steady-state frames allocate nothing.
+
+use std::sync::Arc;
+
+use ffvk_vk::{vk, Buffer, Device, Frames, VkResult};
+
+/// One growable host-visible ring.
+pub struct Ring {
+    buffer: Buffer,
+    used: u64,
+    usage: vk::BufferUsageFlags,
+    name: &'static str,
+}
+
+impl Ring {
+    /// A ring of `size` bytes.
+    pub fn new(device: &Arc<Device>, name: &'static str, size: u64, usage: vk::BufferUsageFlags) -> VkResult<Self> {
+        Ok(Self { buffer: Buffer::new(device, name, size, usage, true)?, used: 0, usage, name })
+    }
+
+    /// Rewinds (the slot's previous work completed).
+    pub fn rewind(&mut self) {
+        self.used = 0;
+    }
+
+    /// Copies `bytes` in at an `align`ed offset; returns the offset.
+    pub fn push(&mut self, device: &Arc<Device>, frames: &mut Frames, bytes: &[u8], align: u64) -> VkResult<u64> {
+        let start = self.used.div_ceil(align) * align;
+        let end = start + bytes.len() as u64;
+        if end > self.buffer.size() {
+            let size = end.max(self.buffer.size() * 2).next_power_of_two();
+            let fresh = Buffer::new(device, self.name, size, self.usage, true)?;
+            let old = std::mem::replace(&mut self.buffer, fresh);
+            frames.retire(old);
+            self.used = 0;
+            return self.push(device, frames, bytes, align);
+        }
+        if let Some(m) = self.buffer.mapped() {
+            m[start as usize..end as usize].copy_from_slice(bytes);
+        }
+        self.used = end;
+        Ok(start)
+    }
+
+    /// The current buffer.
+    pub fn buffer(&self) -> &Buffer {
+        &self.buffer
+    }
+}
+
+/// The rings of one frame slot.
+pub struct SlotRings {
+    /// Vertices.
+    pub vertices: Ring,
+    /// Uniform blocks.
+    pub uniforms: Ring,
+    /// Texel uploads.
+    pub staging: Ring,
+}
+
+impl SlotRings {
+    /// Rings with starting sizes suited to small scenes (they grow on demand).
+    pub fn new(device: &Arc<Device>) -> VkResult<Self> {
+        Ok(Self {
+            vertices: Ring::new(device, "vertex ring", 1 << 20, vk::BufferUsageFlags::VERTEX_BUFFER)?,
+            uniforms: Ring::new(device, "uniform ring", 1 << 18, vk::BufferUsageFlags::UNIFORM_BUFFER)?,
+            staging: Ring::new(device, "staging ring", 1 << 20, vk::BufferUsageFlags::TRANSFER_SRC)?,
+        })
+    }
+
+    /// Rewinds all three.
+    pub fn rewind(&mut self) {
+        self.vertices.rewind();
+        self.uniforms.rewind();
+        self.staging.rewind();
+    }
+}

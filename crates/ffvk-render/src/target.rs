@@ -1,0 +1,75 @@
+//! The default framebuffer: an RGBA8 colour image and a depth image.
+//!
+//! Row convention: framebuffer row y *is* GL window row y (no Y flip in the viewport), so
+//! memory row 0 is GL's bottom row. CopyTexImage, ReadPixels and render-to-texture carry
+//! over 1:1; only presentation and top-first PNGs flip.
+
+use std::sync::Arc;
+
+use ffvk_vk::{vk, Device, Image, ImageDesc, VkError, VkResult};
+
+/// Colour format of the framebuffer.
+pub const COLOR_FORMAT: vk::Format = vk::Format::R8G8B8A8_UNORM;
+
+/// Colour + depth render target.
+pub struct Target {
+    /// Colour image.
+    pub color: Image,
+    /// Depth image.
+    pub depth: Image,
+    depth_format: vk::Format,
+}
+
+impl Target {
+    /// Creates the images.
+    pub fn new(device: &Arc<Device>, width: u32, height: u32) -> VkResult<Self> {
+        let depth_format = [vk::Format::D32_SFLOAT, vk::Format::X8_D24_UNORM_PACK32, vk::Format::D16_UNORM]
+            .into_iter()
+            .find(|&f| device.format_supports(f, vk::FormatFeatureFlags::DEPTH_STENCIL_ATTACHMENT))
+            .ok_or(VkError::MissingFeature("a depth attachment format"))?;
+        let color = Image::new(
+            device,
+            "framebuffer colour",
+            ImageDesc {
+                format: COLOR_FORMAT,
+                width,
+                height,
+                levels: 1,
+                layers: 1,
+                cube: false,
+                usage: vk::ImageUsageFlags::COLOR_ATTACHMENT
+                    | vk::ImageUsageFlags::TRANSFER_SRC
+                    | vk::ImageUsageFlags::TRANSFER_DST,
+            },
+        )?;
+        let depth = Image::new(
+            device,
+            "framebuffer depth",
+            ImageDesc {
+                format: depth_format,
+                width,
+                height,
+                levels: 1,
+                layers: 1,
+                cube: false,
+                usage: vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT,
+            },
+        )?;
+        Ok(Self { color, depth, depth_format })
+    }
+
+    /// Width.
+    pub fn width(&self) -> u32 {
+        self.color.desc().width
+    }
+
+    /// Height.
+    pub fn height(&self) -> u32 {
+        self.color.desc().height
+    }
+
+    /// Depth format.
+    pub fn depth_format(&self) -> vk::Format {
+        self.depth_format
+    }
+}

@@ -1,0 +1,122 @@
+//! Texture images and the transfer commands on them: allocation, uploads, framebuffer
+//! copies, GPU mip-chain generation and deferred deletion.
+
+use std::collections::HashMap;
+use std::sync::Arc;
+
+use ffvk_gl::texture::TexTarget;
+use ffvk_vk::{vk, Device, Frames, Image, ImageDesc, Range, Recorder, Usage, VkResult};
+
+use crate::stream::SlotRings;
+
+/// Colour format of every texture (GL base formats are expanded, see `ffvk_gl::pixels`).
+pub const TEXTURE_FORMAT: vk::Format = vk::Format::R8G8B8A8_UNORM;
+
+/// A texture object's Vulkan image.
+pub struct TexImage {
+    /// The image (full mip chain; 6 layers for cubes).
+    pub image: Image,
+    /// Kind.
+    pub target: TexTarget,
+}
+
+/// All texture images by backend id.
+#[derive(Default)]
+pub struct TextureTable {
+    images: HashMap<u64, TexImage>,
+}
+
+impl TextureTable {
+    /// The image of a texture, if allocated.
+    pub fn get_mut(&mut self, id: u64) -> Option<&mut TexImage> {
+        self.images.get_mut(&id)
+    }
+
+    /// (Re)allocates a texture's chain; the previous image is retired.
+    pub fn alloc(
+        &mut self,
+        device: &Arc<Device>,
+        frames: &mut Frames,
+        id: u64,
+        target: TexTarget,
+        size: (u32, u32),
+    ) -> VkResult<()> {
+        let levels = 32 - size.0.max(size.1).max(1).leading_zeros();
+        let desc = ImageDesc {
+            format: TEXTURE_FORMAT,
+            width: size.0.max(1),
+            height: size.1.max(1),
+            levels,
+            layers: if target == TexTarget::Cube { 6 } else { 1 },
+            cube: target == TexTarget::Cube,
+            usage: vk::ImageUsageFlags::SAMPLED
+                | vk::ImageUsageFlags::TRANSFER_DST
+                | vk::ImageUsageFlags::TRANSFER_SRC
+                | vk::ImageUsageFlags::COLOR_ATTACHMENT,
+        };
+        let image = Image::new(device, "texture", desc)?;
+        if let Some(old) = self.images.insert(id, TexImage { image, target }) {
+            frames.retire(old.image);
+        }
+        Ok(())
+    }
+
+    /// Frees a deleted texture once in-flight work is done with it.
+    pub fn delete(&mut self, frames: &mut Frames, id: u64) {
+        if let Some(old) = self.images.remove(&id) {
+            frames.retire(old.image);
+        }
+    }
+
+    /// Number of live texture images (for leak tests).
+    pub fn len(&self) -> usize {
+        self.images.len()
+    }
+
+    /// Whether no texture image is live.
+    pub fn is_empty(&self) -> bool {
+        self.images.is_empty()
+    }
+}
+
+/// Records an upload of tightly packed RGBA8 texels into one level region.
+#[allow(clippy::too_many_arguments)]
+pub fn upload(
+    device: &Arc<Device>,
+    frames: &mut Frames,
+    rings: &mut SlotRings,
+    rec: &Recorder,
+    tex: &mut TexImage,
+    face: u32,
+    level: u32,
+    offset: (u32, u32),
+    size: (u32, u32),
+    data: &[u8],
+) -> VkResult<()> {
+    let (lw, lh) = tex.image.level_extent(level);
+    if level >= tex.image.desc().levels || offset.0 + size.0 > lw || offset.1 + size.1 > lh {
+        log::warn!("ffvk: upload outside the texture's chain ignored");
+        return Ok(());
+    }
+    let at = rings.staging.push(device, frames, data, 16)?;
+    let mut barriers = Vec::new();
+    tex.image.transition(Range::one(level, face), Usage::TransferDst, &mut barriers);
+    rec.barriers(&barriers);
+    let buf = rings.staging.buffer();
+    rec.copy_buffer_to_image(buf, at, &tex.image, level, face, (offset.0 as i32, offset.1 as i32), size);
+    Ok(())
+}
+
+/// Records a GPU mip-chain generation (linear blits, level by level, all faces).
+pub fn generate_mipmaps(rec: &Recorder, tex: &mut TexImage, base: u32, last: u32) {
+    let layers = tex.image.desc().layers;
+    let last = last.min(tex.image.desc().levels - 1);
+    for level in base + 1..=last {
+        let mut barriers = Vec::new();
+        let all = |l| Range { base_level: l, levels: 1, base_layer: 0, layers };
+        tex.image.transition(all(level - 1), Usage::TransferSrc, &mut barriers);
+        tex.image.transition(all(level), Usage::TransferDst, &mut barriers);
+        rec.barriers(&barriers);
+        rec.blit_level(&tex.image, level - 1, level, 0, layers);
+    }
+}

@@ -1,0 +1,137 @@
+//! GLSL → SPIR-V through shaderc (glslang), with `#include` resolved from the `glsl/`
+//! sources and SPIR-V cached by (stage, key).
+//!
+//! The sources are embedded at build time (`include_str!`) so binaries need no files at
+//! run time; `FFVK_GLSL_DIR` overrides them from disk for shader development.
+
+use std::collections::HashMap;
+
+use crate::key::ShaderKey;
+
+/// The GLSL sources shipped with ffvk: (include name, text).
+const SOURCES: &[(&str, &str)] = &[
+    ("ff.vert", include_str!("../../../glsl/ff.vert")),
+    ("ff.frag", include_str!("../../../glsl/ff.frag")),
+    ("common.glsl", include_str!("../../../glsl/common.glsl")),
+    ("texgen_unit.glsl", include_str!("../../../glsl/texgen_unit.glsl")),
+    ("texenv_unit.glsl", include_str!("../../../glsl/texenv_unit.glsl")),
+    ("lighting.glsl", include_str!("../../../glsl/lighting.glsl")),
+];
+
+/// Shader stage.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Stage {
+    /// Vertex shader (`ff.vert`).
+    Vertex,
+    /// Fragment shader (`ff.frag`).
+    Fragment,
+}
+
+/// A failed compilation: names the file and line and carries the defines used.
+#[derive(Debug, thiserror::Error)]
+pub enum ShaderError {
+    /// shaderc could not be initialised.
+    #[error("shaderc (glslang) could not be initialised; install libshaderc-dev glslang-dev")]
+    NoCompiler,
+    /// A GLSL compile error.
+    #[error("GLSL compile error in {file}:{line}: {message}\n--- defines ---\n{defines}")]
+    Compile {
+        /// File of the first error.
+        file: String,
+        /// Line of the first error (0 when unknown).
+        line: u32,
+        /// glslang's message.
+        message: String,
+        /// The injected defines, one per line.
+        defines: String,
+    },
+}
+
+/// Looks up a GLSL source by include name.
+pub fn source(name: &str) -> Option<String> {
+    if let Ok(dir) = std::env::var("FFVK_GLSL_DIR") {
+        if let Ok(s) = std::fs::read_to_string(std::path::Path::new(&dir).join(name)) {
+            return Some(s);
+        }
+    }
+    SOURCES.iter().find(|(n, _)| *n == name).map(|(_, s)| s.to_string())
+}
+
+/// Compiles GLSL for keys and caches the SPIR-V by (stage, key).
+pub struct ShaderCompiler {
+    compiler: shaderc::Compiler,
+    cache: HashMap<(Stage, ShaderKey), std::sync::Arc<[u32]>>,
+}
+
+impl ShaderCompiler {
+    /// Creates the compiler.
+    pub fn new() -> Result<Self, ShaderError> {
+        let compiler = shaderc::Compiler::new().map_err(|_| ShaderError::NoCompiler)?;
+        Ok(Self { compiler, cache: HashMap::new() })
+    }
+
+    /// SPIR-V for a stage and key (cached).
+    pub fn spirv(&mut self, stage: Stage, key: &ShaderKey) -> Result<std::sync::Arc<[u32]>, ShaderError> {
+        if let Some(s) = self.cache.get(&(stage, *key)) {
+            return Ok(s.clone());
+        }
+        let defines = key.defines();
+        let file = match stage {
+            Stage::Vertex => "ff.vert",
+            Stage::Fragment => "ff.frag",
+        };
+        let words: std::sync::Arc<[u32]> = self.compile(file, stage, &defines)?.into();
+        self.cache.insert((stage, *key), words.clone());
+        Ok(words)
+    }
+
+    /// Number of cached modules.
+    pub fn cached(&self) -> usize {
+        self.cache.len()
+    }
+
+    /// Compiles one file with the given defines (no caching).
+    pub fn compile(&self, file: &str, stage: Stage, defines: &[(String, String)]) -> Result<Vec<u32>, ShaderError> {
+        let defines_text = defines.iter().map(|(k, v)| format!("#define {k} {v}")).collect::<Vec<_>>().join("\n");
+        let fail = |file: String, line: u32, message: String| ShaderError::Compile {
+            file,
+            line,
+            message,
+            defines: defines_text.clone(),
+        };
+        let text = source(file).ok_or_else(|| fail(file.into(), 0, "no such GLSL source".into()))?;
+        let mut opts = shaderc::CompileOptions::new().map_err(|_| ShaderError::NoCompiler)?;
+        opts.set_target_env(shaderc::TargetEnv::Vulkan, shaderc::EnvVersion::Vulkan1_3 as u32);
+        opts.set_optimization_level(shaderc::OptimizationLevel::Performance);
+        opts.set_include_callback(|name, _ty, _from, _depth| {
+            source(name)
+                .map(|content| shaderc::ResolvedInclude { resolved_name: name.to_string(), content })
+                .ok_or_else(|| format!("cannot include {name}"))
+        });
+        for (k, v) in defines {
+            opts.add_macro_definition(k, Some(v));
+        }
+        let kind = match stage {
+            Stage::Vertex => shaderc::ShaderKind::Vertex,
+            Stage::Fragment => shaderc::ShaderKind::Fragment,
+        };
+        match self.compiler.compile_into_spirv(&text, kind, file, "main", Some(&opts)) {
+            Ok(a) => Ok(a.as_binary().to_vec()),
+            Err(e) => {
+                let msg = e.to_string();
+                Err(parse_location(&msg)
+                    .map_or_else(|| fail(file.into(), 0, msg.clone()), |(f, l)| fail(f, l, msg.clone())))
+            }
+        }
+    }
+}
+
+/// Extracts `file:line` from glslang's "file:LINE: error: ..." message.
+fn parse_location(msg: &str) -> Option<(String, u32)> {
+    msg.lines().find_map(|l| {
+        let mut parts = l.splitn(3, ':');
+        let file = parts.next()?.trim().to_string();
+        let line = parts.next()?.trim().parse().ok()?;
+        parts.next()?.contains("error").then_some((file, line))
+    })
+}

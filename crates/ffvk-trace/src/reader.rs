@@ -1,0 +1,283 @@
+//! Header and event decoding, pairing enter and leave events into calls.
+
+use std::collections::BTreeMap;
+use std::fs::File;
+use std::io::{BufReader, Read};
+use std::path::Path;
+use std::sync::Arc;
+
+use crate::call::{Arg, Call, CallFlags};
+use crate::container::{Compression, Container};
+use crate::error::{Error, Location, Result, Space};
+use crate::parser::Parser;
+use crate::stream::Stream;
+use crate::value::FunctionSig;
+use crate::Limits;
+
+/// Newest trace format version this reader understands (apitrace 11 writes 6).
+pub const MAX_VERSION: u32 = 6;
+
+const EVENT_ENTER: u8 = 0x00;
+const EVENT_LEAVE: u8 = 0x01;
+
+const CALL_END: u8 = 0x00;
+const CALL_ARG: u8 = 0x01;
+const CALL_RET: u8 = 0x02;
+const CALL_THREAD: u8 = 0x03;
+const CALL_BACKTRACE: u8 = 0x04;
+const CALL_FLAGS: u8 = 0x05;
+
+/// Bit of the `CALL_FLAGS` detail marking tracer-generated calls.
+const TRACE_FLAG_FAKE: u64 = 1 << 0;
+
+/// What the reader does next.
+enum State {
+    /// Decoding events.
+    Events,
+    /// The stream ended (or failed): hand out the calls still waiting for
+    /// their leave event, then the deferred error, if any.
+    Draining(Option<Error>),
+    /// Nothing more to yield.
+    Done,
+}
+
+/// Streaming reader of an apitrace `.trace` file.
+///
+/// Iterating yields one [`Call`] per leave event (in leave order, which for
+/// multi-threaded traces may differ from call-number order).  Calls whose
+/// leave event never arrives are yielded, flagged
+/// [`CallFlags::INCOMPLETE`], when the stream ends.  If the stream is
+/// truncated or corrupt, those pending calls are yielded first and the error
+/// last; the iterator then ends.
+pub struct TraceReader {
+    parser: Parser,
+    semantic_version: u32,
+    properties: Vec<(String, String)>,
+    /// Entered calls waiting for their leave event, by call number.
+    pending: BTreeMap<u32, Call>,
+    next_call_no: u32,
+    state: State,
+    /// Stand-in signature for leave events of unknown calls.
+    unknown_sig: Arc<FunctionSig>,
+}
+
+impl TraceReader {
+    /// Open a trace file with default [`Limits`].
+    pub fn open(path: impl AsRef<Path>) -> Result<Self> {
+        Self::open_with_limits(path, Limits::default())
+    }
+
+    /// Open a trace file with explicit limits.
+    pub fn open_with_limits(path: impl AsRef<Path>, limits: Limits) -> Result<Self> {
+        let io_err = |source| Error::Io { at: Location { call: None, offset: 0, space: Space::File }, source };
+        let file = File::open(path.as_ref()).map_err(io_err)?;
+        let len = file.metadata().map_err(io_err)?.len();
+        Self::new(Box::new(BufReader::new(file)), Some(len), limits)
+    }
+
+    /// Read a trace from any byte source (e.g. an in-memory buffer).
+    /// `file_len`, when known, lets forged chunk lengths be rejected early.
+    pub fn from_reader<R: Read + Send + 'static>(reader: R, file_len: Option<u64>, limits: Limits) -> Result<Self> {
+        Self::new(Box::new(reader), file_len, limits)
+    }
+
+    /// Read a trace held in memory.
+    pub fn from_bytes(bytes: Vec<u8>) -> Result<Self> {
+        let len = bytes.len() as u64;
+        Self::from_reader(std::io::Cursor::new(bytes), Some(len), Limits::default())
+    }
+
+    fn new(file: Box<dyn Read + Send>, file_len: Option<u64>, limits: Limits) -> Result<Self> {
+        let container = Container::new(file, file_len, &limits)?;
+        let mut parser = Parser::new(Stream::new(container), limits);
+
+        let version = parser.stream.uint("trace version")?;
+        let unknown = |semantic| Error::UnknownVersion { version, semantic, max: MAX_VERSION };
+        let version32 = u32::try_from(version).ok().filter(|v| *v <= MAX_VERSION).ok_or_else(|| unknown(None))?;
+        parser.version = version32;
+
+        let mut semantic_version = version32;
+        let mut properties = Vec::new();
+        if version32 >= 6 {
+            let semantic = parser.stream.uint("semantic version")?;
+            // The semantic version can lag behind (a newer writer emitting
+            // an older meaning), never lead.
+            semantic_version =
+                u32::try_from(semantic).ok().filter(|s| *s <= version32).ok_or_else(|| unknown(Some(semantic)))?;
+            loop {
+                let name = parser.stream.string(parser.limits.max_blob_size, "property name")?;
+                if name.is_empty() {
+                    break;
+                }
+                let value = parser.stream.string(parser.limits.max_blob_size, "property value")?;
+                properties
+                    .push((String::from_utf8_lossy(&name).into_owned(), String::from_utf8_lossy(&value).into_owned()));
+            }
+        }
+
+        Ok(TraceReader {
+            parser,
+            semantic_version,
+            properties,
+            pending: BTreeMap::new(),
+            next_call_no: 0,
+            state: State::Events,
+            unknown_sig: Arc::new(FunctionSig { id: u64::MAX, name: Arc::from("<unknown>"), arg_names: Vec::new() }),
+        })
+    }
+
+    /// Trace format version (0 to [`MAX_VERSION`]).
+    pub fn version(&self) -> u32 {
+        self.parser.version
+    }
+
+    /// Semantic version: how calls should be interpreted (equal to
+    /// [`version`](Self::version) before version 6).
+    pub fn semantic_version(&self) -> u32 {
+        self.semantic_version
+    }
+
+    /// Header properties (version 6+), e.g. `process.name`, in trace order.
+    pub fn properties(&self) -> &[(String, String)] {
+        &self.properties
+    }
+
+    /// Value of a header property.
+    pub fn property(&self, name: &str) -> Option<&str> {
+        self.properties.iter().find(|(n, _)| n == name).map(|(_, v)| v.as_str())
+    }
+
+    /// Container compression.
+    pub fn compression(&self) -> Compression {
+        self.parser.stream.container().compression()
+    }
+
+    /// Current offset in the decompressed stream (for progress reporting).
+    pub fn stream_offset(&self) -> u64 {
+        self.parser.stream.offset()
+    }
+
+    /// The next complete (or, at the end, incomplete) call; `Ok(None)` at
+    /// the end of the trace.  After an error, returns `Ok(None)`.
+    pub fn next_call(&mut self) -> Result<Option<Call>> {
+        loop {
+            match &mut self.state {
+                State::Done => return Ok(None),
+                State::Draining(err) => {
+                    if let Some((_, mut call)) = self.pending.pop_first() {
+                        call.flags |= CallFlags::INCOMPLETE;
+                        return Ok(Some(call));
+                    }
+                    let err = err.take();
+                    self.state = State::Done;
+                    return match err {
+                        Some(e) => Err(e),
+                        None => Ok(None),
+                    };
+                }
+                State::Events => match self.event() {
+                    Ok(Some(call)) => return Ok(Some(call)),
+                    Ok(None) => {}
+                    Err(e) => self.state = State::Draining(Some(e)),
+                },
+            }
+        }
+    }
+
+    /// Decode one event; returns a call when a leave event completes one.
+    fn event(&mut self) -> Result<Option<Call>> {
+        self.parser.stream.call = None;
+        let at = self.parser.stream.loc();
+        let Some(kind) = self.parser.stream.try_byte()? else {
+            self.state = State::Draining(None);
+            return Ok(None);
+        };
+        match kind {
+            EVENT_ENTER => {
+                let thread = if self.parser.version >= 4 { self.parser.stream.uint32("thread number")? } else { 0 };
+                let no = self.next_call_no;
+                self.parser.stream.call = Some(no);
+                self.next_call_no =
+                    no.checked_add(1).ok_or_else(|| self.parser.stream.corrupt("more than 2^32 calls"))?;
+                let sig = self.parser.function_sig()?;
+                let mut call = Call::new(no, thread, sig);
+                self.details(&mut call)?;
+                self.pending.insert(no, call);
+                Ok(None)
+            }
+            EVENT_LEAVE => {
+                let no = self.parser.stream.uint32("call number")?;
+                self.parser.stream.call = Some(no);
+                match self.pending.remove(&no) {
+                    Some(mut call) => match self.details(&mut call) {
+                        Ok(()) => Ok(Some(call)),
+                        Err(e) => {
+                            // Keep what the enter event recorded: the call is
+                            // handed out as incomplete before the error.
+                            self.pending.insert(no, call);
+                            Err(e)
+                        }
+                    },
+                    None => {
+                        // apitrace tolerates this too (it happens when a trace
+                        // is cut between an enter and its leave); decode and
+                        // drop the details.
+                        log::warn!("trace: leave event for unknown call {no}");
+                        let mut dummy = Call::new(no, 0, self.unknown_sig.clone());
+                        self.details(&mut dummy)?;
+                        Ok(None)
+                    }
+                }
+            }
+            other => Err(Error::Corrupt { at, what: format!("unknown event type 0x{other:02x}") }),
+        }
+    }
+
+    /// `call_detail*` up to and including the terminator.
+    fn details(&mut self, call: &mut Call) -> Result<()> {
+        let p = &mut self.parser;
+        loop {
+            let at = p.stream.loc();
+            match p.stream.byte("call detail")? {
+                CALL_END => return Ok(()),
+                CALL_ARG => {
+                    let index = p.stream.uint("argument index")?;
+                    let max = u64::from(p.limits.max_args);
+                    if index >= max {
+                        return Err(p.stream.too_large("argument index", index, max));
+                    }
+                    let value = p.value(0)?;
+                    // index < max_args, a u32.
+                    let index = index as usize;
+                    while call.args.len() <= index {
+                        let i = call.args.len();
+                        call.args.push(Arg { name: Arc::from(format!("arg{i}")), value: None });
+                    }
+                    call.args[index].value = Some(value);
+                }
+                CALL_RET => call.ret = Some(p.value(0)?),
+                // Before version 4 the thread came as a detail; accept it in
+                // any version.
+                CALL_THREAD => call.thread = p.stream.uint32("thread number")?,
+                CALL_BACKTRACE => call.backtrace = Some(p.backtrace()?),
+                CALL_FLAGS => {
+                    let flags = p.stream.uint("call flags")?;
+                    if flags & TRACE_FLAG_FAKE != 0 {
+                        call.flags |= CallFlags::FAKE;
+                    }
+                }
+                other => return Err(Error::Corrupt { at, what: format!("unknown call detail 0x{other:02x}") }),
+            }
+        }
+    }
+}
+
+impl Iterator for TraceReader {
+    type Item = Result<Call>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        self.next_call().transpose()
+    }
+}
+
+impl std::iter::FusedIterator for TraceReader {}

@@ -1,0 +1,332 @@
+//! Physical-device choice, the logical device, its queue and the memory allocator.
+//!
+//! lavapipe is chosen by default so results are reproducible everywhere; a real GPU is
+//! selected with `FFVK_DEVICE=gpu` (first non-CPU device) or `FFVK_DEVICE=<name substring>`.
+
+use std::ffi::CStr;
+use std::mem::ManuallyDrop;
+use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
+use std::sync::{Arc, Mutex};
+
+use ash::{ext, khr, vk};
+use gpu_allocator::vulkan::{Allocation, AllocationCreateDesc, AllocationScheme, Allocator, AllocatorCreateDesc};
+use gpu_allocator::MemoryLocation;
+
+use crate::error::{check, VkError, VkResult};
+use crate::instance::Instance;
+
+/// Which physical device to use.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub enum DeviceChoice {
+    /// Mesa's lavapipe (the default; also what `FFVK_DEVICE` unset means).
+    #[default]
+    Lavapipe,
+    /// The first non-CPU device.
+    Gpu,
+    /// The first device whose name contains this text.
+    Named(String),
+}
+
+impl DeviceChoice {
+    /// Reads `FFVK_DEVICE` (`lavapipe`, `gpu`, or a name substring).
+    pub fn from_env() -> Self {
+        match std::env::var("FFVK_DEVICE").ok().as_deref() {
+            None | Some("") | Some("lavapipe") | Some("cpu") => Self::Lavapipe,
+            Some("gpu") => Self::Gpu,
+            Some(name) => Self::Named(name.to_string()),
+        }
+    }
+}
+
+/// Optional device capabilities ffvk uses when present.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Caps {
+    /// VK_EXT_custom_border_color (GL's TEXTURE_BORDER_COLOR).
+    pub custom_border_color: bool,
+    /// VK_EXT_non_seamless_cube_map (GL 2.1 samples cube maps per face).
+    pub non_seamless_cube_map: bool,
+    /// VK_EXT_provoking_vertex with last-vertex mode (GL's flat shading).
+    pub provoking_vertex_last: bool,
+    /// VK_EXT_depth_clip_control (clip z in [-1, 1]).
+    pub depth_clip_control: bool,
+    /// `maxSamplerLodBias`.
+    pub max_sampler_lod_bias: f32,
+    /// `minUniformBufferOffsetAlignment`.
+    pub ubo_align: u64,
+    /// `maxImageDimension2D`.
+    pub max_image_2d: u32,
+}
+
+/// Fault injection for reliability tests.
+#[derive(Default, Debug)]
+pub struct Faults {
+    /// The next N allocations fail with out-of-memory.
+    pub fail_allocations: AtomicU32,
+    /// Every submission reports VK_ERROR_DEVICE_LOST.
+    pub device_lost: AtomicBool,
+}
+
+/// The logical device: owns the ash device, its queue and the allocator.
+pub struct Device {
+    raw: ash::Device,
+    physical: vk::PhysicalDevice,
+    queue: vk::Queue,
+    queue_family: u32,
+    allocator: ManuallyDrop<Mutex<Allocator>>,
+    push_descriptor: khr::push_descriptor::Device,
+    caps: Caps,
+    name: String,
+    /// Fault injection switches.
+    pub faults: Faults,
+    // Last, so the instance outlives the device.
+    instance: Arc<Instance>,
+}
+
+const REQUIRED_EXTS: [&CStr; 1] = [khr::push_descriptor::NAME];
+
+impl Device {
+    /// Picks a physical device and creates the logical device.
+    pub fn new(instance: Arc<Instance>, choice: &DeviceChoice) -> VkResult<Arc<Self>> {
+        let vi = instance.raw();
+        // SAFETY: valid instance.
+        let physicals = unsafe { vi.enumerate_physical_devices() }.map_err(check("vkEnumeratePhysicalDevices"))?;
+        let mut candidates = Vec::new();
+        for &pd in &physicals {
+            // SAFETY: pd comes from this instance.
+            let props = unsafe { vi.get_physical_device_properties(pd) };
+            let name = props.device_name_as_c_str().map(|c| c.to_string_lossy().into_owned()).unwrap_or_default();
+            let is_cpu = props.device_type == vk::PhysicalDeviceType::CPU;
+            let ok = match choice {
+                DeviceChoice::Lavapipe => is_cpu && name.contains("llvmpipe"),
+                DeviceChoice::Gpu => !is_cpu,
+                DeviceChoice::Named(n) => name.contains(n.as_str()),
+            };
+            if ok && props.api_version >= vk::API_VERSION_1_3 {
+                candidates.push((pd, props, name));
+            }
+        }
+        let Some((physical, props, name)) = candidates.into_iter().next() else {
+            return Err(VkError::NoDevice(format!("asked for {choice:?}")));
+        };
+
+        // SAFETY: valid physical device.
+        let ext_props = unsafe { vi.enumerate_device_extension_properties(physical) }
+            .map_err(check("vkEnumerateDeviceExtensionProperties"))?;
+        let has = |n: &CStr| ext_props.iter().any(|e| e.extension_name_as_c_str().ok() == Some(n));
+        for e in REQUIRED_EXTS {
+            if !has(e) {
+                return Err(VkError::MissingFeature("VK_KHR_push_descriptor"));
+            }
+        }
+        let mut exts: Vec<*const std::ffi::c_char> = REQUIRED_EXTS.iter().map(|e| e.as_ptr()).collect();
+        let mut caps = Caps {
+            max_sampler_lod_bias: props.limits.max_sampler_lod_bias,
+            ubo_align: props.limits.min_uniform_buffer_offset_alignment.max(16),
+            max_image_2d: props.limits.max_image_dimension2_d,
+            ..Caps::default()
+        };
+
+        // Query optional features.
+        let mut border = vk::PhysicalDeviceCustomBorderColorFeaturesEXT::default();
+        let mut seamless = vk::PhysicalDeviceNonSeamlessCubeMapFeaturesEXT::default();
+        let mut provoking = vk::PhysicalDeviceProvokingVertexFeaturesEXT::default();
+        let mut clip = vk::PhysicalDeviceDepthClipControlFeaturesEXT::default();
+        let mut f13 = vk::PhysicalDeviceVulkan13Features::default();
+        {
+            let mut f2 = vk::PhysicalDeviceFeatures2::default().push_next(&mut f13);
+            if has(ext::custom_border_color::NAME) {
+                f2 = f2.push_next(&mut border);
+            }
+            if has(ext::non_seamless_cube_map::NAME) {
+                f2 = f2.push_next(&mut seamless);
+            }
+            if has(ext::provoking_vertex::NAME) {
+                f2 = f2.push_next(&mut provoking);
+            }
+            if has(ext::depth_clip_control::NAME) {
+                f2 = f2.push_next(&mut clip);
+            }
+            // SAFETY: valid physical device; the chain borrows locals.
+            unsafe { vi.get_physical_device_features2(physical, &mut f2) };
+        }
+        if f13.dynamic_rendering == 0 || f13.synchronization2 == 0 {
+            return Err(VkError::MissingFeature("dynamicRendering and synchronization2 (Vulkan 1.3)"));
+        }
+        caps.custom_border_color = border.custom_border_colors != 0 && border.custom_border_color_without_format != 0;
+        caps.non_seamless_cube_map = seamless.non_seamless_cube_map != 0;
+        caps.provoking_vertex_last = provoking.provoking_vertex_last != 0;
+        caps.depth_clip_control = clip.depth_clip_control != 0;
+
+        let mut en_border = vk::PhysicalDeviceCustomBorderColorFeaturesEXT::default()
+            .custom_border_colors(true)
+            .custom_border_color_without_format(true);
+        let mut en_seamless = vk::PhysicalDeviceNonSeamlessCubeMapFeaturesEXT::default().non_seamless_cube_map(true);
+        let mut en_provoking = vk::PhysicalDeviceProvokingVertexFeaturesEXT::default().provoking_vertex_last(true);
+        let mut en_clip = vk::PhysicalDeviceDepthClipControlFeaturesEXT::default().depth_clip_control(true);
+        let mut en13 = vk::PhysicalDeviceVulkan13Features::default().dynamic_rendering(true).synchronization2(true);
+        let base = vk::PhysicalDeviceFeatures::default().fill_mode_non_solid(true).wide_lines(false);
+
+        // SAFETY: valid physical device.
+        let families = unsafe { vi.get_physical_device_queue_family_properties(physical) };
+        let queue_family = families
+            .iter()
+            .position(|f| f.queue_flags.contains(vk::QueueFlags::GRAPHICS))
+            .ok_or_else(|| VkError::NoDevice("no graphics queue".into()))? as u32;
+        let prio = [1.0f32];
+        let qinfo = [vk::DeviceQueueCreateInfo::default().queue_family_index(queue_family).queue_priorities(&prio)];
+
+        let mut info = vk::DeviceCreateInfo::default().queue_create_infos(&qinfo).enabled_features(&base);
+        info = info.push_next(&mut en13);
+        if caps.custom_border_color {
+            exts.push(ext::custom_border_color::NAME.as_ptr());
+            info = info.push_next(&mut en_border);
+        }
+        if caps.non_seamless_cube_map {
+            exts.push(ext::non_seamless_cube_map::NAME.as_ptr());
+            info = info.push_next(&mut en_seamless);
+        }
+        if caps.provoking_vertex_last {
+            exts.push(ext::provoking_vertex::NAME.as_ptr());
+            info = info.push_next(&mut en_provoking);
+        }
+        if caps.depth_clip_control {
+            exts.push(ext::depth_clip_control::NAME.as_ptr());
+            info = info.push_next(&mut en_clip);
+        }
+        info = info.enabled_extension_names(&exts);
+        // SAFETY: all pointers in `info` borrow locals alive across the call.
+        let raw = unsafe { vi.create_device(physical, &info, None) }.map_err(check("vkCreateDevice"))?;
+        // SAFETY: family/index exist (one queue requested).
+        let queue = unsafe { raw.get_device_queue(queue_family, 0) };
+        let allocator = Allocator::new(&AllocatorCreateDesc {
+            instance: vi.clone(),
+            device: raw.clone(),
+            physical_device: physical,
+            debug_settings: Default::default(),
+            buffer_device_address: false,
+            allocation_sizes: Default::default(),
+        });
+        let allocator = match allocator {
+            Ok(a) => a,
+            Err(e) => {
+                // SAFETY: nothing was created from the device yet.
+                unsafe { raw.destroy_device(None) };
+                return Err(VkError::OutOfMemory { what: "allocator".into(), detail: e.to_string() });
+            }
+        };
+        let push_descriptor = khr::push_descriptor::Device::new(vi, &raw);
+        log::info!("ffvk: using Vulkan device {name}");
+        Ok(Arc::new(Self {
+            raw,
+            physical,
+            queue,
+            queue_family,
+            allocator: ManuallyDrop::new(Mutex::new(allocator)),
+            push_descriptor,
+            caps,
+            name,
+            faults: Faults::default(),
+            instance,
+        }))
+    }
+
+    /// The device's name (e.g. "llvmpipe (LLVM 15.0.6, 256 bits)").
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Optional capabilities.
+    pub fn caps(&self) -> &Caps {
+        &self.caps
+    }
+
+    /// The instance this device belongs to.
+    pub fn instance(&self) -> &Arc<Instance> {
+        &self.instance
+    }
+
+    /// Whether a format supports the given optimal-tiling features.
+    pub fn format_supports(&self, format: vk::Format, features: vk::FormatFeatureFlags) -> bool {
+        // SAFETY: valid physical device.
+        let p = unsafe { self.instance.raw().get_physical_device_format_properties(self.physical, format) };
+        p.optimal_tiling_features.contains(features)
+    }
+
+    /// Blocks until the device is idle.
+    pub fn wait_idle(&self) -> VkResult<()> {
+        // SAFETY: valid device; no other thread submits (GL contexts are single-threaded).
+        unsafe { self.raw.device_wait_idle() }.map_err(check("vkDeviceWaitIdle"))
+    }
+
+    pub(crate) fn raw(&self) -> &ash::Device {
+        &self.raw
+    }
+
+    pub(crate) fn queue(&self) -> vk::Queue {
+        self.queue
+    }
+
+    pub(crate) fn queue_family(&self) -> u32 {
+        self.queue_family
+    }
+
+    pub(crate) fn push_descriptor(&self) -> &khr::push_descriptor::Device {
+        &self.push_descriptor
+    }
+
+    pub(crate) fn entry(&self) -> &ash::Entry {
+        self.instance.entry()
+    }
+
+    pub(crate) fn allocate(
+        &self,
+        name: &str,
+        requirements: vk::MemoryRequirements,
+        location: MemoryLocation,
+        linear: bool,
+    ) -> VkResult<Allocation> {
+        let injected =
+            self.faults.fail_allocations.fetch_update(Ordering::SeqCst, Ordering::SeqCst, |n| n.checked_sub(1)).is_ok();
+        if injected {
+            return Err(VkError::OutOfMemory { what: name.into(), detail: "injected fault".into() });
+        }
+        let desc = AllocationCreateDesc {
+            name,
+            requirements,
+            location,
+            linear,
+            allocation_scheme: AllocationScheme::GpuAllocatorManaged,
+        };
+        self.allocator
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .allocate(&desc)
+            .map_err(|e| VkError::OutOfMemory { what: name.into(), detail: e.to_string() })
+    }
+
+    pub(crate) fn free(&self, allocation: Allocation) {
+        if let Err(e) = self.allocator.lock().unwrap_or_else(|e| e.into_inner()).free(allocation) {
+            log::error!("ffvk: freeing device memory failed: {e}");
+        }
+    }
+
+    /// Bytes currently allocated from device memory blocks, and blocks (for soak tests).
+    pub fn memory_stats(&self) -> (u64, usize) {
+        let alloc = self.allocator.lock().unwrap_or_else(|e| e.into_inner());
+        let report = alloc.generate_report();
+        (report.total_allocated_bytes, report.blocks.len())
+    }
+}
+
+impl Drop for Device {
+    fn drop(&mut self) {
+        // SAFETY: every object created from this device is owned by a value holding an
+        // Arc<Device>, so all are gone by now; the allocator's blocks are freed before the
+        // device they came from.
+        unsafe {
+            let _ = self.raw.device_wait_idle();
+            ManuallyDrop::drop(&mut self.allocator);
+            self.raw.destroy_device(None);
+        }
+    }
+}

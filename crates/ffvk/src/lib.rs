@@ -1,0 +1,116 @@
+//! **ffvk**: legacy fixed-function OpenGL (1.x–2.1) texturing on Vulkan.
+//!
+//! ```no_run
+//! use ffvk::{gl, ContextExt, Gl};
+//! let mut ctx = ffvk::Context::headless(256, 256).expect("Vulkan");
+//! ctx.clear_color(0.0, 0.0, 0.0, 1.0);
+//! ctx.clear(gl::COLOR_BUFFER_BIT);
+//! ctx.begin(gl::TRIANGLES);
+//! ctx.color3f(1.0, 0.0, 0.0);
+//! ctx.vertex2f(-1.0, -1.0);
+//! ctx.vertex2f(1.0, -1.0);
+//! ctx.vertex2f(0.0, 1.0);
+//! ctx.end();
+//! let png = ffvk::snapshot(&mut ctx, 256, 256);
+//! ```
+//!
+//! Coordinates follow GL: window origin bottom-left, clip z in [−1, 1], counter-clockwise
+//! front faces. Internally GL window row *y* is Vulkan framebuffer row *y* (no Y flip),
+//! which makes Vulkan see mirrored winding (front face CLOCKWISE) and keeps CopyTexImage,
+//! ReadPixels and texture uploads free of row reversal; [`snapshot`] flips to top-first.
+#![warn(missing_docs)]
+
+use std::sync::Arc;
+
+pub use ffvk_gl::consts as gl;
+pub use ffvk_gl::{Gl, GlContext};
+pub use ffvk_render::{Renderer, Stats};
+pub use ffvk_vk::{DeviceChoice, Message, MessageLog, Severity};
+
+/// Errors creating a context.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// Vulkan set-up failed (no driver, no validation layer, ...).
+    #[error(transparent)]
+    Vulkan(#[from] ffvk_vk::VkError),
+    /// Renderer set-up failed (shader compiler, ...).
+    #[error(transparent)]
+    Render(#[from] ffvk_render::RenderError),
+}
+
+/// A GL context rendering with Vulkan.
+pub type Context = GlContext<Renderer>;
+
+/// How to create a context.
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// Framebuffer width.
+    pub width: u32,
+    /// Framebuffer height.
+    pub height: u32,
+    /// Run under VK_LAYER_KHRONOS_validation with synchronization validation. Default:
+    /// on in debug builds or with `FFVK_VALIDATION=1`, off with `FFVK_VALIDATION=0`.
+    pub validation: bool,
+    /// Which device (default: `FFVK_DEVICE`, else lavapipe).
+    pub device: DeviceChoice,
+}
+
+impl Options {
+    /// Defaults for a framebuffer of `width`×`height`.
+    pub fn new(width: u32, height: u32) -> Self {
+        let validation = match std::env::var("FFVK_VALIDATION").ok().as_deref() {
+            Some("0") => false,
+            Some(_) => true,
+            None => cfg!(debug_assertions),
+        };
+        Self { width, height, validation, device: DeviceChoice::from_env() }
+    }
+}
+
+/// Creates a context with its own instance and device.
+pub fn create(opts: &Options) -> Result<Context, Error> {
+    let instance =
+        ffvk_vk::Instance::new(&ffvk_vk::InstanceOptions { validation: opts.validation, extensions: vec![] })?;
+    let device = ffvk_vk::Device::new(Arc::new(instance), &opts.device)?;
+    let renderer = Renderer::new(&device, opts.width.max(1), opts.height.max(1))?;
+    Ok(GlContext::new(renderer))
+}
+
+/// Context creation shortcuts.
+pub trait ContextExt: Sized {
+    /// A headless context with default [`Options`].
+    fn headless(width: u32, height: u32) -> Result<Self, Error>;
+    /// The validation message log (clone it before dropping the context, then check it
+    /// after: leaks are reported at device destruction).
+    fn messages(&self) -> MessageLog;
+}
+
+impl ContextExt for Context {
+    fn headless(width: u32, height: u32) -> Result<Self, Error> {
+        create(&Options::new(width, height))
+    }
+    fn messages(&self) -> MessageLog {
+        self.backend().device().instance().messages()
+    }
+}
+
+/// Reads a `w`×`h` colour buffer as an upright image (top row first), like a screenshot.
+pub fn snapshot<G: Gl + ?Sized>(gl: &mut G, w: u32, h: u32) -> image::RgbaImage {
+    let bottom_first = read_rgba(gl, w, h);
+    flip_rows(w, h, &bottom_first)
+}
+
+/// glReadPixels of RGBA8, bottom-first, with PACK_ALIGNMENT 4 (rows of RGBA8 are aligned).
+pub fn read_rgba<G: Gl + ?Sized>(gl: &mut G, w: u32, h: u32) -> Vec<u8> {
+    gl.read_pixels(0, 0, w as i32, h as i32, gl::RGBA, gl::UNSIGNED_BYTE)
+}
+
+/// Converts bottom-first RGBA8 rows (GL order) into an upright image.
+pub fn flip_rows(w: u32, h: u32, bottom_first: &[u8]) -> image::RgbaImage {
+    let row = w as usize * 4;
+    let mut out = Vec::with_capacity(row * h as usize);
+    for y in (0..h as usize).rev() {
+        out.extend_from_slice(bottom_first.get(y * row..(y + 1) * row).unwrap_or(&vec![0; row]));
+    }
+    image::RgbaImage::from_raw(w, h, out).unwrap_or_else(|| image::RgbaImage::new(w, h))
+}

@@ -1,0 +1,36 @@
+// Per-draw uniform block shared by ff.vert and ff.frag (std140). Must match
+// `DrawUniforms` in crates/ffvk/src/render/uniforms.rs field for field.
+layout(std140, set = 0, binding = 0) uniform Draw {
+    mat4 mvp;
+    mat4 modelview;
+    mat4 normal_matrix;      // inverse transpose of the modelview (upper 3x3 used)
+    mat4 texmat[4];
+    vec4 obj_plane[16];      // [unit * 4 + coord], coord = s, t, r, q
+    vec4 eye_plane[16];      // already multiplied by the inverse modelview of glTexGen time
+    vec4 env_color[4];
+    vec4 light_ambient[8];
+    vec4 light_diffuse[8];
+    vec4 light_specular[8];
+    vec4 light_position[8];  // eye space
+    vec4 light_spot[8];      // xyz: eye-space direction, w: cos(cutoff), -2 for cutoff 180
+    vec4 light_atten[8];     // constant, linear, quadratic, spot exponent
+    vec4 mat_emission[2];    // [0] front, [1] back
+    vec4 mat_ambient[2];
+    vec4 mat_diffuse[2];
+    vec4 mat_specular[2];
+    vec4 mat_shininess;      // x front, y back
+    vec4 scene_ambient;      // GL_LIGHT_MODEL_AMBIENT
+    vec4 misc;               // x alpha-test reference, y rescale-normal factor, z point size
+} u;
+
+// Constants shared with shader keys (crates/ffvk-shadergen/src/key.rs).
+#define TARGET_NONE 0
+#define TARGET_2D 1
+#define TARGET_CUBE 2
+
+#define GEN_OFF 0
+#define GEN_OBJECT 1
+#define GEN_EYE 2
+#define GEN_SPHERE 3
+#define GEN_REFLECTION 4
+#define GEN_NORMAL 5

@@ -1,0 +1,155 @@
+#version 450
+// Fixed-function fragment stage: texture units with the lowered texture environment
+// (GL 2.1 §3.8.13, tables 3.20-3.22), colour sum and the alpha test (§4.1.4).
+#include "common.glsl"
+
+#if FLAT
+#define SHADING flat
+#else
+#define SHADING smooth
+#endif
+layout(location = 0) SHADING in vec4 v_color;
+#if TWO_SIDE_COLOR
+layout(location = 1) SHADING in vec4 v_color_back;
+#endif
+#if SEPARATE_SPECULAR_COLOR
+layout(location = 2) SHADING in vec4 v_spec;
+#if TWO_SIDE_COLOR
+layout(location = 3) SHADING in vec4 v_spec_back;
+#endif
+#endif
+#if U0_TARGET != TARGET_NONE
+layout(location = 4) in vec4 v_tex0;
+#endif
+#if U1_TARGET != TARGET_NONE
+layout(location = 5) in vec4 v_tex1;
+#endif
+#if U2_TARGET != TARGET_NONE
+layout(location = 6) in vec4 v_tex2;
+#endif
+#if U3_TARGET != TARGET_NONE
+layout(location = 7) in vec4 v_tex3;
+#endif
+
+layout(location = 0) out vec4 o_color;
+
+#if U0_TARGET == TARGET_2D
+layout(set = 0, binding = 1) uniform sampler2D tex0;
+#elif U0_TARGET == TARGET_CUBE
+layout(set = 0, binding = 1) uniform samplerCube tex0;
+#endif
+#if U1_TARGET == TARGET_2D
+layout(set = 0, binding = 2) uniform sampler2D tex1;
+#elif U1_TARGET == TARGET_CUBE
+layout(set = 0, binding = 2) uniform samplerCube tex1;
+#endif
+#if U2_TARGET == TARGET_2D
+layout(set = 0, binding = 3) uniform sampler2D tex2;
+#elif U2_TARGET == TARGET_CUBE
+layout(set = 0, binding = 3) uniform samplerCube tex2;
+#endif
+#if U3_TARGET == TARGET_2D
+layout(set = 0, binding = 4) uniform sampler2D tex3;
+#elif U3_TARGET == TARGET_CUBE
+layout(set = 0, binding = 4) uniform samplerCube tex3;
+#endif
+
+void main() {
+#if TWO_SIDE_COLOR
+    vec4 p = gl_FrontFacing ? v_color : v_color_back;
+#else
+    vec4 p = v_color;
+#endif
+    vec4 t;
+
+#define UI 0
+#define U_TARGET U0_TARGET
+#define U_ENV_RGB U0_ENV_RGB
+#define U_ENV_A U0_ENV_A
+#define U_CLAMP U0_CLAMP
+#define U_EXPAND U0_EXPAND
+#define U_SAMPLER tex0
+#define U_TC v_tex0
+#include "texenv_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_ENV_RGB
+#undef U_ENV_A
+#undef U_CLAMP
+#undef U_EXPAND
+#undef U_SAMPLER
+#undef U_TC
+#define UI 1
+#define U_TARGET U1_TARGET
+#define U_ENV_RGB U1_ENV_RGB
+#define U_ENV_A U1_ENV_A
+#define U_CLAMP U1_CLAMP
+#define U_EXPAND U1_EXPAND
+#define U_SAMPLER tex1
+#define U_TC v_tex1
+#include "texenv_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_ENV_RGB
+#undef U_ENV_A
+#undef U_CLAMP
+#undef U_EXPAND
+#undef U_SAMPLER
+#undef U_TC
+#define UI 2
+#define U_TARGET U2_TARGET
+#define U_ENV_RGB U2_ENV_RGB
+#define U_ENV_A U2_ENV_A
+#define U_CLAMP U2_CLAMP
+#define U_EXPAND U2_EXPAND
+#define U_SAMPLER tex2
+#define U_TC v_tex2
+#include "texenv_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_ENV_RGB
+#undef U_ENV_A
+#undef U_CLAMP
+#undef U_EXPAND
+#undef U_SAMPLER
+#undef U_TC
+#define UI 3
+#define U_TARGET U3_TARGET
+#define U_ENV_RGB U3_ENV_RGB
+#define U_ENV_A U3_ENV_A
+#define U_CLAMP U3_CLAMP
+#define U_EXPAND U3_EXPAND
+#define U_SAMPLER tex3
+#define U_TC v_tex3
+#include "texenv_unit.glsl"
+
+#if SEPARATE_SPECULAR_COLOR
+#if TWO_SIDE_COLOR
+    p.rgb = min(p.rgb + (gl_FrontFacing ? v_spec.rgb : v_spec_back.rgb), vec3(1.0));
+#else
+    p.rgb = min(p.rgb + v_spec.rgb, vec3(1.0));
+#endif
+#endif
+
+#if ALPHA_FUNC != 0
+    float ref = u.misc.x;
+    bool pass;
+#if ALPHA_FUNC == 1
+    pass = false;
+#elif ALPHA_FUNC == 2
+    pass = p.a < ref;
+#elif ALPHA_FUNC == 3
+    pass = p.a == ref;
+#elif ALPHA_FUNC == 4
+    pass = p.a <= ref;
+#elif ALPHA_FUNC == 5
+    pass = p.a > ref;
+#elif ALPHA_FUNC == 6
+    pass = p.a != ref;
+#else
+    pass = p.a >= ref;
+#endif
+    if (!pass) discard;
+#endif
+    o_color = p;
+}

@@ -1,0 +1,164 @@
+#version 450
+// Fixed-function vertex stage: transform, per-vertex lighting (GL 2.1 §2.14.1),
+// texgen (§2.11.4) and texture matrices. Specialised per ShaderKey by #defines.
+#include "common.glsl"
+
+// Inputs exist only where the key uses them; ffvk-render binds the same set
+// (ShaderKey::uses_attribute).
+layout(location = 0) in vec4 a_position;
+#if NEEDS_NORMAL
+layout(location = 1) in vec3 a_normal;
+#endif
+layout(location = 2) in vec4 a_color;
+#if U0_USES_TEXCOORD
+layout(location = 3) in vec4 a_tex0;
+#endif
+#if U1_USES_TEXCOORD
+layout(location = 4) in vec4 a_tex1;
+#endif
+#if U2_USES_TEXCOORD
+layout(location = 5) in vec4 a_tex2;
+#endif
+#if U3_USES_TEXCOORD
+layout(location = 6) in vec4 a_tex3;
+#endif
+
+#if FLAT
+#define SHADING flat
+#else
+#define SHADING smooth
+#endif
+// Outputs exist only where the fragment stage reads them (the validation layer warns
+// about unconsumed interface variables).
+layout(location = 0) SHADING out vec4 v_color;
+#if TWO_SIDE_COLOR
+layout(location = 1) SHADING out vec4 v_color_back;
+#endif
+#if SEPARATE_SPECULAR_COLOR
+layout(location = 2) SHADING out vec4 v_spec;
+#if TWO_SIDE_COLOR
+layout(location = 3) SHADING out vec4 v_spec_back;
+#endif
+#endif
+#if U0_TARGET != TARGET_NONE
+layout(location = 4) out vec4 v_tex0;
+#endif
+#if U1_TARGET != TARGET_NONE
+layout(location = 5) out vec4 v_tex1;
+#endif
+#if U2_TARGET != TARGET_NONE
+layout(location = 6) out vec4 v_tex2;
+#endif
+#if U3_TARGET != TARGET_NONE
+layout(location = 7) out vec4 v_tex3;
+#endif
+
+#include "lighting.glsl"
+
+void main() {
+    vec4 eye = u.modelview * a_position;
+    gl_Position = u.mvp * a_position;
+#if POINTS
+    gl_PointSize = u.misc.z;
+#endif
+
+    // Eye-space normal as GL computes it: n·M⁻¹, then NORMALIZE or RESCALE_NORMAL.
+#if NEEDS_NORMAL
+    vec3 n = mat3(u.normal_matrix) * a_normal;
+#if NORMALIZE
+    n = normalize(n);
+#elif RESCALE_NORMAL
+    n = n * u.misc.y;
+#endif
+    // Texgen inputs, shared by every unit.
+    vec3 eye_dir = normalize(eye.xyz);
+    vec3 refl = eye_dir - 2.0 * n * dot(n, eye_dir);
+    float sphere_m = 2.0 * sqrt(refl.x * refl.x + refl.y * refl.y + (refl.z + 1.0) * (refl.z + 1.0));
+#endif
+
+#if LIGHTING
+    vec4 front, front_spec, back, back_spec;
+    light_vertex(eye, n, a_color, front, front_spec, back, back_spec);
+    v_color = front;
+#if TWO_SIDE_COLOR
+    v_color_back = back;
+#endif
+#if SEPARATE_SPECULAR_COLOR
+    v_spec = front_spec;
+#if TWO_SIDE_COLOR
+    v_spec_back = back_spec;
+#endif
+#endif
+#else
+    v_color = a_color;
+#endif
+
+    vec4 tc;
+#define UI 0
+#define U_IN a_tex0
+#define U_OUT v_tex0
+#define U_GEN0 U0_GEN0
+#define U_GEN1 U0_GEN1
+#define U_GEN2 U0_GEN2
+#define U_GEN3 U0_GEN3
+#define U_TEXMAT U0_TEXMAT
+#define U_TARGET U0_TARGET
+#include "texgen_unit.glsl"
+#undef UI
+#undef U_IN
+#undef U_OUT
+#undef U_GEN0
+#undef U_GEN1
+#undef U_GEN2
+#undef U_GEN3
+#undef U_TEXMAT
+#undef U_TARGET
+#define UI 1
+#define U_IN a_tex1
+#define U_OUT v_tex1
+#define U_GEN0 U1_GEN0
+#define U_GEN1 U1_GEN1
+#define U_GEN2 U1_GEN2
+#define U_GEN3 U1_GEN3
+#define U_TEXMAT U1_TEXMAT
+#define U_TARGET U1_TARGET
+#include "texgen_unit.glsl"
+#undef UI
+#undef U_IN
+#undef U_OUT
+#undef U_GEN0
+#undef U_GEN1
+#undef U_GEN2
+#undef U_GEN3
+#undef U_TEXMAT
+#undef U_TARGET
+#define UI 2
+#define U_IN a_tex2
+#define U_OUT v_tex2
+#define U_GEN0 U2_GEN0
+#define U_GEN1 U2_GEN1
+#define U_GEN2 U2_GEN2
+#define U_GEN3 U2_GEN3
+#define U_TEXMAT U2_TEXMAT
+#define U_TARGET U2_TARGET
+#include "texgen_unit.glsl"
+#undef UI
+#undef U_IN
+#undef U_OUT
+#undef U_GEN0
+#undef U_GEN1
+#undef U_GEN2
+#undef U_GEN3
+#undef U_TEXMAT
+#undef U_TARGET
+#define UI 3
+#define U_IN a_tex3
+#define U_OUT v_tex3
+#define U_GEN0 U3_GEN0
+#define U_GEN1 U3_GEN1
+#define U_GEN2 U3_GEN2
+#define U_GEN3 U3_GEN3
+#define U_TEXMAT U3_TEXMAT
+#define U_TARGET U3_TARGET
+#include "texgen_unit.glsl"
+}
