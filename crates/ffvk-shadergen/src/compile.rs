@@ -102,7 +102,9 @@ impl ShaderCompiler {
         let text = source(file).ok_or_else(|| fail(file.into(), 0, "no such GLSL source".into()))?;
         let mut opts = shaderc::CompileOptions::new().map_err(|_| ShaderError::NoCompiler)?;
         opts.set_target_env(shaderc::TargetEnv::Vulkan, shaderc::EnvVersion::Vulkan1_3 as u32);
-        opts.set_optimization_level(shaderc::OptimizationLevel::Performance);
+        // No spirv-opt pass: it would strip unread interface variables, which the
+        // validation layer then reports as unconsumed outputs; the driver optimises anyway.
+        opts.set_optimization_level(shaderc::OptimizationLevel::Zero);
         opts.set_include_callback(|name, _ty, _from, _depth| {
             source(name)
                 .map(|content| shaderc::ResolvedInclude { resolved_name: name.to_string(), content })

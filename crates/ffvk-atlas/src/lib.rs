@@ -1,0 +1,185 @@
+//! `ffvk-atlas`: texture atlas generation for arbitrary triangle meshes.
+//!
+//! Pipeline: [`io`] reads OBJ/STL/PLY/OFF → [`mesh::Mesh`] validates and
+//! builds topology → [`charts`] grows charts (or [`cut`] makes one disc per
+//! component) → [`param`] flattens each chart with LSCM, splitting charts
+//! that would flip or overlap → [`pack`] places charts with rotations on a
+//! texel bitmap → [`metrics`] scores the result independently.
+//!
+//! Degenerate triangles (repeated vertex, area ≤ 1e-14·diag², or height
+//! ≤ 1e-7·longest edge) are not charted: all three corners get the UV of
+//! one of their vertices in an adjacent chart, so they cover no texels and
+//! cannot flip or overlap.
+
+pub mod charts;
+pub mod cut;
+pub mod error;
+pub mod io;
+pub mod layout;
+pub mod mesh;
+pub mod metrics;
+pub mod pack;
+pub mod param;
+pub mod raster;
+pub mod report;
+pub mod solver;
+pub mod topo;
+pub mod vec3;
+
+pub use error::{AtlasError, Result};
+
+use charts::ChartOptions;
+use mesh::Mesh;
+use param::{ChartUv, Method, Mode};
+
+/// Options of [`generate`].
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// Atlas resolution (square).
+    pub resolution: u32,
+    /// Gutter in texels between charts.
+    pub padding: u32,
+    /// Cut every component into a single disc instead of charting.
+    pub single_chart: bool,
+    /// Charting parameters.
+    pub charts: ChartOptions,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options { resolution: 1024, padding: 2, single_chart: false, charts: ChartOptions::default() }
+    }
+}
+
+/// A finished atlas.
+#[derive(Debug, Clone)]
+pub struct Atlas {
+    /// UV per triangle corner, in [0,1]².
+    pub corner_uv: Vec<[[f64; 2]; 3]>,
+    /// Chart id per triangle (u32::MAX for degenerate triangles).
+    pub face_chart: Vec<u32>,
+    /// Number of charts.
+    pub charts: usize,
+    /// Charts flattened by LSCM / planar projection / Tutte.
+    pub methods: [usize; 3],
+    /// Texels per (stretch-scaled) 3D unit chosen by the packer.
+    pub texel_density: f64,
+    /// Packing attempts.
+    pub pack_attempts: usize,
+}
+
+/// Runs charting, parametrization and packing.
+pub fn generate(mesh: &Mesh, opt: &Options) -> Result<Atlas> {
+    if opt.resolution < 8 || opt.resolution > 16384 {
+        return Err(AtlasError::InvalidOption(format!("resolution {} not in 8..=16384", opt.resolution)));
+    }
+    if opt.padding > opt.resolution / 4 {
+        return Err(AtlasError::InvalidOption(format!("padding {} too large", opt.padding)));
+    }
+    let trace = std::env::var_os("FFVK_ATLAS_TRACE").is_some();
+    let t0 = std::time::Instant::now();
+    let (groups, adj) = if opt.single_chart {
+        cut::cut_to_discs(mesh)
+    } else {
+        (charts::build_charts(mesh, &opt.charts), mesh.adj.clone())
+    };
+    if trace {
+        eprintln!("charting {:?}", t0.elapsed());
+    }
+    let mode = if opt.single_chart { Mode::Single } else { Mode::Charts };
+    let mut charts: Vec<ChartUv> = Vec::new();
+    for g in groups {
+        charts.extend(param::parametrize(mesh, &adj, g, mode));
+    }
+    if trace {
+        eprintln!("param {:?} ({} charts)", t0.elapsed(), charts.len());
+    }
+    // Sander et al.: per-chart scale ∝ (stretch energy / area)^(1/4)
+    // minimises the global L2 stretch for a fixed total texture area.
+    let scale: Vec<f64> = charts.iter().map(chart_stretch_scale).collect();
+    let tris: Vec<&[[u32; 3]]> = charts.iter().map(|c| c.topo.corners.as_slice()).collect();
+    let inputs: Vec<pack::ChartInput> = charts.iter().zip(&tris).map(|(c, t)| (c.uv.as_slice(), *t)).collect();
+    let packed = pack::pack(&inputs, &scale, &pack::PackOptions { resolution: opt.resolution, padding: opt.padding })?;
+    if trace {
+        eprintln!("pack {:?} ({} attempts)", t0.elapsed(), packed.attempts);
+    }
+    let nf = mesh.triangles.len();
+    let mut corner_uv = vec![[[0.0; 2]; 3]; nf];
+    let mut face_chart = vec![u32::MAX; nf];
+    // UV of a welded vertex in the first chart that contains it (for
+    // collapsing degenerate triangles onto).
+    let mut vertex_uv: Vec<Option<[f64; 2]>> = vec![None; mesh.positions.len()];
+    let mut methods = [0usize; 3];
+    for (ci, (c, uv)) in charts.iter().zip(&packed.uv).enumerate() {
+        methods[match c.method {
+            Method::Lscm => 0,
+            Method::Planar => 1,
+            Method::Tutte => 2,
+        }] += 1;
+        for (i, &f) in c.topo.faces.iter().enumerate() {
+            face_chart[f as usize] = ci as u32;
+            for k in 0..3 {
+                let p = uv[c.topo.corners[i][k] as usize];
+                corner_uv[f as usize][k] = p;
+                vertex_uv[mesh.wv(f as usize, k) as usize].get_or_insert(p);
+            }
+        }
+    }
+    for f in 0..nf {
+        if face_chart[f] == u32::MAX {
+            let p = (0..3).find_map(|k| vertex_uv[mesh.wv(f, k) as usize]).unwrap_or([0.0, 0.0]);
+            corner_uv[f] = [p; 3];
+        }
+    }
+    Ok(Atlas {
+        corner_uv,
+        face_chart,
+        charts: charts.len(),
+        methods,
+        texel_density: packed.texel_density,
+        pack_attempts: packed.attempts,
+    })
+}
+
+/// (E / A)^(1/4) where E is the chart's L2 stretch energy and A its area.
+fn chart_stretch_scale(c: &ChartUv) -> f64 {
+    let (mut e, mut a) = (0.0, 0.0);
+    for t in &c.topo.corners {
+        let q = t.map(|v| c.topo.pos[v as usize]);
+        let p = t.map(|v| c.uv[v as usize]);
+        let a2 = vec3::area2(p[0], p[1], p[2]);
+        let a3 = 0.5 * vec3::norm(vec3::cross(vec3::sub(q[1], q[0]), vec3::sub(q[2], q[0])));
+        if a2 <= 0.0 || a3 <= 0.0 {
+            continue;
+        }
+        let comb =
+            |c1: f64, c2: f64, c3: f64| [0, 1, 2].map(|d| (q[0][d] * c1 + q[1][d] * c2 + q[2][d] * c3) / (2.0 * a2));
+        let ss = comb(p[1][1] - p[2][1], p[2][1] - p[0][1], p[0][1] - p[1][1]);
+        let st = comb(p[2][0] - p[1][0], p[0][0] - p[2][0], p[1][0] - p[0][0]);
+        e += a3 * 0.5 * (vec3::dot(ss, ss) + vec3::dot(st, st));
+        a += a3;
+    }
+    if e > 0.0 && a > 0.0 {
+        (e / a).powf(0.25)
+    } else {
+        1.0
+    }
+}
+
+/// Mip levels whose footprint stays separated: padding p protects level l
+/// while p / 2^l ≥ 1, i.e. levels 0..=floor(log2 p).  None for p = 0.
+pub fn protected_mip_levels(padding: u32) -> Option<u32> {
+    (padding > 0).then(|| 31 - padding.leading_zeros())
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn mip_protection_rule() {
+        assert_eq!(super::protected_mip_levels(0), None);
+        assert_eq!(super::protected_mip_levels(1), Some(0));
+        assert_eq!(super::protected_mip_levels(2), Some(1));
+        assert_eq!(super::protected_mip_levels(7), Some(2));
+        assert_eq!(super::protected_mip_levels(8), Some(3));
+    }
+}
