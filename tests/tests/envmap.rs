@@ -1,0 +1,430 @@
+//! Issue 5: texgen, cube maps, glCopyTexImage2D and environment mapping, each scene
+//! rendered by ffvk and real GL (llvmpipe).
+
+use ffvk::{gl, Gl};
+use ffvk_tests::*;
+
+const W: u32 = 128;
+const H: u32 = 128;
+
+/// A UV sphere of radius `r` with normals, as legacy code draws it (quad strips).
+fn sphere(g: &mut dyn Gl, r: f32, slices: u32, stacks: u32) {
+    use std::f32::consts::PI;
+    for i in 0..stacks {
+        let (t0, t1) = (PI * i as f32 / stacks as f32, PI * (i + 1) as f32 / stacks as f32);
+        g.begin(gl::QUAD_STRIP);
+        for j in 0..=slices {
+            let p = 2.0 * PI * j as f32 / slices as f32;
+            for t in [t0, t1] {
+                let (x, y, z) = (t.sin() * p.cos(), t.cos(), t.sin() * p.sin());
+                g.normal3f(x, y, z);
+                g.vertex3f(r * x, r * y, r * z);
+            }
+        }
+        g.end();
+    }
+}
+
+fn ortho_sphere_view(g: &mut dyn Gl) {
+    g.clear_color(0.1, 0.1, 0.1, 1.0);
+    g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+    g.enable(gl::DEPTH_TEST);
+    g.matrix_mode(gl::PROJECTION);
+    g.load_identity();
+    g.ortho(-10.0, 10.0, -10.0, 10.0, -10.0, 10.0);
+    g.matrix_mode(gl::MODELVIEW);
+    g.load_identity();
+}
+
+fn checker_texture(g: &mut dyn Gl, size: u32, cell: u32) {
+    let t = g.gen_textures(1)[0];
+    g.bind_texture(gl::TEXTURE_2D, t);
+    let mut v = Vec::new();
+    for y in 0..size {
+        for x in 0..size {
+            let on = ((x / cell) + (y / cell)) % 2 == 0;
+            v.extend_from_slice(if on { &[0, 200, 0, 255] } else { &[0, 0, 220, 255] });
+        }
+    }
+    g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, size as i32, size as i32, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&v));
+    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
+    g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+    g.enable(gl::TEXTURE_2D);
+}
+
+#[test]
+fn texgen_object_eye_and_sphere_on_a_sphere() {
+    // piglit gl-1.0-texgen's three passes (planes and checker as there).
+    for mode in [gl::SPHERE_MAP, gl::OBJECT_LINEAR, gl::EYE_LINEAR] {
+        let scene = move |g: &mut dyn Gl| {
+            ortho_sphere_view(g);
+            checker_texture(g, 256, 2);
+            for coord in [gl::S, gl::T] {
+                g.tex_gen_i(coord, gl::TEXTURE_GEN_MODE, mode as i32);
+            }
+            let (s, t) = if mode == gl::OBJECT_LINEAR {
+                ([0.0, 0.05, 0.0, 1.5], [0.05, 0.0, 0.0, 1.0])
+            } else {
+                ([0.0, 0.05, 0.0, 1.0], [0.05, 0.0, 0.0, 1.0])
+            };
+            let pname = if mode == gl::OBJECT_LINEAR { gl::OBJECT_PLANE } else { gl::EYE_PLANE };
+            if mode != gl::SPHERE_MAP {
+                g.tex_gen_fv(gl::S, pname, &s);
+                g.tex_gen_fv(gl::T, pname, &t);
+            }
+            g.enable(gl::TEXTURE_GEN_S);
+            g.enable(gl::TEXTURE_GEN_T);
+            sphere(g, 9.9, 32, 16);
+        };
+        judge(&format!("texgen_{mode:x}"), 50, 50, Tolerance::DEFAULT, &scene);
+    }
+}
+
+#[test]
+fn eye_plane_uses_the_modelview_of_specification_time() {
+    let scene = |g: &mut dyn Gl| {
+        ortho_sphere_view(g);
+        checker_texture(g, 64, 4);
+        g.push_matrix();
+        g.translate_f(2.0, 1.0, 0.0);
+        g.rotate_f(30.0, 0.0, 0.0, 1.0);
+        g.scale_f(1.5, 0.5, 1.0);
+        g.tex_gen_i(gl::S, gl::TEXTURE_GEN_MODE, gl::EYE_LINEAR as i32);
+        g.tex_gen_i(gl::T, gl::TEXTURE_GEN_MODE, gl::EYE_LINEAR as i32);
+        g.tex_gen_fv(gl::S, gl::EYE_PLANE, &[0.1, 0.0, 0.0, 0.5]);
+        g.tex_gen_fv(gl::T, gl::EYE_PLANE, &[0.0, 0.1, 0.02, 0.5]);
+        g.pop_matrix();
+        g.rotate_f(-20.0, 0.0, 1.0, 0.0);
+        g.enable(gl::TEXTURE_GEN_S);
+        g.enable(gl::TEXTURE_GEN_T);
+        g.begin(gl::QUADS);
+        g.vertex2f(-9.0, -9.0);
+        g.vertex2f(9.0, -9.0);
+        g.vertex2f(9.0, 9.0);
+        g.vertex2f(-9.0, 9.0);
+        g.end();
+    };
+    judge("texgen_eye_plane_time", W, H, Tolerance::DEFAULT, &scene);
+}
+
+/// Face colours and a marker in the lower-left texel quadrant, so flips and swaps show.
+const FACE_COLORS: [[u8; 4]; 6] =
+    [[255, 0, 0, 255], [0, 255, 255, 255], [0, 255, 0, 255], [255, 0, 255, 255], [0, 0, 255, 255], [255, 255, 0, 255]];
+
+fn cube_map(g: &mut dyn Gl, size: u32, filter: u32) -> u32 {
+    let t = g.gen_textures(1)[0];
+    g.bind_texture(gl::TEXTURE_CUBE_MAP, t);
+    for (f, c) in FACE_COLORS.iter().enumerate() {
+        let mut v = Vec::new();
+        for y in 0..size {
+            for x in 0..size {
+                let marker = x < size / 2 && y < size / 4;
+                v.extend_from_slice(if marker { &[255, 255, 255, 255] } else { c });
+            }
+        }
+        g.tex_image_2d(
+            gl::TEXTURE_CUBE_MAP_POSITIVE_X + f as u32,
+            0,
+            gl::RGBA as i32,
+            size as i32,
+            size as i32,
+            0,
+            gl::RGBA,
+            gl::UNSIGNED_BYTE,
+            Some(&v),
+        );
+    }
+    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, filter as i32);
+    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MAG_FILTER, filter as i32);
+    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_S, gl::CLAMP_TO_EDGE as i32);
+    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_T, gl::CLAMP_TO_EDGE as i32);
+    t
+}
+
+#[test]
+fn reflection_and_normal_map_on_a_sphere_with_a_marked_cube_map() {
+    for mode in [gl::REFLECTION_MAP, gl::NORMAL_MAP] {
+        for texmat in [false, true] {
+            for filter in [gl::NEAREST, gl::LINEAR] {
+                let scene = move |g: &mut dyn Gl| {
+                    g.clear_color(0.1, 0.1, 0.1, 1.0);
+                    g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+                    g.enable(gl::DEPTH_TEST);
+                    g.matrix_mode(gl::PROJECTION);
+                    g.load_identity();
+                    g.glu_perspective(40.0, 1.0, 1.0, 20.0);
+                    g.matrix_mode(gl::MODELVIEW);
+                    g.load_identity();
+                    g.glu_look_at(1.0, 2.0, 6.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
+                    cube_map(g, 16, filter);
+                    g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+                    for c in [gl::S, gl::T, gl::R] {
+                        g.tex_gen_i(c, gl::TEXTURE_GEN_MODE, mode as i32);
+                    }
+                    g.enable(gl::TEXTURE_GEN_S);
+                    g.enable(gl::TEXTURE_GEN_T);
+                    g.enable(gl::TEXTURE_GEN_R);
+                    g.enable(gl::TEXTURE_CUBE_MAP);
+                    if texmat {
+                        g.matrix_mode(gl::TEXTURE);
+                        g.scale_f(-1.0, -1.0, -1.0);
+                        g.matrix_mode(gl::MODELVIEW);
+                    }
+                    g.enable(gl::NORMALIZE);
+                    sphere(g, 1.5, 48, 24);
+                };
+                judge(&format!("cube_{mode:x}_texmat{texmat}_{filter:x}"), W, H, Tolerance::DEFAULT, &scene);
+            }
+        }
+    }
+}
+
+#[test]
+fn explicit_cube_coordinates_hit_each_face_the_right_way_up() {
+    // glean texCube part 1: a quad per face with glTexCoord3f at ±0.99 (piglit's corners).
+    let scene = |g: &mut dyn Gl| {
+        g.clear(gl::COLOR_BUFFER_BIT);
+        g.matrix_mode(gl::PROJECTION);
+        g.load_identity();
+        g.ortho(0.0, 6.0, 0.0, 1.0, -1.0, 1.0);
+        cube_map(g, 8, gl::NEAREST);
+        g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+        g.enable(gl::TEXTURE_CUBE_MAP);
+        // Per face: the direction of texel (s,t) for the corners (0,0),(1,0),(1,1),(0,1).
+        let corner = |f: usize, s: f32, t: f32| -> [f32; 3] {
+            let (sc, tc) = (2.0 * s - 1.0, 2.0 * t - 1.0);
+            let (sc, tc) = (sc * 0.99, tc * 0.99);
+            match f {
+                0 => [1.0, -tc, -sc],
+                1 => [-1.0, -tc, sc],
+                2 => [sc, 1.0, tc],
+                3 => [sc, -1.0, -tc],
+                4 => [sc, -tc, 1.0],
+                _ => [-sc, -tc, -1.0],
+            }
+        };
+        for f in 0..6 {
+            g.begin(gl::QUADS);
+            for (s, t) in [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)] {
+                let [x, y, z] = corner(f, s, t);
+                g.tex_coord3f(x, y, z);
+                g.vertex2f(f as f32 + s, t);
+            }
+            g.end();
+        }
+    };
+    let (ours, _) = judge("cube_explicit_faces", 192, 32, Tolerance::DEFAULT, &scene);
+    for (f, c) in FACE_COLORS.iter().enumerate() {
+        // Lower-left quadrant holds the white marker (texel rows t < 1/4, s < 1/2).
+        assert_color(&format!("face {f} marker"), probe(&ours, f as u32 * 32 + 4, 2), [255, 255, 255, 255], 1);
+        assert_color(&format!("face {f} colour"), probe(&ours, f as u32 * 32 + 24, 24), *c, 1);
+    }
+}
+
+#[test]
+fn normalization_cube_map_with_nearest() {
+    let scene = |g: &mut dyn Gl| {
+        g.clear(gl::COLOR_BUFFER_BIT);
+        g.matrix_mode(gl::PROJECTION);
+        g.load_identity();
+        g.ortho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0);
+        let t = g.gen_textures(1)[0];
+        g.bind_texture(gl::TEXTURE_CUBE_MAP, t);
+        let n = 16;
+        for f in 0..6u32 {
+            let mut v = Vec::new();
+            for y in 0..n {
+                for x in 0..n {
+                    let (sc, tc) = (2.0 * (x as f32 + 0.5) / n as f32 - 1.0, 2.0 * (y as f32 + 0.5) / n as f32 - 1.0);
+                    let d = match f {
+                        0 => [1.0, -tc, -sc],
+                        1 => [-1.0, -tc, sc],
+                        2 => [sc, 1.0, tc],
+                        3 => [sc, -1.0, -tc],
+                        4 => [sc, -tc, 1.0],
+                        _ => [-sc, -tc, -1.0],
+                    };
+                    let l = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+                    v.extend(d.iter().map(|c| ((c / l * 0.5 + 0.5) * 255.0).round() as u8));
+                }
+            }
+            g.pixel_store_i(gl::UNPACK_ALIGNMENT, 1);
+            g.tex_image_2d(gl::TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, gl::RGB as i32, n, n, 0, gl::RGB, gl::UNSIGNED_BYTE, Some(&v));
+        }
+        g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+        g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
+        g.enable(gl::TEXTURE_CUBE_MAP);
+        g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+        // Unnormalised directions across the quad: the map returns unit vectors.
+        g.begin(gl::QUADS);
+        for (x, y) in [(-1.0f32, -1.0f32), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+            g.tex_coord3f(3.0 * x, 2.0 * y, 1.0);
+            g.vertex2f(x, y);
+        }
+        g.end();
+    };
+    judge("cube_normalization", 64, 64, Tolerance::DEFAULT, &scene);
+}
+
+/// Draws the scene around the origin that the dynamic cube map captures.
+fn environment(g: &mut dyn Gl) {
+    let cubes: [([f32; 3], [f32; 3]); 6] = [
+        ([3.0, 0.0, 0.0], [1.0, 0.2, 0.2]),
+        ([-3.0, 0.0, 0.0], [0.2, 1.0, 1.0]),
+        ([0.0, 3.0, 0.0], [0.2, 1.0, 0.2]),
+        ([0.0, -3.0, 0.0], [1.0, 0.2, 1.0]),
+        ([0.0, 0.0, 3.0], [0.2, 0.2, 1.0]),
+        ([0.0, 0.0, -3.0], [1.0, 1.0, 0.2]),
+    ];
+    for (p, c) in cubes {
+        g.push_matrix();
+        g.translate_f(p[0], p[1], p[2]);
+        g.rotate_f(30.0, 1.0, 1.0, 0.0);
+        let s = 0.7;
+        let faces: [[[f32; 3]; 4]; 6] = [
+            [[s, -s, -s], [s, s, -s], [s, s, s], [s, -s, s]],
+            [[-s, -s, s], [-s, s, s], [-s, s, -s], [-s, -s, -s]],
+            [[-s, s, -s], [-s, s, s], [s, s, s], [s, s, -s]],
+            [[-s, -s, -s], [s, -s, -s], [s, -s, s], [-s, -s, s]],
+            [[-s, -s, s], [s, -s, s], [s, s, s], [-s, s, s]],
+            [[s, -s, -s], [-s, -s, -s], [-s, s, -s], [s, s, -s]],
+        ];
+        g.begin(gl::QUADS);
+        for (i, f) in faces.iter().enumerate() {
+            let k = 0.6 + 0.08 * i as f32;
+            g.color3f(c[0] * k, c[1] * k, c[2] * k);
+            for v in f {
+                g.vertex3f(v[0], v[1], v[2]);
+            }
+        }
+        g.end();
+        g.pop_matrix();
+    }
+}
+
+/// The slides' 7-pass dynamic cube map, line for line (cm_size 64 here).
+fn dynamic_cube_scene(g: &mut dyn Gl, cm: i32) {
+    let dirs: [([f64; 3], [f64; 3], u32); 6] = [
+        ([1.0, 0.0, 0.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_POSITIVE_X),
+        ([-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_NEGATIVE_X),
+        ([0.0, 0.0, -1.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_NEGATIVE_Z),
+        ([0.0, 0.0, 1.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_POSITIVE_Z),
+        ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0], gl::TEXTURE_CUBE_MAP_POSITIVE_Y),
+        ([0.0, -1.0, 0.0], [0.0, 0.0, -1.0], gl::TEXTURE_CUBE_MAP_NEGATIVE_Y),
+    ];
+    let tex = g.gen_textures(1)[0];
+    g.bind_texture(gl::TEXTURE_CUBE_MAP, tex);
+    g.enable(gl::DEPTH_TEST);
+    for (dir, up, face) in dirs {
+        g.clear_color(0.3, 0.3, 0.35, 1.0);
+        g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+        g.viewport(0, 0, cm, cm);
+        g.matrix_mode(gl::PROJECTION);
+        g.load_identity();
+        g.glu_perspective(90.0, 1.0, 0.1, 20.0);
+        g.matrix_mode(gl::MODELVIEW);
+        g.load_identity();
+        g.glu_look_at(0.0, 0.0, 0.0, dir[0], dir[1], dir[2], up[0], up[1], up[2]);
+        environment(g);
+        g.copy_tex_image_2d(face, 0, gl::RGB, 0, 0, cm, cm, 0);
+    }
+    // 7th pass: the mirror sphere from the viewpoint.
+    g.clear_color(0.0, 0.0, 0.0, 1.0);
+    g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+    g.viewport(0, 0, W as i32, H as i32);
+    g.matrix_mode(gl::PROJECTION);
+    g.load_identity();
+    g.glu_perspective(50.0, 1.0, 0.5, 30.0);
+    g.matrix_mode(gl::MODELVIEW);
+    g.load_identity();
+    g.glu_look_at(0.0, 1.0, 7.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
+    environment(g);
+    g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
+    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_S, gl::CLAMP as i32);
+    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_T, gl::CLAMP as i32);
+    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
+    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+    for c in [gl::S, gl::T, gl::R] {
+        g.tex_gen_i(c, gl::TEXTURE_GEN_MODE, gl::REFLECTION_MAP as i32);
+    }
+    g.enable(gl::TEXTURE_GEN_S);
+    g.enable(gl::TEXTURE_GEN_T);
+    g.enable(gl::TEXTURE_GEN_R);
+    g.enable(gl::TEXTURE_CUBE_MAP);
+    g.color3f(1.0, 1.0, 1.0);
+    sphere(g, 1.8, 48, 24);
+    g.disable(gl::TEXTURE_GEN_S);
+    g.disable(gl::TEXTURE_GEN_T);
+    g.disable(gl::TEXTURE_GEN_R);
+    g.disable(gl::TEXTURE_CUBE_MAP);
+}
+
+#[test]
+fn dynamic_cube_map_seven_passes() {
+    judge("dynamic_cube_7pass", W, H, Tolerance::DEFAULT, &|g| dynamic_cube_scene(g, 64));
+}
+
+#[test]
+fn copy_tex_image_into_2d_and_every_cube_face() {
+    let scene = |g: &mut dyn Gl| {
+        g.matrix_mode(gl::PROJECTION);
+        g.load_identity();
+        g.ortho(0.0, 1.0, 0.0, 1.0, -1.0, 1.0);
+        // Source: four coloured quadrants with a gradient.
+        g.begin(gl::QUADS);
+        g.color3f(1.0, 0.0, 0.0);
+        g.vertex2f(0.0, 0.0);
+        g.color3f(0.0, 1.0, 0.0);
+        g.vertex2f(1.0, 0.0);
+        g.color3f(0.0, 0.0, 1.0);
+        g.vertex2f(1.0, 1.0);
+        g.color4f(1.0, 1.0, 1.0, 0.5);
+        g.vertex2f(0.0, 1.0);
+        g.end();
+        let t2 = g.gen_textures(1)[0];
+        g.bind_texture(gl::TEXTURE_2D, t2);
+        g.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA, 8, 4, 32, 24, 0);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+        let tc = g.gen_textures(1)[0];
+        g.bind_texture(gl::TEXTURE_CUBE_MAP, tc);
+        for f in 0..6 {
+            let internal = [gl::RGB, gl::RGBA, gl::LUMINANCE, gl::LUMINANCE_ALPHA, gl::RGB, gl::INTENSITY][f];
+            g.copy_tex_image_2d(gl::TEXTURE_CUBE_MAP_POSITIVE_X + f as u32, 0, internal, 4 * f as i32, 2 * f as i32, 16, 16, 0);
+        }
+        g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+        g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
+        // Draw them back over a cleared framebuffer.
+        g.clear_color(0.0, 0.0, 0.0, 0.0);
+        g.clear(gl::COLOR_BUFFER_BIT);
+        g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+        g.enable(gl::TEXTURE_2D);
+        g.begin(gl::QUADS);
+        for (s, t) in [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)] {
+            g.tex_coord2f(s, t);
+            g.vertex2f(s * 0.4, 0.5 + t * 0.5);
+        }
+        g.end();
+        g.disable(gl::TEXTURE_2D);
+        g.enable(gl::TEXTURE_CUBE_MAP);
+        for f in 0..6usize {
+            let x0 = f as f32 / 6.0;
+            g.begin(gl::QUADS);
+            for (s, t) in [(0.0f32, 0.0f32), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)] {
+                let (sc, tc) = ((2.0 * s - 1.0) * 0.99, (2.0 * t - 1.0) * 0.99);
+                let d = match f {
+                    0 => [1.0, -tc, -sc],
+                    1 => [-1.0, -tc, sc],
+                    2 => [sc, 1.0, tc],
+                    3 => [sc, -1.0, -tc],
+                    4 => [sc, -tc, 1.0],
+                    _ => [-sc, -tc, -1.0],
+                };
+                g.tex_coord3f(d[0], d[1], d[2]);
+                g.vertex2f(x0 + s / 6.0, t * 0.45);
+            }
+            g.end();
+        }
+    };
+    judge("copyteximage_2d_and_faces", 96, 64, Tolerance::DEFAULT, &scene);
+}
