@@ -46,7 +46,17 @@ fn checker_texture(g: &mut dyn Gl, size: u32, cell: u32) {
             v.extend_from_slice(if on { &[0, 200, 0, 255] } else { &[0, 0, 220, 255] });
         }
     }
-    g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, size as i32, size as i32, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&v));
+    g.tex_image_2d(
+        gl::TEXTURE_2D,
+        0,
+        gl::RGBA as i32,
+        size as i32,
+        size as i32,
+        0,
+        gl::RGBA,
+        gl::UNSIGNED_BYTE,
+        Some(&v),
+    );
     g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
     g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
     g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
@@ -250,7 +260,17 @@ fn normalization_cube_map_with_nearest() {
                 }
             }
             g.pixel_store_i(gl::UNPACK_ALIGNMENT, 1);
-            g.tex_image_2d(gl::TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, gl::RGB as i32, n, n, 0, gl::RGB, gl::UNSIGNED_BYTE, Some(&v));
+            g.tex_image_2d(
+                gl::TEXTURE_CUBE_MAP_POSITIVE_X + f,
+                0,
+                gl::RGB as i32,
+                n,
+                n,
+                0,
+                gl::RGB,
+                gl::UNSIGNED_BYTE,
+                Some(&v),
+            );
         }
         g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
         g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
@@ -390,7 +410,16 @@ fn copy_tex_image_into_2d_and_every_cube_face() {
         g.bind_texture(gl::TEXTURE_CUBE_MAP, tc);
         for f in 0..6 {
             let internal = [gl::RGB, gl::RGBA, gl::LUMINANCE, gl::LUMINANCE_ALPHA, gl::RGB, gl::INTENSITY][f];
-            g.copy_tex_image_2d(gl::TEXTURE_CUBE_MAP_POSITIVE_X + f as u32, 0, internal, 4 * f as i32, 2 * f as i32, 16, 16, 0);
+            g.copy_tex_image_2d(
+                gl::TEXTURE_CUBE_MAP_POSITIVE_X + f as u32,
+                0,
+                internal,
+                4 * f as i32,
+                2 * f as i32,
+                16,
+                16,
+                0,
+            );
         }
         g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
         g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
@@ -427,4 +456,129 @@ fn copy_tex_image_into_2d_and_every_cube_face() {
         }
     };
     judge("copyteximage_2d_and_faces", 96, 64, Tolerance::DEFAULT, &scene);
+}
+
+/// The direct path: each face rendered straight into the cube through a framebuffer object
+/// (glFramebufferTexture2D on the face), then the same 7th pass.
+fn dynamic_cube_scene_fbo(g: &mut dyn Gl, cm: i32) {
+    let tex = g.gen_textures(1)[0];
+    g.bind_texture(gl::TEXTURE_CUBE_MAP, tex);
+    for f in 0..6 {
+        g.tex_image_2d(
+            gl::TEXTURE_CUBE_MAP_POSITIVE_X + f,
+            0,
+            gl::RGB as i32,
+            cm,
+            cm,
+            0,
+            gl::RGB,
+            gl::UNSIGNED_BYTE,
+            None,
+        );
+    }
+    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+    let fbo = g.gen_framebuffers(1)[0];
+    let rb = g.gen_renderbuffers(1)[0];
+    g.bind_renderbuffer(gl::RENDERBUFFER, rb);
+    g.renderbuffer_storage(gl::RENDERBUFFER, gl::DEPTH_COMPONENT24, cm, cm);
+    g.bind_framebuffer(gl::FRAMEBUFFER, fbo);
+    g.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::DEPTH_ATTACHMENT, gl::RENDERBUFFER, rb);
+    let dirs: [([f64; 3], [f64; 3], u32); 6] = [
+        ([1.0, 0.0, 0.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_POSITIVE_X),
+        ([-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_NEGATIVE_X),
+        ([0.0, 0.0, -1.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_NEGATIVE_Z),
+        ([0.0, 0.0, 1.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_POSITIVE_Z),
+        ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0], gl::TEXTURE_CUBE_MAP_POSITIVE_Y),
+        ([0.0, -1.0, 0.0], [0.0, 0.0, -1.0], gl::TEXTURE_CUBE_MAP_NEGATIVE_Y),
+    ];
+    g.enable(gl::DEPTH_TEST);
+    for (dir, up, face) in dirs {
+        g.framebuffer_texture_2d(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, face, tex, 0);
+        assert_eq!(g.check_framebuffer_status(gl::FRAMEBUFFER), gl::FRAMEBUFFER_COMPLETE);
+        g.clear_color(0.3, 0.3, 0.35, 1.0);
+        g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+        g.viewport(0, 0, cm, cm);
+        g.matrix_mode(gl::PROJECTION);
+        g.load_identity();
+        g.glu_perspective(90.0, 1.0, 0.1, 20.0);
+        g.matrix_mode(gl::MODELVIEW);
+        g.load_identity();
+        g.glu_look_at(0.0, 0.0, 0.0, dir[0], dir[1], dir[2], up[0], up[1], up[2]);
+        environment(g);
+    }
+    g.bind_framebuffer(gl::FRAMEBUFFER, 0);
+    g.clear_color(0.0, 0.0, 0.0, 1.0);
+    g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+    g.viewport(0, 0, W as i32, H as i32);
+    g.matrix_mode(gl::PROJECTION);
+    g.load_identity();
+    g.glu_perspective(50.0, 1.0, 0.5, 30.0);
+    g.matrix_mode(gl::MODELVIEW);
+    g.load_identity();
+    g.glu_look_at(0.0, 1.0, 7.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
+    environment(g);
+    g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
+    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_S, gl::CLAMP as i32);
+    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_T, gl::CLAMP as i32);
+    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
+    for c in [gl::S, gl::T, gl::R] {
+        g.tex_gen_i(c, gl::TEXTURE_GEN_MODE, gl::REFLECTION_MAP as i32);
+    }
+    g.enable(gl::TEXTURE_GEN_S);
+    g.enable(gl::TEXTURE_GEN_T);
+    g.enable(gl::TEXTURE_GEN_R);
+    g.enable(gl::TEXTURE_CUBE_MAP);
+    g.color3f(1.0, 1.0, 1.0);
+    sphere(g, 1.8, 48, 24);
+    g.delete_framebuffers(&[fbo]);
+    g.delete_renderbuffers(&[rb]);
+}
+
+#[test]
+fn dynamic_cube_map_direct_path_matches_real_gl_and_the_copy_path() {
+    let (direct, _) = judge("dynamic_cube_direct", W, H, Tolerance::DEFAULT, &|g| dynamic_cube_scene_fbo(g, 64));
+    let copy = render_ffvk(W, H, &|g| dynamic_cube_scene(g, 64));
+    let (c, _) = compare(&direct, &copy, &Tolerance::DEFAULT);
+    assert_eq!(c.max_diff, 0, "direct and copy paths must build the same cube map: {c:?}");
+}
+
+#[test]
+fn render_to_a_2d_texture_then_sample_it() {
+    let scene = |g: &mut dyn Gl| {
+        let tex = g.gen_textures(1)[0];
+        g.bind_texture(gl::TEXTURE_2D, tex);
+        g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 32, 32, 0, gl::RGBA, gl::UNSIGNED_BYTE, None);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32);
+        let fbo = g.gen_framebuffers(1)[0];
+        g.bind_framebuffer(gl::FRAMEBUFFER, fbo);
+        g.framebuffer_texture_2d(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::TEXTURE_2D, tex, 0);
+        assert_eq!(g.check_framebuffer_status(gl::FRAMEBUFFER), gl::FRAMEBUFFER_COMPLETE);
+        g.viewport(0, 0, 32, 32);
+        g.clear_color(0.0, 0.0, 1.0, 1.0);
+        g.clear(gl::COLOR_BUFFER_BIT);
+        g.begin(gl::TRIANGLES);
+        g.color3f(1.0, 0.0, 0.0);
+        g.vertex2f(-1.0, -1.0);
+        g.color3f(0.0, 1.0, 0.0);
+        g.vertex2f(1.0, -1.0);
+        g.color3f(1.0, 1.0, 0.0);
+        g.vertex2f(0.0, 1.0);
+        g.end();
+        // Read back from the FBO, then draw the texture into the window.
+        let px = g.read_pixels(16, 8, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE);
+        assert!(px[0] > 100 && px[2] < 50, "FBO read-back sees the triangle: {px:?}");
+        g.bind_framebuffer(gl::FRAMEBUFFER, 0);
+        g.viewport(0, 0, 64, 64);
+        g.clear_color(0.2, 0.2, 0.2, 1.0);
+        g.clear(gl::COLOR_BUFFER_BIT);
+        g.enable(gl::TEXTURE_2D);
+        g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+        g.begin(gl::QUADS);
+        for (s, t) in [(0.0f32, 0.0f32), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)] {
+            g.tex_coord2f(s, t);
+            g.vertex2f(s * 1.6 - 0.8, t * 1.6 - 0.8);
+        }
+        g.end();
+    };
+    judge("render_to_texture_2d", 64, 64, Tolerance::DEFAULT, &scene);
 }

@@ -308,4 +308,37 @@ pub trait Gl {
     fn window_pos2i(&mut self, x: i32, y: i32);
     /// glDrawPixels.
     fn draw_pixels(&mut self, w: i32, h: i32, format: GLenum, ty: GLenum, pixels: &[u8]);
+
+    // ---- framebuffer objects (ARB/EXT_framebuffer_object) -------------------------------
+    /// glGenFramebuffers.
+    fn gen_framebuffers(&mut self, n: i32) -> Vec<u32>;
+    /// glDeleteFramebuffers.
+    fn delete_framebuffers(&mut self, names: &[u32]);
+    /// glBindFramebuffer (0 = the default framebuffer).
+    fn bind_framebuffer(&mut self, target: GLenum, fb: u32);
+    /// glFramebufferTexture2D (TEXTURE_2D or a cube face).
+    fn framebuffer_texture_2d(
+        &mut self,
+        target: GLenum,
+        attachment: GLenum,
+        textarget: GLenum,
+        texture: u32,
+        level: i32,
+    );
+    /// glCheckFramebufferStatus.
+    fn check_framebuffer_status(&mut self, target: GLenum) -> GLenum;
+    /// glIsFramebuffer.
+    fn is_framebuffer(&mut self, fb: u32) -> bool;
+    /// glGenRenderbuffers.
+    fn gen_renderbuffers(&mut self, n: i32) -> Vec<u32>;
+    /// glDeleteRenderbuffers.
+    fn delete_renderbuffers(&mut self, names: &[u32]);
+    /// glBindRenderbuffer.
+    fn bind_renderbuffer(&mut self, target: GLenum, rb: u32);
+    /// glRenderbufferStorage.
+    fn renderbuffer_storage(&mut self, target: GLenum, internal: GLenum, w: i32, h: i32);
+    /// glFramebufferRenderbuffer.
+    fn framebuffer_renderbuffer(&mut self, target: GLenum, attachment: GLenum, rbtarget: GLenum, rb: u32);
+    /// glIsRenderbuffer.
+    fn is_renderbuffer(&mut self, rb: u32) -> bool;
 }

@@ -172,6 +172,23 @@ pub struct DrawState {
     pub scissor: Option<[i32; 4]>,
 }
 
+/// Where draws, clears, copies and reads go.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum RenderTarget {
+    /// The default framebuffer.
+    #[default]
+    Default,
+    /// A framebuffer object's attachments.
+    Fbo {
+        /// Colour texture: (id, face, level, size).
+        color: Option<(u64, u32, u32, (u32, u32))>,
+        /// Colour renderbuffer: (id, size).
+        color_rb: Option<(u64, (u32, u32))>,
+        /// Depth renderbuffer: (id, size).
+        depth: Option<(u64, (u32, u32))>,
+    },
+}
+
 /// A recorded command.
 #[derive(Clone, Debug)]
 pub enum Cmd {
@@ -257,6 +274,17 @@ pub enum Cmd {
         h: u32,
         /// Pixels.
         data: Vec<u8>,
+    },
+    /// Following commands render into and read from this target.
+    SetTarget(RenderTarget),
+    /// (Re)allocates a renderbuffer.
+    RenderbufferAlloc {
+        /// Backend id.
+        id: u64,
+        /// Size.
+        size: (u32, u32),
+        /// Depth (else RGBA8 colour).
+        depth: bool,
     },
     /// The texture's name was deleted: free its resources once unused.
     DeleteTexture {

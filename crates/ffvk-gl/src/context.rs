@@ -60,6 +60,7 @@ pub struct GlContext<B: Backend> {
     pub(crate) attrib_stack: Vec<crate::attrib::Saved>,
     pub(crate) lists: crate::lists::Lists,
     pub(crate) raster_pos: RasterPos,
+    pub(crate) fbo: crate::fbo::Framebuffers,
 }
 
 impl<B: Backend> GlContext<B> {
@@ -91,6 +92,7 @@ impl<B: Backend> GlContext<B> {
             attrib_stack: Vec::new(),
             lists: crate::lists::Lists::default(),
             raster_pos: RasterPos { window: [0.0; 3], valid: true },
+            fbo: crate::fbo::Framebuffers::default(),
         }
     }
 
@@ -276,6 +278,7 @@ impl<B: Backend> GlContext<B> {
         if vertices.is_empty() || self.lost || !crate::lists::capture(&mut self.lists, prim, vertices) {
             return;
         }
+        self.sync_target();
         let state = match &self.draw_state {
             Some(s) => s.clone(),
             None => {

@@ -62,5 +62,6 @@ pub(crate) fn draw_pixels<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, fo
     // GL takes the raster position's integer part as the lower-left corner.
     let [x, y, _] = ctx.raster_pos.window;
     let (x, y) = (x.floor() as i32, y.floor() as i32);
+    ctx.sync_target();
     ctx.list.cmds.push(Cmd::DrawPixels { x, y, w: w as u32, h: h as u32, data: rgba });
 }

@@ -189,6 +189,8 @@ impl<B: Backend> Gl for GlContext<B> {
         if color.is_none() && depth.is_none() {
             return;
         }
+        self.sync_target();
+        let r = &self.raster;
         let cmd = crate::cmd::Cmd::Clear {
             color,
             depth,
@@ -853,5 +855,67 @@ impl<B: Backend> Gl for GlContext<B> {
 
     fn draw_pixels(&mut self, w: i32, h: i32, format: GLenum, ty: GLenum, pixels: &[u8]) {
         crate::drawpix::draw_pixels(self, w, h, format, ty, pixels)
+    }
+
+    fn gen_framebuffers(&mut self, n: i32) -> Vec<u32> {
+        crate::fbo::gen(self, n, false)
+    }
+
+    fn delete_framebuffers(&mut self, names: &[u32]) {
+        crate::fbo::delete_framebuffers(self, names)
+    }
+
+    fn bind_framebuffer(&mut self, target: GLenum, fb: u32) {
+        crate::fbo::bind_framebuffer(self, target, fb)
+    }
+
+    fn framebuffer_texture_2d(
+        &mut self,
+        target: GLenum,
+        attachment: GLenum,
+        textarget: GLenum,
+        texture: u32,
+        level: i32,
+    ) {
+        crate::fbo::framebuffer_texture_2d(self, target, attachment, textarget, texture, level)
+    }
+
+    fn check_framebuffer_status(&mut self, target: GLenum) -> GLenum {
+        if self.in_begin() {
+            return 0;
+        }
+        if !matches!(target, gl::FRAMEBUFFER | gl::DRAW_FRAMEBUFFER | gl::READ_FRAMEBUFFER) {
+            self.set_error(gl::INVALID_ENUM);
+            return 0;
+        }
+        self.fbo_status()
+    }
+
+    fn is_framebuffer(&mut self, fb: u32) -> bool {
+        matches!(self.fbo.fbos.get(&fb), Some(Some(_)))
+    }
+
+    fn gen_renderbuffers(&mut self, n: i32) -> Vec<u32> {
+        crate::fbo::gen(self, n, true)
+    }
+
+    fn delete_renderbuffers(&mut self, names: &[u32]) {
+        crate::fbo::delete_renderbuffers(self, names)
+    }
+
+    fn bind_renderbuffer(&mut self, target: GLenum, rb: u32) {
+        crate::fbo::bind_renderbuffer(self, target, rb)
+    }
+
+    fn renderbuffer_storage(&mut self, target: GLenum, internal: GLenum, w: i32, h: i32) {
+        crate::fbo::renderbuffer_storage(self, target, internal, w, h)
+    }
+
+    fn framebuffer_renderbuffer(&mut self, target: GLenum, attachment: GLenum, rbtarget: GLenum, rb: u32) {
+        crate::fbo::framebuffer_renderbuffer(self, target, attachment, rbtarget, rb)
+    }
+
+    fn is_renderbuffer(&mut self, rb: u32) -> bool {
+        matches!(self.fbo.rbs.get(&rb), Some(Some(_)))
     }
 }

@@ -14,6 +14,7 @@ pub mod consts;
 mod context;
 mod drawpix;
 mod facade;
+pub mod fbo;
 mod glu;
 mod lighting;
 mod lists;

@@ -45,6 +45,7 @@ pub(crate) fn delete_textures<B: Backend>(ctx: &mut GlContext<B>, names: &[u32])
             continue;
         }
         let Some(obj) = ctx.textures.objects.remove(&name) else { continue };
+        crate::fbo::detach_texture(ctx, name);
         for u in ctx.textures.units.iter_mut() {
             if u.bound_2d == name {
                 u.bound_2d = 0;

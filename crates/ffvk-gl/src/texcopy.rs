@@ -45,7 +45,8 @@ pub(crate) fn copy_tex_image_2d<B: Backend>(
     };
     let lvl = (w > 0 && h > 0).then_some(Level { width: w as u32, height: h as u32, base, internal: internal as i32 });
     let Some(id) = define_level(ctx, t, face, level as usize, lvl) else { return };
-    if let Some((delta, src)) = clip(ctx.backend.framebuffer_size(), rect) {
+    ctx.sync_target();
+    if let Some((delta, src)) = clip(ctx.target_size(), rect) {
         ctx.list.cmds.push(Cmd::CopyTex { id, face: face as u32, level: level as u32, offset: delta, src, base });
     }
     auto_mipmap(ctx, t, level as usize);
@@ -67,7 +68,8 @@ pub(crate) fn copy_tex_sub_image_2d<B: Backend>(
     if level < 0 || level as usize >= MAX_LEVELS || w < 0 || h < 0 {
         return ctx.set_error(gl::INVALID_VALUE);
     }
-    let fb = ctx.backend.framebuffer_size();
+    ctx.sync_target();
+    let fb = ctx.target_size();
     let Some(obj) = active_object(ctx, t) else { return ctx.set_error(gl::INVALID_OPERATION) };
     let Some(l) = obj.level(face, level as usize).copied() else { return ctx.set_error(gl::INVALID_OPERATION) };
     if xo < 0 || yo < 0 || xo + w > l.width as i32 || yo + h > l.height as i32 {
@@ -97,7 +99,8 @@ pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], fo
     }
     let (wu, hu) = (w as usize, h as usize);
     let mut rgba = vec![0u8; wu * hu * 4];
-    if let Some(((dx, dy), src)) = clip(ctx.backend.framebuffer_size(), rect) {
+    ctx.sync_target();
+    if let Some(((dx, dy), src)) = clip(ctx.target_size(), rect) {
         match ctx.backend.read_rgba8(&mut ctx.list, src) {
             Ok(px) => {
                 let sw = src[2] as usize;

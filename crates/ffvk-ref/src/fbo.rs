@@ -20,6 +20,11 @@ pub(crate) struct Framebuffer {
 }
 
 impl Framebuffer {
+    /// The GL name of the FBO standing in for the default framebuffer.
+    pub(crate) fn name(&self) -> u32 {
+        self.fbo
+    }
+
     /// Creates the framebuffer and binds it for drawing and reading.
     ///
     /// The GL context must be current on this thread.

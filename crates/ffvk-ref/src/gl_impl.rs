@@ -471,4 +471,65 @@ impl Gl for RefGl {
     fn draw_pixels(&mut self, w: i32, h: i32, format: GLenum, ty: GLenum, pixels: &[u8]) {
         self.draw_pixels_impl(w, h, format, ty, pixels)
     }
+
+    fn gen_framebuffers(&mut self, n: i32) -> Vec<u32> {
+        let mut v = vec![0u32; n.max(0) as usize];
+        let g = self.current();
+        // SAFETY: context current; `v` holds n names (GL writes nothing for n < 0 and errors).
+        unsafe { g.GenFramebuffers(n, v.as_mut_ptr()) };
+        v
+    }
+    fn delete_framebuffers(&mut self, names: &[u32]) {
+        // Never let the program delete the FBO that stands in for the default framebuffer.
+        let own = self.fbo.name();
+        let names: Vec<u32> = names.iter().copied().filter(|&n| n != own).collect();
+        let g = self.current();
+        // SAFETY: context current; pointer and count describe `names`.
+        unsafe { g.DeleteFramebuffers(names.len() as i32, names.as_ptr()) };
+    }
+    fn bind_framebuffer(&mut self, target: GLenum, fb: u32) {
+        // Framebuffer 0 is this backend's stand-in for the window.
+        let fb = if fb == 0 { self.fbo.name() } else { fb };
+        call!(self.BindFramebuffer(target, fb))
+    }
+    fn framebuffer_texture_2d(
+        &mut self,
+        target: GLenum,
+        attachment: GLenum,
+        textarget: GLenum,
+        texture: u32,
+        level: i32,
+    ) {
+        call!(self.FramebufferTexture2D(target, attachment, textarget, texture, level))
+    }
+    fn check_framebuffer_status(&mut self, target: GLenum) -> GLenum {
+        call!(self.CheckFramebufferStatus(target))
+    }
+    fn is_framebuffer(&mut self, fb: u32) -> bool {
+        call!(self.IsFramebuffer(fb)) != 0
+    }
+    fn gen_renderbuffers(&mut self, n: i32) -> Vec<u32> {
+        let mut v = vec![0u32; n.max(0) as usize];
+        let g = self.current();
+        // SAFETY: context current; `v` holds n names.
+        unsafe { g.GenRenderbuffers(n, v.as_mut_ptr()) };
+        v
+    }
+    fn delete_renderbuffers(&mut self, names: &[u32]) {
+        let g = self.current();
+        // SAFETY: context current; pointer and count describe `names`.
+        unsafe { g.DeleteRenderbuffers(names.len() as i32, names.as_ptr()) };
+    }
+    fn bind_renderbuffer(&mut self, target: GLenum, rb: u32) {
+        call!(self.BindRenderbuffer(target, rb))
+    }
+    fn renderbuffer_storage(&mut self, target: GLenum, internal: GLenum, w: i32, h: i32) {
+        call!(self.RenderbufferStorage(target, internal, w, h))
+    }
+    fn framebuffer_renderbuffer(&mut self, target: GLenum, attachment: GLenum, rbtarget: GLenum, rb: u32) {
+        call!(self.FramebufferRenderbuffer(target, attachment, rbtarget, rb))
+    }
+    fn is_renderbuffer(&mut self, rb: u32) -> bool {
+        call!(self.IsRenderbuffer(rb)) != 0
+    }
 }

@@ -68,7 +68,7 @@ const MESA_EGL_VENDOR_JSON: [&str; 2] =
 pub struct RefGl {
     pub(crate) gl: Box<gl::Gl>,
     pub(crate) glu: &'static Glu,
-    fbo: Framebuffer,
+    pub(crate) fbo: Framebuffer,
     pub(crate) arrays: ClientArrays,
     /// Copies GL might still point at after a pointer call whose outcome could not be
     /// checked (inside glBegin/glEnd); kept alive until the context goes.

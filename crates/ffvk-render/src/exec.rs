@@ -8,7 +8,7 @@
 
 use std::sync::Arc;
 
-use ffvk_gl::cmd::{BoundUnit, Cmd, CommandList, DrawState, Prim, Vertex};
+use ffvk_gl::cmd::{BoundUnit, Cmd, CommandList, DrawState, Prim, RenderTarget, Vertex};
 use ffvk_gl::texture::TexTarget;
 use ffvk_shadergen::Stage;
 use ffvk_vk::{
@@ -116,20 +116,11 @@ impl Renderer {
                     )?;
                 }
             }
-            Cmd::CopyTex { id, face, level, offset, src, .. } => {
-                let Some(tex) = self.textures.get_mut(*id) else { return Ok(()) };
-                let (lw, lh) = tex.image.level_extent(*level);
-                let w = (src[2] as u32).min(lw.saturating_sub(offset.0));
-                let h = (src[3] as u32).min(lh.saturating_sub(offset.1));
-                if *level >= tex.image.desc().levels || w == 0 || h == 0 {
-                    return Ok(());
-                }
-                let mut b = Vec::new();
-                self.target.color.transition(Range::one(0, 0), Usage::TransferSrc, &mut b);
-                tex.image.transition(Range::one(*level, *face), Usage::TransferDst, &mut b);
-                rec.barriers(&b);
-                let dst = (offset.0 as i32, offset.1 as i32);
-                rec.copy_image(&self.target.color, 0, 0, (src[0], src[1]), &tex.image, *level, *face, dst, (w, h));
+            Cmd::CopyTex { id, face, level, offset, src, .. } => self.copy_tex(rec, *id, *face, *level, *offset, *src),
+            Cmd::SetTarget(t) => self.current = *t,
+            Cmd::RenderbufferAlloc { id, size, depth } => {
+                let fmt = depth.then(|| self.target.depth_format());
+                self.textures.alloc_renderbuffer(&self.device, &mut self.frames, *id, *size, fmt)?;
             }
             Cmd::GenerateMipmap { id, base, last } => {
                 if let Some(tex) = self.textures.get_mut(*id) {
@@ -141,6 +132,96 @@ impl Renderer {
             Cmd::Clear { .. } | Cmd::Draw { .. } => {}
         }
         Ok(())
+    }
+
+    /// The colour image reads come from: (image, level, layer) of the current target.
+    fn read_source<'a>(
+        target: &'a mut crate::Target,
+        textures: &'a mut textures::TextureTable,
+        current: RenderTarget,
+        exclude: Option<u64>,
+        other: Option<u64>,
+    ) -> Option<(&'a mut ffvk_vk::Image, u32, u32, Option<&'a mut ffvk_vk::Image>)> {
+        let (sid, level, layer) = match current {
+            RenderTarget::Default => {
+                let dst = other.and_then(|o| textures.get_mut(o)).map(|t| &mut t.image);
+                return Some((&mut target.color, 0, 0, dst));
+            }
+            RenderTarget::Fbo { color: Some((id, face, level, _)), .. } => (id, level, face),
+            RenderTarget::Fbo { color_rb: Some((id, _)), .. } => (id, 0, 0),
+            RenderTarget::Fbo { .. } => return None,
+        };
+        if exclude == Some(sid) {
+            log::warn!("ffvk: copying a texture into itself is not supported");
+            return None;
+        }
+        match other {
+            Some(o) => {
+                let (a, b) = textures.pair_mut(sid, o)?;
+                Some((&mut a.image, level, layer, Some(&mut b.image)))
+            }
+            None => textures.get_mut(sid).map(|t| (&mut t.image, level, layer, None)),
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn copy_tex(&mut self, rec: &Recorder, id: u64, face: u32, level: u32, offset: (u32, u32), src: [i32; 4]) {
+        let Some((from, slevel, slayer, Some(dst))) =
+            Self::read_source(&mut self.target, &mut self.textures, self.current, Some(id), Some(id))
+        else {
+            return;
+        };
+        let (lw, lh) = dst.level_extent(level);
+        let w = (src[2] as u32).min(lw.saturating_sub(offset.0));
+        let h = (src[3] as u32).min(lh.saturating_sub(offset.1));
+        if level >= dst.desc().levels || w == 0 || h == 0 {
+            return;
+        }
+        let mut b = Vec::new();
+        from.transition(Range::one(slevel, slayer), Usage::TransferSrc, &mut b);
+        dst.transition(Range::one(level, face), Usage::TransferDst, &mut b);
+        rec.barriers(&b);
+        let at = (offset.0 as i32, offset.1 as i32);
+        rec.copy_image(from, slevel, slayer, (src[0], src[1]), dst, level, face, at, (w, h));
+    }
+
+    /// Transitions the current target's attachments and returns their views and size.
+    #[allow(clippy::type_complexity)]
+    fn attachments(
+        &mut self,
+        barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
+    ) -> Result<(Option<vk::ImageView>, Option<vk::ImageView>, (u32, u32)), RenderError> {
+        let (color, color_rb, depth) = match self.current {
+            RenderTarget::Default => {
+                let t = &mut self.target;
+                t.color.transition(Range::one(0, 0), Usage::ColorAttachment, barriers);
+                t.depth.transition(Range::one(0, 0), Usage::DepthAttachment, barriers);
+                let size = (t.width(), t.height());
+                return Ok((Some(t.color.view_2d(0, 0)?), Some(t.depth.view_2d(0, 0)?), size));
+            }
+            RenderTarget::Fbo { color, color_rb, depth } => (color, color_rb, depth),
+        };
+        let mut size = (u32::MAX, u32::MAX);
+        let mut attach = |tex: Option<&mut textures::TexImage>, level: u32, layer: u32, usage: Usage| {
+            let t = tex?;
+            if level >= t.image.desc().levels {
+                return None;
+            }
+            t.image.transition(Range::one(level, layer), usage, barriers);
+            let (w, h) = t.image.level_extent(level);
+            size = (size.0.min(w), size.1.min(h));
+            t.image.view_2d(level, layer).ok()
+        };
+        let cv = match (color, color_rb) {
+            (Some((id, face, level, _)), _) => attach(self.textures.get_mut(id), level, face, Usage::ColorAttachment),
+            (None, Some((id, _))) => attach(self.textures.get_mut(id), 0, 0, Usage::ColorAttachment),
+            _ => None,
+        };
+        let dv = depth.and_then(|(id, _)| attach(self.textures.get_mut(id), 0, 0, Usage::DepthAttachment));
+        if size.0 == u32::MAX {
+            size = (0, 0);
+        }
+        Ok((cv, dv, size))
     }
 
     fn draw_pixels(
@@ -173,8 +254,10 @@ impl Renderer {
     }
 
     fn render_segment(&mut self, rec: &Recorder, cmds: &[Cmd], vbase: u64) -> Result<(), RenderError> {
-        let fb = (self.target.width(), self.target.height());
-        let full = rect(0, 0, fb.0 as i32, fb.1 as i32, fb);
+        let has_depth = match self.current {
+            RenderTarget::Default => true,
+            RenderTarget::Fbo { depth, .. } => depth.is_some_and(|(id, _)| self.textures.get_mut(id).is_some()),
+        };
         // Resolve every distinct draw state first: texture transitions must precede the rendering.
         let mut bound: Vec<Bound> = Vec::new();
         let mut barriers = Vec::new();
@@ -184,13 +267,17 @@ impl Renderer {
                 if bound.last().is_some_and(|b| b.state == ptr && b.pipeline.prim == *prim) {
                     continue;
                 }
-                let b = self.bind(state, *prim, &mut barriers)?;
+                let b = self.bind(state, *prim, has_depth, &mut barriers)?;
                 bound.push(b);
             }
         }
-        self.target.color.transition(Range::one(0, 0), Usage::ColorAttachment, &mut barriers);
-        self.target.depth.transition(Range::one(0, 0), Usage::DepthAttachment, &mut barriers);
+        let (color_view, depth_view, fb) = self.attachments(&mut barriers)?;
         rec.barriers(&barriers);
+        if fb.0 == 0 || fb.1 == 0 || color_view.is_none() {
+            // Incomplete framebuffer: GL draws nothing (INVALID_FRAMEBUFFER_OPERATION).
+            return Ok(());
+        }
+        let full = rect(0, 0, fb.0 as i32, fb.1 as i32, fb);
 
         // A leading unscissored full clear becomes the load operation.
         let (mut load_c, mut load_d, mut skip) = (Load::Keep, Load::Keep, 0);
@@ -205,9 +292,8 @@ impl Renderer {
                 skip = 1;
             }
         }
-        let color_view = self.target.color.view_2d(0, 0)?;
-        let depth_view = self.target.depth.view_2d(0, 0)?;
-        rec.begin_rendering(Some((color_view, load_c)), Some((depth_view, load_d)), full);
+        let depth_att = depth_view.map(|v| (v, load_d));
+        rec.begin_rendering(color_view.map(|v| (v, load_c)), depth_att, full);
         self.stats.renderings += 1;
 
         let slot = self.frames.slot();
@@ -223,7 +309,7 @@ impl Renderer {
                         log::warn!("ffvk: glClear with a partial colour mask clears all channels");
                     }
                     let r = scissor.map_or(full, |[x, y, w, h]| rect(x, y, w, h, fb));
-                    rec.clear_attachments(*color, *depth, r);
+                    rec.clear_attachments(*color, depth.filter(|_| depth_view.is_some()), r);
                     i += 1;
                 }
                 Cmd::Draw { prim, first, count, state } => {
@@ -296,9 +382,10 @@ impl Renderer {
         &mut self,
         state: &DrawState,
         prim: Prim,
+        depth: bool,
         barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
     ) -> Result<Bound, RenderError> {
-        let key = PipelineKey { shader: shader_key(state, prim), raster: state.raster, prim };
+        let key = PipelineKey { shader: shader_key(state, prim), raster: state.raster, prim, depth };
         if !self.pipelines.contains_key(&key) {
             let p = self.create_pipeline(&key)?;
             self.pipelines.insert(key, p);
@@ -360,14 +447,15 @@ impl Renderer {
             polygon_mode: if key.prim == Prim::Triangles { conv::polygon_mode(r) } else { vk::PolygonMode::FILL },
             cull: if key.prim == Prim::Triangles { conv::cull(r.cull) } else { vk::CullModeFlags::NONE },
             front_face: conv::front_face(r.front_face),
-            depth_test: r.depth_test,
-            // GL: with the depth test off, depth is not written either.
-            depth_write: r.depth_test && r.depth_mask,
+            // GL: without a depth buffer the test always passes; with the test off, depth is
+            // not written either.
+            depth_test: r.depth_test && key.depth,
+            depth_write: r.depth_test && r.depth_mask && key.depth,
             depth_compare: conv::compare(r.depth_func),
             blend: conv::blend(r.blend),
             color_write: conv::color_mask(r.color_mask),
             color_format: crate::target::COLOR_FORMAT,
-            depth_format: self.target.depth_format(),
+            depth_format: if key.depth { self.target.depth_format() } else { vk::Format::UNDEFINED },
             stride: std::mem::size_of::<Vertex>() as u32,
             attributes: vertex_attributes(&key.shader),
             provoking_last: caps.provoking_vertex_last,
@@ -387,10 +475,11 @@ impl Renderer {
         }
         let rec = self.frames.recorder()?;
         let mut barriers = Vec::new();
-        self.target.color.transition(Range::one(0, 0), Usage::TransferSrc, &mut barriers);
-        rec.barriers(&barriers);
-        if let Some(buf) = &self.readback {
-            rec.copy_image_to_buffer(&self.target.color, 0, 0, (x, y), (w as u32, h as u32), buf, 0);
+        let src = Self::read_source(&mut self.target, &mut self.textures, self.current, None, None);
+        if let (Some((img, level, layer, _)), Some(buf)) = (src, &self.readback) {
+            img.transition(Range::one(level, layer), Usage::TransferSrc, &mut barriers);
+            rec.barriers(&barriers);
+            rec.copy_image_to_buffer(img, level, layer, (x, y), (w as u32, h as u32), buf, 0);
         }
         self.frames.submit(Default::default())?;
         self.stats.submits += 1;

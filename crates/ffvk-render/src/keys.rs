@@ -20,6 +20,8 @@ pub struct PipelineKey {
     pub raster: RasterState,
     /// Primitive class.
     pub prim: Prim,
+    /// The render target has a depth attachment.
+    pub depth: bool,
 }
 
 /// The texture environment lowered per base format (GL 2.1 tables 3.20–3.22, with Mesa's

@@ -76,6 +76,8 @@ pub struct Renderer {
     pub(crate) readback: Option<ffvk_vk::Buffer>,
     pub(crate) target: Target,
     pub(crate) stats: Stats,
+    /// Where rendering currently goes (GL's framebuffer binding).
+    pub(crate) current: ffvk_gl::cmd::RenderTarget,
     // Declared before `layout` and `device`: dropped first, after waiting for the GPU.
     pub(crate) frames: Frames,
     pub(crate) layout: PipelineLayout,
@@ -105,6 +107,7 @@ impl Renderer {
             readback: None,
             target,
             stats: Stats::default(),
+            current: ffvk_gl::cmd::RenderTarget::Default,
             frames,
             layout,
             device: device.clone(),

@@ -61,6 +61,41 @@ impl TextureTable {
         Ok(())
     }
 
+    /// (Re)allocates a renderbuffer (colour RGBA8 or depth) under its backend id.
+    pub fn alloc_renderbuffer(
+        &mut self,
+        device: &Arc<Device>,
+        frames: &mut Frames,
+        id: u64,
+        size: (u32, u32),
+        depth_format: Option<vk::Format>,
+    ) -> VkResult<()> {
+        let (format, usage) = match depth_format {
+            Some(f) => (f, vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT),
+            None => (
+                TEXTURE_FORMAT,
+                vk::ImageUsageFlags::COLOR_ATTACHMENT
+                    | vk::ImageUsageFlags::TRANSFER_SRC
+                    | vk::ImageUsageFlags::TRANSFER_DST,
+            ),
+        };
+        let desc =
+            ImageDesc { format, width: size.0.max(1), height: size.1.max(1), levels: 1, layers: 1, cube: false, usage };
+        let image = Image::new(device, "renderbuffer", desc)?;
+        if let Some(old) = self.images.insert(id, TexImage { image, target: TexTarget::Tex2D }) {
+            frames.retire(old.image);
+        }
+        Ok(())
+    }
+
+    /// Two distinct images at once (copies between textures).
+    pub fn pair_mut(&mut self, a: u64, b: u64) -> Option<(&mut TexImage, &mut TexImage)> {
+        match self.images.get_disjoint_mut([&a, &b]) {
+            [Some(x), Some(y)] => Some((x, y)),
+            _ => None,
+        }
+    }
+
     /// Frees a deleted texture once in-flight work is done with it.
     pub fn delete(&mut self, frames: &mut Frames, id: u64) {
         if let Some(old) = self.images.remove(&id) {

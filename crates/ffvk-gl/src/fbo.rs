@@ -1,0 +1,361 @@
+//! Framebuffer and renderbuffer objects (ARB/EXT_framebuffer_object): render to a 2D
+//! texture level or a cube face — the direct path for dynamic cube maps.
+//!
+//! One binding serves drawing and reading: FRAMEBUFFER, DRAW_FRAMEBUFFER and
+//! READ_FRAMEBUFFER all set it (legacy programs bind GL_FRAMEBUFFER; separate read and
+//! draw bindings matter only for glBlitFramebuffer, which ffvk does not offer).
+
+use std::collections::HashMap;
+
+use crate::cmd::{Cmd, RenderTarget};
+use crate::consts as gl;
+use crate::context::{Backend, GlContext};
+use crate::texture::image_target;
+use crate::GLenum;
+
+/// A colour attachment: texture name, image target (2D or cube face) and level.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TexAttachment {
+    /// Texture name.
+    pub texture: u32,
+    /// TEXTURE_2D or a cube face target.
+    pub target: GLenum,
+    /// Level.
+    pub level: i32,
+}
+
+/// A framebuffer object.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Fbo {
+    /// COLOR_ATTACHMENT0.
+    pub color: Option<TexAttachment>,
+    /// COLOR_ATTACHMENT0 as a renderbuffer.
+    pub color_rb: Option<u32>,
+    /// DEPTH_ATTACHMENT renderbuffer.
+    pub depth_rb: Option<u32>,
+}
+
+/// A renderbuffer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Renderbuffer {
+    /// Backend id.
+    pub id: u64,
+    /// Storage (0 before glRenderbufferStorage).
+    pub internal: GLenum,
+    /// Size.
+    pub size: (u32, u32),
+}
+
+/// Framebuffer-object state of a context.
+#[derive(Clone, Debug, Default)]
+pub struct Framebuffers {
+    pub(crate) fbos: HashMap<u32, Option<Fbo>>,
+    pub(crate) rbs: HashMap<u32, Option<Renderbuffer>>,
+    pub(crate) bound: u32,
+    pub(crate) bound_rb: u32,
+    next_fbo: u32,
+    next_rb: u32,
+    /// The target last sent to the backend.
+    pub(crate) sent: RenderTarget,
+}
+
+fn fb_target(t: GLenum) -> bool {
+    matches!(t, gl::FRAMEBUFFER | gl::DRAW_FRAMEBUFFER | gl::READ_FRAMEBUFFER)
+}
+
+impl<B: Backend> GlContext<B> {
+    /// The render target GL's current binding describes.
+    pub(crate) fn render_target(&self) -> RenderTarget {
+        let Some(Some(f)) = self.fbo.fbos.get(&self.fbo.bound) else { return RenderTarget::Default };
+        let color = f.color.and_then(|a| {
+            let (t, face) = image_target(a.target)?;
+            let obj = self.textures.objects.get(&a.texture)?;
+            (obj.target == Some(t)).then_some(())?;
+            let l = obj.level(face, a.level as usize)?;
+            Some((obj.id, face as u32, a.level as u32, (l.width, l.height)))
+        });
+        let rb = |n: Option<u32>| n.and_then(|n| self.fbo.rbs.get(&n).copied().flatten()).filter(|r| r.internal != 0);
+        let depth = rb(f.depth_rb).map(|r| (r.id, r.size));
+        let color_rb = rb(f.color_rb).map(|r| (r.id, r.size));
+        RenderTarget::Fbo { color, color_rb, depth }
+    }
+
+    /// Size of the current draw/read framebuffer (attachment minimum, as GL 3.0 defines).
+    pub(crate) fn target_size(&self) -> (u32, u32) {
+        match self.render_target() {
+            RenderTarget::Default => self.backend.framebuffer_size(),
+            RenderTarget::Fbo { color, color_rb, depth } => {
+                let sizes = color.map(|c| c.3).into_iter().chain(color_rb.map(|c| c.1)).chain(depth.map(|d| d.1));
+                sizes
+                    .fold(None, |m: Option<(u32, u32)>, s| Some(m.map_or(s, |m| (m.0.min(s.0), m.1.min(s.1)))))
+                    .unwrap_or((0, 0))
+            }
+        }
+    }
+
+    /// Sends the current target to the backend if it changed.
+    pub(crate) fn sync_target(&mut self) {
+        let t = self.render_target();
+        if t != self.fbo.sent {
+            self.list.cmds.push(Cmd::SetTarget(t));
+            self.fbo.sent = t;
+        }
+    }
+
+    /// glCheckFramebufferStatus for the current binding.
+    pub(crate) fn fbo_status(&self) -> GLenum {
+        let Some(Some(f)) = self.fbo.fbos.get(&self.fbo.bound) else { return gl::FRAMEBUFFER_COMPLETE };
+        let t = self.render_target();
+        let RenderTarget::Fbo { color, color_rb, depth } = t else { return gl::FRAMEBUFFER_COMPLETE };
+        if f.color.is_some() && color.is_none()
+            || f.color_rb.is_some() && color_rb.is_none()
+            || f.depth_rb.is_some() && depth.is_none()
+        {
+            return gl::FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
+        }
+        if color.is_none() && color_rb.is_none() {
+            // The draw buffer (COLOR_ATTACHMENT0) has nothing attached.
+            return if depth.is_none() {
+                gl::FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT
+            } else {
+                gl::FRAMEBUFFER_UNSUPPORTED
+            };
+        }
+        gl::FRAMEBUFFER_COMPLETE
+    }
+}
+
+/// glGenFramebuffers / glGenRenderbuffers.
+pub(crate) fn gen<B: Backend>(ctx: &mut GlContext<B>, n: i32, renderbuffers: bool) -> Vec<u32> {
+    if ctx.in_begin() {
+        return Vec::new();
+    }
+    if n < 0 {
+        ctx.set_error(gl::INVALID_VALUE);
+        return Vec::new();
+    }
+    let f = &mut ctx.fbo;
+    (0..n)
+        .map(|_| {
+            if renderbuffers {
+                f.next_rb += 1;
+                f.rbs.insert(f.next_rb, None);
+                f.next_rb
+            } else {
+                f.next_fbo += 1;
+                f.fbos.insert(f.next_fbo, None);
+                f.next_fbo
+            }
+        })
+        .collect()
+}
+
+/// glBindFramebuffer.
+pub(crate) fn bind_framebuffer<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, name: u32) {
+    if ctx.in_begin() {
+        return;
+    }
+    if !fb_target(target) {
+        return ctx.set_error(gl::INVALID_ENUM);
+    }
+    if name != 0 {
+        // Binding an unused name creates the object (compatibility behaviour).
+        let e = ctx.fbo.fbos.entry(name).or_insert(None);
+        e.get_or_insert_with(Fbo::default);
+        ctx.fbo.next_fbo = ctx.fbo.next_fbo.max(name);
+    }
+    ctx.fbo.bound = name;
+    ctx.dirty();
+}
+
+/// glBindRenderbuffer.
+pub(crate) fn bind_renderbuffer<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, name: u32) {
+    if ctx.in_begin() {
+        return;
+    }
+    if target != gl::RENDERBUFFER {
+        return ctx.set_error(gl::INVALID_ENUM);
+    }
+    if name != 0 {
+        let id = ctx.textures.next_id;
+        let e = ctx.fbo.rbs.entry(name).or_insert(None);
+        if e.is_none() {
+            *e = Some(Renderbuffer { id, internal: 0, size: (0, 0) });
+            ctx.textures.next_id += 1;
+        }
+        ctx.fbo.next_rb = ctx.fbo.next_rb.max(name);
+    }
+    ctx.fbo.bound_rb = name;
+}
+
+/// glRenderbufferStorage.
+pub(crate) fn renderbuffer_storage<B: Backend>(
+    ctx: &mut GlContext<B>,
+    target: GLenum,
+    internal: GLenum,
+    w: i32,
+    h: i32,
+) {
+    if ctx.in_begin() {
+        return;
+    }
+    if target != gl::RENDERBUFFER {
+        return ctx.set_error(gl::INVALID_ENUM);
+    }
+    let depth = matches!(
+        internal,
+        gl::DEPTH_COMPONENT
+            | gl::DEPTH_COMPONENT16
+            | gl::DEPTH_COMPONENT24
+            | gl::DEPTH_COMPONENT32
+            | gl::DEPTH24_STENCIL8
+    );
+    let color = crate::pixels::BaseFormat::from_internal(internal as i32).is_some() && !matches!(internal, 1..=4);
+    if !depth && !color {
+        return ctx.set_error(gl::INVALID_ENUM);
+    }
+    let max = crate::texture::MAX_TEXTURE_SIZE;
+    if w < 0 || h < 0 || w > max || h > max {
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
+    let bound = ctx.fbo.bound_rb;
+    let Some(Some(rb)) = ctx.fbo.rbs.get_mut(&bound) else { return ctx.set_error(gl::INVALID_OPERATION) };
+    rb.internal = internal;
+    rb.size = (w as u32, h as u32);
+    let (id, size) = (rb.id, rb.size);
+    if w > 0 && h > 0 {
+        ctx.list.cmds.push(Cmd::RenderbufferAlloc { id, size, depth });
+    }
+    ctx.dirty();
+}
+
+fn bound_fbo<B: Backend>(ctx: &mut GlContext<B>, target: GLenum) -> Option<&mut Fbo> {
+    if !fb_target(target) {
+        ctx.set_error(gl::INVALID_ENUM);
+        return None;
+    }
+    let bound = ctx.fbo.bound;
+    if bound == 0 || !matches!(ctx.fbo.fbos.get(&bound), Some(Some(_))) {
+        ctx.set_error(gl::INVALID_OPERATION);
+        return None;
+    }
+    ctx.fbo.fbos.get_mut(&bound).and_then(|f| f.as_mut())
+}
+
+/// glFramebufferTexture2D.
+pub(crate) fn framebuffer_texture_2d<B: Backend>(
+    ctx: &mut GlContext<B>,
+    target: GLenum,
+    attachment: GLenum,
+    textarget: GLenum,
+    texture: u32,
+    level: i32,
+) {
+    if ctx.in_begin() {
+        return;
+    }
+    if !matches!(attachment, gl::COLOR_ATTACHMENT0 | gl::DEPTH_ATTACHMENT | gl::STENCIL_ATTACHMENT) {
+        return ctx.set_error(gl::INVALID_ENUM);
+    }
+    if texture != 0 {
+        let Some((kind, _)) = image_target(textarget) else { return ctx.set_error(gl::INVALID_OPERATION) };
+        match ctx.textures.objects.get(&texture).and_then(|t| t.target) {
+            Some(k) if k == kind => {}
+            _ => return ctx.set_error(gl::INVALID_OPERATION),
+        }
+        if level < 0 || level as usize >= crate::texture::MAX_LEVELS {
+            return ctx.set_error(gl::INVALID_VALUE);
+        }
+    }
+    let Some(f) = bound_fbo(ctx, target) else { return };
+    if attachment == gl::COLOR_ATTACHMENT0 {
+        f.color = (texture != 0).then_some(TexAttachment { texture, target: textarget, level });
+        f.color_rb = None;
+    } else {
+        log::warn!("ffvk: depth/stencil textures as attachments are not supported; attach a renderbuffer");
+    }
+    ctx.dirty();
+}
+
+/// glFramebufferRenderbuffer.
+pub(crate) fn framebuffer_renderbuffer<B: Backend>(
+    ctx: &mut GlContext<B>,
+    target: GLenum,
+    attachment: GLenum,
+    rbtarget: GLenum,
+    rb: u32,
+) {
+    if ctx.in_begin() {
+        return;
+    }
+    if rbtarget != gl::RENDERBUFFER && rb != 0 {
+        return ctx.set_error(gl::INVALID_ENUM);
+    }
+    if !matches!(
+        attachment,
+        gl::COLOR_ATTACHMENT0 | gl::DEPTH_ATTACHMENT | gl::STENCIL_ATTACHMENT | gl::DEPTH_STENCIL_ATTACHMENT
+    ) {
+        return ctx.set_error(gl::INVALID_ENUM);
+    }
+    if rb != 0 && !matches!(ctx.fbo.rbs.get(&rb), Some(Some(_))) {
+        return ctx.set_error(gl::INVALID_OPERATION);
+    }
+    let Some(f) = bound_fbo(ctx, target) else { return };
+    let v = (rb != 0).then_some(rb);
+    match attachment {
+        gl::COLOR_ATTACHMENT0 => {
+            f.color_rb = v;
+            f.color = None;
+        }
+        gl::STENCIL_ATTACHMENT => {}
+        _ => f.depth_rb = v,
+    }
+    ctx.dirty();
+}
+
+/// glDeleteFramebuffers.
+pub(crate) fn delete_framebuffers<B: Backend>(ctx: &mut GlContext<B>, names: &[u32]) {
+    if ctx.in_begin() {
+        return;
+    }
+    for n in names {
+        if *n != 0 && ctx.fbo.fbos.remove(n).is_some() && ctx.fbo.bound == *n {
+            ctx.fbo.bound = 0;
+        }
+    }
+    ctx.dirty();
+}
+
+/// glDeleteRenderbuffers: detaches from the bound framebuffer, frees after in-flight work.
+pub(crate) fn delete_renderbuffers<B: Backend>(ctx: &mut GlContext<B>, names: &[u32]) {
+    if ctx.in_begin() {
+        return;
+    }
+    for n in names {
+        let Some(Some(rb)) = ctx.fbo.rbs.remove(n) else { continue };
+        if ctx.fbo.bound_rb == *n {
+            ctx.fbo.bound_rb = 0;
+        }
+        let bound = ctx.fbo.bound;
+        if let Some(Some(f)) = ctx.fbo.fbos.get_mut(&bound) {
+            if f.depth_rb == Some(*n) {
+                f.depth_rb = None;
+            }
+            if f.color_rb == Some(*n) {
+                f.color_rb = None;
+            }
+        }
+        ctx.list.cmds.push(Cmd::DeleteTexture { id: rb.id });
+    }
+    ctx.dirty();
+}
+
+/// Deleting a texture detaches it from the bound framebuffer (GL 3.0 §4.4.2).
+pub(crate) fn detach_texture<B: Backend>(ctx: &mut GlContext<B>, name: u32) {
+    let bound = ctx.fbo.bound;
+    if let Some(Some(f)) = ctx.fbo.fbos.get_mut(&bound) {
+        if f.color.is_some_and(|c| c.texture == name) {
+            f.color = None;
+        }
+    }
+}
