@@ -1,4 +1,8 @@
 #version 450
+#if LAYERED
+// gl_Layer from the vertex stage: all six cube faces in one instanced draw.
+#extension GL_ARB_shader_viewport_layer_array : require
+#endif
 // Fixed-function vertex stage: transform, per-vertex lighting (GL 2.1 §2.14.1),
 // texgen (§2.11.4) and texture matrices. Specialised per ShaderKey by #defines.
 #include "common.glsl"
@@ -57,7 +61,12 @@ layout(location = 7) out vec4 v_tex3;
 
 void main() {
     vec4 eye = u.modelview * a_position;
+#if LAYERED
+    gl_Position = u.face_vp[gl_InstanceIndex] * eye;
+    gl_Layer = gl_InstanceIndex;
+#else
     gl_Position = u.mvp * a_position;
+#endif
 #if POINTS
     gl_PointSize = u.misc.z;
 #endif

@@ -582,3 +582,198 @@ fn render_to_a_2d_texture_then_sample_it() {
     };
     judge("render_to_texture_2d", 64, 64, Tolerance::DEFAULT, &scene);
 }
+
+/// The 7th pass alone, sampling `tex` (shared by the three capture paths).
+fn mirror_pass(g: &mut dyn Gl, tex: u32) {
+    g.bind_texture(gl::TEXTURE_CUBE_MAP, tex);
+    g.clear_color(0.0, 0.0, 0.0, 1.0);
+    g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+    g.viewport(0, 0, W as i32, H as i32);
+    g.matrix_mode(gl::PROJECTION);
+    g.load_identity();
+    g.glu_perspective(50.0, 1.0, 0.5, 30.0);
+    g.matrix_mode(gl::MODELVIEW);
+    g.load_identity();
+    g.glu_look_at(0.0, 1.0, 7.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
+    environment(g);
+    g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
+    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
+    for c in [gl::S, gl::T, gl::R] {
+        g.tex_gen_i(c, gl::TEXTURE_GEN_MODE, gl::REFLECTION_MAP as i32);
+    }
+    g.enable(gl::TEXTURE_GEN_S);
+    g.enable(gl::TEXTURE_GEN_T);
+    g.enable(gl::TEXTURE_GEN_R);
+    g.enable(gl::TEXTURE_CUBE_MAP);
+    g.color3f(1.0, 1.0, 1.0);
+    sphere(g, 1.8, 48, 24);
+}
+
+#[test]
+fn layered_capture_builds_the_same_cube_map_as_the_copy_path() {
+    init_env();
+    let cm = 64;
+    let mut opts = ffvk::Options::new(W, H);
+    opts.validation = true;
+    let mut ctx = ffvk::create(&opts).expect("ffvk");
+    let log = ffvk::ContextExt::messages(&ctx);
+    let tex = ctx.gen_textures(1)[0];
+    ctx.bind_texture(gl::TEXTURE_CUBE_MAP, tex);
+    for f in 0..6 {
+        ctx.tex_image_2d(gl::TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, gl::RGB as i32, cm, cm, 0, gl::RGB, gl::UNSIGNED_BYTE, None);
+    }
+    ctx.enable(gl::DEPTH_TEST);
+    ctx.clear_color(0.3, 0.3, 0.35, 1.0);
+    ctx.begin_cube_capture(tex, 0, [0.0, 0.0, 0.0], 0.1, 20.0).expect("cube");
+    ctx.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+    environment(&mut ctx);
+    ctx.end_cube_capture();
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    mirror_pass(&mut ctx, tex);
+    let layered = ffvk::snapshot(&mut ctx, W, H);
+    let stats = ctx.backend().stats();
+    drop(ctx);
+    assert_clean(&log);
+    let copy = render_ffvk(W, H, &|g| dynamic_cube_scene(g, cm));
+    let (c, diff) = compare(&layered, &copy, &Tolerance::DEFAULT);
+    let dir = out_dir("layered_capture");
+    let _ = layered.save(dir.join("layered.png"));
+    let _ = copy.save(dir.join("copy.png"));
+    let _ = diff.save(dir.join("diff.png"));
+    println!("layered vs copy: {c:?}; renderings {}", stats.renderings);
+    assert!(c.bad_fraction <= 0.005 && c.mean <= 1.0, "layered capture differs from the copy path: {c:?}");
+}
+
+/// A sphere seen with an identity view, so eye space = cube-map space.
+fn mirror_sphere_view(g: &mut dyn Gl) {
+    g.clear_color(0.0, 0.0, 0.0, 1.0);
+    g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+    g.viewport(0, 0, W as i32, H as i32);
+    g.matrix_mode(gl::PROJECTION);
+    g.load_identity();
+    g.glu_perspective(40.0, 1.0, 1.0, 20.0);
+    g.matrix_mode(gl::MODELVIEW);
+    g.load_identity();
+    g.translate_f(0.0, 0.0, -6.0);
+    g.enable(gl::DEPTH_TEST);
+    g.enable(gl::NORMALIZE);
+}
+
+/// Generates a map from the marked cube map into a new 2D texture (copy of the viewport).
+fn generate_map(g: &mut dyn Gl, cube: u32, size: i32, draw: &dyn Fn(&mut dyn Gl, u32)) -> u32 {
+    g.viewport(0, 0, size, size);
+    g.clear_color(0.0, 0.0, 0.0, 0.0);
+    g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+    g.disable(gl::DEPTH_TEST);
+    draw(g, cube);
+    let t = g.gen_textures(1)[0];
+    g.bind_texture(gl::TEXTURE_2D, t);
+    g.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA, 0, 0, size, size, 0);
+    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32);
+    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
+    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::CLAMP_TO_BORDER as i32);
+    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_T, gl::CLAMP_TO_BORDER as i32);
+    t
+}
+
+fn sphere_map_scene(g: &mut dyn Gl) {
+    let cube = cube_map(g, 32, gl::LINEAR);
+    let sm = generate_map(g, cube, 128, &|g, c| ffvk_gl::envmap::draw_sphere_map_from_cube(g, c, 64));
+    mirror_sphere_view(g);
+    g.bind_texture(gl::TEXTURE_2D, sm);
+    g.enable(gl::TEXTURE_2D);
+    g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+    g.tex_gen_i(gl::S, gl::TEXTURE_GEN_MODE, gl::SPHERE_MAP as i32);
+    g.tex_gen_i(gl::T, gl::TEXTURE_GEN_MODE, gl::SPHERE_MAP as i32);
+    g.enable(gl::TEXTURE_GEN_S);
+    g.enable(gl::TEXTURE_GEN_T);
+    sphere(g, 1.5, 64, 32);
+}
+
+fn cube_reference_scene(g: &mut dyn Gl) {
+    let _cube = cube_map(g, 32, gl::LINEAR);
+    mirror_sphere_view(g);
+    g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+    for c in [gl::S, gl::T, gl::R] {
+        g.tex_gen_i(c, gl::TEXTURE_GEN_MODE, gl::REFLECTION_MAP as i32);
+    }
+    g.enable(gl::TEXTURE_GEN_S);
+    g.enable(gl::TEXTURE_GEN_T);
+    g.enable(gl::TEXTURE_GEN_R);
+    g.enable(gl::TEXTURE_CUBE_MAP);
+    sphere(g, 1.5, 64, 32);
+}
+
+fn dual_paraboloid_scene(g: &mut dyn Gl) {
+    let cube = cube_map(g, 32, gl::LINEAR);
+    let front = generate_map(g, cube, 128, &|g, c| ffvk_gl::envmap::draw_paraboloid_from_cube(g, c, true, 64));
+    let back = generate_map(g, cube, 128, &|g, c| ffvk_gl::envmap::draw_paraboloid_from_cube(g, c, false, 64));
+    mirror_sphere_view(g);
+    ffvk_gl::envmap::setup_dual_paraboloid(g, front, back, glam::Mat4::IDENTITY);
+    // The look-up's alpha is the front disc mask: keep the framebuffer opaque.
+    g.color_mask(true, true, true, false);
+    sphere(g, 1.5, 64, 32);
+    g.color_mask(true, true, true, true);
+    ffvk_gl::envmap::teardown_dual_paraboloid(g);
+}
+
+/// Per-pixel error of `img` against the cube-mapped reference over the sphere, and the
+/// same restricted to the sphere's rim band (where dual-paraboloid seams sit).
+fn error_vs_cube(img: &image::RgbaImage, cube: &image::RgbaImage) -> (f64, f64, f64) {
+    let (mut sum, mut n, mut rim_sum, mut rim_n, mut max) = (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    let c = W as f64 / 2.0;
+    for (x, y, p) in img.enumerate_pixels() {
+        let q = cube.get_pixel(x, y);
+        if q.0[..3] == [0, 0, 0] && p.0[..3] == [0, 0, 0] {
+            continue; // background
+        }
+        let d = (0..3).map(|k| p.0[k].abs_diff(q.0[k]) as f64).sum::<f64>() / 3.0;
+        sum += d;
+        n += 1.0;
+        max = max.max(d);
+        let r = ((x as f64 - c).powi(2) + (y as f64 - c).powi(2)).sqrt() / (c * 0.62);
+        if (0.55..0.85).contains(&r) {
+            rim_sum += d;
+            rim_n += 1.0;
+        }
+    }
+    (sum / n.max(1.0), rim_sum / rim_n.max(1.0), max)
+}
+
+#[test]
+fn sphere_map_generated_from_a_cube_map() {
+    let (ours, _) = judge("sphere_map_from_cube", W, H, Tolerance::DEFAULT, &sphere_map_scene);
+    let cube = render_ffvk(W, H, &cube_reference_scene);
+    let (mean, rim, max) = error_vs_cube(&ours, &cube);
+    println!("sphere map vs cube map: mean {mean:.2}/255, rim band {rim:.2}/255, max {max:.0}/255");
+    assert!(mean < 20.0, "the generated sphere map reproduces the cube map: mean error {mean}");
+}
+
+#[test]
+fn dual_paraboloid_one_pass_two_units() {
+    let (ours, _) = judge("dual_paraboloid", W, H, Tolerance::DEFAULT, &dual_paraboloid_scene);
+    let cube = render_ffvk(W, H, &cube_reference_scene);
+    let (mean, rim, max) = error_vs_cube(&ours, &cube);
+    let _ = cube.save(out_dir("dual_paraboloid").join("cube_reference.png"));
+    println!("dual paraboloid vs cube map: mean {mean:.2}/255, rim band {rim:.2}/255, max {max:.0}/255");
+    assert!(mean < 20.0, "the dual-paraboloid look-up reproduces the cube map: mean error {mean}");
+}
+
+#[test]
+fn sampling_uniformity_table() {
+    use ffvk_gl::envmap::{sampling_stats, MapKind};
+    println!("| map (n = 128) | texels/sr min | max | max/min | max anisotropy |");
+    for (kind, name) in [(MapKind::Cube, "cube"), (MapKind::Sphere, "sphere"), (MapKind::DualParaboloid, "dual paraboloid")] {
+        let s = sampling_stats(kind, 128);
+        println!(
+            "| {name} | {:.0} | {:.0} | {:.2} | {:.2} |",
+            s.min_texels_per_sr,
+            s.max_texels_per_sr,
+            s.max_texels_per_sr / s.min_texels_per_sr,
+            s.max_anisotropy
+        );
+        assert!(s.min_texels_per_sr > 0.0 && s.max_texels_per_sr.is_finite());
+    }
+}
+

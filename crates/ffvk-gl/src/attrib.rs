@@ -99,7 +99,11 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
     }
     if has(gl::LIGHTING_BIT) {
         r.shade_model = s.raster.shade_model;
+        // NORMALIZE and RESCALE_NORMAL live in the lighting struct but belong to the
+        // enable and transform groups.
+        let keep = (ctx.lighting.normalize, ctx.lighting.rescale_normal);
         ctx.lighting = s.lighting.clone();
+        (ctx.lighting.normalize, ctx.lighting.rescale_normal) = keep;
     }
     if has(gl::POINT_BIT) {
         ctx.raster.point_size = s.raster.point_size;

@@ -70,6 +70,8 @@ pub struct DrawUniforms {
     pub scene_ambient: [f32; 4],
     /// Alpha reference, rescale factor, point size.
     pub misc: [f32; 4],
+    /// Layered cube capture: projection × face view per cube face (instance = layer).
+    pub face_vp: [[f32; 16]; 6],
 }
 
 /// Primitive class after GL primitive assembly (quads, strips, fans, loops and polygons
@@ -170,6 +172,8 @@ pub struct DrawState {
     pub depth_range: [f32; 2],
     /// Scissor rectangle when GL_SCISSOR_TEST is on.
     pub scissor: Option<[i32; 4]>,
+    /// Drawn into all six faces of a layered cube capture (instanced ×6).
+    pub layered: bool,
 }
 
 /// Where draws, clears, copies and reads go.
@@ -186,6 +190,15 @@ pub enum RenderTarget {
         color_rb: Option<(u64, (u32, u32))>,
         /// Depth renderbuffer: (id, size).
         depth: Option<(u64, (u32, u32))>,
+    },
+    /// All six faces of a cube texture level at once (ffvk's layered capture).
+    LayeredCube {
+        /// Texture id.
+        id: u64,
+        /// Level.
+        level: u32,
+        /// Face size.
+        size: u32,
     },
 }
 

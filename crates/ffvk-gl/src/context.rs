@@ -61,6 +61,7 @@ pub struct GlContext<B: Backend> {
     pub(crate) lists: crate::lists::Lists,
     pub(crate) raster_pos: RasterPos,
     pub(crate) fbo: crate::fbo::Framebuffers,
+    pub(crate) capture: Option<crate::capture::Capture>,
 }
 
 impl<B: Backend> GlContext<B> {
@@ -93,6 +94,7 @@ impl<B: Backend> GlContext<B> {
             lists: crate::lists::Lists::default(),
             raster_pos: RasterPos { window: [0.0; 3], valid: true },
             fbo: crate::fbo::Framebuffers::default(),
+            capture: None,
         }
     }
 
@@ -204,7 +206,7 @@ impl<B: Backend> GlContext<B> {
         None
     }
 
-    fn build_draw_state(&self) -> DrawState {
+    pub(crate) fn build_draw_state(&self) -> DrawState {
         let mv = self.transform.modelview.top();
         let proj = self.transform.projection.top();
         let inv = mv.inverse();
@@ -245,6 +247,9 @@ impl<B: Backend> GlContext<B> {
         let row = glam::Vec3::new(inv.x_axis.z, inv.y_axis.z, inv.z_axis.z);
         let f = if row.length() > 0.0 { 1.0 / row.length() } else { 1.0 };
         u.misc = [self.raster.alpha_ref, f, self.raster.point_size, 0.0];
+        if let Some(c) = &self.capture {
+            u.face_vp = c.face_vp.map(|m| m.to_cols_array());
+        }
 
         let mask = l.light_enabled.iter().enumerate().fold(0u8, |m, (i, &e)| if e { m | 1 << i } else { m });
         let r = &self.raster;
@@ -270,12 +275,13 @@ impl<B: Backend> GlContext<B> {
             viewport: self.transform.viewport,
             depth_range: self.transform.depth_range,
             scissor: r.scissor_test.then_some(r.scissor),
+            layered: self.capture.is_some(),
         }
     }
 
     /// Appends a draw of `vertices` (already assembled into `prim`) to the command list.
     pub(crate) fn emit_draw(&mut self, prim: Prim, vertices: &[Vertex]) {
-        if vertices.is_empty() || self.lost || !crate::lists::capture(&mut self.lists, prim, vertices) {
+        if vertices.is_empty() || self.lost {
             return;
         }
         self.sync_target();

@@ -59,9 +59,10 @@ pub(crate) fn draw_pixels<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, fo
         return ctx.set_error(gl::INVALID_OPERATION);
     }
     let rgba = pixels::unpack_to_storage(&ctx.textures.unpack, wu, hu, format, ty, px, BaseFormat::Rgba);
-    // GL takes the raster position's integer part as the lower-left corner.
+    // The first pixel whose centre lies inside the image rectangle, rounded as Mesa's
+    // IROUND does (floor would shift an image at x = 3.99998 by a whole pixel).
     let [x, y, _] = ctx.raster_pos.window;
-    let (x, y) = (x.floor() as i32, y.floor() as i32);
+    let (x, y) = ((x + 0.5).floor() as i32, (y + 0.5).floor() as i32);
     ctx.sync_target();
     ctx.list.cmds.push(Cmd::DrawPixels { x, y, w: w as u32, h: h as u32, data: rgba });
 }

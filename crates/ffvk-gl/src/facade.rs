@@ -4,6 +4,7 @@
 use glam::{DMat4, DVec3, Mat4, Vec3, Vec4};
 
 use crate::assemble;
+use crate::cmd::{Cmd, Prim, Vertex};
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::matrix::{self, StackError};
@@ -17,6 +18,9 @@ pub(crate) fn clamp01(v: f32) -> f32 {
 impl<B: Backend> GlContext<B> {
     fn set_cap(&mut self, cap: GLenum, on: bool) {
         if self.in_begin() {
+            return;
+        }
+        if self.record(|| crate::lists::ListOp::Enable(cap, on)) {
             return;
         }
         let unit = self.textures.active;
@@ -49,8 +53,35 @@ impl<B: Backend> GlContext<B> {
         self.dirty();
     }
 
+    /// The colour part of glClear under a partial colour mask. Vulkan clears write every
+    /// channel, so it is drawn instead: a quad over the whole target in the clear colour,
+    /// honouring the mask and scissor, with every other fragment operation off.
+    fn masked_color_clear(&mut self, c: [f32; 4]) {
+        let mut s = self.build_draw_state();
+        let (w, h) = self.target_size();
+        s.uniforms.mvp = Mat4::IDENTITY.to_cols_array();
+        s.units = [None; UNITS];
+        s.lighting.enabled = false;
+        s.alpha_func = None;
+        s.flat = false;
+        let r = &mut s.raster;
+        (r.depth_test, r.depth_mask, r.blend, r.cull, r.polygon_mode) = (false, false, None, None, [gl::FILL; 2]);
+        s.viewport = [0, 0, w as i32, h as i32];
+        s.depth_range = [0.0, 1.0];
+        let v = |x: f32, y: f32| Vertex { position: [x, y, 0.0, 1.0], color: c, ..Vertex::default() };
+        let verts = [v(-1.0, -1.0), v(1.0, -1.0), v(1.0, 1.0), v(-1.0, -1.0), v(1.0, 1.0), v(-1.0, 1.0)];
+        self.sync_target();
+        let first = self.list.vertices.len() as u32;
+        self.list.vertices.extend_from_slice(&verts);
+        let state = std::sync::Arc::new(s);
+        self.list.cmds.push(Cmd::Draw { prim: Prim::Triangles, first, count: verts.len() as u32, state });
+    }
+
     fn mult(&mut self, m: Mat4) {
         if self.in_begin() {
+            return;
+        }
+        if self.record(|| crate::lists::ListOp::MultMatrix(m)) {
             return;
         }
         self.stack().mult(m);
@@ -128,6 +159,11 @@ impl<B: Backend> Gl for GlContext<B> {
             return Vec::new();
         }
         match crate::query::get(self, pname) {
+            // Normalised values (colours, normals, depths) map [-1, 1] onto the integer
+            // range (GL 2.1 §6.1.2), truncating as Mesa's FLOAT_TO_INT does.
+            Some(v) if crate::query::is_normalized(pname) => {
+                v.iter().map(|&f| (2147483647.0 * f as f64) as i32).collect()
+            }
             Some(v) => v.iter().map(|&f| f.round() as i32).collect(),
             None => {
                 self.set_error(gl::INVALID_ENUM);
@@ -147,6 +183,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn push_attrib(&mut self, mask: GLbitfield) {
+        if self.record(|| crate::lists::ListOp::PushAttrib(mask)) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -154,6 +193,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn pop_attrib(&mut self) {
+        if self.record(|| crate::lists::ListOp::PopAttrib) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -161,6 +203,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn clear_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        if self.record(|| crate::lists::ListOp::ClearColor([r, g, b, a])) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -175,6 +220,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn clear(&mut self, mask: GLbitfield) {
+        if self.record(|| crate::lists::ListOp::Clear(mask)) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -183,9 +231,13 @@ impl<B: Backend> Gl for GlContext<B> {
             return self.set_error(gl::INVALID_VALUE);
         }
         let r = &self.raster;
-        let color =
+        let mut color =
             (mask & gl::COLOR_BUFFER_BIT != 0 && r.fixed.color_mask.iter().any(|&m| m)).then_some(r.clear_color);
         let depth = (mask & gl::DEPTH_BUFFER_BIT != 0 && r.fixed.depth_mask).then_some(r.clear_depth);
+        if let Some(c) = color.filter(|_| !r.fixed.color_mask.iter().all(|&m| m)) {
+            self.masked_color_clear(c);
+            color = None;
+        }
         if color.is_none() && depth.is_none() {
             return;
         }
@@ -232,6 +284,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn depth_func(&mut self, func: GLenum) {
+        if self.record(|| crate::lists::ListOp::DepthFunc(func)) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -245,6 +300,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn depth_mask(&mut self, flag: bool) {
+        if self.record(|| crate::lists::ListOp::DepthMask(flag)) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -255,6 +313,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn color_mask(&mut self, r: bool, g: bool, b: bool, a: bool) {
+        if self.record(|| crate::lists::ListOp::ColorMask([r, g, b, a])) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -263,6 +324,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn cull_face(&mut self, mode: GLenum) {
+        if self.record(|| crate::lists::ListOp::CullFace(mode)) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -274,6 +338,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn front_face(&mut self, mode: GLenum) {
+        if self.record(|| crate::lists::ListOp::FrontFace(mode)) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -285,6 +352,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn shade_model(&mut self, mode: GLenum) {
+        if self.record(|| crate::lists::ListOp::ShadeModel(mode)) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -298,6 +368,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn blend_func(&mut self, sfactor: GLenum, dfactor: GLenum) {
+        if self.record(|| crate::lists::ListOp::BlendFunc(sfactor, dfactor)) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -309,6 +382,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn alpha_func(&mut self, func: GLenum, reference: f32) {
+        if self.record(|| crate::lists::ListOp::AlphaFunc(func, reference)) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -321,6 +397,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn point_size(&mut self, size: f32) {
+        if self.record(|| crate::lists::ListOp::PointSize(size)) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -332,6 +411,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn line_width(&mut self, width: f32) {
+        if self.record(|| crate::lists::ListOp::LineWidth(width)) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -378,6 +460,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn matrix_mode(&mut self, mode: GLenum) {
+        if self.record(|| crate::lists::ListOp::MatrixMode(mode)) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -388,6 +473,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn load_identity(&mut self) {
+        if self.record(|| crate::lists::ListOp::LoadMatrix(Mat4::IDENTITY)) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -396,6 +484,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn load_matrix_f(&mut self, m: &[f32; 16]) {
+        if self.record(|| crate::lists::ListOp::LoadMatrix(Mat4::from_cols_array(m))) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -404,6 +495,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn load_matrix_d(&mut self, m: &[f64; 16]) {
+        if self.record(|| crate::lists::ListOp::LoadMatrix(DMat4::from_cols_array(m).as_mat4())) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -455,6 +549,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn push_matrix(&mut self) {
+        if self.record(|| crate::lists::ListOp::PushMatrix) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -464,6 +561,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn pop_matrix(&mut self) {
+        if self.record(|| crate::lists::ListOp::PopMatrix) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -524,6 +624,7 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn normal3f(&mut self, x: f32, y: f32, z: f32) {
+        self.record(|| crate::lists::ListOp::Normal([x, y, z]));
         self.current.normal = [x, y, z];
     }
 
@@ -532,26 +633,32 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn color4f(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        self.record(|| crate::lists::ListOp::Color([r, g, b, a]));
         self.current.color = [r, g, b, a];
     }
 
     fn color4ub(&mut self, r: u8, g: u8, b: u8, a: u8) {
+        self.record(|| crate::lists::ListOp::Color([r, g, b, a].map(|c| c as f32 / 255.0)));
         self.current.color = [r, g, b, a].map(|c| c as f32 / 255.0);
     }
 
     fn tex_coord1f(&mut self, s: f32) {
+        self.record(|| crate::lists::ListOp::TexCoord(0, [s, 0.0, 0.0, 1.0]));
         self.current.tex[0] = [s, 0.0, 0.0, 1.0];
     }
 
     fn tex_coord2f(&mut self, s: f32, t: f32) {
+        self.record(|| crate::lists::ListOp::TexCoord(0, [s, t, 0.0, 1.0]));
         self.current.tex[0] = [s, t, 0.0, 1.0];
     }
 
     fn tex_coord3f(&mut self, s: f32, t: f32, r: f32) {
+        self.record(|| crate::lists::ListOp::TexCoord(0, [s, t, r, 1.0]));
         self.current.tex[0] = [s, t, r, 1.0];
     }
 
     fn tex_coord4f(&mut self, s: f32, t: f32, r: f32, q: f32) {
+        self.record(|| crate::lists::ListOp::TexCoord(0, [s, t, r, q]));
         self.current.tex[0] = [s, t, r, q];
     }
 
@@ -560,6 +667,7 @@ impl<B: Backend> Gl for GlContext<B> {
         if i >= UNITS {
             return self.set_error(gl::INVALID_ENUM);
         }
+        self.record(|| crate::lists::ListOp::TexCoord(i, [s, t, r, q]));
         self.current.tex[i] = [s, t, r, q];
     }
 
@@ -662,41 +770,53 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn light_fv(&mut self, light: GLenum, pname: GLenum, params: &[f32]) {
+        if self.record(|| crate::lists::ListOp::Light(light, pname, params.to_vec())) {
+            return;
+        }
         crate::lighting::light(self, light, pname, params)
     }
 
     fn light_f(&mut self, light: GLenum, pname: GLenum, param: f32) {
-        if matches!(
-            pname,
-            gl::SPOT_EXPONENT
-                | gl::SPOT_CUTOFF
-                | gl::CONSTANT_ATTENUATION
-                | gl::LINEAR_ATTENUATION
-                | gl::QUADRATIC_ATTENUATION
-        ) {
-            crate::lighting::light(self, light, pname, &[param])
-        } else if self.immediate.mode.is_none() {
-            self.set_error(gl::INVALID_ENUM)
+        if self.record(|| crate::lists::ListOp::Light(light, pname, vec![param, 0.0, 0.0, 0.0])) {
+            return;
         }
+        // As Mesa: glLightf is glLightfv of (param, 0, 0, 0), so a vector pname is accepted.
+        crate::lighting::light(self, light, pname, &[param, 0.0, 0.0, 0.0])
     }
 
     fn light_model_fv(&mut self, pname: GLenum, params: &[f32]) {
+        if self.record(|| crate::lists::ListOp::LightModel(pname, params.to_vec())) {
+            return;
+        }
         crate::lighting::light_model(self, pname, params)
     }
 
     fn light_model_i(&mut self, pname: GLenum, param: i32) {
+        if self.record(|| crate::lists::ListOp::LightModel(pname, vec![param as f32])) {
+            return;
+        }
         crate::lighting::light_model(self, pname, &[param as f32])
     }
 
     fn material_fv(&mut self, face: GLenum, pname: GLenum, params: &[f32]) {
+        if self.record(|| crate::lists::ListOp::Material(face, pname, params.to_vec())) {
+            return;
+        }
         crate::lighting::material(self, face, pname, params)
     }
 
     fn material_f(&mut self, face: GLenum, pname: GLenum, param: f32) {
-        crate::lighting::material(self, face, pname, &[param])
+        if self.record(|| crate::lists::ListOp::Material(face, pname, vec![param, 0.0, 0.0, 0.0])) {
+            return;
+        }
+        // As Mesa: glMaterialf is glMaterialfv of (param, 0, 0, 0).
+        crate::lighting::material(self, face, pname, &[param, 0.0, 0.0, 0.0])
     }
 
     fn color_material(&mut self, face: GLenum, mode: GLenum) {
+        if self.record(|| crate::lists::ListOp::ColorMaterial(face, mode)) {
+            return;
+        }
         crate::lighting::color_material(self, face, mode)
     }
 
@@ -709,6 +829,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn bind_texture(&mut self, target: GLenum, name: u32) {
+        if self.record(|| crate::lists::ListOp::BindTexture(target, name)) {
+            return;
+        }
         crate::texcalls::bind_texture(self, target, name)
     }
 

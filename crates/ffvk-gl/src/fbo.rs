@@ -66,6 +66,9 @@ fn fb_target(t: GLenum) -> bool {
 impl<B: Backend> GlContext<B> {
     /// The render target GL's current binding describes.
     pub(crate) fn render_target(&self) -> RenderTarget {
+        if let Some(c) = &self.capture {
+            return c.target;
+        }
         let Some(Some(f)) = self.fbo.fbos.get(&self.fbo.bound) else { return RenderTarget::Default };
         let color = f.color.and_then(|a| {
             let (t, face) = image_target(a.target)?;
@@ -84,6 +87,7 @@ impl<B: Backend> GlContext<B> {
     pub(crate) fn target_size(&self) -> (u32, u32) {
         match self.render_target() {
             RenderTarget::Default => self.backend.framebuffer_size(),
+            RenderTarget::LayeredCube { size, .. } => (size, size),
             RenderTarget::Fbo { color, color_rb, depth } => {
                 let sizes = color.map(|c| c.3).into_iter().chain(color_rb.map(|c| c.1)).chain(depth.map(|d| d.1));
                 sizes

@@ -9,11 +9,13 @@
 pub mod api;
 mod assemble;
 mod attrib;
+pub mod capture;
 pub mod cmd;
 pub mod consts;
 mod context;
 mod drawpix;
 mod facade;
+pub mod envmap;
 pub mod fbo;
 mod glu;
 mod lighting;

@@ -40,6 +40,20 @@ pub(crate) fn is_enabled<B: Backend>(ctx: &GlContext<B>, cap: GLenum) -> Option<
     })
 }
 
+/// Whether glGetIntegerv maps `pname`'s values from [-1, 1] onto the integer range.
+pub(crate) fn is_normalized(pname: GLenum) -> bool {
+    matches!(
+        pname,
+        gl::CURRENT_COLOR
+            | gl::CURRENT_NORMAL
+            | gl::COLOR_CLEAR_VALUE
+            | gl::DEPTH_RANGE
+            | gl::DEPTH_CLEAR_VALUE
+            | gl::ALPHA_TEST_REF
+            | gl::LIGHT_MODEL_AMBIENT
+    )
+}
+
 fn b(v: bool) -> f32 {
     v as u32 as f32
 }
@@ -103,7 +117,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::LIGHT_MODEL_AMBIENT => Some(ctx.lighting.model_ambient.to_array().to_vec()),
         gl::LIGHT_MODEL_TWO_SIDE => one(b(ctx.lighting.two_side)),
         gl::LIGHT_MODEL_LOCAL_VIEWER => one(b(ctx.lighting.local_viewer)),
-        gl::LIST_INDEX => one(ctx.lists.compiling.as_ref().map_or(0, |c| c.0) as f32),
+        gl::LIST_INDEX => one(ctx.lists.compiling.as_ref().map_or(0, |c| c.name) as f32),
         gl::RED_BITS | gl::GREEN_BITS | gl::BLUE_BITS | gl::ALPHA_BITS => one(8.0),
         gl::DEPTH_BITS => one(24.0),
         _ => None,

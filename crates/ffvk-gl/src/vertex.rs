@@ -36,6 +36,9 @@ pub(crate) fn client_state<B: Backend>(ctx: &mut GlContext<B>, array: GLenum, on
 
 /// Assembles and records `verts` drawn with `mode`.
 pub(crate) fn draw_vertices<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, verts: &[Vertex]) {
+    if ctx.record(|| crate::lists::ListOp::Draw(mode, verts.to_vec())) {
+        return;
+    }
     let mut out = Vec::with_capacity(verts.len() * 3 / 2 + 3);
     let prim = assemble(mode, verts, ctx.raster.shade_model == gl::FLAT, &mut out);
     ctx.emit_draw(prim, &out);

@@ -149,7 +149,7 @@ impl Renderer {
             }
             RenderTarget::Fbo { color: Some((id, face, level, _)), .. } => (id, level, face),
             RenderTarget::Fbo { color_rb: Some((id, _)), .. } => (id, 0, 0),
-            RenderTarget::Fbo { .. } => return None,
+            RenderTarget::Fbo { .. } | RenderTarget::LayeredCube { .. } => return None,
         };
         if exclude == Some(sid) {
             log::warn!("ffvk: copying a texture into itself is not supported");
@@ -200,6 +200,7 @@ impl Renderer {
                 return Ok((Some(t.color.view_2d(0, 0)?), Some(t.depth.view_2d(0, 0)?), size));
             }
             RenderTarget::Fbo { color, color_rb, depth } => (color, color_rb, depth),
+            RenderTarget::LayeredCube { id, level, size } => return self.layered_attachments(id, level, size, barriers),
         };
         let mut size = (u32::MAX, u32::MAX);
         let mut attach = |tex: Option<&mut textures::TexImage>, level: u32, layer: u32, usage: Usage| {
@@ -222,6 +223,52 @@ impl Renderer {
             size = (0, 0);
         }
         Ok((cv, dv, size))
+    }
+
+    /// A 2D-array view over the six faces of a cube level plus a matching layered depth image.
+    #[allow(clippy::type_complexity)]
+    fn layered_attachments(
+        &mut self,
+        id: u64,
+        level: u32,
+        size: u32,
+        barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
+    ) -> Result<(Option<vk::ImageView>, Option<vk::ImageView>, (u32, u32)), RenderError> {
+        let Some(tex) = self.textures.get_mut(id) else { return Ok((None, None, (0, 0))) };
+        if level >= tex.image.desc().levels || tex.image.desc().layers != 6 {
+            return Ok((None, None, (0, 0)));
+        }
+        let faces = Range { base_level: level, levels: 1, base_layer: 0, layers: 6 };
+        tex.image.transition(faces, Usage::ColorAttachment, barriers);
+        let key = ViewKey {
+            ty: vk::ImageViewType::TYPE_2D_ARRAY,
+            base_level: level,
+            levels: 1,
+            base_layer: 0,
+            layers: 6,
+            swizzle: [vk::ComponentSwizzle::IDENTITY; 4],
+        };
+        let cv = tex.image.view(key)?;
+        let stale = self.layered_depth.as_ref().is_none_or(|d| d.desc().width != size);
+        if stale {
+            let desc = ffvk_vk::ImageDesc {
+                format: self.target.depth_format(),
+                width: size,
+                height: size,
+                levels: 1,
+                layers: 6,
+                cube: false,
+                usage: vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT,
+            };
+            let fresh = ffvk_vk::Image::new(&self.device, "layered depth", desc)?;
+            if let Some(old) = self.layered_depth.replace(fresh) {
+                self.frames.retire(old);
+            }
+        }
+        let Some(depth) = self.layered_depth.as_mut() else { return Ok((Some(cv), None, (size, size))) };
+        depth.transition(Range { base_level: 0, levels: 1, base_layer: 0, layers: 6 }, Usage::DepthAttachment, barriers);
+        let dv = depth.view(ViewKey { base_level: 0, ..key })?;
+        Ok((Some(cv), Some(dv), (size, size)))
     }
 
     fn draw_pixels(
@@ -254,8 +301,9 @@ impl Renderer {
     }
 
     fn render_segment(&mut self, rec: &Recorder, cmds: &[Cmd], vbase: u64) -> Result<(), RenderError> {
+        let layers = if matches!(self.current, RenderTarget::LayeredCube { .. }) { 6 } else { 1 };
         let has_depth = match self.current {
-            RenderTarget::Default => true,
+            RenderTarget::Default | RenderTarget::LayeredCube { .. } => true,
             RenderTarget::Fbo { depth, .. } => depth.is_some_and(|(id, _)| self.textures.get_mut(id).is_some()),
         };
         // Resolve every distinct draw state first: texture transitions must precede the rendering.
@@ -293,7 +341,7 @@ impl Renderer {
             }
         }
         let depth_att = depth_view.map(|v| (v, load_d));
-        rec.begin_rendering(color_view.map(|v| (v, load_c)), depth_att, full);
+        rec.begin_rendering(color_view.map(|v| (v, load_c)), depth_att, full, layers);
         self.stats.renderings += 1;
 
         let slot = self.frames.slot();
@@ -309,7 +357,7 @@ impl Renderer {
                         log::warn!("ffvk: glClear with a partial colour mask clears all channels");
                     }
                     let r = scissor.map_or(full, |[x, y, w, h]| rect(x, y, w, h, fb));
-                    rec.clear_attachments(*color, depth.filter(|_| depth_view.is_some()), r);
+                    rec.clear_attachments(*color, depth.filter(|_| depth_view.is_some()), r, layers);
                     i += 1;
                 }
                 Cmd::Draw { prim, first, count, state } => {
@@ -365,7 +413,7 @@ impl Renderer {
                     }
                     let scissor_empty = state.scissor.is_some_and(|[_, _, w, h]| w <= 0 || h <= 0);
                     if state.viewport[2] > 0 && state.viewport[3] > 0 && !scissor_empty {
-                        rec.draw(count, first, 1);
+                        rec.draw(count, first, if state.layered { 6 } else { 1 });
                         self.stats.vk_draws += 1;
                     }
                     i = j;

@@ -139,5 +139,6 @@ pub fn shader_key(s: &DrawState, prim: Prim) -> ShaderKey {
     k.alpha_func = alpha_func(s.alpha_func);
     k.flat = s.flat;
     k.points = prim == Prim::Points || s.raster.polygon_mode[0] == gl::POINT;
+    k.layered = s.layered;
     k
 }

@@ -74,6 +74,8 @@ pub struct Renderer {
     pub(crate) textures: textures::TextureTable,
     pub(crate) rings: Vec<stream::SlotRings>,
     pub(crate) readback: Option<ffvk_vk::Buffer>,
+    /// Depth for layered cube captures (six layers, sized to the last captured face).
+    pub(crate) layered_depth: Option<ffvk_vk::Image>,
     pub(crate) target: Target,
     pub(crate) stats: Stats,
     /// Where rendering currently goes (GL's framebuffer binding).
@@ -105,6 +107,7 @@ impl Renderer {
             textures: textures::TextureTable::default(),
             rings,
             readback: None,
+            layered_depth: None,
             target,
             stats: Stats::default(),
             current: ffvk_gl::cmd::RenderTarget::Default,

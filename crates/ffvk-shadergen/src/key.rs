@@ -131,6 +131,8 @@ pub struct ShaderKey {
     pub flat: bool,
     /// Points are drawn (the VS writes gl_PointSize).
     pub points: bool,
+    /// Layered cube capture: instance i renders face i (gl_Layer).
+    pub layered: bool,
 }
 
 impl ShaderKey {
@@ -193,6 +195,7 @@ impl ShaderKey {
         def("ALPHA_FUNC".into(), self.alpha_func as u32);
         def("FLAT".into(), self.flat as u32);
         def("POINTS".into(), self.points as u32);
+        def("LAYERED".into(), self.layered as u32);
         d
     }
 }

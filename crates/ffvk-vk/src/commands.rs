@@ -274,12 +274,14 @@ impl Recorder {
         unsafe { self.d().cmd_pipeline_barrier2(self.raw, &info) };
     }
 
-    /// Begins dynamic rendering into a colour and/or depth view.
+    /// Begins dynamic rendering into a colour and/or depth view of `layers` layers
+    /// (6 for a layered cube capture, else 1).
     pub fn begin_rendering(
         &self,
         color: Option<(vk::ImageView, Load<[f32; 4]>)>,
         depth: Option<(vk::ImageView, Load<f32>)>,
         area: vk::Rect2D,
+        layers: u32,
     ) {
         fn ops<T>(l: &Load<T>) -> vk::AttachmentLoadOp {
             match l {
@@ -315,7 +317,7 @@ impl Recorder {
                 .store_op(vk::AttachmentStoreOp::STORE)
                 .clear_value(vk::ClearValue { depth_stencil: vk::ClearDepthStencilValue { depth: d, stencil: 0 } })
         });
-        let mut info = vk::RenderingInfo::default().render_area(area).layer_count(1).color_attachments(&colors);
+        let mut info = vk::RenderingInfo::default().render_area(area).layer_count(layers).color_attachments(&colors);
         if let Some(d) = depth_info.as_ref() {
             info = info.depth_attachment(d);
         }
@@ -412,8 +414,8 @@ impl Recorder {
         unsafe { self.d().cmd_draw(self.raw, vertices, instances, first, 0) };
     }
 
-    /// Clears parts of the current rendering's attachments.
-    pub fn clear_attachments(&self, color: Option<[f32; 4]>, depth: Option<f32>, rect: vk::Rect2D) {
+    /// Clears parts of the current rendering's attachments (all `layers` layers).
+    pub fn clear_attachments(&self, color: Option<[f32; 4]>, depth: Option<f32>, rect: vk::Rect2D, layers: u32) {
         let mut atts = Vec::new();
         if let Some(c) = color {
             atts.push(vk::ClearAttachment {
@@ -432,7 +434,7 @@ impl Recorder {
         if atts.is_empty() || rect.extent.width == 0 || rect.extent.height == 0 {
             return;
         }
-        let rects = [vk::ClearRect { rect, base_array_layer: 0, layer_count: 1 }];
+        let rects = [vk::ClearRect { rect, base_array_layer: 0, layer_count: layers }];
         // SAFETY: recording inside a rendering; rect is inside the render area (caller clips).
         unsafe { self.d().cmd_clear_attachments(self.raw, &atts, &rects) };
     }

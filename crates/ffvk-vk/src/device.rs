@@ -55,6 +55,8 @@ pub struct Caps {
     pub ubo_align: u64,
     /// `maxImageDimension2D`.
     pub max_image_2d: u32,
+    /// Vulkan 1.2 `shaderOutputLayer`: gl_Layer from the vertex shader (layered cube capture).
+    pub shader_output_layer: bool,
 }
 
 /// Fault injection for reliability tests.
@@ -87,6 +89,16 @@ const REQUIRED_EXTS: [&CStr; 1] = [khr::push_descriptor::NAME];
 impl Device {
     /// Picks a physical device and creates the logical device.
     pub fn new(instance: Arc<Instance>, choice: &DeviceChoice) -> VkResult<Arc<Self>> {
+        Self::new_with_extensions(instance, choice, &[])
+    }
+
+    /// Like [`Device::new`], also enabling `extra` device extensions (e.g. VK_KHR_swapchain);
+    /// a missing one is an error naming it.
+    pub fn new_with_extensions(
+        instance: Arc<Instance>,
+        choice: &DeviceChoice,
+        extra: &[&'static CStr],
+    ) -> VkResult<Arc<Self>> {
         let vi = instance.raw();
         // SAFETY: valid instance.
         let physicals = unsafe { vi.enumerate_physical_devices() }.map_err(check("vkEnumeratePhysicalDevices"))?;
@@ -118,7 +130,13 @@ impl Device {
                 return Err(VkError::MissingFeature("VK_KHR_push_descriptor"));
             }
         }
-        let mut exts: Vec<*const std::ffi::c_char> = REQUIRED_EXTS.iter().map(|e| e.as_ptr()).collect();
+        for e in extra {
+            if !has(e) {
+                return Err(VkError::MissingFeature(e.to_str().unwrap_or("a device extension")));
+            }
+        }
+        let mut exts: Vec<*const std::ffi::c_char> =
+            REQUIRED_EXTS.iter().chain(extra.iter()).map(|e| e.as_ptr()).collect();
         let mut caps = Caps {
             max_sampler_lod_bias: props.limits.max_sampler_lod_bias,
             ubo_align: props.limits.min_uniform_buffer_offset_alignment.max(16),
@@ -132,8 +150,9 @@ impl Device {
         let mut provoking = vk::PhysicalDeviceProvokingVertexFeaturesEXT::default();
         let mut clip = vk::PhysicalDeviceDepthClipControlFeaturesEXT::default();
         let mut f13 = vk::PhysicalDeviceVulkan13Features::default();
+        let mut f12 = vk::PhysicalDeviceVulkan12Features::default();
         {
-            let mut f2 = vk::PhysicalDeviceFeatures2::default().push_next(&mut f13);
+            let mut f2 = vk::PhysicalDeviceFeatures2::default().push_next(&mut f13).push_next(&mut f12);
             if has(ext::custom_border_color::NAME) {
                 f2 = f2.push_next(&mut border);
             }
@@ -156,6 +175,7 @@ impl Device {
         caps.non_seamless_cube_map = seamless.non_seamless_cube_map != 0;
         caps.provoking_vertex_last = provoking.provoking_vertex_last != 0;
         caps.depth_clip_control = clip.depth_clip_control != 0;
+        caps.shader_output_layer = f12.shader_output_layer != 0;
 
         let mut en_border = vk::PhysicalDeviceCustomBorderColorFeaturesEXT::default()
             .custom_border_colors(true)
@@ -164,6 +184,7 @@ impl Device {
         let mut en_provoking = vk::PhysicalDeviceProvokingVertexFeaturesEXT::default().provoking_vertex_last(true);
         let mut en_clip = vk::PhysicalDeviceDepthClipControlFeaturesEXT::default().depth_clip_control(true);
         let mut en13 = vk::PhysicalDeviceVulkan13Features::default().dynamic_rendering(true).synchronization2(true);
+        let mut en12 = vk::PhysicalDeviceVulkan12Features::default().shader_output_layer(caps.shader_output_layer);
         let base = vk::PhysicalDeviceFeatures::default().fill_mode_non_solid(true).wide_lines(false);
 
         // SAFETY: valid physical device.
@@ -176,7 +197,7 @@ impl Device {
         let qinfo = [vk::DeviceQueueCreateInfo::default().queue_family_index(queue_family).queue_priorities(&prio)];
 
         let mut info = vk::DeviceCreateInfo::default().queue_create_infos(&qinfo).enabled_features(&base);
-        info = info.push_next(&mut en13);
+        info = info.push_next(&mut en13).push_next(&mut en12);
         if caps.custom_border_color {
             exts.push(ext::custom_border_color::NAME.as_ptr());
             info = info.push_next(&mut en_border);

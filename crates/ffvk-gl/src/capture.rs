@@ -1,0 +1,102 @@
+//! ffvk's layered cube capture: the six faces of a dynamic cube map rendered in one
+//! layered rendering (a 2D-array view of the cube level, `gl_Layer` from the vertex
+//! shader, each draw instanced ×6) — a path no GL implementation offers.
+//!
+//! ```text
+//! ctx.begin_cube_capture(tex, 0, [0.0, 0.0, 0.0], 0.1, 20.0)?;   // like 6 × (viewport, gluPerspective(90), gluLookAt)
+//! ctx.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);        // clears all six faces
+//! draw_environment(&mut ctx);                                    // modelview = world transforms
+//! ctx.end_cube_capture();
+//! ```
+//!
+//! Inside the bracket the projection matrix is ignored; each face uses a 90° perspective
+//! with the slides' view directions and up vectors (+X, −X, +Y, −Y, +Z, −Z order), after
+//! the modelview, which starts as a translation by −center. Lighting and eye-linear
+//! texgen therefore see world-space (not per-face eye-space) positions.
+
+use glam::{Mat4, Vec3};
+
+use crate::cmd::RenderTarget;
+use crate::consts as gl;
+use crate::context::{Backend, GlContext};
+use crate::matrix;
+use crate::texture::TexTarget;
+
+/// An active capture.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Capture {
+    pub(crate) target: RenderTarget,
+    pub(crate) face_vp: [Mat4; 6],
+    saved_viewport: [i32; 4],
+}
+
+/// Why a capture could not begin.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum CaptureError {
+    /// The name is not a cube map with a square image at `level` on every face.
+    #[error("not a cube map with six equal square faces at that level")]
+    NotACube,
+    /// A capture is already active, or glBegin is open.
+    #[error("a capture is already active or glBegin is open")]
+    Busy,
+}
+
+/// The slides' face directions and up vectors, in GL face order (+X, −X, +Y, −Y, +Z, −Z).
+pub const FACE_VIEWS: [([f32; 3], [f32; 3]); 6] = [
+    ([1.0, 0.0, 0.0], [0.0, -1.0, 0.0]),
+    ([-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]),
+    ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0]),
+    ([0.0, -1.0, 0.0], [0.0, 0.0, -1.0]),
+    ([0.0, 0.0, 1.0], [0.0, -1.0, 0.0]),
+    ([0.0, 0.0, -1.0], [0.0, -1.0, 0.0]),
+];
+
+impl<B: Backend> GlContext<B> {
+    /// Starts rendering into all six faces of `texture`'s `level` at once.
+    pub fn begin_cube_capture(
+        &mut self,
+        texture: u32,
+        level: u32,
+        center: [f32; 3],
+        near: f32,
+        far: f32,
+    ) -> Result<(), CaptureError> {
+        if self.capture.is_some() || self.immediate.mode.is_some() {
+            return Err(CaptureError::Busy);
+        }
+        let obj = self.textures.objects.get(&texture).ok_or(CaptureError::NotACube)?;
+        if obj.target != Some(TexTarget::Cube) {
+            return Err(CaptureError::NotACube);
+        }
+        let l0 = obj.level(0, level as usize).copied().ok_or(CaptureError::NotACube)?;
+        if l0.width != l0.height || (1..6).any(|f| obj.level(f, level as usize).copied() != Some(l0)) {
+            return Err(CaptureError::NotACube);
+        }
+        let proj = matrix::glu_perspective(90.0, 1.0, near as f64, far as f64).unwrap_or(Mat4::IDENTITY);
+        let face_vp = FACE_VIEWS.map(|(dir, up)| {
+            let view = matrix::glu_look_at(glam::DVec3::ZERO, Vec3::from(dir).as_dvec3(), Vec3::from(up).as_dvec3());
+            proj * view
+        });
+        let size = l0.width;
+        let target = RenderTarget::LayeredCube { id: obj.id, level, size };
+        self.capture = Some(Capture { target, face_vp, saved_viewport: self.transform.viewport });
+        self.transform.viewport = [0, 0, size as i32, size as i32];
+        self.transform.modelview.push().ok();
+        self.transform.modelview.set(Mat4::from_translation(-Vec3::from(center)));
+        self.dirty();
+        Ok(())
+    }
+
+    /// Ends the capture; rendering returns to the bound framebuffer.
+    pub fn end_cube_capture(&mut self) {
+        if let Some(c) = self.capture.take() {
+            self.transform.viewport = c.saved_viewport;
+            if self.transform.modelview.pop().is_err() {
+                self.transform.modelview.set(Mat4::IDENTITY);
+            }
+            self.dirty();
+        } else {
+            self.set_error(gl::INVALID_OPERATION);
+        }
+    }
+}
