@@ -777,3 +777,22 @@ fn sampling_uniformity_table() {
     }
 }
 
+
+#[test]
+fn the_slides_copies_are_elided_into_render_to_face() {
+    init_env();
+    let mut opts = ffvk::Options::new(W, H);
+    opts.validation = true;
+    let mut ctx = ffvk::create(&opts).expect("ffvk");
+    let log = ffvk::ContextExt::messages(&ctx);
+    dynamic_cube_scene(&mut ctx, 64);
+    let img = ffvk::snapshot(&mut ctx, W, H);
+    let stats = ctx.backend().stats();
+    drop(ctx);
+    assert_clean(&log);
+    assert_eq!(stats.elided_copies, 6, "all six glCopyTexImage2D calls render straight into the faces: {stats:?}");
+    // And the image is still the reference one.
+    let reference = render_ref(W, H, &|g| dynamic_cube_scene(g, 64));
+    let (c, _) = compare(&img, &reference, &Tolerance::DEFAULT);
+    assert!(c.bad_fraction <= 0.005 && c.mean <= 1.0, "{c:?}");
+}

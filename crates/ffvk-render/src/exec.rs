@@ -19,6 +19,9 @@ use ffvk_vk::{
 use crate::keys::{shader_key, PipelineKey};
 use crate::{conv, textures, RenderError, Renderer};
 
+/// Backend id of the depth image copy elision renders with (never a GL object's id).
+const ELIDE_DEPTH: u64 = u64::MAX;
+
 /// A draw's resolved descriptors.
 struct Bound {
     state: *const DrawState,
@@ -82,6 +85,10 @@ impl Renderer {
                     .iter()
                     .position(|c| !matches!(c, Cmd::Clear { .. } | Cmd::Draw { .. }))
                     .map_or(list.cmds.len(), |p| i + p);
+                if let Some(next) = self.render_into_copy_target(&rec, &list.cmds, i, end, vbase)? {
+                    i = next;
+                    continue;
+                }
                 self.render_segment(&rec, &list.cmds[i..end], vbase)?;
                 i = end;
             } else {
@@ -132,6 +139,75 @@ impl Renderer {
             Cmd::Clear { .. } | Cmd::Draw { .. } => {}
         }
         Ok(())
+    }
+
+    /// Copy elision: a segment on the default framebuffer whose result is only ever read by
+    /// the CopyTex right after it (copying the region at the origin onto a whole texture
+    /// level), before a full colour+depth clear, is rendered straight into that level and
+    /// the copy dropped — the slides' `glCopyTexImage2D` per cube face becomes render-to-face.
+    /// Returns the index after the elided copy, or None when the pattern does not apply.
+    fn render_into_copy_target(
+        &mut self,
+        rec: &Recorder,
+        cmds: &[Cmd],
+        start: usize,
+        end: usize,
+        vbase: u64,
+    ) -> Result<Option<usize>, RenderError> {
+        if self.current != RenderTarget::Default {
+            return Ok(None);
+        }
+        // Only allocations of the copy's own texture may sit between the segment and the copy.
+        let mut j = end;
+        while matches!(cmds.get(j), Some(Cmd::TexAlloc { .. })) {
+            j += 1;
+        }
+        let Some(&Cmd::CopyTex { id, face, level, offset: (0, 0), src: [0, 0, w, h], .. }) = cmds.get(j) else {
+            return Ok(None);
+        };
+        if cmds[end..j].iter().any(|c| !matches!(c, Cmd::TexAlloc { id: a, .. } if *a == id)) {
+            return Ok(None);
+        }
+        let overwritten = matches!(
+            cmds.get(j + 1),
+            Some(Cmd::Clear { color: Some(_), depth: Some(_), scissor: None, color_mask: [true, true, true, true] })
+        );
+        // Every draw must stay inside the copied region (its viewport and scissor).
+        let inside = cmds[start..end].iter().all(|c| match c {
+            Cmd::Draw { state, .. } => {
+                let [x, y, vw, vh] = state.viewport;
+                let scissored =
+                    state.scissor.is_some_and(|[sx, sy, sw, sh]| sx >= 0 && sy >= 0 && sx + sw <= w && sy + sh <= h);
+                (x >= 0 && y >= 0 && x + vw <= w && y + vh <= h) || scissored
+            }
+            _ => true,
+        });
+        if !overwritten || !inside || w <= 0 || h <= 0 {
+            return Ok(None);
+        }
+        for c in &cmds[end..j] {
+            self.transfer(rec, c)?;
+        }
+        let Some(tex) = self.textures.get_mut(id) else { return Ok(None) };
+        if level >= tex.image.desc().levels || tex.image.level_extent(level) != (w as u32, h as u32) {
+            return Ok(None);
+        }
+        let size = (w as u32, h as u32);
+        if self.elide_depth != Some(size) {
+            let fmt = Some(self.target.depth_format());
+            self.textures.alloc_renderbuffer(&self.device, &mut self.frames, ELIDE_DEPTH, size, fmt)?;
+            self.elide_depth = Some(size);
+        }
+        self.current = RenderTarget::Fbo {
+            color: Some((id, face, level, size)),
+            color_rb: None,
+            depth: Some((ELIDE_DEPTH, size)),
+        };
+        let r = self.render_segment(rec, &cmds[start..end], vbase);
+        self.current = RenderTarget::Default;
+        r?;
+        self.stats.elided_copies += 1;
+        Ok(Some(j + 1))
     }
 
     /// The colour image reads come from: (image, level, layer) of the current target.
@@ -200,7 +276,9 @@ impl Renderer {
                 return Ok((Some(t.color.view_2d(0, 0)?), Some(t.depth.view_2d(0, 0)?), size));
             }
             RenderTarget::Fbo { color, color_rb, depth } => (color, color_rb, depth),
-            RenderTarget::LayeredCube { id, level, size } => return self.layered_attachments(id, level, size, barriers),
+            RenderTarget::LayeredCube { id, level, size } => {
+                return self.layered_attachments(id, level, size, barriers)
+            }
         };
         let mut size = (u32::MAX, u32::MAX);
         let mut attach = |tex: Option<&mut textures::TexImage>, level: u32, layer: u32, usage: Usage| {
@@ -266,7 +344,11 @@ impl Renderer {
             }
         }
         let Some(depth) = self.layered_depth.as_mut() else { return Ok((Some(cv), None, (size, size))) };
-        depth.transition(Range { base_level: 0, levels: 1, base_layer: 0, layers: 6 }, Usage::DepthAttachment, barriers);
+        depth.transition(
+            Range { base_level: 0, levels: 1, base_layer: 0, layers: 6 },
+            Usage::DepthAttachment,
+            barriers,
+        );
         let dv = depth.view(ViewKey { base_level: 0, ..key })?;
         Ok((Some(cv), Some(dv), (size, size)))
     }

@@ -63,6 +63,8 @@ pub struct Stats {
     pub renderings: u64,
     /// Submissions.
     pub submits: u64,
+    /// glCopyTexImage2D calls replaced by rendering straight into the texture.
+    pub elided_copies: u64,
 }
 
 /// The Vulkan backend of a GL context.
@@ -76,6 +78,8 @@ pub struct Renderer {
     pub(crate) readback: Option<ffvk_vk::Buffer>,
     /// Depth for layered cube captures (six layers, sized to the last captured face).
     pub(crate) layered_depth: Option<ffvk_vk::Image>,
+    /// Size of the depth image copy elision renders with.
+    pub(crate) elide_depth: Option<(u32, u32)>,
     pub(crate) target: Target,
     pub(crate) stats: Stats,
     /// Where rendering currently goes (GL's framebuffer binding).
@@ -108,6 +112,7 @@ impl Renderer {
             rings,
             readback: None,
             layered_depth: None,
+            elide_depth: None,
             target,
             stats: Stats::default(),
             current: ffvk_gl::cmd::RenderTarget::Default,
