@@ -20,6 +20,8 @@
 //! ReadPixels and texture uploads free of row reversal; [`snapshot`] flips to top-first.
 #![warn(missing_docs)]
 
+pub mod files;
+
 use std::sync::Arc;
 
 pub use ffvk_gl::consts as gl;
