@@ -591,7 +591,8 @@ impl Renderer {
             provoking_last: caps.provoking_vertex_last,
             negative_one_to_one: caps.depth_clip_control,
         };
-        Ok(Pipeline::new(&self.device, &self.layout, vs, fs, &desc)?)
+        let cache = self.pipeline_cache.as_ref().map(|(c, _)| c);
+        Ok(Pipeline::new(&self.device, &self.layout, vs, fs, &desc, cache)?)
     }
 
     /// Reads a rectangle of the colour buffer (after everything recorded), bottom row first.

@@ -86,6 +86,8 @@ pub struct Renderer {
     pub(crate) current: ffvk_gl::cmd::RenderTarget,
     // Declared before `layout` and `device`: dropped first, after waiting for the GPU.
     pub(crate) frames: Frames,
+    /// Persistent pipeline cache (`FFVK_PIPELINE_CACHE_DIR`), saved on drop.
+    pub(crate) pipeline_cache: Option<(ffvk_vk::PipelineCache, std::path::PathBuf)>,
     pub(crate) layout: PipelineLayout,
     pub(crate) device: Arc<Device>,
 }
@@ -117,6 +119,7 @@ impl Renderer {
             stats: Stats::default(),
             current: ffvk_gl::cmd::RenderTarget::Default,
             frames,
+            pipeline_cache: open_pipeline_cache(device),
             layout,
             device: device.clone(),
         })
@@ -176,5 +179,35 @@ impl Drop for Renderer {
     fn drop(&mut self) {
         // Wait for the GPU before any cached object is destroyed.
         let _ = self.frames.finish();
+        if let Some((cache, path)) = &self.pipeline_cache {
+            match cache.data() {
+                Ok(bytes) => {
+                    if let Err(e) = std::fs::write(path, bytes) {
+                        log::warn!("ffvk: cannot save the pipeline cache to {}: {e}", path.display());
+                    }
+                }
+                Err(e) => log::warn!("ffvk: cannot read the pipeline cache: {e}"),
+            }
+        }
+    }
+}
+
+/// Opens the opt-in on-disk pipeline cache: `FFVK_PIPELINE_CACHE_DIR/<device>.vkpipelinecache`.
+fn open_pipeline_cache(device: &Arc<Device>) -> Option<(ffvk_vk::PipelineCache, std::path::PathBuf)> {
+    let dir = std::env::var_os("FFVK_PIPELINE_CACHE_DIR")?;
+    let dir = std::path::PathBuf::from(dir);
+    if let Err(e) = std::fs::create_dir_all(&dir) {
+        log::warn!("ffvk: pipeline cache directory {}: {e}", dir.display());
+        return None;
+    }
+    let name: String = device.name().chars().map(|c| if c.is_ascii_alphanumeric() { c } else { '_' }).collect();
+    let path = dir.join(format!("{name}.vkpipelinecache"));
+    let initial = std::fs::read(&path).unwrap_or_default();
+    match ffvk_vk::PipelineCache::new(device, &initial) {
+        Ok(c) => Some((c, path)),
+        Err(e) => {
+            log::warn!("ffvk: pipeline cache disabled: {e}");
+            None
+        }
     }
 }

@@ -19,6 +19,6 @@ pub use device::{Caps, Device, DeviceChoice, Faults};
 pub use error::{VkError, VkResult};
 pub use instance::{Instance, InstanceOptions, Message, MessageLog, Severity};
 pub use pipeline::{
-    Blend, GraphicsDesc, Pipeline, PipelineLayout, Sampler, SamplerDesc, ShaderModule, VertexAttribute,
+    Blend, GraphicsDesc, Pipeline, PipelineCache, PipelineLayout, Sampler, SamplerDesc, ShaderModule, VertexAttribute,
 };
 pub use resource::{Buffer, Image, ImageDesc, Range, Usage, ViewKey};

@@ -97,6 +97,44 @@ impl Drop for PipelineLayout {
     }
 }
 
+/// A VkPipelineCache, optionally seeded from bytes saved by an earlier run.
+pub struct PipelineCache {
+    raw: vk::PipelineCache,
+    device: Arc<Device>,
+}
+
+impl PipelineCache {
+    /// Creates a cache; `initial` may be empty or data from [`PipelineCache::data`] (the
+    /// driver ignores data from another device or driver version).
+    pub fn new(device: &Arc<Device>, initial: &[u8]) -> VkResult<Self> {
+        let info = vk::PipelineCacheCreateInfo::default().initial_data(initial);
+        // SAFETY: valid device; the driver validates the header of `initial`.
+        let raw = match unsafe { device.raw().create_pipeline_cache(&info, None) } {
+            Ok(c) => c,
+            // Corrupt data: start empty rather than fail.
+            Err(_) => {
+                let empty = vk::PipelineCacheCreateInfo::default();
+                // SAFETY: as above, without initial data.
+                unsafe { device.raw().create_pipeline_cache(&empty, None) }.map_err(check("vkCreatePipelineCache"))?
+            }
+        };
+        Ok(Self { raw, device: device.clone() })
+    }
+
+    /// The cache's contents, for saving.
+    pub fn data(&self) -> VkResult<Vec<u8>> {
+        // SAFETY: live cache of this device.
+        unsafe { self.device.raw().get_pipeline_cache_data(self.raw) }.map_err(check("vkGetPipelineCacheData"))
+    }
+}
+
+impl Drop for PipelineCache {
+    fn drop(&mut self) {
+        // SAFETY: pipeline creation using the cache has returned; the cache is not in use.
+        unsafe { self.device.raw().destroy_pipeline_cache(self.raw, None) };
+    }
+}
+
 /// One vertex attribute of the single interleaved vertex buffer.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct VertexAttribute {
@@ -166,6 +204,7 @@ impl Pipeline {
         vs: &ShaderModule,
         fs: &ShaderModule,
         desc: &GraphicsDesc,
+        cache: Option<&PipelineCache>,
     ) -> VkResult<Self> {
         let stages = [
             vk::PipelineShaderStageCreateInfo::default()
@@ -249,8 +288,10 @@ impl Pipeline {
             .push_next(&mut rendering);
         // SAFETY: valid device; every struct the create info points to is a local alive
         // across the call.
-        let raw = unsafe { device.raw().create_graphics_pipelines(vk::PipelineCache::null(), &[info], None) }
-            .map_err(|(_, r)| check("vkCreateGraphicsPipelines")(r))?[0];
+        let raw = unsafe {
+            device.raw().create_graphics_pipelines(cache.map_or(vk::PipelineCache::null(), |c| c.raw), &[info], None)
+        }
+        .map_err(|(_, r)| check("vkCreateGraphicsPipelines")(r))?[0];
         Ok(Self { raw, device: device.clone() })
     }
 
