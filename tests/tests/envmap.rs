@@ -42,7 +42,7 @@ fn checker_texture(g: &mut dyn Gl, size: u32, cell: u32) {
     let mut v = Vec::new();
     for y in 0..size {
         for x in 0..size {
-            let on = ((x / cell) + (y / cell)) % 2 == 0;
+            let on = ((x / cell) + (y / cell)).is_multiple_of(2);
             v.extend_from_slice(if on { &[0, 200, 0, 255] } else { &[0, 0, 220, 255] });
         }
     }
@@ -621,7 +621,17 @@ fn layered_capture_builds_the_same_cube_map_as_the_copy_path() {
     let tex = ctx.gen_textures(1)[0];
     ctx.bind_texture(gl::TEXTURE_CUBE_MAP, tex);
     for f in 0..6 {
-        ctx.tex_image_2d(gl::TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, gl::RGB as i32, cm, cm, 0, gl::RGB, gl::UNSIGNED_BYTE, None);
+        ctx.tex_image_2d(
+            gl::TEXTURE_CUBE_MAP_POSITIVE_X + f,
+            0,
+            gl::RGB as i32,
+            cm,
+            cm,
+            0,
+            gl::RGB,
+            gl::UNSIGNED_BYTE,
+            None,
+        );
     }
     ctx.enable(gl::DEPTH_TEST);
     ctx.clear_color(0.3, 0.3, 0.35, 1.0);
@@ -764,7 +774,9 @@ fn dual_paraboloid_one_pass_two_units() {
 fn sampling_uniformity_table() {
     use ffvk_gl::envmap::{sampling_stats, MapKind};
     println!("| map (n = 128) | texels/sr min | max | max/min | max anisotropy |");
-    for (kind, name) in [(MapKind::Cube, "cube"), (MapKind::Sphere, "sphere"), (MapKind::DualParaboloid, "dual paraboloid")] {
+    for (kind, name) in
+        [(MapKind::Cube, "cube"), (MapKind::Sphere, "sphere"), (MapKind::DualParaboloid, "dual paraboloid")]
+    {
         let s = sampling_stats(kind, 128);
         println!(
             "| {name} | {:.0} | {:.0} | {:.2} | {:.2} |",
@@ -776,7 +788,6 @@ fn sampling_uniformity_table() {
         assert!(s.min_texels_per_sr > 0.0 && s.max_texels_per_sr.is_finite());
     }
 }
-
 
 #[test]
 fn the_slides_copies_are_elided_into_render_to_face() {

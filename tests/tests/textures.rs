@@ -11,7 +11,7 @@ fn checker(size: u32, cell: u32, a: [u8; 4], b: [u8; 4]) -> Vec<u8> {
     let mut v = Vec::with_capacity((size * size * 4) as usize);
     for y in 0..size {
         for x in 0..size {
-            v.extend_from_slice(if ((x / cell.max(1)) + (y / cell.max(1))) % 2 == 0 { &a } else { &b });
+            v.extend_from_slice(if ((x / cell.max(1)) + (y / cell.max(1))).is_multiple_of(2) { &a } else { &b });
         }
     }
     v
@@ -34,7 +34,17 @@ fn mip_texture(g: &mut dyn Gl) -> u32 {
     for level in 0..7 {
         let size = 64 >> level;
         let data = checker(size, (size / 4).max(1), LEVEL_COLORS[level as usize], [40, 40, 40, 255]);
-        g.tex_image_2d(gl::TEXTURE_2D, level, gl::RGBA as i32, size as i32, size as i32, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&data));
+        g.tex_image_2d(
+            gl::TEXTURE_2D,
+            level,
+            gl::RGBA as i32,
+            size as i32,
+            size as i32,
+            0,
+            gl::RGBA,
+            gl::UNSIGNED_BYTE,
+            Some(&data),
+        );
     }
     t
 }
@@ -253,7 +263,8 @@ fn incomplete_texture_disables_the_unit() {
 
 #[test]
 fn base_max_level_and_lod_clamps() {
-    let cases: [(i32, i32, f32, f32); 4] = [(2, 1000, -1000.0, 1000.0), (0, 2, -1000.0, 1000.0), (0, 1000, 2.0, 1000.0), (0, 1000, -1000.0, 1.5)];
+    let cases: [(i32, i32, f32, f32); 4] =
+        [(2, 1000, -1000.0, 1000.0), (0, 2, -1000.0, 1000.0), (0, 1000, 2.0, 1000.0), (0, 1000, -1000.0, 1.5)];
     for (base, max, min_lod, max_lod) in cases {
         let scene = move |g: &mut dyn Gl| {
             clear(g);
@@ -290,7 +301,15 @@ fn glu_build_2d_mipmaps_matches_real_glu() {
         let t = g.gen_textures(1)[0];
         g.bind_texture(gl::TEXTURE_2D, t);
         g.pixel_store_i(gl::UNPACK_ALIGNMENT, 1);
-        let r = g.glu_build_2d_mipmaps(gl::TEXTURE_2D, gl::RGB as i32, 100, 60, gl::RGB, gl::UNSIGNED_BYTE, &image_100x60());
+        let r = g.glu_build_2d_mipmaps(
+            gl::TEXTURE_2D,
+            gl::RGB as i32,
+            100,
+            60,
+            gl::RGB,
+            gl::UNSIGNED_BYTE,
+            &image_100x60(),
+        );
         assert_eq!(r, 0);
         g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST_MIPMAP_NEAREST as i32);
         g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);

@@ -17,10 +17,22 @@ pub fn is_mode(mode: GLenum) -> bool {
     mode <= gl::POLYGON
 }
 
+/// Validates a primitive mode as Mesa does: GL_PATCHES (0xE) is a known mode that needs a
+/// tessellation shader (INVALID_OPERATION). The GL 3.2 adjacency modes (0xA..=0xD) are
+/// valid in Mesa's compatibility profile but not implemented by ffvk (INVALID_ENUM).
+pub fn check_mode(mode: GLenum) -> Result<(), GLenum> {
+    match mode {
+        m if is_mode(m) => Ok(()),
+        0xE => Err(gl::INVALID_OPERATION),
+        _ => Err(gl::INVALID_ENUM),
+    }
+}
+
 /// Decomposes `v` drawn with `mode` into `out` (`flat`: SHADE_MODEL is FLAT); returns the
 /// primitive class.
 pub fn assemble(mode: GLenum, v: &[Vertex], flat: bool, out: &mut Vec<Vertex>) -> Prim {
     let n = v.len();
+    out.reserve(output_len(mode, n));
     let mut tri = |a: usize, b: usize, c: usize| out.extend_from_slice(&[v[a], v[b], v[c]]);
     match mode {
         gl::TRIANGLES => {
@@ -87,6 +99,20 @@ pub fn assemble(mode: GLenum, v: &[Vertex], flat: bool, out: &mut Vec<Vertex>) -
             out.extend_from_slice(v);
             Prim::Points
         }
+    }
+}
+
+/// Vertices [`assemble`] emits for `n` input vertices.
+fn output_len(mode: GLenum, n: usize) -> usize {
+    match mode {
+        gl::TRIANGLES => n / 3 * 3,
+        gl::TRIANGLE_STRIP | gl::TRIANGLE_FAN | gl::POLYGON => n.saturating_sub(2) * 3,
+        gl::QUADS => n / 4 * 6,
+        gl::QUAD_STRIP => n.saturating_sub(2) / 2 * 6,
+        gl::LINES => n / 2 * 2,
+        gl::LINE_STRIP => n.saturating_sub(1) * 2,
+        gl::LINE_LOOP => n * 2,
+        _ => n,
     }
 }
 

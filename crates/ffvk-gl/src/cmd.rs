@@ -313,16 +313,28 @@ pub struct CommandList {
     pub cmds: Vec<Cmd>,
     /// Vertices referenced by draws.
     pub vertices: Vec<Vertex>,
+    /// Draw states no command references any more, kept for reuse (no allocation per
+    /// state change in the steady state).
+    pub state_pool: Vec<Arc<DrawState>>,
 }
+
+/// How many spare draw states a list keeps.
+const STATE_POOL: usize = 1024;
 
 impl CommandList {
     /// Whether nothing is recorded.
     pub fn is_empty(&self) -> bool {
         self.cmds.is_empty()
     }
-    /// Clears for reuse, keeping capacity (no steady-state allocation).
+    /// Clears for reuse, keeping capacity and recycling unreferenced draw states.
     pub fn reset(&mut self) {
-        self.cmds.clear();
+        for c in self.cmds.drain(..) {
+            if let Cmd::Draw { state, .. } = c {
+                if Arc::strong_count(&state) == 1 && self.state_pool.len() < STATE_POOL {
+                    self.state_pool.push(state);
+                }
+            }
+        }
         self.vertices.clear();
     }
 }

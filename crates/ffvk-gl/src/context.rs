@@ -62,6 +62,8 @@ pub struct GlContext<B: Backend> {
     pub(crate) raster_pos: RasterPos,
     pub(crate) fbo: crate::fbo::Framebuffers,
     pub(crate) capture: Option<crate::capture::Capture>,
+    /// Scratch vertices for array draws (kept to avoid per-draw allocation).
+    pub(crate) scratch: Vec<Vertex>,
 }
 
 impl<B: Backend> GlContext<B> {
@@ -95,6 +97,7 @@ impl<B: Backend> GlContext<B> {
             raster_pos: RasterPos { window: [0.0; 3], valid: true },
             fbo: crate::fbo::Framebuffers::default(),
             capture: None,
+            scratch: Vec::new(),
         }
     }
 
@@ -279,27 +282,45 @@ impl<B: Backend> GlContext<B> {
         }
     }
 
-    /// Appends a draw of `vertices` (already assembled into `prim`) to the command list.
-    pub(crate) fn emit_draw(&mut self, prim: Prim, vertices: &[Vertex]) {
-        if vertices.is_empty() || self.lost {
+    /// Appends a draw whose vertices `fill` writes straight into the frame's vertex array
+    /// (no intermediate buffer: steady-state frames reuse the list's capacity).
+    pub(crate) fn emit_with(&mut self, fill: impl FnOnce(&mut Vec<Vertex>) -> Prim) {
+        if self.lost {
             return;
         }
         self.sync_target();
-        let state = match &self.draw_state {
-            Some(s) => s.clone(),
-            None => {
-                let s = Arc::new(self.build_draw_state());
-                self.draw_state = Some(s.clone());
-                s
-            }
-        };
-        let first = self.list.vertices.len() as u32;
-        self.list.vertices.extend_from_slice(vertices);
-        self.list.cmds.push(crate::cmd::Cmd::Draw { prim, first, count: vertices.len() as u32, state });
+        let first = self.list.vertices.len();
+        let prim = fill(&mut self.list.vertices);
+        let count = self.list.vertices.len() - first;
+        if count == 0 {
+            return;
+        }
+        let state = self.current_state();
+        self.list.cmds.push(crate::cmd::Cmd::Draw { prim, first: first as u32, count: count as u32, state });
         // Keep command lists bounded for programs that never reach a flush point.
         if self.list.vertices.len() > 1 << 20 {
             self.flush_commands();
         }
+    }
+
+    /// The shared draw state, rebuilt after a change into a recycled allocation.
+    fn current_state(&mut self) -> Arc<DrawState> {
+        if let Some(s) = &self.draw_state {
+            return s.clone();
+        }
+        let fresh = self.build_draw_state();
+        let state = match self.list.state_pool.pop() {
+            Some(mut a) => match Arc::get_mut(&mut a) {
+                Some(slot) => {
+                    *slot = fresh;
+                    a
+                }
+                None => Arc::new(fresh),
+            },
+            None => Arc::new(fresh),
+        };
+        self.draw_state = Some(state.clone());
+        state
     }
 
     /// The current vertex with the given position (immediate mode).

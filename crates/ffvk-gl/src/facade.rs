@@ -43,6 +43,10 @@ impl<B: Backend> GlContext<B> {
                 self.textures.units[unit].texgen[(cap - gl::TEXTURE_GEN_S) as usize].enabled = on
             }
             gl::TEXTURE_CUBE_MAP_SEAMLESS => r.cube_seamless = on,
+            // Mesa (compatibility profile) takes the client arrays as glEnable caps too.
+            gl::VERTEX_ARRAY | gl::NORMAL_ARRAY | gl::COLOR_ARRAY | gl::TEXTURE_COORD_ARRAY => {
+                return crate::vertex::client_state(self, cap, on)
+            }
             // Accepted, no effect on ffvk's output (single-sampled, no dithering, no fog yet).
             gl::DITHER | gl::POINT_SMOOTH | gl::LINE_SMOOTH | gl::POLYGON_SMOOTH | gl::MULTISAMPLE => {}
             gl::TEXTURE_1D | gl::FOG | gl::STENCIL_TEST | gl::POLYGON_OFFSET_FILL | gl::COLOR_SUM => {
@@ -93,7 +97,8 @@ fn is_compare(func: GLenum) -> bool {
     (gl::NEVER..=gl::ALWAYS).contains(&func)
 }
 
-fn is_blend_factor(f: GLenum, dst: bool) -> bool {
+/// SRC_ALPHA_SATURATE is accepted for both factors, as Mesa does.
+fn is_blend_factor(f: GLenum) -> bool {
     matches!(
         f,
         gl::ZERO
@@ -106,8 +111,7 @@ fn is_blend_factor(f: GLenum, dst: bool) -> bool {
             | gl::ONE_MINUS_SRC_ALPHA
             | gl::DST_ALPHA
             | gl::ONE_MINUS_DST_ALPHA
-    ) || (!dst && f == gl::SRC_ALPHA_SATURATE)
-        || (dst && f == gl::SRC_ALPHA_SATURATE)
+    ) || f == gl::SRC_ALPHA_SATURATE
 }
 
 impl<B: Backend> Gl for GlContext<B> {
@@ -374,7 +378,7 @@ impl<B: Backend> Gl for GlContext<B> {
         if self.in_begin() {
             return;
         }
-        if !is_blend_factor(sfactor, false) || !is_blend_factor(dfactor, true) {
+        if !is_blend_factor(sfactor) || !is_blend_factor(dfactor) {
             return self.set_error(gl::INVALID_ENUM);
         }
         self.raster.blend_func = (sfactor, dfactor);
@@ -591,8 +595,8 @@ impl<B: Backend> Gl for GlContext<B> {
         if self.in_begin() {
             return;
         }
-        if !assemble::is_mode(mode) {
-            return self.set_error(gl::INVALID_ENUM);
+        if let Err(e) = assemble::check_mode(mode) {
+            return self.set_error(e);
         }
         self.immediate.mode = Some(mode);
         self.immediate.vertices.clear();
@@ -663,9 +667,11 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn multi_tex_coord4f(&mut self, unit: GLenum, s: f32, t: f32, r: f32, q: f32) {
-        let i = unit.wrapping_sub(gl::TEXTURE0) as usize;
+        // Mesa takes the unit as `target & 7` and never raises an error here; units ffvk
+        // lacks (4..8) are ignored.
+        let i = (unit & 7) as usize;
         if i >= UNITS {
-            return self.set_error(gl::INVALID_ENUM);
+            return;
         }
         self.record(|| crate::lists::ListOp::TexCoord(i, [s, t, r, q]));
         self.current.tex[i] = [s, t, r, q];
@@ -680,6 +686,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn vertex_pointer(&mut self, size: i32, stride: i32, data: &[f32]) {
+        if self.in_begin() {
+            return;
+        }
         if !(2..=4).contains(&size) || stride < 0 {
             return self.set_error(gl::INVALID_VALUE);
         }
@@ -687,6 +696,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn normal_pointer(&mut self, stride: i32, data: &[f32]) {
+        if self.in_begin() {
+            return;
+        }
         if stride < 0 {
             return self.set_error(gl::INVALID_VALUE);
         }
@@ -694,6 +706,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn color_pointer(&mut self, size: i32, stride: i32, data: &[f32]) {
+        if self.in_begin() {
+            return;
+        }
         if !(3..=4).contains(&size) || stride < 0 {
             return self.set_error(gl::INVALID_VALUE);
         }
@@ -701,6 +716,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn tex_coord_pointer(&mut self, size: i32, stride: i32, data: &[f32]) {
+        if self.in_begin() {
+            return;
+        }
         if !(1..=4).contains(&size) || stride < 0 {
             return self.set_error(gl::INVALID_VALUE);
         }
@@ -709,6 +727,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn client_active_texture(&mut self, unit: GLenum) {
+        if self.in_begin() {
+            return;
+        }
         let i = unit.wrapping_sub(gl::TEXTURE0) as usize;
         if i >= UNITS {
             return self.set_error(gl::INVALID_ENUM);
@@ -717,32 +738,36 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn draw_arrays(&mut self, mode: GLenum, first: i32, count: i32) {
-        if !assemble::is_mode(mode) {
-            return self.set_error(gl::INVALID_ENUM);
+        if self.in_begin() {
+            return;
         }
         if first < 0 || count < 0 {
             return self.set_error(gl::INVALID_VALUE);
         }
-        if self.in_begin() {
-            return;
+        if let Err(e) = assemble::check_mode(mode) {
+            return self.set_error(e);
         }
-        let idx: Vec<u32> = (first as u32..(first as u32).saturating_add(count as u32)).collect();
-        crate::vertex::draw_indexed(self, mode, &idx);
+        crate::vertex::draw_indexed(self, mode, first as u32..(first as u32).saturating_add(count as u32));
     }
 
     fn draw_elements_u32(&mut self, mode: GLenum, indices: &[u32]) {
-        if !assemble::is_mode(mode) {
-            return self.set_error(gl::INVALID_ENUM);
-        }
         if self.in_begin() {
             return;
         }
-        crate::vertex::draw_indexed(self, mode, indices);
+        if let Err(e) = assemble::check_mode(mode) {
+            return self.set_error(e);
+        }
+        crate::vertex::draw_indexed(self, mode, indices.iter().copied());
     }
 
     fn draw_elements_u16(&mut self, mode: GLenum, indices: &[u16]) {
-        let idx: Vec<u32> = indices.iter().map(|&i| i as u32).collect();
-        self.draw_elements_u32(mode, &idx);
+        if self.in_begin() {
+            return;
+        }
+        if let Err(e) = assemble::check_mode(mode) {
+            return self.set_error(e);
+        }
+        crate::vertex::draw_indexed(self, mode, indices.iter().map(|&i| i as u32));
     }
 
     fn gen_lists(&mut self, range: i32) -> u32 {
@@ -792,10 +817,11 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn light_model_i(&mut self, pname: GLenum, param: i32) {
-        if self.record(|| crate::lists::ListOp::LightModel(pname, vec![param as f32])) {
+        if self.record(|| crate::lists::ListOp::LightModel(pname, vec![param as f32, 0.0, 0.0, 0.0])) {
             return;
         }
-        crate::lighting::light_model(self, pname, &[param as f32])
+        // As Mesa: glLightModeli is glLightModeliv of (param, 0, 0, 0).
+        crate::lighting::light_model(self, pname, &[param as f32, 0.0, 0.0, 0.0])
     }
 
     fn material_fv(&mut self, face: GLenum, pname: GLenum, params: &[f32]) {
@@ -916,10 +942,23 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn tex_parameter_i(&mut self, target: GLenum, pname: GLenum, param: i32) {
+        if pname == gl::TEXTURE_BORDER_COLOR {
+            // Mesa: "glTexParameteri(non-scalar pname)".
+            if !self.in_begin() {
+                self.set_error(gl::INVALID_ENUM);
+            }
+            return;
+        }
         crate::texparams::tex_parameter(self, target, pname, &[param as f32], Some(param))
     }
 
     fn tex_parameter_f(&mut self, target: GLenum, pname: GLenum, param: f32) {
+        if pname == gl::TEXTURE_BORDER_COLOR {
+            if !self.in_begin() {
+                self.set_error(gl::INVALID_ENUM);
+            }
+            return;
+        }
         crate::texparams::tex_parameter(self, target, pname, &[param], None)
     }
 
@@ -928,11 +967,11 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn tex_env_i(&mut self, target: GLenum, pname: GLenum, param: i32) {
-        crate::texparams::tex_env(self, target, pname, &[param as f32], Some(param))
+        crate::texparams::tex_env(self, target, pname, &[param as f32, 0.0, 0.0, 0.0], Some(param))
     }
 
     fn tex_env_f(&mut self, target: GLenum, pname: GLenum, param: f32) {
-        crate::texparams::tex_env(self, target, pname, &[param], None)
+        crate::texparams::tex_env(self, target, pname, &[param, 0.0, 0.0, 0.0], None)
     }
 
     fn tex_env_fv(&mut self, target: GLenum, pname: GLenum, params: &[f32]) {
@@ -940,7 +979,7 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn tex_gen_i(&mut self, coord: GLenum, pname: GLenum, param: i32) {
-        crate::texparams::tex_gen(self, coord, pname, &[param as f32], Some(param))
+        crate::texparams::tex_gen(self, coord, pname, &[param as f32, 0.0, 0.0, 0.0], Some(param))
     }
 
     fn tex_gen_fv(&mut self, coord: GLenum, pname: GLenum, params: &[f32]) {

@@ -14,8 +14,8 @@ pub mod cmd;
 pub mod consts;
 mod context;
 mod drawpix;
-mod facade;
 pub mod envmap;
+mod facade;
 pub mod fbo;
 mod glu;
 mod lighting;
@@ -28,6 +28,7 @@ mod texcalls;
 mod texcopy;
 mod texparams;
 pub mod texture;
+pub mod typed;
 mod vertex;
 
 pub use api::{GLbitfield, GLenum, Gl};

@@ -79,7 +79,8 @@ pub(crate) struct Compiling {
 /// Display-list state of a context.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Lists {
-    pub(crate) lists: HashMap<u32, List>,
+    /// Shared so glCallList can replay a list without copying it.
+    pub(crate) lists: HashMap<u32, std::rc::Rc<List>>,
     pub(crate) compiling: Option<Compiling>,
     /// glCallList nesting depth: ops replayed from a list are not recorded again.
     replaying: u32,
@@ -159,7 +160,7 @@ pub(crate) fn gen_lists<B: Backend>(ctx: &mut GlContext<B>, range: i32) -> u32 {
     let first = l.next.max(1);
     l.next = first.saturating_add(range as u32);
     for n in first..l.next {
-        l.lists.insert(n, List::default());
+        l.lists.insert(n, std::rc::Rc::new(List::default()));
     }
     first
 }
@@ -168,14 +169,15 @@ pub(crate) fn new_list<B: Backend>(ctx: &mut GlContext<B>, list: u32, mode: GLen
     if ctx.in_begin() {
         return;
     }
+    if ctx.lists.compiling.is_some() {
+        // Mesa checks this first: a nested glNewList is INVALID_OPERATION whatever its arguments.
+        return ctx.set_error(gl::INVALID_OPERATION);
+    }
     if list == 0 {
         return ctx.set_error(gl::INVALID_VALUE);
     }
     if !matches!(mode, gl::COMPILE | gl::COMPILE_AND_EXECUTE) {
         return ctx.set_error(gl::INVALID_ENUM);
-    }
-    if ctx.lists.compiling.is_some() {
-        return ctx.set_error(gl::INVALID_OPERATION);
     }
     ctx.lists.compiling = Some(Compiling { name: list, mode, list: List::default(), current: ctx.current });
 }
@@ -189,7 +191,7 @@ pub(crate) fn end_list<B: Backend>(ctx: &mut GlContext<B>) {
             if c.mode == gl::COMPILE {
                 ctx.current = c.current;
             }
-            ctx.lists.lists.insert(c.name, c.list);
+            ctx.lists.lists.insert(c.name, std::rc::Rc::new(c.list));
         }
         None => ctx.set_error(gl::INVALID_OPERATION),
     }

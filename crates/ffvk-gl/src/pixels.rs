@@ -119,7 +119,12 @@ pub fn type_size(ty: GLenum) -> Option<usize> {
 
 /// Whether `ty` names a GL pixel type at all (else INVALID_ENUM).
 pub fn is_pixel_type(ty: GLenum) -> bool {
-    type_size(ty).is_some() || matches!(ty, gl::BITMAP | gl::UNSIGNED_BYTE_3_3_2 | gl::UNSIGNED_SHORT_5_6_5)
+    // Packed and half-float types are GL enums (so wrong pairings are INVALID_OPERATION, as
+    // in Mesa) even though ffvk converts none of them.
+    type_size(ty).is_some()
+        || matches!(ty, gl::BITMAP | 0x140B /* HALF_FLOAT */)
+        || (0x8032..=0x8036).contains(&ty) // UNSIGNED_BYTE_3_3_2 .. UNSIGNED_INT_10_10_10_2
+        || (0x8362..=0x8368).contains(&ty) // UNSIGNED_BYTE_2_3_3_REV .. UNSIGNED_INT_2_10_10_10_REV
 }
 
 /// Bytes a client image of w×h needs under `store` (for bounds checks).

@@ -243,10 +243,20 @@ pub(crate) fn tex_image_2d<B: Backend>(
         Some(v) => v,
         None => return ctx.set_error(gl::INVALID_ENUM),
     };
+    if level < 0 || level as usize >= MAX_LEVELS || !(0..=1).contains(&border) || w < 0 || h < 0 {
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
     if let Err(e) = check_format_type(format, ty) {
         return ctx.set_error(e);
     }
-    let Some(base) = BaseFormat::from_internal(internal) else { return ctx.set_error(gl::INVALID_VALUE) };
+    let Some(base) = BaseFormat::from_internal(internal) else {
+        // A depth internal format is known to GL; with a colour `format` the two disagree.
+        let depth = matches!(
+            internal as u32,
+            gl::DEPTH_COMPONENT | gl::DEPTH_COMPONENT16 | gl::DEPTH_COMPONENT24 | gl::DEPTH_COMPONENT32
+        );
+        return ctx.set_error(if depth { gl::INVALID_OPERATION } else { gl::INVALID_VALUE });
+    };
     if let Err(e) = check_level(target, level, w, h, border) {
         return ctx.set_error(e);
     }
@@ -293,14 +303,15 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
         return;
     }
     let Some((t, face)) = image_target(target) else { return ctx.set_error(gl::INVALID_ENUM) };
-    if let Err(e) = check_format_type(format, ty) {
-        return ctx.set_error(e);
-    }
     if level < 0 || level as usize >= MAX_LEVELS || w < 0 || h < 0 {
         return ctx.set_error(gl::INVALID_VALUE);
     }
     let Some(obj) = active_object(ctx, t) else { return ctx.set_error(gl::INVALID_OPERATION) };
     let Some(l) = obj.level(face, level as usize).copied() else { return ctx.set_error(gl::INVALID_OPERATION) };
+    if let Err(e) = check_format_type(format, ty) {
+        return ctx.set_error(e);
+    }
+    let Some(obj) = active_object(ctx, t) else { return };
     if x < 0 || y < 0 || x + w > l.width as i32 || y + h > l.height as i32 {
         return ctx.set_error(gl::INVALID_VALUE);
     }
@@ -332,6 +343,9 @@ pub(crate) fn generate_mipmap<B: Backend>(ctx: &mut GlContext<B>, target: GLenum
     }
     let Some(t) = TexTarget::from_gl(target) else { return ctx.set_error(gl::INVALID_ENUM) };
     let Some(obj) = active_object(ctx, t) else { return };
+    if obj.level(0, obj.params.base_level.max(0) as usize).is_none() {
+        return ctx.set_error(gl::INVALID_OPERATION);
+    }
     if t == TexTarget::Cube {
         let base = obj.params.base_level.max(0) as usize;
         let l0 = obj.level(0, base).copied();

@@ -32,12 +32,15 @@ pub(crate) fn copy_tex_image_2d<B: Backend>(
     if image_target(target).is_none() {
         return ctx.set_error(gl::INVALID_ENUM);
     }
+    if level < 0 || level as usize >= MAX_LEVELS || !(0..=1).contains(&border) {
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
     // GL 2.1: internalformat may not be 1, 2, 3 or 4 here.
     let base = match internal {
         1..=4 => None,
         f => BaseFormat::from_internal(f as i32),
     };
-    let Some(base) = base else { return ctx.set_error(gl::INVALID_VALUE) };
+    let Some(base) = base else { return ctx.set_error(gl::INVALID_ENUM) };
     let [_, _, w, h] = rect;
     let (t, face) = match check_level(target, level, w, h, border) {
         Ok(v) => v,
@@ -65,14 +68,14 @@ pub(crate) fn copy_tex_sub_image_2d<B: Backend>(
     }
     let Some((t, face)) = image_target(target) else { return ctx.set_error(gl::INVALID_ENUM) };
     let [_, _, w, h] = rect;
-    if level < 0 || level as usize >= MAX_LEVELS || w < 0 || h < 0 {
+    if level < 0 || level as usize >= MAX_LEVELS {
         return ctx.set_error(gl::INVALID_VALUE);
     }
     ctx.sync_target();
     let fb = ctx.target_size();
     let Some(obj) = active_object(ctx, t) else { return ctx.set_error(gl::INVALID_OPERATION) };
     let Some(l) = obj.level(face, level as usize).copied() else { return ctx.set_error(gl::INVALID_OPERATION) };
-    if xo < 0 || yo < 0 || xo + w > l.width as i32 || yo + h > l.height as i32 {
+    if w < 0 || h < 0 || xo < 0 || yo < 0 || xo + w > l.width as i32 || yo + h > l.height as i32 {
         return ctx.set_error(gl::INVALID_VALUE);
     }
     let id = obj.id;

@@ -137,6 +137,39 @@ pub(crate) fn tex_env<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, pname:
                 None
             }
         }
+        // GL_COMBINE state: validated as Mesa does; ffvk does not implement COMBINE yet,
+        // so valid values are accepted and have no effect.
+        (gl::TEXTURE_ENV, gl::RGB_SCALE | gl::ALPHA_SCALE) => {
+            (![1.0, 2.0, 4.0].contains(&first)).then_some(gl::INVALID_VALUE)
+        }
+        (gl::TEXTURE_ENV, gl::COMBINE_RGB | gl::COMBINE_ALPHA) => {
+            let m = enum_param(p, int);
+            let ok =
+                matches!(m, gl::REPLACE | gl::MODULATE | gl::ADD | gl::ADD_SIGNED | gl::INTERPOLATE | gl::SUBTRACT)
+                    || (pname == gl::COMBINE_RGB && matches!(m, gl::DOT3_RGB | gl::DOT3_RGBA));
+            (!ok).then_some(gl::INVALID_ENUM)
+        }
+        (gl::TEXTURE_ENV, s)
+            if (gl::SOURCE0_RGB..=gl::SOURCE2_RGB).contains(&s)
+                || (gl::SOURCE0_ALPHA..=gl::SOURCE2_ALPHA).contains(&s) =>
+        {
+            let v = enum_param(p, int);
+            // TEXTUREn: ARB_texture_env_crossbar, up to Mesa's 8 texture coordinate units;
+            // ZERO and ONE: ATI_texture_env_combine3 (llvmpipe has it).
+            let ok = matches!(v, gl::TEXTURE | gl::CONSTANT | gl::PRIMARY_COLOR | gl::PREVIOUS | gl::ZERO | gl::ONE)
+                || (gl::TEXTURE0..gl::TEXTURE0 + 8).contains(&v);
+            (!ok).then_some(gl::INVALID_ENUM)
+        }
+        (gl::TEXTURE_ENV, o)
+            if (gl::OPERAND0_RGB..=gl::OPERAND2_RGB).contains(&o)
+                || (gl::OPERAND0_ALPHA..=gl::OPERAND2_ALPHA).contains(&o) =>
+        {
+            let v = enum_param(p, int);
+            let alpha = matches!(v, gl::SRC_ALPHA | gl::ONE_MINUS_SRC_ALPHA);
+            let color = matches!(v, gl::SRC_COLOR | gl::ONE_MINUS_SRC_COLOR);
+            let ok = alpha || (color && o <= gl::OPERAND2_RGB);
+            (!ok).then_some(gl::INVALID_ENUM)
+        }
         (gl::TEXTURE_FILTER_CONTROL, gl::TEXTURE_LOD_BIAS) => {
             unit.lod_bias = first;
             None

@@ -39,25 +39,27 @@ pub(crate) fn draw_vertices<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, ve
     if ctx.record(|| crate::lists::ListOp::Draw(mode, verts.to_vec())) {
         return;
     }
-    let mut out = Vec::with_capacity(verts.len() * 3 / 2 + 3);
-    let prim = assemble(mode, verts, ctx.raster.shade_model == gl::FLAT, &mut out);
-    ctx.emit_draw(prim, &out);
+    let flat = ctx.raster.shade_model == gl::FLAT;
+    ctx.emit_with(|out| assemble(mode, verts, flat, out));
 }
 
 /// Draws the enabled arrays at `indices`. Arrays that are disabled take the current value;
 /// an index past an array's end is skipped with INVALID_OPERATION-free behaviour (GL leaves
 /// it undefined; ffvk draws nothing for the whole call and logs).
-pub(crate) fn draw_indexed<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, indices: &[u32]) {
+pub(crate) fn draw_indexed<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, indices: impl IntoIterator<Item = u32>) {
     let c = &ctx.client;
     if !c.vertex.enabled {
         return;
     }
     let cur = ctx.current;
-    let mut verts = Vec::with_capacity(indices.len());
-    for &i in indices {
+    // Reuse the context's scratch array: no allocation per draw in the steady state.
+    let mut verts = std::mem::take(&mut ctx.scratch);
+    verts.clear();
+    for i in indices {
         let i = i as usize;
         let Some(p) = c.vertex.get(i, [0.0, 0.0, 0.0, 1.0]) else {
             log::warn!("ffvk: vertex index {i} is past the end of the vertex array; draw skipped");
+            ctx.scratch = verts;
             return;
         };
         let mut v = ctx.vertex_at(Vec4::from_array(p));
@@ -76,4 +78,5 @@ pub(crate) fn draw_indexed<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, ind
         verts.push(v);
     }
     draw_vertices(ctx, mode, &verts);
+    ctx.scratch = verts;
 }

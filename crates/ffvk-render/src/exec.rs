@@ -23,7 +23,7 @@ use crate::{conv, textures, RenderError, Renderer};
 const ELIDE_DEPTH: u64 = u64::MAX;
 
 /// A draw's resolved descriptors.
-struct Bound {
+pub(crate) struct Bound {
     state: *const DrawState,
     pipeline: PipelineKey,
     uniform_offset: u64,
@@ -382,27 +382,49 @@ impl Renderer {
         Ok(())
     }
 
-    fn render_segment(&mut self, rec: &Recorder, cmds: &[Cmd], vbase: u64) -> Result<(), RenderError> {
-        let layers = if matches!(self.current, RenderTarget::LayeredCube { .. }) { 6 } else { 1 };
-        let has_depth = match self.current {
+    /// Whether the current target has a depth attachment.
+    fn has_depth(&mut self) -> bool {
+        match self.current {
             RenderTarget::Default | RenderTarget::LayeredCube { .. } => true,
             RenderTarget::Fbo { depth, .. } => depth.is_some_and(|(id, _)| self.textures.get_mut(id).is_some()),
-        };
+        }
+    }
+
+    fn render_segment(&mut self, rec: &Recorder, cmds: &[Cmd], vbase: u64) -> Result<(), RenderError> {
         // Resolve every distinct draw state first: texture transitions must precede the rendering.
-        let mut bound: Vec<Bound> = Vec::new();
-        let mut barriers = Vec::new();
+        // Scratch vectors live in the renderer: no allocation per segment in the steady state.
+        let mut bound = std::mem::take(&mut self.scratch_bound);
+        let mut barriers = std::mem::take(&mut self.scratch_barriers);
+        bound.clear();
+        barriers.clear();
+        let r = self.render_segment_with(rec, cmds, vbase, &mut bound, &mut barriers);
+        self.scratch_bound = bound;
+        self.scratch_barriers = barriers;
+        r
+    }
+
+    fn render_segment_with(
+        &mut self,
+        rec: &Recorder,
+        cmds: &[Cmd],
+        vbase: u64,
+        bound: &mut Vec<Bound>,
+        barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
+    ) -> Result<(), RenderError> {
+        let layers = if matches!(self.current, RenderTarget::LayeredCube { .. }) { 6 } else { 1 };
+        let has_depth = self.has_depth();
         for c in cmds {
             if let Cmd::Draw { prim, state, .. } = c {
                 let ptr = Arc::as_ptr(state);
                 if bound.last().is_some_and(|b| b.state == ptr && b.pipeline.prim == *prim) {
                     continue;
                 }
-                let b = self.bind(state, *prim, has_depth, &mut barriers)?;
+                let b = self.bind(state, *prim, has_depth, barriers)?;
                 bound.push(b);
             }
         }
-        let (color_view, depth_view, fb) = self.attachments(&mut barriers)?;
-        rec.barriers(&barriers);
+        let (color_view, depth_view, fb) = self.attachments(barriers)?;
+        rec.barriers(barriers);
         if fb.0 == 0 || fb.1 == 0 || color_view.is_none() {
             // Incomplete framebuffer: GL draws nothing (INVALID_FRAMEBUFFER_OPERATION).
             return Ok(());
@@ -471,22 +493,19 @@ impl Renderer {
                         rec.set_scissor(state.scissor.map_or(full, |[x, y, w, h]| rect(x, y, w, h, fb)));
                         let ubo = self.rings[slot].uniforms.buffer();
                         let size = std::mem::size_of::<ffvk_gl::cmd::DrawUniforms>() as u64;
-                        let mut writes = vec![DescriptorWrite::Uniform {
-                            binding: 0,
-                            buffer: ubo,
-                            offset: b.uniform_offset,
-                            range: size,
-                        }];
+                        // A fixed array: no allocation per draw.
+                        let uniform =
+                            DescriptorWrite::Uniform { binding: 0, buffer: ubo, offset: b.uniform_offset, range: size };
+                        let mut writes = [uniform; 5];
+                        let mut n = 1;
                         for (u, t) in b.textures.iter().enumerate() {
                             if let Some((view, sampler)) = t {
-                                writes.push(DescriptorWrite::Texture {
-                                    binding: 1 + u as u32,
-                                    view: *view,
-                                    sampler: *sampler,
-                                });
+                                writes[n] =
+                                    DescriptorWrite::Texture { binding: 1 + u as u32, view: *view, sampler: *sampler };
+                                n += 1;
                             }
                         }
-                        rec.push_descriptors(&self.layout, &writes);
+                        rec.push_descriptors(&self.layout, &writes[..n]);
                         current_state = ptr;
                     }
                     if !vertex_bound {

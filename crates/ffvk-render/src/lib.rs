@@ -82,6 +82,10 @@ pub struct Renderer {
     pub(crate) elide_depth: Option<(u32, u32)>,
     pub(crate) target: Target,
     pub(crate) stats: Stats,
+    /// Scratch for segment recording (kept: no allocation per segment).
+    pub(crate) scratch_bound: Vec<exec::Bound>,
+    /// Scratch barrier list.
+    pub(crate) scratch_barriers: Vec<ffvk_vk::vk::ImageMemoryBarrier2<'static>>,
     /// Where rendering currently goes (GL's framebuffer binding).
     pub(crate) current: ffvk_gl::cmd::RenderTarget,
     // Declared before `layout` and `device`: dropped first, after waiting for the GPU.
@@ -117,6 +121,8 @@ impl Renderer {
             elide_depth: None,
             target,
             stats: Stats::default(),
+            scratch_bound: Vec::new(),
+            scratch_barriers: Vec::new(),
             current: ffvk_gl::cmd::RenderTarget::Default,
             frames,
             pipeline_cache: open_pipeline_cache(device),

@@ -104,13 +104,8 @@ impl TextureTable {
     }
 
     /// Number of live texture images (for leak tests).
-    pub fn len(&self) -> usize {
+    pub(crate) fn len(&self) -> usize {
         self.images.len()
-    }
-
-    /// Whether no texture image is live.
-    pub fn is_empty(&self) -> bool {
-        self.images.is_empty()
     }
 }
 

@@ -148,7 +148,7 @@ impl ShaderKey {
     /// Whether unit `i` reads its texcoord attribute (enabled and not every coordinate generated).
     pub fn uses_texcoord(&self, i: usize) -> bool {
         let u = &self.units[i];
-        u.target != Target::None && u.texgen.iter().any(|g| *g == TexGen::Off)
+        u.target != Target::None && u.texgen.contains(&TexGen::Off)
     }
 
     /// Whether the vertex shader reads attribute `location` (0 position, 1 normal,

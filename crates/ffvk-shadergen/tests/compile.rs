@@ -3,19 +3,21 @@ use ffvk_shadergen::*;
 
 fn all_keys() -> Vec<ShaderKey> {
     let mut keys = vec![ShaderKey::default()];
-    let mut k = ShaderKey::default();
-    k.light = LightKey {
-        enabled: true,
-        lights: 0b11,
-        two_side: true,
-        local_viewer: true,
-        separate_specular: true,
-        color_material: 5,
-        color_material_faces: 3,
+    let k = ShaderKey {
+        light: LightKey {
+            enabled: true,
+            lights: 0b11,
+            two_side: true,
+            local_viewer: true,
+            separate_specular: true,
+            color_material: 5,
+            color_material_faces: 3,
+        },
+        normalize: true,
+        alpha_func: 5,
+        flat: true,
+        ..ShaderKey::default()
     };
-    k.normalize = true;
-    k.alpha_func = 5;
-    k.flat = true;
     keys.push(k);
     let gens = [TexGen::ObjectLinear, TexGen::EyeLinear, TexGen::SphereMap, TexGen::ReflectionMap, TexGen::NormalMap];
     let envs = [EnvColor::Prev, EnvColor::Tex, EnvColor::Modulate, EnvColor::Decal, EnvColor::Blend, EnvColor::Add];

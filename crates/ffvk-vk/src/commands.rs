@@ -199,7 +199,11 @@ impl Drop for Frames {
     }
 }
 
+/// Most descriptors one [`Recorder::push_descriptors`] call writes.
+pub const MAX_PUSH_WRITES: usize = 8;
+
 /// A descriptor written with push descriptors.
+#[derive(Clone, Copy)]
 pub enum DescriptorWrite<'a> {
     /// A uniform-buffer range.
     Uniform {
@@ -290,7 +294,8 @@ impl Recorder {
                 Load::DontCare => vk::AttachmentLoadOp::DONT_CARE,
             }
         }
-        let colors: Vec<_> = color
+        // At most one colour attachment: an Option's slice, not a Vec (no allocation).
+        let colors: Option<vk::RenderingAttachmentInfo<'_>> = color
             .iter()
             .map(|(view, load)| {
                 let clear = match load {
@@ -304,7 +309,7 @@ impl Recorder {
                     .store_op(vk::AttachmentStoreOp::STORE)
                     .clear_value(vk::ClearValue { color: vk::ClearColorValue { float32: clear } })
             })
-            .collect();
+            .next();
         let depth_info = depth.map(|(view, load)| {
             let d = match load {
                 Load::Clear(d) => d,
@@ -317,7 +322,8 @@ impl Recorder {
                 .store_op(vk::AttachmentStoreOp::STORE)
                 .clear_value(vk::ClearValue { depth_stencil: vk::ClearDepthStencilValue { depth: d, stencil: 0 } })
         });
-        let mut info = vk::RenderingInfo::default().render_area(area).layer_count(layers).color_attachments(&colors);
+        let mut info =
+            vk::RenderingInfo::default().render_area(area).layer_count(layers).color_attachments(colors.as_slice());
         if let Some(d) = depth_info.as_ref() {
             info = info.depth_attachment(d);
         }
@@ -350,45 +356,38 @@ impl Recorder {
         unsafe { self.d().cmd_bind_pipeline(self.raw, vk::PipelineBindPoint::GRAPHICS, p.raw()) };
     }
 
-    /// Pushes descriptors of set 0.
+    /// Pushes descriptors of set 0 (at most [`MAX_PUSH_WRITES`]; extra writes are ignored).
     pub fn push_descriptors(&self, layout: &PipelineLayout, writes: &[DescriptorWrite<'_>]) {
-        let mut buffers = Vec::with_capacity(writes.len());
-        let mut images = Vec::with_capacity(writes.len());
-        for w in writes {
+        // Fixed-size arrays: no allocation per draw.
+        let mut buffers = [[vk::DescriptorBufferInfo::default()]; MAX_PUSH_WRITES];
+        let mut images = [[vk::DescriptorImageInfo::default()]; MAX_PUSH_WRITES];
+        let n = writes.len().min(MAX_PUSH_WRITES);
+        for (i, w) in writes[..n].iter().enumerate() {
             match w {
                 DescriptorWrite::Uniform { buffer, offset, range, .. } => {
-                    buffers.push([vk::DescriptorBufferInfo { buffer: buffer.raw(), offset: *offset, range: *range }])
+                    buffers[i] = [vk::DescriptorBufferInfo { buffer: buffer.raw(), offset: *offset, range: *range }]
                 }
-                DescriptorWrite::Texture { view, sampler, .. } => images.push([vk::DescriptorImageInfo {
-                    sampler: *sampler,
-                    image_view: *view,
-                    image_layout: vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
-                }]),
+                DescriptorWrite::Texture { view, sampler, .. } => {
+                    images[i] = [vk::DescriptorImageInfo {
+                        sampler: *sampler,
+                        image_view: *view,
+                        image_layout: vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
+                    }]
+                }
             }
         }
-        let (mut bi, mut ii) = (0, 0);
-        let mut vk_writes = Vec::with_capacity(writes.len());
-        for w in writes {
-            match w {
-                DescriptorWrite::Uniform { binding, .. } => {
-                    vk_writes.push(
-                        vk::WriteDescriptorSet::default()
-                            .dst_binding(*binding)
-                            .descriptor_type(vk::DescriptorType::UNIFORM_BUFFER)
-                            .buffer_info(&buffers[bi]),
-                    );
-                    bi += 1;
-                }
-                DescriptorWrite::Texture { binding, .. } => {
-                    vk_writes.push(
-                        vk::WriteDescriptorSet::default()
-                            .dst_binding(*binding)
-                            .descriptor_type(vk::DescriptorType::COMBINED_IMAGE_SAMPLER)
-                            .image_info(&images[ii]),
-                    );
-                    ii += 1;
-                }
-            }
+        let mut vk_writes = [vk::WriteDescriptorSet::default(); MAX_PUSH_WRITES];
+        for (i, w) in writes[..n].iter().enumerate() {
+            vk_writes[i] = match w {
+                DescriptorWrite::Uniform { binding, .. } => vk::WriteDescriptorSet::default()
+                    .dst_binding(*binding)
+                    .descriptor_type(vk::DescriptorType::UNIFORM_BUFFER)
+                    .buffer_info(&buffers[i]),
+                DescriptorWrite::Texture { binding, .. } => vk::WriteDescriptorSet::default()
+                    .dst_binding(*binding)
+                    .descriptor_type(vk::DescriptorType::COMBINED_IMAGE_SAMPLER)
+                    .image_info(&images[i]),
+            };
         }
         // SAFETY: recording; the layout was created with a push-descriptor set 0; infos are locals.
         unsafe {
@@ -397,7 +396,7 @@ impl Recorder {
                 vk::PipelineBindPoint::GRAPHICS,
                 layout.raw(),
                 0,
-                &vk_writes,
+                &vk_writes[..n],
             )
         };
     }

@@ -283,6 +283,10 @@ impl Device {
         &self.raw
     }
 
+    pub(crate) fn physical(&self) -> vk::PhysicalDevice {
+        self.physical
+    }
+
     pub(crate) fn queue(&self) -> vk::Queue {
         self.queue
     }
@@ -293,10 +297,6 @@ impl Device {
 
     pub(crate) fn push_descriptor(&self) -> &khr::push_descriptor::Device {
         &self.push_descriptor
-    }
-
-    pub(crate) fn entry(&self) -> &ash::Entry {
-        self.instance.entry()
     }
 
     pub(crate) fn allocate(

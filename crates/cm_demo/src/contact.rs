@@ -1,0 +1,97 @@
+//! The contact sheet: every mode of the demo in one labelled grid.
+//!
+//! One cell per mode, each the default state with one thing changed (the first cell is the
+//! default), rendered at the run's size with a label strip underneath.
+
+use ffvk::Gl;
+use image::{Rgba, RgbaImage};
+
+use crate::font;
+use crate::scene::{self, Scene};
+use crate::state::{DemoState, EnvKind, MapMode, Shape, MIN_FILTERS};
+
+/// Cells per row.
+pub const COLUMNS: u32 = 4;
+/// Animation time of every cell.
+const CELL_TIME: f32 = 0.0;
+
+/// The modes shown: (label, state). Includes the mesh when one was loaded.
+pub fn cells(base: &DemoState) -> Vec<(String, DemoState)> {
+    let mut out = vec![("default: sphere".to_string(), base.clone())];
+    let mut with = |label: &str, f: &dyn Fn(&mut DemoState)| {
+        let mut s = base.clone();
+        f(&mut s);
+        out.push((label.to_string(), s));
+    };
+    let mut shapes = vec![Shape::Torus, Shape::Cube, Shape::Teapot];
+    if base.has_mesh {
+        shapes.push(Shape::Mesh);
+    }
+    for shape in shapes {
+        with(shape.name(), &|s| s.shape = shape);
+    }
+    with("normal map", &|s| s.map_mode = MapMode::Normal);
+    with("repeat", &|s| s.repeat = true);
+    with("texmat -1", &|s| s.negate = true);
+    // A bias shows with a mipmapped filter: pair it with trilinear.
+    with("bias +2 trilinear", &|s| {
+        s.lod_bias = 2.0;
+        s.filter = MIN_FILTERS.len() - 1;
+    });
+    for (i, (_, name)) in MIN_FILTERS.iter().enumerate().skip(1) {
+        with(name, &|s| s.filter = i);
+    }
+    with("static cube", &|s| s.env = EnvKind::Static);
+    with("sphere map", &|s| s.env = EnvKind::Sphere);
+    with("orbit", &|s| {
+        s.yaw += 90.0;
+        s.pitch = 40.0;
+    });
+    out
+}
+
+/// Label scale for a cell width (2× on large cells so labels stay legible).
+fn label_scale(cell_w: u32) -> u32 {
+    if cell_w >= 400 {
+        2
+    } else {
+        1
+    }
+}
+
+/// Height of the label strip under each cell.
+pub fn strip_height(cell_w: u32) -> u32 {
+    font::GLYPH_H * label_scale(cell_w) + 4
+}
+
+/// Sheet size for `n` cells of `w`×`h`: (columns, rows, width, height).
+pub fn layout(n: u32, w: u32, h: u32) -> (u32, u32, u32, u32) {
+    let cols = COLUMNS.min(n.max(1));
+    let rows = n.div_ceil(cols).max(1);
+    (cols, rows, cols * w, rows * (h + strip_height(w)))
+}
+
+/// Renders every cell with `g` (which must have `state`'s framebuffer size).
+pub fn render(g: &mut dyn Gl, scene: &Scene, state: &DemoState) -> RgbaImage {
+    let mut base = DemoState::new(state.width, state.height, state.cube_size, state.has_mesh);
+    base.cube_defined = state.cube_defined;
+    let cells = cells(&base);
+    let (w, h) = (state.width, state.height);
+    let (cols, _, sheet_w, sheet_h) = layout(cells.len() as u32, w, h);
+    let strip = strip_height(w);
+    let mut sheet = RgbaImage::from_pixel(sheet_w, sheet_h, Rgba([24, 24, 28, 255]));
+    let mut cube_defined = state.cube_defined;
+    for (i, (label, mut cell)) in cells.into_iter().enumerate() {
+        cell.cube_defined = cube_defined;
+        scene::draw_frame(g, scene, &cell, CELL_TIME);
+        if cell.env == EnvKind::Dynamic {
+            cube_defined = true;
+        }
+        let img = ffvk::snapshot(g, w, h);
+        let (x, y) = ((i as u32 % cols) * w, (i as u32 / cols) * (h + strip));
+        image::imageops::replace(&mut sheet, &img, i64::from(x), i64::from(y));
+        let scale = label_scale(w);
+        font::draw_text(&mut sheet, x + 2, y + h + 2, &label, [235, 235, 235, 255], scale);
+    }
+    sheet
+}

@@ -1,0 +1,310 @@
+//! The demo's state and its keys (slide 124 plus `f`, `e`, `p` and the arrows).
+//!
+//! Everything the picture depends on lives in [`DemoState`] so a scripted run, a window and
+//! the contact sheet can reproduce any frame from the state and a time.
+
+use ffvk::gl;
+
+/// The reflective object.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shape {
+    /// UV sphere.
+    Sphere,
+    /// Torus.
+    Torus,
+    /// Cube with flat faces.
+    Cube,
+    /// A lathed teapot body with lid and knob.
+    Teapot,
+    /// The --mesh OBJ.
+    Mesh,
+}
+
+impl Shape {
+    /// Label.
+    pub fn name(self) -> &'static str {
+        match self {
+            Shape::Sphere => "sphere",
+            Shape::Torus => "torus",
+            Shape::Cube => "cube",
+            Shape::Teapot => "teapot",
+            Shape::Mesh => "mesh",
+        }
+    }
+}
+
+/// Texture-coordinate generation of the cube map (`space`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MapMode {
+    /// GL_REFLECTION_MAP: mirror.
+    Reflection,
+    /// GL_NORMAL_MAP: the normal indexes the map (diffuse-like look-up).
+    Normal,
+}
+
+/// The six minification filters, in the order `f` cycles them.
+pub const MIN_FILTERS: [(u32, &str); 6] = [
+    (gl::NEAREST, "nearest"),
+    (gl::LINEAR, "linear"),
+    (gl::NEAREST_MIPMAP_NEAREST, "nearest_mipmap_nearest"),
+    (gl::LINEAR_MIPMAP_NEAREST, "linear_mipmap_nearest"),
+    (gl::NEAREST_MIPMAP_LINEAR, "nearest_mipmap_linear"),
+    (gl::LINEAR_MIPMAP_LINEAR, "linear_mipmap_linear"),
+];
+
+/// Whether a minification filter reads mipmaps (then the texture needs a full chain).
+pub fn is_mipmap_filter(f: u32) -> bool {
+    !matches!(f, gl::NEAREST | gl::LINEAR)
+}
+
+/// Which environment map the reflector uses (`e`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EnvKind {
+    /// Rendered every frame from the reflector's centre: six passes + copy (slide 125).
+    Dynamic,
+    /// A fixed cube map (--cubemap or built in code).
+    Static,
+    /// A sphere map (GL_SPHERE_MAP on a 2D texture made from the static cube on the CPU).
+    Sphere,
+}
+
+impl EnvKind {
+    /// Label.
+    pub fn name(self) -> &'static str {
+        match self {
+            EnvKind::Dynamic => "dynamic cube",
+            EnvKind::Static => "static cube",
+            EnvKind::Sphere => "sphere map",
+        }
+    }
+}
+
+/// A key press (from a window or a `--keys` script).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Key {
+    /// `s`: next shape.
+    Shape,
+    /// `space`: reflection map / normal map.
+    MapMode,
+    /// `c`: GL_CLAMP / GL_REPEAT.
+    Wrap,
+    /// `m`: texture matrix × scale(−1,−1,−1).
+    TexMatrix,
+    /// `a`: LOD bias +0.5.
+    BiasUp,
+    /// `z`: LOD bias −0.5.
+    BiasDown,
+    /// `f`: next minification filter.
+    Filter,
+    /// `e`: next environment.
+    Env,
+    /// `p`: screenshot (handled by the runner; no state change).
+    Screenshot,
+    /// Arrow keys: orbit the camera.
+    Left,
+    /// Orbit right.
+    Right,
+    /// Orbit up.
+    Up,
+    /// Orbit down.
+    Down,
+    /// `Esc`: quit (handled by the runner).
+    Quit,
+}
+
+impl Key {
+    /// Parses one token of `--keys`.
+    pub fn parse(token: &str) -> Result<Key, String> {
+        Ok(match token.to_ascii_lowercase().as_str() {
+            "s" => Key::Shape,
+            "space" | " " => Key::MapMode,
+            "c" => Key::Wrap,
+            "m" => Key::TexMatrix,
+            "a" => Key::BiasUp,
+            "z" => Key::BiasDown,
+            "f" => Key::Filter,
+            "e" => Key::Env,
+            "p" => Key::Screenshot,
+            "left" => Key::Left,
+            "right" => Key::Right,
+            "up" => Key::Up,
+            "down" => Key::Down,
+            "esc" | "escape" | "q" => Key::Quit,
+            other => {
+                return Err(format!("unknown key {other:?} (known: s space c m a z f e p left right up down esc)"))
+            }
+        })
+    }
+
+    /// Parses a whitespace-separated `--keys` script.
+    pub fn parse_script(script: &str) -> Result<Vec<Key>, String> {
+        script.split_whitespace().map(Key::parse).collect()
+    }
+}
+
+/// Orbit step of an arrow key, degrees.
+pub const ORBIT_STEP: f32 = 15.0;
+
+/// Everything a frame depends on besides the time.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DemoState {
+    /// Framebuffer width.
+    pub width: u32,
+    /// Framebuffer height.
+    pub height: u32,
+    /// Dynamic cube-map face edge.
+    pub cube_size: u32,
+    /// Reflective object.
+    pub shape: Shape,
+    /// Whether a --mesh was loaded (so `s` offers it).
+    pub has_mesh: bool,
+    /// Texgen mode.
+    pub map_mode: MapMode,
+    /// GL_REPEAT instead of GL_CLAMP.
+    pub repeat: bool,
+    /// Texture matrix multiplied by scale(−1,−1,−1).
+    pub negate: bool,
+    /// GL_TEXTURE_LOD_BIAS.
+    pub lod_bias: f32,
+    /// Index into [`MIN_FILTERS`].
+    pub filter: usize,
+    /// Environment map kind.
+    pub env: EnvKind,
+    /// Camera orbit: yaw around +Y, degrees.
+    pub yaw: f32,
+    /// Camera orbit: elevation, degrees.
+    pub pitch: f32,
+    /// The dynamic cube map's faces were defined (glCopyTexImage2D) by an earlier frame,
+    /// so this frame may update them with glCopyTexSubImage2D.
+    pub cube_defined: bool,
+}
+
+impl DemoState {
+    /// The initial state of the slides: sphere, reflection map, clamp, identity, bias 0,
+    /// MIN NEAREST, dynamic cube map.
+    pub fn new(width: u32, height: u32, cube_size: u32, has_mesh: bool) -> Self {
+        Self {
+            width,
+            height,
+            cube_size: cube_size.min(width).min(height).max(1),
+            shape: Shape::Sphere,
+            has_mesh,
+            map_mode: MapMode::Reflection,
+            repeat: false,
+            negate: false,
+            lod_bias: 0.0,
+            filter: 0,
+            env: EnvKind::Dynamic,
+            yaw: 0.0,
+            pitch: 20.0,
+            cube_defined: false,
+        }
+    }
+
+    /// Applies a key; returns whether the picture may change.
+    pub fn apply(&mut self, key: Key) -> bool {
+        match key {
+            Key::Shape => {
+                self.shape = match self.shape {
+                    Shape::Sphere => Shape::Torus,
+                    Shape::Torus => Shape::Cube,
+                    Shape::Cube => Shape::Teapot,
+                    Shape::Teapot if self.has_mesh => Shape::Mesh,
+                    Shape::Teapot | Shape::Mesh => Shape::Sphere,
+                }
+            }
+            Key::MapMode => {
+                self.map_mode = match self.map_mode {
+                    MapMode::Reflection => MapMode::Normal,
+                    MapMode::Normal => MapMode::Reflection,
+                }
+            }
+            Key::Wrap => self.repeat = !self.repeat,
+            Key::TexMatrix => self.negate = !self.negate,
+            Key::BiasUp => self.lod_bias += 0.5,
+            Key::BiasDown => self.lod_bias -= 0.5,
+            Key::Filter => self.filter = (self.filter + 1) % MIN_FILTERS.len(),
+            Key::Env => {
+                self.env = match self.env {
+                    EnvKind::Dynamic => EnvKind::Static,
+                    EnvKind::Static => EnvKind::Sphere,
+                    EnvKind::Sphere => EnvKind::Dynamic,
+                }
+            }
+            Key::Left => self.yaw -= ORBIT_STEP,
+            Key::Right => self.yaw += ORBIT_STEP,
+            // Stay short of the poles, where gluLookAt's up vector degenerates.
+            Key::Up => self.pitch = (self.pitch + ORBIT_STEP).min(80.0),
+            Key::Down => self.pitch = (self.pitch - ORBIT_STEP).max(-80.0),
+            Key::Screenshot | Key::Quit => return false,
+        }
+        true
+    }
+
+    /// The GL minification filter.
+    pub fn min_filter(&self) -> u32 {
+        MIN_FILTERS[self.filter % MIN_FILTERS.len()].0
+    }
+
+    /// The window title: the whole state, and the frame rate when known.
+    pub fn title(&self, fps: Option<f32>) -> String {
+        let mut s = format!(
+            "cm_demo - shape: {} | map: {} | wrap: {} | texmat: {} | lod bias: {:+.1} | min: {} | env: {}",
+            self.shape.name(),
+            match self.map_mode {
+                MapMode::Reflection => "reflection",
+                MapMode::Normal => "normal",
+            },
+            if self.repeat { "repeat" } else { "clamp" },
+            if self.negate { "scale(-1,-1,-1)" } else { "identity" },
+            self.lod_bias,
+            MIN_FILTERS[self.filter % MIN_FILTERS.len()].1,
+            self.env.name(),
+        );
+        if let Some(fps) = fps {
+            s.push_str(&format!(" | {fps:.1} fps"));
+        }
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn script_parses_and_rejects() {
+        let k = Key::parse_script("s space c m a a z").unwrap();
+        assert_eq!(k.len(), 7);
+        assert!(Key::parse_script("s x").is_err());
+    }
+
+    #[test]
+    fn toggles_restore() {
+        let s0 = DemoState::new(64, 64, 32, false);
+        for k in [Key::Wrap, Key::MapMode, Key::TexMatrix] {
+            let mut s = s0.clone();
+            s.apply(k);
+            assert_ne!(s, s0);
+            s.apply(k);
+            assert_eq!(s, s0);
+        }
+        let mut s = s0.clone();
+        for _ in 0..4 {
+            s.apply(Key::Shape);
+        }
+        assert_eq!(s.shape, Shape::Sphere, "no mesh: four shapes");
+        let mut s = s0.clone();
+        s.apply(Key::BiasUp);
+        s.apply(Key::BiasDown);
+        assert_eq!(s, s0);
+    }
+
+    #[test]
+    fn title_has_everything() {
+        let t = DemoState::new(64, 64, 32, false).title(Some(60.0));
+        for part in ["sphere", "reflection", "clamp", "identity", "+0.0", "nearest", "dynamic", "60.0 fps"] {
+            assert!(t.contains(part), "{t}");
+        }
+    }
+}

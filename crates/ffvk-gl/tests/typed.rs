@@ -1,0 +1,536 @@
+//! The typed API: every enum's GL values and round trips, and typed calls driving ffvk's
+//! state machine (over a backend that executes nothing) to the state the facade reports,
+//! without a GL error.
+
+use std::sync::Arc;
+
+use ffvk_gl::cmd::{Cmd, CommandList, DrawState};
+use ffvk_gl::consts as gl;
+use ffvk_gl::texture::TexParams;
+use ffvk_gl::typed::*;
+use ffvk_gl::{Backend, BackendError, GLenum, Gl, GlContext};
+
+/// Executes nothing but keeps the state of the last draw, which is where texture-object
+/// and unit state (not queryable through `Gl`) becomes observable.
+#[derive(Default)]
+struct NullBackend {
+    last_draw: Option<Arc<DrawState>>,
+}
+
+impl Backend for NullBackend {
+    fn execute(&mut self, list: &mut CommandList) -> Result<(), BackendError> {
+        for cmd in &list.cmds {
+            if let Cmd::Draw { state, .. } = cmd {
+                self.last_draw = Some(state.clone());
+            }
+        }
+        list.reset();
+        Ok(())
+    }
+
+    fn read_rgba8(&mut self, list: &mut CommandList, rect: [i32; 4]) -> Result<Vec<u8>, BackendError> {
+        self.execute(list)?;
+        Ok(vec![0; (rect[2].max(0) * rect[3].max(0) * 4) as usize])
+    }
+
+    fn finish(&mut self, list: &mut CommandList) -> Result<(), BackendError> {
+        self.execute(list)
+    }
+
+    fn framebuffer_size(&self) -> (u32, u32) {
+        (16, 16)
+    }
+}
+
+fn context() -> GlContext<NullBackend> {
+    GlContext::new(NullBackend::default())
+}
+
+fn int(ctx: &mut GlContext<NullBackend>, pname: GLenum) -> i32 {
+    ctx.get_integer_v(pname).first().copied().unwrap_or(-1)
+}
+
+/// Draws one triangle and returns the state the backend saw.
+fn draw(ctx: &mut GlContext<NullBackend>) -> Arc<DrawState> {
+    ctx.begin_mode(PrimitiveMode::Triangles);
+    ctx.vertex2f(0.0, 0.0);
+    ctx.vertex2f(1.0, 0.0);
+    ctx.vertex2f(0.0, 1.0);
+    ctx.end();
+    ctx.finish();
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    ctx.backend_mut().last_draw.take().expect("the triangle reached the backend")
+}
+
+/// Asserts each variant's GL value, that the table covers `ALL`, and the round trip.
+fn check<T>(all: &[T], table: &[(T, GLenum)], gl_of: impl Fn(T) -> GLenum)
+where
+    T: Copy + PartialEq + std::fmt::Debug + TryFrom<GLenum, Error = UnknownEnum> + Into<GLenum>,
+{
+    assert_eq!(all.len(), table.len(), "table covers every variant of {all:?}");
+    for &(v, value) in table {
+        assert!(all.contains(&v));
+        assert_eq!(gl_of(v), value, "{v:?}");
+        assert_eq!(v.into(), value, "{v:?}");
+        assert_eq!(T::try_from(value), Ok(v), "0x{value:04X}");
+    }
+    // 0xFFFF_FFFF is no GL enum at all.
+    assert_eq!(T::try_from(u32::MAX), Err(UnknownEnum(u32::MAX)));
+}
+
+#[test]
+fn simple_enums_have_gl_values_and_round_trip() {
+    use PrimitiveMode as P;
+    #[rustfmt::skip]
+    check(P::ALL, &[
+        (P::Points, gl::POINTS), (P::Lines, gl::LINES), (P::LineLoop, gl::LINE_LOOP),
+        (P::LineStrip, gl::LINE_STRIP), (P::Triangles, gl::TRIANGLES), (P::TriangleStrip, gl::TRIANGLE_STRIP),
+        (P::TriangleFan, gl::TRIANGLE_FAN), (P::Quads, gl::QUADS), (P::QuadStrip, gl::QUAD_STRIP),
+        (P::Polygon, gl::POLYGON),
+    ], P::gl);
+    use MatrixMode as M;
+    check(M::ALL, &[(M::Modelview, gl::MODELVIEW), (M::Projection, gl::PROJECTION), (M::Texture, gl::TEXTURE)], M::gl);
+    check(Coord::ALL, &[(Coord::S, gl::S), (Coord::T, gl::T), (Coord::R, gl::R), (Coord::Q, gl::Q)], Coord::gl);
+    check(StCoord::ALL, &[(StCoord::S, gl::S), (StCoord::T, gl::T)], StCoord::gl);
+    check(StrCoord::ALL, &[(StrCoord::S, gl::S), (StrCoord::T, gl::T), (StrCoord::R, gl::R)], StrCoord::gl);
+    check(
+        TextureTarget::ALL,
+        &[(TextureTarget::Tex2D, gl::TEXTURE_2D), (TextureTarget::CubeMap, gl::TEXTURE_CUBE_MAP)],
+        TextureTarget::gl,
+    );
+    use CubeFace as C;
+    #[rustfmt::skip]
+    check(C::ALL, &[
+        (C::PositiveX, gl::TEXTURE_CUBE_MAP_POSITIVE_X), (C::NegativeX, gl::TEXTURE_CUBE_MAP_NEGATIVE_X),
+        (C::PositiveY, gl::TEXTURE_CUBE_MAP_POSITIVE_Y), (C::NegativeY, gl::TEXTURE_CUBE_MAP_NEGATIVE_Y),
+        (C::PositiveZ, gl::TEXTURE_CUBE_MAP_POSITIVE_Z), (C::NegativeZ, gl::TEXTURE_CUBE_MAP_NEGATIVE_Z),
+    ], C::gl);
+    for (i, f) in C::ALL.iter().enumerate() {
+        assert_eq!(f.index(), i);
+    }
+    use MinFilter as Mi;
+    #[rustfmt::skip]
+    check(Mi::ALL, &[
+        (Mi::Nearest, gl::NEAREST), (Mi::Linear, gl::LINEAR),
+        (Mi::NearestMipmapNearest, gl::NEAREST_MIPMAP_NEAREST), (Mi::LinearMipmapNearest, gl::LINEAR_MIPMAP_NEAREST),
+        (Mi::NearestMipmapLinear, gl::NEAREST_MIPMAP_LINEAR), (Mi::LinearMipmapLinear, gl::LINEAR_MIPMAP_LINEAR),
+    ], Mi::gl);
+    assert_eq!(MinFilter::LinearMipmapLinear.gl(), gl::LINEAR_MIPMAP_LINEAR);
+    check(MagFilter::ALL, &[(MagFilter::Nearest, gl::NEAREST), (MagFilter::Linear, gl::LINEAR)], MagFilter::gl);
+    use Wrap as W;
+    #[rustfmt::skip]
+    check(W::ALL, &[
+        (W::Repeat, gl::REPEAT), (W::Clamp, gl::CLAMP), (W::ClampToEdge, gl::CLAMP_TO_EDGE),
+        (W::ClampToBorder, gl::CLAMP_TO_BORDER), (W::MirroredRepeat, gl::MIRRORED_REPEAT),
+    ], W::gl);
+    use EnvMode as E;
+    #[rustfmt::skip]
+    check(E::ALL, &[
+        (E::Modulate, gl::MODULATE), (E::Replace, gl::REPLACE), (E::Decal, gl::DECAL), (E::Blend, gl::BLEND),
+        (E::Add, gl::ADD),
+    ], E::gl);
+    use TexGenMode as G;
+    #[rustfmt::skip]
+    check(G::ALL, &[
+        (G::ObjectLinear, gl::OBJECT_LINEAR), (G::EyeLinear, gl::EYE_LINEAR), (G::SphereMap, gl::SPHERE_MAP),
+        (G::ReflectionMap, gl::REFLECTION_MAP), (G::NormalMap, gl::NORMAL_MAP),
+    ], G::gl);
+}
+
+#[test]
+fn raster_and_pixel_enums_have_gl_values_and_round_trip() {
+    use CompareFunc as F;
+    #[rustfmt::skip]
+    check(F::ALL, &[
+        (F::Never, gl::NEVER), (F::Less, gl::LESS), (F::Equal, gl::EQUAL), (F::LessEqual, gl::LEQUAL),
+        (F::Greater, gl::GREATER), (F::NotEqual, gl::NOTEQUAL), (F::GreaterEqual, gl::GEQUAL),
+        (F::Always, gl::ALWAYS),
+    ], F::gl);
+    use BlendFactor as B;
+    #[rustfmt::skip]
+    check(B::ALL, &[
+        (B::Zero, gl::ZERO), (B::One, gl::ONE), (B::SrcColor, gl::SRC_COLOR),
+        (B::OneMinusSrcColor, gl::ONE_MINUS_SRC_COLOR), (B::DstColor, gl::DST_COLOR),
+        (B::OneMinusDstColor, gl::ONE_MINUS_DST_COLOR), (B::SrcAlpha, gl::SRC_ALPHA),
+        (B::OneMinusSrcAlpha, gl::ONE_MINUS_SRC_ALPHA), (B::DstAlpha, gl::DST_ALPHA),
+        (B::OneMinusDstAlpha, gl::ONE_MINUS_DST_ALPHA), (B::SrcAlphaSaturate, gl::SRC_ALPHA_SATURATE),
+    ], B::gl);
+    check(
+        Face::ALL,
+        &[(Face::Front, gl::FRONT), (Face::Back, gl::BACK), (Face::FrontAndBack, gl::FRONT_AND_BACK)],
+        Face::gl,
+    );
+    check(FrontFace::ALL, &[(FrontFace::Cw, gl::CW), (FrontFace::Ccw, gl::CCW)], FrontFace::gl);
+    check(ShadeModel::ALL, &[(ShadeModel::Flat, gl::FLAT), (ShadeModel::Smooth, gl::SMOOTH)], ShadeModel::gl);
+    use PixelFormat as Pf;
+    #[rustfmt::skip]
+    check(Pf::ALL, &[
+        (Pf::Rgb, gl::RGB), (Pf::Rgba, gl::RGBA), (Pf::Bgr, gl::BGR), (Pf::Bgra, gl::BGRA),
+        (Pf::Luminance, gl::LUMINANCE), (Pf::LuminanceAlpha, gl::LUMINANCE_ALPHA), (Pf::Alpha, gl::ALPHA),
+    ], Pf::gl);
+    check(
+        PixelType::ALL,
+        &[(PixelType::UnsignedByte, gl::UNSIGNED_BYTE), (PixelType::Float, gl::FLOAT)],
+        PixelType::gl,
+    );
+    use InternalFormat as I;
+    #[rustfmt::skip]
+    check(I::ALL, &[
+        (I::Rgb, gl::RGB), (I::Rgba, gl::RGBA), (I::Rgb8, gl::RGB8), (I::Rgba8, gl::RGBA8),
+        (I::Luminance, gl::LUMINANCE), (I::LuminanceAlpha, gl::LUMINANCE_ALPHA), (I::Alpha, gl::ALPHA),
+        (I::Intensity, gl::INTENSITY),
+    ], I::gl);
+}
+
+#[test]
+fn families_have_gl_values_and_round_trip() {
+    let lights: Vec<_> = (0..8u32).map(|i| (LightId::new(i as u8).unwrap(), gl::LIGHT0 + i)).collect();
+    check(&LightId::ALL, &lights, LightId::gl);
+    assert_eq!(LightId::new(8), None);
+    assert_eq!(LightId::try_from(gl::LIGHT0 + 8), Err(UnknownEnum(gl::LIGHT0 + 8)));
+    assert_eq!(LightId::new(7).map(LightId::index), Some(7));
+
+    let units: Vec<_> = (0..4u32).map(|i| (TextureUnit::new(i as u8).unwrap(), gl::TEXTURE0 + i)).collect();
+    check(&TextureUnit::ALL, &units, TextureUnit::gl);
+    assert_eq!(TextureUnit::new(4), None);
+    assert_eq!(TextureUnit::try_from(gl::TEXTURE0 + 4), Err(UnknownEnum(gl::TEXTURE0 + 4)));
+    // Below TEXTURE0 must not wrap around into a unit.
+    assert!(TextureUnit::try_from(0).is_err());
+
+    use ImageTarget as T;
+    #[rustfmt::skip]
+    check(&T::ALL, &[
+        (T::Tex2D, gl::TEXTURE_2D),
+        (T::CubeFace(CubeFace::PositiveX), gl::TEXTURE_CUBE_MAP_POSITIVE_X),
+        (T::CubeFace(CubeFace::NegativeX), gl::TEXTURE_CUBE_MAP_NEGATIVE_X),
+        (T::CubeFace(CubeFace::PositiveY), gl::TEXTURE_CUBE_MAP_POSITIVE_Y),
+        (T::CubeFace(CubeFace::NegativeY), gl::TEXTURE_CUBE_MAP_NEGATIVE_Y),
+        (T::CubeFace(CubeFace::PositiveZ), gl::TEXTURE_CUBE_MAP_POSITIVE_Z),
+        (T::CubeFace(CubeFace::NegativeZ), gl::TEXTURE_CUBE_MAP_NEGATIVE_Z),
+    ], T::gl);
+    // The cube map itself is a texture target, not an image.
+    assert!(T::try_from(gl::TEXTURE_CUBE_MAP).is_err());
+    assert_eq!(T::CubeFace(CubeFace::NegativeY).texture_target(), TextureTarget::CubeMap);
+    assert_eq!(T::Tex2D.texture_target(), TextureTarget::Tex2D);
+
+    use Capability as C;
+    let l = |i: u32| C::light(i as u8).unwrap();
+    let mut caps = vec![
+        (C::DepthTest, gl::DEPTH_TEST),
+        (C::Blend, gl::BLEND),
+        (C::CullFace, gl::CULL_FACE),
+        (C::AlphaTest, gl::ALPHA_TEST),
+        (C::ScissorTest, gl::SCISSOR_TEST),
+        (C::Lighting, gl::LIGHTING),
+        (C::ColorMaterial, gl::COLOR_MATERIAL),
+        (C::Normalize, gl::NORMALIZE),
+        (C::RescaleNormal, gl::RESCALE_NORMAL),
+        (C::Texture2D, gl::TEXTURE_2D),
+        (C::TextureCubeMap, gl::TEXTURE_CUBE_MAP),
+        (C::TextureGen(Coord::S), gl::TEXTURE_GEN_S),
+        (C::TextureGen(Coord::T), gl::TEXTURE_GEN_T),
+        (C::TextureGen(Coord::R), gl::TEXTURE_GEN_R),
+        (C::TextureGen(Coord::Q), gl::TEXTURE_GEN_Q),
+        (C::TextureCubeMapSeamless, gl::TEXTURE_CUBE_MAP_SEAMLESS),
+        (C::Dither, gl::DITHER),
+        (C::PointSmooth, gl::POINT_SMOOTH),
+        (C::LineSmooth, gl::LINE_SMOOTH),
+        (C::PolygonSmooth, gl::POLYGON_SMOOTH),
+        (C::Multisample, gl::MULTISAMPLE),
+    ];
+    caps.extend((0..8).map(|i| (l(i), gl::LIGHT0 + i)));
+    check(&C::ALL, &caps, C::gl);
+    assert_eq!(C::light(8), None);
+}
+
+#[test]
+fn conversions_between_coordinate_types() {
+    assert_eq!(Coord::from(StCoord::T), Coord::T);
+    assert_eq!(Coord::from(StrCoord::R), Coord::R);
+    assert_eq!(StrCoord::from(StCoord::S), StrCoord::S);
+    assert_eq!(StrCoord::try_from(Coord::Q), Err(UnknownEnum(gl::Q)));
+    assert_eq!(StCoord::try_from(Coord::R), Err(UnknownEnum(gl::R)));
+    assert_eq!(StCoord::try_from(Coord::T), Ok(StCoord::T));
+}
+
+#[test]
+fn texgen_admits_exactly_the_pairs_gl_accepts() {
+    // The facade is the judge: every pair TexGen::new accepts must pass glTexGen, every
+    // pair it refuses must be GL's INVALID_ENUM.
+    let mut ctx = context();
+    for &coord in Coord::ALL {
+        for &mode in TexGenMode::ALL {
+            ctx.tex_gen_i(coord.gl(), gl::TEXTURE_GEN_MODE, mode.gl() as i32);
+            let err = ctx.get_error();
+            match TexGen::new(coord, mode) {
+                Some(g) => {
+                    assert_eq!(err, gl::NO_ERROR, "{coord:?} {mode:?}");
+                    assert_eq!((g.coord(), g.mode()), (coord, mode));
+                }
+                None => assert_eq!(err, gl::INVALID_ENUM, "{coord:?} {mode:?}"),
+            }
+        }
+    }
+    assert_eq!(TexGen::sphere_map(StCoord::T), TexGen::new(Coord::T, TexGenMode::SphereMap).unwrap());
+    assert_eq!(TexGen::normal_map(StrCoord::R).coord(), Coord::R);
+    assert_eq!(TexGen::reflection_map(StrCoord::S).mode(), TexGenMode::ReflectionMap);
+    assert_eq!(TexGen::object_linear(Coord::Q).mode(), TexGenMode::ObjectLinear);
+    assert_eq!(TexGen::eye_linear(Coord::Q).mode(), TexGenMode::EyeLinear);
+}
+
+#[test]
+fn every_capability_toggles_without_error() {
+    let mut ctx = context();
+    // ffvk accepts these without tracking them: glIsEnabled reports a constant (DITHER,
+    // POINT_SMOOTH, LINE_SMOOTH) or does not know them yet (POLYGON_SMOOTH, MULTISAMPLE).
+    let untracked = [
+        Capability::Dither,
+        Capability::PointSmooth,
+        Capability::LineSmooth,
+        Capability::PolygonSmooth,
+        Capability::Multisample,
+    ];
+    for unit in TextureUnit::ALL {
+        ctx.active_unit(unit);
+        for cap in Capability::ALL {
+            ctx.enable_cap(cap);
+            assert_eq!(ctx.get_error(), gl::NO_ERROR, "enable {cap:?}");
+            if !untracked.contains(&cap) {
+                assert!(ctx.is_cap_enabled(cap), "{cap:?} on unit {}", unit.index());
+            }
+            ctx.disable_cap(cap);
+            assert_eq!(ctx.get_error(), gl::NO_ERROR, "disable {cap:?}");
+            if !untracked.contains(&cap) {
+                assert!(!ctx.is_cap_enabled(cap), "{cap:?} on unit {}", unit.index());
+            }
+        }
+    }
+}
+
+#[test]
+fn raster_state_through_typed_calls() {
+    let mut ctx = context();
+    for &mode in MatrixMode::ALL {
+        ctx.set_matrix_mode(mode);
+        assert_eq!(int(&mut ctx, gl::MATRIX_MODE), mode.gl() as i32);
+    }
+    for &f in CompareFunc::ALL {
+        ctx.depth(f);
+        assert_eq!(int(&mut ctx, gl::DEPTH_FUNC), f.gl() as i32);
+    }
+    for &src in BlendFactor::ALL {
+        for &dst in BlendFactor::ALL {
+            ctx.blend(src, dst);
+            assert_eq!(int(&mut ctx, gl::BLEND_SRC), src.gl() as i32);
+            assert_eq!(int(&mut ctx, gl::BLEND_DST), dst.gl() as i32);
+        }
+    }
+    for &face in Face::ALL {
+        ctx.cull(face);
+        assert_eq!(int(&mut ctx, gl::CULL_FACE_MODE), face.gl() as i32);
+    }
+    for &w in FrontFace::ALL {
+        ctx.front(w);
+        assert_eq!(int(&mut ctx, gl::FRONT_FACE), w.gl() as i32);
+    }
+    for &m in ShadeModel::ALL {
+        ctx.shade(m);
+        assert_eq!(int(&mut ctx, gl::SHADE_MODEL), m.gl() as i32);
+    }
+    for unit in TextureUnit::ALL {
+        ctx.active_unit(unit);
+        assert_eq!(int(&mut ctx, gl::ACTIVE_TEXTURE), unit.gl() as i32);
+    }
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+}
+
+#[test]
+fn every_primitive_mode_draws() {
+    let mut ctx = context();
+    for &mode in PrimitiveMode::ALL {
+        ctx.begin_mode(mode);
+        for v in [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]] {
+            ctx.vertex2f(v[0], v[1]);
+        }
+        ctx.end();
+        assert_eq!(ctx.get_error(), gl::NO_ERROR, "{mode:?}");
+    }
+    ctx.finish();
+    assert!(ctx.backend().last_draw.is_some());
+}
+
+#[test]
+fn texture_images_for_every_target_format_and_type() {
+    let mut ctx = context();
+    let names = ctx.gen_textures(2);
+    ctx.bind_tex(TextureTarget::Tex2D, names[0]);
+    ctx.bind_tex(TextureTarget::CubeMap, names[1]);
+    assert_eq!(int(&mut ctx, gl::TEXTURE_BINDING_2D), names[0] as i32);
+    assert_eq!(int(&mut ctx, gl::TEXTURE_BINDING_CUBE_MAP), names[1] as i32);
+    for target in ImageTarget::ALL {
+        for &internal in InternalFormat::ALL {
+            for &format in PixelFormat::ALL {
+                for &ty in PixelType::ALL {
+                    // 4×4 rows are 4-byte aligned for every format and type.
+                    let data = vec![0x80u8; 4 * 4 * format.components() * ty.size()];
+                    ctx.tex_image(target, 0, internal, 4, 4, format, ty, Some(&data));
+                    ctx.tex_image(target, 2, internal, 1, 1, format, ty, None);
+                    let err = ctx.get_error();
+                    assert_eq!(err, gl::NO_ERROR, "{target:?} {internal:?} {format:?} {ty:?}");
+                }
+            }
+        }
+    }
+    // What types cannot rule out stays a run-time error: a non-square cube face.
+    ctx.tex_image(
+        ImageTarget::CubeFace(CubeFace::PositiveX),
+        0,
+        InternalFormat::Rgba,
+        4,
+        2,
+        PixelFormat::Rgba,
+        PixelType::UnsignedByte,
+        None,
+    );
+    assert_eq!(ctx.get_error(), gl::INVALID_VALUE);
+    // A size past i32 saturates to an INVALID_VALUE rather than wrapping to a small size.
+    ctx.tex_image(
+        ImageTarget::Tex2D,
+        0,
+        InternalFormat::Rgba,
+        u32::MAX,
+        1,
+        PixelFormat::Rgba,
+        PixelType::UnsignedByte,
+        None,
+    );
+    assert_eq!(ctx.get_error(), gl::INVALID_VALUE);
+}
+
+/// A 1×1 RGBA 2D texture on `unit`, enabled, so draws sample it.
+fn bound_texture(ctx: &mut GlContext<NullBackend>, unit: TextureUnit) -> u32 {
+    ctx.active_unit(unit);
+    let name = ctx.gen_textures(1)[0];
+    ctx.bind_tex(TextureTarget::Tex2D, name);
+    ctx.tex_image(
+        ImageTarget::Tex2D,
+        0,
+        InternalFormat::Rgba8,
+        1,
+        1,
+        PixelFormat::Rgba,
+        PixelType::UnsignedByte,
+        Some(&[255; 4]),
+    );
+    ctx.enable_cap(Capability::Texture2D);
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    name
+}
+
+#[test]
+fn sampler_params_apply_in_one_call() {
+    let mut ctx = context();
+    let unit = TextureUnit::new(1).unwrap();
+    bound_texture(&mut ctx, unit);
+    let params = SamplerParams::new()
+        .filters(MinFilter::Linear, MagFilter::Nearest)
+        .wrap(Wrap::ClampToBorder)
+        .wrap_coord(StrCoord::T, Wrap::MirroredRepeat)
+        .border([0.25, 0.5, 2.0, -1.0])
+        .lod_range(-2.0, 3.5)
+        .levels(0, 0)
+        .lod_bias(0.75);
+    ctx.apply_sampler_params(TextureTarget::Tex2D, &params);
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    let s = draw(&mut ctx);
+    let u = s.units[1].expect("unit 1 samples the texture");
+    let p = u.params;
+    assert_eq!((p.min_filter, p.mag_filter), (gl::LINEAR, gl::NEAREST));
+    assert_eq!(p.wrap, [gl::CLAMP_TO_BORDER, gl::MIRRORED_REPEAT, gl::CLAMP_TO_BORDER]);
+    // GL 2.1 clamps the stored border colour.
+    assert_eq!(p.border, [0.25, 0.5, 1.0, 0.0]);
+    assert_eq!((p.min_lod, p.max_lod, p.base_level, p.max_level, p.lod_bias), (-2.0, 3.5, 0, 0, 0.75));
+
+    // Applying the defaults restores GL's initial state entirely: one call sets every field.
+    ctx.apply_sampler_params(TextureTarget::Tex2D, &SamplerParams::default());
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    // A 1×1 image is a complete mipmap chain, so the default mipmapped filter still samples it.
+    let p = draw(&mut ctx).units[1].expect("1x1 is mipmap-complete").params;
+    assert_eq!(p, TexParams::default());
+    assert!(SamplerParams::new().min.uses_mipmaps() && !MinFilter::Linear.uses_mipmaps());
+}
+
+#[test]
+fn individual_sampler_calls() {
+    let mut ctx = context();
+    let unit = TextureUnit::new(0).unwrap();
+    bound_texture(&mut ctx, unit);
+    ctx.set_min_filter(TextureTarget::Tex2D, MinFilter::Nearest);
+    ctx.set_mag_filter(TextureTarget::Tex2D, MagFilter::Nearest);
+    ctx.set_wrap(TextureTarget::Tex2D, StrCoord::S, Wrap::Clamp);
+    ctx.set_wrap(TextureTarget::Tex2D, StrCoord::R, Wrap::ClampToEdge);
+    ctx.set_border_color(TextureTarget::Tex2D, [0.1, 0.2, 0.3, 0.4]);
+    // The cube map's own (default) object takes parameters too, without disturbing 2D.
+    ctx.set_wrap(TextureTarget::CubeMap, StrCoord::T, Wrap::ClampToEdge);
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    let p = draw(&mut ctx).units[0].expect("unit 0 samples the texture").params;
+    assert_eq!((p.min_filter, p.mag_filter), (gl::NEAREST, gl::NEAREST));
+    assert_eq!(p.wrap, [gl::CLAMP, gl::REPEAT, gl::CLAMP_TO_EDGE]);
+    assert_eq!(p.border, [0.1, 0.2, 0.3, 0.4]);
+}
+
+#[test]
+fn unit_env_and_texgen_state() {
+    let mut ctx = context();
+    let unit = TextureUnit::new(2).unwrap();
+    bound_texture(&mut ctx, unit);
+    ctx.set_min_filter(TextureTarget::Tex2D, MinFilter::Linear);
+    ctx.set_env_mode(EnvMode::Blend);
+    ctx.set_env_color([0.5, 1.5, -0.5, 1.0]);
+    ctx.set_unit_lod_bias(-1.25);
+    ctx.set_tex_gen(TexGen::sphere_map(StCoord::S));
+    ctx.set_tex_gen(TexGen::reflection_map(StrCoord::T));
+    ctx.set_tex_gen(TexGen::normal_map(StrCoord::R));
+    ctx.set_tex_gen(TexGen::object_linear(Coord::Q));
+    for c in Coord::ALL {
+        ctx.enable_cap(Capability::TextureGen(*c));
+    }
+    ctx.set_object_plane(Coord::Q, [1.0, 2.0, 3.0, 4.0]);
+    // With an identity modelview the eye plane is stored as given.
+    ctx.set_eye_plane(Coord::S, [0.0, 1.0, 0.0, 0.5]);
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    let s = draw(&mut ctx);
+    let u = s.units[2].expect("unit 2 samples the texture");
+    assert_eq!(u.env_mode, gl::BLEND);
+    assert_eq!(u.unit_lod_bias, -1.25);
+    assert_eq!(
+        u.texgen,
+        [Some(gl::SPHERE_MAP), Some(gl::REFLECTION_MAP), Some(gl::NORMAL_MAP), Some(gl::OBJECT_LINEAR)]
+    );
+    assert_eq!(s.uniforms.env_color[2], [0.5, 1.0, 0.0, 1.0]);
+    assert_eq!(s.uniforms.obj_plane[2 * 4 + 3], [1.0, 2.0, 3.0, 4.0]);
+    assert_eq!(s.uniforms.eye_plane[2 * 4], [0.0, 1.0, 0.0, 0.5]);
+    // Other units keep their own state.
+    assert!(s.units[0].is_none());
+}
+
+#[test]
+fn typed_calls_work_through_dyn_gl_and_display_lists() {
+    let mut ctx = context();
+    let g: &mut dyn Gl = &mut ctx;
+    let list = g.gen_lists(1);
+    g.new_list(list, gl::COMPILE);
+    g.depth(CompareFunc::Greater);
+    g.shade(ShadeModel::Flat);
+    g.end_list();
+    // Compiled, not executed.
+    assert_eq!(int_dyn(g, gl::DEPTH_FUNC), gl::LESS as i32);
+    g.call_list(list);
+    assert_eq!(int_dyn(g, gl::DEPTH_FUNC), gl::GREATER as i32);
+    assert_eq!(int_dyn(g, gl::SHADE_MODEL), gl::FLAT as i32);
+    assert_eq!(g.get_error(), gl::NO_ERROR);
+}
+
+fn int_dyn(g: &mut dyn Gl, pname: GLenum) -> i32 {
+    g.get_integer_v(pname).first().copied().unwrap_or(-1)
+}

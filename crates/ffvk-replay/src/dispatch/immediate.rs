@@ -1,0 +1,148 @@
+//! glBegin/glEnd and the per-vertex attribute calls in all their type forms
+//! (`glColor3ub`, `glVertex2iv`, `glMultiTexCoord2fARB`, ...), plus glRect.
+//!
+//! The trait has float entry points only; other types are converted the way
+//! GL does: colours (and normals) of integer types are normalised, positions
+//! and texture coordinates are not.
+
+use ffvk_gl::{consts as gl, Gl};
+
+use super::{GlState, Outcome};
+use crate::args::{Args, ReplayError, Result};
+
+/// A parsed attribute call name: `glColor3ubv` → ("glColor", 3, "ub", true).
+struct Form<'n> {
+    stem: &'n str,
+    n: usize,
+    ty: &'n str,
+    vector: bool,
+}
+
+fn parse_form(name: &str) -> Option<Form<'_>> {
+    let stem_end = name.find(|c: char| c.is_ascii_digit())?;
+    let (stem, rest) = name.split_at(stem_end);
+    let n = rest[..1].parse().ok()?;
+    let rest = &rest[1..];
+    let (ty, vector) = match rest.strip_suffix('v') {
+        Some(t) => (t, true),
+        None => (rest, false),
+    };
+    matches!(ty, "b" | "s" | "i" | "f" | "d" | "ub" | "us" | "ui").then_some(Form { stem, n, ty, vector })
+}
+
+/// Components of an attribute call starting at argument `first`.
+fn components(a: &Args, f: &Form, first: usize) -> Result<Vec<f64>> {
+    let v = if f.vector { a.doubles(first)? } else { (0..f.n).map(|i| a.d(first + i)).collect::<Result<_>>()? };
+    if v.len() < f.n {
+        return Err(ReplayError::at(a.call, format!("expected {} components, found {}", f.n, v.len())));
+    }
+    Ok(v[..f.n].to_vec())
+}
+
+/// GL's integer → [0,1] / [-1,1] conversion (GL 2.1 table 2.9).
+fn normalise(ty: &str, x: f64) -> f64 {
+    match ty {
+        "ub" => x / 255.0,
+        "us" => x / 65535.0,
+        "ui" => x / f64::from(u32::MAX),
+        "b" => (2.0 * x + 1.0) / 255.0,
+        "s" => (2.0 * x + 1.0) / 65535.0,
+        "i" => (2.0 * x + 1.0) / f64::from(u32::MAX),
+        _ => x,
+    }
+}
+
+/// Dispatches the area's calls.
+pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, _st: &mut GlState) -> Result<Option<Outcome>> {
+    match name {
+        "glBegin" => g.begin(a.u(0)?),
+        "glEnd" => g.end(),
+        _ if name.starts_with("glRect") => {
+            let (x1, y1, x2, y2) = if name.ends_with('v') {
+                let p = a.doubles(0)?;
+                let q = a.doubles(1)?;
+                match (p.as_slice(), q.as_slice()) {
+                    ([x1, y1, ..], [x2, y2, ..]) => (*x1, *y1, *x2, *y2),
+                    _ => return Err(ReplayError::at(a.call, "rectangle corners are not 2 numbers")),
+                }
+            } else {
+                (a.d(0)?, a.d(1)?, a.d(2)?, a.d(3)?)
+            };
+            // glRect is defined as exactly this sequence (GL 2.1 §2.10).
+            g.begin(gl::POLYGON);
+            for (x, y) in [(x1, y1), (x2, y1), (x2, y2), (x1, y2)] {
+                g.vertex2f(x as f32, y as f32);
+            }
+            g.end();
+        }
+        _ => {
+            let Some(f) = parse_form(name) else { return Ok(None) };
+            match f.stem {
+                "glVertex" => {
+                    let c = components(a, &f, 0)?;
+                    let c: Vec<f32> = c.iter().map(|&x| x as f32).collect();
+                    match c.as_slice() {
+                        [x, y] => g.vertex2f(*x, *y),
+                        [x, y, z] => g.vertex3f(*x, *y, *z),
+                        [x, y, z, w] => g.vertex4f(*x, *y, *z, *w),
+                        _ => return Ok(None),
+                    }
+                }
+                "glNormal" if f.n == 3 => {
+                    let c: Vec<f32> = components(a, &f, 0)?.iter().map(|&x| normalise(f.ty, x) as f32).collect();
+                    g.normal3f(c[0], c[1], c[2]);
+                }
+                "glColor" if f.n == 3 || f.n == 4 => {
+                    let c = components(a, &f, 0)?;
+                    if f.ty == "ub" && f.n == 4 {
+                        // Exact: no round trip through float.
+                        g.color4ub(c[0] as u8, c[1] as u8, c[2] as u8, c[3] as u8);
+                    } else {
+                        let c: Vec<f32> = c.iter().map(|&x| normalise(f.ty, x) as f32).collect();
+                        if f.n == 3 {
+                            g.color3f(c[0], c[1], c[2]);
+                        } else {
+                            g.color4f(c[0], c[1], c[2], c[3]);
+                        }
+                    }
+                }
+                "glTexCoord" => {
+                    let c: Vec<f32> = components(a, &f, 0)?.iter().map(|&x| x as f32).collect();
+                    match c.as_slice() {
+                        [s] => g.tex_coord1f(*s),
+                        [s, t] => g.tex_coord2f(*s, *t),
+                        [s, t, r] => g.tex_coord3f(*s, *t, *r),
+                        [s, t, r, q] => g.tex_coord4f(*s, *t, *r, *q),
+                        _ => return Ok(None),
+                    }
+                }
+                "glMultiTexCoord" => {
+                    let unit = a.u(0)?;
+                    let c: Vec<f32> = components(a, &f, 1)?.iter().map(|&x| x as f32).collect();
+                    let mut v = [0.0, 0.0, 0.0, 1.0];
+                    v[..c.len()].copy_from_slice(&c);
+                    g.multi_tex_coord4f(unit, v[0], v[1], v[2], v[3]);
+                }
+                _ => return Ok(None),
+            }
+        }
+    }
+    Ok(Some(Outcome::Done))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn forms() {
+        let f = parse_form("glColor4ubv").unwrap();
+        assert_eq!((f.stem, f.n, f.ty, f.vector), ("glColor", 4, "ub", true));
+        let f = parse_form("glMultiTexCoord2f").unwrap();
+        assert_eq!((f.stem, f.n, f.ty, f.vector), ("glMultiTexCoord", 2, "f", false));
+        assert!(parse_form("glTexImage2D").is_none());
+        assert!(parse_form("glVertexPointer").is_none());
+        assert!((normalise("ub", 255.0) - 1.0).abs() < 1e-9);
+        assert!((normalise("b", -128.0) + 1.0).abs() < 1e-9);
+    }
+}

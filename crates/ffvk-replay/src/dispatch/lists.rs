@@ -1,0 +1,72 @@
+//! Display lists, with trace list names mapped to ffvk's.
+
+use ffvk_gl::{consts as gl, Gl};
+
+use super::{GlState, Outcome};
+use crate::args::{Args, ReplayError, Result};
+
+/// Largest list range walked by glDeleteLists (a corrupt range must not hang the replay).
+const MAX_RANGE: u32 = 1 << 20;
+
+/// Dispatches the area's calls.
+pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Result<Option<Outcome>> {
+    let lists = &mut st.names.lists;
+    match name {
+        "glGenLists" => {
+            let range = a.i(0)?;
+            let ours = g.gen_lists(range);
+            // ret = 0 means the traced driver failed: nothing to map.
+            if let Ok(base) = a.ret_i64() {
+                if base > 0 && ours != 0 {
+                    for i in 0..range.clamp(0, MAX_RANGE as i32) as u32 {
+                        lists.insert(base as u32 + i, ours + i);
+                    }
+                }
+            }
+        }
+        "glNewList" => {
+            let ours = lists.get_or_gen(a.u(0)?, || g.gen_lists(1));
+            g.new_list(ours, a.u(1)?);
+        }
+        "glEndList" => g.end_list(),
+        "glCallList" => g.call_list(lists.lookup(a.u(0)?)),
+        "glListBase" => st.list_base = a.u(0)?,
+        "glCallLists" => {
+            let (n, ty) = (a.i(0)?, a.u(1)?);
+            let names = call_lists_names(a, ty)?;
+            if names.len() < n.max(0) as usize {
+                return Err(ReplayError::at(a.call, "fewer list names recorded than n"));
+            }
+            for &name in &names[..n.max(0) as usize] {
+                let ours = st.names.lists.lookup(st.list_base.wrapping_add(name));
+                g.call_list(ours);
+            }
+        }
+        "glDeleteLists" => {
+            let (first, range) = (a.u(0)?, a.i(1)?);
+            for i in 0..(range.max(0) as u32).min(MAX_RANGE) {
+                if let Some(ours) = lists.remove(first.wrapping_add(i)) {
+                    g.delete_lists(ours, 1);
+                }
+            }
+        }
+        _ => return Ok(None),
+    }
+    Ok(Some(Outcome::Done))
+}
+
+/// The list offsets of glCallLists, recorded as a blob of `ty` values.
+fn call_lists_names(a: &Args, ty: u32) -> Result<Vec<u32>> {
+    let bytes = a.blob(2)?.unwrap_or(&[]);
+    Ok(match ty {
+        gl::UNSIGNED_BYTE => bytes.iter().map(|&b| u32::from(b)).collect(),
+        gl::BYTE => bytes.iter().map(|&b| b as i8 as u32).collect(),
+        gl::UNSIGNED_SHORT => bytes.chunks_exact(2).map(|c| u32::from(u16::from_ne_bytes([c[0], c[1]]))).collect(),
+        gl::SHORT => bytes.chunks_exact(2).map(|c| i16::from_ne_bytes([c[0], c[1]]) as u32).collect(),
+        gl::UNSIGNED_INT | gl::INT => {
+            bytes.chunks_exact(4).map(|c| u32::from_ne_bytes([c[0], c[1], c[2], c[3]])).collect()
+        }
+        gl::FLOAT => bytes.chunks_exact(4).map(|c| f32::from_ne_bytes([c[0], c[1], c[2], c[3]]) as u32).collect(),
+        _ => return Err(ReplayError::at(a.call, format!("list name type 0x{ty:x} not supported"))),
+    })
+}

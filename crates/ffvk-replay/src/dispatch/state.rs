@@ -1,0 +1,67 @@
+//! Enables, attribute stack, clears, viewport and raster state, lighting.
+
+use ffvk_gl::Gl;
+
+use super::{GlState, Outcome};
+use crate::args::{Args, Result};
+
+/// Dispatches the area's calls (see the module docs).
+pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, _st: &mut GlState) -> Result<Option<Outcome>> {
+    match name {
+        "glEnable" => g.enable(a.u(0)?),
+        "glDisable" => g.disable(a.u(0)?),
+        "glPushAttrib" => g.push_attrib(a.u(0)?),
+        "glPopAttrib" => g.pop_attrib(),
+        "glFlush" => g.flush(),
+        "glFinish" => g.finish(),
+        "glClearColor" => g.clear_color(a.f(0)?, a.f(1)?, a.f(2)?, a.f(3)?),
+        "glClearDepth" | "glClearDepthf" => g.clear_depth(a.d(0)?),
+        "glClear" => g.clear(a.u(0)?),
+        "glViewport" => g.viewport(a.i(0)?, a.i(1)?, a.i(2)?, a.i(3)?),
+        "glDepthRange" | "glDepthRangef" => g.depth_range(a.d(0)?, a.d(1)?),
+        "glScissor" => g.scissor(a.i(0)?, a.i(1)?, a.i(2)?, a.i(3)?),
+        "glDepthFunc" => g.depth_func(a.u(0)?),
+        "glDepthMask" => g.depth_mask(a.b(0)?),
+        "glColorMask" => g.color_mask(a.b(0)?, a.b(1)?, a.b(2)?, a.b(3)?),
+        "glCullFace" => g.cull_face(a.u(0)?),
+        "glFrontFace" => g.front_face(a.u(0)?),
+        "glShadeModel" => g.shade_model(a.u(0)?),
+        "glBlendFunc" => g.blend_func(a.u(0)?, a.u(1)?),
+        "glAlphaFunc" => g.alpha_func(a.u(0)?, a.f(1)?),
+        "glPointSize" => g.point_size(a.f(0)?),
+        "glLineWidth" => g.line_width(a.f(0)?),
+        "glPolygonMode" => g.polygon_mode(a.u(0)?, a.u(1)?),
+        "glHint" => g.hint(a.u(0)?, a.u(1)?),
+        // Lighting. The integer forms pass integers through unchanged
+        // except colours, which GL maps from the integer range to [-1, 1].
+        "glLightf" | "glLighti" => g.light_f(a.u(0)?, a.u(1)?, a.f(2)?),
+        "glLightfv" => g.light_fv(a.u(0)?, a.u(1)?, &a.floats(2, 1)?),
+        "glLightiv" => g.light_fv(a.u(0)?, a.u(1)?, &int_params(a.u(1)?, a.doubles(2)?)),
+        "glLightModelf" | "glLightModeli" => {
+            let (pname, v) = (a.u(0)?, a.d(1)?);
+            if v.fract() == 0.0 {
+                g.light_model_i(pname, v as i32)
+            } else {
+                g.light_model_fv(pname, &[v as f32])
+            }
+        }
+        "glLightModelfv" => g.light_model_fv(a.u(0)?, &a.floats(1, 1)?),
+        "glLightModeliv" => g.light_model_fv(a.u(0)?, &int_params(a.u(0)?, a.doubles(1)?)),
+        "glMaterialf" | "glMateriali" => g.material_f(a.u(0)?, a.u(1)?, a.f(2)?),
+        "glMaterialfv" => g.material_fv(a.u(0)?, a.u(1)?, &a.floats(2, 1)?),
+        "glMaterialiv" => g.material_fv(a.u(0)?, a.u(1)?, &int_params(a.u(1)?, a.doubles(2)?)),
+        "glColorMaterial" => g.color_material(a.u(0)?, a.u(1)?),
+        _ => return Ok(None),
+    }
+    Ok(Some(Outcome::Done))
+}
+
+/// Converts the integer `iv` parameter forms to floats: colours map the
+/// full integer range linearly to [-1, 1] (GL 2.1 table 2.9), everything
+/// else converts directly.
+fn int_params(pname: u32, v: Vec<f64>) -> Vec<f32> {
+    use ffvk_gl::consts as gl;
+    let colour = matches!(pname, gl::AMBIENT | gl::DIFFUSE | gl::SPECULAR | gl::EMISSION | gl::AMBIENT_AND_DIFFUSE)
+        || pname == gl::LIGHT_MODEL_AMBIENT;
+    v.into_iter().map(|x| if colour { ((2.0 * x + 1.0) / f64::from(u32::MAX)) as f32 } else { x as f32 }).collect()
+}

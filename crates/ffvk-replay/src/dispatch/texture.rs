@@ -1,0 +1,150 @@
+//! Texture objects, images, parameters, environment and coordinate generation.
+//!
+//! Besides forwarding, this area records image sizes per (texture, face,
+//! level) so snapshots of a framebuffer object get the attachment's size.
+
+use ffvk_gl::{consts as gl, GLenum, Gl};
+
+use super::{unit_index, unsupported_because, GlState, Outcome};
+use crate::args::{Args, ReplayError, Result};
+
+/// The binding point an image target belongs to (faces → cube map), or
+/// `None` for proxies and targets ffvk does not know.
+fn binding_of(target: GLenum) -> Option<GLenum> {
+    match target {
+        gl::TEXTURE_2D => Some(gl::TEXTURE_2D),
+        gl::TEXTURE_CUBE_MAP_POSITIVE_X..=gl::TEXTURE_CUBE_MAP_NEGATIVE_Z => Some(gl::TEXTURE_CUBE_MAP),
+        _ => None,
+    }
+}
+
+/// Remembers the size of the image at (bound texture, target, level).
+fn note_size(st: &mut GlState, target: GLenum, level: i32, w: i32, h: i32) {
+    if let Some(binding) = binding_of(target) {
+        let tex = st.bound_textures.get(&(st.active_unit, binding)).copied().unwrap_or(0);
+        st.tex_sizes.insert((tex, target, level), (w, h));
+    }
+}
+
+/// Parameters whose values are real numbers (everything else is an enum or
+/// integer, sent through the integer entry point so ffvk sees exact values).
+fn is_real_param(pname: GLenum) -> bool {
+    matches!(
+        pname,
+        gl::TEXTURE_MIN_LOD | gl::TEXTURE_MAX_LOD | gl::TEXTURE_LOD_BIAS | gl::TEXTURE_PRIORITY | gl::RGB_SCALE
+    ) || pname == gl::ALPHA_SCALE
+        || pname == 0x84FE // TEXTURE_MAX_ANISOTROPY
+}
+
+/// Dispatches the area's calls.
+pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Result<Option<Outcome>> {
+    match name {
+        "glGenTextures" => {
+            let n = a.i(0)?;
+            let traced = a.uints(1).unwrap_or_default();
+            let ours = g.gen_textures(n);
+            for (t, o) in traced.iter().zip(&ours) {
+                st.names.textures.insert(*t, *o);
+            }
+        }
+        "glDeleteTextures" => {
+            let traced = a.uints(1)?;
+            let ours: Vec<u32> = traced.iter().filter_map(|t| st.names.textures.remove(*t)).collect();
+            st.bound_textures.retain(|_, t| !traced.contains(t));
+            g.delete_textures(&ours);
+        }
+        "glBindTexture" => {
+            let (target, traced) = (a.u(0)?, a.u(1)?);
+            let ours = st.names.textures.get_or_gen(traced, || g.gen_textures(1).first().copied().unwrap_or(0));
+            st.bound_textures.insert((st.active_unit, target), traced);
+            g.bind_texture(target, ours);
+        }
+        "glActiveTexture" => {
+            let unit = a.u(0)?;
+            st.active_unit = unit_index(unit);
+            g.active_texture(unit);
+        }
+        "glPixelStorei" | "glPixelStoref" => {
+            let (pname, param) = (a.u(0)?, a.d(1)? as i32);
+            if (gl::PACK_SWAP_BYTES..=gl::PACK_ALIGNMENT).contains(&pname) {
+                st.pack_store.insert(pname, param);
+            }
+            g.pixel_store_i(pname, param);
+        }
+        "glTexImage2D" => {
+            let (target, level, internal) = (a.u(0)?, a.i(1)?, a.i(2)?);
+            let (w, h, border, format, ty) = (a.i(3)?, a.i(4)?, a.i(5)?, a.u(6)?, a.u(7)?);
+            let Ok(pixels) = a.blob(8) else { return Ok(Some(unsupported_because(a, "pixel buffer object"))) };
+            note_size(st, target, level, w, h);
+            g.tex_image_2d(target, level, internal, w, h, border, format, ty, pixels);
+        }
+        "glTexSubImage2D" => {
+            let (target, level, x, y, w, h, format, ty) =
+                (a.u(0)?, a.i(1)?, a.i(2)?, a.i(3)?, a.i(4)?, a.i(5)?, a.u(6)?, a.u(7)?);
+            let Ok(pixels) = a.blob(8) else { return Ok(Some(unsupported_because(a, "pixel buffer object"))) };
+            let pixels = pixels.ok_or_else(|| ReplayError::at(a.call, "pixels recorded as NULL"))?;
+            g.tex_sub_image_2d(target, level, x, y, w, h, format, ty, pixels);
+        }
+        "glCopyTexImage2D" => {
+            let (target, level, internal) = (a.u(0)?, a.i(1)?, a.u(2)?);
+            let (x, y, w, h, border) = (a.i(3)?, a.i(4)?, a.i(5)?, a.i(6)?, a.i(7)?);
+            note_size(st, target, level, w, h);
+            g.copy_tex_image_2d(target, level, internal, x, y, w, h, border);
+        }
+        "glCopyTexSubImage2D" => {
+            g.copy_tex_sub_image_2d(a.u(0)?, a.i(1)?, a.i(2)?, a.i(3)?, a.i(4)?, a.i(5)?, a.i(6)?, a.i(7)?)
+        }
+        "glGenerateMipmap" => g.generate_mipmap(a.u(0)?),
+        "glTexParameteri" | "glTexParameterf" => {
+            let (target, pname, v) = (a.u(0)?, a.u(1)?, a.d(2)?);
+            if is_real_param(pname) {
+                g.tex_parameter_f(target, pname, v as f32)
+            } else {
+                g.tex_parameter_i(target, pname, v as i32)
+            }
+        }
+        "glTexParameteriv" | "glTexParameterfv" => {
+            let (target, pname) = (a.u(0)?, a.u(1)?);
+            let v = a.floats(2, 1)?;
+            if pname == gl::TEXTURE_BORDER_COLOR {
+                g.tex_parameter_fv(target, pname, &v)
+            } else if is_real_param(pname) {
+                g.tex_parameter_f(target, pname, v[0])
+            } else {
+                g.tex_parameter_i(target, pname, v[0] as i32)
+            }
+        }
+        "glTexEnvi" | "glTexEnvf" => {
+            let (target, pname, v) = (a.u(0)?, a.u(1)?, a.d(2)?);
+            if is_real_param(pname) {
+                g.tex_env_f(target, pname, v as f32)
+            } else {
+                g.tex_env_i(target, pname, v as i32)
+            }
+        }
+        "glTexEnviv" | "glTexEnvfv" => {
+            let (target, pname) = (a.u(0)?, a.u(1)?);
+            let v = a.floats(2, 1)?;
+            if pname == gl::TEXTURE_ENV_COLOR {
+                let v = if name == "glTexEnviv" { v.iter().map(|x| x / i32::MAX as f32).collect() } else { v };
+                g.tex_env_fv(target, pname, &v)
+            } else if is_real_param(pname) {
+                g.tex_env_f(target, pname, v[0])
+            } else {
+                g.tex_env_i(target, pname, v[0] as i32)
+            }
+        }
+        "glTexGeni" | "glTexGenf" | "glTexGend" => g.tex_gen_i(a.u(0)?, a.u(1)?, a.d(2)? as i32),
+        "glTexGeniv" | "glTexGenfv" | "glTexGendv" => {
+            let (coord, pname) = (a.u(0)?, a.u(1)?);
+            let v = a.floats(2, 1)?;
+            if pname == gl::OBJECT_PLANE || pname == gl::EYE_PLANE {
+                g.tex_gen_fv(coord, pname, &v)
+            } else {
+                g.tex_gen_i(coord, pname, v[0] as i32)
+            }
+        }
+        _ => return Ok(None),
+    }
+    Ok(Some(Outcome::Done))
+}

@@ -1,0 +1,84 @@
+//! `ffvk-replay`: replays an apitrace trace of a legacy OpenGL program
+//! through ffvk, glretrace-style, and reports what ffvk could not replay.
+//!
+//! Exit status: 0 success, 1 usage or set-up error, 2 unreadable or corrupt
+//! trace, 3 checks failed (`--strict`: unsupported calls or glGetError
+//! mismatches; `--validation`: validation-layer messages).
+
+mod args;
+mod callset;
+mod cli;
+mod contexts;
+#[cfg(test)]
+mod coverage;
+mod dispatch;
+mod drawable;
+mod names;
+mod replay;
+mod report;
+mod snapshot;
+
+use std::process::ExitCode;
+use std::sync::atomic::Ordering;
+use std::sync::{Arc, Mutex};
+
+fn main() -> ExitCode {
+    let opts = match cli::parse(std::env::args().skip(1)) {
+        Ok(o) => o,
+        Err(cli::CliError::Help) => {
+            println!("{}", cli::USAGE);
+            return ExitCode::SUCCESS;
+        }
+        Err(cli::CliError::Usage(msg)) => {
+            eprintln!("ffvk-replay: {msg}\n\n{}", cli::USAGE);
+            return ExitCode::from(1);
+        }
+    };
+
+    // A panic inside ffvk on hostile input must still end as a clean error
+    // naming the call: keep the message, print it our way.
+    let panic_msg = Arc::new(Mutex::new(None::<String>));
+    let slot = panic_msg.clone();
+    std::panic::set_hook(Box::new(move |info| {
+        if let Ok(mut m) = slot.lock() {
+            *m = Some(info.to_string());
+        }
+    }));
+    let result = std::panic::catch_unwind(|| replay::run(&opts));
+    let _ = std::panic::take_hook();
+
+    let report = match result {
+        Ok(Ok(report)) => report,
+        Ok(Err(replay::Failure::Setup(msg))) => {
+            eprintln!("ffvk-replay: {msg}");
+            return ExitCode::from(1);
+        }
+        Ok(Err(replay::Failure::Trace(msg))) => {
+            eprintln!("ffvk-replay: error: {msg}");
+            return ExitCode::from(2);
+        }
+        Err(_) => {
+            let no = replay::CURRENT_CALL.load(Ordering::Relaxed);
+            let msg = panic_msg.lock().ok().and_then(|m| m.clone()).unwrap_or_default();
+            eprintln!("ffvk-replay: error: internal failure while replaying call {no}: {msg}");
+            return ExitCode::from(2);
+        }
+    };
+
+    let _ = report.print(&mut std::io::stderr());
+    if let Some(path) = &opts.report {
+        let text = serde_json::to_string_pretty(&report.to_json()).unwrap_or_default();
+        if let Err(e) = std::fs::write(path, text + "\n") {
+            eprintln!("ffvk-replay: cannot write {}: {e}", path.display());
+            return ExitCode::from(1);
+        }
+    }
+    let strict_failed = opts.strict && (!report.unsupported.is_empty() || !report.mismatches.is_empty());
+    if strict_failed {
+        eprintln!("ffvk-replay: --strict: unsupported calls or glGetError mismatches (see above)");
+    }
+    if strict_failed || !report.validation.is_empty() {
+        return ExitCode::from(3);
+    }
+    ExitCode::SUCCESS
+}

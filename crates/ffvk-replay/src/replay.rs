@@ -1,0 +1,216 @@
+//! The replay loop: read calls, route them to the window-system layer or
+//! the GL dispatch tables, take snapshots, and fill the report.
+
+use std::sync::atomic::{AtomicU32, Ordering};
+use std::time::Instant;
+
+use ffvk_trace::{Call, TraceReader};
+
+use crate::args::{Args, ReplayError};
+use crate::callset::{CallKind, CallSet};
+use crate::cli::Options;
+use crate::contexts::{Contexts, WsOutcome};
+use crate::dispatch::{self, Outcome};
+use crate::report::{Mismatch, Report};
+use crate::{drawable, snapshot};
+
+/// Size used when neither `--size` nor the trace says (glretrace's default window).
+pub const FALLBACK_SIZE: (u32, u32) = (1024, 768);
+
+/// Number of the call being replayed (for reporting a panic inside ffvk).
+pub static CURRENT_CALL: AtomicU32 = AtomicU32::new(u32::MAX);
+
+/// Why a replay stopped early.
+#[derive(Debug)]
+pub enum Failure {
+    /// Could not set up (no Vulkan device, unwritable snapshot path): exit 1.
+    Setup(String),
+    /// The trace is unreadable, corrupt or inconsistent: exit 2.
+    Trace(String),
+}
+
+/// Calls glretrace's `draw` keyword covers.
+fn is_draw(base: &str) -> bool {
+    matches!(
+        base,
+        "glEnd"
+            | "glDrawArrays"
+            | "glDrawElements"
+            | "glDrawRangeElements"
+            | "glCallList"
+            | "glCallLists"
+            | "glDrawPixels"
+            | "glClear"
+    ) || base.starts_with("glRect")
+}
+
+/// A reader error, with the last complete call added when the error lies
+/// between calls (the container layer cannot know the call number).
+fn trace_error(e: &ffvk_trace::Error, last: Option<u32>) -> String {
+    match (e.location(), last) {
+        (Some(l), _) if l.call.is_some() => e.to_string(),
+        (Some(_), Some(no)) => format!("{e}; the last complete call was {no}"),
+        (Some(_), None) => format!("{e}; no call could be read"),
+        (None, _) => e.to_string(),
+    }
+}
+
+struct Replayer<'o> {
+    opts: &'o Options,
+    /// Where snapshots go: the call set and the file prefix.
+    snapshots: Option<(CallSet, String)>,
+    contexts: Contexts,
+    report: Report,
+    first_pass: bool,
+}
+
+/// Replays the trace `opts` names.
+pub fn run(opts: &Options) -> Result<Report, Failure> {
+    // Opening first gives a clear error for a missing or non-trace file
+    // before anything else happens.
+    TraceReader::open(&opts.trace)
+        .map_err(|e| Failure::Trace(format!("{}: {}", opts.trace.display(), trace_error(&e, None))))?;
+    let size = opts.size.or_else(|| drawable::scan(&opts.trace)).unwrap_or(FALLBACK_SIZE);
+    let snapshots = match (&opts.callset, &opts.prefix) {
+        _ if opts.benchmark => None,
+        (None, None) => None,
+        (set, prefix) => Some((set.clone().unwrap_or_else(CallSet::frames), prefix.clone().unwrap_or_default())),
+    };
+    let mut r = Replayer {
+        opts,
+        snapshots,
+        contexts: Contexts::new(size, opts.validation),
+        report: Report { size, ..Report::default() },
+        first_pass: true,
+    };
+    let started = Instant::now();
+    let outcome = r.passes();
+    r.contexts.finish_all();
+    let secs = (started.elapsed().saturating_sub(r.contexts.setup_time)).as_secs_f64();
+    if r.contexts.used_implicit {
+        eprintln!("note: GL calls with no context current were replayed on an implicit {}x{} context", size.0, size.1);
+    }
+    let frames = r.report.frames;
+    let fps = if secs > 0.0 { frames as f64 / secs } else { 0.0 };
+    let mut report = r.report;
+    report.validation = r.contexts.close();
+    outcome?;
+    // glretrace's closing line, which scripts parse.
+    println!("Rendered {frames} frames in {secs:.6} secs, average of {fps:.4} fps");
+    Ok(report)
+}
+
+impl Replayer<'_> {
+    fn passes(&mut self) -> Result<(), Failure> {
+        for pass in 0..=self.opts.loops {
+            self.first_pass = pass == 0;
+            let reader = TraceReader::open(&self.opts.trace)
+                .map_err(|e| Failure::Trace(format!("{}: {e}", self.opts.trace.display())))?;
+            let mut last = None;
+            for call in reader {
+                // The reader's errors name the call and byte offset; one
+                // between calls gets the last call read, for orientation.
+                let call = call.map_err(|e| Failure::Trace(trace_error(&e, last)))?;
+                last = Some(call.no);
+                CURRENT_CALL.store(call.no, Ordering::Relaxed);
+                self.step(&call).map_err(|e| match e.call {
+                    Some(_) => Failure::Trace(e.to_string()),
+                    None => Failure::Setup(e.what),
+                })?;
+            }
+        }
+        Ok(())
+    }
+
+    fn snapshot_wanted(&self, no: u32, kind: CallKind) -> bool {
+        // No context, nothing to read (glretrace skips these too).
+        self.first_pass
+            && self.contexts.has_current()
+            && self.snapshots.as_ref().is_some_and(|(set, _)| set.contains(no, kind))
+    }
+
+    /// Writes the snapshot named after call `no`.
+    fn snapshot(&mut self, no: u32) -> Result<(), ReplayError> {
+        let size = self.contexts.size;
+        let prefix = self.snapshots.as_ref().map(|(_, p)| p.clone()).unwrap_or_default();
+        let (g, st) = self.contexts.current()?;
+        let img = snapshot::capture(g, st, size);
+        let path = snapshot::file_name(&prefix, no);
+        img.save(&path)
+            .map_err(|e| ReplayError { call: None, what: format!("cannot write {}: {e}", path.display()) })?;
+        if !self.opts.benchmark {
+            eprintln!("Wrote {}", path.display());
+        }
+        self.report.snapshots.push(path.display().to_string());
+        Ok(())
+    }
+
+    fn count(&mut self, f: impl FnOnce(&mut Report)) {
+        if self.first_pass {
+            f(&mut self.report);
+        }
+    }
+
+    fn step(&mut self, call: &Call) -> Result<(), ReplayError> {
+        self.count(|r| r.calls += 1);
+        let a = Args::new(call);
+        self.contexts.thread = call.thread;
+        if let Some(ws) = self.contexts.window_call(&a)? {
+            match ws.clone() {
+                WsOutcome::Frame => {
+                    // As glretrace: the frame's snapshot is taken before the
+                    // swap and carries the swap's call number.
+                    if self.snapshot_wanted(call.no, CallKind { frame: true, ..CallKind::default() }) {
+                        self.snapshot(call.no)?;
+                    }
+                    self.report.frames += 1;
+                    self.count(|r| r.replayed += 1);
+                }
+                WsOutcome::Done => self.count(|r| r.replayed += 1),
+                WsOutcome::Harmless => self.count(|r| r.harmless += 1),
+                WsOutcome::Unsupported(label) => self.count(|r| r.unsupported(label)),
+            }
+            if ws != WsOutcome::Frame && self.snapshot_wanted(call.no, CallKind::default()) {
+                self.snapshot(call.no)?;
+            }
+            return Ok(());
+        }
+        let name = &*call.name;
+        if !name.starts_with("gl") {
+            // apitrace's own fake calls (memcpy into mapped buffers, ...).
+            self.count(|r| r.unsupported(name.to_string()));
+            return Ok(());
+        }
+        let base = dispatch::base_name(name);
+        let kind = CallKind { frame: false, draw: is_draw(base), fbo: base == "glBindFramebuffer" };
+        let snap = self.snapshot_wanted(call.no, kind);
+        if snap && kind.fbo {
+            // A render-target switch: glretrace snapshots the old target,
+            // under the previous call's number.
+            self.snapshot(call.no.saturating_sub(1))?;
+        }
+        let (g, st) = self.contexts.current()?;
+        let out = dispatch::gl_call(base, &a, g, st)?;
+        match out {
+            Outcome::Done => self.count(|r| r.replayed += 1),
+            Outcome::Harmless => self.count(|r| r.harmless += 1),
+            Outcome::Unsupported(label) => self.count(|r| r.unsupported(label)),
+            Outcome::ErrorCheck { traced, ours } => {
+                let check = !self.opts.benchmark;
+                self.count(|r| {
+                    r.replayed += 1;
+                    if check {
+                        r.error_checks += 1;
+                        if traced != ours {
+                            r.mismatches.push(Mismatch { call: call.no, traced, ours });
+                        }
+                    }
+                });
+            }
+        }
+        if snap && !kind.fbo {
+            self.snapshot(call.no)?;
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,108 @@
+//! The coverage and error-parity report: printed to stderr at the end of a
+//! replay and optionally written as JSON (`--report FILE`).
+
+use std::collections::BTreeMap;
+use std::io::Write;
+
+use serde_json::json;
+
+/// A glGetError whose traced value ffvk did not reproduce.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Mismatch {
+    /// Call number of the glGetError.
+    pub call: u32,
+    /// Value recorded in the trace.
+    pub traced: u32,
+    /// Value ffvk returned.
+    pub ours: u32,
+}
+
+/// Everything the replay observed.
+#[derive(Debug, Default)]
+pub struct Report {
+    /// Calls read from the trace (all passes).
+    pub calls: u64,
+    /// Calls replayed through the `Gl` trait.
+    pub replayed: u64,
+    /// Calls accepted without effect.
+    pub harmless: u64,
+    /// Unsupported calls by label, with counts.
+    pub unsupported: BTreeMap<String, u64>,
+    /// Error-parity mismatches (first pass only).
+    pub mismatches: Vec<Mismatch>,
+    /// glGetError calls compared.
+    pub error_checks: u64,
+    /// Frames replayed (all passes).
+    pub frames: u64,
+    /// Snapshot files written.
+    pub snapshots: Vec<String>,
+    /// Validation-layer problems.
+    pub validation: Vec<String>,
+    /// Default framebuffer size used.
+    pub size: (u32, u32),
+}
+
+impl Report {
+    /// Counts an unsupported call.
+    pub fn unsupported(&mut self, label: String) {
+        *self.unsupported.entry(label).or_insert(0) += 1;
+    }
+
+    /// Share of GL calls that were replayed or accepted.
+    pub fn supported_share(&self) -> f64 {
+        let missing: u64 = self.unsupported.values().sum();
+        let total = self.replayed + self.harmless + missing;
+        if total == 0 {
+            1.0
+        } else {
+            (self.replayed + self.harmless) as f64 / total as f64
+        }
+    }
+
+    /// The JSON form.
+    pub fn to_json(&self) -> serde_json::Value {
+        json!({
+            "size": [self.size.0, self.size.1],
+            "calls": self.calls,
+            "replayed": self.replayed,
+            "harmless": self.harmless,
+            "frames": self.frames,
+            "supported_share": self.supported_share(),
+            "unsupported": self.unsupported.iter().map(|(k, v)| json!({"call": k, "count": v})).collect::<Vec<_>>(),
+            "error_checks": self.error_checks,
+            "error_mismatches": self.mismatches.iter().map(|m| json!({
+                "call": m.call,
+                "traced": format!("0x{:04x}", m.traced),
+                "ffvk": format!("0x{:04x}", m.ours),
+            })).collect::<Vec<_>>(),
+            "snapshots": self.snapshots,
+            "validation_messages": self.validation,
+        })
+    }
+
+    /// The human summary (stderr).
+    pub fn print(&self, out: &mut dyn Write) -> std::io::Result<()> {
+        if self.unsupported.is_empty() {
+            writeln!(out, "coverage: every call replayed or accepted")?;
+        } else {
+            writeln!(out, "coverage: {} call name(s) not supported by ffvk:", self.unsupported.len())?;
+            for (name, n) in &self.unsupported {
+                writeln!(out, "  {n:8}  {name}")?;
+            }
+        }
+        writeln!(
+            out,
+            "coverage: {} replayed, {} accepted, {:.1}% supported",
+            self.replayed,
+            self.harmless,
+            100.0 * self.supported_share()
+        )?;
+        for m in &self.mismatches {
+            writeln!(out, "error parity: call {} glGetError traced 0x{:04x}, ffvk 0x{:04x}", m.call, m.traced, m.ours)?;
+        }
+        for v in &self.validation {
+            writeln!(out, "validation: {v}")?;
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,18 @@
+/*
+ * Calls ffvk does not implement (fog, line stipple), for the coverage report
+ * and --strict: glFogi twice, glLineStipple once, then a frame.
+ */
+#include "common.h"
+
+int main(void)
+{
+    setup(32, 32);
+    glFogi(GL_FOG_MODE, GL_LINEAR);
+    glFogi(GL_FOG_MODE, GL_EXP);
+    glLineStipple(1, 0x0f0f);
+    glClearColor(0, 0.5f, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    check("unsupported");
+    end_frame();
+    return 0;
+}

@@ -1,0 +1,132 @@
+//! Issue 9's benchmark: ffvk against real GL on Mesa (llvmpipe, zink) and a hand-written
+//! ash floor, on the same scenes. See `docs/PERFORMANCE.md`.
+
+pub mod floor;
+pub mod scenes;
+
+use ffvk::Gl;
+use scenes::{Scene, SceneId, H, W};
+use std::time::Instant;
+
+/// What renders a scene.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Backend {
+    /// ffvk (lavapipe), `validation: false`.
+    Ffvk,
+    /// Mesa GL, llvmpipe.
+    Llvmpipe,
+    /// Mesa GL on Vulkan (zink over lavapipe).
+    Zink,
+    /// The hand-written ash program (scene (a) only).
+    Floor,
+}
+
+impl Backend {
+    /// In the order the bench interleaves them.
+    pub const ALL: [Backend; 4] = [Backend::Ffvk, Backend::Llvmpipe, Backend::Zink, Backend::Floor];
+
+    /// The command-line name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Backend::Ffvk => "ffvk",
+            Backend::Llvmpipe => "llvmpipe",
+            Backend::Zink => "zink",
+            Backend::Floor => "floor",
+        }
+    }
+
+    /// Parses a command-line name.
+    pub fn parse(s: &str) -> Option<Backend> {
+        Backend::ALL.into_iter().find(|b| b.name() == s)
+    }
+
+    /// Whether this backend has an implementation of `scene`.
+    pub fn supports(self, scene: SceneId) -> bool {
+        self != Backend::Floor || scene == SceneId::A
+    }
+}
+
+/// A ffvk context for the benchmark: `W`×`H`, no validation.
+pub fn ffvk_context() -> Result<ffvk::Context, String> {
+    ffvk::create(&ffvk::Options { validation: false, ..ffvk::Options::new(W, H) }).map_err(|e| e.to_string())
+}
+
+/// A GL context (boxed) for a GL backend; must be the only driver used by this process.
+pub fn gl_context(backend: Backend) -> Result<Box<dyn Gl>, String> {
+    let driver = match backend {
+        Backend::Ffvk => return ffvk_context().map(|c| Box::new(c) as Box<dyn Gl>),
+        Backend::Llvmpipe => ffvk_ref::Driver::Llvmpipe,
+        Backend::Zink => ffvk_ref::Driver::Zink,
+        Backend::Floor => return Err("the floor is not a GL".into()),
+    };
+    let g = ffvk_ref::RefGl::new_with_driver(W, H, driver).map_err(|e| e.to_string())?;
+    let renderer = g.renderer();
+    if !renderer.to_lowercase().starts_with(driver.name()) {
+        return Err(format!("asked for {} but GL_RENDERER is {renderer}", driver.name()));
+    }
+    Ok(Box::new(g))
+}
+
+/// One child run: milliseconds per frame over `frames` timed frames after `warmup`.
+#[derive(Clone, Debug)]
+pub struct Measurement {
+    /// Mean wall-clock milliseconds per timed frame (each closed by finish()).
+    pub ms_per_frame: f64,
+    /// The first (cold) frame, for reference: shader and pipeline compiles happen there.
+    pub first_frame_ms: f64,
+}
+
+/// Runs `scene` on `backend` in this process: set-up, `warmup` frames, `frames` timed.
+pub fn measure(backend: Backend, scene: SceneId, warmup: u32, frames: u32) -> Result<Measurement, String> {
+    let timed = |frame: &mut dyn FnMut() -> Result<(), String>| -> Result<Measurement, String> {
+        let t = Instant::now();
+        frame()?;
+        let first_frame_ms = t.elapsed().as_secs_f64() * 1e3;
+        for _ in 1..warmup.max(1) {
+            frame()?;
+        }
+        let t = Instant::now();
+        steady_frames(frame, frames)?;
+        Ok(Measurement { ms_per_frame: t.elapsed().as_secs_f64() * 1e3 / frames.max(1) as f64, first_frame_ms })
+    };
+    if backend == Backend::Floor {
+        if scene != SceneId::A {
+            return Err(format!("no floor for scene {}", scene.letter()));
+        }
+        let mut f = floor::Floor::new(false)?;
+        return timed(&mut || f.frame());
+    }
+    let mut g = gl_context(backend)?;
+    let mut s = Scene::new(&mut *g, scene);
+    g.finish();
+    timed(&mut || {
+        s.frame(&mut *g);
+        g.finish();
+        Ok(())
+    })
+}
+
+/// The timed frames, in a function of their own so that a profiler can collect just them
+/// (`valgrind --tool=callgrind --toggle-collect=ffvk_bench::steady_frames`).
+#[inline(never)]
+pub fn steady_frames(frame: &mut dyn FnMut() -> Result<(), String>, frames: u32) -> Result<(), String> {
+    for _ in 0..frames {
+        frame()?;
+    }
+    Ok(())
+}
+
+/// The median of `v` (NaN when empty).
+pub fn median(v: &[f64]) -> f64 {
+    let mut v: Vec<f64> = v.iter().copied().filter(|x| x.is_finite()).collect();
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        (v[n / 2 - 1] + v[n / 2]) / 2.0
+    }
+}

@@ -1,0 +1,209 @@
+//! `ffvk-bench [--reps 5] [--frames 20] [--scenes a,b,c,d,e] [--micro N]`
+//!
+//! Each (scene, backend) run is a child process (`--child BACKEND --scene X --frames N`),
+//! since Mesa's GL driver is chosen by process-global environment variables. Runs are
+//! interleaved: for rep { for scene { for backend { child } } }; the table shows the median
+//! ms/frame per backend and the median of the per-repetition ratios.
+
+use ffvk_bench::scenes::SceneId;
+use ffvk_bench::{measure, median, Backend};
+use std::process::{Command, ExitCode};
+
+const WARMUP: u32 = 3;
+
+struct Args {
+    reps: u32,
+    frames: u32,
+    scenes: Vec<SceneId>,
+    micro: u32,
+    child: Option<Backend>,
+    micro_child: Option<Backend>,
+}
+
+fn parse_args() -> Result<Args, String> {
+    let mut a =
+        Args { reps: 5, frames: 20, scenes: SceneId::ALL.to_vec(), micro: 1_000_000, child: None, micro_child: None };
+    let mut it = std::env::args().skip(1);
+    while let Some(flag) = it.next() {
+        let mut value = || it.next().ok_or_else(|| format!("{flag} needs a value"));
+        let num = |v: String| v.parse::<u32>().map_err(|e| format!("{flag}: {e}"));
+        match flag.as_str() {
+            "--reps" => a.reps = num(value()?)?,
+            "--frames" => a.frames = num(value()?)?,
+            "--micro" => a.micro = num(value()?)?,
+            "--scenes" | "--scene" => {
+                a.scenes = value()?
+                    .split(',')
+                    .map(|s| SceneId::parse(s.trim()).ok_or_else(|| format!("unknown scene {s:?}")))
+                    .collect::<Result<_, _>>()?
+            }
+            "--child" | "--driver" => {
+                let v = value()?;
+                a.child = Some(Backend::parse(&v).ok_or_else(|| format!("unknown backend {v:?}"))?)
+            }
+            "--micro-child" => {
+                let v = value()?;
+                a.micro_child = Some(Backend::parse(&v).ok_or_else(|| format!("unknown backend {v:?}"))?)
+            }
+            "-h" | "--help" => {
+                println!("ffvk-bench [--reps 5] [--frames 20] [--scenes a,b,c,d,e] [--micro 1000000]");
+                std::process::exit(0);
+            }
+            _ => return Err(format!("unknown argument {flag:?}")),
+        }
+    }
+    Ok(a)
+}
+
+fn run_child(args: &[String]) -> Result<String, String> {
+    let exe = std::env::current_exe().map_err(|e| e.to_string())?;
+    let out = Command::new(exe).args(args).output().map_err(|e| e.to_string())?;
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    stdout.lines().find_map(|l| l.strip_prefix("RESULT ").map(str::to_owned)).ok_or_else(|| {
+        format!("child {args:?} failed ({}): {}", out.status, String::from_utf8_lossy(&out.stderr).trim())
+    })
+}
+
+fn child(backend: Backend, scenes: &[SceneId], frames: u32) -> Result<(), String> {
+    let scene = *scenes.first().ok_or("no scene")?;
+    let m = measure(backend, scene, WARMUP, frames)?;
+    println!("RESULT {} {}", m.ms_per_frame, m.first_frame_ms);
+    Ok(())
+}
+
+fn micro_child(backend: Backend, n: u32) -> Result<(), String> {
+    let mut g = ffvk_bench::gl_context(backend)?;
+    // Best of three runs of n iterations (the first also warms the caches).
+    let ns = (0..3).map(|_| ffvk_bench::scenes::redundant_state_ns(&mut *g, n)).fold(f64::INFINITY, f64::min);
+    println!("RESULT {ns}");
+    Ok(())
+}
+
+fn fmt_ms(v: f64) -> String {
+    if v.is_finite() {
+        format!("{v:8.2}")
+    } else {
+        format!("{:>8}", "-")
+    }
+}
+
+fn fmt_ratio(v: f64) -> String {
+    if v.is_finite() {
+        format!("{v:5.2}x")
+    } else {
+        format!("{:>6}", "-")
+    }
+}
+
+fn main() -> ExitCode {
+    let args = match parse_args() {
+        Ok(a) => a,
+        Err(e) => {
+            eprintln!("ffvk-bench: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let result = if let Some(b) = args.child {
+        child(b, &args.scenes, args.frames)
+    } else if let Some(b) = args.micro_child {
+        micro_child(b, args.micro)
+    } else {
+        parent(&args)
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("ffvk-bench: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn parent(args: &Args) -> Result<(), String> {
+    let backends = Backend::ALL;
+    // times[scene][backend][rep]
+    let mut times = vec![vec![vec![f64::NAN; args.reps as usize]; backends.len()]; args.scenes.len()];
+    let mut firsts = times.clone();
+    for rep in 0..args.reps as usize {
+        for (si, &scene) in args.scenes.iter().enumerate() {
+            for (bi, &b) in backends.iter().enumerate() {
+                if !b.supports(scene) {
+                    continue;
+                }
+                let a = [
+                    "--child".to_owned(),
+                    b.name().to_owned(),
+                    "--scene".to_owned(),
+                    scene.letter().to_string(),
+                    "--frames".to_owned(),
+                    args.frames.to_string(),
+                ];
+                match run_child(&a) {
+                    Ok(line) => {
+                        let mut f = line.split_whitespace().map(|x| x.parse::<f64>().unwrap_or(f64::NAN));
+                        times[si][bi][rep] = f.next().unwrap_or(f64::NAN);
+                        firsts[si][bi][rep] = f.next().unwrap_or(f64::NAN);
+                        eprintln!(
+                            "rep {rep} scene {} {:>8}: {:.2} ms/frame",
+                            scene.letter(),
+                            b.name(),
+                            times[si][bi][rep]
+                        );
+                    }
+                    Err(e) => eprintln!("rep {rep} scene {} {}: {e}", scene.letter(), b.name()),
+                }
+            }
+        }
+    }
+    println!(
+        "ffvk-bench: {}x{} final pass, {} reps x {} frames (+{WARMUP} warm-up), each frame closed by finish(); \
+         ms/frame = median over reps; ratios = median of per-rep ratios",
+        ffvk_bench::scenes::W,
+        ffvk_bench::scenes::H,
+        args.reps,
+        args.frames
+    );
+    println!(
+        "scene | {:>8} {:>8} {:>8} {:>8} | ffvk/zink ffvk/llvmpipe ffvk/floor | ffvk first frame ms | what",
+        "ffvk", "llvmpipe", "zink", "floor"
+    );
+    for (si, &scene) in args.scenes.iter().enumerate() {
+        let t = &times[si];
+        let med: Vec<f64> = t.iter().map(|r| median(r)).collect();
+        let ratio = |other: usize| {
+            let r: Vec<f64> = (0..args.reps as usize).map(|k| t[0][k] / t[other][k]).collect();
+            median(&r)
+        };
+        println!(
+            "{}     | {} {} {} {} | {:>9} {:>13} {:>10} | {:>8.1} | {}",
+            scene.letter(),
+            fmt_ms(med[0]),
+            fmt_ms(med[1]),
+            fmt_ms(med[2]),
+            fmt_ms(med[3]),
+            fmt_ratio(ratio(2)),
+            fmt_ratio(ratio(1)),
+            fmt_ratio(ratio(3)),
+            median(&firsts[si][0]),
+            scene.describe()
+        );
+    }
+    if args.micro > 0 {
+        let mut line =
+            format!("redundant state change (tex_env_i + enable, {} iterations, best of 3) ns/call:", args.micro);
+        for b in [Backend::Ffvk, Backend::Llvmpipe, Backend::Zink] {
+            let r = run_child(&[
+                "--micro-child".to_owned(),
+                b.name().to_owned(),
+                "--micro".to_owned(),
+                args.micro.to_string(),
+            ]);
+            match r {
+                Ok(v) => line += &format!(" {} {:.1}", b.name(), v.trim().parse::<f64>().unwrap_or(f64::NAN)),
+                Err(e) => line += &format!(" {} failed ({e})", b.name()),
+            }
+        }
+        println!("{line}");
+    }
+    Ok(())
+}
