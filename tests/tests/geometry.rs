@@ -148,11 +148,10 @@ fn line_primitives(g: &mut dyn Gl) {
     g.pop_matrix();
 }
 
-/// Lines meet the default tolerance, narrowly: lavapipe's lines are not GL's diamond-exit
-/// rule, so diagonal segments pick a different pixel at some steps (measured: 0.48 % of
-/// pixels off, mean 0.46, all on the diagonal fan/zigzag/loop; axis-aligned runs along
-/// pixel centres match exactly). VK_EXT_line_rasterization's BRESENHAM mode would be
-/// closer to GL, but is not used yet.
+/// Lines: Vulkan's default parallelogram lines missed GL's pixels on diagonals (0.48 % of
+/// pixels off); with VK_EXT_line_rasterization's BRESENHAM mode, which ffvk enables when
+/// the device has it, the image equals llvmpipe's exactly. The tolerance stays the
+/// default one, so a device without the extension still has to come close.
 #[test]
 fn line_primitives_smooth_and_flat() {
     for (shade, name) in [(gl::SMOOTH, "smooth"), (gl::FLAT, "flat")] {

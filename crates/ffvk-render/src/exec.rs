@@ -9,6 +9,7 @@
 use std::sync::Arc;
 
 use ffvk_gl::cmd::{BoundUnit, Cmd, CommandList, DrawState, Prim, RenderTarget, Vertex};
+use ffvk_gl::consts as gl;
 use ffvk_gl::texture::TexTarget;
 use ffvk_shadergen::Stage;
 use ffvk_vk::{
@@ -609,6 +610,8 @@ impl Renderer {
             attributes: vertex_attributes(&key.shader),
             provoking_last: caps.provoking_vertex_last,
             negative_one_to_one: caps.depth_clip_control,
+            bresenham_lines: caps.bresenham_lines
+                && (key.prim == Prim::Lines || (key.prim == Prim::Triangles && r.polygon_mode[0] == gl::LINE)),
         };
         let cache = self.pipeline_cache.as_ref().map(|(c, _)| c);
         Ok(Pipeline::new(&self.device, &self.layout, vs, fs, &desc, cache)?)

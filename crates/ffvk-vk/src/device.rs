@@ -57,6 +57,8 @@ pub struct Caps {
     pub max_image_2d: u32,
     /// Vulkan 1.2 `shaderOutputLayer`: gl_Layer from the vertex shader (layered cube capture).
     pub shader_output_layer: bool,
+    /// VK_EXT_line_rasterization `bresenhamLines`: GL's diamond-exit-like line pixels.
+    pub bresenham_lines: bool,
 }
 
 /// Fault injection for reliability tests.
@@ -149,6 +151,7 @@ impl Device {
         let mut seamless = vk::PhysicalDeviceNonSeamlessCubeMapFeaturesEXT::default();
         let mut provoking = vk::PhysicalDeviceProvokingVertexFeaturesEXT::default();
         let mut clip = vk::PhysicalDeviceDepthClipControlFeaturesEXT::default();
+        let mut lines = vk::PhysicalDeviceLineRasterizationFeaturesEXT::default();
         let mut f13 = vk::PhysicalDeviceVulkan13Features::default();
         let mut f12 = vk::PhysicalDeviceVulkan12Features::default();
         {
@@ -165,6 +168,9 @@ impl Device {
             if has(ext::depth_clip_control::NAME) {
                 f2 = f2.push_next(&mut clip);
             }
+            if has(ext::line_rasterization::NAME) {
+                f2 = f2.push_next(&mut lines);
+            }
             // SAFETY: valid physical device; the chain borrows locals.
             unsafe { vi.get_physical_device_features2(physical, &mut f2) };
         }
@@ -176,6 +182,7 @@ impl Device {
         caps.provoking_vertex_last = provoking.provoking_vertex_last != 0;
         caps.depth_clip_control = clip.depth_clip_control != 0;
         caps.shader_output_layer = f12.shader_output_layer != 0;
+        caps.bresenham_lines = lines.bresenham_lines != 0;
 
         let mut en_border = vk::PhysicalDeviceCustomBorderColorFeaturesEXT::default()
             .custom_border_colors(true)
@@ -183,6 +190,7 @@ impl Device {
         let mut en_seamless = vk::PhysicalDeviceNonSeamlessCubeMapFeaturesEXT::default().non_seamless_cube_map(true);
         let mut en_provoking = vk::PhysicalDeviceProvokingVertexFeaturesEXT::default().provoking_vertex_last(true);
         let mut en_clip = vk::PhysicalDeviceDepthClipControlFeaturesEXT::default().depth_clip_control(true);
+        let mut en_lines = vk::PhysicalDeviceLineRasterizationFeaturesEXT::default().bresenham_lines(true);
         let mut en13 = vk::PhysicalDeviceVulkan13Features::default().dynamic_rendering(true).synchronization2(true);
         let mut en12 = vk::PhysicalDeviceVulkan12Features::default().shader_output_layer(caps.shader_output_layer);
         let base = vk::PhysicalDeviceFeatures::default().fill_mode_non_solid(true).wide_lines(false);
@@ -213,6 +221,10 @@ impl Device {
         if caps.depth_clip_control {
             exts.push(ext::depth_clip_control::NAME.as_ptr());
             info = info.push_next(&mut en_clip);
+        }
+        if caps.bresenham_lines {
+            exts.push(ext::line_rasterization::NAME.as_ptr());
+            info = info.push_next(&mut en_lines);
         }
         info = info.enabled_extension_names(&exts);
         // SAFETY: all pointers in `info` borrow locals alive across the call.

@@ -188,6 +188,9 @@ pub struct GraphicsDesc {
     pub provoking_last: bool,
     /// Clip z in [-1, 1] (VK_EXT_depth_clip_control).
     pub negative_one_to_one: bool,
+    /// Rasterise lines with Bresenham's rule (VK_EXT_line_rasterization), as GL does,
+    /// instead of Vulkan's default parallelogram lines.
+    pub bresenham_lines: bool,
 }
 
 /// A graphics pipeline.
@@ -249,6 +252,11 @@ impl Pipeline {
             .line_width(1.0);
         if desc.provoking_last {
             raster = raster.push_next(&mut provoking);
+        }
+        let mut line_state = vk::PipelineRasterizationLineStateCreateInfoEXT::default()
+            .line_rasterization_mode(vk::LineRasterizationModeEXT::BRESENHAM);
+        if desc.bresenham_lines {
+            raster = raster.push_next(&mut line_state);
         }
         let ms = vk::PipelineMultisampleStateCreateInfo::default().rasterization_samples(vk::SampleCountFlags::TYPE_1);
         let ds = vk::PipelineDepthStencilStateCreateInfo::default()
