@@ -155,7 +155,12 @@ impl<B: Backend> GlContext<B> {
 
     /// Flush point: hands recorded work to the backend.
     pub fn flush_commands(&mut self) {
-        if self.lost || self.list.is_empty() {
+        if self.lost {
+            // Nothing will execute it: drop it rather than let it grow without bound.
+            self.list.reset();
+            return;
+        }
+        if self.list.is_empty() {
             return;
         }
         let r = self.backend.execute(&mut self.list);

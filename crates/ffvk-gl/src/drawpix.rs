@@ -41,6 +41,22 @@ pub(crate) fn window_pos<B: Backend>(ctx: &mut GlContext<B>, x: f32, y: f32) {
 
 /// glDrawPixels.
 pub(crate) fn draw_pixels<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, format: GLenum, ty: GLenum, px: &[u8]) {
+    let unpack = ctx.textures.unpack;
+    if ctx.record(|| {
+        crate::lists::ListOp::DrawPixels(Box::new(crate::lists::TexImageOp {
+            target: 0,
+            level: 0,
+            internal_or_x: 0,
+            border_or_y: 0,
+            size: (w, h),
+            format,
+            ty,
+            pixels: Some(px.to_vec()),
+            unpack,
+        }))
+    }) {
+        return;
+    }
     if ctx.in_begin() {
         return;
     }

@@ -217,6 +217,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn clear_depth(&mut self, d: f64) {
+        if self.record(|| crate::lists::ListOp::ClearDepth(d)) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -257,6 +260,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn viewport(&mut self, x: i32, y: i32, w: i32, h: i32) {
+        if self.record(|| crate::lists::ListOp::Viewport([x, y, w, h])) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -269,6 +275,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn depth_range(&mut self, near: f64, far: f64) {
+        if self.record(|| crate::lists::ListOp::DepthRange(near, far)) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -277,6 +286,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn scissor(&mut self, x: i32, y: i32, w: i32, h: i32) {
+        if self.record(|| crate::lists::ListOp::Scissor([x, y, w, h])) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -428,6 +440,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn polygon_mode(&mut self, face: GLenum, mode: GLenum) {
+        if self.record(|| crate::lists::ListOp::PolygonMode(face, mode)) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -869,6 +884,9 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn active_texture(&mut self, unit: GLenum) {
+        if self.record(|| crate::lists::ListOp::ActiveTexture(unit)) {
+            return;
+        }
         if self.in_begin() {
             return;
         }
@@ -1008,10 +1026,16 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn raster_pos3f(&mut self, x: f32, y: f32, z: f32) {
+        if self.record(|| crate::lists::ListOp::RasterPos([x, y, z])) {
+            return;
+        }
         crate::drawpix::raster_pos(self, Vec4::new(x, y, z, 1.0))
     }
 
     fn window_pos2i(&mut self, x: i32, y: i32) {
+        if self.record(|| crate::lists::ListOp::WindowPos(x, y)) {
+            return;
+        }
         crate::drawpix::window_pos(self, x as f32, y as f32)
     }
 

@@ -3,13 +3,17 @@
 //!
 //! A list is a sequence of [`ListOp`]s: the geometry of every glBegin/glEnd or array draw
 //! (raw vertices with their captured attributes, assembled at call time so the shade model
-//! then applies) and the common state calls (matrix ops, current colour / normal /
-//! texcoords, material, lights, enables, bind texture, shade model, depth / blend / alpha
-//! / cull / mask state, clears, attribute pushes, nested glCallList). The facade routes
-//! each of those through [`GlContext::record`] first: while compiling it appends the op and,
-//! in COMPILE mode, the call does not execute. Current-attribute calls do execute while
+//! then applies) and the state calls: matrix ops, current colour / normal / texcoords,
+//! material, lights, enables, bind texture, active texture, texture parameters, texture
+//! environment, texgen, glTexImage2D / glTexSubImage2D (client bytes and unpack state of
+//! compile time), glCopyTexImage2D / glCopyTexSubImage2D, viewport, scissor, depth range,
+//! polygon mode, shade model, depth / blend / alpha / cull / mask state, clears, raster
+//! position and glDrawPixels, attribute pushes, nested glCallList. The facade routes each
+//! of those through [`GlContext::record`] first: while compiling it appends the op and, in
+//! COMPILE mode, the call does not execute. Current-attribute calls do execute while
 //! compiling (the list's vertices capture them) and the current values are restored at
-//! glEndList. Calls not listed here execute immediately even while compiling (gap).
+//! glEndList. Queries, object creation/deletion, client state and pixel-store calls
+//! execute immediately, as GL specifies (they are not compiled into lists).
 
 use std::collections::HashMap;
 
@@ -58,6 +62,41 @@ pub(crate) enum ListOp {
     ClearColor([f32; 4]),
     PushAttrib(GLbitfield),
     PopAttrib,
+    Viewport([i32; 4]),
+    Scissor([i32; 4]),
+    DepthRange(f64, f64),
+    ClearDepth(f64),
+    PolygonMode(GLenum, GLenum),
+    ActiveTexture(GLenum),
+    /// glTexParameter / glTexEnv / glTexGen: (target or coord, pname, values, integer form).
+    TexParameter(GLenum, GLenum, Vec<f32>, Option<i32>),
+    TexEnv(GLenum, GLenum, Vec<f32>, Option<i32>),
+    TexGen(GLenum, GLenum, Vec<f32>, Option<i32>),
+    /// Pixel calls keep the client bytes and the unpack state of compile time, as GL
+    /// unpacks list pixel data when the list is compiled.
+    TexImage2D(Box<TexImageOp>),
+    TexSubImage2D(Box<TexImageOp>),
+    CopyTexImage2D(GLenum, i32, GLenum, [i32; 4], i32),
+    CopyTexSubImage2D(GLenum, i32, (i32, i32), [i32; 4]),
+    RasterPos([f32; 3]),
+    WindowPos(i32, i32),
+    DrawPixels(Box<TexImageOp>),
+}
+
+/// A recorded pixel-upload call.
+#[derive(Clone, Debug)]
+pub(crate) struct TexImageOp {
+    pub(crate) target: GLenum,
+    pub(crate) level: i32,
+    /// Internal format (TexImage), or x offset (TexSubImage).
+    pub(crate) internal_or_x: i32,
+    /// Border (TexImage), or y offset (TexSubImage).
+    pub(crate) border_or_y: i32,
+    pub(crate) size: (i32, i32),
+    pub(crate) format: GLenum,
+    pub(crate) ty: GLenum,
+    pub(crate) pixels: Option<Vec<u8>>,
+    pub(crate) unpack: crate::pixels::PixelStore,
 }
 
 /// A compiled list.
@@ -142,7 +181,64 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
         ListOp::ClearColor([r, g, b, a]) => ctx.clear_color(*r, *g, *b, *a),
         ListOp::PushAttrib(m) => ctx.push_attrib(*m),
         ListOp::PopAttrib => ctx.pop_attrib(),
+        ListOp::Viewport([x, y, w, h]) => ctx.viewport(*x, *y, *w, *h),
+        ListOp::Scissor([x, y, w, h]) => ctx.scissor(*x, *y, *w, *h),
+        ListOp::DepthRange(n, f) => ctx.depth_range(*n, *f),
+        ListOp::ClearDepth(d) => ctx.clear_depth(*d),
+        ListOp::PolygonMode(f, m) => ctx.polygon_mode(*f, *m),
+        ListOp::ActiveTexture(u) => ctx.active_texture(*u),
+        ListOp::TexParameter(t, p, v, i) => crate::texparams::tex_parameter(ctx, *t, *p, v, *i),
+        ListOp::TexEnv(t, p, v, i) => crate::texparams::tex_env(ctx, *t, *p, v, *i),
+        ListOp::TexGen(c, p, v, i) => crate::texparams::tex_gen(ctx, *c, *p, v, *i),
+        ListOp::TexImage2D(op) => with_unpack(ctx, op.unpack, |ctx| {
+            let o = &**op;
+            crate::texcalls::tex_image_2d(
+                ctx,
+                o.target,
+                o.level,
+                o.internal_or_x,
+                o.size,
+                o.border_or_y,
+                o.format,
+                o.ty,
+                o.pixels.as_deref(),
+            )
+        }),
+        ListOp::TexSubImage2D(op) => with_unpack(ctx, op.unpack, |ctx| {
+            let o = &**op;
+            let px = o.pixels.as_deref().unwrap_or(&[]);
+            crate::texcalls::tex_sub_image_2d(
+                ctx,
+                o.target,
+                o.level,
+                (o.internal_or_x, o.border_or_y),
+                o.size,
+                o.format,
+                o.ty,
+                px,
+            )
+        }),
+        ListOp::CopyTexImage2D(t, l, i, r, b) => crate::texcopy::copy_tex_image_2d(ctx, *t, *l, *i, *r, *b),
+        ListOp::CopyTexSubImage2D(t, l, o, r) => crate::texcopy::copy_tex_sub_image_2d(ctx, *t, *l, *o, *r),
+        ListOp::RasterPos([x, y, z]) => ctx.raster_pos3f(*x, *y, *z),
+        ListOp::WindowPos(x, y) => ctx.window_pos2i(*x, *y),
+        ListOp::DrawPixels(op) => with_unpack(ctx, op.unpack, |ctx| {
+            let o = &**op;
+            let px = o.pixels.as_deref().unwrap_or(&[]);
+            crate::drawpix::draw_pixels(ctx, o.size.0, o.size.1, o.format, o.ty, px)
+        }),
     }
+}
+
+/// Runs `f` with the unpack state a pixel call had when it was compiled.
+fn with_unpack<B: Backend>(
+    ctx: &mut GlContext<B>,
+    unpack: crate::pixels::PixelStore,
+    f: impl FnOnce(&mut GlContext<B>),
+) {
+    let saved = std::mem::replace(&mut ctx.textures.unpack, unpack);
+    f(ctx);
+    ctx.textures.unpack = saved;
 }
 
 pub(crate) fn gen_lists<B: Backend>(ctx: &mut GlContext<B>, range: i32) -> u32 {

@@ -236,6 +236,22 @@ pub(crate) fn tex_image_2d<B: Backend>(
     ty: GLenum,
     pixels: Option<&[u8]>,
 ) {
+    let unpack = ctx.textures.unpack;
+    if ctx.record(|| {
+        crate::lists::ListOp::TexImage2D(Box::new(crate::lists::TexImageOp {
+            target,
+            level,
+            internal_or_x: internal,
+            border_or_y: border,
+            size: (w, h),
+            format,
+            ty,
+            pixels: pixels.map(|p| p.to_vec()),
+            unpack,
+        }))
+    }) {
+        return;
+    }
     if ctx.in_begin() {
         return;
     }
@@ -299,6 +315,22 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
     ty: GLenum,
     pixels: &[u8],
 ) {
+    let unpack = ctx.textures.unpack;
+    if ctx.record(|| {
+        crate::lists::ListOp::TexSubImage2D(Box::new(crate::lists::TexImageOp {
+            target,
+            level,
+            internal_or_x: x,
+            border_or_y: y,
+            size: (w, h),
+            format,
+            ty,
+            pixels: Some(pixels.to_vec()),
+            unpack,
+        }))
+    }) {
+        return;
+    }
     if ctx.in_begin() {
         return;
     }

@@ -26,6 +26,9 @@ pub(crate) fn copy_tex_image_2d<B: Backend>(
     rect: [i32; 4],
     border: i32,
 ) {
+    if ctx.record(|| crate::lists::ListOp::CopyTexImage2D(target, level, internal, rect, border)) {
+        return;
+    }
     if ctx.in_begin() {
         return;
     }
@@ -63,6 +66,9 @@ pub(crate) fn copy_tex_sub_image_2d<B: Backend>(
     (xo, yo): (i32, i32),
     rect: [i32; 4],
 ) {
+    if ctx.record(|| crate::lists::ListOp::CopyTexSubImage2D(target, level, (xo, yo), rect)) {
+        return;
+    }
     if ctx.in_begin() {
         return;
     }
@@ -103,7 +109,8 @@ pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], fo
     let (wu, hu) = (w as usize, h as usize);
     let mut rgba = vec![0u8; wu * hu * 4];
     ctx.sync_target();
-    if let Some(((dx, dy), src)) = clip(ctx.target_size(), rect) {
+    // After a device loss the backend is not called: the read returns zeros, silently.
+    if let Some(((dx, dy), src)) = clip(ctx.target_size(), rect).filter(|_| !ctx.lost) {
         match ctx.backend.read_rgba8(&mut ctx.list, src) {
             Ok(px) => {
                 let sw = src[2] as usize;

@@ -20,6 +20,9 @@ pub(crate) fn tex_parameter<B: Backend>(
     p: &[f32],
     int: Option<i32>,
 ) {
+    if ctx.record(|| crate::lists::ListOp::TexParameter(target, pname, p.to_vec(), int)) {
+        return;
+    }
     if ctx.in_begin() {
         return;
     }
@@ -111,6 +114,9 @@ pub(crate) fn tex_parameter<B: Backend>(
 
 /// glTexEnv{i,f,fv}.
 pub(crate) fn tex_env<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, pname: GLenum, p: &[f32], int: Option<i32>) {
+    if ctx.record(|| crate::lists::ListOp::TexEnv(target, pname, p.to_vec(), int)) {
+        return;
+    }
     if ctx.in_begin() {
         return;
     }
@@ -184,6 +190,9 @@ pub(crate) fn tex_env<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, pname:
 
 /// glTexGen{i,fv}.
 pub(crate) fn tex_gen<B: Backend>(ctx: &mut GlContext<B>, coord: GLenum, pname: GLenum, p: &[f32], int: Option<i32>) {
+    if ctx.record(|| crate::lists::ListOp::TexGen(coord, pname, p.to_vec(), int)) {
+        return;
+    }
     if ctx.in_begin() {
         return;
     }
