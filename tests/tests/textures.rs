@@ -382,3 +382,157 @@ fn two_and_four_units_combined() {
         judge(&format!("multitex_{units}"), W, H, Tolerance::DEFAULT, &scene);
     }
 }
+
+/// Deterministic noise texels.
+fn noise(size: u32, seed: u32) -> Vec<u8> {
+    let mut x = seed.wrapping_mul(2654435761).max(1);
+    (0..size * size * 4)
+        .map(|i| {
+            x ^= x << 13;
+            x ^= x >> 17;
+            x ^= x << 5;
+            if i % 4 == 3 {
+                255
+            } else {
+                (x >> 24) as u8
+            }
+        })
+        .collect()
+}
+
+/// The 2×2 box filter with rounding, on RGBA8.
+fn box_halve(src: &[u8], size: u32) -> Vec<u8> {
+    let h = size / 2;
+    let mut out = Vec::with_capacity((h * h * 4) as usize);
+    for y in 0..h {
+        for x in 0..h {
+            for c in 0..4 {
+                let at = |xx: u32, yy: u32| src[((yy * size + xx) * 4 + c) as usize] as u32;
+                let sum = at(2 * x, 2 * y) + at(2 * x + 1, 2 * y) + at(2 * x, 2 * y + 1) + at(2 * x + 1, 2 * y + 1);
+                out.push(((sum + 2) / 4) as u8);
+            }
+        }
+    }
+    out
+}
+
+/// Draws level `level` of the bound 64² texture texel-for-pixel in the lower-left corner.
+fn show_level(g: &mut dyn Gl, level: i32) {
+    let size = 64 >> level;
+    g.clear(gl::COLOR_BUFFER_BIT);
+    g.viewport(0, 0, size, size);
+    g.matrix_mode(gl::PROJECTION);
+    g.load_identity();
+    g.ortho(0.0, 1.0, 0.0, 1.0, -1.0, 1.0);
+    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST_MIPMAP_NEAREST as i32);
+    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
+    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_BASE_LEVEL, level);
+    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAX_LEVEL, level);
+    g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+    g.enable(gl::TEXTURE_2D);
+    g.begin(gl::QUADS);
+    for (s, t) in [(0.0f32, 0.0f32), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)] {
+        g.tex_coord2f(s, t);
+        g.vertex2f(s, t);
+    }
+    g.end();
+}
+
+#[test]
+fn gpu_mipmap_generation_equals_a_cpu_box_filter() {
+    let base = noise(64, 7);
+    for level in 1..=6 {
+        let gpu = render_ffvk(64, 64, &|g| {
+            let t = g.gen_textures(1)[0];
+            g.bind_texture(gl::TEXTURE_2D, t);
+            g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 64, 64, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&base));
+            g.generate_mipmap(gl::TEXTURE_2D);
+            show_level(g, level);
+        });
+        let cpu = render_ffvk(64, 64, &|g| {
+            let t = g.gen_textures(1)[0];
+            g.bind_texture(gl::TEXTURE_2D, t);
+            let mut img = base.clone();
+            for l in 0..=6 {
+                let size = 64 >> l;
+                g.tex_image_2d(
+                    gl::TEXTURE_2D,
+                    l,
+                    gl::RGBA as i32,
+                    size,
+                    size,
+                    0,
+                    gl::RGBA,
+                    gl::UNSIGNED_BYTE,
+                    Some(&img),
+                );
+                if size > 1 {
+                    img = box_halve(&img, size as u32);
+                }
+            }
+            show_level(g, level);
+        });
+        // Each halving may round differently by one unit (lavapipe's blit filter vs
+        // (a+b+c+d+2)/4), and level k is built from level k-1: allow k units at level k.
+        let tol = level as u8;
+        let (c, diff) = compare(&gpu, &cpu, &Tolerance { max_channel: tol, max_bad_fraction: 0.0, max_mean: 0.5 });
+        if c.max_diff > tol {
+            let _ = diff.save(out_dir("genmipmap_vs_box").join(format!("diff_level{level}.png")));
+        }
+        println!("level {level}: GPU blit chain vs CPU 2x2 box: {c:?}");
+        assert!(c.max_diff <= tol && c.mean <= 0.5, "level {level}: the GPU chain differs from a box filter: {c:?}");
+    }
+}
+
+#[test]
+fn seamless_cube_map_sampling_matches_real_gl() {
+    for seamless in [false, true] {
+        let scene = move |g: &mut dyn Gl| {
+            g.clear(gl::COLOR_BUFFER_BIT);
+            g.matrix_mode(gl::PROJECTION);
+            g.load_identity();
+            g.ortho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0);
+            let t = g.gen_textures(1)[0];
+            g.bind_texture(gl::TEXTURE_CUBE_MAP, t);
+            let colors = [
+                [255u8, 0, 0, 255],
+                [0, 255, 0, 255],
+                [0, 0, 255, 255],
+                [255, 255, 0, 255],
+                [255, 0, 255, 255],
+                [0, 255, 255, 255],
+            ];
+            for (f, c) in colors.iter().enumerate() {
+                let v: Vec<u8> = (0..4 * 4).flat_map(|_| *c).collect();
+                g.tex_image_2d(
+                    gl::TEXTURE_CUBE_MAP_POSITIVE_X + f as u32,
+                    0,
+                    gl::RGBA as i32,
+                    4,
+                    4,
+                    0,
+                    gl::RGBA,
+                    gl::UNSIGNED_BYTE,
+                    Some(&v),
+                );
+            }
+            g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32);
+            g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
+            g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_S, gl::CLAMP_TO_EDGE as i32);
+            g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_T, gl::CLAMP_TO_EDGE as i32);
+            if seamless {
+                g.enable(gl::TEXTURE_CUBE_MAP_SEAMLESS);
+            }
+            g.enable(gl::TEXTURE_CUBE_MAP);
+            g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+            // Directions sweeping across the +X/+Z edge and the +X/+Y edge.
+            g.begin(gl::QUADS);
+            for (x, y) in [(-1.0f32, -1.0f32), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+                g.tex_coord3f(1.0, y * 1.3, -x * 1.3);
+                g.vertex2f(x, y);
+            }
+            g.end();
+        };
+        judge(&format!("cube_seamless_{seamless}"), 64, 64, Tolerance::DEFAULT, &scene);
+    }
+}
