@@ -7,7 +7,8 @@ use clap::{Parser, ValueEnum};
 /// The lecture's dynamic cube-map demo on ffvk (slides 109–128).
 ///
 /// Keys: s shape, space reflection/normal map, c clamp/repeat, m texture matrix ×(−1,−1,−1),
-/// a/z LOD bias ±0.5, f min filter, e environment, p screenshot, arrows orbit, Esc quits.
+/// a/z LOD bias ±0.5, f min filter, e environment, t atlas texturing, b atlas checker/normals,
+/// p screenshot, arrows orbit, Esc quits.
 #[derive(Parser, Debug, Clone)]
 #[command(name = "cm_demo", version, about, long_about = None)]
 pub struct Args {
@@ -22,7 +23,7 @@ pub struct Args {
     #[arg(long)]
     pub frames: Option<u32>,
     /// Scripted key presses, whitespace separated, one per frame
-    /// (s space c m a z f e p left right up down).
+    /// (s space c m a z f e t b p left right up down).
     #[arg(long, default_value = "")]
     pub keys: String,
     /// Write the last frame as PNG.
@@ -37,6 +38,9 @@ pub struct Args {
     /// A folder with posx.png negx.png posy.png negy.png posz.png negz.png (static cube map).
     #[arg(long)]
     pub cubemap: Option<PathBuf>,
+    /// Start in atlas mode (`t`): the shape textured through its ffvk-atlas UVs.
+    #[arg(long)]
+    pub atlas: bool,
     /// Edge of the dynamic cube map's faces (default min(512, width, height)).
     #[arg(long)]
     pub cube_size: Option<u32>,

@@ -8,7 +8,7 @@ use image::{Rgba, RgbaImage};
 
 use crate::font;
 use crate::scene::{self, Scene};
-use crate::state::{DemoState, EnvKind, MapMode, Shape, MIN_FILTERS};
+use crate::state::{AtlasBake, DemoState, EnvKind, MapMode, Shape, MIN_FILTERS};
 
 /// Cells per row.
 pub const COLUMNS: u32 = 4;
@@ -43,9 +43,28 @@ pub fn cells(base: &DemoState) -> Vec<(String, DemoState)> {
     }
     with("static cube", &|s| s.env = EnvKind::Static);
     with("sphere map", &|s| s.env = EnvKind::Sphere);
+    with("dual paraboloid", &|s| s.env = EnvKind::DualParaboloid);
     with("orbit", &|s| {
         s.yaw += 90.0;
         s.pitch = 40.0;
+    });
+    // The atlas cells use the torus (charts and seams on a genus-1 surface) and the static
+    // sky (the six dynamic passes would not show on them). The last two cells are the pair
+    // "atlas vs cube map": one checkerboard through the atlas UVs, one through NORMAL_MAP
+    // texgen, so they share a row.
+    let atlas = |s: &mut DemoState, bake| {
+        s.shape = Shape::Torus;
+        s.env = EnvKind::Static;
+        s.atlas = true;
+        s.bake = bake;
+    };
+    with("atlas normals: torus", &|s| atlas(s, AtlasBake::Normals));
+    with("atlas checker: torus", &|s| atlas(s, AtlasBake::Checker));
+    with("cube checker: torus", &|s| {
+        s.shape = Shape::Torus;
+        s.env = EnvKind::Static;
+        s.map_mode = MapMode::Normal;
+        s.checker_cube = true;
     });
     out
 }
@@ -84,7 +103,7 @@ pub fn render(g: &mut dyn Gl, scene: &Scene, state: &DemoState) -> RgbaImage {
     for (i, (label, mut cell)) in cells.into_iter().enumerate() {
         cell.cube_defined = cube_defined;
         scene::draw_frame(g, scene, &cell, CELL_TIME);
-        if cell.env == EnvKind::Dynamic {
+        if cell.env.renders_cube() {
             cube_defined = true;
         }
         let img = ffvk::snapshot(g, w, h);

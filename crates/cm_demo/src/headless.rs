@@ -11,7 +11,7 @@ use crate::envmap::CubeImages;
 use crate::error::DemoError;
 use crate::scene::{self, Scene};
 use crate::shapes;
-use crate::state::{DemoState, EnvKind, Key};
+use crate::state::{DemoState, Key};
 use crate::{contact, TIME_STEP};
 
 /// Edge of the built-in static cube map's faces.
@@ -115,6 +115,7 @@ pub fn run(args: &Args) -> Result<Report, DemoError> {
     };
     let log = backend.messages();
     let mut state = DemoState::new(w, h, args.cube_size(), mesh.is_some());
+    state.atlas = args.atlas;
     let scene = Scene::new(backend.gl(), &state, &env, mesh);
 
     // Every key gets its own frame, and the last frame shows the state after all of them.
@@ -129,7 +130,7 @@ pub fn run(args: &Args) -> Result<Report, DemoError> {
         let g = backend.gl();
         scene::draw_frame(g, &scene, &state, i as f32 * TIME_STEP);
         g.flush();
-        if state.env == EnvKind::Dynamic {
+        if state.env.renders_cube() {
             state.cube_defined = true;
         }
         if key == Some(Key::Screenshot) {

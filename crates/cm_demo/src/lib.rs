@@ -6,6 +6,7 @@
 #![warn(missing_docs)]
 #![deny(unsafe_code)]
 
+pub mod atlas;
 pub mod cli;
 pub mod contact;
 pub mod envmap;

@@ -4,15 +4,21 @@
 //! A frame is the slides' dynamic environment map (slide 125): six 90° views from the
 //! reflector's centre, each copied into its cube face with glCopyTexImage2D, then a 7th
 //! pass from the camera that draws the reflector with texgen REFLECTION_MAP (or NORMAL_MAP)
-//! and the cube map. The static and sphere environments skip the six passes.
+//! and the cube map. The static and sphere environments skip the six passes; the
+//! dual-paraboloid one adds two passes that turn the fresh cube map into paraboloid maps.
+//! The atlas mode draws the shape through its `ffvk-atlas` UVs instead ([`crate::atlas`]).
+
+use std::cell::RefCell;
 
 use ffvk::gl;
 use ffvk::Gl;
+use ffvk_gl::envmap as dp;
 use glam::{Mat3, Mat4, Vec3};
 
+use crate::atlas::{self, AtlasMesh};
 use crate::envmap::CubeImages;
 use crate::shapes::{self, Mesh};
-use crate::state::{is_mipmap_filter, DemoState, EnvKind, MapMode, Shape};
+use crate::state::{is_mipmap_filter, AtlasBake, DemoState, EnvKind, MapMode, Shape};
 
 /// The slides' cube faces: (target, look direction, up), in the slides' order.
 pub const CUBE_FACES: [(u32, [f32; 3], [f32; 3]); 6] = [
@@ -44,6 +50,23 @@ const FAR: f64 = 200.0;
 const SPHERE_MAP_SIZE: u32 = 256;
 /// Ground height (below the reflector, which has radius 1).
 const GROUND_Y: f32 = -1.6;
+/// Largest paraboloid map edge (each map is min(this, cube size)²).
+pub const MAX_PARABOLOID_SIZE: u32 = 256;
+/// Tessellation of the square drawn to generate a paraboloid map: the look-up direction is
+/// interpolated per vertex, so the grid bounds the generated map's angular error.
+const PARABOLOID_GRID: u32 = 64;
+/// Face edge of the checkerboard cube map (the contact sheet's atlas comparison).
+const CHECKER_CUBE_SIZE: u32 = 64;
+/// Checkerboard squares along a checker cube face.
+const CHECKER_CUBE_CHECKS: u32 = 8;
+
+/// One shape's atlas on this context: the CPU result and its two textures, or why it
+/// failed (then the shape falls back to the environment map).
+struct AtlasEntry {
+    mesh: AtlasMesh,
+    checker_tex: u32,
+    normals_tex: u32,
+}
 
 /// GL objects and meshes of one context (texture names are per context).
 pub struct Scene {
@@ -51,6 +74,12 @@ pub struct Scene {
     dynamic_cube: u32,
     static_cube: u32,
     sphere_map: u32,
+    paraboloid_front: u32,
+    paraboloid_back: u32,
+    checker_cube: u32,
+    /// Atlases are made on first use, once per shape: charting a mesh takes far longer
+    /// than a frame, and `draw_frame` only borrows the scene.
+    atlases: RefCell<Vec<(Shape, Option<AtlasEntry>)>>,
 }
 
 /// The camera position for an orbit state.
@@ -77,8 +106,9 @@ impl Scene {
         if let Some(m) = mesh {
             meshes.push((Shape::Mesh, m));
         }
-        let names = g.gen_textures(3);
+        let names = g.gen_textures(6);
         let (dynamic_cube, static_cube, sphere_map) = (names[0], names[1], names[2]);
+        let (paraboloid_front, paraboloid_back, checker_cube) = (names[3], names[4], names[5]);
         // RGB rows are not 4-byte aligned in general.
         g.pixel_store_i(gl::UNPACK_ALIGNMENT, 1);
         g.bind_texture(gl::TEXTURE_CUBE_MAP, static_cube);
@@ -104,13 +134,85 @@ impl Scene {
         let n = SPHERE_MAP_SIZE as i32;
         g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGB as i32, n, n, 0, gl::RGB, gl::UNSIGNED_BYTE, Some(sphere.as_raw()));
         g.generate_mipmap(gl::TEXTURE_2D);
+        // The same checkerboard on every face: NORMAL_MAP on it is the cube-map way of
+        // texturing a shape without UVs, to compare with the atlas checker.
+        let n = CHECKER_CUBE_SIZE;
+        let cell = n / CHECKER_CUBE_CHECKS;
+        let face: Vec<u8> = (0..n * n)
+            .flat_map(|i| {
+                let light = ((i % n) / cell + (i / n) / cell) % 2 == 0;
+                if light {
+                    [235u8, 235, 225]
+                } else {
+                    [50, 90, 170]
+                }
+            })
+            .collect();
+        g.bind_texture(gl::TEXTURE_CUBE_MAP, checker_cube);
+        for target in GL_ORDER {
+            let n = n as i32;
+            g.tex_image_2d(target, 0, gl::RGB as i32, n, n, 0, gl::RGB, gl::UNSIGNED_BYTE, Some(&face));
+        }
+        g.generate_mipmap(gl::TEXTURE_CUBE_MAP);
         g.bind_texture(gl::TEXTURE_2D, 0);
         g.bind_texture(gl::TEXTURE_CUBE_MAP, 0);
-        Self { meshes, dynamic_cube, static_cube, sphere_map }
+        Self {
+            meshes,
+            dynamic_cube,
+            static_cube,
+            sphere_map,
+            paraboloid_front,
+            paraboloid_back,
+            checker_cube,
+            atlases: RefCell::new(Vec::new()),
+        }
     }
 
     fn mesh(&self, shape: Shape) -> &Mesh {
         self.meshes.iter().find(|(s, _)| *s == shape).map_or(&self.meshes[0].1, |(_, m)| m)
+    }
+
+    /// The shape's atlas textures, made (CPU atlas, bake, upload) on first use.
+    fn with_atlas<R>(&self, g: &mut dyn Gl, shape: Shape, f: impl FnOnce(&mut dyn Gl, &AtlasEntry) -> R) -> Option<R> {
+        let mut cache = self.atlases.borrow_mut();
+        let i = match cache.iter().position(|(s, _)| *s == shape) {
+            Some(i) => i,
+            None => {
+                let entry = match atlas::build(self.mesh(shape)) {
+                    Ok(mesh) => {
+                        log::info!("cm_demo: {} atlas: {} charts", shape.name(), mesh.charts);
+                        let names = g.gen_textures(2);
+                        let n = atlas::RESOLUTION as i32;
+                        for (tex, data) in [(names[0], &mesh.checker), (names[1], &mesh.normals)] {
+                            g.bind_texture(gl::TEXTURE_2D, tex);
+                            g.tex_image_2d(
+                                gl::TEXTURE_2D,
+                                0,
+                                gl::RGBA as i32,
+                                n,
+                                n,
+                                0,
+                                gl::RGBA,
+                                gl::UNSIGNED_BYTE,
+                                Some(data),
+                            );
+                            // Box-filtered levels average charts with their neighbours and
+                            // the background once a texel spans more than the gutter.
+                            g.generate_mipmap(gl::TEXTURE_2D);
+                        }
+                        g.bind_texture(gl::TEXTURE_2D, 0);
+                        Some(AtlasEntry { mesh, checker_tex: names[0], normals_tex: names[1] })
+                    }
+                    Err(e) => {
+                        log::warn!("cm_demo: no atlas for the {}: {e}", shape.name());
+                        None
+                    }
+                };
+                cache.push((shape, entry));
+                cache.len() - 1
+            }
+        };
+        cache[i].1.as_ref().map(|e| f(g, e))
     }
 }
 
@@ -122,7 +224,7 @@ pub fn draw_frame(g: &mut dyn Gl, scene: &Scene, state: &DemoState, t: f32) {
     g.shade_model(gl::SMOOTH);
     let cm = state.cube_size as i32;
 
-    if state.env == EnvKind::Dynamic {
+    if state.env.renders_cube() {
         // Passes 1–6: the environment seen from the reflector's centre, one face each.
         g.bind_texture(gl::TEXTURE_CUBE_MAP, scene.dynamic_cube);
         for (face, dir, up) in CUBE_FACES {
@@ -149,6 +251,10 @@ pub fn draw_frame(g: &mut dyn Gl, scene: &Scene, state: &DemoState, t: f32) {
             g.generate_mipmap(gl::TEXTURE_CUBE_MAP);
         }
     }
+    if state.env == EnvKind::DualParaboloid {
+        // Passes 7–8: the fresh cube map resampled into the two paraboloid maps.
+        draw_paraboloid_maps(g, scene, state);
+    }
 
     // Pass 7: the camera's view.
     let (w, h) = (state.width as i32, state.height as i32);
@@ -164,17 +270,134 @@ pub fn draw_frame(g: &mut dyn Gl, scene: &Scene, state: &DemoState, t: f32) {
     g.clear_color(0.0, 0.0, 0.0, 1.0);
     g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
     match state.env {
-        EnvKind::Dynamic => draw_environment(g, scene, eye, t),
+        EnvKind::Dynamic | EnvKind::DualParaboloid => draw_environment(g, scene, eye, t),
         // The static environments are the sky box alone (what the maps were made from).
         EnvKind::Static | EnvKind::Sphere => draw_sky(g, scene, eye),
     }
     draw_reflector(g, scene, state, t);
 }
 
-/// The reflective object with the environment map (the slides' 7th pass).
+/// Renders the front and back paraboloid maps of the dynamic cube map into the paraboloid
+/// textures, min([`MAX_PARABOLOID_SIZE`], cube size)² each.
+fn draw_paraboloid_maps(g: &mut dyn Gl, scene: &Scene, state: &DemoState) {
+    let n = state.cube_size.min(MAX_PARABOLOID_SIZE) as i32;
+    // The generation reads level 0 per fragment; the `f` filter is about the reflector, and
+    // a mipmap filter here would need a chain the copies just made stale.
+    g.bind_texture(gl::TEXTURE_CUBE_MAP, scene.dynamic_cube);
+    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32);
+    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
+    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_S, gl::CLAMP_TO_EDGE as i32);
+    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_T, gl::CLAMP_TO_EDGE as i32);
+    g.disable(gl::DEPTH_TEST);
+    g.viewport(0, 0, n, n);
+    for (tex, front) in [(scene.paraboloid_front, true), (scene.paraboloid_back, false)] {
+        // Alpha 0 outside the disc is the mask the two-unit look-up blends with.
+        g.clear_color(0.0, 0.0, 0.0, 0.0);
+        g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+        dp::draw_paraboloid_from_cube(g, scene.dynamic_cube, front, PARABOLOID_GRID);
+        g.bind_texture(gl::TEXTURE_2D, tex);
+        g.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA, 0, 0, n, n, 0);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
+        // The default (0,0,0,0) border: look-ups past the disc get alpha 0 as well.
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::CLAMP_TO_BORDER as i32);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_T, gl::CLAMP_TO_BORDER as i32);
+    }
+    g.bind_texture(gl::TEXTURE_2D, 0);
+    g.enable(gl::DEPTH_TEST);
+    // The generation leaves the current colour's alpha at the rim's 0; the sky drawn next
+    // (REPLACE on an RGB map keeps the primary alpha) would make the frame transparent.
+    g.color4f(1.0, 1.0, 1.0, 1.0);
+}
+
+/// Draws the shape with its spin (so shapes other than the sphere show the map sliding
+/// over them).
+fn draw_spun(g: &mut dyn Gl, t: f32, draw: impl FnOnce(&mut dyn Gl)) {
+    g.color3f(1.0, 1.0, 1.0);
+    g.push_matrix();
+    g.rotate_f(t * 20.0, 0.0, 1.0, 0.0);
+    draw(g);
+    g.pop_matrix();
+}
+
+/// The inverse of the view's rotation (times the `m` negation): turns the eye-space
+/// vectors of REFLECTION_MAP / NORMAL_MAP back into world space, so the map stays fixed
+/// while the camera orbits (ARB_texture_cube_map's application note).
+fn eye_to_world(state: &DemoState) -> Mat4 {
+    let inv = Mat4::from_mat3(Mat3::from_mat4(view_matrix(state)).transpose());
+    if state.negate {
+        inv * Mat4::from_scale(Vec3::splat(-1.0))
+    } else {
+        inv
+    }
+}
+
+/// The shape through its atlas UVs: REPLACE, trilinear. False when it has no atlas.
+fn draw_atlas_textured(g: &mut dyn Gl, scene: &Scene, state: &DemoState, t: f32) -> bool {
+    scene
+        .with_atlas(g, state.shape, |g, a| {
+            let tex = match state.bake {
+                AtlasBake::Checker => a.checker_tex,
+                AtlasBake::Normals => a.normals_tex,
+            };
+            g.bind_texture(gl::TEXTURE_2D, tex);
+            g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::CLAMP_TO_EDGE as i32);
+            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_T, gl::CLAMP_TO_EDGE as i32);
+            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
+            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR_MIPMAP_LINEAR as i32);
+            // `a`/`z` push the look-up into the levels that bleed.
+            g.tex_env_f(gl::TEXTURE_FILTER_CONTROL, gl::TEXTURE_LOD_BIAS, state.lod_bias);
+            g.enable(gl::TEXTURE_2D);
+            draw_spun(g, t, |g| {
+                g.enable_client_state(gl::VERTEX_ARRAY);
+                g.enable_client_state(gl::TEXTURE_COORD_ARRAY);
+                g.vertex_pointer(3, 0, &a.mesh.positions);
+                g.tex_coord_pointer(2, 0, &a.mesh.uvs);
+                g.draw_arrays(gl::TRIANGLES, 0, a.mesh.corner_count() as i32);
+                g.disable_client_state(gl::TEXTURE_COORD_ARRAY);
+                g.disable_client_state(gl::VERTEX_ARRAY);
+            });
+            g.disable(gl::TEXTURE_2D);
+            g.tex_env_f(gl::TEXTURE_FILTER_CONTROL, gl::TEXTURE_LOD_BIAS, 0.0);
+            g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
+        })
+        .is_some()
+}
+
+/// The reflector with the dual-paraboloid look-up (one pass, two units).
+fn draw_dual_paraboloid(g: &mut dyn Gl, scene: &Scene, state: &DemoState, t: f32) {
+    dp::setup_dual_paraboloid(g, scene.paraboloid_front, scene.paraboloid_back, eye_to_world(state));
+    if state.map_mode == MapMode::Normal {
+        // The construction works for any unit vector: the normal gives the diffuse-like
+        // look-up of `space`, as on the cube map.
+        for unit in [gl::TEXTURE1, gl::TEXTURE0] {
+            g.active_texture(unit);
+            for c in [gl::S, gl::T, gl::R] {
+                g.tex_gen_i(c, gl::TEXTURE_GEN_MODE, gl::NORMAL_MAP as i32);
+            }
+        }
+    }
+    // The look-up's alpha is the front disc mask: keep the framebuffer opaque.
+    g.color_mask(true, true, true, false);
+    draw_spun(g, t, |g| draw_mesh(g, scene.mesh(state.shape)));
+    g.color_mask(true, true, true, true);
+    dp::teardown_dual_paraboloid(g);
+}
+
+/// The reflective object with the environment map (the slides' 7th pass), or through its
+/// atlas in atlas mode.
 fn draw_reflector(g: &mut dyn Gl, scene: &Scene, state: &DemoState, t: f32) {
+    if state.atlas && draw_atlas_textured(g, scene, state, t) {
+        return;
+    }
+    if state.env == EnvKind::DualParaboloid && !state.checker_cube {
+        draw_dual_paraboloid(g, scene, state, t);
+        return;
+    }
     let (target, tex) = match state.env {
-        EnvKind::Dynamic => (gl::TEXTURE_CUBE_MAP, scene.dynamic_cube),
+        _ if state.checker_cube => (gl::TEXTURE_CUBE_MAP, scene.checker_cube),
+        EnvKind::Dynamic | EnvKind::DualParaboloid => (gl::TEXTURE_CUBE_MAP, scene.dynamic_cube),
         EnvKind::Static => (gl::TEXTURE_CUBE_MAP, scene.static_cube),
         EnvKind::Sphere => (gl::TEXTURE_2D, scene.sphere_map),
     };
@@ -204,27 +427,19 @@ fn draw_reflector(g: &mut dyn Gl, scene: &Scene, state: &DemoState, t: f32) {
     }
     g.enable(target);
 
-    // REFLECTION_MAP / NORMAL_MAP give eye-space vectors; the inverse view rotation turns
-    // them back into world space so the map stays fixed while the camera orbits
-    // (ARB_texture_cube_map's application note). Sphere maps are defined in eye space.
+    // Cube maps are world-fixed (see `eye_to_world`); sphere maps are defined in eye space.
     g.matrix_mode(gl::TEXTURE);
     if target == gl::TEXTURE_CUBE_MAP {
-        let inv = Mat4::from_mat3(Mat3::from_mat4(view_matrix(state)).transpose());
-        g.load_matrix_f(&inv.to_cols_array());
+        g.load_matrix_f(&eye_to_world(state).to_cols_array());
     } else {
         g.load_identity();
-    }
-    if state.negate {
-        g.scale_f(-1.0, -1.0, -1.0);
+        if state.negate {
+            g.scale_f(-1.0, -1.0, -1.0);
+        }
     }
     g.matrix_mode(gl::MODELVIEW);
 
-    g.color3f(1.0, 1.0, 1.0);
-    g.push_matrix();
-    // A slow spin, so shapes other than the sphere show the map sliding over them.
-    g.rotate_f(t * 20.0, 0.0, 1.0, 0.0);
-    draw_mesh(g, scene.mesh(state.shape));
-    g.pop_matrix();
+    draw_spun(g, t, |g| draw_mesh(g, scene.mesh(state.shape)));
 
     g.disable(target);
     for &(_, cap) in coords {

@@ -66,6 +66,9 @@ pub enum EnvKind {
     Static,
     /// A sphere map (GL_SPHERE_MAP on a 2D texture made from the static cube on the CPU).
     Sphere,
+    /// Two paraboloid maps rendered each frame from the dynamic cube map on the GPU
+    /// (`ffvk_gl::envmap`), looked up in one pass on two texture units.
+    DualParaboloid,
 }
 
 impl EnvKind {
@@ -75,6 +78,33 @@ impl EnvKind {
             EnvKind::Dynamic => "dynamic cube",
             EnvKind::Static => "static cube",
             EnvKind::Sphere => "sphere map",
+            EnvKind::DualParaboloid => "dual paraboloid",
+        }
+    }
+
+    /// Whether a frame renders the moving scene into the dynamic cube map (six passes), so
+    /// its faces are defined afterwards.
+    pub fn renders_cube(self) -> bool {
+        matches!(self, EnvKind::Dynamic | EnvKind::DualParaboloid)
+    }
+}
+
+/// What the atlas mode (`t`) paints into the shape's texture atlas (`b` switches).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AtlasBake {
+    /// A checkerboard in atlas UV space: uneven squares show the parametrisation's stretch.
+    Checker,
+    /// The object-space normal as RGB, rasterised per chart and dilated into the gutter:
+    /// colour jumps along chart borders show the seams.
+    Normals,
+}
+
+impl AtlasBake {
+    /// Label.
+    pub fn name(self) -> &'static str {
+        match self {
+            AtlasBake::Checker => "checker",
+            AtlasBake::Normals => "normals",
         }
     }
 }
@@ -98,6 +128,10 @@ pub enum Key {
     Filter,
     /// `e`: next environment.
     Env,
+    /// `t`: atlas texturing of the shape on / off.
+    Atlas,
+    /// `b`: atlas checker / baked normals.
+    Bake,
     /// `p`: screenshot (handled by the runner; no state change).
     Screenshot,
     /// Arrow keys: orbit the camera.
@@ -124,6 +158,8 @@ impl Key {
             "z" => Key::BiasDown,
             "f" => Key::Filter,
             "e" => Key::Env,
+            "t" => Key::Atlas,
+            "b" => Key::Bake,
             "p" => Key::Screenshot,
             "left" => Key::Left,
             "right" => Key::Right,
@@ -131,7 +167,7 @@ impl Key {
             "down" => Key::Down,
             "esc" | "escape" | "q" => Key::Quit,
             other => {
-                return Err(format!("unknown key {other:?} (known: s space c m a z f e p left right up down esc)"))
+                return Err(format!("unknown key {other:?} (known: s space c m a z f e t b p left right up down esc)"))
             }
         })
     }
@@ -177,6 +213,14 @@ pub struct DemoState {
     /// The dynamic cube map's faces were defined (glCopyTexImage2D) by an earlier frame,
     /// so this frame may update them with glCopyTexSubImage2D.
     pub cube_defined: bool,
+    /// Atlas mode: the shape is textured through its ffvk-atlas UVs instead of an
+    /// environment map.
+    pub atlas: bool,
+    /// What the atlas holds.
+    pub bake: AtlasBake,
+    /// Reflector looks up a checkerboard cube map instead of the environment (the contact
+    /// sheet's "atlas vs cube map" comparison; no key).
+    pub checker_cube: bool,
 }
 
 impl DemoState {
@@ -198,6 +242,9 @@ impl DemoState {
             yaw: 0.0,
             pitch: 20.0,
             cube_defined: false,
+            atlas: false,
+            bake: AtlasBake::Checker,
+            checker_cube: false,
         }
     }
 
@@ -228,7 +275,15 @@ impl DemoState {
                 self.env = match self.env {
                     EnvKind::Dynamic => EnvKind::Static,
                     EnvKind::Static => EnvKind::Sphere,
-                    EnvKind::Sphere => EnvKind::Dynamic,
+                    EnvKind::Sphere => EnvKind::DualParaboloid,
+                    EnvKind::DualParaboloid => EnvKind::Dynamic,
+                }
+            }
+            Key::Atlas => self.atlas = !self.atlas,
+            Key::Bake => {
+                self.bake = match self.bake {
+                    AtlasBake::Checker => AtlasBake::Normals,
+                    AtlasBake::Normals => AtlasBake::Checker,
                 }
             }
             Key::Left => self.yaw -= ORBIT_STEP,
@@ -261,6 +316,9 @@ impl DemoState {
             MIN_FILTERS[self.filter % MIN_FILTERS.len()].1,
             self.env.name(),
         );
+        if self.atlas {
+            s.push_str(&format!(" | atlas: {}", self.bake.name()));
+        }
         if let Some(fps) = fps {
             s.push_str(&format!(" | {fps:.1} fps"));
         }
@@ -282,7 +340,7 @@ mod tests {
     #[test]
     fn toggles_restore() {
         let s0 = DemoState::new(64, 64, 32, false);
-        for k in [Key::Wrap, Key::MapMode, Key::TexMatrix] {
+        for k in [Key::Wrap, Key::MapMode, Key::TexMatrix, Key::Atlas, Key::Bake] {
             let mut s = s0.clone();
             s.apply(k);
             assert_ne!(s, s0);
@@ -295,6 +353,11 @@ mod tests {
         }
         assert_eq!(s.shape, Shape::Sphere, "no mesh: four shapes");
         let mut s = s0.clone();
+        for _ in 0..4 {
+            s.apply(Key::Env);
+        }
+        assert_eq!(s.env, EnvKind::Dynamic, "four environments");
+        let mut s = s0.clone();
         s.apply(Key::BiasUp);
         s.apply(Key::BiasDown);
         assert_eq!(s, s0);
@@ -306,5 +369,10 @@ mod tests {
         for part in ["sphere", "reflection", "clamp", "identity", "+0.0", "nearest", "dynamic", "60.0 fps"] {
             assert!(t.contains(part), "{t}");
         }
+        let mut s = DemoState::new(64, 64, 32, false);
+        s.env = EnvKind::DualParaboloid;
+        s.atlas = true;
+        let t = s.title(None);
+        assert!(t.contains("dual paraboloid") && t.contains("atlas: checker"), "{t}");
     }
 }

@@ -26,7 +26,7 @@ use crate::error::DemoError;
 use crate::headless::{self, Report};
 use crate::scene::{self, Scene};
 use crate::shapes::Mesh;
-use crate::state::{DemoState, EnvKind, Key};
+use crate::state::{DemoState, Key};
 use crate::TIME_STEP;
 
 /// Runs the demo in a window until Esc, the window closes, or `--frames` are done.
@@ -144,7 +144,8 @@ impl App {
         log::info!("cm_demo: present mode {:?}, {} images", chain.present_mode(), chain.image_count());
         let renderer = ffvk::Renderer::new(&device, fw, fh).map_err(|e| DemoError::new(format!("renderer: {e}")))?;
         let mut ctx = ffvk::GlContext::new(renderer);
-        let state = DemoState::new(fw, fh, self.args.cube_size.unwrap_or(512), self.mesh.is_some());
+        let mut state = DemoState::new(fw, fh, self.args.cube_size.unwrap_or(512), self.mesh.is_some());
+        state.atlas = self.args.atlas;
         let scene = Scene::new(&mut ctx, &state, &self.env, self.mesh.take());
         let log = Some(ctx.messages());
         self.run = Some(RunState {
@@ -220,7 +221,7 @@ impl App {
         let t = if self.scripted { frame as f32 * TIME_STEP } else { run.start.elapsed().as_secs_f32() };
         scene::draw_frame(&mut gfx.ctx, &gfx.scene, &run.state, t);
         gfx.ctx.flush_commands();
-        if run.state.env == EnvKind::Dynamic {
+        if run.state.env.renders_cube() {
             run.state.cube_defined = true;
         }
         match gfx.ctx.backend_mut().present(&mut gfx.chain) {

@@ -59,6 +59,7 @@ fn every_key_changes_the_image() {
         ("m", "texture matrix"),
         ("f", "min filter"),
         ("e", "environment"),
+        ("t", "atlas"),
         ("left", "orbit"),
         ("up", "orbit"),
     ] {
@@ -92,6 +93,49 @@ fn keys_set_the_state() {
 }
 
 #[test]
+fn every_environment_changes_the_image_and_four_return() {
+    // Dynamic cube → static cube → sphere map → dual paraboloid → dynamic cube.
+    let mut seen = vec![run(&[]).image];
+    for script in ["e", "e e", "e e e"] {
+        let img = keys(script).image;
+        for (i, prev) in seen.iter().enumerate() {
+            assert!(diff_fraction(prev, &img, 0) > 0.0, "{script:?} looks like environment {i}");
+        }
+        seen.push(img);
+    }
+    assert_eq!(keys("e e e").state.env, EnvKind::DualParaboloid);
+    assert!(keys("e e e").state.title(None).contains("dual paraboloid"));
+    let back = keys("e e e e");
+    assert_eq!(back.state.env, EnvKind::Dynamic);
+    assert_eq!(diff_fraction(&seen[0], &back.image, 0), 0.0, "four e did not return to the start");
+}
+
+#[test]
+fn dual_paraboloid_resembles_the_cube_map() {
+    // Same moving scene, same reflector: the paraboloid look-up resamples the dynamic cube,
+    // so the two frames differ in detail, not in content.
+    let cube = run(&[]).image;
+    let dp = keys("e e e").image;
+    let f = diff_fraction(&cube, &dp, 48);
+    assert!(f < 0.05, "{f:.4} of the pixels differ by more than 48 from the cube-mapped frame");
+}
+
+#[test]
+fn atlas_key_textures_the_shape_and_toggles_back() {
+    let base = run(&[]).image;
+    let atlas = keys("t");
+    assert!(atlas.state.atlas && atlas.state.title(None).contains("atlas: checker"));
+    assert!(diff_fraction(&base, &atlas.image, 0) > 0.0, "t did not change the image");
+    let baked = keys("t b").image;
+    assert!(diff_fraction(&atlas.image, &baked, 0) > 0.0, "b did not change the atlas texture");
+    let back = keys("t t").image;
+    assert_eq!(diff_fraction(&base, &back, 0), 0.0, "t t did not restore the image");
+    // The flag starts in the same mode as the key.
+    let flag = run(&["--atlas"]).image;
+    assert_eq!(diff_fraction(&atlas.image, &flag, 0), 0.0, "--atlas differs from t");
+}
+
+#[test]
 fn lod_bias_blurs_a_mipmapped_map() {
     // The bias only matters where a mipmap filter reads the chain: five `f` = trilinear.
     let base = keys("f f f f f").image;
@@ -104,7 +148,7 @@ fn lod_bias_blurs_a_mipmapped_map() {
 #[test]
 fn toggles_twice_restore_the_image() {
     let base = run(&[]).image;
-    for script in ["c c", "space space", "m m", "a z", "e e e", "left right"] {
+    for script in ["c c", "space space", "m m", "a z", "e e e e", "t t", "t b b t", "left right"] {
         let img = keys(script).image;
         assert_eq!(diff_fraction(&base, &img, 0), 0.0, "{script} did not restore the image");
     }
@@ -118,9 +162,16 @@ fn contact_sheet_has_every_mode() {
     let sheet = image::open(&path).expect("sheet written").to_rgba8();
     let base = cm_demo::state::DemoState::new(128, 96, 64, false);
     let cells = cm_demo::contact::cells(&base);
-    assert_eq!(cells.len(), 16, "default, 3 shapes, normal, repeat, texmat, bias, 5 filters, 2 envs, orbit");
+    assert_eq!(
+        cells.len(),
+        20,
+        "default, 3 shapes, normal, repeat, texmat, bias, 5 filters, 3 envs, orbit, 2 atlas, cube checker"
+    );
     let (cols, rows, w, h) = cm_demo::contact::layout(cells.len() as u32, 128, 96);
-    assert_eq!((cols, rows), (4, 4));
+    assert_eq!((cols, rows), (4, 5));
+    // The "atlas vs cube map" pair sits side by side in one row.
+    let pair = cells.iter().position(|(l, _)| l.starts_with("atlas checker")).expect("atlas cell");
+    assert!(cells[pair + 1].0.starts_with("cube checker") && pair as u32 % cols != cols - 1);
     assert_eq!(sheet.dimensions(), (w, h));
     assert_eq!(w, 4 * 128);
     // Every cell but the filter and wrap ones must differ from the default cell (those only

@@ -326,15 +326,22 @@ impl CommandList {
     pub fn is_empty(&self) -> bool {
         self.cmds.is_empty()
     }
+    /// Keeps `state` for reuse if nothing else references it.
+    pub fn recycle(&mut self, state: Arc<DrawState>) {
+        if Arc::strong_count(&state) == 1 && self.state_pool.len() < STATE_POOL {
+            self.state_pool.push(state);
+        }
+    }
+
     /// Clears for reuse, keeping capacity and recycling unreferenced draw states.
     pub fn reset(&mut self) {
-        for c in self.cmds.drain(..) {
+        let mut cmds = std::mem::take(&mut self.cmds);
+        for c in cmds.drain(..) {
             if let Cmd::Draw { state, .. } = c {
-                if Arc::strong_count(&state) == 1 && self.state_pool.len() < STATE_POOL {
-                    self.state_pool.push(state);
-                }
+                self.recycle(state);
             }
         }
+        self.cmds = cmds;
         self.vertices.clear();
     }
 }

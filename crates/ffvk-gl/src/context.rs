@@ -135,7 +135,10 @@ impl<B: Backend> GlContext<B> {
 
     /// Any state that draws capture changed.
     pub(crate) fn dirty(&mut self) {
-        self.draw_state = None;
+        // An unreferenced state goes back to the pool (no allocation on the next rebuild).
+        if let Some(s) = self.draw_state.take() {
+            self.list.recycle(s);
+        }
     }
 
     pub(crate) fn backend_result(&mut self, r: Result<(), BackendError>) {

@@ -23,6 +23,12 @@ impl<B: Backend> GlContext<B> {
         if self.record(|| crate::lists::ListOp::Enable(cap, on)) {
             return;
         }
+        // Redundant enables keep the current draw state (and the batch) intact.
+        if crate::query::is_enabled(self, cap) == Some(on)
+            && !matches!(cap, gl::VERTEX_ARRAY | gl::NORMAL_ARRAY | gl::COLOR_ARRAY | gl::TEXTURE_COORD_ARRAY)
+        {
+            return;
+        }
         let unit = self.textures.active;
         let r = &mut self.raster;
         let l = &mut self.lighting;

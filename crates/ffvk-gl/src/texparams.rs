@@ -30,6 +30,7 @@ pub(crate) fn tex_parameter<B: Backend>(
     let Some(&first) = p.first() else { return ctx.set_error(gl::INVALID_VALUE) };
     let e = enum_param(p, int);
     let Some(obj) = active_object(ctx, t) else { return };
+    let before = obj.params;
     let prm = &mut obj.params;
     let err = match pname {
         gl::TEXTURE_MIN_FILTER => match e {
@@ -106,9 +107,12 @@ pub(crate) fn tex_parameter<B: Backend>(
         gl::TEXTURE_PRIORITY => None,
         _ => Some(gl::INVALID_ENUM),
     };
+    let changed = active_object(ctx, t).is_some_and(|o| o.params != before);
     match err {
         Some(e) => ctx.set_error(e),
-        None => ctx.dirty(),
+        // A redundant call must not cost a new draw state (nor break draw batching).
+        None if changed => ctx.dirty(),
+        None => {}
     }
 }
 
@@ -121,6 +125,7 @@ pub(crate) fn tex_env<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, pname:
         return;
     }
     let Some(&first) = p.first() else { return ctx.set_error(gl::INVALID_VALUE) };
+    let before = ctx.textures.units[ctx.textures.active].clone();
     let unit = &mut ctx.textures.units[ctx.textures.active];
     let err = match (target, pname) {
         (gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE) => match enum_param(p, int) {
@@ -182,9 +187,11 @@ pub(crate) fn tex_env<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, pname:
         }
         _ => Some(gl::INVALID_ENUM),
     };
+    let changed = ctx.textures.units[ctx.textures.active] != before;
     match err {
         Some(e) => ctx.set_error(e),
-        None => ctx.dirty(),
+        None if changed => ctx.dirty(),
+        None => {}
     }
 }
 
@@ -206,7 +213,9 @@ pub(crate) fn tex_gen<B: Backend>(ctx: &mut GlContext<B>, coord: GLenum, pname: 
     if p.is_empty() {
         return ctx.set_error(gl::INVALID_VALUE);
     }
-    let inv = ctx.modelview().inverse();
+    // The inverse modelview is only needed for EYE_PLANE.
+    let inv = if pname == gl::EYE_PLANE { ctx.modelview().inverse() } else { glam::Mat4::IDENTITY };
+    let before = ctx.textures.units[ctx.textures.active].texgen[c];
     let g = &mut ctx.textures.units[ctx.textures.active].texgen[c];
     match pname {
         gl::TEXTURE_GEN_MODE => {
@@ -236,5 +245,7 @@ pub(crate) fn tex_gen<B: Backend>(ctx: &mut GlContext<B>, coord: GLenum, pname: 
         }
         _ => return ctx.set_error(gl::INVALID_ENUM),
     }
-    ctx.dirty();
+    if ctx.textures.units[ctx.textures.active].texgen[c] != before {
+        ctx.dirty();
+    }
 }

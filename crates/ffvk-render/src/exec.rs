@@ -68,37 +68,61 @@ impl Renderer {
         if fresh {
             self.rings[slot].rewind();
         }
+        // A failing command (out of memory, shader error) loses only itself: the rest of the
+        // list still runs, so deletions, allocations and bindings after it are not dropped.
+        // The first error is returned.
+        let mut first_error = None;
         let vbase = if list.vertices.is_empty() {
-            0
+            Some(0)
         } else {
             let bytes: &[u8] = bytemuck::cast_slice(&list.vertices);
-            self.rings[slot].vertices.push(
-                &self.device,
-                &mut self.frames,
-                bytes,
-                std::mem::size_of::<Vertex>() as u64,
-            )?
+            let size = std::mem::size_of::<Vertex>() as u64;
+            match self.rings[slot].vertices.push(&self.device, &mut self.frames, bytes, size) {
+                Ok(v) => Some(v),
+                Err(e) => {
+                    first_error = Some(e.into());
+                    None
+                }
+            }
         };
         let mut i = 0;
         while i < list.cmds.len() {
-            if matches!(list.cmds[i], Cmd::Clear { .. } | Cmd::Draw { .. }) {
+            let r = if matches!(list.cmds[i], Cmd::Clear { .. } | Cmd::Draw { .. }) {
                 let end = list.cmds[i..]
                     .iter()
                     .position(|c| !matches!(c, Cmd::Clear { .. } | Cmd::Draw { .. }))
                     .map_or(list.cmds.len(), |p| i + p);
-                if let Some(next) = self.render_into_copy_target(&rec, &list.cmds, i, end, vbase)? {
-                    i = next;
+                // Without the frame's vertices no draw can run.
+                let Some(vbase) = vbase else {
+                    i = end;
                     continue;
+                };
+                match self.render_into_copy_target(&rec, &list.cmds, i, end, vbase) {
+                    Ok(Some(next)) => {
+                        i = next;
+                        continue;
+                    }
+                    Ok(None) => {
+                        let r = self.render_segment(&rec, &list.cmds[i..end], vbase);
+                        i = end;
+                        r
+                    }
+                    Err(e) => {
+                        i = end;
+                        Err(e)
+                    }
                 }
-                self.render_segment(&rec, &list.cmds[i..end], vbase)?;
-                i = end;
             } else {
-                self.transfer(&rec, &list.cmds[i])?;
                 i += 1;
+                self.transfer(&rec, &list.cmds[i - 1])
+            };
+            if let Err(e) = r {
+                log::error!("ffvk: {e}");
+                first_error.get_or_insert(e);
             }
         }
         list.reset();
-        Ok(())
+        first_error.map_or(Ok(()), Err)
     }
 
     fn transfer(&mut self, rec: &Recorder, cmd: &Cmd) -> Result<(), RenderError> {
@@ -108,6 +132,7 @@ impl Renderer {
                 self.textures.alloc(&self.device, &mut self.frames, *id, *target, *size)?;
             }
             Cmd::TexUpload { id, face, level, offset, size, data } => {
+                self.textures.ensure(&self.device, &mut self.frames, *id)?;
                 if let Some(tex) = self.textures.get_mut(*id) {
                     let rings = &mut self.rings[slot];
                     textures::upload(
@@ -124,15 +149,19 @@ impl Renderer {
                     )?;
                 }
             }
-            Cmd::CopyTex { id, face, level, offset, src, .. } => self.copy_tex(rec, *id, *face, *level, *offset, *src),
+            Cmd::CopyTex { id, face, level, offset, src, .. } => {
+                self.textures.ensure(&self.device, &mut self.frames, *id)?;
+                self.copy_tex(rec, *id, *face, *level, *offset, *src)
+            }
             Cmd::SetTarget(t) => self.current = *t,
             Cmd::RenderbufferAlloc { id, size, depth } => {
                 let fmt = depth.then(|| self.target.depth_format());
                 self.textures.alloc_renderbuffer(&self.device, &mut self.frames, *id, *size, fmt)?;
             }
             Cmd::GenerateMipmap { id, base, last } => {
+                self.textures.ensure(&self.device, &mut self.frames, *id)?;
                 if let Some(tex) = self.textures.get_mut(*id) {
-                    textures::generate_mipmaps(rec, tex, *base, *last);
+                    textures::generate_mipmaps(rec, tex, *base, *last, &mut self.scratch_barriers);
                 }
             }
             Cmd::DeleteTexture { id } => self.textures.delete(&mut self.frames, *id),
@@ -254,10 +283,11 @@ impl Renderer {
         if level >= dst.desc().levels || w == 0 || h == 0 {
             return;
         }
-        let mut b = Vec::new();
-        from.transition(Range::one(slevel, slayer), Usage::TransferSrc, &mut b);
-        dst.transition(Range::one(level, face), Usage::TransferDst, &mut b);
-        rec.barriers(&b);
+        let b = &mut self.scratch_barriers;
+        b.clear();
+        from.transition(Range::one(slevel, slayer), Usage::TransferSrc, b);
+        dst.transition(Range::one(level, face), Usage::TransferDst, b);
+        rec.barriers(b);
         let at = (offset.0 as i32, offset.1 as i32);
         rec.copy_image(from, slevel, slayer, (src[0], src[1]), dst, level, face, at, (w, h));
     }
@@ -399,6 +429,11 @@ impl Renderer {
         bound.clear();
         barriers.clear();
         let r = self.render_segment_with(rec, cmds, vbase, &mut bound, &mut barriers);
+        if r.is_err() {
+            // A failure before the barriers were recorded leaves the images' tracked layouts
+            // ahead of the command buffer: record them so both agree.
+            rec.barriers(&barriers);
+        }
         self.scratch_bound = bound;
         self.scratch_barriers = barriers;
         r
@@ -559,6 +594,7 @@ impl Renderer {
         u: &BoundUnit,
         barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
     ) -> Result<Option<(vk::ImageView, vk::Sampler)>, RenderError> {
+        self.textures.ensure(&self.device, &mut self.frames, u.id)?;
         let Some(tex) = self.textures.get_mut(u.id) else { return Ok(None) };
         let desc = *tex.image.desc();
         let base = u.levels.base.min(desc.levels - 1);

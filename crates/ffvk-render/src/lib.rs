@@ -172,6 +172,9 @@ impl Backend for Renderer {
 
     fn finish(&mut self, list: &mut CommandList) -> Result<(), BackendError> {
         self.record(list)?;
+        if self.frames.is_recording() {
+            self.stats.submits += 1;
+        }
         self.frames.finish().map_err(RenderError::from)?;
         Ok(())
     }
@@ -183,8 +186,12 @@ impl Backend for Renderer {
 
 impl Drop for Renderer {
     fn drop(&mut self) {
-        // Wait for the GPU before any cached object is destroyed.
-        let _ = self.frames.finish();
+        // Wait for the GPU before any cached object is destroyed. After a device loss (real,
+        // or simulated, where the queue still runs) the frame ring cannot wait: wait on the
+        // device instead, which returns at once when it really is lost.
+        if self.frames.finish().is_err() {
+            let _ = self.device.wait_idle();
+        }
         if let Some((cache, path)) = &self.pipeline_cache {
             match cache.data() {
                 Ok(bytes) => {

@@ -1,7 +1,8 @@
 //! Per-frame streaming buffers (vertices, uniforms, staging texels). Each frame slot owns
 //! its rings; a ring is rewound when its slot starts recording again, i.e. after that
 //! slot's fence was waited on. A ring that runs out grows to the next power of two; the old
-//! buffer is retired through the frame ring, so steady-state frames allocate nothing.
+//! buffer is retired through the frame ring (its contents carried over), so steady-state
+//! frames allocate nothing.
 
 use std::sync::Arc;
 
@@ -32,10 +33,16 @@ impl Ring {
         let end = start + bytes.len() as u64;
         if end > self.buffer.size() {
             let size = end.max(self.buffer.size() * 2).next_power_of_two();
-            let fresh = Buffer::new(device, self.name, size, self.usage, true)?;
+            let mut fresh = Buffer::new(device, self.name, size, self.usage, true)?;
+            // Keep what this frame already pushed at the same offsets: offsets handed out
+            // before the growth (uniform blocks of draws not yet recorded) are read from
+            // whichever buffer is current when their draw is recorded.
+            let kept = self.used as usize;
+            if let (Some(dst), Some(src)) = (fresh.mapped(), self.buffer.mapped_ref()) {
+                dst[..kept].copy_from_slice(&src[..kept]);
+            }
             let old = std::mem::replace(&mut self.buffer, fresh);
             frames.retire(old);
-            self.used = 0;
             return self.push(device, frames, bytes, align);
         }
         if let Some(m) = self.buffer.mapped() {

@@ -24,6 +24,9 @@ pub struct TexImage {
 #[derive(Default)]
 pub struct TextureTable {
     images: HashMap<u64, TexImage>,
+    /// Chains whose allocation failed (out of memory), retried on the texture's next use so
+    /// the GL object, which believes it has storage, gets it once memory is available.
+    failed: HashMap<u64, (TexTarget, (u32, u32))>,
 }
 
 impl TextureTable {
@@ -54,11 +57,30 @@ impl TextureTable {
                 | vk::ImageUsageFlags::TRANSFER_SRC
                 | vk::ImageUsageFlags::COLOR_ATTACHMENT,
         };
-        let image = Image::new(device, "texture", desc)?;
+        let image = match Image::new(device, "texture", desc) {
+            Ok(i) => i,
+            Err(e) => {
+                // The old chain (wrong size now) goes; the new one is owed.
+                if let Some(old) = self.images.remove(&id) {
+                    frames.retire(old.image);
+                }
+                self.failed.insert(id, (target, size));
+                return Err(e);
+            }
+        };
+        self.failed.remove(&id);
         if let Some(old) = self.images.insert(id, TexImage { image, target }) {
             frames.retire(old.image);
         }
         Ok(())
+    }
+
+    /// Retries the allocation of a texture whose chain failed to allocate (no-op otherwise).
+    pub fn ensure(&mut self, device: &Arc<Device>, frames: &mut Frames, id: u64) -> VkResult<()> {
+        match self.failed.get(&id) {
+            Some(&(target, size)) if !self.images.contains_key(&id) => self.alloc(device, frames, id, target, size),
+            _ => Ok(()),
+        }
     }
 
     /// (Re)allocates a renderbuffer (colour RGBA8 or depth) under its backend id.
@@ -98,6 +120,7 @@ impl TextureTable {
 
     /// Frees a deleted texture once in-flight work is done with it.
     pub fn delete(&mut self, frames: &mut Frames, id: u64) {
+        self.failed.remove(&id);
         if let Some(old) = self.images.remove(&id) {
             frames.retire(old.image);
         }
@@ -138,15 +161,21 @@ pub fn upload(
 }
 
 /// Records a GPU mip-chain generation (linear blits, level by level, all faces).
-pub fn generate_mipmaps(rec: &Recorder, tex: &mut TexImage, base: u32, last: u32) {
+pub fn generate_mipmaps(
+    rec: &Recorder,
+    tex: &mut TexImage,
+    base: u32,
+    last: u32,
+    barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
+) {
     let layers = tex.image.desc().layers;
     let last = last.min(tex.image.desc().levels - 1);
     for level in base + 1..=last {
-        let mut barriers = Vec::new();
+        barriers.clear();
         let all = |l| Range { base_level: l, levels: 1, base_layer: 0, layers };
-        tex.image.transition(all(level - 1), Usage::TransferSrc, &mut barriers);
-        tex.image.transition(all(level), Usage::TransferDst, &mut barriers);
-        rec.barriers(&barriers);
+        tex.image.transition(all(level - 1), Usage::TransferSrc, barriers);
+        tex.image.transition(all(level), Usage::TransferDst, barriers);
+        rec.barriers(barriers);
         rec.blit_level(&tex.image, level - 1, level, 0, layers);
     }
 }

@@ -41,8 +41,14 @@ impl Backend {
     }
 
     /// Whether this backend has an implementation of `scene`.
+    /// The floor is scene (a)'s only (its variants compare against scene (a)'s floor run);
+    /// `a-native` is ffvk's own API.
     pub fn supports(self, scene: SceneId) -> bool {
-        self != Backend::Floor || scene == SceneId::A
+        match scene {
+            SceneId::A => true,
+            SceneId::ANative => self == Backend::Ffvk,
+            _ => self != Backend::Floor,
+        }
     }
 }
 
@@ -74,6 +80,48 @@ pub struct Measurement {
     pub ms_per_frame: f64,
     /// The first (cold) frame, for reference: shader and pipeline compiles happen there.
     pub first_frame_ms: f64,
+    /// ffvk only: the renderer's counters per timed frame.
+    pub stats: Option<FrameStats>,
+}
+
+/// `ffvk::Stats` per frame (differences over the timed frames / frames).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct FrameStats {
+    /// GL draws (glEnd etc.) recorded per frame.
+    pub gl_draws: f64,
+    /// Vulkan draws issued per frame, after batching.
+    pub vk_draws: f64,
+    /// Dynamic renderings begun per frame.
+    pub renderings: f64,
+    /// Queue submissions per frame.
+    pub submits: f64,
+    /// glCopyTexImage2D calls turned into render-to-texture per frame.
+    pub elided_copies: f64,
+    /// Pipelines created per frame (0 in steady state).
+    pub pipelines: f64,
+}
+
+impl FrameStats {
+    fn between(a: ffvk::Stats, b: ffvk::Stats, frames: u32) -> FrameStats {
+        let n = frames.max(1) as f64;
+        let d = |x: u64, y: u64| (y - x) as f64 / n;
+        FrameStats {
+            gl_draws: d(a.gl_draws, b.gl_draws),
+            vk_draws: d(a.vk_draws, b.vk_draws),
+            renderings: d(a.renderings, b.renderings),
+            submits: d(a.submits, b.submits),
+            elided_copies: d(a.elided_copies, b.elided_copies),
+            pipelines: d(a.pipelines, b.pipelines),
+        }
+    }
+
+    /// `key=value` words, as the child prints them.
+    pub fn to_words(&self) -> String {
+        format!(
+            "gl_draws={} vk_draws={} renderings={} submits={} elided_copies={} pipelines={}",
+            self.gl_draws, self.vk_draws, self.renderings, self.submits, self.elided_copies, self.pipelines
+        )
+    }
 }
 
 /// Runs `scene` on `backend` in this process: set-up, `warmup` frames, `frames` timed.
@@ -87,23 +135,53 @@ pub fn measure(backend: Backend, scene: SceneId, warmup: u32, frames: u32) -> Re
         }
         let t = Instant::now();
         steady_frames(frame, frames)?;
-        Ok(Measurement { ms_per_frame: t.elapsed().as_secs_f64() * 1e3 / frames.max(1) as f64, first_frame_ms })
+        Ok(Measurement {
+            ms_per_frame: t.elapsed().as_secs_f64() * 1e3 / frames.max(1) as f64,
+            first_frame_ms,
+            stats: None,
+        })
     };
-    if backend == Backend::Floor {
-        if scene != SceneId::A {
-            return Err(format!("no floor for scene {}", scene.letter()));
-        }
-        let mut f = floor::Floor::new(false)?;
-        return timed(&mut || f.frame());
+    if !backend.supports(scene) {
+        return Err(format!("{} has no scene {}", backend.name(), scene.letter()));
     }
-    let mut g = gl_context(backend)?;
-    let mut s = Scene::new(&mut *g, scene);
-    g.finish();
-    timed(&mut || {
-        s.frame(&mut *g);
-        g.finish();
-        Ok(())
-    })
+    match backend {
+        Backend::Floor => {
+            let mut f = floor::Floor::new(false)?;
+            timed(&mut || f.frame())
+        }
+        Backend::Ffvk => {
+            let mut ctx = ffvk_context()?;
+            let mut s = Scene::new(&mut ctx, scene);
+            ctx.finish();
+            let cell = std::cell::RefCell::new(ctx);
+            let before = std::cell::Cell::new(None);
+            let mut n = 0u32;
+            let mut m = timed(&mut || {
+                let mut ctx = cell.borrow_mut();
+                // The counters at the start of the first timed frame.
+                n += 1;
+                if n == warmup.max(1) + 1 {
+                    before.set(Some(ctx.backend().stats()));
+                }
+                s.frame_ffvk(&mut ctx)?;
+                ctx.finish();
+                Ok(())
+            })?;
+            let after = cell.borrow().backend().stats();
+            m.stats = before.get().map(|b| FrameStats::between(b, after, frames));
+            Ok(m)
+        }
+        _ => {
+            let mut g = gl_context(backend)?;
+            let mut s = Scene::new(&mut *g, scene);
+            g.finish();
+            timed(&mut || {
+                s.frame(&mut *g);
+                g.finish();
+                Ok(())
+            })
+        }
+    }
 }
 
 /// The timed frames, in a function of their own so that a profiler can collect just them

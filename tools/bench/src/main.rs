@@ -46,7 +46,7 @@ fn parse_args() -> Result<Args, String> {
                 a.micro_child = Some(Backend::parse(&v).ok_or_else(|| format!("unknown backend {v:?}"))?)
             }
             "-h" | "--help" => {
-                println!("ffvk-bench [--reps 5] [--frames 20] [--scenes a,b,c,d,e] [--micro 1000000]");
+                println!("ffvk-bench [--reps 5] [--frames 20] [--scenes a,a-native,a-fbo,b,c,d,e] [--micro 1000000]");
                 std::process::exit(0);
             }
             _ => return Err(format!("unknown argument {flag:?}")),
@@ -67,7 +67,8 @@ fn run_child(args: &[String]) -> Result<String, String> {
 fn child(backend: Backend, scenes: &[SceneId], frames: u32) -> Result<(), String> {
     let scene = *scenes.first().ok_or("no scene")?;
     let m = measure(backend, scene, WARMUP, frames)?;
-    println!("RESULT {} {}", m.ms_per_frame, m.first_frame_ms);
+    let stats = m.stats.map(|s| s.to_words()).unwrap_or_default();
+    println!("RESULT {} {} {stats}", m.ms_per_frame, m.first_frame_ms);
     Ok(())
 }
 
@@ -124,6 +125,7 @@ fn parent(args: &Args) -> Result<(), String> {
     // times[scene][backend][rep]
     let mut times = vec![vec![vec![f64::NAN; args.reps as usize]; backends.len()]; args.scenes.len()];
     let mut firsts = times.clone();
+    let mut stats: Vec<String> = vec![String::new(); args.scenes.len()];
     for rep in 0..args.reps as usize {
         for (si, &scene) in args.scenes.iter().enumerate() {
             for (bi, &b) in backends.iter().enumerate() {
@@ -141,8 +143,13 @@ fn parent(args: &Args) -> Result<(), String> {
                 match run_child(&a) {
                     Ok(line) => {
                         let mut f = line.split_whitespace().map(|x| x.parse::<f64>().unwrap_or(f64::NAN));
+                        let mut words = line.split_whitespace();
                         times[si][bi][rep] = f.next().unwrap_or(f64::NAN);
                         firsts[si][bi][rep] = f.next().unwrap_or(f64::NAN);
+                        let rest: Vec<&str> = words.by_ref().skip(2).collect();
+                        if !rest.is_empty() {
+                            stats[si] = rest.join(" ");
+                        }
                         eprintln!(
                             "rep {rep} scene {} {:>8}: {:.2} ms/frame",
                             scene.letter(),
@@ -164,18 +171,33 @@ fn parent(args: &Args) -> Result<(), String> {
         args.frames
     );
     println!(
-        "scene | {:>8} {:>8} {:>8} {:>8} | ffvk/zink ffvk/llvmpipe ffvk/floor | ffvk first frame ms | what",
+        "scene    | {:>8} {:>8} {:>8} {:>8} | ffvk/zink ffvk/llvmpipe ffvk/floor | ffvk first frame ms | what",
         "ffvk", "llvmpipe", "zink", "floor"
     );
+    let a_index = args.scenes.iter().position(|&s| s == SceneId::A);
     for (si, &scene) in args.scenes.iter().enumerate() {
-        let t = &times[si];
+        // Scene (a)'s variants compare with scene (a)'s runs (same rep) where a backend has
+        // no such variant: the floor always, zink and llvmpipe for a-native (their
+        // literal path).
+        let mut t = times[si].clone();
+        let mut borrowed = String::new();
+        if scene.is_a() && scene != SceneId::A {
+            if let Some(ai) = a_index {
+                for (bi, b) in backends.iter().enumerate() {
+                    if !b.supports(scene) {
+                        t[bi] = times[ai][bi].clone();
+                        borrowed += &format!(" [{} = scene a's]", b.name());
+                    }
+                }
+            }
+        }
         let med: Vec<f64> = t.iter().map(|r| median(r)).collect();
         let ratio = |other: usize| {
             let r: Vec<f64> = (0..args.reps as usize).map(|k| t[0][k] / t[other][k]).collect();
             median(&r)
         };
         println!(
-            "{}     | {} {} {} {} | {:>9} {:>13} {:>10} | {:>8.1} | {}",
+            "{:<8} | {} {} {} {} | {:>9} {:>13} {:>10} | {:>8.1} | {}{borrowed}",
             scene.letter(),
             fmt_ms(med[0]),
             fmt_ms(med[1]),
@@ -187,6 +209,11 @@ fn parent(args: &Args) -> Result<(), String> {
             median(&firsts[si][0]),
             scene.describe()
         );
+    }
+    for (si, &scene) in args.scenes.iter().enumerate() {
+        if !stats[si].is_empty() {
+            println!("ffvk counters per frame, scene {}: {}", scene.letter(), stats[si]);
+        }
     }
     if args.micro > 0 {
         let mut line =

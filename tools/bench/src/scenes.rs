@@ -30,26 +30,40 @@ pub enum SceneId {
     D,
     /// Redundant and real state changes between small draws.
     E,
+    /// Scene (a) with the six faces captured by ffvk's layered rendering
+    /// (`begin_cube_capture`/`end_cube_capture`), ffvk only.
+    ANative,
+    /// Scene (a) with the six faces rendered through a framebuffer object
+    /// (`glFramebufferTexture2D` per face), the direct path every GL has.
+    AFbo,
 }
 
 impl SceneId {
     /// All scenes, in order.
-    pub const ALL: [SceneId; 5] = [SceneId::A, SceneId::B, SceneId::C, SceneId::D, SceneId::E];
+    pub const ALL: [SceneId; 7] =
+        [SceneId::A, SceneId::ANative, SceneId::AFbo, SceneId::B, SceneId::C, SceneId::D, SceneId::E];
 
-    /// The scene's letter.
-    pub fn letter(self) -> char {
+    /// The scene's name on the command line and in the table.
+    pub fn letter(self) -> &'static str {
         match self {
-            SceneId::A => 'a',
-            SceneId::B => 'b',
-            SceneId::C => 'c',
-            SceneId::D => 'd',
-            SceneId::E => 'e',
+            SceneId::A => "a",
+            SceneId::B => "b",
+            SceneId::C => "c",
+            SceneId::D => "d",
+            SceneId::E => "e",
+            SceneId::ANative => "a-native",
+            SceneId::AFbo => "a-fbo",
         }
     }
 
-    /// Parses a letter.
+    /// Parses a name.
     pub fn parse(s: &str) -> Option<SceneId> {
-        SceneId::ALL.into_iter().find(|id| s.len() == 1 && s.starts_with(id.letter()))
+        SceneId::ALL.into_iter().find(|id| s == id.letter())
+    }
+
+    /// Whether this is one of scene (a)'s variants (same picture, same floor).
+    pub fn is_a(self) -> bool {
+        matches!(self, SceneId::A | SceneId::ANative | SceneId::AFbo)
     }
 
     /// A few words on what the scene measures.
@@ -60,6 +74,8 @@ impl SceneId {
             SceneId::C => "full-screen trilinear minification, 2048^2 mip-mapped plane",
             SceneId::D => "glGenerateMipmap 2048^2 per frame",
             SceneId::E => "2,000 small draws with redundant + real texgen/filter/env changes",
+            SceneId::ANative => "(a) with ffvk's layered capture: 1 clear + env instanced x6 into the cube",
+            SceneId::AFbo => "(a) through an FBO: 6x(FramebufferTexture2D face, clear, env) + pass 7",
         }
     }
 }
@@ -68,16 +84,24 @@ impl SceneId {
 pub struct Scene {
     id: SceneId,
     tex: u32,
+    fbo: u32,
     frame_no: u32,
 }
 
 impl Scene {
     /// Sets up `id` on `g` (a `W`×`H` framebuffer): textures, lights, fixed state.
     pub fn new(g: &mut dyn Gl, id: SceneId) -> Scene {
+        let mut fbo = 0;
         let tex = match id {
             SceneId::A => {
                 let t = g.gen_textures(1)[0];
                 g.bind_texture(gl::TEXTURE_CUBE_MAP, t);
+                t
+            }
+            SceneId::ANative => cube_texture(g, CM_SIZE),
+            SceneId::AFbo => {
+                let t = cube_texture(g, CM_SIZE);
+                fbo = cube_fbo(g, CM_SIZE);
                 t
             }
             SceneId::B => setup_b(g),
@@ -85,7 +109,7 @@ impl Scene {
             SceneId::D => setup_d(g),
             SceneId::E => setup_e(g),
         };
-        Scene { id, tex, frame_no: 0 }
+        Scene { id, tex, fbo, frame_no: 0 }
     }
 
     /// The scene's id.
@@ -93,10 +117,30 @@ impl Scene {
         self.id
     }
 
-    /// Renders one frame (without the closing `finish()`).
+    /// The scene's main texture (scene (a)'s variants: the cube map).
+    pub fn texture(&self) -> u32 {
+        self.tex
+    }
+
+    /// Renders one frame on ffvk (without the closing `finish()`), every scene included.
+    pub fn frame_ffvk(&mut self, ctx: &mut ffvk::Context) -> Result<(), String> {
+        if self.id == SceneId::ANative {
+            native_cube_frame(ctx, self.tex)?;
+            self.frame_no = self.frame_no.wrapping_add(1);
+            Ok(())
+        } else {
+            self.frame(ctx);
+            Ok(())
+        }
+    }
+
+    /// Renders one frame (without the closing `finish()`). `ANative` needs ffvk: use
+    /// [`native_cube_frame`] there; through `dyn Gl` it is refused.
     pub fn frame(&mut self, g: &mut dyn Gl) {
         match self.id {
             SceneId::A => dynamic_cube_frame(g, CM_SIZE),
+            SceneId::AFbo => fbo_cube_frame(g, CM_SIZE, self.fbo, self.tex),
+            SceneId::ANative => panic!("scene a-native runs on ffvk::Context only (native_cube_frame)"),
             SceneId::B => frame_b(g),
             SceneId::C => frame_c(g),
             SceneId::D => frame_d(g, self.tex),
@@ -194,7 +238,79 @@ pub fn dynamic_cube_frame(g: &mut dyn Gl, cm: i32) {
         environment(g);
         g.copy_tex_image_2d(face, 0, gl::RGB, 0, 0, cm, cm, 0);
     }
-    // 7th pass: the mirror sphere from the viewpoint.
+    mirror_pass(g);
+}
+
+/// A cube map with six `cm`² RGB faces (no data), bound; for the variants that render
+/// into it instead of copying.
+pub fn cube_texture(g: &mut dyn Gl, cm: i32) -> u32 {
+    let t = g.gen_textures(1)[0];
+    g.bind_texture(gl::TEXTURE_CUBE_MAP, t);
+    for f in 0..6 {
+        g.tex_image_2d(
+            gl::TEXTURE_CUBE_MAP_POSITIVE_X + f,
+            0,
+            gl::RGB as i32,
+            cm,
+            cm,
+            0,
+            gl::RGB,
+            gl::UNSIGNED_BYTE,
+            None,
+        );
+    }
+    t
+}
+
+/// A framebuffer object with a `cm`² depth renderbuffer (colour attached per face); leaves
+/// framebuffer 0 bound.
+pub fn cube_fbo(g: &mut dyn Gl, cm: i32) -> u32 {
+    let fbo = g.gen_framebuffers(1)[0];
+    let rb = g.gen_renderbuffers(1)[0];
+    g.bind_renderbuffer(gl::RENDERBUFFER, rb);
+    g.renderbuffer_storage(gl::RENDERBUFFER, gl::DEPTH_COMPONENT24, cm, cm);
+    g.bind_framebuffer(gl::FRAMEBUFFER, fbo);
+    g.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::DEPTH_ATTACHMENT, gl::RENDERBUFFER, rb);
+    g.bind_framebuffer(gl::FRAMEBUFFER, 0);
+    fbo
+}
+
+/// Scene (a) through a framebuffer object: each face attached in turn, cleared and drawn.
+pub fn fbo_cube_frame(g: &mut dyn Gl, cm: i32, fbo: u32, tex: u32) {
+    g.enable(gl::DEPTH_TEST);
+    g.bind_framebuffer(gl::FRAMEBUFFER, fbo);
+    for (dir, up, face) in CUBE_CAMERAS {
+        g.framebuffer_texture_2d(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, face, tex, 0);
+        g.clear_color(0.3, 0.3, 0.35, 1.0);
+        g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+        g.viewport(0, 0, cm, cm);
+        g.matrix_mode(gl::PROJECTION);
+        g.load_identity();
+        g.glu_perspective(90.0, 1.0, 0.1, 20.0);
+        g.matrix_mode(gl::MODELVIEW);
+        g.load_identity();
+        g.glu_look_at(0.0, 0.0, 0.0, dir[0], dir[1], dir[2], up[0], up[1], up[2]);
+        environment(g);
+    }
+    g.bind_framebuffer(gl::FRAMEBUFFER, 0);
+    mirror_pass(g);
+}
+
+/// Scene (a) with ffvk's layered capture: one clear and one environment, rendered into
+/// all six faces at once (instanced ×6, `gl_Layer`).
+pub fn native_cube_frame(ctx: &mut ffvk::Context, tex: u32) -> Result<(), String> {
+    ctx.enable(gl::DEPTH_TEST);
+    ctx.clear_color(0.3, 0.3, 0.35, 1.0);
+    ctx.begin_cube_capture(tex, 0, [0.0, 0.0, 0.0], 0.1, 20.0).map_err(|e| e.to_string())?;
+    ctx.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+    environment(ctx);
+    ctx.end_cube_capture();
+    mirror_pass(ctx);
+    Ok(())
+}
+
+/// The 7th pass: the environment and the mirror sphere from the viewpoint, 1024×768.
+pub fn mirror_pass(g: &mut dyn Gl) {
     g.clear_color(0.0, 0.0, 0.0, 1.0);
     g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
     g.viewport(0, 0, W as i32, H as i32);

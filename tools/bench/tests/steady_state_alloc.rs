@@ -70,7 +70,7 @@ static GLOBAL: Counting = Counting;
 fn per_frame(g: &mut ffvk::Context, scene: SceneId, warmup: u32, frames: u32) -> Vec<(usize, usize)> {
     let mut s = Scene::new(g, scene);
     for _ in 0..warmup {
-        s.frame(g);
+        s.frame_ffvk(g).expect("frame");
         g.finish();
     }
     let bt = std::env::var("FFVK_BENCH_ALLOC_BT").ok().and_then(|v| v.parse().ok()).unwrap_or(0);
@@ -80,7 +80,7 @@ fn per_frame(g: &mut ffvk::Context, scene: SceneId, warmup: u32, frames: u32) ->
         ALLOCS.store(0, Ordering::Relaxed);
         BYTES.store(0, Ordering::Relaxed);
         COUNTING.with(|c| c.set(true));
-        s.frame(g);
+        s.frame_ffvk(g).expect("frame");
         g.finish();
         COUNTING.with(|c| c.set(false));
         out.push((ALLOCS.load(Ordering::Relaxed), BYTES.load(Ordering::Relaxed)));
@@ -89,13 +89,25 @@ fn per_frame(g: &mut ffvk::Context, scene: SceneId, warmup: u32, frames: u32) ->
     out
 }
 
+/// The target: scene (a) in all three forms and scene (b) allocate nothing per frame.
 #[test]
 fn steady_state_frames_allocate_nothing() {
+    check(&[SceneId::A, SceneId::ANative, SceneId::AFbo, SceneId::B]);
+}
+
+/// Every scene. Fails today on (c) 1, (d) 12 and (e) ~976 allocations per frame (see
+/// docs/PERFORMANCE.md); `cargo test -p ffvk-bench --test steady_state_alloc -- --ignored`.
+#[test]
+fn every_scene_allocates_nothing() {
+    check(&SceneId::ALL);
+}
+
+fn check(scenes: &[SceneId]) {
     let mut report = Vec::new();
-    // FFVK_BENCH_ALLOC_SCENES=a restricts the scenes (to aim the backtraces).
+    // FFVK_BENCH_ALLOC_SCENES=a,a-native restricts the scenes (to aim the backtraces).
     let only = std::env::var("FFVK_BENCH_ALLOC_SCENES").unwrap_or_default();
-    for scene in [SceneId::B, SceneId::A] {
-        if !only.is_empty() && !only.contains(scene.letter()) {
+    for &scene in scenes {
+        if !only.is_empty() && !only.split(',').any(|o| o == scene.letter()) {
             continue;
         }
         let mut g = ffvk_bench::ffvk_context().expect("ffvk context");
