@@ -25,41 +25,32 @@ void light_side(int side, vec4 eye, vec3 n, vec4 vcol, out vec4 color, out vec4 
 #else
     vec3 to_eye = vec3(0.0, 0.0, 1.0);
 #endif
-    for (int i = 0; i < 8; i++) {
-        if (((LIGHT_MASK >> i) & 1) == 0) continue;
-        vec4 lp = u.light_position[i];
-        vec3 vp;
-        float att = 1.0;
-        if (lp.w != 0.0) {
-            vec3 d = lp.xyz / lp.w - eye.xyz / eye.w;
-            float dist = length(d);
-            vp = d / dist;
-            vec3 k = u.light_atten[i].xyz;
-            att = 1.0 / (k.x + k.y * dist + k.z * dist * dist);
-        } else {
-            vp = normalize(lp.xyz);
-        }
-        float spot = 1.0;
-        if (u.light_spot[i].w > -1.5) {
-            float sd = dot(-vp, normalize(u.light_spot[i].xyz));
-            spot = sd >= u.light_spot[i].w ? pow(max(sd, 0.0), u.light_atten[i].w) : 0.0;
-        }
-        float ndl = max(dot(n, vp), 0.0);
-        vec3 term = ambient.rgb * u.light_ambient[i].rgb + ndl * diffuse.rgb * u.light_diffuse[i].rgb;
-        vec3 spec_term = vec3(0.0);
-        if (ndl > 0.0) {
-            vec3 h = normalize(vp + to_eye);
-            float ndh = max(dot(n, h), 0.0);
-            float f = shininess == 0.0 ? 1.0 : pow(ndh, shininess);
-            spec_term = f * specular.rgb * u.light_specular[i].rgb;
-        }
-#if SEPARATE_SPECULAR
-        c += att * spot * term;
-        s += att * spot * spec_term;
-#else
-        c += att * spot * (term + spec_term);
-#endif
-    }
+    // One block per enabled light, specialised by the key (positional, spot, specular):
+    // llvmpipe runs every branch of a generic loop on every lane.
+#define LI 0
+#include "light_one.glsl"
+#undef LI
+#define LI 1
+#include "light_one.glsl"
+#undef LI
+#define LI 2
+#include "light_one.glsl"
+#undef LI
+#define LI 3
+#include "light_one.glsl"
+#undef LI
+#define LI 4
+#include "light_one.glsl"
+#undef LI
+#define LI 5
+#include "light_one.glsl"
+#undef LI
+#define LI 6
+#include "light_one.glsl"
+#undef LI
+#define LI 7
+#include "light_one.glsl"
+#undef LI
     color = vec4(clamp(c, 0.0, 1.0), clamp(diffuse.a, 0.0, 1.0));
     spec = vec4(clamp(s, 0.0, 1.0), 0.0);
 }

@@ -119,8 +119,18 @@ pub fn shader_key(s: &DrawState, prim: Prim) -> ShaderKey {
     }
     let l = &s.lighting;
     let (cm, cmf) = color_material(l.color_material);
+    let u = &s.uniforms;
+    let bits = |f: &dyn Fn(usize) -> bool| {
+        (0..8).fold(0u8, |m, i| if l.mask & (1 << i) != 0 && f(i) { m | 1 << i } else { m })
+    };
+    let nonzero = |c: [f32; 4]| c[..3].iter().any(|&v| v != 0.0);
+    let light_spec = (0..8).any(|i| l.mask & (1 << i) != 0 && nonzero(u.light_specular[i]));
+    let mat_spec = nonzero(u.mat_specular[0]) || nonzero(u.mat_specular[1]) || cm == 3;
     k.light = if l.enabled {
         LightKey {
+            positional: bits(&|i| u.light_position[i][3] != 0.0),
+            spot: bits(&|i| u.light_spot[i][3] > -1.5),
+            specular: light_spec && mat_spec,
             enabled: true,
             lights: l.mask,
             two_side: l.two_side,

@@ -16,6 +16,7 @@ const SOURCES: &[(&str, &str)] = &[
     ("texgen_unit.glsl", include_str!("../../../glsl/texgen_unit.glsl")),
     ("texenv_unit.glsl", include_str!("../../../glsl/texenv_unit.glsl")),
     ("lighting.glsl", include_str!("../../../glsl/lighting.glsl")),
+    ("light_one.glsl", include_str!("../../../glsl/light_one.glsl")),
 ];
 
 /// Shader stage.

@@ -111,6 +111,12 @@ pub struct LightKey {
     pub color_material: u8,
     /// Which faces colour material applies to: 1 front, 2 back, 3 both.
     pub color_material_faces: u8,
+    /// Bit i = light i is positional (w ≠ 0): distance attenuation is computed.
+    pub positional: u8,
+    /// Bit i = light i is a spot light (cutoff ≠ 180°).
+    pub spot: u8,
+    /// Some light and material specular colour is non-zero (else the specular term is skipped).
+    pub specular: bool,
 }
 
 /// Everything that selects a generated program.
@@ -190,6 +196,9 @@ impl ShaderKey {
         def("SEPARATE_SPECULAR".into(), l.separate_specular as u32);
         def("COLOR_MATERIAL".into(), l.color_material as u32);
         def("COLOR_MATERIAL_FACES".into(), l.color_material_faces as u32);
+        def("POSITIONAL_MASK".into(), l.positional as u32);
+        def("SPOT_MASK".into(), l.spot as u32);
+        def("SPECULAR".into(), l.specular as u32);
         def("NORMALIZE".into(), self.normalize as u32);
         def("RESCALE_NORMAL".into(), self.rescale_normal as u32);
         def("ALPHA_FUNC".into(), self.alpha_func as u32);
