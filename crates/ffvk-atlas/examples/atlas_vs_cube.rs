@@ -15,8 +15,11 @@ const H: u32 = 400;
 const RES: u32 = 512;
 const CHECKS: u32 = 16;
 
-/// A torus (major radius 0.75, minor 0.32): positions, per-vertex normals, triangles.
-fn torus(rings: u32, sides: u32) -> (Vec<[f64; 3]>, Vec<[f64; 3]>, Vec<[u32; 3]>) {
+/// Positions, per-vertex normals, triangles.
+type IndexedMesh = (Vec<[f64; 3]>, Vec<[f64; 3]>, Vec<[u32; 3]>);
+
+/// A torus (major radius 0.75, minor 0.32).
+fn torus(rings: u32, sides: u32) -> IndexedMesh {
     let (mut p, mut n, mut t) = (Vec::new(), Vec::new(), Vec::new());
     // No duplicated seam vertices: the atlas must cut the torus itself.
     for i in 0..rings {
@@ -42,7 +45,7 @@ fn checker(n: u32, checks: u32) -> Vec<u8> {
     let cell = n / checks;
     (0..n * n)
         .flat_map(
-            |i| if ((i % n) / cell + (i / n) / cell) % 2 == 0 { [235u8, 235, 225, 255] } else { [50, 90, 170, 255] },
+            |i| if ((i % n) / cell + (i / n) / cell) & 1 == 0 { [235u8, 235, 225, 255] } else { [50, 90, 170, 255] },
         )
         .collect()
 }
