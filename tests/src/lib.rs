@@ -161,3 +161,23 @@ pub fn assert_color(what: &str, got: [u8; 4], want: [u8; 4], tol: u8) {
     let ok = (0..4).all(|c| got[c].abs_diff(want[c]) <= tol);
     assert!(ok, "{what}: got {got:?}, want {want:?} (±{tol})");
 }
+
+/// A UV sphere of radius `r` with normals, drawn as legacy code draws it (one quad strip
+/// per stack); shared by the scenes of several test files.
+pub fn sphere(g: &mut dyn Gl, r: f32, slices: u32, stacks: u32) {
+    use ffvk::gl;
+    use std::f32::consts::PI;
+    for i in 0..stacks {
+        let (t0, t1) = (PI * i as f32 / stacks as f32, PI * (i + 1) as f32 / stacks as f32);
+        g.begin(gl::QUAD_STRIP);
+        for j in 0..=slices {
+            let p = 2.0 * PI * j as f32 / slices as f32;
+            for t in [t0, t1] {
+                let (x, y, z) = (t.sin() * p.cos(), t.cos(), t.sin() * p.sin());
+                g.normal3f(x, y, z);
+                g.vertex3f(r * x, r * y, r * z);
+            }
+        }
+        g.end();
+    }
+}

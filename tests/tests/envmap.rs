@@ -7,24 +7,6 @@ use ffvk_tests::*;
 const W: u32 = 128;
 const H: u32 = 128;
 
-/// A UV sphere of radius `r` with normals, as legacy code draws it (quad strips).
-fn sphere(g: &mut dyn Gl, r: f32, slices: u32, stacks: u32) {
-    use std::f32::consts::PI;
-    for i in 0..stacks {
-        let (t0, t1) = (PI * i as f32 / stacks as f32, PI * (i + 1) as f32 / stacks as f32);
-        g.begin(gl::QUAD_STRIP);
-        for j in 0..=slices {
-            let p = 2.0 * PI * j as f32 / slices as f32;
-            for t in [t0, t1] {
-                let (x, y, z) = (t.sin() * p.cos(), t.cos(), t.sin() * p.sin());
-                g.normal3f(x, y, z);
-                g.vertex3f(r * x, r * y, r * z);
-            }
-        }
-        g.end();
-    }
-}
-
 fn ortho_sphere_view(g: &mut dyn Gl) {
     g.clear_color(0.1, 0.1, 0.1, 1.0);
     g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
@@ -350,34 +332,7 @@ fn dynamic_cube_scene(g: &mut dyn Gl, cm: i32) {
         g.copy_tex_image_2d(face, 0, gl::RGB, 0, 0, cm, cm, 0);
     }
     // 7th pass: the mirror sphere from the viewpoint.
-    g.clear_color(0.0, 0.0, 0.0, 1.0);
-    g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
-    g.viewport(0, 0, W as i32, H as i32);
-    g.matrix_mode(gl::PROJECTION);
-    g.load_identity();
-    g.glu_perspective(50.0, 1.0, 0.5, 30.0);
-    g.matrix_mode(gl::MODELVIEW);
-    g.load_identity();
-    g.glu_look_at(0.0, 1.0, 7.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
-    environment(g);
-    g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
-    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_S, gl::CLAMP as i32);
-    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_T, gl::CLAMP as i32);
-    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
-    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
-    for c in [gl::S, gl::T, gl::R] {
-        g.tex_gen_i(c, gl::TEXTURE_GEN_MODE, gl::REFLECTION_MAP as i32);
-    }
-    g.enable(gl::TEXTURE_GEN_S);
-    g.enable(gl::TEXTURE_GEN_T);
-    g.enable(gl::TEXTURE_GEN_R);
-    g.enable(gl::TEXTURE_CUBE_MAP);
-    g.color3f(1.0, 1.0, 1.0);
-    sphere(g, 1.8, 48, 24);
-    g.disable(gl::TEXTURE_GEN_S);
-    g.disable(gl::TEXTURE_GEN_T);
-    g.disable(gl::TEXTURE_GEN_R);
-    g.disable(gl::TEXTURE_CUBE_MAP);
+    mirror_pass(g, tex);
 }
 
 #[test]
@@ -507,29 +462,7 @@ fn dynamic_cube_scene_fbo(g: &mut dyn Gl, cm: i32) {
         environment(g);
     }
     g.bind_framebuffer(gl::FRAMEBUFFER, 0);
-    g.clear_color(0.0, 0.0, 0.0, 1.0);
-    g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
-    g.viewport(0, 0, W as i32, H as i32);
-    g.matrix_mode(gl::PROJECTION);
-    g.load_identity();
-    g.glu_perspective(50.0, 1.0, 0.5, 30.0);
-    g.matrix_mode(gl::MODELVIEW);
-    g.load_identity();
-    g.glu_look_at(0.0, 1.0, 7.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
-    environment(g);
-    g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
-    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_S, gl::CLAMP as i32);
-    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_T, gl::CLAMP as i32);
-    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
-    for c in [gl::S, gl::T, gl::R] {
-        g.tex_gen_i(c, gl::TEXTURE_GEN_MODE, gl::REFLECTION_MAP as i32);
-    }
-    g.enable(gl::TEXTURE_GEN_S);
-    g.enable(gl::TEXTURE_GEN_T);
-    g.enable(gl::TEXTURE_GEN_R);
-    g.enable(gl::TEXTURE_CUBE_MAP);
-    g.color3f(1.0, 1.0, 1.0);
-    sphere(g, 1.8, 48, 24);
+    mirror_pass(g, tex);
     g.delete_framebuffers(&[fbo]);
     g.delete_renderbuffers(&[rb]);
 }
@@ -583,7 +516,7 @@ fn render_to_a_2d_texture_then_sample_it() {
     judge("render_to_texture_2d", 64, 64, Tolerance::DEFAULT, &scene);
 }
 
-/// The 7th pass alone, sampling `tex` (shared by the three capture paths).
+/// The slides' 7th pass, sampling `tex` (shared by the copy, direct and layered paths).
 fn mirror_pass(g: &mut dyn Gl, tex: u32) {
     g.bind_texture(gl::TEXTURE_CUBE_MAP, tex);
     g.clear_color(0.0, 0.0, 0.0, 1.0);
@@ -597,8 +530,10 @@ fn mirror_pass(g: &mut dyn Gl, tex: u32) {
     g.glu_look_at(0.0, 1.0, 7.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
     environment(g);
     g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
-    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_S, gl::CLAMP as i32);
+    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_T, gl::CLAMP as i32);
     g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
+    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
     for c in [gl::S, gl::T, gl::R] {
         g.tex_gen_i(c, gl::TEXTURE_GEN_MODE, gl::REFLECTION_MAP as i32);
     }
@@ -608,6 +543,10 @@ fn mirror_pass(g: &mut dyn Gl, tex: u32) {
     g.enable(gl::TEXTURE_CUBE_MAP);
     g.color3f(1.0, 1.0, 1.0);
     sphere(g, 1.8, 48, 24);
+    g.disable(gl::TEXTURE_GEN_S);
+    g.disable(gl::TEXTURE_GEN_T);
+    g.disable(gl::TEXTURE_GEN_R);
+    g.disable(gl::TEXTURE_CUBE_MAP);
 }
 
 #[test]

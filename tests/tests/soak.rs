@@ -25,23 +25,6 @@ const WARM_UP: u32 = 50;
 /// Largest tolerated RSS growth after warm-up.
 const MAX_RSS_GROWTH: u64 = 2 << 20;
 
-fn sphere(g: &mut dyn Gl, r: f32, slices: u32, stacks: u32) {
-    use std::f32::consts::PI;
-    for i in 0..stacks {
-        let (t0, t1) = (PI * i as f32 / stacks as f32, PI * (i + 1) as f32 / stacks as f32);
-        g.begin(gl::QUAD_STRIP);
-        for j in 0..=slices {
-            let p = 2.0 * PI * j as f32 / slices as f32;
-            for t in [t0, t1] {
-                let (x, y, z) = (t.sin() * p.cos(), t.cos(), t.sin() * p.sin());
-                g.normal3f(x, y, z);
-                g.vertex3f(r * x, r * y, r * z);
-            }
-        }
-        g.end();
-    }
-}
-
 /// The six coloured cubes around the origin (as in envmap.rs); `spin` turns them so every
 /// frame's captures differ.
 fn environment(g: &mut dyn Gl, spin: f32) {
