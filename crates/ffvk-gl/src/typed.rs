@@ -226,106 +226,77 @@ impl StrCoord {
     }
 }
 
-/// One of the eight fixed-function lights, `GL_LIGHT0 + index` (constructed checked, so
-/// an out-of-range light cannot exist).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct LightId(u8);
+/// Declares a checked index newtype over `BASE + index` for `index < COUNT` (lights, units).
+macro_rules! indexed_enum {
+    ($(#[$doc:meta])* $name:ident, $count:expr, $base:expr, $base_name:literal) => {
+        $(#[$doc])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        pub struct $name(u8);
 
-impl LightId {
-    /// Every light, GL_LIGHT0 first.
-    pub const ALL: [Self; LIGHTS] = {
-        let mut all = [Self(0); LIGHTS];
-        let mut i = 0;
-        while i < LIGHTS {
-            all[i] = Self(i as u8);
-            i += 1;
+        impl $name {
+            #[doc = concat!("Every value, ", $base_name, " first.")]
+            pub const ALL: [Self; $count] = {
+                let mut all = [Self(0); $count];
+                let mut i = 0;
+                while i < $count {
+                    all[i] = Self(i as u8);
+                    i += 1;
+                }
+                all
+            };
+
+            /// The value for `index`; None unless `index` is in range.
+            pub const fn new(index: u8) -> Option<Self> {
+                if (index as usize) < $count {
+                    Some(Self(index))
+                } else {
+                    None
+                }
+            }
+
+            /// The index.
+            pub const fn index(self) -> u8 {
+                self.0
+            }
+
+            #[doc = concat!("The GL enum value (", $base_name, " + index).")]
+            pub const fn gl(self) -> GLenum {
+                $base + self.0 as GLenum
+            }
         }
-        all
+
+        impl TryFrom<GLenum> for $name {
+            type Error = UnknownEnum;
+
+            fn try_from(value: GLenum) -> Result<Self, UnknownEnum> {
+                value.checked_sub($base).and_then(|i| u8::try_from(i).ok()).and_then(Self::new).ok_or(UnknownEnum(value))
+            }
+        }
+
+        impl From<$name> for GLenum {
+            fn from(value: $name) -> GLenum {
+                value.gl()
+            }
+        }
     };
-
-    /// Light `index`; None unless `index < 8`.
-    pub const fn new(index: u8) -> Option<Self> {
-        if (index as usize) < LIGHTS {
-            Some(Self(index))
-        } else {
-            None
-        }
-    }
-
-    /// The light's index (0..8).
-    pub const fn index(self) -> u8 {
-        self.0
-    }
-
-    /// The GL enum value (`GL_LIGHT0 + index`).
-    pub const fn gl(self) -> GLenum {
-        gl::LIGHT0 + self.0 as GLenum
-    }
 }
 
-impl TryFrom<GLenum> for LightId {
-    type Error = UnknownEnum;
+indexed_enum!(
+    /// One of the eight fixed-function lights, `GL_LIGHT0 + index` (constructed checked, so
+    /// an out-of-range light cannot exist).
+    LightId,
+    LIGHTS,
+    gl::LIGHT0,
+    "GL_LIGHT0"
+);
 
-    fn try_from(value: GLenum) -> Result<Self, UnknownEnum> {
-        value.checked_sub(gl::LIGHT0).and_then(|i| u8::try_from(i).ok()).and_then(Self::new).ok_or(UnknownEnum(value))
-    }
-}
-
-impl From<LightId> for GLenum {
-    fn from(value: LightId) -> GLenum {
-        value.gl()
-    }
-}
-
-/// One of ffvk's four texture units, `GL_TEXTURE0 + index` (constructed checked).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct TextureUnit(u8);
-
-impl TextureUnit {
-    /// Every unit, GL_TEXTURE0 first.
-    pub const ALL: [Self; UNITS] = {
-        let mut all = [Self(0); UNITS];
-        let mut i = 0;
-        while i < UNITS {
-            all[i] = Self(i as u8);
-            i += 1;
-        }
-        all
-    };
-
-    /// Unit `index`; None unless `index < 4` (ffvk's MAX_TEXTURE_UNITS).
-    pub const fn new(index: u8) -> Option<Self> {
-        if (index as usize) < UNITS {
-            Some(Self(index))
-        } else {
-            None
-        }
-    }
-
-    /// The unit's index (0..4).
-    pub const fn index(self) -> u8 {
-        self.0
-    }
-
-    /// The GL enum value (`GL_TEXTURE0 + index`).
-    pub const fn gl(self) -> GLenum {
-        gl::TEXTURE0 + self.0 as GLenum
-    }
-}
-
-impl TryFrom<GLenum> for TextureUnit {
-    type Error = UnknownEnum;
-
-    fn try_from(value: GLenum) -> Result<Self, UnknownEnum> {
-        value.checked_sub(gl::TEXTURE0).and_then(|i| u8::try_from(i).ok()).and_then(Self::new).ok_or(UnknownEnum(value))
-    }
-}
-
-impl From<TextureUnit> for GLenum {
-    fn from(value: TextureUnit) -> GLenum {
-        value.gl()
-    }
-}
+indexed_enum!(
+    /// One of ffvk's four texture units, `GL_TEXTURE0 + index` (constructed checked).
+    TextureUnit,
+    UNITS,
+    gl::TEXTURE0,
+    "GL_TEXTURE0"
+);
 
 /// A glEnable/glDisable capability ffvk implements or accepts as a no-op.
 ///
