@@ -4,7 +4,7 @@
 //! ffvk and on real GL alike. Runners: [`headless`] (scripted frames, screenshots, the
 //! [`contact`] sheet) and, with the `window` feature, `window` (winit + a Vulkan swapchain).
 #![warn(missing_docs)]
-#![deny(unsafe_code)]
+#![forbid(unsafe_code)]
 
 pub mod atlas;
 pub mod cli;

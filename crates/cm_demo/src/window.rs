@@ -12,7 +12,6 @@ use std::time::Instant;
 
 use ffvk::{ContextExt, Gl, MessageLog};
 use ffvk_vk::swapchain::{PresentOutcome, PresentPreference, Surface, Swapchain, WindowHandles};
-use raw_window_handle::{HasDisplayHandle, HasWindowHandle, RawDisplayHandle, RawWindowHandle};
 use winit::application::ApplicationHandler;
 use winit::dpi::PhysicalSize;
 use winit::event::{ElementState, KeyEvent, WindowEvent};
@@ -89,31 +88,13 @@ struct App {
     run: Option<RunState>,
 }
 
-fn handles(window: &Window) -> Result<WindowHandles, DemoError> {
-    let d = window.display_handle().map_err(|e| DemoError::new(format!("display handle: {e}")))?;
-    let w = window.window_handle().map_err(|e| DemoError::new(format!("window handle: {e}")))?;
-    Ok(match (d.as_raw(), w.as_raw()) {
-        (RawDisplayHandle::Xlib(d), RawWindowHandle::Xlib(w)) => {
-            WindowHandles::Xlib { display: d.display.map_or(std::ptr::null_mut(), |p| p.as_ptr()), window: w.window }
-        }
-        (RawDisplayHandle::Xcb(d), RawWindowHandle::Xcb(w)) => WindowHandles::Xcb {
-            connection: d.connection.map_or(std::ptr::null_mut(), |p| p.as_ptr()),
-            window: w.window.get(),
-        },
-        (RawDisplayHandle::Wayland(d), RawWindowHandle::Wayland(w)) => {
-            WindowHandles::Wayland { display: d.display.as_ptr(), surface: w.surface.as_ptr() }
-        }
-        (d, _) => return Err(DemoError::new(format!("unsupported window system {d:?} (X11 and Wayland are)"))),
-    })
-}
-
 impl App {
     fn open(&mut self, el: &ActiveEventLoop) -> Result<(), DemoError> {
         let (w, h) = self.args.size;
         let attrs = Window::default_attributes().with_title("cm_demo").with_inner_size(PhysicalSize::new(w, h));
         let window =
             Arc::new(el.create_window(attrs).map_err(|e| DemoError::new(format!("cannot open a window: {e}")))?);
-        let handles = handles(&window)?;
+        let handles = WindowHandles::from_window(&*window).map_err(|e| DemoError::new(format!("{e}")))?;
         let mut validation = headless::want_validation(&self.args);
         let vk_err = |e: ffvk_vk::VkError| DemoError::new(format!("Vulkan: {e}"));
         let instance = loop {
@@ -127,10 +108,7 @@ impl App {
                 r => break Arc::new(r.map_err(vk_err)?),
             }
         };
-        #[allow(unsafe_code)]
-        // SAFETY: the handles come from `window`, which `Gfx` keeps alive (and drops last),
-        // after the swapchain that owns this surface.
-        let surface = unsafe { Surface::new(&instance, handles) }.map_err(vk_err)?;
+        let surface = Surface::for_window(&instance, window.clone()).map_err(vk_err)?;
         let device =
             ffvk_vk::Device::new_with_extensions(instance, &ffvk::DeviceChoice::from_env(), &[c"VK_KHR_swapchain"])
                 .map_err(vk_err)?;

@@ -16,6 +16,8 @@
 use std::ffi::{c_ulong, c_void, CStr, CString};
 use std::sync::Arc;
 
+use raw_window_handle::{HandleError, HasDisplayHandle, HasWindowHandle, RawDisplayHandle, RawWindowHandle};
+
 use ash::{khr, vk};
 
 use crate::device::Device;
@@ -60,10 +62,39 @@ pub fn required_extensions(handles: &WindowHandles) -> Vec<CString> {
     vec![khr::surface::NAME.to_owned(), platform.to_owned()]
 }
 
-/// A `VkSurfaceKHR`. Destroyed on drop (before its instance, which it keeps alive).
+impl WindowHandles {
+    /// The native handles of a window-system window (X11 via Xlib or XCB, or Wayland).
+    pub fn from_window<W: HasWindowHandle + HasDisplayHandle + ?Sized>(window: &W) -> VkResult<Self> {
+        let bad = |e: HandleError| VkError::Invalid(format!("window handle: {e}"));
+        let d = window.display_handle().map_err(bad)?;
+        let w = window.window_handle().map_err(bad)?;
+        Ok(match (d.as_raw(), w.as_raw()) {
+            (RawDisplayHandle::Xlib(d), RawWindowHandle::Xlib(w)) => WindowHandles::Xlib {
+                display: d.display.map_or(std::ptr::null_mut(), |p| p.as_ptr()),
+                window: w.window,
+            },
+            (RawDisplayHandle::Xcb(d), RawWindowHandle::Xcb(w)) => WindowHandles::Xcb {
+                connection: d.connection.map_or(std::ptr::null_mut(), |p| p.as_ptr()),
+                window: w.window.get(),
+            },
+            (RawDisplayHandle::Wayland(d), RawWindowHandle::Wayland(w)) => {
+                WindowHandles::Wayland { display: d.display.as_ptr(), surface: w.surface.as_ptr() }
+            }
+            (d, _) => return Err(VkError::Invalid(format!("unsupported window system {d:?} (X11 and Wayland are)"))),
+        })
+    }
+}
+
+/// Keeps the window a surface draws into alive for as long as the surface.
+type Keepalive = Arc<dyn std::any::Any + Send + Sync>;
+
+/// A `VkSurfaceKHR`. Destroyed on drop (before its instance and its window, which it
+/// keeps alive).
 pub struct Surface {
     raw: vk::SurfaceKHR,
     loader: khr::surface::Instance,
+    // Dropped after `raw` is destroyed (Drop runs before fields are dropped).
+    _window: Option<Keepalive>,
     instance: Arc<Instance>,
 }
 
@@ -92,7 +123,23 @@ impl Surface {
             }
         }
         .map_err(check("vkCreate*SurfaceKHR"))?;
-        Ok(Self { raw, loader: khr::surface::Instance::new(entry, vi), instance: instance.clone() })
+        Ok(Self { raw, loader: khr::surface::Instance::new(entry, vi), _window: None, instance: instance.clone() })
+    }
+}
+
+impl Surface {
+    /// Creates a surface for `window` and keeps the window alive as long as the surface:
+    /// the safe constructor (no raw handles outlive their window).
+    pub fn for_window<W>(instance: &Arc<Instance>, window: Arc<W>) -> VkResult<Self>
+    where
+        W: HasWindowHandle + HasDisplayHandle + Send + Sync + 'static,
+    {
+        let handles = WindowHandles::from_window(&*window)?;
+        // SAFETY: the handles come from `window`, which the surface holds until it is
+        // destroyed, so they stay valid for the surface's whole life.
+        let mut surface = unsafe { Self::new(instance, handles) }?;
+        surface._window = Some(window);
+        Ok(surface)
     }
 }
 
