@@ -6,7 +6,7 @@
 
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
-use crate::state::{Current, Lighting, Raster, Transform};
+use crate::state::{Current, Lighting, Raster};
 use crate::GLbitfield;
 
 /// GL_MAX_ATTRIB_STACK_DEPTH (Mesa: 16).
@@ -125,6 +125,5 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
         }
         ctx.textures.active = s.active;
     }
-    let _ = Transform::new;
     ctx.dirty();
 }

@@ -97,7 +97,7 @@ pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], fo
     if ctx.in_begin() {
         return Vec::new();
     }
-    let [x, y, w, h] = rect;
+    let [_, _, w, h] = rect;
     if w < 0 || h < 0 {
         ctx.set_error(gl::INVALID_VALUE);
         return Vec::new();
@@ -127,6 +127,5 @@ pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], fo
         }
         ctx.list.reset();
     }
-    let _ = (x, y);
     pixels::pack_from_rgba8(&ctx.textures.pack, wu, hu, format, ty, &rgba).unwrap_or_default()
 }
