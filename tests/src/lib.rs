@@ -82,7 +82,10 @@ pub fn render_ffvk(w: u32, h: u32, scene: &dyn Fn(&mut dyn Gl)) -> RgbaImage {
     if let Some(e) = ctx.last_backend_error() {
         panic!("ffvk backend error: {e}");
     }
+    // The device must really be destroyed: only then does the layer report leaked objects.
+    let device = std::sync::Arc::downgrade(ctx.backend().device());
     drop(ctx);
+    assert!(device.upgrade().is_none(), "the Vulkan device outlived its context (a leaked reference)");
     assert_clean(&log);
     img
 }
