@@ -746,3 +746,45 @@ fn the_slides_copies_are_elided_into_render_to_face() {
     let (c, _) = compare(&img, &reference, &Tolerance::DEFAULT);
     assert!(c.bad_fraction <= 0.005 && c.mean <= 1.0, "{c:?}");
 }
+
+#[test]
+fn incomplete_framebuffers_give_invalid_framebuffer_operation_like_real_gl() {
+    let calls = |g: &mut dyn Gl| -> Vec<u32> {
+        let mut errs = Vec::new();
+        let fbo = g.gen_framebuffers(1)[0];
+        g.bind_framebuffer(gl::FRAMEBUFFER, fbo);
+        errs.push(g.check_framebuffer_status(gl::FRAMEBUFFER));
+        errs.push(g.get_integer_v(gl::FRAMEBUFFER_BINDING).first().copied().unwrap_or(-1) as u32);
+        g.clear(gl::COLOR_BUFFER_BIT);
+        errs.push(g.get_error());
+        g.begin(gl::TRIANGLES);
+        g.vertex2f(0.0, 0.0);
+        g.vertex2f(1.0, 0.0);
+        g.vertex2f(0.0, 1.0);
+        g.end();
+        errs.push(g.get_error());
+        let _ = g.read_pixels(0, 0, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE);
+        errs.push(g.get_error());
+        g.bind_framebuffer(gl::FRAMEBUFFER, 0);
+        g.clear(gl::COLOR_BUFFER_BIT);
+        errs.push(g.get_error());
+        errs
+    };
+    init_env();
+    let mut opts = ffvk::Options::new(32, 32);
+    opts.validation = true;
+    let mut ctx = ffvk::create(&opts).expect("ffvk");
+    let log = ffvk::ContextExt::messages(&ctx);
+    let ours = calls(&mut ctx);
+    drop(ctx);
+    assert_clean(&log);
+    let mut r = ffvk_ref::RefGl::new(32, 32).expect("real GL");
+    let theirs = calls(&mut r);
+    // The framebuffer name differs between implementations (real GL reserved one for the
+    // stand-in window); compare it only for being non-zero.
+    let strip = |mut v: Vec<u32>| {
+        v[1] = (v[1] != 0) as u32;
+        v
+    };
+    assert_eq!(strip(ours), strip(theirs));
+}

@@ -116,6 +116,16 @@ impl<B: Backend> GlContext<B> {
         self.last_backend_error.as_deref()
     }
 
+    /// Whether the bound framebuffer can be rendered into or read from; records
+    /// INVALID_FRAMEBUFFER_OPERATION when it cannot (GL 3.0 §4.4.4).
+    pub(crate) fn framebuffer_complete(&mut self) -> bool {
+        if self.fbo.bound == 0 || self.capture.is_some() || self.fbo_status() == gl::FRAMEBUFFER_COMPLETE {
+            return true;
+        }
+        self.set_error(gl::INVALID_FRAMEBUFFER_OPERATION);
+        false
+    }
+
     /// Records `e` unless an error is already pending.
     pub(crate) fn set_error(&mut self, e: GLenum) {
         if self.error == gl::NO_ERROR {
@@ -293,7 +303,7 @@ impl<B: Backend> GlContext<B> {
     /// Appends a draw whose vertices `fill` writes straight into the frame's vertex array
     /// (no intermediate buffer: steady-state frames reuse the list's capacity).
     pub(crate) fn emit_with(&mut self, fill: impl FnOnce(&mut Vec<Vertex>) -> Prim) {
-        if self.lost {
+        if self.lost || !self.framebuffer_complete() {
             return;
         }
         self.sync_target();

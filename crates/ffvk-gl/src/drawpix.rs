@@ -79,6 +79,9 @@ pub(crate) fn draw_pixels<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, fo
     // IROUND does (floor would shift an image at x = 3.99998 by a whole pixel).
     let [x, y, _] = ctx.raster_pos.window;
     let (x, y) = ((x + 0.5).floor() as i32, (y + 0.5).floor() as i32);
+    if !ctx.framebuffer_complete() {
+        return;
+    }
     ctx.sync_target();
     ctx.list.cmds.push(Cmd::DrawPixels { x, y, w: w as u32, h: h as u32, data: rgba });
 }

@@ -251,7 +251,7 @@ impl<B: Backend> Gl for GlContext<B> {
             self.masked_color_clear(c);
             color = None;
         }
-        if color.is_none() && depth.is_none() {
+        if color.is_none() && depth.is_none() || !self.framebuffer_complete() {
             return;
         }
         self.sync_target();

@@ -117,6 +117,8 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::LIGHT_MODEL_AMBIENT => Some(ctx.lighting.model_ambient.to_array().to_vec()),
         gl::LIGHT_MODEL_TWO_SIDE => one(b(ctx.lighting.two_side)),
         gl::LIGHT_MODEL_LOCAL_VIEWER => one(b(ctx.lighting.local_viewer)),
+        gl::FRAMEBUFFER_BINDING => one(ctx.fbo.bound as f32),
+        gl::RENDERBUFFER_BINDING => one(ctx.fbo.bound_rb as f32),
         gl::LIST_INDEX => one(ctx.lists.compiling.as_ref().map_or(0, |c| c.name) as f32),
         gl::RED_BITS | gl::GREEN_BITS | gl::BLUE_BITS | gl::ALPHA_BITS => one(8.0),
         gl::DEPTH_BITS => one(24.0),

@@ -50,6 +50,9 @@ pub(crate) fn copy_tex_image_2d<B: Backend>(
         Err(e) => return ctx.set_error(e),
     };
     let lvl = (w > 0 && h > 0).then_some(Level { width: w as u32, height: h as u32, base, internal: internal as i32 });
+    if !ctx.framebuffer_complete() {
+        return;
+    }
     let Some(id) = define_level(ctx, t, face, level as usize, lvl) else { return };
     ctx.sync_target();
     if let Some((delta, src)) = clip(ctx.target_size(), rect) {
@@ -76,6 +79,9 @@ pub(crate) fn copy_tex_sub_image_2d<B: Backend>(
     let [_, _, w, h] = rect;
     if level < 0 || level as usize >= MAX_LEVELS {
         return ctx.set_error(gl::INVALID_VALUE);
+    }
+    if !ctx.framebuffer_complete() {
+        return;
     }
     ctx.sync_target();
     let fb = ctx.target_size();
@@ -108,6 +114,9 @@ pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], fo
     }
     let (wu, hu) = (w as usize, h as usize);
     let mut rgba = vec![0u8; wu * hu * 4];
+    if !ctx.framebuffer_complete() {
+        return Vec::new();
+    }
     ctx.sync_target();
     // After a device loss the backend is not called: the read returns zeros, silently.
     if let Some(((dx, dy), src)) = clip(ctx.target_size(), rect).filter(|_| !ctx.lost) {
