@@ -22,6 +22,7 @@ layout(std140, set = 0, binding = 0) uniform Draw {
     vec4 scene_ambient;      // GL_LIGHT_MODEL_AMBIENT
     vec4 misc;               // x alpha-test reference, y rescale-normal factor, z point size
     mat4 face_vp[6];         // layered cube capture: projection x face view, per layer
+    vec4 dp;                 // paraboloid capture: near, far
 } u;
 
 // Constants shared with shader keys (crates/ffvk-shadergen/src/key.rs).

@@ -64,6 +64,22 @@ void main() {
 #if LAYERED
     gl_Position = u.face_vp[gl_InstanceIndex] * eye;
     gl_Layer = gl_InstanceIndex;
+#elif PARABOLOID
+    // Paraboloid capture (Heidrich-Seidel): the direction d from the centre lands at
+    // d.xy / (1 - d.z) in the front map (d.z <= 0) and (d.x, -d.y) / (1 + d.z) in the back
+    // map; the other hemisphere is pushed beyond the far plane.
+    vec3 pe = eye.xyz / eye.w;
+    float len = max(length(pe), 1e-20);
+    vec3 d = pe / len;
+#if PARABOLOID == 1
+    vec2 xy = d.xy / max(1.0 - d.z, 1e-6);
+    bool away = d.z > 0.0;
+#else
+    vec2 xy = vec2(d.x, -d.y) / max(1.0 + d.z, 1e-6);
+    bool away = d.z < 0.0;
+#endif
+    float z = (len - u.dp.x) / (u.dp.y - u.dp.x) * 2.0 - 1.0;
+    gl_Position = vec4(xy, away ? 2.0 : z, 1.0);
 #else
     gl_Position = u.mvp * a_position;
 #endif

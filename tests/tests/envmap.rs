@@ -788,3 +788,97 @@ fn incomplete_framebuffers_give_invalid_framebuffer_operation_like_real_gl() {
     };
     assert_eq!(strip(ours), strip(theirs));
 }
+
+/// A sky sphere (so every direction is covered) and the six cubes.
+fn sky_and_environment(g: &mut dyn Gl) {
+    g.color4f(0.3, 0.3, 0.35, 1.0);
+    sphere(g, 12.0, 96, 48);
+    environment(g);
+}
+
+/// The mirror sphere with the two-unit dual-paraboloid look-up of `front`/`back`.
+fn dp_lookup(g: &mut dyn Gl, front: u32, back: u32) {
+    for t in [front, back] {
+        g.bind_texture(gl::TEXTURE_2D, t);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::CLAMP_TO_BORDER as i32);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_T, gl::CLAMP_TO_BORDER as i32);
+    }
+    mirror_sphere_view(g);
+    ffvk_gl::envmap::setup_dual_paraboloid(g, front, back, glam::Mat4::IDENTITY);
+    g.color_mask(true, true, true, false);
+    sphere(g, 1.5, 64, 32);
+    g.color_mask(true, true, true, true);
+    ffvk_gl::envmap::teardown_dual_paraboloid(g);
+}
+
+#[test]
+fn paraboloid_maps_rendered_directly_match_maps_built_from_a_cube() {
+    init_env();
+    let mut opts = ffvk::Options::new(W, H);
+    opts.validation = true;
+    let size = 128;
+    let render = |direct: bool| {
+        let mut ctx = ffvk::create(&opts).expect("ffvk");
+        let log = ffvk::ContextExt::messages(&ctx);
+        ctx.enable(gl::DEPTH_TEST);
+        let maps = ctx.gen_textures(2);
+        if direct {
+            for (t, front) in [(maps[0], true), (maps[1], false)] {
+                ctx.bind_texture(gl::TEXTURE_2D, t);
+                ctx.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, size, size, 0, gl::RGBA, gl::UNSIGNED_BYTE, None);
+                ctx.begin_paraboloid_capture(t, front, [0.0; 3], 0.1, 20.0).expect("2D map");
+                ctx.clear_color(0.0, 0.0, 0.0, 0.0);
+                ctx.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+                sky_and_environment(&mut ctx);
+                ctx.end_cube_capture();
+            }
+        } else {
+            let cube = ctx.gen_textures(1)[0];
+            ctx.bind_texture(gl::TEXTURE_CUBE_MAP, cube);
+            for f in 0..6 {
+                ctx.tex_image_2d(
+                    gl::TEXTURE_CUBE_MAP_POSITIVE_X + f,
+                    0,
+                    gl::RGBA as i32,
+                    128,
+                    128,
+                    0,
+                    gl::RGBA,
+                    gl::UNSIGNED_BYTE,
+                    None,
+                );
+            }
+            ctx.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32);
+            ctx.begin_cube_capture(cube, 0, [0.0; 3], 0.1, 20.0).expect("cube");
+            ctx.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+            sky_and_environment(&mut ctx);
+            ctx.end_cube_capture();
+            for (t, front) in [(maps[0], true), (maps[1], false)] {
+                ctx.viewport(0, 0, size, size);
+                ctx.clear_color(0.0, 0.0, 0.0, 0.0);
+                ctx.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+                ctx.disable(gl::DEPTH_TEST);
+                ffvk_gl::envmap::draw_paraboloid_from_cube(&mut ctx, cube, front, 64);
+                ctx.bind_texture(gl::TEXTURE_2D, t);
+                ctx.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA, 0, 0, size, size, 0);
+                ctx.enable(gl::DEPTH_TEST);
+            }
+        }
+        assert_eq!(ctx.get_error(), gl::NO_ERROR);
+        dp_lookup(&mut ctx, maps[0], maps[1]);
+        let img = ffvk::snapshot(&mut ctx, W, H);
+        drop(ctx);
+        assert_clean(&log);
+        img
+    };
+    let direct = render(true);
+    let from_cube = render(false);
+    let dir = out_dir("paraboloid_capture");
+    let _ = direct.save(dir.join("direct.png"));
+    let _ = from_cube.save(dir.join("from_cube.png"));
+    let (mean, rim, max) = error_vs_cube(&direct, &from_cube);
+    println!("paraboloid maps rendered directly vs built from a cube: mean {mean:.2}/255, rim band {rim:.2}/255, max {max:.0}/255");
+    assert!(mean < 8.0, "direct paraboloid rendering reproduces the maps built from a cube: mean {mean}");
+}

@@ -27,14 +27,19 @@ use crate::texture::TexTarget;
 pub(crate) struct Capture {
     pub(crate) target: RenderTarget,
     pub(crate) face_vp: [Mat4; 6],
+    /// 0: cube capture; 1/2: front/back paraboloid capture.
+    pub(crate) paraboloid: u8,
+    /// Paraboloid near, far.
+    pub(crate) dp: [f32; 4],
     saved_viewport: [i32; 4],
 }
 
 /// Why a capture could not begin.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum CaptureError {
-    /// The name is not a cube map with a square image at `level` on every face.
-    #[error("not a cube map with six equal square faces at that level")]
+    /// The name is not a cube map with a square image at `level` on every face (or, for a
+    /// paraboloid capture, not a 2D texture with a square level 0).
+    #[error("not a cube map with six equal square faces at that level, or not a square 2D texture")]
     NotACube,
     /// A capture is already active, or glBegin is open.
     #[error("a capture is already active or glBegin is open")]
@@ -79,7 +84,52 @@ impl<B: Backend> GlContext<B> {
         });
         let size = l0.width;
         let target = RenderTarget::LayeredCube { id: obj.id, level, size };
-        self.capture = Some(Capture { target, face_vp, saved_viewport: self.transform.viewport });
+        self.capture =
+            Some(Capture { target, face_vp, paraboloid: 0, dp: [0.0; 4], saved_viewport: self.transform.viewport });
+        self.transform.viewport = [0, 0, size as i32, size as i32];
+        self.transform.modelview.push().ok();
+        self.transform.modelview.set(Mat4::from_translation(-Vec3::from(center)));
+        self.dirty();
+        Ok(())
+    }
+
+    /// Starts rendering the scene around `center` straight into a paraboloid map: level 0 of
+    /// the square 2D `texture`, front (directions with z ≤ 0, as
+    /// [`crate::envmap::paraboloid_direction`] defines them) or back. The vertex stage
+    /// projects every vertex through the paraboloid (Heidrich–Seidel) instead of the
+    /// projection matrix; depth is the distance from `center`, mapped from [near, far].
+    /// Geometry must be finely tessellated (edges are straight in the map, not on the
+    /// paraboloid) and must cover every direction for the disc mask (alpha 1 inside the
+    /// disc, the clear colour's alpha outside): draw a sky sphere first. Ends with
+    /// [`GlContext::end_cube_capture`].
+    pub fn begin_paraboloid_capture(
+        &mut self,
+        texture: u32,
+        front: bool,
+        center: [f32; 3],
+        near: f32,
+        far: f32,
+    ) -> Result<(), CaptureError> {
+        if self.capture.is_some() || self.immediate.mode.is_some() {
+            return Err(CaptureError::Busy);
+        }
+        let obj = self.textures.objects.get(&texture).ok_or(CaptureError::NotACube)?;
+        if obj.target != Some(TexTarget::Tex2D) {
+            return Err(CaptureError::NotACube);
+        }
+        let l0 = obj.level(0, 0).copied().ok_or(CaptureError::NotACube)?;
+        if l0.width != l0.height {
+            return Err(CaptureError::NotACube);
+        }
+        let size = l0.width;
+        let target = RenderTarget::Paraboloid { id: obj.id, size };
+        self.capture = Some(Capture {
+            target,
+            face_vp: [Mat4::IDENTITY; 6],
+            paraboloid: if front { 1 } else { 2 },
+            dp: [near, far, 0.0, 0.0],
+            saved_viewport: self.transform.viewport,
+        });
         self.transform.viewport = [0, 0, size as i32, size as i32];
         self.transform.modelview.push().ok();
         self.transform.modelview.set(Mat4::from_translation(-Vec3::from(center)));

@@ -72,6 +72,8 @@ pub struct DrawUniforms {
     pub misc: [f32; 4],
     /// Layered cube capture: projection × face view per cube face (instance = layer).
     pub face_vp: [[f32; 16]; 6],
+    /// Paraboloid capture: near, far distance.
+    pub dp: [f32; 4],
 }
 
 /// Primitive class after GL primitive assembly (quads, strips, fans, loops and polygons
@@ -174,6 +176,8 @@ pub struct DrawState {
     pub scissor: Option<[i32; 4]>,
     /// Drawn into all six faces of a layered cube capture (instanced ×6).
     pub layered: bool,
+    /// Paraboloid capture: 0 none, 1 front map (directions z ≤ 0), 2 back map.
+    pub paraboloid: u8,
 }
 
 /// Where draws, clears, copies and reads go.
@@ -190,6 +194,13 @@ pub enum RenderTarget {
         color_rb: Option<(u64, (u32, u32))>,
         /// Depth renderbuffer: (id, size).
         depth: Option<(u64, (u32, u32))>,
+    },
+    /// Level 0 of a 2D texture as a paraboloid map (ffvk's paraboloid capture).
+    Paraboloid {
+        /// Texture id.
+        id: u64,
+        /// Map size.
+        size: u32,
     },
     /// All six faces of a cube texture level at once (ffvk's layered capture).
     LayeredCube {

@@ -270,6 +270,7 @@ impl<B: Backend> GlContext<B> {
         u.misc = [self.raster.alpha_ref, f, self.raster.point_size, 0.0];
         if let Some(c) = &self.capture {
             u.face_vp = c.face_vp.map(|m| m.to_cols_array());
+            u.dp = c.dp;
         }
 
         let mask = l.light_enabled.iter().enumerate().fold(0u8, |m, (i, &e)| if e { m | 1 << i } else { m });
@@ -296,7 +297,8 @@ impl<B: Backend> GlContext<B> {
             viewport: self.transform.viewport,
             depth_range: self.transform.depth_range,
             scissor: r.scissor_test.then_some(r.scissor),
-            layered: self.capture.is_some(),
+            layered: self.capture.as_ref().is_some_and(|c| c.paraboloid == 0),
+            paraboloid: self.capture.as_ref().map_or(0, |c| c.paraboloid),
         }
     }
 

@@ -87,7 +87,7 @@ impl<B: Backend> GlContext<B> {
     pub(crate) fn target_size(&self) -> (u32, u32) {
         match self.render_target() {
             RenderTarget::Default => self.backend.framebuffer_size(),
-            RenderTarget::LayeredCube { size, .. } => (size, size),
+            RenderTarget::LayeredCube { size, .. } | RenderTarget::Paraboloid { size, .. } => (size, size),
             RenderTarget::Fbo { color, color_rb, depth } => {
                 let sizes = color.map(|c| c.3).into_iter().chain(color_rb.map(|c| c.1)).chain(depth.map(|d| d.1));
                 sizes

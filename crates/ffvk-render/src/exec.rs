@@ -255,7 +255,9 @@ impl Renderer {
             }
             RenderTarget::Fbo { color: Some((id, face, level, _)), .. } => (id, level, face),
             RenderTarget::Fbo { color_rb: Some((id, _)), .. } => (id, 0, 0),
-            RenderTarget::Fbo { .. } | RenderTarget::LayeredCube { .. } => return None,
+            RenderTarget::Fbo { .. } | RenderTarget::LayeredCube { .. } | RenderTarget::Paraboloid { .. } => {
+                return None
+            }
         };
         if exclude == Some(sid) {
             log::warn!("ffvk: copying a texture into itself is not supported");
@@ -309,6 +311,16 @@ impl Renderer {
             RenderTarget::Fbo { color, color_rb, depth } => (color, color_rb, depth),
             RenderTarget::LayeredCube { id, level, size } => {
                 return self.layered_attachments(id, level, size, barriers)
+            }
+            RenderTarget::Paraboloid { id, size } => {
+                // Level 0 of the map, with the renderer's own depth image of its size.
+                let dims = (size, size);
+                if self.elide_depth != Some(dims) {
+                    let fmt = Some(self.target.depth_format());
+                    self.textures.alloc_renderbuffer(&self.device, &mut self.frames, ELIDE_DEPTH, dims, fmt)?;
+                    self.elide_depth = Some(dims);
+                }
+                (Some((id, 0, 0, dims)), None, Some((ELIDE_DEPTH, dims)))
             }
         };
         let mut size = (u32::MAX, u32::MAX);
@@ -416,7 +428,7 @@ impl Renderer {
     /// Whether the current target has a depth attachment.
     fn has_depth(&mut self) -> bool {
         match self.current {
-            RenderTarget::Default | RenderTarget::LayeredCube { .. } => true,
+            RenderTarget::Default | RenderTarget::LayeredCube { .. } | RenderTarget::Paraboloid { .. } => true,
             RenderTarget::Fbo { depth, .. } => depth.is_some_and(|(id, _)| self.textures.get_mut(id).is_some()),
         }
     }

@@ -150,5 +150,6 @@ pub fn shader_key(s: &DrawState, prim: Prim) -> ShaderKey {
     k.flat = s.flat;
     k.points = prim == Prim::Points || s.raster.polygon_mode[0] == gl::POINT;
     k.layered = s.layered;
+    k.paraboloid = s.paraboloid;
     k
 }

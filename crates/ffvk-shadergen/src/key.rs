@@ -139,6 +139,8 @@ pub struct ShaderKey {
     pub points: bool,
     /// Layered cube capture: instance i renders face i (gl_Layer).
     pub layered: bool,
+    /// Paraboloid capture: 0 off, 1 front map, 2 back map.
+    pub paraboloid: u8,
 }
 
 impl ShaderKey {
@@ -205,6 +207,7 @@ impl ShaderKey {
         def("FLAT".into(), self.flat as u32);
         def("POINTS".into(), self.points as u32);
         def("LAYERED".into(), self.layered as u32);
+        def("PARABOLOID".into(), self.paraboloid as u32);
         d
     }
 }
