@@ -62,6 +62,20 @@ void main() {
 #endif
     vec4 t;
 
+#if DP_DIRECT
+    // ffvk's direct dual-paraboloid look-up: the exact paraboloid coordinates of the
+    // per-fragment normalised reflection vector (unit 0's coordinates), front map on unit 0
+    // for z <= 0, back map on unit 1 otherwise; both are sampled so derivatives stay in
+    // uniform control flow.
+    {
+        vec3 r = normalize(v_tex0.xyz);
+        vec2 sf = r.xy / (2.0 * max(1.0 - r.z, 1e-6)) + 0.5;
+        vec2 sb = vec2(r.x, -r.y) / (2.0 * max(1.0 + r.z, 1e-6)) + 0.5;
+        vec4 tf = texture(tex0, sf);
+        vec4 tb = texture(tex1, sb);
+        p = vec4(r.z <= 0.0 ? tf.rgb : tb.rgb, p.a);
+    }
+#else
 #define UI 0
 #define U_TARGET U0_TARGET
 #define U_ENV_RGB U0_ENV_RGB
@@ -96,6 +110,7 @@ void main() {
 #undef U_EXPAND
 #undef U_SAMPLER
 #undef U_TC
+#endif
 #define UI 2
 #define U_TARGET U2_TARGET
 #define U_ENV_RGB U2_ENV_RGB

@@ -882,3 +882,40 @@ fn paraboloid_maps_rendered_directly_match_maps_built_from_a_cube() {
     println!("paraboloid maps rendered directly vs built from a cube: mean {mean:.2}/255, rim band {rim:.2}/255, max {max:.0}/255");
     assert!(mean < 8.0, "direct paraboloid rendering reproduces the maps built from a cube: mean {mean}");
 }
+
+#[test]
+fn direct_dual_paraboloid_look_up_beats_the_two_unit_construction_at_the_rim() {
+    init_env();
+    let mut opts = ffvk::Options::new(W, H);
+    opts.validation = true;
+    let mut ctx = ffvk::create(&opts).expect("ffvk");
+    let log = ffvk::ContextExt::messages(&ctx);
+    let cube = cube_map(&mut ctx, 32, gl::LINEAR);
+    let front = generate_map(&mut ctx, cube, 128, &|g, c| ffvk_gl::envmap::draw_paraboloid_from_cube(g, c, true, 64));
+    let back = generate_map(&mut ctx, cube, 128, &|g, c| ffvk_gl::envmap::draw_paraboloid_from_cube(g, c, false, 64));
+    mirror_sphere_view(&mut ctx);
+    for (unit, t) in [(0u32, front), (1, back)] {
+        ctx.active_texture(gl::TEXTURE0 + unit);
+        ctx.bind_texture(gl::TEXTURE_2D, t);
+        ctx.enable(gl::TEXTURE_2D);
+    }
+    ctx.active_texture(gl::TEXTURE0);
+    for c in [gl::S, gl::T, gl::R] {
+        ctx.tex_gen_i(c, gl::TEXTURE_GEN_MODE, gl::REFLECTION_MAP as i32);
+        ctx.enable(gl::TEXTURE_GEN_S + (c - gl::S));
+    }
+    ctx.set_dual_paraboloid_direct(true);
+    sphere(&mut ctx, 1.5, 64, 32);
+    ctx.set_dual_paraboloid_direct(false);
+    let direct = ffvk::snapshot(&mut ctx, W, H);
+    drop(ctx);
+    assert_clean(&log);
+    let two_unit = render_ffvk(W, H, &dual_paraboloid_scene);
+    let cube_ref = render_ffvk(W, H, &cube_reference_scene);
+    let _ = direct.save(out_dir("dual_paraboloid_direct").join("direct.png"));
+    let (dm, dr, dx) = error_vs_cube(&direct, &cube_ref);
+    let (tm, tr, tx) = error_vs_cube(&two_unit, &cube_ref);
+    println!("vs the cube map: direct mean {dm:.2} rim {dr:.2} max {dx:.0}; two-unit mean {tm:.2} rim {tr:.2} max {tx:.0} (/255)");
+    assert!(dm < 20.0, "the direct look-up reproduces the cube map: {dm}");
+    assert!(dr <= tr + 0.5, "the direct look-up is no worse at the rim: {dr} vs {tr}");
+}

@@ -137,6 +137,19 @@ impl<B: Backend> GlContext<B> {
         Ok(())
     }
 
+    /// Switches ffvk's *direct* dual-paraboloid look-up on or off: with units 0 and 1
+    /// holding the front and back maps (TEXTURE_2D enabled) and REFLECTION_MAP texgen on unit
+    /// 0 (its texture matrix may rotate eye to world), each fragment normalises its
+    /// reflection vector and reads the exact paraboloid coordinates of the right map — no
+    /// projective interpolation, no alpha mask, no seam blend. Replaces units 0 and 1's
+    /// environment (the result colour is the map's, alpha the fragment's).
+    pub fn set_dual_paraboloid_direct(&mut self, on: bool) {
+        if self.dp_direct != on {
+            self.dp_direct = on;
+            self.dirty();
+        }
+    }
+
     /// Ends the capture; rendering returns to the bound framebuffer.
     pub fn end_cube_capture(&mut self) {
         if let Some(c) = self.capture.take() {

@@ -178,6 +178,8 @@ pub struct DrawState {
     pub layered: bool,
     /// Paraboloid capture: 0 none, 1 front map (directions z ≤ 0), 2 back map.
     pub paraboloid: u8,
+    /// ffvk's direct dual-paraboloid look-up (units 0 and 1 hold the front and back maps).
+    pub dp_direct: bool,
 }
 
 /// Where draws, clears, copies and reads go.

@@ -62,6 +62,8 @@ pub struct GlContext<B: Backend> {
     pub(crate) raster_pos: RasterPos,
     pub(crate) fbo: crate::fbo::Framebuffers,
     pub(crate) capture: Option<crate::capture::Capture>,
+    /// ffvk's direct dual-paraboloid look-up is on.
+    pub(crate) dp_direct: bool,
     /// Scratch vertices for array draws (kept to avoid per-draw allocation).
     pub(crate) scratch: Vec<Vertex>,
 }
@@ -97,6 +99,7 @@ impl<B: Backend> GlContext<B> {
             raster_pos: RasterPos { window: [0.0; 3], valid: true },
             fbo: crate::fbo::Framebuffers::default(),
             capture: None,
+            dp_direct: false,
             scratch: Vec::new(),
         }
     }
@@ -299,6 +302,7 @@ impl<B: Backend> GlContext<B> {
             scissor: r.scissor_test.then_some(r.scissor),
             layered: self.capture.as_ref().is_some_and(|c| c.paraboloid == 0),
             paraboloid: self.capture.as_ref().map_or(0, |c| c.paraboloid),
+            dp_direct: self.dp_direct,
         }
     }
 

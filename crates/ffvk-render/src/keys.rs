@@ -151,5 +151,7 @@ pub fn shader_key(s: &DrawState, prim: Prim) -> ShaderKey {
     k.points = prim == Prim::Points || s.raster.polygon_mode[0] == gl::POINT;
     k.layered = s.layered;
     k.paraboloid = s.paraboloid;
+    // The direct look-up needs both maps bound as 2D textures.
+    k.dp_direct = s.dp_direct && k.units[0].target == Target::Tex2D && k.units[1].target == Target::Tex2D;
     k
 }

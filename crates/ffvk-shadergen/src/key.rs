@@ -141,6 +141,8 @@ pub struct ShaderKey {
     pub layered: bool,
     /// Paraboloid capture: 0 off, 1 front map, 2 back map.
     pub paraboloid: u8,
+    /// Direct dual-paraboloid look-up on units 0 (front) and 1 (back).
+    pub dp_direct: bool,
 }
 
 impl ShaderKey {
@@ -208,6 +210,7 @@ impl ShaderKey {
         def("POINTS".into(), self.points as u32);
         def("LAYERED".into(), self.layered as u32);
         def("PARABOLOID".into(), self.paraboloid as u32);
+        def("DP_DIRECT".into(), self.dp_direct as u32);
         d
     }
 }
