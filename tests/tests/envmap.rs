@@ -919,3 +919,92 @@ fn direct_dual_paraboloid_look_up_beats_the_two_unit_construction_at_the_rim() {
     assert!(dm < 20.0, "the direct look-up reproduces the cube map: {dm}");
     assert!(dr <= tr + 0.5, "the direct look-up is no worse at the rim: {dr} vs {tr}");
 }
+
+#[test]
+fn mipmapped_cube_map_on_a_sphere() {
+    for filter in [gl::NEAREST_MIPMAP_NEAREST, gl::LINEAR_MIPMAP_LINEAR] {
+        let scene = move |g: &mut dyn Gl| {
+            g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+            g.enable(gl::DEPTH_TEST);
+            g.matrix_mode(gl::PROJECTION);
+            g.load_identity();
+            g.glu_perspective(40.0, 1.0, 1.0, 40.0);
+            g.matrix_mode(gl::MODELVIEW);
+            g.load_identity();
+            g.translate_f(0.0, 0.0, -20.0);
+            let t = g.gen_textures(1)[0];
+            g.bind_texture(gl::TEXTURE_CUBE_MAP, t);
+            // Each level its own colour per face, so the chosen level and face both show.
+            for f in 0..6u32 {
+                for level in 0..6i32 {
+                    let size = 32 >> level;
+                    let c = [(40 * level) as u8, (40 * f) as u8, 255 - (40 * level) as u8, 255];
+                    let v: Vec<u8> = (0..size * size).flat_map(|_| c).collect();
+                    g.tex_image_2d(
+                        gl::TEXTURE_CUBE_MAP_POSITIVE_X + f,
+                        level,
+                        gl::RGBA as i32,
+                        size,
+                        size,
+                        0,
+                        gl::RGBA,
+                        gl::UNSIGNED_BYTE,
+                        Some(&v),
+                    );
+                }
+            }
+            g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, filter as i32);
+            g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+            for c in [gl::S, gl::T, gl::R] {
+                g.tex_gen_i(c, gl::TEXTURE_GEN_MODE, gl::NORMAL_MAP as i32);
+            }
+            g.enable(gl::TEXTURE_GEN_S);
+            g.enable(gl::TEXTURE_GEN_T);
+            g.enable(gl::TEXTURE_GEN_R);
+            g.enable(gl::TEXTURE_CUBE_MAP);
+            sphere(g, 3.0, 48, 24);
+        };
+        judge(&format!("cube_mipmapped_{filter:x}"), 96, 96, Tolerance::DEFAULT, &scene);
+    }
+}
+
+#[test]
+fn copy_tex_sub_image_updates_a_region() {
+    let scene = |g: &mut dyn Gl| {
+        g.matrix_mode(gl::PROJECTION);
+        g.load_identity();
+        g.ortho(0.0, 1.0, 0.0, 1.0, -1.0, 1.0);
+        let t = g.gen_textures(1)[0];
+        g.bind_texture(gl::TEXTURE_2D, t);
+        let grey: Vec<u8> = (0..32 * 32).flat_map(|_| [90u8, 90, 90, 255]).collect();
+        g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 32, 32, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&grey));
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
+        // Draw a gradient, copy a 12x10 region at (5, 3) into texel (8, 16), clipping the
+        // source against the window's left edge.
+        g.clear_color(0.0, 0.0, 0.0, 1.0);
+        g.clear(gl::COLOR_BUFFER_BIT);
+        g.begin(gl::QUADS);
+        g.color3f(1.0, 0.0, 0.0);
+        g.vertex2f(0.0, 0.0);
+        g.color3f(0.0, 1.0, 0.0);
+        g.vertex2f(1.0, 0.0);
+        g.color3f(0.0, 0.0, 1.0);
+        g.vertex2f(1.0, 1.0);
+        g.color3f(1.0, 1.0, 0.0);
+        g.vertex2f(0.0, 1.0);
+        g.end();
+        g.copy_tex_sub_image_2d(gl::TEXTURE_2D, 0, 8, 16, 5, 3, 12, 10);
+        g.copy_tex_sub_image_2d(gl::TEXTURE_2D, 0, 0, 0, -4, 20, 10, 6);
+        g.clear(gl::COLOR_BUFFER_BIT);
+        g.enable(gl::TEXTURE_2D);
+        g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+        g.begin(gl::QUADS);
+        for (s, t) in [(0.0f32, 0.0f32), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)] {
+            g.tex_coord2f(s, t);
+            g.vertex2f(s, t);
+        }
+        g.end();
+    };
+    judge("copytexsubimage_region", 64, 64, Tolerance::DEFAULT, &scene);
+}
