@@ -18,10 +18,10 @@ use ffvk_vk::{
 };
 
 use crate::keys::{shader_key, PipelineKey};
-use crate::{conv, textures, RenderError, Renderer};
+use crate::{conv, RenderError, Renderer};
 
 /// Backend id of the depth image copy elision renders with (never a GL object's id).
-const ELIDE_DEPTH: u64 = u64::MAX;
+pub(crate) const ELIDE_DEPTH: u64 = u64::MAX;
 
 /// A draw's resolved descriptors.
 pub(crate) struct Bound {
@@ -46,7 +46,7 @@ fn vertex_attributes(key: &ffvk_shadergen::ShaderKey) -> Vec<VertexAttribute> {
     a
 }
 
-fn rect(x: i32, y: i32, w: i32, h: i32, fb: (u32, u32)) -> vk::Rect2D {
+pub(crate) fn rect(x: i32, y: i32, w: i32, h: i32, fb: (u32, u32)) -> vk::Rect2D {
     let (x0, y0) = (x.clamp(0, fb.0 as i32), y.clamp(0, fb.1 as i32));
     let x1 = x.saturating_add(w.max(0)).clamp(0, fb.0 as i32);
     let y1 = y.saturating_add(h.max(0)).clamp(0, fb.1 as i32);
@@ -125,306 +125,6 @@ impl Renderer {
         first_error.map_or(Ok(()), Err)
     }
 
-    fn transfer(&mut self, rec: &Recorder, cmd: &Cmd) -> Result<(), RenderError> {
-        let slot = self.frames.slot();
-        match cmd {
-            Cmd::TexAlloc { id, target, size } => {
-                self.textures.alloc(&self.device, &mut self.frames, *id, *target, *size)?;
-            }
-            Cmd::TexUpload { id, face, level, offset, size, data } => {
-                self.textures.ensure(&self.device, &mut self.frames, *id)?;
-                if let Some(tex) = self.textures.get_mut(*id) {
-                    let rings = &mut self.rings[slot];
-                    textures::upload(
-                        &self.device,
-                        &mut self.frames,
-                        rings,
-                        rec,
-                        tex,
-                        *face,
-                        *level,
-                        *offset,
-                        *size,
-                        data,
-                    )?;
-                }
-            }
-            Cmd::CopyTex { id, face, level, offset, src, .. } => {
-                self.textures.ensure(&self.device, &mut self.frames, *id)?;
-                self.copy_tex(rec, *id, *face, *level, *offset, *src)
-            }
-            Cmd::SetTarget(t) => self.current = *t,
-            Cmd::RenderbufferAlloc { id, size, depth } => {
-                let fmt = depth.then(|| self.target.depth_format());
-                self.textures.alloc_renderbuffer(&self.device, &mut self.frames, *id, *size, fmt)?;
-            }
-            Cmd::GenerateMipmap { id, base, last } => {
-                self.textures.ensure(&self.device, &mut self.frames, *id)?;
-                if let Some(tex) = self.textures.get_mut(*id) {
-                    textures::generate_mipmaps(rec, tex, *base, *last, &mut self.scratch_barriers);
-                }
-            }
-            Cmd::DeleteTexture { id } => self.textures.delete(&mut self.frames, *id),
-            Cmd::DrawPixels { x, y, w, h, data } => self.draw_pixels(rec, (*x, *y), (*w, *h), data)?,
-            Cmd::Clear { .. } | Cmd::Draw { .. } => {}
-        }
-        Ok(())
-    }
-
-    /// Copy elision: a segment on the default framebuffer whose result is only ever read by
-    /// the CopyTex right after it (copying the region at the origin onto a whole texture
-    /// level), before a full colour+depth clear, is rendered straight into that level and
-    /// the copy dropped — the slides' `glCopyTexImage2D` per cube face becomes render-to-face.
-    /// Returns the index after the elided copy, or None when the pattern does not apply.
-    fn render_into_copy_target(
-        &mut self,
-        rec: &Recorder,
-        cmds: &[Cmd],
-        start: usize,
-        end: usize,
-        vbase: u64,
-    ) -> Result<Option<usize>, RenderError> {
-        if self.current != RenderTarget::Default {
-            return Ok(None);
-        }
-        // Only allocations of the copy's own texture may sit between the segment and the copy.
-        let mut j = end;
-        while matches!(cmds.get(j), Some(Cmd::TexAlloc { .. })) {
-            j += 1;
-        }
-        let Some(&Cmd::CopyTex { id, face, level, offset: (0, 0), src: [0, 0, w, h], .. }) = cmds.get(j) else {
-            return Ok(None);
-        };
-        if cmds[end..j].iter().any(|c| !matches!(c, Cmd::TexAlloc { id: a, .. } if *a == id)) {
-            return Ok(None);
-        }
-        let overwritten = matches!(
-            cmds.get(j + 1),
-            Some(Cmd::Clear { color: Some(_), depth: Some(_), scissor: None, color_mask: [true, true, true, true] })
-        );
-        // Every draw must stay inside the copied region (its viewport and scissor).
-        let inside = cmds[start..end].iter().all(|c| match c {
-            Cmd::Draw { state, .. } => {
-                let [x, y, vw, vh] = state.viewport;
-                let scissored =
-                    state.scissor.is_some_and(|[sx, sy, sw, sh]| sx >= 0 && sy >= 0 && sx + sw <= w && sy + sh <= h);
-                (x >= 0 && y >= 0 && x + vw <= w && y + vh <= h) || scissored
-            }
-            _ => true,
-        });
-        if !overwritten || !inside || w <= 0 || h <= 0 {
-            return Ok(None);
-        }
-        for c in &cmds[end..j] {
-            self.transfer(rec, c)?;
-        }
-        let Some(tex) = self.textures.get_mut(id) else { return Ok(None) };
-        if level >= tex.image.desc().levels || tex.image.level_extent(level) != (w as u32, h as u32) {
-            return Ok(None);
-        }
-        let size = (w as u32, h as u32);
-        if self.elide_depth != Some(size) {
-            let fmt = Some(self.target.depth_format());
-            self.textures.alloc_renderbuffer(&self.device, &mut self.frames, ELIDE_DEPTH, size, fmt)?;
-            self.elide_depth = Some(size);
-        }
-        self.current = RenderTarget::Fbo {
-            color: Some((id, face, level, size)),
-            color_rb: None,
-            depth: Some((ELIDE_DEPTH, size)),
-        };
-        let r = self.render_segment(rec, &cmds[start..end], vbase);
-        self.current = RenderTarget::Default;
-        r?;
-        self.stats.elided_copies += 1;
-        Ok(Some(j + 1))
-    }
-
-    /// The colour image reads come from: (image, level, layer) of the current target.
-    fn read_source<'a>(
-        target: &'a mut crate::Target,
-        textures: &'a mut textures::TextureTable,
-        current: RenderTarget,
-        exclude: Option<u64>,
-        other: Option<u64>,
-    ) -> Option<(&'a mut ffvk_vk::Image, u32, u32, Option<&'a mut ffvk_vk::Image>)> {
-        let (sid, level, layer) = match current {
-            RenderTarget::Default => {
-                let dst = other.and_then(|o| textures.get_mut(o)).map(|t| &mut t.image);
-                return Some((&mut target.color, 0, 0, dst));
-            }
-            RenderTarget::Fbo { color: Some((id, face, level, _)), .. } => (id, level, face),
-            RenderTarget::Fbo { color_rb: Some((id, _)), .. } => (id, 0, 0),
-            RenderTarget::Fbo { .. } | RenderTarget::LayeredCube { .. } | RenderTarget::Paraboloid { .. } => {
-                return None
-            }
-        };
-        if exclude == Some(sid) {
-            log::warn!("ffvk: copying a texture into itself is not supported");
-            return None;
-        }
-        match other {
-            Some(o) => {
-                let (a, b) = textures.pair_mut(sid, o)?;
-                Some((&mut a.image, level, layer, Some(&mut b.image)))
-            }
-            None => textures.get_mut(sid).map(|t| (&mut t.image, level, layer, None)),
-        }
-    }
-
-    #[allow(clippy::too_many_arguments)]
-    fn copy_tex(&mut self, rec: &Recorder, id: u64, face: u32, level: u32, offset: (u32, u32), src: [i32; 4]) {
-        let Some((from, slevel, slayer, Some(dst))) =
-            Self::read_source(&mut self.target, &mut self.textures, self.current, Some(id), Some(id))
-        else {
-            return;
-        };
-        let (lw, lh) = dst.level_extent(level);
-        let w = (src[2] as u32).min(lw.saturating_sub(offset.0));
-        let h = (src[3] as u32).min(lh.saturating_sub(offset.1));
-        if level >= dst.desc().levels || w == 0 || h == 0 {
-            return;
-        }
-        let b = &mut self.scratch_barriers;
-        b.clear();
-        from.transition(Range::one(slevel, slayer), Usage::TransferSrc, b);
-        dst.transition(Range::one(level, face), Usage::TransferDst, b);
-        rec.barriers(b);
-        let at = (offset.0 as i32, offset.1 as i32);
-        rec.copy_image(from, slevel, slayer, (src[0], src[1]), dst, level, face, at, (w, h));
-    }
-
-    /// Transitions the current target's attachments and returns their views and size.
-    #[allow(clippy::type_complexity)]
-    fn attachments(
-        &mut self,
-        barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
-    ) -> Result<(Option<vk::ImageView>, Option<vk::ImageView>, (u32, u32)), RenderError> {
-        let (color, color_rb, depth) = match self.current {
-            RenderTarget::Default => {
-                let t = &mut self.target;
-                t.color.transition(Range::one(0, 0), Usage::ColorAttachment, barriers);
-                t.depth.transition(Range::one(0, 0), Usage::DepthAttachment, barriers);
-                let size = (t.width(), t.height());
-                return Ok((Some(t.color.view_2d(0, 0)?), Some(t.depth.view_2d(0, 0)?), size));
-            }
-            RenderTarget::Fbo { color, color_rb, depth } => (color, color_rb, depth),
-            RenderTarget::LayeredCube { id, level, size } => {
-                return self.layered_attachments(id, level, size, barriers)
-            }
-            RenderTarget::Paraboloid { id, size } => {
-                // Level 0 of the map, with the renderer's own depth image of its size.
-                let dims = (size, size);
-                if self.elide_depth != Some(dims) {
-                    let fmt = Some(self.target.depth_format());
-                    self.textures.alloc_renderbuffer(&self.device, &mut self.frames, ELIDE_DEPTH, dims, fmt)?;
-                    self.elide_depth = Some(dims);
-                }
-                (Some((id, 0, 0, dims)), None, Some((ELIDE_DEPTH, dims)))
-            }
-        };
-        let mut size = (u32::MAX, u32::MAX);
-        let mut attach = |tex: Option<&mut textures::TexImage>, level: u32, layer: u32, usage: Usage| {
-            let t = tex?;
-            if level >= t.image.desc().levels {
-                return None;
-            }
-            t.image.transition(Range::one(level, layer), usage, barriers);
-            let (w, h) = t.image.level_extent(level);
-            size = (size.0.min(w), size.1.min(h));
-            t.image.view_2d(level, layer).ok()
-        };
-        let cv = match (color, color_rb) {
-            (Some((id, face, level, _)), _) => attach(self.textures.get_mut(id), level, face, Usage::ColorAttachment),
-            (None, Some((id, _))) => attach(self.textures.get_mut(id), 0, 0, Usage::ColorAttachment),
-            _ => None,
-        };
-        let dv = depth.and_then(|(id, _)| attach(self.textures.get_mut(id), 0, 0, Usage::DepthAttachment));
-        if size.0 == u32::MAX {
-            size = (0, 0);
-        }
-        Ok((cv, dv, size))
-    }
-
-    /// A 2D-array view over the six faces of a cube level plus a matching layered depth image.
-    #[allow(clippy::type_complexity)]
-    fn layered_attachments(
-        &mut self,
-        id: u64,
-        level: u32,
-        size: u32,
-        barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
-    ) -> Result<(Option<vk::ImageView>, Option<vk::ImageView>, (u32, u32)), RenderError> {
-        let Some(tex) = self.textures.get_mut(id) else { return Ok((None, None, (0, 0))) };
-        if level >= tex.image.desc().levels || tex.image.desc().layers != 6 {
-            return Ok((None, None, (0, 0)));
-        }
-        let faces = Range { base_level: level, levels: 1, base_layer: 0, layers: 6 };
-        tex.image.transition(faces, Usage::ColorAttachment, barriers);
-        let key = ViewKey {
-            ty: vk::ImageViewType::TYPE_2D_ARRAY,
-            base_level: level,
-            levels: 1,
-            base_layer: 0,
-            layers: 6,
-            swizzle: [vk::ComponentSwizzle::IDENTITY; 4],
-        };
-        let cv = tex.image.view(key)?;
-        let stale = self.layered_depth.as_ref().is_none_or(|d| d.desc().width != size);
-        if stale {
-            let desc = ffvk_vk::ImageDesc {
-                format: self.target.depth_format(),
-                width: size,
-                height: size,
-                levels: 1,
-                layers: 6,
-                cube: false,
-                usage: vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT,
-            };
-            let fresh = ffvk_vk::Image::new(&self.device, "layered depth", desc)?;
-            if let Some(old) = self.layered_depth.replace(fresh) {
-                self.frames.retire(old);
-            }
-        }
-        let Some(depth) = self.layered_depth.as_mut() else { return Ok((Some(cv), None, (size, size))) };
-        depth.transition(
-            Range { base_level: 0, levels: 1, base_layer: 0, layers: 6 },
-            Usage::DepthAttachment,
-            barriers,
-        );
-        let dv = depth.view(ViewKey { base_level: 0, ..key })?;
-        Ok((Some(cv), Some(dv), (size, size)))
-    }
-
-    fn draw_pixels(
-        &mut self,
-        rec: &Recorder,
-        (x, y): (i32, i32),
-        (w, h): (u32, u32),
-        data: &[u8],
-    ) -> Result<(), RenderError> {
-        let fb = (self.target.width(), self.target.height());
-        let r = rect(x, y, w as i32, h as i32, fb);
-        if r.extent.width == 0 || r.extent.height == 0 {
-            return Ok(());
-        }
-        let (dx, dy) = ((r.offset.x - x) as usize, (r.offset.y - y) as usize);
-        let mut clipped = Vec::with_capacity((r.extent.width * r.extent.height * 4) as usize);
-        for row in 0..r.extent.height as usize {
-            let start = ((row + dy) * w as usize + dx) * 4;
-            clipped.extend_from_slice(&data[start..start + r.extent.width as usize * 4]);
-        }
-        let slot = self.frames.slot();
-        let at = self.rings[slot].staging.push(&self.device, &mut self.frames, &clipped, 16)?;
-        let mut b = Vec::new();
-        self.target.color.transition(Range::one(0, 0), Usage::TransferDst, &mut b);
-        rec.barriers(&b);
-        let buf = self.rings[slot].staging.buffer();
-        let extent = (r.extent.width, r.extent.height);
-        rec.copy_buffer_to_image(buf, at, &self.target.color, 0, 0, (r.offset.x, r.offset.y), extent);
-        Ok(())
-    }
-
     /// Whether the current target has a depth attachment.
     fn has_depth(&mut self) -> bool {
         match self.current {
@@ -433,7 +133,7 @@ impl Renderer {
         }
     }
 
-    fn render_segment(&mut self, rec: &Recorder, cmds: &[Cmd], vbase: u64) -> Result<(), RenderError> {
+    pub(crate) fn render_segment(&mut self, rec: &Recorder, cmds: &[Cmd], vbase: u64) -> Result<(), RenderError> {
         // Resolve every distinct draw state first: texture transitions must precede the rendering.
         // Scratch vectors live in the renderer: no allocation per segment in the steady state.
         let mut bound = std::mem::take(&mut self.scratch_bound);

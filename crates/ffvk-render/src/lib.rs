@@ -8,6 +8,7 @@
 //! state.
 #![warn(missing_docs)]
 
+mod attach;
 mod conv;
 mod exec;
 mod keys;
@@ -15,6 +16,7 @@ mod present;
 mod stream;
 mod target;
 mod textures;
+mod transfer;
 
 use std::collections::HashMap;
 use std::sync::Arc;

@@ -1,0 +1,112 @@
+//! Render-target attachments: the default framebuffer, FBO attachments, the layered cube
+//! capture's 2D-array view and the paraboloid capture's map, each transitioned first.
+
+use ffvk_gl::cmd::RenderTarget;
+use ffvk_vk::{vk, Range, Usage, ViewKey};
+
+use crate::exec::ELIDE_DEPTH;
+use crate::{textures, RenderError, Renderer};
+
+impl Renderer {
+    /// Transitions the current target's attachments and returns their views and size.
+    #[allow(clippy::type_complexity)]
+    pub(crate) fn attachments(
+        &mut self,
+        barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
+    ) -> Result<(Option<vk::ImageView>, Option<vk::ImageView>, (u32, u32)), RenderError> {
+        let (color, color_rb, depth) = match self.current {
+            RenderTarget::Default => {
+                let t = &mut self.target;
+                t.color.transition(Range::one(0, 0), Usage::ColorAttachment, barriers);
+                t.depth.transition(Range::one(0, 0), Usage::DepthAttachment, barriers);
+                let size = (t.width(), t.height());
+                return Ok((Some(t.color.view_2d(0, 0)?), Some(t.depth.view_2d(0, 0)?), size));
+            }
+            RenderTarget::Fbo { color, color_rb, depth } => (color, color_rb, depth),
+            RenderTarget::LayeredCube { id, level, size } => {
+                return self.layered_attachments(id, level, size, barriers)
+            }
+            RenderTarget::Paraboloid { id, size } => {
+                // Level 0 of the map, with the renderer's own depth image of its size.
+                let dims = (size, size);
+                if self.elide_depth != Some(dims) {
+                    let fmt = Some(self.target.depth_format());
+                    self.textures.alloc_renderbuffer(&self.device, &mut self.frames, ELIDE_DEPTH, dims, fmt)?;
+                    self.elide_depth = Some(dims);
+                }
+                (Some((id, 0, 0, dims)), None, Some((ELIDE_DEPTH, dims)))
+            }
+        };
+        let mut size = (u32::MAX, u32::MAX);
+        let mut attach = |tex: Option<&mut textures::TexImage>, level: u32, layer: u32, usage: Usage| {
+            let t = tex?;
+            if level >= t.image.desc().levels {
+                return None;
+            }
+            t.image.transition(Range::one(level, layer), usage, barriers);
+            let (w, h) = t.image.level_extent(level);
+            size = (size.0.min(w), size.1.min(h));
+            t.image.view_2d(level, layer).ok()
+        };
+        let cv = match (color, color_rb) {
+            (Some((id, face, level, _)), _) => attach(self.textures.get_mut(id), level, face, Usage::ColorAttachment),
+            (None, Some((id, _))) => attach(self.textures.get_mut(id), 0, 0, Usage::ColorAttachment),
+            _ => None,
+        };
+        let dv = depth.and_then(|(id, _)| attach(self.textures.get_mut(id), 0, 0, Usage::DepthAttachment));
+        if size.0 == u32::MAX {
+            size = (0, 0);
+        }
+        Ok((cv, dv, size))
+    }
+
+    /// A 2D-array view over the six faces of a cube level plus a matching layered depth image.
+    #[allow(clippy::type_complexity)]
+    pub(crate) fn layered_attachments(
+        &mut self,
+        id: u64,
+        level: u32,
+        size: u32,
+        barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
+    ) -> Result<(Option<vk::ImageView>, Option<vk::ImageView>, (u32, u32)), RenderError> {
+        let Some(tex) = self.textures.get_mut(id) else { return Ok((None, None, (0, 0))) };
+        if level >= tex.image.desc().levels || tex.image.desc().layers != 6 {
+            return Ok((None, None, (0, 0)));
+        }
+        let faces = Range { base_level: level, levels: 1, base_layer: 0, layers: 6 };
+        tex.image.transition(faces, Usage::ColorAttachment, barriers);
+        let key = ViewKey {
+            ty: vk::ImageViewType::TYPE_2D_ARRAY,
+            base_level: level,
+            levels: 1,
+            base_layer: 0,
+            layers: 6,
+            swizzle: [vk::ComponentSwizzle::IDENTITY; 4],
+        };
+        let cv = tex.image.view(key)?;
+        let stale = self.layered_depth.as_ref().is_none_or(|d| d.desc().width != size);
+        if stale {
+            let desc = ffvk_vk::ImageDesc {
+                format: self.target.depth_format(),
+                width: size,
+                height: size,
+                levels: 1,
+                layers: 6,
+                cube: false,
+                usage: vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT,
+            };
+            let fresh = ffvk_vk::Image::new(&self.device, "layered depth", desc)?;
+            if let Some(old) = self.layered_depth.replace(fresh) {
+                self.frames.retire(old);
+            }
+        }
+        let Some(depth) = self.layered_depth.as_mut() else { return Ok((Some(cv), None, (size, size))) };
+        depth.transition(
+            Range { base_level: 0, levels: 1, base_layer: 0, layers: 6 },
+            Usage::DepthAttachment,
+            barriers,
+        );
+        let dv = depth.view(ViewKey { base_level: 0, ..key })?;
+        Ok((Some(cv), Some(dv), (size, size)))
+    }
+}

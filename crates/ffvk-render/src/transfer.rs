@@ -1,0 +1,216 @@
+//! Transfer commands between renderings: texture allocation and uploads, framebuffer
+//! copies (and their elision into render-to-texture), mip generation, DrawPixels.
+
+use ffvk_gl::cmd::{Cmd, RenderTarget};
+use ffvk_vk::{Range, Recorder, Usage};
+
+use crate::exec::{rect, ELIDE_DEPTH};
+use crate::{textures, RenderError, Renderer};
+
+impl Renderer {
+    pub(crate) fn transfer(&mut self, rec: &Recorder, cmd: &Cmd) -> Result<(), RenderError> {
+        let slot = self.frames.slot();
+        match cmd {
+            Cmd::TexAlloc { id, target, size } => {
+                self.textures.alloc(&self.device, &mut self.frames, *id, *target, *size)?;
+            }
+            Cmd::TexUpload { id, face, level, offset, size, data } => {
+                self.textures.ensure(&self.device, &mut self.frames, *id)?;
+                if let Some(tex) = self.textures.get_mut(*id) {
+                    let rings = &mut self.rings[slot];
+                    textures::upload(
+                        &self.device,
+                        &mut self.frames,
+                        rings,
+                        rec,
+                        tex,
+                        *face,
+                        *level,
+                        *offset,
+                        *size,
+                        data,
+                    )?;
+                }
+            }
+            Cmd::CopyTex { id, face, level, offset, src, .. } => {
+                self.textures.ensure(&self.device, &mut self.frames, *id)?;
+                self.copy_tex(rec, *id, *face, *level, *offset, *src)
+            }
+            Cmd::SetTarget(t) => self.current = *t,
+            Cmd::RenderbufferAlloc { id, size, depth } => {
+                let fmt = depth.then(|| self.target.depth_format());
+                self.textures.alloc_renderbuffer(&self.device, &mut self.frames, *id, *size, fmt)?;
+            }
+            Cmd::GenerateMipmap { id, base, last } => {
+                self.textures.ensure(&self.device, &mut self.frames, *id)?;
+                if let Some(tex) = self.textures.get_mut(*id) {
+                    textures::generate_mipmaps(rec, tex, *base, *last, &mut self.scratch_barriers);
+                }
+            }
+            Cmd::DeleteTexture { id } => self.textures.delete(&mut self.frames, *id),
+            Cmd::DrawPixels { x, y, w, h, data } => self.draw_pixels(rec, (*x, *y), (*w, *h), data)?,
+            Cmd::Clear { .. } | Cmd::Draw { .. } => {}
+        }
+        Ok(())
+    }
+
+    /// Copy elision: a segment on the default framebuffer whose result is only ever read by
+    /// the CopyTex right after it (copying the region at the origin onto a whole texture
+    /// level), before a full colour+depth clear, is rendered straight into that level and
+    /// the copy dropped — the slides' `glCopyTexImage2D` per cube face becomes render-to-face.
+    /// Returns the index after the elided copy, or None when the pattern does not apply.
+    pub(crate) fn render_into_copy_target(
+        &mut self,
+        rec: &Recorder,
+        cmds: &[Cmd],
+        start: usize,
+        end: usize,
+        vbase: u64,
+    ) -> Result<Option<usize>, RenderError> {
+        if self.current != RenderTarget::Default {
+            return Ok(None);
+        }
+        // Only allocations of the copy's own texture may sit between the segment and the copy.
+        let mut j = end;
+        while matches!(cmds.get(j), Some(Cmd::TexAlloc { .. })) {
+            j += 1;
+        }
+        let Some(&Cmd::CopyTex { id, face, level, offset: (0, 0), src: [0, 0, w, h], .. }) = cmds.get(j) else {
+            return Ok(None);
+        };
+        if cmds[end..j].iter().any(|c| !matches!(c, Cmd::TexAlloc { id: a, .. } if *a == id)) {
+            return Ok(None);
+        }
+        let overwritten = matches!(
+            cmds.get(j + 1),
+            Some(Cmd::Clear { color: Some(_), depth: Some(_), scissor: None, color_mask: [true, true, true, true] })
+        );
+        // Every draw must stay inside the copied region (its viewport and scissor).
+        let inside = cmds[start..end].iter().all(|c| match c {
+            Cmd::Draw { state, .. } => {
+                let [x, y, vw, vh] = state.viewport;
+                let scissored =
+                    state.scissor.is_some_and(|[sx, sy, sw, sh]| sx >= 0 && sy >= 0 && sx + sw <= w && sy + sh <= h);
+                (x >= 0 && y >= 0 && x + vw <= w && y + vh <= h) || scissored
+            }
+            _ => true,
+        });
+        if !overwritten || !inside || w <= 0 || h <= 0 {
+            return Ok(None);
+        }
+        for c in &cmds[end..j] {
+            self.transfer(rec, c)?;
+        }
+        let Some(tex) = self.textures.get_mut(id) else { return Ok(None) };
+        if level >= tex.image.desc().levels || tex.image.level_extent(level) != (w as u32, h as u32) {
+            return Ok(None);
+        }
+        let size = (w as u32, h as u32);
+        if self.elide_depth != Some(size) {
+            let fmt = Some(self.target.depth_format());
+            self.textures.alloc_renderbuffer(&self.device, &mut self.frames, ELIDE_DEPTH, size, fmt)?;
+            self.elide_depth = Some(size);
+        }
+        self.current = RenderTarget::Fbo {
+            color: Some((id, face, level, size)),
+            color_rb: None,
+            depth: Some((ELIDE_DEPTH, size)),
+        };
+        let r = self.render_segment(rec, &cmds[start..end], vbase);
+        self.current = RenderTarget::Default;
+        r?;
+        self.stats.elided_copies += 1;
+        Ok(Some(j + 1))
+    }
+
+    /// The colour image reads come from: (image, level, layer) of the current target.
+    pub(crate) fn read_source<'a>(
+        target: &'a mut crate::Target,
+        textures: &'a mut textures::TextureTable,
+        current: RenderTarget,
+        exclude: Option<u64>,
+        other: Option<u64>,
+    ) -> Option<(&'a mut ffvk_vk::Image, u32, u32, Option<&'a mut ffvk_vk::Image>)> {
+        let (sid, level, layer) = match current {
+            RenderTarget::Default => {
+                let dst = other.and_then(|o| textures.get_mut(o)).map(|t| &mut t.image);
+                return Some((&mut target.color, 0, 0, dst));
+            }
+            RenderTarget::Fbo { color: Some((id, face, level, _)), .. } => (id, level, face),
+            RenderTarget::Fbo { color_rb: Some((id, _)), .. } => (id, 0, 0),
+            RenderTarget::Fbo { .. } | RenderTarget::LayeredCube { .. } | RenderTarget::Paraboloid { .. } => {
+                return None
+            }
+        };
+        if exclude == Some(sid) {
+            log::warn!("ffvk: copying a texture into itself is not supported");
+            return None;
+        }
+        match other {
+            Some(o) => {
+                let (a, b) = textures.pair_mut(sid, o)?;
+                Some((&mut a.image, level, layer, Some(&mut b.image)))
+            }
+            None => textures.get_mut(sid).map(|t| (&mut t.image, level, layer, None)),
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn copy_tex(
+        &mut self,
+        rec: &Recorder,
+        id: u64,
+        face: u32,
+        level: u32,
+        offset: (u32, u32),
+        src: [i32; 4],
+    ) {
+        let Some((from, slevel, slayer, Some(dst))) =
+            Self::read_source(&mut self.target, &mut self.textures, self.current, Some(id), Some(id))
+        else {
+            return;
+        };
+        let (lw, lh) = dst.level_extent(level);
+        let w = (src[2] as u32).min(lw.saturating_sub(offset.0));
+        let h = (src[3] as u32).min(lh.saturating_sub(offset.1));
+        if level >= dst.desc().levels || w == 0 || h == 0 {
+            return;
+        }
+        let b = &mut self.scratch_barriers;
+        b.clear();
+        from.transition(Range::one(slevel, slayer), Usage::TransferSrc, b);
+        dst.transition(Range::one(level, face), Usage::TransferDst, b);
+        rec.barriers(b);
+        let at = (offset.0 as i32, offset.1 as i32);
+        rec.copy_image(from, slevel, slayer, (src[0], src[1]), dst, level, face, at, (w, h));
+    }
+
+    pub(crate) fn draw_pixels(
+        &mut self,
+        rec: &Recorder,
+        (x, y): (i32, i32),
+        (w, h): (u32, u32),
+        data: &[u8],
+    ) -> Result<(), RenderError> {
+        let fb = (self.target.width(), self.target.height());
+        let r = rect(x, y, w as i32, h as i32, fb);
+        if r.extent.width == 0 || r.extent.height == 0 {
+            return Ok(());
+        }
+        let (dx, dy) = ((r.offset.x - x) as usize, (r.offset.y - y) as usize);
+        let mut clipped = Vec::with_capacity((r.extent.width * r.extent.height * 4) as usize);
+        for row in 0..r.extent.height as usize {
+            let start = ((row + dy) * w as usize + dx) * 4;
+            clipped.extend_from_slice(&data[start..start + r.extent.width as usize * 4]);
+        }
+        let slot = self.frames.slot();
+        let at = self.rings[slot].staging.push(&self.device, &mut self.frames, &clipped, 16)?;
+        let mut b = Vec::new();
+        self.target.color.transition(Range::one(0, 0), Usage::TransferDst, &mut b);
+        rec.barriers(&b);
+        let buf = self.rings[slot].staging.buffer();
+        let extent = (r.extent.width, r.extent.height);
+        rec.copy_buffer_to_image(buf, at, &self.target.color, 0, 0, (r.offset.x, r.offset.y), extent);
+        Ok(())
+    }
+}
