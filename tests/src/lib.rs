@@ -69,25 +69,60 @@ pub fn out_dir(scene: &str) -> PathBuf {
     d
 }
 
-/// Renders `scene` with ffvk under validation; panics on any validation warning or error
-/// (checked after the device and instance are destroyed, so leaks count too).
-pub fn render_ffvk(w: u32, h: u32, scene: &dyn Fn(&mut dyn Gl)) -> RgbaImage {
+/// A `w`×`h` ffvk context under validation (with synchronization validation), and its
+/// message log; end it with [`teardown`].
+pub fn validated_context(w: u32, h: u32) -> (ffvk::Context, ffvk::MessageLog) {
     init_env();
     let mut opts = ffvk::Options::new(w, h);
     opts.validation = true;
-    let mut ctx = ffvk::create(&opts).unwrap_or_else(|e| panic!("ffvk context: {e}"));
+    let ctx = ffvk::create(&opts).unwrap_or_else(|e| panic!("ffvk context: {e}"));
     let log = ctx.messages();
+    (ctx, log)
+}
+
+/// Drops the context, checks that its device really was destroyed (only then does the
+/// layer report leaked objects; a leaked `Arc<Device>` would hide them), then that the log
+/// has no warning or error.
+pub fn teardown(ctx: ffvk::Context, log: &ffvk::MessageLog) {
+    let device = std::sync::Arc::downgrade(ctx.backend().device());
+    drop(ctx);
+    assert!(device.upgrade().is_none(), "the Vulkan device outlived its context (a leaked reference)");
+    assert_clean(log);
+}
+
+/// Renders `scene` with ffvk under validation; panics on any validation warning or error
+/// (checked after the device and instance are destroyed, so leaks count too).
+pub fn render_ffvk(w: u32, h: u32, scene: &dyn Fn(&mut dyn Gl)) -> RgbaImage {
+    let (mut ctx, log) = validated_context(w, h);
     scene(&mut ctx);
     let img = ffvk::snapshot(&mut ctx, w, h);
     if let Some(e) = ctx.last_backend_error() {
         panic!("ffvk backend error: {e}");
     }
-    // The device must really be destroyed: only then does the layer report leaked objects.
-    let device = std::sync::Arc::downgrade(ctx.backend().device());
-    drop(ctx);
-    assert!(device.upgrade().is_none(), "the Vulkan device outlived its context (a leaked reference)");
-    assert_clean(&log);
+    teardown(ctx, &log);
     img
+}
+
+/// Viewport and an orthographic projection in window coordinates of a `w`×`h` target.
+pub fn ortho_window(g: &mut dyn Gl, w: u32, h: u32) {
+    use ffvk::gl;
+    g.viewport(0, 0, w as i32, h as i32);
+    g.matrix_mode(gl::PROJECTION);
+    g.load_identity();
+    g.ortho(0.0, w as f64, 0.0, h as f64, -1.0, 1.0);
+    g.matrix_mode(gl::MODELVIEW);
+    g.load_identity();
+}
+
+/// An axis-aligned textured quad (texcoords 0..1) in window coordinates.
+pub fn window_quad(g: &mut dyn Gl, x0: f32, y0: f32, x1: f32, y1: f32) {
+    use ffvk::gl;
+    g.begin(gl::QUADS);
+    for (s, t) in [(0.0f32, 0.0f32), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)] {
+        g.tex_coord2f(s, t);
+        g.vertex2f(x0 + s * (x1 - x0), y0 + t * (y1 - y0));
+    }
+    g.end();
 }
 
 /// Panics if the log has warnings or errors.

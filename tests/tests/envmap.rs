@@ -551,12 +551,8 @@ fn mirror_pass(g: &mut dyn Gl, tex: u32) {
 
 #[test]
 fn layered_capture_builds_the_same_cube_map_as_the_copy_path() {
-    init_env();
     let cm = 64;
-    let mut opts = ffvk::Options::new(W, H);
-    opts.validation = true;
-    let mut ctx = ffvk::create(&opts).expect("ffvk");
-    let log = ffvk::ContextExt::messages(&ctx);
+    let (mut ctx, log) = validated_context(W, H);
     let tex = ctx.gen_textures(1)[0];
     ctx.bind_texture(gl::TEXTURE_CUBE_MAP, tex);
     for f in 0..6 {
@@ -582,8 +578,7 @@ fn layered_capture_builds_the_same_cube_map_as_the_copy_path() {
     mirror_pass(&mut ctx, tex);
     let layered = ffvk::snapshot(&mut ctx, W, H);
     let stats = ctx.backend().stats();
-    drop(ctx);
-    assert_clean(&log);
+    teardown(ctx, &log);
     let copy = render_ffvk(W, H, &|g| dynamic_cube_scene(g, cm));
     let (c, diff) = compare(&layered, &copy, &Tolerance::DEFAULT);
     let dir = out_dir("layered_capture");
@@ -730,16 +725,11 @@ fn sampling_uniformity_table() {
 
 #[test]
 fn the_slides_copies_are_elided_into_render_to_face() {
-    init_env();
-    let mut opts = ffvk::Options::new(W, H);
-    opts.validation = true;
-    let mut ctx = ffvk::create(&opts).expect("ffvk");
-    let log = ffvk::ContextExt::messages(&ctx);
+    let (mut ctx, log) = validated_context(W, H);
     dynamic_cube_scene(&mut ctx, 64);
     let img = ffvk::snapshot(&mut ctx, W, H);
     let stats = ctx.backend().stats();
-    drop(ctx);
-    assert_clean(&log);
+    teardown(ctx, &log);
     assert_eq!(stats.elided_copies, 6, "all six glCopyTexImage2D calls render straight into the faces: {stats:?}");
     // And the image is still the reference one.
     let reference = render_ref(W, H, &|g| dynamic_cube_scene(g, 64));
@@ -770,14 +760,9 @@ fn incomplete_framebuffers_give_invalid_framebuffer_operation_like_real_gl() {
         errs.push(g.get_error());
         errs
     };
-    init_env();
-    let mut opts = ffvk::Options::new(32, 32);
-    opts.validation = true;
-    let mut ctx = ffvk::create(&opts).expect("ffvk");
-    let log = ffvk::ContextExt::messages(&ctx);
+    let (mut ctx, log) = validated_context(32, 32);
     let ours = calls(&mut ctx);
-    drop(ctx);
-    assert_clean(&log);
+    teardown(ctx, &log);
     let mut r = ffvk_ref::RefGl::new(32, 32).expect("real GL");
     let theirs = calls(&mut r);
     // The framebuffer name differs between implementations (real GL reserved one for the
@@ -815,13 +800,9 @@ fn dp_lookup(g: &mut dyn Gl, front: u32, back: u32) {
 
 #[test]
 fn paraboloid_maps_rendered_directly_match_maps_built_from_a_cube() {
-    init_env();
-    let mut opts = ffvk::Options::new(W, H);
-    opts.validation = true;
     let size = 128;
     let render = |direct: bool| {
-        let mut ctx = ffvk::create(&opts).expect("ffvk");
-        let log = ffvk::ContextExt::messages(&ctx);
+        let (mut ctx, log) = validated_context(W, H);
         ctx.enable(gl::DEPTH_TEST);
         let maps = ctx.gen_textures(2);
         if direct {
@@ -869,8 +850,7 @@ fn paraboloid_maps_rendered_directly_match_maps_built_from_a_cube() {
         assert_eq!(ctx.get_error(), gl::NO_ERROR);
         dp_lookup(&mut ctx, maps[0], maps[1]);
         let img = ffvk::snapshot(&mut ctx, W, H);
-        drop(ctx);
-        assert_clean(&log);
+        teardown(ctx, &log);
         img
     };
     let direct = render(true);
@@ -885,11 +865,7 @@ fn paraboloid_maps_rendered_directly_match_maps_built_from_a_cube() {
 
 #[test]
 fn direct_dual_paraboloid_look_up_beats_the_two_unit_construction_at_the_rim() {
-    init_env();
-    let mut opts = ffvk::Options::new(W, H);
-    opts.validation = true;
-    let mut ctx = ffvk::create(&opts).expect("ffvk");
-    let log = ffvk::ContextExt::messages(&ctx);
+    let (mut ctx, log) = validated_context(W, H);
     let cube = cube_map(&mut ctx, 32, gl::LINEAR);
     let front = generate_map(&mut ctx, cube, 128, &|g, c| ffvk_gl::envmap::draw_paraboloid_from_cube(g, c, true, 64));
     let back = generate_map(&mut ctx, cube, 128, &|g, c| ffvk_gl::envmap::draw_paraboloid_from_cube(g, c, false, 64));
@@ -908,8 +884,7 @@ fn direct_dual_paraboloid_look_up_beats_the_two_unit_construction_at_the_rim() {
     sphere(&mut ctx, 1.5, 64, 32);
     ctx.set_dual_paraboloid_direct(false);
     let direct = ffvk::snapshot(&mut ctx, W, H);
-    drop(ctx);
-    assert_clean(&log);
+    teardown(ctx, &log);
     let two_unit = render_ffvk(W, H, &dual_paraboloid_scene);
     let cube_ref = render_ffvk(W, H, &cube_reference_scene);
     let _ = direct.save(out_dir("dual_paraboloid_direct").join("direct.png"));

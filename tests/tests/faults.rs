@@ -18,7 +18,7 @@ use std::sync::atomic::Ordering;
 use std::sync::mpsc;
 use std::time::Duration;
 
-use ffvk::{gl, ContextExt, Gl, MessageLog};
+use ffvk::{gl, Gl, MessageLog};
 use ffvk_tests::*;
 
 const W: u32 = 64;
@@ -26,38 +26,11 @@ const H: u32 = 64;
 
 /// A context under validation, with its log.
 fn context() -> (ffvk::Context, MessageLog) {
-    init_env();
-    let mut opts = ffvk::Options::new(W, H);
-    opts.validation = true;
-    let ctx = ffvk::create(&opts).unwrap_or_else(|e| panic!("ffvk context: {e}"));
-    let log = ctx.messages();
-    (ctx, log)
+    validated_context(W, H)
 }
 
 fn faults(ctx: &ffvk::Context) -> &ffvk_vk::Faults {
     &ctx.backend().device().faults
-}
-
-fn ortho(g: &mut dyn Gl) {
-    g.matrix_mode(gl::PROJECTION);
-    g.load_identity();
-    g.ortho(0.0, W as f64, 0.0, H as f64, -1.0, 1.0);
-    g.matrix_mode(gl::MODELVIEW);
-    g.load_identity();
-}
-
-/// An axis-aligned quad in window coordinates (under `ortho`).
-fn quad(g: &mut dyn Gl, x0: f32, y0: f32, x1: f32, y1: f32) {
-    g.begin(gl::QUADS);
-    g.tex_coord2f(0.0, 0.0);
-    g.vertex2f(x0, y0);
-    g.tex_coord2f(1.0, 0.0);
-    g.vertex2f(x1, y0);
-    g.tex_coord2f(1.0, 1.0);
-    g.vertex2f(x1, y1);
-    g.tex_coord2f(0.0, 1.0);
-    g.vertex2f(x0, y1);
-    g.end();
 }
 
 /// Specifies a 4×4 single-colour RGBA texture on the bound TEXTURE_2D.
@@ -79,12 +52,12 @@ fn solid_texture_sized(g: &mut dyn Gl, rgba: [u8; 4], size: i32) {
 fn textured_frame(g: &mut dyn Gl) -> image::RgbaImage {
     g.clear_color(0.0, 0.0, 0.0, 1.0);
     g.clear(gl::COLOR_BUFFER_BIT);
-    ortho(g);
+    ortho_window(g, W, H);
     g.enable(gl::TEXTURE_2D);
-    quad(g, 0.0, 0.0, 32.0, 64.0);
+    window_quad(g, 0.0, 0.0, 32.0, 64.0);
     g.disable(gl::TEXTURE_2D);
     g.color3f(0.0, 0.0, 1.0);
-    quad(g, 32.0, 0.0, 64.0, 64.0);
+    window_quad(g, 32.0, 0.0, 64.0, 64.0);
     ffvk::snapshot(g, W, H)
 }
 
@@ -154,14 +127,14 @@ fn repeated_allocation_failures_on_uploads_recover_each_time() {
 /// uniform block) and colour, into one rendering: a 16×16 grid of 4-pixel cells, one quad
 /// per cell, so a quad drawn with another's uniforms shows.
 fn many_states(g: &mut dyn Gl, n: u32) {
-    ortho(g);
+    ortho_window(g, W, H);
     for i in 0..n {
         let (cx, cy) = ((i % 16) as f32 * 4.0, (i / 16) as f32 * 4.0);
         g.push_matrix();
         g.translate_f(cx, cy, 0.0);
         let [r, gr, b, a] = many_states_colour(i);
         g.color4ub(r, gr, b, a);
-        quad(g, 1.0, 1.0, 3.0, 3.0);
+        window_quad(g, 1.0, 1.0, 3.0, 3.0);
         g.pop_matrix();
     }
 }
@@ -221,9 +194,9 @@ fn failed_allocations_during_the_first_draw_report_out_of_memory_and_recover() {
             faults(&ctx).fail_allocations.store(n, Ordering::SeqCst);
             ctx.clear_color(0.0, 0.0, 0.0, 1.0);
             ctx.clear(gl::COLOR_BUFFER_BIT);
-            ortho(&mut ctx);
+            ortho_window(&mut ctx, W, H);
             ctx.enable(gl::TEXTURE_2D);
-            quad(&mut ctx, 0.0, 0.0, 64.0, 64.0);
+            window_quad(&mut ctx, 0.0, 0.0, 64.0, 64.0);
             ctx.disable(gl::TEXTURE_2D);
             if big {
                 big_draw(&mut ctx);
@@ -290,9 +263,9 @@ fn device_lost_makes_calls_no_ops_and_teardown_does_not_hang() {
         let img = textured_frame(&mut ctx);
         assert_color("before the loss", probe(&img, 10, 10), [255, 0, 0, 255], 0);
         // Leave a submitted frame in flight and one recording when the device is lost.
-        quad(&mut ctx, 0.0, 0.0, 8.0, 8.0);
+        window_quad(&mut ctx, 0.0, 0.0, 8.0, 8.0);
         ctx.flush();
-        quad(&mut ctx, 0.0, 0.0, 8.0, 8.0);
+        window_quad(&mut ctx, 0.0, 0.0, 8.0, 8.0);
         faults(&ctx).device_lost.store(true, Ordering::SeqCst);
         ctx.finish();
         assert_eq!(ctx.get_error(), gl::OUT_OF_MEMORY, "the loss is reported as OUT_OF_MEMORY");
@@ -451,14 +424,14 @@ fn a_shader_that_fails_at_draw_time_is_out_of_memory_and_other_draws_still_work(
         solid_texture(&mut ctx, [255, 0, 0, 255]);
         ctx.clear_color(0.0, 0.0, 0.0, 1.0);
         ctx.clear(gl::COLOR_BUFFER_BIT);
-        ortho(&mut ctx);
+        ortho_window(&mut ctx, W, H);
         // A textured draw whose program compiles, then one with the alpha test, whose
         // program does not: the failure comes after the first draw's texture was planned.
         ctx.enable(gl::TEXTURE_2D);
-        quad(&mut ctx, 0.0, 0.0, 32.0, 64.0);
+        window_quad(&mut ctx, 0.0, 0.0, 32.0, 64.0);
         ctx.enable(gl::ALPHA_TEST);
         ctx.alpha_func(gl::GREATER, 0.5);
-        quad(&mut ctx, 32.0, 0.0, 64.0, 64.0);
+        window_quad(&mut ctx, 32.0, 0.0, 64.0, 64.0);
         ctx.finish();
         assert_eq!(ctx.get_error(), gl::OUT_OF_MEMORY);
         let msg = ctx.last_backend_error().unwrap_or_default().to_string();

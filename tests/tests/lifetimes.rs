@@ -7,51 +7,14 @@
 
 use std::sync::Arc;
 
-use ffvk::{gl, ContextExt, Gl, MessageLog};
+use ffvk::{gl, Gl, MessageLog};
 use ffvk_tests::*;
 
 const W: u32 = 64;
 const H: u32 = 64;
 
 fn context() -> (ffvk::Context, MessageLog) {
-    init_env();
-    let mut opts = ffvk::Options::new(W, H);
-    opts.validation = true;
-    let ctx = ffvk::create(&opts).unwrap_or_else(|e| panic!("ffvk context: {e}"));
-    let log = ctx.messages();
-    (ctx, log)
-}
-
-/// Drops the context, then checks that its device really was destroyed (a leaked
-/// `Arc<Device>` would skip the validation layer's leak report silently) and that the
-/// log is clean.
-fn teardown(ctx: ffvk::Context, log: &MessageLog) {
-    let device = Arc::downgrade(ctx.backend().device());
-    drop(ctx);
-    assert!(device.upgrade().is_none(), "the device outlived its context: something leaks an Arc<Device>");
-    assert_clean(log);
-}
-
-fn ortho(g: &mut dyn Gl, w: u32, h: u32) {
-    g.viewport(0, 0, w as i32, h as i32);
-    g.matrix_mode(gl::PROJECTION);
-    g.load_identity();
-    g.ortho(0.0, w as f64, 0.0, h as f64, -1.0, 1.0);
-    g.matrix_mode(gl::MODELVIEW);
-    g.load_identity();
-}
-
-fn quad(g: &mut dyn Gl, x0: f32, y0: f32, x1: f32, y1: f32) {
-    g.begin(gl::QUADS);
-    g.tex_coord2f(0.0, 0.0);
-    g.vertex2f(x0, y0);
-    g.tex_coord2f(1.0, 0.0);
-    g.vertex2f(x1, y0);
-    g.tex_coord2f(1.0, 1.0);
-    g.vertex2f(x1, y1);
-    g.tex_coord2f(0.0, 1.0);
-    g.vertex2f(x0, y1);
-    g.end();
+    validated_context(W, H)
 }
 
 /// A new 4×4 single-colour texture, bound to TEXTURE_2D with REPLACE.
@@ -68,7 +31,7 @@ fn solid_texture(g: &mut dyn Gl, rgba: [u8; 4]) -> u32 {
 
 fn textured_quad(g: &mut dyn Gl, x0: f32, y0: f32, x1: f32, y1: f32) {
     g.enable(gl::TEXTURE_2D);
-    quad(g, x0, y0, x1, y1);
+    window_quad(g, x0, y0, x1, y1);
     g.disable(gl::TEXTURE_2D);
 }
 
@@ -81,14 +44,14 @@ fn clear(g: &mut dyn Gl) {
 fn deleting_a_texture_the_unflushed_frame_samples_is_safe() {
     let (mut ctx, log) = context();
     clear(&mut ctx);
-    ortho(&mut ctx, W, H);
+    ortho_window(&mut ctx, W, H);
     let t = solid_texture(&mut ctx, [255, 0, 0, 255]);
     textured_quad(&mut ctx, 0.0, 0.0, 32.0, 64.0);
     // The draw above is only recorded in the command list: the deletion follows it there.
     ctx.delete_textures(&[t]);
     assert!(!ctx.is_texture(t));
     ctx.color3f(0.0, 1.0, 0.0);
-    quad(&mut ctx, 32.0, 0.0, 64.0, 64.0);
+    window_quad(&mut ctx, 32.0, 0.0, 64.0, 64.0);
     ctx.finish();
     assert_eq!(ctx.backend().live_textures(), 0, "the deleted texture's image is gone after finish");
     let img = ffvk::snapshot(&mut ctx, W, H);
@@ -104,7 +67,7 @@ fn deleting_a_texture_in_flight_frames_sample_is_safe() {
     let (bytes0, _) = ctx.backend().device().memory_stats();
     for frame in 0..6u8 {
         clear(&mut ctx);
-        ortho(&mut ctx, W, H);
+        ortho_window(&mut ctx, W, H);
         let colour = [40 * frame, 255 - 40 * frame, 128, 255];
         let t = solid_texture(&mut ctx, colour);
         textured_quad(&mut ctx, 0.0, 0.0, 64.0, 64.0);
@@ -113,7 +76,7 @@ fn deleting_a_texture_in_flight_frames_sample_is_safe() {
         ctx.delete_textures(&[t]);
         // Keep rendering into the same frame slot ring while the deletion is pending.
         ctx.color3f(0.0, 0.0, 1.0);
-        quad(&mut ctx, 48.0, 48.0, 64.0, 64.0);
+        window_quad(&mut ctx, 48.0, 48.0, 64.0, 64.0);
         ctx.flush();
         if frame % 2 == 1 {
             let img = ffvk::snapshot(&mut ctx, W, H);
@@ -134,7 +97,7 @@ fn deleting_a_texture_in_flight_frames_sample_is_safe() {
 fn live_textures_counts_back_down_after_finish() {
     let (mut ctx, log) = context();
     clear(&mut ctx);
-    ortho(&mut ctx, W, H);
+    ortho_window(&mut ctx, W, H);
     let keep = solid_texture(&mut ctx, [9, 9, 9, 255]);
     let names: Vec<u32> = (0..5).map(|i| solid_texture(&mut ctx, [i * 50, 0, 0, 255])).collect();
     textured_quad(&mut ctx, 0.0, 0.0, 64.0, 64.0);
@@ -172,15 +135,15 @@ fn deleting_bound_framebuffers_and_renderbuffers_is_safe() {
     assert_eq!(ctx.check_framebuffer_status(gl::FRAMEBUFFER), gl::FRAMEBUFFER_COMPLETE);
     ctx.enable(gl::DEPTH_TEST);
     clear(&mut ctx);
-    ortho(&mut ctx, 32, 32);
+    ortho_window(&mut ctx, 32, 32);
     ctx.color3f(1.0, 1.0, 0.0);
-    quad(&mut ctx, 0.0, 0.0, 32.0, 32.0);
+    window_quad(&mut ctx, 0.0, 0.0, 32.0, 32.0);
     ctx.flush();
     // Delete the depth renderbuffer while attached to the bound FBO and used by a submitted
     // frame, then keep drawing (now without depth), unflushed.
     ctx.delete_renderbuffers(&[rbs[0]]);
     ctx.color3f(1.0, 0.0, 1.0);
-    quad(&mut ctx, 0.0, 0.0, 16.0, 32.0);
+    window_quad(&mut ctx, 0.0, 0.0, 16.0, 32.0);
 
     // FBO 2: a colour renderbuffer, deleted with an unflushed draw into it, while bound.
     ctx.bind_framebuffer(gl::FRAMEBUFFER, fbos[1]);
@@ -189,11 +152,11 @@ fn deleting_bound_framebuffers_and_renderbuffers_is_safe() {
     ctx.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, rbs[1]);
     assert_eq!(ctx.check_framebuffer_status(gl::FRAMEBUFFER), gl::FRAMEBUFFER_COMPLETE);
     clear(&mut ctx);
-    quad(&mut ctx, 0.0, 0.0, 32.0, 32.0);
+    window_quad(&mut ctx, 0.0, 0.0, 32.0, 32.0);
     ctx.delete_renderbuffers(&[rbs[1]]);
     // Drawing into the now colourless FBO draws nothing, safely. (Real GL also reports
     // INVALID_FRAMEBUFFER_OPERATION for it; ffvk does not yet, so either is accepted.)
-    quad(&mut ctx, 0.0, 0.0, 32.0, 32.0);
+    window_quad(&mut ctx, 0.0, 0.0, 32.0, 32.0);
     let e = ctx.get_error();
     assert!(e == gl::NO_ERROR || e == gl::INVALID_FRAMEBUFFER_OPERATION, "{e:#x}");
     // Deleting the bound FBO reverts to the default framebuffer (GL).
@@ -203,13 +166,13 @@ fn deleting_bound_framebuffers_and_renderbuffers_is_safe() {
     // FBO 1 is bound again and deleted with a draw into its texture still unflushed.
     ctx.bind_framebuffer(gl::FRAMEBUFFER, fbos[0]);
     ctx.color3f(0.0, 1.0, 1.0);
-    quad(&mut ctx, 16.0, 16.0, 32.0, 32.0);
+    window_quad(&mut ctx, 16.0, 16.0, 32.0, 32.0);
     ctx.delete_framebuffers(&[fbos[0]]);
 
     // The default framebuffer shows what the texture received.
     ctx.disable(gl::DEPTH_TEST);
     clear(&mut ctx);
-    ortho(&mut ctx, W, H);
+    ortho_window(&mut ctx, W, H);
     ctx.bind_texture(gl::TEXTURE_2D, color);
     textured_quad(&mut ctx, 0.0, 0.0, 64.0, 64.0);
     let img = ffvk::snapshot(&mut ctx, W, H);
@@ -229,7 +192,7 @@ fn dropping_a_context_with_work_in_flight_is_clean() {
         let (mut ctx, log) = context();
         for i in 0..4 {
             clear(&mut ctx);
-            ortho(&mut ctx, W, H);
+            ortho_window(&mut ctx, W, H);
             solid_texture(&mut ctx, [i * 60, 0, 0, 255]);
             textured_quad(&mut ctx, 0.0, 0.0, 64.0, 64.0);
             ctx.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGB, 0, 0, 32, 32, 0);
@@ -255,7 +218,7 @@ fn two_contexts_interleaved_in_one_thread_are_independent_and_clean() {
     for frame in 0..4 {
         for (g, t) in [(&mut a as &mut dyn Gl, ta), (&mut b as &mut dyn Gl, tb)] {
             clear(g);
-            ortho(g, W, H);
+            ortho_window(g, W, H);
             g.bind_texture(gl::TEXTURE_2D, t);
             textured_quad(g, 0.0, 0.0, 32.0, 64.0);
         }
@@ -268,7 +231,7 @@ fn two_contexts_interleaved_in_one_thread_are_independent_and_clean() {
         b.vertex2f(64.0, 64.0);
         b.end();
         a.color3f(1.0, 1.0, 1.0);
-        quad(&mut a, 32.0, 0.0, 64.0, 64.0);
+        window_quad(&mut a, 32.0, 0.0, 64.0, 64.0);
         if frame == 1 {
             // Replace A's texture mid-stream; B's, created at the same time, is unaffected.
             a.delete_textures(&[ta]);
