@@ -219,3 +219,52 @@ pub fn sphere(g: &mut dyn Gl, r: f32, slices: u32, stacks: u32) {
         g.end();
     }
 }
+
+/// The dynamic cube map's environment: six shaded cubes at distance 3 around the origin,
+/// turned by `spin` degrees (shared by the envmap and soak scenes).
+pub fn six_cubes(g: &mut dyn Gl, spin: f32) {
+    use ffvk::gl;
+    let cubes: [([f32; 3], [f32; 3]); 6] = [
+        ([3.0, 0.0, 0.0], [1.0, 0.2, 0.2]),
+        ([-3.0, 0.0, 0.0], [0.2, 1.0, 1.0]),
+        ([0.0, 3.0, 0.0], [0.2, 1.0, 0.2]),
+        ([0.0, -3.0, 0.0], [1.0, 0.2, 1.0]),
+        ([0.0, 0.0, 3.0], [0.2, 0.2, 1.0]),
+        ([0.0, 0.0, -3.0], [1.0, 1.0, 0.2]),
+    ];
+    for (p, c) in cubes {
+        g.push_matrix();
+        g.translate_f(p[0], p[1], p[2]);
+        g.rotate_f(30.0 + spin, 1.0, 1.0, 0.0);
+        let s = 0.7;
+        let faces: [[[f32; 3]; 4]; 6] = [
+            [[s, -s, -s], [s, s, -s], [s, s, s], [s, -s, s]],
+            [[-s, -s, s], [-s, s, s], [-s, s, -s], [-s, -s, -s]],
+            [[-s, s, -s], [-s, s, s], [s, s, s], [s, s, -s]],
+            [[-s, -s, -s], [s, -s, -s], [s, -s, s], [-s, -s, s]],
+            [[-s, -s, s], [s, -s, s], [s, s, s], [-s, s, s]],
+            [[s, -s, -s], [-s, -s, -s], [-s, s, -s], [s, s, -s]],
+        ];
+        g.begin(gl::QUADS);
+        for (i, f) in faces.iter().enumerate() {
+            let k = 0.6 + 0.08 * i as f32;
+            g.color3f(c[0] * k, c[1] * k, c[2] * k);
+            for v in f {
+                g.vertex3f(v[0], v[1], v[2]);
+            }
+        }
+        g.end();
+        g.pop_matrix();
+    }
+}
+
+/// The slides' face order, view directions and up vectors for the six cube-map passes,
+/// with each face's target.
+pub const SLIDE_FACES: [([f64; 3], [f64; 3], u32); 6] = [
+    ([1.0, 0.0, 0.0], [0.0, -1.0, 0.0], ffvk::gl::TEXTURE_CUBE_MAP_POSITIVE_X),
+    ([-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], ffvk::gl::TEXTURE_CUBE_MAP_NEGATIVE_X),
+    ([0.0, 0.0, -1.0], [0.0, -1.0, 0.0], ffvk::gl::TEXTURE_CUBE_MAP_NEGATIVE_Z),
+    ([0.0, 0.0, 1.0], [0.0, -1.0, 0.0], ffvk::gl::TEXTURE_CUBE_MAP_POSITIVE_Z),
+    ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0], ffvk::gl::TEXTURE_CUBE_MAP_POSITIVE_Y),
+    ([0.0, -1.0, 0.0], [0.0, 0.0, -1.0], ffvk::gl::TEXTURE_CUBE_MAP_NEGATIVE_Y),
+];

@@ -271,50 +271,12 @@ fn normalization_cube_map_with_nearest() {
 
 /// Draws the scene around the origin that the dynamic cube map captures.
 fn environment(g: &mut dyn Gl) {
-    let cubes: [([f32; 3], [f32; 3]); 6] = [
-        ([3.0, 0.0, 0.0], [1.0, 0.2, 0.2]),
-        ([-3.0, 0.0, 0.0], [0.2, 1.0, 1.0]),
-        ([0.0, 3.0, 0.0], [0.2, 1.0, 0.2]),
-        ([0.0, -3.0, 0.0], [1.0, 0.2, 1.0]),
-        ([0.0, 0.0, 3.0], [0.2, 0.2, 1.0]),
-        ([0.0, 0.0, -3.0], [1.0, 1.0, 0.2]),
-    ];
-    for (p, c) in cubes {
-        g.push_matrix();
-        g.translate_f(p[0], p[1], p[2]);
-        g.rotate_f(30.0, 1.0, 1.0, 0.0);
-        let s = 0.7;
-        let faces: [[[f32; 3]; 4]; 6] = [
-            [[s, -s, -s], [s, s, -s], [s, s, s], [s, -s, s]],
-            [[-s, -s, s], [-s, s, s], [-s, s, -s], [-s, -s, -s]],
-            [[-s, s, -s], [-s, s, s], [s, s, s], [s, s, -s]],
-            [[-s, -s, -s], [s, -s, -s], [s, -s, s], [-s, -s, s]],
-            [[-s, -s, s], [s, -s, s], [s, s, s], [-s, s, s]],
-            [[s, -s, -s], [-s, -s, -s], [-s, s, -s], [s, s, -s]],
-        ];
-        g.begin(gl::QUADS);
-        for (i, f) in faces.iter().enumerate() {
-            let k = 0.6 + 0.08 * i as f32;
-            g.color3f(c[0] * k, c[1] * k, c[2] * k);
-            for v in f {
-                g.vertex3f(v[0], v[1], v[2]);
-            }
-        }
-        g.end();
-        g.pop_matrix();
-    }
+    six_cubes(g, 0.0);
 }
 
 /// The slides' 7-pass dynamic cube map, line for line (cm_size 64 here).
 fn dynamic_cube_scene(g: &mut dyn Gl, cm: i32) {
-    let dirs: [([f64; 3], [f64; 3], u32); 6] = [
-        ([1.0, 0.0, 0.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_POSITIVE_X),
-        ([-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_NEGATIVE_X),
-        ([0.0, 0.0, -1.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_NEGATIVE_Z),
-        ([0.0, 0.0, 1.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_POSITIVE_Z),
-        ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0], gl::TEXTURE_CUBE_MAP_POSITIVE_Y),
-        ([0.0, -1.0, 0.0], [0.0, 0.0, -1.0], gl::TEXTURE_CUBE_MAP_NEGATIVE_Y),
-    ];
+    let dirs = SLIDE_FACES;
     let tex = g.gen_textures(1)[0];
     g.bind_texture(gl::TEXTURE_CUBE_MAP, tex);
     g.enable(gl::DEPTH_TEST);
@@ -438,14 +400,7 @@ fn dynamic_cube_scene_fbo(g: &mut dyn Gl, cm: i32) {
     g.renderbuffer_storage(gl::RENDERBUFFER, gl::DEPTH_COMPONENT24, cm, cm);
     g.bind_framebuffer(gl::FRAMEBUFFER, fbo);
     g.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::DEPTH_ATTACHMENT, gl::RENDERBUFFER, rb);
-    let dirs: [([f64; 3], [f64; 3], u32); 6] = [
-        ([1.0, 0.0, 0.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_POSITIVE_X),
-        ([-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_NEGATIVE_X),
-        ([0.0, 0.0, -1.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_NEGATIVE_Z),
-        ([0.0, 0.0, 1.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_POSITIVE_Z),
-        ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0], gl::TEXTURE_CUBE_MAP_POSITIVE_Y),
-        ([0.0, -1.0, 0.0], [0.0, 0.0, -1.0], gl::TEXTURE_CUBE_MAP_NEGATIVE_Y),
-    ];
+    let dirs = SLIDE_FACES;
     g.enable(gl::DEPTH_TEST);
     for (dir, up, face) in dirs {
         g.framebuffer_texture_2d(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, face, tex, 0);

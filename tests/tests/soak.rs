@@ -28,51 +28,13 @@ const MAX_RSS_GROWTH: u64 = 2 << 20;
 /// The six coloured cubes around the origin (as in envmap.rs); `spin` turns them so every
 /// frame's captures differ.
 fn environment(g: &mut dyn Gl, spin: f32) {
-    let cubes: [([f32; 3], [f32; 3]); 6] = [
-        ([3.0, 0.0, 0.0], [1.0, 0.2, 0.2]),
-        ([-3.0, 0.0, 0.0], [0.2, 1.0, 1.0]),
-        ([0.0, 3.0, 0.0], [0.2, 1.0, 0.2]),
-        ([0.0, -3.0, 0.0], [1.0, 0.2, 1.0]),
-        ([0.0, 0.0, 3.0], [0.2, 0.2, 1.0]),
-        ([0.0, 0.0, -3.0], [1.0, 1.0, 0.2]),
-    ];
-    for (p, c) in cubes {
-        g.push_matrix();
-        g.translate_f(p[0], p[1], p[2]);
-        g.rotate_f(30.0 + spin, 1.0, 1.0, 0.0);
-        let s = 0.7;
-        let faces: [[[f32; 3]; 4]; 6] = [
-            [[s, -s, -s], [s, s, -s], [s, s, s], [s, -s, s]],
-            [[-s, -s, s], [-s, s, s], [-s, s, -s], [-s, -s, -s]],
-            [[-s, s, -s], [-s, s, s], [s, s, s], [s, s, -s]],
-            [[-s, -s, -s], [s, -s, -s], [s, -s, s], [-s, -s, s]],
-            [[-s, -s, s], [s, -s, s], [s, s, s], [-s, s, s]],
-            [[s, -s, -s], [-s, -s, -s], [-s, s, -s], [s, s, -s]],
-        ];
-        g.begin(gl::QUADS);
-        for (i, f) in faces.iter().enumerate() {
-            let k = 0.6 + 0.08 * i as f32;
-            g.color3f(c[0] * k, c[1] * k, c[2] * k);
-            for v in f {
-                g.vertex3f(v[0], v[1], v[2]);
-            }
-        }
-        g.end();
-        g.pop_matrix();
-    }
+    six_cubes(g, spin);
 }
 
 /// One frame of the slides' 7-pass dynamic cube map into the cube texture `tex`, which
 /// lives across frames as in the slides' program (each glCopyTexImage2D re-specifies a face).
 fn frame(g: &mut dyn Gl, tex: u32, spin: f32) {
-    let dirs: [([f64; 3], [f64; 3], u32); 6] = [
-        ([1.0, 0.0, 0.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_POSITIVE_X),
-        ([-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_NEGATIVE_X),
-        ([0.0, 0.0, -1.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_NEGATIVE_Z),
-        ([0.0, 0.0, 1.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_POSITIVE_Z),
-        ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0], gl::TEXTURE_CUBE_MAP_POSITIVE_Y),
-        ([0.0, -1.0, 0.0], [0.0, 0.0, -1.0], gl::TEXTURE_CUBE_MAP_NEGATIVE_Y),
-    ];
+    let dirs = SLIDE_FACES;
     g.bind_texture(gl::TEXTURE_CUBE_MAP, tex);
     g.enable(gl::DEPTH_TEST);
     for (dir, up, face) in dirs {
