@@ -22,6 +22,32 @@ pub struct ChartOptions {
     pub w_crease: f64,
     /// Charts below this fraction of the mean chart area try to merge.
     pub merge_area_fraction: f64,
+    /// Quality-driven merging ([`crate::merge`]): no merged chart may have
+    /// an L2 stretch above this.
+    pub merge_max_l2: f64,
+    /// Quality-driven merging: largest rise of the global L2 stretch
+    /// accepted per unit fall of the seam fraction.
+    pub merge_l2_per_seam: f64,
+    /// Quality-driven merging: a merged chart larger than `merge_max_area`
+    /// must fill at least this fraction of its UV convex hull (packs well).
+    pub merge_min_fill: f64,
+    /// Quality-driven merging: fraction of the total area above which a
+    /// merged chart must meet `merge_min_fill`.
+    pub merge_max_area: f64,
+    /// Quality-driven merging: the merged chart's convex hull may exceed the
+    /// sum of the two hulls by at most this fraction.
+    pub merge_hull_slack: f64,
+    /// Quality-driven merging: no merged chart may cover more than this
+    /// fraction of the total area (a few huge charts pack poorly).
+    pub merge_max_chart_area: f64,
+    /// Quality-driven merging: vertex rings around the seam that ARAP
+    /// relaxes after gluing two charts.
+    pub merge_rings: usize,
+    /// Quality-driven merging: ARAP iterations after gluing.
+    pub merge_arap_iters: usize,
+    /// Quality-driven merging: unions up to this many faces whose glue is
+    /// invalid are flattened from scratch.
+    pub merge_reflatten: usize,
 }
 
 impl Default for ChartOptions {
@@ -33,6 +59,15 @@ impl Default for ChartOptions {
             w_perimeter: 0.5,
             w_crease: 2.0,
             merge_area_fraction: 0.5,
+            merge_max_l2: 1.02,
+            merge_l2_per_seam: 0.25,
+            merge_min_fill: 0.7,
+            merge_max_area: 0.03,
+            merge_hull_slack: 0.05,
+            merge_max_chart_area: 0.36,
+            merge_rings: 2,
+            merge_arap_iters: 4,
+            merge_reflatten: 16,
         }
     }
 }
@@ -107,6 +142,7 @@ pub fn build_charts(mesh: &Mesh, opt: &ChartOptions) -> Vec<Vec<u32>> {
         charts.push(faces);
     }
     merge_small(mesh, &mut owner, &mut charts, opt);
+    smooth_boundaries(mesh, &mut owner, &mut charts);
     charts.retain(|c| !c.is_empty());
     for c in &mut charts {
         c.sort_unstable();
@@ -207,6 +243,60 @@ fn merge_small(mesh: &Mesh, owner: &mut [u32], charts: &mut [Vec<u32>], opt: &Ch
         }
     }
 }
+
+/// Boundary straightening: a face that shares two edges with one other
+/// chart and one with its own is a notch in the seam; moving it across
+/// shortens the seam by the difference.  Only done when the face bends no
+/// more towards its new chart than towards its own, so creases stay seams.
+fn smooth_boundaries(mesh: &Mesh, owner: &mut [u32], charts: &mut [Vec<u32>]) {
+    let mut moved = false;
+    for _pass in 0..SMOOTH_PASSES {
+        for f in 0..owner.len() {
+            let c = owner[f];
+            if c == u32::MAX {
+                continue;
+            }
+            let nb: Vec<(u32, f64, f64)> = (0..3)
+                .filter_map(|k| {
+                    mesh.adj[f][k].map(|g| {
+                        (owner[g as usize], mesh.edge_len(f, k), 1.0 - dot(mesh.normals[f], mesh.normals[g as usize]))
+                    })
+                })
+                .collect();
+            let own: Vec<&(u32, f64, f64)> = nb.iter().filter(|e| e.0 == c).collect();
+            if own.len() != 1 || nb.len() != 3 {
+                continue;
+            }
+            let others: Vec<&(u32, f64, f64)> = nb.iter().filter(|e| e.0 != c).collect();
+            let d = others[0].0;
+            if others[1].0 != d || d == u32::MAX {
+                continue;
+            }
+            let gain = others[0].1 + others[1].1 - own[0].1;
+            let bend = others[0].2.max(others[1].2);
+            if gain > 1e-9 * own[0].1 && bend <= own[0].2 + SMOOTH_BEND_SLACK && bend <= SMOOTH_MAX_BEND {
+                owner[f] = d;
+                moved = true;
+            }
+        }
+    }
+    if moved {
+        charts.iter_mut().for_each(|c| c.clear());
+        for (f, &o) in owner.iter().enumerate() {
+            if o != u32::MAX {
+                charts[o as usize].push(f as u32);
+            }
+        }
+    }
+}
+
+/// Boundary straightening sweeps.
+const SMOOTH_PASSES: usize = 2;
+/// A moved face may bend (1 - cos of the dihedral) this much more towards
+/// its new chart than towards its old one ...
+const SMOOTH_BEND_SLACK: f64 = 0.01;
+/// ... and at most this much (about 14°), so creases stay seams.
+const SMOOTH_MAX_BEND: f64 = 0.03;
 
 /// Splits a chart into two edge-connected parts grown from two far-apart
 /// seeds (Dijkstra over face centroids).  Returns None for one face.

@@ -11,11 +11,14 @@
 //! one of their vertices in an adjacent chart, so they cover no texels and
 //! cannot flip or overlap.
 
+pub mod arap;
 pub mod charts;
 pub mod cut;
 pub mod error;
+pub mod glue;
 pub mod io;
 pub mod layout;
+pub mod merge;
 pub mod mesh;
 pub mod metrics;
 pub mod pack;
@@ -93,6 +96,12 @@ pub fn generate(mesh: &Mesh, opt: &Options) -> Result<Atlas> {
     }
     if trace {
         eprintln!("param {:?} ({} charts)", t0.elapsed(), charts.len());
+    }
+    if !opt.single_chart {
+        charts = merge::merge_charts(mesh, &adj, charts, mode, &opt.charts);
+        if trace {
+            eprintln!("merge {:?} ({} charts)", t0.elapsed(), charts.len());
+        }
     }
     // Sander et al.: per-chart scale ∝ (stretch energy / area)^(1/4)
     // minimises the global L2 stretch for a fixed total texture area.

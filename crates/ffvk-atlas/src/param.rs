@@ -3,6 +3,7 @@
 //! no fold-overs, no boundary self-intersection) and recursive splitting of
 //! charts that fail.
 
+use crate::arap::{self, chart_l2, local_tri};
 use crate::charts::split;
 use crate::mesh::Mesh;
 use crate::solver::pcg;
@@ -69,6 +70,16 @@ pub fn parametrize(mesh: &Mesh, adj: &[[Option<u32>; 3]], faces: Vec<u32>, mode:
     out
 }
 
+/// Flattens `faces` as one chart without splitting: None when they are not
+/// a disc or no method gives a valid map (used to try chart merges).
+pub fn flatten_faces(mesh: &Mesh, adj: &[[Option<u32>; 3]], faces: &[u32], mode: Mode) -> Option<ChartUv> {
+    let topo = ChartTopo::new(mesh, adj, faces);
+    if !topo.is_disc() && faces.len() > 1 {
+        return None;
+    }
+    flatten(mesh, topo, mode)
+}
+
 fn flatten(mesh: &Mesh, topo: ChartTopo, mode: Mode) -> Option<ChartUv> {
     let proj = planar(&topo, mesh);
     if topo.faces.len() == 1 {
@@ -76,14 +87,35 @@ fn flatten(mesh: &Mesh, topo: ChartTopo, mode: Mode) -> Option<ChartUv> {
     }
     let lscm = lscm(&topo, &proj);
     if valid(&topo, &lscm) {
-        return Some(normalized(ChartUv { topo, uv: lscm, method: Method::Lscm }));
+        let c = normalized(ChartUv { topo, uv: lscm, method: Method::Lscm });
+        return Some(refined(c));
     }
     let (uv, method) = match mode {
         Mode::Charts => (proj, Method::Planar),
         Mode::Single => (tutte(&topo), Method::Tutte),
     };
-    valid(&topo, &uv).then(|| normalized(ChartUv { topo, uv, method }))
+    valid(&topo, &uv).then(|| refined(normalized(ChartUv { topo, uv, method })))
 }
+
+/// ARAP refinement of a valid chart, kept only when it stays valid and
+/// lowers the L2 stretch (nearly isometric charts are left alone).
+fn refined(c: ChartUv) -> ChartUv {
+    let before = chart_l2(&c.topo, &c.uv);
+    if before < 1.0 + ARAP_MIN_EXCESS {
+        return c;
+    }
+    let uv = arap::refine(&c.topo, &c.uv, ARAP_ITERS);
+    if valid(&c.topo, &uv) && chart_l2(&c.topo, &uv) < before {
+        return normalized(ChartUv { uv, ..c });
+    }
+    c
+}
+
+/// ARAP iterations per chart (most of the gain comes in the first few).
+const ARAP_ITERS: usize = 4;
+
+/// Charts whose LSCM stretch is below 1 + this are not refined.
+const ARAP_MIN_EXCESS: f64 = 5e-4;
 
 /// Orthogonal projection on the area-weighted mean plane, oriented so that
 /// front-facing triangles stay counter-clockwise.
@@ -95,18 +127,6 @@ fn planar(topo: &ChartTopo, mesh: &Mesh) -> Vec<[f64; 2]> {
     let t1 = normalize(cross(helper, n));
     let t2 = cross(n, t1);
     topo.pos.iter().map(|p| [dot(*p, t1), dot(*p, t2)]).collect()
-}
-
-/// Triangle in its own plane: q0 = origin, q1 on +x, q2 above (CCW).
-fn local_tri(topo: &ChartTopo, i: usize) -> [[f64; 2]; 3] {
-    let [a, b, c] = topo.corners[i].map(|v| topo.pos[v as usize]);
-    let e1 = sub(b, a);
-    let e2 = sub(c, a);
-    let l1 = norm(e1).max(1e-300);
-    let x = scale(e1, 1.0 / l1);
-    let nrm = cross(e1, e2);
-    let y = normalize(cross(nrm, x));
-    [[0.0, 0.0], [l1, 0.0], [dot(e2, x), dot(e2, y)]]
 }
 
 /// LSCM with two pinned boundary vertices (farthest pair), warm-started
@@ -293,7 +313,7 @@ fn tutte(topo: &ChartTopo) -> Vec<[f64; 2]> {
 }
 
 /// Rescales so that UV area equals 3D area and recentres at the origin.
-fn normalized(mut c: ChartUv) -> ChartUv {
+pub(crate) fn normalized(mut c: ChartUv) -> ChartUv {
     let (mut a3, mut a2) = (0.0, 0.0);
     for t in &c.topo.corners {
         let [p, q, r] = t.map(|v| c.topo.pos[v as usize]);
@@ -323,18 +343,21 @@ pub fn valid(topo: &ChartTopo, uv: &[[f64; 2]]) -> bool {
     if total <= 0.0 || areas.iter().any(|&a| a <= 1e-12 * total) {
         return false;
     }
-    let mut angle = vec![0.0f64; uv.len()];
+    // Every corner now turns counter-clockwise by less than π, so the fan of
+    // an interior vertex winds around it exactly as many times as its
+    // corners cross the ray pointing along +u from it: once, unless it is a
+    // branch point.  (Counting crossings needs no trigonometry.)
+    let mut winding = vec![0u32; uv.len()];
     for t in &topo.corners {
         for k in 0..3 {
             let (a, b, c) = (uv[t[k] as usize], uv[t[(k + 1) % 3] as usize], uv[t[(k + 2) % 3] as usize]);
-            let (u, v) = ([b[0] - a[0], b[1] - a[1]], [c[0] - a[0], c[1] - a[1]]);
-            angle[t[k] as usize] += (u[0] * v[1] - u[1] * v[0]).atan2(u[0] * v[0] + u[1] * v[1]);
+            if b[1] < a[1] && c[1] >= a[1] {
+                winding[t[k] as usize] += 1;
+            }
         }
     }
-    for (v, &a) in angle.iter().enumerate() {
-        if !topo.on_boundary[v] && (a - std::f64::consts::TAU).abs() > 1e-3 {
-            return false;
-        }
+    if (0..uv.len()).any(|v| !topo.on_boundary[v] && winding[v] != 1) {
+        return false;
     }
     topo.loops.iter().all(|l| !self_intersects(l, uv))
 }

@@ -16,6 +16,8 @@ pub struct ChartTopo {
     pub corners: Vec<[u32; 3]>,
     /// 3D position of each chart vertex.
     pub pos: Vec<[f64; 3]>,
+    /// Welded mesh vertex of each chart vertex.
+    pub wv: Vec<u32>,
     /// Boundary loops as chart-vertex sequences (oriented like the faces).
     pub loops: Vec<Vec<u32>>,
     /// True when chart vertex lies on the boundary.
@@ -28,14 +30,41 @@ impl ChartTopo {
     /// Builds the topology of `faces` using adjacency `adj` (normally
     /// `mesh.adj`; single-chart mode passes a cut version).
     pub fn new(mesh: &Mesh, adj: &[[Option<u32>; 3]], faces: &[u32]) -> ChartTopo {
+        let mut scratch = Vec::new();
+        Self::new_in(mesh, adj, faces, &mut scratch)
+    }
+
+    /// Like [`ChartTopo::new`], with a face → position map that the caller
+    /// keeps between calls (all `u32::MAX` outside a call), so building many
+    /// charts costs their size and not the mesh's.
+    pub fn new_in(mesh: &Mesh, adj: &[[Option<u32>; 3]], faces: &[u32], scratch: &mut Vec<u32>) -> ChartTopo {
+        if scratch.len() < mesh.triangles.len() {
+            scratch.resize(mesh.triangles.len(), u32::MAX);
+        }
+        for (i, &f) in faces.iter().enumerate() {
+            scratch[f as usize] = i as u32;
+        }
+        let t =
+            Self::build(mesh, adj, faces, |g| Some(scratch[g as usize]).filter(|&i| i != u32::MAX).map(|i| i as usize));
+        for &f in faces {
+            scratch[f as usize] = u32::MAX;
+        }
+        t
+    }
+
+    fn build(
+        mesh: &Mesh,
+        adj: &[[Option<u32>; 3]],
+        faces: &[u32],
+        find_local: impl Fn(u32) -> Option<usize>,
+    ) -> ChartTopo {
         let n = faces.len();
-        let local: std::collections::HashMap<u32, usize> = faces.iter().enumerate().map(|(i, &f)| (f, i)).collect();
         let mut uf: Vec<u32> = (0..3 * n as u32).collect();
         let mut interior_edges = 0i64;
         let mut boundary_edges = 0i64;
         for (i, &f) in faces.iter().enumerate() {
             for (k, nb) in adj[f as usize].iter().enumerate() {
-                let Some(&j) = nb.and_then(|g| local.get(&g)) else {
+                let Some(j) = nb.and_then(&find_local) else {
                     boundary_edges += 1;
                     continue;
                 };
@@ -54,12 +83,14 @@ impl ChartTopo {
         }
         let mut id = vec![u32::MAX; 3 * n];
         let mut pos = Vec::new();
+        let mut wv = Vec::new();
         let mut corners = vec![[0u32; 3]; n];
         for c in 0..3 * n {
             let r = find(&mut uf, c as u32) as usize;
             if id[r] == u32::MAX {
                 id[r] = pos.len() as u32;
                 pos.push(mesh.corner(faces[c / 3] as usize, c % 3));
+                wv.push(mesh.wv(faces[c / 3] as usize, c % 3));
             }
             corners[c / 3][c % 3] = id[r];
         }
@@ -70,7 +101,7 @@ impl ChartTopo {
         let mut manifold = true;
         for (i, &f) in faces.iter().enumerate() {
             for k in 0..3 {
-                if adj[f as usize][k].is_some_and(|g| local.contains_key(&g)) {
+                if adj[f as usize][k].and_then(&find_local).is_some() {
                     continue;
                 }
                 let (a, b) = (corners[i][k], corners[i][(k + 1) % 3]);
@@ -101,7 +132,7 @@ impl ChartTopo {
             loops.push(Vec::new()); // forces "not a disc"
         }
         let euler = pos.len() as i64 - (interior_edges + boundary_edges) + n as i64;
-        ChartTopo { faces: faces.to_vec(), corners, pos, loops, on_boundary, euler }
+        ChartTopo { faces: faces.to_vec(), corners, pos, wv, loops, on_boundary, euler }
     }
 
     /// A topological disc: one boundary loop and Euler characteristic 1.
