@@ -14,6 +14,8 @@
 pub mod charts;
 pub mod cut;
 pub mod error;
+pub mod freeruns;
+pub mod hull;
 pub mod io;
 pub mod layout;
 pub mod mesh;
@@ -22,6 +24,7 @@ pub mod pack;
 pub mod param;
 pub mod raster;
 pub mod report;
+pub mod shape;
 pub mod solver;
 pub mod topo;
 pub mod vec3;
@@ -43,11 +46,14 @@ pub struct Options {
     pub single_chart: bool,
     /// Charting parameters.
     pub charts: ChartOptions,
+    /// Largest vertical stretch of the packed layout used to fill the square
+    /// (see [`pack::PackOptions::max_aspect`]); 1 keeps texels square.
+    pub max_aspect: f64,
 }
 
 impl Default for Options {
     fn default() -> Self {
-        Options { resolution: 1024, padding: 2, single_chart: false, charts: ChartOptions::default() }
+        Options { resolution: 1024, padding: 2, single_chart: false, charts: ChartOptions::default(), max_aspect: 1.1 }
     }
 }
 
@@ -64,6 +70,9 @@ pub struct Atlas {
     pub methods: [usize; 3],
     /// Texels per (stretch-scaled) 3D unit chosen by the packer.
     pub texel_density: f64,
+    /// Vertical stretch of the layout chosen by the packer (1 = square
+    /// texels).
+    pub aspect: f64,
     /// Packing attempts.
     pub pack_attempts: usize,
 }
@@ -99,7 +108,11 @@ pub fn generate(mesh: &Mesh, opt: &Options) -> Result<Atlas> {
     let scale: Vec<f64> = charts.iter().map(chart_stretch_scale).collect();
     let tris: Vec<&[[u32; 3]]> = charts.iter().map(|c| c.topo.corners.as_slice()).collect();
     let inputs: Vec<pack::ChartInput> = charts.iter().zip(&tris).map(|(c, t)| (c.uv.as_slice(), *t)).collect();
-    let packed = pack::pack(&inputs, &scale, &pack::PackOptions { resolution: opt.resolution, padding: opt.padding })?;
+    let packed = pack::pack(
+        &inputs,
+        &scale,
+        &pack::PackOptions { resolution: opt.resolution, padding: opt.padding, max_aspect: opt.max_aspect },
+    )?;
     if trace {
         eprintln!("pack {:?} ({} attempts)", t0.elapsed(), packed.attempts);
     }
@@ -137,6 +150,7 @@ pub fn generate(mesh: &Mesh, opt: &Options) -> Result<Atlas> {
         charts: charts.len(),
         methods,
         texel_density: packed.texel_density,
+        aspect: packed.aspect,
         pack_attempts: packed.attempts,
     })
 }

@@ -32,6 +32,11 @@ struct Cli {
     /// (smaller: less stretch, more seams).
     #[arg(long, default_value_t = 60.0)]
     max_chart_angle: f64,
+    /// Largest vertical stretch of the packed layout used to fill the square
+    /// when the last row of charts leaves rows empty (1: square texels; 1.1
+    /// raises L2 stretch by at most 0.23 %).
+    #[arg(long, default_value_t = 1.1)]
+    max_aspect: f64,
     /// Score the UVs of an existing OBJ instead of generating an atlas.
     #[arg(long, value_name = "IN_WITH_UV.obj")]
     score: Option<PathBuf>,
@@ -82,6 +87,7 @@ fn run(cli: &Cli) -> Result<()> {
                 padding: cli.padding,
                 padding_protects_mip_levels_up_to: ffvk_atlas::protected_mip_levels(cli.padding),
                 chart_methods: None,
+                aspect: None,
                 metrics: m,
                 time_ms: 0.0,
             },
@@ -99,7 +105,11 @@ fn run(cli: &Cli) -> Result<()> {
         resolution: cli.resolution,
         padding: cli.padding,
         single_chart: cli.single_chart,
-        ..Options::default()
+        charts: ffvk_atlas::charts::ChartOptions {
+            max_angle_deg: cli.max_chart_angle,
+            ..ffvk_atlas::charts::ChartOptions::default()
+        },
+        max_aspect: cli.max_aspect,
     };
     let atlas = ffvk_atlas::generate(&mesh, &opt)?;
     let time_ms = t0.elapsed().as_secs_f64() * 1e3;
@@ -118,6 +128,7 @@ fn run(cli: &Cli) -> Result<()> {
         padding: opt.padding,
         padding_protects_mip_levels_up_to: ffvk_atlas::protected_mip_levels(opt.padding),
         chart_methods: Some(atlas.methods),
+        aspect: Some(atlas.aspect),
         metrics: m,
         time_ms,
     };

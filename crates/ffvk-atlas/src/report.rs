@@ -23,6 +23,10 @@ pub struct Report {
     /// Charts by method: [lscm, planar, tutte].
     #[serde(skip_serializing_if = "Option::is_none")]
     pub chart_methods: Option<[usize; 3]>,
+    /// Vertical stretch the packer gave the layout (atlas mode; 1 = square
+    /// texels).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub aspect: Option<f64>,
     /// Independent metrics of the output UVs.
     pub metrics: Metrics,
     /// Charting + parametrization + packing time (ms), excluding file I/O.
