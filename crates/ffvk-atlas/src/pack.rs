@@ -70,63 +70,133 @@ pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<P
     order.sort_by(|&a, &b| chart_area(b).total_cmp(&chart_area(a)).then(a.cmp(&b)));
     let pad = opt.padding as usize;
     let job = Job { charts, order, angles, scale };
-    let at = |res: i64, pad: usize, s: f64, k: f64| job.attempt(res as usize, pad, s, k);
-    // Coarse search at half resolution (a quarter of the work per attempt)
+    let at = |res: i64, pad: usize, s: f64, k: f64, landscape: bool| job.attempt(res as usize, pad, s, k, landscape);
+    // Coarse search at half resolution (a quarter of the rows per attempt)
     // brackets the density; two full-resolution rounds then settle it.
     let mut attempts = 0;
     let guess = (0.65 * n as f64 * n as f64 / area).sqrt();
     let mut s0 = guess;
-    if n >= 256 {
+    // (Few charts: attempts are cheap, a wider full-resolution search is
+    // as fast.)
+    let few = charts.len() <= 32;
+    if n >= 256 && !few {
         let nc = n / 2;
-        let coarse = search(nc, guess / 2.0, 0.03, 4, 1.01, &mut attempts, |s| at(nc, pad.div_ceil(2), s, 1.0));
-        if let Some((s, _, _)) = coarse {
-            s0 = 2.0 * s;
+        let coarse =
+            search(nc, guess / 2.0, 0.03, 4, 1.01, 1.0, &mut attempts, |s| at(nc, pad.div_ceil(2), s, 1.0, false));
+        if let Some(f) = coarse {
+            s0 = 2.0 * f.s;
         }
     }
-    let Some((mut s, mut used, mut uv)) = search(n, s0, 0.006, 2, 1.004, &mut attempts, |s| at(n, pad, s, 1.0))
-        .or_else(|| search(n, s0 * 0.7, 0.05, 16, 1.004, &mut attempts, |s| at(n, pad, s, 1.0)))
+    let kmax = opt.max_aspect;
+    let fine = |s0: f64, spread: f64, rounds: usize, attempts: &mut usize| {
+        search(n, s0, spread, rounds, 1.004, kmax, attempts, |s| at(n, pad, s, 1.0, false))
+    };
+    let (spread, rounds) = if few { (0.03, 3) } else { (0.006, 2) };
+    let Some(mut best) = fine(s0, spread, rounds, &mut attempts).or_else(|| fine(s0 * 0.7, 0.05, 16, &mut attempts))
     else {
         return Err(AtlasError::PackFailed { charts: charts.len(), resolution: opt.resolution, padding: opt.padding });
     };
-    // Empty rows left above the last row of charts: stretch the layout
-    // vertically (re-packed, so gutters stay exact) when that fits.
-    let mut aspect = 1.0;
-    let k = (n as f64 / used as f64).min(opt.max_aspect);
-    if k > 1.005 {
-        let probes = [(s, k), (s * 0.995, k)];
-        let outcomes = std::thread::scope(|sc| {
-            let other = sc.spawn(|| at(n, pad, probes[1].0, probes[1].1));
-            [at(n, pad, probes[0].0, probes[0].1), other.join().unwrap_or(None)]
-        });
-        attempts += 2;
-        for (&(ps, pk), o) in probes.iter().zip(outcomes) {
-            if let Some((u, l)) = o {
-                if u <= n && ps * ps * pk > s * s * aspect {
-                    (s, aspect, used, uv) = (ps, pk, u, l);
+    // With few charts the height jumps when a chart drops to a new row, so
+    // a slightly lower density that leaves rows empty can win once the
+    // layout is stretched to fill them: scan a few lower densities.
+    if few {
+        // Also try every chart lying flat (long side horizontal): rows of
+        // strips and squares that the free choice of rotation can break.
+        let s1 = best.s;
+        for probes in [[(1.0, true), (0.985, true)], [(0.97, false), (0.94, false)]] {
+            let probes = probes.map(|(f, l)| (s1 * f, l));
+            if let Some(c) = pair(&mut attempts, probes, |s, l| at(n, pad, s, 1.0, l), n, kmax) {
+                if c.score(n, kmax) > best.score(n, kmax) {
+                    best = c;
                 }
             }
         }
     }
-    let _ = used;
-    Ok(Packed { uv, texel_density: s, aspect, attempts })
+    // Stretch the layout vertically into the empty rows (re-packed, so
+    // gutters stay exact) when that fits.
+    let mut aspect = 1.0;
+    let k = (n as f64 / best.used as f64).min(kmax);
+    if k > 1.005 {
+        let (s1, l, mut uv) = (best.s, best.landscape, best.uv);
+        let probes = [(s1, k), (s1 * 0.995, k)];
+        let outcomes = std::thread::scope(|sc| {
+            let other = sc.spawn(|| at(n, pad, probes[1].0, probes[1].1, l));
+            [at(n, pad, probes[0].0, probes[0].1, l), other.join().unwrap_or(None)]
+        });
+        attempts += 2;
+        let mut s_final = s1;
+        for (&(ps, pk), o) in probes.iter().zip(outcomes) {
+            if let Some((u, l)) = o {
+                if u <= n && ps * ps * pk > s_final * s_final * aspect {
+                    (s_final, aspect, uv) = (ps, pk, l);
+                }
+            }
+        }
+        return Ok(Packed { uv, texel_density: s_final, aspect, attempts });
+    }
+    Ok(Packed { uv: best.uv, texel_density: best.s, aspect, attempts })
+}
+
+/// A layout that fits: its density, height used and UVs.
+struct Found {
+    s: f64,
+    /// Whether every chart was kept lying flat.
+    landscape: bool,
+    used: i64,
+    uv: Layout,
+}
+
+impl Found {
+    /// Texel area it would cover once stretched (by at most `kmax`) to
+    /// fill the square: s² · k.
+    fn score(&self, n: i64, kmax: f64) -> f64 {
+        self.s * self.s * (n as f64 / self.used as f64).min(kmax)
+    }
+}
+
+/// Packs two (density, lying flat) settings in parallel; the
+/// better-scoring layout that fits.
+fn pair(
+    attempts: &mut usize,
+    probes: [(f64, bool); 2],
+    try_pack: impl Fn(f64, bool) -> Attempt + Sync,
+    n: i64,
+    kmax: f64,
+) -> Option<Found> {
+    let outcomes = std::thread::scope(|sc| {
+        let other = sc.spawn(|| try_pack(probes[1].0, probes[1].1));
+        [try_pack(probes[0].0, probes[0].1), other.join().unwrap_or(None)]
+    });
+    *attempts += 2;
+    if std::env::var_os("FFVK_ATLAS_TRACE").is_some() {
+        let used: Vec<Option<i64>> = outcomes.iter().map(|o| o.as_ref().map(|o| o.0)).collect();
+        eprintln!("  pack {n}² scan: {probes:?} → height {used:?}");
+    }
+    probes
+        .iter()
+        .zip(outcomes)
+        .filter_map(|(&(s, landscape), o)| o.filter(|o| o.0 <= n).map(|(used, uv)| Found { s, landscape, used, uv }))
+        .max_by(|a, b| a.score(n, kmax).total_cmp(&b.score(n, kmax)))
 }
 
 /// Density search: two densities per round, packed in parallel (attempts
 /// are independent), around a secant guess — area scales with density², so
-/// the guess moves by sqrt(N / used height).  Keeps the densest layout that
-/// fits; stops after `rounds` rounds once one fits, or once fitting and
-/// failing densities are within the ratio `tol`.
+/// the guess moves by sqrt(N / used height).  Keeps the fitting layout with
+/// the best [`Found::score`]; stops after `rounds` rounds once one fits, or
+/// once fitting and failing densities are within the ratio `tol`.
+#[allow(clippy::too_many_arguments)]
 fn search(
     n: i64,
     mut guess: f64,
     mut spread: f64,
     rounds: usize,
     tol: f64,
+    kmax: f64,
     attempts: &mut usize,
     try_pack: impl Fn(f64) -> Attempt + Sync,
-) -> Option<(f64, i64, Layout)> {
+) -> Option<Found> {
     let (mut lo, mut hi) = (0.0f64, f64::INFINITY);
-    let mut best = None;
+    let mut best: Option<Found> = None;
     let t0 = std::time::Instant::now();
     for round in 0..16 {
         if (round >= rounds && best.is_some()) || guess < 1e-12 {
@@ -146,7 +216,12 @@ fn search(
         *attempts += 2;
         if std::env::var_os("FFVK_ATLAS_TRACE").is_some() {
             let used: Vec<Option<i64>> = outcomes.iter().map(|o| o.as_ref().map(|o| o.0)).collect();
-            eprintln!("  pack {n}²: density {:.5} / {:.5} → height {used:?} ({:?})", probes[0], probes[1], t0.elapsed());
+            eprintln!(
+                "  pack {n}²: density {:.5} / {:.5} → height {used:?} ({:?})",
+                probes[0],
+                probes[1],
+                t0.elapsed()
+            );
         }
         // The probe whose height is closest to N steers the next guess.
         let mut steer: Option<(f64, f64)> = None;
@@ -155,15 +230,18 @@ fn search(
                 hi = hi.min(p);
                 continue;
             };
-            if used <= n && p > lo {
-                lo = p;
-                best = Some((p, used, uv));
-            } else if used > n {
-                hi = hi.min(p);
-            }
             let off = (used as f64 / n as f64).ln().abs();
             if steer.is_none_or(|(o, _)| off < o) {
                 steer = Some((off, p * (n as f64 / used as f64).sqrt()));
+            }
+            if used <= n {
+                lo = lo.max(p);
+                let f = Found { s: p, landscape: false, used, uv };
+                if best.as_ref().is_none_or(|b| f.score(n, kmax) > b.score(n, kmax)) {
+                    best = Some(f);
+                }
+            } else {
+                hi = hi.min(p);
             }
         }
         guess = steer.map_or(guess * 0.7, |(_, g)| g);
@@ -177,7 +255,6 @@ fn search(
     }
     best
 }
-
 /// What every packing attempt shares.
 struct Job<'a> {
     charts: &'a [ChartInput<'a>],
@@ -193,8 +270,8 @@ impl Job<'_> {
     /// Packs every chart at density `s`, stretched by `k` vertically, into a
     /// strip `n` wide with gutter `pad`; returns the height used and the UVs.
     /// Each chart takes the first fit (lowest top edge, then leftmost) over
-    /// its four rotations.
-    fn attempt(&self, n: usize, pad: usize, s: f64, k: f64) -> Attempt {
+    /// its four rotations (`landscape`: only those lying flat).
+    fn attempt(&self, n: usize, pad: usize, s: f64, k: f64, landscape: bool) -> Attempt {
         let (charts, angles, scale) = (self.charts, &self.angles, self.scale);
         let mut free = FreeRuns::new(n);
         let mut out = vec![Vec::new(); charts.len()];
@@ -209,6 +286,10 @@ impl Job<'_> {
                 .map(|q| Shape::new(uv, t, angles[c] + q as f64 * std::f64::consts::FRAC_PI_2, s * scale[c], k))
                 .collect();
             shapes.sort_by_key(|sh| sh.h);
+            if landscape {
+                let flat = shapes.iter().filter(|sh| sh.w as i32 >= sh.h).count().max(1);
+                shapes.truncate(flat);
+            }
             for sh in shapes {
                 let (_, rows) = sh.row_order();
                 let bound = best.as_ref().map_or(i64::MAX, |b| b.0 + 1);
