@@ -18,13 +18,7 @@ pub struct FreeRuns {
 impl FreeRuns {
     /// An empty atlas `n` texels wide.
     pub fn new(n: usize) -> Self {
-        FreeRuns {
-            n: n as i64,
-            rows: Vec::new(),
-            longest: Vec::new(),
-            cand: Vec::new(),
-            next: Vec::new(),
-        }
+        FreeRuns { n: n as i64, rows: Vec::new(), longest: Vec::new(), cand: Vec::new(), next: Vec::new() }
     }
 
     fn longest(&self, y: usize) -> i64 {

@@ -49,6 +49,13 @@ type Attempt = Option<(i64, Layout)>;
 
 /// Packs charts (vertex UVs at unit density, triangles as chart-vertex
 /// triples).  `scale[k]` multiplies chart k before packing.
+///
+/// The density search packs two settings per round in parallel (attempts
+/// are independent) and steers by the height used: area scales with
+/// density², so the guess moves by sqrt(N / used height).  Two rounds at
+/// half resolution bracket the density, then two at full resolution (three
+/// with at most 8 charts), the last also trying the roomiest layout
+/// stretched vertically into its empty rows.
 pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<Packed> {
     let n = opt.resolution as i64;
     if !(1..=16384).contains(&n) {
@@ -70,191 +77,179 @@ pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<P
     order.sort_by(|&a, &b| chart_area(b).total_cmp(&chart_area(a)).then(a.cmp(&b)));
     let pad = opt.padding as usize;
     let job = Job { charts, order, angles, scale };
-    let at = |res: i64, pad: usize, s: f64, k: f64, landscape: bool| job.attempt(res as usize, pad, s, k, landscape);
-    // Coarse search at half resolution (a quarter of the rows per attempt)
-    // brackets the density; two full-resolution rounds then settle it.
-    let mut attempts = 0;
-    let guess = (0.65 * n as f64 * n as f64 / area).sqrt();
-    let mut s0 = guess;
-    // (Few charts: attempts are cheap, a wider full-resolution search is
-    // as fast.)
-    let few = charts.len() <= 32;
-    if n >= 256 && !few {
-        let nc = n / 2;
-        let coarse =
-            search(nc, guess / 2.0, 0.03, 4, 1.01, 1.0, &mut attempts, |s| at(nc, pad.div_ceil(2), s, 1.0, false));
-        if let Some(f) = coarse {
-            s0 = 2.0 * f.s;
-        }
-    }
     let kmax = opt.max_aspect;
-    let fine = |s0: f64, spread: f64, rounds: usize, attempts: &mut usize| {
-        search(n, s0, spread, rounds, 1.004, kmax, attempts, |s| at(n, pad, s, 1.0, false))
-    };
-    let (spread, rounds) = if few { (0.03, 3) } else { (0.006, 2) };
-    let Some(mut best) = fine(s0, spread, rounds, &mut attempts).or_else(|| fine(s0 * 0.7, 0.05, 16, &mut attempts))
-    else {
+    let mut guess = (0.65 * n as f64 * n as f64 / area).sqrt();
+    let mut attempts = 0;
+    if n >= 256 {
+        let nc = n / 2;
+        let mut coarse = Search::new(nc, guess / 2.0, |p: Probe| job.attempt(nc as usize, pad.div_ceil(2), p));
+        coarse.round(coarse.around(0.03));
+        coarse.round(coarse.around(0.01));
+        guess = 2.0 * coarse.best.as_ref().map_or(coarse.guess, |b| b.probe.s);
+        attempts += coarse.attempts;
+    }
+    let mut fine = Search::new(n, guess, |p: Probe| job.attempt(n as usize, pad, p));
+    fine.round(fine.around(if n >= 256 { 0.006 } else { 0.03 }));
+    // With few charts the height jumps whenever a chart drops to a new row:
+    // a slightly lower density, or every chart lying flat (rows of strips
+    // and squares that a free choice of rotation breaks), can leave whole
+    // rows empty for the stretch below to use.
+    if charts.len() <= 8 {
+        let s1 = fine.best.as_ref().map_or(fine.guess, |b| b.probe.s);
+        fine.round([Probe { s: s1, k: 1.0, flat: true }, Probe { s: s1 * 0.97, k: 1.0, flat: false }]);
+    }
+    // Last round: one more density step, and the roomiest layout stretched
+    // into its empty rows.
+    let step = fine.around(0.002)[1];
+    match fine.roomiest.map(|(p, used)| (p, room(p, used, n, kmax))) {
+        Some((p, k)) if k > p.k * 1.005 => fine.round([step, Probe { k, ..p }]),
+        _ => fine.round(fine.around(0.002)),
+    }
+    // Nothing fit (e.g. a chart wider than the atlas at the guess): back off.
+    while fine.best.is_none() && fine.rounds < 24 && fine.guess > 1e-12 {
+        fine.round(fine.around(0.05));
+    }
+    attempts += fine.attempts;
+    let Some(best) = fine.best else {
         return Err(AtlasError::PackFailed { charts: charts.len(), resolution: opt.resolution, padding: opt.padding });
     };
-    // With few charts the height jumps when a chart drops to a new row, so
-    // a slightly lower density that leaves rows empty can win once the
-    // layout is stretched to fill them: scan a few lower densities.
-    if few {
-        // Also try every chart lying flat (long side horizontal): rows of
-        // strips and squares that the free choice of rotation can break.
-        let s1 = best.s;
-        for probes in [[(1.0, true), (0.985, true)], [(0.97, false), (0.94, false)]] {
-            let probes = probes.map(|(f, l)| (s1 * f, l));
-            if let Some(c) = pair(&mut attempts, probes, |s, l| at(n, pad, s, 1.0, l), n, kmax) {
-                if c.score(n, kmax) > best.score(n, kmax) {
-                    best = c;
-                }
-            }
-        }
-    }
-    // Stretch the layout vertically into the empty rows (re-packed, so
-    // gutters stay exact) when that fits.
-    let mut aspect = 1.0;
-    let k = (n as f64 / best.used as f64).min(kmax);
-    if k > 1.005 {
-        let (s1, l, mut uv) = (best.s, best.landscape, best.uv);
-        let probes = [(s1, k), (s1 * 0.995, k)];
-        let outcomes = std::thread::scope(|sc| {
-            let other = sc.spawn(|| at(n, pad, probes[1].0, probes[1].1, l));
-            [at(n, pad, probes[0].0, probes[0].1, l), other.join().unwrap_or(None)]
-        });
-        attempts += 2;
-        let mut s_final = s1;
-        for (&(ps, pk), o) in probes.iter().zip(outcomes) {
-            if let Some((u, l)) = o {
-                if u <= n && ps * ps * pk > s_final * s_final * aspect {
-                    (s_final, aspect, uv) = (ps, pk, l);
-                }
-            }
-        }
-        return Ok(Packed { uv, texel_density: s_final, aspect, attempts });
-    }
-    Ok(Packed { uv: best.uv, texel_density: best.s, aspect, attempts })
+    Ok(Packed { uv: best.uv, texel_density: best.probe.s, aspect: best.probe.k, attempts })
 }
 
-/// A layout that fits: its density, height used and UVs.
-struct Found {
+/// One packing setting: density, vertical stretch, and whether every chart
+/// is kept lying flat (long side horizontal).
+#[derive(Debug, Clone, Copy)]
+struct Probe {
     s: f64,
-    /// Whether every chart was kept lying flat.
-    landscape: bool,
-    used: i64,
+    k: f64,
+    flat: bool,
+}
+
+/// A layout that fits the square.
+struct Found {
+    probe: Probe,
     uv: Layout,
 }
 
 impl Found {
-    /// Texel area it would cover once stretched (by at most `kmax`) to
-    /// fill the square: s² · k.
-    fn score(&self, n: i64, kmax: f64) -> f64 {
-        self.s * self.s * (n as f64 / self.used as f64).min(kmax)
+    /// Texels covered, up to the constant chart area: s² · k.
+    fn score(&self) -> f64 {
+        self.probe.s * self.probe.s * self.probe.k
     }
 }
 
-/// Packs two (density, lying flat) settings in parallel; the
-/// better-scoring layout that fits.
-fn pair(
-    attempts: &mut usize,
-    probes: [(f64, bool); 2],
-    try_pack: impl Fn(f64, bool) -> Attempt + Sync,
-    n: i64,
-    kmax: f64,
-) -> Option<Found> {
-    let outcomes = std::thread::scope(|sc| {
-        let other = sc.spawn(|| try_pack(probes[1].0, probes[1].1));
-        [try_pack(probes[0].0, probes[0].1), other.join().unwrap_or(None)]
-    });
-    *attempts += 2;
-    if std::env::var_os("FFVK_ATLAS_TRACE").is_some() {
-        let used: Vec<Option<i64>> = outcomes.iter().map(|o| o.as_ref().map(|o| o.0)).collect();
-        eprintln!("  pack {n}² scan: {probes:?} → height {used:?}");
-    }
-    probes
-        .iter()
-        .zip(outcomes)
-        .filter_map(|(&(s, landscape), o)| o.filter(|o| o.0 <= n).map(|(used, uv)| Found { s, landscape, used, uv }))
-        .max_by(|a, b| a.score(n, kmax).total_cmp(&b.score(n, kmax)))
+/// Stretch that fills the rows a layout of height `used` leaves empty (at
+/// most `kmax`).
+fn room(p: Probe, used: i64, n: i64, kmax: f64) -> f64 {
+    (p.k * n as f64 / used.max(1) as f64).min(kmax)
 }
 
-/// Density search: two densities per round, packed in parallel (attempts
-/// are independent), around a secant guess — area scales with density², so
-/// the guess moves by sqrt(N / used height).  Keeps the fitting layout with
-/// the best [`Found::score`]; stops after `rounds` rounds once one fits, or
-/// once fitting and failing densities are within the ratio `tol`.
-#[allow(clippy::too_many_arguments)]
-fn search(
+/// State of the density search.
+struct Search<F> {
     n: i64,
-    mut guess: f64,
-    mut spread: f64,
+    /// Next density to try, and the bracket (fits / does not fit) of plain
+    /// probes.
+    guess: f64,
+    lo: f64,
+    hi: f64,
+    best: Option<Found>,
+    /// Fitting probe and height with the most texels once stretched into
+    /// its empty rows (the one to stretch).
+    roomiest: Option<(Probe, i64)>,
     rounds: usize,
-    tol: f64,
-    kmax: f64,
-    attempts: &mut usize,
-    try_pack: impl Fn(f64) -> Attempt + Sync,
-) -> Option<Found> {
-    let (mut lo, mut hi) = (0.0f64, f64::INFINITY);
-    let mut best: Option<Found> = None;
-    let t0 = std::time::Instant::now();
-    for round in 0..16 {
-        if (round >= rounds && best.is_some()) || guess < 1e-12 {
-            break;
+    attempts: usize,
+    try_pack: F,
+    t0: std::time::Instant,
+}
+
+impl<F: Fn(Probe) -> Attempt + Sync> Search<F> {
+    fn new(n: i64, guess: f64, try_pack: F) -> Self {
+        Search {
+            n,
+            guess,
+            lo: 0.0,
+            hi: f64::INFINITY,
+            best: None,
+            roomiest: None,
+            rounds: 0,
+            attempts: 0,
+            try_pack,
+            t0: std::time::Instant::now(),
         }
-        let probes = [guess * (1.0 - spread), guess * (1.0 + spread)].map(|p| {
-            if hi.is_finite() && lo > 0.0 {
-                p.clamp(lo + 0.1 * (hi - lo), hi - 0.1 * (hi - lo))
-            } else {
-                p
+    }
+
+    /// Whether a fitting density lies below a failing one.  The height is
+    /// not monotone in the density (first fit can find a better layout at a
+    /// higher density), so the two can also cross; then there is no bracket.
+    fn bracketed(&self) -> bool {
+        self.lo > 0.0 && self.hi.is_finite() && self.lo < self.hi
+    }
+
+    /// Two plain probes at guess · (1 ± spread), kept inside the bracket.
+    fn around(&self, spread: f64) -> [Probe; 2] {
+        [1.0 - spread, 1.0 + spread].map(|f| {
+            let mut s = self.guess * f;
+            if self.bracketed() {
+                s = s.clamp(self.lo + 0.1 * (self.hi - self.lo), self.hi - 0.1 * (self.hi - self.lo));
             }
-        });
+            Probe { s, k: 1.0, flat: false }
+        })
+    }
+
+    /// Packs both probes in parallel and updates the best layout, the
+    /// bracket and the guess.
+    fn round(&mut self, probes: [Probe; 2]) {
+        let f = &self.try_pack;
         let outcomes = std::thread::scope(|sc| {
-            let other = sc.spawn(|| try_pack(probes[1]));
-            [try_pack(probes[0]), other.join().unwrap_or(None)]
+            let other = sc.spawn(|| f(probes[1]));
+            [f(probes[0]), other.join().unwrap_or(None)]
         });
-        *attempts += 2;
+        self.rounds += 1;
+        self.attempts += 2;
         if std::env::var_os("FFVK_ATLAS_TRACE").is_some() {
             let used: Vec<Option<i64>> = outcomes.iter().map(|o| o.as_ref().map(|o| o.0)).collect();
-            eprintln!(
-                "  pack {n}²: density {:.5} / {:.5} → height {used:?} ({:?})",
-                probes[0],
-                probes[1],
-                t0.elapsed()
-            );
+            eprintln!("  pack {}²: {probes:?} → height {used:?} ({:?})", self.n, self.t0.elapsed());
         }
-        // The probe whose height is closest to N steers the next guess.
+        let n = self.n;
+        // The plain probe whose height is closest to N steers the guess.
         let mut steer: Option<(f64, f64)> = None;
-        for (&p, outcome) in probes.iter().zip(outcomes) {
+        for (p, outcome) in probes.into_iter().zip(outcomes) {
+            let plain = p.k == 1.0 && !p.flat;
             let Some((used, uv)) = outcome else {
-                hi = hi.min(p);
+                if plain {
+                    self.hi = self.hi.min(p.s);
+                }
                 continue;
             };
-            let off = (used as f64 / n as f64).ln().abs();
-            if steer.is_none_or(|(o, _)| off < o) {
-                steer = Some((off, p * (n as f64 / used as f64).sqrt()));
+            if plain {
+                if used <= n {
+                    self.lo = self.lo.max(p.s);
+                } else {
+                    self.hi = self.hi.min(p.s);
+                }
+                let off = (used as f64 / n as f64).ln().abs();
+                if steer.is_none_or(|(o, _)| off < o) {
+                    steer = Some((off, p.s * (n as f64 / used as f64).sqrt()));
+                }
             }
             if used <= n {
-                lo = lo.max(p);
-                let f = Found { s: p, landscape: false, used, uv };
-                if best.as_ref().is_none_or(|b| f.score(n, kmax) > b.score(n, kmax)) {
-                    best = Some(f);
+                let found = Found { probe: p, uv };
+                let pot = |p: Probe, used: i64| p.s * p.s * (p.k * n as f64 / used.max(1) as f64);
+                if self.roomiest.is_none_or(|(q, u)| pot(p, used) > pot(q, u)) {
+                    self.roomiest = Some((p, used));
                 }
-            } else {
-                hi = hi.min(p);
+                if self.best.as_ref().is_none_or(|b| found.score() > b.score()) {
+                    self.best = Some(found);
+                }
             }
         }
-        guess = steer.map_or(guess * 0.7, |(_, g)| g);
-        if hi.is_finite() && lo > 0.0 {
-            if hi / lo < tol {
-                break;
-            }
-            guess = guess.clamp(lo, hi);
-            spread = spread.min(0.25 * (hi / lo - 1.0));
+        self.guess = steer.map_or(self.guess * 0.7, |(_, g)| g);
+        if self.bracketed() {
+            self.guess = self.guess.clamp(self.lo, self.hi);
         }
     }
-    best
 }
+
 /// What every packing attempt shares.
 struct Job<'a> {
     charts: &'a [ChartInput<'a>],
@@ -270,8 +265,9 @@ impl Job<'_> {
     /// Packs every chart at density `s`, stretched by `k` vertically, into a
     /// strip `n` wide with gutter `pad`; returns the height used and the UVs.
     /// Each chart takes the first fit (lowest top edge, then leftmost) over
-    /// its four rotations (`landscape`: only those lying flat).
-    fn attempt(&self, n: usize, pad: usize, s: f64, k: f64, landscape: bool) -> Attempt {
+    /// its four rotations (`flat`: only those lying flat).
+    fn attempt(&self, n: usize, pad: usize, probe: Probe) -> Attempt {
+        let Probe { s, k, flat: landscape } = probe;
         let (charts, angles, scale) = (self.charts, &self.angles, self.scale);
         let mut free = FreeRuns::new(n);
         let mut out = vec![Vec::new(); charts.len()];

@@ -110,6 +110,8 @@ def main():
     ap.add_argument("--resolution", type=int, default=1024)
     ap.add_argument("--padding", type=int, default=2)
     ap.add_argument("--out", default="/tmp/ffvk-atlas-compare")
+    ap.add_argument("--reps", type=int, default=7,
+                    help="timed runs per tool and mesh, interleaved; the table shows medians")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     meshes = []
@@ -132,6 +134,15 @@ def main():
         ours = json.load(open(rep))
         v32, faces, v64 = read_obj(ours_obj)
         vmap, idx, uvs, dt, natlas, ncharts = run_xatlas(v32, faces, a.resolution, a.padding)
+        # Timing: both tools alternately, medians (the machine is shared and
+        # noisy; single runs vary by 1.5x).
+        ot_runs, xt_runs = [ours["time_ms"]], [dt]
+        for _ in range(a.reps - 1):
+            subprocess.check_call([a.bin, path, ours_obj, "--resolution", str(a.resolution),
+                                   "--padding", str(a.padding), "--report", rep], stderr=subprocess.DEVNULL)
+            ot_runs.append(json.load(open(rep))["time_ms"])
+            xt_runs.append(run_xatlas(v32, faces, a.resolution, a.padding)[3])
+        med = lambda xs: sorted(xs)[len(xs) // 2]
         xo = os.path.join(a.out, name + ".xatlas.obj")
         with open(xo, "w") as f:
             for v in v64:  # original f64 positions, so welding matches the input
@@ -142,7 +153,7 @@ def main():
                 f.write("f %d/%d %d/%d %d/%d\n" % tuple(x for i in t for x in (vmap[i] + 1, i + 1)))
         xm = score(a.bin, xo, a.resolution, os.path.join(a.out, name + ".xatlas.json"))
         om = ours["metrics"]
-        rows.append((name, len(faces), om, ours["time_ms"], xm, dt, natlas))
+        rows.append((name, len(faces), om, med(ot_runs), xm, med(xt_runs), natlas))
     hdr = ("| mesh | tris | tool | charts | utilization | L2 | L∞ | seam fraction | mirrored | overlaps | flips | time ms |\n"
            "|---|---|---|---|---|---|---|---|---|---|---|---|")
     print(hdr)
@@ -158,7 +169,9 @@ def main():
         sum(r[2]["stretch_l2"] for r in rows) / len(rows), sum(r[4]["stretch_l2"] for r in rows) / len(rows)))
     print("mean seam fraction: ffvk %.3f, xatlas %.3f" % (
         sum(r[2]["seam_fraction"] for r in rows) / len(rows), sum(r[4]["seam_fraction"] for r in rows) / len(rows)))
-    print("geomean time ms: ffvk %.0f, xatlas %.0f" % (gm([r[3] for r in rows]), gm([r[5] for r in rows])))
+    print("geomean time ms: ffvk %.0f, xatlas %.0f (medians of %d interleaved runs)" % (
+        gm([r[3] for r in rows]), gm([r[5] for r in rows]), a.reps))
+    print("time ratio ffvk / xatlas per mesh: " + ", ".join("%s %.2f" % (r[0], r[3] / r[5]) for r in rows))
 
 
 if __name__ == "__main__":
