@@ -1,9 +1,9 @@
 //! Convex hull and minimum-area bounding rectangle of a chart (the packer's
 //! base rotation).
 
-/// Minimum-area bounding rectangle direction of a point set (convex hull +
-/// rotating edges), as an angle in radians.
-pub fn min_rect_angle(pts: &[[f64; 2]]) -> f64 {
+/// Minimum-area bounding rectangle of a point set (convex hull + rotating
+/// edges): its direction as an angle in radians, and its area.
+pub fn min_rect(pts: &[[f64; 2]]) -> (f64, f64) {
     let hull = convex_hull(pts);
     let mut best = (f64::INFINITY, 0.0);
     for i in 0..hull.len() {
@@ -23,7 +23,11 @@ pub fn min_rect_angle(pts: &[[f64; 2]]) -> f64 {
             best = (area, -ang);
         }
     }
-    best.1
+    if best.0.is_finite() {
+        (best.1, best.0)
+    } else {
+        (0.0, 0.0)
+    }
 }
 
 /// Convex hull (counter-clockwise, no repeated points) by the monotone chain.

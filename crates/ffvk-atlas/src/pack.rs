@@ -8,7 +8,7 @@
 
 use crate::error::{AtlasError, Result};
 use crate::freeruns::FreeRuns;
-use crate::hull::min_rect_angle;
+use crate::hull::min_rect;
 use crate::shape::Shape;
 
 /// Packing parameters.
@@ -64,7 +64,8 @@ pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<P
     if !(1.0..=4.0).contains(&opt.max_aspect) {
         return Err(AtlasError::InvalidOption(format!("max aspect {} not in [1, 4]", opt.max_aspect)));
     }
-    let angles: Vec<f64> = charts.iter().map(|(uv, _)| min_rect_angle(uv)).collect();
+    let rects: Vec<(f64, f64)> = charts.iter().map(|(uv, _)| min_rect(uv)).collect();
+    let angles: Vec<f64> = rects.iter().map(|r| r.0).collect();
     let chart_area = |k: usize| {
         let (uv, t) = charts[k];
         t.iter().map(|t| crate::vec3::area2(uv[t[0] as usize], uv[t[1] as usize], uv[t[2] as usize])).sum::<f64>()
@@ -93,8 +94,10 @@ pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<P
     // With few charts the height jumps whenever a chart drops to a new row:
     // a slightly lower density, or every chart lying flat (rows of strips
     // and squares that a free choice of rotation breaks), can leave whole
-    // rows empty for the stretch below to use.
-    if charts.len() <= 8 {
+    // rows empty for the stretch below to use.  Only worth a round when
+    // some chart is nearly a rectangle (≥ 90 % of its bounding box).
+    let boxy = (0..charts.len()).any(|k| chart_area(k) >= 0.9 * rects[k].1 * scale[k] * scale[k]);
+    if charts.len() <= 8 && boxy {
         let s1 = fine.best.as_ref().map_or(fine.guess, |b| b.probe.s);
         fine.round([Probe { s: s1, k: 1.0, flat: true }, Probe { s: s1 * 0.97, k: 1.0, flat: false }]);
     }
