@@ -81,15 +81,32 @@ pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<P
     let kmax = opt.max_aspect;
     let mut guess = (0.65 * n as f64 * n as f64 / area).sqrt();
     let mut attempts = 0;
+    // Stretch the coarse layout would have room for.
+    let mut coarse_room = None;
     if n >= 256 {
         let nc = n / 2;
         let mut coarse = Search::new(nc, guess / 2.0, |p: Probe| job.attempt(nc as usize, pad.div_ceil(2), p));
         coarse.round(coarse.around(0.03));
         coarse.round(coarse.around(0.01));
         guess = 2.0 * coarse.best.as_ref().map_or(coarse.guess, |b| b.probe.s);
+        coarse_room = coarse.roomiest.map(|(p, used)| room(p, used, nc, kmax));
         attempts += coarse.attempts;
     }
     let mut fine = Search::new(n, guess, |p: Probe| job.attempt(n as usize, pad, p));
+    // Many charts: the height grows nearly continuously with the density,
+    // so the half-resolution result carries over and one full round (the
+    // plain density and the same stretched into the rows the coarse layout
+    // left empty) is enough; fall through to more rounds if neither fits.
+    if charts.len() > 200 && coarse_room.is_some() {
+        let s1 = guess * 0.996;
+        let k = coarse_room.unwrap_or(1.0).max(1.0);
+        let plain = Probe { s: s1, k: 1.0, flat: false };
+        fine.round([plain, if k > 1.005 { Probe { k, ..plain } } else { Probe { s: s1 * 1.004, ..plain } }]);
+        if let Some(best) = fine.best.take() {
+            attempts += fine.attempts;
+            return Ok(Packed { uv: best.uv, texel_density: best.probe.s, aspect: best.probe.k, attempts });
+        }
+    }
     fine.round(fine.around(if n >= 256 { 0.006 } else { 0.03 }));
     // With few charts the height jumps whenever a chart drops to a new row:
     // a slightly lower density, or every chart lying flat (rows of strips
