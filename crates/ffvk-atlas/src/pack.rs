@@ -88,16 +88,21 @@ pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<P
         let mut coarse = Search::new(nc, guess / 2.0, |p: Probe| job.attempt(nc as usize, pad.div_ceil(2), p));
         coarse.round(coarse.around(0.03));
         coarse.round(coarse.around(0.01));
-        guess = 2.0 * coarse.best.as_ref().map_or(coarse.guess, |b| b.probe.s);
-        coarse_room = coarse.roomiest.map(|(p, used)| room(p, used, nc, kmax));
+        // The steered guess (kept inside the bracket once there is one) is
+        // closer than the best fit, which may lie far below the limit.
+        guess = 2.0 * coarse.guess;
+        // Height grows about with density² (fixed width): the room left at
+        // the guessed density.
+        let g = coarse.guess;
+        coarse_room = coarse.roomiest.map(|(p, used)| (room(p, used, nc, kmax) * (p.s / g).powi(2)).clamp(1.0, kmax));
         attempts += coarse.attempts;
     }
     let mut fine = Search::new(n, guess, |p: Probe| job.attempt(n as usize, pad, p));
-    // Many charts: the height grows nearly continuously with the density,
+    // Many charts (> 64): the height grows nearly continuously with the density,
     // so the half-resolution result carries over and one full round (the
     // plain density and the same stretched into the rows the coarse layout
     // left empty) is enough; fall through to more rounds if neither fits.
-    if charts.len() > 200 && coarse_room.is_some() {
+    if charts.len() > 64 && coarse_room.is_some() {
         let s1 = guess * 0.996;
         let k = coarse_room.unwrap_or(1.0).max(1.0);
         let plain = Probe { s: s1, k: 1.0, flat: false };
