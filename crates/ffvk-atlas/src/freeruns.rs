@@ -34,9 +34,9 @@ impl FreeRuns {
             return None;
         }
         let mut y = 0i64;
-        // The atlas row that rejected the previous offset: it usually
-        // rejects the next offsets too, through the shape row now over it.
-        let mut blocker: Option<i64> = None;
+        // The atlas rows that rejected recent offsets: they usually reject
+        // the next offsets too, through the shape rows now over them.
+        let mut blockers: [Option<i64>; 2] = [None; 2];
         while y + h < bound {
             // Cheap reject on the most demanding rows only (the exact test
             // below covers the rest).
@@ -46,12 +46,12 @@ impl FreeRuns {
             }
             self.cand.clear();
             self.cand.push((0, self.n - w));
-            let hot = blocker.filter(|&b| b >= y && b < y + h).map(|b| (b - y) as usize);
-            let mut alive = hot.is_none_or(|r| self.narrow(y as usize + r, &rows[r]));
+            let hot = blockers.map(|b| b.filter(|&b| b >= y && b < y + h).map(|b| (b - y) as usize));
+            let mut alive = hot.iter().flatten().all(|&r| self.narrow(y as usize + r, &rows[r]));
             if alive {
                 for &(r, _) in order {
-                    if Some(r) != hot && !self.narrow(y as usize + r, &rows[r]) {
-                        blocker = Some(y + r as i64);
+                    if !hot.contains(&Some(r)) && !self.narrow(y as usize + r, &rows[r]) {
+                        blockers = [Some(y + r as i64), blockers[0]];
                         alive = false;
                         break;
                     }
@@ -75,7 +75,12 @@ impl FreeRuns {
             // merge-intersect them with the candidates, starting at the
             // first usable run that can reach the lowest candidate.
             let len = c1 - c0;
-            let mut j = usable.partition_point(|&(_, b)| b - c1 < self.cand[0].0);
+            let first = self.cand[0].0 + c1;
+            let mut j = if usable.len() <= 16 {
+                usable.iter().position(|&(_, b)| b >= first).unwrap_or(usable.len())
+            } else {
+                usable.partition_point(|&(_, b)| b < first)
+            };
             self.next.clear();
             let mut i = 0;
             while i < self.cand.len() && j < usable.len() {
