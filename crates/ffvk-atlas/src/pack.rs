@@ -297,13 +297,18 @@ impl Job<'_> {
         let mut free = FreeRuns::new(n);
         let mut out = vec![Vec::new(); charts.len()];
         let mut used = 0;
-        for &c in &self.order {
+        // With many charts (> 64) the smaller half (packed last, mostly into
+        // holes) skips the half turns: measured, they rarely change a small
+        // chart's first fit, and they cost a quarter of the search.
+        let half = if self.order.len() > 64 { self.order.len().div_ceil(2) } else { usize::MAX };
+        for (rank, &c) in self.order.iter().enumerate() {
             let (uv, t) = charts[c];
+            let nrot = if rank < half { 4 } else { 2 };
             // (top edge, x, y, shape)
             let mut best: Option<(i64, i64, i64, Shape)> = None;
             // Flattest rotations first: they tend to give the lowest top
             // edge, so the bound prunes the searches of the others.
-            let mut shapes: Vec<Shape> = (0..4)
+            let mut shapes: Vec<Shape> = (0..nrot)
                 .map(|q| Shape::new(uv, t, angles[c] + q as f64 * std::f64::consts::FRAC_PI_2, s * scale[c], k))
                 .collect();
             shapes.sort_by_key(|sh| sh.h);
