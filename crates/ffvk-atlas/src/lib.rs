@@ -2,9 +2,11 @@
 //!
 //! Pipeline: [`io`] reads OBJ/STL/PLY/OFF → [`mesh::Mesh`] validates and
 //! builds topology → [`charts`] grows charts (or [`cut`] makes one disc per
-//! component) → [`param`] flattens each chart with LSCM, splitting charts
-//! that would flip or overlap → [`pack`] places charts with rotations on a
-//! texel bitmap → [`metrics`] scores the result independently.
+//! component) → [`param`] flattens each chart with LSCM and refines it with
+//! [`arap`], splitting charts that would flip or overlap → [`merge`] joins
+//! neighbours when the seam saved is worth the stretch added → [`pack`]
+//! places charts first-fit with rotations on usable texel runs
+//! ([`freeruns`]) → [`metrics`] scores the result independently.
 //!
 //! Degenerate triangles (repeated vertex, area ≤ 1e-14·diag², or height
 //! ≤ 1e-7·longest edge) are not charted: all three corners get the UV of
