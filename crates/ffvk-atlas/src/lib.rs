@@ -65,7 +65,7 @@ impl Default for Options {
 /// A finished atlas.
 #[derive(Debug, Clone)]
 pub struct Atlas {
-    /// UV per triangle corner, in [0,1]².
+    /// UV per triangle corner, in \[0,1\]².
     pub corner_uv: Vec<[[f64; 2]; 3]>,
     /// Chart id per triangle (u32::MAX for degenerate triangles).
     pub face_chart: Vec<u32>,

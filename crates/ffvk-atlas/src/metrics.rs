@@ -49,7 +49,7 @@ pub struct Metrics {
     pub collapsed_uv_triangles: usize,
     /// Charts with negative total signed UV area.
     pub mirrored_charts: usize,
-    /// Triangles with a UV outside [0,1]².
+    /// Triangles with a UV outside \[0,1\]².
     pub out_of_range_triangles: usize,
     /// Normalised L2 stretch (1.0 optimal).
     pub stretch_l2: f64,

@@ -28,7 +28,7 @@ pub struct PackOptions {
 /// Result of packing: final UVs per chart.
 #[derive(Debug, Clone)]
 pub struct Packed {
-    /// Final UV (in [0,1]²) per chart per chart-vertex.
+    /// Final UV (in \[0,1\]²) per chart per chart-vertex.
     pub uv: Vec<Vec<[f64; 2]>>,
     /// Texels per UV unit of the chart input (before per-chart scales).
     pub texel_density: f64,
