@@ -3,6 +3,7 @@
 //! relaxed UV map of the union.
 
 use crate::arap;
+use crate::hull::convex_hull;
 use crate::mesh::Mesh;
 use crate::param::{flatten_faces, normalized, valid, ChartUv, Method, Mode};
 use crate::topo::ChartTopo;
@@ -43,37 +44,9 @@ impl Rigid {
     }
 }
 
-/// Convex hull (counter-clockwise, Andrew's monotone chain).
-pub fn hull(mut p: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
-    p.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
-    p.dedup();
-    if p.len() < 3 {
-        return p;
-    }
-    let cr = |o: [f64; 2], a: [f64; 2], b: [f64; 2]| (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-    let mut h: Vec<[f64; 2]> = Vec::with_capacity(2 * p.len());
-    for pass in 0..2 {
-        let start = h.len();
-        for i in 0..p.len() {
-            let q = if pass == 0 { p[i] } else { p[p.len() - 1 - i] };
-            while h.len() >= start + 2 && cr(h[h.len() - 2], h[h.len() - 1], q) <= 0.0 {
-                h.pop();
-            }
-            h.push(q);
-        }
-        h.pop();
-    }
-    h
-}
-
-/// Area of a simple polygon (positive when counter-clockwise).
-pub fn polygon_area(h: &[[f64; 2]]) -> f64 {
-    (0..h.len()).map(|i| h[i][0] * h[(i + 1) % h.len()][1] - h[(i + 1) % h.len()][0] * h[i][1]).sum::<f64>() * 0.5
-}
-
 /// Convex hull of a chart's UV boundary.
 pub fn chart_hull(c: &ChartUv) -> Vec<[f64; 2]> {
-    hull(c.topo.loops.iter().flatten().map(|&v| c.uv[v as usize]).collect())
+    convex_hull(&c.topo.loops.iter().flatten().map(|&v| c.uv[v as usize]).collect::<Vec<_>>())
 }
 
 /// UV of the boundary vertices of `c` for the welded vertices `wv` (sorted,

@@ -1,5 +1,5 @@
-//! Convex hull and minimum-area bounding rectangle of a chart (the packer's
-//! base rotation).
+//! Convex hull, polygon area and minimum-area bounding rectangle of a chart
+//! (the packer's base rotation, the merge's packing estimate).
 
 /// Minimum-area bounding rectangle of a point set (convex hull + rotating
 /// edges): its direction as an angle in radians, and its area.
@@ -53,4 +53,9 @@ pub fn convex_hull(pts: &[[f64; 2]]) -> Vec<[f64; 2]> {
         h.pop();
     }
     h
+}
+
+/// Area of a simple polygon (positive when counter-clockwise).
+pub fn polygon_area(h: &[[f64; 2]]) -> f64 {
+    (0..h.len()).map(|i| h[i][0] * h[(i + 1) % h.len()][1] - h[(i + 1) % h.len()][0] * h[i][1]).sum::<f64>() * 0.5
 }

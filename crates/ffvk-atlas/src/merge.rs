@@ -9,7 +9,8 @@
 
 use crate::arap::chart_l2;
 use crate::charts::ChartOptions;
-use crate::glue::{boundary_uv, chart_hull, glue, hull, polygon_area, Rigid};
+use crate::glue::{boundary_uv, chart_hull, glue, Rigid};
+use crate::hull::{convex_hull, polygon_area};
 use crate::mesh::Mesh;
 use crate::param::{ChartUv, Mode};
 use std::collections::{BTreeMap, BinaryHeap};
@@ -115,7 +116,8 @@ pub fn merge_charts(
         let Some(rigid) = Rigid::fit(&pairs) else {
             continue;
         };
-        let union_hull = hull(sa.hull.iter().copied().chain(sb.hull.iter().map(|&p| rigid.apply(p))).collect());
+        let union: Vec<[f64; 2]> = sa.hull.iter().copied().chain(sb.hull.iter().map(|&p| rigid.apply(p))).collect();
+        let union_hull = convex_hull(&union);
         if !packs(polygon_area(&union_hull)) {
             continue;
         }
