@@ -107,6 +107,15 @@ pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<P
         let k = coarse_room.unwrap_or(1.0).max(1.0);
         let plain = Probe { s: s1, k: 1.0, flat: false };
         fine.round([plain, if k > 1.005 { Probe { k, ..plain } } else { Probe { s: s1 * 1.004, ..plain } }]);
+        // The coarse estimate fell short by more than 2 % of the rows: one
+        // more round, denser and stretched into the empty rows.
+        if let Some((p, used)) = fine.roomiest {
+            let k = room(p, used, n, kmax);
+            if k > p.k * 1.02 {
+                let denser = Probe { s: p.s * (k / p.k).sqrt() * 0.997, ..p };
+                fine.round([denser, Probe { k, ..p }]);
+            }
+        }
         if let Some(best) = fine.best.take() {
             attempts += fine.attempts;
             return Ok(Packed { uv: best.uv, texel_density: best.probe.s, aspect: best.probe.k, attempts });
