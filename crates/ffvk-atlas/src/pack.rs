@@ -53,9 +53,11 @@ type Attempt = Option<(i64, Layout)>;
 /// The density search packs two settings per round in parallel (attempts
 /// are independent) and steers by the height used: area scales with
 /// density², so the guess moves by sqrt(N / used height).  Two rounds at
-/// half resolution bracket the density, then two at full resolution (three
-/// with at most 8 charts), the last also trying the roomiest layout
-/// stretched vertically into its empty rows.
+/// half resolution bracket the density.  Then, with more than 64 charts,
+/// one round at full resolution (two if it leaves over 2 % of the rows
+/// empty); otherwise two (three with at most 8 charts, one nearly a
+/// rectangle).  The last round also tries the roomiest layout stretched
+/// vertically into its empty rows.
 pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<Packed> {
     let n = opt.resolution as i64;
     if !(1..=16384).contains(&n) {
@@ -98,13 +100,12 @@ pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<P
         attempts += coarse.attempts;
     }
     let mut fine = Search::new(n, guess, |p: Probe| job.attempt(n as usize, pad, p));
-    // Many charts (> 64): the height grows nearly continuously with the density,
-    // so the half-resolution result carries over and one full round (the
-    // plain density and the same stretched into the rows the coarse layout
-    // left empty) is enough; fall through to more rounds if neither fits.
-    if charts.len() > 64 && coarse_room.is_some() {
+    // Many charts (> 64): the height grows nearly continuously with the
+    // density, so the half-resolution result carries over and one full
+    // round (the plain density and the same stretched into the rows the
+    // coarse layout left empty) is enough; more rounds if neither fits.
+    if let Some(k) = coarse_room.filter(|_| charts.len() > 64) {
         let s1 = guess * 0.996;
-        let k = coarse_room.unwrap_or(1.0).max(1.0);
         let plain = Probe { s: s1, k: 1.0, flat: false };
         fine.round([plain, if k > 1.005 { Probe { k, ..plain } } else { Probe { s: s1 * 1.004, ..plain } }]);
         // The coarse estimate fell short by more than 2 % of the rows: one
@@ -317,8 +318,13 @@ impl Job<'_> {
             let mut best: Option<(i64, i64, i64, Shape)> = None;
             // Flattest rotations first: they tend to give the lowest top
             // edge, so the bound prunes the searches of the others.
+            // Taller than 4 N cannot fit either: the attempt would overflow.
             let mut shapes: Vec<Shape> = (0..nrot)
-                .map(|q| Shape::new(uv, t, angles[c] + q as f64 * std::f64::consts::FRAC_PI_2, s * scale[c], k))
+                .filter_map(|q| {
+                    let angle = angles[c] + q as f64 * std::f64::consts::FRAC_PI_2;
+                    Shape::new(uv, t, angle, s * scale[c], k, 4 * n)
+                })
+                .filter(|sh| sh.w <= n)
                 .collect();
             shapes.sort_by_key(|sh| sh.h);
             if landscape {

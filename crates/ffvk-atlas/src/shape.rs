@@ -16,8 +16,10 @@ pub struct Shape {
 
 impl Shape {
     /// Rotates `uv` by `angle`, scales by `s` texels per unit (and `k`·`s`
-    /// vertically) and rasterizes the footprint.
-    pub fn new(uv: &[[f64; 2]], tris: &[[u32; 3]], angle: f64, s: f64, k: f64) -> Shape {
+    /// vertically) and rasterizes the footprint; None when the footprint
+    /// would be wider or taller than `max` texels (it cannot fit, and a
+    /// sliver at a high density must not allocate millions of rows).
+    pub fn new(uv: &[[f64; 2]], tris: &[[u32; 3]], angle: f64, s: f64, k: f64, max: usize) -> Option<Shape> {
         let (c, si) = (angle.cos(), angle.sin());
         let mut local: Vec<[f64; 2]> =
             uv.iter().map(|p| [s * (c * p[0] - si * p[1]), k * s * (si * p[0] + c * p[1])]).collect();
@@ -34,8 +36,11 @@ impl Shape {
             p[0] -= lo[0] - 1e-6;
             p[1] -= lo[1] - 1e-6;
         }
-        let w = ((hi[0] - lo[0]) + 2e-6).floor() as i64 + 1;
-        let h = ((hi[1] - lo[1]) + 2e-6).floor() as i64 + 1;
+        let (wf, hf) = ((hi[0] - lo[0]) + 2e-6, (hi[1] - lo[1]) + 2e-6);
+        if !(wf < max as f64 && hf < max as f64) {
+            return None;
+        }
+        let (w, h) = (wf.floor() as i64 + 1, hf.floor() as i64 + 1);
         let mut rows: Vec<Vec<(i64, i64)>> = vec![Vec::new(); h as usize];
         for t in tris {
             conservative_rows(t.map(|v| local[v as usize]), w, h, |y, a, b| rows[y as usize].push((a, b)));
@@ -43,7 +48,7 @@ impl Shape {
         for r in &mut rows {
             merge(r);
         }
-        Shape { w: w as usize, h: h as i32, rows, local }
+        Some(Shape { w: w as usize, h: h as i32, rows, local })
     }
 
     /// Widest run, and the rows in test order with their widest run: the

@@ -80,3 +80,24 @@ fn layout_stretch_is_bounded_and_can_be_switched_off() {
     assert!(m.utilization > 0.6, "{m:?}");
     assert!(generate(&mesh, &Options { max_aspect: 0.5, ..Options::default() }).is_err());
 }
+
+#[test]
+fn a_long_thin_chart_packs_without_huge_allocations() {
+    // 400 × 0.01 strip: at the area-based first guess its footprint would be
+    // hundreds of thousands of texels long; the packer must back off to a
+    // density where it fits instead of rasterizing it.
+    let mut text = String::new();
+    for i in 0..=400 {
+        text += &format!("v {i} 0 0\nv {i} 0.01 0\n");
+    }
+    for i in 0..400 {
+        let (a, b) = (2 * i + 1, 2 * i + 2);
+        text += &format!("f {a} {} {} {b}\n", a + 2, b + 2);
+    }
+    let raw = io::parse_mesh(text.as_bytes(), "obj").expect("strip");
+    let mesh = Mesh::new(&raw).expect("mesh");
+    let atlas = generate(&mesh, &Options { resolution: 256, ..Options::default() }).expect("atlas");
+    let m = score(&mesh.positions, &mesh.triangles, &atlas.corner_uv, 256);
+    assert_valid(&m, "strip");
+    assert_gutters(&atlas, 256, 2, "strip");
+}
