@@ -274,27 +274,13 @@ fn environment(g: &mut dyn Gl) {
     six_cubes(g, 0.0);
 }
 
-/// The slides' 7-pass dynamic cube map, line for line (cm_size 64 here).
+/// The slides' 7-pass dynamic cube map (cm_size 64 here).
 fn dynamic_cube_scene(g: &mut dyn Gl, cm: i32) {
-    let dirs = SLIDE_FACES;
     let tex = g.gen_textures(1)[0];
     g.bind_texture(gl::TEXTURE_CUBE_MAP, tex);
-    g.enable(gl::DEPTH_TEST);
-    for (dir, up, face) in dirs {
-        g.clear_color(0.3, 0.3, 0.35, 1.0);
-        g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
-        g.viewport(0, 0, cm, cm);
-        g.matrix_mode(gl::PROJECTION);
-        g.load_identity();
-        g.glu_perspective(90.0, 1.0, 0.1, 20.0);
-        g.matrix_mode(gl::MODELVIEW);
-        g.load_identity();
-        g.glu_look_at(0.0, 0.0, 0.0, dir[0], dir[1], dir[2], up[0], up[1], up[2]);
-        environment(g);
-        g.copy_tex_image_2d(face, 0, gl::RGB, 0, 0, cm, cm, 0);
-    }
+    copy_passes(g, cm, 0.0);
     // 7th pass: the mirror sphere from the viewpoint.
-    mirror_pass(g, tex);
+    mirror_pass(g, W, H, 0.0);
 }
 
 #[test]
@@ -400,24 +386,16 @@ fn dynamic_cube_scene_fbo(g: &mut dyn Gl, cm: i32) {
     g.renderbuffer_storage(gl::RENDERBUFFER, gl::DEPTH_COMPONENT24, cm, cm);
     g.bind_framebuffer(gl::FRAMEBUFFER, fbo);
     g.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::DEPTH_ATTACHMENT, gl::RENDERBUFFER, rb);
-    let dirs = SLIDE_FACES;
     g.enable(gl::DEPTH_TEST);
-    for (dir, up, face) in dirs {
+    for (dir, up, face) in SLIDE_FACES {
         g.framebuffer_texture_2d(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, face, tex, 0);
         assert_eq!(g.check_framebuffer_status(gl::FRAMEBUFFER), gl::FRAMEBUFFER_COMPLETE);
-        g.clear_color(0.3, 0.3, 0.35, 1.0);
-        g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
-        g.viewport(0, 0, cm, cm);
-        g.matrix_mode(gl::PROJECTION);
-        g.load_identity();
-        g.glu_perspective(90.0, 1.0, 0.1, 20.0);
-        g.matrix_mode(gl::MODELVIEW);
-        g.load_identity();
-        g.glu_look_at(0.0, 0.0, 0.0, dir[0], dir[1], dir[2], up[0], up[1], up[2]);
+        face_camera(g, cm, dir, up);
         environment(g);
     }
     g.bind_framebuffer(gl::FRAMEBUFFER, 0);
-    mirror_pass(g, tex);
+    g.bind_texture(gl::TEXTURE_CUBE_MAP, tex);
+    mirror_pass(g, W, H, 0.0);
     g.delete_framebuffers(&[fbo]);
     g.delete_renderbuffers(&[rb]);
 }
@@ -471,39 +449,6 @@ fn render_to_a_2d_texture_then_sample_it() {
     judge("render_to_texture_2d", 64, 64, Tolerance::DEFAULT, &scene);
 }
 
-/// The slides' 7th pass, sampling `tex` (shared by the copy, direct and layered paths).
-fn mirror_pass(g: &mut dyn Gl, tex: u32) {
-    g.bind_texture(gl::TEXTURE_CUBE_MAP, tex);
-    g.clear_color(0.0, 0.0, 0.0, 1.0);
-    g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
-    g.viewport(0, 0, W as i32, H as i32);
-    g.matrix_mode(gl::PROJECTION);
-    g.load_identity();
-    g.glu_perspective(50.0, 1.0, 0.5, 30.0);
-    g.matrix_mode(gl::MODELVIEW);
-    g.load_identity();
-    g.glu_look_at(0.0, 1.0, 7.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
-    environment(g);
-    g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
-    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_S, gl::CLAMP as i32);
-    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_T, gl::CLAMP as i32);
-    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
-    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
-    for c in [gl::S, gl::T, gl::R] {
-        g.tex_gen_i(c, gl::TEXTURE_GEN_MODE, gl::REFLECTION_MAP as i32);
-    }
-    g.enable(gl::TEXTURE_GEN_S);
-    g.enable(gl::TEXTURE_GEN_T);
-    g.enable(gl::TEXTURE_GEN_R);
-    g.enable(gl::TEXTURE_CUBE_MAP);
-    g.color3f(1.0, 1.0, 1.0);
-    sphere(g, 1.8, 48, 24);
-    g.disable(gl::TEXTURE_GEN_S);
-    g.disable(gl::TEXTURE_GEN_T);
-    g.disable(gl::TEXTURE_GEN_R);
-    g.disable(gl::TEXTURE_CUBE_MAP);
-}
-
 #[test]
 fn layered_capture_builds_the_same_cube_map_as_the_copy_path() {
     let cm = 64;
@@ -530,7 +475,8 @@ fn layered_capture_builds_the_same_cube_map_as_the_copy_path() {
     environment(&mut ctx);
     ctx.end_cube_capture();
     assert_eq!(ctx.get_error(), gl::NO_ERROR);
-    mirror_pass(&mut ctx, tex);
+    ctx.bind_texture(gl::TEXTURE_CUBE_MAP, tex);
+    mirror_pass(&mut ctx, W, H, 0.0);
     let layered = ffvk::snapshot(&mut ctx, W, H);
     let stats = ctx.backend().stats();
     teardown(ctx, &log);

@@ -25,59 +25,13 @@ const WARM_UP: u32 = 50;
 /// Largest tolerated RSS growth after warm-up.
 const MAX_RSS_GROWTH: u64 = 2 << 20;
 
-/// The six coloured cubes around the origin (as in envmap.rs); `spin` turns them so every
-/// frame's captures differ.
-fn environment(g: &mut dyn Gl, spin: f32) {
-    six_cubes(g, spin);
-}
-
 /// One frame of the slides' 7-pass dynamic cube map into the cube texture `tex`, which
-/// lives across frames as in the slides' program (each glCopyTexImage2D re-specifies a face).
+/// lives across frames as in the slides' program (each glCopyTexImage2D re-specifies a
+/// face); `spin` turns the environment so every frame's captures differ.
 fn frame(g: &mut dyn Gl, tex: u32, spin: f32) {
-    let dirs = SLIDE_FACES;
     g.bind_texture(gl::TEXTURE_CUBE_MAP, tex);
-    g.enable(gl::DEPTH_TEST);
-    for (dir, up, face) in dirs {
-        g.clear_color(0.3, 0.3, 0.35, 1.0);
-        g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
-        g.viewport(0, 0, CM, CM);
-        g.matrix_mode(gl::PROJECTION);
-        g.load_identity();
-        g.glu_perspective(90.0, 1.0, 0.1, 20.0);
-        g.matrix_mode(gl::MODELVIEW);
-        g.load_identity();
-        g.glu_look_at(0.0, 0.0, 0.0, dir[0], dir[1], dir[2], up[0], up[1], up[2]);
-        environment(g, spin);
-        g.copy_tex_image_2d(face, 0, gl::RGB, 0, 0, CM, CM, 0);
-    }
-    g.clear_color(0.0, 0.0, 0.0, 1.0);
-    g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
-    g.viewport(0, 0, W as i32, H as i32);
-    g.matrix_mode(gl::PROJECTION);
-    g.load_identity();
-    g.glu_perspective(50.0, 1.0, 0.5, 30.0);
-    g.matrix_mode(gl::MODELVIEW);
-    g.load_identity();
-    g.glu_look_at(0.0, 1.0, 7.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
-    environment(g, spin);
-    g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
-    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_S, gl::CLAMP as i32);
-    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_T, gl::CLAMP as i32);
-    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
-    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
-    for c in [gl::S, gl::T, gl::R] {
-        g.tex_gen_i(c, gl::TEXTURE_GEN_MODE, gl::REFLECTION_MAP as i32);
-    }
-    g.enable(gl::TEXTURE_GEN_S);
-    g.enable(gl::TEXTURE_GEN_T);
-    g.enable(gl::TEXTURE_GEN_R);
-    g.enable(gl::TEXTURE_CUBE_MAP);
-    g.color3f(1.0, 1.0, 1.0);
-    sphere(g, 1.8, 48, 24);
-    g.disable(gl::TEXTURE_GEN_S);
-    g.disable(gl::TEXTURE_GEN_T);
-    g.disable(gl::TEXTURE_GEN_R);
-    g.disable(gl::TEXTURE_CUBE_MAP);
+    copy_passes(g, CM, spin);
+    mirror_pass(g, W, H, spin);
 }
 
 /// Resident set size in bytes, from /proc/self/statm (pages; 4 KiB on the x86-64 and

@@ -11,8 +11,9 @@
 //! This is a measurement tool, so `unsafe` Vulkan calls are used directly; each block says
 //! why it is sound.
 
-use crate::scenes::{CUBE_CAMERAS, CUBE_FACES, H, SPHERE, W};
+use crate::scenes::{H, W};
 use ash::vk;
+use ffvk_scenes::{CUBES, CUBE_FACES, CUBE_HALF, SLIDE_FACES, SPHERE};
 use std::ffi::{c_void, CStr};
 use std::sync::atomic::{AtomicU32, Ordering};
 
@@ -162,20 +163,13 @@ fn gl_to_vk_clip() -> Mat {
 
 /// Environment vertices (world space: position, colour), 36 quads as 72 triangles.
 fn environment_vertices() -> Vec<[f32; 6]> {
-    let cubes: [([f32; 3], [f32; 3]); 6] = [
-        ([3.0, 0.0, 0.0], [1.0, 0.2, 0.2]),
-        ([-3.0, 0.0, 0.0], [0.2, 1.0, 1.0]),
-        ([0.0, 3.0, 0.0], [0.2, 1.0, 0.2]),
-        ([0.0, -3.0, 0.0], [1.0, 0.2, 1.0]),
-        ([0.0, 0.0, 3.0], [0.2, 0.2, 1.0]),
-        ([0.0, 0.0, -3.0], [1.0, 1.0, 0.2]),
-    ];
     let mut v = Vec::new();
-    for (p, c) in cubes {
+    for (p, c) in CUBES {
         let m = mul(&translate(p[0], p[1], p[2]), &rotate(30.0, [1.0, 1.0, 0.0]));
         for (i, f) in CUBE_FACES.iter().enumerate() {
             let k = 0.6 + 0.08 * i as f32;
-            let q: Vec<[f32; 3]> = f.iter().map(|c| transform(&m, [c[0] * 0.7, c[1] * 0.7, c[2] * 0.7])).collect();
+            let q: Vec<[f32; 3]> =
+                f.iter().map(|c| transform(&m, [c[0] * CUBE_HALF, c[1] * CUBE_HALF, c[2] * CUBE_HALF])).collect();
             for idx in [0, 1, 2, 0, 2, 3] {
                 v.push([q[idx][0], q[idx][1], q[idx][2], c[0] * k, c[1] * k, c[2] * k]);
             }
@@ -219,7 +213,7 @@ fn uniforms() -> Uniforms {
     let clip = gl_to_vk_clip();
     let mut mvp = [[0.0; 16]; 7];
     let proj = perspective(90.0, 1.0, 0.1, 20.0);
-    for (m, (dir, up, _)) in mvp.iter_mut().zip(CUBE_CAMERAS) {
+    for (m, (dir, up, _)) in mvp.iter_mut().zip(SLIDE_FACES) {
         let f = |v: [f64; 3]| [v[0] as f32, v[1] as f32, v[2] as f32];
         // GL reads the copied face bottom row first, Vulkan renders row 0 at the top:
         // rendering with y not flipped puts GL's bottom row at texel row 0, as CopyTexImage.

@@ -5,6 +5,7 @@
 //! ends every frame with `finish()`, the flush point both sides honour the same way.
 
 use ffvk::{gl, Gl};
+use ffvk_scenes::{copy_passes, face_camera, mirror_pass, six_cubes, SLIDE_FACES};
 
 /// Final framebuffer width of every scene.
 pub const W: u32 = 1024;
@@ -152,93 +153,11 @@ impl Scene {
 
 // ---- (a) the slides' dynamic cube map ---------------------------------------------------
 
-/// Draws the scene around the origin that the dynamic cube map captures: six cubes
-/// (36 quads), as `tests/tests/envmap.rs` does.
-pub fn environment(g: &mut dyn Gl) {
-    let cubes: [([f32; 3], [f32; 3]); 6] = [
-        ([3.0, 0.0, 0.0], [1.0, 0.2, 0.2]),
-        ([-3.0, 0.0, 0.0], [0.2, 1.0, 1.0]),
-        ([0.0, 3.0, 0.0], [0.2, 1.0, 0.2]),
-        ([0.0, -3.0, 0.0], [1.0, 0.2, 1.0]),
-        ([0.0, 0.0, 3.0], [0.2, 0.2, 1.0]),
-        ([0.0, 0.0, -3.0], [1.0, 1.0, 0.2]),
-    ];
-    for (p, c) in cubes {
-        g.push_matrix();
-        g.translate_f(p[0], p[1], p[2]);
-        g.rotate_f(30.0, 1.0, 1.0, 0.0);
-        g.begin(gl::QUADS);
-        for (i, f) in CUBE_FACES.iter().enumerate() {
-            let k = 0.6 + 0.08 * i as f32;
-            g.color3f(c[0] * k, c[1] * k, c[2] * k);
-            for v in f {
-                g.vertex3f(v[0] * 0.7, v[1] * 0.7, v[2] * 0.7);
-            }
-        }
-        g.end();
-        g.pop_matrix();
-    }
-}
-
-/// A unit cube's faces (corners ±1), counter-clockwise from outside.
-pub const CUBE_FACES: [[[f32; 3]; 4]; 6] = [
-    [[1.0, -1.0, -1.0], [1.0, 1.0, -1.0], [1.0, 1.0, 1.0], [1.0, -1.0, 1.0]],
-    [[-1.0, -1.0, 1.0], [-1.0, 1.0, 1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, -1.0]],
-    [[-1.0, 1.0, -1.0], [-1.0, 1.0, 1.0], [1.0, 1.0, 1.0], [1.0, 1.0, -1.0]],
-    [[-1.0, -1.0, -1.0], [1.0, -1.0, -1.0], [1.0, -1.0, 1.0], [-1.0, -1.0, 1.0]],
-    [[-1.0, -1.0, 1.0], [1.0, -1.0, 1.0], [1.0, 1.0, 1.0], [-1.0, 1.0, 1.0]],
-    [[1.0, -1.0, -1.0], [-1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [1.0, 1.0, -1.0]],
-];
-
-/// The six cube-face cameras: (direction, up, face target).
-pub const CUBE_CAMERAS: [([f64; 3], [f64; 3], u32); 6] = [
-    ([1.0, 0.0, 0.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_POSITIVE_X),
-    ([-1.0, 0.0, 0.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_NEGATIVE_X),
-    ([0.0, 0.0, -1.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_NEGATIVE_Z),
-    ([0.0, 0.0, 1.0], [0.0, -1.0, 0.0], gl::TEXTURE_CUBE_MAP_POSITIVE_Z),
-    ([0.0, 1.0, 0.0], [0.0, 0.0, 1.0], gl::TEXTURE_CUBE_MAP_POSITIVE_Y),
-    ([0.0, -1.0, 0.0], [0.0, 0.0, -1.0], gl::TEXTURE_CUBE_MAP_NEGATIVE_Y),
-];
-
-/// Sphere tessellation of the 7th pass (slices, stacks).
-pub const SPHERE: (u32, u32) = (48, 24);
-
-/// A UV sphere of radius `r` with normals, as legacy code draws it (quad strips).
-pub fn sphere(g: &mut dyn Gl, r: f32, slices: u32, stacks: u32) {
-    use std::f32::consts::PI;
-    for i in 0..stacks {
-        let (t0, t1) = (PI * i as f32 / stacks as f32, PI * (i + 1) as f32 / stacks as f32);
-        g.begin(gl::QUAD_STRIP);
-        for j in 0..=slices {
-            let p = 2.0 * PI * j as f32 / slices as f32;
-            for t in [t0, t1] {
-                let (x, y, z) = (t.sin() * p.cos(), t.cos(), t.sin() * p.sin());
-                g.normal3f(x, y, z);
-                g.vertex3f(r * x, r * y, r * z);
-            }
-        }
-        g.end();
-    }
-}
-
-/// The slides' 7-pass dynamic cube map, line for line, with the cube map texture bound
-/// (`Scene::new` generates and binds it once, as the slides' init does).
+/// The slides' 7-pass dynamic cube map, with the cube map texture bound (`Scene::new`
+/// generates and binds it once, as the slides' init does).
 pub fn dynamic_cube_frame(g: &mut dyn Gl, cm: i32) {
-    g.enable(gl::DEPTH_TEST);
-    for (dir, up, face) in CUBE_CAMERAS {
-        g.clear_color(0.3, 0.3, 0.35, 1.0);
-        g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
-        g.viewport(0, 0, cm, cm);
-        g.matrix_mode(gl::PROJECTION);
-        g.load_identity();
-        g.glu_perspective(90.0, 1.0, 0.1, 20.0);
-        g.matrix_mode(gl::MODELVIEW);
-        g.load_identity();
-        g.glu_look_at(0.0, 0.0, 0.0, dir[0], dir[1], dir[2], up[0], up[1], up[2]);
-        environment(g);
-        g.copy_tex_image_2d(face, 0, gl::RGB, 0, 0, cm, cm, 0);
-    }
-    mirror_pass(g);
+    copy_passes(g, cm, 0.0);
+    mirror_pass(g, W, H, 0.0);
 }
 
 /// A cube map with six `cm`² RGB faces (no data), bound; for the variants that render
@@ -279,21 +198,13 @@ pub fn cube_fbo(g: &mut dyn Gl, cm: i32) -> u32 {
 pub fn fbo_cube_frame(g: &mut dyn Gl, cm: i32, fbo: u32, tex: u32) {
     g.enable(gl::DEPTH_TEST);
     g.bind_framebuffer(gl::FRAMEBUFFER, fbo);
-    for (dir, up, face) in CUBE_CAMERAS {
+    for (dir, up, face) in SLIDE_FACES {
         g.framebuffer_texture_2d(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, face, tex, 0);
-        g.clear_color(0.3, 0.3, 0.35, 1.0);
-        g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
-        g.viewport(0, 0, cm, cm);
-        g.matrix_mode(gl::PROJECTION);
-        g.load_identity();
-        g.glu_perspective(90.0, 1.0, 0.1, 20.0);
-        g.matrix_mode(gl::MODELVIEW);
-        g.load_identity();
-        g.glu_look_at(0.0, 0.0, 0.0, dir[0], dir[1], dir[2], up[0], up[1], up[2]);
-        environment(g);
+        face_camera(g, cm, dir, up);
+        six_cubes(g, 0.0);
     }
     g.bind_framebuffer(gl::FRAMEBUFFER, 0);
-    mirror_pass(g);
+    mirror_pass(g, W, H, 0.0);
 }
 
 /// Scene (a) with ffvk's layered capture: one clear and one environment, rendered into
@@ -303,42 +214,10 @@ pub fn native_cube_frame(ctx: &mut ffvk::Context, tex: u32) -> Result<(), String
     ctx.clear_color(0.3, 0.3, 0.35, 1.0);
     ctx.begin_cube_capture(tex, 0, [0.0, 0.0, 0.0], 0.1, 20.0).map_err(|e| e.to_string())?;
     ctx.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
-    environment(ctx);
+    six_cubes(ctx, 0.0);
     ctx.end_cube_capture();
-    mirror_pass(ctx);
+    mirror_pass(ctx, W, H, 0.0);
     Ok(())
-}
-
-/// The 7th pass: the environment and the mirror sphere from the viewpoint, 1024×768.
-pub fn mirror_pass(g: &mut dyn Gl) {
-    g.clear_color(0.0, 0.0, 0.0, 1.0);
-    g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
-    g.viewport(0, 0, W as i32, H as i32);
-    g.matrix_mode(gl::PROJECTION);
-    g.load_identity();
-    g.glu_perspective(50.0, W as f64 / H as f64, 0.5, 30.0);
-    g.matrix_mode(gl::MODELVIEW);
-    g.load_identity();
-    g.glu_look_at(0.0, 1.0, 7.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
-    environment(g);
-    g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
-    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_S, gl::CLAMP as i32);
-    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_T, gl::CLAMP as i32);
-    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
-    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
-    for c in [gl::S, gl::T, gl::R] {
-        g.tex_gen_i(c, gl::TEXTURE_GEN_MODE, gl::REFLECTION_MAP as i32);
-    }
-    g.enable(gl::TEXTURE_GEN_S);
-    g.enable(gl::TEXTURE_GEN_T);
-    g.enable(gl::TEXTURE_GEN_R);
-    g.enable(gl::TEXTURE_CUBE_MAP);
-    g.color3f(1.0, 1.0, 1.0);
-    sphere(g, 1.8, SPHERE.0, SPHERE.1);
-    g.disable(gl::TEXTURE_GEN_S);
-    g.disable(gl::TEXTURE_GEN_T);
-    g.disable(gl::TEXTURE_GEN_R);
-    g.disable(gl::TEXTURE_CUBE_MAP);
 }
 
 // ---- helpers ------------------------------------------------------------------------------
