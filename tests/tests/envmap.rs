@@ -540,12 +540,7 @@ fn cube_reference_scene(g: &mut dyn Gl) {
     let _cube = cube_map(g, 32, gl::LINEAR);
     mirror_sphere_view(g);
     g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
-    for c in [gl::S, gl::T, gl::R] {
-        g.tex_gen_i(c, gl::TEXTURE_GEN_MODE, gl::REFLECTION_MAP as i32);
-    }
-    g.enable(gl::TEXTURE_GEN_S);
-    g.enable(gl::TEXTURE_GEN_T);
-    g.enable(gl::TEXTURE_GEN_R);
+    reflection_texgen(g);
     g.enable(gl::TEXTURE_CUBE_MAP);
     sphere(g, 1.5, 64, 32);
 }
@@ -777,10 +772,7 @@ fn direct_dual_paraboloid_look_up_beats_the_two_unit_construction_at_the_rim() {
         ctx.enable(gl::TEXTURE_2D);
     }
     ctx.active_texture(gl::TEXTURE0);
-    for c in [gl::S, gl::T, gl::R] {
-        ctx.tex_gen_i(c, gl::TEXTURE_GEN_MODE, gl::REFLECTION_MAP as i32);
-        ctx.enable(gl::TEXTURE_GEN_S + (c - gl::S));
-    }
+    reflection_texgen(&mut ctx);
     ctx.set_dual_paraboloid_direct(true);
     sphere(&mut ctx, 1.5, 64, 32);
     ctx.set_dual_paraboloid_direct(false);

@@ -128,12 +128,7 @@ pub fn mirror_pass(g: &mut dyn Gl, w: u32, h: u32, spin: f32) {
     g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_T, gl::CLAMP as i32);
     g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
     g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
-    for c in [gl::S, gl::T, gl::R] {
-        g.tex_gen_i(c, gl::TEXTURE_GEN_MODE, gl::REFLECTION_MAP as i32);
-    }
-    g.enable(gl::TEXTURE_GEN_S);
-    g.enable(gl::TEXTURE_GEN_T);
-    g.enable(gl::TEXTURE_GEN_R);
+    reflection_texgen(g);
     g.enable(gl::TEXTURE_CUBE_MAP);
     g.color3f(1.0, 1.0, 1.0);
     sphere(g, 1.8, SPHERE.0, SPHERE.1);
@@ -141,4 +136,14 @@ pub fn mirror_pass(g: &mut dyn Gl, w: u32, h: u32, spin: f32) {
     g.disable(gl::TEXTURE_GEN_T);
     g.disable(gl::TEXTURE_GEN_R);
     g.disable(gl::TEXTURE_CUBE_MAP);
+}
+
+/// Reflection-vector texture coordinates (REFLECTION_MAP on S, T and R), enabled.
+pub fn reflection_texgen(g: &mut dyn Gl) {
+    for c in [gl::S, gl::T, gl::R] {
+        g.tex_gen_i(c, gl::TEXTURE_GEN_MODE, gl::REFLECTION_MAP as i32);
+    }
+    g.enable(gl::TEXTURE_GEN_S);
+    g.enable(gl::TEXTURE_GEN_T);
+    g.enable(gl::TEXTURE_GEN_R);
 }
