@@ -201,4 +201,6 @@ pub fn assert_color(what: &str, got: [u8; 4], want: [u8; 4], tol: u8) {
 }
 
 /// The lecture's dynamic cube-map scene, shared with the soak run and the benchmarks.
-pub use ffvk_scenes::{copy_passes, face_camera, mirror_pass, reflection_texgen, six_cubes, sphere, SLIDE_FACES};
+pub use ffvk_scenes::{
+    copy_passes, empty_cube_texture, face_camera, mirror_pass, reflection_texgen, six_cubes, sphere, SLIDE_FACES,
+};

@@ -364,21 +364,7 @@ fn copy_tex_image_into_2d_and_every_cube_face() {
 /// The direct path: each face rendered straight into the cube through a framebuffer object
 /// (glFramebufferTexture2D on the face), then the same 7th pass.
 fn dynamic_cube_scene_fbo(g: &mut dyn Gl, cm: i32) {
-    let tex = g.gen_textures(1)[0];
-    g.bind_texture(gl::TEXTURE_CUBE_MAP, tex);
-    for f in 0..6 {
-        g.tex_image_2d(
-            gl::TEXTURE_CUBE_MAP_POSITIVE_X + f,
-            0,
-            gl::RGB as i32,
-            cm,
-            cm,
-            0,
-            gl::RGB,
-            gl::UNSIGNED_BYTE,
-            None,
-        );
-    }
+    let tex = empty_cube_texture(g, cm);
     g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
     let fbo = g.gen_framebuffers(1)[0];
     let rb = g.gen_renderbuffers(1)[0];
@@ -453,21 +439,7 @@ fn render_to_a_2d_texture_then_sample_it() {
 fn layered_capture_builds_the_same_cube_map_as_the_copy_path() {
     let cm = 64;
     let (mut ctx, log) = validated_context(W, H);
-    let tex = ctx.gen_textures(1)[0];
-    ctx.bind_texture(gl::TEXTURE_CUBE_MAP, tex);
-    for f in 0..6 {
-        ctx.tex_image_2d(
-            gl::TEXTURE_CUBE_MAP_POSITIVE_X + f,
-            0,
-            gl::RGB as i32,
-            cm,
-            cm,
-            0,
-            gl::RGB,
-            gl::UNSIGNED_BYTE,
-            None,
-        );
-    }
+    let tex = empty_cube_texture(&mut ctx, cm);
     ctx.enable(gl::DEPTH_TEST);
     ctx.clear_color(0.3, 0.3, 0.35, 1.0);
     ctx.begin_cube_capture(tex, 0, [0.0, 0.0, 0.0], 0.1, 20.0).expect("cube");

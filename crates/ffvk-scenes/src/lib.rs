@@ -83,6 +83,27 @@ pub fn six_cubes(g: &mut dyn Gl, spin: f32) {
     }
 }
 
+/// A cube map with six `cm`² RGB faces and no data, bound: the target of the capture
+/// passes.
+pub fn empty_cube_texture(g: &mut dyn Gl, cm: i32) -> u32 {
+    let t = g.gen_textures(1)[0];
+    g.bind_texture(gl::TEXTURE_CUBE_MAP, t);
+    for f in 0..6 {
+        g.tex_image_2d(
+            gl::TEXTURE_CUBE_MAP_POSITIVE_X + f,
+            0,
+            gl::RGB as i32,
+            cm,
+            cm,
+            0,
+            gl::RGB,
+            gl::UNSIGNED_BYTE,
+            None,
+        );
+    }
+    t
+}
+
 /// One capture pass's camera: clears to the slides' grey, sets a `cm`² viewport, a 90°
 /// projection and a camera at the origin looking along `dir`.
 pub fn face_camera(g: &mut dyn Gl, cm: i32, dir: [f64; 3], up: [f64; 3]) {

@@ -5,7 +5,7 @@
 //! ends every frame with `finish()`, the flush point both sides honour the same way.
 
 use ffvk::{gl, Gl};
-use ffvk_scenes::{copy_passes, face_camera, mirror_pass, six_cubes, SLIDE_FACES};
+use ffvk_scenes::{copy_passes, empty_cube_texture, face_camera, mirror_pass, six_cubes, SLIDE_FACES};
 
 /// Final framebuffer width of every scene.
 pub const W: u32 = 1024;
@@ -99,9 +99,9 @@ impl Scene {
                 g.bind_texture(gl::TEXTURE_CUBE_MAP, t);
                 t
             }
-            SceneId::ANative => cube_texture(g, CM_SIZE),
+            SceneId::ANative => empty_cube_texture(g, CM_SIZE),
             SceneId::AFbo => {
-                let t = cube_texture(g, CM_SIZE);
+                let t = empty_cube_texture(g, CM_SIZE);
                 fbo = cube_fbo(g, CM_SIZE);
                 t
             }
@@ -158,27 +158,6 @@ impl Scene {
 pub fn dynamic_cube_frame(g: &mut dyn Gl, cm: i32) {
     copy_passes(g, cm, 0.0);
     mirror_pass(g, W, H, 0.0);
-}
-
-/// A cube map with six `cm`² RGB faces (no data), bound; for the variants that render
-/// into it instead of copying.
-pub fn cube_texture(g: &mut dyn Gl, cm: i32) -> u32 {
-    let t = g.gen_textures(1)[0];
-    g.bind_texture(gl::TEXTURE_CUBE_MAP, t);
-    for f in 0..6 {
-        g.tex_image_2d(
-            gl::TEXTURE_CUBE_MAP_POSITIVE_X + f,
-            0,
-            gl::RGB as i32,
-            cm,
-            cm,
-            0,
-            gl::RGB,
-            gl::UNSIGNED_BYTE,
-            None,
-        );
-    }
-    t
 }
 
 /// A framebuffer object with a `cm`² depth renderbuffer (colour attached per face); leaves
