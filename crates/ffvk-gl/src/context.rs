@@ -40,6 +40,27 @@ pub trait Backend {
     fn framebuffer_size(&self) -> (u32, u32);
 }
 
+/// A backend that executes nothing and reads back black: enough to drive the GL
+/// state machine alone (unit tests, the replayer's coverage report).
+pub struct NullBackend;
+
+impl Backend for NullBackend {
+    fn execute(&mut self, list: &mut CommandList) -> Result<(), BackendError> {
+        *list = CommandList::default();
+        Ok(())
+    }
+    fn read_rgba8(&mut self, list: &mut CommandList, rect: [i32; 4]) -> Result<Vec<u8>, BackendError> {
+        self.execute(list)?;
+        Ok(vec![0; (rect[2].max(0) * rect[3].max(0) * 4) as usize])
+    }
+    fn finish(&mut self, list: &mut CommandList) -> Result<(), BackendError> {
+        self.execute(list)
+    }
+    fn framebuffer_size(&self) -> (u32, u32) {
+        (16, 16)
+    }
+}
+
 /// A GL context over a backend. Implements [`crate::Gl`].
 pub struct GlContext<B: Backend> {
     pub(crate) error: GLenum,

@@ -489,8 +489,7 @@ pub(crate) fn build_2d_mipmaps<B: Backend>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cmd::CommandList;
-    use crate::context::BackendError;
+    use crate::context::NullBackend;
 
     /// FNV-1a 64, the hash the reference program printed for every level.
     fn fnv1a(bytes: &[u8]) -> u64 {
@@ -790,26 +789,6 @@ mod tests {
             (1, 1, 0xaf63f24c860211ee),
         ];
         assert_chain("luminance 24576x191", &chain, &expected);
-    }
-
-    /// A backend that executes nothing: enough to drive the GL state machine.
-    struct NullBackend;
-
-    impl Backend for NullBackend {
-        fn execute(&mut self, list: &mut CommandList) -> Result<(), BackendError> {
-            *list = CommandList::default();
-            Ok(())
-        }
-        fn read_rgba8(&mut self, list: &mut CommandList, rect: [i32; 4]) -> Result<Vec<u8>, BackendError> {
-            self.execute(list)?;
-            Ok(vec![0; (rect[2].max(0) * rect[3].max(0) * 4) as usize])
-        }
-        fn finish(&mut self, list: &mut CommandList) -> Result<(), BackendError> {
-            self.execute(list)
-        }
-        fn framebuffer_size(&self) -> (u32, u32) {
-            (16, 16)
-        }
     }
 
     fn unpack_state(ctx: &mut GlContext<NullBackend>) -> [i32; 4] {

@@ -32,4 +32,4 @@ pub mod typed;
 mod vertex;
 
 pub use api::{GLbitfield, GLenum, Gl};
-pub use context::{Backend, BackendError, GlContext};
+pub use context::{Backend, BackendError, GlContext, NullBackend};

@@ -8,32 +8,11 @@
 
 use std::sync::Arc;
 
-use ffvk_gl::cmd::CommandList;
-use ffvk_gl::{Backend, BackendError, GlContext};
+use ffvk_gl::{GlContext, NullBackend};
 use ffvk_trace::{Call, CallFlags, FunctionSig};
 
 use crate::args::Args;
 use crate::dispatch::{base_name, gl_call, GlState, Outcome};
-
-/// A backend that executes nothing: enough to drive the GL state machine.
-struct NullBackend;
-
-impl Backend for NullBackend {
-    fn execute(&mut self, list: &mut CommandList) -> Result<(), BackendError> {
-        *list = CommandList::default();
-        Ok(())
-    }
-    fn read_rgba8(&mut self, list: &mut CommandList, rect: [i32; 4]) -> Result<Vec<u8>, BackendError> {
-        self.execute(list)?;
-        Ok(vec![0; (rect[2].max(0) * rect[3].max(0) * 4) as usize])
-    }
-    fn finish(&mut self, list: &mut CommandList) -> Result<(), BackendError> {
-        self.execute(list)
-    }
-    fn framebuffer_size(&self) -> (u32, u32) {
-        (16, 16)
-    }
-}
 
 /// How the replayer treats one entry point.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
