@@ -95,7 +95,7 @@ pub fn teardown(ctx: ffvk::Context, log: &ffvk::MessageLog) {
 pub fn render_ffvk(w: u32, h: u32, scene: &dyn Fn(&mut dyn Gl)) -> RgbaImage {
     let (mut ctx, log) = validated_context(w, h);
     scene(&mut ctx);
-    let img = ffvk::snapshot(&mut ctx, w, h);
+    let img = ffvk::snapshot(&mut ctx, w, h).expect("snapshot");
     if let Some(e) = ctx.last_backend_error() {
         panic!("ffvk backend error: {e}");
     }

@@ -449,7 +449,7 @@ fn layered_capture_builds_the_same_cube_map_as_the_copy_path() {
     assert_eq!(ctx.get_error(), gl::NO_ERROR);
     ctx.bind_texture(gl::TEXTURE_CUBE_MAP, tex);
     mirror_pass(&mut ctx, W, H, 0.0);
-    let layered = ffvk::snapshot(&mut ctx, W, H);
+    let layered = ffvk::snapshot(&mut ctx, W, H).expect("snapshot");
     let stats = ctx.backend().stats();
     teardown(ctx, &log);
     let copy = render_ffvk(W, H, &|g| dynamic_cube_scene(g, cm));
@@ -595,7 +595,7 @@ fn sampling_uniformity_table() {
 fn the_slides_copies_are_elided_into_render_to_face() {
     let (mut ctx, log) = validated_context(W, H);
     dynamic_cube_scene(&mut ctx, 64);
-    let img = ffvk::snapshot(&mut ctx, W, H);
+    let img = ffvk::snapshot(&mut ctx, W, H).expect("snapshot");
     let stats = ctx.backend().stats();
     teardown(ctx, &log);
     assert_eq!(stats.elided_copies, 6, "all six glCopyTexImage2D calls render straight into the faces: {stats:?}");
@@ -717,7 +717,7 @@ fn paraboloid_maps_rendered_directly_match_maps_built_from_a_cube() {
         }
         assert_eq!(ctx.get_error(), gl::NO_ERROR);
         dp_lookup(&mut ctx, maps[0], maps[1]);
-        let img = ffvk::snapshot(&mut ctx, W, H);
+        let img = ffvk::snapshot(&mut ctx, W, H).expect("snapshot");
         teardown(ctx, &log);
         img
     };
@@ -748,7 +748,7 @@ fn direct_dual_paraboloid_look_up_beats_the_two_unit_construction_at_the_rim() {
     ctx.set_dual_paraboloid_direct(true);
     sphere(&mut ctx, 1.5, 64, 32);
     ctx.set_dual_paraboloid_direct(false);
-    let direct = ffvk::snapshot(&mut ctx, W, H);
+    let direct = ffvk::snapshot(&mut ctx, W, H).expect("snapshot");
     teardown(ctx, &log);
     let two_unit = render_ffvk(W, H, &dual_paraboloid_scene);
     let cube_ref = render_ffvk(W, H, &cube_reference_scene);

@@ -58,7 +58,7 @@ fn textured_frame(g: &mut dyn Gl) -> image::RgbaImage {
     g.disable(gl::TEXTURE_2D);
     g.color3f(0.0, 0.0, 1.0);
     window_quad(g, 32.0, 0.0, 64.0, 64.0);
-    ffvk::snapshot(g, W, H)
+    ffvk::snapshot(g, W, H).expect("snapshot")
 }
 
 // ---- (a) allocation failures ---------------------------------------------------------
@@ -169,7 +169,7 @@ fn a_first_frame_that_outgrows_the_rings_renders_correctly() {
     ctx.clear(gl::COLOR_BUFFER_BIT);
     many_states(&mut ctx, 256);
     big_draw(&mut ctx);
-    let img = ffvk::snapshot(&mut ctx, W, H);
+    let img = ffvk::snapshot(&mut ctx, W, H).expect("snapshot");
     assert_eq!(ctx.get_error(), gl::NO_ERROR);
     assert_many_states("first frame", &img, 256);
     drop(ctx);
@@ -217,7 +217,7 @@ fn failed_allocations_during_the_first_draw_report_out_of_memory_and_recover() {
                 big_draw(&mut ctx);
             }
             many_states(&mut ctx, 256);
-            let img = ffvk::snapshot(&mut ctx, W, H);
+            let img = ffvk::snapshot(&mut ctx, W, H).expect("snapshot");
             assert_eq!(ctx.get_error(), gl::NO_ERROR, "{what}: {:?}", ctx.last_backend_error());
             assert_many_states(&what, &img, 256);
             let img = textured_frame(&mut ctx);

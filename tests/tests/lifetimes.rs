@@ -54,7 +54,7 @@ fn deleting_a_texture_the_unflushed_frame_samples_is_safe() {
     window_quad(&mut ctx, 32.0, 0.0, 64.0, 64.0);
     ctx.finish();
     assert_eq!(ctx.backend().live_textures(), 0, "the deleted texture's image is gone after finish");
-    let img = ffvk::snapshot(&mut ctx, W, H);
+    let img = ffvk::snapshot(&mut ctx, W, H).expect("snapshot");
     assert_color("drawn before the delete", probe(&img, 10, 10), [255, 0, 0, 255], 0);
     assert_color("drawn after", probe(&img, 50, 10), [0, 255, 0, 255], 0);
     assert_eq!(ctx.get_error(), gl::NO_ERROR);
@@ -79,7 +79,7 @@ fn deleting_a_texture_in_flight_frames_sample_is_safe() {
         window_quad(&mut ctx, 48.0, 48.0, 64.0, 64.0);
         ctx.flush();
         if frame % 2 == 1 {
-            let img = ffvk::snapshot(&mut ctx, W, H);
+            let img = ffvk::snapshot(&mut ctx, W, H).expect("snapshot");
             assert_color(&format!("frame {frame}"), probe(&img, 10, 10), colour, 0);
             assert_color(&format!("frame {frame} overlay"), probe(&img, 60, 60), [0, 0, 255, 255], 0);
         }
@@ -175,7 +175,7 @@ fn deleting_bound_framebuffers_and_renderbuffers_is_safe() {
     ortho_window(&mut ctx, W, H);
     ctx.bind_texture(gl::TEXTURE_2D, color);
     textured_quad(&mut ctx, 0.0, 0.0, 64.0, 64.0);
-    let img = ffvk::snapshot(&mut ctx, W, H);
+    let img = ffvk::snapshot(&mut ctx, W, H).expect("snapshot");
     assert_color("magenta, drawn after the depth buffer died", probe(&img, 8, 8), [255, 0, 255, 255], 0);
     assert_color("yellow, drawn with depth", probe(&img, 48, 8), [255, 255, 0, 255], 0);
     assert_color("cyan, drawn just before the FBO died", probe(&img, 48, 48), [0, 255, 255, 255], 0);
@@ -238,8 +238,8 @@ fn two_contexts_interleaved_in_one_thread_are_independent_and_clean() {
             ta = solid_texture(&mut a, [255, 128, 0, 255]);
             assert!(b.is_texture(tb));
         }
-        let ia = ffvk::snapshot(&mut a, W, H);
-        let ib = ffvk::snapshot(&mut b, W, H);
+        let ia = ffvk::snapshot(&mut a, W, H).expect("snapshot");
+        let ib = ffvk::snapshot(&mut b, W, H).expect("snapshot");
         let want_a = if frame >= 1 { [255, 128, 0, 255] } else { [255, 0, 0, 255] };
         if frame != 1 {
             assert_color(&format!("A frame {frame}"), probe(&ia, 10, 10), want_a, 0);

@@ -93,7 +93,7 @@ fn dynamic_cube_map_soak_has_no_growth_after_warm_up() {
     let warm = warm.expect("warm-up sample");
     let elapsed = warm_at.elapsed().as_secs_f64();
     // The last frame must still be the scene: a mirror sphere on black.
-    let img = ffvk::snapshot(&mut ctx, W, H);
+    let img = ffvk::snapshot(&mut ctx, W, H).expect("snapshot");
     let centre = probe(&img, W / 2, H / 2);
     let corner = probe(&img, 0, H - 1);
     assert_eq!(ctx.get_error(), gl::NO_ERROR, "{:?}", ctx.last_backend_error());

@@ -91,7 +91,7 @@ pub fn layout(n: u32, w: u32, h: u32) -> (u32, u32, u32, u32) {
 }
 
 /// Renders every cell with `g` (which must have `state`'s framebuffer size).
-pub fn render(g: &mut dyn Gl, scene: &Scene, state: &DemoState) -> RgbaImage {
+pub fn render(g: &mut dyn Gl, scene: &Scene, state: &DemoState) -> Result<RgbaImage, ffvk::SnapshotError> {
     let mut base = DemoState::new(state.width, state.height, state.cube_size, state.has_mesh);
     base.cube_defined = state.cube_defined;
     let cells = cells(&base);
@@ -106,11 +106,11 @@ pub fn render(g: &mut dyn Gl, scene: &Scene, state: &DemoState) -> RgbaImage {
         if cell.env.renders_cube() {
             cube_defined = true;
         }
-        let img = ffvk::snapshot(g, w, h);
+        let img = ffvk::snapshot(g, w, h)?;
         let (x, y) = ((i as u32 % cols) * w, (i as u32 / cols) * (h + strip));
         image::imageops::replace(&mut sheet, &img, i64::from(x), i64::from(y));
         let scale = label_scale(w);
         font::draw_text(&mut sheet, x + 2, y + h + 2, &label, [235, 235, 235, 255], scale);
     }
-    sheet
+    Ok(sheet)
 }

@@ -26,3 +26,9 @@ impl From<String> for DemoError {
         Self(s)
     }
 }
+
+impl From<ffvk::SnapshotError> for DemoError {
+    fn from(e: ffvk::SnapshotError) -> Self {
+        Self(format!("cannot read the frame back: {e}"))
+    }
+}

@@ -135,18 +135,18 @@ pub fn run(args: &Args) -> Result<Report, DemoError> {
         }
         if key == Some(Key::Screenshot) {
             shots += 1;
-            save_png(&ffvk::snapshot(g, w, h), &key_screenshot_path(shots))?;
+            save_png(&ffvk::snapshot(g, w, h)?, &key_screenshot_path(shots))?;
         }
     }
     backend.gl().finish();
     let fps = frames as f32 / start.elapsed().as_secs_f32().max(1e-6);
 
-    let image = ffvk::snapshot(backend.gl(), w, h);
+    let image = ffvk::snapshot(backend.gl(), w, h)?;
     if let Some(path) = &args.screenshot {
         save_png(&image, path)?;
     }
     if let Some(path) = &args.contact_sheet {
-        let sheet = contact::render(backend.gl(), &scene, &state);
+        let sheet = contact::render(backend.gl(), &scene, &state)?;
         save_png(&sheet, path)?;
     }
     let gl_error = backend.gl().get_error();

@@ -151,7 +151,7 @@ impl App {
             Key::Screenshot => {
                 run.shots += 1;
                 let (w, h) = (run.state.width, run.state.height);
-                headless::save_png(&ffvk::snapshot(&mut gfx.ctx, w, h), &headless::key_screenshot_path(run.shots))?;
+                headless::save_png(&ffvk::snapshot(&mut gfx.ctx, w, h)?, &headless::key_screenshot_path(run.shots))?;
             }
             k => {
                 run.state.apply(k);
@@ -225,7 +225,12 @@ impl App {
         if let (Some(gfx), Some(run)) = (self.gfx.as_mut(), self.run.as_mut()) {
             let (w, h) = (run.state.width, run.state.height);
             gfx.ctx.finish();
-            run.image = ffvk::snapshot(&mut gfx.ctx, w, h);
+            match ffvk::snapshot(&mut gfx.ctx, w, h) {
+                Ok(img) => run.image = img,
+                Err(e) => {
+                    self.error.get_or_insert(e.into());
+                }
+            }
             run.gl_error = gfx.ctx.get_error();
             if let Some(path) = &self.args.screenshot {
                 if let Err(e) = headless::save_png(&run.image, path) {

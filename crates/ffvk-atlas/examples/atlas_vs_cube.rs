@@ -165,7 +165,7 @@ fn main() -> ExitCode {
     g.disable_client_state(gl::NORMAL_ARRAY);
     g.disable_client_state(gl::VERTEX_ARRAY);
 
-    let img = ffvk::snapshot(g, W, H);
+    let img = ffvk::snapshot(g, W, H).expect("snapshot");
     if let Err(e) = img.save(&out) {
         eprintln!("cannot write {}: {e}", std::path::Path::new(&out).display());
         return ExitCode::FAILURE;

@@ -134,7 +134,13 @@ impl Replayer<'_> {
         let size = self.contexts.size;
         let prefix = self.snapshots.as_ref().map(|(_, p)| p.clone()).unwrap_or_default();
         let (g, st) = self.contexts.current()?;
-        let img = snapshot::capture(g, st, size);
+        let img = match snapshot::capture(g, st, size) {
+            Ok(img) => img,
+            Err(e) => {
+                eprintln!("ffvk-replay: call {no}: no snapshot: {e}");
+                return Ok(());
+            }
+        };
         let path = snapshot::file_name(&prefix, no);
         img.save(&path)
             .map_err(|e| ReplayError { call: None, what: format!("cannot write {}: {e}", path.display()) })?;

@@ -26,7 +26,7 @@ pub fn file_name(prefix: &str, no: u32) -> PathBuf {
 ///
 /// The program's pack state is reset around the read and restored after, so
 /// neither the image nor the replay is disturbed (glretrace does the same).
-pub fn capture(g: &mut dyn Gl, st: &GlState, default: (u32, u32)) -> image::RgbImage {
+pub fn capture(g: &mut dyn Gl, st: &GlState, default: (u32, u32)) -> Result<image::RgbImage, ffvk::SnapshotError> {
     let (w, h) = match st.fbo_size() {
         Some((w, h)) if w > 0 && h > 0 => (w as u32, h as u32),
         _ => default,
@@ -38,5 +38,5 @@ pub fn capture(g: &mut dyn Gl, st: &GlState, default: (u32, u32)) -> image::RgbI
     for (&pname, &v) in &st.pack_store {
         g.pixel_store_i(pname, v);
     }
-    image::DynamicImage::ImageRgba8(rgba).into_rgb8()
+    Ok(image::DynamicImage::ImageRgba8(rgba?).into_rgb8())
 }

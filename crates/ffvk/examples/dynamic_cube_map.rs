@@ -135,7 +135,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     g.disable(gl::TEXTURE_GEN_R);
     g.disable(gl::TEXTURE_CUBE_MAP);
 
-    let img = ffvk::snapshot(g, W as u32, H as u32);
+    let img = ffvk::snapshot(g, W as u32, H as u32).expect("snapshot");
     img.save(&out)?;
     let stats = ctx.backend().stats();
     println!("wrote {out}; glCopyTexImage2D calls rendered straight into faces: {}", stats.elided_copies);

@@ -11,7 +11,7 @@
 //! ctx.vertex2f(1.0, -1.0);
 //! ctx.vertex2f(0.0, 1.0);
 //! ctx.end();
-//! let png = ffvk::snapshot(&mut ctx, 256, 256);
+//! let png = ffvk::snapshot(&mut ctx, 256, 256).expect("readback");
 //! ```
 //!
 //! Coordinates follow GL: window origin bottom-left, clip z in [−1, 1], counter-clockwise
@@ -96,10 +96,47 @@ impl ContextExt for Context {
     }
 }
 
+/// Why [`snapshot`] could not read the framebuffer.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum SnapshotError {
+    /// The size is zero or its byte count does not fit in memory.
+    #[error("snapshot of {w}x{h}: empty or too large")]
+    BadSize {
+        /// Requested width.
+        w: u32,
+        /// Requested height.
+        h: u32,
+    },
+    /// glReadPixels returned fewer bytes than `w`×`h` RGBA8 needs. The GL error it recorded
+    /// (inside glBegin/glEnd, an incomplete framebuffer, out of memory) stays pending for
+    /// the caller's glGetError.
+    #[error("snapshot of {w}x{h}: glReadPixels returned {got} of {want} bytes (see glGetError)")]
+    ShortRead {
+        /// Requested width.
+        w: u32,
+        /// Requested height.
+        h: u32,
+        /// Bytes returned.
+        got: usize,
+        /// Bytes needed.
+        want: usize,
+    },
+}
+
 /// Reads a `w`×`h` colour buffer as an upright image (top row first), like a screenshot.
-pub fn snapshot<G: Gl + ?Sized>(gl: &mut G, w: u32, h: u32) -> image::RgbaImage {
+///
+/// A readback that GL refuses (short data) is an error, never an image of black rows.
+pub fn snapshot<G: Gl + ?Sized>(gl: &mut G, w: u32, h: u32) -> Result<image::RgbaImage, SnapshotError> {
+    let want = (w as usize).checked_mul(h as usize).and_then(|n| n.checked_mul(4));
+    let want = match want {
+        Some(n) if n > 0 && w <= i32::MAX as u32 && h <= i32::MAX as u32 => n,
+        _ => return Err(SnapshotError::BadSize { w, h }),
+    };
     let bottom_first = read_rgba(gl, w, h);
-    flip_rows(w, h, &bottom_first)
+    if bottom_first.len() != want {
+        return Err(SnapshotError::ShortRead { w, h, got: bottom_first.len(), want });
+    }
+    flip_rows(w, h, &bottom_first).ok_or(SnapshotError::BadSize { w, h })
 }
 
 /// glReadPixels of RGBA8, bottom-first, with PACK_ALIGNMENT 4 (rows of RGBA8 are aligned).
@@ -107,12 +144,16 @@ pub fn read_rgba<G: Gl + ?Sized>(gl: &mut G, w: u32, h: u32) -> Vec<u8> {
     gl.read_pixels(0, 0, w as i32, h as i32, gl::RGBA, gl::UNSIGNED_BYTE)
 }
 
-/// Converts bottom-first RGBA8 rows (GL order) into an upright image.
-pub fn flip_rows(w: u32, h: u32, bottom_first: &[u8]) -> image::RgbaImage {
+/// Converts bottom-first RGBA8 rows (GL order) into an upright image; `None` unless
+/// `bottom_first` holds exactly `w`×`h`×4 bytes.
+pub fn flip_rows(w: u32, h: u32, bottom_first: &[u8]) -> Option<image::RgbaImage> {
     let row = w as usize * 4;
-    let mut out = Vec::with_capacity(row * h as usize);
-    for y in (0..h as usize).rev() {
-        out.extend_from_slice(bottom_first.get(y * row..(y + 1) * row).unwrap_or(&vec![0; row]));
+    if bottom_first.len() != row.checked_mul(h as usize)? {
+        return None;
     }
-    image::RgbaImage::from_raw(w, h, out).unwrap_or_else(|| image::RgbaImage::new(w, h))
+    let mut out = Vec::with_capacity(bottom_first.len());
+    for y in (0..h as usize).rev() {
+        out.extend_from_slice(&bottom_first[y * row..(y + 1) * row]);
+    }
+    image::RgbaImage::from_raw(w, h, out)
 }
