@@ -11,7 +11,8 @@
 use std::path::PathBuf;
 use std::sync::Once;
 
-use ffvk::{ContextExt, Gl, Severity};
+use ffvk::{gl, ContextExt, Gl, Severity};
+use ffvk_gl::GLenum;
 use image::RgbaImage;
 
 /// Image comparison tolerance.
@@ -42,6 +43,13 @@ pub struct Comparison {
 }
 
 /// Sets up the process environment once (loader noise, layer settings).
+///
+/// The validation layer always reads this repository's `tools/vk_layer_settings.txt`
+/// (never a settings file a CI job or a shell left in `VK_LAYER_SETTINGS_PATH`), and every
+/// `VK_*` variable that can disable layers or checks or filter messages
+/// (`VK_LOADER_LAYERS_DISABLE`, `VK_KHRONOS_VALIDATION_DISABLES`,
+/// `VK_KHRONOS_VALIDATION_MESSAGE_ID_FILTER`, …) is removed, so nothing outside the
+/// repository can mute a check.
 pub fn init_env() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
@@ -52,11 +60,26 @@ pub fn init_env() {
             // environment through the loader (Once blocks concurrent callers).
             std::env::set_var("XDG_RUNTIME_DIR", dir);
         }
-        if std::env::var_os("VK_LAYER_SETTINGS_PATH").is_none() {
-            let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../tools/vk_layer_settings.txt");
-            std::env::set_var("VK_LAYER_SETTINGS_PATH", p);
+        std::env::set_var("VK_LAYER_SETTINGS_PATH", layer_settings_path());
+        for (name, _) in std::env::vars_os() {
+            let Some(n) = name.to_str() else { continue };
+            if muting_variable(n) {
+                eprintln!("ffvk-tests: removing {n} from the environment (it could mute validation)");
+                std::env::remove_var(&name);
+            }
         }
     });
+}
+
+/// The layer settings file every test runs under: `tools/vk_layer_settings.txt`.
+pub fn layer_settings_path() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../tools/vk_layer_settings.txt")
+}
+
+/// Whether an environment variable could disable a layer or a check, or filter messages.
+pub fn muting_variable(name: &str) -> bool {
+    let n = name.to_ascii_uppercase();
+    n.starts_with("VK_") && (n.contains("DISABLE") || n.contains("FILTER") || n.contains("DUPLICATE_MESSAGE"))
 }
 
 /// Output folder of a scene.
@@ -91,11 +114,18 @@ pub fn teardown(ctx: ffvk::Context, log: &ffvk::MessageLog) {
 }
 
 /// Renders `scene` with ffvk under validation; panics on any validation warning or error
-/// (checked after the device and instance are destroyed, so leaks count too).
+/// (checked after the device and instance are destroyed, so leaks count too), on a GL
+/// error after the scene, and on a short readback.
 pub fn render_ffvk(w: u32, h: u32, scene: &dyn Fn(&mut dyn Gl)) -> RgbaImage {
+    render_ffvk_expecting(w, h, gl::NO_ERROR, scene)
+}
+
+/// [`render_ffvk`] for a scene whose last error flag must be `error` (GL's first error
+/// sticks, so this is the first error the scene raised since its last `glGetError`).
+pub fn render_ffvk_expecting(w: u32, h: u32, error: GLenum, scene: &dyn Fn(&mut dyn Gl)) -> RgbaImage {
     let (mut ctx, log) = validated_context(w, h);
     scene(&mut ctx);
-    let img = ffvk::snapshot(&mut ctx, w, h).expect("snapshot");
+    let img = snapshot_checked("ffvk", &mut ctx, w, h, error);
     if let Some(e) = ctx.last_backend_error() {
         panic!("ffvk backend error: {e}");
     }
@@ -103,9 +133,19 @@ pub fn render_ffvk(w: u32, h: u32, scene: &dyn Fn(&mut dyn Gl)) -> RgbaImage {
     img
 }
 
+/// Checks the scene's error flag, then reads the frame back (a short read is an error) and
+/// checks that the readback itself raised no error.
+fn snapshot_checked(who: &str, g: &mut dyn Gl, w: u32, h: u32, error: GLenum) -> RgbaImage {
+    let e = g.get_error();
+    assert_eq!(e, error, "{who}: glGetError after the scene is 0x{e:04X}, expected 0x{error:04X}");
+    let img = ffvk::snapshot(g, w, h).unwrap_or_else(|e| panic!("{who}: readback: {e}"));
+    let e = g.get_error();
+    assert_eq!(e, gl::NO_ERROR, "{who}: the readback raised 0x{e:04X}");
+    img
+}
+
 /// Viewport and an orthographic projection in window coordinates of a `w`×`h` target.
 pub fn ortho_window(g: &mut dyn Gl, w: u32, h: u32) {
-    use ffvk::gl;
     g.viewport(0, 0, w as i32, h as i32);
     g.matrix_mode(gl::PROJECTION);
     g.load_identity();
@@ -116,7 +156,6 @@ pub fn ortho_window(g: &mut dyn Gl, w: u32, h: u32) {
 
 /// An axis-aligned textured quad (texcoords 0..1) in window coordinates.
 pub fn window_quad(g: &mut dyn Gl, x0: f32, y0: f32, x1: f32, y1: f32) {
-    use ffvk::gl;
     g.begin(gl::QUADS);
     for (s, t) in [(0.0f32, 0.0f32), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)] {
         g.tex_coord2f(s, t);
@@ -134,13 +173,27 @@ pub fn assert_clean(log: &ffvk::MessageLog) {
     }
 }
 
-/// Renders `scene` with real GL (llvmpipe).
-pub fn render_ref(w: u32, h: u32, scene: &dyn Fn(&mut dyn Gl)) -> RgbaImage {
+/// A real-GL context on Mesa llvmpipe (selected and checked through
+/// [`ffvk_ref::Driver::Llvmpipe`]); panics when EGL, Mesa or llvmpipe is missing.
+pub fn ref_gl(w: u32, h: u32) -> ffvk_ref::RefGl {
     init_env();
-    let mut r = ffvk_ref::RefGl::new(w, h).unwrap_or_else(|e| panic!("real GL: {e}"));
+    let r = ffvk_ref::RefGl::new_with_driver(w, h, ffvk_ref::Driver::Llvmpipe)
+        .unwrap_or_else(|e| panic!("real GL (llvmpipe): {e}"));
     assert!(r.renderer().starts_with("llvmpipe"), "reference must be llvmpipe, got {}", r.renderer());
+    r
+}
+
+/// Renders `scene` with real GL (llvmpipe); panics on a GL error after the scene or a
+/// short readback.
+pub fn render_ref(w: u32, h: u32, scene: &dyn Fn(&mut dyn Gl)) -> RgbaImage {
+    render_ref_expecting(w, h, gl::NO_ERROR, scene)
+}
+
+/// [`render_ref`] for a scene whose error flag must be `error` afterwards.
+pub fn render_ref_expecting(w: u32, h: u32, error: GLenum, scene: &dyn Fn(&mut dyn Gl)) -> RgbaImage {
+    let mut r = ref_gl(w, h);
     scene(&mut r);
-    r.snapshot_rgba()
+    snapshot_checked("real GL", &mut r, w, h, error)
 }
 
 /// Compares two images.
@@ -165,15 +218,82 @@ pub fn compare(a: &RgbaImage, b: &RgbaImage, tol: &Tolerance) -> (Comparison, Rg
     (Comparison { max_diff: max, bad_fraction: bad as f64 / n as f64, mean: sum as f64 / (n * 4) as f64 }, diff)
 }
 
-/// Renders `scene` through ffvk and real GL, compares, writes images; returns both.
-pub fn judge(name: &str, w: u32, h: u32, tol: Tolerance, scene: &dyn Fn(&mut dyn Gl)) -> (RgbaImage, RgbaImage) {
-    let ours = render_ffvk(w, h, scene);
-    let theirs = render_ref(w, h, scene);
-    let (c, diff) = compare(&ours, &theirs, &tol);
+/// Whether a comparison is within `tol`.
+pub fn within(c: &Comparison, tol: &Tolerance) -> bool {
+    c.bad_fraction <= tol.max_bad_fraction && c.mean <= tol.max_mean
+}
+
+/// The image's most frequent colour, as a uniform image: what the frame would be if the
+/// scene had only cleared (a clear-only frame is one colour, and that colour is the
+/// most frequent one of any frame that is mostly background).
+pub fn clear_only_frame(img: &RgbaImage) -> RgbaImage {
+    let mut counts = std::collections::HashMap::<[u8; 4], u32>::new();
+    for p in img.pixels() {
+        *counts.entry(p.0).or_default() += 1;
+    }
+    let (bg, _) = counts.into_iter().max_by_key(|&(c, n)| (n, c)).unwrap_or(([0; 4], 0));
+    RgbaImage::from_pixel(img.width(), img.height(), image::Rgba(bg))
+}
+
+/// Renders `scene` through ffvk (under validation) and real GL, and `control` (the same
+/// scene with the feature under test switched or changed) through real GL, then checks:
+///
+/// 1. no GL error after the scene on either side, and full-size readbacks;
+/// 2. the reference is not within `tol` of a clear-only frame (the scene draws something);
+/// 3. the control is *not* within `tol` of the reference: the scene is strong enough
+///    that getting the feature wrong would fail it;
+/// 4. ffvk's image is within `tol` of the reference.
+///
+/// Images go to `target/ffvk-tests/<name>/` (ffvk.png, llvmpipe.png, control.png, and
+/// diff.png on a failure). Returns (ffvk image, reference image).
+pub fn judge(
+    name: &str,
+    w: u32,
+    h: u32,
+    tol: Tolerance,
+    scene: &dyn Fn(&mut dyn Gl),
+    control: &dyn Fn(&mut dyn Gl),
+) -> (RgbaImage, RgbaImage) {
+    judge_expecting(name, w, h, tol, gl::NO_ERROR, scene, control)
+}
+
+/// [`judge`] for a scene (and its control) that must leave `error` as its error flag.
+pub fn judge_expecting(
+    name: &str,
+    w: u32,
+    h: u32,
+    tol: Tolerance,
+    error: GLenum,
+    scene: &dyn Fn(&mut dyn Gl),
+    control: &dyn Fn(&mut dyn Gl),
+) -> (RgbaImage, RgbaImage) {
     let dir = out_dir(name);
-    let ok = c.bad_fraction <= tol.max_bad_fraction && c.mean <= tol.max_mean;
-    let _ = ours.save(dir.join("ffvk.png"));
+    let theirs = render_ref_expecting(w, h, error, scene);
     let _ = theirs.save(dir.join("llvmpipe.png"));
+    let (blank, _) = compare(&theirs, &clear_only_frame(&theirs), &tol);
+    assert!(
+        !within(&blank, &tol),
+        "{name}: the reference is within {tol:?} of a clear-only frame ({blank:?}): the scene draws (almost) nothing"
+    );
+    let ctrl = render_ref_expecting(w, h, error, control);
+    let _ = ctrl.save(dir.join("control.png"));
+    let (cc, _) = compare(&ctrl, &theirs, &tol);
+    println!(
+        "{name}: control vs reference: max {}, {:.4}% pixels > {}, mean {:.4}",
+        cc.max_diff,
+        cc.bad_fraction * 100.0,
+        tol.max_channel,
+        cc.mean
+    );
+    assert!(
+        !within(&cc, &tol),
+        "{name}: the negative control is within {tol:?} of the reference ({cc:?}): the scene cannot tell the feature apart; see {}",
+        dir.display()
+    );
+    let ours = render_ffvk_expecting(w, h, error, scene);
+    let (c, diff) = compare(&ours, &theirs, &tol);
+    let ok = within(&c, &tol);
+    let _ = ours.save(dir.join("ffvk.png"));
     if !ok {
         let _ = diff.save(dir.join("diff.png"));
     }

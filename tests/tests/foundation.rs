@@ -1,4 +1,5 @@
-//! Foundation: the validation messenger catches a deliberate error; the first scene
+//! Foundation: the validation messenger catches a deliberate error, synchronization
+//! validation reports a deliberate hazard; the first scene
 //! (clear, depth test, colour-interpolated triangle and quad under gluPerspective and
 //! gluLookAt) matches real GL.
 
@@ -6,7 +7,7 @@ use std::sync::Arc;
 
 use ffvk::{gl, Gl};
 use ffvk_tests::*;
-use ffvk_vk::{vk, Device, DeviceChoice, Instance, InstanceOptions, Sampler, SamplerDesc};
+use ffvk_vk::{vk, Buffer, Device, DeviceChoice, Frames, Image, ImageDesc, Instance, InstanceOptions, Range, Sampler, SamplerDesc, SubmitSync, Usage};
 
 #[test]
 fn messenger_catches_a_deliberate_validation_error() {
@@ -36,6 +37,58 @@ fn messenger_catches_a_deliberate_validation_error() {
     );
 }
 
+/// Proves synchronization validation is on (not only core validation): two copies into one
+/// image region with no barrier between them are a write-after-write hazard, which only
+/// the synchronization checks report (as SYNC-HAZARD-WRITE-AFTER-WRITE). The copies go
+/// through ffvk-vk's public `Recorder`, whose transfer commands leave barriers to the
+/// caller; the first write's barrier (UNDEFINED → TRANSFER_DST) is issued, the second
+/// deliberately is not.
+#[test]
+fn synchronization_validation_reports_a_write_after_write_hazard() {
+    init_env();
+    let instance = Instance::new(&InstanceOptions { validation: true, extensions: vec![] }).expect("validation layer");
+    let log = instance.messages();
+    let device = Device::new(Arc::new(instance), &DeviceChoice::Lavapipe).expect("lavapipe");
+    let desc = ImageDesc {
+        format: vk::Format::R8G8B8A8_UNORM,
+        width: 16,
+        height: 16,
+        levels: 1,
+        layers: 1,
+        cube: false,
+        usage: vk::ImageUsageFlags::TRANSFER_DST | vk::ImageUsageFlags::SAMPLED,
+    };
+    let mut image = Image::new(&device, "hazard target", desc).expect("image");
+    let staging = Buffer::new(&device, "hazard source", 16 * 16 * 4, vk::BufferUsageFlags::TRANSFER_SRC, true)
+        .expect("buffer");
+    let mut frames = Frames::new(&device, 1).expect("frames");
+    {
+        let rec = frames.recorder().expect("recorder");
+        let mut barriers = Vec::new();
+        image.transition(Range::one(0, 0), Usage::TransferDst, &mut barriers);
+        rec.barriers(&barriers);
+        rec.copy_buffer_to_image(&staging, 0, &image, 0, 0, (0, 0), (16, 16));
+        // No barrier: the second write races the first.
+        rec.copy_buffer_to_image(&staging, 0, &image, 0, 0, (0, 0), (16, 16));
+    }
+    frames.submit(SubmitSync::default()).expect("submit");
+    frames.finish().expect("finish");
+    drop(frames);
+    drop(staging);
+    drop(image);
+    drop(device);
+    let msgs = log.take();
+    let all: Vec<String> = msgs.iter().map(|m| format!("[{}] {}", m.id_name, m.text)).collect();
+    assert!(
+        msgs.iter().any(|m| m.id_name.starts_with("SYNC-HAZARD-WRITE-AFTER-WRITE")),
+        "synchronization validation did not report the write-after-write hazard; the log had:\n{}",
+        all.join("\n")
+    );
+    // Only the hazard: no leak or other message rides along.
+    let others: Vec<&String> = all.iter().filter(|m| !m.starts_with("[SYNC-HAZARD-WRITE-AFTER-WRITE")).collect();
+    assert!(others.iter().all(|m| !m.contains("VUID") && !m.contains("ObjectTracker")), "{others:?}");
+}
+
 #[test]
 fn messenger_sees_application_messages_and_a_clean_run_is_clean() {
     init_env();
@@ -51,10 +104,17 @@ fn messenger_sees_application_messages_and_a_clean_run_is_clean() {
 
 /// The first scene of the brief, written once.
 pub fn first_scene(g: &mut dyn Gl) {
+    first_scene_with(g, true);
+}
+
+/// The first scene, with or without the depth test.
+fn first_scene_with(g: &mut dyn Gl, depth_test: bool) {
     g.clear_color(0.1, 0.2, 0.3, 1.0);
     g.clear_depth(1.0);
     g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
-    g.enable(gl::DEPTH_TEST);
+    if depth_test {
+        g.enable(gl::DEPTH_TEST);
+    }
     g.depth_func(gl::LESS);
     g.matrix_mode(gl::PROJECTION);
     g.load_identity();
@@ -62,7 +122,16 @@ pub fn first_scene(g: &mut dyn Gl) {
     g.matrix_mode(gl::MODELVIEW);
     g.load_identity();
     g.glu_look_at(0.5, 1.0, 4.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0);
-    // A quad behind, then a triangle crossing it in depth.
+    // A triangle crossing a quad in depth, drawn first: only the depth test keeps its
+    // near part in front of the quad drawn after it.
+    g.begin(gl::TRIANGLES);
+    g.color3f(1.0, 0.0, 0.0);
+    g.vertex3f(-1.0, -0.8, -2.0);
+    g.color3f(0.0, 1.0, 0.0);
+    g.vertex3f(1.2, -0.5, 0.5);
+    g.color3f(0.0, 0.0, 1.0);
+    g.vertex3f(0.0, 1.0, 0.0);
+    g.end();
     g.begin(gl::QUADS);
     g.color3f(1.0, 1.0, 0.0);
     g.vertex3f(-1.5, -1.0, -1.0);
@@ -73,19 +142,14 @@ pub fn first_scene(g: &mut dyn Gl) {
     g.color3f(1.0, 1.0, 1.0);
     g.vertex3f(-1.5, 1.2, -1.0);
     g.end();
-    g.begin(gl::TRIANGLES);
-    g.color3f(1.0, 0.0, 0.0);
-    g.vertex3f(-1.0, -0.8, -2.0);
-    g.color3f(0.0, 1.0, 0.0);
-    g.vertex3f(1.2, -0.5, 0.5);
-    g.color3f(0.0, 0.0, 1.0);
-    g.vertex3f(0.0, 1.0, 0.0);
-    g.end();
 }
 
 #[test]
 fn first_scene_matches_real_gl() {
-    let (ours, _) = judge("first_scene", 160, 120, Tolerance::DEFAULT, &first_scene);
+    // Control: the same scene without the depth test, so the triangle is drawn whole
+    // over the quad instead of crossing it.
+    let no_depth = |g: &mut dyn Gl| first_scene_with(g, false);
+    let (ours, _) = judge("first_scene", 160, 120, Tolerance::DEFAULT, &first_scene, &no_depth);
     // Background untouched in a corner.
     assert_color("clear colour", probe(&ours, 1, 1), [26, 51, 77, 255], 1);
 }
