@@ -2,7 +2,7 @@
 //! arrays, display lists, attribute stacks, DrawPixels, GL errors), each scene rendered by
 //! ffvk and by real GL (llvmpipe), and each error sequence run on both.
 
-use ffvk::{gl, ContextExt, Gl};
+use ffvk::{gl, Gl};
 use ffvk_gl::GLenum;
 use ffvk_tests::*;
 
@@ -107,14 +107,17 @@ fn fill_primitives(g: &mut dyn Gl) {
 
 #[test]
 fn fill_primitives_smooth_and_flat() {
-    for (shade, name) in [(gl::SMOOTH, "smooth"), (gl::FLAT, "flat")] {
-        let scene = move |g: &mut dyn Gl| {
+    let scene = |shade: GLenum| {
+        move |g: &mut dyn Gl| {
             clear(g);
             pixel_ortho(g, W, H);
             g.shade_model(shade);
             fill_primitives(g);
-        };
-        judge(&format!("prims_fill_{name}"), W, H, Tolerance::DEFAULT, &scene);
+        }
+    };
+    // Control: the other shade model.
+    for (shade, other, name) in [(gl::SMOOTH, gl::FLAT, "smooth"), (gl::FLAT, gl::SMOOTH, "flat")] {
+        judge(&format!("prims_fill_{name}"), W, H, Tolerance::DEFAULT, &scene(shade), &scene(other));
     }
 }
 
@@ -154,34 +157,51 @@ fn line_primitives(g: &mut dyn Gl) {
 /// default one, so a device without the extension still has to come close.
 #[test]
 fn line_primitives_smooth_and_flat() {
-    for (shade, name) in [(gl::SMOOTH, "smooth"), (gl::FLAT, "flat")] {
-        let scene = move |g: &mut dyn Gl| {
+    let scene = |shade: GLenum| {
+        move |g: &mut dyn Gl| {
             clear(g);
             pixel_ortho(g, W, H);
             g.shade_model(shade);
             line_primitives(g);
-        };
-        judge(&format!("prims_lines_{name}"), W, H, Tolerance::DEFAULT, &scene);
+        }
+    };
+    // Control: the other shade model.
+    for (shade, other, name) in [(gl::SMOOTH, gl::FLAT, "smooth"), (gl::FLAT, gl::SMOOTH, "flat")] {
+        judge(&format!("prims_lines_{name}"), W, H, Tolerance::DEFAULT, &scene(shade), &scene(other));
+    }
+}
+
+/// 19×14 = 266 points 8 px apart: at size 1 they are 1.4 % of the frame, so a missing or
+/// misplaced point set is well outside the bar (70 points, 0.36 %, were not).
+fn points_scene(size: f32, shade: GLenum) -> impl Fn(&mut dyn Gl) {
+    move |g: &mut dyn Gl| {
+        clear(g);
+        pixel_ortho(g, W, H);
+        g.shade_model(shade);
+        g.point_size(size);
+        // Odd sizes centre on pixel centres, even sizes on pixel corners: then the
+        // square covers whole pixels and no sample sits on its edge.
+        let off = if size as i32 % 2 == 1 { 0.5 } else { 0.0 };
+        let pts: Vec<[f32; 2]> =
+            (0..266).map(|i| [6.0 + (i % 19) as f32 * 8.0 + off, 6.0 + (i / 19) as f32 * 8.0 + off]).collect();
+        prim(g, gl::POINTS, &pts, 0);
     }
 }
 
 #[test]
 fn points_size_1_and_4() {
-    for size in [1.0f32, 4.0] {
+    // Control: the wrong size (1 → 2, 4 → 3).
+    for (size, wrong) in [(1.0f32, 2.0f32), (4.0, 3.0)] {
         for (shade, name) in [(gl::SMOOTH, "smooth"), (gl::FLAT, "flat")] {
-            let scene = move |g: &mut dyn Gl| {
-                clear(g);
-                pixel_ortho(g, W, H);
-                g.shade_model(shade);
-                g.point_size(size);
-                // Odd sizes centre on pixel centres, even sizes on pixel corners: then the
-                // square covers whole pixels and no sample sits on its edge.
-                let off = if size as i32 % 2 == 1 { 0.5 } else { 0.0 };
-                let pts: Vec<[f32; 2]> =
-                    (0..70).map(|i| [8.0 + (i % 10) as f32 * 15.0 + off, 8.0 + (i / 10) as f32 * 15.0 + off]).collect();
-                prim(g, gl::POINTS, &pts, 0);
-            };
-            judge(&format!("prims_points_{size}_{name}"), W, H, Tolerance::DEFAULT, &scene);
+            let (scene, control) = (points_scene(size, shade), points_scene(wrong, shade));
+            let (ours, _) = judge(&format!("prims_points_{size}_{name}"), W, H, Tolerance::DEFAULT, &scene, &control);
+            if size == 1.0 {
+                // Each one-pixel point is where it should be, and only one pixel wide.
+                for i in [0usize, 18, 133, 265] {
+                    let (x, y) = (6 + (i % 19) as u32 * 8, 6 + (i / 19) as u32 * 8);
+                    assert_ne!(probe(&ours, x, y), probe(&ours, x + 1, y), "point {i} at ({x}, {y})");
+                }
+            }
         }
     }
 }
@@ -191,9 +211,21 @@ fn colour_quad(g: &mut dyn Gl) {
     prim(g, gl::QUADS, &[[-1.0, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]], 0);
 }
 
+/// `m` (column-major 4×4) transposed when `t`: the control reads every loaded or
+/// multiplied matrix in row-major order, the classic mistake.
+fn maybe_transposed<T: Copy>(m: &[T; 16], t: bool) -> [T; 16] {
+    let mut out = *m;
+    if t {
+        for (i, v) in out.iter_mut().enumerate() {
+            *v = m[(i % 4) * 4 + i / 4];
+        }
+    }
+    out
+}
+
 #[test]
 fn matrix_operations_and_stacks() {
-    let scene = |g: &mut dyn Gl| {
+    let scene = |t: bool| move |g: &mut dyn Gl| {
         clear(g);
         g.matrix_mode(gl::PROJECTION);
         g.load_identity();
@@ -216,18 +248,18 @@ fn matrix_operations_and_stacks() {
         // LoadMatrixf / MultMatrixd: a shear in column-major order.
         g.push_matrix();
         let shear: [f64; 16] = [1.0, 0.0, 0.0, 0.0, 0.5, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 2.0, 1.0, 0.0, 1.0];
-        g.mult_matrix_d(&shear);
+        g.mult_matrix_d(&maybe_transposed(&shear, t));
         g.scale_f(0.5, 0.5, 0.5);
         colour_quad(g);
         g.pop_matrix();
         let m: [f32; 16] = [0.5, 0.2, 0.0, 0.0, -0.2, 0.5, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -2.0, -1.2, -6.0, 1.0];
         g.push_matrix();
-        g.load_matrix_f(&m);
+        g.load_matrix_f(&maybe_transposed(&m, t));
         colour_quad(g);
         let md: [f64; 16] = [0.4, 0.0, 0.0, 0.0, 0.0, 0.4, 0.0, 0.0, 0.0, 0.0, 0.4, 0.0, 0.0, -1.3, -5.0, 1.0];
-        g.load_matrix_d(&md);
+        g.load_matrix_d(&maybe_transposed(&md, t));
         let rot: [f32; 16] = [0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
-        g.mult_matrix_f(&rot);
+        g.mult_matrix_f(&maybe_transposed(&rot, t));
         colour_quad(g);
         g.pop_matrix();
         // Ortho in a sub-viewport, projection pushed and popped.
@@ -251,20 +283,18 @@ fn matrix_operations_and_stacks() {
         g.scale_f(0.4, 0.4, 0.4);
         colour_quad(g);
     };
-    judge("matrix_ops", W, H, Tolerance::DEFAULT, &scene);
+    // Control: the loaded and multiplied matrices read row-major.
+    judge("matrix_ops", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
 }
 
 /// Runs `calls` on a fresh ffvk context (validation on) and on real GL; returns what each
 /// returned (typically the `get_error` values), after checking ffvk's validation log.
 fn on_both<T>(w: u32, h: u32, calls: &dyn Fn(&mut dyn Gl) -> T) -> (T, T) {
-    init_env();
-    let mut ctx = ffvk::create(&ffvk::Options { validation: true, ..ffvk::Options::new(w, h) }).expect("ffvk context");
-    let log = ctx.messages();
+    let (mut ctx, log) = validated_context(w, h);
     let ours = calls(&mut ctx);
     ctx.finish();
-    drop(ctx);
-    assert_clean(&log);
-    let mut r = ffvk_ref::RefGl::new(w, h).expect("real GL");
+    teardown(ctx, &log);
+    let mut r = ref_gl(w, h);
     let theirs = calls(&mut r);
     (ours, theirs)
 }
@@ -369,12 +399,15 @@ fn identity(g: &mut dyn Gl) {
 
 #[test]
 fn depth_funcs_and_depth_mask() {
-    let scene = |g: &mut dyn Gl| {
+    // `inv`: each comparison replaced by its opposite (LESS ↔ GEQUAL, …) and the mask
+    // cells swapped: the control.
+    let scene = |inv: bool| move |g: &mut dyn Gl| {
         clear(g);
         identity(g);
         g.enable(gl::DEPTH_TEST);
         let funcs = [gl::NEVER, gl::LESS, gl::EQUAL, gl::LEQUAL, gl::GREATER, gl::NOTEQUAL, gl::GEQUAL, gl::ALWAYS];
         for (i, &f) in funcs.iter().enumerate() {
+            let f = if inv { funcs[7 - i] } else { f };
             cell_viewport(g, i, 4, 3, W, H);
             g.depth_func(gl::LESS);
             // A flat reference quad at z = 0, then a sloped one crossing it and a flat one at
@@ -385,7 +418,7 @@ fn depth_funcs_and_depth_mask() {
             depth_quad(g, (-0.6, -0.8, 0.6, -0.4), 0.0, 0.0, [0.1, 1.0, 0.4, 1.0]);
         }
         // Depth mask off: a near quad that does not write depth, then a far one drawn over it.
-        for (cell, mask) in [(8, false), (9, true)] {
+        for (cell, mask) in [(8, inv), (9, !inv)] {
             cell_viewport(g, cell, 4, 3, W, H);
             g.depth_func(gl::LESS);
             g.depth_mask(mask);
@@ -401,12 +434,13 @@ fn depth_funcs_and_depth_mask() {
         g.enable(gl::DEPTH_TEST);
         depth_quad(g, (-0.9, -0.1, 0.9, 0.1), 0.95, 0.95, [1.0, 1.0, 1.0, 1.0]);
     };
-    judge("depth_funcs_mask", W, H, Tolerance::DEFAULT, &scene);
+    judge("depth_funcs_mask", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
 }
 
 #[test]
 fn cull_faces_with_both_windings() {
-    let scene = |g: &mut dyn Gl| {
+    // `flip`: every glFrontFace reversed (the control).
+    let scene = |flip: bool| move |g: &mut dyn Gl| {
         clear(g);
         identity(g);
         g.enable(gl::CULL_FACE);
@@ -420,7 +454,7 @@ fn cull_faces_with_both_windings() {
         ];
         for (i, &(ff, cull)) in combos.iter().enumerate() {
             cell_viewport(g, i, 3, 2, W, H);
-            g.front_face(ff);
+            g.front_face(if flip { gl::CCW + gl::CW - ff } else { ff });
             if cull == 0 {
                 g.disable(gl::CULL_FACE);
             } else {
@@ -431,31 +465,35 @@ fn cull_faces_with_both_windings() {
             prim(g, gl::TRIANGLES, &[[0.1, -0.8], [0.5, 0.8], [0.9, -0.8]], 3);
         }
     };
-    judge("cull_faces", W, H, Tolerance::DEFAULT, &scene);
+    judge("cull_faces", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
 }
 
 #[test]
 fn viewports_depth_range_and_scissor() {
-    let scene = |g: &mut dyn Gl| {
+    // `plain`: the control, with the default depth range throughout and no scissor test.
+    let scene = |plain: bool| move |g: &mut dyn Gl| {
+        let depth_range = |g: &mut dyn Gl, n: f64, f: f64| g.depth_range(if plain { 0.0 } else { n }, if plain { 1.0 } else { f });
         clear(g);
         identity(g);
         g.enable(gl::DEPTH_TEST);
         // Two overlapping viewports; the second's depth range puts its (nearer in NDC) quad
         // behind the first's.
         g.viewport(10, 10, 90, 70);
-        g.depth_range(0.0, 0.5);
+        depth_range(g, 0.0, 0.5);
         depth_quad(g, (-0.9, -0.9, 0.9, 0.9), 0.5, 0.5, [0.9, 0.4, 0.1, 1.0]);
         g.viewport(50, 30, 100, 80);
-        g.depth_range(0.6, 1.0);
+        depth_range(g, 0.6, 1.0);
         depth_quad(g, (-0.9, -0.9, 0.9, 0.9), -0.9, -0.9, [0.2, 0.6, 1.0, 1.0]);
         // A reversed range: far maps to 0.
-        g.depth_range(1.0, 0.0);
+        depth_range(g, 1.0, 0.0);
         g.viewport(0, 60, 60, 60);
         depth_quad(g, (-0.9, -0.9, 0.9, 0.9), 0.0, 0.0, [0.5, 1.0, 0.5, 1.0]);
         g.depth_range(0.0, 1.0);
         // Scissored clear and draw.
         g.viewport(0, 0, W as i32, H as i32);
-        g.enable(gl::SCISSOR_TEST);
+        if !plain {
+            g.enable(gl::SCISSOR_TEST);
+        }
         g.scissor(100, 5, 50, 30);
         g.clear_color(0.8, 0.8, 0.2, 1.0);
         g.clear(gl::COLOR_BUFFER_BIT);
@@ -464,7 +502,7 @@ fn viewports_depth_range_and_scissor() {
         prim(g, gl::TRIANGLES, &[[-0.2, -0.9], [0.95, -0.6], [0.7, 0.9]], 2);
         g.disable(gl::SCISSOR_TEST);
     };
-    judge("viewport_depth_range_scissor", W, H, Tolerance::DEFAULT, &scene);
+    judge("viewport_depth_range_scissor", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
 }
 
 /// A quad whose alpha runs 0 → 1 left to right and colour by corner.
@@ -481,26 +519,59 @@ fn alpha_ramp_quad(g: &mut dyn Gl) {
     g.end();
 }
 
+/// Five flat vertical strips with alpha 0, 64, 128, 192 and 255 (exactly representable:
+/// glColor4ub, flat shading), coloured by strip.
+fn alpha_steps(g: &mut dyn Gl) {
+    g.shade_model(gl::FLAT);
+    for (i, a) in [0u8, 64, 128, 192, 255].into_iter().enumerate() {
+        let [r, gg, b] = pal(i);
+        let (x0, x1) = (-0.9 + i as f32 * 0.36, -0.9 + (i + 1) as f32 * 0.36);
+        g.color4ub((r * 255.0) as u8, (gg * 255.0) as u8, (b * 255.0) as u8, a);
+        g.begin(gl::QUADS);
+        g.vertex2f(x0, -0.9);
+        g.vertex2f(x1, -0.9);
+        g.vertex2f(x1, 0.9);
+        g.vertex2f(x0, 0.9);
+        g.end();
+    }
+    g.shade_model(gl::SMOOTH);
+}
+
 #[test]
 fn alpha_test_funcs() {
-    let scene = |g: &mut dyn Gl| {
+    // Every function against ref 128/255, which one strip's alpha equals exactly: EQUAL
+    // keeps that strip and NOTEQUAL drops only it. The control replaces EQUAL by NEVER and
+    // NOTEQUAL by ALWAYS (what a test that never hits equality cannot tell apart).
+    let scene = |control: bool| move |g: &mut dyn Gl| {
         clear(g);
         identity(g);
         g.enable(gl::ALPHA_TEST);
         let funcs = [gl::NEVER, gl::LESS, gl::EQUAL, gl::LEQUAL, gl::GREATER, gl::NOTEQUAL, gl::GEQUAL, gl::ALWAYS];
         for (i, &f) in funcs.iter().enumerate() {
             cell_viewport(g, i, 4, 2, W, H);
-            // EQUAL against a ramp keeps (at most) one column; ref 0.0 makes it a solid edge.
-            g.alpha_func(f, if f == gl::EQUAL { 1.0 } else { 0.45 });
-            alpha_ramp_quad(g);
+            let f = match f {
+                gl::EQUAL if control => gl::NEVER,
+                gl::NOTEQUAL if control => gl::ALWAYS,
+                f => f,
+            };
+            g.alpha_func(f, 128.0 / 255.0);
+            alpha_steps(g);
         }
     };
-    judge("alpha_test", W, H, Tolerance::DEFAULT, &scene);
+    let (ours, _) = judge("alpha_test", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
+    // EQUAL (cell 2) keeps the middle strip only; NOTEQUAL (cell 5) drops only it.
+    let centre = |cell: u32, strip: u32| probe(&ours, (cell % 4) * 40 + 8 + strip * 6, (cell / 4) * 60 + 30);
+    let bg = probe(&ours, 1, 1);
+    assert_ne!(centre(2, 2), bg, "EQUAL keeps alpha 128");
+    assert_eq!(centre(2, 1), bg, "EQUAL drops alpha 64");
+    assert_eq!(centre(5, 2), bg, "NOTEQUAL drops alpha 128");
+    assert_ne!(centre(5, 3), bg, "NOTEQUAL keeps alpha 192");
 }
 
 #[test]
 fn blend_funcs() {
-    let scene = |g: &mut dyn Gl| {
+    // `shift`: each cell gets the next cell's factor pair (the control).
+    let scene = |shift: usize| move |g: &mut dyn Gl| {
         clear(g);
         identity(g);
         let pairs = [
@@ -513,7 +584,8 @@ fn blend_funcs() {
             (gl::SRC_ALPHA_SATURATE, gl::ONE),
             (gl::ONE_MINUS_SRC_ALPHA, gl::SRC_ALPHA),
         ];
-        for (i, &(s, d)) in pairs.iter().enumerate() {
+        for i in 0..pairs.len() {
+            let (s, d) = pairs[(i + shift) % pairs.len()];
             cell_viewport(g, i, 4, 2, W, H);
             g.disable(gl::BLEND);
             // Background: two opaque stripes, alpha 0.6 / 1.
@@ -525,12 +597,13 @@ fn blend_funcs() {
         }
         g.disable(gl::BLEND);
     };
-    judge("blend_funcs", W, H, Tolerance::DEFAULT, &scene);
+    judge("blend_funcs", W, H, Tolerance::DEFAULT, &scene(0), &scene(1));
 }
 
 #[test]
 fn colour_mask_on_draws() {
-    let scene = |g: &mut dyn Gl| {
+    // `ignore`: the control, drawing with every channel enabled.
+    let scene = |ignore: bool| move |g: &mut dyn Gl| {
         clear(g);
         identity(g);
         let masks = [
@@ -543,34 +616,42 @@ fn colour_mask_on_draws() {
         ];
         for (i, m) in masks.iter().enumerate() {
             cell_viewport(g, i, 3, 2, W, H);
-            g.color_mask(m[0], m[1], m[2], m[3]);
+            if !ignore {
+                g.color_mask(m[0], m[1], m[2], m[3]);
+            }
             colour_quad(g);
         }
         g.color_mask(true, true, true, true);
     };
-    judge("colour_mask_draw", W, H, Tolerance::DEFAULT, &scene);
+    judge("colour_mask_draw", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
 }
 
 #[test]
 fn colour_mask_on_clear() {
-    let scene = |g: &mut dyn Gl| {
+    // `ignore`: the control, whose clears ignore the masks.
+    let scene = |ignore: bool| move |g: &mut dyn Gl| {
         clear(g);
         identity(g);
         colour_quad(g);
         // A masked clear leaves the other channels: red only over the whole frame, then
         // green and blue only inside a scissor.
-        g.color_mask(true, false, false, false);
+        let mask = |g: &mut dyn Gl, r: bool, gg: bool, b: bool, a: bool| {
+            if !ignore {
+                g.color_mask(r, gg, b, a);
+            }
+        };
+        mask(g, true, false, false, false);
         g.clear_color(0.9, 0.9, 0.9, 0.9);
         g.clear(gl::COLOR_BUFFER_BIT);
         g.enable(gl::SCISSOR_TEST);
         g.scissor(40, 30, 60, 50);
-        g.color_mask(false, true, true, false);
+        mask(g, false, true, true, false);
         g.clear_color(0.0, 0.0, 0.0, 0.0);
         g.clear(gl::COLOR_BUFFER_BIT);
         g.disable(gl::SCISSOR_TEST);
         g.color_mask(true, true, true, true);
     };
-    judge("colour_mask_clear", W, H, Tolerance::DEFAULT, &scene);
+    judge("colour_mask_clear", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
 }
 
 /// Emits a UV sphere of radius `r` as triangle strips with normals and texcoords
@@ -643,43 +724,52 @@ fn halves(g: &mut dyn Gl, each: &dyn Fn(&mut dyn Gl, usize)) {
 
 #[test]
 fn lit_sphere_spot_and_local_viewer() {
-    let scene = |g: &mut dyn Gl| {
+    // The spot axis points at the sphere centre, and the sphere subtends 21.7° from the
+    // light: a 12° cutoff puts the cone's hard edge across the lit hemisphere (25° would
+    // light the whole visible sphere, like 90°). The control has cutoff 90 (no cone).
+    let scene = |cutoff: f32| move |g: &mut dyn Gl| {
         clear(g);
         halves(g, &|g, side| {
             lights(g);
+            g.light_f(gl::LIGHT1, gl::SPOT_CUTOFF, cutoff);
             g.light_model_i(gl::LIGHT_MODEL_LOCAL_VIEWER, side as i32);
             g.material_f(gl::FRONT, gl::SHININESS, if side == 0 { 40.0 } else { 10.0 });
             sphere(g, 1.2, 32, 24, 24);
         });
     };
-    judge("lit_sphere_spot_local_viewer", W, H, Tolerance::DEFAULT, &scene);
+    judge("lit_sphere_spot_local_viewer", W, H, Tolerance::DEFAULT, &scene(12.0), &scene(90.0));
 }
 
 #[test]
 fn two_sided_lighting() {
-    let scene = |g: &mut dyn Gl| {
+    // `swap`: LIGHT_MODEL_TWO_SIDE on the other half (the control).
+    let scene = |swap: bool| move |g: &mut dyn Gl| {
         clear(g);
         halves(g, &|g, side| {
             lights(g);
             g.material_fv(gl::BACK, gl::DIFFUSE, &[0.9, 0.7, 0.1, 1.0]);
             g.material_fv(gl::BACK, gl::AMBIENT, &[0.3, 0.1, 0.1, 1.0]);
-            g.light_model_i(gl::LIGHT_MODEL_TWO_SIDE, side as i32);
-            // An open bowl tilted towards the camera shows its inside (back faces).
-            g.rotate_f(50.0, 1.0, 0.0, 0.0);
+            g.light_model_i(gl::LIGHT_MODEL_TWO_SIDE, (side == 1) as i32 ^ swap as i32);
+            // An open bowl (open at -y) tilted so the opening faces the camera, which then
+            // sees its inside (back faces). (+50° turned the opening away: two-sided
+            // lighting on and off gave identical images.)
+            g.rotate_f(-50.0, 1.0, 0.0, 0.0);
             sphere(g, 1.2, 32, 24, 15);
         });
     };
-    judge("two_sided_lighting", W, H, Tolerance::DEFAULT, &scene);
+    judge("two_sided_lighting", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
 }
 
 #[test]
 fn colour_material_modes() {
-    let scene = |g: &mut dyn Gl| {
+    // `swap`: the two halves' COLOR_MATERIAL modes exchanged (the control).
+    let scene = |swap: bool| move |g: &mut dyn Gl| {
         clear(g);
         halves(g, &|g, side| {
             lights(g);
             g.light_model_fv(gl::LIGHT_MODEL_AMBIENT, &[0.4, 0.4, 0.4, 1.0]);
-            g.color_material(gl::FRONT_AND_BACK, if side == 0 { gl::AMBIENT_AND_DIFFUSE } else { gl::DIFFUSE });
+            let first = (side == 0) != swap;
+            g.color_material(gl::FRONT_AND_BACK, if first { gl::AMBIENT_AND_DIFFUSE } else { gl::DIFFUSE });
             g.enable(gl::COLOR_MATERIAL);
             // A colour *after* the enable, different per side: Mesa (unlike GL 2.1 §2.14.3)
             // neither copies the current colour at glEnable(COLOR_MATERIAL) nor on a glColor
@@ -693,12 +783,13 @@ fn colour_material_modes() {
             g.disable(gl::COLOR_MATERIAL);
         });
     };
-    judge("colour_material", W, H, Tolerance::DEFAULT, &scene);
+    judge("colour_material", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
 }
 
 #[test]
 fn normalize_vs_rescale_normal() {
-    let scene = |g: &mut dyn Gl| {
+    // `off`: the control, with neither NORMALIZE nor RESCALE_NORMAL in any cell.
+    let scene = |off: bool| move |g: &mut dyn Gl| {
         clear(g);
         for cell in 0..4 {
             cell_viewport(g, cell, 2, 2, W, H);
@@ -711,6 +802,7 @@ fn normalize_vs_rescale_normal() {
                 g.scale_f(0.5, 0.5, 0.5);
             }
             match cell {
+                _ if off => {}
                 1 | 3 => g.enable(gl::NORMALIZE),
                 2 => g.enable(gl::RESCALE_NORMAL),
                 _ => {}
@@ -720,7 +812,7 @@ fn normalize_vs_rescale_normal() {
             g.disable(gl::RESCALE_NORMAL);
         }
     };
-    judge("normalize_rescale", W, H, Tolerance::DEFAULT, &scene);
+    judge("normalize_rescale", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
 }
 
 /// A 2×2 RGBA texture of two greys and two colours, nearest-filtered, bound to the active
@@ -737,19 +829,20 @@ fn small_texture(g: &mut dyn Gl, texels: [[u8; 4]; 4]) -> u32 {
 
 #[test]
 fn separate_specular_colour() {
-    let scene = |g: &mut dyn Gl| {
+    // `swap`: the halves' LIGHT_MODEL_COLOR_CONTROL exchanged (the control).
+    let scene = |swap: bool| move |g: &mut dyn Gl| {
         clear(g);
         small_texture(g, [[120, 120, 120, 255], [200, 60, 60, 255], [60, 200, 60, 255], [90, 90, 90, 255]]);
         g.enable(gl::TEXTURE_2D);
         g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
         halves(g, &|g, side| {
             lights(g);
-            let ctl = if side == 0 { gl::SINGLE_COLOR } else { gl::SEPARATE_SPECULAR_COLOR };
+            let ctl = if (side == 0) != swap { gl::SINGLE_COLOR } else { gl::SEPARATE_SPECULAR_COLOR };
             g.light_model_i(gl::LIGHT_MODEL_COLOR_CONTROL, ctl as i32);
             sphere(g, 1.2, 32, 24, 24);
         });
     };
-    judge("separate_specular", W, H, Tolerance::DEFAULT, &scene);
+    judge("separate_specular", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
 }
 
 /// A 7×5 grid mesh: positions (xyz), colours (rgba) and TRIANGLES indices.
@@ -783,13 +876,17 @@ enum Submit {
     ElementsU32,
 }
 
-/// The grid mesh, tilted, drawn through `how`.
-fn array_scene(g: &mut dyn Gl, how: Submit) {
+/// The grid mesh, tilted, drawn through `how`; with `off_by_one` every vertex gets the
+/// next vertex's colour (an attribute offset bug: the control).
+fn array_scene(g: &mut dyn Gl, how: Submit, off_by_one: bool) {
     clear(g);
     identity(g);
     g.rotate_f(20.0, 0.0, 0.0, 1.0);
     g.enable(gl::DEPTH_TEST);
-    let (pos, col, idx) = grid_mesh();
+    let (pos, mut col, idx) = grid_mesh();
+    if off_by_one {
+        col.rotate_left(4);
+    }
     match how {
         Submit::Immediate => {
             g.begin(gl::TRIANGLES);
@@ -836,9 +933,23 @@ fn array_scene(g: &mut dyn Gl, how: Submit) {
 
 #[test]
 fn vertex_arrays_match_immediate_mode() {
-    let (immediate, _) = judge("arrays_immediate", 96, 72, Tolerance::DEFAULT, &|g| array_scene(g, Submit::Immediate));
+    let (immediate, _) = judge(
+        "arrays_immediate",
+        96,
+        72,
+        Tolerance::DEFAULT,
+        &|g| array_scene(g, Submit::Immediate, false),
+        &|g| array_scene(g, Submit::Immediate, true),
+    );
     for how in [Submit::DrawArrays, Submit::ElementsU16, Submit::ElementsU32] {
-        let (ours, _) = judge(&format!("arrays_{how:?}"), 96, 72, Tolerance::DEFAULT, &move |g| array_scene(g, how));
+        let (ours, _) = judge(
+            &format!("arrays_{how:?}"),
+            96,
+            72,
+            Tolerance::DEFAULT,
+            &move |g| array_scene(g, how, false),
+            &move |g| array_scene(g, how, true),
+        );
         let (c, _) = compare(&ours, &immediate, &Tolerance::DEFAULT);
         assert_eq!(c.max_diff, 0, "{how:?} differs from immediate mode in ffvk: {c:?}");
     }
@@ -846,7 +957,8 @@ fn vertex_arrays_match_immediate_mode() {
 
 #[test]
 fn texcoord_arrays_on_two_units() {
-    let scene = |g: &mut dyn Gl| {
+    // `swap`: the two units' coordinate arrays exchanged (the control).
+    let scene = |swap: bool| move |g: &mut dyn Gl| {
         clear(g);
         identity(g);
         let (pos, col, idx) = grid_mesh();
@@ -864,17 +976,18 @@ fn texcoord_arrays_on_two_units() {
         g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
         g.vertex_pointer(3, 0, &pos);
         g.color_pointer(4, 0, &col);
-        g.client_active_texture(gl::TEXTURE0);
+        let (u0, u1) = if swap { (gl::TEXTURE1, gl::TEXTURE0) } else { (gl::TEXTURE0, gl::TEXTURE1) };
+        g.client_active_texture(u0);
         g.tex_coord_pointer(2, 0, &t0);
         g.enable_client_state(gl::TEXTURE_COORD_ARRAY);
-        g.client_active_texture(gl::TEXTURE1);
+        g.client_active_texture(u1);
         g.tex_coord_pointer(3, 0, &t1);
         g.enable_client_state(gl::TEXTURE_COORD_ARRAY);
         g.enable_client_state(gl::VERTEX_ARRAY);
         g.enable_client_state(gl::COLOR_ARRAY);
         g.draw_elements_u32(gl::TRIANGLES, &idx);
     };
-    judge("texcoord_arrays_2_units", 96, 72, Tolerance::DEFAULT, &scene);
+    judge("texcoord_arrays_2_units", 96, 72, Tolerance::DEFAULT, &scene(false), &scene(true));
 }
 
 /// A coloured star (a POLYGON fan around its centre, as TRIANGLE_FAN) plus an outline quad.
@@ -894,7 +1007,9 @@ fn star_mesh(g: &mut dyn Gl) {
 
 #[test]
 fn display_lists_under_different_matrices() {
-    let scene = |g: &mut dyn Gl| {
+    // `mode`: the second list's mode; the control compiles it with COMPILE, so the
+    // COMPILE_AND_EXECUTE draw is missing.
+    let scene = |mode: GLenum| move |g: &mut dyn Gl| {
         clear(g);
         camera(g, W as f64 / H as f64);
         let base = g.gen_lists(2);
@@ -918,7 +1033,7 @@ fn display_lists_under_different_matrices() {
         g.push_matrix();
         g.translate_f(0.0, -0.7, 0.0);
         g.scale_f(0.5, 0.5, 0.5);
-        g.new_list(base + 1, gl::COMPILE_AND_EXECUTE);
+        g.new_list(base + 1, mode);
         g.shade_model(gl::FLAT);
         star_mesh(g);
         g.end_list();
@@ -931,18 +1046,20 @@ fn display_lists_under_different_matrices() {
         g.pop_matrix();
         g.shade_model(gl::SMOOTH);
     };
-    judge("display_lists", W, H, Tolerance::DEFAULT, &scene);
+    judge("display_lists", W, H, Tolerance::DEFAULT, &scene(gl::COMPILE_AND_EXECUTE), &scene(gl::COMPILE));
 }
 
 #[test]
 fn display_lists_record_state_calls() {
-    let scene = |g: &mut dyn Gl| {
+    // `mode`: the list's mode; the control uses COMPILE_AND_EXECUTE, as if compiling
+    // applied the recorded transform, colour and draw.
+    let scene = |mode: GLenum| move |g: &mut dyn Gl| {
         clear(g);
         camera(g, W as f64 / H as f64);
         let l = g.gen_lists(1);
         // The list carries its own transform, colour and enables: compiling must not apply
         // them, calling must.
-        g.new_list(l, gl::COMPILE);
+        g.new_list(l, mode);
         g.push_matrix();
         g.translate_f(0.6, 0.0, 0.0);
         g.rotate_f(30.0, 0.0, 0.0, 1.0);
@@ -967,7 +1084,7 @@ fn display_lists_record_state_calls() {
         g.color3f(0.9, 0.9, 0.9);
         colour_quad_at(g, 0.0, -1.0);
     };
-    judge("display_lists_state", W, H, Tolerance::DEFAULT, &scene);
+    judge("display_lists_state", W, H, Tolerance::DEFAULT, &scene(gl::COMPILE), &scene(gl::COMPILE_AND_EXECUTE));
 }
 
 /// A small flat quad at (x, y) in the current colour.
@@ -1173,7 +1290,11 @@ fn pixel_image(w: usize, h: usize, format: GLenum, float: bool) -> Vec<u8> {
 
 #[test]
 fn raster_pos_and_draw_pixels() {
-    let scene = |g: &mut dyn Gl| {
+    // `z`: depth of the last raster position. At z = 2 it is outside the view volume
+    // (near/far ±1), so the raster position is invalid and that DrawPixels draws nothing,
+    // although its image would land on screen at (8, 98); the control puts it at z = 0,
+    // where it is valid and draws.
+    let scene = |z: f32| move |g: &mut dyn Gl| {
         clear(g);
         g.matrix_mode(gl::PROJECTION);
         g.load_identity();
@@ -1201,11 +1322,15 @@ fn raster_pos_and_draw_pixels() {
             g.draw_pixels(w as i32, h as i32, format, ty, &data);
         }
         // A raster position outside the view volume is invalid: nothing is drawn.
-        g.raster_pos3f(-1.0, 1.0, 0.0);
-        let data = pixel_image(8, 8, gl::RGBA, false);
-        g.draw_pixels(8, 8, gl::RGBA, gl::UNSIGNED_BYTE, &data);
+        g.raster_pos3f(0.2, 2.45, z);
+        let data = pixel_image(64, 16, gl::RGBA, false);
+        g.draw_pixels(64, 16, gl::RGBA, gl::UNSIGNED_BYTE, &data);
     };
-    judge("draw_pixels", W, H, Tolerance::DEFAULT, &scene);
+    let (ours, _) = judge("draw_pixels", W, H, Tolerance::DEFAULT, &scene(2.0), &scene(0.0));
+    let bg = probe(&ours, 159, 119);
+    for (x, y) in [(9, 99), (40, 106), (70, 112)] {
+        assert_eq!(probe(&ours, x, y), bg, "the invalid raster position drew at ({x}, {y})");
+    }
 }
 
 /// An entry of the invalid-call table: a name and the calls.
