@@ -3,7 +3,14 @@
 use ffvk::{gl, Gl};
 use ffvk_tests::*;
 
-fn scene(g: &mut dyn Gl) {
+/// The list's DrawPixels image: a 24×24 gradient (576 px, 14 % of the frame; the 2×2
+/// image it replaces was 0.1 %, inside the bar even when missing).
+fn pixel_block() -> Vec<u8> {
+    (0..24 * 24u32).flat_map(|i| [((i % 24) * 10) as u8, ((i / 24) * 10) as u8, 200, 255]).collect()
+}
+
+/// The scene; `with_pixels: false` (the control) leaves the listed DrawPixels out.
+fn scene(g: &mut dyn Gl, with_pixels: bool) {
     g.clear_color(0.1, 0.1, 0.2, 1.0);
     g.clear(gl::COLOR_BUFFER_BIT);
     let tex = g.gen_textures(1)[0];
@@ -25,8 +32,10 @@ fn scene(g: &mut dyn Gl) {
     }
     g.end();
     g.disable(gl::TEXTURE_2D);
-    g.window_pos2i(2, 2);
-    g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &[255; 16]);
+    g.window_pos2i(36, 4);
+    if with_pixels {
+        g.draw_pixels(24, 24, gl::RGBA, gl::UNSIGNED_BYTE, &pixel_block());
+    }
     g.end_list();
     // Nothing drew while compiling; the viewport is still the full window.
     assert_eq!(g.get_integer_v(gl::VIEWPORT), vec![0, 0, 64, 64]);
@@ -37,5 +46,9 @@ fn scene(g: &mut dyn Gl) {
 
 #[test]
 fn lists_record_texture_viewport_and_pixel_calls() {
-    judge("lists_texture_state", 64, 64, Tolerance::DEFAULT, &scene);
+    let (ours, _) =
+        judge("lists_texture_state", 64, 64, Tolerance::DEFAULT, &|g| scene(g, true), &|g| scene(g, false));
+    // The listed DrawPixels landed at the listed window position, unscaled by the viewport.
+    assert_color("DrawPixels texel (0, 0)", probe(&ours, 36, 4), [0, 0, 200, 255], 0);
+    assert_color("DrawPixels texel (23, 23)", probe(&ours, 59, 27), [230, 230, 200, 255], 0);
 }
