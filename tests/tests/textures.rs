@@ -86,11 +86,24 @@ const MIN_FILTERS: [(u32, &str); 6] = [
     (gl::LINEAR_MIPMAP_LINEAR, "lml"),
 ];
 
+/// The filter a control uses instead of `f`: the same mipmap mode with the other filter
+/// within a level (NEAREST ↔ LINEAR, …_MIPMAP_NEAREST ↔ …, …_MIPMAP_LINEAR ↔ …).
+fn neighbour_filter(f: u32) -> u32 {
+    match f {
+        gl::NEAREST => gl::LINEAR,
+        gl::LINEAR => gl::NEAREST,
+        gl::NEAREST_MIPMAP_NEAREST => gl::LINEAR_MIPMAP_NEAREST,
+        gl::LINEAR_MIPMAP_NEAREST => gl::NEAREST_MIPMAP_NEAREST,
+        gl::NEAREST_MIPMAP_LINEAR => gl::LINEAR_MIPMAP_LINEAR,
+        _ => gl::NEAREST_MIPMAP_LINEAR,
+    }
+}
+
 #[test]
 fn mip_filters_on_a_receding_plane() {
     for (filter, name) in MIN_FILTERS {
         for (env_bias, obj_bias) in [(0.0, 0.0), (1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)] {
-            let scene = move |g: &mut dyn Gl| {
+            let scene = move |filter: u32, env_bias: f32, obj_bias: f32| move |g: &mut dyn Gl| {
                 clear(g);
                 perspective(g);
                 mip_texture(g);
@@ -102,7 +115,23 @@ fn mip_filters_on_a_receding_plane() {
                 g.enable(gl::TEXTURE_2D);
                 ground(g);
             };
-            judge(&format!("mip_{name}_env{env_bias}_obj{obj_bias}"), W, H, Tolerance::DEFAULT, &scene);
+            // Control: a mipmapped filter with a bias loses the bias (the bias must move the
+            // level boundaries visibly); every other case gets the neighbouring filter.
+            let mipmapped = !matches!(filter, gl::NEAREST | gl::LINEAR);
+            let biased = env_bias != 0.0 || obj_bias != 0.0;
+            let control = if mipmapped && biased {
+                scene(filter, 0.0, 0.0)
+            } else {
+                scene(neighbour_filter(filter), env_bias, obj_bias)
+            };
+            judge(
+                &format!("mip_{name}_env{env_bias}_obj{obj_bias}"),
+                W,
+                H,
+                Tolerance::DEFAULT,
+                &scene(filter, env_bias, obj_bias),
+                &control,
+            );
         }
     }
 }
@@ -110,7 +139,7 @@ fn mip_filters_on_a_receding_plane() {
 #[test]
 fn magnification_of_a_4x4_texture() {
     for mag in [gl::NEAREST, gl::LINEAR] {
-        let scene = move |g: &mut dyn Gl| {
+        let scene = move |mag: u32| move |g: &mut dyn Gl| {
             clear(g);
             g.matrix_mode(gl::PROJECTION);
             g.load_identity();
@@ -137,7 +166,9 @@ fn magnification_of_a_4x4_texture() {
             g.vertex2f(0.0, 1.0);
             g.end();
         };
-        judge(&format!("mag_{mag:x}"), W, H, Tolerance::DEFAULT, &scene);
+        // Control: the other magnification filter.
+        let other = if mag == gl::NEAREST { gl::LINEAR } else { gl::NEAREST };
+        judge(&format!("mag_{mag:x}"), W, H, Tolerance::DEFAULT, &scene(mag), &scene(other));
     }
 }
 
@@ -152,7 +183,7 @@ fn every_wrap_mode_with_a_magenta_border() {
     ];
     for (wrap, wname) in wraps {
         for filter in [gl::NEAREST, gl::LINEAR] {
-            let scene = move |g: &mut dyn Gl| {
+            let scene = move |wrap: u32| move |g: &mut dyn Gl| {
                 clear(g);
                 g.matrix_mode(gl::PROJECTION);
                 g.load_identity();
@@ -179,7 +210,15 @@ fn every_wrap_mode_with_a_magenta_border() {
                 g.vertex2f(0.0, 1.0);
                 g.end();
             };
-            judge(&format!("wrap_{wname}_{filter:x}"), W, H, Tolerance::DEFAULT, &scene);
+            // Control: a wrap mode that differs outside [0, 1] (CLAMP and CLAMP_TO_EDGE agree
+            // under NEAREST, so both are checked against CLAMP_TO_BORDER).
+            let other = match wrap {
+                gl::REPEAT => gl::MIRRORED_REPEAT,
+                gl::MIRRORED_REPEAT => gl::REPEAT,
+                gl::CLAMP_TO_BORDER => gl::CLAMP_TO_EDGE,
+                _ => gl::CLAMP_TO_BORDER,
+            };
+            judge(&format!("wrap_{wname}_{filter:x}"), W, H, Tolerance::DEFAULT, &scene(wrap), &scene(other));
         }
     }
 }
@@ -190,7 +229,9 @@ fn format_image(internal: u32) -> (u32, Vec<u8>) {
         gl::RGB => (gl::RGB, vec![255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255]),
         gl::LUMINANCE => (gl::LUMINANCE, vec![50, 100, 150, 250]),
         gl::LUMINANCE_ALPHA => (gl::LUMINANCE_ALPHA, vec![50, 255, 100, 128, 150, 64, 250, 0]),
-        gl::ALPHA | gl::INTENSITY => (gl::ALPHA, vec![255, 128, 64, 0]),
+        gl::ALPHA => (gl::ALPHA, vec![255, 128, 64, 0]),
+        // GL takes I from R: uploaded from ALPHA every texel would be I = 0.
+        gl::INTENSITY => (gl::LUMINANCE, vec![50, 100, 150, 250]),
         _ => (gl::RGBA, vec![255, 0, 0, 255, 0, 255, 0, 128, 0, 0, 255, 64, 255, 255, 255, 0]),
     }
 }
@@ -204,7 +245,7 @@ fn every_env_mode_and_base_format() {
             if mode == gl::DECAL && !matches!(internal, gl::RGB | gl::RGBA) {
                 continue; // undefined in GL
             }
-            let scene = move |g: &mut dyn Gl| {
+            let scene = move |mode: u32| move |g: &mut dyn Gl| {
                 g.clear_color(0.3, 0.3, 0.3, 0.5);
                 g.clear(gl::COLOR_BUFFER_BIT);
                 g.matrix_mode(gl::PROJECTION);
@@ -238,14 +279,17 @@ fn every_env_mode_and_base_format() {
                 g.vertex2f(0.0, 1.0);
                 g.end();
             };
-            judge(&format!("env_{mode:x}_{internal:x}"), 64, 64, Tolerance::DEFAULT, &scene);
+            // Control: another env mode (DECAL on RGB equals REPLACE, so both use MODULATE).
+            let other = if matches!(mode, gl::REPLACE | gl::DECAL) { gl::MODULATE } else { gl::REPLACE };
+            judge(&format!("env_{mode:x}_{internal:x}"), 64, 64, Tolerance::DEFAULT, &scene(mode), &scene(other));
         }
     }
 }
 
 #[test]
 fn incomplete_texture_disables_the_unit() {
-    let scene = |g: &mut dyn Gl| {
+    // `complete`: the control sets MIN_FILTER NEAREST, which makes the one level complete.
+    let scene = |complete: bool| move |g: &mut dyn Gl| {
         clear(g);
         perspective(g);
         let t = g.gen_textures(1)[0];
@@ -253,11 +297,14 @@ fn incomplete_texture_disables_the_unit() {
         let data = checker(8, 2, [255, 0, 0, 255], [0, 0, 255, 255]);
         // Only level 0 with the default NEAREST_MIPMAP_LINEAR filter: incomplete.
         g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 8, 8, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&data));
+        if complete {
+            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+        }
         g.enable(gl::TEXTURE_2D);
         g.color3f(0.0, 1.0, 0.0);
         ground(g);
     };
-    let (ours, _) = judge("incomplete", W, H, Tolerance::DEFAULT, &scene);
+    let (ours, _) = judge("incomplete", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
     assert_color("untextured green", probe(&ours, W / 2, 10), [0, 255, 0, 255], 1);
 }
 
@@ -266,7 +313,7 @@ fn base_max_level_and_lod_clamps() {
     let cases: [(i32, i32, f32, f32); 4] =
         [(2, 1000, -1000.0, 1000.0), (0, 2, -1000.0, 1000.0), (0, 1000, 2.0, 1000.0), (0, 1000, -1000.0, 1.5)];
     for (base, max, min_lod, max_lod) in cases {
-        let scene = move |g: &mut dyn Gl| {
+        let scene = move |base: i32, max: i32, min_lod: f32, max_lod: f32| move |g: &mut dyn Gl| {
             clear(g);
             perspective(g);
             mip_texture(g);
@@ -279,7 +326,15 @@ fn base_max_level_and_lod_clamps() {
             g.enable(gl::TEXTURE_2D);
             ground(g);
         };
-        judge(&format!("lodclamp_{base}_{max}_{min_lod}_{max_lod}"), W, H, Tolerance::DEFAULT, &scene);
+        // Control: the same texture without any clamp (the defaults).
+        judge(
+            &format!("lodclamp_{base}_{max}_{min_lod}_{max_lod}"),
+            W,
+            H,
+            Tolerance::DEFAULT,
+            &scene(base, max, min_lod, max_lod),
+            &scene(0, 1000, -1000.0, 1000.0),
+        );
     }
 }
 
@@ -295,7 +350,9 @@ fn image_100x60() -> Vec<u8> {
 
 #[test]
 fn glu_build_2d_mipmaps_matches_real_glu() {
-    let scene = |g: &mut dyn Gl| {
+    // `min`: the minification filter; the control samples level 0 only (NEAREST), so the
+    // GLU-built levels must show in the distance.
+    let scene = |min: u32| move |g: &mut dyn Gl| {
         clear(g);
         perspective(g);
         let t = g.gen_textures(1)[0];
@@ -311,18 +368,19 @@ fn glu_build_2d_mipmaps_matches_real_glu() {
             &image_100x60(),
         );
         assert_eq!(r, 0);
-        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST_MIPMAP_NEAREST as i32);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, min as i32);
         g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
         g.enable(gl::TEXTURE_2D);
         ground(g);
     };
-    judge("glu_build_2d_mipmaps", W, H, Tolerance::DEFAULT, &scene);
+    judge("glu_build_2d_mipmaps", W, H, Tolerance::DEFAULT, &scene(gl::NEAREST_MIPMAP_NEAREST), &scene(gl::NEAREST));
 }
 
 #[test]
 fn gpu_mipmap_generation_matches_real_gl() {
     for auto in [false, true] {
-        let scene = move |g: &mut dyn Gl| {
+        // `min`: the control samples level 0 only (LINEAR), so the generated levels must show.
+        let scene = move |min: u32| move |g: &mut dyn Gl| {
             clear(g);
             perspective(g);
             let t = g.gen_textures(1)[0];
@@ -335,19 +393,27 @@ fn gpu_mipmap_generation_matches_real_gl() {
             if !auto {
                 g.generate_mipmap(gl::TEXTURE_2D);
             }
-            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR_MIPMAP_LINEAR as i32);
+            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, min as i32);
             g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
             g.enable(gl::TEXTURE_2D);
             ground(g);
         };
-        judge(&format!("genmipmap_auto{auto}"), W, H, Tolerance::DEFAULT, &scene);
+        judge(
+            &format!("genmipmap_auto{auto}"),
+            W,
+            H,
+            Tolerance::DEFAULT,
+            &scene(gl::LINEAR_MIPMAP_LINEAR),
+            &scene(gl::LINEAR),
+        );
     }
 }
 
 #[test]
 fn two_and_four_units_combined() {
     for units in [2u32, 4] {
-        let scene = move |g: &mut dyn Gl| {
+        // `last_on`: the control disables the last unit, which must then show.
+        let scene = move |last_on: bool| move |g: &mut dyn Gl| {
             clear(g);
             g.matrix_mode(gl::PROJECTION);
             g.load_identity();
@@ -363,7 +429,9 @@ fn two_and_four_units_combined() {
                 g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
                 g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
                 g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, envs[u as usize] as i32);
-                g.enable(gl::TEXTURE_2D);
+                if last_on || u + 1 < units {
+                    g.enable(gl::TEXTURE_2D);
+                }
                 g.matrix_mode(gl::TEXTURE);
                 g.load_identity();
                 g.rotate_f(15.0 * u as f32, 0.0, 0.0, 1.0);
@@ -379,7 +447,7 @@ fn two_and_four_units_combined() {
             }
             g.end();
         };
-        judge(&format!("multitex_{units}"), W, H, Tolerance::DEFAULT, &scene);
+        judge(&format!("multitex_{units}"), W, H, Tolerance::DEFAULT, &scene(true), &scene(false));
     }
 }
 
@@ -487,7 +555,7 @@ fn gpu_mipmap_generation_equals_a_cpu_box_filter() {
 #[test]
 fn seamless_cube_map_sampling_matches_real_gl() {
     for seamless in [false, true] {
-        let scene = move |g: &mut dyn Gl| {
+        let scene = move |seamless: bool| move |g: &mut dyn Gl| {
             g.clear(gl::COLOR_BUFFER_BIT);
             g.matrix_mode(gl::PROJECTION);
             g.load_identity();
@@ -533,6 +601,7 @@ fn seamless_cube_map_sampling_matches_real_gl() {
             }
             g.end();
         };
-        judge(&format!("cube_seamless_{seamless}"), 64, 64, Tolerance::DEFAULT, &scene);
+        // Control: the other TEXTURE_CUBE_MAP_SEAMLESS setting.
+        judge(&format!("cube_seamless_{seamless}"), 64, 64, Tolerance::DEFAULT, &scene(seamless), &scene(!seamless));
     }
 }
