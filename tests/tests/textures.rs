@@ -484,71 +484,55 @@ fn box_halve(src: &[u8], size: u32) -> Vec<u8> {
     out
 }
 
-/// Draws level `level` of the bound 64² texture texel-for-pixel in the lower-left corner.
-fn show_level(g: &mut dyn Gl, level: i32) {
+/// Reads level `level` of the bound 2D texture back through a framebuffer object (no
+/// sampling, no texture-environment path), bottom row first as GL stores it.
+fn read_level(g: &mut dyn Gl, tex: u32, level: i32) -> Vec<u8> {
     let size = 64 >> level;
-    g.clear(gl::COLOR_BUFFER_BIT);
-    g.viewport(0, 0, size, size);
-    g.matrix_mode(gl::PROJECTION);
-    g.load_identity();
-    g.ortho(0.0, 1.0, 0.0, 1.0, -1.0, 1.0);
-    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST_MIPMAP_NEAREST as i32);
-    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
-    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_BASE_LEVEL, level);
-    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAX_LEVEL, level);
-    g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
-    g.enable(gl::TEXTURE_2D);
-    g.begin(gl::QUADS);
-    for (s, t) in [(0.0f32, 0.0f32), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)] {
-        g.tex_coord2f(s, t);
-        g.vertex2f(s, t);
-    }
-    g.end();
+    let fbo = g.gen_framebuffers(1)[0];
+    g.bind_framebuffer(gl::FRAMEBUFFER, fbo);
+    g.framebuffer_texture_2d(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::TEXTURE_2D, tex, level);
+    assert_eq!(g.check_framebuffer_status(gl::FRAMEBUFFER), gl::FRAMEBUFFER_COMPLETE, "level {level}");
+    let px = g.read_pixels(0, 0, size, size, gl::RGBA, gl::UNSIGNED_BYTE);
+    g.bind_framebuffer(gl::FRAMEBUFFER, 0);
+    g.delete_framebuffers(&[fbo]);
+    assert_eq!(px.len(), (size * size * 4) as usize, "level {level} readback");
+    px
 }
 
 #[test]
 fn gpu_mipmap_generation_equals_a_cpu_box_filter() {
+    // ffvk's generated levels, read back through an FBO, against the CPU box chain itself
+    // (not uploaded and displayed through ffvk, where a shared display bug would cancel).
     let base = noise(64, 7);
+    let (mut ctx, log) = validated_context(64, 64);
+    let t = ctx.gen_textures(1)[0];
+    ctx.bind_texture(gl::TEXTURE_2D, t);
+    ctx.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 64, 64, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&base));
+    ctx.generate_mipmap(gl::TEXTURE_2D);
+    let gpu: Vec<Vec<u8>> = (1..=6).map(|level| read_level(&mut ctx, t, level)).collect();
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    teardown(ctx, &log);
+    let mut cpu = base.clone();
     for level in 1..=6 {
-        let gpu = render_ffvk(64, 64, &|g| {
-            let t = g.gen_textures(1)[0];
-            g.bind_texture(gl::TEXTURE_2D, t);
-            g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 64, 64, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&base));
-            g.generate_mipmap(gl::TEXTURE_2D);
-            show_level(g, level);
-        });
-        let cpu = render_ffvk(64, 64, &|g| {
-            let t = g.gen_textures(1)[0];
-            g.bind_texture(gl::TEXTURE_2D, t);
-            let mut img = base.clone();
-            for l in 0..=6 {
-                let size = 64 >> l;
-                g.tex_image_2d(
-                    gl::TEXTURE_2D,
-                    l,
-                    gl::RGBA as i32,
-                    size,
-                    size,
-                    0,
-                    gl::RGBA,
-                    gl::UNSIGNED_BYTE,
-                    Some(&img),
-                );
-                if size > 1 {
-                    img = box_halve(&img, size as u32);
-                }
-            }
-            show_level(g, level);
-        });
+        cpu = box_halve(&cpu, 64 >> (level - 1));
+        let got = &gpu[level as usize - 1];
+        let diffs: Vec<u8> = got.iter().zip(&cpu).map(|(a, b)| a.abs_diff(*b)).collect();
+        let max = diffs.iter().copied().max().unwrap_or(0);
+        let mean = diffs.iter().map(|&d| d as f64).sum::<f64>() / diffs.len() as f64;
         // Each halving may round differently by one unit (lavapipe's blit filter vs
-        // (a+b+c+d+2)/4), and level k is built from level k-1: allow k units at level k.
+        // (a+b+c+d+2)/4), and level k is built from level k-1: allow k units at level k,
+        // and a mean below k/2 (measured 0.28, 0.55, 0.84, 1.08, 1.38, 2.0 for levels 1–6; a wrong
+        // filter, e.g. nearest, is off by tens of units on noise).
         let tol = level as u8;
-        let (c, diff) = compare(&gpu, &cpu, &Tolerance { max_channel: tol, max_bad_fraction: 0.0, max_mean: 0.5 });
-        if c.max_diff > tol {
-            let _ = diff.save(out_dir("genmipmap_vs_box").join(format!("diff_level{level}.png")));
+        println!("level {level}: GPU blit chain vs CPU 2x2 box: max {max}, mean {mean:.4}");
+        assert!(
+            max <= tol && mean <= 0.5 * level as f64,
+            "level {level}: the GPU chain differs from a box filter: max {max} mean {mean}"
+        );
+        // And not vacuously: the level is not uniform (noise stays noisy down to 2x2).
+        if level < 6 {
+            assert!(cpu.chunks(4).any(|p| p != &cpu[..4]), "level {level} is uniform");
         }
-        println!("level {level}: GPU blit chain vs CPU 2x2 box: {c:?}");
-        assert!(c.max_diff <= tol && c.mean <= 0.5, "level {level}: the GPU chain differs from a box filter: {c:?}");
     }
 }
 
