@@ -7,7 +7,10 @@ use std::sync::Arc;
 
 use ffvk::{gl, Gl};
 use ffvk_tests::*;
-use ffvk_vk::{vk, Buffer, Device, DeviceChoice, Frames, Image, ImageDesc, Instance, InstanceOptions, Range, Sampler, SamplerDesc, SubmitSync, Usage};
+use ffvk_vk::{
+    vk, Buffer, Device, DeviceChoice, Frames, Image, ImageDesc, Instance, InstanceOptions, Range, Sampler, SamplerDesc,
+    SubmitSync, Usage,
+};
 
 #[test]
 fn messenger_catches_a_deliberate_validation_error() {
@@ -59,8 +62,8 @@ fn synchronization_validation_reports_a_write_after_write_hazard() {
         usage: vk::ImageUsageFlags::TRANSFER_DST | vk::ImageUsageFlags::SAMPLED,
     };
     let mut image = Image::new(&device, "hazard target", desc).expect("image");
-    let staging = Buffer::new(&device, "hazard source", 16 * 16 * 4, vk::BufferUsageFlags::TRANSFER_SRC, true)
-        .expect("buffer");
+    let staging =
+        Buffer::new(&device, "hazard source", 16 * 16 * 4, vk::BufferUsageFlags::TRANSFER_SRC, true).expect("buffer");
     let mut frames = Frames::new(&device, 1).expect("frames");
     {
         let rec = frames.recorder().expect("recorder");

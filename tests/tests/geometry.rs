@@ -225,63 +225,65 @@ fn maybe_transposed<T: Copy>(m: &[T; 16], t: bool) -> [T; 16] {
 
 #[test]
 fn matrix_operations_and_stacks() {
-    let scene = |t: bool| move |g: &mut dyn Gl| {
-        clear(g);
-        g.matrix_mode(gl::PROJECTION);
-        g.load_identity();
-        g.frustum(-1.0, 1.0, -0.75, 0.75, 1.5, 20.0);
-        g.matrix_mode(gl::MODELVIEW);
-        g.load_identity();
-        g.translate_f(0.0, 0.0, -6.0);
-        g.push_matrix();
-        g.translate_f(-2.0, 1.0, 0.0);
-        g.rotate_f(30.0, 0.0, 0.0, 1.0);
-        g.scale_f(0.6, 0.4, 1.0);
-        colour_quad(g);
-        g.pop_matrix();
-        g.push_matrix();
-        g.translate_f(0.0, 1.0, 0.0);
-        g.rotate_f(50.0, 1.0, 1.0, 0.0);
-        g.scale_f(0.7, 0.7, 0.7);
-        colour_quad(g);
-        g.pop_matrix();
-        // LoadMatrixf / MultMatrixd: a shear in column-major order.
-        g.push_matrix();
-        let shear: [f64; 16] = [1.0, 0.0, 0.0, 0.0, 0.5, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 2.0, 1.0, 0.0, 1.0];
-        g.mult_matrix_d(&maybe_transposed(&shear, t));
-        g.scale_f(0.5, 0.5, 0.5);
-        colour_quad(g);
-        g.pop_matrix();
-        let m: [f32; 16] = [0.5, 0.2, 0.0, 0.0, -0.2, 0.5, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -2.0, -1.2, -6.0, 1.0];
-        g.push_matrix();
-        g.load_matrix_f(&maybe_transposed(&m, t));
-        colour_quad(g);
-        let md: [f64; 16] = [0.4, 0.0, 0.0, 0.0, 0.0, 0.4, 0.0, 0.0, 0.0, 0.0, 0.4, 0.0, 0.0, -1.3, -5.0, 1.0];
-        g.load_matrix_d(&maybe_transposed(&md, t));
-        let rot: [f32; 16] = [0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
-        g.mult_matrix_f(&maybe_transposed(&rot, t));
-        colour_quad(g);
-        g.pop_matrix();
-        // Ortho in a sub-viewport, projection pushed and popped.
-        g.matrix_mode(gl::PROJECTION);
-        g.push_matrix();
-        g.load_identity();
-        g.ortho(-2.0, 2.0, -2.0, 2.0, -1.0, 1.0);
-        g.matrix_mode(gl::MODELVIEW);
-        g.push_matrix();
-        g.load_identity();
-        g.translate_f(1.4, -1.4, 0.0);
-        g.rotate_f(-20.0, 0.0, 0.0, 1.0);
-        g.scale_f(0.4, 0.4, 1.0);
-        colour_quad(g);
-        g.pop_matrix();
-        g.matrix_mode(gl::PROJECTION);
-        g.pop_matrix();
-        g.matrix_mode(gl::MODELVIEW);
-        // After the pops the frustum and translate(0,0,-6) are current again.
-        g.translate_f(2.0, 1.2, 0.0);
-        g.scale_f(0.4, 0.4, 0.4);
-        colour_quad(g);
+    let scene = |t: bool| {
+        move |g: &mut dyn Gl| {
+            clear(g);
+            g.matrix_mode(gl::PROJECTION);
+            g.load_identity();
+            g.frustum(-1.0, 1.0, -0.75, 0.75, 1.5, 20.0);
+            g.matrix_mode(gl::MODELVIEW);
+            g.load_identity();
+            g.translate_f(0.0, 0.0, -6.0);
+            g.push_matrix();
+            g.translate_f(-2.0, 1.0, 0.0);
+            g.rotate_f(30.0, 0.0, 0.0, 1.0);
+            g.scale_f(0.6, 0.4, 1.0);
+            colour_quad(g);
+            g.pop_matrix();
+            g.push_matrix();
+            g.translate_f(0.0, 1.0, 0.0);
+            g.rotate_f(50.0, 1.0, 1.0, 0.0);
+            g.scale_f(0.7, 0.7, 0.7);
+            colour_quad(g);
+            g.pop_matrix();
+            // LoadMatrixf / MultMatrixd: a shear in column-major order.
+            g.push_matrix();
+            let shear: [f64; 16] = [1.0, 0.0, 0.0, 0.0, 0.5, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 2.0, 1.0, 0.0, 1.0];
+            g.mult_matrix_d(&maybe_transposed(&shear, t));
+            g.scale_f(0.5, 0.5, 0.5);
+            colour_quad(g);
+            g.pop_matrix();
+            let m: [f32; 16] = [0.5, 0.2, 0.0, 0.0, -0.2, 0.5, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -2.0, -1.2, -6.0, 1.0];
+            g.push_matrix();
+            g.load_matrix_f(&maybe_transposed(&m, t));
+            colour_quad(g);
+            let md: [f64; 16] = [0.4, 0.0, 0.0, 0.0, 0.0, 0.4, 0.0, 0.0, 0.0, 0.0, 0.4, 0.0, 0.0, -1.3, -5.0, 1.0];
+            g.load_matrix_d(&maybe_transposed(&md, t));
+            let rot: [f32; 16] = [0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+            g.mult_matrix_f(&maybe_transposed(&rot, t));
+            colour_quad(g);
+            g.pop_matrix();
+            // Ortho in a sub-viewport, projection pushed and popped.
+            g.matrix_mode(gl::PROJECTION);
+            g.push_matrix();
+            g.load_identity();
+            g.ortho(-2.0, 2.0, -2.0, 2.0, -1.0, 1.0);
+            g.matrix_mode(gl::MODELVIEW);
+            g.push_matrix();
+            g.load_identity();
+            g.translate_f(1.4, -1.4, 0.0);
+            g.rotate_f(-20.0, 0.0, 0.0, 1.0);
+            g.scale_f(0.4, 0.4, 1.0);
+            colour_quad(g);
+            g.pop_matrix();
+            g.matrix_mode(gl::PROJECTION);
+            g.pop_matrix();
+            g.matrix_mode(gl::MODELVIEW);
+            // After the pops the frustum and translate(0,0,-6) are current again.
+            g.translate_f(2.0, 1.2, 0.0);
+            g.scale_f(0.4, 0.4, 0.4);
+            colour_quad(g);
+        }
     };
     // Control: the loaded and multiplied matrices read row-major.
     judge("matrix_ops", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
@@ -401,38 +403,40 @@ fn identity(g: &mut dyn Gl) {
 fn depth_funcs_and_depth_mask() {
     // `inv`: each comparison replaced by its opposite (LESS ↔ GEQUAL, …) and the mask
     // cells swapped: the control.
-    let scene = |inv: bool| move |g: &mut dyn Gl| {
-        clear(g);
-        identity(g);
-        g.enable(gl::DEPTH_TEST);
-        let funcs = [gl::NEVER, gl::LESS, gl::EQUAL, gl::LEQUAL, gl::GREATER, gl::NOTEQUAL, gl::GEQUAL, gl::ALWAYS];
-        for (i, &f) in funcs.iter().enumerate() {
-            let f = if inv { funcs[7 - i] } else { f };
-            cell_viewport(g, i, 4, 3, W, H);
-            g.depth_func(gl::LESS);
-            // A flat reference quad at z = 0, then a sloped one crossing it and a flat one at
-            // the same depth (EQUAL / LEQUAL / GEQUAL / NOTEQUAL see the difference).
-            depth_quad(g, (-0.9, -0.9, 0.9, 0.9), 0.0, 0.0, [0.3, 0.3, 0.9, 1.0]);
-            g.depth_func(f);
-            depth_quad(g, (-0.7, -0.2, 0.7, 0.8), -0.8, 0.8, [1.0, 0.5, 0.1, 1.0]);
-            depth_quad(g, (-0.6, -0.8, 0.6, -0.4), 0.0, 0.0, [0.1, 1.0, 0.4, 1.0]);
+    let scene = |inv: bool| {
+        move |g: &mut dyn Gl| {
+            clear(g);
+            identity(g);
+            g.enable(gl::DEPTH_TEST);
+            let funcs = [gl::NEVER, gl::LESS, gl::EQUAL, gl::LEQUAL, gl::GREATER, gl::NOTEQUAL, gl::GEQUAL, gl::ALWAYS];
+            for (i, &f) in funcs.iter().enumerate() {
+                let f = if inv { funcs[7 - i] } else { f };
+                cell_viewport(g, i, 4, 3, W, H);
+                g.depth_func(gl::LESS);
+                // A flat reference quad at z = 0, then a sloped one crossing it and a flat one at
+                // the same depth (EQUAL / LEQUAL / GEQUAL / NOTEQUAL see the difference).
+                depth_quad(g, (-0.9, -0.9, 0.9, 0.9), 0.0, 0.0, [0.3, 0.3, 0.9, 1.0]);
+                g.depth_func(f);
+                depth_quad(g, (-0.7, -0.2, 0.7, 0.8), -0.8, 0.8, [1.0, 0.5, 0.1, 1.0]);
+                depth_quad(g, (-0.6, -0.8, 0.6, -0.4), 0.0, 0.0, [0.1, 1.0, 0.4, 1.0]);
+            }
+            // Depth mask off: a near quad that does not write depth, then a far one drawn over it.
+            for (cell, mask) in [(8, inv), (9, !inv)] {
+                cell_viewport(g, cell, 4, 3, W, H);
+                g.depth_func(gl::LESS);
+                g.depth_mask(mask);
+                depth_quad(g, (-0.8, -0.8, 0.4, 0.4), -0.5, -0.5, [1.0, 1.0, 0.2, 1.0]);
+                g.depth_mask(true);
+                depth_quad(g, (-0.4, -0.4, 0.8, 0.8), 0.5, 0.5, [0.8, 0.2, 0.8, 1.0]);
+            }
+            // Depth test off ignores depth, but GL still does not write depth then.
+            cell_viewport(g, 10, 4, 3, W, H);
+            g.disable(gl::DEPTH_TEST);
+            depth_quad(g, (-0.8, -0.8, 0.4, 0.4), 0.9, 0.9, [0.2, 0.9, 0.9, 1.0]);
+            depth_quad(g, (-0.4, -0.4, 0.8, 0.8), -0.9, -0.9, [0.9, 0.3, 0.3, 1.0]);
+            g.enable(gl::DEPTH_TEST);
+            depth_quad(g, (-0.9, -0.1, 0.9, 0.1), 0.95, 0.95, [1.0, 1.0, 1.0, 1.0]);
         }
-        // Depth mask off: a near quad that does not write depth, then a far one drawn over it.
-        for (cell, mask) in [(8, inv), (9, !inv)] {
-            cell_viewport(g, cell, 4, 3, W, H);
-            g.depth_func(gl::LESS);
-            g.depth_mask(mask);
-            depth_quad(g, (-0.8, -0.8, 0.4, 0.4), -0.5, -0.5, [1.0, 1.0, 0.2, 1.0]);
-            g.depth_mask(true);
-            depth_quad(g, (-0.4, -0.4, 0.8, 0.8), 0.5, 0.5, [0.8, 0.2, 0.8, 1.0]);
-        }
-        // Depth test off ignores depth, but GL still does not write depth then.
-        cell_viewport(g, 10, 4, 3, W, H);
-        g.disable(gl::DEPTH_TEST);
-        depth_quad(g, (-0.8, -0.8, 0.4, 0.4), 0.9, 0.9, [0.2, 0.9, 0.9, 1.0]);
-        depth_quad(g, (-0.4, -0.4, 0.8, 0.8), -0.9, -0.9, [0.9, 0.3, 0.3, 1.0]);
-        g.enable(gl::DEPTH_TEST);
-        depth_quad(g, (-0.9, -0.1, 0.9, 0.1), 0.95, 0.95, [1.0, 1.0, 1.0, 1.0]);
     };
     judge("depth_funcs_mask", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
 }
@@ -440,29 +444,31 @@ fn depth_funcs_and_depth_mask() {
 #[test]
 fn cull_faces_with_both_windings() {
     // `flip`: every glFrontFace reversed (the control).
-    let scene = |flip: bool| move |g: &mut dyn Gl| {
-        clear(g);
-        identity(g);
-        g.enable(gl::CULL_FACE);
-        let combos = [
-            (gl::CCW, gl::BACK),
-            (gl::CCW, gl::FRONT),
-            (gl::CW, gl::BACK),
-            (gl::CW, gl::FRONT),
-            (gl::CCW, gl::FRONT_AND_BACK),
-            (gl::CW, 0),
-        ];
-        for (i, &(ff, cull)) in combos.iter().enumerate() {
-            cell_viewport(g, i, 3, 2, W, H);
-            g.front_face(if flip { gl::CCW + gl::CW - ff } else { ff });
-            if cull == 0 {
-                g.disable(gl::CULL_FACE);
-            } else {
-                g.cull_face(cull);
+    let scene = |flip: bool| {
+        move |g: &mut dyn Gl| {
+            clear(g);
+            identity(g);
+            g.enable(gl::CULL_FACE);
+            let combos = [
+                (gl::CCW, gl::BACK),
+                (gl::CCW, gl::FRONT),
+                (gl::CW, gl::BACK),
+                (gl::CW, gl::FRONT),
+                (gl::CCW, gl::FRONT_AND_BACK),
+                (gl::CW, 0),
+            ];
+            for (i, &(ff, cull)) in combos.iter().enumerate() {
+                cell_viewport(g, i, 3, 2, W, H);
+                g.front_face(if flip { gl::CCW + gl::CW - ff } else { ff });
+                if cull == 0 {
+                    g.disable(gl::CULL_FACE);
+                } else {
+                    g.cull_face(cull);
+                }
+                // Left: counter-clockwise; right: clockwise.
+                prim(g, gl::TRIANGLES, &[[-0.9, -0.8], [-0.1, -0.8], [-0.5, 0.8]], 0);
+                prim(g, gl::TRIANGLES, &[[0.1, -0.8], [0.5, 0.8], [0.9, -0.8]], 3);
             }
-            // Left: counter-clockwise; right: clockwise.
-            prim(g, gl::TRIANGLES, &[[-0.9, -0.8], [-0.1, -0.8], [-0.5, 0.8]], 0);
-            prim(g, gl::TRIANGLES, &[[0.1, -0.8], [0.5, 0.8], [0.9, -0.8]], 3);
         }
     };
     judge("cull_faces", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
@@ -471,36 +477,40 @@ fn cull_faces_with_both_windings() {
 #[test]
 fn viewports_depth_range_and_scissor() {
     // `plain`: the control, with the default depth range throughout and no scissor test.
-    let scene = |plain: bool| move |g: &mut dyn Gl| {
-        let depth_range = |g: &mut dyn Gl, n: f64, f: f64| g.depth_range(if plain { 0.0 } else { n }, if plain { 1.0 } else { f });
-        clear(g);
-        identity(g);
-        g.enable(gl::DEPTH_TEST);
-        // Two overlapping viewports; the second's depth range puts its (nearer in NDC) quad
-        // behind the first's.
-        g.viewport(10, 10, 90, 70);
-        depth_range(g, 0.0, 0.5);
-        depth_quad(g, (-0.9, -0.9, 0.9, 0.9), 0.5, 0.5, [0.9, 0.4, 0.1, 1.0]);
-        g.viewport(50, 30, 100, 80);
-        depth_range(g, 0.6, 1.0);
-        depth_quad(g, (-0.9, -0.9, 0.9, 0.9), -0.9, -0.9, [0.2, 0.6, 1.0, 1.0]);
-        // A reversed range: far maps to 0.
-        depth_range(g, 1.0, 0.0);
-        g.viewport(0, 60, 60, 60);
-        depth_quad(g, (-0.9, -0.9, 0.9, 0.9), 0.0, 0.0, [0.5, 1.0, 0.5, 1.0]);
-        g.depth_range(0.0, 1.0);
-        // Scissored clear and draw.
-        g.viewport(0, 0, W as i32, H as i32);
-        if !plain {
-            g.enable(gl::SCISSOR_TEST);
+    let scene = |plain: bool| {
+        move |g: &mut dyn Gl| {
+            let depth_range = |g: &mut dyn Gl, n: f64, f: f64| {
+                g.depth_range(if plain { 0.0 } else { n }, if plain { 1.0 } else { f })
+            };
+            clear(g);
+            identity(g);
+            g.enable(gl::DEPTH_TEST);
+            // Two overlapping viewports; the second's depth range puts its (nearer in NDC) quad
+            // behind the first's.
+            g.viewport(10, 10, 90, 70);
+            depth_range(g, 0.0, 0.5);
+            depth_quad(g, (-0.9, -0.9, 0.9, 0.9), 0.5, 0.5, [0.9, 0.4, 0.1, 1.0]);
+            g.viewport(50, 30, 100, 80);
+            depth_range(g, 0.6, 1.0);
+            depth_quad(g, (-0.9, -0.9, 0.9, 0.9), -0.9, -0.9, [0.2, 0.6, 1.0, 1.0]);
+            // A reversed range: far maps to 0.
+            depth_range(g, 1.0, 0.0);
+            g.viewport(0, 60, 60, 60);
+            depth_quad(g, (-0.9, -0.9, 0.9, 0.9), 0.0, 0.0, [0.5, 1.0, 0.5, 1.0]);
+            g.depth_range(0.0, 1.0);
+            // Scissored clear and draw.
+            g.viewport(0, 0, W as i32, H as i32);
+            if !plain {
+                g.enable(gl::SCISSOR_TEST);
+            }
+            g.scissor(100, 5, 50, 30);
+            g.clear_color(0.8, 0.8, 0.2, 1.0);
+            g.clear(gl::COLOR_BUFFER_BIT);
+            g.scissor(120, 0, 30, 100);
+            g.disable(gl::DEPTH_TEST);
+            prim(g, gl::TRIANGLES, &[[-0.2, -0.9], [0.95, -0.6], [0.7, 0.9]], 2);
+            g.disable(gl::SCISSOR_TEST);
         }
-        g.scissor(100, 5, 50, 30);
-        g.clear_color(0.8, 0.8, 0.2, 1.0);
-        g.clear(gl::COLOR_BUFFER_BIT);
-        g.scissor(120, 0, 30, 100);
-        g.disable(gl::DEPTH_TEST);
-        prim(g, gl::TRIANGLES, &[[-0.2, -0.9], [0.95, -0.6], [0.7, 0.9]], 2);
-        g.disable(gl::SCISSOR_TEST);
     };
     judge("viewport_depth_range_scissor", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
 }
@@ -542,20 +552,22 @@ fn alpha_test_funcs() {
     // Every function against ref 128/255, which one strip's alpha equals exactly: EQUAL
     // keeps that strip and NOTEQUAL drops only it. The control replaces EQUAL by NEVER and
     // NOTEQUAL by ALWAYS (what a test that never hits equality cannot tell apart).
-    let scene = |control: bool| move |g: &mut dyn Gl| {
-        clear(g);
-        identity(g);
-        g.enable(gl::ALPHA_TEST);
-        let funcs = [gl::NEVER, gl::LESS, gl::EQUAL, gl::LEQUAL, gl::GREATER, gl::NOTEQUAL, gl::GEQUAL, gl::ALWAYS];
-        for (i, &f) in funcs.iter().enumerate() {
-            cell_viewport(g, i, 4, 2, W, H);
-            let f = match f {
-                gl::EQUAL if control => gl::NEVER,
-                gl::NOTEQUAL if control => gl::ALWAYS,
-                f => f,
-            };
-            g.alpha_func(f, 128.0 / 255.0);
-            alpha_steps(g);
+    let scene = |control: bool| {
+        move |g: &mut dyn Gl| {
+            clear(g);
+            identity(g);
+            g.enable(gl::ALPHA_TEST);
+            let funcs = [gl::NEVER, gl::LESS, gl::EQUAL, gl::LEQUAL, gl::GREATER, gl::NOTEQUAL, gl::GEQUAL, gl::ALWAYS];
+            for (i, &f) in funcs.iter().enumerate() {
+                cell_viewport(g, i, 4, 2, W, H);
+                let f = match f {
+                    gl::EQUAL if control => gl::NEVER,
+                    gl::NOTEQUAL if control => gl::ALWAYS,
+                    f => f,
+                };
+                g.alpha_func(f, 128.0 / 255.0);
+                alpha_steps(g);
+            }
         }
     };
     let (ours, _) = judge("alpha_test", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
@@ -571,31 +583,33 @@ fn alpha_test_funcs() {
 #[test]
 fn blend_funcs() {
     // `shift`: each cell gets the next cell's factor pair (the control).
-    let scene = |shift: usize| move |g: &mut dyn Gl| {
-        clear(g);
-        identity(g);
-        let pairs = [
-            (gl::SRC_ALPHA, gl::ONE_MINUS_SRC_ALPHA),
-            (gl::ONE, gl::ONE),
-            (gl::DST_COLOR, gl::ZERO),
-            (gl::ONE_MINUS_DST_COLOR, gl::ONE),
-            (gl::SRC_ALPHA, gl::ONE),
-            (gl::ZERO, gl::SRC_COLOR),
-            (gl::SRC_ALPHA_SATURATE, gl::ONE),
-            (gl::ONE_MINUS_SRC_ALPHA, gl::SRC_ALPHA),
-        ];
-        for i in 0..pairs.len() {
-            let (s, d) = pairs[(i + shift) % pairs.len()];
-            cell_viewport(g, i, 4, 2, W, H);
+    let scene = |shift: usize| {
+        move |g: &mut dyn Gl| {
+            clear(g);
+            identity(g);
+            let pairs = [
+                (gl::SRC_ALPHA, gl::ONE_MINUS_SRC_ALPHA),
+                (gl::ONE, gl::ONE),
+                (gl::DST_COLOR, gl::ZERO),
+                (gl::ONE_MINUS_DST_COLOR, gl::ONE),
+                (gl::SRC_ALPHA, gl::ONE),
+                (gl::ZERO, gl::SRC_COLOR),
+                (gl::SRC_ALPHA_SATURATE, gl::ONE),
+                (gl::ONE_MINUS_SRC_ALPHA, gl::SRC_ALPHA),
+            ];
+            for i in 0..pairs.len() {
+                let (s, d) = pairs[(i + shift) % pairs.len()];
+                cell_viewport(g, i, 4, 2, W, H);
+                g.disable(gl::BLEND);
+                // Background: two opaque stripes, alpha 0.6 / 1.
+                depth_quad(g, (-1.0, -1.0, 0.0, 1.0), 0.0, 0.0, [0.9, 0.6, 0.1, 0.6]);
+                depth_quad(g, (0.0, -1.0, 1.0, 1.0), 0.0, 0.0, [0.1, 0.4, 0.8, 1.0]);
+                g.enable(gl::BLEND);
+                g.blend_func(s, d);
+                alpha_ramp_quad(g);
+            }
             g.disable(gl::BLEND);
-            // Background: two opaque stripes, alpha 0.6 / 1.
-            depth_quad(g, (-1.0, -1.0, 0.0, 1.0), 0.0, 0.0, [0.9, 0.6, 0.1, 0.6]);
-            depth_quad(g, (0.0, -1.0, 1.0, 1.0), 0.0, 0.0, [0.1, 0.4, 0.8, 1.0]);
-            g.enable(gl::BLEND);
-            g.blend_func(s, d);
-            alpha_ramp_quad(g);
         }
-        g.disable(gl::BLEND);
     };
     judge("blend_funcs", W, H, Tolerance::DEFAULT, &scene(0), &scene(1));
 }
@@ -603,25 +617,27 @@ fn blend_funcs() {
 #[test]
 fn colour_mask_on_draws() {
     // `ignore`: the control, drawing with every channel enabled.
-    let scene = |ignore: bool| move |g: &mut dyn Gl| {
-        clear(g);
-        identity(g);
-        let masks = [
-            [true, false, false, true],
-            [false, true, false, true],
-            [false, false, true, true],
-            [true, true, false, false],
-            [false, false, false, false],
-            [true, true, true, true],
-        ];
-        for (i, m) in masks.iter().enumerate() {
-            cell_viewport(g, i, 3, 2, W, H);
-            if !ignore {
-                g.color_mask(m[0], m[1], m[2], m[3]);
+    let scene = |ignore: bool| {
+        move |g: &mut dyn Gl| {
+            clear(g);
+            identity(g);
+            let masks = [
+                [true, false, false, true],
+                [false, true, false, true],
+                [false, false, true, true],
+                [true, true, false, false],
+                [false, false, false, false],
+                [true, true, true, true],
+            ];
+            for (i, m) in masks.iter().enumerate() {
+                cell_viewport(g, i, 3, 2, W, H);
+                if !ignore {
+                    g.color_mask(m[0], m[1], m[2], m[3]);
+                }
+                colour_quad(g);
             }
-            colour_quad(g);
+            g.color_mask(true, true, true, true);
         }
-        g.color_mask(true, true, true, true);
     };
     judge("colour_mask_draw", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
 }
@@ -629,27 +645,29 @@ fn colour_mask_on_draws() {
 #[test]
 fn colour_mask_on_clear() {
     // `ignore`: the control, whose clears ignore the masks.
-    let scene = |ignore: bool| move |g: &mut dyn Gl| {
-        clear(g);
-        identity(g);
-        colour_quad(g);
-        // A masked clear leaves the other channels: red only over the whole frame, then
-        // green and blue only inside a scissor.
-        let mask = |g: &mut dyn Gl, r: bool, gg: bool, b: bool, a: bool| {
-            if !ignore {
-                g.color_mask(r, gg, b, a);
-            }
-        };
-        mask(g, true, false, false, false);
-        g.clear_color(0.9, 0.9, 0.9, 0.9);
-        g.clear(gl::COLOR_BUFFER_BIT);
-        g.enable(gl::SCISSOR_TEST);
-        g.scissor(40, 30, 60, 50);
-        mask(g, false, true, true, false);
-        g.clear_color(0.0, 0.0, 0.0, 0.0);
-        g.clear(gl::COLOR_BUFFER_BIT);
-        g.disable(gl::SCISSOR_TEST);
-        g.color_mask(true, true, true, true);
+    let scene = |ignore: bool| {
+        move |g: &mut dyn Gl| {
+            clear(g);
+            identity(g);
+            colour_quad(g);
+            // A masked clear leaves the other channels: red only over the whole frame, then
+            // green and blue only inside a scissor.
+            let mask = |g: &mut dyn Gl, r: bool, gg: bool, b: bool, a: bool| {
+                if !ignore {
+                    g.color_mask(r, gg, b, a);
+                }
+            };
+            mask(g, true, false, false, false);
+            g.clear_color(0.9, 0.9, 0.9, 0.9);
+            g.clear(gl::COLOR_BUFFER_BIT);
+            g.enable(gl::SCISSOR_TEST);
+            g.scissor(40, 30, 60, 50);
+            mask(g, false, true, true, false);
+            g.clear_color(0.0, 0.0, 0.0, 0.0);
+            g.clear(gl::COLOR_BUFFER_BIT);
+            g.disable(gl::SCISSOR_TEST);
+            g.color_mask(true, true, true, true);
+        }
     };
     judge("colour_mask_clear", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
 }
@@ -727,15 +745,17 @@ fn lit_sphere_spot_and_local_viewer() {
     // The spot axis points at the sphere centre, and the sphere subtends 21.7° from the
     // light: a 12° cutoff puts the cone's hard edge across the lit hemisphere (25° would
     // light the whole visible sphere, like 90°). The control has cutoff 90 (no cone).
-    let scene = |cutoff: f32| move |g: &mut dyn Gl| {
-        clear(g);
-        halves(g, &|g, side| {
-            lights(g);
-            g.light_f(gl::LIGHT1, gl::SPOT_CUTOFF, cutoff);
-            g.light_model_i(gl::LIGHT_MODEL_LOCAL_VIEWER, side as i32);
-            g.material_f(gl::FRONT, gl::SHININESS, if side == 0 { 40.0 } else { 10.0 });
-            sphere(g, 1.2, 32, 24, 24);
-        });
+    let scene = |cutoff: f32| {
+        move |g: &mut dyn Gl| {
+            clear(g);
+            halves(g, &|g, side| {
+                lights(g);
+                g.light_f(gl::LIGHT1, gl::SPOT_CUTOFF, cutoff);
+                g.light_model_i(gl::LIGHT_MODEL_LOCAL_VIEWER, side as i32);
+                g.material_f(gl::FRONT, gl::SHININESS, if side == 0 { 40.0 } else { 10.0 });
+                sphere(g, 1.2, 32, 24, 24);
+            });
+        }
     };
     judge("lit_sphere_spot_local_viewer", W, H, Tolerance::DEFAULT, &scene(12.0), &scene(90.0));
 }
@@ -743,19 +763,21 @@ fn lit_sphere_spot_and_local_viewer() {
 #[test]
 fn two_sided_lighting() {
     // `swap`: LIGHT_MODEL_TWO_SIDE on the other half (the control).
-    let scene = |swap: bool| move |g: &mut dyn Gl| {
-        clear(g);
-        halves(g, &|g, side| {
-            lights(g);
-            g.material_fv(gl::BACK, gl::DIFFUSE, &[0.9, 0.7, 0.1, 1.0]);
-            g.material_fv(gl::BACK, gl::AMBIENT, &[0.3, 0.1, 0.1, 1.0]);
-            g.light_model_i(gl::LIGHT_MODEL_TWO_SIDE, (side == 1) as i32 ^ swap as i32);
-            // An open bowl (open at -y) tilted so the opening faces the camera, which then
-            // sees its inside (back faces). (+50° turned the opening away: two-sided
-            // lighting on and off gave identical images.)
-            g.rotate_f(-50.0, 1.0, 0.0, 0.0);
-            sphere(g, 1.2, 32, 24, 15);
-        });
+    let scene = |swap: bool| {
+        move |g: &mut dyn Gl| {
+            clear(g);
+            halves(g, &|g, side| {
+                lights(g);
+                g.material_fv(gl::BACK, gl::DIFFUSE, &[0.9, 0.7, 0.1, 1.0]);
+                g.material_fv(gl::BACK, gl::AMBIENT, &[0.3, 0.1, 0.1, 1.0]);
+                g.light_model_i(gl::LIGHT_MODEL_TWO_SIDE, (side == 1) as i32 ^ swap as i32);
+                // An open bowl (open at -y) tilted so the opening faces the camera, which then
+                // sees its inside (back faces). (+50° turned the opening away: two-sided
+                // lighting on and off gave identical images.)
+                g.rotate_f(-50.0, 1.0, 0.0, 0.0);
+                sphere(g, 1.2, 32, 24, 15);
+            });
+        }
     };
     judge("two_sided_lighting", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
 }
@@ -763,25 +785,27 @@ fn two_sided_lighting() {
 #[test]
 fn colour_material_modes() {
     // `swap`: the two halves' COLOR_MATERIAL modes exchanged (the control).
-    let scene = |swap: bool| move |g: &mut dyn Gl| {
-        clear(g);
-        halves(g, &|g, side| {
-            lights(g);
-            g.light_model_fv(gl::LIGHT_MODEL_AMBIENT, &[0.4, 0.4, 0.4, 1.0]);
-            let first = (side == 0) != swap;
-            g.color_material(gl::FRONT_AND_BACK, if first { gl::AMBIENT_AND_DIFFUSE } else { gl::DIFFUSE });
-            g.enable(gl::COLOR_MATERIAL);
-            // A colour *after* the enable, different per side: Mesa (unlike GL 2.1 §2.14.3)
-            // neither copies the current colour at glEnable(COLOR_MATERIAL) nor on a glColor
-            // that repeats the current value, so only a changing colour is comparable.
-            if side == 0 {
-                g.color3f(0.9, 0.3, 0.2);
-            } else {
-                g.color3f(0.2, 0.8, 0.3);
-            }
-            sphere(g, 1.2, 32, 24, 24);
-            g.disable(gl::COLOR_MATERIAL);
-        });
+    let scene = |swap: bool| {
+        move |g: &mut dyn Gl| {
+            clear(g);
+            halves(g, &|g, side| {
+                lights(g);
+                g.light_model_fv(gl::LIGHT_MODEL_AMBIENT, &[0.4, 0.4, 0.4, 1.0]);
+                let first = (side == 0) != swap;
+                g.color_material(gl::FRONT_AND_BACK, if first { gl::AMBIENT_AND_DIFFUSE } else { gl::DIFFUSE });
+                g.enable(gl::COLOR_MATERIAL);
+                // A colour *after* the enable, different per side: Mesa (unlike GL 2.1 §2.14.3)
+                // neither copies the current colour at glEnable(COLOR_MATERIAL) nor on a glColor
+                // that repeats the current value, so only a changing colour is comparable.
+                if side == 0 {
+                    g.color3f(0.9, 0.3, 0.2);
+                } else {
+                    g.color3f(0.2, 0.8, 0.3);
+                }
+                sphere(g, 1.2, 32, 24, 24);
+                g.disable(gl::COLOR_MATERIAL);
+            });
+        }
     };
     judge("colour_material", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
 }
@@ -789,27 +813,29 @@ fn colour_material_modes() {
 #[test]
 fn normalize_vs_rescale_normal() {
     // `off`: the control, with neither NORMALIZE nor RESCALE_NORMAL in any cell.
-    let scene = |off: bool| move |g: &mut dyn Gl| {
-        clear(g);
-        for cell in 0..4 {
-            cell_viewport(g, cell, 2, 2, W, H);
-            camera(g, 4.0 / 3.0);
-            lights(g);
-            // The sphere is drawn with radius 2.4 scaled by 0.5: its normals shrink too.
-            if cell == 3 {
-                g.scale_f(0.5, 0.8, 0.5);
-            } else {
-                g.scale_f(0.5, 0.5, 0.5);
+    let scene = |off: bool| {
+        move |g: &mut dyn Gl| {
+            clear(g);
+            for cell in 0..4 {
+                cell_viewport(g, cell, 2, 2, W, H);
+                camera(g, 4.0 / 3.0);
+                lights(g);
+                // The sphere is drawn with radius 2.4 scaled by 0.5: its normals shrink too.
+                if cell == 3 {
+                    g.scale_f(0.5, 0.8, 0.5);
+                } else {
+                    g.scale_f(0.5, 0.5, 0.5);
+                }
+                match cell {
+                    _ if off => {}
+                    1 | 3 => g.enable(gl::NORMALIZE),
+                    2 => g.enable(gl::RESCALE_NORMAL),
+                    _ => {}
+                }
+                sphere(g, 2.4, 24, 16, 16);
+                g.disable(gl::NORMALIZE);
+                g.disable(gl::RESCALE_NORMAL);
             }
-            match cell {
-                _ if off => {}
-                1 | 3 => g.enable(gl::NORMALIZE),
-                2 => g.enable(gl::RESCALE_NORMAL),
-                _ => {}
-            }
-            sphere(g, 2.4, 24, 16, 16);
-            g.disable(gl::NORMALIZE);
-            g.disable(gl::RESCALE_NORMAL);
         }
     };
     judge("normalize_rescale", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
@@ -830,17 +856,19 @@ fn small_texture(g: &mut dyn Gl, texels: [[u8; 4]; 4]) -> u32 {
 #[test]
 fn separate_specular_colour() {
     // `swap`: the halves' LIGHT_MODEL_COLOR_CONTROL exchanged (the control).
-    let scene = |swap: bool| move |g: &mut dyn Gl| {
-        clear(g);
-        small_texture(g, [[120, 120, 120, 255], [200, 60, 60, 255], [60, 200, 60, 255], [90, 90, 90, 255]]);
-        g.enable(gl::TEXTURE_2D);
-        g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
-        halves(g, &|g, side| {
-            lights(g);
-            let ctl = if (side == 0) != swap { gl::SINGLE_COLOR } else { gl::SEPARATE_SPECULAR_COLOR };
-            g.light_model_i(gl::LIGHT_MODEL_COLOR_CONTROL, ctl as i32);
-            sphere(g, 1.2, 32, 24, 24);
-        });
+    let scene = |swap: bool| {
+        move |g: &mut dyn Gl| {
+            clear(g);
+            small_texture(g, [[120, 120, 120, 255], [200, 60, 60, 255], [60, 200, 60, 255], [90, 90, 90, 255]]);
+            g.enable(gl::TEXTURE_2D);
+            g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
+            halves(g, &|g, side| {
+                lights(g);
+                let ctl = if (side == 0) != swap { gl::SINGLE_COLOR } else { gl::SEPARATE_SPECULAR_COLOR };
+                g.light_model_i(gl::LIGHT_MODEL_COLOR_CONTROL, ctl as i32);
+                sphere(g, 1.2, 32, 24, 24);
+            });
+        }
     };
     judge("separate_specular", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
 }
@@ -933,14 +961,10 @@ fn array_scene(g: &mut dyn Gl, how: Submit, off_by_one: bool) {
 
 #[test]
 fn vertex_arrays_match_immediate_mode() {
-    let (immediate, _) = judge(
-        "arrays_immediate",
-        96,
-        72,
-        Tolerance::DEFAULT,
-        &|g| array_scene(g, Submit::Immediate, false),
-        &|g| array_scene(g, Submit::Immediate, true),
-    );
+    let (immediate, _) =
+        judge("arrays_immediate", 96, 72, Tolerance::DEFAULT, &|g| array_scene(g, Submit::Immediate, false), &|g| {
+            array_scene(g, Submit::Immediate, true)
+        });
     for how in [Submit::DrawArrays, Submit::ElementsU16, Submit::ElementsU32] {
         let (ours, _) = judge(
             &format!("arrays_{how:?}"),
@@ -958,34 +982,36 @@ fn vertex_arrays_match_immediate_mode() {
 #[test]
 fn texcoord_arrays_on_two_units() {
     // `swap`: the two units' coordinate arrays exchanged (the control).
-    let scene = |swap: bool| move |g: &mut dyn Gl| {
-        clear(g);
-        identity(g);
-        let (pos, col, idx) = grid_mesh();
-        let n = pos.len() / 3;
-        let t0: Vec<f32> = (0..n).flat_map(|i| [pos[i * 3] + 1.0, pos[i * 3 + 1] + 1.0]).collect();
-        let t1: Vec<f32> = (0..n).flat_map(|i| [pos[i * 3 + 1] * 2.0, pos[i * 3] * 3.0, 0.0]).collect();
-        g.active_texture(gl::TEXTURE0);
-        small_texture(g, [[255, 255, 255, 255], [255, 80, 80, 255], [80, 255, 80, 255], [80, 80, 255, 255]]);
-        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::REPEAT as i32);
-        g.enable(gl::TEXTURE_2D);
-        g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
-        g.active_texture(gl::TEXTURE1);
-        small_texture(g, [[255, 255, 255, 255], [128, 128, 128, 255], [200, 200, 200, 255], [60, 60, 60, 255]]);
-        g.enable(gl::TEXTURE_2D);
-        g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
-        g.vertex_pointer(3, 0, &pos);
-        g.color_pointer(4, 0, &col);
-        let (u0, u1) = if swap { (gl::TEXTURE1, gl::TEXTURE0) } else { (gl::TEXTURE0, gl::TEXTURE1) };
-        g.client_active_texture(u0);
-        g.tex_coord_pointer(2, 0, &t0);
-        g.enable_client_state(gl::TEXTURE_COORD_ARRAY);
-        g.client_active_texture(u1);
-        g.tex_coord_pointer(3, 0, &t1);
-        g.enable_client_state(gl::TEXTURE_COORD_ARRAY);
-        g.enable_client_state(gl::VERTEX_ARRAY);
-        g.enable_client_state(gl::COLOR_ARRAY);
-        g.draw_elements_u32(gl::TRIANGLES, &idx);
+    let scene = |swap: bool| {
+        move |g: &mut dyn Gl| {
+            clear(g);
+            identity(g);
+            let (pos, col, idx) = grid_mesh();
+            let n = pos.len() / 3;
+            let t0: Vec<f32> = (0..n).flat_map(|i| [pos[i * 3] + 1.0, pos[i * 3 + 1] + 1.0]).collect();
+            let t1: Vec<f32> = (0..n).flat_map(|i| [pos[i * 3 + 1] * 2.0, pos[i * 3] * 3.0, 0.0]).collect();
+            g.active_texture(gl::TEXTURE0);
+            small_texture(g, [[255, 255, 255, 255], [255, 80, 80, 255], [80, 255, 80, 255], [80, 80, 255, 255]]);
+            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::REPEAT as i32);
+            g.enable(gl::TEXTURE_2D);
+            g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
+            g.active_texture(gl::TEXTURE1);
+            small_texture(g, [[255, 255, 255, 255], [128, 128, 128, 255], [200, 200, 200, 255], [60, 60, 60, 255]]);
+            g.enable(gl::TEXTURE_2D);
+            g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
+            g.vertex_pointer(3, 0, &pos);
+            g.color_pointer(4, 0, &col);
+            let (u0, u1) = if swap { (gl::TEXTURE1, gl::TEXTURE0) } else { (gl::TEXTURE0, gl::TEXTURE1) };
+            g.client_active_texture(u0);
+            g.tex_coord_pointer(2, 0, &t0);
+            g.enable_client_state(gl::TEXTURE_COORD_ARRAY);
+            g.client_active_texture(u1);
+            g.tex_coord_pointer(3, 0, &t1);
+            g.enable_client_state(gl::TEXTURE_COORD_ARRAY);
+            g.enable_client_state(gl::VERTEX_ARRAY);
+            g.enable_client_state(gl::COLOR_ARRAY);
+            g.draw_elements_u32(gl::TRIANGLES, &idx);
+        }
     };
     judge("texcoord_arrays_2_units", 96, 72, Tolerance::DEFAULT, &scene(false), &scene(true));
 }
@@ -1009,42 +1035,44 @@ fn star_mesh(g: &mut dyn Gl) {
 fn display_lists_under_different_matrices() {
     // `mode`: the second list's mode; the control compiles it with COMPILE, so the
     // COMPILE_AND_EXECUTE draw is missing.
-    let scene = |mode: GLenum| move |g: &mut dyn Gl| {
-        clear(g);
-        camera(g, W as f64 / H as f64);
-        let base = g.gen_lists(2);
-        g.new_list(base, gl::COMPILE);
-        star_mesh(g);
-        g.end_list();
-        for (i, (x, y, a, s)) in
-            [(-1.3, 0.6, 0.0, 0.6), (0.0, 0.6, 20.0, 0.4), (1.3, 0.6, 45.0, 0.8), (-1.3, -0.7, 90.0, 0.3)]
-                .iter()
-                .enumerate()
-        {
+    let scene = |mode: GLenum| {
+        move |g: &mut dyn Gl| {
+            clear(g);
+            camera(g, W as f64 / H as f64);
+            let base = g.gen_lists(2);
+            g.new_list(base, gl::COMPILE);
+            star_mesh(g);
+            g.end_list();
+            for (i, (x, y, a, s)) in
+                [(-1.3, 0.6, 0.0, 0.6), (0.0, 0.6, 20.0, 0.4), (1.3, 0.6, 45.0, 0.8), (-1.3, -0.7, 90.0, 0.3)]
+                    .iter()
+                    .enumerate()
+            {
+                g.push_matrix();
+                g.translate_f(*x, *y, 0.0);
+                g.rotate_f(*a, 0.0, 0.0, 1.0);
+                g.rotate_f(i as f32 * 25.0, 1.0, 0.0, 0.0);
+                g.scale_f(*s, *s, *s);
+                g.call_list(base);
+                g.pop_matrix();
+            }
+            // COMPILE_AND_EXECUTE draws now (under this matrix) and again when called.
             g.push_matrix();
-            g.translate_f(*x, *y, 0.0);
-            g.rotate_f(*a, 0.0, 0.0, 1.0);
-            g.rotate_f(i as f32 * 25.0, 1.0, 0.0, 0.0);
-            g.scale_f(*s, *s, *s);
-            g.call_list(base);
+            g.translate_f(0.0, -0.7, 0.0);
+            g.scale_f(0.5, 0.5, 0.5);
+            g.new_list(base + 1, mode);
+            g.shade_model(gl::FLAT);
+            star_mesh(g);
+            g.end_list();
             g.pop_matrix();
+            g.push_matrix();
+            g.translate_f(1.3, -0.7, 0.0);
+            g.scale_f(0.5, 0.5, 0.5);
+            g.shade_model(gl::SMOOTH);
+            g.call_list(base + 1);
+            g.pop_matrix();
+            g.shade_model(gl::SMOOTH);
         }
-        // COMPILE_AND_EXECUTE draws now (under this matrix) and again when called.
-        g.push_matrix();
-        g.translate_f(0.0, -0.7, 0.0);
-        g.scale_f(0.5, 0.5, 0.5);
-        g.new_list(base + 1, mode);
-        g.shade_model(gl::FLAT);
-        star_mesh(g);
-        g.end_list();
-        g.pop_matrix();
-        g.push_matrix();
-        g.translate_f(1.3, -0.7, 0.0);
-        g.scale_f(0.5, 0.5, 0.5);
-        g.shade_model(gl::SMOOTH);
-        g.call_list(base + 1);
-        g.pop_matrix();
-        g.shade_model(gl::SMOOTH);
     };
     judge("display_lists", W, H, Tolerance::DEFAULT, &scene(gl::COMPILE_AND_EXECUTE), &scene(gl::COMPILE));
 }
@@ -1053,36 +1081,38 @@ fn display_lists_under_different_matrices() {
 fn display_lists_record_state_calls() {
     // `mode`: the list's mode; the control uses COMPILE_AND_EXECUTE, as if compiling
     // applied the recorded transform, colour and draw.
-    let scene = |mode: GLenum| move |g: &mut dyn Gl| {
-        clear(g);
-        camera(g, W as f64 / H as f64);
-        let l = g.gen_lists(1);
-        // The list carries its own transform, colour and enables: compiling must not apply
-        // them, calling must.
-        g.new_list(l, mode);
-        g.push_matrix();
-        g.translate_f(0.6, 0.0, 0.0);
-        g.rotate_f(30.0, 0.0, 0.0, 1.0);
-        g.scale_f(0.5, 0.5, 0.5);
-        g.color3f(1.0, 0.5, 0.0);
-        g.begin(gl::QUADS);
-        g.vertex2f(-1.0, -1.0);
-        g.vertex2f(1.0, -1.0);
-        g.color3f(0.0, 0.5, 1.0);
-        g.vertex2f(1.0, 1.0);
-        g.vertex2f(-1.0, 1.0);
-        g.end();
-        g.pop_matrix();
-        g.translate_f(-0.3, 0.0, 0.0);
-        g.end_list();
-        // Nothing was drawn or moved yet; a quad here shows the matrix is untouched.
-        g.color3f(0.3, 0.3, 0.3);
-        colour_quad_at(g, 0.0, 1.0);
-        for _ in 0..3 {
-            g.call_list(l);
+    let scene = |mode: GLenum| {
+        move |g: &mut dyn Gl| {
+            clear(g);
+            camera(g, W as f64 / H as f64);
+            let l = g.gen_lists(1);
+            // The list carries its own transform, colour and enables: compiling must not apply
+            // them, calling must.
+            g.new_list(l, mode);
+            g.push_matrix();
+            g.translate_f(0.6, 0.0, 0.0);
+            g.rotate_f(30.0, 0.0, 0.0, 1.0);
+            g.scale_f(0.5, 0.5, 0.5);
+            g.color3f(1.0, 0.5, 0.0);
+            g.begin(gl::QUADS);
+            g.vertex2f(-1.0, -1.0);
+            g.vertex2f(1.0, -1.0);
+            g.color3f(0.0, 0.5, 1.0);
+            g.vertex2f(1.0, 1.0);
+            g.vertex2f(-1.0, 1.0);
+            g.end();
+            g.pop_matrix();
+            g.translate_f(-0.3, 0.0, 0.0);
+            g.end_list();
+            // Nothing was drawn or moved yet; a quad here shows the matrix is untouched.
+            g.color3f(0.3, 0.3, 0.3);
+            colour_quad_at(g, 0.0, 1.0);
+            for _ in 0..3 {
+                g.call_list(l);
+            }
+            g.color3f(0.9, 0.9, 0.9);
+            colour_quad_at(g, 0.0, -1.0);
         }
-        g.color3f(0.9, 0.9, 0.9);
-        colour_quad_at(g, 0.0, -1.0);
     };
     judge("display_lists_state", W, H, Tolerance::DEFAULT, &scene(gl::COMPILE), &scene(gl::COMPILE_AND_EXECUTE));
 }
@@ -1294,37 +1324,39 @@ fn raster_pos_and_draw_pixels() {
     // (near/far ±1), so the raster position is invalid and that DrawPixels draws nothing,
     // although its image would land on screen at (8, 98); the control puts it at z = 0,
     // where it is valid and draws.
-    let scene = |z: f32| move |g: &mut dyn Gl| {
-        clear(g);
-        g.matrix_mode(gl::PROJECTION);
-        g.load_identity();
-        g.ortho(0.0, 4.0, 0.0, 3.0, -1.0, 1.0);
-        g.matrix_mode(gl::MODELVIEW);
-        g.load_identity();
-        let kinds = [
-            (gl::RGB, false),
-            (gl::RGBA, false),
-            (gl::LUMINANCE, false),
-            (gl::RGB, true),
-            (gl::RGBA, true),
-            (gl::LUMINANCE, true),
-        ];
-        for (i, &(format, float)) in kinds.iter().enumerate() {
-            // Odd width: exercises row padding for the byte formats.
-            let (w, h) = (33, 27);
-            let data = pixel_image(w, h, format, float);
-            let ty = if float { gl::FLOAT } else { gl::UNSIGNED_BYTE };
-            if i % 2 == 0 {
-                g.raster_pos3f((i % 3) as f32 * 1.3 + 0.1, (i / 3) as f32 * 1.4 + 0.2, 0.0);
-            } else {
-                g.window_pos2i((i % 3) as i32 * 52 + 4, (i / 3) as i32 * 56 + 8);
+    let scene = |z: f32| {
+        move |g: &mut dyn Gl| {
+            clear(g);
+            g.matrix_mode(gl::PROJECTION);
+            g.load_identity();
+            g.ortho(0.0, 4.0, 0.0, 3.0, -1.0, 1.0);
+            g.matrix_mode(gl::MODELVIEW);
+            g.load_identity();
+            let kinds = [
+                (gl::RGB, false),
+                (gl::RGBA, false),
+                (gl::LUMINANCE, false),
+                (gl::RGB, true),
+                (gl::RGBA, true),
+                (gl::LUMINANCE, true),
+            ];
+            for (i, &(format, float)) in kinds.iter().enumerate() {
+                // Odd width: exercises row padding for the byte formats.
+                let (w, h) = (33, 27);
+                let data = pixel_image(w, h, format, float);
+                let ty = if float { gl::FLOAT } else { gl::UNSIGNED_BYTE };
+                if i % 2 == 0 {
+                    g.raster_pos3f((i % 3) as f32 * 1.3 + 0.1, (i / 3) as f32 * 1.4 + 0.2, 0.0);
+                } else {
+                    g.window_pos2i((i % 3) as i32 * 52 + 4, (i / 3) as i32 * 56 + 8);
+                }
+                g.draw_pixels(w as i32, h as i32, format, ty, &data);
             }
-            g.draw_pixels(w as i32, h as i32, format, ty, &data);
+            // A raster position outside the view volume is invalid: nothing is drawn.
+            g.raster_pos3f(0.2, 2.45, z);
+            let data = pixel_image(64, 16, gl::RGBA, false);
+            g.draw_pixels(64, 16, gl::RGBA, gl::UNSIGNED_BYTE, &data);
         }
-        // A raster position outside the view volume is invalid: nothing is drawn.
-        g.raster_pos3f(0.2, 2.45, z);
-        let data = pixel_image(64, 16, gl::RGBA, false);
-        g.draw_pixels(64, 16, gl::RGBA, gl::UNSIGNED_BYTE, &data);
     };
     let (ours, _) = judge("draw_pixels", W, H, Tolerance::DEFAULT, &scene(2.0), &scene(0.0));
     let bg = probe(&ours, 159, 119);

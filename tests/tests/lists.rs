@@ -46,8 +46,7 @@ fn scene(g: &mut dyn Gl, with_pixels: bool) {
 
 #[test]
 fn lists_record_texture_viewport_and_pixel_calls() {
-    let (ours, _) =
-        judge("lists_texture_state", 64, 64, Tolerance::DEFAULT, &|g| scene(g, true), &|g| scene(g, false));
+    let (ours, _) = judge("lists_texture_state", 64, 64, Tolerance::DEFAULT, &|g| scene(g, true), &|g| scene(g, false));
     // The listed DrawPixels landed at the listed window position, unscaled by the viewport.
     assert_color("DrawPixels texel (0, 0)", probe(&ours, 36, 4), [0, 0, 200, 255], 0);
     assert_color("DrawPixels texel (23, 23)", probe(&ours, 59, 27), [230, 230, 200, 255], 0);

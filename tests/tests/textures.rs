@@ -103,17 +103,19 @@ fn neighbour_filter(f: u32) -> u32 {
 fn mip_filters_on_a_receding_plane() {
     for (filter, name) in MIN_FILTERS {
         for (env_bias, obj_bias) in [(0.0, 0.0), (1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)] {
-            let scene = move |filter: u32, env_bias: f32, obj_bias: f32| move |g: &mut dyn Gl| {
-                clear(g);
-                perspective(g);
-                mip_texture(g);
-                g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, filter as i32);
-                g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
-                g.tex_parameter_f(gl::TEXTURE_2D, gl::TEXTURE_LOD_BIAS, obj_bias);
-                g.tex_env_f(gl::TEXTURE_FILTER_CONTROL, gl::TEXTURE_LOD_BIAS, env_bias);
-                g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
-                g.enable(gl::TEXTURE_2D);
-                ground(g);
+            let scene = move |filter: u32, env_bias: f32, obj_bias: f32| {
+                move |g: &mut dyn Gl| {
+                    clear(g);
+                    perspective(g);
+                    mip_texture(g);
+                    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, filter as i32);
+                    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
+                    g.tex_parameter_f(gl::TEXTURE_2D, gl::TEXTURE_LOD_BIAS, obj_bias);
+                    g.tex_env_f(gl::TEXTURE_FILTER_CONTROL, gl::TEXTURE_LOD_BIAS, env_bias);
+                    g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+                    g.enable(gl::TEXTURE_2D);
+                    ground(g);
+                }
             };
             // Control: a mipmapped filter with a bias loses the bias (the bias must move the
             // level boundaries visibly); every other case gets the neighbouring filter.
@@ -139,32 +141,34 @@ fn mip_filters_on_a_receding_plane() {
 #[test]
 fn magnification_of_a_4x4_texture() {
     for mag in [gl::NEAREST, gl::LINEAR] {
-        let scene = move |mag: u32| move |g: &mut dyn Gl| {
-            clear(g);
-            g.matrix_mode(gl::PROJECTION);
-            g.load_identity();
-            g.ortho(0.0, 1.0, 0.0, 1.0, -1.0, 1.0);
-            let t = g.gen_textures(1)[0];
-            g.bind_texture(gl::TEXTURE_2D, t);
-            let mut data = Vec::new();
-            for i in 0..16u8 {
-                data.extend_from_slice(&[i * 16, 255 - i * 16, (i % 4) * 80, 255]);
+        let scene = move |mag: u32| {
+            move |g: &mut dyn Gl| {
+                clear(g);
+                g.matrix_mode(gl::PROJECTION);
+                g.load_identity();
+                g.ortho(0.0, 1.0, 0.0, 1.0, -1.0, 1.0);
+                let t = g.gen_textures(1)[0];
+                g.bind_texture(gl::TEXTURE_2D, t);
+                let mut data = Vec::new();
+                for i in 0..16u8 {
+                    data.extend_from_slice(&[i * 16, 255 - i * 16, (i % 4) * 80, 255]);
+                }
+                g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 4, 4, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&data));
+                g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+                g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, mag as i32);
+                g.enable(gl::TEXTURE_2D);
+                g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+                g.begin(gl::QUADS);
+                g.tex_coord2f(0.0, 0.0);
+                g.vertex2f(0.0, 0.0);
+                g.tex_coord2f(1.0, 0.0);
+                g.vertex2f(1.0, 0.0);
+                g.tex_coord2f(1.0, 1.0);
+                g.vertex2f(1.0, 1.0);
+                g.tex_coord2f(0.0, 1.0);
+                g.vertex2f(0.0, 1.0);
+                g.end();
             }
-            g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 4, 4, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&data));
-            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
-            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, mag as i32);
-            g.enable(gl::TEXTURE_2D);
-            g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
-            g.begin(gl::QUADS);
-            g.tex_coord2f(0.0, 0.0);
-            g.vertex2f(0.0, 0.0);
-            g.tex_coord2f(1.0, 0.0);
-            g.vertex2f(1.0, 0.0);
-            g.tex_coord2f(1.0, 1.0);
-            g.vertex2f(1.0, 1.0);
-            g.tex_coord2f(0.0, 1.0);
-            g.vertex2f(0.0, 1.0);
-            g.end();
         };
         // Control: the other magnification filter.
         let other = if mag == gl::NEAREST { gl::LINEAR } else { gl::NEAREST };
@@ -183,32 +187,44 @@ fn every_wrap_mode_with_a_magenta_border() {
     ];
     for (wrap, wname) in wraps {
         for filter in [gl::NEAREST, gl::LINEAR] {
-            let scene = move |wrap: u32| move |g: &mut dyn Gl| {
-                clear(g);
-                g.matrix_mode(gl::PROJECTION);
-                g.load_identity();
-                g.ortho(0.0, 1.0, 0.0, 1.0, -1.0, 1.0);
-                let t = g.gen_textures(1)[0];
-                g.bind_texture(gl::TEXTURE_2D, t);
-                let data = checker(8, 2, [255, 255, 0, 255], [0, 128, 255, 255]);
-                g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 8, 8, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&data));
-                g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, filter as i32);
-                g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, filter as i32);
-                g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, wrap as i32);
-                g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_T, wrap as i32);
-                g.tex_parameter_fv(gl::TEXTURE_2D, gl::TEXTURE_BORDER_COLOR, &[1.0, 0.0, 1.0, 1.0]);
-                g.enable(gl::TEXTURE_2D);
-                g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
-                g.begin(gl::QUADS);
-                g.tex_coord2f(-1.0, -1.0);
-                g.vertex2f(0.0, 0.0);
-                g.tex_coord2f(2.0, -1.0);
-                g.vertex2f(1.0, 0.0);
-                g.tex_coord2f(2.0, 2.0);
-                g.vertex2f(1.0, 1.0);
-                g.tex_coord2f(-1.0, 2.0);
-                g.vertex2f(0.0, 1.0);
-                g.end();
+            let scene = move |wrap: u32| {
+                move |g: &mut dyn Gl| {
+                    clear(g);
+                    g.matrix_mode(gl::PROJECTION);
+                    g.load_identity();
+                    g.ortho(0.0, 1.0, 0.0, 1.0, -1.0, 1.0);
+                    let t = g.gen_textures(1)[0];
+                    g.bind_texture(gl::TEXTURE_2D, t);
+                    let data = checker(8, 2, [255, 255, 0, 255], [0, 128, 255, 255]);
+                    g.tex_image_2d(
+                        gl::TEXTURE_2D,
+                        0,
+                        gl::RGBA as i32,
+                        8,
+                        8,
+                        0,
+                        gl::RGBA,
+                        gl::UNSIGNED_BYTE,
+                        Some(&data),
+                    );
+                    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, filter as i32);
+                    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, filter as i32);
+                    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, wrap as i32);
+                    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_T, wrap as i32);
+                    g.tex_parameter_fv(gl::TEXTURE_2D, gl::TEXTURE_BORDER_COLOR, &[1.0, 0.0, 1.0, 1.0]);
+                    g.enable(gl::TEXTURE_2D);
+                    g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+                    g.begin(gl::QUADS);
+                    g.tex_coord2f(-1.0, -1.0);
+                    g.vertex2f(0.0, 0.0);
+                    g.tex_coord2f(2.0, -1.0);
+                    g.vertex2f(1.0, 0.0);
+                    g.tex_coord2f(2.0, 2.0);
+                    g.vertex2f(1.0, 1.0);
+                    g.tex_coord2f(-1.0, 2.0);
+                    g.vertex2f(0.0, 1.0);
+                    g.end();
+                }
             };
             // Control: a wrap mode that differs outside [0, 1] (CLAMP and CLAMP_TO_EDGE agree
             // under NEAREST, so both are checked against CLAMP_TO_BORDER).
@@ -245,39 +261,41 @@ fn every_env_mode_and_base_format() {
             if mode == gl::DECAL && !matches!(internal, gl::RGB | gl::RGBA) {
                 continue; // undefined in GL
             }
-            let scene = move |mode: u32| move |g: &mut dyn Gl| {
-                g.clear_color(0.3, 0.3, 0.3, 0.5);
-                g.clear(gl::COLOR_BUFFER_BIT);
-                g.matrix_mode(gl::PROJECTION);
-                g.load_identity();
-                g.ortho(0.0, 1.0, 0.0, 1.0, -1.0, 1.0);
-                let t = g.gen_textures(1)[0];
-                g.bind_texture(gl::TEXTURE_2D, t);
-                let (format, data) = format_image(internal);
-                g.pixel_store_i(gl::UNPACK_ALIGNMENT, 1);
-                g.tex_image_2d(gl::TEXTURE_2D, 0, internal as i32, 2, 2, 0, format, gl::UNSIGNED_BYTE, Some(&data));
-                g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
-                g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
-                g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, mode as i32);
-                g.tex_env_fv(gl::TEXTURE_ENV, gl::TEXTURE_ENV_COLOR, &[0.2, 0.9, 0.4, 0.7]);
-                g.enable(gl::TEXTURE_2D);
-                // Blend so the result's alpha shows in the image.
-                g.enable(gl::BLEND);
-                g.blend_func(gl::SRC_ALPHA, gl::ONE_MINUS_SRC_ALPHA);
-                g.begin(gl::QUADS);
-                g.color4f(1.0, 0.5, 0.0, 1.0);
-                g.tex_coord2f(0.0, 0.0);
-                g.vertex2f(0.0, 0.0);
-                g.color4f(0.0, 0.5, 1.0, 0.6);
-                g.tex_coord2f(1.0, 0.0);
-                g.vertex2f(1.0, 0.0);
-                g.color4f(0.5, 1.0, 0.5, 0.3);
-                g.tex_coord2f(1.0, 1.0);
-                g.vertex2f(1.0, 1.0);
-                g.color4f(1.0, 1.0, 1.0, 0.9);
-                g.tex_coord2f(0.0, 1.0);
-                g.vertex2f(0.0, 1.0);
-                g.end();
+            let scene = move |mode: u32| {
+                move |g: &mut dyn Gl| {
+                    g.clear_color(0.3, 0.3, 0.3, 0.5);
+                    g.clear(gl::COLOR_BUFFER_BIT);
+                    g.matrix_mode(gl::PROJECTION);
+                    g.load_identity();
+                    g.ortho(0.0, 1.0, 0.0, 1.0, -1.0, 1.0);
+                    let t = g.gen_textures(1)[0];
+                    g.bind_texture(gl::TEXTURE_2D, t);
+                    let (format, data) = format_image(internal);
+                    g.pixel_store_i(gl::UNPACK_ALIGNMENT, 1);
+                    g.tex_image_2d(gl::TEXTURE_2D, 0, internal as i32, 2, 2, 0, format, gl::UNSIGNED_BYTE, Some(&data));
+                    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+                    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
+                    g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, mode as i32);
+                    g.tex_env_fv(gl::TEXTURE_ENV, gl::TEXTURE_ENV_COLOR, &[0.2, 0.9, 0.4, 0.7]);
+                    g.enable(gl::TEXTURE_2D);
+                    // Blend so the result's alpha shows in the image.
+                    g.enable(gl::BLEND);
+                    g.blend_func(gl::SRC_ALPHA, gl::ONE_MINUS_SRC_ALPHA);
+                    g.begin(gl::QUADS);
+                    g.color4f(1.0, 0.5, 0.0, 1.0);
+                    g.tex_coord2f(0.0, 0.0);
+                    g.vertex2f(0.0, 0.0);
+                    g.color4f(0.0, 0.5, 1.0, 0.6);
+                    g.tex_coord2f(1.0, 0.0);
+                    g.vertex2f(1.0, 0.0);
+                    g.color4f(0.5, 1.0, 0.5, 0.3);
+                    g.tex_coord2f(1.0, 1.0);
+                    g.vertex2f(1.0, 1.0);
+                    g.color4f(1.0, 1.0, 1.0, 0.9);
+                    g.tex_coord2f(0.0, 1.0);
+                    g.vertex2f(0.0, 1.0);
+                    g.end();
+                }
             };
             // Control: another env mode (DECAL on RGB equals REPLACE, so both use MODULATE).
             let other = if matches!(mode, gl::REPLACE | gl::DECAL) { gl::MODULATE } else { gl::REPLACE };
@@ -289,20 +307,22 @@ fn every_env_mode_and_base_format() {
 #[test]
 fn incomplete_texture_disables_the_unit() {
     // `complete`: the control sets MIN_FILTER NEAREST, which makes the one level complete.
-    let scene = |complete: bool| move |g: &mut dyn Gl| {
-        clear(g);
-        perspective(g);
-        let t = g.gen_textures(1)[0];
-        g.bind_texture(gl::TEXTURE_2D, t);
-        let data = checker(8, 2, [255, 0, 0, 255], [0, 0, 255, 255]);
-        // Only level 0 with the default NEAREST_MIPMAP_LINEAR filter: incomplete.
-        g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 8, 8, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&data));
-        if complete {
-            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+    let scene = |complete: bool| {
+        move |g: &mut dyn Gl| {
+            clear(g);
+            perspective(g);
+            let t = g.gen_textures(1)[0];
+            g.bind_texture(gl::TEXTURE_2D, t);
+            let data = checker(8, 2, [255, 0, 0, 255], [0, 0, 255, 255]);
+            // Only level 0 with the default NEAREST_MIPMAP_LINEAR filter: incomplete.
+            g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 8, 8, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&data));
+            if complete {
+                g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+            }
+            g.enable(gl::TEXTURE_2D);
+            g.color3f(0.0, 1.0, 0.0);
+            ground(g);
         }
-        g.enable(gl::TEXTURE_2D);
-        g.color3f(0.0, 1.0, 0.0);
-        ground(g);
     };
     let (ours, _) = judge("incomplete", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
     assert_color("untextured green", probe(&ours, W / 2, 10), [0, 255, 0, 255], 1);
@@ -313,18 +333,20 @@ fn base_max_level_and_lod_clamps() {
     let cases: [(i32, i32, f32, f32); 4] =
         [(2, 1000, -1000.0, 1000.0), (0, 2, -1000.0, 1000.0), (0, 1000, 2.0, 1000.0), (0, 1000, -1000.0, 1.5)];
     for (base, max, min_lod, max_lod) in cases {
-        let scene = move |base: i32, max: i32, min_lod: f32, max_lod: f32| move |g: &mut dyn Gl| {
-            clear(g);
-            perspective(g);
-            mip_texture(g);
-            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR_MIPMAP_LINEAR as i32);
-            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_BASE_LEVEL, base);
-            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAX_LEVEL, max);
-            g.tex_parameter_f(gl::TEXTURE_2D, gl::TEXTURE_MIN_LOD, min_lod);
-            g.tex_parameter_f(gl::TEXTURE_2D, gl::TEXTURE_MAX_LOD, max_lod);
-            g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
-            g.enable(gl::TEXTURE_2D);
-            ground(g);
+        let scene = move |base: i32, max: i32, min_lod: f32, max_lod: f32| {
+            move |g: &mut dyn Gl| {
+                clear(g);
+                perspective(g);
+                mip_texture(g);
+                g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR_MIPMAP_LINEAR as i32);
+                g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_BASE_LEVEL, base);
+                g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAX_LEVEL, max);
+                g.tex_parameter_f(gl::TEXTURE_2D, gl::TEXTURE_MIN_LOD, min_lod);
+                g.tex_parameter_f(gl::TEXTURE_2D, gl::TEXTURE_MAX_LOD, max_lod);
+                g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+                g.enable(gl::TEXTURE_2D);
+                ground(g);
+            }
         };
         // Control: the same texture without any clamp (the defaults).
         judge(
@@ -352,26 +374,28 @@ fn image_100x60() -> Vec<u8> {
 fn glu_build_2d_mipmaps_matches_real_glu() {
     // `min`: the minification filter; the control samples level 0 only (NEAREST), so the
     // GLU-built levels must show in the distance.
-    let scene = |min: u32| move |g: &mut dyn Gl| {
-        clear(g);
-        perspective(g);
-        let t = g.gen_textures(1)[0];
-        g.bind_texture(gl::TEXTURE_2D, t);
-        g.pixel_store_i(gl::UNPACK_ALIGNMENT, 1);
-        let r = g.glu_build_2d_mipmaps(
-            gl::TEXTURE_2D,
-            gl::RGB as i32,
-            100,
-            60,
-            gl::RGB,
-            gl::UNSIGNED_BYTE,
-            &image_100x60(),
-        );
-        assert_eq!(r, 0);
-        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, min as i32);
-        g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
-        g.enable(gl::TEXTURE_2D);
-        ground(g);
+    let scene = |min: u32| {
+        move |g: &mut dyn Gl| {
+            clear(g);
+            perspective(g);
+            let t = g.gen_textures(1)[0];
+            g.bind_texture(gl::TEXTURE_2D, t);
+            g.pixel_store_i(gl::UNPACK_ALIGNMENT, 1);
+            let r = g.glu_build_2d_mipmaps(
+                gl::TEXTURE_2D,
+                gl::RGB as i32,
+                100,
+                60,
+                gl::RGB,
+                gl::UNSIGNED_BYTE,
+                &image_100x60(),
+            );
+            assert_eq!(r, 0);
+            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, min as i32);
+            g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+            g.enable(gl::TEXTURE_2D);
+            ground(g);
+        }
     };
     judge("glu_build_2d_mipmaps", W, H, Tolerance::DEFAULT, &scene(gl::NEAREST_MIPMAP_NEAREST), &scene(gl::NEAREST));
 }
@@ -380,23 +404,25 @@ fn glu_build_2d_mipmaps_matches_real_glu() {
 fn gpu_mipmap_generation_matches_real_gl() {
     for auto in [false, true] {
         // `min`: the control samples level 0 only (LINEAR), so the generated levels must show.
-        let scene = move |min: u32| move |g: &mut dyn Gl| {
-            clear(g);
-            perspective(g);
-            let t = g.gen_textures(1)[0];
-            g.bind_texture(gl::TEXTURE_2D, t);
-            if auto {
-                g.tex_parameter_i(gl::TEXTURE_2D, gl::GENERATE_MIPMAP, 1);
+        let scene = move |min: u32| {
+            move |g: &mut dyn Gl| {
+                clear(g);
+                perspective(g);
+                let t = g.gen_textures(1)[0];
+                g.bind_texture(gl::TEXTURE_2D, t);
+                if auto {
+                    g.tex_parameter_i(gl::TEXTURE_2D, gl::GENERATE_MIPMAP, 1);
+                }
+                let data = checker(64, 4, [255, 200, 0, 255], [0, 60, 255, 255]);
+                g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 64, 64, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&data));
+                if !auto {
+                    g.generate_mipmap(gl::TEXTURE_2D);
+                }
+                g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, min as i32);
+                g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+                g.enable(gl::TEXTURE_2D);
+                ground(g);
             }
-            let data = checker(64, 4, [255, 200, 0, 255], [0, 60, 255, 255]);
-            g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 64, 64, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&data));
-            if !auto {
-                g.generate_mipmap(gl::TEXTURE_2D);
-            }
-            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, min as i32);
-            g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
-            g.enable(gl::TEXTURE_2D);
-            ground(g);
         };
         judge(
             &format!("genmipmap_auto{auto}"),
@@ -413,39 +439,51 @@ fn gpu_mipmap_generation_matches_real_gl() {
 fn two_and_four_units_combined() {
     for units in [2u32, 4] {
         // `last_on`: the control disables the last unit, which must then show.
-        let scene = move |last_on: bool| move |g: &mut dyn Gl| {
-            clear(g);
-            g.matrix_mode(gl::PROJECTION);
-            g.load_identity();
-            g.ortho(0.0, 1.0, 0.0, 1.0, -1.0, 1.0);
-            let colors = [[255, 0, 0, 255], [0, 255, 0, 255], [0, 0, 255, 255], [255, 255, 255, 255]];
-            let envs = [gl::REPLACE, gl::MODULATE, gl::ADD, gl::MODULATE];
-            for u in 0..units {
-                g.active_texture(gl::TEXTURE0 + u);
-                let t = g.gen_textures(1)[0];
-                g.bind_texture(gl::TEXTURE_2D, t);
-                let data = checker(8, 1 + u, colors[u as usize], [128, 128, 128, 255]);
-                g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 8, 8, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&data));
-                g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
-                g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
-                g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, envs[u as usize] as i32);
-                if last_on || u + 1 < units {
-                    g.enable(gl::TEXTURE_2D);
-                }
-                g.matrix_mode(gl::TEXTURE);
+        let scene = move |last_on: bool| {
+            move |g: &mut dyn Gl| {
+                clear(g);
+                g.matrix_mode(gl::PROJECTION);
                 g.load_identity();
-                g.rotate_f(15.0 * u as f32, 0.0, 0.0, 1.0);
-                g.matrix_mode(gl::MODELVIEW);
-            }
-            g.begin(gl::QUADS);
-            let corners = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)];
-            for (x, y) in corners {
+                g.ortho(0.0, 1.0, 0.0, 1.0, -1.0, 1.0);
+                let colors = [[255, 0, 0, 255], [0, 255, 0, 255], [0, 0, 255, 255], [255, 255, 255, 255]];
+                let envs = [gl::REPLACE, gl::MODULATE, gl::ADD, gl::MODULATE];
                 for u in 0..units {
-                    g.multi_tex_coord4f(gl::TEXTURE0 + u, x * (1.0 + u as f32 * 0.5), y, 0.0, 1.0);
+                    g.active_texture(gl::TEXTURE0 + u);
+                    let t = g.gen_textures(1)[0];
+                    g.bind_texture(gl::TEXTURE_2D, t);
+                    let data = checker(8, 1 + u, colors[u as usize], [128, 128, 128, 255]);
+                    g.tex_image_2d(
+                        gl::TEXTURE_2D,
+                        0,
+                        gl::RGBA as i32,
+                        8,
+                        8,
+                        0,
+                        gl::RGBA,
+                        gl::UNSIGNED_BYTE,
+                        Some(&data),
+                    );
+                    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+                    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
+                    g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, envs[u as usize] as i32);
+                    if last_on || u + 1 < units {
+                        g.enable(gl::TEXTURE_2D);
+                    }
+                    g.matrix_mode(gl::TEXTURE);
+                    g.load_identity();
+                    g.rotate_f(15.0 * u as f32, 0.0, 0.0, 1.0);
+                    g.matrix_mode(gl::MODELVIEW);
                 }
-                g.vertex2f(x, y);
+                g.begin(gl::QUADS);
+                let corners = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)];
+                for (x, y) in corners {
+                    for u in 0..units {
+                        g.multi_tex_coord4f(gl::TEXTURE0 + u, x * (1.0 + u as f32 * 0.5), y, 0.0, 1.0);
+                    }
+                    g.vertex2f(x, y);
+                }
+                g.end();
             }
-            g.end();
         };
         judge(&format!("multitex_{units}"), W, H, Tolerance::DEFAULT, &scene(true), &scene(false));
     }
@@ -539,51 +577,53 @@ fn gpu_mipmap_generation_equals_a_cpu_box_filter() {
 #[test]
 fn seamless_cube_map_sampling_matches_real_gl() {
     for seamless in [false, true] {
-        let scene = move |seamless: bool| move |g: &mut dyn Gl| {
-            g.clear(gl::COLOR_BUFFER_BIT);
-            g.matrix_mode(gl::PROJECTION);
-            g.load_identity();
-            g.ortho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0);
-            let t = g.gen_textures(1)[0];
-            g.bind_texture(gl::TEXTURE_CUBE_MAP, t);
-            let colors = [
-                [255u8, 0, 0, 255],
-                [0, 255, 0, 255],
-                [0, 0, 255, 255],
-                [255, 255, 0, 255],
-                [255, 0, 255, 255],
-                [0, 255, 255, 255],
-            ];
-            for (f, c) in colors.iter().enumerate() {
-                let v: Vec<u8> = (0..4 * 4).flat_map(|_| *c).collect();
-                g.tex_image_2d(
-                    gl::TEXTURE_CUBE_MAP_POSITIVE_X + f as u32,
-                    0,
-                    gl::RGBA as i32,
-                    4,
-                    4,
-                    0,
-                    gl::RGBA,
-                    gl::UNSIGNED_BYTE,
-                    Some(&v),
-                );
+        let scene = move |seamless: bool| {
+            move |g: &mut dyn Gl| {
+                g.clear(gl::COLOR_BUFFER_BIT);
+                g.matrix_mode(gl::PROJECTION);
+                g.load_identity();
+                g.ortho(-1.0, 1.0, -1.0, 1.0, -1.0, 1.0);
+                let t = g.gen_textures(1)[0];
+                g.bind_texture(gl::TEXTURE_CUBE_MAP, t);
+                let colors = [
+                    [255u8, 0, 0, 255],
+                    [0, 255, 0, 255],
+                    [0, 0, 255, 255],
+                    [255, 255, 0, 255],
+                    [255, 0, 255, 255],
+                    [0, 255, 255, 255],
+                ];
+                for (f, c) in colors.iter().enumerate() {
+                    let v: Vec<u8> = (0..4 * 4).flat_map(|_| *c).collect();
+                    g.tex_image_2d(
+                        gl::TEXTURE_CUBE_MAP_POSITIVE_X + f as u32,
+                        0,
+                        gl::RGBA as i32,
+                        4,
+                        4,
+                        0,
+                        gl::RGBA,
+                        gl::UNSIGNED_BYTE,
+                        Some(&v),
+                    );
+                }
+                g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32);
+                g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
+                g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_S, gl::CLAMP_TO_EDGE as i32);
+                g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_T, gl::CLAMP_TO_EDGE as i32);
+                if seamless {
+                    g.enable(gl::TEXTURE_CUBE_MAP_SEAMLESS);
+                }
+                g.enable(gl::TEXTURE_CUBE_MAP);
+                g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+                // Directions sweeping across the +X/+Z edge and the +X/+Y edge.
+                g.begin(gl::QUADS);
+                for (x, y) in [(-1.0f32, -1.0f32), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+                    g.tex_coord3f(1.0, y * 1.3, -x * 1.3);
+                    g.vertex2f(x, y);
+                }
+                g.end();
             }
-            g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32);
-            g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
-            g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_S, gl::CLAMP_TO_EDGE as i32);
-            g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_WRAP_T, gl::CLAMP_TO_EDGE as i32);
-            if seamless {
-                g.enable(gl::TEXTURE_CUBE_MAP_SEAMLESS);
-            }
-            g.enable(gl::TEXTURE_CUBE_MAP);
-            g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
-            // Directions sweeping across the +X/+Z edge and the +X/+Y edge.
-            g.begin(gl::QUADS);
-            for (x, y) in [(-1.0f32, -1.0f32), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
-                g.tex_coord3f(1.0, y * 1.3, -x * 1.3);
-                g.vertex2f(x, y);
-            }
-            g.end();
         };
         // Control: the other TEXTURE_CUBE_MAP_SEAMLESS setting.
         judge(&format!("cube_seamless_{seamless}"), 64, 64, Tolerance::DEFAULT, &scene(seamless), &scene(!seamless));
