@@ -154,11 +154,11 @@ fn deleting_bound_framebuffers_and_renderbuffers_is_safe() {
     clear(&mut ctx);
     window_quad(&mut ctx, 0.0, 0.0, 32.0, 32.0);
     ctx.delete_renderbuffers(&[rbs[1]]);
-    // Drawing into the now colourless FBO draws nothing, safely. (Real GL also reports
-    // INVALID_FRAMEBUFFER_OPERATION for it; ffvk does not yet, so either is accepted.)
+    // Drawing into the now colourless FBO draws nothing, safely, and raises what real GL
+    // raises (drawing_into_a_colourless_fbo_raises_what_real_gl_raises runs it on both).
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
     window_quad(&mut ctx, 0.0, 0.0, 32.0, 32.0);
-    let e = ctx.get_error();
-    assert!(e == gl::NO_ERROR || e == gl::INVALID_FRAMEBUFFER_OPERATION, "{e:#x}");
+    assert_eq!(ctx.get_error(), gl::INVALID_FRAMEBUFFER_OPERATION);
     // Deleting the bound FBO reverts to the default framebuffer (GL).
     ctx.delete_framebuffers(&[fbos[1]]);
     assert!(!ctx.is_framebuffer(fbos[1]));
@@ -184,6 +184,48 @@ fn deleting_bound_framebuffers_and_renderbuffers_is_safe() {
     ctx.finish();
     assert_eq!(ctx.backend().live_textures(), 0, "textures and renderbuffers all freed");
     teardown(ctx, &log);
+}
+
+/// An FBO whose only (colour) renderbuffer is deleted while it is bound: GL detaches the
+/// renderbuffer from the bound framebuffer (GL 3.0 §4.4.2, EXT_framebuffer_object), which
+/// leaves it incomplete (no attachment), so drawing raises INVALID_FRAMEBUFFER_OPERATION.
+/// Returns (status after the delete, the error of a draw).
+fn colourless_fbo_draw(g: &mut dyn Gl) -> (u32, u32) {
+    let fbo = g.gen_framebuffers(1)[0];
+    let rb = g.gen_renderbuffers(1)[0];
+    g.bind_framebuffer(gl::FRAMEBUFFER, fbo);
+    g.bind_renderbuffer(gl::RENDERBUFFER, rb);
+    g.renderbuffer_storage(gl::RENDERBUFFER, gl::RGBA8, 32, 32);
+    g.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, rb);
+    assert_eq!(g.check_framebuffer_status(gl::FRAMEBUFFER), gl::FRAMEBUFFER_COMPLETE);
+    ortho_window(g, 32, 32);
+    g.color3f(1.0, 1.0, 0.0);
+    window_quad(g, 0.0, 0.0, 32.0, 32.0);
+    g.delete_renderbuffers(&[rb]);
+    assert_eq!(g.get_error(), gl::NO_ERROR);
+    let status = g.check_framebuffer_status(gl::FRAMEBUFFER);
+    window_quad(g, 0.0, 0.0, 32.0, 32.0);
+    let e = g.get_error();
+    g.bind_framebuffer(gl::FRAMEBUFFER, 0);
+    g.delete_framebuffers(&[fbo]);
+    (status, e)
+}
+
+#[test]
+fn drawing_into_a_colourless_fbo_raises_what_real_gl_raises() {
+    let mut r = ref_gl(W, H);
+    let theirs = colourless_fbo_draw(&mut r);
+    drop(r);
+    assert_eq!(
+        theirs,
+        (gl::FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT, gl::INVALID_FRAMEBUFFER_OPERATION),
+        "real GL's answer changed"
+    );
+    let (mut ctx, log) = context();
+    let ours = colourless_fbo_draw(&mut ctx);
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    teardown(ctx, &log);
+    assert_eq!(ours, theirs, "ffvk (status, draw error) vs real GL");
 }
 
 #[test]
@@ -240,10 +282,10 @@ fn two_contexts_interleaved_in_one_thread_are_independent_and_clean() {
         }
         let ia = ffvk::snapshot(&mut a, W, H).expect("snapshot");
         let ib = ffvk::snapshot(&mut b, W, H).expect("snapshot");
-        let want_a = if frame >= 1 { [255, 128, 0, 255] } else { [255, 0, 0, 255] };
-        if frame != 1 {
-            assert_color(&format!("A frame {frame}"), probe(&ia, 10, 10), want_a, 0);
-        }
+        // Frame 1 drew with the red texture before replacing it; the orange one shows from
+        // frame 2 on.
+        let want_a = if frame >= 2 { [255, 128, 0, 255] } else { [255, 0, 0, 255] };
+        assert_color(&format!("A frame {frame}"), probe(&ia, 10, 10), want_a, 0);
         assert_color(&format!("A frame {frame} right"), probe(&ia, 50, 32), [255, 255, 255, 255], 0);
         assert_color(&format!("B frame {frame}"), probe(&ib, 10, 10), [0, 0, 255, 255], 0);
         assert_color(&format!("B frame {frame} triangle"), probe(&ib, 60, 10), [0, 255, 0, 255], 0);
