@@ -156,3 +156,74 @@ fn first_scene_matches_real_gl() {
     // Background untouched in a corner.
     assert_color("clear colour", probe(&ours, 1, 1), [26, 51, 77, 255], 1);
 }
+
+/// The panic message of `f`, which must panic.
+fn panic_text(f: impl FnOnce() + std::panic::UnwindSafe) -> String {
+    let e = std::panic::catch_unwind(f).expect_err("judge() accepted a scene it must reject");
+    e.downcast_ref::<String>().cloned().or_else(|| e.downcast_ref::<&str>().map(|s| s.to_string())).unwrap_or_default()
+}
+
+/// A small scene: a quad in `rgb` over a dark clear.
+fn quad_scene(g: &mut dyn Gl, rgb: [f32; 3]) {
+    g.clear_color(0.1, 0.1, 0.1, 1.0);
+    g.clear(gl::COLOR_BUFFER_BIT);
+    g.color3f(rgb[0], rgb[1], rgb[2]);
+    g.begin(gl::QUADS);
+    for (x, y) in [(-0.5f32, -0.5f32), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)] {
+        g.vertex2f(x, y);
+    }
+    g.end();
+}
+
+/// judge() proves it can fail: a control that does not change the image, a scene that
+/// draws nothing, and a scene that raises a GL error are each rejected.
+#[test]
+fn judge_rejects_weak_controls_empty_scenes_and_gl_errors() {
+    let red = |g: &mut dyn Gl| quad_scene(g, [1.0, 0.0, 0.0]);
+    let nearly_red = |g: &mut dyn Gl| quad_scene(g, [1.0, 0.01, 0.0]);
+    let green = |g: &mut dyn Gl| quad_scene(g, [0.0, 1.0, 0.0]);
+    let t = Tolerance::DEFAULT;
+    let msg = panic_text(|| {
+        judge("harness_weak_control", 32, 32, t, &red, &nearly_red);
+    });
+    assert!(msg.contains("negative control"), "{msg}");
+    let only_clear = |g: &mut dyn Gl| {
+        g.clear_color(0.1, 0.1, 0.1, 1.0);
+        g.clear(gl::COLOR_BUFFER_BIT);
+    };
+    let msg = panic_text(|| {
+        judge("harness_clear_only", 32, 32, t, &only_clear, &green);
+    });
+    assert!(msg.contains("clear-only"), "{msg}");
+    let with_error = |g: &mut dyn Gl| {
+        quad_scene(g, [1.0, 0.0, 0.0]);
+        g.enable(0x1234);
+    };
+    let msg = panic_text(|| {
+        judge("harness_gl_error", 32, 32, t, &with_error, &green);
+    });
+    assert!(msg.contains("glGetError"), "{msg}");
+    // The same error, when the caller states it, is what the scene must raise.
+    judge_expecting("harness_expected_error", 32, 32, t, gl::INVALID_ENUM, &with_error, &|g| {
+        quad_scene(g, [0.0, 1.0, 0.0]);
+        g.enable(0x1234);
+    });
+    // And a sound scene with a real control passes.
+    judge("harness_sound", 32, 32, t, &red, &green);
+}
+
+#[test]
+fn init_env_pins_the_layer_settings_and_drops_muting_variables() {
+    for v in ["VK_LOADER_LAYERS_DISABLE", "VK_KHRONOS_VALIDATION_DISABLES", "VK_KHRONOS_VALIDATION_MESSAGE_ID_FILTER"] {
+        assert!(muting_variable(v), "{v}");
+    }
+    for v in ["VK_LAYER_SETTINGS_PATH", "VK_ICD_FILENAMES", "XDG_RUNTIME_DIR"] {
+        assert!(!muting_variable(v), "{v}");
+    }
+    init_env();
+    assert_eq!(std::env::var_os("VK_LAYER_SETTINGS_PATH"), Some(layer_settings_path().into_os_string()));
+    assert!(layer_settings_path().is_file());
+    let left: Vec<String> =
+        std::env::vars_os().filter_map(|(k, _)| k.into_string().ok()).filter(|k| muting_variable(k)).collect();
+    assert!(left.is_empty(), "{left:?}");
+}
