@@ -2,7 +2,9 @@
 //! ffvk (under the Khronos validation layer with synchronization validation) and once by
 //! real OpenGL on Mesa llvmpipe ([`ffvk_ref::RefGl`]); the images are compared with a
 //! stated [`Tolerance`], and on failure both images and a diff PNG are written to
-//! `target/ffvk-tests/<scene>/`.
+//! `target/ffvk-tests/<scene>/`. Every [`judge`] call also names a negative control (the
+//! scene with the feature under test switched or changed), rendered on real GL, which
+//! must fall *outside* the tolerance: a scene too weak to tell the feature apart fails.
 //!
 //! Metric: per pixel, the largest channel difference. A scene passes when the share of
 //! pixels whose difference exceeds `max_channel` is at most `max_bad_fraction`, and the

@@ -517,6 +517,7 @@ fn layered_capture_builds_the_same_cube_map_as_the_copy_path() {
     ctx.bind_texture(gl::TEXTURE_CUBE_MAP, tex);
     mirror_pass(&mut ctx, W, H, 0.0);
     let layered = ffvk::snapshot(&mut ctx, W, H).expect("snapshot");
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
     let stats = ctx.backend().stats();
     teardown(ctx, &log);
     // The reference: the slides' copy path of the same scene on real GL.
@@ -792,13 +793,14 @@ fn the_slides_copies_are_elided_into_render_to_face() {
     let (mut ctx, log) = validated_context(W, H);
     dynamic_cube_scene(&mut ctx, 64);
     let img = ffvk::snapshot(&mut ctx, W, H).expect("snapshot");
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
     let stats = ctx.backend().stats();
     teardown(ctx, &log);
     assert_eq!(stats.elided_copies, 6, "all six glCopyTexImage2D calls render straight into the faces: {stats:?}");
     // And the image is still the reference one.
     let reference = render_ref(W, H, &|g| dynamic_cube_scene(g, 64));
     let (c, _) = compare(&img, &reference, &Tolerance::DEFAULT);
-    assert!(c.bad_fraction <= 0.005 && c.mean <= 1.0, "{c:?}");
+    assert!(within(&c, &Tolerance::DEFAULT), "{c:?}");
 }
 
 #[test]
