@@ -47,6 +47,9 @@ impl Parser {
         }
         let tag_at = self.stream.loc();
         let tag = self.stream.byte("value type")?;
+        // Every value costs its slot, even a one-byte NULL: without this an
+        // array of a billion NULLs (a few KB compressed) would be accepted.
+        self.charge_call(std::mem::size_of::<Value>() as u64)?;
         Ok(match tag {
             TYPE_NULL => Value::Null,
             TYPE_FALSE => Value::Bool(false),
@@ -55,8 +58,8 @@ impl Parser {
             TYPE_UINT => Value::UInt(self.stream.uint("unsigned integer")?),
             TYPE_FLOAT => Value::Float(self.stream.f32("float")?),
             TYPE_DOUBLE => Value::Double(self.stream.f64("double")?),
-            TYPE_STRING => Value::String(self.stream.string(self.limits.max_blob_size, "string")?),
-            TYPE_BLOB => Value::Blob(self.stream.string(self.limits.max_blob_size, "blob")?),
+            TYPE_STRING => Value::String(self.call_bytes("string")?),
+            TYPE_BLOB => Value::Blob(self.call_bytes("blob")?),
             TYPE_ENUM => {
                 if self.version >= 3 {
                     let sig = self.enum_sig()?;
@@ -104,6 +107,7 @@ impl Parser {
                 if len > limit {
                     return Err(self.stream.too_large("wide string", len, limit));
                 }
+                self.charge_call(len * 4)?;
                 let mut units = Vec::with_capacity(capped_capacity(len));
                 for _ in 0..len {
                     // wchar_t is 32 bits on the platforms apitrace traces with

@@ -24,8 +24,11 @@
 //! ```
 //!
 //! Input is untrusted: lengths are checked against [`Limits`] and against
-//! the data actually present before anything is allocated, nesting depth is
-//! bounded, and every failure is an [`Error`] naming the call and offset.
+//! the data actually present before anything is allocated, the memory a call
+//! and the signature tables take is budgeted as they decode, argument indices
+//! are checked against the signature, calls that never leave are handed out
+//! instead of piling up, nesting depth is bounded, and every failure is an
+//! [`Error`] naming the call and offset.
 
 #![warn(missing_docs)]
 
@@ -58,14 +61,39 @@ pub struct Limits {
     pub max_chunk_size: u64,
     /// Largest string, blob or wide string, in bytes (or code units).
     pub max_blob_size: u64,
-    /// Largest argument count / argument index / struct member count.
+    /// Largest argument count of a function signature, or member count of a
+    /// structure signature (an argument index must be below its signature's
+    /// argument count).
     pub max_args: u32,
     /// Deepest nesting of arrays, structures and reprs.
     pub max_depth: u32,
+    /// Most memory one decoded call may take (its values, strings and blobs,
+    /// counted as decoded), so a small compressed trace cannot expand into an
+    /// unbounded call.
+    pub max_call_bytes: u64,
+    /// Most memory the signature tables, interned backtrace frames and
+    /// header properties may take together (they live as long as the reader).
+    pub max_signature_bytes: u64,
+    /// Most calls waiting for their leave event at once.  apitrace leaves
+    /// every call it enters except the one a crash interrupts, so only a few
+    /// threads' calls are ever open; when more are, the oldest is handed out
+    /// as [`CallFlags::INCOMPLETE`] (with a log warning) instead of being
+    /// kept to the end of the trace.
+    pub max_pending_calls: u32,
 }
 
 impl Default for Limits {
     fn default() -> Self {
-        Limits { max_chunk_size: 64 << 20, max_blob_size: 256 << 20, max_args: 1 << 16, max_depth: 64 }
+        Limits {
+            max_chunk_size: 64 << 20,
+            max_blob_size: 256 << 20,
+            // GL's widest entry points take about a dozen arguments.
+            max_args: 1024,
+            max_depth: 64,
+            // One blob at the limit plus room for the rest of the call.
+            max_call_bytes: 320 << 20,
+            max_signature_bytes: 64 << 20,
+            max_pending_calls: 64,
+        }
     }
 }

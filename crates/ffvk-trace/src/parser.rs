@@ -22,7 +22,14 @@ pub(crate) struct Parser {
     pub(crate) structs: HashMap<u64, Arc<StructSig>>,
     /// Backtrace frames, which are interned like signatures.
     pub(crate) frames: HashMap<u64, Arc<StackFrame>>,
+    /// Bytes the call being decoded may still take ([`Limits::max_call_bytes`]).
+    pub(crate) call_budget: u64,
+    /// Bytes the signature tables may still take ([`Limits::max_signature_bytes`]).
+    pub(crate) sig_budget: u64,
 }
+
+/// Bookkeeping cost of one interned table entry (map slot, `Arc` header).
+pub(crate) const ENTRY_COST: u64 = 64;
 
 impl Parser {
     pub(crate) fn new(stream: Stream, limits: Limits) -> Self {
@@ -35,13 +42,70 @@ impl Parser {
             bitmasks: HashMap::new(),
             structs: HashMap::new(),
             frames: HashMap::new(),
+            call_budget: limits.max_call_bytes,
+            sig_budget: limits.max_signature_bytes,
         }
     }
 
+    /// Counts `n` bytes against the current call's memory budget.
+    pub(crate) fn charge_call(&mut self, n: u64) -> crate::Result<()> {
+        match self.call_budget.checked_sub(n) {
+            Some(left) => {
+                self.call_budget = left;
+                Ok(())
+            }
+            None => {
+                let limit = self.limits.max_call_bytes;
+                Err(self.stream.too_large("decoded call", limit - self.call_budget + n.min(u64::MAX - limit), limit))
+            }
+        }
+    }
+
+    /// Counts `n` bytes against the signature tables' memory budget.
+    pub(crate) fn charge_sig(&mut self, n: u64) -> crate::Result<()> {
+        match self.sig_budget.checked_sub(n) {
+            Some(left) => {
+                self.sig_budget = left;
+                Ok(())
+            }
+            None => {
+                let limit = self.limits.max_signature_bytes;
+                Err(self.stream.too_large("signature tables", limit - self.sig_budget + n.min(u64::MAX - limit), limit))
+            }
+        }
+    }
+
+    /// A length-prefixed byte string owned by the current call: its length
+    /// is checked against the blob limit and the call's budget before any
+    /// byte is read.
+    pub(crate) fn call_bytes(&mut self, what: &'static str) -> crate::Result<Vec<u8>> {
+        let len = self.stream.uint(what)?;
+        let limit = self.limits.max_blob_size;
+        if len > limit {
+            return Err(self.stream.too_large(what, len, limit));
+        }
+        self.charge_call(len)?;
+        self.stream.bytes(len, limit, what)
+    }
+
     /// A length-prefixed string decoded lossily: names are ASCII in practice.
+    /// Names are interned in the signature tables, so they count against
+    /// the signature budget.
     pub(crate) fn name(&mut self, what: &'static str) -> crate::Result<Arc<str>> {
-        let bytes = self.stream.string(self.limits.max_blob_size, what)?;
+        let bytes = self.sig_bytes(what)?;
         Ok(Arc::from(String::from_utf8_lossy(&bytes)))
+    }
+
+    /// A length-prefixed byte string that lives as long as the reader
+    /// (names, header properties), charged to the signature budget.
+    pub(crate) fn sig_bytes(&mut self, what: &'static str) -> crate::Result<Vec<u8>> {
+        let len = self.stream.uint(what)?;
+        let limit = self.limits.max_blob_size;
+        if len > limit {
+            return Err(self.stream.too_large(what, len, limit));
+        }
+        self.charge_sig(len.saturating_add(ENTRY_COST))?;
+        self.stream.bytes(len, limit, what)
     }
 }
 

@@ -1,6 +1,6 @@
 //! Header and event decoding, pairing enter and leave events into calls.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, VecDeque};
 use std::fs::File;
 use std::io::{BufReader, Read};
 use std::path::Path;
@@ -46,15 +46,24 @@ enum State {
 /// Iterating yields one [`Call`] per leave event (in leave order, which for
 /// multi-threaded traces may differ from call-number order).  Calls whose
 /// leave event never arrives are yielded, flagged
-/// [`CallFlags::INCOMPLETE`], when the stream ends.  If the stream is
-/// truncated or corrupt, those pending calls are yielded first and the error
-/// last; the iterator then ends.
+/// [`CallFlags::INCOMPLETE`], when the stream ends, or earlier, oldest
+/// first, once more than [`Limits::max_pending_calls`] are open.  If the
+/// stream is truncated or corrupt, the pending calls are yielded first and
+/// the error last; the iterator then ends.
 pub struct TraceReader {
     parser: Parser,
     semantic_version: u32,
     properties: Vec<(String, String)>,
-    /// Entered calls waiting for their leave event, by call number.
-    pending: BTreeMap<u32, Call>,
+    /// Entered calls waiting for their leave event, by call number, with
+    /// the bytes each has taken of its budget.
+    pending: BTreeMap<u32, (Call, u64)>,
+    /// Calls ready to be handed out before the next event is decoded
+    /// (pending calls flushed as incomplete).
+    ready: VecDeque<Call>,
+    /// Bytes the pending calls take together.
+    pending_bytes: u64,
+    /// Number of calls handed out incomplete before the end of the trace.
+    flushed: u64,
     next_call_no: u32,
     state: State,
     /// Stand-in signature for leave events of unknown calls.
@@ -105,11 +114,11 @@ impl TraceReader {
             semantic_version =
                 u32::try_from(semantic).ok().filter(|s| *s <= version32).ok_or_else(|| unknown(Some(semantic)))?;
             loop {
-                let name = parser.stream.string(parser.limits.max_blob_size, "property name")?;
+                let name = parser.sig_bytes("property name")?;
                 if name.is_empty() {
                     break;
                 }
-                let value = parser.stream.string(parser.limits.max_blob_size, "property value")?;
+                let value = parser.sig_bytes("property value")?;
                 properties
                     .push((String::from_utf8_lossy(&name).into_owned(), String::from_utf8_lossy(&value).into_owned()));
             }
@@ -120,6 +129,9 @@ impl TraceReader {
             semantic_version,
             properties,
             pending: BTreeMap::new(),
+            ready: VecDeque::new(),
+            pending_bytes: 0,
+            flushed: 0,
             next_call_no: 0,
             state: State::Events,
             unknown_sig: Arc::new(FunctionSig { id: u64::MAX, name: Arc::from("<unknown>"), arg_names: Vec::new() }),
@@ -157,14 +169,24 @@ impl TraceReader {
         self.parser.stream.offset()
     }
 
+    /// Number of calls handed out as incomplete before the end of the trace
+    /// because too many calls were waiting for their leave event.
+    pub fn flushed_incomplete(&self) -> u64 {
+        self.flushed
+    }
+
     /// The next complete (or, at the end, incomplete) call; `Ok(None)` at
     /// the end of the trace.  After an error, returns `Ok(None)`.
     pub fn next_call(&mut self) -> Result<Option<Call>> {
         loop {
+            if let Some(call) = self.ready.pop_front() {
+                return Ok(Some(call));
+            }
             match &mut self.state {
                 State::Done => return Ok(None),
                 State::Draining(err) => {
-                    if let Some((_, mut call)) = self.pending.pop_first() {
+                    if let Some((_, (mut call, used))) = self.pending.pop_first() {
+                        self.pending_bytes -= used;
                         call.flags |= CallFlags::INCOMPLETE;
                         return Ok(Some(call));
                     }
@@ -200,31 +222,44 @@ impl TraceReader {
                 self.next_call_no =
                     no.checked_add(1).ok_or_else(|| self.parser.stream.corrupt("more than 2^32 calls"))?;
                 let sig = self.parser.function_sig()?;
+                self.parser.call_budget = self.parser.limits.max_call_bytes;
+                let slots = sig.arg_names.len() as u64 * std::mem::size_of::<Arg>() as u64;
+                self.parser.charge_call(slots + std::mem::size_of::<Call>() as u64)?;
                 let mut call = Call::new(no, thread, sig);
-                self.details(&mut call)?;
-                self.pending.insert(no, call);
+                self.details(&mut call, true)?;
+                let used = self.parser.limits.max_call_bytes - self.parser.call_budget;
+                self.pending.insert(no, (call, used));
+                self.pending_bytes += used;
+                self.flush_pending();
                 Ok(None)
             }
             EVENT_LEAVE => {
                 let no = self.parser.stream.uint32("call number")?;
                 self.parser.stream.call = Some(no);
                 match self.pending.remove(&no) {
-                    Some(mut call) => match self.details(&mut call) {
-                        Ok(()) => Ok(Some(call)),
-                        Err(e) => {
-                            // Keep what the enter event recorded: the call is
-                            // handed out as incomplete before the error.
-                            self.pending.insert(no, call);
-                            Err(e)
+                    Some((mut call, used)) => {
+                        self.pending_bytes -= used;
+                        self.parser.call_budget = self.parser.limits.max_call_bytes.saturating_sub(used);
+                        match self.details(&mut call, true) {
+                            Ok(()) => Ok(Some(call)),
+                            Err(e) => {
+                                // Keep what the enter event recorded: the call is
+                                // handed out as incomplete before the error.
+                                self.pending.insert(no, (call, used));
+                                self.pending_bytes += used;
+                                Err(e)
+                            }
                         }
-                    },
+                    }
                     None => {
                         // apitrace tolerates this too (it happens when a trace
-                        // is cut between an enter and its leave); decode and
-                        // drop the details.
+                        // is cut between an enter and its leave, or after the
+                        // call was flushed as incomplete); decode and drop the
+                        // details.
                         log::warn!("trace: leave event for unknown call {no}");
+                        self.parser.call_budget = self.parser.limits.max_call_bytes;
                         let mut dummy = Call::new(no, 0, self.unknown_sig.clone());
-                        self.details(&mut dummy)?;
+                        self.details(&mut dummy, false)?;
                         Ok(None)
                     }
                 }
@@ -233,8 +268,34 @@ impl TraceReader {
         }
     }
 
-    /// `call_detail*` up to and including the terminator.
-    fn details(&mut self, call: &mut Call) -> Result<()> {
+    /// Hands out the oldest open calls while more than
+    /// [`Limits::max_pending_calls`] wait for their leave event, or while
+    /// they take more than one call's budget together: apitrace only leaves
+    /// a call open when the program died inside it, so a trace with many
+    /// open calls is damaged, and keeping them all would let it hold memory
+    /// to the end.
+    fn flush_pending(&mut self) {
+        let limits = self.parser.limits;
+        while self.pending.len() > limits.max_pending_calls as usize || self.pending_bytes > limits.max_call_bytes {
+            let Some((no, (mut call, used))) = self.pending.pop_first() else { break };
+            self.pending_bytes -= used;
+            if self.flushed == 0 {
+                log::warn!(
+                    "trace: call {no} ({}) still has no leave event with {} calls open; handing it out incomplete",
+                    call.name,
+                    self.pending.len() + 1
+                );
+            }
+            self.flushed += 1;
+            call.flags |= CallFlags::INCOMPLETE;
+            self.ready.push_back(call);
+        }
+    }
+
+    /// `call_detail*` up to and including the terminator.  With `keep`
+    /// false (a leave event of a call not seen) the details are decoded and
+    /// dropped.
+    fn details(&mut self, call: &mut Call, keep: bool) -> Result<()> {
         let p = &mut self.parser;
         loop {
             let at = p.stream.loc();
@@ -242,18 +303,24 @@ impl TraceReader {
                 CALL_END => return Ok(()),
                 CALL_ARG => {
                     let index = p.stream.uint("argument index")?;
-                    let max = u64::from(p.limits.max_args);
-                    if index >= max {
-                        return Err(p.stream.too_large("argument index", index, max));
+                    // apitrace's writer numbers arguments by the signature, so
+                    // an index past it is damage, and storing it would let one
+                    // byte allocate up to `index` argument slots.
+                    if keep && index >= call.args.len() as u64 {
+                        return Err(Error::Corrupt {
+                            at,
+                            what: format!(
+                                "argument index {index} out of range: {} has {} arguments",
+                                call.name,
+                                call.args.len()
+                            ),
+                        });
                     }
                     let value = p.value(0)?;
-                    // index < max_args, a u32.
-                    let index = index as usize;
-                    while call.args.len() <= index {
-                        let i = call.args.len();
-                        call.args.push(Arg { name: Arc::from(format!("arg{i}")), value: None });
+                    if keep {
+                        // Checked against args.len() above.
+                        call.args[index as usize].value = Some(value);
                     }
-                    call.args[index].value = Some(value);
                 }
                 CALL_RET => call.ret = Some(p.value(0)?),
                 // Before version 4 the thread came as a detail; accept it in

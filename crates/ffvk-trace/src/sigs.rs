@@ -14,6 +14,7 @@ impl Parser {
         if let Some(sig) = self.functions.get(&id) {
             return Ok(sig.clone());
         }
+        self.charge_sig(crate::parser::ENTRY_COST)?;
         let name = self.name("function name")?;
         let count = self.stream.uint("argument count")?;
         let max = u64::from(self.limits.max_args);
@@ -35,6 +36,7 @@ impl Parser {
         if let Some(sig) = self.enums.get(&id) {
             return Ok(sig.clone());
         }
+        self.charge_sig(crate::parser::ENTRY_COST)?;
         let count = self.stream.uint("enum value count")?;
         let mut values = Vec::with_capacity(capped_capacity(count));
         for _ in 0..count {
@@ -54,6 +56,7 @@ impl Parser {
         if let Some(sig) = self.enums.get(&id) {
             return Ok(sig.clone());
         }
+        self.charge_sig(crate::parser::ENTRY_COST)?;
         let name = self.name("enum name")?;
         let value = self.typed_sint("enum signature value")?;
         let sig = Arc::new(EnumSig { id, values: vec![(name, value)] });
@@ -67,6 +70,7 @@ impl Parser {
         if let Some(sig) = self.bitmasks.get(&id) {
             return Ok(sig.clone());
         }
+        self.charge_sig(crate::parser::ENTRY_COST)?;
         let count = self.stream.uint("bitmask flag count")?;
         let mut flags = Vec::with_capacity(capped_capacity(count));
         for _ in 0..count {
@@ -85,6 +89,7 @@ impl Parser {
         if let Some(sig) = self.structs.get(&id) {
             return Ok(sig.clone());
         }
+        self.charge_sig(crate::parser::ENTRY_COST)?;
         let name = self.name("struct name")?;
         let count = self.stream.uint("struct member count")?;
         let max = u64::from(self.limits.max_args);
@@ -107,10 +112,13 @@ impl Parser {
         let mut frames = Vec::with_capacity(capped_capacity(count));
         for _ in 0..count {
             let id = self.stream.uint("backtrace frame id")?;
+            // The call holds one pointer per frame; new frames are interned.
+            self.charge_call(std::mem::size_of::<Arc<StackFrame>>() as u64)?;
             if let Some(frame) = self.frames.get(&id) {
                 frames.push(frame.clone());
                 continue;
             }
+            self.charge_sig(crate::parser::ENTRY_COST)?;
             let mut frame = StackFrame::default();
             loop {
                 match self.stream.byte("backtrace frame detail")? {

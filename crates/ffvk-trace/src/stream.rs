@@ -157,15 +157,11 @@ impl Stream {
                 return Err(self.truncated(what));
             }
             let k = (len - out.len()).min(self.buf.len() - self.pos);
+            // A failed allocation is an error, not an abort.
+            out.try_reserve(k).map_err(|_| self.too_large(what, len as u64, limit))?;
             out.extend_from_slice(&self.buf[self.pos..self.pos + k]);
             self.pos += k;
         }
         Ok(out)
-    }
-
-    /// Length-prefixed byte string.
-    pub(crate) fn string(&mut self, limit: u64, what: &'static str) -> Result<Vec<u8>> {
-        let len = self.uint(what)?;
-        self.bytes(len, limit, what)
     }
 }

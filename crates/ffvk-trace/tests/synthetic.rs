@@ -51,7 +51,6 @@ fn rich_stream() -> Vec<u8> {
     s.arg(5).v_double(-2.5);
     s.arg(6).v_bool(true);
     s.arg(7).v_sint(i64::MIN);
-    s.arg(11).v_uint(5); // beyond the signature's names
     s.end();
     s.leave(5).ret().v_sint(-5).end();
     // Leave for a call that never entered: skipped.
@@ -120,14 +119,13 @@ fn rich_trace_decodes() {
     assert_eq!(c.arg(5).and_then(Value::as_f64), Some(-2.5));
     assert_eq!(c.arg(6).and_then(Value::as_bool), Some(true));
     assert_eq!(c.arg(7).and_then(Value::as_i64), Some(i64::MIN));
-    assert_eq!(c.args.len(), 12);
-    assert!(c.arg(8).is_none() && c.arg(10).is_none());
-    assert_eq!(&*c.args[11].name, "arg11");
+    assert_eq!(c.args.len(), 9);
+    assert!(c.arg(8).is_none());
     assert_eq!(c.ret.as_ref().and_then(Value::as_i64), Some(-5));
     assert_eq!(
         c.to_string(),
         "5 misc(s = {x = -7, y = 8}, w = L\"wide\", r = \"human\", p = 0xdeadbeef, n = NULL, \
-         d = -2.5, b = true, i = -9223372036854775808, unused = ?, arg9 = ?, arg10 = ?, arg11 = 5) = -5"
+         d = -2.5, b = true, i = -9223372036854775808, unused = ?) = -5"
     );
 
     let c = &calls[6];
@@ -324,7 +322,79 @@ fn forged_lengths_fail_without_allocating() {
     let mut s = Stream::new(6, &[]);
     s.enter(0, 0, Some(("f", &[]))).arg(1 << 40).v_null().end();
     let (_, err) = read_all(snappy(&s.bytes, 1 << 20));
-    assert!(matches!(err, Some(Error::TooLarge { .. })), "{err:?}");
+    assert!(matches!(err, Some(Error::Corrupt { .. })), "{err:?}");
+}
+
+/// Issue 19 item 3: an argument index is checked against the signature, so
+/// index 65535 of a one-argument function is an error naming the call and
+/// offset, not 65,536 argument slots.
+#[test]
+fn argument_index_beyond_the_signature_is_corrupt() {
+    let mut s = Stream::new(6, &[]);
+    s.enter(0, 0, Some(("glFlush", &[]))).end().leave(0).end();
+    s.enter(0, 1, Some(("glClearDepth", &["depth"]))).arg(0).v_double(1.0);
+    let at = s.bytes.len() as u64;
+    s.arg(65535).v_null().end().leave(1).end();
+    let (calls, err) = read_all(snappy(&s.bytes, 1 << 20));
+    assert_eq!(calls.len(), 1, "call 0 complete; call 1 failed while entering");
+    let err = err.expect("an error");
+    let msg = err.to_string();
+    assert!(msg.contains("argument index 65535 out of range: glClearDepth has 1 arguments"), "{msg}");
+    assert!(matches!(err, Error::Corrupt { at: l, .. } if l.call == Some(1) && l.offset == at), "{msg}");
+}
+
+/// Issue 19 item 3: calls that never see their leave event are handed out
+/// (incomplete, oldest first) once more than `max_pending_calls` are open,
+/// instead of being kept to the end of the trace.
+#[test]
+fn calls_without_leave_events_do_not_pile_up() {
+    let limits = Limits { max_pending_calls: 8, ..Limits::default() };
+    let mut s = Stream::new(6, &[]);
+    s.enter(0, 0, Some(("glVertex2f", &["x", "y"]))).arg(0).v_float(1.0).arg(1).v_float(2.0).end();
+    for _ in 1..10_000 {
+        s.enter(0, 0, None).arg(0).v_float(1.0).arg(1).v_float(2.0).end();
+    }
+    // A late leave for a flushed call is decoded and dropped.
+    s.leave(0).end();
+    let file = snappy(&s.bytes, 1 << 20);
+    let mut reader = TraceReader::from_reader(std::io::Cursor::new(file), None, limits).unwrap();
+    // The first call comes out while most of the trace is still unread.
+    let first = reader.next_call().unwrap().unwrap();
+    assert_eq!(first.no, 0);
+    assert!(first.flags.is_incomplete());
+    assert!(reader.stream_offset() < 1000, "offset {}", reader.stream_offset());
+    let rest: Vec<_> = reader.by_ref().collect::<Result<_, _>>().unwrap();
+    assert_eq!(rest.len(), 9_999);
+    assert!(rest.iter().all(|c| c.flags.is_incomplete()));
+    assert!(rest.windows(2).all(|w| w[0].no < w[1].no), "oldest first");
+    assert_eq!(reader.flushed_incomplete(), 10_000 - 8);
+}
+
+/// Issue 19 item 3: memory is budgeted by what decodes, not by the bytes in
+/// the file: a compressed array of 20 million NULLs (1 byte each) or many
+/// signatures exceed the budgets with an error naming the call.
+#[test]
+fn decoded_size_is_budgeted() {
+    let mut s = Stream::new(6, &[]);
+    s.enter(0, 0, Some(("glCallLists", &["lists"]))).arg(0).v_array(20_000_000);
+    s.bytes.resize(s.bytes.len() + 20_000_000, 0x00);
+    s.end().leave(0).end();
+    let file = snappy(&s.bytes, 1 << 20);
+    assert!(file.len() < 2 << 20, "{}", file.len());
+    let (calls, err) = read_all(file);
+    assert!(calls.is_empty(), "a call that fails while entering is not handed out");
+    let err = err.expect("an error");
+    assert!(matches!(err, Error::TooLarge { at, what: "decoded call", .. } if at.call == Some(0)), "{err}");
+
+    let limits = Limits { max_signature_bytes: 1 << 16, ..Limits::default() };
+    let mut s = Stream::new(6, &[]);
+    for i in 0..10_000u64 {
+        s.enter(0, i, Some(("glFunctionWithALongName", &["a", "b", "c"]))).end().leave(i).end();
+    }
+    let file = snappy(&s.bytes, 1 << 20);
+    let reader = TraceReader::from_reader(std::io::Cursor::new(file), None, limits).unwrap();
+    let err = reader.filter_map(Result::err).next().expect("an error");
+    assert!(matches!(err, Error::TooLarge { what: "signature tables", .. }), "{err}");
 }
 
 #[test]
