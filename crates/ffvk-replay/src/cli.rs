@@ -18,7 +18,10 @@ options:
   --loop N          replay the trace N more times (frames repeat; snapshots only on the first pass)
   --report FILE     write the coverage / error-parity report as JSON
   --strict          exit 3 on any unsupported call, error mismatch or validation message
-  --validation      run under the Vulkan validation layer (messages fail with exit 3)
+  --validation      run under the Vulkan validation layer with synchronization validation;
+                    each message is printed to stderr as it happens and fails with exit 3
+  --no-validation   run without it
+                    (neither flag: FFVK_VALIDATION=1 or 0 decides, else on in debug builds)
   -h, --help        this text
 
 exit status: 0 success, 1 usage or set-up error, 2 unreadable or corrupt trace, 3 checks failed";
@@ -42,8 +45,9 @@ pub struct Options {
     pub report: Option<PathBuf>,
     /// `--strict`.
     pub strict: bool,
-    /// `--validation`.
-    pub validation: bool,
+    /// `--validation` (`Some(true)`) or `--no-validation` (`Some(false)`);
+    /// `None` leaves it to `FFVK_VALIDATION` and the build's default.
+    pub validation: Option<bool>,
 }
 
 /// Why parsing stopped.
@@ -94,7 +98,8 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Options, CliError
             }
             "--report" => o.report = Some(PathBuf::from(value("--report")?)),
             "--strict" => o.strict = true,
-            "--validation" => o.validation = true,
+            "--validation" => o.validation = Some(true),
+            "--no-validation" => o.validation = Some(false),
             f if f.starts_with('-') && f != "-" => return Err(CliError::Usage(format!("unknown option `{f}`"))),
             _ if trace.is_none() => trace = Some(PathBuf::from(arg)),
             _ => return Err(CliError::Usage(format!("unexpected argument `{arg}` (one trace at a time)"))),
@@ -124,5 +129,8 @@ mod tests {
         assert!(matches!(p("--bogus t.trace"), Err(CliError::Usage(_))));
         assert!(matches!(p(""), Err(CliError::Usage(_))));
         assert_eq!(p("--help").unwrap_err(), CliError::Help);
+        assert_eq!(p("t.trace").unwrap().validation, None, "the environment decides");
+        assert_eq!(p("t.trace --validation").unwrap().validation, Some(true));
+        assert_eq!(p("t.trace --no-validation").unwrap().validation, Some(false));
     }
 }

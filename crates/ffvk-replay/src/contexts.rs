@@ -44,7 +44,10 @@ pub struct Contexts {
     pub thread: u32,
     /// Default framebuffer size of every context.
     pub size: (u32, u32),
-    validation: bool,
+    /// `--validation`/`--no-validation`, when given.
+    validation: Option<bool>,
+    /// Whether the contexts run under the validation layer (known once one exists).
+    pub validated: Option<bool>,
     /// Validation logs of every context created (checked after they are dropped).
     logs: Vec<MessageLog>,
     /// Time spent creating ffvk contexts (kept out of benchmark timings).
@@ -55,13 +58,14 @@ pub struct Contexts {
 
 impl Contexts {
     /// No contexts yet; `size` is the default framebuffer size.
-    pub fn new(size: (u32, u32), validation: bool) -> Self {
+    pub fn new(size: (u32, u32), validation: Option<bool>) -> Self {
         Contexts {
             slots: HashMap::new(),
             current: HashMap::new(),
             thread: 0,
             size,
             validation,
+            validated: None,
             logs: Vec::new(),
             setup_time: Duration::ZERO,
             used_implicit: false,
@@ -146,8 +150,19 @@ impl Contexts {
         let slot = self.slots.entry(key).or_default();
         if slot.ctx.is_none() {
             let started = Instant::now();
+            // A flag wins; otherwise Options::new's default stands, which is
+            // FFVK_VALIDATION=0/1 or, without it, the build profile (README).
             let mut opts = ffvk::Options::new(self.size.0, self.size.1);
-            opts.validation = self.validation;
+            if let Some(v) = self.validation {
+                opts.validation = v;
+            }
+            if opts.validation && self.validated.is_none() {
+                // Messages are recorded for the report and also printed the
+                // moment they arrive, so a crash later keeps them.
+                ffvk_vk::set_message_echo(true);
+                eprintln!("ffvk-replay: running under the Vulkan validation layer (synchronization validation on)");
+            }
+            self.validated = Some(opts.validation);
             let ctx = ffvk::create(&opts)
                 .map_err(|e| ReplayError { call: None, what: format!("cannot create an ffvk context: {e}") })?;
             self.logs.push(ctx.messages());
@@ -155,6 +170,7 @@ impl Contexts {
             self.setup_time += started.elapsed();
         }
         let Slot { ctx, st } = slot;
+        st.default_size = (self.size.0 as i32, self.size.1 as i32);
         let ctx = ctx.as_mut().ok_or_else(|| ReplayError { call: None, what: "no ffvk context".into() })?;
         Ok((ctx as &mut dyn Gl, st))
     }

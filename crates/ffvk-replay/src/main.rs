@@ -14,6 +14,8 @@ mod coverage;
 mod dispatch;
 mod drawable;
 mod names;
+#[cfg(test)]
+mod regress;
 mod replay;
 mod report;
 mod snapshot;

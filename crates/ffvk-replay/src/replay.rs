@@ -62,6 +62,8 @@ struct Replayer<'o> {
     contexts: Contexts,
     report: Report,
     first_pass: bool,
+    /// Calls the trace never left (the reader hands them out incomplete).
+    incomplete: u64,
 }
 
 /// Replays the trace `opts` names.
@@ -82,6 +84,7 @@ pub fn run(opts: &Options) -> Result<Report, Failure> {
         contexts: Contexts::new(size, opts.validation),
         report: Report { size, ..Report::default() },
         first_pass: true,
+        incomplete: 0,
     };
     let started = Instant::now();
     let outcome = r.passes();
@@ -93,6 +96,7 @@ pub fn run(opts: &Options) -> Result<Report, Failure> {
     let frames = r.report.frames;
     let fps = if secs > 0.0 { frames as f64 / secs } else { 0.0 };
     let mut report = r.report;
+    report.validated = r.contexts.validated;
     report.validation = r.contexts.close();
     outcome?;
     // glretrace's closing line, which scripts parse.
@@ -112,11 +116,23 @@ impl Replayer<'_> {
                 // between calls gets the last call read, for orientation.
                 let call = call.map_err(|e| Failure::Trace(trace_error(&e, last)))?;
                 last = Some(call.no);
+                if call.flags.is_incomplete() && self.first_pass {
+                    self.incomplete += 1;
+                    if self.incomplete <= 3 {
+                        eprintln!(
+                            "ffvk-replay: note: call {} {} has no leave event in the trace; replayed from what it entered with",
+                            call.no, call.name
+                        );
+                    }
+                }
                 CURRENT_CALL.store(call.no, Ordering::Relaxed);
                 self.step(&call).map_err(|e| match e.call {
                     Some(_) => Failure::Trace(e.to_string()),
                     None => Failure::Setup(e.what),
                 })?;
+            }
+            if self.first_pass && self.incomplete > 3 {
+                eprintln!("ffvk-replay: note: {} calls in all have no leave event", self.incomplete);
             }
         }
         Ok(())
@@ -134,6 +150,7 @@ impl Replayer<'_> {
         let size = self.contexts.size;
         let prefix = self.snapshots.as_ref().map(|(_, p)| p.clone()).unwrap_or_default();
         let (g, st) = self.contexts.current()?;
+        // A snapshot GL cannot take is skipped with a note; the replay goes on.
         let img = match snapshot::capture(g, st, size) {
             Ok(img) => img,
             Err(e) => {

@@ -38,6 +38,9 @@ pub struct Report {
     pub snapshots: Vec<String>,
     /// Validation-layer problems.
     pub validation: Vec<String>,
+    /// Whether the replay ran under the validation layer (`None`: no
+    /// context was created).
+    pub validated: Option<bool>,
     /// Default framebuffer size used.
     pub size: (u32, u32),
 }
@@ -77,6 +80,7 @@ impl Report {
             })).collect::<Vec<_>>(),
             "snapshots": self.snapshots,
             "validation_messages": self.validation,
+            "validation": self.validated,
         })
     }
 

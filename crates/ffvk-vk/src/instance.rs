@@ -4,10 +4,14 @@
 //! Strategy: the messenger callback only *records* into a shared [`MessageLog`] and never
 //! panics; tests assert the log is empty after device and instance destruction. The same
 //! messenger create-info is chained into `vkCreateInstance` so messages of instance
-//! creation and destruction are caught too.
+//! creation and destruction are caught too. With echo on ([`set_message_echo`] or
+//! `FFVK_VALIDATION_ECHO=1`) each warning and error is also written to stderr the moment
+//! the layer reports it, so a process that crashes later still shows it.
 
 use std::ffi::{c_void, CStr, CString};
-use std::sync::{Arc, Mutex};
+use std::io::Write;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex, OnceLock};
 
 use ash::{ext, vk};
 
@@ -33,6 +37,24 @@ pub struct Message {
     pub id_name: String,
     /// The full text.
     pub text: String,
+}
+
+/// Set by [`set_message_echo`].
+static ECHO: AtomicBool = AtomicBool::new(false);
+
+/// Writes every warning and error message to stderr as the layer reports it (besides
+/// recording it in the [`MessageLog`]), for every instance of the process. Also on when the
+/// environment has `FFVK_VALIDATION_ECHO=1`. Stderr is unbuffered, so the line is out
+/// before a later crash can lose it.
+pub fn set_message_echo(on: bool) {
+    ECHO.store(on, Ordering::Relaxed);
+}
+
+/// Whether messages are echoed to stderr (see [`set_message_echo`]).
+pub fn message_echo() -> bool {
+    static FROM_ENV: OnceLock<bool> = OnceLock::new();
+    ECHO.load(Ordering::Relaxed)
+        || *FROM_ENV.get_or_init(|| std::env::var("FFVK_VALIDATION_ECHO").is_ok_and(|v| v == "1"))
 }
 
 /// Thread-safe log of messages, shared between the callback and its owner.
@@ -116,6 +138,12 @@ unsafe extern "system" fn messenger_callback(
         let m = Message { severity, id_name: cstr(data.p_message_id_name), text: cstr(data.p_message) };
         if severity >= Severity::Warning {
             log::warn!("vulkan: {}", m.text);
+            if message_echo() {
+                // One write per message, so lines of concurrent messages do not interleave;
+                // a failed write to stderr has nowhere better to go.
+                let line = format!("vulkan validation {:?} {}: {}\n", m.severity, m.id_name, m.text);
+                let _ = std::io::stderr().lock().write_all(line.as_bytes());
+            }
         }
         log.push(m);
     });

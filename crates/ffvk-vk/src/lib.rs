@@ -17,7 +17,7 @@ pub use ash::vk;
 pub use commands::{DescriptorWrite, Frames, Load, Recorder, SubmitSync};
 pub use device::{Caps, Device, DeviceChoice, Faults};
 pub use error::{VkError, VkResult};
-pub use instance::{Instance, InstanceOptions, Message, MessageLog, Severity};
+pub use instance::{message_echo, set_message_echo, Instance, InstanceOptions, Message, MessageLog, Severity};
 pub use pipeline::{
     Blend, GraphicsDesc, Pipeline, PipelineCache, PipelineLayout, Sampler, SamplerDesc, ShaderModule, VertexAttribute,
 };

@@ -24,6 +24,9 @@ pub struct ClientArrays {
     vertex_len: usize,
 }
 
+/// A primitive mode no GL version defines (draws with it raise INVALID_ENUM).
+const INVALID_MODE: GLenum = 0xFFFF;
+
 /// Bytes of one component of `ty`, or `None` for types the arrays cannot hold.
 fn type_size(ty: GLenum) -> Option<usize> {
     Some(match ty {
@@ -137,9 +140,24 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             // glDrawRangeElements(mode, start, end, count, type, indices).
             let shift = if name == "glDrawRangeElements" { 2 } else { 0 };
             let (mode, count, ty) = (a.u(0)?, a.i(1 + shift)?, a.u(2 + shift)?);
+            // The trait's indexed draws take converted indices, so GL's
+            // checks on what conversion drops are made here through draws
+            // with the same checks and nothing to draw: Mesa's order is a
+            // negative count (or end < start), then the mode, then the type.
+            let range_bad = shift == 2 && a.u(2)? < a.u(1)?;
+            if count < 0 || range_bad {
+                g.draw_arrays(mode, 0, -1);
+                return Ok(Some(Outcome::Done));
+            }
+            if !matches!(ty, gl::UNSIGNED_BYTE | gl::UNSIGNED_SHORT | gl::UNSIGNED_INT) {
+                // Mode (and Begin/End) checks first, then INVALID_ENUM for the type.
+                g.draw_elements_u32(mode, &[]);
+                g.draw_arrays(INVALID_MODE, 0, 0);
+                return Ok(Some(Outcome::Done));
+            }
             let Ok(bytes) = a.blob(3 + shift) else { return Ok(Some(unsupported_because(a, "buffer object"))) };
             let bytes = bytes.unwrap_or(&[]);
-            let count = count.max(0) as usize;
+            let count = count as usize;
             let indices: Vec<u32> = match ty {
                 gl::UNSIGNED_BYTE => bytes.iter().map(|&b| u32::from(b)).collect(),
                 gl::UNSIGNED_SHORT => {
@@ -148,11 +166,8 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
                 gl::UNSIGNED_INT => {
                     bytes.chunks_exact(4).map(|c| u32::from_ne_bytes([c[0], c[1], c[2], c[3]])).collect()
                 }
-                // Let ffvk raise GL_INVALID_ENUM, as GL would.
-                _ => {
-                    g.draw_elements_u32(mode, &[]);
-                    return Ok(Some(Outcome::Done));
-                }
+                // Rejected above.
+                _ => return Ok(Some(Outcome::Done)),
             };
             if indices.len() < count {
                 return Err(ReplayError::at(

@@ -3,6 +3,7 @@
 
 use ffvk_gl::{consts as gl, Gl};
 
+use super::texture::delete_names;
 use super::{Attachment, GlState, Outcome};
 use crate::args::{Args, Result};
 
@@ -16,7 +17,7 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             }
         }
         "glDeleteFramebuffers" => {
-            let traced = a.uints(1)?;
+            let Some(traced) = delete_names(a, g)? else { return Ok(Some(Outcome::Done)) };
             let ours: Vec<u32> = traced.iter().filter_map(|t| st.names.framebuffers.remove(*t)).collect();
             if traced.contains(&st.draw_framebuffer) {
                 // GL reverts to the default framebuffer when the bound one is deleted.
@@ -50,7 +51,7 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             }
         }
         "glDeleteRenderbuffers" => {
-            let traced = a.uints(1)?;
+            let Some(traced) = delete_names(a, g)? else { return Ok(Some(Outcome::Done)) };
             let ours: Vec<u32> = traced.iter().filter_map(|t| st.names.renderbuffers.remove(*t)).collect();
             g.delete_renderbuffers(&ours);
         }

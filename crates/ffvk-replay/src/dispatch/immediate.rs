@@ -53,10 +53,21 @@ fn normalise(ty: &str, x: f64) -> f64 {
 }
 
 /// Dispatches the area's calls.
-pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, _st: &mut GlState) -> Result<Option<Outcome>> {
+pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Result<Option<Outcome>> {
     match name {
-        "glBegin" => g.begin(a.u(0)?),
-        "glEnd" => g.end(),
+        "glBegin" => {
+            let mode = a.u(0)?;
+            // Tracked as the facade does (a nested or invalid Begin changes
+            // nothing), so snapshots know not to read between Begin and End.
+            if mode <= ffvk_gl::consts::POLYGON {
+                st.in_begin = true;
+            }
+            g.begin(mode)
+        }
+        "glEnd" => {
+            st.in_begin = false;
+            g.end()
+        }
         _ if name.starts_with("glRect") => {
             let (x1, y1, x2, y2) = if name.ends_with('v') {
                 let p = a.doubles(0)?;

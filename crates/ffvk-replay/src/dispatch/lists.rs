@@ -44,6 +44,9 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
         }
         "glDeleteLists" => {
             let (first, range) = (a.u(0)?, a.i(1)?);
+            // GL's own checks (a negative range, inside Begin/End) even when
+            // none of the names is a list ffvk knows.
+            g.delete_lists(0, range.min(0));
             for i in 0..(range.max(0) as u32).min(MAX_RANGE) {
                 if let Some(ours) = lists.remove(first.wrapping_add(i)) {
                     g.delete_lists(ours, 1);

@@ -72,9 +72,23 @@ pub struct GlState {
     pub pack_store: std::collections::HashMap<GLenum, i32>,
     /// Client arrays: state per array (for bounding glDrawArrays).
     pub arrays: arrays::ClientArrays,
+    /// Default framebuffer size (clips glReadPixels to what exists).
+    pub default_size: (i32, i32),
+    /// Between a successful glBegin and its glEnd.
+    pub in_begin: bool,
+    /// The program's pending GL error, taken out of the context before a
+    /// snapshot (whose readback must not change it) and handed to the
+    /// trace's next glGetError.
+    pub saved_error: GLenum,
 }
 
 impl GlState {
+    /// Size of the bound draw framebuffer: the FBO's colour attachment when
+    /// known, else the default framebuffer's.
+    pub fn target_size(&self) -> (i32, i32) {
+        self.fbo_size().unwrap_or(self.default_size)
+    }
+
     /// Size of the image attached as colour 0 of the bound draw framebuffer,
     /// or `None` for the default framebuffer (or an FBO we cannot size).
     pub fn fbo_size(&self) -> Option<(i32, i32)> {
@@ -144,7 +158,15 @@ pub type AreaFn = fn(&str, &Args, &mut dyn Gl, &mut GlState) -> Result<Option<Ou
 pub fn gl_call(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Result<Outcome> {
     if name == "glGetError" {
         let traced = a.ret_i64().map(|v| v as GLenum);
-        let ours = g.get_error();
+        let pending = g.get_error();
+        // GL keeps only the first error: while one saved by a snapshot is
+        // pending, later ones would not have been recorded. Between Begin
+        // and End glGetError returns 0 (and is itself an error).
+        let ours = if !st.in_begin && st.saved_error != gl::NO_ERROR {
+            std::mem::replace(&mut st.saved_error, gl::NO_ERROR)
+        } else {
+            pending
+        };
         return Ok(match traced {
             Ok(traced) => Outcome::ErrorCheck { traced, ours },
             // An incomplete final call: nothing to compare.

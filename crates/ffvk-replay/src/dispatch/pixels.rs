@@ -6,7 +6,7 @@ use super::{unsupported_because, GlState, Outcome};
 use crate::args::{Args, ReplayError, Result};
 
 /// Dispatches the area's calls.
-pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, _st: &mut GlState) -> Result<Option<Outcome>> {
+pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Result<Option<Outcome>> {
     match name {
         "glRasterPos2f" | "glRasterPos2i" | "glRasterPos2d" | "glRasterPos2s" => g.raster_pos3f(a.f(0)?, a.f(1)?, 0.0),
         "glRasterPos3f" | "glRasterPos3i" | "glRasterPos3d" | "glRasterPos3s" => {
@@ -31,21 +31,56 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, _st: &mut GlState) -> Resu
         "glDrawPixels" => {
             let (w, h, format, ty) = (a.i(0)?, a.i(1)?, a.u(2)?, a.u(3)?);
             let Ok(pixels) = a.blob(4) else { return Ok(Some(unsupported_because(a, "pixel buffer object"))) };
-            let pixels = pixels.ok_or_else(|| ReplayError::at(a.call, "pixels recorded as NULL"))?;
-            g.draw_pixels(w, h, format, ty, pixels);
+            match pixels {
+                Some(pixels) => g.draw_pixels(w, h, format, ty, pixels),
+                // NULL client memory: GL still checks the size, format and
+                // type (Mesa then draws nothing). An empty image of the same
+                // sign gets exactly those checks and draws nothing.
+                None => g.draw_pixels(w.min(0), h.min(0), format, ty, &[]),
+            }
         }
         "glReadPixels" => {
             // The result went to the program's memory; reading keeps ffvk's
             // error state and synchronisation the same as the program's.
             let (x, y, w, h, format, ty) = (a.i(0)?, a.i(1)?, a.i(2)?, a.i(3)?, a.u(4)?, a.u(5)?);
-            // An out-of-range size would allocate wildly: GL itself caps
-            // framebuffers far below this.
-            if w.saturating_mul(h) > 1 << 26 {
-                return Err(ReplayError::at(a.call, format!("implausible read of {w}x{h} pixels")));
-            }
-            let _ = g.read_pixels(x, y, w, h, format, ty);
+            // GL reads only the part inside the framebuffer (the rest of the
+            // program's buffer is undefined) and raises no error for a rectangle
+            // reaching outside; the errors depend on the sign of the size, not
+            // its magnitude. Clipping here keeps a 100000x100000 read from
+            // allocating 40 GB for pixels nobody looks at.
+            let (cx, cw) = clip_span(x, w, st.target_size().0);
+            let (cy, ch) = clip_span(y, h, st.target_size().1);
+            let _ = g.read_pixels(cx, cy, cw, ch, format, ty);
         }
         _ => return Ok(None),
     }
     Ok(Some(Outcome::Done))
+}
+
+/// The part of `[start, start + len)` inside `[0, size)`, as (start, len);
+/// a negative `len` is passed through for GL to reject.
+fn clip_span(start: i32, len: i32, size: i32) -> (i32, i32) {
+    if len < 0 {
+        return (start, len);
+    }
+    let size = i64::from(size.max(0));
+    let lo = i64::from(start).clamp(0, size);
+    let hi = (i64::from(start) + i64::from(len)).clamp(0, size);
+    // Both within [0, size], an i32.
+    (lo as i32, (hi - lo).max(0) as i32)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::clip_span;
+
+    #[test]
+    fn read_rectangles_clip_to_the_framebuffer() {
+        assert_eq!(clip_span(0, 100_000, 64), (0, 64));
+        assert_eq!(clip_span(-10, 20, 64), (0, 10));
+        assert_eq!(clip_span(60, 20, 64), (60, 4));
+        assert_eq!(clip_span(100, 20, 64), (64, 0));
+        assert_eq!(clip_span(i32::MAX, i32::MAX, 64), (64, 0));
+        assert_eq!(clip_span(5, -1, 64), (5, -1));
+    }
 }

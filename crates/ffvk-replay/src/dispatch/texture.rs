@@ -6,7 +6,7 @@
 use ffvk_gl::{consts as gl, GLenum, Gl};
 
 use super::{unit_index, unsupported_because, GlState, Outcome};
-use crate::args::{Args, ReplayError, Result};
+use crate::args::{Args, Result};
 
 /// The binding point an image target belongs to (faces → cube map), or
 /// `None` for proxies and targets ffvk does not know.
@@ -48,7 +48,7 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             }
         }
         "glDeleteTextures" => {
-            let traced = a.uints(1)?;
+            let Some(traced) = delete_names(a, g)? else { return Ok(Some(Outcome::Done)) };
             let ours: Vec<u32> = traced.iter().filter_map(|t| st.names.textures.remove(*t)).collect();
             st.bound_textures.retain(|_, t| !traced.contains(t));
             g.delete_textures(&ours);
@@ -82,8 +82,20 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             let (target, level, x, y, w, h, format, ty) =
                 (a.u(0)?, a.i(1)?, a.i(2)?, a.i(3)?, a.i(4)?, a.i(5)?, a.u(6)?, a.u(7)?);
             let Ok(pixels) = a.blob(8) else { return Ok(Some(unsupported_because(a, "pixel buffer object"))) };
-            let pixels = pixels.ok_or_else(|| ReplayError::at(a.call, "pixels recorded as NULL"))?;
-            g.tex_sub_image_2d(target, level, x, y, w, h, format, ty, pixels);
+            match pixels {
+                Some(pixels) => g.tex_sub_image_2d(target, level, x, y, w, h, format, ty, pixels),
+                // NULL client memory with something to read: GL checks every
+                // argument (Mesa then stores nothing). Two empty updates at
+                // the rectangle's corners get exactly those checks, the far
+                // one the bound x + w <= width, and change nothing.
+                None if w > 0 && h > 0 => {
+                    g.tex_sub_image_2d(target, level, x, y, 0, 0, format, ty, &[]);
+                    let (x2, y2) = (x.saturating_add(w), y.saturating_add(h));
+                    g.tex_sub_image_2d(target, level, x2, y2, 0, 0, format, ty, &[]);
+                }
+                // Nothing to read: GL's checks (a negative size) and no effect.
+                None => g.tex_sub_image_2d(target, level, x, y, w, h, format, ty, &[]),
+            }
         }
         "glCopyTexImage2D" => {
             let (target, level, internal) = (a.u(0)?, a.i(1)?, a.u(2)?);
@@ -147,4 +159,19 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
         _ => return Ok(None),
     }
     Ok(Some(Outcome::Done))
+}
+
+/// The names a glDelete*(n, names) call deletes: the first `n` recorded, or
+/// `None` when GL rejects the call. A negative `n` is GL's INVALID_VALUE
+/// (INVALID_OPERATION inside Begin/End), the same check glGen* makes, so
+/// `glGenTextures(n)` raises it and creates nothing.
+pub fn delete_names(a: &Args, g: &mut dyn Gl) -> Result<Option<Vec<u32>>> {
+    let n = a.i(0)?;
+    if n < 0 {
+        let _ = g.gen_textures(n);
+        return Ok(None);
+    }
+    let mut traced = a.uints(1)?;
+    traced.truncate(n as usize);
+    Ok(Some(traced))
 }
