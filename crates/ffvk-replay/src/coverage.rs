@@ -3,8 +3,10 @@
 //!
 //! Each entry point is dispatched with no arguments on a context whose
 //! backend executes nothing: a dispatch table that recognises the name
-//! either replays it or fails reading its first argument; an unknown name
-//! comes back [`Outcome::Unsupported`].
+//! either replays it or fails reading an argument (the "missing from the
+//! trace" error of [`Args`]); an unknown name comes back
+//! [`Outcome::Unsupported`]. Any other error is a failure of the test, not
+//! coverage.
 
 use std::sync::Arc;
 
@@ -15,11 +17,13 @@ use crate::args::Args;
 use crate::dispatch::{base_name, gl_call, GlState, Outcome};
 
 /// How the replayer treats one entry point.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 enum Class {
     Replayed,
     Accepted,
     Unsupported,
+    /// Stopped with an error other than a missing argument.
+    Failed(String),
 }
 
 fn classify(name: &str) -> Class {
@@ -39,9 +43,19 @@ fn classify(name: &str) -> Class {
     match gl_call(base_name(name), &Args::new(&call), &mut ctx, &mut st) {
         Ok(Outcome::Unsupported(_)) => Class::Unsupported,
         Ok(Outcome::Harmless) => Class::Accepted,
-        // Recognised: replayed, or stopped at the first (missing) argument.
-        Ok(_) | Err(_) => Class::Replayed,
+        Ok(_) => Class::Replayed,
+        // Recognised: the table went for an argument the empty call lacks.
+        Err(e) if is_missing_argument(&e.what) => Class::Replayed,
+        Err(e) => Class::Failed(e.to_string()),
     }
+}
+
+/// Whether `what` is [`Args`]' error for an argument the trace lacks.
+fn is_missing_argument(what: &str) -> bool {
+    what.split_once(": argument `#").is_some_and(|(_, rest)| {
+        rest.split_once("` missing from the trace")
+            .is_some_and(|(index, tail)| tail.is_empty() && index.parse::<usize>().is_ok())
+    })
 }
 
 #[test]
@@ -49,11 +63,16 @@ fn gl_1x_2x_fixed_function_coverage() {
     let list = include_str!("../tests/gl_fixed_function.txt");
     let names: Vec<&str> = list.lines().filter(|l| l.starts_with("gl")).collect();
     let mut by_class = std::collections::BTreeMap::<&str, Vec<&str>>::new();
+    let mut failed = Vec::new();
     for &n in &names {
         let class = match classify(n) {
             Class::Replayed => "replayed",
             Class::Accepted => "accepted",
             Class::Unsupported => "unsupported",
+            Class::Failed(why) => {
+                failed.push(why);
+                "failed"
+            }
         };
         by_class.entry(class).or_default().push(n);
     }
@@ -66,6 +85,10 @@ fn gl_1x_2x_fixed_function_coverage() {
         count("unsupported")
     );
     println!("unsupported: {}", by_class.get("unsupported").map(|v| v.join(" ")).unwrap_or_default());
+    assert!(failed.is_empty(), "dispatch errors that are not a missing argument: {failed:#?}");
+    assert!(is_missing_argument("glFoo: argument `#3` missing from the trace"));
+    assert!(!is_missing_argument("glFoo: list name type 0x1 not supported"));
+    assert!(!is_missing_argument("glFoo: return value missing from the trace"));
     // The common legacy paths must stay covered.
     for n in ["glTexImage2D", "glColor4ubv", "glVertex2i", "glCallLists", "glRectf", "glTexGendv", "glWindowPos2f"] {
         assert_eq!(classify(n), Class::Replayed, "{n}");
