@@ -1,11 +1,12 @@
 //! End-to-end: compile the C programs in `tests/c`, trace them with
 //! apitrace, replay each trace with `eglretrace -S frame` (Mesa llvmpipe,
-//! under Xvfb) and with `ffvk-replay` (under the validation layer when it is
-//! installed), and compare the snapshots. Corrupt copies of a real trace
+//! under Xvfb) and with `ffvk-replay` (under the validation layer, which is
+//! mandatory), and compare the snapshots. Corrupt copies of a real trace
 //! must fail cleanly with exit status 2.
 //!
-//! Skipped (with a note on stderr) when `cc`, `apitrace`, `eglretrace` or
-//! `Xvfb` are missing.
+//! When `cc`, `apitrace`, `eglretrace` or `Xvfb` are missing, or building
+//! the traces fails, the tests FAIL when the environment has `CI` set (CI
+//! installs them) and are skipped with a loud note on stderr otherwise.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -21,6 +22,17 @@ const REPLAY: &str = env!("CARGO_BIN_EXE_ffvk-replay");
 fn note(msg: &str) {
     // Past the harness's capture, so skips show in CI logs.
     let _ = writeln!(std::io::stderr(), "note: {msg}");
+}
+
+/// Whether this is a CI run, where every tool must be present.
+fn under_ci() -> bool {
+    std::env::var_os("CI").is_some_and(|v| !v.is_empty() && v != "0" && v != "false")
+}
+
+/// A missing prerequisite: a failure under CI, a loud skip elsewhere.
+fn skip(what: &str, why: &str) {
+    assert!(!under_ci(), "CI is set, so {what} must run: {why}");
+    note(&format!("SKIPPING {what} (not under CI): {why}"));
 }
 
 fn have(tool: &str) -> bool {
@@ -57,26 +69,24 @@ fn run_with_timeout(cmd: &mut Command, limit: Duration) -> (Option<i32>, String)
 /// The work directory and each program's trace.
 type Traces = (PathBuf, Vec<(String, PathBuf)>);
 
-/// The traces, built once per test binary.
+/// The traces, built once per test binary; `None` after [`skip`].
 fn traces() -> Option<&'static Traces> {
-    static TRACES: OnceLock<Option<Traces>> = OnceLock::new();
-    TRACES
-        .get_or_init(|| {
-            for tool in ["cc", "apitrace"] {
-                if !have(tool) {
-                    note(&format!("skipping ffvk-replay end-to-end tests: `{tool}` not found"));
-                    return None;
-                }
+    static TRACES: OnceLock<Result<Traces, String>> = OnceLock::new();
+    let built = TRACES.get_or_init(|| {
+        for tool in ["cc", "apitrace"] {
+            if !have(tool) {
+                return Err(format!("`{tool}` not found"));
             }
-            match make_traces() {
-                Ok(t) => Some(t),
-                Err(why) => {
-                    note(&format!("skipping ffvk-replay end-to-end tests: {why}"));
-                    None
-                }
-            }
-        })
-        .as_ref()
+        }
+        make_traces()
+    });
+    match built {
+        Ok(t) => Some(t),
+        Err(why) => {
+            skip("the ffvk-replay end-to-end tests", why);
+            None
+        }
+    }
 }
 
 fn make_traces() -> Result<Traces, String> {
@@ -133,27 +143,42 @@ struct Xvfb {
 }
 
 impl Xvfb {
-    fn start() -> Option<Xvfb> {
-        if !have("Xvfb") || !have("eglretrace") {
-            return None;
+    fn start() -> Result<Xvfb, String> {
+        for tool in ["Xvfb", "eglretrace"] {
+            if !have(tool) {
+                return Err(format!("`{tool}` not found"));
+            }
         }
         // A display number of our own, so concurrent runs do not collide.
         for n in 0..10 {
-            let display = format!(":{}", 150 + (std::process::id() % 500) + n * 7);
-            let Ok(mut child) = Command::new("Xvfb")
+            let number = 150 + (std::process::id() % 500) + n * 7;
+            let socket = PathBuf::from(format!("/tmp/.X11-unix/X{number}"));
+            if socket.exists() {
+                continue;
+            }
+            let display = format!(":{number}");
+            let mut child = Command::new("Xvfb")
                 .args([&display, "-screen", "0", "256x256x24", "-nolisten", "tcp"])
                 .stdout(Stdio::null())
                 .stderr(Stdio::null())
                 .spawn()
-            else {
-                return None;
-            };
-            std::thread::sleep(Duration::from_millis(400));
-            if let Ok(None) = child.try_wait() {
-                return Some(Xvfb { child, display });
+                .map_err(|e| format!("cannot start Xvfb: {e}"))?;
+            // Ready once it listens on its socket (polled, so a loaded
+            // machine only waits longer); an exit means the display was taken.
+            let started = Instant::now();
+            while started.elapsed() < Duration::from_secs(30) {
+                if let Ok(Some(_)) = child.try_wait() {
+                    break;
+                }
+                if socket.exists() {
+                    return Ok(Xvfb { child, display });
+                }
+                std::thread::sleep(Duration::from_millis(20));
             }
+            let _ = child.kill();
+            let _ = child.wait();
         }
-        None
+        Err("Xvfb would not start on any of 10 displays".into())
     }
 }
 
@@ -179,10 +204,18 @@ fn snapshots(dir: &Path, stem: &str) -> Vec<(u32, PathBuf)> {
     v
 }
 
-/// Compares two snapshots; on failure writes `diff` (|a-b| × 4) and says why.
+/// Compares two snapshots at the project bar; on failure writes `diff`
+/// (|a-b| × 4) and says why. Both replayers write RGB PNGs (glretrace's
+/// snapshot format, which ffvk-replay follows), so there is no alpha to
+/// compare: the files are checked to have none rather than it being dropped.
 fn compare(a: &Path, b: &Path, diff: &Path) -> Result<(), String> {
-    let ia = image::open(a).map_err(|e| e.to_string())?.into_rgb8();
-    let ib = image::open(b).map_err(|e| e.to_string())?.into_rgb8();
+    let (ia, ib) = (image::open(a).map_err(|e| e.to_string())?, image::open(b).map_err(|e| e.to_string())?);
+    for (path, img) in [(a, &ia), (b, &ib)] {
+        if img.color().has_alpha() {
+            return Err(format!("{} has an alpha channel; compare it too", path.display()));
+        }
+    }
+    let (ia, ib) = (ia.into_rgb8(), ib.into_rgb8());
     if ia.dimensions() != ib.dimensions() {
         return Err(format!("sizes differ: {:?} vs {:?}", ia.dimensions(), ib.dimensions()));
     }
@@ -218,11 +251,10 @@ fn compare(a: &Path, b: &Path, diff: &Path) -> Result<(), String> {
 #[test]
 fn snapshots_match_eglretrace_on_llvmpipe() {
     let Some((dir, traces)) = traces() else { return };
-    let Some(x) = Xvfb::start() else {
-        note("skipping the eglretrace comparison: Xvfb or eglretrace missing (or Xvfb would not start)");
-        return;
+    let x = match Xvfb::start() {
+        Ok(x) => x,
+        Err(why) => return skip("the eglretrace comparison", &why),
     };
-    let mut validation = true;
     let mut failures = Vec::new();
     for (name, trace) in &traces[..COMPARED] {
         let out = dir.join(format!("snap-{name}"));
@@ -236,29 +268,23 @@ fn snapshots_match_eglretrace_on_llvmpipe() {
             .env("XDG_RUNTIME_DIR", dir.join("xdg-runtime")))
         .expect("eglretrace");
         let report = out.join("report.json");
-        let ours = |validate: bool| {
-            let mut cmd = Command::new(REPLAY);
-            cmd.arg(trace).args(["-S", "frame", "--strict", "-s"]).arg(out.join("ffvk_")).arg("--report").arg(&report);
-            if validate {
-                cmd.arg("--validation");
-            }
-            cmd.output().expect("run ffvk-replay")
-        };
-        let mut res = ours(validation);
-        if validation && res.status.code() == Some(1) {
-            note(&format!(
-                "validation layer unavailable, replaying without it: {}",
-                String::from_utf8_lossy(&res.stderr).trim()
-            ));
-            validation = false;
-            res = ours(false);
-        }
+        // Always validated: a missing layer is a failure (exit 1), never a
+        // reason to replay without it.
+        let res = Command::new(REPLAY)
+            .arg(trace)
+            .args(["-S", "frame", "--strict", "--validation", "-s"])
+            .arg(out.join("ffvk_"))
+            .arg("--report")
+            .arg(&report)
+            .output()
+            .expect("run ffvk-replay");
         let stderr = String::from_utf8_lossy(&res.stderr);
         assert!(res.status.success(), "ffvk-replay {name} failed ({}): {stderr}", res.status);
         let json: serde_json::Value = serde_json::from_slice(&std::fs::read(&report).unwrap()).unwrap();
         assert_eq!(json["unsupported"], serde_json::json!([]), "{name}: {stderr}");
         assert_eq!(json["error_mismatches"], serde_json::json!([]), "{name}");
         assert_eq!(json["validation_messages"], serde_json::json!([]), "{name}");
+        assert_eq!(json["validation"], true, "{name}");
         assert!(json["error_checks"].as_u64().unwrap() >= 1, "{name}: the programs check glGetError");
         let (theirs, mine) = (snapshots(&out, "ref_"), snapshots(&out, "ffvk_"));
         let nos = |v: &[(u32, PathBuf)]| v.iter().map(|(n, _)| *n).collect::<Vec<_>>();

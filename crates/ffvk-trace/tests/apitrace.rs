@@ -2,10 +2,11 @@
 //! it with `apitrace trace --api egl`, and compare the decoded calls with
 //! `apitrace dump` of the same file.
 //!
-//! Skipped (with a note on stderr) when `cc`, `apitrace`, the EGL/GL
-//! development files or a working surfaceless EGL driver are missing; on
-//! Debian: `apt-get install apitrace libegl-dev libgl-dev libegl-mesa0
-//! libgl1-mesa-dri`.
+//! When `cc`, `apitrace`, the EGL/GL development files or a working
+//! surfaceless EGL driver are missing, or building the traces fails, the
+//! tests FAIL when the environment has `CI` set (CI installs them) and are
+//! skipped with a loud note on stderr otherwise; on Debian: `apt-get install
+//! apitrace libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri`.
 
 mod common;
 
@@ -25,20 +26,25 @@ struct Traces {
     crash: PathBuf,
 }
 
-/// The traces; `None` (after a note) when the tools are unavailable.
+/// Whether this is a CI run, where every tool must be present.
+fn under_ci() -> bool {
+    std::env::var_os("CI").is_some_and(|v| !v.is_empty() && v != "0" && v != "false")
+}
+
+/// The traces; `None` (after a loud note) when the tools are unavailable
+/// outside CI. Under CI that is a test failure.
 fn traces() -> Option<&'static Traces> {
-    static TRACES: OnceLock<Option<Traces>> = OnceLock::new();
-    TRACES
-        .get_or_init(|| match make_traces() {
-            Ok(t) => Some(t),
-            Err(why) => {
-                // Straight to stderr, past the test harness's capture, so the
-                // skip shows up in CI logs.
-                let _ = writeln!(std::io::stderr(), "note: skipping apitrace cross-checks: {why}");
-                None
-            }
-        })
-        .as_ref()
+    static TRACES: OnceLock<Result<Traces, String>> = OnceLock::new();
+    match TRACES.get_or_init(make_traces) {
+        Ok(t) => Some(t),
+        Err(why) => {
+            assert!(!under_ci(), "CI is set, so the apitrace cross-checks must run: {why}");
+            // Straight to stderr, past the test harness's capture, so the
+            // skip shows up in logs.
+            let _ = writeln!(std::io::stderr(), "note: SKIPPING apitrace cross-checks (not under CI): {why}");
+            None
+        }
+    }
 }
 
 fn trace() -> Option<&'static Path> {
