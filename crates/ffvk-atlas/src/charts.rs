@@ -50,6 +50,34 @@ pub struct ChartOptions {
     pub merge_reflatten: usize,
 }
 
+impl ChartOptions {
+    /// Checks every real-valued option is finite and in its range (a NaN
+    /// would silently disable the comparisons that use it).
+    pub fn validate(&self) -> crate::Result<()> {
+        let fields: [(&str, f64, f64, f64); 12] = [
+            ("max chart angle", self.max_angle_deg, 0.0, 180.0),
+            ("max cost", self.max_cost, 0.0, f64::MAX),
+            ("normal weight", self.w_normal, 0.0, f64::MAX),
+            ("perimeter weight", self.w_perimeter, 0.0, f64::MAX),
+            ("crease weight", self.w_crease, 0.0, f64::MAX),
+            ("merge area fraction", self.merge_area_fraction, 0.0, 1.0),
+            ("merge max L2", self.merge_max_l2, 1.0, f64::MAX),
+            ("merge L2 per seam", self.merge_l2_per_seam, 0.0, f64::MAX),
+            ("merge min fill", self.merge_min_fill, 0.0, 1.0),
+            ("merge max area", self.merge_max_area, 0.0, 1.0),
+            ("merge hull slack", self.merge_hull_slack, 0.0, f64::MAX),
+            ("merge max chart area", self.merge_max_chart_area, 0.0, 1.0),
+        ];
+        for (name, v, lo, hi) in fields {
+            crate::check_real(name, v, lo, hi)?;
+        }
+        if self.max_angle_deg == 0.0 {
+            return Err(crate::AtlasError::InvalidOption("max chart angle must be above 0".into()));
+        }
+        Ok(())
+    }
+}
+
 impl Default for ChartOptions {
     fn default() -> Self {
         ChartOptions {

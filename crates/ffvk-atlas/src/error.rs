@@ -40,6 +40,17 @@ pub enum AtlasError {
     /// A coordinate is NaN or infinite.
     #[error("vertex {0} has a non-finite coordinate")]
     NonFinite(usize),
+    /// A coordinate is finite but so large that areas and stretch (products of
+    /// several coordinates) would overflow.
+    #[error("vertex {vertex} has coordinate {value:e}, out of the supported range ±{limit:e}")]
+    CoordinateOutOfRange {
+        /// Vertex index.
+        vertex: usize,
+        /// The coordinate.
+        value: f64,
+        /// [`crate::mesh::MAX_COORDINATE`].
+        limit: f64,
+    },
     /// Declared element counts exceed what the file (or memory) can hold.
     #[error("declared count {count} of {what} is implausible for a file of {bytes} bytes")]
     TooLarge {

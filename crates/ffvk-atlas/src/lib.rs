@@ -82,14 +82,46 @@ pub struct Atlas {
     pub pack_attempts: usize,
 }
 
+/// Smallest and largest atlas resolution (for generation and for scoring:
+/// the utilization raster holds resolution² texels).
+pub const RESOLUTIONS: std::ops::RangeInclusive<u32> = 8..=16384;
+
+/// Checks an atlas resolution against [`RESOLUTIONS`].
+pub fn check_resolution(resolution: u32) -> Result<()> {
+    if !RESOLUTIONS.contains(&resolution) {
+        return Err(AtlasError::InvalidOption(format!(
+            "resolution {resolution} not in {}..={}",
+            RESOLUTIONS.start(),
+            RESOLUTIONS.end()
+        )));
+    }
+    Ok(())
+}
+
+/// Checks a real-valued option is finite and within `[lo, hi]`.
+pub fn check_real(name: &str, v: f64, lo: f64, hi: f64) -> Result<()> {
+    if !v.is_finite() || v < lo || v > hi {
+        let range = if hi == f64::MAX { format!("a finite number >= {lo}") } else { format!("in [{lo}, {hi}]") };
+        return Err(AtlasError::InvalidOption(format!("{name} {v} must be {range}")));
+    }
+    Ok(())
+}
+
+impl Options {
+    /// Checks every option before any work starts.
+    pub fn validate(&self) -> Result<()> {
+        check_resolution(self.resolution)?;
+        if self.padding > self.resolution / 4 {
+            return Err(AtlasError::InvalidOption(format!("padding {} too large", self.padding)));
+        }
+        check_real("max aspect", self.max_aspect, 1.0, 4.0)?;
+        self.charts.validate()
+    }
+}
+
 /// Runs charting, parametrization and packing.
 pub fn generate(mesh: &Mesh, opt: &Options) -> Result<Atlas> {
-    if opt.resolution < 8 || opt.resolution > 16384 {
-        return Err(AtlasError::InvalidOption(format!("resolution {} not in 8..=16384", opt.resolution)));
-    }
-    if opt.padding > opt.resolution / 4 {
-        return Err(AtlasError::InvalidOption(format!("padding {} too large", opt.padding)));
-    }
+    opt.validate()?;
     let trace = std::env::var_os("FFVK_ATLAS_TRACE").is_some();
     let t0 = std::time::Instant::now();
     let (groups, adj) = if opt.single_chart {

@@ -67,6 +67,8 @@ fn emit(cli: &Cli, report: &Report) -> Result<()> {
 
 fn run(cli: &Cli) -> Result<()> {
     if let Some(path) = &cli.score {
+        // The same bound as generation, before anything is read.
+        ffvk_atlas::check_resolution(cli.resolution)?;
         let raw = io::read_mesh(path)?;
         let mut uv = Vec::with_capacity(raw.triangles.len());
         for (f, t) in raw.uv_triangles.iter().enumerate() {
@@ -76,7 +78,7 @@ fn run(cli: &Cli) -> Result<()> {
         if uv.is_empty() {
             return Err(AtlasError::BadUv("no textured triangles".into()));
         }
-        let m = metrics::score(&raw.positions, &raw.triangles, &uv, cli.resolution);
+        let m = metrics::score(&raw.positions, &raw.triangles, &uv, cli.resolution)?;
         return emit(
             cli,
             &Report {
@@ -98,9 +100,6 @@ fn run(cli: &Cli) -> Result<()> {
             "usage: ffvk-atlas IN OUT.obj [options] | --score IN_WITH_UV.obj".into(),
         ));
     };
-    let raw = io::read_mesh(input)?;
-    let t0 = Instant::now();
-    let mesh = Mesh::new(&raw)?;
     let opt = Options {
         resolution: cli.resolution,
         padding: cli.padding,
@@ -111,6 +110,11 @@ fn run(cli: &Cli) -> Result<()> {
         },
         max_aspect: cli.max_aspect,
     };
+    // Every option (NaN included) is checked before the mesh is read.
+    opt.validate()?;
+    let raw = io::read_mesh(input)?;
+    let t0 = Instant::now();
+    let mesh = Mesh::new(&raw)?;
     let atlas = ffvk_atlas::generate(&mesh, &opt)?;
     let time_ms = t0.elapsed().as_secs_f64() * 1e3;
     let obj = io::write_obj(&mesh.positions, &mesh.triangles, &atlas.corner_uv);
@@ -119,7 +123,7 @@ fn run(cli: &Cli) -> Result<()> {
         let img = layout::render(&atlas.corner_uv, &atlas.face_chart, opt.resolution, opt.padding);
         layout::write_png(p, img, opt.resolution)?;
     }
-    let m = metrics::score(&mesh.positions, &mesh.triangles, &atlas.corner_uv, opt.resolution);
+    let m = metrics::score(&mesh.positions, &mesh.triangles, &atlas.corner_uv, opt.resolution)?;
     let report = Report {
         input: input.display().to_string(),
         mode: "atlas",

@@ -53,6 +53,27 @@ pub struct MeshStats {
     pub boundary_edges: usize,
 }
 
+/// Largest coordinate magnitude accepted. Stretch and area terms multiply
+/// up to four coordinates, and f64 overflows past 1.8e308: 1e30 keeps every
+/// term finite with room to spare, and is far beyond any real mesh (f32
+/// meshes in metres stay below 1e20).
+pub const MAX_COORDINATE: f64 = 1e30;
+
+/// Rejects non-finite or out-of-range coordinates (with the vertex index).
+pub fn check_coordinates(positions: &[[f64; 3]]) -> Result<()> {
+    for (i, p) in positions.iter().enumerate() {
+        for &c in p {
+            if !c.is_finite() {
+                return Err(AtlasError::NonFinite(i));
+            }
+            if c.abs() > MAX_COORDINATE {
+                return Err(AtlasError::CoordinateOutOfRange { vertex: i, value: c, limit: MAX_COORDINATE });
+            }
+        }
+    }
+    Ok(())
+}
+
 impl Mesh {
     /// Validates `raw` and builds topology.
     pub fn new(raw: &RawMesh) -> Result<Mesh> {
@@ -67,9 +88,7 @@ impl Mesh {
                 return Err(AtlasError::IndexOutOfRange { face: f, index: v as i64, count: nv });
             }
         }
-        if let Some(i) = positions.iter().position(|p| p.iter().any(|c| !c.is_finite())) {
-            return Err(AtlasError::NonFinite(i));
-        }
+        check_coordinates(&positions)?;
         let weld = weld(&positions);
         let (lo, hi) = bbox(&positions);
         let diag2 = dot(sub(hi, lo), sub(hi, lo));

@@ -60,7 +60,10 @@ pub struct Metrics {
 }
 
 /// Computes all metrics.  `uv[f][k]` is the UV of corner k of triangle f.
-pub fn score(pos: &[[f64; 3]], tris: &[[u32; 3]], uv: &[[[f64; 2]; 3]], resolution: u32) -> Metrics {
+/// The resolution must be in [`crate::RESOLUTIONS`] (the utilization raster
+/// holds resolution² texels), as for generation.
+pub fn score(pos: &[[f64; 3]], tris: &[[u32; 3]], uv: &[[[f64; 2]; 3]], resolution: u32) -> crate::Result<Metrics> {
+    crate::check_resolution(resolution)?;
     let nt = tris.len().min(uv.len());
     let mut m = Metrics { triangles: nt, resolution, ..Metrics::default() };
     let weld = weld(pos);
@@ -195,7 +198,7 @@ pub fn score(pos: &[[f64; 3]], tris: &[[u32; 3]], uv: &[[[f64; 2]; 3]], resoluti
     }
     m.utilization = utilization(uv, resolution);
     m.overlaps = overlaps(uv, &a2);
-    m
+    Ok(m)
 }
 
 fn signed_area(t: [[f64; 2]; 3]) -> f64 {

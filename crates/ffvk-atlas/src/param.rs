@@ -129,6 +129,23 @@ fn planar(topo: &ChartTopo, mesh: &Mesh) -> Vec<[f64; 2]> {
     topo.pos.iter().map(|p| [dot(*p, t1), dot(*p, t2)]).collect()
 }
 
+/// Work budget of one LSCM solve, in vertex-iterations of CG.
+///
+/// Jacobi-preconditioned CG needs O(√n) iterations of O(n) work on a chart of
+/// n vertices, so an unbounded solve grows as n^1.5: a 100k-vertex height
+/// field took ~14k iterations (84 s). The warm start (the planar projection)
+/// is already valid on large near-planar charts and ARAP refinement follows,
+/// so past a few hundred iterations the stretch does not change (measured on
+/// a 200k-triangle grid: L2 1.0050 after 150 iterations, 1.0055 after 1500,
+/// 1.0051 converged). Charts up to a few thousand vertices converge within
+/// the budget, as before.
+const LSCM_WORK: usize = 25_000_000;
+
+/// CG iteration limit of the LSCM solve of a chart with `nv` vertices.
+pub fn lscm_max_iterations(nv: usize) -> usize {
+    (20 * nv + 200).min((LSCM_WORK / nv.max(1)).max(200))
+}
+
 /// LSCM with two pinned boundary vertices (farthest pair), warm-started
 /// from `init` (whose pinned coordinates are kept).
 fn lscm(topo: &ChartTopo, init: &[[f64; 2]]) -> Vec<[f64; 2]> {
@@ -230,7 +247,11 @@ fn lscm(topo: &ChartTopo, init: &[[f64; 2]]) -> Vec<[f64; 2]> {
             }
         }
     };
-    pcg(&mut op, &b, &diag, &mut x, 1e-9, 20 * nv + 200);
+    let t0 = std::time::Instant::now();
+    let it = pcg(&mut op, &b, &diag, &mut x, 1e-9, lscm_max_iterations(nv));
+    if std::env::var_os("FFVK_ATLAS_TRACE").is_some() && nv > 1000 {
+        eprintln!("lscm: {nv} vertices, {it} CG iterations, {:?}", t0.elapsed());
+    }
     (0..nv).map(|v| [x[2 * v] + xp[2 * v], x[2 * v + 1] + xp[2 * v + 1]]).collect()
 }
 

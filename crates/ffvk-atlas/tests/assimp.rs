@@ -1,5 +1,7 @@
 //! Real and deliberately malformed meshes from Debian's `assimp-testmodels`
-//! (`apt-get install -y assimp-testmodels`).  Skipped with a note if absent.
+//! (`apt-get install -y assimp-testmodels`).  When they are absent the tests
+//! FAIL if the environment has `CI` set (CI installs them) and are skipped
+//! with a loud note on stderr otherwise.
 
 mod common;
 
@@ -43,10 +45,17 @@ const MALFORMED: &[&str] = &[
     "OBJ/number_formats.obj",
 ];
 
+/// Whether this is a CI run, where the models must be installed.
+fn under_ci() -> bool {
+    std::env::var_os("CI").is_some_and(|v| !v.is_empty() && v != "0" && v != "false")
+}
+
 fn available() -> bool {
     let ok = Path::new(ROOT).join("OBJ/box.obj").exists();
     if !ok {
-        println!("note: {ROOT} missing (apt-get install -y assimp-testmodels); skipping");
+        assert!(!under_ci(), "CI is set, so {ROOT} must exist (apt-get install -y assimp-testmodels)");
+        // Past the harness's capture, so the skip shows in logs.
+        eprintln!("note: SKIPPING assimp tests (not under CI): {ROOT} missing (apt-get install -y assimp-testmodels)");
     }
     ok
 }
@@ -61,7 +70,7 @@ fn real_meshes_get_valid_atlases() {
         let mesh = Mesh::new(&raw).unwrap_or_else(|e| panic!("{rel}: {e}"));
         let atlas = generate(&mesh, &Options { resolution: 256, ..Options::default() })
             .unwrap_or_else(|e| panic!("{rel}: {e}"));
-        let m = score(&mesh.positions, &mesh.triangles, &atlas.corner_uv, 256);
+        let m = score(&mesh.positions, &mesh.triangles, &atlas.corner_uv, 256).unwrap();
         common::assert_valid(&m, rel);
         assert!(m.stretch_l2 < 1.05, "{rel}: {m:?}");
     }

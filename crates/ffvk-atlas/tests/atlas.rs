@@ -12,7 +12,7 @@ fn opts(single: bool) -> Options {
 fn run(raw: &io::RawMesh, single: bool) -> (ffvk_atlas::Atlas, ffvk_atlas::metrics::Metrics, Mesh) {
     let mesh = Mesh::new(raw).expect("valid mesh");
     let atlas = generate(&mesh, &opts(single)).expect("atlas");
-    let m = score(&mesh.positions, &mesh.triangles, &atlas.corner_uv, 256);
+    let m = score(&mesh.positions, &mesh.triangles, &atlas.corner_uv, 256).unwrap();
     (atlas, m, mesh)
 }
 
@@ -62,7 +62,7 @@ fn obj_round_trip_keeps_geometry_and_scores_the_same() {
     assert_eq!(back.triangles, raw.triangles);
     let uv: Vec<[[f64; 2]; 3]> =
         back.uv_triangles.iter().map(|t| t.expect("vt").map(|i| back.uvs[i as usize])).collect();
-    assert_eq!(score(&back.positions, &back.triangles, &uv, 256), m);
+    assert_eq!(score(&back.positions, &back.triangles, &uv, 256).unwrap(), m);
 }
 
 #[test]

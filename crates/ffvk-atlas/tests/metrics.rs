@@ -18,7 +18,7 @@ fn close(a: f64, b: f64) -> bool {
 #[test]
 fn isometric_unit_square_is_optimal() {
     let (p, t) = square();
-    let m = score(&p, &t, &map(&p, &t, |q| [q[0], q[1]]), 64);
+    let m = score(&p, &t, &map(&p, &t, |q| [q[0], q[1]]), 64).unwrap();
     assert!(close(m.stretch_l2, 1.0) && close(m.stretch_linf, 1.0), "{m:?}");
     assert!(close(m.angle_distortion_deg, 0.0));
     assert!(close(m.utilization, 1.0), "{m:?}");
@@ -29,7 +29,7 @@ fn isometric_unit_square_is_optimal() {
 #[test]
 fn uniform_scale_is_still_optimal_and_utilization_counts_centres() {
     let (p, t) = square();
-    let m = score(&p, &t, &map(&p, &t, |q| [0.5 * q[0], 0.5 * q[1]]), 64);
+    let m = score(&p, &t, &map(&p, &t, |q| [0.5 * q[0], 0.5 * q[1]]), 64).unwrap();
     assert!(close(m.stretch_l2, 1.0), "{m:?}");
     assert!(close(m.utilization, 0.25), "{m:?}");
 }
@@ -39,7 +39,7 @@ fn anisotropic_scale_has_known_stretch() {
     // u = x/2, v = y: the texture→surface Jacobian has singular values 2, 1;
     // L2 = sqrt((4+1)/2) · sqrt(A_uv/A_3d) = sqrt(5/4), L∞ = 2 · sqrt(1/2).
     let (p, t) = square();
-    let m = score(&p, &t, &map(&p, &t, |q| [0.5 * q[0], q[1]]), 64);
+    let m = score(&p, &t, &map(&p, &t, |q| [0.5 * q[0], q[1]]), 64).unwrap();
     assert!(close(m.stretch_l2, (1.25f64).sqrt()), "{m:?}");
     assert!(close(m.stretch_linf, 2.0f64.sqrt()), "{m:?}");
     assert!(m.angle_distortion_deg > 1.0);
@@ -48,7 +48,7 @@ fn anisotropic_scale_has_known_stretch() {
 #[test]
 fn mirrored_chart_is_detected_not_counted_as_flips() {
     let (p, t) = square();
-    let m = score(&p, &t, &map(&p, &t, |q| [1.0 - q[0], q[1]]), 64);
+    let m = score(&p, &t, &map(&p, &t, |q| [1.0 - q[0], q[1]]), 64).unwrap();
     assert_eq!((m.mirrored_charts, m.flips), (1, 0), "{m:?}");
     assert!(close(m.stretch_l2, 1.0));
 }
@@ -60,7 +60,7 @@ fn flipped_triangle_is_detected() {
     let mut uv = map(&p, &t, |q| [q[0], q[1]]);
     uv[0][2] = [-0.3, 0.8];
     uv[1][1] = [-0.3, 0.8];
-    let m = score(&p, &t, &uv, 64);
+    let m = score(&p, &t, &uv, 64).unwrap();
     assert_eq!(m.flips, 1, "{m:?}");
     assert_eq!(m.overlaps, 1, "{m:?}");
 }
@@ -70,7 +70,7 @@ fn overlapping_triangles_are_detected() {
     let (p, t) = square();
     // Both triangles mapped onto the same UV triangle: separate charts.
     let uv = vec![[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]], [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]]];
-    let m = score(&p, &t, &uv, 64);
+    let m = score(&p, &t, &uv, 64).unwrap();
     assert_eq!(m.overlaps, 1, "{m:?}");
     assert_eq!(m.charts, 2);
     // A seam along the diagonal: sqrt(2) / (4 + sqrt(2)).
@@ -92,7 +92,7 @@ fn degenerate_triangles_are_skipped() {
     let p = vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
     let t = vec![[0, 1, 3], [0, 1, 2]];
     let uv = vec![[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]], [[0.0, 0.0], [0.0, 0.0], [0.0, 0.0]]];
-    let m = score(&p, &t, &uv, 16);
+    let m = score(&p, &t, &uv, 16).unwrap();
     assert_eq!(m.degenerate_triangles, 1);
     assert_eq!((m.flips, m.collapsed_uv_triangles, m.overlaps), (0, 0, 0));
     assert!(close(m.stretch_l2, 1.0));

@@ -66,7 +66,7 @@ fn layout_stretch_is_bounded_and_can_be_switched_off() {
     let mesh = Mesh::new(&cube()).expect("mesh");
     let stretched = generate(&mesh, &Options::default()).expect("atlas");
     assert!((1.0..=1.1 + 1e-12).contains(&stretched.aspect), "{}", stretched.aspect);
-    let m = score(&mesh.positions, &mesh.triangles, &stretched.corner_uv, 1024);
+    let m = score(&mesh.positions, &mesh.triangles, &stretched.corner_uv, 1024).unwrap();
     assert_valid(&m, "cube");
     // One texel density caps six unit squares in a square at 2/3; the
     // stretch (≤ 10 %) gets past it at a small, bounded L2 cost:
@@ -75,7 +75,7 @@ fn layout_stretch_is_bounded_and_can_be_switched_off() {
     assert!(m.stretch_l2 <= 1.0023 + 1e-4, "{m:?}");
     let square = generate(&mesh, &Options { max_aspect: 1.0, ..Options::default() }).expect("atlas");
     assert_eq!(square.aspect, 1.0);
-    let m = score(&mesh.positions, &mesh.triangles, &square.corner_uv, 1024);
+    let m = score(&mesh.positions, &mesh.triangles, &square.corner_uv, 1024).unwrap();
     assert!(m.stretch_l2 < 1.0 + 1e-9, "{m:?}");
     assert!(m.utilization > 0.6, "{m:?}");
     assert!(generate(&mesh, &Options { max_aspect: 0.5, ..Options::default() }).is_err());
@@ -97,7 +97,7 @@ fn a_long_thin_chart_packs_without_huge_allocations() {
     let raw = io::parse_mesh(text.as_bytes(), "obj").expect("strip");
     let mesh = Mesh::new(&raw).expect("mesh");
     let atlas = generate(&mesh, &Options { resolution: 256, ..Options::default() }).expect("atlas");
-    let m = score(&mesh.positions, &mesh.triangles, &atlas.corner_uv, 256);
+    let m = score(&mesh.positions, &mesh.triangles, &atlas.corner_uv, 256).unwrap();
     assert_valid(&m, "strip");
     assert_gutters(&atlas, 256, 2, "strip");
 }

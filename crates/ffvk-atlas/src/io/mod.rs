@@ -74,9 +74,7 @@ fn sniff(bytes: &[u8]) -> Result<RawMesh> {
 
 /// Shared post-conditions: finite coordinates, at least one triangle.
 fn check(mesh: &RawMesh) -> Result<()> {
-    if let Some(i) = mesh.positions.iter().position(|p| p.iter().any(|c| !c.is_finite())) {
-        return Err(AtlasError::NonFinite(i));
-    }
+    crate::mesh::check_coordinates(&mesh.positions)?;
     if mesh.triangles.is_empty() {
         return Err(AtlasError::NoTriangles(format!("{} vertices but no faces", mesh.positions.len())));
     }
