@@ -97,7 +97,7 @@ fn huge_coordinates_are_out_of_range() {
     let p = stl("huge.stl", &[[[-m, -m, 0.0], [m, -m, 0.0], [m, m, m]], [[-m, -m, 0.0], [m, m, m], [-m, m, 0.0]]]);
     let out = run(&[p.to_str().unwrap(), dir().join("h.obj").to_str().unwrap()]);
     fails_with(&out, "out of the supported range");
-    let e = io::read_mesh(&p).and_then(|raw| Mesh::new(&raw)).err().expect("rejected");
+    let Err(e) = io::read_mesh(&p).and_then(|raw| Mesh::new(&raw)) else { panic!("accepted") };
     assert!(matches!(e, AtlasError::CoordinateOutOfRange { .. }), "{e}");
     // Large but within range still makes an atlas.
     let m = 1e20f32;
