@@ -179,3 +179,37 @@ fn validation_messages_are_printed_as_they_happen() {
     let summary = stderr.find("\nvalidation: ").unwrap_or_else(|| panic!("no summary: {stderr}"));
     assert!(live < wrote && wrote < summary, "printed as it happened, before the replay went on: {stderr}");
 }
+
+/// Item 3: small traces that used to take gigabytes: calls that never
+/// leave are replayed as they come (incomplete, with a note) instead of
+/// piling up, and an argument index past the signature stops the replay
+/// with an error naming the call and offset.
+#[test]
+fn crafted_traces_stay_small_and_fail_cleanly() {
+    let dir = work_dir("crafted");
+    let mut t = Trace::default();
+    t.call("glClear", &[int(COLOR_BUFFER_BIT)], None);
+    for _ in 0..20_000 {
+        t.enter("glVertex2f", &[(0, V::Float(1.0)), (1, V::Float(2.0))]);
+    }
+    let trace = dir.join("open.trace");
+    t.write(&trace);
+    let out = replay(&[trace.to_str().unwrap(), "--size", "16x16", "--no-validation"], &[]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    assert!(stderr.contains("has no leave event") && stderr.contains("20000 calls in all"), "{stderr}");
+
+    let mut t = Trace::default();
+    t.call("glClear", &[int(COLOR_BUFFER_BIT)], None);
+    t.enter("glVertex2f", &[(0, V::Float(1.0)), (1, V::Float(1.0))]);
+    let bad = t.enter("glColor3f", &[(0, V::Float(1.0)), (65535, V::Float(1.0))]);
+    let trace = dir.join("index.trace");
+    t.write(&trace);
+    let out = replay(&[trace.to_str().unwrap(), "--size", "16x16", "--no-validation"], &[]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains(&format!("call {bad}, stream offset")) && stderr.contains("argument index 65535 out of range"),
+        "{stderr}"
+    );
+}

@@ -72,6 +72,21 @@ impl Trace {
 
     /// Records `name(args) = ret`; returns the call number.
     pub fn call(&mut self, name: &str, args: &[V], ret: Option<V>) -> u32 {
+        let no = self.enter(name, &args.iter().cloned().enumerate().map(|(i, v)| (i as u64, v)).collect::<Vec<_>>());
+        self.bytes.push(0x01);
+        self.uint(u64::from(no));
+        if let Some(r) = ret {
+            self.bytes.push(0x02);
+            self.value(&r);
+        }
+        self.bytes.push(0x00);
+        no
+    }
+
+    /// An enter event only (the call never leaves), with arguments at the
+    /// given indices; returns the call number. The signature gets as many
+    /// argument names as the highest index needs.
+    pub fn enter(&mut self, name: &str, args: &[(u64, V)]) -> u32 {
         let no = self.calls;
         self.calls += 1;
         self.bytes.push(0x00);
@@ -84,23 +99,17 @@ impl Trace {
                 self.sigs.push(name.to_string());
                 self.uint(self.sigs.len() as u64 - 1);
                 self.string(name.as_bytes());
-                self.uint(args.len() as u64);
-                for i in 0..args.len() {
+                let count = args.iter().map(|(i, _)| i + 1).max().unwrap_or(0).min(16) as usize;
+                self.uint(count as u64);
+                for i in 0..count {
                     self.string(format!("a{i}").as_bytes());
                 }
             }
         }
-        for (i, a) in args.iter().enumerate() {
+        for (i, a) in args {
             self.bytes.push(0x01);
-            self.uint(i as u64);
+            self.uint(*i);
             self.value(a);
-        }
-        self.bytes.push(0x00);
-        self.bytes.push(0x01);
-        self.uint(u64::from(no));
-        if let Some(r) = ret {
-            self.bytes.push(0x02);
-            self.value(&r);
         }
         self.bytes.push(0x00);
         no
