@@ -1,0 +1,204 @@
+//! Client-side vertex arrays with C semantics: gl*Pointer keeps the raw pointer, and each
+//! draw reads the elements it uses from the program's memory *at draw time*, converting
+//! them into the packed float arrays the [`Gl`] trait takes.
+
+use ffvk::{gl, Gl};
+
+/// Texture units whose coordinate arrays are tracked.
+pub const UNITS: usize = 8;
+
+/// One array as the program described it.
+#[derive(Clone, Copy, Debug)]
+pub struct Array {
+    size: usize,
+    ty: u32,
+    stride: usize,
+    ptr: *const u8,
+}
+
+/// Which arrays exist and are enabled.
+#[derive(Debug, Default)]
+pub struct ClientArrays {
+    vertex: Option<Array>,
+    normal: Option<Array>,
+    color: Option<Array>,
+    tex: [Option<Array>; UNITS],
+    on_vertex: bool,
+    on_normal: bool,
+    on_color: bool,
+    on_tex: [bool; UNITS],
+    /// Client-active texture unit (index).
+    pub unit: usize,
+}
+
+/// Bytes per component, or `None` for a type arrays cannot hold.
+fn comp_size(ty: u32) -> Option<usize> {
+    Some(match ty {
+        gl::BYTE | gl::UNSIGNED_BYTE => 1,
+        gl::SHORT | gl::UNSIGNED_SHORT => 2,
+        gl::INT | gl::UNSIGNED_INT | gl::FLOAT => 4,
+        gl::DOUBLE => 8,
+        _ => return None,
+    })
+}
+
+/// Which array a pointer call sets.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// glVertexPointer.
+    Vertex,
+    /// glNormalPointer.
+    Normal,
+    /// glColorPointer.
+    Color,
+    /// glTexCoordPointer (client-active unit).
+    TexCoord,
+}
+
+impl ClientArrays {
+    /// gl*Pointer: validates as GL does and stores the pointer; returns the GL error.
+    pub fn set(&mut self, kind: Kind, size: i32, ty: u32, stride: i32, ptr: *const u8) -> u32 {
+        let sizes = match kind {
+            Kind::Vertex => 2..=4,
+            Kind::Normal => 3..=3,
+            Kind::Color => 3..=4,
+            Kind::TexCoord => 1..=4,
+        };
+        let ty_ok = match kind {
+            Kind::Vertex | Kind::TexCoord => matches!(ty, gl::SHORT | gl::INT | gl::FLOAT | gl::DOUBLE),
+            Kind::Normal => matches!(ty, gl::BYTE | gl::SHORT | gl::INT | gl::FLOAT | gl::DOUBLE),
+            Kind::Color => comp_size(ty).is_some(),
+        };
+        if !sizes.contains(&size) || stride < 0 {
+            return gl::INVALID_VALUE;
+        }
+        if !ty_ok {
+            return gl::INVALID_ENUM;
+        }
+        let a = Some(Array { size: size as usize, ty, stride: stride as usize, ptr });
+        match kind {
+            Kind::Vertex => self.vertex = a,
+            Kind::Normal => self.normal = a,
+            Kind::Color => self.color = a,
+            Kind::TexCoord => {
+                if let Some(t) = self.tex.get_mut(self.unit) {
+                    *t = a
+                }
+            }
+        }
+        gl::NO_ERROR
+    }
+
+    /// glEnable/DisableClientState bookkeeping (the call is forwarded to ffvk too).
+    pub fn set_enabled(&mut self, array: u32, on: bool) {
+        match array {
+            gl::VERTEX_ARRAY => self.on_vertex = on,
+            gl::NORMAL_ARRAY => self.on_normal = on,
+            gl::COLOR_ARRAY => self.on_color = on,
+            gl::TEXTURE_COORD_ARRAY => {
+                if let Some(t) = self.on_tex.get_mut(self.unit) {
+                    *t = on
+                }
+            }
+            _ => {}
+        }
+    }
+
+    fn enabled(&self) -> impl Iterator<Item = (Kind, usize, Array)> + '_ {
+        let fixed = [(self.on_vertex, Kind::Vertex, self.vertex), (self.on_normal, Kind::Normal, self.normal)];
+        let fixed = fixed.into_iter().chain([(self.on_color, Kind::Color, self.color)]);
+        let fixed = fixed.filter_map(|(on, k, a)| Some((k, 0, a.filter(|_| on)?)));
+        let tex = (0..UNITS).filter_map(|u| Some((Kind::TexCoord, u, self.tex[u].filter(|_| self.on_tex[u])?)));
+        fixed.chain(tex)
+    }
+
+    /// Whether an enabled array has a NULL pointer (a draw would read address 0).
+    pub fn null_enabled(&self) -> bool {
+        self.enabled().any(|(_, _, a)| a.ptr.is_null())
+    }
+
+    /// Hands ffvk the first `n` elements of every enabled array, read now.
+    pub fn upload(&self, g: &mut dyn Gl, n: usize) {
+        for (kind, unit, a) in self.enabled() {
+            let data: Vec<f32> = (0..n).flat_map(|i| element(&a, i, kind != Kind::Vertex && kind != Kind::TexCoord)).collect();
+            let size = a.size as i32;
+            match kind {
+                Kind::Vertex => g.vertex_pointer(size, 0, &data),
+                Kind::Normal => g.normal_pointer(0, &data),
+                Kind::Color => g.color_pointer(size, 0, &data),
+                Kind::TexCoord => {
+                    g.client_active_texture(gl::TEXTURE0 + unit as u32);
+                    g.tex_coord_pointer(size, 0, &data);
+                }
+            }
+        }
+        g.client_active_texture(gl::TEXTURE0 + self.unit as u32);
+    }
+
+    /// glArrayElement: the element's attributes as immediate-mode calls, vertex last.
+    pub fn array_element(&self, g: &mut dyn Gl, i: usize) {
+        let mut vertex = None;
+        for (kind, unit, a) in self.enabled() {
+            let v = element(&a, i, kind != Kind::Vertex && kind != Kind::TexCoord);
+            match (kind, v.as_slice()) {
+                (Kind::Vertex, _) => vertex = Some(v),
+                (Kind::Normal, [x, y, z]) => g.normal3f(*x, *y, *z),
+                (Kind::Color, [r, gg, b]) => g.color3f(*r, *gg, *b),
+                (Kind::Color, [r, gg, b, al]) => g.color4f(*r, *gg, *b, *al),
+                (Kind::TexCoord, c) => {
+                    let mut t = [0.0, 0.0, 0.0, 1.0];
+                    t[..c.len()].copy_from_slice(c);
+                    g.multi_tex_coord4f(gl::TEXTURE0 + unit as u32, t[0], t[1], t[2], t[3]);
+                }
+                _ => {}
+            }
+        }
+        match vertex.as_deref() {
+            Some([x, y]) => g.vertex2f(*x, *y),
+            Some([x, y, z]) => g.vertex3f(*x, *y, *z),
+            Some([x, y, z, w]) => g.vertex4f(*x, *y, *z, *w),
+            _ => {}
+        }
+    }
+}
+
+/// Element `i` of `a` as floats; integer colours and normals are normalised as GL does.
+fn element(a: &Array, i: usize, normalise: bool) -> Vec<f32> {
+    let comp = comp_size(a.ty).unwrap_or(4);
+    let stride = if a.stride == 0 { comp * a.size } else { a.stride };
+    (0..a.size)
+        .map(|c| {
+            let at = a.ptr.wrapping_add(i * stride + c * comp);
+            // SAFETY: GL's contract: the program keeps every element a draw uses readable at
+            // the pointer it gave (this is the draw-time read C GL performs); unaligned
+            // layouts are allowed, hence read_unaligned.
+            let x: f64 = unsafe {
+                match a.ty {
+                    gl::FLOAT => f64::from(at.cast::<f32>().read_unaligned()),
+                    gl::DOUBLE => at.cast::<f64>().read_unaligned(),
+                    gl::BYTE => f64::from(at.cast::<i8>().read_unaligned()),
+                    gl::UNSIGNED_BYTE => f64::from(at.read_unaligned()),
+                    gl::SHORT => f64::from(at.cast::<i16>().read_unaligned()),
+                    gl::UNSIGNED_SHORT => f64::from(at.cast::<u16>().read_unaligned()),
+                    gl::INT => f64::from(at.cast::<i32>().read_unaligned()),
+                    _ => f64::from(at.cast::<u32>().read_unaligned()),
+                }
+            };
+            let x = if normalise { normalised(a.ty, x) } else { x };
+            x as f32
+        })
+        .collect()
+}
+
+/// GL 2.1 table 2.9: integer → [0, 1] / [−1, 1].
+fn normalised(ty: u32, x: f64) -> f64 {
+    match ty {
+        gl::UNSIGNED_BYTE => x / 255.0,
+        gl::UNSIGNED_SHORT => x / 65535.0,
+        gl::UNSIGNED_INT => x / f64::from(u32::MAX),
+        gl::BYTE => (2.0 * x + 1.0) / 255.0,
+        gl::SHORT => (2.0 * x + 1.0) / 65535.0,
+        gl::INT => (2.0 * x + 1.0) / f64::from(u32::MAX),
+        _ => x,
+    }
+}

@@ -1,0 +1,171 @@
+//! Per-thread EGL objects and the current context; the wrapper every GL export runs in.
+//!
+//! ffvk contexts hold Vulkan objects that stay on the thread that made them, so the
+//! registry is thread-local: a context is usable on the thread that created it.
+
+use std::cell::RefCell;
+use std::collections::{HashMap, HashSet};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use ffvk::{gl, Gl};
+use ffvk_gl::pixels::PixelStore;
+
+use crate::arrays::ClientArrays;
+
+/// One live GL context: ffvk's context plus the C-side state the trait does not keep.
+pub struct Ctx {
+    /// ffvk's context (its own Vulkan device).
+    pub gl: ffvk::Context,
+    /// Client-array pointers, read at draw time.
+    pub arrays: ClientArrays,
+    /// GL_UNPACK_* state (to size the bytes behind a pixel pointer).
+    pub unpack: PixelStore,
+    /// GL_PACK_* state (to size glReadPixels' destination).
+    pub pack: PixelStore,
+    /// An error this layer recorded (stub, panic, NULL); returned before ffvk's own.
+    pub error: u32,
+    /// glListBase.
+    pub list_base: u32,
+    /// Default framebuffer size the context was created with.
+    pub size: (u32, u32),
+    messages: ffvk::MessageLog,
+}
+
+impl Ctx {
+    /// Creates a context with a default framebuffer of `w`×`h` (ffvk::Options from env).
+    pub fn new(w: u32, h: u32) -> Result<Self, ffvk::Error> {
+        crate::logger::install();
+        let gl = ffvk::create(&ffvk::Options::new(w, h))?;
+        let messages = ffvk::ContextExt::messages(&gl);
+        Ok(Self {
+            gl,
+            arrays: ClientArrays::default(),
+            unpack: PixelStore::default(),
+            pack: PixelStore::default(),
+            error: gl::NO_ERROR,
+            list_base: 0,
+            size: (w, h),
+            messages,
+        })
+    }
+
+    /// Records `e` unless an error is already pending (GL's first error is sticky).
+    pub fn record(&mut self, e: u32) {
+        if self.error == gl::NO_ERROR {
+            self.error = e;
+        }
+    }
+
+    /// glGetError: this layer's error first, then ffvk's.
+    pub fn take_error(&mut self) -> u32 {
+        match std::mem::replace(&mut self.error, gl::NO_ERROR) {
+            gl::NO_ERROR => self.gl.get_error(),
+            e => e,
+        }
+    }
+}
+
+impl Drop for Ctx {
+    fn drop(&mut self) {
+        self.gl.finish();
+    }
+}
+
+/// Drops `ctx` and reports the validation problems it left (leaks are reported at device
+/// destruction, so the log is read after the drop).
+pub fn destroy(ctx: Ctx) {
+    let log = ctx.messages.clone();
+    drop(ctx);
+    let problems = log.problems();
+    if !problems.is_empty() {
+        eprintln!("ffvk-libgl: {} validation message(s) in this context", problems.len());
+        for m in problems {
+            eprintln!("ffvk-libgl: validation: {}: {}", m.id_name, m.text);
+        }
+    }
+}
+
+/// What an EGL context handle names.
+pub enum Slot {
+    /// Created, no ffvk context yet (it is made at the first eglMakeCurrent, when the
+    /// default framebuffer's size is known).
+    Pending,
+    /// Live.
+    Live(Box<Ctx>),
+}
+
+/// The thread's EGL objects.
+#[derive(Default)]
+pub struct Registry {
+    /// Next handle value (handles are small integers cast to pointers).
+    pub next: usize,
+    /// Contexts by handle.
+    pub contexts: HashMap<usize, Slot>,
+    /// Pbuffer sizes by surface handle.
+    pub surfaces: HashMap<usize, (u32, u32)>,
+    /// The current context's handle.
+    pub current: Option<usize>,
+    /// eglBindAPI(EGL_OPENGL_API) was called (EGL's default API is OpenGL ES).
+    pub api_gl: bool,
+    /// Last EGL error.
+    pub egl_error: i32,
+    /// Calls already reported (report once).
+    reported: HashSet<String>,
+}
+
+impl Registry {
+    /// A fresh handle.
+    pub fn handle(&mut self) -> usize {
+        self.next += 1;
+        // Offset so that no handle equals EGL_NO_* (0).
+        self.next + 0x1000
+    }
+    /// The current live context.
+    pub fn current_ctx(&mut self) -> Option<&mut Ctx> {
+        match self.contexts.get_mut(&self.current?)? {
+            Slot::Live(c) => Some(c),
+            Slot::Pending => None,
+        }
+    }
+}
+
+thread_local! {
+    static REGISTRY: RefCell<Registry> = RefCell::new(Registry::default());
+}
+
+/// Runs `f` on the thread's registry.
+pub fn with_registry<R>(f: impl FnOnce(&mut Registry) -> R) -> R {
+    REGISTRY.with(|r| f(&mut r.borrow_mut()))
+}
+
+/// Prints `what` to stderr the first time it is reported on this thread.
+pub fn report_once(what: &str) {
+    let first = REGISTRY.with(|r| match r.try_borrow_mut() {
+        Ok(mut r) => r.reported.insert(what.to_string()),
+        Err(_) => true,
+    });
+    if first {
+        eprintln!("ffvk-libgl: {what}");
+    }
+}
+
+/// Runs a GL call on the current context. Without one the call has no effect (GL leaves
+/// it undefined) and `fallback` is returned; a panic is caught, reported naming the call
+/// and recorded as GL_INVALID_OPERATION, so none crosses the C boundary.
+pub fn with_ctx<R>(name: &str, fallback: R, f: impl FnOnce(&mut Ctx) -> R) -> R {
+    let run = catch_unwind(AssertUnwindSafe(|| with_registry(|r| r.current_ctx().map(f))));
+    match run {
+        Ok(Some(v)) => v,
+        Ok(None) => {
+            report_once(&format!("{name} called without a current context (ignored)"));
+            fallback
+        }
+        Err(_) => {
+            report_once(&format!("{name}: internal error (panic caught), GL_INVALID_OPERATION recorded"));
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                with_registry(|r| r.current_ctx().map(|c| c.record(gl::INVALID_OPERATION)))
+            }));
+            fallback
+        }
+    }
+}

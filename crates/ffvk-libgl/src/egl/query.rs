@@ -1,0 +1,170 @@
+//! EGL queries and the remaining small entry points.
+
+use std::ffi::c_void;
+
+use super::*;
+use crate::current::{report_once, with_registry};
+
+/// Whether the one config satisfies `attrib >= value` (or the exact/bitmask rules EGL
+/// defines for the non-size attributes). Unknown attributes are ignored.
+pub fn config_satisfies(attrib: i32, v: i32) -> bool {
+    const DONT_CARE: i32 = -1;
+    if v == DONT_CARE {
+        return true;
+    }
+    match attrib {
+        RED_SIZE | GREEN_SIZE | BLUE_SIZE | ALPHA_SIZE => v <= 8,
+        BUFFER_SIZE => v <= 32,
+        DEPTH_SIZE => v <= 24,
+        STENCIL_SIZE | SAMPLES | SAMPLE_BUFFERS => v <= 0,
+        SURFACE_TYPE => v & !PBUFFER_BIT == 0,
+        RENDERABLE_TYPE | CONFORMANT => v & !OPENGL_BIT == 0,
+        CONFIG_ID => v == CONFIG as i32,
+        COLOR_BUFFER_TYPE => v == RGB_BUFFER,
+        _ => true,
+    }
+}
+
+/// Why a context with these attributes cannot be made, if it cannot.
+pub fn context_refusal(asked: &[(i64, i64)]) -> Option<String> {
+    let get = |k: i32| asked.iter().find(|a| a.0 == i64::from(k)).map(|a| a.1);
+    let major = get(CONTEXT_MAJOR_VERSION).unwrap_or(1);
+    let minor = get(CONTEXT_MINOR_VERSION).unwrap_or(0);
+    if (major, minor) > (2, 1) {
+        return Some(format!("GL {major}.{minor} requested; ffvk is a GL 1.x fixed-function implementation"));
+    }
+    match get(CONTEXT_OPENGL_PROFILE_MASK) {
+        Some(m) if m & CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT == 0 => Some("a core profile was requested".into()),
+        _ => None,
+    }
+}
+
+fn config_attrib(attrib: i32) -> Option<i32> {
+    Some(match attrib {
+        RED_SIZE | GREEN_SIZE | BLUE_SIZE | ALPHA_SIZE => 8,
+        BUFFER_SIZE => 32,
+        DEPTH_SIZE => 24,
+        STENCIL_SIZE | SAMPLES | SAMPLE_BUFFERS | NATIVE_RENDERABLE => 0,
+        CONFIG_CAVEAT => NONE,
+        CONFIG_ID => CONFIG as i32,
+        SURFACE_TYPE => PBUFFER_BIT,
+        RENDERABLE_TYPE | CONFORMANT => OPENGL_BIT,
+        COLOR_BUFFER_TYPE => RGB_BUFFER,
+        MAX_PBUFFER_WIDTH | MAX_PBUFFER_HEIGHT => 16384,
+        MAX_PBUFFER_PIXELS => 16384 * 16384,
+        _ => return None,
+    })
+}
+
+macro_rules! entry {
+    ($(fn $name:ident($($a:ident: $t:ty),*) -> $r:ty $body:block)*) => {
+        $(
+            #[no_mangle]
+            #[doc = concat!("EGL entry point `", stringify!($name), "`.")]
+            pub unsafe extern "C" fn $name($($a: $t),*) -> $r $body
+        )*
+        /// This module's exports by name.
+        pub fn procs() -> Vec<(&'static str, usize)> {
+            vec![$((stringify!($name), $name as *const () as usize)),*]
+        }
+    };
+}
+
+entry! {
+    fn eglGetConfigAttrib(dpy: *mut c_void, config: *mut c_void, attrib: i32, out: *mut i32) -> u32 {
+        with_registry(|r| {
+            if dpy as usize != DISPLAY {
+                return fail(r, BAD_DISPLAY, FALSE);
+            }
+            if config as usize != CONFIG {
+                return fail(r, BAD_CONFIG, FALSE);
+            }
+            match config_attrib(attrib) {
+                // SAFETY: room for one EGLint (EGL's contract).
+                Some(v) => unsafe { crate::ffi::write(out, &[v]); TRUE },
+                None => fail(r, BAD_ATTRIBUTE, FALSE),
+            }
+        })
+    }
+    fn eglQueryString(dpy: *mut c_void, name: i32) -> *const u8 {
+        let s: &'static [u8] = match (dpy.is_null(), name) {
+            (true, EXTENSIONS) => b"EGL_EXT_client_extensions EGL_EXT_platform_base EGL_MESA_platform_surfaceless\0",
+            (true, VERSION) => b"1.5\0",
+            (false, EXTENSIONS) => b"EGL_KHR_create_context EGL_KHR_surfaceless_context\0",
+            (false, VERSION) => b"1.5 ffvk\0",
+            (false, VENDOR) => b"ffvk\0",
+            (false, CLIENT_APIS) => b"OpenGL\0",
+            _ => return with_registry(|r| fail(r, BAD_PARAMETER, std::ptr::null())),
+        };
+        s.as_ptr()
+    }
+    fn eglQuerySurface(dpy: *mut c_void, surface: *mut c_void, attrib: i32, out: *mut i32) -> u32 {
+        with_registry(|r| {
+            if dpy as usize != DISPLAY {
+                return fail(r, BAD_DISPLAY, FALSE);
+            }
+            let Some(&(w, h)) = r.surfaces.get(&(surface as *const () as usize)) else { return fail(r, BAD_SURFACE, FALSE) };
+            let v = match attrib {
+                WIDTH => w as i32,
+                HEIGHT => h as i32,
+                CONFIG_ID => CONFIG as i32,
+                _ => return fail(r, BAD_ATTRIBUTE, FALSE),
+            };
+            // SAFETY: room for one EGLint.
+            unsafe { crate::ffi::write(out, &[v]) };
+            TRUE
+        })
+    }
+    fn eglQueryContext(dpy: *mut c_void, ctx: *mut c_void, attrib: i32, out: *mut i32) -> u32 {
+        with_registry(|r| {
+            if dpy as usize != DISPLAY || !r.contexts.contains_key(&(ctx as *const () as usize)) {
+                return fail(r, BAD_CONTEXT, FALSE);
+            }
+            let v = match attrib {
+                CONFIG_ID => CONFIG as i32,
+                CONTEXT_CLIENT_TYPE => OPENGL_API as i32,
+                _ => return fail(r, BAD_ATTRIBUTE, FALSE),
+            };
+            // SAFETY: room for one EGLint.
+            unsafe { crate::ffi::write(out, &[v]) };
+            TRUE
+        })
+    }
+    fn eglGetCurrentContext() -> *mut c_void {
+        with_registry(|r| r.current.map_or(std::ptr::null_mut(), |c| c as *mut c_void))
+    }
+    fn eglGetCurrentDisplay() -> *mut c_void {
+        with_registry(|r| if r.current.is_some() { DISPLAY as *mut c_void } else { std::ptr::null_mut() })
+    }
+    fn eglGetCurrentSurface(_which: i32) -> *mut c_void {
+        // Surfaces are not tracked per context; EGL_NO_SURFACE is right for surfaceless.
+        report_once("eglGetCurrentSurface: returns EGL_NO_SURFACE (not tracked)");
+        std::ptr::null_mut()
+    }
+    fn eglSwapInterval(_dpy: *mut c_void, _interval: i32) -> u32 {
+        TRUE
+    }
+    fn eglWaitGL() -> u32 {
+        crate::current::with_ctx("eglWaitGL", (), |c| ffvk::Gl::finish(&mut c.gl));
+        TRUE
+    }
+    fn eglWaitClient() -> u32 {
+        crate::current::with_ctx("eglWaitClient", (), |c| ffvk::Gl::finish(&mut c.gl));
+        TRUE
+    }
+    fn eglWaitNative(_engine: i32) -> u32 {
+        TRUE
+    }
+    fn eglReleaseThread() -> u32 {
+        with_registry(|r| r.current = None);
+        TRUE
+    }
+    fn eglCreateWindowSurface(_dpy: *mut c_void, _config: *mut c_void, _win: usize, _attribs: *const i32) -> *mut c_void {
+        report_once("eglCreateWindowSurface: window surfaces are not implemented (use a pbuffer or surfaceless)");
+        with_registry(|r| fail(r, BAD_NATIVE_WINDOW, std::ptr::null_mut()))
+    }
+    fn eglCreatePlatformWindowSurface(_dpy: *mut c_void, _config: *mut c_void, _win: *mut c_void, _attribs: *const isize) -> *mut c_void {
+        report_once("eglCreatePlatformWindowSurface: window surfaces are not implemented");
+        with_registry(|r| fail(r, BAD_NATIVE_WINDOW, std::ptr::null_mut()))
+    }
+}

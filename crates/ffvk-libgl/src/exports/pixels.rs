@@ -1,0 +1,116 @@
+//! Raster position, glDrawPixels/glReadPixels, display lists and framebuffer objects.
+
+use std::ffi::c_void;
+
+use ffvk::{gl, Gl};
+use ffvk_gl::pixels::image_size;
+
+use super::exports;
+use crate::{ffi, Ctx};
+
+fn read_pixels(c: &mut Ctx, x: i32, y: i32, w: i32, h: i32, format: u32, ty: u32, out: *mut c_void) {
+    let data = c.gl.read_pixels(x, y, w, h, format, ty);
+    let room = match (usize::try_from(w), usize::try_from(h)) {
+        (Ok(w), Ok(h)) => image_size(&c.pack, w, h, format, ty).unwrap_or(0),
+        _ => 0,
+    };
+    if out.is_null() && !data.is_empty() {
+        return c.record(gl::INVALID_VALUE);
+    }
+    // SAFETY: GL's contract: `out` has room for the image the pack state describes; no
+    // more than that is written.
+    unsafe { ffi::write(out.cast::<u8>(), &data[..data.len().min(room)]) }
+}
+
+fn draw_pixels(c: &mut Ctx, w: i32, h: i32, format: u32, ty: u32, p: *const c_void) {
+    let n = match (usize::try_from(w), usize::try_from(h)) {
+        (Ok(w), Ok(h)) => image_size(&c.unpack, w, h, format, ty).unwrap_or(0),
+        _ => 0,
+    };
+    // SAFETY: GL's contract: `p` holds the image the unpack state describes.
+    match unsafe { ffi::bytes(p.cast(), n) } {
+        Some(px) => c.gl.draw_pixels(w, h, format, ty, px),
+        None => c.record(gl::INVALID_VALUE),
+    }
+}
+
+fn names(c: &mut Ctx, n: i32, out: *mut u32, gen: fn(&mut ffvk::Context, i32) -> Vec<u32>) {
+    let v = gen(&mut c.gl, n);
+    // SAFETY: GL's contract: `out` has room for `n` names.
+    unsafe { ffi::write(out, &v) }
+}
+
+fn delete(c: &mut Ctx, n: i32, p: *const u32, del: fn(&mut ffvk::Context, &[u32])) {
+    // SAFETY: GL's contract: `p` holds `n` names.
+    match unsafe { ffi::read(p, usize::try_from(n).unwrap_or(0)) } {
+        Some(v) if n >= 0 => del(&mut c.gl, &v),
+        _ => c.record(gl::INVALID_VALUE),
+    }
+}
+
+/// glCallLists: list numbers of `ty` at `p`, offset by glListBase.
+fn call_lists(c: &mut Ctx, n: i32, ty: u32, p: *const c_void) {
+    let Ok(n) = usize::try_from(n) else { return c.record(gl::INVALID_VALUE) };
+    // SAFETY: GL's contract: `p` holds `n` list numbers of `ty`.
+    let lists: Option<Vec<u32>> = unsafe {
+        match ty {
+            gl::UNSIGNED_BYTE => ffi::read(p.cast::<u8>(), n).map(|v| v.into_iter().map(u32::from).collect()),
+            gl::BYTE => ffi::read(p.cast::<i8>(), n).map(|v| v.into_iter().map(|x| x as u32).collect()),
+            gl::UNSIGNED_SHORT => ffi::read(p.cast::<u16>(), n).map(|v| v.into_iter().map(u32::from).collect()),
+            gl::SHORT => ffi::read(p.cast::<i16>(), n).map(|v| v.into_iter().map(|x| x as u32).collect()),
+            gl::UNSIGNED_INT | gl::INT => ffi::read(p.cast::<u32>(), n),
+            _ => return c.record(gl::INVALID_ENUM),
+        }
+    };
+    match lists {
+        Some(v) => v.into_iter().for_each(|l| c.gl.call_list(c.list_base.wrapping_add(l))),
+        None => c.record(gl::INVALID_VALUE),
+    }
+}
+
+exports! { procs;
+    glReadPixels(x: i32, y: i32, w: i32, h: i32, format: u32, ty: u32, out: *mut c_void) => |c| read_pixels(c, x, y, w, h, format, ty, out);
+    glDrawPixels(w: i32, h: i32, format: u32, ty: u32, p: *const c_void) => |c| draw_pixels(c, w, h, format, ty, p);
+    glRasterPos2i(x: i32, y: i32) => |c| c.gl.raster_pos3f(x as f32, y as f32, 0.0);
+    glRasterPos2f(x: f32, y: f32) => |c| c.gl.raster_pos3f(x, y, 0.0);
+    glRasterPos2d(x: f64, y: f64) => |c| c.gl.raster_pos3f(x as f32, y as f32, 0.0);
+    glRasterPos3i(x: i32, y: i32, z: i32) => |c| c.gl.raster_pos3f(x as f32, y as f32, z as f32);
+    glRasterPos3f(x: f32, y: f32, z: f32) => |c| c.gl.raster_pos3f(x, y, z);
+    glRasterPos3d(x: f64, y: f64, z: f64) => |c| c.gl.raster_pos3f(x as f32, y as f32, z as f32);
+    // ffvk's window position is integral; fractional positions round.
+    glWindowPos2i(x: i32, y: i32) => |c| c.gl.window_pos2i(x, y);
+    glWindowPos2f(x: f32, y: f32) => |c| c.gl.window_pos2i(x.round() as i32, y.round() as i32);
+    glWindowPos2d(x: f64, y: f64) => |c| c.gl.window_pos2i(x.round() as i32, y.round() as i32);
+    glGenLists(range: i32) -> u32 = 0 => |c| c.gl.gen_lists(range);
+    glNewList(list: u32, mode: u32) => |c| c.gl.new_list(list, mode);
+    glEndList() => |c| c.gl.end_list();
+    glCallList(list: u32) => |c| c.gl.call_list(list);
+    glCallLists(n: i32, ty: u32, p: *const c_void) => |c| call_lists(c, n, ty, p);
+    glListBase(base: u32) => |c| c.list_base = base;
+    glDeleteLists(list: u32, range: i32) => |c| c.gl.delete_lists(list, range);
+    glIsList(list: u32) -> u8 = 0 => |c| u8::from(c.gl.is_list(list));
+    glGenFramebuffers(n: i32, out: *mut u32) => |c| names(c, n, out, |g, n| g.gen_framebuffers(n));
+    glGenFramebuffersEXT(n: i32, out: *mut u32) => |c| names(c, n, out, |g, n| g.gen_framebuffers(n));
+    glDeleteFramebuffers(n: i32, p: *const u32) => |c| delete(c, n, p, |g, v| g.delete_framebuffers(v));
+    glDeleteFramebuffersEXT(n: i32, p: *const u32) => |c| delete(c, n, p, |g, v| g.delete_framebuffers(v));
+    glBindFramebuffer(t: u32, fb: u32) => |c| c.gl.bind_framebuffer(t, fb);
+    glBindFramebufferEXT(t: u32, fb: u32) => |c| c.gl.bind_framebuffer(t, fb);
+    glFramebufferTexture2D(t: u32, a: u32, tt: u32, tex: u32, l: i32) => |c| c.gl.framebuffer_texture_2d(t, a, tt, tex, l);
+    glFramebufferTexture2DEXT(t: u32, a: u32, tt: u32, tex: u32, l: i32) => |c| c.gl.framebuffer_texture_2d(t, a, tt, tex, l);
+    glCheckFramebufferStatus(t: u32) -> u32 = 0 => |c| c.gl.check_framebuffer_status(t);
+    glCheckFramebufferStatusEXT(t: u32) -> u32 = 0 => |c| c.gl.check_framebuffer_status(t);
+    glIsFramebuffer(fb: u32) -> u8 = 0 => |c| u8::from(c.gl.is_framebuffer(fb));
+    glIsFramebufferEXT(fb: u32) -> u8 = 0 => |c| u8::from(c.gl.is_framebuffer(fb));
+    glGenRenderbuffers(n: i32, out: *mut u32) => |c| names(c, n, out, |g, n| g.gen_renderbuffers(n));
+    glGenRenderbuffersEXT(n: i32, out: *mut u32) => |c| names(c, n, out, |g, n| g.gen_renderbuffers(n));
+    glDeleteRenderbuffers(n: i32, p: *const u32) => |c| delete(c, n, p, |g, v| g.delete_renderbuffers(v));
+    glDeleteRenderbuffersEXT(n: i32, p: *const u32) => |c| delete(c, n, p, |g, v| g.delete_renderbuffers(v));
+    glBindRenderbuffer(t: u32, rb: u32) => |c| c.gl.bind_renderbuffer(t, rb);
+    glBindRenderbufferEXT(t: u32, rb: u32) => |c| c.gl.bind_renderbuffer(t, rb);
+    glRenderbufferStorage(t: u32, i: u32, w: i32, h: i32) => |c| c.gl.renderbuffer_storage(t, i, w, h);
+    glRenderbufferStorageEXT(t: u32, i: u32, w: i32, h: i32) => |c| c.gl.renderbuffer_storage(t, i, w, h);
+    glFramebufferRenderbuffer(t: u32, a: u32, rt: u32, rb: u32) => |c| c.gl.framebuffer_renderbuffer(t, a, rt, rb);
+    glFramebufferRenderbufferEXT(t: u32, a: u32, rt: u32, rb: u32) => |c| c.gl.framebuffer_renderbuffer(t, a, rt, rb);
+    glIsRenderbuffer(rb: u32) -> u8 = 0 => |c| u8::from(c.gl.is_renderbuffer(rb));
+    glIsRenderbufferEXT(rb: u32) -> u8 = 0 => |c| u8::from(c.gl.is_renderbuffer(rb));
+}

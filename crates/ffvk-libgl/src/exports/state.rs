@@ -1,0 +1,138 @@
+//! Errors, enables, queries, raster state and lighting.
+
+use std::ffi::c_void;
+
+use ffvk::{gl, Gl};
+
+use super::{exports, param_count};
+use crate::ffi;
+
+/// Params of a `…v` call converted to f32 (integer forms: colours map to [−1, 1]).
+unsafe fn params_i(pname: u32, p: *const i32) -> Option<Vec<f32>> {
+    let colour = param_count(pname) == 4
+        && !matches!(pname, gl::POSITION | gl::OBJECT_PLANE | gl::EYE_PLANE);
+    // SAFETY: GL's contract: `p` holds param_count(pname) values.
+    let v = unsafe { ffi::read(p, param_count(pname)) }?;
+    Some(v.into_iter().map(|x| if colour { ((2.0 * f64::from(x) + 1.0) / f64::from(u32::MAX)) as f32 } else { x as f32 }).collect())
+}
+
+/// Params of a float `…v` call.
+unsafe fn params_f(pname: u32, p: *const f32) -> Option<Vec<f32>> {
+    // SAFETY: GL's contract: `p` holds param_count(pname) values.
+    unsafe { ffi::read(p, param_count(pname)) }
+}
+
+/// Reports a NULL params pointer and records the error in the current context.
+fn null(c: &mut crate::Ctx, name: &str) {
+    crate::current::report_once(&format!("{name}: NULL pointer, GL_INVALID_VALUE recorded"));
+    c.record(gl::INVALID_VALUE);
+}
+
+exports! { procs;
+    glGetError() -> u32 = gl::NO_ERROR => |c| c.take_error();
+    glFinish() => |c| c.gl.finish();
+    glFlush() => |c| c.gl.flush();
+    glEnable(cap: u32) => |c| c.gl.enable(cap);
+    glDisable(cap: u32) => |c| c.gl.disable(cap);
+    glIsEnabled(cap: u32) -> u8 = 0 => |c| u8::from(c.gl.is_enabled(cap));
+    glGetIntegerv(pname: u32, out: *mut i32) => |c| {
+        let v = c.gl.get_integer_v(pname);
+        // SAFETY: GL's contract: `out` has room for every value the query returns.
+        unsafe { ffi::write(out, &v) }
+    };
+    glGetFloatv(pname: u32, out: *mut f32) => |c| {
+        let v = c.gl.get_float_v(pname);
+        // SAFETY: as glGetIntegerv.
+        unsafe { ffi::write(out, &v) }
+    };
+    glGetDoublev(pname: u32, out: *mut f64) => |c| {
+        let v: Vec<f64> = c.gl.get_float_v(pname).into_iter().map(f64::from).collect();
+        // SAFETY: as glGetIntegerv.
+        unsafe { ffi::write(out, &v) }
+    };
+    glGetBooleanv(pname: u32, out: *mut u8) => |c| {
+        let v: Vec<u8> = c.gl.get_float_v(pname).into_iter().map(|x| u8::from(x != 0.0)).collect();
+        // SAFETY: as glGetIntegerv.
+        unsafe { ffi::write(out, &v) }
+    };
+    glGetString(name: u32) -> *const u8 = std::ptr::null() => |c| crate::strings::get_string(c, name);
+    glGetPointerv(pname: u32, out: *mut *mut c_void) => |c| {
+        let _ = pname;
+        crate::current::report_once("glGetPointerv: not implemented, GL_INVALID_OPERATION recorded");
+        c.record(gl::INVALID_OPERATION);
+        // SAFETY: GL's contract: `out` has room for one pointer.
+        unsafe { ffi::write(out, &[std::ptr::null_mut()]) }
+    };
+    glPushAttrib(mask: u32) => |c| c.gl.push_attrib(mask);
+    glPopAttrib() => |c| c.gl.pop_attrib();
+    glClearColor(r: f32, g: f32, b: f32, a: f32) => |c| c.gl.clear_color(r, g, b, a);
+    glClearDepth(d: f64) => |c| c.gl.clear_depth(d);
+    glClearDepthf(d: f32) => |c| c.gl.clear_depth(f64::from(d));
+    glClear(mask: u32) => |c| c.gl.clear(mask);
+    glViewport(x: i32, y: i32, w: i32, h: i32) => |c| c.gl.viewport(x, y, w, h);
+    glDepthRange(n: f64, f: f64) => |c| c.gl.depth_range(n, f);
+    glScissor(x: i32, y: i32, w: i32, h: i32) => |c| c.gl.scissor(x, y, w, h);
+    glDepthFunc(func: u32) => |c| c.gl.depth_func(func);
+    glDepthMask(flag: u8) => |c| c.gl.depth_mask(flag != 0);
+    glColorMask(r: u8, g: u8, b: u8, a: u8) => |c| c.gl.color_mask(r != 0, g != 0, b != 0, a != 0);
+    glCullFace(mode: u32) => |c| c.gl.cull_face(mode);
+    glFrontFace(mode: u32) => |c| c.gl.front_face(mode);
+    glShadeModel(mode: u32) => |c| c.gl.shade_model(mode);
+    glBlendFunc(s: u32, d: u32) => |c| c.gl.blend_func(s, d);
+    glAlphaFunc(func: u32, r: f32) => |c| c.gl.alpha_func(func, r);
+    glPointSize(s: f32) => |c| c.gl.point_size(s);
+    glLineWidth(w: f32) => |c| c.gl.line_width(w);
+    glPolygonMode(face: u32, mode: u32) => |c| c.gl.polygon_mode(face, mode);
+    glHint(target: u32, mode: u32) => |c| c.gl.hint(target, mode);
+    glDrawBuffer(buf: u32) => |c| colour_buffer(c, "glDrawBuffer", buf);
+    glReadBuffer(buf: u32) => |c| colour_buffer(c, "glReadBuffer", buf);
+}
+
+/// glDrawBuffer/glReadBuffer: ffvk has one colour buffer per framebuffer, so the buffers
+/// that name it are accepted; any other choice is reported, not silently ignored.
+fn colour_buffer(c: &mut crate::Ctx, name: &str, buf: u32) {
+    const BACK_LEFT: u32 = 0x402;
+    const FRONT_LEFT: u32 = 0x400;
+    if !matches!(buf, gl::BACK | gl::FRONT | BACK_LEFT | FRONT_LEFT | gl::COLOR_ATTACHMENT0) {
+        crate::current::report_once(&format!("{name}(0x{buf:04X}) is not supported: GL_INVALID_OPERATION recorded"));
+        c.record(gl::INVALID_OPERATION);
+    }
+}
+
+exports! { procs_light;
+    glLightf(l: u32, pname: u32, v: f32) => |c| c.gl.light_f(l, pname, v);
+    glLighti(l: u32, pname: u32, v: i32) => |c| c.gl.light_f(l, pname, v as f32);
+    glLightfv(l: u32, pname: u32, p: *const f32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_f(pname, p) } {
+        Some(v) => c.gl.light_fv(l, pname, &v),
+        None => null(c, "glLightfv"),
+    };
+    glLightiv(l: u32, pname: u32, p: *const i32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_i(pname, p) } {
+        Some(v) => c.gl.light_fv(l, pname, &v),
+        None => null(c, "glLightiv"),
+    };
+    glLightModelf(pname: u32, v: f32) => |c| if v.fract() == 0.0 {
+        c.gl.light_model_i(pname, v as i32)
+    } else {
+        c.gl.light_model_fv(pname, &[v])
+    };
+    glLightModeli(pname: u32, v: i32) => |c| c.gl.light_model_i(pname, v);
+    glLightModelfv(pname: u32, p: *const f32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_f(pname, p) } {
+        Some(v) => c.gl.light_model_fv(pname, &v),
+        None => null(c, "glLightModelfv"),
+    };
+    glLightModeliv(pname: u32, p: *const i32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_i(pname, p) } {
+        Some(v) => c.gl.light_model_fv(pname, &v),
+        None => null(c, "glLightModeliv"),
+    };
+    glMaterialf(face: u32, pname: u32, v: f32) => |c| c.gl.material_f(face, pname, v);
+    glMateriali(face: u32, pname: u32, v: i32) => |c| c.gl.material_f(face, pname, v as f32);
+    glMaterialfv(face: u32, pname: u32, p: *const f32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_f(pname, p) } {
+        Some(v) => c.gl.material_fv(face, pname, &v),
+        None => null(c, "glMaterialfv"),
+    };
+    glMaterialiv(face: u32, pname: u32, p: *const i32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_i(pname, p) } {
+        Some(v) => c.gl.material_fv(face, pname, &v),
+        None => null(c, "glMaterialiv"),
+    };
+    glColorMaterial(face: u32, mode: u32) => |c| c.gl.color_material(face, mode);
+}

@@ -1,0 +1,140 @@
+//! Texture objects, images, parameters, environment and coordinate generation.
+
+use std::ffi::c_void;
+
+use ffvk::{gl, Gl};
+use ffvk_gl::pixels::image_size;
+
+use super::{exports, param_count};
+use crate::{ffi, Ctx};
+
+/// Parameters whose values are real numbers (the rest are enums or integers and go
+/// through the integer entry point so ffvk sees exact values).
+fn is_real(pname: u32) -> bool {
+    matches!(
+        pname,
+        gl::TEXTURE_MIN_LOD | gl::TEXTURE_MAX_LOD | gl::TEXTURE_LOD_BIAS | gl::TEXTURE_PRIORITY | gl::RGB_SCALE
+    ) || pname == gl::ALPHA_SCALE
+        || pname == 0x84FE // TEXTURE_MAX_ANISOTROPY
+}
+
+/// Bytes behind a client image pointer under the unpack state (empty when the size is
+/// undefined: ffvk then records GL's error for the bad arguments).
+unsafe fn image<'a>(c: &Ctx, w: i32, h: i32, format: u32, ty: u32, p: *const c_void) -> Option<&'a [u8]> {
+    let n = match (usize::try_from(w), usize::try_from(h)) {
+        (Ok(w), Ok(h)) => image_size(&c.unpack, w, h, format, ty).unwrap_or(0),
+        _ => 0,
+    };
+    // SAFETY: GL's contract: a non-NULL image pointer holds the bytes the unpack state
+    // says a w×h image of format/type occupies.
+    unsafe { ffi::bytes(p.cast(), n) }
+}
+
+/// glPixelStore: tracked here (to size client memory) and forwarded.
+fn pixel_store(c: &mut Ctx, pname: u32, v: i32) {
+    let store = match pname {
+        0x0CF2..=0x0CF5 => Some(&mut c.unpack),
+        0x0D02..=0x0D05 => Some(&mut c.pack),
+        _ => None,
+    };
+    let ok = if matches!(pname, 0x0CF5 | 0x0D05) { matches!(v, 1 | 2 | 4 | 8) } else { v >= 0 };
+    if let (Some(s), true) = (store, ok) {
+        match pname & 0xF {
+            5 => s.alignment = v,
+            2 => s.row_length = v,
+            3 => s.skip_rows = v,
+            _ => s.skip_pixels = v,
+        }
+    }
+    c.gl.pixel_store_i(pname, v);
+}
+
+fn tex_param_v(c: &mut Ctx, target: u32, pname: u32, v: Option<Vec<f32>>) {
+    match v {
+        None => c.record(gl::INVALID_VALUE),
+        Some(v) if pname == gl::TEXTURE_BORDER_COLOR => c.gl.tex_parameter_fv(target, pname, &v),
+        Some(v) => tex_param(c, target, pname, f64::from(v[0])),
+    }
+}
+
+fn tex_param(c: &mut Ctx, target: u32, pname: u32, v: f64) {
+    if is_real(pname) {
+        c.gl.tex_parameter_f(target, pname, v as f32)
+    } else {
+        c.gl.tex_parameter_i(target, pname, v as i32)
+    }
+}
+
+fn tex_env_v(c: &mut Ctx, target: u32, pname: u32, v: Option<Vec<f32>>) {
+    match v {
+        None => c.record(gl::INVALID_VALUE),
+        Some(v) if pname == gl::TEXTURE_ENV_COLOR => c.gl.tex_env_fv(target, pname, &v),
+        Some(v) if is_real(pname) => c.gl.tex_env_f(target, pname, v[0]),
+        Some(v) => c.gl.tex_env_i(target, pname, v[0] as i32),
+    }
+}
+
+fn tex_gen_v(c: &mut Ctx, coord: u32, pname: u32, v: Option<Vec<f32>>) {
+    match v {
+        None => c.record(gl::INVALID_VALUE),
+        Some(v) if pname == gl::OBJECT_PLANE || pname == gl::EYE_PLANE => c.gl.tex_gen_fv(coord, pname, &v),
+        Some(v) => c.gl.tex_gen_i(coord, pname, v[0] as i32),
+    }
+}
+
+/// A `…v` parameter array as f32 (`int_colour`: the iv form of a colour maps to [0, 1]).
+unsafe fn params<T: Copy + Into<f64>>(pname: u32, p: *const T, int_colour: bool) -> Option<Vec<f32>> {
+    // SAFETY: GL's contract: `p` holds param_count(pname) values.
+    let v = unsafe { ffi::read(p, param_count(pname)) }?;
+    let colour = int_colour && param_count(pname) == 4 && pname != gl::OBJECT_PLANE && pname != gl::EYE_PLANE;
+    Some(v.into_iter().map(|x| if colour { (x.into() / f64::from(i32::MAX)) as f32 } else { x.into() as f32 }).collect())
+}
+
+exports! { procs;
+    glGenTextures(n: i32, out: *mut u32) => |c| {
+        let names = c.gl.gen_textures(n);
+        // SAFETY: GL's contract: `out` has room for `n` names (ffvk returns n or none).
+        unsafe { ffi::write(out, &names) }
+    };
+    glDeleteTextures(n: i32, p: *const u32) => |c| match /* SAFETY: `n` names. */ unsafe { ffi::read(p, n.max(0) as usize) } {
+        Some(v) if n >= 0 => c.gl.delete_textures(&v),
+        _ => c.record(gl::INVALID_VALUE),
+    };
+    glBindTexture(target: u32, name: u32) => |c| c.gl.bind_texture(target, name);
+    glIsTexture(name: u32) -> u8 = 0 => |c| u8::from(c.gl.is_texture(name));
+    glActiveTexture(unit: u32) => |c| c.gl.active_texture(unit);
+    glActiveTextureARB(unit: u32) => |c| c.gl.active_texture(unit);
+    glPixelStorei(pname: u32, v: i32) => |c| pixel_store(c, pname, v);
+    glPixelStoref(pname: u32, v: f32) => |c| pixel_store(c, pname, v as i32);
+    glTexImage2D(target: u32, level: i32, internal: i32, w: i32, h: i32, border: i32, format: u32, ty: u32, p: *const c_void) => |c| {
+        // SAFETY: GL's contract, see `image`.
+        let px = unsafe { image(c, w, h, format, ty, p) };
+        c.gl.tex_image_2d(target, level, internal, w, h, border, format, ty, px)
+    };
+    glTexSubImage2D(target: u32, level: i32, x: i32, y: i32, w: i32, h: i32, format: u32, ty: u32, p: *const c_void) => |c| {
+        // SAFETY: GL's contract, see `image`.
+        match unsafe { image(c, w, h, format, ty, p) } {
+            Some(px) => c.gl.tex_sub_image_2d(target, level, x, y, w, h, format, ty, px),
+            None => c.record(gl::INVALID_VALUE),
+        }
+    };
+    glCopyTexImage2D(target: u32, level: i32, internal: u32, x: i32, y: i32, w: i32, h: i32, border: i32) => |c| c.gl.copy_tex_image_2d(target, level, internal, x, y, w, h, border);
+    glCopyTexSubImage2D(target: u32, level: i32, xo: i32, yo: i32, x: i32, y: i32, w: i32, h: i32) => |c| c.gl.copy_tex_sub_image_2d(target, level, xo, yo, x, y, w, h);
+    glGenerateMipmap(target: u32) => |c| c.gl.generate_mipmap(target);
+    glGenerateMipmapEXT(target: u32) => |c| c.gl.generate_mipmap(target);
+    glTexParameteri(target: u32, pname: u32, v: i32) => |c| tex_param(c, target, pname, f64::from(v));
+    glTexParameterf(target: u32, pname: u32, v: f32) => |c| tex_param(c, target, pname, f64::from(v));
+    // SAFETY (the …v forms below): GL's contract, see `params`.
+    glTexParameteriv(target: u32, pname: u32, p: *const i32) => |c| tex_param_v(c, target, pname, unsafe { params(pname, p, true) });
+    glTexParameterfv(target: u32, pname: u32, p: *const f32) => |c| tex_param_v(c, target, pname, unsafe { params(pname, p, false) });
+    glTexEnvi(target: u32, pname: u32, v: i32) => |c| c.gl.tex_env_i(target, pname, v);
+    glTexEnvf(target: u32, pname: u32, v: f32) => |c| if is_real(pname) { c.gl.tex_env_f(target, pname, v) } else { c.gl.tex_env_i(target, pname, v as i32) };
+    glTexEnviv(target: u32, pname: u32, p: *const i32) => |c| tex_env_v(c, target, pname, unsafe { params(pname, p, true) });
+    glTexEnvfv(target: u32, pname: u32, p: *const f32) => |c| tex_env_v(c, target, pname, unsafe { params(pname, p, false) });
+    glTexGeni(coord: u32, pname: u32, v: i32) => |c| c.gl.tex_gen_i(coord, pname, v);
+    glTexGenf(coord: u32, pname: u32, v: f32) => |c| c.gl.tex_gen_i(coord, pname, v as i32);
+    glTexGend(coord: u32, pname: u32, v: f64) => |c| c.gl.tex_gen_i(coord, pname, v as i32);
+    glTexGeniv(coord: u32, pname: u32, p: *const i32) => |c| tex_gen_v(c, coord, pname, unsafe { params(pname, p, false) });
+    glTexGenfv(coord: u32, pname: u32, p: *const f32) => |c| tex_gen_v(c, coord, pname, unsafe { params(pname, p, false) });
+    glTexGendv(coord: u32, pname: u32, p: *const f64) => |c| tex_gen_v(c, coord, pname, unsafe { params(pname, p, false) });
+}

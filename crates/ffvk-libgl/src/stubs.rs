@@ -1,0 +1,58 @@
+//! Known GL 1.x–2.1 entry points ffvk does not implement. Each is exported so programs
+//! link; a call records GL_INVALID_OPERATION and is reported once naming the call.
+//!
+//! The stubs take no parameters and return 0: under the C calling conventions of the
+//! supported targets (x86-64 SysV, AArch64) arguments are passed in registers the caller
+//! owns, so extra arguments are harmless and 0 is the integer/pointer result (GL_FALSE,
+//! name 0, NULL) a failing call returns.
+
+use ffvk::gl;
+
+fn unsupported(name: &str) {
+    crate::current::report_once(&format!("{name} is not implemented by ffvk: GL_INVALID_OPERATION recorded"));
+    crate::current::with_ctx(name, (), |c| c.record(gl::INVALID_OPERATION));
+}
+
+macro_rules! stubs {
+    ($($name:ident)*) => {
+        $(
+            #[no_mangle]
+            #[doc = concat!("Unimplemented `", stringify!($name), "` (see the module docs).")]
+            pub extern "C" fn $name() -> usize {
+                unsupported(stringify!($name));
+                0
+            }
+        )*
+        /// The stubs by name.
+        pub fn procs() -> Vec<(&'static str, usize)> {
+            vec![$((stringify!($name), $name as *const () as usize)),*]
+        }
+    };
+}
+
+stubs! {
+    glFogf glFogfv glFogi glFogiv glStencilFunc glStencilOp glStencilMask glClearStencil
+    glLogicOp glPolygonOffset glLineStipple glPolygonStipple glBitmap glClipPlane glGetClipPlane
+    glTexImage1D glTexSubImage1D glCopyTexImage1D glCopyTexSubImage1D glTexImage3D glTexSubImage3D
+    glGetTexImage glGetTexLevelParameteriv glGetTexLevelParameterfv glGetTexParameteriv
+    glGetTexParameterfv glGetLightfv glGetLightiv glGetMaterialfv glGetMaterialiv glGetTexEnvfv
+    glGetTexEnviv glGetTexGenfv glGetTexGeniv glInterleavedArrays glEdgeFlag glEdgeFlagv
+    glEdgeFlagPointer glIndexi glIndexf glIndexPointer glClearIndex glClearAccum glAccum
+    glSelectBuffer glRenderMode glInitNames glPushName glPopName glLoadName glPassThrough
+    glFeedbackBuffer glEvalCoord1f glEvalCoord2f glMap1f glMap2f glMapGrid1f glMapGrid2f
+    glEvalMesh1 glEvalMesh2 glPixelTransferf glPixelTransferi glPixelMapfv glPixelZoom
+    glCopyPixels glPrioritizeTextures glAreTexturesResident glColorTable glPushClientAttrib
+    glPopClientAttrib glRasterPos4f glRasterPos4d glWindowPos3f glWindowPos3i glSecondaryColor3f
+    glSecondaryColor3ub glSecondaryColorPointer glFogCoordf glFogCoordPointer glPointParameterf
+    glPointParameterfv glBlendEquation glBlendColor glBlendFuncSeparate glMultiDrawArrays
+    glMultiDrawElements glSampleCoverage glCompressedTexImage2D glCompressedTexSubImage2D
+    glGenBuffers glBindBuffer glBufferData glBufferSubData glDeleteBuffers glIsBuffer glMapBuffer
+    glUnmapBuffer glGenQueries glBeginQuery glEndQuery glGetQueryObjectuiv glDeleteQueries
+    glCreateShader glShaderSource glCompileShader glGetShaderiv glGetShaderInfoLog glDeleteShader
+    glCreateProgram glAttachShader glLinkProgram glGetProgramiv glGetProgramInfoLog glUseProgram
+    glDeleteProgram glGetUniformLocation glGetAttribLocation glBindAttribLocation glUniform1i
+    glUniform1f glUniform2f glUniform3f glUniform4f glUniform4fv glUniformMatrix4fv
+    glVertexAttribPointer glEnableVertexAttribArray glDisableVertexAttribArray glVertexAttrib4f
+    glDrawBuffers glStencilFuncSeparate glStencilOpSeparate glStencilMaskSeparate
+    glBlendEquationSeparate glTexImage2DMultisample glGetStringi
+}
