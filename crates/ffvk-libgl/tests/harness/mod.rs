@@ -1,0 +1,156 @@
+//! Builds and runs the C test programs, and compares their images.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// Which libGL/libEGL a program runs on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Lib {
+    /// ffvk-libgl (the cdylib of this crate), under validation.
+    Ffvk,
+    /// The system's Mesa, software (llvmpipe).
+    Mesa,
+}
+
+/// An RGB image read from a program's PPM.
+pub struct Image {
+    pub w: u32,
+    pub h: u32,
+    pub rgb: Vec<u8>,
+}
+
+/// target/debug (or release): the test executable lives in its deps/ folder.
+fn profile_dir() -> PathBuf {
+    let exe = std::env::current_exe().expect("test executable path");
+    exe.parent().and_then(Path::parent).expect("target profile dir").to_path_buf()
+}
+
+/// The directory to put on LD_LIBRARY_PATH: libGL.so.1 and libEGL.so.1 → the cdylib.
+pub fn lib_dir() -> PathBuf {
+    let profile = profile_dir();
+    let so = profile.join("libffvk_libgl.so");
+    assert!(so.exists(), "{} missing: cargo builds the cdylib with the tests", so.display());
+    let dir = profile.join("ffvk-libgl");
+    std::fs::create_dir_all(&dir).expect("lib dir");
+    for name in ["libGL.so.1", "libEGL.so.1"] {
+        let link = dir.join(name);
+        let _ = std::fs::remove_file(&link);
+        std::os::unix::fs::symlink("../libffvk_libgl.so", &link).expect("symlink");
+    }
+    dir
+}
+
+/// Compiles tests/c/`name`.c; `None` (with a loud note) when no C compiler exists
+/// locally. Under CI a missing compiler fails.
+fn build(name: &str) -> Option<PathBuf> {
+    let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
+    if Command::new(&cc).arg("--version").output().is_err() {
+        assert!(std::env::var_os("CI").is_none(), "CI: no C compiler `{cc}`: the C program tests cannot run");
+        eprintln!("\n*** NOTE: no C compiler `{cc}`: ffvk-libgl C program test `{name}` SKIPPED ***\n");
+        return None;
+    }
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/c");
+    let out_dir = profile_dir().join("ffvk-libgl-tests");
+    std::fs::create_dir_all(&out_dir).expect("out dir");
+    let exe = out_dir.join(name);
+    let status = Command::new(&cc)
+        .args(["-O1", "-Wall", "-Werror", "-o"])
+        .arg(&exe)
+        .arg(src.join(format!("{name}.c")))
+        .args(["-lEGL", "-lGL", "-lm"])
+        .status()
+        .expect("run cc");
+    assert!(status.success(), "cc failed for {name}.c (needs EGL/GL headers and libraries)");
+    Some(exe)
+}
+
+/// Runs program `name` on `lib`; returns its image (None when skipped).
+pub fn run_program(name: &str, lib: Lib) -> Option<Image> {
+    let exe = build(name)?;
+    let tag = if lib == Lib::Ffvk { "ffvk" } else { "mesa" };
+    let ppm = exe.with_file_name(format!("{name}.{tag}.ppm"));
+    let _ = std::fs::remove_file(&ppm);
+    let mut cmd = Command::new(&exe);
+    cmd.arg(&ppm).env_remove("LD_LIBRARY_PATH");
+    match lib {
+        Lib::Ffvk => cmd.env("LD_LIBRARY_PATH", lib_dir()).env("FFVK_VALIDATION", "1"),
+        Lib::Mesa => cmd.env("LIBGL_ALWAYS_SOFTWARE", "1").env("GALLIUM_DRIVER", "llvmpipe"),
+    };
+    let out = cmd.output().expect("run program");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    eprintln!("--- {name} on {tag}: {}\n{stderr}", out.status);
+    assert!(out.status.success(), "{name} on {tag} failed: {}\n{stderr}", out.status);
+    let renderer = stderr.lines().find(|l| l.starts_with("GL_RENDERER")).unwrap_or("");
+    match lib {
+        Lib::Ffvk => {
+            assert!(renderer.contains("ffvk"), "{name}: did not load ffvk's library: {renderer}");
+            let reported: Vec<&str> = stderr.lines().filter(|l| l.starts_with("ffvk-libgl:")).collect();
+            assert!(reported.is_empty(), "{name} on ffvk reported problems:\n{}", reported.join("\n"));
+        }
+        Lib::Mesa => assert!(renderer.contains("llvmpipe"), "{name}: Mesa run is not llvmpipe: {renderer}"),
+    }
+    Some(read_ppm(&ppm))
+}
+
+fn read_ppm(path: &Path) -> Image {
+    let data = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    // "P6\n<w> <h>\n255\n" then RGB rows, as the programs write it.
+    let mut fields = Vec::new();
+    let mut at = 0;
+    while fields.len() < 4 {
+        while data[at].is_ascii_whitespace() {
+            at += 1;
+        }
+        let start = at;
+        while !data[at].is_ascii_whitespace() {
+            at += 1;
+        }
+        fields.push(String::from_utf8_lossy(&data[start..at]).into_owned());
+    }
+    assert_eq!(fields[0], "P6", "{}: not a binary PPM", path.display());
+    let (w, h): (u32, u32) = (fields[1].parse().expect("width"), fields[2].parse().expect("height"));
+    let rgb = data[at + 1..].to_vec();
+    assert_eq!(rgb.len(), (w * h * 3) as usize, "{}: truncated", path.display());
+    Image { w, h, rgb }
+}
+
+/// A reference that is one flat colour would make any comparison meaningless.
+pub fn assert_not_blank(name: &str, img: &Image) {
+    let mut colours: Vec<&[u8]> = img.rgb.chunks(3).collect();
+    colours.sort();
+    colours.dedup();
+    assert!(colours.len() > 50, "{name}: the Mesa image has only {} colours", colours.len());
+}
+
+/// Applies the project bar; on failure writes ffvk | Mesa | diff×8 as a PNG and panics.
+pub fn compare(name: &str, ffvk: &Image, mesa: &Image) {
+    assert_eq!((ffvk.w, ffvk.h), (mesa.w, mesa.h), "{name}: image sizes differ");
+    let (mut bad, mut sum, mut max) = (0usize, 0u64, 0u8);
+    let n = (ffvk.w * ffvk.h) as usize;
+    let mut diff = Vec::with_capacity(n * 3);
+    for (a, b) in ffvk.rgb.chunks(3).zip(mesa.rgb.chunks(3)) {
+        let d: Vec<u8> = a.iter().zip(b).map(|(x, y)| x.abs_diff(*y)).collect();
+        let m = *d.iter().max().unwrap_or(&0);
+        bad += usize::from(m > 8);
+        max = max.max(m);
+        sum += d.iter().map(|&x| u64::from(x)).sum::<u64>();
+        diff.extend(d.iter().map(|&x| x.saturating_mul(8)));
+    }
+    let (fraction, mean) = (bad as f64 / n as f64, sum as f64 / (n * 3) as f64);
+    eprintln!("{name}: ffvk vs llvmpipe: max {max}, {:.3}% pixels > 8, mean {mean:.4}", fraction * 100.0);
+    if fraction > 0.005 || mean > 1.0 {
+        let (w, h) = (ffvk.w, ffvk.h);
+        let mut side = image::RgbImage::new(w * 3, h);
+        for (i, src) in [&ffvk.rgb, &mesa.rgb, &diff].iter().enumerate() {
+            for y in 0..h {
+                for x in 0..w {
+                    let at = ((y * w + x) * 3) as usize;
+                    side.put_pixel(i as u32 * w + x, y, image::Rgb([src[at], src[at + 1], src[at + 2]]));
+                }
+            }
+        }
+        let path = profile_dir().join("ffvk-libgl-tests").join(format!("{name}.diff.png"));
+        side.save(&path).expect("save diff");
+        panic!("{name}: outside the bar ({:.3}% > 0.5% or mean {mean:.4} > 1.0); images: {}", fraction * 100.0, path.display());
+    }
+}
