@@ -50,8 +50,9 @@ static void environment(int frame) {
             p[a] = s;
             p[(a + 1) % 3] = c[k][0];
             p[(a + 2) % 3] = c[k][1];
-            /* A gradient across each wall so reflections show orientation. */
-            float t = 0.5f + 0.5f * (float)k / 3.0f;
+            /* A gradient across each wall so reflections show orientation; linear in
+             * the position, so every triangulation of the quad interpolates it alike. */
+            float t = 0.5f + 0.5f * (c[k][0] + 8.0f) / 16.0f;
             glColor3f(wall[f][0] * t, wall[f][1] * t, wall[f][2] * t);
             glVertex3fv(p);
         }
