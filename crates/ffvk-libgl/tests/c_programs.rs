@@ -30,3 +30,18 @@ fn dynamic_cube_map_seven_passes() {
 fn sphere_mapped_quad_surfaceless_fbo() {
     judge("spheremap");
 }
+
+/// The C-ABI promises (stubs, NULL checks, get-proc-address, honest strings), checked by
+/// the program itself; only on ffvk (they are ffvk's answers, not GL's).
+#[test]
+fn c_abi_contract() {
+    let Some(out) = harness::run_raw("api", Lib::Ffvk) else { return };
+    assert!(out.status.success() && String::from_utf8_lossy(&out.stdout).contains("ok"), "api.c failed");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    // Exactly the reports the program provokes, each once.
+    let reports: Vec<&str> = stderr.lines().filter(|l| l.starts_with("ffvk-libgl:")).collect();
+    assert_eq!(reports.iter().filter(|l| l.contains("glFogf is not implemented")).count(), 1, "{stderr}");
+    assert!(reports.iter().any(|l| l.contains("glLightfv: NULL pointer")), "{stderr}");
+    assert!(reports.iter().any(|l| l.contains("glDrawArrays: an enabled client array is NULL")), "{stderr}");
+    assert!(!stderr.contains("validation"), "{stderr}");
+}

@@ -65,7 +65,7 @@ static void egl_teardown(void) {
 }
 
 /* Reads the bound framebuffer's w x h colour and writes it upright as binary PPM. */
-static void write_ppm(const char *path, int w, int h) {
+__attribute__((unused)) static void write_ppm(const char *path, int w, int h) {
     unsigned char *rgba = malloc((size_t)w * h * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
@@ -82,7 +82,7 @@ static void write_ppm(const char *path, int w, int h) {
     free(rgba);
 }
 
-static void perspective(double fovy_deg, double aspect, double n, double f) {
+__attribute__((unused)) static void perspective(double fovy_deg, double aspect, double n, double f) {
     double t = n * tan(fovy_deg * M_PI / 360.0);
     glFrustum(-t * aspect, t * aspect, -t, t, n, f);
 }

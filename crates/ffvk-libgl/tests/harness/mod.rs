@@ -64,19 +64,32 @@ fn build(name: &str) -> Option<PathBuf> {
     Some(exe)
 }
 
+/// The command running `exe` on `lib`.
+fn command(exe: &Path, lib: Lib) -> Command {
+    let mut cmd = Command::new(exe);
+    cmd.env_remove("LD_LIBRARY_PATH");
+    match lib {
+        Lib::Ffvk => cmd.env("LD_LIBRARY_PATH", lib_dir()).env("FFVK_VALIDATION", "1"),
+        Lib::Mesa => cmd.env("LIBGL_ALWAYS_SOFTWARE", "1").env("GALLIUM_DRIVER", "llvmpipe"),
+    };
+    cmd
+}
+
+/// Builds and runs program `name` without arguments; its output (None when skipped).
+pub fn run_raw(name: &str, lib: Lib) -> Option<std::process::Output> {
+    let exe = build(name)?;
+    let out = command(&exe, lib).output().expect("run program");
+    eprintln!("--- {name}: {}\n{}", out.status, String::from_utf8_lossy(&out.stderr));
+    Some(out)
+}
+
 /// Runs program `name` on `lib`; returns its image (None when skipped).
 pub fn run_program(name: &str, lib: Lib) -> Option<Image> {
     let exe = build(name)?;
     let tag = if lib == Lib::Ffvk { "ffvk" } else { "mesa" };
     let ppm = exe.with_file_name(format!("{name}.{tag}.ppm"));
     let _ = std::fs::remove_file(&ppm);
-    let mut cmd = Command::new(&exe);
-    cmd.arg(&ppm).env_remove("LD_LIBRARY_PATH");
-    match lib {
-        Lib::Ffvk => cmd.env("LD_LIBRARY_PATH", lib_dir()).env("FFVK_VALIDATION", "1"),
-        Lib::Mesa => cmd.env("LIBGL_ALWAYS_SOFTWARE", "1").env("GALLIUM_DRIVER", "llvmpipe"),
-    };
-    let out = cmd.output().expect("run program");
+    let out = command(&exe, lib).arg(&ppm).output().expect("run program");
     let stderr = String::from_utf8_lossy(&out.stderr);
     eprintln!("--- {name} on {tag}: {}\n{stderr}", out.status);
     assert!(out.status.success(), "{name} on {tag} failed: {}\n{stderr}", out.status);

@@ -1,0 +1,58 @@
+/* ffvk-libgl's C-ABI promises, checked from C (run on ffvk's library only): honest
+ * glGetString, unimplemented calls recording GL_INVALID_OPERATION, NULL arguments
+ * recording GL_INVALID_VALUE instead of crashing, get-proc-address returning the very
+ * functions the library exports (suffixed names too), and eglGetError. Prints "ok". */
+#include "common.h"
+
+typedef void (*fnptr)(void);
+extern fnptr glXGetProcAddressARB(const GLubyte *);
+
+static int failures;
+
+static void expect(int ok, const char *what) {
+    if (!ok) {
+        fprintf(stderr, "FAILED: %s\n", what);
+        failures++;
+    }
+}
+
+int main(void) {
+    egl_setup(16, 16, 1);
+    const char *ext = (const char *)glGetString(GL_EXTENSIONS);
+    expect(ext && strstr(ext, "GL_ARB_multitexture") != NULL, "GL_EXTENSIONS lists multitexture");
+    expect(ext && strstr(ext, "GL_ARB_vertex_buffer_object") == NULL, "no VBO extension claimed");
+    expect(strncmp((const char *)glGetString(GL_VERSION), "1.3", 3) == 0, "GL_VERSION 1.3");
+    expect(glGetString(GL_SHADING_LANGUAGE_VERSION) == NULL, "no GLSL version");
+    expect(glGetError() == GL_INVALID_ENUM, "GLSL version query is INVALID_ENUM");
+
+    glFogf(GL_FOG_DENSITY, 0.5f);
+    expect(glGetError() == GL_INVALID_OPERATION, "glFogf stub records INVALID_OPERATION");
+    glFogf(GL_FOG_DENSITY, 0.5f);
+    expect(glGetError() == GL_INVALID_OPERATION, "stub records again (reported once only)");
+
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, NULL);
+    expect(glGetError() == GL_INVALID_VALUE, "glLightfv(NULL) records INVALID_VALUE");
+    glLoadMatrixf(NULL);
+    expect(glGetError() == GL_INVALID_VALUE, "glLoadMatrixf(NULL) records INVALID_VALUE");
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, NULL);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    expect(glGetError() == GL_INVALID_OPERATION, "draw from a NULL client array records INVALID_OPERATION");
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(5, GL_FLOAT, 0, NULL);
+    expect(glGetError() == GL_INVALID_VALUE, "glVertexPointer size 5 is INVALID_VALUE");
+
+    expect((fnptr)eglGetProcAddress("glVertex3f") == (fnptr)glVertex3f, "eglGetProcAddress(glVertex3f)");
+    expect((fnptr)eglGetProcAddress("glActiveTextureARB") != NULL, "eglGetProcAddress(glActiveTextureARB)");
+    expect((fnptr)eglGetProcAddress("glBindFramebufferEXT") != NULL, "eglGetProcAddress(glBindFramebufferEXT)");
+    expect((fnptr)eglGetProcAddress("glNoSuchFunction") == NULL, "unknown names are NULL");
+    expect(glXGetProcAddressARB((const GLubyte *)"glClear") == (fnptr)glClear, "glXGetProcAddressARB(glClear)");
+
+    expect(eglGetError() == EGL_SUCCESS, "eglGetError after success");
+    expect(eglBindAPI(EGL_OPENGL_ES_API) == EGL_FALSE && eglGetError() == EGL_BAD_PARAMETER, "ES is refused");
+    expect(glGetError() == GL_NO_ERROR, "no error left");
+    egl_teardown();
+    if (failures) return 1;
+    printf("ok\n");
+    return 0;
+}
