@@ -14,6 +14,8 @@ use crate::arrays::ClientArrays;
 
 /// One live GL context: ffvk's context plus the C-side state the trait does not keep.
 pub struct Ctx {
+    /// The X window and swapchain of a GLX context (dropped before `gl`).
+    pub window: Option<crate::window::Window>,
     /// ffvk's context (its own Vulkan device).
     pub gl: ffvk::Context,
     /// Client-array pointers, read at draw time.
@@ -35,18 +37,24 @@ impl Ctx {
     /// Creates a context with a default framebuffer of `w`×`h` (ffvk::Options from env).
     pub fn new(w: u32, h: u32) -> Result<Self, ffvk::Error> {
         crate::logger::install();
-        let gl = ffvk::create(&ffvk::Options::new(w, h))?;
-        let messages = ffvk::ContextExt::messages(&gl);
-        Ok(Self {
-            gl,
+        Ok(Self::from_parts(ffvk::create(&ffvk::Options::new(w, h))?, (w, h), None))
+    }
+
+    /// Wraps a made context (`size`: its default framebuffer's).
+    pub fn from_parts(context: ffvk::Context, size: (u32, u32), window: Option<crate::window::Window>) -> Self {
+        crate::logger::install();
+        let messages = ffvk::ContextExt::messages(&context);
+        Self {
+            window,
+            gl: context,
             arrays: ClientArrays::default(),
             unpack: PixelStore::default(),
             pack: PixelStore::default(),
             error: gl::NO_ERROR,
             list_base: 0,
-            size: (w, h),
+            size,
             messages,
-        })
+        }
     }
 
     /// Records `e` unless an error is already pending (GL's first error is sticky).
@@ -107,6 +115,8 @@ pub struct Registry {
     pub current: Option<usize>,
     /// eglBindAPI(EGL_OPENGL_API) was called (EGL's default API is OpenGL ES).
     pub api_gl: bool,
+    /// The current GLX drawable and display (0 when none).
+    pub glx_drawable: (u64, usize),
     /// Last EGL error.
     pub egl_error: i32,
     /// Calls already reported (report once).

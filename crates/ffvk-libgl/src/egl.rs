@@ -14,7 +14,7 @@ mod consts;
 mod query;
 
 pub use consts::*;
-pub use query::procs as query_procs;
+pub use query::{context_refusal, procs as query_procs};
 
 /// The one display (any native display maps to it).
 pub const DISPLAY: usize = 1;
@@ -196,7 +196,7 @@ pub unsafe extern "C" fn eglCreateContext(dpy: Handle, config: Handle, share: Ha
             report_once("eglCreateContext: shared contexts are not supported");
             return fail(r, BAD_MATCH, none);
         }
-        if let Some(why) = query::context_refusal(&asked) {
+        if let Some(why) = context_refusal(&asked) {
             report_once(&format!("eglCreateContext: {why}"));
             return fail(r, BAD_MATCH, none);
         }

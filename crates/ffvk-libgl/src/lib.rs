@@ -23,5 +23,6 @@ mod logger;
 pub mod procs;
 mod strings;
 mod stubs;
+mod window;
 
 pub use current::Ctx;

@@ -1,0 +1,221 @@
+//! The exported GLX entry points (see the parent module for what they support).
+
+use std::ffi::{c_char, c_int, c_ulong, c_void};
+
+use super::{attribs, config_value, satisfies, tok, x11};
+use crate::current::{report_once, with_registry};
+use crate::ffi;
+
+/// The one GLXFBConfig (an opaque non-NULL handle).
+const FBCONFIG: usize = 1;
+
+macro_rules! entry {
+    ($(fn $name:ident($($a:ident: $t:ty),*) -> $r:ty $body:block)*) => {
+        $(
+            #[no_mangle]
+            #[doc = concat!("GLX entry point `", stringify!($name), "`.")]
+            pub unsafe extern "C" fn $name($($a: $t),*) -> $r $body
+        )*
+        /// The GLX exports by name.
+        pub fn procs() -> Vec<(&'static str, usize)> {
+            vec![$((stringify!($name), $name as *const () as usize)),*]
+        }
+    };
+}
+
+fn visual(dpy: *mut c_void, screen: c_int) -> *mut x11::XVisualInfo {
+    // SAFETY: GLX's contract: a live display.
+    match unsafe { x11::true_colour_visual(dpy, screen) } {
+        Some(vi) => x11::malloc_copy(&vi),
+        None => {
+            report_once("GLX: the X screen has no 24-bit TrueColor visual");
+            std::ptr::null_mut()
+        }
+    }
+}
+
+entry! {
+    fn glXGetProcAddress(name: *const c_char) -> *const c_void {
+        // SAFETY: GLX's contract.
+        unsafe { super::proc_address(name) }
+    }
+    fn glXGetProcAddressARB(name: *const c_char) -> *const c_void {
+        // SAFETY: GLX's contract.
+        unsafe { super::proc_address(name) }
+    }
+    fn glXQueryExtension(_dpy: *mut c_void, error_base: *mut c_int, event_base: *mut c_int) -> c_int {
+        // SAFETY: NULL or room for one int each.
+        unsafe {
+            ffi::write(error_base, &[0]);
+            ffi::write(event_base, &[0]);
+        }
+        1
+    }
+    fn glXQueryVersion(_dpy: *mut c_void, major: *mut c_int, minor: *mut c_int) -> c_int {
+        // SAFETY: NULL or room for one int each.
+        unsafe {
+            ffi::write(major, &[1]);
+            ffi::write(minor, &[4]);
+        }
+        1
+    }
+    fn glXQueryExtensionsString(_dpy: *mut c_void, _screen: c_int) -> *const c_char {
+        EXTENSIONS.as_ptr().cast()
+    }
+    fn glXQueryServerString(_dpy: *mut c_void, _screen: c_int, name: c_int) -> *const c_char {
+        client_string(name)
+    }
+    fn glXGetClientString(_dpy: *mut c_void, name: c_int) -> *const c_char {
+        client_string(name)
+    }
+    fn glXChooseVisual(dpy: *mut c_void, screen: c_int, list: *const c_int) -> *mut x11::XVisualInfo {
+        // SAFETY: GLX's contract (None-terminated).
+        let asked = unsafe { attribs(list, true) };
+        if !satisfies(&asked, true) {
+            report_once("glXChooseVisual: no visual matches (ffvk has RGBA8, depth 24, no stencil/accum/multisample)");
+            return std::ptr::null_mut();
+        }
+        visual(dpy, screen)
+    }
+    fn glXGetConfig(_dpy: *mut c_void, _vis: *mut c_void, attrib: c_int, value: *mut c_int) -> c_int {
+        match config_value(attrib) {
+            // SAFETY: room for one int.
+            Some(v) => unsafe { ffi::write(value, &[v]); 0 },
+            None => tok::BAD_ATTRIBUTE,
+        }
+    }
+    fn glXChooseFBConfig(_dpy: *mut c_void, _screen: c_int, list: *const c_int, n: *mut c_int) -> *mut usize {
+        // SAFETY: GLX's contract (None-terminated).
+        let asked = unsafe { attribs(list, false) };
+        let ok = satisfies(&asked, false);
+        // SAFETY: room for one int.
+        unsafe { ffi::write(n, &[c_int::from(ok)]) };
+        if ok { config_list() } else { std::ptr::null_mut() }
+    }
+    fn glXGetFBConfigs(_dpy: *mut c_void, _screen: c_int, n: *mut c_int) -> *mut usize {
+        // SAFETY: room for one int.
+        unsafe { ffi::write(n, &[1]) };
+        config_list()
+    }
+    fn glXGetFBConfigAttrib(dpy: *mut c_void, _config: *mut c_void, attrib: c_int, value: *mut c_int) -> c_int {
+        let v = if attrib == tok::VISUAL_ID {
+            // SAFETY: a live display.
+            unsafe { x11::true_colour_visual(dpy, 0) }.map(|vi| vi.visualid as c_int)
+        } else {
+            config_value(attrib)
+        };
+        match v {
+            // SAFETY: room for one int.
+            Some(v) => unsafe { ffi::write(value, &[v]); 0 },
+            None => tok::BAD_ATTRIBUTE,
+        }
+    }
+    fn glXGetVisualFromFBConfig(dpy: *mut c_void, _config: *mut c_void) -> *mut x11::XVisualInfo {
+        visual(dpy, 0)
+    }
+    fn glXCreateContext(_dpy: *mut c_void, _vis: *mut c_void, share: *mut c_void, _direct: c_int) -> *mut c_void {
+        super::new_context(share)
+    }
+    fn glXCreateNewContext(_dpy: *mut c_void, _cfg: *mut c_void, _ty: c_int, share: *mut c_void, _direct: c_int) -> *mut c_void {
+        super::new_context(share)
+    }
+    fn glXCreateContextAttribsARB(_dpy: *mut c_void, _cfg: *mut c_void, share: *mut c_void, _direct: c_int, list: *const c_int) -> *mut c_void {
+        // SAFETY: GLX's contract (None-terminated).
+        let asked: Vec<(i64, i64)> = unsafe { attribs(list, false) }.into_iter().map(|(k, v)| (i64::from(k), i64::from(v))).collect();
+        // The GLX_ARB_create_context tokens have the EGL values.
+        if let Some(why) = crate::egl::context_refusal(&asked) {
+            report_once(&format!("glXCreateContextAttribsARB: {why}"));
+            return std::ptr::null_mut();
+        }
+        super::new_context(share)
+    }
+    fn glXDestroyContext(_dpy: *mut c_void, ctx: *mut c_void) -> c_int {
+        super::destroy_context(ctx);
+        0
+    }
+    fn glXMakeCurrent(dpy: *mut c_void, drawable: c_ulong, ctx: *mut c_void) -> c_int {
+        // SAFETY: GLX's contract.
+        unsafe { super::make_current(dpy, u64::from(drawable), ctx) }
+    }
+    fn glXMakeContextCurrent(dpy: *mut c_void, draw: c_ulong, read: c_ulong, ctx: *mut c_void) -> c_int {
+        if draw != read {
+            report_once("glXMakeContextCurrent: different draw and read drawables are not supported");
+            return 0;
+        }
+        // SAFETY: GLX's contract.
+        unsafe { super::make_current(dpy, u64::from(draw), ctx) }
+    }
+    fn glXSwapBuffers(dpy: *mut c_void, drawable: c_ulong) -> c_int {
+        super::swap(dpy, u64::from(drawable));
+        0
+    }
+    fn glXCreateWindow(_dpy: *mut c_void, _cfg: *mut c_void, win: c_ulong, _list: *const c_int) -> c_ulong {
+        win
+    }
+    fn glXDestroyWindow(_dpy: *mut c_void, _win: c_ulong) -> c_int {
+        0
+    }
+    fn glXIsDirect(_dpy: *mut c_void, _ctx: *mut c_void) -> c_int {
+        1
+    }
+    fn glXGetCurrentContext() -> *mut c_void {
+        with_registry(|r| r.current.map_or(std::ptr::null_mut(), |c| c as *mut c_void))
+    }
+    fn glXGetCurrentDrawable() -> c_ulong {
+        with_registry(|r| r.glx_drawable.0 as c_ulong)
+    }
+    fn glXGetCurrentDisplay() -> *mut c_void {
+        with_registry(|r| r.glx_drawable.1 as *mut c_void)
+    }
+    fn glXWaitGL() -> c_int {
+        crate::current::with_ctx("glXWaitGL", (), |c| ffvk::Gl::finish(&mut c.gl));
+        0
+    }
+    fn glXWaitX() -> c_int {
+        0
+    }
+    fn glXSwapIntervalEXT(_dpy: *mut c_void, _drawable: c_ulong, interval: c_int) -> c_int {
+        swap_interval(interval)
+    }
+    fn glXSwapIntervalMESA(interval: c_int) -> c_int {
+        swap_interval(interval)
+    }
+    fn glXSwapIntervalSGI(interval: c_int) -> c_int {
+        swap_interval(interval)
+    }
+}
+
+const EXTENSIONS: &[u8] =
+    b"GLX_ARB_get_proc_address GLX_ARB_create_context GLX_ARB_create_context_profile GLX_EXT_swap_control GLX_MESA_swap_control GLX_SGI_swap_control\0";
+
+fn client_string(name: c_int) -> *const c_char {
+    let s: &'static [u8] = match name {
+        tok::VENDOR => b"ffvk\0",
+        tok::VERSION => b"1.4 ffvk\0",
+        tok::EXTENSIONS => EXTENSIONS,
+        _ => return std::ptr::null(),
+    };
+    s.as_ptr().cast()
+}
+
+/// A malloc'd one-element GLXFBConfig array (the program XFree()s it).
+fn config_list() -> *mut usize {
+    extern "C" {
+        fn malloc(n: usize) -> *mut c_void;
+    }
+    // SAFETY: malloc has no preconditions.
+    let p = unsafe { malloc(std::mem::size_of::<usize>()) }.cast::<usize>();
+    if !p.is_null() {
+        // SAFETY: fresh allocation of one pointer-sized element.
+        unsafe { p.write(FBCONFIG) };
+    }
+    p
+}
+
+/// Swaps always wait for vertical blank (FIFO): other intervals are reported.
+fn swap_interval(interval: c_int) -> c_int {
+    if interval != 1 {
+        report_once(&format!("glXSwapInterval({interval}): ffvk presents with FIFO (interval 1) only"));
+    }
+    0
+}
