@@ -13,7 +13,7 @@ fn judge(name: &str) {
     let Some(ffvk) = run_program(name, Lib::Ffvk) else { return };
     let mesa = run_program(name, Lib::Mesa).expect("Mesa run");
     harness::assert_not_blank(name, &mesa);
-    compare(name, &ffvk, &mesa);
+    compare(&format!("{name}: ffvk vs llvmpipe"), &ffvk, &mesa);
 }
 
 #[test]
@@ -44,4 +44,31 @@ fn c_abi_contract() {
     assert!(reports.iter().any(|l| l.contains("glLightfv: NULL pointer")), "{stderr}");
     assert!(reports.iter().any(|l| l.contains("glDrawArrays: an enabled client array is NULL")), "{stderr}");
     assert!(!stderr.contains("validation"), "{stderr}");
+}
+
+/// A plain GLX/Xlib program under Xvfb: glXSwapBuffers presents through a Vulkan
+/// swapchain on the program's own window, across a window resize. The frame read back
+/// with glReadPixels must match llvmpipe's, and what the window shows (XGetImage after
+/// the swap) must be that frame, on both libraries.
+#[test]
+fn glx_window_present_and_resize() {
+    let mut images = Vec::new();
+    for lib in [Lib::Ffvk, Lib::Mesa] {
+        let tag = if lib == Lib::Ffvk { "ffvk" } else { "mesa" };
+        let (read, shown) = (harness::out_file(&format!("glx.{tag}.ppm")), harness::out_file(&format!("glxwin.{tag}.ppm")));
+        let _ = (std::fs::remove_file(&read), std::fs::remove_file(&shown));
+        let Some(out) = harness::run_glx("glx_scene", lib, &[&read, &shown]) else { return };
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success(), "glx_scene on {tag} failed:\n{stderr}");
+        if lib == Lib::Ffvk {
+            assert!(stderr.contains("GL_RENDERER: ffvk"), "did not load ffvk's libGL:\n{stderr}");
+            let reported: Vec<&str> = stderr.lines().filter(|l| l.starts_with("ffvk-libgl:")).collect();
+            assert!(reported.is_empty(), "glx_scene on ffvk reported problems:\n{}", reported.join("\n"));
+        }
+        let (read, shown) = (harness::read_image(&read), harness::read_image(&shown));
+        compare(&format!("glx_scene presented vs read ({tag})"), &shown, &read);
+        images.push(read);
+    }
+    harness::assert_not_blank("glx_scene", &images[1]);
+    compare("glx_scene: ffvk vs llvmpipe", &images[0], &images[1]);
 }

@@ -43,6 +43,10 @@ pub fn lib_dir() -> PathBuf {
 /// Compiles tests/c/`name`.c; `None` (with a loud note) when no C compiler exists
 /// locally. Under CI a missing compiler fails.
 fn build(name: &str) -> Option<PathBuf> {
+    build_with(name, &["-lEGL", "-lGL", "-lm"])
+}
+
+fn build_with(name: &str, libs: &[&str]) -> Option<PathBuf> {
     let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
     if Command::new(&cc).arg("--version").output().is_err() {
         assert!(std::env::var_os("CI").is_none(), "CI: no C compiler `{cc}`: the C program tests cannot run");
@@ -57,7 +61,7 @@ fn build(name: &str) -> Option<PathBuf> {
         .args(["-O1", "-Wall", "-Werror", "-o"])
         .arg(&exe)
         .arg(src.join(format!("{name}.c")))
-        .args(["-lEGL", "-lGL", "-lm"])
+        .args(libs)
         .status()
         .expect("run cc");
     assert!(status.success(), "cc failed for {name}.c (needs EGL/GL headers and libraries)");
@@ -73,6 +77,39 @@ fn command(exe: &Path, lib: Lib) -> Command {
         Lib::Mesa => cmd.env("LIBGL_ALWAYS_SOFTWARE", "1").env("GALLIUM_DRIVER", "llvmpipe"),
     };
     cmd
+}
+
+/// Runs the GLX program `name` under a fresh Xvfb (xvfb-run -a) with `args`; None (with
+/// a loud note) without Xvfb locally; under CI a missing Xvfb fails.
+pub fn run_glx(name: &str, lib: Lib, args: &[&Path]) -> Option<std::process::Output> {
+    let exe = build_with(name, &["-lGL", "-lX11", "-lm"])?;
+    if Command::new("xvfb-run").arg("--help").output().is_err() {
+        assert!(std::env::var_os("CI").is_none(), "CI: xvfb-run (package xvfb) is missing: GLX tests cannot run");
+        eprintln!("\n*** NOTE: no xvfb-run: ffvk-libgl GLX test `{name}` SKIPPED ***\n");
+        return None;
+    }
+    // The X server keeps the default environment; only the program gets the library.
+    let mut cmd = Command::new("xvfb-run");
+    cmd.args(["-a", "-s", "-screen 0 640x480x24", "env"]).env_remove("LD_LIBRARY_PATH");
+    match lib {
+        Lib::Ffvk => cmd.arg(format!("LD_LIBRARY_PATH={}", lib_dir().display())).arg("FFVK_VALIDATION=1"),
+        Lib::Mesa => cmd.args(["LIBGL_ALWAYS_SOFTWARE=1", "GALLIUM_DRIVER=llvmpipe"]),
+    };
+    let out = cmd.arg(&exe).args(args).output().expect("run xvfb-run");
+    eprintln!("--- {name} (GLX): {}\n{}", out.status, String::from_utf8_lossy(&out.stderr));
+    Some(out)
+}
+
+/// Reads a PPM a program wrote.
+pub fn read_image(path: &Path) -> Image {
+    read_ppm(path)
+}
+
+/// Where a program's output files go.
+pub fn out_file(name: &str) -> PathBuf {
+    let dir = profile_dir().join("ffvk-libgl-tests");
+    std::fs::create_dir_all(&dir).expect("out dir");
+    dir.join(name)
 }
 
 /// Builds and runs program `name` without arguments; its output (None when skipped).
@@ -150,7 +187,7 @@ pub fn compare(name: &str, ffvk: &Image, mesa: &Image) {
         diff.extend(d.iter().map(|&x| x.saturating_mul(8)));
     }
     let (fraction, mean) = (bad as f64 / n as f64, sum as f64 / (n * 3) as f64);
-    eprintln!("{name}: ffvk vs llvmpipe: max {max}, {:.3}% pixels > 8, mean {mean:.4}", fraction * 100.0);
+    eprintln!("{name}: max {max}, {:.3}% pixels > 8, mean {mean:.4}", fraction * 100.0);
     if fraction > 0.005 || mean > 1.0 {
         let (w, h) = (ffvk.w, ffvk.h);
         let mut side = image::RgbImage::new(w * 3, h);
@@ -162,7 +199,8 @@ pub fn compare(name: &str, ffvk: &Image, mesa: &Image) {
                 }
             }
         }
-        let path = profile_dir().join("ffvk-libgl-tests").join(format!("{name}.diff.png"));
+        let file: String = name.chars().map(|c| if c.is_ascii_alphanumeric() { c } else { '_' }).collect();
+        let path = profile_dir().join("ffvk-libgl-tests").join(format!("{file}.diff.png"));
         side.save(&path).expect("save diff");
         panic!("{name}: outside the bar ({:.3}% > 0.5% or mean {mean:.4} > 1.0); images: {}", fraction * 100.0, path.display());
     }
