@@ -7,6 +7,9 @@
 
 mod harness;
 
+use std::path::Path;
+use std::process::Command;
+
 use harness::{compare, run_program, Lib};
 
 fn judge(name: &str) {
@@ -71,4 +74,31 @@ fn glx_window_present_and_resize() {
     }
     harness::assert_not_blank("glx_scene", &images[1]);
     compare("glx_scene: ffvk vs llvmpipe", &images[0], &images[1]);
+}
+
+/// Debian's glxgears (mesa-utils), unmodified, under Xvfb on ffvk's libGL with validation:
+/// it must start, animate and present frames (its own FPS report) with nothing reported.
+/// Its frames depend on wall-clock time, so they are not compared with llvmpipe's.
+#[test]
+fn glxgears_runs_and_presents() {
+    let gears = Path::new("/usr/bin/glxgears");
+    if !gears.exists() || Command::new("xvfb-run").arg("--help").output().is_err() {
+        assert!(std::env::var_os("CI").is_none(), "CI: glxgears (mesa-utils) or xvfb-run is missing");
+        eprintln!("\n*** NOTE: no glxgears/xvfb-run: glxgears test SKIPPED ***\n");
+        return;
+    }
+    // glxgears reports its frame rate every 5 s; stop it after one report (SIGINT).
+    let out = Command::new("xvfb-run")
+        .args(["-a", "-s", "-screen 0 640x480x24", "env"])
+        .arg(format!("LD_LIBRARY_PATH={}", harness::lib_dir().display()))
+        .args(["FFVK_VALIDATION=1", "timeout", "-s", "INT", "7", "/usr/bin/glxgears", "-info"])
+        .env_remove("LD_LIBRARY_PATH")
+        .output()
+        .expect("run glxgears");
+    let (stdout, stderr) = (String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    eprintln!("{stdout}\n{stderr}");
+    assert!(stdout.contains("GL_RENDERER   = ffvk"), "glxgears did not load ffvk's libGL:\n{stdout}\n{stderr}");
+    assert!(stdout.contains("frames in"), "glxgears presented no frames:\n{stdout}\n{stderr}");
+    let reported: Vec<&str> = stderr.lines().filter(|l| l.starts_with("ffvk-libgl:")).collect();
+    assert!(reported.is_empty(), "glxgears on ffvk reported:\n{}", reported.join("\n"));
 }

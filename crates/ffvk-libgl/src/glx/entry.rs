@@ -155,6 +155,22 @@ entry! {
     fn glXDestroyWindow(_dpy: *mut c_void, _win: c_ulong) -> c_int {
         0
     }
+    fn glXQueryDrawable(dpy: *mut c_void, drawable: c_ulong, attrib: c_int, value: *mut c_int) -> () {
+        const WIDTH: c_int = 0x801D;
+        const HEIGHT: c_int = 0x801E;
+        const SWAP_INTERVAL: c_int = 0x20F1;
+        const MAX_SWAP_INTERVAL: c_int = 0x20F2;
+        // SAFETY: GLX's contract: a live display.
+        let size = unsafe { x11::size(dpy, u64::from(drawable)) }.unwrap_or((0, 0));
+        let v = match attrib {
+            WIDTH => size.0 as c_int,
+            HEIGHT => size.1 as c_int,
+            SWAP_INTERVAL | MAX_SWAP_INTERVAL => 1,
+            _ => return report_once(&format!("glXQueryDrawable: attribute 0x{attrib:04X} is not supported")),
+        };
+        // SAFETY: room for one value.
+        unsafe { ffi::write(value, &[v]) }
+    }
     fn glXIsDirect(_dpy: *mut c_void, _ctx: *mut c_void) -> c_int {
         1
     }
