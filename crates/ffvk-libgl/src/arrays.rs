@@ -120,7 +120,8 @@ impl ClientArrays {
     /// Hands ffvk the first `n` elements of every enabled array, read now.
     pub fn upload(&self, g: &mut dyn Gl, n: usize) {
         for (kind, unit, a) in self.enabled() {
-            let data: Vec<f32> = (0..n).flat_map(|i| element(&a, i, kind != Kind::Vertex && kind != Kind::TexCoord)).collect();
+            let data: Vec<f32> =
+                (0..n).flat_map(|i| element(&a, i, kind != Kind::Vertex && kind != Kind::TexCoord)).collect();
             let size = a.size as i32;
             match kind {
                 Kind::Vertex => g.vertex_pointer(size, 0, &data),

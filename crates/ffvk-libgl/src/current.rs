@@ -116,7 +116,7 @@ pub struct Registry {
     /// eglBindAPI(EGL_OPENGL_API) was called (EGL's default API is OpenGL ES).
     pub api_gl: bool,
     /// The current GLX drawable and display (0 when none).
-    pub glx_drawable: (u64, usize),
+    pub glx_drawable: (std::ffi::c_ulong, usize),
     /// Last EGL error.
     pub egl_error: i32,
     /// Calls already reported (report once).

@@ -124,7 +124,13 @@ pub extern "C" fn eglTerminate(dpy: Handle) -> u32 {
 
 /// EGL entry point: one config, RGBA8 + depth 24, pbuffer, desktop GL.
 #[no_mangle]
-pub unsafe extern "C" fn eglChooseConfig(dpy: Handle, list: *const i32, out: *mut Handle, size: i32, n: *mut i32) -> u32 {
+pub unsafe extern "C" fn eglChooseConfig(
+    dpy: Handle,
+    list: *const i32,
+    out: *mut Handle,
+    size: i32,
+    n: *mut i32,
+) -> u32 {
     // SAFETY: EGL's contract (EGL_NONE-terminated or NULL).
     let wanted = unsafe { attribs(list) };
     with_registry(|r| {

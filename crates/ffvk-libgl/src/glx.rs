@@ -119,7 +119,7 @@ fn new_context(share: *mut c_void) -> *mut c_void {
 }
 
 /// glXMakeCurrent's work.
-unsafe fn make_current(dpy: *mut c_void, drawable: u64, ctx: *mut c_void) -> c_int {
+unsafe fn make_current(dpy: *mut c_void, drawable: std::ffi::c_ulong, ctx: *mut c_void) -> c_int {
     with_registry(|r| {
         if ctx.is_null() {
             r.current = None;
@@ -161,7 +161,7 @@ unsafe fn make_current(dpy: *mut c_void, drawable: u64, ctx: *mut c_void) -> c_i
 }
 
 /// glXSwapBuffers' work.
-fn swap(dpy: *mut c_void, drawable: u64) {
+fn swap(dpy: *mut c_void, drawable: std::ffi::c_ulong) {
     crate::current::with_ctx("glXSwapBuffers", (), |c| {
         let Some(win) = c.window.as_mut().filter(|w| w.drawable == drawable) else {
             return report_once("glXSwapBuffers: the drawable is not the current context's window");

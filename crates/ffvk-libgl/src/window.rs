@@ -11,7 +11,7 @@ pub struct Window {
     /// The swapchain (owns the surface).
     pub chain: Swapchain,
     /// The X drawable (Window XID).
-    pub drawable: u64,
+    pub drawable: std::ffi::c_ulong,
 }
 
 /// Why a windowed context could not be made.
@@ -30,14 +30,20 @@ pub enum WindowError {
 /// # Safety
 /// `display` is a live Xlib `Display*` and `window` a window on it; both outlive the
 /// context (GLX's contract for a current drawable).
-pub unsafe fn create(display: *mut c_void, window: u64, w: u32, h: u32) -> Result<(ffvk::Context, Window), WindowError> {
-    let handles = WindowHandles::Xlib { display, window: window as std::ffi::c_ulong };
+pub unsafe fn create(
+    display: *mut c_void,
+    window: u64,
+    w: u32,
+    h: u32,
+) -> Result<(ffvk::Context, Window), WindowError> {
+    let handles = WindowHandles::Xlib { display, window };
     let validation = ffvk::Options::new(w, h).validation;
     let opts = ffvk_vk::InstanceOptions { validation, extensions: required_extensions(&handles) };
     let instance = Arc::new(ffvk_vk::Instance::new(&opts)?);
     // SAFETY: the caller guarantees live handles for the surface's lifetime.
     let surface = unsafe { Surface::new(&instance, handles) }?;
-    let device = ffvk_vk::Device::new_with_extensions(instance, &ffvk::DeviceChoice::from_env(), &[c"VK_KHR_swapchain"])?;
+    let device =
+        ffvk_vk::Device::new_with_extensions(instance, &ffvk::DeviceChoice::from_env(), &[c"VK_KHR_swapchain"])?;
     let chain = Swapchain::new(&device, surface, (w, h), PresentPreference::Vsync)?;
     let renderer = ffvk::Renderer::new(&device, w, h)?;
     Ok((ffvk::GlContext::new(renderer), Window { chain, drawable: window }))

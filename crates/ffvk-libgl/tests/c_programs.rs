@@ -58,7 +58,8 @@ fn glx_window_present_and_resize() {
     let mut images = Vec::new();
     for lib in [Lib::Ffvk, Lib::Mesa] {
         let tag = if lib == Lib::Ffvk { "ffvk" } else { "mesa" };
-        let (read, shown) = (harness::out_file(&format!("glx.{tag}.ppm")), harness::out_file(&format!("glxwin.{tag}.ppm")));
+        let (read, shown) =
+            (harness::out_file(&format!("glx.{tag}.ppm")), harness::out_file(&format!("glxwin.{tag}.ppm")));
         let _ = (std::fs::remove_file(&read), std::fs::remove_file(&shown));
         let Some(out) = harness::run_glx("glx_scene", lib, &[&read, &shown]) else { return };
         let stderr = String::from_utf8_lossy(&out.stderr);

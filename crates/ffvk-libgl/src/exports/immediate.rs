@@ -3,6 +3,9 @@
 //! components the way GL does: colours and normals of integer types are normalised,
 //! positions and texture coordinates are not.
 
+// The tables convert every component type the same way, f64 included.
+#![allow(clippy::useless_conversion)]
+
 use ffvk::{gl, Gl};
 
 use super::{exports, forms};

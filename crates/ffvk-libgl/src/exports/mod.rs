@@ -76,9 +76,12 @@ pub fn null_pointer(name: &str) {
     crate::current::with_ctx(name, (), |c| c.record(ffvk::gl::INVALID_VALUE));
 }
 
+/// A module's name → address table.
+type Table = fn() -> Vec<(&'static str, usize)>;
+
 /// Every GL export by name.
 pub fn procs() -> Vec<(&'static str, usize)> {
-    let tables: [fn() -> Vec<(&'static str, usize)>; 10] = [
+    let tables: [Table; 10] = [
         state::procs,
         state::procs_light,
         transform::procs,

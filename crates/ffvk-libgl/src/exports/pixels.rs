@@ -8,6 +8,7 @@ use ffvk_gl::pixels::image_size;
 use super::exports;
 use crate::{ffi, Ctx};
 
+#[allow(clippy::too_many_arguments)] // glReadPixels' own parameters
 fn read_pixels(c: &mut Ctx, x: i32, y: i32, w: i32, h: i32, format: u32, ty: u32, out: *mut c_void) {
     let data = c.gl.read_pixels(x, y, w, h, format, ty);
     let room = match (usize::try_from(w), usize::try_from(h)) {

@@ -9,11 +9,14 @@ use crate::ffi;
 
 /// Params of a `…v` call converted to f32 (integer forms: colours map to [−1, 1]).
 unsafe fn params_i(pname: u32, p: *const i32) -> Option<Vec<f32>> {
-    let colour = param_count(pname) == 4
-        && !matches!(pname, gl::POSITION | gl::OBJECT_PLANE | gl::EYE_PLANE);
+    let colour = param_count(pname) == 4 && !matches!(pname, gl::POSITION | gl::OBJECT_PLANE | gl::EYE_PLANE);
     // SAFETY: GL's contract: `p` holds param_count(pname) values.
     let v = unsafe { ffi::read(p, param_count(pname)) }?;
-    Some(v.into_iter().map(|x| if colour { ((2.0 * f64::from(x) + 1.0) / f64::from(u32::MAX)) as f32 } else { x as f32 }).collect())
+    Some(
+        v.into_iter()
+            .map(|x| if colour { ((2.0 * f64::from(x) + 1.0) / f64::from(u32::MAX)) as f32 } else { x as f32 })
+            .collect(),
+    )
 }
 
 /// Params of a float `…v` call.

@@ -87,7 +87,9 @@ unsafe fn params<T: Copy + Into<f64>>(pname: u32, p: *const T, int_colour: bool)
     // SAFETY: GL's contract: `p` holds param_count(pname) values.
     let v = unsafe { ffi::read(p, param_count(pname)) }?;
     let colour = int_colour && param_count(pname) == 4 && pname != gl::OBJECT_PLANE && pname != gl::EYE_PLANE;
-    Some(v.into_iter().map(|x| if colour { (x.into() / f64::from(i32::MAX)) as f32 } else { x.into() as f32 }).collect())
+    Some(
+        v.into_iter().map(|x| if colour { (x.into() / f64::from(i32::MAX)) as f32 } else { x.into() as f32 }).collect(),
+    )
 }
 
 exports! { procs;

@@ -135,7 +135,7 @@ entry! {
     }
     fn glXMakeCurrent(dpy: *mut c_void, drawable: c_ulong, ctx: *mut c_void) -> c_int {
         // SAFETY: GLX's contract.
-        unsafe { super::make_current(dpy, u64::from(drawable), ctx) }
+        unsafe { super::make_current(dpy, drawable, ctx) }
     }
     fn glXMakeContextCurrent(dpy: *mut c_void, draw: c_ulong, read: c_ulong, ctx: *mut c_void) -> c_int {
         if draw != read {
@@ -143,10 +143,10 @@ entry! {
             return 0;
         }
         // SAFETY: GLX's contract.
-        unsafe { super::make_current(dpy, u64::from(draw), ctx) }
+        unsafe { super::make_current(dpy, draw, ctx) }
     }
     fn glXSwapBuffers(dpy: *mut c_void, drawable: c_ulong) -> c_int {
-        super::swap(dpy, u64::from(drawable));
+        super::swap(dpy, drawable);
         0
     }
     fn glXCreateWindow(_dpy: *mut c_void, _cfg: *mut c_void, win: c_ulong, _list: *const c_int) -> c_ulong {
@@ -161,7 +161,7 @@ entry! {
         const SWAP_INTERVAL: c_int = 0x20F1;
         const MAX_SWAP_INTERVAL: c_int = 0x20F2;
         // SAFETY: GLX's contract: a live display.
-        let size = unsafe { x11::size(dpy, u64::from(drawable)) }.unwrap_or((0, 0));
+        let size = unsafe { x11::size(dpy, drawable) }.unwrap_or((0, 0));
         let v = match attrib {
             WIDTH => size.0 as c_int,
             HEIGHT => size.1 as c_int,
@@ -178,7 +178,7 @@ entry! {
         with_registry(|r| r.current.map_or(std::ptr::null_mut(), |c| c as *mut c_void))
     }
     fn glXGetCurrentDrawable() -> c_ulong {
-        with_registry(|r| r.glx_drawable.0 as c_ulong)
+        with_registry(|r| r.glx_drawable.0)
     }
     fn glXGetCurrentDisplay() -> *mut c_void {
         with_registry(|r| r.glx_drawable.1 as *mut c_void)

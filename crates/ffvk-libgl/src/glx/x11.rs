@@ -81,12 +81,12 @@ pub unsafe fn true_colour_visual(dpy: *mut c_void, screen: c_int) -> Option<XVis
 ///
 /// # Safety
 /// `dpy` is a live `Display*`.
-pub unsafe fn size(dpy: *mut c_void, drawable: u64) -> Option<(u32, u32)> {
+pub unsafe fn size(dpy: *mut c_void, drawable: c_ulong) -> Option<(u32, u32)> {
     let x = xlib()?;
     let (mut root, mut px, mut py, mut w, mut h, mut border, mut depth) = (0, 0, 0, 0, 0, 0, 0);
     // SAFETY: live display (caller); every out-pointer is a local.
     let ok = unsafe {
-        (x.get_geometry)(dpy, drawable as c_ulong, &mut root, &mut px, &mut py, &mut w, &mut h, &mut border, &mut depth)
+        (x.get_geometry)(dpy, drawable, &mut root, &mut px, &mut py, &mut w, &mut h, &mut border, &mut depth)
     };
     (ok != 0).then_some((w, h))
 }

@@ -202,6 +202,10 @@ pub fn compare(name: &str, ffvk: &Image, mesa: &Image) {
         let file: String = name.chars().map(|c| if c.is_ascii_alphanumeric() { c } else { '_' }).collect();
         let path = profile_dir().join("ffvk-libgl-tests").join(format!("{file}.diff.png"));
         side.save(&path).expect("save diff");
-        panic!("{name}: outside the bar ({:.3}% > 0.5% or mean {mean:.4} > 1.0); images: {}", fraction * 100.0, path.display());
+        panic!(
+            "{name}: outside the bar ({:.3}% > 0.5% or mean {mean:.4} > 1.0); images: {}",
+            fraction * 100.0,
+            path.display()
+        );
     }
 }
