@@ -203,3 +203,36 @@ fn normalised(ty: u32, x: f64) -> f64 {
         _ => x,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn elements_read_with_stride_type_and_normalisation() {
+        // Interleaved {u8 rgba, f32 xyz}: 16-byte stride.
+        let mut mem = [0u8; 32];
+        mem[0..4].copy_from_slice(&[255, 0, 51, 255]);
+        mem[4..16].copy_from_slice(&[1.0f32, 2.0, 3.0].map(f32::to_ne_bytes).concat());
+        mem[20..32].copy_from_slice(&[4.0f32, 5.0, 6.0].map(f32::to_ne_bytes).concat());
+        let pos = Array { size: 3, ty: gl::FLOAT, stride: 16, ptr: mem[4..].as_ptr() };
+        assert_eq!(element(&pos, 1, false), vec![4.0, 5.0, 6.0]);
+        let col = Array { size: 4, ty: gl::UNSIGNED_BYTE, stride: 16, ptr: mem.as_ptr() };
+        assert_eq!(element(&col, 0, true), vec![1.0, 0.0, 0.2, 1.0]);
+    }
+
+    #[test]
+    fn pointer_calls_validate_like_gl() {
+        let mut a = ClientArrays::default();
+        let p = std::ptr::null();
+        assert_eq!(a.set(Kind::Vertex, 1, gl::FLOAT, 0, p), gl::INVALID_VALUE);
+        assert_eq!(a.set(Kind::Vertex, 3, gl::FLOAT, -4, p), gl::INVALID_VALUE);
+        assert_eq!(a.set(Kind::Vertex, 3, gl::UNSIGNED_BYTE, 0, p), gl::INVALID_ENUM);
+        assert_eq!(a.set(Kind::Color, 4, gl::UNSIGNED_BYTE, 0, p), gl::NO_ERROR);
+        // An enabled array with a NULL pointer is caught before any read.
+        a.set_enabled(gl::COLOR_ARRAY, true);
+        assert!(a.null_enabled());
+        a.set_enabled(gl::COLOR_ARRAY, false);
+        assert!(!a.null_enabled());
+    }
+}

@@ -191,3 +191,20 @@ unsafe fn proc_address(name: *const c_char) -> *const c_void {
     // SAFETY: GLX's contract: a NUL-terminated name.
     unsafe { crate::procs::lookup_c(name) }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn visual_requests() {
+        let list = [tok::RGBA, tok::DEPTH_SIZE, 16, tok::DOUBLEBUFFER, 0];
+        // SAFETY: a None-terminated list.
+        let parsed = unsafe { attribs(list.as_ptr(), true) };
+        assert_eq!(parsed, vec![(tok::RGBA, 1), (tok::DEPTH_SIZE, 16), (tok::DOUBLEBUFFER, 1)]);
+        assert!(satisfies(&parsed, true));
+        assert!(!satisfies(&[(tok::DEPTH_SIZE, 16)], true), "colour index visuals are not offered");
+        assert!(!satisfies(&[(tok::RGBA, 1), (tok::STENCIL_SIZE, 8)], true));
+        assert_eq!(config_value(tok::DEPTH_SIZE), Some(24));
+    }
+}

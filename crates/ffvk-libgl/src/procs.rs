@@ -35,3 +35,29 @@ pub unsafe fn lookup_c(name: *const c_char) -> *const c_void {
         None => std::ptr::null(),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_export_is_found_by_name_and_suffixed_names_resolve() {
+        assert!(count() > 500, "{} entry points", count());
+        assert_eq!(
+            lookup("glVertex3f"),
+            Some(crate::exports::procs().into_iter().find(|p| p.0 == "glVertex3f").unwrap().1)
+        );
+        // Not exported with the suffix: found through the core name.
+        assert_eq!(lookup("glDrawArraysEXT"), lookup("glDrawArrays"));
+        assert!(lookup("glBindFramebufferEXT").is_some());
+        assert!(lookup("glActiveTextureARB").is_some());
+        assert!(lookup("eglGetProcAddress").is_some() && lookup("glXSwapBuffers").is_some());
+        assert_eq!(lookup("glNoSuchCall"), None);
+        // No name is exported twice (a duplicate would shadow one of them).
+        let mut names: Vec<&str> = crate::exports::procs().into_iter().map(|p| p.0).collect();
+        let n = names.len();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), n);
+    }
+}

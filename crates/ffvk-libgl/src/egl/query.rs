@@ -168,3 +168,20 @@ entry! {
         with_registry(|r| fail(r, BAD_NATIVE_WINDOW, std::ptr::null_mut()))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn config_matching_and_context_refusals() {
+        assert!(config_satisfies(DEPTH_SIZE, 24) && !config_satisfies(DEPTH_SIZE, 32));
+        assert!(!config_satisfies(STENCIL_SIZE, 8), "no stencil: claiming it would misrender");
+        assert!(config_satisfies(RENDERABLE_TYPE, OPENGL_BIT) && !config_satisfies(RENDERABLE_TYPE, 0x40));
+        assert!(config_satisfies(SAMPLES, -1));
+        let v = |maj, min| vec![(i64::from(CONTEXT_MAJOR_VERSION), maj), (i64::from(CONTEXT_MINOR_VERSION), min)];
+        assert!(context_refusal(&v(2, 1)).is_none());
+        assert!(context_refusal(&v(3, 0)).is_some());
+        assert!(context_refusal(&[(i64::from(CONTEXT_OPENGL_PROFILE_MASK), 1)]).is_some(), "core profile");
+    }
+}
