@@ -121,9 +121,22 @@ entry! {
     }
     fn glXCreateContextAttribsARB(_dpy: *mut c_void, _cfg: *mut c_void, share: *mut c_void, _direct: c_int, list: *const c_int) -> *mut c_void {
         // SAFETY: GLX's contract (None-terminated).
-        let asked: Vec<(i64, i64)> = unsafe { attribs(list, false) }.into_iter().map(|(k, v)| (i64::from(k), i64::from(v))).collect();
-        // The GLX_ARB_create_context tokens have the EGL values.
-        if let Some(why) = crate::egl::context_refusal(&asked) {
+        let asked = unsafe { attribs(list, false) };
+        // GLX_CONTEXT_{MAJOR,MINOR}_VERSION_ARB and _PROFILE_MASK_ARB → the EGL tokens
+        // (the profile bits are the same).
+        let egl: Vec<(i64, i64)> = asked
+            .into_iter()
+            .filter_map(|(k, v)| {
+                let k = match k {
+                    0x2091 => crate::egl::CONTEXT_MAJOR_VERSION,
+                    0x2092 => crate::egl::CONTEXT_MINOR_VERSION,
+                    0x9126 => crate::egl::CONTEXT_OPENGL_PROFILE_MASK,
+                    _ => return None,
+                };
+                Some((i64::from(k), i64::from(v)))
+            })
+            .collect();
+        if let Some(why) = crate::egl::context_refusal(&egl) {
             report_once(&format!("glXCreateContextAttribsARB: {why}"));
             return std::ptr::null_mut();
         }
