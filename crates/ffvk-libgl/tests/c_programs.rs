@@ -103,3 +103,24 @@ fn glxgears_runs_and_presents() {
     let reported: Vec<&str> = stderr.lines().filter(|l| l.starts_with("ffvk-libgl:")).collect();
     assert!(reported.is_empty(), "glxgears on ffvk reported:\n{}", reported.join("\n"));
 }
+
+/// Smooth-shaded GL_QUADS / GL_QUAD_STRIP / GL_POLYGON with four unrelated corner colours:
+/// how ffvk splits quads must match llvmpipe (a first version of the cube map program
+/// with such walls differed in 56.7 % of its pixels).
+#[test]
+fn quads_with_unrelated_corner_colours() {
+    judge("quads");
+}
+
+/// The cube map program with wall colours that are not linear in the position (corner k
+/// of every wall quad gets 0.5 + k/6). ffvk and llvmpipe then interpolate differently
+/// across the large room quads (an X-shaped difference along their diagonals), while the
+/// 2D quads of `quads.c` match: the cause lies in ffvk's core for 3D, perspective or
+/// clipped quads and is not investigated here (GL leaves quad interpolation to the
+/// implementation, but real GL is the reference). Measured: max 38, 56.7 % of pixels
+/// > 8, mean 7.8. A known difference of ffvk's core, not of this library.
+#[test]
+#[ignore = "known ffvk core difference: 3D quads with non-linear colours (see doc comment)"]
+fn cube_map_walls_clipped_quads_nonlinear_colours() {
+    judge("cubemap+NONLINEAR_WALLS");
+}

@@ -52,7 +52,12 @@ static void environment(int frame) {
             p[(a + 2) % 3] = c[k][1];
             /* A gradient across each wall so reflections show orientation; linear in
              * the position, so every triangulation of the quad interpolates it alike. */
+#ifdef NONLINEAR_WALLS
+            /* Not linear in the position: shows how the clipped quads are triangulated. */
+            float t = 0.5f + 0.5f * (float)k / 3.0f;
+#else
             float t = 0.5f + 0.5f * (c[k][0] + 8.0f) / 16.0f;
+#endif
             glColor3f(wall[f][0] * t, wall[f][1] * t, wall[f][2] * t);
             glVertex3fv(p);
         }

@@ -43,10 +43,18 @@ pub fn lib_dir() -> PathBuf {
 /// Compiles tests/c/`name`.c; `None` (with a loud note) when no C compiler exists
 /// locally. Under CI a missing compiler fails.
 fn build(name: &str) -> Option<PathBuf> {
-    build_with(name, &["-lEGL", "-lGL", "-lm"])
+    // `prog+FLAG`: prog.c compiled with -DFLAG (a variant of a program).
+    match name.split_once('+') {
+        Some((src, flag)) => build_from(name, src, &[&format!("-D{flag}"), "-lEGL", "-lGL", "-lm"]),
+        None => build_with(name, &["-lEGL", "-lGL", "-lm"]),
+    }
 }
 
 fn build_with(name: &str, libs: &[&str]) -> Option<PathBuf> {
+    build_from(name, name, libs)
+}
+
+fn build_from(name: &str, src_name: &str, libs: &[&str]) -> Option<PathBuf> {
     let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
     if Command::new(&cc).arg("--version").output().is_err() {
         assert!(std::env::var_os("CI").is_none(), "CI: no C compiler `{cc}`: the C program tests cannot run");
@@ -56,11 +64,11 @@ fn build_with(name: &str, libs: &[&str]) -> Option<PathBuf> {
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/c");
     let out_dir = profile_dir().join("ffvk-libgl-tests");
     std::fs::create_dir_all(&out_dir).expect("out dir");
-    let exe = out_dir.join(name);
+    let exe = out_dir.join(name.replace('+', "_"));
     let status = Command::new(&cc)
         .args(["-O1", "-Wall", "-Werror", "-o"])
         .arg(&exe)
-        .arg(src.join(format!("{name}.c")))
+        .arg(src.join(format!("{src_name}.c")))
         .args(libs)
         .status()
         .expect("run cc");
@@ -124,7 +132,7 @@ pub fn run_raw(name: &str, lib: Lib) -> Option<std::process::Output> {
 pub fn run_program(name: &str, lib: Lib) -> Option<Image> {
     let exe = build(name)?;
     let tag = if lib == Lib::Ffvk { "ffvk" } else { "mesa" };
-    let ppm = exe.with_file_name(format!("{name}.{tag}.ppm"));
+    let ppm = exe.with_file_name(format!("{}.{tag}.ppm", name.replace('+', "_")));
     let _ = std::fs::remove_file(&ppm);
     let out = command(&exe, lib).arg(&ppm).output().expect("run program");
     let stderr = String::from_utf8_lossy(&out.stderr);
