@@ -43,6 +43,7 @@ impl Ctx {
     /// Wraps a made context (`size`: its default framebuffer's).
     pub fn from_parts(context: ffvk::Context, size: (u32, u32), window: Option<crate::window::Window>) -> Self {
         crate::logger::install();
+        crate::report::size(size.0, size.1);
         let messages = ffvk::ContextExt::messages(&context);
         Self {
             window,
@@ -85,6 +86,7 @@ pub fn destroy(ctx: Ctx) {
     let log = ctx.messages.clone();
     drop(ctx);
     let problems = log.problems();
+    crate::report::context_destroyed(problems.iter().map(|m| format!("{}: {}", m.id_name, m.text)).collect());
     if !problems.is_empty() {
         eprintln!("ffvk-libgl: {} validation message(s) in this context", problems.len());
         for m in problems {
@@ -163,7 +165,14 @@ pub fn report_once(what: &str) {
 /// it undefined) and `fallback` is returned; a panic is caught, reported naming the call
 /// and recorded as GL_INVALID_OPERATION, so none crosses the C boundary.
 pub fn with_ctx<R>(name: &str, fallback: R, f: impl FnOnce(&mut Ctx) -> R) -> R {
-    let run = catch_unwind(AssertUnwindSafe(|| with_registry(|r| r.current_ctx().map(f))));
+    let run = catch_unwind(AssertUnwindSafe(|| {
+        with_registry(|r| {
+            r.current_ctx().map(|c| {
+                crate::report::call();
+                f(c)
+            })
+        })
+    }));
     match run {
         Ok(Some(v)) => v,
         Ok(None) => {

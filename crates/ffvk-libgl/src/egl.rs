@@ -281,6 +281,7 @@ pub extern "C" fn eglSwapBuffers(dpy: Handle, _surface: Handle) -> u32 {
     let ok = with_registry(|r| display_ok(r, dpy));
     if ok {
         crate::current::with_ctx("eglSwapBuffers", (), |c| ffvk::Gl::flush(&mut c.gl));
+        crate::report::frame();
     }
     u32::from(ok)
 }

@@ -168,6 +168,7 @@ fn swap(dpy: *mut c_void, drawable: std::ffi::c_ulong) {
         };
         // SAFETY: GLX's contract: a live display.
         let size = unsafe { x11::size(dpy, drawable) };
+        crate::report::frame();
         if let Err(e) = crate::window::present(&mut c.gl, win, size) {
             report_once(&format!("glXSwapBuffers: present failed: {e}"));
         }

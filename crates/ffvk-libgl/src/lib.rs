@@ -21,6 +21,7 @@ mod ffi;
 pub mod glx;
 mod logger;
 pub mod procs;
+pub mod report;
 mod strings;
 mod stubs;
 mod window;

@@ -9,8 +9,10 @@
 use ffvk::gl;
 
 fn unsupported(name: &str) {
+    crate::report::unsupported(name);
     crate::current::report_once(&format!("{name} is not implemented by ffvk: GL_INVALID_OPERATION recorded"));
-    crate::current::with_ctx(name, (), |c| c.record(gl::INVALID_OPERATION));
+    // Not through with_ctx: a stub is not a call that ran (the report counts it apart).
+    crate::current::with_registry(|r| r.current_ctx().map(|c| c.record(gl::INVALID_OPERATION)));
 }
 
 macro_rules! stubs {

@@ -38,7 +38,9 @@ fn sphere_mapped_quad_surfaceless_fbo() {
 /// the program itself; only on ffvk (they are ffvk's answers, not GL's).
 #[test]
 fn c_abi_contract() {
-    let Some(out) = harness::run_raw("api", Lib::Ffvk) else { return };
+    let report = harness::out_file("api.report.json");
+    let _ = std::fs::remove_file(&report);
+    let Some(out) = harness::run_raw("api", Lib::Ffvk, &[("FFVK_REPORT", &report)]) else { return };
     assert!(out.status.success() && String::from_utf8_lossy(&out.stdout).contains("ok"), "api.c failed");
     let stderr = String::from_utf8_lossy(&out.stderr);
     // Exactly the reports the program provokes, each once.
@@ -47,6 +49,11 @@ fn c_abi_contract() {
     assert!(reports.iter().any(|l| l.contains("glLightfv: NULL pointer")), "{stderr}");
     assert!(reports.iter().any(|l| l.contains("glDrawArrays: an enabled client array is NULL")), "{stderr}");
     assert!(!stderr.contains("validation"), "{stderr}");
+    // FFVK_REPORT: the replayer's coverage format; the two glFogf calls are listed.
+    let json = std::fs::read_to_string(&report).expect("FFVK_REPORT written at eglTerminate");
+    assert!(json.contains("\"call\": \"glFogf\",\n      \"count\": 2"), "{json}");
+    assert!(json.contains("\"validation_messages\": []"), "{json}");
+    assert!(json.contains("\"replayed\": "), "{json}");
 }
 
 /// A plain GLX/Xlib program under Xvfb: glXSwapBuffers presents through a Vulkan

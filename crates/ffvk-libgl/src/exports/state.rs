@@ -97,6 +97,7 @@ fn colour_buffer(c: &mut crate::Ctx, name: &str, buf: u32) {
     const BACK_LEFT: u32 = 0x402;
     const FRONT_LEFT: u32 = 0x400;
     if !matches!(buf, gl::BACK | gl::FRONT | BACK_LEFT | FRONT_LEFT | gl::COLOR_ATTACHMENT0) {
+        crate::report::unsupported(&format!("{name} (0x{buf:04X})"));
         crate::current::report_once(&format!("{name}(0x{buf:04X}) is not supported: GL_INVALID_OPERATION recorded"));
         c.record(gl::INVALID_OPERATION);
     }

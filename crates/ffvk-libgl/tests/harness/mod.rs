@@ -121,9 +121,13 @@ pub fn out_file(name: &str) -> PathBuf {
 }
 
 /// Builds and runs program `name` without arguments; its output (None when skipped).
-pub fn run_raw(name: &str, lib: Lib) -> Option<std::process::Output> {
+pub fn run_raw(name: &str, lib: Lib, env: &[(&str, &Path)]) -> Option<std::process::Output> {
     let exe = build(name)?;
-    let out = command(&exe, lib).output().expect("run program");
+    let mut cmd = command(&exe, lib);
+    for (k, v) in env {
+        cmd.env(k, v);
+    }
+    let out = cmd.output().expect("run program");
     eprintln!("--- {name}: {}\n{}", out.status, String::from_utf8_lossy(&out.stderr));
     Some(out)
 }
