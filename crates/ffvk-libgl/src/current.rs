@@ -188,3 +188,34 @@ pub fn with_ctx<R>(name: &str, fallback: R, f: impl FnOnce(&mut Ctx) -> R) -> R 
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A panic inside a GL call is caught (it must never unwind into C), the call returns
+    /// its fallback, GL_INVALID_OPERATION is recorded, and the context stays usable.
+    #[test]
+    fn a_panic_is_caught_and_recorded() {
+        let ctx = Ctx::new(8, 8).expect("Vulkan (lavapipe)");
+        let id = with_registry(|r| {
+            let id = r.handle();
+            r.contexts.insert(id, Slot::Live(Box::new(ctx)));
+            r.current = Some(id);
+            id
+        });
+        let got = with_ctx("glTestPanic", 7u32, |_| panic!("deliberate"));
+        assert_eq!(got, 7);
+        assert_eq!(with_ctx("glGetError", 0, |c| c.take_error()), gl::INVALID_OPERATION);
+        assert_eq!(with_ctx("glGetError", 1, |c| c.take_error()), gl::NO_ERROR);
+        // No context: the fallback, nothing run.
+        with_registry(|r| r.current = None);
+        assert_eq!(with_ctx("glGetError", 5, |_| unreachable!()), 5);
+        let slot = with_registry(|r| r.contexts.remove(&id));
+        if let Some(Slot::Live(c)) = slot {
+            let log = c.messages.clone();
+            destroy(*c);
+            assert!(log.problems().is_empty(), "{:?}", log.problems());
+        }
+    }
+}
