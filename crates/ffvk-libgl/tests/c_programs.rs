@@ -120,14 +120,23 @@ fn quads_with_unrelated_corner_colours() {
 }
 
 /// The cube map program with wall colours that are not linear in the position (corner k
-/// of every wall quad gets 0.5 + k/6). ffvk and llvmpipe then interpolate differently
-/// across the large room quads (an X-shaped difference along their diagonals), while the
-/// 2D quads of `quads.c` match: the cause lies in ffvk's core for 3D, perspective or
-/// clipped quads and is not investigated here (GL leaves quad interpolation to the
-/// implementation, but real GL is the reference). Measured: max 38, 56.7 % of pixels
-/// > 8, mean 7.8. A known difference of ffvk's core, not of this library.
+/// of every wall quad gets 0.5 + k/6): the room's quads cross the view volume, which
+/// changes how llvmpipe interpolates them (see `quad_crossing_the_view_volume`).
+/// Measured: max 38, 56.7 % of pixels > 8, mean 7.8. A known difference of ffvk's core
+/// quad split (crates/ffvk-gl/src/assemble.rs), not of this library.
 #[test]
 #[ignore = "known ffvk core difference: 3D quads with non-linear colours (see doc comment)"]
 fn cube_map_walls_clipped_quads_nonlinear_colours() {
     judge("cubemap+NONLINEAR_WALLS");
+}
+
+/// A smooth quad with unrelated corner colours crossing the view volume: llvmpipe's
+/// colours then follow the q1–q3 diagonal, ffvk's the q0–q2 diagonal it measured on
+/// quads inside the volume (`quads_with_unrelated_corner_colours` matches). Measured
+/// with corners at ±3 under glOrtho(±2): 100 % of pixels > 8, mean 47 (at ±2.1: mean 31;
+/// at ±1.9: identical). Known difference of ffvk's core, for the lead.
+#[test]
+#[ignore = "known ffvk core difference: quads crossing the view volume (see doc comment)"]
+fn quad_crossing_the_view_volume() {
+    judge("bigquad");
 }
