@@ -1,0 +1,142 @@
+//! Unmodified C programs (tests/c/*.c, EGL pbuffer/surfaceless) run twice: against ffvk's
+//! library (LD_LIBRARY_PATH → libGL.so.1/libEGL.so.1 symlinks to libffvk_libgl.so, under
+//! the validation layer) and against Mesa's llvmpipe. Each program writes its own
+//! glReadPixels result; the two must meet the project bar (≥ 99.5 % of pixels within
+//! 8/255, mean ≤ 1.0). Any line ffvk-libgl prints (a reported call, a validation message)
+//! fails the test.
+
+mod harness;
+
+use std::path::Path;
+use std::process::Command;
+
+use harness::{compare, run_program, Lib};
+
+fn judge(name: &str) {
+    let Some(ffvk) = run_program(name, Lib::Ffvk) else { return };
+    let mesa = run_program(name, Lib::Mesa).expect("Mesa run");
+    harness::assert_not_blank(name, &mesa);
+    compare(&format!("{name}: ffvk vs llvmpipe"), &ffvk, &mesa);
+}
+
+#[test]
+fn cube_textured_lit_mipmapped_client_arrays() {
+    judge("cube");
+}
+
+#[test]
+fn dynamic_cube_map_seven_passes() {
+    judge("cubemap");
+}
+
+#[test]
+fn sphere_mapped_quad_surfaceless_fbo() {
+    judge("spheremap");
+}
+
+/// The C-ABI promises (stubs, NULL checks, get-proc-address, honest strings), checked by
+/// the program itself; only on ffvk (they are ffvk's answers, not GL's).
+#[test]
+fn c_abi_contract() {
+    let report = harness::out_file("api.report.json");
+    let _ = std::fs::remove_file(&report);
+    let Some(out) = harness::run_raw("api", Lib::Ffvk, &[("FFVK_REPORT", &report)]) else { return };
+    assert!(out.status.success() && String::from_utf8_lossy(&out.stdout).contains("ok"), "api.c failed");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    // Exactly the reports the program provokes, each once.
+    let reports: Vec<&str> = stderr.lines().filter(|l| l.starts_with("ffvk-libgl:")).collect();
+    assert_eq!(reports.iter().filter(|l| l.contains("glFogf is not implemented")).count(), 1, "{stderr}");
+    assert!(reports.iter().any(|l| l.contains("glLightfv: NULL pointer")), "{stderr}");
+    assert!(reports.iter().any(|l| l.contains("glDrawArrays: an enabled client array is NULL")), "{stderr}");
+    assert!(!stderr.contains("validation"), "{stderr}");
+    // FFVK_REPORT: the replayer's coverage format; the two glFogf calls are listed.
+    let json = std::fs::read_to_string(&report).expect("FFVK_REPORT written at eglTerminate");
+    assert!(json.contains("\"call\": \"glFogf\",\n      \"count\": 2"), "{json}");
+    assert!(json.contains("\"validation_messages\": []"), "{json}");
+    assert!(json.contains("\"replayed\": "), "{json}");
+}
+
+/// A plain GLX/Xlib program under Xvfb: glXSwapBuffers presents through a Vulkan
+/// swapchain on the program's own window, across a window resize. The frame read back
+/// with glReadPixels must match llvmpipe's, and what the window shows (XGetImage after
+/// the swap) must be that frame, on both libraries.
+#[test]
+fn glx_window_present_and_resize() {
+    let mut images = Vec::new();
+    for lib in [Lib::Ffvk, Lib::Mesa] {
+        let tag = if lib == Lib::Ffvk { "ffvk" } else { "mesa" };
+        let (read, shown) =
+            (harness::out_file(&format!("glx.{tag}.ppm")), harness::out_file(&format!("glxwin.{tag}.ppm")));
+        let _ = (std::fs::remove_file(&read), std::fs::remove_file(&shown));
+        let Some(out) = harness::run_glx("glx_scene", lib, &[&read, &shown]) else { return };
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success(), "glx_scene on {tag} failed:\n{stderr}");
+        if lib == Lib::Ffvk {
+            assert!(stderr.contains("GL_RENDERER: ffvk"), "did not load ffvk's libGL:\n{stderr}");
+            let reported: Vec<&str> = stderr.lines().filter(|l| l.starts_with("ffvk-libgl:")).collect();
+            assert!(reported.is_empty(), "glx_scene on ffvk reported problems:\n{}", reported.join("\n"));
+        }
+        let (read, shown) = (harness::read_image(&read), harness::read_image(&shown));
+        compare(&format!("glx_scene presented vs read ({tag})"), &shown, &read);
+        images.push(read);
+    }
+    harness::assert_not_blank("glx_scene", &images[1]);
+    compare("glx_scene: ffvk vs llvmpipe", &images[0], &images[1]);
+}
+
+/// Debian's glxgears (mesa-utils), unmodified, under Xvfb on ffvk's libGL with validation:
+/// it must start, animate and present frames (its own FPS report) with nothing reported.
+/// Its frames depend on wall-clock time, so they are not compared with llvmpipe's.
+#[test]
+fn glxgears_runs_and_presents() {
+    let gears = Path::new("/usr/bin/glxgears");
+    if !gears.exists() || Command::new("xvfb-run").arg("--help").output().is_err() {
+        assert!(std::env::var_os("CI").is_none(), "CI: glxgears (mesa-utils) or xvfb-run is missing");
+        eprintln!("\n*** NOTE: no glxgears/xvfb-run: glxgears test SKIPPED ***\n");
+        return;
+    }
+    // glxgears reports its frame rate every 5 s; stop it after one report (SIGINT).
+    let out = Command::new("xvfb-run")
+        .args(["-a", "-s", "-screen 0 640x480x24", "env"])
+        .arg(format!("LD_LIBRARY_PATH={}", harness::lib_dir().display()))
+        .args(["FFVK_VALIDATION=1", "timeout", "-s", "INT", "7", "/usr/bin/glxgears", "-info"])
+        .env_remove("LD_LIBRARY_PATH")
+        .output()
+        .expect("run glxgears");
+    let (stdout, stderr) = (String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    eprintln!("{stdout}\n{stderr}");
+    assert!(stdout.contains("GL_RENDERER   = ffvk"), "glxgears did not load ffvk's libGL:\n{stdout}\n{stderr}");
+    assert!(stdout.contains("frames in"), "glxgears presented no frames:\n{stdout}\n{stderr}");
+    let reported: Vec<&str> = stderr.lines().filter(|l| l.starts_with("ffvk-libgl:")).collect();
+    assert!(reported.is_empty(), "glxgears on ffvk reported:\n{}", reported.join("\n"));
+}
+
+/// Smooth-shaded GL_QUADS / GL_QUAD_STRIP / GL_POLYGON with four unrelated corner colours:
+/// how ffvk splits quads must match llvmpipe (a first version of the cube map program
+/// with such walls differed in 56.7 % of its pixels).
+#[test]
+fn quads_with_unrelated_corner_colours() {
+    judge("quads");
+}
+
+/// The cube map program with wall colours that are not linear in the position (corner k
+/// of every wall quad gets 0.5 + k/6): the room's quads cross the view volume, which
+/// changes how llvmpipe interpolates them (see `quad_crossing_the_view_volume`).
+/// Measured: max 38, 56.7 % of pixels > 8, mean 7.8. A known difference of ffvk's core
+/// quad split (crates/ffvk-gl/src/assemble.rs), not of this library.
+#[test]
+#[ignore = "known ffvk core difference: 3D quads with non-linear colours (see doc comment)"]
+fn cube_map_walls_clipped_quads_nonlinear_colours() {
+    judge("cubemap+NONLINEAR_WALLS");
+}
+
+/// A smooth quad with unrelated corner colours crossing the view volume: llvmpipe's
+/// colours then follow the q1–q3 diagonal, ffvk's the q0–q2 diagonal it measured on
+/// quads inside the volume (`quads_with_unrelated_corner_colours` matches). Measured
+/// with corners at ±3 under glOrtho(±2): 100 % of pixels > 8, mean 47 (at ±2.1: mean 31;
+/// at ±1.9: identical). Known difference of ffvk's core, for the lead.
+#[test]
+#[ignore = "known ffvk core difference: quads crossing the view volume (see doc comment)"]
+fn quad_crossing_the_view_volume() {
+    judge("bigquad");
+}
