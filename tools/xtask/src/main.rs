@@ -13,7 +13,7 @@ use std::process::{Command, ExitCode};
 
 /// Debian packages: Vulkan (lavapipe, loader, validation layer), shaderc/glslang for
 /// run-time GLSL, Mesa EGL/GL/GLU for the real-GL reference, Xvfb for window tests,
-/// apitrace and a C compiler for trace tests.
+/// apitrace and a C compiler for trace tests, mesa-utils and xauth for the libGL tests.
 const PACKAGES: &[&str] = &[
     "mesa-vulkan-drivers",
     "libvulkan1",
@@ -35,6 +35,11 @@ const PACKAGES: &[&str] = &[
     "gcc",
     "libc6-dev",
     "assimp-testmodels",
+    // ffvk-libgl's tests: xvfb-run needs xauth (only recommended by xvfb); glxgears runs on
+    // ffvk's libGL; the GLX test programs include X11 headers.
+    "xauth",
+    "mesa-utils",
+    "libx11-dev",
 ];
 
 fn root() -> PathBuf {
