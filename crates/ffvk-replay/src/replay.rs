@@ -186,6 +186,14 @@ impl Replayer<'_> {
                     if self.snapshot_wanted(call.no, CallKind { frame: true, ..CallKind::default() }) {
                         self.snapshot(call.no)?;
                     }
+                    // A swap submits the frame's work, as the real one does:
+                    // without it every frame of the trace is kept recorded
+                    // until the end (memory grows with the trace, and the
+                    // device idles while the calls are decoded).
+                    if self.contexts.has_current() {
+                        let (g, _) = self.contexts.current()?;
+                        g.flush();
+                    }
                     self.report.frames += 1;
                     self.count(|r| r.replayed += 1);
                 }

@@ -7,9 +7,16 @@
  */
 #include "common.h"
 
+/* Overridable (-DW=1024 ...) for the benchmark corpus (tools/trace_corpus.sh). */
+#ifndef W
 #define W 128
+#endif
+#ifndef H
 #define H 128
+#endif
+#ifndef CM
 #define CM 64
+#endif
 
 /* gluPerspective / gluLookAt without GLU (the trace sees the GL calls GLU makes). */
 static void perspective(double fovy, double aspect, double n, double f)
@@ -80,8 +87,10 @@ static void sphere(float r, int slices, int stacks)
     }
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
+    /* Frames to draw (the tests trace one; the benchmark corpus many). */
+    int frames = argc > 1 ? atoi(argv[1]) : 1;
     setup(W, H);
     static const struct {
         double dir[3], up[3];
@@ -95,51 +104,53 @@ int main(void)
     glGenTextures(1, &tex);
     glBindTexture(GL_TEXTURE_CUBE_MAP, tex);
     glEnable(GL_DEPTH_TEST);
-    for (int i = 0; i < 6; ++i) {
-        glClearColor(0.3f, 0.3f, 0.35f, 1);
+    for (int frame = 0; frame < frames; ++frame) {
+        for (int i = 0; i < 6; ++i) {
+            glClearColor(0.3f, 0.3f, 0.35f, 1);
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            glViewport(0, 0, CM, CM);
+            glMatrixMode(GL_PROJECTION);
+            glLoadIdentity();
+            perspective(90, 1, 0.1, 20);
+            glMatrixMode(GL_MODELVIEW);
+            glLoadIdentity();
+            look_at(0, 0, 0, dirs[i].dir[0], dirs[i].dir[1], dirs[i].dir[2], dirs[i].up[0], dirs[i].up[1],
+                    dirs[i].up[2]);
+            environment();
+            glCopyTexImage2D(dirs[i].face, 0, GL_RGB, 0, 0, CM, CM, 0);
+        }
+        check("faces");
+        /* 7th pass: the mirror sphere from the viewpoint. */
+        glClearColor(0, 0, 0, 1);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        glViewport(0, 0, CM, CM);
+        glViewport(0, 0, W, H);
         glMatrixMode(GL_PROJECTION);
         glLoadIdentity();
-        perspective(90, 1, 0.1, 20);
+        perspective(50, 1, 0.5, 30);
         glMatrixMode(GL_MODELVIEW);
         glLoadIdentity();
-        look_at(0, 0, 0, dirs[i].dir[0], dirs[i].dir[1], dirs[i].dir[2], dirs[i].up[0], dirs[i].up[1],
-                dirs[i].up[2]);
+        look_at(0, 1, 7, 0, 0, 0, 0, 1, 0);
         environment();
-        glCopyTexImage2D(dirs[i].face, 0, GL_RGB, 0, 0, CM, CM, 0);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+        glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP);
+        glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP);
+        glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
+        glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
+        glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
+        glEnable(GL_TEXTURE_GEN_S);
+        glEnable(GL_TEXTURE_GEN_T);
+        glEnable(GL_TEXTURE_GEN_R);
+        glEnable(GL_TEXTURE_CUBE_MAP);
+        glColor3f(1, 1, 1);
+        sphere(1.8f, 48, 24);
+        glDisable(GL_TEXTURE_GEN_S);
+        glDisable(GL_TEXTURE_GEN_T);
+        glDisable(GL_TEXTURE_GEN_R);
+        glDisable(GL_TEXTURE_CUBE_MAP);
+        check("sphere");
+        end_frame();
     }
-    check("faces");
-    /* 7th pass: the mirror sphere from the viewpoint. */
-    glClearColor(0, 0, 0, 1);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glViewport(0, 0, W, H);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    perspective(50, 1, 0.5, 30);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    look_at(0, 1, 7, 0, 0, 0, 0, 1, 0);
-    environment();
-    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP);
-    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP);
-    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
-    glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
-    glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
-    glEnable(GL_TEXTURE_GEN_S);
-    glEnable(GL_TEXTURE_GEN_T);
-    glEnable(GL_TEXTURE_GEN_R);
-    glEnable(GL_TEXTURE_CUBE_MAP);
-    glColor3f(1, 1, 1);
-    sphere(1.8f, 48, 24);
-    glDisable(GL_TEXTURE_GEN_S);
-    glDisable(GL_TEXTURE_GEN_T);
-    glDisable(GL_TEXTURE_GEN_R);
-    glDisable(GL_TEXTURE_CUBE_MAP);
-    check("sphere");
-    end_frame();
     return 0;
 }
