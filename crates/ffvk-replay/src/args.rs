@@ -106,6 +106,22 @@ impl<'a> Args<'a> {
         }
     }
 
+    /// The first `out.len()` numbers of array argument `i` (the `v` forms),
+    /// without allocating; returns how many the trace holds (which may be
+    /// fewer than `out.len()`: the rest of `out` is left as it was).
+    pub fn doubles_into(&self, i: usize, out: &mut [f64]) -> Result<usize> {
+        let v = self.value(i)?;
+        let items = match v {
+            Value::Array(items) => items.as_slice(),
+            // A one-element parameter is sometimes traced as a scalar.
+            other => std::slice::from_ref(other),
+        };
+        for (o, x) in out.iter_mut().zip(items) {
+            *o = number(x).ok_or_else(|| self.bad(i, "an array of numbers"))?;
+        }
+        Ok(items.len().min(out.len()))
+    }
+
     /// An array of floats, padded with zeros to at least `min` entries.
     pub fn floats(&self, i: usize, min: usize) -> Result<Vec<f32>> {
         let mut v: Vec<f32> = self.doubles(i)?.into_iter().map(|x| x as f32).collect();

@@ -2,7 +2,6 @@
 //! frame boundaries. One ffvk context per traced context, created when the
 //! trace first makes it current (so contexts that never render cost nothing).
 
-use std::collections::HashMap;
 use std::time::{Duration, Instant};
 
 use ffvk::{ContextExt, MessageLog};
@@ -37,9 +36,15 @@ pub enum WsOutcome {
 
 /// All contexts of the replay.
 pub struct Contexts {
-    slots: HashMap<u64, Slot>,
+    // Programs have a handful of contexts and threads: small vectors
+    // searched linearly beat hashing on every call.
+    slots: Vec<(u64, Slot)>,
     /// Current context per traced thread (make-current is per thread).
-    current: HashMap<u32, u64>,
+    current: Vec<(u32, u64)>,
+    /// Index in `slots` of the context current on `cached.0`, the thread of
+    /// the previous GL call (dropped whenever a context is made current,
+    /// created or destroyed).
+    cached: Option<(u32, usize)>,
     /// Thread of the call being replayed.
     pub thread: u32,
     /// Default framebuffer size of every context.
@@ -60,8 +65,9 @@ impl Contexts {
     /// No contexts yet; `size` is the default framebuffer size.
     pub fn new(size: (u32, u32), validation: Option<bool>) -> Self {
         Contexts {
-            slots: HashMap::new(),
-            current: HashMap::new(),
+            slots: Vec::new(),
+            current: Vec::new(),
+            cached: None,
             thread: 0,
             size,
             validation,
@@ -83,7 +89,7 @@ impl Contexts {
         };
         if let Some(share_arg) = share_arg {
             let Some(handle) = a.ret_handle().filter(|&h| h != 0) else { return Ok(Some(WsOutcome::Done)) };
-            self.slots.entry(handle).or_default();
+            self.slot_index(handle);
             if a.handle(share_arg).unwrap_or(0) != 0 {
                 // ffvk contexts cannot share objects: the second context will
                 // not see the first one's textures and lists.
@@ -102,23 +108,26 @@ impl Contexts {
                 return Ok(Some(WsOutcome::Done));
             }
             let handle = a.handle(ctx_arg)?;
-            if handle == 0 {
-                self.current.remove(&self.thread);
-            } else {
-                self.current.insert(self.thread, handle);
-                self.slots.entry(handle).or_default();
+            self.cached = None;
+            let thread = self.thread;
+            self.current.retain(|(t, _)| *t != thread);
+            if handle != 0 {
+                self.current.push((thread, handle));
+                self.slot_index(handle);
             }
             return Ok(Some(WsOutcome::Done));
         }
         Ok(Some(match name {
             "eglDestroyContext" | "glXDestroyContext" => {
                 let handle = a.handle(1)?;
-                if let Some(mut slot) = self.slots.remove(&handle) {
+                self.cached = None;
+                if let Some(i) = self.slots.iter().position(|(h, _)| *h == handle) {
+                    let (_, mut slot) = self.slots.remove(i);
                     if let Some(ctx) = slot.ctx.as_mut() {
                         ctx.finish();
                     }
                 }
-                self.current.retain(|_, h| *h != handle);
+                self.current.retain(|(_, h)| *h != handle);
                 WsOutcome::Done
             }
             "eglSwapBuffers"
@@ -143,11 +152,24 @@ impl Contexts {
 
     /// The current context, created on first use.
     pub fn current(&mut self) -> Result<(&mut dyn Gl, &mut GlState)> {
-        let key = *self.current.entry(self.thread).or_insert_with(|| {
-            self.used_implicit = true;
-            IMPLICIT
-        });
-        let slot = self.slots.entry(key).or_default();
+        let index = match self.cached {
+            Some((thread, i)) if thread == self.thread => i,
+            _ => {
+                let thread = self.thread;
+                let key = match self.current.iter().find(|(t, _)| *t == thread) {
+                    Some(&(_, key)) => key,
+                    None => {
+                        self.used_implicit = true;
+                        self.current.push((thread, IMPLICIT));
+                        IMPLICIT
+                    }
+                };
+                let i = self.slot_index(key);
+                self.cached = Some((thread, i));
+                i
+            }
+        };
+        let slot = &mut self.slots[index].1;
         if slot.ctx.is_none() {
             let started = Instant::now();
             // A flag wins; otherwise Options::new's default stands, which is
@@ -177,12 +199,23 @@ impl Contexts {
 
     /// Whether the current thread has a context current.
     pub fn has_current(&self) -> bool {
-        self.current.contains_key(&self.thread)
+        self.current.iter().any(|(t, _)| *t == self.thread)
+    }
+
+    /// Index of the slot of context `handle`, made when new.
+    fn slot_index(&mut self, handle: u64) -> usize {
+        match self.slots.iter().position(|(h, _)| *h == handle) {
+            Some(i) => i,
+            None => {
+                self.slots.push((handle, Slot::default()));
+                self.slots.len() - 1
+            }
+        }
     }
 
     /// Waits for all contexts' work.
     pub fn finish_all(&mut self) {
-        for slot in self.slots.values_mut() {
+        for (_, slot) in &mut self.slots {
             if let Some(ctx) = slot.ctx.as_mut() {
                 ctx.finish();
             }

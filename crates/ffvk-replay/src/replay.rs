@@ -55,7 +55,39 @@ fn trace_error(e: &ffvk_trace::Error, last: Option<u32>) -> String {
     }
 }
 
+/// What a function signature's calls are, decided once per signature (the
+/// name tests are too slow to repeat on every call of a large trace).
+#[derive(Clone, Copy)]
+enum Route {
+    /// EGL/GLX and frame markers: [`Contexts::window_call`].
+    Window,
+    /// Not GL (apitrace's own fake calls).
+    NotGl,
+    /// A GL call: the length of its suffix-free name, its snapshot kind and
+    /// the dispatch area that took it last ([`dispatch::gl_call_hinted`]).
+    Gl { base_len: usize, kind: CallKind, area: Option<u8> },
+}
+
+impl Route {
+    fn of(name: &str) -> Route {
+        if name.starts_with("egl") || name.starts_with("glX") || name == "glFrameTerminatorGREMEDY" {
+            return Route::Window;
+        }
+        if !name.starts_with("gl") {
+            return Route::NotGl;
+        }
+        let base = dispatch::base_name(name);
+        let kind = CallKind { frame: false, draw: is_draw(base), fbo: base == "glBindFramebuffer" };
+        Route::Gl { base_len: base.len(), kind, area: None }
+    }
+}
+
+/// Signature ids below this have their route cached (apitrace numbers them densely).
+const ROUTED_IDS: u64 = 1 << 14;
+
 struct Replayer<'o> {
+    /// Routes by function signature id (ids are the same in every pass).
+    routes: Vec<Option<Route>>,
     opts: &'o Options,
     /// Where snapshots go: the call set and the file prefix.
     snapshots: Option<(CallSet, String)>,
@@ -79,6 +111,7 @@ pub fn run(opts: &Options) -> Result<Report, Failure> {
         (set, prefix) => Some((set.clone().unwrap_or_else(CallSet::frames), prefix.clone().unwrap_or_default())),
     };
     let mut r = Replayer {
+        routes: Vec::new(),
         opts,
         snapshots,
         contexts: Contexts::new(size, opts.validation),
@@ -174,46 +207,33 @@ impl Replayer<'_> {
         }
     }
 
+    fn route(&mut self, call: &Call) -> Route {
+        let id = call.sig.id;
+        if id >= ROUTED_IDS {
+            return Route::of(&call.name);
+        }
+        let i = id as usize;
+        if self.routes.len() <= i {
+            self.routes.resize(i + 1, None);
+        }
+        *self.routes[i].get_or_insert_with(|| Route::of(&call.name))
+    }
+
     fn step(&mut self, call: &Call) -> Result<(), ReplayError> {
         self.count(|r| r.calls += 1);
         let a = Args::new(call);
         self.contexts.thread = call.thread;
-        if let Some(ws) = self.contexts.window_call(&a)? {
-            match ws.clone() {
-                WsOutcome::Frame => {
-                    // As glretrace: the frame's snapshot is taken before the
-                    // swap and carries the swap's call number.
-                    if self.snapshot_wanted(call.no, CallKind { frame: true, ..CallKind::default() }) {
-                        self.snapshot(call.no)?;
-                    }
-                    // A swap submits the frame's work, as the real one does:
-                    // without it every frame of the trace is kept recorded
-                    // until the end (memory grows with the trace, and the
-                    // device idles while the calls are decoded).
-                    if self.contexts.has_current() {
-                        let (g, _) = self.contexts.current()?;
-                        g.flush();
-                    }
-                    self.report.frames += 1;
-                    self.count(|r| r.replayed += 1);
-                }
-                WsOutcome::Done => self.count(|r| r.replayed += 1),
-                WsOutcome::Harmless => self.count(|r| r.harmless += 1),
-                WsOutcome::Unsupported(label) => self.count(|r| r.unsupported(label)),
+        let route = self.route(call);
+        let (base_len, kind, mut area) = match route {
+            Route::Window => return self.window_step(call, &a),
+            Route::NotGl => {
+                // apitrace's own fake calls (memcpy into mapped buffers, ...).
+                self.count(|r| r.unsupported(call.name.to_string()));
+                return Ok(());
             }
-            if ws != WsOutcome::Frame && self.snapshot_wanted(call.no, CallKind::default()) {
-                self.snapshot(call.no)?;
-            }
-            return Ok(());
-        }
-        let name = &*call.name;
-        if !name.starts_with("gl") {
-            // apitrace's own fake calls (memcpy into mapped buffers, ...).
-            self.count(|r| r.unsupported(name.to_string()));
-            return Ok(());
-        }
-        let base = dispatch::base_name(name);
-        let kind = CallKind { frame: false, draw: is_draw(base), fbo: base == "glBindFramebuffer" };
+            Route::Gl { base_len, kind, area } => (base_len, kind, area),
+        };
+        let base = &call.name[..base_len];
         let snap = self.snapshot_wanted(call.no, kind);
         if snap && kind.fbo {
             // A render-target switch: glretrace snapshots the old target,
@@ -221,8 +241,11 @@ impl Replayer<'_> {
             self.snapshot(call.no.saturating_sub(1))?;
         }
         let (g, st) = self.contexts.current()?;
-        let out = dispatch::gl_call(base, &a, g, st)?;
-        match out {
+        let out = dispatch::gl_call_hinted(base, &mut area, &a, g, st);
+        if let Some(Some(Route::Gl { area: cached, .. })) = self.routes.get_mut(call.sig.id as usize) {
+            *cached = area;
+        }
+        match out? {
             Outcome::Done => self.count(|r| r.replayed += 1),
             Outcome::Harmless => self.count(|r| r.harmless += 1),
             Outcome::Unsupported(label) => self.count(|r| r.unsupported(label)),
@@ -240,6 +263,42 @@ impl Replayer<'_> {
             }
         }
         if snap && !kind.fbo {
+            self.snapshot(call.no)?;
+        }
+        Ok(())
+    }
+
+    /// An EGL/GLX call or a frame marker.
+    fn window_step(&mut self, call: &Call, a: &Args) -> Result<(), ReplayError> {
+        let Some(ws) = self.contexts.window_call(a)? else {
+            // Route::of and window_call agree on the names; a name neither
+            // claims is reported rather than dropped.
+            self.count(|r| r.unsupported(call.name.to_string()));
+            return Ok(());
+        };
+        match ws.clone() {
+            WsOutcome::Frame => {
+                // As glretrace: the frame's snapshot is taken before the
+                // swap and carries the swap's call number.
+                if self.snapshot_wanted(call.no, CallKind { frame: true, ..CallKind::default() }) {
+                    self.snapshot(call.no)?;
+                }
+                // A swap submits the frame's work, as the real one does:
+                // without it every frame of the trace is kept recorded
+                // until the end (memory grows with the trace, and the
+                // device idles while the calls are decoded).
+                if self.contexts.has_current() {
+                    let (g, _) = self.contexts.current()?;
+                    g.flush();
+                }
+                self.report.frames += 1;
+                self.count(|r| r.replayed += 1);
+            }
+            WsOutcome::Done => self.count(|r| r.replayed += 1),
+            WsOutcome::Harmless => self.count(|r| r.harmless += 1),
+            WsOutcome::Unsupported(label) => self.count(|r| r.unsupported(label)),
+        }
+        if ws != WsOutcome::Frame && self.snapshot_wanted(call.no, CallKind::default()) {
             self.snapshot(call.no)?;
         }
         Ok(())

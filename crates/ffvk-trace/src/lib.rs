@@ -38,6 +38,7 @@ mod decode;
 mod dump;
 mod error;
 mod parser;
+mod pending;
 mod reader;
 mod sigs;
 mod stream;

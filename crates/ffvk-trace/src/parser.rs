@@ -14,18 +14,59 @@ pub(crate) struct Parser {
     /// Format version from the header; decides the enum and enter-event layouts.
     pub(crate) version: u32,
     pub(crate) limits: Limits,
-    // Signatures are keyed by the writer's ids.  A map rather than apitrace's
-    // id-indexed vector, so a forged id cannot force a huge allocation.
-    pub(crate) functions: HashMap<u64, Arc<FunctionSig>>,
-    pub(crate) enums: HashMap<u64, Arc<EnumSig>>,
-    pub(crate) bitmasks: HashMap<u64, Arc<BitmaskSig>>,
-    pub(crate) structs: HashMap<u64, Arc<StructSig>>,
+    // Signatures are keyed by the writer's ids.
+    pub(crate) functions: SigTable<FunctionSig>,
+    pub(crate) enums: SigTable<EnumSig>,
+    pub(crate) bitmasks: SigTable<BitmaskSig>,
+    pub(crate) structs: SigTable<StructSig>,
     /// Backtrace frames, which are interned like signatures.
-    pub(crate) frames: HashMap<u64, Arc<StackFrame>>,
+    pub(crate) frames: SigTable<StackFrame>,
     /// Bytes the call being decoded may still take ([`Limits::max_call_bytes`]).
     pub(crate) call_budget: u64,
     /// Bytes the signature tables may still take ([`Limits::max_signature_bytes`]).
     pub(crate) sig_budget: u64,
+}
+
+/// Ids below this are looked up in a vector: apitrace numbers signatures
+/// densely from 0, and every call and most values look one up, so this
+/// keeps hashing out of the per-call path.  Larger (forged or exotic) ids go
+/// to a map, so a forged id cannot force a huge allocation (the vector is
+/// at most 128 KiB).
+const DENSE_IDS: u64 = 1 << 14;
+
+/// Interned signatures (or backtrace frames) by the writer's id.
+pub(crate) struct SigTable<T> {
+    dense: Vec<Option<Arc<T>>>,
+    sparse: HashMap<u64, Arc<T>>,
+}
+
+impl<T> Default for SigTable<T> {
+    fn default() -> Self {
+        SigTable { dense: Vec::new(), sparse: HashMap::new() }
+    }
+}
+
+impl<T> SigTable<T> {
+    #[inline]
+    pub(crate) fn get(&self, id: &u64) -> Option<&Arc<T>> {
+        if *id < DENSE_IDS {
+            self.dense.get(*id as usize)?.as_ref()
+        } else {
+            self.sparse.get(id)
+        }
+    }
+
+    pub(crate) fn insert(&mut self, id: u64, sig: Arc<T>) {
+        if id < DENSE_IDS {
+            let i = id as usize;
+            if self.dense.len() <= i {
+                self.dense.resize(i + 1, None);
+            }
+            self.dense[i] = Some(sig);
+        } else {
+            self.sparse.insert(id, sig);
+        }
+    }
 }
 
 /// Bookkeeping cost of one interned table entry (map slot, `Arc` header).
@@ -37,11 +78,11 @@ impl Parser {
             stream,
             version: 0,
             limits,
-            functions: HashMap::new(),
-            enums: HashMap::new(),
-            bitmasks: HashMap::new(),
-            structs: HashMap::new(),
-            frames: HashMap::new(),
+            functions: SigTable::default(),
+            enums: SigTable::default(),
+            bitmasks: SigTable::default(),
+            structs: SigTable::default(),
+            frames: SigTable::default(),
             call_budget: limits.max_call_bytes,
             sig_budget: limits.max_signature_bytes,
         }

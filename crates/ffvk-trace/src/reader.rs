@@ -1,6 +1,6 @@
 //! Header and event decoding, pairing enter and leave events into calls.
 
-use std::collections::{BTreeMap, VecDeque};
+use std::collections::VecDeque;
 use std::fs::File;
 use std::io::{BufReader, Read};
 use std::path::Path;
@@ -10,6 +10,7 @@ use crate::call::{Arg, Call, CallFlags};
 use crate::container::{Compression, Container};
 use crate::error::{Error, Location, Result, Space};
 use crate::parser::Parser;
+use crate::pending::Pending;
 use crate::stream::Stream;
 use crate::value::FunctionSig;
 use crate::Limits;
@@ -56,7 +57,7 @@ pub struct TraceReader {
     properties: Vec<(String, String)>,
     /// Entered calls waiting for their leave event, by call number, with
     /// the bytes each has taken of its budget.
-    pending: BTreeMap<u32, (Call, u64)>,
+    pending: Pending,
     /// Calls ready to be handed out before the next event is decoded
     /// (pending calls flushed as incomplete).
     ready: VecDeque<Call>,
@@ -128,7 +129,7 @@ impl TraceReader {
             parser,
             semantic_version,
             properties,
-            pending: BTreeMap::new(),
+            pending: Pending::default(),
             ready: VecDeque::new(),
             pending_bytes: 0,
             flushed: 0,
@@ -236,7 +237,7 @@ impl TraceReader {
             EVENT_LEAVE => {
                 let no = self.parser.stream.uint32("call number")?;
                 self.parser.stream.call = Some(no);
-                match self.pending.remove(&no) {
+                match self.pending.remove(no) {
                     Some((mut call, used)) => {
                         self.pending_bytes -= used;
                         self.parser.call_budget = self.parser.limits.max_call_bytes.saturating_sub(used);

@@ -21,7 +21,10 @@ struct Form<'n> {
 fn parse_form(name: &str) -> Option<Form<'_>> {
     let stem_end = name.find(|c: char| c.is_ascii_digit())?;
     let (stem, rest) = name.split_at(stem_end);
-    let n = rest[..1].parse().ok()?;
+    let n: usize = rest[..1].parse().ok()?;
+    if !(1..=4).contains(&n) {
+        return None;
+    }
     let rest = &rest[1..];
     let (ty, vector) = match rest.strip_suffix('v') {
         Some(t) => (t, true),
@@ -30,13 +33,23 @@ fn parse_form(name: &str) -> Option<Form<'_>> {
     matches!(ty, "b" | "s" | "i" | "f" | "d" | "ub" | "us" | "ui").then_some(Form { stem, n, ty, vector })
 }
 
-/// Components of an attribute call starting at argument `first`.
-fn components(a: &Args, f: &Form, first: usize) -> Result<Vec<f64>> {
-    let v = if f.vector { a.doubles(first)? } else { (0..f.n).map(|i| a.d(first + i)).collect::<Result<_>>()? };
-    if v.len() < f.n {
-        return Err(ReplayError::at(a.call, format!("expected {} components, found {}", f.n, v.len())));
+/// Components of an attribute call starting at argument `first` (the first
+/// `f.n` entries are set). A fixed array: this runs for every vertex of an
+/// immediate-mode trace, where allocating showed in profiles.
+fn components(a: &Args, f: &Form, first: usize) -> Result<[f64; 4]> {
+    let mut v = [0.0; 4];
+    let found = if f.vector {
+        a.doubles_into(first, &mut v[..f.n])?
+    } else {
+        for (i, x) in v[..f.n].iter_mut().enumerate() {
+            *x = a.d(first + i)?;
+        }
+        f.n
+    };
+    if found < f.n {
+        return Err(ReplayError::at(a.call, format!("expected {} components, found {found}", f.n)));
     }
-    Ok(v[..f.n].to_vec())
+    Ok(v)
 }
 
 /// GL's integer → [0,1] / [-1,1] conversion (GL 2.1 table 2.9).
@@ -89,18 +102,16 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
         _ => {
             let Some(f) = parse_form(name) else { return Ok(None) };
             match f.stem {
-                "glVertex" => {
-                    let c = components(a, &f, 0)?;
-                    let c: Vec<f32> = c.iter().map(|&x| x as f32).collect();
-                    match c.as_slice() {
-                        [x, y] => g.vertex2f(*x, *y),
-                        [x, y, z] => g.vertex3f(*x, *y, *z),
-                        [x, y, z, w] => g.vertex4f(*x, *y, *z, *w),
-                        _ => return Ok(None),
+                "glVertex" if f.n >= 2 => {
+                    let c = components(a, &f, 0)?.map(|x| x as f32);
+                    match f.n {
+                        2 => g.vertex2f(c[0], c[1]),
+                        3 => g.vertex3f(c[0], c[1], c[2]),
+                        _ => g.vertex4f(c[0], c[1], c[2], c[3]),
                     }
                 }
                 "glNormal" if f.n == 3 => {
-                    let c: Vec<f32> = components(a, &f, 0)?.iter().map(|&x| normalise(f.ty, x) as f32).collect();
+                    let c = components(a, &f, 0)?.map(|x| normalise(f.ty, x) as f32);
                     g.normal3f(c[0], c[1], c[2]);
                 }
                 "glColor" if f.n == 3 || f.n == 4 => {
@@ -109,7 +120,7 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
                         // Exact: no round trip through float.
                         g.color4ub(c[0] as u8, c[1] as u8, c[2] as u8, c[3] as u8);
                     } else {
-                        let c: Vec<f32> = c.iter().map(|&x| normalise(f.ty, x) as f32).collect();
+                        let c = c.map(|x| normalise(f.ty, x) as f32);
                         if f.n == 3 {
                             g.color3f(c[0], c[1], c[2]);
                         } else {
@@ -118,20 +129,19 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
                     }
                 }
                 "glTexCoord" => {
-                    let c: Vec<f32> = components(a, &f, 0)?.iter().map(|&x| x as f32).collect();
-                    match c.as_slice() {
-                        [s] => g.tex_coord1f(*s),
-                        [s, t] => g.tex_coord2f(*s, *t),
-                        [s, t, r] => g.tex_coord3f(*s, *t, *r),
-                        [s, t, r, q] => g.tex_coord4f(*s, *t, *r, *q),
-                        _ => return Ok(None),
+                    let c = components(a, &f, 0)?.map(|x| x as f32);
+                    match f.n {
+                        1 => g.tex_coord1f(c[0]),
+                        2 => g.tex_coord2f(c[0], c[1]),
+                        3 => g.tex_coord3f(c[0], c[1], c[2]),
+                        _ => g.tex_coord4f(c[0], c[1], c[2], c[3]),
                     }
                 }
                 "glMultiTexCoord" => {
                     let unit = a.u(0)?;
-                    let c: Vec<f32> = components(a, &f, 1)?.iter().map(|&x| x as f32).collect();
+                    let c = components(a, &f, 1)?.map(|x| x as f32);
                     let mut v = [0.0, 0.0, 0.0, 1.0];
-                    v[..c.len()].copy_from_slice(&c);
+                    v[..f.n].copy_from_slice(&c[..f.n]);
                     g.multi_tex_coord4f(unit, v[0], v[1], v[2], v[3]);
                 }
                 _ => return Ok(None),

@@ -155,7 +155,40 @@ pub fn is_harmless(name: &str) -> bool {
 pub type AreaFn = fn(&str, &Args, &mut dyn Gl, &mut GlState) -> Result<Option<Outcome>>;
 
 /// Replays one GL call on `g`. `name` is the suffix-free name.
+#[cfg(test)]
 pub fn gl_call(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Result<Outcome> {
+    gl_call_hinted(name, &mut None, a, g, st)
+}
+
+/// The areas, in the order [`gl_call`] asks them.
+const AREAS: [AreaFn; 8] = [
+    state::dispatch,
+    transform::dispatch,
+    immediate::dispatch,
+    arrays::dispatch,
+    lists::dispatch,
+    texture::dispatch,
+    pixels::dispatch,
+    fbo::dispatch,
+];
+
+/// [`gl_call`] with a memo of the area that took this name before: areas
+/// decide by the name alone, so the replayer keeps one per signature and the
+/// call goes straight to its area instead of through every table before it.
+/// A stale hint costs one extra lookup, never a wrong dispatch.
+pub fn gl_call_hinted(
+    name: &str,
+    hint: &mut Option<u8>,
+    a: &Args,
+    g: &mut dyn Gl,
+    st: &mut GlState,
+) -> Result<Outcome> {
+    if let Some(i) = *hint {
+        if let Some(out) = AREAS[usize::from(i)](name, a, g, st)? {
+            return Ok(out);
+        }
+        *hint = None;
+    }
     if name == "glGetError" {
         let traced = a.ret_i64().map(|v| v as GLenum);
         let pending = g.get_error();
@@ -173,18 +206,9 @@ pub fn gl_call(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Result
             Err(_) => Outcome::Done,
         });
     }
-    let areas: [AreaFn; 8] = [
-        state::dispatch,
-        transform::dispatch,
-        immediate::dispatch,
-        arrays::dispatch,
-        lists::dispatch,
-        texture::dispatch,
-        pixels::dispatch,
-        fbo::dispatch,
-    ];
-    for area in areas {
+    for (i, area) in AREAS.iter().enumerate() {
         if let Some(out) = area(name, a, g, st)? {
+            *hint = Some(i as u8);
             return Ok(out);
         }
     }

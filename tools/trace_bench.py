@@ -1,0 +1,142 @@
+#!/usr/bin/python3
+"""Side-by-side replay benchmark of a trace corpus (issue 20 item 1).
+
+For each program of the corpus that tools/trace_corpus.sh made (NAME.1, NAME.short and
+NAME.long traces, listed in corpus.tsv), replays the three traces with every replayer, the
+replayers alternating inside each repetition:
+
+  ffvk      ffvk-replay -b (release build; lavapipe)
+  zink      eglretrace/glretrace -b with LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=zink (on lavapipe)
+  llvmpipe  eglretrace/glretrace -b with LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe
+
+and reports, as medians over the repetitions:
+  steady ms/frame  (wall(long) - wall(short)) / (frames(long) - frames(short)), whole processes
+  first frame s    whole-process wall time of the one-frame trace
+  peak RSS MB      /usr/bin/time's maximum resident set size of the long replay
+and the ratios ffvk/zink and ffvk/llvmpipe as medians of the per-repetition ratios.
+
+Usage: tools/trace_bench.py CORPUS [--reps 3] [--only a,b] [--ffvk PATH] [--extra NAME=PATH]
+                                   [--markdown FILE]
+--extra adds another ffvk-replay binary as a further replayer (before/after comparisons).
+Needs Xvfb (GLX traces and eglretrace's X11 platform), apitrace's retracers, /usr/bin/time.
+"""
+
+import argparse
+import os
+import re
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def run_timed(cmd, env):
+    """Runs cmd; returns (wall seconds, peak RSS in MB, frames rendered)."""
+    with tempfile.NamedTemporaryFile("r", suffix=".time") as tf:
+        t0 = time.perf_counter()
+        p = subprocess.run(["/usr/bin/time", "-f", "%M", "-o", tf.name] + cmd, env=env,
+                           stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+        wall = time.perf_counter() - t0
+        rss_kb = int((tf.read().strip().splitlines() or ["0"])[-1] or 0)
+    m = re.search(r"Rendered (\d+) frames", p.stdout)
+    if p.returncode != 0 or not m:
+        raise RuntimeError(f"{' '.join(cmd)}: exit {p.returncode}, output {p.stdout[-300:]!r}")
+    return wall, rss_kb / 1024.0, int(m.group(1))
+
+
+def replayers(args, display):
+    """name -> function(trace path, api) -> (argv, env)."""
+    base = dict(os.environ)
+    base.setdefault("XDG_RUNTIME_DIR", tempfile.mkdtemp(prefix="xdg-"))
+
+    def ffvk(path):
+        return lambda trace, api: ([path, "-b", "--no-validation", trace], base)
+
+    def mesa(driver):
+        env = dict(base, DISPLAY=display, LIBGL_ALWAYS_SOFTWARE="1", GALLIUM_DRIVER=driver)
+        return lambda trace, api: (["eglretrace" if api == "egl" else "glretrace", "-b", trace], env)
+
+    out = {"ffvk": ffvk(args.ffvk)}
+    for extra in args.extra:
+        name, path = extra.split("=", 1)
+        out[name] = ffvk(path)
+    out["zink"] = mesa("zink")
+    out["llvmpipe"] = mesa("llvmpipe")
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("corpus")
+    ap.add_argument("--reps", type=int, default=3)
+    ap.add_argument("--only", default="")
+    ap.add_argument("--ffvk", default=os.path.join(os.environ.get("CARGO_TARGET_DIR", os.path.join(ROOT, "target")),
+                                                   "release", "ffvk-replay"))
+    ap.add_argument("--extra", action="append", default=[])
+    ap.add_argument("--markdown")
+    args = ap.parse_args()
+
+    with open(os.path.join(args.corpus, "corpus.tsv")) as f:
+        rows = [line.rstrip("\n").split("\t") for line in f][1:]
+    only = [s for s in args.only.split(",") if s]
+    rows = [r for r in rows if not only or r[0] in only]
+
+    display = f":{600 + os.getpid() % 300}"
+    xvfb = subprocess.Popen(["Xvfb", display, "-screen", "0", "1280x1024x24", "-nolisten", "tcp"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    time.sleep(1.5)
+    try:
+        reps = replayers(args, display)
+        results = {}  # (program, replayer) -> list of (steady ms, first s, rss MB, wall long s)
+        for name, api, *_ in rows:
+            traces = {k: os.path.join(args.corpus, f"{name}.{k}.trace") for k in ("1", "short", "long")}
+            for rep in range(args.reps):
+                for rname, make in reps.items():
+                    try:
+                        m = {k: run_timed(*make(t, api)) for k, t in traces.items()}
+                    except RuntimeError as e:
+                        print(f"{name} {rname}: {e}", file=sys.stderr)
+                        continue
+                    frames = m["long"][2] - m["short"][2]
+                    steady = (m["long"][0] - m["short"][0]) / max(frames, 1) * 1000.0
+                    sample = (steady, m["1"][0], m["long"][1], m["long"][0])
+                    results.setdefault((name, rname), []).append(sample)
+                    print(f"{name} rep {rep} {rname}: steady {steady:.2f} ms/frame, first frame {m['1'][0]:.3f} s, "
+                          f"peak RSS {m['long'][1]:.0f} MB, long {m['long'][0]:.2f} s", flush=True)
+    finally:
+        xvfb.terminate()
+
+    lines = table(rows, list(reps), results)
+    print("\n".join(lines))
+    if args.markdown:
+        with open(args.markdown, "w") as f:
+            f.write("\n".join(lines) + "\n")
+
+
+def table(rows, names, results):
+    def med(xs):
+        return statistics.median(xs) if xs else float("nan")
+
+    def ratio(prog, a, b, i):
+        pa, pb = results.get((prog, a), []), results.get((prog, b), [])
+        return med([x[i] / y[i] for x, y in zip(pa, pb) if y[i] > 0])
+
+    head = ["trace"] + [f"{n} ms/frame" for n in names] + ["ffvk/zink", "ffvk/llvmpipe"]
+    head += [f"{n} first s" for n in names] + ["first ffvk/zink"] + [f"{n} RSS MB" for n in names]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for name, *_ in rows:
+        cells = [name]
+        cells += [f"{med([s[0] for s in results.get((name, n), [])]):.2f}" for n in names]
+        cells += [f"{ratio(name, 'ffvk', 'zink', 0):.2f}×", f"{ratio(name, 'ffvk', 'llvmpipe', 0):.2f}×"]
+        cells += [f"{med([s[1] for s in results.get((name, n), [])]):.2f}" for n in names]
+        cells += [f"{ratio(name, 'ffvk', 'zink', 1):.2f}×"]
+        cells += [f"{med([s[2] for s in results.get((name, n), [])]):.0f}" for n in names]
+        lines.append("| " + " | ".join(cells) + " |")
+    return lines
+
+
+if __name__ == "__main__":
+    main()
