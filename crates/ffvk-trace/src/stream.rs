@@ -71,7 +71,18 @@ impl Stream {
     }
 
     /// Next byte, or `None` at a clean end of stream (only legal between events).
+    #[inline]
     pub(crate) fn try_byte(&mut self) -> Result<Option<u8>> {
+        // Fast path: the byte is in the current chunk (all but one byte per chunk).
+        if let Some(&b) = self.buf.get(self.pos) {
+            self.pos += 1;
+            return Ok(Some(b));
+        }
+        self.try_byte_slow()
+    }
+
+    #[cold]
+    fn try_byte_slow(&mut self) -> Result<Option<u8>> {
         if !self.fill()? {
             return Ok(None);
         }
@@ -81,12 +92,31 @@ impl Stream {
     }
 
     /// Next byte; end of stream is an error.
+    #[inline]
     pub(crate) fn byte(&mut self, what: &'static str) -> Result<u8> {
         self.try_byte()?.ok_or_else(|| self.truncated(what))
     }
 
     /// Unsigned LEB128 varint.
+    #[inline]
     pub(crate) fn uint(&mut self, what: &'static str) -> Result<u64> {
+        // Fast path: a varint of up to 9 bytes wholly inside the current chunk
+        // (nearly all of them: call numbers, ids, lengths, small integers).
+        let rest = self.buf.get(self.pos..).unwrap_or_default();
+        let mut value = 0u64;
+        for (i, &b) in rest.iter().take(9).enumerate() {
+            value |= u64::from(b & 0x7f) << (7 * i);
+            if b & 0x80 == 0 {
+                self.pos += i + 1;
+                return Ok(value);
+            }
+        }
+        self.uint_slow(what)
+    }
+
+    /// [`uint`](Self::uint) across a chunk boundary, or 10-byte and bad varints.
+    #[cold]
+    fn uint_slow(&mut self, what: &'static str) -> Result<u64> {
         let start = self.loc();
         let mut value = 0u64;
         for i in 0..MAX_VARINT_BYTES {
@@ -127,7 +157,12 @@ impl Stream {
         Ok(())
     }
 
+    #[inline]
     pub(crate) fn f32(&mut self, what: &'static str) -> Result<f32> {
+        if let Some(b) = self.buf.get(self.pos..self.pos + 4) {
+            self.pos += 4;
+            return Ok(f32::from_le_bytes([b[0], b[1], b[2], b[3]]));
+        }
         let mut b = [0u8; 4];
         self.exact(&mut b, what)?;
         Ok(f32::from_le_bytes(b))
