@@ -211,6 +211,23 @@ mod tests {
     }
 
     #[test]
+    fn doubles_into_reads_arrays_and_scalars_without_allocating() {
+        let arr = Value::Array(vec![Value::Float(1.0), Value::SInt(-2), Value::Double(3.5)]);
+        let c = call(vec![Some(arr), Some(Value::Float(7.0)), Some(Value::Array(vec![Value::Null]))]);
+        let a = Args::new(&c);
+        let mut out = [9.0; 4];
+        // Fewer entries in the trace than asked for: the count says so.
+        assert_eq!(a.doubles_into(0, &mut out).unwrap(), 3);
+        assert_eq!(out, [1.0, -2.0, 3.5, 9.0]);
+        let mut two = [0.0; 2];
+        assert_eq!(a.doubles_into(0, &mut two).unwrap(), 2);
+        assert_eq!(two, [1.0, -2.0]);
+        assert_eq!(a.doubles_into(1, &mut out[..1]).unwrap(), 1);
+        assert_eq!(out[0], 7.0);
+        assert!(a.doubles_into(2, &mut out).unwrap_err().to_string().contains("not an array of numbers"));
+    }
+
+    #[test]
     fn missing_or_mistyped_arguments_name_the_call() {
         let c = call(vec![Some(Value::UInt(0xDE1)), Some(Value::Float(1.5)), None]);
         let a = Args::new(&c);

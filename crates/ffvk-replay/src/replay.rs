@@ -304,3 +304,22 @@ impl Replayer<'_> {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn routes_follow_the_names() {
+        assert!(matches!(Route::of("eglSwapBuffers"), Route::Window));
+        assert!(matches!(Route::of("glXMakeCurrent"), Route::Window));
+        assert!(matches!(Route::of("glFrameTerminatorGREMEDY"), Route::Window));
+        assert!(matches!(Route::of("memcpy"), Route::NotGl));
+        let Route::Gl { base_len, kind, area } = Route::of("glBindFramebufferEXT") else { panic!() };
+        assert_eq!((base_len, kind.fbo, kind.draw, area), ("glBindFramebuffer".len(), true, false, None));
+        let Route::Gl { kind, .. } = Route::of("glEnd") else { panic!() };
+        assert!(kind.draw && !kind.fbo && !kind.frame);
+        let Route::Gl { kind, .. } = Route::of("glRectf") else { panic!() };
+        assert!(kind.draw);
+    }
+}
