@@ -52,6 +52,8 @@ need_pkg() {
   if ! command -v "$1" >/dev/null 2>&1 && [ ! -e "$1" ]; then
     if [ "$(id -u)" = 0 ]; then
       echo "installing $2" >&2
+      # Package lists may be absent on a fresh machine.
+      [ -n "${apt_updated:-}" ] || { apt-get update -qq >/dev/null && apt_updated=1; }
       DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "$2" >/dev/null
     else
       echo "missing $1 (package $2); run as root to install" >&2
