@@ -106,6 +106,22 @@ impl<'a> Args<'a> {
         }
     }
 
+    /// The first `out.len()` numbers of array argument `i` (the `v` forms),
+    /// without allocating; returns how many the trace holds (which may be
+    /// fewer than `out.len()`: the rest of `out` is left as it was).
+    pub fn doubles_into(&self, i: usize, out: &mut [f64]) -> Result<usize> {
+        let v = self.value(i)?;
+        let items = match v {
+            Value::Array(items) => items.as_slice(),
+            // A one-element parameter is sometimes traced as a scalar.
+            other => std::slice::from_ref(other),
+        };
+        for (o, x) in out.iter_mut().zip(items) {
+            *o = number(x).ok_or_else(|| self.bad(i, "an array of numbers"))?;
+        }
+        Ok(items.len().min(out.len()))
+    }
+
     /// An array of floats, padded with zeros to at least `min` entries.
     pub fn floats(&self, i: usize, min: usize) -> Result<Vec<f32>> {
         let mut v: Vec<f32> = self.doubles(i)?.into_iter().map(|x| x as f32).collect();
@@ -192,6 +208,23 @@ mod tests {
             flags: CallFlags::NONE,
             backtrace: None,
         }
+    }
+
+    #[test]
+    fn doubles_into_reads_arrays_and_scalars_without_allocating() {
+        let arr = Value::Array(vec![Value::Float(1.0), Value::SInt(-2), Value::Double(3.5)]);
+        let c = call(vec![Some(arr), Some(Value::Float(7.0)), Some(Value::Array(vec![Value::Null]))]);
+        let a = Args::new(&c);
+        let mut out = [9.0; 4];
+        // Fewer entries in the trace than asked for: the count says so.
+        assert_eq!(a.doubles_into(0, &mut out).unwrap(), 3);
+        assert_eq!(out, [1.0, -2.0, 3.5, 9.0]);
+        let mut two = [0.0; 2];
+        assert_eq!(a.doubles_into(0, &mut two).unwrap(), 2);
+        assert_eq!(two, [1.0, -2.0]);
+        assert_eq!(a.doubles_into(1, &mut out[..1]).unwrap(), 1);
+        assert_eq!(out[0], 7.0);
+        assert!(a.doubles_into(2, &mut out).unwrap_err().to_string().contains("not an array of numbers"));
     }
 
     #[test]
