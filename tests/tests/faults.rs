@@ -89,8 +89,7 @@ fn failed_texture_allocation_reports_out_of_memory_and_the_context_recovers() {
     assert_eq!(ctx.get_error(), gl::NO_ERROR, "{:?}", ctx.last_backend_error());
     assert_color("texture after recovery", probe(&img, 10, 10), [0, 255, 0, 255], 0);
     assert_color("untextured quad after recovery", probe(&img, 50, 50), [0, 0, 255, 255], 0);
-    drop(ctx);
-    assert_clean(&log);
+    teardown(ctx, &log);
 }
 
 #[test]
@@ -119,8 +118,7 @@ fn repeated_allocation_failures_on_uploads_recover_each_time() {
         assert_eq!(ctx.get_error(), gl::NO_ERROR, "round {n}: {:?}", ctx.last_backend_error());
         assert_color(&format!("round {n}"), probe(&img, 10, 10), colour, 0);
     }
-    drop(ctx);
-    assert_clean(&log);
+    teardown(ctx, &log);
 }
 
 /// Draws `n` ≤ 256 small quads, each with its own modelview (so its own draw state and
@@ -172,8 +170,7 @@ fn a_first_frame_that_outgrows_the_rings_renders_correctly() {
     let img = ffvk::snapshot(&mut ctx, W, H).expect("snapshot");
     assert_eq!(ctx.get_error(), gl::NO_ERROR);
     assert_many_states("first frame", &img, 256);
-    drop(ctx);
-    assert_clean(&log);
+    teardown(ctx, &log);
 }
 
 #[test]
@@ -223,8 +220,7 @@ fn failed_allocations_during_the_first_draw_report_out_of_memory_and_recover() {
             let img = textured_frame(&mut ctx);
             assert_color(&format!("{what}: texture"), probe(&img, 10, 10), [255, 255, 0, 255], 0);
             assert_eq!(ctx.get_error(), gl::NO_ERROR);
-            drop(ctx);
-            assert_clean(&log);
+            teardown(ctx, &log);
         }
     }
 }
@@ -255,6 +251,7 @@ fn within<T: Send + 'static>(limit: Duration, f: impl FnOnce() -> T + Send + 'st
 #[test]
 fn device_lost_makes_calls_no_ops_and_teardown_does_not_hang() {
     // The context is not Send: it lives and dies on the watched thread.
+    let started = std::time::Instant::now();
     let problems = within(Duration::from_secs(60), || {
         let (mut ctx, log) = context();
         let t = ctx.gen_textures(1)[0];
@@ -286,9 +283,16 @@ fn device_lost_makes_calls_no_ops_and_teardown_does_not_hang() {
         assert_eq!(px.len(), 4 * 4 * 4, "read_pixels still returns a buffer of the asked size");
         assert_eq!(ctx.get_error(), gl::NO_ERROR, "calls after the loss are silent no-ops");
         assert_eq!(ctx.backend().stats().submits, submits, "nothing is submitted after the loss");
+        // teardown() panics on messages; here they are returned instead, so that a panic on
+        // this thread is not confused with a hang. The liveness check is the same: only a
+        // destroyed device makes the layer report leaked objects.
+        let device = std::sync::Arc::downgrade(ctx.backend().device());
         drop(ctx);
+        assert!(device.upgrade().is_none(), "the Vulkan device outlived its context after the loss");
         log.problems()
     });
+    // Logged so that drift towards the limit is visible in CI logs (review #42).
+    println!("device lost: loss, no-op calls and teardown took {:.2} s (limit 60 s)", started.elapsed().as_secs_f64());
     let text: Vec<String> = problems.iter().map(|m| format!("[{}] {}", m.id_name, m.text)).collect();
     assert!(problems.is_empty(), "validation after a device loss:\n{}", text.join("\n"));
 }
@@ -442,8 +446,7 @@ fn a_shader_that_fails_at_draw_time_is_out_of_memory_and_other_draws_still_work(
         assert_eq!(ctx.get_error(), gl::NO_ERROR, "{:?}", ctx.last_backend_error());
         assert_color("texture", probe(&img, 10, 10), [255, 0, 0, 255], 0);
         assert_color("plain", probe(&img, 50, 50), [0, 0, 255, 255], 0);
-        drop(ctx);
-        assert_clean(&log);
+        teardown(ctx, &log);
         println!("{CHILD_OK}: {msg}");
         return;
     }
