@@ -32,6 +32,8 @@ pub struct Report {
     pub gl_error: u32,
     /// The last frame, upright.
     pub image: image::RgbaImage,
+    /// What drew it: real GL's GL_RENDERER with `--reference`, else "ffvk (validation B)".
+    pub renderer: String,
 }
 
 /// The GL implementation a run draws with.
@@ -89,11 +91,22 @@ pub fn load_assets(args: &Args) -> Result<(CubeImages, Option<shapes::Mesh>), De
     Ok((env, mesh))
 }
 
-/// Saves an image, creating the parent folder.
-pub fn save_png(img: &image::RgbaImage, path: &Path) -> Result<(), DemoError> {
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|e| DemoError::new(format!("cannot create {}: {e}", dir.display())))?;
+/// Checks that the folder `path` would be written into exists: a mistyped folder is an
+/// error (it is not created), found before any frame is rendered.
+pub fn check_output_path(flag: &str, path: &Path) -> Result<(), DemoError> {
+    match path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        Some(dir) if !dir.is_dir() => Err(DemoError::new(format!(
+            "{flag} {}: the folder {} does not exist (cm_demo does not create it)",
+            path.display(),
+            dir.display()
+        ))),
+        _ => Ok(()),
     }
+}
+
+/// Saves an image; the parent folder must exist ([`check_output_path`]).
+pub fn save_png(img: &image::RgbaImage, path: &Path) -> Result<(), DemoError> {
+    check_output_path("cannot write", path)?;
     img.save(path).map_err(|e| DemoError::new(format!("cannot write {}: {e}", path.display())))
 }
 
@@ -105,13 +118,24 @@ pub fn key_screenshot_path(n: u32) -> std::path::PathBuf {
 /// Runs the scripted frames off-screen and writes what was asked for.
 pub fn run(args: &Args) -> Result<Report, DemoError> {
     let keys = Key::parse_script(&args.keys)?;
+    for (flag, path) in [("--screenshot", &args.screenshot), ("--contact-sheet", &args.contact_sheet)] {
+        if let Some(p) = path {
+            check_output_path(flag, p)?;
+        }
+    }
     let (env, mesh) = load_assets(args)?;
     let (w, h) = args.size;
-    let mut backend = if args.reference {
-        let r = ffvk_ref::RefGl::new(w, h).map_err(|e| DemoError::new(format!("--reference: {e}")))?;
-        Backend::Reference(Box::new(r))
+    let (mut backend, renderer) = if args.reference {
+        // The reference is Mesa llvmpipe: another driver (a GPU's, softpipe) is an error,
+        // not a silently different reference.
+        let r = ffvk_ref::RefGl::new_with_driver(w, h, ffvk_ref::Driver::Llvmpipe)
+            .map_err(|e| DemoError::new(format!("--reference: {e}")))?;
+        let renderer = r.renderer();
+        (Backend::Reference(Box::new(r)), renderer)
     } else {
-        Backend::Ffvk(Box::new(create_ffvk(args, w, h)?))
+        let c = create_ffvk(args, w, h)?;
+        let renderer = format!("ffvk (validation {})", c.backend().device().instance().validation());
+        (Backend::Ffvk(Box::new(c)), renderer)
     };
     let log = backend.messages();
     let mut state = DemoState::new(w, h, args.cube_size(), mesh.is_some());
@@ -156,5 +180,5 @@ pub fn run(args: &Args) -> Result<Report, DemoError> {
     let problems: Vec<String> = log
         .map(|l| l.problems().into_iter().map(|m| format!("{}: {}", m.id_name, m.text)).collect())
         .unwrap_or_default();
-    Ok(Report { frames, fps, state, problems, gl_error, image })
+    Ok(Report { frames, fps, state, problems, gl_error, image, renderer })
 }

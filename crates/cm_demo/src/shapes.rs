@@ -181,12 +181,39 @@ fn frustum(m: &mut Mesh, a: Vec3, b: Vec3, ra: f32, rb: f32, sides: u32) {
     });
 }
 
+/// Largest OBJ file `--mesh` reads (far above any mesh this demo can show interactively).
+pub const MAX_MESH_BYTES: u64 = 256 << 20;
+
+/// Reads at most [`MAX_MESH_BYTES`] of `path`: a larger file, or an endless one such as
+/// /dev/zero or a pipe, is a clear error instead of an unbounded allocation.
+fn read_bounded(path: &Path) -> Result<Vec<u8>, DemoError> {
+    use std::io::Read;
+    let err = |what: String| DemoError::new(format!("--mesh {}: {what}", path.display()));
+    let file = std::fs::File::open(path).map_err(|e| err(e.to_string()))?;
+    let too_big = || err(format!("larger than {} MiB, the limit for a mesh file", MAX_MESH_BYTES >> 20));
+    // A regular file's size is known up front; devices and pipes report 0 and are cut off
+    // while reading.
+    let len = file.metadata().map(|m| m.len()).unwrap_or(0);
+    if len > MAX_MESH_BYTES {
+        return Err(too_big());
+    }
+    let mut bytes = Vec::new();
+    bytes.try_reserve(len as usize).map_err(|e| err(e.to_string()))?;
+    file.take(MAX_MESH_BYTES + 1).read_to_end(&mut bytes).map_err(|e| err(e.to_string()))?;
+    if bytes.len() as u64 > MAX_MESH_BYTES {
+        return Err(too_big());
+    }
+    Ok(bytes)
+}
+
 /// Loads an OBJ file (all its models), with normals (computed smooth when the file has
-/// none), fitted to radius 1.
+/// none), fitted to radius 1. Materials (`mtllib`) are not used and not read.
 pub fn load_obj(path: &Path) -> Result<Mesh, DemoError> {
+    let bytes = read_bounded(path)?;
     let opts = tobj::LoadOptions { triangulate: true, single_index: true, ..Default::default() };
     let (models, _materials) =
-        tobj::load_obj(path, &opts).map_err(|e| DemoError::new(format!("--mesh {}: {e}", path.display())))?;
+        tobj::load_obj_buf(&mut bytes.as_slice(), &opts, |_| Err(tobj::LoadError::OpenFileFailed))
+            .map_err(|e| DemoError::new(format!("--mesh {}: {e}", path.display())))?;
     let mut m = Mesh::default();
     for model in &models {
         let mesh = &model.mesh;

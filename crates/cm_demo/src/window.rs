@@ -31,6 +31,9 @@ use crate::TIME_STEP;
 /// Runs the demo in a window until Esc, the window closes, or `--frames` are done.
 pub fn run(args: &Args) -> Result<Report, DemoError> {
     let keys = Key::parse_script(&args.keys)?;
+    if let Some(p) = &args.screenshot {
+        headless::check_output_path("--screenshot", p)?;
+    }
     let (env, mesh) = headless::load_assets(args)?;
     let event_loop = EventLoop::new().map_err(|e| DemoError::new(format!("no window system: {e} (try --headless)")))?;
     event_loop.set_control_flow(ControlFlow::Poll);
@@ -50,6 +53,7 @@ pub fn run(args: &Args) -> Result<Report, DemoError> {
         problems: problems.unwrap_or_default(),
         gl_error: run.gl_error,
         image: run.image,
+        renderer: format!("ffvk (validation {})", run.validation),
     })
 }
 
@@ -72,6 +76,8 @@ struct RunState {
     last_title: Instant,
     title_frames: u32,
     log: Option<MessageLog>,
+    /// Whether the validation layer is on.
+    validation: bool,
     gl_error: u32,
     image: image::RgbaImage,
 }
@@ -135,6 +141,7 @@ impl App {
             last_title: Instant::now(),
             title_frames: 0,
             log,
+            validation,
             gl_error: 0,
             image: image::RgbaImage::new(1, 1),
         });

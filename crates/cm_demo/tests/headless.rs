@@ -1,19 +1,29 @@
 //! Scripted headless runs: every key changes the picture as it should, toggles pressed twice
-//! restore it, the contact sheet has every mode, bad paths fail clearly, and the frames match
-//! real GL. Small sizes keep the suite fast (128×96, cube map 64).
+//! restore it, the contact sheet has every mode, bad paths fail clearly, and every mode's
+//! frame matches real GL (Mesa llvmpipe, asserted) at the project bar. Small sizes keep the
+//! suite fast (128×96, cube map 64).
+//!
+//! Every ffvk run passes `--validation` explicitly: a missing validation layer is then an
+//! error of the run (the demo only falls back to no validation without the flag), so these
+//! tests never pass unvalidated.
 
 use clap::Parser;
 use cm_demo::cli::Args;
 use cm_demo::headless::{self, Report};
 use cm_demo::state::{EnvKind, MapMode, Shape};
+use ffvk_tests::{compare, Tolerance};
 use image::RgbaImage;
 
 /// Frames of every scripted run (scripts have at most 7 keys), so the last frame's animation
 /// time is always the same.
 const FRAMES: &str = "8";
 
+/// Smallest fraction of pixels (changed by more than the bar's 8/255) for "a key changed
+/// the image": a few stray pixels are not a visible change.
+const MIN_CHANGE: f32 = 0.01;
+
 fn args(extra: &[&str]) -> Args {
-    let mut argv = vec!["cm_demo", "--headless", "--size", "128x96", "--frames", FRAMES];
+    let mut argv = vec!["cm_demo", "--headless", "--validation", "--size", "128x96", "--frames", FRAMES];
     if !extra.contains(&"--cube-size") {
         argv.extend_from_slice(&["--cube-size", "64"]);
     }
@@ -22,9 +32,14 @@ fn args(extra: &[&str]) -> Args {
 }
 
 fn run(extra: &[&str]) -> Report {
-    let r = headless::run(&args(extra)).expect("headless run");
+    let r = headless::run(&args(extra)).unwrap_or_else(|e| panic!("headless run {extra:?}: {e}"));
     assert!(r.problems.is_empty(), "validation messages with {extra:?}: {:#?}", r.problems);
     assert_eq!(r.gl_error, 0, "GL error with {extra:?}");
+    if extra.contains(&"--reference") {
+        assert!(r.renderer.starts_with("llvmpipe"), "the reference must be llvmpipe, got {}", r.renderer);
+    } else {
+        assert_eq!(r.renderer, "ffvk (validation true)", "ffvk runs are validated");
+    }
     r
 }
 
@@ -37,6 +52,45 @@ fn diff_fraction(a: &RgbaImage, b: &RgbaImage, tol: u8) -> f32 {
     assert_eq!(a.dimensions(), b.dimensions());
     let n = a.pixels().zip(b.pixels()).filter(|(p, q)| p.0.iter().zip(q.0).any(|(x, y)| x.abs_diff(y) > tol)).count();
     n as f32 / (a.width() * a.height()) as f32
+}
+
+/// Asserts that `b` differs visibly from `a`: more than [`MIN_CHANGE`] of the pixels by more
+/// than 8/255.
+fn assert_changed(a: &RgbaImage, b: &RgbaImage, what: &str) {
+    assert_changed_by(a, b, 8, what);
+}
+
+/// [`assert_changed`] counting pixels that differ by more than `tol`.
+fn assert_changed_by(a: &RgbaImage, b: &RgbaImage, tol: u8, what: &str) {
+    let f = diff_fraction(a, b, tol);
+    assert!(
+        f > MIN_CHANGE,
+        "{what}: only {:.3} % of the pixels changed by more than {tol} (need > {} %)",
+        f * 100.0,
+        MIN_CHANGE * 100.0
+    );
+}
+
+/// Compares an ffvk image with real GL's at the project bar; returns a failure line.
+fn judge(what: &str, ours: &RgbaImage, theirs: &RgbaImage) -> Option<String> {
+    let tol = Tolerance::DEFAULT;
+    let (c, diff) = compare(ours, theirs, &tol);
+    let ok = c.bad_fraction <= tol.max_bad_fraction && c.mean <= tol.max_mean;
+    println!(
+        "cm_demo vs llvmpipe, {what}: max {} , {:.3} % > 8, mean {:.3}{}",
+        c.max_diff,
+        c.bad_fraction * 100.0,
+        c.mean,
+        if ok { "" } else { "  FAIL" }
+    );
+    if ok {
+        return None;
+    }
+    let dir = ffvk_tests::out_dir(&format!("cm_demo/{}", what.replace([' ', '"', ':', '/'], "_")));
+    let _ = ours.save(dir.join("ffvk.png"));
+    let _ = theirs.save(dir.join("llvmpipe.png"));
+    let _ = diff.save(dir.join("diff.png"));
+    Some(format!("{what}: {c:?} (images in {})", dir.display()))
 }
 
 #[test]
@@ -64,7 +118,7 @@ fn every_key_changes_the_image() {
         ("up", "orbit"),
     ] {
         let img = keys(script).image;
-        assert!(diff_fraction(&base, &img, 0) > 0.0, "{what} ({script}) did not change the image");
+        assert_changed(&base, &img, &format!("{what} ({script})"));
     }
 }
 
@@ -76,7 +130,7 @@ fn wrap_key_shows_on_the_sphere_map() {
     // GL_CLAMP smears the edge, GL_REPEAT tiles the map.
     let base = keys("e e m").image;
     let img = keys("e e m c").image;
-    assert!(diff_fraction(&base, &img, 0) > 0.0, "c did not change the image");
+    assert_changed(&base, &img, "c on the sphere map");
     let back = keys("e e m c c").image;
     assert_eq!(diff_fraction(&base, &back, 0), 0.0, "c c did not restore the image");
 }
@@ -99,7 +153,12 @@ fn every_environment_changes_the_image_and_four_return() {
     for script in ["e", "e e", "e e e"] {
         let img = keys(script).image;
         for (i, prev) in seen.iter().enumerate() {
-            assert!(diff_fraction(prev, &img, 0) > 0.0, "{script:?} looks like environment {i}");
+            // The sphere map is the static cube resampled on the CPU: same sky, so the two
+            // frames differ only in resampling detail along the rim and the reflected checker
+            // lines (measured: 0.39 % of pixels by more than 8, 3.7 % by more than 0). That
+            // pair counts any difference; every other pair differs by more than 8.
+            let tol = if script == "e e" && i == 1 { 0 } else { 8 };
+            assert_changed_by(prev, &img, tol, &format!("{script:?} against environment {i}"));
         }
         seen.push(img);
     }
@@ -111,23 +170,13 @@ fn every_environment_changes_the_image_and_four_return() {
 }
 
 #[test]
-fn dual_paraboloid_resembles_the_cube_map() {
-    // Same moving scene, same reflector: the paraboloid look-up resamples the dynamic cube,
-    // so the two frames differ in detail, not in content.
-    let cube = run(&[]).image;
-    let dp = keys("e e e").image;
-    let f = diff_fraction(&cube, &dp, 48);
-    assert!(f < 0.05, "{f:.4} of the pixels differ by more than 48 from the cube-mapped frame");
-}
-
-#[test]
 fn atlas_key_textures_the_shape_and_toggles_back() {
     let base = run(&[]).image;
     let atlas = keys("t");
     assert!(atlas.state.atlas && atlas.state.title(None).contains("atlas: checker"));
-    assert!(diff_fraction(&base, &atlas.image, 0) > 0.0, "t did not change the image");
+    assert_changed(&base, &atlas.image, "t");
     let baked = keys("t b").image;
-    assert!(diff_fraction(&atlas.image, &baked, 0) > 0.0, "b did not change the atlas texture");
+    assert_changed(&atlas.image, &baked, "b on the atlas texture");
     let back = keys("t t").image;
     assert_eq!(diff_fraction(&base, &back, 0), 0.0, "t t did not restore the image");
     // The flag starts in the same mode as the key.
@@ -140,7 +189,7 @@ fn lod_bias_blurs_a_mipmapped_map() {
     // The bias only matters where a mipmap filter reads the chain: five `f` = trilinear.
     let base = keys("f f f f f").image;
     let up = keys("f f f f f a a").image;
-    assert!(diff_fraction(&base, &up, 0) > 0.0, "a a did not change the trilinear image");
+    assert_changed(&base, &up, "a a on the trilinear image");
     let back = keys("f f f f f a z").image;
     assert_eq!(diff_fraction(&base, &back, 0), 0.0, "a z did not restore the image");
 }
@@ -183,7 +232,7 @@ fn contact_sheet_has_every_mode() {
         if i == 0 || label.contains("mipmap") || label == "linear" || label == "repeat" {
             continue;
         }
-        assert!(diff_fraction(&first, &cell(i as u32), 0) > 0.0, "cell {label} equals the default");
+        assert_changed(&first, &cell(i as u32), &format!("cell {label} against the default"));
     }
     std::fs::remove_dir_all(dir).ok();
 }
@@ -217,20 +266,107 @@ fn mesh_and_cubemap_files_are_used() {
     std::fs::remove_dir_all(dir).ok();
 }
 
-#[test]
-fn matches_real_gl() {
-    for script in ["", "s", "space", "c", "e", "e e"] {
+/// Scripts whose last frame is compared with real GL: every key's state (shapes, map mode,
+/// wrap, texture matrix, bias, each filter, each environment including the dual paraboloid,
+/// atlas and bake, orbit), some on the other environments.
+const GL_SCRIPTS: &[&str] = &[
+    "",
+    "s",
+    "s s",
+    "s s s",
+    "space",
+    "c",
+    "m",
+    "a a",
+    "f",
+    "f f",
+    "f f f",
+    "f f f f",
+    "f f f f f a a",
+    "e",
+    "e e",
+    "e e e",
+    "e e m c",
+    "e e e space",
+    "t",
+    "t b",
+    "left up",
+];
+
+fn matches_real_gl_for(scripts: &[&str]) {
+    let mut failures = Vec::new();
+    for script in scripts {
         let ours = keys(script).image;
-        let theirs = match headless::run(&args(&["--keys", script, "--reference"])) {
-            Ok(r) => r.image,
-            Err(e) => {
-                eprintln!("skipping the real-GL comparison: {e}");
-                return;
-            }
-        };
-        let f = diff_fraction(&ours, &theirs, 24);
-        assert!(f < 0.01, "{f:.4} of the pixels differ from real GL with keys {script:?}");
+        // A reference error (no EGL, no llvmpipe) fails the test: never a silent skip.
+        let theirs = run(&["--keys", script, "--reference"]).image;
+        failures.extend(judge(&format!("keys {script:?}"), &ours, &theirs));
     }
+    assert!(failures.is_empty(), "differs from real GL beyond the project bar:\n{}", failures.join("\n"));
+}
+
+#[test]
+fn every_key_state_matches_real_gl_shapes_and_maps() {
+    matches_real_gl_for(&GL_SCRIPTS[..8]);
+}
+
+#[test]
+fn every_key_state_matches_real_gl_filters() {
+    matches_real_gl_for(&GL_SCRIPTS[8..13]);
+}
+
+#[test]
+fn every_key_state_matches_real_gl_environments_atlas_orbit() {
+    matches_real_gl_for(&GL_SCRIPTS[13..]);
+}
+
+#[test]
+fn contact_sheet_matches_real_gl_cell_by_cell() {
+    // The sheet renders every mode (20 cells, labels included) in one run per side.
+    let dir = tempdir("sheet_gl");
+    let (a, b) = (dir.join("ffvk.png"), dir.join("gl.png"));
+    run(&["--contact-sheet", a.to_str().unwrap()]);
+    run(&["--contact-sheet", b.to_str().unwrap(), "--reference"]);
+    let ours = image::open(&a).expect("ffvk sheet").to_rgba8();
+    let theirs = image::open(&b).expect("real-GL sheet").to_rgba8();
+    assert_eq!(ours.dimensions(), theirs.dimensions());
+    let base = cm_demo::state::DemoState::new(128, 96, 64, false);
+    let cells = cm_demo::contact::cells(&base);
+    let (cols, rows, _, h) = cm_demo::contact::layout(cells.len() as u32, 128, 96);
+    let ch = h / rows;
+    let mut failures = Vec::new();
+    for (i, (label, _)) in cells.iter().enumerate() {
+        let (x, y) = ((i as u32 % cols) * 128, (i as u32 / cols) * ch);
+        let crop = |img: &RgbaImage| image::imageops::crop_imm(img, x, y, 128, ch).to_image();
+        failures.extend(judge(&format!("sheet cell {label}"), &crop(&ours), &crop(&theirs)));
+    }
+    std::fs::remove_dir_all(dir).ok();
+    assert!(failures.is_empty(), "contact-sheet cells differ from real GL:\n{}", failures.join("\n"));
+}
+
+#[test]
+fn output_into_a_missing_folder_is_an_error() {
+    // Issue 19 item 11: the folder is not created; the run fails before rendering.
+    let e = headless::run(&args(&["--screenshot", "/nonexistent_cm_demo_dir/x.png"])).unwrap_err().to_string();
+    assert!(e.contains("--screenshot") && e.contains("does not exist"), "{e}");
+    assert!(!std::path::Path::new("/nonexistent_cm_demo_dir").exists(), "the folder was created");
+    let e = headless::run(&args(&["--contact-sheet", "/nonexistent_cm_demo_dir/s.png"])).unwrap_err().to_string();
+    assert!(e.contains("--contact-sheet") && e.contains("does not exist"), "{e}");
+}
+
+#[test]
+fn an_endless_mesh_file_is_a_clear_error() {
+    // Issue 19 item 11: /dev/zero has no size and no end; reading stops at the limit.
+    let start = std::time::Instant::now();
+    let e = headless::run(&args(&["--mesh", "/dev/zero"])).unwrap_err().to_string();
+    assert!(e.contains("--mesh /dev/zero") && e.contains("larger than 256 MiB"), "{e}");
+    println!("--mesh /dev/zero rejected in {:.2} s: {e}", start.elapsed().as_secs_f64());
+    // A NUL-only file under the limit is no OBJ: an error, not a crash.
+    let dir = tempdir("nul_mesh");
+    let p = dir.join("nul.obj");
+    std::fs::write(&p, vec![0u8; 1 << 16]).unwrap();
+    let e = headless::run(&args(&["--mesh", p.to_str().unwrap()])).unwrap_err().to_string();
+    assert!(e.contains("--mesh"), "{e}");
+    std::fs::remove_dir_all(dir).ok();
 }
 
 fn tempdir(tag: &str) -> std::path::PathBuf {
