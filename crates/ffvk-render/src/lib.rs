@@ -94,6 +94,8 @@ pub struct Renderer {
     pub(crate) frames: Frames,
     /// Persistent pipeline cache (`FFVK_PIPELINE_CACHE_DIR`), saved on drop.
     pub(crate) pipeline_cache: Option<(ffvk_vk::PipelineCache, std::path::PathBuf)>,
+    /// Bytes of saved cache data the driver kept when the cache was opened.
+    pub(crate) pipeline_cache_loaded: u64,
     pub(crate) layout: PipelineLayout,
     pub(crate) device: Arc<Device>,
 }
@@ -111,6 +113,10 @@ impl Renderer {
         for _ in 0..FRAMES_IN_FLIGHT {
             rings.push(stream::SlotRings::new(device)?);
         }
+        let (pipeline_cache, pipeline_cache_loaded) = match open_pipeline_cache(device) {
+            Some((cache, path, loaded)) => (Some((cache, path)), loaded),
+            None => (None, 0),
+        };
         Ok(Self {
             compiler: ShaderCompiler::new()?,
             modules: HashMap::new(),
@@ -127,7 +133,8 @@ impl Renderer {
             scratch_barriers: Vec::new(),
             current: ffvk_gl::cmd::RenderTarget::Default,
             frames,
-            pipeline_cache: open_pipeline_cache(device),
+            pipeline_cache,
+            pipeline_cache_loaded,
             layout,
             device: device.clone(),
         })
@@ -141,6 +148,13 @@ impl Renderer {
     /// Counters.
     pub fn stats(&self) -> Stats {
         self.stats
+    }
+
+    /// Bytes of the saved pipeline cache (`FFVK_PIPELINE_CACHE_DIR`) that the driver kept
+    /// when this renderer opened it: the cache's size right after creation beyond an empty
+    /// cache's. 0 without a cache, without a saved file, or when the driver rejected it.
+    pub fn pipeline_cache_loaded_bytes(&self) -> u64 {
+        self.pipeline_cache_loaded
     }
 
     /// Number of live texture images.
@@ -207,8 +221,10 @@ impl Drop for Renderer {
     }
 }
 
-/// Opens the opt-in on-disk pipeline cache: `FFVK_PIPELINE_CACHE_DIR/<device>.vkpipelinecache`.
-fn open_pipeline_cache(device: &Arc<Device>) -> Option<(ffvk_vk::PipelineCache, std::path::PathBuf)> {
+/// Opens the opt-in on-disk pipeline cache: `FFVK_PIPELINE_CACHE_DIR/<device>.vkpipelinecache`,
+/// with the number of saved bytes the driver kept (see
+/// [`Renderer::pipeline_cache_loaded_bytes`]).
+fn open_pipeline_cache(device: &Arc<Device>) -> Option<(ffvk_vk::PipelineCache, std::path::PathBuf, u64)> {
     let dir = std::env::var_os("FFVK_PIPELINE_CACHE_DIR")?;
     let dir = std::path::PathBuf::from(dir);
     if let Err(e) = std::fs::create_dir_all(&dir) {
@@ -219,7 +235,17 @@ fn open_pipeline_cache(device: &Arc<Device>) -> Option<(ffvk_vk::PipelineCache, 
     let path = dir.join(format!("{name}.vkpipelinecache"));
     let initial = std::fs::read(&path).unwrap_or_default();
     match ffvk_vk::PipelineCache::new(device, &initial) {
-        Ok(c) => Some((c, path)),
+        Ok(c) => {
+            // The driver silently ignores data it does not accept: compare with an empty cache.
+            let size = |c: &ffvk_vk::PipelineCache| c.data().map_or(0, |d| d.len() as u64);
+            let loaded = if initial.is_empty() {
+                0
+            } else {
+                let empty = ffvk_vk::PipelineCache::new(device, &[]).map_or(0, |e| size(&e));
+                size(&c).saturating_sub(empty)
+            };
+            Some((c, path, loaded))
+        }
         Err(e) => {
             log::warn!("ffvk: pipeline cache disabled: {e}");
             None
