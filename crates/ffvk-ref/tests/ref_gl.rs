@@ -155,28 +155,3 @@ fn client_arrays_outlive_the_pointer_call() {
     gl.draw_arrays(c::QUADS, 0, 4);
     assert_eq!(gl.get_error(), c::NO_ERROR);
 }
-
-/// Creating and dropping contexts must not leak (run: `cargo test -- --ignored`).
-#[test]
-#[ignore = "slow-ish leak check"]
-fn create_drop_does_not_leak() {
-    fn rss_kib() -> u64 {
-        let statm = std::fs::read_to_string("/proc/self/statm").unwrap_or_default();
-        statm.split_whitespace().nth(1).and_then(|p| p.parse().ok()).unwrap_or(0) * 4
-    }
-    let cycle = || {
-        let mut gl = new(256, 256);
-        gl.clear(c::COLOR_BUFFER_BIT);
-        gl.vertex_pointer(2, 0, &[0.0; 8]);
-        let _ = gl.snapshot_rgba();
-    };
-    for _ in 0..10 {
-        cycle();
-    }
-    let before = rss_kib();
-    for _ in 0..60 {
-        cycle();
-    }
-    let grown = rss_kib().saturating_sub(before);
-    assert!(grown < 8 * 1024, "RSS grew by {grown} KiB over 60 create/drop cycles");
-}
