@@ -1,44 +1,69 @@
-//! Scene (a)'s variants draw the same picture on ffvk: the literal slide code (copies,
-//! elided), the layered capture (`a-native`) and the FBO path (`a-fbo`). And the literal
-//! path elides all six copies every frame.
+//! Scene (a)'s variants draw the right picture: the literal slide code (copies, elided) and
+//! the FBO path (`a-fbo`), both plain GL, match real GL (Mesa llvmpipe, asserted) at the
+//! project bar; the layered capture (`a-native`, ffvk's own API, no GL equivalent) matches
+//! the literal path at the same bar. Every ffvk frame here runs under the validation layer
+//! (mandatory: `validated_context`; a missing layer fails) and ends with a clean,
+//! liveness-checked teardown. And the literal path elides all six copies every frame.
 
 use ffvk::Gl;
 use ffvk_bench::scenes::{Scene, SceneId, H, W};
+use ffvk_tests::{compare, out_dir, render_ref, teardown, validated_context, Tolerance};
+use image::RgbaImage;
 
-fn render(id: SceneId) -> (Vec<u8>, ffvk::Stats) {
-    let mut ctx = ffvk_bench::ffvk_context().expect("ffvk");
+/// Two frames: the second is the steady state (the literal path's copies then redefine
+/// existing faces).
+const FRAMES: u32 = 2;
+
+fn render(id: SceneId) -> (RgbaImage, ffvk::Stats) {
+    let (mut ctx, log) = validated_context(W, H);
+    assert!(ctx.backend().device().instance().validation(), "validated");
     let mut s = Scene::new(&mut ctx, id);
-    // Two frames: the second is the steady state (the literal path's copies then
-    // redefine existing faces).
-    for _ in 0..2 {
+    for _ in 0..FRAMES {
         s.frame_ffvk(&mut ctx).expect("frame");
         ctx.finish();
     }
     assert_eq!(ctx.get_error(), ffvk::gl::NO_ERROR, "{id:?}");
-    let px = ffvk::read_rgba(&mut ctx, W, H);
-    (px, ctx.backend().stats())
+    let img = ffvk::snapshot(&mut ctx, W, H).expect("snapshot");
+    assert!(ctx.last_backend_error().is_none(), "{id:?}: {:?}", ctx.last_backend_error());
+    let stats = ctx.backend().stats();
+    teardown(ctx, &log);
+    (img, stats)
 }
 
-/// (fraction of pixels with a channel off by more than 8, mean absolute difference).
-fn diff(a: &[u8], b: &[u8]) -> (f64, f64) {
-    assert_eq!(a.len(), b.len());
-    let (mut bad, mut sum) = (0usize, 0u64);
-    for (p, q) in a.chunks(4).zip(b.chunks(4)) {
-        let d = p.iter().zip(q).map(|(x, y)| x.abs_diff(*y)).max().unwrap_or(0);
-        bad += usize::from(d > 8);
-        sum += p.iter().zip(q).map(|(x, y)| u64::from(x.abs_diff(*y))).sum::<u64>();
+fn reference(id: SceneId) -> RgbaImage {
+    render_ref(W, H, &|g: &mut dyn Gl| {
+        let mut s = Scene::new(g, id);
+        for _ in 0..FRAMES {
+            s.frame(g);
+            g.finish();
+        }
+    })
+}
+
+/// Asserts `ours` matches `theirs` at the project bar; writes the images.
+fn judge(what: &str, ours: &RgbaImage, theirs: &RgbaImage) {
+    let tol = Tolerance::DEFAULT;
+    let (c, diff) = compare(ours, theirs, &tol);
+    let dir = out_dir(&format!("bench_{}", what.split_whitespace().next().unwrap_or(what)));
+    let ok = c.bad_fraction <= tol.max_bad_fraction && c.mean <= tol.max_mean;
+    let _ = ours.save(dir.join("ffvk.png"));
+    let _ = theirs.save(dir.join("reference.png"));
+    if !ok {
+        let _ = diff.save(dir.join("diff.png"));
     }
-    (bad as f64 / (a.len() / 4) as f64, sum as f64 / a.len() as f64)
+    println!("{what}: {c:?}");
+    assert!(ok, "{what} beyond {tol:?}: {c:?}; see {}", dir.display());
 }
 
 #[test]
-fn scene_a_variants_draw_the_same_picture() {
+fn scene_a_literal_and_fbo_paths_match_real_gl() {
     let (literal, stats) = render(SceneId::A);
     assert_eq!(stats.elided_copies, 12, "6 elided copies per frame expected: {stats:?}");
-    for id in [SceneId::ANative, SceneId::AFbo] {
-        let (px, _) = render(id);
-        let (bad, mean) = diff(&literal, &px);
-        eprintln!("{}: {:.4}% pixels off by > 8, mean |diff| {mean:.3}", id.letter(), bad * 100.0);
-        assert!(bad <= 0.005 && mean <= 1.0, "{} differs from the literal path: {bad} {mean}", id.letter());
-    }
+    let gl_a = reference(SceneId::A);
+    judge("a vs llvmpipe", &literal, &gl_a);
+    let (fbo, _) = render(SceneId::AFbo);
+    judge("a-fbo vs llvmpipe", &fbo, &reference(SceneId::AFbo));
+    // The layered capture has no GL form: it must draw the literal path's (GL-checked) picture.
+    let (native, _) = render(SceneId::ANative);
+    judge("a-native vs a (literal, checked against llvmpipe)", &native, &literal);
 }

@@ -1,5 +1,6 @@
-//! Steady-state frames allocate nothing: scenes (b) and (a) on ffvk, a counting global
-//! allocator, zero heap allocations per frame after warm-up.
+//! Steady-state frames allocate nothing: every scene on ffvk, a counting global allocator,
+//! zero heap allocations per frame after warm-up. Each scene runs under the validation
+//! layer (mandatory) and ends with a clean, liveness-checked teardown.
 //!
 //! Only allocations made on the thread that renders are counted (lavapipe's worker threads
 //! allocate with C malloc, which this allocator does not see anyway). With
@@ -7,7 +8,7 @@
 //! backtrace (run in a debug build for useful frames).
 
 use ffvk::Gl;
-use ffvk_bench::scenes::{Scene, SceneId};
+use ffvk_bench::scenes::{Scene, SceneId, H, W};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -95,8 +96,8 @@ fn steady_state_frames_allocate_nothing() {
     check(&[SceneId::A, SceneId::ANative, SceneId::AFbo, SceneId::B]);
 }
 
-/// Every scene. Fails today on (c) 1, (d) 12 and (e) ~976 allocations per frame (see
-/// docs/PERFORMANCE.md); `cargo test -p ffvk-bench --test steady_state_alloc -- --ignored`.
+/// Every scene (passes: all seven allocate nothing per steady frame since the fixes listed
+/// in docs/PERFORMANCE.md, "Steady-state allocations").
 #[test]
 fn every_scene_allocates_nothing() {
     check(&SceneId::ALL);
@@ -106,16 +107,23 @@ fn check(scenes: &[SceneId]) {
     let mut report = Vec::new();
     // FFVK_BENCH_ALLOC_SCENES=a,a-native restricts the scenes (to aim the backtraces).
     let only = std::env::var("FFVK_BENCH_ALLOC_SCENES").unwrap_or_default();
+    let mut checked = 0;
     for &scene in scenes {
         if !only.is_empty() && !only.split(',').any(|o| o == scene.letter()) {
             continue;
         }
-        let mut g = ffvk_bench::ffvk_context().expect("ffvk context");
+        checked += 1;
+        // Under validation (mandatory; the layer allocates through libc, not the counted
+        // Rust allocator), with a liveness-checked teardown and a clean log.
+        let (mut g, log) = ffvk_tests::validated_context(W, H);
         let counts = per_frame(&mut g, scene, 3, 3);
+        assert_eq!(g.get_error(), ffvk::gl::NO_ERROR, "scene {}", scene.letter());
+        ffvk_tests::teardown(g, &log);
         eprintln!("scene {}: (allocations, bytes) per steady frame: {counts:?}", scene.letter());
         if counts.iter().any(|&(n, _)| n > 0) {
             report.push(format!("scene {}: {counts:?}", scene.letter()));
         }
     }
+    assert!(checked > 0, "FFVK_BENCH_ALLOC_SCENES={only:?} matches none of {scenes:?}");
     assert!(report.is_empty(), "steady-state frames allocate: {}", report.join("; "));
 }
