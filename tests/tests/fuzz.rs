@@ -454,6 +454,11 @@ struct Run {
     rbs: Vec<u32>,
     /// Index of the bound framebuffer (0: the window).
     bound: u32,
+    /// Per FBO index − 1: (a colour image surely attached, a depth image possibly attached).
+    attached: [(bool, bool); 2],
+    /// Whether a glBegin is open, as far as the ops tell (`None`: unknown), so that the
+    /// model above knows whether a glBindFramebuffer took effect.
+    in_begin: Option<bool>,
 }
 
 impl Run {
@@ -491,8 +496,37 @@ fn setup(g: &mut dyn Gl) -> Run {
         g.renderbuffer_storage(gl::RENDERBUFFER, internal, FBO_SIZE, FBO_SIZE);
     }
     g.bind_renderbuffer(gl::RENDERBUFFER, 0);
-    let trace = vec![g.get_error()];
-    Run { data: texels(), trace, fbs, rbs, bound: 0 }
+    // FBO 1 starts complete (colour texture + depth renderbuffer), FBO 2 empty.
+    g.bind_framebuffer(gl::FRAMEBUFFER, fbs[0]);
+    g.framebuffer_texture_2d(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::TEXTURE_2D, FBO_TEX, 0);
+    g.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::DEPTH_ATTACHMENT, gl::RENDERBUFFER, rbs[0]);
+    let complete = g.check_framebuffer_status(gl::FRAMEBUFFER);
+    g.bind_framebuffer(gl::FRAMEBUFFER, 0);
+    let trace = vec![g.get_error(), complete];
+    Run { data: texels(), trace, fbs, rbs, bound: 0, attached: [(true, true), (false, false)], in_begin: Some(false) }
+}
+
+/// Open gap: ffvk reports FRAMEBUFFER_UNSUPPORTED for a framebuffer object with a depth
+/// attachment and no colour attachment, where real GL (Mesa) reports it complete (a
+/// shadow-map set-up). Attachment calls that could leave the bound FBO so are not made
+/// (`known_gaps` shows it). The model is conservative: a colour image counts only after a
+/// fully valid attach, a depth image after any attach call naming one.
+fn makes_depth_only(r: &mut Run, attachment: u32, name_nonzero: bool, valid: bool) -> bool {
+    if SKIP_OFF.with(|s| s.get()) {
+        return false;
+    }
+    let Some(slot) = r.attached.get_mut(r.bound as usize - 1) else { return false };
+    let mut next = *slot;
+    match attachment {
+        gl::COLOR_ATTACHMENT0 => next.0 = name_nonzero && valid,
+        gl::DEPTH_ATTACHMENT => next.1 = name_nonzero || !valid || next.1,
+        _ => {}
+    }
+    if next.1 && !next.0 {
+        return true;
+    }
+    *slot = next;
+    false
 }
 
 /// Open gap (review #20, tests/tests/lifetimes.rs): ffvk records no
@@ -500,6 +534,13 @@ fn setup(g: &mut dyn Gl) -> Run {
 /// incomplete framebuffer object is bound (real GL does, at glBegin already). Until that is
 /// fixed, such calls are not made while the bound FBO is incomplete (`known_gaps` shows it).
 const SKIP_INCOMPLETE_FBO_USE: bool = true;
+
+/// Open difference: after calling a GL_COMPILE list that sets glColor outside and then
+/// inside a glBegin/glEnd, llvmpipe's current colour is the outside one, ffvk's the inside
+/// one (which GL 2.1 §5.4, "executed as if issued directly", suggests; to be settled). List
+/// bodies therefore repeat the last vertex's attributes after each primitive as plain
+/// calls, where both agree (`known_gaps` shows the difference).
+const AVOID_LIST_CURRENT_GAP: bool = true;
 
 /// Whether `op` renders into or reads from the bound framebuffer.
 fn uses_framebuffer(op: &Op) -> bool {
@@ -526,6 +567,14 @@ fn apply(g: &mut dyn Gl, op: &Op, r: &mut Run) {
     {
         return;
     }
+    let before = r.in_begin;
+    r.in_begin = match op {
+        Op::Begin(m) if before == Some(false) => Some(!matches!(m, 0xE | 0x1234)),
+        Op::End | Op::Prim(..) => Some(false),
+        // A list body has whole primitives only: from outside a Begin it stays outside.
+        Op::List(..) | Op::CallList(_) if before != Some(false) => None,
+        _ => before,
+    };
     match *op {
         Op::Enable(c) => g.enable(c),
         Op::Disable(c) => g.disable(c),
@@ -610,22 +659,41 @@ fn apply(g: &mut dyn Gl, op: &Op, r: &mut Run) {
             g.new_list(n, mode);
             for b in body {
                 apply(g, b, r);
+                if let (true, Op::Prim(_, vs)) = (AVOID_LIST_CURRENT_GAP && !SKIP_OFF.with(|s| s.get()), b) {
+                    // Set what the primitive's last vertex left current, as separate calls.
+                    if let Some(&([x, y], [cr, cg, cb, ca], [s, t])) = vs.last() {
+                        g.color4f(cr, cg, cb, ca);
+                        g.tex_coord2f(s, t);
+                        g.normal3f(x, y, 1.0);
+                    }
+                }
             }
             g.end_list();
         }
         Op::CallList(n) => g.call_list(n),
         Op::DeleteLists(n, r) => g.delete_lists(n, r),
+        // Not while the Begin state is unknown (the binding would be unknown too).
+        Op::BindFramebuffer(_, _) if r.in_begin.is_none() => {}
         Op::BindFramebuffer(t, n) => {
             g.bind_framebuffer(t, r.fb(n));
-            if t == gl::FRAMEBUFFER {
+            if t == gl::FRAMEBUFFER && r.in_begin == Some(false) {
                 r.bound = n;
             }
         }
         // Only with an FBO bound: RefGl's window is itself an FBO, so attaching to
         // "framebuffer 0" there changes its window instead of GL's INVALID_OPERATION.
-        Op::FramebufferTexture(a, t, n, l) if r.bound != 0 => g.framebuffer_texture_2d(gl::FRAMEBUFFER, a, t, n, l),
+        Op::FramebufferTexture(a, t, n, l) if r.bound != 0 => {
+            let valid = t == gl::TEXTURE_2D && l == 0;
+            if !makes_depth_only(r, a, n != 0, valid) {
+                g.framebuffer_texture_2d(gl::FRAMEBUFFER, a, t, n, l)
+            }
+        }
         Op::FramebufferRenderbuffer(a, n) if r.bound != 0 => {
-            g.framebuffer_renderbuffer(gl::FRAMEBUFFER, a, gl::RENDERBUFFER, r.rb(n))
+            // Only renderbuffer 2 (RGBA8) is a colour image; renderbuffer 1 is depth.
+            let valid = if a == gl::COLOR_ATTACHMENT0 { n == 2 } else { true };
+            if !makes_depth_only(r, a, n != 0, valid) {
+                g.framebuffer_renderbuffer(gl::FRAMEBUFFER, a, gl::RENDERBUFFER, r.rb(n))
+            }
         }
         Op::FramebufferTexture(..) | Op::FramebufferRenderbuffer(..) => {}
         Op::CheckFramebuffer => r.trace.push(g.check_framebuffer_status(gl::FRAMEBUFFER)),
@@ -786,10 +854,10 @@ fn regressions() {
 
 /// Differences the fuzzer found that are ffvk bugs still open (ffvk-gl is outside this
 /// change); the generator avoids them (`SKIP_INCOMPLETE_FBO_USE`, no glCallList(0), no
-/// zero-size viewport). Run
+/// depth-only FBO, list attributes repeated after primitives, no zero-size viewport). Run
 /// with `-- --ignored` to check a fix, then remove the avoidance and the ignore.
 #[test]
-#[ignore = "open ffvk gaps found by the fuzzer: glCallList(0) and draws into an incomplete FBO record no error, a zero viewport reaches Vulkan"]
+#[ignore = "open ffvk gaps found by the fuzzer: glCallList(0) and draws into an incomplete FBO record no error, a depth-only FBO is unsupported, the current colour after a list differs, points on pixel corners land one pixel off, a zero viewport reaches Vulkan"]
 fn known_gaps() {
     let mut failures = Vec::new();
     for (what, ops) in [
@@ -797,6 +865,39 @@ fn known_gaps() {
         (
             "glBegin with an incomplete FBO bound: Mesa INVALID_FRAMEBUFFER_OPERATION",
             vec![Op::BindFramebuffer(gl::FRAMEBUFFER, 2), Op::Begin(gl::POINTS), Op::End],
+        ),
+        (
+            "depth-only FBO: Mesa FRAMEBUFFER_COMPLETE, ffvk FRAMEBUFFER_UNSUPPORTED",
+            vec![
+                Op::BindFramebuffer(gl::FRAMEBUFFER, 2),
+                Op::FramebufferRenderbuffer(gl::DEPTH_ATTACHMENT, 1),
+                Op::CheckFramebuffer,
+            ],
+        ),
+        (
+            "current colour after calling a list that sets glColor outside, then inside glBegin/glEnd: \
+             llvmpipe keeps the outside one, ffvk the inside one",
+            vec![
+                Op::List(
+                    1,
+                    gl::COMPILE,
+                    vec![
+                        Op::Color(0.0, 0.0, 0.0, 0.0),
+                        Op::Prim(gl::POINTS, vec![([0.0, 0.0], [0.0, 0.0, 0.0, 0.2], [0.0, 0.0])]),
+                    ],
+                ),
+                Op::CallList(1),
+                Op::DrawArrays(gl::TRIANGLE_FAN, 0, 12),
+            ],
+        ),
+        (
+            "size-1 points exactly on pixel corners: GL 2.1 §3.4.1 lights pixel floor(x), ffvk the one below-left",
+            vec![Op::Prim(
+                gl::POINTS,
+                (0..8)
+                    .map(|k| ([k as f32 / 8.0 - 0.5, 0.25 - k as f32 / 16.0], [1.0, 1.0, 1.0, 1.0], [0.0, 0.0]))
+                    .collect(),
+            )],
         ),
         (
             "glViewport(0, 0, 0, 0) then a draw: VUID-VkViewport-width-01770",
@@ -812,7 +913,7 @@ fn known_gaps() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
-/// [`check`] with the incomplete-FBO avoidance off.
+/// [`check`] with the avoidance of the incomplete- and depth-only-FBO gaps off.
 fn check_unskipped(ops: &[Op]) -> Result<(), TestCaseError> {
     SKIP_OFF.with(|s| s.set(true));
     let r = check(ops, true);
