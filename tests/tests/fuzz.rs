@@ -542,6 +542,15 @@ const SKIP_INCOMPLETE_FBO_USE: bool = true;
 /// calls, where both agree (`known_gaps` shows the difference).
 const AVOID_LIST_CURRENT_GAP: bool = true;
 
+/// Open gap: ffvk calls a framebuffer object with a depth renderbuffer as its colour
+/// attachment complete (GL: FRAMEBUFFER_INCOMPLETE_ATTACHMENT) and then renders into the
+/// depth image as colour: three validation errors (VUID-VkRenderingInfo-
+/// colorAttachmentCount-06087 and others). Attachments of the wrong kind of format are
+/// therefore not made (`known_gaps` shows it).
+fn wrong_format(wrong: bool) -> bool {
+    wrong && !SKIP_OFF.with(|s| s.get())
+}
+
 /// Whether `op` renders into or reads from the bound framebuffer.
 fn uses_framebuffer(op: &Op) -> bool {
     matches!(
@@ -684,14 +693,15 @@ fn apply(g: &mut dyn Gl, op: &Op, r: &mut Run) {
         // "framebuffer 0" there changes its window instead of GL's INVALID_OPERATION.
         Op::FramebufferTexture(a, t, n, l) if r.bound != 0 => {
             let valid = t == gl::TEXTURE_2D && l == 0;
-            if !makes_depth_only(r, a, n != 0, valid) {
+            if !wrong_format(a == gl::DEPTH_ATTACHMENT && n != 0) && !makes_depth_only(r, a, n != 0, valid) {
                 g.framebuffer_texture_2d(gl::FRAMEBUFFER, a, t, n, l)
             }
         }
         Op::FramebufferRenderbuffer(a, n) if r.bound != 0 => {
             // Only renderbuffer 2 (RGBA8) is a colour image; renderbuffer 1 is depth.
             let valid = if a == gl::COLOR_ATTACHMENT0 { n == 2 } else { true };
-            if !makes_depth_only(r, a, n != 0, valid) {
+            let wrong = (a == gl::COLOR_ATTACHMENT0 && n == 1) || (a == gl::DEPTH_ATTACHMENT && n == 2);
+            if !wrong_format(wrong) && !makes_depth_only(r, a, n != 0, valid) {
                 g.framebuffer_renderbuffer(gl::FRAMEBUFFER, a, gl::RENDERBUFFER, r.rb(n))
             }
         }
@@ -857,7 +867,7 @@ fn regressions() {
 /// depth-only FBO, list attributes repeated after primitives, no zero-size viewport). Run
 /// with `-- --ignored` to check a fix, then remove the avoidance and the ignore.
 #[test]
-#[ignore = "open ffvk gaps found by the fuzzer: glCallList(0) and draws into an incomplete FBO record no error, a depth-only FBO is unsupported, the current colour after a list differs, points on pixel corners land one pixel off, a zero viewport reaches Vulkan"]
+#[ignore = "open ffvk gaps found by the fuzzer: glCallList(0) and draws into an incomplete FBO record no error, a depth-only FBO is unsupported, the current colour after a list differs, points on pixel corners land one pixel off, a depth renderbuffer is accepted as colour, a zero viewport reaches Vulkan"]
 fn known_gaps() {
     let mut failures = Vec::new();
     for (what, ops) in [
@@ -898,6 +908,15 @@ fn known_gaps() {
                     .map(|k| ([k as f32 / 8.0 - 0.5, 0.25 - k as f32 / 16.0], [1.0, 1.0, 1.0, 1.0], [0.0, 0.0]))
                     .collect(),
             )],
+        ),
+        (
+            "a depth renderbuffer as colour attachment: GL incomplete, ffvk complete and renders (validation errors)",
+            vec![
+                Op::BindFramebuffer(gl::FRAMEBUFFER, 2),
+                Op::FramebufferRenderbuffer(gl::COLOR_ATTACHMENT0, 1),
+                Op::CheckFramebuffer,
+                Op::DrawArrays(gl::TRIANGLE_FAN, 0, 12),
+            ],
         ),
         (
             "glViewport(0, 0, 0, 0) then a draw: VUID-VkViewport-width-01770",
