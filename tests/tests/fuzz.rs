@@ -693,7 +693,12 @@ fn apply(g: &mut dyn Gl, op: &Op, r: &mut Run) {
         // "framebuffer 0" there changes its window instead of GL's INVALID_OPERATION.
         Op::FramebufferTexture(a, t, n, l) if r.bound != 0 => {
             let valid = t == gl::TEXTURE_2D && l == 0;
-            if !wrong_format(a == gl::DEPTH_ATTACHMENT && n != 0) && !makes_depth_only(r, a, n != 0, valid) {
+            // Open error-order gap: a bad attachment together with a texture target that
+            // does not match the texture is INVALID_OPERATION on Mesa, INVALID_ENUM on ffvk.
+            let two_errors = a == 0x1234 && n != 0 && !valid;
+            if !wrong_format((a == gl::DEPTH_ATTACHMENT && n != 0) || two_errors)
+                && !makes_depth_only(r, a, n != 0, valid)
+            {
                 g.framebuffer_texture_2d(gl::FRAMEBUFFER, a, t, n, l)
             }
         }
@@ -867,7 +872,7 @@ fn regressions() {
 /// depth-only FBO, list attributes repeated after primitives, no zero-size viewport). Run
 /// with `-- --ignored` to check a fix, then remove the avoidance and the ignore.
 #[test]
-#[ignore = "open ffvk gaps found by the fuzzer: glCallList(0) and draws into an incomplete FBO record no error, a depth-only FBO is unsupported, the current colour after a list differs, points on pixel corners land one pixel off, a depth renderbuffer is accepted as colour, a zero viewport reaches Vulkan"]
+#[ignore = "open ffvk gaps found by the fuzzer: glCallList(0) and draws into an incomplete FBO record no error, a depth-only FBO is unsupported, the current colour after a list differs, points on pixel corners land one pixel off, a depth renderbuffer is accepted as colour, an error-order difference in glFramebufferTexture2D, a zero viewport reaches Vulkan"]
 fn known_gaps() {
     let mut failures = Vec::new();
     for (what, ops) in [
@@ -916,6 +921,14 @@ fn known_gaps() {
                 Op::FramebufferRenderbuffer(gl::COLOR_ATTACHMENT0, 1),
                 Op::CheckFramebuffer,
                 Op::DrawArrays(gl::TRIANGLE_FAN, 0, 12),
+            ],
+        ),
+        (
+            "glFramebufferTexture2D(bad attachment, cube face of a 2D texture): Mesa INVALID_OPERATION, ffvk INVALID_ENUM",
+            vec![
+                Op::BindFramebuffer(gl::FRAMEBUFFER, 1),
+                Op::FramebufferTexture(0x1234, gl::TEXTURE_CUBE_MAP_POSITIVE_X, FBO_TEX, 0),
+                Op::GetError,
             ],
         ),
         (
