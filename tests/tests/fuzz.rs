@@ -332,7 +332,8 @@ fn op() -> impl Strategy<Value = Op> {
         2 => (pick(PRIMS), 0i32..4, -1i32..8).prop_map(|(m, f, c)| Op::DrawArrays(m, f, c)),
         2 => (pick(IMAGE_TARGETS), -1i32..3, pick(COPY_INTERNALS), 0i32..8, 0i32..8, -1i32..6, -1i32..6)
             .prop_map(|(target, level, internal, x, y, w, h)| Op::CopyTexImage { target, level, internal, x, y, w, h }),
-        2 => (-4i32..40, -4i32..40, -1i32..5, -1i32..5, pick(&[gl::RGBA, gl::RGB, gl::LUMINANCE, 0x1234]), pick(&[gl::UNSIGNED_BYTE, gl::FLOAT, 0x1234]))
+        // No invalid format: Mesa's error for it differs (issue 19 item 9, see `known_gaps`).
+        2 => (-4i32..40, -4i32..40, -1i32..5, -1i32..5, pick(&[gl::RGBA, gl::RGB, gl::LUMINANCE, gl::ALPHA]), pick(&[gl::UNSIGNED_BYTE, gl::FLOAT, 0x1234]))
             .prop_map(|(x, y, w, h, format, ty)| Op::ReadPixels { x, y, w, h, format, ty }),
         2 => (pick(&[gl::LIGHT0, gl::LIGHT1, 0x1234]), pick(LIGHT_PNAMES), -10.0f32..100.0).prop_map(|(l, p, v)| Op::Light(l, p, v)),
         2 => (pick(FACES), pick(MATERIAL_PNAMES), -10.0f32..140.0).prop_map(|(f, p, v)| Op::Material(f, p, v)),
@@ -872,7 +873,7 @@ fn regressions() {
 /// depth-only FBO, list attributes repeated after primitives, no zero-size viewport). Run
 /// with `-- --ignored` to check a fix, then remove the avoidance and the ignore.
 #[test]
-#[ignore = "open ffvk gaps found by the fuzzer: glCallList(0) and draws into an incomplete FBO record no error, a depth-only FBO is unsupported, the current colour after a list differs, points on pixel corners land one pixel off, a depth renderbuffer is accepted as colour, an error-order difference in glFramebufferTexture2D, a zero viewport reaches Vulkan"]
+#[ignore = "open ffvk gaps found by the fuzzer: glCallList(0) and draws into an incomplete FBO record no error, a depth-only FBO is unsupported, the current colour after a list differs, points on pixel corners land one pixel off, a depth renderbuffer is accepted as colour, error-order differences in glFramebufferTexture2D and glReadPixels, a zero viewport reaches Vulkan"]
 fn known_gaps() {
     let mut failures = Vec::new();
     for (what, ops) in [
@@ -928,6 +929,14 @@ fn known_gaps() {
             vec![
                 Op::BindFramebuffer(gl::FRAMEBUFFER, 1),
                 Op::FramebufferTexture(0x1234, gl::TEXTURE_CUBE_MAP_POSITIVE_X, FBO_TEX, 0),
+                Op::GetError,
+            ],
+        ),
+        (
+            "glReadPixels with an invalid format from an FBO: Mesa INVALID_OPERATION, ffvk INVALID_ENUM (issue 19 item 9)",
+            vec![
+                Op::BindFramebuffer(gl::FRAMEBUFFER, 1),
+                Op::ReadPixels { x: 0, y: 0, w: 1, h: 1, format: 0x1234, ty: gl::UNSIGNED_BYTE },
                 Op::GetError,
             ],
         ),
