@@ -2,20 +2,22 @@
 //! through the facade, run on a fresh ffvk context (under validation) and a fresh real-GL
 //! context (Mesa llvmpipe, asserted). Properties: no panic, no validation message (checked
 //! by `teardown` after the device is destroyed), no backend error, the same glGetError
-//! sequence (plus the values of a few queries: glGenTextures counts, framebuffer status) as real GL, and the same images at the project bar (`Tolerance::DEFAULT`): the
-//! window and, when complete on both sides, the off-screen framebuffer.
+//! sequence as real GL (plus a few query values: glGenTextures counts, framebuffer
+//! status), and the same images at the project bar (`Tolerance::DEFAULT`): the window and,
+//! when complete on both sides, the off-screen framebuffer.
 //!
 //! The alphabet: enables, matrices, glBegin/glEnd pieces and whole primitives with colours,
 //! normals and texture coordinates, vertex arrays, textures (image, sub-image, copies,
-//! parameters, environment, texgen), pixel store, clears, read-back, lighting and
-//! materials, blend / alpha / depth / shade state, viewport and scissor, display lists
+//! parameters, environment, texgen, two units), pixel store, clears, read-back, lighting
+//! and materials, blend / alpha / depth / shade state, viewport and scissor, display lists
 //! (compiled from valid calls, called, deleted), and framebuffer objects (bind, texture and
 //! renderbuffer attachments, status).
 //!
-//! Case count: `PROPTEST_CASES` (default 128, about a minute; never fewer than
-//! [`MIN_CASES`], so `PROPTEST_CASES=0` cannot pass vacuously). The seed is random per run
-//! and printed first; `FFVK_FUZZ_SEED=<n>` replays a run, `FFVK_FUZZ_VERBOSE=1` prints each
-//! case before it runs (a crash ends the process before proptest can report). The long run:
+//! Case count: `PROPTEST_CASES` (default 128: 40–50 s on the 2-core machine; never fewer
+//! than [`MIN_CASES`], so `PROPTEST_CASES=0` cannot pass vacuously, and the run asserts
+//! that they ran). The seed is random per run and printed first; `FFVK_FUZZ_SEED=<n>`
+//! replays a run, `FFVK_FUZZ_VERBOSE=1` prints each case before it runs (a crash ends the
+//! process before proptest can report). The long run:
 //!
 //! ```text
 //! PROPTEST_CASES=5000 cargo test -p ffvk-tests --test fuzz -- --nocapture
@@ -24,14 +26,16 @@
 //! Failures are persisted in `tests/proptest-regressions/fuzz.txt` (checked in) and
 //! replayed first on every run; [`regressions`] keeps earlier ones as explicit sequences.
 //!
-//! Left out, as deliberate differences or open issues (each named where it is excluded):
-//! invalid calls inside display lists (errors of GL_COMPILE'd calls: error_parity.rs),
-//! pixel buffers shorter than the image, texture borders, packed pixel types, negative
-//! `first` in glDrawArrays, the adjacency primitive modes, copies that read outside the
-//! framebuffer (undefined texels), rendering into a texture that is also sampled (a
-//! feedback loop, undefined), re-specifying an attached renderbuffer's storage (issue 19
-//! item 1 crashes lavapipe), and zero-size or extreme viewports (issue 19 item 6). The
-//! avoided ffvk bugs are listed in [`known_gaps`].
+//! Left out, as undefined in GL or as binding conventions: non-convex quads and polygons
+//! and non-affine attributes over a clipped quad (GL 2.1 §2.6.1, §3.5.1), copies that read
+//! outside the framebuffer, rendering into a texture that is also sampled, the sizes of
+//! buffers returned by failing or packed reads, the names glGen* returns, attachments to
+//! RefGl's stand-in window, and implementation limits (texture units). Left out as
+//! deliberate differences (error_parity.rs): invalid calls inside display lists, pixel
+//! buffers shorter than the image, texture borders, packed pixel types, negative `first`,
+//! the adjacency modes. Left out as open ffvk bugs, each reproduced by [`known_gaps`]
+//! (`-- --ignored`): see there; and re-specifying attached renderbuffer storage (issue 19
+//! item 1, crashes lavapipe).
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 

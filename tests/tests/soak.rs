@@ -108,7 +108,7 @@ fn dynamic_cube_map_soak_has_no_growth_after_warm_up() {
         }
         // The warm-up sample, RSS_SAMPLES - 1 evenly spaced ones, and the last frame's.
         if after == frames
-            || (after >= WARM_UP && (after - WARM_UP) % every == 0 && samples.len() < RSS_SAMPLES as usize)
+            || (after >= WARM_UP && (after - WARM_UP).is_multiple_of(every) && samples.len() < RSS_SAMPLES as usize)
         {
             samples.push(sample(&ctx));
         }
