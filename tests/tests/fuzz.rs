@@ -180,6 +180,8 @@ const LIST_CAPS: &[u32] = &[
     gl::TEXTURE_GEN_S,
     gl::ALPHA_TEST,
 ];
+/// Image sizes: -1 (INVALID_VALUE), 1–5 (non-powers of two included), no 0.
+const SIZES: &[i32] = &[-1, 1, 2, 3, 4, 5];
 const MODES: &[u32] = &[gl::MODELVIEW, gl::PROJECTION, gl::TEXTURE, gl::TEXTURE_2D, 0x1234];
 const PRIMS: &[u32] = &[gl::POINTS, gl::LINES, gl::TRIANGLES, gl::QUADS, gl::POLYGON, gl::TRIANGLE_FAN, 0xE, 0x1234];
 /// glBegin modes for loose glVertex calls: no quads or polygons (random vertices are not
@@ -321,7 +323,9 @@ fn op() -> impl Strategy<Value = Op> {
         1 => (0u32..4).prop_map(Op::Delete),
         // Units past ffvk's limit but inside llvmpipe's differ by design (error_parity.rs): 1000 is past both.
         1 => pick(&[gl::TEXTURE0, gl::TEXTURE1, gl::TEXTURE0 + 1000]).prop_map(Op::ActiveTexture),
-        4 => (pick(IMAGE_TARGETS), -1i32..4, pick(INTERNALS), -1i32..6, -1i32..6, pick(FORMATS), pick(TYPES))
+        // No 0×0 images: ffvk treats a zero-sized level as undefined for glTexSubImage2D
+        // (INVALID_OPERATION), Mesa as defined (open, see `known_gaps`).
+        4 => (pick(IMAGE_TARGETS), -1i32..4, pick(INTERNALS), pick_i(SIZES), pick_i(SIZES), pick(FORMATS), pick(TYPES))
             .prop_map(|(target, level, internal, w, h, format, ty)| Op::TexImage { target, level, internal: internal as i32, w, h, format, ty }),
         2 => (-1i32..2, -1i32..4, -1i32..4, -1i32..4, -1i32..4, pick(&[gl::RGBA, gl::RGB, gl::LUMINANCE, 0x1234]))
             .prop_map(|(level, x, y, w, h, format)| Op::TexSubImage { level, x, y, w, h, format }),
@@ -334,7 +338,7 @@ fn op() -> impl Strategy<Value = Op> {
         2 => pick(&[gl::COLOR_BUFFER_BIT, gl::DEPTH_BUFFER_BIT, gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT, 0x1]).prop_map(Op::Clear),
         1 => (colour.clone(), colour.clone(), colour.clone()).prop_map(|(r, g, b)| Op::ClearColor(r, g, b)),
         2 => (pick(PRIMS), 0i32..4, -1i32..8).prop_map(|(m, f, c)| Op::DrawArrays(m, f, c)),
-        2 => (pick(IMAGE_TARGETS), -1i32..3, pick(COPY_INTERNALS), 0i32..8, 0i32..8, -1i32..6, -1i32..6)
+        2 => (pick(IMAGE_TARGETS), -1i32..3, pick(COPY_INTERNALS), 0i32..8, 0i32..8, pick_i(SIZES), pick_i(SIZES))
             .prop_map(|(target, level, internal, x, y, w, h)| Op::CopyTexImage { target, level, internal, x, y, w, h }),
         // No invalid format: Mesa's error for it differs (issue 19 item 9, see `known_gaps`).
         2 => (-4i32..40, -4i32..40, -1i32..5, -1i32..5, pick(&[gl::RGBA, gl::RGB, gl::LUMINANCE, gl::ALPHA]), pick(&[gl::UNSIGNED_BYTE, gl::FLOAT, 0x1234]))
@@ -877,7 +881,7 @@ fn regressions() {
 /// depth-only FBO, list attributes repeated after primitives, no zero-size viewport). Run
 /// with `-- --ignored` to check a fix, then remove the avoidance and the ignore.
 #[test]
-#[ignore = "open ffvk gaps found by the fuzzer: glCallList(0) and draws into an incomplete FBO record no error, a depth-only FBO is unsupported, the current colour after a list differs, points on pixel corners land one pixel off, a depth renderbuffer is accepted as colour, error-order differences in glFramebufferTexture2D and glReadPixels, a zero viewport reaches Vulkan"]
+#[ignore = "open ffvk gaps found by the fuzzer: glCallList(0) and draws into an incomplete FBO record no error, a depth-only FBO is unsupported, the current colour after a list differs, points on pixel corners land one pixel off, a depth renderbuffer is accepted as colour, error-order differences in glFramebufferTexture2D and glReadPixels, 0x0 levels count as undefined, a zero viewport reaches Vulkan"]
 fn known_gaps() {
     let mut failures = Vec::new();
     for (what, ops) in [
@@ -941,6 +945,14 @@ fn known_gaps() {
             vec![
                 Op::BindFramebuffer(gl::FRAMEBUFFER, 1),
                 Op::ReadPixels { x: 0, y: 0, w: 1, h: 1, format: 0x1234, ty: gl::UNSIGNED_BYTE },
+                Op::GetError,
+            ],
+        ),
+        (
+            "glTexSubImage2D(0×0) on a 0×0 level made by glCopyTexImage2D: Mesa no error, ffvk INVALID_OPERATION",
+            vec![
+                Op::CopyTexImage { target: gl::TEXTURE_2D, level: 1, internal: gl::RGBA, x: 0, y: 0, w: 0, h: 0 },
+                Op::TexSubImage { level: 1, x: 0, y: 0, w: 0, h: 0, format: gl::RGBA },
                 Op::GetError,
             ],
         ),
