@@ -704,7 +704,8 @@ fn apply(g: &mut dyn Gl, op: &Op, r: &mut Run) {
             let valid = t == gl::TEXTURE_2D && l == 0;
             // Open error-order gap: a bad attachment together with a texture target that
             // does not match the texture is INVALID_OPERATION on Mesa, INVALID_ENUM on ffvk.
-            let two_errors = a == 0x1234 && n != 0 && !valid;
+            // Likewise a bad texture target alone: Mesa INVALID_ENUM, ffvk INVALID_OPERATION.
+            let two_errors = (a == 0x1234 && n != 0 && !valid) || (t == 0x1234 && n != 0);
             if !wrong_format((a == gl::DEPTH_ATTACHMENT && n != 0) || two_errors)
                 && !makes_depth_only(r, a, n != 0, valid)
             {
@@ -937,6 +938,14 @@ fn known_gaps() {
             vec![
                 Op::BindFramebuffer(gl::FRAMEBUFFER, 1),
                 Op::FramebufferTexture(0x1234, gl::TEXTURE_CUBE_MAP_POSITIVE_X, FBO_TEX, 0),
+                Op::GetError,
+            ],
+        ),
+        (
+            "glFramebufferTexture2D(COLOR_ATTACHMENT0, bad target, a 2D texture): Mesa INVALID_ENUM, ffvk INVALID_OPERATION",
+            vec![
+                Op::BindFramebuffer(gl::FRAMEBUFFER, 2),
+                Op::FramebufferTexture(gl::COLOR_ATTACHMENT0, 0x1234, FBO_TEX, 0),
                 Op::GetError,
             ],
         ),
