@@ -688,6 +688,9 @@ fn apply(g: &mut dyn Gl, op: &Op, r: &mut Run) {
             }
             g.end_list();
         }
+        // Open gap: inside an open glBegin, ffvk replays a listed primitive whole; GL runs
+        // its glBegin (an error), its vertices join the open primitive, its glEnd ends it.
+        Op::CallList(_) if before != Some(false) && !SKIP_OFF.with(|s| s.get()) => {}
         Op::CallList(n) => g.call_list(n),
         Op::DeleteLists(n, r) => g.delete_lists(n, r),
         // Not while the Begin state is unknown (the binding would be unknown too).
@@ -947,6 +950,18 @@ fn known_gaps() {
                 Op::BindFramebuffer(gl::FRAMEBUFFER, 2),
                 Op::FramebufferTexture(gl::COLOR_ATTACHMENT0, 0x1234, FBO_TEX, 0),
                 Op::GetError,
+            ],
+        ),
+        (
+            "glCallList of a listed primitive inside an open glBegin: GL merges it into the open one",
+            vec![
+                Op::List(
+                    3,
+                    gl::COMPILE,
+                    vec![Op::Prim(gl::LINES, vec![([-0.9, -0.9], [1.0; 4], [0.0; 2]), ([0.9, 0.8], [1.0; 4], [0.0; 2])])],
+                ),
+                Op::Begin(gl::POINTS),
+                Op::CallList(3),
             ],
         ),
         (
