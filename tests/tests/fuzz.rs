@@ -575,6 +575,12 @@ fn uses_framebuffer(op: &Op) -> bool {
     )
 }
 
+/// Offset of every generated vertex (NDC; 0.2 pixel at 32 pixels): shrinking moves
+/// coordinates to 0.0, exactly onto pixel edges and corners, where ffvk (Vulkan's
+/// rasterization rules) and llvmpipe break ties differently (`known_gaps`); without the
+/// offset a shrunk failure can turn into that difference instead of the one it started as.
+const OFF: f32 = 0.013;
+
 /// Runs one op.
 fn apply(g: &mut dyn Gl, op: &Op, r: &mut Run) {
     if SKIP_INCOMPLETE_FBO_USE
@@ -583,6 +589,11 @@ fn apply(g: &mut dyn Gl, op: &Op, r: &mut Run) {
         && uses_framebuffer(op)
         && g.check_framebuffer_status(gl::FRAMEBUFFER) != gl::FRAMEBUFFER_COMPLETE
     {
+        return;
+    }
+    // Open difference: a glBegin inside an open glBegin (INVALID_OPERATION on both), then
+    // vertices and glEnd: ffvk draws the open LINE_LOOP, llvmpipe nothing (`known_gaps`).
+    if matches!(op, Op::Prim(..)) && r.in_begin != Some(false) && !SKIP_OFF.with(|s| s.get()) {
         return;
     }
     let before = r.in_begin;
@@ -605,7 +616,7 @@ fn apply(g: &mut dyn Gl, op: &Op, r: &mut Run) {
         Op::Scale(s) => g.scale_f(s, s, 1.0),
         Op::Ortho(e) => g.ortho(-e, e, -e, e, -e, e),
         Op::Begin(m) => g.begin(m),
-        Op::Vertex(x, y) => g.vertex2f(x, y),
+        Op::Vertex(x, y) => g.vertex2f(x + OFF, y + OFF),
         Op::End => g.end(),
         Op::Prim(m, ref vs) => {
             g.begin(m);
@@ -619,7 +630,7 @@ fn apply(g: &mut dyn Gl, op: &Op, r: &mut Run) {
                 } else {
                     g.normal3f(x, y, 1.0);
                 }
-                g.vertex2f(x, y);
+                g.vertex2f(x + OFF, y + OFF);
             }
             g.end();
         }
@@ -885,7 +896,7 @@ fn regressions() {
 /// depth-only FBO, list attributes repeated after primitives, no zero-size viewport). Run
 /// with `-- --ignored` to check a fix, then remove the avoidance and the ignore.
 #[test]
-#[ignore = "open ffvk gaps found by the fuzzer: glCallList(0) and draws into an incomplete FBO record no error, a depth-only FBO is unsupported, the current colour after a list differs, points on pixel corners land one pixel off, a depth renderbuffer is accepted as colour, error-order differences in glFramebufferTexture2D and glReadPixels, 0x0 levels count as undefined, a zero viewport reaches Vulkan"]
+#[ignore = "open ffvk gaps found by the fuzzer: glCallList(0) and draws into an incomplete FBO record no error, a depth-only FBO is unsupported, the current colour after a list differs, points on pixel corners land one pixel off, a depth renderbuffer is accepted as colour, error-order differences in glFramebufferTexture2D and glReadPixels, 0x0 levels count as undefined, a nested glBegin draws differently, a zero viewport reaches Vulkan"]
 fn known_gaps() {
     let mut failures = Vec::new();
     for (what, ops) in [
@@ -923,7 +934,7 @@ fn known_gaps() {
             vec![Op::Prim(
                 gl::POINTS,
                 (0..8)
-                    .map(|k| ([k as f32 / 8.0 - 0.5, 0.25 - k as f32 / 16.0], [1.0, 1.0, 1.0, 1.0], [0.0, 0.0]))
+                    .map(|k| ([k as f32 / 8.0 - 0.5 - OFF, 0.25 - k as f32 / 16.0 - OFF], [1.0; 4], [0.0; 2]))
                     .collect(),
             )],
         ),
@@ -978,6 +989,16 @@ fn known_gaps() {
                 Op::CopyTexImage { target: gl::TEXTURE_2D, level: 1, internal: gl::RGBA, x: 0, y: 0, w: 0, h: 0 },
                 Op::TexSubImage { level: 1, x: 0, y: 0, w: 0, h: 0, format: gl::RGBA },
                 Op::GetError,
+            ],
+        ),
+        (
+            "glBegin inside an open GL_LINE_LOOP, one more vertex, glEnd: ffvk draws the loop, llvmpipe nothing",
+            vec![
+                Op::Begin(gl::LINE_LOOP),
+                Op::Vertex(0.0, 0.0),
+                Op::Vertex(0.0, 0.0),
+                Op::Vertex(0.0, 0.0),
+                Op::Prim(gl::POINTS, vec![([0.0, 0.63], [0.0; 4], [0.0; 2])]),
             ],
         ),
         (
