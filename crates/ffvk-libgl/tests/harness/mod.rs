@@ -28,14 +28,22 @@ fn profile_dir() -> PathBuf {
 /// The directory to put on LD_LIBRARY_PATH: libGL.so.1 and libEGL.so.1 → the cdylib.
 pub fn lib_dir() -> PathBuf {
     let profile = profile_dir();
-    let so = profile.join("libffvk_libgl.so");
-    assert!(so.exists(), "{} missing: cargo builds the cdylib with the tests", so.display());
+    // `cargo test` builds the cdylib beside the rlib in deps/ (and copies it up to the
+    // profile folder only for `cargo build`): take the newer of the two.
+    let so = [profile.join("libffvk_libgl.so"), profile.join("deps/libffvk_libgl.so")]
+        .into_iter()
+        .filter_map(|p| Some((std::fs::metadata(&p).and_then(|m| m.modified()).ok()?, p)))
+        .max()
+        .map(|(_, p)| p)
+        .unwrap_or_else(|| {
+            panic!("libffvk_libgl.so missing in {}: cargo builds the cdylib with the tests", profile.display())
+        });
     let dir = profile.join("ffvk-libgl");
     std::fs::create_dir_all(&dir).expect("lib dir");
     for name in ["libGL.so.1", "libEGL.so.1"] {
         let link = dir.join(name);
         let _ = std::fs::remove_file(&link);
-        std::os::unix::fs::symlink("../libffvk_libgl.so", &link).expect("symlink");
+        std::os::unix::fs::symlink(&so, &link).expect("symlink");
     }
     dir
 }
