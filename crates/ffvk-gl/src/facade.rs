@@ -243,6 +243,10 @@ impl<B: Backend> Gl for GlContext<B> {
         if mask & !known != 0 {
             return self.set_error(gl::INVALID_VALUE);
         }
+        // Checked before any part of the clear is recorded (the masked colour part too).
+        if !self.framebuffer_complete() {
+            return;
+        }
         let r = &self.raster;
         let mut color =
             (mask & gl::COLOR_BUFFER_BIT != 0 && r.fixed.color_mask.iter().any(|&m| m)).then_some(r.clear_color);
@@ -251,7 +255,7 @@ impl<B: Backend> Gl for GlContext<B> {
             self.masked_color_clear(c);
             color = None;
         }
-        if color.is_none() && depth.is_none() || !self.framebuffer_complete() {
+        if color.is_none() && depth.is_none() {
             return;
         }
         self.sync_target();

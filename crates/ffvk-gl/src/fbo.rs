@@ -59,6 +59,18 @@ pub struct Framebuffers {
     pub(crate) sent: RenderTarget,
 }
 
+/// Whether a renderbuffer internal format is depth(-stencil) renderable.
+fn is_depth_format(internal: GLenum) -> bool {
+    matches!(
+        internal,
+        gl::DEPTH_COMPONENT
+            | gl::DEPTH_COMPONENT16
+            | gl::DEPTH_COMPONENT24
+            | gl::DEPTH_COMPONENT32
+            | gl::DEPTH24_STENCIL8
+    )
+}
+
 fn fb_target(t: GLenum) -> bool {
     matches!(t, gl::FRAMEBUFFER | gl::DRAW_FRAMEBUFFER | gl::READ_FRAMEBUFFER)
 }
@@ -77,9 +89,14 @@ impl<B: Backend> GlContext<B> {
             let l = obj.level(face, a.level as usize)?;
             Some((obj.id, face as u32, a.level as u32, (l.width, l.height)))
         });
-        let rb = |n: Option<u32>| n.and_then(|n| self.fbo.rbs.get(&n).copied().flatten()).filter(|r| r.internal != 0);
-        let depth = rb(f.depth_rb).map(|r| (r.id, r.size));
-        let color_rb = rb(f.color_rb).map(|r| (r.id, r.size));
+        // Only storage of the attachment point's kind counts: a renderbuffer re-specified as
+        // depth while attached as colour (or the reverse) is no attachment the backend sees.
+        let rb = |n: Option<u32>, depth: bool| {
+            n.and_then(|n| self.fbo.rbs.get(&n).copied().flatten())
+                .filter(|r| r.internal != 0 && r.size.0 > 0 && r.size.1 > 0 && is_depth_format(r.internal) == depth)
+        };
+        let depth = rb(f.depth_rb, true).map(|r| (r.id, r.size));
+        let color_rb = rb(f.color_rb, false).map(|r| (r.id, r.size));
         RenderTarget::Fbo { color, color_rb, depth }
     }
 
@@ -139,19 +156,35 @@ pub(crate) fn gen<B: Backend>(ctx: &mut GlContext<B>, n: i32, renderbuffers: boo
         return Vec::new();
     }
     let f = &mut ctx.fbo;
-    (0..n)
-        .map(|_| {
-            if renderbuffers {
-                f.next_rb += 1;
-                f.rbs.insert(f.next_rb, None);
-                f.next_rb
-            } else {
-                f.next_fbo += 1;
-                f.fbos.insert(f.next_fbo, None);
-                f.next_fbo
-            }
-        })
-        .collect()
+    let names = if renderbuffers {
+        gen_names(&mut f.rbs, &mut f.next_rb, n)
+    } else {
+        gen_names(&mut f.fbos, &mut f.next_fbo, n)
+    };
+    names.unwrap_or_else(|| {
+        ctx.set_error(gl::OUT_OF_MEMORY);
+        Vec::new()
+    })
+}
+
+/// `n` unused names, reserved in `map` (None: over the cap, or out of memory).
+fn gen_names<T>(map: &mut HashMap<u32, Option<T>>, next: &mut u32, n: i32) -> Option<Vec<u32>> {
+    let n = n as usize;
+    // The cap is checked before anything is reserved.
+    if !crate::alloc::room_for(map.len(), n) {
+        return None;
+    }
+    let mut names = crate::alloc::try_with_capacity(n, crate::alloc::MAX_NAMES)?;
+    map.try_reserve(n).ok()?;
+    // Fewer than 2^32 - 1 names are live (the cap), so the search ends.
+    while names.len() < n {
+        *next = next.wrapping_add(1).max(1);
+        if !map.contains_key(next) {
+            map.insert(*next, None);
+            names.push(*next);
+        }
+    }
+    Some(names)
 }
 
 /// glBindFramebuffer.
@@ -206,14 +239,7 @@ pub(crate) fn renderbuffer_storage<B: Backend>(
     if target != gl::RENDERBUFFER {
         return ctx.set_error(gl::INVALID_ENUM);
     }
-    let depth = matches!(
-        internal,
-        gl::DEPTH_COMPONENT
-            | gl::DEPTH_COMPONENT16
-            | gl::DEPTH_COMPONENT24
-            | gl::DEPTH_COMPONENT32
-            | gl::DEPTH24_STENCIL8
-    );
+    let depth = is_depth_format(internal);
     let color = crate::pixels::BaseFormat::from_internal(internal as i32).is_some() && !matches!(internal, 1..=4);
     if !depth && !color {
         return ctx.set_error(gl::INVALID_ENUM);

@@ -6,6 +6,7 @@
 //! - GLU helpers (matrices, gluBuild2DMipmaps) and pixel transfer.
 #![warn(missing_docs)]
 
+mod alloc;
 pub mod api;
 mod assemble;
 mod attrib;
@@ -33,3 +34,4 @@ mod vertex;
 
 pub use api::{GLbitfield, GLenum, Gl};
 pub use context::{Backend, BackendError, GlContext, NullBackend};
+pub use lists::MAX_LIST_COMMANDS;

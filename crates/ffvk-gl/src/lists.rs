@@ -28,6 +28,11 @@ use crate::{GLbitfield, GLenum, Gl};
 /// GL_MAX_LIST_NESTING (Mesa: 64): deeper glCallList chains are ignored.
 const MAX_NESTING: u32 = 64;
 
+/// Most commands one outermost glCallList executes, nested lists included. Nesting alone
+/// does not bound the work: 40 lists that each call the next twice run 2^40 commands. Past
+/// the budget the call stops and says so once (GL has no error for it).
+pub const MAX_LIST_COMMANDS: u64 = 1 << 22;
+
 /// One recorded command.
 #[derive(Clone, Debug)]
 pub(crate) enum ListOp {
@@ -124,6 +129,39 @@ pub(crate) struct Lists {
     /// glCallList nesting depth: ops replayed from a list are not recorded again.
     replaying: u32,
     next: u32,
+    /// Names glGenLists reserved that hold no compiled list yet, as `start -> end`
+    /// (exclusive) ranges: glGenLists(2^30) costs one entry, not 2^30.
+    reserved: std::collections::BTreeMap<u32, u32>,
+    /// Commands executed so far by the outermost glCallList (see [`MAX_LIST_COMMANDS`]).
+    executed: u64,
+    /// The budget ran out during this outermost glCallList (reported once).
+    exhausted: bool,
+    /// The outermost glCallList's list.
+    outer: u32,
+}
+
+impl Lists {
+    /// Whether `n` is a reserved name without a list.
+    fn is_reserved(&self, n: u32) -> bool {
+        self.reserved.range(..=n).next_back().is_some_and(|(_, &end)| n < end)
+    }
+
+    /// Removes `[lo, hi)` from the reserved ranges (splitting the ranges it cuts).
+    fn unreserve(&mut self, lo: u32, hi: u32) {
+        // The ranges are disjoint and sorted: those ending after `lo` are the last ones
+        // starting before `hi`.
+        let cut: Vec<(u32, u32)> =
+            self.reserved.range(..hi).rev().take_while(|(_, &e)| e > lo).map(|(&s, &e)| (s, e)).collect();
+        for (s, e) in cut {
+            self.reserved.remove(&s);
+            if s < lo {
+                self.reserved.insert(s, lo);
+            }
+            if e > hi {
+                self.reserved.insert(hi, e);
+            }
+        }
+    }
 }
 
 impl<B: Backend> GlContext<B> {
@@ -252,12 +290,13 @@ pub(crate) fn gen_lists<B: Backend>(ctx: &mut GlContext<B>, range: i32) -> u32 {
     if range == 0 {
         return 0;
     }
+    // Names after every name in use (as Mesa picks them); none left: 0, as GL returns when
+    // no block of `range` names is free.
     let l = &mut ctx.lists;
     let first = l.next.max(1);
-    l.next = first.saturating_add(range as u32);
-    for n in first..l.next {
-        l.lists.insert(n, std::rc::Rc::new(List::default()));
-    }
+    let Some(end) = first.checked_add(range as u32) else { return 0 };
+    l.next = end;
+    l.reserved.insert(first, end);
     first
 }
 
@@ -287,7 +326,10 @@ pub(crate) fn end_list<B: Backend>(ctx: &mut GlContext<B>) {
             if c.mode == gl::COMPILE {
                 ctx.current = c.current;
             }
-            ctx.lists.lists.insert(c.name, std::rc::Rc::new(c.list));
+            let l = &mut ctx.lists;
+            l.next = l.next.max(c.name.saturating_add(1));
+            l.unreserve(c.name, c.name + 1);
+            l.lists.insert(c.name, std::rc::Rc::new(c.list));
         }
         None => ctx.set_error(gl::INVALID_OPERATION),
     }
@@ -301,8 +343,26 @@ pub(crate) fn call_list<B: Backend>(ctx: &mut GlContext<B>, list: u32) {
         return;
     }
     let Some(l) = ctx.lists.lists.get(&list).cloned() else { return };
+    if ctx.lists.replaying == 0 {
+        ctx.lists.executed = 0;
+        ctx.lists.exhausted = false;
+        ctx.lists.outer = list;
+    }
     ctx.lists.replaying += 1;
     for op in &l.ops {
+        let s = &mut ctx.lists;
+        s.executed += 1;
+        if s.executed > MAX_LIST_COMMANDS {
+            if !s.exhausted {
+                s.exhausted = true;
+                log::error!(
+                    "ffvk: glCallList({}): the list and the lists it calls exceed the budget of \
+                     {MAX_LIST_COMMANDS} commands per glCallList; the rest of the call is skipped",
+                    s.outer
+                );
+            }
+            break;
+        }
         replay(ctx, op);
     }
     ctx.lists.replaying -= 1;
@@ -315,14 +375,22 @@ pub(crate) fn delete_lists<B: Backend>(ctx: &mut GlContext<B>, list: u32, range:
     if range < 0 {
         return ctx.set_error(gl::INVALID_VALUE);
     }
-    for n in list..list.saturating_add(range as u32) {
-        ctx.lists.lists.remove(&n);
+    let end = list.saturating_add(range as u32);
+    let l = &mut ctx.lists;
+    // A huge range is cut from the lists that exist, not walked name by name.
+    if (range as usize) < l.lists.len() {
+        for n in list..end {
+            l.lists.remove(&n);
+        }
+    } else {
+        l.lists.retain(|&n, _| n < list || n >= end);
     }
+    l.unreserve(list, end);
 }
 
 pub(crate) fn is_list<B: Backend>(ctx: &mut GlContext<B>, list: u32) -> bool {
     if ctx.in_begin() {
         return false;
     }
-    ctx.lists.lists.contains_key(&list)
+    ctx.lists.lists.contains_key(&list) || ctx.lists.is_reserved(list)
 }

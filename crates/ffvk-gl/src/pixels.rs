@@ -132,11 +132,15 @@ pub fn image_size(store: &PixelStore, w: usize, h: usize, format: GLenum, ty: GL
     let px = format_components(format)? * type_size(ty)?;
     let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
     let align = store.alignment.max(1) as usize;
-    let row_bytes = (row_len * px).div_ceil(align) * align;
     if w == 0 || h == 0 {
         return Some(0);
     }
-    Some(row_bytes * (store.skip_rows as usize + h - 1) + (store.skip_pixels as usize + w) * px)
+    // Checked throughout: sizes and pixel-store values come from the program (None when
+    // the image would not fit the address space).
+    let row_bytes = row_len.checked_mul(px)?.div_ceil(align).checked_mul(align)?;
+    let skip_rows = usize::try_from(store.skip_rows.max(0)).ok()?;
+    let skip_pixels = usize::try_from(store.skip_pixels.max(0)).ok()?;
+    row_bytes.checked_mul(skip_rows.checked_add(h - 1)?)?.checked_add(skip_pixels.checked_add(w)?.checked_mul(px)?)
 }
 
 fn component(data: &[u8], at: usize, ty: GLenum) -> f32 {
@@ -200,7 +204,8 @@ pub fn unpack_to_storage(
 }
 
 /// Packs RGBA8 pixels (bottom-first rows) into the client format for glReadPixels.
-/// LUMINANCE is R+G+B clamped, as GL 2.1 §4.3.2 says.
+/// LUMINANCE is R+G+B clamped, as GL 2.1 §4.3.2 says. None for an unknown format or type,
+/// or when the packed image is too large to allocate.
 pub fn pack_from_rgba8(
     store: &PixelStore,
     w: usize,
@@ -216,7 +221,7 @@ pub fn pack_from_rgba8(
     let align = store.alignment.max(1) as usize;
     let row_bytes = (row_len * px).div_ceil(align) * align;
     let total = image_size(store, w, h, format, ty)?;
-    let mut out = vec![0u8; total];
+    let mut out = crate::alloc::try_zeroed(total)?;
     for y in 0..h {
         let row = (store.skip_rows as usize + y) * row_bytes + store.skip_pixels as usize * px;
         for x in 0..w {

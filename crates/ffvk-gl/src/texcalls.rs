@@ -18,8 +18,17 @@ pub(crate) fn gen_textures<B: Backend>(ctx: &mut GlContext<B>, n: i32) -> Vec<u3
         ctx.set_error(gl::INVALID_VALUE);
         return Vec::new();
     }
-    let mut names = Vec::with_capacity(n as usize);
-    while names.len() < n as usize {
+    let n = n as usize;
+    // The cap is checked before anything is reserved.
+    let names = crate::alloc::room_for(ctx.textures.objects.len(), n)
+        .then(|| crate::alloc::try_with_capacity(n, crate::alloc::MAX_NAMES))
+        .flatten()
+        .filter(|_| ctx.textures.objects.try_reserve(n).is_ok());
+    let Some(mut names) = names else {
+        ctx.set_error(gl::OUT_OF_MEMORY);
+        return Vec::new();
+    };
+    while names.len() < n {
         let name = ctx.textures.next_name;
         ctx.textures.next_name = ctx.textures.next_name.wrapping_add(1).max(1);
         if name == DEFAULT_CUBE || ctx.textures.objects.contains_key(&name) {

@@ -113,10 +113,19 @@ pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], fo
         return Vec::new();
     }
     let (wu, hu) = (w as usize, h as usize);
-    let mut rgba = vec![0u8; wu * hu * 4];
     if !ctx.framebuffer_complete() {
         return Vec::new();
     }
+    // The result is the caller's buffer GL would write into: sized by the program, so
+    // bounded and fallible (OUT_OF_MEMORY, no effect) like every such allocation.
+    let packed = pixels::image_size(&ctx.textures.pack, wu, hu, format, ty);
+    let fits = packed.is_some_and(|n| n <= crate::alloc::MAX_CLIENT_BYTES);
+    let Some(mut rgba) =
+        wu.checked_mul(hu).and_then(|n| n.checked_mul(4)).filter(|_| fits).and_then(crate::alloc::try_zeroed)
+    else {
+        ctx.set_error(gl::OUT_OF_MEMORY);
+        return Vec::new();
+    };
     ctx.sync_target();
     // After a device loss the backend is not called: the read returns zeros, silently.
     if let Some(((dx, dy), src)) = clip(ctx.target_size(), rect).filter(|_| !ctx.lost) {
@@ -136,5 +145,8 @@ pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], fo
         }
         ctx.list.reset();
     }
-    pixels::pack_from_rgba8(&ctx.textures.pack, wu, hu, format, ty, &rgba).unwrap_or_default()
+    pixels::pack_from_rgba8(&ctx.textures.pack, wu, hu, format, ty, &rgba).unwrap_or_else(|| {
+        ctx.set_error(gl::OUT_OF_MEMORY);
+        Vec::new()
+    })
 }

@@ -40,7 +40,14 @@ impl Renderer {
         let mut size = (u32::MAX, u32::MAX);
         let mut attach = |tex: Option<&mut textures::TexImage>, level: u32, layer: u32, usage: Usage| {
             let t = tex?;
-            if level >= t.image.desc().levels {
+            // An image is only attached where it was created for that use: GL's completeness
+            // rules keep a depth renderbuffer off the colour attachment, and this keeps the
+            // device safe should a target ever slip through.
+            let need = match usage {
+                Usage::DepthAttachment => vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT,
+                _ => vk::ImageUsageFlags::COLOR_ATTACHMENT,
+            };
+            if level >= t.image.desc().levels || !t.image.desc().usage.contains(need) {
                 return None;
             }
             t.image.transition(Range::one(level, layer), usage, barriers);
