@@ -211,3 +211,121 @@ fn respecified_renderbuffer_renders_again() {
 fn elapsed_under(start: Instant, limit: Duration, what: &str) {
     assert!(start.elapsed() < limit, "{what} took {:?} (limit {limit:?})", start.elapsed());
 }
+
+#[test]
+#[ignore]
+fn probe_llvmpipe() {
+    init_env();
+    let mut r = RefGl::new_with_driver(W, H, Driver::Llvmpipe).expect("real GL");
+    let g: &mut dyn Gl = &mut r;
+    g.viewport(i32::MIN, i32::MIN, i32::MAX, i32::MAX);
+    println!("vp {:?} {:x}", g.get_float_v(gl::VIEWPORT), g.get_error());
+    println!("maxvp {:?} {:x}", g.get_integer_v(gl::MAX_VIEWPORT_DIMS), g.get_error());
+    println!("bounds {:?} {:x}", g.get_float_v(0x825D), g.get_error());
+    g.viewport(100000, -100000, 5, 5);
+    println!("vp2 {:?} {:x}", g.get_float_v(gl::VIEWPORT), g.get_error());
+    g.depth_range(f64::NAN, f64::INFINITY);
+    println!("dr {:?} {:x}", g.get_float_v(gl::DEPTH_RANGE), g.get_error());
+    g.depth_range(-5.0, f64::NEG_INFINITY);
+    println!("dr2 {:?} {:x}", g.get_float_v(gl::DEPTH_RANGE), g.get_error());
+    g.clear_depth(f64::NAN);
+    println!("cd {:?} {:x}", g.get_float_v(gl::DEPTH_CLEAR_VALUE), g.get_error());
+    g.clear_color(f32::NAN, f32::INFINITY, -1.0, 0.5);
+    println!("cc {:?} {:x}", g.get_float_v(gl::COLOR_CLEAR_VALUE), g.get_error());
+    g.point_size(f32::NAN);
+    println!("ps {:?} {:x}", g.get_float_v(gl::POINT_SIZE), g.get_error());
+    g.line_width(f32::INFINITY);
+    println!("lw {:?} {:x}", g.get_float_v(gl::LINE_WIDTH), g.get_error());
+    g.line_width(f32::NAN);
+    println!("lw {:?} {:x}", g.get_float_v(gl::LINE_WIDTH), g.get_error());
+    g.scissor(i32::MIN, i32::MIN, i32::MAX, i32::MAX);
+    println!("sc {:?} {:x}", g.get_float_v(gl::SCISSOR_BOX), g.get_error());
+    g.alpha_func(gl::LESS, f32::NAN);
+    println!("ar {:?} {:x}", g.get_float_v(gl::ALPHA_TEST_REF), g.get_error());
+    // proxies
+    for (w, h, lvl, b) in [
+        (64, 64, 0, 0),
+        (1 << 20, 4, 0, 0),
+        (-1, 4, 0, 0),
+        (4, 4, -1, 0),
+        (4, 4, 20, 0),
+        (4, 4, 0, 1),
+        (4, 4, 0, 2),
+        (0, 0, 0, 0),
+        (20000, 20000, 0, 0),
+        (16384, 16384, 0, 0),
+        (8192, 8192, 1, 0),
+    ] {
+        for t in [gl::PROXY_TEXTURE_2D, gl::PROXY_TEXTURE_CUBE_MAP] {
+            g.tex_image_2d(t, lvl, gl::RGBA as i32, w, h, 0.max(b), gl::RGBA, gl::UNSIGNED_BYTE, None);
+            let e1 = g.get_error();
+            let pw = g.get_tex_level_parameter_i(t, lvl.max(0), gl::TEXTURE_WIDTH);
+            let ph = g.get_tex_level_parameter_i(t, lvl.max(0), gl::TEXTURE_HEIGHT);
+            let pf = g.get_tex_level_parameter_i(t, lvl.max(0), gl::TEXTURE_INTERNAL_FORMAT);
+            println!("proxy {t:x} {w}x{h} l{lvl} b{b}: err {e1:x} -> {pw}x{ph} fmt {pf:x} {:x}", g.get_error());
+        }
+    }
+    g.tex_image_2d(gl::PROXY_TEXTURE_CUBE_MAP, 0, gl::RGBA as i32, 8, 4, 0, gl::RGBA, gl::UNSIGNED_BYTE, None);
+    println!(
+        "cube nonsquare {:x} {}",
+        g.get_error(),
+        g.get_tex_level_parameter_i(gl::PROXY_TEXTURE_CUBE_MAP, 0, gl::TEXTURE_WIDTH)
+    );
+    g.tex_image_2d(gl::PROXY_TEXTURE_2D, 0, 0x1234, 8, 4, 0, gl::RGBA, gl::UNSIGNED_BYTE, None);
+    println!("proxy bad internal {:x}", g.get_error());
+    g.tex_image_2d(gl::PROXY_TEXTURE_2D, 0, gl::RGBA as i32, 8, 4, 0, 0x1234, gl::UNSIGNED_BYTE, None);
+    println!("proxy bad format {:x}", g.get_error());
+    g.tex_image_2d(gl::PROXY_TEXTURE_1D, 0, gl::RGBA as i32, 8, 4, 0, gl::RGBA, gl::UNSIGNED_BYTE, None);
+    println!("proxy 1d via 2d {:x}", g.get_error());
+    println!(
+        "level param undefined {} {:x}",
+        g.get_tex_level_parameter_i(gl::TEXTURE_2D, 3, gl::TEXTURE_INTERNAL_FORMAT),
+        g.get_error()
+    );
+    println!(
+        "level param cube {} {:x}",
+        g.get_tex_level_parameter_i(gl::TEXTURE_CUBE_MAP, 0, gl::TEXTURE_WIDTH),
+        g.get_error()
+    );
+    println!("level param bad pname {} {:x}", g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, 0x1234), g.get_error());
+    println!(
+        "level param lvl -1 {} {:x}",
+        g.get_tex_level_parameter_i(gl::TEXTURE_2D, -1, gl::TEXTURE_WIDTH),
+        g.get_error()
+    );
+    // draw elements types
+    g.vertex_pointer(2, 0, &[0.0; 8]);
+    g.enable_client_state(gl::VERTEX_ARRAY);
+    for (m, c, t) in [
+        (gl::TRIANGLES, 3, gl::FLOAT),
+        (gl::TRIANGLES, 0, gl::FLOAT),
+        (gl::TRIANGLES, -1, gl::FLOAT),
+        (0x1234, 3, gl::FLOAT),
+        (0x1234, -1, gl::UNSIGNED_BYTE),
+        (gl::TRIANGLES, 3, gl::BYTE),
+        (gl::TRIANGLES, 3, gl::UNSIGNED_BYTE),
+    ] {
+        g.draw_elements_typed(m, c, t, &[0; 12]);
+        println!("de {m:x} {c} {t:x}: {:x}", g.get_error());
+    }
+    g.begin(gl::TRIANGLES);
+    g.draw_elements_typed(gl::TRIANGLES, 3, gl::FLOAT, &[0; 12]);
+    g.end();
+    println!("de in begin: {:x}", g.get_error());
+    // read pixels
+    for (f, t) in [
+        (0x1234, gl::UNSIGNED_BYTE),
+        (gl::RGBA, 0x1234),
+        (gl::DEPTH_COMPONENT, gl::UNSIGNED_BYTE),
+        (gl::STENCIL_INDEX, gl::UNSIGNED_BYTE),
+        (gl::COLOR_INDEX, gl::UNSIGNED_BYTE),
+        (gl::RGBA, gl::BITMAP),
+        (gl::RGB, gl::UNSIGNED_SHORT_4_4_4_4),
+        (gl::LUMINANCE, gl::FLOAT),
+    ] {
+        g.read_pixels(0, 0, 1, 1, f, t);
+        println!("rp {f:x} {t:x}: {:x}", g.get_error());
+    }
+    let n = g.gen_lists(1 << 20);
+    println!("genlists 2^20 {n} {:x}", g.get_error());
+}

@@ -341,4 +341,32 @@ pub trait Gl {
     fn framebuffer_renderbuffer(&mut self, target: GLenum, attachment: GLenum, rbtarget: GLenum, rb: u32);
     /// glIsRenderbuffer.
     fn is_renderbuffer(&mut self, rb: u32) -> bool;
+
+    // ---- later additions (default implementations keep older implementors building) ----
+    /// glDrawElements with GL's own index `ty` (UNSIGNED_BYTE, UNSIGNED_SHORT or
+    /// UNSIGNED_INT) over the raw native-endian index bytes, of which `count` indices are
+    /// drawn. The default decodes the three valid types into [`Gl::draw_elements_u32`] and
+    /// draws nothing for others; ffvk's context and the reference record GL's errors
+    /// (INVALID_VALUE for `count` < 0, INVALID_ENUM for another `ty`).
+    fn draw_elements_typed(&mut self, mode: GLenum, count: i32, ty: GLenum, indices: &[u8]) {
+        let n = count.max(0) as usize;
+        let decoded: Vec<u32> = match ty {
+            crate::consts::UNSIGNED_BYTE => indices.iter().map(|&b| u32::from(b)).collect(),
+            crate::consts::UNSIGNED_SHORT => {
+                indices.chunks_exact(2).map(|c| u32::from(u16::from_ne_bytes([c[0], c[1]]))).collect()
+            }
+            crate::consts::UNSIGNED_INT => {
+                indices.chunks_exact(4).map(|c| u32::from_ne_bytes([c[0], c[1], c[2], c[3]])).collect()
+            }
+            _ => return,
+        };
+        self.draw_elements_u32(mode, &decoded[..n.min(decoded.len())]);
+    }
+    /// glGetTexLevelParameteriv for one value (TEXTURE_WIDTH, TEXTURE_HEIGHT,
+    /// TEXTURE_INTERNAL_FORMAT, TEXTURE_BORDER), proxy targets included. The default
+    /// returns 0.
+    fn get_tex_level_parameter_i(&mut self, target: GLenum, level: i32, pname: GLenum) -> i32 {
+        let _ = (target, level, pname);
+        0
+    }
 }

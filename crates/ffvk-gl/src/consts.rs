@@ -569,6 +569,8 @@ pub const UNPACK_IMAGE_HEIGHT: u32 = 0x806E;
 pub const TEXTURE_3D: u32 = 0x806F;
 pub const PROXY_TEXTURE_3D: u32 = 0x8070;
 pub const TEXTURE_DEPTH: u32 = 0x8071;
+/// GL_TEXTURE_DEPTH_SIZE (GL 1.4).
+pub const TEXTURE_DEPTH_SIZE: u32 = 0x884A;
 pub const TEXTURE_WRAP_R: u32 = 0x8072;
 pub const MAX_3D_TEXTURE_SIZE: u32 = 0x8073;
 pub const TEXTURE_BINDING_3D: u32 = 0x806A;

@@ -13,6 +13,9 @@ use crate::state::*;
 use crate::texture::{TexTarget, TextureObject};
 use crate::GLenum;
 
+/// Largest point size handed to the shader (llvmpipe's ALIASED_POINT_SIZE_RANGE max).
+const MAX_POINT_SIZE: f32 = 255.0;
+
 /// What a backend can fail with; mapped to GL_OUT_OF_MEMORY where GL would report it.
 #[derive(Debug, thiserror::Error)]
 pub enum BackendError {
@@ -291,7 +294,11 @@ impl<B: Backend> GlContext<B> {
         // RESCALE_NORMAL factor: 1/|third column of the inverse's upper 3x3| (GL 2.1 §2.11.3).
         let row = glam::Vec3::new(inv.x_axis.z, inv.y_axis.z, inv.z_axis.z);
         let f = if row.length() > 0.0 { 1.0 / row.length() } else { 1.0 };
-        u.misc = [self.raster.alpha_ref, f, self.raster.point_size, 0.0];
+        // GL keeps any positive point size (NaN and infinity too); the shader gets a
+        // finite one (Vulkan clamps it to the device's range).
+        let ps = self.raster.point_size;
+        let ps = if ps.is_nan() { 1.0 } else { ps.min(MAX_POINT_SIZE) };
+        u.misc = [self.raster.alpha_ref, f, ps, 0.0];
         if let Some(c) = &self.capture {
             u.face_vp = c.face_vp.map(|m| m.to_cols_array());
             u.dp = c.dp;

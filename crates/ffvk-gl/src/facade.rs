@@ -12,8 +12,25 @@ use crate::state::{DEFAULT_CUBE, UNITS};
 use crate::{GLbitfield, GLenum, Gl};
 
 pub(crate) fn clamp01(v: f32) -> f32 {
-    v.clamp(0.0, 1.0)
+    // NaN becomes 0, as in Mesa (no NaN reaches a Vulkan struct or a shader from here).
+    if v.is_nan() {
+        0.0
+    } else {
+        v.clamp(0.0, 1.0)
+    }
 }
+
+/// [`clamp01`] of a double, as glDepthRange and glClearDepth take them.
+pub(crate) fn clamp01_f64(v: f64) -> f32 {
+    clamp01(v as f32)
+}
+
+/// GL_MAX_VIEWPORT_DIMS (both dimensions).
+pub(crate) const MAX_VIEWPORT: i32 = crate::texture::MAX_TEXTURE_SIZE;
+
+/// The viewport bounds range glViewport clamps the corner to (Mesa's, on llvmpipe; larger
+/// than GL's minimum of [-2·max, 2·max - 1]).
+pub(crate) const VIEWPORT_BOUNDS: [i32; 2] = [-32768, 32767];
 
 impl<B: Backend> GlContext<B> {
     fn set_cap(&mut self, cap: GLenum, on: bool) {
@@ -229,7 +246,7 @@ impl<B: Backend> Gl for GlContext<B> {
         if self.in_begin() {
             return;
         }
-        self.raster.clear_depth = d.clamp(0.0, 1.0) as f32;
+        self.raster.clear_depth = clamp01_f64(d);
     }
 
     fn clear(&mut self, mask: GLbitfield) {
@@ -279,8 +296,8 @@ impl<B: Backend> Gl for GlContext<B> {
         if w < 0 || h < 0 {
             return self.set_error(gl::INVALID_VALUE);
         }
-        let max = crate::texture::MAX_TEXTURE_SIZE;
-        self.transform.viewport = [x, y, w.min(max), h.min(max)];
+        let [lo, hi] = VIEWPORT_BOUNDS;
+        self.transform.viewport = [x.clamp(lo, hi), y.clamp(lo, hi), w.min(MAX_VIEWPORT), h.min(MAX_VIEWPORT)];
         self.dirty();
     }
 
@@ -291,7 +308,7 @@ impl<B: Backend> Gl for GlContext<B> {
         if self.in_begin() {
             return;
         }
-        self.transform.depth_range = [near.clamp(0.0, 1.0) as f32, far.clamp(0.0, 1.0) as f32];
+        self.transform.depth_range = [clamp01_f64(near), clamp01_f64(far)];
         self.dirty();
     }
 
@@ -1074,6 +1091,14 @@ impl<B: Backend> Gl for GlContext<B> {
         level: i32,
     ) {
         crate::fbo::framebuffer_texture_2d(self, target, attachment, textarget, texture, level)
+    }
+
+    fn draw_elements_typed(&mut self, mode: GLenum, count: i32, ty: GLenum, indices: &[u8]) {
+        crate::vertex::draw_elements_typed(self, mode, count, ty, indices)
+    }
+
+    fn get_tex_level_parameter_i(&mut self, target: GLenum, level: i32, pname: GLenum) -> i32 {
+        crate::proxy::get_tex_level_parameter(self, target, level, pname)
     }
 
     fn check_framebuffer_status(&mut self, target: GLenum) -> GLenum {

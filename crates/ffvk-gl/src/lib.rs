@@ -23,6 +23,7 @@ mod lighting;
 mod lists;
 pub mod matrix;
 pub mod pixels;
+pub mod proxy;
 mod query;
 pub mod state;
 mod texcalls;

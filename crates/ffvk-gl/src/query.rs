@@ -79,6 +79,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::MAX_PROJECTION_STACK_DEPTH => one(PROJECTION_DEPTH as f32),
         gl::MAX_TEXTURE_STACK_DEPTH => one(TEXTURE_DEPTH as f32),
         gl::MAX_TEXTURE_SIZE => one(MAX_TEXTURE_SIZE as f32),
+        gl::MAX_VIEWPORT_DIMS => Some(vec![crate::facade::MAX_VIEWPORT as f32; 2]),
         gl::MAX_CUBE_MAP_TEXTURE_SIZE => one(MAX_CUBE_SIZE as f32),
         gl::MAX_TEXTURE_UNITS => one(crate::state::UNITS as f32),
         gl::MAX_LIGHTS => one(crate::state::LIGHTS as f32),

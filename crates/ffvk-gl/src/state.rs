@@ -370,6 +370,8 @@ pub struct Textures {
     pub unpack: PixelStore,
     /// Pixel pack state.
     pub pack: PixelStore,
+    /// Proxy texture levels (PROXY_TEXTURE_2D, PROXY_TEXTURE_CUBE_MAP).
+    pub proxy: crate::proxy::ProxyLevels,
 }
 
 /// Name under which the default cube-map object is stored (name 0 is the default 2D one).

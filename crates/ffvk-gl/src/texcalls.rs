@@ -154,6 +154,10 @@ pub(crate) fn check_format_type(format: GLenum, ty: GLenum) -> Result<(), GLenum
     if !fmt_ok || !pixels::is_pixel_type(ty) {
         return Err(gl::INVALID_ENUM);
     }
+    // Mesa: BITMAP goes only with the index formats; any other pairing is a bad enum.
+    if ty == gl::BITMAP && !matches!(format, gl::COLOR_INDEX | gl::STENCIL_INDEX) {
+        return Err(gl::INVALID_ENUM);
+    }
     if pixels::format_components(format).is_none() || pixels::type_size(ty).is_none() {
         // Valid GL enums ffvk does not convert (packed types, depth, colour index).
         return Err(gl::INVALID_OPERATION);
@@ -246,27 +250,32 @@ pub(crate) fn tex_image_2d<B: Backend>(
     pixels: Option<&[u8]>,
 ) {
     let unpack = ctx.textures.unpack;
-    if ctx.record(|| {
-        crate::lists::ListOp::TexImage2D(Box::new(crate::lists::TexImageOp {
-            target,
-            level,
-            internal_or_x: internal,
-            border_or_y: border,
-            size: (w, h),
-            format,
-            ty,
-            pixels: pixels.map(|p| p.to_vec()),
-            unpack,
-        }))
-    }) {
+    let proxy = crate::proxy::proxy_slot(target);
+    // Proxy requests execute immediately, also while compiling (GL 2.1 §5.4).
+    if proxy.is_none()
+        && ctx.record(|| {
+            crate::lists::ListOp::TexImage2D(Box::new(crate::lists::TexImageOp {
+                target,
+                level,
+                internal_or_x: internal,
+                border_or_y: border,
+                size: (w, h),
+                format,
+                ty,
+                pixels: pixels.map(|p| p.to_vec()),
+                unpack,
+            }))
+        })
+    {
         return;
     }
     if ctx.in_begin() {
         return;
     }
-    let (t, face) = match image_target(target) {
-        Some(v) => v,
-        None => return ctx.set_error(gl::INVALID_ENUM),
+    let (t, face) = match (image_target(target), proxy) {
+        (Some(v), _) => v,
+        (None, Some(_)) => (TexTarget::Tex2D, 0),
+        (None, None) => return ctx.set_error(gl::INVALID_ENUM),
     };
     if level < 0 || level as usize >= MAX_LEVELS || !(0..=1).contains(&border) || w < 0 || h < 0 {
         return ctx.set_error(gl::INVALID_VALUE);
@@ -282,6 +291,9 @@ pub(crate) fn tex_image_2d<B: Backend>(
         );
         return ctx.set_error(if depth { gl::INVALID_OPERATION } else { gl::INVALID_VALUE });
     };
+    if let Some(slot) = proxy {
+        return crate::proxy::tex_image_proxy(ctx, slot, level as usize, internal, base, (w, h), border);
+    }
     if let Err(e) = check_level(target, level, w, h, border) {
         return ctx.set_error(e);
     }
@@ -325,19 +337,23 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
     pixels: &[u8],
 ) {
     let unpack = ctx.textures.unpack;
-    if ctx.record(|| {
-        crate::lists::ListOp::TexSubImage2D(Box::new(crate::lists::TexImageOp {
-            target,
-            level,
-            internal_or_x: x,
-            border_or_y: y,
-            size: (w, h),
-            format,
-            ty,
-            pixels: Some(pixels.to_vec()),
-            unpack,
-        }))
-    }) {
+    let proxy = crate::proxy::proxy_slot(target);
+    // Proxy requests execute immediately, also while compiling (GL 2.1 §5.4).
+    if proxy.is_none()
+        && ctx.record(|| {
+            crate::lists::ListOp::TexSubImage2D(Box::new(crate::lists::TexImageOp {
+                target,
+                level,
+                internal_or_x: x,
+                border_or_y: y,
+                size: (w, h),
+                format,
+                ty,
+                pixels: Some(pixels.to_vec()),
+                unpack,
+            }))
+        })
+    {
         return;
     }
     if ctx.in_begin() {

@@ -80,3 +80,40 @@ pub(crate) fn draw_indexed<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, ind
     draw_vertices(ctx, mode, &verts);
     ctx.scratch = verts;
 }
+
+/// glDrawElements with GL's index type over raw index bytes (Mesa's order of checks:
+/// count, then mode, then type).
+pub(crate) fn draw_elements_typed<B: Backend>(
+    ctx: &mut GlContext<B>,
+    mode: GLenum,
+    count: i32,
+    ty: GLenum,
+    bytes: &[u8],
+) {
+    if ctx.in_begin() {
+        return;
+    }
+    if count < 0 {
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
+    if let Err(e) = crate::assemble::check_mode(mode) {
+        return ctx.set_error(e);
+    }
+    let size = match ty {
+        gl::UNSIGNED_BYTE => 1,
+        gl::UNSIGNED_SHORT => 2,
+        gl::UNSIGNED_INT => 4,
+        _ => return ctx.set_error(gl::INVALID_ENUM),
+    };
+    let n = count as usize;
+    if bytes.len() / size < n {
+        // Real GL would read past the client's indices; refuse instead (as for pixels).
+        return ctx.set_error(gl::INVALID_OPERATION);
+    }
+    let index = move |c: &[u8]| match c.len() {
+        1 => u32::from(c[0]),
+        2 => u32::from(u16::from_ne_bytes([c[0], c[1]])),
+        _ => u32::from_ne_bytes([c[0], c[1], c[2], c[3]]),
+    };
+    draw_indexed(ctx, mode, bytes.chunks_exact(size).take(n).map(index));
+}

@@ -264,6 +264,41 @@ impl Gl for RefGl {
         let max = indices.iter().max().map(|&i| u64::from(i));
         self.checked_draw_elements(mode, c::UNSIGNED_INT, indices.as_ptr().cast(), indices.len(), max)
     }
+    fn draw_elements_typed(&mut self, mode: GLenum, count: i32, ty: GLenum, indices: &[u8]) {
+        if count < 0 {
+            // GL rejects the count before reading any index.
+            let g = self.current();
+            // SAFETY: context current; with a negative count GL records INVALID_VALUE
+            // (or another error) and reads no index, so the null pointer is never used.
+            return unsafe { g.DrawElements(mode, count, ty, std::ptr::null()) };
+        }
+        let size = match ty {
+            c::UNSIGNED_BYTE => 1,
+            c::UNSIGNED_SHORT => 2,
+            c::UNSIGNED_INT => 4,
+            // GL rejects the type before reading any index.
+            _ => return self.checked_draw_elements(mode, ty, std::ptr::null(), count as usize, None),
+        };
+        let n = (count as usize).min(indices.len() / size);
+        let max = indices
+            .chunks_exact(size)
+            .take(n)
+            .map(|b| match size {
+                1 => u64::from(b[0]),
+                2 => u64::from(u16::from_ne_bytes([b[0], b[1]])),
+                _ => u64::from(u32::from_ne_bytes([b[0], b[1], b[2], b[3]])),
+            })
+            .max();
+        self.checked_draw_elements(mode, ty, indices.as_ptr().cast(), n, max)
+    }
+    fn get_tex_level_parameter_i(&mut self, target: GLenum, level: i32, pname: GLenum) -> i32 {
+        let mut v = 0;
+        let g = self.current();
+        // SAFETY: context current; GL writes at most one integer for these pnames (and
+        // nothing for an invalid one).
+        unsafe { g.GetTexLevelParameteriv(target, level, pname, &mut v) };
+        v
+    }
     fn draw_elements_u16(&mut self, mode: GLenum, indices: &[u16]) {
         let max = indices.iter().max().map(|&i| u64::from(i));
         self.checked_draw_elements(mode, c::UNSIGNED_SHORT, indices.as_ptr().cast(), indices.len(), max)

@@ -148,14 +148,19 @@ pub fn sampler(u: &BoundUnit, max_bias: f32) -> SamplerDesc {
     };
     // Without mip-mapping GL samples levelbase only; maxLod 0.25 keeps Vulkan's
     // magnification/minification switch (λ ≤ 0) where GL has it.
+    // GL keeps any float here (NaN and infinities included); Vulkan needs finite values
+    // in range. Past the level count every LOD samples the last level, so [0, 1000]
+    // (VK_LOD_CLAMP_NONE) loses nothing; f32::max/min map NaN to the other operand.
+    let lod = |v: f32| v.max(0.0).min(vk::LOD_CLAMP_NONE);
     let (min_lod, max_lod) = if mipmapped {
         // The view starts at BASE_LEVEL, so GL's LOD range maps directly.
-        (p.min_lod.max(0.0), p.max_lod.max(p.min_lod).max(0.0))
+        (lod(p.min_lod), lod(p.max_lod).max(lod(p.min_lod)))
     } else {
         (0.0, 0.25)
     };
-    let bias = (p.lod_bias + u.unit_lod_bias).clamp(-max_bias, max_bias);
-    let border = u.levels.format.expand(p.border);
+    let bias = p.lod_bias + u.unit_lod_bias;
+    let bias = if bias.is_nan() { 0.0 } else { bias.clamp(-max_bias, max_bias) };
+    let border = u.levels.format.expand(p.border).map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) });
     let wraps = [address(p.wrap[0], border_clamp), address(p.wrap[1], border_clamp), address(p.wrap[2], border_clamp)];
     let needs_border = wraps.contains(&vk::SamplerAddressMode::CLAMP_TO_BORDER) && border != [0.0; 4];
     SamplerDesc {

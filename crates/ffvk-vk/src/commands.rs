@@ -238,6 +238,16 @@ pub enum Load<T> {
     DontCare,
 }
 
+/// A depth value inside [0, 1] (NaN as 0), as Vulkan requires without
+/// VK_EXT_depth_range_unrestricted.
+fn unit(d: f32) -> f32 {
+    if d.is_nan() {
+        0.0
+    } else {
+        d.clamp(0.0, 1.0)
+    }
+}
+
 /// Records into the current frame's command buffer. All methods are safe: the arguments
 /// are Vulkan objects owned by live wrappers, and hazards are the caller's (validated).
 pub struct Recorder {
@@ -320,7 +330,9 @@ impl Recorder {
                 .image_layout(vk::ImageLayout::DEPTH_STENCIL_ATTACHMENT_OPTIMAL)
                 .load_op(ops(&load))
                 .store_op(vk::AttachmentStoreOp::STORE)
-                .clear_value(vk::ClearValue { depth_stencil: vk::ClearDepthStencilValue { depth: d, stencil: 0 } })
+                .clear_value(vk::ClearValue {
+                    depth_stencil: vk::ClearDepthStencilValue { depth: unit(d), stencil: 0 },
+                })
         });
         let mut info =
             vk::RenderingInfo::default().render_area(area).layer_count(layers).color_attachments(colors.as_slice());
@@ -338,8 +350,18 @@ impl Recorder {
     }
 
     /// Sets viewport (GL convention: y is the framebuffer row, no flip) and depth range.
+    /// Values are brought inside the device's limits first (GL clamps them too, to its
+    /// own limits; this keeps any that slip through valid Vulkan): width and height to
+    /// `maxViewportDimensions` (at least 1), the corners to `viewportBoundsRange`, depths
+    /// to [0, 1] with NaN as 0.
     pub fn set_viewport(&self, x: f32, y: f32, w: f32, h: f32, min_depth: f32, max_depth: f32) {
-        let vp = [vk::Viewport { x, y, width: w, height: h, min_depth, max_depth }];
+        let caps = self.device.caps();
+        let [lo, hi] = caps.viewport_bounds;
+        let fit = |v: f32, max: u32| if v.is_nan() { 1.0 } else { v.clamp(1.0, max.max(1) as f32) };
+        let (width, height) = (fit(w, caps.max_viewport[0]), fit(h, caps.max_viewport[1]));
+        let corner = |v: f32, size: f32| if v.is_nan() { 0.0 } else { v.clamp(lo, (hi - size).max(lo)) };
+        let (x, y) = (corner(x, width), corner(y, height));
+        let vp = [vk::Viewport { x, y, width, height, min_depth: unit(min_depth), max_depth: unit(max_depth) }];
         // SAFETY: recording; viewport is dynamic state of every ffvk pipeline.
         unsafe { self.d().cmd_set_viewport(self.raw, 0, &vp) };
     }
@@ -427,7 +449,9 @@ impl Recorder {
             atts.push(vk::ClearAttachment {
                 aspect_mask: vk::ImageAspectFlags::DEPTH,
                 color_attachment: 0,
-                clear_value: vk::ClearValue { depth_stencil: vk::ClearDepthStencilValue { depth: d, stencil: 0 } },
+                clear_value: vk::ClearValue {
+                    depth_stencil: vk::ClearDepthStencilValue { depth: unit(d), stencil: 0 },
+                },
             });
         }
         if atts.is_empty() || rect.extent.width == 0 || rect.extent.height == 0 {

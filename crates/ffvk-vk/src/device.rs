@@ -55,6 +55,10 @@ pub struct Caps {
     pub ubo_align: u64,
     /// `maxImageDimension2D`.
     pub max_image_2d: u32,
+    /// `maxViewportDimensions`.
+    pub max_viewport: [u32; 2],
+    /// `viewportBoundsRange`.
+    pub viewport_bounds: [f32; 2],
     /// Vulkan 1.2 `shaderOutputLayer`: gl_Layer from the vertex shader (layered cube capture).
     pub shader_output_layer: bool,
     /// VK_EXT_line_rasterization `bresenhamLines`: GL's diamond-exit-like line pixels.
@@ -143,6 +147,8 @@ impl Device {
             max_sampler_lod_bias: props.limits.max_sampler_lod_bias,
             ubo_align: props.limits.min_uniform_buffer_offset_alignment.max(16),
             max_image_2d: props.limits.max_image_dimension2_d,
+            max_viewport: props.limits.max_viewport_dimensions,
+            viewport_bounds: props.limits.viewport_bounds_range,
             ..Caps::default()
         };
 

@@ -1,0 +1,92 @@
+//! Proxy textures (GL 2.1 §3.8.1) and glGetTexLevelParameteriv.
+//!
+//! glTexImage2D on PROXY_TEXTURE_2D / PROXY_TEXTURE_CUBE_MAP validates like the real
+//! target (same errors for bad enums and levels) but allocates nothing: a request ffvk can
+//! hold sets the proxy level's width, height and format, one it cannot sets them to 0,
+//! without an error. Proxy calls execute immediately, also while a list is compiled.
+
+use crate::consts as gl;
+use crate::context::{Backend, GlContext};
+use crate::pixels::BaseFormat;
+use crate::texture::{image_target, Level, MAX_LEVELS};
+use crate::GLenum;
+
+/// Proxy level state: `[2D, cube][level]`.
+pub type ProxyLevels = [[Option<Level>; MAX_LEVELS]; 2];
+
+/// The proxy slot of a proxy target.
+pub(crate) fn proxy_slot(target: GLenum) -> Option<usize> {
+    match target {
+        gl::PROXY_TEXTURE_2D => Some(0),
+        gl::PROXY_TEXTURE_CUBE_MAP => Some(1),
+        _ => None,
+    }
+}
+
+/// glTexImage2D on a proxy target, after the enum, level and format checks: records
+/// whether the level fits (checked the way the real target's call is).
+pub(crate) fn tex_image_proxy<B: Backend>(
+    ctx: &mut GlContext<B>,
+    slot: usize,
+    level: usize,
+    internal: i32,
+    base: BaseFormat,
+    (w, h): (i32, i32),
+    border: i32,
+) {
+    let real = if slot == 0 { gl::TEXTURE_2D } else { gl::TEXTURE_CUBE_MAP_POSITIVE_X };
+    let fits = crate::texcalls::check_level(real, level as i32, w, h, border).is_ok() && w > 0 && h > 0;
+    ctx.textures.proxy[slot][level] = fits.then_some(Level { width: w as u32, height: h as u32, base, internal });
+}
+
+/// glGetTexLevelParameteriv (one value).
+pub(crate) fn get_tex_level_parameter<B: Backend>(
+    ctx: &mut GlContext<B>,
+    target: GLenum,
+    level: i32,
+    pname: GLenum,
+) -> i32 {
+    if ctx.in_begin() {
+        return 0;
+    }
+    let level_ok = (0..MAX_LEVELS as i32).contains(&level);
+    let image = if let Some(slot) = proxy_slot(target) {
+        if !level_ok {
+            ctx.set_error(gl::INVALID_VALUE);
+            return 0;
+        }
+        ctx.textures.proxy[slot][level as usize]
+    } else if let Some((t, face)) = image_target(target) {
+        if !level_ok {
+            ctx.set_error(gl::INVALID_VALUE);
+            return 0;
+        }
+        let unit = ctx.textures.active;
+        ctx.bound_object(unit, t).and_then(|o| o.level(face, level as usize)).copied()
+    } else {
+        ctx.set_error(gl::INVALID_ENUM);
+        return 0;
+    };
+    let bits = |has: bool| if has { 8 } else { 0 };
+    use BaseFormat::*;
+    let base = image.map(|l| l.base);
+    let has = |fs: &[BaseFormat]| base.is_some_and(|b| fs.contains(&b));
+    match pname {
+        gl::TEXTURE_WIDTH => image.map_or(0, |l| l.width as i32),
+        gl::TEXTURE_HEIGHT => image.map_or(0, |l| l.height as i32),
+        gl::TEXTURE_DEPTH => i32::from(image.is_some()),
+        gl::TEXTURE_BORDER => 0,
+        // An undefined level reports RGBA, as Mesa does (GL 4.0's initial value; GL 2.1
+        // said 1).
+        gl::TEXTURE_INTERNAL_FORMAT => image.map_or(gl::RGBA as i32, |l| l.internal),
+        gl::TEXTURE_RED_SIZE | gl::TEXTURE_GREEN_SIZE | gl::TEXTURE_BLUE_SIZE => bits(has(&[Rgb, Rgba])),
+        gl::TEXTURE_ALPHA_SIZE => bits(has(&[Alpha, LuminanceAlpha, Rgba])),
+        gl::TEXTURE_LUMINANCE_SIZE => bits(has(&[Luminance, LuminanceAlpha])),
+        gl::TEXTURE_INTENSITY_SIZE => bits(has(&[Intensity])),
+        gl::TEXTURE_DEPTH_SIZE | gl::TEXTURE_COMPRESSED => 0,
+        _ => {
+            ctx.set_error(gl::INVALID_ENUM);
+            0
+        }
+    }
+}
