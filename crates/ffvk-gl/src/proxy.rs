@@ -35,7 +35,8 @@ pub(crate) fn tex_image_proxy<B: Backend>(
     border: i32,
 ) {
     let real = if slot == 0 { gl::TEXTURE_2D } else { gl::TEXTURE_CUBE_MAP_POSITIVE_X };
-    let fits = crate::texcalls::check_level(real, level as i32, w, h, border).is_ok() && w > 0 && h > 0;
+    // A 0×0 request fits (its format is reported, as Mesa does); one too big clears the level.
+    let fits = crate::texcalls::check_level(real, level as i32, w, h, border).is_ok();
     ctx.textures.proxy[slot][level] = fits.then_some(Level { width: w as u32, height: h as u32, base, internal });
 }
 
