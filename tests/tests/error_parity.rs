@@ -13,7 +13,7 @@
 use std::cell::RefCell;
 
 use ffvk::{gl, ContextExt, Gl};
-use ffvk_tests::{assert_clean, init_env};
+use ffvk_tests::{init_env, teardown};
 
 const W: u32 = 32;
 const H: u32 = 32;
@@ -780,6 +780,210 @@ fn order_cases(c: &mut Cases) {
     c.add("tex_env COMBINE_RGB with mode COMBINE", |g| { g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::COMBINE as i32); g.tex_env_i(gl::TEXTURE_ENV, gl::COMBINE_RGB, 0x1234) });
 }
 
+/// Client formats and types of GL 2.1 §3.6.4 / §4.3.2 (tables 3.5, 3.6), with a non-enum.
+const FORMATS: [(u32, &str); 14] = [
+    (gl::COLOR_INDEX, "COLOR_INDEX"),
+    (gl::STENCIL_INDEX, "STENCIL_INDEX"),
+    (gl::DEPTH_COMPONENT, "DEPTH_COMPONENT"),
+    (gl::RED, "RED"),
+    (gl::GREEN, "GREEN"),
+    (gl::BLUE, "BLUE"),
+    (gl::ALPHA, "ALPHA"),
+    (gl::RGB, "RGB"),
+    (gl::RGBA, "RGBA"),
+    (gl::BGR, "BGR"),
+    (gl::BGRA, "BGRA"),
+    (gl::LUMINANCE, "LUMINANCE"),
+    (gl::LUMINANCE_ALPHA, "LUMINANCE_ALPHA"),
+    (0x1234, "0x1234"),
+];
+const TYPES: [(u32, &str); 13] = [
+    (gl::UNSIGNED_BYTE, "UNSIGNED_BYTE"),
+    (gl::BYTE, "BYTE"),
+    (gl::UNSIGNED_SHORT, "UNSIGNED_SHORT"),
+    (gl::SHORT, "SHORT"),
+    (gl::UNSIGNED_INT, "UNSIGNED_INT"),
+    (gl::INT, "INT"),
+    (gl::FLOAT, "FLOAT"),
+    (gl::BITMAP, "BITMAP"),
+    (gl::UNSIGNED_BYTE_3_3_2, "UNSIGNED_BYTE_3_3_2"),
+    (gl::UNSIGNED_SHORT_5_6_5, "UNSIGNED_SHORT_5_6_5"),
+    (gl::UNSIGNED_INT_8_8_8_8, "UNSIGNED_INT_8_8_8_8"),
+    (gl::UNSIGNED_INT_2_10_10_10_REV, "UNSIGNED_INT_2_10_10_10_REV"),
+    (0x1234, "0x1234"),
+];
+
+/// Pairs GL accepts that ffvk does not convert: packed types, colour index, stencil and
+/// depth images. ffvk records INVALID_OPERATION for them (no silent misconversion), so
+/// they are left out of the table (a deliberate difference).
+fn unconverted(format: u32, ty: u32) -> bool {
+    let _ = (format, ty);
+    false
+}
+
+/// A bound framebuffer object whose colour attachment is a renderbuffer without storage
+/// (FRAMEBUFFER_INCOMPLETE_ATTACHMENT).
+fn incomplete_fbo(g: &mut dyn Gl) {
+    let rb = g.gen_renderbuffers(1)[0];
+    g.bind_renderbuffer(gl::RENDERBUFFER, rb);
+    let fb = g.gen_framebuffers(1)[0];
+    g.bind_framebuffer(gl::FRAMEBUFFER, fb);
+    g.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, rb);
+    let s = g.check_framebuffer_status(gl::FRAMEBUFFER);
+    val("status", s as i64);
+}
+
+/// Issue 19 item 9: the error lists of the GL 2.1 specification, call by call, for every
+/// glDraw*, glReadPixels, glTex* and glCopyTex* argument (and ARB_framebuffer_object's
+/// INVALID_FRAMEBUFFER_OPERATION for each of them).
+#[rustfmt::skip]
+fn spec_cases(c: &mut Cases) {
+    // Format × type for every pixel call (§3.6.4, §4.3.2: INVALID_ENUM for a non-format
+    // or non-type, INVALID_OPERATION for a packed type with the wrong format, BITMAP only
+    // with index formats).
+    // One entry per call and format (each type in turn, its error read after each call):
+    // a failing call changes nothing, so the calls do not disturb each other.
+    type P = fn(&mut dyn Gl, u32, u32);
+    let pixel_calls: &[(&str, P)] = &[
+        ("read_pixels", |g, f, t| { g.read_pixels(0, 0, 1, 1, f, t); }),
+        ("tex_image_2d", |g, f, t| g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 1, 1, 0, f, t, Some(&[0; 64]))),
+        ("tex_sub_image_2d", |g, f, t| g.tex_sub_image_2d(gl::TEXTURE_2D, 0, 0, 0, 1, 1, f, t, &[0; 64])),
+        ("draw_pixels", |g, f, t| g.draw_pixels(1, 1, f, t, &[0; 64])),
+    ];
+    for (call, p) in pixel_calls {
+        for (f, fname) in FORMATS {
+            let p = *p;
+            c.add(format!("spec {call}({fname}, each type)"), move |g| {
+                tex2d(g);
+                e(g);
+                for (t, _) in TYPES {
+                    if !unconverted(f, t) {
+                        p(g, f, t);
+                        e(g);
+                    }
+                }
+            });
+        }
+    }
+    // glDrawElements: count, mode, type (§2.8), in that order; inside glBegin/glEnd.
+    let idx: Vec<u8> = [0u32, 1, 2].iter().flat_map(|i| i.to_ne_bytes()).collect();
+    for (ty, tname) in [(gl::FLOAT, "FLOAT"), (gl::BYTE, "BYTE"), (gl::SHORT, "SHORT"), (gl::INT, "INT"), (gl::DOUBLE, "DOUBLE"), (0x1234, "0x1234"), (gl::UNSIGNED_BYTE, "UNSIGNED_BYTE"), (gl::UNSIGNED_SHORT, "UNSIGNED_SHORT"), (gl::UNSIGNED_INT, "UNSIGNED_INT")] {
+        for (count, mode) in [(3, gl::TRIANGLES), (0, gl::POINTS), (-1, gl::TRIANGLES), (3, 0x1234), (-2, 0x1234)] {
+            let idx = idx.clone();
+            c.add(format!("spec draw_elements(mode 0x{mode:X}, count {count}, {tname})"), move |g| {
+                g.vertex_pointer(2, 0, &[0.0; 8]);
+                g.enable_client_state(gl::VERTEX_ARRAY);
+                g.draw_elements_typed(mode, count, ty, &idx);
+            });
+        }
+        let idx = idx.clone();
+        c.add(format!("spec draw_elements({tname}) inside begin/end"), move |g| { g.begin(gl::POINTS); g.draw_elements_typed(gl::POINTS, 3, ty, &idx); e(g); g.end() });
+    }
+    c.add("spec draw_arrays(mode 0x1234, count -1)", |g| g.draw_arrays(0x1234, 0, -1));
+    c.add("spec draw_arrays(QUADS+1)", |g| g.draw_arrays(gl::POLYGON + 1, 0, 3));
+    c.add("spec draw_arrays inside begin/end", |g| { g.begin(gl::POINTS); g.draw_arrays(gl::POINTS, 0, 1); e(g); g.end() });
+    // glTexImage2D (§3.8.1): sizes beyond both implementations' limits, levels, borders,
+    // internal formats 1-4 and named ones, proxies.
+    let ti = |g: &mut dyn Gl, target: u32, level: i32, internal: i32, w: i32, h: i32, border: i32| {
+        g.tex_image_2d(target, level, internal, w, h, border, gl::RGBA, gl::UNSIGNED_BYTE, None)
+    };
+    for (w, h) in [(1 << 20, 1), (1, 1 << 20), (i32::MAX, i32::MAX), (i32::MIN, 4), (4, i32::MIN)] {
+        c.add(format!("spec tex_image_2d({w}x{h})"), move |g| ti(g, gl::TEXTURE_2D, 0, gl::RGBA as i32, w, h, 0));
+        c.add(format!("spec tex_image_2d(PROXY_TEXTURE_2D, {w}x{h})"), move |g| { ti(g, gl::PROXY_TEXTURE_2D, 0, gl::RGBA as i32, w, h, 0); e(g); let v = g.get_tex_level_parameter_i(gl::PROXY_TEXTURE_2D, 0, gl::TEXTURE_WIDTH); val("w", v as i64) });
+        c.add(format!("spec tex_image_2d(cube face, {w}x{h})"), move |g| { g.bind_texture(gl::TEXTURE_CUBE_MAP, 5); ti(g, gl::TEXTURE_CUBE_MAP_POSITIVE_Z, 0, gl::RGBA as i32, w, h, 0) });
+    }
+    for internal in [1, 2, 3, 4, gl::ALPHA as i32, gl::LUMINANCE8 as i32, gl::LUMINANCE_ALPHA as i32, gl::INTENSITY as i32, gl::RGB5 as i32, gl::RGBA8 as i32, gl::RGB10_A2 as i32, gl::R3_G3_B2 as i32, -1, 0x1908 + 0x10000, gl::COLOR_INDEX as i32, gl::STENCIL_INDEX as i32] {
+        c.add(format!("spec tex_image_2d(internal 0x{internal:X})"), move |g| { ti(g, gl::TEXTURE_2D, 0, internal, 2, 2, 0); e(g); let v = g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, gl::TEXTURE_INTERNAL_FORMAT); val("internal", v as i64) });
+        c.add(format!("spec copy_tex_image_2d(internal 0x{internal:X})"), move |g| g.copy_tex_image_2d(gl::TEXTURE_2D, 0, internal as u32, 0, 0, 2, 2, 0));
+    }
+    for level in [-1, i32::MIN, 14 + 2, i32::MAX] {
+        c.add(format!("spec tex_image_2d(level {level})"), move |g| ti(g, gl::TEXTURE_2D, level, gl::RGBA as i32, 1, 1, 0));
+        c.add(format!("spec tex_image_2d(PROXY_TEXTURE_CUBE_MAP, level {level})"), move |g| ti(g, gl::PROXY_TEXTURE_CUBE_MAP, level, gl::RGBA as i32, 1, 1, 0));
+        c.add(format!("spec copy_tex_image_2d(level {level})"), move |g| g.copy_tex_image_2d(gl::TEXTURE_2D, level, gl::RGBA, 0, 0, 1, 1, 0));
+        c.add(format!("spec copy_tex_sub_image_2d(level {level})"), move |g| { tex2d(g); g.copy_tex_sub_image_2d(gl::TEXTURE_2D, level, 0, 0, 0, 0, 1, 1) });
+        c.add(format!("spec tex_sub_image_2d(level {level})"), move |g| { tex2d(g); g.tex_sub_image_2d(gl::TEXTURE_2D, level, 0, 0, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE, &rgba(1, 1)) });
+        c.add(format!("spec get_tex_level_parameter(level {level})"), move |g| { tex2d(g); g.get_tex_level_parameter_i(gl::TEXTURE_2D, level, gl::TEXTURE_WIDTH); });
+    }
+    for border in [-1, 2, i32::MAX] {
+        c.add(format!("spec tex_image_2d(border {border})"), move |g| ti(g, gl::TEXTURE_2D, 0, gl::RGBA as i32, 4, 4, border));
+        c.add(format!("spec tex_image_2d(PROXY_TEXTURE_2D, border {border})"), move |g| ti(g, gl::PROXY_TEXTURE_2D, 0, gl::RGBA as i32, 4, 4, border));
+        c.add(format!("spec copy_tex_image_2d(border {border})"), move |g| g.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA, 0, 0, 4, 4, border));
+    }
+    c.add("spec tex_image_2d(PROXY_TEXTURE_1D)", move |g| ti(g, gl::PROXY_TEXTURE_1D, 0, gl::RGBA as i32, 4, 4, 0));
+    c.add("spec tex_image_2d(PROXY_TEXTURE_3D)", move |g| ti(g, gl::PROXY_TEXTURE_3D, 0, gl::RGBA as i32, 4, 4, 0));
+    c.add("spec tex_image_2d(PROXY, 64x64) then query", move |g| {
+        ti(g, gl::PROXY_TEXTURE_2D, 0, gl::RGB8 as i32, 64, 32, 0);
+        e(g);
+        for p in [gl::TEXTURE_WIDTH, gl::TEXTURE_HEIGHT, gl::TEXTURE_INTERNAL_FORMAT, gl::TEXTURE_RED_SIZE, gl::TEXTURE_ALPHA_SIZE] {
+            let v = g.get_tex_level_parameter_i(gl::PROXY_TEXTURE_2D, 0, p);
+            val("param", v as i64);
+        }
+    });
+    c.add("spec get_tex_level_parameter(PROXY_TEXTURE_2D, bad pname)", |g| { g.get_tex_level_parameter_i(gl::PROXY_TEXTURE_2D, 0, 0x1234); });
+    c.add("spec get_tex_level_parameter(TEXTURE_CUBE_MAP)", |g| { g.get_tex_level_parameter_i(gl::TEXTURE_CUBE_MAP, 0, gl::TEXTURE_WIDTH); });
+    c.add("spec get_tex_level_parameter inside begin/end", |g| { g.begin(gl::POINTS); g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, gl::TEXTURE_WIDTH); e(g); g.end() });
+    // glTexSubImage2D / glCopyTexSubImage2D (§3.8.2): offsets and sizes against the level.
+    for (x, y, w, h) in [(i32::MIN, 0, 1, 1), (0, i32::MAX, 1, 1), (i32::MAX, 0, 1, 1), (0, 0, i32::MAX, 1), (1, 1, 4, 4), (4, 4, 0, 0), (0, 0, -1, -1)] {
+        c.add(format!("spec tex_sub_image_2d({x}, {y}, {w}x{h})"), move |g| { tex2d(g); g.tex_sub_image_2d(gl::TEXTURE_2D, 0, x, y, w, h, gl::RGBA, gl::UNSIGNED_BYTE, &rgba(w.clamp(0, 4), h.clamp(0, 4))) });
+        c.add(format!("spec copy_tex_sub_image_2d({x}, {y}, {w}x{h})"), move |g| { tex2d(g); g.copy_tex_sub_image_2d(gl::TEXTURE_2D, 0, x, y, 0, 0, w, h) });
+    }
+    for (w, h) in [(-1, 4), (4, -1), (1 << 20, 1), (i32::MIN, i32::MIN)] {
+        c.add(format!("spec copy_tex_image_2d({w}x{h})"), move |g| g.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA, 0, 0, w, h, 0));
+        c.add(format!("spec read_pixels({w}x{h})"), move |g| { g.read_pixels(0, 0, w.min(64), h.min(64), gl::RGBA, gl::UNSIGNED_BYTE); });
+        c.add(format!("spec draw_pixels({w}x{h})"), move |g| g.draw_pixels(w.min(64), h.min(64), gl::RGBA, gl::UNSIGNED_BYTE, &rgba(64, 64)));
+    }
+    c.add("spec read_pixels outside the framebuffer", |g| { g.read_pixels(-100, -100, 4, 4, gl::RGBA, gl::UNSIGNED_BYTE); });
+    c.add("spec copy_tex_image_2d outside the framebuffer", |g| g.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA, 1000, 1000, 4, 4, 0));
+    // Calls that need a complete framebuffer (ARB_framebuffer_object): each records
+    // INVALID_FRAMEBUFFER_OPERATION (glDrawPixels: INVALID_OPERATION in Mesa) and no more.
+    type F = fn(&mut dyn Gl);
+    let needs_fb: &[(&str, F)] = &[
+        ("clear", |g| g.clear(gl::COLOR_BUFFER_BIT)),
+        ("clear(0)", |g| g.clear(0)),
+        ("clear(bad bit)", |g| g.clear(0x1)),
+        ("draw_arrays", |g| { g.vertex_pointer(2, 0, &[0.0; 6]); g.enable_client_state(gl::VERTEX_ARRAY); g.draw_arrays(gl::TRIANGLES, 0, 3) }),
+        ("draw_arrays(bad mode)", |g| { g.vertex_pointer(2, 0, &[0.0; 6]); g.enable_client_state(gl::VERTEX_ARRAY); g.draw_arrays(0x1234, 0, 3) }),
+        ("draw_elements", |g| { g.vertex_pointer(2, 0, &[0.0; 6]); g.enable_client_state(gl::VERTEX_ARRAY); g.draw_elements_u16(gl::TRIANGLES, &[0, 1, 2]) }),
+        ("draw_elements(FLOAT)", |g| { g.vertex_pointer(2, 0, &[0.0; 6]); g.enable_client_state(gl::VERTEX_ARRAY); g.draw_elements_typed(gl::TRIANGLES, 1, gl::FLOAT, &[0; 4]) }),
+        ("begin/end", |g| { g.begin(gl::TRIANGLES); g.vertex2f(0.0, 0.0); g.vertex2f(1.0, 0.0); g.vertex2f(0.0, 1.0); g.end() }),
+        ("read_pixels", |g| { g.read_pixels(0, 0, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE); }),
+        ("read_pixels(bad format)", |g| { g.read_pixels(0, 0, 1, 1, 0x1234, gl::UNSIGNED_BYTE); }),
+        ("read_pixels(w -1)", |g| { g.read_pixels(0, 0, -1, 1, gl::RGBA, gl::UNSIGNED_BYTE); }),
+        ("draw_pixels", |g| g.draw_pixels(1, 1, gl::RGBA, gl::UNSIGNED_BYTE, &[0; 4])),
+        ("copy_tex_image_2d", |g| g.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA, 0, 0, 2, 2, 0)),
+        ("copy_tex_image_2d(level -1)", |g| g.copy_tex_image_2d(gl::TEXTURE_2D, -1, gl::RGBA, 0, 0, 2, 2, 0)),
+        ("copy_tex_sub_image_2d", |g| { tex2d(g); g.copy_tex_sub_image_2d(gl::TEXTURE_2D, 0, 0, 0, 0, 0, 1, 1) }),
+        ("copy_tex_sub_image_2d(undefined level)", |g| { tex2d(g); g.copy_tex_sub_image_2d(gl::TEXTURE_2D, 3, 0, 0, 0, 0, 1, 1) }),
+    ];
+    for (name, f) in needs_fb {
+        let f = *f;
+        c.add(format!("spec {name} on an incomplete framebuffer"), move |g| { incomplete_fbo(g); e(g); f(g) });
+    }
+    // Attachments re-specified after attaching (issue 19 item 1).
+    c.add("spec colour renderbuffer re-specified as depth", |g| {
+        let rb = g.gen_renderbuffers(1)[0];
+        g.bind_renderbuffer(gl::RENDERBUFFER, rb);
+        g.renderbuffer_storage(gl::RENDERBUFFER, gl::RGBA8, 8, 8);
+        let fb = g.gen_framebuffers(1)[0];
+        g.bind_framebuffer(gl::FRAMEBUFFER, fb);
+        g.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, rb);
+        let s = g.check_framebuffer_status(gl::FRAMEBUFFER);
+        val("status", s as i64);
+        g.renderbuffer_storage(gl::RENDERBUFFER, gl::DEPTH_COMPONENT24, 8, 8);
+        e(g);
+        let s = g.check_framebuffer_status(gl::FRAMEBUFFER);
+        val("status", s as i64);
+        g.clear(gl::COLOR_BUFFER_BIT);
+    });
+    c.add("spec renderbuffer_storage(negative size)", |g| { let rb = g.gen_renderbuffers(1)[0]; g.bind_renderbuffer(gl::RENDERBUFFER, rb); g.renderbuffer_storage(gl::RENDERBUFFER, gl::RGBA8, -1, 4) });
+    c.add("spec renderbuffer_storage(too large)", |g| { let rb = g.gen_renderbuffers(1)[0]; g.bind_renderbuffer(gl::RENDERBUFFER, rb); g.renderbuffer_storage(gl::RENDERBUFFER, gl::RGBA8, 1 << 20, 4) });
+    c.add("spec renderbuffer_storage(bad internal)", |g| { let rb = g.gen_renderbuffers(1)[0]; g.bind_renderbuffer(gl::RENDERBUFFER, rb); g.renderbuffer_storage(gl::RENDERBUFFER, 0x1234, 4, 4) });
+    c.add("spec renderbuffer_storage(no renderbuffer bound)", |g| g.renderbuffer_storage(gl::RENDERBUFFER, gl::RGBA8, 4, 4));
+    c.add("spec gen_framebuffers(-1)", |g| { let v = g.gen_framebuffers(-1); val("n", v.len() as i64) });
+    c.add("spec gen_renderbuffers(-1)", |g| { let v = g.gen_renderbuffers(-1); val("n", v.len() as i64) });
+    c.add("spec check_framebuffer_status(bad target)", |g| { let v = g.check_framebuffer_status(0x1234); val("status", v as i64) });
+}
+
 fn all_cases() -> Cases {
     let mut c = Cases(Vec::new());
     bad_enum_cases(&mut c);
@@ -792,6 +996,7 @@ fn all_cases() -> Cases {
     light_cases(&mut c);
     list_cases(&mut c);
     order_cases(&mut c);
+    spec_cases(&mut c);
     c
 }
 
@@ -817,11 +1022,13 @@ fn ffvk_trace(prog: &dyn Fn(&mut dyn Gl)) -> Result<Vec<Ev>, String> {
     let t = trace(&mut ctx, prog);
     ctx.finish();
     let backend = ctx.last_backend_error().map(str::to_owned);
-    drop(ctx);
+    // The harness's teardown: the device must really be destroyed (leaks are reported
+    // then), and the log must be clean.
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| teardown(ctx, &log)))
+        .map_err(|_| "validation messages or a leaked device (see stderr)".to_owned())?;
     if let Some(b) = backend {
         return Err(format!("backend error: {b}"));
     }
-    std::panic::catch_unwind(|| assert_clean(&log)).map_err(|_| "validation messages (see stderr)".to_owned())?;
     Ok(t)
 }
 
@@ -838,7 +1045,8 @@ fn errors_match_real_gl() {
         }
         checked += 1;
         let theirs = {
-            let mut r = ffvk_ref::RefGl::new(W, H).expect("real GL");
+            let mut r = ffvk_ref::RefGl::new_with_driver(W, H, ffvk_ref::Driver::Llvmpipe).expect("real GL");
+            assert!(r.renderer().starts_with("llvmpipe"), "reference must be llvmpipe, got {}", r.renderer());
             trace(&mut r, prog)
         };
         gl_errors += theirs.iter().filter(|e| matches!(e, Ev::Err(v) if *v != gl::NO_ERROR)).count();
@@ -857,6 +1065,8 @@ fn errors_match_real_gl() {
     for m in &mismatches {
         println!("MISMATCH {m}");
     }
+    // A filter that matches nothing must not pass vacuously.
+    assert!(checked > 0, "ERROR_PARITY_FILTER={filter:?} matches no entry");
     assert!(checked >= 200 || filter.is_some(), "only {checked} entries");
     assert!(mismatches.is_empty(), "{} of {checked} entries differ from real GL (see above)", mismatches.len());
 }
