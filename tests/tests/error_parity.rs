@@ -924,7 +924,9 @@ fn spec_cases(c: &mut Cases) {
     c.add("spec get_tex_level_parameter inside begin/end", |g| { g.begin(gl::POINTS); g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, gl::TEXTURE_WIDTH); e(g); g.end() });
     // glTexSubImage2D / glCopyTexSubImage2D (§3.8.2): offsets and sizes against the level.
     for (x, y, w, h) in [(i32::MIN, 0, 1, 1), (0, i32::MAX, 1, 1), (i32::MAX, 0, 1, 1), (0, 0, i32::MAX, 1), (1, 1, 4, 4), (4, 4, 0, 0), (0, 0, -1, -1)] {
-        c.add(format!("spec tex_sub_image_2d({x}, {y}, {w}x{h})"), move |g| { tex2d(g); g.tex_sub_image_2d(gl::TEXTURE_2D, 0, x, y, w, h, gl::RGBA, gl::UNSIGNED_BYTE, &rgba(w.clamp(0, 4), h.clamp(0, 4))) });
+        // (Sizes beyond 64 are equally out of range and need no gigabyte client buffer.)
+        let (sw, sh) = (w.min(64), h.min(64));
+        c.add(format!("spec tex_sub_image_2d({x}, {y}, {sw}x{sh})"), move |g| { tex2d(g); g.tex_sub_image_2d(gl::TEXTURE_2D, 0, x, y, sw, sh, gl::RGBA, gl::UNSIGNED_BYTE, &rgba(sw.clamp(0, 64), sh.clamp(0, 64))) });
         c.add(format!("spec copy_tex_sub_image_2d({x}, {y}, {w}x{h})"), move |g| { tex2d(g); g.copy_tex_sub_image_2d(gl::TEXTURE_2D, 0, x, y, 0, 0, w, h) });
     }
     for (w, h) in [(-1, 4), (4, -1), (1 << 20, 1), (i32::MIN, i32::MIN)] {

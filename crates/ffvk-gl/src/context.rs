@@ -153,6 +153,12 @@ impl<B: Backend> GlContext<B> {
         false
     }
 
+    /// The framebuffer check of an array draw: as [`Self::framebuffer_complete`], but not
+    /// while a list is compiled (Mesa reports nothing for an empty draw then).
+    pub(crate) fn draw_framebuffer_ok(&mut self) -> bool {
+        self.lists.compiling.is_some() || self.framebuffer_complete()
+    }
+
     /// Records `e` unless an error is already pending.
     pub(crate) fn set_error(&mut self, e: GLenum) {
         if self.error == gl::NO_ERROR {

@@ -789,6 +789,10 @@ impl<B: Backend> Gl for GlContext<B> {
         if let Err(e) = assemble::check_mode(mode) {
             return self.set_error(e);
         }
+        // Mesa checks the framebuffer for every valid draw, empty ones included.
+        if !self.draw_framebuffer_ok() {
+            return;
+        }
         crate::vertex::draw_indexed(self, mode, first as u32..(first as u32).saturating_add(count as u32));
     }
 
@@ -799,6 +803,9 @@ impl<B: Backend> Gl for GlContext<B> {
         if let Err(e) = assemble::check_mode(mode) {
             return self.set_error(e);
         }
+        if !self.draw_framebuffer_ok() {
+            return;
+        }
         crate::vertex::draw_indexed(self, mode, indices.iter().copied());
     }
 
@@ -808,6 +815,9 @@ impl<B: Backend> Gl for GlContext<B> {
         }
         if let Err(e) = assemble::check_mode(mode) {
             return self.set_error(e);
+        }
+        if !self.draw_framebuffer_ok() {
+            return;
         }
         crate::vertex::draw_indexed(self, mode, indices.iter().map(|&i| i as u32));
     }

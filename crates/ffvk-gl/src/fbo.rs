@@ -239,6 +239,10 @@ pub(crate) fn renderbuffer_storage<B: Backend>(
     if target != gl::RENDERBUFFER {
         return ctx.set_error(gl::INVALID_ENUM);
     }
+    // Mesa checks the binding before the format and the size.
+    if !matches!(ctx.fbo.rbs.get(&ctx.fbo.bound_rb), Some(Some(_))) {
+        return ctx.set_error(gl::INVALID_OPERATION);
+    }
     let depth = is_depth_format(internal);
     let color = crate::pixels::BaseFormat::from_internal(internal as i32).is_some() && !matches!(internal, 1..=4);
     if !depth && !color {
@@ -284,7 +288,9 @@ pub(crate) fn framebuffer_texture_2d<B: Backend>(
     if ctx.in_begin() {
         return;
     }
-    if !matches!(attachment, gl::COLOR_ATTACHMENT0 | gl::DEPTH_ATTACHMENT | gl::STENCIL_ATTACHMENT) {
+    // Mesa's order: target, the texture (name, kind, level), a bound framebuffer object,
+    // the attachment.
+    if !fb_target(target) {
         return ctx.set_error(gl::INVALID_ENUM);
     }
     if texture != 0 {
@@ -296,6 +302,12 @@ pub(crate) fn framebuffer_texture_2d<B: Backend>(
         if level < 0 || level as usize >= crate::texture::MAX_LEVELS {
             return ctx.set_error(gl::INVALID_VALUE);
         }
+    }
+    if bound_fbo(ctx, target).is_none() {
+        return;
+    }
+    if !matches!(attachment, gl::COLOR_ATTACHMENT0 | gl::DEPTH_ATTACHMENT | gl::STENCIL_ATTACHMENT) {
+        return ctx.set_error(gl::INVALID_ENUM);
     }
     let Some(f) = bound_fbo(ctx, target) else { return };
     if attachment == gl::COLOR_ATTACHMENT0 {
@@ -318,17 +330,22 @@ pub(crate) fn framebuffer_renderbuffer<B: Backend>(
     if ctx.in_begin() {
         return;
     }
-    if rbtarget != gl::RENDERBUFFER && rb != 0 {
+    // Mesa's order: the renderbuffer name, target, renderbuffer target, a bound
+    // framebuffer object, the attachment.
+    if rb != 0 && !matches!(ctx.fbo.rbs.get(&rb), Some(Some(_))) {
+        return ctx.set_error(gl::INVALID_OPERATION);
+    }
+    if !fb_target(target) || rbtarget != gl::RENDERBUFFER && rb != 0 {
         return ctx.set_error(gl::INVALID_ENUM);
+    }
+    if bound_fbo(ctx, target).is_none() {
+        return;
     }
     if !matches!(
         attachment,
         gl::COLOR_ATTACHMENT0 | gl::DEPTH_ATTACHMENT | gl::STENCIL_ATTACHMENT | gl::DEPTH_STENCIL_ATTACHMENT
     ) {
         return ctx.set_error(gl::INVALID_ENUM);
-    }
-    if rb != 0 && !matches!(ctx.fbo.rbs.get(&rb), Some(Some(_))) {
-        return ctx.set_error(gl::INVALID_OPERATION);
     }
     let Some(f) = bound_fbo(ctx, target) else { return };
     let v = (rb != 0).then_some(rb);

@@ -339,6 +339,10 @@ pub(crate) fn call_list<B: Backend>(ctx: &mut GlContext<B>, list: u32) {
     if ctx.record(|| ListOp::CallList(list)) {
         return;
     }
+    if list == 0 {
+        // Mesa: list 0 is no list name.
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
     if ctx.lists.replaying >= MAX_NESTING {
         return;
     }

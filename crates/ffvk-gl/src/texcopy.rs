@@ -77,11 +77,12 @@ pub(crate) fn copy_tex_sub_image_2d<B: Backend>(
     }
     let Some((t, face)) = image_target(target) else { return ctx.set_error(gl::INVALID_ENUM) };
     let [_, _, w, h] = rect;
-    if level < 0 || level as usize >= MAX_LEVELS {
-        return ctx.set_error(gl::INVALID_VALUE);
-    }
+    // Mesa checks the read framebuffer right after the target.
     if !ctx.framebuffer_complete() {
         return;
+    }
+    if level < 0 || level as usize >= MAX_LEVELS {
+        return ctx.set_error(gl::INVALID_VALUE);
     }
     ctx.sync_target();
     let fb = ctx.target_size();
@@ -108,14 +109,15 @@ pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], fo
         ctx.set_error(gl::INVALID_VALUE);
         return Vec::new();
     }
+    // Mesa checks the read framebuffer before the format and type.
+    if !ctx.framebuffer_complete() {
+        return Vec::new();
+    }
     if let Err(e) = crate::texcalls::check_format_type(format, ty) {
         ctx.set_error(e);
         return Vec::new();
     }
     let (wu, hu) = (w as usize, h as usize);
-    if !ctx.framebuffer_complete() {
-        return Vec::new();
-    }
     // The result is the caller's buffer GL would write into: sized by the program, so
     // bounded and fallible (OUT_OF_MEMORY, no effect) like every such allocation.
     let packed = pixels::image_size(&ctx.textures.pack, wu, hu, format, ty);

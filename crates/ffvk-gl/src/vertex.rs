@@ -82,7 +82,7 @@ pub(crate) fn draw_indexed<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, ind
 }
 
 /// glDrawElements with GL's index type over raw index bytes (Mesa's order of checks:
-/// count, then mode, then type).
+/// count, mode, framebuffer, type).
 pub(crate) fn draw_elements_typed<B: Backend>(
     ctx: &mut GlContext<B>,
     mode: GLenum,
@@ -98,6 +98,10 @@ pub(crate) fn draw_elements_typed<B: Backend>(
     }
     if let Err(e) = crate::assemble::check_mode(mode) {
         return ctx.set_error(e);
+    }
+    // Mesa validates the draw state (the framebuffer) with the mode, before the type.
+    if !ctx.draw_framebuffer_ok() {
+        return;
     }
     let size = match ty {
         gl::UNSIGNED_BYTE => 1,

@@ -328,10 +328,15 @@ impl RefGl {
         height: i32,
     ) -> Option<Cow<'a, [u8]>> {
         let need = pixel_layout::unpack_bytes(format, ty, width, height, self.unpack_store())?;
+        // A hostile size (2^31 columns) must not make the reference pad gigabytes.
+        const MAX_PADDED: usize = 256 << 20;
         if data.len() >= need {
             Some(Cow::Borrowed(data))
         } else {
             log::warn!("ffvk-ref: pixel data has {} bytes, GL reads {need}; padding with zeros", data.len());
+            if need > MAX_PADDED {
+                return None;
+            }
             let mut padded = Vec::new();
             padded.try_reserve_exact(need).ok()?;
             padded.extend_from_slice(data);
