@@ -61,7 +61,7 @@ enum Op {
     DrawArrays(u32, i32, i32),
     DrawElements(u32, i32, u32),
     Immediate(u32, Vec<(f32, f32)>),
-    ListOp(u8, u32, i32),
+    Lists(u8, u32, i32),
     Stack(u8),
     PixelStore(u32, i32),
     GenFramebuffers(i32),
@@ -81,7 +81,7 @@ impl Op {
         match *self {
             Op::GenTextures(n) | Op::GenFramebuffers(n) | Op::GenRenderbuffers(n) => n < 1024,
             // Mesa creates (and deletes) huge list ranges name by name: seconds to minutes.
-            Op::ListOp(1 | 4, _, range) => range < 1 << 16,
+            Op::Lists(1 | 4, _, range) => range < 1 << 16,
             Op::PixelStore(_, v) => v <= 16,
             _ => true,
         }
@@ -259,7 +259,7 @@ fn op() -> impl Strategy<Value = Op> {
             .prop_map(|(m, c, t)| Op::DrawElements(m, c, t)),
         (any_enum(MODES), proptest::collection::vec((float(), float()), 0..5)).prop_map(|(m, v)| Op::Immediate(m, v)),
         (0..6u8, 0..4u32, prop_oneof![Just(-1), Just(0), Just(1), Just(3), Just(1 << 30), Just(i32::MAX)])
-            .prop_map(|(k, l, r)| Op::ListOp(k, l, r)),
+            .prop_map(|(k, l, r)| Op::Lists(k, l, r)),
         (0..8u8).prop_map(Op::Stack),
         (any_enum(STORE_PNAMES), prop_oneof![int(), Just(8), Just(2)]).prop_map(|(p, v)| Op::PixelStore(p, v)),
         prop_oneof![-1..3i32, Just(i32::MAX)].prop_map(Op::GenFramebuffers),
@@ -349,7 +349,7 @@ fn run(g: &mut dyn Gl, op: &Op, seen: &mut Vec<i64>, names: &mut Names) {
             }
             g.end()
         }
-        Op::ListOp(k, l, r) => match k {
+        Op::Lists(k, l, r) => match k {
             0 => g.new_list(l, gl::COMPILE_AND_EXECUTE),
             1 => {
                 g.gen_lists(r);
@@ -486,7 +486,7 @@ fn hostile_fixed_sequences() {
     init_env();
     let fixed = [
         vec![Op::GenTextures(i32::MAX), Op::GenFramebuffers(i32::MAX), Op::GenRenderbuffers(i32::MAX)],
-        vec![Op::ListOp(1, 0, i32::MAX), Op::ListOp(1, 0, 1 << 30), Op::ListOp(4, 0, i32::MAX)],
+        vec![Op::Lists(1, 0, i32::MAX), Op::Lists(1, 0, 1 << 30), Op::Lists(4, 0, i32::MAX)],
         vec![
             Op::DepthRange(f64::NAN, f64::INFINITY),
             Op::Viewport(i32::MIN, i32::MIN, i32::MAX, i32::MAX),

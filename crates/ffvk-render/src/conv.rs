@@ -150,8 +150,8 @@ pub fn sampler(u: &BoundUnit, max_bias: f32) -> SamplerDesc {
     // magnification/minification switch (λ ≤ 0) where GL has it.
     // GL keeps any float here (NaN and infinities included); Vulkan needs finite values
     // in range. Past the level count every LOD samples the last level, so [0, 1000]
-    // (VK_LOD_CLAMP_NONE) loses nothing; f32::max/min map NaN to the other operand.
-    let lod = |v: f32| v.max(0.0).min(vk::LOD_CLAMP_NONE);
+    // (VK_LOD_CLAMP_NONE) loses nothing; NaN becomes 0.
+    let lod = |v: f32| if v.is_nan() { 0.0 } else { v.clamp(0.0, vk::LOD_CLAMP_NONE) };
     let (min_lod, max_lod) = if mipmapped {
         // The view starts at BASE_LEVEL, so GL's LOD range maps directly.
         (lod(p.min_lod), lod(p.max_lod).max(lod(p.min_lod)))
