@@ -207,8 +207,10 @@ fn respecified_renderbuffer_renders_again() {
     teardown(ctx, &log);
 }
 
+/// Prints what llvmpipe does for the values this file's expectations were taken from
+/// (viewport bounds, NaN clamps, proxy results, index types, read formats).
 #[test]
-#[ignore]
+#[ignore = "exploration: prints llvmpipe's answers"]
 fn probe_llvmpipe() {
     init_env();
     let mut r = RefGl::new_with_driver(W, H, Driver::Llvmpipe).expect("real GL");
