@@ -998,7 +998,6 @@ fn all_cases() -> Cases {
     light_cases(&mut c);
     list_cases(&mut c);
     order_cases(&mut c);
-    spec_cases(&mut c);
     c
 }
 
@@ -1036,8 +1035,22 @@ fn ffvk_trace(prog: &dyn Fn(&mut dyn Gl)) -> Result<Vec<Ev>, String> {
 
 #[test]
 fn errors_match_real_gl() {
+    check_cases(all_cases(), 200);
+}
+
+/// Issue 19 item 9: the table taken from the GL 2.1 specification's error lists (kept
+/// apart from the first table so that a difference there is reported on its own).
+#[test]
+fn spec_errors_match_real_gl() {
+    let mut c = Cases(Vec::new());
+    spec_cases(&mut c);
+    check_cases(c, 150);
+}
+
+/// Runs every case (or those whose name contains ERROR_PARITY_FILTER) on ffvk and on
+/// llvmpipe and compares the traces; at least `min` entries unless filtered.
+fn check_cases(cases: Cases, min: usize) {
     init_env();
-    let cases = all_cases();
     let filter = std::env::var("ERROR_PARITY_FILTER").ok();
     let mut mismatches = Vec::new();
     let (mut checked, mut gl_errors, mut state_checks) = (0, 0, 0);
@@ -1069,6 +1082,6 @@ fn errors_match_real_gl() {
     }
     // A filter that matches nothing must not pass vacuously.
     assert!(checked > 0, "ERROR_PARITY_FILTER={filter:?} matches no entry");
-    assert!(checked >= 200 || filter.is_some(), "only {checked} entries");
+    assert!(checked >= min || filter.is_some(), "only {checked} entries");
     assert!(mismatches.is_empty(), "{} of {checked} entries differ from real GL (see above)", mismatches.len());
 }
