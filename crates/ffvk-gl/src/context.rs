@@ -13,6 +13,9 @@ use crate::state::*;
 use crate::texture::{TexTarget, TextureObject};
 use crate::GLenum;
 
+/// Largest point size handed to the shader (llvmpipe's ALIASED_POINT_SIZE_RANGE max).
+const MAX_POINT_SIZE: f32 = 255.0;
+
 /// What a backend can fail with; mapped to GL_OUT_OF_MEMORY where GL would report it.
 #[derive(Debug, thiserror::Error)]
 pub enum BackendError {
@@ -148,6 +151,12 @@ impl<B: Backend> GlContext<B> {
         }
         self.set_error(gl::INVALID_FRAMEBUFFER_OPERATION);
         false
+    }
+
+    /// The framebuffer check of an array draw: as [`Self::framebuffer_complete`], but not
+    /// while a list is compiled (Mesa reports nothing for an empty draw then).
+    pub(crate) fn draw_framebuffer_ok(&mut self) -> bool {
+        self.lists.compiling.is_some() || self.framebuffer_complete()
     }
 
     /// Records `e` unless an error is already pending.
@@ -291,7 +300,11 @@ impl<B: Backend> GlContext<B> {
         // RESCALE_NORMAL factor: 1/|third column of the inverse's upper 3x3| (GL 2.1 §2.11.3).
         let row = glam::Vec3::new(inv.x_axis.z, inv.y_axis.z, inv.z_axis.z);
         let f = if row.length() > 0.0 { 1.0 / row.length() } else { 1.0 };
-        u.misc = [self.raster.alpha_ref, f, self.raster.point_size, 0.0];
+        // GL keeps any positive point size (NaN and infinity too); the shader gets a
+        // finite one (Vulkan clamps it to the device's range).
+        let ps = self.raster.point_size;
+        let ps = if ps.is_nan() { 1.0 } else { ps.min(MAX_POINT_SIZE) };
+        u.misc = [self.raster.alpha_ref, f, ps, 0.0];
         if let Some(c) = &self.capture {
             u.face_vp = c.face_vp.map(|m| m.to_cols_array());
             u.dp = c.dp;

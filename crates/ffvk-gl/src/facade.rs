@@ -12,8 +12,25 @@ use crate::state::{DEFAULT_CUBE, UNITS};
 use crate::{GLbitfield, GLenum, Gl};
 
 pub(crate) fn clamp01(v: f32) -> f32 {
-    v.clamp(0.0, 1.0)
+    // NaN becomes 0, as in Mesa (no NaN reaches a Vulkan struct or a shader from here).
+    if v.is_nan() {
+        0.0
+    } else {
+        v.clamp(0.0, 1.0)
+    }
 }
+
+/// [`clamp01`] of a double, as glDepthRange and glClearDepth take them.
+pub(crate) fn clamp01_f64(v: f64) -> f32 {
+    clamp01(v as f32)
+}
+
+/// GL_MAX_VIEWPORT_DIMS (both dimensions).
+pub(crate) const MAX_VIEWPORT: i32 = crate::texture::MAX_TEXTURE_SIZE;
+
+/// The viewport bounds range glViewport clamps the corner to (Mesa's, on llvmpipe; larger
+/// than GL's minimum of [-2·max, 2·max - 1]).
+pub(crate) const VIEWPORT_BOUNDS: [i32; 2] = [-32768, 32767];
 
 impl<B: Backend> GlContext<B> {
     fn set_cap(&mut self, cap: GLenum, on: bool) {
@@ -229,7 +246,7 @@ impl<B: Backend> Gl for GlContext<B> {
         if self.in_begin() {
             return;
         }
-        self.raster.clear_depth = d.clamp(0.0, 1.0) as f32;
+        self.raster.clear_depth = clamp01_f64(d);
     }
 
     fn clear(&mut self, mask: GLbitfield) {
@@ -243,6 +260,10 @@ impl<B: Backend> Gl for GlContext<B> {
         if mask & !known != 0 {
             return self.set_error(gl::INVALID_VALUE);
         }
+        // Checked before any part of the clear is recorded (the masked colour part too).
+        if !self.framebuffer_complete() {
+            return;
+        }
         let r = &self.raster;
         let mut color =
             (mask & gl::COLOR_BUFFER_BIT != 0 && r.fixed.color_mask.iter().any(|&m| m)).then_some(r.clear_color);
@@ -251,7 +272,7 @@ impl<B: Backend> Gl for GlContext<B> {
             self.masked_color_clear(c);
             color = None;
         }
-        if color.is_none() && depth.is_none() || !self.framebuffer_complete() {
+        if color.is_none() && depth.is_none() {
             return;
         }
         self.sync_target();
@@ -275,8 +296,8 @@ impl<B: Backend> Gl for GlContext<B> {
         if w < 0 || h < 0 {
             return self.set_error(gl::INVALID_VALUE);
         }
-        let max = crate::texture::MAX_TEXTURE_SIZE;
-        self.transform.viewport = [x, y, w.min(max), h.min(max)];
+        let [lo, hi] = VIEWPORT_BOUNDS;
+        self.transform.viewport = [x.clamp(lo, hi), y.clamp(lo, hi), w.min(MAX_VIEWPORT), h.min(MAX_VIEWPORT)];
         self.dirty();
     }
 
@@ -287,7 +308,7 @@ impl<B: Backend> Gl for GlContext<B> {
         if self.in_begin() {
             return;
         }
-        self.transform.depth_range = [near.clamp(0.0, 1.0) as f32, far.clamp(0.0, 1.0) as f32];
+        self.transform.depth_range = [clamp01_f64(near), clamp01_f64(far)];
         self.dirty();
     }
 
@@ -768,6 +789,10 @@ impl<B: Backend> Gl for GlContext<B> {
         if let Err(e) = assemble::check_mode(mode) {
             return self.set_error(e);
         }
+        // Mesa checks the framebuffer for every valid draw, empty ones included.
+        if !self.draw_framebuffer_ok() {
+            return;
+        }
         crate::vertex::draw_indexed(self, mode, first as u32..(first as u32).saturating_add(count as u32));
     }
 
@@ -778,6 +803,9 @@ impl<B: Backend> Gl for GlContext<B> {
         if let Err(e) = assemble::check_mode(mode) {
             return self.set_error(e);
         }
+        if !self.draw_framebuffer_ok() {
+            return;
+        }
         crate::vertex::draw_indexed(self, mode, indices.iter().copied());
     }
 
@@ -787,6 +815,9 @@ impl<B: Backend> Gl for GlContext<B> {
         }
         if let Err(e) = assemble::check_mode(mode) {
             return self.set_error(e);
+        }
+        if !self.draw_framebuffer_ok() {
+            return;
         }
         crate::vertex::draw_indexed(self, mode, indices.iter().map(|&i| i as u32));
     }
@@ -1070,6 +1101,14 @@ impl<B: Backend> Gl for GlContext<B> {
         level: i32,
     ) {
         crate::fbo::framebuffer_texture_2d(self, target, attachment, textarget, texture, level)
+    }
+
+    fn draw_elements_typed(&mut self, mode: GLenum, count: i32, ty: GLenum, indices: &[u8]) {
+        crate::vertex::draw_elements_typed(self, mode, count, ty, indices)
+    }
+
+    fn get_tex_level_parameter_i(&mut self, target: GLenum, level: i32, pname: GLenum) -> i32 {
+        crate::proxy::get_tex_level_parameter(self, target, level, pname)
     }
 
     fn check_framebuffer_status(&mut self, target: GLenum) -> GLenum {

@@ -6,6 +6,7 @@
 //! - GLU helpers (matrices, gluBuild2DMipmaps) and pixel transfer.
 #![warn(missing_docs)]
 
+mod alloc;
 pub mod api;
 mod assemble;
 mod attrib;
@@ -22,6 +23,7 @@ mod lighting;
 mod lists;
 pub mod matrix;
 pub mod pixels;
+pub mod proxy;
 mod query;
 pub mod state;
 mod texcalls;
@@ -33,3 +35,4 @@ mod vertex;
 
 pub use api::{GLbitfield, GLenum, Gl};
 pub use context::{Backend, BackendError, GlContext, NullBackend};
+pub use lists::MAX_LIST_COMMANDS;

@@ -77,11 +77,12 @@ pub(crate) fn copy_tex_sub_image_2d<B: Backend>(
     }
     let Some((t, face)) = image_target(target) else { return ctx.set_error(gl::INVALID_ENUM) };
     let [_, _, w, h] = rect;
-    if level < 0 || level as usize >= MAX_LEVELS {
-        return ctx.set_error(gl::INVALID_VALUE);
-    }
+    // Mesa checks the read framebuffer right after the target.
     if !ctx.framebuffer_complete() {
         return;
+    }
+    if level < 0 || level as usize >= MAX_LEVELS {
+        return ctx.set_error(gl::INVALID_VALUE);
     }
     ctx.sync_target();
     let fb = ctx.target_size();
@@ -108,15 +109,25 @@ pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], fo
         ctx.set_error(gl::INVALID_VALUE);
         return Vec::new();
     }
+    // Mesa checks the read framebuffer before the format and type.
+    if !ctx.framebuffer_complete() {
+        return Vec::new();
+    }
     if let Err(e) = crate::texcalls::check_format_type(format, ty) {
         ctx.set_error(e);
         return Vec::new();
     }
     let (wu, hu) = (w as usize, h as usize);
-    let mut rgba = vec![0u8; wu * hu * 4];
-    if !ctx.framebuffer_complete() {
+    // The result is the caller's buffer GL would write into: sized by the program, so
+    // bounded and fallible (OUT_OF_MEMORY, no effect) like every such allocation.
+    let packed = pixels::image_size(&ctx.textures.pack, wu, hu, format, ty);
+    let fits = packed.is_some_and(|n| n <= crate::alloc::MAX_CLIENT_BYTES);
+    let Some(mut rgba) =
+        wu.checked_mul(hu).and_then(|n| n.checked_mul(4)).filter(|_| fits).and_then(crate::alloc::try_zeroed)
+    else {
+        ctx.set_error(gl::OUT_OF_MEMORY);
         return Vec::new();
-    }
+    };
     ctx.sync_target();
     // After a device loss the backend is not called: the read returns zeros, silently.
     if let Some(((dx, dy), src)) = clip(ctx.target_size(), rect).filter(|_| !ctx.lost) {
@@ -136,5 +147,8 @@ pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], fo
         }
         ctx.list.reset();
     }
-    pixels::pack_from_rgba8(&ctx.textures.pack, wu, hu, format, ty, &rgba).unwrap_or_default()
+    pixels::pack_from_rgba8(&ctx.textures.pack, wu, hu, format, ty, &rgba).unwrap_or_else(|| {
+        ctx.set_error(gl::OUT_OF_MEMORY);
+        Vec::new()
+    })
 }
