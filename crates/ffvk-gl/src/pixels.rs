@@ -157,6 +157,20 @@ fn component(data: &[u8], at: usize, ty: GLenum) -> f32 {
     }
 }
 
+/// GL 2.1 table 2.9: an integer component of type `ty` mapped to [0, 1] (unsigned) or
+/// [−1, 1] (signed), as GL normalises integer colours and normals; other types unchanged.
+pub fn normalize_int(ty: GLenum, x: f64) -> f64 {
+    match ty {
+        gl::UNSIGNED_BYTE => x / 255.0,
+        gl::UNSIGNED_SHORT => x / 65535.0,
+        gl::UNSIGNED_INT => x / f64::from(u32::MAX),
+        gl::BYTE => (2.0 * x + 1.0) / 255.0,
+        gl::SHORT => (2.0 * x + 1.0) / 65535.0,
+        gl::INT => (2.0 * x + 1.0) / f64::from(u32::MAX),
+        _ => x,
+    }
+}
+
 /// Mesa's float → ubyte: clamp, scale, round to nearest.
 pub fn to_unorm8(f: f32) -> u8 {
     (f.clamp(0.0, 1.0) * 255.0 + 0.5) as u8

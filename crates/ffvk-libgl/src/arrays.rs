@@ -185,23 +185,10 @@ fn element(a: &Array, i: usize, normalise: bool) -> Vec<f32> {
                     _ => f64::from(at.cast::<u32>().read_unaligned()),
                 }
             };
-            let x = if normalise { normalised(a.ty, x) } else { x };
+            let x = if normalise { ffvk_gl::pixels::normalize_int(a.ty, x) } else { x };
             x as f32
         })
         .collect()
-}
-
-/// GL 2.1 table 2.9: integer → [0, 1] / [−1, 1].
-fn normalised(ty: u32, x: f64) -> f64 {
-    match ty {
-        gl::UNSIGNED_BYTE => x / 255.0,
-        gl::UNSIGNED_SHORT => x / 65535.0,
-        gl::UNSIGNED_INT => x / f64::from(u32::MAX),
-        gl::BYTE => (2.0 * x + 1.0) / 255.0,
-        gl::SHORT => (2.0 * x + 1.0) / 65535.0,
-        gl::INT => (2.0 * x + 1.0) / f64::from(u32::MAX),
-        _ => x,
-    }
 }
 
 #[cfg(test)]

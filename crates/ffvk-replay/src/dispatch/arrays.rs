@@ -63,19 +63,7 @@ fn to_floats(bytes: &[u8], size: usize, ty: GLenum, stride: usize, normalise: bo
                 gl::INT => f64::from(i32::from_ne_bytes(b.try_into().ok()?)),
                 _ => f64::from(u32::from_ne_bytes(b.try_into().ok()?)),
             };
-            let x = if normalise {
-                match ty {
-                    gl::UNSIGNED_BYTE => x / 255.0,
-                    gl::UNSIGNED_SHORT => x / 65535.0,
-                    gl::UNSIGNED_INT => x / f64::from(u32::MAX),
-                    gl::BYTE => (2.0 * x + 1.0) / 255.0,
-                    gl::SHORT => (2.0 * x + 1.0) / 65535.0,
-                    gl::INT => (2.0 * x + 1.0) / f64::from(u32::MAX),
-                    _ => x,
-                }
-            } else {
-                x
-            };
+            let x = if normalise { ffvk_gl::pixels::normalize_int(ty, x) } else { x };
             out.push(x as f32);
         }
     }
