@@ -24,9 +24,6 @@ pub struct ClientArrays {
     vertex_len: usize,
 }
 
-/// A primitive mode no GL version defines (draws with it raise INVALID_ENUM).
-const INVALID_MODE: GLenum = 0xFFFF;
-
 /// Bytes of one component of `ty`, or `None` for types the arrays cannot hold.
 fn type_size(ty: GLenum) -> Option<usize> {
     Some(match ty {
@@ -128,19 +125,15 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             // glDrawRangeElements(mode, start, end, count, type, indices).
             let shift = if name == "glDrawRangeElements" { 2 } else { 0 };
             let (mode, count, ty) = (a.u(0)?, a.i(1 + shift)?, a.u(2 + shift)?);
-            // The trait's indexed draws take converted indices, so GL's
-            // checks on what conversion drops are made here through draws
-            // with the same checks and nothing to draw: Mesa's order is a
-            // negative count (or end < start), then the mode, then the type.
-            let range_bad = shift == 2 && a.u(2)? < a.u(1)?;
-            if count < 0 || range_bad {
+            // glDrawRangeElements' end < start is INVALID_VALUE before anything else; the
+            // trait has no range draw, so a draw with the same first check stands in.
+            if shift == 2 && a.u(2)? < a.u(1)? {
                 g.draw_arrays(mode, 0, -1);
                 return Ok(Some(Outcome::Done));
             }
-            if !matches!(ty, gl::UNSIGNED_BYTE | gl::UNSIGNED_SHORT | gl::UNSIGNED_INT) {
-                // Mode (and Begin/End) checks first, then INVALID_ENUM for the type.
-                g.draw_elements_u32(mode, &[]);
-                g.draw_arrays(INVALID_MODE, 0, 0);
+            if count < 0 || !matches!(ty, gl::UNSIGNED_BYTE | gl::UNSIGNED_SHORT | gl::UNSIGNED_INT) {
+                // The typed draw makes GL's checks in Mesa's order (count, mode, type).
+                g.draw_elements_typed(mode, count, ty, &[]);
                 return Ok(Some(Outcome::Done));
             }
             let Ok(bytes) = a.blob(3 + shift) else { return Ok(Some(unsupported_because(a, "buffer object"))) };
