@@ -83,9 +83,32 @@ impl Op {
             // Mesa creates (and deletes) huge list ranges name by name: seconds to minutes.
             Op::Lists(1 | 4, _, range) => range < 1 << 16,
             Op::PixelStore(_, v) => v <= 16,
+            // Mesa's read clipping overflows there and crashes (SIGSEGV, measured).
+            Op::ReadPixels(x, y, w, h, ..) => x.checked_add(w.min(8)).and(y.checked_add(h.min(8))).is_some(),
             _ => true,
         }
     }
+}
+
+/// How many leading ops real GL's error sequence is compared over: up to the first op
+/// whose outcome is implementation-dependent ([`Op::defined`]), or the first draw while a
+/// display list may be open in COMPILE_AND_EXECUTE mode — Mesa executes such geometry
+/// only when the next command flushes it, so a draw's errors (an incomplete framebuffer's)
+/// are recorded by a later call; GL and ffvk record them at the draw.
+fn comparable(ops: &[Op]) -> usize {
+    let mut open = false;
+    for (i, op) in ops.iter().enumerate() {
+        let draws = matches!(op, Op::Immediate(..) | Op::DrawArrays(..) | Op::DrawElements(..));
+        if !op.defined() || (open && draws) {
+            return i;
+        }
+        match *op {
+            Op::Lists(0, l, _) if l != 0 => open = true,
+            Op::Lists(2, ..) => open = false,
+            _ => {}
+        }
+    }
+    ops.len()
 }
 
 fn int() -> impl Strategy<Value = i32> {
@@ -138,12 +161,6 @@ fn any_enum(valid: &'static [u32]) -> impl Strategy<Value = u32> {
 /// Object names: the ones a small program generates, 0, and extremes.
 fn name() -> impl Strategy<Value = u32> {
     prop_oneof![0..6u32, Just(u32::MAX), Just(u32::MAX - 1), Just(1 << 31)]
-}
-
-/// Texture names: as [`name`] without 2^32 - 1, which ffvk reserves for the default cube
-/// map (glBindTexture of it records INVALID_VALUE; a known gap, see the report of issue 19).
-fn tex_name() -> impl Strategy<Value = u32> {
-    prop_oneof![0..6u32, Just(u32::MAX - 1), Just(1 << 31)]
 }
 
 const CAPS: &[u32] = &[
@@ -243,9 +260,9 @@ fn op() -> impl Strategy<Value = Op> {
             ]
         )
             .prop_map(|(t, p, v)| Op::TexParameter(t, p, v)),
-        (any_enum(&[gl::TEXTURE_2D, gl::TEXTURE_CUBE_MAP]), tex_name()).prop_map(|(t, n)| Op::BindTexture(t, n)),
+        (any_enum(&[gl::TEXTURE_2D, gl::TEXTURE_CUBE_MAP]), name()).prop_map(|(t, n)| Op::BindTexture(t, n)),
         prop_oneof![-2..4i32, Just(i32::MAX), Just(1 << 30)].prop_map(Op::GenTextures),
-        proptest::collection::vec(tex_name(), 0..4).prop_map(Op::DeleteTextures),
+        proptest::collection::vec(name(), 0..4).prop_map(Op::DeleteTextures),
         (int(), int(), size(), size(), any_enum(FORMATS), any_enum(TYPES))
             .prop_map(|(x, y, w, h, f, t)| Op::ReadPixels(x, y, w, h, f, t)),
         (size(), size(), any_enum(FORMATS), any_enum(TYPES)).prop_map(|(w, h, f, t)| Op::DrawPixels(w, h, f, t)),
@@ -269,7 +286,7 @@ fn op() -> impl Strategy<Value = Op> {
         (any_enum(RB_FORMATS), size(), size()).prop_map(|(f, w, h)| Op::RenderbufferStorage(f, w, h)),
         (1..4u32, any_enum(&[gl::COLOR_ATTACHMENT0, gl::DEPTH_ATTACHMENT]), name())
             .prop_map(|(f, a, r)| Op::AttachRenderbuffer(f, a, r)),
-        (1..4u32, any_enum(&[gl::TEXTURE_2D, gl::TEXTURE_CUBE_MAP_NEGATIVE_Z]), tex_name(), level())
+        (1..4u32, any_enum(&[gl::TEXTURE_2D, gl::TEXTURE_CUBE_MAP_NEGATIVE_Z]), name(), level())
             .prop_map(|(f, t, n, l)| Op::AttachTexture(f, t, n, l)),
         Just(Op::CheckStatus),
         (any_enum(TARGETS), level(), any_enum(LEVEL_PNAMES)).prop_map(|(t, l, p)| Op::LevelParameter(t, l, p)),
@@ -416,7 +433,7 @@ fn rss_kib() -> u64 {
 
 fn check(ops: &[Op]) -> Result<(), TestCaseError> {
     RAN.fetch_add(1, Ordering::Relaxed);
-    let defined = ops.iter().take_while(|o| o.defined()).count();
+    let defined = comparable(ops);
     let theirs = {
         let mut r = RefGl::new_with_driver(W, H, Driver::Llvmpipe).expect("real GL");
         prop_assert!(r.renderer().starts_with("llvmpipe"), "reference is {}", r.renderer());
@@ -470,10 +487,7 @@ fn config() -> ProptestConfig {
 proptest! {
     #![proptest_config(config())]
 
-    // Not yet bounded in time on this project's CI host: some generated case still runs
-    // for minutes (on llvmpipe or while shrinking); run it by hand until that is found.
     #[test]
-    #[ignore = "unbounded run time on some generated case (issue 19, open)"]
     fn hostile_call_sequences(ops in proptest::collection::vec(op(), 1..32)) {
         init_env();
         check(&ops)?;
@@ -503,6 +517,34 @@ fn hostile_fixed_sequences() {
             Op::RenderbufferStorage(gl::DEPTH_COMPONENT24, 8, 8),
             Op::Clear(gl::COLOR_BUFFER_BIT),
             Op::CheckStatus,
+        ],
+        // glGen*(0) once name 2^32 - 1 is in use: Mesa walked the whole name space (77 s).
+        vec![
+            Op::BindRenderbuffer(u32::MAX),
+            Op::GenRenderbuffers(0),
+            Op::BindFramebuffer(u32::MAX),
+            Op::GenFramebuffers(0),
+            Op::BindTexture(gl::TEXTURE_CUBE_MAP, u32::MAX),
+            Op::GenTextures(0),
+            Op::BindTexture(gl::TEXTURE_2D, u32::MAX),
+            Op::DeleteTextures(vec![u32::MAX]),
+            Op::BindTexture(gl::TEXTURE_2D, u32::MAX),
+        ],
+        // Mesa's check order on an incomplete framebuffer: glDrawPixels' INVALID_OPERATION
+        // before format/type; glCopyTexImage2D's completeness after target and level.
+        vec![
+            Op::BindFramebuffer(1),
+            Op::DrawPixels(8, 8, gl::UNSIGNED_BYTE, gl::FLOAT),
+            Op::CopyTexImage(gl::TEXTURE_CUBE_MAP_POSITIVE_X, 1, 5, 1, 8, 8),
+            Op::CopyTexImage(gl::TEXTURE_CUBE_MAP_POSITIVE_X, 1, gl::RGBA, 1, 8, 4),
+            Op::CopyTexImage(gl::TEXTURE_CUBE_MAP_POSITIVE_X, -1, 5, 1, 8, 8),
+        ],
+        // glFramebufferTexture2D: an unknown textarget is INVALID_ENUM once the texture exists.
+        vec![Op::BindTexture(gl::TEXTURE_2D, 5), Op::AttachTexture(1, 0x1234, 5, 0), Op::AttachTexture(1, 0x1234, 9, 0)],
+        // Read rectangles whose corner plus size passes 2^31 (ffvk only: Mesa crashes).
+        vec![
+            Op::ReadPixels(i32::MAX, 0, 8, 1, gl::RGBA, gl::UNSIGNED_BYTE),
+            Op::ReadPixels(0, i32::MAX, 1, 8, gl::RGBA, gl::UNSIGNED_BYTE),
         ],
     ];
     for ops in &fixed {

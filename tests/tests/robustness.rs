@@ -682,3 +682,66 @@ fn draw_elements_index_types() {
         err(g, seen);
     });
 }
+
+/// Texture names span all of GL's name space: 2^32 - 1 is a program's name like any other
+/// (it once held ffvk's default cube map and glBindTexture of it recorded INVALID_VALUE),
+/// and the default objects (name 0) stay what they were. (TEXTURE_BINDING_* of names
+/// above 2^24 are not compared: ffvk's glGet keeps values as f32.)
+#[test]
+fn texture_names_span_the_whole_range() {
+    same_as_real_gl("texture names", &|g, seen| {
+        let texel = [200u8, 40, 30, 255].repeat(4);
+        for name in [u32::MAX, u32::MAX - 1, 1 << 31] {
+            g.bind_texture(gl::TEXTURE_CUBE_MAP, name);
+            err(g, seen);
+            seen.push(i64::from(g.is_texture(name)));
+            // A cube map now: binding it as 2D is INVALID_OPERATION.
+            g.bind_texture(gl::TEXTURE_2D, name);
+            err(g, seen);
+            g.delete_textures(&[name]);
+            err(g, seen);
+            seen.push(i64::from(g.is_texture(name)));
+            g.bind_texture(gl::TEXTURE_2D, name);
+            g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 2, 2, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&texel));
+            err(g, seen);
+            seen.push(i64::from(g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, gl::TEXTURE_WIDTH)));
+        }
+        // The default cube map (name 0) is still there, distinct from the named ones.
+        g.bind_texture(gl::TEXTURE_CUBE_MAP, 0);
+        g.tex_image_2d(gl::TEXTURE_CUBE_MAP_POSITIVE_X, 0, gl::RGBA as i32, 2, 2, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&texel));
+        err(g, seen);
+        seen.push(i64::from(g.get_tex_level_parameter_i(gl::TEXTURE_CUBE_MAP_POSITIVE_X, 0, gl::TEXTURE_WIDTH)));
+        g.bind_texture(gl::TEXTURE_CUBE_MAP, u32::MAX);
+        seen.push(i64::from(g.get_tex_level_parameter_i(gl::TEXTURE_CUBE_MAP_POSITIVE_X, 0, gl::TEXTURE_WIDTH)));
+        g.delete_textures(&[0, u32::MAX]);
+        err(g, seen);
+        seen.push(g.gen_textures(3).len() as i64);
+        err(g, seen);
+    });
+}
+
+/// A texture named 2^32 - 1 renders as any other (judged against llvmpipe; the control
+/// draws a differently coloured texture under the same name).
+#[test]
+fn texture_named_max_renders() {
+    fn scene(g: &mut dyn Gl, texel: [u8; 4]) {
+        ffvk_tests::ortho_window(g, 32, 32);
+        g.clear_color(0.0, 0.0, 0.2, 1.0);
+        g.clear(gl::COLOR_BUFFER_BIT);
+        g.bind_texture(gl::TEXTURE_2D, u32::MAX);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
+        g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 2, 2, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&texel.repeat(4)));
+        g.enable(gl::TEXTURE_2D);
+        ffvk_tests::window_quad(g, 4.0, 4.0, 28.0, 28.0);
+    }
+    init_env();
+    ffvk_tests::judge(
+        "texture_named_max",
+        32,
+        32,
+        ffvk_tests::Tolerance::DEFAULT,
+        &|g| scene(g, [220, 60, 20, 255]),
+        &|g| scene(g, [20, 220, 60, 255]),
+    );
+}

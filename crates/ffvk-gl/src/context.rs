@@ -97,13 +97,13 @@ impl<B: Backend> GlContext<B> {
     pub fn new(backend: B) -> Self {
         let (w, h) = backend.framebuffer_size();
         let (w, h) = (w as i32, h as i32);
-        let mut textures = Textures { next_id: 1, next_name: 1, ..Textures::default() };
-        for (name, target) in [(0, TexTarget::Tex2D), (DEFAULT_CUBE, TexTarget::Cube)] {
-            let mut t = TextureObject::new(textures.next_id);
-            textures.next_id += 1;
-            t.set_target(target);
-            textures.objects.insert(name, t);
-        }
+        // The default objects: backend ids 1 and 2.
+        let mut textures = Textures { next_id: 3, next_name: 1, ..Textures::default() };
+        let (mut tex2d, mut cube) = (TextureObject::new(1), TextureObject::new(2));
+        tex2d.set_target(TexTarget::Tex2D);
+        cube.set_target(TexTarget::Cube);
+        textures.objects.insert(0, tex2d);
+        textures.default_cube = Some(cube);
         Self {
             error: gl::NO_ERROR,
             transform: Transform::new(w, h),
@@ -228,7 +228,7 @@ impl<B: Backend> GlContext<B> {
         let u = &self.textures.units[unit];
         let name = match target {
             TexTarget::Tex2D => u.bound_2d,
-            TexTarget::Cube if u.bound_cube == 0 => DEFAULT_CUBE,
+            TexTarget::Cube if u.bound_cube == 0 => return self.textures.default_cube.as_ref(),
             TexTarget::Cube => u.bound_cube,
         };
         self.textures.objects.get(&name)

@@ -63,13 +63,14 @@ pub(crate) fn draw_pixels<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, fo
     if w < 0 || h < 0 {
         return ctx.set_error(gl::INVALID_VALUE);
     }
-    if let Err(e) = crate::texcalls::check_format_type(format, ty) {
-        return ctx.set_error(e);
-    }
     // Mesa finds no destination colour buffer in an incomplete framebuffer: INVALID_OPERATION
-    // (not INVALID_FRAMEBUFFER_OPERATION), checked before the raster position.
+    // (not INVALID_FRAMEBUFFER_OPERATION), checked before format and type and before the
+    // raster position.
     if ctx.fbo.bound != 0 && ctx.capture.is_none() && ctx.fbo_status() != gl::FRAMEBUFFER_COMPLETE {
         return ctx.set_error(gl::INVALID_OPERATION);
+    }
+    if let Err(e) = crate::texcalls::check_format_type(format, ty) {
+        return ctx.set_error(e);
     }
     if !ctx.raster_pos.valid || w == 0 || h == 0 {
         return;

@@ -8,7 +8,7 @@ use crate::cmd::{Cmd, Prim, Vertex};
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::matrix::{self, StackError};
-use crate::state::{DEFAULT_CUBE, UNITS};
+use crate::state::UNITS;
 use crate::{GLbitfield, GLenum, Gl};
 
 pub(crate) fn clamp01(v: f32) -> f32 {
@@ -917,7 +917,7 @@ impl<B: Backend> Gl for GlContext<B> {
         if self.in_begin() {
             return false;
         }
-        name != 0 && name != DEFAULT_CUBE && self.textures.objects.get(&name).is_some_and(|t| t.target.is_some())
+        name != 0 && self.textures.objects.get(&name).is_some_and(|t| t.target.is_some())
     }
 
     fn active_texture(&mut self, unit: GLenum) {

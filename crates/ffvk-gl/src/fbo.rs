@@ -276,6 +276,13 @@ fn bound_fbo<B: Backend>(ctx: &mut GlContext<B>, target: GLenum) -> Option<&mut 
     ctx.fbo.fbos.get_mut(&bound).and_then(|f| f.as_mut())
 }
 
+/// Every texture target Mesa knows as a textarget (the ones GL 2.1 lacks, e.g. arrays and
+/// multisample, are INVALID_OPERATION there, not INVALID_ENUM).
+fn known_textarget(t: GLenum) -> bool {
+    image_target(t).is_some()
+        || matches!(t, 0x0DE0 | 0x806F | 0x84F5 | 0x8513 | 0x8C18 | 0x8C1A | 0x9009 | 0x9100 | 0x9102)
+}
+
 /// glFramebufferTexture2D.
 pub(crate) fn framebuffer_texture_2d<B: Backend>(
     ctx: &mut GlContext<B>,
@@ -294,9 +301,16 @@ pub(crate) fn framebuffer_texture_2d<B: Backend>(
         return ctx.set_error(gl::INVALID_ENUM);
     }
     if texture != 0 {
-        let Some((kind, _)) = image_target(textarget) else { return ctx.set_error(gl::INVALID_OPERATION) };
-        match ctx.textures.objects.get(&texture).and_then(|t| t.target) {
-            Some(k) if k == kind => {}
+        // The texture must exist with a target, then textarget must be a texture target
+        // at all (INVALID_ENUM) before it must be one this texture has (INVALID_OPERATION).
+        let Some(has) = ctx.textures.objects.get(&texture).and_then(|t| t.target) else {
+            return ctx.set_error(gl::INVALID_OPERATION);
+        };
+        if !known_textarget(textarget) {
+            return ctx.set_error(gl::INVALID_ENUM);
+        }
+        match image_target(textarget) {
+            Some((kind, _)) if kind == has => {}
             _ => return ctx.set_error(gl::INVALID_OPERATION),
         }
         if level < 0 || level as usize >= crate::texture::MAX_LEVELS {

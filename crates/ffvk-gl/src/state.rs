@@ -356,8 +356,11 @@ impl Default for Current {
 /// Texture objects and unit bindings.
 #[derive(Clone, Debug, Default)]
 pub struct Textures {
-    /// Named objects (0 = the default objects, one per kind, stored under names 0 and u32::MAX).
+    /// Named objects; name 0 holds the default 2D object (GL's name 0 is never a program's).
     pub objects: HashMap<u32, TextureObject>,
+    /// The default cube-map object (bound as name 0): kept outside `objects` so that every
+    /// name a program may use, 2^32 - 1 included, stays free for it.
+    pub default_cube: Option<TextureObject>,
     /// Units.
     pub units: [TexUnit; UNITS],
     /// glActiveTexture index.
@@ -373,9 +376,6 @@ pub struct Textures {
     /// Proxy texture levels (PROXY_TEXTURE_2D, PROXY_TEXTURE_CUBE_MAP).
     pub proxy: crate::proxy::ProxyLevels,
 }
-
-/// Name under which the default cube-map object is stored (name 0 is the default 2D one).
-pub const DEFAULT_CUBE: u32 = u32::MAX;
 
 /// Immediate-mode state between glBegin and glEnd.
 #[derive(Clone, Debug, Default)]

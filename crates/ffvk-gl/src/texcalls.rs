@@ -5,7 +5,6 @@ use crate::cmd::Cmd;
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::pixels::{self, BaseFormat};
-use crate::state::DEFAULT_CUBE;
 use crate::texture::{image_target, Level, TexTarget, TextureObject, MAX_LEVELS, MAX_TEXTURE_SIZE};
 use crate::GLenum;
 
@@ -31,7 +30,7 @@ pub(crate) fn gen_textures<B: Backend>(ctx: &mut GlContext<B>, n: i32) -> Vec<u3
     while names.len() < n {
         let name = ctx.textures.next_name;
         ctx.textures.next_name = ctx.textures.next_name.wrapping_add(1).max(1);
-        if name == DEFAULT_CUBE || ctx.textures.objects.contains_key(&name) {
+        if ctx.textures.objects.contains_key(&name) {
             continue;
         }
         // Generated names are reserved but have no kind until first bound.
@@ -50,7 +49,7 @@ pub(crate) fn delete_textures<B: Backend>(ctx: &mut GlContext<B>, names: &[u32])
         return;
     }
     for &name in names {
-        if name == 0 || name == DEFAULT_CUBE {
+        if name == 0 {
             continue;
         }
         let Some(obj) = ctx.textures.objects.remove(&name) else { continue };
@@ -74,10 +73,6 @@ pub(crate) fn bind_texture<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, n
         return;
     }
     let Some(t) = TexTarget::from_gl(target) else { return ctx.set_error(gl::INVALID_ENUM) };
-    if name == DEFAULT_CUBE {
-        // Reserved internally; GL would accept it, but no program uses 2^32-1.
-        return ctx.set_error(gl::INVALID_VALUE);
-    }
     if name != 0 {
         let id = ctx.textures.next_id;
         let obj = ctx.textures.objects.entry(name).or_insert_with(|| TextureObject::new(id));
@@ -102,7 +97,7 @@ pub(crate) fn active_object<B: Backend>(ctx: &mut GlContext<B>, t: TexTarget) ->
     let u = &ctx.textures.units[ctx.textures.active];
     let name = match t {
         TexTarget::Tex2D => u.bound_2d,
-        TexTarget::Cube if u.bound_cube == 0 => DEFAULT_CUBE,
+        TexTarget::Cube if u.bound_cube == 0 => return ctx.textures.default_cube.as_mut(),
         TexTarget::Cube => u.bound_cube,
     };
     ctx.textures.objects.get_mut(&name)

@@ -11,10 +11,15 @@ use crate::texture::{image_target, Level, MAX_LEVELS};
 use crate::GLenum;
 
 /// Clips a source rect against the framebuffer; returns (dst offset delta, clipped rect).
+/// In i64: a corner near 2^31 plus the size must not overflow.
 fn clip(fb: (u32, u32), [x, y, w, h]: [i32; 4]) -> Option<((u32, u32), [i32; 4])> {
+    let [x, y, w, h] = [x, y, w, h].map(i64::from);
     let (x0, y0) = (x.max(0), y.max(0));
-    let (x1, y1) = ((x + w).min(fb.0 as i32), (y + h).min(fb.1 as i32));
-    (x1 > x0 && y1 > y0).then(|| (((x0 - x) as u32, (y0 - y) as u32), [x0, y0, x1 - x0, y1 - y0]))
+    let (x1, y1) = ((x + w).min(i64::from(fb.0)), (y + h).min(i64::from(fb.1)));
+    // Every value below is within [0, fb size] or a size below it, so the casts are exact.
+    (x1 > x0 && y1 > y0).then(|| {
+        (((x0 - x) as u32, (y0 - y) as u32), [x0 as i32, y0 as i32, (x1 - x0) as i32, (y1 - y0) as i32])
+    })
 }
 
 /// glCopyTexImage2D.
@@ -35,7 +40,14 @@ pub(crate) fn copy_tex_image_2d<B: Backend>(
     if image_target(target).is_none() {
         return ctx.set_error(gl::INVALID_ENUM);
     }
-    if level < 0 || level as usize >= MAX_LEVELS || !(0..=1).contains(&border) {
+    if level < 0 || level as usize >= MAX_LEVELS {
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
+    // Mesa's order: target, level, the read framebuffer's completeness, then the rest.
+    if !ctx.framebuffer_complete() {
+        return;
+    }
+    if !(0..=1).contains(&border) {
         return ctx.set_error(gl::INVALID_VALUE);
     }
     // GL 2.1: internalformat may not be 1, 2, 3 or 4 here.
@@ -50,9 +62,6 @@ pub(crate) fn copy_tex_image_2d<B: Backend>(
         Err(e) => return ctx.set_error(e),
     };
     let lvl = (w > 0 && h > 0).then_some(Level { width: w as u32, height: h as u32, base, internal: internal as i32 });
-    if !ctx.framebuffer_complete() {
-        return;
-    }
     let Some(id) = define_level(ctx, t, face, level as usize, lvl) else { return };
     ctx.sync_target();
     if let Some((delta, src)) = clip(ctx.target_size(), rect) {

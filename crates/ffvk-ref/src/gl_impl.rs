@@ -29,6 +29,14 @@ fn padded(params: &[f32]) -> [f32; 16] {
     out
 }
 
+/// Whether `glGen*(n)` must not be passed on to Mesa (n = 0): once name 2^32 - 1 is in use, Mesa looks for a block
+/// of zero free names by walking the whole 32-bit name space (77 s measured for
+/// glGenRenderbuffers(0) after glBindRenderbuffer(2^32 - 1)). GL defines n = 0 as
+/// generating nothing and recording no error, which is what returning at once does.
+fn gen_nothing(n: i32) -> bool {
+    n == 0
+}
+
 /// GL booleans.
 fn b(v: bool) -> u8 {
     u8::from(v)
@@ -361,6 +369,9 @@ impl Gl for RefGl {
             log::warn!("ffvk-ref: glGenTextures({n}) too large; skipped");
             return names;
         }
+        if gen_nothing(n) {
+            return names;
+        }
         names.resize(len, 0);
         let g = self.current();
         // SAFETY: context current; GL writes `n` names (none when n < 0, which it rejects)
@@ -508,6 +519,9 @@ impl Gl for RefGl {
     }
 
     fn gen_framebuffers(&mut self, n: i32) -> Vec<u32> {
+        if gen_nothing(n) {
+            return Vec::new();
+        }
         let mut v = vec![0u32; n.max(0) as usize];
         let g = self.current();
         // SAFETY: context current; `v` holds n names (GL writes nothing for n < 0 and errors).
@@ -544,6 +558,9 @@ impl Gl for RefGl {
         call!(self.IsFramebuffer(fb)) != 0
     }
     fn gen_renderbuffers(&mut self, n: i32) -> Vec<u32> {
+        if gen_nothing(n) {
+            return Vec::new();
+        }
         let mut v = vec![0u32; n.max(0) as usize];
         let g = self.current();
         // SAFETY: context current; `v` holds n names.
