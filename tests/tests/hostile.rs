@@ -540,7 +540,11 @@ fn hostile_fixed_sequences() {
             Op::CopyTexImage(gl::TEXTURE_CUBE_MAP_POSITIVE_X, -1, 5, 1, 8, 8),
         ],
         // glFramebufferTexture2D: an unknown textarget is INVALID_ENUM once the texture exists.
-        vec![Op::BindTexture(gl::TEXTURE_2D, 5), Op::AttachTexture(1, 0x1234, 5, 0), Op::AttachTexture(1, 0x1234, 9, 0)],
+        vec![
+            Op::BindTexture(gl::TEXTURE_2D, 5),
+            Op::AttachTexture(1, 0x1234, 5, 0),
+            Op::AttachTexture(1, 0x1234, 9, 0),
+        ],
         // Read rectangles whose corner plus size passes 2^31 (ffvk only: Mesa crashes).
         vec![
             Op::ReadPixels(i32::MAX, 0, 8, 1, gl::RGBA, gl::UNSIGNED_BYTE),

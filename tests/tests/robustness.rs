@@ -708,7 +708,17 @@ fn texture_names_span_the_whole_range() {
         }
         // The default cube map (name 0) is still there, distinct from the named ones.
         g.bind_texture(gl::TEXTURE_CUBE_MAP, 0);
-        g.tex_image_2d(gl::TEXTURE_CUBE_MAP_POSITIVE_X, 0, gl::RGBA as i32, 2, 2, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&texel));
+        g.tex_image_2d(
+            gl::TEXTURE_CUBE_MAP_POSITIVE_X,
+            0,
+            gl::RGBA as i32,
+            2,
+            2,
+            0,
+            gl::RGBA,
+            gl::UNSIGNED_BYTE,
+            Some(&texel),
+        );
         err(g, seen);
         seen.push(i64::from(g.get_tex_level_parameter_i(gl::TEXTURE_CUBE_MAP_POSITIVE_X, 0, gl::TEXTURE_WIDTH)));
         g.bind_texture(gl::TEXTURE_CUBE_MAP, u32::MAX);
@@ -731,7 +741,17 @@ fn texture_named_max_renders() {
         g.bind_texture(gl::TEXTURE_2D, u32::MAX);
         g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
         g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
-        g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 2, 2, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&texel.repeat(4)));
+        g.tex_image_2d(
+            gl::TEXTURE_2D,
+            0,
+            gl::RGBA as i32,
+            2,
+            2,
+            0,
+            gl::RGBA,
+            gl::UNSIGNED_BYTE,
+            Some(&texel.repeat(4)),
+        );
         g.enable(gl::TEXTURE_2D);
         ffvk_tests::window_quad(g, 4.0, 4.0, 28.0, 28.0);
     }

@@ -17,9 +17,8 @@ fn clip(fb: (u32, u32), [x, y, w, h]: [i32; 4]) -> Option<((u32, u32), [i32; 4])
     let (x0, y0) = (x.max(0), y.max(0));
     let (x1, y1) = ((x + w).min(i64::from(fb.0)), (y + h).min(i64::from(fb.1)));
     // Every value below is within [0, fb size] or a size below it, so the casts are exact.
-    (x1 > x0 && y1 > y0).then(|| {
-        (((x0 - x) as u32, (y0 - y) as u32), [x0 as i32, y0 as i32, (x1 - x0) as i32, (y1 - y0) as i32])
-    })
+    (x1 > x0 && y1 > y0)
+        .then(|| (((x0 - x) as u32, (y0 - y) as u32), [x0 as i32, y0 as i32, (x1 - x0) as i32, (y1 - y0) as i32]))
 }
 
 /// glCopyTexImage2D.
