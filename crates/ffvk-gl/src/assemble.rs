@@ -28,8 +28,8 @@ pub fn check_mode(mode: GLenum) -> Result<(), GLenum> {
     }
 }
 
-/// Decomposes `v` drawn with `mode` into `out` (`flat`: SHADE_MODEL is FLAT); returns the
-/// primitive class.
+/// Decomposes `v` drawn with `mode` into `out` (`flat`: SHADE_MODEL is FLAT, or a draw
+/// from a display list — quads then split along q1–q3); returns the primitive class.
 pub fn assemble(mode: GLenum, v: &[Vertex], flat: bool, out: &mut Vec<Vertex>) -> Prim {
     let n = v.len();
     out.reserve(output_len(mode, n));

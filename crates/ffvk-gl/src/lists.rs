@@ -2,8 +2,13 @@
 //! glCallList, glDeleteLists, glIsList.
 //!
 //! A list is a sequence of [`ListOp`]s: the geometry of every glBegin/glEnd or array draw
-//! (raw vertices with their captured attributes, assembled at call time so the shade model
-//! then applies) and the state calls: matrix ops, current colour / normal / texcoords,
+//! (raw vertices, assembled at call time so the shade model then applies) and the state
+//! calls. Each recorded vertex keeps only the attributes the list itself set before it
+//! (glColor/glNormal/glTexCoord compiled into the list, or an enabled array): the others
+//! are taken from the current state when the list executes, as GL replays the list's
+//! commands and nothing else (GL 2.1 §5.4). Attribute calls between glBegin and glEnd are
+//! replayed after the primitive, so the current values after the list are the last ones
+//! it set. The state calls are: matrix ops, current colour / normal / texcoords,
 //! material, lights, enables, bind texture, active texture, texture parameters, texture
 //! environment, texgen, glTexImage2D / glTexSubImage2D (client bytes and unpack state of
 //! compile time), glCopyTexImage2D / glCopyTexSubImage2D, viewport, scissor, depth range,
@@ -22,7 +27,7 @@ use glam::Mat4;
 use crate::cmd::Vertex;
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
-use crate::state::Current;
+use crate::state::{Current, UNITS};
 use crate::{GLbitfield, GLenum, Gl};
 
 /// GL_MAX_LIST_NESTING (Mesa: 64): deeper glCallList chains are ignored.
@@ -33,11 +38,54 @@ const MAX_NESTING: u32 = 64;
 /// the budget the call stops and says so once (GL has no error for it).
 pub const MAX_LIST_COMMANDS: u64 = 1 << 22;
 
+/// Which current attributes a recorded vertex got from the list itself: [`SET_COLOR`],
+/// [`SET_NORMAL`], and [`set_tex`] per unit.
+pub(crate) type AttrMask = u8;
+/// The colour was set by the list (glColor compiled into it, or a colour array).
+pub(crate) const SET_COLOR: AttrMask = 1;
+/// The normal was set by the list.
+pub(crate) const SET_NORMAL: AttrMask = 2;
+/// Every attribute.
+const SET_ALL: AttrMask = SET_COLOR | SET_NORMAL | (((1 << UNITS) - 1) << 2);
+
+/// The texture coordinates of `unit` were set by the list.
+pub(crate) const fn set_tex(unit: usize) -> AttrMask {
+    4 << unit
+}
+
+/// The attribute bit a current-attribute op sets.
+fn attr_bit(op: &ListOp) -> Option<AttrMask> {
+    match op {
+        ListOp::Color(_) => Some(SET_COLOR),
+        ListOp::Normal(_) => Some(SET_NORMAL),
+        ListOp::TexCoord(u, _) => Some(set_tex(*u)),
+        _ => None,
+    }
+}
+
+/// `v` with the attributes not in `set` taken from `cur`.
+fn fill(v: &Vertex, set: AttrMask, cur: &Current) -> Vertex {
+    let mut out = *v;
+    if set & SET_COLOR == 0 {
+        out.color = cur.color;
+    }
+    if set & SET_NORMAL == 0 {
+        out.normal = cur.normal;
+    }
+    for u in 0..UNITS {
+        if set & set_tex(u) == 0 {
+            out.tex[u] = cur.tex[u];
+        }
+    }
+    out
+}
+
 /// One recorded command.
 #[derive(Clone, Debug)]
 pub(crate) enum ListOp {
-    /// glBegin/glEnd or an array draw: the mode and the raw vertices.
-    Draw(GLenum, Vec<Vertex>),
+    /// glBegin/glEnd or an array draw: the mode, the raw vertices and, per vertex, the
+    /// attributes the list set (the others come from the current state at execution).
+    Draw(GLenum, Vec<Vertex>, Vec<AttrMask>),
     CallList(u32),
     Enable(GLenum, bool),
     MatrixMode(GLenum),
@@ -118,6 +166,20 @@ pub(crate) struct Compiling {
     list: List,
     /// Current attributes at glNewList, restored at glEndList in COMPILE mode.
     current: Current,
+    /// Vertices recorded so far.
+    vertices: u64,
+    /// Per attribute bit (colour, normal, texcoords per unit): the index of the first
+    /// recorded vertex the list's own attribute calls reach (u64::MAX: none yet).
+    first_set: [u64; 8],
+    /// Attribute calls made between glBegin and glEnd: recorded after the primitive.
+    pending: Vec<ListOp>,
+}
+
+impl Compiling {
+    /// The attributes vertex `index` (counted over the whole list) has from the list.
+    fn set_at(&self, index: u64) -> AttrMask {
+        (0..8).filter(|&b| self.first_set[b] <= index).fold(0, |m, b| m | 1 << b)
+    }
 }
 
 /// Display-list state of a context.
@@ -168,10 +230,37 @@ impl<B: Backend> GlContext<B> {
     /// The display-list hook of a recordable call: while compiling (and not replaying a
     /// list), appends `op()`; returns true when the call must not execute now (COMPILE).
     pub(crate) fn record(&mut self, op: impl FnOnce() -> ListOp) -> bool {
+        let in_begin = self.immediate.mode.is_some().then_some(self.immediate.vertices.len() as u64);
         let l = &mut self.lists;
         match &mut l.compiling {
             Some(c) if l.replaying == 0 => {
-                c.list.ops.push(op());
+                let op = op();
+                if let Some(bit) = attr_bit(&op) {
+                    let b = bit.trailing_zeros() as usize;
+                    c.first_set[b] = c.first_set[b].min(c.vertices + in_begin.unwrap_or(0));
+                }
+                match (attr_bit(&op), in_begin) {
+                    (Some(_), Some(_)) => c.pending.push(op),
+                    _ => c.list.ops.push(op),
+                }
+                c.mode == gl::COMPILE
+            }
+            _ => false,
+        }
+    }
+
+    /// [`Self::record`] for a draw of `verts`; `from_arrays`: the attributes enabled
+    /// arrays supplied (compiled into the list like the list's own attribute calls).
+    pub(crate) fn record_draw(&mut self, mode: GLenum, verts: &[Vertex], from_arrays: AttrMask) -> bool {
+        let l = &mut self.lists;
+        match &mut l.compiling {
+            Some(c) if l.replaying == 0 => {
+                let set: Vec<AttrMask> =
+                    (0..verts.len() as u64).map(|i| from_arrays | c.set_at(c.vertices + i)).collect();
+                c.vertices += verts.len() as u64;
+                c.list.ops.push(ListOp::Draw(mode, verts.to_vec(), set));
+                let pending = std::mem::take(&mut c.pending);
+                c.list.ops.extend(pending);
                 c.mode == gl::COMPILE
             }
             _ => false,
@@ -179,11 +268,21 @@ impl<B: Backend> GlContext<B> {
     }
 }
 
+/// Executes a recorded draw: attributes the list did not set come from the current state.
+fn replay_draw<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, verts: &[Vertex], set: &[AttrMask]) {
+    if set.iter().all(|&m| m == SET_ALL) {
+        return crate::vertex::draw_listed(ctx, mode, verts);
+    }
+    let cur = ctx.current;
+    let filled: Vec<Vertex> = verts.iter().zip(set).map(|(v, &m)| fill(v, m, &cur)).collect();
+    crate::vertex::draw_listed(ctx, mode, &filled)
+}
+
 /// Executes one recorded op through the facade (so validation and errors happen at call
 /// time, as GL specifies for list execution).
 fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
     match op {
-        ListOp::Draw(mode, verts) => crate::vertex::draw_vertices(ctx, *mode, verts),
+        ListOp::Draw(mode, verts, set) => replay_draw(ctx, *mode, verts, set),
         ListOp::CallList(l) => ctx.call_list(*l),
         ListOp::Enable(cap, on) => {
             if *on {
@@ -314,7 +413,15 @@ pub(crate) fn new_list<B: Backend>(ctx: &mut GlContext<B>, list: u32, mode: GLen
     if !matches!(mode, gl::COMPILE | gl::COMPILE_AND_EXECUTE) {
         return ctx.set_error(gl::INVALID_ENUM);
     }
-    ctx.lists.compiling = Some(Compiling { name: list, mode, list: List::default(), current: ctx.current });
+    ctx.lists.compiling = Some(Compiling {
+        name: list,
+        mode,
+        list: List::default(),
+        current: ctx.current,
+        vertices: 0,
+        first_set: [u64::MAX; 8],
+        pending: Vec::new(),
+    });
 }
 
 pub(crate) fn end_list<B: Backend>(ctx: &mut GlContext<B>) {
@@ -322,7 +429,10 @@ pub(crate) fn end_list<B: Backend>(ctx: &mut GlContext<B>) {
         return;
     }
     match ctx.lists.compiling.take() {
-        Some(c) => {
+        Some(mut c) => {
+            // Attribute calls of a glBegin that never reached glEnd are still the list's.
+            let pending = std::mem::take(&mut c.pending);
+            c.list.ops.extend(pending);
             if c.mode == gl::COMPILE {
                 ctx.current = c.current;
             }

@@ -7,6 +7,7 @@ use crate::assemble::assemble;
 use crate::cmd::Vertex;
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
+use crate::lists::{set_tex, AttrMask, SET_COLOR, SET_NORMAL};
 use crate::state::ClientArray;
 use crate::GLenum;
 
@@ -34,13 +35,29 @@ pub(crate) fn client_state<B: Backend>(ctx: &mut GlContext<B>, array: GLenum, on
     }
 }
 
-/// Assembles and records `verts` drawn with `mode`.
+/// Assembles and records `verts` drawn with `mode` (immediate mode: a list being compiled
+/// keeps the attributes it set itself).
 pub(crate) fn draw_vertices<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, verts: &[Vertex]) {
-    if ctx.record(|| crate::lists::ListOp::Draw(mode, verts.to_vec())) {
+    draw_vertices_from(ctx, mode, verts, 0)
+}
+
+/// [`draw_vertices`] where enabled arrays supplied the attributes in `from_arrays`.
+fn draw_vertices_from<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, verts: &[Vertex], from_arrays: AttrMask) {
+    if ctx.record_draw(mode, verts, from_arrays) {
         return;
     }
     let flat = ctx.raster.shade_model == gl::FLAT;
     ctx.emit_with(|out| assemble(mode, verts, flat, out));
+}
+
+/// A draw executed from a display list. Mesa compiles a listed GL_QUADS quad as the two
+/// triangles that share its provoking vertex (q1–q3 diagonal, measured on llvmpipe), in
+/// smooth shading too, where immediate mode splits along q0–q2.
+pub(crate) fn draw_listed<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, verts: &[Vertex]) {
+    if ctx.record_draw(mode, verts, 0) {
+        return;
+    }
+    ctx.emit_with(|out| assemble(mode, verts, true, out));
 }
 
 /// Draws the enabled arrays at `indices`. Arrays that are disabled take the current value;
@@ -52,6 +69,18 @@ pub(crate) fn draw_indexed<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, ind
         return;
     }
     let cur = ctx.current;
+    let mut from_arrays = 0;
+    if c.color.enabled {
+        from_arrays |= SET_COLOR;
+    }
+    if c.normal.enabled {
+        from_arrays |= SET_NORMAL;
+    }
+    for (u, t) in c.tex.iter().enumerate() {
+        if t.enabled {
+            from_arrays |= set_tex(u);
+        }
+    }
     // Reuse the context's scratch array: no allocation per draw in the steady state.
     let mut verts = std::mem::take(&mut ctx.scratch);
     verts.clear();
@@ -77,7 +106,7 @@ pub(crate) fn draw_indexed<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, ind
         }
         verts.push(v);
     }
-    draw_vertices(ctx, mode, &verts);
+    draw_vertices_from(ctx, mode, &verts, from_arrays);
     ctx.scratch = verts;
 }
 
