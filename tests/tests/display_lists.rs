@@ -200,6 +200,18 @@ fn current_values_after_lists_match_real_gl() {
         probe(g, &mut seen);
         g.call_list(l + 2);
         probe(g, &mut seen);
+        // A colour outside glBegin, then one inside for a single point (the fuzzer's case).
+        g.new_list(l, gl::COMPILE);
+        g.color4f(0.0, 0.0, 0.0, 0.0);
+        g.begin(gl::POINTS);
+        g.color4f(0.0, 0.0, 0.0, 0.2);
+        g.tex_coord2f(0.1, 0.2);
+        g.normal3f(0.3, 0.4, 1.0);
+        g.vertex2f(0.0, 0.0);
+        g.end();
+        g.end_list();
+        g.call_list(l);
+        probe(g, &mut seen);
         seen
     }
     init_env();

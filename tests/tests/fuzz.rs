@@ -550,11 +550,11 @@ fn makes_depth_only(r: &mut Run, attachment: u32, name_nonzero: bool, valid: boo
 /// fixed, such calls are not made while the bound FBO is incomplete (`known_gaps` shows it).
 const SKIP_INCOMPLETE_FBO_USE: bool = true;
 
-/// Open difference: after calling a GL_COMPILE list that sets glColor outside and then
-/// inside a glBegin/glEnd, llvmpipe's current colour is the outside one, ffvk's the inside
-/// one (which GL 2.1 §5.4, "executed as if issued directly", suggests; to be settled). List
-/// bodies therefore repeat the last vertex's attributes after each primitive as plain
-/// calls, where both agree (`known_gaps` shows the difference).
+/// Open difference (Mesa's): after calling a GL_COMPILE list that sets glColor outside and
+/// then inside a glBegin/glEnd, llvmpipe's glGetFloatv(CURRENT_COLOR) returns the inside
+/// colour (as GL 2.1 §5.4 says and ffvk does; display_lists.rs checks it) but its next draws
+/// use the outside one (measured). List bodies therefore repeat the last vertex's
+/// attributes after each primitive as plain calls, where both agree (`known_gaps`).
 const AVOID_LIST_CURRENT_GAP: bool = true;
 
 /// Open gap: ffvk calls a framebuffer object with a depth renderbuffer as its colour
@@ -940,20 +940,63 @@ fn regressions() {
     }
 }
 
-/// Differences the fuzzer found that are ffvk bugs still open (ffvk-gl is outside this
-/// change); the generator avoids them (`SKIP_INCOMPLETE_FBO_USE`, no glCallList(0), no
-/// depth-only FBO, list attributes repeated after primitives, no zero-size viewport). Run
-/// with `-- --ignored` to check a fix, then remove the avoidance and the ignore.
+/// Gaps the fuzzer found that are fixed, checked on every run with the generator's
+/// avoidance off.
 #[test]
-#[ignore = "open ffvk gaps found by the fuzzer: glCallList(0) and draws into an incomplete FBO record no error, a depth-only FBO is unsupported, the current colour after a list differs, points on pixel corners land one pixel off, a depth renderbuffer is accepted as colour, error-order differences in glFramebufferTexture2D and glReadPixels, 0x0 levels count as undefined, a nested glBegin draws differently, a zero viewport reaches Vulkan"]
+fn fixed_gaps() {
+    for (what, ops) in [
+        ("glCallList(0) records INVALID_VALUE", vec![Op::CallList(0)]),
+        (
+            "glBegin with an incomplete FBO bound records INVALID_FRAMEBUFFER_OPERATION",
+            vec![Op::BindFramebuffer(gl::FRAMEBUFFER, 2), Op::Begin(gl::POINTS), Op::End],
+        ),
+        (
+            "a depth renderbuffer as colour attachment makes the FBO incomplete",
+            vec![
+                Op::BindFramebuffer(gl::FRAMEBUFFER, 2),
+                Op::FramebufferRenderbuffer(gl::COLOR_ATTACHMENT0, 1),
+                Op::CheckFramebuffer,
+                Op::DrawArrays(gl::TRIANGLE_FAN, 0, 12),
+            ],
+        ),
+        (
+            "glFramebufferTexture2D(bad attachment, cube face of a 2D texture): INVALID_OPERATION first",
+            vec![
+                Op::BindFramebuffer(gl::FRAMEBUFFER, 1),
+                Op::FramebufferTexture(0x1234, gl::TEXTURE_CUBE_MAP_POSITIVE_X, FBO_TEX, 0),
+                Op::GetError,
+            ],
+        ),
+        (
+            "glFramebufferTexture2D(COLOR_ATTACHMENT0, bad target, a 2D texture): INVALID_ENUM",
+            vec![
+                Op::BindFramebuffer(gl::FRAMEBUFFER, 2),
+                Op::FramebufferTexture(gl::COLOR_ATTACHMENT0, 0x1234, FBO_TEX, 0),
+                Op::GetError,
+            ],
+        ),
+        (
+            "glViewport(0, 0, 0, 0) then a draw: no validation message",
+            vec![Op::Viewport(0, 0, 0, 0), Op::DrawArrays(gl::TRIANGLES, 0, 3)],
+        ),
+    ] {
+        if let Err(e) = check_unskipped(&ops) {
+            panic!("{what}: {e}");
+        }
+    }
+}
+
+/// Differences the fuzzer found that are still open; the generator avoids them
+/// (`SKIP_INCOMPLETE_FBO_USE`, no depth-only FBO, list attributes repeated after
+/// primitives). Run with `-- --ignored` to check a fix, then move the entry to
+/// [`fixed_gaps`] (re-checked 2026-12-20: glCallList(0), glBegin on an incomplete FBO, a
+/// depth renderbuffer as colour, glFramebufferTexture2D's error order and a zero
+/// viewport now match llvmpipe and moved there).
+#[test]
+#[ignore = "open gaps found by the fuzzer: a depth-only FBO is unsupported, draws after a list that set glColor outside and inside glBegin use the outside colour on llvmpipe (a Mesa inconsistency), points on pixel corners land one pixel off, glCallList inside an open glBegin, glReadPixels' error for an invalid format on an FBO, 0x0 levels count as undefined, a nested glBegin draws differently"]
 fn known_gaps() {
     let mut failures = Vec::new();
     for (what, ops) in [
-        ("glCallList(0): Mesa INVALID_VALUE", vec![Op::CallList(0)]),
-        (
-            "glBegin with an incomplete FBO bound: Mesa INVALID_FRAMEBUFFER_OPERATION",
-            vec![Op::BindFramebuffer(gl::FRAMEBUFFER, 2), Op::Begin(gl::POINTS), Op::End],
-        ),
         (
             "depth-only FBO: Mesa FRAMEBUFFER_COMPLETE, ffvk FRAMEBUFFER_UNSUPPORTED",
             vec![
@@ -986,31 +1029,6 @@ fn known_gaps() {
                     .map(|k| ([k as f32 / 8.0 - 0.5 - OFF, 0.25 - k as f32 / 16.0 - OFF], [1.0; 4], [0.0; 2]))
                     .collect(),
             )],
-        ),
-        (
-            "a depth renderbuffer as colour attachment: GL incomplete, ffvk complete and renders (validation errors)",
-            vec![
-                Op::BindFramebuffer(gl::FRAMEBUFFER, 2),
-                Op::FramebufferRenderbuffer(gl::COLOR_ATTACHMENT0, 1),
-                Op::CheckFramebuffer,
-                Op::DrawArrays(gl::TRIANGLE_FAN, 0, 12),
-            ],
-        ),
-        (
-            "glFramebufferTexture2D(bad attachment, cube face of a 2D texture): Mesa INVALID_OPERATION, ffvk INVALID_ENUM",
-            vec![
-                Op::BindFramebuffer(gl::FRAMEBUFFER, 1),
-                Op::FramebufferTexture(0x1234, gl::TEXTURE_CUBE_MAP_POSITIVE_X, FBO_TEX, 0),
-                Op::GetError,
-            ],
-        ),
-        (
-            "glFramebufferTexture2D(COLOR_ATTACHMENT0, bad target, a 2D texture): Mesa INVALID_ENUM, ffvk INVALID_OPERATION",
-            vec![
-                Op::BindFramebuffer(gl::FRAMEBUFFER, 2),
-                Op::FramebufferTexture(gl::COLOR_ATTACHMENT0, 0x1234, FBO_TEX, 0),
-                Op::GetError,
-            ],
         ),
         (
             "glCallList of a listed primitive inside an open glBegin: GL merges it into the open one",
@@ -1049,10 +1067,6 @@ fn known_gaps() {
                 Op::Vertex(0.0, 0.0),
                 Op::Prim(gl::POINTS, vec![([0.0, 0.63], [0.0; 4], [0.0; 2])]),
             ],
-        ),
-        (
-            "glViewport(0, 0, 0, 0) then a draw: VUID-VkViewport-width-01770",
-            vec![Op::Viewport(0, 0, 0, 0), Op::DrawArrays(gl::TRIANGLES, 0, 3)],
         ),
     ] {
         match std::panic::catch_unwind(|| check_unskipped(&ops)) {

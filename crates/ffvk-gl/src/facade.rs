@@ -640,6 +640,10 @@ impl<B: Backend> Gl for GlContext<B> {
         if let Err(e) = assemble::check_mode(mode) {
             return self.set_error(e);
         }
+        // Mesa checks the draw framebuffer at glBegin (the primitive is then not begun).
+        if !self.draw_framebuffer_ok() {
+            return;
+        }
         self.immediate.mode = Some(mode);
         self.immediate.vertices.clear();
     }
