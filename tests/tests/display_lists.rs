@@ -329,3 +329,69 @@ fn lists_with_clear_material_and_primitives() {
         clear_and_material(g, [0.1, 0.5, 0.9, 1.0])
     });
 }
+
+/// Commands GL 2.1 §5.4 (and ARB_framebuffer_object) executes immediately instead of
+/// compiling: pixel store, client state and array pointers, object creation and deletion,
+/// list management, queries, glReadPixels, glFinish/glFlush, framebuffer bindings. Inside
+/// a GL_COMPILE list they take effect at once; calling the list later repeats none of them.
+/// Compared value by value with llvmpipe.
+#[test]
+fn commands_that_are_not_compiled_execute_at_once() {
+    fn prog(g: &mut dyn Gl) -> Vec<i64> {
+        let mut seen = Vec::new();
+        let ints = |g: &mut dyn Gl, seen: &mut Vec<i64>| {
+            // Not FRAMEBUFFER_BINDING: RefGl's stand-in for framebuffer 0 is an object of its own.
+            for p in [gl::UNPACK_ALIGNMENT, gl::PACK_ALIGNMENT] {
+                seen.extend(g.get_integer_v(p).iter().map(|&v| i64::from(v)));
+            }
+            for cap in [gl::VERTEX_ARRAY, gl::COLOR_ARRAY, gl::DEPTH_TEST] {
+                seen.push(i64::from(g.is_enabled(cap)));
+            }
+            seen.push(i64::from(g.get_error()));
+        };
+        let fb = g.gen_framebuffers(1)[0];
+        let l = g.gen_lists(2);
+        g.new_list(l, gl::COMPILE);
+        g.pixel_store_i(gl::UNPACK_ALIGNMENT, 1);
+        g.pixel_store_i(gl::PACK_ALIGNMENT, 2);
+        g.vertex_pointer(2, 0, &[0.0; 8]);
+        g.enable_client_state(gl::VERTEX_ARRAY);
+        g.enable_client_state(gl::COLOR_ARRAY);
+        g.disable_client_state(gl::COLOR_ARRAY);
+        let tex = g.gen_textures(2);
+        seen.push(tex.len() as i64);
+        g.delete_textures(&tex[1..]);
+        seen.push(i64::from(g.is_texture(tex[1])));
+        let more = g.gen_lists(1);
+        seen.push(i64::from(more != 0));
+        seen.push(i64::from(g.is_list(more)));
+        g.delete_lists(more, 1);
+        seen.push(i64::from(g.is_list(more)));
+        seen.push(i64::from(g.is_list(l)));
+        seen.push(g.read_pixels(0, 0, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE).len() as i64);
+        g.bind_framebuffer(gl::FRAMEBUFFER, fb);
+        g.bind_framebuffer(gl::FRAMEBUFFER, 0);
+        g.finish();
+        g.flush();
+        // A compiled one, for contrast: not executed in COMPILE mode.
+        g.enable(gl::DEPTH_TEST);
+        ints(g, &mut seen);
+        g.end_list();
+        ints(g, &mut seen);
+        g.pixel_store_i(gl::UNPACK_ALIGNMENT, 8);
+        g.pixel_store_i(gl::PACK_ALIGNMENT, 8);
+        g.disable_client_state(gl::VERTEX_ARRAY);
+        g.call_list(l);
+        ints(g, &mut seen);
+        seen
+    }
+    init_env();
+    let theirs = {
+        let mut r = RefGl::new_with_driver(W, H, Driver::Llvmpipe).expect("real GL");
+        prog(&mut r)
+    };
+    let (mut ctx, log) = validated_context(W, H);
+    let ours = prog(&mut ctx);
+    teardown(ctx, &log);
+    assert_eq!(ours, theirs, "ffvk (left) and llvmpipe (right)");
+}
