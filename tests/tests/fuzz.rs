@@ -354,16 +354,14 @@ fn op() -> impl Strategy<Value = Op> {
         1 => (pick(FUNCS), -0.5f32..1.5).prop_map(|(f, r)| Op::AlphaFunc(f, r)),
         1 => pick(FUNCS).prop_map(Op::DepthFunc),
         1 => pick(&[gl::FLAT, gl::SMOOTH, 0x1234]).prop_map(Op::ShadeModel),
-        // No zero width or height: ffvk passes it to vkCmdSetViewport (VUID-VkViewport-width-01770;
-        // open, issue 19 item 6, see `known_gaps`); -1 is GL's INVALID_VALUE.
-        2 => (-8i32..24, -8i32..24, pick_i(&[-1, 1, 3, 16, 32, 47]), pick_i(&[-1, 2, 5, 16, 32, 40]))
+        // Zero sizes included (once VUID-VkViewport-width-01770, see `fixed_gaps`); -1 is
+        // GL's INVALID_VALUE.
+        2 => (-8i32..24, -8i32..24, pick_i(&[-1, 0, 1, 3, 16, 32, 47]), pick_i(&[-1, 0, 2, 5, 16, 32, 40]))
             .prop_map(|(x, y, w, h)| Op::Viewport(x, y, w, h)),
         1 => (-8i32..24, -8i32..24, -1i32..40, -1i32..40).prop_map(|(x, y, w, h)| Op::Scissor(x, y, w, h)),
         2 => (0u32..4, pick(&[gl::COMPILE, gl::COMPILE_AND_EXECUTE, 0x1234]), proptest::collection::vec(list_op(), 0..6))
             .prop_map(|(n, m, body)| Op::List(n, m, body)),
-        // Not list 0: Mesa records INVALID_VALUE for glCallList(0), ffvk nothing (open gap,
-        // see `known_gaps`).
-        2 => (1u32..5).prop_map(Op::CallList),
+        2 => (0u32..5).prop_map(Op::CallList),
         1 => (0u32..4, -1i32..3).prop_map(|(n, r)| Op::DeleteLists(n, r)),
         2 => (pick(&[gl::FRAMEBUFFER, 0x1234]), 0u32..3).prop_map(|(t, n)| Op::BindFramebuffer(t, n)),
         1 => (pick(&[gl::COLOR_ATTACHMENT0, gl::DEPTH_ATTACHMENT, 0x1234]), pick(&[gl::TEXTURE_2D, gl::TEXTURE_CUBE_MAP_POSITIVE_X, 0x1234]), pick(&[0, FBO_TEX]), -1i32..2)
@@ -544,11 +542,10 @@ fn makes_depth_only(r: &mut Run, attachment: u32, name_nonzero: bool, valid: boo
     false
 }
 
-/// Open gap (review #20, tests/tests/lifetimes.rs): ffvk records no
-/// INVALID_FRAMEBUFFER_OPERATION for drawing, clearing, copying or reading while an
-/// incomplete framebuffer object is bound (real GL does, at glBegin already). Until that is
-/// fixed, such calls are not made while the bound FBO is incomplete (`known_gaps` shows it).
-const SKIP_INCOMPLETE_FBO_USE: bool = true;
+/// Once an open gap (review #20): ffvk recorded no INVALID_FRAMEBUFFER_OPERATION for
+/// drawing, clearing, copying or reading while an incomplete framebuffer object is bound.
+/// Fixed (`fixed_gaps`), so such calls are made; set to true to leave them out again.
+const SKIP_INCOMPLETE_FBO_USE: bool = false;
 
 /// Open difference (Mesa's): after calling a GL_COMPILE list that sets glColor outside and
 /// then inside a glBegin/glEnd, llvmpipe's glGetFloatv(CURRENT_COLOR) returns the inside
@@ -557,11 +554,10 @@ const SKIP_INCOMPLETE_FBO_USE: bool = true;
 /// attributes after each primitive as plain calls, where both agree (`known_gaps`).
 const AVOID_LIST_CURRENT_GAP: bool = true;
 
-/// Open gap: ffvk calls a framebuffer object with a depth renderbuffer as its colour
-/// attachment complete (GL: FRAMEBUFFER_INCOMPLETE_ATTACHMENT) and then renders into the
-/// depth image as colour: three validation errors (VUID-VkRenderingInfo-
-/// colorAttachmentCount-06087 and others). Attachments of the wrong kind of format are
-/// therefore not made (`known_gaps` shows it).
+/// Attachments left out: textures at the depth attachment (ffvk has no depth textures as
+/// attachments yet and says so) and the colour renderbuffer at the depth attachment. (A
+/// depth renderbuffer as colour once rendered with validation errors; fixed, made now and
+/// checked in `fixed_gaps`.)
 fn wrong_format(wrong: bool) -> bool {
     wrong && !SKIP_OFF.with(|s| s.get())
 }
@@ -722,20 +718,14 @@ fn apply(g: &mut dyn Gl, op: &Op, r: &mut Run) {
         // "framebuffer 0" there changes its window instead of GL's INVALID_OPERATION.
         Op::FramebufferTexture(a, t, n, l) if r.bound != 0 => {
             let valid = t == gl::TEXTURE_2D && l == 0;
-            // Open error-order gap: a bad attachment together with a texture target that
-            // does not match the texture is INVALID_OPERATION on Mesa, INVALID_ENUM on ffvk.
-            // Likewise a bad texture target alone: Mesa INVALID_ENUM, ffvk INVALID_OPERATION.
-            let two_errors = (a == 0x1234 && n != 0 && !valid) || (t == 0x1234 && n != 0);
-            if !wrong_format((a == gl::DEPTH_ATTACHMENT && n != 0) || two_errors)
-                && !makes_depth_only(r, a, n != 0, valid)
-            {
+            if !wrong_format(a == gl::DEPTH_ATTACHMENT && n != 0) && !makes_depth_only(r, a, n != 0, valid) {
                 g.framebuffer_texture_2d(gl::FRAMEBUFFER, a, t, n, l)
             }
         }
         Op::FramebufferRenderbuffer(a, n) if r.bound != 0 => {
             // Only renderbuffer 2 (RGBA8) is a colour image; renderbuffer 1 is depth.
             let valid = if a == gl::COLOR_ATTACHMENT0 { n == 2 } else { true };
-            let wrong = (a == gl::COLOR_ATTACHMENT0 && n == 1) || (a == gl::DEPTH_ATTACHMENT && n == 2);
+            let wrong = a == gl::DEPTH_ATTACHMENT && n == 2;
             if !wrong_format(wrong) && !makes_depth_only(r, a, n != 0, valid) {
                 g.framebuffer_renderbuffer(gl::FRAMEBUFFER, a, gl::RENDERBUFFER, r.rb(n))
             }
@@ -932,6 +922,8 @@ fn regressions() {
     let cases: Vec<(Vec<Op>, bool)> = vec![
         // TexEnv(TEXTURE_ENV, COMBINE_RGB, 1): INVALID_ENUM on GL (1 is not a combine mode).
         (vec![Op::TexEnv(gl::TEXTURE_ENV, gl::COMBINE_RGB, 1)], false),
+        // glBegin(GL_PATCHES) on an incomplete FBO: INVALID_FRAMEBUFFER_OPERATION first (Mesa).
+        (vec![Op::BindFramebuffer(gl::FRAMEBUFFER, 2), Op::Begin(0xE)], false),
     ];
     for (ops, each) in cases {
         if let Err(e) = check(&ops, each) {

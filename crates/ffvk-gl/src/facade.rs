@@ -637,12 +637,17 @@ impl<B: Backend> Gl for GlContext<B> {
         if self.in_begin() {
             return;
         }
-        if let Err(e) = assemble::check_mode(mode) {
-            return self.set_error(e);
+        // Mesa's order: an unknown mode, the draw framebuffer (checked at glBegin; the
+        // primitive is then not begun), then GL_PATCHES' INVALID_OPERATION.
+        let valid = assemble::check_mode(mode);
+        if valid == Err(gl::INVALID_ENUM) {
+            return self.set_error(gl::INVALID_ENUM);
         }
-        // Mesa checks the draw framebuffer at glBegin (the primitive is then not begun).
         if !self.draw_framebuffer_ok() {
             return;
+        }
+        if let Err(e) = valid {
+            return self.set_error(e);
         }
         self.immediate.mode = Some(mode);
         self.immediate.vertices.clear();
