@@ -158,6 +158,8 @@ pub enum PresentPreference {
     Vsync,
     /// IMMEDIATE, else MAILBOX, else FIFO.
     Immediate,
+    /// MAILBOX (no tearing, the newest frame wins), else FIFO.
+    Mailbox,
 }
 
 /// What a present did.
@@ -364,6 +366,7 @@ impl Swapchain {
             PresentPreference::Immediate => {
                 &[vk::PresentModeKHR::IMMEDIATE, vk::PresentModeKHR::MAILBOX, vk::PresentModeKHR::FIFO]
             }
+            PresentPreference::Mailbox => &[vk::PresentModeKHR::MAILBOX, vk::PresentModeKHR::FIFO],
         };
         // FIFO is always supported (the spec requires it).
         let mode = wanted.iter().copied().find(|m| modes.contains(m)).unwrap_or(vk::PresentModeKHR::FIFO);

@@ -21,16 +21,24 @@
 #![warn(missing_docs)]
 
 pub mod files;
+pub mod window;
 
-use std::sync::Arc;
+use std::sync::{Arc, Once};
 
 pub use ffvk_gl::consts as gl;
+/// GL calls with Rust enums instead of raw `GLenum`s (`ffvk_gl::typed`), so a port needs
+/// no second dependency on `ffvk-gl`.
+pub use ffvk_gl::typed;
 pub use ffvk_gl::{Gl, GlContext};
 pub use ffvk_render::{Renderer, Stats};
 pub use ffvk_vk::{DeviceChoice, Message, MessageLog, Severity};
+pub use window::{PresentMode, WindowContext};
 
-/// Errors creating a context.
-#[derive(Debug, thiserror::Error)]
+/// Errors creating, resizing or presenting a context.
+///
+/// `Debug` shows the message too (with its install hint), so `fn main() -> Result<(), Box<dyn
+/// std::error::Error>>` and `?` print why, not just a variant name.
+#[derive(thiserror::Error)]
 pub enum Error {
     /// Vulkan set-up failed (no driver, no validation layer, ...).
     #[error(transparent)]
@@ -38,6 +46,15 @@ pub enum Error {
     /// Renderer set-up failed (shader compiler, ...).
     #[error(transparent)]
     Render(#[from] ffvk_render::RenderError),
+}
+
+impl std::fmt::Debug for Error {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Error::Vulkan(e) => write!(f, "Vulkan({e:?}): {e}"),
+            Error::Render(e) => write!(f, "Render({e:?}): {e}"),
+        }
+    }
 }
 
 /// A GL context rendering with Vulkan.
@@ -53,27 +70,68 @@ pub struct Options {
     /// Run under VK_LAYER_KHRONOS_validation with synchronization validation. Default:
     /// on in debug builds or with `FFVK_VALIDATION=1`, off with `FFVK_VALIDATION=0`.
     pub validation: bool,
+    /// Fail ([`ffvk_vk::VkError::NoValidationLayer`]) rather than run unvalidated when
+    /// `validation` is on and the layer is not installed. Default: only with
+    /// `FFVK_VALIDATION=1`; otherwise a debug build warns once (through `log`, or on stderr
+    /// when no logger is installed) and runs without the layer. Tests set it.
+    pub require_validation: bool,
     /// Which device (default: `FFVK_DEVICE`, else lavapipe).
     pub device: DeviceChoice,
+    /// How a [`WindowContext`] presents (default FIFO, i.e. vsync); unused headless.
+    pub present_mode: PresentMode,
 }
 
 impl Options {
     /// Defaults for a framebuffer of `width`×`height`.
     pub fn new(width: u32, height: u32) -> Self {
-        let validation = match std::env::var("FFVK_VALIDATION").ok().as_deref() {
-            Some("0") => false,
-            Some(_) => true,
-            None => cfg!(debug_assertions),
+        let (validation, require_validation) = match std::env::var("FFVK_VALIDATION").ok().as_deref() {
+            Some("0") => (false, false),
+            Some(_) => (true, true),
+            None => (cfg!(debug_assertions), false),
         };
-        Self { width, height, validation, device: DeviceChoice::from_env() }
+        Self {
+            width,
+            height,
+            validation,
+            require_validation,
+            device: DeviceChoice::from_env(),
+            present_mode: PresentMode::default(),
+        }
+    }
+
+    /// Defaults with validation on and mandatory (what tests use).
+    pub fn validated(width: u32, height: u32) -> Self {
+        Self { validation: true, require_validation: true, ..Self::new(width, height) }
     }
 }
 
-/// Creates a context with its own instance and device.
+/// Creates the instance `opts` asks for, with `extensions`; without the validation layer
+/// and `require_validation` off, warns once and goes on without it.
+pub(crate) fn instance(opts: &Options, extensions: Vec<std::ffi::CString>) -> Result<Arc<ffvk_vk::Instance>, Error> {
+    let make =
+        |validation| ffvk_vk::Instance::new(&ffvk_vk::InstanceOptions { validation, extensions: extensions.clone() });
+    match make(opts.validation) {
+        Err(ffvk_vk::VkError::NoValidationLayer) if opts.validation && !opts.require_validation => {
+            static WARNED: Once = Once::new();
+            WARNED.call_once(|| {
+                let text = "ffvk: warning: VK_LAYER_KHRONOS_validation is not installed (Debian package \
+                            vulkan-validationlayers); running without validation (FFVK_VALIDATION=1 makes \
+                            it mandatory, FFVK_VALIDATION=0 turns it off)";
+                if log::max_level() == log::LevelFilter::Off {
+                    eprintln!("{text}");
+                } else {
+                    log::warn!("{text}");
+                }
+            });
+            Ok(Arc::new(make(false)?))
+        }
+        r => Ok(Arc::new(r?)),
+    }
+}
+
+/// Creates a headless context with its own instance and device.
 pub fn create(opts: &Options) -> Result<Context, Error> {
-    let instance =
-        ffvk_vk::Instance::new(&ffvk_vk::InstanceOptions { validation: opts.validation, extensions: vec![] })?;
-    let device = ffvk_vk::Device::new(Arc::new(instance), &opts.device)?;
+    let device = ffvk_vk::Device::new(instance(opts, vec![])?, &opts.device)?;
     let renderer = Renderer::new(&device, opts.width.max(1), opts.height.max(1))?;
     Ok(GlContext::new(renderer))
 }
