@@ -100,6 +100,7 @@ pub fn validated_context(w: u32, h: u32) -> (ffvk::Context, ffvk::MessageLog) {
     init_env();
     let mut opts = ffvk::Options::new(w, h);
     opts.validation = true;
+    opts.require_validation = true;
     let ctx = ffvk::create(&opts).unwrap_or_else(|e| panic!("ffvk context: {e}"));
     let log = ctx.messages();
     (ctx, log)

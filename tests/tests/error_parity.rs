@@ -1025,7 +1025,7 @@ fn trace(g: &mut dyn Gl, prog: &dyn Fn(&mut dyn Gl)) -> Vec<Ev> {
 }
 
 fn ffvk_trace(prog: &dyn Fn(&mut dyn Gl)) -> Result<Vec<Ev>, String> {
-    let opts = ffvk::Options { validation: true, ..ffvk::Options::new(W, H) };
+    let opts = ffvk::Options::validated(W, H);
     let mut ctx = ffvk::create(&opts).map_err(|e| format!("ffvk context: {e}"))?;
     let log = ctx.messages();
     let t = trace(&mut ctx, prog);

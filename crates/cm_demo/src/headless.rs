@@ -71,6 +71,8 @@ pub fn want_validation(args: &Args) -> bool {
 pub fn create_ffvk(args: &Args, width: u32, height: u32) -> Result<ffvk::Context, DemoError> {
     let mut opts = ffvk::Options::new(width, height);
     opts.validation = want_validation(args);
+    // Our own fallback below (with cm_demo's warning); a flag makes the layer mandatory.
+    opts.require_validation = opts.validation;
     match ffvk::create(&opts) {
         Err(ffvk::Error::Vulkan(ffvk_vk::VkError::NoValidationLayer)) if args.validation_override().is_none() => {
             eprintln!("cm_demo: warning: VK_LAYER_KHRONOS_validation not found, running without validation");

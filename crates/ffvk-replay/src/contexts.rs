@@ -177,6 +177,7 @@ impl Contexts {
             let mut opts = ffvk::Options::new(self.size.0, self.size.1);
             if let Some(v) = self.validation {
                 opts.validation = v;
+                opts.require_validation = v;
             }
             if opts.validation && self.validated.is_none() {
                 // Messages are recorded for the report and also printed the

@@ -9,8 +9,7 @@ const HEADER: usize = 32;
 
 /// Draws one triangle in a fresh validated context; returns the cache bytes it loaded.
 fn draw_once() -> u64 {
-    let mut opts = ffvk::Options::new(32, 32);
-    opts.validation = true;
+    let opts = ffvk::Options::validated(32, 32);
     let mut ctx = ffvk::create(&opts).expect("ffvk");
     let log = ffvk::ContextExt::messages(&ctx);
     let loaded = ctx.backend().pipeline_cache_loaded_bytes();
