@@ -32,6 +32,8 @@ pub use ffvk_gl::typed;
 pub use ffvk_gl::{Gl, GlContext};
 pub use ffvk_render::{Renderer, Stats};
 pub use ffvk_vk::{DeviceChoice, Message, MessageLog, Severity};
+/// The `image` crate [`snapshot`] returns images of (save them with `img.save("a.png")`).
+pub use image;
 pub use window::{PresentMode, WindowContext};
 
 /// Errors creating, resizing or presenting a context.
