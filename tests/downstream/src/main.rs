@@ -17,8 +17,9 @@ const H: u32 = 96;
 
 /// A smooth-shaded triangle over a mip-mapped checkerboard quad.
 fn draw(g: &mut dyn Gl) {
-    let checker: Vec<u8> =
-        (0..16 * 16).flat_map(|i| if (i % 16 / 4 + i / 64) % 2 == 0 { [255, 255, 255, 255] } else { [40, 40, 160, 255] }).collect();
+    let checker: Vec<u8> = (0..16 * 16)
+        .flat_map(|i| if (i % 16 / 4 + i / 64) % 2 == 0 { [255, 255, 255, 255] } else { [40, 40, 160, 255] })
+        .collect();
     let tex = g.gen_textures(1)[0];
     g.bind_texture(gl::TEXTURE_2D, tex);
     g.glu_build_2d_mipmaps(gl::TEXTURE_2D, gl::RGBA as i32, 16, 16, gl::RGBA, gl::UNSIGNED_BYTE, &checker);
