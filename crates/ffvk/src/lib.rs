@@ -14,6 +14,9 @@
 //! let png = ffvk::snapshot(&mut ctx, 256, 256).expect("readback");
 //! ```
 //!
+//! Headless is the default; [`WindowContext`] shows frames in a window (`swap_buffers`),
+//! see [`window`] and `examples/glut_port.rs`.
+//!
 //! Coordinates follow GL: window origin bottom-left, clip z in [−1, 1], counter-clockwise
 //! front faces. Internally GL window row *y* is Vulkan framebuffer row *y* (no Y flip),
 //! which makes Vulkan see mirrored winding (front face CLOCKWISE) and keeps CopyTexImage,
