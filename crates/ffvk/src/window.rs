@@ -60,9 +60,9 @@ pub struct WindowContext {
     chain: Swapchain,
     ctx: Context,
     /// The size the window was last said to have.
-    size: (u32, u32),
+    window_size: (u32, u32),
     /// The framebuffer's size.
-    fb: (u32, u32),
+    size: (u32, u32),
     /// The swapchain no longer matches the surface (a present said so).
     stale: bool,
 }
@@ -84,7 +84,7 @@ impl WindowContext {
         let (w, h) = fb_size(chain.extent(), size);
         let renderer = Renderer::new(&device, w, h)?;
         log::info!("ffvk: window {w}x{h}, present mode {:?}, {} images", chain.present_mode(), chain.image_count());
-        Ok(Self { chain, ctx: GlContext::new(renderer), size: (w, h), fb: (w, h), stale: false })
+        Ok(Self { chain, ctx: GlContext::new(renderer), window_size: (w, h), size: (w, h), stale: false })
     }
 
     /// Shows the frame drawn so far (like `glXSwapBuffers`/`glutSwapBuffers`): submits it and
@@ -93,7 +93,7 @@ impl WindowContext {
     /// rebuilt for the last size given to [`resize`](Self::resize).
     pub fn swap_buffers(&mut self) -> Result<(), Error> {
         if self.stale {
-            self.chain.recreate(self.size)?;
+            self.chain.recreate(self.window_size)?;
             self.stale = false;
         }
         self.ctx.flush_commands();
@@ -109,20 +109,20 @@ impl WindowContext {
     /// viewport as a GL reshape callback does). A 0×0 size (minimised) keeps the
     /// framebuffer and skips presents until the next resize.
     pub fn resize(&mut self, width: u32, height: u32) -> Result<(), Error> {
-        self.size = (width, height);
-        self.chain.recreate(self.size)?;
+        self.window_size = (width, height);
+        self.chain.recreate(self.window_size)?;
         self.stale = false;
         if self.chain.extent().0 > 0 && self.chain.extent().1 > 0 {
-            let (w, h) = fb_size(self.chain.extent(), self.size);
+            let (w, h) = fb_size(self.chain.extent(), self.window_size);
             self.ctx.backend_mut().resize_framebuffer(w, h)?;
-            self.fb = (w, h);
+            self.size = (w, h);
         }
         Ok(())
     }
 
     /// The framebuffer's size in pixels.
     pub fn size(&self) -> (u32, u32) {
-        self.fb
+        self.size
     }
 
     /// The Vulkan present mode in use (after fallbacks).
