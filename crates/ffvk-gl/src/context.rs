@@ -3,6 +3,7 @@
 //! Error model (GL 2.1 §2.5): a failing call records its error and has no other effect;
 //! the first error is kept until glGetError reads it.
 
+use std::panic::Location;
 use std::sync::Arc;
 
 use glam::{Mat4, Vec4};
@@ -13,8 +14,8 @@ use crate::state::*;
 use crate::texture::{TexTarget, TextureObject};
 use crate::GLenum;
 
-/// Largest point size handed to the shader (llvmpipe's ALIASED_POINT_SIZE_RANGE max).
-const MAX_POINT_SIZE: f32 = 255.0;
+/// Largest point size handed to the shader (GL_ALIASED_POINT_SIZE_RANGE's max).
+const MAX_POINT_SIZE: f32 = crate::query::POINT_SIZE_MAX;
 
 /// What a backend can fail with; mapped to GL_OUT_OF_MEMORY where GL would report it.
 #[derive(Debug, thiserror::Error)]
@@ -90,6 +91,8 @@ pub struct GlContext<B: Backend> {
     pub(crate) dp_direct: bool,
     /// Scratch vertices for array draws (kept to avoid per-draw allocation).
     pub(crate) scratch: Vec<Vertex>,
+    /// Where debug messages go.
+    pub(crate) messages: crate::debug::Messages,
 }
 
 impl<B: Backend> GlContext<B> {
@@ -125,7 +128,16 @@ impl<B: Backend> GlContext<B> {
             capture: None,
             dp_direct: false,
             scratch: Vec::new(),
+            messages: crate::debug::Messages::default(),
         }
+    }
+
+    /// Installs a debug-message callback (KHR_debug's glDebugMessageCallback): it receives
+    /// every GL error this context records and every call ffvk accepts without doing what
+    /// GL does, as text naming the call. `None` restores the default (the `log` crate when
+    /// a logger is installed, else the first message of each kind on stderr).
+    pub fn set_debug_callback(&mut self, callback: Option<crate::debug::DebugCallback>) {
+        self.messages.callback = callback;
     }
 
     /// The backend (e.g. to reach the renderer's statistics).
@@ -145,35 +157,78 @@ impl<B: Backend> GlContext<B> {
 
     /// Whether the bound framebuffer can be rendered into or read from; records
     /// INVALID_FRAMEBUFFER_OPERATION when it cannot (GL 3.0 §4.4.4).
+    #[track_caller]
     pub(crate) fn framebuffer_complete(&mut self) -> bool {
         if self.fbo.bound == 0 || self.capture.is_some() || self.fbo_status() == gl::FRAMEBUFFER_COMPLETE {
             return true;
         }
-        self.set_error(gl::INVALID_FRAMEBUFFER_OPERATION);
+        let status = crate::debug::enum_label(self.fbo_status());
+        let fbo = self.fbo.bound;
+        self.set_error_why(
+            gl::INVALID_FRAMEBUFFER_OPERATION,
+            format_args!("framebuffer {fbo} is incomplete: {status}"),
+        );
         false
     }
 
     /// The framebuffer check of an array draw: as [`Self::framebuffer_complete`], but not
     /// while a list is compiled (Mesa reports nothing for an empty draw then).
+    #[track_caller]
     pub(crate) fn draw_framebuffer_ok(&mut self) -> bool {
         self.lists.compiling.is_some() || self.framebuffer_complete()
     }
 
-    /// Records `e` unless an error is already pending.
+    /// Records `e` unless an error is already pending, and reports it as a debug message
+    /// that names the GL call of the caller's source line.
+    #[track_caller]
     pub(crate) fn set_error(&mut self, e: GLenum) {
+        self.record_error(e, Location::caller(), None);
+    }
+
+    /// [`Self::set_error`] with the reason: the offending argument, sizes given and needed.
+    #[track_caller]
+    pub(crate) fn set_error_why(&mut self, e: GLenum, why: std::fmt::Arguments<'_>) {
+        self.record_error(e, Location::caller(), Some(why));
+    }
+
+    fn record_error(&mut self, e: GLenum, loc: &'static Location<'static>, why: Option<std::fmt::Arguments<'_>>) {
         if self.error == gl::NO_ERROR {
             self.error = e;
+        }
+        // Every error is reported (KHR_debug), the sticky first one and later ones alike.
+        if self.messages.wanted(loc) {
+            let m = crate::debug::error_message(e, loc, why);
+            self.messages.deliver(&m, loc);
+        }
+    }
+
+    /// Reports a call that ffvk accepts without doing what GL does (not implemented, draw
+    /// skipped): no GL error, but the picture may differ from real GL's.
+    #[track_caller]
+    pub(crate) fn report(&mut self, what: std::fmt::Arguments<'_>) {
+        self.report_kind(crate::debug::DebugType::UndefinedBehavior, what);
+    }
+
+    /// [`Self::report`] with another message type.
+    #[track_caller]
+    pub(crate) fn report_kind(&mut self, kind: crate::debug::DebugType, what: std::fmt::Arguments<'_>) {
+        let loc = Location::caller();
+        if self.messages.wanted(loc) {
+            let m = crate::debug::report_message(kind, loc, what);
+            self.messages.deliver(&m, loc);
         }
     }
 
     /// Records INVALID_OPERATION and returns true inside glBegin/glEnd.
+    #[track_caller]
     pub(crate) fn in_begin(&mut self) -> bool {
-        if self.immediate.mode.is_some() {
-            self.set_error(gl::INVALID_OPERATION);
-            true
-        } else {
-            false
-        }
+        let Some(mode) = self.immediate.mode else { return false };
+        let mode = crate::debug::mode_label(mode);
+        self.set_error_why(
+            gl::INVALID_OPERATION,
+            format_args!("not allowed between glBegin({mode}) and glEnd (only vertex attributes, glMaterial, glCallList and glEvalCoord are)"),
+        );
+        true
     }
 
     /// Any state that draws capture changed.
@@ -184,16 +239,12 @@ impl<B: Backend> GlContext<B> {
         }
     }
 
+    #[track_caller]
     pub(crate) fn backend_result(&mut self, r: Result<(), BackendError>) {
         if let Err(e) = r {
-            match e {
-                BackendError::OutOfMemory(_) => self.set_error(gl::OUT_OF_MEMORY),
-                BackendError::DeviceLost => {
-                    self.lost = true;
-                    self.set_error(gl::OUT_OF_MEMORY)
-                }
-                BackendError::Other(_) => self.set_error(gl::OUT_OF_MEMORY),
-            }
+            self.lost |= matches!(e, BackendError::DeviceLost);
+            // Every backend failure is GL_OUT_OF_MEMORY to the program; the text says which.
+            self.set_error_why(gl::OUT_OF_MEMORY, format_args!("the Vulkan backend failed: {e}"));
             log::error!("ffvk: {e}");
             self.last_backend_error = Some(e.to_string());
         }
@@ -342,6 +393,7 @@ impl<B: Backend> GlContext<B> {
 
     /// Appends a draw whose vertices `fill` writes straight into the frame's vertex array
     /// (no intermediate buffer: steady-state frames reuse the list's capacity).
+    #[track_caller]
     pub(crate) fn emit_with(&mut self, fill: impl FnOnce(&mut Vec<Vertex>) -> Prim) {
         if self.lost || !self.framebuffer_complete() {
             return;

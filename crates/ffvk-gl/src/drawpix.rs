@@ -64,7 +64,7 @@ pub(crate) fn draw_pixels<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, fo
         return ctx.set_error(gl::INVALID_VALUE);
     }
     if let Err(e) = crate::texcalls::check_format_type(format, ty) {
-        return ctx.set_error(e);
+        return ctx.set_error_why(e, format_args!("{}", crate::texcalls::format_type_reason(format, ty)));
     }
     // Mesa finds no destination colour buffer in an incomplete framebuffer: INVALID_OPERATION
     // (not INVALID_FRAMEBUFFER_OPERATION), checked before the raster position.
@@ -77,7 +77,8 @@ pub(crate) fn draw_pixels<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, fo
     let (wu, hu) = (w as usize, h as usize);
     let need = pixels::image_size(&ctx.textures.unpack, wu, hu, format, ty).unwrap_or(usize::MAX);
     if px.len() < need {
-        return ctx.set_error(gl::INVALID_OPERATION);
+        return ctx
+            .set_error_why(gl::INVALID_OPERATION, format_args!("pixel slice has {} bytes, {need} needed", px.len()));
     }
     let rgba = pixels::unpack_to_storage(&ctx.textures.unpack, wu, hu, format, ty, px, BaseFormat::Rgba);
     // The first pixel whose centre lies inside the image rectangle, rounded as Mesa's

@@ -73,9 +73,18 @@ impl<B: Backend> GlContext<B> {
             // Accepted, no effect on ffvk's output (single-sampled, no dithering, no fog yet).
             gl::DITHER | gl::POINT_SMOOTH | gl::LINE_SMOOTH | gl::POLYGON_SMOOTH | gl::MULTISAMPLE => {}
             gl::TEXTURE_1D | gl::FOG | gl::STENCIL_TEST | gl::POLYGON_OFFSET_FILL | gl::COLOR_SUM => {
-                log::warn!("ffvk: glEnable/glDisable(0x{cap:04X}) is accepted but not implemented");
+                self.report(format_args!(
+                    "{}({}) is accepted but not implemented (no effect)",
+                    if on { "glEnable" } else { "glDisable" },
+                    crate::debug::enum_label(cap)
+                ));
             }
-            _ => return self.set_error(gl::INVALID_ENUM),
+            _ => {
+                return self.set_error_why(
+                    gl::INVALID_ENUM,
+                    format_args!("cap {} is not a capability", crate::debug::enum_label(cap)),
+                )
+            }
         }
         self.dirty();
     }
@@ -176,7 +185,10 @@ impl<B: Backend> Gl for GlContext<B> {
             return false;
         }
         crate::query::is_enabled(self, cap).unwrap_or_else(|| {
-            self.set_error(gl::INVALID_ENUM);
+            self.set_error_why(
+                gl::INVALID_ENUM,
+                format_args!("cap {} is not a capability", crate::debug::enum_label(cap)),
+            );
             false
         })
     }
@@ -193,7 +205,10 @@ impl<B: Backend> Gl for GlContext<B> {
             }
             Some(v) => v.iter().map(|&f| f.round() as i32).collect(),
             None => {
-                self.set_error(gl::INVALID_ENUM);
+                self.set_error_why(
+                    gl::INVALID_ENUM,
+                    format_args!("pname {} is not a state ffvk can query", crate::debug::enum_label(pname)),
+                );
                 Vec::new()
             }
         }
@@ -204,7 +219,10 @@ impl<B: Backend> Gl for GlContext<B> {
             return Vec::new();
         }
         crate::query::get(self, pname).unwrap_or_else(|| {
-            self.set_error(gl::INVALID_ENUM);
+            self.set_error_why(
+                gl::INVALID_ENUM,
+                format_args!("pname {} is not a state ffvk can query", crate::debug::enum_label(pname)),
+            );
             Vec::new()
         })
     }
@@ -464,6 +482,11 @@ impl<B: Backend> Gl for GlContext<B> {
             return self.set_error(gl::INVALID_VALUE);
         }
         self.raster.line_width = width;
+        if width != 1.0 {
+            self.report(format_args!(
+                "wide lines are not implemented; lines are drawn 1 pixel wide (GL_ALIASED_LINE_WIDTH_RANGE is [1, 1])"
+            ))
+        }
     }
 
     fn polygon_mode(&mut self, face: GLenum, mode: GLenum) {
@@ -638,7 +661,8 @@ impl<B: Backend> Gl for GlContext<B> {
             return;
         }
         if let Err(e) = assemble::check_mode(mode) {
-            return self.set_error(e);
+            return self
+                .set_error_why(e, format_args!("mode {} is not a primitive mode", crate::debug::mode_label(mode)));
         }
         self.immediate.mode = Some(mode);
         self.immediate.vertices.clear();
@@ -646,7 +670,7 @@ impl<B: Backend> Gl for GlContext<B> {
 
     fn end(&mut self) {
         let Some(mode) = self.immediate.mode.take() else {
-            return self.set_error(gl::INVALID_OPERATION);
+            return self.set_error_why(gl::INVALID_OPERATION, format_args!("glEnd without glBegin"));
         };
         let verts = std::mem::take(&mut self.immediate.vertices);
         crate::vertex::draw_vertices(self, mode, &verts);
@@ -787,7 +811,8 @@ impl<B: Backend> Gl for GlContext<B> {
             return self.set_error(gl::INVALID_VALUE);
         }
         if let Err(e) = assemble::check_mode(mode) {
-            return self.set_error(e);
+            return self
+                .set_error_why(e, format_args!("mode {} is not a primitive mode", crate::debug::mode_label(mode)));
         }
         // Mesa checks the framebuffer for every valid draw, empty ones included.
         if !self.draw_framebuffer_ok() {

@@ -314,7 +314,9 @@ pub(crate) fn framebuffer_texture_2d<B: Backend>(
         f.color = (texture != 0).then_some(TexAttachment { texture, target: textarget, level });
         f.color_rb = None;
     } else {
-        log::warn!("ffvk: depth/stencil textures as attachments are not supported; attach a renderbuffer");
+        ctx.report(format_args!(
+            "depth/stencil textures as attachments are not supported (ignored); attach a renderbuffer"
+        ));
     }
     ctx.dirty();
 }

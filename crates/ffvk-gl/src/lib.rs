@@ -14,6 +14,7 @@ pub mod capture;
 pub mod cmd;
 pub mod consts;
 mod context;
+pub mod debug;
 mod drawpix;
 pub mod envmap;
 mod facade;
@@ -35,4 +36,5 @@ mod vertex;
 
 pub use api::{GLbitfield, GLenum, Gl};
 pub use context::{Backend, BackendError, GlContext, NullBackend};
+pub use debug::{enum_name, error_name, DebugMessage, DebugSeverity, DebugSource, DebugType};
 pub use lists::MAX_LIST_COMMANDS;

@@ -359,11 +359,11 @@ pub(crate) fn call_list<B: Backend>(ctx: &mut GlContext<B>, list: u32) {
         if s.executed > MAX_LIST_COMMANDS {
             if !s.exhausted {
                 s.exhausted = true;
-                log::error!(
-                    "ffvk: glCallList({}): the list and the lists it calls exceed the budget of \
-                     {MAX_LIST_COMMANDS} commands per glCallList; the rest of the call is skipped",
-                    s.outer
-                );
+                let outer = s.outer;
+                ctx.report(format_args!(
+                    "glCallList({outer}): the list and the lists it calls exceed the budget of \
+                     {MAX_LIST_COMMANDS} commands per glCallList; the rest of the call is skipped"
+                ));
             }
             break;
         }

@@ -1,10 +1,20 @@
 //! glIsEnabled and glGet* for the state ffvk keeps (values as floats; the facade converts).
+//!
+//! Implementation limits are llvmpipe's (the reference) where lavapipe allows them, and
+//! smaller where ffvk does less (lines are drawn one pixel wide); docs/PORTING.md lists them.
 
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::matrix::{MODELVIEW_DEPTH, PROJECTION_DEPTH, TEXTURE_DEPTH};
 use crate::texture::{MAX_CUBE_SIZE, MAX_TEXTURE_SIZE};
 use crate::GLenum;
+
+/// Largest point size (llvmpipe's; lavapipe's pointSizeRange is [0, 255]).
+pub(crate) const POINT_SIZE_MAX: f32 = 255.0;
+/// GL_POINT_SIZE_GRANULARITY (llvmpipe's).
+const POINT_SIZE_GRANULARITY: f32 = 0.1;
+/// GL_LINE_WIDTH_GRANULARITY (llvmpipe's).
+const LINE_WIDTH_GRANULARITY: f32 = 0.1;
 
 /// glIsEnabled; None = INVALID_ENUM.
 pub(crate) fn is_enabled<B: Backend>(ctx: &GlContext<B>, cap: GLenum) -> Option<bool> {
@@ -84,6 +94,12 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::MAX_TEXTURE_UNITS => one(crate::state::UNITS as f32),
         gl::MAX_LIGHTS => one(crate::state::LIGHTS as f32),
         gl::MAX_TEXTURE_LOD_BIAS => one(16.0),
+        gl::MAX_RENDERBUFFER_SIZE => one(MAX_TEXTURE_SIZE as f32),
+        gl::ALIASED_POINT_SIZE_RANGE | gl::SMOOTH_POINT_SIZE_RANGE => Some(vec![1.0, POINT_SIZE_MAX]),
+        gl::SMOOTH_POINT_SIZE_GRANULARITY => one(POINT_SIZE_GRANULARITY),
+        // Wide lines are not implemented: every line is one pixel wide (glLineWidth says so).
+        gl::ALIASED_LINE_WIDTH_RANGE | gl::SMOOTH_LINE_WIDTH_RANGE => Some(vec![1.0, 1.0]),
+        gl::SMOOTH_LINE_WIDTH_GRANULARITY => one(LINE_WIDTH_GRANULARITY),
         gl::MAX_ATTRIB_STACK_DEPTH => one(crate::attrib::MAX_DEPTH as f32),
         gl::CURRENT_COLOR => Some(ctx.current.color.to_vec()),
         gl::CURRENT_NORMAL => Some(ctx.current.normal.to_vec()),

@@ -73,7 +73,9 @@ pub(crate) fn bind_texture<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, n
     if ctx.in_begin() {
         return;
     }
-    let Some(t) = TexTarget::from_gl(target) else { return ctx.set_error(gl::INVALID_ENUM) };
+    let Some(t) = TexTarget::from_gl(target) else {
+        return ctx.set_error_why(gl::INVALID_ENUM, format_args!("target {} is not a texture target", label(target)));
+    };
     if name == DEFAULT_CUBE {
         // Reserved internally; GL would accept it, but no program uses 2^32-1.
         return ctx.set_error(gl::INVALID_VALUE);
@@ -85,7 +87,10 @@ pub(crate) fn bind_texture<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, n
             ctx.textures.next_id += 1;
         }
         match obj.target {
-            Some(k) if k != t => return ctx.set_error(gl::INVALID_OPERATION),
+            Some(k) if k != t => {
+                return ctx
+                    .set_error_why(gl::INVALID_OPERATION, format_args!("texture {name} is a {k:?} texture, not {t:?}"))
+            }
             _ => obj.set_target(t),
         }
     }
@@ -121,7 +126,7 @@ pub(crate) fn pixel_store<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum, par
         gl::PACK_ALIGNMENT | gl::PACK_ROW_LENGTH | gl::PACK_SKIP_ROWS | gl::PACK_SKIP_PIXELS => (&mut t.pack, pname),
         gl::UNPACK_SWAP_BYTES | gl::UNPACK_LSB_FIRST | gl::PACK_SWAP_BYTES | gl::PACK_LSB_FIRST => {
             if param != 0 {
-                log::warn!("ffvk: byte swapping in pixel transfers is not implemented");
+                ctx.report(format_args!("{} is not implemented (pixels are not swapped)", label(pname)));
             }
             return;
         }
@@ -131,7 +136,10 @@ pub(crate) fn pixel_store<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum, par
             }
             return;
         }
-        _ => return ctx.set_error(gl::INVALID_ENUM),
+        _ => {
+            return ctx
+                .set_error_why(gl::INVALID_ENUM, format_args!("pname {} is not a pixel-store parameter", label(pname)))
+        }
     };
     match what {
         gl::UNPACK_ALIGNMENT | gl::PACK_ALIGNMENT => {
@@ -163,6 +171,39 @@ pub(crate) fn check_format_type(format: GLenum, ty: GLenum) -> Result<(), GLenum
         return Err(gl::INVALID_OPERATION);
     }
     Ok(())
+}
+
+/// Why [`check_format_type`] refused `format`/`ty`, for the debug message.
+pub(crate) fn format_type_reason(format: GLenum, ty: GLenum) -> String {
+    let (f, t) = (label(format), label(ty));
+    match check_format_type(format, ty) {
+        Ok(()) => String::new(),
+        Err(gl::INVALID_OPERATION) => format!("format {f} with type {t} is valid GL that ffvk does not convert"),
+        Err(_) if !pixels::is_pixel_type(ty) => format!("type {t} is not a pixel type"),
+        Err(_) if ty == gl::BITMAP => format!("type GL_BITMAP needs an index format, not {f}"),
+        Err(_) => format!("format {f} is not a pixel format"),
+    }
+}
+
+/// Why [`check_level`] refused a level, for the debug message.
+pub(crate) fn level_reason(target: GLenum, level: i32, w: i32, h: i32, border: i32) -> String {
+    let max = MAX_TEXTURE_SIZE;
+    match check_level(target, level, w, h, border) {
+        Ok(_) => String::new(),
+        Err(_) if image_target(target).is_none() => format!("target {} is not a texture image target", label(target)),
+        Err(_) if level < 0 || level as usize >= MAX_LEVELS => format!("level {level} is outside 0..{MAX_LEVELS}"),
+        Err(_) if w < 0 || h < 0 => format!("size {w}x{h} is negative"),
+        Err(_) if border != 0 => format!("border {border} is not supported (only 0)"),
+        Err(_) if w > max >> level || h > max >> level => format!(
+            "{w}x{h} at level {level} exceeds GL_MAX_TEXTURE_SIZE {max} (largest at this level: {})",
+            max >> level
+        ),
+        Err(_) => format!("cube map faces must be square, not {w}x{h}"),
+    }
+}
+
+fn label(v: GLenum) -> String {
+    crate::debug::enum_label(v)
 }
 
 /// Common validation of a level specification; returns (kind, face).
@@ -281,7 +322,7 @@ pub(crate) fn tex_image_2d<B: Backend>(
         return ctx.set_error(gl::INVALID_VALUE);
     }
     if let Err(e) = check_format_type(format, ty) {
-        return ctx.set_error(e);
+        return ctx.set_error_why(e, format_args!("{}", format_type_reason(format, ty)));
     }
     let Some(base) = BaseFormat::from_internal(internal) else {
         // A depth internal format is known to GL; with a colour `format` the two disagree.
@@ -295,7 +336,7 @@ pub(crate) fn tex_image_2d<B: Backend>(
         return crate::proxy::tex_image_proxy(ctx, slot, level as usize, internal, base, (w, h), border);
     }
     if let Err(e) = check_level(target, level, w, h, border) {
-        return ctx.set_error(e);
+        return ctx.set_error_why(e, format_args!("{}", level_reason(target, level, w, h, border)));
     }
     let (wu, hu) = (w as usize, h as usize);
     let data = match pixels {
@@ -303,7 +344,10 @@ pub(crate) fn tex_image_2d<B: Backend>(
             let need = pixels::image_size(&ctx.textures.unpack, wu, hu, format, ty).unwrap_or(usize::MAX);
             if p.len() < need {
                 // Real GL would read past the client's buffer; refuse instead.
-                return ctx.set_error(gl::INVALID_OPERATION);
+                return ctx.set_error_why(
+                    gl::INVALID_OPERATION,
+                    format_args!("pixel slice has {} bytes, {need} needed", p.len()),
+                );
             }
             Some(pixels::unpack_to_storage(&ctx.textures.unpack, wu, hu, format, ty, p, base))
         }
@@ -366,7 +410,7 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
     let Some(obj) = active_object(ctx, t) else { return ctx.set_error(gl::INVALID_OPERATION) };
     let Some(l) = obj.level(face, level as usize).copied() else { return ctx.set_error(gl::INVALID_OPERATION) };
     if let Err(e) = check_format_type(format, ty) {
-        return ctx.set_error(e);
+        return ctx.set_error_why(e, format_args!("{}", format_type_reason(format, ty)));
     }
     let Some(obj) = active_object(ctx, t) else { return };
     if x < 0 || y < 0 || x + w > l.width as i32 || y + h > l.height as i32 {
@@ -379,7 +423,10 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
     let (wu, hu) = (w as usize, h as usize);
     let need = pixels::image_size(&ctx.textures.unpack, wu, hu, format, ty).unwrap_or(usize::MAX);
     if pixels.len() < need {
-        return ctx.set_error(gl::INVALID_OPERATION);
+        return ctx.set_error_why(
+            gl::INVALID_OPERATION,
+            format_args!("pixel slice has {} bytes, {need} needed", pixels.len()),
+        );
     }
     let data = pixels::unpack_to_storage(&ctx.textures.unpack, wu, hu, format, ty, pixels, l.base);
     ctx.list.cmds.push(Cmd::TexUpload {

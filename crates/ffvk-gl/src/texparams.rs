@@ -109,7 +109,14 @@ pub(crate) fn tex_parameter<B: Backend>(
     };
     let changed = active_object(ctx, t).is_some_and(|o| o.params != before);
     match err {
-        Some(e) => ctx.set_error(e),
+        Some(e) => ctx.set_error_why(
+            e,
+            format_args!(
+                "pname {} with param {}",
+                crate::debug::enum_label(pname),
+                crate::debug::enum_label(enum_param(p, int))
+            ),
+        ),
         // A redundant call must not cost a new draw state (nor break draw batching).
         None if changed => ctx.dirty(),
         None => {}
@@ -134,8 +141,10 @@ pub(crate) fn tex_env<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, pname:
                 None
             }
             gl::COMBINE => {
-                log::warn!("ffvk: GL_COMBINE is not implemented yet; treated as MODULATE");
                 unit.env_mode = gl::MODULATE;
+                ctx.report(format_args!(
+                    "GL_TEXTURE_ENV_MODE GL_COMBINE is not implemented yet; treated as GL_MODULATE"
+                ));
                 None
             }
             _ => Some(gl::INVALID_ENUM),
@@ -189,7 +198,14 @@ pub(crate) fn tex_env<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, pname:
     };
     let changed = ctx.textures.units[ctx.textures.active] != before;
     match err {
-        Some(e) => ctx.set_error(e),
+        Some(e) => ctx.set_error_why(
+            e,
+            format_args!(
+                "pname {} with param {}",
+                crate::debug::enum_label(pname),
+                crate::debug::enum_label(enum_param(p, int))
+            ),
+        ),
         None if changed => ctx.dirty(),
         None => {}
     }

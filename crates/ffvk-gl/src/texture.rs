@@ -6,7 +6,7 @@ use crate::pixels::BaseFormat;
 use crate::GLenum;
 
 /// Number of mip levels ffvk tracks (GL_MAX_TEXTURE_SIZE = 2^(MAX_LEVELS-1)).
-pub const MAX_LEVELS: usize = 14;
+pub const MAX_LEVELS: usize = 15;
 /// GL_MAX_TEXTURE_SIZE.
 pub const MAX_TEXTURE_SIZE: i32 = 1 << (MAX_LEVELS - 1);
 /// GL_MAX_CUBE_MAP_TEXTURE_SIZE.

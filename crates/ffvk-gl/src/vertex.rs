@@ -58,7 +58,7 @@ pub(crate) fn draw_indexed<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, ind
     for i in indices {
         let i = i as usize;
         let Some(p) = c.vertex.get(i, [0.0, 0.0, 0.0, 1.0]) else {
-            log::warn!("ffvk: vertex index {i} is past the end of the vertex array; draw skipped");
+            ctx.report(format_args!("vertex index {i} is past the end of the vertex array; draw skipped"));
             ctx.scratch = verts;
             return;
         };
@@ -97,7 +97,7 @@ pub(crate) fn draw_elements_typed<B: Backend>(
         return ctx.set_error(gl::INVALID_VALUE);
     }
     if let Err(e) = crate::assemble::check_mode(mode) {
-        return ctx.set_error(e);
+        return ctx.set_error_why(e, format_args!("mode {} is not a primitive mode", crate::debug::mode_label(mode)));
     }
     // Mesa validates the draw state (the framebuffer) with the mode, before the type.
     if !ctx.draw_framebuffer_ok() {
