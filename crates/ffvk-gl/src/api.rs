@@ -28,6 +28,11 @@ pub trait Gl {
     fn finish(&mut self);
     /// glFlush.
     fn flush(&mut self);
+    /// Size of the framebuffer that draws and reads go to (the bound FBO's or the default
+    /// one), where the implementation knows it (ffvk does); no GL error either way.
+    fn framebuffer_size(&mut self) -> Option<(u32, u32)> {
+        None
+    }
 
     // ---- enables and queries -----------------------------------------------------------
     /// glEnable.

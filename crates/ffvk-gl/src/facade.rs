@@ -172,6 +172,10 @@ impl<B: Backend> Gl for GlContext<B> {
         self.flush_commands();
     }
 
+    fn framebuffer_size(&mut self) -> Option<(u32, u32)> {
+        Some(self.target_size())
+    }
+
     fn enable(&mut self, cap: GLenum) {
         self.set_cap(cap, true)
     }

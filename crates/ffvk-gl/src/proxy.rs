@@ -11,6 +11,24 @@ use crate::pixels::BaseFormat;
 use crate::texture::{image_target, Level, MAX_LEVELS};
 use crate::GLenum;
 
+/// The largest texture a proxy accepts, in bytes of its full mipmap chain laid out as
+/// [`chain_bytes`] does: llvmpipe's limit (measured: a 8188² RGBA cube map fits, 8189² does
+/// not, a 16384² 2D texture does).
+pub const MAX_IMAGE_BYTES: u64 = 1 << 31;
+
+/// Bytes of a full mipmap chain of `faces` faces from `w`×`h`, as llvmpipe lays it out:
+/// 4-byte texels, rows padded to 16 bytes, heights to 4 rows.
+pub fn chain_bytes(mut w: u64, mut h: u64, faces: u64) -> u64 {
+    let mut total = 0;
+    loop {
+        total += (w * 4).div_ceil(16) * 16 * h.div_ceil(4) * 4 * faces;
+        if w <= 1 && h <= 1 {
+            return total;
+        }
+        (w, h) = ((w / 2).max(1), (h / 2).max(1));
+    }
+}
+
 /// Proxy level state: `[2D, cube][level]`.
 pub type ProxyLevels = [[Option<Level>; MAX_LEVELS]; 2];
 
@@ -36,7 +54,9 @@ pub(crate) fn tex_image_proxy<B: Backend>(
 ) {
     let real = if slot == 0 { gl::TEXTURE_2D } else { gl::TEXTURE_CUBE_MAP_POSITIVE_X };
     // A 0×0 request fits (its format is reported, as Mesa does); one too big clears the level.
-    let fits = crate::texcalls::check_level(real, level as i32, w, h, border).is_ok();
+    let faces = if slot == 0 { 1 } else { 6 };
+    let fits = crate::texcalls::check_level(real, level as i32, w, h, border).is_ok()
+        && chain_bytes(w.max(0) as u64, h.max(0) as u64, faces) <= MAX_IMAGE_BYTES;
     ctx.textures.proxy[slot][level] = fits.then_some(Level { width: w as u32, height: h as u32, base, internal });
 }
 

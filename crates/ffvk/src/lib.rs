@@ -25,7 +25,7 @@ pub mod files;
 use std::sync::Arc;
 
 pub use ffvk_gl::consts as gl;
-pub use ffvk_gl::{Gl, GlContext};
+pub use ffvk_gl::{enum_name, error_name, DebugMessage, DebugSeverity, DebugSource, DebugType, Gl, GlContext};
 pub use ffvk_render::{Renderer, Stats};
 pub use ffvk_vk::{DeviceChoice, Message, MessageLog, Severity};
 
@@ -38,6 +38,16 @@ pub enum Error {
     /// Renderer set-up failed (shader compiler, ...).
     #[error(transparent)]
     Render(#[from] ffvk_render::RenderError),
+    /// The framebuffer size is zero or larger than GL_MAX_VIEWPORT_DIMS.
+    #[error("framebuffer size {width}x{height}: each side must be 1 to {max}")]
+    Size {
+        /// Requested width.
+        width: u32,
+        /// Requested height.
+        height: u32,
+        /// The largest side (GL_MAX_VIEWPORT_DIMS).
+        max: u32,
+    },
 }
 
 /// A GL context rendering with Vulkan.
@@ -71,10 +81,14 @@ impl Options {
 
 /// Creates a context with its own instance and device.
 pub fn create(opts: &Options) -> Result<Context, Error> {
+    let (width, height, max) = (opts.width, opts.height, ffvk_gl::texture::MAX_TEXTURE_SIZE as u32);
+    if !(1..=max).contains(&width) || !(1..=max).contains(&height) {
+        return Err(Error::Size { width, height, max });
+    }
     let instance =
         ffvk_vk::Instance::new(&ffvk_vk::InstanceOptions { validation: opts.validation, extensions: vec![] })?;
     let device = ffvk_vk::Device::new(Arc::new(instance), &opts.device)?;
-    let renderer = Renderer::new(&device, opts.width.max(1), opts.height.max(1))?;
+    let renderer = Renderer::new(&device, width, height)?;
     Ok(GlContext::new(renderer))
 }
 
@@ -107,6 +121,19 @@ pub enum SnapshotError {
         /// Requested height.
         h: u32,
     },
+    /// The rectangle is larger than the framebuffer (GL leaves the pixels outside it
+    /// undefined).
+    #[error("snapshot of {w}x{h} is larger than the {fw}x{fh} framebuffer")]
+    OutOfRange {
+        /// Requested width.
+        w: u32,
+        /// Requested height.
+        h: u32,
+        /// Framebuffer width.
+        fw: u32,
+        /// Framebuffer height.
+        fh: u32,
+    },
     /// glReadPixels returned fewer bytes than `w`×`h` RGBA8 needs. The GL error it recorded
     /// (inside glBegin/glEnd, an incomplete framebuffer, out of memory) stays pending for
     /// the caller's glGetError.
@@ -125,13 +152,17 @@ pub enum SnapshotError {
 
 /// Reads a `w`×`h` colour buffer as an upright image (top row first), like a screenshot.
 ///
-/// A readback that GL refuses (short data) is an error, never an image of black rows.
+/// A readback that GL refuses (short data) is an error, never an image of black rows; so is
+/// a rectangle larger than the framebuffer (GL leaves those pixels undefined).
 pub fn snapshot<G: Gl + ?Sized>(gl: &mut G, w: u32, h: u32) -> Result<image::RgbaImage, SnapshotError> {
     let want = (w as usize).checked_mul(h as usize).and_then(|n| n.checked_mul(4));
     let want = match want {
         Some(n) if n > 0 && w <= i32::MAX as u32 && h <= i32::MAX as u32 => n,
         _ => return Err(SnapshotError::BadSize { w, h }),
     };
+    if let Some((fw, fh)) = gl.framebuffer_size().filter(|&(fw, fh)| w > fw || h > fh) {
+        return Err(SnapshotError::OutOfRange { w, h, fw, fh });
+    }
     let bottom_first = read_rgba(gl, w, h);
     if bottom_first.len() != want {
         return Err(SnapshotError::ShortRead { w, h, got: bottom_first.len(), want });
