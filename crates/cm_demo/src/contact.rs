@@ -17,7 +17,7 @@ const CELL_TIME: f32 = 0.0;
 
 /// The modes shown: (label, state). Includes the mesh when one was loaded.
 pub fn cells(base: &DemoState) -> Vec<(String, DemoState)> {
-    let mut out = vec![("default: sphere".to_string(), base.clone())];
+    let mut out = vec![("default: static cube".to_string(), base.clone())];
     let mut with = |label: &str, f: &dyn Fn(&mut DemoState)| {
         let mut s = base.clone();
         f(&mut s);
@@ -33,15 +33,12 @@ pub fn cells(base: &DemoState) -> Vec<(String, DemoState)> {
     with("normal map", &|s| s.map_mode = MapMode::Normal);
     with("repeat", &|s| s.repeat = true);
     with("texmat -1", &|s| s.negate = true);
-    // A bias shows with a mipmapped filter: pair it with trilinear.
-    with("bias +2 trilinear", &|s| {
-        s.lod_bias = 2.0;
-        s.filter = MIN_FILTERS.len() - 1;
-    });
-    for (i, (_, name)) in MIN_FILTERS.iter().enumerate().skip(1) {
+    // A bias shows with a mipmapped filter (the default's trilinear).
+    with("bias +2", &|s| s.lod_bias = 2.0);
+    for (i, (_, name)) in MIN_FILTERS.iter().enumerate().filter(|&(i, _)| i != base.filter) {
         with(name, &|s| s.filter = i);
     }
-    with("static cube", &|s| s.env = EnvKind::Static);
+    with("dynamic cube", &|s| s.env = EnvKind::Dynamic);
     with("sphere map", &|s| s.env = EnvKind::Sphere);
     with("dual paraboloid", &|s| s.env = EnvKind::DualParaboloid);
     with("orbit", &|s| {

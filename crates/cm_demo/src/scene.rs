@@ -409,6 +409,14 @@ fn draw_reflector(g: &mut dyn Gl, scene: &Scene, state: &DemoState, t: f32) {
     g.tex_parameter_i(target, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
     g.tex_parameter_i(target, gl::TEXTURE_MIN_FILTER, state.min_filter() as i32);
     g.tex_env_f(gl::TEXTURE_FILTER_CONTROL, gl::TEXTURE_LOD_BIAS, state.lod_bias);
+    // Real GL (Mesa llvmpipe) samples each cube face clamped to its edges whatever the wrap
+    // mode, so on a cube map `c` also switches what "repeat" means there: filtering that
+    // runs on across the face edge into the neighbouring face (ARB_seamless_cube_map). The
+    // clamped faces show their seams where the trilinear filter reads the coarse levels.
+    let seamless = target == gl::TEXTURE_CUBE_MAP && state.repeat;
+    if seamless {
+        g.enable(gl::TEXTURE_CUBE_MAP_SEAMLESS);
+    }
 
     let coords: &[(u32, u32)] = if target == gl::TEXTURE_2D {
         &[(gl::S, gl::TEXTURE_GEN_S), (gl::T, gl::TEXTURE_GEN_T)]
@@ -441,6 +449,9 @@ fn draw_reflector(g: &mut dyn Gl, scene: &Scene, state: &DemoState, t: f32) {
 
     draw_spun(g, t, |g| draw_mesh(g, scene.mesh(state.shape)));
 
+    if seamless {
+        g.disable(gl::TEXTURE_CUBE_MAP_SEAMLESS);
+    }
     g.disable(target);
     for &(_, cap) in coords {
         g.disable(cap);

@@ -52,6 +52,9 @@ pub const MIN_FILTERS: [(u32, &str); 6] = [
     (gl::LINEAR_MIPMAP_LINEAR, "linear_mipmap_linear"),
 ];
 
+/// The initial minification filter: LINEAR_MIPMAP_LINEAR (the LOD bias keys need a chain).
+pub const DEFAULT_FILTER: usize = 5;
+
 /// Whether a minification filter reads mipmaps (then the texture needs a full chain).
 pub fn is_mipmap_filter(f: u32) -> bool {
     !matches!(f, gl::NEAREST | gl::LINEAR)
@@ -224,8 +227,10 @@ pub struct DemoState {
 }
 
 impl DemoState {
-    /// The initial state of the slides: sphere, reflection map, clamp, identity, bias 0,
-    /// MIN NEAREST, dynamic cube map.
+    /// The initial state: the slides' demo with a static environment (the state their keys
+    /// are listed for): sphere, reflection map, clamp, identity, bias 0, and the static cube
+    /// map mip-mapped with MIN LINEAR_MIPMAP_LINEAR, so that every key of the slides (s,
+    /// space, c, m, a, z) changes the picture. The dynamic cube map is one `e` away.
     pub fn new(width: u32, height: u32, cube_size: u32, has_mesh: bool) -> Self {
         Self {
             width,
@@ -237,8 +242,8 @@ impl DemoState {
             repeat: false,
             negate: false,
             lod_bias: 0.0,
-            filter: 0,
-            env: EnvKind::Dynamic,
+            filter: DEFAULT_FILTER,
+            env: EnvKind::Static,
             yaw: 0.0,
             pitch: 20.0,
             cube_defined: false,
@@ -273,10 +278,10 @@ impl DemoState {
             Key::Filter => self.filter = (self.filter + 1) % MIN_FILTERS.len(),
             Key::Env => {
                 self.env = match self.env {
-                    EnvKind::Dynamic => EnvKind::Static,
-                    EnvKind::Static => EnvKind::Sphere,
+                    EnvKind::Static => EnvKind::Dynamic,
+                    EnvKind::Dynamic => EnvKind::Sphere,
                     EnvKind::Sphere => EnvKind::DualParaboloid,
-                    EnvKind::DualParaboloid => EnvKind::Dynamic,
+                    EnvKind::DualParaboloid => EnvKind::Static,
                 }
             }
             Key::Atlas => self.atlas = !self.atlas,
@@ -356,7 +361,7 @@ mod tests {
         for _ in 0..4 {
             s.apply(Key::Env);
         }
-        assert_eq!(s.env, EnvKind::Dynamic, "four environments");
+        assert_eq!(s.env, EnvKind::Static, "four environments");
         let mut s = s0.clone();
         s.apply(Key::BiasUp);
         s.apply(Key::BiasDown);
@@ -366,7 +371,7 @@ mod tests {
     #[test]
     fn title_has_everything() {
         let t = DemoState::new(64, 64, 32, false).title(Some(60.0));
-        for part in ["sphere", "reflection", "clamp", "identity", "+0.0", "nearest", "dynamic", "60.0 fps"] {
+        for part in ["sphere", "reflection", "clamp", "identity", "+0.0", "linear_mipmap_linear", "static", "60.0 fps"] {
             assert!(t.contains(part), "{t}");
         }
         let mut s = DemoState::new(64, 64, 32, false);

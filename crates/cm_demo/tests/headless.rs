@@ -122,6 +122,27 @@ fn every_key_changes_the_image() {
     }
 }
 
+/// Issue 16 item 6: the demo starts in the slides' static-environment state (mip-mapped
+/// static cube map, trilinear), so each key the slides list changes the default picture.
+/// `c` and `z` change the least: `c` switches the clamped faces' seams (visible where the
+/// trilinear filter reads coarse levels; measured 0.45 % of the pixels by more than 8, 5.5 %
+/// by any amount), `z` sharpens (0.76 %); so the bar here is 0.25 % by more than 8/255,
+/// and real GL shows the same changes (`matches_real_gl_for` covers these scripts).
+#[test]
+fn every_slide_key_changes_the_default_image() {
+    let start = run(&[]);
+    assert_eq!(start.state.env, EnvKind::Static, "the demo starts on the static cube map");
+    assert_eq!(start.state.min_filter(), ffvk::gl::LINEAR_MIPMAP_LINEAR, "mip-mapped");
+    for key in ["s", "space", "c", "m", "a", "z"] {
+        let img = keys(key).image;
+        let f = diff_fraction(&start.image, &img, 8);
+        println!("key {key}: {:.3} % of the pixels changed by more than 8", f * 100.0);
+        assert!(f > 0.0025, "key {key}: only {:.3} % of the pixels changed by more than 8", f * 100.0);
+    }
+    // The dynamic cube map is one key away.
+    assert_eq!(keys("e").state.env, EnvKind::Dynamic);
+}
+
 #[test]
 fn wrap_key_shows_on_the_sphere_map() {
     // On the cube map, GL_CLAMP and GL_REPEAT only differ in the half texel along face
@@ -148,7 +169,7 @@ fn keys_set_the_state() {
 
 #[test]
 fn every_environment_changes_the_image_and_four_return() {
-    // Dynamic cube → static cube → sphere map → dual paraboloid → dynamic cube.
+    // Static cube → dynamic cube → sphere map → dual paraboloid → static cube.
     let mut seen = vec![run(&[]).image];
     for script in ["e", "e e", "e e e"] {
         let img = keys(script).image;
@@ -157,7 +178,7 @@ fn every_environment_changes_the_image_and_four_return() {
             // frames differ only in resampling detail along the rim and the reflected checker
             // lines (measured: 0.39 % of pixels by more than 8, 3.7 % by more than 0). That
             // pair counts any difference; every other pair differs by more than 8.
-            let tol = if script == "e e" && i == 1 { 0 } else { 8 };
+            let tol = if script == "e e" && i == 0 { 0 } else { 8 };
             assert_changed_by(prev, &img, tol, &format!("{script:?} against environment {i}"));
         }
         seen.push(img);
@@ -165,7 +186,7 @@ fn every_environment_changes_the_image_and_four_return() {
     assert_eq!(keys("e e e").state.env, EnvKind::DualParaboloid);
     assert!(keys("e e e").state.title(None).contains("dual paraboloid"));
     let back = keys("e e e e");
-    assert_eq!(back.state.env, EnvKind::Dynamic);
+    assert_eq!(back.state.env, EnvKind::Static);
     assert_eq!(diff_fraction(&seen[0], &back.image, 0), 0.0, "four e did not return to the start");
 }
 
@@ -186,11 +207,11 @@ fn atlas_key_textures_the_shape_and_toggles_back() {
 
 #[test]
 fn lod_bias_blurs_a_mipmapped_map() {
-    // The bias only matters where a mipmap filter reads the chain: five `f` = trilinear.
-    let base = keys("f f f f f").image;
-    let up = keys("f f f f f a a").image;
+    // The bias only matters where a mipmap filter reads the chain: the default, trilinear.
+    let base = run(&[]).image;
+    let up = keys("a a").image;
     assert_changed(&base, &up, "a a on the trilinear image");
-    let back = keys("f f f f f a z").image;
+    let back = keys("a z").image;
     assert_eq!(diff_fraction(&base, &back, 0), 0.0, "a z did not restore the image");
 }
 
@@ -255,8 +276,8 @@ fn mesh_and_cubemap_files_are_used() {
     for (name, img) in cm_demo::envmap::FACE_FILES.iter().zip(&env.faces) {
         img.save(dir.join(name)).unwrap();
     }
-    let a = keys("e").image;
-    let b = run(&["--keys", "e", "--cubemap", dir.to_str().unwrap()]).image;
+    let a = run(&[]).image;
+    let b = run(&["--cubemap", dir.to_str().unwrap()]).image;
     assert_eq!(diff_fraction(&a, &b, 0), 0.0, "--cubemap of the built-in faces differs");
 
     let obj = dir.join("tetra.obj");
@@ -276,6 +297,7 @@ const GL_SCRIPTS: &[&str] = &[
     "s s s",
     "space",
     "c",
+    "z",
     "m",
     "a a",
     "f",
