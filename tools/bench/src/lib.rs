@@ -1,6 +1,7 @@
 //! Issue 9's benchmark: ffvk against real GL on Mesa (llvmpipe, zink) and a hand-written
 //! ash floor, on the same scenes. See `docs/PERFORMANCE.md`.
 
+pub mod chart;
 pub mod floor;
 pub mod scenes;
 

@@ -1,4 +1,5 @@
-//! `ffvk-bench [--reps 5] [--frames 20] [--scenes a,b,c,d,e] [--micro N]`
+//! `ffvk-bench [--reps 5] [--frames 20] [--scenes a,b,c,d,e] [--micro N] [--svg FILE]`
+//! (`--chart-from RUN.txt --svg FILE` draws the chart of a saved run's output again).
 //!
 //! Each (scene, backend) run is a child process (`--child BACKEND --scene X --frames N`),
 //! since Mesa's GL driver is chosen by process-global environment variables. Runs are
@@ -18,17 +19,29 @@ struct Args {
     micro: u32,
     child: Option<Backend>,
     micro_child: Option<Backend>,
+    svg: Option<String>,
+    chart_from: Option<String>,
 }
 
 fn parse_args() -> Result<Args, String> {
-    let mut a =
-        Args { reps: 5, frames: 20, scenes: SceneId::ALL.to_vec(), micro: 1_000_000, child: None, micro_child: None };
+    let mut a = Args {
+        reps: 5,
+        frames: 20,
+        scenes: SceneId::ALL.to_vec(),
+        micro: 1_000_000,
+        child: None,
+        micro_child: None,
+        svg: None,
+        chart_from: None,
+    };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
         let mut value = || it.next().ok_or_else(|| format!("{flag} needs a value"));
         let num = |v: String| v.parse::<u32>().map_err(|e| format!("{flag}: {e}"));
         match flag.as_str() {
             "--reps" => a.reps = num(value()?)?,
+            "--svg" => a.svg = Some(value()?),
+            "--chart-from" => a.chart_from = Some(value()?),
             "--frames" => a.frames = num(value()?)?,
             "--micro" => a.micro = num(value()?)?,
             "--scenes" | "--scene" => {
@@ -46,7 +59,7 @@ fn parse_args() -> Result<Args, String> {
                 a.micro_child = Some(Backend::parse(&v).ok_or_else(|| format!("unknown backend {v:?}"))?)
             }
             "-h" | "--help" => {
-                println!("ffvk-bench [--reps 5] [--frames 20] [--scenes a,a-native,a-fbo,b,c,d,e] [--micro 1000000]");
+                println!("ffvk-bench [--reps 5] [--frames 20] [--scenes a,a-native,a-fbo,b,c,d,e] [--micro 1000000] [--svg FILE] [--chart-from RUN.txt]");
                 std::process::exit(0);
             }
             _ => return Err(format!("unknown argument {flag:?}")),
@@ -104,7 +117,9 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    let result = if let Some(b) = args.child {
+    let result = if let Some(run) = &args.chart_from {
+        chart_from(run, args.svg.as_deref())
+    } else if let Some(b) = args.child {
         child(b, &args.scenes, args.frames)
     } else if let Some(b) = args.micro_child {
         micro_child(b, args.micro)
@@ -118,6 +133,21 @@ fn main() -> ExitCode {
             ExitCode::FAILURE
         }
     }
+}
+
+/// Draws the chart of a saved run (its stdout).
+fn chart_from(run: &str, svg: Option<&str>) -> Result<(), String> {
+    let text = std::fs::read_to_string(run).map_err(|e| format!("--chart-from {run}: {e}"))?;
+    let rows = ffvk_bench::chart::parse_table(&text);
+    if rows.is_empty() {
+        return Err(format!("--chart-from {run}: no table lines (scene | ms | ratios | ...) in it"));
+    }
+    let title = text.lines().next().unwrap_or("ffvk-bench").split(';').next().unwrap_or("ffvk-bench").to_string();
+    write_svg(svg.ok_or("--chart-from needs --svg FILE")?, &rows, &title)
+}
+
+fn write_svg(path: &str, rows: &[ffvk_bench::chart::Row], title: &str) -> Result<(), String> {
+    std::fs::write(path, ffvk_bench::chart::svg(rows, title)).map_err(|e| format!("--svg {path}: {e}"))
 }
 
 fn parent(args: &Args) -> Result<(), String> {
@@ -175,6 +205,7 @@ fn parent(args: &Args) -> Result<(), String> {
         "ffvk", "llvmpipe", "zink", "floor"
     );
     let a_index = args.scenes.iter().position(|&s| s == SceneId::A);
+    let mut rows = Vec::new();
     for (si, &scene) in args.scenes.iter().enumerate() {
         // Scene (a)'s variants compare with scene (a)'s runs (same rep) where a backend has
         // no such variant: the floor always, zink and llvmpipe for a-native (their
@@ -196,6 +227,7 @@ fn parent(args: &Args) -> Result<(), String> {
             let r: Vec<f64> = (0..args.reps as usize).map(|k| t[0][k] / t[other][k]).collect();
             median(&r)
         };
+        rows.push(ffvk_bench::chart::Row { scene: scene.letter().to_string(), ratios: [ratio(2), ratio(1), ratio(3)] });
         println!(
             "{:<8} | {} {} {} {} | {:>9} {:>13} {:>10} | {:>8.1} | {}{borrowed}",
             scene.letter(),
@@ -209,6 +241,11 @@ fn parent(args: &Args) -> Result<(), String> {
             median(&firsts[si][0]),
             scene.describe()
         );
+    }
+    if let Some(path) = &args.svg {
+        let title =
+            format!("ffvk-bench: {} reps x {} frames, ffvk's frame time over the others'", args.reps, args.frames);
+        write_svg(path, &rows, &title)?;
     }
     for (si, &scene) in args.scenes.iter().enumerate() {
         if !stats[si].is_empty() {
