@@ -32,6 +32,10 @@ pub struct Args {
     /// Write a labelled grid of every mode as PNG (each cell of --size).
     #[arg(long)]
     pub contact_sheet: Option<PathBuf>,
+    /// Write the environment-map comparison as PNG: cube, sphere and dual-paraboloid map of
+    /// the same environment, from the start view and from the side (each cell of --size).
+    #[arg(long)]
+    pub envmap_sheet: Option<PathBuf>,
     /// A Wavefront OBJ file to use as an extra reflective shape.
     #[arg(long)]
     pub mesh: Option<PathBuf>,

@@ -66,6 +66,31 @@ pub fn cells(base: &DemoState) -> Vec<(String, DemoState)> {
     out
 }
 
+/// The environment-map comparison (docs/ENVMAPS.md), close-ups of the reflector: the
+/// static environment as cube map and as sphere map (top row), the moving scene as dynamic
+/// cube map and as dual-paraboloid maps (bottom row), each from the start view and from
+/// the side, where the sphere map's rim and the paraboloids' seam face the camera.
+pub fn envmap_cells(base: &DemoState) -> Vec<(String, DemoState)> {
+    let pairs = [
+        [(EnvKind::Static, "cube map"), (EnvKind::Sphere, "sphere map")],
+        [(EnvKind::Dynamic, "dynamic cube"), (EnvKind::DualParaboloid, "dual paraboloid")],
+    ];
+    let mut out = Vec::new();
+    for pair in pairs {
+        for (view, yaw, pitch) in [("", 0.0, base.pitch), (", behind", 180.0, base.pitch)] {
+            for (env, name) in pair {
+                let mut s = base.clone();
+                (s.env, s.yaw, s.pitch, s.zoom) = (env, yaw, pitch, 2.2);
+                out.push((format!("{name}{view}"), s));
+            }
+        }
+    }
+    out
+}
+
+/// Columns of the environment-map sheet (one per map).
+pub const ENVMAP_COLUMNS: u32 = 4;
+
 /// Label scale for a cell width (2× on large cells so labels stay legible).
 fn label_scale(cell_w: u32) -> u32 {
     if cell_w >= 400 {
@@ -82,18 +107,37 @@ pub fn strip_height(cell_w: u32) -> u32 {
 
 /// Sheet size for `n` cells of `w`×`h`: (columns, rows, width, height).
 pub fn layout(n: u32, w: u32, h: u32) -> (u32, u32, u32, u32) {
-    let cols = COLUMNS.min(n.max(1));
+    layout_in(COLUMNS, n, w, h)
+}
+
+/// [`layout`] with `columns` cells per row.
+pub fn layout_in(columns: u32, n: u32, w: u32, h: u32) -> (u32, u32, u32, u32) {
+    let cols = columns.min(n.max(1));
     let rows = n.div_ceil(cols).max(1);
     (cols, rows, cols * w, rows * (h + strip_height(w)))
 }
 
 /// Renders every cell with `g` (which must have `state`'s framebuffer size).
 pub fn render(g: &mut dyn Gl, scene: &Scene, state: &DemoState) -> Result<RgbaImage, ffvk::SnapshotError> {
-    let mut base = DemoState::new(state.width, state.height, state.cube_size, state.has_mesh);
-    base.cube_defined = state.cube_defined;
-    let cells = cells(&base);
+    let base = DemoState::new(state.width, state.height, state.cube_size, state.has_mesh);
+    render_cells(g, scene, state, cells(&base), COLUMNS)
+}
+
+/// Renders the environment-map comparison ([`envmap_cells`]).
+pub fn render_envmaps(g: &mut dyn Gl, scene: &Scene, state: &DemoState) -> Result<RgbaImage, ffvk::SnapshotError> {
+    let base = DemoState::new(state.width, state.height, state.cube_size, state.has_mesh);
+    render_cells(g, scene, state, envmap_cells(&base), ENVMAP_COLUMNS)
+}
+
+fn render_cells(
+    g: &mut dyn Gl,
+    scene: &Scene,
+    state: &DemoState,
+    cells: Vec<(String, DemoState)>,
+    columns: u32,
+) -> Result<RgbaImage, ffvk::SnapshotError> {
     let (w, h) = (state.width, state.height);
-    let (cols, _, sheet_w, sheet_h) = layout(cells.len() as u32, w, h);
+    let (cols, _, sheet_w, sheet_h) = layout_in(columns, cells.len() as u32, w, h);
     let strip = strip_height(w);
     let mut sheet = RgbaImage::from_pixel(sheet_w, sheet_h, Rgba([24, 24, 28, 255]));
     let mut cube_defined = state.cube_defined;

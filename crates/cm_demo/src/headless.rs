@@ -105,9 +105,20 @@ pub fn check_output_path(flag: &str, path: &Path) -> Result<(), DemoError> {
 }
 
 /// Saves an image; the parent folder must exist ([`check_output_path`]).
+/// Written small (the docs commit these): best compression, and RGB when every pixel is
+/// opaque.
 pub fn save_png(img: &image::RgbaImage, path: &Path) -> Result<(), DemoError> {
+    use image::codecs::png::{CompressionType, FilterType, PngEncoder};
     check_output_path("cannot write", path)?;
-    img.save(path).map_err(|e| DemoError::new(format!("cannot write {}: {e}", path.display())))
+    let err = |e: &dyn std::fmt::Display| DemoError::new(format!("cannot write {}: {e}", path.display()));
+    let file = std::fs::File::create(path).map_err(|e| err(&e))?;
+    let enc = PngEncoder::new_with_quality(std::io::BufWriter::new(file), CompressionType::Best, FilterType::Adaptive);
+    let r = if img.pixels().all(|p| p[3] == 255) {
+        image::DynamicImage::ImageRgba8(img.clone()).to_rgb8().write_with_encoder(enc)
+    } else {
+        img.write_with_encoder(enc)
+    };
+    r.map_err(|e| err(&e))
 }
 
 /// Path of the n-th `p` screenshot.
@@ -118,7 +129,12 @@ pub fn key_screenshot_path(n: u32) -> std::path::PathBuf {
 /// Runs the scripted frames off-screen and writes what was asked for.
 pub fn run(args: &Args) -> Result<Report, DemoError> {
     let keys = Key::parse_script(&args.keys)?;
-    for (flag, path) in [("--screenshot", &args.screenshot), ("--contact-sheet", &args.contact_sheet)] {
+    let outputs = [
+        ("--screenshot", &args.screenshot),
+        ("--contact-sheet", &args.contact_sheet),
+        ("--envmap-sheet", &args.envmap_sheet),
+    ];
+    for (flag, path) in outputs {
         if let Some(p) = path {
             check_output_path(flag, p)?;
         }
@@ -171,6 +187,10 @@ pub fn run(args: &Args) -> Result<Report, DemoError> {
     }
     if let Some(path) = &args.contact_sheet {
         let sheet = contact::render(backend.gl(), &scene, &state)?;
+        save_png(&sheet, path)?;
+    }
+    if let Some(path) = &args.envmap_sheet {
+        let sheet = contact::render_envmaps(backend.gl(), &scene, &state)?;
         save_png(&sheet, path)?;
     }
     let gl_error = backend.gl().get_error();

@@ -261,7 +261,12 @@ pub fn draw_frame(g: &mut dyn Gl, scene: &Scene, state: &DemoState, t: f32) {
     g.viewport(0, 0, w, h);
     g.matrix_mode(gl::PROJECTION);
     g.load_identity();
-    g.glu_perspective(45.0, f64::from(state.width) / f64::from(state.height.max(1)), 0.1, FAR);
+    g.glu_perspective(
+        45.0 / f64::from(state.zoom.max(0.01)),
+        f64::from(state.width) / f64::from(state.height.max(1)),
+        0.1,
+        FAR,
+    );
     g.matrix_mode(gl::MODELVIEW);
     g.load_identity();
     let eye = camera_eye(state);

@@ -221,6 +221,9 @@ pub struct DemoState {
     pub atlas: bool,
     /// What the atlas holds.
     pub bake: AtlasBake,
+    /// Lens zoom: the field of view is 45° / zoom (the environment-map sheet's close-ups;
+    /// no key).
+    pub zoom: f32,
     /// Reflector looks up a checkerboard cube map instead of the environment (the contact
     /// sheet's "atlas vs cube map" comparison; no key).
     pub checker_cube: bool,
@@ -250,6 +253,7 @@ impl DemoState {
             atlas: false,
             bake: AtlasBake::Checker,
             checker_cube: false,
+            zoom: 1.0,
         }
     }
 
@@ -371,7 +375,8 @@ mod tests {
     #[test]
     fn title_has_everything() {
         let t = DemoState::new(64, 64, 32, false).title(Some(60.0));
-        for part in ["sphere", "reflection", "clamp", "identity", "+0.0", "linear_mipmap_linear", "static", "60.0 fps"] {
+        for part in ["sphere", "reflection", "clamp", "identity", "+0.0", "linear_mipmap_linear", "static", "60.0 fps"]
+        {
             assert!(t.contains(part), "{t}");
         }
         let mut s = DemoState::new(64, 64, 32, false);
