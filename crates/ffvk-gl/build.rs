@@ -18,7 +18,8 @@ fn main() {
     let gl_names = trait_gl_names(&api);
 
     let mut out = String::from("/// (file under src/, [(first line, function, GL name or \"\")]), by file.\n");
-    out.push_str("pub(crate) static FUNCTIONS: &[(&str, &[(u32, &str, &str)])] = &[\n");
+    out.push_str("pub(crate) type Lines = &'static [(u32, &'static str, &'static str)];\n");
+    out.push_str("pub(crate) static FUNCTIONS: &[(&str, Lines)] = &[\n");
     for path in &files {
         let Ok(text) = std::fs::read_to_string(path) else { continue };
         let rel = path.strip_prefix(src).unwrap_or(path).to_string_lossy().replace('\\', "/");

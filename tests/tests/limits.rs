@@ -64,7 +64,11 @@ fn limits_match_llvmpipe() {
     let max = ctx.get_integer_v(gl::MAX_TEXTURE_SIZE)[0] as u32;
     assert!(max <= caps.max_image_2d, "MAX_TEXTURE_SIZE {max} > maxImageDimension2D {}", caps.max_image_2d);
     let vp = ctx.get_integer_v(gl::MAX_VIEWPORT_DIMS);
-    assert!(vp[0] as u32 <= caps.max_viewport[0] && vp[1] as u32 <= caps.max_viewport[1], "{vp:?} vs {:?}", caps.max_viewport);
+    assert!(
+        vp[0] as u32 <= caps.max_viewport[0] && vp[1] as u32 <= caps.max_viewport[1],
+        "{vp:?} vs {:?}",
+        caps.max_viewport
+    );
     ctx.finish();
     teardown(ctx, &log);
 }
@@ -139,4 +143,3 @@ fn snapshot_outside_the_framebuffer_is_an_error() {
     ctx.finish();
     teardown(ctx, &log);
 }
-

@@ -259,6 +259,38 @@ fn contact_sheet_has_every_mode() {
 }
 
 #[test]
+fn envmap_sheet_compares_the_three_maps() {
+    let dir = tempdir("envmaps");
+    let path = dir.join("envmaps.png");
+    run(&["--size", "96x96", "--envmap-sheet", path.to_str().unwrap()]);
+    let sheet = image::open(&path).expect("sheet written").to_rgba8();
+    let base = cm_demo::state::DemoState::new(96, 96, 64, false);
+    let cells = cm_demo::contact::envmap_cells(&base);
+    let labels: Vec<&str> = cells.iter().map(|(l, _)| l.as_str()).collect();
+    assert_eq!(
+        labels,
+        [
+            "cube map",
+            "sphere map",
+            "cube map, behind",
+            "sphere map, behind",
+            "dynamic cube",
+            "dual paraboloid",
+            "dynamic cube, behind",
+            "dual paraboloid, behind"
+        ]
+    );
+    let (cols, rows, w, h) = cm_demo::contact::layout_in(cm_demo::contact::ENVMAP_COLUMNS, 8, 96, 96);
+    assert_eq!(sheet.dimensions(), (w, h));
+    let cell = |i: u32| image::imageops::crop_imm(&sheet, (i % cols) * 96, (i / cols) * (h / rows), 96, 96).to_image();
+    // The sphere map is view dependent: from behind it still shows the start view's
+    // reflection, unlike the world-fixed cube map.
+    assert_changed(&cell(2), &cell(3), "cube map vs sphere map from behind");
+    assert_changed(&cell(0), &cell(2), "cube map front vs behind");
+    std::fs::remove_dir_all(dir).ok();
+}
+
+#[test]
 fn bad_paths_give_clear_errors() {
     let e = headless::run(&args(&["--mesh", "/nonexistent/x.obj"])).unwrap_err().to_string();
     assert!(e.contains("--mesh") && e.contains("x.obj"), "{e}");

@@ -241,7 +241,7 @@ pub fn set_stderr_messages(on: bool) {
 fn stderr_on() -> bool {
     match STDERR.load(Ordering::Relaxed) {
         0 => {
-            let on = std::env::var_os("FFVK_MESSAGES").map_or(true, |v| v != "0");
+            let on = !matches!(std::env::var_os("FFVK_MESSAGES"), Some(v) if v == "0");
             set_stderr_messages(on);
             on
         }
@@ -249,8 +249,11 @@ fn stderr_on() -> bool {
     }
 }
 
+/// A source site: file, line, column.
+type Site = (&'static str, u32, u32);
+
 /// The kinds already printed to stderr: one per source site.
-static PRINTED: Mutex<Option<HashSet<(&'static str, u32, u32)>>> = Mutex::new(None);
+static PRINTED: Mutex<Option<HashSet<Site>>> = Mutex::new(None);
 
 /// Whether the first message of `loc`'s kind is still to be printed (marks it printed).
 fn first_of_kind(loc: &Location<'static>) -> bool {

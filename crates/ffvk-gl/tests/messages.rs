@@ -130,7 +130,10 @@ fn accepted_but_not_implemented_is_reported() {
     ctx.enable_client_state(gl::VERTEX_ARRAY);
     ctx.vertex_pointer(2, 0, &[0.0; 6]);
     ctx.draw_elements_u32(gl::TRIANGLES, &[0, 1, 7]);
-    assert_eq!(texts(&log), ["glDrawArrays/glDrawElements: vertex index 7 is past the end of the vertex array; draw skipped"]);
+    assert_eq!(
+        texts(&log),
+        ["glDrawArrays/glDrawElements: vertex index 7 is past the end of the vertex array; draw skipped"]
+    );
 }
 
 /// Child half of [`stderr_prints_each_kind_once`]: makes three errors of one kind and one of

@@ -25,6 +25,7 @@ pub mod files;
 use std::sync::Arc;
 
 pub use ffvk_gl::consts as gl;
+pub use ffvk_gl::debug::set_stderr_messages;
 pub use ffvk_gl::{enum_name, error_name, DebugMessage, DebugSeverity, DebugSource, DebugType, Gl, GlContext};
 pub use ffvk_render::{Renderer, Stats};
 pub use ffvk_vk::{DeviceChoice, Message, MessageLog, Severity};
