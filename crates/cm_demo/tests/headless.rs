@@ -262,9 +262,9 @@ fn contact_sheet_has_every_mode() {
 fn envmap_sheet_compares_the_three_maps() {
     let dir = tempdir("envmaps");
     let path = dir.join("envmaps.png");
-    run(&["--size", "96x96", "--envmap-sheet", path.to_str().unwrap()]);
+    run(&["--envmap-sheet", path.to_str().unwrap()]);
     let sheet = image::open(&path).expect("sheet written").to_rgba8();
-    let base = cm_demo::state::DemoState::new(96, 96, 64, false);
+    let base = cm_demo::state::DemoState::new(128, 96, 64, false);
     let cells = cm_demo::contact::envmap_cells(&base);
     let labels: Vec<&str> = cells.iter().map(|(l, _)| l.as_str()).collect();
     assert_eq!(
@@ -280,9 +280,10 @@ fn envmap_sheet_compares_the_three_maps() {
             "dual paraboloid, behind"
         ]
     );
-    let (cols, rows, w, h) = cm_demo::contact::layout_in(cm_demo::contact::ENVMAP_COLUMNS, 8, 96, 96);
+    let (cols, rows, w, h) = cm_demo::contact::layout_in(cm_demo::contact::ENVMAP_COLUMNS, 8, 128, 96);
     assert_eq!(sheet.dimensions(), (w, h));
-    let cell = |i: u32| image::imageops::crop_imm(&sheet, (i % cols) * 96, (i / cols) * (h / rows), 96, 96).to_image();
+    let cell =
+        |i: u32| image::imageops::crop_imm(&sheet, (i % cols) * 128, (i / cols) * (h / rows), 128, 96).to_image();
     // The sphere map is view dependent: from behind it still shows the start view's
     // reflection, unlike the world-fixed cube map.
     assert_changed(&cell(2), &cell(3), "cube map vs sphere map from behind");
