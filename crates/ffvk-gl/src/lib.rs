@@ -3,6 +3,8 @@
 //! - [`Gl`]: the GL-named interface legacy code and every conformance scene use;
 //! - [`GlContext`]: the fixed-function state machine and GL error model over a
 //!   [`Backend`] that executes the recorded [`cmd::CommandList`];
+//! - [`debug`]: debug messages (KHR_debug-style callback, [`error_name`]) for every
+//!   recorded GL error and every call accepted without GL's effect;
 //! - GLU helpers (matrices, gluBuild2DMipmaps) and pixel transfer.
 #![warn(missing_docs)]
 
