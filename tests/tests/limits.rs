@@ -60,7 +60,7 @@ fn limits_match_llvmpipe() {
     assert!(bad.is_empty(), "limits that differ from llvmpipe:\n{}", bad.join("\n"));
 
     // What ffvk claims, the device allows.
-    let caps = ctx.backend().device().caps().clone();
+    let caps = *ctx.backend().device().caps();
     let max = ctx.get_integer_v(gl::MAX_TEXTURE_SIZE)[0] as u32;
     assert!(max <= caps.max_image_2d, "MAX_TEXTURE_SIZE {max} > maxImageDimension2D {}", caps.max_image_2d);
     let vp = ctx.get_integer_v(gl::MAX_VIEWPORT_DIMS);
