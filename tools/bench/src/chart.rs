@@ -42,7 +42,8 @@ pub fn parse_table(text: &str) -> Vec<Row> {
 pub fn svg(rows: &[Row], title: &str) -> String {
     let (left, top, bar, gap, plot_h) = (48.0, 40.0, 16.0, 22.0, 220.0);
     let group = bar * 3.0 + gap;
-    let width = left + group * rows.len().max(1) as f64 + 16.0;
+    // Wide enough for the title (the run's header line).
+    let width = (left + group * rows.len().max(1) as f64 + 16.0).max(660.0);
     let height = top + plot_h + 64.0;
     let finite = rows.iter().flat_map(|r| r.ratios).filter(|v| v.is_finite());
     let max = finite.fold(1.0f64, f64::max).max(1.2);

@@ -142,8 +142,13 @@ fn chart_from(run: &str, svg: Option<&str>) -> Result<(), String> {
     if rows.is_empty() {
         return Err(format!("--chart-from {run}: no table lines (scene | ms | ratios | ...) in it"));
     }
-    let title = text.lines().next().unwrap_or("ffvk-bench").split(';').next().unwrap_or("ffvk-bench").to_string();
-    write_svg(svg.ok_or("--chart-from needs --svg FILE")?, &rows, &title)
+    write_svg(svg.ok_or("--chart-from needs --svg FILE")?, &rows, chart_title(text.lines().next().unwrap_or("")))
+}
+
+/// The chart's title: the run's header line up to its first `;` (the same from a run and
+/// from its saved output).
+fn chart_title(header: &str) -> &str {
+    header.split(';').next().unwrap_or(header)
 }
 
 fn write_svg(path: &str, rows: &[ffvk_bench::chart::Row], title: &str) -> Result<(), String> {
@@ -192,7 +197,7 @@ fn parent(args: &Args) -> Result<(), String> {
             }
         }
     }
-    println!(
+    let header = format!(
         "ffvk-bench: {}x{} final pass, {} reps x {} frames (+{WARMUP} warm-up), each frame closed by finish(); \
          ms/frame = median over reps; ratios = median of per-rep ratios",
         ffvk_bench::scenes::W,
@@ -200,6 +205,7 @@ fn parent(args: &Args) -> Result<(), String> {
         args.reps,
         args.frames
     );
+    println!("{header}");
     println!(
         "scene    | {:>8} {:>8} {:>8} {:>8} | ffvk/zink ffvk/llvmpipe ffvk/floor | ffvk first frame ms | what",
         "ffvk", "llvmpipe", "zink", "floor"
