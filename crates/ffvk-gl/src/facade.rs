@@ -71,7 +71,15 @@ impl<B: Backend> GlContext<B> {
                 return crate::vertex::client_state(self, cap, on)
             }
             // Accepted, no effect on ffvk's output (single-sampled, no dithering, no fog yet).
-            gl::DITHER | gl::POINT_SMOOTH | gl::LINE_SMOOTH | gl::POLYGON_SMOOTH | gl::MULTISAMPLE => {}
+            gl::DITHER | gl::MULTISAMPLE => {}
+            gl::POINT_SMOOTH | gl::LINE_SMOOTH | gl::POLYGON_SMOOTH => {
+                if on {
+                    self.report(format_args!(
+                        "glEnable({}) is accepted but not implemented (no antialiasing)",
+                        crate::debug::enum_label(cap)
+                    ))
+                }
+            }
             gl::TEXTURE_1D | gl::FOG | gl::STENCIL_TEST | gl::POLYGON_OFFSET_FILL | gl::COLOR_SUM => {
                 self.report(format_args!(
                     "{}({}) is accepted but not implemented (no effect)",
