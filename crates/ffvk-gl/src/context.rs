@@ -196,7 +196,7 @@ impl<B: Backend> GlContext<B> {
             self.error = e;
         }
         // Every error is reported (KHR_debug), the sticky first one and later ones alike.
-        if self.messages.wanted(loc) {
+        if self.messages.wanted(crate::debug::DebugType::Error, loc) {
             let m = crate::debug::error_message(e, loc, why);
             self.messages.deliver(&m, loc);
         }
@@ -213,7 +213,7 @@ impl<B: Backend> GlContext<B> {
     #[track_caller]
     pub(crate) fn report_kind(&mut self, kind: crate::debug::DebugType, what: std::fmt::Arguments<'_>) {
         let loc = Location::caller();
-        if self.messages.wanted(loc) {
+        if self.messages.wanted(kind, loc) {
             let m = crate::debug::report_message(kind, loc, what);
             self.messages.deliver(&m, loc);
         }

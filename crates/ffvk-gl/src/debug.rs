@@ -268,9 +268,15 @@ pub(crate) struct Messages {
 }
 
 impl Messages {
-    /// Whether anyone will see a message (so building one is worth it).
-    pub(crate) fn wanted(&self, loc: &Location<'static>) -> bool {
-        self.callback.is_some() || log::max_level() != log::LevelFilter::Off || stderr_on() && !printed(loc)
+    /// Whether anyone will see a message of `kind` (so building one is worth it).
+    pub(crate) fn wanted(&self, kind: DebugType, loc: &Location<'static>) -> bool {
+        if self.callback.is_some() {
+            return true;
+        }
+        match log::max_level() {
+            log::LevelFilter::Off => stderr_on() && !printed(loc),
+            max => log_level(kind) <= max,
+        }
     }
 
     /// Delivers `m`, produced at `loc`.
@@ -279,12 +285,21 @@ impl Messages {
             return cb(m);
         }
         if log::max_level() != log::LevelFilter::Off {
-            let level = if m.kind == DebugType::Error { log::Level::Info } else { log::Level::Warn };
-            return log::log!(level, "ffvk: {}", m.text);
+            return log::log!(log_level(m.kind), "ffvk: {}", m.text);
         }
         if stderr_on() && first_of_kind(loc) {
             eprintln!("ffvk: {} (further messages of this kind are not printed; FFVK_MESSAGES=0 silences all)", m.text);
         }
+    }
+}
+
+/// The `log` level of a message type: errors at Info (glGetError reports them already),
+/// the rest at Warn.
+fn log_level(kind: DebugType) -> log::Level {
+    if kind == DebugType::Error {
+        log::Level::Info
+    } else {
+        log::Level::Warn
     }
 }
 
