@@ -70,7 +70,7 @@ pub(crate) fn draw_pixels<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, fo
         return ctx.set_error(gl::INVALID_OPERATION);
     }
     if let Err(e) = crate::texcalls::check_format_type(format, ty) {
-        return ctx.set_error(e);
+        return ctx.set_error_why(e, format_args!("{}", crate::texcalls::format_type_reason(format, ty)));
     }
     if !ctx.raster_pos.valid || w == 0 || h == 0 {
         return;
@@ -78,7 +78,8 @@ pub(crate) fn draw_pixels<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, fo
     let (wu, hu) = (w as usize, h as usize);
     let need = pixels::image_size(&ctx.textures.unpack, wu, hu, format, ty).unwrap_or(usize::MAX);
     if px.len() < need {
-        return ctx.set_error(gl::INVALID_OPERATION);
+        return ctx
+            .set_error_why(gl::INVALID_OPERATION, format_args!("pixel slice has {} bytes, {need} needed", px.len()));
     }
     let rgba = pixels::unpack_to_storage(&ctx.textures.unpack, wu, hu, format, ty, px, BaseFormat::Rgba);
     // The first pixel whose centre lies inside the image rectangle, rounded as Mesa's

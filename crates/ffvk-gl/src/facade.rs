@@ -71,11 +71,28 @@ impl<B: Backend> GlContext<B> {
                 return crate::vertex::client_state(self, cap, on)
             }
             // Accepted, no effect on ffvk's output (single-sampled, no dithering, no fog yet).
-            gl::DITHER | gl::POINT_SMOOTH | gl::LINE_SMOOTH | gl::POLYGON_SMOOTH | gl::MULTISAMPLE => {}
-            gl::TEXTURE_1D | gl::FOG | gl::STENCIL_TEST | gl::POLYGON_OFFSET_FILL | gl::COLOR_SUM => {
-                log::warn!("ffvk: glEnable/glDisable(0x{cap:04X}) is accepted but not implemented");
+            gl::DITHER | gl::MULTISAMPLE => {}
+            gl::POINT_SMOOTH | gl::LINE_SMOOTH | gl::POLYGON_SMOOTH => {
+                if on {
+                    self.report(format_args!(
+                        "glEnable({}) is accepted but not implemented (no antialiasing)",
+                        crate::debug::enum_label(cap)
+                    ))
+                }
             }
-            _ => return self.set_error(gl::INVALID_ENUM),
+            gl::TEXTURE_1D | gl::FOG | gl::STENCIL_TEST | gl::POLYGON_OFFSET_FILL | gl::COLOR_SUM => {
+                self.report(format_args!(
+                    "{}({}) is accepted but not implemented (no effect)",
+                    if on { "glEnable" } else { "glDisable" },
+                    crate::debug::enum_label(cap)
+                ));
+            }
+            _ => {
+                return self.set_error_why(
+                    gl::INVALID_ENUM,
+                    format_args!("cap {} is not a capability", crate::debug::enum_label(cap)),
+                )
+            }
         }
         self.dirty();
     }
@@ -163,6 +180,10 @@ impl<B: Backend> Gl for GlContext<B> {
         self.flush_commands();
     }
 
+    fn framebuffer_size(&mut self) -> Option<(u32, u32)> {
+        Some(self.target_size())
+    }
+
     fn enable(&mut self, cap: GLenum) {
         self.set_cap(cap, true)
     }
@@ -176,7 +197,10 @@ impl<B: Backend> Gl for GlContext<B> {
             return false;
         }
         crate::query::is_enabled(self, cap).unwrap_or_else(|| {
-            self.set_error(gl::INVALID_ENUM);
+            self.set_error_why(
+                gl::INVALID_ENUM,
+                format_args!("cap {} is not a capability", crate::debug::enum_label(cap)),
+            );
             false
         })
     }
@@ -193,7 +217,10 @@ impl<B: Backend> Gl for GlContext<B> {
             }
             Some(v) => v.iter().map(|&f| f.round() as i32).collect(),
             None => {
-                self.set_error(gl::INVALID_ENUM);
+                self.set_error_why(
+                    gl::INVALID_ENUM,
+                    format_args!("pname {} is not a state ffvk can query", crate::debug::enum_label(pname)),
+                );
                 Vec::new()
             }
         }
@@ -204,7 +231,10 @@ impl<B: Backend> Gl for GlContext<B> {
             return Vec::new();
         }
         crate::query::get(self, pname).unwrap_or_else(|| {
-            self.set_error(gl::INVALID_ENUM);
+            self.set_error_why(
+                gl::INVALID_ENUM,
+                format_args!("pname {} is not a state ffvk can query", crate::debug::enum_label(pname)),
+            );
             Vec::new()
         })
     }
@@ -464,6 +494,11 @@ impl<B: Backend> Gl for GlContext<B> {
             return self.set_error(gl::INVALID_VALUE);
         }
         self.raster.line_width = width;
+        if width != 1.0 {
+            self.report(format_args!(
+                "wide lines are not implemented; lines are drawn 1 pixel wide (GL_ALIASED_LINE_WIDTH_RANGE is [1, 1])"
+            ))
+        }
     }
 
     fn polygon_mode(&mut self, face: GLenum, mode: GLenum) {
@@ -641,7 +676,8 @@ impl<B: Backend> Gl for GlContext<B> {
         // primitive is then not begun), then GL_PATCHES' INVALID_OPERATION.
         let valid = assemble::check_mode(mode);
         if valid == Err(gl::INVALID_ENUM) {
-            return self.set_error(gl::INVALID_ENUM);
+            return self
+                .set_error_why(gl::INVALID_ENUM, format_args!("mode {} is not a primitive mode", crate::debug::mode_label(mode)));
         }
         if !self.draw_framebuffer_ok() {
             return;
@@ -655,7 +691,7 @@ impl<B: Backend> Gl for GlContext<B> {
 
     fn end(&mut self) {
         let Some(mode) = self.immediate.mode.take() else {
-            return self.set_error(gl::INVALID_OPERATION);
+            return self.set_error_why(gl::INVALID_OPERATION, format_args!("glEnd without glBegin"));
         };
         let verts = std::mem::take(&mut self.immediate.vertices);
         crate::vertex::draw_vertices(self, mode, &verts);
@@ -796,7 +832,8 @@ impl<B: Backend> Gl for GlContext<B> {
             return self.set_error(gl::INVALID_VALUE);
         }
         if let Err(e) = assemble::check_mode(mode) {
-            return self.set_error(e);
+            return self
+                .set_error_why(e, format_args!("mode {} is not a primitive mode", crate::debug::mode_label(mode)));
         }
         // Mesa checks the framebuffer for every valid draw, empty ones included.
         if !self.draw_framebuffer_ok() {

@@ -3,6 +3,8 @@
 //! - [`Gl`]: the GL-named interface legacy code and every conformance scene use;
 //! - [`GlContext`]: the fixed-function state machine and GL error model over a
 //!   [`Backend`] that executes the recorded [`cmd::CommandList`];
+//! - [`debug`]: debug messages (KHR_debug-style callback, [`error_name`]) for every
+//!   recorded GL error and every call accepted without GL's effect;
 //! - GLU helpers (matrices, gluBuild2DMipmaps) and pixel transfer.
 #![warn(missing_docs)]
 
@@ -14,6 +16,7 @@ pub mod capture;
 pub mod cmd;
 pub mod consts;
 mod context;
+pub mod debug;
 mod drawpix;
 pub mod envmap;
 mod facade;
@@ -35,4 +38,5 @@ mod vertex;
 
 pub use api::{GLbitfield, GLenum, Gl};
 pub use context::{Backend, BackendError, GlContext, NullBackend};
+pub use debug::{enum_name, error_name, DebugMessage, DebugSeverity, DebugSource, DebugType};
 pub use lists::MAX_LIST_COMMANDS;
