@@ -1,0 +1,20 @@
+//! PolyCube-Maps (Tarini, Hormann, Cignoni, Montani, SIGGRAPH 2004) on the CPU.
+//!
+//! A polycube is a union of unit cubes on an integer grid. Texture space is divided into
+//! unit cells, `cell = floor(tc)`; the polycube's lattice vertex `v` sits at the centre of
+//! cell `v`, so polycube point `p` has texture coordinate `tc = p + 0.5`. Inside a cell the
+//! polycube surface is the set of quarter facelets around that vertex; which of the 8
+//! octants are inside decides one of four canonical configurations ([`Class`]) up to one of
+//! the 24 proper rotations ([`Rotation`]). The look-up ([`project`]) projects a texture
+//! coordinate centrally onto those facelets and unrolls them into a patch of S×S tiles.
+//! See `docs/POLYCUBE.md`.
+
+pub mod config;
+pub mod error;
+pub mod polycube;
+pub mod rotation;
+
+pub use config::{classify, Class, Config, Quarter, Unsupported, VertexKind};
+pub use error::PolycubeError;
+pub use polycube::Polycube;
+pub use rotation::Rotation;
