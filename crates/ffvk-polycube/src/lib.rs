@@ -12,9 +12,11 @@
 pub mod config;
 pub mod error;
 pub mod polycube;
+pub mod project;
 pub mod rotation;
 
 pub use config::{classify, Class, Config, Quarter, Unsupported, VertexKind};
 pub use error::PolycubeError;
 pub use polycube::Polycube;
+pub use project::{Hit, PatchPoint};
 pub use rotation::Rotation;
