@@ -9,12 +9,15 @@
 //! coordinate centrally onto those facelets and unrolls them into a patch of S×S tiles.
 //! See `docs/POLYCUBE.md`.
 
+pub mod build;
 pub mod config;
 pub mod error;
 pub mod polycube;
 pub mod project;
 pub mod rotation;
+pub mod shapes;
 
+pub use build::{build, BuildOptions, BuildReport, PolycubeFit};
 pub use config::{classify, Class, Config, Quarter, Unsupported, VertexKind};
 pub use error::PolycubeError;
 pub use polycube::Polycube;

@@ -324,7 +324,13 @@ impl Polycube {
         let centre = cell_centre(cell);
         let s = cfg.rotation.inverse().apply(tc - centre);
         let (i, q) = canonical_project(cfg.class, s)?;
-        let uv = quarter_maps(cfg.class)[i].unroll(q);
+        let map = &quarter_maps(cfg.class)[i];
+        // From outside the cell the central projection can land beyond the quarter, on the
+        // plane's continuation, which need not be surface.
+        if map.distance(q) > 1e-4 {
+            return None;
+        }
+        let uv = map.unroll(q);
         let surface = cfg.rotation.apply(q) + centre;
         Some(Hit { patch: PatchPoint { cell, uv }, surface, distance: surface.distance(tc) })
     }

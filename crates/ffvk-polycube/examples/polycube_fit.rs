@@ -1,0 +1,41 @@
+//! Builds polycubes for the test sphere and torus at 3..=12 cells and prints the time and
+//! statistics of each step (used for docs/POLYCUBE.md).
+
+use ffvk_polycube::shapes::{sphere, torus, TriMesh};
+use ffvk_polycube::{build, build::voxelize, BuildOptions};
+use std::time::Instant;
+
+fn run(name: &str, m: &TriMesh) {
+    println!("{name}: {} vertices, {} triangles", m.positions.len(), m.triangles.len());
+    println!("cells  voxelize_ms  build_ms  voxels  cubes  +/-    euler  refit  max_d  mean_d");
+    for cells in 3..=12 {
+        let t0 = Instant::now();
+        let vox = voxelize(&m.positions, &m.triangles, cells).map(|v| v.0.len());
+        let t_vox = t0.elapsed().as_secs_f64() * 1e3;
+        let t1 = Instant::now();
+        let fit = build(&m.positions, &m.triangles, &BuildOptions { cells });
+        let t_build = t1.elapsed().as_secs_f64() * 1e3;
+        match fit {
+            Ok(f) => {
+                let r = &f.report;
+                println!(
+                    "{cells:5}  {t_vox:11.2}  {t_build:8.2}  {:6}  {:5}  +{}/-{}  {:5}  {:5}  {:5.3}  {:6.3}",
+                    r.voxel_cubes,
+                    r.cubes,
+                    r.added,
+                    r.removed,
+                    r.euler,
+                    r.refitted_vertices,
+                    r.max_distance,
+                    r.mean_distance
+                );
+            }
+            Err(e) => println!("{cells:5}  {t_vox:11.2}  {t_build:8.2}  {:6?}  error: {e}", vox.ok()),
+        }
+    }
+}
+
+fn main() {
+    run("sphere r=1", &sphere(1.0, 64, 128));
+    run("torus R=1 r=0.4", &torus(1.0, 0.4, 128, 64));
+}

@@ -1,0 +1,453 @@
+//! Construction of a polycube from a closed triangle mesh: coarse solid voxelization,
+//! repair of vertex configurations the look-up cannot handle, genus check, and the
+//! per-vertex 3D texture coordinates.
+
+use crate::error::PolycubeError;
+use crate::polycube::{Polycube, AXES};
+use crate::project::Hit;
+use glam::{DVec3, IVec3, Vec3};
+use std::collections::{HashMap, HashSet};
+
+/// Parameters of [`build`].
+#[derive(Clone, Copy, Debug)]
+pub struct BuildOptions {
+    /// Cubes along the mesh's longest bounding-box side (1..=64; 3..=12 is the useful range).
+    pub cells: u32,
+}
+
+impl Default for BuildOptions {
+    fn default() -> Self {
+        BuildOptions { cells: 8 }
+    }
+}
+
+/// What [`build`] did, for reports.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct BuildReport {
+    /// Cubes after voxelization, cavity filling and keeping the largest component.
+    pub voxel_cubes: usize,
+    /// Cubes in the final polycube.
+    pub cubes: usize,
+    /// Cubes the repair added.
+    pub added: usize,
+    /// Cubes the repair removed.
+    pub removed: usize,
+    /// Euler characteristic of mesh and polycube surface (equal).
+    pub euler: i64,
+    /// Vertices whose own cell had no usable projection, fitted through a neighbour cell
+    /// or the nearest surface point.
+    pub refitted_vertices: usize,
+    /// Largest distance from a vertex (in texture space, i.e. cells) to its coordinate.
+    pub max_distance: f32,
+    /// Mean of that distance.
+    pub mean_distance: f32,
+}
+
+/// A polycube fitted to a mesh.
+#[derive(Clone, Debug)]
+pub struct PolycubeFit {
+    /// The polycube (validated: one solid, every vertex configuration supported).
+    pub polycube: Polycube,
+    /// Object-space position of polycube point 0 (corner of cube 0).
+    pub origin: Vec3,
+    /// Edge length of one cube in object space.
+    pub cell_size: f32,
+    /// Per mesh vertex: 3D texture coordinate on the polycube surface (texture space).
+    pub texcoords: Vec<Vec3>,
+    /// Statistics.
+    pub report: BuildReport,
+}
+
+impl PolycubeFit {
+    /// Texture-space coordinate of an object-space position (`tc = p + 0.5`, with `p` in
+    /// polycube units).
+    pub fn to_texture_space(&self, pos: Vec3) -> Vec3 {
+        (pos - self.origin) / self.cell_size + Vec3::splat(0.5)
+    }
+}
+
+/// Topology of a closed mesh.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct MeshTopology {
+    /// V − E + F over the referenced vertices.
+    pub euler: i64,
+    /// Connected components (by shared edges).
+    pub components: usize,
+}
+
+/// Checks that the mesh is closed and consistently oriented (each directed edge used once,
+/// its reverse once) and returns its Euler characteristic and component count.
+pub fn mesh_topology(positions: &[Vec3], triangles: &[[u32; 3]]) -> Result<MeshTopology, PolycubeError> {
+    if triangles.is_empty() || positions.iter().any(|p| !p.is_finite()) {
+        return Err(PolycubeError::BadMesh);
+    }
+    let n = positions.len() as u32;
+    let mut directed: HashMap<(u32, u32), usize> = HashMap::new();
+    for (i, t) in triangles.iter().enumerate() {
+        if t.iter().any(|&v| v >= n) || t[0] == t[1] || t[1] == t[2] || t[0] == t[2] {
+            return Err(PolycubeError::BadTriangle(i));
+        }
+        for k in 0..3 {
+            *directed.entry((t[k], t[(k + 1) % 3])).or_insert(0) += 1;
+        }
+    }
+    let mut sorted: Vec<_> = directed.iter().collect();
+    sorted.sort();
+    for (&(a, b), &c) in sorted {
+        let back = directed.get(&(b, a)).copied().unwrap_or(0);
+        if c != 1 {
+            return Err(PolycubeError::OpenMesh(a, b, c));
+        }
+        if back != 1 {
+            return Err(PolycubeError::OpenMesh(b, a, back));
+        }
+    }
+    // Union-find over vertices joined by edges.
+    let mut parent: Vec<u32> = (0..n).collect();
+    fn find(p: &mut [u32], mut x: u32) -> u32 {
+        while p[x as usize] != x {
+            p[x as usize] = p[p[x as usize] as usize];
+            x = p[x as usize];
+        }
+        x
+    }
+    let mut used = vec![false; n as usize];
+    for t in triangles {
+        for k in 0..3 {
+            used[t[k] as usize] = true;
+            let (a, b) = (find(&mut parent, t[k]), find(&mut parent, t[(k + 1) % 3]));
+            parent[a as usize] = b;
+        }
+    }
+    let v = used.iter().filter(|&&u| u).count() as i64;
+    let roots: HashSet<u32> = (0..n).filter(|&i| used[i as usize]).map(|i| find(&mut parent, i)).collect();
+    let e = directed.len() as i64 / 2;
+    Ok(MeshTopology { euler: v - e + triangles.len() as i64, components: roots.len() })
+}
+
+/// A dense grid of the voxelization.
+struct Grid {
+    dims: IVec3,
+    origin: DVec3,
+    h: f64,
+}
+
+impl Grid {
+    fn index(&self, c: IVec3) -> usize {
+        (c.x + self.dims.x * (c.y + self.dims.y * c.z)) as usize
+    }
+    fn len(&self) -> usize {
+        (self.dims.x * self.dims.y * self.dims.z) as usize
+    }
+    fn contains(&self, c: IVec3) -> bool {
+        c.cmpge(IVec3::ZERO).all() && c.cmplt(self.dims).all()
+    }
+}
+
+/// Ray-parity votes along one axis: for every column of cube centres parallel to `axis`,
+/// counts the triangle crossings before each centre.
+fn parity_votes(grid: &Grid, pos: &[DVec3], triangles: &[[u32; 3]], axis: usize, votes: &mut [u8]) {
+    let (b, c) = ((axis + 1) % 3, (axis + 2) % 3);
+    // A tiny irrational offset keeps rays off edges and vertices of axis-aligned meshes.
+    let jitter = [grid.h * 1.234_567e-4, grid.h * 0.765_432_1e-4];
+    let centre = |i: i32, a: usize| grid.origin[a] + (i as f64 + 0.5) * grid.h;
+    let mut hits: HashMap<(i32, i32), Vec<f64>> = HashMap::new();
+    for t in triangles {
+        let p = t.map(|i| pos[i as usize]);
+        let lo = p[0].min(p[1]).min(p[2]);
+        let hi = p[0].max(p[1]).max(p[2]);
+        let cell = |v: f64, a: usize| (v - grid.origin[a]) / grid.h - 0.5;
+        let (j0, j1) = (cell(lo[b], b).floor() as i32, cell(hi[b], b).ceil() as i32);
+        let (k0, k1) = (cell(lo[c], c).floor() as i32, cell(hi[c], c).ceil() as i32);
+        for j in j0.max(0)..=j1.min(grid.dims[b] - 1) {
+            for k in k0.max(0)..=k1.min(grid.dims[c] - 1) {
+                let (y, z) = (centre(j, b) + jitter[0], centre(k, c) + jitter[1]);
+                // 2D barycentrics of (y, z) in the triangle's projection.
+                let e = |u: DVec3, v: DVec3| (v[b] - u[b]) * (z - u[c]) - (v[c] - u[c]) * (y - u[b]);
+                let (w0, w1, w2) = (e(p[1], p[2]), e(p[2], p[0]), e(p[0], p[1]));
+                let area = w0 + w1 + w2;
+                if area.abs() < 1e-300 {
+                    continue;
+                }
+                let inside = (w0 >= 0.0 && w1 >= 0.0 && w2 >= 0.0) || (w0 <= 0.0 && w1 <= 0.0 && w2 <= 0.0);
+                if inside {
+                    let x = (w0 * p[0][axis] + w1 * p[1][axis] + w2 * p[2][axis]) / area;
+                    hits.entry((j, k)).or_default().push(x);
+                }
+            }
+        }
+    }
+    for ((j, k), mut xs) in hits {
+        xs.sort_by(f64::total_cmp);
+        for i in 0..grid.dims[axis] {
+            let x = centre(i, axis);
+            let crossings = xs.partition_point(|&h| h < x);
+            if crossings % 2 == 1 {
+                let mut cell = IVec3::ZERO;
+                cell[axis] = i;
+                cell[b] = j;
+                cell[c] = k;
+                votes[grid.index(cell)] += 1;
+            }
+        }
+    }
+}
+
+/// Solid voxelization: cube centres inside by ray parity (majority of the three axes),
+/// cavities filled, largest 6-connected component kept. Returns the cubes, the object-space
+/// origin of cube 0 and the cube size.
+pub fn voxelize(
+    positions: &[Vec3],
+    triangles: &[[u32; 3]],
+    cells: u32,
+) -> Result<(Polycube, Vec3, f32), PolycubeError> {
+    if !(1..=64).contains(&cells) {
+        return Err(PolycubeError::BadResolution(cells));
+    }
+    if positions.is_empty() || positions.iter().any(|p| !p.is_finite()) {
+        return Err(PolycubeError::BadMesh);
+    }
+    let pos: Vec<DVec3> = positions.iter().map(|p| p.as_dvec3()).collect();
+    let lo = pos.iter().copied().fold(DVec3::splat(f64::MAX), DVec3::min);
+    let hi = pos.iter().copied().fold(DVec3::splat(f64::MIN), DVec3::max);
+    let ext = hi - lo;
+    let h = ext.max_element() / cells as f64;
+    if h.is_nan() || h <= 0.0 {
+        return Err(PolycubeError::BadMesh);
+    }
+    let dims = (ext / h).ceil().as_ivec3().max(IVec3::ONE);
+    // Centre the mesh in the grid.
+    let origin = lo - (dims.as_dvec3() * h - ext) * 0.5;
+    let grid = Grid { dims, origin, h };
+    let mut votes = vec![0u8; grid.len()];
+    for axis in 0..3 {
+        parity_votes(&grid, &pos, triangles, axis, &mut votes);
+    }
+    // Flood the outside from the grid's border; unreached empty cubes are cavities.
+    let mut outside = vec![false; grid.len()];
+    let mut stack = Vec::new();
+    for z in 0..dims.z {
+        for y in 0..dims.y {
+            for x in 0..dims.x {
+                let c = IVec3::new(x, y, z);
+                let border = c.cmpeq(IVec3::ZERO).any() || c.cmpeq(dims - IVec3::ONE).any();
+                if border && votes[grid.index(c)] < 2 {
+                    outside[grid.index(c)] = true;
+                    stack.push(c);
+                }
+            }
+        }
+    }
+    while let Some(c) = stack.pop() {
+        for a in AXES {
+            let n = c + a;
+            if grid.contains(n) && !outside[grid.index(n)] && votes[grid.index(n)] < 2 {
+                outside[grid.index(n)] = true;
+                stack.push(n);
+            }
+        }
+    }
+    let mut cubes = Vec::new();
+    for z in 0..dims.z {
+        for y in 0..dims.y {
+            for x in 0..dims.x {
+                let c = IVec3::new(x, y, z);
+                if !outside[grid.index(c)] {
+                    cubes.push(c);
+                }
+            }
+        }
+    }
+    let all = Polycube::new(cubes);
+    let largest = all.components().into_iter().next().unwrap_or_default();
+    Ok((Polycube::new(largest), origin.as_vec3(), h as f32))
+}
+
+/// Repairs unsupported vertex configurations by toggling (adding or removing) one of the
+/// vertex's 8 cubes at a time, choosing the toggle that leaves the fewest unsupported
+/// vertices around it (adding preferred on ties, each cube toggled at most once).
+/// Returns (added, removed).
+pub fn repair(pc: &mut Polycube) -> Result<(usize, usize), PolycubeError> {
+    let (mut added, mut removed) = (0, 0);
+    let mut toggled: HashSet<IVec3> = HashSet::new();
+    let limit = 4 * pc.len() + 64;
+    for _ in 0..limit {
+        let bad = pc.unsupported_vertices();
+        let Some(&(v, _)) = bad.first() else {
+            return Ok((added, removed));
+        };
+        let corners = |c: IVec3| (0..8).map(move |o| c + IVec3::new(o & 1, o >> 1 & 1, o >> 2 & 1));
+        let mut best: Option<(usize, IVec3)> = None;
+        for o in 0..8 {
+            let c = v - IVec3::new(o & 1, o >> 1 & 1, o >> 2 & 1);
+            if toggled.contains(&c) {
+                continue;
+            }
+            let was = pc.contains(c);
+            if was {
+                pc.remove(c);
+            } else {
+                pc.insert(c);
+            }
+            let local =
+                corners(c).filter(|&w| matches!(pc.vertex_kind(w), crate::config::VertexKind::Unsupported(_))).count();
+            let cost = 2 * local + usize::from(was) + usize::from(pc.is_empty()) * 1000;
+            if was {
+                pc.insert(c);
+            } else {
+                pc.remove(c);
+            }
+            if best.is_none_or_cost(cost) {
+                best = Some((cost, c));
+            }
+        }
+        let Some((_, c)) = best else {
+            return Err(PolycubeError::RepairFailed(bad.len()));
+        };
+        toggled.insert(c);
+        if pc.remove(c) {
+            removed += 1;
+        } else {
+            pc.insert(c);
+            added += 1;
+        }
+    }
+    Err(PolycubeError::RepairFailed(pc.unsupported_vertices().len()))
+}
+
+trait BestCost {
+    fn is_none_or_cost(&self, cost: usize) -> bool;
+}
+
+impl BestCost for Option<(usize, IVec3)> {
+    fn is_none_or_cost(&self, cost: usize) -> bool {
+        !matches!(self, Some((b, _)) if *b <= cost)
+    }
+}
+
+/// Builds a polycube for a closed mesh and assigns every vertex a 3D texture coordinate:
+/// the look-up's projection of its position in texture space (falling back to a
+/// neighbouring cell or the nearest surface point where its own cell has no surface).
+pub fn build(positions: &[Vec3], triangles: &[[u32; 3]], opts: &BuildOptions) -> Result<PolycubeFit, PolycubeError> {
+    let topo = mesh_topology(positions, triangles)?;
+    if topo.components != 1 {
+        return Err(PolycubeError::MeshComponents(topo.components));
+    }
+    let (mut pc, origin, cell_size) = voxelize(positions, triangles, opts.cells)?;
+    let voxel_cubes = pc.len();
+    if pc.is_empty() {
+        return Err(PolycubeError::Empty);
+    }
+    let (mut added, mut removed) = (0, 0);
+    // Removing cubes can split the solid; keep the largest part and repair again.
+    for _ in 0..4 {
+        let (a, r) = repair(&mut pc)?;
+        added += a;
+        removed += r;
+        let comps = pc.components();
+        if comps.len() <= 1 {
+            break;
+        }
+        pc = Polycube::new(comps.into_iter().next().unwrap_or_default());
+    }
+    pc.validate()?;
+    let euler = pc.euler_characteristic();
+    if euler != topo.euler {
+        return Err(PolycubeError::GenusMismatch { mesh: topo.euler, polycube: euler });
+    }
+    let mut fit = PolycubeFit {
+        polycube: pc,
+        origin,
+        cell_size,
+        texcoords: Vec::with_capacity(positions.len()),
+        report: BuildReport { voxel_cubes, added, removed, euler, ..BuildReport::default() },
+    };
+    let faces = surface_faces(&fit.polycube);
+    let mut sum = 0.0;
+    for &p in positions {
+        let tc = fit.to_texture_space(p);
+        let hit = fit_vertex(&fit.polycube, &faces, tc, &mut fit.report.refitted_vertices);
+        fit.report.max_distance = fit.report.max_distance.max(hit.distance);
+        sum += hit.distance;
+        fit.texcoords.push(hit.surface);
+    }
+    fit.report.cubes = fit.polycube.len();
+    fit.report.mean_distance = sum / positions.len().max(1) as f32;
+    Ok(fit)
+}
+
+/// Surface faces as (texture-space centre, outward axis).
+fn surface_faces(pc: &Polycube) -> Vec<(Vec3, IVec3)> {
+    let mut out = Vec::new();
+    for c in pc.cubes() {
+        for a in AXES {
+            if !pc.contains(c + a) {
+                out.push((c.as_vec3() + Vec3::splat(1.0) + a.as_vec3() * 0.5, a));
+            }
+        }
+    }
+    out
+}
+
+fn fit_vertex(pc: &Polycube, faces: &[(Vec3, IVec3)], tc: Vec3, refitted: &mut usize) -> Hit {
+    if let Some(h) = pc.project(tc).filter(|h| h.distance <= 0.5) {
+        return h;
+    }
+    *refitted += 1;
+    let cell = tc.floor().as_ivec3();
+    let mut best: Option<Hit> = None;
+    for z in -1..=1 {
+        for y in -1..=1 {
+            for x in -1..=1 {
+                if let Some(h) = pc.project_in_cell(cell + IVec3::new(x, y, z), tc) {
+                    if best.is_none_or_dist(h.distance) {
+                        best = Some(h);
+                    }
+                }
+            }
+        }
+    }
+    if let Some(h) = best.filter(|h| h.distance <= 0.75) {
+        return h;
+    }
+    // The nearest point on any surface face; it lies on the surface, so the look-up maps
+    // it to itself.
+    let mut nearest = (f32::MAX, tc);
+    for &(centre, n) in faces {
+        let mut q = tc;
+        for a in 0..3 {
+            q[a] = if n[a] != 0 { centre[a] } else { q[a].clamp(centre[a] - 0.5, centre[a] + 0.5) };
+        }
+        let d = q.distance(tc);
+        if d < nearest.0 {
+            nearest = (d, q);
+        }
+    }
+    let q = nearest.1;
+    // Nudge off cell borders, where the look-up is continuous anyway.
+    let hit = pc.project(q).or_else(|| pc.project(q + Vec3::splat(1e-4)));
+    match hit {
+        Some(mut h) => {
+            h.distance = h.surface.distance(tc);
+            h
+        }
+        None => Hit {
+            patch: crate::project::PatchPoint { cell: q.floor().as_ivec3(), uv: glam::Vec2::ZERO },
+            surface: q,
+            distance: nearest.0,
+        },
+    }
+}
+
+trait BestDist {
+    fn is_none_or_dist(&self, d: f32) -> bool;
+}
+
+impl BestDist for Option<Hit> {
+    fn is_none_or_dist(&self, d: f32) -> bool {
+        !matches!(self, Some(h) if h.distance <= d)
+    }
+}
+
+#[cfg(test)]
+mod tests;
