@@ -12,6 +12,7 @@
 pub mod build;
 pub mod config;
 pub mod error;
+pub mod layout;
 pub mod polycube;
 pub mod project;
 pub mod rotation;
@@ -20,6 +21,7 @@ pub mod shapes;
 pub use build::{build, BuildOptions, BuildReport, PolycubeFit};
 pub use config::{classify, Class, Config, Quarter, Unsupported, VertexKind};
 pub use error::PolycubeError;
+pub use layout::{IndexVolume, LayoutOptions, PatchSlot, TileLayout};
 pub use polycube::Polycube;
 pub use project::{Hit, PatchPoint};
 pub use rotation::Rotation;

@@ -46,7 +46,9 @@ const fn qm(axis: usize, quadrant: [i32; 3], u: [f32; 3], v: [f32; 3], o: [f32; 
 const X: [f32; 3] = [1.0, 0.0, 0.0];
 const Y: [f32; 3] = [0.0, 1.0, 0.0];
 const NEG_Z: [f32; 3] = [0.0, 0.0, -1.0];
+const NEG_X: [f32; 3] = [-1.0, 0.0, 0.0];
 const C: [f32; 2] = [0.5, 0.5];
+const T1: [f32; 2] = [1.5, 0.5];
 
 // Flat: the square around the vertex as one tile.
 const FLAT: [QuarterMap; 4] =
@@ -61,13 +63,15 @@ const CREASE: [QuarterMap; 4] = [
 // Corner: three quarters unfolded around the vertex (270°), the fourth quadrant unused.
 const CORNER: [QuarterMap; 3] =
     [qm(2, [-1, -1, 0], X, Y, C), qm(1, [-1, 0, -1], X, NEG_Z, C), qm(0, [0, -1, -1], NEG_Z, Y, C)];
-// Saddle (450°): floor L and the wall y = 0 fill tile 0; the wall x = 0 goes to tile 1.
+// Saddle (450°): the tear a 450° cone needs is put next to unused quadrants, never between
+// two used ones (bilinear filtering would mix unrelated texels): tile 0 holds the floor L
+// (270°, like a corner), tile 1 the two walls unfolded about their shared edge (-z ray).
 const SADDLE: [QuarterMap; 5] = [
     qm(2, [-1, -1, 0], X, Y, C),
     qm(2, [1, -1, 0], X, Y, C),
     qm(2, [-1, 1, 0], X, Y, C),
-    qm(1, [1, 0, -1], X, NEG_Z, C),
-    qm(0, [0, 1, -1], NEG_Z, Y, [1.5, 0.5]),
+    qm(1, [1, 0, -1], NEG_Z, NEG_X, T1),
+    qm(0, [0, 1, -1], NEG_Z, Y, T1),
 ];
 
 /// The unrolling of each quarter facelet of a canonical configuration.
@@ -347,4 +351,4 @@ impl Polycube {
 }
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;

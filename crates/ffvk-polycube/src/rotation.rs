@@ -23,8 +23,7 @@ impl Rotation {
         ALL.get_or_init(|| {
             let mut out = [Rotation::IDENTITY; 24];
             let mut n = 0;
-            let perms = [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]];
-            for p in perms {
+            for p in PERMS {
                 for signs in 0..8u8 {
                     let mut m = [[0i8; 3]; 3];
                     for (r, &c) in p.iter().enumerate() {
@@ -50,6 +49,26 @@ impl Rotation {
     /// The rotation with index `i` (`None` past 23).
     pub fn from_index(i: u8) -> Option<Rotation> {
         Rotation::all().get(i as usize).copied()
+    }
+
+    /// Compact code for shaders: `p | signs << 3`, where row `r` of the matrix holds
+    /// `±1` in column `PERMS[p][r]`, negative when bit `r` of `signs` is set.
+    pub fn code(&self) -> u8 {
+        let cols = self.m.map(|row| row.iter().position(|&v| v != 0).unwrap_or(0));
+        let p = PERMS.iter().position(|q| *q == cols).unwrap_or(0) as u8;
+        let signs = (0..3).fold(0u8, |s, r| s | u8::from(self.m[r][cols[r]] < 0) << r);
+        p | signs << 3
+    }
+
+    /// The rotation of a [`Rotation::code`] (`None` if it is not a proper rotation).
+    pub fn from_code(code: u8) -> Option<Rotation> {
+        let cols = PERMS.get((code & 7) as usize)?;
+        let mut m = [[0i8; 3]; 3];
+        for (r, &c) in cols.iter().enumerate() {
+            m[r][c] = if code >> (3 + r) & 1 == 1 { -1 } else { 1 };
+        }
+        let rot = Rotation { m };
+        (rot.det() == 1 && code < 64).then_some(rot)
     }
 
     /// The matrix rows.
@@ -112,6 +131,9 @@ impl Rotation {
     }
 }
 
+/// The 6 permutations of the axes, in the order rotation indices and codes use.
+pub const PERMS: [[usize; 3]; 6] = [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]];
+
 /// The sign vector (each component ±1) of octant `o`.
 pub fn octant_sign(o: u8) -> IVec3 {
     let s = |b: u8| if o >> b & 1 == 1 { 1 } else { -1 };
@@ -142,6 +164,10 @@ mod tests {
                 assert!(set.contains(&a.compose(b)), "not closed");
             }
         }
+        for r in all {
+            assert_eq!(Rotation::from_code(r.code()), Some(*r));
+        }
+        assert_eq!((0..64).filter_map(Rotation::from_code).count(), 24);
         for (i, r) in all.iter().enumerate() {
             assert_eq!(r.index() as usize, i);
             assert_eq!(Rotation::from_index(i as u8), Some(*r));

@@ -1,0 +1,187 @@
+//! Tile layout: every cell with surface gets its patch (1 or 2 tiles of S×S texels, each
+//! with a gutter of G texels) in one 2D atlas; an index volume tells the look-up where.
+
+use crate::config::Config;
+use crate::error::PolycubeError;
+use crate::polycube::Polycube;
+use crate::project::{cell_centre, quarter_maps, PatchPoint};
+use glam::{IVec3, UVec2, UVec3, Vec2, Vec3};
+use std::collections::HashMap;
+
+/// Tile size and gutter, in texels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LayoutOptions {
+    /// Tile size S (texels per cell along a facelet).
+    pub tile: u32,
+    /// Gutter G around every tile, filled from the neighbouring facelets.
+    pub gutter: u32,
+}
+
+impl Default for LayoutOptions {
+    fn default() -> Self {
+        LayoutOptions { tile: 16, gutter: 2 }
+    }
+}
+
+/// One cell's patch in the atlas.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PatchSlot {
+    /// The cell.
+    pub cell: IVec3,
+    /// Slot (tile pitch units) of the patch's first tile; further tiles follow along x.
+    pub slot: UVec2,
+    /// The cell's configuration.
+    pub config: Config,
+}
+
+/// Per-cell index for the look-up, laid out x-fastest; texel `i` belongs to cell
+/// `origin + (x, y, z)`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct IndexVolume {
+    /// Cell of texel (0, 0, 0).
+    pub origin: IVec3,
+    /// Size in cells.
+    pub dims: UVec3,
+    /// Per cell `[slot x, slot y, rotation code, class + 1]`; all 0 for cells without
+    /// surface (for an `R16G16B16A16_UINT` 3D image).
+    pub texels: Vec<[u16; 4]>,
+}
+
+/// The atlas layout of a polycube's patches.
+#[derive(Clone, Debug)]
+pub struct TileLayout {
+    /// Tile size and gutter.
+    pub options: LayoutOptions,
+    /// Atlas size in texels.
+    pub size: UVec2,
+    /// Patches in slot order.
+    pub patches: Vec<PatchSlot>,
+    /// The index volume.
+    pub index: IndexVolume,
+    by_cell: HashMap<IVec3, usize>,
+    by_slot: HashMap<UVec2, (usize, u32)>,
+}
+
+impl TileLayout {
+    /// Lays out the patches of every surface cell of a validated polycube, row by row in
+    /// an atlas of about square shape (a 2-tile patch never straddles rows).
+    pub fn new(pc: &Polycube, options: LayoutOptions) -> Result<TileLayout, PolycubeError> {
+        let LayoutOptions { tile, gutter } = options;
+        if tile == 0 || tile > 4096 || gutter > tile {
+            return Err(PolycubeError::BadLayout { tile, gutter });
+        }
+        pc.validate()?;
+        let cells: Vec<(IVec3, Config)> =
+            pc.surface_vertices().into_iter().filter_map(|(v, _)| pc.vertex_config(v).map(|c| (v, c))).collect();
+        let total: u32 = cells.iter().map(|(_, c)| c.class.patch_tiles()).sum();
+        let per_row = ((total as f64).sqrt().ceil() as u32).max(2);
+        let (mut x, mut y) = (0u32, 0u32);
+        let mut patches = Vec::with_capacity(cells.len());
+        for (cell, config) in cells {
+            let n = config.class.patch_tiles();
+            if x + n > per_row {
+                x = 0;
+                y += 1;
+            }
+            patches.push(PatchSlot { cell, slot: UVec2::new(x, y), config });
+            x += n;
+        }
+        let rows = y + 1;
+        let pitch = tile + 2 * gutter;
+        let size = UVec2::new(per_row * pitch, rows * pitch);
+        if size.max_element() > 16384 {
+            return Err(PolycubeError::BadLayout { tile, gutter });
+        }
+        let (lo, hi) = pc.bounds().ok_or(PolycubeError::Empty)?;
+        // Lattice vertices of cubes lo..=hi range over lo..=hi + 1.
+        let dims = (hi - lo + IVec3::splat(2)).as_uvec3();
+        let mut texels = vec![[0u16; 4]; (dims.x * dims.y * dims.z) as usize];
+        let mut by_cell = HashMap::new();
+        let mut by_slot = HashMap::new();
+        for (i, p) in patches.iter().enumerate() {
+            let c = (p.cell - lo).as_uvec3();
+            texels[(c.x + dims.x * (c.y + dims.y * c.z)) as usize] =
+                [p.slot.x as u16, p.slot.y as u16, u16::from(p.config.rotation.code()), p.config.class as u16 + 1];
+            by_cell.insert(p.cell, i);
+            for k in 0..p.config.class.patch_tiles() {
+                by_slot.insert(p.slot + UVec2::new(k, 0), (i, k));
+            }
+        }
+        Ok(TileLayout { options, size, patches, index: IndexVolume { origin: lo, dims, texels }, by_cell, by_slot })
+    }
+
+    /// Tile pitch in texels, `S + 2G`.
+    pub fn pitch(&self) -> u32 {
+        self.options.tile + 2 * self.options.gutter
+    }
+
+    /// Atlas texel coordinates (continuous, texel centres at +0.5) of a patch point.
+    pub fn texel_of(&self, p: PatchPoint) -> Option<Vec2> {
+        let slot = &self.patches[*self.by_cell.get(&p.cell)?];
+        let tiles = slot.config.class.patch_tiles();
+        let k = (p.uv.x.floor().max(0.0) as u32).min(tiles - 1);
+        let local = p.uv - Vec2::new(k as f32, 0.0);
+        let (s, g) = (self.options.tile as f32, self.options.gutter as f32);
+        let origin = ((slot.slot + UVec2::new(k, 0)) * self.pitch()).as_vec2() + Vec2::splat(g);
+        Some(origin + local * s)
+    }
+
+    /// Normalized atlas coordinates of a patch point.
+    pub fn atlas_uv(&self, p: PatchPoint) -> Option<Vec2> {
+        self.texel_of(p).map(|t| t / self.size.as_vec2())
+    }
+
+    /// The surface point (texture space) each atlas texel shows, row-major; gutters and
+    /// unused quadrants show the continuation of the nearest quarter facelet across its
+    /// edge, found by extending the quarter's plane and projecting with the look-up (so
+    /// they hold the neighbouring facelet). `None` for texels of no tile.
+    pub fn texel_points(&self, pc: &Polycube) -> Vec<Option<Vec3>> {
+        let mut out = Vec::with_capacity((self.size.x * self.size.y) as usize);
+        for ty in 0..self.size.y {
+            for tx in 0..self.size.x {
+                out.push(self.texel_point(pc, UVec2::new(tx, ty)));
+            }
+        }
+        out
+    }
+
+    /// The patch (index into [`TileLayout::patches`]), its tile and the patch point of
+    /// atlas texel `t`'s centre; patch coordinates leave the tile's `[k, k + 1] × [0, 1]`
+    /// in its gutter.
+    pub fn texel_patch(&self, t: UVec2) -> Option<(usize, u32, PatchPoint)> {
+        let pitch = self.pitch();
+        let &(i, k) = self.by_slot.get(&(t / pitch))?;
+        let (s, g) = (self.options.tile as f32, self.options.gutter as f32);
+        let local = ((t % pitch).as_vec2() + Vec2::splat(0.5) - Vec2::splat(g)) / s;
+        let uv = local + Vec2::new(k as f32, 0.0);
+        Some((i, k, PatchPoint { cell: self.patches[i].cell, uv }))
+    }
+
+    /// The surface point atlas texel `t` shows (see [`TileLayout::texel_points`]).
+    pub fn texel_point(&self, pc: &Polycube, t: UVec2) -> Option<Vec3> {
+        let (i, k, patch) = self.texel_patch(t)?;
+        let slot = &self.patches[i];
+        let uv = patch.uv;
+        if let Some(p) = pc.unproject(patch) {
+            return Some(p);
+        }
+        // Nearest quarter (in patch coordinates) of this tile, extended beyond its edge.
+        let rot = slot.config.rotation;
+        let centre = cell_centre(slot.cell);
+        let maps = quarter_maps(slot.config.class);
+        let (m, clamped) = maps
+            .iter()
+            .filter(|m| m.centre_uv().x.floor() as u32 == k)
+            .map(|m| {
+                let c = m.centre_uv();
+                (m, uv.clamp(c - Vec2::splat(0.25), c + Vec2::splat(0.25)))
+            })
+            .min_by(|a, b| a.1.distance(uv).total_cmp(&b.1.distance(uv)))?;
+        let extended = rot.apply(m.roll(uv)) + centre;
+        let on_edge = rot.apply(m.roll(clamped)) + centre;
+        Some(pc.project(extended).filter(|h| h.distance < 0.75).map_or(on_edge, |h| h.surface))
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,131 @@
+use super::*;
+use crate::config::Class;
+use crate::rotation::Rotation;
+use std::collections::HashSet;
+
+fn l_shape() -> Polycube {
+    Polycube::new([IVec3::ZERO, IVec3::X, IVec3::Y])
+}
+
+fn stairs() -> Polycube {
+    Polycube::new((0..3).flat_map(|x| (0..2).flat_map(move |y| (0..=x).map(move |z| IVec3::new(x, y, z)))))
+}
+
+#[test]
+fn one_cube_layout_and_index() {
+    let pc = Polycube::new([IVec3::ZERO]);
+    let l = TileLayout::new(&pc, LayoutOptions { tile: 8, gutter: 1 }).unwrap();
+    assert_eq!(l.patches.len(), 8);
+    assert_eq!(l.index.dims, UVec3::splat(2));
+    assert_eq!(l.size, UVec2::new(3 * 10, 3 * 10));
+    for t in &l.index.texels {
+        assert_eq!(t[3], Class::Corner as u16 + 1);
+        assert!(Rotation::from_code(t[2] as u8).is_some());
+    }
+}
+
+#[test]
+fn slots_are_disjoint_and_index_decodes() {
+    for pc in [l_shape(), stairs()] {
+        let l = TileLayout::new(&pc, LayoutOptions::default()).unwrap();
+        let mut used = HashSet::new();
+        let per_row = l.size.x / l.pitch();
+        for p in &l.patches {
+            for k in 0..p.config.class.patch_tiles() {
+                assert!(used.insert(p.slot + UVec2::new(k, 0)), "slot reused");
+                assert!(p.slot.x + k < per_row);
+            }
+            let c = (p.cell - l.index.origin).as_uvec3();
+            let t = l.index.texels[(c.x + l.index.dims.x * (c.y + l.index.dims.y * c.z)) as usize];
+            assert_eq!((t[0] as u32, t[1] as u32), (p.slot.x, p.slot.y));
+            assert_eq!(Rotation::from_code(t[2] as u8), Some(p.config.rotation));
+            assert_eq!(Class::from_index(t[3] as u8 - 1), Some(p.config.class));
+        }
+        assert!(l.patches.iter().any(|p| p.config.class == Class::Saddle) || pc.len() == 3);
+    }
+}
+
+#[test]
+fn texels_show_the_points_that_map_to_them() {
+    let pc = stairs();
+    let l = TileLayout::new(&pc, LayoutOptions { tile: 16, gutter: 2 }).unwrap();
+    let s = 16.0;
+    let mut rng = crate::project::tests::Rng(9);
+    for _ in 0..2000 {
+        let tc = Vec3::new(rng.range(0.0, 4.0), rng.range(0.0, 3.0), rng.range(0.0, 4.0));
+        let Some(h) = pc.project(tc) else { continue };
+        let t = l.texel_of(h.patch).unwrap();
+        let uv = l.atlas_uv(h.patch).unwrap();
+        assert!(uv.cmpge(Vec2::ZERO).all() && uv.cmple(Vec2::ONE).all());
+        let texel = t.floor().as_uvec2();
+        let p = l.texel_point(&pc, texel).expect("texel of a tile");
+        assert!(p.distance(h.surface) < 1.5 / s, "{tc}: {} vs {p}", h.surface);
+    }
+}
+
+/// Texels (in texels) from texel `t`'s centre to the nearest quarter facelet of its tile.
+fn texels_off_surface(l: &TileLayout, t: UVec2) -> f32 {
+    let (i, k, p) = l.texel_patch(t).unwrap();
+    quarter_maps(l.patches[i].config.class)
+        .iter()
+        .filter(|m| m.centre_uv().x.floor() as u32 == k)
+        .map(|m| {
+            let d = ((p.uv - m.centre_uv()).abs() - Vec2::splat(0.25)).max(Vec2::ZERO);
+            d.length() * l.options.tile as f32
+        })
+        .fold(f32::MAX, f32::min)
+}
+
+/// Every gutter texel and every texel of an unused quadrant within the gutter width of a
+/// quarter continues the surface: about one texel (in 3D) away from its neighbours. Farther
+/// into an unused quadrant the 90° deficit of a corner must tear somewhere; bilinear and
+/// the first mip levels never read there.
+#[test]
+fn gutters_continue_the_neighbouring_facelets() {
+    for pc in [Polycube::new([IVec3::ZERO]), l_shape(), stairs()] {
+        let opts = LayoutOptions { tile: 16, gutter: 3 };
+        let l = TileLayout::new(&pc, opts).unwrap();
+        let pts = l.texel_points(&pc);
+        let at = |x: u32, y: u32| pts[(y * l.size.x + x) as usize];
+        let mut checked = 0;
+        let mut worst: f32 = 0.0;
+        for y in 0..l.size.y {
+            for x in 0..l.size.x {
+                let Some(p) = at(x, y) else { continue };
+                let near = |x, y| texels_off_surface(&l, UVec2::new(x, y)) <= opts.gutter as f32;
+                assert!(pc.project(p).is_some_and(|h| h.surface.distance(p) < 1e-3), "{p} not on the surface");
+                for (dx, dy) in [(1i32, 0i32), (0, 1)] {
+                    let (nx, ny) = (x as i32 + dx, y as i32 + dy);
+                    if nx as u32 >= l.size.x || ny as u32 >= l.size.y {
+                        continue;
+                    }
+                    // Same tile only.
+                    if (nx as u32 / l.pitch(), ny as u32 / l.pitch()) != (x / l.pitch(), y / l.pitch()) {
+                        continue;
+                    }
+                    if !near(x, y) || !near(nx as u32, ny as u32) {
+                        continue;
+                    }
+                    if let Some(q) = at(nx as u32, ny as u32) {
+                        worst = worst.max(p.distance(q) * 16.0);
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert!(checked > 1000);
+        // Neighbouring texels are about one texel apart in 3D; the worst pairs (measured
+        // 2.8 texels for corners, 3.3 for saddles) sit on the diagonal of an unused quadrant
+        // right next to the vertex, where the cone's angle deficit or excess tears.
+        assert!(worst < 3.5, "worst neighbour distance {worst} texels");
+    }
+}
+
+#[test]
+fn bad_layout_options_are_rejected() {
+    let pc = l_shape();
+    assert!(matches!(TileLayout::new(&pc, LayoutOptions { tile: 0, gutter: 0 }), Err(PolycubeError::BadLayout { .. })));
+    assert!(matches!(TileLayout::new(&pc, LayoutOptions { tile: 4, gutter: 5 }), Err(PolycubeError::BadLayout { .. })));
+    let bad = Polycube::new([IVec3::ZERO, IVec3::ONE]);
+    assert!(TileLayout::new(&bad, LayoutOptions::default()).is_err());
+}
