@@ -307,3 +307,19 @@ fn non_finite_and_empty_cells_give_none() {
     // The unused quadrant of a corner patch is not on the surface.
     assert_eq!(pc.unproject(PatchPoint { cell, uv: Vec2::new(0.75, 0.75) }), None);
 }
+
+/// glsl/polycube.glsl hard-codes the saddle's face rules; pin them here.
+#[test]
+fn saddle_face_rules_are_the_ones_the_glsl_hard_codes() {
+    let m = Class::Saddle.canonical_mask();
+    assert_eq!(face_rule(m, 0, -1), FaceRule::Flat(Vec3::Z));
+    assert_eq!(face_rule(m, 1, -1), FaceRule::Flat(Vec3::Z));
+    assert_eq!(face_rule(m, 0, 1), FaceRule::Central(Vec3::new(0.5, -0.5, -0.5), 1.0));
+    assert_eq!(face_rule(m, 1, 1), FaceRule::Central(Vec3::new(-0.5, 0.5, -0.5), 1.0));
+    assert_eq!(face_rule(m, 2, -1), FaceRule::Central(Vec3::new(0.5, 0.5, -0.5), -1.0));
+    assert_eq!(face_rule(m, 2, 1), FaceRule::Free);
+    // And the unrolling of its walls (tile 1).
+    let w = &quarter_maps(Class::Saddle)[3..];
+    assert_eq!((w[0].u, w[0].v, w[0].origin), (Vec3::NEG_Z, Vec3::NEG_X, Vec2::new(1.5, 0.5)));
+    assert_eq!((w[1].u, w[1].v, w[1].origin), (Vec3::NEG_Z, Vec3::Y, Vec2::new(1.5, 0.5)));
+}

@@ -1,0 +1,51 @@
+//! glsl/polycube.glsl compiles for Vulkan and agrees with the CPU look-up's tables.
+
+use ffvk_polycube::rotation::PERMS;
+// Linked for its build script (the glslang and SPIRV-Tools archives shaderc needs).
+use ffvk_shadergen as _;
+
+const SOURCE: &str = include_str!("../../../glsl/polycube.glsl");
+
+fn fragment_shader() -> String {
+    format!(
+        "#version 450\n{SOURCE}\n\
+         layout(set = 0, binding = 0) uniform usampler3D pc_index;\n\
+         layout(set = 0, binding = 1) uniform sampler2D pc_atlas;\n\
+         layout(push_constant) uniform P {{ ivec3 origin; float tile; float gutter; }} pc;\n\
+         layout(location = 0) in vec3 tc;\n\
+         layout(location = 0) out vec4 color;\n\
+         void main() {{ color = polycube_sample(pc_index, pc.origin, pc_atlas, tc, pc.tile, pc.gutter); }}\n"
+    )
+}
+
+#[test]
+fn polycube_glsl_compiles() {
+    let compiler = shaderc::Compiler::new().expect("shaderc");
+    let mut opts = shaderc::CompileOptions::new().expect("options");
+    opts.set_target_env(shaderc::TargetEnv::Vulkan, shaderc::EnvVersion::Vulkan1_2 as u32);
+    opts.set_optimization_level(shaderc::OptimizationLevel::Performance);
+    let out = compiler
+        .compile_into_spirv(&fragment_shader(), shaderc::ShaderKind::Fragment, "polycube.frag", "main", Some(&opts))
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert!(out.get_num_warnings() == 0, "{}", out.get_warning_messages());
+    // Instruction count of the optimized module, for the cost comparison.
+    let words = out.as_binary();
+    let (mut i, mut n) = (5, 0);
+    while i < words.len() {
+        i += (words[i] >> 16).max(1) as usize;
+        n += 1;
+    }
+    if std::env::var_os("PC_PRINT").is_some() {
+        eprintln!("polycube.frag: {n} SPIR-V instructions (optimized)");
+    }
+    assert!(n > 100 && n < 5000, "{n} instructions");
+}
+
+#[test]
+fn glsl_permutation_table_matches_rotation_codes() {
+    let line = SOURCE.lines().find(|l| l.starts_with("const int PC_PERMS[18]")).expect("PC_PERMS");
+    let inner = &line[line.rfind('(').unwrap() + 1..line.rfind(')').unwrap()];
+    let nums: Vec<usize> = inner.split(',').map(|s| s.trim().parse().unwrap()).collect();
+    let expected: Vec<usize> = PERMS.iter().flatten().copied().collect();
+    assert_eq!(nums, expected);
+}
