@@ -7,7 +7,7 @@ use std::time::Instant;
 
 fn run(name: &str, m: &TriMesh) {
     println!("{name}: {} vertices, {} triangles", m.positions.len(), m.triangles.len());
-    println!("cells  voxelize_ms  build_ms  voxels  cubes  +/-    euler  refit  max_d  mean_d");
+    println!("cells  voxelize_ms  build_ms  voxels  cubes  +/-    euler  refit  max_d  mean_d  tri_max_d  tris>band");
     for cells in 3..=12 {
         let t0 = Instant::now();
         let vox = voxelize(&m.positions, &m.triangles, cells).map(|v| v.0.len());
@@ -19,7 +19,7 @@ fn run(name: &str, m: &TriMesh) {
             Ok(f) => {
                 let r = &f.report;
                 println!(
-                    "{cells:5}  {t_vox:11.2}  {t_build:8.2}  {:6}  {:5}  +{}/-{}  {:5}  {:5}  {:5.3}  {:6.3}",
+                    "{cells:5}  {t_vox:11.2}  {t_build:8.2}  {:6}  {:5}  +{}/-{}  {:5}  {:5}  {:5.3}  {:6.3}  {:9.3}  {}/{}",
                     r.voxel_cubes,
                     r.cubes,
                     r.added,
@@ -27,7 +27,10 @@ fn run(name: &str, m: &TriMesh) {
                     r.euler,
                     r.refitted_vertices,
                     r.max_distance,
-                    r.mean_distance
+                    r.mean_distance,
+                    r.max_interior_distance,
+                    r.triangles_outside_band,
+                    m.triangles.len()
                 );
             }
             Err(e) => println!("{cells:5}  {t_vox:11.2}  {t_build:8.2}  {:6?}  error: {e}", vox.ok()),

@@ -41,7 +41,17 @@ pub struct BuildReport {
     pub max_distance: f32,
     /// Mean of that distance.
     pub mean_distance: f32,
+    /// Largest distance from the surface of a triangle's interpolated coordinate (sampled
+    /// at its centroid and edge midpoints); no hit counts as infinite.
+    pub max_interior_distance: f32,
+    /// Triangles with a sample farther than [`BAND`] from the surface or without a hit:
+    /// where the projection's continuity is not guaranteed and a later step must split.
+    pub triangles_outside_band: usize,
 }
+
+/// Distance from the polycube surface (in cells) within which the central projection is
+/// continuous (Tarini et al.: about 0.2).
+pub const BAND: f32 = 0.2;
 
 /// A polycube fitted to a mesh.
 #[derive(Clone, Debug)]
@@ -370,6 +380,14 @@ pub fn build(positions: &[Vec3], triangles: &[[u32; 3]], opts: &BuildOptions) ->
         fit.report.max_distance = fit.report.max_distance.max(hit.distance);
         sum += hit.distance;
         fit.texcoords.push(hit.surface);
+    }
+    for t in triangles {
+        let [a, b, c] = t.map(|i| fit.texcoords[i as usize]);
+        let samples = [(a + b + c) / 3.0, (a + b) * 0.5, (b + c) * 0.5, (c + a) * 0.5];
+        let worst =
+            samples.iter().map(|&p| fit.polycube.project(p).map_or(f32::INFINITY, |h| h.distance)).fold(0.0, f32::max);
+        fit.report.max_interior_distance = fit.report.max_interior_distance.max(worst);
+        fit.report.triangles_outside_band += usize::from(worst > BAND);
     }
     fit.report.cubes = fit.polycube.len();
     fit.report.mean_distance = sum / positions.len().max(1) as f32;
