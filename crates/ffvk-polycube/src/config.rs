@@ -19,11 +19,21 @@ pub enum Class {
     Corner = 2,
     /// 5 quarter facelets, cone angle 450° (canonical mask 0x07: z < 0 except x > 0, y > 0).
     Saddle = 3,
+    /// 6 quarter facelets (540°): the octant (−,−,−) and its three face neighbours
+    /// (canonical mask 0x17).
+    Tripod = 4,
+    /// 6 quarter facelets (540°): a chain of four cubes turning +x, +y, +z (canonical mask
+    /// 0x8B: octants 0, 1, 3, 7).
+    TwistRight = 5,
+    /// The mirror image of [`Class::TwistRight`], which no rotation reaches: +x, +z, +y
+    /// (canonical mask 0xA3: octants 0, 1, 5, 7).
+    TwistLeft = 6,
 }
 
 impl Class {
     /// All classes, in the order of their discriminants (the index volume's code).
-    pub const ALL: [Class; 4] = [Class::Flat, Class::Crease, Class::Corner, Class::Saddle];
+    pub const ALL: [Class; 7] =
+        [Class::Flat, Class::Crease, Class::Corner, Class::Saddle, Class::Tripod, Class::TwistRight, Class::TwistLeft];
 
     /// The canonical inside mask.
     pub fn canonical_mask(self) -> u8 {
@@ -32,13 +42,16 @@ impl Class {
             Class::Crease => 0x03,
             Class::Corner => 0x01,
             Class::Saddle => 0x07,
+            Class::Tripod => 0x17,
+            Class::TwistRight => 0x8B,
+            Class::TwistLeft => 0xA3,
         }
     }
 
     /// Number of S×S tiles the cell's unrolled patch occupies (laid out along u).
     pub fn patch_tiles(self) -> u32 {
         match self {
-            Class::Saddle => 2,
+            Class::Saddle | Class::Tripod | Class::TwistRight | Class::TwistLeft => 2,
             _ => 1,
         }
     }
@@ -67,9 +80,6 @@ pub enum Unsupported {
     /// The surface around the vertex is not a single disc (cubes touching only along an edge
     /// or at the vertex).
     NonManifold,
-    /// A manifold configuration with 6 quarter facelets (cone angle 540°), whose projection
-    /// is not derived.
-    SixFacelets,
 }
 
 /// What a lattice vertex is for the look-up.
@@ -116,6 +126,7 @@ pub fn quarters(mask: u8) -> Vec<Quarter> {
 }
 
 /// True if the quarters form a single cycle around the vertex (a disc).
+#[cfg(test)]
 fn is_disc(qs: &[Quarter]) -> bool {
     if qs.is_empty() {
         return false;
@@ -168,12 +179,8 @@ fn classify_uncached(mask: u8) -> VertexKind {
             }
         }
     }
-    let qs = quarters(mask);
-    if is_disc(&qs) && qs.len() == 6 {
-        VertexKind::Unsupported(Unsupported::SixFacelets)
-    } else {
-        VertexKind::Unsupported(Unsupported::NonManifold)
-    }
+    // Every manifold configuration is one of the classes (tested), so the rest is not.
+    VertexKind::Unsupported(Unsupported::NonManifold)
 }
 
 /// Classifies an inside mask (bit `x + 2y + 4z` set when the octant on those sides of the
@@ -190,7 +197,7 @@ mod tests {
     #[test]
     fn canonical_quarter_counts() {
         let counts: Vec<usize> = Class::ALL.iter().map(|c| quarters(c.canonical_mask()).len()).collect();
-        assert_eq!(counts, [4, 4, 3, 5]);
+        assert_eq!(counts, [4, 4, 3, 5, 6, 6, 6]);
         for c in Class::ALL {
             assert!(is_disc(&quarters(c.canonical_mask())));
         }
@@ -198,8 +205,8 @@ mod tests {
 
     #[test]
     fn classification_covers_all_masks() {
-        let mut per_class = [0usize; 4];
-        let (mut non_manifold, mut six) = (0, 0);
+        let mut per_class = [0usize; 7];
+        let mut non_manifold = 0;
         for m in 0..=255u8 {
             match classify(m) {
                 VertexKind::NoSurface => assert!(m == 0 || m == 255),
@@ -214,24 +221,19 @@ mod tests {
                     non_manifold += 1;
                     assert!(!is_disc(&quarters(m)));
                 }
-                VertexKind::Unsupported(Unsupported::SixFacelets) => {
-                    six += 1;
-                    assert_eq!(quarters(m).len(), 6);
-                }
             }
         }
-        // Flat: 6 half-spaces; crease: 12 edges × 2; corner: 8 × 2; saddle: 24 × 2.
-        assert_eq!(per_class, [6, 24, 16, 48]);
-        // The tripod (8, its complement is a tripod again) and the twisted chain of four
-        // cubes (24, both chiralities).
-        assert_eq!(six, 8 + 24);
-        assert_eq!(non_manifold, 256 - 2 - 94 - 32);
+        // Flat: 6 half-spaces; crease: 12 edges × 2; corner: 8 × 2; saddle: 24 × 2; the
+        // tripod: 8 (its complement is a tripod again); the twisted chains: 12 per
+        // chirality (complements included).
+        assert_eq!(per_class, [6, 24, 16, 48, 8, 12, 12]);
+        assert_eq!(non_manifold, 256 - 2 - 126);
     }
 
     #[test]
     fn diagonal_cubes_are_non_manifold() {
         assert_eq!(classify(0b1000_0001), VertexKind::Unsupported(Unsupported::NonManifold));
         assert_eq!(classify(0b0000_1001), VertexKind::Unsupported(Unsupported::NonManifold));
-        assert_eq!(classify(0b0001_0111), VertexKind::Unsupported(Unsupported::SixFacelets));
+        assert!(matches!(classify(0b0001_0111), VertexKind::Supported(c) if c.class == Class::Tripod));
     }
 }

@@ -162,7 +162,10 @@ impl TileLayout {
         let (i, k, patch) = self.texel_patch(t)?;
         let slot = &self.patches[i];
         let uv = patch.uv;
-        if let Some(p) = pc.unproject(patch) {
+        // Only the tile's own quarters: a gutter's patch coordinates can reach into the
+        // neighbouring tile of the same patch, which shows other facelets.
+        let own = uv.x >= k as f32 && uv.x <= (k + 1) as f32 && uv.y >= 0.0 && uv.y <= 1.0;
+        if let Some(p) = own.then(|| pc.unproject(patch)).flatten() {
             return Some(p);
         }
         // Nearest quarter (in patch coordinates) of this tile, extended beyond its edge.

@@ -246,10 +246,10 @@ mod tests {
     }
 
     #[test]
-    fn tripod_is_a_six_facelet_vertex() {
+    fn tripod_is_a_supported_six_quarter_vertex() {
         // A cube and its three positive neighbours meet at vertex (1,1,1) as a tripod.
         let p = Polycube::new([IVec3::ZERO, IVec3::X, IVec3::Y, IVec3::Z]);
-        let bad = p.unsupported_vertices();
-        assert_eq!(bad, vec![(IVec3::ONE, Unsupported::SixFacelets)]);
+        assert!(p.validate().is_ok());
+        assert_eq!(p.vertex_config(IVec3::ONE).map(|c| c.class), Some(Class::Tripod));
     }
 }

@@ -13,9 +13,10 @@
 //! infinity, cube edge line, cube centre) that obeys this rule on all their faces; the
 //! saddle blends the face rules (see [`blend_project`]).
 
-use crate::config::Class;
+use crate::config::{quarters, Class};
 use crate::polycube::Polycube;
 use glam::{IVec3, Vec2, Vec3};
+use std::sync::OnceLock;
 
 /// How one quarter facelet of a canonical configuration is unrolled: patch coordinates
 /// (in tiles) are `origin + (u·q, v·q)` for a point `q` on the quarter.
@@ -76,12 +77,70 @@ const SADDLE: [QuarterMap; 5] = [
 
 /// The unrolling of each quarter facelet of a canonical configuration.
 pub fn quarter_maps(class: Class) -> &'static [QuarterMap] {
+    static SIX: OnceLock<[Vec<QuarterMap>; 3]> = OnceLock::new();
+    let six = || {
+        SIX.get_or_init(|| [Class::Tripod, Class::TwistRight, Class::TwistLeft].map(|c| unroll_six(c.canonical_mask())))
+    };
     match class {
         Class::Flat => &FLAT,
         Class::Crease => &CREASE,
         Class::Corner => &CORNER,
         Class::Saddle => &SADDLE,
+        Class::Tripod => &six()[0],
+        Class::TwistRight => &six()[1],
+        Class::TwistLeft => &six()[2],
     }
+}
+
+/// Unrolls a 6-quarter (540°) configuration into two tiles of three consecutive quarters
+/// each (270°, like a corner), so both tears lie next to the tiles' unused quadrants.
+/// Walking around the vertex counter-clockwise seen from outside, each tile maps its four
+/// rays to +u, +v, −u, −v in turn.
+fn unroll_six(mask: u8) -> Vec<QuarterMap> {
+    let qs = quarters(mask);
+    // Per quarter: its two rays ordered so that r1 × r2 is the outward normal.
+    let rays: Vec<(IVec3, IVec3)> = qs
+        .iter()
+        .map(|q| {
+            let (b, c) = ((q.axis + 1) % 3, (q.axis + 2) % 3);
+            let (mut r1, mut r2) = (IVec3::ZERO, IVec3::ZERO);
+            r1[b] = q.quadrant[b];
+            r2[c] = q.quadrant[c];
+            let mut neg = q.quadrant;
+            neg[q.axis] = -1;
+            let mut n = IVec3::ZERO;
+            n[q.axis] = if mask >> crate::rotation::octant_of(neg) & 1 == 1 { 1 } else { -1 };
+            if r1.cross(r2) == n {
+                (r1, r2)
+            } else {
+                (r2, r1)
+            }
+        })
+        .collect();
+    let mut cycle = vec![0usize];
+    while cycle.len() < qs.len() {
+        let last = rays[*cycle.last().unwrap_or(&0)].1;
+        match (0..qs.len()).find(|&j| rays[j].0 == last && !cycle.contains(&j)) {
+            Some(j) => cycle.push(j),
+            None => break,
+        }
+    }
+    let images = [Vec2::X, Vec2::Y, Vec2::NEG_X, Vec2::NEG_Y];
+    let mut out = Vec::new();
+    for (k, &qi) in cycle.iter().enumerate() {
+        let (tile, j) = (k / 3, k % 3);
+        let (r1, r2) = rays[qi];
+        let (i1, i2) = (images[j], images[j + 1]);
+        let (r1, r2) = (r1.as_vec3(), r2.as_vec3());
+        out.push(QuarterMap {
+            axis: qs[qi].axis,
+            quadrant: qs[qi].quadrant,
+            u: r1 * i1.x + r2 * i2.x,
+            v: r1 * i1.y + r2 * i2.y,
+            origin: Vec2::new(tile as f32 + 0.5, 0.5),
+        });
+    }
+    out
 }
 
 impl QuarterMap {
@@ -165,7 +224,7 @@ pub fn canonical_project(class: Class, s: Vec3) -> Option<(usize, Vec3)> {
             q[a] = 0.0;
             (a, q)
         }
-        Class::Saddle => return blend_project(class, s),
+        Class::Saddle | Class::Tripod | Class::TwistRight | Class::TwistLeft => return blend_project(class, s),
     };
     nearest_quarter(class, axis, q).map(|i| (i, q))
 }

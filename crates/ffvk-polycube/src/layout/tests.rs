@@ -76,13 +76,15 @@ fn texels_off_surface(l: &TileLayout, t: UVec2) -> f32 {
         .fold(f32::MAX, f32::min)
 }
 
-/// Every gutter texel and every texel of an unused quadrant within the gutter width of a
-/// quarter continues the surface: about one texel (in 3D) away from its neighbours. Farther
-/// into an unused quadrant the 90° deficit of a corner must tear somewhere; bilinear and
-/// the first mip levels never read there.
+/// Every gutter texel (within the gutter width of a quarter) and every texel of an unused
+/// quadrant next to a quarter continues the surface: about one texel (in 3D) away from its
+/// neighbours. Farther into an unused quadrant the cone's angle deficit (corner) or excess
+/// (saddle, 6 quarters) must tear somewhere.
 #[test]
 fn gutters_continue_the_neighbouring_facelets() {
-    for pc in [Polycube::new([IVec3::ZERO]), l_shape(), stairs()] {
+    let tripod = Polycube::new([IVec3::ZERO, IVec3::X, IVec3::Y, IVec3::Z]);
+    let twist = Polycube::new([IVec3::ZERO, IVec3::X, IVec3::new(1, 1, 0), IVec3::ONE]);
+    for pc in [Polycube::new([IVec3::ZERO]), l_shape(), stairs(), tripod, twist] {
         let opts = LayoutOptions { tile: 16, gutter: 3 };
         let l = TileLayout::new(&pc, opts).unwrap();
         let pts = l.texel_points(&pc);
@@ -92,7 +94,15 @@ fn gutters_continue_the_neighbouring_facelets() {
         for y in 0..l.size.y {
             for x in 0..l.size.x {
                 let Some(p) = at(x, y) else { continue };
-                let near = |x, y| texels_off_surface(&l, UVec2::new(x, y)) <= opts.gutter as f32;
+                // Gutters must continue the surface over their whole width; inside a tile's
+                // unused quadrant only the texel next to a quarter is read by bilinear
+                // filtering at level 0 (deeper in, the cone's tear lies).
+                let near = |x, y| {
+                    let t = UVec2::new(x, y);
+                    let (_, k, p) = l.texel_patch(t).unwrap();
+                    let in_tile = p.uv.x >= k as f32 && p.uv.x <= (k + 1) as f32 && (0.0..=1.0).contains(&p.uv.y);
+                    texels_off_surface(&l, t) <= if in_tile { 1.0 } else { opts.gutter as f32 }
+                };
                 assert!(pc.project(p).is_some_and(|h| h.surface.distance(p) < 1e-3), "{p} not on the surface");
                 for (dx, dy) in [(1i32, 0i32), (0, 1)] {
                     let (nx, ny) = (x as i32 + dx, y as i32 + dy);
@@ -114,10 +124,9 @@ fn gutters_continue_the_neighbouring_facelets() {
             }
         }
         assert!(checked > 1000);
-        // Neighbouring texels are about one texel apart in 3D; the worst pairs (measured
-        // 2.8 texels for corners, 3.3 for saddles) sit on the diagonal of an unused quadrant
-        // right next to the vertex, where the cone's angle deficit or excess tears.
-        assert!(worst < 3.5, "worst neighbour distance {worst} texels");
+        // Measured worst 2.1 texels (saddle and twist gutters at cell borders, where the
+        // neighbouring facelet folds away).
+        assert!(worst < 2.5, "worst neighbour distance {worst} texels");
     }
 }
 

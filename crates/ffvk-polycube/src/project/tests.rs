@@ -162,12 +162,12 @@ fn every_supported_mask_projects_onto_its_quarters() {
             assert!(again.unwrap().surface.distance(h.surface) < 1e-4);
         }
     }
-    assert_eq!(tested, 94);
+    assert_eq!(tested, 126);
 }
 
 /// The closed forms give up only at their centre; the blend only where no quarter is hit.
 fn cfg_far(pc: &Polycube, tc: Vec3) -> bool {
-    pc.vertex_config(IVec3::ZERO).unwrap().class == Class::Saddle && (tc - Vec3::splat(0.5)).length() > 0.3
+    pc.vertex_config(IVec3::ZERO).unwrap().class.patch_tiles() == 2 && (tc - Vec3::splat(0.5)).length() > 0.3
 }
 
 /// A random point within `band` of the surface of `pc` (texture space), with the surface
@@ -322,4 +322,15 @@ fn saddle_face_rules_are_the_ones_the_glsl_hard_codes() {
     let w = &quarter_maps(Class::Saddle)[3..];
     assert_eq!((w[0].u, w[0].v, w[0].origin), (Vec3::NEG_Z, Vec3::NEG_X, Vec2::new(1.5, 0.5)));
     assert_eq!((w[1].u, w[1].v, w[1].origin), (Vec3::NEG_Z, Vec3::Y, Vec2::new(1.5, 0.5)));
+}
+
+#[test]
+fn six_quarter_lookups_are_continuous() {
+    let tripod = Polycube::new([IVec3::ZERO, IVec3::X, IVec3::Y, IVec3::Z]);
+    let right = Polycube::new([IVec3::ZERO, IVec3::X, IVec3::new(1, 1, 0), IVec3::ONE]);
+    let left = Polycube::new([IVec3::ZERO, IVec3::X, IVec3::new(1, 0, 1), IVec3::ONE]);
+    for (pc, class, seed) in [(tripod, Class::Tripod, 8), (right, Class::TwistRight, 9), (left, Class::TwistLeft, 10)] {
+        assert_eq!(pc.vertex_config(IVec3::ONE).map(|c| c.class), Some(class));
+        check_lookup(&pc, 0.2, seed);
+    }
 }
