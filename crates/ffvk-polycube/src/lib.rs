@@ -12,6 +12,7 @@
 pub mod build;
 pub mod config;
 pub mod error;
+pub mod glsl;
 pub mod layout;
 pub mod polycube;
 pub mod project;

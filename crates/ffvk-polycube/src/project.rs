@@ -276,6 +276,16 @@ fn face_rule(mask: u8, axis: usize, side: i32) -> FaceRule {
     }
 }
 
+/// The face rule of `face_rule` as a shader table entry: `xyz` = direction (`w` = 1) or
+/// centre (`w` = 2: direction `s − centre`; `w` = 3: `centre − s`); `w` = 0: free.
+pub(crate) fn face_rule_vec4(mask: u8, axis: usize, side: i32) -> [f32; 4] {
+    match face_rule(mask, axis, side) {
+        FaceRule::Free => [0.0; 4],
+        FaceRule::Flat(d) => [d.x, d.y, d.z, 1.0],
+        FaceRule::Central(c, sign) => [c.x, c.y, c.z, if sign > 0.0 { 2.0 } else { 3.0 }],
+    }
+}
+
 /// Projection that blends the face rules of all faces the surface crosses (weights
 /// `1/distance²`, so each face gets exactly its own rule) into a direction field, then
 /// casts the line through `s` along it onto the quarters, taking the nearest hit. Used for

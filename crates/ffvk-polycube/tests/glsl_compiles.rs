@@ -1,6 +1,7 @@
 //! glsl/polycube.glsl compiles for Vulkan and agrees with the CPU look-up's tables.
 
 use ffvk_polycube::rotation::PERMS;
+use ffvk_polycube::Class;
 // Linked for its build script (the glslang and SPIRV-Tools archives shaderc needs).
 use ffvk_shadergen as _;
 
@@ -48,4 +49,32 @@ fn glsl_permutation_table_matches_rotation_codes() {
     let nums: Vec<usize> = inner.split(',').map(|s| s.trim().parse().unwrap()).collect();
     let expected: Vec<usize> = PERMS.iter().flatten().copied().collect();
     assert_eq!(nums, expected);
+}
+
+#[test]
+fn glsl_blend_tables_are_generated_from_the_cpu_look_up() {
+    let expected = ffvk_polycube::glsl::blend_tables();
+    let begin = SOURCE.find(ffvk_polycube::glsl::BEGIN).expect("generated block");
+    let end = SOURCE.find(ffvk_polycube::glsl::END).expect("end of block") + ffvk_polycube::glsl::END.len() + 1;
+    assert_eq!(
+        &SOURCE[begin..end],
+        expected,
+        "glsl/polycube.glsl is stale: run `cargo run -p ffvk-polycube --example print_glsl_tables`"
+    );
+}
+
+#[test]
+fn glsl_class_codes_match() {
+    for (name, class) in [
+        ("PC_FLAT", Class::Flat),
+        ("PC_CREASE", Class::Crease),
+        ("PC_CORNER", Class::Corner),
+        ("PC_SADDLE", Class::Saddle),
+        ("PC_TRIPOD", Class::Tripod),
+        ("PC_TWIST_RIGHT", Class::TwistRight),
+        ("PC_TWIST_LEFT", Class::TwistLeft),
+    ] {
+        let line = format!("const uint {name} = {}u;", class as u32 + 1);
+        assert!(SOURCE.contains(&line), "missing `{line}`");
+    }
 }

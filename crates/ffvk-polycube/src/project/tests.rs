@@ -308,9 +308,10 @@ fn non_finite_and_empty_cells_give_none() {
     assert_eq!(pc.unproject(PatchPoint { cell, uv: Vec2::new(0.75, 0.75) }), None);
 }
 
-/// glsl/polycube.glsl hard-codes the saddle's face rules; pin them here.
+/// The saddle's face rules as derived in docs/POLYCUBE.md (the GLSL gets them, generated,
+/// from `face_rule`).
 #[test]
-fn saddle_face_rules_are_the_ones_the_glsl_hard_codes() {
+fn saddle_face_rules_are_the_derived_ones() {
     let m = Class::Saddle.canonical_mask();
     assert_eq!(face_rule(m, 0, -1), FaceRule::Flat(Vec3::Z));
     assert_eq!(face_rule(m, 1, -1), FaceRule::Flat(Vec3::Z));
