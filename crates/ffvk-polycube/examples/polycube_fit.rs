@@ -2,7 +2,7 @@
 //! statistics of each step (used for docs/POLYCUBE.md).
 
 use ffvk_polycube::shapes::{sphere, torus, TriMesh};
-use ffvk_polycube::{build, build::voxelize, BuildOptions};
+use ffvk_polycube::{build, build::voxelize, split_out_of_band, BuildOptions};
 use std::time::Instant;
 
 fn run(name: &str, m: &TriMesh) {
@@ -17,6 +17,9 @@ fn run(name: &str, m: &TriMesh) {
         let t_build = t1.elapsed().as_secs_f64() * 1e3;
         match fit {
             Ok(f) => {
+                let t2 = Instant::now();
+                let (_, sr) = split_out_of_band(&f, &m.positions, &m.triangles, 6);
+                let t_split = t2.elapsed().as_secs_f64() * 1e3;
                 let r = &f.report;
                 println!(
                     "{cells:5}  {t_vox:11.2}  {t_build:8.2}  {:6}  {:5}  +{}/-{}  {:5}  {:5}  {:5.3}  {:6.3}  {:9.3}  {}/{}",
@@ -31,6 +34,10 @@ fn run(name: &str, m: &TriMesh) {
                     r.max_interior_distance,
                     r.triangles_outside_band,
                     m.triangles.len()
+                );
+                println!(
+                    "       split: {} rounds, +{} vertices, out of band {} -> {} ({t_split:.0} ms)",
+                    sr.rounds, sr.added_vertices, sr.outside_before, sr.outside_after
                 );
             }
             Err(e) => println!("{cells:5}  {t_vox:11.2}  {t_build:8.2}  {:6?}  error: {e}", vox.ok()),

@@ -381,21 +381,38 @@ pub fn build(positions: &[Vec3], triangles: &[[u32; 3]], opts: &BuildOptions) ->
         sum += hit.distance;
         fit.texcoords.push(hit.surface);
     }
-    for t in triangles {
-        let [a, b, c] = t.map(|i| fit.texcoords[i as usize]);
-        let samples = [(a + b + c) / 3.0, (a + b) * 0.5, (b + c) * 0.5, (c + a) * 0.5];
-        let worst =
-            samples.iter().map(|&p| fit.polycube.project(p).map_or(f32::INFINITY, |h| h.distance)).fold(0.0, f32::max);
-        fit.report.max_interior_distance = fit.report.max_interior_distance.max(worst);
-        fit.report.triangles_outside_band += usize::from(worst > BAND);
-    }
+    let (worst, outside) = band_check(&fit.polycube, triangles, &fit.texcoords);
+    fit.report.max_interior_distance = worst;
+    fit.report.triangles_outside_band = outside;
     fit.report.cubes = fit.polycube.len();
     fit.report.mean_distance = sum / positions.len().max(1) as f32;
     Ok(fit)
 }
 
+/// Distance from the surface of a triangle's interpolated coordinate at its centroid and
+/// edge midpoints (the worst of them; infinite without a hit).
+pub fn triangle_band_distance(pc: &Polycube, tri: [Vec3; 3]) -> f32 {
+    let [a, b, c] = tri;
+    [(a + b + c) / 3.0, (a + b) * 0.5, (b + c) * 0.5, (c + a) * 0.5]
+        .iter()
+        .map(|&p| pc.project(p).map_or(f32::INFINITY, |h| h.distance))
+        .fold(0.0, f32::max)
+}
+
+/// (worst [`triangle_band_distance`], triangles beyond [`BAND`]).
+pub fn band_check(pc: &Polycube, triangles: &[[u32; 3]], texcoords: &[Vec3]) -> (f32, usize) {
+    let mut worst: f32 = 0.0;
+    let mut outside = 0;
+    for t in triangles {
+        let d = triangle_band_distance(pc, t.map(|i| texcoords[i as usize]));
+        worst = worst.max(d);
+        outside += usize::from(d > BAND);
+    }
+    (worst, outside)
+}
+
 /// Surface faces as (texture-space centre, outward axis).
-fn surface_faces(pc: &Polycube) -> Vec<(Vec3, IVec3)> {
+pub(crate) fn surface_faces(pc: &Polycube) -> Vec<(Vec3, IVec3)> {
     let mut out = Vec::new();
     for c in pc.cubes() {
         for a in AXES {
@@ -407,7 +424,7 @@ fn surface_faces(pc: &Polycube) -> Vec<(Vec3, IVec3)> {
     out
 }
 
-fn fit_vertex(pc: &Polycube, faces: &[(Vec3, IVec3)], tc: Vec3, refitted: &mut usize) -> Hit {
+pub(crate) fn fit_vertex(pc: &Polycube, faces: &[(Vec3, IVec3)], tc: Vec3, refitted: &mut usize) -> Hit {
     if let Some(h) = pc.project(tc).filter(|h| h.distance <= 0.5) {
         return h;
     }

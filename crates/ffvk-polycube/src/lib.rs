@@ -18,6 +18,7 @@ pub mod polycube;
 pub mod project;
 pub mod rotation;
 pub mod shapes;
+pub mod split;
 
 pub use build::{build, BuildOptions, BuildReport, PolycubeFit};
 pub use config::{classify, Class, Config, Quarter, Unsupported, VertexKind};
@@ -26,3 +27,4 @@ pub use layout::{IndexVolume, LayoutOptions, PatchSlot, TileLayout};
 pub use polycube::Polycube;
 pub use project::{Hit, PatchPoint};
 pub use rotation::Rotation;
+pub use split::{split_out_of_band, FittedMesh, SplitReport};
