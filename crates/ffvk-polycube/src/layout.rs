@@ -186,5 +186,54 @@ impl TileLayout {
     }
 }
 
+impl TileLayout {
+    /// The deepest mip level at which every tile still has at least one gutter texel on
+    /// every side, aligned to texel boundaries (`min(floor(log2 G), trailing zeros of S
+    /// and G)`); `None` without a gutter. Bilinear filtering at levels up to this one never
+    /// mixes a tile with an unrelated one; trilinear filtering up to one level less.
+    pub fn gutter_protects_up_to_level(&self) -> Option<u32> {
+        let LayoutOptions { tile, gutter } = self.options;
+        (gutter > 0).then(|| gutter.ilog2().min(tile.trailing_zeros()).min(gutter.trailing_zeros()))
+    }
+
+    /// Bakes a signal on the surface into level 0 of the atlas (row-major RGBA): every
+    /// texel, gutters and unused quadrants included, gets `f` at the surface point it
+    /// shows ([`TileLayout::texel_points`]); texels of no tile get `background`.
+    pub fn bake(&self, pc: &Polycube, f: impl Fn(Vec3) -> [f32; 4], background: [f32; 4]) -> Vec<[f32; 4]> {
+        self.texel_points(pc).into_iter().map(|p| p.map_or(background, &f)).collect()
+    }
+
+    /// The mip chain of a baked level 0 by 2×2 box filtering, down to 1×1 (odd sizes
+    /// round down, a missing row or column repeats the last one). While a level is
+    /// protected ([`TileLayout::gutter_protects_up_to_level`]) its gutters average level-0
+    /// gutter texels, i.e. the neighbouring facelets, so they are correct per level.
+    pub fn mip_chain(&self, level0: &[[f32; 4]]) -> Vec<(UVec2, Vec<[f32; 4]>)> {
+        let mut levels = vec![(self.size, level0.to_vec())];
+        while let Some((size, img)) = levels.last() {
+            if size.x <= 1 && size.y <= 1 {
+                break;
+            }
+            let next = (*size / 2).max(UVec2::ONE);
+            let mut out = Vec::with_capacity((next.x * next.y) as usize);
+            for y in 0..next.y {
+                for x in 0..next.x {
+                    let mut acc = [0.0f32; 4];
+                    for (dx, dy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+                        let sx = (2 * x + dx).min(size.x - 1);
+                        let sy = (2 * y + dy).min(size.y - 1);
+                        let t = img[(sy * size.x + sx) as usize];
+                        for (a, v) in acc.iter_mut().zip(t) {
+                            *a += v * 0.25;
+                        }
+                    }
+                    out.push(acc);
+                }
+            }
+            levels.push((next, out));
+        }
+        levels
+    }
+}
+
 #[cfg(test)]
 mod tests;

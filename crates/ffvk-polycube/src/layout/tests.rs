@@ -138,3 +138,41 @@ fn bad_layout_options_are_rejected() {
     let bad = Polycube::new([IVec3::ZERO, IVec3::ONE]);
     assert!(TileLayout::new(&bad, LayoutOptions::default()).is_err());
 }
+
+#[test]
+fn baking_and_mip_levels() {
+    let pc = stairs();
+    let l = TileLayout::new(&pc, LayoutOptions { tile: 16, gutter: 2 }).unwrap();
+    assert_eq!(l.gutter_protects_up_to_level(), Some(1));
+    let l4 = TileLayout::new(&pc, LayoutOptions { tile: 16, gutter: 4 }).unwrap();
+    assert_eq!(l4.gutter_protects_up_to_level(), Some(2));
+    let l0 = TileLayout::new(&pc, LayoutOptions { tile: 16, gutter: 0 }).unwrap();
+    assert_eq!(l0.gutter_protects_up_to_level(), None);
+    // A smooth signal: the baked texel a surface point samples holds about its value.
+    let f = |p: Vec3| [p.x / 4.0, p.y / 4.0, p.z / 4.0, 1.0];
+    let img = l.bake(&pc, f, [0.0; 4]);
+    assert_eq!(img.len() as u32, l.size.x * l.size.y);
+    let mut rng = crate::project::tests::Rng(13);
+    for _ in 0..500 {
+        let tc = Vec3::new(rng.range(0.0, 4.0), rng.range(0.0, 3.0), rng.range(0.0, 4.0));
+        let Some(h) = pc.project(tc) else { continue };
+        let t = l.texel_of(h.patch).unwrap().floor().as_uvec2();
+        let got = img[(t.y * l.size.x + t.x) as usize];
+        let want = f(h.surface);
+        for k in 0..3 {
+            assert!((got[k] - want[k]).abs() < 1.5 / 16.0 / 4.0 + 1e-4, "{got:?} vs {want:?}");
+        }
+    }
+    let chain = l.mip_chain(&img);
+    assert_eq!(chain.last().unwrap().0, UVec2::ONE);
+    assert_eq!(chain[1].0, l.size / 2);
+    // Level 1 texels of a tile's interior are the mean of their four level-0 texels.
+    let (s1, ref m1) = chain[1];
+    let p = l.pitch();
+    let (x, y) = (p / 2 + 2, p / 2 + 2);
+    let mean: f32 = [(0, 0), (1, 0), (0, 1), (1, 1)]
+        .iter()
+        .map(|(dx, dy)| img[((2 * y + dy) * l.size.x + 2 * x + dx) as usize][0] * 0.25)
+        .sum();
+    assert!((m1[(y * s1.x + x) as usize][0] - mean).abs() < 1e-6);
+}
