@@ -186,6 +186,35 @@ impl TileLayout {
     }
 }
 
+impl IndexVolume {
+    /// The look-up as the shader does it, from the index volume alone: decode the cell's
+    /// texel, project in the canonical frame, unroll, and place in the atlas. Returns
+    /// normalized atlas coordinates (`None` off the surface cells).
+    pub fn lookup(&self, options: LayoutOptions, atlas_size: UVec2, tc: Vec3) -> Option<Vec2> {
+        if !tc.is_finite() {
+            return None;
+        }
+        let cell = tc.floor().as_ivec3();
+        let c = cell - self.origin;
+        if c.cmplt(IVec3::ZERO).any() || c.as_uvec3().cmpge(self.dims).any() {
+            return None;
+        }
+        let c = c.as_uvec3();
+        let [sx, sy, code, class] = self.texels[(c.x + self.dims.x * (c.y + self.dims.y * c.z)) as usize];
+        let class = crate::config::Class::from_index(class.checked_sub(1)? as u8)?;
+        let rot = crate::rotation::Rotation::from_code(code as u8)?;
+        let s = rot.inverse().apply(tc - cell_centre(cell));
+        let (i, q) = crate::project::canonical_project(class, s)?;
+        let uv = quarter_maps(class)[i].unroll(q);
+        let k = (uv.x.floor().max(0.0) as u32).min(class.patch_tiles() - 1);
+        let pitch = options.tile + 2 * options.gutter;
+        let origin = ((UVec2::new(sx as u32, sy as u32) + UVec2::new(k, 0)) * pitch).as_vec2()
+            + Vec2::splat(options.gutter as f32);
+        let texel = origin + (uv - Vec2::new(k as f32, 0.0)) * options.tile as f32;
+        Some(texel / atlas_size.as_vec2())
+    }
+}
+
 impl TileLayout {
     /// The deepest mip level at which every tile still has at least one gutter texel on
     /// every side, aligned to texel boundaries (`min(floor(log2 G), trailing zeros of S

@@ -16,9 +16,11 @@ pub mod glsl;
 pub mod layout;
 pub mod polycube;
 pub mod project;
+pub mod repair;
 pub mod rotation;
 pub mod shapes;
 pub mod split;
+pub mod voxel;
 
 pub use build::{build, BuildOptions, BuildReport, PolycubeFit};
 pub use config::{classify, Class, Config, Quarter, Unsupported, VertexKind};

@@ -176,3 +176,32 @@ fn baking_and_mip_levels() {
         .sum();
     assert!((m1[(y * s1.x + x) as usize][0] - mean).abs() < 1e-6);
 }
+
+/// What the shader computes from the index volume alone equals the CPU look-up through the
+/// polycube, for every class (the 6-quarter polycubes included) and the rotations they use.
+#[test]
+fn index_volume_lookup_matches_the_cpu_look_up() {
+    let tripod = Polycube::new([IVec3::ZERO, IVec3::X, IVec3::Y, IVec3::Z]);
+    let twist = Polycube::new([IVec3::ZERO, IVec3::X, IVec3::new(1, 0, 1), IVec3::ONE]);
+    let mut rng = crate::project::tests::Rng(17);
+    for pc in [Polycube::new([IVec3::ZERO]), l_shape(), stairs(), tripod, twist] {
+        let l = TileLayout::new(&pc, LayoutOptions::default()).unwrap();
+        let (lo, hi) = pc.bounds().unwrap();
+        let (lo, hi) = (lo.as_vec3(), (hi + IVec3::splat(2)).as_vec3());
+        let mut hits = 0;
+        for _ in 0..3000 {
+            let tc = lo + (hi - lo) * Vec3::new(rng.f(), rng.f(), rng.f());
+            let cpu = pc.project(tc).and_then(|h| l.atlas_uv(h.patch));
+            let gpu = l.index.lookup(l.options, l.size, tc);
+            match (cpu, gpu) {
+                (Some(a), Some(b)) => {
+                    assert!(a.distance(b) < 1e-6, "{tc}: {a} vs {b}");
+                    hits += 1;
+                }
+                (None, None) => {}
+                other => panic!("{tc}: {other:?}"),
+            }
+        }
+        assert!(hits > 500);
+    }
+}
