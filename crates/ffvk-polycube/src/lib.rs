@@ -4,9 +4,15 @@
 //! unit cells, `cell = floor(tc)`; the polycube's lattice vertex `v` sits at the centre of
 //! cell `v`, so polycube point `p` has texture coordinate `tc = p + 0.5`. Inside a cell the
 //! polycube surface is the set of quarter facelets around that vertex; which of the 8
-//! octants are inside decides one of four canonical configurations ([`Class`]) up to one of
-//! the 24 proper rotations ([`Rotation`]). The look-up ([`project`]) projects a texture
-//! coordinate centrally onto those facelets and unrolls them into a patch of S×S tiles.
+//! octants are inside decides one of seven canonical configurations ([`Class`]; every
+//! manifold one) up to one of the 24 proper rotations ([`Rotation`]). The look-up
+//! ([`Polycube::project`]) projects a texture coordinate centrally onto those facelets and
+//! unrolls them into a patch of S×S tiles.
+//!
+//! Pipeline: [`build()`] (closed mesh → voxelization → repair → genus check → per-vertex 3D
+//! coordinates), [`split_out_of_band`] (triangles whose interpolated coordinate leaves the
+//! continuity band), [`TileLayout`] (atlas of tiles with gutters, [`IndexVolume`] for the
+//! shader, baking, mip chain). `glsl/polycube.glsl` is the same look-up for the GPU.
 //! See `docs/POLYCUBE.md`.
 
 pub mod build;
