@@ -17,8 +17,19 @@ fn run(name: &str, m: &TriMesh) {
         let t_build = t1.elapsed().as_secs_f64() * 1e3;
         match fit {
             Ok(f) => {
+                let mut tcs = f.texcoords.clone();
+                let t3 = Instant::now();
+                let rr = ffvk_polycube::relax::relax(&f.polycube, &m.positions, &m.triangles, &mut tcs, 5, 0.5);
+                let t_relax = t3.elapsed().as_secs_f64() * 1e3;
+                println!(
+                    "       relax: {} moves, out of band {} -> {}, flipped {} -> {} ({t_relax:.0} ms)",
+                    rr.moves, rr.outside_before, rr.outside_after, rr.flipped_before, rr.flipped_after
+                );
                 let t2 = Instant::now();
-                let (_, sr) = split_out_of_band(&f, &m.positions, &m.triangles, 6);
+                // Split after relaxing.
+                let mut relaxed = f.clone();
+                relaxed.texcoords = tcs;
+                let (_, sr) = split_out_of_band(&relaxed, &m.positions, &m.triangles, 6);
                 let t_split = t2.elapsed().as_secs_f64() * 1e3;
                 let r = &f.report;
                 println!(

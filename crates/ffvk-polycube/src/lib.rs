@@ -22,6 +22,7 @@ pub mod glsl;
 pub mod layout;
 pub mod polycube;
 pub mod project;
+pub mod relax;
 pub mod repair;
 pub mod rotation;
 pub mod shapes;
