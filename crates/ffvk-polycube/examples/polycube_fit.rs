@@ -21,10 +21,6 @@ fn run(name: &str, m: &TriMesh) {
                 let t3 = Instant::now();
                 let rr = ffvk_polycube::relax::relax(&f.polycube, &m.positions, &m.triangles, &mut tcs, 5, 0.5);
                 let t_relax = t3.elapsed().as_secs_f64() * 1e3;
-                println!(
-                    "       relax: {} moves, out of band {} -> {}, flipped {} -> {} ({t_relax:.0} ms)",
-                    rr.moves, rr.outside_before, rr.outside_after, rr.flipped_before, rr.flipped_after
-                );
                 let t2 = Instant::now();
                 // Split after relaxing.
                 let mut relaxed = f.clone();
@@ -45,6 +41,10 @@ fn run(name: &str, m: &TriMesh) {
                     r.max_interior_distance,
                     r.triangles_outside_band,
                     m.triangles.len()
+                );
+                println!(
+                    "       relax: {} moves, out of band {} -> {}, flipped {} -> {} ({t_relax:.0} ms)",
+                    rr.moves, rr.outside_before, rr.outside_after, rr.flipped_before, rr.flipped_after
                 );
                 println!(
                     "       split: {} rounds, +{} vertices, out of band {} -> {} ({t_split:.0} ms)",
