@@ -7,10 +7,37 @@ use crate::rotation::octant_sign;
 use glam::IVec3;
 use std::collections::{HashMap, HashSet};
 
+/// Hasher for cube coordinates: the look-up queries 8 cubes per call, and SipHash's
+/// flood protection buys nothing for integer grid points (multiply-rotate mixing).
+#[derive(Clone, Copy, Default)]
+pub struct CubeHasher(u64);
+
+impl std::hash::Hasher for CubeHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(u64::from(b));
+        }
+    }
+    fn write_u32(&mut self, v: u32) {
+        self.write_u64(u64::from(v));
+    }
+    fn write_i32(&mut self, v: i32) {
+        self.write_u64(u64::from(v as u32));
+    }
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+}
+
+type CubeSet = HashSet<IVec3, std::hash::BuildHasherDefault<CubeHasher>>;
+
 /// A union of unit cubes; cube `c` occupies `[c, c + 1]³` of polycube space.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Polycube {
-    cubes: HashSet<IVec3>,
+    cubes: CubeSet,
 }
 
 /// The 6 axis directions.
