@@ -115,6 +115,39 @@ pub fn mesh_topology(positions: &[Vec3], triangles: &[[u32; 3]]) -> Result<MeshT
             return Err(PolycubeError::OpenMesh(b, a, back));
         }
     }
+    // Each vertex's triangles must form one fan: its wedges (b → c of triangle [v, b, c])
+    // chain into a single cycle.
+    let mut wedges: HashMap<u32, HashMap<u32, u32>> = HashMap::new();
+    for t in triangles {
+        for k in 0..3 {
+            wedges.entry(t[k]).or_default().insert(t[(k + 1) % 3], t[(k + 2) % 3]);
+        }
+    }
+    let mut vertices: Vec<_> = wedges.keys().copied().collect();
+    vertices.sort_unstable();
+    for v in vertices {
+        let w = &wedges[&v];
+        let mut seen: HashSet<u32> = HashSet::new();
+        let mut fans = 0;
+        let mut starts: Vec<u32> = w.keys().copied().collect();
+        starts.sort_unstable();
+        for s in starts {
+            if seen.contains(&s) {
+                continue;
+            }
+            fans += 1;
+            let mut b = s;
+            while seen.insert(b) {
+                match w.get(&b) {
+                    Some(&c) => b = c,
+                    None => break,
+                }
+            }
+        }
+        if fans != 1 {
+            return Err(PolycubeError::NonManifoldVertex(v, fans));
+        }
+    }
     // Union-find over vertices joined by edges.
     let mut parent: Vec<u32> = (0..n).collect();
     fn find(p: &mut [u32], mut x: u32) -> u32 {

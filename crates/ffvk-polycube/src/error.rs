@@ -22,6 +22,9 @@ pub enum PolycubeError {
         "the mesh is not closed and consistently oriented: edge {0}-{1} is used by {2} triangle(s) in that direction"
     )]
     OpenMesh(u32, u32, usize),
+    /// The triangles around a vertex form more than one fan (surfaces touching at a point).
+    #[error("the mesh is non-manifold at vertex {0} (its triangles form {1} separate fans)")]
+    NonManifoldVertex(u32, usize),
     /// A triangle refers to a vertex that does not exist, or is degenerate.
     #[error("triangle {0} is invalid (index out of range or repeated vertex)")]
     BadTriangle(usize),

@@ -109,3 +109,20 @@ fn repair_fixes_edge_and_vertex_contacts() {
         assert!(pc.unsupported_vertices().is_empty());
     }
 }
+
+#[test]
+fn surfaces_touching_at_a_vertex_are_rejected() {
+    // Two octahedra sharing one apex.
+    let oct = |c: Vec3, base: u32| {
+        let p = [Vec3::X, Vec3::NEG_X, Vec3::Y, Vec3::NEG_Y, Vec3::Z, Vec3::NEG_Z].map(|d| c + d);
+        let t = [[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]];
+        (p.to_vec(), t.map(|t| t.map(|i| i + base)).to_vec())
+    };
+    let (mut p, mut t) = oct(Vec3::ZERO, 0);
+    assert_eq!(mesh_topology(&p, &t).unwrap().euler, 2);
+    let (p2, t2) = oct(Vec3::new(2.0, 0.0, 0.0), 6);
+    p.extend(p2);
+    // Glue: the second octahedron's -x vertex (index 7) is the first one's +x vertex (0).
+    t.extend(t2.into_iter().map(|t| t.map(|i| if i == 7 { 0 } else { i })));
+    assert_eq!(mesh_topology(&p, &t).unwrap_err(), PolycubeError::NonManifoldVertex(0, 2));
+}
