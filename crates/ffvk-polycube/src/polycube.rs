@@ -191,6 +191,44 @@ impl Polycube {
         self.cubes.iter().map(|&c| AXES.iter().filter(|&&a| !self.contains(c + a)).count()).sum()
     }
 
+    /// The surface as a closed triangle mesh in polycube space (two triangles per unit
+    /// face, counter-clockwise seen from outside, vertices shared at lattice points; for
+    /// drawing the polycube and as a test input). Manifold only if the polycube validates.
+    pub fn surface_mesh(&self) -> crate::shapes::TriMesh {
+        let mut index: HashMap<IVec3, u32> = HashMap::new();
+        let mut mesh = crate::shapes::TriMesh::default();
+        let mut cubes: Vec<IVec3> = self.cubes().collect();
+        cubes.sort_by_key(|p| (p.z, p.y, p.x));
+        for c in cubes {
+            for n in AXES {
+                if self.contains(c + n) {
+                    continue;
+                }
+                // The face's corners in counter-clockwise order seen along -n.
+                let a = n.abs().to_array().iter().position(|&v| v != 0).unwrap_or(0);
+                let (b, d) = ((a + 1) % 3, (a + 2) % 3);
+                let base = c + (n + n.abs()) / 2;
+                let (mut eb, mut ed) = (IVec3::ZERO, IVec3::ZERO);
+                eb[b] = 1;
+                ed[d] = 1;
+                let mut quad = [base, base + eb, base + eb + ed, base + ed];
+                if n[a] < 0 {
+                    quad.reverse();
+                }
+                let ids = quad.map(|p| {
+                    let next = index.len() as u32;
+                    *index.entry(p).or_insert_with(|| {
+                        mesh.positions.push(p.as_vec3());
+                        next
+                    })
+                });
+                mesh.triangles.push([ids[0], ids[1], ids[2]]);
+                mesh.triangles.push([ids[0], ids[2], ids[3]]);
+            }
+        }
+        mesh
+    }
+
     /// Euler characteristic V − E + F of the surface's lattice complex (2 − 2g for one
     /// closed manifold surface of genus g).
     pub fn euler_characteristic(&self) -> i64 {
@@ -255,6 +293,38 @@ mod tests {
         );
         assert!(ring.validate().is_ok());
         assert_eq!(ring.euler_characteristic(), 0);
+    }
+
+    #[test]
+    fn surface_mesh_is_closed_and_rebuilds_the_polycube() {
+        // A U: not star-shaped, concave creases, saddles and concave corners.
+        let u = Polycube::new(
+            (0..4)
+                .flat_map(|x| (0..3).flat_map(move |y| (0..2).map(move |z| IVec3::new(x, y, z))))
+                .filter(|c| !(c.x >= 1 && c.x <= 2 && c.y >= 1)),
+        );
+        u.validate().unwrap();
+        let m = u.surface_mesh();
+        let topo = crate::build::mesh_topology(&m.positions, &m.triangles).unwrap();
+        assert_eq!(topo.euler, 2);
+        assert_eq!(m.triangles.len(), 2 * u.surface_faces());
+        let vol: f32 = m
+            .triangles
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| m.positions[i as usize]);
+                a.dot(b.cross(c)) / 6.0
+            })
+            .sum();
+        assert!((vol - u.len() as f32).abs() < 1e-4, "{vol}");
+        // Voxelizing it at its own resolution gives it back (up to a shift).
+        let fit = crate::build::build(&m.positions, &m.triangles, &crate::build::BuildOptions { cells: 4 }).unwrap();
+        assert_eq!(fit.polycube.len(), u.len());
+        assert_eq!(fit.report.max_distance, 0.0);
+        let (lo, _) = fit.polycube.bounds().unwrap();
+        for c in u.cubes() {
+            assert!(fit.polycube.contains(c + lo));
+        }
     }
 
     #[test]
