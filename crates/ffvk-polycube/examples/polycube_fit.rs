@@ -19,13 +19,14 @@ fn run(name: &str, m: &TriMesh) {
             Ok(f) => {
                 let mut tcs = f.texcoords.clone();
                 let t3 = Instant::now();
-                let rr = ffvk_polycube::relax::relax(&f.polycube, &m.positions, &m.triangles, &mut tcs, 5, 0.5);
+                let rr = ffvk_polycube::relax::relax(&f.polycube, &m.positions, &m.triangles, &mut tcs, 5, 0.5)
+                    .expect("valid mesh");
                 let t_relax = t3.elapsed().as_secs_f64() * 1e3;
                 let t2 = Instant::now();
                 // Split after relaxing.
                 let mut relaxed = f.clone();
                 relaxed.texcoords = tcs;
-                let (_, sr) = split_out_of_band(&relaxed, &m.positions, &m.triangles, 6);
+                let (_, sr) = split_out_of_band(&relaxed, &m.positions, &m.triangles, 6).expect("valid mesh");
                 let t_split = t2.elapsed().as_secs_f64() * 1e3;
                 let r = &f.report;
                 println!(

@@ -217,7 +217,7 @@ pub fn build(positions: &[Vec3], triangles: &[[u32; 3]], opts: &BuildOptions) ->
         sum += hit.distance;
         fit.texcoords.push(hit.surface);
     }
-    let (worst, outside) = band_check(&fit.polycube, triangles, &fit.texcoords);
+    let (worst, outside) = band_check(&fit.polycube, triangles, &fit.texcoords)?;
     fit.report.max_interior_distance = worst;
     fit.report.triangles_outside_band = outside;
     fit.report.cubes = fit.polycube.len();
@@ -235,8 +235,17 @@ pub fn triangle_band_distance(pc: &Polycube, tri: [Vec3; 3]) -> f32 {
         .fold(0.0, f32::max)
 }
 
+/// Fails with `BadTriangle` if a triangle refers past `n` vertices.
+pub fn check_indices(n: usize, triangles: &[[u32; 3]]) -> Result<(), PolycubeError> {
+    match triangles.iter().position(|t| t.iter().any(|&i| i as usize >= n)) {
+        Some(i) => Err(PolycubeError::BadTriangle(i)),
+        None => Ok(()),
+    }
+}
+
 /// (worst [`triangle_band_distance`], triangles beyond [`BAND`]).
-pub fn band_check(pc: &Polycube, triangles: &[[u32; 3]], texcoords: &[Vec3]) -> (f32, usize) {
+pub fn band_check(pc: &Polycube, triangles: &[[u32; 3]], texcoords: &[Vec3]) -> Result<(f32, usize), PolycubeError> {
+    check_indices(texcoords.len(), triangles)?;
     let mut worst: f32 = 0.0;
     let mut outside = 0;
     for t in triangles {
@@ -244,7 +253,7 @@ pub fn band_check(pc: &Polycube, triangles: &[[u32; 3]], texcoords: &[Vec3]) -> 
         worst = worst.max(d);
         outside += usize::from(d > BAND);
     }
-    (worst, outside)
+    Ok((worst, outside))
 }
 
 /// Surface faces as (texture-space centre, outward axis).

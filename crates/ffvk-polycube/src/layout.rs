@@ -250,7 +250,8 @@ impl TileLayout {
                     for (dx, dy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
                         let sx = (2 * x + dx).min(size.x - 1);
                         let sy = (2 * y + dy).min(size.y - 1);
-                        let t = img[(sy * size.x + sx) as usize];
+                        // A short input reads as transparent black rather than panicking.
+                        let t = img.get((sy * size.x + sx) as usize).copied().unwrap_or_default();
                         for (a, v) in acc.iter_mut().zip(t) {
                             *a += v * 0.25;
                         }

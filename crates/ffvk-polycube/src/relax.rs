@@ -2,7 +2,8 @@
 //! mean of its neighbours' and is projected back onto the polycube surface, accepted only
 //! when no incident triangle flips and none leaves the continuity band that was in it.
 
-use crate::build::{triangle_band_distance, BAND};
+use crate::build::{check_indices, triangle_band_distance, BAND};
+use crate::error::PolycubeError;
 use crate::polycube::Polycube;
 use glam::Vec3;
 
@@ -38,8 +39,9 @@ pub fn relax(
     texcoords: &mut [Vec3],
     iterations: usize,
     weight: f32,
-) -> RelaxReport {
+) -> Result<RelaxReport, PolycubeError> {
     let n = texcoords.len();
+    check_indices(n.min(positions.len()), triangles)?;
     let mut neighbours: Vec<Vec<u32>> = vec![Vec::new(); n];
     let mut incident: Vec<Vec<usize>> = vec![Vec::new(); n];
     for (ti, t) in triangles.iter().enumerate() {
@@ -89,7 +91,7 @@ pub fn relax(
         }
     }
     let (outside_after, flipped_after) = count(texcoords);
-    RelaxReport { moves, outside_before, outside_after, flipped_before, flipped_after }
+    Ok(RelaxReport { moves, outside_before, outside_after, flipped_before, flipped_after })
 }
 
 #[cfg(test)]
@@ -103,7 +105,7 @@ mod tests {
         for (m, cells) in [(sphere(1.0, 24, 32), 8), (torus(1.0, 0.4, 48, 24), 10)] {
             let fit = build(&m.positions, &m.triangles, &BuildOptions { cells }).unwrap();
             let mut tcs = fit.texcoords.clone();
-            let r = relax(&fit.polycube, &m.positions, &m.triangles, &mut tcs, 3, 0.5);
+            let r = relax(&fit.polycube, &m.positions, &m.triangles, &mut tcs, 3, 0.5).unwrap();
             assert!(r.moves > 0);
             assert!(r.outside_after <= r.outside_before, "{r:?}");
             assert!(r.flipped_after <= r.flipped_before, "{r:?}");

@@ -2,7 +2,8 @@
 //! central projection is continuous. The geometry is unchanged: new vertices lie on the
 //! midpoints of existing edges; their coordinates are fitted like the original vertices.
 
-use crate::build::{fit_vertex, surface_faces, triangle_band_distance, PolycubeFit, BAND};
+use crate::build::{check_indices, fit_vertex, surface_faces, triangle_band_distance, PolycubeFit, BAND};
+use crate::error::PolycubeError;
 use glam::Vec3;
 use std::collections::{HashMap, HashSet};
 
@@ -45,7 +46,8 @@ pub fn split_out_of_band(
     positions: &[Vec3],
     triangles: &[[u32; 3]],
     max_rounds: usize,
-) -> (FittedMesh, SplitReport) {
+) -> Result<(FittedMesh, SplitReport), PolycubeError> {
+    check_indices(positions.len().min(fit.texcoords.len()), triangles)?;
     let pc = &fit.polycube;
     let faces = surface_faces(pc);
     let mut mesh =
@@ -151,7 +153,7 @@ pub fn split_out_of_band(
     report.outside_after = outside;
     report.rounds = rounds;
     report.added_vertices = mesh.positions.len() - positions.len();
-    (mesh, report)
+    Ok((mesh, report))
 }
 
 trait Far {
@@ -174,7 +176,8 @@ mod tests {
     fn splitting_keeps_the_mesh_closed_and_shrinks_the_out_of_band_set() {
         for (m, cells) in [(sphere(1.0, 24, 32), 8), (torus(1.0, 0.4, 48, 24), 8)] {
             let fit = build(&m.positions, &m.triangles, &BuildOptions { cells }).unwrap();
-            let (out, r) = split_out_of_band(&fit, &m.positions, &m.triangles, 4);
+            let (out, r) = split_out_of_band(&fit, &m.positions, &m.triangles, 4).unwrap();
+            assert!(split_out_of_band(&fit, &m.positions, &[[0, 1, u32::MAX]], 1).is_err());
             let before = mesh_topology(&m.positions, &m.triangles).unwrap();
             let after = mesh_topology(&out.positions, &out.triangles).unwrap();
             assert_eq!(before, after, "topology changed");
