@@ -1,5 +1,6 @@
-// Per-draw uniform block shared by ff.vert and ff.frag (std140). Must match
-// `DrawUniforms` in crates/ffvk/src/render/uniforms.rs field for field.
+// Per-draw uniform block shared by ff.vert and ff.frag (std140). `DrawUniforms` in
+// crates/ffvk-gl/src/cmd.rs matches it field for field (a test in ffvk-shadergen parses
+// this block and compares std140 offsets with the Rust struct's).
 layout(std140, set = 0, binding = 0) uniform Draw {
     mat4 mvp;
     mat4 modelview;
@@ -25,14 +26,6 @@ layout(std140, set = 0, binding = 0) uniform Draw {
     vec4 dp;                 // paraboloid capture: near, far
 } u;
 
-// Constants shared with shader keys (crates/ffvk-shadergen/src/key.rs).
-#define TARGET_NONE 0
-#define TARGET_2D 1
-#define TARGET_CUBE 2
-
-#define GEN_OFF 0
-#define GEN_OBJECT 1
-#define GEN_EYE 2
-#define GEN_SPHERE 3
-#define GEN_REFLECTION 4
-#define GEN_NORMAL 5
+// The named codes key fields are compared with (TARGET_*, GEN_*, ENV_RGB_*, ENV_A_*,
+// EXPAND_*, ALPHA_*, CM_*, PARABOLOID_*) are defined by ffvk-shadergen from the Rust
+// enums (`codes()` in crates/ffvk-shadergen/src/key.rs), never written here.

@@ -146,22 +146,22 @@ void main() {
 #endif
 #endif
 
-#if ALPHA_FUNC != 0
+#if ALPHA_FUNC != ALPHA_OFF
     float ref = u.misc.x;
     bool pass;
-#if ALPHA_FUNC == 1
+#if ALPHA_FUNC == ALPHA_NEVER
     pass = false;
-#elif ALPHA_FUNC == 2
+#elif ALPHA_FUNC == ALPHA_LESS
     pass = p.a < ref;
-#elif ALPHA_FUNC == 3
+#elif ALPHA_FUNC == ALPHA_EQUAL
     pass = p.a == ref;
-#elif ALPHA_FUNC == 4
+#elif ALPHA_FUNC == ALPHA_LEQUAL
     pass = p.a <= ref;
-#elif ALPHA_FUNC == 5
+#elif ALPHA_FUNC == ALPHA_GREATER
     pass = p.a > ref;
-#elif ALPHA_FUNC == 6
+#elif ALPHA_FUNC == ALPHA_NOTEQUAL
     pass = p.a != ref;
-#else
+#else // ALPHA_GEQUAL
     pass = p.a >= ref;
 #endif
     if (!pass) discard;

@@ -44,16 +44,16 @@ layout(location = 2) SHADING out vec4 v_spec;
 layout(location = 3) SHADING out vec4 v_spec_back;
 #endif
 #endif
-#if U0_TARGET != TARGET_NONE
+#if U0_ENABLED
 layout(location = 4) out vec4 v_tex0;
 #endif
-#if U1_TARGET != TARGET_NONE
+#if U1_ENABLED
 layout(location = 5) out vec4 v_tex1;
 #endif
-#if U2_TARGET != TARGET_NONE
+#if U2_ENABLED
 layout(location = 6) out vec4 v_tex2;
 #endif
-#if U3_TARGET != TARGET_NONE
+#if U3_ENABLED
 layout(location = 7) out vec4 v_tex3;
 #endif
 
@@ -71,7 +71,7 @@ void main() {
     vec3 pe = eye.xyz / eye.w;
     float len = max(length(pe), 1e-20);
     vec3 d = pe / len;
-#if PARABOLOID == 1
+#if PARABOLOID == PARABOLOID_FRONT
     vec2 xy = d.xy / max(1.0 - d.z, 1e-6);
     bool away = d.z > 0.0;
 #else
@@ -127,7 +127,7 @@ void main() {
 #define U_GEN2 U0_GEN2
 #define U_GEN3 U0_GEN3
 #define U_TEXMAT U0_TEXMAT
-#define U_TARGET U0_TARGET
+#define U_ENABLED U0_ENABLED
 #include "texgen_unit.glsl"
 #undef UI
 #undef U_IN
@@ -137,7 +137,7 @@ void main() {
 #undef U_GEN2
 #undef U_GEN3
 #undef U_TEXMAT
-#undef U_TARGET
+#undef U_ENABLED
 #define UI 1
 #define U_IN a_tex1
 #define U_OUT v_tex1
@@ -146,7 +146,7 @@ void main() {
 #define U_GEN2 U1_GEN2
 #define U_GEN3 U1_GEN3
 #define U_TEXMAT U1_TEXMAT
-#define U_TARGET U1_TARGET
+#define U_ENABLED U1_ENABLED
 #include "texgen_unit.glsl"
 #undef UI
 #undef U_IN
@@ -156,7 +156,7 @@ void main() {
 #undef U_GEN2
 #undef U_GEN3
 #undef U_TEXMAT
-#undef U_TARGET
+#undef U_ENABLED
 #define UI 2
 #define U_IN a_tex2
 #define U_OUT v_tex2
@@ -165,7 +165,7 @@ void main() {
 #define U_GEN2 U2_GEN2
 #define U_GEN3 U2_GEN3
 #define U_TEXMAT U2_TEXMAT
-#define U_TARGET U2_TARGET
+#define U_ENABLED U2_ENABLED
 #include "texgen_unit.glsl"
 #undef UI
 #undef U_IN
@@ -175,7 +175,7 @@ void main() {
 #undef U_GEN2
 #undef U_GEN3
 #undef U_TEXMAT
-#undef U_TARGET
+#undef U_ENABLED
 #define UI 3
 #define U_IN a_tex3
 #define U_OUT v_tex3
@@ -184,6 +184,6 @@ void main() {
 #define U_GEN2 U3_GEN2
 #define U_GEN3 U3_GEN3
 #define U_TEXMAT U3_TEXMAT
-#define U_TARGET U3_TARGET
+#define U_ENABLED U3_ENABLED
 #include "texgen_unit.glsl"
 }

@@ -1,24 +1,25 @@
 // GL 1.x per-vertex lighting (GL 2.1 §2.14.1, equation 2.5), front and back colours.
 
 vec4 material(int side, int which, vec4 vertex_color) {
-    // which: 1 ambient, 2 diffuse, 3 specular, 4 emission (COLOR_MATERIAL replaces it)
-#if COLOR_MATERIAL
+    // which: CM_AMBIENT, CM_DIFFUSE, CM_SPECULAR or CM_EMISSION (COLOR_MATERIAL replaces it)
+#if COLOR_MATERIAL != CM_OFF
     bool face = ((COLOR_MATERIAL_FACES >> side) & 1) != 0;
-    bool hit = (COLOR_MATERIAL == which) || (COLOR_MATERIAL == 5 && (which == 1 || which == 2));
+    bool hit = (COLOR_MATERIAL == which)
+        || (COLOR_MATERIAL == CM_AMBIENT_AND_DIFFUSE && (which == CM_AMBIENT || which == CM_DIFFUSE));
     if (face && hit) return vertex_color;
 #endif
-    if (which == 1) return u.mat_ambient[side];
-    if (which == 2) return u.mat_diffuse[side];
-    if (which == 3) return u.mat_specular[side];
+    if (which == CM_AMBIENT) return u.mat_ambient[side];
+    if (which == CM_DIFFUSE) return u.mat_diffuse[side];
+    if (which == CM_SPECULAR) return u.mat_specular[side];
     return u.mat_emission[side];
 }
 
 void light_side(int side, vec4 eye, vec3 n, vec4 vcol, out vec4 color, out vec4 spec) {
-    vec4 ambient = material(side, 1, vcol);
-    vec4 diffuse = material(side, 2, vcol);
-    vec4 specular = material(side, 3, vcol);
+    vec4 ambient = material(side, CM_AMBIENT, vcol);
+    vec4 diffuse = material(side, CM_DIFFUSE, vcol);
+    vec4 specular = material(side, CM_SPECULAR, vcol);
     float shininess = side == 0 ? u.mat_shininess.x : u.mat_shininess.y;
-    vec3 c = material(side, 4, vcol).rgb + ambient.rgb * u.scene_ambient.rgb;
+    vec3 c = material(side, CM_EMISSION, vcol).rgb + ambient.rgb * u.scene_ambient.rgb;
     vec3 s = vec3(0.0);
 #if LOCAL_VIEWER
     vec3 to_eye = -normalize(eye.xyz);

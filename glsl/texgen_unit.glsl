@@ -1,7 +1,7 @@
 // One texture unit's coordinates: texgen per coordinate, then the texture matrix.
-// Included by ff.vert once per unit with UI, U_IN, U_OUT, U_GEN0..3, U_TEXMAT, U_TARGET defined.
+// Included by ff.vert once per unit with UI, U_IN, U_OUT, U_GEN0..3, U_TEXMAT, U_ENABLED defined.
 // Modes are preprocessor constants, so only the chosen formula is compiled.
-#if U_TARGET != TARGET_NONE
+#if U_ENABLED
 #if U_GEN0 != GEN_OFF && U_GEN1 != GEN_OFF && U_GEN2 != GEN_OFF && U_GEN3 != GEN_OFF
     tc = vec4(0.0, 0.0, 0.0, 1.0);
 #else

@@ -19,7 +19,7 @@ pub(crate) struct Saved {
     current: Current,
     raster: Raster,
     lighting: Lighting,
-    transform_mode: u32,
+    transform_mode: crate::enums::MatrixMode,
     viewport: ([i32; 4], [f32; 2]),
     units: Vec<crate::state::TexUnit>,
     active: usize,

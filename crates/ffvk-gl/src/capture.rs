@@ -16,7 +16,7 @@
 
 use glam::{Mat4, Vec3};
 
-use crate::cmd::RenderTarget;
+use crate::cmd::{Paraboloid, RenderTarget};
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::matrix;
@@ -27,8 +27,8 @@ use crate::texture::TexTarget;
 pub(crate) struct Capture {
     pub(crate) target: RenderTarget,
     pub(crate) face_vp: [Mat4; 6],
-    /// 0: cube capture; 1/2: front/back paraboloid capture.
-    pub(crate) paraboloid: u8,
+    /// None: cube capture; else the paraboloid hemisphere captured.
+    pub(crate) paraboloid: Option<Paraboloid>,
     /// Paraboloid near, far.
     pub(crate) dp: [f32; 4],
     saved_viewport: [i32; 4],
@@ -70,7 +70,7 @@ impl<B: Backend> GlContext<B> {
             return Err(CaptureError::Busy);
         }
         let obj = self.textures.objects.get(&texture).ok_or(CaptureError::NotACube)?;
-        if obj.target != Some(TexTarget::Cube) {
+        if obj.target != Some(TexTarget::CubeMap) {
             return Err(CaptureError::NotACube);
         }
         let l0 = obj.level(0, level as usize).copied().ok_or(CaptureError::NotACube)?;
@@ -85,7 +85,7 @@ impl<B: Backend> GlContext<B> {
         let size = l0.width;
         let target = RenderTarget::LayeredCube { id: obj.id, level, size };
         self.capture =
-            Some(Capture { target, face_vp, paraboloid: 0, dp: [0.0; 4], saved_viewport: self.transform.viewport });
+            Some(Capture { target, face_vp, paraboloid: None, dp: [0.0; 4], saved_viewport: self.transform.viewport });
         self.transform.viewport = [0, 0, size as i32, size as i32];
         self.transform.modelview.push().ok();
         self.transform.modelview.set(Mat4::from_translation(-Vec3::from(center)));
@@ -126,7 +126,7 @@ impl<B: Backend> GlContext<B> {
         self.capture = Some(Capture {
             target,
             face_vp: [Mat4::IDENTITY; 6],
-            paraboloid: if front { 1 } else { 2 },
+            paraboloid: Some(if front { Paraboloid::Front } else { Paraboloid::Back }),
             dp: [near, far, 0.0, 0.0],
             saved_viewport: self.transform.viewport,
         });

@@ -8,9 +8,9 @@ use std::sync::Arc;
 
 use bytemuck::{Pod, Zeroable};
 
+use crate::enums::{BlendFactor, ColorMaterialMode, CompareFunc, EnvMode, Face, FrontFace, PolygonMode, TexGenMode};
 use crate::pixels::BaseFormat;
 use crate::texture::{Completeness, TexParams, TexTarget};
-use crate::GLenum;
 
 /// The one vertex format every draw uses (interleaved, 108 bytes).
 #[repr(C)]
@@ -88,25 +88,34 @@ pub enum Prim {
     Points,
 }
 
+/// Which hemisphere a paraboloid capture renders.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Paraboloid {
+    /// The front map (directions z ≤ 0).
+    Front,
+    /// The back map.
+    Back,
+}
+
 /// Fixed raster state of a draw (everything a pipeline bakes in).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct RasterState {
     /// GL_DEPTH_TEST.
     pub depth_test: bool,
     /// glDepthFunc.
-    pub depth_func: GLenum,
+    pub depth_func: CompareFunc,
     /// glDepthMask.
     pub depth_mask: bool,
     /// glBlendFunc when GL_BLEND is on.
-    pub blend: Option<(GLenum, GLenum)>,
+    pub blend: Option<(BlendFactor, BlendFactor)>,
     /// glCullFace when GL_CULL_FACE is on.
-    pub cull: Option<GLenum>,
+    pub cull: Option<Face>,
     /// glFrontFace.
-    pub front_face: GLenum,
+    pub front_face: FrontFace,
     /// glColorMask.
     pub color_mask: [bool; 4],
     /// glPolygonMode for front and back.
-    pub polygon_mode: [GLenum; 2],
+    pub polygon_mode: [PolygonMode; 2],
 }
 
 /// One texture unit as a draw sees it, after target precedence and completeness.
@@ -121,9 +130,9 @@ pub struct BoundUnit {
     /// Texture parameters.
     pub params: TexParams,
     /// GL_TEXTURE_ENV_MODE.
-    pub env_mode: GLenum,
+    pub env_mode: EnvMode,
     /// Texgen mode per coordinate where enabled.
-    pub texgen: [Option<GLenum>; 4],
+    pub texgen: [Option<TexGenMode>; 4],
     /// The unit's texture matrix is not the identity.
     pub texmat: bool,
     /// Unit LOD bias (TEXTURE_FILTER_CONTROL).
@@ -146,7 +155,7 @@ pub struct LightingShape {
     /// Separate specular colour.
     pub separate_specular: bool,
     /// GL_COLOR_MATERIAL (face, mode) when enabled.
-    pub color_material: Option<(GLenum, GLenum)>,
+    pub color_material: Option<(Face, ColorMaterialMode)>,
 }
 
 /// Everything a draw needs, captured at draw time.
@@ -163,7 +172,7 @@ pub struct DrawState {
     /// GL_RESCALE_NORMAL.
     pub rescale_normal: bool,
     /// Alpha-test function when GL_ALPHA_TEST is on.
-    pub alpha_func: Option<GLenum>,
+    pub alpha_func: Option<CompareFunc>,
     /// SHADE_MODEL FLAT.
     pub flat: bool,
     /// Raster state.
@@ -176,8 +185,8 @@ pub struct DrawState {
     pub scissor: Option<[i32; 4]>,
     /// Drawn into all six faces of a layered cube capture (instanced ×6).
     pub layered: bool,
-    /// Paraboloid capture: 0 none, 1 front map (directions z ≤ 0), 2 back map.
-    pub paraboloid: u8,
+    /// Paraboloid capture of one hemisphere.
+    pub paraboloid: Option<Paraboloid>,
     /// ffvk's direct dual-paraboloid look-up (units 0 and 1 hold the front and back maps).
     pub dp_direct: bool,
 }
@@ -356,5 +365,23 @@ impl CommandList {
         }
         self.cmds = cmds;
         self.vertices.clear();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::mem::{offset_of, size_of};
+
+    use super::Vertex;
+
+    /// The renderer binds attributes at these offsets (taken with `offset_of!`); the shader
+    /// reads position and colour as vec4, the normal as vec3: tightly packed, no padding.
+    #[test]
+    fn vertex_layout_is_packed() {
+        assert_eq!(offset_of!(Vertex, position), 0);
+        assert_eq!(offset_of!(Vertex, normal), 16);
+        assert_eq!(offset_of!(Vertex, color), 28);
+        assert_eq!(offset_of!(Vertex, tex), 44);
+        assert_eq!(size_of::<Vertex>(), 108);
     }
 }

@@ -9,6 +9,7 @@ use glam::{Mat4, Vec4};
 
 use crate::cmd::{BoundUnit, CommandList, DrawState, DrawUniforms, LightingShape, Prim, Vertex};
 use crate::consts as gl;
+use crate::enums::{CompareFunc, MatrixMode, ShadeModel};
 use crate::state::*;
 use crate::texture::{TexTarget, TextureObject};
 use crate::GLenum;
@@ -98,7 +99,7 @@ impl<B: Backend> GlContext<B> {
         let (w, h) = backend.framebuffer_size();
         let (w, h) = (w as i32, h as i32);
         let mut textures = Textures { next_id: 1, next_name: 1, ..Textures::default() };
-        for (name, target) in [(0, TexTarget::Tex2D), (DEFAULT_CUBE, TexTarget::Cube)] {
+        for (name, target) in [(0, TexTarget::Tex2D), (DEFAULT_CUBE, TexTarget::CubeMap)] {
             let mut t = TextureObject::new(textures.next_id);
             textures.next_id += 1;
             t.set_target(target);
@@ -217,9 +218,9 @@ impl<B: Backend> GlContext<B> {
     /// The matrix stack selected by glMatrixMode (texture: the active unit's).
     pub(crate) fn stack(&mut self) -> &mut crate::matrix::Stack {
         match self.transform.mode {
-            gl::PROJECTION => &mut self.transform.projection,
-            gl::TEXTURE => &mut self.transform.texture[self.textures.active],
-            _ => &mut self.transform.modelview,
+            MatrixMode::Projection => &mut self.transform.projection,
+            MatrixMode::Texture => &mut self.transform.texture[self.textures.active],
+            MatrixMode::Modelview => &mut self.transform.modelview,
         }
     }
 
@@ -228,8 +229,8 @@ impl<B: Backend> GlContext<B> {
         let u = &self.textures.units[unit];
         let name = match target {
             TexTarget::Tex2D => u.bound_2d,
-            TexTarget::Cube if u.bound_cube == 0 => DEFAULT_CUBE,
-            TexTarget::Cube => u.bound_cube,
+            TexTarget::CubeMap if u.bound_cube == 0 => DEFAULT_CUBE,
+            TexTarget::CubeMap => u.bound_cube,
         };
         self.textures.objects.get(&name)
     }
@@ -237,7 +238,7 @@ impl<B: Backend> GlContext<B> {
     /// Resolves a unit as Mesa does: the highest enabled *complete* target wins.
     fn resolve_unit(&self, i: usize) -> Option<BoundUnit> {
         let u = &self.textures.units[i];
-        let order = [(u.enabled_cube, TexTarget::Cube), (u.enabled_2d, TexTarget::Tex2D)];
+        let order = [(u.enabled_cube, TexTarget::CubeMap), (u.enabled_2d, TexTarget::Tex2D)];
         for (enabled, target) in order {
             if !enabled {
                 continue;
@@ -328,14 +329,14 @@ impl<B: Backend> GlContext<B> {
             },
             normalize: l.normalize,
             rescale_normal: l.rescale_normal,
-            alpha_func: (r.alpha_test && r.alpha_func != gl::ALWAYS).then_some(r.alpha_func),
-            flat: r.shade_model == gl::FLAT,
+            alpha_func: (r.alpha_test && r.alpha_func != CompareFunc::Always).then_some(r.alpha_func),
+            flat: r.shade_model == ShadeModel::Flat,
             raster: fixed,
             viewport: self.transform.viewport,
             depth_range: self.transform.depth_range,
             scissor: r.scissor_test.then_some(r.scissor),
-            layered: self.capture.as_ref().is_some_and(|c| c.paraboloid == 0),
-            paraboloid: self.capture.as_ref().map_or(0, |c| c.paraboloid),
+            layered: self.capture.as_ref().is_some_and(|c| c.paraboloid.is_none()),
+            paraboloid: self.capture.as_ref().and_then(|c| c.paraboloid),
             dp_direct: self.dp_direct,
         }
     }

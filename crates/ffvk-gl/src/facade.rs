@@ -7,6 +7,7 @@ use crate::assemble;
 use crate::cmd::{Cmd, Prim, Vertex};
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
+use crate::enums::{BlendFactor, CompareFunc, Face, FrontFace, MatrixMode, PolygonMode, ShadeModel};
 use crate::matrix::{self, StackError};
 use crate::state::{DEFAULT_CUBE, UNITS};
 use crate::{GLbitfield, GLenum, Gl};
@@ -92,7 +93,8 @@ impl<B: Backend> GlContext<B> {
         s.alpha_func = None;
         s.flat = false;
         let r = &mut s.raster;
-        (r.depth_test, r.depth_mask, r.blend, r.cull, r.polygon_mode) = (false, false, None, None, [gl::FILL; 2]);
+        (r.depth_test, r.depth_mask, r.blend, r.cull, r.polygon_mode) =
+            (false, false, None, None, [PolygonMode::Fill; 2]);
         s.viewport = [0, 0, w as i32, h as i32];
         s.depth_range = [0.0, 1.0];
         let v = |x: f32, y: f32| Vertex { position: [x, y, 0.0, 1.0], color: c, ..Vertex::default() };
@@ -114,27 +116,6 @@ impl<B: Backend> GlContext<B> {
         self.stack().mult(m);
         self.dirty();
     }
-}
-
-fn is_compare(func: GLenum) -> bool {
-    (gl::NEVER..=gl::ALWAYS).contains(&func)
-}
-
-/// SRC_ALPHA_SATURATE is accepted for both factors, as Mesa does.
-fn is_blend_factor(f: GLenum) -> bool {
-    matches!(
-        f,
-        gl::ZERO
-            | gl::ONE
-            | gl::SRC_COLOR
-            | gl::ONE_MINUS_SRC_COLOR
-            | gl::DST_COLOR
-            | gl::ONE_MINUS_DST_COLOR
-            | gl::SRC_ALPHA
-            | gl::ONE_MINUS_SRC_ALPHA
-            | gl::DST_ALPHA
-            | gl::ONE_MINUS_DST_ALPHA
-    ) || f == gl::SRC_ALPHA_SATURATE
 }
 
 impl<B: Backend> Gl for GlContext<B> {
@@ -333,9 +314,7 @@ impl<B: Backend> Gl for GlContext<B> {
         if self.in_begin() {
             return;
         }
-        if !is_compare(func) {
-            return self.set_error(gl::INVALID_ENUM);
-        }
+        let Ok(func) = CompareFunc::try_from(func) else { return self.set_error(gl::INVALID_ENUM) };
         if self.raster.fixed.depth_func != func {
             self.raster.fixed.depth_func = func;
             self.dirty();
@@ -373,9 +352,7 @@ impl<B: Backend> Gl for GlContext<B> {
         if self.in_begin() {
             return;
         }
-        if !matches!(mode, gl::FRONT | gl::BACK | gl::FRONT_AND_BACK) {
-            return self.set_error(gl::INVALID_ENUM);
-        }
+        let Ok(mode) = Face::try_from(mode) else { return self.set_error(gl::INVALID_ENUM) };
         self.raster.cull_face = mode;
         self.dirty();
     }
@@ -387,9 +364,7 @@ impl<B: Backend> Gl for GlContext<B> {
         if self.in_begin() {
             return;
         }
-        if !matches!(mode, gl::CW | gl::CCW) {
-            return self.set_error(gl::INVALID_ENUM);
-        }
+        let Ok(mode) = FrontFace::try_from(mode) else { return self.set_error(gl::INVALID_ENUM) };
         self.raster.fixed.front_face = mode;
         self.dirty();
     }
@@ -401,9 +376,7 @@ impl<B: Backend> Gl for GlContext<B> {
         if self.in_begin() {
             return;
         }
-        if !matches!(mode, gl::FLAT | gl::SMOOTH) {
-            return self.set_error(gl::INVALID_ENUM);
-        }
+        let Ok(mode) = ShadeModel::try_from(mode) else { return self.set_error(gl::INVALID_ENUM) };
         if self.raster.shade_model != mode {
             self.raster.shade_model = mode;
             self.dirty();
@@ -417,10 +390,10 @@ impl<B: Backend> Gl for GlContext<B> {
         if self.in_begin() {
             return;
         }
-        if !is_blend_factor(sfactor) || !is_blend_factor(dfactor) {
+        let (Ok(s), Ok(d)) = (BlendFactor::try_from(sfactor), BlendFactor::try_from(dfactor)) else {
             return self.set_error(gl::INVALID_ENUM);
-        }
-        self.raster.blend_func = (sfactor, dfactor);
+        };
+        self.raster.blend_func = (s, d);
         self.dirty();
     }
 
@@ -431,9 +404,7 @@ impl<B: Backend> Gl for GlContext<B> {
         if self.in_begin() {
             return;
         }
-        if !is_compare(func) {
-            return self.set_error(gl::INVALID_ENUM);
-        }
+        let Ok(func) = CompareFunc::try_from(func) else { return self.set_error(gl::INVALID_ENUM) };
         self.raster.alpha_func = func;
         self.raster.alpha_ref = clamp01(reference);
         self.dirty();
@@ -473,16 +444,14 @@ impl<B: Backend> Gl for GlContext<B> {
         if self.in_begin() {
             return;
         }
-        if !matches!(face, gl::FRONT | gl::BACK | gl::FRONT_AND_BACK)
-            || !matches!(mode, gl::POINT | gl::LINE | gl::FILL)
-        {
+        let (Ok(face), Ok(mode)) = (Face::try_from(face), PolygonMode::try_from(mode)) else {
             return self.set_error(gl::INVALID_ENUM);
-        }
+        };
         let pm = &mut self.raster.fixed.polygon_mode;
-        if face != gl::BACK {
+        if face != Face::Back {
             pm[0] = mode;
         }
-        if face != gl::FRONT {
+        if face != Face::Front {
             pm[1] = mode;
         }
         self.dirty();
@@ -512,9 +481,7 @@ impl<B: Backend> Gl for GlContext<B> {
         if self.in_begin() {
             return;
         }
-        if !matches!(mode, gl::MODELVIEW | gl::PROJECTION | gl::TEXTURE) {
-            return self.set_error(gl::INVALID_ENUM);
-        }
+        let Ok(mode) = MatrixMode::try_from(mode) else { return self.set_error(gl::INVALID_ENUM) };
         self.transform.mode = mode;
     }
 

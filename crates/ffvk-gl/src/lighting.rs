@@ -5,6 +5,7 @@ use glam::{Vec3, Vec4};
 
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
+use crate::enums::{ColorMaterialMode, Face};
 use crate::GLenum;
 
 fn vec4(p: &[f32]) -> Option<Vec4> {
@@ -137,11 +138,9 @@ pub(crate) fn color_material<B: Backend>(ctx: &mut GlContext<B>, face: GLenum, m
     if ctx.in_begin() {
         return;
     }
-    if faces(face).is_none()
-        || !matches!(mode, gl::AMBIENT | gl::DIFFUSE | gl::SPECULAR | gl::EMISSION | gl::AMBIENT_AND_DIFFUSE)
-    {
+    let (Ok(face), Ok(mode)) = (Face::try_from(face), ColorMaterialMode::try_from(mode)) else {
         return ctx.set_error(gl::INVALID_ENUM);
-    }
+    };
     ctx.lighting.color_material_face = face;
     ctx.lighting.color_material_mode = mode;
     ctx.dirty();

@@ -10,7 +10,7 @@ use crate::consts as gl;
 use crate::GLenum;
 
 /// Base internal format of a texture image (GL 2.1 table 3.15).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum BaseFormat {
     /// ALPHA.
     Alpha,
@@ -22,7 +22,8 @@ pub enum BaseFormat {
     Intensity,
     /// RGB.
     Rgb,
-    /// RGBA.
+    /// RGBA (the default: a unit that is off expands nothing).
+    #[default]
     Rgba,
 }
 

@@ -5,7 +5,10 @@ use std::collections::HashMap;
 use glam::{Mat4, Vec4};
 
 use crate::cmd::{RasterState, Vertex};
-use crate::consts as gl;
+use crate::enums::{
+    BlendFactor, ColorMaterialMode, CompareFunc, EnvMode, Face, FrontFace, MatrixMode, PolygonMode, ShadeModel,
+    TexGenMode,
+};
 use crate::matrix::{Stack, MODELVIEW_DEPTH, PROJECTION_DEPTH, TEXTURE_DEPTH};
 use crate::pixels::PixelStore;
 use crate::texture::TextureObject;
@@ -103,9 +106,9 @@ pub struct Lighting {
     /// GL_COLOR_MATERIAL enabled.
     pub color_material: bool,
     /// glColorMaterial face and mode.
-    pub color_material_face: GLenum,
+    pub color_material_face: Face,
     /// glColorMaterial mode.
-    pub color_material_mode: GLenum,
+    pub color_material_mode: ColorMaterialMode,
     /// GL_NORMALIZE.
     pub normalize: bool,
     /// GL_RESCALE_NORMAL.
@@ -124,8 +127,8 @@ impl Default for Lighting {
             two_side: false,
             separate_specular: false,
             color_material: false,
-            color_material_face: gl::FRONT_AND_BACK,
-            color_material_mode: gl::AMBIENT_AND_DIFFUSE,
+            color_material_face: Face::FrontAndBack,
+            color_material_mode: ColorMaterialMode::AmbientAndDiffuse,
             normalize: false,
             rescale_normal: false,
         }
@@ -138,7 +141,7 @@ pub struct TexGenCoord {
     /// GL_TEXTURE_GEN_x enabled.
     pub enabled: bool,
     /// GL_TEXTURE_GEN_MODE.
-    pub mode: GLenum,
+    pub mode: TexGenMode,
     /// GL_OBJECT_PLANE.
     pub object_plane: Vec4,
     /// GL_EYE_PLANE, stored multiplied by the inverse modelview of specification time.
@@ -157,7 +160,7 @@ pub struct TexUnit {
     /// GL_TEXTURE_CUBE_MAP enabled.
     pub enabled_cube: bool,
     /// GL_TEXTURE_ENV_MODE.
-    pub env_mode: GLenum,
+    pub env_mode: EnvMode,
     /// GL_TEXTURE_ENV_COLOR.
     pub env_color: [f32; 4],
     /// GL_TEXTURE_LOD_BIAS of TEXTURE_FILTER_CONTROL.
@@ -170,7 +173,7 @@ impl Default for TexUnit {
     fn default() -> Self {
         let coord = |i: usize| TexGenCoord {
             enabled: false,
-            mode: gl::EYE_LINEAR,
+            mode: TexGenMode::EyeLinear,
             object_plane: match i {
                 0 => Vec4::X,
                 1 => Vec4::Y,
@@ -187,7 +190,7 @@ impl Default for TexUnit {
             bound_cube: 0,
             enabled_2d: false,
             enabled_cube: false,
-            env_mode: gl::MODULATE,
+            env_mode: EnvMode::Modulate,
             env_color: [0.0; 4],
             lod_bias: 0.0,
             texgen: std::array::from_fn(coord),
@@ -199,7 +202,7 @@ impl Default for TexUnit {
 #[derive(Clone, Debug)]
 pub struct Transform {
     /// GL_MATRIX_MODE.
-    pub mode: GLenum,
+    pub mode: MatrixMode,
     /// Modelview stack.
     pub modelview: Stack,
     /// Projection stack.
@@ -216,7 +219,7 @@ impl Transform {
     /// Initial state for a framebuffer of `w`×`h`.
     pub fn new(w: i32, h: i32) -> Self {
         Self {
-            mode: gl::MODELVIEW,
+            mode: MatrixMode::Modelview,
             modelview: Stack::new(MODELVIEW_DEPTH),
             projection: Stack::new(PROJECTION_DEPTH),
             texture: std::array::from_fn(|_| Stack::new(TEXTURE_DEPTH)),
@@ -234,15 +237,15 @@ pub struct Raster {
     /// GL_DEPTH_TEST etc. are folded into `fixed`; GL_BLEND's factors are kept here.
     pub blend_enabled: bool,
     /// glBlendFunc.
-    pub blend_func: (GLenum, GLenum),
+    pub blend_func: (BlendFactor, BlendFactor),
     /// GL_CULL_FACE.
     pub cull_enabled: bool,
     /// glCullFace.
-    pub cull_face: GLenum,
+    pub cull_face: Face,
     /// GL_ALPHA_TEST.
     pub alpha_test: bool,
     /// glAlphaFunc.
-    pub alpha_func: GLenum,
+    pub alpha_func: CompareFunc,
     /// Alpha reference (clamped to [0,1]).
     pub alpha_ref: f32,
     /// GL_SCISSOR_TEST.
@@ -250,7 +253,7 @@ pub struct Raster {
     /// glScissor.
     pub scissor: [i32; 4],
     /// glShadeModel.
-    pub shade_model: GLenum,
+    pub shade_model: ShadeModel,
     /// glClearColor (clamped).
     pub clear_color: [f32; 4],
     /// glClearDepth (clamped).
@@ -269,24 +272,24 @@ impl Raster {
         Self {
             fixed: RasterState {
                 depth_test: false,
-                depth_func: gl::LESS,
+                depth_func: CompareFunc::Less,
                 depth_mask: true,
                 blend: None,
                 cull: None,
-                front_face: gl::CCW,
+                front_face: FrontFace::Ccw,
                 color_mask: [true; 4],
-                polygon_mode: [gl::FILL; 2],
+                polygon_mode: [PolygonMode::Fill; 2],
             },
             blend_enabled: false,
-            blend_func: (gl::ONE, gl::ZERO),
+            blend_func: (BlendFactor::One, BlendFactor::Zero),
             cull_enabled: false,
-            cull_face: gl::BACK,
+            cull_face: Face::Back,
             alpha_test: false,
-            alpha_func: gl::ALWAYS,
+            alpha_func: CompareFunc::Always,
             alpha_ref: 0.0,
             scissor_test: false,
             scissor: [0, 0, w, h],
-            shade_model: gl::SMOOTH,
+            shade_model: ShadeModel::Smooth,
             clear_color: [0.0; 4],
             clear_depth: 1.0,
             point_size: 1.0,

@@ -92,7 +92,7 @@ pub(crate) fn bind_texture<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, n
     let u = &mut ctx.textures.units[ctx.textures.active];
     match t {
         TexTarget::Tex2D => u.bound_2d = name,
-        TexTarget::Cube => u.bound_cube = name,
+        TexTarget::CubeMap => u.bound_cube = name,
     }
     ctx.dirty();
 }
@@ -102,8 +102,8 @@ pub(crate) fn active_object<B: Backend>(ctx: &mut GlContext<B>, t: TexTarget) ->
     let u = &ctx.textures.units[ctx.textures.active];
     let name = match t {
         TexTarget::Tex2D => u.bound_2d,
-        TexTarget::Cube if u.bound_cube == 0 => DEFAULT_CUBE,
-        TexTarget::Cube => u.bound_cube,
+        TexTarget::CubeMap if u.bound_cube == 0 => DEFAULT_CUBE,
+        TexTarget::CubeMap => u.bound_cube,
     };
     ctx.textures.objects.get_mut(&name)
 }
@@ -181,7 +181,7 @@ pub(crate) fn check_level(
     if w < 0 || h < 0 || w > max >> level || h > max >> level || border != 0 {
         return Err(gl::INVALID_VALUE);
     }
-    if t == TexTarget::Cube && w != h {
+    if t == TexTarget::CubeMap && w != h {
         return Err(gl::INVALID_VALUE);
     }
     Ok((t, face))
@@ -403,7 +403,7 @@ pub(crate) fn generate_mipmap<B: Backend>(ctx: &mut GlContext<B>, target: GLenum
     if obj.level(0, obj.params.base_level.max(0) as usize).is_none() {
         return ctx.set_error(gl::INVALID_OPERATION);
     }
-    if t == TexTarget::Cube {
+    if t == TexTarget::CubeMap {
         let base = obj.params.base_level.max(0) as usize;
         let l0 = obj.level(0, base).copied();
         let cube_ok = l0.is_some() && (0..6).all(|f| obj.level(f, base).copied() == l0);

@@ -4,8 +4,10 @@ use glam::Vec4;
 
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
+use crate::enums::{Coord, EnvMode, MagFilter, MinFilter, TexGenMode, Wrap};
 use crate::texcalls::active_object;
 use crate::texture::TexTarget;
+use crate::typed::TexGen;
 use crate::GLenum;
 
 fn enum_param(p: &[f32], int: Option<i32>) -> GLenum {
@@ -33,36 +35,31 @@ pub(crate) fn tex_parameter<B: Backend>(
     let before = obj.params;
     let prm = &mut obj.params;
     let err = match pname {
-        gl::TEXTURE_MIN_FILTER => match e {
-            gl::NEAREST
-            | gl::LINEAR
-            | gl::NEAREST_MIPMAP_NEAREST
-            | gl::LINEAR_MIPMAP_NEAREST
-            | gl::NEAREST_MIPMAP_LINEAR
-            | gl::LINEAR_MIPMAP_LINEAR => {
-                prm.min_filter = e;
+        gl::TEXTURE_MIN_FILTER => match MinFilter::try_from(e) {
+            Ok(f) => {
+                prm.min_filter = f;
                 None
             }
-            _ => Some(gl::INVALID_ENUM),
+            Err(_) => Some(gl::INVALID_ENUM),
         },
-        gl::TEXTURE_MAG_FILTER => match e {
-            gl::NEAREST | gl::LINEAR => {
-                prm.mag_filter = e;
+        gl::TEXTURE_MAG_FILTER => match MagFilter::try_from(e) {
+            Ok(f) => {
+                prm.mag_filter = f;
                 None
             }
-            _ => Some(gl::INVALID_ENUM),
+            Err(_) => Some(gl::INVALID_ENUM),
         },
-        gl::TEXTURE_WRAP_S | gl::TEXTURE_WRAP_T | gl::TEXTURE_WRAP_R => match e {
-            gl::REPEAT | gl::CLAMP | gl::CLAMP_TO_EDGE | gl::CLAMP_TO_BORDER | gl::MIRRORED_REPEAT => {
+        gl::TEXTURE_WRAP_S | gl::TEXTURE_WRAP_T | gl::TEXTURE_WRAP_R => match Wrap::try_from(e) {
+            Ok(w) => {
                 let i = match pname {
                     gl::TEXTURE_WRAP_S => 0,
                     gl::TEXTURE_WRAP_T => 1,
                     _ => 2,
                 };
-                prm.wrap[i] = e;
+                prm.wrap[i] = w;
                 None
             }
-            _ => Some(gl::INVALID_ENUM),
+            Err(_) => Some(gl::INVALID_ENUM),
         },
         gl::TEXTURE_BORDER_COLOR => {
             if p.len() < 4 {
@@ -129,16 +126,18 @@ pub(crate) fn tex_env<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, pname:
     let unit = &mut ctx.textures.units[ctx.textures.active];
     let err = match (target, pname) {
         (gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE) => match enum_param(p, int) {
-            m @ (gl::MODULATE | gl::REPLACE | gl::DECAL | gl::BLEND | gl::ADD) => {
-                unit.env_mode = m;
-                None
-            }
             gl::COMBINE => {
                 log::warn!("ffvk: GL_COMBINE is not implemented yet; treated as MODULATE");
-                unit.env_mode = gl::MODULATE;
+                unit.env_mode = EnvMode::Modulate;
                 None
             }
-            _ => Some(gl::INVALID_ENUM),
+            m => match EnvMode::try_from(m) {
+                Ok(m) => {
+                    unit.env_mode = m;
+                    None
+                }
+                Err(_) => Some(gl::INVALID_ENUM),
+            },
         },
         (gl::TEXTURE_ENV, gl::TEXTURE_ENV_COLOR) => {
             if p.len() < 4 {
@@ -219,17 +218,12 @@ pub(crate) fn tex_gen<B: Backend>(ctx: &mut GlContext<B>, coord: GLenum, pname: 
     let g = &mut ctx.textures.units[ctx.textures.active].texgen[c];
     match pname {
         gl::TEXTURE_GEN_MODE => {
-            let m = enum_param(p, int);
-            let ok = match m {
-                gl::OBJECT_LINEAR | gl::EYE_LINEAR => true,
-                gl::SPHERE_MAP => c < 2,
-                gl::REFLECTION_MAP | gl::NORMAL_MAP => c < 3,
-                _ => false,
-            };
-            if !ok {
+            // Which coordinates accept which mode is TexGen::new's rule (typed API and facade alike).
+            let coord = [Coord::S, Coord::T, Coord::R, Coord::Q][c];
+            let Some(gen) = TexGenMode::try_from(enum_param(p, int)).ok().and_then(|m| TexGen::new(coord, m)) else {
                 return ctx.set_error(gl::INVALID_ENUM);
-            }
-            g.mode = m;
+            };
+            g.mode = gen.mode();
         }
         gl::OBJECT_PLANE | gl::EYE_PLANE => {
             if p.len() < 4 {

@@ -1,7 +1,9 @@
 //! Texture objects: per-face, per-level image metadata, parameters and GL 2.1's
 //! completeness rules (§3.8.10). Texel data lives with the backend; this is the GL state.
 
+#[cfg(test)]
 use crate::consts as gl;
+use crate::enums::{ImageTarget, MagFilter, MinFilter, StrCoord, Wrap};
 use crate::pixels::BaseFormat;
 use crate::GLenum;
 
@@ -12,41 +14,28 @@ pub const MAX_TEXTURE_SIZE: i32 = 1 << (MAX_LEVELS - 1);
 /// GL_MAX_CUBE_MAP_TEXTURE_SIZE.
 pub const MAX_CUBE_SIZE: i32 = MAX_TEXTURE_SIZE;
 
-/// The kind of a texture object (fixed by its first bind).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum TexTarget {
-    /// GL_TEXTURE_2D.
-    Tex2D,
-    /// GL_TEXTURE_CUBE_MAP.
-    Cube,
-}
+/// The kind of a texture object (fixed by its first bind): the GL enum itself.
+pub use crate::enums::TextureTarget as TexTarget;
 
 impl TexTarget {
     /// From a bind target; None = INVALID_ENUM.
     pub fn from_gl(target: GLenum) -> Option<Self> {
-        match target {
-            gl::TEXTURE_2D => Some(Self::Tex2D),
-            gl::TEXTURE_CUBE_MAP => Some(Self::Cube),
-            _ => None,
-        }
+        Self::try_from(target).ok()
     }
     /// Number of faces.
     pub fn faces(self) -> usize {
         match self {
             Self::Tex2D => 1,
-            Self::Cube => 6,
+            Self::CubeMap => 6,
         }
     }
 }
 
 /// An image target of glTexImage2D: the object kind plus the face.
 pub fn image_target(target: GLenum) -> Option<(TexTarget, usize)> {
-    match target {
-        gl::TEXTURE_2D => Some((TexTarget::Tex2D, 0)),
-        t if (gl::TEXTURE_CUBE_MAP_POSITIVE_X..=gl::TEXTURE_CUBE_MAP_NEGATIVE_Z).contains(&t) => {
-            Some((TexTarget::Cube, (t - gl::TEXTURE_CUBE_MAP_POSITIVE_X) as usize))
-        }
-        _ => None,
+    match ImageTarget::try_from(target).ok()? {
+        ImageTarget::Tex2D => Some((TexTarget::Tex2D, 0)),
+        ImageTarget::CubeFace(f) => Some((TexTarget::CubeMap, f.index())),
     }
 }
 
@@ -63,15 +52,18 @@ pub struct Level {
     pub internal: i32,
 }
 
-/// Texture parameters (GL 2.1 table 6.16, defaults per p.181).
+/// A texture object's sampler state (GL 2.1 table 6.16, defaults per p.181): what the
+/// context stores, what a draw carries to the renderer, and what
+/// [`crate::typed::TypedGl::apply_sampler_params`] applies (its builder methods name only
+/// what differs from GL's initial state).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TexParams {
     /// GL_TEXTURE_MIN_FILTER.
-    pub min_filter: GLenum,
+    pub min_filter: MinFilter,
     /// GL_TEXTURE_MAG_FILTER.
-    pub mag_filter: GLenum,
+    pub mag_filter: MagFilter,
     /// GL_TEXTURE_WRAP_S, _T, _R.
-    pub wrap: [GLenum; 3],
+    pub wrap: [Wrap; 3],
     /// GL_TEXTURE_BORDER_COLOR (clamped to [0,1] as GL 2.1 stores it).
     pub border: [f32; 4],
     /// GL_TEXTURE_MIN_LOD.
@@ -90,10 +82,27 @@ pub struct TexParams {
 
 impl Default for TexParams {
     fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// Levels are `u32` in the builder but `GLint` in the state; past `i32::MAX` (never a real
+/// level) saturating keeps the meaning "no limit" instead of wrapping negative.
+const fn level_param(level: u32) -> i32 {
+    if level > i32::MAX as u32 {
+        i32::MAX
+    } else {
+        level as i32
+    }
+}
+
+impl TexParams {
+    /// GL's initial sampler state.
+    pub const fn new() -> Self {
         Self {
-            min_filter: gl::NEAREST_MIPMAP_LINEAR,
-            mag_filter: gl::LINEAR,
-            wrap: [gl::REPEAT; 3],
+            min_filter: MinFilter::NearestMipmapLinear,
+            mag_filter: MagFilter::Linear,
+            wrap: [Wrap::Repeat; 3],
             border: [0.0; 4],
             min_lod: -1000.0,
             max_lod: 1000.0,
@@ -103,12 +112,66 @@ impl Default for TexParams {
             generate_mipmap: false,
         }
     }
-}
 
-impl TexParams {
     /// Whether the MIN filter uses mip-maps.
-    pub fn mipmapped(&self) -> bool {
-        !matches!(self.min_filter, gl::NEAREST | gl::LINEAR)
+    pub const fn mipmapped(&self) -> bool {
+        self.min_filter.uses_mipmaps()
+    }
+
+    /// Sets the minification filter.
+    pub const fn min(mut self, min: MinFilter) -> Self {
+        self.min_filter = min;
+        self
+    }
+
+    /// Sets the magnification filter.
+    pub const fn mag(mut self, mag: MagFilter) -> Self {
+        self.mag_filter = mag;
+        self
+    }
+
+    /// Sets both filters.
+    pub const fn filters(self, min: MinFilter, mag: MagFilter) -> Self {
+        self.min(min).mag(mag)
+    }
+
+    /// Sets the wrap mode of S, T and R alike.
+    pub const fn wrap(mut self, wrap: Wrap) -> Self {
+        self.wrap = [wrap; 3];
+        self
+    }
+
+    /// Sets the wrap mode of one coordinate.
+    pub const fn wrap_coord(mut self, coord: StrCoord, wrap: Wrap) -> Self {
+        self.wrap[coord.index()] = wrap;
+        self
+    }
+
+    /// Sets the border colour (GL clamps it to [0, 1] when applied).
+    pub const fn border(mut self, rgba: [f32; 4]) -> Self {
+        self.border = rgba;
+        self
+    }
+
+    /// Sets GL_TEXTURE_MIN_LOD and GL_TEXTURE_MAX_LOD.
+    pub const fn lod_range(mut self, min: f32, max: f32) -> Self {
+        self.min_lod = min;
+        self.max_lod = max;
+        self
+    }
+
+    /// Sets GL_TEXTURE_BASE_LEVEL and GL_TEXTURE_MAX_LEVEL.
+    pub const fn levels(mut self, base: u32, max: u32) -> Self {
+        self.base_level = level_param(base);
+        self.max_level = level_param(max);
+        self
+    }
+
+    /// Sets the object's GL_TEXTURE_LOD_BIAS (the unit's is
+    /// [`crate::typed::TypedGl::set_unit_lod_bias`]).
+    pub const fn lod_bias(mut self, bias: f32) -> Self {
+        self.lod_bias = bias;
+        self
     }
 }
 
@@ -231,7 +294,7 @@ mod tests {
         assert_eq!(t.completeness().map(|c| c.last), Some(2));
         t.params.max_level = 1;
         assert_eq!(t.completeness().map(|c| c.last), Some(1));
-        t.params.min_filter = gl::LINEAR;
+        t.params.min_filter = MinFilter::Linear;
         t.faces[0][1] = lvl(3, 3);
         assert_eq!(t.completeness().map(|c| c.last), Some(0));
     }
@@ -239,8 +302,8 @@ mod tests {
     #[test]
     fn cube_needs_square_equal_faces() {
         let mut t = TextureObject::new(1);
-        t.set_target(TexTarget::Cube);
-        t.params.min_filter = gl::NEAREST;
+        t.set_target(TexTarget::CubeMap);
+        t.params.min_filter = MinFilter::Nearest;
         for f in 0..6 {
             t.faces[f][0] = lvl(8, 8);
         }

@@ -39,7 +39,7 @@ pub(crate) fn draw_vertices<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, ve
     if ctx.record(|| crate::lists::ListOp::Draw(mode, verts.to_vec())) {
         return;
     }
-    let flat = ctx.raster.shade_model == gl::FLAT;
+    let flat = ctx.raster.shade_model == crate::enums::ShadeModel::Flat;
     ctx.emit_with(|out| assemble(mode, verts, flat, out));
 }
 

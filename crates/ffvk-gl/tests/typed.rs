@@ -445,8 +445,8 @@ fn sampler_params_apply_in_one_call() {
     let s = draw(&mut ctx);
     let u = s.units[1].expect("unit 1 samples the texture");
     let p = u.params;
-    assert_eq!((p.min_filter, p.mag_filter), (gl::LINEAR, gl::NEAREST));
-    assert_eq!(p.wrap, [gl::CLAMP_TO_BORDER, gl::MIRRORED_REPEAT, gl::CLAMP_TO_BORDER]);
+    assert_eq!((p.min_filter.gl(), p.mag_filter.gl()), (gl::LINEAR, gl::NEAREST));
+    assert_eq!(p.wrap.map(Wrap::gl), [gl::CLAMP_TO_BORDER, gl::MIRRORED_REPEAT, gl::CLAMP_TO_BORDER]);
     // GL 2.1 clamps the stored border colour.
     assert_eq!(p.border, [0.25, 0.5, 1.0, 0.0]);
     assert_eq!((p.min_lod, p.max_lod, p.base_level, p.max_level, p.lod_bias), (-2.0, 3.5, 0, 0, 0.75));
@@ -457,7 +457,7 @@ fn sampler_params_apply_in_one_call() {
     // A 1×1 image is a complete mipmap chain, so the default mipmapped filter still samples it.
     let p = draw(&mut ctx).units[1].expect("1x1 is mipmap-complete").params;
     assert_eq!(p, TexParams::default());
-    assert!(SamplerParams::new().min.uses_mipmaps() && !MinFilter::Linear.uses_mipmaps());
+    assert!(SamplerParams::new().min_filter.uses_mipmaps() && !MinFilter::Linear.uses_mipmaps());
 }
 
 #[test]
@@ -474,8 +474,8 @@ fn individual_sampler_calls() {
     ctx.set_wrap(TextureTarget::CubeMap, StrCoord::T, Wrap::ClampToEdge);
     assert_eq!(ctx.get_error(), gl::NO_ERROR);
     let p = draw(&mut ctx).units[0].expect("unit 0 samples the texture").params;
-    assert_eq!((p.min_filter, p.mag_filter), (gl::NEAREST, gl::NEAREST));
-    assert_eq!(p.wrap, [gl::CLAMP, gl::REPEAT, gl::CLAMP_TO_EDGE]);
+    assert_eq!((p.min_filter.gl(), p.mag_filter.gl()), (gl::NEAREST, gl::NEAREST));
+    assert_eq!(p.wrap.map(Wrap::gl), [gl::CLAMP, gl::REPEAT, gl::CLAMP_TO_EDGE]);
     assert_eq!(p.border, [0.1, 0.2, 0.3, 0.4]);
 }
 
@@ -501,10 +501,10 @@ fn unit_env_and_texgen_state() {
     assert_eq!(ctx.get_error(), gl::NO_ERROR);
     let s = draw(&mut ctx);
     let u = s.units[2].expect("unit 2 samples the texture");
-    assert_eq!(u.env_mode, gl::BLEND);
+    assert_eq!(u.env_mode.gl(), gl::BLEND);
     assert_eq!(u.unit_lod_bias, -1.25);
     assert_eq!(
-        u.texgen,
+        u.texgen.map(|g| g.map(TexGenMode::gl)),
         [Some(gl::SPHERE_MAP), Some(gl::REFLECTION_MAP), Some(gl::NORMAL_MAP), Some(gl::OBJECT_LINEAR)]
     );
     assert_eq!(s.uniforms.env_color[2], [0.5, 1.0, 0.0, 1.0]);

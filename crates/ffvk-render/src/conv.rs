@@ -1,74 +1,73 @@
-//! GL → Vulkan mappings: pure functions, one place per decision, no catch-all arms for
-//! values the GL layer validated (unknown values fall back to GL's defaults).
+//! GL → Vulkan mappings: pure functions over [`ffvk_gl::enums`], one place per decision.
+//! Every match is exhaustive with no catch-all arm, so a new GL variant does not compile
+//! until its Vulkan meaning is written here.
 
 use ffvk_gl::cmd::{BoundUnit, Prim, RasterState};
-use ffvk_gl::consts as gl;
-use ffvk_gl::pixels::BaseFormat;
-use ffvk_gl::GLenum;
+use ffvk_gl::enums::{BlendFactor, CompareFunc, Face, FrontFace, MagFilter, MinFilter, PolygonMode, Wrap};
+use ffvk_gl::texture::TexTarget;
 use ffvk_vk::{vk, Blend, SamplerDesc};
 
 /// glDepthFunc / glAlphaFunc compare.
-pub fn compare(func: GLenum) -> vk::CompareOp {
+pub fn compare(func: CompareFunc) -> vk::CompareOp {
     match func {
-        gl::NEVER => vk::CompareOp::NEVER,
-        gl::LESS => vk::CompareOp::LESS,
-        gl::EQUAL => vk::CompareOp::EQUAL,
-        gl::LEQUAL => vk::CompareOp::LESS_OR_EQUAL,
-        gl::GREATER => vk::CompareOp::GREATER,
-        gl::NOTEQUAL => vk::CompareOp::NOT_EQUAL,
-        gl::GEQUAL => vk::CompareOp::GREATER_OR_EQUAL,
-        _ => vk::CompareOp::ALWAYS,
+        CompareFunc::Never => vk::CompareOp::NEVER,
+        CompareFunc::Less => vk::CompareOp::LESS,
+        CompareFunc::Equal => vk::CompareOp::EQUAL,
+        CompareFunc::LessEqual => vk::CompareOp::LESS_OR_EQUAL,
+        CompareFunc::Greater => vk::CompareOp::GREATER,
+        CompareFunc::NotEqual => vk::CompareOp::NOT_EQUAL,
+        CompareFunc::GreaterEqual => vk::CompareOp::GREATER_OR_EQUAL,
+        CompareFunc::Always => vk::CompareOp::ALWAYS,
     }
 }
 
 /// glBlendFunc factor.
-pub fn blend_factor(f: GLenum) -> vk::BlendFactor {
+pub fn blend_factor(f: BlendFactor) -> vk::BlendFactor {
     match f {
-        gl::ZERO => vk::BlendFactor::ZERO,
-        gl::SRC_COLOR => vk::BlendFactor::SRC_COLOR,
-        gl::ONE_MINUS_SRC_COLOR => vk::BlendFactor::ONE_MINUS_SRC_COLOR,
-        gl::DST_COLOR => vk::BlendFactor::DST_COLOR,
-        gl::ONE_MINUS_DST_COLOR => vk::BlendFactor::ONE_MINUS_DST_COLOR,
-        gl::SRC_ALPHA => vk::BlendFactor::SRC_ALPHA,
-        gl::ONE_MINUS_SRC_ALPHA => vk::BlendFactor::ONE_MINUS_SRC_ALPHA,
-        gl::DST_ALPHA => vk::BlendFactor::DST_ALPHA,
-        gl::ONE_MINUS_DST_ALPHA => vk::BlendFactor::ONE_MINUS_DST_ALPHA,
-        gl::SRC_ALPHA_SATURATE => vk::BlendFactor::SRC_ALPHA_SATURATE,
-        _ => vk::BlendFactor::ONE,
+        BlendFactor::Zero => vk::BlendFactor::ZERO,
+        BlendFactor::One => vk::BlendFactor::ONE,
+        BlendFactor::SrcColor => vk::BlendFactor::SRC_COLOR,
+        BlendFactor::OneMinusSrcColor => vk::BlendFactor::ONE_MINUS_SRC_COLOR,
+        BlendFactor::DstColor => vk::BlendFactor::DST_COLOR,
+        BlendFactor::OneMinusDstColor => vk::BlendFactor::ONE_MINUS_DST_COLOR,
+        BlendFactor::SrcAlpha => vk::BlendFactor::SRC_ALPHA,
+        BlendFactor::OneMinusSrcAlpha => vk::BlendFactor::ONE_MINUS_SRC_ALPHA,
+        BlendFactor::DstAlpha => vk::BlendFactor::DST_ALPHA,
+        BlendFactor::OneMinusDstAlpha => vk::BlendFactor::ONE_MINUS_DST_ALPHA,
+        BlendFactor::SrcAlphaSaturate => vk::BlendFactor::SRC_ALPHA_SATURATE,
     }
 }
 
 /// Blend state.
-pub fn blend(b: Option<(GLenum, GLenum)>) -> Option<Blend> {
+pub fn blend(b: Option<(BlendFactor, BlendFactor)>) -> Option<Blend> {
     b.map(|(s, d)| Blend { src: blend_factor(s), dst: blend_factor(d) })
 }
 
 /// Cull mode.
-pub fn cull(c: Option<GLenum>) -> vk::CullModeFlags {
+pub fn cull(c: Option<Face>) -> vk::CullModeFlags {
     match c {
         None => vk::CullModeFlags::NONE,
-        Some(gl::FRONT) => vk::CullModeFlags::FRONT,
-        Some(gl::FRONT_AND_BACK) => vk::CullModeFlags::FRONT_AND_BACK,
-        Some(_) => vk::CullModeFlags::BACK,
+        Some(Face::Front) => vk::CullModeFlags::FRONT,
+        Some(Face::Back) => vk::CullModeFlags::BACK,
+        Some(Face::FrontAndBack) => vk::CullModeFlags::FRONT_AND_BACK,
     }
 }
 
 /// GL's front face in Vulkan terms. ffvk renders without a Y flip (GL window row y is
 /// framebuffer row y), which mirrors the winding Vulkan sees: GL CCW is Vulkan CLOCKWISE.
-pub fn front_face(f: GLenum) -> vk::FrontFace {
-    if f == gl::CW {
-        vk::FrontFace::COUNTER_CLOCKWISE
-    } else {
-        vk::FrontFace::CLOCKWISE
+pub fn front_face(f: FrontFace) -> vk::FrontFace {
+    match f {
+        FrontFace::Cw => vk::FrontFace::COUNTER_CLOCKWISE,
+        FrontFace::Ccw => vk::FrontFace::CLOCKWISE,
     }
 }
 
 /// glPolygonMode (front face's mode; Vulkan has one mode per pipeline).
 pub fn polygon_mode(r: &RasterState) -> vk::PolygonMode {
     match r.polygon_mode[0] {
-        gl::LINE => vk::PolygonMode::LINE,
-        gl::POINT => vk::PolygonMode::POINT,
-        _ => vk::PolygonMode::FILL,
+        PolygonMode::Point => vk::PolygonMode::POINT,
+        PolygonMode::Line => vk::PolygonMode::LINE,
+        PolygonMode::Fill => vk::PolygonMode::FILL,
     }
 }
 
@@ -97,55 +96,53 @@ pub fn color_mask(m: [bool; 4]) -> vk::ColorComponentFlags {
     f
 }
 
-fn filter(f: GLenum) -> vk::Filter {
+/// The filter within a level of a MIN filter.
+pub fn min_filter(f: MinFilter) -> vk::Filter {
     match f {
-        gl::NEAREST | gl::NEAREST_MIPMAP_NEAREST | gl::NEAREST_MIPMAP_LINEAR => vk::Filter::NEAREST,
-        _ => vk::Filter::LINEAR,
+        MinFilter::Nearest | MinFilter::NearestMipmapNearest | MinFilter::NearestMipmapLinear => vk::Filter::NEAREST,
+        MinFilter::Linear | MinFilter::LinearMipmapNearest | MinFilter::LinearMipmapLinear => vk::Filter::LINEAR,
     }
 }
 
-fn is_nearest(f: GLenum) -> bool {
-    filter(f) == vk::Filter::NEAREST
+/// The filter between levels of a MIN filter (NEAREST also for the non-mipmapped
+/// filters, whose LOD range is clamped to levelbase).
+pub fn mipmap_mode(f: MinFilter) -> vk::SamplerMipmapMode {
+    match f {
+        MinFilter::NearestMipmapLinear | MinFilter::LinearMipmapLinear => vk::SamplerMipmapMode::LINEAR,
+        MinFilter::Nearest | MinFilter::Linear | MinFilter::NearestMipmapNearest | MinFilter::LinearMipmapNearest => {
+            vk::SamplerMipmapMode::NEAREST
+        }
+    }
+}
+
+/// The MAG filter.
+pub fn mag_filter(f: MagFilter) -> vk::Filter {
+    match f {
+        MagFilter::Nearest => vk::Filter::NEAREST,
+        MagFilter::Linear => vk::Filter::LINEAR,
+    }
 }
 
 /// Wrap mode; legacy GL_CLAMP becomes CLAMP_TO_BORDER when both filters are linear, else
 /// CLAMP_TO_EDGE, with the shader saturating the coordinate (Mesa's lowering).
-fn address(wrap: GLenum, gl_clamp_border: bool) -> vk::SamplerAddressMode {
+pub fn address(wrap: Wrap, gl_clamp_border: bool) -> vk::SamplerAddressMode {
     match wrap {
-        gl::CLAMP if gl_clamp_border => vk::SamplerAddressMode::CLAMP_TO_BORDER,
-        gl::CLAMP | gl::CLAMP_TO_EDGE => vk::SamplerAddressMode::CLAMP_TO_EDGE,
-        gl::CLAMP_TO_BORDER => vk::SamplerAddressMode::CLAMP_TO_BORDER,
-        gl::MIRRORED_REPEAT => vk::SamplerAddressMode::MIRRORED_REPEAT,
-        _ => vk::SamplerAddressMode::REPEAT,
+        Wrap::Clamp if gl_clamp_border => vk::SamplerAddressMode::CLAMP_TO_BORDER,
+        Wrap::Clamp | Wrap::ClampToEdge => vk::SamplerAddressMode::CLAMP_TO_EDGE,
+        Wrap::ClampToBorder => vk::SamplerAddressMode::CLAMP_TO_BORDER,
+        Wrap::MirroredRepeat => vk::SamplerAddressMode::MIRRORED_REPEAT,
+        Wrap::Repeat => vk::SamplerAddressMode::REPEAT,
     }
 }
 
-/// Which coordinates use legacy GL_CLAMP (bits s, t, r).
-pub fn gl_clamp_bits(u: &BoundUnit) -> u8 {
-    u.params.wrap.iter().enumerate().fold(0, |b, (i, &w)| if w == gl::CLAMP { b | 1 << i } else { b })
-}
-
-/// Shader expansion code of a base format (see `glsl/texenv_unit.glsl`).
-pub fn expand(b: BaseFormat) -> u8 {
-    match b {
-        BaseFormat::Rgba => 0,
-        BaseFormat::Rgb => 1,
-        BaseFormat::Luminance => 2,
-        BaseFormat::LuminanceAlpha => 3,
-        BaseFormat::Intensity => 4,
-        BaseFormat::Alpha => 5,
-    }
-}
-
-/// Sampler state of a bound unit (GL-SEMANTICS §1.5, §2.2).
+/// Sampler state of a bound unit. GL's LOD range, bias and border are arbitrary floats;
+/// Vulkan's must be finite and in range, so they are clamped where clamping cannot change
+/// what is sampled, and the border is kept only when a CLAMP_TO_BORDER address reads it.
 pub fn sampler(u: &BoundUnit, max_bias: f32) -> SamplerDesc {
     let p = &u.params;
-    let border_clamp = !is_nearest(p.min_filter) && !is_nearest(p.mag_filter);
+    let border_clamp = min_filter(p.min_filter) == vk::Filter::LINEAR && mag_filter(p.mag_filter) == vk::Filter::LINEAR;
     let mipmapped = p.mipmapped();
-    let mipmap = match p.min_filter {
-        gl::NEAREST_MIPMAP_LINEAR | gl::LINEAR_MIPMAP_LINEAR => vk::SamplerMipmapMode::LINEAR,
-        _ => vk::SamplerMipmapMode::NEAREST,
-    };
+    let mipmap = mipmap_mode(p.min_filter);
     // Without mip-mapping GL samples levelbase only; maxLod 0.25 keeps Vulkan's
     // magnification/minification switch (λ ≤ 0) where GL has it.
     // GL keeps any float here (NaN and infinities included); Vulkan needs finite values
@@ -164,14 +161,96 @@ pub fn sampler(u: &BoundUnit, max_bias: f32) -> SamplerDesc {
     let wraps = [address(p.wrap[0], border_clamp), address(p.wrap[1], border_clamp), address(p.wrap[2], border_clamp)];
     let needs_border = wraps.contains(&vk::SamplerAddressMode::CLAMP_TO_BORDER) && border != [0.0; 4];
     SamplerDesc {
-        mag: filter(p.mag_filter),
-        min: filter(p.min_filter),
+        mag: mag_filter(p.mag_filter),
+        min: min_filter(p.min_filter),
         mipmap,
         address: wraps,
         lod_bias: bias.to_bits(),
         min_lod: min_lod.to_bits(),
         max_lod: max_lod.to_bits(),
         border: needs_border.then(|| border.map(f32::to_bits)),
-        non_seamless: u.target == ffvk_gl::texture::TexTarget::Cube && !u.seamless,
+        non_seamless: u.target == TexTarget::CubeMap && !u.seamless,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ffvk_gl::enums::{EnvMode, MinFilter};
+    use ffvk_gl::pixels::BaseFormat;
+    use ffvk_gl::texture::{Completeness, TexParams};
+
+    fn unit(params: TexParams) -> BoundUnit {
+        BoundUnit {
+            id: 1,
+            target: TexTarget::Tex2D,
+            levels: Completeness { base: 0, last: 3, format: BaseFormat::Rgba, size: (8, 8) },
+            params,
+            env_mode: EnvMode::Modulate,
+            texgen: [None; 4],
+            texmat: false,
+            unit_lod_bias: 0.0,
+            seamless: false,
+        }
+    }
+
+    #[test]
+    fn enum_maps_are_one_to_one() {
+        let ops: Vec<_> = CompareFunc::ALL.iter().map(|&f| compare(f)).collect();
+        assert!(ops.iter().enumerate().all(|(i, a)| ops[i + 1..].iter().all(|b| a != b)));
+        assert_eq!(compare(CompareFunc::LessEqual), vk::CompareOp::LESS_OR_EQUAL);
+        let fs: Vec<_> = BlendFactor::ALL.iter().map(|&f| blend_factor(f)).collect();
+        assert!(fs.iter().enumerate().all(|(i, a)| fs[i + 1..].iter().all(|b| a != b)));
+        assert_eq!(cull(None), vk::CullModeFlags::NONE);
+        assert_eq!(cull(Some(Face::Back)), vk::CullModeFlags::BACK);
+        // No Y flip: GL's CCW is what Vulkan sees as clockwise.
+        assert_eq!(front_face(FrontFace::Ccw), vk::FrontFace::CLOCKWISE);
+    }
+
+    #[test]
+    fn min_filters_split_into_filter_and_mipmap_mode() {
+        use MinFilter::*;
+        let want = [
+            (Nearest, vk::Filter::NEAREST, vk::SamplerMipmapMode::NEAREST),
+            (Linear, vk::Filter::LINEAR, vk::SamplerMipmapMode::NEAREST),
+            (NearestMipmapNearest, vk::Filter::NEAREST, vk::SamplerMipmapMode::NEAREST),
+            (LinearMipmapNearest, vk::Filter::LINEAR, vk::SamplerMipmapMode::NEAREST),
+            (NearestMipmapLinear, vk::Filter::NEAREST, vk::SamplerMipmapMode::LINEAR),
+            (LinearMipmapLinear, vk::Filter::LINEAR, vk::SamplerMipmapMode::LINEAR),
+        ];
+        assert_eq!(want.len(), MinFilter::ALL.len());
+        for (f, filter, mode) in want {
+            assert_eq!((min_filter(f), mipmap_mode(f)), (filter, mode), "{f:?}");
+        }
+    }
+
+    #[test]
+    fn legacy_clamp_is_border_only_when_both_filters_are_linear() {
+        let linear = TexParams::new().filters(MinFilter::Linear, MagFilter::Linear).wrap(Wrap::Clamp);
+        assert_eq!(sampler(&unit(linear), 16.0).address, [vk::SamplerAddressMode::CLAMP_TO_BORDER; 3]);
+        let nearest = linear.mag(MagFilter::Nearest);
+        assert_eq!(sampler(&unit(nearest), 16.0).address, [vk::SamplerAddressMode::CLAMP_TO_EDGE; 3]);
+        let mixed = TexParams::new().wrap_coord(ffvk_gl::enums::StrCoord::T, Wrap::MirroredRepeat);
+        let a = sampler(&unit(mixed), 16.0).address;
+        assert_eq!(a[1], vk::SamplerAddressMode::MIRRORED_REPEAT);
+        assert_eq!(a[0], vk::SamplerAddressMode::REPEAT);
+    }
+
+    #[test]
+    fn lod_range_and_bias_are_finite_and_in_range() {
+        let p = TexParams::new().min(MinFilter::Linear);
+        let s = sampler(&unit(p), 16.0);
+        // Not mip-mapped: levelbase only, keeping Vulkan's magnification switch at λ ≤ 0.
+        assert_eq!((f32::from_bits(s.min_lod), f32::from_bits(s.max_lod)), (0.0, 0.25));
+        let p = TexParams::new().lod_range(f32::NAN, f32::INFINITY).lod_bias(100.0);
+        let s = sampler(&unit(p), 16.0);
+        assert_eq!(f32::from_bits(s.min_lod), 0.0);
+        assert_eq!(f32::from_bits(s.max_lod), vk::LOD_CLAMP_NONE);
+        assert_eq!(f32::from_bits(s.lod_bias), 16.0);
+        // A border colour is kept only when a border address reads it.
+        let p = TexParams::new().border([1.0, 0.0, 0.0, 1.0]);
+        assert_eq!(sampler(&unit(p), 16.0).border, None);
+        let p = p.filters(MinFilter::Linear, MagFilter::Linear).wrap(Wrap::ClampToBorder);
+        assert_eq!(sampler(&unit(p), 16.0).border, Some([1.0f32, 0.0, 0.0, 1.0].map(f32::to_bits)));
     }
 }

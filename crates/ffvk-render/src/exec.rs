@@ -9,9 +9,7 @@
 use std::sync::Arc;
 
 use ffvk_gl::cmd::{BoundUnit, Cmd, CommandList, DrawState, Prim, RenderTarget, Vertex};
-use ffvk_gl::consts as gl;
 use ffvk_gl::texture::TexTarget;
-use ffvk_shadergen::Stage;
 use ffvk_vk::{
     vk, DescriptorWrite, GraphicsDesc, Load, Pipeline, Range, Recorder, Sampler, ShaderModule, Usage, VertexAttribute,
     ViewKey,
@@ -32,14 +30,17 @@ pub(crate) struct Bound {
 }
 
 fn vertex_attributes(key: &ffvk_shadergen::ShaderKey) -> Vec<VertexAttribute> {
+    use std::mem::offset_of;
     let f4 = vk::Format::R32G32B32A32_SFLOAT;
+    let at = |o: usize| o as u32;
     let mut a = vec![
-        VertexAttribute { location: 0, format: f4, offset: 0 },
-        VertexAttribute { location: 1, format: vk::Format::R32G32B32_SFLOAT, offset: 16 },
-        VertexAttribute { location: 2, format: f4, offset: 28 },
+        VertexAttribute { location: 0, format: f4, offset: at(offset_of!(Vertex, position)) },
+        VertexAttribute { location: 1, format: vk::Format::R32G32B32_SFLOAT, offset: at(offset_of!(Vertex, normal)) },
+        VertexAttribute { location: 2, format: f4, offset: at(offset_of!(Vertex, color)) },
     ];
-    for i in 0..4 {
-        a.push(VertexAttribute { location: 3 + i, format: f4, offset: 44 + 16 * i });
+    for i in 0..4u32 {
+        let offset = at(offset_of!(Vertex, tex)) + 16 * i;
+        a.push(VertexAttribute { location: 3 + i, format: f4, offset });
     }
     // Bind only what the shader reads: unread attributes draw a validation warning.
     a.retain(|v| key.uses_attribute(v.location));
@@ -313,7 +314,7 @@ impl Renderer {
         let levels = (u.levels.last.min(desc.levels - 1) - base) + 1;
         let layers = desc.layers;
         tex.image.transition(Range { base_level: base, levels, base_layer: 0, layers }, Usage::Sampled, barriers);
-        let ty = if tex.target == TexTarget::Cube { vk::ImageViewType::CUBE } else { vk::ImageViewType::TYPE_2D };
+        let ty = if tex.target == TexTarget::CubeMap { vk::ImageViewType::CUBE } else { vk::ImageViewType::TYPE_2D };
         let view = tex.image.view(ViewKey {
             ty,
             base_level: base,
@@ -331,13 +332,15 @@ impl Renderer {
     }
 
     fn create_pipeline(&mut self, key: &PipelineKey) -> Result<Pipeline, RenderError> {
-        if !self.modules.contains_key(&key.shader) {
-            let vs = self.compiler.spirv(Stage::Vertex, &key.shader)?;
-            let fs = self.compiler.spirv(Stage::Fragment, &key.shader)?;
-            let m = (ShaderModule::new(&self.device, &vs)?, ShaderModule::new(&self.device, &fs)?);
-            self.modules.insert(key.shader, m);
+        if !self.vs_modules.contains_key(&key.shader.vs) {
+            let vs = self.compiler.vertex_spirv(&key.shader.vs)?;
+            self.vs_modules.insert(key.shader.vs, ShaderModule::new(&self.device, &vs)?);
         }
-        let (vs, fs) = &self.modules[&key.shader];
+        if !self.fs_modules.contains_key(&key.shader.fs) {
+            let fs = self.compiler.fragment_spirv(&key.shader.fs)?;
+            self.fs_modules.insert(key.shader.fs, ShaderModule::new(&self.device, &fs)?);
+        }
+        let (vs, fs) = (&self.vs_modules[&key.shader.vs], &self.fs_modules[&key.shader.fs]);
         let r = &key.raster;
         let caps = self.device.caps();
         let desc = GraphicsDesc {
@@ -359,7 +362,8 @@ impl Renderer {
             provoking_last: caps.provoking_vertex_last,
             negative_one_to_one: caps.depth_clip_control,
             bresenham_lines: caps.bresenham_lines
-                && (key.prim == Prim::Lines || (key.prim == Prim::Triangles && r.polygon_mode[0] == gl::LINE)),
+                && (key.prim == Prim::Lines
+                    || (key.prim == Prim::Triangles && r.polygon_mode[0] == ffvk_gl::enums::PolygonMode::Line)),
         };
         let cache = self.pipeline_cache.as_ref().map(|(c, _)| c);
         Ok(Pipeline::new(&self.device, &self.layout, vs, fs, &desc, cache)?)

@@ -23,7 +23,7 @@ use std::sync::Arc;
 
 use ffvk_gl::cmd::CommandList;
 use ffvk_gl::{Backend, BackendError};
-use ffvk_shadergen::{ShaderCompiler, ShaderError, ShaderKey};
+use ffvk_shadergen::{FragmentKey, ShaderCompiler, ShaderError, VertexKey};
 use ffvk_vk::{Device, Frames, Pipeline, PipelineLayout, Sampler, SamplerDesc, ShaderModule, VkError};
 
 pub use keys::{lower_env, PipelineKey};
@@ -72,7 +72,11 @@ pub struct Stats {
 /// The Vulkan backend of a GL context.
 pub struct Renderer {
     pub(crate) compiler: ShaderCompiler,
-    pub(crate) modules: HashMap<ShaderKey, (ShaderModule, ShaderModule)>,
+    /// Shader modules per stage half of the key: a change one stage does not see reuses
+    /// the other stage's module.
+    pub(crate) vs_modules: HashMap<VertexKey, ShaderModule>,
+    /// Fragment shader modules.
+    pub(crate) fs_modules: HashMap<FragmentKey, ShaderModule>,
     pub(crate) pipelines: HashMap<PipelineKey, Pipeline>,
     pub(crate) samplers: HashMap<SamplerDesc, Sampler>,
     pub(crate) textures: textures::TextureTable,
@@ -119,7 +123,8 @@ impl Renderer {
         };
         Ok(Self {
             compiler: ShaderCompiler::new()?,
-            modules: HashMap::new(),
+            vs_modules: HashMap::new(),
+            fs_modules: HashMap::new(),
             pipelines: HashMap::new(),
             samplers: HashMap::new(),
             textures: textures::TextureTable::default(),

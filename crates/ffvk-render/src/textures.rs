@@ -50,8 +50,8 @@ impl TextureTable {
             width: size.0.max(1),
             height: size.1.max(1),
             levels,
-            layers: if target == TexTarget::Cube { 6 } else { 1 },
-            cube: target == TexTarget::Cube,
+            layers: if target == TexTarget::CubeMap { 6 } else { 1 },
+            cube: target == TexTarget::CubeMap,
             usage: vk::ImageUsageFlags::SAMPLED
                 | vk::ImageUsageFlags::TRANSFER_DST
                 | vk::ImageUsageFlags::TRANSFER_SRC

@@ -1,12 +1,14 @@
 //! GLSL → SPIR-V through shaderc (glslang), with `#include` resolved from the `glsl/`
-//! sources and SPIR-V cached by (stage, key).
+//! sources and SPIR-V cached per stage by that stage's half of the key.
 //!
 //! The sources are embedded at build time (`include_str!`) so binaries need no files at
 //! run time; `FFVK_GLSL_DIR` overrides them from disk for shader development.
 
 use std::collections::HashMap;
 
-use crate::key::ShaderKey;
+use std::sync::Arc;
+
+use crate::key::{fragment_defines, vertex_defines, FragmentKey, ShaderKey, VertexKey};
 
 /// The GLSL sources shipped with ffvk: (include name, text).
 const SOURCES: &[(&str, &str)] = &[
@@ -58,37 +60,63 @@ pub fn source(name: &str) -> Option<String> {
     SOURCES.iter().find(|(n, _)| *n == name).map(|(_, s)| s.to_string())
 }
 
-/// Compiles GLSL for keys and caches the SPIR-V by (stage, key).
+/// Compiles GLSL for keys and caches the SPIR-V per stage by that stage's key half.
 pub struct ShaderCompiler {
     compiler: shaderc::Compiler,
-    cache: HashMap<(Stage, ShaderKey), std::sync::Arc<[u32]>>,
+    vertex: HashMap<VertexKey, Arc<[u32]>>,
+    fragment: HashMap<FragmentKey, Arc<[u32]>>,
+    /// Compilations done per stage (vertex, fragment).
+    compiled: [u64; 2],
 }
 
 impl ShaderCompiler {
     /// Creates the compiler.
     pub fn new() -> Result<Self, ShaderError> {
         let compiler = shaderc::Compiler::new().map_err(|_| ShaderError::NoCompiler)?;
-        Ok(Self { compiler, cache: HashMap::new() })
+        Ok(Self { compiler, vertex: HashMap::new(), fragment: HashMap::new(), compiled: [0; 2] })
     }
 
-    /// SPIR-V for a stage and key (cached).
-    pub fn spirv(&mut self, stage: Stage, key: &ShaderKey) -> Result<std::sync::Arc<[u32]>, ShaderError> {
-        if let Some(s) = self.cache.get(&(stage, *key)) {
+    /// SPIR-V of `stage` for a program key (cached by that stage's half).
+    pub fn spirv(&mut self, stage: Stage, key: &ShaderKey) -> Result<Arc<[u32]>, ShaderError> {
+        match stage {
+            Stage::Vertex => self.vertex_spirv(&key.vs),
+            Stage::Fragment => self.fragment_spirv(&key.fs),
+        }
+    }
+
+    /// SPIR-V of the vertex shader for a vertex key (cached).
+    pub fn vertex_spirv(&mut self, key: &VertexKey) -> Result<Arc<[u32]>, ShaderError> {
+        if let Some(s) = self.vertex.get(key) {
             return Ok(s.clone());
         }
-        let defines = key.defines();
-        let file = match stage {
-            Stage::Vertex => "ff.vert",
-            Stage::Fragment => "ff.frag",
-        };
-        let words: std::sync::Arc<[u32]> = self.compile(file, stage, &defines)?.into();
-        self.cache.insert((stage, *key), words.clone());
+        let words: Arc<[u32]> = self.compile("ff.vert", Stage::Vertex, &vertex_defines(key))?.into();
+        self.compiled[0] += 1;
+        self.vertex.insert(*key, words.clone());
         Ok(words)
     }
 
-    /// Number of cached modules.
+    /// SPIR-V of the fragment shader for a fragment key (cached).
+    pub fn fragment_spirv(&mut self, key: &FragmentKey) -> Result<Arc<[u32]>, ShaderError> {
+        if let Some(s) = self.fragment.get(key) {
+            return Ok(s.clone());
+        }
+        let words: Arc<[u32]> = self.compile("ff.frag", Stage::Fragment, &fragment_defines(key))?.into();
+        self.compiled[1] += 1;
+        self.fragment.insert(*key, words.clone());
+        Ok(words)
+    }
+
+    /// Number of cached modules (both stages).
     pub fn cached(&self) -> usize {
-        self.cache.len()
+        self.vertex.len() + self.fragment.len()
+    }
+
+    /// Number of compilations done for `stage` (cache misses).
+    pub fn compiled(&self, stage: Stage) -> u64 {
+        match stage {
+            Stage::Vertex => self.compiled[0],
+            Stage::Fragment => self.compiled[1],
+        }
     }
 
     /// Compiles one file with the given defines (no caching).

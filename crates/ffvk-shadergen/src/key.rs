@@ -1,216 +1,253 @@
-//! The shader key: only the facts that change generated code. Values (matrices, planes,
-//! colours, biases) travel in the per-draw uniform block instead.
-//!
-//! Every field maps to one `#define` (see [`ShaderKey::defines`]); the GLSL templates in
-//! `glsl/` branch on those defines at preprocessing time.
+//! The program key (its two halves are derived in [`ffvk_gl::key`], beside the state) and
+//! its GLSL preprocessor definitions: one `#define` per key field, and the named codes the
+//! templates in `glsl/` compare those fields with. The codes come from exhaustive matches
+//! over the key's enums, so a new variant does not compile until it has a GLSL code, and
+//! the GLSL never keeps a copy of the numbers.
 
-/// Number of texture units ffvk exposes (GL_MAX_TEXTURE_UNITS).
-pub const MAX_UNITS: usize = 4;
-/// Number of lights (GL_MAX_LIGHTS).
-pub const MAX_LIGHTS: usize = 8;
+use ffvk_gl::cmd::Paraboloid;
+use ffvk_gl::enums::{ColorMaterialMode, CompareFunc, Face, TexGenMode};
+pub use ffvk_gl::key::{
+    EnvAlpha, EnvColor, FragmentKey, FragmentUnitKey, LightKey, VertexKey, VertexUnitKey, MAX_LIGHTS, MAX_UNITS,
+};
+use ffvk_gl::pixels::BaseFormat;
+use ffvk_gl::texture::TexTarget;
 
-/// Texture target of a unit after precedence and completeness ("really enabled").
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Target {
-    /// The unit is disabled: the previous colour passes through.
-    #[default]
-    None = 0,
-    /// GL_TEXTURE_2D.
-    Tex2D = 1,
-    /// GL_TEXTURE_CUBE_MAP.
-    Cube = 2,
-}
-
-/// Texture-coordinate generation for one coordinate.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum TexGen {
-    /// Coordinate passes through from the current texcoord.
-    #[default]
-    Off = 0,
-    /// GL_OBJECT_LINEAR.
-    ObjectLinear = 1,
-    /// GL_EYE_LINEAR.
-    EyeLinear = 2,
-    /// GL_SPHERE_MAP.
-    SphereMap = 3,
-    /// GL_REFLECTION_MAP.
-    ReflectionMap = 4,
-    /// GL_NORMAL_MAP.
-    NormalMap = 5,
-}
-
-/// The texture-environment function after lowering per base format (GL 2.1 tables
-/// 3.20–3.22): colour and alpha are chosen separately.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum EnvColor {
-    /// Cp.
-    #[default]
-    Prev = 0,
-    /// Cs.
-    Tex = 1,
-    /// Cp·Cs.
-    Modulate = 2,
-    /// Cp(1−As)+Cs·As (DECAL of RGBA).
-    Decal = 3,
-    /// Cp(1−Cs)+Cc·Cs.
-    Blend = 4,
-    /// min(1, Cp+Cs).
-    Add = 5,
-}
-
-/// Alpha half of the lowered environment.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum EnvAlpha {
-    /// Ap.
-    #[default]
-    Prev = 0,
-    /// As.
-    Tex = 1,
-    /// Ap·As.
-    Modulate = 2,
-    /// Ap(1−As)+Ac·As (BLEND of INTENSITY).
-    Blend = 3,
-    /// min(1, Ap+As) (ADD of INTENSITY).
-    Add = 4,
-}
-
-/// Per-unit part of the key.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct UnitKey {
-    /// Target sampled (None = unit off).
-    pub target: Target,
-    /// Texgen per coordinate s, t, r, q.
-    pub texgen: [TexGen; 4],
-    /// The texture matrix is not the identity.
-    pub texmat: bool,
-    /// Lowered env function.
-    pub env_color: EnvColor,
-    /// Lowered env alpha.
-    pub env_alpha: EnvAlpha,
-    /// Legacy GL_CLAMP on s, t, r (bit 0, 1, 2): coordinates saturate in the shader.
-    pub gl_clamp: u8,
-    /// Base-format expansion of the sampled RGBA (images copied from the framebuffer keep
-    /// all four channels): 0 RGBA, 1 RGB, 2 LUMINANCE, 3 LUMINANCE_ALPHA, 4 INTENSITY, 5 ALPHA.
-    pub expand: u8,
-}
-
-/// Lighting part of the key.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct LightKey {
-    /// GL_LIGHTING.
-    pub enabled: bool,
-    /// Bit i = GL_LIGHTi enabled.
-    pub lights: u8,
-    /// GL_LIGHT_MODEL_TWO_SIDE.
-    pub two_side: bool,
-    /// GL_LIGHT_MODEL_LOCAL_VIEWER.
-    pub local_viewer: bool,
-    /// GL_SEPARATE_SPECULAR_COLOR.
-    pub separate_specular: bool,
-    /// GL_COLOR_MATERIAL: 0 off, else 1 AMBIENT, 2 DIFFUSE, 3 SPECULAR, 4 EMISSION, 5 AMBIENT_AND_DIFFUSE.
-    pub color_material: u8,
-    /// Which faces colour material applies to: 1 front, 2 back, 3 both.
-    pub color_material_faces: u8,
-    /// Bit i = light i is positional (w ≠ 0): distance attenuation is computed.
-    pub positional: u8,
-    /// Bit i = light i is a spot light (cutoff ≠ 180°).
-    pub spot: u8,
-    /// Some light and material specular colour is non-zero (else the specular term is skipped).
-    pub specular: bool,
-}
-
-/// Everything that selects a generated program.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
+/// Everything that selects a generated program: the vertex and the fragment half, each
+/// compiled and cached on its own.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct ShaderKey {
-    /// Texture units (truncated after the last enabled one by the caller: zeroed).
-    pub units: [UnitKey; MAX_UNITS],
-    /// Lighting.
-    pub light: LightKey,
-    /// GL_NORMALIZE.
-    pub normalize: bool,
-    /// GL_RESCALE_NORMAL (when NORMALIZE is off).
-    pub rescale_normal: bool,
-    /// Alpha test compare function: 0 off (ALWAYS), 1 NEVER, 2 LESS, 3 EQUAL, 4 LEQUAL,
-    /// 5 GREATER, 6 NOTEQUAL, 7 GEQUAL.
-    pub alpha_func: u8,
-    /// Flat shading (the colour varying is `flat`).
-    pub flat: bool,
-    /// Points are drawn (the VS writes gl_PointSize).
-    pub points: bool,
-    /// Layered cube capture: instance i renders face i (gl_Layer).
-    pub layered: bool,
-    /// Paraboloid capture: 0 off, 1 front map, 2 back map.
-    pub paraboloid: u8,
-    /// Direct dual-paraboloid look-up on units 0 (front) and 1 (back).
-    pub dp_direct: bool,
+    /// Vertex half.
+    pub vs: VertexKey,
+    /// Fragment half.
+    pub fs: FragmentKey,
 }
 
 impl ShaderKey {
-    /// Whether the vertex shader reads the normal (lighting or normal-based texgen).
-    pub fn needs_normal(&self) -> bool {
-        let gen_normal = self.units.iter().any(|u| {
-            u.target != Target::None
-                && u.texgen.iter().any(|g| matches!(g, TexGen::SphereMap | TexGen::ReflectionMap | TexGen::NormalMap))
-        });
-        self.light.enabled || gen_normal
-    }
-
-    /// Whether unit `i` reads its texcoord attribute (enabled and not every coordinate generated).
-    pub fn uses_texcoord(&self, i: usize) -> bool {
-        let u = &self.units[i];
-        u.target != Target::None && u.texgen.contains(&TexGen::Off)
-    }
-
     /// Whether the vertex shader reads attribute `location` (0 position, 1 normal,
     /// 2 colour, 3.. texcoords): pipelines bind exactly these.
     pub fn uses_attribute(&self, location: u32) -> bool {
-        match location {
-            0 | 2 => true,
-            1 => self.needs_normal(),
-            l => self.uses_texcoord(l as usize - 3),
+        self.vs.uses_attribute(location)
+    }
+
+    /// Every definition of both halves (with the shared codes), for diagnostics and for
+    /// compiling one template by hand.
+    pub fn defines(&self) -> Vec<(String, String)> {
+        let mut d = vertex_defines(&self.vs);
+        for (k, v) in fragment_defines(&self.fs) {
+            if !d.iter().any(|(n, _)| *n == k) {
+                d.push((k, v));
+            }
+        }
+        d
+    }
+}
+
+/// A family of named GLSL codes: `(name, code)` per value.
+type Codes = Vec<(&'static str, u32)>;
+
+fn target_code(t: Option<TexTarget>) -> (&'static str, u32) {
+    match t {
+        None => ("TARGET_NONE", 0),
+        Some(TexTarget::Tex2D) => ("TARGET_2D", 1),
+        Some(TexTarget::CubeMap) => ("TARGET_CUBE", 2),
+    }
+}
+
+fn gen_code(g: Option<TexGenMode>) -> (&'static str, u32) {
+    match g {
+        None => ("GEN_OFF", 0),
+        Some(TexGenMode::ObjectLinear) => ("GEN_OBJECT", 1),
+        Some(TexGenMode::EyeLinear) => ("GEN_EYE", 2),
+        Some(TexGenMode::SphereMap) => ("GEN_SPHERE", 3),
+        Some(TexGenMode::ReflectionMap) => ("GEN_REFLECTION", 4),
+        Some(TexGenMode::NormalMap) => ("GEN_NORMAL", 5),
+    }
+}
+
+fn env_rgb_code(e: EnvColor) -> (&'static str, u32) {
+    match e {
+        EnvColor::Prev => ("ENV_RGB_PREV", 0),
+        EnvColor::Tex => ("ENV_RGB_TEX", 1),
+        EnvColor::Modulate => ("ENV_RGB_MODULATE", 2),
+        EnvColor::Decal => ("ENV_RGB_DECAL", 3),
+        EnvColor::Blend => ("ENV_RGB_BLEND", 4),
+        EnvColor::Add => ("ENV_RGB_ADD", 5),
+    }
+}
+
+fn env_a_code(e: EnvAlpha) -> (&'static str, u32) {
+    match e {
+        EnvAlpha::Prev => ("ENV_A_PREV", 0),
+        EnvAlpha::Tex => ("ENV_A_TEX", 1),
+        EnvAlpha::Modulate => ("ENV_A_MODULATE", 2),
+        EnvAlpha::Blend => ("ENV_A_BLEND", 3),
+        EnvAlpha::Add => ("ENV_A_ADD", 4),
+    }
+}
+
+fn expand_code(b: BaseFormat) -> (&'static str, u32) {
+    match b {
+        BaseFormat::Rgba => ("EXPAND_RGBA", 0),
+        BaseFormat::Rgb => ("EXPAND_RGB", 1),
+        BaseFormat::Luminance => ("EXPAND_LUMINANCE", 2),
+        BaseFormat::LuminanceAlpha => ("EXPAND_LUMINANCE_ALPHA", 3),
+        BaseFormat::Intensity => ("EXPAND_INTENSITY", 4),
+        BaseFormat::Alpha => ("EXPAND_ALPHA", 5),
+    }
+}
+
+/// ALWAYS is "no test" (0), like a disabled test.
+fn alpha_code(f: Option<CompareFunc>) -> (&'static str, u32) {
+    match f {
+        None | Some(CompareFunc::Always) => ("ALPHA_OFF", 0),
+        Some(CompareFunc::Never) => ("ALPHA_NEVER", 1),
+        Some(CompareFunc::Less) => ("ALPHA_LESS", 2),
+        Some(CompareFunc::Equal) => ("ALPHA_EQUAL", 3),
+        Some(CompareFunc::LessEqual) => ("ALPHA_LEQUAL", 4),
+        Some(CompareFunc::Greater) => ("ALPHA_GREATER", 5),
+        Some(CompareFunc::NotEqual) => ("ALPHA_NOTEQUAL", 6),
+        Some(CompareFunc::GreaterEqual) => ("ALPHA_GEQUAL", 7),
+    }
+}
+
+fn cm_code(m: Option<ColorMaterialMode>) -> (&'static str, u32) {
+    match m {
+        None => ("CM_OFF", 0),
+        Some(ColorMaterialMode::Ambient) => ("CM_AMBIENT", 1),
+        Some(ColorMaterialMode::Diffuse) => ("CM_DIFFUSE", 2),
+        Some(ColorMaterialMode::Specular) => ("CM_SPECULAR", 3),
+        Some(ColorMaterialMode::Emission) => ("CM_EMISSION", 4),
+        Some(ColorMaterialMode::AmbientAndDiffuse) => ("CM_AMBIENT_AND_DIFFUSE", 5),
+    }
+}
+
+/// Colour-material faces as a bit mask over sides (bit 0 front, bit 1 back).
+fn cm_faces(f: Option<Face>) -> u32 {
+    match f {
+        None => 0,
+        Some(Face::Front) => 1,
+        Some(Face::Back) => 2,
+        Some(Face::FrontAndBack) => 3,
+    }
+}
+
+fn paraboloid_code(p: Option<Paraboloid>) -> (&'static str, u32) {
+    match p {
+        None => ("PARABOLOID_OFF", 0),
+        Some(Paraboloid::Front) => ("PARABOLOID_FRONT", 1),
+        Some(Paraboloid::Back) => ("PARABOLOID_BACK", 2),
+    }
+}
+
+fn some<T: Copy>(all: &[T]) -> impl Iterator<Item = Option<T>> + '_ {
+    std::iter::once(None).chain(all.iter().map(|&v| Some(v)))
+}
+
+/// Every named code the templates compare key fields with, generated from the enums.
+pub fn codes() -> Codes {
+    let bases = [
+        BaseFormat::Rgba,
+        BaseFormat::Rgb,
+        BaseFormat::Luminance,
+        BaseFormat::LuminanceAlpha,
+        BaseFormat::Intensity,
+        BaseFormat::Alpha,
+    ];
+    let mut c: Codes = some(TexTarget::ALL).map(target_code).collect();
+    c.extend(some(TexGenMode::ALL).map(gen_code));
+    c.extend(EnvColor::ALL.into_iter().map(env_rgb_code));
+    c.extend(EnvAlpha::ALL.into_iter().map(env_a_code));
+    c.extend(bases.into_iter().map(expand_code));
+    c.extend(some(CompareFunc::ALL).filter(|f| *f != Some(CompareFunc::Always)).map(alpha_code));
+    c.extend(some(ColorMaterialMode::ALL).map(cm_code));
+    c.extend(some(&[Paraboloid::Front, Paraboloid::Back]).map(paraboloid_code));
+    c
+}
+
+fn code_defines() -> Vec<(String, String)> {
+    codes().into_iter().map(|(k, v)| (k.to_string(), v.to_string())).collect()
+}
+
+/// The definitions of the vertex template (`ff.vert`) for a key.
+pub fn vertex_defines(k: &VertexKey) -> Vec<(String, String)> {
+    let mut d = code_defines();
+    let mut def = |k: String, v: u32| d.push((k, v.to_string()));
+    for (i, u) in k.units.iter().enumerate() {
+        def(format!("U{i}_ENABLED"), u.enabled as u32);
+        for (c, g) in u.texgen.iter().enumerate() {
+            def(format!("U{i}_GEN{c}"), gen_code(*g).1);
+        }
+        def(format!("U{i}_TEXMAT"), u.texmat as u32);
+        def(format!("U{i}_USES_TEXCOORD"), k.uses_texcoord(i) as u32);
+    }
+    def("NEEDS_NORMAL".into(), k.needs_normal() as u32);
+    def("TWO_SIDE_COLOR".into(), k.two_side_color() as u32);
+    def("SEPARATE_SPECULAR_COLOR".into(), k.separate_specular_color() as u32);
+    let l = &k.light;
+    def("LIGHTING".into(), l.enabled as u32);
+    def("LIGHT_MASK".into(), l.lights as u32);
+    def("TWO_SIDE".into(), l.two_side as u32);
+    def("LOCAL_VIEWER".into(), l.local_viewer as u32);
+    def("SEPARATE_SPECULAR".into(), l.separate_specular as u32);
+    def("COLOR_MATERIAL".into(), cm_code(l.color_material.map(|(_, m)| m)).1);
+    def("COLOR_MATERIAL_FACES".into(), cm_faces(l.color_material.map(|(f, _)| f)));
+    def("POSITIONAL_MASK".into(), l.positional as u32);
+    def("SPOT_MASK".into(), l.spot as u32);
+    def("SPECULAR".into(), l.specular as u32);
+    def("NORMALIZE".into(), k.normalize as u32);
+    def("RESCALE_NORMAL".into(), k.rescale_normal as u32);
+    def("FLAT".into(), k.flat as u32);
+    def("POINTS".into(), k.points as u32);
+    def("LAYERED".into(), k.layered as u32);
+    def("PARABOLOID".into(), paraboloid_code(k.paraboloid).1);
+    d
+}
+
+/// The definitions of the fragment template (`ff.frag`) for a key.
+pub fn fragment_defines(k: &FragmentKey) -> Vec<(String, String)> {
+    let mut d = code_defines();
+    let mut def = |k: String, v: u32| d.push((k, v.to_string()));
+    for (i, u) in k.units.iter().enumerate() {
+        def(format!("U{i}_TARGET"), target_code(u.target).1);
+        def(format!("U{i}_ENV_RGB"), env_rgb_code(u.env_color).1);
+        def(format!("U{i}_ENV_A"), env_a_code(u.env_alpha).1);
+        let clamp = u.gl_clamp.iter().enumerate().fold(0, |m, (c, &on)| if on { m | 1 << c } else { m });
+        def(format!("U{i}_CLAMP"), clamp);
+        def(format!("U{i}_EXPAND"), expand_code(u.expand).1);
+    }
+    def("TWO_SIDE_COLOR".into(), k.two_side_color as u32);
+    def("SEPARATE_SPECULAR_COLOR".into(), k.separate_specular_color as u32);
+    def("ALPHA_FUNC".into(), alpha_code(k.alpha_func).1);
+    def("FLAT".into(), k.flat as u32);
+    def("DP_DIRECT".into(), k.dp_direct as u32);
+    d
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn distinct(family: &str, codes: impl Iterator<Item = (&'static str, u32)>) {
+        let c: Vec<_> = codes.collect();
+        for (i, a) in c.iter().enumerate() {
+            for b in &c[i + 1..] {
+                assert!(a.0 != b.0 && a.1 != b.1, "{family}: {a:?} and {b:?} collide");
+            }
         }
     }
 
-    /// The preprocessor definitions for this key.
-    pub fn defines(&self) -> Vec<(String, String)> {
-        let mut d = Vec::new();
-        let mut def = |k: String, v: u32| d.push((k, v.to_string()));
-        for (i, u) in self.units.iter().enumerate() {
-            def(format!("U{i}_TARGET"), u.target as u32);
-            for (c, g) in u.texgen.iter().enumerate() {
-                def(format!("U{i}_GEN{c}"), *g as u32);
-            }
-            def(format!("U{i}_TEXMAT"), u.texmat as u32);
-            def(format!("U{i}_ENV_RGB"), u.env_color as u32);
-            def(format!("U{i}_ENV_A"), u.env_alpha as u32);
-            def(format!("U{i}_CLAMP"), u.gl_clamp as u32);
-            def(format!("U{i}_EXPAND"), u.expand as u32);
-        }
-        for i in 0..MAX_UNITS {
-            def(format!("U{i}_USES_TEXCOORD"), self.uses_texcoord(i) as u32);
-        }
-        def("NEEDS_NORMAL".into(), self.needs_normal() as u32);
-        def("TWO_SIDE_COLOR".into(), (self.light.enabled && self.light.two_side) as u32);
-        def("SEPARATE_SPECULAR_COLOR".into(), (self.light.enabled && self.light.separate_specular) as u32);
-        let l = &self.light;
-        def("LIGHTING".into(), l.enabled as u32);
-        def("LIGHT_MASK".into(), l.lights as u32);
-        def("TWO_SIDE".into(), l.two_side as u32);
-        def("LOCAL_VIEWER".into(), l.local_viewer as u32);
-        def("SEPARATE_SPECULAR".into(), l.separate_specular as u32);
-        def("COLOR_MATERIAL".into(), l.color_material as u32);
-        def("COLOR_MATERIAL_FACES".into(), l.color_material_faces as u32);
-        def("POSITIONAL_MASK".into(), l.positional as u32);
-        def("SPOT_MASK".into(), l.spot as u32);
-        def("SPECULAR".into(), l.specular as u32);
-        def("NORMALIZE".into(), self.normalize as u32);
-        def("RESCALE_NORMAL".into(), self.rescale_normal as u32);
-        def("ALPHA_FUNC".into(), self.alpha_func as u32);
-        def("FLAT".into(), self.flat as u32);
-        def("POINTS".into(), self.points as u32);
-        def("LAYERED".into(), self.layered as u32);
-        def("PARABOLOID".into(), self.paraboloid as u32);
-        def("DP_DIRECT".into(), self.dp_direct as u32);
-        d
+    #[test]
+    fn codes_are_distinct_per_family() {
+        distinct("target", some(TexTarget::ALL).map(target_code));
+        distinct("texgen", some(TexGenMode::ALL).map(gen_code));
+        distinct("env rgb", EnvColor::ALL.into_iter().map(env_rgb_code));
+        distinct("env alpha", EnvAlpha::ALL.into_iter().map(env_a_code));
+        distinct("alpha", some(CompareFunc::ALL).filter(|f| *f != Some(CompareFunc::Always)).map(alpha_code));
+        distinct("colour material", some(ColorMaterialMode::ALL).map(cm_code));
+        let names: Vec<_> = codes().into_iter().map(|(n, _)| n).collect();
+        let mut unique = names.clone();
+        unique.sort_unstable();
+        unique.dedup();
+        assert_eq!(unique.len(), names.len(), "a code name is generated twice");
     }
 }

@@ -1,9 +1,13 @@
 //! Fixed-function state key → GLSL (templates in `glsl/`, specialised by `#define`s) →
-//! SPIR-V through shaderc, with a module cache. Pure: knows nothing about Vulkan objects.
+//! SPIR-V through shaderc, with a module cache per stage. Pure: knows nothing about Vulkan
+//! objects. The key itself is derived from the draw state in [`ffvk_gl::key`].
 #![warn(missing_docs)]
 
 mod compile;
 mod key;
 
 pub use compile::{source, ShaderCompiler, ShaderError, Stage};
-pub use key::{EnvAlpha, EnvColor, LightKey, ShaderKey, Target, TexGen, UnitKey, MAX_LIGHTS, MAX_UNITS};
+pub use key::{
+    codes, fragment_defines, vertex_defines, EnvAlpha, EnvColor, FragmentKey, FragmentUnitKey, LightKey, ShaderKey,
+    VertexKey, VertexUnitKey, MAX_LIGHTS, MAX_UNITS,
+};

@@ -1,46 +1,117 @@
 //! Every shader shape compiles; errors name file and line; modules are cached per key.
+use ffvk_gl::enums::{ColorMaterialMode, CompareFunc, Face, TexGenMode};
+use ffvk_gl::pixels::BaseFormat;
+use ffvk_gl::texture::TexTarget;
 use ffvk_shadergen::*;
 
 fn all_keys() -> Vec<ShaderKey> {
     let mut keys = vec![ShaderKey::default()];
-    let k = ShaderKey {
-        light: LightKey {
-            enabled: true,
-            lights: 0b11,
-            two_side: true,
-            local_viewer: true,
-            separate_specular: true,
-            color_material: 5,
-            color_material_faces: 3,
-            positional: 0b10,
-            spot: 0b10,
-            specular: true,
-        },
-        normalize: true,
-        alpha_func: 5,
-        flat: true,
-        ..ShaderKey::default()
+    let mut k = ShaderKey::default();
+    k.vs.light = LightKey {
+        enabled: true,
+        lights: 0b11,
+        two_side: true,
+        local_viewer: true,
+        separate_specular: true,
+        color_material: Some((Face::FrontAndBack, ColorMaterialMode::AmbientAndDiffuse)),
+        positional: 0b10,
+        spot: 0b10,
+        specular: true,
     };
+    k.vs.normalize = true;
+    k.vs.flat = true;
+    k.fs.flat = true;
+    k.fs.two_side_color = true;
+    k.fs.separate_specular_color = true;
+    k.fs.alpha_func = Some(CompareFunc::Greater);
     keys.push(k);
-    let gens = [TexGen::ObjectLinear, TexGen::EyeLinear, TexGen::SphereMap, TexGen::ReflectionMap, TexGen::NormalMap];
-    let envs = [EnvColor::Prev, EnvColor::Tex, EnvColor::Modulate, EnvColor::Decal, EnvColor::Blend, EnvColor::Add];
-    let alphas = [EnvAlpha::Prev, EnvAlpha::Tex, EnvAlpha::Modulate, EnvAlpha::Blend, EnvAlpha::Add];
+    let gens = TexGenMode::ALL;
+    let bases = [
+        BaseFormat::Rgba,
+        BaseFormat::Rgb,
+        BaseFormat::Luminance,
+        BaseFormat::LuminanceAlpha,
+        BaseFormat::Intensity,
+        BaseFormat::Alpha,
+    ];
     for i in 0..MAX_UNITS {
         let mut k = ShaderKey::default();
-        k.units[i] = UnitKey {
-            target: if i % 2 == 0 { Target::Tex2D } else { Target::Cube },
-            texgen: [gens[i % 5], gens[(i + 1) % 5], gens[(i + 3) % 5], TexGen::ObjectLinear],
+        k.vs.units[i] = VertexUnitKey {
+            enabled: true,
+            texgen: [
+                Some(gens[i % 5]),
+                Some(gens[(i + 1) % 5]),
+                Some(gens[(i + 3) % 5]),
+                Some(TexGenMode::ObjectLinear),
+            ],
             texmat: true,
-            env_color: envs[i % 6],
-            env_alpha: alphas[i % 5],
-            gl_clamp: 3,
-            expand: (i % 6) as u8,
         };
-        k.rescale_normal = true;
-        k.points = true;
+        k.fs.units[i] = FragmentUnitKey {
+            target: Some(if i % 2 == 0 { TexTarget::Tex2D } else { TexTarget::CubeMap }),
+            env_color: EnvColor::ALL[i % 6],
+            env_alpha: EnvAlpha::ALL[i % 5],
+            gl_clamp: [true, true, false],
+            expand: bases[i % 6],
+        };
+        k.vs.rescale_normal = true;
+        k.vs.points = true;
         keys.push(k);
     }
     keys
+}
+
+/// Mesa keeps one key per stage too: texgen is vertex-only, so changing it compiles a new
+/// vertex shader and reuses the fragment shader; an env-mode change does the opposite.
+#[test]
+fn a_texgen_change_recompiles_only_the_vertex_shader() {
+    let mut c = ShaderCompiler::new().expect("shaderc");
+    let mut k = ShaderKey::default();
+    k.vs.units[0].enabled = true;
+    k.fs.units[0].target = Some(TexTarget::Tex2D);
+    k.fs.units[0].env_color = EnvColor::Modulate;
+    k.fs.units[0].env_alpha = EnvAlpha::Modulate;
+    for stage in [Stage::Vertex, Stage::Fragment] {
+        c.spirv(stage, &k).unwrap_or_else(|e| panic!("{e}"));
+    }
+    assert_eq!((c.compiled(Stage::Vertex), c.compiled(Stage::Fragment)), (1, 1));
+    k.vs.units[0].texgen[0] = Some(TexGenMode::SphereMap);
+    k.vs.units[0].texgen[1] = Some(TexGenMode::SphereMap);
+    for stage in [Stage::Vertex, Stage::Fragment] {
+        c.spirv(stage, &k).unwrap_or_else(|e| panic!("{e}"));
+    }
+    assert_eq!((c.compiled(Stage::Vertex), c.compiled(Stage::Fragment)), (2, 1), "texgen is vertex-only");
+    k.fs.units[0].env_color = EnvColor::Tex;
+    for stage in [Stage::Vertex, Stage::Fragment] {
+        c.spirv(stage, &k).unwrap_or_else(|e| panic!("{e}"));
+    }
+    assert_eq!((c.compiled(Stage::Vertex), c.compiled(Stage::Fragment)), (2, 2), "the env mode is fragment-only");
+}
+
+/// Every named code the templates use is one ffvk-shadergen generates from the Rust enums
+/// (an unknown name would silently read as 0 in `#if`).
+#[test]
+fn glsl_codes_come_from_the_rust_enums() {
+    let generated: Vec<&str> = codes().into_iter().map(|(n, _)| n).collect();
+    let fields: Vec<String> = ShaderKey::default().defines().into_iter().map(|(n, _)| n).collect();
+    let prefixes = ["TARGET_", "GEN_", "ENV_RGB_", "ENV_A_", "EXPAND_", "ALPHA_", "CM_", "PARABOLOID_"];
+    for file in
+        ["ff.vert", "ff.frag", "common.glsl", "texgen_unit.glsl", "texenv_unit.glsl", "lighting.glsl", "light_one.glsl"]
+    {
+        let text = source(file).expect("source");
+        for line in text.lines() {
+            let code = line.split("//").next().unwrap_or("");
+            let words: Vec<&str> = code.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_')).collect();
+            for word in &words {
+                if prefixes.iter().any(|p| word.starts_with(p)) && !fields.iter().any(|f| f == word) {
+                    assert!(generated.contains(word), "{file}: {word} is not generated from an enum");
+                }
+            }
+            if let Some(name) = code.trim_start().strip_prefix("#define ") {
+                let name = name.split_whitespace().next().unwrap_or("");
+                assert!(!generated.contains(&name), "{file} defines the code {name} by hand");
+            }
+        }
+    }
 }
 
 #[test]

@@ -1,0 +1,802 @@
+//! Closed Rust enums for every GL token family ffvk handles: the one place a raw
+//! `GLenum` becomes a typed value. The GL-named facade converts each argument with
+//! `TryFrom<GLenum>` (an `Err` is the call's INVALID_ENUM), the state, the command list and
+//! the typed API hold these enums, and queries convert back with `From<Self> for GLenum`.
+//! Adding a variant makes the compiler point at every match that must handle it (the
+//! renderer's GL→Vulkan maps and the shader-key derivation have no catch-all arms).
+
+use crate::consts as gl;
+use crate::state::{LIGHTS, UNITS};
+use crate::GLenum;
+
+/// A GL value that names no variant of the type it was converted to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, thiserror::Error)]
+#[error("GL enum 0x{0:04X} is not a valid value of this type")]
+pub struct UnknownEnum(pub GLenum);
+
+/// Defines a field-less `#[repr(u32)]` enum whose discriminants are the GL values, with
+/// `ALL`, `gl()`, `TryFrom<GLenum>` and `From<Self> for GLenum`.
+macro_rules! gl_enum {
+    (
+        $(#[$meta:meta])*
+        $name:ident {
+            $($(#[$vmeta:meta])* $variant:ident = $value:path),+ $(,)?
+        }
+    ) => {
+        $(#[$meta])*
+        #[repr(u32)]
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+        pub enum $name {
+            $($(#[$vmeta])* $variant = $value),+
+        }
+
+        impl $name {
+            /// Every variant, in declaration order.
+            pub const ALL: &'static [Self] = &[$(Self::$variant),+];
+
+            /// The GL enum value.
+            pub const fn gl(self) -> GLenum {
+                self as GLenum
+            }
+        }
+
+        impl TryFrom<GLenum> for $name {
+            type Error = UnknownEnum;
+
+            fn try_from(value: GLenum) -> Result<Self, UnknownEnum> {
+                match value {
+                    $($value => Ok(Self::$variant),)+
+                    _ => Err(UnknownEnum(value)),
+                }
+            }
+        }
+
+        impl From<$name> for GLenum {
+            fn from(value: $name) -> GLenum {
+                value.gl()
+            }
+        }
+    };
+}
+
+gl_enum! {
+    /// glBegin's primitive modes.
+    PrimitiveMode {
+        /// GL_POINTS.
+        Points = gl::POINTS,
+        /// GL_LINES.
+        Lines = gl::LINES,
+        /// GL_LINE_LOOP.
+        LineLoop = gl::LINE_LOOP,
+        /// GL_LINE_STRIP.
+        LineStrip = gl::LINE_STRIP,
+        /// GL_TRIANGLES.
+        Triangles = gl::TRIANGLES,
+        /// GL_TRIANGLE_STRIP.
+        TriangleStrip = gl::TRIANGLE_STRIP,
+        /// GL_TRIANGLE_FAN.
+        TriangleFan = gl::TRIANGLE_FAN,
+        /// GL_QUADS.
+        Quads = gl::QUADS,
+        /// GL_QUAD_STRIP.
+        QuadStrip = gl::QUAD_STRIP,
+        /// GL_POLYGON.
+        Polygon = gl::POLYGON,
+    }
+}
+
+gl_enum! {
+    /// glMatrixMode's stacks.
+    MatrixMode {
+        /// GL_MODELVIEW.
+        Modelview = gl::MODELVIEW,
+        /// GL_PROJECTION.
+        Projection = gl::PROJECTION,
+        /// GL_TEXTURE (the active unit's texture matrix).
+        Texture = gl::TEXTURE,
+    }
+}
+
+gl_enum! {
+    /// A texture coordinate, for texgen planes and the TEXTURE_GEN_* capabilities.
+    Coord {
+        /// GL_S.
+        S = gl::S,
+        /// GL_T.
+        T = gl::T,
+        /// GL_R.
+        R = gl::R,
+        /// GL_Q.
+        Q = gl::Q,
+    }
+}
+
+gl_enum! {
+    /// The coordinates sphere-map texgen applies to (GL rejects it for R and Q).
+    StCoord {
+        /// GL_S.
+        S = gl::S,
+        /// GL_T.
+        T = gl::T,
+    }
+}
+
+gl_enum! {
+    /// The coordinates with a wrap mode, and that reflection/normal-map texgen applies to.
+    StrCoord {
+        /// GL_S.
+        S = gl::S,
+        /// GL_T.
+        T = gl::T,
+        /// GL_R.
+        R = gl::R,
+    }
+}
+
+impl From<StCoord> for StrCoord {
+    fn from(c: StCoord) -> Self {
+        match c {
+            StCoord::S => Self::S,
+            StCoord::T => Self::T,
+        }
+    }
+}
+
+impl From<StCoord> for Coord {
+    fn from(c: StCoord) -> Self {
+        StrCoord::from(c).into()
+    }
+}
+
+impl From<StrCoord> for Coord {
+    fn from(c: StrCoord) -> Self {
+        match c {
+            StrCoord::S => Self::S,
+            StrCoord::T => Self::T,
+            StrCoord::R => Self::R,
+        }
+    }
+}
+
+impl TryFrom<Coord> for StrCoord {
+    type Error = UnknownEnum;
+
+    fn try_from(c: Coord) -> Result<Self, UnknownEnum> {
+        Self::try_from(c.gl())
+    }
+}
+
+impl TryFrom<Coord> for StCoord {
+    type Error = UnknownEnum;
+
+    fn try_from(c: Coord) -> Result<Self, UnknownEnum> {
+        Self::try_from(c.gl())
+    }
+}
+
+impl StrCoord {
+    /// The coordinate's index: 0 s, 1 t, 2 r.
+    pub const fn index(self) -> usize {
+        match self {
+            Self::S => 0,
+            Self::T => 1,
+            Self::R => 2,
+        }
+    }
+
+    /// The TEXTURE_WRAP_* parameter of this coordinate.
+    pub const fn wrap_pname(self) -> GLenum {
+        match self {
+            Self::S => gl::TEXTURE_WRAP_S,
+            Self::T => gl::TEXTURE_WRAP_T,
+            Self::R => gl::TEXTURE_WRAP_R,
+        }
+    }
+}
+
+/// Declares a checked index newtype over `BASE + index` for `index < COUNT` (lights, units).
+macro_rules! indexed_enum {
+    ($(#[$doc:meta])* $name:ident, $count:expr, $base:expr, $base_name:literal) => {
+        $(#[$doc])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        pub struct $name(u8);
+
+        impl $name {
+            #[doc = concat!("Every value, ", $base_name, " first.")]
+            pub const ALL: [Self; $count] = {
+                let mut all = [Self(0); $count];
+                let mut i = 0;
+                while i < $count {
+                    all[i] = Self(i as u8);
+                    i += 1;
+                }
+                all
+            };
+
+            /// The value for `index`; None unless `index` is in range.
+            pub const fn new(index: u8) -> Option<Self> {
+                if (index as usize) < $count {
+                    Some(Self(index))
+                } else {
+                    None
+                }
+            }
+
+            /// The index.
+            pub const fn index(self) -> u8 {
+                self.0
+            }
+
+            #[doc = concat!("The GL enum value (", $base_name, " + index).")]
+            pub const fn gl(self) -> GLenum {
+                $base + self.0 as GLenum
+            }
+        }
+
+        impl TryFrom<GLenum> for $name {
+            type Error = UnknownEnum;
+
+            fn try_from(value: GLenum) -> Result<Self, UnknownEnum> {
+                value.checked_sub($base).and_then(|i| u8::try_from(i).ok()).and_then(Self::new).ok_or(UnknownEnum(value))
+            }
+        }
+
+        impl From<$name> for GLenum {
+            fn from(value: $name) -> GLenum {
+                value.gl()
+            }
+        }
+    };
+}
+
+indexed_enum!(
+    /// One of the eight fixed-function lights, `GL_LIGHT0 + index` (constructed checked, so
+    /// an out-of-range light cannot exist).
+    LightId,
+    LIGHTS,
+    gl::LIGHT0,
+    "GL_LIGHT0"
+);
+
+indexed_enum!(
+    /// One of ffvk's four texture units, `GL_TEXTURE0 + index` (constructed checked).
+    TextureUnit,
+    UNITS,
+    gl::TEXTURE0,
+    "GL_TEXTURE0"
+);
+
+/// A glEnable/glDisable capability ffvk implements or accepts as a no-op.
+///
+/// Not `#[repr(u32)]`: [`Capability::Light`] and [`Capability::TextureGen`] stand for a
+/// family of GL values each, so the value comes from [`Capability::gl`]. Client arrays
+/// (GL_VERTEX_ARRAY, ...) are client state, not capabilities, and are left out.
+///
+/// The last five (Dither … Multisample) are accepted for ported code but not tracked:
+/// ffvk's glIsEnabled reports a constant for them, or INVALID_ENUM for PolygonSmooth and
+/// Multisample.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Capability {
+    /// GL_DEPTH_TEST.
+    DepthTest,
+    /// GL_BLEND.
+    Blend,
+    /// GL_CULL_FACE.
+    CullFace,
+    /// GL_ALPHA_TEST.
+    AlphaTest,
+    /// GL_SCISSOR_TEST.
+    ScissorTest,
+    /// GL_LIGHTING.
+    Lighting,
+    /// GL_LIGHTi.
+    Light(LightId),
+    /// GL_COLOR_MATERIAL.
+    ColorMaterial,
+    /// GL_NORMALIZE.
+    Normalize,
+    /// GL_RESCALE_NORMAL.
+    RescaleNormal,
+    /// GL_TEXTURE_2D (on the active unit).
+    Texture2D,
+    /// GL_TEXTURE_CUBE_MAP (on the active unit).
+    TextureCubeMap,
+    /// GL_TEXTURE_GEN_S/T/R/Q (on the active unit).
+    TextureGen(Coord),
+    /// GL_TEXTURE_CUBE_MAP_SEAMLESS.
+    TextureCubeMapSeamless,
+    /// GL_DITHER (accepted; ffvk does not dither).
+    Dither,
+    /// GL_POINT_SMOOTH (accepted; no effect on ffvk's output).
+    PointSmooth,
+    /// GL_LINE_SMOOTH (accepted; no effect on ffvk's output).
+    LineSmooth,
+    /// GL_POLYGON_SMOOTH (accepted; no effect on ffvk's output).
+    PolygonSmooth,
+    /// GL_MULTISAMPLE (accepted; ffvk renders single-sampled).
+    Multisample,
+}
+
+impl Capability {
+    /// Every capability, with each light and each texgen coordinate.
+    pub const ALL: [Self; 29] = {
+        use Capability::*;
+        let l = LightId::ALL;
+        [
+            DepthTest,
+            Blend,
+            CullFace,
+            AlphaTest,
+            ScissorTest,
+            Lighting,
+            Light(l[0]),
+            Light(l[1]),
+            Light(l[2]),
+            Light(l[3]),
+            Light(l[4]),
+            Light(l[5]),
+            Light(l[6]),
+            Light(l[7]),
+            ColorMaterial,
+            Normalize,
+            RescaleNormal,
+            Texture2D,
+            TextureCubeMap,
+            TextureGen(Coord::S),
+            TextureGen(Coord::T),
+            TextureGen(Coord::R),
+            TextureGen(Coord::Q),
+            TextureCubeMapSeamless,
+            Dither,
+            PointSmooth,
+            LineSmooth,
+            PolygonSmooth,
+            Multisample,
+        ]
+    };
+
+    /// GL_LIGHT`index`; None unless `index < 8`.
+    pub const fn light(index: u8) -> Option<Self> {
+        match LightId::new(index) {
+            Some(l) => Some(Self::Light(l)),
+            None => None,
+        }
+    }
+
+    /// The GL enum value.
+    pub const fn gl(self) -> GLenum {
+        match self {
+            Self::DepthTest => gl::DEPTH_TEST,
+            Self::Blend => gl::BLEND,
+            Self::CullFace => gl::CULL_FACE,
+            Self::AlphaTest => gl::ALPHA_TEST,
+            Self::ScissorTest => gl::SCISSOR_TEST,
+            Self::Lighting => gl::LIGHTING,
+            Self::Light(l) => l.gl(),
+            Self::ColorMaterial => gl::COLOR_MATERIAL,
+            Self::Normalize => gl::NORMALIZE,
+            Self::RescaleNormal => gl::RESCALE_NORMAL,
+            Self::Texture2D => gl::TEXTURE_2D,
+            Self::TextureCubeMap => gl::TEXTURE_CUBE_MAP,
+            Self::TextureGen(c) => match c {
+                Coord::S => gl::TEXTURE_GEN_S,
+                Coord::T => gl::TEXTURE_GEN_T,
+                Coord::R => gl::TEXTURE_GEN_R,
+                Coord::Q => gl::TEXTURE_GEN_Q,
+            },
+            Self::TextureCubeMapSeamless => gl::TEXTURE_CUBE_MAP_SEAMLESS,
+            Self::Dither => gl::DITHER,
+            Self::PointSmooth => gl::POINT_SMOOTH,
+            Self::LineSmooth => gl::LINE_SMOOTH,
+            Self::PolygonSmooth => gl::POLYGON_SMOOTH,
+            Self::Multisample => gl::MULTISAMPLE,
+        }
+    }
+}
+
+impl TryFrom<GLenum> for Capability {
+    type Error = UnknownEnum;
+
+    fn try_from(value: GLenum) -> Result<Self, UnknownEnum> {
+        if let Ok(l) = LightId::try_from(value) {
+            return Ok(Self::Light(l));
+        }
+        Ok(match value {
+            gl::DEPTH_TEST => Self::DepthTest,
+            gl::BLEND => Self::Blend,
+            gl::CULL_FACE => Self::CullFace,
+            gl::ALPHA_TEST => Self::AlphaTest,
+            gl::SCISSOR_TEST => Self::ScissorTest,
+            gl::LIGHTING => Self::Lighting,
+            gl::COLOR_MATERIAL => Self::ColorMaterial,
+            gl::NORMALIZE => Self::Normalize,
+            gl::RESCALE_NORMAL => Self::RescaleNormal,
+            gl::TEXTURE_2D => Self::Texture2D,
+            gl::TEXTURE_CUBE_MAP => Self::TextureCubeMap,
+            gl::TEXTURE_GEN_S => Self::TextureGen(Coord::S),
+            gl::TEXTURE_GEN_T => Self::TextureGen(Coord::T),
+            gl::TEXTURE_GEN_R => Self::TextureGen(Coord::R),
+            gl::TEXTURE_GEN_Q => Self::TextureGen(Coord::Q),
+            gl::TEXTURE_CUBE_MAP_SEAMLESS => Self::TextureCubeMapSeamless,
+            gl::DITHER => Self::Dither,
+            gl::POINT_SMOOTH => Self::PointSmooth,
+            gl::LINE_SMOOTH => Self::LineSmooth,
+            gl::POLYGON_SMOOTH => Self::PolygonSmooth,
+            gl::MULTISAMPLE => Self::Multisample,
+            _ => return Err(UnknownEnum(value)),
+        })
+    }
+}
+
+impl From<Capability> for GLenum {
+    fn from(value: Capability) -> GLenum {
+        value.gl()
+    }
+}
+
+gl_enum! {
+    /// Texture object kinds: glBindTexture's and glTexParameter's targets.
+    TextureTarget {
+        /// GL_TEXTURE_2D.
+        Tex2D = gl::TEXTURE_2D,
+        /// GL_TEXTURE_CUBE_MAP.
+        CubeMap = gl::TEXTURE_CUBE_MAP,
+    }
+}
+
+gl_enum! {
+    /// The six faces of a cube map, in GL's order.
+    CubeFace {
+        /// GL_TEXTURE_CUBE_MAP_POSITIVE_X.
+        PositiveX = gl::TEXTURE_CUBE_MAP_POSITIVE_X,
+        /// GL_TEXTURE_CUBE_MAP_NEGATIVE_X.
+        NegativeX = gl::TEXTURE_CUBE_MAP_NEGATIVE_X,
+        /// GL_TEXTURE_CUBE_MAP_POSITIVE_Y.
+        PositiveY = gl::TEXTURE_CUBE_MAP_POSITIVE_Y,
+        /// GL_TEXTURE_CUBE_MAP_NEGATIVE_Y.
+        NegativeY = gl::TEXTURE_CUBE_MAP_NEGATIVE_Y,
+        /// GL_TEXTURE_CUBE_MAP_POSITIVE_Z.
+        PositiveZ = gl::TEXTURE_CUBE_MAP_POSITIVE_Z,
+        /// GL_TEXTURE_CUBE_MAP_NEGATIVE_Z.
+        NegativeZ = gl::TEXTURE_CUBE_MAP_NEGATIVE_Z,
+    }
+}
+
+impl CubeFace {
+    /// The face's layer index (0 = +X … 5 = −Z), as GL orders them.
+    pub const fn index(self) -> usize {
+        (self.gl() - gl::TEXTURE_CUBE_MAP_POSITIVE_X) as usize
+    }
+}
+
+/// An image of a texture object: glTexImage2D's targets (a 2D texture, or one cube face).
+///
+/// Not `#[repr(u32)]`: [`ImageTarget::CubeFace`] carries the face, whose value
+/// [`ImageTarget::gl`] returns.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ImageTarget {
+    /// GL_TEXTURE_2D.
+    Tex2D,
+    /// GL_TEXTURE_CUBE_MAP_POSITIVE_X … NEGATIVE_Z.
+    CubeFace(CubeFace),
+}
+
+impl ImageTarget {
+    /// Every image target: 2D, then the cube faces in GL's order.
+    pub const ALL: [Self; 7] = [
+        Self::Tex2D,
+        Self::CubeFace(CubeFace::PositiveX),
+        Self::CubeFace(CubeFace::NegativeX),
+        Self::CubeFace(CubeFace::PositiveY),
+        Self::CubeFace(CubeFace::NegativeY),
+        Self::CubeFace(CubeFace::PositiveZ),
+        Self::CubeFace(CubeFace::NegativeZ),
+    ];
+
+    /// The GL enum value.
+    pub const fn gl(self) -> GLenum {
+        match self {
+            Self::Tex2D => gl::TEXTURE_2D,
+            Self::CubeFace(f) => f.gl(),
+        }
+    }
+
+    /// The kind of texture object the image belongs to.
+    pub const fn texture_target(self) -> TextureTarget {
+        match self {
+            Self::Tex2D => TextureTarget::Tex2D,
+            Self::CubeFace(_) => TextureTarget::CubeMap,
+        }
+    }
+}
+
+impl TryFrom<GLenum> for ImageTarget {
+    type Error = UnknownEnum;
+
+    fn try_from(value: GLenum) -> Result<Self, UnknownEnum> {
+        if value == gl::TEXTURE_2D {
+            return Ok(Self::Tex2D);
+        }
+        CubeFace::try_from(value).map(Self::CubeFace)
+    }
+}
+
+impl From<ImageTarget> for GLenum {
+    fn from(value: ImageTarget) -> GLenum {
+        value.gl()
+    }
+}
+
+impl From<CubeFace> for ImageTarget {
+    fn from(face: CubeFace) -> Self {
+        Self::CubeFace(face)
+    }
+}
+
+gl_enum! {
+    /// GL_TEXTURE_MIN_FILTER values.
+    MinFilter {
+        /// GL_NEAREST.
+        Nearest = gl::NEAREST,
+        /// GL_LINEAR.
+        Linear = gl::LINEAR,
+        /// GL_NEAREST_MIPMAP_NEAREST.
+        NearestMipmapNearest = gl::NEAREST_MIPMAP_NEAREST,
+        /// GL_LINEAR_MIPMAP_NEAREST.
+        LinearMipmapNearest = gl::LINEAR_MIPMAP_NEAREST,
+        /// GL_NEAREST_MIPMAP_LINEAR (GL's default).
+        NearestMipmapLinear = gl::NEAREST_MIPMAP_LINEAR,
+        /// GL_LINEAR_MIPMAP_LINEAR.
+        LinearMipmapLinear = gl::LINEAR_MIPMAP_LINEAR,
+    }
+}
+
+impl MinFilter {
+    /// Whether the filter samples mipmap levels (so the texture needs a complete chain).
+    pub const fn uses_mipmaps(self) -> bool {
+        !matches!(self, Self::Nearest | Self::Linear)
+    }
+}
+
+gl_enum! {
+    /// GL_TEXTURE_MAG_FILTER values.
+    MagFilter {
+        /// GL_NEAREST.
+        Nearest = gl::NEAREST,
+        /// GL_LINEAR (GL's default).
+        Linear = gl::LINEAR,
+    }
+}
+
+gl_enum! {
+    /// GL_TEXTURE_WRAP_S/T/R values.
+    Wrap {
+        /// GL_REPEAT (GL's default).
+        Repeat = gl::REPEAT,
+        /// GL_CLAMP (legacy: filters blend in the border colour at the edge).
+        Clamp = gl::CLAMP,
+        /// GL_CLAMP_TO_EDGE.
+        ClampToEdge = gl::CLAMP_TO_EDGE,
+        /// GL_CLAMP_TO_BORDER.
+        ClampToBorder = gl::CLAMP_TO_BORDER,
+        /// GL_MIRRORED_REPEAT.
+        MirroredRepeat = gl::MIRRORED_REPEAT,
+    }
+}
+
+gl_enum! {
+    /// GL_TEXTURE_ENV_MODE values (GL_COMBINE is left out: ffvk does not implement it).
+    EnvMode {
+        /// GL_MODULATE (GL's default).
+        Modulate = gl::MODULATE,
+        /// GL_REPLACE.
+        Replace = gl::REPLACE,
+        /// GL_DECAL.
+        Decal = gl::DECAL,
+        /// GL_BLEND (with TEXTURE_ENV_COLOR).
+        Blend = gl::BLEND,
+        /// GL_ADD.
+        Add = gl::ADD,
+    }
+}
+
+gl_enum! {
+    /// GL_TEXTURE_GEN_MODE values. Which coordinates accept which mode is encoded in
+    /// [`TexGen`]'s constructors.
+    TexGenMode {
+        /// GL_OBJECT_LINEAR.
+        ObjectLinear = gl::OBJECT_LINEAR,
+        /// GL_EYE_LINEAR (GL's default).
+        EyeLinear = gl::EYE_LINEAR,
+        /// GL_SPHERE_MAP (S and T only).
+        SphereMap = gl::SPHERE_MAP,
+        /// GL_REFLECTION_MAP (S, T and R only).
+        ReflectionMap = gl::REFLECTION_MAP,
+        /// GL_NORMAL_MAP (S, T and R only).
+        NormalMap = gl::NORMAL_MAP,
+    }
+}
+
+gl_enum! {
+    /// Comparison functions (glDepthFunc, glAlphaFunc).
+    CompareFunc {
+        /// GL_NEVER.
+        Never = gl::NEVER,
+        /// GL_LESS (glDepthFunc's default).
+        Less = gl::LESS,
+        /// GL_EQUAL.
+        Equal = gl::EQUAL,
+        /// GL_LEQUAL.
+        LessEqual = gl::LEQUAL,
+        /// GL_GREATER.
+        Greater = gl::GREATER,
+        /// GL_NOTEQUAL.
+        NotEqual = gl::NOTEQUAL,
+        /// GL_GEQUAL.
+        GreaterEqual = gl::GEQUAL,
+        /// GL_ALWAYS.
+        Always = gl::ALWAYS,
+    }
+}
+
+gl_enum! {
+    /// glBlendFunc factors (valid as source and destination, as in GL 1.4+ and Mesa).
+    BlendFactor {
+        /// GL_ZERO.
+        Zero = gl::ZERO,
+        /// GL_ONE.
+        One = gl::ONE,
+        /// GL_SRC_COLOR.
+        SrcColor = gl::SRC_COLOR,
+        /// GL_ONE_MINUS_SRC_COLOR.
+        OneMinusSrcColor = gl::ONE_MINUS_SRC_COLOR,
+        /// GL_DST_COLOR.
+        DstColor = gl::DST_COLOR,
+        /// GL_ONE_MINUS_DST_COLOR.
+        OneMinusDstColor = gl::ONE_MINUS_DST_COLOR,
+        /// GL_SRC_ALPHA.
+        SrcAlpha = gl::SRC_ALPHA,
+        /// GL_ONE_MINUS_SRC_ALPHA.
+        OneMinusSrcAlpha = gl::ONE_MINUS_SRC_ALPHA,
+        /// GL_DST_ALPHA.
+        DstAlpha = gl::DST_ALPHA,
+        /// GL_ONE_MINUS_DST_ALPHA.
+        OneMinusDstAlpha = gl::ONE_MINUS_DST_ALPHA,
+        /// GL_SRC_ALPHA_SATURATE.
+        SrcAlphaSaturate = gl::SRC_ALPHA_SATURATE,
+    }
+}
+
+gl_enum! {
+    /// Polygon faces (glCullFace).
+    Face {
+        /// GL_FRONT.
+        Front = gl::FRONT,
+        /// GL_BACK (glCullFace's default).
+        Back = gl::BACK,
+        /// GL_FRONT_AND_BACK.
+        FrontAndBack = gl::FRONT_AND_BACK,
+    }
+}
+
+gl_enum! {
+    /// Front-face winding (glFrontFace).
+    FrontFace {
+        /// GL_CW.
+        Cw = gl::CW,
+        /// GL_CCW (GL's default).
+        Ccw = gl::CCW,
+    }
+}
+
+gl_enum! {
+    /// glShadeModel values.
+    ShadeModel {
+        /// GL_FLAT (the provoking vertex's colour).
+        Flat = gl::FLAT,
+        /// GL_SMOOTH (GL's default).
+        Smooth = gl::SMOOTH,
+    }
+}
+
+gl_enum! {
+    /// Client pixel formats ffvk converts in texture uploads.
+    PixelFormat {
+        /// GL_RGB.
+        Rgb = gl::RGB,
+        /// GL_RGBA.
+        Rgba = gl::RGBA,
+        /// GL_BGR.
+        Bgr = gl::BGR,
+        /// GL_BGRA.
+        Bgra = gl::BGRA,
+        /// GL_LUMINANCE.
+        Luminance = gl::LUMINANCE,
+        /// GL_LUMINANCE_ALPHA.
+        LuminanceAlpha = gl::LUMINANCE_ALPHA,
+        /// GL_ALPHA.
+        Alpha = gl::ALPHA,
+    }
+}
+
+impl PixelFormat {
+    /// Components per pixel.
+    pub const fn components(self) -> usize {
+        match self {
+            Self::Luminance | Self::Alpha => 1,
+            Self::LuminanceAlpha => 2,
+            Self::Rgb | Self::Bgr => 3,
+            Self::Rgba | Self::Bgra => 4,
+        }
+    }
+}
+
+gl_enum! {
+    /// Client pixel component types.
+    PixelType {
+        /// GL_UNSIGNED_BYTE.
+        UnsignedByte = gl::UNSIGNED_BYTE,
+        /// GL_FLOAT (native-endian `f32` bytes, as [`Gl`] takes all pixel data).
+        Float = gl::FLOAT,
+    }
+}
+
+impl PixelType {
+    /// Bytes per component.
+    pub const fn size(self) -> usize {
+        match self {
+            Self::UnsignedByte => 1,
+            Self::Float => 4,
+        }
+    }
+}
+
+gl_enum! {
+    /// Texture internal formats.
+    InternalFormat {
+        /// GL_RGB.
+        Rgb = gl::RGB,
+        /// GL_RGBA.
+        Rgba = gl::RGBA,
+        /// GL_RGB8.
+        Rgb8 = gl::RGB8,
+        /// GL_RGBA8.
+        Rgba8 = gl::RGBA8,
+        /// GL_LUMINANCE.
+        Luminance = gl::LUMINANCE,
+        /// GL_LUMINANCE_ALPHA.
+        LuminanceAlpha = gl::LUMINANCE_ALPHA,
+        /// GL_ALPHA.
+        Alpha = gl::ALPHA,
+        /// GL_INTENSITY.
+        Intensity = gl::INTENSITY,
+    }
+}
+
+gl_enum! {
+    /// glPolygonMode's rasterisation modes.
+    PolygonMode {
+        /// GL_POINT.
+        Point = gl::POINT,
+        /// GL_LINE.
+        Line = gl::LINE,
+        /// GL_FILL (GL's default).
+        Fill = gl::FILL,
+    }
+}
+
+gl_enum! {
+    /// glColorMaterial's modes: which material colours follow the current colour.
+    ColorMaterialMode {
+        /// GL_AMBIENT.
+        Ambient = gl::AMBIENT,
+        /// GL_DIFFUSE.
+        Diffuse = gl::DIFFUSE,
+        /// GL_SPECULAR.
+        Specular = gl::SPECULAR,
+        /// GL_EMISSION.
+        Emission = gl::EMISSION,
+        /// GL_AMBIENT_AND_DIFFUSE (GL's default).
+        AmbientAndDiffuse = gl::AMBIENT_AND_DIFFUSE,
+    }
+}

@@ -1,0 +1,294 @@
+//! The shader key of a draw, derived beside the state it comes from (the shape of Mesa's
+//! `make_state_key` in `ffvertex_prog.c`): only the facts that change generated code.
+//! Values (matrices, planes, colours, biases) travel in the per-draw uniform block.
+//!
+//! The key has a vertex half and a fragment half, compiled and cached separately, so a
+//! change that only one stage sees (texgen, lighting, a texture matrix) does not recompile
+//! the other. Both halves agree on the varyings between them through the fields they share
+//! (`flat`, `two_side_color`, `separate_specular_color`, and a unit being on). Every field
+//! is a bool, a bit mask over lights or a closed enum: the GLSL codes the templates
+//! branch on are generated from these enums by `ffvk-shadergen`.
+
+use crate::cmd::{BoundUnit, DrawState, Paraboloid, Prim};
+use crate::enums::{ColorMaterialMode, CompareFunc, EnvMode, Face, PolygonMode, TexGenMode, Wrap};
+use crate::pixels::BaseFormat;
+use crate::texture::TexTarget;
+
+/// Number of texture units ffvk exposes (GL_MAX_TEXTURE_UNITS).
+pub const MAX_UNITS: usize = crate::state::UNITS;
+/// Number of lights (GL_MAX_LIGHTS).
+pub const MAX_LIGHTS: usize = crate::state::LIGHTS;
+
+/// The texture-environment function after lowering per base format (GL 2.1 tables
+/// 3.20–3.22): colour and alpha are chosen separately.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum EnvColor {
+    /// Cp.
+    #[default]
+    Prev,
+    /// Cs.
+    Tex,
+    /// Cp·Cs.
+    Modulate,
+    /// Cp(1−As)+Cs·As (DECAL of RGBA).
+    Decal,
+    /// Cp(1−Cs)+Cc·Cs.
+    Blend,
+    /// min(1, Cp+Cs).
+    Add,
+}
+
+impl EnvColor {
+    /// Every variant.
+    pub const ALL: [Self; 6] = [Self::Prev, Self::Tex, Self::Modulate, Self::Decal, Self::Blend, Self::Add];
+}
+
+/// Alpha half of the lowered environment.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum EnvAlpha {
+    /// Ap.
+    #[default]
+    Prev,
+    /// As.
+    Tex,
+    /// Ap·As.
+    Modulate,
+    /// Ap(1−As)+Ac·As (BLEND of INTENSITY).
+    Blend,
+    /// min(1, Ap+As) (ADD of INTENSITY).
+    Add,
+}
+
+impl EnvAlpha {
+    /// Every variant.
+    pub const ALL: [Self; 5] = [Self::Prev, Self::Tex, Self::Modulate, Self::Blend, Self::Add];
+}
+
+/// Vertex-stage part of one texture unit.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct VertexUnitKey {
+    /// The unit samples a texture (its coordinates are a varying).
+    pub enabled: bool,
+    /// Texgen mode per coordinate s, t, r, q where GL_TEXTURE_GEN_x is on.
+    pub texgen: [Option<TexGenMode>; 4],
+    /// The texture matrix is not the identity.
+    pub texmat: bool,
+}
+
+/// Lighting part of the vertex key.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct LightKey {
+    /// GL_LIGHTING.
+    pub enabled: bool,
+    /// Bit i = GL_LIGHTi enabled.
+    pub lights: u8,
+    /// GL_LIGHT_MODEL_TWO_SIDE.
+    pub two_side: bool,
+    /// GL_LIGHT_MODEL_LOCAL_VIEWER.
+    pub local_viewer: bool,
+    /// GL_SEPARATE_SPECULAR_COLOR.
+    pub separate_specular: bool,
+    /// GL_COLOR_MATERIAL's (face, mode) when enabled.
+    pub color_material: Option<(Face, ColorMaterialMode)>,
+    /// Bit i = light i is positional (w ≠ 0): distance attenuation is computed.
+    pub positional: u8,
+    /// Bit i = light i is a spot light (cutoff ≠ 180°).
+    pub spot: u8,
+    /// Some light and material specular colour is non-zero (else the specular term is skipped).
+    pub specular: bool,
+}
+
+/// Everything that selects a generated vertex shader.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct VertexKey {
+    /// Texture units (all default when the unit is off).
+    pub units: [VertexUnitKey; MAX_UNITS],
+    /// Lighting.
+    pub light: LightKey,
+    /// GL_NORMALIZE (only when a normal is read).
+    pub normalize: bool,
+    /// GL_RESCALE_NORMAL (when NORMALIZE is off and a normal is read).
+    pub rescale_normal: bool,
+    /// Flat shading (the colour varyings are `flat`).
+    pub flat: bool,
+    /// Points are drawn (the VS writes gl_PointSize).
+    pub points: bool,
+    /// Layered cube capture: instance i renders face i (gl_Layer).
+    pub layered: bool,
+    /// Paraboloid capture of one hemisphere.
+    pub paraboloid: Option<Paraboloid>,
+}
+
+/// Fragment-stage part of one texture unit.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct FragmentUnitKey {
+    /// Target sampled (None = unit off: the previous colour passes through).
+    pub target: Option<TexTarget>,
+    /// Lowered env function.
+    pub env_color: EnvColor,
+    /// Lowered env alpha.
+    pub env_alpha: EnvAlpha,
+    /// Legacy GL_CLAMP on s, t, r: those coordinates saturate in the shader.
+    pub gl_clamp: [bool; 3],
+    /// Base format the sampled RGBA is expanded from (images copied from the framebuffer
+    /// keep all four channels).
+    pub expand: BaseFormat,
+}
+
+/// Everything that selects a generated fragment shader.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct FragmentKey {
+    /// Texture units.
+    pub units: [FragmentUnitKey; MAX_UNITS],
+    /// Alpha test compare function when the test can fail (ALWAYS is off).
+    pub alpha_func: Option<CompareFunc>,
+    /// Flat shading (the colour varyings are `flat`).
+    pub flat: bool,
+    /// Lighting is two-sided: a back colour varying is read.
+    pub two_side_color: bool,
+    /// Lighting computes a separate specular colour varying.
+    pub separate_specular_color: bool,
+    /// Direct dual-paraboloid look-up on units 0 (front) and 1 (back).
+    pub dp_direct: bool,
+}
+
+impl VertexKey {
+    /// Whether the vertex shader reads the normal (lighting or normal-based texgen).
+    pub fn needs_normal(&self) -> bool {
+        let gen_normal = self.units.iter().any(|u| {
+            u.enabled
+                && u.texgen.iter().flatten().any(|g| match g {
+                    TexGenMode::SphereMap | TexGenMode::ReflectionMap | TexGenMode::NormalMap => true,
+                    TexGenMode::ObjectLinear | TexGenMode::EyeLinear => false,
+                })
+        });
+        self.light.enabled || gen_normal
+    }
+
+    /// Whether unit `i` reads its texcoord attribute (enabled and not every coordinate generated).
+    pub fn uses_texcoord(&self, i: usize) -> bool {
+        let u = &self.units[i];
+        u.enabled && u.texgen.contains(&None)
+    }
+
+    /// Whether the vertex shader reads attribute `location` (0 position, 1 normal,
+    /// 2 colour, 3.. texcoords): pipelines bind exactly these.
+    pub fn uses_attribute(&self, location: u32) -> bool {
+        match location {
+            0 | 2 => true,
+            1 => self.needs_normal(),
+            l => self.uses_texcoord(l as usize - 3),
+        }
+    }
+
+    /// Two-sided colour varyings are written.
+    pub fn two_side_color(&self) -> bool {
+        self.light.enabled && self.light.two_side
+    }
+
+    /// A separate specular varying is written.
+    pub fn separate_specular_color(&self) -> bool {
+        self.light.enabled && self.light.separate_specular
+    }
+}
+
+/// The texture environment lowered per base format (GL 2.1 tables 3.20–3.22, with Mesa's
+/// choices for the undefined DECAL cases: pass the previous colour through).
+pub fn lower_env(mode: EnvMode, base: BaseFormat) -> (EnvColor, EnvAlpha) {
+    use BaseFormat::*;
+    use EnvAlpha as A;
+    use EnvColor as C;
+    match (mode, base) {
+        (EnvMode::Replace, Alpha) => (C::Prev, A::Tex),
+        (EnvMode::Replace, Luminance | Rgb) => (C::Tex, A::Prev),
+        (EnvMode::Replace, LuminanceAlpha | Intensity | Rgba) => (C::Tex, A::Tex),
+        (EnvMode::Modulate, Alpha) => (C::Prev, A::Modulate),
+        (EnvMode::Modulate, Luminance | Rgb) => (C::Modulate, A::Prev),
+        (EnvMode::Modulate, LuminanceAlpha | Intensity | Rgba) => (C::Modulate, A::Modulate),
+        (EnvMode::Decal, Rgb) => (C::Tex, A::Prev),
+        (EnvMode::Decal, Rgba) => (C::Decal, A::Prev),
+        (EnvMode::Decal, Alpha | Luminance | LuminanceAlpha | Intensity) => (C::Prev, A::Prev),
+        (EnvMode::Blend, Alpha) => (C::Prev, A::Modulate),
+        (EnvMode::Blend, Luminance | Rgb) => (C::Blend, A::Prev),
+        (EnvMode::Blend, Intensity) => (C::Blend, A::Blend),
+        (EnvMode::Blend, LuminanceAlpha | Rgba) => (C::Blend, A::Modulate),
+        (EnvMode::Add, Alpha) => (C::Prev, A::Modulate),
+        (EnvMode::Add, Luminance | Rgb) => (C::Add, A::Prev),
+        (EnvMode::Add, Intensity) => (C::Add, A::Add),
+        (EnvMode::Add, LuminanceAlpha | Rgba) => (C::Add, A::Modulate),
+    }
+}
+
+fn vertex_unit(u: &BoundUnit) -> VertexUnitKey {
+    VertexUnitKey { enabled: true, texgen: u.texgen, texmat: u.texmat }
+}
+
+fn fragment_unit(u: &BoundUnit) -> FragmentUnitKey {
+    let (env_color, env_alpha) = lower_env(u.env_mode, u.levels.format);
+    // GL_CLAMP on a cube map is handled by the sampler's per-face clamping.
+    let gl_clamp = match u.target {
+        TexTarget::Tex2D => u.params.wrap.map(|w| w == Wrap::Clamp),
+        TexTarget::CubeMap => [false; 3],
+    };
+    FragmentUnitKey { target: Some(u.target), env_color, env_alpha, gl_clamp, expand: u.levels.format }
+}
+
+/// The vertex half of a draw's key.
+pub fn vertex_key(s: &DrawState, prim: Prim) -> VertexKey {
+    let mut k = VertexKey::default();
+    for (i, u) in s.units.iter().enumerate() {
+        if let Some(u) = u {
+            k.units[i] = vertex_unit(u);
+        }
+    }
+    let l = &s.lighting;
+    let u = &s.uniforms;
+    let bits = |f: &dyn Fn(usize) -> bool| {
+        (0..MAX_LIGHTS).fold(0u8, |m, i| if l.mask & (1 << i) != 0 && f(i) { m | 1 << i } else { m })
+    };
+    let nonzero = |c: [f32; 4]| c[..3].iter().any(|&v| v != 0.0);
+    let light_spec = (0..MAX_LIGHTS).any(|i| l.mask & (1 << i) != 0 && nonzero(u.light_specular[i]));
+    let cm_spec = matches!(l.color_material, Some((_, ColorMaterialMode::Specular)));
+    let mat_spec = nonzero(u.mat_specular[0]) || nonzero(u.mat_specular[1]) || cm_spec;
+    if l.enabled {
+        k.light = LightKey {
+            positional: bits(&|i| u.light_position[i][3] != 0.0),
+            spot: bits(&|i| u.light_spot[i][3] > -1.5),
+            specular: light_spec && mat_spec,
+            enabled: true,
+            lights: l.mask,
+            two_side: l.two_side,
+            local_viewer: l.local_viewer,
+            separate_specular: l.separate_specular,
+            color_material: l.color_material,
+        };
+    }
+    let needs_normal = k.needs_normal();
+    k.normalize = s.normalize && needs_normal;
+    k.rescale_normal = s.rescale_normal && !s.normalize && needs_normal;
+    k.flat = s.flat;
+    // As before the split: the front polygon mode decides even for lines (harmless: the
+    // VS then only also writes gl_PointSize).
+    k.points = prim == Prim::Points || s.raster.polygon_mode[0] == PolygonMode::Point;
+    k.layered = s.layered;
+    k.paraboloid = s.paraboloid;
+    k
+}
+
+/// The fragment half of a draw's key.
+pub fn fragment_key(s: &DrawState) -> FragmentKey {
+    let mut k = FragmentKey::default();
+    for (i, u) in s.units.iter().enumerate() {
+        if let Some(u) = u {
+            k.units[i] = fragment_unit(u);
+        }
+    }
+    k.alpha_func = s.alpha_func.filter(|&f| f != CompareFunc::Always);
+    k.flat = s.flat;
+    k.two_side_color = s.lighting.enabled && s.lighting.two_side;
+    k.separate_specular_color = s.lighting.enabled && s.lighting.separate_specular;
+    // The direct look-up needs both maps bound as 2D textures.
+    let tex2d = |i: usize| k.units[i].target == Some(TexTarget::Tex2D);
+    k.dp_direct = s.dp_direct && tex2d(0) && tex2d(1);
+    k
+}

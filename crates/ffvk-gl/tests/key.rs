@@ -1,0 +1,250 @@
+//! Shader-key derivation: each GL state change flips exactly the key fields it should (and
+//! only in the stage that sees it), over a backend that executes nothing.
+
+use std::sync::Arc;
+
+use ffvk_gl::cmd::{Cmd, CommandList, DrawState, Prim};
+use ffvk_gl::consts as gl;
+use ffvk_gl::enums::{ColorMaterialMode, CompareFunc, Face, TexGenMode};
+use ffvk_gl::key::{fragment_key, lower_env, vertex_key, EnvAlpha, EnvColor, FragmentKey, VertexKey};
+use ffvk_gl::pixels::BaseFormat;
+use ffvk_gl::texture::TexTarget;
+use ffvk_gl::{Backend, BackendError, Gl, GlContext};
+
+#[derive(Default)]
+struct LastDraw(Option<Arc<DrawState>>);
+
+impl Backend for LastDraw {
+    fn execute(&mut self, list: &mut CommandList) -> Result<(), BackendError> {
+        for cmd in &list.cmds {
+            if let Cmd::Draw { state, .. } = cmd {
+                self.0 = Some(state.clone());
+            }
+        }
+        list.reset();
+        Ok(())
+    }
+    fn read_rgba8(&mut self, list: &mut CommandList, rect: [i32; 4]) -> Result<Vec<u8>, BackendError> {
+        self.execute(list)?;
+        Ok(vec![0; (rect[2].max(0) * rect[3].max(0) * 4) as usize])
+    }
+    fn finish(&mut self, list: &mut CommandList) -> Result<(), BackendError> {
+        self.execute(list)
+    }
+    fn framebuffer_size(&self) -> (u32, u32) {
+        (16, 16)
+    }
+}
+
+/// A context with a 1×1 RGBA texture enabled on unit 0.
+fn textured() -> GlContext<LastDraw> {
+    let mut ctx = GlContext::new(LastDraw::default());
+    let name = ctx.gen_textures(1)[0];
+    ctx.bind_texture(gl::TEXTURE_2D, name);
+    ctx.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 1, 1, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&[255; 4]));
+    ctx.enable(gl::TEXTURE_2D);
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    ctx
+}
+
+fn keys(ctx: &mut GlContext<LastDraw>) -> (VertexKey, FragmentKey) {
+    ctx.begin(gl::TRIANGLES);
+    for v in [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0)] {
+        ctx.vertex2f(v.0, v.1);
+    }
+    ctx.end();
+    ctx.finish();
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    let s = ctx.backend_mut().0.take().expect("the triangle reached the backend");
+    (vertex_key(&s, Prim::Triangles), fragment_key(&s))
+}
+
+type Change = (&'static str, fn(&mut GlContext<LastDraw>), fn(&mut VertexKey, &mut FragmentKey));
+
+/// Each GL change, and the key it must give: the base key with exactly these edits.
+const CHANGES: &[Change] = &[
+    (
+        "texgen S sphere map",
+        |g| {
+            g.tex_gen_i(gl::S, gl::TEXTURE_GEN_MODE, gl::SPHERE_MAP as i32);
+            g.enable(gl::TEXTURE_GEN_S);
+        },
+        |v, _| v.units[0].texgen[0] = Some(TexGenMode::SphereMap),
+    ),
+    (
+        "texgen T enabled (EYE_LINEAR default)",
+        |g| g.enable(gl::TEXTURE_GEN_T),
+        |v, _| v.units[0].texgen[1] = Some(TexGenMode::EyeLinear),
+    ),
+    (
+        "texgen mode without the enable",
+        |g| g.tex_gen_i(gl::S, gl::TEXTURE_GEN_MODE, gl::OBJECT_LINEAR as i32),
+        |_, _| {},
+    ),
+    (
+        "env REPLACE",
+        |g| g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32),
+        |_, f| (f.units[0].env_color, f.units[0].env_alpha) = (EnvColor::Tex, EnvAlpha::Tex),
+    ),
+    (
+        "wrap S CLAMP",
+        |g| g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::CLAMP as i32),
+        |_, f| f.units[0].gl_clamp[0] = true,
+    ),
+    (
+        "min filter (sampler state only)",
+        |g| g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32),
+        |_, _| {},
+    ),
+    (
+        "texture matrix",
+        |g| {
+            g.matrix_mode(gl::TEXTURE);
+            g.translate_f(0.5, 0.0, 0.0);
+            g.matrix_mode(gl::MODELVIEW);
+        },
+        |v, _| v.units[0].texmat = true,
+    ),
+    (
+        "texture off",
+        |g| g.disable(gl::TEXTURE_2D),
+        |v, f| {
+            v.units[0] = Default::default();
+            f.units[0] = Default::default();
+        },
+    ),
+    (
+        "alpha test GREATER",
+        |g| {
+            g.enable(gl::ALPHA_TEST);
+            g.alpha_func(gl::GREATER, 0.5);
+        },
+        |_, f| f.alpha_func = Some(CompareFunc::Greater),
+    ),
+    ("alpha test ALWAYS is no test", |g| g.enable(gl::ALPHA_TEST), |_, _| {}),
+    ("flat shading", |g| g.shade_model(gl::FLAT), |v, f| (v.flat, f.flat) = (true, true)),
+    (
+        "lighting",
+        |g| g.enable(gl::LIGHTING),
+        |v, _| {
+            v.light.enabled = true;
+        },
+    ),
+    (
+        "light 0 with lighting",
+        |g| {
+            g.enable(gl::LIGHTING);
+            g.enable(gl::LIGHT0);
+        },
+        |v, _| {
+            v.light.enabled = true;
+            v.light.lights = 1;
+        },
+    ),
+    (
+        "two-sided lighting",
+        |g| {
+            g.enable(gl::LIGHTING);
+            g.light_model_i(gl::LIGHT_MODEL_TWO_SIDE, 1);
+        },
+        |v, f| {
+            v.light.enabled = true;
+            v.light.two_side = true;
+            f.two_side_color = true;
+        },
+    ),
+    ("two-sided model without lighting", |g| g.light_model_i(gl::LIGHT_MODEL_TWO_SIDE, 1), |_, _| {}),
+    (
+        "colour material",
+        |g| {
+            g.enable(gl::LIGHTING);
+            g.color_material(gl::FRONT, gl::DIFFUSE);
+            g.enable(gl::COLOR_MATERIAL);
+        },
+        |v, _| {
+            v.light.enabled = true;
+            v.light.color_material = Some((Face::Front, ColorMaterialMode::Diffuse));
+        },
+    ),
+    ("normalize without a normal read", |g| g.enable(gl::NORMALIZE), |_, _| {}),
+    (
+        "normalize with lighting",
+        |g| {
+            g.enable(gl::LIGHTING);
+            g.enable(gl::NORMALIZE);
+        },
+        |v, _| {
+            v.light.enabled = true;
+            v.normalize = true;
+        },
+    ),
+    ("polygon mode POINT", |g| g.polygon_mode(gl::FRONT_AND_BACK, gl::POINT), |v, _| v.points = true),
+    ("depth func (pipeline state only)", |g| g.depth_func(gl::LEQUAL), |_, _| {}),
+    (
+        "blend (pipeline state only)",
+        |g| {
+            g.enable(gl::BLEND);
+            g.blend_func(gl::SRC_ALPHA, gl::ONE_MINUS_SRC_ALPHA);
+        },
+        |_, _| {},
+    ),
+];
+
+#[test]
+fn each_state_change_flips_exactly_its_key_fields() {
+    let base = keys(&mut textured());
+    assert!(base.0.units[0].enabled && base.1.units[0].target == Some(TexTarget::Tex2D));
+    for (name, change, edit) in CHANGES {
+        let mut ctx = textured();
+        change(&mut ctx);
+        let got = keys(&mut ctx);
+        let mut want = base;
+        edit(&mut want.0, &mut want.1);
+        assert_eq!(got.0, want.0, "{name}: vertex key");
+        assert_eq!(got.1, want.1, "{name}: fragment key");
+    }
+}
+
+/// The vertex half alone changes for texgen: that is what lets the fragment shader be reused.
+#[test]
+fn texgen_leaves_the_fragment_key_alone() {
+    let mut ctx = textured();
+    let before = keys(&mut ctx);
+    for (c, mode) in [(gl::S, gl::REFLECTION_MAP), (gl::T, gl::NORMAL_MAP), (gl::R, gl::OBJECT_LINEAR)] {
+        ctx.tex_gen_i(c, gl::TEXTURE_GEN_MODE, mode as i32);
+    }
+    for cap in [gl::TEXTURE_GEN_S, gl::TEXTURE_GEN_T, gl::TEXTURE_GEN_R, gl::TEXTURE_GEN_Q] {
+        ctx.enable(cap);
+    }
+    let after = keys(&mut ctx);
+    assert_ne!(after.0, before.0);
+    assert_eq!(after.1, before.1);
+    assert!(after.0.needs_normal() && !after.0.uses_texcoord(0), "all four generated, normal-based");
+}
+
+#[test]
+fn env_lowering_covers_every_mode_and_base() {
+    use ffvk_gl::enums::EnvMode;
+    let bases = [
+        BaseFormat::Alpha,
+        BaseFormat::Luminance,
+        BaseFormat::LuminanceAlpha,
+        BaseFormat::Intensity,
+        BaseFormat::Rgb,
+        BaseFormat::Rgba,
+    ];
+    for m in EnvMode::ALL {
+        for b in bases {
+            let (c, a) = lower_env(*m, b);
+            // Alpha-only textures never change the colour; RGB and LUMINANCE never the alpha.
+            if b == BaseFormat::Alpha {
+                assert_eq!(c, EnvColor::Prev, "{m:?} {b:?}");
+            }
+            if matches!(b, BaseFormat::Rgb | BaseFormat::Luminance) {
+                assert_eq!(a, EnvAlpha::Prev, "{m:?} {b:?}");
+            }
+        }
+    }
+    assert_eq!(lower_env(EnvMode::Decal, BaseFormat::Rgba), (EnvColor::Decal, EnvAlpha::Prev));
+    assert_eq!(lower_env(EnvMode::Blend, BaseFormat::Intensity), (EnvColor::Blend, EnvAlpha::Blend));
+}
