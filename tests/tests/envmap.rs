@@ -1,4 +1,4 @@
-//! Issue 5: texgen, cube maps, glCopyTexImage2D and environment mapping, each scene
+//! Texgen, cube maps, glCopyTexImage2D and environment mapping, each scene
 //! rendered by ffvk and real GL (llvmpipe).
 
 use ffvk::{gl, Gl};

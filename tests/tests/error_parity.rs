@@ -1,4 +1,4 @@
-//! Issue 8 item 1: GL error parity. Every entry is a short program with set-up calls and at
+//! GL error parity with real GL (Mesa llvmpipe). Every entry is a short program with set-up calls and at
 //! least one invalid call; it runs on a fresh ffvk context (under validation) and on a fresh
 //! real-GL context (Mesa llvmpipe), and the recorded traces — the glGetError values, plus
 //! state queried around failing calls — must be identical. For entries built with
@@ -833,7 +833,7 @@ fn incomplete_fbo(g: &mut dyn Gl) {
     val("status", s as i64);
 }
 
-/// Issue 19 item 9: the error lists of the GL 2.1 specification, call by call, for every
+/// The error lists of the GL 2.1 specification, call by call, for every
 /// glDraw*, glReadPixels, glTex* and glCopyTex* argument (and ARB_framebuffer_object's
 /// INVALID_FRAMEBUFFER_OPERATION for each of them).
 #[rustfmt::skip]
@@ -969,7 +969,7 @@ fn spec_cases(c: &mut Cases) {
         let f = *f;
         c.add(format!("spec {name} on an incomplete framebuffer"), move |g| { incomplete_fbo(g); e(g); f(g) });
     }
-    // Attachments re-specified after attaching (issue 19 item 1).
+    // Attachments re-specified after attaching (storage of an attached image changes).
     c.add("spec colour renderbuffer re-specified as depth", |g| {
         let rb = g.gen_renderbuffers(1)[0];
         g.bind_renderbuffer(gl::RENDERBUFFER, rb);
@@ -1046,7 +1046,7 @@ fn errors_match_real_gl() {
     check_cases(all_cases(), 200, &[]);
 }
 
-/// Issue 19 item 9: the table taken from the GL 2.1 specification's error lists (kept
+/// The table taken from the GL 2.1 specification's error lists (kept
 /// apart from the first table so that a difference there is reported on its own).
 #[test]
 fn spec_errors_match_real_gl() {

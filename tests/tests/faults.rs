@@ -1,4 +1,4 @@
-//! Issue 8 item 3: ffvk under faults. Every failure must surface as a GL error or a clear
+//! ffvk under faults. Every failure must surface as a GL error or a clear
 //! `Err`, never as a panic, a hang or a validation message, and a context that survived a
 //! transient failure must keep rendering correctly.
 //!

@@ -1,4 +1,4 @@
-//! Issue 3: the geometry path (primitives, matrices, raster state, lighting, vertex
+//! The geometry path (primitives, matrices, raster state, lighting, vertex
 //! arrays, display lists, attribute stacks, DrawPixels, GL errors), each scene rendered by
 //! ffvk and by real GL (llvmpipe), and each error sequence run on both.
 

@@ -1,4 +1,4 @@
-//! Issue 8 item 4: object lifetimes. GL lets an application delete or drop anything at any
+//! Object lifetimes. GL lets an application delete or drop anything at any
 //! time, while Vulkan forbids destroying what pending work uses; ffvk bridges the two by
 //! retiring objects through the frame ring. These tests delete textures, framebuffers and
 //! renderbuffers that recorded or in-flight work still uses, drop contexts with work in

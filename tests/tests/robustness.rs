@@ -1,4 +1,4 @@
-//! Issue 19 (robustness round 2), the GL core: legal GL that re-specifies attached storage,
+//! Robustness of the GL core: legal GL that re-specifies attached storage,
 //! program-sized allocations, exponential display lists, values GL clamps, proxy textures.
 //! Each program runs on ffvk under validation (with the harness's teardown) and, where
 //! real GL defines the outcome, on Mesa llvmpipe: the recorded values (glGetError, status

@@ -1,4 +1,4 @@
-//! Issue 8 item 4: soak. The slides' dynamic cube-map scene (six face captures plus the
+//! Soak. The slides' dynamic cube-map scene (six face captures plus the
 //! mirror sphere, cube map 64, framebuffer 128×128) renders frame after frame with a
 //! `glFinish` each, as an interactive program would; after warm-up neither the process'
 //! resident memory (a trend over several samples) nor the device allocator may grow, the

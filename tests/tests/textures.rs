@@ -1,4 +1,4 @@
-//! Issue 4: textures and sampling, each scene rendered by ffvk and real GL (llvmpipe).
+//! Textures and sampling, each scene rendered by ffvk and real GL (llvmpipe).
 
 use ffvk::{gl, Gl};
 use ffvk_tests::*;

@@ -1,5 +1,5 @@
 //! Fuzz target for the trace reader, as a bounded property test that runs in
-//! CI (issue 19): generated event sequences with extreme counts, lengths and
+//! CI: generated event sequences with extreme counts, lengths and
 //! indices, byte-level damage, Snappy or gzip containers.  Every case must
 //! end (a call stream then at most one error) within a time bound and
 //! within a memory bound that follows from the reader's [`Limits`], checked
@@ -245,7 +245,7 @@ fn reader_survives_generated_traces_within_bounds() {
     assert!(ran >= MIN_CASES as usize, "only {ran} cases ran");
 }
 
-/// The crafted inputs of issue 19 item 3, through the same bounds: a 65535
+/// Crafted hostile inputs, through the same bounds: a 65535
 /// argument index per call, and thousands of calls that never leave.
 #[test]
 fn issue_19_inputs_stay_within_bounds() {

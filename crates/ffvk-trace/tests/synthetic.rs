@@ -325,7 +325,7 @@ fn forged_lengths_fail_without_allocating() {
     assert!(matches!(err, Some(Error::Corrupt { .. })), "{err:?}");
 }
 
-/// Issue 19 item 3: an argument index is checked against the signature, so
+/// An argument index is checked against the signature, so
 /// index 65535 of a one-argument function is an error naming the call and
 /// offset, not 65,536 argument slots.
 #[test]
@@ -343,7 +343,7 @@ fn argument_index_beyond_the_signature_is_corrupt() {
     assert!(matches!(err, Error::Corrupt { at: l, .. } if l.call == Some(1) && l.offset == at), "{msg}");
 }
 
-/// Issue 19 item 3: calls that never see their leave event are handed out
+/// Calls that never see their leave event are handed out
 /// (incomplete, oldest first) once more than `max_pending_calls` are open,
 /// instead of being kept to the end of the trace.
 #[test]
@@ -370,7 +370,7 @@ fn calls_without_leave_events_do_not_pile_up() {
     assert_eq!(reader.flushed_incomplete(), 10_000 - 8);
 }
 
-/// Issue 19 item 3: memory is budgeted by what decodes, not by the bytes in
+/// Memory is budgeted by what decodes, not by the bytes in
 /// the file: a compressed array of 20 million NULLs (1 byte each) or many
 /// signatures exceed the budgets with an error naming the call.
 #[test]
