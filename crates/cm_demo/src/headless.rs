@@ -41,6 +41,7 @@ pub enum Backend {
     /// ffvk (Vulkan).
     Ffvk(Box<ffvk::Context>),
     /// Real GL through ffvk-ref.
+    #[cfg(feature = "reference")]
     Reference(Box<ffvk_ref::RefGl>),
 }
 
@@ -49,6 +50,7 @@ impl Backend {
     pub fn gl(&mut self) -> &mut dyn Gl {
         match self {
             Backend::Ffvk(c) => c.as_mut(),
+            #[cfg(feature = "reference")]
             Backend::Reference(r) => r.as_mut(),
         }
     }
@@ -57,6 +59,7 @@ impl Backend {
     pub fn messages(&self) -> Option<MessageLog> {
         match self {
             Backend::Ffvk(c) => Some(c.messages()),
+            #[cfg(feature = "reference")]
             Backend::Reference(_) => None,
         }
     }
@@ -65,6 +68,13 @@ impl Backend {
 /// Whether to validate: a flag wins, else on in debug builds (or as FFVK_VALIDATION says).
 pub fn want_validation(args: &Args) -> bool {
     args.validation_override().unwrap_or_else(|| ffvk::Options::new(1, 1).validation)
+}
+
+/// The ffvk backend of a run and its renderer name.
+fn ffvk_backend(args: &Args, w: u32, h: u32) -> Result<(Backend, String), DemoError> {
+    let c = create_ffvk(args, w, h)?;
+    let renderer = format!("ffvk (validation {})", c.backend().device().instance().validation());
+    Ok((Backend::Ffvk(Box::new(c)), renderer))
 }
 
 /// Creates an ffvk context; a missing validation layer is only fatal when asked for by flag.
@@ -125,6 +135,11 @@ pub fn run(args: &Args) -> Result<Report, DemoError> {
     }
     let (env, mesh) = load_assets(args)?;
     let (w, h) = args.size;
+    #[cfg(not(feature = "reference"))]
+    if args.reference {
+        return Err(DemoError::new("--reference: cm_demo was built without the `reference` feature"));
+    }
+    #[cfg(feature = "reference")]
     let (mut backend, renderer) = if args.reference {
         // The reference is Mesa llvmpipe: another driver (a GPU's, softpipe) is an error,
         // not a silently different reference.
@@ -133,10 +148,10 @@ pub fn run(args: &Args) -> Result<Report, DemoError> {
         let renderer = r.renderer();
         (Backend::Reference(Box::new(r)), renderer)
     } else {
-        let c = create_ffvk(args, w, h)?;
-        let renderer = format!("ffvk (validation {})", c.backend().device().instance().validation());
-        (Backend::Ffvk(Box::new(c)), renderer)
+        ffvk_backend(args, w, h)?
     };
+    #[cfg(not(feature = "reference"))]
+    let (mut backend, renderer) = ffvk_backend(args, w, h)?;
     let log = backend.messages();
     let mut state = DemoState::new(w, h, args.cube_size(), mesh.is_some());
     state.atlas = args.atlas;

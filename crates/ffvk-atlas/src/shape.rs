@@ -5,8 +5,9 @@ use crate::raster::conservative_rows;
 
 /// One chart at one rotation and density.
 pub struct Shape {
-    /// Footprint width and height in texels.
+    /// Footprint width in texels.
     pub w: usize,
+    /// Footprint height in texels.
     pub h: i32,
     /// Footprint runs per row (closed column ranges), merged.
     pub rows: Vec<Vec<(i64, i64)>>,

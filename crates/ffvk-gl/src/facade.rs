@@ -1,14 +1,12 @@
 //! The GL-named facade: [`crate::Gl`] for [`GlContext`], validating every call exactly as
 //! Mesa (the reference) does and recording GL errors; failing calls change nothing.
 
-use glam::{DMat4, DVec3, Mat4, Vec3, Vec4};
+use glam::{DVec3, Mat4, Vec4};
 
-use crate::assemble;
 use crate::cmd::{Cmd, Prim, Vertex};
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
-use crate::enums::{BlendFactor, CompareFunc, Face, FrontFace, MatrixMode, PolygonMode, ShadeModel};
-use crate::matrix::{self, StackError};
+use crate::enums::PolygonMode;
 use crate::state::{DEFAULT_CUBE, UNITS};
 use crate::{GLbitfield, GLenum, Gl};
 
@@ -84,7 +82,7 @@ impl<B: Backend> GlContext<B> {
     /// The colour part of glClear under a partial colour mask. Vulkan clears write every
     /// channel, so it is drawn instead: a quad over the whole target in the clear colour,
     /// honouring the mask and scissor, with every other fragment operation off.
-    fn masked_color_clear(&mut self, c: [f32; 4]) {
+    pub(crate) fn masked_color_clear(&mut self, c: [f32; 4]) {
         let mut s = self.build_draw_state();
         let (w, h) = self.target_size();
         s.uniforms.mvp = Mat4::IDENTITY.to_cols_array();
@@ -106,7 +104,7 @@ impl<B: Backend> GlContext<B> {
         self.list.cmds.push(Cmd::Draw { prim: Prim::Triangles, first, count: verts.len() as u32, state });
     }
 
-    fn mult(&mut self, m: Mat4) {
+    pub(crate) fn mult(&mut self, m: Mat4) {
         if self.in_begin() {
             return;
         }
@@ -211,582 +209,235 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn clear_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
-        if self.record(|| crate::lists::ListOp::ClearColor([r, g, b, a])) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        self.raster.clear_color = [r, g, b, a].map(clamp01);
+        crate::raster::clear_color(self, r, g, b, a)
     }
 
     fn clear_depth(&mut self, d: f64) {
-        if self.record(|| crate::lists::ListOp::ClearDepth(d)) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        self.raster.clear_depth = clamp01_f64(d);
+        crate::raster::clear_depth(self, d)
     }
 
     fn clear(&mut self, mask: GLbitfield) {
-        if self.record(|| crate::lists::ListOp::Clear(mask)) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        let known = gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT | gl::STENCIL_BUFFER_BIT | gl::ACCUM_BUFFER_BIT;
-        if mask & !known != 0 {
-            return self.set_error(gl::INVALID_VALUE);
-        }
-        // Checked before any part of the clear is recorded (the masked colour part too).
-        if !self.framebuffer_complete() {
-            return;
-        }
-        let r = &self.raster;
-        let mut color =
-            (mask & gl::COLOR_BUFFER_BIT != 0 && r.fixed.color_mask.iter().any(|&m| m)).then_some(r.clear_color);
-        let depth = (mask & gl::DEPTH_BUFFER_BIT != 0 && r.fixed.depth_mask).then_some(r.clear_depth);
-        if let Some(c) = color.filter(|_| !r.fixed.color_mask.iter().all(|&m| m)) {
-            self.masked_color_clear(c);
-            color = None;
-        }
-        if color.is_none() && depth.is_none() {
-            return;
-        }
-        self.sync_target();
-        let r = &self.raster;
-        let cmd = crate::cmd::Cmd::Clear {
-            color,
-            depth,
-            scissor: r.scissor_test.then_some(r.scissor),
-            color_mask: r.fixed.color_mask,
-        };
-        self.list.cmds.push(cmd);
+        crate::raster::clear(self, mask)
     }
 
     fn viewport(&mut self, x: i32, y: i32, w: i32, h: i32) {
-        if self.record(|| crate::lists::ListOp::Viewport([x, y, w, h])) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        if w < 0 || h < 0 {
-            return self.set_error(gl::INVALID_VALUE);
-        }
-        let [lo, hi] = VIEWPORT_BOUNDS;
-        self.transform.viewport = [x.clamp(lo, hi), y.clamp(lo, hi), w.min(MAX_VIEWPORT), h.min(MAX_VIEWPORT)];
-        self.dirty();
+        crate::raster::viewport(self, x, y, w, h)
     }
 
     fn depth_range(&mut self, near: f64, far: f64) {
-        if self.record(|| crate::lists::ListOp::DepthRange(near, far)) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        self.transform.depth_range = [clamp01_f64(near), clamp01_f64(far)];
-        self.dirty();
+        crate::raster::depth_range(self, near, far)
     }
 
     fn scissor(&mut self, x: i32, y: i32, w: i32, h: i32) {
-        if self.record(|| crate::lists::ListOp::Scissor([x, y, w, h])) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        if w < 0 || h < 0 {
-            return self.set_error(gl::INVALID_VALUE);
-        }
-        self.raster.scissor = [x, y, w, h];
-        self.dirty();
+        crate::raster::scissor(self, x, y, w, h)
     }
 
     fn depth_func(&mut self, func: GLenum) {
-        if self.record(|| crate::lists::ListOp::DepthFunc(func)) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        let Ok(func) = CompareFunc::try_from(func) else { return self.set_error(gl::INVALID_ENUM) };
-        if self.raster.fixed.depth_func != func {
-            self.raster.fixed.depth_func = func;
-            self.dirty();
-        }
+        crate::raster::depth_func(self, func)
     }
 
     fn depth_mask(&mut self, flag: bool) {
-        if self.record(|| crate::lists::ListOp::DepthMask(flag)) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        if self.raster.fixed.depth_mask != flag {
-            self.raster.fixed.depth_mask = flag;
-            self.dirty();
-        }
+        crate::raster::depth_mask(self, flag)
     }
 
     fn color_mask(&mut self, r: bool, g: bool, b: bool, a: bool) {
-        if self.record(|| crate::lists::ListOp::ColorMask([r, g, b, a])) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        self.raster.fixed.color_mask = [r, g, b, a];
-        self.dirty();
+        crate::raster::color_mask(self, r, g, b, a)
     }
 
     fn cull_face(&mut self, mode: GLenum) {
-        if self.record(|| crate::lists::ListOp::CullFace(mode)) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        let Ok(mode) = Face::try_from(mode) else { return self.set_error(gl::INVALID_ENUM) };
-        self.raster.cull_face = mode;
-        self.dirty();
+        crate::raster::cull_face(self, mode)
     }
 
     fn front_face(&mut self, mode: GLenum) {
-        if self.record(|| crate::lists::ListOp::FrontFace(mode)) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        let Ok(mode) = FrontFace::try_from(mode) else { return self.set_error(gl::INVALID_ENUM) };
-        self.raster.fixed.front_face = mode;
-        self.dirty();
+        crate::raster::front_face(self, mode)
     }
 
     fn shade_model(&mut self, mode: GLenum) {
-        if self.record(|| crate::lists::ListOp::ShadeModel(mode)) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        let Ok(mode) = ShadeModel::try_from(mode) else { return self.set_error(gl::INVALID_ENUM) };
-        if self.raster.shade_model != mode {
-            self.raster.shade_model = mode;
-            self.dirty();
-        }
+        crate::raster::shade_model(self, mode)
     }
 
     fn blend_func(&mut self, sfactor: GLenum, dfactor: GLenum) {
-        if self.record(|| crate::lists::ListOp::BlendFunc(sfactor, dfactor)) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        let (Ok(s), Ok(d)) = (BlendFactor::try_from(sfactor), BlendFactor::try_from(dfactor)) else {
-            return self.set_error(gl::INVALID_ENUM);
-        };
-        self.raster.blend_func = (s, d);
-        self.dirty();
+        crate::raster::blend_func(self, sfactor, dfactor)
     }
 
     fn alpha_func(&mut self, func: GLenum, reference: f32) {
-        if self.record(|| crate::lists::ListOp::AlphaFunc(func, reference)) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        let Ok(func) = CompareFunc::try_from(func) else { return self.set_error(gl::INVALID_ENUM) };
-        self.raster.alpha_func = func;
-        self.raster.alpha_ref = clamp01(reference);
-        self.dirty();
+        crate::raster::alpha_func(self, func, reference)
     }
 
     fn point_size(&mut self, size: f32) {
-        if self.record(|| crate::lists::ListOp::PointSize(size)) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        if size <= 0.0 {
-            return self.set_error(gl::INVALID_VALUE);
-        }
-        self.raster.point_size = size;
-        self.dirty();
+        crate::raster::point_size(self, size)
     }
 
     fn line_width(&mut self, width: f32) {
-        if self.record(|| crate::lists::ListOp::LineWidth(width)) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        if width <= 0.0 {
-            return self.set_error(gl::INVALID_VALUE);
-        }
-        self.raster.line_width = width;
+        crate::raster::line_width(self, width)
     }
 
     fn polygon_mode(&mut self, face: GLenum, mode: GLenum) {
-        if self.record(|| crate::lists::ListOp::PolygonMode(face, mode)) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        let (Ok(face), Ok(mode)) = (Face::try_from(face), PolygonMode::try_from(mode)) else {
-            return self.set_error(gl::INVALID_ENUM);
-        };
-        let pm = &mut self.raster.fixed.polygon_mode;
-        if face != Face::Back {
-            pm[0] = mode;
-        }
-        if face != Face::Front {
-            pm[1] = mode;
-        }
-        self.dirty();
+        crate::raster::polygon_mode(self, face, mode)
     }
 
     fn hint(&mut self, target: GLenum, mode: GLenum) {
-        if self.in_begin() {
-            return;
-        }
-        let targets = [
-            gl::PERSPECTIVE_CORRECTION_HINT,
-            gl::POINT_SMOOTH_HINT,
-            gl::LINE_SMOOTH_HINT,
-            gl::POLYGON_SMOOTH_HINT,
-            gl::FOG_HINT,
-            gl::GENERATE_MIPMAP_HINT,
-        ];
-        if !targets.contains(&target) || !matches!(mode, gl::FASTEST | gl::NICEST | gl::DONT_CARE) {
-            self.set_error(gl::INVALID_ENUM);
-        }
+        crate::raster::hint(self, target, mode)
     }
 
     fn matrix_mode(&mut self, mode: GLenum) {
-        if self.record(|| crate::lists::ListOp::MatrixMode(mode)) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        let Ok(mode) = MatrixMode::try_from(mode) else { return self.set_error(gl::INVALID_ENUM) };
-        self.transform.mode = mode;
+        crate::transform::matrix_mode(self, mode)
     }
 
     fn load_identity(&mut self) {
-        if self.record(|| crate::lists::ListOp::LoadMatrix(Mat4::IDENTITY)) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        self.stack().set(Mat4::IDENTITY);
-        self.dirty();
+        crate::transform::load_identity(self)
     }
 
     fn load_matrix_f(&mut self, m: &[f32; 16]) {
-        if self.record(|| crate::lists::ListOp::LoadMatrix(Mat4::from_cols_array(m))) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        self.stack().set(Mat4::from_cols_array(m));
-        self.dirty();
+        crate::transform::load_matrix_f(self, m)
     }
 
     fn load_matrix_d(&mut self, m: &[f64; 16]) {
-        if self.record(|| crate::lists::ListOp::LoadMatrix(DMat4::from_cols_array(m).as_mat4())) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        self.stack().set(DMat4::from_cols_array(m).as_mat4());
-        self.dirty();
+        crate::transform::load_matrix_d(self, m)
     }
 
     fn mult_matrix_f(&mut self, m: &[f32; 16]) {
-        self.mult(Mat4::from_cols_array(m))
+        crate::transform::mult_matrix_f(self, m)
     }
 
     fn mult_matrix_d(&mut self, m: &[f64; 16]) {
-        self.mult(DMat4::from_cols_array(m).as_mat4())
+        crate::transform::mult_matrix_d(self, m)
     }
 
     fn translate_f(&mut self, x: f32, y: f32, z: f32) {
-        self.mult(Mat4::from_translation(Vec3::new(x, y, z)))
+        crate::transform::translate_f(self, x, y, z)
     }
 
     fn rotate_f(&mut self, angle: f32, x: f32, y: f32, z: f32) {
-        if angle == 0.0 {
-            return if self.in_begin() {};
-        }
-        self.mult(matrix::rotate(angle, x, y, z))
+        crate::transform::rotate_f(self, angle, x, y, z)
     }
 
     fn scale_f(&mut self, x: f32, y: f32, z: f32) {
-        self.mult(Mat4::from_scale(Vec3::new(x, y, z)))
+        crate::transform::scale_f(self, x, y, z)
     }
 
     fn frustum(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
-        if self.in_begin() {
-            return;
-        }
-        match matrix::frustum(l, r, b, t, n, f) {
-            Some(m) => self.mult(m),
-            None => self.set_error(gl::INVALID_VALUE),
-        }
+        crate::transform::frustum(self, l, r, b, t, n, f)
     }
 
     fn ortho(&mut self, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
-        if self.in_begin() {
-            return;
-        }
-        match matrix::ortho(l, r, b, t, n, f) {
-            Some(m) => self.mult(m),
-            None => self.set_error(gl::INVALID_VALUE),
-        }
+        crate::transform::ortho(self, l, r, b, t, n, f)
     }
 
     fn push_matrix(&mut self) {
-        if self.record(|| crate::lists::ListOp::PushMatrix) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        if let Err(StackError::Overflow) = self.stack().push() {
-            self.set_error(gl::STACK_OVERFLOW);
-        }
+        crate::transform::push_matrix(self)
     }
 
     fn pop_matrix(&mut self) {
-        if self.record(|| crate::lists::ListOp::PopMatrix) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        match self.stack().pop() {
-            Err(_) => self.set_error(gl::STACK_UNDERFLOW),
-            Ok(()) => self.dirty(),
-        }
+        crate::transform::pop_matrix(self)
     }
 
     fn glu_perspective(&mut self, fovy: f64, aspect: f64, near: f64, far: f64) {
-        if let Some(m) = matrix::glu_perspective(fovy, aspect, near, far) {
-            self.mult(m);
-        }
+        crate::transform::glu_perspective(self, fovy, aspect, near, far)
     }
 
     fn glu_look_at(&mut self, ex: f64, ey: f64, ez: f64, cx: f64, cy: f64, cz: f64, ux: f64, uy: f64, uz: f64) {
-        self.mult(matrix::glu_look_at(DVec3::new(ex, ey, ez), DVec3::new(cx, cy, cz), DVec3::new(ux, uy, uz)))
+        crate::transform::glu_look_at(self, DVec3::new(ex, ey, ez), DVec3::new(cx, cy, cz), DVec3::new(ux, uy, uz))
     }
 
     fn glu_ortho_2d(&mut self, l: f64, r: f64, b: f64, t: f64) {
-        self.ortho(l, r, b, t, -1.0, 1.0)
+        crate::transform::glu_ortho_2d(self, l, r, b, t)
     }
 
     fn begin(&mut self, mode: GLenum) {
-        if self.in_begin() {
-            return;
-        }
-        if let Err(e) = assemble::check_mode(mode) {
-            return self.set_error(e);
-        }
-        self.immediate.mode = Some(mode);
-        self.immediate.vertices.clear();
+        crate::vertex::begin(self, mode)
     }
 
     fn end(&mut self) {
-        let Some(mode) = self.immediate.mode.take() else {
-            return self.set_error(gl::INVALID_OPERATION);
-        };
-        let verts = std::mem::take(&mut self.immediate.vertices);
-        crate::vertex::draw_vertices(self, mode, &verts);
-        self.immediate.vertices = verts;
+        crate::vertex::end(self)
     }
 
     fn vertex2f(&mut self, x: f32, y: f32) {
-        self.vertex4f(x, y, 0.0, 1.0)
+        crate::vertex::vertex2f(self, x, y)
     }
 
     fn vertex3f(&mut self, x: f32, y: f32, z: f32) {
-        self.vertex4f(x, y, z, 1.0)
+        crate::vertex::vertex3f(self, x, y, z)
     }
 
     fn vertex4f(&mut self, x: f32, y: f32, z: f32, w: f32) {
-        // Outside Begin/End a vertex is ignored (GL leaves it undefined; Mesa drops it).
-        if self.immediate.mode.is_some() {
-            let v = self.vertex_at(Vec4::new(x, y, z, w));
-            self.immediate.vertices.push(v);
-        }
+        crate::vertex::vertex4f(self, x, y, z, w)
     }
 
     fn normal3f(&mut self, x: f32, y: f32, z: f32) {
-        self.record(|| crate::lists::ListOp::Normal([x, y, z]));
-        self.current.normal = [x, y, z];
+        crate::vertex::normal3f(self, x, y, z)
     }
 
     fn color3f(&mut self, r: f32, g: f32, b: f32) {
-        self.color4f(r, g, b, 1.0)
+        crate::vertex::color3f(self, r, g, b)
     }
 
     fn color4f(&mut self, r: f32, g: f32, b: f32, a: f32) {
-        self.record(|| crate::lists::ListOp::Color([r, g, b, a]));
-        self.current.color = [r, g, b, a];
+        crate::vertex::color4f(self, r, g, b, a)
     }
 
     fn color4ub(&mut self, r: u8, g: u8, b: u8, a: u8) {
-        self.record(|| crate::lists::ListOp::Color([r, g, b, a].map(|c| c as f32 / 255.0)));
-        self.current.color = [r, g, b, a].map(|c| c as f32 / 255.0);
+        crate::vertex::color4ub(self, r, g, b, a)
     }
 
     fn tex_coord1f(&mut self, s: f32) {
-        self.record(|| crate::lists::ListOp::TexCoord(0, [s, 0.0, 0.0, 1.0]));
-        self.current.tex[0] = [s, 0.0, 0.0, 1.0];
+        crate::vertex::tex_coord1f(self, s)
     }
 
     fn tex_coord2f(&mut self, s: f32, t: f32) {
-        self.record(|| crate::lists::ListOp::TexCoord(0, [s, t, 0.0, 1.0]));
-        self.current.tex[0] = [s, t, 0.0, 1.0];
+        crate::vertex::tex_coord2f(self, s, t)
     }
 
     fn tex_coord3f(&mut self, s: f32, t: f32, r: f32) {
-        self.record(|| crate::lists::ListOp::TexCoord(0, [s, t, r, 1.0]));
-        self.current.tex[0] = [s, t, r, 1.0];
+        crate::vertex::tex_coord3f(self, s, t, r)
     }
 
     fn tex_coord4f(&mut self, s: f32, t: f32, r: f32, q: f32) {
-        self.record(|| crate::lists::ListOp::TexCoord(0, [s, t, r, q]));
-        self.current.tex[0] = [s, t, r, q];
+        crate::vertex::tex_coord4f(self, s, t, r, q)
     }
 
     fn multi_tex_coord4f(&mut self, unit: GLenum, s: f32, t: f32, r: f32, q: f32) {
-        // Mesa takes the unit as `target & 7` and never raises an error here; units ffvk
-        // lacks (4..8) are ignored.
-        let i = (unit & 7) as usize;
-        if i >= UNITS {
-            return;
-        }
-        self.record(|| crate::lists::ListOp::TexCoord(i, [s, t, r, q]));
-        self.current.tex[i] = [s, t, r, q];
+        crate::vertex::multi_tex_coord4f(self, unit, s, t, r, q)
     }
 
     fn enable_client_state(&mut self, array: GLenum) {
-        crate::vertex::client_state(self, array, true)
+        crate::vertex::enable_client_state(self, array)
     }
 
     fn disable_client_state(&mut self, array: GLenum) {
-        crate::vertex::client_state(self, array, false)
+        crate::vertex::disable_client_state(self, array)
     }
 
     fn vertex_pointer(&mut self, size: i32, stride: i32, data: &[f32]) {
-        if self.in_begin() {
-            return;
-        }
-        if !(2..=4).contains(&size) || stride < 0 {
-            return self.set_error(gl::INVALID_VALUE);
-        }
-        crate::vertex::set_array(&mut self.client.vertex, size, stride, data);
+        crate::vertex::vertex_pointer(self, size, stride, data)
     }
 
     fn normal_pointer(&mut self, stride: i32, data: &[f32]) {
-        if self.in_begin() {
-            return;
-        }
-        if stride < 0 {
-            return self.set_error(gl::INVALID_VALUE);
-        }
-        crate::vertex::set_array(&mut self.client.normal, 3, stride, data);
+        crate::vertex::normal_pointer(self, stride, data)
     }
 
     fn color_pointer(&mut self, size: i32, stride: i32, data: &[f32]) {
-        if self.in_begin() {
-            return;
-        }
-        if !(3..=4).contains(&size) || stride < 0 {
-            return self.set_error(gl::INVALID_VALUE);
-        }
-        crate::vertex::set_array(&mut self.client.color, size, stride, data);
+        crate::vertex::color_pointer(self, size, stride, data)
     }
 
     fn tex_coord_pointer(&mut self, size: i32, stride: i32, data: &[f32]) {
-        if self.in_begin() {
-            return;
-        }
-        if !(1..=4).contains(&size) || stride < 0 {
-            return self.set_error(gl::INVALID_VALUE);
-        }
-        let unit = self.client.active;
-        crate::vertex::set_array(&mut self.client.tex[unit], size, stride, data);
+        crate::vertex::tex_coord_pointer(self, size, stride, data)
     }
 
     fn client_active_texture(&mut self, unit: GLenum) {
-        if self.in_begin() {
-            return;
-        }
-        let i = unit.wrapping_sub(gl::TEXTURE0) as usize;
-        if i >= UNITS {
-            return self.set_error(gl::INVALID_ENUM);
-        }
-        self.client.active = i;
+        crate::vertex::client_active_texture(self, unit)
     }
 
     fn draw_arrays(&mut self, mode: GLenum, first: i32, count: i32) {
-        if self.in_begin() {
-            return;
-        }
-        if first < 0 || count < 0 {
-            return self.set_error(gl::INVALID_VALUE);
-        }
-        if let Err(e) = assemble::check_mode(mode) {
-            return self.set_error(e);
-        }
-        // Mesa checks the framebuffer for every valid draw, empty ones included.
-        if !self.draw_framebuffer_ok() {
-            return;
-        }
-        crate::vertex::draw_indexed(self, mode, first as u32..(first as u32).saturating_add(count as u32));
+        crate::vertex::draw_arrays(self, mode, first, count)
     }
 
     fn draw_elements_u32(&mut self, mode: GLenum, indices: &[u32]) {
-        if self.in_begin() {
-            return;
-        }
-        if let Err(e) = assemble::check_mode(mode) {
-            return self.set_error(e);
-        }
-        if !self.draw_framebuffer_ok() {
-            return;
-        }
-        crate::vertex::draw_indexed(self, mode, indices.iter().copied());
+        crate::vertex::draw_elements_u32(self, mode, indices)
     }
 
     fn draw_elements_u16(&mut self, mode: GLenum, indices: &[u16]) {
-        if self.in_begin() {
-            return;
-        }
-        if let Err(e) = assemble::check_mode(mode) {
-            return self.set_error(e);
-        }
-        if !self.draw_framebuffer_ok() {
-            return;
-        }
-        crate::vertex::draw_indexed(self, mode, indices.iter().map(|&i| i as u32));
+        crate::vertex::draw_elements_u16(self, mode, indices)
     }
 
     fn gen_lists(&mut self, range: i32) -> u32 {

@@ -27,11 +27,13 @@ pub mod matrix;
 pub mod pixels;
 pub mod proxy;
 mod query;
+mod raster;
 pub mod state;
 mod texcalls;
 mod texcopy;
 mod texparams;
 pub mod texture;
+mod transform;
 pub mod typed;
 mod vertex;
 

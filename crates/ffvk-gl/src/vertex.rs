@@ -1,5 +1,6 @@
-//! Vertex submission: immediate mode and client vertex arrays (glDrawArrays /
-//! glDrawElements), both ending in the same primitive assembly.
+//! Vertex submission: immediate mode (glBegin/glEnd and the current attributes) and
+//! client vertex arrays (the pointer calls, glDrawArrays / glDrawElements), both ending in
+//! the same primitive assembly.
 
 use glam::Vec4;
 
@@ -8,7 +9,7 @@ use crate::cmd::Vertex;
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::state::ClientArray;
-use crate::GLenum;
+use crate::{GLenum, Gl};
 
 /// Stores a copied client array (stride in bytes → floats).
 pub(crate) fn set_array(a: &mut ClientArray, size: i32, stride: i32, data: &[f32]) {
@@ -120,4 +121,217 @@ pub(crate) fn draw_elements_typed<B: Backend>(
         _ => u32::from_ne_bytes([c[0], c[1], c[2], c[3]]),
     };
     draw_indexed(ctx, mode, bytes.chunks_exact(size).take(n).map(index));
+}
+
+/// glBegin.
+pub(crate) fn begin<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum) {
+    if ctx.in_begin() {
+        return;
+    }
+    if let Err(e) = crate::assemble::check_mode(mode) {
+        return ctx.set_error(e);
+    }
+    ctx.immediate.mode = Some(mode);
+    ctx.immediate.vertices.clear();
+}
+
+/// glEnd.
+pub(crate) fn end<B: Backend>(ctx: &mut GlContext<B>) {
+    let Some(mode) = ctx.immediate.mode.take() else {
+        return ctx.set_error(gl::INVALID_OPERATION);
+    };
+    let verts = std::mem::take(&mut ctx.immediate.vertices);
+    crate::vertex::draw_vertices(ctx, mode, &verts);
+    ctx.immediate.vertices = verts;
+}
+
+/// glVertex2f.
+pub(crate) fn vertex2f<B: Backend>(ctx: &mut GlContext<B>, x: f32, y: f32) {
+    ctx.vertex4f(x, y, 0.0, 1.0)
+}
+
+/// glVertex3f.
+pub(crate) fn vertex3f<B: Backend>(ctx: &mut GlContext<B>, x: f32, y: f32, z: f32) {
+    ctx.vertex4f(x, y, z, 1.0)
+}
+
+/// glVertex4f.
+pub(crate) fn vertex4f<B: Backend>(ctx: &mut GlContext<B>, x: f32, y: f32, z: f32, w: f32) {
+    // Outside Begin/End a vertex is ignored (GL leaves it undefined; Mesa drops it).
+    if ctx.immediate.mode.is_some() {
+        let v = ctx.vertex_at(Vec4::new(x, y, z, w));
+        ctx.immediate.vertices.push(v);
+    }
+}
+
+/// glNormal3f.
+pub(crate) fn normal3f<B: Backend>(ctx: &mut GlContext<B>, x: f32, y: f32, z: f32) {
+    ctx.record(|| crate::lists::ListOp::Normal([x, y, z]));
+    ctx.current.normal = [x, y, z];
+}
+
+/// glColor3f.
+pub(crate) fn color3f<B: Backend>(ctx: &mut GlContext<B>, r: f32, g: f32, b: f32) {
+    ctx.color4f(r, g, b, 1.0)
+}
+
+/// glColor4f.
+pub(crate) fn color4f<B: Backend>(ctx: &mut GlContext<B>, r: f32, g: f32, b: f32, a: f32) {
+    ctx.record(|| crate::lists::ListOp::Color([r, g, b, a]));
+    ctx.current.color = [r, g, b, a];
+}
+
+/// glColor4ub.
+pub(crate) fn color4ub<B: Backend>(ctx: &mut GlContext<B>, r: u8, g: u8, b: u8, a: u8) {
+    ctx.record(|| crate::lists::ListOp::Color([r, g, b, a].map(|c| c as f32 / 255.0)));
+    ctx.current.color = [r, g, b, a].map(|c| c as f32 / 255.0);
+}
+
+/// glTexCoord1f.
+pub(crate) fn tex_coord1f<B: Backend>(ctx: &mut GlContext<B>, s: f32) {
+    ctx.record(|| crate::lists::ListOp::TexCoord(0, [s, 0.0, 0.0, 1.0]));
+    ctx.current.tex[0] = [s, 0.0, 0.0, 1.0];
+}
+
+/// glTexCoord2f.
+pub(crate) fn tex_coord2f<B: Backend>(ctx: &mut GlContext<B>, s: f32, t: f32) {
+    ctx.record(|| crate::lists::ListOp::TexCoord(0, [s, t, 0.0, 1.0]));
+    ctx.current.tex[0] = [s, t, 0.0, 1.0];
+}
+
+/// glTexCoord3f.
+pub(crate) fn tex_coord3f<B: Backend>(ctx: &mut GlContext<B>, s: f32, t: f32, r: f32) {
+    ctx.record(|| crate::lists::ListOp::TexCoord(0, [s, t, r, 1.0]));
+    ctx.current.tex[0] = [s, t, r, 1.0];
+}
+
+/// glTexCoord4f.
+pub(crate) fn tex_coord4f<B: Backend>(ctx: &mut GlContext<B>, s: f32, t: f32, r: f32, q: f32) {
+    ctx.record(|| crate::lists::ListOp::TexCoord(0, [s, t, r, q]));
+    ctx.current.tex[0] = [s, t, r, q];
+}
+
+/// glMultiTexCoord4f.
+pub(crate) fn multi_tex_coord4f<B: Backend>(ctx: &mut GlContext<B>, unit: GLenum, s: f32, t: f32, r: f32, q: f32) {
+    // Mesa takes the unit as `target & 7` and never raises an error here; units ffvk
+    // lacks (4..8) are ignored.
+    let i = (unit & 7) as usize;
+    if i >= crate::state::UNITS {
+        return;
+    }
+    ctx.record(|| crate::lists::ListOp::TexCoord(i, [s, t, r, q]));
+    ctx.current.tex[i] = [s, t, r, q];
+}
+
+/// glEnableClientState.
+pub(crate) fn enable_client_state<B: Backend>(ctx: &mut GlContext<B>, array: GLenum) {
+    crate::vertex::client_state(ctx, array, true)
+}
+
+/// glDisableClientState.
+pub(crate) fn disable_client_state<B: Backend>(ctx: &mut GlContext<B>, array: GLenum) {
+    crate::vertex::client_state(ctx, array, false)
+}
+
+/// glVertexPointer.
+pub(crate) fn vertex_pointer<B: Backend>(ctx: &mut GlContext<B>, size: i32, stride: i32, data: &[f32]) {
+    if ctx.in_begin() {
+        return;
+    }
+    if !(2..=4).contains(&size) || stride < 0 {
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
+    crate::vertex::set_array(&mut ctx.client.vertex, size, stride, data);
+}
+
+/// glNormalPointer.
+pub(crate) fn normal_pointer<B: Backend>(ctx: &mut GlContext<B>, stride: i32, data: &[f32]) {
+    if ctx.in_begin() {
+        return;
+    }
+    if stride < 0 {
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
+    crate::vertex::set_array(&mut ctx.client.normal, 3, stride, data);
+}
+
+/// glColorPointer.
+pub(crate) fn color_pointer<B: Backend>(ctx: &mut GlContext<B>, size: i32, stride: i32, data: &[f32]) {
+    if ctx.in_begin() {
+        return;
+    }
+    if !(3..=4).contains(&size) || stride < 0 {
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
+    crate::vertex::set_array(&mut ctx.client.color, size, stride, data);
+}
+
+/// glTexCoordPointer.
+pub(crate) fn tex_coord_pointer<B: Backend>(ctx: &mut GlContext<B>, size: i32, stride: i32, data: &[f32]) {
+    if ctx.in_begin() {
+        return;
+    }
+    if !(1..=4).contains(&size) || stride < 0 {
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
+    let unit = ctx.client.active;
+    crate::vertex::set_array(&mut ctx.client.tex[unit], size, stride, data);
+}
+
+/// glClientActiveTexture.
+pub(crate) fn client_active_texture<B: Backend>(ctx: &mut GlContext<B>, unit: GLenum) {
+    if ctx.in_begin() {
+        return;
+    }
+    let i = unit.wrapping_sub(gl::TEXTURE0) as usize;
+    if i >= crate::state::UNITS {
+        return ctx.set_error(gl::INVALID_ENUM);
+    }
+    ctx.client.active = i;
+}
+
+/// glDrawArrays.
+pub(crate) fn draw_arrays<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, first: i32, count: i32) {
+    if ctx.in_begin() {
+        return;
+    }
+    if first < 0 || count < 0 {
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
+    if let Err(e) = crate::assemble::check_mode(mode) {
+        return ctx.set_error(e);
+    }
+    // Mesa checks the framebuffer for every valid draw, empty ones included.
+    if !ctx.draw_framebuffer_ok() {
+        return;
+    }
+    crate::vertex::draw_indexed(ctx, mode, first as u32..(first as u32).saturating_add(count as u32));
+}
+
+/// glDrawElements (GL_UNSIGNED_INT indices).
+pub(crate) fn draw_elements_u32<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, indices: &[u32]) {
+    if ctx.in_begin() {
+        return;
+    }
+    if let Err(e) = crate::assemble::check_mode(mode) {
+        return ctx.set_error(e);
+    }
+    if !ctx.draw_framebuffer_ok() {
+        return;
+    }
+    crate::vertex::draw_indexed(ctx, mode, indices.iter().copied());
+}
+
+/// glDrawElements (GL_UNSIGNED_SHORT indices).
+pub(crate) fn draw_elements_u16<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, indices: &[u16]) {
+    if ctx.in_begin() {
+        return;
+    }
+    if let Err(e) = crate::assemble::check_mode(mode) {
+        return ctx.set_error(e);
+    }
+    if !ctx.draw_framebuffer_ok() {
+        return;
+    }
+    crate::vertex::draw_indexed(ctx, mode, indices.iter().map(|&i| i as u32));
 }

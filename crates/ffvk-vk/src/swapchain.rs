@@ -111,14 +111,17 @@ impl Surface {
         let raw = match handles {
             WindowHandles::Xlib { display, window } => {
                 let info = vk::XlibSurfaceCreateInfoKHR::default().dpy(display.cast()).window(window);
+                // SAFETY: see above (live handles, extension enabled).
                 unsafe { khr::xlib_surface::Instance::new(entry, vi).create_xlib_surface(&info, None) }
             }
             WindowHandles::Xcb { connection, window } => {
                 let info = vk::XcbSurfaceCreateInfoKHR::default().connection(connection).window(window);
+                // SAFETY: see above (live handles, extension enabled).
                 unsafe { khr::xcb_surface::Instance::new(entry, vi).create_xcb_surface(&info, None) }
             }
             WindowHandles::Wayland { display, surface } => {
                 let info = vk::WaylandSurfaceCreateInfoKHR::default().display(display).surface(surface);
+                // SAFETY: see above (live handles, extension enabled).
                 unsafe { khr::wayland_surface::Instance::new(entry, vi).create_wayland_surface(&info, None) }
             }
         }
@@ -266,6 +269,7 @@ impl Swapchain {
             // SAFETY: valid device (each object is pushed at once, so drop destroys it on error).
             let acquired = unsafe { d.create_semaphore(&vk::SemaphoreCreateInfo::default(), None) }
                 .map_err(check("vkCreateSemaphore"))?;
+            // SAFETY: valid device; the fence is destroyed with the frame (or below on error).
             let fence = match unsafe { d.create_fence(&vk::FenceCreateInfo::default(), None) } {
                 Ok(f) => f,
                 Err(r) => {

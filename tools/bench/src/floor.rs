@@ -466,7 +466,7 @@ impl Floor {
         };
         let ubo = make_buffer(u_bytes, vk::BufferUsageFlags::UNIFORM_BUFFER)?;
 
-        // SAFETY (this whole block): plain object creation on a live device with create
+        // SAFETY: (this whole block) plain object creation on a live device with create
         // infos that outlive each call.
         unsafe {
             let sampler = device
