@@ -10,51 +10,47 @@
 
 use crate::cmd::{Prim, Vertex};
 use crate::consts as gl;
+use crate::enums::PrimitiveMode;
 use crate::GLenum;
-
-/// Whether `mode` is a glBegin / glDrawArrays mode.
-pub fn is_mode(mode: GLenum) -> bool {
-    mode <= gl::POLYGON
-}
 
 /// Validates a primitive mode as Mesa does: GL_PATCHES (0xE) is a known mode that needs a
 /// tessellation shader (INVALID_OPERATION). The GL 3.2 adjacency modes (0xA..=0xD) are
 /// valid in Mesa's compatibility profile but not implemented by ffvk (INVALID_ENUM).
-pub fn check_mode(mode: GLenum) -> Result<(), GLenum> {
-    match mode {
-        m if is_mode(m) => Ok(()),
-        0xE => Err(gl::INVALID_OPERATION),
-        _ => Err(gl::INVALID_ENUM),
+pub fn check_mode(mode: GLenum) -> Result<PrimitiveMode, GLenum> {
+    match PrimitiveMode::try_from(mode) {
+        Ok(m) => Ok(m),
+        Err(_) if mode == 0xE => Err(gl::INVALID_OPERATION),
+        Err(_) => Err(gl::INVALID_ENUM),
     }
 }
 
 /// Decomposes `v` drawn with `mode` into `out` (`flat`: SHADE_MODEL is FLAT); returns the
 /// primitive class.
-pub fn assemble(mode: GLenum, v: &[Vertex], flat: bool, out: &mut Vec<Vertex>) -> Prim {
+pub fn assemble(mode: PrimitiveMode, v: &[Vertex], flat: bool, out: &mut Vec<Vertex>) -> Prim {
     let n = v.len();
     out.reserve(output_len(mode, n));
     let mut tri = |a: usize, b: usize, c: usize| out.extend_from_slice(&[v[a], v[b], v[c]]);
     match mode {
-        gl::TRIANGLES => {
+        PrimitiveMode::Triangles => {
             for i in (0..n / 3 * 3).step_by(3) {
                 tri(i, i + 1, i + 2);
             }
             Prim::Triangles
         }
-        gl::TRIANGLE_STRIP => {
+        PrimitiveMode::TriangleStrip => {
             for i in 0..n.saturating_sub(2) {
                 let odd = i & 1;
                 tri(i + odd, i + 1 - odd, i + 2);
             }
             Prim::Triangles
         }
-        gl::TRIANGLE_FAN => {
+        PrimitiveMode::TriangleFan => {
             for i in 1..n.saturating_sub(1) {
                 tri(0, i, i + 1);
             }
             Prim::Triangles
         }
-        gl::QUADS => {
+        PrimitiveMode::Quads => {
             for i in (0..n / 4 * 4).step_by(4) {
                 if flat {
                     tri(i, i + 1, i + 3);
@@ -66,7 +62,7 @@ pub fn assemble(mode: GLenum, v: &[Vertex], flat: bool, out: &mut Vec<Vertex>) -
             }
             Prim::Triangles
         }
-        gl::QUAD_STRIP => {
+        PrimitiveMode::QuadStrip => {
             // Quad i is (2i, 2i+1, 2i+3, 2i+2); its provoking vertex 2i+3 ends both triangles.
             let mut i = 0;
             while i + 3 < n {
@@ -76,26 +72,26 @@ pub fn assemble(mode: GLenum, v: &[Vertex], flat: bool, out: &mut Vec<Vertex>) -
             }
             Prim::Triangles
         }
-        gl::POLYGON => {
+        PrimitiveMode::Polygon => {
             for i in 0..n.saturating_sub(2) {
                 tri(i + 1, i + 2, 0);
             }
             Prim::Triangles
         }
-        gl::LINES => {
+        PrimitiveMode::Lines => {
             out.extend_from_slice(&v[..n / 2 * 2]);
             Prim::Lines
         }
-        gl::LINE_STRIP | gl::LINE_LOOP => {
+        PrimitiveMode::LineStrip | PrimitiveMode::LineLoop => {
             for i in 0..n.saturating_sub(1) {
                 out.extend_from_slice(&[v[i], v[i + 1]]);
             }
-            if mode == gl::LINE_LOOP && n >= 2 {
+            if mode == PrimitiveMode::LineLoop && n >= 2 {
                 out.extend_from_slice(&[v[n - 1], v[0]]);
             }
             Prim::Lines
         }
-        _ => {
+        PrimitiveMode::Points => {
             out.extend_from_slice(v);
             Prim::Points
         }
@@ -103,16 +99,16 @@ pub fn assemble(mode: GLenum, v: &[Vertex], flat: bool, out: &mut Vec<Vertex>) -
 }
 
 /// Vertices [`assemble`] emits for `n` input vertices.
-fn output_len(mode: GLenum, n: usize) -> usize {
+fn output_len(mode: PrimitiveMode, n: usize) -> usize {
     match mode {
-        gl::TRIANGLES => n / 3 * 3,
-        gl::TRIANGLE_STRIP | gl::TRIANGLE_FAN | gl::POLYGON => n.saturating_sub(2) * 3,
-        gl::QUADS => n / 4 * 6,
-        gl::QUAD_STRIP => n.saturating_sub(2) / 2 * 6,
-        gl::LINES => n / 2 * 2,
-        gl::LINE_STRIP => n.saturating_sub(1) * 2,
-        gl::LINE_LOOP => n * 2,
-        _ => n,
+        PrimitiveMode::Triangles => n / 3 * 3,
+        PrimitiveMode::TriangleStrip | PrimitiveMode::TriangleFan | PrimitiveMode::Polygon => n.saturating_sub(2) * 3,
+        PrimitiveMode::Quads => n / 4 * 6,
+        PrimitiveMode::QuadStrip => n.saturating_sub(2) / 2 * 6,
+        PrimitiveMode::Lines => n / 2 * 2,
+        PrimitiveMode::LineStrip => n.saturating_sub(1) * 2,
+        PrimitiveMode::LineLoop => n * 2,
+        PrimitiveMode::Points => n,
     }
 }
 
@@ -131,29 +127,29 @@ mod tests {
     #[test]
     fn quads_split_like_llvmpipe_with_last_provoking() {
         let mut out = Vec::new();
-        assert_eq!(assemble(gl::QUADS, &verts(4), true, &mut out), Prim::Triangles);
+        assert_eq!(assemble(PrimitiveMode::Quads, &verts(4), true, &mut out), Prim::Triangles);
         assert_eq!(ids(&out), vec![0, 1, 3, 1, 2, 3]);
         out.clear();
-        assemble(gl::QUADS, &verts(4), false, &mut out);
+        assemble(PrimitiveMode::Quads, &verts(4), false, &mut out);
         assert_eq!(ids(&out), vec![0, 1, 2, 0, 2, 3]);
     }
 
     #[test]
     fn strips_fans_polygons_loops() {
         let mut out = Vec::new();
-        assemble(gl::TRIANGLE_STRIP, &verts(5), false, &mut out);
+        assemble(PrimitiveMode::TriangleStrip, &verts(5), false, &mut out);
         assert_eq!(ids(&out), vec![0, 1, 2, 2, 1, 3, 2, 3, 4]);
         out.clear();
-        assemble(gl::QUAD_STRIP, &verts(6), false, &mut out);
+        assemble(PrimitiveMode::QuadStrip, &verts(6), false, &mut out);
         assert_eq!(ids(&out), vec![0, 1, 3, 2, 0, 3, 2, 3, 5, 4, 2, 5]);
         out.clear();
-        assemble(gl::POLYGON, &verts(5), false, &mut out);
+        assemble(PrimitiveMode::Polygon, &verts(5), false, &mut out);
         assert_eq!(ids(&out), vec![1, 2, 0, 2, 3, 0, 3, 4, 0]);
         out.clear();
-        assert_eq!(assemble(gl::LINE_LOOP, &verts(3), false, &mut out), Prim::Lines);
+        assert_eq!(assemble(PrimitiveMode::LineLoop, &verts(3), false, &mut out), Prim::Lines);
         assert_eq!(ids(&out), vec![0, 1, 1, 2, 2, 0]);
         out.clear();
-        assemble(gl::TRIANGLES, &verts(5), false, &mut out);
+        assemble(PrimitiveMode::Triangles, &verts(5), false, &mut out);
         assert_eq!(out.len(), 3, "incomplete triangles are dropped");
     }
 }

@@ -37,7 +37,7 @@ pub const MAX_LIST_COMMANDS: u64 = 1 << 22;
 #[derive(Clone, Debug)]
 pub(crate) enum ListOp {
     /// glBegin/glEnd or an array draw: the mode and the raw vertices.
-    Draw(GLenum, Vec<Vertex>),
+    Draw(crate::enums::PrimitiveMode, Vec<Vertex>),
     CallList(u32),
     Enable(GLenum, bool),
     MatrixMode(GLenum),

@@ -6,13 +6,12 @@ use glam::{Mat4, Vec4};
 
 use crate::cmd::{RasterState, Vertex};
 use crate::enums::{
-    BlendFactor, ColorMaterialMode, CompareFunc, EnvMode, Face, FrontFace, MatrixMode, PolygonMode, ShadeModel,
-    TexGenMode,
+    BlendFactor, ColorMaterialMode, CompareFunc, EnvMode, Face, FrontFace, MatrixMode, PolygonMode, PrimitiveMode,
+    ShadeModel, TexGenMode,
 };
 use crate::matrix::{Stack, MODELVIEW_DEPTH, PROJECTION_DEPTH, TEXTURE_DEPTH};
 use crate::pixels::PixelStore;
 use crate::texture::TextureObject;
-use crate::GLenum;
 
 /// Texture units (GL_MAX_TEXTURE_UNITS).
 pub const UNITS: usize = 4;
@@ -384,7 +383,7 @@ pub const DEFAULT_CUBE: u32 = u32::MAX;
 #[derive(Clone, Debug, Default)]
 pub struct Immediate {
     /// glBegin mode while inside Begin/End.
-    pub mode: Option<GLenum>,
+    pub mode: Option<PrimitiveMode>,
     /// Vertices of the current primitive.
     pub vertices: Vec<Vertex>,
 }

@@ -8,6 +8,7 @@ use crate::assemble::assemble;
 use crate::cmd::Vertex;
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
+use crate::enums::PrimitiveMode;
 use crate::state::ClientArray;
 use crate::{GLenum, Gl};
 
@@ -36,7 +37,7 @@ pub(crate) fn client_state<B: Backend>(ctx: &mut GlContext<B>, array: GLenum, on
 }
 
 /// Assembles and records `verts` drawn with `mode`.
-pub(crate) fn draw_vertices<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, verts: &[Vertex]) {
+pub(crate) fn draw_vertices<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMode, verts: &[Vertex]) {
     if ctx.record(|| crate::lists::ListOp::Draw(mode, verts.to_vec())) {
         return;
     }
@@ -47,7 +48,11 @@ pub(crate) fn draw_vertices<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, ve
 /// Draws the enabled arrays at `indices`. Arrays that are disabled take the current value;
 /// an index past an array's end is skipped with INVALID_OPERATION-free behaviour (GL leaves
 /// it undefined; ffvk draws nothing for the whole call and logs).
-pub(crate) fn draw_indexed<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, indices: impl IntoIterator<Item = u32>) {
+pub(crate) fn draw_indexed<B: Backend>(
+    ctx: &mut GlContext<B>,
+    mode: PrimitiveMode,
+    indices: impl IntoIterator<Item = u32>,
+) {
     let c = &ctx.client;
     if !c.vertex.enabled {
         return;
@@ -97,9 +102,10 @@ pub(crate) fn draw_elements_typed<B: Backend>(
     if count < 0 {
         return ctx.set_error(gl::INVALID_VALUE);
     }
-    if let Err(e) = crate::assemble::check_mode(mode) {
-        return ctx.set_error(e);
-    }
+    let mode = match crate::assemble::check_mode(mode) {
+        Ok(m) => m,
+        Err(e) => return ctx.set_error(e),
+    };
     // Mesa validates the draw state (the framebuffer) with the mode, before the type.
     if !ctx.draw_framebuffer_ok() {
         return;
@@ -128,9 +134,10 @@ pub(crate) fn begin<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum) {
     if ctx.in_begin() {
         return;
     }
-    if let Err(e) = crate::assemble::check_mode(mode) {
-        return ctx.set_error(e);
-    }
+    let mode = match crate::assemble::check_mode(mode) {
+        Ok(m) => m,
+        Err(e) => return ctx.set_error(e),
+    };
     ctx.immediate.mode = Some(mode);
     ctx.immediate.vertices.clear();
 }
@@ -298,9 +305,10 @@ pub(crate) fn draw_arrays<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, firs
     if first < 0 || count < 0 {
         return ctx.set_error(gl::INVALID_VALUE);
     }
-    if let Err(e) = crate::assemble::check_mode(mode) {
-        return ctx.set_error(e);
-    }
+    let mode = match crate::assemble::check_mode(mode) {
+        Ok(m) => m,
+        Err(e) => return ctx.set_error(e),
+    };
     // Mesa checks the framebuffer for every valid draw, empty ones included.
     if !ctx.draw_framebuffer_ok() {
         return;
@@ -313,9 +321,10 @@ pub(crate) fn draw_elements_u32<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum
     if ctx.in_begin() {
         return;
     }
-    if let Err(e) = crate::assemble::check_mode(mode) {
-        return ctx.set_error(e);
-    }
+    let mode = match crate::assemble::check_mode(mode) {
+        Ok(m) => m,
+        Err(e) => return ctx.set_error(e),
+    };
     if !ctx.draw_framebuffer_ok() {
         return;
     }
@@ -327,9 +336,10 @@ pub(crate) fn draw_elements_u16<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum
     if ctx.in_begin() {
         return;
     }
-    if let Err(e) = crate::assemble::check_mode(mode) {
-        return ctx.set_error(e);
-    }
+    let mode = match crate::assemble::check_mode(mode) {
+        Ok(m) => m,
+        Err(e) => return ctx.set_error(e),
+    };
     if !ctx.draw_framebuffer_ok() {
         return;
     }
