@@ -800,3 +800,78 @@ gl_enum! {
         AmbientAndDiffuse = gl::AMBIENT_AND_DIFFUSE,
     }
 }
+
+/// A texgen mode for one coordinate, built only in combinations GL accepts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct TexGen {
+    coord: Coord,
+    mode: TexGenMode,
+}
+
+impl TexGen {
+    /// GL_OBJECT_LINEAR for any coordinate.
+    pub const fn object_linear(coord: Coord) -> Self {
+        Self { coord, mode: TexGenMode::ObjectLinear }
+    }
+
+    /// GL_EYE_LINEAR for any coordinate.
+    pub const fn eye_linear(coord: Coord) -> Self {
+        Self { coord, mode: TexGenMode::EyeLinear }
+    }
+
+    /// GL_SPHERE_MAP, which GL defines only for S and T.
+    pub const fn sphere_map(coord: StCoord) -> Self {
+        Self { coord: st_coord(coord), mode: TexGenMode::SphereMap }
+    }
+
+    /// GL_REFLECTION_MAP, which GL defines only for S, T and R.
+    pub const fn reflection_map(coord: StrCoord) -> Self {
+        Self { coord: str_coord(coord), mode: TexGenMode::ReflectionMap }
+    }
+
+    /// GL_NORMAL_MAP, which GL defines only for S, T and R.
+    pub const fn normal_map(coord: StrCoord) -> Self {
+        Self { coord: str_coord(coord), mode: TexGenMode::NormalMap }
+    }
+
+    /// `mode` for `coord` when GL accepts the pair (None where glTexGen would record
+    /// INVALID_ENUM), for choosing the mode at run time.
+    pub const fn new(coord: Coord, mode: TexGenMode) -> Option<Self> {
+        let ok = match mode {
+            TexGenMode::ObjectLinear | TexGenMode::EyeLinear => true,
+            TexGenMode::SphereMap => matches!(coord, Coord::S | Coord::T),
+            TexGenMode::ReflectionMap | TexGenMode::NormalMap => !matches!(coord, Coord::Q),
+        };
+        if ok {
+            Some(Self { coord, mode })
+        } else {
+            None
+        }
+    }
+
+    /// The coordinate generated.
+    pub const fn coord(self) -> Coord {
+        self.coord
+    }
+
+    /// The generation mode.
+    pub const fn mode(self) -> TexGenMode {
+        self.mode
+    }
+}
+
+/// `From` is not usable in `const fn`, so the narrowing coordinate types widen here.
+const fn st_coord(c: StCoord) -> Coord {
+    match c {
+        StCoord::S => Coord::S,
+        StCoord::T => Coord::T,
+    }
+}
+
+const fn str_coord(c: StrCoord) -> Coord {
+    match c {
+        StrCoord::S => Coord::S,
+        StrCoord::T => Coord::T,
+        StrCoord::R => Coord::R,
+    }
+}

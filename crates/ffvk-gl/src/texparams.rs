@@ -4,10 +4,9 @@ use glam::Vec4;
 
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
-use crate::enums::{Coord, EnvMode, MagFilter, MinFilter, TexGenMode, Wrap};
+use crate::enums::{Coord, EnvMode, MagFilter, MinFilter, TexGen, TexGenMode, Wrap};
 use crate::texcalls::active_object;
 use crate::texture::TexTarget;
-use crate::typed::TexGen;
 use crate::GLenum;
 
 fn enum_param(p: &[f32], int: Option<i32>) -> GLenum {
