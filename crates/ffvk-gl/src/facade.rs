@@ -7,7 +7,7 @@ use crate::cmd::{Cmd, Prim, Vertex};
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::enums::PolygonMode;
-use crate::state::{DEFAULT_CUBE, UNITS};
+use crate::state::UNITS;
 use crate::{GLbitfield, GLenum, Gl};
 
 pub(crate) fn clamp01(v: f32) -> f32 {
@@ -532,24 +532,11 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn is_texture(&mut self, name: u32) -> bool {
-        if self.in_begin() {
-            return false;
-        }
-        name != 0 && name != DEFAULT_CUBE && self.textures.objects.get(&name).is_some_and(|t| t.target.is_some())
+        crate::texcalls::is_texture(self, name)
     }
 
     fn active_texture(&mut self, unit: GLenum) {
-        if self.record(|| crate::lists::ListOp::ActiveTexture(unit)) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        let i = unit.wrapping_sub(gl::TEXTURE0) as usize;
-        if i >= UNITS {
-            return self.set_error(gl::INVALID_ENUM);
-        }
-        self.textures.active = i;
+        crate::texcalls::active_texture(self, unit)
     }
 
     fn pixel_store_i(&mut self, pname: GLenum, param: i32) {

@@ -413,3 +413,26 @@ pub(crate) fn generate_mipmap<B: Backend>(ctx: &mut GlContext<B>, target: GLenum
     }
     generate_levels(ctx, t);
 }
+
+/// glIsTexture.
+pub(crate) fn is_texture<B: Backend>(ctx: &mut GlContext<B>, name: u32) -> bool {
+    if ctx.in_begin() {
+        return false;
+    }
+    name != 0 && name != DEFAULT_CUBE && ctx.textures.objects.get(&name).is_some_and(|t| t.target.is_some())
+}
+
+/// glActiveTexture.
+pub(crate) fn active_texture<B: Backend>(ctx: &mut GlContext<B>, unit: GLenum) {
+    if ctx.record(|| crate::lists::ListOp::ActiveTexture(unit)) {
+        return;
+    }
+    if ctx.in_begin() {
+        return;
+    }
+    let i = unit.wrapping_sub(gl::TEXTURE0) as usize;
+    if i >= crate::state::UNITS {
+        return ctx.set_error(gl::INVALID_ENUM);
+    }
+    ctx.textures.active = i;
+}
