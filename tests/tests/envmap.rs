@@ -1098,3 +1098,28 @@ fn copy_tex_sub_image_updates_a_region() {
     };
     judge("copytexsubimage_region", 64, 64, Tolerance::DEFAULT, &scene(false), &scene(true));
 }
+
+/// Texgen is vertex-stage state: turning it on compiles a new vertex shader and pipeline
+/// but reuses the fragment shader (the key has a vertex and a fragment half).
+#[test]
+fn a_texgen_change_reuses_the_fragment_shader() {
+    let (mut ctx, log) = validated_context(W, H);
+    checker_texture(&mut ctx, 8, 2);
+    ctx.enable(gl::TEXTURE_2D);
+    ortho_window(&mut ctx, W, H);
+    let quad = |g: &mut ffvk::Context| {
+        window_quad(g, 0.0, 0.0, W as f32, H as f32);
+        g.finish();
+    };
+    quad(&mut ctx);
+    let before = ctx.backend().stats();
+    ctx.tex_gen_i(gl::S, gl::TEXTURE_GEN_MODE, gl::OBJECT_LINEAR as i32);
+    ctx.enable(gl::TEXTURE_GEN_S);
+    quad(&mut ctx);
+    let after = ctx.backend().stats();
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    teardown(ctx, &log);
+    assert_eq!(after.vertex_shaders, before.vertex_shaders + 1, "texgen compiles a vertex shader");
+    assert_eq!(after.fragment_shaders, before.fragment_shaders, "and reuses the fragment shader");
+    assert_eq!(after.pipelines, before.pipelines + 1);
+}

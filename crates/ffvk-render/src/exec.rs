@@ -335,10 +335,12 @@ impl Renderer {
         if !self.vs_modules.contains_key(&key.shader.vs) {
             let vs = self.compiler.vertex_spirv(&key.shader.vs)?;
             self.vs_modules.insert(key.shader.vs, ShaderModule::new(&self.device, &vs)?);
+            self.stats.vertex_shaders += 1;
         }
         if !self.fs_modules.contains_key(&key.shader.fs) {
             let fs = self.compiler.fragment_spirv(&key.shader.fs)?;
             self.fs_modules.insert(key.shader.fs, ShaderModule::new(&self.device, &fs)?);
+            self.stats.fragment_shaders += 1;
         }
         let (vs, fs) = (&self.vs_modules[&key.shader.vs], &self.fs_modules[&key.shader.fs]);
         let r = &key.raster;

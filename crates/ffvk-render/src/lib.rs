@@ -61,6 +61,10 @@ pub struct Stats {
     pub vk_draws: u64,
     /// Pipelines created.
     pub pipelines: u64,
+    /// Vertex shader modules created (one per distinct vertex key).
+    pub vertex_shaders: u64,
+    /// Fragment shader modules created (one per distinct fragment key).
+    pub fragment_shaders: u64,
     /// Renderings begun.
     pub renderings: u64,
     /// Submissions.
