@@ -736,7 +736,7 @@ gl_enum! {
     PixelType {
         /// GL_UNSIGNED_BYTE.
         UnsignedByte = gl::UNSIGNED_BYTE,
-        /// GL_FLOAT (native-endian `f32` bytes, as [`Gl`] takes all pixel data).
+        /// GL_FLOAT (native-endian `f32` bytes, as [`crate::Gl`] takes all pixel data).
         Float = gl::FLOAT,
     }
 }
