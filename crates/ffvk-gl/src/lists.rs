@@ -85,7 +85,7 @@ fn fill(v: &Vertex, set: AttrMask, cur: &Current) -> Vertex {
 pub(crate) enum ListOp {
     /// glBegin/glEnd or an array draw: the mode, the raw vertices and, per vertex, the
     /// attributes the list set (the others come from the current state at execution).
-    Draw(GLenum, Vec<Vertex>, Vec<AttrMask>),
+    Draw(crate::enums::PrimitiveMode, Vec<Vertex>, Vec<AttrMask>),
     CallList(u32),
     Enable(GLenum, bool),
     MatrixMode(GLenum),
@@ -251,7 +251,7 @@ impl<B: Backend> GlContext<B> {
 
     /// [`Self::record`] for a draw of `verts`; `from_arrays`: the attributes enabled
     /// arrays supplied (compiled into the list like the list's own attribute calls).
-    pub(crate) fn record_draw(&mut self, mode: GLenum, verts: &[Vertex], from_arrays: AttrMask) -> bool {
+    pub(crate) fn record_draw(&mut self, mode: crate::enums::PrimitiveMode, verts: &[Vertex], from_arrays: AttrMask) -> bool {
         let l = &mut self.lists;
         match &mut l.compiling {
             Some(c) if l.replaying == 0 => {
@@ -269,7 +269,7 @@ impl<B: Backend> GlContext<B> {
 }
 
 /// Executes a recorded draw: attributes the list did not set come from the current state.
-fn replay_draw<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, verts: &[Vertex], set: &[AttrMask]) {
+fn replay_draw<B: Backend>(ctx: &mut GlContext<B>, mode: crate::enums::PrimitiveMode, verts: &[Vertex], set: &[AttrMask]) {
     if set.iter().all(|&m| m == SET_ALL) {
         return crate::vertex::draw_listed(ctx, mode, verts);
     }

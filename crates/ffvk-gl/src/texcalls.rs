@@ -92,7 +92,7 @@ pub(crate) fn bind_texture<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, n
     let u = &mut ctx.textures.units[ctx.textures.active];
     match t {
         TexTarget::Tex2D => u.bound_2d = name,
-        TexTarget::Cube => u.bound_cube = name,
+        TexTarget::CubeMap => u.bound_cube = name,
     }
     ctx.dirty();
 }
@@ -102,8 +102,8 @@ pub(crate) fn active_object<B: Backend>(ctx: &mut GlContext<B>, t: TexTarget) ->
     let u = &ctx.textures.units[ctx.textures.active];
     let name = match t {
         TexTarget::Tex2D => u.bound_2d,
-        TexTarget::Cube if u.bound_cube == 0 => return ctx.textures.default_cube.as_mut(),
-        TexTarget::Cube => u.bound_cube,
+        TexTarget::CubeMap if u.bound_cube == 0 => return ctx.textures.default_cube.as_mut(),
+        TexTarget::CubeMap => u.bound_cube,
     };
     ctx.textures.objects.get_mut(&name)
 }
@@ -217,7 +217,7 @@ pub(crate) fn check_level(
     if w < 0 || h < 0 || w > max >> level || h > max >> level || border != 0 {
         return Err(gl::INVALID_VALUE);
     }
-    if t == TexTarget::Cube && w != h {
+    if t == TexTarget::CubeMap && w != h {
         return Err(gl::INVALID_VALUE);
     }
     Ok((t, face))
@@ -445,7 +445,7 @@ pub(crate) fn generate_mipmap<B: Backend>(ctx: &mut GlContext<B>, target: GLenum
     if obj.level(0, obj.params.base_level.max(0) as usize).is_none() {
         return ctx.set_error(gl::INVALID_OPERATION);
     }
-    if t == TexTarget::Cube {
+    if t == TexTarget::CubeMap {
         let base = obj.params.base_level.max(0) as usize;
         let l0 = obj.level(0, base).copied();
         let cube_ok = l0.is_some() && (0..6).all(|f| obj.level(f, base).copied() == l0);
@@ -454,4 +454,27 @@ pub(crate) fn generate_mipmap<B: Backend>(ctx: &mut GlContext<B>, target: GLenum
         }
     }
     generate_levels(ctx, t);
+}
+
+/// glIsTexture.
+pub(crate) fn is_texture<B: Backend>(ctx: &mut GlContext<B>, name: u32) -> bool {
+    if ctx.in_begin() {
+        return false;
+    }
+    name != 0 && ctx.textures.objects.get(&name).is_some_and(|t| t.target.is_some())
+}
+
+/// glActiveTexture.
+pub(crate) fn active_texture<B: Backend>(ctx: &mut GlContext<B>, unit: GLenum) {
+    if ctx.record(|| crate::lists::ListOp::ActiveTexture(unit)) {
+        return;
+    }
+    if ctx.in_begin() {
+        return;
+    }
+    let i = unit.wrapping_sub(gl::TEXTURE0) as usize;
+    if i >= crate::state::UNITS {
+        return ctx.set_error(gl::INVALID_ENUM);
+    }
+    ctx.textures.active = i;
 }

@@ -23,7 +23,7 @@ use std::sync::Arc;
 
 use ffvk_gl::cmd::CommandList;
 use ffvk_gl::{Backend, BackendError};
-use ffvk_shadergen::{ShaderCompiler, ShaderError, ShaderKey};
+use ffvk_shadergen::{FragmentKey, ShaderCompiler, ShaderError, VertexKey};
 use ffvk_vk::{Device, Frames, Pipeline, PipelineLayout, Sampler, SamplerDesc, ShaderModule, VkError};
 
 pub use keys::{lower_env, PipelineKey};
@@ -61,6 +61,10 @@ pub struct Stats {
     pub vk_draws: u64,
     /// Pipelines created.
     pub pipelines: u64,
+    /// Vertex shader modules created (one per distinct vertex key).
+    pub vertex_shaders: u64,
+    /// Fragment shader modules created (one per distinct fragment key).
+    pub fragment_shaders: u64,
     /// Renderings begun.
     pub renderings: u64,
     /// Submissions.
@@ -72,7 +76,11 @@ pub struct Stats {
 /// The Vulkan backend of a GL context.
 pub struct Renderer {
     pub(crate) compiler: ShaderCompiler,
-    pub(crate) modules: HashMap<ShaderKey, (ShaderModule, ShaderModule)>,
+    /// Shader modules per stage half of the key: a change one stage does not see reuses
+    /// the other stage's module.
+    pub(crate) vs_modules: HashMap<VertexKey, ShaderModule>,
+    /// Fragment shader modules.
+    pub(crate) fs_modules: HashMap<FragmentKey, ShaderModule>,
     pub(crate) pipelines: HashMap<PipelineKey, Pipeline>,
     pub(crate) samplers: HashMap<SamplerDesc, Sampler>,
     pub(crate) textures: textures::TextureTable,
@@ -119,7 +127,8 @@ impl Renderer {
         };
         Ok(Self {
             compiler: ShaderCompiler::new()?,
-            modules: HashMap::new(),
+            vs_modules: HashMap::new(),
+            fs_modules: HashMap::new(),
             pipelines: HashMap::new(),
             samplers: HashMap::new(),
             textures: textures::TextureTable::default(),
