@@ -1,93 +1,62 @@
 #!/usr/bin/env python3
-"""Compare ffvk-atlas against xatlas on the same meshes, scoring both with
-`ffvk-atlas --score` (so both are measured by the same, independent metric).
+"""Compare ffvk-atlas against xatlas on the wide evaluation set
+(tools/atlas_meshes.py), scoring both with `ffvk-atlas --score` (one
+independent metric for both), at equal padding.
 
 Usage: python3 crates/ffvk-atlas/tools/compare_xatlas.py [--bin PATH]
-       [--resolution 1024] [--padding 2] [--out DIR]
+       [--padding 0,2] [--only SUBSTR,...] [--reps N] [--out DIR] [--table]
 
-Meshes: a selection of /usr/share/assimp/models (apt-get install
-assimp-testmodels) plus a generated torus, UV sphere and hemisphere.
-xatlas gets the exact triangles that ffvk-atlas read (taken from the
-ffvk-atlas output OBJ, whose positions and faces equal the input), runs
-with default chart options and the same resolution/padding, and its UVs are
-scaled uniformly (by max(width, height)) into the unit square.
+xatlas 0.0.11 (PyPI, installed if missing) gets the exact triangles that
+ffvk-atlas read (taken from the ffvk-atlas output OBJ, whose positions and
+faces equal the input), runs with default ChartOptions and
+PackOptions(resolution, padding), and its UVs are scaled uniformly (by
+max(width, height)) into the unit square.  Times are generation only; for
+meshes with >= 1000 triangles they are medians of --reps interleaved runs.
+
+The summary gives, per padding, the distribution (min, 10th percentile,
+median) of each margin against its target, the meshes that miss a target
+and the worst five by utilization margin with facts that explain them
+(chart count, how much of the square's height the layout uses, the largest
+chart's share of the UV area and its bounding-box fill).  Per-mesh results
+are cached in OUT/results.json (`--summary` reprints from it).
 """
 import argparse, json, math, os, subprocess, sys, time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import atlas_meshes  # noqa: E402
 
 try:
     import xatlas  # noqa: F401
 except ImportError:
     subprocess.check_call([sys.executable, "-m", "pip", "install", "-q", "xatlas"])
-import numpy as np
-import xatlas
+import numpy as np  # noqa: E402
+import xatlas  # noqa: E402
 
-ASSIMP = "/usr/share/assimp/models"
-REAL = ["OBJ/WusonOBJ.obj", "OBJ/spider.obj", "OBJ/regr01.obj", "STL/sphereWithHole.stl",
-        "STL/3DSMaxExport.STL", "OFF/Cube.off"]
-
-
-def write_obj(path, verts, faces):
-    with open(path, "w") as f:
-        for v in verts:
-            f.write("v %r %r %r\n" % tuple(v))
-        for t in faces:
-            f.write("f %d %d %d\n" % (t[0] + 1, t[1] + 1, t[2] + 1))
-
-
-def torus(R=1.0, r=0.35, n=64, m=32):
-    v = [((R + r * math.cos(b)) * math.cos(a), (R + r * math.cos(b)) * math.sin(a), r * math.sin(b))
-         for i in range(n) for j in range(m)
-         for a, b in [(2 * math.pi * i / n, 2 * math.pi * j / m)]]
-    f = []
-    for i in range(n):
-        for j in range(m):
-            a, b = i * m + j, ((i + 1) % n) * m + j
-            c, d = ((i + 1) % n) * m + (j + 1) % m, i * m + (j + 1) % m
-            f += [(a, b, c), (a, c, d)]
-    return v, f
-
-
-def sphere(n=48, m=24, hemi=False):
-    rows = m // 2 if hemi else m
-    v = [(0.0, 0.0, 1.0)]
-    for j in range(1, rows + (1 if hemi else 0)):
-        th = math.pi * j / m
-        for i in range(n):
-            ph = 2 * math.pi * i / n
-            v.append((math.sin(th) * math.cos(ph), math.sin(th) * math.sin(ph), math.cos(th)))
-    f = [(0, 1 + i, 1 + (i + 1) % n) for i in range(n)]
-    nr = rows - 1 + (1 if hemi else 0)
-    for j in range(nr - 1):
-        for i in range(n):
-            a, b = 1 + j * n + i, 1 + j * n + (i + 1) % n
-            c, d = a + n, b + n
-            f += [(a, c, d), (a, d, b)]
-    if not hemi:
-        s = len(v)
-        v.append((0.0, 0.0, -1.0))
-        base = 1 + (nr - 1) * n
-        f += [(base + i, s, base + (i + 1) % n) for i in range(n)]
-    return v, f
+RES = 1024
 
 
 def read_obj(path):
-    v, f = [], []
+    v, f, vt, ft = [], [], [], []
     for line in open(path):
         t = line.split()
         if not t:
             continue
         if t[0] == "v":
             v.append([float(x) for x in t[1:4]])
+        elif t[0] == "vt":
+            vt.append([float(x) for x in t[1:3]])
         elif t[0] == "f":
             f.append([int(c.split("/")[0]) - 1 for c in t[1:4]])
-    return np.array(v, dtype=np.float32), np.array(f, dtype=np.uint32), v
+            if "/" in t[1]:
+                ft.append([int(c.split("/")[1]) - 1 for c in t[1:4]])
+    return v, f, vt, ft
 
 
-def run_xatlas(verts32, faces, res, pad):
+def run_xatlas(verts32, faces, pad):
     atlas = xatlas.Atlas()
     atlas.add_mesh(verts32, faces)
     po = xatlas.PackOptions()
-    po.resolution = res
+    po.resolution = RES
     po.padding = pad
     t0 = time.perf_counter()
     atlas.generate(xatlas.ChartOptions(), po)
@@ -95,83 +64,184 @@ def run_xatlas(verts32, faces, res, pad):
     vmap, idx, uvs = atlas[0]
     w, h = atlas.width, atlas.height
     s = max(w, h)
-    uvs = uvs * np.array([w / s, h / s])
-    return vmap, idx, uvs, dt, atlas.atlas_count, atlas.chart_count
+    return vmap, idx, uvs * np.array([w / s, h / s]), dt, atlas.atlas_count
 
 
-def score(bin_, path, res, out):
-    subprocess.check_call([bin_, "--score", path, "--resolution", str(res), "--report", out])
+def run_ffvk(bin_, path, obj, rep, pad):
+    subprocess.check_call([bin_, path, obj, "--resolution", str(RES), "--padding", str(pad), "--report", rep],
+                          stderr=subprocess.DEVNULL)
+    return json.load(open(rep))
+
+
+def score(bin_, path, out):
+    subprocess.check_call([bin_, "--score", path, "--resolution", str(RES), "--report", out])
     return json.load(open(out))["metrics"]
+
+
+def layout_facts(v, f, vt, ft):
+    """Facts about an ffvk layout: height used, largest chart's UV-area
+    share and how much of its axis-aligned bounding box it fills."""
+    parent = list(range(len(vt)))
+
+    def find(x):
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+    for t in ft:
+        a = find(t[0])
+        for b in t[1:]:
+            b = find(b)
+            if a != b:
+                parent[b] = a
+    area, box = {}, {}
+    for t in ft:
+        p = [vt[i] for i in t]
+        a2 = abs((p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1])) / 2
+        r = find(t[0])
+        area[r] = area.get(r, 0.0) + a2
+        bx = box.setdefault(r, [1e9, 1e9, -1e9, -1e9])
+        for q in p:
+            bx[0], bx[1] = min(bx[0], q[0]), min(bx[1], q[1])
+            bx[2], bx[3] = max(bx[2], q[0]), max(bx[3], q[1])
+    total = sum(area.values()) or 1.0
+    big = max(area, key=area.get)
+    bx = box[big]
+    bw, bh = bx[2] - bx[0], bx[3] - bx[1]
+    return {"height_used": max((q[1] for q in vt), default=0.0),
+            "largest_share": area[big] / total,
+            "largest_bbox_fill": area[big] / max(bw * bh, 1e-12),
+            "largest_aspect": max(bw, bh) / max(min(bw, bh), 1e-12)}
+
+
+def one(a, name, path, pad):
+    stem = os.path.join(a.out, "%s.p%d" % (name, pad))
+    ours = run_ffvk(a.bin, path, stem + ".ffvk.obj", stem + ".ffvk.json", pad)
+    v64, faces, vt, ft = read_obj(stem + ".ffvk.obj")
+    v32, f32 = np.array(v64, dtype=np.float32), np.array(faces, dtype=np.uint32)
+    vmap, idx, uvs, dt, natlas = run_xatlas(v32, f32, pad)
+    ot, xt = [ours["time_ms"]], [dt]
+    reps = a.reps if len(faces) >= 1000 else 1
+    if len(faces) > 50000:
+        reps = min(reps, 3)
+    for _ in range(reps - 1):
+        ot.append(run_ffvk(a.bin, path, stem + ".ffvk.obj", stem + ".ffvk.json", pad)["time_ms"])
+        xt.append(run_xatlas(v32, f32, pad)[3])
+    med = lambda xs: sorted(xs)[len(xs) // 2]
+    xo = stem + ".xatlas.obj"
+    with open(xo, "w") as fo:
+        fo.writelines("v %r %r %r\n" % tuple(p) for p in v64)  # f64 positions: welding matches the input
+        fo.writelines("vt %r %r\n" % (float(u[0]), float(u[1])) for u in uvs)
+        fo.writelines("f %d/%d %d/%d %d/%d\n" % tuple(x for i in t for x in (vmap[i] + 1, i + 1)) for t in idx)
+    xm = score(a.bin, xo, stem + ".xatlas.json")
+    facts = layout_facts(v64, faces, vt, ft)
+    if not a.keep:
+        for ext in (".ffvk.obj", ".xatlas.obj", ".ffvk.json", ".xatlas.json"):
+            os.remove(stem + ext)
+    return {"name": name, "pad": pad, "tris": len(faces), "ffvk": ours["metrics"], "xatlas": xm,
+            "t_ffvk": med(ot), "t_xatlas": med(xt), "reps": reps, "xatlas_atlases": natlas, "facts": facts}
+
+
+TARGETS = [
+    # key, label, value(r), meets(value), target text
+    ("util", "utilization − xatlas (points)", lambda r: 100 * (r["ffvk"]["utilization"] - r["xatlas"]["utilization"]),
+     lambda x: x >= 5.0, "≥ +5 on 90 %, ≥ 0 on all"),
+    ("l2", "L2 − xatlas", lambda r: r["ffvk"]["stretch_l2"] - r["xatlas"]["stretch_l2"], lambda x: x <= 0.005,
+     "≤ +0.005"),
+    ("linf", "L∞ / max(1.1·xatlas, 2)", lambda r: r["ffvk"]["stretch_linf"] / max(1.1 * r["xatlas"]["stretch_linf"], 2.0),
+     lambda x: x <= 1.0, "≤ 1"),
+    ("seam", "seam fraction − xatlas", lambda r: r["ffvk"]["seam_fraction"] - r["xatlas"]["seam_fraction"],
+     lambda x: x <= 1e-9, "≤ 0"),
+    ("time", "time / xatlas (≥ 1k tris)", lambda r: r["t_ffvk"] / max(r["t_xatlas"], 1e-3), lambda x: x <= 1.0, "≤ 1"),
+]
+
+
+def pct(xs, q):
+    xs = sorted(xs)
+    if not xs:
+        return float("nan")
+    k = (len(xs) - 1) * q
+    lo = int(math.floor(k))
+    hi = min(lo + 1, len(xs) - 1)
+    return xs[lo] + (xs[hi] - xs[lo]) * (k - lo)
+
+
+def summary(results, table):
+    for pad in sorted({r["pad"] for r in results}):
+        rs = [r for r in results if r["pad"] == pad]
+        print("\n## padding %d (%d meshes)\n" % (pad, len(rs)))
+        print("| margin | worst | 10th pct (worst side) | median | best | meets | target |\n|---|---|---|---|---|---|---|")
+        for key, label, val, ok, tgt in TARGETS:
+            sel = [r for r in rs if key != "time" or r["tris"] >= 1000]
+            xs = [val(r) for r in sel]
+            # For "lower is better" margins min/p10 are the best end: report
+            # the worst end first so each row reads worst → typical.
+            worse_low = key == "util"
+            ys = xs if worse_low else [-x for x in xs]
+            f = (lambda x: x) if worse_low else (lambda x: -x)
+            print("| %s | %.3g | %.3g | %.3g | %.3g | %d/%d | %s |" % (
+                label, f(pct(ys, 0)), f(pct(ys, 0.1)), f(pct(ys, 0.5)), f(pct(ys, 1)),
+                sum(ok(x) for x in xs), len(xs), tgt))
+        bad = sum(r["ffvk"]["overlaps"] + r["ffvk"]["flips"] + r["ffvk"]["mirrored_charts"] for r in rs)
+        xbad = sum(r["xatlas"]["mirrored_charts"] > 0 for r in rs)
+        print("\nffvk overlaps+flips+mirrored over all meshes: %d; xatlas mirrors charts on %d/%d meshes" % (
+            bad, xbad, len(rs)))
+        below = [r for r in rs if TARGETS[0][2](r) < 0]
+        print("below xatlas utilization: %d (%s)" % (len(below), ", ".join(
+            "%s %+.1f" % (r["name"], TARGETS[0][2](r)) for r in sorted(below, key=TARGETS[0][2]))))
+        for key, label, val, ok, tgt in TARGETS[1:]:
+            miss = [r for r in rs if (key != "time" or r["tris"] >= 1000) and not ok(val(r))]
+            print("misses %s: %s" % (key, ", ".join("%s %.3g" % (r["name"], val(r)) for r in miss) or "none"))
+        print("\nworst five by utilization margin:\n")
+        print("| mesh | tris | util ffvk / xatlas | charts ffvk / xatlas | layout height used | largest chart: share, "
+              "bbox fill, aspect |\n|---|---|---|---|---|---|")
+        for r in sorted(rs, key=TARGETS[0][2])[:5]:
+            fa = r["facts"]
+            print("| %s | %d | %.3f / %.3f | %d / %d | %.2f | %.2f, %.2f, %.1f |" % (
+                r["name"], r["tris"], r["ffvk"]["utilization"], r["xatlas"]["utilization"], r["ffvk"]["charts"],
+                r["xatlas"]["charts"], fa["height_used"], fa["largest_share"], fa["largest_bbox_fill"],
+                fa["largest_aspect"]))
+        if table:
+            print("\n| mesh | tris | util f / x | L2 f / x | L∞ f / x | seam f / x | charts f / x | ms f / x |")
+            print("|---|---|---|---|---|---|---|---|")
+            for r in rs:
+                F, X = r["ffvk"], r["xatlas"]
+                print("| %s | %d | %.3f / %.3f | %.4f / %.4f | %.2f / %.2f | %.3f / %.3f | %d / %d | %.0f / %.0f |" % (
+                    r["name"], r["tris"], F["utilization"], X["utilization"], F["stretch_l2"], X["stretch_l2"],
+                    F["stretch_linf"], X["stretch_linf"], F["seam_fraction"], X["seam_fraction"], F["charts"],
+                    X["charts"], r["t_ffvk"], r["t_xatlas"]))
 
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--bin", default="target-atlas/release/ffvk-atlas")
-    ap.add_argument("--resolution", type=int, default=1024)
-    ap.add_argument("--padding", type=int, default=2)
+    ap.add_argument("--bin", default="target/release/ffvk-atlas")
+    ap.add_argument("--padding", default="0,2")
+    ap.add_argument("--only", default="", help="comma-separated name substrings")
     ap.add_argument("--out", default="/tmp/ffvk-atlas-compare")
-    ap.add_argument("--reps", type=int, default=7,
-                    help="timed runs per tool and mesh, interleaved; the table shows medians")
+    ap.add_argument("--reps", type=int, default=3, help="interleaved timed runs per tool (meshes >= 1k tris)")
+    ap.add_argument("--table", action="store_true", help="also print every mesh")
+    ap.add_argument("--keep", action="store_true", help="keep the OBJ/JSON outputs")
+    ap.add_argument("--summary", action="store_true", help="only reprint the summary of OUT/results.json")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
-    meshes = []
-    for rel in REAL:
-        p = os.path.join(ASSIMP, rel)
-        if os.path.exists(p):
-            meshes.append((os.path.basename(rel), p))
-        else:
-            print("note: %s missing (apt-get install assimp-testmodels)" % p, file=sys.stderr)
-    for name, (v, f) in [("torus", torus()), ("uv_sphere", sphere()), ("hemisphere", sphere(hemi=True))]:
-        p = os.path.join(a.out, name + ".obj")
-        write_obj(p, v, f)
-        meshes.append((name, p))
-    rows = []
+    cache = os.path.join(a.out, "results.json")
+    if a.summary:
+        summary(json.load(open(cache)), a.table)
+        return
+    only = [s for s in a.only.split(",") if s]
+    meshes = atlas_meshes.meshes(os.path.join(a.out, "meshes"), only)
+    results = []
     for name, path in meshes:
-        ours_obj = os.path.join(a.out, name + ".ffvk.obj")
-        rep = os.path.join(a.out, name + ".ffvk.json")
-        subprocess.check_call([a.bin, path, ours_obj, "--resolution", str(a.resolution),
-                               "--padding", str(a.padding), "--report", rep])
-        ours = json.load(open(rep))
-        v32, faces, v64 = read_obj(ours_obj)
-        vmap, idx, uvs, dt, natlas, ncharts = run_xatlas(v32, faces, a.resolution, a.padding)
-        # Timing: both tools alternately, medians (the machine is shared and
-        # noisy; single runs vary by 1.5x).
-        ot_runs, xt_runs = [ours["time_ms"]], [dt]
-        for _ in range(a.reps - 1):
-            subprocess.check_call([a.bin, path, ours_obj, "--resolution", str(a.resolution),
-                                   "--padding", str(a.padding), "--report", rep], stderr=subprocess.DEVNULL)
-            ot_runs.append(json.load(open(rep))["time_ms"])
-            xt_runs.append(run_xatlas(v32, faces, a.resolution, a.padding)[3])
-        med = lambda xs: sorted(xs)[len(xs) // 2]
-        xo = os.path.join(a.out, name + ".xatlas.obj")
-        with open(xo, "w") as f:
-            for v in v64:  # original f64 positions, so welding matches the input
-                f.write("v %r %r %r\n" % tuple(v))
-            for uv in uvs:
-                f.write("vt %r %r\n" % (float(uv[0]), float(uv[1])))
-            for t in idx:
-                f.write("f %d/%d %d/%d %d/%d\n" % tuple(x for i in t for x in (vmap[i] + 1, i + 1)))
-        xm = score(a.bin, xo, a.resolution, os.path.join(a.out, name + ".xatlas.json"))
-        om = ours["metrics"]
-        rows.append((name, len(faces), om, med(ot_runs), xm, med(xt_runs), natlas))
-    hdr = ("| mesh | tris | tool | charts | utilization | L2 | L∞ | seam fraction | mirrored | overlaps | flips | time ms |\n"
-           "|---|---|---|---|---|---|---|---|---|---|---|---|")
-    print(hdr)
-    for name, nt, om, ot, xm, xt, natlas in rows:
-        for tool, m, t in (("ffvk-atlas", om, ot), ("xatlas" + ("" if natlas == 1 else " (%d atlases)" % natlas), xm, xt)):
-            print("| %s | %d | %s | %d | %.3f | %.4f | %.3f | %.3f | %d | %d | %d | %.0f |" % (
-                name, nt, tool, m["charts"], m["utilization"], m["stretch_l2"], m["stretch_linf"],
-                m["seam_fraction"], m["mirrored_charts"], m["overlaps"], m["flips"], t))
-    gm = lambda xs: math.exp(sum(math.log(max(x, 1e-9)) for x in xs) / len(xs))
-    print("\nmean utilization: ffvk %.3f, xatlas %.3f" % (
-        sum(r[2]["utilization"] for r in rows) / len(rows), sum(r[4]["utilization"] for r in rows) / len(rows)))
-    print("mean L2: ffvk %.4f, xatlas %.4f" % (
-        sum(r[2]["stretch_l2"] for r in rows) / len(rows), sum(r[4]["stretch_l2"] for r in rows) / len(rows)))
-    print("mean seam fraction: ffvk %.3f, xatlas %.3f" % (
-        sum(r[2]["seam_fraction"] for r in rows) / len(rows), sum(r[4]["seam_fraction"] for r in rows) / len(rows)))
-    print("geomean time ms: ffvk %.0f, xatlas %.0f (medians of %d interleaved runs)" % (
-        gm([r[3] for r in rows]), gm([r[5] for r in rows]), a.reps))
-    print("time ratio ffvk / xatlas per mesh: " + ", ".join("%s %.2f" % (r[0], r[3] / r[5]) for r in rows))
+        for pad in [int(p) for p in a.padding.split(",")]:
+            r = one(a, name, path, pad)
+            print("%-36s p%d util %.3f/%.3f l2 %.4f/%.4f linf %.2f/%.2f seam %.3f/%.3f ms %.0f/%.0f" % (
+                name, pad, r["ffvk"]["utilization"], r["xatlas"]["utilization"], r["ffvk"]["stretch_l2"],
+                r["xatlas"]["stretch_l2"], r["ffvk"]["stretch_linf"], r["xatlas"]["stretch_linf"],
+                r["ffvk"]["seam_fraction"], r["xatlas"]["seam_fraction"], r["t_ffvk"], r["t_xatlas"]),
+                file=sys.stderr, flush=True)
+            results.append(r)
+    json.dump(results, open(cache, "w"))
+    summary(results, a.table)
 
 
 if __name__ == "__main__":
