@@ -31,6 +31,7 @@ pub mod raster;
 pub mod report;
 pub mod shape;
 pub mod solver;
+pub mod strips;
 pub mod topo;
 pub mod vec3;
 
@@ -144,6 +145,10 @@ pub fn generate(mesh: &Mesh, opt: &Options) -> Result<Atlas> {
         charts = merge::merge_charts(mesh, &adj, charts, mode, &opt.charts);
         if trace {
             eprintln!("merge {:?} ({} charts)", t0.elapsed(), charts.len());
+        }
+        charts = strips::split_long(mesh, &adj, charts);
+        if trace {
+            eprintln!("split long {:?} ({} charts)", t0.elapsed(), charts.len());
         }
     }
     // Sander et al.: per-chart scale ∝ (stretch energy / area)^(1/4)

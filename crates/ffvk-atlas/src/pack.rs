@@ -59,6 +59,39 @@ type Attempt = Option<(i64, Layout)>;
 /// rectangle).  The last round also tries the roomiest layout stretched
 /// vertically into its empty rows.
 pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<Packed> {
+    let mut best = pack_in(charts, scale, opt, Order::Area)?;
+    // Few charts: first fit's layout depends much on the order (a row of
+    // squares, then discs, can leave a whole column empty), and packing is
+    // cheap for small meshes: also try the charts by bounding rectangle and
+    // by long side, and keep the layout covering the most texels.
+    let tris: usize = charts.iter().map(|c| c.1.len()).sum();
+    if charts.len() <= FEW_CHARTS && tris <= FEW_TRIS {
+        for by in [Order::Rect, Order::Long] {
+            if let Ok(p) = pack_in(charts, scale, opt, by) {
+                let cover = |p: &Packed| p.texel_density * p.texel_density * p.aspect;
+                if cover(&p) > cover(&best) * (1.0 + 1e-9) {
+                    best = Packed { attempts: best.attempts + p.attempts, ..p };
+                }
+            }
+        }
+    }
+    Ok(best)
+}
+
+/// Charts and triangles up to which [`pack`] tries three packing orders.
+const FEW_CHARTS: usize = 8;
+const FEW_TRIS: usize = 2000;
+
+/// Packing order: largest first by chart area, by bounding-rectangle area,
+/// or by the rectangle's long side.
+#[derive(Clone, Copy, PartialEq)]
+enum Order {
+    Area,
+    Rect,
+    Long,
+}
+
+fn pack_in(charts: &[ChartInput], scale: &[f64], opt: &PackOptions, by: Order) -> Result<Packed> {
     let n = opt.resolution as i64;
     if !(1..=16384).contains(&n) {
         return Err(AtlasError::InvalidOption(format!("resolution {n} not in 1..=16384")));
@@ -76,8 +109,13 @@ pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<P
     };
     let area = (0..charts.len()).map(chart_area).sum::<f64>().max(1e-300);
     // Largest charts first (by area at unit density), ties by index.
+    let key = |k: usize| match by {
+        Order::Area => chart_area(k),
+        Order::Rect => rects[k].1 * scale[k] * scale[k],
+        Order::Long => crate::strips::extent(charts[k].0).0 * scale[k],
+    };
     let mut order: Vec<usize> = (0..charts.len()).collect();
-    order.sort_by(|&a, &b| chart_area(b).total_cmp(&chart_area(a)).then(a.cmp(&b)));
+    order.sort_by(|&a, &b| key(b).total_cmp(&key(a)).then(a.cmp(&b)));
     let pad = opt.padding as usize;
     let job = Job { charts, order, angles, scale };
     let kmax = opt.max_aspect;

@@ -226,7 +226,10 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     cache = os.path.join(a.out, "results.json")
     if a.summary:
-        summary(json.load(open(cache)), a.table)
+        rs = json.load(open(cache))
+        if a.only:
+            rs = [r for r in rs if any(o in r["name"] for o in a.only.split(","))]
+        summary(rs, a.table)
         return
     only = [s for s in a.only.split(",") if s]
     meshes = atlas_meshes.meshes(os.path.join(a.out, "meshes"), only)
@@ -240,7 +243,7 @@ def main():
                 r["ffvk"]["seam_fraction"], r["xatlas"]["seam_fraction"], r["t_ffvk"], r["t_xatlas"]),
                 file=sys.stderr, flush=True)
             results.append(r)
-    json.dump(results, open(cache, "w"))
+            json.dump(results, open(cache, "w"))  # after each mesh: partial runs stay usable
     summary(results, a.table)
 
 

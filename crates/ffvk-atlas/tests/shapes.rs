@@ -1,0 +1,122 @@
+//! Chart shapes that pack (issue 18): long strips are cut so that no chart
+//! dictates the layout's size, and few charts try several packing orders.
+
+mod common;
+
+use common::assert_valid;
+use ffvk_atlas::{generate, io::RawMesh, mesh::Mesh, metrics::score, Options};
+use std::collections::HashMap;
+
+/// Welds a triangle soup by exact coordinates.
+fn weld(soup: &[[[f64; 3]; 3]]) -> RawMesh {
+    let mut idx: HashMap<[u64; 3], u32> = HashMap::new();
+    let (mut positions, mut triangles) = (Vec::new(), Vec::new());
+    for t in soup {
+        triangles.push(t.map(|p| {
+            *idx.entry(p.map(f64::to_bits)).or_insert_with(|| {
+                positions.push(p);
+                positions.len() as u32 - 1
+            })
+        }));
+    }
+    let n = triangles.len();
+    RawMesh { positions, triangles, uvs: Vec::new(), uv_triangles: vec![None; n] }
+}
+
+/// An L-shaped prism: seven unit cells (an arm of four along x, one of three
+/// more along y), `h` tall, two quads per cell side.  Its walls unfold
+/// isometrically into one 32:1 strip.
+fn l_prism(h: f64) -> RawMesh {
+    let cells = [(0, 0), (1, 0), (2, 0), (3, 0), (0, 1), (0, 2), (0, 3)];
+    let has = |x: i32, y: i32| cells.contains(&(x, y));
+    let mut soup = Vec::new();
+    let quad = |soup: &mut Vec<[[f64; 3]; 3]>, a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3]| {
+        soup.push([a, b, c]);
+        soup.push([a, c, d]);
+    };
+    for &(x, y) in &cells {
+        for i in 0..2 {
+            for j in 0..2 {
+                let (x0, y0) = (x as f64 + i as f64 * 0.5, y as f64 + j as f64 * 0.5);
+                let (x1, y1) = (x0 + 0.5, y0 + 0.5);
+                quad(&mut soup, [x0, y0, h], [x1, y0, h], [x1, y1, h], [x0, y1, h]);
+                quad(&mut soup, [x0, y0, 0.0], [x0, y1, 0.0], [x1, y1, 0.0], [x1, y0, 0.0]);
+            }
+        }
+        let (fx, fy) = (x as f64, y as f64);
+        let walls = [
+            ((1, 0), [fx + 1.0, fy], [fx + 1.0, fy + 1.0]),
+            ((-1, 0), [fx, fy + 1.0], [fx, fy]),
+            ((0, 1), [fx + 1.0, fy + 1.0], [fx, fy + 1.0]),
+            ((0, -1), [fx, fy], [fx + 1.0, fy]),
+        ];
+        for ((dx, dy), e0, e1) in walls {
+            if has(x + dx, y + dy) {
+                continue;
+            }
+            for i in 0..2 {
+                let p = |s: f64| [e0[0] + (e1[0] - e0[0]) * s, e0[1] + (e1[1] - e0[1]) * s];
+                let (p0, p1) = (p(i as f64 * 0.5), p((i + 1) as f64 * 0.5));
+                quad(&mut soup, [p0[0], p0[1], 0.0], [p1[0], p1[1], 0.0], [p1[0], p1[1], h], [p0[0], p0[1], h]);
+            }
+        }
+    }
+    weld(&soup)
+}
+
+/// Torus with major radius 1 and minor radius `r`.
+fn torus(r: f64, n: u32, m: u32) -> RawMesh {
+    use std::f64::consts::TAU;
+    let mut soup = Vec::new();
+    let p = |i: u32, j: u32| {
+        let (a, b) = (TAU * (i % n) as f64 / n as f64, TAU * (j % m) as f64 / m as f64);
+        [(1.0 + r * b.cos()) * a.cos(), (1.0 + r * b.cos()) * a.sin(), r * b.sin()]
+    };
+    for i in 0..n {
+        for j in 0..m {
+            soup.push([p(i, j), p(i + 1, j), p(i + 1, j + 1)]);
+            soup.push([p(i, j), p(i + 1, j + 1), p(i, j + 1)]);
+        }
+    }
+    weld(&soup)
+}
+
+/// Utilization, metrics and the longest side of any chart's UV bounding box.
+fn run(raw: &RawMesh, padding: u32) -> (ffvk_atlas::metrics::Metrics, f64) {
+    let mesh = Mesh::new(raw).expect("valid mesh");
+    let opt = Options { resolution: 512, padding, ..Options::default() };
+    let atlas = generate(&mesh, &opt).expect("atlas");
+    let m = score(&mesh.positions, &mesh.triangles, &atlas.corner_uv, 512).unwrap();
+    let mut boxes: HashMap<u32, [f64; 4]> = HashMap::new();
+    for (uv, &c) in atlas.corner_uv.iter().zip(&atlas.face_chart) {
+        let b = boxes.entry(c).or_insert([f64::MAX, f64::MAX, f64::MIN, f64::MIN]);
+        for p in uv {
+            *b = [b[0].min(p[0]), b[1].min(p[1]), b[2].max(p[0]), b[3].max(p[1])];
+        }
+    }
+    let long = boxes.values().map(|b| (b[2] - b[0]).max(b[3] - b[1])).fold(0.0, f64::max);
+    (m, long)
+}
+
+#[test]
+fn l_prism_walls_are_cut_and_the_square_is_used() {
+    // Before: the walls were one 30:1 strip across the whole width, the
+    // layout was sized to it, utilization 0.09 (xatlas 0.59 at padding 0).
+    for pad in [0, 2] {
+        let (m, long) = run(&l_prism(0.5), pad);
+        assert_valid(&m, "L prism");
+        assert!(m.utilization >= 0.65, "padding {pad}: {m:?}");
+        assert!(long < 0.75, "padding {pad}: a chart spans {long} of the atlas");
+        assert!(m.stretch_l2 < 1.005, "{m:?}");
+    }
+}
+
+#[test]
+fn thin_torus_tubes_are_split_into_pieces() {
+    // The tube of a thin torus (r = 0.05) unrolls into rings and strips
+    // longer than the atlas side: before, utilization 0.22 (xatlas 0.18).
+    let (m, long) = run(&torus(0.05, 64, 32), 0);
+    assert_valid(&m, "thin torus");
+    assert!(m.utilization >= 0.5, "{m:?}");
+    assert!(long < 0.75, "a chart spans {long} of the atlas");
+}
