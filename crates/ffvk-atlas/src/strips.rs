@@ -76,7 +76,13 @@ pub fn split_long(mesh: &Mesh, adj: &[[Option<u32>; 3]], charts: Vec<ChartUv>) -
                 1
             };
             if trace && pieces > 1 {
-                eprintln!("  split {} faces: long {:.3} side, aspect {:.1}, fill {:.2} → {pieces}", c.topo.faces.len(), long / side, long / short, fill);
+                eprintln!(
+                    "  split {} faces: long {:.3} side, aspect {:.1}, fill {:.2} → {pieces}",
+                    c.topo.faces.len(),
+                    long / side,
+                    long / short,
+                    fill
+                );
             }
             if pieces == 1 || c.topo.faces.len() < 4 || made + pieces > MAX_PIECES {
                 out.push(c);
@@ -96,7 +102,11 @@ pub fn split_long(mesh: &Mesh, adj: &[[Option<u32>; 3]], charts: Vec<ChartUv>) -
 
 /// UV area of a chart.
 fn chart_area(c: &ChartUv) -> f64 {
-    c.topo.corners.iter().map(|t| crate::vec3::area2(c.uv[t[0] as usize], c.uv[t[1] as usize], c.uv[t[2] as usize])).sum()
+    c.topo
+        .corners
+        .iter()
+        .map(|t| crate::vec3::area2(c.uv[t[0] as usize], c.uv[t[1] as usize], c.uv[t[2] as usize]))
+        .sum()
 }
 
 /// Cuts chart `c` into `k` slabs across direction `dir` (each face goes by
@@ -112,7 +122,8 @@ fn cut(
     scratch: &mut Vec<u32>,
 ) -> Vec<ChartUv> {
     let proj = |v: u32| c.uv[v as usize][0] * dir[0] + c.uv[v as usize][1] * dir[1];
-    let key: Vec<f64> = c.topo.corners.iter().map(|t| t.iter().map(|&v| proj(v)).fold(f64::INFINITY, f64::min)).collect();
+    let key: Vec<f64> =
+        c.topo.corners.iter().map(|t| t.iter().map(|&v| proj(v)).fold(f64::INFINITY, f64::min)).collect();
     let lo = c.uv.iter().enumerate().map(|(v, _)| proj(v as u32)).fold(f64::INFINITY, f64::min);
     let hi = c.uv.iter().enumerate().map(|(v, _)| proj(v as u32)).fold(f64::NEG_INFINITY, f64::max);
     let step = (hi - lo) / k as f64;
