@@ -92,6 +92,7 @@ fn run(cli: &Cli) -> Result<()> {
                 aspect: None,
                 metrics: m,
                 time_ms: 0.0,
+                cpu_ms: None,
             },
         );
     }
@@ -114,9 +115,11 @@ fn run(cli: &Cli) -> Result<()> {
     opt.validate()?;
     let raw = io::read_mesh(input)?;
     let t0 = Instant::now();
+    let c0 = ffvk_atlas::report::process_cpu_ms();
     let mesh = Mesh::new(&raw)?;
     let atlas = ffvk_atlas::generate(&mesh, &opt)?;
     let time_ms = t0.elapsed().as_secs_f64() * 1e3;
+    let cpu_ms = ffvk_atlas::report::process_cpu_ms().zip(c0).map(|(b, a)| b - a);
     let obj = io::write_obj(&mesh.positions, &mesh.triangles, &atlas.corner_uv);
     write(output, obj.as_bytes())?;
     if let Some(p) = &cli.layout {
@@ -135,6 +138,7 @@ fn run(cli: &Cli) -> Result<()> {
         aspect: Some(atlas.aspect),
         metrics: m,
         time_ms,
+        cpu_ms,
     };
     if cli.report.is_some() {
         emit(cli, &report)?;

@@ -31,4 +31,22 @@ pub struct Report {
     pub metrics: Metrics,
     /// Charting + parametrization + packing time (ms), excluding file I/O.
     pub time_ms: f64,
+    /// Processor time of all threads over the same span (ms; Linux only,
+    /// 10 ms resolution): unlike `time_ms` it does not grow when a shared
+    /// machine is busy.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cpu_ms: Option<f64>,
+}
+
+/// User + system time this process has used so far (all threads, finished
+/// ones included), in ms, from `/proc/self/stat`; None where it is absent.
+pub fn process_cpu_ms() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // Fields after the command name (which may hold spaces) start with the
+    // state (field 3); utime and stime are fields 14 and 15, in the kernel's
+    // fixed 100 Hz clock ticks.
+    let rest = &stat[stat.rfind(')')? + 1..];
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let ticks = f.get(11)?.parse::<f64>().ok()? + f.get(12)?.parse::<f64>().ok()?;
+    Some(ticks * 10.0)
 }

@@ -58,13 +58,14 @@ def run_xatlas(verts32, faces, pad):
     po = xatlas.PackOptions()
     po.resolution = RES
     po.padding = pad
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     atlas.generate(xatlas.ChartOptions(), po)
     dt = (time.perf_counter() - t0) * 1e3
+    cpu = (time.process_time() - c0) * 1e3  # all of xatlas's threads
     vmap, idx, uvs = atlas[0]
     w, h = atlas.width, atlas.height
     s = max(w, h)
-    return vmap, idx, uvs * np.array([w / s, h / s]), dt, atlas.atlas_count
+    return vmap, idx, uvs * np.array([w / s, h / s]), dt, atlas.atlas_count, cpu
 
 
 def run_ffvk(bin_, path, obj, rep, pad):
@@ -119,14 +120,19 @@ def one(a, name, path, pad):
     ours = run_ffvk(a.bin, path, stem + ".ffvk.obj", stem + ".ffvk.json", pad)
     v64, faces, vt, ft = read_obj(stem + ".ffvk.obj")
     v32, f32 = np.array(v64, dtype=np.float32), np.array(faces, dtype=np.uint32)
-    vmap, idx, uvs, dt, natlas = run_xatlas(v32, f32, pad)
+    vmap, idx, uvs, dt, natlas, xcpu = run_xatlas(v32, f32, pad)
     ot, xt = [ours["time_ms"]], [dt]
+    oc, xc = [ours.get("cpu_ms") or float("nan")], [xcpu]
     reps = a.reps if len(faces) >= 1000 else 1
     if len(faces) > 50000:
         reps = min(reps, 3)
     for _ in range(reps - 1):
-        ot.append(run_ffvk(a.bin, path, stem + ".ffvk.obj", stem + ".ffvk.json", pad)["time_ms"])
-        xt.append(run_xatlas(v32, f32, pad)[3])
+        rep = run_ffvk(a.bin, path, stem + ".ffvk.obj", stem + ".ffvk.json", pad)
+        ot.append(rep["time_ms"])
+        oc.append(rep.get("cpu_ms") or float("nan"))
+        x = run_xatlas(v32, f32, pad)
+        xt.append(x[3])
+        xc.append(x[5])
     med = lambda xs: sorted(xs)[len(xs) // 2]
     xo = stem + ".xatlas.obj"
     with open(xo, "w") as fo:
@@ -139,7 +145,7 @@ def one(a, name, path, pad):
         for ext in (".ffvk.obj", ".xatlas.obj", ".ffvk.json", ".xatlas.json"):
             os.remove(stem + ext)
     return {"name": name, "pad": pad, "tris": len(faces), "ffvk": ours["metrics"], "xatlas": xm,
-            "t_ffvk": med(ot), "t_xatlas": med(xt), "reps": reps, "xatlas_atlases": natlas, "facts": facts}
+            "t_ffvk": med(ot), "t_xatlas": med(xt), "cpu_ffvk": med(oc), "cpu_xatlas": med(xc), "reps": reps, "xatlas_atlases": natlas, "facts": facts}
 
 
 TARGETS = [
@@ -152,7 +158,10 @@ TARGETS = [
      lambda x: x <= 1.0, "≤ 1"),
     ("seam", "seam fraction − xatlas", lambda r: r["ffvk"]["seam_fraction"] - r["xatlas"]["seam_fraction"],
      lambda x: x <= 1e-9, "≤ 0"),
-    ("time", "time / xatlas (≥ 1k tris)", lambda r: r["t_ffvk"] / max(r["t_xatlas"], 1e-3), lambda x: x <= 1.0, "≤ 1"),
+    ("time", "wall time / xatlas (≥ 1k tris)", lambda r: r["t_ffvk"] / max(r["t_xatlas"], 1e-3), lambda x: x <= 1.0,
+     "≤ 1"),
+    ("cpu", "CPU time / xatlas (≥ 1k tris)", lambda r: r.get("cpu_ffvk", math.nan) / max(r.get("cpu_xatlas", 1.0), 1e-3),
+     lambda x: x <= 1.0, "(≤ 1)"),
 ]
 
 
@@ -172,7 +181,9 @@ def summary(results, table):
         print("\n## padding %d (%d meshes)\n" % (pad, len(rs)))
         print("| margin | worst | 10th pct (worst side) | median | best | meets | target |\n|---|---|---|---|---|---|---|")
         for key, label, val, ok, tgt in TARGETS:
-            sel = [r for r in rs if key != "time" or r["tris"] >= 1000]
+            sel = [r for r in rs if key not in ("time", "cpu") or r["tris"] >= 1000]
+            if key == "cpu":
+                sel = [r for r in sel if not math.isnan(r.get("cpu_ffvk", math.nan))]
             xs = [val(r) for r in sel]
             # For "lower is better" margins min/p10 are the best end: report
             # the worst end first so each row reads worst → typical.
@@ -190,7 +201,7 @@ def summary(results, table):
         print("below xatlas utilization: %d (%s)" % (len(below), ", ".join(
             "%s %+.1f" % (r["name"], TARGETS[0][2](r)) for r in sorted(below, key=TARGETS[0][2]))))
         for key, label, val, ok, tgt in TARGETS[1:]:
-            miss = [r for r in rs if (key != "time" or r["tris"] >= 1000) and not ok(val(r))]
+            miss = [r for r in rs if (key not in ("time", "cpu") or r["tris"] >= 1000) and not ok(val(r))]
             print("misses %s: %s" % (key, ", ".join("%s %.3g" % (r["name"], val(r)) for r in miss) or "none"))
         print("\nworst five by utilization margin:\n")
         print("| mesh | tris | util ffvk / xatlas | charts ffvk / xatlas | layout height used | largest chart: share, "
@@ -202,14 +213,16 @@ def summary(results, table):
                 r["xatlas"]["charts"], fa["height_used"], fa["largest_share"], fa["largest_bbox_fill"],
                 fa["largest_aspect"]))
         if table:
-            print("\n| mesh | tris | util f / x | L2 f / x | L∞ f / x | seam f / x | charts f / x | ms f / x |")
-            print("|---|---|---|---|---|---|---|---|")
+            print("\n| mesh | tris | util f / x | L2 f / x | L∞ f / x | seam f / x | charts f / x | ms f / x | CPU ms f / x |")
+            print("|---|---|---|---|---|---|---|---|---|")
             for r in rs:
                 F, X = r["ffvk"], r["xatlas"]
-                print("| %s | %d | %.3f / %.3f | %.4f / %.4f | %.2f / %.2f | %.3f / %.3f | %d / %d | %.0f / %.0f |" % (
-                    r["name"], r["tris"], F["utilization"], X["utilization"], F["stretch_l2"], X["stretch_l2"],
-                    F["stretch_linf"], X["stretch_linf"], F["seam_fraction"], X["seam_fraction"], F["charts"],
-                    X["charts"], r["t_ffvk"], r["t_xatlas"]))
+                print("| %s | %d | %.3f / %.3f | %.4f / %.4f | %.2f / %.2f | %.3f / %.3f | %d / %d | %.0f / %.0f | "
+                      "%.0f / %.0f |" % (
+                          r["name"], r["tris"], F["utilization"], X["utilization"], F["stretch_l2"], X["stretch_l2"],
+                          F["stretch_linf"], X["stretch_linf"], F["seam_fraction"], X["seam_fraction"], F["charts"],
+                          X["charts"], r["t_ffvk"], r["t_xatlas"], r.get("cpu_ffvk", math.nan),
+                          r.get("cpu_xatlas", math.nan)))
 
 
 def main():
@@ -240,8 +253,8 @@ def main():
             print("%-36s p%d util %.3f/%.3f l2 %.4f/%.4f linf %.2f/%.2f seam %.3f/%.3f ms %.0f/%.0f" % (
                 name, pad, r["ffvk"]["utilization"], r["xatlas"]["utilization"], r["ffvk"]["stretch_l2"],
                 r["xatlas"]["stretch_l2"], r["ffvk"]["stretch_linf"], r["xatlas"]["stretch_linf"],
-                r["ffvk"]["seam_fraction"], r["xatlas"]["seam_fraction"], r["t_ffvk"], r["t_xatlas"]),
-                file=sys.stderr, flush=True)
+                r["ffvk"]["seam_fraction"], r["xatlas"]["seam_fraction"], r["t_ffvk"], r["t_xatlas"])
+                + " cpu %.0f/%.0f" % (r["cpu_ffvk"], r["cpu_xatlas"]), file=sys.stderr, flush=True)
             results.append(r)
             json.dump(results, open(cache, "w"))  # after each mesh: partial runs stay usable
     summary(results, a.table)
