@@ -146,6 +146,7 @@ pub fn generate(mesh: &Mesh, opt: &Options) -> Result<Atlas> {
         if trace {
             eprintln!("merge {:?} ({} charts)", t0.elapsed(), charts.len());
         }
+        charts = strips::split_slivers(mesh, &adj, charts, mode);
         charts = strips::split_long(mesh, &adj, charts);
         if trace {
             eprintln!("split long {:?} ({} charts)", t0.elapsed(), charts.len());

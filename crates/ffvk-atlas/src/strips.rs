@@ -7,8 +7,9 @@
 
 use crate::hull::{convex_hull, min_rect};
 use crate::mesh::Mesh;
-use crate::param::{normalized, ChartUv};
+use crate::param::{flatten_faces, normalized, ChartUv, Mode};
 use crate::topo::ChartTopo;
+use crate::vec3::dot;
 
 /// Utilization the atlas side is estimated at: side = √(area / this).
 const EXPECTED_FILL: f64 = 0.7;
@@ -128,33 +129,47 @@ fn cut(
     let hi = c.uv.iter().enumerate().map(|(v, _)| proj(v as u32)).fold(f64::NEG_INFINITY, f64::max);
     let step = (hi - lo) / k as f64;
     let slab: Vec<usize> = key.iter().map(|&x| (((x - lo) / step) as usize).min(k - 1)).collect();
-    // Edge-connected components within each slab.
-    let local: std::collections::HashMap<u32, usize> = c.topo.faces.iter().enumerate().map(|(i, &f)| (f, i)).collect();
-    let mut comp = vec![usize::MAX; c.topo.faces.len()];
+    let all: Vec<usize> = (0..c.topo.faces.len()).collect();
+    let parts = components(mesh, adj, c, &all, |i| slab[i], scratch);
+    if parts.len() < 2 {
+        return Vec::new();
+    }
+    parts
+}
+
+/// The faces `subset` (indices into `c`'s faces) of chart `c`, as charts:
+/// one per edge-connected part with equal `class`, each keeping its UVs
+/// from `c`.
+fn components(
+    mesh: &Mesh,
+    adj: &[[Option<u32>; 3]],
+    c: &ChartUv,
+    subset: &[usize],
+    class: impl Fn(usize) -> usize,
+    scratch: &mut Vec<u32>,
+) -> Vec<ChartUv> {
+    let local: std::collections::HashMap<u32, usize> = subset.iter().map(|&i| (c.topo.faces[i], i)).collect();
+    let mut seen = vec![false; c.topo.faces.len()];
     let mut groups: Vec<Vec<usize>> = Vec::new();
-    for s in 0..comp.len() {
-        if comp[s] != usize::MAX {
+    for &s in subset {
+        if seen[s] {
             continue;
         }
-        let id = groups.len();
-        comp[s] = id;
+        seen[s] = true;
         let mut stack = vec![s];
         let mut g = Vec::new();
         while let Some(i) = stack.pop() {
             g.push(i);
             for n in adj[c.topo.faces[i] as usize].iter().flatten() {
                 if let Some(&j) = local.get(n) {
-                    if comp[j] == usize::MAX && slab[j] == slab[i] {
-                        comp[j] = id;
+                    if !seen[j] && class(j) == class(i) {
+                        seen[j] = true;
                         stack.push(j);
                     }
                 }
             }
         }
         groups.push(g);
-    }
-    if groups.len() < 2 {
-        return Vec::new();
     }
     groups
         .into_iter()
@@ -170,4 +185,50 @@ fn cut(
             normalized(ChartUv { topo, uv, method: c.method })
         })
         .collect()
+}
+
+/// A face whose largest stretch (Sander's Γ, texture → surface, in the
+/// chart's area-normalised UVs) exceeds this is taken out of its chart ...
+const SLIVER_LINF: f64 = 1.8;
+
+/// Sliver relief: a thin triangle inside a large chart can be squeezed
+/// by the flattening (Γ of 9 where the rest of the chart is near 1) and
+/// sets the atlas's L∞ stretch alone.  Such faces leave their chart and
+/// become charts of their own (one triangle is flattened isometrically);
+/// the rest keeps its UVs, split into its edge-connected parts.
+pub fn split_slivers(mesh: &Mesh, adj: &[[Option<u32>; 3]], charts: Vec<ChartUv>, mode: Mode) -> Vec<ChartUv> {
+    let mut out = Vec::with_capacity(charts.len());
+    let mut scratch = Vec::new();
+    for c in charts {
+        let bad: Vec<bool> = (0..c.topo.faces.len()).map(|i| face_linf(&c, i) > SLIVER_LINF).collect();
+        let nbad = bad.iter().filter(|&&b| b).count();
+        if nbad == 0 || nbad == bad.len() {
+            out.push(c);
+            continue;
+        }
+        let keep: Vec<usize> = (0..bad.len()).filter(|&i| !bad[i]).collect();
+        out.extend(components(mesh, adj, &c, &keep, |_| 0, &mut scratch));
+        for i in (0..bad.len()).filter(|&i| bad[i]) {
+            if let Some(one) = flatten_faces(mesh, adj, &[c.topo.faces[i]], mode) {
+                out.push(one);
+            }
+        }
+    }
+    out
+}
+
+/// Γ of face `i` of chart `c` (1 for an isometric map of the face).
+fn face_linf(c: &ChartUv, i: usize) -> f64 {
+    let t = c.topo.corners[i];
+    let q = t.map(|v| c.topo.pos[v as usize]);
+    let [[s1, t1], [s2, t2], [s3, t3]] = t.map(|v| c.uv[v as usize]);
+    let a = crate::vec3::area2([s1, t1], [s2, t2], [s3, t3]);
+    if a <= 0.0 {
+        return f64::INFINITY;
+    }
+    let comb = |c1: f64, c2: f64, c3: f64| [0, 1, 2].map(|d| (q[0][d] * c1 + q[1][d] * c2 + q[2][d] * c3) / (2.0 * a));
+    let ss = comb(t2 - t3, t3 - t1, t1 - t2);
+    let st = comb(s3 - s2, s1 - s3, s2 - s1);
+    let (ea, eb, ec) = (dot(ss, ss), dot(ss, st), dot(st, st));
+    (0.5 * (ea + ec + ((ea - ec).powi(2) + 4.0 * eb * eb).sqrt())).sqrt()
 }
