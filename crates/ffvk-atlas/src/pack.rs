@@ -59,23 +59,37 @@ type Attempt = Option<(i64, Layout)>;
 /// rectangle).  The last round also tries the roomiest layout stretched
 /// vertically into its empty rows.
 pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<Packed> {
-    let mut best = pack_in(charts, scale, opt, Order::Area)?;
     // Few charts: first fit's layout depends much on the order (a row of
-    // squares, then discs, can leave a whole column empty), and packing is
-    // cheap for small meshes: also try the charts by bounding rectangle and
-    // by long side, and keep the layout covering the most texels.
+    // squares, then discs, can leave a whole column empty).  Each order's
+    // half-resolution search (a quarter of the cost of a full one) picks
+    // the order that covers the most texels; only that one is packed at
+    // full resolution.  Small meshes (packing is cheap) pack all three.
     let tris: usize = charts.iter().map(|c| c.1.len()).sum();
-    if charts.len() <= FEW_CHARTS && tris <= FEW_TRIS {
-        for by in [Order::Rect, Order::Long] {
-            if let Ok(p) = pack_in(charts, scale, opt, by) {
-                let cover = |p: &Packed| p.texel_density * p.texel_density * p.aspect;
-                if cover(&p) > cover(&best) * (1.0 + 1e-9) {
-                    best = Packed { attempts: best.attempts + p.attempts, ..p };
+    if charts.len() <= 1 || charts.len() > FEW_CHARTS {
+        return pack_in(charts, scale, opt, Order::Area, false);
+    }
+    let cover = |p: &Packed| p.texel_density * p.texel_density * p.aspect;
+    let orders = [Order::Area, Order::Rect, Order::Long];
+    if tris <= FEW_TRIS || opt.resolution < 256 {
+        let mut best: Option<Packed> = None;
+        for by in orders {
+            if let Ok(p) = pack_in(charts, scale, opt, by, false) {
+                if best.as_ref().is_none_or(|b| cover(&p) > cover(b) * (1.0 + 1e-9)) {
+                    best = Some(Packed { attempts: p.attempts + best.as_ref().map_or(0, |b| b.attempts), ..p });
                 }
             }
         }
+        return best.map_or_else(|| pack_in(charts, scale, opt, Order::Area, false), Ok);
     }
-    Ok(best)
+    let mut pick = (Order::Area, f64::NEG_INFINITY);
+    for by in orders {
+        if let Ok(p) = pack_in(charts, scale, opt, by, true) {
+            if cover(&p) > pick.1 * (1.0 + 1e-9) {
+                pick = (by, cover(&p));
+            }
+        }
+    }
+    pack_in(charts, scale, opt, pick.0, false)
 }
 
 /// Charts and triangles up to which [`pack`] tries three packing orders.
@@ -91,7 +105,10 @@ enum Order {
     Long,
 }
 
-fn pack_in(charts: &[ChartInput], scale: &[f64], opt: &PackOptions, by: Order) -> Result<Packed> {
+/// Packs in order `by`.  `probe_only`: stops after the half-resolution
+/// search and returns no UVs, only its best cover (texel_density² · aspect,
+/// in half-resolution units, with the stretch its empty rows allow).
+fn pack_in(charts: &[ChartInput], scale: &[f64], opt: &PackOptions, by: Order, probe_only: bool) -> Result<Packed> {
     let n = opt.resolution as i64;
     if !(1..=16384).contains(&n) {
         return Err(AtlasError::InvalidOption(format!("resolution {n} not in 1..=16384")));
@@ -136,6 +153,10 @@ fn pack_in(charts: &[ChartInput], scale: &[f64], opt: &PackOptions, by: Order) -
         let g = coarse.guess;
         coarse_room = coarse.roomiest.map(|(p, used)| (room(p, used, nc, kmax) * (p.s / g).powi(2)).clamp(1.0, kmax));
         attempts += coarse.attempts;
+        if probe_only {
+            let (s, k) = coarse.roomiest.map_or((0.0, 1.0), |(p, used)| (p.s, room(p, used, nc, kmax)));
+            return Ok(Packed { uv: Vec::new(), texel_density: s, aspect: k, attempts });
+        }
     }
     let mut fine = Search::new(n, guess, |p: Probe| job.attempt(n as usize, pad, p));
     // Many charts (> 64): the height grows nearly continuously with the
