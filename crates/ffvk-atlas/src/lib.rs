@@ -147,7 +147,30 @@ pub fn generate(mesh: &Mesh, opt: &Options) -> Result<Atlas> {
             eprintln!("merge {:?} ({} charts)", t0.elapsed(), charts.len());
         }
         charts = strips::split_slivers(mesh, &adj, charts, mode);
-        charts = strips::split_long(mesh, &adj, charts);
+        let split = strips::split_long(mesh, &adj, charts.clone());
+        // Cutting adds seams: with few charts (where a probe is cheap) keep
+        // the cut charts only when they pack clearly better.
+        charts = if split.len() != charts.len() && split.len() <= PROBE_MAX_CHARTS {
+            let popt =
+                pack::PackOptions { resolution: opt.resolution, padding: opt.padding, max_aspect: opt.max_aspect };
+            let cover = |cs: &[ChartUv]| {
+                let scale: Vec<f64> = cs.iter().map(chart_stretch_scale).collect();
+                let inputs: Vec<pack::ChartInput> =
+                    cs.iter().map(|c| (c.uv.as_slice(), c.topo.corners.as_slice())).collect();
+                pack::probe_cover(&inputs, &scale, &popt)
+            };
+            let (whole, cut) = (cover(&charts), cover(&split));
+            if trace {
+                eprintln!("split long: cover {whole:.4e} whole, {cut:.4e} cut");
+            }
+            if cut > SPLIT_MIN_GAIN * whole {
+                split
+            } else {
+                charts
+            }
+        } else {
+            split
+        };
         if trace {
             eprintln!("split long {:?} ({} charts)", t0.elapsed(), charts.len());
         }
@@ -203,6 +226,11 @@ pub fn generate(mesh: &Mesh, opt: &Options) -> Result<Atlas> {
         pack_attempts: packed.attempts,
     })
 }
+
+/// Chart count up to which cutting long charts is checked by a packing probe.
+const PROBE_MAX_CHARTS: usize = 64;
+/// Cut charts are kept when they cover this much more than the whole ones.
+const SPLIT_MIN_GAIN: f64 = 1.02;
 
 /// (E / A)^(1/4) where E is the chart's L2 stretch energy and A its area.
 fn chart_stretch_scale(c: &ChartUv) -> f64 {

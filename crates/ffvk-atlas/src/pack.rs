@@ -92,6 +92,22 @@ pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<P
     pack_in(charts, scale, opt, pick.0, false)
 }
 
+/// How many texels a layout of `charts` would cover, estimated by the
+/// half-resolution search (texel_density² · aspect, comparable between
+/// chart sets packed with the same options); used to decide whether cutting
+/// charts pays for its seams.
+pub fn probe_cover(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> f64 {
+    let cover = |p: &Packed| p.texel_density * p.texel_density * p.aspect;
+    let few = charts.len() > 1 && charts.len() <= FEW_CHARTS;
+    let orders: &[Order] = if few { &[Order::Area, Order::Rect, Order::Long] } else { &[Order::Area] };
+    let probe_only = opt.resolution >= 256;
+    orders
+        .iter()
+        .filter_map(|&by| pack_in(charts, scale, opt, by, probe_only).ok())
+        .map(|p| if probe_only { cover(&p) } else { cover(&p) / 4.0 })
+        .fold(0.0, f64::max)
+}
+
 /// Charts and triangles up to which [`pack`] tries three packing orders.
 const FEW_CHARTS: usize = 8;
 const FEW_TRIS: usize = 2000;
@@ -154,6 +170,12 @@ fn pack_in(charts: &[ChartInput], scale: &[f64], opt: &PackOptions, by: Order, p
         coarse_room = coarse.roomiest.map(|(p, used)| (room(p, used, nc, kmax) * (p.s / g).powi(2)).clamp(1.0, kmax));
         attempts += coarse.attempts;
         if probe_only {
+            // Nothing fit at the guess (a chart wider than the atlas): back
+            // off as the full search does, or the probe would read 0.
+            while coarse.roomiest.is_none() && coarse.rounds < 12 && coarse.guess > 1e-12 {
+                coarse.round(coarse.around(0.05));
+            }
+            attempts = coarse.attempts;
             let (s, k) = coarse.roomiest.map_or((0.0, 1.0), |(p, used)| (p.s, room(p, used, nc, kmax)));
             return Ok(Packed { uv: Vec::new(), texel_density: s, aspect: k, attempts });
         }
