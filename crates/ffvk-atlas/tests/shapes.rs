@@ -120,3 +120,23 @@ fn thin_torus_tubes_are_split_into_pieces() {
     assert!(m.utilization >= 0.5, "{m:?}");
     assert!(long < 0.75, "a chart spans {long} of the atlas");
 }
+
+#[test]
+fn slivers_do_not_set_the_linf_stretch() {
+    // regr01 and spider (assimp-testmodels) have thin triangles that the
+    // flattening of their merged charts squeezed: L∞ 9.2 and 3.1 before
+    // (xatlas: 2.0 and 1.5).  Such faces now leave their chart.
+    let root = std::path::Path::new("/usr/share/assimp/models");
+    for rel in ["OBJ/regr01.obj", "OBJ/spider.obj"] {
+        let path = root.join(rel);
+        if !path.exists() {
+            eprintln!("note: {} missing (apt-get install assimp-testmodels); skipped", path.display());
+            continue;
+        }
+        let raw = ffvk_atlas::io::read_mesh(&path).expect("readable");
+        let (m, _) = run(&raw, 0);
+        assert_valid(&m, rel);
+        assert!(m.stretch_linf <= 2.0, "{rel}: {m:?}");
+        assert!(m.stretch_l2 < 1.01, "{rel}: {m:?}");
+    }
+}
