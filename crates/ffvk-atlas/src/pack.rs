@@ -65,10 +65,23 @@ pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<P
     // the order that covers the most texels; only that one is packed at
     // full resolution.  Small meshes (packing is cheap) pack all three.
     let tris: usize = charts.iter().map(|c| c.1.len()).sum();
+    let cover = |p: &Packed| p.texel_density * p.texel_density * p.aspect;
+    // One small chart: the minimum rectangle is not always the orientation
+    // that fits the square best (a triangle); try eight base angles.
+    if charts.len() == 1 && tris <= TURN_TRIS {
+        let mut best: Option<Packed> = None;
+        for k in 0..TURNS {
+            if let Ok(p) = pack_in(charts, scale, opt, Order::Turned(k), false) {
+                if best.as_ref().is_none_or(|b| cover(&p) > cover(b) * (1.0 + 1e-9)) {
+                    best = Some(Packed { attempts: p.attempts + best.as_ref().map_or(0, |b| b.attempts), ..p });
+                }
+            }
+        }
+        return best.map_or_else(|| pack_in(charts, scale, opt, Order::Area, false), Ok);
+    }
     if charts.len() <= 1 || charts.len() > FEW_CHARTS {
         return pack_in(charts, scale, opt, Order::Area, false);
     }
-    let cover = |p: &Packed| p.texel_density * p.texel_density * p.aspect;
     let orders = [Order::Area, Order::Rect, Order::Long];
     if tris <= FEW_TRIS || opt.resolution < 256 {
         let mut best: Option<Packed> = None;
@@ -119,7 +132,13 @@ enum Order {
     Area,
     Rect,
     Long,
+    /// By area, every base rotation turned by k / TURNS of a quarter turn.
+    Turned(u8),
 }
+
+/// Base rotations tried for a single chart of at most TURN_TRIS triangles.
+const TURNS: u8 = 8;
+const TURN_TRIS: usize = 256;
 
 /// Packs in order `by`.  `probe_only`: stops after the half-resolution
 /// search and returns no UVs, only its best cover (texel_density² · aspect,
@@ -133,7 +152,9 @@ fn pack_in(charts: &[ChartInput], scale: &[f64], opt: &PackOptions, by: Order, p
         return Err(AtlasError::InvalidOption(format!("max aspect {} not in [1, 4]", opt.max_aspect)));
     }
     let rects: Vec<(f64, f64)> = charts.iter().map(|(uv, _)| min_rect(uv)).collect();
-    let angles: Vec<f64> = rects.iter().map(|r| r.0).collect();
+    let turn =
+        if let Order::Turned(k) = by { f64::from(k) * std::f64::consts::FRAC_PI_2 / f64::from(TURNS) } else { 0.0 };
+    let angles: Vec<f64> = rects.iter().map(|r| r.0 + turn).collect();
     let chart_area = |k: usize| {
         let (uv, t) = charts[k];
         t.iter().map(|t| crate::vec3::area2(uv[t[0] as usize], uv[t[1] as usize], uv[t[2] as usize])).sum::<f64>()
@@ -143,7 +164,7 @@ fn pack_in(charts: &[ChartInput], scale: &[f64], opt: &PackOptions, by: Order, p
     let area = (0..charts.len()).map(chart_area).sum::<f64>().max(1e-300);
     // Largest charts first (by area at unit density), ties by index.
     let key = |k: usize| match by {
-        Order::Area => chart_area(k),
+        Order::Area | Order::Turned(_) => chart_area(k),
         Order::Rect => rects[k].1 * scale[k] * scale[k],
         Order::Long => crate::strips::extent(charts[k].0).0 * scale[k],
     };

@@ -140,3 +140,14 @@ fn slivers_do_not_set_the_linf_stretch() {
         assert!(m.stretch_l2 < 1.01, "{rel}: {m:?}");
     }
 }
+
+#[test]
+fn a_single_triangle_is_turned_to_fit_the_square() {
+    // assimp's STL/triangle.stl (base 2, height 2): only the minimum-
+    // rectangle angle (+ k·90°) gave 0.367 (xatlas: 0.40); eight base
+    // angles are tried.
+    let raw = weld(&[[[1.0, 1.0, 0.0], [-1.0, 1.0, 0.0], [0.0, -1.0, 0.0]]]);
+    let (m, _) = run(&raw, 0);
+    assert_valid(&m, "triangle");
+    assert!(m.utilization >= 0.42, "{m:?}");
+}
