@@ -59,6 +59,91 @@ type Attempt = Option<(i64, Layout)>;
 /// rectangle).  The last round also tries the roomiest layout stretched
 /// vertically into its empty rows.
 pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<Packed> {
+    // Few charts: first fit's layout depends much on the order (a row of
+    // squares, then discs, can leave a whole column empty).  Each order's
+    // half-resolution search (a quarter of the cost of a full one) picks
+    // the order that covers the most texels; only that one is packed at
+    // full resolution.  Small meshes (packing is cheap) pack all three.
+    let tris: usize = charts.iter().map(|c| c.1.len()).sum();
+    let cover = |p: &Packed| p.texel_density * p.texel_density * p.aspect;
+    // One small chart: the minimum rectangle is not always the orientation
+    // that fits the square best (a triangle); try eight base angles.
+    if charts.len() == 1 && tris <= TURN_TRIS {
+        let mut best: Option<Packed> = None;
+        for k in 0..TURNS {
+            if let Ok(p) = pack_in(charts, scale, opt, Order::Turned(k), false) {
+                if best.as_ref().is_none_or(|b| cover(&p) > cover(b) * (1.0 + 1e-9)) {
+                    best = Some(Packed { attempts: p.attempts + best.as_ref().map_or(0, |b| b.attempts), ..p });
+                }
+            }
+        }
+        return best.map_or_else(|| pack_in(charts, scale, opt, Order::Area, false), Ok);
+    }
+    if charts.len() <= 1 || charts.len() > FEW_CHARTS {
+        return pack_in(charts, scale, opt, Order::Area, false);
+    }
+    let orders = [Order::Area, Order::Rect, Order::Long];
+    if tris <= FEW_TRIS || opt.resolution < 256 {
+        let mut best: Option<Packed> = None;
+        for by in orders {
+            if let Ok(p) = pack_in(charts, scale, opt, by, false) {
+                if best.as_ref().is_none_or(|b| cover(&p) > cover(b) * (1.0 + 1e-9)) {
+                    best = Some(Packed { attempts: p.attempts + best.as_ref().map_or(0, |b| b.attempts), ..p });
+                }
+            }
+        }
+        return best.map_or_else(|| pack_in(charts, scale, opt, Order::Area, false), Ok);
+    }
+    let mut pick = (Order::Area, f64::NEG_INFINITY);
+    for by in orders {
+        if let Ok(p) = pack_in(charts, scale, opt, by, true) {
+            if cover(&p) > pick.1 * (1.0 + 1e-9) {
+                pick = (by, cover(&p));
+            }
+        }
+    }
+    pack_in(charts, scale, opt, pick.0, false)
+}
+
+/// How many texels a layout of `charts` would cover, estimated by the
+/// half-resolution search (texel_density² · aspect, comparable between
+/// chart sets packed with the same options); used to decide whether cutting
+/// charts pays for its seams.
+pub fn probe_cover(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> f64 {
+    let cover = |p: &Packed| p.texel_density * p.texel_density * p.aspect;
+    let few = charts.len() > 1 && charts.len() <= FEW_CHARTS;
+    let orders: &[Order] = if few { &[Order::Area, Order::Rect, Order::Long] } else { &[Order::Area] };
+    let probe_only = opt.resolution >= 256;
+    orders
+        .iter()
+        .filter_map(|&by| pack_in(charts, scale, opt, by, probe_only).ok())
+        .map(|p| if probe_only { cover(&p) } else { cover(&p) / 4.0 })
+        .fold(0.0, f64::max)
+}
+
+/// Charts and triangles up to which [`pack`] tries three packing orders.
+const FEW_CHARTS: usize = 8;
+const FEW_TRIS: usize = 2000;
+
+/// Packing order: largest first by chart area, by bounding-rectangle area,
+/// or by the rectangle's long side.
+#[derive(Clone, Copy, PartialEq)]
+enum Order {
+    Area,
+    Rect,
+    Long,
+    /// By area, every base rotation turned by k / TURNS of a quarter turn.
+    Turned(u8),
+}
+
+/// Base rotations tried for a single chart of at most TURN_TRIS triangles.
+const TURNS: u8 = 8;
+const TURN_TRIS: usize = 256;
+
+/// Packs in order `by`.  `probe_only`: stops after the half-resolution
+/// search and returns no UVs, only its best cover (texel_density² · aspect,
+/// in half-resolution units, with the stretch its empty rows allow).
+fn pack_in(charts: &[ChartInput], scale: &[f64], opt: &PackOptions, by: Order, probe_only: bool) -> Result<Packed> {
     let n = opt.resolution as i64;
     if !(1..=16384).contains(&n) {
         return Err(AtlasError::InvalidOption(format!("resolution {n} not in 1..=16384")));
@@ -67,7 +152,9 @@ pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<P
         return Err(AtlasError::InvalidOption(format!("max aspect {} not in [1, 4]", opt.max_aspect)));
     }
     let rects: Vec<(f64, f64)> = charts.iter().map(|(uv, _)| min_rect(uv)).collect();
-    let angles: Vec<f64> = rects.iter().map(|r| r.0).collect();
+    let turn =
+        if let Order::Turned(k) = by { f64::from(k) * std::f64::consts::FRAC_PI_2 / f64::from(TURNS) } else { 0.0 };
+    let angles: Vec<f64> = rects.iter().map(|r| r.0 + turn).collect();
     let chart_area = |k: usize| {
         let (uv, t) = charts[k];
         t.iter().map(|t| crate::vec3::area2(uv[t[0] as usize], uv[t[1] as usize], uv[t[2] as usize])).sum::<f64>()
@@ -76,8 +163,13 @@ pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<P
     };
     let area = (0..charts.len()).map(chart_area).sum::<f64>().max(1e-300);
     // Largest charts first (by area at unit density), ties by index.
+    let key = |k: usize| match by {
+        Order::Area | Order::Turned(_) => chart_area(k),
+        Order::Rect => rects[k].1 * scale[k] * scale[k],
+        Order::Long => crate::strips::extent(charts[k].0).0 * scale[k],
+    };
     let mut order: Vec<usize> = (0..charts.len()).collect();
-    order.sort_by(|&a, &b| chart_area(b).total_cmp(&chart_area(a)).then(a.cmp(&b)));
+    order.sort_by(|&a, &b| key(b).total_cmp(&key(a)).then(a.cmp(&b)));
     let pad = opt.padding as usize;
     let job = Job { charts, order, angles, scale };
     let kmax = opt.max_aspect;
@@ -98,6 +190,16 @@ pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<P
         let g = coarse.guess;
         coarse_room = coarse.roomiest.map(|(p, used)| (room(p, used, nc, kmax) * (p.s / g).powi(2)).clamp(1.0, kmax));
         attempts += coarse.attempts;
+        if probe_only {
+            // Nothing fit at the guess (a chart wider than the atlas): back
+            // off as the full search does, or the probe would read 0.
+            while coarse.roomiest.is_none() && coarse.rounds < 12 && coarse.guess > 1e-12 {
+                coarse.round(coarse.around(0.05));
+            }
+            attempts = coarse.attempts;
+            let (s, k) = coarse.roomiest.map_or((0.0, 1.0), |(p, used)| (p.s, room(p, used, nc, kmax)));
+            return Ok(Packed { uv: Vec::new(), texel_density: s, aspect: k, attempts });
+        }
     }
     let mut fine = Search::new(n, guess, |p: Probe| job.attempt(n as usize, pad, p));
     // Many charts (> 64): the height grows nearly continuously with the

@@ -1,0 +1,234 @@
+//! Long-chart splitting: a chart whose long side would span most of the
+//! atlas (a box's walls unfolded into one strip, a thin torus's tube) sets
+//! the layout's size by itself and leaves the rest of the square empty.
+//! Such a chart is cut across its long axis into pieces no longer than half
+//! the expected atlas side, keeping its flattening (a piece of an injective
+//! map is injective, so nothing is re-solved and stretch is unchanged).
+
+use crate::hull::{convex_hull, min_rect};
+use crate::mesh::Mesh;
+use crate::param::{flatten_faces, normalized, ChartUv, Mode};
+use crate::topo::ChartTopo;
+use crate::vec3::dot;
+
+/// Utilization the atlas side is estimated at: side = √(area / this).
+const EXPECTED_FILL: f64 = 0.7;
+/// A chart longer than the estimated side cannot fit at the expected fill
+/// and is split; one longer than this fraction of the side is split ...
+const MAX_LONG: f64 = 0.75;
+/// ... when it is at least this elongated (long / short side) ...
+const MIN_ASPECT: f64 = 3.0;
+/// ... into pieces no longer than this fraction of the side.
+const PIECE: f64 = 0.5;
+/// A chart filling less than this fraction of its bounding rectangle (a
+/// crescent, a hook, a ring cut open) ...
+const MIN_FILL: f64 = 0.45;
+/// ... and longer than this fraction of the side is cut in two (and the
+/// halves are looked at again).
+const MAX_LONG_SPARSE: f64 = 0.3;
+/// Cuts per original chart, at most (bounds the work on pathological charts).
+const MAX_PIECES: usize = 64;
+
+/// Long side, short side and direction (unit vector) of a chart's
+/// minimum-area bounding rectangle.
+pub fn extent(uv: &[[f64; 2]]) -> (f64, f64, [f64; 2]) {
+    let hull = convex_hull(uv);
+    let (angle, _) = min_rect(&hull);
+    // min_rect's angle rotates the chart so that the rectangle is axis
+    // aligned: x' = c·x − s·y.
+    let (c, s) = (angle.cos(), angle.sin());
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for p in &hull {
+        let q = [c * p[0] - s * p[1], s * p[0] + c * p[1]];
+        for d in 0..2 {
+            lo[d] = lo[d].min(q[d]);
+            hi[d] = hi[d].max(q[d]);
+        }
+    }
+    let (w, h) = (hi[0] - lo[0], hi[1] - lo[1]);
+    // Direction of the rectangle's x' axis in chart coordinates.
+    let ax = [c, -s];
+    if w >= h {
+        (w, h, ax)
+    } else {
+        (h, w, [-ax[1], ax[0]])
+    }
+}
+
+/// Splits every chart that would dictate the layout's size (see the module
+/// comment); `adj` is the adjacency the charts were built on.
+pub fn split_long(mesh: &Mesh, adj: &[[Option<u32>; 3]], charts: Vec<ChartUv>) -> Vec<ChartUv> {
+    let area: f64 = charts.iter().flat_map(|c| &c.topo.faces).map(|&f| mesh.areas[f as usize]).sum();
+    let side = (area / EXPECTED_FILL).sqrt();
+    let mut out = Vec::with_capacity(charts.len());
+    let mut scratch = Vec::new();
+    let trace = std::env::var_os("FFVK_ATLAS_TRACE").is_some();
+    for c in charts {
+        let mut work = vec![c];
+        let mut made = 1;
+        while let Some(c) = work.pop() {
+            let (long, short, dir) = extent(&c.uv);
+            let fill = chart_area(&c) / (long * short).max(1e-300);
+            let pieces = if long > side || (long > MAX_LONG * side && long >= MIN_ASPECT * short) {
+                (long / (PIECE * side)).ceil().max(2.0) as usize
+            } else if fill < MIN_FILL && long > MAX_LONG_SPARSE * side {
+                2
+            } else {
+                1
+            };
+            if trace && pieces > 1 {
+                eprintln!(
+                    "  split {} faces: long {:.3} side, aspect {:.1}, fill {:.2} → {pieces}",
+                    c.topo.faces.len(),
+                    long / side,
+                    long / short,
+                    fill
+                );
+            }
+            if pieces == 1 || c.topo.faces.len() < 4 || made + pieces > MAX_PIECES {
+                out.push(c);
+                continue;
+            }
+            let parts = cut(mesh, adj, &c, dir, pieces, &mut scratch);
+            if parts.len() < 2 {
+                out.push(c);
+                continue;
+            }
+            made += parts.len() - 1;
+            work.extend(parts);
+        }
+    }
+    out
+}
+
+/// UV area of a chart.
+fn chart_area(c: &ChartUv) -> f64 {
+    c.topo
+        .corners
+        .iter()
+        .map(|t| crate::vec3::area2(c.uv[t[0] as usize], c.uv[t[1] as usize], c.uv[t[2] as usize]))
+        .sum()
+}
+
+/// Cuts chart `c` into `k` slabs across direction `dir` (each face goes by
+/// its lowest vertex, so the two triangles of a quad stay together and cuts
+/// run along vertex columns), then into edge-connected pieces, each keeping
+/// its UVs from `c`.
+fn cut(
+    mesh: &Mesh,
+    adj: &[[Option<u32>; 3]],
+    c: &ChartUv,
+    dir: [f64; 2],
+    k: usize,
+    scratch: &mut Vec<u32>,
+) -> Vec<ChartUv> {
+    let proj = |v: u32| c.uv[v as usize][0] * dir[0] + c.uv[v as usize][1] * dir[1];
+    let key: Vec<f64> =
+        c.topo.corners.iter().map(|t| t.iter().map(|&v| proj(v)).fold(f64::INFINITY, f64::min)).collect();
+    let lo = c.uv.iter().enumerate().map(|(v, _)| proj(v as u32)).fold(f64::INFINITY, f64::min);
+    let hi = c.uv.iter().enumerate().map(|(v, _)| proj(v as u32)).fold(f64::NEG_INFINITY, f64::max);
+    let step = (hi - lo) / k as f64;
+    let slab: Vec<usize> = key.iter().map(|&x| (((x - lo) / step) as usize).min(k - 1)).collect();
+    let all: Vec<usize> = (0..c.topo.faces.len()).collect();
+    let parts = components(mesh, adj, c, &all, |i| slab[i], scratch);
+    if parts.len() < 2 {
+        return Vec::new();
+    }
+    parts
+}
+
+/// The faces `subset` (indices into `c`'s faces) of chart `c`, as charts:
+/// one per edge-connected part with equal `class`, each keeping its UVs
+/// from `c`.
+fn components(
+    mesh: &Mesh,
+    adj: &[[Option<u32>; 3]],
+    c: &ChartUv,
+    subset: &[usize],
+    class: impl Fn(usize) -> usize,
+    scratch: &mut Vec<u32>,
+) -> Vec<ChartUv> {
+    let local: std::collections::HashMap<u32, usize> = subset.iter().map(|&i| (c.topo.faces[i], i)).collect();
+    let mut seen = vec![false; c.topo.faces.len()];
+    let mut groups: Vec<Vec<usize>> = Vec::new();
+    for &s in subset {
+        if seen[s] {
+            continue;
+        }
+        seen[s] = true;
+        let mut stack = vec![s];
+        let mut g = Vec::new();
+        while let Some(i) = stack.pop() {
+            g.push(i);
+            for n in adj[c.topo.faces[i] as usize].iter().flatten() {
+                if let Some(&j) = local.get(n) {
+                    if !seen[j] && class(j) == class(i) {
+                        seen[j] = true;
+                        stack.push(j);
+                    }
+                }
+            }
+        }
+        groups.push(g);
+    }
+    groups
+        .into_iter()
+        .map(|g| {
+            let faces: Vec<u32> = g.iter().map(|&i| c.topo.faces[i]).collect();
+            let topo = ChartTopo::new_in(mesh, adj, &faces, scratch);
+            let mut uv = vec![[0.0; 2]; topo.pos.len()];
+            for (j, &i) in g.iter().enumerate() {
+                for q in 0..3 {
+                    uv[topo.corners[j][q] as usize] = c.uv[c.topo.corners[i][q] as usize];
+                }
+            }
+            normalized(ChartUv { topo, uv, method: c.method })
+        })
+        .collect()
+}
+
+/// A face whose largest stretch (Sander's Γ, texture → surface, in the
+/// chart's area-normalised UVs) exceeds this is taken out of its chart ...
+const SLIVER_LINF: f64 = 1.8;
+
+/// Sliver relief: a thin triangle inside a large chart can be squeezed
+/// by the flattening (Γ of 9 where the rest of the chart is near 1) and
+/// sets the atlas's L∞ stretch alone.  Such faces leave their chart and
+/// become charts of their own (one triangle is flattened isometrically);
+/// the rest keeps its UVs, split into its edge-connected parts.
+pub fn split_slivers(mesh: &Mesh, adj: &[[Option<u32>; 3]], charts: Vec<ChartUv>, mode: Mode) -> Vec<ChartUv> {
+    let mut out = Vec::with_capacity(charts.len());
+    let mut scratch = Vec::new();
+    for c in charts {
+        let bad: Vec<bool> = (0..c.topo.faces.len()).map(|i| face_linf(&c, i) > SLIVER_LINF).collect();
+        let nbad = bad.iter().filter(|&&b| b).count();
+        if nbad == 0 || nbad == bad.len() {
+            out.push(c);
+            continue;
+        }
+        let keep: Vec<usize> = (0..bad.len()).filter(|&i| !bad[i]).collect();
+        out.extend(components(mesh, adj, &c, &keep, |_| 0, &mut scratch));
+        for i in (0..bad.len()).filter(|&i| bad[i]) {
+            if let Some(one) = flatten_faces(mesh, adj, &[c.topo.faces[i]], mode) {
+                out.push(one);
+            }
+        }
+    }
+    out
+}
+
+/// Γ of face `i` of chart `c` (1 for an isometric map of the face).
+fn face_linf(c: &ChartUv, i: usize) -> f64 {
+    let t = c.topo.corners[i];
+    let q = t.map(|v| c.topo.pos[v as usize]);
+    let [[s1, t1], [s2, t2], [s3, t3]] = t.map(|v| c.uv[v as usize]);
+    let a = crate::vec3::area2([s1, t1], [s2, t2], [s3, t3]);
+    if a <= 0.0 {
+        return f64::INFINITY;
+    }
+    let comb = |c1: f64, c2: f64, c3: f64| [0, 1, 2].map(|d| (q[0][d] * c1 + q[1][d] * c2 + q[2][d] * c3) / (2.0 * a));
+    let ss = comb(t2 - t3, t3 - t1, t1 - t2);
+    let st = comb(s3 - s2, s1 - s3, s2 - s1);
+    let (ea, eb, ec) = (dot(ss, ss), dot(ss, st), dot(st, st));
+    (0.5 * (ea + ec + ((ea - ec).powi(2) + 4.0 * eb * eb).sqrt())).sqrt()
+}
