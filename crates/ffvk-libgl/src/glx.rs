@@ -166,10 +166,11 @@ fn swap(dpy: *mut c_void, drawable: std::ffi::c_ulong) {
         let Some(win) = c.window.as_mut().filter(|w| w.drawable == drawable) else {
             return report_once("glXSwapBuffers: the drawable is not the current context's window");
         };
-        // SAFETY: GLX's contract: a live display.
-        let size = unsafe { x11::size(dpy, drawable) };
+        // SAFETY: GLX's contract: a live display. The reply is collected after the
+        // present (which waits for the GPU anyway), so the round trip costs no time.
+        let size = unsafe { x11::request_size(dpy, drawable) };
         crate::report::frame();
-        if let Err(e) = crate::window::present(&mut c.gl, win, size) {
+        if let Err(e) = crate::window::present(&mut c.gl, win, || size.reply()) {
             report_once(&format!("glXSwapBuffers: present failed: {e}"));
         }
     });

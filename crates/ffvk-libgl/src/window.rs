@@ -50,10 +50,16 @@ pub unsafe fn create(
 }
 
 /// glXSwapBuffers: submits the frame and presents it. A swapchain that no longer fits
-/// the window (resize) is rebuilt for `size` and the default framebuffer resized with it.
-pub fn present(gl: &mut ffvk::Context, win: &mut Window, size: Option<(u32, u32)>) -> Result<(), WindowError> {
+/// the window (resize) is rebuilt for `size()` (the window's size, asked after the
+/// present) and the default framebuffer resized with it.
+pub fn present(
+    gl: &mut ffvk::Context,
+    win: &mut Window,
+    size: impl FnOnce() -> Option<(u32, u32)>,
+) -> Result<(), WindowError> {
     gl.flush_commands();
     let outcome = gl.backend_mut().present(&mut win.chain)?;
+    let size = size();
     let resized = size.is_some_and(|s| s != win.chain.extent());
     if matches!(outcome, PresentOutcome::Suboptimal | PresentOutcome::OutOfDate) || resized {
         win.chain.recreate(size.unwrap_or(win.chain.extent()))?;

@@ -63,6 +63,12 @@ pub struct Caps {
     pub shader_output_layer: bool,
     /// VK_EXT_line_rasterization `bresenhamLines`: GL's diamond-exit-like line pixels.
     pub bresenham_lines: bool,
+    /// The device is the CPU (lavapipe): transfers are memcpys on the host, shaders JIT code.
+    pub cpu: bool,
+    /// `pipelineCacheUUID`: keys on-disk caches to this driver build and device.
+    pub pipeline_cache_uuid: [u8; 16],
+    /// `driverVersion`, `vendorID`, `deviceID` (also part of on-disk cache keys).
+    pub driver_version: [u32; 3],
 }
 
 /// Fault injection for reliability tests.
@@ -149,6 +155,9 @@ impl Device {
             max_image_2d: props.limits.max_image_dimension2_d,
             max_viewport: props.limits.max_viewport_dimensions,
             viewport_bounds: props.limits.viewport_bounds_range,
+            cpu: props.device_type == vk::PhysicalDeviceType::CPU,
+            pipeline_cache_uuid: props.pipeline_cache_uuid,
+            driver_version: [props.driver_version, props.vendor_id, props.device_id],
             ..Caps::default()
         };
 

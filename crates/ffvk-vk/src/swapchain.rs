@@ -23,7 +23,7 @@ use ash::{khr, vk};
 use crate::device::Device;
 use crate::error::{check, VkError, VkResult};
 use crate::instance::Instance;
-use crate::resource::{Image, ImageDesc, Range, Usage};
+use crate::resource::{Buffer, Image, ImageDesc, Range, Usage};
 
 /// Native window handles a surface is created from.
 #[derive(Clone, Copy, Debug)]
@@ -178,6 +178,8 @@ struct FrameSync {
     cmd: vk::CommandBuffer,
     fence: vk::Fence,
     submitted: bool,
+    /// Host pixels of [`Swapchain::present_pixels`] (free once `fence` is waited).
+    staging: Option<Buffer>,
 }
 
 /// A swapchain with its images (wrapped for layout tracking) and presentation sync.
@@ -198,6 +200,20 @@ pub struct Swapchain {
     // Last: the swapchain is destroyed (in drop) before its surface, the device outlives both.
     surface: Surface,
     device: Arc<Device>,
+}
+
+/// What a present copies from.
+enum Source<'a> {
+    /// The framebuffer image, blitted (flipped, converted).
+    Blit(&'a mut Image),
+    /// Pixels written by the host into the slot's staging buffer.
+    Pixels(&'a mut dyn FnMut(&mut [u8], u32, u32)),
+}
+
+/// The command a present records.
+enum Copy {
+    Blit(vk::Image, [i32; 2]),
+    Buffer(vk::Buffer),
 }
 
 /// Frames in flight of the presentation blit.
@@ -274,7 +290,7 @@ impl Swapchain {
                     return Err(check("vkCreateFence")(r));
                 }
             };
-            chain.frames.push(FrameSync { acquired, cmd, fence, submitted: false });
+            chain.frames.push(FrameSync { acquired, cmd, fence, submitted: false, staging: None });
         }
         chain.recreate(size)?;
         Ok(chain)
@@ -435,6 +451,21 @@ impl Swapchain {
     /// Acquires an image, blits `src` (`src_size`, GL bottom-first rows) into it upright,
     /// and presents it. Call after the rendering that wrote `src` was submitted.
     pub fn present(&mut self, src: &mut Image) -> VkResult<PresentOutcome> {
+        self.present_from(Source::Blit(src))
+    }
+
+    /// Acquires an image, lets `fill` write its pixels (B8G8R8A8, top row first, tightly
+    /// packed, `width`×`height` of the swapchain) into a host staging buffer, copies that
+    /// into the image and presents it. For CPU devices, where `vkCmdBlitImage` is a shader
+    /// draw per pixel but a buffer copy is a memcpy; needs a B8G8R8A8 swapchain format.
+    pub fn present_pixels(&mut self, fill: &mut dyn FnMut(&mut [u8], u32, u32)) -> VkResult<PresentOutcome> {
+        if !matches!(self.format, vk::Format::B8G8R8A8_UNORM | vk::Format::B8G8R8A8_SRGB) {
+            return Err(VkError::MissingFeature("a B8G8R8A8 swapchain format for pixel presents"));
+        }
+        self.present_from(Source::Pixels(fill))
+    }
+
+    fn present_from(&mut self, src: Source<'_>) -> VkResult<PresentOutcome> {
         if self.raw == vk::SwapchainKHR::null() {
             return Ok(PresentOutcome::Skipped);
         }
@@ -459,11 +490,29 @@ impl Swapchain {
             Err(r) => return Err(check("vkAcquireNextImageKHR")(r)),
         };
         let cmd = self.frames[slot].cmd;
-        let (sw, sh) = (src.desc().width as i32, src.desc().height as i32);
-        let (dw, dh) = (self.extent.width as i32, self.extent.height as i32);
-        let dst = &mut self.images[index];
+        let (dw, dh) = (self.extent.width, self.extent.height);
         let mut barriers = Vec::new();
-        src.transition(Range::one(0, 0), Usage::TransferSrc, &mut barriers);
+        let copy = match src {
+            Source::Pixels(fill) => {
+                let bytes = dw as u64 * dh as u64 * 4;
+                let f = &mut self.frames[slot];
+                // The slot's fence was waited: its old staging buffer is free to replace.
+                if f.staging.as_ref().is_none_or(|b| b.size() < bytes) {
+                    let usage = vk::BufferUsageFlags::TRANSFER_SRC;
+                    f.staging = Some(Buffer::new(&self.device, "present staging", bytes, usage, true)?);
+                }
+                let staging = f.staging.as_mut().ok_or(VkError::MissingFeature("a staging buffer"))?;
+                let raw = staging.raw();
+                let mapped = staging.mapped().ok_or(VkError::MissingFeature("a mapped staging buffer"))?;
+                fill(&mut mapped[..bytes as usize], dw, dh);
+                Copy::Buffer(raw)
+            }
+            Source::Blit(src) => {
+                src.transition(Range::one(0, 0), Usage::TransferSrc, &mut barriers);
+                Copy::Blit(src.raw(), [src.desc().width as i32, src.desc().height as i32])
+            }
+        };
+        let dst = &mut self.images[index];
         // A presented image's contents are not needed again: start from UNDEFINED.
         dst.discard(Range::one(0, 0));
         let first_dst = barriers.len();
@@ -472,32 +521,46 @@ impl Swapchain {
             // Chain the layout transition to the acquire semaphore's wait (ALL_TRANSFER).
             b.src_stage_mask = vk::PipelineStageFlags2::ALL_TRANSFER;
         }
-        let region = vk::ImageBlit {
-            src_subresource: color_layers(),
-            src_offsets: [vk::Offset3D { x: 0, y: 0, z: 0 }, vk::Offset3D { x: sw, y: sh, z: 1 }],
-            dst_subresource: color_layers(),
-            // y swapped: source row 0 (GL's bottom) lands on the window's bottom row.
-            dst_offsets: [vk::Offset3D { x: 0, y: dh, z: 0 }, vk::Offset3D { x: dw, y: 0, z: 1 }],
-        };
         let mut after = Vec::new();
         dst.transition(Range::one(0, 0), Usage::Present, &mut after);
+        let dst_raw = dst.raw();
         let begin = vk::CommandBufferBeginInfo::default().flags(vk::CommandBufferUsageFlags::ONE_TIME_SUBMIT);
         // SAFETY: the slot's fence was waited, so its buffer is not pending; the images are
-        // live, in the layouts the barriers establish; region lies inside both images.
+        // live, in the layouts the barriers establish; regions lie inside both resources.
         unsafe {
             d.reset_command_buffer(cmd, vk::CommandBufferResetFlags::empty()).map_err(check("vkResetCommandBuffer"))?;
             d.begin_command_buffer(cmd, &begin).map_err(check("vkBeginCommandBuffer"))?;
             d.cmd_pipeline_barrier2(cmd, &vk::DependencyInfo::default().image_memory_barriers(&barriers));
-            // NEAREST: equal sizes copy exactly; during a resize the stretch is transient.
-            d.cmd_blit_image(
-                cmd,
-                src.raw(),
-                vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
-                dst.raw(),
-                vk::ImageLayout::TRANSFER_DST_OPTIMAL,
-                &[region],
-                vk::Filter::NEAREST,
-            );
+            if let Copy::Buffer(buffer) = copy {
+                let region = vk::BufferImageCopy {
+                    buffer_offset: 0,
+                    buffer_row_length: 0,
+                    buffer_image_height: 0,
+                    image_subresource: color_layers(),
+                    image_offset: vk::Offset3D { x: 0, y: 0, z: 0 },
+                    image_extent: vk::Extent3D { width: dw, height: dh, depth: 1 },
+                };
+                d.cmd_copy_buffer_to_image(cmd, buffer, dst_raw, vk::ImageLayout::TRANSFER_DST_OPTIMAL, &[region]);
+            } else if let Copy::Blit(src_raw, [sw, sh]) = copy {
+                let (dw, dh) = (dw as i32, dh as i32);
+                let region = vk::ImageBlit {
+                    src_subresource: color_layers(),
+                    src_offsets: [vk::Offset3D { x: 0, y: 0, z: 0 }, vk::Offset3D { x: sw, y: sh, z: 1 }],
+                    dst_subresource: color_layers(),
+                    // y swapped: source row 0 (GL's bottom) lands on the window's bottom row.
+                    dst_offsets: [vk::Offset3D { x: 0, y: dh, z: 0 }, vk::Offset3D { x: dw, y: 0, z: 1 }],
+                };
+                // NEAREST: equal sizes copy exactly; during a resize the stretch is transient.
+                d.cmd_blit_image(
+                    cmd,
+                    src_raw,
+                    vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+                    dst_raw,
+                    vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+                    &[region],
+                    vk::Filter::NEAREST,
+                );
+            }
             d.cmd_pipeline_barrier2(cmd, &vk::DependencyInfo::default().image_memory_barriers(&after));
             d.end_command_buffer(cmd).map_err(check("vkEndCommandBuffer"))?;
         }

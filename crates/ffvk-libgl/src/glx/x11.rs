@@ -42,9 +42,39 @@ type GetGeometry = unsafe extern "C" fn(
     *mut c_uint,
 ) -> c_int;
 
+/// `xcb_get_geometry_reply_t` (xproto.h).
+#[repr(C)]
+struct GeometryReply {
+    response_type: u8,
+    depth: u8,
+    sequence: u16,
+    length: u32,
+    root: u32,
+    x: i16,
+    y: i16,
+    width: u16,
+    height: u16,
+    border_width: u16,
+    pad: [u8; 2],
+}
+
+type XcbConnection = unsafe extern "C" fn(*mut c_void) -> *mut c_void;
+type XcbGetGeometry = unsafe extern "C" fn(*mut c_void, u32) -> c_uint;
+type XcbGetGeometryReply = unsafe extern "C" fn(*mut c_void, c_uint, *mut *mut c_void) -> *mut GeometryReply;
+
+/// The XCB side of the program's connection: a geometry request whose reply is collected
+/// later, so a swap does not wait for a round trip to the X server.
+struct Xcb {
+    connection: XcbConnection,
+    get_geometry: XcbGetGeometry,
+    get_geometry_reply: XcbGetGeometryReply,
+    _libs: (libloading::Library, libloading::Library),
+}
+
 struct Xlib {
     match_visual_info: MatchVisualInfo,
     get_geometry: GetGeometry,
+    xcb: Option<Xcb>,
     _lib: libloading::Library,
 }
 
@@ -57,7 +87,17 @@ fn xlib() -> Option<&'static Xlib> {
             let lib = libloading::Library::new("libX11.so.6").ok()?;
             let match_visual_info = *lib.get::<MatchVisualInfo>(b"XMatchVisualInfo\0").ok()?;
             let get_geometry = *lib.get::<GetGeometry>(b"XGetGeometry\0").ok()?;
-            Some(Xlib { match_visual_info, get_geometry, _lib: lib })
+            let xcb = (|| {
+                let x11_xcb = libloading::Library::new("libX11-xcb.so.1").ok()?;
+                let xcb = libloading::Library::new("libxcb.so.1").ok()?;
+                Some(Xcb {
+                    connection: *x11_xcb.get::<XcbConnection>(b"XGetXCBConnection\0").ok()?,
+                    get_geometry: *xcb.get::<XcbGetGeometry>(b"xcb_get_geometry\0").ok()?,
+                    get_geometry_reply: *xcb.get::<XcbGetGeometryReply>(b"xcb_get_geometry_reply\0").ok()?,
+                    _libs: (x11_xcb, xcb),
+                })
+            })();
+            Some(Xlib { match_visual_info, get_geometry, xcb, _lib: lib })
         }
     })
     .as_ref()
@@ -89,6 +129,56 @@ pub unsafe fn size(dpy: *mut c_void, drawable: c_ulong) -> Option<(u32, u32)> {
         (x.get_geometry)(dpy, drawable, &mut root, &mut px, &mut py, &mut w, &mut h, &mut border, &mut depth)
     };
     (ok != 0).then_some((w, h))
+}
+
+/// A drawable-size query in flight: sent with [`request_size`], answered by [`SizeRequest::reply`].
+pub struct SizeRequest {
+    /// Xlib's `Display*` the request went on.
+    dpy: *mut c_void,
+    drawable: c_ulong,
+    /// XCB's sequence number of the request (None: no XCB, the reply is a synchronous query).
+    sequence: Option<c_uint>,
+}
+
+/// Sends a GetGeometry request for `drawable` without waiting for the reply.
+///
+/// # Safety
+/// `dpy` is a live `Display*`, still live when the reply is collected.
+pub unsafe fn request_size(dpy: *mut c_void, drawable: c_ulong) -> SizeRequest {
+    let sequence = xlib().and_then(|x| x.xcb.as_ref()).map(|xcb| {
+        // SAFETY: live display (caller); XGetXCBConnection returns its XCB connection, on
+        // which XCB requests may be interleaved with Xlib's (the Xlib/XCB contract).
+        unsafe { (xcb.get_geometry)((xcb.connection)(dpy), drawable as u32) }
+    });
+    SizeRequest { dpy, drawable, sequence }
+}
+
+impl SizeRequest {
+    /// The drawable's size (waits for the reply if it has not arrived yet).
+    pub fn reply(self) -> Option<(u32, u32)> {
+        extern "C" {
+            fn free(p: *mut c_void);
+        }
+        let (Some(seq), Some(xcb)) = (self.sequence, xlib().and_then(|x| x.xcb.as_ref())) else {
+            // SAFETY: live display (request_size's contract).
+            return unsafe { size(self.dpy, self.drawable) };
+        };
+        let mut error: *mut c_void = std::ptr::null_mut();
+        // SAFETY: the cookie came from xcb_get_geometry on this connection and is collected
+        // once; reply and error are malloc'd by XCB and freed here.
+        unsafe {
+            let reply = (xcb.get_geometry_reply)((xcb.connection)(self.dpy), seq, &mut error);
+            if !error.is_null() {
+                free(error);
+            }
+            if reply.is_null() {
+                return None;
+            }
+            let wh = ((*reply).width as u32, (*reply).height as u32);
+            free(reply.cast());
+            Some(wh)
+        }
+    }
 }
 
 /// A copy of `vi` in malloc'd memory: the program releases it with XFree (free()).
