@@ -332,8 +332,8 @@ impl Renderer {
 
     fn create_pipeline(&mut self, key: &PipelineKey) -> Result<Pipeline, RenderError> {
         if !self.modules.contains_key(&key.shader) {
-            let vs = self.compiler.spirv(Stage::Vertex, &key.shader)?;
-            let fs = self.compiler.spirv(Stage::Fragment, &key.shader)?;
+            let vs = self.spirv(Stage::Vertex, &key.shader)?;
+            let fs = self.spirv(Stage::Fragment, &key.shader)?;
             let m = (ShaderModule::new(&self.device, &vs)?, ShaderModule::new(&self.device, &fs)?);
             self.modules.insert(key.shader, m);
         }
@@ -361,8 +361,21 @@ impl Renderer {
             bresenham_lines: caps.bresenham_lines
                 && (key.prim == Prim::Lines || (key.prim == Prim::Triangles && r.polygon_mode[0] == gl::LINE)),
         };
-        let cache = self.pipeline_cache.as_ref().map(|(c, _)| c);
+        let cache = self.pipeline_cache.as_ref();
         Ok(Pipeline::new(&self.device, &self.layout, vs, fs, &desc, cache)?)
+    }
+
+    /// SPIR-V of one stage of `key`: from the disk cache when it has it (no shaderc), else
+    /// compiled and saved there.
+    fn spirv(&mut self, stage: Stage, key: &ffvk_shadergen::ShaderKey) -> Result<Arc<[u32]>, RenderError> {
+        let Some(cache) = self.disk_cache.as_mut() else { return Ok(self.compiler.spirv(stage, key)?) };
+        let text = crate::disk_cache::spirv_key(stage, &key.defines());
+        if let Some(words) = cache.spirv(&text) {
+            return Ok(words.into());
+        }
+        let words = self.compiler.spirv(stage, key)?;
+        cache.put_spirv(&text, &words);
+        Ok(words)
     }
 
     /// Reads a rectangle of the colour buffer (after everything recorded), bottom row first.

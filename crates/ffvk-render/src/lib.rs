@@ -10,6 +10,7 @@
 
 mod attach;
 mod conv;
+mod disk_cache;
 mod exec;
 mod keys;
 mod present;
@@ -26,6 +27,7 @@ use ffvk_gl::{Backend, BackendError};
 use ffvk_shadergen::{ShaderCompiler, ShaderError, ShaderKey};
 use ffvk_vk::{Device, Frames, Pipeline, PipelineLayout, Sampler, SamplerDesc, ShaderModule, VkError};
 
+pub use disk_cache::DiskCacheStats;
 pub use keys::{lower_env, PipelineKey};
 pub use target::Target;
 
@@ -92,8 +94,10 @@ pub struct Renderer {
     pub(crate) current: ffvk_gl::cmd::RenderTarget,
     // Declared before `layout` and `device`: dropped first, after waiting for the GPU.
     pub(crate) frames: Frames,
-    /// Persistent pipeline cache (`FFVK_PIPELINE_CACHE_DIR`), saved on drop.
-    pub(crate) pipeline_cache: Option<(ffvk_vk::PipelineCache, std::path::PathBuf)>,
+    /// The on-disk SPIR-V and pipeline cache (`disk_cache`; None when turned off).
+    pub(crate) disk_cache: Option<disk_cache::DiskCache>,
+    /// The VkPipelineCache every pipeline is created with, saved to `disk_cache` on drop.
+    pub(crate) pipeline_cache: Option<ffvk_vk::PipelineCache>,
     /// Bytes of saved cache data the driver kept when the cache was opened.
     pub(crate) pipeline_cache_loaded: u64,
     pub(crate) layout: PipelineLayout,
@@ -113,8 +117,9 @@ impl Renderer {
         for _ in 0..FRAMES_IN_FLIGHT {
             rings.push(stream::SlotRings::new(device)?);
         }
-        let (pipeline_cache, pipeline_cache_loaded) = match open_pipeline_cache(device) {
-            Some((cache, path, loaded)) => (Some((cache, path)), loaded),
+        let mut disk_cache = disk_cache::DiskCache::open(device);
+        let (pipeline_cache, pipeline_cache_loaded) = match disk_cache.as_mut() {
+            Some(disk) => open_pipeline_cache(device, disk),
             None => (None, 0),
         };
         Ok(Self {
@@ -133,6 +138,7 @@ impl Renderer {
             scratch_barriers: Vec::new(),
             current: ffvk_gl::cmd::RenderTarget::Default,
             frames,
+            disk_cache,
             pipeline_cache,
             pipeline_cache_loaded,
             layout,
@@ -150,7 +156,17 @@ impl Renderer {
         self.stats
     }
 
-    /// Bytes of the saved pipeline cache (`FFVK_PIPELINE_CACHE_DIR`) that the driver kept
+    /// Use of the on-disk cache so far (all zero when it is turned off: `FFVK_CACHE=0`).
+    pub fn disk_cache_stats(&self) -> DiskCacheStats {
+        self.disk_cache.as_ref().map(|c| c.stats).unwrap_or_default()
+    }
+
+    /// The directory of this device's on-disk cache entries (None when turned off).
+    pub fn disk_cache_dir(&self) -> Option<&std::path::Path> {
+        self.disk_cache.as_ref().map(|c| c.dir())
+    }
+
+    /// Bytes of the saved pipeline cache (the on-disk cache's `pipelines.bin`) that the driver kept
     /// when this renderer opened it: the cache's size right after creation beyond an empty
     /// cache's. 0 without a cache, without a saved file, or when the driver rejected it.
     pub fn pipeline_cache_loaded_bytes(&self) -> u64 {
@@ -208,32 +224,19 @@ impl Drop for Renderer {
         if self.frames.finish().is_err() {
             let _ = self.device.wait_idle();
         }
-        if let Some((cache, path)) = &self.pipeline_cache {
+        if let (Some(cache), Some(disk)) = (&self.pipeline_cache, self.disk_cache.as_mut()) {
             match cache.data() {
-                Ok(bytes) => {
-                    if let Err(e) = std::fs::write(path, bytes) {
-                        log::warn!("ffvk: cannot save the pipeline cache to {}: {e}", path.display());
-                    }
-                }
+                Ok(bytes) => disk.save_pipeline_data(&bytes),
                 Err(e) => log::warn!("ffvk: cannot read the pipeline cache: {e}"),
             }
         }
     }
 }
 
-/// Opens the opt-in on-disk pipeline cache: `FFVK_PIPELINE_CACHE_DIR/<device>.vkpipelinecache`,
-/// with the number of saved bytes the driver kept (see
-/// [`Renderer::pipeline_cache_loaded_bytes`]).
-fn open_pipeline_cache(device: &Arc<Device>) -> Option<(ffvk_vk::PipelineCache, std::path::PathBuf, u64)> {
-    let dir = std::env::var_os("FFVK_PIPELINE_CACHE_DIR")?;
-    let dir = std::path::PathBuf::from(dir);
-    if let Err(e) = std::fs::create_dir_all(&dir) {
-        log::warn!("ffvk: pipeline cache directory {}: {e}", dir.display());
-        return None;
-    }
-    let name: String = device.name().chars().map(|c| if c.is_ascii_alphanumeric() { c } else { '_' }).collect();
-    let path = dir.join(format!("{name}.vkpipelinecache"));
-    let initial = std::fs::read(&path).unwrap_or_default();
+/// Creates the VkPipelineCache from the disk cache's saved data, with the number of saved
+/// bytes the driver kept (see [`Renderer::pipeline_cache_loaded_bytes`]).
+fn open_pipeline_cache(device: &Arc<Device>, disk: &mut disk_cache::DiskCache) -> (Option<ffvk_vk::PipelineCache>, u64) {
+    let initial = disk.pipeline_data();
     match ffvk_vk::PipelineCache::new(device, &initial) {
         Ok(c) => {
             // The driver silently ignores data it does not accept: compare with an empty cache.
@@ -244,11 +247,11 @@ fn open_pipeline_cache(device: &Arc<Device>) -> Option<(ffvk_vk::PipelineCache, 
                 let empty = ffvk_vk::PipelineCache::new(device, &[]).map_or(0, |e| size(&e));
                 size(&c).saturating_sub(empty)
             };
-            Some((c, path, loaded))
+            (Some(c), loaded)
         }
         Err(e) => {
             log::warn!("ffvk: pipeline cache disabled: {e}");
-            None
+            (None, 0)
         }
     }
 }
