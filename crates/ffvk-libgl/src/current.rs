@@ -5,6 +5,7 @@
 
 use std::cell::RefCell;
 use std::collections::{HashMap, HashSet};
+use std::hash::{BuildHasherDefault, Hasher};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use ffvk::{gl, Gl};
@@ -104,15 +105,37 @@ pub enum Slot {
     Live(Box<Ctx>),
 }
 
+/// Hashes a handle (a small integer) as itself: every GL call looks the current context up,
+/// and SipHash was the largest part of that.
+#[derive(Default)]
+pub struct HandleHasher(u64);
+
+impl Hasher for HandleHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0 << 8) | b as u64;
+        }
+    }
+    fn write_usize(&mut self, n: usize) {
+        self.0 = n as u64;
+    }
+}
+
+/// A map keyed by handle.
+pub type Handles<V> = HashMap<usize, V, BuildHasherDefault<HandleHasher>>;
+
 /// The thread's EGL objects.
 #[derive(Default)]
 pub struct Registry {
     /// Next handle value (handles are small integers cast to pointers).
     pub next: usize,
     /// Contexts by handle.
-    pub contexts: HashMap<usize, Slot>,
+    pub contexts: Handles<Slot>,
     /// Pbuffer sizes by surface handle.
-    pub surfaces: HashMap<usize, (u32, u32)>,
+    pub surfaces: Handles<(u32, u32)>,
     /// The current context's handle.
     pub current: Option<usize>,
     /// eglBindAPI(EGL_OPENGL_API) was called (EGL's default API is OpenGL ES).

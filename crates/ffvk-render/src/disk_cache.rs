@@ -254,7 +254,8 @@ mod tests {
             c.put_spirv(&format!("k{i}"), &words);
         }
         c.trim();
-        let total: u64 = std::fs::read_dir(dir.join("spv")).unwrap().flatten().map(|e| e.metadata().unwrap().len()).sum();
+        let total: u64 =
+            std::fs::read_dir(dir.join("spv")).unwrap().flatten().map(|e| e.metadata().unwrap().len()).sum();
         assert!(total <= 48 << 10, "{total} bytes left");
         assert!(total > 0);
         let _ = std::fs::remove_dir_all(&dir);

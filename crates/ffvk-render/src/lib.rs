@@ -235,7 +235,10 @@ impl Drop for Renderer {
 
 /// Creates the VkPipelineCache from the disk cache's saved data, with the number of saved
 /// bytes the driver kept (see [`Renderer::pipeline_cache_loaded_bytes`]).
-fn open_pipeline_cache(device: &Arc<Device>, disk: &mut disk_cache::DiskCache) -> (Option<ffvk_vk::PipelineCache>, u64) {
+fn open_pipeline_cache(
+    device: &Arc<Device>,
+    disk: &mut disk_cache::DiskCache,
+) -> (Option<ffvk_vk::PipelineCache>, u64) {
     let initial = disk.pipeline_data();
     match ffvk_vk::PipelineCache::new(device, &initial) {
         Ok(c) => {

@@ -32,8 +32,7 @@ pub(crate) fn flip_to_bgra(src: &[u8], (sw, sh): (u32, u32), dst: &mut [u8], (dw
     // RGBA and BGRA as little-endian words: swap bytes 0 and 2.
     let swz = |x: u32| (x & 0xFF00_FF00) | ((x >> 16) & 0xFF) | ((x & 0xFF) << 16);
     // Word views when both are 4-aligned (mapped memory is): the row loop vectorises.
-    if let (Ok(src), Ok(dst)) =
-        (bytemuck::try_cast_slice::<u8, u32>(src), bytemuck::try_cast_slice_mut::<u8, u32>(dst))
+    if let (Ok(src), Ok(dst)) = (bytemuck::try_cast_slice::<u8, u32>(src), bytemuck::try_cast_slice_mut::<u8, u32>(dst))
     {
         for (y, row) in dst.chunks_exact_mut(dw).take(dh).enumerate() {
             let sy = sh - 1 - (y * sh / dh).min(sh - 1);

@@ -37,6 +37,9 @@ fn main() -> ExitCode {
         }
     };
 
+    only_the_chosen_driver();
+    ffvk_vk::keep_freed_memory();
+
     // A panic inside ffvk on hostile input must still end as a clean error
     // naming the call: keep the message, print it our way.
     let panic_msg = Arc::new(Mutex::new(None::<String>));
@@ -83,4 +86,19 @@ fn main() -> ExitCode {
         return ExitCode::from(3);
     }
     ExitCode::SUCCESS
+}
+
+/// With the default device (lavapipe) and no driver selection of the user's own, tells the
+/// Vulkan loader to load only lavapipe: loading every installed driver (Intel, Radeon, …)
+/// to enumerate devices ffvk will not pick was a third of a warm start's time to first
+/// frame. Done here, in the replayer's own process, not in the libraries (a program linking
+/// ffvk-libgl keeps its environment).
+fn only_the_chosen_driver() {
+    let user_chose = ["VK_ICD_FILENAMES", "VK_DRIVER_FILES", "VK_LOADER_DRIVERS_SELECT", "VK_LOADER_DRIVERS_DISABLE"]
+        .iter()
+        .any(|v| std::env::var_os(v).is_some());
+    if !user_chose && ffvk::DeviceChoice::from_env() == ffvk::DeviceChoice::Lavapipe {
+        // Single-threaded here: nothing else reads the environment yet.
+        std::env::set_var("VK_LOADER_DRIVERS_SELECT", "*lvp*");
+    }
 }
