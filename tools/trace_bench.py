@@ -11,7 +11,9 @@ replayers alternating inside each repetition:
 
 and reports, as medians over the repetitions:
   steady ms/frame  (wall(long) - wall(short)) / (frames(long) - frames(short)), whole processes
-  first frame s    whole-process wall time of the one-frame trace
+  first frame s    whole-process wall time of the one-frame trace; for ffvk twice: with an
+                   empty shader/pipeline disk cache (cold) and right after (warm); each ffvk
+                   replayer has its own cache directory (FFVK_CACHE_DIR) under a temp dir
   peak RSS MB      /usr/bin/time's maximum resident set size of the long replay
 and the ratios ffvk/zink and ffvk/llvmpipe as medians of the per-repetition ratios.
 
@@ -24,6 +26,7 @@ Needs Xvfb (GLX traces and eglretrace's X11 platform), apitrace's retracers, /us
 import argparse
 import os
 import re
+import shutil
 import statistics
 import subprocess
 import sys
@@ -53,7 +56,8 @@ def replayers(args, display):
     base.setdefault("XDG_RUNTIME_DIR", tempfile.mkdtemp(prefix="xdg-"))
 
     def ffvk(path):
-        return lambda trace, api: ([path, "-b", "--no-validation", trace], base)
+        env = dict(base, FFVK_CACHE_DIR=tempfile.mkdtemp(prefix="ffvk-cache-"))
+        return lambda trace, api: ([path, "-b", "--no-validation", trace], env)
 
     def mesa(driver):
         env = dict(base, DISPLAY=display, LIBGL_ALWAYS_SOFTWARE="1", GALLIUM_DRIVER=driver)
@@ -95,16 +99,24 @@ def main():
             traces = {k: os.path.join(args.corpus, f"{name}.{k}.trace") for k in ("1", "short", "long")}
             for rep in range(args.reps):
                 for rname, make in reps.items():
+                    argv, env = make(traces["1"], api)
+                    cache = env.get("FFVK_CACHE_DIR")
                     try:
+                        if cache:
+                            shutil.rmtree(cache, ignore_errors=True)
+                        cold = run_timed(argv, env)[0]
                         m = {k: run_timed(*make(t, api)) for k, t in traces.items()}
                     except RuntimeError as e:
                         print(f"{name} {rname}: {e}", file=sys.stderr)
                         continue
                     frames = m["long"][2] - m["short"][2]
                     steady = (m["long"][0] - m["short"][0]) / max(frames, 1) * 1000.0
-                    sample = (steady, m["1"][0], m["long"][1], m["long"][0])
+                    # first: warm for ffvk (the cold run just filled the cache); Mesa has no
+                    # cold/warm distinction here (its own disk cache stays as the system has it).
+                    sample = (steady, m["1"][0], m["long"][1], m["long"][0], cold)
                     results.setdefault((name, rname), []).append(sample)
-                    print(f"{name} rep {rep} {rname}: steady {steady:.2f} ms/frame, first frame {m['1'][0]:.3f} s, "
+                    print(f"{name} rep {rep} {rname}: steady {steady:.2f} ms/frame, first frame {m['1'][0]:.3f} s "
+                          f"(cold {cold:.3f} s), "
                           f"peak RSS {m['long'][1]:.0f} MB, long {m['long'][0]:.2f} s", flush=True)
     finally:
         xvfb.terminate()
@@ -125,14 +137,17 @@ def table(rows, names, results):
         return med([x[i] / y[i] for x, y in zip(pa, pb) if y[i] > 0])
 
     head = ["trace"] + [f"{n} ms/frame" for n in names] + ["ffvk/zink", "ffvk/llvmpipe"]
-    head += [f"{n} first s" for n in names] + ["first ffvk/zink"] + [f"{n} RSS MB" for n in names]
+    head += [f"{n} first s" for n in names] + ["ffvk first cold s", "first ffvk/zink warm", "cold"]
+    head += [f"{n} RSS MB" for n in names]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for name, *_ in rows:
         cells = [name]
         cells += [f"{med([s[0] for s in results.get((name, n), [])]):.2f}" for n in names]
         cells += [f"{ratio(name, 'ffvk', 'zink', 0):.2f}×", f"{ratio(name, 'ffvk', 'llvmpipe', 0):.2f}×"]
         cells += [f"{med([s[1] for s in results.get((name, n), [])]):.2f}" for n in names]
-        cells += [f"{ratio(name, 'ffvk', 'zink', 1):.2f}×"]
+        cells += [f"{med([s[4] for s in results.get((name, 'ffvk'), [])]):.2f}"]
+        cold = med([x[4] / y[1] for x, y in zip(results.get((name, "ffvk"), []), results.get((name, "zink"), []))])
+        cells += [f"{ratio(name, 'ffvk', 'zink', 1):.2f}×", f"{cold:.2f}×"]
         cells += [f"{med([s[2] for s in results.get((name, n), [])]):.0f}" for n in names]
         lines.append("| " + " | ".join(cells) + " |")
     return lines

@@ -14,7 +14,7 @@
 //! truncated or corrupted file, or another key that hashed to the same name, is ignored
 //! (the first two with a warning) and rewritten. Files are written to a temporary name and
 //! renamed into place, so concurrent processes never read a partial file (the last writer
-//! wins). The `spv` directory is bounded (`FFVK_CACHE_MAX_MB`, default 64): when opening
+//! wins). With `FFVK_GLSL_DIR` (sources from disk) SPIR-V is neither read nor written. The `spv` directory is bounded (`FFVK_CACHE_MAX_MB`, default 64): when opening
 //! and when saving, the oldest entries are removed until it is within 3/4 of the bound.
 
 use std::path::{Path, PathBuf};
@@ -92,6 +92,9 @@ impl DiskCache {
 
     /// The SPIR-V saved under `key`, if a sound entry for exactly that key exists.
     pub(crate) fn spirv(&mut self, key: &str) -> Option<Vec<u32>> {
+        if !sources_built_in() {
+            return None;
+        }
         let bytes = self.read(&self.spirv_path(key), key)?;
         if bytes.len() % 4 != 0 || bytes.is_empty() {
             return None;
@@ -102,6 +105,9 @@ impl DiskCache {
 
     /// Saves `words` under `key`.
     pub(crate) fn put_spirv(&mut self, key: &str, words: &[u32]) {
+        if !sources_built_in() {
+            return;
+        }
         let bytes: Vec<u8> = words.iter().flat_map(|w| w.to_le_bytes()).collect();
         if self.write(&self.spirv_path(key), key, &bytes) {
             self.stats.spirv_writes += 1;
@@ -197,6 +203,12 @@ fn parse<'a>(data: &'a [u8], key: &str) -> Result<Option<&'a [u8]>, &'static str
         return Err("checksum mismatch");
     }
     Ok((stored_key == key.as_bytes()).then_some(payload))
+}
+
+/// Whether the GLSL sources are the built-in ones the key's hash describes (`FFVK_GLSL_DIR`
+/// reads them from disk for shader development: then no SPIR-V is cached).
+fn sources_built_in() -> bool {
+    std::env::var_os("FFVK_GLSL_DIR").is_none()
 }
 
 /// The cache key of one stage's SPIR-V: the stage, the sources' hash and the defines.

@@ -88,17 +88,31 @@ fn main() -> ExitCode {
     ExitCode::SUCCESS
 }
 
-/// With the default device (lavapipe) and no driver selection of the user's own, tells the
-/// Vulkan loader to load only lavapipe: loading every installed driver (Intel, Radeon, …)
-/// to enumerate devices ffvk will not pick was a third of a warm start's time to first
-/// frame. Done here, in the replayer's own process, not in the libraries (a program linking
-/// ffvk-libgl keeps its environment).
+/// With the default device (lavapipe) and no driver selection of the user's own, points the
+/// Vulkan loader at lavapipe's manifest only: loading every installed driver (Intel, Radeon,
+/// …) to enumerate devices ffvk will not pick was a third of a warm start's time to first
+/// frame. (`VK_DRIVER_FILES`, not `VK_LOADER_DRIVERS_SELECT`: the latter makes the loader
+/// warn about every driver it skips.) Done here, in the replayer's own process, not in the
+/// libraries (a program linking ffvk-libgl keeps its environment).
 fn only_the_chosen_driver() {
     let user_chose = ["VK_ICD_FILENAMES", "VK_DRIVER_FILES", "VK_LOADER_DRIVERS_SELECT", "VK_LOADER_DRIVERS_DISABLE"]
         .iter()
         .any(|v| std::env::var_os(v).is_some());
-    if !user_chose && ffvk::DeviceChoice::from_env() == ffvk::DeviceChoice::Lavapipe {
+    if user_chose || ffvk::DeviceChoice::from_env() != ffvk::DeviceChoice::Lavapipe {
+        return;
+    }
+    let data_dirs = std::env::var("XDG_DATA_DIRS").unwrap_or_else(|_| "/usr/local/share:/usr/share".into());
+    let dirs = ["/etc".to_string()].into_iter().chain(data_dirs.split(':').map(str::to_string));
+    let manifest = dirs
+        .filter_map(|d| std::fs::read_dir(std::path::Path::new(&d).join("vulkan/icd.d")).ok())
+        .flat_map(|entries| entries.flatten().map(|e| e.path()))
+        .find(|p| {
+            // This architecture's manifest only (a multiarch system also has i686's).
+            let n = p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+            n.starts_with("lvp_icd") && (n.contains(std::env::consts::ARCH) || n == "lvp_icd.json")
+        });
+    if let Some(m) = manifest {
         // Single-threaded here: nothing else reads the environment yet.
-        std::env::set_var("VK_LOADER_DRIVERS_SELECT", "*lvp*");
+        std::env::set_var("VK_DRIVER_FILES", m);
     }
 }
