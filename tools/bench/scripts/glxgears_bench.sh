@@ -10,6 +10,9 @@ REPS=${1:-3}
 SECS=${2:-11}
 LIB=${3:-target/release/ffvk-libgl}
 if [ $# -ge 3 ]; then shift 3; else shift $#; fi
+for d in "$LIB" $(for e in "$@"; do echo "${e#*=}"; done); do
+    [ -e "$d/libGL.so.1" ] || { echo "no $d/libGL.so.1"; exit 1; }
+done
 [ -e "$LIB/libGL.so.1" ] || { echo "no $LIB/libGL.so.1 (cargo build --release -p ffvk-libgl, then the symlinks of docs/LIBGL.md)"; exit 1; }
 DPY=:$((90 + $$ % 100))
 Xvfb "$DPY" -screen 0 640x480x24 >/dev/null 2>&1 &
@@ -23,12 +26,13 @@ run() { # name, then env assignments
     name=$1; shift
     env "$@" timeout -s INT "$SECS" glxgears 2>/dev/null | grep -o '[0-9.]* FPS' | sed -n '2,$p' | cut -d' ' -f1 >>"$OUT/$name" || true
 }
+abs() { case $1 in /*) echo "$1" ;; *) echo "$PWD/$1" ;; esac; }
 r=0
 while [ $r -lt "$REPS" ]; do
     run zink LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=zink
-    run ffvk LD_LIBRARY_PATH="$PWD/$LIB" FFVK_VALIDATION=0
+    run ffvk LD_LIBRARY_PATH="$(abs "$LIB")" FFVK_VALIDATION=0
     for extra in "$@"; do
-        run "${extra%%=*}" LD_LIBRARY_PATH="$PWD/${extra#*=}" FFVK_VALIDATION=0
+        run "${extra%%=*}" LD_LIBRARY_PATH="$(abs "${extra#*=}")" FFVK_VALIDATION=0
     done
     run llvmpipe LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe
     r=$((r + 1))
