@@ -8,8 +8,8 @@ use crate::assemble::assemble;
 use crate::cmd::Vertex;
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
-use crate::lists::{set_tex, AttrMask, SET_COLOR, SET_NORMAL};
 use crate::enums::PrimitiveMode;
+use crate::lists::{set_tex, AttrMask, SET_COLOR, SET_NORMAL};
 use crate::state::ClientArray;
 use crate::{GLenum, Gl};
 
@@ -44,7 +44,12 @@ pub(crate) fn draw_vertices<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveM
 }
 
 /// [`draw_vertices`] where enabled arrays supplied the attributes in `from_arrays`.
-fn draw_vertices_from<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMode, verts: &[Vertex], from_arrays: AttrMask) {
+fn draw_vertices_from<B: Backend>(
+    ctx: &mut GlContext<B>,
+    mode: PrimitiveMode,
+    verts: &[Vertex],
+    from_arrays: AttrMask,
+) {
     if ctx.record_draw(mode, verts, from_arrays) {
         return;
     }
@@ -134,7 +139,8 @@ pub(crate) fn draw_elements_typed<B: Backend>(
     let mode = match crate::assemble::check_mode(mode) {
         Ok(m) => m,
         Err(e) => {
-            return ctx.set_error_why(e, format_args!("mode {} is not a primitive mode", crate::debug::mode_label(mode)))
+            return ctx
+                .set_error_why(e, format_args!("mode {} is not a primitive mode", crate::debug::mode_label(mode)))
         }
     };
     // Mesa validates the draw state (the framebuffer) with the mode, before the type.
@@ -169,8 +175,10 @@ pub(crate) fn begin<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum) {
     // primitive is then not begun), then GL_PATCHES' INVALID_OPERATION.
     let valid = crate::assemble::check_mode(mode);
     if valid == Err(gl::INVALID_ENUM) {
-        return ctx
-            .set_error_why(gl::INVALID_ENUM, format_args!("mode {} is not a primitive mode", crate::debug::mode_label(mode)));
+        return ctx.set_error_why(
+            gl::INVALID_ENUM,
+            format_args!("mode {} is not a primitive mode", crate::debug::mode_label(mode)),
+        );
     }
     if !ctx.draw_framebuffer_ok() {
         return;
@@ -349,7 +357,8 @@ pub(crate) fn draw_arrays<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, firs
     let mode = match crate::assemble::check_mode(mode) {
         Ok(m) => m,
         Err(e) => {
-            return ctx.set_error_why(e, format_args!("mode {} is not a primitive mode", crate::debug::mode_label(mode)))
+            return ctx
+                .set_error_why(e, format_args!("mode {} is not a primitive mode", crate::debug::mode_label(mode)))
         }
     };
     // Mesa checks the framebuffer for every valid draw, empty ones included.

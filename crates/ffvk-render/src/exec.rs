@@ -10,6 +10,7 @@ use std::sync::Arc;
 
 use ffvk_gl::cmd::{BoundUnit, Cmd, CommandList, DrawState, Prim, RenderTarget, Vertex};
 use ffvk_gl::texture::TexTarget;
+use ffvk_shadergen::Stage;
 use ffvk_vk::{
     vk, DescriptorWrite, GraphicsDesc, Load, Pipeline, Range, Recorder, Sampler, ShaderModule, Usage, VertexAttribute,
     ViewKey,
@@ -333,12 +334,16 @@ impl Renderer {
 
     fn create_pipeline(&mut self, key: &PipelineKey) -> Result<Pipeline, RenderError> {
         if !self.vs_modules.contains_key(&key.shader.vs) {
-            let vs = self.compiler.vertex_spirv(&key.shader.vs)?;
+            let vk_key = key.shader.vs;
+            let defines = ffvk_shadergen::vertex_defines(&vk_key);
+            let vs = self.spirv(Stage::Vertex, &defines, |c| c.vertex_spirv(&vk_key))?;
             self.vs_modules.insert(key.shader.vs, ShaderModule::new(&self.device, &vs)?);
             self.stats.vertex_shaders += 1;
         }
         if !self.fs_modules.contains_key(&key.shader.fs) {
-            let fs = self.compiler.fragment_spirv(&key.shader.fs)?;
+            let fk = key.shader.fs;
+            let defines = ffvk_shadergen::fragment_defines(&fk);
+            let fs = self.spirv(Stage::Fragment, &defines, |c| c.fragment_spirv(&fk))?;
             self.fs_modules.insert(key.shader.fs, ShaderModule::new(&self.device, &fs)?);
             self.stats.fragment_shaders += 1;
         }
@@ -367,8 +372,26 @@ impl Renderer {
                 && (key.prim == Prim::Lines
                     || (key.prim == Prim::Triangles && r.polygon_mode[0] == ffvk_gl::enums::PolygonMode::Line)),
         };
-        let cache = self.pipeline_cache.as_ref().map(|(c, _)| c);
+        let cache = self.pipeline_cache.as_ref();
         Ok(Pipeline::new(&self.device, &self.layout, vs, fs, &desc, cache)?)
+    }
+
+    /// SPIR-V of one stage, named in the disk cache by its `defines`: from the cache when it
+    /// has it (no shaderc), else from `compile` and saved there.
+    fn spirv(
+        &mut self,
+        stage: Stage,
+        defines: &[(String, String)],
+        compile: impl FnOnce(&mut ffvk_shadergen::ShaderCompiler) -> Result<Arc<[u32]>, ffvk_shadergen::ShaderError>,
+    ) -> Result<Arc<[u32]>, RenderError> {
+        let Some(cache) = self.disk_cache.as_mut() else { return Ok(compile(&mut self.compiler)?) };
+        let text = crate::disk_cache::spirv_key(stage, defines);
+        if let Some(words) = cache.spirv(&text) {
+            return Ok(words.into());
+        }
+        let words = compile(&mut self.compiler)?;
+        cache.put_spirv(&text, &words);
+        Ok(words)
     }
 
     /// Reads a rectangle of the colour buffer (after everything recorded), bottom row first.
