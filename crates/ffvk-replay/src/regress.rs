@@ -46,7 +46,9 @@ struct Replay {
 
 impl Replay {
     fn new() -> Self {
-        let st = GlState { default_size: (64, 48), ..GlState::default() };
+        // The window size the trace recorded equals the context's (NullBackend: 16x16), as
+        // when ffvk-replay creates the context from the trace.
+        let st = GlState { default_size: (16, 16), ..GlState::default() };
         Replay { g: GlContext::new(NullBackend), st }
     }
 
@@ -64,7 +66,7 @@ impl Replay {
     }
 
     fn snapshot(&mut self) -> Result<image::RgbImage, Skip> {
-        snapshot::capture(&mut self.g, &mut self.st, (64, 48))
+        snapshot::capture(&mut self.g, &mut self.st, (16, 16))
     }
 }
 
@@ -186,7 +188,7 @@ fn snapshots_keep_the_programs_error_state() {
     // A pending error survives the snapshot and comes out at the next glGetError...
     r.run("glEnable", vec![u(0xFFFF)]);
     let img = r.snapshot().expect("a snapshot of the default framebuffer");
-    assert_eq!(img.dimensions(), (64, 48));
+    assert_eq!(img.dimensions(), (16, 16));
     // ...and, the first error being sticky, a later one is not recorded.
     r.run("glDeleteTextures", vec![i(-1), Value::Null]);
     assert_eq!(r.error(), gl::INVALID_ENUM);
