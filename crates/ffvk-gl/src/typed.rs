@@ -230,6 +230,289 @@ pub trait TypedGl: Gl {
     fn shade(&mut self, model: ShadeModel) {
         self.shade_model(model.gl());
     }
+    /// glAlphaFunc.
+    fn alpha(&mut self, func: CompareFunc, reference: f32) {
+        self.alpha_func(func.gl(), reference);
+    }
+
+    /// glPolygonMode.
+    fn polygon(&mut self, face: Face, mode: PolygonMode) {
+        self.polygon_mode(face.gl(), mode.gl());
+    }
+
+    /// glHint (accepted, no effect on output).
+    fn set_hint(&mut self, target: HintTarget, mode: HintMode) {
+        self.hint(target.gl(), mode.gl());
+    }
+
+    /// glClear. INVALID_FRAMEBUFFER_OPERATION remains for an incomplete framebuffer.
+    fn clear_buffers(&mut self, mask: ClearMask) {
+        self.clear(mask.gl());
+    }
+
+    /// glPushAttrib. STACK_OVERFLOW remains when the attribute stack is full.
+    fn push_attribs(&mut self, mask: AttribMask) {
+        self.push_attrib(mask.gl());
+    }
+
+    /// glMultiTexCoord4f.
+    fn multi_tex_coord(&mut self, unit: TextureUnit, strq: [f32; 4]) {
+        let [s, t, r, q] = strq;
+        self.multi_tex_coord4f(unit.gl(), s, t, r, q);
+    }
+
+    /// glEnableClientState.
+    fn enable_array(&mut self, array: ClientArray) {
+        self.enable_client_state(array.gl());
+    }
+
+    /// glDisableClientState.
+    fn disable_array(&mut self, array: ClientArray) {
+        self.disable_client_state(array.gl());
+    }
+
+    /// glClientActiveTexture.
+    fn client_active_unit(&mut self, unit: TextureUnit) {
+        self.client_active_texture(unit.gl());
+    }
+
+    /// glDrawArrays. INVALID_VALUE remains for a negative `count`.
+    fn draw_arrays_mode(&mut self, mode: PrimitiveMode, first: i32, count: i32) {
+        self.draw_arrays(mode.gl(), first, count);
+    }
+
+    /// glDrawElements with UNSIGNED_INT indices.
+    fn draw_elements_u32_mode(&mut self, mode: PrimitiveMode, indices: &[u32]) {
+        self.draw_elements_u32(mode.gl(), indices);
+    }
+
+    /// glDrawElements with UNSIGNED_SHORT indices.
+    fn draw_elements_u16_mode(&mut self, mode: PrimitiveMode, indices: &[u16]) {
+        self.draw_elements_u16(mode.gl(), indices);
+    }
+
+    /// glDrawElements over raw native-endian index bytes of type `ty`.
+    fn draw_elements_of(&mut self, mode: PrimitiveMode, count: i32, ty: IndexType, indices: &[u8]) {
+        self.draw_elements_typed(mode.gl(), count, ty.gl(), indices);
+    }
+
+    /// glNewList. INVALID_VALUE remains for list 0, INVALID_OPERATION inside a list.
+    fn new_list_mode(&mut self, list: u32, mode: ListMode) {
+        self.new_list(list, mode.gl());
+    }
+
+    /// glLightfv for a four-component parameter.
+    fn light_vec(&mut self, light: LightId, pname: LightVecParam, value: [f32; 4]) {
+        self.light_fv(light.gl(), pname.gl(), &value);
+    }
+
+    /// glLightfv(light, GL_SPOT_DIRECTION, dir), transformed by the current modelview.
+    fn light_spot_direction(&mut self, light: LightId, dir: [f32; 3]) {
+        self.light_fv(light.gl(), gl::SPOT_DIRECTION, &dir);
+    }
+
+    /// glLightf. INVALID_VALUE remains for a value outside the parameter's range.
+    fn light_scalar(&mut self, light: LightId, pname: LightScalarParam, value: f32) {
+        self.light_f(light.gl(), pname.gl(), value);
+    }
+
+    /// glLightModelfv(GL_LIGHT_MODEL_AMBIENT, rgba).
+    fn light_model_ambient(&mut self, rgba: [f32; 4]) {
+        self.light_model_fv(gl::LIGHT_MODEL_AMBIENT, &rgba);
+    }
+
+    /// glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, on).
+    fn light_model_local_viewer(&mut self, on: bool) {
+        self.light_model_i(gl::LIGHT_MODEL_LOCAL_VIEWER, i32::from(on));
+    }
+
+    /// glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, on).
+    fn light_model_two_side(&mut self, on: bool) {
+        self.light_model_i(gl::LIGHT_MODEL_TWO_SIDE, i32::from(on));
+    }
+
+    /// glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, control).
+    fn light_model_color_control(&mut self, control: ColorControl) {
+        self.light_model_i(gl::LIGHT_MODEL_COLOR_CONTROL, int(control.gl()));
+    }
+
+    /// glMaterialfv for a colour parameter.
+    fn material_color(&mut self, face: Face, pname: MaterialColor, rgba: [f32; 4]) {
+        self.material_fv(face.gl(), pname.gl(), &rgba);
+    }
+
+    /// glMaterialf(face, GL_SHININESS, value). INVALID_VALUE remains outside 0–128.
+    fn material_shininess(&mut self, face: Face, value: f32) {
+        self.material_f(face.gl(), gl::SHININESS, value);
+    }
+
+    /// glColorMaterial.
+    fn color_material_mode(&mut self, face: Face, mode: ColorMaterialMode) {
+        self.color_material(face.gl(), mode.gl());
+    }
+
+    /// glPixelStorei. INVALID_VALUE remains for a value the parameter rejects.
+    fn pixel_store(&mut self, pname: PixelStoreParam, value: i32) {
+        self.pixel_store_i(pname.gl(), value);
+    }
+
+    /// glTexSubImage2D. INVALID_VALUE remains for a region outside the image,
+    /// INVALID_OPERATION for a short `pixels` or an undefined level.
+    #[allow(clippy::too_many_arguments)]
+    fn tex_sub_image(
+        &mut self,
+        target: ImageTarget,
+        level: u8,
+        offset: (i32, i32),
+        width: u32,
+        height: u32,
+        format: PixelFormat,
+        ty: PixelType,
+        pixels: &[u8],
+    ) {
+        self.tex_sub_image_2d(
+            target.gl(),
+            i32::from(level),
+            offset.0,
+            offset.1,
+            size_param(width),
+            size_param(height),
+            format.gl(),
+            ty.gl(),
+            pixels,
+        );
+    }
+
+    /// glCopyTexImage2D with no border from the read framebuffer (lower-left origin).
+    fn copy_tex_image(&mut self, target: ImageTarget, level: u8, internal: InternalFormat, rect: [i32; 4]) {
+        let [x, y, w, h] = rect;
+        self.copy_tex_image_2d(target.gl(), i32::from(level), internal.gl(), x, y, w, h, 0);
+    }
+
+    /// glCopyTexSubImage2D: `rect` of the read framebuffer to `offset` in the image.
+    fn copy_tex_sub_image(&mut self, target: ImageTarget, level: u8, offset: (i32, i32), rect: [i32; 4]) {
+        let [x, y, w, h] = rect;
+        self.copy_tex_sub_image_2d(target.gl(), i32::from(level), offset.0, offset.1, x, y, w, h);
+    }
+
+    /// glTexParameterf(target, GL_TEXTURE_MIN_LOD, lod).
+    fn set_min_lod(&mut self, target: TextureTarget, lod: f32) {
+        self.tex_parameter_f(target.gl(), gl::TEXTURE_MIN_LOD, lod);
+    }
+
+    /// glTexParameterf(target, GL_TEXTURE_MAX_LOD, lod).
+    fn set_max_lod(&mut self, target: TextureTarget, lod: f32) {
+        self.tex_parameter_f(target.gl(), gl::TEXTURE_MAX_LOD, lod);
+    }
+
+    /// glTexParameterf(target, GL_TEXTURE_LOD_BIAS, bias): the object's own LOD bias.
+    fn set_lod_bias(&mut self, target: TextureTarget, bias: f32) {
+        self.tex_parameter_f(target.gl(), gl::TEXTURE_LOD_BIAS, bias);
+    }
+
+    /// glTexParameteri(target, GL_TEXTURE_BASE_LEVEL, level).
+    fn set_base_level(&mut self, target: TextureTarget, level: u8) {
+        self.tex_parameter_i(target.gl(), gl::TEXTURE_BASE_LEVEL, i32::from(level));
+    }
+
+    /// glTexParameteri(target, GL_TEXTURE_MAX_LEVEL, level).
+    fn set_max_level(&mut self, target: TextureTarget, level: i32) {
+        self.tex_parameter_i(target.gl(), gl::TEXTURE_MAX_LEVEL, level);
+    }
+
+    /// glTexParameteri(target, GL_GENERATE_MIPMAP, on) (GL 1.4 automatic mipmaps).
+    fn set_generate_mipmap(&mut self, target: TextureTarget, on: bool) {
+        self.tex_parameter_i(target.gl(), gl::GENERATE_MIPMAP, i32::from(on));
+    }
+
+    /// glGenerateMipmap. INVALID_OPERATION remains for an incomplete cube map.
+    fn generate_mipmaps(&mut self, target: TextureTarget) {
+        self.generate_mipmap(target.gl());
+    }
+
+    /// gluBuild2DMipmaps; returns GLU's error code (0 on success).
+    #[allow(clippy::too_many_arguments)]
+    fn glu_build_mipmaps(
+        &mut self,
+        target: ImageTarget,
+        internal: InternalFormat,
+        width: u32,
+        height: u32,
+        format: PixelFormat,
+        ty: PixelType,
+        data: &[u8],
+    ) -> i32 {
+        self.glu_build_2d_mipmaps(
+            target.gl(),
+            int(internal.gl()),
+            size_param(width),
+            size_param(height),
+            format.gl(),
+            ty.gl(),
+            data,
+        )
+    }
+
+    /// glReadPixels of `rect` (x, y, w, h; rows bottom-first) honouring PACK state.
+    fn read_pixels_as(&mut self, rect: [i32; 4], format: PixelFormat, ty: PixelType) -> Vec<u8> {
+        let [x, y, w, h] = rect;
+        self.read_pixels(x, y, w, h, format.gl(), ty.gl())
+    }
+
+    /// glDrawPixels at the raster position. INVALID_OPERATION remains for a short `pixels`.
+    fn draw_pixels_as(&mut self, width: u32, height: u32, format: PixelFormat, ty: PixelType, pixels: &[u8]) {
+        self.draw_pixels(size_param(width), size_param(height), format.gl(), ty.gl(), pixels);
+    }
+
+    /// glBindFramebuffer (0 = the default framebuffer).
+    fn bind_fbo(&mut self, target: FramebufferTarget, fb: u32) {
+        self.bind_framebuffer(target.gl(), fb);
+    }
+
+    /// glFramebufferTexture2D. INVALID_OPERATION remains with no framebuffer object
+    /// bound or a texture of the other kind.
+    fn framebuffer_texture(
+        &mut self,
+        target: FramebufferTarget,
+        attachment: Attachment,
+        image: ImageTarget,
+        texture: u32,
+        level: u8,
+    ) {
+        self.framebuffer_texture_2d(target.gl(), attachment.gl(), image.gl(), texture, i32::from(level));
+    }
+
+    /// glCheckFramebufferStatus; None where GL returns 0 (the call recorded an error).
+    fn framebuffer_status(&mut self, target: FramebufferTarget) -> Option<FramebufferStatus> {
+        FramebufferStatus::try_from(self.check_framebuffer_status(target.gl())).ok()
+    }
+
+    /// glBindRenderbuffer.
+    fn bind_rbo(&mut self, target: RenderbufferTarget, rb: u32) {
+        self.bind_renderbuffer(target.gl(), rb);
+    }
+
+    /// glRenderbufferStorage. INVALID_OPERATION remains with no renderbuffer bound.
+    fn renderbuffer_storage_as(&mut self, target: RenderbufferTarget, format: RenderbufferFormat, w: u32, h: u32) {
+        self.renderbuffer_storage(target.gl(), format.gl(), size_param(w), size_param(h));
+    }
+
+    /// glFramebufferRenderbuffer.
+    fn framebuffer_rbo(
+        &mut self,
+        target: FramebufferTarget,
+        attachment: Attachment,
+        rb_target: RenderbufferTarget,
+        rb: u32,
+    ) {
+        self.framebuffer_renderbuffer(target.gl(), attachment.gl(), rb_target.gl(), rb);
+    }
+
+    /// glGetTexLevelParameteriv for one value of a texture image (proxy targets stay on
+    /// the raw call: they exist only to ask about sizes before allocating).
+    fn tex_level_parameter(&mut self, target: ImageTarget, level: u8, pname: TexLevelParam) -> i32 {
+        self.get_tex_level_parameter_i(target.gl(), i32::from(level), pname.gl())
+    }
 }
 
 impl<G: Gl + ?Sized> TypedGl for G {}
