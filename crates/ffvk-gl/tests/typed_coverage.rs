@@ -1,0 +1,193 @@
+//! Every `Gl` method that takes a GL enum (a `GLenum` or `GLbitfield` argument) has a typed
+//! form in `TypedGl`, or is listed in [`EXEMPT`] with the reason.
+//!
+//! The test reads the sources: `src/api.rs` for the enum-taking methods of `Gl`, and
+//! `src/typed.rs` for the typed methods. A typed counterpart is one named in [`TYPED`]
+//! for the raw method whose body calls the raw method (`self.raw(`), so a mapping to a
+//! method that forwards elsewhere fails too. A new enum-taking `Gl` method fails the test
+//! until it gets a typed form or an exemption.
+
+/// Raw `Gl` method → its typed forms in `TypedGl` (several where one GL call has a typed
+/// method per parameter, e.g. glTexParameteri).
+const TYPED: &[(&str, &[&str])] = &[
+    ("enable", &["enable_cap"]),
+    ("disable", &["disable_cap"]),
+    ("is_enabled", &["is_cap_enabled"]),
+    ("push_attrib", &["push_attribs"]),
+    ("clear", &["clear_buffers"]),
+    ("depth_func", &["depth"]),
+    ("cull_face", &["cull"]),
+    ("front_face", &["front"]),
+    ("shade_model", &["shade"]),
+    ("blend_func", &["blend"]),
+    ("alpha_func", &["alpha"]),
+    ("polygon_mode", &["polygon"]),
+    ("hint", &["set_hint"]),
+    ("matrix_mode", &["set_matrix_mode"]),
+    ("begin", &["begin_mode"]),
+    ("multi_tex_coord4f", &["multi_tex_coord"]),
+    ("enable_client_state", &["enable_array"]),
+    ("disable_client_state", &["disable_array"]),
+    ("client_active_texture", &["client_active_unit"]),
+    ("draw_arrays", &["draw_arrays_mode"]),
+    ("draw_elements_u32", &["draw_elements_u32_mode"]),
+    ("draw_elements_u16", &["draw_elements_u16_mode"]),
+    ("draw_elements_typed", &["draw_elements_of"]),
+    ("new_list", &["new_list_mode"]),
+    ("light_fv", &["light_vec", "light_spot_direction"]),
+    ("light_f", &["light_scalar"]),
+    ("light_model_fv", &["light_model_ambient"]),
+    ("light_model_i", &["light_model_local_viewer", "light_model_two_side", "light_model_color_control"]),
+    ("material_fv", &["material_color"]),
+    ("material_f", &["material_shininess"]),
+    ("color_material", &["color_material_mode"]),
+    ("bind_texture", &["bind_tex"]),
+    ("active_texture", &["active_unit"]),
+    ("pixel_store_i", &["pixel_store"]),
+    ("tex_image_2d", &["tex_image"]),
+    ("tex_sub_image_2d", &["tex_sub_image"]),
+    ("copy_tex_image_2d", &["copy_tex_image"]),
+    ("copy_tex_sub_image_2d", &["copy_tex_sub_image"]),
+    (
+        "tex_parameter_i",
+        &["set_min_filter", "set_mag_filter", "set_wrap", "set_base_level", "set_max_level", "set_generate_mipmap"],
+    ),
+    ("tex_parameter_f", &["set_min_lod", "set_max_lod", "set_lod_bias"]),
+    ("tex_parameter_fv", &["set_border_color"]),
+    ("tex_env_i", &["set_env_mode"]),
+    ("tex_env_f", &["set_unit_lod_bias"]),
+    ("tex_env_fv", &["set_env_color"]),
+    ("tex_gen_i", &["set_tex_gen"]),
+    ("tex_gen_fv", &["set_eye_plane", "set_object_plane"]),
+    ("generate_mipmap", &["generate_mipmaps"]),
+    ("glu_build_2d_mipmaps", &["glu_build_mipmaps"]),
+    ("read_pixels", &["read_pixels_as"]),
+    ("draw_pixels", &["draw_pixels_as"]),
+    ("bind_framebuffer", &["bind_fbo"]),
+    ("framebuffer_texture_2d", &["framebuffer_texture"]),
+    ("check_framebuffer_status", &["framebuffer_status"]),
+    ("bind_renderbuffer", &["bind_rbo"]),
+    ("renderbuffer_storage", &["renderbuffer_storage_as"]),
+    ("framebuffer_renderbuffer", &["framebuffer_rbo"]),
+    ("get_tex_level_parameter_i", &["tex_level_parameter"]),
+];
+
+/// Enum-taking `Gl` methods with no typed form, and why.
+const EXEMPT: &[(&str, &str)] = &[
+    (
+        "get_integer_v",
+        "queries: hundreds of pnames with different result counts and meanings; a closed \
+         enum would be a copy of the state tables, and a wrong pname only returns nothing",
+    ),
+    ("get_float_v", "queries: as get_integer_v"),
+];
+
+/// `(name, parameter text)` of every `fn` declared in `src`, parameters up to the
+/// closing parenthesis (signatures span lines; return types are left out).
+fn fns(src: &str) -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    let mut rest = src;
+    while let Some(i) = rest.find("fn ") {
+        let at_word = i == 0 || !rest.as_bytes()[i - 1].is_ascii_alphanumeric() && rest.as_bytes()[i - 1] != b'_';
+        let after = &rest[i + 3..];
+        rest = after;
+        if !at_word {
+            continue;
+        }
+        let name: String = after.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
+        let Some(open) = after.find('(') else { break };
+        if open != name.len() || name.is_empty() {
+            continue;
+        }
+        let mut depth = 0;
+        let mut end = open;
+        for (j, c) in after[open..].char_indices() {
+            match c {
+                '(' => depth += 1,
+                ')' => {
+                    depth -= 1;
+                    if depth == 0 {
+                        end = open + j;
+                        break;
+                    }
+                }
+                _ => {}
+            }
+        }
+        out.push((name, after[open + 1..end].to_string()));
+    }
+    out
+}
+
+/// The enum-taking methods of the `Gl` trait.
+fn enum_taking_gl_methods() -> Vec<String> {
+    let api = include_str!("../src/api.rs");
+    let start = api.find("pub trait Gl").expect("api.rs declares the Gl trait");
+    fns(&api[start..])
+        .into_iter()
+        .filter(|(_, params)| params.contains("GLenum") || params.contains("GLbitfield"))
+        .map(|(name, _)| name)
+        .collect()
+}
+
+/// The body of typed method `name` in typed.rs: from its `fn` to the next method's.
+fn typed_body(name: &str) -> Option<&'static str> {
+    let typed = include_str!("../src/typed.rs");
+    let start = typed.find(&format!("    fn {name}("))?;
+    let rest = &typed[start + 4..];
+    let end = rest.find("\n    fn ").unwrap_or(rest.len());
+    Some(&rest[..end])
+}
+
+#[test]
+fn parser_finds_the_gl_methods_it_must() {
+    let m = enum_taking_gl_methods();
+    // A sample across the trait, multi-line signatures and GLbitfield included; and the
+    // enum-free ones left out.
+    for name in ["enable", "clear", "tex_image_2d", "framebuffer_texture_2d", "get_tex_level_parameter_i"] {
+        assert!(m.iter().any(|n| n == name), "{name} not found in {m:?}");
+    }
+    for name in ["get_error", "vertex3f", "gen_textures", "call_list"] {
+        assert!(!m.iter().any(|n| n == name), "{name} takes no enum");
+    }
+    assert!(m.len() > 50, "only {} enum-taking methods found", m.len());
+}
+
+#[test]
+fn every_enum_taking_gl_method_has_a_typed_form_or_an_exemption() {
+    let mut missing = Vec::new();
+    let mut broken = Vec::new();
+    for raw in enum_taking_gl_methods() {
+        let exempt = EXEMPT.iter().any(|(n, why)| *n == raw && !why.is_empty());
+        let typed = TYPED.iter().find(|(n, _)| *n == raw).map(|(_, t)| *t);
+        match (typed, exempt) {
+            (None, false) => missing.push(raw),
+            (Some(_), true) => broken.push(format!("{raw}: both mapped and exempt")),
+            (None, true) => {}
+            (Some(typed), false) => {
+                for t in typed {
+                    match typed_body(t) {
+                        None => broken.push(format!("{raw}: typed method `{t}` is not in typed.rs")),
+                        Some(body) if !body.contains(&format!("self.{raw}(")) => {
+                            broken.push(format!("{raw}: `{t}` does not call `self.{raw}(`"))
+                        }
+                        Some(_) => {}
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        missing.is_empty() && broken.is_empty(),
+        "Gl methods taking an enum with no typed form (add one to TypedGl and TYPED, or an EXEMPT \
+         entry with the reason): {missing:?}; wrong entries: {broken:?}"
+    );
+}
+
+#[test]
+fn tables_name_only_current_gl_methods() {
+    let m = enum_taking_gl_methods();
+    for (raw, _) in TYPED.iter().map(|(r, t)| (r, t.len())).chain(EXEMPT.iter().map(|(r, _)| (r, 0))) {
+        assert!(m.iter().any(|n| n == raw), "table entry {raw} is no enum-taking Gl method");
+    }
+}
