@@ -534,3 +534,202 @@ fn typed_calls_work_through_dyn_gl_and_display_lists() {
 fn int_dyn(g: &mut dyn Gl, pname: GLenum) -> i32 {
     g.get_integer_v(pname).first().copied().unwrap_or(-1)
 }
+
+/// Every variant of the enums added for full coverage converts back from its GL value.
+#[test]
+fn coverage_enums_round_trip() {
+    fn round_trip<T>(all: &[T])
+    where
+        T: Copy + PartialEq + std::fmt::Debug + TryFrom<GLenum, Error = UnknownEnum> + Into<GLenum>,
+    {
+        for &v in all {
+            assert_eq!(T::try_from(v.into()), Ok(v), "{v:?}");
+        }
+        assert_eq!(T::try_from(u32::MAX), Err(UnknownEnum(u32::MAX)));
+    }
+    round_trip(ClientArray::ALL);
+    round_trip(ListMode::ALL);
+    round_trip(HintTarget::ALL);
+    round_trip(HintMode::ALL);
+    round_trip(LightVecParam::ALL);
+    round_trip(LightScalarParam::ALL);
+    round_trip(ColorControl::ALL);
+    round_trip(PixelStoreParam::ALL);
+    round_trip(IndexType::ALL);
+    round_trip(TexLevelParam::ALL);
+    round_trip(FramebufferTarget::ALL);
+    round_trip(Attachment::ALL);
+    round_trip(RenderbufferTarget::ALL);
+    round_trip(RenderbufferFormat::ALL);
+    round_trip(FramebufferStatus::ALL);
+    assert_eq!(ListMode::CompileAndExecute.gl(), gl::COMPILE_AND_EXECUTE);
+    assert_eq!(Attachment::DepthAttachment.gl(), gl::DEPTH_ATTACHMENT);
+    let mask = ClearMask::COLOR_BUFFER_BIT | ClearMask::DEPTH_BUFFER_BIT;
+    assert_eq!(mask.gl(), gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+    assert!(mask.contains(ClearMask::DEPTH_BUFFER_BIT) && !mask.contains(ClearMask::STENCIL_BUFFER_BIT));
+    assert_eq!(AttribMask::ALL_ATTRIB_BITS.gl(), gl::ALL_ATTRIB_BITS);
+    assert_eq!(AttribMask::empty().gl(), 0);
+}
+
+/// GL's spellings of the spelt-out comparisons name the same values, in expressions and
+/// patterns.
+#[test]
+fn compare_func_gl_spellings() {
+    assert_eq!(CompareFunc::Lequal, CompareFunc::LessEqual);
+    assert_eq!(CompareFunc::Gequal.gl(), gl::GEQUAL);
+    assert_eq!(CompareFunc::Notequal.gl(), gl::NOTEQUAL);
+    let mut ctx = context();
+    ctx.depth(CompareFunc::Lequal);
+    assert_eq!(int(&mut ctx, gl::DEPTH_FUNC), gl::LEQUAL as i32);
+    assert!(matches!(CompareFunc::try_from(gl::LEQUAL), Ok(CompareFunc::Lequal)));
+}
+
+/// State set through raw `Gl` calls: lighting, materials, raster state, hints, pixel store,
+/// texture images and parameters, client arrays, then one draw per draw call.
+fn raw_scene(g: &mut GlContext<NullBackend>, draws: &mut Vec<Arc<DrawState>>) {
+    g.alpha_func(gl::GEQUAL, 0.25);
+    g.polygon_mode(gl::FRONT_AND_BACK, gl::LINE);
+    g.hint(gl::PERSPECTIVE_CORRECTION_HINT, gl::NICEST);
+    g.push_attrib(gl::LIGHTING_BIT | gl::ENABLE_BIT);
+    g.enable(gl::LIGHTING);
+    g.pop_attrib();
+    g.enable(gl::LIGHTING);
+    g.enable(gl::LIGHT0 + 1);
+    g.light_fv(gl::LIGHT0 + 1, gl::DIFFUSE, &[0.5, 0.25, 1.0, 1.0]);
+    g.light_fv(gl::LIGHT0 + 1, gl::POSITION, &[1.0, 2.0, 3.0, 0.0]);
+    g.light_fv(gl::LIGHT0 + 1, gl::SPOT_DIRECTION, &[0.0, 0.0, -1.0]);
+    g.light_f(gl::LIGHT0 + 1, gl::SPOT_CUTOFF, 30.0);
+    g.light_f(gl::LIGHT0 + 1, gl::LINEAR_ATTENUATION, 0.5);
+    g.light_model_fv(gl::LIGHT_MODEL_AMBIENT, &[0.1, 0.2, 0.3, 1.0]);
+    g.light_model_i(gl::LIGHT_MODEL_TWO_SIDE, 1);
+    g.light_model_i(gl::LIGHT_MODEL_LOCAL_VIEWER, 1);
+    g.light_model_i(gl::LIGHT_MODEL_COLOR_CONTROL, gl::SEPARATE_SPECULAR_COLOR as i32);
+    g.material_fv(gl::BACK, gl::SPECULAR, &[0.9, 0.8, 0.7, 1.0]);
+    g.material_f(gl::FRONT, gl::SHININESS, 42.0);
+    g.color_material(gl::FRONT, gl::EMISSION);
+    g.enable(gl::COLOR_MATERIAL);
+    g.pixel_store_i(gl::UNPACK_ALIGNMENT, 1);
+    let tex = g.gen_textures(1)[0];
+    g.active_texture(gl::TEXTURE0 + 1);
+    g.bind_texture(gl::TEXTURE_2D, tex);
+    g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGB as i32, 3, 3, 0, gl::RGB, gl::UNSIGNED_BYTE, Some(&[7; 27]));
+    g.tex_sub_image_2d(gl::TEXTURE_2D, 0, 1, 1, 2, 1, gl::RGB, gl::UNSIGNED_BYTE, &[200; 6]);
+    g.tex_parameter_f(gl::TEXTURE_2D, gl::TEXTURE_MIN_LOD, -2.0);
+    g.tex_parameter_f(gl::TEXTURE_2D, gl::TEXTURE_MAX_LOD, 5.0);
+    g.tex_parameter_f(gl::TEXTURE_2D, gl::TEXTURE_LOD_BIAS, 0.5);
+    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAX_LEVEL, 0);
+    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+    g.enable(gl::TEXTURE_2D);
+    g.multi_tex_coord4f(gl::TEXTURE0 + 1, 0.5, 0.25, 0.0, 1.0);
+    g.client_active_texture(gl::TEXTURE0 + 1);
+    g.enable_client_state(gl::VERTEX_ARRAY);
+    g.enable_client_state(gl::TEXTURE_COORD_ARRAY);
+    g.disable_client_state(gl::TEXTURE_COORD_ARRAY);
+    g.vertex_pointer(2, 0, &[0.0, 0.0, 1.0, 0.0, 0.0, 1.0]);
+    g.draw_arrays(gl::TRIANGLES, 0, 3);
+    draws.push(last_draw(g));
+    g.draw_elements_u16(gl::LINE_LOOP, &[0, 1, 2]);
+    draws.push(last_draw(g));
+    g.draw_elements_u32(gl::POINTS, &[2, 1]);
+    draws.push(last_draw(g));
+    g.draw_elements_typed(gl::TRIANGLE_FAN, 3, gl::UNSIGNED_BYTE, &[2, 0, 1]);
+    draws.push(last_draw(g));
+    g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+}
+
+/// [`raw_scene`] through `TypedGl`.
+fn typed_scene(g: &mut GlContext<NullBackend>, draws: &mut Vec<Arc<DrawState>>) {
+    let l1 = LightId::new(1).unwrap();
+    let u1 = TextureUnit::new(1).unwrap();
+    g.alpha(CompareFunc::Gequal, 0.25);
+    g.polygon(Face::FrontAndBack, PolygonMode::Line);
+    g.set_hint(HintTarget::PerspectiveCorrectionHint, HintMode::Nicest);
+    g.push_attribs(AttribMask::LIGHTING_BIT | AttribMask::ENABLE_BIT);
+    g.enable_cap(Capability::Lighting);
+    g.pop_attrib();
+    g.enable_cap(Capability::Lighting);
+    g.enable_cap(Capability::Light(l1));
+    g.light_vec(l1, LightVecParam::Diffuse, [0.5, 0.25, 1.0, 1.0]);
+    g.light_vec(l1, LightVecParam::Position, [1.0, 2.0, 3.0, 0.0]);
+    g.light_spot_direction(l1, [0.0, 0.0, -1.0]);
+    g.light_scalar(l1, LightScalarParam::SpotCutoff, 30.0);
+    g.light_scalar(l1, LightScalarParam::LinearAttenuation, 0.5);
+    g.light_model_ambient([0.1, 0.2, 0.3, 1.0]);
+    g.light_model_two_side(true);
+    g.light_model_local_viewer(true);
+    g.light_model_color_control(ColorControl::SeparateSpecularColor);
+    g.material_color(Face::Back, MaterialColor::Specular, [0.9, 0.8, 0.7, 1.0]);
+    g.material_shininess(Face::Front, 42.0);
+    g.color_material_mode(Face::Front, ColorMaterialMode::Emission);
+    g.enable_cap(Capability::ColorMaterial);
+    g.pixel_store(PixelStoreParam::UnpackAlignment, 1);
+    let tex = g.gen_textures(1)[0];
+    g.active_unit(u1);
+    g.bind_tex(TextureTarget::Tex2D, tex);
+    let (rgb, ub) = (PixelFormat::Rgb, PixelType::UnsignedByte);
+    g.tex_image(ImageTarget::Tex2D, 0, InternalFormat::Rgb, 3, 3, rgb, ub, Some(&[7; 27]));
+    g.tex_sub_image(ImageTarget::Tex2D, 0, (1, 1), 2, 1, rgb, ub, &[200; 6]);
+    g.set_min_lod(TextureTarget::Tex2D, -2.0);
+    g.set_max_lod(TextureTarget::Tex2D, 5.0);
+    g.set_lod_bias(TextureTarget::Tex2D, 0.5);
+    g.set_max_level(TextureTarget::Tex2D, 0);
+    g.set_min_filter(TextureTarget::Tex2D, MinFilter::Nearest);
+    g.enable_cap(Capability::Texture2D);
+    g.multi_tex_coord(u1, [0.5, 0.25, 0.0, 1.0]);
+    g.client_active_unit(u1);
+    g.enable_array(ClientArray::VertexArray);
+    g.enable_array(ClientArray::TextureCoordArray);
+    g.disable_array(ClientArray::TextureCoordArray);
+    g.vertex_pointer(2, 0, &[0.0, 0.0, 1.0, 0.0, 0.0, 1.0]);
+    g.draw_arrays_mode(PrimitiveMode::Triangles, 0, 3);
+    draws.push(last_draw(g));
+    g.draw_elements_u16_mode(PrimitiveMode::LineLoop, &[0, 1, 2]);
+    draws.push(last_draw(g));
+    g.draw_elements_u32_mode(PrimitiveMode::Points, &[2, 1]);
+    draws.push(last_draw(g));
+    g.draw_elements_of(PrimitiveMode::TriangleFan, 3, IndexType::UnsignedByte, &[2, 0, 1]);
+    draws.push(last_draw(g));
+    g.clear_buffers(ClearMask::COLOR_BUFFER_BIT | ClearMask::DEPTH_BUFFER_BIT);
+}
+
+/// The state of the draw just issued, with no error recorded.
+fn last_draw(ctx: &mut GlContext<NullBackend>) -> Arc<DrawState> {
+    ctx.finish();
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    ctx.backend_mut().last_draw.take().expect("the draw reached the backend")
+}
+
+/// Queries that the two scenes must answer alike (the rest of their state is in the
+/// draws, which are compared whole).
+const SCENE_QUERIES: &[GLenum] = &[
+    gl::ALPHA_TEST_FUNC,
+    gl::ALPHA_TEST_REF,
+    gl::LIGHT_MODEL_AMBIENT,
+    gl::LIGHT_MODEL_TWO_SIDE,
+    gl::LIGHT_MODEL_LOCAL_VIEWER,
+    gl::UNPACK_ALIGNMENT,
+    gl::ACTIVE_TEXTURE,
+    gl::CLIENT_ACTIVE_TEXTURE,
+    gl::CURRENT_TEXTURE_COORDS,
+];
+
+#[test]
+fn typed_calls_give_the_same_state_and_draws_as_raw_calls() {
+    let (mut raw, mut typed) = (context(), context());
+    let (mut raw_draws, mut typed_draws) = (Vec::new(), Vec::new());
+    raw_scene(&mut raw, &mut raw_draws);
+    typed_scene(&mut typed, &mut typed_draws);
+    assert_eq!(raw.get_error(), gl::NO_ERROR);
+    assert_eq!(typed.get_error(), gl::NO_ERROR);
+    assert_eq!(raw_draws.len(), 4);
+    for (i, (r, t)) in raw_draws.iter().zip(&typed_draws).enumerate() {
+        assert_eq!(r, t, "draw {i}");
+    }
+    for &q in SCENE_QUERIES {
+        assert_eq!(raw.get_float_v(q), typed.get_float_v(q), "query 0x{q:04X}");
+    }
+    for a in [gl::VERTEX_ARRAY, gl::TEXTURE_COORD_ARRAY] {
+        assert_eq!(raw.is_enabled(a), typed.is_enabled(a), "0x{a:04X}");
+    }
+    assert_eq!(raw.get_error(), gl::NO_ERROR);
+}
