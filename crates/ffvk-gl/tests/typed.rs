@@ -733,3 +733,103 @@ fn typed_calls_give_the_same_state_and_draws_as_raw_calls() {
     }
     assert_eq!(raw.get_error(), gl::NO_ERROR);
 }
+
+/// Framebuffer objects, copies, mipmaps, pixel transfers and lists: the typed calls give
+/// the answers the raw calls give.
+#[test]
+fn typed_framebuffer_and_pixel_calls_match_raw_calls() {
+    fn raw_calls(g: &mut GlContext<NullBackend>) -> Vec<i32> {
+        let mut out = Vec::new();
+        let tex = g.gen_textures(2);
+        g.bind_texture(gl::TEXTURE_2D, tex[0]);
+        g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 8, 8, 0, gl::RGBA, gl::UNSIGNED_BYTE, None);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_BASE_LEVEL, 0);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::GENERATE_MIPMAP, 1);
+        g.generate_mipmap(gl::TEXTURE_2D);
+        out.push(g.get_tex_level_parameter_i(gl::TEXTURE_2D, 2, gl::TEXTURE_WIDTH));
+        let fb = g.gen_framebuffers(1)[0];
+        let rb = g.gen_renderbuffers(1)[0];
+        g.bind_framebuffer(gl::FRAMEBUFFER, fb);
+        out.push(g.check_framebuffer_status(gl::FRAMEBUFFER) as i32);
+        g.framebuffer_texture_2d(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::TEXTURE_2D, tex[0], 0);
+        g.bind_renderbuffer(gl::RENDERBUFFER, rb);
+        g.renderbuffer_storage(gl::RENDERBUFFER, gl::DEPTH_COMPONENT24, 8, 8);
+        g.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::DEPTH_ATTACHMENT, gl::RENDERBUFFER, rb);
+        out.push(g.check_framebuffer_status(gl::FRAMEBUFFER) as i32);
+        out.push(g.get_integer_v(gl::FRAMEBUFFER_BINDING)[0]);
+        out.push(g.get_integer_v(gl::RENDERBUFFER_BINDING)[0]);
+        g.bind_texture(gl::TEXTURE_2D, tex[1]);
+        g.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGB, 0, 0, 4, 2, 0);
+        g.copy_tex_sub_image_2d(gl::TEXTURE_2D, 0, 1, 0, 0, 0, 2, 2);
+        out.push(g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, gl::TEXTURE_WIDTH));
+        out.push(g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, gl::TEXTURE_INTERNAL_FORMAT));
+        g.pixel_store_i(gl::PACK_ALIGNMENT, 1);
+        out.push(g.read_pixels(0, 0, 3, 2, gl::RGB, gl::UNSIGNED_BYTE).len() as i32);
+        g.window_pos2i(1, 1);
+        g.draw_pixels(1, 1, gl::LUMINANCE, gl::FLOAT, &1.0f32.to_ne_bytes());
+        out.push(g.glu_build_2d_mipmaps(gl::TEXTURE_2D, gl::RGBA as i32, 2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &[9; 16]));
+        out.push(g.get_tex_level_parameter_i(gl::TEXTURE_2D, 1, gl::TEXTURE_HEIGHT));
+        g.bind_framebuffer(gl::FRAMEBUFFER, 0);
+        let list = g.gen_lists(1);
+        g.new_list(list, gl::COMPILE_AND_EXECUTE);
+        g.matrix_mode(gl::PROJECTION);
+        g.end_list();
+        out.push(g.get_integer_v(gl::MATRIX_MODE)[0]);
+        out.push(g.get_error() as i32);
+        out
+    }
+    fn typed_calls(g: &mut GlContext<NullBackend>) -> Vec<i32> {
+        let mut out = Vec::new();
+        let (t2d, img) = (TextureTarget::Tex2D, ImageTarget::Tex2D);
+        let (fbt, rbt) = (FramebufferTarget::Framebuffer, RenderbufferTarget::Renderbuffer);
+        let status = |s: Option<FramebufferStatus>| s.map_or(0, |s| s.gl() as i32);
+        let tex = g.gen_textures(2);
+        g.bind_tex(t2d, tex[0]);
+        g.tex_image(img, 0, InternalFormat::Rgba, 8, 8, PixelFormat::Rgba, PixelType::UnsignedByte, None);
+        g.set_base_level(t2d, 0);
+        g.set_generate_mipmap(t2d, true);
+        g.generate_mipmaps(t2d);
+        out.push(g.tex_level_parameter(img, 2, TexLevelParam::TextureWidth));
+        let fb = g.gen_framebuffers(1)[0];
+        let rb = g.gen_renderbuffers(1)[0];
+        g.bind_fbo(fbt, fb);
+        out.push(status(g.framebuffer_status(fbt)));
+        g.framebuffer_texture(fbt, Attachment::ColorAttachment0, img, tex[0], 0);
+        g.bind_rbo(rbt, rb);
+        g.renderbuffer_storage_as(rbt, RenderbufferFormat::DepthComponent24, 8, 8);
+        g.framebuffer_rbo(fbt, Attachment::DepthAttachment, rbt, rb);
+        out.push(status(g.framebuffer_status(fbt)));
+        out.push(g.get_integer_v(gl::FRAMEBUFFER_BINDING)[0]);
+        out.push(g.get_integer_v(gl::RENDERBUFFER_BINDING)[0]);
+        g.bind_tex(t2d, tex[1]);
+        g.copy_tex_image(img, 0, InternalFormat::Rgb, [0, 0, 4, 2]);
+        g.copy_tex_sub_image(img, 0, (1, 0), [0, 0, 2, 2]);
+        out.push(g.tex_level_parameter(img, 0, TexLevelParam::TextureWidth));
+        out.push(g.tex_level_parameter(img, 0, TexLevelParam::TextureInternalFormat));
+        g.pixel_store(PixelStoreParam::PackAlignment, 1);
+        out.push(g.read_pixels_as([0, 0, 3, 2], PixelFormat::Rgb, PixelType::UnsignedByte).len() as i32);
+        g.window_pos2i(1, 1);
+        g.draw_pixels_as(1, 1, PixelFormat::Luminance, PixelType::Float, &1.0f32.to_ne_bytes());
+        let (rgba, ub) = (PixelFormat::Rgba, PixelType::UnsignedByte);
+        out.push(g.glu_build_mipmaps(img, InternalFormat::Rgba, 2, 2, rgba, ub, &[9; 16]));
+        out.push(g.tex_level_parameter(img, 1, TexLevelParam::TextureHeight));
+        g.bind_fbo(fbt, 0);
+        let list = g.gen_lists(1);
+        g.new_list_mode(list, ListMode::CompileAndExecute);
+        g.set_matrix_mode(MatrixMode::Projection);
+        g.end_list();
+        out.push(g.get_integer_v(gl::MATRIX_MODE)[0]);
+        out.push(g.get_error() as i32);
+        out
+    }
+    let raw = raw_calls(&mut context());
+    let typed = typed_calls(&mut context());
+    assert_eq!(raw, typed);
+    // The sequence means something: mip level 2 of 8×8 is 2 wide, the empty object is
+    // incomplete, the attached one complete, the copy 4 wide, no error anywhere.
+    assert_eq!(raw[0], 2);
+    assert_eq!(raw[1] as GLenum, gl::FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT);
+    assert_eq!(raw[2] as GLenum, gl::FRAMEBUFFER_COMPLETE);
+    assert_eq!(raw[5], 4);
+    assert_eq!(*raw.last().unwrap(), 0);
+}
