@@ -15,6 +15,16 @@
 //! (`INVALID_OPERATION` between `begin_mode` and `end`), image sizes and data length in
 //! [`TypedGl::tex_image`], and a texture name already bound to the other target.
 //!
+//! Coverage: every [`Gl`] method that takes a `GLenum` or `GLbitfield` has a typed form
+//! here, except glGetIntegerv/glGetFloatv (their query names are an open family with
+//! per-name result shapes); `tests/typed_coverage.rs` fails when a new enum-taking `Gl`
+//! method has none. Calls with one typed method per parameter split GL's `pname`
+//! (glTexParameteri → [`TypedGl::set_min_filter`], [`TypedGl::set_wrap`], ...;
+//! glLightModeli → [`TypedGl::light_model_two_side`], ...). Variants use GL's words in
+//! Rust case (`GL_LINEAR_MIPMAP_LINEAR` → `LinearMipmapLinear`, `GL_COLOR_BUFFER_BIT` →
+//! `ClearMask::COLOR_BUFFER_BIT`); where a name is spelt out, GL's spelling works too
+//! ([`CompareFunc::Lequal`] is [`CompareFunc::LessEqual`]).
+//!
 //! ```
 //! use ffvk_gl::consts as gl;
 //! use ffvk_gl::typed::{Capability, Coord, MinFilter, PrimitiveMode, StCoord, TexGen, TextureTarget, TypedGl};
