@@ -997,7 +997,9 @@ gl_enum! {
 }
 
 gl_enum! {
-    /// glPixelStorei's parameters ffvk accepts (SWAP_BYTES and LSB_FIRST only as false).
+    /// glPixelStorei's parameters. SWAP_BYTES and LSB_FIRST set to true are reported as
+    /// not implemented; IMAGE_HEIGHT and SKIP_IMAGES only matter for 3D images, which
+    /// ffvk does not have, and are accepted without effect.
     PixelStoreParam {
         /// GL_UNPACK_ALIGNMENT.
         UnpackAlignment = gl::UNPACK_ALIGNMENT,
@@ -1023,6 +1025,14 @@ gl_enum! {
         PackSwapBytes = gl::PACK_SWAP_BYTES,
         /// GL_PACK_LSB_FIRST.
         PackLsbFirst = gl::PACK_LSB_FIRST,
+        /// GL_UNPACK_IMAGE_HEIGHT (accepted, no effect).
+        UnpackImageHeight = gl::UNPACK_IMAGE_HEIGHT,
+        /// GL_UNPACK_SKIP_IMAGES (accepted, no effect).
+        UnpackSkipImages = gl::UNPACK_SKIP_IMAGES,
+        /// GL_PACK_IMAGE_HEIGHT (accepted, no effect).
+        PackImageHeight = gl::PACK_IMAGE_HEIGHT,
+        /// GL_PACK_SKIP_IMAGES (accepted, no effect).
+        PackSkipImages = gl::PACK_SKIP_IMAGES,
     }
 }
 

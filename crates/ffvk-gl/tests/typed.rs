@@ -833,3 +833,66 @@ fn typed_framebuffer_and_pixel_calls_match_raw_calls() {
     assert_eq!(raw[5], 4);
     assert_eq!(*raw.last().unwrap(), 0);
 }
+
+/// Every pixel-store parameter, client array and hint the typed API can name is accepted
+/// without an error (a typed call never records INVALID_ENUM).
+#[test]
+fn every_typed_parameter_is_accepted() {
+    let mut ctx = context();
+    for &p in PixelStoreParam::ALL {
+        let value = match p {
+            PixelStoreParam::UnpackAlignment | PixelStoreParam::PackAlignment => 4,
+            _ => 0,
+        };
+        ctx.pixel_store(p, value);
+        assert_eq!(ctx.get_error(), gl::NO_ERROR, "{p:?}");
+    }
+    for &a in ClientArray::ALL {
+        ctx.enable_array(a);
+        ctx.disable_array(a);
+        assert_eq!(ctx.get_error(), gl::NO_ERROR, "{a:?}");
+    }
+    for &t in HintTarget::ALL {
+        for &m in HintMode::ALL {
+            ctx.set_hint(t, m);
+            assert_eq!(ctx.get_error(), gl::NO_ERROR, "{t:?} {m:?}");
+        }
+    }
+    let light = LightId::new(0).unwrap();
+    for &p in LightVecParam::ALL {
+        ctx.light_vec(light, p, [0.0, 0.0, 1.0, 0.0]);
+        assert_eq!(ctx.get_error(), gl::NO_ERROR, "{p:?}");
+    }
+    for &p in LightScalarParam::ALL {
+        ctx.light_scalar(light, p, 1.0);
+        assert_eq!(ctx.get_error(), gl::NO_ERROR, "{p:?}");
+    }
+    for &face in Face::ALL {
+        for &c in MaterialColor::ALL {
+            ctx.material_color(face, c, [0.5; 4]);
+            ctx.color_material_mode(face, c);
+        }
+        ctx.material_shininess(face, 64.0);
+        for &m in PolygonMode::ALL {
+            ctx.polygon(face, m);
+        }
+        assert_eq!(ctx.get_error(), gl::NO_ERROR, "{face:?}");
+    }
+    for &c in ColorControl::ALL {
+        ctx.light_model_color_control(c);
+    }
+    for &f in CompareFunc::ALL {
+        ctx.alpha(f, 0.5);
+    }
+    let rb = ctx.gen_renderbuffers(1)[0];
+    ctx.bind_rbo(RenderbufferTarget::Renderbuffer, rb);
+    for &f in RenderbufferFormat::ALL {
+        ctx.renderbuffer_storage_as(RenderbufferTarget::Renderbuffer, f, 4, 4);
+        assert_eq!(ctx.get_error(), gl::NO_ERROR, "{f:?}");
+    }
+    for &t in FramebufferTarget::ALL {
+        ctx.bind_fbo(t, 0);
+        assert_eq!(ctx.framebuffer_status(t), Some(FramebufferStatus::FramebufferComplete));
+    }
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+}
