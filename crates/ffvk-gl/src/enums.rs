@@ -266,6 +266,43 @@ indexed_enum!(
     "GL_TEXTURE0"
 );
 
+/// GL's names for the lights (`LightId::Light1` for GL_LIGHT1).
+#[allow(non_upper_case_globals)]
+impl LightId {
+    /// GL_LIGHT0.
+    pub const Light0: Self = Self(0);
+    /// GL_LIGHT1.
+    pub const Light1: Self = Self(1);
+    /// GL_LIGHT2.
+    pub const Light2: Self = Self(2);
+    /// GL_LIGHT3.
+    pub const Light3: Self = Self(3);
+    /// GL_LIGHT4.
+    pub const Light4: Self = Self(4);
+    /// GL_LIGHT5.
+    pub const Light5: Self = Self(5);
+    /// GL_LIGHT6.
+    pub const Light6: Self = Self(6);
+    /// GL_LIGHT7.
+    pub const Light7: Self = Self(7);
+}
+
+// ffvk promises at least four units, so the GL names below all exist.
+const _: () = assert!(UNITS >= 4);
+
+/// GL's names for the first four texture units (`TextureUnit::Texture1` for GL_TEXTURE1).
+#[allow(non_upper_case_globals)]
+impl TextureUnit {
+    /// GL_TEXTURE0.
+    pub const Texture0: Self = Self(0);
+    /// GL_TEXTURE1.
+    pub const Texture1: Self = Self(1);
+    /// GL_TEXTURE2.
+    pub const Texture2: Self = Self(2);
+    /// GL_TEXTURE3.
+    pub const Texture3: Self = Self(3);
+}
+
 /// A glEnable/glDisable capability ffvk implements or accepts as a no-op.
 ///
 /// Not `#[repr(u32)]`: [`Capability::Light`] and [`Capability::TextureGen`] stand for a
@@ -428,6 +465,36 @@ impl TryFrom<GLenum> for Capability {
     }
 }
 
+/// GL's names for the capabilities of a family (`Capability::Light0`,
+/// `Capability::TextureGenS`).
+#[allow(non_upper_case_globals)]
+impl Capability {
+    /// GL_LIGHT0.
+    pub const Light0: Self = Self::Light(LightId::Light0);
+    /// GL_LIGHT1.
+    pub const Light1: Self = Self::Light(LightId::Light1);
+    /// GL_LIGHT2.
+    pub const Light2: Self = Self::Light(LightId::Light2);
+    /// GL_LIGHT3.
+    pub const Light3: Self = Self::Light(LightId::Light3);
+    /// GL_LIGHT4.
+    pub const Light4: Self = Self::Light(LightId::Light4);
+    /// GL_LIGHT5.
+    pub const Light5: Self = Self::Light(LightId::Light5);
+    /// GL_LIGHT6.
+    pub const Light6: Self = Self::Light(LightId::Light6);
+    /// GL_LIGHT7.
+    pub const Light7: Self = Self::Light(LightId::Light7);
+    /// GL_TEXTURE_GEN_S.
+    pub const TextureGenS: Self = Self::TextureGen(Coord::S);
+    /// GL_TEXTURE_GEN_T.
+    pub const TextureGenT: Self = Self::TextureGen(Coord::T);
+    /// GL_TEXTURE_GEN_R.
+    pub const TextureGenR: Self = Self::TextureGen(Coord::R);
+    /// GL_TEXTURE_GEN_Q.
+    pub const TextureGenQ: Self = Self::TextureGen(Coord::Q);
+}
+
 impl From<Capability> for GLenum {
     fn from(value: Capability) -> GLenum {
         value.gl()
@@ -460,6 +527,15 @@ gl_enum! {
         /// GL_TEXTURE_CUBE_MAP_NEGATIVE_Z.
         NegativeZ = gl::TEXTURE_CUBE_MAP_NEGATIVE_Z,
     }
+}
+
+/// GL's spellings of the targets (`TextureTarget::Texture2D` for GL_TEXTURE_2D).
+#[allow(non_upper_case_globals)]
+impl TextureTarget {
+    /// GL_TEXTURE_2D: the same value as [`TextureTarget::Tex2D`].
+    pub const Texture2D: Self = Self::Tex2D;
+    /// GL_TEXTURE_CUBE_MAP: the same value as [`TextureTarget::CubeMap`].
+    pub const TextureCubeMap: Self = Self::CubeMap;
 }
 
 impl CubeFace {
@@ -508,6 +584,13 @@ impl ImageTarget {
             Self::CubeFace(_) => TextureTarget::CubeMap,
         }
     }
+}
+
+/// GL's spelling of the 2D target.
+#[allow(non_upper_case_globals)]
+impl ImageTarget {
+    /// GL_TEXTURE_2D: the same value as [`ImageTarget::Tex2D`].
+    pub const Texture2D: Self = Self::Tex2D;
 }
 
 impl TryFrom<GLenum> for ImageTarget {

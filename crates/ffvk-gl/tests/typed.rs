@@ -571,8 +571,8 @@ fn coverage_enums_round_trip() {
     assert_eq!(AttribMask::empty().gl(), 0);
 }
 
-/// GL's spellings of the spelt-out comparisons name the same values, in expressions and
-/// patterns.
+/// GL's spellings (comparisons, targets, lights, units, texgen capabilities) name the same
+/// values, in expressions and patterns.
 #[test]
 fn compare_func_gl_spellings() {
     assert_eq!(CompareFunc::Lequal, CompareFunc::LessEqual);
@@ -582,6 +582,13 @@ fn compare_func_gl_spellings() {
     ctx.depth(CompareFunc::Lequal);
     assert_eq!(int(&mut ctx, gl::DEPTH_FUNC), gl::LEQUAL as i32);
     assert!(matches!(CompareFunc::try_from(gl::LEQUAL), Ok(CompareFunc::Lequal)));
+    assert_eq!(TextureTarget::Texture2D.gl(), gl::TEXTURE_2D);
+    assert_eq!(TextureTarget::TextureCubeMap.gl(), gl::TEXTURE_CUBE_MAP);
+    assert_eq!(ImageTarget::Texture2D.gl(), gl::TEXTURE_2D);
+    assert_eq!(Capability::Light3.gl(), gl::LIGHT0 + 3);
+    assert_eq!(Capability::TextureGenR.gl(), gl::TEXTURE_GEN_R);
+    assert_eq!(LightId::Light7.gl(), gl::LIGHT0 + 7);
+    assert_eq!(TextureUnit::Texture3.gl(), gl::TEXTURE0 + 3);
 }
 
 /// State set through raw `Gl` calls: lighting, materials, raster state, hints, pixel store,
