@@ -534,3 +534,372 @@ fn typed_calls_work_through_dyn_gl_and_display_lists() {
 fn int_dyn(g: &mut dyn Gl, pname: GLenum) -> i32 {
     g.get_integer_v(pname).first().copied().unwrap_or(-1)
 }
+
+/// Every variant of the enums added for full coverage converts back from its GL value.
+#[test]
+fn coverage_enums_round_trip() {
+    fn round_trip<T>(all: &[T])
+    where
+        T: Copy + PartialEq + std::fmt::Debug + TryFrom<GLenum, Error = UnknownEnum> + Into<GLenum>,
+    {
+        for &v in all {
+            assert_eq!(T::try_from(v.into()), Ok(v), "{v:?}");
+        }
+        assert_eq!(T::try_from(u32::MAX), Err(UnknownEnum(u32::MAX)));
+    }
+    round_trip(ClientArray::ALL);
+    round_trip(ListMode::ALL);
+    round_trip(HintTarget::ALL);
+    round_trip(HintMode::ALL);
+    round_trip(LightVecParam::ALL);
+    round_trip(LightScalarParam::ALL);
+    round_trip(ColorControl::ALL);
+    round_trip(PixelStoreParam::ALL);
+    round_trip(IndexType::ALL);
+    round_trip(TexLevelParam::ALL);
+    round_trip(FramebufferTarget::ALL);
+    round_trip(Attachment::ALL);
+    round_trip(RenderbufferTarget::ALL);
+    round_trip(RenderbufferFormat::ALL);
+    round_trip(FramebufferStatus::ALL);
+    assert_eq!(ListMode::CompileAndExecute.gl(), gl::COMPILE_AND_EXECUTE);
+    assert_eq!(Attachment::DepthAttachment.gl(), gl::DEPTH_ATTACHMENT);
+    let mask = ClearMask::COLOR_BUFFER_BIT | ClearMask::DEPTH_BUFFER_BIT;
+    assert_eq!(mask.gl(), gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+    assert!(mask.contains(ClearMask::DEPTH_BUFFER_BIT) && !mask.contains(ClearMask::STENCIL_BUFFER_BIT));
+    assert_eq!(AttribMask::ALL_ATTRIB_BITS.gl(), gl::ALL_ATTRIB_BITS);
+    assert_eq!(AttribMask::empty().gl(), 0);
+}
+
+/// GL's spellings (comparisons, targets, lights, units, texgen capabilities) name the same
+/// values, in expressions and patterns.
+#[test]
+fn compare_func_gl_spellings() {
+    assert_eq!(CompareFunc::Lequal, CompareFunc::LessEqual);
+    assert_eq!(CompareFunc::Gequal.gl(), gl::GEQUAL);
+    assert_eq!(CompareFunc::Notequal.gl(), gl::NOTEQUAL);
+    let mut ctx = context();
+    ctx.depth(CompareFunc::Lequal);
+    assert_eq!(int(&mut ctx, gl::DEPTH_FUNC), gl::LEQUAL as i32);
+    assert!(matches!(CompareFunc::try_from(gl::LEQUAL), Ok(CompareFunc::Lequal)));
+    assert_eq!(TextureTarget::Texture2D.gl(), gl::TEXTURE_2D);
+    assert_eq!(TextureTarget::TextureCubeMap.gl(), gl::TEXTURE_CUBE_MAP);
+    assert_eq!(ImageTarget::Texture2D.gl(), gl::TEXTURE_2D);
+    assert_eq!(Capability::Light3.gl(), gl::LIGHT0 + 3);
+    assert_eq!(Capability::TextureGenR.gl(), gl::TEXTURE_GEN_R);
+    assert_eq!(LightId::Light7.gl(), gl::LIGHT0 + 7);
+    assert_eq!(TextureUnit::Texture3.gl(), gl::TEXTURE0 + 3);
+}
+
+/// State set through raw `Gl` calls: lighting, materials, raster state, hints, pixel store,
+/// texture images and parameters, client arrays, then one draw per draw call.
+fn raw_scene(g: &mut GlContext<NullBackend>, draws: &mut Vec<Arc<DrawState>>) {
+    g.alpha_func(gl::GEQUAL, 0.25);
+    g.polygon_mode(gl::FRONT_AND_BACK, gl::LINE);
+    g.hint(gl::PERSPECTIVE_CORRECTION_HINT, gl::NICEST);
+    g.push_attrib(gl::LIGHTING_BIT | gl::ENABLE_BIT);
+    g.enable(gl::LIGHTING);
+    g.pop_attrib();
+    g.enable(gl::LIGHTING);
+    g.enable(gl::LIGHT0 + 1);
+    g.light_fv(gl::LIGHT0 + 1, gl::DIFFUSE, &[0.5, 0.25, 1.0, 1.0]);
+    g.light_fv(gl::LIGHT0 + 1, gl::POSITION, &[1.0, 2.0, 3.0, 0.0]);
+    g.light_fv(gl::LIGHT0 + 1, gl::SPOT_DIRECTION, &[0.0, 0.0, -1.0]);
+    g.light_f(gl::LIGHT0 + 1, gl::SPOT_CUTOFF, 30.0);
+    g.light_f(gl::LIGHT0 + 1, gl::LINEAR_ATTENUATION, 0.5);
+    g.light_model_fv(gl::LIGHT_MODEL_AMBIENT, &[0.1, 0.2, 0.3, 1.0]);
+    g.light_model_i(gl::LIGHT_MODEL_TWO_SIDE, 1);
+    g.light_model_i(gl::LIGHT_MODEL_LOCAL_VIEWER, 1);
+    g.light_model_i(gl::LIGHT_MODEL_COLOR_CONTROL, gl::SEPARATE_SPECULAR_COLOR as i32);
+    g.material_fv(gl::BACK, gl::SPECULAR, &[0.9, 0.8, 0.7, 1.0]);
+    g.material_f(gl::FRONT, gl::SHININESS, 42.0);
+    g.color_material(gl::FRONT, gl::EMISSION);
+    g.enable(gl::COLOR_MATERIAL);
+    g.pixel_store_i(gl::UNPACK_ALIGNMENT, 1);
+    let tex = g.gen_textures(1)[0];
+    g.active_texture(gl::TEXTURE0 + 1);
+    g.bind_texture(gl::TEXTURE_2D, tex);
+    g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGB as i32, 3, 3, 0, gl::RGB, gl::UNSIGNED_BYTE, Some(&[7; 27]));
+    g.tex_sub_image_2d(gl::TEXTURE_2D, 0, 1, 1, 2, 1, gl::RGB, gl::UNSIGNED_BYTE, &[200; 6]);
+    g.tex_parameter_f(gl::TEXTURE_2D, gl::TEXTURE_MIN_LOD, -2.0);
+    g.tex_parameter_f(gl::TEXTURE_2D, gl::TEXTURE_MAX_LOD, 5.0);
+    g.tex_parameter_f(gl::TEXTURE_2D, gl::TEXTURE_LOD_BIAS, 0.5);
+    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAX_LEVEL, 0);
+    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+    g.enable(gl::TEXTURE_2D);
+    g.multi_tex_coord4f(gl::TEXTURE0 + 1, 0.5, 0.25, 0.0, 1.0);
+    g.client_active_texture(gl::TEXTURE0 + 1);
+    g.enable_client_state(gl::VERTEX_ARRAY);
+    g.enable_client_state(gl::TEXTURE_COORD_ARRAY);
+    g.disable_client_state(gl::TEXTURE_COORD_ARRAY);
+    g.vertex_pointer(2, 0, &[0.0, 0.0, 1.0, 0.0, 0.0, 1.0]);
+    g.draw_arrays(gl::TRIANGLES, 0, 3);
+    draws.push(last_draw(g));
+    g.draw_elements_u16(gl::LINE_LOOP, &[0, 1, 2]);
+    draws.push(last_draw(g));
+    g.draw_elements_u32(gl::POINTS, &[2, 1]);
+    draws.push(last_draw(g));
+    g.draw_elements_typed(gl::TRIANGLE_FAN, 3, gl::UNSIGNED_BYTE, &[2, 0, 1]);
+    draws.push(last_draw(g));
+    g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+}
+
+/// [`raw_scene`] through `TypedGl`.
+fn typed_scene(g: &mut GlContext<NullBackend>, draws: &mut Vec<Arc<DrawState>>) {
+    let l1 = LightId::new(1).unwrap();
+    let u1 = TextureUnit::new(1).unwrap();
+    g.alpha(CompareFunc::Gequal, 0.25);
+    g.polygon(Face::FrontAndBack, PolygonMode::Line);
+    g.set_hint(HintTarget::PerspectiveCorrectionHint, HintMode::Nicest);
+    g.push_attribs(AttribMask::LIGHTING_BIT | AttribMask::ENABLE_BIT);
+    g.enable_cap(Capability::Lighting);
+    g.pop_attrib();
+    g.enable_cap(Capability::Lighting);
+    g.enable_cap(Capability::Light(l1));
+    g.light_vec(l1, LightVecParam::Diffuse, [0.5, 0.25, 1.0, 1.0]);
+    g.light_vec(l1, LightVecParam::Position, [1.0, 2.0, 3.0, 0.0]);
+    g.light_spot_direction(l1, [0.0, 0.0, -1.0]);
+    g.light_scalar(l1, LightScalarParam::SpotCutoff, 30.0);
+    g.light_scalar(l1, LightScalarParam::LinearAttenuation, 0.5);
+    g.light_model_ambient([0.1, 0.2, 0.3, 1.0]);
+    g.light_model_two_side(true);
+    g.light_model_local_viewer(true);
+    g.light_model_color_control(ColorControl::SeparateSpecularColor);
+    g.material_color(Face::Back, MaterialColor::Specular, [0.9, 0.8, 0.7, 1.0]);
+    g.material_shininess(Face::Front, 42.0);
+    g.color_material_mode(Face::Front, ColorMaterialMode::Emission);
+    g.enable_cap(Capability::ColorMaterial);
+    g.pixel_store(PixelStoreParam::UnpackAlignment, 1);
+    let tex = g.gen_textures(1)[0];
+    g.active_unit(u1);
+    g.bind_tex(TextureTarget::Tex2D, tex);
+    let (rgb, ub) = (PixelFormat::Rgb, PixelType::UnsignedByte);
+    g.tex_image(ImageTarget::Tex2D, 0, InternalFormat::Rgb, 3, 3, rgb, ub, Some(&[7; 27]));
+    g.tex_sub_image(ImageTarget::Tex2D, 0, (1, 1), 2, 1, rgb, ub, &[200; 6]);
+    g.set_min_lod(TextureTarget::Tex2D, -2.0);
+    g.set_max_lod(TextureTarget::Tex2D, 5.0);
+    g.set_lod_bias(TextureTarget::Tex2D, 0.5);
+    g.set_max_level(TextureTarget::Tex2D, 0);
+    g.set_min_filter(TextureTarget::Tex2D, MinFilter::Nearest);
+    g.enable_cap(Capability::Texture2D);
+    g.multi_tex_coord(u1, [0.5, 0.25, 0.0, 1.0]);
+    g.client_active_unit(u1);
+    g.enable_array(ClientArray::VertexArray);
+    g.enable_array(ClientArray::TextureCoordArray);
+    g.disable_array(ClientArray::TextureCoordArray);
+    g.vertex_pointer(2, 0, &[0.0, 0.0, 1.0, 0.0, 0.0, 1.0]);
+    g.draw_arrays_mode(PrimitiveMode::Triangles, 0, 3);
+    draws.push(last_draw(g));
+    g.draw_elements_u16_mode(PrimitiveMode::LineLoop, &[0, 1, 2]);
+    draws.push(last_draw(g));
+    g.draw_elements_u32_mode(PrimitiveMode::Points, &[2, 1]);
+    draws.push(last_draw(g));
+    g.draw_elements_of(PrimitiveMode::TriangleFan, 3, IndexType::UnsignedByte, &[2, 0, 1]);
+    draws.push(last_draw(g));
+    g.clear_buffers(ClearMask::COLOR_BUFFER_BIT | ClearMask::DEPTH_BUFFER_BIT);
+}
+
+/// The state of the draw just issued, with no error recorded.
+fn last_draw(ctx: &mut GlContext<NullBackend>) -> Arc<DrawState> {
+    ctx.finish();
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    ctx.backend_mut().last_draw.take().expect("the draw reached the backend")
+}
+
+/// Queries that the two scenes must answer alike (the rest of their state is in the
+/// draws, which are compared whole).
+const SCENE_QUERIES: &[GLenum] = &[
+    gl::ALPHA_TEST_FUNC,
+    gl::ALPHA_TEST_REF,
+    gl::LIGHT_MODEL_AMBIENT,
+    gl::LIGHT_MODEL_TWO_SIDE,
+    gl::LIGHT_MODEL_LOCAL_VIEWER,
+    gl::UNPACK_ALIGNMENT,
+    gl::ACTIVE_TEXTURE,
+    gl::CLIENT_ACTIVE_TEXTURE,
+    gl::CURRENT_TEXTURE_COORDS,
+];
+
+#[test]
+fn typed_calls_give_the_same_state_and_draws_as_raw_calls() {
+    let (mut raw, mut typed) = (context(), context());
+    let (mut raw_draws, mut typed_draws) = (Vec::new(), Vec::new());
+    raw_scene(&mut raw, &mut raw_draws);
+    typed_scene(&mut typed, &mut typed_draws);
+    assert_eq!(raw.get_error(), gl::NO_ERROR);
+    assert_eq!(typed.get_error(), gl::NO_ERROR);
+    assert_eq!(raw_draws.len(), 4);
+    for (i, (r, t)) in raw_draws.iter().zip(&typed_draws).enumerate() {
+        assert_eq!(r, t, "draw {i}");
+    }
+    for &q in SCENE_QUERIES {
+        assert_eq!(raw.get_float_v(q), typed.get_float_v(q), "query 0x{q:04X}");
+    }
+    for a in [gl::VERTEX_ARRAY, gl::TEXTURE_COORD_ARRAY] {
+        assert_eq!(raw.is_enabled(a), typed.is_enabled(a), "0x{a:04X}");
+    }
+    assert_eq!(raw.get_error(), gl::NO_ERROR);
+}
+
+/// Framebuffer objects, copies, mipmaps, pixel transfers and lists: the typed calls give
+/// the answers the raw calls give.
+#[test]
+fn typed_framebuffer_and_pixel_calls_match_raw_calls() {
+    fn raw_calls(g: &mut GlContext<NullBackend>) -> Vec<i32> {
+        let mut out = Vec::new();
+        let tex = g.gen_textures(2);
+        g.bind_texture(gl::TEXTURE_2D, tex[0]);
+        g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 8, 8, 0, gl::RGBA, gl::UNSIGNED_BYTE, None);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_BASE_LEVEL, 0);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::GENERATE_MIPMAP, 1);
+        g.generate_mipmap(gl::TEXTURE_2D);
+        out.push(g.get_tex_level_parameter_i(gl::TEXTURE_2D, 2, gl::TEXTURE_WIDTH));
+        let fb = g.gen_framebuffers(1)[0];
+        let rb = g.gen_renderbuffers(1)[0];
+        g.bind_framebuffer(gl::FRAMEBUFFER, fb);
+        out.push(g.check_framebuffer_status(gl::FRAMEBUFFER) as i32);
+        g.framebuffer_texture_2d(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::TEXTURE_2D, tex[0], 0);
+        g.bind_renderbuffer(gl::RENDERBUFFER, rb);
+        g.renderbuffer_storage(gl::RENDERBUFFER, gl::DEPTH_COMPONENT24, 8, 8);
+        g.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::DEPTH_ATTACHMENT, gl::RENDERBUFFER, rb);
+        out.push(g.check_framebuffer_status(gl::FRAMEBUFFER) as i32);
+        out.push(g.get_integer_v(gl::FRAMEBUFFER_BINDING)[0]);
+        out.push(g.get_integer_v(gl::RENDERBUFFER_BINDING)[0]);
+        g.bind_texture(gl::TEXTURE_2D, tex[1]);
+        g.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGB, 0, 0, 4, 2, 0);
+        g.copy_tex_sub_image_2d(gl::TEXTURE_2D, 0, 1, 0, 0, 0, 2, 2);
+        out.push(g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, gl::TEXTURE_WIDTH));
+        out.push(g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, gl::TEXTURE_INTERNAL_FORMAT));
+        g.pixel_store_i(gl::PACK_ALIGNMENT, 1);
+        out.push(g.read_pixels(0, 0, 3, 2, gl::RGB, gl::UNSIGNED_BYTE).len() as i32);
+        g.window_pos2i(1, 1);
+        g.draw_pixels(1, 1, gl::LUMINANCE, gl::FLOAT, &1.0f32.to_ne_bytes());
+        out.push(g.glu_build_2d_mipmaps(gl::TEXTURE_2D, gl::RGBA as i32, 2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &[9; 16]));
+        out.push(g.get_tex_level_parameter_i(gl::TEXTURE_2D, 1, gl::TEXTURE_HEIGHT));
+        g.bind_framebuffer(gl::FRAMEBUFFER, 0);
+        let list = g.gen_lists(1);
+        g.new_list(list, gl::COMPILE_AND_EXECUTE);
+        g.matrix_mode(gl::PROJECTION);
+        g.end_list();
+        out.push(g.get_integer_v(gl::MATRIX_MODE)[0]);
+        out.push(g.get_error() as i32);
+        out
+    }
+    fn typed_calls(g: &mut GlContext<NullBackend>) -> Vec<i32> {
+        let mut out = Vec::new();
+        let (t2d, img) = (TextureTarget::Tex2D, ImageTarget::Tex2D);
+        let (fbt, rbt) = (FramebufferTarget::Framebuffer, RenderbufferTarget::Renderbuffer);
+        let status = |s: Option<FramebufferStatus>| s.map_or(0, |s| s.gl() as i32);
+        let tex = g.gen_textures(2);
+        g.bind_tex(t2d, tex[0]);
+        g.tex_image(img, 0, InternalFormat::Rgba, 8, 8, PixelFormat::Rgba, PixelType::UnsignedByte, None);
+        g.set_base_level(t2d, 0);
+        g.set_generate_mipmap(t2d, true);
+        g.generate_mipmaps(t2d);
+        out.push(g.tex_level_parameter(img, 2, TexLevelParam::TextureWidth));
+        let fb = g.gen_framebuffers(1)[0];
+        let rb = g.gen_renderbuffers(1)[0];
+        g.bind_fbo(fbt, fb);
+        out.push(status(g.framebuffer_status(fbt)));
+        g.framebuffer_texture(fbt, Attachment::ColorAttachment0, img, tex[0], 0);
+        g.bind_rbo(rbt, rb);
+        g.renderbuffer_storage_as(rbt, RenderbufferFormat::DepthComponent24, 8, 8);
+        g.framebuffer_rbo(fbt, Attachment::DepthAttachment, rbt, rb);
+        out.push(status(g.framebuffer_status(fbt)));
+        out.push(g.get_integer_v(gl::FRAMEBUFFER_BINDING)[0]);
+        out.push(g.get_integer_v(gl::RENDERBUFFER_BINDING)[0]);
+        g.bind_tex(t2d, tex[1]);
+        g.copy_tex_image(img, 0, InternalFormat::Rgb, [0, 0, 4, 2]);
+        g.copy_tex_sub_image(img, 0, (1, 0), [0, 0, 2, 2]);
+        out.push(g.tex_level_parameter(img, 0, TexLevelParam::TextureWidth));
+        out.push(g.tex_level_parameter(img, 0, TexLevelParam::TextureInternalFormat));
+        g.pixel_store(PixelStoreParam::PackAlignment, 1);
+        out.push(g.read_pixels_as([0, 0, 3, 2], PixelFormat::Rgb, PixelType::UnsignedByte).len() as i32);
+        g.window_pos2i(1, 1);
+        g.draw_pixels_as(1, 1, PixelFormat::Luminance, PixelType::Float, &1.0f32.to_ne_bytes());
+        let (rgba, ub) = (PixelFormat::Rgba, PixelType::UnsignedByte);
+        out.push(g.glu_build_mipmaps(img, InternalFormat::Rgba, 2, 2, rgba, ub, &[9; 16]));
+        out.push(g.tex_level_parameter(img, 1, TexLevelParam::TextureHeight));
+        g.bind_fbo(fbt, 0);
+        let list = g.gen_lists(1);
+        g.new_list_mode(list, ListMode::CompileAndExecute);
+        g.set_matrix_mode(MatrixMode::Projection);
+        g.end_list();
+        out.push(g.get_integer_v(gl::MATRIX_MODE)[0]);
+        out.push(g.get_error() as i32);
+        out
+    }
+    let raw = raw_calls(&mut context());
+    let typed = typed_calls(&mut context());
+    assert_eq!(raw, typed);
+    // The sequence means something: mip level 2 of 8×8 is 2 wide, the empty object is
+    // incomplete, the attached one complete, the copy 4 wide, no error anywhere.
+    assert_eq!(raw[0], 2);
+    assert_eq!(raw[1] as GLenum, gl::FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT);
+    assert_eq!(raw[2] as GLenum, gl::FRAMEBUFFER_COMPLETE);
+    assert_eq!(raw[5], 4);
+    assert_eq!(*raw.last().unwrap(), 0);
+}
+
+/// Every pixel-store parameter, client array and hint the typed API can name is accepted
+/// without an error (a typed call never records INVALID_ENUM).
+#[test]
+fn every_typed_parameter_is_accepted() {
+    let mut ctx = context();
+    for &p in PixelStoreParam::ALL {
+        let value = match p {
+            PixelStoreParam::UnpackAlignment | PixelStoreParam::PackAlignment => 4,
+            _ => 0,
+        };
+        ctx.pixel_store(p, value);
+        assert_eq!(ctx.get_error(), gl::NO_ERROR, "{p:?}");
+    }
+    for &a in ClientArray::ALL {
+        ctx.enable_array(a);
+        ctx.disable_array(a);
+        assert_eq!(ctx.get_error(), gl::NO_ERROR, "{a:?}");
+    }
+    for &t in HintTarget::ALL {
+        for &m in HintMode::ALL {
+            ctx.set_hint(t, m);
+            assert_eq!(ctx.get_error(), gl::NO_ERROR, "{t:?} {m:?}");
+        }
+    }
+    let light = LightId::new(0).unwrap();
+    for &p in LightVecParam::ALL {
+        ctx.light_vec(light, p, [0.0, 0.0, 1.0, 0.0]);
+        assert_eq!(ctx.get_error(), gl::NO_ERROR, "{p:?}");
+    }
+    for &p in LightScalarParam::ALL {
+        ctx.light_scalar(light, p, 1.0);
+        assert_eq!(ctx.get_error(), gl::NO_ERROR, "{p:?}");
+    }
+    for &face in Face::ALL {
+        for &c in MaterialColor::ALL {
+            ctx.material_color(face, c, [0.5; 4]);
+            ctx.color_material_mode(face, c);
+        }
+        ctx.material_shininess(face, 64.0);
+        for &m in PolygonMode::ALL {
+            ctx.polygon(face, m);
+        }
+        assert_eq!(ctx.get_error(), gl::NO_ERROR, "{face:?}");
+    }
+    for &c in ColorControl::ALL {
+        ctx.light_model_color_control(c);
+    }
+    for &f in CompareFunc::ALL {
+        ctx.alpha(f, 0.5);
+    }
+    let rb = ctx.gen_renderbuffers(1)[0];
+    ctx.bind_rbo(RenderbufferTarget::Renderbuffer, rb);
+    for &f in RenderbufferFormat::ALL {
+        ctx.renderbuffer_storage_as(RenderbufferTarget::Renderbuffer, f, 4, 4);
+        assert_eq!(ctx.get_error(), gl::NO_ERROR, "{f:?}");
+    }
+    for &t in FramebufferTarget::ALL {
+        ctx.bind_fbo(t, 0);
+        assert_eq!(ctx.framebuffer_status(t), Some(FramebufferStatus::FramebufferComplete));
+    }
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+}
