@@ -24,8 +24,10 @@ layout(std140, set = 0, binding = 0) uniform Draw {
     vec4 misc;               // x alpha-test reference, y rescale-normal factor, z point size
     mat4 face_vp[6];         // layered cube capture: projection x face view, per layer
     vec4 dp;                 // paraboloid capture: near, far
+    vec4 fog_color;          // GL_FOG_COLOR (clamped)
+    vec4 fog_params;         // density, start, end, 1 / (end - start)
 } u;
 
 // The named codes key fields are compared with (TARGET_*, GEN_*, ENV_RGB_*, ENV_A_*,
-// EXPAND_*, ALPHA_*, CM_*, PARABOLOID_*) are defined by ffvk-shadergen from the Rust
+// EXPAND_*, ALPHA_*, CM_*, PARABOLOID_*, FOG_*) are defined by ffvk-shadergen from the Rust
 // enums (`codes()` in crates/ffvk-shadergen/src/key.rs), never written here.

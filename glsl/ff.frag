@@ -31,6 +31,10 @@ layout(location = 6) in vec4 v_tex2;
 layout(location = 7) in vec4 v_tex3;
 #endif
 
+#if FOG_MODE != FOG_OFF
+layout(location = 15) in float v_fog;
+#endif
+
 layout(location = 0) out vec4 o_color;
 
 #if U0_TARGET == TARGET_2D
@@ -144,6 +148,19 @@ void main() {
 #else
     p.rgb = min(p.rgb + v_spec.rgb, vec3(1.0));
 #endif
+#endif
+
+#if FOG_MODE != FOG_OFF
+    // Fog after texturing and the colour sum, before the alpha test (GL 2.1 §3.10); RGB only.
+#if FOG_MODE == FOG_LINEAR
+    float fog_f = (u.fog_params.z - v_fog) * u.fog_params.w;
+#elif FOG_MODE == FOG_EXP
+    float fog_f = exp(-u.fog_params.x * v_fog);
+#else
+    float fog_d = u.fog_params.x * v_fog;
+    float fog_f = exp(-fog_d * fog_d);
+#endif
+    p.rgb = mix(u.fog_color.rgb, p.rgb, clamp(fog_f, 0.0, 1.0));
 #endif
 
 #if ALPHA_FUNC != ALPHA_OFF

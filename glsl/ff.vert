@@ -57,6 +57,11 @@ layout(location = 6) out vec4 v_tex2;
 layout(location = 7) out vec4 v_tex3;
 #endif
 
+#if FOG
+// Fog distance (GL 2.1 §3.10, FRAGMENT_DEPTH): |z| in eye space, as Mesa computes it.
+layout(location = 15) out float v_fog;
+#endif
+
 #include "lighting.glsl"
 
 void main() {
@@ -85,6 +90,9 @@ void main() {
 #endif
 #if POINTS
     gl_PointSize = u.misc.z;
+#endif
+#if FOG
+    v_fog = abs(eye.z);
 #endif
 
     // Eye-space normal as GL computes it: n·M⁻¹, then NORMALIZE or RESCALE_NORMAL.

@@ -205,6 +205,30 @@ pub trait Gl {
     /// glColorMaterial.
     fn color_material(&mut self, face: GLenum, mode: GLenum);
 
+    // ---- fog -----------------------------------------------------------------------------
+    /// glFogf (as Mesa: the value is the first of four, the others 0).
+    fn fog_f(&mut self, pname: GLenum, param: f32) {
+        self.fog_fv(pname, &[param, 0.0, 0.0, 0.0])
+    }
+    /// glFogi.
+    fn fog_i(&mut self, pname: GLenum, param: i32) {
+        self.fog_f(pname, param as f32)
+    }
+    /// glFogfv. The default ignores the call (for implementors without fog).
+    fn fog_fv(&mut self, pname: GLenum, params: &[f32]) {
+        let _ = (pname, params);
+    }
+    /// glFogiv (GL_FOG_COLOR's integers are normalised). The default converts each integer
+    /// as glFogiv does and calls [`Gl::fog_fv`].
+    fn fog_iv(&mut self, pname: GLenum, params: &[i32]) {
+        let color = pname == crate::consts::FOG_COLOR;
+        let p: Vec<f32> = params
+            .iter()
+            .map(|&i| if color { ((2.0 * i as f64 + 1.0) / 4294967295.0) as f32 } else { i as f32 })
+            .collect();
+        self.fog_fv(pname, &p)
+    }
+
     // ---- textures ----------------------------------------------------------------------
     /// glGenTextures.
     fn gen_textures(&mut self, n: i32) -> Vec<u32>;

@@ -57,6 +57,7 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
         r.cull_enabled = s.raster.cull_enabled;
         r.alpha_test = s.raster.alpha_test;
         r.scissor_test = s.raster.scissor_test;
+        r.fog.enabled = s.raster.fog.enabled;
         let l = &mut ctx.lighting;
         l.enabled = s.lighting.enabled;
         l.light_enabled = s.lighting.light_enabled;
@@ -115,6 +116,14 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
         ctx.transform.mode = s.transform_mode;
         ctx.lighting.normalize = s.lighting.normalize;
         ctx.lighting.rescale_normal = s.lighting.rescale_normal;
+    }
+    if has(gl::FOG_BIT) {
+        // Every fog value but the hint (GL 2.1 table 6.8; the hint is in GL_HINT_BIT).
+        let hint = ctx.raster.fog.hint;
+        ctx.raster.fog = crate::fog::Fog { hint, ..s.raster.fog };
+    }
+    if has(gl::HINT_BIT) {
+        ctx.raster.fog.hint = s.raster.fog.hint;
     }
     if has(gl::VIEWPORT_BIT) {
         (ctx.transform.viewport, ctx.transform.depth_range) = s.viewport;

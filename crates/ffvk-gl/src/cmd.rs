@@ -74,6 +74,10 @@ pub struct DrawUniforms {
     pub face_vp: [[f32; 16]; 6],
     /// Paraboloid capture: near, far distance.
     pub dp: [f32; 4],
+    /// GL_FOG_COLOR (clamped).
+    pub fog_color: [f32; 4],
+    /// Fog density, start, end and 1 / (end − start).
+    pub fog_params: [f32; 4],
 }
 
 /// Primitive class after GL primitive assembly (quads, strips, fans, loops and polygons
@@ -189,6 +193,8 @@ pub struct DrawState {
     pub paraboloid: Option<Paraboloid>,
     /// ffvk's direct dual-paraboloid look-up (units 0 and 1 hold the front and back maps).
     pub dp_direct: bool,
+    /// GL_FOG_MODE when GL_FOG is on.
+    pub fog: Option<crate::enums::FogMode>,
 }
 
 /// Where draws, clears, copies and reads go.

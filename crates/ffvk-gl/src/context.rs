@@ -357,6 +357,7 @@ impl<B: Backend> GlContext<B> {
         let ps = self.raster.point_size;
         let ps = if ps.is_nan() { 1.0 } else { ps.min(MAX_POINT_SIZE) };
         u.misc = [self.raster.alpha_ref, f, ps, 0.0];
+        (u.fog_color, u.fog_params) = self.raster.fog.uniforms();
         if let Some(c) = &self.capture {
             u.face_vp = c.face_vp.map(|m| m.to_cols_array());
             u.dp = c.dp;
@@ -389,6 +390,7 @@ impl<B: Backend> GlContext<B> {
             layered: self.capture.as_ref().is_some_and(|c| c.paraboloid.is_none()),
             paraboloid: self.capture.as_ref().and_then(|c| c.paraboloid),
             dp_direct: self.dp_direct,
+            fog: r.fog.enabled.then_some(r.fog.mode),
         }
     }
 

@@ -65,6 +65,12 @@ impl<B: Backend> GlContext<B> {
                 self.textures.units[unit].texgen[(cap - gl::TEXTURE_GEN_S) as usize].enabled = on
             }
             gl::TEXTURE_CUBE_MAP_SEAMLESS => r.cube_seamless = on,
+            gl::FOG => {
+                r.fog.enabled = on;
+                if on && r.fog.source == crate::enums::FogCoordSource::FogCoordinate {
+                    crate::fog::report_fog_coordinate(self);
+                }
+            }
             // Mesa (compatibility profile) takes the client arrays as glEnable caps too.
             gl::VERTEX_ARRAY | gl::NORMAL_ARRAY | gl::COLOR_ARRAY | gl::TEXTURE_COORD_ARRAY => {
                 return crate::vertex::client_state(self, cap, on)
@@ -79,7 +85,7 @@ impl<B: Backend> GlContext<B> {
                     ))
                 }
             }
-            gl::TEXTURE_1D | gl::FOG | gl::STENCIL_TEST | gl::POLYGON_OFFSET_FILL | gl::COLOR_SUM => {
+            gl::TEXTURE_1D | gl::STENCIL_TEST | gl::POLYGON_OFFSET_FILL | gl::COLOR_SUM => {
                 self.report(format_args!(
                     "{}({}) is accepted but not implemented (no effect)",
                     if on { "glEnable" } else { "glDisable" },
@@ -106,6 +112,7 @@ impl<B: Backend> GlContext<B> {
         s.units = [None; UNITS];
         s.lighting.enabled = false;
         s.alpha_func = None;
+        s.fog = None;
         s.flat = false;
         let r = &mut s.raster;
         (r.depth_test, r.depth_mask, r.blend, r.cull, r.polygon_mode) =
@@ -522,6 +529,22 @@ impl<B: Backend> Gl for GlContext<B> {
         }
         // As Mesa: glLightModeli is glLightModeliv of (param, 0, 0, 0).
         crate::lighting::light_model(self, pname, &[param as f32, 0.0, 0.0, 0.0])
+    }
+
+    fn fog_f(&mut self, pname: GLenum, param: f32) {
+        crate::fog::fog_scalar(self, pname, param)
+    }
+
+    fn fog_i(&mut self, pname: GLenum, param: i32) {
+        crate::fog::fog_scalar(self, pname, param as f32)
+    }
+
+    fn fog_fv(&mut self, pname: GLenum, params: &[f32]) {
+        crate::fog::fog_fv(self, pname, params)
+    }
+
+    fn fog_iv(&mut self, pname: GLenum, params: &[i32]) {
+        crate::fog::fog_iv(self, pname, params)
     }
 
     fn material_fv(&mut self, face: GLenum, pname: GLenum, params: &[f32]) {

@@ -10,7 +10,7 @@
 //! branch on are generated from these enums by `ffvk-shadergen`.
 
 use crate::cmd::{BoundUnit, DrawState, Paraboloid, Prim};
-use crate::enums::{ColorMaterialMode, CompareFunc, EnvMode, Face, PolygonMode, TexGenMode, Wrap};
+use crate::enums::{ColorMaterialMode, CompareFunc, EnvMode, Face, FogMode, PolygonMode, TexGenMode, Wrap};
 use crate::pixels::BaseFormat;
 use crate::texture::TexTarget;
 
@@ -117,6 +117,8 @@ pub struct VertexKey {
     pub layered: bool,
     /// Paraboloid capture of one hemisphere.
     pub paraboloid: Option<Paraboloid>,
+    /// GL_FOG: the eye-space fog distance is a varying.
+    pub fog: bool,
 }
 
 /// Fragment-stage part of one texture unit.
@@ -150,6 +152,8 @@ pub struct FragmentKey {
     pub separate_specular_color: bool,
     /// Direct dual-paraboloid look-up on units 0 (front) and 1 (back).
     pub dp_direct: bool,
+    /// GL_FOG_MODE when GL_FOG is on (the fog distance varying is read).
+    pub fog: Option<FogMode>,
 }
 
 impl VertexKey {
@@ -272,6 +276,7 @@ pub fn vertex_key(s: &DrawState, prim: Prim) -> VertexKey {
     k.points = prim == Prim::Points || s.raster.polygon_mode[0] == PolygonMode::Point;
     k.layered = s.layered;
     k.paraboloid = s.paraboloid;
+    k.fog = s.fog.is_some();
     k
 }
 
@@ -290,5 +295,6 @@ pub fn fragment_key(s: &DrawState) -> FragmentKey {
     // The direct look-up needs both maps bound as 2D textures.
     let tex2d = |i: usize| k.units[i].target == Some(TexTarget::Tex2D);
     k.dp_direct = s.dp_direct && tex2d(0) && tex2d(1);
+    k.fog = s.fog;
     k
 }

@@ -22,6 +22,7 @@ pub mod enums;
 pub mod envmap;
 mod facade;
 pub mod fbo;
+pub mod fog;
 mod glu;
 pub mod key;
 mod lighting;

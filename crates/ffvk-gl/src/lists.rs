@@ -99,6 +99,8 @@ pub(crate) enum ListOp {
     Material(GLenum, GLenum, Vec<f32>),
     Light(GLenum, GLenum, Vec<f32>),
     LightModel(GLenum, Vec<f32>),
+    /// glFog* (values as glFogfv takes them).
+    Fog(GLenum, [f32; 4]),
     ColorMaterial(GLenum, GLenum),
     ShadeModel(GLenum),
     BindTexture(GLenum, u32),
@@ -312,6 +314,7 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
         ListOp::Material(f, p, v) => ctx.material_fv(*f, *p, v),
         ListOp::Light(l, p, v) => ctx.light_fv(*l, *p, v),
         ListOp::LightModel(p, v) => ctx.light_model_fv(*p, v),
+        ListOp::Fog(p, v) => ctx.fog_fv(*p, v),
         ListOp::ColorMaterial(f, m) => ctx.color_material(*f, *m),
         ListOp::ShadeModel(m) => ctx.shade_model(*m),
         ListOp::BindTexture(t, n) => ctx.bind_texture(*t, *n),

@@ -38,12 +38,13 @@ pub(crate) fn is_enabled<B: Backend>(ctx: &GlContext<B>, cap: GLenum) -> Option<
             u.texgen[(cap - gl::TEXTURE_GEN_S) as usize].enabled
         }
         gl::TEXTURE_CUBE_MAP_SEAMLESS => r.cube_seamless,
+        gl::FOG => r.fog.enabled,
         gl::VERTEX_ARRAY => ctx.client.vertex.enabled,
         gl::NORMAL_ARRAY => ctx.client.normal.enabled,
         gl::COLOR_ARRAY => ctx.client.color.enabled,
         gl::TEXTURE_COORD_ARRAY => ctx.client.tex[ctx.client.active].enabled,
         gl::DITHER => true,
-        gl::TEXTURE_1D | gl::FOG | gl::STENCIL_TEST | gl::POLYGON_OFFSET_FILL | gl::POINT_SMOOTH | gl::LINE_SMOOTH => {
+        gl::TEXTURE_1D | gl::STENCIL_TEST | gl::POLYGON_OFFSET_FILL | gl::POINT_SMOOTH | gl::LINE_SMOOTH => {
             false
         }
         _ => return None,
@@ -61,6 +62,7 @@ pub(crate) fn is_normalized(pname: GLenum) -> bool {
             | gl::DEPTH_CLEAR_VALUE
             | gl::ALPHA_TEST_REF
             | gl::LIGHT_MODEL_AMBIENT
+            | gl::FOG_COLOR
     )
 }
 
@@ -139,6 +141,14 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::LIST_INDEX => one(ctx.lists.compiling.as_ref().map_or(0, |c| c.name) as f32),
         gl::RED_BITS | gl::GREEN_BITS | gl::BLUE_BITS | gl::ALPHA_BITS => one(8.0),
         gl::DEPTH_BITS => one(24.0),
+        gl::FOG_MODE
+        | gl::FOG_DENSITY
+        | gl::FOG_START
+        | gl::FOG_END
+        | gl::FOG_INDEX
+        | gl::FOG_COLOR
+        | gl::FOG_COORDINATE_SOURCE
+        | gl::FOG_HINT => crate::fog::get(&r.fog, pname),
         _ => None,
     }
 }

@@ -291,6 +291,9 @@ pub(crate) fn hint<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, mode: GLe
         gl::GENERATE_MIPMAP_HINT,
     ];
     if !targets.contains(&target) || !matches!(mode, gl::FASTEST | gl::NICEST | gl::DONT_CARE) {
-        ctx.set_error(gl::INVALID_ENUM);
+        return ctx.set_error(gl::INVALID_ENUM);
+    }
+    if target == gl::FOG_HINT {
+        ctx.raster.fog.hint = mode;
     }
 }

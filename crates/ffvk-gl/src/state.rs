@@ -263,6 +263,8 @@ pub struct Raster {
     pub line_width: f32,
     /// GL_TEXTURE_CUBE_MAP_SEAMLESS.
     pub cube_seamless: bool,
+    /// glFog* and GL_FOG.
+    pub fog: crate::fog::Fog,
 }
 
 impl Raster {
@@ -294,6 +296,7 @@ impl Raster {
             point_size: 1.0,
             line_width: 1.0,
             cube_seamless: false,
+            fog: crate::fog::Fog::default(),
         }
     }
 }

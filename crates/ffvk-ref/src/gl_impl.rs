@@ -349,6 +349,26 @@ impl Gl for RefGl {
     fn light_model_i(&mut self, pname: GLenum, param: i32) {
         call!(self.LightModeli(pname, param))
     }
+    fn fog_f(&mut self, pname: GLenum, param: f32) {
+        call!(self.Fogf(pname, param))
+    }
+    fn fog_i(&mut self, pname: GLenum, param: i32) {
+        call!(self.Fogi(pname, param))
+    }
+    fn fog_fv(&mut self, pname: GLenum, params: &[f32]) {
+        let p = padded(params);
+        let g = self.current();
+        // SAFETY: context current; GL reads at most 4 floats, `p` holds 16.
+        unsafe { g.Fogfv(pname, p.as_ptr()) }
+    }
+    fn fog_iv(&mut self, pname: GLenum, params: &[i32]) {
+        let mut p = [0i32; 16];
+        let n = params.len().min(p.len());
+        p[..n].copy_from_slice(&params[..n]);
+        let g = self.current();
+        // SAFETY: context current; GL reads at most 4 integers, `p` holds 16.
+        unsafe { g.Fogiv(pname, p.as_ptr()) }
+    }
     fn material_fv(&mut self, face: GLenum, pname: GLenum, params: &[f32]) {
         let p = padded(params);
         let g = self.current();

@@ -5,7 +5,7 @@
 //! the GLSL never keeps a copy of the numbers.
 
 use ffvk_gl::cmd::Paraboloid;
-use ffvk_gl::enums::{ColorMaterialMode, CompareFunc, Face, TexGenMode};
+use ffvk_gl::enums::{ColorMaterialMode, CompareFunc, Face, FogMode, TexGenMode};
 pub use ffvk_gl::key::{
     EnvAlpha, EnvColor, FragmentKey, FragmentUnitKey, LightKey, VertexKey, VertexUnitKey, MAX_LIGHTS, MAX_UNITS,
 };
@@ -139,6 +139,15 @@ fn paraboloid_code(p: Option<Paraboloid>) -> (&'static str, u32) {
     }
 }
 
+fn fog_code(m: Option<FogMode>) -> (&'static str, u32) {
+    match m {
+        None => ("FOG_OFF", 0),
+        Some(FogMode::Linear) => ("FOG_LINEAR", 1),
+        Some(FogMode::Exp) => ("FOG_EXP", 2),
+        Some(FogMode::Exp2) => ("FOG_EXP2", 3),
+    }
+}
+
 fn some<T: Copy>(all: &[T]) -> impl Iterator<Item = Option<T>> + '_ {
     std::iter::once(None).chain(all.iter().map(|&v| Some(v)))
 }
@@ -161,6 +170,7 @@ pub fn codes() -> Codes {
     c.extend(some(CompareFunc::ALL).filter(|f| *f != Some(CompareFunc::Always)).map(alpha_code));
     c.extend(some(ColorMaterialMode::ALL).map(cm_code));
     c.extend(some(&[Paraboloid::Front, Paraboloid::Back]).map(paraboloid_code));
+    c.extend(some(FogMode::ALL).map(fog_code));
     c
 }
 
@@ -200,6 +210,7 @@ pub fn vertex_defines(k: &VertexKey) -> Vec<(String, String)> {
     def("POINTS".into(), k.points as u32);
     def("LAYERED".into(), k.layered as u32);
     def("PARABOLOID".into(), paraboloid_code(k.paraboloid).1);
+    def("FOG".into(), k.fog as u32);
     d
 }
 
@@ -220,6 +231,7 @@ pub fn fragment_defines(k: &FragmentKey) -> Vec<(String, String)> {
     def("ALPHA_FUNC".into(), alpha_code(k.alpha_func).1);
     def("FLAT".into(), k.flat as u32);
     def("DP_DIRECT".into(), k.dp_direct as u32);
+    def("FOG_MODE".into(), fog_code(k.fog).1);
     d
 }
 
@@ -244,6 +256,7 @@ mod tests {
         distinct("env alpha", EnvAlpha::ALL.into_iter().map(env_a_code));
         distinct("alpha", some(CompareFunc::ALL).filter(|f| *f != Some(CompareFunc::Always)).map(alpha_code));
         distinct("colour material", some(ColorMaterialMode::ALL).map(cm_code));
+        distinct("fog", some(FogMode::ALL).map(fog_code));
         let names: Vec<_> = codes().into_iter().map(|(n, _)| n).collect();
         let mut unique = names.clone();
         unique.sort_unstable();

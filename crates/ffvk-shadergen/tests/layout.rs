@@ -69,6 +69,8 @@ fn draw_uniforms_match_the_glsl_block_std140() {
         misc,
         face_vp,
         dp,
+        fog_color,
+        fog_params,
     );
     let glsl = glsl_block();
     assert_eq!(glsl, rust, "GLSL block (left) vs DrawUniforms (right)");

@@ -356,3 +356,25 @@ gl_bits! {
         ALL_ATTRIB_BITS = gl::ALL_ATTRIB_BITS,
     }
 }
+
+gl_enum! {
+    /// GL_FOG_MODE's values.
+    FogMode {
+        /// GL_LINEAR: f = (end − c) / (end − start).
+        Linear = gl::LINEAR,
+        /// GL_EXP: f = exp(−density·c) (GL's initial mode).
+        Exp = gl::EXP,
+        /// GL_EXP2: f = exp(−(density·c)²).
+        Exp2 = gl::EXP2,
+    }
+}
+
+gl_enum! {
+    /// GL_FOG_COORDINATE_SOURCE's values (GL 1.4).
+    FogCoordSource {
+        /// GL_FOG_COORDINATE: the per-vertex fog coordinate.
+        FogCoordinate = gl::FOG_COORDINATE,
+        /// GL_FRAGMENT_DEPTH: the eye-space distance (GL's initial source).
+        FragmentDepth = gl::FRAGMENT_DEPTH,
+    }
+}
