@@ -44,9 +44,7 @@ pub(crate) fn is_enabled<B: Backend>(ctx: &GlContext<B>, cap: GLenum) -> Option<
         gl::COLOR_ARRAY => ctx.client.color.enabled,
         gl::TEXTURE_COORD_ARRAY => ctx.client.tex[ctx.client.active].enabled,
         gl::DITHER => true,
-        gl::TEXTURE_1D | gl::STENCIL_TEST | gl::POLYGON_OFFSET_FILL | gl::POINT_SMOOTH | gl::LINE_SMOOTH => {
-            false
-        }
+        gl::TEXTURE_1D | gl::STENCIL_TEST | gl::POLYGON_OFFSET_FILL | gl::POINT_SMOOTH | gl::LINE_SMOOTH => false,
         _ => return None,
     })
 }

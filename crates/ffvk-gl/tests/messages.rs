@@ -113,7 +113,7 @@ fn incomplete_framebuffer_names_its_status() {
 #[test]
 fn accepted_but_not_implemented_is_reported() {
     let (mut ctx, log) = context();
-    ctx.enable(gl::FOG);
+    ctx.enable(gl::COLOR_SUM);
     ctx.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::COMBINE as i32);
     ctx.enable(gl::POINT_SMOOTH);
     ctx.line_width(2.0);
@@ -124,7 +124,7 @@ fn accepted_but_not_implemented_is_reported() {
     assert_eq!(
         got,
         [
-            "glEnable(GL_FOG (0x0B60)) is accepted but not implemented (no effect)",
+            "glEnable(GL_COLOR_SUM (0x8458)) is accepted but not implemented (no effect)",
             "glTexEnv: GL_TEXTURE_ENV_MODE GL_COMBINE is not implemented yet; treated as GL_MODULATE",
             "glEnable(GL_POINT_SMOOTH (0x0B10)) is accepted but not implemented (no antialiasing)",
             "glLineWidth: wide lines are not implemented; lines are drawn 1 pixel wide (GL_ALIASED_LINE_WIDTH_RANGE is [1, 1])",
@@ -153,7 +153,7 @@ fn print_once_child() {
     }
     ctx.viewport(0, 0, -1, -1);
     for _ in 0..2 {
-        ctx.enable(gl::FOG);
+        ctx.enable(gl::COLOR_SUM);
     }
 }
 
@@ -177,6 +177,6 @@ fn stderr_prints_each_kind_once() {
     assert!(lines[0].starts_with("ffvk: glEnable/glDisable: GL_INVALID_ENUM: cap 0x1234"), "{}", lines[0]);
     assert!(lines[0].contains("FFVK_MESSAGES=0"), "says how to silence it: {}", lines[0]);
     assert!(lines[1].starts_with("ffvk: glViewport: GL_INVALID_VALUE"), "{}", lines[1]);
-    assert!(lines[2].starts_with("ffvk: glEnable(GL_FOG"), "{}", lines[2]);
+    assert!(lines[2].starts_with("ffvk: glEnable(GL_COLOR_SUM"), "{}", lines[2]);
     assert!(child_stderr(Some("0")).is_empty(), "FFVK_MESSAGES=0 silences the stderr messages");
 }
