@@ -346,6 +346,37 @@ pub trait TypedGl: Gl {
         self.light_model_i(gl::LIGHT_MODEL_COLOR_CONTROL, int(control.gl()));
     }
 
+    /// glFogi(GL_FOG_MODE, mode).
+    fn fog_mode(&mut self, mode: FogMode) {
+        self.fog_i(gl::FOG_MODE, int(mode.gl()));
+    }
+
+    /// glFogi(GL_FOG_COORDINATE_SOURCE, source).
+    fn fog_coord_source(&mut self, source: FogCoordSource) {
+        self.fog_i(gl::FOG_COORDINATE_SOURCE, int(source.gl()));
+    }
+
+    /// glFogf(GL_FOG_DENSITY, density) (negative: INVALID_VALUE).
+    fn fog_density(&mut self, density: f32) {
+        self.fog_f(gl::FOG_DENSITY, density);
+    }
+
+    /// glFogf(GL_FOG_START, start) and glFogf(GL_FOG_END, end).
+    fn fog_range(&mut self, start: f32, end: f32) {
+        self.fog_f(gl::FOG_START, start);
+        self.fog_f(gl::FOG_END, end);
+    }
+
+    /// glFogfv(GL_FOG_COLOR, rgba).
+    fn fog_color(&mut self, rgba: [f32; 4]) {
+        self.fog_fv(gl::FOG_COLOR, &rgba);
+    }
+
+    /// glFogiv(GL_FOG_COLOR, rgba) (integers normalised as GL does).
+    fn fog_color_i(&mut self, rgba: [i32; 4]) {
+        self.fog_iv(gl::FOG_COLOR, &rgba);
+    }
+
     /// glMaterialfv for a colour parameter.
     fn material_color(&mut self, face: Face, pname: MaterialColor, rgba: [f32; 4]) {
         self.material_fv(face.gl(), pname.gl(), &rgba);
