@@ -49,6 +49,19 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
         gl::LIGHTING_BIT,
     ),
     ("glBindTexture 2D", gl::TEXTURE_BINDING_2D, |g| g.bind_texture(gl::TEXTURE_2D, 7), gl::TEXTURE_BIT),
+    ("glFog mode", gl::FOG_MODE, |g| g.fog_i(gl::FOG_MODE, gl::LINEAR as i32), gl::FOG_BIT),
+    ("glFog density", gl::FOG_DENSITY, |g| g.fog_f(gl::FOG_DENSITY, 0.5), gl::FOG_BIT),
+    ("glFog start", gl::FOG_START, |g| g.fog_f(gl::FOG_START, 2.0), gl::FOG_BIT),
+    ("glFog end", gl::FOG_END, |g| g.fog_f(gl::FOG_END, 5.0), gl::FOG_BIT),
+    ("glFog index", gl::FOG_INDEX, |g| g.fog_f(gl::FOG_INDEX, 3.0), gl::FOG_BIT),
+    ("glFog color", gl::FOG_COLOR, |g| g.fog_fv(gl::FOG_COLOR, &[0.5, 0.25, 1.0, 1.0]), gl::FOG_BIT),
+    (
+        "glFog coordinate source",
+        gl::FOG_COORDINATE_SOURCE,
+        |g| g.fog_i(gl::FOG_COORDINATE_SOURCE, gl::FOG_COORDINATE as i32),
+        gl::FOG_BIT,
+    ),
+    ("glHint fog", gl::FOG_HINT, |g| g.hint(gl::FOG_HINT, gl::NICEST), gl::HINT_BIT),
 ];
 
 /// Capabilities: glIsEnabled and the groups GL 2.1 table 6.x puts them in (ENABLE_BIT
@@ -68,6 +81,7 @@ const CAPS: &[(GLenum, GLbitfield)] = &[
     (gl::TEXTURE_CUBE_MAP, gl::TEXTURE_BIT),
     (gl::TEXTURE_GEN_S, gl::TEXTURE_BIT),
     (gl::TEXTURE_GEN_Q, gl::TEXTURE_BIT),
+    (gl::FOG, gl::FOG_BIT),
 ];
 
 fn get(g: &mut GlContext<NullBackend>, pname: GLenum) -> Vec<f32> {
