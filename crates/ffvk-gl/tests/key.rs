@@ -123,6 +123,16 @@ const CHANGES: &[Change] = &[
     ),
     ("alpha test ALWAYS is no test", |g| g.enable(gl::ALPHA_TEST), |_, _| {}),
     ("flat shading", |g| g.shade_model(gl::FLAT), |v, f| (v.flat, f.flat) = (true, true)),
+    ("fog", |g| g.enable(gl::FOG), |v, f| (v.fog, f.fog) = (true, Some(ffvk_gl::enums::FogMode::Exp))),
+    (
+        "fog LINEAR",
+        |g| {
+            g.enable(gl::FOG);
+            g.fog_i(gl::FOG_MODE, gl::LINEAR as i32);
+        },
+        |v, f| (v.fog, f.fog) = (true, Some(ffvk_gl::enums::FogMode::Linear)),
+    ),
+    ("fog values are uniforms", |g| g.fog_f(gl::FOG_DENSITY, 0.5), |_, _| {}),
     (
         "lighting",
         |g| g.enable(gl::LIGHTING),
