@@ -51,6 +51,11 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, _st: &mut GlState) -> Resu
         "glMaterialfv" => g.material_fv(a.u(0)?, a.u(1)?, &a.floats(2, 1)?),
         "glMaterialiv" => g.material_fv(a.u(0)?, a.u(1)?, &int_params(a.u(1)?, a.doubles(2)?)),
         "glColorMaterial" => g.color_material(a.u(0)?, a.u(1)?),
+        // Fog: glFogiv's colour integers are normalised by the context (as GL does).
+        "glFogf" => g.fog_f(a.u(0)?, a.f(1)?),
+        "glFogi" => g.fog_i(a.u(0)?, a.i(1)?),
+        "glFogfv" => g.fog_fv(a.u(0)?, &a.floats(1, 1)?),
+        "glFogiv" => g.fog_iv(a.u(0)?, &a.doubles(1)?.into_iter().map(|v| v as i32).collect::<Vec<_>>()),
         _ => return Ok(None),
     }
     Ok(Some(Outcome::Done))
