@@ -33,7 +33,7 @@ macro_rules! stubs {
 }
 
 stubs! {
-    glFogf glFogfv glFogi glFogiv glStencilFunc glStencilOp glStencilMask glClearStencil
+    glStencilFunc glStencilOp glStencilMask glClearStencil
     glLogicOp glPolygonOffset glLineStipple glPolygonStipple glBitmap glClipPlane glGetClipPlane
     glTexImage1D glTexSubImage1D glCopyTexImage1D glCopyTexSubImage1D glTexImage3D glTexSubImage3D
     glGetTexImage glGetTexLevelParameteriv glGetTexLevelParameterfv glGetTexParameteriv

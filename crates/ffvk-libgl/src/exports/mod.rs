@@ -103,6 +103,7 @@ pub fn param_count(pname: u32) -> usize {
         gl::AMBIENT | gl::DIFFUSE | gl::SPECULAR | gl::POSITION | gl::EMISSION | gl::AMBIENT_AND_DIFFUSE => 4,
         gl::LIGHT_MODEL_AMBIENT | gl::TEXTURE_BORDER_COLOR | gl::TEXTURE_ENV_COLOR => 4,
         gl::OBJECT_PLANE | gl::EYE_PLANE => 4,
+        gl::FOG_COLOR => 4,
         gl::SPOT_DIRECTION | gl::COLOR_INDEXES => 3,
         _ => 1,
     }

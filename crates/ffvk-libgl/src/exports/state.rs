@@ -139,4 +139,14 @@ exports! { procs_light;
         None => null(c, "glMaterialiv"),
     };
     glColorMaterial(face: u32, mode: u32) => |c| c.gl.color_material(face, mode);
+    glFogf(pname: u32, v: f32) => |c| c.gl.fog_f(pname, v);
+    glFogi(pname: u32, v: i32) => |c| c.gl.fog_i(pname, v);
+    glFogfv(pname: u32, p: *const f32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_f(pname, p) } {
+        Some(v) => c.gl.fog_fv(pname, &v),
+        None => null(c, "glFogfv"),
+    };
+    glFogiv(pname: u32, p: *const i32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_i(pname, p) } {
+        Some(v) => c.gl.fog_fv(pname, &v),
+        None => null(c, "glFogiv"),
+    };
 }
