@@ -162,8 +162,14 @@ fn fog_in_lists_and_attrib_stack() {
     judge("fog_lists_attrib", W, H, Tolerance::DEFAULT, &s(true), &s(false));
 }
 
-/// What one implementation reports: glGetError and every fog value after each step.
-fn observe(g: &mut dyn Gl, steps: &[&dyn Fn(&mut dyn Gl)]) -> Vec<(u32, bool, Vec<f32>, Vec<i32>)> {
+/// One step of a state sequence.
+type Step<'a> = &'a dyn Fn(&mut dyn Gl);
+
+/// After a step: glGetError, glIsEnabled(GL_FOG), every fog value as floats and as integers.
+type Seen = (u32, bool, Vec<f32>, Vec<i32>);
+
+/// What one implementation reports after each step.
+fn observe(g: &mut dyn Gl, steps: &[Step]) -> Vec<Seen> {
     let pnames = [
         gl::FOG_MODE,
         gl::FOG_DENSITY,
@@ -188,7 +194,7 @@ fn observe(g: &mut dyn Gl, steps: &[&dyn Fn(&mut dyn Gl)]) -> Vec<(u32, bool, Ve
 
 #[test]
 fn fog_state_and_errors_equal_llvmpipe() {
-    let steps: &[&dyn Fn(&mut dyn Gl)] = &[
+    let steps: &[Step] = &[
         &|_| {},
         &|g| g.enable(gl::FOG),
         &|g| g.fog_i(gl::FOG_MODE, gl::LINEAR as i32),
