@@ -143,10 +143,12 @@ void main() {
 #include "texenv_unit.glsl"
 
 #if SEPARATE_SPECULAR_COLOR
+    // Not clamped here: Mesa (the reference) fogs the unclamped sum; the fixed-point
+    // colour attachment clamps the result (before blending, too).
 #if TWO_SIDE_COLOR
-    p.rgb = min(p.rgb + (gl_FrontFacing ? v_spec.rgb : v_spec_back.rgb), vec3(1.0));
+    p.rgb = p.rgb + (gl_FrontFacing ? v_spec.rgb : v_spec_back.rgb);
 #else
-    p.rgb = min(p.rgb + v_spec.rgb, vec3(1.0));
+    p.rgb = p.rgb + v_spec.rgb;
 #endif
 #endif
 

@@ -136,6 +136,29 @@ fn fog_over_lighting() {
     judge("fog_lighting", W, H, Tolerance::DEFAULT, &s(true), &s(false));
 }
 
+/// Fog is applied after the colour sum (GL 2.1 §3.9, §3.10): a separate specular highlight
+/// is fogged too.
+#[test]
+fn fog_after_separate_specular() {
+    let s = |on: bool| {
+        move |g: &mut dyn Gl| {
+            setup(g);
+            g.enable(gl::LIGHTING);
+            g.enable(gl::LIGHT0);
+            g.light_fv(gl::LIGHT0, gl::POSITION, &[0.0, 0.5, 1.0, 0.0]);
+            g.light_model_i(gl::LIGHT_MODEL_COLOR_CONTROL, gl::SEPARATE_SPECULAR_COLOR as i32);
+            g.material_fv(gl::FRONT_AND_BACK, gl::SPECULAR, &[1.0, 1.0, 1.0, 1.0]);
+            g.material_f(gl::FRONT_AND_BACK, gl::SHININESS, 8.0);
+            g.material_fv(gl::FRONT_AND_BACK, gl::DIFFUSE, &[0.2, 0.3, 0.8, 1.0]);
+            if on {
+                fog(g, gl::LINEAR);
+            }
+            receding(g);
+        }
+    };
+    judge("fog_colour_sum", W, H, Tolerance::DEFAULT, &s(true), &s(false));
+}
+
 /// glFog compiled into a list, executed later; PushAttrib(FOG_BIT) and PopAttrib restore
 /// the fog set before (LINEAR), so the second draw is fogged with it, not with EXP.
 #[test]
@@ -211,6 +234,19 @@ fn fog_state_and_errors_equal_llvmpipe() {
         &|g| g.fog_i(gl::FOG_COORDINATE_SOURCE, gl::FRAGMENT_DEPTH as i32),
         &|g| g.fog_i(gl::FOG_COORDINATE_SOURCE, gl::LINEAR as i32),
         &|g| g.fog_f(gl::DEPTH_TEST, 1.0),
+        &|g| g.fog_f(gl::FOG_MODE, gl::LINEAR as f32 + 0.5),
+        &|g| g.fog_f(gl::FOG_COLOR, 0.5),
+        &|g| g.fog_i(gl::FOG_COLOR, 1),
+        &|g| g.fog_iv(gl::FOG_MODE, &[gl::EXP as i32]),
+        &|g| {
+            // Compiled, not executed: errors come when the list runs.
+            let l = g.gen_lists(1);
+            g.new_list(l, gl::COMPILE);
+            g.fog_i(gl::FOG_MODE, gl::NEAREST as i32);
+            g.fog_f(gl::FOG_START, 4.0);
+            g.end_list();
+        },
+        &|g| g.call_list(1),
         &|g| g.hint(gl::FOG_HINT, gl::FASTEST),
         &|g| g.push_attrib(gl::FOG_BIT),
         &|g| {
