@@ -342,6 +342,8 @@ pub enum Capability {
     TextureGen(Coord),
     /// GL_TEXTURE_CUBE_MAP_SEAMLESS.
     TextureCubeMapSeamless,
+    /// GL_FOG.
+    Fog,
     /// GL_DITHER (accepted; ffvk does not dither).
     Dither,
     /// GL_POINT_SMOOTH (accepted; no effect on ffvk's output).
@@ -356,7 +358,7 @@ pub enum Capability {
 
 impl Capability {
     /// Every capability, with each light and each texgen coordinate.
-    pub const ALL: [Self; 29] = {
+    pub const ALL: [Self; 30] = {
         use Capability::*;
         let l = LightId::ALL;
         [
@@ -384,6 +386,7 @@ impl Capability {
             TextureGen(Coord::R),
             TextureGen(Coord::Q),
             TextureCubeMapSeamless,
+            Fog,
             Dither,
             PointSmooth,
             LineSmooth,
@@ -422,6 +425,7 @@ impl Capability {
                 Coord::Q => gl::TEXTURE_GEN_Q,
             },
             Self::TextureCubeMapSeamless => gl::TEXTURE_CUBE_MAP_SEAMLESS,
+            Self::Fog => gl::FOG,
             Self::Dither => gl::DITHER,
             Self::PointSmooth => gl::POINT_SMOOTH,
             Self::LineSmooth => gl::LINE_SMOOTH,
@@ -455,6 +459,7 @@ impl TryFrom<GLenum> for Capability {
             gl::TEXTURE_GEN_R => Self::TextureGen(Coord::R),
             gl::TEXTURE_GEN_Q => Self::TextureGen(Coord::Q),
             gl::TEXTURE_CUBE_MAP_SEAMLESS => Self::TextureCubeMapSeamless,
+            gl::FOG => Self::Fog,
             gl::DITHER => Self::Dither,
             gl::POINT_SMOOTH => Self::PointSmooth,
             gl::LINE_SMOOTH => Self::LineSmooth,

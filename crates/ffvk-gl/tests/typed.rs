@@ -232,6 +232,7 @@ fn families_have_gl_values_and_round_trip() {
         (C::TextureGen(Coord::R), gl::TEXTURE_GEN_R),
         (C::TextureGen(Coord::Q), gl::TEXTURE_GEN_Q),
         (C::TextureCubeMapSeamless, gl::TEXTURE_CUBE_MAP_SEAMLESS),
+        (C::Fog, gl::FOG),
         (C::Dither, gl::DITHER),
         (C::PointSmooth, gl::POINT_SMOOTH),
         (C::LineSmooth, gl::LINE_SMOOTH),
