@@ -5,10 +5,10 @@ layout(std140, set = 0, binding = 0) uniform Draw {
     mat4 mvp;
     mat4 modelview;
     mat4 normal_matrix;      // inverse transpose of the modelview (upper 3x3 used)
-    mat4 texmat[4];
-    vec4 obj_plane[16];      // [unit * 4 + coord], coord = s, t, r, q
-    vec4 eye_plane[16];      // already multiplied by the inverse modelview of glTexGen time
-    vec4 env_color[4];
+    mat4 texmat[8];
+    vec4 obj_plane[32];      // [unit * 4 + coord], coord = s, t, r, q
+    vec4 eye_plane[32];      // already multiplied by the inverse modelview of glTexGen time
+    vec4 env_color[8];
     vec4 light_ambient[8];
     vec4 light_diffuse[8];
     vec4 light_specular[8];

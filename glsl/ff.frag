@@ -30,6 +30,19 @@ layout(location = 6) in vec4 v_tex2;
 #if U3_TARGET != TARGET_NONE
 layout(location = 7) in vec4 v_tex3;
 #endif
+// Units 4-7 start at location 10 (8 and 9 stay free for other varyings).
+#if U4_TARGET != TARGET_NONE
+layout(location = 10) in vec4 v_tex4;
+#endif
+#if U5_TARGET != TARGET_NONE
+layout(location = 11) in vec4 v_tex5;
+#endif
+#if U6_TARGET != TARGET_NONE
+layout(location = 12) in vec4 v_tex6;
+#endif
+#if U7_TARGET != TARGET_NONE
+layout(location = 13) in vec4 v_tex7;
+#endif
 
 layout(location = 0) out vec4 o_color;
 
@@ -52,6 +65,26 @@ layout(set = 0, binding = 3) uniform samplerCube tex2;
 layout(set = 0, binding = 4) uniform sampler2D tex3;
 #elif U3_TARGET == TARGET_CUBE
 layout(set = 0, binding = 4) uniform samplerCube tex3;
+#endif
+#if U4_TARGET == TARGET_2D
+layout(set = 0, binding = 5) uniform sampler2D tex4;
+#elif U4_TARGET == TARGET_CUBE
+layout(set = 0, binding = 5) uniform samplerCube tex4;
+#endif
+#if U5_TARGET == TARGET_2D
+layout(set = 0, binding = 6) uniform sampler2D tex5;
+#elif U5_TARGET == TARGET_CUBE
+layout(set = 0, binding = 6) uniform samplerCube tex5;
+#endif
+#if U6_TARGET == TARGET_2D
+layout(set = 0, binding = 7) uniform sampler2D tex6;
+#elif U6_TARGET == TARGET_CUBE
+layout(set = 0, binding = 7) uniform samplerCube tex6;
+#endif
+#if U7_TARGET == TARGET_2D
+layout(set = 0, binding = 8) uniform sampler2D tex7;
+#elif U7_TARGET == TARGET_CUBE
+layout(set = 0, binding = 8) uniform samplerCube tex7;
 #endif
 
 void main() {
@@ -136,6 +169,74 @@ void main() {
 #define U_EXPAND U3_EXPAND
 #define U_SAMPLER tex3
 #define U_TC v_tex3
+#include "texenv_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_ENV_RGB
+#undef U_ENV_A
+#undef U_CLAMP
+#undef U_EXPAND
+#undef U_SAMPLER
+#undef U_TC
+#define UI 4
+#define U_TARGET U4_TARGET
+#define U_ENV_RGB U4_ENV_RGB
+#define U_ENV_A U4_ENV_A
+#define U_CLAMP U4_CLAMP
+#define U_EXPAND U4_EXPAND
+#define U_SAMPLER tex4
+#define U_TC v_tex4
+#include "texenv_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_ENV_RGB
+#undef U_ENV_A
+#undef U_CLAMP
+#undef U_EXPAND
+#undef U_SAMPLER
+#undef U_TC
+#define UI 5
+#define U_TARGET U5_TARGET
+#define U_ENV_RGB U5_ENV_RGB
+#define U_ENV_A U5_ENV_A
+#define U_CLAMP U5_CLAMP
+#define U_EXPAND U5_EXPAND
+#define U_SAMPLER tex5
+#define U_TC v_tex5
+#include "texenv_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_ENV_RGB
+#undef U_ENV_A
+#undef U_CLAMP
+#undef U_EXPAND
+#undef U_SAMPLER
+#undef U_TC
+#define UI 6
+#define U_TARGET U6_TARGET
+#define U_ENV_RGB U6_ENV_RGB
+#define U_ENV_A U6_ENV_A
+#define U_CLAMP U6_CLAMP
+#define U_EXPAND U6_EXPAND
+#define U_SAMPLER tex6
+#define U_TC v_tex6
+#include "texenv_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_ENV_RGB
+#undef U_ENV_A
+#undef U_CLAMP
+#undef U_EXPAND
+#undef U_SAMPLER
+#undef U_TC
+#define UI 7
+#define U_TARGET U7_TARGET
+#define U_ENV_RGB U7_ENV_RGB
+#define U_ENV_A U7_ENV_A
+#define U_CLAMP U7_CLAMP
+#define U_EXPAND U7_EXPAND
+#define U_SAMPLER tex7
+#define U_TC v_tex7
 #include "texenv_unit.glsl"
 
 #if SEPARATE_SPECULAR_COLOR

@@ -26,6 +26,18 @@ layout(location = 5) in vec4 a_tex2;
 #if U3_USES_TEXCOORD
 layout(location = 6) in vec4 a_tex3;
 #endif
+#if U4_USES_TEXCOORD
+layout(location = 7) in vec4 a_tex4;
+#endif
+#if U5_USES_TEXCOORD
+layout(location = 8) in vec4 a_tex5;
+#endif
+#if U6_USES_TEXCOORD
+layout(location = 9) in vec4 a_tex6;
+#endif
+#if U7_USES_TEXCOORD
+layout(location = 10) in vec4 a_tex7;
+#endif
 
 #if FLAT
 #define SHADING flat
@@ -55,6 +67,19 @@ layout(location = 6) out vec4 v_tex2;
 #endif
 #if U3_ENABLED
 layout(location = 7) out vec4 v_tex3;
+#endif
+// Units 4-7 start at location 10 (8 and 9 stay free for other varyings).
+#if U4_ENABLED
+layout(location = 10) out vec4 v_tex4;
+#endif
+#if U5_ENABLED
+layout(location = 11) out vec4 v_tex5;
+#endif
+#if U6_ENABLED
+layout(location = 12) out vec4 v_tex6;
+#endif
+#if U7_ENABLED
+layout(location = 13) out vec4 v_tex7;
 #endif
 
 #include "lighting.glsl"
@@ -185,5 +210,81 @@ void main() {
 #define U_GEN3 U3_GEN3
 #define U_TEXMAT U3_TEXMAT
 #define U_ENABLED U3_ENABLED
+#include "texgen_unit.glsl"
+#undef UI
+#undef U_IN
+#undef U_OUT
+#undef U_GEN0
+#undef U_GEN1
+#undef U_GEN2
+#undef U_GEN3
+#undef U_TEXMAT
+#undef U_ENABLED
+#define UI 4
+#define U_IN a_tex4
+#define U_OUT v_tex4
+#define U_GEN0 U4_GEN0
+#define U_GEN1 U4_GEN1
+#define U_GEN2 U4_GEN2
+#define U_GEN3 U4_GEN3
+#define U_TEXMAT U4_TEXMAT
+#define U_ENABLED U4_ENABLED
+#include "texgen_unit.glsl"
+#undef UI
+#undef U_IN
+#undef U_OUT
+#undef U_GEN0
+#undef U_GEN1
+#undef U_GEN2
+#undef U_GEN3
+#undef U_TEXMAT
+#undef U_ENABLED
+#define UI 5
+#define U_IN a_tex5
+#define U_OUT v_tex5
+#define U_GEN0 U5_GEN0
+#define U_GEN1 U5_GEN1
+#define U_GEN2 U5_GEN2
+#define U_GEN3 U5_GEN3
+#define U_TEXMAT U5_TEXMAT
+#define U_ENABLED U5_ENABLED
+#include "texgen_unit.glsl"
+#undef UI
+#undef U_IN
+#undef U_OUT
+#undef U_GEN0
+#undef U_GEN1
+#undef U_GEN2
+#undef U_GEN3
+#undef U_TEXMAT
+#undef U_ENABLED
+#define UI 6
+#define U_IN a_tex6
+#define U_OUT v_tex6
+#define U_GEN0 U6_GEN0
+#define U_GEN1 U6_GEN1
+#define U_GEN2 U6_GEN2
+#define U_GEN3 U6_GEN3
+#define U_TEXMAT U6_TEXMAT
+#define U_ENABLED U6_ENABLED
+#include "texgen_unit.glsl"
+#undef UI
+#undef U_IN
+#undef U_OUT
+#undef U_GEN0
+#undef U_GEN1
+#undef U_GEN2
+#undef U_GEN3
+#undef U_TEXMAT
+#undef U_ENABLED
+#define UI 7
+#define U_IN a_tex7
+#define U_OUT v_tex7
+#define U_GEN0 U7_GEN0
+#define U_GEN1 U7_GEN1
+#define U_GEN2 U7_GEN2
+#define U_GEN3 U7_GEN3
+#define U_TEXMAT U7_TEXMAT
+#define U_ENABLED U7_ENABLED
 #include "texgen_unit.glsl"
 }

@@ -10,9 +10,10 @@ use bytemuck::{Pod, Zeroable};
 
 use crate::enums::{BlendFactor, ColorMaterialMode, CompareFunc, EnvMode, Face, FrontFace, PolygonMode, TexGenMode};
 use crate::pixels::BaseFormat;
+use crate::state::UNITS;
 use crate::texture::{Completeness, TexParams, TexTarget};
 
-/// The one vertex format every draw uses (interleaved, 108 bytes).
+/// The one vertex format every draw uses (interleaved, 172 bytes).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 pub struct Vertex {
@@ -23,7 +24,7 @@ pub struct Vertex {
     /// Primary colour.
     pub color: [f32; 4],
     /// Texture coordinates per unit.
-    pub tex: [[f32; 4]; 4],
+    pub tex: [[f32; 4]; UNITS],
 }
 
 /// Per-draw uniform values, laid out exactly as `glsl/common.glsl`'s std140 block.
@@ -37,13 +38,13 @@ pub struct DrawUniforms {
     /// Inverse transpose of the modelview.
     pub normal_matrix: [f32; 16],
     /// Texture matrices.
-    pub texmat: [[f32; 16]; 4],
+    pub texmat: [[f32; 16]; UNITS],
     /// Object planes [unit*4+coord].
-    pub obj_plane: [[f32; 4]; 16],
+    pub obj_plane: [[f32; 4]; UNITS * 4],
     /// Eye planes (pre-transformed).
-    pub eye_plane: [[f32; 4]; 16],
+    pub eye_plane: [[f32; 4]; UNITS * 4],
     /// TEXTURE_ENV_COLOR per unit.
-    pub env_color: [[f32; 4]; 4],
+    pub env_color: [[f32; 4]; UNITS],
     /// Light ambient.
     pub light_ambient: [[f32; 4]; 8],
     /// Light diffuse.
@@ -164,7 +165,7 @@ pub struct DrawState {
     /// Uniform values.
     pub uniforms: DrawUniforms,
     /// Units.
-    pub units: [Option<BoundUnit>; 4],
+    pub units: [Option<BoundUnit>; UNITS],
     /// Lighting.
     pub lighting: LightingShape,
     /// GL_NORMALIZE.
@@ -382,6 +383,6 @@ mod tests {
         assert_eq!(offset_of!(Vertex, normal), 16);
         assert_eq!(offset_of!(Vertex, color), 28);
         assert_eq!(offset_of!(Vertex, tex), 44);
-        assert_eq!(size_of::<Vertex>(), 108);
+        assert_eq!(size_of::<Vertex>(), 44 + 16 * crate::state::UNITS);
     }
 }

@@ -259,7 +259,7 @@ indexed_enum!(
 );
 
 indexed_enum!(
-    /// One of ffvk's four texture units, `GL_TEXTURE0 + index` (constructed checked).
+    /// One of ffvk's eight texture units, `GL_TEXTURE0 + index` (constructed checked).
     TextureUnit,
     UNITS,
     gl::TEXTURE0,
@@ -287,10 +287,10 @@ impl LightId {
     pub const Light7: Self = Self(7);
 }
 
-// ffvk promises at least four units, so the GL names below all exist.
-const _: () = assert!(UNITS >= 4);
+// ffvk promises at least eight units (llvmpipe's), so the GL names below all exist.
+const _: () = assert!(UNITS >= 8);
 
-/// GL's names for the first four texture units (`TextureUnit::Texture1` for GL_TEXTURE1).
+/// GL's names for the eight texture units (`TextureUnit::Texture1` for GL_TEXTURE1).
 #[allow(non_upper_case_globals)]
 impl TextureUnit {
     /// GL_TEXTURE0.
@@ -301,6 +301,14 @@ impl TextureUnit {
     pub const Texture2: Self = Self(2);
     /// GL_TEXTURE3.
     pub const Texture3: Self = Self(3);
+    /// GL_TEXTURE4.
+    pub const Texture4: Self = Self(4);
+    /// GL_TEXTURE5.
+    pub const Texture5: Self = Self(5);
+    /// GL_TEXTURE6.
+    pub const Texture6: Self = Self(6);
+    /// GL_TEXTURE7.
+    pub const Texture7: Self = Self(7);
 }
 
 /// A glEnable/glDisable capability ffvk implements or accepts as a no-op.

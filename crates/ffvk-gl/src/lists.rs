@@ -40,7 +40,7 @@ pub const MAX_LIST_COMMANDS: u64 = 1 << 22;
 
 /// Which current attributes a recorded vertex got from the list itself: [`SET_COLOR`],
 /// [`SET_NORMAL`], and [`set_tex`] per unit.
-pub(crate) type AttrMask = u8;
+pub(crate) type AttrMask = u16;
 /// The colour was set by the list (glColor compiled into it, or a colour array).
 pub(crate) const SET_COLOR: AttrMask = 1;
 /// The normal was set by the list.

@@ -14,7 +14,7 @@ use crate::pixels::PixelStore;
 use crate::texture::TextureObject;
 
 /// Texture units (GL_MAX_TEXTURE_UNITS).
-pub const UNITS: usize = 4;
+pub const UNITS: usize = 8;
 /// Lights (GL_MAX_LIGHTS).
 pub const LIGHTS: usize = 8;
 

@@ -190,10 +190,10 @@ fn families_have_gl_values_and_round_trip() {
     assert_eq!(LightId::try_from(gl::LIGHT0 + 8), Err(UnknownEnum(gl::LIGHT0 + 8)));
     assert_eq!(LightId::new(7).map(LightId::index), Some(7));
 
-    let units: Vec<_> = (0..4u32).map(|i| (TextureUnit::new(i as u8).unwrap(), gl::TEXTURE0 + i)).collect();
+    let units: Vec<_> = (0..8u32).map(|i| (TextureUnit::new(i as u8).unwrap(), gl::TEXTURE0 + i)).collect();
     check(&TextureUnit::ALL, &units, TextureUnit::gl);
-    assert_eq!(TextureUnit::new(4), None);
-    assert_eq!(TextureUnit::try_from(gl::TEXTURE0 + 4), Err(UnknownEnum(gl::TEXTURE0 + 4)));
+    assert_eq!(TextureUnit::new(8), None);
+    assert_eq!(TextureUnit::try_from(gl::TEXTURE0 + 8), Err(UnknownEnum(gl::TEXTURE0 + 8)));
     // Below TEXTURE0 must not wrap around into a unit.
     assert!(TextureUnit::try_from(0).is_err());
 

@@ -11,6 +11,7 @@ use std::sync::Arc;
 use ffvk_gl::cmd::{BoundUnit, Cmd, CommandList, DrawState, Prim, RenderTarget, Vertex};
 use ffvk_gl::texture::TexTarget;
 use ffvk_shadergen::Stage;
+use ffvk_shadergen::MAX_UNITS;
 use ffvk_vk::{
     vk, DescriptorWrite, GraphicsDesc, Load, Pipeline, Range, Recorder, Sampler, ShaderModule, Usage, VertexAttribute,
     ViewKey,
@@ -27,7 +28,7 @@ pub(crate) struct Bound {
     state: *const DrawState,
     pipeline: PipelineKey,
     uniform_offset: u64,
-    textures: [Option<(vk::ImageView, vk::Sampler)>; 4],
+    textures: [Option<(vk::ImageView, vk::Sampler)>; MAX_UNITS],
 }
 
 fn vertex_attributes(key: &ffvk_shadergen::ShaderKey) -> Vec<VertexAttribute> {
@@ -39,7 +40,7 @@ fn vertex_attributes(key: &ffvk_shadergen::ShaderKey) -> Vec<VertexAttribute> {
         VertexAttribute { location: 1, format: vk::Format::R32G32B32_SFLOAT, offset: at(offset_of!(Vertex, normal)) },
         VertexAttribute { location: 2, format: f4, offset: at(offset_of!(Vertex, color)) },
     ];
-    for i in 0..4u32 {
+    for i in 0..MAX_UNITS as u32 {
         let offset = at(offset_of!(Vertex, tex)) + 16 * i;
         a.push(VertexAttribute { location: 3 + i, format: f4, offset });
     }
@@ -246,7 +247,7 @@ impl Renderer {
                         // A fixed array: no allocation per draw.
                         let uniform =
                             DescriptorWrite::Uniform { binding: 0, buffer: ubo, offset: b.uniform_offset, range: size };
-                        let mut writes = [uniform; 5];
+                        let mut writes = [uniform; MAX_UNITS + 1];
                         let mut n = 1;
                         for (u, t) in b.textures.iter().enumerate() {
                             if let Some((view, sampler)) = t {
@@ -294,7 +295,7 @@ impl Renderer {
         let align = self.device.caps().ubo_align;
         let bytes = bytemuck::bytes_of(&state.uniforms);
         let uniform_offset = self.rings[slot].uniforms.push(&self.device, &mut self.frames, bytes, align)?;
-        let mut tex = [None; 4];
+        let mut tex = [None; MAX_UNITS];
         for (i, u) in state.units.iter().enumerate() {
             if let Some(u) = u {
                 tex[i] = self.bind_texture(u, barriers)?;
