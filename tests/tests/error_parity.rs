@@ -223,8 +223,8 @@ fn wrong_enum_cases(c: &mut Cases) {
     c.add("blend_func(SRC_ALPHA_SATURATE as dst)", |g| g.blend_func(gl::ONE, gl::SRC_ALPHA_SATURATE));
     c.add("blend_func(LINEAR, ONE)", |g| g.blend_func(gl::LINEAR, gl::ONE));
     c.add("hint(FOG_HINT, LINEAR)", |g| g.hint(gl::FOG_HINT, gl::LINEAR));
-    // Beyond llvmpipe's GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS too (ffvk has 4 units, so
-    // TEXTURE0+4..the llvmpipe limit differ by design).
+    // Beyond llvmpipe's GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS too (ffvk has 8 units, so
+    // TEXTURE0+8..the llvmpipe limit differ by design).
     c.add("active_texture(TEXTURE0+1000)", |g| g.active_texture(gl::TEXTURE0 + 1000));
     c.add("active_texture(0)", |g| g.active_texture(0));
     c.add("client_active_texture(TEXTURE0+32)", |g| g.client_active_texture(gl::TEXTURE0 + 32));

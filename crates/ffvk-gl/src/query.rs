@@ -92,6 +92,11 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::MAX_VIEWPORT_DIMS => Some(vec![crate::facade::MAX_VIEWPORT as f32; 2]),
         gl::MAX_CUBE_MAP_TEXTURE_SIZE => one(MAX_CUBE_SIZE as f32),
         gl::MAX_TEXTURE_UNITS => one(crate::state::UNITS as f32),
+        // No programmable stages: every unit is a fixed-function one with its own
+        // coordinates, so glActiveTexture and glClientActiveTexture take the same range.
+        gl::MAX_TEXTURE_COORDS | gl::MAX_TEXTURE_IMAGE_UNITS | gl::MAX_COMBINED_TEXTURE_IMAGE_UNITS => {
+            one(crate::state::UNITS as f32)
+        }
         gl::MAX_LIGHTS => one(crate::state::LIGHTS as f32),
         gl::MAX_TEXTURE_LOD_BIAS => one(16.0),
         gl::MAX_RENDERBUFFER_SIZE => one(MAX_TEXTURE_SIZE as f32),

@@ -269,12 +269,9 @@ pub(crate) fn tex_coord4f<B: Backend>(ctx: &mut GlContext<B>, s: f32, t: f32, r:
 
 /// glMultiTexCoord4f.
 pub(crate) fn multi_tex_coord4f<B: Backend>(ctx: &mut GlContext<B>, unit: GLenum, s: f32, t: f32, r: f32, q: f32) {
-    // Mesa takes the unit as `target & 7` and never raises an error here; units ffvk
-    // lacks (4..8) are ignored.
+    // Mesa takes the unit as `target & 7` and never raises an error here (ffvk has all
+    // eight units, so every such index exists).
     let i = (unit & 7) as usize;
-    if i >= crate::state::UNITS {
-        return;
-    }
     ctx.record(|| crate::lists::ListOp::TexCoord(i, [s, t, r, q]));
     ctx.current.tex[i] = [s, t, r, q];
 }

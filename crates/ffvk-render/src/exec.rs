@@ -23,6 +23,9 @@ use crate::{conv, RenderError, Renderer};
 /// Backend id of the depth image copy elision renders with (never a GL object's id).
 pub(crate) const ELIDE_DEPTH: u64 = u64::MAX;
 
+// The uniform block and every unit's texture go in one push (extra writes would be dropped).
+const _: () = assert!(MAX_UNITS < ffvk_vk::MAX_PUSH_WRITES);
+
 /// A draw's resolved descriptors.
 pub(crate) struct Bound {
     state: *const DrawState,

@@ -199,8 +199,9 @@ impl Drop for Frames {
     }
 }
 
-/// Most descriptors one [`Recorder::push_descriptors`] call writes.
-pub const MAX_PUSH_WRITES: usize = 8;
+/// Most descriptors one [`Recorder::push_descriptors`] call writes (ffvk's uniform block
+/// and eight texture units, with room to spare; lavapipe's maxPushDescriptors is 32).
+pub const MAX_PUSH_WRITES: usize = 16;
 
 /// A descriptor written with push descriptors.
 #[derive(Clone, Copy)]

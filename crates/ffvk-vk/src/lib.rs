@@ -14,7 +14,7 @@ mod resource;
 pub mod swapchain;
 
 pub use ash::vk;
-pub use commands::{DescriptorWrite, Frames, Load, Recorder, SubmitSync};
+pub use commands::{DescriptorWrite, Frames, Load, Recorder, SubmitSync, MAX_PUSH_WRITES};
 pub use device::{Caps, Device, DeviceChoice, Faults};
 pub use error::{VkError, VkResult};
 pub use instance::{message_echo, set_message_echo, Instance, InstanceOptions, Message, MessageLog, Severity};
