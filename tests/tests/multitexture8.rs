@@ -27,7 +27,7 @@ fn unit_texture(u: u32) -> Vec<u8> {
     let mut v = Vec::with_capacity(64);
     for y in 0..4 {
         for x in 0..4 {
-            v.extend_from_slice(if ((x / cell) + (y / cell)) % 2 == 0 { &a } else { &b });
+            v.extend_from_slice(if ((x / cell) + (y / cell)).is_multiple_of(2) { &a } else { &b });
         }
     }
     v
