@@ -109,6 +109,34 @@ fn eight_units_modulate_and_add() {
     judge("multitex_8", W, H, Tolerance::DEFAULT, &scene(true), &scene(false));
 }
 
+/// A display list whose vertices set units 0-6 but not unit 7: unit 7 takes the current
+/// coordinates at glCallList time (the list's per-vertex attribute mask covers all eight
+/// units). The control calls the list with unit 7 on another texel.
+#[test]
+fn eight_units_in_a_display_list() {
+    let scene = |t7: f32| {
+        move |g: &mut dyn Gl| {
+            setup(g, true);
+            let list = g.gen_lists(1);
+            g.new_list(list, gl::COMPILE);
+            g.begin(gl::QUADS);
+            for (x, y) in CORNERS {
+                for u in 0..UNITS - 1 {
+                    let [s, t] = coord(u, x, y);
+                    g.multi_tex_coord4f(gl::TEXTURE0 + u, s, t, 0.0, 1.0);
+                }
+                g.vertex2f(x * 2.0, y);
+            }
+            g.end();
+            g.end_list();
+            g.multi_tex_coord4f(gl::TEXTURE7, t7, 0.125, 0.0, 1.0);
+            g.call_list(list);
+        }
+    };
+    // Unit 7: s = 0.125 lands on a black cell (adds nothing), s = 0.625 on a magenta one.
+    judge("multitex_8_list", W, H, Tolerance::DEFAULT, &scene(0.625), &scene(0.125));
+}
+
 /// The unit limits and the errors at the first unit past them, on both implementations.
 #[test]
 fn unit_limits_and_errors_match_llvmpipe() {

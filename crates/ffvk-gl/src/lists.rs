@@ -45,6 +45,9 @@ pub(crate) type AttrMask = u16;
 pub(crate) const SET_COLOR: AttrMask = 1;
 /// The normal was set by the list.
 pub(crate) const SET_NORMAL: AttrMask = 2;
+/// Attribute bits: colour, normal and one per unit.
+const ATTR_BITS: usize = 2 + UNITS;
+const _: () = assert!(ATTR_BITS <= AttrMask::BITS as usize);
 /// Every attribute.
 const SET_ALL: AttrMask = SET_COLOR | SET_NORMAL | (((1 << UNITS) - 1) << 2);
 
@@ -170,7 +173,7 @@ pub(crate) struct Compiling {
     vertices: u64,
     /// Per attribute bit (colour, normal, texcoords per unit): the index of the first
     /// recorded vertex the list's own attribute calls reach (u64::MAX: none yet).
-    first_set: [u64; 8],
+    first_set: [u64; ATTR_BITS],
     /// Attribute calls made between glBegin and glEnd: recorded after the primitive.
     pending: Vec<ListOp>,
 }
@@ -178,7 +181,7 @@ pub(crate) struct Compiling {
 impl Compiling {
     /// The attributes vertex `index` (counted over the whole list) has from the list.
     fn set_at(&self, index: u64) -> AttrMask {
-        (0..8).filter(|&b| self.first_set[b] <= index).fold(0, |m, b| m | 1 << b)
+        (0..ATTR_BITS).filter(|&b| self.first_set[b] <= index).fold(0, |m, b| m | 1 << b)
     }
 }
 
@@ -429,7 +432,7 @@ pub(crate) fn new_list<B: Backend>(ctx: &mut GlContext<B>, list: u32, mode: GLen
         list: List::default(),
         current: ctx.current,
         vertices: 0,
-        first_set: [u64::MAX; 8],
+        first_set: [u64::MAX; ATTR_BITS],
         pending: Vec::new(),
     });
 }
