@@ -178,3 +178,29 @@ fn unit_limits_and_errors_match_llvmpipe() {
     ctx.finish();
     teardown(ctx, &log);
 }
+
+/// glPushAttrib(TEXTURE_BIT) saves and glPopAttrib restores every unit, unit 7 included.
+#[test]
+fn push_attrib_texture_bit_covers_unit_7() {
+    let (mut ctx, log) = validated_context(16, 16);
+    let mut real = ref_gl(16, 16);
+    let mut answers = Vec::new();
+    for g in [&mut ctx as &mut dyn Gl, &mut real] {
+        let t = g.gen_textures(2);
+        g.active_texture(gl::TEXTURE7);
+        g.bind_texture(gl::TEXTURE_2D, t[0]);
+        g.enable(gl::TEXTURE_2D);
+        g.push_attrib(gl::TEXTURE_BIT);
+        g.bind_texture(gl::TEXTURE_2D, t[1]);
+        g.disable(gl::TEXTURE_2D);
+        g.active_texture(gl::TEXTURE0);
+        g.pop_attrib();
+        g.active_texture(gl::TEXTURE7);
+        let binding = g.get_integer_v(gl::TEXTURE_BINDING_2D)[0] as u32;
+        answers.push((binding == t[0], g.is_enabled(gl::TEXTURE_2D), g.get_error()));
+    }
+    assert_eq!(answers[0], answers[1], "ffvk vs llvmpipe");
+    assert_eq!(answers[0], (true, true, gl::NO_ERROR));
+    ctx.finish();
+    teardown(ctx, &log);
+}
