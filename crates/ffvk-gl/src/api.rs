@@ -77,6 +77,26 @@ pub trait Gl {
     fn shade_model(&mut self, mode: GLenum);
     /// glBlendFunc.
     fn blend_func(&mut self, sfactor: GLenum, dfactor: GLenum);
+    /// glBlendFuncSeparate (GL 1.4). The default does nothing.
+    fn blend_func_separate(&mut self, src_rgb: GLenum, dst_rgb: GLenum, src_alpha: GLenum, dst_alpha: GLenum) {
+        let _ = (src_rgb, dst_rgb, src_alpha, dst_alpha);
+    }
+    /// glBlendEquation (GL 1.4). The default does nothing.
+    fn blend_equation(&mut self, mode: GLenum) {
+        let _ = mode;
+    }
+    /// glBlendEquationSeparate (GL 2.0). The default does nothing.
+    fn blend_equation_separate(&mut self, mode_rgb: GLenum, mode_alpha: GLenum) {
+        let _ = (mode_rgb, mode_alpha);
+    }
+    /// glBlendColor (GL 1.4). The default does nothing.
+    fn blend_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        let _ = (r, g, b, a);
+    }
+    /// glPolygonOffset (GL 1.1). The default does nothing.
+    fn polygon_offset(&mut self, factor: f32, units: f32) {
+        let _ = (factor, units);
+    }
     /// glAlphaFunc.
     fn alpha_func(&mut self, func: GLenum, reference: f32);
     /// glPointSize.

@@ -57,6 +57,7 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
         r.cull_enabled = s.raster.cull_enabled;
         r.alpha_test = s.raster.alpha_test;
         r.scissor_test = s.raster.scissor_test;
+        r.blend_ext.pop_enable(&s.raster.blend_ext);
         let l = &mut ctx.lighting;
         l.enabled = s.lighting.enabled;
         l.light_enabled = s.lighting.light_enabled;
@@ -75,6 +76,7 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
     if has(gl::COLOR_BUFFER_BIT) {
         r.blend_enabled = s.raster.blend_enabled;
         r.blend_func = s.raster.blend_func;
+        r.blend_ext.pop_color(&s.raster.blend_ext);
         r.alpha_test = s.raster.alpha_test;
         r.alpha_func = s.raster.alpha_func;
         r.alpha_ref = s.raster.alpha_ref;
@@ -92,6 +94,7 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
         r.cull_face = s.raster.cull_face;
         r.fixed.front_face = s.raster.fixed.front_face;
         r.fixed.polygon_mode = s.raster.fixed.polygon_mode;
+        r.blend_ext.pop_polygon(&s.raster.blend_ext);
     }
     if has(gl::SCISSOR_BIT) {
         r.scissor_test = s.raster.scissor_test;

@@ -8,7 +8,7 @@ use std::sync::Arc;
 
 use bytemuck::{Pod, Zeroable};
 
-use crate::enums::{BlendFactor, ColorMaterialMode, CompareFunc, EnvMode, Face, FrontFace, PolygonMode, TexGenMode};
+use crate::enums::{ColorMaterialMode, CompareFunc, EnvMode, Face, FrontFace, PolygonMode, TexGenMode};
 use crate::pixels::BaseFormat;
 use crate::texture::{Completeness, TexParams, TexTarget};
 
@@ -106,8 +106,8 @@ pub struct RasterState {
     pub depth_func: CompareFunc,
     /// glDepthMask.
     pub depth_mask: bool,
-    /// glBlendFunc when GL_BLEND is on.
-    pub blend: Option<(BlendFactor, BlendFactor)>,
+    /// Blend factors, equations and constant when GL_BLEND is on.
+    pub blend: Option<crate::blend::Blend>,
     /// glCullFace when GL_CULL_FACE is on.
     pub cull: Option<Face>,
     /// glFrontFace.
@@ -116,6 +116,8 @@ pub struct RasterState {
     pub color_mask: [bool; 4],
     /// glPolygonMode for front and back.
     pub polygon_mode: [PolygonMode; 2],
+    /// glPolygonOffset (units, factor as `f32` bits) when enabled for the drawn mode.
+    pub depth_bias: Option<[u32; 2]>,
 }
 
 /// One texture unit as a draw sees it, after target precedence and completeness.

@@ -365,7 +365,8 @@ impl<B: Backend> GlContext<B> {
         let mask = l.light_enabled.iter().enumerate().fold(0u8, |m, (i, &e)| if e { m | 1 << i } else { m });
         let r = &self.raster;
         let mut fixed = r.fixed;
-        fixed.blend = r.blend_enabled.then_some(r.blend_func);
+        fixed.blend = r.blend_enabled.then(|| r.blend_ext.pipeline(r.blend_func));
+        fixed.depth_bias = r.blend_ext.depth_bias(r.fixed.polygon_mode[0]);
         fixed.cull = r.cull_enabled.then_some(r.cull_face);
         DrawState {
             uniforms: u,

@@ -765,6 +765,40 @@ gl_enum! {
         OneMinusDstAlpha = gl::ONE_MINUS_DST_ALPHA,
         /// GL_SRC_ALPHA_SATURATE.
         SrcAlphaSaturate = gl::SRC_ALPHA_SATURATE,
+        /// GL_CONSTANT_COLOR (GL 1.4, glBlendColor).
+        ConstantColor = gl::CONSTANT_COLOR,
+        /// GL_ONE_MINUS_CONSTANT_COLOR.
+        OneMinusConstantColor = gl::ONE_MINUS_CONSTANT_COLOR,
+        /// GL_CONSTANT_ALPHA.
+        ConstantAlpha = gl::CONSTANT_ALPHA,
+        /// GL_ONE_MINUS_CONSTANT_ALPHA.
+        OneMinusConstantAlpha = gl::ONE_MINUS_CONSTANT_ALPHA,
+    }
+}
+
+impl BlendFactor {
+    /// Whether the factor reads the blend constant (glBlendColor).
+    pub const fn uses_constant(self) -> bool {
+        matches!(
+            self,
+            Self::ConstantColor | Self::OneMinusConstantColor | Self::ConstantAlpha | Self::OneMinusConstantAlpha
+        )
+    }
+}
+
+gl_enum! {
+    /// glBlendEquation modes (GL 1.4 / EXT_blend_minmax, EXT_blend_subtract).
+    BlendEquation {
+        /// GL_FUNC_ADD.
+        Add = gl::FUNC_ADD,
+        /// GL_FUNC_SUBTRACT: source minus destination.
+        Subtract = gl::FUNC_SUBTRACT,
+        /// GL_FUNC_REVERSE_SUBTRACT: destination minus source.
+        ReverseSubtract = gl::FUNC_REVERSE_SUBTRACT,
+        /// GL_MIN (factors ignored).
+        Min = gl::MIN,
+        /// GL_MAX (factors ignored).
+        Max = gl::MAX,
     }
 }
 

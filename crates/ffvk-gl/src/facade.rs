@@ -79,7 +79,10 @@ impl<B: Backend> GlContext<B> {
                     ))
                 }
             }
-            gl::TEXTURE_1D | gl::FOG | gl::STENCIL_TEST | gl::POLYGON_OFFSET_FILL | gl::COLOR_SUM => {
+            gl::POLYGON_OFFSET_POINT | gl::POLYGON_OFFSET_LINE | gl::POLYGON_OFFSET_FILL => {
+                crate::blend::set_cap(&mut r.blend_ext, cap, on);
+            }
+            gl::TEXTURE_1D | gl::FOG | gl::STENCIL_TEST | gl::COLOR_SUM => {
                 self.report(format_args!(
                     "{}({}) is accepted but not implemented (no effect)",
                     if on { "glEnable" } else { "glDisable" },
@@ -288,6 +291,21 @@ impl<B: Backend> Gl for GlContext<B> {
 
     fn blend_func(&mut self, sfactor: GLenum, dfactor: GLenum) {
         crate::raster::blend_func(self, sfactor, dfactor)
+    }
+    fn blend_func_separate(&mut self, src_rgb: GLenum, dst_rgb: GLenum, src_alpha: GLenum, dst_alpha: GLenum) {
+        crate::blend::blend_func_separate(self, src_rgb, dst_rgb, src_alpha, dst_alpha)
+    }
+    fn blend_equation(&mut self, mode: GLenum) {
+        crate::blend::blend_equation_separate(self, mode, mode)
+    }
+    fn blend_equation_separate(&mut self, mode_rgb: GLenum, mode_alpha: GLenum) {
+        crate::blend::blend_equation_separate(self, mode_rgb, mode_alpha)
+    }
+    fn blend_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        crate::blend::blend_color(self, r, g, b, a)
+    }
+    fn polygon_offset(&mut self, factor: f32, units: f32) {
+        crate::blend::polygon_offset(self, factor, units)
     }
 
     fn alpha_func(&mut self, func: GLenum, reference: f32) {

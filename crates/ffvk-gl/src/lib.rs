@@ -12,6 +12,7 @@ mod alloc;
 pub mod api;
 mod assemble;
 mod attrib;
+pub mod blend;
 pub mod capture;
 pub mod cmd;
 pub mod consts;

@@ -105,6 +105,8 @@ pub(crate) enum ListOp {
     DepthFunc(GLenum),
     DepthMask(bool),
     BlendFunc(GLenum, GLenum),
+    /// Blend equation / colour / separate factors, polygon offset (`blend.rs`).
+    Blend(crate::blend::BlendOp),
     AlphaFunc(GLenum, f32),
     ColorMask([bool; 4]),
     CullFace(GLenum),
@@ -318,6 +320,7 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
         ListOp::DepthFunc(f) => ctx.depth_func(*f),
         ListOp::DepthMask(m) => ctx.depth_mask(*m),
         ListOp::BlendFunc(s, d) => ctx.blend_func(*s, *d),
+        ListOp::Blend(op) => crate::blend::replay(ctx, op),
         ListOp::AlphaFunc(f, r) => ctx.alpha_func(*f, *r),
         ListOp::ColorMask([r, g, b, a]) => ctx.color_mask(*r, *g, *b, *a),
         ListOp::CullFace(m) => ctx.cull_face(*m),

@@ -43,9 +43,10 @@ pub(crate) fn is_enabled<B: Backend>(ctx: &GlContext<B>, cap: GLenum) -> Option<
         gl::COLOR_ARRAY => ctx.client.color.enabled,
         gl::TEXTURE_COORD_ARRAY => ctx.client.tex[ctx.client.active].enabled,
         gl::DITHER => true,
-        gl::TEXTURE_1D | gl::FOG | gl::STENCIL_TEST | gl::POLYGON_OFFSET_FILL | gl::POINT_SMOOTH | gl::LINE_SMOOTH => {
-            false
+        gl::POLYGON_OFFSET_POINT | gl::POLYGON_OFFSET_LINE | gl::POLYGON_OFFSET_FILL => {
+            return crate::blend::is_enabled(&r.blend_ext, cap)
         }
+        gl::TEXTURE_1D | gl::FOG | gl::STENCIL_TEST | gl::POINT_SMOOTH | gl::LINE_SMOOTH => false,
         _ => return None,
     })
 }
@@ -61,6 +62,7 @@ pub(crate) fn is_normalized(pname: GLenum) -> bool {
             | gl::DEPTH_CLEAR_VALUE
             | gl::ALPHA_TEST_REF
             | gl::LIGHT_MODEL_AMBIENT
+            | gl::BLEND_COLOR
     )
 }
 
@@ -139,6 +141,6 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::LIST_INDEX => one(ctx.lists.compiling.as_ref().map_or(0, |c| c.name) as f32),
         gl::RED_BITS | gl::GREEN_BITS | gl::BLUE_BITS | gl::ALPHA_BITS => one(8.0),
         gl::DEPTH_BITS => one(24.0),
-        _ => None,
+        _ => crate::blend::get(r, pname),
     }
 }

@@ -205,6 +205,7 @@ pub(crate) fn blend_func<B: Backend>(ctx: &mut GlContext<B>, sfactor: GLenum, df
         return ctx.set_error(gl::INVALID_ENUM);
     };
     ctx.raster.blend_func = (s, d);
+    ctx.raster.blend_ext.alpha = (s, d);
     ctx.dirty();
 }
 

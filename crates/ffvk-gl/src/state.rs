@@ -263,6 +263,8 @@ pub struct Raster {
     pub line_width: f32,
     /// GL_TEXTURE_CUBE_MAP_SEAMLESS.
     pub cube_seamless: bool,
+    /// Separate blend factors, equations, constant colour, polygon offset.
+    pub blend_ext: crate::blend::BlendExt,
 }
 
 impl Raster {
@@ -278,6 +280,7 @@ impl Raster {
                 front_face: FrontFace::Ccw,
                 color_mask: [true; 4],
                 polygon_mode: [PolygonMode::Fill; 2],
+                depth_bias: None,
             },
             blend_enabled: false,
             blend_func: (BlendFactor::One, BlendFactor::Zero),
@@ -294,6 +297,7 @@ impl Raster {
             point_size: 1.0,
             line_width: 1.0,
             cube_seamless: false,
+            blend_ext: crate::blend::BlendExt::default(),
         }
     }
 }

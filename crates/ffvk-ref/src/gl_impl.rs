@@ -114,6 +114,21 @@ impl Gl for RefGl {
     fn blend_func(&mut self, sfactor: GLenum, dfactor: GLenum) {
         call!(self.BlendFunc(sfactor, dfactor))
     }
+    fn blend_func_separate(&mut self, src_rgb: GLenum, dst_rgb: GLenum, src_alpha: GLenum, dst_alpha: GLenum) {
+        call!(self.BlendFuncSeparate(src_rgb, dst_rgb, src_alpha, dst_alpha))
+    }
+    fn blend_equation(&mut self, mode: GLenum) {
+        call!(self.BlendEquation(mode))
+    }
+    fn blend_equation_separate(&mut self, mode_rgb: GLenum, mode_alpha: GLenum) {
+        call!(self.BlendEquationSeparate(mode_rgb, mode_alpha))
+    }
+    fn blend_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        call!(self.BlendColor(r, g, b, a))
+    }
+    fn polygon_offset(&mut self, factor: f32, units: f32) {
+        call!(self.PolygonOffset(factor, units))
+    }
     fn alpha_func(&mut self, func: GLenum, reference: f32) {
         call!(self.AlphaFunc(func, reference))
     }

@@ -3,7 +3,9 @@
 //! until its Vulkan meaning is written here.
 
 use ffvk_gl::cmd::{BoundUnit, Prim, RasterState};
-use ffvk_gl::enums::{BlendFactor, CompareFunc, Face, FrontFace, MagFilter, MinFilter, PolygonMode, Wrap};
+use ffvk_gl::enums::{
+    BlendEquation, BlendFactor, CompareFunc, Face, FrontFace, MagFilter, MinFilter, PolygonMode, Wrap,
+};
 use ffvk_gl::texture::TexTarget;
 use ffvk_vk::{vk, Blend, SamplerDesc};
 
@@ -35,12 +37,43 @@ pub fn blend_factor(f: BlendFactor) -> vk::BlendFactor {
         BlendFactor::DstAlpha => vk::BlendFactor::DST_ALPHA,
         BlendFactor::OneMinusDstAlpha => vk::BlendFactor::ONE_MINUS_DST_ALPHA,
         BlendFactor::SrcAlphaSaturate => vk::BlendFactor::SRC_ALPHA_SATURATE,
+        BlendFactor::ConstantColor => vk::BlendFactor::CONSTANT_COLOR,
+        BlendFactor::OneMinusConstantColor => vk::BlendFactor::ONE_MINUS_CONSTANT_COLOR,
+        BlendFactor::ConstantAlpha => vk::BlendFactor::CONSTANT_ALPHA,
+        BlendFactor::OneMinusConstantAlpha => vk::BlendFactor::ONE_MINUS_CONSTANT_ALPHA,
     }
 }
 
 /// Blend state.
-pub fn blend(b: Option<(BlendFactor, BlendFactor)>) -> Option<Blend> {
-    b.map(|(s, d)| Blend { src: blend_factor(s), dst: blend_factor(d) })
+pub fn blend(b: Option<ffvk_gl::blend::Blend>) -> Option<Blend> {
+    b.map(|b| Blend {
+        src: blend_factor(b.rgb.0),
+        dst: blend_factor(b.rgb.1),
+        op: blend_op(b.eq[0]),
+        src_alpha: blend_factor(b.alpha.0),
+        dst_alpha: blend_factor(b.alpha.1),
+        alpha_op: blend_op(b.eq[1]),
+        constants: b.constant,
+    })
+}
+
+/// glPolygonOffset's (units, factor) as `f32` bits → Vulkan's (constant, slope) factors.
+/// Mesa's GL (llvmpipe, the reference) offsets by twice `units` minimum resolvable
+/// differences (measured: tests/tests/blend_offset.rs `offset_units_scale`), Vulkan by
+/// `constant` once, so the constant is doubled; the slope factor maps 1:1.
+pub fn depth_bias([units, factor]: [u32; 2]) -> [u32; 2] {
+    [(2.0 * f32::from_bits(units)).to_bits(), factor]
+}
+
+/// glBlendEquation mode.
+pub fn blend_op(e: BlendEquation) -> vk::BlendOp {
+    match e {
+        BlendEquation::Add => vk::BlendOp::ADD,
+        BlendEquation::Subtract => vk::BlendOp::SUBTRACT,
+        BlendEquation::ReverseSubtract => vk::BlendOp::REVERSE_SUBTRACT,
+        BlendEquation::Min => vk::BlendOp::MIN,
+        BlendEquation::Max => vk::BlendOp::MAX,
+    }
 }
 
 /// Cull mode.

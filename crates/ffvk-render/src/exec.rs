@@ -368,6 +368,9 @@ impl Renderer {
             attributes: vertex_attributes(&key.shader),
             provoking_last: caps.provoking_vertex_last,
             negative_one_to_one: caps.depth_clip_control,
+            // GL offsets polygons only (in the mode its enable names), never line or point
+            // primitives.
+            depth_bias: if key.prim == Prim::Triangles { r.depth_bias.map(conv::depth_bias) } else { None },
             bresenham_lines: caps.bresenham_lines
                 && (key.prim == Prim::Lines
                     || (key.prim == Prim::Triangles && r.polygon_mode[0] == ffvk_gl::enums::PolygonMode::Line)),

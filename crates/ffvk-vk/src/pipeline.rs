@@ -146,13 +146,23 @@ pub struct VertexAttribute {
     pub offset: u32,
 }
 
-/// Blend factors (colour and alpha share them, as glBlendFunc).
+/// Blend factors and operations of colour and alpha, and the blend constant.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Blend {
-    /// Source factor.
+    /// Colour source factor.
     pub src: vk::BlendFactor,
-    /// Destination factor.
+    /// Colour destination factor.
     pub dst: vk::BlendFactor,
+    /// Colour operation.
+    pub op: vk::BlendOp,
+    /// Alpha source factor.
+    pub src_alpha: vk::BlendFactor,
+    /// Alpha destination factor.
+    pub dst_alpha: vk::BlendFactor,
+    /// Alpha operation.
+    pub alpha_op: vk::BlendOp,
+    /// Blend constants as `f32` bits (hashable).
+    pub constants: [u32; 4],
 }
 
 /// Fixed state of a graphics pipeline.
@@ -188,6 +198,8 @@ pub struct GraphicsDesc {
     pub provoking_last: bool,
     /// Clip z in [-1, 1] (VK_EXT_depth_clip_control).
     pub negative_one_to_one: bool,
+    /// Depth bias: constant and slope factors as `f32` bits (None = off).
+    pub depth_bias: Option<[u32; 2]>,
     /// Rasterise lines with Bresenham's rule (VK_EXT_line_rasterization), as GL does,
     /// instead of Vulkan's default parallelogram lines.
     pub bresenham_lines: bool,
@@ -250,6 +262,12 @@ impl Pipeline {
             .cull_mode(desc.cull)
             .front_face(desc.front_face)
             .line_width(1.0);
+        if let Some([constant, slope]) = desc.depth_bias {
+            raster = raster
+                .depth_bias_enable(true)
+                .depth_bias_constant_factor(f32::from_bits(constant))
+                .depth_bias_slope_factor(f32::from_bits(slope));
+        }
         if desc.provoking_last {
             raster = raster.push_next(&mut provoking);
         }
@@ -269,13 +287,14 @@ impl Pipeline {
                 .blend_enable(true)
                 .src_color_blend_factor(b.src)
                 .dst_color_blend_factor(b.dst)
-                .color_blend_op(vk::BlendOp::ADD)
-                .src_alpha_blend_factor(b.src)
-                .dst_alpha_blend_factor(b.dst)
-                .alpha_blend_op(vk::BlendOp::ADD);
+                .color_blend_op(b.op)
+                .src_alpha_blend_factor(b.src_alpha)
+                .dst_alpha_blend_factor(b.dst_alpha)
+                .alpha_blend_op(b.alpha_op);
         }
         let atts = [att];
-        let blend = vk::PipelineColorBlendStateCreateInfo::default().attachments(&atts);
+        let constants = desc.blend.map_or([0.0; 4], |b| b.constants.map(f32::from_bits));
+        let blend = vk::PipelineColorBlendStateCreateInfo::default().attachments(&atts).blend_constants(constants);
         let dynamic = [vk::DynamicState::VIEWPORT, vk::DynamicState::SCISSOR];
         let dyn_info = vk::PipelineDynamicStateCreateInfo::default().dynamic_states(&dynamic);
         let formats = [desc.color_format];
