@@ -394,3 +394,10 @@ fn state_queries_and_errors_match_real_gl() {
     }
     assert_eq!(ours.len(), theirs.len());
 }
+
+/// The same below depth 0.5, where a 32-bit float buffer's step is half a 24-bit one's:
+/// ffvk's default framebuffer is 24-bit unorm like llvmpipe's, so units agree here too.
+#[test]
+fn offset_units_low_depth() {
+    judge("offset_units_low", W, H, Tolerance::DEFAULT, &units_scene(0.3, 1.0), &units_scene(0.3, 0.5));
+}

@@ -2,6 +2,7 @@
 //! One row per state; a state added without its query or attrib group fails here (set a
 //! non-default value inside a push: the query sees it, the pop restores the default).
 
+use ffvk_gl::blend;
 use ffvk_gl::consts as gl;
 use ffvk_gl::{GLbitfield, GLenum, Gl, GlContext, NullBackend};
 
@@ -49,6 +50,40 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
         gl::LIGHTING_BIT,
     ),
     ("glBindTexture 2D", gl::TEXTURE_BINDING_2D, |g| g.bind_texture(gl::TEXTURE_2D, 7), gl::TEXTURE_BIT),
+    ("glBlendColor", gl::BLEND_COLOR, |g| g.blend_color(0.5, 0.25, 1.0, 0.75), gl::COLOR_BUFFER_BIT),
+    ("glBlendEquation", gl::BLEND_EQUATION, |g| g.blend_equation(gl::MAX), gl::COLOR_BUFFER_BIT),
+    (
+        "glBlendEquationSeparate alpha",
+        blend::BLEND_EQUATION_ALPHA,
+        |g| g.blend_equation_separate(gl::FUNC_ADD, gl::MIN),
+        gl::COLOR_BUFFER_BIT,
+    ),
+    (
+        "glBlendFuncSeparate src rgb",
+        blend::BLEND_SRC_RGB,
+        |g| g.blend_func_separate(gl::DST_COLOR, gl::ONE, gl::ZERO, gl::ONE),
+        gl::COLOR_BUFFER_BIT,
+    ),
+    (
+        "glBlendFuncSeparate dst rgb",
+        blend::BLEND_DST_RGB,
+        |g| g.blend_func_separate(gl::ONE, gl::DST_COLOR, gl::ONE, gl::ONE),
+        gl::COLOR_BUFFER_BIT,
+    ),
+    (
+        "glBlendFuncSeparate src alpha",
+        blend::BLEND_SRC_ALPHA,
+        |g| g.blend_func_separate(gl::ONE, gl::ZERO, gl::CONSTANT_ALPHA, gl::ZERO),
+        gl::COLOR_BUFFER_BIT,
+    ),
+    (
+        "glBlendFuncSeparate dst alpha",
+        blend::BLEND_DST_ALPHA,
+        |g| g.blend_func_separate(gl::ONE, gl::ZERO, gl::ONE, gl::CONSTANT_COLOR),
+        gl::COLOR_BUFFER_BIT,
+    ),
+    ("glPolygonOffset factor", gl::POLYGON_OFFSET_FACTOR, |g| g.polygon_offset(2.0, 3.0), gl::POLYGON_BIT),
+    ("glPolygonOffset units", gl::POLYGON_OFFSET_UNITS, |g| g.polygon_offset(2.0, 3.0), gl::POLYGON_BIT),
 ];
 
 /// Capabilities: glIsEnabled and the groups GL 2.1 table 6.x puts them in (ENABLE_BIT
@@ -68,6 +103,9 @@ const CAPS: &[(GLenum, GLbitfield)] = &[
     (gl::TEXTURE_CUBE_MAP, gl::TEXTURE_BIT),
     (gl::TEXTURE_GEN_S, gl::TEXTURE_BIT),
     (gl::TEXTURE_GEN_Q, gl::TEXTURE_BIT),
+    (gl::POLYGON_OFFSET_FILL, gl::POLYGON_BIT),
+    (gl::POLYGON_OFFSET_LINE, gl::POLYGON_BIT),
+    (gl::POLYGON_OFFSET_POINT, gl::POLYGON_BIT),
 ];
 
 fn get(g: &mut GlContext<NullBackend>, pname: GLenum) -> Vec<f32> {

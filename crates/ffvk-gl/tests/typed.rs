@@ -154,7 +154,15 @@ fn raster_and_pixel_enums_have_gl_values_and_round_trip() {
         (B::OneMinusDstColor, gl::ONE_MINUS_DST_COLOR), (B::SrcAlpha, gl::SRC_ALPHA),
         (B::OneMinusSrcAlpha, gl::ONE_MINUS_SRC_ALPHA), (B::DstAlpha, gl::DST_ALPHA),
         (B::OneMinusDstAlpha, gl::ONE_MINUS_DST_ALPHA), (B::SrcAlphaSaturate, gl::SRC_ALPHA_SATURATE),
+        (B::ConstantColor, gl::CONSTANT_COLOR), (B::OneMinusConstantColor, gl::ONE_MINUS_CONSTANT_COLOR),
+        (B::ConstantAlpha, gl::CONSTANT_ALPHA), (B::OneMinusConstantAlpha, gl::ONE_MINUS_CONSTANT_ALPHA),
     ], B::gl);
+    use ffvk_gl::enums::BlendEquation as E;
+    #[rustfmt::skip]
+    check(E::ALL, &[
+        (E::Add, gl::FUNC_ADD), (E::Subtract, gl::FUNC_SUBTRACT),
+        (E::ReverseSubtract, gl::FUNC_REVERSE_SUBTRACT), (E::Min, gl::MIN), (E::Max, gl::MAX),
+    ], E::gl);
     check(
         Face::ALL,
         &[(Face::Front, gl::FRONT), (Face::Back, gl::BACK), (Face::FrontAndBack, gl::FRONT_AND_BACK)],

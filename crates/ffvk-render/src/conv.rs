@@ -57,12 +57,15 @@ pub fn blend(b: Option<ffvk_gl::blend::Blend>) -> Option<Blend> {
     })
 }
 
-/// glPolygonOffset's (units, factor) as `f32` bits → Vulkan's (constant, slope) factors.
-/// Mesa's GL (llvmpipe, the reference) offsets by twice `units` minimum resolvable
-/// differences (measured: tests/tests/blend_offset.rs `offset_units_scale`), Vulkan by
-/// `constant` once, so the constant is doubled; the slope factor maps 1:1.
-pub fn depth_bias([units, factor]: [u32; 2]) -> [u32; 2] {
-    [(2.0 * f32::from_bits(units)).to_bits(), factor]
+/// glPolygonOffset's (units, factor) as `f32` bits → Vulkan's (constant, slope) factors
+/// for a depth buffer of `format`. Measured on pixels (tests/tests/blend_offset.rs
+/// `offset_units_scale`): llvmpipe's GL (24-bit depth) and lavapipe with a 24-bit unorm
+/// buffer offset the same for the same units, while lavapipe's D32_SFLOAT step is half
+/// as large (2^(e-24) for depths of exponent e), so there the constant is doubled, which
+/// is exact for depths in [0.5, 1) and half GL's offset below. The slope maps 1:1.
+pub fn depth_bias([units, factor]: [u32; 2], format: vk::Format) -> [u32; 2] {
+    let scale = if format == vk::Format::D32_SFLOAT { 2.0 } else { 1.0 };
+    [(scale * f32::from_bits(units)).to_bits(), factor]
 }
 
 /// glBlendEquation mode.

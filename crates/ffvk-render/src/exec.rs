@@ -370,7 +370,11 @@ impl Renderer {
             negative_one_to_one: caps.depth_clip_control,
             // GL offsets polygons only (in the mode its enable names), never line or point
             // primitives.
-            depth_bias: if key.prim == Prim::Triangles { r.depth_bias.map(conv::depth_bias) } else { None },
+            depth_bias: if key.prim == Prim::Triangles {
+                r.depth_bias.map(|b| conv::depth_bias(b, self.target.depth_format()))
+            } else {
+                None
+            },
             bresenham_lines: caps.bresenham_lines
                 && (key.prim == Prim::Lines
                     || (key.prim == Prim::Triangles && r.polygon_mode[0] == ffvk_gl::enums::PolygonMode::Line)),

@@ -23,7 +23,7 @@ pub struct Target {
 impl Target {
     /// Creates the images.
     pub fn new(device: &Arc<Device>, width: u32, height: u32) -> VkResult<Self> {
-        let depth_format = [vk::Format::D32_SFLOAT, vk::Format::X8_D24_UNORM_PACK32, vk::Format::D16_UNORM]
+        let depth_format = [vk::Format::X8_D24_UNORM_PACK32, vk::Format::D32_SFLOAT, vk::Format::D16_UNORM]
             .into_iter()
             .find(|&f| device.format_supports(f, vk::FormatFeatureFlags::DEPTH_STENCIL_ATTACHMENT))
             .ok_or(VkError::MissingFeature("a depth attachment format"))?;
