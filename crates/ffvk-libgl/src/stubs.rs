@@ -34,7 +34,7 @@ macro_rules! stubs {
 
 stubs! {
     glFogf glFogfv glFogi glFogiv glStencilFunc glStencilOp glStencilMask glClearStencil
-    glLogicOp glPolygonOffset glLineStipple glPolygonStipple glBitmap glClipPlane glGetClipPlane
+    glLogicOp glLineStipple glPolygonStipple glBitmap glClipPlane glGetClipPlane
     glTexImage1D glTexSubImage1D glCopyTexImage1D glCopyTexSubImage1D glTexImage3D glTexSubImage3D
     glGetTexImage glGetTexLevelParameteriv glGetTexLevelParameterfv glGetTexParameteriv
     glGetTexParameterfv glGetLightfv glGetLightiv glGetMaterialfv glGetMaterialiv glGetTexEnvfv
@@ -46,7 +46,7 @@ stubs! {
     glCopyPixels glPrioritizeTextures glAreTexturesResident glColorTable glPushClientAttrib
     glPopClientAttrib glRasterPos4f glRasterPos4d glWindowPos3f glWindowPos3i glSecondaryColor3f
     glSecondaryColor3ub glSecondaryColorPointer glFogCoordf glFogCoordPointer glPointParameterf
-    glPointParameterfv glBlendEquation glBlendColor glBlendFuncSeparate glMultiDrawArrays
+    glPointParameterfv glMultiDrawArrays
     glMultiDrawElements glSampleCoverage glCompressedTexImage2D glCompressedTexSubImage2D
     glGenBuffers glBindBuffer glBufferData glBufferSubData glDeleteBuffers glIsBuffer glMapBuffer
     glUnmapBuffer glGenQueries glBeginQuery glEndQuery glGetQueryObjectuiv glDeleteQueries
@@ -56,5 +56,5 @@ stubs! {
     glUniform1f glUniform2f glUniform3f glUniform4f glUniform4fv glUniformMatrix4fv
     glVertexAttribPointer glEnableVertexAttribArray glDisableVertexAttribArray glVertexAttrib4f
     glDrawBuffers glStencilFuncSeparate glStencilOpSeparate glStencilMaskSeparate
-    glBlendEquationSeparate glTexImage2DMultisample glGetStringi
+    glTexImage2DMultisample glGetStringi
 }
