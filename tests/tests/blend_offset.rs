@@ -33,7 +33,9 @@ fn camera(g: &mut dyn Gl) {
 /// A unit box of 6 faces, each 4×4 triangle pairs, faces coloured unless `color` is given.
 fn grid_box(g: &mut dyn Gl, color: Option<[f32; 3]>) {
     const N: usize = 4;
-    let faces: [([f32; 3], [f32; 3], [f32; 3], [f32; 3]); 6] = [
+    // (origin, edge u, edge v, colour) per face.
+    type V = [f32; 3];
+    let faces: [(V, V, V, V); 6] = [
         ([-1.0, -1.0, 1.0], [2.0, 0.0, 0.0], [0.0, 2.0, 0.0], [1.0, 0.3, 0.2]),
         ([1.0, -1.0, -1.0], [-2.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.2, 0.9, 0.3]),
         ([-1.0, -1.0, -1.0], [0.0, 0.0, 2.0], [0.0, 2.0, 0.0], [0.3, 0.4, 1.0]),
@@ -303,7 +305,10 @@ fn blend_constant_and_separate() {
 }
 
 /// The queried state after `f`, and glGetError after each step, on one implementation.
-fn state_log(g: &mut dyn Gl, f: &dyn Fn(&mut dyn Gl, &mut dyn FnMut(&mut dyn Gl, &str))) -> Vec<String> {
+/// Records the state at a named step of a script.
+type Snap<'a> = dyn FnMut(&mut dyn Gl, &str) + 'a;
+
+fn state_log(g: &mut dyn Gl, f: &dyn Fn(&mut dyn Gl, &mut Snap<'_>)) -> Vec<String> {
     let mut log = Vec::new();
     let mut snap = |g: &mut dyn Gl, what: &str| {
         let e = g.get_error();
@@ -330,7 +335,7 @@ fn state_log(g: &mut dyn Gl, f: &dyn Fn(&mut dyn Gl, &mut dyn FnMut(&mut dyn Gl,
     log
 }
 
-fn state_script(g: &mut dyn Gl, snap: &mut dyn FnMut(&mut dyn Gl, &str)) {
+fn state_script(g: &mut dyn Gl, snap: &mut Snap<'_>) {
     snap(g, "initial");
     g.blend_color(0.25, -0.5, 1.5, 0.75);
     snap(g, "blend color (clamped)");
