@@ -194,6 +194,13 @@ fn bad_enum_cases(c: &mut Cases) {
         ("draw_elements mode", |g, b| g.draw_elements_u32(b, &[])),
         ("new_list mode", |g, b| { g.new_list(1, b); e(g); g.end_list() }),
         ("generate_mipmap target", |g, b| { tex2d(g); g.generate_mipmap(b) }),
+        ("blend_equation", |g, b| g.blend_equation(b)),
+        ("blend_equation_separate rgb", |g, b| g.blend_equation_separate(b, gl::FUNC_ADD)),
+        ("blend_equation_separate alpha", |g, b| g.blend_equation_separate(gl::MIN, b)),
+        ("blend_func_separate src rgb", |g, b| g.blend_func_separate(b, gl::ONE, gl::ONE, gl::ONE)),
+        ("blend_func_separate dst rgb", |g, b| g.blend_func_separate(gl::ONE, b, gl::ONE, gl::ONE)),
+        ("blend_func_separate src alpha", |g, b| g.blend_func_separate(gl::ONE, gl::ONE, b, gl::ONE)),
+        ("blend_func_separate dst alpha", |g, b| g.blend_func_separate(gl::ONE, gl::ONE, gl::ONE, b)),
     ];
     for (name, f) in fns {
         for bad in BAD {
@@ -211,6 +218,10 @@ fn wrong_enum_cases(c: &mut Cases) {
     c.add("enable(LIGHT0+8)", |g| g.enable(gl::LIGHT0 + 8));
     c.add("enable(VERTEX_ARRAY)", |g| g.enable(gl::VERTEX_ARRAY));
     c.add("enable_client_state(DEPTH_TEST)", |g| g.enable_client_state(gl::DEPTH_TEST));
+    c.add("blend_equation(ONE)", |g| g.blend_equation(gl::ONE));
+    c.add("blend_equation(LOGIC_OP)", |g| g.blend_equation(gl::LOGIC_OP));
+    c.add("blend_func_separate(.., FUNC_ADD)", |g| g.blend_func_separate(gl::ONE, gl::ONE, gl::ONE, gl::FUNC_ADD));
+    c.add("blend_func(CONSTANT_ALPHA, ONE_MINUS_CONSTANT_COLOR)", |g| g.blend_func(gl::CONSTANT_ALPHA, gl::ONE_MINUS_CONSTANT_COLOR));
     c.add("depth_func(NEVER-1)", |g| g.depth_func(gl::NEVER - 1));
     c.add("depth_func(ALWAYS+1)", |g| g.depth_func(gl::ALWAYS + 1));
     c.add("alpha_func(LINEAR)", |g| g.alpha_func(gl::LINEAR, 0.0));
@@ -397,6 +408,10 @@ fn begin_end_cases(c: &mut Cases) {
         ("clear(bad bits)", |g| g.clear(0x1)),
         ("clear_color", |g| g.clear_color(1.0, 0.0, 0.0, 1.0)),
         ("clear_depth", |g| g.clear_depth(0.5)),
+        ("polygon_offset", |g| g.polygon_offset(1.0, 1.0)),
+        ("blend_color", |g| g.blend_color(1.0, 0.0, 0.0, 1.0)),
+        ("blend_equation", |g| g.blend_equation(gl::MAX)),
+        ("blend_func_separate", |g| g.blend_func_separate(gl::ONE, gl::ZERO, gl::ONE, gl::ZERO)),
         ("depth_func", |g| g.depth_func(gl::LEQUAL)),
         ("depth_func(bad)", |g| g.depth_func(0x1234)),
         ("depth_mask", |g| g.depth_mask(false)),
