@@ -304,6 +304,32 @@ fn blend_constant_and_separate() {
     }
 }
 
+/// Blend colour, equation, separate factors and polygon offset compiled into a display
+/// list and called: the list replays them. Control: the list without the equation.
+fn list_scene(with_eq: bool) -> impl Fn(&mut dyn Gl) {
+    move |g: &mut dyn Gl| {
+        let l = g.gen_lists(1);
+        g.new_list(l, gl::COMPILE);
+        g.blend_color(0.3, 0.6, 0.9, 0.5);
+        if with_eq {
+            g.blend_equation_separate(gl::FUNC_REVERSE_SUBTRACT, gl::FUNC_ADD);
+        }
+        g.blend_func_separate(gl::CONSTANT_COLOR, gl::ONE, gl::ONE, gl::ZERO);
+        g.polygon_offset(-2.0, -2.0);
+        g.end_list();
+        constant_scene(0)(g);
+        g.call_list(l);
+        g.enable(gl::POLYGON_OFFSET_FILL);
+        g.color4f(0.8, 0.5, 0.2, 1.0);
+        window_quad(g, 20.0, 20.0, 140.0, 60.0);
+    }
+}
+
+#[test]
+fn blend_state_in_display_list() {
+    judge("blend_list", W, H, Tolerance::DEFAULT, &list_scene(true), &list_scene(false));
+}
+
 /// The queried state after `f`, and glGetError after each step, on one implementation.
 /// Records the state at a named step of a script.
 type Snap<'a> = dyn FnMut(&mut dyn Gl, &str) + 'a;

@@ -237,6 +237,8 @@ mod tests {
         assert_eq!(compare(CompareFunc::LessEqual), vk::CompareOp::LESS_OR_EQUAL);
         let fs: Vec<_> = BlendFactor::ALL.iter().map(|&f| blend_factor(f)).collect();
         assert!(fs.iter().enumerate().all(|(i, a)| fs[i + 1..].iter().all(|b| a != b)));
+        let ops: Vec<_> = ffvk_gl::enums::BlendEquation::ALL.iter().map(|&e| blend_op(e)).collect();
+        assert!(ops.iter().enumerate().all(|(i, a)| ops[i + 1..].iter().all(|b| a != b)));
         assert_eq!(cull(None), vk::CullModeFlags::NONE);
         assert_eq!(cull(Some(Face::Back)), vk::CullModeFlags::BACK);
         // No Y flip: GL's CCW is what Vulkan sees as clockwise.
