@@ -23,6 +23,8 @@ pub struct Target {
 impl Target {
     /// Creates the images.
     pub fn new(device: &Arc<Device>, width: u32, height: u32) -> VkResult<Self> {
+        // 24-bit unorm first, as GL reports (DEPTH_BITS 24) and llvmpipe uses: polygon
+        // offset units and depth precision then match the reference at every depth.
         let depth_format = [vk::Format::X8_D24_UNORM_PACK32, vk::Format::D32_SFLOAT, vk::Format::D16_UNORM]
             .into_iter()
             .find(|&f| device.format_supports(f, vk::FormatFeatureFlags::DEPTH_STENCIL_ATTACHMENT))
