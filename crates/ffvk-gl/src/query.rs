@@ -44,7 +44,10 @@ pub(crate) fn is_enabled<B: Backend>(ctx: &GlContext<B>, cap: GLenum) -> Option<
         gl::COLOR_ARRAY => ctx.client.color.enabled,
         gl::TEXTURE_COORD_ARRAY => ctx.client.tex[ctx.client.active].enabled,
         gl::DITHER => true,
-        gl::TEXTURE_1D | gl::STENCIL_TEST | gl::POLYGON_OFFSET_FILL | gl::POINT_SMOOTH | gl::LINE_SMOOTH => false,
+        gl::POLYGON_OFFSET_POINT | gl::POLYGON_OFFSET_LINE | gl::POLYGON_OFFSET_FILL => {
+            return crate::blend::is_enabled(&r.blend_ext, cap)
+        }
+        gl::TEXTURE_1D | gl::STENCIL_TEST | gl::POINT_SMOOTH | gl::LINE_SMOOTH => false,
         _ => return None,
     })
 }
@@ -61,6 +64,7 @@ pub(crate) fn is_normalized(pname: GLenum) -> bool {
             | gl::ALPHA_TEST_REF
             | gl::LIGHT_MODEL_AMBIENT
             | gl::FOG_COLOR
+            | gl::BLEND_COLOR
     )
 }
 
@@ -152,6 +156,6 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         | gl::FOG_COLOR
         | gl::FOG_COORDINATE_SOURCE
         | gl::FOG_HINT => crate::fog::get(&r.fog, pname),
-        _ => None,
+        _ => crate::blend::get(r, pname),
     }
 }

@@ -265,6 +265,8 @@ pub struct Raster {
     pub cube_seamless: bool,
     /// glFog* and GL_FOG.
     pub fog: crate::fog::Fog,
+    /// Separate blend factors, equations, constant colour, polygon offset.
+    pub blend_ext: crate::blend::BlendExt,
 }
 
 impl Raster {
@@ -280,6 +282,7 @@ impl Raster {
                 front_face: FrontFace::Ccw,
                 color_mask: [true; 4],
                 polygon_mode: [PolygonMode::Fill; 2],
+                depth_bias: None,
             },
             blend_enabled: false,
             blend_func: (BlendFactor::One, BlendFactor::Zero),
@@ -297,6 +300,7 @@ impl Raster {
             line_width: 1.0,
             cube_seamless: false,
             fog: crate::fog::Fog::default(),
+            blend_ext: crate::blend::BlendExt::default(),
         }
     }
 }

@@ -226,6 +226,27 @@ pub trait TypedGl: Gl {
         self.blend_func(src.gl(), dst.gl());
     }
 
+    /// glBlendFuncSeparate.
+    fn blend_separate(
+        &mut self,
+        src_rgb: BlendFactor,
+        dst_rgb: BlendFactor,
+        src_alpha: BlendFactor,
+        dst_alpha: BlendFactor,
+    ) {
+        self.blend_func_separate(src_rgb.gl(), dst_rgb.gl(), src_alpha.gl(), dst_alpha.gl());
+    }
+
+    /// glBlendEquation.
+    fn blend_eq(&mut self, mode: BlendEquation) {
+        self.blend_equation(mode.gl());
+    }
+
+    /// glBlendEquationSeparate.
+    fn blend_eq_separate(&mut self, rgb: BlendEquation, alpha: BlendEquation) {
+        self.blend_equation_separate(rgb.gl(), alpha.gl());
+    }
+
     /// glCullFace.
     fn cull(&mut self, face: Face) {
         self.cull_face(face.gl());

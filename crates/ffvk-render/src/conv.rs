@@ -3,7 +3,9 @@
 //! until its Vulkan meaning is written here.
 
 use ffvk_gl::cmd::{BoundUnit, Prim, RasterState};
-use ffvk_gl::enums::{BlendFactor, CompareFunc, Face, FrontFace, MagFilter, MinFilter, PolygonMode, Wrap};
+use ffvk_gl::enums::{
+    BlendEquation, BlendFactor, CompareFunc, Face, FrontFace, MagFilter, MinFilter, PolygonMode, Wrap,
+};
 use ffvk_gl::texture::TexTarget;
 use ffvk_vk::{vk, Blend, SamplerDesc};
 
@@ -35,12 +37,46 @@ pub fn blend_factor(f: BlendFactor) -> vk::BlendFactor {
         BlendFactor::DstAlpha => vk::BlendFactor::DST_ALPHA,
         BlendFactor::OneMinusDstAlpha => vk::BlendFactor::ONE_MINUS_DST_ALPHA,
         BlendFactor::SrcAlphaSaturate => vk::BlendFactor::SRC_ALPHA_SATURATE,
+        BlendFactor::ConstantColor => vk::BlendFactor::CONSTANT_COLOR,
+        BlendFactor::OneMinusConstantColor => vk::BlendFactor::ONE_MINUS_CONSTANT_COLOR,
+        BlendFactor::ConstantAlpha => vk::BlendFactor::CONSTANT_ALPHA,
+        BlendFactor::OneMinusConstantAlpha => vk::BlendFactor::ONE_MINUS_CONSTANT_ALPHA,
     }
 }
 
 /// Blend state.
-pub fn blend(b: Option<(BlendFactor, BlendFactor)>) -> Option<Blend> {
-    b.map(|(s, d)| Blend { src: blend_factor(s), dst: blend_factor(d) })
+pub fn blend(b: Option<ffvk_gl::blend::Blend>) -> Option<Blend> {
+    b.map(|b| Blend {
+        src: blend_factor(b.rgb.0),
+        dst: blend_factor(b.rgb.1),
+        op: blend_op(b.eq[0]),
+        src_alpha: blend_factor(b.alpha.0),
+        dst_alpha: blend_factor(b.alpha.1),
+        alpha_op: blend_op(b.eq[1]),
+        constants: b.constant,
+    })
+}
+
+/// glPolygonOffset's (units, factor) as `f32` bits → Vulkan's (constant, slope) factors
+/// for a depth buffer of `format`. Measured on pixels (tests/tests/blend_offset.rs
+/// `offset_units_scale`): llvmpipe's GL (24-bit depth) and lavapipe with a 24-bit unorm
+/// buffer offset the same for the same units, while lavapipe's D32_SFLOAT step is half
+/// as large (2^(e-24) for depths of exponent e), so there the constant is doubled, which
+/// is exact for depths in [0.5, 1) and half GL's offset below. The slope maps 1:1.
+pub fn depth_bias([units, factor]: [u32; 2], format: vk::Format) -> [u32; 2] {
+    let scale = if format == vk::Format::D32_SFLOAT { 2.0 } else { 1.0 };
+    [(scale * f32::from_bits(units)).to_bits(), factor]
+}
+
+/// glBlendEquation mode.
+pub fn blend_op(e: BlendEquation) -> vk::BlendOp {
+    match e {
+        BlendEquation::Add => vk::BlendOp::ADD,
+        BlendEquation::Subtract => vk::BlendOp::SUBTRACT,
+        BlendEquation::ReverseSubtract => vk::BlendOp::REVERSE_SUBTRACT,
+        BlendEquation::Min => vk::BlendOp::MIN,
+        BlendEquation::Max => vk::BlendOp::MAX,
+    }
 }
 
 /// Cull mode.
@@ -201,6 +237,8 @@ mod tests {
         assert_eq!(compare(CompareFunc::LessEqual), vk::CompareOp::LESS_OR_EQUAL);
         let fs: Vec<_> = BlendFactor::ALL.iter().map(|&f| blend_factor(f)).collect();
         assert!(fs.iter().enumerate().all(|(i, a)| fs[i + 1..].iter().all(|b| a != b)));
+        let ops: Vec<_> = ffvk_gl::enums::BlendEquation::ALL.iter().map(|&e| blend_op(e)).collect();
+        assert!(ops.iter().enumerate().all(|(i, a)| ops[i + 1..].iter().all(|b| a != b)));
         assert_eq!(cull(None), vk::CullModeFlags::NONE);
         assert_eq!(cull(Some(Face::Back)), vk::CullModeFlags::BACK);
         // No Y flip: GL's CCW is what Vulkan sees as clockwise.
