@@ -81,7 +81,10 @@ impl BlendExt {
             PolygonMode::Fill => 2,
         };
         let zero = self.offset_factor == 0.0 && self.offset_units == 0.0;
-        (self.offset_enabled[i] && !zero).then_some([self.offset_units.to_bits(), self.offset_factor.to_bits()])
+        // GL leaves non-finite offsets undefined; Vulkan must never see NaN or infinity.
+        let finite = |v: f32| if v.is_finite() { v } else { 0.0 };
+        (self.offset_enabled[i] && !zero)
+            .then_some([finite(self.offset_units).to_bits(), finite(self.offset_factor).to_bits()])
     }
 
     /// The GL_COLOR_BUFFER_BIT part of a glPopAttrib.
@@ -133,7 +136,7 @@ pub(crate) fn blend_color<B: Backend>(ctx: &mut GlContext<B>, r: f32, g: f32, b:
     if begin(ctx, || BlendOp::Color([r, g, b, a])) {
         return;
     }
-    let c = [r, g, b, a].map(|v| v.clamp(0.0, 1.0));
+    let c = [r, g, b, a].map(crate::facade::clamp01);
     if ctx.raster.blend_ext.color != c {
         ctx.raster.blend_ext.color = c;
         ctx.dirty();

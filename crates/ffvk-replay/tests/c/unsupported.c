@@ -1,14 +1,14 @@
 /*
- * Calls ffvk does not implement (fog, line stipple), for the coverage report
- * and --strict: glFogi twice, glLineStipple once, then a frame.
+ * Calls ffvk does not implement (logic op, line stipple), for the coverage report
+ * and --strict: glLogicOp twice, glLineStipple once, then a frame.
  */
 #include "common.h"
 
 int main(void)
 {
     setup(32, 32);
-    glFogi(GL_FOG_MODE, GL_LINEAR);
-    glFogi(GL_FOG_MODE, GL_EXP);
+    glLogicOp(GL_XOR);
+    glLogicOp(GL_COPY);
     glLineStipple(1, 0x0f0f);
     glClearColor(0, 0.5f, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);
