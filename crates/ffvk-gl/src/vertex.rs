@@ -138,10 +138,7 @@ pub(crate) fn draw_elements_typed<B: Backend>(
     }
     let mode = match crate::assemble::check_mode(mode) {
         Ok(m) => m,
-        Err(e) => {
-            return ctx
-                .set_error_why(e, format_args!("mode {} is not a primitive mode", crate::debug::mode_label(mode)))
-        }
+        Err(e) => return mode_error(ctx, mode, e),
     };
     // Mesa validates the draw state (the framebuffer) with the mode, before the type.
     if !ctx.draw_framebuffer_ok() {
@@ -175,10 +172,7 @@ pub(crate) fn begin<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum) {
     // primitive is then not begun), then GL_PATCHES' INVALID_OPERATION.
     let valid = crate::assemble::check_mode(mode);
     if valid == Err(gl::INVALID_ENUM) {
-        return ctx.set_error_why(
-            gl::INVALID_ENUM,
-            format_args!("mode {} is not a primitive mode", crate::debug::mode_label(mode)),
-        );
+        return mode_error(ctx, mode, gl::INVALID_ENUM);
     }
     if !ctx.draw_framebuffer_ok() {
         return;
@@ -343,6 +337,12 @@ pub(crate) fn client_active_texture<B: Backend>(ctx: &mut GlContext<B>, unit: GL
     ctx.client.active = i;
 }
 
+/// Records `e` for a draw mode `check_mode` refused; the caller's location names the GL call.
+#[track_caller]
+fn mode_error<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, e: GLenum) {
+    ctx.set_error_why(e, format_args!("mode {} is not a primitive mode", crate::debug::mode_label(mode)))
+}
+
 /// glDrawArrays.
 pub(crate) fn draw_arrays<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, first: i32, count: i32) {
     if ctx.in_begin() {
@@ -353,10 +353,7 @@ pub(crate) fn draw_arrays<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, firs
     }
     let mode = match crate::assemble::check_mode(mode) {
         Ok(m) => m,
-        Err(e) => {
-            return ctx
-                .set_error_why(e, format_args!("mode {} is not a primitive mode", crate::debug::mode_label(mode)))
-        }
+        Err(e) => return mode_error(ctx, mode, e),
     };
     // Mesa checks the framebuffer for every valid draw, empty ones included.
     if !ctx.draw_framebuffer_ok() {
