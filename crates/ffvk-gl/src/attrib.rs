@@ -2,7 +2,8 @@
 //! VIEWPORT, COLOR_BUFFER, DEPTH_BUFFER, POLYGON, SCISSOR and PIXEL_MODE groups.
 //!
 //! Each push stores a snapshot of the state structs the mask touches; pop restores those
-//! groups field-wise, leaving the others alone.
+//! groups field-wise, leaving the others alone. Capability flags are saved and restored
+//! through `caps.rs`, which knows each one's groups.
 
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
@@ -23,15 +24,40 @@ pub(crate) struct Saved {
     viewport: ([i32; 4], [f32; 2]),
     units: Vec<crate::state::TexUnit>,
     active: usize,
+    caps: crate::caps::SavedCaps,
 }
 
-/// glPushAttrib.
-pub(crate) fn push<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
+/// glPushAttrib: recorded into a list being compiled, else executed.
+pub(crate) fn push_attrib<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
+    if ctx.record(|| crate::lists::ListOp::PushAttrib(mask)) {
+        return;
+    }
+    if ctx.in_begin() {
+        return;
+    }
+    push(ctx, mask);
+}
+
+/// glPopAttrib: recorded into a list being compiled, else executed.
+pub(crate) fn pop_attrib<B: Backend>(ctx: &mut GlContext<B>) {
+    if ctx.record(|| crate::lists::ListOp::PopAttrib) {
+        return;
+    }
+    if ctx.in_begin() {
+        return;
+    }
+    pop(ctx);
+}
+
+/// Pushes the groups of `mask`.
+fn push<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
     if ctx.attrib_stack.len() >= MAX_DEPTH {
         return ctx.set_error(gl::STACK_OVERFLOW);
     }
+    let caps = crate::caps::save(ctx, mask);
     ctx.attrib_stack.push(Saved {
         mask,
+        caps,
         current: ctx.current,
         raster: ctx.raster.clone(),
         lighting: ctx.lighting.clone(),
@@ -42,37 +68,16 @@ pub(crate) fn push<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
     });
 }
 
-/// glPopAttrib.
-pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
+/// Pops the top entry, restoring its groups.
+fn pop<B: Backend>(ctx: &mut GlContext<B>) {
     let Some(s) = ctx.attrib_stack.pop() else { return ctx.set_error(gl::STACK_UNDERFLOW) };
     let m = s.mask;
     let has = |bit: GLbitfield| m & bit != 0;
     if has(gl::CURRENT_BIT) {
         ctx.current = s.current;
     }
-    let r = &mut ctx.raster;
-    if has(gl::ENABLE_BIT) {
-        r.fixed.depth_test = s.raster.fixed.depth_test;
-        r.blend_enabled = s.raster.blend_enabled;
-        r.cull_enabled = s.raster.cull_enabled;
-        r.alpha_test = s.raster.alpha_test;
-        r.scissor_test = s.raster.scissor_test;
-        r.fog.enabled = s.raster.fog.enabled;
-        r.blend_ext.pop_enable(&s.raster.blend_ext);
-        let l = &mut ctx.lighting;
-        l.enabled = s.lighting.enabled;
-        l.light_enabled = s.lighting.light_enabled;
-        l.color_material = s.lighting.color_material;
-        l.normalize = s.lighting.normalize;
-        l.rescale_normal = s.lighting.rescale_normal;
-        for (u, su) in ctx.textures.units.iter_mut().zip(&s.units) {
-            u.enabled_2d = su.enabled_2d;
-            u.enabled_cube = su.enabled_cube;
-            for (g, sg) in u.texgen.iter_mut().zip(&su.texgen) {
-                g.enabled = sg.enabled;
-            }
-        }
-    }
+    // Every capability flag the mask covers (ENABLE_BIT and each cap's own group).
+    crate::caps::restore(ctx, &s.caps);
     let r = &mut ctx.raster;
     if has(gl::COLOR_BUFFER_BIT) {
         r.blend_enabled = s.raster.blend_enabled;

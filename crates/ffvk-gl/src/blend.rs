@@ -97,11 +97,6 @@ impl BlendExt {
         (self.offset_factor, self.offset_units, self.offset_enabled) =
             (s.offset_factor, s.offset_units, s.offset_enabled);
     }
-
-    /// The GL_ENABLE_BIT part of a glPopAttrib.
-    pub(crate) fn pop_enable(&mut self, s: &Self) {
-        self.offset_enabled = s.offset_enabled;
-    }
 }
 
 /// The display-list ops of this module.
@@ -136,7 +131,7 @@ pub(crate) fn blend_color<B: Backend>(ctx: &mut GlContext<B>, r: f32, g: f32, b:
     if begin(ctx, || BlendOp::Color([r, g, b, a])) {
         return;
     }
-    let c = [r, g, b, a].map(crate::facade::clamp01);
+    let c = [r, g, b, a].map(crate::raster::clamp01);
     if ctx.raster.blend_ext.color != c {
         ctx.raster.blend_ext.color = c;
         ctx.dirty();
@@ -181,31 +176,6 @@ pub(crate) fn polygon_offset<B: Backend>(ctx: &mut GlContext<B>, factor: f32, un
         (e.offset_factor, e.offset_units) = (factor, units);
         ctx.dirty();
     }
-}
-
-/// glEnable / glDisable of this module's caps; false when `cap` is not one of them.
-pub(crate) fn set_cap(e: &mut BlendExt, cap: GLenum, on: bool) -> bool {
-    match offset_index(cap) {
-        Some(i) => {
-            e.offset_enabled[i] = on;
-            true
-        }
-        None => false,
-    }
-}
-
-fn offset_index(cap: GLenum) -> Option<usize> {
-    match cap {
-        gl::POLYGON_OFFSET_POINT => Some(0),
-        gl::POLYGON_OFFSET_LINE => Some(1),
-        gl::POLYGON_OFFSET_FILL => Some(2),
-        _ => None,
-    }
-}
-
-/// glIsEnabled of this module's caps.
-pub(crate) fn is_enabled(e: &BlendExt, cap: GLenum) -> Option<bool> {
-    offset_index(cap).map(|i| e.offset_enabled[i])
 }
 
 /// glGet of this module's state; None = not one of its pnames.

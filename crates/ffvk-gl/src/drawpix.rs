@@ -14,6 +14,9 @@ use crate::GLenum;
 
 /// glRasterPos4f: object → window coordinates through the current matrices.
 pub(crate) fn raster_pos<B: Backend>(ctx: &mut GlContext<B>, p: Vec4) {
+    if ctx.record(|| crate::lists::ListOp::RasterPos([p.x, p.y, p.z])) {
+        return;
+    }
     if ctx.in_begin() {
         return;
     }
@@ -28,6 +31,14 @@ pub(crate) fn raster_pos<B: Backend>(ctx: &mut GlContext<B>, p: Vec4) {
         n + (ndc.z + 1.0) * (f - n) / 2.0,
     ];
     ctx.raster_pos.valid = inside;
+}
+
+/// glWindowPos2i.
+pub(crate) fn window_pos2i<B: Backend>(ctx: &mut GlContext<B>, x: i32, y: i32) {
+    if ctx.record(|| crate::lists::ListOp::WindowPos(x, y)) {
+        return;
+    }
+    window_pos(ctx, x as f32, y as f32)
 }
 
 /// glWindowPos2f.

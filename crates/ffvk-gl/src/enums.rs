@@ -6,7 +6,7 @@
 //! renderer's GL→Vulkan maps and the shader-key derivation have no catch-all arms).
 
 use crate::consts as gl;
-use crate::state::{LIGHTS, UNITS};
+use crate::state::{CLIP_PLANES, LIGHTS, UNITS};
 use crate::GLenum;
 
 /// A GL value that names no variant of the type it was converted to.
@@ -48,6 +48,87 @@ macro_rules! gl_enum {
                     $($value => Ok(Self::$variant),)+
                     _ => Err(UnknownEnum(value)),
                 }
+            }
+        }
+
+        impl From<$name> for GLenum {
+            fn from(value: $name) -> GLenum {
+                value.gl()
+            }
+        }
+    };
+}
+
+/// Defines an enum of plain variants (one GL value each) and family variants (one per
+/// value of an inner typed enum, e.g. `Light(LightId)`), with `ALL` (plain variants, then
+/// each family in order), a const `gl()`, `TryFrom<GLenum>` and `From<Self> for GLenum`.
+/// Each family names its inner type's conversions: `(to GL: const fn, from GL: fn)`.
+macro_rules! gl_family_enum {
+    (
+        $(#[$meta:meta])*
+        $name:ident {
+            $($(#[$vmeta:meta])* $variant:ident = $value:path),+ $(,)?
+        }
+        families {
+            $($(#[$fmeta:meta])* $fam:ident($fty:ty) = ($to_gl:path, $from_gl:path)),+ $(,)?
+        }
+    ) => {
+        $(#[$meta])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+        pub enum $name {
+            $($(#[$vmeta])* $variant,)+
+            $($(#[$fmeta])* $fam($fty),)+
+        }
+
+        impl $name {
+            /// How many values there are (plain variants and every member of each family).
+            pub const COUNT: usize = [$(Self::$variant),+].len() $(+ <$fty>::ALL.len())+;
+
+            /// Every value: the plain variants in declaration order, then each family.
+            pub const ALL: [Self; Self::COUNT] = {
+                let plain = [$(Self::$variant),+];
+                let mut all = [plain[0]; Self::COUNT];
+                let mut i = 0;
+                while i < plain.len() {
+                    all[i] = plain[i];
+                    i += 1;
+                }
+                $(
+                    let members = <$fty>::ALL;
+                    let mut j = 0;
+                    while j < members.len() {
+                        all[i] = Self::$fam(members[j]);
+                        i += 1;
+                        j += 1;
+                    }
+                )+
+                all
+            };
+
+            /// The GL enum value.
+            pub const fn gl(self) -> GLenum {
+                match self {
+                    $(Self::$variant => $value,)+
+                    $(Self::$fam(x) => $to_gl(x),)+
+                }
+            }
+        }
+
+        impl TryFrom<GLenum> for $name {
+            type Error = UnknownEnum;
+
+            fn try_from(value: GLenum) -> Result<Self, UnknownEnum> {
+                #[allow(unreachable_patterns)]
+                match value {
+                    $($value => return Ok(Self::$variant),)+
+                    _ => {}
+                }
+                $(
+                    if let Ok(x) = $from_gl(value) {
+                        return Ok(Self::$fam(x));
+                    }
+                )+
+                Err(UnknownEnum(value))
             }
         }
 
@@ -311,98 +392,184 @@ impl TextureUnit {
     pub const Texture7: Self = Self(7);
 }
 
-/// A glEnable/glDisable capability ffvk implements or accepts as a no-op.
-///
-/// Not `#[repr(u32)]`: [`Capability::Light`] and [`Capability::TextureGen`] stand for a
-/// family of GL values each, so the value comes from [`Capability::gl`]. Client arrays
-/// (GL_VERTEX_ARRAY, ...) are client state, not capabilities, and are left out.
-///
-/// The last five (Dither … Multisample) are accepted for ported code but not tracked:
-/// ffvk's glIsEnabled reports a constant for them, or INVALID_ENUM for PolygonSmooth and
-/// Multisample.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Capability {
-    /// GL_DEPTH_TEST.
-    DepthTest,
-    /// GL_BLEND.
-    Blend,
-    /// GL_CULL_FACE.
-    CullFace,
-    /// GL_ALPHA_TEST.
-    AlphaTest,
-    /// GL_SCISSOR_TEST.
-    ScissorTest,
-    /// GL_LIGHTING.
-    Lighting,
-    /// GL_LIGHTi.
-    Light(LightId),
-    /// GL_COLOR_MATERIAL.
-    ColorMaterial,
-    /// GL_NORMALIZE.
-    Normalize,
-    /// GL_RESCALE_NORMAL.
-    RescaleNormal,
-    /// GL_TEXTURE_2D (on the active unit).
-    Texture2D,
-    /// GL_TEXTURE_CUBE_MAP (on the active unit).
-    TextureCubeMap,
-    /// GL_TEXTURE_GEN_S/T/R/Q (on the active unit).
-    TextureGen(Coord),
-    /// GL_TEXTURE_CUBE_MAP_SEAMLESS.
-    TextureCubeMapSeamless,
-    /// GL_FOG.
-    Fog,
-    /// GL_DITHER (accepted; ffvk does not dither).
-    Dither,
-    /// GL_POINT_SMOOTH (accepted; no effect on ffvk's output).
-    PointSmooth,
-    /// GL_LINE_SMOOTH (accepted; no effect on ffvk's output).
-    LineSmooth,
-    /// GL_POLYGON_SMOOTH (accepted; no effect on ffvk's output).
-    PolygonSmooth,
-    /// GL_MULTISAMPLE (accepted; ffvk renders single-sampled).
-    Multisample,
+indexed_enum!(
+    /// One of the user clip planes, `GL_CLIP_PLANE0 + index` (constructed checked).
+    ClipPlaneId,
+    CLIP_PLANES,
+    gl::CLIP_PLANE0,
+    "GL_CLIP_PLANE0"
+);
+
+gl_enum! {
+    /// The nine evaluator maps of a dimension, in GL's order: glMap1's targets are
+    /// `GL_MAP1_x` (these values), glMap2's `GL_MAP2_x` ([`MapTarget::gl2`]).
+    MapTarget {
+        /// GL_MAP1_COLOR_4.
+        Color4 = gl::MAP1_COLOR_4,
+        /// GL_MAP1_INDEX.
+        Index = gl::MAP1_INDEX,
+        /// GL_MAP1_NORMAL.
+        Normal = gl::MAP1_NORMAL,
+        /// GL_MAP1_TEXTURE_COORD_1.
+        TextureCoord1 = gl::MAP1_TEXTURE_COORD_1,
+        /// GL_MAP1_TEXTURE_COORD_2.
+        TextureCoord2 = gl::MAP1_TEXTURE_COORD_2,
+        /// GL_MAP1_TEXTURE_COORD_3.
+        TextureCoord3 = gl::MAP1_TEXTURE_COORD_3,
+        /// GL_MAP1_TEXTURE_COORD_4.
+        TextureCoord4 = gl::MAP1_TEXTURE_COORD_4,
+        /// GL_MAP1_VERTEX_3.
+        Vertex3 = gl::MAP1_VERTEX_3,
+        /// GL_MAP1_VERTEX_4.
+        Vertex4 = gl::MAP1_VERTEX_4,
+    }
+}
+
+impl MapTarget {
+    /// The map's index (0 = COLOR_4 … 8 = VERTEX_4), the same in both dimensions.
+    pub const fn index(self) -> usize {
+        (self.gl() - gl::MAP1_COLOR_4) as usize
+    }
+
+    /// The GL_MAP2_x value of the same map.
+    pub const fn gl2(self) -> GLenum {
+        self.gl() - gl::MAP1_COLOR_4 + gl::MAP2_COLOR_4
+    }
+
+    /// The map whose GL_MAP2_x value is `value`.
+    pub fn try_from_map2(value: GLenum) -> Result<Self, UnknownEnum> {
+        let map1 = value.checked_sub(gl::MAP2_COLOR_4).and_then(|i| i.checked_add(gl::MAP1_COLOR_4));
+        map1.and_then(|v| Self::try_from(v).ok()).ok_or(UnknownEnum(value))
+    }
+}
+
+/// GL_TEXTURE_GEN_S … Q of a coordinate.
+const fn texture_gen_cap(c: Coord) -> GLenum {
+    match c {
+        Coord::S => gl::TEXTURE_GEN_S,
+        Coord::T => gl::TEXTURE_GEN_T,
+        Coord::R => gl::TEXTURE_GEN_R,
+        Coord::Q => gl::TEXTURE_GEN_Q,
+    }
+}
+
+fn texture_gen_from(value: GLenum) -> Result<Coord, UnknownEnum> {
+    let coord = value.checked_sub(gl::TEXTURE_GEN_S).and_then(|i| Coord::ALL.get(i as usize));
+    coord.copied().ok_or(UnknownEnum(value))
+}
+
+/// GL_POINT_SPRITE (GL 2.0; missing from the generated token list).
+pub const POINT_SPRITE: GLenum = 0x8861;
+/// GL_VERTEX_PROGRAM_POINT_SIZE (GL 2.0).
+pub const VERTEX_PROGRAM_POINT_SIZE: GLenum = 0x8642;
+/// GL_VERTEX_PROGRAM_TWO_SIDE (GL 2.0).
+pub const VERTEX_PROGRAM_TWO_SIDE: GLenum = 0x8643;
+/// GL_TEXTURE_RECTANGLE (ARB/NV_texture_rectangle, which Mesa exposes in compatibility
+/// contexts).
+pub const TEXTURE_RECTANGLE: GLenum = 0x84F5;
+
+gl_family_enum! {
+    /// A glEnable/glDisable/glIsEnabled capability: every one that Mesa accepts in a GL 2.1
+    /// compatibility context (plus GL_TEXTURE_CUBE_MAP_SEAMLESS and GL_TEXTURE_RECTANGLE,
+    /// which it also accepts there). Which of them ffvk implements, stores only, or reports as
+    /// not implemented is decided in one place, `caps.rs`.
+    ///
+    /// Not `#[repr(u32)]`: the family variants ([`Capability::Light`],
+    /// [`Capability::ClipPlane`], [`Capability::TextureGen`], [`Capability::Map1`],
+    /// [`Capability::Map2`]) stand for several GL values each, so the value comes from
+    /// [`Capability::gl`]. Client arrays (GL_VERTEX_ARRAY, ...), which glEnable also takes,
+    /// are client state ([`ClientArray`]) and are left out.
+    Capability {
+        /// GL_ALPHA_TEST.
+        AlphaTest = gl::ALPHA_TEST,
+        /// GL_BLEND.
+        Blend = gl::BLEND,
+        /// GL_COLOR_LOGIC_OP.
+        ColorLogicOp = gl::COLOR_LOGIC_OP,
+        /// GL_INDEX_LOGIC_OP (colour-index mode only: no effect on ffvk's RGBA framebuffers).
+        IndexLogicOp = gl::INDEX_LOGIC_OP,
+        /// GL_CULL_FACE.
+        CullFace = gl::CULL_FACE,
+        /// GL_DEPTH_TEST.
+        DepthTest = gl::DEPTH_TEST,
+        /// GL_DITHER (on by default; dithering is optional in GL and ffvk does not dither).
+        Dither = gl::DITHER,
+        /// GL_SCISSOR_TEST.
+        ScissorTest = gl::SCISSOR_TEST,
+        /// GL_STENCIL_TEST.
+        StencilTest = gl::STENCIL_TEST,
+        /// GL_POLYGON_OFFSET_POINT.
+        PolygonOffsetPoint = gl::POLYGON_OFFSET_POINT,
+        /// GL_POLYGON_OFFSET_LINE.
+        PolygonOffsetLine = gl::POLYGON_OFFSET_LINE,
+        /// GL_POLYGON_OFFSET_FILL.
+        PolygonOffsetFill = gl::POLYGON_OFFSET_FILL,
+        /// GL_POINT_SMOOTH.
+        PointSmooth = gl::POINT_SMOOTH,
+        /// GL_LINE_SMOOTH.
+        LineSmooth = gl::LINE_SMOOTH,
+        /// GL_POLYGON_SMOOTH.
+        PolygonSmooth = gl::POLYGON_SMOOTH,
+        /// GL_LINE_STIPPLE.
+        LineStipple = gl::LINE_STIPPLE,
+        /// GL_POLYGON_STIPPLE.
+        PolygonStipple = gl::POLYGON_STIPPLE,
+        /// GL_POINT_SPRITE.
+        PointSprite = POINT_SPRITE,
+        /// GL_MULTISAMPLE (on by default; no effect without multisample buffers).
+        Multisample = gl::MULTISAMPLE,
+        /// GL_SAMPLE_ALPHA_TO_COVERAGE.
+        SampleAlphaToCoverage = gl::SAMPLE_ALPHA_TO_COVERAGE,
+        /// GL_SAMPLE_ALPHA_TO_ONE.
+        SampleAlphaToOne = gl::SAMPLE_ALPHA_TO_ONE,
+        /// GL_SAMPLE_COVERAGE.
+        SampleCoverage = gl::SAMPLE_COVERAGE,
+        /// GL_FOG.
+        Fog = gl::FOG,
+        /// GL_COLOR_SUM.
+        ColorSum = gl::COLOR_SUM,
+        /// GL_LIGHTING.
+        Lighting = gl::LIGHTING,
+        /// GL_COLOR_MATERIAL.
+        ColorMaterial = gl::COLOR_MATERIAL,
+        /// GL_NORMALIZE.
+        Normalize = gl::NORMALIZE,
+        /// GL_RESCALE_NORMAL.
+        RescaleNormal = gl::RESCALE_NORMAL,
+        /// GL_AUTO_NORMAL (evaluators).
+        AutoNormal = gl::AUTO_NORMAL,
+        /// GL_VERTEX_PROGRAM_POINT_SIZE (vertex programs/shaders only).
+        VertexProgramPointSize = VERTEX_PROGRAM_POINT_SIZE,
+        /// GL_VERTEX_PROGRAM_TWO_SIDE (vertex programs/shaders only).
+        VertexProgramTwoSide = VERTEX_PROGRAM_TWO_SIDE,
+        /// GL_TEXTURE_1D (on the active unit).
+        Texture1D = gl::TEXTURE_1D,
+        /// GL_TEXTURE_2D (on the active unit).
+        Texture2D = gl::TEXTURE_2D,
+        /// GL_TEXTURE_3D (on the active unit).
+        Texture3D = gl::TEXTURE_3D,
+        /// GL_TEXTURE_CUBE_MAP (on the active unit).
+        TextureCubeMap = gl::TEXTURE_CUBE_MAP,
+        /// GL_TEXTURE_RECTANGLE (on the active unit).
+        TextureRectangle = TEXTURE_RECTANGLE,
+        /// GL_TEXTURE_CUBE_MAP_SEAMLESS.
+        TextureCubeMapSeamless = gl::TEXTURE_CUBE_MAP_SEAMLESS,
+    }
+    families {
+        /// GL_LIGHTi.
+        Light(LightId) = (LightId::gl, LightId::try_from),
+        /// GL_CLIP_PLANEi.
+        ClipPlane(ClipPlaneId) = (ClipPlaneId::gl, ClipPlaneId::try_from),
+        /// GL_TEXTURE_GEN_S/T/R/Q (on the active unit).
+        TextureGen(Coord) = (texture_gen_cap, texture_gen_from),
+        /// GL_MAP1_x (evaluators).
+        Map1(MapTarget) = (MapTarget::gl, MapTarget::try_from),
+        /// GL_MAP2_x (evaluators).
+        Map2(MapTarget) = (MapTarget::gl2, MapTarget::try_from_map2),
+    }
 }
 
 impl Capability {
-    /// Every capability, with each light and each texgen coordinate.
-    pub const ALL: [Self; 30] = {
-        use Capability::*;
-        let l = LightId::ALL;
-        [
-            DepthTest,
-            Blend,
-            CullFace,
-            AlphaTest,
-            ScissorTest,
-            Lighting,
-            Light(l[0]),
-            Light(l[1]),
-            Light(l[2]),
-            Light(l[3]),
-            Light(l[4]),
-            Light(l[5]),
-            Light(l[6]),
-            Light(l[7]),
-            ColorMaterial,
-            Normalize,
-            RescaleNormal,
-            Texture2D,
-            TextureCubeMap,
-            TextureGen(Coord::S),
-            TextureGen(Coord::T),
-            TextureGen(Coord::R),
-            TextureGen(Coord::Q),
-            TextureCubeMapSeamless,
-            Fog,
-            Dither,
-            PointSmooth,
-            LineSmooth,
-            PolygonSmooth,
-            Multisample,
-        ]
-    };
-
     /// GL_LIGHT`index`; None unless `index < 8`.
     pub const fn light(index: u8) -> Option<Self> {
         match LightId::new(index) {
@@ -410,76 +577,10 @@ impl Capability {
             None => None,
         }
     }
-
-    /// The GL enum value.
-    pub const fn gl(self) -> GLenum {
-        match self {
-            Self::DepthTest => gl::DEPTH_TEST,
-            Self::Blend => gl::BLEND,
-            Self::CullFace => gl::CULL_FACE,
-            Self::AlphaTest => gl::ALPHA_TEST,
-            Self::ScissorTest => gl::SCISSOR_TEST,
-            Self::Lighting => gl::LIGHTING,
-            Self::Light(l) => l.gl(),
-            Self::ColorMaterial => gl::COLOR_MATERIAL,
-            Self::Normalize => gl::NORMALIZE,
-            Self::RescaleNormal => gl::RESCALE_NORMAL,
-            Self::Texture2D => gl::TEXTURE_2D,
-            Self::TextureCubeMap => gl::TEXTURE_CUBE_MAP,
-            Self::TextureGen(c) => match c {
-                Coord::S => gl::TEXTURE_GEN_S,
-                Coord::T => gl::TEXTURE_GEN_T,
-                Coord::R => gl::TEXTURE_GEN_R,
-                Coord::Q => gl::TEXTURE_GEN_Q,
-            },
-            Self::TextureCubeMapSeamless => gl::TEXTURE_CUBE_MAP_SEAMLESS,
-            Self::Fog => gl::FOG,
-            Self::Dither => gl::DITHER,
-            Self::PointSmooth => gl::POINT_SMOOTH,
-            Self::LineSmooth => gl::LINE_SMOOTH,
-            Self::PolygonSmooth => gl::POLYGON_SMOOTH,
-            Self::Multisample => gl::MULTISAMPLE,
-        }
-    }
-}
-
-impl TryFrom<GLenum> for Capability {
-    type Error = UnknownEnum;
-
-    fn try_from(value: GLenum) -> Result<Self, UnknownEnum> {
-        if let Ok(l) = LightId::try_from(value) {
-            return Ok(Self::Light(l));
-        }
-        Ok(match value {
-            gl::DEPTH_TEST => Self::DepthTest,
-            gl::BLEND => Self::Blend,
-            gl::CULL_FACE => Self::CullFace,
-            gl::ALPHA_TEST => Self::AlphaTest,
-            gl::SCISSOR_TEST => Self::ScissorTest,
-            gl::LIGHTING => Self::Lighting,
-            gl::COLOR_MATERIAL => Self::ColorMaterial,
-            gl::NORMALIZE => Self::Normalize,
-            gl::RESCALE_NORMAL => Self::RescaleNormal,
-            gl::TEXTURE_2D => Self::Texture2D,
-            gl::TEXTURE_CUBE_MAP => Self::TextureCubeMap,
-            gl::TEXTURE_GEN_S => Self::TextureGen(Coord::S),
-            gl::TEXTURE_GEN_T => Self::TextureGen(Coord::T),
-            gl::TEXTURE_GEN_R => Self::TextureGen(Coord::R),
-            gl::TEXTURE_GEN_Q => Self::TextureGen(Coord::Q),
-            gl::TEXTURE_CUBE_MAP_SEAMLESS => Self::TextureCubeMapSeamless,
-            gl::FOG => Self::Fog,
-            gl::DITHER => Self::Dither,
-            gl::POINT_SMOOTH => Self::PointSmooth,
-            gl::LINE_SMOOTH => Self::LineSmooth,
-            gl::POLYGON_SMOOTH => Self::PolygonSmooth,
-            gl::MULTISAMPLE => Self::Multisample,
-            _ => return Err(UnknownEnum(value)),
-        })
-    }
 }
 
 /// GL's names for the capabilities of a family (`Capability::Light0`,
-/// `Capability::TextureGenS`).
+/// `Capability::TextureGenS`, `Capability::ClipPlane0`).
 #[allow(non_upper_case_globals)]
 impl Capability {
     /// GL_LIGHT0.
@@ -498,6 +599,18 @@ impl Capability {
     pub const Light6: Self = Self::Light(LightId::Light6);
     /// GL_LIGHT7.
     pub const Light7: Self = Self::Light(LightId::Light7);
+    /// GL_CLIP_PLANE0.
+    pub const ClipPlane0: Self = Self::ClipPlane(ClipPlaneId::ALL[0]);
+    /// GL_CLIP_PLANE1.
+    pub const ClipPlane1: Self = Self::ClipPlane(ClipPlaneId::ALL[1]);
+    /// GL_CLIP_PLANE2.
+    pub const ClipPlane2: Self = Self::ClipPlane(ClipPlaneId::ALL[2]);
+    /// GL_CLIP_PLANE3.
+    pub const ClipPlane3: Self = Self::ClipPlane(ClipPlaneId::ALL[3]);
+    /// GL_CLIP_PLANE4.
+    pub const ClipPlane4: Self = Self::ClipPlane(ClipPlaneId::ALL[4]);
+    /// GL_CLIP_PLANE5.
+    pub const ClipPlane5: Self = Self::ClipPlane(ClipPlaneId::ALL[5]);
     /// GL_TEXTURE_GEN_S.
     pub const TextureGenS: Self = Self::TextureGen(Coord::S);
     /// GL_TEXTURE_GEN_T.
@@ -508,11 +621,8 @@ impl Capability {
     pub const TextureGenQ: Self = Self::TextureGen(Coord::Q);
 }
 
-impl From<Capability> for GLenum {
-    fn from(value: Capability) -> GLenum {
-        value.gl()
-    }
-}
+// GL requires at least six clip planes, and the GL names above name six.
+const _: () = assert!(CLIP_PLANES >= 6);
 
 gl_enum! {
     /// Texture object kinds: glBindTexture's and glTexParameter's targets.

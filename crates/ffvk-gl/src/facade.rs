@@ -1,172 +1,28 @@
-//! The GL-named facade: [`crate::Gl`] for [`GlContext`], validating every call exactly as
-//! Mesa (the reference) does and recording GL errors; failing calls change nothing.
+//! The GL-named facade: [`crate::Gl`] for [`GlContext`]. Every method is one forward into
+//! its family module, which records it into a display list, validates it exactly as Mesa
+//! (the reference) does, records GL errors (a failing call changes nothing) and writes the
+//! state (docs/ARCHITECTURE.md lists the modules).
 
-use glam::{DVec3, Mat4, Vec4};
+use glam::{DVec3, Vec4};
 
-use crate::cmd::{Cmd, Prim, Vertex};
-use crate::consts as gl;
 use crate::context::{Backend, GlContext};
-use crate::enums::PolygonMode;
-use crate::state::UNITS;
 use crate::{GLbitfield, GLenum, Gl};
 
-pub(crate) fn clamp01(v: f32) -> f32 {
-    // NaN becomes 0, as in Mesa (no NaN reaches a Vulkan struct or a shader from here).
-    if v.is_nan() {
-        0.0
-    } else {
-        v.clamp(0.0, 1.0)
-    }
-}
-
-/// [`clamp01`] of a double, as glDepthRange and glClearDepth take them.
-pub(crate) fn clamp01_f64(v: f64) -> f32 {
-    clamp01(v as f32)
-}
-
-/// GL_MAX_VIEWPORT_DIMS (both dimensions).
-pub(crate) const MAX_VIEWPORT: i32 = crate::texture::MAX_TEXTURE_SIZE;
-
-/// The viewport bounds range glViewport clamps the corner to (Mesa's, on llvmpipe; larger
-/// than GL's minimum of [-2·max, 2·max - 1]).
-pub(crate) const VIEWPORT_BOUNDS: [i32; 2] = [-32768, 32767];
-
-impl<B: Backend> GlContext<B> {
-    fn set_cap(&mut self, cap: GLenum, on: bool) {
-        if self.in_begin() {
-            return;
-        }
-        if self.record(|| crate::lists::ListOp::Enable(cap, on)) {
-            return;
-        }
-        // Redundant enables keep the current draw state (and the batch) intact.
-        if crate::query::is_enabled(self, cap) == Some(on)
-            && !matches!(cap, gl::VERTEX_ARRAY | gl::NORMAL_ARRAY | gl::COLOR_ARRAY | gl::TEXTURE_COORD_ARRAY)
-        {
-            return;
-        }
-        let unit = self.textures.active;
-        let r = &mut self.raster;
-        let l = &mut self.lighting;
-        match cap {
-            gl::DEPTH_TEST => r.fixed.depth_test = on,
-            gl::BLEND => r.blend_enabled = on,
-            gl::CULL_FACE => r.cull_enabled = on,
-            gl::ALPHA_TEST => r.alpha_test = on,
-            gl::SCISSOR_TEST => r.scissor_test = on,
-            gl::LIGHTING => l.enabled = on,
-            c if (gl::LIGHT0..gl::LIGHT0 + 8).contains(&c) => l.light_enabled[(c - gl::LIGHT0) as usize] = on,
-            gl::COLOR_MATERIAL => l.color_material = on,
-            gl::NORMALIZE => l.normalize = on,
-            gl::RESCALE_NORMAL => l.rescale_normal = on,
-            gl::TEXTURE_2D => self.textures.units[unit].enabled_2d = on,
-            gl::TEXTURE_CUBE_MAP => self.textures.units[unit].enabled_cube = on,
-            gl::TEXTURE_GEN_S | gl::TEXTURE_GEN_T | gl::TEXTURE_GEN_R | gl::TEXTURE_GEN_Q => {
-                self.textures.units[unit].texgen[(cap - gl::TEXTURE_GEN_S) as usize].enabled = on
-            }
-            gl::TEXTURE_CUBE_MAP_SEAMLESS => r.cube_seamless = on,
-            gl::FOG => {
-                r.fog.enabled = on;
-                if on && r.fog.source == crate::enums::FogCoordSource::FogCoordinate {
-                    crate::fog::report_fog_coordinate(self);
-                }
-            }
-            // Mesa (compatibility profile) takes the client arrays as glEnable caps too.
-            gl::VERTEX_ARRAY | gl::NORMAL_ARRAY | gl::COLOR_ARRAY | gl::TEXTURE_COORD_ARRAY => {
-                return crate::vertex::client_state(self, cap, on)
-            }
-            // Accepted, no effect on ffvk's output (single-sampled, no dithering, no fog yet).
-            gl::DITHER | gl::MULTISAMPLE => {}
-            gl::POINT_SMOOTH | gl::LINE_SMOOTH | gl::POLYGON_SMOOTH => {
-                if on {
-                    self.report(format_args!(
-                        "glEnable({}) is accepted but not implemented (no antialiasing)",
-                        crate::debug::enum_label(cap)
-                    ))
-                }
-            }
-            gl::POLYGON_OFFSET_POINT | gl::POLYGON_OFFSET_LINE | gl::POLYGON_OFFSET_FILL => {
-                crate::blend::set_cap(&mut r.blend_ext, cap, on);
-            }
-            gl::TEXTURE_1D | gl::STENCIL_TEST | gl::COLOR_SUM => {
-                self.report(format_args!(
-                    "{}({}) is accepted but not implemented (no effect)",
-                    if on { "glEnable" } else { "glDisable" },
-                    crate::debug::enum_label(cap)
-                ));
-            }
-            _ => {
-                return self.set_error_why(
-                    gl::INVALID_ENUM,
-                    format_args!("cap {} is not a capability", crate::debug::enum_label(cap)),
-                )
-            }
-        }
-        self.dirty();
-    }
-
-    /// The colour part of glClear under a partial colour mask. Vulkan clears write every
-    /// channel, so it is drawn instead: a quad over the whole target in the clear colour,
-    /// honouring the mask and scissor, with every other fragment operation off.
-    pub(crate) fn masked_color_clear(&mut self, c: [f32; 4]) {
-        let mut s = self.build_draw_state();
-        let (w, h) = self.target_size();
-        s.uniforms.mvp = Mat4::IDENTITY.to_cols_array();
-        s.units = [None; UNITS];
-        s.lighting.enabled = false;
-        s.alpha_func = None;
-        s.fog = None;
-        s.flat = false;
-        let r = &mut s.raster;
-        (r.depth_test, r.depth_mask, r.blend, r.cull, r.polygon_mode) =
-            (false, false, None, None, [PolygonMode::Fill; 2]);
-        s.viewport = [0, 0, w as i32, h as i32];
-        s.depth_range = [0.0, 1.0];
-        let v = |x: f32, y: f32| Vertex { position: [x, y, 0.0, 1.0], color: c, ..Vertex::default() };
-        let verts = [v(-1.0, -1.0), v(1.0, -1.0), v(1.0, 1.0), v(-1.0, -1.0), v(1.0, 1.0), v(-1.0, 1.0)];
-        self.sync_target();
-        let first = self.list.vertices.len() as u32;
-        self.list.vertices.extend_from_slice(&verts);
-        let state = std::sync::Arc::new(s);
-        self.list.cmds.push(Cmd::Draw { prim: Prim::Triangles, first, count: verts.len() as u32, state });
-    }
-
-    pub(crate) fn mult(&mut self, m: Mat4) {
-        if self.in_begin() {
-            return;
-        }
-        if self.record(|| crate::lists::ListOp::MultMatrix(m)) {
-            return;
-        }
-        self.stack().mult(m);
-        self.dirty();
-    }
-}
+// These helpers live in raster.rs now; the old path stays for code written against it.
+#[allow(unused_imports)]
+pub(crate) use crate::raster::{clamp01, clamp01_f64, MAX_VIEWPORT, VIEWPORT_BOUNDS};
 
 impl<B: Backend> Gl for GlContext<B> {
     fn get_error(&mut self) -> GLenum {
-        if self.immediate.mode.is_some() {
-            // GL: GetError between Begin and End is itself an error and returns 0.
-            self.set_error(gl::INVALID_OPERATION);
-            return gl::NO_ERROR;
-        }
-        std::mem::replace(&mut self.error, gl::NO_ERROR)
+        crate::query::get_error(self)
     }
 
     fn finish(&mut self) {
-        if self.in_begin() || self.lost {
-            return;
-        }
-        let r = self.backend.finish(&mut self.list);
-        self.list.reset();
-        self.backend_result(r);
+        crate::query::finish(self)
     }
 
     fn flush(&mut self) {
-        if self.in_begin() {
-            return;
-        }
-        self.flush_commands();
+        crate::query::flush(self)
     }
 
     fn framebuffer_size(&mut self) -> Option<(u32, u32)> {
@@ -174,78 +30,31 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn enable(&mut self, cap: GLenum) {
-        self.set_cap(cap, true)
+        crate::caps::set_cap(self, cap, true)
     }
 
     fn disable(&mut self, cap: GLenum) {
-        self.set_cap(cap, false)
+        crate::caps::set_cap(self, cap, false)
     }
 
     fn is_enabled(&mut self, cap: GLenum) -> bool {
-        if self.in_begin() {
-            return false;
-        }
-        crate::query::is_enabled(self, cap).unwrap_or_else(|| {
-            self.set_error_why(
-                gl::INVALID_ENUM,
-                format_args!("cap {} is not a capability", crate::debug::enum_label(cap)),
-            );
-            false
-        })
+        crate::query::is_enabled(self, cap)
     }
 
     fn get_integer_v(&mut self, pname: GLenum) -> Vec<i32> {
-        if self.in_begin() {
-            return Vec::new();
-        }
-        match crate::query::get(self, pname) {
-            // Normalised values (colours, normals, depths) map [-1, 1] onto the integer
-            // range (GL 2.1 §6.1.2), truncating as Mesa's FLOAT_TO_INT does.
-            Some(v) if crate::query::is_normalized(pname) => {
-                v.iter().map(|&f| (2147483647.0 * f as f64) as i32).collect()
-            }
-            Some(v) => v.iter().map(|&f| f.round() as i32).collect(),
-            None => {
-                self.set_error_why(
-                    gl::INVALID_ENUM,
-                    format_args!("pname {} is not a state ffvk can query", crate::debug::enum_label(pname)),
-                );
-                Vec::new()
-            }
-        }
+        crate::query::get_integer_v(self, pname)
     }
 
     fn get_float_v(&mut self, pname: GLenum) -> Vec<f32> {
-        if self.in_begin() {
-            return Vec::new();
-        }
-        crate::query::get(self, pname).unwrap_or_else(|| {
-            self.set_error_why(
-                gl::INVALID_ENUM,
-                format_args!("pname {} is not a state ffvk can query", crate::debug::enum_label(pname)),
-            );
-            Vec::new()
-        })
+        crate::query::get_float_v(self, pname)
     }
 
     fn push_attrib(&mut self, mask: GLbitfield) {
-        if self.record(|| crate::lists::ListOp::PushAttrib(mask)) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        crate::attrib::push(self, mask);
+        crate::attrib::push_attrib(self, mask)
     }
 
     fn pop_attrib(&mut self) {
-        if self.record(|| crate::lists::ListOp::PopAttrib) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        crate::attrib::pop(self);
+        crate::attrib::pop_attrib(self)
     }
 
     fn clear_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
@@ -520,31 +329,19 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn light_fv(&mut self, light: GLenum, pname: GLenum, params: &[f32]) {
-        if self.record(|| crate::lists::ListOp::Light(light, pname, params.to_vec())) {
-            return;
-        }
         crate::lighting::light(self, light, pname, params)
     }
 
     fn light_f(&mut self, light: GLenum, pname: GLenum, param: f32) {
-        if self.record(|| crate::lists::ListOp::Light(light, pname, vec![param, 0.0, 0.0, 0.0])) {
-            return;
-        }
         // As Mesa: glLightf is glLightfv of (param, 0, 0, 0), so a vector pname is accepted.
         crate::lighting::light(self, light, pname, &[param, 0.0, 0.0, 0.0])
     }
 
     fn light_model_fv(&mut self, pname: GLenum, params: &[f32]) {
-        if self.record(|| crate::lists::ListOp::LightModel(pname, params.to_vec())) {
-            return;
-        }
         crate::lighting::light_model(self, pname, params)
     }
 
     fn light_model_i(&mut self, pname: GLenum, param: i32) {
-        if self.record(|| crate::lists::ListOp::LightModel(pname, vec![param as f32, 0.0, 0.0, 0.0])) {
-            return;
-        }
         // As Mesa: glLightModeli is glLightModeliv of (param, 0, 0, 0).
         crate::lighting::light_model(self, pname, &[param as f32, 0.0, 0.0, 0.0])
     }
@@ -566,24 +363,15 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn material_fv(&mut self, face: GLenum, pname: GLenum, params: &[f32]) {
-        if self.record(|| crate::lists::ListOp::Material(face, pname, params.to_vec())) {
-            return;
-        }
         crate::lighting::material(self, face, pname, params)
     }
 
     fn material_f(&mut self, face: GLenum, pname: GLenum, param: f32) {
-        if self.record(|| crate::lists::ListOp::Material(face, pname, vec![param, 0.0, 0.0, 0.0])) {
-            return;
-        }
         // As Mesa: glMaterialf is glMaterialfv of (param, 0, 0, 0).
         crate::lighting::material(self, face, pname, &[param, 0.0, 0.0, 0.0])
     }
 
     fn color_material(&mut self, face: GLenum, mode: GLenum) {
-        if self.record(|| crate::lists::ListOp::ColorMaterial(face, mode)) {
-            return;
-        }
         crate::lighting::color_material(self, face, mode)
     }
 
@@ -596,9 +384,6 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn bind_texture(&mut self, target: GLenum, name: u32) {
-        if self.record(|| crate::lists::ListOp::BindTexture(target, name)) {
-            return;
-        }
         crate::texcalls::bind_texture(self, target, name)
     }
 
@@ -673,24 +458,11 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn tex_parameter_i(&mut self, target: GLenum, pname: GLenum, param: i32) {
-        if pname == gl::TEXTURE_BORDER_COLOR {
-            // Mesa: "glTexParameteri(non-scalar pname)".
-            if !self.in_begin() {
-                self.set_error(gl::INVALID_ENUM);
-            }
-            return;
-        }
-        crate::texparams::tex_parameter(self, target, pname, &[param as f32], Some(param))
+        crate::texparams::tex_parameter_scalar(self, target, pname, param as f32, Some(param))
     }
 
     fn tex_parameter_f(&mut self, target: GLenum, pname: GLenum, param: f32) {
-        if pname == gl::TEXTURE_BORDER_COLOR {
-            if !self.in_begin() {
-                self.set_error(gl::INVALID_ENUM);
-            }
-            return;
-        }
-        crate::texparams::tex_parameter(self, target, pname, &[param], None)
+        crate::texparams::tex_parameter_scalar(self, target, pname, param, None)
     }
 
     fn tex_parameter_fv(&mut self, target: GLenum, pname: GLenum, params: &[f32]) {
@@ -739,17 +511,11 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn raster_pos3f(&mut self, x: f32, y: f32, z: f32) {
-        if self.record(|| crate::lists::ListOp::RasterPos([x, y, z])) {
-            return;
-        }
         crate::drawpix::raster_pos(self, Vec4::new(x, y, z, 1.0))
     }
 
     fn window_pos2i(&mut self, x: i32, y: i32) {
-        if self.record(|| crate::lists::ListOp::WindowPos(x, y)) {
-            return;
-        }
-        crate::drawpix::window_pos(self, x as f32, y as f32)
+        crate::drawpix::window_pos2i(self, x, y)
     }
 
     fn draw_pixels(&mut self, w: i32, h: i32, format: GLenum, ty: GLenum, pixels: &[u8]) {
@@ -788,18 +554,11 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn check_framebuffer_status(&mut self, target: GLenum) -> GLenum {
-        if self.in_begin() {
-            return 0;
-        }
-        if !matches!(target, gl::FRAMEBUFFER | gl::DRAW_FRAMEBUFFER | gl::READ_FRAMEBUFFER) {
-            self.set_error(gl::INVALID_ENUM);
-            return 0;
-        }
-        self.fbo_status()
+        crate::fbo::check_framebuffer_status(self, target)
     }
 
     fn is_framebuffer(&mut self, fb: u32) -> bool {
-        matches!(self.fbo.fbos.get(&fb), Some(Some(_)))
+        crate::fbo::is_framebuffer(self, fb)
     }
 
     fn gen_renderbuffers(&mut self, n: i32) -> Vec<u32> {
@@ -823,6 +582,6 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn is_renderbuffer(&mut self, rb: u32) -> bool {
-        matches!(self.fbo.rbs.get(&rb), Some(Some(_)))
+        crate::fbo::is_renderbuffer(self, rb)
     }
 }

@@ -422,3 +422,25 @@ pub(crate) fn detach_texture<B: Backend>(ctx: &mut GlContext<B>, name: u32) {
         }
     }
 }
+
+/// glCheckFramebufferStatus.
+pub(crate) fn check_framebuffer_status<B: Backend>(ctx: &mut GlContext<B>, target: GLenum) -> GLenum {
+    if ctx.in_begin() {
+        return 0;
+    }
+    if !matches!(target, gl::FRAMEBUFFER | gl::DRAW_FRAMEBUFFER | gl::READ_FRAMEBUFFER) {
+        ctx.set_error(gl::INVALID_ENUM);
+        return 0;
+    }
+    ctx.fbo_status()
+}
+
+/// glIsFramebuffer.
+pub(crate) fn is_framebuffer<B: Backend>(ctx: &mut GlContext<B>, fb: u32) -> bool {
+    matches!(ctx.fbo.fbos.get(&fb), Some(Some(_)))
+}
+
+/// glIsRenderbuffer.
+pub(crate) fn is_renderbuffer<B: Backend>(ctx: &mut GlContext<B>, rb: u32) -> bool {
+    matches!(ctx.fbo.rbs.get(&rb), Some(Some(_)))
+}

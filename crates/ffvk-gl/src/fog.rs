@@ -106,7 +106,7 @@ fn fog<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum, p: [f32; 4]) {
         gl::FOG_START => f.start = p[0],
         gl::FOG_END => f.end = p[0],
         gl::FOG_INDEX => f.index = p[0],
-        gl::FOG_COLOR => f.color = p.map(crate::facade::clamp01),
+        gl::FOG_COLOR => f.color = p.map(crate::raster::clamp01),
         gl::FOG_COORDINATE_SOURCE => match FogCoordSource::try_from(token) {
             Ok(s) => f.source = s,
             Err(_) => return bad_value(ctx, "GL_FOG_COORDINATE_SOURCE", token),

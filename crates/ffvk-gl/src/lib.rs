@@ -13,6 +13,7 @@ pub mod api;
 mod assemble;
 mod attrib;
 pub mod blend;
+pub mod caps;
 pub mod capture;
 pub mod cmd;
 pub mod consts;

@@ -14,6 +14,9 @@ fn vec4(p: &[f32]) -> Option<Vec4> {
 
 /// glLightfv.
 pub(crate) fn light<B: Backend>(ctx: &mut GlContext<B>, light: GLenum, pname: GLenum, p: &[f32]) {
+    if ctx.record(|| crate::lists::ListOp::Light(light, pname, p.to_vec())) {
+        return;
+    }
     if ctx.in_begin() {
         return;
     }
@@ -66,6 +69,9 @@ pub(crate) fn light<B: Backend>(ctx: &mut GlContext<B>, light: GLenum, pname: GL
 
 /// glLightModelfv / glLightModeli.
 pub(crate) fn light_model<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum, p: &[f32]) {
+    if ctx.record(|| crate::lists::ListOp::LightModel(pname, p.to_vec())) {
+        return;
+    }
     if ctx.in_begin() {
         return;
     }
@@ -99,6 +105,9 @@ fn faces(face: GLenum) -> Option<&'static [usize]> {
 
 /// glMaterialfv (allowed inside Begin/End, as GL allows).
 pub(crate) fn material<B: Backend>(ctx: &mut GlContext<B>, face: GLenum, pname: GLenum, p: &[f32]) {
+    if ctx.record(|| crate::lists::ListOp::Material(face, pname, p.to_vec())) {
+        return;
+    }
     let Some(fs) = faces(face) else { return ctx.set_error(gl::INVALID_ENUM) };
     let Some(&first) = p.first() else { return ctx.set_error(gl::INVALID_VALUE) };
     if pname == gl::SHININESS && !(0.0..=128.0).contains(&first) {
@@ -135,6 +144,9 @@ pub(crate) fn material<B: Backend>(ctx: &mut GlContext<B>, face: GLenum, pname: 
 
 /// glColorMaterial.
 pub(crate) fn color_material<B: Backend>(ctx: &mut GlContext<B>, face: GLenum, mode: GLenum) {
+    if ctx.record(|| crate::lists::ListOp::ColorMaterial(face, mode)) {
+        return;
+    }
     if ctx.in_begin() {
         return;
     }

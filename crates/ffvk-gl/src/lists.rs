@@ -127,6 +127,7 @@ pub(crate) enum ListOp {
     DepthRange(f64, f64),
     ClearDepth(f64),
     PolygonMode(GLenum, GLenum),
+    Hint(GLenum, GLenum),
     ActiveTexture(GLenum),
     /// glTexParameter / glTexEnv / glTexGen: (target or coord, pname, values, integer form).
     TexParameter(GLenum, GLenum, Vec<f32>, Option<i32>),
@@ -342,6 +343,7 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
         ListOp::DepthRange(n, f) => ctx.depth_range(*n, *f),
         ListOp::ClearDepth(d) => ctx.clear_depth(*d),
         ListOp::PolygonMode(f, m) => ctx.polygon_mode(*f, *m),
+        ListOp::Hint(t, m) => ctx.hint(*t, *m),
         ListOp::ActiveTexture(u) => ctx.active_texture(*u),
         ListOp::TexParameter(t, p, v, i) => crate::texparams::tex_parameter(ctx, *t, *p, v, *i),
         ListOp::TexEnv(t, p, v, i) => crate::texparams::tex_env(ctx, *t, *p, v, *i),

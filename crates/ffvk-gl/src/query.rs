@@ -1,10 +1,12 @@
-//! glIsEnabled and glGet* for the state ffvk keeps (values as floats; the facade converts).
+//! glIsEnabled, glGet* (values kept as floats, converted for glGetIntegerv here), glGetError,
+//! and glFlush/glFinish.
 //!
 //! Implementation limits are llvmpipe's (the reference) where lavapipe allows them, and
 //! smaller where ffvk does less (lines are drawn one pixel wide); docs/PORTING.md lists them.
 
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
+use crate::enums::{Capability, ClientArray};
 use crate::matrix::{MODELVIEW_DEPTH, PROJECTION_DEPTH, TEXTURE_DEPTH};
 use crate::texture::{MAX_CUBE_SIZE, MAX_TEXTURE_SIZE};
 use crate::GLenum;
@@ -16,40 +18,96 @@ const POINT_SIZE_GRANULARITY: f32 = 0.1;
 /// GL_LINE_WIDTH_GRANULARITY (llvmpipe's).
 const LINE_WIDTH_GRANULARITY: f32 = 0.1;
 
-/// glIsEnabled; None = INVALID_ENUM.
-pub(crate) fn is_enabled<B: Backend>(ctx: &GlContext<B>, cap: GLenum) -> Option<bool> {
-    let r = &ctx.raster;
-    let l = &ctx.lighting;
-    let u = &ctx.textures.units[ctx.textures.active];
-    Some(match cap {
-        gl::DEPTH_TEST => r.fixed.depth_test,
-        gl::BLEND => r.blend_enabled,
-        gl::CULL_FACE => r.cull_enabled,
-        gl::ALPHA_TEST => r.alpha_test,
-        gl::SCISSOR_TEST => r.scissor_test,
-        gl::LIGHTING => l.enabled,
-        c if (gl::LIGHT0..gl::LIGHT0 + 8).contains(&c) => l.light_enabled[(c - gl::LIGHT0) as usize],
-        gl::COLOR_MATERIAL => l.color_material,
-        gl::NORMALIZE => l.normalize,
-        gl::RESCALE_NORMAL => l.rescale_normal,
-        gl::TEXTURE_2D => u.enabled_2d,
-        gl::TEXTURE_CUBE_MAP => u.enabled_cube,
-        gl::TEXTURE_GEN_S | gl::TEXTURE_GEN_T | gl::TEXTURE_GEN_R | gl::TEXTURE_GEN_Q => {
-            u.texgen[(cap - gl::TEXTURE_GEN_S) as usize].enabled
-        }
-        gl::TEXTURE_CUBE_MAP_SEAMLESS => r.cube_seamless,
-        gl::FOG => r.fog.enabled,
-        gl::VERTEX_ARRAY => ctx.client.vertex.enabled,
-        gl::NORMAL_ARRAY => ctx.client.normal.enabled,
-        gl::COLOR_ARRAY => ctx.client.color.enabled,
-        gl::TEXTURE_COORD_ARRAY => ctx.client.tex[ctx.client.active].enabled,
-        gl::DITHER => true,
-        gl::POLYGON_OFFSET_POINT | gl::POLYGON_OFFSET_LINE | gl::POLYGON_OFFSET_FILL => {
-            return crate::blend::is_enabled(&r.blend_ext, cap)
-        }
-        gl::TEXTURE_1D | gl::STENCIL_TEST | gl::POINT_SMOOTH | gl::LINE_SMOOTH => false,
-        _ => return None,
+/// The flag glIsEnabled answers for `cap`; None = INVALID_ENUM.
+pub(crate) fn enabled_state<B: Backend>(ctx: &GlContext<B>, cap: GLenum) -> Option<bool> {
+    if let Ok(c) = Capability::try_from(cap) {
+        return Some(crate::caps::get(ctx, c));
+    }
+    // Client arrays are client state, but glIsEnabled answers for them too.
+    let c = &ctx.client;
+    Some(match ClientArray::try_from(cap).ok()? {
+        ClientArray::VertexArray => c.vertex.enabled,
+        ClientArray::NormalArray => c.normal.enabled,
+        ClientArray::ColorArray => c.color.enabled,
+        ClientArray::TextureCoordArray => c.tex[c.active].enabled,
+        // Accepted and ignored by glEnableClientState: ffvk draws neither.
+        ClientArray::IndexArray | ClientArray::EdgeFlagArray => false,
     })
+}
+
+/// glIsEnabled, with its errors.
+pub(crate) fn is_enabled<B: Backend>(ctx: &mut GlContext<B>, cap: GLenum) -> bool {
+    if ctx.in_begin() {
+        return false;
+    }
+    enabled_state(ctx, cap).unwrap_or_else(|| {
+        ctx.set_error_why(gl::INVALID_ENUM, format_args!("cap {} is not a capability", crate::debug::enum_label(cap)));
+        false
+    })
+}
+
+/// glGetIntegerv: [`get`]'s values converted as GL 2.1 §6.1.2 specifies.
+pub(crate) fn get_integer_v<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum) -> Vec<i32> {
+    if ctx.in_begin() {
+        return Vec::new();
+    }
+    match get(ctx, pname) {
+        // Normalised values (colours, normals, depths) map [-1, 1] onto the integer
+        // range, truncating as Mesa's FLOAT_TO_INT does.
+        Some(v) if is_normalized(pname) => v.iter().map(|&f| (2147483647.0 * f as f64) as i32).collect(),
+        Some(v) => v.iter().map(|&f| f.round() as i32).collect(),
+        None => {
+            unknown_pname(ctx, pname);
+            Vec::new()
+        }
+    }
+}
+
+/// glGetFloatv.
+pub(crate) fn get_float_v<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum) -> Vec<f32> {
+    if ctx.in_begin() {
+        return Vec::new();
+    }
+    get(ctx, pname).unwrap_or_else(|| {
+        unknown_pname(ctx, pname);
+        Vec::new()
+    })
+}
+
+#[track_caller]
+fn unknown_pname<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum) {
+    ctx.set_error_why(
+        gl::INVALID_ENUM,
+        format_args!("pname {} is not a state ffvk can query", crate::debug::enum_label(pname)),
+    );
+}
+
+/// glGetError: the sticky error, then NO_ERROR.
+pub(crate) fn get_error<B: Backend>(ctx: &mut GlContext<B>) -> GLenum {
+    if ctx.immediate.mode.is_some() {
+        // GL: GetError between Begin and End is itself an error and returns 0.
+        ctx.set_error(gl::INVALID_OPERATION);
+        return gl::NO_ERROR;
+    }
+    std::mem::replace(&mut ctx.error, gl::NO_ERROR)
+}
+
+/// glFinish: executes the recorded commands and waits for them.
+pub(crate) fn finish<B: Backend>(ctx: &mut GlContext<B>) {
+    if ctx.in_begin() || ctx.lost {
+        return;
+    }
+    let r = ctx.backend.finish(&mut ctx.list);
+    ctx.list.reset();
+    ctx.backend_result(r);
+}
+
+/// glFlush: submits the recorded commands.
+pub(crate) fn flush<B: Backend>(ctx: &mut GlContext<B>) {
+    if ctx.in_begin() {
+        return;
+    }
+    ctx.flush_commands();
 }
 
 /// Whether glGetIntegerv maps `pname`'s values from [-1, 1] onto the integer range.
@@ -93,7 +151,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::MAX_PROJECTION_STACK_DEPTH => one(PROJECTION_DEPTH as f32),
         gl::MAX_TEXTURE_STACK_DEPTH => one(TEXTURE_DEPTH as f32),
         gl::MAX_TEXTURE_SIZE => one(MAX_TEXTURE_SIZE as f32),
-        gl::MAX_VIEWPORT_DIMS => Some(vec![crate::facade::MAX_VIEWPORT as f32; 2]),
+        gl::MAX_VIEWPORT_DIMS => Some(vec![crate::raster::MAX_VIEWPORT as f32; 2]),
         gl::MAX_CUBE_MAP_TEXTURE_SIZE => one(MAX_CUBE_SIZE as f32),
         gl::MAX_TEXTURE_UNITS => one(crate::state::UNITS as f32),
         // No programmable stages: every unit is a fixed-function one with its own
@@ -102,6 +160,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
             one(crate::state::UNITS as f32)
         }
         gl::MAX_LIGHTS => one(crate::state::LIGHTS as f32),
+        gl::MAX_CLIP_PLANES => one(crate::state::CLIP_PLANES as f32),
         gl::MAX_TEXTURE_LOD_BIAS => one(16.0),
         gl::MAX_RENDERBUFFER_SIZE => one(MAX_TEXTURE_SIZE as f32),
         gl::ALIASED_POINT_SIZE_RANGE | gl::SMOOTH_POINT_SIZE_RANGE => Some(vec![1.0, POINT_SIZE_MAX]),
@@ -110,6 +169,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::ALIASED_LINE_WIDTH_RANGE | gl::SMOOTH_LINE_WIDTH_RANGE => Some(vec![1.0, 1.0]),
         gl::SMOOTH_LINE_WIDTH_GRANULARITY => one(LINE_WIDTH_GRANULARITY),
         gl::MAX_ATTRIB_STACK_DEPTH => one(crate::attrib::MAX_DEPTH as f32),
+        gl::ATTRIB_STACK_DEPTH => one(ctx.attrib_stack.len() as f32),
         gl::CURRENT_COLOR => Some(ctx.current.color.to_vec()),
         gl::CURRENT_NORMAL => Some(ctx.current.normal.to_vec()),
         gl::CURRENT_TEXTURE_COORDS => Some(ctx.current.tex[unit].to_vec()),

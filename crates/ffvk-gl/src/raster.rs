@@ -5,8 +5,12 @@
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::enums::{BlendFactor, CompareFunc, Face, FrontFace, PolygonMode, ShadeModel};
-use crate::facade::{clamp01, clamp01_f64, MAX_VIEWPORT, VIEWPORT_BOUNDS};
 use crate::{GLbitfield, GLenum};
+
+use glam::Mat4;
+
+use crate::cmd::{Cmd, Prim, Vertex};
+use crate::state::UNITS;
 
 /// glClearColor.
 pub(crate) fn clear_color<B: Backend>(ctx: &mut GlContext<B>, r: f32, g: f32, b: f32, a: f32) {
@@ -280,6 +284,10 @@ pub(crate) fn polygon_mode<B: Backend>(ctx: &mut GlContext<B>, face: GLenum, mod
 
 /// glHint.
 pub(crate) fn hint<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, mode: GLenum) {
+    // GL 2.1 §5.4: glHint is compiled into display lists.
+    if ctx.record(|| crate::lists::ListOp::Hint(target, mode)) {
+        return;
+    }
     if ctx.in_begin() {
         return;
     }
@@ -296,5 +304,54 @@ pub(crate) fn hint<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, mode: GLe
     }
     if target == gl::FOG_HINT {
         ctx.raster.fog.hint = mode;
+    }
+}
+
+pub(crate) fn clamp01(v: f32) -> f32 {
+    // NaN becomes 0, as in Mesa (no NaN reaches a Vulkan struct or a shader from here).
+    if v.is_nan() {
+        0.0
+    } else {
+        v.clamp(0.0, 1.0)
+    }
+}
+
+/// [`clamp01`] of a double, as glDepthRange and glClearDepth take them.
+pub(crate) fn clamp01_f64(v: f64) -> f32 {
+    clamp01(v as f32)
+}
+
+/// GL_MAX_VIEWPORT_DIMS (both dimensions).
+pub(crate) const MAX_VIEWPORT: i32 = crate::texture::MAX_TEXTURE_SIZE;
+
+/// The viewport bounds range glViewport clamps the corner to (Mesa's, on llvmpipe; larger
+/// than GL's minimum of [-2·max, 2·max - 1]).
+pub(crate) const VIEWPORT_BOUNDS: [i32; 2] = [-32768, 32767];
+
+impl<B: Backend> GlContext<B> {
+    /// The colour part of glClear under a partial colour mask. Vulkan clears write every
+    /// channel, so it is drawn instead: a quad over the whole target in the clear colour,
+    /// honouring the mask and scissor, with every other fragment operation off.
+    pub(crate) fn masked_color_clear(&mut self, c: [f32; 4]) {
+        let mut s = self.build_draw_state();
+        let (w, h) = self.target_size();
+        s.uniforms.mvp = Mat4::IDENTITY.to_cols_array();
+        s.units = [None; UNITS];
+        s.lighting.enabled = false;
+        s.alpha_func = None;
+        s.fog = None;
+        s.flat = false;
+        let r = &mut s.raster;
+        (r.depth_test, r.depth_mask, r.blend, r.cull, r.polygon_mode) =
+            (false, false, None, None, [PolygonMode::Fill; 2]);
+        s.viewport = [0, 0, w as i32, h as i32];
+        s.depth_range = [0.0, 1.0];
+        let v = |x: f32, y: f32| Vertex { position: [x, y, 0.0, 1.0], color: c, ..Vertex::default() };
+        let verts = [v(-1.0, -1.0), v(1.0, -1.0), v(1.0, 1.0), v(-1.0, -1.0), v(1.0, 1.0), v(-1.0, 1.0)];
+        self.sync_target();
+        let first = self.list.vertices.len() as u32;
+        self.list.vertices.extend_from_slice(&verts);
+        let state = std::sync::Arc::new(s);
+        self.list.cmds.push(Cmd::Draw { prim: Prim::Triangles, first, count: verts.len() as u32, state });
     }
 }

@@ -17,6 +17,8 @@ use crate::texture::TextureObject;
 pub const UNITS: usize = 8;
 /// Lights (GL_MAX_LIGHTS).
 pub const LIGHTS: usize = 8;
+/// User clip planes (GL_MAX_CLIP_PLANES; llvmpipe's value).
+pub const CLIP_PLANES: usize = 8;
 
 /// One light source (GL 2.1 table 6.10 defaults).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -267,6 +269,8 @@ pub struct Raster {
     pub fog: crate::fog::Fog,
     /// Separate blend factors, equations, constant colour, polygon offset.
     pub blend_ext: crate::blend::BlendExt,
+    /// Capabilities ffvk stores but does not act on (see `caps.rs`).
+    pub caps: crate::caps::StoredCaps,
 }
 
 impl Raster {
@@ -301,6 +305,7 @@ impl Raster {
             cube_seamless: false,
             fog: crate::fog::Fog::default(),
             blend_ext: crate::blend::BlendExt::default(),
+            caps: crate::caps::StoredCaps::default(),
         }
     }
 }

@@ -69,6 +69,9 @@ pub(crate) fn delete_textures<B: Backend>(ctx: &mut GlContext<B>, names: &[u32])
 
 /// glBindTexture.
 pub(crate) fn bind_texture<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, name: u32) {
+    if ctx.record(|| crate::lists::ListOp::BindTexture(target, name)) {
+        return;
+    }
     if ctx.in_begin() {
         return;
     }

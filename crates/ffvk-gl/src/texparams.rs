@@ -13,6 +13,25 @@ fn enum_param(p: &[f32], int: Option<i32>) -> GLenum {
     int.map(|i| i as u32).unwrap_or_else(|| p.first().copied().unwrap_or(-1.0) as i64 as u32)
 }
 
+/// glTexParameteri / glTexParameterf: a scalar pname only (errors name the caller's call).
+#[track_caller]
+pub(crate) fn tex_parameter_scalar<B: Backend>(
+    ctx: &mut GlContext<B>,
+    target: GLenum,
+    pname: GLenum,
+    p: f32,
+    int: Option<i32>,
+) {
+    if pname == gl::TEXTURE_BORDER_COLOR {
+        // Mesa: "glTexParameteri(non-scalar pname)".
+        if !ctx.in_begin() {
+            ctx.set_error(gl::INVALID_ENUM);
+        }
+        return;
+    }
+    tex_parameter(ctx, target, pname, &[p], int)
+}
+
 /// glTexParameter{i,f,fv}.
 pub(crate) fn tex_parameter<B: Backend>(
     ctx: &mut GlContext<B>,
@@ -64,7 +83,7 @@ pub(crate) fn tex_parameter<B: Backend>(
             if p.len() < 4 {
                 Some(gl::INVALID_VALUE)
             } else {
-                prm.border = [p[0], p[1], p[2], p[3]].map(crate::facade::clamp01);
+                prm.border = [p[0], p[1], p[2], p[3]].map(crate::raster::clamp01);
                 None
             }
         }
@@ -151,7 +170,7 @@ pub(crate) fn tex_env<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, pname:
             if p.len() < 4 {
                 Some(gl::INVALID_VALUE)
             } else {
-                unit.env_color = [p[0], p[1], p[2], p[3]].map(crate::facade::clamp01);
+                unit.env_color = [p[0], p[1], p[2], p[3]].map(crate::raster::clamp01);
                 None
             }
         }

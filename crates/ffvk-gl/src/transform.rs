@@ -151,3 +151,17 @@ pub(crate) fn glu_look_at<B: Backend>(ctx: &mut GlContext<B>, eye: DVec3, center
 pub(crate) fn glu_ortho_2d<B: Backend>(ctx: &mut GlContext<B>, l: f64, r: f64, b: f64, t: f64) {
     ctx.ortho(l, r, b, t, -1.0, 1.0)
 }
+
+impl<B: Backend> GlContext<B> {
+    /// Multiplies the current matrix by `m` (glMultMatrix and the calls built on it).
+    pub(crate) fn mult(&mut self, m: Mat4) {
+        if self.in_begin() {
+            return;
+        }
+        if self.record(|| crate::lists::ListOp::MultMatrix(m)) {
+            return;
+        }
+        self.stack().mult(m);
+        self.dirty();
+    }
+}

@@ -246,8 +246,33 @@ fn families_have_gl_values_and_round_trip() {
         (C::LineSmooth, gl::LINE_SMOOTH),
         (C::PolygonSmooth, gl::POLYGON_SMOOTH),
         (C::Multisample, gl::MULTISAMPLE),
+        (C::ColorLogicOp, gl::COLOR_LOGIC_OP),
+        (C::IndexLogicOp, gl::INDEX_LOGIC_OP),
+        (C::StencilTest, gl::STENCIL_TEST),
+        (C::PolygonOffsetPoint, gl::POLYGON_OFFSET_POINT),
+        (C::PolygonOffsetLine, gl::POLYGON_OFFSET_LINE),
+        (C::PolygonOffsetFill, gl::POLYGON_OFFSET_FILL),
+        (C::LineStipple, gl::LINE_STIPPLE),
+        (C::PolygonStipple, gl::POLYGON_STIPPLE),
+        (C::PointSprite, 0x8861),
+        (C::SampleAlphaToCoverage, gl::SAMPLE_ALPHA_TO_COVERAGE),
+        (C::SampleAlphaToOne, gl::SAMPLE_ALPHA_TO_ONE),
+        (C::SampleCoverage, gl::SAMPLE_COVERAGE),
+        (C::ColorSum, gl::COLOR_SUM),
+        (C::AutoNormal, gl::AUTO_NORMAL),
+        (C::VertexProgramPointSize, 0x8642),
+        (C::VertexProgramTwoSide, 0x8643),
+        (C::Texture1D, gl::TEXTURE_1D),
+        (C::Texture3D, gl::TEXTURE_3D),
+        (C::TextureRectangle, 0x84F5),
     ];
     caps.extend((0..8).map(|i| (l(i), gl::LIGHT0 + i)));
+    caps.extend(ffvk_gl::enums::ClipPlaneId::ALL.map(|p| (C::ClipPlane(p), gl::CLIP_PLANE0 + p.index() as u32)));
+    for m in ffvk_gl::enums::MapTarget::ALL {
+        caps.push((C::Map1(*m), gl::MAP1_COLOR_4 + m.index() as u32));
+        caps.push((C::Map2(*m), gl::MAP2_COLOR_4 + m.index() as u32));
+    }
+    assert_eq!(C::Map2(ffvk_gl::enums::MapTarget::Vertex4).gl(), gl::MAP2_VERTEX_4);
     check(&C::ALL, &caps, C::gl);
     assert_eq!(C::light(8), None);
 }

@@ -36,7 +36,7 @@ stubs! {
     glStencilFunc glStencilOp glStencilMask glClearStencil
     glLogicOp glLineStipple glPolygonStipple glBitmap glClipPlane glGetClipPlane
     glTexImage1D glTexSubImage1D glCopyTexImage1D glCopyTexSubImage1D glTexImage3D glTexSubImage3D
-    glGetTexImage glGetTexLevelParameteriv glGetTexLevelParameterfv glGetTexParameteriv
+    glGetTexImage glGetTexParameteriv
     glGetTexParameterfv glGetLightfv glGetLightiv glGetMaterialfv glGetMaterialiv glGetTexEnvfv
     glGetTexEnviv glGetTexGenfv glGetTexGeniv glInterleavedArrays glEdgeFlag glEdgeFlagv
     glEdgeFlagPointer glIndexi glIndexf glIndexPointer glClearIndex glClearAccum glAccum

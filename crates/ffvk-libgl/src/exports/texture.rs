@@ -123,6 +123,16 @@ exports! { procs;
     glCopyTexImage2D(target: u32, level: i32, internal: u32, x: i32, y: i32, w: i32, h: i32, border: i32) => |c| c.gl.copy_tex_image_2d(target, level, internal, x, y, w, h, border);
     glCopyTexSubImage2D(target: u32, level: i32, xo: i32, yo: i32, x: i32, y: i32, w: i32, h: i32) => |c| c.gl.copy_tex_sub_image_2d(target, level, xo, yo, x, y, w, h);
     glGenerateMipmap(target: u32) => |c| c.gl.generate_mipmap(target);
+    glGetTexLevelParameteriv(target: u32, level: i32, pname: u32, out: *mut i32) => |c| {
+        let v = c.gl.get_tex_level_parameter_i(target, level, pname);
+        // SAFETY: GL's contract: `out` has room for the one value these queries return.
+        unsafe { crate::ffi::write(out, &[v]) }
+    };
+    glGetTexLevelParameterfv(target: u32, level: i32, pname: u32, out: *mut f32) => |c| {
+        let v = c.gl.get_tex_level_parameter_i(target, level, pname) as f32;
+        // SAFETY: as glGetTexLevelParameteriv.
+        unsafe { crate::ffi::write(out, &[v]) }
+    };
     glGenerateMipmapEXT(target: u32) => |c| c.gl.generate_mipmap(target);
     glTexParameteri(target: u32, pname: u32, v: i32) => |c| tex_param(c, target, pname, f64::from(v));
     glTexParameterf(target: u32, pname: u32, v: f32) => |c| tex_param(c, target, pname, f64::from(v));

@@ -1,0 +1,334 @@
+//! glEnable / glDisable of every [`Capability`]: where each one's flag lives, which of them
+//! ffvk implements, and the glPushAttrib groups that save them. [`set`], [`get`] and
+//! [`groups`] match every variant (no catch-all arm), so a new capability makes the
+//! compiler point here, and glIsEnabled (`query.rs`) and glPushAttrib (`attrib.rs`) follow
+//! from these three functions.
+//!
+//! Capabilities ffvk does not implement yet keep their flag in [`PendingCaps`] (so
+//! glIsEnabled and the attribute stack behave as GL's) and are reported through the debug
+//! path when enabled. Implementing one = point its arm at the real state and delete its
+//! field there.
+
+use crate::consts as gl;
+use crate::context::{Backend, GlContext};
+use crate::enums::{Capability, ClientArray, Coord};
+use crate::state::{CLIP_PLANES, UNITS};
+use crate::{GLbitfield, GLenum};
+
+/// Flags of capabilities ffvk accepts, stores and reports, but does not act on yet.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PendingCaps {
+    /// GL_STENCIL_TEST.
+    pub stencil_test: bool,
+    /// GL_CLIP_PLANEi.
+    pub clip_plane: [bool; CLIP_PLANES],
+    /// GL_COLOR_LOGIC_OP.
+    pub color_logic_op: bool,
+    /// GL_LINE_STIPPLE.
+    pub line_stipple: bool,
+    /// GL_POLYGON_STIPPLE.
+    pub polygon_stipple: bool,
+    /// GL_POINT_SPRITE.
+    pub point_sprite: bool,
+    /// GL_COLOR_SUM.
+    pub color_sum: bool,
+    /// GL_POINT_SMOOTH, GL_LINE_SMOOTH, GL_POLYGON_SMOOTH.
+    pub smooth: [bool; 3],
+    /// GL_TEXTURE_1D per unit.
+    pub texture_1d: [bool; UNITS],
+    /// GL_TEXTURE_3D per unit.
+    pub texture_3d: [bool; UNITS],
+    /// GL_TEXTURE_RECTANGLE per unit.
+    pub texture_rectangle: [bool; UNITS],
+    /// GL_AUTO_NORMAL.
+    pub auto_normal: bool,
+    /// GL_MAP1_x, by [`crate::enums::MapTarget::index`].
+    pub map1: [bool; 9],
+    /// GL_MAP2_x.
+    pub map2: [bool; 9],
+}
+
+/// Flags of capabilities whose effect is nothing in ffvk's configuration (single-sampled
+/// RGBA framebuffers, no vertex programs, no dithering, which GL leaves optional): stored
+/// for glIsEnabled and the attribute stack, and otherwise correct as no-ops.
+#[derive(Clone, Debug, PartialEq)]
+pub struct InertCaps {
+    /// GL_DITHER (GL's initial value is on).
+    pub dither: bool,
+    /// GL_MULTISAMPLE (on initially; no effect while SAMPLE_BUFFERS is 0).
+    pub multisample: bool,
+    /// GL_SAMPLE_ALPHA_TO_COVERAGE, _ALPHA_TO_ONE, _COVERAGE (multisample buffers only).
+    pub sample: [bool; 3],
+    /// GL_INDEX_LOGIC_OP (colour-index mode only).
+    pub index_logic_op: bool,
+    /// GL_VERTEX_PROGRAM_POINT_SIZE, _TWO_SIDE (vertex programs only).
+    pub vertex_program: [bool; 2],
+}
+
+impl Default for InertCaps {
+    fn default() -> Self {
+        Self { dither: true, multisample: true, sample: [false; 3], index_logic_op: false, vertex_program: [false; 2] }
+    }
+}
+
+/// The capability flags that have no home in the implemented state (in `Raster`).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct StoredCaps {
+    /// Not implemented yet (reported when enabled).
+    pub pending: PendingCaps,
+    /// Correct as no-ops.
+    pub inert: InertCaps,
+}
+
+/// What enabling a capability did.
+enum Effect {
+    /// The state GL specifies changed.
+    Done,
+    /// Only the flag was stored: ffvk does not implement it yet (why, for the report).
+    Pending(&'static str),
+}
+
+fn done(flag: &mut bool, on: bool) -> Effect {
+    *flag = on;
+    Effect::Done
+}
+
+fn pending(flag: &mut bool, on: bool, why: &'static str) -> Effect {
+    *flag = on;
+    Effect::Pending(why)
+}
+
+const NO_EFFECT: &str = "no effect";
+const NO_ANTIALIASING: &str = "no antialiasing";
+const NO_TEXTURE_TARGET: &str = "ffvk has no textures of this target yet";
+const NO_EVALUATORS: &str = "no evaluators";
+
+fn coord(c: Coord) -> usize {
+    (c.gl() - gl::S) as usize
+}
+
+/// glEnable / glDisable (and their display-list replay): records, validates, writes.
+pub(crate) fn set_cap<B: Backend>(ctx: &mut GlContext<B>, cap: GLenum, on: bool) {
+    if ctx.in_begin() {
+        return;
+    }
+    if ctx.record(|| crate::lists::ListOp::Enable(cap, on)) {
+        return;
+    }
+    // Mesa (compatibility profile) takes the client arrays as glEnable caps too.
+    if ClientArray::try_from(cap).is_ok() {
+        return crate::vertex::client_state(ctx, cap, on);
+    }
+    let Ok(c) = Capability::try_from(cap) else {
+        return ctx.set_error_why(
+            gl::INVALID_ENUM,
+            format_args!("cap {} is not a capability", crate::debug::enum_label(cap)),
+        );
+    };
+    // Redundant enables keep the current draw state (and the batch) intact.
+    if get(ctx, c) == on {
+        return;
+    }
+    if let Effect::Pending(why) = set(ctx, c, on) {
+        if on {
+            let name = match crate::debug::enum_name(cap) {
+                Some(_) => crate::debug::enum_label(cap),
+                None => format!("{c:?} (0x{cap:04X})"),
+            };
+            ctx.report(format_args!("glEnable({name}) is accepted but not implemented ({why})"));
+        }
+    }
+    ctx.dirty();
+}
+
+/// Writes `cap`'s flag (per-unit capabilities on the active unit). The caller marks the
+/// draw state dirty.
+fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) -> Effect {
+    use Capability as C;
+    let unit = ctx.textures.active;
+    let r = &mut ctx.raster;
+    let l = &mut ctx.lighting;
+    let u = &mut ctx.textures.units[unit];
+    let p = &mut r.caps.pending;
+    let i = &mut r.caps.inert;
+    match cap {
+        // Per-fragment operations and rasterization.
+        C::AlphaTest => done(&mut r.alpha_test, on),
+        C::Blend => done(&mut r.blend_enabled, on),
+        C::CullFace => done(&mut r.cull_enabled, on),
+        C::DepthTest => done(&mut r.fixed.depth_test, on),
+        C::ScissorTest => done(&mut r.scissor_test, on),
+        C::PolygonOffsetPoint => done(&mut r.blend_ext.offset_enabled[0], on),
+        C::PolygonOffsetLine => done(&mut r.blend_ext.offset_enabled[1], on),
+        C::PolygonOffsetFill => done(&mut r.blend_ext.offset_enabled[2], on),
+        C::TextureCubeMapSeamless => done(&mut r.cube_seamless, on),
+        C::Fog => {
+            r.fog.enabled = on;
+            if on && r.fog.source == crate::enums::FogCoordSource::FogCoordinate {
+                crate::fog::report_fog_coordinate(ctx);
+            }
+            Effect::Done
+        }
+        C::StencilTest => pending(&mut p.stencil_test, on, NO_EFFECT),
+        C::ColorLogicOp => pending(&mut p.color_logic_op, on, NO_EFFECT),
+        C::LineStipple => pending(&mut p.line_stipple, on, NO_EFFECT),
+        C::PolygonStipple => pending(&mut p.polygon_stipple, on, NO_EFFECT),
+        C::PointSprite => pending(&mut p.point_sprite, on, NO_EFFECT),
+        C::ColorSum => pending(&mut p.color_sum, on, NO_EFFECT),
+        C::PointSmooth => pending(&mut p.smooth[0], on, NO_ANTIALIASING),
+        C::LineSmooth => pending(&mut p.smooth[1], on, NO_ANTIALIASING),
+        C::PolygonSmooth => pending(&mut p.smooth[2], on, NO_ANTIALIASING),
+        C::Dither => done(&mut i.dither, on),
+        C::Multisample => done(&mut i.multisample, on),
+        C::SampleAlphaToCoverage => done(&mut i.sample[0], on),
+        C::SampleAlphaToOne => done(&mut i.sample[1], on),
+        C::SampleCoverage => done(&mut i.sample[2], on),
+        C::IndexLogicOp => done(&mut i.index_logic_op, on),
+        // Vertex processing.
+        C::Lighting => done(&mut l.enabled, on),
+        C::Light(n) => done(&mut l.light_enabled[n.index() as usize], on),
+        C::ColorMaterial => done(&mut l.color_material, on),
+        C::Normalize => done(&mut l.normalize, on),
+        C::RescaleNormal => done(&mut l.rescale_normal, on),
+        C::ClipPlane(n) => pending(&mut p.clip_plane[n.index() as usize], on, NO_EFFECT),
+        C::VertexProgramPointSize => done(&mut i.vertex_program[0], on),
+        C::VertexProgramTwoSide => done(&mut i.vertex_program[1], on),
+        C::AutoNormal => pending(&mut p.auto_normal, on, NO_EVALUATORS),
+        C::Map1(m) => pending(&mut p.map1[m.index()], on, NO_EVALUATORS),
+        C::Map2(m) => pending(&mut p.map2[m.index()], on, NO_EVALUATORS),
+        // Texturing, per unit.
+        C::Texture2D => done(&mut u.enabled_2d, on),
+        C::TextureCubeMap => done(&mut u.enabled_cube, on),
+        C::TextureGen(c) => done(&mut u.texgen[coord(c)].enabled, on),
+        C::Texture1D => pending(&mut p.texture_1d[unit], on, NO_TEXTURE_TARGET),
+        C::Texture3D => pending(&mut p.texture_3d[unit], on, NO_TEXTURE_TARGET),
+        C::TextureRectangle => pending(&mut p.texture_rectangle[unit], on, NO_TEXTURE_TARGET),
+    }
+}
+
+/// `cap`'s flag (per-unit capabilities on the active unit): glIsEnabled.
+pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, cap: Capability) -> bool {
+    use Capability as C;
+    let unit = ctx.textures.active;
+    let r = &ctx.raster;
+    let l = &ctx.lighting;
+    let u = &ctx.textures.units[unit];
+    let p = &r.caps.pending;
+    let i = &r.caps.inert;
+    match cap {
+        C::AlphaTest => r.alpha_test,
+        C::Blend => r.blend_enabled,
+        C::CullFace => r.cull_enabled,
+        C::DepthTest => r.fixed.depth_test,
+        C::ScissorTest => r.scissor_test,
+        C::PolygonOffsetPoint => r.blend_ext.offset_enabled[0],
+        C::PolygonOffsetLine => r.blend_ext.offset_enabled[1],
+        C::PolygonOffsetFill => r.blend_ext.offset_enabled[2],
+        C::TextureCubeMapSeamless => r.cube_seamless,
+        C::Fog => r.fog.enabled,
+        C::StencilTest => p.stencil_test,
+        C::ColorLogicOp => p.color_logic_op,
+        C::LineStipple => p.line_stipple,
+        C::PolygonStipple => p.polygon_stipple,
+        C::PointSprite => p.point_sprite,
+        C::ColorSum => p.color_sum,
+        C::PointSmooth => p.smooth[0],
+        C::LineSmooth => p.smooth[1],
+        C::PolygonSmooth => p.smooth[2],
+        C::Dither => i.dither,
+        C::Multisample => i.multisample,
+        C::SampleAlphaToCoverage => i.sample[0],
+        C::SampleAlphaToOne => i.sample[1],
+        C::SampleCoverage => i.sample[2],
+        C::IndexLogicOp => i.index_logic_op,
+        C::Lighting => l.enabled,
+        C::Light(n) => l.light_enabled[n.index() as usize],
+        C::ColorMaterial => l.color_material,
+        C::Normalize => l.normalize,
+        C::RescaleNormal => l.rescale_normal,
+        C::ClipPlane(n) => p.clip_plane[n.index() as usize],
+        C::VertexProgramPointSize => i.vertex_program[0],
+        C::VertexProgramTwoSide => i.vertex_program[1],
+        C::AutoNormal => p.auto_normal,
+        C::Map1(m) => p.map1[m.index()],
+        C::Map2(m) => p.map2[m.index()],
+        C::Texture2D => u.enabled_2d,
+        C::TextureCubeMap => u.enabled_cube,
+        C::TextureGen(c) => u.texgen[coord(c)].enabled,
+        C::Texture1D => p.texture_1d[unit],
+        C::Texture3D => p.texture_3d[unit],
+        C::TextureRectangle => p.texture_rectangle[unit],
+    }
+}
+
+/// Whether a capability is kept per texture unit (else once per context).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Scope {
+    /// One flag per context.
+    Context,
+    /// One flag per texture unit (glEnable acts on the active unit).
+    Unit,
+}
+
+/// Where `cap` lives and the glPushAttrib groups that save it (GL 2.1 tables 6.x:
+/// ENABLE_BIT and the cap's own group; none for TEXTURE_CUBE_MAP_SEAMLESS, a GL 3.2 state
+/// outside every group).
+pub(crate) fn groups(cap: Capability) -> (Scope, GLbitfield) {
+    use Capability as C;
+    use Scope::{Context, Unit};
+    let e = gl::ENABLE_BIT;
+    match cap {
+        C::AlphaTest | C::Blend | C::Dither | C::ColorLogicOp | C::IndexLogicOp => (Context, e | gl::COLOR_BUFFER_BIT),
+        C::DepthTest => (Context, e | gl::DEPTH_BUFFER_BIT),
+        C::StencilTest => (Context, e | gl::STENCIL_BUFFER_BIT),
+        C::ScissorTest => (Context, e | gl::SCISSOR_BIT),
+        C::CullFace | C::PolygonSmooth | C::PolygonStipple => (Context, e | gl::POLYGON_BIT),
+        C::PolygonOffsetPoint | C::PolygonOffsetLine | C::PolygonOffsetFill => (Context, e | gl::POLYGON_BIT),
+        C::PointSmooth | C::PointSprite => (Context, e | gl::POINT_BIT),
+        C::LineSmooth | C::LineStipple => (Context, e | gl::LINE_BIT),
+        C::Multisample | C::SampleAlphaToCoverage | C::SampleAlphaToOne | C::SampleCoverage => {
+            (Context, e | gl::MULTISAMPLE_BIT)
+        }
+        C::Fog | C::ColorSum => (Context, e | gl::FOG_BIT),
+        C::Lighting | C::Light(_) | C::ColorMaterial => (Context, e | gl::LIGHTING_BIT),
+        C::Normalize | C::RescaleNormal | C::ClipPlane(_) => (Context, e | gl::TRANSFORM_BIT),
+        C::AutoNormal | C::Map1(_) | C::Map2(_) => (Context, e | gl::EVAL_BIT),
+        C::VertexProgramPointSize | C::VertexProgramTwoSide => (Context, e),
+        C::TextureCubeMapSeamless => (Context, 0),
+        C::Texture1D | C::Texture2D | C::Texture3D | C::TextureCubeMap | C::TextureRectangle | C::TextureGen(_) => {
+            (Unit, e | gl::TEXTURE_BIT)
+        }
+    }
+}
+
+/// The capability flags saved by a glPushAttrib of `mask`: (cap, unit, flag).
+pub(crate) type SavedCaps = Vec<(Capability, usize, bool)>;
+
+/// Saves every capability a glPushAttrib of `mask` covers.
+pub(crate) fn save<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) -> SavedCaps {
+    let active = ctx.textures.active;
+    let mut out = Vec::new();
+    for cap in Capability::ALL {
+        let (scope, group) = groups(cap);
+        if mask & group == 0 {
+            continue;
+        }
+        let units = if scope == Scope::Unit { 0..UNITS } else { active..active + 1 };
+        for unit in units {
+            ctx.textures.active = unit;
+            out.push((cap, unit, get(ctx, cap)));
+        }
+    }
+    ctx.textures.active = active;
+    out
+}
+
+/// Restores what [`save`] saved (glPopAttrib; the caller marks the state dirty).
+pub(crate) fn restore<B: Backend>(ctx: &mut GlContext<B>, saved: &SavedCaps) {
+    let active = ctx.textures.active;
+    for &(cap, unit, on) in saved {
+        ctx.textures.active = unit;
+        let _ = set(ctx, cap, on);
+    }
+    ctx.textures.active = active;
+}

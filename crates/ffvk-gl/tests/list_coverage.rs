@@ -1,0 +1,494 @@
+//! Display-list handling of every `Gl` method, and its reach outside ffvk-gl.
+//!
+//! [`CALLS`] classifies every method of the `Gl` trait (read from `src/api.rs`, so a new
+//! method without a row fails [`every_gl_method_is_classified`]) as compiled into display
+//! lists or executed at once (GL 2.1 §5.4 lists the commands that are not compiled: Gen*,
+//! Delete*, Is*, Get*, client state and arrays, pixel store, ReadPixels, Flush, Finish;
+//! GL 3.0 adds the framebuffer-object calls and GenerateMipmap), with a probe that makes
+//! the call. [`compiled_calls_wait_for_glcalllist_and_the_others_run_at_once`] runs each
+//! probe directly, and inside glNewList(GL_COMPILE) … glEndList, and compares what the
+//! context shows afterwards (the commands sent to the backend by a draw, every queryable
+//! value and capability): a compiled call changes nothing until glCallList, which then
+//! has the direct call's effect; any other call has its effect at once.
+//!
+//! [`every_gl_method_reaches_the_replayer_and_libgl`] checks that each method is called by
+//! the trace replayer's dispatch and by a libGL export, or is exempt with a reason.
+
+use std::fmt::Write as _;
+
+use ffvk_gl::cmd::CommandList;
+use ffvk_gl::consts as gl;
+use ffvk_gl::enums::Capability;
+use ffvk_gl::{Backend, BackendError, GLenum, Gl, GlContext};
+
+/// A backend that keeps a text log of every command list it is given.
+#[derive(Default)]
+struct Recorder(String);
+
+impl Backend for Recorder {
+    fn execute(&mut self, list: &mut CommandList) -> Result<(), BackendError> {
+        let _ = write!(self.0, "{:?}{:?}", list.cmds, list.vertices);
+        *list = CommandList::default();
+        Ok(())
+    }
+    fn read_rgba8(&mut self, list: &mut CommandList, rect: [i32; 4]) -> Result<Vec<u8>, BackendError> {
+        self.execute(list)?;
+        Ok(vec![0; (rect[2].max(0) * rect[3].max(0) * 4) as usize])
+    }
+    fn finish(&mut self, list: &mut CommandList) -> Result<(), BackendError> {
+        self.execute(list)
+    }
+    fn framebuffer_size(&self) -> (u32, u32) {
+        (16, 16)
+    }
+}
+
+type Ctx = GlContext<Recorder>;
+type Step = fn(&mut Ctx) -> String;
+
+/// How GL treats a call inside glNewList.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Mode {
+    /// Compiled into the list: no effect until glCallList.
+    Compiled,
+    /// Executed at once, also while a list is being compiled.
+    Immediate,
+    /// Executed at once and shows nothing the probe can see (queries' results are
+    /// compared still: they are what the probe returns).
+    ImmediateUnseen,
+    /// glNewList / glEndList themselves.
+    ListControl,
+}
+use Mode::*;
+
+/// The list the probes are compiled into (far from the names glGenLists hands out).
+const LIST: u32 = 1000;
+/// A list defined by [`with_list`] for the glCallList probe.
+const INNER: u32 = 900;
+
+fn none(_: &mut Ctx) -> String {
+    String::new()
+}
+
+/// A complete 2×2 texture bound to unit 0 and enabled, so that draws show its parameters.
+fn textured(g: &mut Ctx) -> String {
+    g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 2, 2, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&[200; 16]));
+    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32);
+    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::CLAMP_TO_BORDER as i32);
+    g.enable(gl::TEXTURE_2D);
+    String::new()
+}
+
+fn texgen(g: &mut Ctx) -> String {
+    textured(g);
+    g.enable(gl::TEXTURE_GEN_S);
+    String::new()
+}
+
+fn lit(g: &mut Ctx) -> String {
+    g.enable(gl::LIGHTING);
+    g.enable(gl::LIGHT0);
+    String::new()
+}
+
+fn lit_color_material(g: &mut Ctx) -> String {
+    lit(g);
+    g.enable(gl::COLOR_MATERIAL);
+    String::new()
+}
+
+fn arrays(g: &mut Ctx) -> String {
+    g.vertex_pointer(2, 0, &[0.0, 0.0, 1.0, 0.0, 0.0, 1.0]);
+    g.enable_client_state(gl::VERTEX_ARRAY);
+    String::new()
+}
+
+fn with_list(g: &mut Ctx) -> String {
+    g.new_list(INNER, gl::COMPILE);
+    g.color3f(0.25, 0.5, 0.75);
+    g.end_list();
+    String::new()
+}
+
+fn with_fbo(g: &mut Ctx) -> String {
+    let fb = g.gen_framebuffers(1)[0];
+    g.bind_framebuffer(gl::FRAMEBUFFER, fb);
+    let t = g.gen_textures(1)[0];
+    g.bind_texture(gl::TEXTURE_2D, t);
+    g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 4, 4, 0, gl::RGBA, gl::UNSIGNED_BYTE, None);
+    format!("{fb} {t}")
+}
+
+fn with_rb(g: &mut Ctx) -> String {
+    let fb = g.gen_framebuffers(1)[0];
+    g.bind_framebuffer(gl::FRAMEBUFFER, fb);
+    let rb = g.gen_renderbuffers(1)[0];
+    g.bind_renderbuffer(gl::RENDERBUFFER, rb);
+    format!("{fb} {rb}")
+}
+
+fn tri(g: &mut Ctx) {
+    g.vertex3f(-1.0, -1.0, 0.0);
+    g.vertex3f(1.0, -1.0, 0.0);
+    g.vertex3f(0.0, 1.0, 0.0);
+}
+
+const PIXELS: [u8; 16] = [10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140, 150, 160];
+
+/// (method, mode, setup before the list, probe).
+#[rustfmt::skip]
+const CALLS: &[(&str, Mode, Step, Step)] = &[
+    ("get_error", ImmediateUnseen, none, |g| format!("{}", g.get_error())),
+    ("finish", ImmediateUnseen, none, |g| { g.finish(); String::new() }),
+    ("flush", ImmediateUnseen, none, |g| { g.flush(); String::new() }),
+    ("framebuffer_size", ImmediateUnseen, none, |g| format!("{:?}", g.framebuffer_size())),
+    ("enable", Compiled, none, |g| { g.enable(gl::DEPTH_TEST); String::new() }),
+    ("disable", Compiled, none, |g| { g.disable(gl::DITHER); String::new() }),
+    ("is_enabled", ImmediateUnseen, none, |g| format!("{}", g.is_enabled(gl::DITHER))),
+    ("get_integer_v", ImmediateUnseen, none, |g| format!("{:?}", g.get_integer_v(gl::VIEWPORT))),
+    ("get_float_v", ImmediateUnseen, none, |g| format!("{:?}", g.get_float_v(gl::CURRENT_COLOR))),
+    ("push_attrib", Compiled, none, |g| { g.push_attrib(gl::ENABLE_BIT); String::new() }),
+    ("pop_attrib", Compiled, |g| { g.push_attrib(gl::ENABLE_BIT); g.enable(gl::BLEND); String::new() }, |g| { g.pop_attrib(); String::new() }),
+    ("clear_color", Compiled, none, |g| { g.clear_color(0.5, 0.0, 0.0, 1.0); String::new() }),
+    ("clear_depth", Compiled, none, |g| { g.clear_depth(0.5); String::new() }),
+    ("clear", Compiled, none, |g| { g.clear(gl::COLOR_BUFFER_BIT); String::new() }),
+    ("viewport", Compiled, none, |g| { g.viewport(1, 2, 3, 4); String::new() }),
+    ("depth_range", Compiled, none, |g| { g.depth_range(0.25, 0.5); String::new() }),
+    ("scissor", Compiled, none, |g| { g.scissor(1, 2, 3, 4); String::new() }),
+    ("depth_func", Compiled, none, |g| { g.depth_func(gl::GEQUAL); String::new() }),
+    ("depth_mask", Compiled, none, |g| { g.depth_mask(false); String::new() }),
+    ("color_mask", Compiled, none, |g| { g.color_mask(false, true, true, true); String::new() }),
+    ("cull_face", Compiled, none, |g| { g.cull_face(gl::FRONT); String::new() }),
+    ("front_face", Compiled, none, |g| { g.front_face(gl::CW); String::new() }),
+    ("shade_model", Compiled, none, |g| { g.shade_model(gl::FLAT); String::new() }),
+    ("blend_func", Compiled, none, |g| { g.blend_func(gl::SRC_ALPHA, gl::ONE); String::new() }),
+    ("blend_func_separate", Compiled, none, |g| { g.blend_func_separate(gl::ONE, gl::ONE, gl::ZERO, gl::ONE); String::new() }),
+    ("blend_equation", Compiled, none, |g| { g.blend_equation(gl::MAX); String::new() }),
+    ("blend_equation_separate", Compiled, none, |g| { g.blend_equation_separate(gl::MIN, gl::FUNC_ADD); String::new() }),
+    ("blend_color", Compiled, none, |g| { g.blend_color(0.5, 0.5, 0.5, 0.5); String::new() }),
+    ("polygon_offset", Compiled, none, |g| { g.polygon_offset(1.0, 2.0); String::new() }),
+    ("alpha_func", Compiled, none, |g| { g.alpha_func(gl::LESS, 0.5); String::new() }),
+    ("point_size", Compiled, none, |g| { g.point_size(3.0); String::new() }),
+    ("line_width", Compiled, none, |g| { g.line_width(2.0); String::new() }),
+    ("polygon_mode", Compiled, none, |g| { g.polygon_mode(gl::FRONT_AND_BACK, gl::LINE); String::new() }),
+    ("hint", Compiled, none, |g| { g.hint(gl::FOG_HINT, gl::NICEST); String::new() }),
+    ("matrix_mode", Compiled, none, |g| { g.matrix_mode(gl::PROJECTION); String::new() }),
+    ("load_identity", Compiled, |g| { g.translate_f(1.0, 0.0, 0.0); String::new() }, |g| { g.load_identity(); String::new() }),
+    ("load_matrix_f", Compiled, none, |g| { g.load_matrix_f(&[2.0; 16]); String::new() }),
+    ("load_matrix_d", Compiled, none, |g| { g.load_matrix_d(&[2.0; 16]); String::new() }),
+    ("mult_matrix_f", Compiled, none, |g| { g.mult_matrix_f(&[2.0; 16]); String::new() }),
+    ("mult_matrix_d", Compiled, none, |g| { g.mult_matrix_d(&[2.0; 16]); String::new() }),
+    ("translate_f", Compiled, none, |g| { g.translate_f(1.0, 2.0, 3.0); String::new() }),
+    ("rotate_f", Compiled, none, |g| { g.rotate_f(30.0, 0.0, 0.0, 1.0); String::new() }),
+    ("scale_f", Compiled, none, |g| { g.scale_f(2.0, 3.0, 4.0); String::new() }),
+    ("frustum", Compiled, none, |g| { g.frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0); String::new() }),
+    ("ortho", Compiled, none, |g| { g.ortho(-2.0, 2.0, -1.0, 1.0, -1.0, 1.0); String::new() }),
+    ("push_matrix", Compiled, none, |g| { g.push_matrix(); String::new() }),
+    ("pop_matrix", Compiled, |g| { g.push_matrix(); g.translate_f(1.0, 0.0, 0.0); String::new() }, |g| { g.pop_matrix(); String::new() }),
+    ("glu_perspective", Compiled, none, |g| { g.glu_perspective(60.0, 1.5, 1.0, 10.0); String::new() }),
+    ("glu_look_at", Compiled, none, |g| { g.glu_look_at(1.0, 2.0, 3.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0); String::new() }),
+    ("glu_ortho_2d", Compiled, none, |g| { g.glu_ortho_2d(0.0, 4.0, 0.0, 2.0); String::new() }),
+    ("begin", Compiled, none, |g| { g.begin(gl::POINTS); g.vertex2f(0.5, 0.5); g.end(); String::new() }),
+    ("end", Compiled, none, |g| { g.begin(gl::LINES); g.vertex2f(0.5, 0.5); g.vertex2f(0.0, 0.5); g.end(); String::new() }),
+    ("vertex2f", Compiled, none, |g| { g.begin(gl::TRIANGLES); for (x, y) in [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0)] { g.vertex2f(x, y) } g.end(); String::new() }),
+    ("vertex3f", Compiled, none, |g| { g.begin(gl::TRIANGLES); tri(g); g.end(); String::new() }),
+    ("vertex4f", Compiled, none, |g| { g.begin(gl::POINTS); g.vertex4f(0.0, 0.0, 0.0, 2.0); g.end(); String::new() }),
+    ("normal3f", Compiled, none, |g| { g.normal3f(1.0, 0.0, 0.0); String::new() }),
+    ("color3f", Compiled, none, |g| { g.color3f(0.5, 0.25, 0.125); String::new() }),
+    ("color4f", Compiled, none, |g| { g.color4f(0.5, 0.25, 0.125, 0.5); String::new() }),
+    ("color4ub", Compiled, none, |g| { g.color4ub(10, 20, 30, 40); String::new() }),
+    ("tex_coord1f", Compiled, none, |g| { g.tex_coord1f(0.5); String::new() }),
+    ("tex_coord2f", Compiled, none, |g| { g.tex_coord2f(0.5, 0.25); String::new() }),
+    ("tex_coord3f", Compiled, none, |g| { g.tex_coord3f(0.5, 0.25, 0.125); String::new() }),
+    ("tex_coord4f", Compiled, none, |g| { g.tex_coord4f(0.5, 0.25, 0.125, 2.0); String::new() }),
+    ("multi_tex_coord4f", Compiled, none, |g| { g.multi_tex_coord4f(gl::TEXTURE1, 0.5, 0.25, 0.125, 2.0); String::new() }),
+    ("enable_client_state", Immediate, none, |g| { g.enable_client_state(gl::COLOR_ARRAY); String::new() }),
+    ("disable_client_state", Immediate, arrays, |g| { g.disable_client_state(gl::VERTEX_ARRAY); String::new() }),
+    ("vertex_pointer", Immediate, arrays, |g| { g.vertex_pointer(2, 0, &[0.5, 0.0, 1.0, 0.5, 0.0, 1.0]); String::new() }),
+    ("normal_pointer", Immediate, |g| { arrays(g); g.enable_client_state(gl::NORMAL_ARRAY); lit(g) }, |g| { g.normal_pointer(0, &[1.0, 0.0, 0.0].repeat(3)); String::new() }),
+    ("color_pointer", Immediate, |g| { arrays(g); g.enable_client_state(gl::COLOR_ARRAY); String::new() }, |g| { g.color_pointer(3, 0, &[0.5; 9]); String::new() }),
+    ("tex_coord_pointer", Immediate, |g| { arrays(g); g.enable_client_state(gl::TEXTURE_COORD_ARRAY); textured(g) }, |g| { g.tex_coord_pointer(2, 0, &[0.5; 6]); String::new() }),
+    ("client_active_texture", Immediate, none, |g| { g.client_active_texture(gl::TEXTURE2); String::new() }),
+    ("draw_arrays", Compiled, arrays, |g| { g.draw_arrays(gl::TRIANGLES, 0, 3); String::new() }),
+    ("draw_elements_u32", Compiled, arrays, |g| { g.draw_elements_u32(gl::TRIANGLES, &[2, 1, 0]); String::new() }),
+    ("draw_elements_u16", Compiled, arrays, |g| { g.draw_elements_u16(gl::TRIANGLES, &[1, 2, 0]); String::new() }),
+    ("draw_elements_typed", Compiled, arrays, |g| { g.draw_elements_typed(gl::TRIANGLES, 3, gl::UNSIGNED_BYTE, &[0, 2, 1]); String::new() }),
+    ("gen_lists", Immediate, none, |g| { let l = g.gen_lists(2); format!("{l} {}", g.is_list(l)) }),
+    ("new_list", ListControl, none, none),
+    ("end_list", ListControl, none, none),
+    ("call_list", Compiled, with_list, |g| { g.call_list(INNER); String::new() }),
+    ("delete_lists", Immediate, with_list, |g| { g.delete_lists(INNER, 1); String::new() }),
+    ("is_list", ImmediateUnseen, with_list, |g| format!("{}", g.is_list(INNER))),
+    ("light_fv", Compiled, lit, |g| { g.light_fv(gl::LIGHT0, gl::DIFFUSE, &[0.5, 0.25, 0.0, 1.0]); String::new() }),
+    ("light_f", Compiled, lit, |g| { g.light_f(gl::LIGHT0, gl::LINEAR_ATTENUATION, 0.5); String::new() }),
+    ("light_model_fv", Compiled, none, |g| { g.light_model_fv(gl::LIGHT_MODEL_AMBIENT, &[0.5, 0.5, 0.5, 1.0]); String::new() }),
+    ("light_model_i", Compiled, none, |g| { g.light_model_i(gl::LIGHT_MODEL_TWO_SIDE, 1); String::new() }),
+    ("material_fv", Compiled, lit, |g| { g.material_fv(gl::FRONT, gl::DIFFUSE, &[0.5, 0.25, 0.0, 1.0]); String::new() }),
+    ("material_f", Compiled, lit, |g| { g.material_f(gl::FRONT, gl::SHININESS, 20.0); String::new() }),
+    ("color_material", Compiled, lit_color_material, |g| { g.color_material(gl::FRONT, gl::EMISSION); String::new() }),
+    ("fog_f", Compiled, none, |g| { g.fog_f(gl::FOG_DENSITY, 0.5); String::new() }),
+    ("fog_i", Compiled, none, |g| { g.fog_i(gl::FOG_MODE, gl::LINEAR as i32); String::new() }),
+    ("fog_fv", Compiled, none, |g| { g.fog_fv(gl::FOG_COLOR, &[0.5, 0.5, 0.5, 1.0]); String::new() }),
+    ("fog_iv", Compiled, none, |g| { g.fog_iv(gl::FOG_MODE, &[gl::EXP2 as i32]); String::new() }),
+    ("gen_textures", ImmediateUnseen, none, |g| format!("{:?} {:?}", g.gen_textures(2), g.gen_textures(1))),
+    ("delete_textures", Immediate, |g| { g.bind_texture(gl::TEXTURE_2D, 3); String::new() }, |g| { g.delete_textures(&[3]); String::new() }),
+    ("bind_texture", Compiled, none, |g| { g.bind_texture(gl::TEXTURE_2D, 5); String::new() }),
+    ("is_texture", ImmediateUnseen, |g| { g.bind_texture(gl::TEXTURE_2D, 3); String::new() }, |g| format!("{}", g.is_texture(3))),
+    ("active_texture", Compiled, none, |g| { g.active_texture(gl::TEXTURE3); String::new() }),
+    ("pixel_store_i", Immediate, none, |g| { g.pixel_store_i(gl::UNPACK_ALIGNMENT, 1); String::new() }),
+    ("tex_image_2d", Compiled, none, |g| { g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 2, 2, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&PIXELS)); String::new() }),
+    ("tex_sub_image_2d", Compiled, textured, |g| { g.tex_sub_image_2d(gl::TEXTURE_2D, 0, 0, 0, 2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
+    ("copy_tex_image_2d", Compiled, none, |g| { g.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA, 0, 0, 4, 4, 0); String::new() }),
+    ("copy_tex_sub_image_2d", Compiled, textured, |g| { g.copy_tex_sub_image_2d(gl::TEXTURE_2D, 0, 0, 0, 1, 1, 2, 2); String::new() }),
+    ("tex_parameter_i", Compiled, textured, |g| { g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32); String::new() }),
+    ("tex_parameter_f", Compiled, textured, |g| { g.tex_parameter_f(gl::TEXTURE_2D, gl::TEXTURE_MAX_LOD, 0.5); String::new() }),
+    ("tex_parameter_fv", Compiled, textured, |g| { g.tex_parameter_fv(gl::TEXTURE_2D, gl::TEXTURE_BORDER_COLOR, &[0.5; 4]); String::new() }),
+    ("tex_env_i", Compiled, textured, |g| { g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32); String::new() }),
+    ("tex_env_f", Compiled, textured, |g| { g.tex_env_f(gl::TEXTURE_FILTER_CONTROL, gl::TEXTURE_LOD_BIAS, 1.0); String::new() }),
+    ("tex_env_fv", Compiled, textured, |g| { g.tex_env_fv(gl::TEXTURE_ENV, gl::TEXTURE_ENV_COLOR, &[0.5; 4]); String::new() }),
+    ("tex_gen_i", Compiled, texgen, |g| { g.tex_gen_i(gl::S, gl::TEXTURE_GEN_MODE, gl::OBJECT_LINEAR as i32); String::new() }),
+    ("tex_gen_fv", Compiled, texgen, |g| { g.tex_gen_fv(gl::S, gl::EYE_PLANE, &[0.0, 1.0, 0.0, 0.5]); String::new() }),
+    ("generate_mipmap", Immediate, textured, |g| { g.generate_mipmap(gl::TEXTURE_2D); String::new() }),
+    ("glu_build_2d_mipmaps", Compiled, none, |g| { g.glu_build_2d_mipmaps(gl::TEXTURE_2D, gl::RGBA as i32, 2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
+    ("read_pixels", ImmediateUnseen, none, |g| format!("{:?}", g.read_pixels(0, 0, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE))),
+    ("raster_pos3f", Compiled, none, |g| { g.raster_pos3f(0.5, 0.5, 0.0); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
+    ("window_pos2i", Compiled, none, |g| { g.window_pos2i(3, 4); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
+    ("draw_pixels", Compiled, none, |g| { g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
+    ("gen_framebuffers", Immediate, none, |g| { let f = g.gen_framebuffers(1); g.bind_framebuffer(gl::FRAMEBUFFER, f[0]); format!("{f:?}") }),
+    ("delete_framebuffers", Immediate, with_fbo, |g| { g.delete_framebuffers(&[1]); String::new() }),
+    ("bind_framebuffer", Immediate, with_fbo, |g| { g.bind_framebuffer(gl::FRAMEBUFFER, 0); String::new() }),
+    ("framebuffer_texture_2d", Immediate, with_fbo, |g| { g.framebuffer_texture_2d(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::TEXTURE_2D, 1, 0); String::new() }),
+    ("check_framebuffer_status", ImmediateUnseen, with_fbo, |g| format!("{}", g.check_framebuffer_status(gl::FRAMEBUFFER))),
+    ("is_framebuffer", ImmediateUnseen, with_fbo, |g| format!("{}", g.is_framebuffer(1))),
+    ("gen_renderbuffers", Immediate, none, |g| { let r = g.gen_renderbuffers(1); g.bind_renderbuffer(gl::RENDERBUFFER, r[0]); format!("{r:?}") }),
+    ("delete_renderbuffers", Immediate, with_rb, |g| { g.delete_renderbuffers(&[1]); String::new() }),
+    ("bind_renderbuffer", Immediate, with_rb, |g| { g.bind_renderbuffer(gl::RENDERBUFFER, 0); String::new() }),
+    ("renderbuffer_storage", Immediate, |g| { let s = with_rb(g); g.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, 1); s }, |g| { g.renderbuffer_storage(gl::RENDERBUFFER, gl::RGBA8, 4, 4); String::new() }),
+    ("framebuffer_renderbuffer", Immediate, |g| { let s = with_rb(g); g.renderbuffer_storage(gl::RENDERBUFFER, gl::RGBA8, 4, 4); s }, |g| { g.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, 1); String::new() }),
+    ("is_renderbuffer", ImmediateUnseen, with_rb, |g| format!("{}", g.is_renderbuffer(1))),
+    ("get_tex_level_parameter_i", ImmediateUnseen, textured, |g| format!("{}", g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, gl::TEXTURE_WIDTH))),
+];
+
+/// Values every observation reads (state the calls above change).
+const PNAMES: &[GLenum] = &[
+    gl::VIEWPORT,
+    gl::DEPTH_RANGE,
+    gl::MODELVIEW_MATRIX,
+    gl::PROJECTION_MATRIX,
+    gl::TEXTURE_MATRIX,
+    gl::MATRIX_MODE,
+    gl::MODELVIEW_STACK_DEPTH,
+    gl::CURRENT_COLOR,
+    gl::CURRENT_NORMAL,
+    gl::CURRENT_TEXTURE_COORDS,
+    gl::COLOR_CLEAR_VALUE,
+    gl::DEPTH_CLEAR_VALUE,
+    gl::DEPTH_FUNC,
+    gl::DEPTH_WRITEMASK,
+    gl::COLOR_WRITEMASK,
+    gl::SHADE_MODEL,
+    gl::CULL_FACE_MODE,
+    gl::FRONT_FACE,
+    gl::BLEND_SRC,
+    gl::BLEND_DST,
+    gl::ALPHA_TEST_FUNC,
+    gl::ALPHA_TEST_REF,
+    gl::SCISSOR_BOX,
+    gl::POINT_SIZE,
+    gl::LINE_WIDTH,
+    gl::TEXTURE_BINDING_2D,
+    gl::ACTIVE_TEXTURE,
+    gl::CLIENT_ACTIVE_TEXTURE,
+    gl::UNPACK_ALIGNMENT,
+    gl::LIGHT_MODEL_AMBIENT,
+    gl::LIGHT_MODEL_TWO_SIDE,
+    gl::FRAMEBUFFER_BINDING,
+    gl::RENDERBUFFER_BINDING,
+    gl::FOG_MODE,
+    gl::FOG_DENSITY,
+    gl::FOG_COLOR,
+    gl::FOG_HINT,
+    gl::BLEND_COLOR,
+    gl::BLEND_EQUATION,
+    gl::POLYGON_OFFSET_FACTOR,
+    gl::LIST_INDEX,
+    gl::ATTRIB_STACK_DEPTH,
+];
+
+/// What a context shows: a draw's commands (with the state it captures), every value in
+/// [`PNAMES`], every capability and client array, the framebuffer status, the error.
+fn observe(g: &mut Ctx) -> String {
+    let mut s = String::new();
+    g.begin(gl::TRIANGLES);
+    tri(g);
+    g.end();
+    if g.is_enabled(gl::VERTEX_ARRAY) {
+        g.draw_arrays(gl::TRIANGLES, 0, 3);
+    }
+    g.finish();
+    s.push_str(&std::mem::take(&mut g.backend_mut().0));
+    for &p in PNAMES {
+        let _ = write!(s, "|{:?}", g.get_float_v(p));
+    }
+    let arrays = [gl::VERTEX_ARRAY, gl::NORMAL_ARRAY, gl::COLOR_ARRAY, gl::TEXTURE_COORD_ARRAY];
+    for cap in Capability::ALL.iter().map(|c| c.gl()).chain(arrays) {
+        s.push(if g.is_enabled(cap) { '1' } else { '0' });
+    }
+    let _ = write!(s, "|{}|{}|{}", g.check_framebuffer_status(gl::FRAMEBUFFER), g.is_list(INNER), g.get_error());
+    s
+}
+
+fn run(setup: Step, body: impl FnOnce(&mut Ctx) -> String) -> String {
+    let mut g = GlContext::new(Recorder::default());
+    let set = setup(&mut g);
+    let got = body(&mut g);
+    format!("{set}|{got}|{}", observe(&mut g))
+}
+
+#[test]
+fn compiled_calls_wait_for_glcalllist_and_the_others_run_at_once() {
+    let mut bad = Vec::new();
+    for &(name, mode, setup, probe) in CALLS {
+        if mode == ListControl {
+            continue;
+        }
+        let before = run(setup, |_| String::new());
+        let direct = run(setup, probe);
+        let compiling = |g: &mut Ctx| {
+            g.new_list(LIST, gl::COMPILE);
+            let r = probe(g);
+            g.end_list();
+            r
+        };
+        let compiled = run(setup, compiling);
+        if mode != ImmediateUnseen && direct == before {
+            bad.push(format!("{name}: the probe shows no effect (strengthen it)"));
+        }
+        match mode {
+            Compiled => {
+                if compiled != before {
+                    bad.push(format!("{name}: compiled into a list, it acted at once (no ListOp?)"));
+                }
+                let called = run(setup, |g| {
+                    compiling(g);
+                    g.call_list(LIST);
+                    String::new()
+                });
+                if called != direct {
+                    bad.push(format!("{name}: glCallList does not reproduce the call (replay arm?)"));
+                }
+            }
+            Immediate | ImmediateUnseen => {
+                if compiled != direct {
+                    bad.push(format!("{name}: GL executes it at once even while a list is compiled"));
+                }
+            }
+            ListControl => {}
+        }
+    }
+    assert!(bad.is_empty(), "display-list handling:\n{}", bad.join("\n"));
+}
+
+/// The `fn` names declared in `text` (after `from`, when given).
+fn fn_names(text: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    for line in text.lines() {
+        let t = line.trim_start();
+        if let Some(rest) = t.strip_prefix("fn ") {
+            let name: String = rest.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
+            if !name.is_empty() {
+                out.push(name);
+            }
+        }
+    }
+    out
+}
+
+fn gl_methods() -> Vec<String> {
+    let api = include_str!("../src/api.rs");
+    let start = api.find("pub trait Gl").expect("api.rs declares the Gl trait");
+    let end = start + api[start..].find("\n}\n").expect("end of the trait");
+    fn_names(&api[start..end])
+}
+
+#[test]
+fn every_gl_method_is_classified() {
+    let methods = gl_methods();
+    assert!(methods.len() > 100, "parsed only {} methods", methods.len());
+    let missing: Vec<_> = methods.iter().filter(|m| !CALLS.iter().any(|c| c.0 == m.as_str())).collect();
+    let stale: Vec<_> = CALLS.iter().map(|c| c.0).filter(|c| !methods.iter().any(|m| m == c)).collect();
+    assert!(
+        missing.is_empty() && stale.is_empty(),
+        "Gl methods without a row in CALLS (say whether GL compiles them into display lists, and \
+         give a probe): {missing:?}; rows for no Gl method: {stale:?}"
+    );
+}
+
+/// `Gl` methods the replayer's dispatch does not call, and why.
+const NOT_REPLAYED: &[(&str, &str)] = &[
+    ("framebuffer_size", "no GL entry point: ffvk's own query for its callers"),
+    ("glu_perspective", "GLU: traces record the GL calls GLU makes"),
+    ("glu_look_at", "GLU: as glu_perspective"),
+    ("glu_ortho_2d", "GLU: as glu_perspective"),
+    ("glu_build_2d_mipmaps", "GLU: as glu_perspective"),
+    ("is_enabled", QUERY),
+    ("get_integer_v", QUERY),
+    ("get_float_v", QUERY),
+    ("is_list", QUERY),
+    ("is_texture", QUERY),
+    ("is_framebuffer", QUERY),
+    ("is_renderbuffer", QUERY),
+    ("get_tex_level_parameter_i", QUERY),
+];
+/// Why the replayer skips queries.
+const QUERY: &str = "query: the trace holds its result and replaying it changes no image, so the \
+                     dispatcher accepts it as harmless";
+/// `Gl` methods no libGL export calls, and why.
+const NOT_EXPORTED: &[(&str, &str)] = &[
+    ("framebuffer_size", "no GL entry point: ffvk's own query for its callers"),
+    ("glu_perspective", "GLU lives in libGLU, which runs on top of ffvk's libGL"),
+    ("glu_look_at", "GLU: as glu_perspective"),
+    ("glu_ortho_2d", "GLU: as glu_perspective"),
+    ("glu_build_2d_mipmaps", "GLU: as glu_perspective"),
+    ("fog_iv", "glFogiv normalises its integers while reading C memory, then calls fog_fv"),
+    ("draw_elements_typed", "glDrawElements decodes the indices while reading C memory, then calls draw_elements_u32"),
+];
+
+/// The text of every `.rs` file under `dir` (relative to this crate).
+fn sources(dir: &str) -> String {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(dir);
+    let mut out = String::new();
+    let mut stack = vec![root];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap_or_else(|e| panic!("{}: {e}", d.display())).flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                stack.push(p);
+            } else if p.extension().is_some_and(|x| x == "rs") {
+                out.push_str(&std::fs::read_to_string(&p).unwrap_or_default());
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn every_gl_method_reaches_the_replayer_and_libgl() {
+    let replay = sources("../ffvk-replay/src/dispatch");
+    let libgl = sources("../ffvk-libgl/src");
+    let mut bad = Vec::new();
+    for m in gl_methods() {
+        let call = format!(".{m}(");
+        for (what, text, exempt) in
+            [("ffvk-replay dispatch", &replay, NOT_REPLAYED), ("ffvk-libgl", &libgl, NOT_EXPORTED)]
+        {
+            let is_exempt = exempt.iter().any(|(n, why)| *n == m && !why.is_empty());
+            match (text.contains(&call), is_exempt) {
+                (false, false) => bad.push(format!("{m}: not called by {what}")),
+                (true, true) => bad.push(format!("{m}: called by {what} but listed as exempt")),
+                _ => {}
+            }
+        }
+    }
+    assert!(bad.is_empty(), "add the dispatch/export, or an exemption with the reason:\n{}", bad.join("\n"));
+}
