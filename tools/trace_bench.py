@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Side-by-side replay benchmark of a trace corpus (issue 20 item 1).
+"""Side-by-side replay benchmark of a trace corpus (built by tools/trace_corpus.sh).
 
 For each program of the corpus that tools/trace_corpus.sh made (NAME.1, NAME.short and
 NAME.long traces, listed in corpus.tsv), replays the three traces with every replayer, the

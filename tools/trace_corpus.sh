@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Trace corpus for the replay benchmarks (issue 20 item 1).
+# Trace corpus for the replay benchmarks (docs/PERFORMANCE.md, "Traces").
 #
 # Traces, with `apitrace trace` on Mesa llvmpipe under Xvfb:
 #  - the two benchmark scenes as C programs: the lecture's dynamic cube map

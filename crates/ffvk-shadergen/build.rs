@@ -1,7 +1,11 @@
 //! Debian's static shaderc archive lacks glslang: link Debian's glslang and
 //! SPIRV-Tools archives ourselves (see README, "Building").
 fn main() {
-    let dir = std::env::var("SHADERC_LIB_DIR").unwrap_or_else(|_| "/usr/lib/x86_64-linux-gnu".into());
+    // Names the missing Debian packages (one error line) rather than a linker error.
+    if !ffvk_syscheck::check() {
+        return;
+    }
+    let dir = ffvk_syscheck::library_dir();
     println!("cargo:rustc-link-search=native={dir}");
     for lib in [
         "glslang",
@@ -16,5 +20,4 @@ fn main() {
     ] {
         println!("cargo:rustc-link-lib=static={lib}");
     }
-    println!("cargo:rerun-if-env-changed=SHADERC_LIB_DIR");
 }

@@ -1,4 +1,4 @@
-//! Display-list execution semantics (GL 2.1 §5.4, issue 15): a list replays only the
+//! Display-list execution semantics (GL 2.1 §5.4): a list replays only the
 //! commands compiled into it, so the current colour, normal and texture coordinates at
 //! call time apply to every vertex whose attribute the list did not set, and after the
 //! list the current values are the last ones it set. Each scene is judged against real GL

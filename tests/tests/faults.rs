@@ -291,7 +291,7 @@ fn device_lost_makes_calls_no_ops_and_teardown_does_not_hang() {
         assert!(device.upgrade().is_none(), "the Vulkan device outlived its context after the loss");
         log.problems()
     });
-    // Logged so that drift towards the limit is visible in CI logs (review #42).
+    // Logged so that drift towards the limit is visible in CI logs.
     println!("device lost: loss, no-op calls and teardown took {:.2} s (limit 60 s)", started.elapsed().as_secs_f64());
     let text: Vec<String> = problems.iter().map(|m| format!("[{}] {}", m.id_name, m.text)).collect();
     assert!(problems.is_empty(), "validation after a device loss:\n{}", text.join("\n"));

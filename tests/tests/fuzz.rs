@@ -1,4 +1,4 @@
-//! Issue 8 item 2, issue 22 deliverable 5: random call sequences (valid and invalid)
+//! Random call sequences (valid and invalid)
 //! through the facade, run on a fresh ffvk context (under validation) and a fresh real-GL
 //! context (Mesa llvmpipe, asserted). Properties: no panic, no validation message (checked
 //! by `teardown` after the device is destroyed), no backend error, the same glGetError
@@ -35,8 +35,8 @@
 //! deliberate differences (error_parity.rs): invalid calls inside display lists, pixel
 //! buffers shorter than the image, texture borders, packed pixel types, negative `first`,
 //! the adjacency modes. Left out as open ffvk bugs, each reproduced by [`known_gaps`]
-//! (`-- --ignored`): see there; and re-specifying attached renderbuffer storage (issue 19
-//! item 1, crashes lavapipe).
+//! (`-- --ignored`): see there; and re-specifying attached renderbuffer storage
+//! (crashes lavapipe).
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -343,7 +343,7 @@ fn op() -> impl Strategy<Value = Op> {
         2 => (pick(PRIMS), 0i32..4, -1i32..8).prop_map(|(m, f, c)| Op::DrawArrays(m, f, c)),
         2 => (pick(IMAGE_TARGETS), -1i32..3, pick(COPY_INTERNALS), 0i32..8, 0i32..8, pick_i(SIZES), pick_i(SIZES))
             .prop_map(|(target, level, internal, x, y, w, h)| Op::CopyTexImage { target, level, internal, x, y, w, h }),
-        // No invalid format: Mesa's error for it differs (issue 19 item 9, see `known_gaps`).
+        // No invalid format: Mesa's error for it differs (see `known_gaps`).
         2 => (-4i32..40, -4i32..40, -1i32..5, -1i32..5, pick(&[gl::RGBA, gl::RGB, gl::LUMINANCE, gl::ALPHA]), pick(&[gl::UNSIGNED_BYTE, gl::FLOAT, 0x1234]))
             .prop_map(|(x, y, w, h, format, ty)| Op::ReadPixels { x, y, w, h, format, ty }),
         2 => (pick(&[gl::LIGHT0, gl::LIGHT1, 0x1234]), pick(LIGHT_PNAMES), -10.0f32..100.0).prop_map(|(l, p, v)| Op::Light(l, p, v)),
@@ -500,7 +500,7 @@ fn setup(g: &mut dyn Gl) -> Run {
     g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, FBO_SIZE, FBO_SIZE, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&px));
     g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
     g.bind_texture(gl::TEXTURE_2D, 0);
-    // Storage once, before any attachment: re-specifying attached storage is issue 19 item 1.
+    // Storage once, before any attachment: re-specifying attached storage is tested apart.
     for (rb, internal) in [(rbs[0], gl::DEPTH_COMPONENT24), (rbs[1], gl::RGBA8)] {
         g.bind_renderbuffer(gl::RENDERBUFFER, rb);
         g.renderbuffer_storage(gl::RENDERBUFFER, internal, FBO_SIZE, FBO_SIZE);
@@ -542,7 +542,7 @@ fn makes_depth_only(r: &mut Run, attachment: u32, name_nonzero: bool, valid: boo
     false
 }
 
-/// Once an open gap (review #20): ffvk recorded no INVALID_FRAMEBUFFER_OPERATION for
+/// Once an open gap: ffvk recorded no INVALID_FRAMEBUFFER_OPERATION for
 /// drawing, clearing, copying or reading while an incomplete framebuffer object is bound.
 /// Fixed (`fixed_gaps`), so such calls are made; set to true to leave them out again.
 const SKIP_INCOMPLETE_FBO_USE: bool = false;
@@ -1028,14 +1028,17 @@ fn known_gaps() {
                 Op::List(
                     3,
                     gl::COMPILE,
-                    vec![Op::Prim(gl::LINES, vec![([-0.9, -0.9], [1.0; 4], [0.0; 2]), ([0.9, 0.8], [1.0; 4], [0.0; 2])])],
+                    vec![Op::Prim(
+                        gl::LINES,
+                        vec![([-0.9, -0.9], [1.0; 4], [0.0; 2]), ([0.9, 0.8], [1.0; 4], [0.0; 2])],
+                    )],
                 ),
                 Op::Begin(gl::POINTS),
                 Op::CallList(3),
             ],
         ),
         (
-            "glReadPixels with an invalid format from an FBO: Mesa INVALID_OPERATION, ffvk INVALID_ENUM (issue 19 item 9)",
+            "glReadPixels with an invalid format from an FBO: Mesa INVALID_OPERATION, ffvk INVALID_ENUM",
             vec![
                 Op::BindFramebuffer(gl::FRAMEBUFFER, 1),
                 Op::ReadPixels { x: 0, y: 0, w: 1, h: 1, format: 0x1234, ty: gl::UNSIGNED_BYTE },

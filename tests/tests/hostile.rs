@@ -1,4 +1,4 @@
-//! Issue 19 deliverable 3 (the GL core): generated GL call sequences with extreme
+//! The GL core under generated GL call sequences with extreme
 //! arguments — sizes, counts, NaN and infinities, out-of-range enums, object names, glGen*
 //! counts — run through the GL-named facade on ffvk under the validation layer (with
 //! synchronization validation). Every case must end without a panic, without a validation

@@ -1,4 +1,4 @@
-//! Implementation limits (issue 16 item 3): glGet of every limit gives llvmpipe's value
+//! Implementation limits: glGet of every limit gives llvmpipe's value
 //! (the reference) where ffvk does the same, the device (lavapipe) allows what ffvk claims,
 //! the largest texture is accepted as on real GL, and sizes outside the limits are errors:
 //! a zero-sized context, a snapshot larger than the framebuffer. docs/PORTING.md lists them.

@@ -1,4 +1,4 @@
-//! Eight fixed-function texture units (issue 16 item 3: GL_MAX_TEXTURE_UNITS as llvmpipe),
+//! Eight fixed-function texture units (GL_MAX_TEXTURE_UNITS as llvmpipe),
 //! each unit with its own small texture and environment, coordinates given per unit by
 //! glMultiTexCoord and by client arrays, rendered by ffvk and real GL (llvmpipe).
 

@@ -122,7 +122,7 @@ fn every_key_changes_the_image() {
     }
 }
 
-/// Issue 16 item 6: the demo starts in the slides' static-environment state (mip-mapped
+/// The demo starts in the slides' static-environment state (mip-mapped
 /// static cube map, trilinear), so each key the slides list changes the default picture.
 /// `c` and `z` change the least: `c` switches the clamped faces' seams (visible where the
 /// trilinear filter reads coarse levels; measured 0.45 % of the pixels by more than 8, 5.5 %
@@ -400,7 +400,7 @@ fn contact_sheet_matches_real_gl_cell_by_cell() {
 
 #[test]
 fn output_into_a_missing_folder_is_an_error() {
-    // Issue 19 item 11: the folder is not created; the run fails before rendering.
+    // The folder is not created; the run fails before rendering.
     let e = headless::run(&args(&["--screenshot", "/nonexistent_cm_demo_dir/x.png"])).unwrap_err().to_string();
     assert!(e.contains("--screenshot") && e.contains("does not exist"), "{e}");
     assert!(!std::path::Path::new("/nonexistent_cm_demo_dir").exists(), "the folder was created");
@@ -410,7 +410,7 @@ fn output_into_a_missing_folder_is_an_error() {
 
 #[test]
 fn an_endless_mesh_file_is_a_clear_error() {
-    // Issue 19 item 11: /dev/zero has no size and no end; reading stops at the limit.
+    // /dev/zero has no size and no end; reading stops at the limit.
     let start = std::time::Instant::now();
     let e = headless::run(&args(&["--mesh", "/dev/zero"])).unwrap_err().to_string();
     assert!(e.contains("--mesh /dev/zero") && e.contains("larger than 256 MiB"), "{e}");

@@ -1,4 +1,4 @@
-//! Issue 19 item 10: every option is checked before any work (the same
+//! Every option is checked before any work (the same
 //! resolution bound for `--score` as for generation, finite floats in
 //! range), and coordinates too large for the arithmetic are a clear error.
 

@@ -1,4 +1,4 @@
-//! Issue 19 item 10: a 200k-triangle height field (one chart) took 87 s,
+//! A 200k-triangle height field (one chart) took 87 s,
 //! 84 s of it in the LSCM solve, whose unbounded CG grows as n^1.5. The
 //! solve now has a work budget per chart; the atlas must take seconds and
 //! keep its quality.

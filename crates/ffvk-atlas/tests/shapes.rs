@@ -1,4 +1,4 @@
-//! Chart shapes that pack (issue 18): long strips are cut so that no chart
+//! Chart shapes that pack: long strips are cut so that no chart
 //! dictates the layout's size, and few charts try several packing orders.
 
 mod common;

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The wide evaluation set of ffvk-atlas (issue 18): every real triangle
+"""The wide evaluation set of ffvk-atlas (docs/ATLAS.md): every real triangle
 surface of assimp-testmodels that the CLI reads, plus procedural families
 swept over their parameters.  Everything is deterministic (fixed seeds), so
 the set is fixed by this file.

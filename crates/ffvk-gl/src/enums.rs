@@ -668,38 +668,22 @@ impl CubeFace {
     }
 }
 
-/// An image of a texture object: glTexImage2D's targets (a 2D texture, or one cube face).
-///
-/// Not `#[repr(u32)]`: [`ImageTarget::CubeFace`] carries the face, whose value
-/// [`ImageTarget::gl`] returns.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum ImageTarget {
-    /// GL_TEXTURE_2D.
-    Tex2D,
-    /// GL_TEXTURE_CUBE_MAP_POSITIVE_X … NEGATIVE_Z.
-    CubeFace(CubeFace),
+gl_family_enum! {
+    /// An image of a texture object: glTexImage2D's targets (a 2D texture, or one cube face).
+    ///
+    /// Not `#[repr(u32)]`: [`ImageTarget::CubeFace`] carries the face, whose value
+    /// [`ImageTarget::gl`] returns. [`ImageTarget::ALL`] is 2D, then the faces in GL's order.
+    ImageTarget {
+        /// GL_TEXTURE_2D.
+        Tex2D = gl::TEXTURE_2D,
+    }
+    families {
+        /// GL_TEXTURE_CUBE_MAP_POSITIVE_X … NEGATIVE_Z.
+        CubeFace(CubeFace) = (CubeFace::gl, CubeFace::try_from),
+    }
 }
 
 impl ImageTarget {
-    /// Every image target: 2D, then the cube faces in GL's order.
-    pub const ALL: [Self; 7] = [
-        Self::Tex2D,
-        Self::CubeFace(CubeFace::PositiveX),
-        Self::CubeFace(CubeFace::NegativeX),
-        Self::CubeFace(CubeFace::PositiveY),
-        Self::CubeFace(CubeFace::NegativeY),
-        Self::CubeFace(CubeFace::PositiveZ),
-        Self::CubeFace(CubeFace::NegativeZ),
-    ];
-
-    /// The GL enum value.
-    pub const fn gl(self) -> GLenum {
-        match self {
-            Self::Tex2D => gl::TEXTURE_2D,
-            Self::CubeFace(f) => f.gl(),
-        }
-    }
-
     /// The kind of texture object the image belongs to.
     pub const fn texture_target(self) -> TextureTarget {
         match self {
@@ -714,23 +698,6 @@ impl ImageTarget {
 impl ImageTarget {
     /// GL_TEXTURE_2D: the same value as [`ImageTarget::Tex2D`].
     pub const Texture2D: Self = Self::Tex2D;
-}
-
-impl TryFrom<GLenum> for ImageTarget {
-    type Error = UnknownEnum;
-
-    fn try_from(value: GLenum) -> Result<Self, UnknownEnum> {
-        if value == gl::TEXTURE_2D {
-            return Ok(Self::Tex2D);
-        }
-        CubeFace::try_from(value).map(Self::CubeFace)
-    }
-}
-
-impl From<ImageTarget> for GLenum {
-    fn from(value: ImageTarget) -> GLenum {
-        value.gl()
-    }
 }
 
 impl From<CubeFace> for ImageTarget {

@@ -1,4 +1,4 @@
-//! Debug messages (issue 16 item 2): the callback gets every recorded GL error and every
+//! Debug messages: the callback gets every recorded GL error and every
 //! accepted-but-not-implemented call as text naming the call, the argument and the sizes;
 //! without a callback or logger each kind is printed once to stderr, and FFVK_MESSAGES=0
 //! silences that. The GL state machine alone (NullBackend) is enough.

@@ -315,28 +315,16 @@ fn texgen_admits_exactly_the_pairs_gl_accepts() {
 #[test]
 fn every_capability_toggles_without_error() {
     let mut ctx = context();
-    // ffvk accepts these without tracking them: glIsEnabled reports a constant (DITHER,
-    // POINT_SMOOTH, LINE_SMOOTH) or does not know them yet (POLYGON_SMOOTH, MULTISAMPLE).
-    let untracked = [
-        Capability::Dither,
-        Capability::PointSmooth,
-        Capability::LineSmooth,
-        Capability::PolygonSmooth,
-        Capability::Multisample,
-    ];
+    // Every capability is stored, implemented or not (caps.rs), so glIsEnabled sees each.
     for unit in TextureUnit::ALL {
         ctx.active_unit(unit);
         for cap in Capability::ALL {
             ctx.enable_cap(cap);
             assert_eq!(ctx.get_error(), gl::NO_ERROR, "enable {cap:?}");
-            if !untracked.contains(&cap) {
-                assert!(ctx.is_cap_enabled(cap), "{cap:?} on unit {}", unit.index());
-            }
+            assert!(ctx.is_cap_enabled(cap), "{cap:?} on unit {}", unit.index());
             ctx.disable_cap(cap);
             assert_eq!(ctx.get_error(), gl::NO_ERROR, "disable {cap:?}");
-            if !untracked.contains(&cap) {
-                assert!(!ctx.is_cap_enabled(cap), "{cap:?} on unit {}", unit.index());
-            }
+            assert!(!ctx.is_cap_enabled(cap), "{cap:?} on unit {}", unit.index());
         }
     }
 }

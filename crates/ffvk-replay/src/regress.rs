@@ -1,4 +1,4 @@
-//! Regression tests of issue 19 (items 7, 8, 9): legal calls a trace of a
+//! Regression tests: legal calls a trace of a
 //! real program may hold, replayed through the dispatch tables on a context
 //! whose backend executes nothing (the GL error model is all in the facade),
 //! with GL's answer for each glGetError (GL 2.1 spec, as Mesa does it).

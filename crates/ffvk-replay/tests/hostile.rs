@@ -1,4 +1,4 @@
-//! Issue 19 regressions through the real binary, on traces written by the
+//! Robustness regressions through the real binary, on traces written by the
 //! test itself (no C compiler or apitrace needed): legal GL that used to stop
 //! the replay (items 7 and 9), snapshots that used to change the program's
 //! GL error state (item 8), `FFVK_VALIDATION` and live validation messages

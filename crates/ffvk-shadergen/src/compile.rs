@@ -12,13 +12,13 @@ use crate::key::{fragment_defines, vertex_defines, FragmentKey, ShaderKey, Verte
 
 /// The GLSL sources shipped with ffvk: (include name, text).
 const SOURCES: &[(&str, &str)] = &[
-    ("ff.vert", include_str!("../../../glsl/ff.vert")),
-    ("ff.frag", include_str!("../../../glsl/ff.frag")),
-    ("common.glsl", include_str!("../../../glsl/common.glsl")),
-    ("texgen_unit.glsl", include_str!("../../../glsl/texgen_unit.glsl")),
-    ("texenv_unit.glsl", include_str!("../../../glsl/texenv_unit.glsl")),
-    ("lighting.glsl", include_str!("../../../glsl/lighting.glsl")),
-    ("light_one.glsl", include_str!("../../../glsl/light_one.glsl")),
+    ("ff.vert", include_str!("../glsl/ff.vert")),
+    ("ff.frag", include_str!("../glsl/ff.frag")),
+    ("common.glsl", include_str!("../glsl/common.glsl")),
+    ("texgen_unit.glsl", include_str!("../glsl/texgen_unit.glsl")),
+    ("texenv_unit.glsl", include_str!("../glsl/texenv_unit.glsl")),
+    ("lighting.glsl", include_str!("../glsl/lighting.glsl")),
+    ("light_one.glsl", include_str!("../glsl/light_one.glsl")),
 ];
 
 /// Shader stage.

@@ -1,6 +1,6 @@
 #!/bin/sh
 # glxgears frame rate on ffvk's libGL vs Mesa's zink and llvmpipe, side by side under one
-# Xvfb (issue 21's frame-rate target). Usage:
+# Xvfb (the libGL frame-rate comparison of docs/PERFORMANCE.md). Usage:
 #   tools/bench/scripts/glxgears_bench.sh [REPS=3] [SECONDS=11] [LIBDIR=target/release/ffvk-libgl] [NAME=DIR ...]
 # Each repetition runs every libGL in turn for SECONDS (glxgears prints FPS every 5 s; the
 # first report includes start-up and is dropped); prints one line per run and the medians.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Trace benchmark (issue 9 item 4): the lecture's 7-pass dynamic cube map (cm_size 512,
+# Trace benchmark: cm_demo's 7-pass dynamic cube map (cm_size 512,
 # 1024x768) as a C program, traced with apitrace, replayed with `ffvk-replay -b` on
 # lavapipe and with `eglretrace -b` on llvmpipe and on zink, interleaved, REPS times.
 # Prints glretrace's "Rendered N frames in T secs" lines and the median fps per replayer.

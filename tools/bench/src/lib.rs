@@ -1,4 +1,4 @@
-//! Issue 9's benchmark: ffvk against real GL on Mesa (llvmpipe, zink) and a hand-written
+//! The frame-time benchmark: ffvk against real GL on Mesa (llvmpipe, zink) and a hand-written
 //! ash floor, on the same scenes. See `docs/PERFORMANCE.md`.
 
 pub mod chart;

@@ -19,7 +19,7 @@ fn pointer(c: &mut Ctx, kind: Kind, size: i32, ty: u32, stride: i32, p: *const c
 /// Reads `count` indices of `ty` at `p` as u32.
 unsafe fn indices(count: i32, ty: u32, p: *const c_void) -> Result<Vec<u32>, u32> {
     let n = usize::try_from(count).map_err(|_| gl::INVALID_VALUE)?;
-    // SAFETY (all three): GL's contract: `p` holds `count` indices of `ty`.
+    // SAFETY: GL's contract: `p` holds `count` indices of `ty` (each of the three types).
     let v = unsafe {
         match ty {
             gl::UNSIGNED_BYTE => ffi::read(p.cast::<u8>(), n).map(|v| v.into_iter().map(u32::from).collect()),

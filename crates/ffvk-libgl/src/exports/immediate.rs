@@ -131,183 +131,327 @@ exports! { procs_other;
     glBegin(mode: u32) => |c| c.gl.begin(mode);
     glEnd() => |c| c.gl.end();
     glMultiTexCoord1s(unit: u32, s: i16) => |c| multi_tex_coord(c, unit, &[f64::from(s)]);
-    glMultiTexCoord1sv(unit: u32, p: *const i16) => |c| match /* SAFETY: reads the form's 1 components. */ unsafe { ffi::read(p, 1) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord1sv(unit: u32, p: *const i16) => |c| {
+        // SAFETY: reads the form's 1 components.
+        let read = unsafe { ffi::read(p, 1) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord1sARB(unit: u32, s: i16) => |c| multi_tex_coord(c, unit, &[f64::from(s)]);
-    glMultiTexCoord1svARB(unit: u32, p: *const i16) => |c| match /* SAFETY: reads the form's 1 components. */ unsafe { ffi::read(p, 1) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord1svARB(unit: u32, p: *const i16) => |c| {
+        // SAFETY: reads the form's 1 components.
+        let read = unsafe { ffi::read(p, 1) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord1i(unit: u32, s: i32) => |c| multi_tex_coord(c, unit, &[f64::from(s)]);
-    glMultiTexCoord1iv(unit: u32, p: *const i32) => |c| match /* SAFETY: reads the form's 1 components. */ unsafe { ffi::read(p, 1) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord1iv(unit: u32, p: *const i32) => |c| {
+        // SAFETY: reads the form's 1 components.
+        let read = unsafe { ffi::read(p, 1) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord1iARB(unit: u32, s: i32) => |c| multi_tex_coord(c, unit, &[f64::from(s)]);
-    glMultiTexCoord1ivARB(unit: u32, p: *const i32) => |c| match /* SAFETY: reads the form's 1 components. */ unsafe { ffi::read(p, 1) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord1ivARB(unit: u32, p: *const i32) => |c| {
+        // SAFETY: reads the form's 1 components.
+        let read = unsafe { ffi::read(p, 1) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord1f(unit: u32, s: f32) => |c| multi_tex_coord(c, unit, &[f64::from(s)]);
-    glMultiTexCoord1fv(unit: u32, p: *const f32) => |c| match /* SAFETY: reads the form's 1 components. */ unsafe { ffi::read(p, 1) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord1fv(unit: u32, p: *const f32) => |c| {
+        // SAFETY: reads the form's 1 components.
+        let read = unsafe { ffi::read(p, 1) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord1fARB(unit: u32, s: f32) => |c| multi_tex_coord(c, unit, &[f64::from(s)]);
-    glMultiTexCoord1fvARB(unit: u32, p: *const f32) => |c| match /* SAFETY: reads the form's 1 components. */ unsafe { ffi::read(p, 1) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord1fvARB(unit: u32, p: *const f32) => |c| {
+        // SAFETY: reads the form's 1 components.
+        let read = unsafe { ffi::read(p, 1) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord1d(unit: u32, s: f64) => |c| multi_tex_coord(c, unit, &[f64::from(s)]);
-    glMultiTexCoord1dv(unit: u32, p: *const f64) => |c| match /* SAFETY: reads the form's 1 components. */ unsafe { ffi::read(p, 1) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord1dv(unit: u32, p: *const f64) => |c| {
+        // SAFETY: reads the form's 1 components.
+        let read = unsafe { ffi::read(p, 1) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord1dARB(unit: u32, s: f64) => |c| multi_tex_coord(c, unit, &[f64::from(s)]);
-    glMultiTexCoord1dvARB(unit: u32, p: *const f64) => |c| match /* SAFETY: reads the form's 1 components. */ unsafe { ffi::read(p, 1) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord1dvARB(unit: u32, p: *const f64) => |c| {
+        // SAFETY: reads the form's 1 components.
+        let read = unsafe { ffi::read(p, 1) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord2s(unit: u32, s: i16, t: i16) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t)]);
-    glMultiTexCoord2sv(unit: u32, p: *const i16) => |c| match /* SAFETY: reads the form's 2 components. */ unsafe { ffi::read(p, 2) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord2sv(unit: u32, p: *const i16) => |c| {
+        // SAFETY: reads the form's 2 components.
+        let read = unsafe { ffi::read(p, 2) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord2sARB(unit: u32, s: i16, t: i16) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t)]);
-    glMultiTexCoord2svARB(unit: u32, p: *const i16) => |c| match /* SAFETY: reads the form's 2 components. */ unsafe { ffi::read(p, 2) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord2svARB(unit: u32, p: *const i16) => |c| {
+        // SAFETY: reads the form's 2 components.
+        let read = unsafe { ffi::read(p, 2) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord2i(unit: u32, s: i32, t: i32) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t)]);
-    glMultiTexCoord2iv(unit: u32, p: *const i32) => |c| match /* SAFETY: reads the form's 2 components. */ unsafe { ffi::read(p, 2) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord2iv(unit: u32, p: *const i32) => |c| {
+        // SAFETY: reads the form's 2 components.
+        let read = unsafe { ffi::read(p, 2) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord2iARB(unit: u32, s: i32, t: i32) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t)]);
-    glMultiTexCoord2ivARB(unit: u32, p: *const i32) => |c| match /* SAFETY: reads the form's 2 components. */ unsafe { ffi::read(p, 2) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord2ivARB(unit: u32, p: *const i32) => |c| {
+        // SAFETY: reads the form's 2 components.
+        let read = unsafe { ffi::read(p, 2) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord2f(unit: u32, s: f32, t: f32) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t)]);
-    glMultiTexCoord2fv(unit: u32, p: *const f32) => |c| match /* SAFETY: reads the form's 2 components. */ unsafe { ffi::read(p, 2) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord2fv(unit: u32, p: *const f32) => |c| {
+        // SAFETY: reads the form's 2 components.
+        let read = unsafe { ffi::read(p, 2) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord2fARB(unit: u32, s: f32, t: f32) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t)]);
-    glMultiTexCoord2fvARB(unit: u32, p: *const f32) => |c| match /* SAFETY: reads the form's 2 components. */ unsafe { ffi::read(p, 2) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord2fvARB(unit: u32, p: *const f32) => |c| {
+        // SAFETY: reads the form's 2 components.
+        let read = unsafe { ffi::read(p, 2) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord2d(unit: u32, s: f64, t: f64) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t)]);
-    glMultiTexCoord2dv(unit: u32, p: *const f64) => |c| match /* SAFETY: reads the form's 2 components. */ unsafe { ffi::read(p, 2) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord2dv(unit: u32, p: *const f64) => |c| {
+        // SAFETY: reads the form's 2 components.
+        let read = unsafe { ffi::read(p, 2) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord2dARB(unit: u32, s: f64, t: f64) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t)]);
-    glMultiTexCoord2dvARB(unit: u32, p: *const f64) => |c| match /* SAFETY: reads the form's 2 components. */ unsafe { ffi::read(p, 2) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord2dvARB(unit: u32, p: *const f64) => |c| {
+        // SAFETY: reads the form's 2 components.
+        let read = unsafe { ffi::read(p, 2) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord3s(unit: u32, s: i16, t: i16, r: i16) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t), f64::from(r)]);
-    glMultiTexCoord3sv(unit: u32, p: *const i16) => |c| match /* SAFETY: reads the form's 3 components. */ unsafe { ffi::read(p, 3) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord3sv(unit: u32, p: *const i16) => |c| {
+        // SAFETY: reads the form's 3 components.
+        let read = unsafe { ffi::read(p, 3) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord3sARB(unit: u32, s: i16, t: i16, r: i16) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t), f64::from(r)]);
-    glMultiTexCoord3svARB(unit: u32, p: *const i16) => |c| match /* SAFETY: reads the form's 3 components. */ unsafe { ffi::read(p, 3) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord3svARB(unit: u32, p: *const i16) => |c| {
+        // SAFETY: reads the form's 3 components.
+        let read = unsafe { ffi::read(p, 3) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord3i(unit: u32, s: i32, t: i32, r: i32) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t), f64::from(r)]);
-    glMultiTexCoord3iv(unit: u32, p: *const i32) => |c| match /* SAFETY: reads the form's 3 components. */ unsafe { ffi::read(p, 3) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord3iv(unit: u32, p: *const i32) => |c| {
+        // SAFETY: reads the form's 3 components.
+        let read = unsafe { ffi::read(p, 3) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord3iARB(unit: u32, s: i32, t: i32, r: i32) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t), f64::from(r)]);
-    glMultiTexCoord3ivARB(unit: u32, p: *const i32) => |c| match /* SAFETY: reads the form's 3 components. */ unsafe { ffi::read(p, 3) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord3ivARB(unit: u32, p: *const i32) => |c| {
+        // SAFETY: reads the form's 3 components.
+        let read = unsafe { ffi::read(p, 3) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord3f(unit: u32, s: f32, t: f32, r: f32) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t), f64::from(r)]);
-    glMultiTexCoord3fv(unit: u32, p: *const f32) => |c| match /* SAFETY: reads the form's 3 components. */ unsafe { ffi::read(p, 3) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord3fv(unit: u32, p: *const f32) => |c| {
+        // SAFETY: reads the form's 3 components.
+        let read = unsafe { ffi::read(p, 3) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord3fARB(unit: u32, s: f32, t: f32, r: f32) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t), f64::from(r)]);
-    glMultiTexCoord3fvARB(unit: u32, p: *const f32) => |c| match /* SAFETY: reads the form's 3 components. */ unsafe { ffi::read(p, 3) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord3fvARB(unit: u32, p: *const f32) => |c| {
+        // SAFETY: reads the form's 3 components.
+        let read = unsafe { ffi::read(p, 3) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord3d(unit: u32, s: f64, t: f64, r: f64) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t), f64::from(r)]);
-    glMultiTexCoord3dv(unit: u32, p: *const f64) => |c| match /* SAFETY: reads the form's 3 components. */ unsafe { ffi::read(p, 3) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord3dv(unit: u32, p: *const f64) => |c| {
+        // SAFETY: reads the form's 3 components.
+        let read = unsafe { ffi::read(p, 3) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord3dARB(unit: u32, s: f64, t: f64, r: f64) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t), f64::from(r)]);
-    glMultiTexCoord3dvARB(unit: u32, p: *const f64) => |c| match /* SAFETY: reads the form's 3 components. */ unsafe { ffi::read(p, 3) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord3dvARB(unit: u32, p: *const f64) => |c| {
+        // SAFETY: reads the form's 3 components.
+        let read = unsafe { ffi::read(p, 3) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord4s(unit: u32, s: i16, t: i16, r: i16, q: i16) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t), f64::from(r), f64::from(q)]);
-    glMultiTexCoord4sv(unit: u32, p: *const i16) => |c| match /* SAFETY: reads the form's 4 components. */ unsafe { ffi::read(p, 4) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord4sv(unit: u32, p: *const i16) => |c| {
+        // SAFETY: reads the form's 4 components.
+        let read = unsafe { ffi::read(p, 4) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord4sARB(unit: u32, s: i16, t: i16, r: i16, q: i16) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t), f64::from(r), f64::from(q)]);
-    glMultiTexCoord4svARB(unit: u32, p: *const i16) => |c| match /* SAFETY: reads the form's 4 components. */ unsafe { ffi::read(p, 4) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord4svARB(unit: u32, p: *const i16) => |c| {
+        // SAFETY: reads the form's 4 components.
+        let read = unsafe { ffi::read(p, 4) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord4i(unit: u32, s: i32, t: i32, r: i32, q: i32) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t), f64::from(r), f64::from(q)]);
-    glMultiTexCoord4iv(unit: u32, p: *const i32) => |c| match /* SAFETY: reads the form's 4 components. */ unsafe { ffi::read(p, 4) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord4iv(unit: u32, p: *const i32) => |c| {
+        // SAFETY: reads the form's 4 components.
+        let read = unsafe { ffi::read(p, 4) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord4iARB(unit: u32, s: i32, t: i32, r: i32, q: i32) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t), f64::from(r), f64::from(q)]);
-    glMultiTexCoord4ivARB(unit: u32, p: *const i32) => |c| match /* SAFETY: reads the form's 4 components. */ unsafe { ffi::read(p, 4) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord4ivARB(unit: u32, p: *const i32) => |c| {
+        // SAFETY: reads the form's 4 components.
+        let read = unsafe { ffi::read(p, 4) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord4f(unit: u32, s: f32, t: f32, r: f32, q: f32) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t), f64::from(r), f64::from(q)]);
-    glMultiTexCoord4fv(unit: u32, p: *const f32) => |c| match /* SAFETY: reads the form's 4 components. */ unsafe { ffi::read(p, 4) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord4fv(unit: u32, p: *const f32) => |c| {
+        // SAFETY: reads the form's 4 components.
+        let read = unsafe { ffi::read(p, 4) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord4fARB(unit: u32, s: f32, t: f32, r: f32, q: f32) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t), f64::from(r), f64::from(q)]);
-    glMultiTexCoord4fvARB(unit: u32, p: *const f32) => |c| match /* SAFETY: reads the form's 4 components. */ unsafe { ffi::read(p, 4) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord4fvARB(unit: u32, p: *const f32) => |c| {
+        // SAFETY: reads the form's 4 components.
+        let read = unsafe { ffi::read(p, 4) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord4d(unit: u32, s: f64, t: f64, r: f64, q: f64) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t), f64::from(r), f64::from(q)]);
-    glMultiTexCoord4dv(unit: u32, p: *const f64) => |c| match /* SAFETY: reads the form's 4 components. */ unsafe { ffi::read(p, 4) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord4dv(unit: u32, p: *const f64) => |c| {
+        // SAFETY: reads the form's 4 components.
+        let read = unsafe { ffi::read(p, 4) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glMultiTexCoord4dARB(unit: u32, s: f64, t: f64, r: f64, q: f64) => |c| multi_tex_coord(c, unit, &[f64::from(s), f64::from(t), f64::from(r), f64::from(q)]);
-    glMultiTexCoord4dvARB(unit: u32, p: *const f64) => |c| match /* SAFETY: reads the form's 4 components. */ unsafe { ffi::read(p, 4) } {
-        Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
-        None => c.record(gl::INVALID_VALUE),
+    glMultiTexCoord4dvARB(unit: u32, p: *const f64) => |c| {
+        // SAFETY: reads the form's 4 components.
+        let read = unsafe { ffi::read(p, 4) };
+        match read {
+            Some(v) => multi_tex_coord(c, unit, &v.into_iter().map(f64::from).collect::<Vec<_>>()),
+            None => c.record(gl::INVALID_VALUE),
+        }
     };
     glRects(x1: i16, y1: i16, x2: i16, y2: i16) => |c| rect(c, [f64::from(x1), f64::from(y1)], [f64::from(x2), f64::from(y2)]);
-    glRectsv(p: *const i16, q: *const i16) => |c| match /* SAFETY: two corners of 2 values. */ unsafe { (ffi::read(p, 2), ffi::read(q, 2)) } {
-        (Some(p), Some(q)) => rect(c, [f64::from(p[0]), f64::from(p[1])], [f64::from(q[0]), f64::from(q[1])]),
-        _ => c.record(gl::INVALID_VALUE),
+    glRectsv(p: *const i16, q: *const i16) => |c| {
+        // SAFETY: two corners of 2 values.
+        let read = unsafe { (ffi::read(p, 2), ffi::read(q, 2)) };
+        match read {
+            (Some(p), Some(q)) => rect(c, [f64::from(p[0]), f64::from(p[1])], [f64::from(q[0]), f64::from(q[1])]),
+            _ => c.record(gl::INVALID_VALUE),
+        }
     };
     glRecti(x1: i32, y1: i32, x2: i32, y2: i32) => |c| rect(c, [f64::from(x1), f64::from(y1)], [f64::from(x2), f64::from(y2)]);
-    glRectiv(p: *const i32, q: *const i32) => |c| match /* SAFETY: two corners of 2 values. */ unsafe { (ffi::read(p, 2), ffi::read(q, 2)) } {
-        (Some(p), Some(q)) => rect(c, [f64::from(p[0]), f64::from(p[1])], [f64::from(q[0]), f64::from(q[1])]),
-        _ => c.record(gl::INVALID_VALUE),
+    glRectiv(p: *const i32, q: *const i32) => |c| {
+        // SAFETY: two corners of 2 values.
+        let read = unsafe { (ffi::read(p, 2), ffi::read(q, 2)) };
+        match read {
+            (Some(p), Some(q)) => rect(c, [f64::from(p[0]), f64::from(p[1])], [f64::from(q[0]), f64::from(q[1])]),
+            _ => c.record(gl::INVALID_VALUE),
+        }
     };
     glRectf(x1: f32, y1: f32, x2: f32, y2: f32) => |c| rect(c, [f64::from(x1), f64::from(y1)], [f64::from(x2), f64::from(y2)]);
-    glRectfv(p: *const f32, q: *const f32) => |c| match /* SAFETY: two corners of 2 values. */ unsafe { (ffi::read(p, 2), ffi::read(q, 2)) } {
-        (Some(p), Some(q)) => rect(c, [f64::from(p[0]), f64::from(p[1])], [f64::from(q[0]), f64::from(q[1])]),
-        _ => c.record(gl::INVALID_VALUE),
+    glRectfv(p: *const f32, q: *const f32) => |c| {
+        // SAFETY: two corners of 2 values.
+        let read = unsafe { (ffi::read(p, 2), ffi::read(q, 2)) };
+        match read {
+            (Some(p), Some(q)) => rect(c, [f64::from(p[0]), f64::from(p[1])], [f64::from(q[0]), f64::from(q[1])]),
+            _ => c.record(gl::INVALID_VALUE),
+        }
     };
     glRectd(x1: f64, y1: f64, x2: f64, y2: f64) => |c| rect(c, [f64::from(x1), f64::from(y1)], [f64::from(x2), f64::from(y2)]);
-    glRectdv(p: *const f64, q: *const f64) => |c| match /* SAFETY: two corners of 2 values. */ unsafe { (ffi::read(p, 2), ffi::read(q, 2)) } {
-        (Some(p), Some(q)) => rect(c, [f64::from(p[0]), f64::from(p[1])], [f64::from(q[0]), f64::from(q[1])]),
-        _ => c.record(gl::INVALID_VALUE),
+    glRectdv(p: *const f64, q: *const f64) => |c| {
+        // SAFETY: two corners of 2 values.
+        let read = unsafe { (ffi::read(p, 2), ffi::read(q, 2)) };
+        match read {
+            (Some(p), Some(q)) => rect(c, [f64::from(p[0]), f64::from(p[1])], [f64::from(q[0]), f64::from(q[1])]),
+            _ => c.record(gl::INVALID_VALUE),
+        }
     };
 }

@@ -111,13 +111,21 @@ fn colour_buffer(c: &mut crate::Ctx, name: &str, buf: u32) {
 exports! { procs_light;
     glLightf(l: u32, pname: u32, v: f32) => |c| c.gl.light_f(l, pname, v);
     glLighti(l: u32, pname: u32, v: i32) => |c| c.gl.light_f(l, pname, v as f32);
-    glLightfv(l: u32, pname: u32, p: *const f32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_f(pname, p) } {
-        Some(v) => c.gl.light_fv(l, pname, &v),
-        None => null(c, "glLightfv"),
+    glLightfv(l: u32, pname: u32, p: *const f32) => |c| {
+        // SAFETY: GL's contract (count by pname).
+        let read = unsafe { params_f(pname, p) };
+        match read {
+            Some(v) => c.gl.light_fv(l, pname, &v),
+            None => null(c, "glLightfv"),
+        }
     };
-    glLightiv(l: u32, pname: u32, p: *const i32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_i(pname, p) } {
-        Some(v) => c.gl.light_fv(l, pname, &v),
-        None => null(c, "glLightiv"),
+    glLightiv(l: u32, pname: u32, p: *const i32) => |c| {
+        // SAFETY: GL's contract (count by pname).
+        let read = unsafe { params_i(pname, p) };
+        match read {
+            Some(v) => c.gl.light_fv(l, pname, &v),
+            None => null(c, "glLightiv"),
+        }
     };
     glLightModelf(pname: u32, v: f32) => |c| if v.fract() == 0.0 {
         c.gl.light_model_i(pname, v as i32)
@@ -125,33 +133,57 @@ exports! { procs_light;
         c.gl.light_model_fv(pname, &[v])
     };
     glLightModeli(pname: u32, v: i32) => |c| c.gl.light_model_i(pname, v);
-    glLightModelfv(pname: u32, p: *const f32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_f(pname, p) } {
-        Some(v) => c.gl.light_model_fv(pname, &v),
-        None => null(c, "glLightModelfv"),
+    glLightModelfv(pname: u32, p: *const f32) => |c| {
+        // SAFETY: GL's contract (count by pname).
+        let read = unsafe { params_f(pname, p) };
+        match read {
+            Some(v) => c.gl.light_model_fv(pname, &v),
+            None => null(c, "glLightModelfv"),
+        }
     };
-    glLightModeliv(pname: u32, p: *const i32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_i(pname, p) } {
-        Some(v) => c.gl.light_model_fv(pname, &v),
-        None => null(c, "glLightModeliv"),
+    glLightModeliv(pname: u32, p: *const i32) => |c| {
+        // SAFETY: GL's contract (count by pname).
+        let read = unsafe { params_i(pname, p) };
+        match read {
+            Some(v) => c.gl.light_model_fv(pname, &v),
+            None => null(c, "glLightModeliv"),
+        }
     };
     glMaterialf(face: u32, pname: u32, v: f32) => |c| c.gl.material_f(face, pname, v);
     glMateriali(face: u32, pname: u32, v: i32) => |c| c.gl.material_f(face, pname, v as f32);
-    glMaterialfv(face: u32, pname: u32, p: *const f32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_f(pname, p) } {
-        Some(v) => c.gl.material_fv(face, pname, &v),
-        None => null(c, "glMaterialfv"),
+    glMaterialfv(face: u32, pname: u32, p: *const f32) => |c| {
+        // SAFETY: GL's contract (count by pname).
+        let read = unsafe { params_f(pname, p) };
+        match read {
+            Some(v) => c.gl.material_fv(face, pname, &v),
+            None => null(c, "glMaterialfv"),
+        }
     };
-    glMaterialiv(face: u32, pname: u32, p: *const i32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_i(pname, p) } {
-        Some(v) => c.gl.material_fv(face, pname, &v),
-        None => null(c, "glMaterialiv"),
+    glMaterialiv(face: u32, pname: u32, p: *const i32) => |c| {
+        // SAFETY: GL's contract (count by pname).
+        let read = unsafe { params_i(pname, p) };
+        match read {
+            Some(v) => c.gl.material_fv(face, pname, &v),
+            None => null(c, "glMaterialiv"),
+        }
     };
     glColorMaterial(face: u32, mode: u32) => |c| c.gl.color_material(face, mode);
     glFogf(pname: u32, v: f32) => |c| c.gl.fog_f(pname, v);
     glFogi(pname: u32, v: i32) => |c| c.gl.fog_i(pname, v);
-    glFogfv(pname: u32, p: *const f32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_f(pname, p) } {
-        Some(v) => c.gl.fog_fv(pname, &v),
-        None => null(c, "glFogfv"),
+    glFogfv(pname: u32, p: *const f32) => |c| {
+        // SAFETY: GL's contract (count by pname).
+        let read = unsafe { params_f(pname, p) };
+        match read {
+            Some(v) => c.gl.fog_fv(pname, &v),
+            None => null(c, "glFogfv"),
+        }
     };
-    glFogiv(pname: u32, p: *const i32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_i(pname, p) } {
-        Some(v) => c.gl.fog_fv(pname, &v),
-        None => null(c, "glFogiv"),
+    glFogiv(pname: u32, p: *const i32) => |c| {
+        // SAFETY: GL's contract (count by pname).
+        let read = unsafe { params_i(pname, p) };
+        match read {
+            Some(v) => c.gl.fog_fv(pname, &v),
+            None => null(c, "glFogiv"),
+        }
     };
 }

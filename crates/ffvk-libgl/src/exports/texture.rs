@@ -98,9 +98,13 @@ exports! { procs;
         // SAFETY: GL's contract: `out` has room for `n` names (ffvk returns n or none).
         unsafe { ffi::write(out, &names) }
     };
-    glDeleteTextures(n: i32, p: *const u32) => |c| match /* SAFETY: `n` names. */ unsafe { ffi::read(p, n.max(0) as usize) } {
-        Some(v) if n >= 0 => c.gl.delete_textures(&v),
-        _ => c.record(gl::INVALID_VALUE),
+    glDeleteTextures(n: i32, p: *const u32) => |c| {
+        // SAFETY: `n` names.
+        let read = unsafe { ffi::read(p, n.max(0) as usize) };
+        match read {
+            Some(v) if n >= 0 => c.gl.delete_textures(&v),
+            _ => c.record(gl::INVALID_VALUE),
+        }
     };
     glBindTexture(target: u32, name: u32) => |c| c.gl.bind_texture(target, name);
     glIsTexture(name: u32) -> u8 = 0 => |c| u8::from(c.gl.is_texture(name));
@@ -136,17 +140,44 @@ exports! { procs;
     glGenerateMipmapEXT(target: u32) => |c| c.gl.generate_mipmap(target);
     glTexParameteri(target: u32, pname: u32, v: i32) => |c| tex_param(c, target, pname, f64::from(v));
     glTexParameterf(target: u32, pname: u32, v: f32) => |c| tex_param(c, target, pname, f64::from(v));
-    // SAFETY (the …v forms below): GL's contract, see `params`.
-    glTexParameteriv(target: u32, pname: u32, p: *const i32) => |c| tex_param_v(c, target, pname, unsafe { params(pname, p, true) });
-    glTexParameterfv(target: u32, pname: u32, p: *const f32) => |c| tex_param_v(c, target, pname, unsafe { params(pname, p, false) });
+    glTexParameteriv(target: u32, pname: u32, p: *const i32) => |c| {
+        // SAFETY: GL's contract, see `params`.
+        let read = unsafe { params(pname, p, true) };
+        tex_param_v(c, target, pname, read)
+    };
+    glTexParameterfv(target: u32, pname: u32, p: *const f32) => |c| {
+        // SAFETY: GL's contract, see `params`.
+        let read = unsafe { params(pname, p, false) };
+        tex_param_v(c, target, pname, read)
+    };
     glTexEnvi(target: u32, pname: u32, v: i32) => |c| c.gl.tex_env_i(target, pname, v);
     glTexEnvf(target: u32, pname: u32, v: f32) => |c| if is_real(pname) { c.gl.tex_env_f(target, pname, v) } else { c.gl.tex_env_i(target, pname, v as i32) };
-    glTexEnviv(target: u32, pname: u32, p: *const i32) => |c| tex_env_v(c, target, pname, unsafe { params(pname, p, true) });
-    glTexEnvfv(target: u32, pname: u32, p: *const f32) => |c| tex_env_v(c, target, pname, unsafe { params(pname, p, false) });
+    glTexEnviv(target: u32, pname: u32, p: *const i32) => |c| {
+        // SAFETY: GL's contract, see `params`.
+        let read = unsafe { params(pname, p, true) };
+        tex_env_v(c, target, pname, read)
+    };
+    glTexEnvfv(target: u32, pname: u32, p: *const f32) => |c| {
+        // SAFETY: GL's contract, see `params`.
+        let read = unsafe { params(pname, p, false) };
+        tex_env_v(c, target, pname, read)
+    };
     glTexGeni(coord: u32, pname: u32, v: i32) => |c| c.gl.tex_gen_i(coord, pname, v);
     glTexGenf(coord: u32, pname: u32, v: f32) => |c| c.gl.tex_gen_i(coord, pname, v as i32);
     glTexGend(coord: u32, pname: u32, v: f64) => |c| c.gl.tex_gen_i(coord, pname, v as i32);
-    glTexGeniv(coord: u32, pname: u32, p: *const i32) => |c| tex_gen_v(c, coord, pname, unsafe { params(pname, p, false) });
-    glTexGenfv(coord: u32, pname: u32, p: *const f32) => |c| tex_gen_v(c, coord, pname, unsafe { params(pname, p, false) });
-    glTexGendv(coord: u32, pname: u32, p: *const f64) => |c| tex_gen_v(c, coord, pname, unsafe { params(pname, p, false) });
+    glTexGeniv(coord: u32, pname: u32, p: *const i32) => |c| {
+        // SAFETY: GL's contract, see `params`.
+        let read = unsafe { params(pname, p, false) };
+        tex_gen_v(c, coord, pname, read)
+    };
+    glTexGenfv(coord: u32, pname: u32, p: *const f32) => |c| {
+        // SAFETY: GL's contract, see `params`.
+        let read = unsafe { params(pname, p, false) };
+        tex_gen_v(c, coord, pname, read)
+    };
+    glTexGendv(coord: u32, pname: u32, p: *const f64) => |c| {
+        // SAFETY: GL's contract, see `params`.
+        let read = unsafe { params(pname, p, false) };
+        tex_gen_v(c, coord, pname, read)
+    };
 }

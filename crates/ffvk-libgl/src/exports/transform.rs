@@ -28,11 +28,26 @@ fn with_mat<T>(c: &mut crate::Ctx, name: &str, m: Option<[T; 16]>, f: impl FnOnc
 exports! { procs;
     glMatrixMode(mode: u32) => |c| c.gl.matrix_mode(mode);
     glLoadIdentity() => |c| c.gl.load_identity();
-    // SAFETY (these four): GL's contract, see `mat`.
-    glLoadMatrixf(m: *const f32) => |c| with_mat(c, "glLoadMatrixf", unsafe { mat(m) }, |g, m| g.load_matrix_f(m));
-    glLoadMatrixd(m: *const f64) => |c| with_mat(c, "glLoadMatrixd", unsafe { mat(m) }, |g, m| g.load_matrix_d(m));
-    glMultMatrixf(m: *const f32) => |c| with_mat(c, "glMultMatrixf", unsafe { mat(m) }, |g, m| g.mult_matrix_f(m));
-    glMultMatrixd(m: *const f64) => |c| with_mat(c, "glMultMatrixd", unsafe { mat(m) }, |g, m| g.mult_matrix_d(m));
+    glLoadMatrixf(m: *const f32) => |c| {
+        // SAFETY: GL's contract, see `mat`.
+        let read = unsafe { mat(m) };
+        with_mat(c, "glLoadMatrixf", read, |g, m| g.load_matrix_f(m))
+    };
+    glLoadMatrixd(m: *const f64) => |c| {
+        // SAFETY: GL's contract, see `mat`.
+        let read = unsafe { mat(m) };
+        with_mat(c, "glLoadMatrixd", read, |g, m| g.load_matrix_d(m))
+    };
+    glMultMatrixf(m: *const f32) => |c| {
+        // SAFETY: GL's contract, see `mat`.
+        let read = unsafe { mat(m) };
+        with_mat(c, "glMultMatrixf", read, |g, m| g.mult_matrix_f(m))
+    };
+    glMultMatrixd(m: *const f64) => |c| {
+        // SAFETY: GL's contract, see `mat`.
+        let read = unsafe { mat(m) };
+        with_mat(c, "glMultMatrixd", read, |g, m| g.mult_matrix_d(m))
+    };
     glTranslatef(x: f32, y: f32, z: f32) => |c| c.gl.translate_f(x, y, z);
     glTranslated(x: f64, y: f64, z: f64) => |c| c.gl.mult_matrix_d(&translation(x, y, z));
     glRotatef(a: f32, x: f32, y: f32, z: f32) => |c| c.gl.rotate_f(a, x, y, z);
