@@ -87,6 +87,11 @@ layout(location = 13) out vec4 v_tex7;
 layout(location = 15) out float v_fog;
 #endif
 
+#if CLIP_MASK
+// User clip planes (GL 2.1 §2.12): plane · eye position, kept where ≥ 0.
+out float gl_ClipDistance[6];
+#endif
+
 #include "lighting.glsl"
 
 void main() {
@@ -118,6 +123,11 @@ void main() {
 #endif
 #if FOG
     v_fog = abs(eye.z);
+#endif
+#if CLIP_MASK
+    for (int i = 0; i < 6; i++) {
+        gl_ClipDistance[i] = ((CLIP_MASK >> i) & 1) != 0 ? dot(u.clip_plane[i], eye) : 1.0;
+    }
 #endif
 
     // Eye-space normal as GL computes it: n·M⁻¹, then NORMALIZE or RESCALE_NORMAL.

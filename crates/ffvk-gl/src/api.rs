@@ -97,6 +97,55 @@ pub trait Gl {
     fn polygon_offset(&mut self, factor: f32, units: f32) {
         let _ = (factor, units);
     }
+    /// glStencilFunc. The default forwards to glStencilFuncSeparate(FRONT_AND_BACK, …).
+    fn stencil_func(&mut self, func: GLenum, reference: i32, mask: u32) {
+        self.stencil_func_separate(crate::consts::FRONT_AND_BACK, func, reference, mask)
+    }
+    /// glStencilFuncSeparate (GL 2.0). The default does nothing.
+    fn stencil_func_separate(&mut self, face: GLenum, func: GLenum, reference: i32, mask: u32) {
+        let _ = (face, func, reference, mask);
+    }
+    /// glStencilOp. The default forwards to glStencilOpSeparate(FRONT_AND_BACK, …).
+    fn stencil_op(&mut self, sfail: GLenum, dpfail: GLenum, dppass: GLenum) {
+        self.stencil_op_separate(crate::consts::FRONT_AND_BACK, sfail, dpfail, dppass)
+    }
+    /// glStencilOpSeparate (GL 2.0). The default does nothing.
+    fn stencil_op_separate(&mut self, face: GLenum, sfail: GLenum, dpfail: GLenum, dppass: GLenum) {
+        let _ = (face, sfail, dpfail, dppass);
+    }
+    /// glStencilMask. The default forwards to glStencilMaskSeparate(FRONT_AND_BACK, …).
+    fn stencil_mask(&mut self, mask: u32) {
+        self.stencil_mask_separate(crate::consts::FRONT_AND_BACK, mask)
+    }
+    /// glStencilMaskSeparate (GL 2.0). The default does nothing.
+    fn stencil_mask_separate(&mut self, face: GLenum, mask: u32) {
+        let _ = (face, mask);
+    }
+    /// glClearStencil. The default does nothing.
+    fn clear_stencil(&mut self, s: i32) {
+        let _ = s;
+    }
+    /// glClipPlane. The default does nothing.
+    fn clip_plane(&mut self, plane: GLenum, equation: [f64; 4]) {
+        let _ = (plane, equation);
+    }
+    /// glGetClipPlane. The default returns nothing.
+    fn get_clip_plane(&mut self, plane: GLenum) -> Vec<f64> {
+        let _ = plane;
+        Vec::new()
+    }
+    /// glLogicOp. The default does nothing.
+    fn logic_op(&mut self, op: GLenum) {
+        let _ = op;
+    }
+    /// glDrawBuffer. The default does nothing.
+    fn draw_buffer(&mut self, buf: GLenum) {
+        let _ = buf;
+    }
+    /// glReadBuffer. The default does nothing.
+    fn read_buffer(&mut self, buf: GLenum) {
+        let _ = buf;
+    }
     /// glAlphaFunc.
     fn alpha_func(&mut self, func: GLenum, reference: f32);
     /// glPointSize.

@@ -59,6 +59,9 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
         r.scissor_test = s.raster.scissor_test;
         r.fog.enabled = s.raster.fog.enabled;
         r.blend_ext.pop_enable(&s.raster.blend_ext);
+        r.stencil.enabled = s.raster.stencil.enabled;
+        r.clip.enabled = s.raster.clip.enabled;
+        r.buffers.pop_enable(&s.raster.buffers);
         let l = &mut ctx.lighting;
         l.enabled = s.lighting.enabled;
         l.light_enabled = s.lighting.light_enabled;
@@ -78,6 +81,7 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
         r.blend_enabled = s.raster.blend_enabled;
         r.blend_func = s.raster.blend_func;
         r.blend_ext.pop_color(&s.raster.blend_ext);
+        r.buffers.pop_color(&s.raster.buffers);
         r.alpha_test = s.raster.alpha_test;
         r.alpha_func = s.raster.alpha_func;
         r.alpha_ref = s.raster.alpha_ref;
@@ -96,6 +100,9 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
         r.fixed.front_face = s.raster.fixed.front_face;
         r.fixed.polygon_mode = s.raster.fixed.polygon_mode;
         r.blend_ext.pop_polygon(&s.raster.blend_ext);
+    }
+    if has(gl::STENCIL_BUFFER_BIT) {
+        r.stencil.pop(&s.raster.stencil);
     }
     if has(gl::SCISSOR_BIT) {
         r.scissor_test = s.raster.scissor_test;
@@ -117,6 +124,7 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
     }
     if has(gl::TRANSFORM_BIT) {
         ctx.transform.mode = s.transform_mode;
+        ctx.raster.clip = s.raster.clip;
         ctx.lighting.normalize = s.lighting.normalize;
         ctx.lighting.rescale_normal = s.lighting.rescale_normal;
     }
@@ -127,6 +135,9 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
     }
     if has(gl::HINT_BIT) {
         ctx.raster.fog.hint = s.raster.fog.hint;
+    }
+    if has(gl::PIXEL_MODE_BIT) {
+        ctx.raster.buffers.pop_pixel(&s.raster.buffers);
     }
     if has(gl::VIEWPORT_BIT) {
         (ctx.transform.viewport, ctx.transform.depth_range) = s.viewport;

@@ -79,6 +79,8 @@ pub struct DrawUniforms {
     pub fog_color: [f32; 4],
     /// Fog density, start, end and 1 / (end − start).
     pub fog_params: [f32; 4],
+    /// User clip planes in eye space (GL_CLIP_PLANE0..5).
+    pub clip_plane: [[f32; 4]; crate::clip::MAX_CLIP_PLANES],
 }
 
 /// Primitive class after GL primitive assembly (quads, strips, fans, loops and polygons
@@ -123,7 +125,28 @@ pub struct RasterState {
     pub polygon_mode: [PolygonMode; 2],
     /// glPolygonOffset (units, factor as `f32` bits) when enabled for the drawn mode.
     pub depth_bias: Option<[u32; 2]>,
+    /// Stencil functions and operations (front, back) when GL_STENCIL_TEST is on and the
+    /// target has a stencil buffer; masks and reference are in [`DrawState::stencil_dynamic`].
+    pub stencil: Option<StencilOpState>,
+    /// glLogicOp when GL_COLOR_LOGIC_OP is on (it replaces blending).
+    pub logic_op: Option<crate::enums::LogicOp>,
 }
+
+/// One face's stencil function and operations as a pipeline bakes them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct StencilFace {
+    /// Comparison.
+    pub func: CompareFunc,
+    /// Operation when the stencil test fails.
+    pub fail: crate::enums::StencilOp,
+    /// Operation when it passes and the depth test fails.
+    pub depth_fail: crate::enums::StencilOp,
+    /// Operation when both pass.
+    pub pass: crate::enums::StencilOp,
+}
+
+/// Front and back stencil state.
+pub type StencilOpState = [StencilFace; 2];
 
 /// One texture unit as a draw sees it, after target precedence and completeness.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -198,6 +221,11 @@ pub struct DrawState {
     pub dp_direct: bool,
     /// GL_FOG_MODE when GL_FOG is on.
     pub fog: Option<crate::enums::FogMode>,
+    /// Stencil compare mask, write mask and reference (clamped) for front and back:
+    /// dynamic state, so changing them creates no pipeline.
+    pub stencil_dynamic: [[u32; 3]; 2],
+    /// Enabled user clip planes (bit i = GL_CLIP_PLANEi); the planes are in the uniforms.
+    pub clip_planes: u8,
 }
 
 /// Where draws, clears, copies and reads go.
@@ -212,8 +240,10 @@ pub enum RenderTarget {
         color: Option<(u64, u32, u32, (u32, u32))>,
         /// Colour renderbuffer: (id, size).
         color_rb: Option<(u64, (u32, u32))>,
-        /// Depth renderbuffer: (id, size).
+        /// Depth-stencil renderbuffer: (id, size).
         depth: Option<(u64, (u32, u32))>,
+        /// Which of its aspects are attached: depth, stencil.
+        aspects: [bool; 2],
     },
     /// Level 0 of a 2D texture as a paraboloid map (ffvk's paraboloid capture).
     Paraboloid {
@@ -242,6 +272,9 @@ pub enum Cmd {
         color: Option<[f32; 4]>,
         /// Depth value when DEPTH_BUFFER_BIT (and the depth mask is on).
         depth: Option<f32>,
+        /// Stencil value when STENCIL_BUFFER_BIT under a full write mask (partial masks
+        /// are drawn, see `stencil.rs`).
+        stencil: Option<u32>,
         /// Scissor rectangle when the scissor test is on.
         scissor: Option<[i32; 4]>,
         /// Colour mask.
@@ -327,7 +360,7 @@ pub enum Cmd {
         id: u64,
         /// Size.
         size: (u32, u32),
-        /// Depth (else RGBA8 colour).
+        /// Depth and/or stencil (one depth-stencil format), else RGBA8 colour.
         depth: bool,
     },
     /// The texture's name was deleted: free its resources once unused.

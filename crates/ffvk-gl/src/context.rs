@@ -358,6 +358,7 @@ impl<B: Backend> GlContext<B> {
         let ps = if ps.is_nan() { 1.0 } else { ps.min(MAX_POINT_SIZE) };
         u.misc = [self.raster.alpha_ref, f, ps, 0.0];
         (u.fog_color, u.fog_params) = self.raster.fog.uniforms();
+        u.clip_plane = self.raster.clip.uniforms();
         if let Some(c) = &self.capture {
             u.face_vp = c.face_vp.map(|m| m.to_cols_array());
             u.dp = c.dp;
@@ -369,6 +370,13 @@ impl<B: Backend> GlContext<B> {
         fixed.blend = r.blend_enabled.then(|| r.blend_ext.pipeline(r.blend_func));
         fixed.depth_bias = r.blend_ext.depth_bias(r.fixed.polygon_mode[0]);
         fixed.cull = r.cull_enabled.then_some(r.cull_face);
+        let stencil_bits = self.stencil_bits();
+        fixed.stencil = r.stencil.pipeline(stencil_bits);
+        fixed.logic_op = r.buffers.logic_enabled.then_some(r.buffers.logic_op);
+        if !self.draws_color() {
+            // glDrawBuffer(NONE) (or an attachment ffvk does not render): no colour writes.
+            fixed.color_mask = [false; 4];
+        }
         DrawState {
             uniforms: u,
             units: std::array::from_fn(|i| self.resolve_unit(i)),
@@ -392,6 +400,8 @@ impl<B: Backend> GlContext<B> {
             paraboloid: self.capture.as_ref().and_then(|c| c.paraboloid),
             dp_direct: self.dp_direct,
             fog: r.fog.enabled.then_some(r.fog.mode),
+            stencil_dynamic: r.stencil.dynamic(stencil_bits),
+            clip_planes: r.clip.mask(),
         }
     }
 

@@ -741,6 +741,66 @@ gl_enum! {
     }
 }
 
+gl_enum! {
+    /// glStencilOp's operations.
+    StencilOp {
+        /// GL_KEEP.
+        Keep = gl::KEEP,
+        /// GL_ZERO.
+        Zero = gl::ZERO,
+        /// GL_REPLACE.
+        Replace = gl::REPLACE,
+        /// GL_INCR (saturating).
+        Incr = gl::INCR,
+        /// GL_DECR (saturating).
+        Decr = gl::DECR,
+        /// GL_INVERT.
+        Invert = gl::INVERT,
+        /// GL_INCR_WRAP.
+        IncrWrap = crate::stencil::INCR_WRAP,
+        /// GL_DECR_WRAP.
+        DecrWrap = crate::stencil::DECR_WRAP,
+    }
+}
+
+gl_enum! {
+    /// glLogicOp's sixteen operations.
+    LogicOp {
+        /// GL_CLEAR.
+        Clear = gl::CLEAR,
+        /// GL_AND.
+        And = gl::AND,
+        /// GL_AND_REVERSE.
+        AndReverse = gl::AND_REVERSE,
+        /// GL_COPY (the initial value).
+        Copy = gl::COPY,
+        /// GL_AND_INVERTED.
+        AndInverted = gl::AND_INVERTED,
+        /// GL_NOOP.
+        Noop = gl::NOOP,
+        /// GL_XOR.
+        Xor = gl::XOR,
+        /// GL_OR.
+        Or = gl::OR,
+        /// GL_NOR.
+        Nor = gl::NOR,
+        /// GL_EQUIV.
+        Equiv = gl::EQUIV,
+        /// GL_INVERT.
+        Invert = gl::INVERT,
+        /// GL_OR_REVERSE.
+        OrReverse = gl::OR_REVERSE,
+        /// GL_COPY_INVERTED.
+        CopyInverted = gl::COPY_INVERTED,
+        /// GL_OR_INVERTED.
+        OrInverted = gl::OR_INVERTED,
+        /// GL_NAND.
+        Nand = gl::NAND,
+        /// GL_SET.
+        Set = gl::SET,
+    }
+}
+
 /// GL's own spellings of the comparisons whose variant names are spelt out: typing
 /// `CompareFunc::Lequal` after GL_LEQUAL works (rustc would otherwise suggest `Equal`).
 #[allow(non_upper_case_globals)]

@@ -88,7 +88,12 @@ impl<B: Backend> GlContext<B> {
             gl::POLYGON_OFFSET_POINT | gl::POLYGON_OFFSET_LINE | gl::POLYGON_OFFSET_FILL => {
                 crate::blend::set_cap(&mut r.blend_ext, cap, on);
             }
-            gl::TEXTURE_1D | gl::STENCIL_TEST | gl::COLOR_SUM => {
+            gl::STENCIL_TEST => r.stencil.enabled = on,
+            gl::COLOR_LOGIC_OP | gl::INDEX_LOGIC_OP => {
+                crate::buffers::set_cap(&mut r.buffers, cap, on);
+            }
+            c if crate::clip::set_cap(&mut r.clip, c, on) => {}
+            gl::TEXTURE_1D | gl::COLOR_SUM => {
                 self.report(format_args!(
                     "{}({}) is accepted but not implemented (no effect)",
                     if on { "glEnable" } else { "glDisable" },
@@ -109,7 +114,15 @@ impl<B: Backend> GlContext<B> {
     /// channel, so it is drawn instead: a quad over the whole target in the clear colour,
     /// honouring the mask and scissor, with every other fragment operation off.
     pub(crate) fn masked_color_clear(&mut self, c: [f32; 4]) {
+        self.clear_quad(c, |_| {});
+    }
+
+    /// A quad over the whole target drawn for a clear, with the fragment operations GL's
+    /// clear ignores turned off (stencil, logic op, clip planes too); `adjust` sets what
+    /// the clear writes.
+    pub(crate) fn clear_quad(&mut self, c: [f32; 4], adjust: impl FnOnce(&mut crate::cmd::DrawState)) {
         let mut s = self.build_draw_state();
+        (s.raster.stencil, s.raster.logic_op, s.clip_planes) = (None, None, 0);
         let (w, h) = self.target_size();
         s.uniforms.mvp = Mat4::IDENTITY.to_cols_array();
         s.units = [None; UNITS];
@@ -122,6 +135,7 @@ impl<B: Backend> GlContext<B> {
             (false, false, None, None, [PolygonMode::Fill; 2]);
         s.viewport = [0, 0, w as i32, h as i32];
         s.depth_range = [0.0, 1.0];
+        adjust(&mut s);
         let v = |x: f32, y: f32| Vertex { position: [x, y, 0.0, 1.0], color: c, ..Vertex::default() };
         let verts = [v(-1.0, -1.0), v(1.0, -1.0), v(1.0, 1.0), v(-1.0, -1.0), v(1.0, 1.0), v(-1.0, 1.0)];
         self.sync_target();
@@ -311,6 +325,42 @@ impl<B: Backend> Gl for GlContext<B> {
     fn blend_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
         crate::blend::blend_color(self, r, g, b, a)
     }
+    fn stencil_func_separate(&mut self, face: GLenum, func: GLenum, reference: i32, mask: u32) {
+        crate::stencil::func_separate(self, face, func, reference, mask)
+    }
+
+    fn stencil_op_separate(&mut self, face: GLenum, sfail: GLenum, dpfail: GLenum, dppass: GLenum) {
+        crate::stencil::op_separate(self, face, sfail, dpfail, dppass)
+    }
+
+    fn stencil_mask_separate(&mut self, face: GLenum, mask: u32) {
+        crate::stencil::mask_separate(self, face, mask)
+    }
+
+    fn clear_stencil(&mut self, s: i32) {
+        crate::stencil::clear_stencil(self, s)
+    }
+
+    fn clip_plane(&mut self, plane: GLenum, equation: [f64; 4]) {
+        crate::clip::clip_plane(self, plane, equation)
+    }
+
+    fn get_clip_plane(&mut self, plane: GLenum) -> Vec<f64> {
+        crate::clip::get_clip_plane(self, plane)
+    }
+
+    fn logic_op(&mut self, op: GLenum) {
+        crate::buffers::logic_op(self, op)
+    }
+
+    fn draw_buffer(&mut self, buf: GLenum) {
+        crate::buffers::draw_buffer(self, buf)
+    }
+
+    fn read_buffer(&mut self, buf: GLenum) {
+        crate::buffers::read_buffer(self, buf)
+    }
+
     fn polygon_offset(&mut self, factor: f32, units: f32) {
         crate::blend::polygon_offset(self, factor, units)
     }

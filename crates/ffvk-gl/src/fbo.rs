@@ -33,6 +33,8 @@ pub struct Fbo {
     pub color_rb: Option<u32>,
     /// DEPTH_ATTACHMENT renderbuffer.
     pub depth_rb: Option<u32>,
+    /// STENCIL_ATTACHMENT renderbuffer (DEPTH_STENCIL_ATTACHMENT sets both).
+    pub stencil_rb: Option<u32>,
 }
 
 /// A renderbuffer.
@@ -59,7 +61,10 @@ pub struct Framebuffers {
     pub(crate) sent: RenderTarget,
 }
 
-/// Whether a renderbuffer internal format is depth(-stencil) renderable.
+/// GL_DEPTH_STENCIL (EXT_packed_depth_stencil's unsized format).
+const DEPTH_STENCIL: GLenum = 0x84F9;
+
+/// Whether a renderbuffer internal format has depth.
 fn is_depth_format(internal: GLenum) -> bool {
     matches!(
         internal,
@@ -68,7 +73,18 @@ fn is_depth_format(internal: GLenum) -> bool {
             | gl::DEPTH_COMPONENT24
             | gl::DEPTH_COMPONENT32
             | gl::DEPTH24_STENCIL8
+            | DEPTH_STENCIL
     )
+}
+
+/// Whether a renderbuffer internal format has stencil.
+fn has_stencil(internal: GLenum) -> bool {
+    matches!(internal, gl::DEPTH24_STENCIL8 | DEPTH_STENCIL) || crate::stencil::is_stencil_format(internal)
+}
+
+/// Whether the backend stores a renderbuffer format in its depth-stencil image kind.
+fn is_depth_stencil_storage(internal: GLenum) -> bool {
+    is_depth_format(internal) || has_stencil(internal)
 }
 
 fn fb_target(t: GLenum) -> bool {
@@ -91,13 +107,20 @@ impl<B: Backend> GlContext<B> {
         });
         // Only storage of the attachment point's kind counts: a renderbuffer re-specified as
         // depth while attached as colour (or the reverse) is no attachment the backend sees.
-        let rb = |n: Option<u32>, depth: bool| {
+        let rb = |n: Option<u32>, kind: fn(GLenum) -> bool| {
             n.and_then(|n| self.fbo.rbs.get(&n).copied().flatten())
-                .filter(|r| r.internal != 0 && r.size.0 > 0 && r.size.1 > 0 && is_depth_format(r.internal) == depth)
+                .filter(|r| r.internal != 0 && r.size.0 > 0 && r.size.1 > 0 && kind(r.internal))
         };
-        let depth = rb(f.depth_rb, true).map(|r| (r.id, r.size));
-        let color_rb = rb(f.color_rb, false).map(|r| (r.id, r.size));
-        RenderTarget::Fbo { color, color_rb, depth }
+        let depth = rb(f.depth_rb, is_depth_format);
+        let stencil = rb(f.stencil_rb, has_stencil);
+        let color_rb = rb(f.color_rb, |i| !is_depth_stencil_storage(i)).map(|r| (r.id, r.size));
+        // One depth-stencil image serves both aspects; two different renderbuffers are
+        // FRAMEBUFFER_UNSUPPORTED (as on llvmpipe), so no image is used then.
+        let (image, aspects) = match (depth, stencil) {
+            (Some(d), Some(s)) if d.id != s.id => (None, [false; 2]),
+            (d, s) => (d.or(s).map(|r| (r.id, r.size)), [d.is_some(), s.is_some()]),
+        };
+        RenderTarget::Fbo { color, color_rb, depth: image, aspects }
     }
 
     /// Size of the current draw/read framebuffer (attachment minimum, as GL 3.0 defines).
@@ -105,12 +128,21 @@ impl<B: Backend> GlContext<B> {
         match self.render_target() {
             RenderTarget::Default => self.backend.framebuffer_size(),
             RenderTarget::LayeredCube { size, .. } | RenderTarget::Paraboloid { size, .. } => (size, size),
-            RenderTarget::Fbo { color, color_rb, depth } => {
+            RenderTarget::Fbo { color, color_rb, depth, .. } => {
                 let sizes = color.map(|c| c.3).into_iter().chain(color_rb.map(|c| c.1)).chain(depth.map(|d| d.1));
                 sizes
                     .fold(None, |m: Option<(u32, u32)>, s| Some(m.map_or(s, |m| (m.0.min(s.0), m.1.min(s.1)))))
                     .unwrap_or((0, 0))
             }
+        }
+    }
+
+    /// GL_STENCIL_BITS of the current draw framebuffer.
+    pub(crate) fn stencil_bits(&self) -> u32 {
+        match self.render_target() {
+            RenderTarget::Default => crate::stencil::STENCIL_BITS,
+            RenderTarget::Fbo { aspects: [_, true], .. } => crate::stencil::STENCIL_BITS,
+            _ => 0,
         }
     }
 
@@ -127,12 +159,23 @@ impl<B: Backend> GlContext<B> {
     pub(crate) fn fbo_status(&self) -> GLenum {
         let Some(Some(f)) = self.fbo.fbos.get(&self.fbo.bound) else { return gl::FRAMEBUFFER_COMPLETE };
         let t = self.render_target();
-        let RenderTarget::Fbo { color, color_rb, depth } = t else { return gl::FRAMEBUFFER_COMPLETE };
+        let RenderTarget::Fbo { color, color_rb, depth, aspects } = t else { return gl::FRAMEBUFFER_COMPLETE };
+        let kind_ok = |n: Option<u32>, kind: fn(GLenum) -> bool| {
+            n.is_none_or(|n| {
+                let r = self.fbo.rbs.get(&n).copied().flatten();
+                r.is_some_and(|r| r.internal != 0 && r.size.0 > 0 && r.size.1 > 0 && kind(r.internal))
+            })
+        };
         if f.color.is_some() && color.is_none()
             || f.color_rb.is_some() && color_rb.is_none()
-            || f.depth_rb.is_some() && depth.is_none()
+            || !kind_ok(f.depth_rb, is_depth_format)
+            || !kind_ok(f.stencil_rb, has_stencil)
         {
             return gl::FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
+        }
+        if depth.is_none() && (f.depth_rb.is_some() || f.stencil_rb.is_some()) && aspects == [false; 2] {
+            // Depth and stencil in two different renderbuffers.
+            return gl::FRAMEBUFFER_UNSUPPORTED;
         }
         if color.is_none() && color_rb.is_none() {
             // The draw buffer (COLOR_ATTACHMENT0) has nothing attached.
@@ -243,7 +286,7 @@ pub(crate) fn renderbuffer_storage<B: Backend>(
     if !matches!(ctx.fbo.rbs.get(&ctx.fbo.bound_rb), Some(Some(_))) {
         return ctx.set_error(gl::INVALID_OPERATION);
     }
-    let depth = is_depth_format(internal);
+    let depth = is_depth_stencil_storage(internal);
     let color = crate::pixels::BaseFormat::from_internal(internal as i32).is_some() && !matches!(internal, 1..=4);
     if !depth && !color {
         return ctx.set_error(gl::INVALID_ENUM);
@@ -370,7 +413,8 @@ pub(crate) fn framebuffer_renderbuffer<B: Backend>(
             f.color_rb = v;
             f.color = None;
         }
-        gl::STENCIL_ATTACHMENT => {}
+        gl::STENCIL_ATTACHMENT => f.stencil_rb = v,
+        gl::DEPTH_STENCIL_ATTACHMENT => (f.depth_rb, f.stencil_rb) = (v, v),
         _ => f.depth_rb = v,
     }
     ctx.dirty();
@@ -403,6 +447,9 @@ pub(crate) fn delete_renderbuffers<B: Backend>(ctx: &mut GlContext<B>, names: &[
         if let Some(Some(f)) = ctx.fbo.fbos.get_mut(&bound) {
             if f.depth_rb == Some(*n) {
                 f.depth_rb = None;
+            }
+            if f.stencil_rb == Some(*n) {
+                f.stencil_rb = None;
             }
             if f.color_rb == Some(*n) {
                 f.color_rb = None;

@@ -119,6 +119,8 @@ pub struct VertexKey {
     pub paraboloid: Option<Paraboloid>,
     /// GL_FOG: the eye-space fog distance is a varying.
     pub fog: bool,
+    /// Enabled user clip planes (bit i = GL_CLIP_PLANEi): the VS writes gl_ClipDistance.
+    pub clip_planes: u8,
 }
 
 /// Fragment-stage part of one texture unit.
@@ -277,6 +279,7 @@ pub fn vertex_key(s: &DrawState, prim: Prim) -> VertexKey {
     k.layered = s.layered;
     k.paraboloid = s.paraboloid;
     k.fog = s.fog.is_some();
+    k.clip_planes = s.clip_planes;
     k
 }
 

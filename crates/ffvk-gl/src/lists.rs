@@ -112,6 +112,12 @@ pub(crate) enum ListOp {
     BlendFunc(GLenum, GLenum),
     /// Blend equation / colour / separate factors, polygon offset (`blend.rs`).
     Blend(crate::blend::BlendOp),
+    /// Stencil calls (`stencil.rs`).
+    Stencil(crate::stencil::StencilListOp),
+    /// glLogicOp, glDrawBuffer, glReadBuffer (`buffers.rs`).
+    Buffers(crate::buffers::BufferOp),
+    /// glClipPlane (the equation as given; transformed when executed).
+    ClipPlane(GLenum, [f64; 4]),
     AlphaFunc(GLenum, f32),
     ColorMask([bool; 4]),
     CullFace(GLenum),
@@ -327,6 +333,9 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
         ListOp::DepthMask(m) => ctx.depth_mask(*m),
         ListOp::BlendFunc(s, d) => ctx.blend_func(*s, *d),
         ListOp::Blend(op) => crate::blend::replay(ctx, op),
+        ListOp::Stencil(op) => crate::stencil::replay(ctx, op),
+        ListOp::Buffers(op) => crate::buffers::replay(ctx, op),
+        ListOp::ClipPlane(p, eq) => crate::clip::clip_plane(ctx, *p, *eq),
         ListOp::AlphaFunc(f, r) => ctx.alpha_func(*f, *r),
         ListOp::ColorMask([r, g, b, a]) => ctx.color_mask(*r, *g, *b, *a),
         ListOp::CullFace(m) => ctx.cull_face(*m),

@@ -47,7 +47,10 @@ pub(crate) fn is_enabled<B: Backend>(ctx: &GlContext<B>, cap: GLenum) -> Option<
         gl::POLYGON_OFFSET_POINT | gl::POLYGON_OFFSET_LINE | gl::POLYGON_OFFSET_FILL => {
             return crate::blend::is_enabled(&r.blend_ext, cap)
         }
-        gl::TEXTURE_1D | gl::STENCIL_TEST | gl::POINT_SMOOTH | gl::LINE_SMOOTH => false,
+        gl::STENCIL_TEST => r.stencil.enabled,
+        gl::COLOR_LOGIC_OP | gl::INDEX_LOGIC_OP => return crate::buffers::is_enabled(&r.buffers, cap),
+        c if crate::clip::index(c).is_some() => return crate::clip::is_enabled(&r.clip, c),
+        gl::TEXTURE_1D | gl::POINT_SMOOTH | gl::LINE_SMOOTH => false,
         _ => return None,
     })
 }
@@ -156,6 +159,14 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         | gl::FOG_COLOR
         | gl::FOG_COORDINATE_SOURCE
         | gl::FOG_HINT => crate::fog::get(&r.fog, pname),
-        _ => crate::blend::get(r, pname),
+        gl::MAX_CLIP_PLANES => one(crate::clip::MAX_CLIP_PLANES as f32),
+        gl::DRAW_BUFFER => one(ctx.draw_buffer_value() as f32),
+        gl::READ_BUFFER => one(ctx.read_buffer_value() as f32),
+        gl::DOUBLEBUFFER => one(b(ctx.fbo.bound == 0)),
+        gl::STEREO => one(0.0),
+        gl::AUX_BUFFERS => one(0.0),
+        _ => crate::blend::get(r, pname)
+            .or_else(|| crate::stencil::get(&r.stencil, ctx.stencil_bits(), pname))
+            .or_else(|| crate::buffers::get(&r.buffers, pname)),
     }
 }

@@ -46,15 +46,24 @@ pub(crate) fn clear<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
     if !ctx.framebuffer_complete() {
         return;
     }
+    let draws_color = ctx.draws_color();
+    let bits = ctx.stencil_bits();
     let r = &ctx.raster;
-    let mut color =
-        (mask & gl::COLOR_BUFFER_BIT != 0 && r.fixed.color_mask.iter().any(|&m| m)).then_some(r.clear_color);
+    let mut color = (mask & gl::COLOR_BUFFER_BIT != 0 && draws_color && r.fixed.color_mask.iter().any(|&m| m))
+        .then_some(r.clear_color);
     let depth = (mask & gl::DEPTH_BUFFER_BIT != 0 && r.fixed.depth_mask).then_some(r.clear_depth);
+    let mut stencil =
+        if mask & gl::STENCIL_BUFFER_BIT != 0 { crate::stencil::clear_value(&r.stencil, bits) } else { None };
     if let Some(c) = color.filter(|_| !r.fixed.color_mask.iter().all(|&m| m)) {
         ctx.masked_color_clear(c);
         color = None;
     }
-    if color.is_none() && depth.is_none() {
+    if let Some((v, m)) = stencil.filter(|&(_, m)| m != (1 << bits) - 1) {
+        crate::stencil::masked_clear(ctx, v, m);
+        stencil = None;
+    }
+    let stencil = stencil.map(|(v, _)| v);
+    if color.is_none() && depth.is_none() && stencil.is_none() {
         return;
     }
     ctx.sync_target();
@@ -62,6 +71,7 @@ pub(crate) fn clear<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
     let cmd = crate::cmd::Cmd::Clear {
         color,
         depth,
+        stencil,
         scissor: r.scissor_test.then_some(r.scissor),
         color_mask: r.fixed.color_mask,
     };

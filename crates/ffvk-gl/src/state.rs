@@ -267,6 +267,12 @@ pub struct Raster {
     pub fog: crate::fog::Fog,
     /// Separate blend factors, equations, constant colour, polygon offset.
     pub blend_ext: crate::blend::BlendExt,
+    /// Stencil test and clear value.
+    pub stencil: crate::stencil::Stencil,
+    /// User clip planes (transform group; kept here to travel with the attrib snapshot).
+    pub clip: crate::clip::ClipPlanes,
+    /// Logic op and draw/read buffers.
+    pub buffers: crate::buffers::Buffers,
 }
 
 impl Raster {
@@ -283,6 +289,8 @@ impl Raster {
                 color_mask: [true; 4],
                 polygon_mode: [PolygonMode::Fill; 2],
                 depth_bias: None,
+                stencil: None,
+                logic_op: None,
             },
             blend_enabled: false,
             blend_func: (BlendFactor::One, BlendFactor::Zero),
@@ -301,6 +309,9 @@ impl Raster {
             cube_seamless: false,
             fog: crate::fog::Fog::default(),
             blend_ext: crate::blend::BlendExt::default(),
+            stencil: crate::stencil::Stencil::default(),
+            clip: crate::clip::ClipPlanes::default(),
+            buffers: crate::buffers::Buffers::default(),
         }
     }
 }

@@ -55,6 +55,10 @@ pub(crate) fn copy_tex_image_2d<B: Backend>(
         f => BaseFormat::from_internal(f as i32),
     };
     let Some(base) = base else { return ctx.set_error(gl::INVALID_ENUM) };
+    if !ctx.reads_color() {
+        // glReadBuffer(NONE): no colour source.
+        return ctx.set_error(gl::INVALID_OPERATION);
+    }
     let [_, _, w, h] = rect;
     let (t, face) = match check_level(target, level, w, h, border) {
         Ok(v) => v,
@@ -92,6 +96,9 @@ pub(crate) fn copy_tex_sub_image_2d<B: Backend>(
     if level < 0 || level as usize >= MAX_LEVELS {
         return ctx.set_error(gl::INVALID_VALUE);
     }
+    if !ctx.reads_color() {
+        return ctx.set_error(gl::INVALID_OPERATION);
+    }
     ctx.sync_target();
     let fb = ctx.target_size();
     let Some(obj) = active_object(ctx, t) else { return ctx.set_error(gl::INVALID_OPERATION) };
@@ -123,6 +130,10 @@ pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], fo
     }
     if let Err(e) = crate::texcalls::check_format_type(format, ty) {
         ctx.set_error(e);
+        return Vec::new();
+    }
+    if !ctx.reads_color() {
+        ctx.set_error(gl::INVALID_OPERATION);
         return Vec::new();
     }
     let (wu, hu) = (w as usize, h as usize);

@@ -22,7 +22,7 @@ impl Renderer {
                 let size = (t.width(), t.height());
                 return Ok((Some(t.color.view_2d(0, 0)?), Some(t.depth.view_2d(0, 0)?), size));
             }
-            RenderTarget::Fbo { color, color_rb, depth } => (color, color_rb, depth),
+            RenderTarget::Fbo { color, color_rb, depth, .. } => (color, color_rb, depth),
             RenderTarget::LayeredCube { id, level, size } => {
                 return self.layered_attachments(id, level, size, barriers)
             }

@@ -2,9 +2,10 @@
 //! Every match is exhaustive with no catch-all arm, so a new GL variant does not compile
 //! until its Vulkan meaning is written here.
 
-use ffvk_gl::cmd::{BoundUnit, Prim, RasterState};
+use ffvk_gl::cmd::{BoundUnit, Prim, RasterState, StencilFace};
 use ffvk_gl::enums::{
-    BlendEquation, BlendFactor, CompareFunc, Face, FrontFace, MagFilter, MinFilter, PolygonMode, Wrap,
+    BlendEquation, BlendFactor, CompareFunc, Face, FrontFace, LogicOp, MagFilter, MinFilter, PolygonMode, StencilOp,
+    Wrap,
 };
 use ffvk_gl::texture::TexTarget;
 use ffvk_vk::{vk, Blend, SamplerDesc};
@@ -20,6 +21,55 @@ pub fn compare(func: CompareFunc) -> vk::CompareOp {
         CompareFunc::NotEqual => vk::CompareOp::NOT_EQUAL,
         CompareFunc::GreaterEqual => vk::CompareOp::GREATER_OR_EQUAL,
         CompareFunc::Always => vk::CompareOp::ALWAYS,
+    }
+}
+
+/// glStencilOp operation.
+pub fn stencil_op(op: StencilOp) -> vk::StencilOp {
+    match op {
+        StencilOp::Keep => vk::StencilOp::KEEP,
+        StencilOp::Zero => vk::StencilOp::ZERO,
+        StencilOp::Replace => vk::StencilOp::REPLACE,
+        StencilOp::Incr => vk::StencilOp::INCREMENT_AND_CLAMP,
+        StencilOp::Decr => vk::StencilOp::DECREMENT_AND_CLAMP,
+        StencilOp::Invert => vk::StencilOp::INVERT,
+        StencilOp::IncrWrap => vk::StencilOp::INCREMENT_AND_WRAP,
+        StencilOp::DecrWrap => vk::StencilOp::DECREMENT_AND_WRAP,
+    }
+}
+
+/// Front and back stencil state (masks and reference are dynamic, set per draw state).
+pub fn stencil(s: Option<[StencilFace; 2]>) -> Option<[ffvk_vk::StencilFace; 2]> {
+    s.map(|faces| {
+        faces.map(|f| ffvk_vk::StencilFace {
+            fail: stencil_op(f.fail),
+            pass: stencil_op(f.pass),
+            depth_fail: stencil_op(f.depth_fail),
+            compare: compare(f.func),
+        })
+    })
+}
+
+/// glLogicOp operation (GL's names and Vulkan's describe the same bit functions of
+/// source s and destination d).
+pub fn logic_op(op: LogicOp) -> vk::LogicOp {
+    match op {
+        LogicOp::Clear => vk::LogicOp::CLEAR,
+        LogicOp::And => vk::LogicOp::AND,
+        LogicOp::AndReverse => vk::LogicOp::AND_REVERSE,
+        LogicOp::Copy => vk::LogicOp::COPY,
+        LogicOp::AndInverted => vk::LogicOp::AND_INVERTED,
+        LogicOp::Noop => vk::LogicOp::NO_OP,
+        LogicOp::Xor => vk::LogicOp::XOR,
+        LogicOp::Or => vk::LogicOp::OR,
+        LogicOp::Nor => vk::LogicOp::NOR,
+        LogicOp::Equiv => vk::LogicOp::EQUIVALENT,
+        LogicOp::Invert => vk::LogicOp::INVERT,
+        LogicOp::OrReverse => vk::LogicOp::OR_REVERSE,
+        LogicOp::CopyInverted => vk::LogicOp::COPY_INVERTED,
+        LogicOp::OrInverted => vk::LogicOp::OR_INVERTED,
+        LogicOp::Nand => vk::LogicOp::NAND,
+        LogicOp::Set => vk::LogicOp::SET,
     }
 }
 
@@ -64,7 +114,7 @@ pub fn blend(b: Option<ffvk_gl::blend::Blend>) -> Option<Blend> {
 /// as large (2^(e-24) for depths of exponent e), so there the constant is doubled, which
 /// is exact for depths in [0.5, 1) and half GL's offset below. The slope maps 1:1.
 pub fn depth_bias([units, factor]: [u32; 2], format: vk::Format) -> [u32; 2] {
-    let scale = if format == vk::Format::D32_SFLOAT { 2.0 } else { 1.0 };
+    let scale = if matches!(format, vk::Format::D32_SFLOAT | vk::Format::D32_SFLOAT_S8_UINT) { 2.0 } else { 1.0 };
     [(scale * f32::from_bits(units)).to_bits(), factor]
 }
 

@@ -131,11 +131,15 @@ impl Renderer {
         first_error.map_or(Ok(()), Err)
     }
 
-    /// Whether the current target has a depth attachment.
-    fn has_depth(&mut self) -> bool {
+    /// Whether the current target has a depth and a stencil attachment.
+    pub(crate) fn has_depth_stencil(&mut self) -> [bool; 2] {
         match self.current {
-            RenderTarget::Default | RenderTarget::LayeredCube { .. } | RenderTarget::Paraboloid { .. } => true,
-            RenderTarget::Fbo { depth, .. } => depth.is_some_and(|(id, _)| self.textures.get_mut(id).is_some()),
+            RenderTarget::Default => [true; 2],
+            RenderTarget::LayeredCube { .. } | RenderTarget::Paraboloid { .. } => [true, false],
+            RenderTarget::Fbo { depth, aspects, .. } => {
+                let live = depth.is_some_and(|(id, _)| self.textures.get_mut(id).is_some());
+                aspects.map(|a| a && live)
+            }
         }
     }
 
@@ -166,14 +170,14 @@ impl Renderer {
         barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
     ) -> Result<(), RenderError> {
         let layers = if matches!(self.current, RenderTarget::LayeredCube { .. }) { 6 } else { 1 };
-        let has_depth = self.has_depth();
+        let aspects = self.has_depth_stencil();
         for c in cmds {
             if let Cmd::Draw { prim, state, .. } = c {
                 let ptr = Arc::as_ptr(state);
                 if bound.last().is_some_and(|b| b.state == ptr && b.pipeline.prim == *prim) {
                     continue;
                 }
-                let b = self.bind(state, *prim, has_depth, barriers)?;
+                let b = self.bind(state, *prim, aspects, barriers)?;
                 bound.push(b);
             }
         }
@@ -186,8 +190,8 @@ impl Renderer {
         let full = rect(0, 0, fb.0 as i32, fb.1 as i32, fb);
 
         // A leading unscissored full clear becomes the load operation.
-        let (mut load_c, mut load_d, mut skip) = (Load::Keep, Load::Keep, 0);
-        if let Some(Cmd::Clear { color, depth, scissor: None, color_mask }) = cmds.first() {
+        let (mut load_c, mut load_d, mut load_s, mut skip) = (Load::Keep, Load::Keep, Load::Keep, 0);
+        if let Some(Cmd::Clear { color, depth, stencil, scissor: None, color_mask }) = cmds.first() {
             if color_mask.iter().all(|&m| m) || color.is_none() {
                 if let Some(c) = color {
                     load_c = Load::Clear(*c);
@@ -195,11 +199,15 @@ impl Renderer {
                 if let Some(d) = depth {
                     load_d = Load::Clear(*d);
                 }
+                if let Some(s) = stencil {
+                    load_s = Load::Clear(*s);
+                }
                 skip = 1;
             }
         }
-        let depth_att = depth_view.map(|v| (v, load_d));
-        rec.begin_rendering(color_view.map(|v| (v, load_c)), depth_att, full, layers);
+        let depth_att = depth_view.filter(|_| aspects[0]).map(|v| (v, load_d));
+        let stencil_att = depth_view.filter(|_| aspects[1]).map(|v| (v, load_s));
+        rec.begin_rendering(color_view.map(|v| (v, load_c)), depth_att, stencil_att, full, layers);
         self.stats.renderings += 1;
 
         let slot = self.frames.slot();
@@ -210,12 +218,13 @@ impl Renderer {
         let mut i = skip;
         while i < cmds.len() {
             match &cmds[i] {
-                Cmd::Clear { color, depth, scissor, color_mask } => {
+                Cmd::Clear { color, depth, stencil, scissor, color_mask } => {
                     if color.is_some() && !color_mask.iter().all(|&m| m) {
                         log::warn!("ffvk: glClear with a partial colour mask clears all channels");
                     }
                     let r = scissor.map_or(full, |[x, y, w, h]| rect(x, y, w, h, fb));
-                    rec.clear_attachments(*color, depth.filter(|_| depth_view.is_some()), r, layers);
+                    let depth = depth.filter(|_| depth_att.is_some());
+                    rec.clear_attachments(*color, depth, stencil.filter(|_| stencil_att.is_some()), r, layers);
                     i += 1;
                 }
                 Cmd::Draw { prim, first, count, state } => {
@@ -245,6 +254,7 @@ impl Renderer {
                         let [n, f] = state.depth_range;
                         rec.set_viewport(vx as f32, vy as f32, vw as f32, vh as f32, n, f);
                         rec.set_scissor(state.scissor.map_or(full, |[x, y, w, h]| rect(x, y, w, h, fb)));
+                        rec.set_stencil(state.stencil_dynamic);
                         let ubo = self.rings[slot].uniforms.buffer();
                         let size = std::mem::size_of::<ffvk_gl::cmd::DrawUniforms>() as u64;
                         // A fixed array: no allocation per draw.
@@ -285,10 +295,18 @@ impl Renderer {
         &mut self,
         state: &DrawState,
         prim: Prim,
-        depth: bool,
+        [depth, stencil]: [bool; 2],
         barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
     ) -> Result<Bound, RenderError> {
-        let key = PipelineKey { shader: shader_key(state, prim), raster: state.raster, prim, depth };
+        let mut raster = state.raster;
+        if !stencil {
+            // GL: without a stencil buffer the test always passes and nothing is written.
+            raster.stencil = None;
+        }
+        if !self.device.caps().logic_op {
+            raster.logic_op = None;
+        }
+        let key = PipelineKey { shader: shader_key(state, prim), raster, prim, depth, stencil };
         if !self.pipelines.contains_key(&key) {
             let p = self.create_pipeline(&key)?;
             self.pipelines.insert(key, p);
@@ -364,7 +382,11 @@ impl Renderer {
             depth_test: r.depth_test && key.depth,
             depth_write: r.depth_test && r.depth_mask && key.depth,
             depth_compare: conv::compare(r.depth_func),
-            blend: conv::blend(r.blend),
+            // GL: an enabled logic op replaces blending (GL 2.1 §4.1.10).
+            blend: if r.logic_op.is_some() { None } else { conv::blend(r.blend) },
+            logic_op: r.logic_op.map(conv::logic_op),
+            stencil: conv::stencil(r.stencil),
+            stencil_format: if key.stencil { self.target.depth_format() } else { vk::Format::UNDEFINED },
             color_write: conv::color_mask(r.color_mask),
             color_format: crate::target::COLOR_FORMAT,
             depth_format: if key.depth { self.target.depth_format() } else { vk::Format::UNDEFINED },

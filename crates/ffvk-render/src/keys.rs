@@ -18,6 +18,8 @@ pub struct PipelineKey {
     pub prim: Prim,
     /// The render target has a depth attachment.
     pub depth: bool,
+    /// The render target has a stencil attachment.
+    pub stencil: bool,
 }
 
 /// The program key of a draw: both halves, derived in [`ffvk_gl::key`] beside the state.

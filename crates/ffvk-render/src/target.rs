@@ -1,4 +1,4 @@
-//! The default framebuffer: an RGBA8 colour image and a depth image.
+//! The default framebuffer: an RGBA8 colour image and a depth-stencil image.
 //!
 //! Row convention: framebuffer row y *is* GL window row y (no Y flip in the viewport), so
 //! memory row 0 is GL's bottom row. CopyTexImage, ReadPixels and render-to-texture carry
@@ -23,12 +23,14 @@ pub struct Target {
 impl Target {
     /// Creates the images.
     pub fn new(device: &Arc<Device>, width: u32, height: u32) -> VkResult<Self> {
-        // 24-bit unorm first, as GL reports (DEPTH_BITS 24) and llvmpipe uses: polygon
-        // offset units and depth precision then match the reference at every depth.
-        let depth_format = [vk::Format::X8_D24_UNORM_PACK32, vk::Format::D32_SFLOAT, vk::Format::D16_UNORM]
+        // 24-bit unorm depth with 8-bit stencil first, as GL reports (DEPTH_BITS 24,
+        // STENCIL_BITS 8) and llvmpipe uses: polygon offset units and depth precision then
+        // match the reference at every depth. Every depth image ffvk makes (renderbuffers,
+        // captures) has this format, so each can hold stencil.
+        let depth_format = [vk::Format::D24_UNORM_S8_UINT, vk::Format::D32_SFLOAT_S8_UINT]
             .into_iter()
             .find(|&f| device.format_supports(f, vk::FormatFeatureFlags::DEPTH_STENCIL_ATTACHMENT))
-            .ok_or(VkError::MissingFeature("a depth attachment format"))?;
+            .ok_or(VkError::MissingFeature("a depth-stencil attachment format"))?;
         let color = Image::new(
             device,
             "framebuffer colour",
@@ -70,7 +72,7 @@ impl Target {
         self.color.desc().height
     }
 
-    /// Depth format.
+    /// Depth-stencil format (of every depth image the renderer makes).
     pub fn depth_format(&self) -> vk::Format {
         self.depth_format
     }

@@ -83,10 +83,19 @@ impl Renderer {
         }
         let overwritten = matches!(
             cmds.get(j + 1),
-            Some(Cmd::Clear { color: Some(_), depth: Some(_), scissor: None, color_mask: [true, true, true, true] })
+            Some(Cmd::Clear {
+                color: Some(_),
+                depth: Some(_),
+                scissor: None,
+                color_mask: [true, true, true, true],
+                ..
+            })
         );
-        // Every draw must stay inside the copied region (its viewport and scissor).
+        // Every draw must stay inside the copied region (its viewport and scissor), and the
+        // stencil buffer stay out of it (the substitute depth image has none of its values).
         let inside = cmds[start..end].iter().all(|c| match c {
+            Cmd::Clear { stencil: Some(_), .. } => false,
+            Cmd::Draw { state, .. } if state.raster.stencil.is_some() => false,
             Cmd::Draw { state, .. } => {
                 let [x, y, vw, vh] = state.viewport;
                 let scissored =
@@ -115,6 +124,7 @@ impl Renderer {
             color: Some((id, face, level, size)),
             color_rb: None,
             depth: Some((ELIDE_DEPTH, size)),
+            aspects: [true, false],
         };
         let r = self.render_segment(rec, &cmds[start..end], vbase);
         self.current = RenderTarget::Default;

@@ -211,6 +211,7 @@ pub fn vertex_defines(k: &VertexKey) -> Vec<(String, String)> {
     def("LAYERED".into(), k.layered as u32);
     def("PARABOLOID".into(), paraboloid_code(k.paraboloid).1);
     def("FOG".into(), k.fog as u32);
+    def("CLIP_MASK".into(), k.clip_planes as u32);
     d
 }
 

@@ -295,6 +295,7 @@ impl Recorder {
         &self,
         color: Option<(vk::ImageView, Load<[f32; 4]>)>,
         depth: Option<(vk::ImageView, Load<f32>)>,
+        stencil: Option<(vk::ImageView, Load<u32>)>,
         area: vk::Rect2D,
         layers: u32,
     ) {
@@ -335,13 +336,44 @@ impl Recorder {
                     depth_stencil: vk::ClearDepthStencilValue { depth: unit(d), stencil: 0 },
                 })
         });
+        let stencil_info = stencil.map(|(view, load)| {
+            let s = match load {
+                Load::Clear(s) => s,
+                _ => 0,
+            };
+            vk::RenderingAttachmentInfo::default()
+                .image_view(view)
+                .image_layout(vk::ImageLayout::DEPTH_STENCIL_ATTACHMENT_OPTIMAL)
+                .load_op(ops(&load))
+                .store_op(vk::AttachmentStoreOp::STORE)
+                .clear_value(vk::ClearValue { depth_stencil: vk::ClearDepthStencilValue { depth: 1.0, stencil: s } })
+        });
         let mut info =
             vk::RenderingInfo::default().render_area(area).layer_count(layers).color_attachments(colors.as_slice());
         if let Some(d) = depth_info.as_ref() {
             info = info.depth_attachment(d);
         }
+        if let Some(s) = stencil_info.as_ref() {
+            info = info.stencil_attachment(s);
+        }
         // SAFETY: recording, outside a rendering; views are live and in the stated layouts.
         unsafe { self.d().cmd_begin_rendering(self.raw, &info) };
+    }
+
+    /// Sets the stencil compare mask, write mask and reference of the front and back faces
+    /// (the pipeline declares them dynamic).
+    pub fn set_stencil(&self, [front, back]: [[u32; 3]; 2]) {
+        let (f, b) = (vk::StencilFaceFlags::FRONT, vk::StencilFaceFlags::BACK);
+        // SAFETY: recording; plain values.
+        unsafe {
+            let d = self.d();
+            d.cmd_set_stencil_compare_mask(self.raw, f, front[0]);
+            d.cmd_set_stencil_compare_mask(self.raw, b, back[0]);
+            d.cmd_set_stencil_write_mask(self.raw, f, front[1]);
+            d.cmd_set_stencil_write_mask(self.raw, b, back[1]);
+            d.cmd_set_stencil_reference(self.raw, f, front[2]);
+            d.cmd_set_stencil_reference(self.raw, b, back[2]);
+        }
     }
 
     /// Ends dynamic rendering.
@@ -437,7 +469,14 @@ impl Recorder {
     }
 
     /// Clears parts of the current rendering's attachments (all `layers` layers).
-    pub fn clear_attachments(&self, color: Option<[f32; 4]>, depth: Option<f32>, rect: vk::Rect2D, layers: u32) {
+    pub fn clear_attachments(
+        &self,
+        color: Option<[f32; 4]>,
+        depth: Option<f32>,
+        stencil: Option<u32>,
+        rect: vk::Rect2D,
+        layers: u32,
+    ) {
         let mut atts = Vec::new();
         if let Some(c) = color {
             atts.push(vk::ClearAttachment {
@@ -453,6 +492,13 @@ impl Recorder {
                 clear_value: vk::ClearValue {
                     depth_stencil: vk::ClearDepthStencilValue { depth: unit(d), stencil: 0 },
                 },
+            });
+        }
+        if let Some(s) = stencil {
+            atts.push(vk::ClearAttachment {
+                aspect_mask: vk::ImageAspectFlags::STENCIL,
+                color_attachment: 0,
+                clear_value: vk::ClearValue { depth_stencil: vk::ClearDepthStencilValue { depth: 1.0, stencil: s } },
             });
         }
         if atts.is_empty() || rect.extent.width == 0 || rect.extent.height == 0 {

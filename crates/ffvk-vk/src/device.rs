@@ -49,6 +49,10 @@ pub struct Caps {
     pub provoking_vertex_last: bool,
     /// VK_EXT_depth_clip_control (clip z in [-1, 1]).
     pub depth_clip_control: bool,
+    /// The logicOp feature (glLogicOp).
+    pub logic_op: bool,
+    /// The shaderClipDistance feature (user clip planes).
+    pub clip_distance: bool,
     /// `maxSamplerLodBias`.
     pub max_sampler_lod_bias: f32,
     /// `minUniformBufferOffsetAlignment`.
@@ -169,7 +173,7 @@ impl Device {
         let mut lines = vk::PhysicalDeviceLineRasterizationFeaturesEXT::default();
         let mut f13 = vk::PhysicalDeviceVulkan13Features::default();
         let mut f12 = vk::PhysicalDeviceVulkan12Features::default();
-        {
+        let base_features = {
             let mut f2 = vk::PhysicalDeviceFeatures2::default().push_next(&mut f13).push_next(&mut f12);
             if has(ext::custom_border_color::NAME) {
                 f2 = f2.push_next(&mut border);
@@ -188,7 +192,10 @@ impl Device {
             }
             // SAFETY: valid physical device; the chain borrows locals.
             unsafe { vi.get_physical_device_features2(physical, &mut f2) };
-        }
+            f2.features
+        };
+        caps.logic_op = base_features.logic_op != 0;
+        caps.clip_distance = base_features.shader_clip_distance != 0;
         if f13.dynamic_rendering == 0 || f13.synchronization2 == 0 {
             return Err(VkError::MissingFeature("dynamicRendering and synchronization2 (Vulkan 1.3)"));
         }
@@ -208,7 +215,11 @@ impl Device {
         let mut en_lines = vk::PhysicalDeviceLineRasterizationFeaturesEXT::default().bresenham_lines(true);
         let mut en13 = vk::PhysicalDeviceVulkan13Features::default().dynamic_rendering(true).synchronization2(true);
         let mut en12 = vk::PhysicalDeviceVulkan12Features::default().shader_output_layer(caps.shader_output_layer);
-        let base = vk::PhysicalDeviceFeatures::default().fill_mode_non_solid(true).wide_lines(false);
+        let base = vk::PhysicalDeviceFeatures::default()
+            .fill_mode_non_solid(true)
+            .wide_lines(false)
+            .logic_op(caps.logic_op)
+            .shader_clip_distance(caps.clip_distance);
 
         // SAFETY: valid physical device.
         let families = unsafe { vi.get_physical_device_queue_family_properties(physical) };

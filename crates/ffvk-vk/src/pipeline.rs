@@ -190,6 +190,13 @@ pub struct GraphicsDesc {
     pub color_format: vk::Format,
     /// Depth attachment format (UNDEFINED = none).
     pub depth_format: vk::Format,
+    /// Stencil attachment format (UNDEFINED = none).
+    pub stencil_format: vk::Format,
+    /// Stencil test, front and back (None = off); compare mask, write mask and reference
+    /// are dynamic state (`Recorder::set_stencil`).
+    pub stencil: Option<[StencilFace; 2]>,
+    /// Logic op replacing blending (None = off; needs the logicOp feature).
+    pub logic_op: Option<vk::LogicOp>,
     /// Vertex stride in bytes.
     pub stride: u32,
     /// Vertex attributes.
@@ -203,6 +210,31 @@ pub struct GraphicsDesc {
     /// Rasterise lines with Bresenham's rule (VK_EXT_line_rasterization), as GL does,
     /// instead of Vulkan's default parallelogram lines.
     pub bresenham_lines: bool,
+}
+
+/// One face's stencil operations and comparison (the masks and reference are dynamic).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct StencilFace {
+    /// Stencil test fails.
+    pub fail: vk::StencilOp,
+    /// Both tests pass.
+    pub pass: vk::StencilOp,
+    /// Stencil passes, depth fails.
+    pub depth_fail: vk::StencilOp,
+    /// Comparison.
+    pub compare: vk::CompareOp,
+}
+
+impl StencilFace {
+    fn state(&self) -> vk::StencilOpState {
+        vk::StencilOpState {
+            fail_op: self.fail,
+            pass_op: self.pass,
+            depth_fail_op: self.depth_fail,
+            compare_op: self.compare,
+            ..Default::default()
+        }
+    }
 }
 
 /// A graphics pipeline.
@@ -280,7 +312,10 @@ impl Pipeline {
         let ds = vk::PipelineDepthStencilStateCreateInfo::default()
             .depth_test_enable(desc.depth_test)
             .depth_write_enable(desc.depth_write)
-            .depth_compare_op(desc.depth_compare);
+            .depth_compare_op(desc.depth_compare)
+            .stencil_test_enable(desc.stencil.is_some())
+            .front(desc.stencil.map_or(vk::StencilOpState::default(), |s| s[0].state()))
+            .back(desc.stencil.map_or(vk::StencilOpState::default(), |s| s[1].state()));
         let mut att = vk::PipelineColorBlendAttachmentState::default().color_write_mask(desc.color_write);
         if let Some(b) = desc.blend {
             att = att
@@ -294,13 +329,24 @@ impl Pipeline {
         }
         let atts = [att];
         let constants = desc.blend.map_or([0.0; 4], |b| b.constants.map(f32::from_bits));
-        let blend = vk::PipelineColorBlendStateCreateInfo::default().attachments(&atts).blend_constants(constants);
-        let dynamic = [vk::DynamicState::VIEWPORT, vk::DynamicState::SCISSOR];
+        let mut blend =
+            vk::PipelineColorBlendStateCreateInfo::default().attachments(&atts).blend_constants(constants);
+        if let Some(op) = desc.logic_op {
+            blend = blend.logic_op_enable(true).logic_op(op);
+        }
+        let dynamic = [
+            vk::DynamicState::VIEWPORT,
+            vk::DynamicState::SCISSOR,
+            vk::DynamicState::STENCIL_COMPARE_MASK,
+            vk::DynamicState::STENCIL_WRITE_MASK,
+            vk::DynamicState::STENCIL_REFERENCE,
+        ];
         let dyn_info = vk::PipelineDynamicStateCreateInfo::default().dynamic_states(&dynamic);
         let formats = [desc.color_format];
         let mut rendering = vk::PipelineRenderingCreateInfo::default()
             .color_attachment_formats(&formats)
-            .depth_attachment_format(desc.depth_format);
+            .depth_attachment_format(desc.depth_format)
+            .stencil_attachment_format(desc.stencil_format);
         let info = vk::GraphicsPipelineCreateInfo::default()
             .stages(&stages)
             .vertex_input_state(&vertex_input)

@@ -364,11 +364,8 @@ impl Image {
             .format(self.desc.format)
             .components(vk::ComponentMapping { r, g, b, a })
             .subresource_range(vk::ImageSubresourceRange {
-                aspect_mask: if self.aspect.contains(vk::ImageAspectFlags::DEPTH) {
-                    vk::ImageAspectFlags::DEPTH
-                } else {
-                    self.aspect
-                },
+                // Depth-stencil images are only attached (never sampled): both aspects.
+                aspect_mask: self.aspect,
                 base_mip_level: key.base_level,
                 level_count: key.levels,
                 base_array_layer: key.base_layer,
