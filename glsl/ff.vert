@@ -89,7 +89,7 @@ layout(location = 15) out float v_fog;
 
 #if CLIP_MASK
 // User clip planes (GL 2.1 §2.12): plane · eye position, kept where ≥ 0.
-out float gl_ClipDistance[6];
+out float gl_ClipDistance[8];
 #endif
 
 #include "lighting.glsl"
@@ -125,7 +125,7 @@ void main() {
     v_fog = abs(eye.z);
 #endif
 #if CLIP_MASK
-    for (int i = 0; i < 6; i++) {
+    for (int i = 0; i < 8; i++) {
         gl_ClipDistance[i] = ((CLIP_MASK >> i) & 1) != 0 ? dot(u.clip_plane[i], eye) : 1.0;
     }
 #endif

@@ -173,12 +173,12 @@ pub(crate) fn draw_buffer<B: Backend>(ctx: &mut GlContext<B>, buf: GLenum) {
     }
 }
 
-/// glReadBuffer. Mesa: FRONT_AND_BACK names no single buffer (INVALID_ENUM).
+/// glReadBuffer (Mesa: FRONT_AND_BACK reads the front-left buffer).
 pub(crate) fn read_buffer<B: Backend>(ctx: &mut GlContext<B>, buf: GLenum) {
     if begin(ctx, || BufferOp::ReadBuffer(buf)) {
         return;
     }
-    if !known(buf) || buf == gl::FRONT_AND_BACK {
+    if !known(buf) {
         return ctx.set_error(gl::INVALID_ENUM);
     }
     let fbo = ctx.fbo.bound != 0;

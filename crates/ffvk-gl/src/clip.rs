@@ -1,4 +1,4 @@
-//! User clip planes (GL 2.1 §2.12): glClipPlane, glGetClipPlane and CLIP_PLANE0..5. A plane
+//! User clip planes (GL 2.1 §2.12): glClipPlane, glGetClipPlane and CLIP_PLANE0..7. A plane
 //! is transformed by the inverse modelview when it is specified and kept in eye space; the
 //! vertex stage writes `gl_ClipDistance` = plane · eye position for each enabled plane.
 
@@ -9,7 +9,7 @@ use crate::context::{Backend, GlContext};
 use crate::GLenum;
 
 /// GL_MAX_CLIP_PLANES (llvmpipe's value).
-pub const MAX_CLIP_PLANES: usize = 6;
+pub const MAX_CLIP_PLANES: usize = 8;
 
 /// The clip-plane part of the transform group (GL_TRANSFORM_BIT, enables in ENABLE_BIT).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -43,10 +43,10 @@ pub(crate) fn clip_plane<B: Backend>(ctx: &mut GlContext<B>, plane: GLenum, eq: 
         return;
     }
     let Some(i) = index(plane) else { return ctx.set_error(gl::INVALID_ENUM) };
-    // Eye-space plane = plane · M⁻¹ (a row vector), computed in double as Mesa does.
+    // Eye-space plane = plane · M⁻¹ (a row vector). In double: Mesa's float inverse of
+    // rotations differs in the last bits, so the values match it to about 1e-7.
     let inv = ctx.transform.modelview.top().as_dmat4().inverse();
-    let p = inv.transpose() * DVec4::from_array(eq);
-    let p = p.as_vec4();
+    let p = (inv.transpose() * DVec4::from_array(eq)).as_vec4();
     if ctx.raster.clip.planes[i] != p {
         ctx.raster.clip.planes[i] = p;
         ctx.dirty();

@@ -62,9 +62,10 @@ impl Default for Face {
         Self {
             func: CompareFunc::Always,
             reference: 0,
-            value_mask: u32::MAX,
+            // Mesa's initial masks: all ones of its 8-bit stencil buffers.
+            value_mask: 0xFF,
             ops: [StencilOp::Keep; 3],
-            write_mask: u32::MAX,
+            write_mask: 0xFF,
         }
     }
 }
@@ -217,8 +218,8 @@ pub(crate) fn masked_clear<B: Backend>(ctx: &mut GlContext<B>, value: u32, mask:
 /// glGet of this module's state; None = not one of its pnames.
 pub(crate) fn get(s: &Stencil, bits: u32, pname: GLenum) -> Option<Vec<f32>> {
     let one = |v: f32| Some(vec![v]);
-    // Masks are GLuint; glGetIntegerv returns their bit pattern (all ones reads -1).
-    let mask = |m: u32| one(m as i32 as f32);
+    // Masks are GLuint; glGetIntegerv saturates them to INT_MAX as Mesa does.
+    let mask = |m: u32| one(m as f32);
     let [front, back] = &s.faces;
     match pname {
         gl::STENCIL_BITS => one(bits as f32),

@@ -129,6 +129,57 @@ impl Gl for RefGl {
     fn polygon_offset(&mut self, factor: f32, units: f32) {
         call!(self.PolygonOffset(factor, units))
     }
+    fn stencil_func(&mut self, func: GLenum, reference: i32, mask: u32) {
+        call!(self.StencilFunc(func, reference, mask))
+    }
+    fn stencil_func_separate(&mut self, face: GLenum, func: GLenum, reference: i32, mask: u32) {
+        call!(self.StencilFuncSeparate(face, func, reference, mask))
+    }
+    fn stencil_op(&mut self, sfail: GLenum, dpfail: GLenum, dppass: GLenum) {
+        call!(self.StencilOp(sfail, dpfail, dppass))
+    }
+    fn stencil_op_separate(&mut self, face: GLenum, sfail: GLenum, dpfail: GLenum, dppass: GLenum) {
+        call!(self.StencilOpSeparate(face, sfail, dpfail, dppass))
+    }
+    fn stencil_mask(&mut self, mask: u32) {
+        call!(self.StencilMask(mask))
+    }
+    fn stencil_mask_separate(&mut self, face: GLenum, mask: u32) {
+        call!(self.StencilMaskSeparate(face, mask))
+    }
+    fn clear_stencil(&mut self, s: i32) {
+        call!(self.ClearStencil(s))
+    }
+    fn clip_plane(&mut self, plane: GLenum, equation: [f64; 4]) {
+        let g = self.current();
+        // SAFETY: the context is current; GL reads four doubles from the live local array.
+        unsafe { g.ClipPlane(plane, equation.as_ptr()) }
+    }
+    fn get_clip_plane(&mut self, plane: GLenum) -> Vec<f64> {
+        let mut out = [0.0f64; 4];
+        let g = self.current();
+        // SAFETY: the context is current; GL writes at most four doubles into the local.
+        unsafe { g.GetClipPlane(plane, out.as_mut_ptr()) };
+        // As ffvk: nothing for a plane GL rejects (MAX_CLIP_PLANES is 8 on both).
+        let valid = plane.wrapping_sub(c::CLIP_PLANE0) < 8;
+        if valid {
+            out.to_vec()
+        } else {
+            Vec::new()
+        }
+    }
+    fn logic_op(&mut self, op: GLenum) {
+        call!(self.LogicOp(op))
+    }
+    /// Passed through as given: with the stand-in framebuffer object bound, real GL takes
+    /// only NONE and COLOR_ATTACHMENTi (window-system buffers are INVALID_OPERATION).
+    fn draw_buffer(&mut self, buf: GLenum) {
+        call!(self.DrawBuffer(buf))
+    }
+    /// As `draw_buffer`.
+    fn read_buffer(&mut self, buf: GLenum) {
+        call!(self.ReadBuffer(buf))
+    }
     fn alpha_func(&mut self, func: GLenum, reference: f32) {
         call!(self.AlphaFunc(func, reference))
     }
