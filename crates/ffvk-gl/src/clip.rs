@@ -32,6 +32,26 @@ impl ClipPlanes {
     }
 }
 
+/// A user clip plane, GL_CLIP_PLANE0..7 (the typed form of the token).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct ClipPlaneId(u8);
+
+impl ClipPlaneId {
+    /// GL_CLIP_PLANE`index`; None unless `index < 8`.
+    pub const fn new(index: u8) -> Option<Self> {
+        if (index as usize) < MAX_CLIP_PLANES {
+            Some(Self(index))
+        } else {
+            None
+        }
+    }
+
+    /// The GL enum value.
+    pub const fn gl(self) -> GLenum {
+        gl::CLIP_PLANE0 + self.0 as GLenum
+    }
+}
+
 /// The plane index a CLIP_PLANEi token names.
 pub(crate) fn index(cap: GLenum) -> Option<usize> {
     cap.checked_sub(gl::CLIP_PLANE0).map(|i| i as usize).filter(|&i| i < MAX_CLIP_PLANES)

@@ -801,6 +801,29 @@ gl_enum! {
     }
 }
 
+gl_enum! {
+    /// glDrawBuffer / glReadBuffer choices ffvk's framebuffers can have (the default
+    /// framebuffer is double-buffered and mono; a framebuffer object has attachment 0).
+    ColorBuffer {
+        /// GL_NONE.
+        None = gl::NONE,
+        /// GL_FRONT_LEFT.
+        FrontLeft = gl::FRONT_LEFT,
+        /// GL_BACK_LEFT.
+        BackLeft = gl::BACK_LEFT,
+        /// GL_FRONT.
+        Front = gl::FRONT,
+        /// GL_BACK.
+        Back = gl::BACK,
+        /// GL_LEFT.
+        Left = gl::LEFT,
+        /// GL_FRONT_AND_BACK.
+        FrontAndBack = gl::FRONT_AND_BACK,
+        /// GL_COLOR_ATTACHMENT0.
+        ColorAttachment0 = gl::COLOR_ATTACHMENT0,
+    }
+}
+
 /// GL's own spellings of the comparisons whose variant names are spelt out: typing
 /// `CompareFunc::Lequal` after GL_LEQUAL works (rustc would otherwise suggest `Equal`).
 #[allow(non_upper_case_globals)]

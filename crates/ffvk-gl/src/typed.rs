@@ -247,6 +247,56 @@ pub trait TypedGl: Gl {
         self.blend_equation_separate(rgb.gl(), alpha.gl());
     }
 
+    /// glStencilFunc.
+    fn stencil(&mut self, func: CompareFunc, reference: i32, mask: u32) {
+        self.stencil_func(func.gl(), reference, mask);
+    }
+
+    /// glStencilFuncSeparate.
+    fn stencil_separate(&mut self, face: Face, func: CompareFunc, reference: i32, mask: u32) {
+        self.stencil_func_separate(face.gl(), func.gl(), reference, mask);
+    }
+
+    /// glStencilOp.
+    fn stencil_ops(&mut self, sfail: StencilOp, dpfail: StencilOp, dppass: StencilOp) {
+        self.stencil_op(sfail.gl(), dpfail.gl(), dppass.gl());
+    }
+
+    /// glStencilOpSeparate.
+    fn stencil_ops_separate(&mut self, face: Face, sfail: StencilOp, dpfail: StencilOp, dppass: StencilOp) {
+        self.stencil_op_separate(face.gl(), sfail.gl(), dpfail.gl(), dppass.gl());
+    }
+
+    /// glStencilMaskSeparate.
+    fn stencil_mask_face(&mut self, face: Face, mask: u32) {
+        self.stencil_mask_separate(face.gl(), mask);
+    }
+
+    /// glClipPlane.
+    fn set_clip_plane(&mut self, plane: crate::clip::ClipPlaneId, equation: [f64; 4]) {
+        self.clip_plane(plane.gl(), equation);
+    }
+
+    /// glGetClipPlane.
+    fn clip_plane_of(&mut self, plane: crate::clip::ClipPlaneId) -> Vec<f64> {
+        self.get_clip_plane(plane.gl())
+    }
+
+    /// glLogicOp.
+    fn logic(&mut self, op: LogicOp) {
+        self.logic_op(op.gl());
+    }
+
+    /// glDrawBuffer.
+    fn draw_to(&mut self, buf: ColorBuffer) {
+        self.draw_buffer(buf.gl());
+    }
+
+    /// glReadBuffer.
+    fn read_from(&mut self, buf: ColorBuffer) {
+        self.read_buffer(buf.gl());
+    }
+
     /// glCullFace.
     fn cull(&mut self, face: Face) {
         self.cull_face(face.gl());

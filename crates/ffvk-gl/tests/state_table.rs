@@ -2,7 +2,7 @@
 //! One row per state; a state added without its query or attrib group fails here (set a
 //! non-default value inside a push: the query sees it, the pop restores the default).
 
-use ffvk_gl::blend;
+use ffvk_gl::{blend, stencil};
 use ffvk_gl::consts as gl;
 use ffvk_gl::{GLbitfield, GLenum, Gl, GlContext, NullBackend};
 
@@ -97,6 +97,45 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
     ),
     ("glPolygonOffset factor", gl::POLYGON_OFFSET_FACTOR, |g| g.polygon_offset(2.0, 3.0), gl::POLYGON_BIT),
     ("glPolygonOffset units", gl::POLYGON_OFFSET_UNITS, |g| g.polygon_offset(2.0, 3.0), gl::POLYGON_BIT),
+    ("glStencilFunc func", gl::STENCIL_FUNC, |g| g.stencil_func(gl::LESS, 3, 7), gl::STENCIL_BUFFER_BIT),
+    ("glStencilFunc ref", gl::STENCIL_REF, |g| g.stencil_func(gl::LESS, 3, 7), gl::STENCIL_BUFFER_BIT),
+    ("glStencilFunc mask", gl::STENCIL_VALUE_MASK, |g| g.stencil_func(gl::LESS, 3, 7), gl::STENCIL_BUFFER_BIT),
+    ("glStencilOp fail", gl::STENCIL_FAIL, |g| g.stencil_op(gl::ZERO, gl::INCR, gl::DECR), gl::STENCIL_BUFFER_BIT),
+    (
+        "glStencilOp depth fail",
+        gl::STENCIL_PASS_DEPTH_FAIL,
+        |g| g.stencil_op(gl::ZERO, gl::INCR, gl::DECR),
+        gl::STENCIL_BUFFER_BIT,
+    ),
+    (
+        "glStencilOp pass",
+        gl::STENCIL_PASS_DEPTH_PASS,
+        |g| g.stencil_op(gl::ZERO, gl::INCR, gl::DECR),
+        gl::STENCIL_BUFFER_BIT,
+    ),
+    ("glStencilMask", gl::STENCIL_WRITEMASK, |g| g.stencil_mask(3), gl::STENCIL_BUFFER_BIT),
+    (
+        "glStencilFuncSeparate back",
+        stencil::STENCIL_BACK_FUNC,
+        |g| g.stencil_func_separate(gl::BACK, gl::GREATER, 1, 1),
+        gl::STENCIL_BUFFER_BIT,
+    ),
+    (
+        "glStencilOpSeparate back",
+        stencil::STENCIL_BACK_FAIL,
+        |g| g.stencil_op_separate(gl::BACK, gl::INVERT, gl::KEEP, gl::KEEP),
+        gl::STENCIL_BUFFER_BIT,
+    ),
+    (
+        "glStencilMaskSeparate back",
+        stencil::STENCIL_BACK_WRITEMASK,
+        |g| g.stencil_mask_separate(gl::BACK, 1),
+        gl::STENCIL_BUFFER_BIT,
+    ),
+    ("glClearStencil", gl::STENCIL_CLEAR_VALUE, |g| g.clear_stencil(9), gl::STENCIL_BUFFER_BIT),
+    ("glLogicOp", gl::LOGIC_OP_MODE, |g| g.logic_op(gl::XOR), gl::COLOR_BUFFER_BIT),
+    ("glDrawBuffer", gl::DRAW_BUFFER, |g| g.draw_buffer(gl::NONE), gl::COLOR_BUFFER_BIT),
+    ("glReadBuffer", gl::READ_BUFFER, |g| g.read_buffer(gl::FRONT), gl::PIXEL_MODE_BIT),
 ];
 
 /// Capabilities: glIsEnabled and the groups GL 2.1 table 6.x puts them in (ENABLE_BIT
@@ -120,7 +159,24 @@ const CAPS: &[(GLenum, GLbitfield)] = &[
     (gl::POLYGON_OFFSET_FILL, gl::POLYGON_BIT),
     (gl::POLYGON_OFFSET_LINE, gl::POLYGON_BIT),
     (gl::POLYGON_OFFSET_POINT, gl::POLYGON_BIT),
+    (gl::STENCIL_TEST, gl::STENCIL_BUFFER_BIT),
+    (gl::COLOR_LOGIC_OP, gl::COLOR_BUFFER_BIT),
+    (gl::INDEX_LOGIC_OP, gl::COLOR_BUFFER_BIT),
+    (gl::CLIP_PLANE0, gl::TRANSFORM_BIT),
+    (gl::CLIP_PLANE0 + 7, gl::TRANSFORM_BIT),
 ];
+
+/// glClipPlane: no glGet pname (glGetClipPlane), in TRANSFORM_BIT.
+#[test]
+fn clip_planes_are_in_the_transform_group() {
+    let mut g = GlContext::new(NullBackend);
+    g.push_attrib(gl::TRANSFORM_BIT);
+    g.clip_plane(gl::CLIP_PLANE0 + 2, [1.0, 2.0, 3.0, 4.0]);
+    assert_eq!(g.get_clip_plane(gl::CLIP_PLANE0 + 2), vec![1.0, 2.0, 3.0, 4.0]);
+    g.pop_attrib();
+    assert_eq!(g.get_clip_plane(gl::CLIP_PLANE0 + 2), vec![0.0; 4]);
+    assert_eq!(g.get_error(), gl::NO_ERROR);
+}
 
 fn get(g: &mut GlContext<NullBackend>, pname: GLenum) -> Vec<f32> {
     let v = g.get_float_v(pname);

@@ -77,6 +77,16 @@ const TYPED: &[(&str, &[&str])] = &[
     ("renderbuffer_storage", &["renderbuffer_storage_as"]),
     ("framebuffer_renderbuffer", &["framebuffer_rbo"]),
     ("get_tex_level_parameter_i", &["tex_level_parameter"]),
+    ("stencil_func", &["stencil"]),
+    ("stencil_func_separate", &["stencil_separate"]),
+    ("stencil_op", &["stencil_ops"]),
+    ("stencil_op_separate", &["stencil_ops_separate"]),
+    ("stencil_mask_separate", &["stencil_mask_face"]),
+    ("clip_plane", &["set_clip_plane"]),
+    ("get_clip_plane", &["clip_plane_of"]),
+    ("logic_op", &["logic"]),
+    ("draw_buffer", &["draw_to"]),
+    ("read_buffer", &["read_from"]),
 ];
 
 /// Enum-taking `Gl` methods with no typed form, and why.

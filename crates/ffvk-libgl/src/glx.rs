@@ -1,10 +1,10 @@
-//! GLX 1.4 on X11: one RGBA8/depth-24 double-buffered visual (the screen's 24-bit
+//! GLX 1.4 on X11: one RGBA8/depth-24/stencil-8 double-buffered visual (the screen's 24-bit
 //! TrueColor visual), contexts made at their first glXMakeCurrent on a window, and
 //! glXSwapBuffers presenting through a Vulkan swapchain on the program's own window
 //! (resizes rebuild the swapchain and the default framebuffer).
 //!
 //! Not implemented: shared display lists between contexts, pixmaps and pbuffers, colour
-//! index visuals, stencil/accumulation/multisample visuals, swap intervals other than
+//! index visuals, accumulation/multisample visuals, swap intervals other than
 //! vsync (requests are accepted and reported). Contexts are per thread, as with EGL.
 
 use std::ffi::{c_char, c_int, c_void};
@@ -78,7 +78,8 @@ fn config_value(attrib: i32) -> Option<i32> {
         BUFFER_SIZE => 32,
         RED_SIZE | GREEN_SIZE | BLUE_SIZE | ALPHA_SIZE => 8,
         DEPTH_SIZE => 24,
-        LEVEL | STEREO | AUX_BUFFERS | STENCIL_SIZE | SAMPLE_BUFFERS | SAMPLES => 0,
+        STENCIL_SIZE => 8,
+        LEVEL | STEREO | AUX_BUFFERS | SAMPLE_BUFFERS | SAMPLES => 0,
         ACCUM_RED_SIZE..=ACCUM_ALPHA_SIZE => 0,
         X_VISUAL_TYPE => TRUE_COLOR,
         DRAWABLE_TYPE => WINDOW_BIT,
@@ -96,7 +97,8 @@ fn satisfies(list: &[(i32, i32)], old_style: bool) -> bool {
         RED_SIZE | GREEN_SIZE | BLUE_SIZE | ALPHA_SIZE => v <= 8,
         DEPTH_SIZE => v <= 24,
         BUFFER_SIZE => v <= 32,
-        STEREO | STENCIL_SIZE | SAMPLE_BUFFERS | SAMPLES | AUX_BUFFERS => v <= 0,
+        STENCIL_SIZE => v <= 8,
+        STEREO | SAMPLE_BUFFERS | SAMPLES | AUX_BUFFERS => v <= 0,
         ACCUM_RED_SIZE..=ACCUM_ALPHA_SIZE => v <= 0,
         DRAWABLE_TYPE => v == -1 || v & !WINDOW_BIT == 0,
         RENDER_TYPE => v == -1 || v & RGBA_BIT != 0,
@@ -206,7 +208,8 @@ mod tests {
         assert_eq!(parsed, vec![(tok::RGBA, 1), (tok::DEPTH_SIZE, 16), (tok::DOUBLEBUFFER, 1)]);
         assert!(satisfies(&parsed, true));
         assert!(!satisfies(&[(tok::DEPTH_SIZE, 16)], true), "colour index visuals are not offered");
-        assert!(!satisfies(&[(tok::RGBA, 1), (tok::STENCIL_SIZE, 8)], true));
+        assert!(satisfies(&[(tok::RGBA, 1), (tok::STENCIL_SIZE, 8)], true));
+        assert!(!satisfies(&[(tok::RGBA, 1), (tok::STENCIL_SIZE, 16)], true));
         assert_eq!(config_value(tok::DEPTH_SIZE), Some(24));
     }
 }

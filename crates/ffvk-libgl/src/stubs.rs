@@ -33,8 +33,7 @@ macro_rules! stubs {
 }
 
 stubs! {
-    glStencilFunc glStencilOp glStencilMask glClearStencil
-    glLogicOp glLineStipple glPolygonStipple glBitmap glClipPlane glGetClipPlane
+    glLineStipple glPolygonStipple glBitmap
     glTexImage1D glTexSubImage1D glCopyTexImage1D glCopyTexSubImage1D glTexImage3D glTexSubImage3D
     glGetTexImage glGetTexLevelParameteriv glGetTexLevelParameterfv glGetTexParameteriv
     glGetTexParameterfv glGetLightfv glGetLightiv glGetMaterialfv glGetMaterialiv glGetTexEnvfv
@@ -55,6 +54,6 @@ stubs! {
     glDeleteProgram glGetUniformLocation glGetAttribLocation glBindAttribLocation glUniform1i
     glUniform1f glUniform2f glUniform3f glUniform4f glUniform4fv glUniformMatrix4fv
     glVertexAttribPointer glEnableVertexAttribArray glDisableVertexAttribArray glVertexAttrib4f
-    glDrawBuffers glStencilFuncSeparate glStencilOpSeparate glStencilMaskSeparate
+    glDrawBuffers
     glTexImage2DMultisample glGetStringi
 }

@@ -16,7 +16,8 @@ pub fn config_satisfies(attrib: i32, v: i32) -> bool {
         RED_SIZE | GREEN_SIZE | BLUE_SIZE | ALPHA_SIZE => v <= 8,
         BUFFER_SIZE => v <= 32,
         DEPTH_SIZE => v <= 24,
-        STENCIL_SIZE | SAMPLES | SAMPLE_BUFFERS => v <= 0,
+        STENCIL_SIZE => v <= 8,
+        SAMPLES | SAMPLE_BUFFERS => v <= 0,
         SURFACE_TYPE => v & !PBUFFER_BIT == 0,
         RENDERABLE_TYPE | CONFORMANT => v & !OPENGL_BIT == 0,
         CONFIG_ID => v == CONFIG as i32,
@@ -44,7 +45,8 @@ fn config_attrib(attrib: i32) -> Option<i32> {
         RED_SIZE | GREEN_SIZE | BLUE_SIZE | ALPHA_SIZE => 8,
         BUFFER_SIZE => 32,
         DEPTH_SIZE => 24,
-        STENCIL_SIZE | SAMPLES | SAMPLE_BUFFERS | NATIVE_RENDERABLE => 0,
+        STENCIL_SIZE => 8,
+        SAMPLES | SAMPLE_BUFFERS | NATIVE_RENDERABLE => 0,
         CONFIG_CAVEAT => NONE,
         CONFIG_ID => CONFIG as i32,
         SURFACE_TYPE => PBUFFER_BIT,
@@ -176,7 +178,7 @@ mod tests {
     #[test]
     fn config_matching_and_context_refusals() {
         assert!(config_satisfies(DEPTH_SIZE, 24) && !config_satisfies(DEPTH_SIZE, 32));
-        assert!(!config_satisfies(STENCIL_SIZE, 8), "no stencil: claiming it would misrender");
+        assert!(config_satisfies(STENCIL_SIZE, 8) && !config_satisfies(STENCIL_SIZE, 16));
         assert!(config_satisfies(RENDERABLE_TYPE, OPENGL_BIT) && !config_satisfies(RENDERABLE_TYPE, 0x40));
         assert!(config_satisfies(SAMPLES, -1));
         let v = |maj, min| vec![(i64::from(CONTEXT_MAJOR_VERSION), maj), (i64::from(CONTEXT_MINOR_VERSION), min)];

@@ -92,20 +92,25 @@ exports! { procs;
     glLineWidth(w: f32) => |c| c.gl.line_width(w);
     glPolygonMode(face: u32, mode: u32) => |c| c.gl.polygon_mode(face, mode);
     glHint(target: u32, mode: u32) => |c| c.gl.hint(target, mode);
-    glDrawBuffer(buf: u32) => |c| colour_buffer(c, "glDrawBuffer", buf);
-    glReadBuffer(buf: u32) => |c| colour_buffer(c, "glReadBuffer", buf);
-}
-
-/// glDrawBuffer/glReadBuffer: ffvk has one colour buffer per framebuffer, so the buffers
-/// that name it are accepted; any other choice is reported, not silently ignored.
-fn colour_buffer(c: &mut crate::Ctx, name: &str, buf: u32) {
-    const BACK_LEFT: u32 = 0x402;
-    const FRONT_LEFT: u32 = 0x400;
-    if !matches!(buf, gl::BACK | gl::FRONT | BACK_LEFT | FRONT_LEFT | gl::COLOR_ATTACHMENT0) {
-        crate::report::unsupported(&format!("{name} (0x{buf:04X})"));
-        crate::current::report_once(&format!("{name}(0x{buf:04X}) is not supported: GL_INVALID_OPERATION recorded"));
-        c.record(gl::INVALID_OPERATION);
-    }
+    glDrawBuffer(buf: u32) => |c| c.gl.draw_buffer(buf);
+    glReadBuffer(buf: u32) => |c| c.gl.read_buffer(buf);
+    glStencilFunc(func: u32, r: i32, mask: u32) => |c| c.gl.stencil_func(func, r, mask);
+    glStencilFuncSeparate(face: u32, func: u32, r: i32, mask: u32) => |c| c.gl.stencil_func_separate(face, func, r, mask);
+    glStencilOp(sfail: u32, dpfail: u32, dppass: u32) => |c| c.gl.stencil_op(sfail, dpfail, dppass);
+    glStencilOpSeparate(face: u32, sfail: u32, dpfail: u32, dppass: u32) => |c| c.gl.stencil_op_separate(face, sfail, dpfail, dppass);
+    glStencilMask(mask: u32) => |c| c.gl.stencil_mask(mask);
+    glStencilMaskSeparate(face: u32, mask: u32) => |c| c.gl.stencil_mask_separate(face, mask);
+    glClearStencil(s: i32) => |c| c.gl.clear_stencil(s);
+    glLogicOp(op: u32) => |c| c.gl.logic_op(op);
+    glClipPlane(plane: u32, eq: *const f64) => |c| match /* SAFETY: GL's contract: four doubles. */ unsafe { ffi::read(eq, 4) } {
+        Some(v) => c.gl.clip_plane(plane, [v[0], v[1], v[2], v[3]]),
+        None => null(c, "glClipPlane"),
+    };
+    glGetClipPlane(plane: u32, out: *mut f64) => |c| {
+        let v = c.gl.get_clip_plane(plane);
+        // SAFETY: GL's contract: `out` has room for four doubles.
+        unsafe { ffi::write(out, &v) }
+    };
 }
 
 exports! { procs_light;

@@ -32,6 +32,21 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, _st: &mut GlState) -> Resu
         "glBlendEquationSeparate" => g.blend_equation_separate(a.u(0)?, a.u(1)?),
         "glBlendColor" => g.blend_color(a.f(0)?, a.f(1)?, a.f(2)?, a.f(3)?),
         "glPolygonOffset" => g.polygon_offset(a.f(0)?, a.f(1)?),
+        "glStencilFunc" => g.stencil_func(a.u(0)?, a.i(1)?, a.u(2)?),
+        "glStencilFuncSeparate" => g.stencil_func_separate(a.u(0)?, a.u(1)?, a.i(2)?, a.u(3)?),
+        "glStencilOp" => g.stencil_op(a.u(0)?, a.u(1)?, a.u(2)?),
+        "glStencilOpSeparate" => g.stencil_op_separate(a.u(0)?, a.u(1)?, a.u(2)?, a.u(3)?),
+        "glStencilMask" => g.stencil_mask(a.u(0)?),
+        "glStencilMaskSeparate" => g.stencil_mask_separate(a.u(0)?, a.u(1)?),
+        "glClearStencil" => g.clear_stencil(a.i(0)?),
+        "glLogicOp" => g.logic_op(a.u(0)?),
+        "glDrawBuffer" => g.draw_buffer(a.u(0)?),
+        "glReadBuffer" => g.read_buffer(a.u(0)?),
+        "glClipPlane" => {
+            let mut eq = [0.0; 4];
+            a.doubles_into(1, &mut eq)?;
+            g.clip_plane(a.u(0)?, eq)
+        }
         "glAlphaFunc" => g.alpha_func(a.u(0)?, a.f(1)?),
         "glPointSize" => g.point_size(a.f(0)?),
         "glLineWidth" => g.line_width(a.f(0)?),
