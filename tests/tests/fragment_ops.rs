@@ -331,6 +331,29 @@ fn user_clip_planes() {
     judge("user_clip_planes", W, H, Tolerance::DEFAULT, &scene(true), &scene(false));
 }
 
+/// A user clip plane clips the raster position: glDrawPixels at a clipped position draws
+/// nothing. Control: the plane disabled.
+#[test]
+fn clip_plane_invalidates_raster_pos() {
+    let scene = |clip: bool| {
+        move |g: &mut dyn Gl| {
+            clear_all(g);
+            ortho(g);
+            g.clip_plane(gl::CLIP_PLANE0 + 1, [-1.0, 0.0, 0.0, 80.0]);
+            if clip {
+                g.enable(gl::CLIP_PLANE0 + 1);
+            }
+            let px: Vec<u8> = (0..20 * 20).flat_map(|i| [200, (i % 20 * 12) as u8, 60, 255]).collect();
+            for x in [20.0, 100.0] {
+                g.raster_pos3f(x, 30.0, 0.0);
+                g.draw_pixels(20, 20, gl::RGBA, gl::UNSIGNED_BYTE, &px);
+            }
+            g.disable(gl::CLIP_PLANE0 + 1);
+        }
+    };
+    judge("clip_raster_pos", W, H, Tolerance::DEFAULT, &scene(true), &scene(false));
+}
+
 /// Every glLogicOp operation over a striped destination (blending enabled too: the logic
 /// op replaces it). Control: logic op off.
 #[test]

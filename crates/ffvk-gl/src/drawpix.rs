@@ -17,8 +17,14 @@ pub(crate) fn raster_pos<B: Backend>(ctx: &mut GlContext<B>, p: Vec4) {
     if ctx.in_begin() {
         return;
     }
-    let clip = ctx.transform.projection.top() * ctx.transform.modelview.top() * p;
-    let inside = clip.x.abs() <= clip.w && clip.y.abs() <= clip.w && clip.z.abs() <= clip.w && clip.w > 0.0;
+    let eye = ctx.transform.modelview.top() * p;
+    let clip = ctx.transform.projection.top() * eye;
+    // User clip planes clip the raster position too (GL 2.1 §2.13).
+    let inside = clip.x.abs() <= clip.w
+        && clip.y.abs() <= clip.w
+        && clip.z.abs() <= clip.w
+        && clip.w > 0.0
+        && crate::clip::keeps(&ctx.raster.clip, eye);
     let ndc = clip.truncate() / clip.w;
     let [vx, vy, vw, vh] = ctx.transform.viewport;
     let [n, f] = ctx.transform.depth_range;
