@@ -25,9 +25,9 @@ int main(void) {
     expect(glGetString(GL_SHADING_LANGUAGE_VERSION) == NULL, "no GLSL version");
     expect(glGetError() == GL_INVALID_ENUM, "GLSL version query is INVALID_ENUM");
 
-    glLogicOp(GL_XOR);
-    expect(glGetError() == GL_INVALID_OPERATION, "glLogicOp stub records INVALID_OPERATION");
-    glLogicOp(GL_XOR);
+    glPassThrough(1.0f);
+    expect(glGetError() == GL_INVALID_OPERATION, "glPassThrough stub records INVALID_OPERATION");
+    glPassThrough(1.0f);
     expect(glGetError() == GL_INVALID_OPERATION, "stub records again (reported once only)");
 
     glLightfv(GL_LIGHT0, GL_DIFFUSE, NULL);
