@@ -12,18 +12,12 @@
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::enums::{Capability, ClientArray, Coord};
-use crate::state::{CLIP_PLANES, UNITS};
+use crate::state::UNITS;
 use crate::{GLbitfield, GLenum};
 
 /// Flags of capabilities ffvk accepts, stores and reports, but does not act on yet.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct PendingCaps {
-    /// GL_STENCIL_TEST.
-    pub stencil_test: bool,
-    /// GL_CLIP_PLANEi.
-    pub clip_plane: [bool; CLIP_PLANES],
-    /// GL_COLOR_LOGIC_OP.
-    pub color_logic_op: bool,
     /// GL_LINE_STIPPLE.
     pub line_stipple: bool,
     /// GL_POLYGON_STIPPLE.
@@ -59,15 +53,13 @@ pub struct InertCaps {
     pub multisample: bool,
     /// GL_SAMPLE_ALPHA_TO_COVERAGE, _ALPHA_TO_ONE, _COVERAGE (multisample buffers only).
     pub sample: [bool; 3],
-    /// GL_INDEX_LOGIC_OP (colour-index mode only).
-    pub index_logic_op: bool,
     /// GL_VERTEX_PROGRAM_POINT_SIZE, _TWO_SIDE (vertex programs only).
     pub vertex_program: [bool; 2],
 }
 
 impl Default for InertCaps {
     fn default() -> Self {
-        Self { dither: true, multisample: true, sample: [false; 3], index_logic_op: false, vertex_program: [false; 2] }
+        Self { dither: true, multisample: true, sample: [false; 3], vertex_program: [false; 2] }
     }
 }
 
@@ -169,8 +161,8 @@ fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) -> Effect 
             }
             Effect::Done
         }
-        C::StencilTest => pending(&mut p.stencil_test, on, NO_EFFECT),
-        C::ColorLogicOp => pending(&mut p.color_logic_op, on, NO_EFFECT),
+        C::StencilTest => done(&mut r.stencil.enabled, on),
+        C::ColorLogicOp => done(&mut r.buffers.logic_enabled, on),
         C::LineStipple => pending(&mut p.line_stipple, on, NO_EFFECT),
         C::PolygonStipple => pending(&mut p.polygon_stipple, on, NO_EFFECT),
         C::PointSprite => pending(&mut p.point_sprite, on, NO_EFFECT),
@@ -183,14 +175,14 @@ fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) -> Effect 
         C::SampleAlphaToCoverage => done(&mut i.sample[0], on),
         C::SampleAlphaToOne => done(&mut i.sample[1], on),
         C::SampleCoverage => done(&mut i.sample[2], on),
-        C::IndexLogicOp => done(&mut i.index_logic_op, on),
+        C::IndexLogicOp => done(&mut r.buffers.index_logic, on),
         // Vertex processing.
         C::Lighting => done(&mut l.enabled, on),
         C::Light(n) => done(&mut l.light_enabled[n.index() as usize], on),
         C::ColorMaterial => done(&mut l.color_material, on),
         C::Normalize => done(&mut l.normalize, on),
         C::RescaleNormal => done(&mut l.rescale_normal, on),
-        C::ClipPlane(n) => pending(&mut p.clip_plane[n.index() as usize], on, NO_EFFECT),
+        C::ClipPlane(n) => done(&mut r.clip.enabled[n.index() as usize], on),
         C::VertexProgramPointSize => done(&mut i.vertex_program[0], on),
         C::VertexProgramTwoSide => done(&mut i.vertex_program[1], on),
         C::AutoNormal => pending(&mut p.auto_normal, on, NO_EVALUATORS),
@@ -226,8 +218,8 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, cap: Capability) -> bool {
         C::PolygonOffsetFill => r.blend_ext.offset_enabled[2],
         C::TextureCubeMapSeamless => r.cube_seamless,
         C::Fog => r.fog.enabled,
-        C::StencilTest => p.stencil_test,
-        C::ColorLogicOp => p.color_logic_op,
+        C::StencilTest => r.stencil.enabled,
+        C::ColorLogicOp => r.buffers.logic_enabled,
         C::LineStipple => p.line_stipple,
         C::PolygonStipple => p.polygon_stipple,
         C::PointSprite => p.point_sprite,
@@ -240,13 +232,13 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, cap: Capability) -> bool {
         C::SampleAlphaToCoverage => i.sample[0],
         C::SampleAlphaToOne => i.sample[1],
         C::SampleCoverage => i.sample[2],
-        C::IndexLogicOp => i.index_logic_op,
+        C::IndexLogicOp => r.buffers.index_logic,
         C::Lighting => l.enabled,
         C::Light(n) => l.light_enabled[n.index() as usize],
         C::ColorMaterial => l.color_material,
         C::Normalize => l.normalize,
         C::RescaleNormal => l.rescale_normal,
-        C::ClipPlane(n) => p.clip_plane[n.index() as usize],
+        C::ClipPlane(n) => r.clip.enabled[n.index() as usize],
         C::VertexProgramPointSize => i.vertex_program[0],
         C::VertexProgramTwoSide => i.vertex_program[1],
         C::AutoNormal => p.auto_normal,

@@ -120,6 +120,42 @@ impl<B: Backend> Gl for GlContext<B> {
     fn blend_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
         crate::blend::blend_color(self, r, g, b, a)
     }
+    fn stencil_func_separate(&mut self, face: GLenum, func: GLenum, reference: i32, mask: u32) {
+        crate::stencil::func_separate(self, face, func, reference, mask)
+    }
+
+    fn stencil_op_separate(&mut self, face: GLenum, sfail: GLenum, dpfail: GLenum, dppass: GLenum) {
+        crate::stencil::op_separate(self, face, sfail, dpfail, dppass)
+    }
+
+    fn stencil_mask_separate(&mut self, face: GLenum, mask: u32) {
+        crate::stencil::mask_separate(self, face, mask)
+    }
+
+    fn clear_stencil(&mut self, s: i32) {
+        crate::stencil::clear_stencil(self, s)
+    }
+
+    fn clip_plane(&mut self, plane: GLenum, equation: [f64; 4]) {
+        crate::clip::clip_plane(self, plane, equation)
+    }
+
+    fn get_clip_plane(&mut self, plane: GLenum) -> Vec<f64> {
+        crate::clip::get_clip_plane(self, plane)
+    }
+
+    fn logic_op(&mut self, op: GLenum) {
+        crate::drawbuf::logic_op(self, op)
+    }
+
+    fn draw_buffer(&mut self, buf: GLenum) {
+        crate::drawbuf::draw_buffer(self, buf)
+    }
+
+    fn read_buffer(&mut self, buf: GLenum) {
+        crate::drawbuf::read_buffer(self, buf)
+    }
+
     fn polygon_offset(&mut self, factor: f32, units: f32) {
         crate::blend::polygon_offset(self, factor, units)
     }

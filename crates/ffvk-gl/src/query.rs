@@ -216,6 +216,13 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         | gl::FOG_COLOR
         | gl::FOG_COORDINATE_SOURCE
         | gl::FOG_HINT => crate::fog::get(&r.fog, pname),
-        _ => crate::blend::get(r, pname),
+        gl::DRAW_BUFFER => one(ctx.draw_buffer_value() as f32),
+        gl::READ_BUFFER => one(ctx.read_buffer_value() as f32),
+        gl::DOUBLEBUFFER => one(b(ctx.fbo.bound == 0)),
+        gl::STEREO => one(0.0),
+        gl::AUX_BUFFERS => one(0.0),
+        _ => crate::blend::get(r, pname)
+            .or_else(|| crate::stencil::get(&r.stencil, ctx.stencil_bits(), pname))
+            .or_else(|| crate::drawbuf::get(&r.buffers, pname)),
     }
 }

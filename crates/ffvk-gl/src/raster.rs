@@ -50,15 +50,24 @@ pub(crate) fn clear<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
     if !ctx.framebuffer_complete() {
         return;
     }
+    let draws_color = ctx.draws_color();
+    let bits = ctx.stencil_bits();
     let r = &ctx.raster;
-    let mut color =
-        (mask & gl::COLOR_BUFFER_BIT != 0 && r.fixed.color_mask.iter().any(|&m| m)).then_some(r.clear_color);
+    let mut color = (mask & gl::COLOR_BUFFER_BIT != 0 && draws_color && r.fixed.color_mask.iter().any(|&m| m))
+        .then_some(r.clear_color);
     let depth = (mask & gl::DEPTH_BUFFER_BIT != 0 && r.fixed.depth_mask).then_some(r.clear_depth);
+    let mut stencil =
+        if mask & gl::STENCIL_BUFFER_BIT != 0 { crate::stencil::clear_value(&r.stencil, bits) } else { None };
     if let Some(c) = color.filter(|_| !r.fixed.color_mask.iter().all(|&m| m)) {
         ctx.masked_color_clear(c);
         color = None;
     }
-    if color.is_none() && depth.is_none() {
+    if let Some((v, m)) = stencil.filter(|&(_, m)| m != (1 << bits) - 1) {
+        crate::stencil::masked_clear(ctx, v, m);
+        stencil = None;
+    }
+    let stencil = stencil.map(|(v, _)| v);
+    if color.is_none() && depth.is_none() && stencil.is_none() {
         return;
     }
     ctx.sync_target();
@@ -66,6 +75,7 @@ pub(crate) fn clear<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
     let cmd = crate::cmd::Cmd::Clear {
         color,
         depth,
+        stencil,
         scissor: r.scissor_test.then_some(r.scissor),
         color_mask: r.fixed.color_mask,
     };
@@ -333,7 +343,15 @@ impl<B: Backend> GlContext<B> {
     /// channel, so it is drawn instead: a quad over the whole target in the clear colour,
     /// honouring the mask and scissor, with every other fragment operation off.
     pub(crate) fn masked_color_clear(&mut self, c: [f32; 4]) {
+        self.clear_quad(c, |_| {});
+    }
+
+    /// A quad over the whole target drawn for a clear, with the fragment operations GL's
+    /// clear ignores turned off (stencil, logic op, clip planes too); `adjust` sets what
+    /// the clear writes.
+    pub(crate) fn clear_quad(&mut self, c: [f32; 4], adjust: impl FnOnce(&mut crate::cmd::DrawState)) {
         let mut s = self.build_draw_state();
+        (s.raster.stencil, s.raster.logic_op, s.clip_planes) = (None, None, 0);
         let (w, h) = self.target_size();
         s.uniforms.mvp = Mat4::IDENTITY.to_cols_array();
         s.units = [None; UNITS];
@@ -346,6 +364,7 @@ impl<B: Backend> GlContext<B> {
             (false, false, None, None, [PolygonMode::Fill; 2]);
         s.viewport = [0, 0, w as i32, h as i32];
         s.depth_range = [0.0, 1.0];
+        adjust(&mut s);
         let v = |x: f32, y: f32| Vertex { position: [x, y, 0.0, 1.0], color: c, ..Vertex::default() };
         let verts = [v(-1.0, -1.0), v(1.0, -1.0), v(1.0, 1.0), v(-1.0, -1.0), v(1.0, 1.0), v(-1.0, 1.0)];
         self.sync_target();

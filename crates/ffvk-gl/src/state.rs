@@ -271,6 +271,12 @@ pub struct Raster {
     pub blend_ext: crate::blend::BlendExt,
     /// Capabilities ffvk stores but does not act on (see `caps.rs`).
     pub caps: crate::caps::StoredCaps,
+    /// Stencil test and clear value.
+    pub stencil: crate::stencil::Stencil,
+    /// User clip planes (transform group; kept here to travel with the attrib snapshot).
+    pub clip: crate::clip::ClipPlanes,
+    /// Logic op and draw/read buffers.
+    pub buffers: crate::drawbuf::Buffers,
 }
 
 impl Raster {
@@ -287,6 +293,8 @@ impl Raster {
                 color_mask: [true; 4],
                 polygon_mode: [PolygonMode::Fill; 2],
                 depth_bias: None,
+                stencil: None,
+                logic_op: None,
             },
             blend_enabled: false,
             blend_func: (BlendFactor::One, BlendFactor::Zero),
@@ -306,6 +314,9 @@ impl Raster {
             fog: crate::fog::Fog::default(),
             blend_ext: crate::blend::BlendExt::default(),
             caps: crate::caps::StoredCaps::default(),
+            stencil: crate::stencil::Stencil::default(),
+            clip: crate::clip::ClipPlanes::default(),
+            buffers: crate::drawbuf::Buffers::default(),
         }
     }
 }
