@@ -2,6 +2,7 @@
 // Fixed-function fragment stage: texture units with the lowered texture environment
 // (GL 2.1 §3.8.13, tables 3.20-3.22), colour sum and the alpha test (§4.1.4).
 #include "common.glsl"
+#include "combine.glsl"
 
 #if FLAT
 #define SHADING flat
@@ -98,7 +99,120 @@ void main() {
     vec4 p = v_color;
 #endif
     vec4 t;
+    // GL_PRIMARY_COLOR of the combiners: the colour before texturing.
+    vec4 prim = p;
 
+    // Pass 1: every unit's texel (GL_COMBINE's crossbar reads any unit's).
+    for (int i = 0; i < 8; i++) {
+        tx[i] = vec4(0.0);
+    }
+#if !DP_DIRECT
+#define UI 0
+#define U_TARGET U0_TARGET
+#define U_CLAMP U0_CLAMP
+#define U_EXPAND U0_EXPAND
+#define U_SAMPLER tex0
+#define U_TC v_tex0
+#include "texsample_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_CLAMP
+#undef U_EXPAND
+#undef U_SAMPLER
+#undef U_TC
+#define UI 1
+#define U_TARGET U1_TARGET
+#define U_CLAMP U1_CLAMP
+#define U_EXPAND U1_EXPAND
+#define U_SAMPLER tex1
+#define U_TC v_tex1
+#include "texsample_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_CLAMP
+#undef U_EXPAND
+#undef U_SAMPLER
+#undef U_TC
+#endif
+#define UI 2
+#define U_TARGET U2_TARGET
+#define U_CLAMP U2_CLAMP
+#define U_EXPAND U2_EXPAND
+#define U_SAMPLER tex2
+#define U_TC v_tex2
+#include "texsample_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_CLAMP
+#undef U_EXPAND
+#undef U_SAMPLER
+#undef U_TC
+#define UI 3
+#define U_TARGET U3_TARGET
+#define U_CLAMP U3_CLAMP
+#define U_EXPAND U3_EXPAND
+#define U_SAMPLER tex3
+#define U_TC v_tex3
+#include "texsample_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_CLAMP
+#undef U_EXPAND
+#undef U_SAMPLER
+#undef U_TC
+#define UI 4
+#define U_TARGET U4_TARGET
+#define U_CLAMP U4_CLAMP
+#define U_EXPAND U4_EXPAND
+#define U_SAMPLER tex4
+#define U_TC v_tex4
+#include "texsample_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_CLAMP
+#undef U_EXPAND
+#undef U_SAMPLER
+#undef U_TC
+#define UI 5
+#define U_TARGET U5_TARGET
+#define U_CLAMP U5_CLAMP
+#define U_EXPAND U5_EXPAND
+#define U_SAMPLER tex5
+#define U_TC v_tex5
+#include "texsample_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_CLAMP
+#undef U_EXPAND
+#undef U_SAMPLER
+#undef U_TC
+#define UI 6
+#define U_TARGET U6_TARGET
+#define U_CLAMP U6_CLAMP
+#define U_EXPAND U6_EXPAND
+#define U_SAMPLER tex6
+#define U_TC v_tex6
+#include "texsample_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_CLAMP
+#undef U_EXPAND
+#undef U_SAMPLER
+#undef U_TC
+#define UI 7
+#define U_TARGET U7_TARGET
+#define U_CLAMP U7_CLAMP
+#define U_EXPAND U7_EXPAND
+#define U_SAMPLER tex7
+#define U_TC v_tex7
+#include "texsample_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_CLAMP
+#undef U_EXPAND
+#undef U_SAMPLER
+#undef U_TC
+    // Pass 2: the environments, in unit order.
 #if DP_DIRECT
     // ffvk's direct dual-paraboloid look-up: the exact paraboloid coordinates of the
     // per-fragment normalised reflection vector (unit 0's coordinates), front map on unit 0
@@ -117,131 +231,107 @@ void main() {
 #define U_TARGET U0_TARGET
 #define U_ENV_RGB U0_ENV_RGB
 #define U_ENV_A U0_ENV_A
-#define U_CLAMP U0_CLAMP
-#define U_EXPAND U0_EXPAND
-#define U_SAMPLER tex0
-#define U_TC v_tex0
+#define U_CMB U0_CMB
+#define U_CMB_KEY U0_CMB_KEY
 #include "texenv_unit.glsl"
 #undef UI
 #undef U_TARGET
 #undef U_ENV_RGB
 #undef U_ENV_A
-#undef U_CLAMP
-#undef U_EXPAND
-#undef U_SAMPLER
-#undef U_TC
+#undef U_CMB
+#undef U_CMB_KEY
 #define UI 1
 #define U_TARGET U1_TARGET
 #define U_ENV_RGB U1_ENV_RGB
 #define U_ENV_A U1_ENV_A
-#define U_CLAMP U1_CLAMP
-#define U_EXPAND U1_EXPAND
-#define U_SAMPLER tex1
-#define U_TC v_tex1
+#define U_CMB U1_CMB
+#define U_CMB_KEY U1_CMB_KEY
 #include "texenv_unit.glsl"
 #undef UI
 #undef U_TARGET
 #undef U_ENV_RGB
 #undef U_ENV_A
-#undef U_CLAMP
-#undef U_EXPAND
-#undef U_SAMPLER
-#undef U_TC
+#undef U_CMB
+#undef U_CMB_KEY
 #endif
 #define UI 2
 #define U_TARGET U2_TARGET
 #define U_ENV_RGB U2_ENV_RGB
 #define U_ENV_A U2_ENV_A
-#define U_CLAMP U2_CLAMP
-#define U_EXPAND U2_EXPAND
-#define U_SAMPLER tex2
-#define U_TC v_tex2
+#define U_CMB U2_CMB
+#define U_CMB_KEY U2_CMB_KEY
 #include "texenv_unit.glsl"
 #undef UI
 #undef U_TARGET
 #undef U_ENV_RGB
 #undef U_ENV_A
-#undef U_CLAMP
-#undef U_EXPAND
-#undef U_SAMPLER
-#undef U_TC
+#undef U_CMB
+#undef U_CMB_KEY
 #define UI 3
 #define U_TARGET U3_TARGET
 #define U_ENV_RGB U3_ENV_RGB
 #define U_ENV_A U3_ENV_A
-#define U_CLAMP U3_CLAMP
-#define U_EXPAND U3_EXPAND
-#define U_SAMPLER tex3
-#define U_TC v_tex3
+#define U_CMB U3_CMB
+#define U_CMB_KEY U3_CMB_KEY
 #include "texenv_unit.glsl"
 #undef UI
 #undef U_TARGET
 #undef U_ENV_RGB
 #undef U_ENV_A
-#undef U_CLAMP
-#undef U_EXPAND
-#undef U_SAMPLER
-#undef U_TC
+#undef U_CMB
+#undef U_CMB_KEY
 #define UI 4
 #define U_TARGET U4_TARGET
 #define U_ENV_RGB U4_ENV_RGB
 #define U_ENV_A U4_ENV_A
-#define U_CLAMP U4_CLAMP
-#define U_EXPAND U4_EXPAND
-#define U_SAMPLER tex4
-#define U_TC v_tex4
+#define U_CMB U4_CMB
+#define U_CMB_KEY U4_CMB_KEY
 #include "texenv_unit.glsl"
 #undef UI
 #undef U_TARGET
 #undef U_ENV_RGB
 #undef U_ENV_A
-#undef U_CLAMP
-#undef U_EXPAND
-#undef U_SAMPLER
-#undef U_TC
+#undef U_CMB
+#undef U_CMB_KEY
 #define UI 5
 #define U_TARGET U5_TARGET
 #define U_ENV_RGB U5_ENV_RGB
 #define U_ENV_A U5_ENV_A
-#define U_CLAMP U5_CLAMP
-#define U_EXPAND U5_EXPAND
-#define U_SAMPLER tex5
-#define U_TC v_tex5
+#define U_CMB U5_CMB
+#define U_CMB_KEY U5_CMB_KEY
 #include "texenv_unit.glsl"
 #undef UI
 #undef U_TARGET
 #undef U_ENV_RGB
 #undef U_ENV_A
-#undef U_CLAMP
-#undef U_EXPAND
-#undef U_SAMPLER
-#undef U_TC
+#undef U_CMB
+#undef U_CMB_KEY
 #define UI 6
 #define U_TARGET U6_TARGET
 #define U_ENV_RGB U6_ENV_RGB
 #define U_ENV_A U6_ENV_A
-#define U_CLAMP U6_CLAMP
-#define U_EXPAND U6_EXPAND
-#define U_SAMPLER tex6
-#define U_TC v_tex6
+#define U_CMB U6_CMB
+#define U_CMB_KEY U6_CMB_KEY
 #include "texenv_unit.glsl"
 #undef UI
 #undef U_TARGET
 #undef U_ENV_RGB
 #undef U_ENV_A
-#undef U_CLAMP
-#undef U_EXPAND
-#undef U_SAMPLER
-#undef U_TC
+#undef U_CMB
+#undef U_CMB_KEY
 #define UI 7
 #define U_TARGET U7_TARGET
 #define U_ENV_RGB U7_ENV_RGB
 #define U_ENV_A U7_ENV_A
-#define U_CLAMP U7_CLAMP
-#define U_EXPAND U7_EXPAND
-#define U_SAMPLER tex7
-#define U_TC v_tex7
+#define U_CMB U7_CMB
+#define U_CMB_KEY U7_CMB_KEY
 #include "texenv_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_ENV_RGB
+#undef U_ENV_A
+#undef U_CMB
+#undef U_CMB_KEY
 
 #if SEPARATE_SPECULAR_COLOR
     // Not clamped here: Mesa (the reference) fogs the unclamped sum; the fixed-point

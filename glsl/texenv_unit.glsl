@@ -1,48 +1,11 @@
-// One texture unit: sample the unit's target, then apply the lowered environment.
-// Included by ff.frag once per unit with UI, U_TARGET, U_ENV_RGB, U_ENV_A, U_CLAMP, U_EXPAND,
-// U_SAMPLER and U_TC (the unit's coordinate varying).
-#if U_TARGET == TARGET_2D
-    {
-        vec4 tc = U_TC;
-#if U_CLAMP != 0
-        // Legacy GL_CLAMP: saturate the projected coordinate, but take the LOD from the
-        // unclamped one (as Mesa's nir_lower_tex saturate_src does).
-        vec2 st = tc.xy / tc.w;
-        vec2 cst = st;
-#if (U_CLAMP & 1) != 0
-        cst.x = clamp(cst.x, 0.0, 1.0);
-#endif
-#if (U_CLAMP & 2) != 0
-        cst.y = clamp(cst.y, 0.0, 1.0);
-#endif
-        t = textureGrad(U_SAMPLER, cst, dFdx(st), dFdy(st));
-#else
-        t = textureProj(U_SAMPLER, tc);
-#endif
-    }
-#elif U_TARGET == TARGET_CUBE
-    {
-        vec3 str = U_TC.xyz;
-#if U_CLAMP != 0
-        // GL_CLAMP on a cube map acts on the face coordinates, which the (non-seamless)
-        // sampler clamps per face; CLAMP_TO_BORDER/EDGE selection is done on the sampler.
-#endif
-        t = texture(U_SAMPLER, str);
-    }
-#endif
+// One texture unit's environment on the previous colour p: the legacy functions lowered
+// per base format, or GL_COMBINE. Included by ff.frag once per unit with UI, U_TARGET,
+// U_ENV_RGB, U_ENV_A, U_CMB and U_CMB_KEY, after every unit's texel is in tx[].
 #if U_TARGET != TARGET_NONE
-    // The texel as its base format defines it (GL 2.1 table 3.15).
-#if U_EXPAND == EXPAND_RGB
-    t.a = 1.0;
-#elif U_EXPAND == EXPAND_LUMINANCE
-    t = vec4(t.rrr, 1.0);
-#elif U_EXPAND == EXPAND_LUMINANCE_ALPHA
-    t = vec4(t.rrr, t.a);
-#elif U_EXPAND == EXPAND_INTENSITY
-    t = t.rrrr;
-#elif U_EXPAND == EXPAND_ALPHA
-    t = vec4(0.0, 0.0, 0.0, t.a);
-#endif
+    t = tx[UI];
+#if U_CMB
+    p = cmb_apply(t, p, prim, u.env_color[UI], U_CMB_KEY);
+#else
     {
         vec4 cc = u.env_color[UI];
         vec3 rgb;
@@ -73,4 +36,5 @@
 #endif
         p = vec4(rgb, a);
     }
+#endif
 #endif

@@ -411,6 +411,20 @@ pub trait Gl {
         };
         self.draw_elements_u32(mode, &decoded[..n.min(decoded.len())]);
     }
+    /// glGetTexEnvfv of the active unit: TEXTURE_ENV_MODE, TEXTURE_ENV_COLOR (4 values),
+    /// COMBINE_RGB/ALPHA, SOURCEn_RGB/ALPHA, OPERANDn_RGB/ALPHA, RGB_SCALE, ALPHA_SCALE of
+    /// TEXTURE_ENV, or TEXTURE_LOD_BIAS of TEXTURE_FILTER_CONTROL; enums as their value.
+    /// Empty after an error. The default returns nothing.
+    fn get_tex_env_fv(&mut self, target: GLenum, pname: GLenum) -> Vec<f32> {
+        let _ = (target, pname);
+        Vec::new()
+    }
+    /// glGetTexEnviv: as [`Gl::get_tex_env_fv`], the colour converted as GL converts
+    /// colours to integers. The default returns nothing.
+    fn get_tex_env_iv(&mut self, target: GLenum, pname: GLenum) -> Vec<i32> {
+        let _ = (target, pname);
+        Vec::new()
+    }
     /// glGetTexLevelParameteriv for one value (TEXTURE_WIDTH, TEXTURE_HEIGHT,
     /// TEXTURE_INTERNAL_FORMAT, TEXTURE_BORDER), proxy targets included. The default
     /// returns 0.

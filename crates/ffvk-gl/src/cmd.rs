@@ -138,6 +138,8 @@ pub struct BoundUnit {
     pub params: TexParams,
     /// GL_TEXTURE_ENV_MODE.
     pub env_mode: EnvMode,
+    /// The combiner when `env_mode` is GL_COMBINE.
+    pub combine: Option<crate::combine::CombineKey>,
     /// Texgen mode per coordinate where enabled.
     pub texgen: [Option<TexGenMode>; 4],
     /// The unit's texture matrix is not the identity.

@@ -303,6 +303,7 @@ impl<B: Backend> GlContext<B> {
                 levels,
                 params: obj.params,
                 env_mode: u.env_mode,
+                combine: (u.env_mode == crate::enums::EnvMode::Combine).then(|| u.combine.key()),
                 texgen,
                 texmat: !is_identity(&self.transform.texture[i].top()),
                 unit_lod_bias: u.lod_bias,

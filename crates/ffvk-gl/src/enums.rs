@@ -681,7 +681,7 @@ gl_enum! {
 }
 
 gl_enum! {
-    /// GL_TEXTURE_ENV_MODE values (GL_COMBINE is left out: ffvk does not implement it).
+    /// GL_TEXTURE_ENV_MODE values.
     EnvMode {
         /// GL_MODULATE (GL's default).
         Modulate = gl::MODULATE,
@@ -693,6 +693,8 @@ gl_enum! {
         Blend = gl::BLEND,
         /// GL_ADD.
         Add = gl::ADD,
+        /// GL_COMBINE (ARB_texture_env_combine): the unit's [`crate::combine::Combine`] state.
+        Combine = gl::COMBINE,
     }
 }
 
@@ -1028,3 +1030,6 @@ const fn str_coord(c: StrCoord) -> Coord {
 // parameters, pixel store, framebuffer objects, bit masks), kept apart for size.
 mod calls;
 pub use calls::*;
+// GL_COMBINE's functions, sources and operands.
+mod texenv;
+pub use texenv::*;

@@ -783,6 +783,14 @@ impl<B: Backend> Gl for GlContext<B> {
         crate::vertex::draw_elements_typed(self, mode, count, ty, indices)
     }
 
+    fn get_tex_env_fv(&mut self, target: GLenum, pname: GLenum) -> Vec<f32> {
+        crate::texparams::get_tex_env(self, target, pname).map(|v| v.floats()).unwrap_or_default()
+    }
+
+    fn get_tex_env_iv(&mut self, target: GLenum, pname: GLenum) -> Vec<i32> {
+        crate::texparams::get_tex_env(self, target, pname).map(|v| v.ints()).unwrap_or_default()
+    }
+
     fn get_tex_level_parameter_i(&mut self, target: GLenum, level: i32, pname: GLenum) -> i32 {
         crate::proxy::get_tex_level_parameter(self, target, level, pname)
     }

@@ -9,6 +9,7 @@
 //! is a bool, a bit mask over lights or a closed enum: the GLSL codes the templates
 //! branch on are generated from these enums by `ffvk-shadergen`.
 
+pub use crate::combine::CombineKey;
 use crate::cmd::{BoundUnit, DrawState, Paraboloid, Prim};
 use crate::enums::{ColorMaterialMode, CompareFunc, EnvMode, Face, FogMode, PolygonMode, TexGenMode, Wrap};
 use crate::pixels::BaseFormat;
@@ -135,6 +136,9 @@ pub struct FragmentUnitKey {
     /// Base format the sampled RGBA is expanded from (images copied from the framebuffer
     /// keep all four channels).
     pub expand: BaseFormat,
+    /// GL_COMBINE's functions, arguments and scales (then `env_color`/`env_alpha` are
+    /// `Prev` and unused).
+    pub combine: Option<CombineKey>,
 }
 
 /// Everything that selects a generated fragment shader.
@@ -220,6 +224,8 @@ pub fn lower_env(mode: EnvMode, base: BaseFormat) -> (EnvColor, EnvAlpha) {
         (EnvMode::Add, Luminance | Rgb) => (C::Add, A::Prev),
         (EnvMode::Add, Intensity) => (C::Add, A::Add),
         (EnvMode::Add, LuminanceAlpha | Rgba) => (C::Add, A::Modulate),
+        // The combiner reads the expanded texel whatever its base format.
+        (EnvMode::Combine, _) => (C::Prev, A::Prev),
     }
 }
 
@@ -234,7 +240,14 @@ fn fragment_unit(u: &BoundUnit) -> FragmentUnitKey {
         TexTarget::Tex2D => u.params.wrap.map(|w| w == Wrap::Clamp),
         TexTarget::CubeMap => [false; 3],
     };
-    FragmentUnitKey { target: Some(u.target), env_color, env_alpha, gl_clamp, expand: u.levels.format }
+    FragmentUnitKey {
+        target: Some(u.target),
+        env_color,
+        env_alpha,
+        gl_clamp,
+        expand: u.levels.format,
+        combine: u.combine,
+    }
 }
 
 /// The vertex half of a draw's key.

@@ -15,6 +15,7 @@ mod attrib;
 pub mod blend;
 pub mod capture;
 pub mod cmd;
+pub mod combine;
 pub mod consts;
 mod context;
 pub mod debug;

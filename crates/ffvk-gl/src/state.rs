@@ -164,6 +164,8 @@ pub struct TexUnit {
     pub env_color: [f32; 4],
     /// GL_TEXTURE_LOD_BIAS of TEXTURE_FILTER_CONTROL.
     pub lod_bias: f32,
+    /// GL_COMBINE's functions, sources, operands and scales.
+    pub combine: crate::combine::Combine,
     /// s, t, r, q.
     pub texgen: [TexGenCoord; 4],
 }
@@ -192,6 +194,7 @@ impl Default for TexUnit {
             env_mode: EnvMode::Modulate,
             env_color: [0.0; 4],
             lod_bias: 0.0,
+            combine: crate::combine::Combine::default(),
             texgen: std::array::from_fn(coord),
         }
     }

@@ -130,22 +130,19 @@ pub(crate) fn tex_env<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, pname:
     let Some(&first) = p.first() else { return ctx.set_error(gl::INVALID_VALUE) };
     let before = ctx.textures.units[ctx.textures.active].clone();
     let unit = &mut ctx.textures.units[ctx.textures.active];
+    // GL_COMBINE's pnames first; `None` = not a combiner pname.
+    let combine = match target {
+        gl::TEXTURE_ENV => crate::combine::set(&mut unit.combine, pname, enum_param(p, int), first),
+        _ => None,
+    };
     let err = match (target, pname) {
-        (gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE) => match enum_param(p, int) {
-            gl::COMBINE => {
-                unit.env_mode = EnvMode::Modulate;
-                ctx.report(format_args!(
-                    "GL_TEXTURE_ENV_MODE GL_COMBINE is not implemented yet; treated as GL_MODULATE"
-                ));
+        _ if combine.is_some() => combine.flatten(),
+        (gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE) => match EnvMode::try_from(enum_param(p, int)) {
+            Ok(m) => {
+                unit.env_mode = m;
                 None
             }
-            m => match EnvMode::try_from(m) {
-                Ok(m) => {
-                    unit.env_mode = m;
-                    None
-                }
-                Err(_) => Some(gl::INVALID_ENUM),
-            },
+            Err(_) => Some(gl::INVALID_ENUM),
         },
         (gl::TEXTURE_ENV, gl::TEXTURE_ENV_COLOR) => {
             if p.len() < 4 {
@@ -154,39 +151,6 @@ pub(crate) fn tex_env<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, pname:
                 unit.env_color = [p[0], p[1], p[2], p[3]].map(crate::facade::clamp01);
                 None
             }
-        }
-        // GL_COMBINE state: validated as Mesa does; ffvk does not implement COMBINE yet,
-        // so valid values are accepted and have no effect.
-        (gl::TEXTURE_ENV, gl::RGB_SCALE | gl::ALPHA_SCALE) => {
-            (![1.0, 2.0, 4.0].contains(&first)).then_some(gl::INVALID_VALUE)
-        }
-        (gl::TEXTURE_ENV, gl::COMBINE_RGB | gl::COMBINE_ALPHA) => {
-            let m = enum_param(p, int);
-            let ok =
-                matches!(m, gl::REPLACE | gl::MODULATE | gl::ADD | gl::ADD_SIGNED | gl::INTERPOLATE | gl::SUBTRACT)
-                    || (pname == gl::COMBINE_RGB && matches!(m, gl::DOT3_RGB | gl::DOT3_RGBA));
-            (!ok).then_some(gl::INVALID_ENUM)
-        }
-        (gl::TEXTURE_ENV, s)
-            if (gl::SOURCE0_RGB..=gl::SOURCE2_RGB).contains(&s)
-                || (gl::SOURCE0_ALPHA..=gl::SOURCE2_ALPHA).contains(&s) =>
-        {
-            let v = enum_param(p, int);
-            // TEXTUREn: ARB_texture_env_crossbar, up to Mesa's 8 texture coordinate units;
-            // ZERO and ONE: ATI_texture_env_combine3 (llvmpipe has it).
-            let ok = matches!(v, gl::TEXTURE | gl::CONSTANT | gl::PRIMARY_COLOR | gl::PREVIOUS | gl::ZERO | gl::ONE)
-                || (gl::TEXTURE0..gl::TEXTURE0 + 8).contains(&v);
-            (!ok).then_some(gl::INVALID_ENUM)
-        }
-        (gl::TEXTURE_ENV, o)
-            if (gl::OPERAND0_RGB..=gl::OPERAND2_RGB).contains(&o)
-                || (gl::OPERAND0_ALPHA..=gl::OPERAND2_ALPHA).contains(&o) =>
-        {
-            let v = enum_param(p, int);
-            let alpha = matches!(v, gl::SRC_ALPHA | gl::ONE_MINUS_SRC_ALPHA);
-            let color = matches!(v, gl::SRC_COLOR | gl::ONE_MINUS_SRC_COLOR);
-            let ok = alpha || (color && o <= gl::OPERAND2_RGB);
-            (!ok).then_some(gl::INVALID_ENUM)
         }
         (gl::TEXTURE_FILTER_CONTROL, gl::TEXTURE_LOD_BIAS) => {
             unit.lod_bias = first;
@@ -207,6 +171,26 @@ pub(crate) fn tex_env<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, pname:
         None if changed => ctx.dirty(),
         None => {}
     }
+}
+
+/// glGetTexEnv{f,i}v of the active unit (INVALID_OPERATION inside glBegin/glEnd,
+/// INVALID_ENUM for a target/pname pair GL does not have).
+pub(crate) fn get_tex_env<B: Backend>(
+    ctx: &mut GlContext<B>,
+    target: GLenum,
+    pname: GLenum,
+) -> Option<crate::combine::EnvValue> {
+    if ctx.in_begin() {
+        return None;
+    }
+    let v = crate::combine::get(&ctx.textures.units[ctx.textures.active], target, pname);
+    if v.is_none() {
+        ctx.set_error_why(
+            gl::INVALID_ENUM,
+            format_args!("target {} pname {}", crate::debug::enum_label(target), crate::debug::enum_label(pname)),
+        );
+    }
+    v
 }
 
 /// glTexGen{i,fv}.

@@ -160,6 +160,47 @@ pub trait TypedGl: Gl {
         self.tex_env_fv(gl::TEXTURE_ENV, gl::TEXTURE_ENV_COLOR, &rgba);
     }
 
+    /// glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, f) on the active unit (used when the mode
+    /// is [`EnvMode::Combine`]).
+    fn set_combine_rgb(&mut self, f: CombineFunc) {
+        self.tex_env_i(gl::TEXTURE_ENV, gl::COMBINE_RGB, int(f.gl()));
+    }
+
+    /// glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, f) (a DOT3 function records
+    /// INVALID_ENUM: they are RGB only).
+    fn set_combine_alpha(&mut self, f: CombineFunc) {
+        self.tex_env_i(gl::TEXTURE_ENV, gl::COMBINE_ALPHA, int(f.gl()));
+    }
+
+    /// glTexEnvi(GL_TEXTURE_ENV, GL_SOURCEn_RGB / GL_OPERANDn_RGB) of one RGB argument.
+    fn set_combine_rgb_arg(&mut self, arg: CombineArg, source: CombineSource, operand: CombineOperand) {
+        self.tex_env_i(gl::TEXTURE_ENV, gl::SOURCE0_RGB + arg.index(), int(source.gl()));
+        self.tex_env_i(gl::TEXTURE_ENV, gl::OPERAND0_RGB + arg.index(), int(operand.gl()));
+    }
+
+    /// glTexEnvi(GL_TEXTURE_ENV, GL_SOURCEn_ALPHA / GL_OPERANDn_ALPHA) of one alpha
+    /// argument (a COLOR operand records INVALID_ENUM).
+    fn set_combine_alpha_arg(&mut self, arg: CombineArg, source: CombineSource, operand: CombineOperand) {
+        self.tex_env_i(gl::TEXTURE_ENV, gl::SOURCE0_ALPHA + arg.index(), int(source.gl()));
+        self.tex_env_i(gl::TEXTURE_ENV, gl::OPERAND0_ALPHA + arg.index(), int(operand.gl()));
+    }
+
+    /// glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE / GL_ALPHA_SCALE).
+    fn set_combine_scale(&mut self, rgb: CombineScale, alpha: CombineScale) {
+        self.tex_env_f(gl::TEXTURE_ENV, gl::RGB_SCALE, rgb.value());
+        self.tex_env_f(gl::TEXTURE_ENV, gl::ALPHA_SCALE, alpha.value());
+    }
+
+    /// glGetTexEnvfv(GL_TEXTURE_ENV, pname) of the active unit.
+    fn tex_env_value(&mut self, pname: TexEnvParam) -> Vec<f32> {
+        self.get_tex_env_fv(gl::TEXTURE_ENV, pname.gl())
+    }
+
+    /// glGetTexEnviv(GL_TEXTURE_ENV, pname) of the active unit.
+    fn tex_env_ints(&mut self, pname: TexEnvParam) -> Vec<i32> {
+        self.get_tex_env_iv(gl::TEXTURE_ENV, pname.gl())
+    }
+
     /// glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, bias): the active unit's
     /// LOD bias, added to each bound object's own.
     fn set_unit_lod_bias(&mut self, bias: f32) {

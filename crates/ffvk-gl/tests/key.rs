@@ -87,6 +87,19 @@ const CHANGES: &[Change] = &[
         |_, f| (f.units[0].env_color, f.units[0].env_alpha) = (EnvColor::Tex, EnvAlpha::Tex),
     ),
     (
+        "env COMBINE (GL's initial combiner: MODULATE of texture and previous)",
+        |g| g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::COMBINE as i32),
+        |_, f| {
+            (f.units[0].env_color, f.units[0].env_alpha) = (EnvColor::Prev, EnvAlpha::Prev);
+            f.units[0].combine = Some(ffvk_gl::key::CombineKey::default());
+        },
+    ),
+    (
+        "combiner state while the mode is MODULATE (no key change)",
+        |g| g.tex_env_i(gl::TEXTURE_ENV, gl::COMBINE_RGB, gl::DOT3_RGB as i32),
+        |_, _| {},
+    ),
+    (
         "wrap S CLAMP",
         |g| g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::CLAMP as i32),
         |_, f| f.units[0].gl_clamp[0] = true,

@@ -164,3 +164,49 @@ fn every_capability_has_is_enabled_and_attrib_groups() {
         }
     }
 }
+
+/// glTexEnv state has glGetTexEnv as its query and TEXTURE_BIT as its group: each value
+/// set inside a push reads back changed, and the pop restores the initial value.
+#[test]
+fn every_tex_env_value_has_a_query_and_the_texture_bit() {
+    let e = |v: GLenum| v as i32;
+    let rows: &[(GLenum, GLenum, i32)] = &[
+        (gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, e(gl::COMBINE)),
+        (gl::TEXTURE_ENV, gl::COMBINE_RGB, e(gl::DOT3_RGBA)),
+        (gl::TEXTURE_ENV, gl::COMBINE_ALPHA, e(gl::INTERPOLATE)),
+        (gl::TEXTURE_ENV, gl::SOURCE0_RGB, e(gl::CONSTANT)),
+        (gl::TEXTURE_ENV, gl::SOURCE1_RGB, e(gl::TEXTURE3)),
+        (gl::TEXTURE_ENV, gl::SOURCE2_RGB, e(gl::PRIMARY_COLOR)),
+        (gl::TEXTURE_ENV, gl::SOURCE0_ALPHA, e(gl::PREVIOUS)),
+        (gl::TEXTURE_ENV, gl::SOURCE1_ALPHA, e(gl::ONE)),
+        (gl::TEXTURE_ENV, gl::SOURCE2_ALPHA, e(gl::ZERO)),
+        (gl::TEXTURE_ENV, gl::OPERAND0_RGB, e(gl::ONE_MINUS_SRC_COLOR)),
+        (gl::TEXTURE_ENV, gl::OPERAND1_RGB, e(gl::SRC_ALPHA)),
+        (gl::TEXTURE_ENV, gl::OPERAND2_RGB, e(gl::ONE_MINUS_SRC_ALPHA)),
+        (gl::TEXTURE_ENV, gl::OPERAND0_ALPHA, e(gl::ONE_MINUS_SRC_ALPHA)),
+        (gl::TEXTURE_ENV, gl::OPERAND1_ALPHA, e(gl::ONE_MINUS_SRC_ALPHA)),
+        (gl::TEXTURE_ENV, gl::OPERAND2_ALPHA, e(gl::ONE_MINUS_SRC_ALPHA)),
+        (gl::TEXTURE_ENV, gl::RGB_SCALE, 2),
+        (gl::TEXTURE_ENV, gl::ALPHA_SCALE, 4),
+        (gl::TEXTURE_FILTER_CONTROL, gl::TEXTURE_LOD_BIAS, 3),
+    ];
+    for &(target, pname, v) in rows {
+        let mut g = GlContext::new(NullBackend);
+        g.active_texture(gl::TEXTURE5);
+        let initial = g.get_tex_env_iv(target, pname);
+        assert_eq!(initial.len(), 1, "0x{pname:04X} has a query");
+        g.push_attrib(gl::TEXTURE_BIT);
+        g.tex_env_i(target, pname, v);
+        assert_eq!(g.get_tex_env_iv(target, pname), [v], "0x{pname:04X} reads back");
+        assert_eq!(g.get_tex_env_fv(target, pname), [v as f32], "0x{pname:04X} as a float");
+        g.pop_attrib();
+        assert_eq!(g.get_tex_env_iv(target, pname), initial, "0x{pname:04X} restored by TEXTURE_BIT");
+        assert_eq!(g.get_error(), gl::NO_ERROR);
+    }
+    let mut g = GlContext::new(NullBackend);
+    g.push_attrib(gl::TEXTURE_BIT);
+    g.tex_env_fv(gl::TEXTURE_ENV, gl::TEXTURE_ENV_COLOR, &[0.5, 1.0, 0.0, 0.25]);
+    assert_eq!(g.get_tex_env_fv(gl::TEXTURE_ENV, gl::TEXTURE_ENV_COLOR), [0.5, 1.0, 0.0, 0.25]);
+    g.pop_attrib();
+    assert_eq!(g.get_tex_env_fv(gl::TEXTURE_ENV, gl::TEXTURE_ENV_COLOR), [0.0; 4]);
+}

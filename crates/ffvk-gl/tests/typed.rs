@@ -127,7 +127,7 @@ fn simple_enums_have_gl_values_and_round_trip() {
     #[rustfmt::skip]
     check(E::ALL, &[
         (E::Modulate, gl::MODULATE), (E::Replace, gl::REPLACE), (E::Decal, gl::DECAL), (E::Blend, gl::BLEND),
-        (E::Add, gl::ADD),
+        (E::Add, gl::ADD), (E::Combine, gl::COMBINE),
     ], E::gl);
     use TexGenMode as G;
     #[rustfmt::skip]
@@ -911,4 +911,33 @@ fn every_typed_parameter_is_accepted() {
         assert_eq!(ctx.framebuffer_status(t), Some(FramebufferStatus::FramebufferComplete));
     }
     assert_eq!(ctx.get_error(), gl::NO_ERROR);
+}
+
+#[test]
+fn typed_combiner_calls_set_what_gl_tex_env_sets() {
+    let mut ctx = context();
+    ctx.active_unit(TextureUnit::ALL[3]);
+    ctx.set_env_mode(EnvMode::Combine);
+    ctx.set_combine_rgb(CombineFunc::Dot3Rgba);
+    ctx.set_combine_alpha(CombineFunc::Interpolate);
+    ctx.set_combine_rgb_arg(CombineArg::Arg1, CombineSource::Texture2, CombineOperand::OneMinusSrcAlpha);
+    ctx.set_combine_alpha_arg(CombineArg::Arg2, CombineSource::PrimaryColor, CombineOperand::OneMinusSrcAlpha);
+    ctx.set_combine_scale(CombineScale::Four, CombineScale::Two);
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    let f = |ctx: &mut GlContext<NullBackend>, p: TexEnvParam| ctx.tex_env_value(p);
+    assert_eq!(f(&mut ctx, TexEnvParam::EnvMode), [gl::COMBINE as f32]);
+    assert_eq!(f(&mut ctx, TexEnvParam::CombineRgb), [gl::DOT3_RGBA as f32]);
+    assert_eq!(f(&mut ctx, TexEnvParam::CombineAlpha), [gl::INTERPOLATE as f32]);
+    assert_eq!(f(&mut ctx, TexEnvParam::Source1Rgb), [gl::TEXTURE2 as f32]);
+    assert_eq!(f(&mut ctx, TexEnvParam::Operand1Rgb), [gl::ONE_MINUS_SRC_ALPHA as f32]);
+    assert_eq!(f(&mut ctx, TexEnvParam::Source2Alpha), [gl::PRIMARY_COLOR as f32]);
+    assert_eq!(f(&mut ctx, TexEnvParam::Operand2Alpha), [gl::ONE_MINUS_SRC_ALPHA as f32]);
+    assert_eq!(ctx.tex_env_ints(TexEnvParam::RgbScale), [4]);
+    assert_eq!(ctx.tex_env_ints(TexEnvParam::AlphaScale), [2]);
+    // What the types cannot rule out is still GL's error: DOT3 for alpha, a colour operand for alpha.
+    ctx.set_combine_alpha(CombineFunc::Dot3Rgb);
+    assert_eq!(ctx.get_error(), gl::INVALID_ENUM);
+    ctx.set_combine_alpha_arg(CombineArg::Arg0, CombineSource::Texture, CombineOperand::SrcColor);
+    assert_eq!(ctx.get_error(), gl::INVALID_ENUM);
+    assert_eq!(f(&mut ctx, TexEnvParam::CombineAlpha), [gl::INTERPOLATE as f32]);
 }

@@ -314,6 +314,30 @@ impl Gl for RefGl {
             .max();
         self.checked_draw_elements(mode, ty, indices.as_ptr().cast(), n, max)
     }
+    fn get_tex_env_fv(&mut self, target: GLenum, pname: GLenum) -> Vec<f32> {
+        let n = if pname == c::TEXTURE_ENV_COLOR { 4 } else { 1 };
+        let mut v = vec![f32::NAN; 16];
+        let g = self.current();
+        // SAFETY: context current; GL writes at most 4 floats for a glGetTexEnvfv pname.
+        unsafe { g.GetTexEnvfv(target, pname, v.as_mut_ptr()) };
+        if v[0].is_nan() {
+            return Vec::new();
+        }
+        v.truncate(n);
+        v
+    }
+    fn get_tex_env_iv(&mut self, target: GLenum, pname: GLenum) -> Vec<i32> {
+        let n = if pname == c::TEXTURE_ENV_COLOR { 4 } else { 1 };
+        let mut v = vec![i32::MIN; 16];
+        let g = self.current();
+        // SAFETY: context current; GL writes at most 4 integers for a glGetTexEnviv pname.
+        unsafe { g.GetTexEnviv(target, pname, v.as_mut_ptr()) };
+        if v[0] == i32::MIN {
+            return Vec::new();
+        }
+        v.truncate(n);
+        v
+    }
     fn get_tex_level_parameter_i(&mut self, target: GLenum, level: i32, pname: GLenum) -> i32 {
         let mut v = 0;
         let g = self.current();

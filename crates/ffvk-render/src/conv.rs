@@ -223,6 +223,7 @@ mod tests {
             levels: Completeness { base: 0, last: 3, format: BaseFormat::Rgba, size: (8, 8) },
             params,
             env_mode: EnvMode::Modulate,
+            combine: None,
             texgen: [None; 4],
             texmat: false,
             unit_lod_bias: 0.0,

@@ -16,7 +16,9 @@ const SOURCES: &[(&str, &str)] = &[
     ("ff.frag", include_str!("../../../glsl/ff.frag")),
     ("common.glsl", include_str!("../../../glsl/common.glsl")),
     ("texgen_unit.glsl", include_str!("../../../glsl/texgen_unit.glsl")),
+    ("texsample_unit.glsl", include_str!("../../../glsl/texsample_unit.glsl")),
     ("texenv_unit.glsl", include_str!("../../../glsl/texenv_unit.glsl")),
+    ("combine.glsl", include_str!("../../../glsl/combine.glsl")),
     ("lighting.glsl", include_str!("../../../glsl/lighting.glsl")),
     ("light_one.glsl", include_str!("../../../glsl/light_one.glsl")),
 ];

@@ -5,9 +5,11 @@
 //! the GLSL never keeps a copy of the numbers.
 
 use ffvk_gl::cmd::Paraboloid;
-use ffvk_gl::enums::{ColorMaterialMode, CompareFunc, Face, FogMode, TexGenMode};
+use ffvk_gl::enums::{
+    ColorMaterialMode, CombineFunc, CombineOperand, CombineSource, CompareFunc, Face, FogMode, TexGenMode,
+};
 pub use ffvk_gl::key::{
-    EnvAlpha, EnvColor, FragmentKey, FragmentUnitKey, LightKey, VertexKey, VertexUnitKey, MAX_LIGHTS, MAX_UNITS,
+    CombineKey, EnvAlpha, EnvColor, FragmentKey, FragmentUnitKey, LightKey, VertexKey, VertexUnitKey, MAX_LIGHTS, MAX_UNITS,
 };
 use ffvk_gl::pixels::BaseFormat;
 use ffvk_gl::texture::TexTarget;
@@ -83,6 +85,65 @@ fn env_a_code(e: EnvAlpha) -> (&'static str, u32) {
         EnvAlpha::Blend => ("ENV_A_BLEND", 3),
         EnvAlpha::Add => ("ENV_A_ADD", 4),
     }
+}
+
+fn cmb_func_code(f: CombineFunc) -> (&'static str, u32) {
+    match f {
+        CombineFunc::Replace => ("CMB_REPLACE", 0),
+        CombineFunc::Modulate => ("CMB_MODULATE", 1),
+        CombineFunc::Add => ("CMB_ADD", 2),
+        CombineFunc::AddSigned => ("CMB_ADD_SIGNED", 3),
+        CombineFunc::Interpolate => ("CMB_INTERPOLATE", 4),
+        CombineFunc::Subtract => ("CMB_SUBTRACT", 5),
+        CombineFunc::Dot3Rgb => ("CMB_DOT3_RGB", 6),
+        CombineFunc::Dot3Rgba => ("CMB_DOT3_RGBA", 7),
+        CombineFunc::Dot3RgbExt => ("CMB_DOT3_RGB_EXT", 8),
+        CombineFunc::Dot3RgbaExt => ("CMB_DOT3_RGBA_EXT", 9),
+        CombineFunc::ModulateAddAti => ("CMB_MODULATE_ADD_ATI", 10),
+        CombineFunc::ModulateSignedAddAti => ("CMB_MODULATE_SIGNED_ADD_ATI", 11),
+        CombineFunc::ModulateSubtractAti => ("CMB_MODULATE_SUBTRACT_ATI", 12),
+    }
+}
+
+/// The crossbar sources are `CMB_SRC_TEXTURE0 + n` (the GLSL indexes the texels with it).
+fn cmb_src_code(s: CombineSource) -> (&'static str, u32) {
+    match s {
+        CombineSource::Texture => ("CMB_SRC_TEXTURE", 0),
+        CombineSource::Constant => ("CMB_SRC_CONSTANT", 1),
+        CombineSource::PrimaryColor => ("CMB_SRC_PRIMARY_COLOR", 2),
+        CombineSource::Previous => ("CMB_SRC_PREVIOUS", 3),
+        CombineSource::Zero => ("CMB_SRC_ZERO", 4),
+        CombineSource::One => ("CMB_SRC_ONE", 5),
+        CombineSource::Texture0 => ("CMB_SRC_TEXTURE0", 8),
+        CombineSource::Texture1 => ("CMB_SRC_TEXTURE1", 9),
+        CombineSource::Texture2 => ("CMB_SRC_TEXTURE2", 10),
+        CombineSource::Texture3 => ("CMB_SRC_TEXTURE3", 11),
+        CombineSource::Texture4 => ("CMB_SRC_TEXTURE4", 12),
+        CombineSource::Texture5 => ("CMB_SRC_TEXTURE5", 13),
+        CombineSource::Texture6 => ("CMB_SRC_TEXTURE6", 14),
+        CombineSource::Texture7 => ("CMB_SRC_TEXTURE7", 15),
+    }
+}
+
+fn cmb_op_code(o: CombineOperand) -> (&'static str, u32) {
+    match o {
+        CombineOperand::SrcColor => ("CMB_OP_SRC_COLOR", 0),
+        CombineOperand::OneMinusSrcColor => ("CMB_OP_ONE_MINUS_SRC_COLOR", 1),
+        CombineOperand::SrcAlpha => ("CMB_OP_SRC_ALPHA", 2),
+        CombineOperand::OneMinusSrcAlpha => ("CMB_OP_ONE_MINUS_SRC_ALPHA", 3),
+    }
+}
+
+/// A combiner as `cmb_apply`'s integer arguments (after its four colours): functions, RGB
+/// sources and operands, alpha sources and operands, shifts.
+fn cmb_args(k: &CombineKey) -> String {
+    let mut v = vec![cmb_func_code(k.rgb).1, cmb_func_code(k.alpha).1];
+    v.extend(k.src_rgb.iter().map(|&s| cmb_src_code(s).1));
+    v.extend(k.op_rgb.iter().map(|&o| cmb_op_code(o).1));
+    v.extend(k.src_alpha.iter().map(|&s| cmb_src_code(s).1));
+    v.extend(k.op_alpha.iter().map(|&o| cmb_op_code(o).1));
+    v.extend([u32::from(k.rgb_shift), u32::from(k.alpha_shift)]);
+    v.iter().map(u32::to_string).collect::<Vec<_>>().join(", ")
 }
 
 fn expand_code(b: BaseFormat) -> (&'static str, u32) {
@@ -171,6 +232,9 @@ pub fn codes() -> Codes {
     c.extend(some(ColorMaterialMode::ALL).map(cm_code));
     c.extend(some(&[Paraboloid::Front, Paraboloid::Back]).map(paraboloid_code));
     c.extend(some(FogMode::ALL).map(fog_code));
+    c.extend(CombineFunc::ALL.iter().map(|&f| cmb_func_code(f)));
+    c.extend(CombineSource::ALL.iter().map(|&s| cmb_src_code(s)));
+    c.extend(CombineOperand::ALL.iter().map(|&o| cmb_op_code(o)));
     c
 }
 
@@ -225,13 +289,18 @@ pub fn fragment_defines(k: &FragmentKey) -> Vec<(String, String)> {
         let clamp = u.gl_clamp.iter().enumerate().fold(0, |m, (c, &on)| if on { m | 1 << c } else { m });
         def(format!("U{i}_CLAMP"), clamp);
         def(format!("U{i}_EXPAND"), expand_code(u.expand).1);
+        def(format!("U{i}_CMB"), u.combine.is_some() as u32);
     }
+
     def("TWO_SIDE_COLOR".into(), k.two_side_color as u32);
     def("SEPARATE_SPECULAR_COLOR".into(), k.separate_specular_color as u32);
     def("ALPHA_FUNC".into(), alpha_code(k.alpha_func).1);
     def("FLAT".into(), k.flat as u32);
     def("DP_DIRECT".into(), k.dp_direct as u32);
     def("FOG_MODE".into(), fog_code(k.fog).1);
+    for (i, u) in k.units.iter().enumerate() {
+        d.push((format!("U{i}_CMB_KEY"), cmb_args(&u.combine.unwrap_or_default())));
+    }
     d
 }
 
@@ -257,6 +326,9 @@ mod tests {
         distinct("alpha", some(CompareFunc::ALL).filter(|f| *f != Some(CompareFunc::Always)).map(alpha_code));
         distinct("colour material", some(ColorMaterialMode::ALL).map(cm_code));
         distinct("fog", some(FogMode::ALL).map(fog_code));
+        distinct("combine function", CombineFunc::ALL.iter().map(|&f| cmb_func_code(f)));
+        distinct("combine source", CombineSource::ALL.iter().map(|&s| cmb_src_code(s)));
+        distinct("combine operand", CombineOperand::ALL.iter().map(|&o| cmb_op_code(o)));
         let names: Vec<_> = codes().into_iter().map(|(n, _)| n).collect();
         let mut unique = names.clone();
         unique.sort_unstable();

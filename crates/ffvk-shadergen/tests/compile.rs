@@ -52,6 +52,20 @@ fn all_keys() -> Vec<ShaderKey> {
             env_alpha: EnvAlpha::ALL[i % 5],
             gl_clamp: [true, true, false],
             expand: bases[i % 6],
+            // Every other unit combines, with crossbar sources and scales.
+            combine: (i % 2 == 1).then(|| {
+                use ffvk_gl::enums::{CombineFunc as F, CombineOperand as O, CombineSource as S};
+                CombineKey {
+                    rgb: F::ALL[i % F::ALL.len()],
+                    alpha: [F::Interpolate, F::AddSigned, F::ModulateSubtractAti, F::Replace][i % 4],
+                    src_rgb: [S::Texture, S::ALL[(i + 6) % S::ALL.len()], S::Constant],
+                    op_rgb: [O::OneMinusSrcColor, O::SrcAlpha, O::OneMinusSrcAlpha],
+                    src_alpha: [S::PrimaryColor, S::Previous, S::Texture0],
+                    op_alpha: [O::SrcAlpha, O::OneMinusSrcAlpha, O::SrcAlpha],
+                    rgb_shift: (i % 3) as u8,
+                    alpha_shift: 2,
+                }
+            }),
         };
         k.vs.rescale_normal = true;
         k.vs.points = true;
@@ -93,9 +107,19 @@ fn a_texgen_change_recompiles_only_the_vertex_shader() {
 fn glsl_codes_come_from_the_rust_enums() {
     let generated: Vec<&str> = codes().into_iter().map(|(n, _)| n).collect();
     let fields: Vec<String> = ShaderKey::default().defines().into_iter().map(|(n, _)| n).collect();
-    let prefixes = ["TARGET_", "GEN_", "ENV_RGB_", "ENV_A_", "EXPAND_", "ALPHA_", "CM_", "PARABOLOID_"];
+    let prefixes = ["TARGET_", "GEN_", "ENV_RGB_", "ENV_A_", "EXPAND_", "ALPHA_", "CM_", "PARABOLOID_", "CMB_"];
     for file in
-        ["ff.vert", "ff.frag", "common.glsl", "texgen_unit.glsl", "texenv_unit.glsl", "lighting.glsl", "light_one.glsl"]
+        [
+        "ff.vert",
+        "ff.frag",
+        "common.glsl",
+        "texgen_unit.glsl",
+        "texsample_unit.glsl",
+        "texenv_unit.glsl",
+        "combine.glsl",
+        "lighting.glsl",
+        "light_one.glsl",
+    ]
     {
         let text = source(file).expect("source");
         for line in text.lines() {
