@@ -7,9 +7,16 @@
         vec4 tc = U_TC;
 #if U_CLAMP != 0
         // Legacy GL_CLAMP: saturate the projected coordinate, but take the LOD from the
-        // unclamped one (as Mesa's nir_lower_tex saturate_src does).
+        // unclamped one (as Mesa's nir_lower_tex saturate_src does). MIRROR_CLAMP*_EXT
+        // mirror it once first (bits 4-5).
         vec2 st = tc.xy / tc.w;
         vec2 cst = st;
+#if (U_CLAMP & 16) != 0
+        cst.x = abs(cst.x);
+#endif
+#if (U_CLAMP & 32) != 0
+        cst.y = abs(cst.y);
+#endif
 #if (U_CLAMP & 1) != 0
         cst.x = clamp(cst.x, 0.0, 1.0);
 #endif

@@ -677,6 +677,19 @@ gl_enum! {
         ClampToBorder = gl::CLAMP_TO_BORDER,
         /// GL_MIRRORED_REPEAT.
         MirroredRepeat = gl::MIRRORED_REPEAT,
+        /// GL_MIRROR_CLAMP_EXT (EXT_texture_mirror_clamp): mirrored once, then as GL_CLAMP.
+        MirrorClamp = gl::MIRROR_CLAMP_EXT,
+        /// GL_MIRROR_CLAMP_TO_EDGE_EXT: mirrored once, then as CLAMP_TO_EDGE.
+        MirrorClampToEdge = gl::MIRROR_CLAMP_TO_EDGE_EXT,
+        /// GL_MIRROR_CLAMP_TO_BORDER_EXT: mirrored once, then as CLAMP_TO_BORDER.
+        MirrorClampToBorder = gl::MIRROR_CLAMP_TO_BORDER_EXT,
+    }
+}
+
+impl Wrap {
+    /// One of EXT_texture_mirror_clamp's modes, which mirror the coordinate once.
+    pub const fn mirrors_once(self) -> bool {
+        matches!(self, Self::MirrorClamp | Self::MirrorClampToEdge | Self::MirrorClampToBorder)
     }
 }
 

@@ -131,8 +131,12 @@ pub struct FragmentUnitKey {
     pub env_color: EnvColor,
     /// Lowered env alpha.
     pub env_alpha: EnvAlpha,
-    /// Legacy GL_CLAMP on s, t, r: those coordinates saturate in the shader.
+    /// Legacy GL_CLAMP (and MIRROR_CLAMP_EXT) on s, t, r: those coordinates saturate in
+    /// the shader.
     pub gl_clamp: [bool; 3],
+    /// The MIRROR_CLAMP*_EXT modes on s, t, r: the shader mirrors those coordinates once
+    /// (|s|, before any saturation); the sampler then clamps to the edge or the border.
+    pub mirror: [bool; 3],
     /// Base format the sampled RGBA is expanded from (images copied from the framebuffer
     /// keep all four channels).
     pub expand: BaseFormat,
@@ -236,15 +240,19 @@ fn vertex_unit(u: &BoundUnit) -> VertexUnitKey {
 fn fragment_unit(u: &BoundUnit) -> FragmentUnitKey {
     let (env_color, env_alpha) = lower_env(u.env_mode, u.levels.format);
     // GL_CLAMP on a cube map is handled by the sampler's per-face clamping.
-    let gl_clamp = match u.target {
-        TexTarget::Tex2D => u.params.wrap.map(|w| w == Wrap::Clamp),
-        TexTarget::CubeMap => [false; 3],
+    let (gl_clamp, mirror) = match u.target {
+        TexTarget::Tex2D => (
+            u.params.wrap.map(|w| matches!(w, Wrap::Clamp | Wrap::MirrorClamp)),
+            u.params.wrap.map(Wrap::mirrors_once),
+        ),
+        TexTarget::CubeMap => ([false; 3], [false; 3]),
     };
     FragmentUnitKey {
         target: Some(u.target),
         env_color,
         env_alpha,
         gl_clamp,
+        mirror,
         expand: u.levels.format,
         combine: u.combine,
     }

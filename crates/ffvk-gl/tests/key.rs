@@ -105,6 +105,16 @@ const CHANGES: &[Change] = &[
         |_, f| f.units[0].gl_clamp[0] = true,
     ),
     (
+        "wrap T MIRROR_CLAMP_EXT",
+        |g| g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_T, gl::MIRROR_CLAMP_EXT as i32),
+        |_, f| (f.units[0].gl_clamp[1], f.units[0].mirror[1]) = (true, true),
+    ),
+    (
+        "wrap S MIRROR_CLAMP_TO_BORDER_EXT",
+        |g| g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::MIRROR_CLAMP_TO_BORDER_EXT as i32),
+        |_, f| f.units[0].mirror[0] = true,
+    ),
+    (
         "min filter (sampler state only)",
         |g| g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32),
         |_, _| {},

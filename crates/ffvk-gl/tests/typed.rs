@@ -122,6 +122,8 @@ fn simple_enums_have_gl_values_and_round_trip() {
     check(W::ALL, &[
         (W::Repeat, gl::REPEAT), (W::Clamp, gl::CLAMP), (W::ClampToEdge, gl::CLAMP_TO_EDGE),
         (W::ClampToBorder, gl::CLAMP_TO_BORDER), (W::MirroredRepeat, gl::MIRRORED_REPEAT),
+        (W::MirrorClamp, gl::MIRROR_CLAMP_EXT), (W::MirrorClampToEdge, gl::MIRROR_CLAMP_TO_EDGE_EXT),
+        (W::MirrorClampToBorder, gl::MIRROR_CLAMP_TO_BORDER_EXT),
     ], W::gl);
     use EnvMode as E;
     #[rustfmt::skip]

@@ -160,12 +160,17 @@ pub fn mag_filter(f: MagFilter) -> vk::Filter {
 }
 
 /// Wrap mode; legacy GL_CLAMP becomes CLAMP_TO_BORDER when both filters are linear, else
-/// CLAMP_TO_EDGE, with the shader saturating the coordinate (Mesa's lowering).
+/// CLAMP_TO_EDGE, with the shader saturating the coordinate (Mesa's lowering). The
+/// MIRROR_CLAMP*_EXT modes are mirrored once by the shader (|s|) and then clamp as
+/// GL_CLAMP, CLAMP_TO_EDGE and CLAMP_TO_BORDER do (llvmpipe's sampler does the same, so
+/// the linear filter reads the border next to s = 0 under MIRROR_CLAMP(_TO_BORDER)).
 pub fn address(wrap: Wrap, gl_clamp_border: bool) -> vk::SamplerAddressMode {
     match wrap {
-        Wrap::Clamp if gl_clamp_border => vk::SamplerAddressMode::CLAMP_TO_BORDER,
-        Wrap::Clamp | Wrap::ClampToEdge => vk::SamplerAddressMode::CLAMP_TO_EDGE,
-        Wrap::ClampToBorder => vk::SamplerAddressMode::CLAMP_TO_BORDER,
+        Wrap::Clamp | Wrap::MirrorClamp if gl_clamp_border => vk::SamplerAddressMode::CLAMP_TO_BORDER,
+        Wrap::Clamp | Wrap::MirrorClamp | Wrap::ClampToEdge | Wrap::MirrorClampToEdge => {
+            vk::SamplerAddressMode::CLAMP_TO_EDGE
+        }
+        Wrap::ClampToBorder | Wrap::MirrorClampToBorder => vk::SamplerAddressMode::CLAMP_TO_BORDER,
         Wrap::MirroredRepeat => vk::SamplerAddressMode::MIRRORED_REPEAT,
         Wrap::Repeat => vk::SamplerAddressMode::REPEAT,
     }

@@ -286,8 +286,9 @@ pub fn fragment_defines(k: &FragmentKey) -> Vec<(String, String)> {
         def(format!("U{i}_TARGET"), target_code(u.target).1);
         def(format!("U{i}_ENV_RGB"), env_rgb_code(u.env_color).1);
         def(format!("U{i}_ENV_A"), env_a_code(u.env_alpha).1);
-        let clamp = u.gl_clamp.iter().enumerate().fold(0, |m, (c, &on)| if on { m | 1 << c } else { m });
-        def(format!("U{i}_CLAMP"), clamp);
+        // Bits 0-2: saturate s, t, r; bits 4-6: mirror them once first.
+        let bits = |b: &[bool; 3]| b.iter().enumerate().fold(0, |m, (c, &on)| if on { m | 1 << c } else { m });
+        def(format!("U{i}_CLAMP"), bits(&u.gl_clamp) | bits(&u.mirror) << 4);
         def(format!("U{i}_EXPAND"), expand_code(u.expand).1);
         def(format!("U{i}_CMB"), u.combine.is_some() as u32);
     }

@@ -51,6 +51,7 @@ fn all_keys() -> Vec<ShaderKey> {
             env_color: EnvColor::ALL[i % 6],
             env_alpha: EnvAlpha::ALL[i % 5],
             gl_clamp: [true, true, false],
+            mirror: [i % 3 == 0, true, false],
             expand: bases[i % 6],
             // Every other unit combines, with crossbar sources and scales.
             combine: (i % 2 == 1).then(|| {
