@@ -28,6 +28,20 @@
         t = textureProj(U_SAMPLER, tc);
 #endif
     }
+#elif U_TARGET == TARGET_1D
+    {
+        // A 1D texture is a 2D image of height 1, read at its row's centre: no filter or
+        // wrap in t reaches another row, and the LOD comes from s alone (GL 2.1 §3.8.8).
+        float s = U_TC.x / U_TC.w;
+        float cs = s;
+#if (U_CLAMP & 16) != 0
+        cs = abs(cs);
+#endif
+#if (U_CLAMP & 1) != 0
+        cs = clamp(cs, 0.0, 1.0);
+#endif
+        t = textureGrad(U_SAMPLER, vec2(cs, 0.5), vec2(dFdx(s), 0.0), vec2(dFdy(s), 0.0));
+    }
 #elif U_TARGET == TARGET_CUBE
     {
         vec3 str = U_TC.xyz;

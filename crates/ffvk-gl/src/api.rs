@@ -316,6 +316,45 @@ pub trait Gl {
         width: i32,
         height: i32,
     );
+    /// glTexImage1D: a GL_TEXTURE_1D level (UNPACK_ROW_LENGTH and UNPACK_SKIP_ROWS do not
+    /// apply). The default does nothing.
+    #[allow(clippy::too_many_arguments)]
+    fn tex_image_1d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal_format: i32,
+        width: i32,
+        border: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: Option<&[u8]>,
+    ) {
+        let _ = (target, level, internal_format, width, border, format, ty, pixels);
+    }
+    /// glTexSubImage1D. The default does nothing.
+    #[allow(clippy::too_many_arguments)]
+    fn tex_sub_image_1d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        xoffset: i32,
+        width: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: &[u8],
+    ) {
+        let _ = (target, level, xoffset, width, format, ty, pixels);
+    }
+    /// glCopyTexImage1D: one row of the read framebuffer. The default does nothing.
+    #[allow(clippy::too_many_arguments)]
+    fn copy_tex_image_1d(&mut self, target: GLenum, level: i32, internal_format: GLenum, x: i32, y: i32, width: i32, border: i32) {
+        let _ = (target, level, internal_format, x, y, width, border);
+    }
+    /// glCopyTexSubImage1D. The default does nothing.
+    fn copy_tex_sub_image_1d(&mut self, target: GLenum, level: i32, xoffset: i32, x: i32, y: i32, width: i32) {
+        let _ = (target, level, xoffset, x, y, width);
+    }
     /// glTexParameteri.
     fn tex_parameter_i(&mut self, target: GLenum, pname: GLenum, param: i32);
     /// glTexParameterf.

@@ -66,6 +66,7 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
         l.normalize = s.lighting.normalize;
         l.rescale_normal = s.lighting.rescale_normal;
         for (u, su) in ctx.textures.units.iter_mut().zip(&s.units) {
+            u.enabled_1d = su.enabled_1d;
             u.enabled_2d = su.enabled_2d;
             u.enabled_cube = su.enabled_cube;
             for (g, sg) in u.texgen.iter_mut().zip(&su.texgen) {

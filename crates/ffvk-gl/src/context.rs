@@ -102,12 +102,16 @@ impl<B: Backend> GlContext<B> {
         let (w, h) = backend.framebuffer_size();
         let (w, h) = (w as i32, h as i32);
         // The default objects: backend ids 1 and 2.
-        let mut textures = Textures { next_id: 3, next_name: 1, ..Textures::default() };
+        let mut textures = Textures { next_id: 4, next_name: 1, ..Textures::default() };
         let (mut tex2d, mut cube) = (TextureObject::new(1), TextureObject::new(2));
         tex2d.set_target(TexTarget::Tex2D);
         cube.set_target(TexTarget::CubeMap);
         textures.objects.insert(0, tex2d);
         textures.default_cube = Some(cube);
+        // The default 1D object: backend id 3.
+        let mut tex1d = TextureObject::new(3);
+        tex1d.set_target(TexTarget::Tex1D);
+        textures.default_1d = Some(tex1d);
         Self {
             error: gl::NO_ERROR,
             transform: Transform::new(w, h),
@@ -279,6 +283,8 @@ impl<B: Backend> GlContext<B> {
     pub(crate) fn bound_object(&self, unit: usize, target: TexTarget) -> Option<&TextureObject> {
         let u = &self.textures.units[unit];
         let name = match target {
+            TexTarget::Tex1D if u.bound_1d == 0 => return self.textures.default_1d.as_ref(),
+            TexTarget::Tex1D => u.bound_1d,
             TexTarget::Tex2D => u.bound_2d,
             TexTarget::CubeMap if u.bound_cube == 0 => return self.textures.default_cube.as_ref(),
             TexTarget::CubeMap => u.bound_cube,
@@ -289,7 +295,9 @@ impl<B: Backend> GlContext<B> {
     /// Resolves a unit as Mesa does: the highest enabled *complete* target wins.
     fn resolve_unit(&self, i: usize) -> Option<BoundUnit> {
         let u = &self.textures.units[i];
-        let order = [(u.enabled_cube, TexTarget::CubeMap), (u.enabled_2d, TexTarget::Tex2D)];
+        // Mesa's precedence: cube > 3D > 2D > 1D.
+        let order =
+            [(u.enabled_cube, TexTarget::CubeMap), (u.enabled_2d, TexTarget::Tex2D), (u.enabled_1d, TexTarget::Tex1D)];
         for (enabled, target) in order {
             if !enabled {
                 continue;

@@ -342,6 +342,8 @@ pub enum Capability {
     Normalize,
     /// GL_RESCALE_NORMAL.
     RescaleNormal,
+    /// GL_TEXTURE_1D (on the active unit).
+    Texture1D,
     /// GL_TEXTURE_2D (on the active unit).
     Texture2D,
     /// GL_TEXTURE_CUBE_MAP (on the active unit).
@@ -366,7 +368,7 @@ pub enum Capability {
 
 impl Capability {
     /// Every capability, with each light and each texgen coordinate.
-    pub const ALL: [Self; 30] = {
+    pub const ALL: [Self; 31] = {
         use Capability::*;
         let l = LightId::ALL;
         [
@@ -387,6 +389,7 @@ impl Capability {
             ColorMaterial,
             Normalize,
             RescaleNormal,
+            Texture1D,
             Texture2D,
             TextureCubeMap,
             TextureGen(Coord::S),
@@ -424,6 +427,7 @@ impl Capability {
             Self::ColorMaterial => gl::COLOR_MATERIAL,
             Self::Normalize => gl::NORMALIZE,
             Self::RescaleNormal => gl::RESCALE_NORMAL,
+            Self::Texture1D => gl::TEXTURE_1D,
             Self::Texture2D => gl::TEXTURE_2D,
             Self::TextureCubeMap => gl::TEXTURE_CUBE_MAP,
             Self::TextureGen(c) => match c {
@@ -460,6 +464,7 @@ impl TryFrom<GLenum> for Capability {
             gl::COLOR_MATERIAL => Self::ColorMaterial,
             gl::NORMALIZE => Self::Normalize,
             gl::RESCALE_NORMAL => Self::RescaleNormal,
+            gl::TEXTURE_1D => Self::Texture1D,
             gl::TEXTURE_2D => Self::Texture2D,
             gl::TEXTURE_CUBE_MAP => Self::TextureCubeMap,
             gl::TEXTURE_GEN_S => Self::TextureGen(Coord::S),
@@ -517,6 +522,8 @@ impl From<Capability> for GLenum {
 gl_enum! {
     /// Texture object kinds: glBindTexture's and glTexParameter's targets.
     TextureTarget {
+        /// GL_TEXTURE_1D (stored and sampled as a 2D image of height 1).
+        Tex1D = gl::TEXTURE_1D,
         /// GL_TEXTURE_2D.
         Tex2D = gl::TEXTURE_2D,
         /// GL_TEXTURE_CUBE_MAP.
@@ -545,6 +552,8 @@ gl_enum! {
 /// GL's spellings of the targets (`TextureTarget::Texture2D` for GL_TEXTURE_2D).
 #[allow(non_upper_case_globals)]
 impl TextureTarget {
+    /// GL_TEXTURE_1D: the same value as [`TextureTarget::Tex1D`].
+    pub const Texture1D: Self = Self::Tex1D;
     /// GL_TEXTURE_2D: the same value as [`TextureTarget::Tex2D`].
     pub const Texture2D: Self = Self::Tex2D;
     /// GL_TEXTURE_CUBE_MAP: the same value as [`TextureTarget::CubeMap`].

@@ -59,6 +59,7 @@ impl<B: Backend> GlContext<B> {
             gl::COLOR_MATERIAL => l.color_material = on,
             gl::NORMALIZE => l.normalize = on,
             gl::RESCALE_NORMAL => l.rescale_normal = on,
+            gl::TEXTURE_1D => self.textures.units[unit].enabled_1d = on,
             gl::TEXTURE_2D => self.textures.units[unit].enabled_2d = on,
             gl::TEXTURE_CUBE_MAP => self.textures.units[unit].enabled_cube = on,
             gl::TEXTURE_GEN_S | gl::TEXTURE_GEN_T | gl::TEXTURE_GEN_R | gl::TEXTURE_GEN_Q => {
@@ -88,7 +89,7 @@ impl<B: Backend> GlContext<B> {
             gl::POLYGON_OFFSET_POINT | gl::POLYGON_OFFSET_LINE | gl::POLYGON_OFFSET_FILL => {
                 crate::blend::set_cap(&mut r.blend_ext, cap, on);
             }
-            gl::TEXTURE_1D | gl::STENCIL_TEST | gl::COLOR_SUM => {
+            gl::STENCIL_TEST | gl::COLOR_SUM => {
                 self.report(format_args!(
                     "{}({}) is accepted but not implemented (no effect)",
                     if on { "glEnable" } else { "glDisable" },
@@ -626,7 +627,7 @@ impl<B: Backend> Gl for GlContext<B> {
         ty: GLenum,
         pixels: Option<&[u8]>,
     ) {
-        crate::texcalls::tex_image_2d(self, target, level, internal_format, (width, height), border, format, ty, pixels)
+        crate::texcalls::tex_image_2d(self, false, target, level, internal_format, (width, height), border, format, ty, pixels)
     }
 
     fn tex_sub_image_2d(
@@ -641,7 +642,7 @@ impl<B: Backend> Gl for GlContext<B> {
         ty: GLenum,
         pixels: &[u8],
     ) {
-        crate::texcalls::tex_sub_image_2d(self, target, level, (xoffset, yoffset), (width, height), format, ty, pixels)
+        crate::texcalls::tex_sub_image_2d(self, false, target, level, (xoffset, yoffset), (width, height), format, ty, pixels)
     }
 
     fn copy_tex_image_2d(
@@ -655,7 +656,7 @@ impl<B: Backend> Gl for GlContext<B> {
         height: i32,
         border: i32,
     ) {
-        crate::texcopy::copy_tex_image_2d(self, target, level, internal_format, [x, y, width, height], border)
+        crate::texcopy::copy_tex_image_2d(self, false, target, level, internal_format, [x, y, width, height], border)
     }
 
     fn copy_tex_sub_image_2d(
@@ -669,7 +670,48 @@ impl<B: Backend> Gl for GlContext<B> {
         width: i32,
         height: i32,
     ) {
-        crate::texcopy::copy_tex_sub_image_2d(self, target, level, (xoffset, yoffset), [x, y, width, height])
+        crate::texcopy::copy_tex_sub_image_2d(self, false, target, level, (xoffset, yoffset), [x, y, width, height])
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn tex_image_1d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal_format: i32,
+        width: i32,
+        border: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: Option<&[u8]>,
+    ) {
+        crate::texcalls::with_1d_unpack(self, |g| {
+            crate::texcalls::tex_image_2d(g, true, target, level, internal_format, (width, 1), border, format, ty, pixels)
+        })
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn tex_sub_image_1d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        xoffset: i32,
+        width: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: &[u8],
+    ) {
+        crate::texcalls::with_1d_unpack(self, |g| {
+            crate::texcalls::tex_sub_image_2d(g, true, target, level, (xoffset, 0), (width, 1), format, ty, pixels)
+        })
+    }
+
+    fn copy_tex_image_1d(&mut self, target: GLenum, level: i32, internal_format: GLenum, x: i32, y: i32, width: i32, border: i32) {
+        crate::texcopy::copy_tex_image_2d(self, true, target, level, internal_format, [x, y, width, 1], border)
+    }
+
+    fn copy_tex_sub_image_1d(&mut self, target: GLenum, level: i32, xoffset: i32, x: i32, y: i32, width: i32) {
+        crate::texcopy::copy_tex_sub_image_2d(self, true, target, level, (xoffset, 0), [x, y, width, 1])
     }
 
     fn tex_parameter_i(&mut self, target: GLenum, pname: GLenum, param: i32) {

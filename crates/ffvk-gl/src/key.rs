@@ -240,11 +240,11 @@ fn vertex_unit(u: &BoundUnit) -> VertexUnitKey {
 fn fragment_unit(u: &BoundUnit) -> FragmentUnitKey {
     let (env_color, env_alpha) = lower_env(u.env_mode, u.levels.format);
     // GL_CLAMP on a cube map is handled by the sampler's per-face clamping.
+    let st = (u.params.wrap.map(|w| matches!(w, Wrap::Clamp | Wrap::MirrorClamp)), u.params.wrap.map(Wrap::mirrors_once));
     let (gl_clamp, mirror) = match u.target {
-        TexTarget::Tex2D => (
-            u.params.wrap.map(|w| matches!(w, Wrap::Clamp | Wrap::MirrorClamp)),
-            u.params.wrap.map(Wrap::mirrors_once),
-        ),
+        TexTarget::Tex2D => st,
+        // A 1D texture reads s only.
+        TexTarget::Tex1D => ([st.0[0], false, false], [st.1[0], false, false]),
         TexTarget::CubeMap => ([false; 3], [false; 3]),
     };
     FragmentUnitKey {

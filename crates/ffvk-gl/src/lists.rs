@@ -138,6 +138,15 @@ pub(crate) enum ListOp {
     TexSubImage2D(Box<TexImageOp>),
     CopyTexImage2D(GLenum, i32, GLenum, [i32; 4], i32),
     CopyTexSubImage2D(GLenum, i32, (i32, i32), [i32; 4]),
+    /// glTexImage1D / glTexSubImage1D / glCopyTexImage1D / glCopyTexSubImage1D, as the 2D
+    /// forms with height 1.
+    TexImage1D(Box<TexImageOp>),
+    /// See [`ListOp::TexImage1D`].
+    TexSubImage1D(Box<TexImageOp>),
+    /// See [`ListOp::TexImage1D`].
+    CopyTexImage1D(GLenum, i32, GLenum, [i32; 4], i32),
+    /// See [`ListOp::TexImage1D`].
+    CopyTexSubImage1D(GLenum, i32, (i32, i32), [i32; 4]),
     RasterPos([f32; 3]),
     WindowPos(i32, i32),
     DrawPixels(Box<TexImageOp>),
@@ -346,10 +355,11 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
         ListOp::TexParameter(t, p, v, i) => crate::texparams::tex_parameter(ctx, *t, *p, v, *i),
         ListOp::TexEnv(t, p, v, i) => crate::texparams::tex_env(ctx, *t, *p, v, *i),
         ListOp::TexGen(c, p, v, i) => crate::texparams::tex_gen(ctx, *c, *p, v, *i),
-        ListOp::TexImage2D(op) => with_unpack(ctx, op.unpack, |ctx| {
-            let o = &**op;
+        ListOp::TexImage2D(img) | ListOp::TexImage1D(img) => with_unpack(ctx, img.unpack, |ctx| {
+            let o = &**img;
             crate::texcalls::tex_image_2d(
                 ctx,
+                matches!(op, ListOp::TexImage1D(_)),
                 o.target,
                 o.level,
                 o.internal_or_x,
@@ -360,11 +370,12 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
                 o.pixels.as_deref(),
             )
         }),
-        ListOp::TexSubImage2D(op) => with_unpack(ctx, op.unpack, |ctx| {
-            let o = &**op;
+        ListOp::TexSubImage2D(img) | ListOp::TexSubImage1D(img) => with_unpack(ctx, img.unpack, |ctx| {
+            let o = &**img;
             let px = o.pixels.as_deref().unwrap_or(&[]);
             crate::texcalls::tex_sub_image_2d(
                 ctx,
+                matches!(op, ListOp::TexSubImage1D(_)),
                 o.target,
                 o.level,
                 (o.internal_or_x, o.border_or_y),
@@ -374,8 +385,10 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
                 px,
             )
         }),
-        ListOp::CopyTexImage2D(t, l, i, r, b) => crate::texcopy::copy_tex_image_2d(ctx, *t, *l, *i, *r, *b),
-        ListOp::CopyTexSubImage2D(t, l, o, r) => crate::texcopy::copy_tex_sub_image_2d(ctx, *t, *l, *o, *r),
+        ListOp::CopyTexImage2D(t, lv, i, r, b) => crate::texcopy::copy_tex_image_2d(ctx, false, *t, *lv, *i, *r, *b),
+        ListOp::CopyTexSubImage2D(t, lv, o, r) => crate::texcopy::copy_tex_sub_image_2d(ctx, false, *t, *lv, *o, *r),
+        ListOp::CopyTexImage1D(t, lv, i, r, b) => crate::texcopy::copy_tex_image_2d(ctx, true, *t, *lv, *i, *r, *b),
+        ListOp::CopyTexSubImage1D(t, lv, o, r) => crate::texcopy::copy_tex_sub_image_2d(ctx, true, *t, *lv, *o, *r),
         ListOp::RasterPos([x, y, z]) => ctx.raster_pos3f(*x, *y, *z),
         ListOp::WindowPos(x, y) => ctx.window_pos2i(*x, *y),
         ListOp::DrawPixels(op) => with_unpack(ctx, op.unpack, |ctx| {

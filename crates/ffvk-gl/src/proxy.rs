@@ -8,7 +8,7 @@
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::pixels::BaseFormat;
-use crate::texture::{image_target, Level, MAX_LEVELS};
+use crate::texture::{Level, MAX_LEVELS};
 use crate::GLenum;
 
 /// The largest texture a proxy accepts, in bytes of its full mipmap chain laid out as
@@ -77,7 +77,7 @@ pub(crate) fn get_tex_level_parameter<B: Backend>(
             return 0;
         }
         ctx.textures.proxy[slot][level as usize]
-    } else if let Some((t, face)) = image_target(target) {
+    } else if let Some((t, face)) = crate::texture::image_target_any(target) {
         if !level_ok {
             ctx.set_error(gl::INVALID_VALUE);
             return 0;

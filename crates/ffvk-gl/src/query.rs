@@ -32,6 +32,7 @@ pub(crate) fn is_enabled<B: Backend>(ctx: &GlContext<B>, cap: GLenum) -> Option<
         gl::COLOR_MATERIAL => l.color_material,
         gl::NORMALIZE => l.normalize,
         gl::RESCALE_NORMAL => l.rescale_normal,
+        gl::TEXTURE_1D => u.enabled_1d,
         gl::TEXTURE_2D => u.enabled_2d,
         gl::TEXTURE_CUBE_MAP => u.enabled_cube,
         gl::TEXTURE_GEN_S | gl::TEXTURE_GEN_T | gl::TEXTURE_GEN_R | gl::TEXTURE_GEN_Q => {
@@ -47,7 +48,7 @@ pub(crate) fn is_enabled<B: Backend>(ctx: &GlContext<B>, cap: GLenum) -> Option<
         gl::POLYGON_OFFSET_POINT | gl::POLYGON_OFFSET_LINE | gl::POLYGON_OFFSET_FILL => {
             return crate::blend::is_enabled(&r.blend_ext, cap)
         }
-        gl::TEXTURE_1D | gl::STENCIL_TEST | gl::POINT_SMOOTH | gl::LINE_SMOOTH => false,
+        gl::STENCIL_TEST | gl::POINT_SMOOTH | gl::LINE_SMOOTH => false,
         _ => return None,
     })
 }
@@ -128,6 +129,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::SCISSOR_BOX => Some(r.scissor.iter().map(|&v| v as f32).collect()),
         gl::POINT_SIZE => one(r.point_size),
         gl::LINE_WIDTH => one(r.line_width),
+        gl::TEXTURE_BINDING_1D => one(tex.units[unit].bound_1d as f32),
         gl::TEXTURE_BINDING_2D => one(tex.units[unit].bound_2d as f32),
         gl::TEXTURE_BINDING_CUBE_MAP => one(tex.units[unit].bound_cube as f32),
         gl::ACTIVE_TEXTURE => one((gl::TEXTURE0 + unit as u32) as f32),

@@ -150,10 +150,14 @@ pub struct TexGenCoord {
 /// One texture unit's server state.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TexUnit {
+    /// Name bound to TEXTURE_1D (0 = default object).
+    pub bound_1d: u32,
     /// Name bound to TEXTURE_2D (0 = default object).
     pub bound_2d: u32,
     /// Name bound to TEXTURE_CUBE_MAP.
     pub bound_cube: u32,
+    /// GL_TEXTURE_1D enabled.
+    pub enabled_1d: bool,
     /// GL_TEXTURE_2D enabled.
     pub enabled_2d: bool,
     /// GL_TEXTURE_CUBE_MAP enabled.
@@ -187,8 +191,10 @@ impl Default for TexUnit {
             },
         };
         Self {
+            bound_1d: 0,
             bound_2d: 0,
             bound_cube: 0,
+            enabled_1d: false,
             enabled_2d: false,
             enabled_cube: false,
             env_mode: EnvMode::Modulate,
@@ -373,6 +379,8 @@ pub struct Textures {
     /// The default cube-map object (bound as name 0): kept outside `objects` so that every
     /// name a program may use, 2^32 - 1 included, stays free for it.
     pub default_cube: Option<TextureObject>,
+    /// The default 1D object (bound as name 0), outside `objects` as the cube map's.
+    pub default_1d: Option<TextureObject>,
     /// Units.
     pub units: [TexUnit; UNITS],
     /// glActiveTexture index.

@@ -5,7 +5,7 @@ use crate::cmd::Cmd;
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::pixels::{self, BaseFormat};
-use crate::texture::{image_target, Level, TexTarget, TextureObject, MAX_LEVELS, MAX_TEXTURE_SIZE};
+use crate::texture::{image_target_any, image_target_of, Level, TexTarget, TextureObject, MAX_LEVELS, MAX_TEXTURE_SIZE};
 use crate::GLenum;
 
 /// glGenTextures.
@@ -55,6 +55,9 @@ pub(crate) fn delete_textures<B: Backend>(ctx: &mut GlContext<B>, names: &[u32])
         let Some(obj) = ctx.textures.objects.remove(&name) else { continue };
         crate::fbo::detach_texture(ctx, name);
         for u in ctx.textures.units.iter_mut() {
+            if u.bound_1d == name {
+                u.bound_1d = 0;
+            }
             if u.bound_2d == name {
                 u.bound_2d = 0;
             }
@@ -91,6 +94,7 @@ pub(crate) fn bind_texture<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, n
     }
     let u = &mut ctx.textures.units[ctx.textures.active];
     match t {
+        TexTarget::Tex1D => u.bound_1d = name,
         TexTarget::Tex2D => u.bound_2d = name,
         TexTarget::CubeMap => u.bound_cube = name,
     }
@@ -101,6 +105,8 @@ pub(crate) fn bind_texture<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, n
 pub(crate) fn active_object<B: Backend>(ctx: &mut GlContext<B>, t: TexTarget) -> Option<&mut TextureObject> {
     let u = &ctx.textures.units[ctx.textures.active];
     let name = match t {
+        TexTarget::Tex1D if u.bound_1d == 0 => return ctx.textures.default_1d.as_mut(),
+        TexTarget::Tex1D => u.bound_1d,
         TexTarget::Tex2D => u.bound_2d,
         TexTarget::CubeMap if u.bound_cube == 0 => return ctx.textures.default_cube.as_mut(),
         TexTarget::CubeMap => u.bound_cube,
@@ -185,7 +191,7 @@ pub(crate) fn level_reason(target: GLenum, level: i32, w: i32, h: i32, border: i
     let max = MAX_TEXTURE_SIZE;
     match check_level(target, level, w, h, border) {
         Ok(_) => String::new(),
-        Err(_) if image_target(target).is_none() => format!("target {} is not a texture image target", label(target)),
+        Err(_) if image_target_any(target).is_none() => format!("target {} is not a texture image target", label(target)),
         Err(_) if level < 0 || level as usize >= MAX_LEVELS => format!("level {level} is outside 0..{MAX_LEVELS}"),
         Err(_) if w < 0 || h < 0 => format!("size {w}x{h} is negative"),
         Err(_) if border != 0 => format!("border {border} is not supported (only 0)"),
@@ -209,7 +215,7 @@ pub(crate) fn check_level(
     h: i32,
     border: i32,
 ) -> Result<(TexTarget, usize), GLenum> {
-    let (t, face) = image_target(target).ok_or(gl::INVALID_ENUM)?;
+    let (t, face) = image_target_any(target).ok_or(gl::INVALID_ENUM)?;
     let max = MAX_TEXTURE_SIZE;
     if level < 0 || level as usize >= MAX_LEVELS {
         return Err(gl::INVALID_VALUE);
@@ -272,10 +278,11 @@ pub(crate) fn generate_levels<B: Backend>(ctx: &mut GlContext<B>, t: TexTarget) 
     ctx.dirty();
 }
 
-/// glTexImage2D.
+/// glTexImage2D, or glTexImage1D (`one_d`, height 1).
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn tex_image_2d<B: Backend>(
     ctx: &mut GlContext<B>,
+    one_d: bool,
     target: GLenum,
     level: i32,
     internal: i32,
@@ -290,7 +297,7 @@ pub(crate) fn tex_image_2d<B: Backend>(
     // Proxy requests execute immediately, also while compiling (GL 2.1 §5.4).
     if proxy.is_none()
         && ctx.record(|| {
-            crate::lists::ListOp::TexImage2D(Box::new(crate::lists::TexImageOp {
+            let op = Box::new(crate::lists::TexImageOp {
                 target,
                 level,
                 internal_or_x: internal,
@@ -300,7 +307,12 @@ pub(crate) fn tex_image_2d<B: Backend>(
                 ty,
                 pixels: pixels.map(|p| p.to_vec()),
                 unpack,
-            }))
+            });
+            if one_d {
+                crate::lists::ListOp::TexImage1D(op)
+            } else {
+                crate::lists::ListOp::TexImage2D(op)
+            }
         })
     {
         return;
@@ -308,7 +320,7 @@ pub(crate) fn tex_image_2d<B: Backend>(
     if ctx.in_begin() {
         return;
     }
-    let (t, face) = match (image_target(target), proxy) {
+    let (t, face) = match (image_target_of(target, one_d), proxy) {
         (Some(v), _) => v,
         (None, Some(_)) => (TexTarget::Tex2D, 0),
         (None, None) => return ctx.set_error(gl::INVALID_ENUM),
@@ -363,10 +375,11 @@ pub(crate) fn tex_image_2d<B: Backend>(
     auto_mipmap(ctx, t, level as usize);
 }
 
-/// glTexSubImage2D.
+/// glTexSubImage2D, or glTexSubImage1D (`one_d`, height 1).
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn tex_sub_image_2d<B: Backend>(
     ctx: &mut GlContext<B>,
+    one_d: bool,
     target: GLenum,
     level: i32,
     (x, y): (i32, i32),
@@ -380,7 +393,7 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
     // Proxy requests execute immediately, also while compiling (GL 2.1 §5.4).
     if proxy.is_none()
         && ctx.record(|| {
-            crate::lists::ListOp::TexSubImage2D(Box::new(crate::lists::TexImageOp {
+            let op = Box::new(crate::lists::TexImageOp {
                 target,
                 level,
                 internal_or_x: x,
@@ -390,7 +403,12 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
                 ty,
                 pixels: Some(pixels.to_vec()),
                 unpack,
-            }))
+            });
+            if one_d {
+                crate::lists::ListOp::TexSubImage1D(op)
+            } else {
+                crate::lists::ListOp::TexSubImage2D(op)
+            }
         })
     {
         return;
@@ -398,7 +416,7 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
     if ctx.in_begin() {
         return;
     }
-    let Some((t, face)) = image_target(target) else { return ctx.set_error(gl::INVALID_ENUM) };
+    let Some((t, face)) = image_target_of(target, one_d) else { return ctx.set_error(gl::INVALID_ENUM) };
     if level < 0 || level as usize >= MAX_LEVELS || w < 0 || h < 0 {
         return ctx.set_error(gl::INVALID_VALUE);
     }
@@ -477,4 +495,14 @@ pub(crate) fn active_texture<B: Backend>(ctx: &mut GlContext<B>, unit: GLenum) {
         return ctx.set_error(gl::INVALID_ENUM);
     }
     ctx.textures.active = i;
+}
+
+/// Runs a glTexImage1D-family call with UNPACK_ROW_LENGTH and UNPACK_SKIP_ROWS at 0: GL
+/// ignores them for one-dimensional images.
+pub(crate) fn with_1d_unpack<B: Backend>(ctx: &mut GlContext<B>, f: impl FnOnce(&mut GlContext<B>)) {
+    let saved = ctx.textures.unpack;
+    ctx.textures.unpack.row_length = 0;
+    ctx.textures.unpack.skip_rows = 0;
+    f(ctx);
+    ctx.textures.unpack = saved;
 }

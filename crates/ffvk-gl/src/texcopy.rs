@@ -7,7 +7,7 @@ use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::pixels::{self, BaseFormat};
 use crate::texcalls::{active_object, auto_mipmap, check_level, define_level};
-use crate::texture::{image_target, Level, MAX_LEVELS};
+use crate::texture::{image_target_of, Level, MAX_LEVELS};
 use crate::GLenum;
 
 /// Clips a source rect against the framebuffer; returns (dst offset delta, clipped rect).
@@ -21,22 +21,24 @@ fn clip(fb: (u32, u32), [x, y, w, h]: [i32; 4]) -> Option<((u32, u32), [i32; 4])
         .then(|| (((x0 - x) as u32, (y0 - y) as u32), [x0 as i32, y0 as i32, (x1 - x0) as i32, (y1 - y0) as i32]))
 }
 
-/// glCopyTexImage2D.
+/// glCopyTexImage2D, or glCopyTexImage1D (`one_d`, height 1).
 pub(crate) fn copy_tex_image_2d<B: Backend>(
     ctx: &mut GlContext<B>,
+    one_d: bool,
     target: GLenum,
     level: i32,
     internal: GLenum,
     rect: [i32; 4],
     border: i32,
 ) {
-    if ctx.record(|| crate::lists::ListOp::CopyTexImage2D(target, level, internal, rect, border)) {
+    let op = if one_d { crate::lists::ListOp::CopyTexImage1D } else { crate::lists::ListOp::CopyTexImage2D };
+    if ctx.record(|| op(target, level, internal, rect, border)) {
         return;
     }
     if ctx.in_begin() {
         return;
     }
-    if image_target(target).is_none() {
+    if image_target_of(target, one_d).is_none() {
         return ctx.set_error(gl::INVALID_ENUM);
     }
     if level < 0 || level as usize >= MAX_LEVELS {
@@ -69,21 +71,23 @@ pub(crate) fn copy_tex_image_2d<B: Backend>(
     auto_mipmap(ctx, t, level as usize);
 }
 
-/// glCopyTexSubImage2D.
+/// glCopyTexSubImage2D, or glCopyTexSubImage1D (`one_d`, height 1).
 pub(crate) fn copy_tex_sub_image_2d<B: Backend>(
     ctx: &mut GlContext<B>,
+    one_d: bool,
     target: GLenum,
     level: i32,
     (xo, yo): (i32, i32),
     rect: [i32; 4],
 ) {
-    if ctx.record(|| crate::lists::ListOp::CopyTexSubImage2D(target, level, (xo, yo), rect)) {
+    let op = if one_d { crate::lists::ListOp::CopyTexSubImage1D } else { crate::lists::ListOp::CopyTexSubImage2D };
+    if ctx.record(|| op(target, level, (xo, yo), rect)) {
         return;
     }
     if ctx.in_begin() {
         return;
     }
-    let Some((t, face)) = image_target(target) else { return ctx.set_error(gl::INVALID_ENUM) };
+    let Some((t, face)) = image_target_of(target, one_d) else { return ctx.set_error(gl::INVALID_ENUM) };
     let [_, _, w, h] = rect;
     // Mesa checks the read framebuffer right after the target.
     if !ctx.framebuffer_complete() {

@@ -25,7 +25,7 @@ impl TexTarget {
     /// Number of faces.
     pub fn faces(self) -> usize {
         match self {
-            Self::Tex2D => 1,
+            Self::Tex1D | Self::Tex2D => 1,
             Self::CubeMap => 6,
         }
     }
@@ -37,6 +37,21 @@ pub fn image_target(target: GLenum) -> Option<(TexTarget, usize)> {
         ImageTarget::Tex2D => Some((TexTarget::Tex2D, 0)),
         ImageTarget::CubeFace(f) => Some((TexTarget::CubeMap, f.index())),
     }
+}
+
+/// The image target of a glTexImage1D-family call (`one_d`: GL_TEXTURE_1D only) or of a
+/// glTexImage2D-family call (`one_d` false: [`image_target`]'s).
+pub fn image_target_of(target: GLenum, one_d: bool) -> Option<(TexTarget, usize)> {
+    match (one_d, target) {
+        (true, crate::consts::TEXTURE_1D) => Some((TexTarget::Tex1D, 0)),
+        (true, _) => None,
+        (false, t) => image_target(t),
+    }
+}
+
+/// Any image target of either family.
+pub fn image_target_any(target: GLenum) -> Option<(TexTarget, usize)> {
+    image_target_of(target, true).or_else(|| image_target(target))
 }
 
 /// One level image.

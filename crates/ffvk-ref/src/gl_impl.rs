@@ -510,6 +510,37 @@ impl Gl for RefGl {
     ) {
         call!(self.CopyTexSubImage2D(target, level, xoffset, yoffset, x, y, width, height))
     }
+    fn tex_image_1d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal_format: i32,
+        width: i32,
+        border: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: Option<&[u8]>,
+    ) {
+        self.tex_image_1d_impl(target, level, internal_format, width, border, format, ty, pixels)
+    }
+    fn tex_sub_image_1d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        xoffset: i32,
+        width: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: &[u8],
+    ) {
+        self.tex_sub_image_1d_impl(target, level, xoffset, width, format, ty, pixels)
+    }
+    fn copy_tex_image_1d(&mut self, target: GLenum, level: i32, internal_format: GLenum, x: i32, y: i32, width: i32, border: i32) {
+        call!(self.CopyTexImage1D(target, level, internal_format, x, y, width, border))
+    }
+    fn copy_tex_sub_image_1d(&mut self, target: GLenum, level: i32, xoffset: i32, x: i32, y: i32, width: i32) {
+        call!(self.CopyTexSubImage1D(target, level, xoffset, x, y, width))
+    }
     fn tex_parameter_i(&mut self, target: GLenum, pname: GLenum, param: i32) {
         call!(self.TexParameteri(target, pname, param))
     }

@@ -93,6 +93,44 @@ impl RefGl {
         unsafe { g.TexSubImage2D(target, level, xoffset, yoffset, width, height, format, ty, src.as_ptr().cast()) };
     }
 
+    /// glTexImage1D with `pixels` padded as for a 2D image of height 1.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn tex_image_1d_impl(
+        &mut self,
+        target: u32,
+        level: i32,
+        internal_format: i32,
+        width: i32,
+        border: i32,
+        format: u32,
+        ty: u32,
+        pixels: Option<&[u8]>,
+    ) {
+        let src = pixels.and_then(|p| self.unpack_source(p, format, ty, width, 1));
+        let ptr: *const c_void = src.as_deref().map_or(std::ptr::null(), |s| s.as_ptr().cast());
+        let g = self.current();
+        // SAFETY: context current; `ptr` is null or covers every byte GL reads.
+        unsafe { g.TexImage1D(target, level, internal_format, width, border, format, ty, ptr) };
+    }
+
+    /// glTexSubImage1D with `pixels` padded to what GL reads.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn tex_sub_image_1d_impl(
+        &mut self,
+        target: u32,
+        level: i32,
+        xoffset: i32,
+        width: i32,
+        format: u32,
+        ty: u32,
+        pixels: &[u8],
+    ) {
+        let Some(src) = self.unpack_source(pixels, format, ty, width, 1) else { return };
+        let g = self.current();
+        // SAFETY: context current; `src` covers every byte GL reads (unpack_source).
+        unsafe { g.TexSubImage1D(target, level, xoffset, width, format, ty, src.as_ptr().cast()) };
+    }
+
     /// Real gluBuild2DMipmaps (it honours the UNPACK state, like GL).
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn glu_build_2d_mipmaps_impl(
