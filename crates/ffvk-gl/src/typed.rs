@@ -498,6 +498,44 @@ pub trait TypedGl: Gl {
         self.copy_tex_sub_image_2d(target.gl(), i32::from(level), offset.0, offset.1, x, y, w, h);
     }
 
+    /// glTexImage1D(GL_TEXTURE_1D) with no border (`pixels` None = undefined contents).
+    fn tex_image_1d_as(
+        &mut self,
+        level: u8,
+        internal: InternalFormat,
+        width: u32,
+        format: PixelFormat,
+        ty: PixelType,
+        pixels: Option<&[u8]>,
+    ) {
+        let (l, w) = (i32::from(level), size_param(width));
+        self.tex_image_1d(gl::TEXTURE_1D, l, int(internal.gl()), w, 0, format.gl(), ty.gl(), pixels);
+    }
+
+    /// glTexSubImage1D(GL_TEXTURE_1D).
+    fn tex_sub_image_1d_as(
+        &mut self,
+        level: u8,
+        xoffset: i32,
+        width: u32,
+        format: PixelFormat,
+        ty: PixelType,
+        pixels: &[u8],
+    ) {
+        self.tex_sub_image_1d(gl::TEXTURE_1D, i32::from(level), xoffset, size_param(width), format.gl(), ty.gl(), pixels);
+    }
+
+    /// glCopyTexImage1D(GL_TEXTURE_1D) with no border: `width` pixels of the read
+    /// framebuffer's row from `(x, y)`.
+    fn copy_tex_image_1d_as(&mut self, level: u8, internal: InternalFormat, (x, y): (i32, i32), width: i32) {
+        self.copy_tex_image_1d(gl::TEXTURE_1D, i32::from(level), internal.gl(), x, y, width, 0);
+    }
+
+    /// glCopyTexSubImage1D(GL_TEXTURE_1D).
+    fn copy_tex_sub_image_1d_as(&mut self, level: u8, xoffset: i32, (x, y): (i32, i32), width: i32) {
+        self.copy_tex_sub_image_1d(gl::TEXTURE_1D, i32::from(level), xoffset, x, y, width);
+    }
+
     /// glTexParameterf(target, GL_TEXTURE_MIN_LOD, lod).
     fn set_min_lod(&mut self, target: TextureTarget, lod: f32) {
         self.tex_parameter_f(target.gl(), gl::TEXTURE_MIN_LOD, lod);

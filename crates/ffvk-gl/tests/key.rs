@@ -100,6 +100,11 @@ const CHANGES: &[Change] = &[
         |_, _| {},
     ),
     (
+        "TEXTURE_1D beside a complete TEXTURE_2D (2D wins: no change)",
+        |g| g.enable(gl::TEXTURE_1D),
+        |_, _| {},
+    ),
+    (
         "wrap S CLAMP",
         |g| g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::CLAMP as i32),
         |_, f| f.units[0].gl_clamp[0] = true,

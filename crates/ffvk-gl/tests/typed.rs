@@ -95,7 +95,11 @@ fn simple_enums_have_gl_values_and_round_trip() {
     check(StrCoord::ALL, &[(StrCoord::S, gl::S), (StrCoord::T, gl::T), (StrCoord::R, gl::R)], StrCoord::gl);
     check(
         TextureTarget::ALL,
-        &[(TextureTarget::Tex2D, gl::TEXTURE_2D), (TextureTarget::CubeMap, gl::TEXTURE_CUBE_MAP)],
+        &[
+            (TextureTarget::Tex1D, gl::TEXTURE_1D),
+            (TextureTarget::Tex2D, gl::TEXTURE_2D),
+            (TextureTarget::CubeMap, gl::TEXTURE_CUBE_MAP),
+        ],
         TextureTarget::gl,
     );
     use CubeFace as C;
@@ -235,6 +239,7 @@ fn families_have_gl_values_and_round_trip() {
         (C::ColorMaterial, gl::COLOR_MATERIAL),
         (C::Normalize, gl::NORMALIZE),
         (C::RescaleNormal, gl::RESCALE_NORMAL),
+        (C::Texture1D, gl::TEXTURE_1D),
         (C::Texture2D, gl::TEXTURE_2D),
         (C::TextureCubeMap, gl::TEXTURE_CUBE_MAP),
         (C::TextureGen(Coord::S), gl::TEXTURE_GEN_S),
@@ -942,4 +947,19 @@ fn typed_combiner_calls_set_what_gl_tex_env_sets() {
     ctx.set_combine_alpha_arg(CombineArg::Arg0, CombineSource::Texture, CombineOperand::SrcColor);
     assert_eq!(ctx.get_error(), gl::INVALID_ENUM);
     assert_eq!(f(&mut ctx, TexEnvParam::CombineAlpha), [gl::INTERPOLATE as f32]);
+}
+
+#[test]
+fn typed_1d_calls_define_what_gl_tex_image_1d_defines() {
+    let mut ctx = context();
+    ctx.bind_tex(TextureTarget::Tex1D, 5);
+    ctx.tex_image_1d_as(0, InternalFormat::Rgba, 8, PixelFormat::Rgba, PixelType::UnsignedByte, Some(&[9; 32]));
+    ctx.tex_sub_image_1d_as(0, 2, 4, PixelFormat::Rgba, PixelType::UnsignedByte, &[1; 16]);
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    assert_eq!(ctx.tex_level_parameter(ImageTarget::Tex2D, 0, TexLevelParam::TextureWidth), 0);
+    assert_eq!(ctx.get_tex_level_parameter_i(gl::TEXTURE_1D, 0, gl::TEXTURE_WIDTH), 8);
+    assert_eq!(ctx.get_tex_level_parameter_i(gl::TEXTURE_1D, 0, gl::TEXTURE_HEIGHT), 1);
+    // Past the image's width: GL's INVALID_VALUE.
+    ctx.tex_sub_image_1d_as(0, 6, 4, PixelFormat::Rgba, PixelType::UnsignedByte, &[1; 16]);
+    assert_eq!(ctx.get_error(), gl::INVALID_VALUE);
 }
