@@ -122,6 +122,20 @@ exports! { procs;
     };
     glCopyTexImage2D(target: u32, level: i32, internal: u32, x: i32, y: i32, w: i32, h: i32, border: i32) => |c| c.gl.copy_tex_image_2d(target, level, internal, x, y, w, h, border);
     glCopyTexSubImage2D(target: u32, level: i32, xo: i32, yo: i32, x: i32, y: i32, w: i32, h: i32) => |c| c.gl.copy_tex_sub_image_2d(target, level, xo, yo, x, y, w, h);
+    glTexImage1D(target: u32, level: i32, internal: i32, w: i32, border: i32, format: u32, ty: u32, p: *const c_void) => |c| {
+        // SAFETY: GL's contract, see `image` (a 1D image is one row).
+        let px = unsafe { image(c, w, 1, format, ty, p) };
+        c.gl.tex_image_1d(target, level, internal, w, border, format, ty, px)
+    };
+    glTexSubImage1D(target: u32, level: i32, x: i32, w: i32, format: u32, ty: u32, p: *const c_void) => |c| {
+        // SAFETY: GL's contract, see `image`.
+        match unsafe { image(c, w, 1, format, ty, p) } {
+            Some(px) => c.gl.tex_sub_image_1d(target, level, x, w, format, ty, px),
+            None => c.record(gl::INVALID_VALUE),
+        }
+    };
+    glCopyTexImage1D(target: u32, level: i32, internal: u32, x: i32, y: i32, w: i32, border: i32) => |c| c.gl.copy_tex_image_1d(target, level, internal, x, y, w, border);
+    glCopyTexSubImage1D(target: u32, level: i32, xo: i32, x: i32, y: i32, w: i32) => |c| c.gl.copy_tex_sub_image_1d(target, level, xo, x, y, w);
     glGenerateMipmap(target: u32) => |c| c.gl.generate_mipmap(target);
     glGenerateMipmapEXT(target: u32) => |c| c.gl.generate_mipmap(target);
     glTexParameteri(target: u32, pname: u32, v: i32) => |c| tex_param(c, target, pname, f64::from(v));

@@ -12,6 +12,7 @@ use crate::args::{Args, Result};
 /// `None` for proxies and targets ffvk does not know.
 fn binding_of(target: GLenum) -> Option<GLenum> {
     match target {
+        gl::TEXTURE_1D => Some(gl::TEXTURE_1D),
         gl::TEXTURE_2D => Some(gl::TEXTURE_2D),
         gl::TEXTURE_CUBE_MAP_POSITIVE_X..=gl::TEXTURE_CUBE_MAP_NEGATIVE_Z => Some(gl::TEXTURE_CUBE_MAP),
         _ => None,
@@ -106,6 +107,33 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
         "glCopyTexSubImage2D" => {
             g.copy_tex_sub_image_2d(a.u(0)?, a.i(1)?, a.i(2)?, a.i(3)?, a.i(4)?, a.i(5)?, a.i(6)?, a.i(7)?)
         }
+        "glTexImage1D" => {
+            let (target, level, internal) = (a.u(0)?, a.i(1)?, a.i(2)?);
+            let (w, border, format, ty) = (a.i(3)?, a.i(4)?, a.u(5)?, a.u(6)?);
+            let Ok(pixels) = a.blob(7) else { return Ok(Some(unsupported_because(a, "pixel buffer object"))) };
+            note_size(st, target, level, w, 1);
+            g.tex_image_1d(target, level, internal, w, border, format, ty, pixels);
+        }
+        "glTexSubImage1D" => {
+            let (target, level, x, w, format, ty) = (a.u(0)?, a.i(1)?, a.i(2)?, a.i(3)?, a.u(4)?, a.u(5)?);
+            let Ok(pixels) = a.blob(6) else { return Ok(Some(unsupported_because(a, "pixel buffer object"))) };
+            match pixels {
+                Some(pixels) => g.tex_sub_image_1d(target, level, x, w, format, ty, pixels),
+                // NULL client memory: GL's checks only, as glTexSubImage2D above.
+                None if w > 0 => {
+                    g.tex_sub_image_1d(target, level, x, 0, format, ty, &[]);
+                    g.tex_sub_image_1d(target, level, x.saturating_add(w), 0, format, ty, &[]);
+                }
+                None => g.tex_sub_image_1d(target, level, x, w, format, ty, &[]),
+            }
+        }
+        "glCopyTexImage1D" => {
+            let (target, level, internal) = (a.u(0)?, a.i(1)?, a.u(2)?);
+            let (x, y, w, border) = (a.i(3)?, a.i(4)?, a.i(5)?, a.i(6)?);
+            note_size(st, target, level, w, 1);
+            g.copy_tex_image_1d(target, level, internal, x, y, w, border);
+        }
+        "glCopyTexSubImage1D" => g.copy_tex_sub_image_1d(a.u(0)?, a.i(1)?, a.i(2)?, a.i(3)?, a.i(4)?, a.i(5)?),
         "glGenerateMipmap" => g.generate_mipmap(a.u(0)?),
         "glTexParameteri" | "glTexParameterf" => {
             let (target, pname, v) = (a.u(0)?, a.u(1)?, a.d(2)?);
