@@ -365,6 +365,45 @@ pub trait Gl {
         width: i32,
         height: i32,
     );
+    /// glTexImage1D: a GL_TEXTURE_1D level (UNPACK_ROW_LENGTH and UNPACK_SKIP_ROWS do not
+    /// apply). The default does nothing.
+    #[allow(clippy::too_many_arguments)]
+    fn tex_image_1d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal_format: i32,
+        width: i32,
+        border: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: Option<&[u8]>,
+    ) {
+        let _ = (target, level, internal_format, width, border, format, ty, pixels);
+    }
+    /// glTexSubImage1D. The default does nothing.
+    #[allow(clippy::too_many_arguments)]
+    fn tex_sub_image_1d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        xoffset: i32,
+        width: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: &[u8],
+    ) {
+        let _ = (target, level, xoffset, width, format, ty, pixels);
+    }
+    /// glCopyTexImage1D: one row of the read framebuffer. The default does nothing.
+    #[allow(clippy::too_many_arguments)]
+    fn copy_tex_image_1d(&mut self, target: GLenum, level: i32, internal_format: GLenum, x: i32, y: i32, width: i32, border: i32) {
+        let _ = (target, level, internal_format, x, y, width, border);
+    }
+    /// glCopyTexSubImage1D. The default does nothing.
+    fn copy_tex_sub_image_1d(&mut self, target: GLenum, level: i32, xoffset: i32, x: i32, y: i32, width: i32) {
+        let _ = (target, level, xoffset, x, y, width);
+    }
     /// glTexParameteri.
     fn tex_parameter_i(&mut self, target: GLenum, pname: GLenum, param: i32);
     /// glTexParameterf.
@@ -459,6 +498,20 @@ pub trait Gl {
             _ => return,
         };
         self.draw_elements_u32(mode, &decoded[..n.min(decoded.len())]);
+    }
+    /// glGetTexEnvfv of the active unit: TEXTURE_ENV_MODE, TEXTURE_ENV_COLOR (4 values),
+    /// COMBINE_RGB/ALPHA, SOURCEn_RGB/ALPHA, OPERANDn_RGB/ALPHA, RGB_SCALE, ALPHA_SCALE of
+    /// TEXTURE_ENV, or TEXTURE_LOD_BIAS of TEXTURE_FILTER_CONTROL; enums as their value.
+    /// Empty after an error. The default returns nothing.
+    fn get_tex_env_fv(&mut self, target: GLenum, pname: GLenum) -> Vec<f32> {
+        let _ = (target, pname);
+        Vec::new()
+    }
+    /// glGetTexEnviv: as [`Gl::get_tex_env_fv`], the colour converted as GL converts
+    /// colours to integers. The default returns nothing.
+    fn get_tex_env_iv(&mut self, target: GLenum, pname: GLenum) -> Vec<i32> {
+        let _ = (target, pname);
+        Vec::new()
     }
     /// glGetTexLevelParameteriv for one value (TEXTURE_WIDTH, TEXTURE_HEIGHT,
     /// TEXTURE_INTERNAL_FORMAT, TEXTURE_BORDER), proxy targets included. The default

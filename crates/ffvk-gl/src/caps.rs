@@ -28,8 +28,6 @@ pub struct PendingCaps {
     pub color_sum: bool,
     /// GL_POINT_SMOOTH, GL_LINE_SMOOTH, GL_POLYGON_SMOOTH.
     pub smooth: [bool; 3],
-    /// GL_TEXTURE_1D per unit.
-    pub texture_1d: [bool; UNITS],
     /// GL_TEXTURE_3D per unit.
     pub texture_3d: [bool; UNITS],
     /// GL_TEXTURE_RECTANGLE per unit.
@@ -192,7 +190,7 @@ fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) -> Effect 
         C::Texture2D => done(&mut u.enabled_2d, on),
         C::TextureCubeMap => done(&mut u.enabled_cube, on),
         C::TextureGen(c) => done(&mut u.texgen[coord(c)].enabled, on),
-        C::Texture1D => pending(&mut p.texture_1d[unit], on, NO_TEXTURE_TARGET),
+        C::Texture1D => done(&mut u.enabled_1d, on),
         C::Texture3D => pending(&mut p.texture_3d[unit], on, NO_TEXTURE_TARGET),
         C::TextureRectangle => pending(&mut p.texture_rectangle[unit], on, NO_TEXTURE_TARGET),
     }
@@ -247,7 +245,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, cap: Capability) -> bool {
         C::Texture2D => u.enabled_2d,
         C::TextureCubeMap => u.enabled_cube,
         C::TextureGen(c) => u.texgen[coord(c)].enabled,
-        C::Texture1D => p.texture_1d[unit],
+        C::Texture1D => u.enabled_1d,
         C::Texture3D => p.texture_3d[unit],
         C::TextureRectangle => p.texture_rectangle[unit],
     }

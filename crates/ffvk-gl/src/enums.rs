@@ -627,6 +627,8 @@ const _: () = assert!(CLIP_PLANES >= 6);
 gl_enum! {
     /// Texture object kinds: glBindTexture's and glTexParameter's targets.
     TextureTarget {
+        /// GL_TEXTURE_1D (stored and sampled as a 2D image of height 1).
+        Tex1D = gl::TEXTURE_1D,
         /// GL_TEXTURE_2D.
         Tex2D = gl::TEXTURE_2D,
         /// GL_TEXTURE_CUBE_MAP.
@@ -655,6 +657,8 @@ gl_enum! {
 /// GL's spellings of the targets (`TextureTarget::Texture2D` for GL_TEXTURE_2D).
 #[allow(non_upper_case_globals)]
 impl TextureTarget {
+    /// GL_TEXTURE_1D: the same value as [`TextureTarget::Tex1D`].
+    pub const Texture1D: Self = Self::Tex1D;
     /// GL_TEXTURE_2D: the same value as [`TextureTarget::Tex2D`].
     pub const Texture2D: Self = Self::Tex2D;
     /// GL_TEXTURE_CUBE_MAP: the same value as [`TextureTarget::CubeMap`].
@@ -754,11 +758,24 @@ gl_enum! {
         ClampToBorder = gl::CLAMP_TO_BORDER,
         /// GL_MIRRORED_REPEAT.
         MirroredRepeat = gl::MIRRORED_REPEAT,
+        /// GL_MIRROR_CLAMP_EXT (EXT_texture_mirror_clamp): mirrored once, then as GL_CLAMP.
+        MirrorClamp = gl::MIRROR_CLAMP_EXT,
+        /// GL_MIRROR_CLAMP_TO_EDGE_EXT: mirrored once, then as CLAMP_TO_EDGE.
+        MirrorClampToEdge = gl::MIRROR_CLAMP_TO_EDGE_EXT,
+        /// GL_MIRROR_CLAMP_TO_BORDER_EXT: mirrored once, then as CLAMP_TO_BORDER.
+        MirrorClampToBorder = gl::MIRROR_CLAMP_TO_BORDER_EXT,
+    }
+}
+
+impl Wrap {
+    /// One of EXT_texture_mirror_clamp's modes, which mirror the coordinate once.
+    pub const fn mirrors_once(self) -> bool {
+        matches!(self, Self::MirrorClamp | Self::MirrorClampToEdge | Self::MirrorClampToBorder)
     }
 }
 
 gl_enum! {
-    /// GL_TEXTURE_ENV_MODE values (GL_COMBINE is left out: ffvk does not implement it).
+    /// GL_TEXTURE_ENV_MODE values.
     EnvMode {
         /// GL_MODULATE (GL's default).
         Modulate = gl::MODULATE,
@@ -770,6 +787,8 @@ gl_enum! {
         Blend = gl::BLEND,
         /// GL_ADD.
         Add = gl::ADD,
+        /// GL_COMBINE (ARB_texture_env_combine): the unit's [`crate::combine::Combine`] state.
+        Combine = gl::COMBINE,
     }
 }
 
@@ -1188,3 +1207,6 @@ const fn str_coord(c: StrCoord) -> Coord {
 // parameters, pixel store, framebuffer objects, bit masks), kept apart for size.
 mod calls;
 pub use calls::*;
+// GL_COMBINE's functions, sources and operands.
+mod texenv;
+pub use texenv::*;

@@ -447,7 +447,7 @@ impl<B: Backend> Gl for GlContext<B> {
         ty: GLenum,
         pixels: Option<&[u8]>,
     ) {
-        crate::texcalls::tex_image_2d(self, target, level, internal_format, (width, height), border, format, ty, pixels)
+        crate::texcalls::tex_image_2d(self, false, target, level, internal_format, (width, height), border, format, ty, pixels)
     }
 
     fn tex_sub_image_2d(
@@ -462,7 +462,7 @@ impl<B: Backend> Gl for GlContext<B> {
         ty: GLenum,
         pixels: &[u8],
     ) {
-        crate::texcalls::tex_sub_image_2d(self, target, level, (xoffset, yoffset), (width, height), format, ty, pixels)
+        crate::texcalls::tex_sub_image_2d(self, false, target, level, (xoffset, yoffset), (width, height), format, ty, pixels)
     }
 
     fn copy_tex_image_2d(
@@ -476,7 +476,7 @@ impl<B: Backend> Gl for GlContext<B> {
         height: i32,
         border: i32,
     ) {
-        crate::texcopy::copy_tex_image_2d(self, target, level, internal_format, [x, y, width, height], border)
+        crate::texcopy::copy_tex_image_2d(self, false, target, level, internal_format, [x, y, width, height], border)
     }
 
     fn copy_tex_sub_image_2d(
@@ -490,7 +490,48 @@ impl<B: Backend> Gl for GlContext<B> {
         width: i32,
         height: i32,
     ) {
-        crate::texcopy::copy_tex_sub_image_2d(self, target, level, (xoffset, yoffset), [x, y, width, height])
+        crate::texcopy::copy_tex_sub_image_2d(self, false, target, level, (xoffset, yoffset), [x, y, width, height])
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn tex_image_1d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal_format: i32,
+        width: i32,
+        border: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: Option<&[u8]>,
+    ) {
+        crate::texcalls::with_1d_unpack(self, |g| {
+            crate::texcalls::tex_image_2d(g, true, target, level, internal_format, (width, 1), border, format, ty, pixels)
+        })
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn tex_sub_image_1d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        xoffset: i32,
+        width: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: &[u8],
+    ) {
+        crate::texcalls::with_1d_unpack(self, |g| {
+            crate::texcalls::tex_sub_image_2d(g, true, target, level, (xoffset, 0), (width, 1), format, ty, pixels)
+        })
+    }
+
+    fn copy_tex_image_1d(&mut self, target: GLenum, level: i32, internal_format: GLenum, x: i32, y: i32, width: i32, border: i32) {
+        crate::texcopy::copy_tex_image_2d(self, true, target, level, internal_format, [x, y, width, 1], border)
+    }
+
+    fn copy_tex_sub_image_1d(&mut self, target: GLenum, level: i32, xoffset: i32, x: i32, y: i32, width: i32) {
+        crate::texcopy::copy_tex_sub_image_2d(self, true, target, level, (xoffset, 0), [x, y, width, 1])
     }
 
     fn tex_parameter_i(&mut self, target: GLenum, pname: GLenum, param: i32) {
@@ -583,6 +624,14 @@ impl<B: Backend> Gl for GlContext<B> {
 
     fn draw_elements_typed(&mut self, mode: GLenum, count: i32, ty: GLenum, indices: &[u8]) {
         crate::vertex::draw_elements_typed(self, mode, count, ty, indices)
+    }
+
+    fn get_tex_env_fv(&mut self, target: GLenum, pname: GLenum) -> Vec<f32> {
+        crate::texparams::get_tex_env(self, target, pname).map(|v| v.floats()).unwrap_or_default()
+    }
+
+    fn get_tex_env_iv(&mut self, target: GLenum, pname: GLenum) -> Vec<i32> {
+        crate::texparams::get_tex_env(self, target, pname).map(|v| v.ints()).unwrap_or_default()
     }
 
     fn get_tex_level_parameter_i(&mut self, target: GLenum, level: i32, pname: GLenum) -> i32 {

@@ -9,6 +9,7 @@
 //! is a bool, a bit mask over lights or a closed enum: the GLSL codes the templates
 //! branch on are generated from these enums by `ffvk-shadergen`.
 
+pub use crate::combine::CombineKey;
 use crate::cmd::{BoundUnit, DrawState, Paraboloid, Prim};
 use crate::enums::{ColorMaterialMode, CompareFunc, EnvMode, Face, FogMode, PolygonMode, TexGenMode, Wrap};
 use crate::pixels::BaseFormat;
@@ -132,11 +133,18 @@ pub struct FragmentUnitKey {
     pub env_color: EnvColor,
     /// Lowered env alpha.
     pub env_alpha: EnvAlpha,
-    /// Legacy GL_CLAMP on s, t, r: those coordinates saturate in the shader.
+    /// Legacy GL_CLAMP (and MIRROR_CLAMP_EXT) on s, t, r: those coordinates saturate in
+    /// the shader.
     pub gl_clamp: [bool; 3],
+    /// The MIRROR_CLAMP*_EXT modes on s, t, r: the shader mirrors those coordinates once
+    /// (|s|, before any saturation); the sampler then clamps to the edge or the border.
+    pub mirror: [bool; 3],
     /// Base format the sampled RGBA is expanded from (images copied from the framebuffer
     /// keep all four channels).
     pub expand: BaseFormat,
+    /// GL_COMBINE's functions, arguments and scales (then `env_color`/`env_alpha` are
+    /// `Prev` and unused).
+    pub combine: Option<CombineKey>,
 }
 
 /// Everything that selects a generated fragment shader.
@@ -222,6 +230,8 @@ pub fn lower_env(mode: EnvMode, base: BaseFormat) -> (EnvColor, EnvAlpha) {
         (EnvMode::Add, Luminance | Rgb) => (C::Add, A::Prev),
         (EnvMode::Add, Intensity) => (C::Add, A::Add),
         (EnvMode::Add, LuminanceAlpha | Rgba) => (C::Add, A::Modulate),
+        // The combiner reads the expanded texel whatever its base format.
+        (EnvMode::Combine, _) => (C::Prev, A::Prev),
     }
 }
 
@@ -232,11 +242,22 @@ fn vertex_unit(u: &BoundUnit) -> VertexUnitKey {
 fn fragment_unit(u: &BoundUnit) -> FragmentUnitKey {
     let (env_color, env_alpha) = lower_env(u.env_mode, u.levels.format);
     // GL_CLAMP on a cube map is handled by the sampler's per-face clamping.
-    let gl_clamp = match u.target {
-        TexTarget::Tex2D => u.params.wrap.map(|w| w == Wrap::Clamp),
-        TexTarget::CubeMap => [false; 3],
+    let st = (u.params.wrap.map(|w| matches!(w, Wrap::Clamp | Wrap::MirrorClamp)), u.params.wrap.map(Wrap::mirrors_once));
+    let (gl_clamp, mirror) = match u.target {
+        TexTarget::Tex2D => st,
+        // A 1D texture reads s only.
+        TexTarget::Tex1D => ([st.0[0], false, false], [st.1[0], false, false]),
+        TexTarget::CubeMap => ([false; 3], [false; 3]),
     };
-    FragmentUnitKey { target: Some(u.target), env_color, env_alpha, gl_clamp, expand: u.levels.format }
+    FragmentUnitKey {
+        target: Some(u.target),
+        env_color,
+        env_alpha,
+        gl_clamp,
+        mirror,
+        expand: u.levels.format,
+        combine: u.combine,
+    }
 }
 
 /// The vertex half of a draw's key.

@@ -18,6 +18,7 @@ pub mod drawbuf;
 pub mod capture;
 pub mod clip;
 pub mod cmd;
+pub mod combine;
 pub mod consts;
 mod context;
 pub mod debug;

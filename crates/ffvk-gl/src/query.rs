@@ -188,6 +188,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::SCISSOR_BOX => Some(r.scissor.iter().map(|&v| v as f32).collect()),
         gl::POINT_SIZE => one(r.point_size),
         gl::LINE_WIDTH => one(r.line_width),
+        gl::TEXTURE_BINDING_1D => one(tex.units[unit].bound_1d as f32),
         gl::TEXTURE_BINDING_2D => one(tex.units[unit].bound_2d as f32),
         gl::TEXTURE_BINDING_CUBE_MAP => one(tex.units[unit].bound_cube as f32),
         gl::ACTIVE_TEXTURE => one((gl::TEXTURE0 + unit as u32) as f32),

@@ -87,9 +87,37 @@ const CHANGES: &[Change] = &[
         |_, f| (f.units[0].env_color, f.units[0].env_alpha) = (EnvColor::Tex, EnvAlpha::Tex),
     ),
     (
+        "env COMBINE (GL's initial combiner: MODULATE of texture and previous)",
+        |g| g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::COMBINE as i32),
+        |_, f| {
+            (f.units[0].env_color, f.units[0].env_alpha) = (EnvColor::Prev, EnvAlpha::Prev);
+            f.units[0].combine = Some(ffvk_gl::key::CombineKey::default());
+        },
+    ),
+    (
+        "combiner state while the mode is MODULATE (no key change)",
+        |g| g.tex_env_i(gl::TEXTURE_ENV, gl::COMBINE_RGB, gl::DOT3_RGB as i32),
+        |_, _| {},
+    ),
+    (
+        "TEXTURE_1D beside a complete TEXTURE_2D (2D wins: no change)",
+        |g| g.enable(gl::TEXTURE_1D),
+        |_, _| {},
+    ),
+    (
         "wrap S CLAMP",
         |g| g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::CLAMP as i32),
         |_, f| f.units[0].gl_clamp[0] = true,
+    ),
+    (
+        "wrap T MIRROR_CLAMP_EXT",
+        |g| g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_T, gl::MIRROR_CLAMP_EXT as i32),
+        |_, f| (f.units[0].gl_clamp[1], f.units[0].mirror[1]) = (true, true),
+    ),
+    (
+        "wrap S MIRROR_CLAMP_TO_BORDER_EXT",
+        |g| g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::MIRROR_CLAMP_TO_BORDER_EXT as i32),
+        |_, f| f.units[0].mirror[0] = true,
     ),
     (
         "min filter (sampler state only)",

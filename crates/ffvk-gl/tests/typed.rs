@@ -95,7 +95,11 @@ fn simple_enums_have_gl_values_and_round_trip() {
     check(StrCoord::ALL, &[(StrCoord::S, gl::S), (StrCoord::T, gl::T), (StrCoord::R, gl::R)], StrCoord::gl);
     check(
         TextureTarget::ALL,
-        &[(TextureTarget::Tex2D, gl::TEXTURE_2D), (TextureTarget::CubeMap, gl::TEXTURE_CUBE_MAP)],
+        &[
+            (TextureTarget::Tex1D, gl::TEXTURE_1D),
+            (TextureTarget::Tex2D, gl::TEXTURE_2D),
+            (TextureTarget::CubeMap, gl::TEXTURE_CUBE_MAP),
+        ],
         TextureTarget::gl,
     );
     use CubeFace as C;
@@ -122,12 +126,14 @@ fn simple_enums_have_gl_values_and_round_trip() {
     check(W::ALL, &[
         (W::Repeat, gl::REPEAT), (W::Clamp, gl::CLAMP), (W::ClampToEdge, gl::CLAMP_TO_EDGE),
         (W::ClampToBorder, gl::CLAMP_TO_BORDER), (W::MirroredRepeat, gl::MIRRORED_REPEAT),
+        (W::MirrorClamp, gl::MIRROR_CLAMP_EXT), (W::MirrorClampToEdge, gl::MIRROR_CLAMP_TO_EDGE_EXT),
+        (W::MirrorClampToBorder, gl::MIRROR_CLAMP_TO_BORDER_EXT),
     ], W::gl);
     use EnvMode as E;
     #[rustfmt::skip]
     check(E::ALL, &[
         (E::Modulate, gl::MODULATE), (E::Replace, gl::REPLACE), (E::Decal, gl::DECAL), (E::Blend, gl::BLEND),
-        (E::Add, gl::ADD),
+        (E::Add, gl::ADD), (E::Combine, gl::COMBINE),
     ], E::gl);
     use TexGenMode as G;
     #[rustfmt::skip]
@@ -233,6 +239,7 @@ fn families_have_gl_values_and_round_trip() {
         (C::ColorMaterial, gl::COLOR_MATERIAL),
         (C::Normalize, gl::NORMALIZE),
         (C::RescaleNormal, gl::RESCALE_NORMAL),
+        (C::Texture1D, gl::TEXTURE_1D),
         (C::Texture2D, gl::TEXTURE_2D),
         (C::TextureCubeMap, gl::TEXTURE_CUBE_MAP),
         (C::TextureGen(Coord::S), gl::TEXTURE_GEN_S),
@@ -924,4 +931,48 @@ fn every_typed_parameter_is_accepted() {
         assert_eq!(ctx.framebuffer_status(t), Some(FramebufferStatus::FramebufferComplete));
     }
     assert_eq!(ctx.get_error(), gl::NO_ERROR);
+}
+
+#[test]
+fn typed_combiner_calls_set_what_gl_tex_env_sets() {
+    let mut ctx = context();
+    ctx.active_unit(TextureUnit::ALL[3]);
+    ctx.set_env_mode(EnvMode::Combine);
+    ctx.set_combine_rgb(CombineFunc::Dot3Rgba);
+    ctx.set_combine_alpha(CombineFunc::Interpolate);
+    ctx.set_combine_rgb_arg(CombineArg::Arg1, CombineSource::Texture2, CombineOperand::OneMinusSrcAlpha);
+    ctx.set_combine_alpha_arg(CombineArg::Arg2, CombineSource::PrimaryColor, CombineOperand::OneMinusSrcAlpha);
+    ctx.set_combine_scale(CombineScale::Four, CombineScale::Two);
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    let f = |ctx: &mut GlContext<NullBackend>, p: TexEnvParam| ctx.tex_env_value(p);
+    assert_eq!(f(&mut ctx, TexEnvParam::EnvMode), [gl::COMBINE as f32]);
+    assert_eq!(f(&mut ctx, TexEnvParam::CombineRgb), [gl::DOT3_RGBA as f32]);
+    assert_eq!(f(&mut ctx, TexEnvParam::CombineAlpha), [gl::INTERPOLATE as f32]);
+    assert_eq!(f(&mut ctx, TexEnvParam::Source1Rgb), [gl::TEXTURE2 as f32]);
+    assert_eq!(f(&mut ctx, TexEnvParam::Operand1Rgb), [gl::ONE_MINUS_SRC_ALPHA as f32]);
+    assert_eq!(f(&mut ctx, TexEnvParam::Source2Alpha), [gl::PRIMARY_COLOR as f32]);
+    assert_eq!(f(&mut ctx, TexEnvParam::Operand2Alpha), [gl::ONE_MINUS_SRC_ALPHA as f32]);
+    assert_eq!(ctx.tex_env_ints(TexEnvParam::RgbScale), [4]);
+    assert_eq!(ctx.tex_env_ints(TexEnvParam::AlphaScale), [2]);
+    // What the types cannot rule out is still GL's error: DOT3 for alpha, a colour operand for alpha.
+    ctx.set_combine_alpha(CombineFunc::Dot3Rgb);
+    assert_eq!(ctx.get_error(), gl::INVALID_ENUM);
+    ctx.set_combine_alpha_arg(CombineArg::Arg0, CombineSource::Texture, CombineOperand::SrcColor);
+    assert_eq!(ctx.get_error(), gl::INVALID_ENUM);
+    assert_eq!(f(&mut ctx, TexEnvParam::CombineAlpha), [gl::INTERPOLATE as f32]);
+}
+
+#[test]
+fn typed_1d_calls_define_what_gl_tex_image_1d_defines() {
+    let mut ctx = context();
+    ctx.bind_tex(TextureTarget::Tex1D, 5);
+    ctx.tex_image_1d_as(0, InternalFormat::Rgba, 8, PixelFormat::Rgba, PixelType::UnsignedByte, Some(&[9; 32]));
+    ctx.tex_sub_image_1d_as(0, 2, 4, PixelFormat::Rgba, PixelType::UnsignedByte, &[1; 16]);
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    assert_eq!(ctx.tex_level_parameter(ImageTarget::Tex2D, 0, TexLevelParam::TextureWidth), 0);
+    assert_eq!(ctx.get_tex_level_parameter_i(gl::TEXTURE_1D, 0, gl::TEXTURE_WIDTH), 8);
+    assert_eq!(ctx.get_tex_level_parameter_i(gl::TEXTURE_1D, 0, gl::TEXTURE_HEIGHT), 1);
+    // Past the image's width: GL's INVALID_VALUE.
+    ctx.tex_sub_image_1d_as(0, 6, 4, PixelFormat::Rgba, PixelType::UnsignedByte, &[1; 16]);
+    assert_eq!(ctx.get_error(), gl::INVALID_VALUE);
 }

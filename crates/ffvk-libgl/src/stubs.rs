@@ -33,11 +33,9 @@ macro_rules! stubs {
 }
 
 stubs! {
-    glLineStipple glPolygonStipple glBitmap
-    glTexImage1D glTexSubImage1D glCopyTexImage1D glCopyTexSubImage1D glTexImage3D glTexSubImage3D
-    glGetTexImage glGetTexParameteriv
-    glGetTexParameterfv glGetLightfv glGetLightiv glGetMaterialfv glGetMaterialiv glGetTexEnvfv
-    glGetTexEnviv glGetTexGenfv glGetTexGeniv glInterleavedArrays glEdgeFlag glEdgeFlagv
+    glLineStipple glPolygonStipple glBitmap glTexImage3D glTexSubImage3D glGetTexImage
+    glGetTexParameteriv glGetTexParameterfv glGetLightfv glGetLightiv glGetMaterialfv
+    glGetMaterialiv glGetTexGenfv glGetTexGeniv glInterleavedArrays glEdgeFlag glEdgeFlagv
     glEdgeFlagPointer glIndexi glIndexf glIndexPointer glClearIndex glClearAccum glAccum
     glSelectBuffer glRenderMode glInitNames glPushName glPopName glLoadName glPassThrough
     glFeedbackBuffer glEvalCoord1f glEvalCoord2f glMap1f glMap2f glMapGrid1f glMapGrid2f
@@ -45,15 +43,14 @@ stubs! {
     glCopyPixels glPrioritizeTextures glAreTexturesResident glColorTable glPushClientAttrib
     glPopClientAttrib glRasterPos4f glRasterPos4d glWindowPos3f glWindowPos3i glSecondaryColor3f
     glSecondaryColor3ub glSecondaryColorPointer glFogCoordf glFogCoordPointer glPointParameterf
-    glPointParameterfv glMultiDrawArrays
-    glMultiDrawElements glSampleCoverage glCompressedTexImage2D glCompressedTexSubImage2D
-    glGenBuffers glBindBuffer glBufferData glBufferSubData glDeleteBuffers glIsBuffer glMapBuffer
-    glUnmapBuffer glGenQueries glBeginQuery glEndQuery glGetQueryObjectuiv glDeleteQueries
-    glCreateShader glShaderSource glCompileShader glGetShaderiv glGetShaderInfoLog glDeleteShader
-    glCreateProgram glAttachShader glLinkProgram glGetProgramiv glGetProgramInfoLog glUseProgram
-    glDeleteProgram glGetUniformLocation glGetAttribLocation glBindAttribLocation glUniform1i
-    glUniform1f glUniform2f glUniform3f glUniform4f glUniform4fv glUniformMatrix4fv
-    glVertexAttribPointer glEnableVertexAttribArray glDisableVertexAttribArray glVertexAttrib4f
-    glDrawBuffers
+    glPointParameterfv glMultiDrawArrays glMultiDrawElements glSampleCoverage
+    glCompressedTexImage2D glCompressedTexSubImage2D glGenBuffers glBindBuffer glBufferData
+    glBufferSubData glDeleteBuffers glIsBuffer glMapBuffer glUnmapBuffer glGenQueries
+    glBeginQuery glEndQuery glGetQueryObjectuiv glDeleteQueries glCreateShader glShaderSource
+    glCompileShader glGetShaderiv glGetShaderInfoLog glDeleteShader glCreateProgram
+    glAttachShader glLinkProgram glGetProgramiv glGetProgramInfoLog glUseProgram glDeleteProgram
+    glGetUniformLocation glGetAttribLocation glBindAttribLocation glUniform1i glUniform1f
+    glUniform2f glUniform3f glUniform4f glUniform4fv glUniformMatrix4fv glVertexAttribPointer
+    glEnableVertexAttribArray glDisableVertexAttribArray glVertexAttrib4f glDrawBuffers
     glTexImage2DMultisample glGetStringi
 }

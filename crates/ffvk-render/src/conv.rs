@@ -210,12 +210,17 @@ pub fn mag_filter(f: MagFilter) -> vk::Filter {
 }
 
 /// Wrap mode; legacy GL_CLAMP becomes CLAMP_TO_BORDER when both filters are linear, else
-/// CLAMP_TO_EDGE, with the shader saturating the coordinate (Mesa's lowering).
+/// CLAMP_TO_EDGE, with the shader saturating the coordinate (Mesa's lowering). The
+/// MIRROR_CLAMP*_EXT modes are mirrored once by the shader (|s|) and then clamp as
+/// GL_CLAMP, CLAMP_TO_EDGE and CLAMP_TO_BORDER do (llvmpipe's sampler does the same, so
+/// the linear filter reads the border next to s = 0 under MIRROR_CLAMP(_TO_BORDER)).
 pub fn address(wrap: Wrap, gl_clamp_border: bool) -> vk::SamplerAddressMode {
     match wrap {
-        Wrap::Clamp if gl_clamp_border => vk::SamplerAddressMode::CLAMP_TO_BORDER,
-        Wrap::Clamp | Wrap::ClampToEdge => vk::SamplerAddressMode::CLAMP_TO_EDGE,
-        Wrap::ClampToBorder => vk::SamplerAddressMode::CLAMP_TO_BORDER,
+        Wrap::Clamp | Wrap::MirrorClamp if gl_clamp_border => vk::SamplerAddressMode::CLAMP_TO_BORDER,
+        Wrap::Clamp | Wrap::MirrorClamp | Wrap::ClampToEdge | Wrap::MirrorClampToEdge => {
+            vk::SamplerAddressMode::CLAMP_TO_EDGE
+        }
+        Wrap::ClampToBorder | Wrap::MirrorClampToBorder => vk::SamplerAddressMode::CLAMP_TO_BORDER,
         Wrap::MirroredRepeat => vk::SamplerAddressMode::MIRRORED_REPEAT,
         Wrap::Repeat => vk::SamplerAddressMode::REPEAT,
     }
@@ -244,7 +249,12 @@ pub fn sampler(u: &BoundUnit, max_bias: f32) -> SamplerDesc {
     let bias = p.lod_bias + u.unit_lod_bias;
     let bias = if bias.is_nan() { 0.0 } else { bias.clamp(-max_bias, max_bias) };
     let border = u.levels.format.expand(p.border).map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) });
-    let wraps = [address(p.wrap[0], border_clamp), address(p.wrap[1], border_clamp), address(p.wrap[2], border_clamp)];
+    let mut wraps = [address(p.wrap[0], border_clamp), address(p.wrap[1], border_clamp), address(p.wrap[2], border_clamp)];
+    if u.target == TexTarget::Tex1D {
+        // A 1D texture is a 2D image of height 1 read at t = 0.5: T must not reach a border.
+        wraps[1] = vk::SamplerAddressMode::CLAMP_TO_EDGE;
+        wraps[2] = vk::SamplerAddressMode::CLAMP_TO_EDGE;
+    }
     let needs_border = wraps.contains(&vk::SamplerAddressMode::CLAMP_TO_BORDER) && border != [0.0; 4];
     SamplerDesc {
         mag: mag_filter(p.mag_filter),
@@ -273,6 +283,7 @@ mod tests {
             levels: Completeness { base: 0, last: 3, format: BaseFormat::Rgba, size: (8, 8) },
             params,
             env_mode: EnvMode::Modulate,
+            combine: None,
             texgen: [None; 4],
             texmat: false,
             unit_lod_bias: 0.0,
