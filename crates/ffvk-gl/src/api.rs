@@ -16,6 +16,23 @@
 
 /// GL enum value.
 pub type GLenum = u32;
+
+/// Where a vertex array, an index list or an interleaved block lives (GL 1.5).
+///
+/// GL takes one pointer that is an offset when a buffer object is bound
+/// (ARRAY_BUFFER for arrays, ELEMENT_ARRAY_BUFFER for indices) and a client address
+/// otherwise; Rust says which it means.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ArrayData<'a> {
+    /// Client memory, copied at the call (see the module docs). The array's
+    /// `*_ARRAY_BUFFER_BINDING` is 0.
+    Client(&'a [u8]),
+    /// A byte offset into the buffer bound to ARRAY_BUFFER (for pointer calls, captured
+    /// with its binding at the call, as GL does) or ELEMENT_ARRAY_BUFFER (for indices, read
+    /// at the draw). With no buffer bound GL would take it as an address; ffvk then draws
+    /// nothing from that array and says so.
+    Offset(usize),
+}
 /// GL bit mask.
 pub type GLbitfield = u32;
 
@@ -418,4 +435,168 @@ pub trait Gl {
         let _ = (target, level, pname);
         0
     }
+    // ---- GL 1.5 buffer objects (defaults: no buffers) -----------------------------------
+    /// glGenBuffers.
+    fn gen_buffers(&mut self, n: i32) -> Vec<u32> {
+        let _ = n;
+        Vec::new()
+    }
+    /// glDeleteBuffers (unbinds each from every binding point and vertex array).
+    fn delete_buffers(&mut self, names: &[u32]) {
+        let _ = names;
+    }
+    /// glIsBuffer (true once a name has been bound).
+    fn is_buffer(&mut self, name: u32) -> bool {
+        let _ = name;
+        false
+    }
+    /// glBindBuffer (ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER, PIXEL_PACK_BUFFER,
+    /// PIXEL_UNPACK_BUFFER).
+    fn bind_buffer(&mut self, target: GLenum, buffer: u32) {
+        let _ = (target, buffer);
+    }
+    /// glBufferData; `data` None = undefined contents; `size` bytes of `data` are used.
+    fn buffer_data(&mut self, target: GLenum, size: isize, data: Option<&[u8]>, usage: GLenum) {
+        let _ = (target, size, data, usage);
+    }
+    /// glBufferSubData.
+    fn buffer_sub_data(&mut self, target: GLenum, offset: isize, data: &[u8]) {
+        let _ = (target, offset, data);
+    }
+    /// glGetBufferSubData: `size` bytes from `offset` (empty on error).
+    fn get_buffer_sub_data(&mut self, target: GLenum, offset: isize, size: isize) -> Vec<u8> {
+        let _ = (target, offset, size);
+        Vec::new()
+    }
+    /// glMapBuffer, copy-in/copy-out: the store's bytes as a copy (None on error); what the
+    /// program changes in it reaches the buffer through [`Gl::unmap_buffer`].
+    fn map_buffer(&mut self, target: GLenum, access: GLenum) -> Option<Vec<u8>> {
+        let _ = (target, access);
+        None
+    }
+    /// glUnmapBuffer: `written` = the mapping's bytes after the program's writes (ignored
+    /// for READ_ONLY maps; None = nothing written). Returns GL's result.
+    fn unmap_buffer(&mut self, target: GLenum, written: Option<&[u8]>) -> bool {
+        let _ = (target, written);
+        false
+    }
+    /// glGetBufferParameteriv (BUFFER_SIZE, BUFFER_USAGE, BUFFER_ACCESS, BUFFER_MAPPED).
+    fn get_buffer_parameter_i(&mut self, target: GLenum, pname: GLenum) -> i32 {
+        let _ = (target, pname);
+        0
+    }
+
+    // ---- vertex arrays of every type (GL 1.1–1.5) --------------------------------------
+    /// glVertexPointer of any GL type (SHORT, INT, FLOAT, DOUBLE), from client bytes or
+    /// an ARRAY_BUFFER offset. The default takes FLOAT client arrays only.
+    fn vertex_pointer_data(&mut self, size: i32, ty: GLenum, stride: i32, data: ArrayData<'_>) {
+        if let (crate::consts::FLOAT, ArrayData::Client(b)) = (ty, data) {
+            self.vertex_pointer(size, stride, &floats(b))
+        }
+    }
+    /// glNormalPointer of any GL type (BYTE, SHORT, INT normalised; FLOAT, DOUBLE).
+    fn normal_pointer_data(&mut self, ty: GLenum, stride: i32, data: ArrayData<'_>) {
+        if let (crate::consts::FLOAT, ArrayData::Client(b)) = (ty, data) {
+            self.normal_pointer(stride, &floats(b))
+        }
+    }
+    /// glColorPointer of any GL type (integers normalised).
+    fn color_pointer_data(&mut self, size: i32, ty: GLenum, stride: i32, data: ArrayData<'_>) {
+        if let (crate::consts::FLOAT, ArrayData::Client(b)) = (ty, data) {
+            self.color_pointer(size, stride, &floats(b))
+        }
+    }
+    /// glTexCoordPointer of any GL type (SHORT, INT, FLOAT, DOUBLE), client-active unit.
+    fn tex_coord_pointer_data(&mut self, size: i32, ty: GLenum, stride: i32, data: ArrayData<'_>) {
+        if let (crate::consts::FLOAT, ArrayData::Client(b)) = (ty, data) {
+            self.tex_coord_pointer(size, stride, &floats(b))
+        }
+    }
+    /// glInterleavedArrays (the 14 formats of GL 2.1 table 2.5). The default does nothing.
+    fn interleaved_arrays(&mut self, format: GLenum, stride: i32, data: ArrayData<'_>) {
+        let _ = (format, stride, data);
+    }
+    /// glArrayElement: element `i` of every enabled array, vertex last (inside glBegin/glEnd).
+    fn array_element(&mut self, i: i32) {
+        let _ = i;
+    }
+    /// glDrawElements with indices from client bytes or an ELEMENT_ARRAY_BUFFER offset. The
+    /// default handles client bytes through [`Gl::draw_elements_typed`].
+    fn draw_elements_data(&mut self, mode: GLenum, count: i32, ty: GLenum, indices: ArrayData<'_>) {
+        if let ArrayData::Client(b) = indices {
+            self.draw_elements_typed(mode, count, ty, b)
+        }
+    }
+    /// glDrawRangeElements (GL 1.2): INVALID_VALUE when `end` < `start`, then as
+    /// glDrawElements.
+    fn draw_range_elements(&mut self, mode: GLenum, start: u32, end: u32, count: i32, ty: GLenum, indices: ArrayData<'_>) {
+        let _ = (start, end);
+        self.draw_elements_data(mode, count, ty, indices)
+    }
+    /// glMultiDrawArrays (GL 1.4): `first.len().min(count.len())` draws.
+    fn multi_draw_arrays(&mut self, mode: GLenum, first: &[i32], count: &[i32]) {
+        for (&f, &c) in first.iter().zip(count) {
+            self.draw_arrays(mode, f, c)
+        }
+    }
+    /// glMultiDrawElements (GL 1.4): one draw per `count` / `indices` pair.
+    fn multi_draw_elements(&mut self, mode: GLenum, count: &[i32], ty: GLenum, indices: &[ArrayData<'_>]) {
+        for (&c, &i) in count.iter().zip(indices) {
+            self.draw_elements_data(mode, c, ty, i)
+        }
+    }
+    /// glGetPointerv for the `*_ARRAY_POINTER` pnames: the offset of an array that reads a
+    /// buffer object (or 0 when never set); None for a copied client array (ffvk keeps no
+    /// program address) or an unknown pname (INVALID_ENUM).
+    fn get_pointer_v(&mut self, pname: GLenum) -> Option<usize> {
+        let _ = pname;
+        None
+    }
+
+    // ---- lists, rectangles, strings and queries ----------------------------------------
+    /// glRectf: the polygon (x1,y1) (x2,y1) (x2,y2) (x1,y2) at z = 0 (GL 2.1 §2.11).
+    fn rect_f(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) {
+        self.begin(crate::consts::POLYGON);
+        self.vertex2f(x1, y1);
+        self.vertex2f(x2, y1);
+        self.vertex2f(x2, y2);
+        self.vertex2f(x1, y2);
+        self.end();
+    }
+    /// glRectd (glRects/glRecti convert exactly).
+    fn rect_d(&mut self, x1: f64, y1: f64, x2: f64, y2: f64) {
+        self.rect_f(x1 as f32, y1 as f32, x2 as f32, y2 as f32)
+    }
+    /// glCallLists: `n` names of type `ty` (BYTE … FLOAT, 2_BYTES, 3_BYTES, 4_BYTES) from
+    /// `lists`, each offset by glListBase. The default calls [`Gl::call_list`] (base 0).
+    fn call_lists(&mut self, n: i32, ty: GLenum, lists: &[u8]) {
+        let Ok(t) = crate::enums::ListNameType::try_from(ty) else { return };
+        for l in t.decode(n.max(0) as usize, lists) {
+            self.call_list(l)
+        }
+    }
+    /// glListBase. The default does nothing.
+    fn list_base(&mut self, base: u32) {
+        let _ = base;
+    }
+    /// glGetString (VENDOR, RENDERER, VERSION, EXTENSIONS, SHADING_LANGUAGE_VERSION);
+    /// None on error.
+    fn get_string(&mut self, name: GLenum) -> Option<String> {
+        let _ = name;
+        None
+    }
+    /// glGetBooleanv (GL 2.1 §6.1.2: a value is TRUE when non-zero). The default converts
+    /// [`Gl::get_float_v`].
+    fn get_boolean_v(&mut self, pname: GLenum) -> Vec<bool> {
+        self.get_float_v(pname).into_iter().map(|v| v != 0.0).collect()
+    }
+    /// glGetDoublev. The default widens [`Gl::get_float_v`].
+    fn get_double_v(&mut self, pname: GLenum) -> Vec<f64> {
+        self.get_float_v(pname).into_iter().map(f64::from).collect()
+    }
+}
+
+/// Native-endian bytes as floats (the default pointer bodies' FLOAT path).
+fn floats(b: &[u8]) -> Vec<f32> {
+    b.chunks_exact(4).map(|c| f32::from_ne_bytes([c[0], c[1], c[2], c[3]])).collect()
 }

@@ -75,6 +75,7 @@ pub struct GlContext<B: Backend> {
     pub(crate) textures: Textures,
     pub(crate) current: Current,
     pub(crate) client: ClientState,
+    pub(crate) buffers: crate::buffers::Buffers,
     pub(crate) immediate: Immediate,
     pub(crate) list: CommandList,
     /// Draw state shared by draws until something changes (then rebuilt).
@@ -116,6 +117,7 @@ impl<B: Backend> GlContext<B> {
             textures,
             current: Current::default(),
             client: ClientState::default(),
+            buffers: crate::buffers::Buffers::default(),
             immediate: Immediate::default(),
             list: CommandList::default(),
             draw_state: None,

@@ -1026,5 +1026,7 @@ const fn str_coord(c: StrCoord) -> Coord {
 
 // The token families of the remaining calls (client arrays, lists, hints, lighting
 // parameters, pixel store, framebuffer objects, bit masks), kept apart for size.
+mod arrays;
 mod calls;
+pub use arrays::*;
 pub use calls::*;

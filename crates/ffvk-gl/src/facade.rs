@@ -8,7 +8,8 @@ use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::enums::PolygonMode;
 use crate::state::UNITS;
-use crate::{GLbitfield, GLenum, Gl};
+use crate::arrays::Which;
+use crate::{ArrayData, GLbitfield, GLenum, Gl};
 
 pub(crate) fn clamp01(v: f32) -> f32 {
     // NaN becomes 0, as in Mesa (no NaN reaches a Vulkan struct or a shader from here).
@@ -785,6 +786,82 @@ impl<B: Backend> Gl for GlContext<B> {
 
     fn get_tex_level_parameter_i(&mut self, target: GLenum, level: i32, pname: GLenum) -> i32 {
         crate::proxy::get_tex_level_parameter(self, target, level, pname)
+    }
+
+    fn gen_buffers(&mut self, n: i32) -> Vec<u32> {
+        crate::buffers::gen(self, n)
+    }
+    fn delete_buffers(&mut self, names: &[u32]) {
+        crate::buffers::delete(self, names)
+    }
+    fn is_buffer(&mut self, name: u32) -> bool {
+        crate::buffers::is(self, name)
+    }
+    fn bind_buffer(&mut self, target: GLenum, buffer: u32) {
+        crate::buffers::bind(self, target, buffer)
+    }
+    fn buffer_data(&mut self, target: GLenum, size: isize, data: Option<&[u8]>, usage: GLenum) {
+        crate::buffers::data(self, target, size, data, usage)
+    }
+    fn buffer_sub_data(&mut self, target: GLenum, offset: isize, data: &[u8]) {
+        crate::buffers::sub_data(self, target, offset, data)
+    }
+    fn get_buffer_sub_data(&mut self, target: GLenum, offset: isize, size: isize) -> Vec<u8> {
+        crate::buffers::get_sub_data(self, target, offset, size)
+    }
+    fn map_buffer(&mut self, target: GLenum, access: GLenum) -> Option<Vec<u8>> {
+        crate::buffers::map(self, target, access)
+    }
+    fn unmap_buffer(&mut self, target: GLenum, written: Option<&[u8]>) -> bool {
+        crate::buffers::unmap(self, target, written)
+    }
+    fn get_buffer_parameter_i(&mut self, target: GLenum, pname: GLenum) -> i32 {
+        crate::buffers::parameter(self, target, pname)
+    }
+    fn vertex_pointer_data(&mut self, size: i32, ty: GLenum, stride: i32, data: ArrayData<'_>) {
+        crate::arrays::pointer(self, Which::Vertex, size, ty, stride, data)
+    }
+    fn normal_pointer_data(&mut self, ty: GLenum, stride: i32, data: ArrayData<'_>) {
+        crate::arrays::pointer(self, Which::Normal, 3, ty, stride, data)
+    }
+    fn color_pointer_data(&mut self, size: i32, ty: GLenum, stride: i32, data: ArrayData<'_>) {
+        crate::arrays::pointer(self, Which::Color, size, ty, stride, data)
+    }
+    fn tex_coord_pointer_data(&mut self, size: i32, ty: GLenum, stride: i32, data: ArrayData<'_>) {
+        crate::arrays::pointer(self, Which::TexCoord, size, ty, stride, data)
+    }
+    fn interleaved_arrays(&mut self, format: GLenum, stride: i32, data: ArrayData<'_>) {
+        crate::arrays::interleaved(self, format, stride, data)
+    }
+    fn array_element(&mut self, i: i32) {
+        crate::arrays::array_element(self, i)
+    }
+    fn draw_elements_data(&mut self, mode: GLenum, count: i32, ty: GLenum, indices: ArrayData<'_>) {
+        crate::arrays::draw_elements(self, mode, count, ty, indices)
+    }
+    fn draw_range_elements(&mut self, mode: GLenum, start: u32, end: u32, count: i32, ty: GLenum, indices: ArrayData<'_>) {
+        crate::arrays::draw_range_elements(self, mode, start, end, count, ty, indices)
+    }
+    fn multi_draw_arrays(&mut self, mode: GLenum, first: &[i32], count: &[i32]) {
+        crate::arrays::multi_draw_arrays(self, mode, first, count)
+    }
+    fn multi_draw_elements(&mut self, mode: GLenum, count: &[i32], ty: GLenum, indices: &[ArrayData<'_>]) {
+        crate::arrays::multi_draw_elements(self, mode, count, ty, indices)
+    }
+    fn get_pointer_v(&mut self, pname: GLenum) -> Option<usize> {
+        crate::arrays::get_pointer(self, pname)
+    }
+    fn rect_f(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) {
+        crate::vertex::rect(self, x1, y1, x2, y2)
+    }
+    fn call_lists(&mut self, n: i32, ty: GLenum, lists: &[u8]) {
+        crate::lists::call_lists(self, n, ty, lists)
+    }
+    fn list_base(&mut self, base: u32) {
+        crate::lists::list_base(self, base)
+    }
+    fn get_string(&mut self, name: GLenum) -> Option<String> {
+        crate::strings::get_string(self, name)
     }
 
     fn check_framebuffer_status(&mut self, target: GLenum) -> GLenum {

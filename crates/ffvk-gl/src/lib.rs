@@ -9,10 +9,12 @@
 #![warn(missing_docs)]
 
 mod alloc;
+mod arrays;
 pub mod api;
 mod assemble;
 mod attrib;
 pub mod blend;
+mod buffers;
 pub mod capture;
 pub mod cmd;
 pub mod consts;
@@ -33,6 +35,7 @@ pub mod pixels;
 pub mod proxy;
 mod query;
 mod raster;
+pub mod strings;
 pub mod state;
 mod texcalls;
 mod texcopy;
@@ -42,7 +45,7 @@ mod transform;
 pub mod typed;
 mod vertex;
 
-pub use api::{GLbitfield, GLenum, Gl};
+pub use api::{ArrayData, GLbitfield, GLenum, Gl};
 pub use context::{Backend, BackendError, GlContext, NullBackend};
 pub use debug::{enum_name, error_name, DebugMessage, DebugSeverity, DebugSource, DebugType};
 pub use lists::MAX_LIST_COMMANDS;

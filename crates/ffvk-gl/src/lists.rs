@@ -90,6 +90,10 @@ pub(crate) enum ListOp {
     /// attributes the list set (the others come from the current state at execution).
     Draw(crate::enums::PrimitiveMode, Vec<Vertex>, Vec<AttrMask>),
     CallList(u32),
+    /// glCallLists' names, decoded (glListBase is added at execution).
+    CallLists(Vec<u32>),
+    /// glListBase.
+    ListBase(u32),
     Enable(GLenum, bool),
     MatrixMode(GLenum),
     LoadMatrix(Mat4),
@@ -207,6 +211,8 @@ pub(crate) struct Lists {
     exhausted: bool,
     /// The outermost glCallList's list.
     outer: u32,
+    /// GL_LIST_BASE.
+    pub(crate) base: u32,
 }
 
 impl Lists {
@@ -301,6 +307,8 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
     match op {
         ListOp::Draw(mode, verts, set) => replay_draw(ctx, *mode, verts, set),
         ListOp::CallList(l) => ctx.call_list(*l),
+        ListOp::CallLists(names) => run_lists(ctx, names),
+        ListOp::ListBase(b) => list_base(ctx, *b),
         ListOp::Enable(cap, on) => {
             if *on {
                 ctx.enable(*cap)
@@ -526,4 +534,50 @@ pub(crate) fn is_list<B: Backend>(ctx: &mut GlContext<B>, list: u32) -> bool {
         return false;
     }
     ctx.lists.lists.contains_key(&list) || ctx.lists.is_reserved(list)
+}
+
+/// glCallLists (GL 2.1 §5.4; Mesa's order: type, then `n`).
+pub(crate) fn call_lists<B: Backend>(ctx: &mut GlContext<B>, n: i32, ty: GLenum, lists: &[u8]) {
+    let Ok(t) = crate::enums::ListNameType::try_from(ty) else { return ctx.set_error(gl::INVALID_ENUM) };
+    if n < 0 {
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
+    let names = t.decode(n as usize, lists);
+    if names.len() < n as usize {
+        ctx.report(format_args!("glCallLists({n}): only {} names given; the rest are not called", names.len()));
+    }
+    if ctx.record(|| ListOp::CallLists(names.clone())) {
+        return;
+    }
+    run_lists(ctx, &names)
+}
+
+/// Executes `names` + GL_LIST_BASE; name 0 and names without a list do nothing.
+fn run_lists<B: Backend>(ctx: &mut GlContext<B>, names: &[u32]) {
+    for &id in names {
+        let list = ctx.lists.base.wrapping_add(id);
+        // As a nested call: the lists' commands are not recorded again (compile-and-execute).
+        if list != 0 && ctx.lists.lists.contains_key(&list) {
+            let outer = ctx.lists.replaying;
+            ctx.lists.replaying = outer.max(1);
+            if outer == 0 {
+                ctx.lists.executed = 0;
+                ctx.lists.exhausted = false;
+                ctx.lists.outer = list;
+            }
+            call_list(ctx, list);
+            ctx.lists.replaying = outer;
+        }
+    }
+}
+
+/// glListBase (compiled into lists).
+pub(crate) fn list_base<B: Backend>(ctx: &mut GlContext<B>, base: u32) {
+    if ctx.record(|| ListOp::ListBase(base)) {
+        return;
+    }
+    if ctx.in_begin() {
+        return;
+    }
+    ctx.lists.base = base;
 }

@@ -156,6 +156,6 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         | gl::FOG_COLOR
         | gl::FOG_COORDINATE_SOURCE
         | gl::FOG_HINT => crate::fog::get(&r.fog, pname),
-        _ => crate::blend::get(r, pname),
+        _ => crate::arrays::get(ctx, pname).or_else(|| crate::blend::get(r, pname)),
     }
 }

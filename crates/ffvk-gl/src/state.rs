@@ -305,28 +305,72 @@ impl Raster {
     }
 }
 
-/// One client array (copied at the pointer call, see [`crate::api`]).
-#[derive(Clone, Debug, Default, PartialEq)]
+/// One vertex array: a copy of client memory made at the pointer call (see
+/// [`crate::api`]), or an offset into the buffer object bound to GL_ARRAY_BUFFER at the
+/// pointer call (its `*_ARRAY_BUFFER_BINDING`), read at draw time.
+#[derive(Clone, Debug, PartialEq)]
 pub struct ClientArray {
     /// Enabled with glEnableClientState.
     pub enabled: bool,
-    /// Components per element.
+    /// Components per element (`*_ARRAY_SIZE`).
     pub size: usize,
-    /// Stride in floats (0 = tightly packed).
+    /// Component type (`*_ARRAY_TYPE`).
+    pub ty: crate::enums::ArrayType,
+    /// Stride in bytes as given (`*_ARRAY_STRIDE`; 0 = tightly packed).
     pub stride: usize,
-    /// The data.
-    pub data: Vec<f32>,
+    /// Integer components map to [0, 1] / [-1, 1] (normals and colours, GL 2.1 §2.8).
+    pub normalized: bool,
+    /// The copied client bytes (when `buffer` is 0).
+    pub client: Vec<u8>,
+    /// `*_ARRAY_BUFFER_BINDING`: the buffer the pointer is an offset into (0 = client).
+    pub buffer: u32,
+    /// Byte offset into `buffer`.
+    pub offset: usize,
+}
+
+impl Default for ClientArray {
+    fn default() -> Self {
+        // GL's initial size and type (table 6.6).
+        Self {
+            enabled: false,
+            size: 4,
+            ty: crate::enums::ArrayType::Float,
+            stride: 0,
+            normalized: false,
+            client: Vec::new(),
+            buffer: 0,
+            offset: 0,
+        }
+    }
 }
 
 impl ClientArray {
-    /// Element `i` as up to 4 floats, or None past the end.
-    pub fn get(&self, i: usize, default: [f32; 4]) -> Option<[f32; 4]> {
-        let stride = if self.stride == 0 { self.size } else { self.stride };
-        let at = i.checked_mul(stride)?;
-        let s = self.data.get(at..at + self.size)?;
+    /// Element `i` as up to 4 floats over `default`, or None past the end of its data
+    /// (or when its buffer has no store).
+    pub(crate) fn get(&self, i: usize, default: [f32; 4], buffers: &crate::buffers::Buffers) -> Option<[f32; 4]> {
+        let tb = self.ty.bytes();
+        let elem = self.size * tb;
+        let stride = if self.stride == 0 { elem } else { self.stride };
+        let (src, base) = if self.buffer == 0 {
+            (self.client.as_slice(), 0)
+        } else {
+            (buffers.data(self.buffer)?, self.offset)
+        };
+        let at = i.checked_mul(stride)?.checked_add(base)?;
+        let s = src.get(at..at.checked_add(elem)?)?;
         let mut out = default;
-        out[..self.size].copy_from_slice(s);
+        for (o, b) in out.iter_mut().zip(s.chunks_exact(tb)) {
+            *o = self.ty.decode(b, self.normalized);
+        }
         Some(out)
+    }
+
+    /// Forgets buffer `name` (deleted): GL resets the array's binding to 0.
+    pub(crate) fn unbind_buffer(&mut self, name: u32) {
+        if self.buffer == name {
+            self.buffer = 0;
+            self.client.clear();
+        }
     }
 }
 
@@ -343,6 +387,15 @@ pub struct ClientState {
     pub tex: [ClientArray; UNITS],
     /// glClientActiveTexture index.
     pub active: usize,
+}
+
+impl ClientState {
+    /// Calls `f` on every array.
+    pub(crate) fn for_each_array(&mut self, mut f: impl FnMut(&mut ClientArray)) {
+        for a in [&mut self.vertex, &mut self.normal, &mut self.color].into_iter().chain(self.tex.iter_mut()) {
+            f(a)
+        }
+    }
 }
 
 /// The current vertex attributes.

@@ -575,6 +575,115 @@ pub trait TypedGl: Gl {
     fn tex_level_parameter(&mut self, target: ImageTarget, level: u8, pname: TexLevelParam) -> i32 {
         self.get_tex_level_parameter_i(target.gl(), i32::from(level), pname.gl())
     }
+    /// glBindBuffer.
+    fn bind_buf(&mut self, target: BufferTarget, buffer: u32) {
+        self.bind_buffer(target.gl(), buffer);
+    }
+
+    /// glBufferData (`data` None = undefined contents of `size` bytes).
+    fn buffer_data_as(&mut self, target: BufferTarget, size: usize, data: Option<&[u8]>, usage: BufferUsage) {
+        self.buffer_data(target.gl(), isize::try_from(size).unwrap_or(isize::MAX), data, usage.gl());
+    }
+
+    /// glBufferSubData.
+    fn buffer_sub_data_as(&mut self, target: BufferTarget, offset: usize, data: &[u8]) {
+        self.buffer_sub_data(target.gl(), isize::try_from(offset).unwrap_or(isize::MAX), data);
+    }
+
+    /// glGetBufferSubData.
+    fn buffer_bytes(&mut self, target: BufferTarget, offset: usize, size: usize) -> Vec<u8> {
+        let c = |v: usize| isize::try_from(v).unwrap_or(isize::MAX);
+        self.get_buffer_sub_data(target.gl(), c(offset), c(size))
+    }
+
+    /// glMapBuffer (copy-in/copy-out, see [`Gl::map_buffer`]).
+    fn map_buf(&mut self, target: BufferTarget, access: BufferAccess) -> Option<Vec<u8>> {
+        self.map_buffer(target.gl(), access.gl())
+    }
+
+    /// glUnmapBuffer.
+    fn unmap_buf(&mut self, target: BufferTarget, written: Option<&[u8]>) -> bool {
+        self.unmap_buffer(target.gl(), written)
+    }
+
+    /// glGetBufferParameteriv.
+    fn buffer_parameter(&mut self, target: BufferTarget, pname: BufferParam) -> i32 {
+        self.get_buffer_parameter_i(target.gl(), pname.gl())
+    }
+
+    /// glVertexPointer of any type.
+    fn vertex_array(&mut self, size: u8, ty: VertexType, stride: u32, data: crate::ArrayData<'_>) {
+        self.vertex_pointer_data(i32::from(size), ty.gl(), size_param(stride), data);
+    }
+
+    /// glNormalPointer of any type.
+    fn normal_array(&mut self, ty: NormalType, stride: u32, data: crate::ArrayData<'_>) {
+        self.normal_pointer_data(ty.gl(), size_param(stride), data);
+    }
+
+    /// glColorPointer of any type.
+    fn color_array(&mut self, size: u8, ty: ArrayType, stride: u32, data: crate::ArrayData<'_>) {
+        self.color_pointer_data(i32::from(size), ty.gl(), size_param(stride), data);
+    }
+
+    /// glTexCoordPointer of any type.
+    fn tex_coord_array(&mut self, size: u8, ty: VertexType, stride: u32, data: crate::ArrayData<'_>) {
+        self.tex_coord_pointer_data(i32::from(size), ty.gl(), size_param(stride), data);
+    }
+
+    /// glInterleavedArrays.
+    fn interleaved(&mut self, format: InterleavedFormat, stride: u32, data: crate::ArrayData<'_>) {
+        self.interleaved_arrays(format.gl(), size_param(stride), data);
+    }
+
+    /// glDrawElements from client bytes or the element buffer.
+    fn draw_elements_at(&mut self, mode: PrimitiveMode, count: u32, ty: IndexType, indices: crate::ArrayData<'_>) {
+        self.draw_elements_data(mode.gl(), size_param(count), ty.gl(), indices);
+    }
+
+    /// glDrawRangeElements.
+    fn draw_range_elements_at(
+        &mut self,
+        mode: PrimitiveMode,
+        range: std::ops::RangeInclusive<u32>,
+        count: u32,
+        ty: IndexType,
+        indices: crate::ArrayData<'_>,
+    ) {
+        self.draw_range_elements(mode.gl(), *range.start(), *range.end(), size_param(count), ty.gl(), indices);
+    }
+
+    /// glMultiDrawArrays.
+    fn multi_draw_arrays_mode(&mut self, mode: PrimitiveMode, first: &[i32], count: &[i32]) {
+        self.multi_draw_arrays(mode.gl(), first, count);
+    }
+
+    /// glMultiDrawElements.
+    fn multi_draw_elements_mode(&mut self, mode: PrimitiveMode, count: &[i32], ty: IndexType, indices: &[crate::ArrayData<'_>]) {
+        self.multi_draw_elements(mode.gl(), count, ty.gl(), indices);
+    }
+
+    /// glCallLists.
+    fn call_lists_of(&mut self, n: u32, ty: ListNameType, lists: &[u8]) {
+        self.call_lists(size_param(n), ty.gl(), lists);
+    }
+
+    /// glGetString.
+    fn string(&mut self, name: StringName) -> Option<String> {
+        self.get_string(name.gl())
+    }
+
+    /// glGetPointerv.
+    fn array_pointer(&mut self, array: ClientArray) -> Option<usize> {
+        let pname = match array {
+            ClientArray::VertexArray => gl::VERTEX_ARRAY_POINTER,
+            ClientArray::NormalArray => gl::NORMAL_ARRAY_POINTER,
+            ClientArray::ColorArray => gl::COLOR_ARRAY_POINTER,
+            ClientArray::TextureCoordArray => gl::TEXTURE_COORD_ARRAY_POINTER,
+            _ => gl::INDEX_ARRAY_POINTER,
+        };
+        self.get_pointer_v(pname)
+    }
 }
 
 impl<G: Gl + ?Sized> TypedGl for G {}

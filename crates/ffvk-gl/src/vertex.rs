@@ -10,15 +10,12 @@ use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::enums::PrimitiveMode;
 use crate::lists::{set_tex, AttrMask, SET_COLOR, SET_NORMAL};
-use crate::state::ClientArray;
-use crate::{GLenum, Gl};
+use crate::arrays::Which;
+use crate::{ArrayData, GLenum, Gl};
 
-/// Stores a copied client array (stride in bytes → floats).
-pub(crate) fn set_array(a: &mut ClientArray, size: i32, stride: i32, data: &[f32]) {
-    a.size = size as usize;
-    a.stride = stride as usize / 4;
-    a.data.clear();
-    a.data.extend_from_slice(data);
+/// A FLOAT client array as bytes (the `&[f32]` pointer calls).
+fn float_bytes(data: &[f32]) -> Vec<u8> {
+    data.iter().flat_map(|f| f.to_ne_bytes()).collect()
 }
 
 /// glEnable/DisableClientState.
@@ -75,7 +72,10 @@ pub(crate) fn draw_indexed<B: Backend>(
     mode: PrimitiveMode,
     indices: impl IntoIterator<Item = u32>,
 ) {
-    let c = &ctx.client;
+    if crate::arrays::reads_mapped(ctx) {
+        return;
+    }
+    let (c, bufs) = (&ctx.client, &ctx.buffers);
     if !c.vertex.enabled {
         return;
     }
@@ -97,22 +97,22 @@ pub(crate) fn draw_indexed<B: Backend>(
     verts.clear();
     for i in indices {
         let i = i as usize;
-        let Some(p) = c.vertex.get(i, [0.0, 0.0, 0.0, 1.0]) else {
+        let Some(p) = c.vertex.get(i, [0.0, 0.0, 0.0, 1.0], bufs) else {
             ctx.report(format_args!("vertex index {i} is past the end of the vertex array; draw skipped"));
             ctx.scratch = verts;
             return;
         };
         let mut v = ctx.vertex_at(Vec4::from_array(p));
         if c.normal.enabled {
-            let n = c.normal.get(i, [0.0; 4]).unwrap_or([0.0; 4]);
+            let n = c.normal.get(i, [0.0; 4], bufs).unwrap_or([0.0; 4]);
             v.normal = [n[0], n[1], n[2]];
         }
         if c.color.enabled {
-            v.color = c.color.get(i, [0.0, 0.0, 0.0, 1.0]).unwrap_or(cur.color);
+            v.color = c.color.get(i, [0.0, 0.0, 0.0, 1.0], bufs).unwrap_or(cur.color);
         }
         for (u, t) in c.tex.iter().enumerate() {
             if t.enabled {
-                v.tex[u] = t.get(i, [0.0, 0.0, 0.0, 1.0]).unwrap_or(cur.tex[u]);
+                v.tex[u] = t.get(i, [0.0, 0.0, 0.0, 1.0], bufs).unwrap_or(cur.tex[u]);
             }
         }
         verts.push(v);
@@ -280,49 +280,28 @@ pub(crate) fn disable_client_state<B: Backend>(ctx: &mut GlContext<B>, array: GL
     crate::vertex::client_state(ctx, array, false)
 }
 
-/// glVertexPointer.
+/// glVertexPointer (FLOAT client data).
 pub(crate) fn vertex_pointer<B: Backend>(ctx: &mut GlContext<B>, size: i32, stride: i32, data: &[f32]) {
-    if ctx.in_begin() {
-        return;
-    }
-    if !(2..=4).contains(&size) || stride < 0 {
-        return ctx.set_error(gl::INVALID_VALUE);
-    }
-    crate::vertex::set_array(&mut ctx.client.vertex, size, stride, data);
+    let b = float_bytes(data);
+    crate::arrays::pointer(ctx, Which::Vertex, size, gl::FLOAT, stride, ArrayData::Client(&b))
 }
 
-/// glNormalPointer.
+/// glNormalPointer (FLOAT client data).
 pub(crate) fn normal_pointer<B: Backend>(ctx: &mut GlContext<B>, stride: i32, data: &[f32]) {
-    if ctx.in_begin() {
-        return;
-    }
-    if stride < 0 {
-        return ctx.set_error(gl::INVALID_VALUE);
-    }
-    crate::vertex::set_array(&mut ctx.client.normal, 3, stride, data);
+    let b = float_bytes(data);
+    crate::arrays::pointer(ctx, Which::Normal, 3, gl::FLOAT, stride, ArrayData::Client(&b))
 }
 
-/// glColorPointer.
+/// glColorPointer (FLOAT client data).
 pub(crate) fn color_pointer<B: Backend>(ctx: &mut GlContext<B>, size: i32, stride: i32, data: &[f32]) {
-    if ctx.in_begin() {
-        return;
-    }
-    if !(3..=4).contains(&size) || stride < 0 {
-        return ctx.set_error(gl::INVALID_VALUE);
-    }
-    crate::vertex::set_array(&mut ctx.client.color, size, stride, data);
+    let b = float_bytes(data);
+    crate::arrays::pointer(ctx, Which::Color, size, gl::FLOAT, stride, ArrayData::Client(&b))
 }
 
-/// glTexCoordPointer.
+/// glTexCoordPointer (FLOAT client data).
 pub(crate) fn tex_coord_pointer<B: Backend>(ctx: &mut GlContext<B>, size: i32, stride: i32, data: &[f32]) {
-    if ctx.in_begin() {
-        return;
-    }
-    if !(1..=4).contains(&size) || stride < 0 {
-        return ctx.set_error(gl::INVALID_VALUE);
-    }
-    let unit = ctx.client.active;
-    crate::vertex::set_array(&mut ctx.client.tex[unit], size, stride, data);
+    let b = float_bytes(data);
+    crate::arrays::pointer(ctx, Which::TexCoord, size, gl::FLOAT, stride, ArrayData::Client(&b))
 }
 
 /// glClientActiveTexture.
@@ -390,4 +369,17 @@ pub(crate) fn draw_elements_u16<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum
         return;
     }
     crate::vertex::draw_indexed(ctx, mode, indices.iter().map(|&i| i as u32));
+}
+
+/// glRect: glBegin(POLYGON), the four corners at z = 0, glEnd (GL 2.1 §2.11), so a list
+/// compiles it as that polygon; inside glBegin/glEnd it is INVALID_OPERATION.
+pub(crate) fn rect<B: Backend>(ctx: &mut GlContext<B>, x1: f32, y1: f32, x2: f32, y2: f32) {
+    if ctx.in_begin() {
+        return;
+    }
+    ctx.begin(gl::POLYGON);
+    for (x, y) in [(x1, y1), (x2, y1), (x2, y2), (x1, y2)] {
+        ctx.vertex4f(x, y, 0.0, 1.0);
+    }
+    ctx.end();
 }

@@ -77,6 +77,25 @@ const TYPED: &[(&str, &[&str])] = &[
     ("renderbuffer_storage", &["renderbuffer_storage_as"]),
     ("framebuffer_renderbuffer", &["framebuffer_rbo"]),
     ("get_tex_level_parameter_i", &["tex_level_parameter"]),
+    ("bind_buffer", &["bind_buf"]),
+    ("buffer_data", &["buffer_data_as"]),
+    ("buffer_sub_data", &["buffer_sub_data_as"]),
+    ("get_buffer_sub_data", &["buffer_bytes"]),
+    ("map_buffer", &["map_buf"]),
+    ("unmap_buffer", &["unmap_buf"]),
+    ("get_buffer_parameter_i", &["buffer_parameter"]),
+    ("vertex_pointer_data", &["vertex_array"]),
+    ("normal_pointer_data", &["normal_array"]),
+    ("color_pointer_data", &["color_array"]),
+    ("tex_coord_pointer_data", &["tex_coord_array"]),
+    ("interleaved_arrays", &["interleaved"]),
+    ("draw_elements_data", &["draw_elements_at"]),
+    ("draw_range_elements", &["draw_range_elements_at"]),
+    ("multi_draw_arrays", &["multi_draw_arrays_mode"]),
+    ("multi_draw_elements", &["multi_draw_elements_mode"]),
+    ("call_lists", &["call_lists_of"]),
+    ("get_string", &["string"]),
+    ("get_pointer_v", &["array_pointer"]),
 ];
 
 /// Enum-taking `Gl` methods with no typed form, and why.
@@ -87,6 +106,8 @@ const EXEMPT: &[(&str, &str)] = &[
          enum would be a copy of the state tables, and a wrong pname only returns nothing",
     ),
     ("get_float_v", "queries: as get_integer_v"),
+    ("get_boolean_v", "queries: as get_integer_v"),
+    ("get_double_v", "queries: as get_integer_v"),
 ];
 
 /// `(name, parameter text)` of every `fn` declared in `src`, parameters up to the

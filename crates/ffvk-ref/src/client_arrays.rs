@@ -15,33 +15,52 @@ pub(crate) enum ArrayKind {
     TexCoord(usize),
 }
 
-/// One owned array and the layout GL was told about.
+/// One owned array and the layout GL was told about, or the marker of an array that
+/// reads a buffer object (GL owns that memory; draws are not bounds-checked here —
+/// llvmpipe's vertex fetch clamps to the buffer's size).
 #[derive(Debug)]
 pub(crate) struct ClientArray {
-    data: Vec<f32>,
-    size: i32,
+    data: Vec<u8>,
+    /// Bytes of one element.
+    elem: usize,
     stride: i32,
+    in_buffer: bool,
 }
 
 impl ClientArray {
-    /// Copies `data` for use with `size` floats per vertex and a byte `stride`.
+    /// Copies FLOAT `data` for use with `size` floats per vertex and a byte `stride`.
+    #[cfg(test)]
     pub(crate) fn new(size: i32, stride: i32, data: &[f32]) -> Self {
-        ClientArray { data: data.to_vec(), size, stride }
+        let bytes: Vec<u8> = data.iter().flat_map(|f| f.to_ne_bytes()).collect();
+        Self::from_bytes(usize::try_from(size).unwrap_or(0) * 4, stride, &bytes)
+    }
+
+    /// Copies `data`, elements of `elem` bytes `stride` bytes apart.
+    pub(crate) fn from_bytes(elem: usize, stride: i32, data: &[u8]) -> Self {
+        ClientArray { data: data.to_vec(), elem, stride, in_buffer: false }
+    }
+
+    /// An array that reads the bound ARRAY_BUFFER.
+    pub(crate) fn in_buffer() -> Self {
+        ClientArray { data: Vec::new(), elem: 0, stride: 0, in_buffer: true }
     }
 
     /// Address handed to GL; stays valid while `self` lives (the heap block never moves).
-    pub(crate) fn ptr(&self) -> *const f32 {
+    pub(crate) fn ptr(&self) -> *const u8 {
         self.data.as_ptr()
     }
 
     /// How many whole vertices GL can read from the copy without running past its end.
     pub(crate) fn vertex_capacity(&self) -> usize {
-        let elem = usize::try_from(self.size).unwrap_or(0) * 4;
+        if self.in_buffer {
+            return usize::MAX;
+        }
+        let elem = self.elem;
         let stride = match usize::try_from(self.stride) {
             Ok(0) | Err(_) => elem,
             Ok(s) => s,
         };
-        let bytes = self.data.len() * 4;
+        let bytes = self.data.len();
         if elem == 0 || bytes < elem {
             0
         } else {
@@ -107,6 +126,13 @@ impl ClientArrays {
             ArrayKind::Color => self.color.take(),
             ArrayKind::TexCoord(unit) => self.tex_coords.get_mut(unit).and_then(Option::take),
         }
+    }
+
+    /// Whether every copy held (enabled or not: GL cannot be asked inside glBegin/glEnd)
+    /// covers `vertices` vertices.
+    pub(crate) fn all_cover(&self, vertices: usize) -> bool {
+        let fixed = [&self.vertex, &self.normal, &self.color].into_iter();
+        fixed.chain(self.tex_coords.iter()).flatten().all(|a| a.vertex_capacity() >= vertices)
     }
 
     /// Vertices available from `kind`'s copy (0 when GL has no pointer from us).

@@ -3,6 +3,7 @@
 
 use crate::client_arrays::{gl_accepts, ArrayKind, ClientArray};
 use crate::RefGl;
+use ffvk_gl::ArrayData;
 use ffvk_gl::consts as c;
 use std::ffi::c_void;
 
@@ -24,21 +25,46 @@ impl RefGl {
     /// Copies `data`, points GL's `kind` array at the copy, and keeps whichever copy GL
     /// ends up holding (GL keeps its old pointer when it rejects the call).
     pub(crate) fn set_array(&mut self, kind: ArrayKind, size: i32, stride: i32, data: &[f32]) {
+        let bytes: Vec<u8> = data.iter().flat_map(|f| f.to_ne_bytes()).collect();
+        self.set_array_data(kind, size, c::FLOAT, stride, ArrayData::Client(&bytes))
+    }
+
+    /// [`Self::set_array`] for any type, from client bytes or an ARRAY_BUFFER offset.
+    pub(crate) fn set_array_data(&mut self, kind: ArrayKind, size: i32, ty: u32, stride: i32, data: ArrayData<'_>) {
         let kind = match kind {
             ArrayKind::TexCoord(_) if !self.in_begin_end => ArrayKind::TexCoord(self.client_unit()),
             other => other,
         };
-        let array = ClientArray::new(size, stride, data);
-        let ptr = array.ptr().cast::<c_void>();
+        let comp = match ty {
+            c::BYTE | c::UNSIGNED_BYTE => 1,
+            c::SHORT | c::UNSIGNED_SHORT => 2,
+            c::DOUBLE => 8,
+            _ => 4,
+        };
+        let elem = usize::try_from(size).unwrap_or(0) * comp;
+        let (array, ptr) = match data {
+            ArrayData::Client(b) => {
+                let a = ClientArray::from_bytes(elem, stride, b);
+                let p = a.ptr().cast::<c_void>();
+                (a, p)
+            }
+            // An offset is only an offset with a buffer bound; otherwise GL would take it
+            // as an address, so it gets a null pointer and an empty array (draws refused).
+            ArrayData::Offset(o) if !self.in_begin_end && self.get_int(c::ARRAY_BUFFER_BINDING) != 0 => {
+                (ClientArray::in_buffer(), o as *const c_void)
+            }
+            ArrayData::Offset(_) => (ClientArray::from_bytes(elem, stride, &[]), std::ptr::null()),
+        };
         let g = self.current();
         // SAFETY: context current; `ptr` addresses `array`'s heap block, which is stored in
-        // `self.arrays` below (or `retired`) for as long as GL may dereference it.
+        // `self.arrays` below (or `retired`) for as long as GL may dereference it, or is an
+        // offset into the bound ARRAY_BUFFER (GL reads the buffer, not client memory).
         unsafe {
             match kind {
-                ArrayKind::Vertex => g.VertexPointer(size, c::FLOAT, stride, ptr),
-                ArrayKind::Normal => g.NormalPointer(c::FLOAT, stride, ptr),
-                ArrayKind::Color => g.ColorPointer(size, c::FLOAT, stride, ptr),
-                ArrayKind::TexCoord(_) => g.TexCoordPointer(size, c::FLOAT, stride, ptr),
+                ArrayKind::Vertex => g.VertexPointer(size, ty, stride, ptr),
+                ArrayKind::Normal => g.NormalPointer(ty, stride, ptr),
+                ArrayKind::Color => g.ColorPointer(size, ty, stride, ptr),
+                ArrayKind::TexCoord(_) => g.TexCoordPointer(size, ty, stride, ptr),
             }
         }
         let held = if self.in_begin_end {

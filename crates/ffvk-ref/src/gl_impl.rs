@@ -314,6 +314,128 @@ impl Gl for RefGl {
             .max();
         self.checked_draw_elements(mode, ty, indices.as_ptr().cast(), n, max)
     }
+    fn gen_buffers(&mut self, n: i32) -> Vec<u32> {
+        self.gen_buffers_impl(n)
+    }
+    fn delete_buffers(&mut self, names: &[u32]) {
+        self.delete_buffers_impl(names)
+    }
+    fn is_buffer(&mut self, name: u32) -> bool {
+        call!(self.IsBuffer(name)) != 0
+    }
+    fn bind_buffer(&mut self, target: GLenum, buffer: u32) {
+        call!(self.BindBuffer(target, buffer))
+    }
+    fn buffer_data(&mut self, target: GLenum, size: isize, data: Option<&[u8]>, usage: GLenum) {
+        self.buffer_data_impl(target, size, data, usage)
+    }
+    fn buffer_sub_data(&mut self, target: GLenum, offset: isize, data: &[u8]) {
+        self.buffer_sub_data_impl(target, offset, data)
+    }
+    fn get_buffer_sub_data(&mut self, target: GLenum, offset: isize, size: isize) -> Vec<u8> {
+        self.get_buffer_sub_data_impl(target, offset, size)
+    }
+    fn map_buffer(&mut self, target: GLenum, access: GLenum) -> Option<Vec<u8>> {
+        self.map_buffer_impl(target, access)
+    }
+    fn unmap_buffer(&mut self, target: GLenum, written: Option<&[u8]>) -> bool {
+        self.unmap_buffer_impl(target, written)
+    }
+    fn get_buffer_parameter_i(&mut self, target: GLenum, pname: GLenum) -> i32 {
+        self.buffer_param(target, pname)
+    }
+    fn vertex_pointer_data(&mut self, size: i32, ty: GLenum, stride: i32, data: ffvk_gl::ArrayData<'_>) {
+        self.set_array_data(ArrayKind::Vertex, size, ty, stride, data)
+    }
+    fn normal_pointer_data(&mut self, ty: GLenum, stride: i32, data: ffvk_gl::ArrayData<'_>) {
+        self.set_array_data(ArrayKind::Normal, 3, ty, stride, data)
+    }
+    fn color_pointer_data(&mut self, size: i32, ty: GLenum, stride: i32, data: ffvk_gl::ArrayData<'_>) {
+        self.set_array_data(ArrayKind::Color, size, ty, stride, data)
+    }
+    fn tex_coord_pointer_data(&mut self, size: i32, ty: GLenum, stride: i32, data: ffvk_gl::ArrayData<'_>) {
+        self.set_array_data(ArrayKind::TexCoord(self.client_unit_hint), size, ty, stride, data)
+    }
+    fn interleaved_arrays(&mut self, format: GLenum, stride: i32, data: ffvk_gl::ArrayData<'_>) {
+        self.interleaved_impl(format, stride, data)
+    }
+    fn array_element(&mut self, i: i32) {
+        // GL reads element `i` of each enabled array now: forwarded only when every copy
+        // held covers it (GL cannot be asked which arrays are enabled inside glBegin/glEnd;
+        // an enabled array never pointed at is not guarded).
+        if i < 0 || self.arrays.all_cover(i as usize + 1) {
+            call!(self.ArrayElement(i))
+        }
+    }
+    fn draw_elements_data(&mut self, mode: GLenum, count: i32, ty: GLenum, indices: ffvk_gl::ArrayData<'_>) {
+        match indices {
+            ffvk_gl::ArrayData::Client(b) => self.draw_elements_typed(mode, count, ty, b),
+            ffvk_gl::ArrayData::Offset(o) => self.draw_elements_offset(mode, count, ty, o),
+        }
+    }
+    fn draw_range_elements(&mut self, mode: GLenum, start: u32, end: u32, count: i32, ty: GLenum, indices: ffvk_gl::ArrayData<'_>) {
+        if end < start {
+            // GL's first check; nothing is read.
+            let g = self.current();
+            // SAFETY: context current; GL records INVALID_VALUE before reading indices.
+            return unsafe { g.DrawRangeElements(mode, start, end, count, ty, std::ptr::null()) };
+        }
+        self.draw_elements_data(mode, count, ty, indices)
+    }
+    fn multi_draw_arrays(&mut self, mode: GLenum, first: &[i32], count: &[i32]) {
+        let n = first.len().min(count.len());
+        if count[..n].iter().any(|&c| c < 0) {
+            let g = self.current();
+            // SAFETY: context current; GL checks the counts before drawing anything.
+            return unsafe { g.MultiDrawArrays(mode, first.as_ptr(), count.as_ptr(), n as i32) };
+        }
+        for (&f, &c) in first.iter().zip(count) {
+            self.draw_arrays(mode, f, c)
+        }
+    }
+    fn multi_draw_elements(&mut self, mode: GLenum, count: &[i32], ty: GLenum, indices: &[ffvk_gl::ArrayData<'_>]) {
+        let n = count.len().min(indices.len());
+        if count[..n].iter().any(|&c| c < 0) {
+            let nulls = vec![std::ptr::null::<std::ffi::c_void>(); n];
+            let g = self.current();
+            // SAFETY: context current; GL checks the counts before reading any index.
+            return unsafe { g.MultiDrawElements(mode, count.as_ptr(), ty, nulls.as_ptr(), n as i32) };
+        }
+        for (&c, &i) in count.iter().zip(indices) {
+            self.draw_elements_data(mode, c, ty, i)
+        }
+    }
+    fn get_pointer_v(&mut self, pname: GLenum) -> Option<usize> {
+        let binding = match pname {
+            c::VERTEX_ARRAY_POINTER => c::VERTEX_ARRAY_BUFFER_BINDING,
+            c::NORMAL_ARRAY_POINTER => c::NORMAL_ARRAY_BUFFER_BINDING,
+            c::COLOR_ARRAY_POINTER => c::COLOR_ARRAY_BUFFER_BINDING,
+            c::TEXTURE_COORD_ARRAY_POINTER => c::TEXTURE_COORD_ARRAY_BUFFER_BINDING,
+            _ => 0,
+        };
+        self.get_pointer_impl(pname, binding)
+    }
+    fn rect_f(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) {
+        call!(self.Rectf(x1, y1, x2, y2))
+    }
+    fn rect_d(&mut self, x1: f64, y1: f64, x2: f64, y2: f64) {
+        call!(self.Rectd(x1, y1, x2, y2))
+    }
+    fn call_lists(&mut self, n: i32, ty: GLenum, lists: &[u8]) {
+        self.call_lists_impl(n, ty, lists)
+    }
+    fn list_base(&mut self, base: u32) {
+        call!(self.ListBase(base))
+    }
+    fn get_string(&mut self, name: GLenum) -> Option<String> {
+        self.get_string_impl(name)
+    }
+    fn get_boolean_v(&mut self, pname: GLenum) -> Vec<bool> {
+        self.get_boolean_impl(pname)
+    }
+    fn get_double_v(&mut self, pname: GLenum) -> Vec<f64> {
+        self.get_double_impl(pname)
+    }
     fn get_tex_level_parameter_i(&mut self, target: GLenum, level: i32, pname: GLenum) -> i32 {
         let mut v = 0;
         let g = self.current();

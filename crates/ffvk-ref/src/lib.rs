@@ -19,6 +19,7 @@
 //! ```
 
 mod bindings;
+mod buffers;
 mod client_arrays;
 mod draw;
 mod egl;
