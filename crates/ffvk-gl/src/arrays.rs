@@ -139,16 +139,19 @@ pub(crate) fn interleaved<B: Backend>(ctx: &mut GlContext<B>, format: GLenum, st
     pointer(ctx, Which::Vertex, l.vertex as i32, gl::FLOAT, stride, advance(data, pv));
 }
 
-/// Whether an enabled array reads a mapped buffer (GL: INVALID_OPERATION to draw).
-pub(crate) fn reads_mapped<B: Backend>(ctx: &mut GlContext<B>) -> bool {
+/// Reports a draw that reads a mapped buffer: GL 2.1 leaves it undefined (Mesa draws
+/// without an error); ffvk draws the store as it was when mapped, since the mapping is a
+/// copy until glUnmapBuffer.
+pub(crate) fn report_mapped<B: Backend>(ctx: &mut GlContext<B>) {
     let b = &ctx.buffers;
     let c = &ctx.client;
     let arrays = [&c.vertex, &c.normal, &c.color].into_iter().chain(c.tex.iter());
     let mapped = arrays.filter(|a| a.enabled && a.buffer != 0).any(|a| b.is_mapped(a.buffer));
     if mapped {
-        ctx.set_error_why(gl::INVALID_OPERATION, format_args!("an enabled array reads a mapped buffer"));
+        ctx.report(format_args!(
+            "a draw reads a mapped buffer: it sees the contents of glMapBuffer time, not the writes since"
+        ));
     }
-    mapped
 }
 
 /// glArrayElement: the enabled arrays' element `i` as the attribute calls, vertex last
@@ -184,7 +187,7 @@ pub(crate) fn array_element<B: Backend>(ctx: &mut GlContext<B>, i: i32) {
 }
 
 /// glDrawElements' index bytes: the client's, or the bound ELEMENT_ARRAY_BUFFER's from the
-/// offset (None with the error or report made: a mapped buffer is INVALID_OPERATION).
+/// offset (None, reported, when no element buffer is bound).
 pub(crate) fn index_bytes<'a, B: Backend>(ctx: &'a mut GlContext<B>, indices: ArrayData<'a>) -> Option<&'a [u8]> {
     match indices {
         ArrayData::Client(b) => Some(b),
@@ -195,8 +198,7 @@ pub(crate) fn index_bytes<'a, B: Backend>(ctx: &'a mut GlContext<B>, indices: Ar
                 return None;
             }
             if ctx.buffers.is_mapped(e) {
-                ctx.set_error_why(gl::INVALID_OPERATION, format_args!("the element buffer is mapped"));
-                return None;
+                ctx.report(format_args!("the element buffer is mapped: indices of glMapBuffer time are drawn"));
             }
             Some(ctx.buffers.data(e).map_or(&[][..], |d| d.get(o..).unwrap_or(&[])))
         }

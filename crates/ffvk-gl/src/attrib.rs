@@ -23,6 +23,8 @@ pub(crate) struct Saved {
     viewport: ([i32; 4], [f32; 2]),
     units: Vec<crate::state::TexUnit>,
     active: usize,
+    /// GL_LIST_BASE (LIST_BIT).
+    list_base: u32,
 }
 
 /// glPushAttrib.
@@ -39,6 +41,7 @@ pub(crate) fn push<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
         viewport: (ctx.transform.viewport, ctx.transform.depth_range),
         units: ctx.textures.units.to_vec(),
         active: ctx.textures.active,
+        list_base: ctx.lists.base,
     });
 }
 
@@ -136,6 +139,9 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
             *u = su;
         }
         ctx.textures.active = s.active;
+    }
+    if has(gl::LIST_BIT) {
+        ctx.lists.base = s.list_base;
     }
     ctx.dirty();
 }

@@ -156,6 +156,9 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         | gl::FOG_COLOR
         | gl::FOG_COORDINATE_SOURCE
         | gl::FOG_HINT => crate::fog::get(&r.fog, pname),
-        _ => crate::arrays::get(ctx, pname).or_else(|| crate::blend::get(r, pname)),
+        // Every capability is also a glGet value (GL 2.1 §6.1.2: its glIsEnabled state).
+        _ => crate::arrays::get(ctx, pname)
+            .or_else(|| crate::blend::get(r, pname))
+            .or_else(|| is_enabled(ctx, pname).map(|v| vec![b(v)])),
     }
 }

@@ -37,20 +37,24 @@ pub(crate) fn client_state<B: Backend>(ctx: &mut GlContext<B>, array: GLenum, on
 /// Assembles and records `verts` drawn with `mode` (immediate mode: a list being compiled
 /// keeps the attributes it set itself).
 pub(crate) fn draw_vertices<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMode, verts: &[Vertex]) {
-    draw_vertices_from(ctx, mode, verts, 0)
+    draw_vertices_from(ctx, mode, verts, 0, false)
 }
 
-/// [`draw_vertices`] where enabled arrays supplied the attributes in `from_arrays`.
+/// [`draw_vertices`] where enabled arrays supplied the attributes in `from_arrays`;
+/// `indexed`: a glDrawElements-family draw, whose quads llvmpipe splits along q1–q3 (the
+/// triangles sharing the provoking vertex, as in lists) also in smooth shading (measured:
+/// `tests/tests/buffers.rs::quads_split_as_real_gl_in_every_draw`).
 fn draw_vertices_from<B: Backend>(
     ctx: &mut GlContext<B>,
     mode: PrimitiveMode,
     verts: &[Vertex],
     from_arrays: AttrMask,
+    indexed: bool,
 ) {
     if ctx.record_draw(mode, verts, from_arrays) {
         return;
     }
-    let flat = ctx.raster.shade_model == crate::enums::ShadeModel::Flat;
+    let flat = indexed || ctx.raster.shade_model == crate::enums::ShadeModel::Flat;
     ctx.emit_with(|out| assemble(mode, verts, flat, out));
 }
 
@@ -70,11 +74,10 @@ pub(crate) fn draw_listed<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMod
 pub(crate) fn draw_indexed<B: Backend>(
     ctx: &mut GlContext<B>,
     mode: PrimitiveMode,
+    indexed: bool,
     indices: impl IntoIterator<Item = u32>,
 ) {
-    if crate::arrays::reads_mapped(ctx) {
-        return;
-    }
+    crate::arrays::report_mapped(ctx);
     let (c, bufs) = (&ctx.client, &ctx.buffers);
     if !c.vertex.enabled {
         return;
@@ -117,7 +120,7 @@ pub(crate) fn draw_indexed<B: Backend>(
         }
         verts.push(v);
     }
-    draw_vertices_from(ctx, mode, &verts, from_arrays);
+    draw_vertices_from(ctx, mode, &verts, from_arrays, indexed);
     ctx.scratch = verts;
 }
 
@@ -160,7 +163,7 @@ pub(crate) fn draw_elements_typed<B: Backend>(
         2 => u32::from(u16::from_ne_bytes([c[0], c[1]])),
         _ => u32::from_ne_bytes([c[0], c[1], c[2], c[3]]),
     };
-    draw_indexed(ctx, mode, bytes.chunks_exact(size).take(n).map(index));
+    draw_indexed(ctx, mode, true, bytes.chunks_exact(size).take(n).map(index));
 }
 
 /// glBegin.
@@ -338,7 +341,7 @@ pub(crate) fn draw_arrays<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, firs
     if !ctx.draw_framebuffer_ok() {
         return;
     }
-    crate::vertex::draw_indexed(ctx, mode, first as u32..(first as u32).saturating_add(count as u32));
+    crate::vertex::draw_indexed(ctx, mode, false, first as u32..(first as u32).saturating_add(count as u32));
 }
 
 /// glDrawElements (GL_UNSIGNED_INT indices).
@@ -353,7 +356,7 @@ pub(crate) fn draw_elements_u32<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum
     if !ctx.draw_framebuffer_ok() {
         return;
     }
-    crate::vertex::draw_indexed(ctx, mode, indices.iter().copied());
+    crate::vertex::draw_indexed(ctx, mode, true, indices.iter().copied());
 }
 
 /// glDrawElements (GL_UNSIGNED_SHORT indices).
@@ -368,7 +371,7 @@ pub(crate) fn draw_elements_u16<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum
     if !ctx.draw_framebuffer_ok() {
         return;
     }
-    crate::vertex::draw_indexed(ctx, mode, indices.iter().map(|&i| i as u32));
+    crate::vertex::draw_indexed(ctx, mode, true, indices.iter().map(|&i| i as u32));
 }
 
 /// glRect: glBegin(POLYGON), the four corners at z = 0, glEnd (GL 2.1 §2.11), so a list

@@ -62,6 +62,7 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
         |g| g.fog_i(gl::FOG_COORDINATE_SOURCE, gl::FOG_COORDINATE as i32),
         gl::FOG_BIT,
     ),
+    ("glListBase", gl::LIST_BASE, |g| g.list_base(5), gl::LIST_BIT),
     ("glHint fog", gl::FOG_HINT, |g| g.hint(gl::FOG_HINT, gl::NICEST), gl::HINT_BIT),
     ("glBlendColor", gl::BLEND_COLOR, |g| g.blend_color(0.5, 0.25, 1.0, 0.75), gl::COLOR_BUFFER_BIT),
     ("glBlendEquation", gl::BLEND_EQUATION, |g| g.blend_equation(gl::MAX), gl::COLOR_BUFFER_BIT),

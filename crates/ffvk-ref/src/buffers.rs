@@ -193,7 +193,7 @@ impl RefGl {
                 _ => u64::from(u32::from_ne_bytes([b[0], b[1], b[2], b[3]])),
             })
             .max();
-        self.checked_draw_elements(mode, ty, offset as *const c_void, n, max)
+        self.checked_draw_elements_at(mode, ty, offset as *const c_void, n, max)
     }
 
     /// glInterleavedArrays: client blocks are copied per array through the typed pointer

@@ -55,6 +55,17 @@ impl RefGl {
             }
             ArrayData::Offset(_) => (ClientArray::from_bytes(elem, stride, &[]), std::ptr::null()),
         };
+        // Client bytes are client memory even while an ARRAY_BUFFER is bound (the trait's
+        // meaning): GL gets them with the binding set to 0 for the call.
+        let rebind = match data {
+            ArrayData::Client(_) if !self.in_begin_end => self.get_int(c::ARRAY_BUFFER_BINDING) as u32,
+            _ => 0,
+        };
+        if rebind != 0 {
+            let g = self.current();
+            // SAFETY: context current; scalar call.
+            unsafe { g.BindBuffer(c::ARRAY_BUFFER, 0) };
+        }
         let g = self.current();
         // SAFETY: context current; `ptr` addresses `array`'s heap block, which is stored in
         // `self.arrays` below (or `retired`) for as long as GL may dereference it, or is an
@@ -66,6 +77,11 @@ impl RefGl {
                 ArrayKind::Color => g.ColorPointer(size, ty, stride, ptr),
                 ArrayKind::TexCoord(_) => g.TexCoordPointer(size, ty, stride, ptr),
             }
+        }
+        if rebind != 0 {
+            let g = self.current();
+            // SAFETY: context current; restores the binding.
+            unsafe { g.BindBuffer(c::ARRAY_BUFFER, rebind) };
         }
         let held = if self.in_begin_end {
             // Queries are errors inside glBegin/glEnd: trust the spec's rules, but keep
@@ -149,7 +165,9 @@ impl RefGl {
         unsafe { g.DrawArrays(mode, first, count) };
     }
 
-    /// glDrawElements with `ty` indices at `indices` (`len` of them, largest `max_index`).
+    /// glDrawElements with `ty` indices at `indices` (`len` of them, largest `max_index`)
+    /// in client memory: an ELEMENT_ARRAY_BUFFER bound meanwhile is unbound around the
+    /// draw, so GL takes the pointer as the client address the trait means.
     pub(crate) fn checked_draw_elements(
         &mut self,
         mode: u32,
@@ -158,6 +176,31 @@ impl RefGl {
         len: usize,
         max_index: Option<u64>,
     ) {
+        let bound = if self.in_begin_end { 0 } else { self.get_int(c::ELEMENT_ARRAY_BUFFER_BINDING) as u32 };
+        if bound != 0 {
+            let g = self.current();
+            // SAFETY: context current; scalar call.
+            unsafe { g.BindBuffer(c::ELEMENT_ARRAY_BUFFER, 0) };
+        }
+        self.checked_draw_elements_at(mode, ty, indices, len, max_index);
+        if bound != 0 {
+            let g = self.current();
+            // SAFETY: context current; restores the binding.
+            unsafe { g.BindBuffer(c::ELEMENT_ARRAY_BUFFER, bound) };
+        }
+    }
+
+    /// glDrawElements with `indices` as GL takes them (an address, or an offset into the
+    /// bound element buffer).
+    pub(crate) fn checked_draw_elements_at(
+        &mut self,
+        mode: u32,
+        ty: u32,
+        indices: *const c_void,
+        len: usize,
+        max_index: Option<u64>,
+    ) {
+
         let count = i32::try_from(len).unwrap_or(i32::MAX);
         let safe = match max_index {
             None => true,
