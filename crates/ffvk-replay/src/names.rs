@@ -62,6 +62,8 @@ pub struct Names {
     pub framebuffers: NameMap,
     /// Renderbuffer objects.
     pub renderbuffers: NameMap,
+    /// Buffer objects.
+    pub buffers: NameMap,
 }
 
 #[cfg(test)]

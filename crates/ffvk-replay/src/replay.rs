@@ -227,7 +227,14 @@ impl Replayer<'_> {
         let (base_len, kind, mut area) = match route {
             Route::Window => return self.window_step(call, &a),
             Route::NotGl => {
-                // apitrace's own fake calls (memcpy into mapped buffers, ...).
+                // apitrace's own fake calls: memcpy into mapped buffers is replayed.
+                if &*call.name == "memcpy" {
+                    let (_, st) = self.contexts.current()?;
+                    if crate::dispatch::buffers::memcpy(&a, st)? {
+                        self.count(|r| r.replayed += 1);
+                        return Ok(());
+                    }
+                }
                 self.count(|r| r.unsupported(call.name.to_string()));
                 return Ok(());
             }

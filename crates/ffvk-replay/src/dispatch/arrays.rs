@@ -5,12 +5,10 @@
 //! calls whose pointer argument is a blob holding the bytes the draw reads
 //! (from the pointer up to the last vertex used). The trait copies arrays at
 //! the pointer call too, so the fake calls map one to one. A pointer that is
-//! not a blob is an offset into a buffer object, which ffvk does not have.
-//!
-//! The trait takes FLOAT arrays; other types are converted here (colours and
-//! normals of integer types normalised, as GL does) into tightly packed floats.
+//! not a blob, while a buffer is bound, is an offset into that buffer object
+//! ([`ArrayData::Offset`]). Every GL type goes to ffvk as recorded.
 
-use ffvk_gl::{consts as gl, GLenum, Gl};
+use ffvk_gl::{consts as gl, ArrayData, GLenum, Gl};
 
 use super::{unsupported_because, GlState, Outcome};
 use crate::args::{Args, ReplayError, Result};
@@ -35,38 +33,6 @@ fn type_size(ty: GLenum) -> Option<usize> {
     })
 }
 
-/// Decodes `bytes` (native-endian, as recorded) into tightly packed floats:
-/// `size` components per element, `stride` bytes apart (0 = packed).
-fn to_floats(bytes: &[u8], size: usize, ty: GLenum, stride: usize, normalise: bool) -> Option<Vec<f32>> {
-    let comp = type_size(ty)?;
-    let elem = comp * size;
-    let stride = if stride == 0 { elem } else { stride };
-    if elem == 0 || bytes.len() < elem {
-        return Some(Vec::new());
-    }
-    let count = (bytes.len() - elem) / stride + 1;
-    let mut out = Vec::with_capacity(count * size);
-    for e in 0..count {
-        for c in 0..size {
-            let at = e * stride + c * comp;
-            let b = &bytes[at..at + comp];
-            let x = match ty {
-                gl::FLOAT => f64::from(f32::from_ne_bytes(b.try_into().ok()?)),
-                gl::DOUBLE => f64::from_ne_bytes(b.try_into().ok()?),
-                gl::BYTE => f64::from(b[0] as i8),
-                gl::UNSIGNED_BYTE => f64::from(b[0]),
-                gl::SHORT => f64::from(i16::from_ne_bytes(b.try_into().ok()?)),
-                gl::UNSIGNED_SHORT => f64::from(u16::from_ne_bytes(b.try_into().ok()?)),
-                gl::INT => f64::from(i32::from_ne_bytes(b.try_into().ok()?)),
-                _ => f64::from(u32::from_ne_bytes(b.try_into().ok()?)),
-            };
-            let x = if normalise { ffvk_gl::pixels::normalize_int(ty, x) } else { x };
-            out.push(x as f32);
-        }
-    }
-    Some(out)
-}
-
 /// Dispatches the area's calls.
 pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Result<Option<Outcome>> {
     match name {
@@ -87,30 +53,47 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
         "glClientActiveTexture" => g.client_active_texture(a.u(0)?),
         "glVertexPointer" | "glColorPointer" | "glTexCoordPointer" => {
             let (size, ty, stride) = (a.i(0)?, a.u(1)?, a.i(2)?);
-            let data = match pointer_floats(a, 3, size, ty, stride, name == "glColorPointer")? {
+            let data = match array_data(a, 3, st.buffers.array)? {
                 Ok(d) => d,
                 Err(why) => return Ok(Some(why)),
             };
             match name {
                 "glVertexPointer" => {
-                    st.arrays.vertex_len = if size > 0 { data.len() / size as usize } else { 0 };
-                    g.vertex_pointer(size, 0, &data)
+                    st.arrays.vertex_len = elements(&data, size, ty, stride);
+                    g.vertex_pointer_data(size, ty, stride, data)
                 }
-                "glColorPointer" => g.color_pointer(size, 0, &data),
-                _ => g.tex_coord_pointer(size, 0, &data),
+                "glColorPointer" => g.color_pointer_data(size, ty, stride, data),
+                _ => g.tex_coord_pointer_data(size, ty, stride, data),
             }
         }
         "glNormalPointer" => {
             let (ty, stride) = (a.u(0)?, a.i(1)?);
-            let data = match pointer_floats(a, 2, 3, ty, stride, true)? {
+            let data = match array_data(a, 2, st.buffers.array)? {
                 Ok(d) => d,
                 Err(why) => return Ok(Some(why)),
             };
-            g.normal_pointer(0, &data);
+            g.normal_pointer_data(ty, stride, data);
+        }
+        "glInterleavedArrays" => {
+            let (format, stride) = (a.u(0)?, a.i(1)?);
+            let data = match array_data(a, 2, st.buffers.array)? {
+                Ok(d) => d,
+                Err(why) => return Ok(Some(why)),
+            };
+            st.arrays.vertex_enabled = true;
+            st.arrays.vertex_len = usize::MAX;
+            g.interleaved_arrays(format, stride, data);
+        }
+        "glArrayElement" => g.array_element(a.i(0)?),
+        "glMultiDrawArrays" => {
+            let (mode, n) = (a.u(0)?, a.i(3)?.max(0) as usize);
+            let first: Vec<i32> = a.uints(1)?.into_iter().take(n).map(|v| v as i32).collect();
+            let count: Vec<i32> = a.uints(2)?.into_iter().take(n).map(|v| v as i32).collect();
+            g.multi_draw_arrays(mode, &first, &count);
         }
         "glDrawArrays" => {
             let (mode, first, count) = (a.u(0)?, a.i(1)?, a.i(2)?);
-            if count > 0 && first >= 0 && st.arrays.vertex_enabled {
+            if count > 0 && first >= 0 && st.arrays.vertex_enabled && st.arrays.vertex_len != usize::MAX {
                 let end = first as usize + count as usize;
                 if end > st.arrays.vertex_len {
                     return Err(ReplayError::at(
@@ -125,10 +108,9 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             // glDrawRangeElements(mode, start, end, count, type, indices).
             let shift = if name == "glDrawRangeElements" { 2 } else { 0 };
             let (mode, count, ty) = (a.u(0)?, a.i(1 + shift)?, a.u(2 + shift)?);
-            // glDrawRangeElements' end < start is INVALID_VALUE before anything else; the
-            // trait has no range draw, so a draw with the same first check stands in.
+            // glDrawRangeElements' end < start is INVALID_VALUE before anything else.
             if shift == 2 && a.u(2)? < a.u(1)? {
-                g.draw_arrays(mode, 0, -1);
+                g.draw_range_elements(mode, a.u(1)?, a.u(2)?, count, ty, ArrayData::Client(&[]));
                 return Ok(Some(Outcome::Done));
             }
             if count < 0 || !matches!(ty, gl::UNSIGNED_BYTE | gl::UNSIGNED_SHORT | gl::UNSIGNED_INT) {
@@ -136,7 +118,17 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
                 g.draw_elements_typed(mode, count, ty, &[]);
                 return Ok(Some(Outcome::Done));
             }
-            let Ok(bytes) = a.blob(3 + shift) else { return Ok(Some(unsupported_because(a, "buffer object"))) };
+            if st.buffers.element != 0 {
+                // Indices are an offset into the bound element buffer.
+                let offset = a.value(3 + shift)?.as_pointer().unwrap_or(0) as usize;
+                if shift == 2 {
+                    g.draw_range_elements(mode, a.u(1)?, a.u(2)?, count, ty, ArrayData::Offset(offset));
+                } else {
+                    g.draw_elements_data(mode, count, ty, ArrayData::Offset(offset));
+                }
+                return Ok(Some(Outcome::Done));
+            }
+            let Ok(bytes) = a.blob(3 + shift) else { return Ok(Some(unsupported_because(a, "index pointer"))) };
             let bytes = bytes.unwrap_or(&[]);
             let count = count as usize;
             let indices: Vec<u32> = match ty {
@@ -157,7 +149,7 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
                 ));
             }
             let indices = &indices[..count];
-            if st.arrays.vertex_enabled {
+            if st.arrays.vertex_enabled && st.arrays.vertex_len != usize::MAX {
                 if let Some(&max) = indices.iter().max() {
                     if max as usize >= st.arrays.vertex_len {
                         return Err(ReplayError::at(
@@ -179,25 +171,30 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
     Ok(Some(Outcome::Done))
 }
 
-/// The floats of a pointer call's array argument, or the coverage outcome
-/// when the array lives in a buffer object or has a type ffvk cannot take.
-fn pointer_floats(
-    a: &Args,
-    arg: usize,
-    size: i32,
-    ty: GLenum,
-    stride: i32,
-    normalise: bool,
-) -> Result<std::result::Result<Vec<f32>, Outcome>> {
-    let Ok(bytes) = a.blob(arg) else { return Ok(Err(unsupported_because(a, "buffer object"))) };
-    let bytes = bytes.unwrap_or(&[]);
-    if !(1..=4).contains(&size) || stride < 0 {
-        // Invalid per GL: hand ffvk the values so it raises the error.
-        return Ok(Ok(Vec::new()));
+/// A pointer call's array: the recorded client bytes, or an offset into the bound
+/// ARRAY_BUFFER (`bound`, a trace name), or the coverage outcome when neither.
+fn array_data<'a>(a: &Args<'a>, arg: usize, bound: u32) -> Result<std::result::Result<ArrayData<'a>, Outcome>> {
+    if let Ok(bytes) = a.blob(arg) {
+        if bound == 0 || bytes.is_some() {
+            return Ok(Ok(ArrayData::Client(bytes.unwrap_or(&[]))));
+        }
     }
-    match to_floats(bytes, size as usize, ty, stride as usize, normalise) {
-        Some(v) => Ok(Ok(v)),
-        None => Ok(Err(unsupported_because(a, "array type"))),
+    match a.value(arg)?.as_pointer() {
+        Some(offset) if bound != 0 => Ok(Ok(ArrayData::Offset(offset as usize))),
+        _ => Ok(Err(unsupported_because(a, "client memory not recorded"))),
+    }
+}
+
+/// Whole elements in a recorded array (usize::MAX for a buffer's: ffvk bounds those).
+fn elements(data: &ArrayData<'_>, size: i32, ty: GLenum, stride: i32) -> usize {
+    let ArrayData::Client(bytes) = data else { return usize::MAX };
+    let (Some(comp), true) = (type_size(ty), size > 0 && stride >= 0) else { return 0 };
+    let elem = comp * size as usize;
+    let stride = if stride == 0 { elem } else { stride as usize };
+    if bytes.len() < elem {
+        0
+    } else {
+        (bytes.len() - elem) / stride + 1
     }
 }
 
@@ -206,12 +203,12 @@ mod tests {
     use super::*;
 
     #[test]
-    fn converts_strided_and_normalised() {
-        let bytes: Vec<u8> = [1.0f32, 2.0, 9.0, 3.0, 4.0].iter().flat_map(|f| f.to_ne_bytes()).collect();
-        // Two 2-component elements, 12 bytes apart; the trailing partial stride is not needed.
-        assert_eq!(to_floats(&bytes[..20], 2, gl::FLOAT, 12, false).unwrap(), vec![1.0, 2.0, 3.0, 4.0]);
-        assert_eq!(to_floats(&[255, 0], 2, gl::UNSIGNED_BYTE, 0, true).unwrap(), vec![1.0, 0.0]);
-        assert!(to_floats(&[0; 4], 1, 0x1234, 0, false).is_none());
-        assert!(to_floats(&[0; 3], 1, gl::FLOAT, 0, false).unwrap().is_empty());
+    fn counts_strided_elements() {
+        let d = [0u8; 20];
+        // Two 2-float elements 12 bytes apart; the trailing partial stride is not needed.
+        assert_eq!(elements(&ArrayData::Client(&d), 2, gl::FLOAT, 12), 2);
+        assert_eq!(elements(&ArrayData::Client(&d[..3]), 1, gl::FLOAT, 0), 0);
+        assert_eq!(elements(&ArrayData::Client(&d), 1, 0x1234, 0), 0);
+        assert_eq!(elements(&ArrayData::Offset(4), 3, gl::FLOAT, 0), usize::MAX);
     }
 }

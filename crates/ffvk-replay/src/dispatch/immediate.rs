@@ -5,7 +5,7 @@
 //! GL does: colours (and normals) of integer types are normalised, positions
 //! and texture coordinates are not.
 
-use ffvk_gl::{consts as gl, Gl};
+use ffvk_gl::Gl;
 
 use super::{GlState, Outcome};
 use crate::args::{Args, ReplayError, Result};
@@ -92,12 +92,7 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             } else {
                 (a.d(0)?, a.d(1)?, a.d(2)?, a.d(3)?)
             };
-            // glRect is defined as exactly this sequence (GL 2.1 §2.10).
-            g.begin(gl::POLYGON);
-            for (x, y) in [(x1, y1), (x2, y1), (x2, y2), (x1, y2)] {
-                g.vertex2f(x as f32, y as f32);
-            }
-            g.end();
+            g.rect_d(x1, y1, x2, y2);
         }
         _ => {
             let Some(f) = parse_form(name) else { return Ok(None) };

@@ -1,6 +1,6 @@
 //! Display lists, with trace list names mapped to ffvk's.
 
-use ffvk_gl::{consts as gl, Gl};
+use ffvk_gl::Gl;
 
 use super::{GlState, Outcome};
 use crate::args::{Args, ReplayError, Result};
@@ -58,18 +58,11 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
     Ok(Some(Outcome::Done))
 }
 
-/// The list offsets of glCallLists, recorded as a blob of `ty` values.
+/// The list offsets of glCallLists, recorded as a blob of `ty` values (every type of
+/// GL 2.1 §5.4, the big-endian 2_BYTES/3_BYTES/4_BYTES included).
 fn call_lists_names(a: &Args, ty: u32) -> Result<Vec<u32>> {
     let bytes = a.blob(2)?.unwrap_or(&[]);
-    Ok(match ty {
-        gl::UNSIGNED_BYTE => bytes.iter().map(|&b| u32::from(b)).collect(),
-        gl::BYTE => bytes.iter().map(|&b| b as i8 as u32).collect(),
-        gl::UNSIGNED_SHORT => bytes.chunks_exact(2).map(|c| u32::from(u16::from_ne_bytes([c[0], c[1]]))).collect(),
-        gl::SHORT => bytes.chunks_exact(2).map(|c| i16::from_ne_bytes([c[0], c[1]]) as u32).collect(),
-        gl::UNSIGNED_INT | gl::INT => {
-            bytes.chunks_exact(4).map(|c| u32::from_ne_bytes([c[0], c[1], c[2], c[3]])).collect()
-        }
-        gl::FLOAT => bytes.chunks_exact(4).map(|c| f32::from_ne_bytes([c[0], c[1], c[2], c[3]]) as u32).collect(),
-        _ => return Err(ReplayError::at(a.call, format!("list name type 0x{ty:x} not supported"))),
-    })
+    let t = ffvk_gl::enums::ListNameType::try_from(ty)
+        .map_err(|_| ReplayError::at(a.call, format!("list name type 0x{ty:x} is not one of GL's")))?;
+    Ok(t.decode(usize::MAX, bytes))
 }

@@ -5,6 +5,7 @@
 //! stay small and the chain in [`gl_call`] reads as the coverage list.
 
 pub mod arrays;
+pub mod buffers;
 pub mod fbo;
 pub mod immediate;
 pub mod lists;
@@ -70,6 +71,8 @@ pub struct GlState {
     pub list_base: u32,
     /// Pack pixel-store values the program changed (restored around snapshots).
     pub pack_store: std::collections::HashMap<GLenum, i32>,
+    /// Buffer bindings (trace names) and live mappings.
+    pub buffers: buffers::Bound,
     /// Client arrays: state per array (for bounding glDrawArrays).
     pub arrays: arrays::ClientArrays,
     /// Default framebuffer size (clips glReadPixels to what exists).
@@ -161,7 +164,7 @@ pub fn gl_call(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Result
 }
 
 /// The areas, in the order [`gl_call`] asks them.
-const AREAS: [AreaFn; 8] = [
+const AREAS: [AreaFn; 9] = [
     state::dispatch,
     transform::dispatch,
     immediate::dispatch,
@@ -170,6 +173,7 @@ const AREAS: [AreaFn; 8] = [
     texture::dispatch,
     pixels::dispatch,
     fbo::dispatch,
+    buffers::dispatch,
 ];
 
 /// [`gl_call`] with a memo of the area that took this name before: areas
