@@ -93,6 +93,8 @@ fn gl_1x_2x_fixed_function_coverage() {
     for n in ["glTexImage2D", "glColor4ubv", "glVertex2i", "glCallLists", "glRectf", "glTexGendv", "glWindowPos2f"] {
         assert_eq!(classify(n), Class::Replayed, "{n}");
     }
-    assert_eq!(classify("glBindBuffer"), Class::Unsupported);
+    for n in ["glBindBuffer", "glBufferData", "glMapBuffer", "glDrawRangeElements", "glInterleavedArrays"] {
+        assert_eq!(classify(n), Class::Replayed, "{n}");
+    }
     assert!(count("replayed") >= 230, "coverage regressed: {by_class:?}");
 }
