@@ -14,6 +14,8 @@ pub struct Array {
     ty: u32,
     stride: usize,
     ptr: *const u8,
+    /// The pointer is an offset into the ARRAY_BUFFER bound at the call: ffvk reads it.
+    in_buffer: bool,
 }
 
 /// Which arrays exist and are enabled.
@@ -29,6 +31,10 @@ pub struct ClientArrays {
     on_tex: [bool; UNITS],
     /// Client-active texture unit (index).
     pub unit: usize,
+    /// GL_ARRAY_BUFFER_BINDING (pointers are offsets while it is not 0).
+    pub array_buffer: u32,
+    /// GL_ELEMENT_ARRAY_BUFFER_BINDING (index pointers are offsets while it is not 0).
+    pub element_buffer: u32,
 }
 
 /// Bytes per component, or `None` for a type arrays cannot hold.
@@ -75,7 +81,7 @@ impl ClientArrays {
         if !ty_ok {
             return gl::INVALID_ENUM;
         }
-        let a = Some(Array { size: size as usize, ty, stride: stride as usize, ptr });
+        let a = Some(Array { size: size as usize, ty, stride: stride as usize, ptr, in_buffer: self.array_buffer != 0 });
         match kind {
             Kind::Vertex => self.vertex = a,
             Kind::Normal => self.normal = a,
@@ -109,7 +115,37 @@ impl ClientArrays {
         let fixed = fixed.into_iter().chain([(self.on_color, Kind::Color, self.color)]);
         let fixed = fixed.filter_map(|(on, k, a)| Some((k, 0, a.filter(|_| on)?)));
         let tex = (0..UNITS).filter_map(|u| Some((Kind::TexCoord, u, self.tex[u].filter(|_| self.on_tex[u])?)));
-        fixed.chain(tex)
+        // Arrays in buffer objects are ffvk's to read.
+        fixed.chain(tex).filter(|(_, _, a)| !a.in_buffer)
+    }
+
+    /// glGetPointerv for the four arrays kept here (None: another pname).
+    pub fn pointer_of(&self, pname: u32) -> Option<*const u8> {
+        let a = match pname {
+            gl::VERTEX_ARRAY_POINTER => self.vertex,
+            gl::NORMAL_ARRAY_POINTER => self.normal,
+            gl::COLOR_ARRAY_POINTER => self.color,
+            gl::TEXTURE_COORD_ARRAY_POINTER => self.tex.get(self.unit).copied().flatten(),
+            _ => return None,
+        };
+        Some(a.map_or(std::ptr::null(), |a| a.ptr))
+    }
+
+    /// Whether an enabled array reads a buffer object.
+    pub fn buffer_enabled(&self) -> bool {
+        let fixed = [(self.on_vertex, self.vertex), (self.on_normal, self.normal), (self.on_color, self.color)];
+        let tex = (0..UNITS).map(|u| (self.on_tex[u], self.tex[u]));
+        fixed.into_iter().chain(tex).any(|(on, a)| on && a.is_some_and(|a| a.in_buffer))
+    }
+
+    /// GL 2.1 §2.9: a deleted buffer's name leaves every binding it had.
+    pub fn forget_buffer(&mut self, deleted: &[u32]) {
+        if deleted.contains(&self.array_buffer) {
+            self.array_buffer = 0;
+        }
+        if deleted.contains(&self.element_buffer) {
+            self.element_buffer = 0;
+        }
     }
 
     /// Whether an enabled array has a NULL pointer (a draw would read address 0).
@@ -202,9 +238,9 @@ mod tests {
         mem[0..4].copy_from_slice(&[255, 0, 51, 255]);
         mem[4..16].copy_from_slice(&[1.0f32, 2.0, 3.0].map(f32::to_ne_bytes).concat());
         mem[20..32].copy_from_slice(&[4.0f32, 5.0, 6.0].map(f32::to_ne_bytes).concat());
-        let pos = Array { size: 3, ty: gl::FLOAT, stride: 16, ptr: mem[4..].as_ptr() };
+        let pos = Array { size: 3, ty: gl::FLOAT, stride: 16, ptr: mem[4..].as_ptr(), in_buffer: false };
         assert_eq!(element(&pos, 1, false), vec![4.0, 5.0, 6.0]);
-        let col = Array { size: 4, ty: gl::UNSIGNED_BYTE, stride: 16, ptr: mem.as_ptr() };
+        let col = Array { size: 4, ty: gl::UNSIGNED_BYTE, stride: 16, ptr: mem.as_ptr(), in_buffer: false };
         assert_eq!(element(&col, 0, true), vec![1.0, 0.0, 0.2, 1.0]);
     }
 

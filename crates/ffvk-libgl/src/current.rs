@@ -27,8 +27,8 @@ pub struct Ctx {
     pub pack: PixelStore,
     /// An error this layer recorded (stub, panic, NULL); returned before ffvk's own.
     pub error: u32,
-    /// glListBase.
-    pub list_base: u32,
+    /// Live glMapBuffer copies per target (their addresses are the programs' mappings).
+    pub maps: Vec<(u32, Vec<u8>)>,
     /// Default framebuffer size the context was created with.
     pub size: (u32, u32),
     messages: ffvk::MessageLog,
@@ -53,7 +53,7 @@ impl Ctx {
             unpack: PixelStore::default(),
             pack: PixelStore::default(),
             error: gl::NO_ERROR,
-            list_base: 0,
+            maps: Vec::new(),
             size,
             messages,
         }

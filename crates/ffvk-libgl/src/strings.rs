@@ -1,30 +1,36 @@
 //! glGetString's answers: what ffvk really is and implements, nothing more.
 
-use ffvk::gl;
+use ffvk::{gl, Gl};
 
 use crate::Ctx;
 
-/// GL_VENDOR.
-pub const VENDOR: &[u8] = b"ffvk\0";
-/// GL_RENDERER.
-pub const RENDERER: &[u8] = b"ffvk (fixed-function GL on Vulkan)\0";
-/// GL_VERSION: 1.3 because ffvk lacks what 1.4/1.5 add (fog coordinates, secondary
-/// colour, buffer objects) and GLSL; the FBO path comes as an extension.
-pub const VERSION: &[u8] = b"1.3 ffvk 0.1 (fixed-function subset)\0";
-/// GL_EXTENSIONS: only extensions whose entry points and tokens ffvk implements.
-pub const EXTENSIONS: &[u8] = b"GL_ARB_multitexture GL_ARB_texture_cube_map GL_EXT_framebuffer_object\0";
+/// NUL-terminated copies of ffvk's strings ([`ffvk_gl::strings`], the one list).
+fn c_strings() -> &'static [std::ffi::CString; 4] {
+    static S: std::sync::OnceLock<[std::ffi::CString; 4]> = std::sync::OnceLock::new();
+    S.get_or_init(|| {
+        let c = |s: &str| std::ffi::CString::new(s).unwrap_or_default();
+        use ffvk_gl::strings as s;
+        [c(s::VENDOR), c(s::RENDERER), c(s::VERSION), c(&s::extensions())]
+    })
+}
 
-/// glGetString.
+/// glGetString (errors as ffvk records them: INVALID_ENUM, INVALID_OPERATION in glBegin).
 pub fn get_string(c: &mut Ctx, name: u32) -> *const u8 {
-    match name {
-        gl::VENDOR => VENDOR.as_ptr(),
-        gl::RENDERER => RENDERER.as_ptr(),
-        gl::VERSION => VERSION.as_ptr(),
-        gl::EXTENSIONS => EXTENSIONS.as_ptr(),
+    let i = match name {
+        gl::VENDOR => 0,
+        gl::RENDERER => 1,
+        gl::VERSION => 2,
+        gl::EXTENSIONS => 3,
         _ => {
-            // Includes GL_SHADING_LANGUAGE_VERSION: there is no GLSL in a 1.3 context.
-            c.record(gl::INVALID_ENUM);
-            std::ptr::null()
+            // GL_SHADING_LANGUAGE_VERSION is answered "" (and reported) by ffvk.
+            return match c.gl.get_string(name) {
+                Some(_) => b"\0".as_ptr(),
+                None => std::ptr::null(),
+            };
         }
+    };
+    match c.gl.get_string(name) {
+        Some(_) => c_strings()[i].as_ptr().cast(),
+        None => std::ptr::null(),
     }
 }

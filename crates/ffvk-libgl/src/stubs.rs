@@ -38,7 +38,7 @@ stubs! {
     glTexImage1D glTexSubImage1D glCopyTexImage1D glCopyTexSubImage1D glTexImage3D glTexSubImage3D
     glGetTexImage glGetTexLevelParameteriv glGetTexLevelParameterfv glGetTexParameteriv
     glGetTexParameterfv glGetLightfv glGetLightiv glGetMaterialfv glGetMaterialiv glGetTexEnvfv
-    glGetTexEnviv glGetTexGenfv glGetTexGeniv glInterleavedArrays glEdgeFlag glEdgeFlagv
+    glGetTexEnviv glGetTexGenfv glGetTexGeniv glEdgeFlag glEdgeFlagv
     glEdgeFlagPointer glIndexi glIndexf glIndexPointer glClearIndex glClearAccum glAccum
     glSelectBuffer glRenderMode glInitNames glPushName glPopName glLoadName glPassThrough
     glFeedbackBuffer glEvalCoord1f glEvalCoord2f glMap1f glMap2f glMapGrid1f glMapGrid2f
@@ -46,10 +46,9 @@ stubs! {
     glCopyPixels glPrioritizeTextures glAreTexturesResident glColorTable glPushClientAttrib
     glPopClientAttrib glRasterPos4f glRasterPos4d glWindowPos3f glWindowPos3i glSecondaryColor3f
     glSecondaryColor3ub glSecondaryColorPointer glFogCoordf glFogCoordPointer glPointParameterf
-    glPointParameterfv glMultiDrawArrays
-    glMultiDrawElements glSampleCoverage glCompressedTexImage2D glCompressedTexSubImage2D
-    glGenBuffers glBindBuffer glBufferData glBufferSubData glDeleteBuffers glIsBuffer glMapBuffer
-    glUnmapBuffer glGenQueries glBeginQuery glEndQuery glGetQueryObjectuiv glDeleteQueries
+    glPointParameterfv
+    glSampleCoverage glCompressedTexImage2D glCompressedTexSubImage2D
+    glGenQueries glBeginQuery glEndQuery glGetQueryObjectuiv glDeleteQueries
     glCreateShader glShaderSource glCompileShader glGetShaderiv glGetShaderInfoLog glDeleteShader
     glCreateProgram glAttachShader glLinkProgram glGetProgramiv glGetProgramInfoLog glUseProgram
     glDeleteProgram glGetUniformLocation glGetAttribLocation glBindAttribLocation glUniform1i

@@ -25,6 +25,11 @@ fn cube_textured_lit_mipmapped_client_arrays() {
 }
 
 #[test]
+fn vbo_offsets_map_interleaved_multidraw_call_lists() {
+    judge("vbo");
+}
+
+#[test]
 fn dynamic_cube_map_seven_passes() {
     judge("cubemap");
 }

@@ -2,17 +2,27 @@
 
 use std::ffi::c_void;
 
-use ffvk::{gl, Gl};
+use ffvk::{gl, ArrayData, Gl};
 
 use super::exports;
 use crate::arrays::Kind;
 use crate::{ffi, Ctx};
 
-/// Stores a pointer call's array (nothing is read until a draw).
-fn pointer(c: &mut Ctx, kind: Kind, size: i32, ty: u32, stride: i32, p: *const c_void) {
+/// Stores a pointer call's array (nothing is read until a draw); with an ARRAY_BUFFER
+/// bound the pointer is an offset, handed to ffvk at once (it reads the buffer).
+pub(super) fn pointer(c: &mut Ctx, kind: Kind, size: i32, ty: u32, stride: i32, p: *const c_void) {
     let e = c.arrays.set(kind, size, ty, stride, p.cast());
     if e != gl::NO_ERROR {
-        c.record(e);
+        return c.record(e);
+    }
+    if c.arrays.array_buffer != 0 {
+        let at = ArrayData::Offset(p as usize);
+        match kind {
+            Kind::Vertex => c.gl.vertex_pointer_data(size, ty, stride, at),
+            Kind::Normal => c.gl.normal_pointer_data(ty, stride, at),
+            Kind::Color => c.gl.color_pointer_data(size, ty, stride, at),
+            Kind::TexCoord => c.gl.tex_coord_pointer_data(size, ty, stride, at),
+        }
     }
 }
 
@@ -43,7 +53,30 @@ fn upload(c: &mut Ctx, name: &str, n: usize) -> bool {
     true
 }
 
-fn draw_elements(c: &mut Ctx, name: &str, mode: u32, count: i32, ty: u32, p: *const c_void) {
+pub(super) fn draw_elements(c: &mut Ctx, name: &str, mode: u32, count: i32, ty: u32, p: *const c_void) {
+    if c.arrays.element_buffer != 0 {
+        // Indices in the element buffer: read back to size the client arrays' upload.
+        let per = match ty {
+            gl::UNSIGNED_BYTE => 1,
+            gl::UNSIGNED_SHORT => 2,
+            _ => 4,
+        };
+        let want = isize::try_from(count.max(0) as usize * per).unwrap_or(isize::MAX);
+        let bytes = c.gl.get_buffer_sub_data(gl::ELEMENT_ARRAY_BUFFER, p as isize, want);
+        let max = bytes
+            .chunks_exact(per)
+            .map(|b| match per {
+                1 => u32::from(b[0]),
+                2 => u32::from(u16::from_ne_bytes([b[0], b[1]])),
+                _ => u32::from_ne_bytes([b[0], b[1], b[2], b[3]]),
+            })
+            .max();
+        let n = max.map_or(0, |m| m as usize + 1);
+        if upload(c, name, n) {
+            c.gl.draw_elements_data(mode, count, ty, ArrayData::Offset(p as usize));
+        }
+        return;
+    }
     // SAFETY: GL's contract, see `indices`.
     match unsafe { indices(count, ty, p) } {
         Err(e) => c.record(e),
@@ -69,12 +102,7 @@ exports! { procs;
     glNormalPointer(ty: u32, stride: i32, p: *const c_void) => |c| pointer(c, Kind::Normal, 3, ty, stride, p);
     glColorPointer(size: i32, ty: u32, stride: i32, p: *const c_void) => |c| pointer(c, Kind::Color, size, ty, stride, p);
     glTexCoordPointer(size: i32, ty: u32, stride: i32, p: *const c_void) => |c| pointer(c, Kind::TexCoord, size, ty, stride, p);
-    glDrawArrays(mode: u32, first: i32, count: i32) => |c| {
-        let n = usize::try_from(first.max(0)).unwrap_or(0).saturating_add(usize::try_from(count).unwrap_or(0));
-        if upload(c, "glDrawArrays", n) {
-            c.gl.draw_arrays(mode, first, count)
-        }
-    };
+    glDrawArrays(mode: u32, first: i32, count: i32) => |c| draw_arrays(c, mode, first, count);
     glDrawElements(mode: u32, count: i32, ty: u32, p: *const c_void) => |c| draw_elements(c, "glDrawElements", mode, count, ty, p);
     glDrawRangeElements(mode: u32, start: u32, end: u32, count: i32, ty: u32, p: *const c_void) => |c| {
         if end < start {
@@ -84,10 +112,21 @@ exports! { procs;
         }
     };
     glArrayElement(i: i32) => |c| match usize::try_from(i) {
+        Ok(_) if c.arrays.buffer_enabled() => {
+            crate::current::report_once("glArrayElement: arrays in buffer objects are not read by this call; element skipped")
+        }
         Ok(i) if !c.arrays.null_enabled() => c.arrays.array_element(&mut c.gl, i),
         Ok(_) => c.record(gl::INVALID_OPERATION),
         Err(_) => c.record(gl::INVALID_VALUE),
     };
+}
+
+/// glDrawArrays: the client arrays' elements uploaded, then ffvk's draw.
+pub(super) fn draw_arrays(c: &mut Ctx, mode: u32, first: i32, count: i32) {
+    let n = usize::try_from(first.max(0)).unwrap_or(0).saturating_add(usize::try_from(count).unwrap_or(0));
+    if upload(c, "glDrawArrays", n) {
+        c.gl.draw_arrays(mode, first, count)
+    }
 }
 
 fn client_active(c: &mut Ctx, unit: u32) {

@@ -4,6 +4,7 @@
 //! module's name → address table for the get-proc-address calls.
 
 mod arrays;
+mod buffers;
 mod immediate;
 mod pixels;
 mod state;
@@ -81,7 +82,7 @@ type Table = fn() -> Vec<(&'static str, usize)>;
 
 /// Every GL export by name.
 pub fn procs() -> Vec<(&'static str, usize)> {
-    let tables: [Table; 10] = [
+    let tables: [Table; 11] = [
         state::procs,
         state::procs_light,
         transform::procs,
@@ -89,6 +90,7 @@ pub fn procs() -> Vec<(&'static str, usize)> {
         immediate::procs_tex,
         immediate::procs_other,
         arrays::procs,
+        buffers::procs,
         texture::procs,
         pixels::procs,
         crate::stubs::procs,

@@ -49,24 +49,14 @@ fn delete(c: &mut Ctx, n: i32, p: *const u32, del: fn(&mut ffvk::Context, &[u32]
     }
 }
 
-/// glCallLists: list numbers of `ty` at `p`, offset by glListBase.
+/// glCallLists: `n` list numbers of `ty` at `p` (ffvk adds glListBase, also when the
+/// call is compiled into a list).
 fn call_lists(c: &mut Ctx, n: i32, ty: u32, p: *const c_void) {
-    let Ok(n) = usize::try_from(n) else { return c.record(gl::INVALID_VALUE) };
-    // SAFETY: GL's contract: `p` holds `n` list numbers of `ty`.
-    let lists: Option<Vec<u32>> = unsafe {
-        match ty {
-            gl::UNSIGNED_BYTE => ffi::read(p.cast::<u8>(), n).map(|v| v.into_iter().map(u32::from).collect()),
-            gl::BYTE => ffi::read(p.cast::<i8>(), n).map(|v| v.into_iter().map(|x| x as u32).collect()),
-            gl::UNSIGNED_SHORT => ffi::read(p.cast::<u16>(), n).map(|v| v.into_iter().map(u32::from).collect()),
-            gl::SHORT => ffi::read(p.cast::<i16>(), n).map(|v| v.into_iter().map(|x| x as u32).collect()),
-            gl::UNSIGNED_INT | gl::INT => ffi::read(p.cast::<u32>(), n),
-            _ => return c.record(gl::INVALID_ENUM),
-        }
-    };
-    match lists {
-        Some(v) => v.into_iter().for_each(|l| c.gl.call_list(c.list_base.wrapping_add(l))),
-        None => c.record(gl::INVALID_VALUE),
-    }
+    let per = ffvk_gl::enums::ListNameType::try_from(ty).map_or(0, |t| t.bytes());
+    // SAFETY: GL's contract: `p` holds `n` list numbers of `ty` (nothing is read for an
+    // invalid type or count, which ffvk then rejects).
+    let bytes = unsafe { ffi::bytes(p.cast(), usize::try_from(n).unwrap_or(0) * per) };
+    c.gl.call_lists(n, ty, bytes.unwrap_or(&[]));
 }
 
 exports! { procs;
@@ -87,7 +77,7 @@ exports! { procs;
     glEndList() => |c| c.gl.end_list();
     glCallList(list: u32) => |c| c.gl.call_list(list);
     glCallLists(n: i32, ty: u32, p: *const c_void) => |c| call_lists(c, n, ty, p);
-    glListBase(base: u32) => |c| c.list_base = base;
+    glListBase(base: u32) => |c| c.gl.list_base(base);
     glDeleteLists(list: u32, range: i32) => |c| c.gl.delete_lists(list, range);
     glIsList(list: u32) -> u8 = 0 => |c| u8::from(c.gl.is_list(list));
     glGenFramebuffers(n: i32, out: *mut u32) => |c| names(c, n, out, |g, n| g.gen_framebuffers(n));

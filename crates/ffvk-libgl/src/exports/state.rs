@@ -1,7 +1,5 @@
 //! Errors, enables, queries, raster state and lighting.
 
-use std::ffi::c_void;
-
 use ffvk::{gl, Gl};
 
 use super::{exports, param_count};
@@ -49,23 +47,16 @@ exports! { procs;
         unsafe { ffi::write(out, &v) }
     };
     glGetDoublev(pname: u32, out: *mut f64) => |c| {
-        let v: Vec<f64> = c.gl.get_float_v(pname).into_iter().map(f64::from).collect();
+        let v = c.gl.get_double_v(pname);
         // SAFETY: as glGetIntegerv.
         unsafe { ffi::write(out, &v) }
     };
     glGetBooleanv(pname: u32, out: *mut u8) => |c| {
-        let v: Vec<u8> = c.gl.get_float_v(pname).into_iter().map(|x| u8::from(x != 0.0)).collect();
+        let v: Vec<u8> = c.gl.get_boolean_v(pname).into_iter().map(u8::from).collect();
         // SAFETY: as glGetIntegerv.
         unsafe { ffi::write(out, &v) }
     };
     glGetString(name: u32) -> *const u8 = std::ptr::null() => |c| crate::strings::get_string(c, name);
-    glGetPointerv(pname: u32, out: *mut *mut c_void) => |c| {
-        let _ = pname;
-        crate::current::report_once("glGetPointerv: not implemented, GL_INVALID_OPERATION recorded");
-        c.record(gl::INVALID_OPERATION);
-        // SAFETY: GL's contract: `out` has room for one pointer.
-        unsafe { ffi::write(out, &[std::ptr::null_mut()]) }
-    };
     glPushAttrib(mask: u32) => |c| c.gl.push_attrib(mask);
     glPopAttrib() => |c| c.gl.pop_attrib();
     glClearColor(r: f32, g: f32, b: f32, a: f32) => |c| c.gl.clear_color(r, g, b, a);

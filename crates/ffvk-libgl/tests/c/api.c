@@ -20,10 +20,12 @@ int main(void) {
     egl_setup(16, 16, 1);
     const char *ext = (const char *)glGetString(GL_EXTENSIONS);
     expect(ext && strstr(ext, "GL_ARB_multitexture") != NULL, "GL_EXTENSIONS lists multitexture");
-    expect(ext && strstr(ext, "GL_ARB_vertex_buffer_object") == NULL, "no VBO extension claimed");
-    expect(strncmp((const char *)glGetString(GL_VERSION), "1.3", 3) == 0, "GL_VERSION 1.3");
-    expect(glGetString(GL_SHADING_LANGUAGE_VERSION) == NULL, "no GLSL version");
-    expect(glGetError() == GL_INVALID_ENUM, "GLSL version query is INVALID_ENUM");
+    expect(ext && strstr(ext, "GL_ARB_vertex_buffer_object") != NULL, "VBO extension claimed");
+    expect(strncmp((const char *)glGetString(GL_VERSION), "2.1", 3) == 0, "GL_VERSION 2.1");
+    const char *glsl = (const char *)glGetString(GL_SHADING_LANGUAGE_VERSION);
+    expect(glsl && glsl[0] == 0, "no GLSL version (empty)");
+    expect(glGetError() == GL_NO_ERROR, "GLSL version query is valid");
+    expect(glGetString(0x1234) == NULL && glGetError() == GL_INVALID_ENUM, "unknown string is INVALID_ENUM");
 
     glLogicOp(GL_XOR);
     expect(glGetError() == GL_INVALID_OPERATION, "glLogicOp stub records INVALID_OPERATION");
