@@ -35,6 +35,10 @@ pub struct ClientArrays {
     pub array_buffer: u32,
     /// GL_ELEMENT_ARRAY_BUFFER_BINDING (index pointers are offsets while it is not 0).
     pub element_buffer: u32,
+    /// GL_PIXEL_PACK_BUFFER_BINDING (glReadPixels' pointer is an offset while not 0).
+    pub pack_buffer: u32,
+    /// GL_PIXEL_UNPACK_BUFFER_BINDING (image pointers are offsets while not 0).
+    pub unpack_buffer: u32,
 }
 
 /// Bytes per component, or `None` for a type arrays cannot hold.
@@ -143,8 +147,10 @@ impl ClientArrays {
         if deleted.contains(&self.array_buffer) {
             self.array_buffer = 0;
         }
-        if deleted.contains(&self.element_buffer) {
-            self.element_buffer = 0;
+        for b in [&mut self.element_buffer, &mut self.pack_buffer, &mut self.unpack_buffer] {
+            if deleted.contains(b) {
+                *b = 0;
+            }
         }
     }
 

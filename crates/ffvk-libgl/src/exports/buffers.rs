@@ -38,6 +38,10 @@ fn bind(c: &mut Ctx, target: u32, name: u32) {
         gl::ELEMENT_ARRAY_BUFFER => {
             c.arrays.element_buffer = now(c, gl::ELEMENT_ARRAY_BUFFER_BINDING).unwrap_or(c.arrays.element_buffer)
         }
+        gl::PIXEL_PACK_BUFFER => c.arrays.pack_buffer = now(c, gl::PIXEL_PACK_BUFFER_BINDING).unwrap_or(c.arrays.pack_buffer),
+        gl::PIXEL_UNPACK_BUFFER => {
+            c.arrays.unpack_buffer = now(c, gl::PIXEL_UNPACK_BUFFER_BINDING).unwrap_or(c.arrays.unpack_buffer)
+        }
         _ => {}
     }
 }
@@ -207,4 +211,14 @@ exports! { procs;
     glMultiDrawArrays(mode: u32, first: *const i32, count: *const i32, n: i32) => |c| multi_arrays(c, mode, first, count, n);
     glMultiDrawElements(mode: u32, count: *const i32, ty: u32, idx: *const *const c_void, n: i32) => |c| multi_elements(c, mode, count, ty, idx, n);
     glGetPointerv(pname: u32, out: *mut *mut c_void) => |c| get_pointer(c, pname, out);
+}
+
+/// `n` bytes of the bound PIXEL_UNPACK_BUFFER from offset `p` (GL 2.1 §3.6: image
+/// pointers are offsets while one is bound), or None when no unpack buffer is bound.
+pub(super) fn unpack_bytes(c: &mut Ctx, p: *const c_void, n: usize) -> Option<Vec<u8>> {
+    if c.arrays.unpack_buffer == 0 {
+        return None;
+    }
+    let len = isize::try_from(n).unwrap_or(isize::MAX);
+    Some(c.gl.get_buffer_sub_data(gl::PIXEL_UNPACK_BUFFER, p as isize, len))
 }

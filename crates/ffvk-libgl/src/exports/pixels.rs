@@ -15,6 +15,11 @@ fn read_pixels(c: &mut Ctx, x: i32, y: i32, w: i32, h: i32, format: u32, ty: u32
         (Ok(w), Ok(h)) => image_size(&c.pack, w, h, format, ty).unwrap_or(0),
         _ => 0,
     };
+    if c.arrays.pack_buffer != 0 {
+        // `out` is an offset into the bound PIXEL_PACK_BUFFER (GL 2.1 §4.3.2).
+        let n = data.len().min(room);
+        return c.gl.buffer_sub_data(gl::PIXEL_PACK_BUFFER, out as isize, &data[..n]);
+    }
     if out.is_null() && !data.is_empty() {
         return c.record(gl::INVALID_VALUE);
     }
@@ -28,6 +33,9 @@ fn draw_pixels(c: &mut Ctx, w: i32, h: i32, format: u32, ty: u32, p: *const c_vo
         (Ok(w), Ok(h)) => image_size(&c.unpack, w, h, format, ty).unwrap_or(0),
         _ => 0,
     };
+    if let Some(px) = super::buffers::unpack_bytes(c, p, n) {
+        return c.gl.draw_pixels(w, h, format, ty, &px);
+    }
     // SAFETY: GL's contract: `p` holds the image the unpack state describes.
     match unsafe { ffi::bytes(p.cast(), n) } {
         Some(px) => c.gl.draw_pixels(w, h, format, ty, px),

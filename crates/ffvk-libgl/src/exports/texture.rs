@@ -20,14 +20,25 @@ fn is_real(pname: u32) -> bool {
 
 /// Bytes behind a client image pointer under the unpack state (empty when the size is
 /// undefined: ffvk then records GL's error for the bad arguments).
-unsafe fn image<'a>(c: &Ctx, w: i32, h: i32, format: u32, ty: u32, p: *const c_void) -> Option<&'a [u8]> {
+/// With a PIXEL_UNPACK_BUFFER bound, `p` is an offset and the bytes come from the buffer.
+unsafe fn image<'a>(
+    c: &mut Ctx,
+    w: i32,
+    h: i32,
+    format: u32,
+    ty: u32,
+    p: *const c_void,
+) -> Option<std::borrow::Cow<'a, [u8]>> {
     let n = match (usize::try_from(w), usize::try_from(h)) {
         (Ok(w), Ok(h)) => image_size(&c.unpack, w, h, format, ty).unwrap_or(0),
         _ => 0,
     };
+    if let Some(v) = super::buffers::unpack_bytes(c, p, n) {
+        return Some(v.into());
+    }
     // SAFETY: GL's contract: a non-NULL image pointer holds the bytes the unpack state
     // says a w×h image of format/type occupies.
-    unsafe { ffi::bytes(p.cast(), n) }
+    unsafe { ffi::bytes(p.cast(), n) }.map(Into::into)
 }
 
 /// glPixelStore: tracked here (to size client memory) and forwarded.
@@ -111,12 +122,12 @@ exports! { procs;
     glTexImage2D(target: u32, level: i32, internal: i32, w: i32, h: i32, border: i32, format: u32, ty: u32, p: *const c_void) => |c| {
         // SAFETY: GL's contract, see `image`.
         let px = unsafe { image(c, w, h, format, ty, p) };
-        c.gl.tex_image_2d(target, level, internal, w, h, border, format, ty, px)
+        c.gl.tex_image_2d(target, level, internal, w, h, border, format, ty, px.as_deref())
     };
     glTexSubImage2D(target: u32, level: i32, x: i32, y: i32, w: i32, h: i32, format: u32, ty: u32, p: *const c_void) => |c| {
         // SAFETY: GL's contract, see `image`.
         match unsafe { image(c, w, h, format, ty, p) } {
-            Some(px) => c.gl.tex_sub_image_2d(target, level, x, y, w, h, format, ty, px),
+            Some(px) => c.gl.tex_sub_image_2d(target, level, x, y, w, h, format, ty, &px),
             None => c.record(gl::INVALID_VALUE),
         }
     };

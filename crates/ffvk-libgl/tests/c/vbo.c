@@ -2,7 +2,8 @@
  * ARRAY_BUFFER (float xyz + ubyte rgba) drawn through pointer offsets with an
  * ELEMENT_ARRAY_BUFFER, glBufferSubData between draws, a colour buffer filled through
  * glMapBuffer, glInterleavedArrays from client memory, glMultiDrawArrays and glCallLists
- * with glListBase. 128x128 pbuffer; writes argv[1]. */
+ * with glListBase; a texture and a glDrawPixels image from a PIXEL_UNPACK_BUFFER and a
+ * glReadPixels into a PIXEL_PACK_BUFFER. 128x128 pbuffer; writes argv[1]. */
 #define GL_GLEXT_PROTOTYPES
 #include "common.h"
 #include <GL/glext.h>
@@ -79,6 +80,41 @@ int main(int argc, char **argv) {
     glListBase(base);
     unsigned char names[3] = {0, 1, 2};
     glCallLists(3, GL_UNSIGNED_BYTE, names);
+    /* Pixel buffers: a 2x2 texture and a 4x4 glDrawPixels image from an unpack buffer. */
+    unsigned char px[64];
+    for (int i = 0; i < 64; i++) px[i] = (unsigned char)(i % 4 == 3 ? 255 : 40 * (i % 7));
+    GLuint pb[2];
+    glGenBuffers(2, pb);
+    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, pb[0]);
+    glBufferData(GL_PIXEL_UNPACK_BUFFER, sizeof px, px, GL_STATIC_DRAW);
+    GLuint tex;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, (const void *)16);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glRasterPos2i(110, 4);
+    glDrawPixels(4, 4, GL_RGBA, GL_UNSIGNED_BYTE, (const void *)0);
+    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+    glEnable(GL_TEXTURE_2D);
+    glColor3f(1, 1, 1);
+    glBegin(GL_QUADS);
+    glTexCoord2f(0, 0); glVertex2f(4, 44);
+    glTexCoord2f(1, 0); glVertex2f(36, 44);
+    glTexCoord2f(1, 1); glVertex2f(36, 76);
+    glTexCoord2f(0, 1); glVertex2f(4, 76);
+    glEnd();
+    glDisable(GL_TEXTURE_2D);
+    /* Read a corner back through a pack buffer and draw it again elsewhere. */
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, pb[1]);
+    glBufferData(GL_PIXEL_PACK_BUFFER, 8 * 8 * 4, NULL, GL_STREAM_READ);
+    glReadPixels(4, 4, 8, 8, GL_RGBA, GL_UNSIGNED_BYTE, (void *)0);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, pb[1]);
+    glRasterPos2i(116, 110);
+    glDrawPixels(8, 8, GL_RGBA, GL_UNSIGNED_BYTE, (const void *)0);
+    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+    glDeleteBuffers(2, pb);
     check_gl("draw");
     write_ppm(argv[1], 128, 128);
     egl_teardown();
