@@ -64,7 +64,8 @@ fn vbo_scene(use_buffers: bool) -> impl Fn(&mut dyn Gl) {
             g.draw_elements_data(gl::QUADS, 12, gl::UNSIGNED_SHORT, ArrayData::Offset(0));
             // Move the three quads up through glBufferSubData: the next draw reads the new data.
             g.bind_buffer(gl::ARRAY_BUFFER, b[0]);
-            let moved: Vec<_> = quads.iter().map(|&([x0, y0, x1, y1], c)| ([x0, y0 + 44.0, x1, y1 + 44.0], c)).collect();
+            let moved: Vec<_> =
+                quads.iter().map(|&([x0, y0, x1, y1], c)| ([x0, y0 + 44.0, x1, y1 + 44.0], c)).collect();
             g.buffer_sub_data(gl::ARRAY_BUFFER, 0, &vertex_block(&moved));
             // Colours from a second buffer, mapped WRITE_ONLY and filled, drawn from the
             // second quad on (an offset in glDrawElements' index buffer).
@@ -153,9 +154,8 @@ fn types_scene(normalised: bool) -> impl Fn(&mut dyn Gl) {
         g.enable(gl::LIGHT0);
         g.light_fv(gl::LIGHT0, gl::POSITION, &[0.3, 0.5, 1.0, 0.0]);
         g.enable_client_state(gl::NORMAL_ARRAY);
-        for (i, &(ty, max)) in [(gl::BYTE, 127.0), (gl::SHORT, 32767.0), (gl::INT, 2147483647.0), (gl::DOUBLE, 1.0)]
-            .iter()
-            .enumerate()
+        for (i, &(ty, max)) in
+            [(gl::BYTE, 127.0), (gl::SHORT, 32767.0), (gl::INT, 2147483647.0), (gl::DOUBLE, 1.0)].iter().enumerate()
         {
             let x0 = 4.0 + 30.0 * i as f64;
             let verts = [x0, 48.0, x0 + 26.0, 48.0, x0 + 26.0, 70.0, x0, 70.0];
@@ -171,8 +171,9 @@ fn types_scene(normalised: bool) -> impl Fn(&mut dyn Gl) {
         // Textured quads: INT and DOUBLE texture coordinates (3 components: r unused).
         let tex = g.gen_textures(1)[0];
         g.bind_texture(gl::TEXTURE_2D, tex);
-        let checker: Vec<u8> =
-            (0..16).flat_map(|i| if (i % 4 + i / 4) % 2 == 0 { [250, 250, 250, 255] } else { [30, 90, 200, 255] }).collect();
+        let checker: Vec<u8> = (0..16)
+            .flat_map(|i| if (i % 4 + i / 4) % 2 == 0 { [250, 250, 250, 255] } else { [30, 90, 200, 255] })
+            .collect();
         g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 4, 4, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&checker));
         g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
         g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
@@ -220,9 +221,10 @@ const FORMATS: [u32; 14] = [
 fn interleaved_block(format: u32, q: [f32; 4], pad: usize) -> Vec<u8> {
     let l = ffvk_gl::enums::InterleavedFormat::try_from(format).unwrap().layout();
     let mut out = Vec::new();
-    for (k, (x, y, s, t)) in [(q[0], q[1], 0.0, 0.0), (q[2], q[1], 1.0, 0.0), (q[2], q[3], 1.0, 1.0), (q[0], q[3], 0.0, 1.0)]
-        .into_iter()
-        .enumerate()
+    for (k, (x, y, s, t)) in
+        [(q[0], q[1], 0.0, 0.0), (q[2], q[1], 1.0, 0.0), (q[2], q[3], 1.0, 1.0), (q[0], q[3], 0.0, 1.0)]
+            .into_iter()
+            .enumerate()
     {
         let tc = [s, t, 0.0, 1.0];
         out.extend(bytes_f32(&tc[..l.tex]));
@@ -339,7 +341,12 @@ fn draws_scene(full: bool) -> impl Fn(&mut dyn Gl) {
         let ibo = g.gen_buffers(1)[0];
         g.bind_buffer(gl::ELEMENT_ARRAY_BUFFER, ibo);
         g.buffer_data(gl::ELEMENT_ARRAY_BUFFER, idx.len() as isize, Some(&idx), gl::STATIC_DRAW);
-        g.multi_draw_elements(gl::TRIANGLE_STRIP, &[4, 4], gl::UNSIGNED_INT, &[ArrayData::Client(&idx), ArrayData::Offset(8)]);
+        g.multi_draw_elements(
+            gl::TRIANGLE_STRIP,
+            &[4, 4],
+            gl::UNSIGNED_INT,
+            &[ArrayData::Client(&idx), ArrayData::Offset(8)],
+        );
         g.bind_buffer(gl::ELEMENT_ARRAY_BUFFER, 0);
         // Row 3: glDrawRangeElements with UNSIGNED_BYTE indices.
         let r3: Vec<u8> = (18u8..24).collect();
@@ -397,7 +404,11 @@ fn lists_scene(full: bool) -> impl Fn(&mut dyn Gl) {
         g.new_list(outer, gl::COMPILE);
         g.list_base(0);
         g.translate_f(0.0, 74.0, 0.0);
-        g.call_lists(2, gl::UNSIGNED_INT, &[base + 1, base + 6].iter().flat_map(|v| v.to_ne_bytes()).collect::<Vec<u8>>());
+        g.call_lists(
+            2,
+            gl::UNSIGNED_INT,
+            &[base + 1, base + 6].iter().flat_map(|v| v.to_ne_bytes()).collect::<Vec<u8>>(),
+        );
         g.end_list();
         g.call_list(outer);
         g.load_identity();
@@ -424,7 +435,13 @@ fn quad_split_scene(smooth: bool) -> impl Fn(&mut dyn Gl) {
             pos.extend([x, 10.0, x + 28.0, 4.0, x + 22.0, 80.0, x + 2.0, 60.0]);
         }
         let cols: Vec<f32> = (0..16)
-            .flat_map(|v| if smooth { [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 1.0, 1.0]][v % 4] } else { [0.5; 3] })
+            .flat_map(|v| {
+                if smooth {
+                    [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 1.0, 1.0]][v % 4]
+                } else {
+                    [0.5; 3]
+                }
+            })
             .collect();
         g.enable_client_state(gl::VERTEX_ARRAY);
         g.enable_client_state(gl::COLOR_ARRAY);
@@ -452,7 +469,14 @@ fn quad_split_scene(smooth: bool) -> impl Fn(&mut dyn Gl) {
 
 #[test]
 fn quads_split_as_real_gl_in_every_draw() {
-    judge("quads_split_as_real_gl_in_every_draw", W, H, Tolerance::DEFAULT, &quad_split_scene(true), &quad_split_scene(false));
+    judge(
+        "quads_split_as_real_gl_in_every_draw",
+        W,
+        H,
+        Tolerance::DEFAULT,
+        &quad_split_scene(true),
+        &quad_split_scene(false),
+    );
 }
 
 // ---- errors and queries, compared with llvmpipe ----------------------------------------
@@ -488,7 +512,10 @@ fn parity(name: &str, prog: &dyn Fn(&mut dyn Gl)) {
     let ours = run(&mut ctx);
     teardown(ctx, &msgs);
     for (i, (a, b)) in ours.iter().zip(&theirs).enumerate() {
-        assert_eq!(a, b, "{name}: step {i} differs (ffvk left, llvmpipe right)\nffvk: {ours:#?}\nllvmpipe: {theirs:#?}");
+        assert_eq!(
+            a, b,
+            "{name}: step {i} differs (ffvk left, llvmpipe right)\nffvk: {ours:#?}\nllvmpipe: {theirs:#?}"
+        );
     }
     assert_eq!(ours.len(), theirs.len(), "{name}: trace lengths");
 }
@@ -645,8 +672,12 @@ fn array_errors_and_state_match_real_gl() {
         ] {
             q(g, p);
         }
-        for p in [gl::VERTEX_ARRAY_POINTER, gl::NORMAL_ARRAY_POINTER, gl::COLOR_ARRAY_POINTER, gl::TEXTURE_COORD_ARRAY_POINTER]
-        {
+        for p in [
+            gl::VERTEX_ARRAY_POINTER,
+            gl::NORMAL_ARRAY_POINTER,
+            gl::COLOR_ARRAY_POINTER,
+            gl::TEXTURE_COORD_ARRAY_POINTER,
+        ] {
             log(format!("pointer {p:#x}: {:?}", g.get_pointer_v(p)));
         }
         g.client_active_texture(gl::TEXTURE0);
@@ -750,7 +781,9 @@ fn lists_strings_and_queries_match_real_gl() {
         // glGetBooleanv / glGetDoublev conversions.
         g.clear_color(0.0, 0.5, -0.25, 1.0);
         g.depth_range(0.25, 1.0);
-        for p in [gl::COLOR_CLEAR_VALUE, gl::DEPTH_RANGE, gl::VIEWPORT, gl::DEPTH_WRITEMASK, gl::CULL_FACE, gl::LINE_WIDTH] {
+        for p in
+            [gl::COLOR_CLEAR_VALUE, gl::DEPTH_RANGE, gl::VIEWPORT, gl::DEPTH_WRITEMASK, gl::CULL_FACE, gl::LINE_WIDTH]
+        {
             log(format!("bool {p:#x}: {:?}", g.get_boolean_v(p)));
             log(format!("double {p:#x}: {:?}", g.get_double_v(p)));
         }

@@ -529,7 +529,15 @@ pub trait Gl {
     }
     /// glDrawRangeElements (GL 1.2): INVALID_VALUE when `end` < `start`, then as
     /// glDrawElements.
-    fn draw_range_elements(&mut self, mode: GLenum, start: u32, end: u32, count: i32, ty: GLenum, indices: ArrayData<'_>) {
+    fn draw_range_elements(
+        &mut self,
+        mode: GLenum,
+        start: u32,
+        end: u32,
+        count: i32,
+        ty: GLenum,
+        indices: ArrayData<'_>,
+    ) {
         let _ = (start, end);
         self.draw_elements_data(mode, count, ty, indices)
     }

@@ -206,7 +206,13 @@ pub(crate) fn index_bytes<'a, B: Backend>(ctx: &'a mut GlContext<B>, indices: Ar
 }
 
 /// glDrawElements from client bytes or the element buffer.
-pub(crate) fn draw_elements<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, count: i32, ty: GLenum, indices: ArrayData<'_>) {
+pub(crate) fn draw_elements<B: Backend>(
+    ctx: &mut GlContext<B>,
+    mode: GLenum,
+    count: i32,
+    ty: GLenum,
+    indices: ArrayData<'_>,
+) {
     if let ArrayData::Client(b) = indices {
         return crate::vertex::draw_elements_typed(ctx, mode, count, ty, b);
     }

@@ -83,7 +83,7 @@ impl Buffers {
 
 /// The object bound to `target` for a call that needs one: INVALID_ENUM for an unknown
 /// target, INVALID_OPERATION when 0 is bound.
-fn bound<'a, B: Backend>(ctx: &'a mut GlContext<B>, target: GLenum) -> Option<&'a mut BufferObject> {
+fn bound<B: Backend>(ctx: &mut GlContext<B>, target: GLenum) -> Option<&mut BufferObject> {
     let Ok(t) = BufferTarget::try_from(target) else {
         ctx.set_error(gl::INVALID_ENUM);
         return None;
@@ -168,7 +168,13 @@ pub(crate) fn bind<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, name: u32
 }
 
 /// glBufferData (`data` None = undefined contents, zeros here).
-pub(crate) fn data<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, size: isize, data: Option<&[u8]>, usage: GLenum) {
+pub(crate) fn data<B: Backend>(
+    ctx: &mut GlContext<B>,
+    target: GLenum,
+    size: isize,
+    data: Option<&[u8]>,
+    usage: GLenum,
+) {
     if ctx.in_begin() {
         return;
     }
@@ -199,12 +205,7 @@ pub(crate) fn data<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, size: isi
 
 /// The range `[offset, offset + len)` of the bound store for a sub-data call, with GL's
 /// errors (INVALID_VALUE outside the store, INVALID_OPERATION while mapped).
-fn range<'a, B: Backend>(
-    ctx: &'a mut GlContext<B>,
-    target: GLenum,
-    offset: isize,
-    len: isize,
-) -> Option<&'a mut [u8]> {
+fn range<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, offset: isize, len: isize) -> Option<&mut [u8]> {
     // Mesa's order: target, bound, then the range.
     let o = bound(ctx, target)?;
     let size = o.data.len();

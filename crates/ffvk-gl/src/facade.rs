@@ -3,12 +3,12 @@
 
 use glam::{DVec3, Mat4, Vec4};
 
+use crate::arrays::Which;
 use crate::cmd::{Cmd, Prim, Vertex};
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::enums::PolygonMode;
 use crate::state::UNITS;
-use crate::arrays::Which;
 use crate::{ArrayData, GLbitfield, GLenum, Gl};
 
 pub(crate) fn clamp01(v: f32) -> f32 {
@@ -839,7 +839,15 @@ impl<B: Backend> Gl for GlContext<B> {
     fn draw_elements_data(&mut self, mode: GLenum, count: i32, ty: GLenum, indices: ArrayData<'_>) {
         crate::arrays::draw_elements(self, mode, count, ty, indices)
     }
-    fn draw_range_elements(&mut self, mode: GLenum, start: u32, end: u32, count: i32, ty: GLenum, indices: ArrayData<'_>) {
+    fn draw_range_elements(
+        &mut self,
+        mode: GLenum,
+        start: u32,
+        end: u32,
+        count: i32,
+        ty: GLenum,
+        indices: ArrayData<'_>,
+    ) {
         crate::arrays::draw_range_elements(self, mode, start, end, count, ty, indices)
     }
     fn multi_draw_arrays(&mut self, mode: GLenum, first: &[i32], count: &[i32]) {

@@ -9,8 +9,8 @@
 #![warn(missing_docs)]
 
 mod alloc;
-mod arrays;
 pub mod api;
+mod arrays;
 mod assemble;
 mod attrib;
 pub mod blend;
@@ -35,8 +35,8 @@ pub mod pixels;
 pub mod proxy;
 mod query;
 mod raster;
-pub mod strings;
 pub mod state;
+pub mod strings;
 mod texcalls;
 mod texcopy;
 mod texparams;

@@ -351,11 +351,8 @@ impl ClientArray {
         let tb = self.ty.bytes();
         let elem = self.size * tb;
         let stride = if self.stride == 0 { elem } else { self.stride };
-        let (src, base) = if self.buffer == 0 {
-            (self.client.as_slice(), 0)
-        } else {
-            (buffers.data(self.buffer)?, self.offset)
-        };
+        let (src, base) =
+            if self.buffer == 0 { (self.client.as_slice(), 0) } else { (buffers.data(self.buffer)?, self.offset) };
         let at = i.checked_mul(stride)?.checked_add(base)?;
         let s = src.get(at..at.checked_add(elem)?)?;
         let mut out = default;

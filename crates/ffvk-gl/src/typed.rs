@@ -659,7 +659,13 @@ pub trait TypedGl: Gl {
     }
 
     /// glMultiDrawElements.
-    fn multi_draw_elements_mode(&mut self, mode: PrimitiveMode, count: &[i32], ty: IndexType, indices: &[crate::ArrayData<'_>]) {
+    fn multi_draw_elements_mode(
+        &mut self,
+        mode: PrimitiveMode,
+        count: &[i32],
+        ty: IndexType,
+        indices: &[crate::ArrayData<'_>],
+    ) {
         self.multi_draw_elements(mode.gl(), count, ty.gl(), indices);
     }
 

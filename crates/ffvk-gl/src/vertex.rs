@@ -4,13 +4,13 @@
 
 use glam::Vec4;
 
+use crate::arrays::Which;
 use crate::assemble::assemble;
 use crate::cmd::Vertex;
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::enums::PrimitiveMode;
 use crate::lists::{set_tex, AttrMask, SET_COLOR, SET_NORMAL};
-use crate::arrays::Which;
 use crate::{ArrayData, GLenum, Gl};
 
 /// A FLOAT client array as bytes (the `&[f32]` pointer calls).

@@ -85,7 +85,8 @@ impl ClientArrays {
         if !ty_ok {
             return gl::INVALID_ENUM;
         }
-        let a = Some(Array { size: size as usize, ty, stride: stride as usize, ptr, in_buffer: self.array_buffer != 0 });
+        let a =
+            Some(Array { size: size as usize, ty, stride: stride as usize, ptr, in_buffer: self.array_buffer != 0 });
         match kind {
             Kind::Vertex => self.vertex = a,
             Kind::Normal => self.normal = a,

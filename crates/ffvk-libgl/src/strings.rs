@@ -24,7 +24,7 @@ pub fn get_string(c: &mut Ctx, name: u32) -> *const u8 {
         _ => {
             // GL_SHADING_LANGUAGE_VERSION is answered "" (and reported) by ffvk.
             return match c.gl.get_string(name) {
-                Some(_) => b"\0".as_ptr(),
+                Some(_) => c"".as_ptr().cast(),
                 None => std::ptr::null(),
             };
         }

@@ -98,7 +98,9 @@ impl RefGl {
         let g = self.current();
         // SAFETY: context current; `v` holds `size` bytes (GL writes none on error; a
         // size past 1 GiB is passed as that cap, which GL then checks against the store).
-        unsafe { g.GetBufferSubData(target, offset, if size < 0 { size } else { v.len() as isize }, v.as_mut_ptr().cast()) };
+        unsafe {
+            g.GetBufferSubData(target, offset, if size < 0 { size } else { v.len() as isize }, v.as_mut_ptr().cast())
+        };
         if !ok {
             v.clear();
         }

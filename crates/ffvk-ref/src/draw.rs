@@ -3,8 +3,8 @@
 
 use crate::client_arrays::{gl_accepts, ArrayKind, ClientArray};
 use crate::RefGl;
-use ffvk_gl::ArrayData;
 use ffvk_gl::consts as c;
+use ffvk_gl::ArrayData;
 use std::ffi::c_void;
 
 /// Arrays the trait has no pointer call for: if a scene enables one, GL would read
@@ -200,7 +200,6 @@ impl RefGl {
         len: usize,
         max_index: Option<u64>,
     ) {
-
         let count = i32::try_from(len).unwrap_or(i32::MAX);
         let safe = match max_index {
             None => true,

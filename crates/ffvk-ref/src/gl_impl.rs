@@ -373,7 +373,15 @@ impl Gl for RefGl {
             ffvk_gl::ArrayData::Offset(o) => self.draw_elements_offset(mode, count, ty, o),
         }
     }
-    fn draw_range_elements(&mut self, mode: GLenum, start: u32, end: u32, count: i32, ty: GLenum, indices: ffvk_gl::ArrayData<'_>) {
+    fn draw_range_elements(
+        &mut self,
+        mode: GLenum,
+        start: u32,
+        end: u32,
+        count: i32,
+        ty: GLenum,
+        indices: ffvk_gl::ArrayData<'_>,
+    ) {
         if end < start {
             // GL's first check; nothing is read.
             let g = self.current();

@@ -33,7 +33,9 @@ pub use ffvk_gl::debug::set_stderr_messages;
 /// GL calls with Rust enums instead of raw `GLenum`s (`ffvk_gl::typed`), so a port needs
 /// no second dependency on `ffvk-gl`.
 pub use ffvk_gl::typed;
-pub use ffvk_gl::{enum_name, error_name, ArrayData, DebugMessage, DebugSeverity, DebugSource, DebugType, Gl, GlContext};
+pub use ffvk_gl::{
+    enum_name, error_name, ArrayData, DebugMessage, DebugSeverity, DebugSource, DebugType, Gl, GlContext,
+};
 pub use ffvk_render::{Renderer, Stats};
 pub use ffvk_vk::{DeviceChoice, Message, MessageLog, Severity};
 /// The `image` crate [`snapshot`] returns images of (save them with `img.save("a.png")`).

@@ -38,7 +38,9 @@ fn bind(c: &mut Ctx, target: u32, name: u32) {
         gl::ELEMENT_ARRAY_BUFFER => {
             c.arrays.element_buffer = now(c, gl::ELEMENT_ARRAY_BUFFER_BINDING).unwrap_or(c.arrays.element_buffer)
         }
-        gl::PIXEL_PACK_BUFFER => c.arrays.pack_buffer = now(c, gl::PIXEL_PACK_BUFFER_BINDING).unwrap_or(c.arrays.pack_buffer),
+        gl::PIXEL_PACK_BUFFER => {
+            c.arrays.pack_buffer = now(c, gl::PIXEL_PACK_BUFFER_BINDING).unwrap_or(c.arrays.pack_buffer)
+        }
         gl::PIXEL_UNPACK_BUFFER => {
             c.arrays.unpack_buffer = now(c, gl::PIXEL_UNPACK_BUFFER_BINDING).unwrap_or(c.arrays.unpack_buffer)
         }

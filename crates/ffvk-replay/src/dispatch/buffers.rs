@@ -90,9 +90,7 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             let m = i.map(|i| st.buffers.maps.swap_remove(i));
             g.unmap_buffer(target, m.as_ref().map(|m| m.bytes.as_slice()));
         }
-        "glGetBufferSubData" | "glGetBufferParameteriv" | "glGetBufferPointerv" => {
-            return Ok(Some(Outcome::Harmless))
-        }
+        "glGetBufferSubData" | "glGetBufferParameteriv" | "glGetBufferPointerv" => return Ok(Some(Outcome::Harmless)),
         _ => return Ok(None),
     }
     Ok(Some(Outcome::Done))
