@@ -25,6 +25,8 @@ pub(crate) struct Saved {
     units: Vec<crate::state::TexUnit>,
     active: usize,
     caps: crate::caps::SavedCaps,
+    /// GL_LIST_BASE (LIST_BIT).
+    list_base: u32,
 }
 
 /// glPushAttrib: recorded into a list being compiled, else executed.
@@ -65,6 +67,7 @@ fn push<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
         viewport: (ctx.transform.viewport, ctx.transform.depth_range),
         units: ctx.textures.units.to_vec(),
         active: ctx.textures.active,
+        list_base: ctx.lists.base,
     });
 }
 
@@ -149,6 +152,9 @@ fn pop<B: Backend>(ctx: &mut GlContext<B>) {
             *u = su;
         }
         ctx.textures.active = s.active;
+    }
+    if has(gl::LIST_BIT) {
+        ctx.lists.base = s.list_base;
     }
     ctx.dirty();
 }

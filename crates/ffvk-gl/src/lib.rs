@@ -10,11 +10,13 @@
 
 mod alloc;
 pub mod api;
+mod arrays;
 mod assemble;
 mod attrib;
 pub mod blend;
 pub mod caps;
 pub mod drawbuf;
+mod buffers;
 pub mod capture;
 pub mod clip;
 pub mod cmd;
@@ -39,6 +41,7 @@ mod query;
 mod raster;
 pub mod state;
 pub mod stencil;
+pub mod strings;
 mod texcalls;
 mod texcopy;
 mod texparams;
@@ -47,7 +50,7 @@ mod transform;
 pub mod typed;
 mod vertex;
 
-pub use api::{GLbitfield, GLenum, Gl};
+pub use api::{ArrayData, GLbitfield, GLenum, Gl};
 pub use context::{Backend, BackendError, GlContext, NullBackend};
 pub use debug::{enum_name, error_name, DebugMessage, DebugSeverity, DebugSource, DebugType};
 pub use lists::MAX_LIST_COMMANDS;

@@ -222,8 +222,11 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::DOUBLEBUFFER => one(b(ctx.fbo.bound == 0)),
         gl::STEREO => one(0.0),
         gl::AUX_BUFFERS => one(0.0),
-        _ => crate::blend::get(r, pname)
+        // Every capability is also a glGet value (GL 2.1 §6.1.2: its glIsEnabled state).
+        _ => crate::arrays::get(ctx, pname)
+            .or_else(|| crate::blend::get(r, pname))
             .or_else(|| crate::stencil::get(&r.stencil, ctx.stencil_bits(), pname))
-            .or_else(|| crate::drawbuf::get(&r.buffers, pname)),
+            .or_else(|| crate::drawbuf::get(&r.buffers, pname))
+            .or_else(|| enabled_state(ctx, pname).map(|v| vec![b(v)])),
     }
 }

@@ -4,21 +4,18 @@
 
 use glam::Vec4;
 
+use crate::arrays::Which;
 use crate::assemble::assemble;
 use crate::cmd::Vertex;
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::enums::PrimitiveMode;
 use crate::lists::{set_tex, AttrMask, SET_COLOR, SET_NORMAL};
-use crate::state::ClientArray;
-use crate::{GLenum, Gl};
+use crate::{ArrayData, GLenum, Gl};
 
-/// Stores a copied client array (stride in bytes → floats).
-pub(crate) fn set_array(a: &mut ClientArray, size: i32, stride: i32, data: &[f32]) {
-    a.size = size as usize;
-    a.stride = stride as usize / 4;
-    a.data.clear();
-    a.data.extend_from_slice(data);
+/// A FLOAT client array as bytes (the `&[f32]` pointer calls).
+fn float_bytes(data: &[f32]) -> Vec<u8> {
+    data.iter().flat_map(|f| f.to_ne_bytes()).collect()
 }
 
 /// glEnable/DisableClientState.
@@ -40,20 +37,24 @@ pub(crate) fn client_state<B: Backend>(ctx: &mut GlContext<B>, array: GLenum, on
 /// Assembles and records `verts` drawn with `mode` (immediate mode: a list being compiled
 /// keeps the attributes it set itself).
 pub(crate) fn draw_vertices<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMode, verts: &[Vertex]) {
-    draw_vertices_from(ctx, mode, verts, 0)
+    draw_vertices_from(ctx, mode, verts, 0, false)
 }
 
-/// [`draw_vertices`] where enabled arrays supplied the attributes in `from_arrays`.
+/// [`draw_vertices`] where enabled arrays supplied the attributes in `from_arrays`;
+/// `indexed`: a glDrawElements-family draw, whose quads llvmpipe splits along q1–q3 (the
+/// triangles sharing the provoking vertex, as in lists) also in smooth shading (measured:
+/// `tests/tests/buffers.rs::quads_split_as_real_gl_in_every_draw`).
 fn draw_vertices_from<B: Backend>(
     ctx: &mut GlContext<B>,
     mode: PrimitiveMode,
     verts: &[Vertex],
     from_arrays: AttrMask,
+    indexed: bool,
 ) {
     if ctx.record_draw(mode, verts, from_arrays) {
         return;
     }
-    let flat = ctx.raster.shade_model == crate::enums::ShadeModel::Flat;
+    let flat = indexed || ctx.raster.shade_model == crate::enums::ShadeModel::Flat;
     ctx.emit_with(|out| assemble(mode, verts, flat, out));
 }
 
@@ -73,9 +74,11 @@ pub(crate) fn draw_listed<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMod
 pub(crate) fn draw_indexed<B: Backend>(
     ctx: &mut GlContext<B>,
     mode: PrimitiveMode,
+    indexed: bool,
     indices: impl IntoIterator<Item = u32>,
 ) {
-    let c = &ctx.client;
+    crate::arrays::report_mapped(ctx);
+    let (c, bufs) = (&ctx.client, &ctx.buffers);
     if !c.vertex.enabled {
         return;
     }
@@ -97,27 +100,27 @@ pub(crate) fn draw_indexed<B: Backend>(
     verts.clear();
     for i in indices {
         let i = i as usize;
-        let Some(p) = c.vertex.get(i, [0.0, 0.0, 0.0, 1.0]) else {
+        let Some(p) = c.vertex.get(i, [0.0, 0.0, 0.0, 1.0], bufs) else {
             ctx.report(format_args!("vertex index {i} is past the end of the vertex array; draw skipped"));
             ctx.scratch = verts;
             return;
         };
         let mut v = ctx.vertex_at(Vec4::from_array(p));
         if c.normal.enabled {
-            let n = c.normal.get(i, [0.0; 4]).unwrap_or([0.0; 4]);
+            let n = c.normal.get(i, [0.0; 4], bufs).unwrap_or([0.0; 4]);
             v.normal = [n[0], n[1], n[2]];
         }
         if c.color.enabled {
-            v.color = c.color.get(i, [0.0, 0.0, 0.0, 1.0]).unwrap_or(cur.color);
+            v.color = c.color.get(i, [0.0, 0.0, 0.0, 1.0], bufs).unwrap_or(cur.color);
         }
         for (u, t) in c.tex.iter().enumerate() {
             if t.enabled {
-                v.tex[u] = t.get(i, [0.0, 0.0, 0.0, 1.0]).unwrap_or(cur.tex[u]);
+                v.tex[u] = t.get(i, [0.0, 0.0, 0.0, 1.0], bufs).unwrap_or(cur.tex[u]);
             }
         }
         verts.push(v);
     }
-    draw_vertices_from(ctx, mode, &verts, from_arrays);
+    draw_vertices_from(ctx, mode, &verts, from_arrays, indexed);
     ctx.scratch = verts;
 }
 
@@ -160,7 +163,7 @@ pub(crate) fn draw_elements_typed<B: Backend>(
         2 => u32::from(u16::from_ne_bytes([c[0], c[1]])),
         _ => u32::from_ne_bytes([c[0], c[1], c[2], c[3]]),
     };
-    draw_indexed(ctx, mode, bytes.chunks_exact(size).take(n).map(index));
+    draw_indexed(ctx, mode, true, bytes.chunks_exact(size).take(n).map(index));
 }
 
 /// glBegin.
@@ -280,49 +283,28 @@ pub(crate) fn disable_client_state<B: Backend>(ctx: &mut GlContext<B>, array: GL
     crate::vertex::client_state(ctx, array, false)
 }
 
-/// glVertexPointer.
+/// glVertexPointer (FLOAT client data).
 pub(crate) fn vertex_pointer<B: Backend>(ctx: &mut GlContext<B>, size: i32, stride: i32, data: &[f32]) {
-    if ctx.in_begin() {
-        return;
-    }
-    if !(2..=4).contains(&size) || stride < 0 {
-        return ctx.set_error(gl::INVALID_VALUE);
-    }
-    crate::vertex::set_array(&mut ctx.client.vertex, size, stride, data);
+    let b = float_bytes(data);
+    crate::arrays::pointer(ctx, Which::Vertex, size, gl::FLOAT, stride, ArrayData::Client(&b))
 }
 
-/// glNormalPointer.
+/// glNormalPointer (FLOAT client data).
 pub(crate) fn normal_pointer<B: Backend>(ctx: &mut GlContext<B>, stride: i32, data: &[f32]) {
-    if ctx.in_begin() {
-        return;
-    }
-    if stride < 0 {
-        return ctx.set_error(gl::INVALID_VALUE);
-    }
-    crate::vertex::set_array(&mut ctx.client.normal, 3, stride, data);
+    let b = float_bytes(data);
+    crate::arrays::pointer(ctx, Which::Normal, 3, gl::FLOAT, stride, ArrayData::Client(&b))
 }
 
-/// glColorPointer.
+/// glColorPointer (FLOAT client data).
 pub(crate) fn color_pointer<B: Backend>(ctx: &mut GlContext<B>, size: i32, stride: i32, data: &[f32]) {
-    if ctx.in_begin() {
-        return;
-    }
-    if !(3..=4).contains(&size) || stride < 0 {
-        return ctx.set_error(gl::INVALID_VALUE);
-    }
-    crate::vertex::set_array(&mut ctx.client.color, size, stride, data);
+    let b = float_bytes(data);
+    crate::arrays::pointer(ctx, Which::Color, size, gl::FLOAT, stride, ArrayData::Client(&b))
 }
 
-/// glTexCoordPointer.
+/// glTexCoordPointer (FLOAT client data).
 pub(crate) fn tex_coord_pointer<B: Backend>(ctx: &mut GlContext<B>, size: i32, stride: i32, data: &[f32]) {
-    if ctx.in_begin() {
-        return;
-    }
-    if !(1..=4).contains(&size) || stride < 0 {
-        return ctx.set_error(gl::INVALID_VALUE);
-    }
-    let unit = ctx.client.active;
-    crate::vertex::set_array(&mut ctx.client.tex[unit], size, stride, data);
+    let b = float_bytes(data);
+    crate::arrays::pointer(ctx, Which::TexCoord, size, gl::FLOAT, stride, ArrayData::Client(&b))
 }
 
 /// glClientActiveTexture.
@@ -359,7 +341,7 @@ pub(crate) fn draw_arrays<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, firs
     if !ctx.draw_framebuffer_ok() {
         return;
     }
-    crate::vertex::draw_indexed(ctx, mode, first as u32..(first as u32).saturating_add(count as u32));
+    crate::vertex::draw_indexed(ctx, mode, false, first as u32..(first as u32).saturating_add(count as u32));
 }
 
 /// glDrawElements (GL_UNSIGNED_INT indices).
@@ -374,7 +356,7 @@ pub(crate) fn draw_elements_u32<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum
     if !ctx.draw_framebuffer_ok() {
         return;
     }
-    crate::vertex::draw_indexed(ctx, mode, indices.iter().copied());
+    crate::vertex::draw_indexed(ctx, mode, true, indices.iter().copied());
 }
 
 /// glDrawElements (GL_UNSIGNED_SHORT indices).
@@ -389,5 +371,18 @@ pub(crate) fn draw_elements_u16<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum
     if !ctx.draw_framebuffer_ok() {
         return;
     }
-    crate::vertex::draw_indexed(ctx, mode, indices.iter().map(|&i| i as u32));
+    crate::vertex::draw_indexed(ctx, mode, true, indices.iter().map(|&i| i as u32));
+}
+
+/// glRect: glBegin(POLYGON), the four corners at z = 0, glEnd (GL 2.1 §2.11), so a list
+/// compiles it as that polygon; inside glBegin/glEnd it is INVALID_OPERATION.
+pub(crate) fn rect<B: Backend>(ctx: &mut GlContext<B>, x1: f32, y1: f32, x2: f32, y2: f32) {
+    if ctx.in_begin() {
+        return;
+    }
+    ctx.begin(gl::POLYGON);
+    for (x, y) in [(x1, y1), (x2, y1), (x2, y2), (x1, y2)] {
+        ctx.vertex4f(x, y, 0.0, 1.0);
+    }
+    ctx.end();
 }
