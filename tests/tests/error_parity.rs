@@ -290,6 +290,7 @@ fn value_cases(c: &mut Cases) {
     c.add("point_size(-1)", |g| g.point_size(-1.0));
     c.add("line_width(0)", |g| same(g, &[Q::Get("LINE_WIDTH", gl::LINE_WIDTH)], |g| g.line_width(0.0)));
     c.add("line_width(-2)", |g| g.line_width(-2.0));
+    c.add("line_stipple(0, ..) clamps", |g| g.line_stipple(0, 0x1111));
     c.add("frustum(near 0)", |g| same(g, &[MV], |g| g.frustum(-1.0, 1.0, -1.0, 1.0, 0.0, 10.0)));
     c.add("frustum(near -1)", |g| g.frustum(-1.0, 1.0, -1.0, 1.0, -1.0, 10.0));
     c.add("frustum(far 0)", |g| g.frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 0.0));
@@ -423,6 +424,7 @@ fn begin_end_cases(c: &mut Cases) {
         ("alpha_func", |g| g.alpha_func(gl::GREATER, 0.5)),
         ("point_size", |g| g.point_size(2.0)),
         ("line_width", |g| g.line_width(2.0)),
+        ("line_stipple", |g| g.line_stipple(2, 0x0F0F)),
         ("polygon_mode", |g| g.polygon_mode(gl::FRONT_AND_BACK, gl::LINE)),
         ("hint", |g| g.hint(gl::FOG_HINT, gl::NICEST)),
         ("push_attrib", |g| g.push_attrib(gl::ENABLE_BIT)),

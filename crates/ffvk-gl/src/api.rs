@@ -103,6 +103,10 @@ pub trait Gl {
     fn point_size(&mut self, size: f32);
     /// glLineWidth.
     fn line_width(&mut self, width: f32);
+    /// glLineStipple (GL 1.0; `factor` is clamped to [1, 256]). The default does nothing.
+    fn line_stipple(&mut self, factor: i32, pattern: u16) {
+        let _ = (factor, pattern);
+    }
     /// glPolygonMode.
     fn polygon_mode(&mut self, face: GLenum, mode: GLenum);
     /// glHint (accepted, no effect on output).

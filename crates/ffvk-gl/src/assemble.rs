@@ -98,6 +98,25 @@ pub fn assemble(mode: PrimitiveMode, v: &[Vertex], flat: bool, out: &mut Vec<Ver
     }
 }
 
+/// [`assemble`], except that with GL_LINE_STIPPLE on a line strip or loop stays one strip
+/// (GL continues the stipple pattern along it; a Vulkan line list would restart it at
+/// every segment). A loop repeats its first vertex at the end.
+pub fn assemble_stippled(mode: PrimitiveMode, v: &[Vertex], flat: bool, stipple: bool, out: &mut Vec<Vertex>) -> Prim {
+    match mode {
+        PrimitiveMode::LineStrip | PrimitiveMode::LineLoop if stipple => {
+            if v.len() < 2 {
+                return Prim::LineStrip;
+            }
+            out.extend_from_slice(v);
+            if mode == PrimitiveMode::LineLoop {
+                out.push(v[0]);
+            }
+            Prim::LineStrip
+        }
+        _ => assemble(mode, v, flat, out),
+    }
+}
+
 /// Vertices [`assemble`] emits for `n` input vertices.
 fn output_len(mode: PrimitiveMode, n: usize) -> usize {
     match mode {

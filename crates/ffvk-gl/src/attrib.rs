@@ -58,6 +58,7 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
         r.alpha_test = s.raster.alpha_test;
         r.scissor_test = s.raster.scissor_test;
         r.fog.enabled = s.raster.fog.enabled;
+        r.lines.pop_enable(&s.raster.lines);
         r.blend_ext.pop_enable(&s.raster.blend_ext);
         let l = &mut ctx.lighting;
         l.enabled = s.lighting.enabled;
@@ -114,6 +115,7 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
     }
     if has(gl::LINE_BIT) {
         ctx.raster.line_width = s.raster.line_width;
+        ctx.raster.lines.pop_line(&s.raster.lines);
     }
     if has(gl::TRANSFORM_BIT) {
         ctx.transform.mode = s.transform_mode;

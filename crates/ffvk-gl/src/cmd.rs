@@ -89,6 +89,9 @@ pub enum Prim {
     Triangles,
     /// Line list.
     Lines,
+    /// One line strip per draw (stippled strips and loops, whose pattern runs on across
+    /// segments); never merged with the next draw.
+    LineStrip,
     /// Point list.
     Points,
 }
@@ -123,6 +126,10 @@ pub struct RasterState {
     pub polygon_mode: [PolygonMode; 2],
     /// glPolygonOffset (units, factor as `f32` bits) when enabled for the drawn mode.
     pub depth_bias: Option<[u32; 2]>,
+    /// GL_LINE_STIPPLE (factor and pattern are dynamic: [`DrawState::line_stipple`]).
+    pub line_stipple: bool,
+    /// GL_LINE_SMOOTH.
+    pub line_smooth: bool,
 }
 
 /// One texture unit as a draw sees it, after target precedence and completeness.
@@ -198,6 +205,10 @@ pub struct DrawState {
     pub dp_direct: bool,
     /// GL_FOG_MODE when GL_FOG is on.
     pub fog: Option<crate::enums::FogMode>,
+    /// Line width rasterised (dynamic state: changing it creates no pipeline).
+    pub line_width: f32,
+    /// glLineStipple factor and pattern (dynamic state).
+    pub line_stipple: (u32, u16),
 }
 
 /// Where draws, clears, copies and reads go.

@@ -369,6 +369,8 @@ impl<B: Backend> GlContext<B> {
         fixed.blend = r.blend_enabled.then(|| r.blend_ext.pipeline(r.blend_func));
         fixed.depth_bias = r.blend_ext.depth_bias(r.fixed.polygon_mode[0]);
         fixed.cull = r.cull_enabled.then_some(r.cull_face);
+        fixed.line_stipple = r.lines.stipple;
+        fixed.line_smooth = r.lines.smooth;
         DrawState {
             uniforms: u,
             units: std::array::from_fn(|i| self.resolve_unit(i)),
@@ -392,6 +394,8 @@ impl<B: Backend> GlContext<B> {
             paraboloid: self.capture.as_ref().and_then(|c| c.paraboloid),
             dp_direct: self.dp_direct,
             fog: r.fog.enabled.then_some(r.fog.mode),
+            line_width: crate::lines::draw_width(r.line_width),
+            line_stipple: (r.lines.factor as u32, r.lines.pattern),
         }
     }
 

@@ -77,7 +77,8 @@ impl<B: Backend> GlContext<B> {
             }
             // Accepted, no effect on ffvk's output (single-sampled, no dithering, no fog yet).
             gl::DITHER | gl::MULTISAMPLE => {}
-            gl::POINT_SMOOTH | gl::LINE_SMOOTH | gl::POLYGON_SMOOTH => {
+            c if crate::lines::set_cap(&mut r.lines, c, on) => {}
+            gl::POINT_SMOOTH | gl::POLYGON_SMOOTH => {
                 if on {
                     self.report(format_args!(
                         "glEnable({}) is accepted but not implemented (no antialiasing)",
@@ -324,7 +325,11 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn line_width(&mut self, width: f32) {
-        crate::raster::line_width(self, width)
+        crate::lines::line_width(self, width)
+    }
+
+    fn line_stipple(&mut self, factor: i32, pattern: u16) {
+        crate::lines::line_stipple(self, factor, pattern)
     }
 
     fn polygon_mode(&mut self, face: GLenum, mode: GLenum) {

@@ -27,6 +27,7 @@ pub mod fog;
 mod glu;
 pub mod key;
 mod lighting;
+pub mod lines;
 mod lists;
 pub mod matrix;
 pub mod pixels;

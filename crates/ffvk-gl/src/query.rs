@@ -1,7 +1,7 @@
 //! glIsEnabled and glGet* for the state ffvk keeps (values as floats; the facade converts).
 //!
 //! Implementation limits are llvmpipe's (the reference) where lavapipe allows them, and
-//! smaller where ffvk does less (lines are drawn one pixel wide); docs/PORTING.md lists them.
+//! smaller where ffvk does less; docs/PORTING.md lists them.
 
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
@@ -13,8 +13,6 @@ use crate::GLenum;
 pub(crate) const POINT_SIZE_MAX: f32 = 255.0;
 /// GL_POINT_SIZE_GRANULARITY (llvmpipe's).
 const POINT_SIZE_GRANULARITY: f32 = 0.1;
-/// GL_LINE_WIDTH_GRANULARITY (llvmpipe's).
-const LINE_WIDTH_GRANULARITY: f32 = 0.1;
 
 /// glIsEnabled; None = INVALID_ENUM.
 pub(crate) fn is_enabled<B: Backend>(ctx: &GlContext<B>, cap: GLenum) -> Option<bool> {
@@ -47,7 +45,8 @@ pub(crate) fn is_enabled<B: Backend>(ctx: &GlContext<B>, cap: GLenum) -> Option<
         gl::POLYGON_OFFSET_POINT | gl::POLYGON_OFFSET_LINE | gl::POLYGON_OFFSET_FILL => {
             return crate::blend::is_enabled(&r.blend_ext, cap)
         }
-        gl::TEXTURE_1D | gl::STENCIL_TEST | gl::POINT_SMOOTH | gl::LINE_SMOOTH => false,
+        gl::LINE_STIPPLE | gl::LINE_SMOOTH => return crate::lines::is_enabled(&r.lines, cap),
+        gl::TEXTURE_1D | gl::STENCIL_TEST | gl::POINT_SMOOTH => false,
         _ => return None,
     })
 }
@@ -106,9 +105,12 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::MAX_RENDERBUFFER_SIZE => one(MAX_TEXTURE_SIZE as f32),
         gl::ALIASED_POINT_SIZE_RANGE | gl::SMOOTH_POINT_SIZE_RANGE => Some(vec![1.0, POINT_SIZE_MAX]),
         gl::SMOOTH_POINT_SIZE_GRANULARITY => one(POINT_SIZE_GRANULARITY),
-        // Wide lines are not implemented: every line is one pixel wide (glLineWidth says so).
-        gl::ALIASED_LINE_WIDTH_RANGE | gl::SMOOTH_LINE_WIDTH_RANGE => Some(vec![1.0, 1.0]),
-        gl::SMOOTH_LINE_WIDTH_GRANULARITY => one(LINE_WIDTH_GRANULARITY),
+        gl::ALIASED_LINE_WIDTH_RANGE
+        | gl::SMOOTH_LINE_WIDTH_RANGE
+        | gl::SMOOTH_LINE_WIDTH_GRANULARITY
+        | gl::LINE_WIDTH
+        | gl::LINE_STIPPLE_PATTERN
+        | gl::LINE_STIPPLE_REPEAT => crate::lines::get(&r.lines, r.line_width, pname),
         gl::MAX_ATTRIB_STACK_DEPTH => one(crate::attrib::MAX_DEPTH as f32),
         gl::CURRENT_COLOR => Some(ctx.current.color.to_vec()),
         gl::CURRENT_NORMAL => Some(ctx.current.normal.to_vec()),
@@ -127,7 +129,6 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::ALPHA_TEST_REF => one(r.alpha_ref),
         gl::SCISSOR_BOX => Some(r.scissor.iter().map(|&v| v as f32).collect()),
         gl::POINT_SIZE => one(r.point_size),
-        gl::LINE_WIDTH => one(r.line_width),
         gl::TEXTURE_BINDING_2D => one(tex.units[unit].bound_2d as f32),
         gl::TEXTURE_BINDING_CUBE_MAP => one(tex.units[unit].bound_cube as f32),
         gl::ACTIVE_TEXTURE => one((gl::TEXTURE0 + unit as u32) as f32),

@@ -238,25 +238,6 @@ pub(crate) fn point_size<B: Backend>(ctx: &mut GlContext<B>, size: f32) {
     ctx.dirty();
 }
 
-/// glLineWidth.
-pub(crate) fn line_width<B: Backend>(ctx: &mut GlContext<B>, width: f32) {
-    if ctx.record(|| crate::lists::ListOp::LineWidth(width)) {
-        return;
-    }
-    if ctx.in_begin() {
-        return;
-    }
-    if width <= 0.0 {
-        return ctx.set_error(gl::INVALID_VALUE);
-    }
-    ctx.raster.line_width = width;
-    if width != 1.0 {
-        ctx.report(format_args!(
-            "wide lines are not implemented; lines are drawn 1 pixel wide (GL_ALIASED_LINE_WIDTH_RANGE is [1, 1])"
-        ))
-    }
-}
-
 /// glPolygonMode.
 pub(crate) fn polygon_mode<B: Backend>(ctx: &mut GlContext<B>, face: GLenum, mode: GLenum) {
     if ctx.record(|| crate::lists::ListOp::PolygonMode(face, mode)) {

@@ -261,6 +261,8 @@ pub struct Raster {
     pub point_size: f32,
     /// glLineWidth.
     pub line_width: f32,
+    /// Line stipple and smoothing.
+    pub lines: crate::lines::LineState,
     /// GL_TEXTURE_CUBE_MAP_SEAMLESS.
     pub cube_seamless: bool,
     /// glFog* and GL_FOG.
@@ -283,6 +285,8 @@ impl Raster {
                 color_mask: [true; 4],
                 polygon_mode: [PolygonMode::Fill; 2],
                 depth_bias: None,
+                line_stipple: false,
+                line_smooth: false,
             },
             blend_enabled: false,
             blend_func: (BlendFactor::One, BlendFactor::Zero),
@@ -298,6 +302,7 @@ impl Raster {
             clear_depth: 1.0,
             point_size: 1.0,
             line_width: 1.0,
+            lines: crate::lines::LineState::default(),
             cube_seamless: false,
             fog: crate::fog::Fog::default(),
             blend_ext: crate::blend::BlendExt::default(),

@@ -4,7 +4,7 @@
 
 use glam::Vec4;
 
-use crate::assemble::assemble;
+use crate::assemble::assemble_stippled;
 use crate::cmd::Vertex;
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
@@ -54,7 +54,8 @@ fn draw_vertices_from<B: Backend>(
         return;
     }
     let flat = ctx.raster.shade_model == crate::enums::ShadeModel::Flat;
-    ctx.emit_with(|out| assemble(mode, verts, flat, out));
+    let stipple = ctx.raster.lines.stipple;
+    ctx.emit_with(|out| assemble_stippled(mode, verts, flat, stipple, out));
 }
 
 /// A draw executed from a display list. Mesa compiles a listed GL_QUADS quad as the two
@@ -64,7 +65,8 @@ pub(crate) fn draw_listed<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMod
     if ctx.record_draw(mode, verts, 0) {
         return;
     }
-    ctx.emit_with(|out| assemble(mode, verts, true, out));
+    let stipple = ctx.raster.lines.stipple;
+    ctx.emit_with(|out| assemble_stippled(mode, verts, true, stipple, out));
 }
 
 /// Draws the enabled arrays at `indices`. Arrays that are disabled take the current value;

@@ -24,6 +24,8 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
     ("glShadeModel", gl::SHADE_MODEL, |g| g.shade_model(gl::FLAT), gl::LIGHTING_BIT),
     ("glPointSize", gl::POINT_SIZE, |g| g.point_size(3.0), gl::POINT_BIT),
     ("glLineWidth", gl::LINE_WIDTH, |g| g.line_width(2.0), gl::LINE_BIT),
+    ("glLineStipple pattern", gl::LINE_STIPPLE_PATTERN, |g| g.line_stipple(2, 0x0F0F), gl::LINE_BIT),
+    ("glLineStipple repeat", gl::LINE_STIPPLE_REPEAT, |g| g.line_stipple(3, 0xFFFF), gl::LINE_BIT),
     ("glScissor", gl::SCISSOR_BOX, |g| g.scissor(1, 2, 3, 4), gl::SCISSOR_BIT),
     ("glViewport", gl::VIEWPORT, |g| g.viewport(1, 2, 3, 4), gl::VIEWPORT_BIT),
     ("glDepthRange", gl::DEPTH_RANGE, |g| g.depth_range(0.25, 0.75), gl::VIEWPORT_BIT),
@@ -120,6 +122,8 @@ const CAPS: &[(GLenum, GLbitfield)] = &[
     (gl::POLYGON_OFFSET_FILL, gl::POLYGON_BIT),
     (gl::POLYGON_OFFSET_LINE, gl::POLYGON_BIT),
     (gl::POLYGON_OFFSET_POINT, gl::POLYGON_BIT),
+    (gl::LINE_STIPPLE, gl::LINE_BIT),
+    (gl::LINE_SMOOTH, gl::LINE_BIT),
 ];
 
 fn get(g: &mut GlContext<NullBackend>, pname: GLenum) -> Vec<f32> {

@@ -138,6 +138,9 @@ impl Gl for RefGl {
     fn line_width(&mut self, width: f32) {
         call!(self.LineWidth(width))
     }
+    fn line_stipple(&mut self, factor: i32, pattern: u16) {
+        call!(self.LineStipple(factor, pattern))
+    }
     fn polygon_mode(&mut self, face: GLenum, mode: GLenum) {
         call!(self.PolygonMode(face, mode))
     }

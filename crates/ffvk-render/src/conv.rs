@@ -112,6 +112,7 @@ pub fn topology(p: Prim) -> vk::PrimitiveTopology {
     match p {
         Prim::Triangles => vk::PrimitiveTopology::TRIANGLE_LIST,
         Prim::Lines => vk::PrimitiveTopology::LINE_LIST,
+        Prim::LineStrip => vk::PrimitiveTopology::LINE_STRIP,
         Prim::Points => vk::PrimitiveTopology::POINT_LIST,
     }
 }

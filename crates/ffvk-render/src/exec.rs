@@ -223,7 +223,7 @@ impl Renderer {
                     let (first, mut count) = (*first, *count);
                     let mut j = i + 1;
                     while let Some(Cmd::Draw { prim: p2, first: f2, count: c2, state: s2 }) = cmds.get(j) {
-                        if p2 != prim || !Arc::ptr_eq(s2, state) || *f2 != first + count {
+                        if p2 != prim || *prim == Prim::LineStrip || !Arc::ptr_eq(s2, state) || *f2 != first + count {
                             break;
                         }
                         count += c2;
@@ -245,6 +245,8 @@ impl Renderer {
                         let [n, f] = state.depth_range;
                         rec.set_viewport(vx as f32, vy as f32, vw as f32, vh as f32, n, f);
                         rec.set_scissor(state.scissor.map_or(full, |[x, y, w, h]| rect(x, y, w, h, fb)));
+                        rec.set_line_width(state.line_width);
+                        rec.set_line_stipple(state.line_stipple.0, state.line_stipple.1);
                         let ubo = self.rings[slot].uniforms.buffer();
                         let size = std::mem::size_of::<ffvk_gl::cmd::DrawUniforms>() as u64;
                         // A fixed array: no allocation per draw.
@@ -354,6 +356,8 @@ impl Renderer {
         let (vs, fs) = (&self.vs_modules[&key.shader.vs], &self.fs_modules[&key.shader.fs]);
         let r = &key.raster;
         let caps = self.device.caps();
+        let lines = matches!(key.prim, Prim::Lines | Prim::LineStrip)
+            || (key.prim == Prim::Triangles && r.polygon_mode[0] == ffvk_gl::enums::PolygonMode::Line);
         let desc = GraphicsDesc {
             topology: conv::topology(key.prim),
             polygon_mode: if key.prim == Prim::Triangles { conv::polygon_mode(r) } else { vk::PolygonMode::FILL },
@@ -379,9 +383,9 @@ impl Renderer {
             } else {
                 None
             },
-            bresenham_lines: caps.bresenham_lines
-                && (key.prim == Prim::Lines
-                    || (key.prim == Prim::Triangles && r.polygon_mode[0] == ffvk_gl::enums::PolygonMode::Line)),
+            bresenham_lines: caps.bresenham_lines && lines,
+            stippled_lines: r.line_stipple && lines,
+            smooth_lines: r.line_smooth && lines,
         };
         let cache = self.pipeline_cache.as_ref();
         Ok(Pipeline::new(&self.device, &self.layout, vs, fs, &desc, cache)?)

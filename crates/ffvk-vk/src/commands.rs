@@ -373,6 +373,30 @@ impl Recorder {
         unsafe { self.d().cmd_set_scissor(self.raw, 0, &[rect]) };
     }
 
+    /// Sets the line width (dynamic state of every pipeline on a `wideLines` device; else a
+    /// no-op). The width is brought inside `lineWidthRange` (NaN as 1).
+    pub fn set_line_width(&self, width: f32) {
+        let caps = self.device.caps();
+        if !caps.wide_lines {
+            return;
+        }
+        let [lo, hi] = caps.line_width_range;
+        let w = if width.is_nan() { 1.0 } else { width.clamp(lo, hi) };
+        // SAFETY: recording; line width is dynamic state of every ffvk pipeline (wideLines).
+        unsafe { self.d().cmd_set_line_width(self.raw, w) };
+    }
+
+    /// Sets the line stipple factor (clamped to 1..=256) and pattern (dynamic state of every
+    /// pipeline on a device with stippled Bresenham lines; else a no-op).
+    pub fn set_line_stipple(&self, factor: u32, pattern: u16) {
+        if !self.device.caps().stippled_lines {
+            return;
+        }
+        let Some(lr) = self.device.line_rasterization() else { return };
+        // SAFETY: recording; the extension is enabled and the state dynamic in every pipeline.
+        unsafe { (lr.fp().cmd_set_line_stipple_ext)(self.raw, factor.clamp(1, 256), pattern) };
+    }
+
     /// Binds a graphics pipeline.
     pub fn bind_pipeline(&self, p: &Pipeline) {
         // SAFETY: recording; live pipeline.

@@ -63,6 +63,22 @@ pub struct Caps {
     pub shader_output_layer: bool,
     /// VK_EXT_line_rasterization `bresenhamLines`: GL's diamond-exit-like line pixels.
     pub bresenham_lines: bool,
+    /// VK_EXT_line_rasterization `stippledBresenhamLines` (GL's line stipple).
+    pub stippled_lines: bool,
+    /// VK_EXT_line_rasterization `smoothLines` (GL's LINE_SMOOTH).
+    pub smooth_lines: bool,
+    /// `wideLines`: line widths other than 1 (dynamic state of every pipeline when set).
+    pub wide_lines: bool,
+    /// `largePoints`: point sizes other than 1.
+    pub large_points: bool,
+    /// `lineWidthRange` ([1, 1] without `wideLines`).
+    pub line_width_range: [f32; 2],
+    /// `lineWidthGranularity`.
+    pub line_width_granularity: f32,
+    /// `pointSizeRange` ([1, 1] without `largePoints`).
+    pub point_size_range: [f32; 2],
+    /// `pointSizeGranularity`.
+    pub point_size_granularity: f32,
     /// The device is the CPU (lavapipe): transfers are memcpys on the host, shaders JIT code.
     pub cpu: bool,
     /// `pipelineCacheUUID`: keys on-disk caches to this driver build and device.
@@ -88,6 +104,7 @@ pub struct Device {
     queue_family: u32,
     allocator: ManuallyDrop<Mutex<Allocator>>,
     push_descriptor: khr::push_descriptor::Device,
+    line_rasterization: Option<ext::line_rasterization::Device>,
     caps: Caps,
     name: String,
     /// Fault injection switches.
@@ -158,6 +175,10 @@ impl Device {
             cpu: props.device_type == vk::PhysicalDeviceType::CPU,
             pipeline_cache_uuid: props.pipeline_cache_uuid,
             driver_version: [props.driver_version, props.vendor_id, props.device_id],
+            line_width_range: props.limits.line_width_range,
+            line_width_granularity: props.limits.line_width_granularity,
+            point_size_range: props.limits.point_size_range,
+            point_size_granularity: props.limits.point_size_granularity,
             ..Caps::default()
         };
 
@@ -198,6 +219,18 @@ impl Device {
         caps.depth_clip_control = clip.depth_clip_control != 0;
         caps.shader_output_layer = f12.shader_output_layer != 0;
         caps.bresenham_lines = lines.bresenham_lines != 0;
+        caps.stippled_lines = caps.bresenham_lines && lines.stippled_bresenham_lines != 0;
+        caps.smooth_lines = lines.smooth_lines != 0;
+        // SAFETY: valid physical device.
+        let core = unsafe { vi.get_physical_device_features(physical) };
+        caps.wide_lines = core.wide_lines != 0;
+        caps.large_points = core.large_points != 0;
+        if !caps.wide_lines {
+            caps.line_width_range = [1.0, 1.0];
+        }
+        if !caps.large_points {
+            caps.point_size_range = [1.0, 1.0];
+        }
 
         let mut en_border = vk::PhysicalDeviceCustomBorderColorFeaturesEXT::default()
             .custom_border_colors(true)
@@ -205,10 +238,16 @@ impl Device {
         let mut en_seamless = vk::PhysicalDeviceNonSeamlessCubeMapFeaturesEXT::default().non_seamless_cube_map(true);
         let mut en_provoking = vk::PhysicalDeviceProvokingVertexFeaturesEXT::default().provoking_vertex_last(true);
         let mut en_clip = vk::PhysicalDeviceDepthClipControlFeaturesEXT::default().depth_clip_control(true);
-        let mut en_lines = vk::PhysicalDeviceLineRasterizationFeaturesEXT::default().bresenham_lines(true);
+        let mut en_lines = vk::PhysicalDeviceLineRasterizationFeaturesEXT::default()
+            .bresenham_lines(true)
+            .stippled_bresenham_lines(caps.stippled_lines)
+            .smooth_lines(caps.smooth_lines);
         let mut en13 = vk::PhysicalDeviceVulkan13Features::default().dynamic_rendering(true).synchronization2(true);
         let mut en12 = vk::PhysicalDeviceVulkan12Features::default().shader_output_layer(caps.shader_output_layer);
-        let base = vk::PhysicalDeviceFeatures::default().fill_mode_non_solid(true).wide_lines(false);
+        let base = vk::PhysicalDeviceFeatures::default()
+            .fill_mode_non_solid(true)
+            .wide_lines(caps.wide_lines)
+            .large_points(caps.large_points);
 
         // SAFETY: valid physical device.
         let families = unsafe { vi.get_physical_device_queue_family_properties(physical) };
@@ -263,6 +302,7 @@ impl Device {
             }
         };
         let push_descriptor = khr::push_descriptor::Device::new(vi, &raw);
+        let line_rasterization = caps.bresenham_lines.then(|| ext::line_rasterization::Device::new(vi, &raw));
         log::info!("ffvk: using Vulkan device {name}");
         Ok(Arc::new(Self {
             raw,
@@ -271,6 +311,7 @@ impl Device {
             queue_family,
             allocator: ManuallyDrop::new(Mutex::new(allocator)),
             push_descriptor,
+            line_rasterization,
             caps,
             name,
             faults: Faults::default(),
@@ -324,6 +365,11 @@ impl Device {
 
     pub(crate) fn push_descriptor(&self) -> &khr::push_descriptor::Device {
         &self.push_descriptor
+    }
+
+    /// VK_EXT_line_rasterization's commands, when the extension is enabled.
+    pub(crate) fn line_rasterization(&self) -> Option<&ext::line_rasterization::Device> {
+        self.line_rasterization.as_ref()
     }
 
     pub(crate) fn allocate(

@@ -203,6 +203,12 @@ pub struct GraphicsDesc {
     /// Rasterise lines with Bresenham's rule (VK_EXT_line_rasterization), as GL does,
     /// instead of Vulkan's default parallelogram lines.
     pub bresenham_lines: bool,
+    /// Stippled lines (GL's LINE_STIPPLE; factor and pattern are dynamic state). Needs
+    /// `bresenham_lines` and the device's `stippledBresenhamLines`.
+    pub stippled_lines: bool,
+    /// Antialiased lines (GL's LINE_SMOOTH: VK_EXT_line_rasterization's smooth
+    /// rectangular mode, replaces Bresenham).
+    pub smooth_lines: bool,
 }
 
 /// A graphics pipeline.
@@ -271,9 +277,18 @@ impl Pipeline {
         if desc.provoking_last {
             raster = raster.push_next(&mut provoking);
         }
+        let caps = device.caps();
+        let mode = if desc.smooth_lines && caps.smooth_lines {
+            vk::LineRasterizationModeEXT::RECTANGULAR_SMOOTH
+        } else {
+            vk::LineRasterizationModeEXT::BRESENHAM
+        };
         let mut line_state = vk::PipelineRasterizationLineStateCreateInfoEXT::default()
-            .line_rasterization_mode(vk::LineRasterizationModeEXT::BRESENHAM);
-        if desc.bresenham_lines {
+            .line_rasterization_mode(mode)
+            .stippled_line_enable(
+                desc.stippled_lines && caps.stippled_lines && mode == vk::LineRasterizationModeEXT::BRESENHAM,
+            );
+        if desc.bresenham_lines || (desc.smooth_lines && caps.smooth_lines) {
             raster = raster.push_next(&mut line_state);
         }
         let ms = vk::PipelineMultisampleStateCreateInfo::default().rasterization_samples(vk::SampleCountFlags::TYPE_1);
@@ -295,7 +310,16 @@ impl Pipeline {
         let atts = [att];
         let constants = desc.blend.map_or([0.0; 4], |b| b.constants.map(f32::from_bits));
         let blend = vk::PipelineColorBlendStateCreateInfo::default().attachments(&atts).blend_constants(constants);
-        let dynamic = [vk::DynamicState::VIEWPORT, vk::DynamicState::SCISSOR];
+        // Line width and stipple are dynamic so that GL's glLineWidth/glLineStipple do not
+        // create pipelines; every pipeline has the same dynamic set, so values set once
+        // stay valid across pipeline binds.
+        let mut dynamic = vec![vk::DynamicState::VIEWPORT, vk::DynamicState::SCISSOR];
+        if caps.wide_lines {
+            dynamic.push(vk::DynamicState::LINE_WIDTH);
+        }
+        if caps.stippled_lines {
+            dynamic.push(vk::DynamicState::LINE_STIPPLE_EXT);
+        }
         let dyn_info = vk::PipelineDynamicStateCreateInfo::default().dynamic_states(&dynamic);
         let formats = [desc.color_format];
         let mut rendering = vk::PipelineRenderingCreateInfo::default()

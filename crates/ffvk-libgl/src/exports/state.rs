@@ -90,6 +90,7 @@ exports! { procs;
     glAlphaFunc(func: u32, r: f32) => |c| c.gl.alpha_func(func, r);
     glPointSize(s: f32) => |c| c.gl.point_size(s);
     glLineWidth(w: f32) => |c| c.gl.line_width(w);
+    glLineStipple(factor: i32, pattern: u16) => |c| c.gl.line_stipple(factor, pattern);
     glPolygonMode(face: u32, mode: u32) => |c| c.gl.polygon_mode(face, mode);
     glHint(target: u32, mode: u32) => |c| c.gl.hint(target, mode);
     glDrawBuffer(buf: u32) => |c| colour_buffer(c, "glDrawBuffer", buf);

@@ -35,6 +35,7 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, _st: &mut GlState) -> Resu
         "glAlphaFunc" => g.alpha_func(a.u(0)?, a.f(1)?),
         "glPointSize" => g.point_size(a.f(0)?),
         "glLineWidth" => g.line_width(a.f(0)?),
+        "glLineStipple" => g.line_stipple(a.i(0)?, a.u(1)? as u16),
         "glPolygonMode" => g.polygon_mode(a.u(0)?, a.u(1)?),
         "glHint" => g.hint(a.u(0)?, a.u(1)?),
         // Lighting. The integer forms pass integers through unchanged

@@ -1,6 +1,6 @@
 /*
- * Calls ffvk does not implement (logic op, line stipple), for the coverage report
- * and --strict: glLogicOp twice, glLineStipple once, then a frame.
+ * Calls ffvk does not implement (logic op, colour index), for the coverage report
+ * and --strict: glLogicOp twice, glIndexi once, then a frame.
  */
 #include "common.h"
 
@@ -9,7 +9,7 @@ int main(void)
     setup(32, 32);
     glLogicOp(GL_XOR);
     glLogicOp(GL_COPY);
-    glLineStipple(1, 0x0f0f);
+    glIndexi(3);
     glClearColor(0, 0.5f, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     check("unsupported");
