@@ -26,6 +26,9 @@ layout(std140, set = 0, binding = 0) uniform Draw {
     vec4 dp;                 // paraboloid capture: near, far
     vec4 fog_color;          // GL_FOG_COLOR (clamped)
     vec4 fog_params;         // density, start, end, 1 / (end - start)
+    vec4 point_atten;        // GL_POINT_DISTANCE_ATTENUATION a, b, c
+    vec4 point_clamp;        // point size min, max
+    vec4 viewport;           // x, y, width, height
 } u;
 
 // The named codes key fields are compared with (TARGET_*, GEN_*, ENV_RGB_*, ENV_A_*,

@@ -98,6 +98,15 @@ void main() {
     vec4 p = v_color;
 #endif
     vec4 t;
+#if SPRITE_UNITS != 0
+    // Vulkan's gl_PointCoord has t = 0 at the lowest framebuffer row, which is GL's bottom
+    // (ffvk renders without a y flip); GL's initial origin is UPPER_LEFT.
+#if SPRITE_LOWER_LEFT
+    vec2 sprite_coord = gl_PointCoord;
+#else
+    vec2 sprite_coord = vec2(gl_PointCoord.x, 1.0 - gl_PointCoord.y);
+#endif
+#endif
 
 #if DP_DIRECT
     // ffvk's direct dual-paraboloid look-up: the exact paraboloid coordinates of the

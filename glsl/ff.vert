@@ -114,7 +114,27 @@ void main() {
     gl_Position = u.mvp * a_position;
 #endif
 #if POINTS
-    gl_PointSize = u.misc.z;
+    // GL 2.1 §3.4: size × sqrt(1 / (a + b·d + c·d²)) with d = |z_eye| (as Mesa's fixed-function
+    // vertex program), clamped to POINT_SIZE_MIN/MAX.
+    float psize = u.misc.z;
+#if POINT_ATTEN
+    float pd = abs(eye.z);
+    psize *= inversesqrt(max(dot(u.point_atten.xyz, vec3(1.0, pd, pd * pd)), 1e-30));
+#endif
+    psize = min(max(psize, u.point_clamp.x), u.point_clamp.y);
+#if POINT_LEGACY
+    // Aliased points: size rounded (llvmpipe rounds halves down), centre at the pixel
+    // centre (odd sizes) or corner (even) nearest the vertex, in window coordinates
+    // snapped to llvmpipe's 1/256-pixel grid first.
+    float pn = max(1.0, ceil(psize - 0.5));
+    vec2 half_vp = 0.5 * u.viewport.zw;
+    vec2 win = gl_Position.xy / gl_Position.w * half_vp + (u.viewport.xy + half_vp);
+    win = round(win * 256.0) / 256.0;
+    vec2 centre = mod(pn, 2.0) == 1.0 ? floor(win) + 0.5 : floor(win + 0.5);
+    gl_Position.xy = (centre - (u.viewport.xy + half_vp)) / half_vp * gl_Position.w;
+    psize = pn;
+#endif
+    gl_PointSize = psize;
 #endif
 #if FOG
     v_fog = abs(eye.z);

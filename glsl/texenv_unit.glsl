@@ -1,6 +1,11 @@
 // One texture unit: sample the unit's target, then apply the lowered environment.
 // Included by ff.frag once per unit with UI, U_TARGET, U_ENV_RGB, U_ENV_A, U_CLAMP, U_EXPAND,
 // U_SAMPLER and U_TC (the unit's coordinate varying).
+#if (SPRITE_UNITS & (1 << UI)) != 0
+// GL_COORD_REPLACE: the point sprite coordinate (s, t, 0, 1) replaces the unit's.
+#undef U_TC
+#define U_TC vec4(sprite_coord, 0.0, 1.0)
+#endif
 #if U_TARGET == TARGET_2D
     {
         vec4 tc = U_TC;

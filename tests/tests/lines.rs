@@ -241,3 +241,29 @@ fn line_state_and_errors_equal_llvmpipe() {
         );
     }
 }
+
+/// GL_LINE_SMOOTH with the usual blend: coverage in alpha, widths 1, 2.5 and 4.
+/// Control: aliased lines.
+#[test]
+fn smooth_lines() {
+    let scene = |smooth: bool| {
+        move |g: &mut dyn Gl| {
+            setup(g);
+            if smooth {
+                g.enable(gl::LINE_SMOOTH);
+            }
+            g.enable(gl::BLEND);
+            g.blend_func(gl::SRC_ALPHA, gl::ONE_MINUS_SRC_ALPHA);
+            star(g, 40.0, 60.0, 36.0, gl::LINES);
+            g.line_width(2.5);
+            star(g, 118.0, 80.0, 30.0, gl::LINES);
+            g.line_width(4.0);
+            zigzag(g, 8.0, gl::LINE_STRIP);
+            g.enable(gl::LINE_STIPPLE);
+            g.line_stipple(2, 0x33FF);
+            g.line_width(2.0);
+            zigzag(g, 40.0, gl::LINE_STRIP);
+        }
+    };
+    judge("smooth_lines", W, H, Tolerance::DEFAULT, &scene(true), &scene(false));
+}

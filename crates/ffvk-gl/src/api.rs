@@ -103,6 +103,22 @@ pub trait Gl {
     fn point_size(&mut self, size: f32);
     /// glLineWidth.
     fn line_width(&mut self, width: f32);
+    /// glPointParameterf (GL 1.4; GL 2.0's POINT_SPRITE_COORD_ORIGIN). The default does nothing.
+    fn point_parameter_f(&mut self, pname: GLenum, param: f32) {
+        let _ = (pname, param);
+    }
+    /// glPointParameterfv. The default does nothing.
+    fn point_parameter_fv(&mut self, pname: GLenum, params: &[f32]) {
+        let _ = (pname, params);
+    }
+    /// glPointParameteri. The default does nothing.
+    fn point_parameter_i(&mut self, pname: GLenum, param: i32) {
+        let _ = (pname, param);
+    }
+    /// glPointParameteriv. The default does nothing.
+    fn point_parameter_iv(&mut self, pname: GLenum, params: &[i32]) {
+        let _ = (pname, params);
+    }
     /// glLineStipple (GL 1.0; `factor` is clamped to [1, 256]). The default does nothing.
     fn line_stipple(&mut self, factor: i32, pattern: u16) {
         let _ = (factor, pattern);

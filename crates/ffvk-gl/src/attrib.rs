@@ -59,6 +59,7 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
         r.scissor_test = s.raster.scissor_test;
         r.fog.enabled = s.raster.fog.enabled;
         r.lines.pop_enable(&s.raster.lines);
+        r.points.pop_enable(&s.raster.points);
         r.blend_ext.pop_enable(&s.raster.blend_ext);
         let l = &mut ctx.lighting;
         l.enabled = s.lighting.enabled;
@@ -112,6 +113,7 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
     }
     if has(gl::POINT_BIT) {
         ctx.raster.point_size = s.raster.point_size;
+        ctx.raster.points.pop_point(&s.raster.points);
     }
     if has(gl::LINE_BIT) {
         ctx.raster.line_width = s.raster.line_width;

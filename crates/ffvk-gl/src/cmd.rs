@@ -79,6 +79,12 @@ pub struct DrawUniforms {
     pub fog_color: [f32; 4],
     /// Fog density, start, end and 1 / (end − start).
     pub fog_params: [f32; 4],
+    /// GL_POINT_DISTANCE_ATTENUATION (a, b, c, unused).
+    pub point_atten: [f32; 4],
+    /// Point size clamp (min, max) and unused.
+    pub point_clamp: [f32; 4],
+    /// The viewport (x, y, width, height), for snapping aliased points to GL's centres.
+    pub viewport: [f32; 4],
 }
 
 /// Primitive class after GL primitive assembly (quads, strips, fans, loops and polygons
@@ -209,6 +215,10 @@ pub struct DrawState {
     pub line_width: f32,
     /// glLineStipple factor and pattern (dynamic state).
     pub line_stipple: (u32, u16),
+    /// GL_POINT_SPRITE on: (units with GL_COORD_REPLACE, origin is GL_LOWER_LEFT).
+    pub point_sprite: Option<(u8, bool)>,
+    /// Point distance attenuation is not GL's initial (1, 0, 0).
+    pub point_atten: bool,
 }
 
 /// Where draws, clears, copies and reads go.

@@ -358,6 +358,8 @@ impl<B: Backend> GlContext<B> {
         let ps = if ps.is_nan() { 1.0 } else { ps.min(MAX_POINT_SIZE) };
         u.misc = [self.raster.alpha_ref, f, ps, 0.0];
         (u.fog_color, u.fog_params) = self.raster.fog.uniforms();
+        (u.point_atten, u.point_clamp) = crate::points::uniforms(&self.raster.points);
+        u.viewport = self.transform.viewport.map(|v| v as f32);
         if let Some(c) = &self.capture {
             u.face_vp = c.face_vp.map(|m| m.to_cols_array());
             u.dp = c.dp;
@@ -396,6 +398,14 @@ impl<B: Backend> GlContext<B> {
             fog: r.fog.enabled.then_some(r.fog.mode),
             line_width: crate::lines::draw_width(r.line_width),
             line_stipple: (r.lines.factor as u32, r.lines.pattern),
+            point_sprite: r.points.sprite.then(|| {
+                let p = &r.points;
+                (
+                    p.coord_replace.iter().enumerate().fold(0u8, |m, (i, &c)| if c { m | 1 << i } else { m }),
+                    p.origin_lower,
+                )
+            }),
+            point_atten: r.points.attenuated(),
         }
     }
 

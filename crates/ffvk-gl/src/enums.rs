@@ -86,6 +86,16 @@ gl_enum! {
 }
 
 gl_enum! {
+    /// GL_POINT_SPRITE_COORD_ORIGIN (GL 2.0).
+    SpriteOrigin {
+        /// GL_LOWER_LEFT.
+        LowerLeft = crate::points::LOWER_LEFT,
+        /// GL_UPPER_LEFT (GL's initial value).
+        UpperLeft = crate::points::UPPER_LEFT,
+    }
+}
+
+gl_enum! {
     /// glMatrixMode's stacks.
     MatrixMode {
         /// GL_MODELVIEW.
@@ -356,17 +366,21 @@ pub enum Capability {
     Dither,
     /// GL_POINT_SMOOTH (accepted; no effect on ffvk's output).
     PointSmooth,
-    /// GL_LINE_SMOOTH (accepted; no effect on ffvk's output).
+    /// GL_LINE_SMOOTH.
     LineSmooth,
     /// GL_POLYGON_SMOOTH (accepted; no effect on ffvk's output).
     PolygonSmooth,
     /// GL_MULTISAMPLE (accepted; ffvk renders single-sampled).
     Multisample,
+    /// GL_LINE_STIPPLE.
+    LineStipple,
+    /// GL_POINT_SPRITE (GL 2.0).
+    PointSprite,
 }
 
 impl Capability {
     /// Every capability, with each light and each texgen coordinate.
-    pub const ALL: [Self; 30] = {
+    pub const ALL: [Self; 32] = {
         use Capability::*;
         let l = LightId::ALL;
         [
@@ -400,6 +414,8 @@ impl Capability {
             LineSmooth,
             PolygonSmooth,
             Multisample,
+            LineStipple,
+            PointSprite,
         ]
     };
 
@@ -439,6 +455,8 @@ impl Capability {
             Self::LineSmooth => gl::LINE_SMOOTH,
             Self::PolygonSmooth => gl::POLYGON_SMOOTH,
             Self::Multisample => gl::MULTISAMPLE,
+            Self::LineStipple => gl::LINE_STIPPLE,
+            Self::PointSprite => crate::points::POINT_SPRITE,
         }
     }
 }
@@ -473,6 +491,8 @@ impl TryFrom<GLenum> for Capability {
             gl::LINE_SMOOTH => Self::LineSmooth,
             gl::POLYGON_SMOOTH => Self::PolygonSmooth,
             gl::MULTISAMPLE => Self::Multisample,
+            gl::LINE_STIPPLE => Self::LineStipple,
+            crate::points::POINT_SPRITE => Self::PointSprite,
             _ => return Err(UnknownEnum(value)),
         })
     }

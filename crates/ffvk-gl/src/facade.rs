@@ -78,7 +78,15 @@ impl<B: Backend> GlContext<B> {
             // Accepted, no effect on ffvk's output (single-sampled, no dithering, no fog yet).
             gl::DITHER | gl::MULTISAMPLE => {}
             c if crate::lines::set_cap(&mut r.lines, c, on) => {}
-            gl::POINT_SMOOTH | gl::POLYGON_SMOOTH => {
+            c if crate::points::set_cap(&mut r.points, c, on) => {
+                if on && c == gl::POINT_SMOOTH {
+                    self.report(format_args!(
+                        "glEnable({}) is accepted but not implemented (no antialiasing)",
+                        crate::debug::enum_label(c)
+                    ))
+                }
+            }
+            gl::POLYGON_SMOOTH => {
                 if on {
                     self.report(format_args!(
                         "glEnable({}) is accepted but not implemented (no antialiasing)",
@@ -326,6 +334,22 @@ impl<B: Backend> Gl for GlContext<B> {
 
     fn line_width(&mut self, width: f32) {
         crate::lines::line_width(self, width)
+    }
+
+    fn point_parameter_f(&mut self, pname: GLenum, param: f32) {
+        crate::points::point_parameter(self, crate::points::PointParam::Float(pname, vec![param]))
+    }
+
+    fn point_parameter_fv(&mut self, pname: GLenum, params: &[f32]) {
+        crate::points::point_parameter(self, crate::points::PointParam::Float(pname, params.to_vec()))
+    }
+
+    fn point_parameter_i(&mut self, pname: GLenum, param: i32) {
+        crate::points::point_parameter(self, crate::points::PointParam::Int(pname, vec![param]))
+    }
+
+    fn point_parameter_iv(&mut self, pname: GLenum, params: &[i32]) {
+        crate::points::point_parameter(self, crate::points::PointParam::Int(pname, params.to_vec()))
     }
 
     fn line_stipple(&mut self, factor: i32, pattern: u16) {

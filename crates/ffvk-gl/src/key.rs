@@ -113,6 +113,10 @@ pub struct VertexKey {
     pub flat: bool,
     /// Points are drawn (the VS writes gl_PointSize).
     pub points: bool,
+    /// Aliased (non-sprite) points: the VS rounds the size and snaps the centre as GL.
+    pub point_legacy: bool,
+    /// GL_POINT_DISTANCE_ATTENUATION is not (1, 0, 0).
+    pub point_atten: bool,
     /// Layered cube capture: instance i renders face i (gl_Layer).
     pub layered: bool,
     /// Paraboloid capture of one hemisphere.
@@ -154,6 +158,10 @@ pub struct FragmentKey {
     pub dp_direct: bool,
     /// GL_FOG_MODE when GL_FOG is on (the fog distance varying is read).
     pub fog: Option<FogMode>,
+    /// Point sprites: units whose coordinates GL_COORD_REPLACE replaces by gl_PointCoord.
+    pub sprite_units: u8,
+    /// GL_POINT_SPRITE_COORD_ORIGIN is GL_LOWER_LEFT.
+    pub sprite_lower_left: bool,
 }
 
 impl VertexKey {
@@ -273,15 +281,28 @@ pub fn vertex_key(s: &DrawState, prim: Prim) -> VertexKey {
     k.flat = s.flat;
     // As before the split: the front polygon mode decides even for lines (harmless: the
     // VS then only also writes gl_PointSize).
-    k.points = prim == Prim::Points || s.raster.polygon_mode[0] == PolygonMode::Point;
+    k.points = is_points(s, prim);
+    k.point_legacy = k.points && s.point_sprite.is_none();
+    k.point_atten = k.points && s.point_atten;
     k.layered = s.layered;
     k.paraboloid = s.paraboloid;
     k.fog = s.fog.is_some();
     k
 }
 
-/// The fragment half of a draw's key.
+/// Whether a draw rasterises points (point primitives or polygon mode POINT).
+fn is_points(s: &DrawState, prim: Prim) -> bool {
+    prim == Prim::Points || (prim == Prim::Triangles && s.raster.polygon_mode[0] == PolygonMode::Point)
+}
+
+/// The fragment half of a draw's key for a non-point primitive.
 pub fn fragment_key(s: &DrawState) -> FragmentKey {
+    fragment_key_for(s, Prim::Triangles)
+}
+
+/// The fragment half of a draw's key for primitive class `prim` (point sprites replace
+/// coordinates only on points).
+pub fn fragment_key_for(s: &DrawState, prim: Prim) -> FragmentKey {
     let mut k = FragmentKey::default();
     for (i, u) in s.units.iter().enumerate() {
         if let Some(u) = u {
@@ -296,5 +317,11 @@ pub fn fragment_key(s: &DrawState) -> FragmentKey {
     let tex2d = |i: usize| k.units[i].target == Some(TexTarget::Tex2D);
     k.dp_direct = s.dp_direct && tex2d(0) && tex2d(1);
     k.fog = s.fog;
+    if let Some((mask, lower)) = s.point_sprite.filter(|_| is_points(s, prim)) {
+        // Only units that are on read coordinates.
+        let on = (0..MAX_UNITS).fold(0u8, |m, i| if k.units[i].target.is_some() { m | 1 << i } else { m });
+        k.sprite_units = mask & on;
+        k.sprite_lower_left = lower && k.sprite_units != 0;
+    }
     k
 }

@@ -31,6 +31,7 @@ pub mod lines;
 mod lists;
 pub mod matrix;
 pub mod pixels;
+pub mod points;
 pub mod proxy;
 mod query;
 mod raster;

@@ -46,7 +46,8 @@ pub(crate) fn is_enabled<B: Backend>(ctx: &GlContext<B>, cap: GLenum) -> Option<
             return crate::blend::is_enabled(&r.blend_ext, cap)
         }
         gl::LINE_STIPPLE | gl::LINE_SMOOTH => return crate::lines::is_enabled(&r.lines, cap),
-        gl::TEXTURE_1D | gl::STENCIL_TEST | gl::POINT_SMOOTH => false,
+        gl::POINT_SMOOTH | crate::points::POINT_SPRITE => return crate::points::is_enabled(&r.points, cap),
+        gl::TEXTURE_1D | gl::STENCIL_TEST => false,
         _ => return None,
     })
 }
@@ -157,6 +158,11 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         | gl::FOG_COLOR
         | gl::FOG_COORDINATE_SOURCE
         | gl::FOG_HINT => crate::fog::get(&r.fog, pname),
+        crate::points::POINT_SIZE_MIN
+        | crate::points::POINT_SIZE_MAX
+        | crate::points::POINT_FADE_THRESHOLD_SIZE
+        | crate::points::POINT_DISTANCE_ATTENUATION
+        | crate::points::POINT_SPRITE_COORD_ORIGIN => crate::points::get(&r.points, pname),
         _ => crate::blend::get(r, pname),
     }
 }

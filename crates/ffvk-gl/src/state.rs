@@ -263,6 +263,8 @@ pub struct Raster {
     pub line_width: f32,
     /// Line stipple and smoothing.
     pub lines: crate::lines::LineState,
+    /// Point parameters, sprites and smoothing.
+    pub points: crate::points::PointState,
     /// GL_TEXTURE_CUBE_MAP_SEAMLESS.
     pub cube_seamless: bool,
     /// glFog* and GL_FOG.
@@ -303,6 +305,7 @@ impl Raster {
             point_size: 1.0,
             line_width: 1.0,
             lines: crate::lines::LineState::default(),
+            points: crate::points::PointState::default(),
             cube_seamless: false,
             fog: crate::fog::Fog::default(),
             blend_ext: crate::blend::BlendExt::default(),

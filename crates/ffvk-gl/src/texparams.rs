@@ -128,6 +128,9 @@ pub(crate) fn tex_env<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, pname:
         return;
     }
     let Some(&first) = p.first() else { return ctx.set_error(gl::INVALID_VALUE) };
+    if target == crate::points::POINT_SPRITE {
+        return crate::points::tex_env(ctx, pname, first);
+    }
     let before = ctx.textures.units[ctx.textures.active].clone();
     let unit = &mut ctx.textures.units[ctx.textures.active];
     let err = match (target, pname) {

@@ -149,6 +149,11 @@ pub trait TypedGl: Gl {
         self.tex_parameter_i(t, gl::GENERATE_MIPMAP, params.generate_mipmap as i32);
     }
 
+    /// glTexEnvi(GL_POINT_SPRITE, GL_COORD_REPLACE, on) on the active unit.
+    fn set_coord_replace(&mut self, on: bool) {
+        self.tex_env_i(crate::points::POINT_SPRITE, crate::points::COORD_REPLACE, on as i32);
+    }
+
     /// glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, mode) on the active unit.
     fn set_env_mode(&mut self, mode: EnvMode) {
         self.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, int(mode.gl()));
@@ -375,6 +380,27 @@ pub trait TypedGl: Gl {
     /// glFogi(GL_FOG_COORDINATE_SOURCE, source).
     fn fog_coord_source(&mut self, source: FogCoordSource) {
         self.fog_i(gl::FOG_COORDINATE_SOURCE, int(source.gl()));
+    }
+
+    /// glPointParameterf(GL_POINT_SIZE_MIN, min) and (GL_POINT_SIZE_MAX, max).
+    fn point_size_clamp(&mut self, min: f32, max: f32) {
+        self.point_parameter_f(crate::points::POINT_SIZE_MIN, min);
+        self.point_parameter_f(crate::points::POINT_SIZE_MAX, max);
+    }
+
+    /// glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, [a, b, c]).
+    fn point_attenuation(&mut self, abc: [f32; 3]) {
+        self.point_parameter_fv(crate::points::POINT_DISTANCE_ATTENUATION, &abc);
+    }
+
+    /// glPointParameteriv(GL_POINT_DISTANCE_ATTENUATION, [a, b, c]).
+    fn point_attenuation_i(&mut self, abc: [i32; 3]) {
+        self.point_parameter_iv(crate::points::POINT_DISTANCE_ATTENUATION, &abc);
+    }
+
+    /// glPointParameteri(GL_POINT_SPRITE_COORD_ORIGIN, origin).
+    fn point_sprite_origin(&mut self, origin: SpriteOrigin) {
+        self.point_parameter_i(crate::points::POINT_SPRITE_COORD_ORIGIN, int(origin.gl()));
     }
 
     /// glFogf(GL_FOG_DENSITY, density) (negative: INVALID_VALUE).

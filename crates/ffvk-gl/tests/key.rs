@@ -188,7 +188,31 @@ const CHANGES: &[Change] = &[
             v.normalize = true;
         },
     ),
-    ("polygon mode POINT", |g| g.polygon_mode(gl::FRONT_AND_BACK, gl::POINT), |v, _| v.points = true),
+    (
+        "polygon mode POINT",
+        |g| g.polygon_mode(gl::FRONT_AND_BACK, gl::POINT),
+        |v, _| {
+            v.points = true;
+            v.point_legacy = true;
+        },
+    ),
+    (
+        "point sprites and attenuation under polygon mode POINT",
+        |g| {
+            g.polygon_mode(gl::FRONT_AND_BACK, gl::POINT);
+            g.enable(ffvk_gl::points::POINT_SPRITE);
+            g.point_parameter_fv(ffvk_gl::points::POINT_DISTANCE_ATTENUATION, &[0.0, 1.0, 0.0]);
+        },
+        |v, _| {
+            v.points = true;
+            v.point_atten = true;
+        },
+    ),
+    (
+        "attenuation alone does not touch non-point draws",
+        |g| g.point_parameter_fv(ffvk_gl::points::POINT_DISTANCE_ATTENUATION, &[0.0, 1.0, 0.0]),
+        |_, _| {},
+    ),
     ("depth func (pipeline state only)", |g| g.depth_func(gl::LEQUAL), |_, _| {}),
     (
         "blend (pipeline state only)",

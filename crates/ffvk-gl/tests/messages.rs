@@ -116,7 +116,6 @@ fn accepted_but_not_implemented_is_reported() {
     ctx.enable(gl::COLOR_SUM);
     ctx.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::COMBINE as i32);
     ctx.enable(gl::POINT_SMOOTH);
-    ctx.line_width(2.0);
     assert_eq!(ctx.get_error(), gl::NO_ERROR);
     let got: Vec<_> = log.lock().unwrap().drain(..).collect();
     assert!(got.iter().all(|m| m.kind == DebugType::UndefinedBehavior && m.id == 0), "{got:?}");
@@ -127,7 +126,6 @@ fn accepted_but_not_implemented_is_reported() {
             "glEnable(GL_COLOR_SUM (0x8458)) is accepted but not implemented (no effect)",
             "glTexEnv: GL_TEXTURE_ENV_MODE GL_COMBINE is not implemented yet; treated as GL_MODULATE",
             "glEnable(GL_POINT_SMOOTH (0x0B10)) is accepted but not implemented (no antialiasing)",
-            "glLineWidth: wide lines are not implemented; lines are drawn 1 pixel wide (GL_ALIASED_LINE_WIDTH_RANGE is [1, 1])",
         ]
     );
     // A draw that reads past the client array is skipped, and says so.

@@ -24,6 +24,36 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
     ("glShadeModel", gl::SHADE_MODEL, |g| g.shade_model(gl::FLAT), gl::LIGHTING_BIT),
     ("glPointSize", gl::POINT_SIZE, |g| g.point_size(3.0), gl::POINT_BIT),
     ("glLineWidth", gl::LINE_WIDTH, |g| g.line_width(2.0), gl::LINE_BIT),
+    (
+        "glPointParameter min",
+        ffvk_gl::points::POINT_SIZE_MIN,
+        |g| g.point_parameter_f(ffvk_gl::points::POINT_SIZE_MIN, 2.0),
+        gl::POINT_BIT,
+    ),
+    (
+        "glPointParameter max",
+        ffvk_gl::points::POINT_SIZE_MAX,
+        |g| g.point_parameter_f(ffvk_gl::points::POINT_SIZE_MAX, 9.0),
+        gl::POINT_BIT,
+    ),
+    (
+        "glPointParameter fade",
+        ffvk_gl::points::POINT_FADE_THRESHOLD_SIZE,
+        |g| g.point_parameter_f(ffvk_gl::points::POINT_FADE_THRESHOLD_SIZE, 3.0),
+        gl::POINT_BIT,
+    ),
+    (
+        "glPointParameter attenuation",
+        ffvk_gl::points::POINT_DISTANCE_ATTENUATION,
+        |g| g.point_parameter_fv(ffvk_gl::points::POINT_DISTANCE_ATTENUATION, &[0.0, 1.0, 0.0]),
+        gl::POINT_BIT,
+    ),
+    (
+        "glPointParameter origin",
+        ffvk_gl::points::POINT_SPRITE_COORD_ORIGIN,
+        |g| g.point_parameter_i(ffvk_gl::points::POINT_SPRITE_COORD_ORIGIN, ffvk_gl::points::LOWER_LEFT as i32),
+        gl::POINT_BIT,
+    ),
     ("glLineStipple pattern", gl::LINE_STIPPLE_PATTERN, |g| g.line_stipple(2, 0x0F0F), gl::LINE_BIT),
     ("glLineStipple repeat", gl::LINE_STIPPLE_REPEAT, |g| g.line_stipple(3, 0xFFFF), gl::LINE_BIT),
     ("glScissor", gl::SCISSOR_BOX, |g| g.scissor(1, 2, 3, 4), gl::SCISSOR_BIT),
@@ -124,6 +154,8 @@ const CAPS: &[(GLenum, GLbitfield)] = &[
     (gl::POLYGON_OFFSET_POINT, gl::POLYGON_BIT),
     (gl::LINE_STIPPLE, gl::LINE_BIT),
     (gl::LINE_SMOOTH, gl::LINE_BIT),
+    (gl::POINT_SMOOTH, gl::POINT_BIT),
+    (ffvk_gl::points::POINT_SPRITE, gl::POINT_BIT),
 ];
 
 fn get(g: &mut GlContext<NullBackend>, pname: GLenum) -> Vec<f32> {

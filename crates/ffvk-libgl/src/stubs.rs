@@ -45,8 +45,8 @@ stubs! {
     glEvalMesh1 glEvalMesh2 glPixelTransferf glPixelTransferi glPixelMapfv glPixelZoom
     glCopyPixels glPrioritizeTextures glAreTexturesResident glColorTable glPushClientAttrib
     glPopClientAttrib glRasterPos4f glRasterPos4d glWindowPos3f glWindowPos3i glSecondaryColor3f
-    glSecondaryColor3ub glSecondaryColorPointer glFogCoordf glFogCoordPointer glPointParameterf
-    glPointParameterfv glMultiDrawArrays
+    glSecondaryColor3ub glSecondaryColorPointer glFogCoordf glFogCoordPointer
+    glMultiDrawArrays
     glMultiDrawElements glSampleCoverage glCompressedTexImage2D glCompressedTexSubImage2D
     glGenBuffers glBindBuffer glBufferData glBufferSubData glDeleteBuffers glIsBuffer glMapBuffer
     glUnmapBuffer glGenQueries glBeginQuery glEndQuery glGetQueryObjectuiv glDeleteQueries

@@ -138,6 +138,26 @@ impl Gl for RefGl {
     fn line_width(&mut self, width: f32) {
         call!(self.LineWidth(width))
     }
+    fn point_parameter_f(&mut self, pname: GLenum, param: f32) {
+        call!(self.PointParameterf(pname, param))
+    }
+    fn point_parameter_i(&mut self, pname: GLenum, param: i32) {
+        call!(self.PointParameteri(pname, param))
+    }
+    fn point_parameter_fv(&mut self, pname: GLenum, params: &[f32]) {
+        let p = padded(params);
+        let g = self.current();
+        // SAFETY: context current; GL reads at most 3 floats, `p` holds 16.
+        unsafe { g.PointParameterfv(pname, p.as_ptr()) }
+    }
+    fn point_parameter_iv(&mut self, pname: GLenum, params: &[i32]) {
+        let mut p = [0i32; 16];
+        let n = params.len().min(p.len());
+        p[..n].copy_from_slice(&params[..n]);
+        let g = self.current();
+        // SAFETY: context current; GL reads at most 3 integers, `p` holds 16.
+        unsafe { g.PointParameteriv(pname, p.as_ptr()) }
+    }
     fn line_stipple(&mut self, factor: i32, pattern: u16) {
         call!(self.LineStipple(factor, pattern))
     }

@@ -22,5 +22,5 @@ pub struct PipelineKey {
 
 /// The program key of a draw: both halves, derived in [`ffvk_gl::key`] beside the state.
 pub fn shader_key(s: &DrawState, prim: Prim) -> ShaderKey {
-    ShaderKey { vs: key::vertex_key(s, prim), fs: key::fragment_key(s) }
+    ShaderKey { vs: key::vertex_key(s, prim), fs: key::fragment_key_for(s, prim) }
 }

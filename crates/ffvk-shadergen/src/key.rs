@@ -208,6 +208,8 @@ pub fn vertex_defines(k: &VertexKey) -> Vec<(String, String)> {
     def("RESCALE_NORMAL".into(), k.rescale_normal as u32);
     def("FLAT".into(), k.flat as u32);
     def("POINTS".into(), k.points as u32);
+    def("POINT_LEGACY".into(), k.point_legacy as u32);
+    def("POINT_ATTEN".into(), k.point_atten as u32);
     def("LAYERED".into(), k.layered as u32);
     def("PARABOLOID".into(), paraboloid_code(k.paraboloid).1);
     def("FOG".into(), k.fog as u32);
@@ -232,6 +234,8 @@ pub fn fragment_defines(k: &FragmentKey) -> Vec<(String, String)> {
     def("FLAT".into(), k.flat as u32);
     def("DP_DIRECT".into(), k.dp_direct as u32);
     def("FOG_MODE".into(), fog_code(k.fog).1);
+    def("SPRITE_UNITS".into(), k.sprite_units as u32);
+    def("SPRITE_LOWER_LEFT".into(), k.sprite_lower_left as u32);
     d
 }
 

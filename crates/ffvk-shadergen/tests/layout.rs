@@ -71,6 +71,9 @@ fn draw_uniforms_match_the_glsl_block_std140() {
         dp,
         fog_color,
         fog_params,
+        point_atten,
+        point_clamp,
+        viewport,
     );
     let glsl = glsl_block();
     assert_eq!(glsl, rust, "GLSL block (left) vs DrawUniforms (right)");

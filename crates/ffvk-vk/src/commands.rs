@@ -389,7 +389,8 @@ impl Recorder {
     /// Sets the line stipple factor (clamped to 1..=256) and pattern (dynamic state of every
     /// pipeline on a device with stippled Bresenham lines; else a no-op).
     pub fn set_line_stipple(&self, factor: u32, pattern: u16) {
-        if !self.device.caps().stippled_lines {
+        let caps = self.device.caps();
+        if !caps.stippled_lines && !caps.stippled_smooth_lines {
             return;
         }
         let Some(lr) = self.device.line_rasterization() else { return };

@@ -67,6 +67,8 @@ pub struct Caps {
     pub stippled_lines: bool,
     /// VK_EXT_line_rasterization `smoothLines` (GL's LINE_SMOOTH).
     pub smooth_lines: bool,
+    /// VK_EXT_line_rasterization `stippledSmoothLines`.
+    pub stippled_smooth_lines: bool,
     /// `wideLines`: line widths other than 1 (dynamic state of every pipeline when set).
     pub wide_lines: bool,
     /// `largePoints`: point sizes other than 1.
@@ -220,7 +222,8 @@ impl Device {
         caps.shader_output_layer = f12.shader_output_layer != 0;
         caps.bresenham_lines = lines.bresenham_lines != 0;
         caps.stippled_lines = caps.bresenham_lines && lines.stippled_bresenham_lines != 0;
-        caps.smooth_lines = lines.smooth_lines != 0;
+        caps.smooth_lines = caps.bresenham_lines && lines.smooth_lines != 0;
+        caps.stippled_smooth_lines = caps.smooth_lines && lines.stippled_smooth_lines != 0;
         // SAFETY: valid physical device.
         let core = unsafe { vi.get_physical_device_features(physical) };
         caps.wide_lines = core.wide_lines != 0;
@@ -241,7 +244,8 @@ impl Device {
         let mut en_lines = vk::PhysicalDeviceLineRasterizationFeaturesEXT::default()
             .bresenham_lines(true)
             .stippled_bresenham_lines(caps.stippled_lines)
-            .smooth_lines(caps.smooth_lines);
+            .smooth_lines(caps.smooth_lines)
+            .stippled_smooth_lines(caps.stippled_smooth_lines);
         let mut en13 = vk::PhysicalDeviceVulkan13Features::default().dynamic_rendering(true).synchronization2(true);
         let mut en12 = vk::PhysicalDeviceVulkan12Features::default().shader_output_layer(caps.shader_output_layer);
         let base = vk::PhysicalDeviceFeatures::default()

@@ -286,7 +286,12 @@ impl Pipeline {
         let mut line_state = vk::PipelineRasterizationLineStateCreateInfoEXT::default()
             .line_rasterization_mode(mode)
             .stippled_line_enable(
-                desc.stippled_lines && caps.stippled_lines && mode == vk::LineRasterizationModeEXT::BRESENHAM,
+                desc.stippled_lines
+                    && if mode == vk::LineRasterizationModeEXT::BRESENHAM {
+                        caps.stippled_lines
+                    } else {
+                        caps.stippled_smooth_lines
+                    },
             );
         if desc.bresenham_lines || (desc.smooth_lines && caps.smooth_lines) {
             raster = raster.push_next(&mut line_state);
@@ -317,7 +322,7 @@ impl Pipeline {
         if caps.wide_lines {
             dynamic.push(vk::DynamicState::LINE_WIDTH);
         }
-        if caps.stippled_lines {
+        if caps.stippled_lines || caps.stippled_smooth_lines {
             dynamic.push(vk::DynamicState::LINE_STIPPLE_EXT);
         }
         let dyn_info = vk::PipelineDynamicStateCreateInfo::default().dynamic_states(&dynamic);

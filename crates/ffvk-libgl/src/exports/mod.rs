@@ -105,6 +105,7 @@ pub fn param_count(pname: u32) -> usize {
         gl::OBJECT_PLANE | gl::EYE_PLANE => 4,
         gl::FOG_COLOR => 4,
         gl::SPOT_DIRECTION | gl::COLOR_INDEXES => 3,
+        ffvk_gl::points::POINT_DISTANCE_ATTENUATION => 3,
         _ => 1,
     }
 }

@@ -91,6 +91,16 @@ exports! { procs;
     glPointSize(s: f32) => |c| c.gl.point_size(s);
     glLineWidth(w: f32) => |c| c.gl.line_width(w);
     glLineStipple(factor: i32, pattern: u16) => |c| c.gl.line_stipple(factor, pattern);
+    glPointParameterf(pname: u32, v: f32) => |c| c.gl.point_parameter_f(pname, v);
+    glPointParameteri(pname: u32, v: i32) => |c| c.gl.point_parameter_i(pname, v);
+    glPointParameterfv(pname: u32, p: *const f32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_f(pname, p) } {
+        Some(v) => c.gl.point_parameter_fv(pname, &v),
+        None => null(c, "glPointParameterfv"),
+    };
+    glPointParameteriv(pname: u32, p: *const i32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { ffi::read(p, param_count(pname)) } {
+        Some(v) => c.gl.point_parameter_iv(pname, &v),
+        None => null(c, "glPointParameteriv"),
+    };
     glPolygonMode(face: u32, mode: u32) => |c| c.gl.polygon_mode(face, mode);
     glHint(target: u32, mode: u32) => |c| c.gl.hint(target, mode);
     glDrawBuffer(buf: u32) => |c| colour_buffer(c, "glDrawBuffer", buf);
