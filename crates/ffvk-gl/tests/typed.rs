@@ -246,6 +246,8 @@ fn families_have_gl_values_and_round_trip() {
         (C::LineSmooth, gl::LINE_SMOOTH),
         (C::PolygonSmooth, gl::POLYGON_SMOOTH),
         (C::Multisample, gl::MULTISAMPLE),
+        (C::LineStipple, gl::LINE_STIPPLE),
+        (C::PointSprite, ffvk_gl::points::POINT_SPRITE),
     ];
     caps.extend((0..8).map(|i| (l(i), gl::LIGHT0 + i)));
     check(&C::ALL, &caps, C::gl);
@@ -290,15 +292,9 @@ fn texgen_admits_exactly_the_pairs_gl_accepts() {
 #[test]
 fn every_capability_toggles_without_error() {
     let mut ctx = context();
-    // ffvk accepts these without tracking them: glIsEnabled reports a constant (DITHER,
-    // POINT_SMOOTH, LINE_SMOOTH) or does not know them yet (POLYGON_SMOOTH, MULTISAMPLE).
-    let untracked = [
-        Capability::Dither,
-        Capability::PointSmooth,
-        Capability::LineSmooth,
-        Capability::PolygonSmooth,
-        Capability::Multisample,
-    ];
+    // ffvk accepts these without tracking them: glIsEnabled reports a constant (DITHER)
+    // or does not know them yet (POLYGON_SMOOTH, MULTISAMPLE).
+    let untracked = [Capability::Dither, Capability::PolygonSmooth, Capability::Multisample];
     for unit in TextureUnit::ALL {
         ctx.active_unit(unit);
         for cap in Capability::ALL {
