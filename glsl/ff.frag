@@ -102,6 +102,15 @@ void main() {
     vec4 t;
     // GL_PRIMARY_COLOR of the combiners: the colour before texturing.
     vec4 prim = p;
+#if SPRITE_UNITS != 0
+    // Vulkan's gl_PointCoord has t = 0 at the lowest framebuffer row, which is GL's bottom
+    // (ffvk renders without a y flip); GL's initial origin is UPPER_LEFT.
+#if SPRITE_LOWER_LEFT
+    vec2 sprite_coord = gl_PointCoord;
+#else
+    vec2 sprite_coord = vec2(gl_PointCoord.x, 1.0 - gl_PointCoord.y);
+#endif
+#endif
 
     // Pass 1: every unit's texel (GL_COMBINE's crossbar reads any unit's).
     for (int i = 0; i < 8; i++) {

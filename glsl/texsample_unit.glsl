@@ -2,6 +2,11 @@
 // tx[UI] (read by this unit's environment and by GL_COMBINE's crossbar).
 // Included by ff.frag once per unit with UI, U_TARGET, U_CLAMP, U_EXPAND, U_SAMPLER and U_TC
 // (the unit's coordinate varying).
+#if (SPRITE_UNITS & (1 << UI)) != 0
+// GL_COORD_REPLACE: the point sprite coordinate (s, t, 0, 1) replaces the unit's.
+#undef U_TC
+#define U_TC vec4(sprite_coord, 0.0, 1.0)
+#endif
 #if U_TARGET == TARGET_2D
     {
         vec4 tc = U_TC;

@@ -123,9 +123,11 @@ fn pop<B: Backend>(ctx: &mut GlContext<B>) {
     }
     if has(gl::POINT_BIT) {
         ctx.raster.point_size = s.raster.point_size;
+        ctx.raster.points.pop_point(&s.raster.points);
     }
     if has(gl::LINE_BIT) {
         ctx.raster.line_width = s.raster.line_width;
+        ctx.raster.lines.pop_line(&s.raster.lines);
     }
     if has(gl::TRANSFORM_BIT) {
         ctx.transform.mode = s.transform_mode;

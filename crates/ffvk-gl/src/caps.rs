@@ -18,16 +18,12 @@ use crate::{GLbitfield, GLenum};
 /// Flags of capabilities ffvk accepts, stores and reports, but does not act on yet.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct PendingCaps {
-    /// GL_LINE_STIPPLE.
-    pub line_stipple: bool,
     /// GL_POLYGON_STIPPLE.
     pub polygon_stipple: bool,
-    /// GL_POINT_SPRITE.
-    pub point_sprite: bool,
     /// GL_COLOR_SUM.
     pub color_sum: bool,
-    /// GL_POINT_SMOOTH, GL_LINE_SMOOTH, GL_POLYGON_SMOOTH.
-    pub smooth: [bool; 3],
+    /// GL_POLYGON_SMOOTH.
+    pub polygon_smooth: bool,
     /// GL_TEXTURE_3D per unit.
     pub texture_3d: [bool; UNITS],
     /// GL_TEXTURE_RECTANGLE per unit.
@@ -161,13 +157,13 @@ fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) -> Effect 
         }
         C::StencilTest => done(&mut r.stencil.enabled, on),
         C::ColorLogicOp => done(&mut r.buffers.logic_enabled, on),
-        C::LineStipple => pending(&mut p.line_stipple, on, NO_EFFECT),
+        C::LineStipple => done(&mut r.lines.stipple, on),
         C::PolygonStipple => pending(&mut p.polygon_stipple, on, NO_EFFECT),
-        C::PointSprite => pending(&mut p.point_sprite, on, NO_EFFECT),
+        C::PointSprite => done(&mut r.points.sprite, on),
         C::ColorSum => pending(&mut p.color_sum, on, NO_EFFECT),
-        C::PointSmooth => pending(&mut p.smooth[0], on, NO_ANTIALIASING),
-        C::LineSmooth => pending(&mut p.smooth[1], on, NO_ANTIALIASING),
-        C::PolygonSmooth => pending(&mut p.smooth[2], on, NO_ANTIALIASING),
+        C::PointSmooth => pending(&mut r.points.smooth, on, NO_ANTIALIASING),
+        C::LineSmooth => done(&mut r.lines.smooth, on),
+        C::PolygonSmooth => pending(&mut p.polygon_smooth, on, NO_ANTIALIASING),
         C::Dither => done(&mut i.dither, on),
         C::Multisample => done(&mut i.multisample, on),
         C::SampleAlphaToCoverage => done(&mut i.sample[0], on),
@@ -218,13 +214,13 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, cap: Capability) -> bool {
         C::Fog => r.fog.enabled,
         C::StencilTest => r.stencil.enabled,
         C::ColorLogicOp => r.buffers.logic_enabled,
-        C::LineStipple => p.line_stipple,
+        C::LineStipple => r.lines.stipple,
         C::PolygonStipple => p.polygon_stipple,
-        C::PointSprite => p.point_sprite,
+        C::PointSprite => r.points.sprite,
         C::ColorSum => p.color_sum,
-        C::PointSmooth => p.smooth[0],
-        C::LineSmooth => p.smooth[1],
-        C::PolygonSmooth => p.smooth[2],
+        C::PointSmooth => r.points.smooth,
+        C::LineSmooth => r.lines.smooth,
+        C::PolygonSmooth => p.polygon_smooth,
         C::Dither => i.dither,
         C::Multisample => i.multisample,
         C::SampleAlphaToCoverage => i.sample[0],

@@ -81,6 +81,12 @@ pub struct DrawUniforms {
     pub fog_params: [f32; 4],
     /// User clip planes in eye space (GL_CLIP_PLANE0..5).
     pub clip_plane: [[f32; 4]; crate::clip::MAX_CLIP_PLANES],
+    /// GL_POINT_DISTANCE_ATTENUATION (a, b, c, unused).
+    pub point_atten: [f32; 4],
+    /// Point size clamp (min, max) and unused.
+    pub point_clamp: [f32; 4],
+    /// The viewport (x, y, width, height), for snapping aliased points to GL's centres.
+    pub viewport: [f32; 4],
 }
 
 /// Primitive class after GL primitive assembly (quads, strips, fans, loops and polygons
@@ -91,6 +97,9 @@ pub enum Prim {
     Triangles,
     /// Line list.
     Lines,
+    /// One line strip per draw (stippled strips and loops, whose pattern runs on across
+    /// segments); never merged with the next draw.
+    LineStrip,
     /// Point list.
     Points,
 }
@@ -130,6 +139,10 @@ pub struct RasterState {
     pub stencil: Option<StencilOpState>,
     /// glLogicOp when GL_COLOR_LOGIC_OP is on (it replaces blending).
     pub logic_op: Option<crate::enums::LogicOp>,
+    /// GL_LINE_STIPPLE (factor and pattern are dynamic: [`DrawState::line_stipple`]).
+    pub line_stipple: bool,
+    /// GL_LINE_SMOOTH.
+    pub line_smooth: bool,
 }
 
 /// One face's stencil function and operations as a pipeline bakes them.
@@ -228,6 +241,14 @@ pub struct DrawState {
     pub stencil_dynamic: [[u32; 3]; 2],
     /// Enabled user clip planes (bit i = GL_CLIP_PLANEi); the planes are in the uniforms.
     pub clip_planes: u8,
+    /// Line width rasterised (dynamic state: changing it creates no pipeline).
+    pub line_width: f32,
+    /// glLineStipple factor and pattern (dynamic state).
+    pub line_stipple: (u32, u16),
+    /// GL_POINT_SPRITE on: (units with GL_COORD_REPLACE, origin is GL_LOWER_LEFT).
+    pub point_sprite: Option<(u8, bool)>,
+    /// Point distance attenuation is not GL's initial (1, 0, 0).
+    pub point_atten: bool,
 }
 
 /// Where draws, clears, copies and reads go.

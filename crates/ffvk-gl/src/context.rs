@@ -370,6 +370,8 @@ impl<B: Backend> GlContext<B> {
         u.misc = [self.raster.alpha_ref, f, ps, 0.0];
         (u.fog_color, u.fog_params) = self.raster.fog.uniforms();
         u.clip_plane = self.raster.clip.uniforms();
+        (u.point_atten, u.point_clamp) = crate::points::uniforms(&self.raster.points);
+        u.viewport = self.transform.viewport.map(|v| v as f32);
         if let Some(c) = &self.capture {
             u.face_vp = c.face_vp.map(|m| m.to_cols_array());
             u.dp = c.dp;
@@ -388,6 +390,8 @@ impl<B: Backend> GlContext<B> {
             // glDrawBuffer(NONE) (or an attachment ffvk does not render): no colour writes.
             fixed.color_mask = [false; 4];
         }
+        fixed.line_stipple = r.lines.stipple;
+        fixed.line_smooth = r.lines.smooth;
         DrawState {
             uniforms: u,
             units: std::array::from_fn(|i| self.resolve_unit(i)),
@@ -413,6 +417,16 @@ impl<B: Backend> GlContext<B> {
             fog: r.fog.enabled.then_some(r.fog.mode),
             stencil_dynamic: r.stencil.dynamic(stencil_bits),
             clip_planes: r.clip.mask(),
+            line_width: crate::lines::draw_width(r.line_width),
+            line_stipple: (r.lines.factor as u32, r.lines.pattern),
+            point_sprite: r.points.sprite.then(|| {
+                let p = &r.points;
+                (
+                    p.coord_replace.iter().enumerate().fold(0u8, |m, (i, &c)| if c { m | 1 << i } else { m }),
+                    p.origin_lower,
+                )
+            }),
+            point_atten: r.points.attenuated(),
         }
     }
 

@@ -167,6 +167,16 @@ gl_enum! {
 }
 
 gl_enum! {
+    /// GL_POINT_SPRITE_COORD_ORIGIN (GL 2.0).
+    SpriteOrigin {
+        /// GL_LOWER_LEFT.
+        LowerLeft = crate::points::LOWER_LEFT,
+        /// GL_UPPER_LEFT (GL's initial value).
+        UpperLeft = crate::points::UPPER_LEFT,
+    }
+}
+
+gl_enum! {
     /// glMatrixMode's stacks.
     MatrixMode {
         /// GL_MODELVIEW.

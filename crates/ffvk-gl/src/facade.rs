@@ -170,7 +170,27 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn line_width(&mut self, width: f32) {
-        crate::raster::line_width(self, width)
+        crate::lines::line_width(self, width)
+    }
+
+    fn point_parameter_f(&mut self, pname: GLenum, param: f32) {
+        crate::points::point_parameter(self, crate::points::PointParam::Float(pname, vec![param]))
+    }
+
+    fn point_parameter_fv(&mut self, pname: GLenum, params: &[f32]) {
+        crate::points::point_parameter(self, crate::points::PointParam::Float(pname, params.to_vec()))
+    }
+
+    fn point_parameter_i(&mut self, pname: GLenum, param: i32) {
+        crate::points::point_parameter(self, crate::points::PointParam::Int(pname, vec![param]))
+    }
+
+    fn point_parameter_iv(&mut self, pname: GLenum, params: &[i32]) {
+        crate::points::point_parameter(self, crate::points::PointParam::Int(pname, params.to_vec()))
+    }
+
+    fn line_stipple(&mut self, factor: i32, pattern: u16) {
+        crate::lines::line_stipple(self, factor, pattern)
     }
 
     fn polygon_mode(&mut self, face: GLenum, mode: GLenum) {

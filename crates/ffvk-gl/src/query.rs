@@ -2,7 +2,7 @@
 //! and glFlush/glFinish.
 //!
 //! Implementation limits are llvmpipe's (the reference) where lavapipe allows them, and
-//! smaller where ffvk does less (lines are drawn one pixel wide); docs/PORTING.md lists them.
+//! smaller where ffvk does less; docs/PORTING.md lists them.
 
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
@@ -15,8 +15,6 @@ use crate::GLenum;
 pub(crate) const POINT_SIZE_MAX: f32 = 255.0;
 /// GL_POINT_SIZE_GRANULARITY (llvmpipe's).
 const POINT_SIZE_GRANULARITY: f32 = 0.1;
-/// GL_LINE_WIDTH_GRANULARITY (llvmpipe's).
-const LINE_WIDTH_GRANULARITY: f32 = 0.1;
 
 /// The flag glIsEnabled answers for `cap`; None = INVALID_ENUM.
 pub(crate) fn enabled_state<B: Backend>(ctx: &GlContext<B>, cap: GLenum) -> Option<bool> {
@@ -165,9 +163,12 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::MAX_RENDERBUFFER_SIZE => one(MAX_TEXTURE_SIZE as f32),
         gl::ALIASED_POINT_SIZE_RANGE | gl::SMOOTH_POINT_SIZE_RANGE => Some(vec![1.0, POINT_SIZE_MAX]),
         gl::SMOOTH_POINT_SIZE_GRANULARITY => one(POINT_SIZE_GRANULARITY),
-        // Wide lines are not implemented: every line is one pixel wide (glLineWidth says so).
-        gl::ALIASED_LINE_WIDTH_RANGE | gl::SMOOTH_LINE_WIDTH_RANGE => Some(vec![1.0, 1.0]),
-        gl::SMOOTH_LINE_WIDTH_GRANULARITY => one(LINE_WIDTH_GRANULARITY),
+        gl::ALIASED_LINE_WIDTH_RANGE
+        | gl::SMOOTH_LINE_WIDTH_RANGE
+        | gl::SMOOTH_LINE_WIDTH_GRANULARITY
+        | gl::LINE_WIDTH
+        | gl::LINE_STIPPLE_PATTERN
+        | gl::LINE_STIPPLE_REPEAT => crate::lines::get(&r.lines, r.line_width, pname),
         gl::MAX_ATTRIB_STACK_DEPTH => one(crate::attrib::MAX_DEPTH as f32),
         gl::ATTRIB_STACK_DEPTH => one(ctx.attrib_stack.len() as f32),
         gl::CURRENT_COLOR => Some(ctx.current.color.to_vec()),
@@ -187,7 +188,6 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::ALPHA_TEST_REF => one(r.alpha_ref),
         gl::SCISSOR_BOX => Some(r.scissor.iter().map(|&v| v as f32).collect()),
         gl::POINT_SIZE => one(r.point_size),
-        gl::LINE_WIDTH => one(r.line_width),
         gl::TEXTURE_BINDING_1D => one(tex.units[unit].bound_1d as f32),
         gl::TEXTURE_BINDING_2D => one(tex.units[unit].bound_2d as f32),
         gl::TEXTURE_BINDING_CUBE_MAP => one(tex.units[unit].bound_cube as f32),
@@ -223,6 +223,11 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::STEREO => one(0.0),
         gl::AUX_BUFFERS => one(0.0),
         // Every capability is also a glGet value (GL 2.1 §6.1.2: its glIsEnabled state).
+        crate::points::POINT_SIZE_MIN
+        | crate::points::POINT_SIZE_MAX
+        | crate::points::POINT_FADE_THRESHOLD_SIZE
+        | crate::points::POINT_DISTANCE_ATTENUATION
+        | crate::points::POINT_SPRITE_COORD_ORIGIN => crate::points::get(&r.points, pname),
         _ => crate::arrays::get(ctx, pname)
             .or_else(|| crate::blend::get(r, pname))
             .or_else(|| crate::stencil::get(&r.stencil, ctx.stencil_bits(), pname))

@@ -272,6 +272,10 @@ pub struct Raster {
     pub point_size: f32,
     /// glLineWidth.
     pub line_width: f32,
+    /// Line stipple and smoothing.
+    pub lines: crate::lines::LineState,
+    /// Point parameters, sprites and smoothing.
+    pub points: crate::points::PointState,
     /// GL_TEXTURE_CUBE_MAP_SEAMLESS.
     pub cube_seamless: bool,
     /// glFog* and GL_FOG.
@@ -304,6 +308,8 @@ impl Raster {
                 depth_bias: None,
                 stencil: None,
                 logic_op: None,
+                line_stipple: false,
+                line_smooth: false,
             },
             blend_enabled: false,
             blend_func: (BlendFactor::One, BlendFactor::Zero),
@@ -319,6 +325,8 @@ impl Raster {
             clear_depth: 1.0,
             point_size: 1.0,
             line_width: 1.0,
+            lines: crate::lines::LineState::default(),
+            points: crate::points::PointState::default(),
             cube_seamless: false,
             fog: crate::fog::Fog::default(),
             blend_ext: crate::blend::BlendExt::default(),

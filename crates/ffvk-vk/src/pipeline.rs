@@ -210,6 +210,12 @@ pub struct GraphicsDesc {
     /// Rasterise lines with Bresenham's rule (VK_EXT_line_rasterization), as GL does,
     /// instead of Vulkan's default parallelogram lines.
     pub bresenham_lines: bool,
+    /// Stippled lines (GL's LINE_STIPPLE; factor and pattern are dynamic state). Needs
+    /// `bresenham_lines` and the device's `stippledBresenhamLines`.
+    pub stippled_lines: bool,
+    /// Antialiased lines (GL's LINE_SMOOTH: VK_EXT_line_rasterization's smooth
+    /// rectangular mode, replaces Bresenham).
+    pub smooth_lines: bool,
 }
 
 /// One face's stencil operations and comparison (the masks and reference are dynamic).
@@ -303,9 +309,23 @@ impl Pipeline {
         if desc.provoking_last {
             raster = raster.push_next(&mut provoking);
         }
+        let caps = device.caps();
+        let mode = if desc.smooth_lines && caps.smooth_lines {
+            vk::LineRasterizationModeEXT::RECTANGULAR_SMOOTH
+        } else {
+            vk::LineRasterizationModeEXT::BRESENHAM
+        };
         let mut line_state = vk::PipelineRasterizationLineStateCreateInfoEXT::default()
-            .line_rasterization_mode(vk::LineRasterizationModeEXT::BRESENHAM);
-        if desc.bresenham_lines {
+            .line_rasterization_mode(mode)
+            .stippled_line_enable(
+                desc.stippled_lines
+                    && if mode == vk::LineRasterizationModeEXT::BRESENHAM {
+                        caps.stippled_lines
+                    } else {
+                        caps.stippled_smooth_lines
+                    },
+            );
+        if desc.bresenham_lines || (desc.smooth_lines && caps.smooth_lines) {
             raster = raster.push_next(&mut line_state);
         }
         let ms = vk::PipelineMultisampleStateCreateInfo::default().rasterization_samples(vk::SampleCountFlags::TYPE_1);
@@ -334,13 +354,22 @@ impl Pipeline {
         if let Some(op) = desc.logic_op {
             blend = blend.logic_op_enable(true).logic_op(op);
         }
-        let dynamic = [
+        // Line width, stipple and the stencil masks/reference are dynamic so that GL's
+        // glLineWidth/glLineStipple/glStencilMask do not create pipelines; every pipeline has
+        // the same dynamic set, so values set once stay valid across pipeline binds.
+        let mut dynamic = vec![
             vk::DynamicState::VIEWPORT,
             vk::DynamicState::SCISSOR,
             vk::DynamicState::STENCIL_COMPARE_MASK,
             vk::DynamicState::STENCIL_WRITE_MASK,
             vk::DynamicState::STENCIL_REFERENCE,
         ];
+        if caps.wide_lines {
+            dynamic.push(vk::DynamicState::LINE_WIDTH);
+        }
+        if caps.stippled_lines || caps.stippled_smooth_lines {
+            dynamic.push(vk::DynamicState::LINE_STIPPLE_EXT);
+        }
         let dyn_info = vk::PipelineDynamicStateCreateInfo::default().dynamic_states(&dynamic);
         let formats = [desc.color_format];
         let mut rendering = vk::PipelineRenderingCreateInfo::default()
