@@ -20,11 +20,14 @@ fn f(x: f32) -> String {
     format!("{:?}", x + 0.0)
 }
 
+/// One array, one line per class (6 entries each): the table reads as a per-class grid
+/// instead of long runs of near-identical lines.
 fn array(out: &mut String, ty: &str, name: &str, items: &[String]) {
     let _ = writeln!(out, "const {ty} {name}[{n}] = {ty}[{n}](", n = items.len());
-    for (i, it) in items.iter().enumerate() {
-        let sep = if i + 1 < items.len() { "," } else { "" };
-        let _ = writeln!(out, "    {it}{sep}");
+    let rows = items.chunks(6).count();
+    for (i, (row, class)) in items.chunks(6).zip(BLENDED).enumerate() {
+        let sep = if i + 1 < rows { "," } else { "" };
+        let _ = writeln!(out, "    /* {class:?} */ {}{sep}", row.join(", "));
     }
     out.push_str(");\n");
 }

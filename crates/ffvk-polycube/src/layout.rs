@@ -35,7 +35,7 @@ pub struct PatchSlot {
 }
 
 /// Per-cell index for the look-up, laid out x-fastest; texel `i` belongs to cell
-/// `origin + (x, y, z)`.
+/// `origin + (x, y, z)`. The GPU reads it as a 2D image ([`IndexVolume::image_size`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct IndexVolume {
     /// Cell of texel (0, 0, 0).
@@ -43,7 +43,7 @@ pub struct IndexVolume {
     /// Size in cells.
     pub dims: UVec3,
     /// Per cell `[slot x, slot y, rotation code, class + 1]`; all 0 for cells without
-    /// surface (for an `R16G16B16A16_UINT` 3D image).
+    /// surface (for an `R16G16B16A16_UINT` image).
     pub texels: Vec<[u16; 4]>,
 }
 
@@ -187,6 +187,13 @@ impl TileLayout {
 }
 
 impl IndexVolume {
+    /// Size of the index as a 2D image: the Z slices stacked in rows (cell `c` is texel
+    /// `(c.x, c.y + dims.y * c.z)`), which is exactly the memory order of `texels`, so
+    /// the look-up needs no 3D image.
+    pub fn image_size(&self) -> UVec2 {
+        UVec2::new(self.dims.x, self.dims.y * self.dims.z)
+    }
+
     /// The look-up as the shader does it, from the index volume alone: decode the cell's
     /// texel, project in the canonical frame, unroll, and place in the atlas. Returns
     /// normalized atlas coordinates (`None` off the surface cells).

@@ -10,12 +10,12 @@ const SOURCE: &str = include_str!("../../../glsl/polycube.glsl");
 fn fragment_shader() -> String {
     format!(
         "#version 450\n{SOURCE}\n\
-         layout(set = 0, binding = 0) uniform usampler3D pc_index;\n\
+         layout(set = 0, binding = 0) uniform usampler2D pc_index;\n\
          layout(set = 0, binding = 1) uniform sampler2D pc_atlas;\n\
-         layout(push_constant) uniform P {{ ivec3 origin; float tile; float gutter; }} pc;\n\
+         layout(push_constant) uniform P {{ ivec4 origin; ivec4 dims; float tile; float gutter; }} pc;\n\
          layout(location = 0) in vec3 tc;\n\
          layout(location = 0) out vec4 color;\n\
-         void main() {{ color = polycube_sample(pc_index, pc.origin, pc_atlas, tc, pc.tile, pc.gutter); }}\n"
+         void main() {{ color = polycube_sample(pc_index, pc.origin.xyz, pc.dims.xyz, pc_atlas, tc, pc.tile, pc.gutter); }}\n"
     )
 }
 
