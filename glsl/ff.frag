@@ -91,6 +91,36 @@ layout(set = 0, binding = 8) uniform sampler2D tex7;
 layout(set = 0, binding = 8) uniform samplerCube tex7;
 #endif
 
+// ffvk's polycube units (a 2D texture with a polycube index): the index at binding 9 + unit;
+// only the cell classes some unit's index uses are compiled (PC_CLASSES).
+#if PC_CLASSES != 0
+#include "polycube.glsl"
+#endif
+#if U0_POLYCUBE != 0
+layout(set = 0, binding = 9) uniform usampler2D pcidx0;
+#endif
+#if U1_POLYCUBE != 0
+layout(set = 0, binding = 10) uniform usampler2D pcidx1;
+#endif
+#if U2_POLYCUBE != 0
+layout(set = 0, binding = 11) uniform usampler2D pcidx2;
+#endif
+#if U3_POLYCUBE != 0
+layout(set = 0, binding = 12) uniform usampler2D pcidx3;
+#endif
+#if U4_POLYCUBE != 0
+layout(set = 0, binding = 13) uniform usampler2D pcidx4;
+#endif
+#if U5_POLYCUBE != 0
+layout(set = 0, binding = 14) uniform usampler2D pcidx5;
+#endif
+#if U6_POLYCUBE != 0
+layout(set = 0, binding = 15) uniform usampler2D pcidx6;
+#endif
+#if U7_POLYCUBE != 0
+layout(set = 0, binding = 16) uniform usampler2D pcidx7;
+#endif
+
 void main() {
 #if TWO_SIDE_COLOR
     vec4 p = gl_FrontFacing ? v_color : v_color_back;
@@ -121,6 +151,8 @@ void main() {
 #define U_EXPAND U0_EXPAND
 #define U_SAMPLER tex0
 #define U_TC v_tex0
+#define U_POLYCUBE U0_POLYCUBE
+#define U_PCIDX pcidx0
 #include "texenv_unit.glsl"
 #undef UI
 #undef U_TARGET
@@ -130,6 +162,8 @@ void main() {
 #undef U_EXPAND
 #undef U_SAMPLER
 #undef U_TC
+#undef U_POLYCUBE
+#undef U_PCIDX
 #define UI 1
 #define U_TARGET U1_TARGET
 #define U_ENV_RGB U1_ENV_RGB
@@ -138,6 +172,8 @@ void main() {
 #define U_EXPAND U1_EXPAND
 #define U_SAMPLER tex1
 #define U_TC v_tex1
+#define U_POLYCUBE U1_POLYCUBE
+#define U_PCIDX pcidx1
 #include "texenv_unit.glsl"
 #undef UI
 #undef U_TARGET
@@ -147,6 +183,8 @@ void main() {
 #undef U_EXPAND
 #undef U_SAMPLER
 #undef U_TC
+#undef U_POLYCUBE
+#undef U_PCIDX
 #endif
 #define UI 2
 #define U_TARGET U2_TARGET
@@ -156,6 +194,8 @@ void main() {
 #define U_EXPAND U2_EXPAND
 #define U_SAMPLER tex2
 #define U_TC v_tex2
+#define U_POLYCUBE U2_POLYCUBE
+#define U_PCIDX pcidx2
 #include "texenv_unit.glsl"
 #undef UI
 #undef U_TARGET
@@ -165,6 +205,8 @@ void main() {
 #undef U_EXPAND
 #undef U_SAMPLER
 #undef U_TC
+#undef U_POLYCUBE
+#undef U_PCIDX
 #define UI 3
 #define U_TARGET U3_TARGET
 #define U_ENV_RGB U3_ENV_RGB
@@ -173,6 +215,8 @@ void main() {
 #define U_EXPAND U3_EXPAND
 #define U_SAMPLER tex3
 #define U_TC v_tex3
+#define U_POLYCUBE U3_POLYCUBE
+#define U_PCIDX pcidx3
 #include "texenv_unit.glsl"
 #undef UI
 #undef U_TARGET
@@ -182,6 +226,8 @@ void main() {
 #undef U_EXPAND
 #undef U_SAMPLER
 #undef U_TC
+#undef U_POLYCUBE
+#undef U_PCIDX
 #define UI 4
 #define U_TARGET U4_TARGET
 #define U_ENV_RGB U4_ENV_RGB
@@ -190,6 +236,8 @@ void main() {
 #define U_EXPAND U4_EXPAND
 #define U_SAMPLER tex4
 #define U_TC v_tex4
+#define U_POLYCUBE U4_POLYCUBE
+#define U_PCIDX pcidx4
 #include "texenv_unit.glsl"
 #undef UI
 #undef U_TARGET
@@ -199,6 +247,8 @@ void main() {
 #undef U_EXPAND
 #undef U_SAMPLER
 #undef U_TC
+#undef U_POLYCUBE
+#undef U_PCIDX
 #define UI 5
 #define U_TARGET U5_TARGET
 #define U_ENV_RGB U5_ENV_RGB
@@ -207,6 +257,8 @@ void main() {
 #define U_EXPAND U5_EXPAND
 #define U_SAMPLER tex5
 #define U_TC v_tex5
+#define U_POLYCUBE U5_POLYCUBE
+#define U_PCIDX pcidx5
 #include "texenv_unit.glsl"
 #undef UI
 #undef U_TARGET
@@ -216,6 +268,8 @@ void main() {
 #undef U_EXPAND
 #undef U_SAMPLER
 #undef U_TC
+#undef U_POLYCUBE
+#undef U_PCIDX
 #define UI 6
 #define U_TARGET U6_TARGET
 #define U_ENV_RGB U6_ENV_RGB
@@ -224,6 +278,8 @@ void main() {
 #define U_EXPAND U6_EXPAND
 #define U_SAMPLER tex6
 #define U_TC v_tex6
+#define U_POLYCUBE U6_POLYCUBE
+#define U_PCIDX pcidx6
 #include "texenv_unit.glsl"
 #undef UI
 #undef U_TARGET
@@ -233,6 +289,8 @@ void main() {
 #undef U_EXPAND
 #undef U_SAMPLER
 #undef U_TC
+#undef U_POLYCUBE
+#undef U_PCIDX
 #define UI 7
 #define U_TARGET U7_TARGET
 #define U_ENV_RGB U7_ENV_RGB
@@ -241,6 +299,8 @@ void main() {
 #define U_EXPAND U7_EXPAND
 #define U_SAMPLER tex7
 #define U_TC v_tex7
+#define U_POLYCUBE U7_POLYCUBE
+#define U_PCIDX pcidx7
 #include "texenv_unit.glsl"
 
 #if SEPARATE_SPECULAR_COLOR

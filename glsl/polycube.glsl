@@ -18,6 +18,12 @@
 // branch) projected onto the hit facelet, so the LOD does not spike where the 2D address
 // jumps at cell borders.
 
+// Bit c - 1 of PC_CLASSES set: class c's projection is compiled (ffvk's generated
+// shaders define it from the classes the bound indexes use); all by default.
+#ifndef PC_CLASSES
+#define PC_CLASSES 127
+#endif
+
 const int PC_PERMS[18] = int[18](0, 1, 2, 0, 2, 1, 1, 0, 2, 1, 2, 0, 2, 0, 1, 2, 1, 0);
 const uint PC_FLAT = 1u;
 const uint PC_CREASE = 2u;
@@ -60,6 +66,7 @@ PcPatch pc_patch(vec3 q, vec3 du, vec3 dv, vec2 origin) {
     return PcPatch(true, origin + vec2(dot(du, q), dot(dv, q)), du, dv);
 }
 
+#if (PC_CLASSES & 120) != 0
 // Saddle and the 6-quarter classes: blend the rules of the faces the surface crosses
 // (weights 1/distance^2, so on each face exactly its own rule holds), then cast the line
 // through s along the blended direction onto the quarters and take the nearest hit.
@@ -139,6 +146,7 @@ PcPatch pc_blend(int b, vec3 s) {
     }
     return best;
 }
+#endif
 
 // Central projection of canonical cell coordinates s (in [-0.5, 0.5]^3) onto the quarter
 // facelets of class `cls`, unrolled into the cell's patch.
@@ -146,10 +154,13 @@ PcPatch pc_canonical(uint cls, vec3 s) {
     const vec3 X = vec3(1.0, 0.0, 0.0);
     const vec3 Y = vec3(0.0, 1.0, 0.0);
     const vec3 Z = vec3(0.0, 0.0, 1.0);
+#if (PC_CLASSES & 1) != 0
     if (cls == PC_FLAT) {
         // Orthogonal onto z = 0.
         return pc_patch(vec3(s.xy, 0.0), X, Y, vec2(0.5));
     }
+#endif
+#if (PC_CLASSES & 2) != 0
     if (cls == PC_CREASE) {
         // Central from the edge line y = z = -0.5.
         vec2 d = s.yz + 0.5;
@@ -159,6 +170,8 @@ PcPatch pc_canonical(uint cls, vec3 s) {
         if (d.x >= d.y) return pc_patch(vec3(s.x, 0.0, p.y), X, -Z, vec2(0.5));
         return pc_patch(vec3(s.x, p.x, 0.0), X, Y, vec2(0.5));
     }
+#endif
+#if (PC_CLASSES & 4) != 0
     if (cls == PC_CORNER) {
         // Central from the cube centre (-0.5, -0.5, -0.5): a cube map.
         vec3 d = s + 0.5;
@@ -176,7 +189,10 @@ PcPatch pc_canonical(uint cls, vec3 s) {
         q.z = 0.0;
         return pc_patch(q, X, Y, vec2(0.5));
     }
+#endif
+#if (PC_CLASSES & 120) != 0
     if (cls >= PC_SADDLE && cls <= PC_TWIST_LEFT) return pc_blend(int(cls - PC_SADDLE), s);
+#endif
     return PcPatch(false, vec2(0.0), X, Y);
 }
 

@@ -1,7 +1,13 @@
 // One texture unit: sample the unit's target, then apply the lowered environment.
 // Included by ff.frag once per unit with UI, U_TARGET, U_ENV_RGB, U_ENV_A, U_CLAMP, U_EXPAND,
-// U_SAMPLER and U_TC (the unit's coordinate varying).
-#if U_TARGET == TARGET_2D
+// U_SAMPLER and U_TC (the unit's coordinate varying), U_POLYCUBE and U_PCIDX (its polycube
+// index sampler).
+#if U_TARGET == TARGET_2D && U_POLYCUBE != 0
+    // PolyCube-Maps: (s, t, r) / q projected onto the polycube, the atlas sampled there with
+    // gradients of that 3D coordinate (glsl/polycube.glsl).
+    t = polycube_sample(U_PCIDX, ivec3(u.polycube[2 * UI].xyz), ivec3(u.polycube[2 * UI + 1].xyz), U_SAMPLER,
+                        U_TC.xyz / U_TC.w, u.polycube[2 * UI].w, u.polycube[2 * UI + 1].w);
+#elif U_TARGET == TARGET_2D
     {
         vec4 tc = U_TC;
 #if U_CLAMP != 0

@@ -391,6 +391,21 @@ pub trait Gl {
     /// glIsRenderbuffer.
     fn is_renderbuffer(&mut self, rb: u32) -> bool;
 
+    // ---- ffvk extensions: not GL calls (no GL implementation has them) ----
+    /// ffvk's PolyCube-Maps texture (not GL; `docs/POLYCUBE.md`): attaches the index
+    /// volume `index` to the 2D texture bound to the active unit (`None` detaches it).
+    /// While attached, a unit sampling that texture projects its (s, t, r) / q onto the
+    /// polycube and samples the texture (the tile atlas) at the cell's tile, with
+    /// `textureGrad` from the 3D coordinate's derivatives; texgen, texture matrix, filters
+    /// and environment apply as for any 2D texture. ffvk records INVALID_VALUE for a
+    /// malformed index, INVALID_OPERATION inside glBegin/glEnd. The default (other GL
+    /// implementations) ignores the call.
+    fn polycube_image(&mut self, index: Option<&crate::polycube::PolycubeIndex<'_>>) {
+        let _ = index;
+        static ONCE: std::sync::Once = std::sync::Once::new();
+        ONCE.call_once(|| log::warn!("polycube_image: an ffvk extension this GL implementation lacks; ignored"));
+    }
+
     // ---- later additions (default implementations keep older implementors building) ----
     /// glDrawElements with GL's own index `ty` (UNSIGNED_BYTE, UNSIGNED_SHORT or
     /// UNSIGNED_INT) over the raw native-endian index bytes, of which `count` indices are

@@ -79,6 +79,8 @@ pub struct DrawUniforms {
     pub fog_color: [f32; 4],
     /// Fog density, start, end and 1 / (end − start).
     pub fog_params: [f32; 4],
+    /// Polycube units: `[2 * unit]` = (index origin, tile), `[2 * unit + 1]` = (dims, gutter).
+    pub polycube: [[f32; 4]; UNITS * 2],
 }
 
 /// Primitive class after GL primitive assembly (quads, strips, fans, loops and polygons
@@ -146,6 +148,8 @@ pub struct BoundUnit {
     pub unit_lod_bias: f32,
     /// GL_TEXTURE_CUBE_MAP_SEAMLESS.
     pub seamless: bool,
+    /// A 2D texture with ffvk's polycube index: sampled through the polycube look-up.
+    pub polycube: Option<crate::polycube::PolycubeParams>,
 }
 
 /// Lighting shape of a draw.
@@ -329,6 +333,16 @@ pub enum Cmd {
         size: (u32, u32),
         /// Depth (else RGBA8 colour).
         depth: bool,
+    },
+    /// (Re)places the polycube index image of a 2D texture (`Gl::polycube_image`):
+    /// `R16G16B16A16_UINT` texels, the volume's Z slices stacked in rows.
+    PolycubeIndex {
+        /// Texture.
+        id: u64,
+        /// Image size (dims x, dims y × dims z).
+        size: (u32, u32),
+        /// Little-endian texels.
+        data: Vec<u8>,
     },
     /// The texture's name was deleted: free its resources once unused.
     DeleteTexture {

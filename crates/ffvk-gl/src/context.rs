@@ -307,6 +307,7 @@ impl<B: Backend> GlContext<B> {
                 texmat: !is_identity(&self.transform.texture[i].top()),
                 unit_lod_bias: u.lod_bias,
                 seamless: self.raster.cube_seamless,
+                polycube: obj.polycube.filter(|_| target == TexTarget::Tex2D),
             });
         }
         None
@@ -369,9 +370,13 @@ impl<B: Backend> GlContext<B> {
         fixed.blend = r.blend_enabled.then(|| r.blend_ext.pipeline(r.blend_func));
         fixed.depth_bias = r.blend_ext.depth_bias(r.fixed.polygon_mode[0]);
         fixed.cull = r.cull_enabled.then_some(r.cull_face);
+        let units: [Option<BoundUnit>; UNITS] = std::array::from_fn(|i| self.resolve_unit(i));
+        for (i, p) in units.iter().enumerate().filter_map(|(i, b)| Some((i, b.as_ref()?.polycube?))) {
+            [u.polycube[2 * i], u.polycube[2 * i + 1]] = p.uniforms();
+        }
         DrawState {
             uniforms: u,
-            units: std::array::from_fn(|i| self.resolve_unit(i)),
+            units,
             lighting: LightingShape {
                 enabled: l.enabled,
                 mask,

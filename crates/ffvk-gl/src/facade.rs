@@ -825,4 +825,8 @@ impl<B: Backend> Gl for GlContext<B> {
     fn is_renderbuffer(&mut self, rb: u32) -> bool {
         matches!(self.fbo.rbs.get(&rb), Some(Some(_)))
     }
+
+    fn polycube_image(&mut self, index: Option<&crate::polycube::PolycubeIndex<'_>>) {
+        crate::polycube::polycube_image(self, index);
+    }
 }

@@ -135,6 +135,9 @@ pub struct FragmentUnitKey {
     /// Base format the sampled RGBA is expanded from (images copied from the framebuffer
     /// keep all four channels).
     pub expand: BaseFormat,
+    /// ffvk's polycube target (a 2D texture with a polycube index): bit `c` set for each
+    /// cell class the index uses, whose projection enters the shader; 0 = plain target.
+    pub polycube: u8,
 }
 
 /// Everything that selects a generated fragment shader.
@@ -234,7 +237,10 @@ fn fragment_unit(u: &BoundUnit) -> FragmentUnitKey {
         TexTarget::Tex2D => u.params.wrap.map(|w| w == Wrap::Clamp),
         TexTarget::CubeMap => [false; 3],
     };
-    FragmentUnitKey { target: Some(u.target), env_color, env_alpha, gl_clamp, expand: u.levels.format }
+    // A polycube computes its own atlas coordinates: GL_CLAMP's saturation does not apply.
+    let polycube = u.polycube.map_or(0, |p| p.classes.max(1));
+    let gl_clamp = if polycube != 0 { [false; 3] } else { gl_clamp };
+    FragmentUnitKey { target: Some(u.target), env_color, env_alpha, gl_clamp, expand: u.levels.format, polycube }
 }
 
 /// The vertex half of a draw's key.

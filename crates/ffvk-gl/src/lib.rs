@@ -30,6 +30,7 @@ mod lighting;
 mod lists;
 pub mod matrix;
 pub mod pixels;
+pub mod polycube;
 pub mod proxy;
 mod query;
 mod raster;

@@ -186,6 +186,8 @@ pub struct TextureObject {
     pub faces: Vec<Vec<Option<Level>>>,
     /// Parameters.
     pub params: TexParams,
+    /// ffvk's polycube index attached to a 2D texture (`Gl::polycube_image`; not GL).
+    pub polycube: Option<crate::polycube::PolycubeParams>,
 }
 
 /// The level range a complete texture samples.
@@ -204,7 +206,7 @@ pub struct Completeness {
 impl TextureObject {
     /// A fresh object without a kind.
     pub fn new(id: u64) -> Self {
-        Self { id, target: None, faces: Vec::new(), params: TexParams::default() }
+        Self { id, target: None, faces: Vec::new(), params: TexParams::default(), polycube: None }
     }
 
     /// Fixes the kind at first bind.

@@ -227,6 +227,7 @@ mod tests {
             texmat: false,
             unit_lod_bias: 0.0,
             seamless: false,
+            polycube: None,
         }
     }
 

@@ -24,14 +24,15 @@ use crate::{conv, RenderError, Renderer};
 pub(crate) const ELIDE_DEPTH: u64 = u64::MAX;
 
 // The uniform block and every unit's texture go in one push (extra writes would be dropped).
-const _: () = assert!(MAX_UNITS < ffvk_vk::MAX_PUSH_WRITES);
+const _: () = assert!(2 * MAX_UNITS < ffvk_vk::MAX_PUSH_WRITES);
 
 /// A draw's resolved descriptors.
 pub(crate) struct Bound {
     state: *const DrawState,
     pipeline: PipelineKey,
     uniform_offset: u64,
-    textures: [Option<(vk::ImageView, vk::Sampler)>; MAX_UNITS],
+    /// Units' textures, then their polycube indexes (binding = 1 + index).
+    textures: [Option<(vk::ImageView, vk::Sampler)>; 2 * MAX_UNITS],
 }
 
 fn vertex_attributes(key: &ffvk_shadergen::ShaderKey) -> Vec<VertexAttribute> {
@@ -250,7 +251,7 @@ impl Renderer {
                         // A fixed array: no allocation per draw.
                         let uniform =
                             DescriptorWrite::Uniform { binding: 0, buffer: ubo, offset: b.uniform_offset, range: size };
-                        let mut writes = [uniform; MAX_UNITS + 1];
+                        let mut writes = [uniform; 2 * MAX_UNITS + 1];
                         let mut n = 1;
                         for (u, t) in b.textures.iter().enumerate() {
                             if let Some((view, sampler)) = t {
@@ -298,10 +299,13 @@ impl Renderer {
         let align = self.device.caps().ubo_align;
         let bytes = bytemuck::bytes_of(&state.uniforms);
         let uniform_offset = self.rings[slot].uniforms.push(&self.device, &mut self.frames, bytes, align)?;
-        let mut tex = [None; MAX_UNITS];
+        let mut tex = [None; 2 * MAX_UNITS];
         for (i, u) in state.units.iter().enumerate() {
             if let Some(u) = u {
                 tex[i] = self.bind_texture(u, barriers)?;
+                if u.polycube.is_some() {
+                    tex[MAX_UNITS + i] = self.bind_polycube_index(u.id, barriers)?;
+                }
             }
         }
         Ok(Bound { state, pipeline: key, uniform_offset, textures: tex })
@@ -334,6 +338,33 @@ impl Renderer {
         }
         let sampler = self.samplers[&sd].handle();
         Ok(Some((view, sampler)))
+    }
+
+    /// The polycube index of texture `id` (integer texels, read with texelFetch).
+    fn bind_polycube_index(
+        &mut self,
+        id: u64,
+        barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
+    ) -> Result<Option<(vk::ImageView, vk::Sampler)>, RenderError> {
+        let Some(index) = self.textures.polycube_index(id) else { return Ok(None) };
+        index.transition(Range::one(0, 0), Usage::Sampled, barriers);
+        let view = index.view_2d(0, 0)?;
+        // texelFetch ignores the sampler; integer formats need a nearest one to be valid.
+        let sd = ffvk_vk::SamplerDesc {
+            mag: vk::Filter::NEAREST,
+            min: vk::Filter::NEAREST,
+            mipmap: vk::SamplerMipmapMode::NEAREST,
+            address: [vk::SamplerAddressMode::CLAMP_TO_EDGE; 3],
+            lod_bias: 0,
+            min_lod: 0,
+            max_lod: 0,
+            border: None,
+            non_seamless: false,
+        };
+        if !self.samplers.contains_key(&sd) {
+            self.samplers.insert(sd, Sampler::new(&self.device, &sd)?);
+        }
+        Ok(Some((view, self.samplers[&sd].handle())))
     }
 
     fn create_pipeline(&mut self, key: &PipelineKey) -> Result<Pipeline, RenderError> {

@@ -119,7 +119,8 @@ impl Renderer {
     /// A renderer drawing into an offscreen framebuffer of `width`×`height`.
     pub fn new(device: &Arc<Device>, width: u32, height: u32) -> Result<Self, RenderError> {
         let frames = Frames::new(device, FRAMES_IN_FLIGHT)?;
-        let layout = PipelineLayout::new(device, ffvk_shadergen::MAX_UNITS as u32)?;
+        // Bindings 1..=8: the units' textures; 9..=16: polycube indexes of those units.
+        let layout = PipelineLayout::new(device, 2 * ffvk_shadergen::MAX_UNITS as u32)?;
         let target = Target::new(device, width, height)?;
         let mut rings = Vec::new();
         for _ in 0..FRAMES_IN_FLIGHT {

@@ -27,6 +27,8 @@ pub struct TextureTable {
     /// Chains whose allocation failed (out of memory), retried on the texture's next use so
     /// the GL object, which believes it has storage, gets it once memory is available.
     failed: HashMap<u64, (TexTarget, (u32, u32))>,
+    /// Polycube index images (`R16G16B16A16_UINT`) of 2D textures, by texture id.
+    polycube: HashMap<u64, Image>,
 }
 
 impl TextureTable {
@@ -118,9 +120,50 @@ impl TextureTable {
         }
     }
 
+    /// The polycube index image of texture `id`, if it has one.
+    pub fn polycube_index(&mut self, id: u64) -> Option<&mut Image> {
+        self.polycube.get_mut(&id)
+    }
+
+    /// Replaces texture `id`'s polycube index with `size` texels of `data` (8 bytes each).
+    #[allow(clippy::too_many_arguments)]
+    pub fn polycube_upload(
+        &mut self,
+        device: &Arc<Device>,
+        frames: &mut Frames,
+        rings: &mut SlotRings,
+        rec: &Recorder,
+        id: u64,
+        size: (u32, u32),
+        data: &[u8],
+    ) -> VkResult<()> {
+        let desc = ImageDesc {
+            format: vk::Format::R16G16B16A16_UINT,
+            width: size.0,
+            height: size.1,
+            levels: 1,
+            layers: 1,
+            cube: false,
+            usage: vk::ImageUsageFlags::SAMPLED | vk::ImageUsageFlags::TRANSFER_DST,
+        };
+        let mut image = Image::new(device, "polycube index", desc)?;
+        let at = rings.staging.push(device, frames, data, 16)?;
+        let mut barriers = Vec::new();
+        image.transition(Range::one(0, 0), Usage::TransferDst, &mut barriers);
+        rec.barriers(&barriers);
+        rec.copy_buffer_to_image(rings.staging.buffer(), at, &image, 0, 0, (0, 0), size);
+        if let Some(old) = self.polycube.insert(id, image) {
+            frames.retire(old);
+        }
+        Ok(())
+    }
+
     /// Frees a deleted texture once in-flight work is done with it.
     pub fn delete(&mut self, frames: &mut Frames, id: u64) {
         self.failed.remove(&id);
+        if let Some(old) = self.polycube.remove(&id) {
+            frames.retire(old);
+        }
         if let Some(old) = self.images.remove(&id) {
             frames.retire(old.image);
         }

@@ -48,6 +48,10 @@ impl Renderer {
                 }
             }
             Cmd::DeleteTexture { id } => self.textures.delete(&mut self.frames, *id),
+            Cmd::PolycubeIndex { id, size, data } => {
+                let rings = &mut self.rings[slot];
+                self.textures.polycube_upload(&self.device, &mut self.frames, rings, rec, *id, *size, data)?;
+            }
             Cmd::DrawPixels { x, y, w, h, data } => self.draw_pixels(rec, (*x, *y), (*w, *h), data)?,
             Cmd::Clear { .. } | Cmd::Draw { .. } => {}
         }

@@ -19,6 +19,7 @@ const SOURCES: &[(&str, &str)] = &[
     ("texenv_unit.glsl", include_str!("../../../glsl/texenv_unit.glsl")),
     ("lighting.glsl", include_str!("../../../glsl/lighting.glsl")),
     ("light_one.glsl", include_str!("../../../glsl/light_one.glsl")),
+    ("polycube.glsl", include_str!("../../../glsl/polycube.glsl")),
 ];
 
 /// Shader stage.

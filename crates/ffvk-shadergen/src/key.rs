@@ -225,7 +225,9 @@ pub fn fragment_defines(k: &FragmentKey) -> Vec<(String, String)> {
         let clamp = u.gl_clamp.iter().enumerate().fold(0, |m, (c, &on)| if on { m | 1 << c } else { m });
         def(format!("U{i}_CLAMP"), clamp);
         def(format!("U{i}_EXPAND"), expand_code(u.expand).1);
+        def(format!("U{i}_POLYCUBE"), u32::from(u.polycube));
     }
+    def("PC_CLASSES".into(), k.units.iter().fold(0, |m, u| m | u32::from(u.polycube)));
     def("TWO_SIDE_COLOR".into(), k.two_side_color as u32);
     def("SEPARATE_SPECULAR_COLOR".into(), k.separate_specular_color as u32);
     def("ALPHA_FUNC".into(), alpha_code(k.alpha_func).1);

@@ -52,6 +52,8 @@ fn all_keys() -> Vec<ShaderKey> {
             env_alpha: EnvAlpha::ALL[i % 5],
             gl_clamp: [true, true, false],
             expand: bases[i % 6],
+            // Units 2 and 5 sample a polycube (one class, then all seven).
+            polycube: [0, 0, 1, 0, 0, 127, 0, 0][i],
         };
         k.vs.rescale_normal = true;
         k.vs.points = true;

@@ -71,6 +71,7 @@ fn draw_uniforms_match_the_glsl_block_std140() {
         dp,
         fog_color,
         fog_params,
+        polycube,
     );
     let glsl = glsl_block();
     assert_eq!(glsl, rust, "GLSL block (left) vs DrawUniforms (right)");

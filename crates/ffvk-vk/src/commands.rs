@@ -199,9 +199,10 @@ impl Drop for Frames {
     }
 }
 
-/// Most descriptors one [`Recorder::push_descriptors`] call writes (ffvk's uniform block
-/// and eight texture units, with room to spare; lavapipe's maxPushDescriptors is 32).
-pub const MAX_PUSH_WRITES: usize = 16;
+/// Most descriptors one [`Recorder::push_descriptors`] call writes (ffvk's uniform block,
+/// eight texture units and their polycube indexes, with room to spare; lavapipe's
+/// maxPushDescriptors is 32).
+pub const MAX_PUSH_WRITES: usize = 24;
 
 /// A descriptor written with push descriptors.
 #[derive(Clone, Copy)]
