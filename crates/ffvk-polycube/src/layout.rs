@@ -150,16 +150,28 @@ impl TileLayout {
     /// in its gutter.
     pub fn texel_patch(&self, t: UVec2) -> Option<(usize, u32, PatchPoint)> {
         let pitch = self.pitch();
-        let &(i, k) = self.by_slot.get(&(t / pitch))?;
+        self.tile_patch(t / pitch, (t % pitch).as_vec2() + Vec2::splat(0.5))
+    }
+
+    /// The patch, tile and patch point at `local` texels (continuous, from the pitch cell's
+    /// corner; may lie outside it) of the tile in pitch cell `slot`.
+    fn tile_patch(&self, slot: UVec2, local: Vec2) -> Option<(usize, u32, PatchPoint)> {
+        let &(i, k) = self.by_slot.get(&slot)?;
         let (s, g) = (self.options.tile as f32, self.options.gutter as f32);
-        let local = ((t % pitch).as_vec2() + Vec2::splat(0.5) - Vec2::splat(g)) / s;
-        let uv = local + Vec2::new(k as f32, 0.0);
+        let uv = (local - Vec2::splat(g)) / s + Vec2::new(k as f32, 0.0);
         Some((i, k, PatchPoint { cell: self.patches[i].cell, uv }))
     }
 
-    /// The surface point atlas texel `t` shows (see [`TileLayout::texel_points`]).
+    /// The surface point (texture space) of atlas texel `t` (see [`TileLayout::texel_points`]).
     pub fn texel_point(&self, pc: &Polycube, t: UVec2) -> Option<Vec3> {
-        let (i, k, patch) = self.texel_patch(t)?;
+        let pitch = self.pitch();
+        self.tile_point(pc, t / pitch, (t % pitch).as_vec2() + Vec2::splat(0.5))
+    }
+
+    /// The surface point at `local` texels of the tile in pitch cell `slot`, its facelets
+    /// extended beyond the tile's edges (gutters, and beyond them for coarse mip levels).
+    fn tile_point(&self, pc: &Polycube, slot: UVec2, local: Vec2) -> Option<Vec3> {
+        let (i, k, patch) = self.tile_patch(slot, local)?;
         let slot = &self.patches[i];
         let uv = patch.uv;
         // Only the tile's own quarters: a gutter's patch coordinates can reach into the
@@ -183,6 +195,53 @@ impl TileLayout {
         let extended = rot.apply(m.roll(uv)) + centre;
         let on_edge = rot.apply(m.roll(clamped)) + centre;
         Some(pc.project(extended).filter(|h| h.distance < 0.75).map_or(on_edge, |h| h.surface))
+    }
+
+    /// The mip chain baked level by level: level 0 as [`TileLayout::bake`]; a texel of a
+    /// coarser level averages `f` over (up to 4×4 of) the level-0 texel centres it covers,
+    /// all taken from the tile that holds the texel's centre, its facelets extended past
+    /// the tile's edge. So every level's gutters hold the neighbouring facelets at that
+    /// level's resolution, also past [`TileLayout::gutter_protects_up_to_level`], where a
+    /// box filter ([`TileLayout::mip_chain`]) mixes unrelated tiles. Levels down to 1×1.
+    pub fn bake_levels(
+        &self,
+        pc: &Polycube,
+        f: impl Fn(Vec3) -> [f32; 4],
+        background: [f32; 4],
+    ) -> Vec<(UVec2, Vec<[f32; 4]>)> {
+        let mut levels = vec![(self.size, self.bake(pc, &f, background))];
+        let pitch = self.pitch() as f32;
+        let mut size = self.size;
+        while size.x > 1 || size.y > 1 {
+            size = (size / 2).max(UVec2::ONE);
+            let scale = self.size.as_vec2() / size.as_vec2();
+            let n = (scale.x.max(scale.y).ceil() as u32).clamp(1, 4);
+            let mut img = Vec::with_capacity((size.x * size.y) as usize);
+            for y in 0..size.y {
+                for x in 0..size.x {
+                    let corner = UVec2::new(x, y).as_vec2() * scale;
+                    let centre = corner + scale * 0.5;
+                    let slot = (centre / pitch).floor().as_uvec2();
+                    let origin = slot.as_vec2() * pitch;
+                    let mut acc = [0.0f32; 4];
+                    let mut hits = 0;
+                    for j in 0..n {
+                        for i in 0..n {
+                            let at = corner + scale * (Vec2::new(i as f32, j as f32) + 0.5) / n as f32;
+                            if let Some(p) = self.tile_point(pc, slot, at - origin) {
+                                for (a, v) in acc.iter_mut().zip(f(p)) {
+                                    *a += v;
+                                }
+                                hits += 1;
+                            }
+                        }
+                    }
+                    img.push(if hits == 0 { background } else { acc.map(|a| a / hits as f32) });
+                }
+            }
+            levels.push((size, img));
+        }
+        levels
     }
 }
 

@@ -205,3 +205,53 @@ fn index_volume_lookup_matches_the_cpu_look_up() {
         assert!(hits > 500);
     }
 }
+
+/// Per level: mean |value − f(surface point of the texel centre, from its own tile)| over
+/// texels inside tiles (the value a look-up wants there).
+fn level_errors(pc: &Polycube, l: &TileLayout, levels: &[(UVec2, Vec<[f32; 4]>)], f: &dyn Fn(Vec3) -> f32) -> Vec<f32> {
+    let pitch = l.pitch() as f32;
+    levels
+        .iter()
+        .map(|(size, img)| {
+            let scale = l.size.as_vec2() / size.as_vec2();
+            let (mut sum, mut n) = (0.0, 0);
+            for y in 0..size.y {
+                for x in 0..size.x {
+                    let centre = (UVec2::new(x, y).as_vec2() + 0.5) * scale;
+                    let slot = (centre / pitch).floor().as_uvec2();
+                    if let Some(p) = l.tile_point(pc, slot, centre - slot.as_vec2() * pitch) {
+                        sum += (img[(y * size.x + x) as usize][0] - f(p)).abs();
+                        n += 1;
+                    }
+                }
+            }
+            sum / n.max(1) as f32
+        })
+        .collect()
+}
+
+#[test]
+fn per_level_baking_keeps_tiles_apart_past_the_protected_level() {
+    let pc = stairs();
+    let l = TileLayout::new(&pc, LayoutOptions { tile: 16, gutter: 2 }).unwrap();
+    assert_eq!(l.gutter_protects_up_to_level(), Some(1));
+    let f = |p: Vec3| 0.5 + 0.5 * (2.0 * p.x + 3.0 * p.y - 1.5 * p.z).sin();
+    let rgba = |p: Vec3| [f(p), 0.0, 0.0, 1.0];
+    let baked = l.bake_levels(&pc, rgba, [0.0; 4]);
+    let boxed = l.mip_chain(&l.bake(&pc, rgba, [0.0; 4]));
+    assert_eq!(baked.len(), boxed.len());
+    assert!(baked.iter().zip(&boxed).all(|(a, b)| a.0 == b.0 && a.1.len() == b.1.len()));
+    let (eb, ex) = (level_errors(&pc, &l, &baked, &f), level_errors(&pc, &l, &boxed, &f));
+    // Level 0 is the same bake; at the protected level both average neighbouring facelets.
+    assert!((eb[0] - ex[0]).abs() < 1e-6);
+    assert!(eb[1] <= ex[1] + 0.01, "level 1: {} vs {}", eb[1], ex[1]);
+    if std::env::var_os("PC_PRINT").is_some() {
+        eprintln!("mean error per level: per-level bake {eb:?}, box filter {ex:?}");
+    }
+    // Level 2 footprints (4 texels) still tile the pitch (20); from level 3 on the box
+    // filter mixes neighbouring tiles, per-level baking does not.
+    assert!(eb[2] <= ex[2] + 1e-3);
+    for lv in 3..=4 {
+        assert!(eb[lv] < 0.5 * ex[lv], "level {lv}: per-level {} vs box {}", eb[lv], ex[lv]);
+    }
+}
