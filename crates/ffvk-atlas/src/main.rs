@@ -42,7 +42,17 @@ struct Cli {
     score: Option<PathBuf>,
 }
 
+mod polycube_cmd;
+
 fn main() {
+    // `ffvk-atlas polycube …` is its own command line (ffvk-polycube's PolyCube-Maps).
+    if std::env::args().nth(1).as_deref() == Some("polycube") {
+        if let Err(e) = polycube_cmd::main(std::env::args()) {
+            eprintln!("ffvk-atlas polycube: error: {e}");
+            std::process::exit(1);
+        }
+        return;
+    }
     let cli = Cli::parse();
     if let Err(e) = run(&cli) {
         eprintln!("ffvk-atlas: error: {e}");

@@ -197,6 +197,57 @@ impl TileLayout {
         Some(pc.project(extended).filter(|h| h.distance < 0.75).map_or(on_edge, |h| h.surface))
     }
 
+    /// Whether atlas texel `t` shows its own tile's facelets (not gutter, not an unused
+    /// quadrant): the texels a look-up on the surface samples at level 0.
+    pub fn texel_on_surface(&self, pc: &Polycube, t: UVec2) -> bool {
+        self.texel_patch(t).is_some_and(|(_, k, p)| {
+            let own = p.uv.x >= k as f32 && p.uv.x <= (k + 1) as f32 && p.uv.y >= 0.0 && p.uv.y <= 1.0;
+            own && pc.unproject(p).is_some()
+        })
+    }
+
+    /// Sampled ÷ allocated texels: the fraction of the atlas that shows the surface.
+    pub fn texel_use(&self, pc: &Polycube) -> f64 {
+        let n = (0..self.size.y)
+            .flat_map(|y| (0..self.size.x).map(move |x| UVec2::new(x, y)))
+            .filter(|&t| self.texel_on_surface(pc, t))
+            .count();
+        n as f64 / (self.size.x as f64 * self.size.y as f64)
+    }
+
+    /// The layout as an image (row-major RGBA): texels on the surface in their cell class's
+    /// colour, gutters and unused quadrants of a tile at a third of it, the rest black.
+    pub fn class_image(&self, pc: &Polycube) -> Vec<[f32; 4]> {
+        const COLOURS: [[f32; 3]; 7] = [
+            [0.55, 0.55, 0.55],
+            [0.2, 0.5, 1.0],
+            [1.0, 0.75, 0.2],
+            [0.9, 0.25, 0.25],
+            [0.3, 0.85, 0.35],
+            [0.75, 0.35, 0.95],
+            [0.2, 0.9, 0.9],
+        ];
+        let mut out = Vec::with_capacity((self.size.x * self.size.y) as usize);
+        for y in 0..self.size.y {
+            for x in 0..self.size.x {
+                let t = UVec2::new(x, y);
+                let c = match self.texel_patch(t) {
+                    None => [0.0; 3],
+                    Some((i, _, _)) => {
+                        let c = COLOURS[self.patches[i].config.class as usize];
+                        if self.texel_on_surface(pc, t) {
+                            c
+                        } else {
+                            c.map(|v| v / 3.0)
+                        }
+                    }
+                };
+                out.push([c[0], c[1], c[2], 1.0]);
+            }
+        }
+        out
+    }
+
     /// The mip chain baked level by level: level 0 as [`TileLayout::bake`]; a texel of a
     /// coarser level averages `f` over (up to 4×4 of) the level-0 texel centres it covers,
     /// all taken from the tile that holds the texel's centre, its facelets extended past

@@ -1,0 +1,76 @@
+//! `ffvk-atlas polycube`: a torus gets its polycube (genus kept), 3D texture coordinates,
+//! index volume, baked mip levels, layout and report; an open mesh is a clear error.
+use std::path::Path;
+use std::process::Command;
+
+fn torus_obj(path: &Path) {
+    let (n, m, big, small) = (24, 12, 1.0f64, 0.4f64);
+    let mut s = String::new();
+    for i in 0..n {
+        let u = std::f64::consts::TAU * i as f64 / n as f64;
+        for j in 0..m {
+            let v = std::f64::consts::TAU * j as f64 / m as f64;
+            let r = big + small * v.cos();
+            s.push_str(&format!("v {} {} {}\n", r * u.cos(), r * u.sin(), small * v.sin()));
+        }
+    }
+    for i in 0..n {
+        for j in 0..m {
+            let id = |a: usize, b: usize| (a % n) * m + b % m + 1;
+            let (a, b, c, d) = (id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+            s.push_str(&format!("f {a} {b} {c}\nf {a} {c} {d}\n"));
+        }
+    }
+    std::fs::write(path, s).expect("write torus");
+}
+
+#[test]
+fn polycube_cli_writes_mesh_index_atlas_and_report() {
+    let dir = std::env::temp_dir().join(format!("ffvk-atlas-polycube-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("tmp dir");
+    let input = dir.join("torus.obj");
+    torus_obj(&input);
+    let out = dir.join("torus_pc.obj");
+    let status = Command::new(env!("CARGO_BIN_EXE_ffvk-atlas"))
+        .arg("polycube")
+        .args([&input, &out])
+        .args(["--cells", "6", "--tile", "8", "--gutter", "2"])
+        .arg("--report")
+        .arg(dir.join("r.json"))
+        .arg("--layout")
+        .arg(dir.join("l.png"))
+        .output()
+        .expect("run ffvk-atlas");
+    assert!(status.status.success(), "{}", String::from_utf8_lossy(&status.stderr));
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("r.json")).expect("report")).expect("json");
+    assert_eq!(report["euler"], 0, "a torus stays a torus: {report}");
+    assert_eq!(report["seam_edges"], 0);
+    assert!(report["texel_use"].as_f64().is_some_and(|u| u > 0.3 && u < 1.0), "{report}");
+    let obj = std::fs::read_to_string(&out).expect("obj");
+    let vt3 = obj.lines().filter(|l| l.starts_with("vt ") && l.split_whitespace().count() == 4).count();
+    let v = obj.lines().filter(|l| l.starts_with("v ")).count();
+    assert_eq!(vt3, v, "one 3D texture coordinate per vertex");
+    let index: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("torus_pc.pcindex.json")).expect("index"))
+            .expect("json");
+    let dims: Vec<u64> = index["dims"].as_array().expect("dims").iter().filter_map(|d| d.as_u64()).collect();
+    assert_eq!(index["texels"].as_array().map(|t| t.len() as u64), Some(dims.iter().product()));
+    let levels = report["mip_levels"].as_u64().expect("levels");
+    for l in 0..levels {
+        assert!(dir.join(format!("torus_pc.atlas.{l}.png")).exists(), "level {l}");
+    }
+    assert!(dir.join("l.png").exists());
+    // An open mesh: one triangle.
+    let open = dir.join("open.obj");
+    std::fs::write(&open, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").expect("write");
+    let r = Command::new(env!("CARGO_BIN_EXE_ffvk-atlas"))
+        .arg("polycube")
+        .args([&open, &dir.join("o.obj")])
+        .output()
+        .expect("run");
+    assert!(!r.status.success());
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(err.contains("error: polycube: the mesh is not closed"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
