@@ -30,6 +30,7 @@ layout(std140, set = 0, binding = 0) uniform Draw {
     vec4 point_atten;        // GL_POINT_DISTANCE_ATTENUATION a, b, c
     vec4 point_clamp;        // point size min, max
     vec4 viewport;           // x, y, width, height
+    vec4 polycube[16];       // polycube units: [2u] index origin, tile; [2u + 1] dims, gutter
 } u;
 
 // The named codes key fields are compared with (TARGET_*, GEN_*, ENV_RGB_*, ENV_A_*,

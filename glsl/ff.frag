@@ -93,6 +93,36 @@ layout(set = 0, binding = 8) uniform sampler2D tex7;
 layout(set = 0, binding = 8) uniform samplerCube tex7;
 #endif
 
+// ffvk's polycube units (a 2D texture with a polycube index): the index at binding 9 + unit;
+// only the cell classes some unit's index uses are compiled (PC_CLASSES).
+#if PC_CLASSES != 0
+#include "polycube.glsl"
+#endif
+#if U0_POLYCUBE != 0
+layout(set = 0, binding = 9) uniform usampler2D pcidx0;
+#endif
+#if U1_POLYCUBE != 0
+layout(set = 0, binding = 10) uniform usampler2D pcidx1;
+#endif
+#if U2_POLYCUBE != 0
+layout(set = 0, binding = 11) uniform usampler2D pcidx2;
+#endif
+#if U3_POLYCUBE != 0
+layout(set = 0, binding = 12) uniform usampler2D pcidx3;
+#endif
+#if U4_POLYCUBE != 0
+layout(set = 0, binding = 13) uniform usampler2D pcidx4;
+#endif
+#if U5_POLYCUBE != 0
+layout(set = 0, binding = 14) uniform usampler2D pcidx5;
+#endif
+#if U6_POLYCUBE != 0
+layout(set = 0, binding = 15) uniform usampler2D pcidx6;
+#endif
+#if U7_POLYCUBE != 0
+layout(set = 0, binding = 16) uniform usampler2D pcidx7;
+#endif
+
 void main() {
 #if TWO_SIDE_COLOR
     vec4 p = gl_FrontFacing ? v_color : v_color_back;
@@ -123,6 +153,8 @@ void main() {
 #define U_EXPAND U0_EXPAND
 #define U_SAMPLER tex0
 #define U_TC v_tex0
+#define U_POLYCUBE U0_POLYCUBE
+#define U_PCIDX pcidx0
 #include "texsample_unit.glsl"
 #undef UI
 #undef U_TARGET
@@ -130,12 +162,16 @@ void main() {
 #undef U_EXPAND
 #undef U_SAMPLER
 #undef U_TC
+#undef U_POLYCUBE
+#undef U_PCIDX
 #define UI 1
 #define U_TARGET U1_TARGET
 #define U_CLAMP U1_CLAMP
 #define U_EXPAND U1_EXPAND
 #define U_SAMPLER tex1
 #define U_TC v_tex1
+#define U_POLYCUBE U1_POLYCUBE
+#define U_PCIDX pcidx1
 #include "texsample_unit.glsl"
 #undef UI
 #undef U_TARGET
@@ -143,6 +179,8 @@ void main() {
 #undef U_EXPAND
 #undef U_SAMPLER
 #undef U_TC
+#undef U_POLYCUBE
+#undef U_PCIDX
 #endif
 #define UI 2
 #define U_TARGET U2_TARGET
@@ -150,6 +188,8 @@ void main() {
 #define U_EXPAND U2_EXPAND
 #define U_SAMPLER tex2
 #define U_TC v_tex2
+#define U_POLYCUBE U2_POLYCUBE
+#define U_PCIDX pcidx2
 #include "texsample_unit.glsl"
 #undef UI
 #undef U_TARGET
@@ -157,12 +197,16 @@ void main() {
 #undef U_EXPAND
 #undef U_SAMPLER
 #undef U_TC
+#undef U_POLYCUBE
+#undef U_PCIDX
 #define UI 3
 #define U_TARGET U3_TARGET
 #define U_CLAMP U3_CLAMP
 #define U_EXPAND U3_EXPAND
 #define U_SAMPLER tex3
 #define U_TC v_tex3
+#define U_POLYCUBE U3_POLYCUBE
+#define U_PCIDX pcidx3
 #include "texsample_unit.glsl"
 #undef UI
 #undef U_TARGET
@@ -170,12 +214,16 @@ void main() {
 #undef U_EXPAND
 #undef U_SAMPLER
 #undef U_TC
+#undef U_POLYCUBE
+#undef U_PCIDX
 #define UI 4
 #define U_TARGET U4_TARGET
 #define U_CLAMP U4_CLAMP
 #define U_EXPAND U4_EXPAND
 #define U_SAMPLER tex4
 #define U_TC v_tex4
+#define U_POLYCUBE U4_POLYCUBE
+#define U_PCIDX pcidx4
 #include "texsample_unit.glsl"
 #undef UI
 #undef U_TARGET
@@ -183,12 +231,16 @@ void main() {
 #undef U_EXPAND
 #undef U_SAMPLER
 #undef U_TC
+#undef U_POLYCUBE
+#undef U_PCIDX
 #define UI 5
 #define U_TARGET U5_TARGET
 #define U_CLAMP U5_CLAMP
 #define U_EXPAND U5_EXPAND
 #define U_SAMPLER tex5
 #define U_TC v_tex5
+#define U_POLYCUBE U5_POLYCUBE
+#define U_PCIDX pcidx5
 #include "texsample_unit.glsl"
 #undef UI
 #undef U_TARGET
@@ -196,12 +248,16 @@ void main() {
 #undef U_EXPAND
 #undef U_SAMPLER
 #undef U_TC
+#undef U_POLYCUBE
+#undef U_PCIDX
 #define UI 6
 #define U_TARGET U6_TARGET
 #define U_CLAMP U6_CLAMP
 #define U_EXPAND U6_EXPAND
 #define U_SAMPLER tex6
 #define U_TC v_tex6
+#define U_POLYCUBE U6_POLYCUBE
+#define U_PCIDX pcidx6
 #include "texsample_unit.glsl"
 #undef UI
 #undef U_TARGET
@@ -209,12 +265,16 @@ void main() {
 #undef U_EXPAND
 #undef U_SAMPLER
 #undef U_TC
+#undef U_POLYCUBE
+#undef U_PCIDX
 #define UI 7
 #define U_TARGET U7_TARGET
 #define U_CLAMP U7_CLAMP
 #define U_EXPAND U7_EXPAND
 #define U_SAMPLER tex7
 #define U_TC v_tex7
+#define U_POLYCUBE U7_POLYCUBE
+#define U_PCIDX pcidx7
 #include "texsample_unit.glsl"
 #undef UI
 #undef U_TARGET
@@ -222,6 +282,8 @@ void main() {
 #undef U_EXPAND
 #undef U_SAMPLER
 #undef U_TC
+#undef U_POLYCUBE
+#undef U_PCIDX
     // Pass 2: the environments, in unit order.
 #if DP_DIRECT
     // ffvk's direct dual-paraboloid look-up: the exact paraboloid coordinates of the

@@ -1,13 +1,18 @@
 // One texture unit's texel: sample the unit's target and expand it per base format into
 // tx[UI] (read by this unit's environment and by GL_COMBINE's crossbar).
-// Included by ff.frag once per unit with UI, U_TARGET, U_CLAMP, U_EXPAND, U_SAMPLER and U_TC
-// (the unit's coordinate varying).
+// Included by ff.frag once per unit with UI, U_TARGET, U_CLAMP, U_EXPAND, U_SAMPLER, U_TC
+// (the unit's coordinate varying), U_POLYCUBE and U_PCIDX (its polycube index sampler).
 #if (SPRITE_UNITS & (1 << UI)) != 0
 // GL_COORD_REPLACE: the point sprite coordinate (s, t, 0, 1) replaces the unit's.
 #undef U_TC
 #define U_TC vec4(sprite_coord, 0.0, 1.0)
 #endif
-#if U_TARGET == TARGET_2D
+#if U_TARGET == TARGET_2D && U_POLYCUBE != 0
+    // PolyCube-Maps: (s, t, r) / q projected onto the polycube, the atlas sampled there with
+    // gradients of that 3D coordinate (glsl/polycube.glsl).
+    t = polycube_sample(U_PCIDX, ivec3(u.polycube[2 * UI].xyz), ivec3(u.polycube[2 * UI + 1].xyz), U_SAMPLER,
+                        U_TC.xyz / U_TC.w, u.polycube[2 * UI].w, u.polycube[2 * UI + 1].w);
+#elif U_TARGET == TARGET_2D
     {
         vec4 tc = U_TC;
 #if U_CLAMP != 0

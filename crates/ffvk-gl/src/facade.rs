@@ -774,4 +774,8 @@ impl<B: Backend> Gl for GlContext<B> {
     fn is_renderbuffer(&mut self, rb: u32) -> bool {
         crate::fbo::is_renderbuffer(self, rb)
     }
+
+    fn polycube_image(&mut self, index: Option<&crate::polycube::PolycubeIndex<'_>>) {
+        crate::polycube::polycube_image(self, index);
+    }
 }

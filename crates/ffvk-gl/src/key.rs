@@ -149,6 +149,9 @@ pub struct FragmentUnitKey {
     /// GL_COMBINE's functions, arguments and scales (then `env_color`/`env_alpha` are
     /// `Prev` and unused).
     pub combine: Option<CombineKey>,
+    /// ffvk's polycube target (a 2D texture with a polycube index): bit `c` set for each
+    /// cell class the index uses, whose projection enters the shader; 0 = plain target.
+    pub polycube: u8,
 }
 
 /// Everything that selects a generated fragment shader.
@@ -257,6 +260,9 @@ fn fragment_unit(u: &BoundUnit) -> FragmentUnitKey {
         TexTarget::Tex1D => ([st.0[0], false, false], [st.1[0], false, false]),
         TexTarget::CubeMap => ([false; 3], [false; 3]),
     };
+    // A polycube computes its own atlas coordinates: GL_CLAMP's saturation does not apply.
+    let polycube = u.polycube.map_or(0, |p| p.classes.max(1));
+    let gl_clamp = if polycube != 0 { [false; 3] } else { gl_clamp };
     FragmentUnitKey {
         target: Some(u.target),
         env_color,
@@ -265,6 +271,7 @@ fn fragment_unit(u: &BoundUnit) -> FragmentUnitKey {
         mirror,
         expand: u.levels.format,
         combine: u.combine,
+        polycube,
     }
 }
 

@@ -38,6 +38,7 @@ mod lists;
 pub mod matrix;
 pub mod pixels;
 pub mod points;
+pub mod polycube;
 pub mod proxy;
 mod query;
 mod raster;

@@ -289,6 +289,7 @@ mod tests {
             texmat: false,
             unit_lod_bias: 0.0,
             seamless: false,
+            polycube: None,
         }
     }
 

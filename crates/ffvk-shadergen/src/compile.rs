@@ -21,6 +21,7 @@ const SOURCES: &[(&str, &str)] = &[
     ("combine.glsl", include_str!("../glsl/combine.glsl")),
     ("lighting.glsl", include_str!("../glsl/lighting.glsl")),
     ("light_one.glsl", include_str!("../glsl/light_one.glsl")),
+    ("polycube.glsl", include_str!("../glsl/polycube.glsl")),
 ];
 
 /// Shader stage.

@@ -295,7 +295,9 @@ pub fn fragment_defines(k: &FragmentKey) -> Vec<(String, String)> {
         def(format!("U{i}_CLAMP"), bits(&u.gl_clamp) | bits(&u.mirror) << 4);
         def(format!("U{i}_EXPAND"), expand_code(u.expand).1);
         def(format!("U{i}_CMB"), u.combine.is_some() as u32);
+        def(format!("U{i}_POLYCUBE"), u32::from(u.polycube));
     }
+    def("PC_CLASSES".into(), k.units.iter().fold(0, |m, u| m | u32::from(u.polycube)));
 
     def("TWO_SIDE_COLOR".into(), k.two_side_color as u32);
     def("SEPARATE_SPECULAR_COLOR".into(), k.separate_specular_color as u32);

@@ -75,6 +75,7 @@ fn draw_uniforms_match_the_glsl_block_std140() {
         point_atten,
         point_clamp,
         viewport,
+        polycube,
     );
     let glsl = glsl_block();
     assert_eq!(glsl, rust, "GLSL block (left) vs DrawUniforms (right)");
