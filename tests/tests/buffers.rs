@@ -617,6 +617,24 @@ fn buffer_errors_and_state_match_real_gl() {
         g.bind_buffer(gl::ARRAY_BUFFER, b[1]);
         g.end();
         e(g, "bind in begin");
+        // GL 2.1 §5.4: buffer and array calls are not compiled into lists; they execute
+        // while a list is being compiled.
+        let list = g.gen_lists(1);
+        g.new_list(list, gl::COMPILE);
+        let nb = g.gen_buffers(1)[0];
+        g.bind_buffer(gl::ARRAY_BUFFER, nb);
+        g.buffer_data(gl::ARRAY_BUFFER, 8, Some(&[1, 2, 3, 4, 5, 6, 7, 8]), gl::STATIC_DRAW);
+        g.vertex_pointer_data(2, gl::SHORT, 0, ArrayData::Offset(2));
+        g.end_list();
+        e(g, "compile buffer calls");
+        q(g, gl::ARRAY_BUFFER_BINDING);
+        q(g, gl::VERTEX_ARRAY_BUFFER_BINDING);
+        q(g, gl::VERTEX_ARRAY_TYPE);
+        log(format!("data: {:?}", g.get_buffer_sub_data(gl::ARRAY_BUFFER, 0, 8)));
+        g.bind_buffer(gl::ARRAY_BUFFER, 0);
+        g.call_list(list);
+        q(g, gl::ARRAY_BUFFER_BINDING);
+        g.delete_buffers(&[nb]);
     });
 }
 

@@ -85,6 +85,26 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             g.interleaved_arrays(format, stride, data);
         }
         "glArrayElement" => g.array_element(a.i(0)?),
+        "glMultiDrawElements" => {
+            // (mode, count[], type, indices[], drawcount): each list a recorded blob, or
+            // an offset into the bound element buffer.
+            let (mode, ty, n) = (a.u(0)?, a.u(2)?, a.i(4)?.max(0) as usize);
+            let count: Vec<i32> = a.uints(1)?.into_iter().take(n).map(|v| v as i32).collect();
+            let Some(lists) = a.value(3)?.as_array() else {
+                return Ok(Some(unsupported_because(a, "index lists not recorded")));
+            };
+            let mut data = Vec::with_capacity(n);
+            for v in lists.iter().take(n) {
+                match v {
+                    ffvk_trace::Value::Blob(b) => data.push(ArrayData::Client(b)),
+                    other if st.buffers.element != 0 => {
+                        data.push(ArrayData::Offset(other.as_pointer().unwrap_or(0) as usize))
+                    }
+                    _ => return Ok(Some(unsupported_because(a, "index lists not recorded"))),
+                }
+            }
+            g.multi_draw_elements(mode, &count, ty, &data);
+        }
         "glMultiDrawArrays" => {
             let (mode, n) = (a.u(0)?, a.i(3)?.max(0) as usize);
             let first: Vec<i32> = a.uints(1)?.into_iter().take(n).map(|v| v as i32).collect();
