@@ -546,6 +546,24 @@ fn int_dyn(g: &mut dyn Gl, pname: GLenum) -> i32 {
 
 /// Every variant of the enums added for full coverage converts back from its GL value.
 #[test]
+fn array_layouts_and_list_names_decode_as_gl_specifies() {
+    // GL 2.1 table 2.5: T4F_C4F_N3F_V4F is 16 + 16 + 12 + 16 bytes; C4UB colours take 4.
+    assert_eq!(InterleavedFormat::T4fC4fN3fV4f.layout().offsets(), (16, 32, 44, 60));
+    assert_eq!(InterleavedFormat::T2fC4ubV3f.layout().offsets(), (8, 12, 12, 24));
+    assert_eq!(InterleavedFormat::V2f.layout().offsets(), (0, 0, 0, 8));
+    // GL 2.1 §5.4: multi-byte names are big-endian byte sequences.
+    assert_eq!(ListNameType::TwoBytes.decode(2, &[1, 2, 0, 5]), vec![258, 5]);
+    assert_eq!(ListNameType::ThreeBytes.decode(1, &[1, 0, 2]), vec![65538]);
+    assert_eq!(ListNameType::Byte.decode(1, &[0xFF]), vec![u32::MAX]);
+    assert_eq!(ListNameType::Float.decode(1, &7.0f32.to_ne_bytes()), vec![7]);
+    // GL 2.1 table 2.9: signed (2c+1)/(2^b-1), unsigned c/(2^b-1).
+    assert_eq!(ArrayType::UnsignedByte.decode(&[255], true), 1.0);
+    assert_eq!(ArrayType::Byte.decode(&[127], true), 1.0);
+    assert_eq!(ArrayType::Byte.decode(&[0x80], true), -1.0);
+    assert_eq!(ArrayType::Short.decode(&7i16.to_ne_bytes(), false), 7.0);
+}
+
+#[test]
 fn coverage_enums_round_trip() {
     fn round_trip<T>(all: &[T])
     where
@@ -557,6 +575,16 @@ fn coverage_enums_round_trip() {
         assert_eq!(T::try_from(u32::MAX), Err(UnknownEnum(u32::MAX)));
     }
     round_trip(ClientArray::ALL);
+    round_trip(BufferTarget::ALL);
+    round_trip(BufferUsage::ALL);
+    round_trip(BufferAccess::ALL);
+    round_trip(BufferParam::ALL);
+    round_trip(ArrayType::ALL);
+    round_trip(VertexType::ALL);
+    round_trip(NormalType::ALL);
+    round_trip(InterleavedFormat::ALL);
+    round_trip(ListNameType::ALL);
+    round_trip(StringName::ALL);
     round_trip(ListMode::ALL);
     round_trip(HintTarget::ALL);
     round_trip(HintMode::ALL);
