@@ -762,6 +762,15 @@ fn lists_strings_and_queries_match_real_gl() {
         e(g, "call lists bad type");
         g.call_lists(-1, gl::DOUBLE, &[0; 8]);
         e(g, "call lists both");
+        // Errors of a compiled glCallLists: at compile time or at execution?
+        let bad = g.gen_lists(1);
+        g.new_list(bad, gl::COMPILE);
+        g.call_lists(1, gl::DOUBLE, &[0; 8]);
+        g.call_lists(-2, gl::UNSIGNED_BYTE, &[0]);
+        g.end_list();
+        e(g, "compile bad call lists");
+        g.call_list(bad);
+        e(g, "execute bad call lists");
         g.list_base(l);
         q(g, gl::LIST_BASE);
         g.call_lists(4, gl::UNSIGNED_BYTE, &[0, 1, 2, 200]);

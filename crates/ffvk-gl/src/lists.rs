@@ -90,8 +90,9 @@ pub(crate) enum ListOp {
     /// attributes the list set (the others come from the current state at execution).
     Draw(crate::enums::PrimitiveMode, Vec<Vertex>, Vec<AttrMask>),
     CallList(u32),
-    /// glCallLists' names, decoded (glListBase is added at execution).
-    CallLists(Vec<u32>),
+    /// glCallLists' arguments (the names' bytes; validated and offset by glListBase at
+    /// execution, as Mesa compiles the call without checking it).
+    CallLists(i32, GLenum, Vec<u8>),
     /// glListBase.
     ListBase(u32),
     Enable(GLenum, bool),
@@ -307,7 +308,7 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
     match op {
         ListOp::Draw(mode, verts, set) => replay_draw(ctx, *mode, verts, set),
         ListOp::CallList(l) => ctx.call_list(*l),
-        ListOp::CallLists(names) => run_lists(ctx, names),
+        ListOp::CallLists(n, ty, bytes) => call_lists(ctx, *n, *ty, bytes),
         ListOp::ListBase(b) => list_base(ctx, *b),
         ListOp::Enable(cap, on) => {
             if *on {
@@ -536,18 +537,20 @@ pub(crate) fn is_list<B: Backend>(ctx: &mut GlContext<B>, list: u32) -> bool {
     ctx.lists.lists.contains_key(&list) || ctx.lists.is_reserved(list)
 }
 
-/// glCallLists (GL 2.1 §5.4; Mesa's order: type, then `n`).
+/// glCallLists (GL 2.1 §5.4; Mesa's order: type, then `n`). Compiled unchecked.
 pub(crate) fn call_lists<B: Backend>(ctx: &mut GlContext<B>, n: i32, ty: GLenum, lists: &[u8]) {
-    let Ok(t) = crate::enums::ListNameType::try_from(ty) else { return ctx.set_error(gl::INVALID_ENUM) };
+    let t = crate::enums::ListNameType::try_from(ty);
+    let want = t.map_or(0, |t| t.bytes()).saturating_mul(n.max(0) as usize);
+    if ctx.record(|| ListOp::CallLists(n, ty, lists[..want.min(lists.len())].to_vec())) {
+        return;
+    }
+    let Ok(t) = t else { return ctx.set_error(gl::INVALID_ENUM) };
     if n < 0 {
         return ctx.set_error(gl::INVALID_VALUE);
     }
     let names = t.decode(n as usize, lists);
     if names.len() < n as usize {
         ctx.report(format_args!("glCallLists({n}): only {} names given; the rest are not called", names.len()));
-    }
-    if ctx.record(|| ListOp::CallLists(names.clone())) {
-        return;
     }
     run_lists(ctx, &names)
 }
