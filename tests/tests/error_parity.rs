@@ -222,6 +222,23 @@ fn wrong_enum_cases(c: &mut Cases) {
     c.add("blend_equation(LOGIC_OP)", |g| g.blend_equation(gl::LOGIC_OP));
     c.add("blend_func_separate(.., FUNC_ADD)", |g| g.blend_func_separate(gl::ONE, gl::ONE, gl::ONE, gl::FUNC_ADD));
     c.add("blend_func(CONSTANT_ALPHA, ONE_MINUS_CONSTANT_COLOR)", |g| g.blend_func(gl::CONSTANT_ALPHA, gl::ONE_MINUS_CONSTANT_COLOR));
+    c.add("stencil_func(KEEP)", |g| g.stencil_func(gl::KEEP, 0, 0));
+    c.add("stencil_func_separate(LEFT)", |g| g.stencil_func_separate(gl::LEFT, gl::LESS, 0, 0));
+    c.add("stencil_op(LESS)", |g| g.stencil_op(gl::KEEP, gl::LESS, gl::KEEP));
+    c.add("stencil_op_separate(FRONT_LEFT)", |g| g.stencil_op_separate(gl::FRONT_LEFT, gl::KEEP, gl::KEEP, gl::KEEP));
+    c.add("stencil_mask_separate(NONE)", |g| g.stencil_mask_separate(gl::NONE, 1));
+    c.add("logic_op(LESS)", |g| g.logic_op(gl::LESS));
+    c.add("logic_op(CLEAR-1)", |g| g.logic_op(gl::CLEAR - 1));
+    c.add("logic_op(SET+1)", |g| g.logic_op(gl::SET + 1));
+    c.add("clip_plane(CLIP_PLANE0+8)", |g| g.clip_plane(gl::CLIP_PLANE0 + 8, [0.0; 4]));
+    c.add("enable(CLIP_PLANE0+8)", |g| g.enable(gl::CLIP_PLANE0 + 8));
+    c.add("draw_buffer(0x1234)", |g| g.draw_buffer(0x1234));
+    c.add("read_buffer(DEPTH)", |g| g.read_buffer(gl::DEPTH));
+    c.add("draw_buffer(AUX0) on an FBO", |g| {
+        let fb = g.gen_framebuffers(1)[0];
+        g.bind_framebuffer(gl::FRAMEBUFFER, fb);
+        g.draw_buffer(gl::AUX0);
+    });
     c.add("depth_func(NEVER-1)", |g| g.depth_func(gl::NEVER - 1));
     c.add("depth_func(ALWAYS+1)", |g| g.depth_func(gl::ALWAYS + 1));
     c.add("alpha_func(LINEAR)", |g| g.alpha_func(gl::LINEAR, 0.0));
@@ -1007,6 +1024,52 @@ fn spec_cases(c: &mut Cases) {
     c.add("spec gen_framebuffers(-1)", |g| { let v = g.gen_framebuffers(-1); val("n", v.len() as i64) });
     c.add("spec gen_renderbuffers(-1)", |g| { let v = g.gen_renderbuffers(-1); val("n", v.len() as i64) });
     c.add("spec check_framebuffer_status(bad target)", |g| { let v = g.check_framebuffer_status(0x1234); val("status", v as i64) });
+    c.add("spec stencil: separate depth and stencil renderbuffers", |g| {
+        let fb = g.gen_framebuffers(1)[0];
+        g.bind_framebuffer(gl::FRAMEBUFFER, fb);
+        let rb = g.gen_renderbuffers(3);
+        for (r, f, a) in [(rb[0], gl::RGBA8, gl::COLOR_ATTACHMENT0), (rb[1], gl::DEPTH_COMPONENT24, gl::DEPTH_ATTACHMENT), (rb[2], ffvk_gl::stencil::STENCIL_INDEX8, gl::STENCIL_ATTACHMENT)] {
+            g.bind_renderbuffer(gl::RENDERBUFFER, r);
+            g.renderbuffer_storage(gl::RENDERBUFFER, f, 8, 8);
+            g.framebuffer_renderbuffer(gl::FRAMEBUFFER, a, gl::RENDERBUFFER, r);
+        }
+        let v = g.check_framebuffer_status(gl::FRAMEBUFFER);
+        val("status", v as i64);
+        g.clear(gl::STENCIL_BUFFER_BIT);
+        let v = g.get_integer_v(gl::STENCIL_BITS);
+        val("stencil bits", v.first().copied().unwrap_or(-1) as i64);
+    });
+    c.add("spec stencil: depth format on STENCIL_ATTACHMENT", |g| {
+        let fb = g.gen_framebuffers(1)[0];
+        g.bind_framebuffer(gl::FRAMEBUFFER, fb);
+        let rb = g.gen_renderbuffers(2);
+        for (r, f, a) in [(rb[0], gl::RGBA8, gl::COLOR_ATTACHMENT0), (rb[1], gl::DEPTH_COMPONENT24, gl::STENCIL_ATTACHMENT)] {
+            g.bind_renderbuffer(gl::RENDERBUFFER, r);
+            g.renderbuffer_storage(gl::RENDERBUFFER, f, 8, 8);
+            g.framebuffer_renderbuffer(gl::FRAMEBUFFER, a, gl::RENDERBUFFER, r);
+        }
+        let v = g.check_framebuffer_status(gl::FRAMEBUFFER);
+        val("status", v as i64);
+    });
+    c.add("spec read_buffer(NONE) then read_pixels", |g| {
+        let fb = g.gen_framebuffers(1)[0];
+        g.bind_framebuffer(gl::FRAMEBUFFER, fb);
+        let rb = g.gen_renderbuffers(1)[0];
+        g.bind_renderbuffer(gl::RENDERBUFFER, rb);
+        g.renderbuffer_storage(gl::RENDERBUFFER, gl::RGBA8, 8, 8);
+        g.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, rb);
+        g.read_buffer(gl::NONE);
+        let e = g.get_error();
+        val("read_buffer", e as i64);
+        let _ = g.read_pixels(0, 0, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE);
+        let e = g.get_error();
+        val("read_pixels", e as i64);
+        // glCopyTexImage2D here is left out: Mesa 22.3's llvmpipe (the reference) crashes
+        // in it; ffvk records INVALID_OPERATION (no colour read buffer).
+    });
+    c.add("spec draw_buffer(BACK) on an FBO", |g| { let fb = g.gen_framebuffers(1)[0]; g.bind_framebuffer(gl::FRAMEBUFFER, fb); g.draw_buffer(gl::BACK) });
+    c.add("spec clip_plane inside begin", |g| { g.begin(gl::POINTS); g.clip_plane(gl::CLIP_PLANE0, [1.0; 4]); g.end() });
+    c.add("spec get_clip_plane(CLIP_PLANE0-1)", |g| { let v = g.get_clip_plane(gl::CLIP_PLANE0 - 1); val("n", v.len() as i64) });
 }
 
 fn all_cases() -> Cases {

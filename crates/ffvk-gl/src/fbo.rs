@@ -141,7 +141,16 @@ impl<B: Backend> GlContext<B> {
     pub(crate) fn stencil_bits(&self) -> u32 {
         match self.render_target() {
             RenderTarget::Default => crate::stencil::STENCIL_BITS,
-            RenderTarget::Fbo { aspects: [_, true], .. } => crate::stencil::STENCIL_BITS,
+            // The attached stencil renderbuffer's bits, complete framebuffer or not (Mesa).
+            RenderTarget::Fbo { .. } => {
+                let Some(Some(f)) = self.fbo.fbos.get(&self.fbo.bound) else { return 0 };
+                let rb = f.stencil_rb.and_then(|n| self.fbo.rbs.get(&n).copied().flatten());
+                if rb.is_some_and(|r| r.size.0 > 0 && r.size.1 > 0 && has_stencil(r.internal)) {
+                    crate::stencil::STENCIL_BITS
+                } else {
+                    0
+                }
+            }
             _ => 0,
         }
     }
