@@ -216,9 +216,10 @@ fn stencil_scissored_masked_clear() {
 fn stencil_in_framebuffer_objects() {
     let scene = |test: bool| {
         move |g: &mut dyn Gl| {
-            for (fmt, att) in
-                [(gl::DEPTH24_STENCIL8, gl::DEPTH_STENCIL_ATTACHMENT), (ffvk_gl::stencil::STENCIL_INDEX8, gl::STENCIL_ATTACHMENT)]
-            {
+            for (fmt, att) in [
+                (gl::DEPTH24_STENCIL8, gl::DEPTH_STENCIL_ATTACHMENT),
+                (ffvk_gl::stencil::STENCIL_INDEX8, gl::STENCIL_ATTACHMENT),
+            ] {
                 let tex = g.gen_textures(1)[0];
                 g.bind_texture(gl::TEXTURE_2D, tex);
                 g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);

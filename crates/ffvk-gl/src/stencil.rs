@@ -164,7 +164,13 @@ pub(crate) fn func_separate<B: Backend>(ctx: &mut GlContext<B>, face: GLenum, fu
 }
 
 /// glStencilOpSeparate (glStencilOp = FRONT_AND_BACK).
-pub(crate) fn op_separate<B: Backend>(ctx: &mut GlContext<B>, face: GLenum, sfail: GLenum, dpfail: GLenum, dppass: GLenum) {
+pub(crate) fn op_separate<B: Backend>(
+    ctx: &mut GlContext<B>,
+    face: GLenum,
+    sfail: GLenum,
+    dpfail: GLenum,
+    dppass: GLenum,
+) {
     if begin(ctx, || StencilListOp::Op(face, [sfail, dpfail, dppass])) {
         return;
     }

@@ -133,15 +133,23 @@ const CHANGES: &[Change] = &[
         |v, f| (v.fog, f.fog) = (true, Some(ffvk_gl::enums::FogMode::Linear)),
     ),
     ("fog values are uniforms", |g| g.fog_f(gl::FOG_DENSITY, 0.5), |_, _| {}),
-    ("clip planes 0 and 5 (vertex half only)", |g| {
-        g.enable(gl::CLIP_PLANE0);
-        g.enable(gl::CLIP_PLANE0 + 5);
-    }, |v, _| v.clip_planes = 0b10_0001),
+    (
+        "clip planes 0 and 5 (vertex half only)",
+        |g| {
+            g.enable(gl::CLIP_PLANE0);
+            g.enable(gl::CLIP_PLANE0 + 5);
+        },
+        |v, _| v.clip_planes = 0b10_0001,
+    ),
     ("clip plane equations are uniforms", |g| g.clip_plane(gl::CLIP_PLANE0, [1.0, 0.0, 0.0, 0.0]), |_, _| {}),
-    ("stencil is pipeline state", |g| {
-        g.enable(gl::STENCIL_TEST);
-        g.stencil_func(gl::LESS, 1, 1);
-    }, |_, _| {}),
+    (
+        "stencil is pipeline state",
+        |g| {
+            g.enable(gl::STENCIL_TEST);
+            g.stencil_func(gl::LESS, 1, 1);
+        },
+        |_, _| {},
+    ),
     ("logic op is pipeline state", |g| g.enable(gl::COLOR_LOGIC_OP), |_, _| {}),
     (
         "lighting",

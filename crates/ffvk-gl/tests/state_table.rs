@@ -2,8 +2,8 @@
 //! One row per state; a state added without its query or attrib group fails here (set a
 //! non-default value inside a push: the query sees it, the pop restores the default).
 
-use ffvk_gl::{blend, stencil};
 use ffvk_gl::consts as gl;
+use ffvk_gl::{blend, stencil};
 use ffvk_gl::{GLbitfield, GLenum, Gl, GlContext, NullBackend};
 
 type Set = fn(&mut GlContext<NullBackend>);

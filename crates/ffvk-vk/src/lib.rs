@@ -19,7 +19,8 @@ pub use device::{Caps, Device, DeviceChoice, Faults};
 pub use error::{VkError, VkResult};
 pub use instance::{message_echo, set_message_echo, Instance, InstanceOptions, Message, MessageLog, Severity};
 pub use pipeline::{
-    Blend, GraphicsDesc, Pipeline, PipelineCache, PipelineLayout, Sampler, SamplerDesc, ShaderModule, StencilFace, VertexAttribute,
+    Blend, GraphicsDesc, Pipeline, PipelineCache, PipelineLayout, Sampler, SamplerDesc, ShaderModule, StencilFace,
+    VertexAttribute,
 };
 pub use resource::{Buffer, Image, ImageDesc, Range, Usage, ViewKey};
 

@@ -329,8 +329,7 @@ impl Pipeline {
         }
         let atts = [att];
         let constants = desc.blend.map_or([0.0; 4], |b| b.constants.map(f32::from_bits));
-        let mut blend =
-            vk::PipelineColorBlendStateCreateInfo::default().attachments(&atts).blend_constants(constants);
+        let mut blend = vk::PipelineColorBlendStateCreateInfo::default().attachments(&atts).blend_constants(constants);
         if let Some(op) = desc.logic_op {
             blend = blend.logic_op_enable(true).logic_op(op);
         }
