@@ -92,8 +92,13 @@ pub(crate) fn draw_pixels<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, fo
     // IROUND does (floor would shift an image at x = 3.99998 by a whole pixel).
     let [x, y, _] = ctx.raster_pos.window;
     let (x, y) = ((x + 0.5).floor() as i32, (y + 0.5).floor() as i32);
-    if !ctx.framebuffer_complete() {
+    if !ctx.framebuffer_complete() || !ctx.draws_color() {
         return;
+    }
+    if ctx.raster.stencil.enabled || ctx.raster.buffers.logic_enabled {
+        ctx.report(format_args!(
+            "glDrawPixels: the stencil test and the logic op are not applied to its fragments (written as they are)"
+        ));
     }
     ctx.sync_target();
     ctx.list.cmds.push(Cmd::DrawPixels { x, y, w: w as u32, h: h as u32, data: rgba });
