@@ -91,6 +91,44 @@ fn stencil_masked_draw() {
     judge("stencil_masked_draw", W, H, Tolerance::DEFAULT, &scene(true), &scene(false));
 }
 
+/// Stencil, logic-op and clip-plane calls compiled into a display list act when it is
+/// called (the clip plane transformed by the modelview current at call time). Control: the
+/// list compiled without them.
+#[test]
+fn fragment_state_in_display_list() {
+    let scene = |listed: bool| {
+        move |g: &mut dyn Gl| {
+            clear_all(g);
+            ortho(g);
+            let l = g.gen_lists(1);
+            g.new_list(l, gl::COMPILE);
+            if listed {
+                g.stencil_func(gl::ALWAYS, 2, 0xFF);
+                g.stencil_op(gl::KEEP, gl::KEEP, gl::REPLACE);
+                g.clip_plane(gl::CLIP_PLANE0, [1.0, 0.0, 0.0, -30.0]);
+                g.logic_op(gl::XOR);
+            }
+            g.end_list();
+            g.enable(gl::STENCIL_TEST);
+            g.enable(gl::CLIP_PLANE0);
+            g.enable(gl::COLOR_LOGIC_OP);
+            g.translate_f(10.0, 0.0, 0.0);
+            g.call_list(l);
+            g.load_identity();
+            g.color3f(0.6, 0.3, 0.9);
+            quad(g, 0.0, 20.0, 120.0, 100.0);
+            g.disable(gl::CLIP_PLANE0);
+            g.disable(gl::COLOR_LOGIC_OP);
+            g.stencil_func(gl::EQUAL, 2, 0xFF);
+            g.stencil_op(gl::KEEP, gl::KEEP, gl::KEEP);
+            g.color3f(0.9, 0.9, 0.2);
+            quad(g, 60.0, 0.0, 160.0, 60.0);
+            g.disable(gl::STENCIL_TEST);
+        }
+    };
+    judge("fragment_state_list", W, H, Tolerance::DEFAULT, &scene(true), &scene(false));
+}
+
 /// INCR, DECR, INVERT, INCR_WRAP, DECR_WRAP, ZERO over overlapping quads, with the depth
 /// test deciding between the depth-fail and pass operations. Control: all KEEP.
 #[test]
