@@ -133,6 +133,52 @@ fn tri(g: &mut Ctx) {
     g.vertex3f(0.0, 1.0, 0.0);
 }
 
+fn f32_bytes(v: &[f32]) -> Vec<u8> {
+    v.iter().flat_map(|f| f.to_ne_bytes()).collect()
+}
+
+/// A 1D texture of unit 0, complete and enabled.
+fn tex1d(g: &mut Ctx) -> String {
+    g.tex_parameter_i(gl::TEXTURE_1D, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32);
+    g.enable(gl::TEXTURE_1D);
+    g.tex_image_1d(gl::TEXTURE_1D, 0, gl::RGBA as i32, 2, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&[200; 8]));
+    String::new()
+}
+
+fn unit_1d_on(g: &mut Ctx) -> String {
+    g.tex_parameter_i(gl::TEXTURE_1D, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32);
+    g.enable(gl::TEXTURE_1D);
+    String::new()
+}
+
+/// Buffer 1 bound to ARRAY_BUFFER with 16 bytes.
+fn with_buffer(g: &mut Ctx) -> String {
+    let b = g.gen_buffers(1);
+    g.bind_buffer(gl::ARRAY_BUFFER, b[0]);
+    g.buffer_data(gl::ARRAY_BUFFER, 16, Some(&[7; 16]), gl::STATIC_DRAW);
+    format!("{b:?}")
+}
+
+fn mapped(g: &mut Ctx) -> String {
+    with_buffer(g);
+    format!("{:?}", g.map_buffer(gl::ARRAY_BUFFER, gl::READ_WRITE).map(|v| v.len()))
+}
+
+fn vertex_array_on(g: &mut Ctx) -> String {
+    g.enable_client_state(gl::VERTEX_ARRAY);
+    String::new()
+}
+
+fn arrays_with(g: &mut Ctx, cap: GLenum) -> String {
+    arrays(g);
+    g.enable_client_state(cap);
+    String::new()
+}
+
+fn buffer_size(g: &mut Ctx) -> String {
+    format!("{:?}", g.get_buffer_parameter_i(gl::ARRAY_BUFFER, gl::BUFFER_SIZE))
+}
+
 const PIXELS: [u8; 16] = [10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140, 150, 160];
 
 /// (method, mode, setup before the list, probe).
@@ -267,6 +313,59 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("framebuffer_renderbuffer", Immediate, |g| { let s = with_rb(g); g.renderbuffer_storage(gl::RENDERBUFFER, gl::RGBA8, 4, 4); s }, |g| { g.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, 1); String::new() }),
     ("is_renderbuffer", ImmediateUnseen, with_rb, |g| format!("{}", g.is_renderbuffer(1))),
     ("get_tex_level_parameter_i", ImmediateUnseen, textured, |g| format!("{}", g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, gl::TEXTURE_WIDTH))),
+    ("stencil_func", Compiled, none, |g| { g.stencil_func(gl::EQUAL, 3, 7); String::new() }),
+    ("stencil_func_separate", Compiled, none, |g| { g.stencil_func_separate(gl::BACK, gl::LESS, 2, 5); String::new() }),
+    ("stencil_op", Compiled, none, |g| { g.stencil_op(gl::INCR, gl::DECR, gl::INVERT); String::new() }),
+    ("stencil_op_separate", Compiled, none, |g| { g.stencil_op_separate(gl::FRONT, gl::ZERO, gl::REPLACE, gl::INCR); String::new() }),
+    ("stencil_mask", Compiled, none, |g| { g.stencil_mask(3); String::new() }),
+    ("stencil_mask_separate", Compiled, none, |g| { g.stencil_mask_separate(gl::FRONT, 5); String::new() }),
+    ("clear_stencil", Compiled, none, |g| { g.clear_stencil(4); String::new() }),
+    ("clip_plane", Compiled, |g| { g.enable(gl::CLIP_PLANE0); String::new() }, |g| { g.clip_plane(gl::CLIP_PLANE0, [1.0, 0.0, 0.0, 0.5]); String::new() }),
+    ("get_clip_plane", ImmediateUnseen, none, |g| format!("{:?}", g.get_clip_plane(gl::CLIP_PLANE0))),
+    ("logic_op", Compiled, none, |g| { g.logic_op(gl::XOR); String::new() }),
+    ("draw_buffer", Compiled, none, |g| { g.draw_buffer(gl::NONE); String::new() }),
+    ("read_buffer", Compiled, none, |g| { g.read_buffer(gl::FRONT); String::new() }),
+    ("point_parameter_f", Compiled, none, |g| { g.point_parameter_f(ffvk_gl::points::POINT_SIZE_MIN, 2.0); String::new() }),
+    ("point_parameter_fv", Compiled, none, |g| { g.point_parameter_fv(ffvk_gl::points::POINT_DISTANCE_ATTENUATION, &[1.0, 0.5, 0.25]); String::new() }),
+    ("point_parameter_i", Compiled, none, |g| { g.point_parameter_i(ffvk_gl::points::POINT_SIZE_MAX, 8); String::new() }),
+    ("point_parameter_iv", Compiled, none, |g| { g.point_parameter_iv(ffvk_gl::points::POINT_FADE_THRESHOLD_SIZE, &[2]); String::new() }),
+    ("line_stipple", Compiled, none, |g| { g.line_stipple(3, 0x0f0f); String::new() }),
+    ("tex_image_1d", Compiled, unit_1d_on, |g| { g.tex_image_1d(gl::TEXTURE_1D, 0, gl::RGBA as i32, 2, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&[200; 8])); String::new() }),
+    ("tex_sub_image_1d", Compiled, tex1d, |g| { g.tex_sub_image_1d(gl::TEXTURE_1D, 0, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE, &[9; 4]); String::new() }),
+    ("copy_tex_image_1d", Compiled, tex1d, |g| { g.copy_tex_image_1d(gl::TEXTURE_1D, 0, gl::RGBA, 0, 0, 4, 0); String::new() }),
+    ("copy_tex_sub_image_1d", Compiled, tex1d, |g| { g.copy_tex_sub_image_1d(gl::TEXTURE_1D, 0, 0, 0, 0, 2); String::new() }),
+    // ffvk's own call (no GL entry point, so no display-list rule): executes at once.
+    ("polycube_image", ImmediateUnseen, textured, |g| { g.polycube_image(None); format!("{}", g.get_error()) }),
+    ("get_tex_env_fv", ImmediateUnseen, none, |g| format!("{:?}", g.get_tex_env_fv(gl::TEXTURE_ENV, gl::TEXTURE_ENV_COLOR))),
+    ("get_tex_env_iv", ImmediateUnseen, none, |g| format!("{:?}", g.get_tex_env_iv(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE))),
+    ("gen_buffers", ImmediateUnseen, none, |g| { let b = g.gen_buffers(2); format!("{b:?} {}", g.is_buffer(b[0])) }),
+    ("delete_buffers", Immediate, with_buffer, |g| { g.delete_buffers(&[1]); String::new() }),
+    ("is_buffer", ImmediateUnseen, with_buffer, |g| format!("{}", g.is_buffer(1))),
+    ("bind_buffer", Immediate, |g| format!("{:?}", g.gen_buffers(1)), |g| { g.bind_buffer(gl::ARRAY_BUFFER, 1); String::new() }),
+    ("buffer_data", ImmediateUnseen, with_buffer, |g| { g.buffer_data(gl::ARRAY_BUFFER, 32, None, gl::DYNAMIC_DRAW); buffer_size(g) }),
+    ("buffer_sub_data", ImmediateUnseen, with_buffer, |g| { g.buffer_sub_data(gl::ARRAY_BUFFER, 4, &[1, 2, 3]); format!("{:?}", g.get_buffer_sub_data(gl::ARRAY_BUFFER, 0, 8)) }),
+    ("get_buffer_sub_data", ImmediateUnseen, with_buffer, |g| format!("{:?}", g.get_buffer_sub_data(gl::ARRAY_BUFFER, 2, 4))),
+    ("map_buffer", ImmediateUnseen, with_buffer, |g| { let m = g.map_buffer(gl::ARRAY_BUFFER, gl::READ_WRITE); format!("{m:?} {}", g.get_buffer_parameter_i(gl::ARRAY_BUFFER, gl::BUFFER_MAPPED)) }),
+    ("unmap_buffer", ImmediateUnseen, mapped, |g| { let r = g.unmap_buffer(gl::ARRAY_BUFFER, Some(&[5; 16])); format!("{r} {:?}", g.get_buffer_sub_data(gl::ARRAY_BUFFER, 0, 4)) }),
+    ("get_buffer_parameter_i", ImmediateUnseen, with_buffer, buffer_size),
+    ("vertex_pointer_data", Immediate, vertex_array_on, |g| { g.vertex_pointer_data(2, gl::FLOAT, 0, ffvk_gl::ArrayData::Client(&f32_bytes(&[0.0, 0.0, 1.0, 0.0, 0.0, 1.0]))); String::new() }),
+    ("normal_pointer_data", Immediate, |g| arrays_with(g, gl::NORMAL_ARRAY), |g| { g.normal_pointer_data(gl::BYTE, 0, ffvk_gl::ArrayData::Client(&[0, 0, 127, 0, 127, 0, 127, 0, 0])); String::new() }),
+    ("color_pointer_data", Immediate, |g| arrays_with(g, gl::COLOR_ARRAY), |g| { g.color_pointer_data(4, gl::UNSIGNED_BYTE, 0, ffvk_gl::ArrayData::Client(&[255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255])); String::new() }),
+    ("tex_coord_pointer_data", Immediate, |g| arrays_with(g, gl::TEXTURE_COORD_ARRAY), |g| { g.tex_coord_pointer_data(2, gl::UNSIGNED_BYTE, 0, ffvk_gl::ArrayData::Client(&[0, 0, 1, 0, 0, 1])); String::new() }),
+    ("interleaved_arrays", Immediate, none, |g| { g.interleaved_arrays(gl::V2F, 0, ffvk_gl::ArrayData::Client(&f32_bytes(&[0.0, 0.0, 1.0, 0.0, 0.0, 1.0]))); String::new() }),
+    ("array_element", Compiled, arrays, |g| { g.begin(gl::TRIANGLES); for i in 0..3 { g.array_element(i) } g.end(); String::new() }),
+    ("draw_elements_data", Compiled, arrays, |g| { g.draw_elements_data(gl::TRIANGLES, 3, gl::UNSIGNED_BYTE, ffvk_gl::ArrayData::Client(&[2, 1, 0])); String::new() }),
+    ("draw_range_elements", Compiled, arrays, |g| { g.draw_range_elements(gl::TRIANGLES, 0, 2, 3, gl::UNSIGNED_BYTE, ffvk_gl::ArrayData::Client(&[1, 2, 0])); String::new() }),
+    ("multi_draw_arrays", Compiled, arrays, |g| { g.multi_draw_arrays(gl::TRIANGLES, &[0], &[3]); String::new() }),
+    ("multi_draw_elements", Compiled, arrays, |g| { g.multi_draw_elements(gl::TRIANGLES, &[3], gl::UNSIGNED_BYTE, &[ffvk_gl::ArrayData::Client(&[0, 2, 1])]); String::new() }),
+    ("get_pointer_v", ImmediateUnseen, arrays, |g| format!("{:?}", g.get_pointer_v(gl::VERTEX_ARRAY_POINTER).is_some())),
+    ("rect_f", Compiled, none, |g| { g.rect_f(0.0, 0.0, 0.5, 0.5); String::new() }),
+    ("rect_d", Compiled, none, |g| { g.rect_d(-0.5, -0.5, 0.5, 0.25); String::new() }),
+    ("call_lists", Compiled, with_list, |g| { g.call_lists(1, gl::UNSIGNED_INT, &INNER.to_ne_bytes()); String::new() }),
+    ("list_base", Compiled, none, |g| { g.list_base(7); String::new() }),
+    ("get_string", ImmediateUnseen, none, |g| format!("{:?}", g.get_string(gl::VENDOR))),
+    ("get_boolean_v", ImmediateUnseen, none, |g| format!("{:?}", g.get_boolean_v(gl::DEPTH_WRITEMASK))),
+    ("get_double_v", ImmediateUnseen, none, |g| format!("{:?}", g.get_double_v(gl::DEPTH_RANGE))),
 ];
 
 /// Values every observation reads (state the calls above change).
@@ -313,6 +412,25 @@ const PNAMES: &[GLenum] = &[
     gl::POLYGON_OFFSET_FACTOR,
     gl::LIST_INDEX,
     gl::ATTRIB_STACK_DEPTH,
+    gl::STENCIL_FUNC,
+    gl::STENCIL_REF,
+    gl::STENCIL_VALUE_MASK,
+    gl::STENCIL_FAIL,
+    gl::STENCIL_PASS_DEPTH_PASS,
+    gl::STENCIL_WRITEMASK,
+    gl::STENCIL_CLEAR_VALUE,
+    gl::LOGIC_OP_MODE,
+    gl::DRAW_BUFFER,
+    gl::READ_BUFFER,
+    gl::LINE_STIPPLE_PATTERN,
+    gl::LINE_STIPPLE_REPEAT,
+    ffvk_gl::points::POINT_SIZE_MIN,
+    ffvk_gl::points::POINT_SIZE_MAX,
+    ffvk_gl::points::POINT_FADE_THRESHOLD_SIZE,
+    ffvk_gl::points::POINT_DISTANCE_ATTENUATION,
+    gl::TEXTURE_BINDING_1D,
+    gl::ARRAY_BUFFER_BINDING,
+    gl::LIST_BASE,
 ];
 
 /// What a context shows: a draw's commands (with the state it captures), every value in
@@ -439,7 +557,27 @@ const NOT_REPLAYED: &[(&str, &str)] = &[
     ("is_framebuffer", QUERY),
     ("is_renderbuffer", QUERY),
     ("get_tex_level_parameter_i", QUERY),
+    ("get_clip_plane", QUERY),
+    ("get_tex_env_fv", QUERY),
+    ("get_tex_env_iv", QUERY),
+    ("is_buffer", QUERY),
+    ("get_buffer_sub_data", QUERY),
+    ("get_buffer_parameter_i", QUERY),
+    ("get_pointer_v", QUERY),
+    ("get_string", QUERY),
+    ("get_boolean_v", QUERY),
+    ("get_double_v", QUERY),
+    ("vertex_pointer", "the dispatcher passes every array type through vertex_pointer_data"),
+    ("normal_pointer", "as vertex_pointer: normal_pointer_data"),
+    ("color_pointer", "as vertex_pointer: color_pointer_data"),
+    ("tex_coord_pointer", "as vertex_pointer: tex_coord_pointer_data"),
+    ("rect_f", "every glRect* variant is replayed through rect_d"),
+    ("call_lists", "list names are remapped: glCallLists is replayed as glCallList of each mapped name"),
+    ("list_base", "as call_lists: the base is applied while remapping"),
+    ("polycube_image", POLYCUBE),
 ];
+/// Why ffvk's polycube call has no dispatch or export.
+const POLYCUBE: &str = "ffvk's own call (the polycube target), not a GL entry point";
 /// Why the replayer skips queries.
 const QUERY: &str = "query: the trace holds its result and replaying it changes no image, so the \
                      dispatcher accepts it as harmless";
@@ -452,6 +590,16 @@ const NOT_EXPORTED: &[(&str, &str)] = &[
     ("glu_build_2d_mipmaps", "GLU: as glu_perspective"),
     ("fog_iv", "glFogiv normalises its integers while reading C memory, then calls fog_fv"),
     ("draw_elements_typed", "glDrawElements decodes the indices while reading C memory, then calls draw_elements_u32"),
+    (
+        "interleaved_arrays",
+        "glInterleavedArrays reads C memory: the export sets the enables and one *_pointer_data per array",
+    ),
+    ("draw_range_elements", "glDrawRangeElements checks the range, then draws through the glDrawElements path"),
+    ("multi_draw_arrays", "glMultiDrawArrays reads the C arrays, then calls draw_arrays per draw"),
+    ("multi_draw_elements", "glMultiDrawElements reads the C arrays, then draws each through the glDrawElements path"),
+    ("rect_f", "glRect is exactly its polygon (GL 2.1 §2.10): the exports draw it with begin/vertex"),
+    ("rect_d", "as rect_f"),
+    ("polycube_image", POLYCUBE),
 ];
 
 /// The text of every `.rs` file under `dir` (relative to this crate).
