@@ -3,7 +3,11 @@
 //! through the polycube texture (trilinear, every mip level's gutters baked); right, the
 //! polycube itself as a wireframe of cubes around the shaded mesh.
 //!
-//! `cargo run --release -p ffvk-polycube --example polycube_demo -- out.png`
+//! `cargo run --release -p ffvk-polycube --example polycube_demo -- out.png [--time]`
+//!
+//! With `--time`: ms/frame of the textured banana filling a 400×400 view, the polycube
+//! texture against the same mesh and atlas as a plain 2D texture (coordinates s, t) and
+//! as a cube map (direction s, t, r), 3 alternating rounds of 20 frames, medians.
 
 use ffvk::{gl, Gl};
 use ffvk_gl::polycube::PolycubeIndex;
@@ -148,6 +152,9 @@ fn main() -> ExitCode {
         eprintln!("cannot write {}: {e}", std::path::Path::new(&out).display());
         return ExitCode::FAILURE;
     }
+    if std::env::args().any(|a| a == "--time") {
+        time_targets(g, tex[0], &vp, &vt, &levels);
+    }
     println!(
         "banana: {} triangles, {} cubes, atlas {}x{} with {} levels; wrote {}",
         fm.triangles.len(),
@@ -158,4 +165,82 @@ fn main() -> ExitCode {
         std::path::Path::new(&out).display()
     );
     ExitCode::SUCCESS
+}
+
+/// ms/frame of the banana drawn with unit 0 as polycube, 2D and cube map (see the header).
+fn time_targets(g: &mut dyn Gl, polycube_tex: u32, vp: &[f32], vt: &[f32], levels: &[(glam::UVec2, Vec<[f32; 4]>)]) {
+    let names = g.gen_textures(2);
+    g.bind_texture(gl::TEXTURE_2D, names[0]);
+    for (l, (size, img)) in levels.iter().enumerate() {
+        let bytes: Vec<u8> = img.iter().flatten().map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8).collect();
+        let (w, h) = (size.x as i32, size.y as i32);
+        g.tex_image_2d(gl::TEXTURE_2D, l as i32, gl::RGBA as i32, w, h, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&bytes));
+    }
+    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR_MIPMAP_LINEAR as i32);
+    g.bind_texture(gl::TEXTURE_CUBE_MAP, names[1]);
+    let face: Vec<u8> = (0..64 * 64).flat_map(|i| [(i % 256) as u8, 128, 64, 255]).collect();
+    for f in 0..6 {
+        g.tex_image_2d(
+            gl::TEXTURE_CUBE_MAP_POSITIVE_X + f,
+            0,
+            gl::RGBA as i32,
+            64,
+            64,
+            0,
+            gl::RGBA,
+            gl::UNSIGNED_BYTE,
+            Some(&face),
+        );
+    }
+    g.generate_mipmap(gl::TEXTURE_CUBE_MAP);
+    g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, gl::LINEAR_MIPMAP_LINEAR as i32);
+    g.viewport(0, 0, H as i32, H as i32);
+    g.matrix_mode(gl::PROJECTION);
+    g.load_identity();
+    g.glu_perspective(40.0, 1.0, 0.1, 20.0);
+    g.matrix_mode(gl::MODELVIEW);
+    g.load_identity();
+    g.glu_look_at(0.0, -0.1, 1.5, 0.0, 0.4, 0.0, 0.0, 1.0, 0.0);
+    g.disable(gl::LIGHTING);
+    g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+    g.enable_client_state(gl::VERTEX_ARRAY);
+    g.enable_client_state(gl::TEXTURE_COORD_ARRAY);
+    g.vertex_pointer(3, 0, vp);
+    g.tex_coord_pointer(3, 0, vt);
+    let n = vp.len() as i32 / 3;
+    let mut times: [Vec<f64>; 3] = Default::default();
+    for _round in 0..3 {
+        for (k, t) in times.iter_mut().enumerate() {
+            g.disable(gl::TEXTURE_2D);
+            g.disable(gl::TEXTURE_CUBE_MAP);
+            match k {
+                0 => g.bind_texture(gl::TEXTURE_2D, polycube_tex),
+                1 => g.bind_texture(gl::TEXTURE_2D, names[0]),
+                _ => g.enable(gl::TEXTURE_CUBE_MAP),
+            }
+            if k < 2 {
+                g.enable(gl::TEXTURE_2D);
+            }
+            g.finish();
+            let t0 = std::time::Instant::now();
+            for _ in 0..20 {
+                g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+                g.draw_arrays(gl::TRIANGLES, 0, n);
+                g.finish();
+            }
+            t.push(t0.elapsed().as_secs_f64() * 1e3 / 20.0);
+        }
+    }
+    let median = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    let [mut a, mut b, mut c] = times;
+    println!(
+        "ms/frame (400x400, {} triangles): polycube {:.2}, 2D {:.2}, cube map {:.2}",
+        n / 3,
+        median(&mut a),
+        median(&mut b),
+        median(&mut c)
+    );
 }
