@@ -33,6 +33,14 @@ const uint PC_TRIPOD = 5u;
 const uint PC_TWIST_RIGHT = 6u;
 const uint PC_TWIST_LEFT = 7u;
 
+// PC_PERMS[p * 3 + r] without indexing a const array at run time (unoptimized SPIR-V copies
+// such an array into private memory on every call): 2 bits per entry, permutations 0-2 in
+// the first word, 3-5 in the second.
+int pc_perm(int p, int r) {
+    uint word = p < 3 ? 0x21624u : 0x6489u;
+    return int((word >> uint(2 * ((p % 3) * 3 + r))) & 3u);
+}
+
 // Sign of row r of rotation `code`.
 float pc_sign(uint code, int r) {
     return ((code >> (3u + uint(r))) & 1u) == 1u ? -1.0 : 1.0;
@@ -40,16 +48,16 @@ float pc_sign(uint code, int r) {
 
 // Canonical -> cell frame: (R q)[r] = sign_r q[perm[r]].
 vec3 pc_rot(uint code, vec3 q) {
-    int p = int(code & 7u) * 3;
-    return vec3(pc_sign(code, 0) * q[PC_PERMS[p]], pc_sign(code, 1) * q[PC_PERMS[p + 1]],
-                pc_sign(code, 2) * q[PC_PERMS[p + 2]]);
+    int p = int(code & 7u);
+    return vec3(pc_sign(code, 0) * q[pc_perm(p, 0)], pc_sign(code, 1) * q[pc_perm(p, 1)],
+                pc_sign(code, 2) * q[pc_perm(p, 2)]);
 }
 
 // Cell -> canonical frame (R transposed): out[perm[r]] = sign_r s[r].
 vec3 pc_rot_inv(uint code, vec3 s) {
-    int p = int(code & 7u) * 3;
+    int p = int(code & 7u);
     vec3 o;
-    for (int r = 0; r < 3; ++r) o[PC_PERMS[p + r]] = pc_sign(code, r) * s[r];
+    for (int r = 0; r < 3; ++r) o[pc_perm(p, r)] = pc_sign(code, r) * s[r];
     return o;
 }
 
@@ -67,10 +75,8 @@ PcPatch pc_patch(vec3 q, vec3 du, vec3 dv, vec2 origin) {
 }
 
 #if (PC_CLASSES & 120) != 0
-// Saddle and the 6-quarter classes: blend the rules of the faces the surface crosses
-// (weights 1/distance^2, so on each face exactly its own rule holds), then cast the line
-// through s along the blended direction onto the quarters and take the nearest hit.
-// Tables (regenerate with `cargo run -p ffvk-polycube --example print_glsl_tables`):
+// Tables of the blended classes, b = class - saddle (regenerate with
+// `cargo run -p ffvk-polycube --example print_glsl_tables`):
 // PC_FACE[b * 6 + axis * 2 + (side > 0)]: xyz = direction (w = 1) or centre (w = 2:
 // direction s - centre, w = 3: centre - s), w = 0: the surface does not cross that face;
 // quarters PC_Q*[b * 6 + i] (axis 3 = unused slot) with their patch unrolling.
@@ -113,39 +119,62 @@ const vec2 PC_QORIGIN[24] = vec2[24](
 );
 // END GENERATED
 
-PcPatch pc_blend(int b, vec3 s) {
-    vec3 d = vec3(0.0);
-    for (int f = 0; f < 6; ++f) {
-        vec4 r = PC_FACE[b * 6 + f];
-        if (r.w == 0.0) continue;
-        int axis = f / 2;
-        float side = (f & 1) == 1 ? 1.0 : -1.0;
-        vec3 dir = r.w == 1.0 ? r.xyz : (r.w == 2.0 ? s - r.xyz : r.xyz - s);
-        float len = length(dir);
-        if (len <= 1e-9) continue;
-        float delta = max(0.5 - side * s[axis], 0.0);
-        d += dir / (len * max(delta * delta, 1e-12));
-    }
-    PcPatch best = PcPatch(false, vec2(0.0), vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0));
-    float bt = 1e30;
-    for (int i = 0; i < 6; ++i) {
-        int k = b * 6 + i;
-        int axis = PC_QAXIS[k];
-        if (axis > 2) continue;
-        if (abs(d[axis]) <= 1e-9) continue;
-        float t = -s[axis] / d[axis];
-        vec3 h = s + d * t;
-        h[axis] = 0.0;
-        // Distance from the quarter's square (0 along the normal axis, where PC_QQUAD is 0).
-        vec3 m = h * PC_QQUAD[k];
-        vec3 o = max(max(-m, m - 0.5), vec3(0.0));
-        if (max(o.x, max(o.y, o.z)) < 1e-5 && abs(t) < bt) {
-            bt = abs(t);
-            best = pc_patch(h, PC_QU[k], PC_QV[k], PC_QORIGIN[k]);
-        }
-    }
-    return best;
+// One face rule's contribution to the blended direction.
+vec3 pc_face_term(vec4 r, int axis, float side, vec3 s) {
+    if (r.w == 0.0) return vec3(0.0);
+    vec3 dir = r.w == 1.0 ? r.xyz : (r.w == 2.0 ? s - r.xyz : r.xyz - s);
+    float len = length(dir);
+    if (len <= 1e-9) return vec3(0.0);
+    float delta = max(0.5 - side * s[axis], 0.0);
+    return dir / (len * max(delta * delta, 1e-12));
 }
+
+// Casts s along d onto one quarter; keeps the nearest hit in best / bt.
+void pc_quarter_hit(int axis, vec3 quad, vec3 du, vec3 dv, vec2 origin, vec3 s, vec3 d, inout PcPatch best,
+                    inout float bt) {
+    if (axis > 2 || abs(d[axis]) <= 1e-9) return;
+    float t = -s[axis] / d[axis];
+    vec3 h = s + d * t;
+    h[axis] = 0.0;
+    // Distance from the quarter's square (0 along the normal axis, where quad is 0).
+    vec3 m = h * quad;
+    vec3 o = max(max(-m, m - 0.5), vec3(0.0));
+    if (max(o.x, max(o.y, o.z)) < 1e-5 && abs(t) < bt) {
+        bt = abs(t);
+        best = pc_patch(h, du, dv, origin);
+    }
+}
+
+#define PC_FACE_TERM(B, F) pc_face_term(PC_FACE[(B) * 6 + (F)], (F) / 2, ((F) & 1) == 1 ? 1.0 : -1.0, s)
+#define PC_QUARTER(B, I) \
+    pc_quarter_hit(PC_QAXIS[(B) * 6 + (I)], PC_QQUAD[(B) * 6 + (I)], PC_QU[(B) * 6 + (I)], PC_QV[(B) * 6 + (I)], \
+                   PC_QORIGIN[(B) * 6 + (I)], s, d, best, bt)
+// Saddle and the 6-quarter classes: blend the rules of the faces the surface crosses
+// (weights 1/distance^2, so on each face exactly its own rule holds), then cast the line
+// through s along the blended direction onto the quarters and take the nearest hit. Every
+// table index is a constant (B is a literal), so no table is copied per fragment.
+#define PC_BLEND(B, NAME) \
+    PcPatch NAME(vec3 s) { \
+        vec3 d = PC_FACE_TERM(B, 0) + PC_FACE_TERM(B, 1) + PC_FACE_TERM(B, 2) + PC_FACE_TERM(B, 3) + \
+                 PC_FACE_TERM(B, 4) + PC_FACE_TERM(B, 5); \
+        PcPatch best = PcPatch(false, vec2(0.0), vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0)); \
+        float bt = 1e30; \
+        PC_QUARTER(B, 0); PC_QUARTER(B, 1); PC_QUARTER(B, 2); \
+        PC_QUARTER(B, 3); PC_QUARTER(B, 4); PC_QUARTER(B, 5); \
+        return best; \
+    }
+#if (PC_CLASSES & 8) != 0
+PC_BLEND(0, pc_blend_saddle)
+#endif
+#if (PC_CLASSES & 16) != 0
+PC_BLEND(1, pc_blend_tripod)
+#endif
+#if (PC_CLASSES & 32) != 0
+PC_BLEND(2, pc_blend_twist_right)
+#endif
+#if (PC_CLASSES & 64) != 0
+PC_BLEND(3, pc_blend_twist_left)
+#endif
 #endif
 
 // Central projection of canonical cell coordinates s (in [-0.5, 0.5]^3) onto the quarter
@@ -191,7 +220,18 @@ PcPatch pc_canonical(uint cls, vec3 s) {
     }
 #endif
 #if (PC_CLASSES & 120) != 0
-    if (cls >= PC_SADDLE && cls <= PC_TWIST_LEFT) return pc_blend(int(cls - PC_SADDLE), s);
+#if (PC_CLASSES & 8) != 0
+    if (cls == PC_SADDLE) return pc_blend_saddle(s);
+#endif
+#if (PC_CLASSES & 16) != 0
+    if (cls == PC_TRIPOD) return pc_blend_tripod(s);
+#endif
+#if (PC_CLASSES & 32) != 0
+    if (cls == PC_TWIST_RIGHT) return pc_blend_twist_right(s);
+#endif
+#if (PC_CLASSES & 64) != 0
+    if (cls == PC_TWIST_LEFT) return pc_blend_twist_left(s);
+#endif
 #endif
     return PcPatch(false, vec2(0.0), X, Y);
 }
