@@ -43,8 +43,17 @@ const ALPHA_FUNCS: [GLenum; 9] = [
 ];
 /// Crossbar sources of units 0–2 (all enabled: GL leaves a disabled unit's texel undefined,
 /// and llvmpipe's compiler fills the undefined channels with whatever folds best).
-const SOURCES: [GLenum; 9] =
-    [gl::TEXTURE, gl::CONSTANT, gl::PRIMARY_COLOR, gl::PREVIOUS, gl::TEXTURE1, gl::TEXTURE0, gl::TEXTURE2, gl::ZERO, gl::ONE];
+const SOURCES: [GLenum; 9] = [
+    gl::TEXTURE,
+    gl::CONSTANT,
+    gl::PRIMARY_COLOR,
+    gl::PREVIOUS,
+    gl::TEXTURE1,
+    gl::TEXTURE0,
+    gl::TEXTURE2,
+    gl::ZERO,
+    gl::ONE,
+];
 const RGB_OPERANDS: [GLenum; 4] = [gl::SRC_COLOR, gl::ONE_MINUS_SRC_COLOR, gl::SRC_ALPHA, gl::ONE_MINUS_SRC_ALPHA];
 const ALPHA_OPERANDS: [GLenum; 2] = [gl::SRC_ALPHA, gl::ONE_MINUS_SRC_ALPHA];
 const SCALES: [f32; 3] = [1.0, 2.0, 4.0];

@@ -12,9 +12,7 @@ const H: u32 = 120;
 
 /// An 8-texel RGBA row of level `level` (each level its own hues, so mip selection shows).
 fn row(width: usize, level: u8) -> Vec<u8> {
-    (0..width as u8)
-        .flat_map(|i| [30 + i * 28, 220 - i * 25 + level * 10, 60 + level * 60, 255 - i * 9])
-        .collect()
+    (0..width as u8).flat_map(|i| [30 + i * 28, 220 - i * 25 + level * 10, 60 + level * 60, 255 - i * 9]).collect()
 }
 
 fn texture_1d(g: &mut dyn Gl) -> u32 {
@@ -23,7 +21,16 @@ fn texture_1d(g: &mut dyn Gl) -> u32 {
     for level in 0..4u8 {
         let w = 8 >> level;
         let data = row(w as usize, level);
-        g.tex_image_1d(gl::TEXTURE_1D, i32::from(level), gl::RGBA as i32, w, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&data));
+        g.tex_image_1d(
+            gl::TEXTURE_1D,
+            i32::from(level),
+            gl::RGBA as i32,
+            w,
+            0,
+            gl::RGBA,
+            gl::UNSIGNED_BYTE,
+            Some(&data),
+        );
     }
     g.tex_parameter_fv(gl::TEXTURE_1D, gl::TEXTURE_BORDER_COLOR, &[1.0, 0.0, 1.0, 1.0]);
     // GL ignores T for a 1D texture: a border in T must not show.
@@ -101,7 +108,17 @@ fn scene(enable_1d: bool) -> impl Fn(&mut dyn Gl) {
         // incomplete 2D object leaves the unit to 1D.
         let t2 = g.gen_textures(1)[0];
         g.bind_texture(gl::TEXTURE_2D, t2);
-        g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGB as i32, 2, 2, 0, gl::RGB, gl::UNSIGNED_BYTE, Some(&[200, 50, 50, 50, 200, 50, 0, 0, 50, 50, 200, 200, 200, 50, 0, 0]));
+        g.tex_image_2d(
+            gl::TEXTURE_2D,
+            0,
+            gl::RGB as i32,
+            2,
+            2,
+            0,
+            gl::RGB,
+            gl::UNSIGNED_BYTE,
+            Some(&[200, 50, 50, 50, 200, 50, 0, 0, 50, 50, 200, 200, 200, 50, 0, 0]),
+        );
         g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
         g.enable(gl::TEXTURE_2D);
         quad(g, (0.0, 96.0, 80.0, 24.0), (0.0, 1.0));

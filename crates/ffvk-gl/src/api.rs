@@ -348,7 +348,16 @@ pub trait Gl {
     }
     /// glCopyTexImage1D: one row of the read framebuffer. The default does nothing.
     #[allow(clippy::too_many_arguments)]
-    fn copy_tex_image_1d(&mut self, target: GLenum, level: i32, internal_format: GLenum, x: i32, y: i32, width: i32, border: i32) {
+    fn copy_tex_image_1d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal_format: GLenum,
+        x: i32,
+        y: i32,
+        width: i32,
+        border: i32,
+    ) {
         let _ = (target, level, internal_format, x, y, width, border);
     }
     /// glCopyTexSubImage1D. The default does nothing.

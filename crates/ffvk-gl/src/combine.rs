@@ -77,10 +77,12 @@ impl Default for CombineKey {
 }
 
 fn shift(scale: f32) -> u8 {
-    match scale {
-        s if s == 4.0 => 2,
-        s if s == 2.0 => 1,
-        _ => 0,
+    if scale == 4.0 {
+        2
+    } else if scale == 2.0 {
+        1
+    } else {
+        0
     }
 }
 

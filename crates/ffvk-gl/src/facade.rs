@@ -627,7 +627,18 @@ impl<B: Backend> Gl for GlContext<B> {
         ty: GLenum,
         pixels: Option<&[u8]>,
     ) {
-        crate::texcalls::tex_image_2d(self, false, target, level, internal_format, (width, height), border, format, ty, pixels)
+        crate::texcalls::tex_image_2d(
+            self,
+            false,
+            target,
+            level,
+            internal_format,
+            (width, height),
+            border,
+            format,
+            ty,
+            pixels,
+        )
     }
 
     fn tex_sub_image_2d(
@@ -642,7 +653,17 @@ impl<B: Backend> Gl for GlContext<B> {
         ty: GLenum,
         pixels: &[u8],
     ) {
-        crate::texcalls::tex_sub_image_2d(self, false, target, level, (xoffset, yoffset), (width, height), format, ty, pixels)
+        crate::texcalls::tex_sub_image_2d(
+            self,
+            false,
+            target,
+            level,
+            (xoffset, yoffset),
+            (width, height),
+            format,
+            ty,
+            pixels,
+        )
     }
 
     fn copy_tex_image_2d(
@@ -686,7 +707,18 @@ impl<B: Backend> Gl for GlContext<B> {
         pixels: Option<&[u8]>,
     ) {
         crate::texcalls::with_1d_unpack(self, |g| {
-            crate::texcalls::tex_image_2d(g, true, target, level, internal_format, (width, 1), border, format, ty, pixels)
+            crate::texcalls::tex_image_2d(
+                g,
+                true,
+                target,
+                level,
+                internal_format,
+                (width, 1),
+                border,
+                format,
+                ty,
+                pixels,
+            )
         })
     }
 
@@ -706,7 +738,16 @@ impl<B: Backend> Gl for GlContext<B> {
         })
     }
 
-    fn copy_tex_image_1d(&mut self, target: GLenum, level: i32, internal_format: GLenum, x: i32, y: i32, width: i32, border: i32) {
+    fn copy_tex_image_1d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal_format: GLenum,
+        x: i32,
+        y: i32,
+        width: i32,
+        border: i32,
+    ) {
         crate::texcopy::copy_tex_image_2d(self, true, target, level, internal_format, [x, y, width, 1], border)
     }
 

@@ -9,8 +9,8 @@
 //! is a bool, a bit mask over lights or a closed enum: the GLSL codes the templates
 //! branch on are generated from these enums by `ffvk-shadergen`.
 
-pub use crate::combine::CombineKey;
 use crate::cmd::{BoundUnit, DrawState, Paraboloid, Prim};
+pub use crate::combine::CombineKey;
 use crate::enums::{ColorMaterialMode, CompareFunc, EnvMode, Face, FogMode, PolygonMode, TexGenMode, Wrap};
 use crate::pixels::BaseFormat;
 use crate::texture::TexTarget;
@@ -240,7 +240,8 @@ fn vertex_unit(u: &BoundUnit) -> VertexUnitKey {
 fn fragment_unit(u: &BoundUnit) -> FragmentUnitKey {
     let (env_color, env_alpha) = lower_env(u.env_mode, u.levels.format);
     // GL_CLAMP on a cube map is handled by the sampler's per-face clamping.
-    let st = (u.params.wrap.map(|w| matches!(w, Wrap::Clamp | Wrap::MirrorClamp)), u.params.wrap.map(Wrap::mirrors_once));
+    let st =
+        (u.params.wrap.map(|w| matches!(w, Wrap::Clamp | Wrap::MirrorClamp)), u.params.wrap.map(Wrap::mirrors_once));
     let (gl_clamp, mirror) = match u.target {
         TexTarget::Tex2D => st,
         // A 1D texture reads s only.

@@ -5,7 +5,9 @@ use crate::cmd::Cmd;
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::pixels::{self, BaseFormat};
-use crate::texture::{image_target_any, image_target_of, Level, TexTarget, TextureObject, MAX_LEVELS, MAX_TEXTURE_SIZE};
+use crate::texture::{
+    image_target_any, image_target_of, Level, TexTarget, TextureObject, MAX_LEVELS, MAX_TEXTURE_SIZE,
+};
 use crate::GLenum;
 
 /// glGenTextures.
@@ -191,7 +193,9 @@ pub(crate) fn level_reason(target: GLenum, level: i32, w: i32, h: i32, border: i
     let max = MAX_TEXTURE_SIZE;
     match check_level(target, level, w, h, border) {
         Ok(_) => String::new(),
-        Err(_) if image_target_any(target).is_none() => format!("target {} is not a texture image target", label(target)),
+        Err(_) if image_target_any(target).is_none() => {
+            format!("target {} is not a texture image target", label(target))
+        }
         Err(_) if level < 0 || level as usize >= MAX_LEVELS => format!("level {level} is outside 0..{MAX_LEVELS}"),
         Err(_) if w < 0 || h < 0 => format!("size {w}x{h} is negative"),
         Err(_) if border != 0 => format!("border {border} is not supported (only 0)"),

@@ -522,7 +522,15 @@ pub trait TypedGl: Gl {
         ty: PixelType,
         pixels: &[u8],
     ) {
-        self.tex_sub_image_1d(gl::TEXTURE_1D, i32::from(level), xoffset, size_param(width), format.gl(), ty.gl(), pixels);
+        self.tex_sub_image_1d(
+            gl::TEXTURE_1D,
+            i32::from(level),
+            xoffset,
+            size_param(width),
+            format.gl(),
+            ty.gl(),
+            pixels,
+        );
     }
 
     /// glCopyTexImage1D(GL_TEXTURE_1D) with no border: `width` pixels of the read

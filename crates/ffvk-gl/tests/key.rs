@@ -99,11 +99,7 @@ const CHANGES: &[Change] = &[
         |g| g.tex_env_i(gl::TEXTURE_ENV, gl::COMBINE_RGB, gl::DOT3_RGB as i32),
         |_, _| {},
     ),
-    (
-        "TEXTURE_1D beside a complete TEXTURE_2D (2D wins: no change)",
-        |g| g.enable(gl::TEXTURE_1D),
-        |_, _| {},
-    ),
+    ("TEXTURE_1D beside a complete TEXTURE_2D (2D wins: no change)", |g| g.enable(gl::TEXTURE_1D), |_, _| {}),
     (
         "wrap S CLAMP",
         |g| g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::CLAMP as i32),

@@ -535,7 +535,16 @@ impl Gl for RefGl {
     ) {
         self.tex_sub_image_1d_impl(target, level, xoffset, width, format, ty, pixels)
     }
-    fn copy_tex_image_1d(&mut self, target: GLenum, level: i32, internal_format: GLenum, x: i32, y: i32, width: i32, border: i32) {
+    fn copy_tex_image_1d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal_format: GLenum,
+        x: i32,
+        y: i32,
+        width: i32,
+        border: i32,
+    ) {
         call!(self.CopyTexImage1D(target, level, internal_format, x, y, width, border))
     }
     fn copy_tex_sub_image_1d(&mut self, target: GLenum, level: i32, xoffset: i32, x: i32, y: i32, width: i32) {

@@ -199,7 +199,8 @@ pub fn sampler(u: &BoundUnit, max_bias: f32) -> SamplerDesc {
     let bias = p.lod_bias + u.unit_lod_bias;
     let bias = if bias.is_nan() { 0.0 } else { bias.clamp(-max_bias, max_bias) };
     let border = u.levels.format.expand(p.border).map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) });
-    let mut wraps = [address(p.wrap[0], border_clamp), address(p.wrap[1], border_clamp), address(p.wrap[2], border_clamp)];
+    let mut wraps =
+        [address(p.wrap[0], border_clamp), address(p.wrap[1], border_clamp), address(p.wrap[2], border_clamp)];
     if u.target == TexTarget::Tex1D {
         // A 1D texture is a 2D image of height 1 read at t = 0.5: T must not reach a border.
         wraps[1] = vk::SamplerAddressMode::CLAMP_TO_EDGE;

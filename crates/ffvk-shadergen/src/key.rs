@@ -9,7 +9,8 @@ use ffvk_gl::enums::{
     ColorMaterialMode, CombineFunc, CombineOperand, CombineSource, CompareFunc, Face, FogMode, TexGenMode,
 };
 pub use ffvk_gl::key::{
-    CombineKey, EnvAlpha, EnvColor, FragmentKey, FragmentUnitKey, LightKey, VertexKey, VertexUnitKey, MAX_LIGHTS, MAX_UNITS,
+    CombineKey, EnvAlpha, EnvColor, FragmentKey, FragmentUnitKey, LightKey, VertexKey, VertexUnitKey, MAX_LIGHTS,
+    MAX_UNITS,
 };
 use ffvk_gl::pixels::BaseFormat;
 use ffvk_gl::texture::TexTarget;

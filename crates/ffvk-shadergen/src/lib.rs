@@ -8,6 +8,6 @@ mod key;
 
 pub use compile::{source, ShaderCompiler, ShaderError, Stage};
 pub use key::{
-    codes, fragment_defines, vertex_defines, CombineKey, EnvAlpha, EnvColor, FragmentKey, FragmentUnitKey, LightKey, ShaderKey,
-    VertexKey, VertexUnitKey, MAX_LIGHTS, MAX_UNITS,
+    codes, fragment_defines, vertex_defines, CombineKey, EnvAlpha, EnvColor, FragmentKey, FragmentUnitKey, LightKey,
+    ShaderKey, VertexKey, VertexUnitKey, MAX_LIGHTS, MAX_UNITS,
 };

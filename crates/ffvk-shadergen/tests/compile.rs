@@ -109,8 +109,7 @@ fn glsl_codes_come_from_the_rust_enums() {
     let generated: Vec<&str> = codes().into_iter().map(|(n, _)| n).collect();
     let fields: Vec<String> = ShaderKey::default().defines().into_iter().map(|(n, _)| n).collect();
     let prefixes = ["TARGET_", "GEN_", "ENV_RGB_", "ENV_A_", "EXPAND_", "ALPHA_", "CM_", "PARABOLOID_", "CMB_"];
-    for file in
-        [
+    for file in [
         "ff.vert",
         "ff.frag",
         "common.glsl",
@@ -120,8 +119,7 @@ fn glsl_codes_come_from_the_rust_enums() {
         "combine.glsl",
         "lighting.glsl",
         "light_one.glsl",
-    ]
-    {
+    ] {
         let text = source(file).expect("source");
         for line in text.lines() {
             let code = line.split("//").next().unwrap_or("");
