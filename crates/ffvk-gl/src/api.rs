@@ -459,6 +459,31 @@ pub trait Gl {
         };
         self.draw_elements_u32(mode, &decoded[..n.min(decoded.len())]);
     }
+    /// glGetTexParameterfv of the object bound to `target` on the active unit: every
+    /// sampler parameter (filters, wraps, border colour, LOD range and bias, base/max
+    /// level, GENERATE_MIPMAP, PRIORITY, RESIDENT). Empty after an error. The default
+    /// returns nothing.
+    fn get_tex_parameter_fv(&mut self, target: GLenum, pname: GLenum) -> Vec<f32> {
+        let _ = (target, pname);
+        Vec::new()
+    }
+    /// glGetTexParameteriv: as [`Gl::get_tex_parameter_fv`] (reals truncated, the border
+    /// colour converted as GL converts colours). The default returns nothing.
+    fn get_tex_parameter_iv(&mut self, target: GLenum, pname: GLenum) -> Vec<i32> {
+        let _ = (target, pname);
+        Vec::new()
+    }
+    /// glGetTexGenfv of the active unit (TEXTURE_GEN_MODE, OBJECT_PLANE, EYE_PLANE). The
+    /// default returns nothing.
+    fn get_tex_gen_fv(&mut self, coord: GLenum, pname: GLenum) -> Vec<f32> {
+        let _ = (coord, pname);
+        Vec::new()
+    }
+    /// glGetTexGeniv (planes truncated). The default returns nothing.
+    fn get_tex_gen_iv(&mut self, coord: GLenum, pname: GLenum) -> Vec<i32> {
+        let _ = (coord, pname);
+        Vec::new()
+    }
     /// glGetTexEnvfv of the active unit: TEXTURE_ENV_MODE, TEXTURE_ENV_COLOR (4 values),
     /// COMBINE_RGB/ALPHA, SOURCEn_RGB/ALPHA, OPERANDn_RGB/ALPHA, RGB_SCALE, ALPHA_SCALE of
     /// TEXTURE_ENV, or TEXTURE_LOD_BIAS of TEXTURE_FILTER_CONTROL; enums as their value.

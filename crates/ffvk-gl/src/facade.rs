@@ -866,6 +866,22 @@ impl<B: Backend> Gl for GlContext<B> {
         crate::vertex::draw_elements_typed(self, mode, count, ty, indices)
     }
 
+    fn get_tex_parameter_fv(&mut self, target: GLenum, pname: GLenum) -> Vec<f32> {
+        crate::texparams::get_tex_parameter(self, target, pname).map(|v| v.floats()).unwrap_or_default()
+    }
+
+    fn get_tex_parameter_iv(&mut self, target: GLenum, pname: GLenum) -> Vec<i32> {
+        crate::texparams::get_tex_parameter(self, target, pname).map(|v| v.ints()).unwrap_or_default()
+    }
+
+    fn get_tex_gen_fv(&mut self, coord: GLenum, pname: GLenum) -> Vec<f32> {
+        crate::texparams::get_tex_gen(self, coord, pname).map(|v| v.floats()).unwrap_or_default()
+    }
+
+    fn get_tex_gen_iv(&mut self, coord: GLenum, pname: GLenum) -> Vec<i32> {
+        crate::texparams::get_tex_gen(self, coord, pname).map(|v| v.ints()).unwrap_or_default()
+    }
+
     fn get_tex_env_fv(&mut self, target: GLenum, pname: GLenum) -> Vec<f32> {
         crate::texparams::get_tex_env(self, target, pname).map(|v| v.floats()).unwrap_or_default()
     }

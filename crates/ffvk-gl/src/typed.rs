@@ -191,6 +191,26 @@ pub trait TypedGl: Gl {
         self.tex_env_f(gl::TEXTURE_ENV, gl::ALPHA_SCALE, alpha.value());
     }
 
+    /// glGetTexParameterfv of the object bound to `target` on the active unit.
+    fn tex_parameter_value(&mut self, target: TextureTarget, pname: TexParam) -> Vec<f32> {
+        self.get_tex_parameter_fv(target.gl(), pname.gl())
+    }
+
+    /// glGetTexParameteriv of the object bound to `target` on the active unit.
+    fn tex_parameter_ints(&mut self, target: TextureTarget, pname: TexParam) -> Vec<i32> {
+        self.get_tex_parameter_iv(target.gl(), pname.gl())
+    }
+
+    /// glGetTexGenfv of the active unit.
+    fn tex_gen_value(&mut self, coord: Coord, pname: TexGenParam) -> Vec<f32> {
+        self.get_tex_gen_fv(coord.gl(), pname.gl())
+    }
+
+    /// glGetTexGeniv of the active unit.
+    fn tex_gen_ints(&mut self, coord: Coord, pname: TexGenParam) -> Vec<i32> {
+        self.get_tex_gen_iv(coord.gl(), pname.gl())
+    }
+
     /// glGetTexEnvfv(GL_TEXTURE_ENV, pname) of the active unit.
     fn tex_env_value(&mut self, pname: TexEnvParam) -> Vec<f32> {
         self.get_tex_env_fv(gl::TEXTURE_ENV, pname.gl())

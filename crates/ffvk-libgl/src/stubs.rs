@@ -36,9 +36,9 @@ stubs! {
     glStencilFunc glStencilOp glStencilMask glClearStencil
     glLogicOp glLineStipple glPolygonStipple glBitmap glClipPlane glGetClipPlane
     glTexImage3D glTexSubImage3D
-    glGetTexImage glGetTexLevelParameteriv glGetTexLevelParameterfv glGetTexParameteriv
-    glGetTexParameterfv glGetLightfv glGetLightiv glGetMaterialfv glGetMaterialiv
-    glGetTexGenfv glGetTexGeniv glInterleavedArrays glEdgeFlag glEdgeFlagv
+    glGetTexImage glGetTexLevelParameteriv glGetTexLevelParameterfv
+    glGetLightfv glGetLightiv glGetMaterialfv glGetMaterialiv
+    glInterleavedArrays glEdgeFlag glEdgeFlagv
     glEdgeFlagPointer glIndexi glIndexf glIndexPointer glClearIndex glClearAccum glAccum
     glSelectBuffer glRenderMode glInitNames glPushName glPopName glLoadName glPassThrough
     glFeedbackBuffer glEvalCoord1f glEvalCoord2f glMap1f glMap2f glMapGrid1f glMapGrid2f

@@ -314,6 +314,54 @@ impl Gl for RefGl {
             .max();
         self.checked_draw_elements(mode, ty, indices.as_ptr().cast(), n, max)
     }
+    fn get_tex_parameter_fv(&mut self, target: GLenum, pname: GLenum) -> Vec<f32> {
+        let n = if pname == c::TEXTURE_BORDER_COLOR { 4 } else { 1 };
+        let mut v = vec![f32::NAN; 16];
+        let g = self.current();
+        // SAFETY: context current; GL writes at most 4 floats for a texture parameter.
+        unsafe { g.GetTexParameterfv(target, pname, v.as_mut_ptr()) };
+        if v[0].is_nan() {
+            return Vec::new();
+        }
+        v.truncate(n);
+        v
+    }
+    fn get_tex_parameter_iv(&mut self, target: GLenum, pname: GLenum) -> Vec<i32> {
+        let n = if pname == c::TEXTURE_BORDER_COLOR { 4 } else { 1 };
+        let mut v = vec![i32::MIN; 16];
+        let g = self.current();
+        // SAFETY: context current; GL writes at most 4 integers for a texture parameter.
+        unsafe { g.GetTexParameteriv(target, pname, v.as_mut_ptr()) };
+        if v[0] == i32::MIN {
+            return Vec::new();
+        }
+        v.truncate(n);
+        v
+    }
+    fn get_tex_gen_fv(&mut self, coord: GLenum, pname: GLenum) -> Vec<f32> {
+        let n = if pname == c::TEXTURE_GEN_MODE { 1 } else { 4 };
+        let mut v = vec![f32::NAN; 16];
+        let g = self.current();
+        // SAFETY: context current; GL writes at most 4 floats for a texgen parameter.
+        unsafe { g.GetTexGenfv(coord, pname, v.as_mut_ptr()) };
+        if v[0].is_nan() {
+            return Vec::new();
+        }
+        v.truncate(n);
+        v
+    }
+    fn get_tex_gen_iv(&mut self, coord: GLenum, pname: GLenum) -> Vec<i32> {
+        let n = if pname == c::TEXTURE_GEN_MODE { 1 } else { 4 };
+        let mut v = vec![i32::MIN; 16];
+        let g = self.current();
+        // SAFETY: context current; GL writes at most 4 integers for a texgen parameter.
+        unsafe { g.GetTexGeniv(coord, pname, v.as_mut_ptr()) };
+        if v[0] == i32::MIN {
+            return Vec::new();
+        }
+        v.truncate(n);
+        v
+    }
     fn get_tex_env_fv(&mut self, target: GLenum, pname: GLenum) -> Vec<f32> {
         let n = if pname == c::TEXTURE_ENV_COLOR { 4 } else { 1 };
         let mut v = vec![f32::NAN; 16];

@@ -1,5 +1,6 @@
 //! Token families of GL_COMBINE (ARB/EXT_texture_env_combine, ARB_texture_env_dot3,
-//! ARB_texture_env_crossbar and ATI_texture_env_combine3, as Mesa exposes them to GL 2.1).
+//! ARB_texture_env_crossbar and ATI_texture_env_combine3, as Mesa exposes them to GL 2.1),
+//! and the pnames of the texture queries (glGetTexEnv, glGetTexParameter, glGetTexGen).
 
 use super::UnknownEnum;
 use crate::consts as gl;
@@ -210,5 +211,51 @@ impl CombineScale {
             Self::Two => 2.0,
             Self::Four => 4.0,
         }
+    }
+}
+
+gl_enum! {
+    /// glGetTexParameter's pnames.
+    TexParam {
+        /// GL_TEXTURE_MIN_FILTER.
+        MinFilter = gl::TEXTURE_MIN_FILTER,
+        /// GL_TEXTURE_MAG_FILTER.
+        MagFilter = gl::TEXTURE_MAG_FILTER,
+        /// GL_TEXTURE_WRAP_S.
+        WrapS = gl::TEXTURE_WRAP_S,
+        /// GL_TEXTURE_WRAP_T.
+        WrapT = gl::TEXTURE_WRAP_T,
+        /// GL_TEXTURE_WRAP_R.
+        WrapR = gl::TEXTURE_WRAP_R,
+        /// GL_TEXTURE_BORDER_COLOR (four values).
+        BorderColor = gl::TEXTURE_BORDER_COLOR,
+        /// GL_TEXTURE_MIN_LOD.
+        MinLod = gl::TEXTURE_MIN_LOD,
+        /// GL_TEXTURE_MAX_LOD.
+        MaxLod = gl::TEXTURE_MAX_LOD,
+        /// GL_TEXTURE_BASE_LEVEL.
+        BaseLevel = gl::TEXTURE_BASE_LEVEL,
+        /// GL_TEXTURE_MAX_LEVEL.
+        MaxLevel = gl::TEXTURE_MAX_LEVEL,
+        /// GL_TEXTURE_LOD_BIAS.
+        LodBias = gl::TEXTURE_LOD_BIAS,
+        /// GL_GENERATE_MIPMAP.
+        GenerateMipmap = gl::GENERATE_MIPMAP,
+        /// GL_TEXTURE_PRIORITY.
+        Priority = gl::TEXTURE_PRIORITY,
+        /// GL_TEXTURE_RESIDENT.
+        Resident = gl::TEXTURE_RESIDENT,
+    }
+}
+
+gl_enum! {
+    /// glGetTexGen's pnames.
+    TexGenParam {
+        /// GL_TEXTURE_GEN_MODE.
+        Mode = gl::TEXTURE_GEN_MODE,
+        /// GL_OBJECT_PLANE (four values).
+        ObjectPlane = gl::OBJECT_PLANE,
+        /// GL_EYE_PLANE (four values, in eye coordinates).
+        EyePlane = gl::EYE_PLANE,
     }
 }

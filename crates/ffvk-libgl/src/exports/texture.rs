@@ -147,6 +147,26 @@ exports! { procs;
     glTexEnvf(target: u32, pname: u32, v: f32) => |c| if is_real(pname) { c.gl.tex_env_f(target, pname, v) } else { c.gl.tex_env_i(target, pname, v as i32) };
     glTexEnviv(target: u32, pname: u32, p: *const i32) => |c| tex_env_v(c, target, pname, unsafe { params(pname, p, true) });
     glTexEnvfv(target: u32, pname: u32, p: *const f32) => |c| tex_env_v(c, target, pname, unsafe { params(pname, p, false) });
+    glGetTexParameterfv(target: u32, pname: u32, out: *mut f32) => |c| {
+        let v = c.gl.get_tex_parameter_fv(target, pname);
+        // SAFETY: GL's contract: `out` has room for every value of `pname` (4 at most).
+        unsafe { crate::ffi::write(out, &v) }
+    };
+    glGetTexParameteriv(target: u32, pname: u32, out: *mut i32) => |c| {
+        let v = c.gl.get_tex_parameter_iv(target, pname);
+        // SAFETY: as glGetTexParameterfv.
+        unsafe { crate::ffi::write(out, &v) }
+    };
+    glGetTexGenfv(coord: u32, pname: u32, out: *mut f32) => |c| {
+        let v = c.gl.get_tex_gen_fv(coord, pname);
+        // SAFETY: GL's contract: `out` has room for every value of `pname` (4 at most).
+        unsafe { crate::ffi::write(out, &v) }
+    };
+    glGetTexGeniv(coord: u32, pname: u32, out: *mut i32) => |c| {
+        let v = c.gl.get_tex_gen_iv(coord, pname);
+        // SAFETY: as glGetTexGenfv.
+        unsafe { crate::ffi::write(out, &v) }
+    };
     glGetTexEnvfv(target: u32, pname: u32, out: *mut f32) => |c| {
         let v = c.gl.get_tex_env_fv(target, pname);
         // SAFETY: GL's contract: `out` has room for every value of `pname` (4 at most).
