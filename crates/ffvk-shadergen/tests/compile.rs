@@ -47,7 +47,7 @@ fn all_keys() -> Vec<ShaderKey> {
             texmat: true,
         };
         k.fs.units[i] = FragmentUnitKey {
-            target: Some(if i % 2 == 0 { TexTarget::Tex2D } else { TexTarget::CubeMap }),
+            target: Some([TexTarget::Tex2D, TexTarget::CubeMap, TexTarget::Tex1D][i % 3]),
             env_color: EnvColor::ALL[i % 6],
             env_alpha: EnvAlpha::ALL[i % 5],
             gl_clamp: [true, true, false],
