@@ -151,15 +151,7 @@ pub fn generate(mesh: &Mesh, opt: &Options) -> Result<Atlas> {
         // Cutting adds seams: with few charts (where a probe is cheap) keep
         // the cut charts only when they pack clearly better.
         charts = if split.len() != charts.len() && split.len() <= PROBE_MAX_CHARTS {
-            let popt =
-                pack::PackOptions { resolution: opt.resolution, padding: opt.padding, max_aspect: opt.max_aspect };
-            let cover = |cs: &[ChartUv]| {
-                let scale: Vec<f64> = cs.iter().map(chart_stretch_scale).collect();
-                let inputs: Vec<pack::ChartInput> =
-                    cs.iter().map(|c| (c.uv.as_slice(), c.topo.corners.as_slice())).collect();
-                pack::probe_cover(&inputs, &scale, &popt)
-            };
-            let (whole, cut) = (cover(&charts), cover(&split));
+            let (whole, cut) = (probe(&charts, opt), probe(&split, opt));
             if trace {
                 eprintln!("split long: cover {whole:.4e} whole, {cut:.4e} cut");
             }
@@ -173,6 +165,20 @@ pub fn generate(mesh: &Mesh, opt: &Options) -> Result<Atlas> {
         };
         if trace {
             eprintln!("split long {:?} ({} charts)", t0.elapsed(), charts.len());
+        }
+        if charts.len() <= strips::FEW_CHARTS {
+            // A few charts are compared well enough at a quarter of the
+            // resolution (the probe packs at half of what it is given).
+            let coarse = Options { resolution: (opt.resolution / 2).max(256), ..opt.clone() };
+            let few = strips::split_few(mesh, &adj, charts.clone(), SPLIT_MIN_GAIN, |cs| probe(cs, &coarse));
+            // The coarse probe cannot hold a 2-texel gutter exactly: the
+            // chosen set must also pack better at half resolution.
+            if few.len() != charts.len() && probe(&few, opt) > SPLIT_MIN_GAIN * probe(&charts, opt) {
+                charts = few;
+            }
+            if trace {
+                eprintln!("split few {:?} ({} charts)", t0.elapsed(), charts.len());
+            }
         }
     }
     // Sander et al.: per-chart scale ∝ (stretch energy / area)^(1/4)
@@ -231,6 +237,15 @@ pub fn generate(mesh: &Mesh, opt: &Options) -> Result<Atlas> {
 const PROBE_MAX_CHARTS: usize = 64;
 /// Cut charts are kept when they cover this much more than the whole ones.
 const SPLIT_MIN_GAIN: f64 = 1.02;
+
+/// Texels a half-resolution packing probe of `cs` covers (comparable
+/// between chart sets of one mesh).
+fn probe(cs: &[ChartUv], opt: &Options) -> f64 {
+    let popt = pack::PackOptions { resolution: opt.resolution, padding: opt.padding, max_aspect: opt.max_aspect };
+    let scale: Vec<f64> = cs.iter().map(chart_stretch_scale).collect();
+    let inputs: Vec<pack::ChartInput> = cs.iter().map(|c| (c.uv.as_slice(), c.topo.corners.as_slice())).collect();
+    pack::probe_cover(&inputs, &scale, &popt)
+}
 
 /// (E / A)^(1/4) where E is the chart's L2 stretch energy and A its area.
 fn chart_stretch_scale(c: &ChartUv) -> f64 {

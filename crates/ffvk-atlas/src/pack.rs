@@ -66,12 +66,14 @@ pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<P
     // full resolution.  Small meshes (packing is cheap) pack all three.
     let tris: usize = charts.iter().map(|c| c.1.len()).sum();
     let cover = |p: &Packed| p.texel_density * p.texel_density * p.aspect;
-    // One small chart: the minimum rectangle is not always the orientation
-    // that fits the square best (a triangle); try eight base angles.
-    if charts.len() == 1 && tris <= TURN_TRIS {
+    // A few small charts: the minimum rectangle is not always the
+    // orientation that fits the square best (a triangle, two triangles);
+    // try eight base angles (and, for several charts, the other orders).
+    if !charts.is_empty() && charts.len() <= FEW_CHARTS && tris <= TURN_TRIS {
         let mut best: Option<Packed> = None;
-        for k in 0..TURNS {
-            if let Ok(p) = pack_in(charts, scale, opt, Order::Turned(k), false) {
+        let others = if charts.len() > 1 { &[Order::Rect, Order::Long][..] } else { &[] };
+        for &by in (0..TURNS).map(Order::Turned).collect::<Vec<_>>().iter().chain(others) {
+            if let Ok(p) = pack_in(charts, scale, opt, by, false) {
                 if best.as_ref().is_none_or(|b| cover(&p) > cover(b) * (1.0 + 1e-9)) {
                     best = Some(Packed { attempts: p.attempts + best.as_ref().map_or(0, |b| b.attempts), ..p });
                 }

@@ -101,6 +101,71 @@ pub fn split_long(mesh: &Mesh, adj: &[[Option<u32>; 3]], charts: Vec<ChartUv>) -
     out
 }
 
+/// Charts up to which [`split_few`] looks for a finer granularity.
+pub const FEW_CHARTS: usize = 8;
+/// Levels of halving [`split_few`] looks ahead.
+const FEW_LEVELS: usize = 3;
+
+/// A few charts of similar size (a capped cylinder's three side squares and
+/// two caps, a ring cut into two crescents) cannot tile a square however
+/// they are ordered or turned: the layout leaves a column or a band empty.
+/// Cutting them finer can: this tries, for up to [`FEW_LEVELS`] levels,
+/// halving the largest chart and halving every chart of at least half its
+/// area (across the long axis, keeping UVs), follows the candidate that
+/// covers more (`cover`, a packing probe) even when it is not yet better,
+/// since a ring needs two levels before its pieces pack, and returns the
+/// set that covers most, the uncut one unless a cut set covers more than
+/// `min_gain` times as much (cuts cost seams).
+pub fn split_few(
+    mesh: &Mesh,
+    adj: &[[Option<u32>; 3]],
+    charts: Vec<ChartUv>,
+    min_gain: f64,
+    cover: impl Fn(&[ChartUv]) -> f64,
+) -> Vec<ChartUv> {
+    let trace = std::env::var_os("FFVK_ATLAS_TRACE").is_some();
+    let mut best_cover = cover(&charts);
+    let mut best: Option<Vec<ChartUv>> = None;
+    let mut cur = charts.clone();
+    let mut scratch = Vec::new();
+    for level in 0..FEW_LEVELS {
+        let areas: Vec<f64> = cur.iter().map(chart_area).collect();
+        let top = areas.iter().copied().fold(0.0, f64::max);
+        let halve = |pick: &dyn Fn(usize) -> bool, scratch: &mut Vec<u32>| {
+            let mut out = Vec::with_capacity(2 * cur.len());
+            let mut cut_any = false;
+            for (i, c) in cur.iter().enumerate() {
+                if pick(i) && c.topo.faces.len() >= 4 {
+                    let parts = cut(mesh, adj, c, extent(&c.uv).2, 2, scratch);
+                    if parts.len() >= 2 {
+                        out.extend(parts);
+                        cut_any = true;
+                        continue;
+                    }
+                }
+                out.push(c.clone());
+            }
+            cut_any.then_some(out)
+        };
+        let largest = areas.iter().position(|&a| a == top);
+        let one = halve(&|i| Some(i) == largest, &mut scratch);
+        let all = halve(&|i| areas[i] >= 0.5 * top, &mut scratch).filter(|a| one.as_ref().is_none_or(|o| o.len() != a.len()));
+        let Some((c, set)) = [one, all].into_iter().flatten().map(|s| (cover(&s), s)).max_by(|a, b| a.0.total_cmp(&b.0))
+        else {
+            break;
+        };
+        if trace {
+            eprintln!("  split few, level {level}: {} charts cover {c:.4e} (best {best_cover:.4e})", set.len());
+        }
+        if c > min_gain * best_cover {
+            best_cover = c;
+            best = Some(set.clone());
+        }
+        cur = set;
+    }
+    best.unwrap_or(charts)
+}
+
 /// UV area of a chart.
 fn chart_area(c: &ChartUv) -> f64 {
     c.topo
