@@ -151,3 +151,70 @@ fn a_single_triangle_is_turned_to_fit_the_square() {
     assert_valid(&m, "triangle");
     assert!(m.utilization >= 0.42, "{m:?}");
 }
+
+/// Surface of revolution of a polyline of (radius, z) points around z with
+/// `n` sides; points of radius 0 are poles (fans).
+fn revolve(profile: &[(f64, f64)], n: u32) -> RawMesh {
+    use std::f64::consts::TAU;
+    // Exact welding needs the same bits for the same point: angle k of n
+    // is computed one way only.
+    let ring = |p: (f64, f64), i: u32| {
+        let a = TAU * (i % n) as f64 / n as f64;
+        if p.0 == 0.0 {
+            [0.0, 0.0, p.1]
+        } else {
+            [p.0 * a.cos(), p.0 * a.sin(), p.1]
+        }
+    };
+    let mut soup = Vec::new();
+    for w in profile.windows(2) {
+        let (p, q) = (w[0], w[1]);
+        for i in 0..n {
+            let (a, b, c, d) = (ring(p, i), ring(p, i + 1), ring(q, i + 1), ring(q, i));
+            if p.0 > 0.0 {
+                soup.push([a, b, c]);
+            }
+            if q.0 > 0.0 {
+                soup.push([a, c, d]);
+            }
+        }
+    }
+    weld(&soup)
+}
+
+#[test]
+fn few_similar_charts_are_cut_until_they_tile_the_square() {
+    // A capped 16-gon cylinder (h 2: three 2.1 × 2 side squares and two
+    // caps) left a quarter of the square empty in every order and
+    // rotation: 0.56 (xatlas 0.70).  A flat ring was two crescents: 0.59
+    // (xatlas 0.59, one ring).  Halving the largest charts, checked by a
+    // packing probe, lets them tile.
+    let mut cyl = vec![(0.0, 2.0)];
+    cyl.extend((0..=5).map(|k| (1.0, 2.0 * (1.0 - k as f64 / 5.0))));
+    cyl.push((0.0, 0.0));
+    let ring: Vec<(f64, f64)> = (0..=4).map(|k| (0.5 + 0.5 * k as f64 / 4.0, 0.0)).collect();
+    for (what, raw, min) in [("capped cylinder", revolve(&cyl, 16), 0.68), ("annulus", revolve(&ring, 64), 0.62)] {
+        for pad in [0, 2] {
+            let (m, _) = run(&raw, pad);
+            assert_valid(&m, what);
+            assert!(m.utilization >= min, "{what}, padding {pad}: {m:?}");
+            assert!(m.stretch_l2 < 1.005, "{what}: {m:?}");
+        }
+    }
+}
+
+#[test]
+fn two_small_charts_are_turned_too() {
+    // assimp's STL/triangle_with_two_solids.stl: two triangles, 0.23 at
+    // padding 2 (xatlas 0.243) when only a single chart tried eight base
+    // angles.
+    let raw = weld(&[
+        [[1.0, 1.0, 0.0], [-1.0, 1.0, 0.0], [0.0, -1.0, 0.0]],
+        [[3.0, 3.0, 0.0], [2.0, 3.0, 0.0], [0.0, 2.0, 0.0]],
+    ]);
+    for pad in [0, 2] {
+        let (m, _) = run(&raw, pad);
+        assert_valid(&m, "two triangles");
+        assert!(m.utilization >= 0.3, "padding {pad}: {m:?}");
+    }
+}

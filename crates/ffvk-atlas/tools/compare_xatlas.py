@@ -125,7 +125,7 @@ def one(a, name, path, pad):
     oc, xc = [ours.get("cpu_ms") or float("nan")], [xcpu]
     reps = a.reps if len(faces) >= 1000 else 1
     if len(faces) > 50000:
-        reps = min(reps, 3)
+        reps = 1  # xatlas takes minutes here
     for _ in range(reps - 1):
         rep = run_ffvk(a.bin, path, stem + ".ffvk.obj", stem + ".ffvk.json", pad)
         ot.append(rep["time_ms"])

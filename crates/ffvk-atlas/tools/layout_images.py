@@ -102,12 +102,13 @@ def main():
     H = gap + len(rows) * (s + label + gap) + label
     img = Image.new("RGB", (W, H), (255, 255, 255))
     d = ImageDraw.Draw(img)
-    d.text((gap, 6), "ffvk-atlas", fill=(0, 0, 0))
-    d.text((2 * gap + s, 6), "xatlas 0.0.11  (padding %d, 1024², same scorer)" % a.padding, fill=(0, 0, 0))
+    d.text((gap, 6), "left: ffvk-atlas, right: xatlas 0.0.11", fill=(0, 0, 0))
+    d.text((gap, 17), "padding %d, 1024 texels, utilization by one scorer" % a.padding, fill=(0, 0, 0))
     y = label
     for name, tris, (pf, nf, uf), (px, nx, ux) in rows:
-        d.text((gap, y + 2), "%s (%d tris): %.3f, %d charts" % (name, tris, uf, nf), fill=(0, 0, 0))
-        d.text((2 * gap + s, y + 14), "%.3f, %d charts" % (ux, nx), fill=(0, 0, 0))
+        d.text((gap, y + 2), "%s (%d triangles)" % (name, tris), fill=(0, 0, 0))
+        d.text((gap, y + 14), "ffvk %.3f, %d charts" % (uf, nf), fill=(0, 0, 0))
+        d.text((2 * gap + s, y + 14), "xatlas %.3f, %d charts" % (ux, nx), fill=(0, 0, 0))
         img.paste(pf, (gap, y + label - 4))
         img.paste(px, (2 * gap + s, y + label - 4))
         y += s + label + gap
