@@ -423,13 +423,19 @@ impl Job<'_> {
             // Flattest rotations first: they tend to give the lowest top
             // edge, so the bound prunes the searches of the others.
             // Taller than 4 N cannot fit either: the attempt would overflow.
-            let mut shapes: Vec<Shape> = (0..nrot)
+            // Quarter turns 2 and 3 are turns 0 and 1 turned by a half
+            // turn (exact on the texel grid, and half the rasterization).
+            let mut shapes: Vec<Shape> = (0..nrot.min(2))
                 .filter_map(|q| {
                     let angle = angles[c] + q as f64 * std::f64::consts::FRAC_PI_2;
                     Shape::new(uv, t, angle, s * scale[c], k, 4 * n)
                 })
                 .filter(|sh| sh.w <= n)
                 .collect();
+            if nrot == 4 {
+                let turned: Vec<Shape> = shapes.iter().map(Shape::half_turned).collect();
+                shapes.extend(turned);
+            }
             shapes.sort_by_key(|sh| sh.h);
             if landscape {
                 let flat = shapes.iter().filter(|sh| sh.w as i32 >= sh.h).count().max(1);

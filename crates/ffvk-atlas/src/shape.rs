@@ -52,6 +52,19 @@ impl Shape {
         Some(Shape { w: w as usize, h: h as i32, rows, local })
     }
 
+    /// The same chart turned by a half turn.  The texel grid is symmetric
+    /// under it, so the conservative footprint of the turned chart is this
+    /// footprint turned (texel (x, y) → (w−1−x, h−1−y)), with the same size:
+    /// no second rasterization.
+    pub fn half_turned(&self) -> Shape {
+        let w = self.w as i64;
+        let rows =
+            self.rows.iter().rev().map(|r| r.iter().rev().map(|&(a, b)| (w - 1 - b, w - 1 - a)).collect()).collect();
+        let (wf, hf) = (self.w as f64, f64::from(self.h));
+        let local = self.local.iter().map(|p| [wf - p[0], hf - p[1]]).collect();
+        Shape { w: self.w, h: self.h, rows, local }
+    }
+
     /// Widest run, and the rows in test order with their widest run: the
     /// widest row first, then the others spread out (bottom, top, middle,
     /// quarters, …), because rows far apart reject a wrong position after

@@ -149,8 +149,10 @@ pub fn split_few(
         };
         let largest = areas.iter().position(|&a| a == top);
         let one = halve(&|i| Some(i) == largest, &mut scratch);
-        let all = halve(&|i| areas[i] >= 0.5 * top, &mut scratch).filter(|a| one.as_ref().is_none_or(|o| o.len() != a.len()));
-        let Some((c, set)) = [one, all].into_iter().flatten().map(|s| (cover(&s), s)).max_by(|a, b| a.0.total_cmp(&b.0))
+        let all =
+            halve(&|i| areas[i] >= 0.5 * top, &mut scratch).filter(|a| one.as_ref().is_none_or(|o| o.len() != a.len()));
+        let Some((c, set)) =
+            [one, all].into_iter().flatten().map(|s| (cover(&s), s)).max_by(|a, b| a.0.total_cmp(&b.0))
         else {
             break;
         };
