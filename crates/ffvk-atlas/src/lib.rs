@@ -170,7 +170,10 @@ pub fn generate(mesh: &Mesh, opt: &Options) -> Result<Atlas> {
             // A few charts are compared well enough at a quarter of the
             // resolution (the probe packs at half of what it is given).
             let coarse = Options { resolution: (opt.resolution / 2).max(256), ..opt.clone() };
-            let few = strips::split_few(mesh, &adj, charts.clone(), SPLIT_MIN_GAIN, |cs| probe(cs, &coarse));
+            // Probe cover (s² k) at which the uncut charts fill FEW_DENSE of
+            // the square.
+            let dense = strips::FEW_DENSE / fill_per_cover(&charts, &coarse);
+            let few = strips::split_few(mesh, &adj, charts.clone(), SPLIT_MIN_GAIN, dense, |cs| probe(cs, &coarse));
             // The coarse probe cannot hold a 2-texel gutter exactly: the
             // chosen set must also pack better at half resolution.
             if few.len() != charts.len() && probe(&few, opt) > SPLIT_MIN_GAIN * probe(&charts, opt) {
@@ -245,6 +248,21 @@ fn probe(cs: &[ChartUv], opt: &Options) -> f64 {
     let scale: Vec<f64> = cs.iter().map(chart_stretch_scale).collect();
     let inputs: Vec<pack::ChartInput> = cs.iter().map(|c| (c.uv.as_slice(), c.topo.corners.as_slice())).collect();
     pack::probe_cover(&inputs, &scale, &popt)
+}
+
+/// Fraction of the square per unit of [`probe`] cover: the charts' UV
+/// area (at their packing scales) over the probe's square.
+fn fill_per_cover(cs: &[ChartUv], opt: &Options) -> f64 {
+    let area: f64 = cs
+        .iter()
+        .map(|c| {
+            let uv = |v: u32| c.uv[v as usize];
+            let a: f64 = c.topo.corners.iter().map(|t| vec3::area2(uv(t[0]), uv(t[1]), uv(t[2]))).sum();
+            a * chart_stretch_scale(c).powi(2)
+        })
+        .sum();
+    let half = f64::from(opt.resolution / 2);
+    area / (half * half)
 }
 
 /// (E / A)^(1/4) where E is the chart's L2 stretch energy and A its area.

@@ -105,6 +105,10 @@ pub fn split_long(mesh: &Mesh, adj: &[[Option<u32>; 3]], charts: Vec<ChartUv>) -
 pub const FEW_CHARTS: usize = 8;
 /// Levels of halving [`split_few`] looks ahead.
 const FEW_LEVELS: usize = 3;
+/// Charts that already cover this fraction of the square (a height field's
+/// one square chart) are left alone: cutting gains little there, and the
+/// probes would rasterize every triangle many times.
+pub const FEW_DENSE: f64 = 0.75;
 
 /// A few charts of similar size (a capped cylinder's three side squares and
 /// two caps, a ring cut into two crescents) cannot tile a square however
@@ -115,16 +119,21 @@ const FEW_LEVELS: usize = 3;
 /// covers more (`cover`, a packing probe) even when it is not yet better,
 /// since a ring needs two levels before its pieces pack, and returns the
 /// set that covers most, the uncut one unless a cut set covers more than
-/// `min_gain` times as much (cuts cost seams).
+/// `min_gain` times as much (cuts cost seams).  Charts that already cover
+/// `dense` are returned as they are.
 pub fn split_few(
     mesh: &Mesh,
     adj: &[[Option<u32>; 3]],
     charts: Vec<ChartUv>,
     min_gain: f64,
+    dense: f64,
     cover: impl Fn(&[ChartUv]) -> f64,
 ) -> Vec<ChartUv> {
     let trace = std::env::var_os("FFVK_ATLAS_TRACE").is_some();
     let mut best_cover = cover(&charts);
+    if best_cover >= dense {
+        return charts;
+    }
     let mut best: Option<Vec<ChartUv>> = None;
     let mut cur = charts.clone();
     let mut scratch = Vec::new();
