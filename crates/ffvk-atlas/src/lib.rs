@@ -151,15 +151,7 @@ pub fn generate(mesh: &Mesh, opt: &Options) -> Result<Atlas> {
         // Cutting adds seams: with few charts (where a probe is cheap) keep
         // the cut charts only when they pack clearly better.
         charts = if split.len() != charts.len() && split.len() <= PROBE_MAX_CHARTS {
-            let popt =
-                pack::PackOptions { resolution: opt.resolution, padding: opt.padding, max_aspect: opt.max_aspect };
-            let cover = |cs: &[ChartUv]| {
-                let scale: Vec<f64> = cs.iter().map(chart_stretch_scale).collect();
-                let inputs: Vec<pack::ChartInput> =
-                    cs.iter().map(|c| (c.uv.as_slice(), c.topo.corners.as_slice())).collect();
-                pack::probe_cover(&inputs, &scale, &popt)
-            };
-            let (whole, cut) = (cover(&charts), cover(&split));
+            let (whole, cut) = (probe(&charts, opt), probe(&split, opt));
             if trace {
                 eprintln!("split long: cover {whole:.4e} whole, {cut:.4e} cut");
             }
@@ -173,6 +165,23 @@ pub fn generate(mesh: &Mesh, opt: &Options) -> Result<Atlas> {
         };
         if trace {
             eprintln!("split long {:?} ({} charts)", t0.elapsed(), charts.len());
+        }
+        if charts.len() <= strips::FEW_CHARTS {
+            // A few charts are compared well enough at a quarter of the
+            // resolution (the probe packs at half of what it is given).
+            let coarse = Options { resolution: (opt.resolution / 2).max(256), ..opt.clone() };
+            // Probe cover (s² k) at which the uncut charts fill FEW_DENSE of
+            // the square.
+            let dense = strips::FEW_DENSE / fill_per_cover(&charts, &coarse);
+            let few = strips::split_few(mesh, &adj, charts.clone(), SPLIT_MIN_GAIN, dense, |cs| probe(cs, &coarse));
+            // The coarse probe cannot hold a 2-texel gutter exactly: the
+            // chosen set must also pack better at half resolution.
+            if few.len() != charts.len() && probe(&few, opt) > SPLIT_MIN_GAIN * probe(&charts, opt) {
+                charts = few;
+            }
+            if trace {
+                eprintln!("split few {:?} ({} charts)", t0.elapsed(), charts.len());
+            }
         }
     }
     // Sander et al.: per-chart scale ∝ (stretch energy / area)^(1/4)
@@ -231,6 +240,30 @@ pub fn generate(mesh: &Mesh, opt: &Options) -> Result<Atlas> {
 const PROBE_MAX_CHARTS: usize = 64;
 /// Cut charts are kept when they cover this much more than the whole ones.
 const SPLIT_MIN_GAIN: f64 = 1.02;
+
+/// Texels a half-resolution packing probe of `cs` covers (comparable
+/// between chart sets of one mesh).
+fn probe(cs: &[ChartUv], opt: &Options) -> f64 {
+    let popt = pack::PackOptions { resolution: opt.resolution, padding: opt.padding, max_aspect: opt.max_aspect };
+    let scale: Vec<f64> = cs.iter().map(chart_stretch_scale).collect();
+    let inputs: Vec<pack::ChartInput> = cs.iter().map(|c| (c.uv.as_slice(), c.topo.corners.as_slice())).collect();
+    pack::probe_cover(&inputs, &scale, &popt)
+}
+
+/// Fraction of the square per unit of [`probe`] cover: the charts' UV
+/// area (at their packing scales) over the probe's square.
+fn fill_per_cover(cs: &[ChartUv], opt: &Options) -> f64 {
+    let area: f64 = cs
+        .iter()
+        .map(|c| {
+            let uv = |v: u32| c.uv[v as usize];
+            let a: f64 = c.topo.corners.iter().map(|t| vec3::area2(uv(t[0]), uv(t[1]), uv(t[2]))).sum();
+            a * chart_stretch_scale(c).powi(2)
+        })
+        .sum();
+    let half = f64::from(opt.resolution / 2);
+    area / (half * half)
+}
 
 /// (E / A)^(1/4) where E is the chart's L2 stretch energy and A its area.
 fn chart_stretch_scale(c: &ChartUv) -> f64 {
