@@ -565,6 +565,43 @@ pub trait Gl {
         let _ = (target, pname);
         Vec::new()
     }
+    /// glGetLightfv: AMBIENT, DIFFUSE, SPECULAR, POSITION (eye space, 4 values),
+    /// SPOT_DIRECTION (eye space, 3), SPOT_EXPONENT, SPOT_CUTOFF, the attenuations. Empty
+    /// after an error. The default returns nothing.
+    fn get_light_fv(&mut self, light: GLenum, pname: GLenum) -> Vec<f32> {
+        let _ = (light, pname);
+        Vec::new()
+    }
+    /// glGetLightiv: as [`Gl::get_light_fv`], colours converted as GL converts colours to
+    /// integers. The default returns nothing.
+    fn get_light_iv(&mut self, light: GLenum, pname: GLenum) -> Vec<i32> {
+        let _ = (light, pname);
+        Vec::new()
+    }
+    /// glGetMaterialfv of FRONT or BACK: AMBIENT, DIFFUSE, SPECULAR, EMISSION, SHININESS,
+    /// COLOR_INDEXES. Empty after an error. The default returns nothing.
+    fn get_material_fv(&mut self, face: GLenum, pname: GLenum) -> Vec<f32> {
+        let _ = (face, pname);
+        Vec::new()
+    }
+    /// glGetMaterialiv: as [`Gl::get_material_fv`] with GL's integer conversions. The
+    /// default returns nothing.
+    fn get_material_iv(&mut self, face: GLenum, pname: GLenum) -> Vec<i32> {
+        let _ = (face, pname);
+        Vec::new()
+    }
+    /// glGetTexGenfv (and glGetTexGendv) of the active unit: TEXTURE_GEN_MODE, OBJECT_PLANE,
+    /// EYE_PLANE (eye space). Empty after an error. The default returns nothing.
+    fn get_tex_gen_fv(&mut self, coord: GLenum, pname: GLenum) -> Vec<f32> {
+        let _ = (coord, pname);
+        Vec::new()
+    }
+    /// glGetTexGeniv: as [`Gl::get_tex_gen_fv`], planes truncated. The default returns
+    /// nothing.
+    fn get_tex_gen_iv(&mut self, coord: GLenum, pname: GLenum) -> Vec<i32> {
+        let _ = (coord, pname);
+        Vec::new()
+    }
     /// glGetTexLevelParameteriv for one value (TEXTURE_WIDTH, TEXTURE_HEIGHT,
     /// TEXTURE_INTERNAL_FORMAT, TEXTURE_BORDER), proxy targets included. The default
     /// returns 0.

@@ -62,7 +62,12 @@ fn push<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
         caps,
         current: ctx.current,
         raster: ctx.raster.clone(),
-        lighting: ctx.lighting.clone(),
+        lighting: {
+            // The saved material holds what COLOR_MATERIAL tracked until now, as in GL.
+            let mut l = ctx.lighting.clone();
+            crate::lighting::latch_color_material(&mut l, ctx.current.color);
+            l
+        },
         transform_mode: ctx.transform.mode,
         viewport: (ctx.transform.viewport, ctx.transform.depth_range),
         units: ctx.textures.units.to_vec(),

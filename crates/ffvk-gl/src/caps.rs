@@ -132,6 +132,7 @@ pub(crate) fn set_cap<B: Backend>(ctx: &mut GlContext<B>, cap: GLenum, on: bool)
 fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) -> Effect {
     use Capability as C;
     let unit = ctx.textures.active;
+    let color = ctx.current.color;
     let r = &mut ctx.raster;
     let l = &mut ctx.lighting;
     let u = &mut ctx.textures.units[unit];
@@ -173,7 +174,13 @@ fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) -> Effect 
         // Vertex processing.
         C::Lighting => done(&mut l.enabled, on),
         C::Light(n) => done(&mut l.light_enabled[n.index() as usize], on),
-        C::ColorMaterial => done(&mut l.color_material, on),
+        C::ColorMaterial => {
+            // Disabling leaves the tracked properties at the colour they tracked.
+            if !on {
+                crate::lighting::latch_color_material(l, color);
+            }
+            done(&mut l.color_material, on)
+        }
         C::Normalize => done(&mut l.normalize, on),
         C::RescaleNormal => done(&mut l.rescale_normal, on),
         C::ClipPlane(n) => done(&mut r.clip.enabled[n.index() as usize], on),

@@ -655,6 +655,30 @@ impl<B: Backend> Gl for GlContext<B> {
         crate::texparams::get_tex_env(self, target, pname).map(|v| v.ints()).unwrap_or_default()
     }
 
+    fn get_light_fv(&mut self, light: GLenum, pname: GLenum) -> Vec<f32> {
+        crate::lighting::get_light(self, light, pname).map(|v| v.floats()).unwrap_or_default()
+    }
+
+    fn get_light_iv(&mut self, light: GLenum, pname: GLenum) -> Vec<i32> {
+        crate::lighting::get_light(self, light, pname).map(|v| v.ints()).unwrap_or_default()
+    }
+
+    fn get_material_fv(&mut self, face: GLenum, pname: GLenum) -> Vec<f32> {
+        crate::lighting::get_material(self, face, pname).map(|v| v.floats()).unwrap_or_default()
+    }
+
+    fn get_material_iv(&mut self, face: GLenum, pname: GLenum) -> Vec<i32> {
+        crate::lighting::get_material(self, face, pname).map(|v| v.ints()).unwrap_or_default()
+    }
+
+    fn get_tex_gen_fv(&mut self, coord: GLenum, pname: GLenum) -> Vec<f32> {
+        crate::texparams::get_tex_gen(self, coord, pname).map(|v| v.floats()).unwrap_or_default()
+    }
+
+    fn get_tex_gen_iv(&mut self, coord: GLenum, pname: GLenum) -> Vec<i32> {
+        crate::texparams::get_tex_gen(self, coord, pname).map(|v| v.ints()).unwrap_or_default()
+    }
+
     fn get_tex_level_parameter_i(&mut self, target: GLenum, level: i32, pname: GLenum) -> i32 {
         crate::proxy::get_tex_level_parameter(self, target, level, pname)
     }

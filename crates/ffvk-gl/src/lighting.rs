@@ -113,6 +113,9 @@ pub(crate) fn material<B: Backend>(ctx: &mut GlContext<B>, face: GLenum, pname: 
     if pname == gl::SHININESS && !(0.0..=128.0).contains(&first) {
         return ctx.set_error(gl::INVALID_VALUE);
     }
+    if pname == gl::COLOR_INDEXES && p.len() < 3 {
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
     let v = vec4(p);
     if pname != gl::SHININESS && pname != gl::COLOR_INDEXES && v.is_none() {
         if matches!(pname, gl::AMBIENT | gl::DIFFUSE | gl::SPECULAR | gl::EMISSION | gl::AMBIENT_AND_DIFFUSE) {
@@ -133,13 +136,42 @@ pub(crate) fn material<B: Backend>(ctx: &mut GlContext<B>, face: GLenum, pname: 
                 m.diffuse = v
             }
             gl::SHININESS => m.shininess = first,
-            gl::COLOR_INDEXES => {}
+            gl::COLOR_INDEXES => m.color_indexes = [p[0], p[1], p[2]],
             _ => return ctx.set_error(gl::INVALID_ENUM),
         }
     }
     // A material change inside Begin/End applies to following vertices; ffvk captures
     // material per draw, so it takes effect from this primitive on.
     ctx.dirty();
+}
+
+/// While COLOR_MATERIAL is enabled the tracked material properties are the current colour
+/// (GL 2.1 §2.14.3). ffvk's shaders apply the tracking per vertex; this writes the colour
+/// into the state where GL keeps it: when tracking stops (glDisable, a new glColorMaterial)
+/// and for glGetMaterial.
+pub(crate) fn latch_color_material(l: &mut crate::state::Lighting, color: [f32; 4]) {
+    if !l.color_material {
+        return;
+    }
+    let c = Vec4::from_array(color);
+    let faces: &[usize] = match l.color_material_face {
+        Face::Front => &[0],
+        Face::Back => &[1],
+        Face::FrontAndBack => &[0, 1],
+    };
+    for &f in faces {
+        let m = &mut l.material[f];
+        match l.color_material_mode {
+            ColorMaterialMode::Ambient => m.ambient = c,
+            ColorMaterialMode::Diffuse => m.diffuse = c,
+            ColorMaterialMode::Specular => m.specular = c,
+            ColorMaterialMode::Emission => m.emission = c,
+            ColorMaterialMode::AmbientAndDiffuse => {
+                m.ambient = c;
+                m.diffuse = c;
+            }
+        }
+    }
 }
 
 /// glColorMaterial.
@@ -153,7 +185,114 @@ pub(crate) fn color_material<B: Backend>(ctx: &mut GlContext<B>, face: GLenum, m
     let (Ok(face), Ok(mode)) = (Face::try_from(face), ColorMaterialMode::try_from(mode)) else {
         return ctx.set_error(gl::INVALID_ENUM);
     };
+    // The properties tracked until now keep the colour they had.
+    let color = ctx.current.color;
+    latch_color_material(&mut ctx.lighting, color);
     ctx.lighting.color_material_face = face;
     ctx.lighting.color_material_mode = mode;
     ctx.dirty();
+}
+
+/// How glGet*iv converts one float query's values to integers (Mesa's conversions, which
+/// llvmpipe returns: colours map [-1, 1] linearly onto the integer range, other values
+/// truncate or round as Mesa's getters do).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum IntConv {
+    /// Colours: Mesa's FLOAT_TO_INT (2³¹−1 · c, truncated).
+    Color,
+    /// Positions, directions, exponents, cutoffs, attenuations, planes: `(GLint)` truncation.
+    Trunc,
+    /// Shininess and colour indexes: lroundf.
+    Round,
+    /// An enum returned as its value.
+    Enum,
+}
+
+/// A float query's values and their integer conversion.
+pub(crate) struct GetValue(pub(crate) Vec<f32>, pub(crate) IntConv);
+
+impl GetValue {
+    /// The glGet*fv values.
+    pub(crate) fn floats(self) -> Vec<f32> {
+        self.0
+    }
+    /// The glGet*iv values.
+    pub(crate) fn ints(self) -> Vec<i32> {
+        let conv = self.1;
+        self.0
+            .into_iter()
+            .map(|v| match conv {
+                IntConv::Color => (2147483647.0 * f64::from(v)) as i32,
+                IntConv::Trunc | IntConv::Enum => v as i32,
+                IntConv::Round => v.round() as i32,
+            })
+            .collect()
+    }
+}
+
+/// glGetLight{f,i}v: INVALID_ENUM for a light or pname GL does not have. Position and spot
+/// direction are returned in eye space, as glLight stored them.
+pub(crate) fn get_light<B: Backend>(ctx: &mut GlContext<B>, light: GLenum, pname: GLenum) -> Option<GetValue> {
+    if ctx.in_begin() {
+        return None;
+    }
+    let i = light.wrapping_sub(gl::LIGHT0) as usize;
+    let l = ctx.lighting.lights.get(i);
+    let v = l.and_then(|l| {
+        Some(match pname {
+            gl::AMBIENT => GetValue(l.ambient.to_array().to_vec(), IntConv::Color),
+            gl::DIFFUSE => GetValue(l.diffuse.to_array().to_vec(), IntConv::Color),
+            gl::SPECULAR => GetValue(l.specular.to_array().to_vec(), IntConv::Color),
+            gl::POSITION => GetValue(l.position.to_array().to_vec(), IntConv::Trunc),
+            gl::SPOT_DIRECTION => GetValue(l.spot_direction.to_array().to_vec(), IntConv::Trunc),
+            gl::SPOT_EXPONENT => GetValue(vec![l.spot_exponent], IntConv::Trunc),
+            gl::SPOT_CUTOFF => GetValue(vec![l.spot_cutoff], IntConv::Trunc),
+            gl::CONSTANT_ATTENUATION | gl::LINEAR_ATTENUATION | gl::QUADRATIC_ATTENUATION => {
+                GetValue(vec![l.attenuation[(pname - gl::CONSTANT_ATTENUATION) as usize]], IntConv::Trunc)
+            }
+            _ => return None,
+        })
+    });
+    if v.is_none() {
+        ctx.set_error_why(
+            gl::INVALID_ENUM,
+            format_args!("light {} pname {}", crate::debug::enum_label(light), crate::debug::enum_label(pname)),
+        );
+    }
+    v
+}
+
+/// glGetMaterial{f,i}v: face FRONT or BACK (FRONT_AND_BACK is INVALID_ENUM, as in GL).
+/// While COLOR_MATERIAL is enabled the tracked properties read as the current colour.
+pub(crate) fn get_material<B: Backend>(ctx: &mut GlContext<B>, face: GLenum, pname: GLenum) -> Option<GetValue> {
+    if ctx.in_begin() {
+        return None;
+    }
+    let f = match face {
+        gl::FRONT => Some(0),
+        gl::BACK => Some(1),
+        _ => None,
+    };
+    let mut m = ctx.lighting.clone();
+    latch_color_material(&mut m, ctx.current.color);
+    let color = |v: Vec4| GetValue(v.to_array().to_vec(), IntConv::Color);
+    let v = f.and_then(|f| {
+        let m = &m.material[f];
+        Some(match pname {
+            gl::AMBIENT => color(m.ambient),
+            gl::DIFFUSE => color(m.diffuse),
+            gl::SPECULAR => color(m.specular),
+            gl::EMISSION => color(m.emission),
+            gl::SHININESS => GetValue(vec![m.shininess], IntConv::Round),
+            gl::COLOR_INDEXES => GetValue(m.color_indexes.to_vec(), IntConv::Round),
+            _ => return None,
+        })
+    });
+    if v.is_none() {
+        ctx.set_error_why(
+            gl::INVALID_ENUM,
+            format_args!("face {} pname {}", crate::debug::enum_label(face), crate::debug::enum_label(pname)),
+        );
+    }
+    v
 }

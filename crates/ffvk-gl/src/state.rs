@@ -71,6 +71,8 @@ pub struct Material {
     pub emission: Vec4,
     /// Shininess.
     pub shininess: f32,
+    /// GL_COLOR_INDEXES (ambient, diffuse, specular indexes; stored for glGetMaterial).
+    pub color_indexes: [f32; 3],
 }
 
 impl Default for Material {
@@ -81,6 +83,7 @@ impl Default for Material {
             specular: Vec4::new(0.0, 0.0, 0.0, 1.0),
             emission: Vec4::new(0.0, 0.0, 0.0, 1.0),
             shininess: 0.0,
+            color_indexes: [0.0, 1.0, 1.0],
         }
     }
 }

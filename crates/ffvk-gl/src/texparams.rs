@@ -264,3 +264,39 @@ pub(crate) fn tex_gen<B: Backend>(ctx: &mut GlContext<B>, coord: GLenum, pname: 
         ctx.dirty();
     }
 }
+
+/// glGetTexGen{f,i,d}v of the active unit: TEXTURE_GEN_MODE, OBJECT_PLANE, EYE_PLANE (in
+/// eye space, as glTexGen stored it); INVALID_ENUM for another coord or pname.
+pub(crate) fn get_tex_gen<B: Backend>(
+    ctx: &mut GlContext<B>,
+    coord: GLenum,
+    pname: GLenum,
+) -> Option<crate::lighting::GetValue> {
+    use crate::lighting::{GetValue, IntConv};
+    if ctx.in_begin() {
+        return None;
+    }
+    let c = match coord {
+        gl::S => Some(0),
+        gl::T => Some(1),
+        gl::R => Some(2),
+        gl::Q => Some(3),
+        _ => None,
+    };
+    let v = c.and_then(|c| {
+        let g = &ctx.textures.units[ctx.textures.active].texgen[c];
+        Some(match pname {
+            gl::TEXTURE_GEN_MODE => GetValue(vec![g.mode.gl() as f32], IntConv::Enum),
+            gl::OBJECT_PLANE => GetValue(g.object_plane.to_array().to_vec(), IntConv::Trunc),
+            gl::EYE_PLANE => GetValue(g.eye_plane.to_array().to_vec(), IntConv::Trunc),
+            _ => return None,
+        })
+    });
+    if v.is_none() {
+        ctx.set_error_why(
+            gl::INVALID_ENUM,
+            format_args!("coord {} pname {}", crate::debug::enum_label(coord), crate::debug::enum_label(pname)),
+        );
+    }
+    v
+}

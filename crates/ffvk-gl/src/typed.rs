@@ -212,6 +212,22 @@ pub trait TypedGl: Gl {
         self.tex_env_f(gl::TEXTURE_FILTER_CONTROL, gl::TEXTURE_LOD_BIAS, bias);
     }
 
+    /// glGetTexGeniv(coord, GL_TEXTURE_GEN_MODE) of the active unit.
+    fn tex_gen_mode_value(&mut self, coord: Coord) -> Option<TexGenMode> {
+        let v = self.get_tex_gen_iv(coord.gl(), gl::TEXTURE_GEN_MODE);
+        v.first().and_then(|&m| TexGenMode::try_from(m as GLenum).ok())
+    }
+
+    /// glGetTexGenfv(coord, GL_EYE_PLANE) of the active unit, in eye space.
+    fn eye_plane_value(&mut self, coord: Coord) -> Vec<f32> {
+        self.get_tex_gen_fv(coord.gl(), gl::EYE_PLANE)
+    }
+
+    /// glGetTexGenfv(coord, GL_OBJECT_PLANE) of the active unit.
+    fn object_plane_value(&mut self, coord: Coord) -> Vec<f32> {
+        self.get_tex_gen_fv(coord.gl(), gl::OBJECT_PLANE)
+    }
+
     /// glTexGeni(coord, GL_TEXTURE_GEN_MODE, mode) on the active unit. Generation also
     /// needs [`Capability::TextureGen`] enabled.
     fn set_tex_gen(&mut self, gen: TexGen) {
@@ -443,6 +459,26 @@ pub trait TypedGl: Gl {
         self.light_f(light.gl(), pname.gl(), value);
     }
 
+    /// glGetLightfv for a four-component parameter (POSITION in eye space).
+    fn light_vec_value(&mut self, light: LightId, pname: LightVecParam) -> Vec<f32> {
+        self.get_light_fv(light.gl(), pname.gl())
+    }
+
+    /// glGetLightiv for a four-component parameter (colours scaled to the integer range).
+    fn light_vec_ints(&mut self, light: LightId, pname: LightVecParam) -> Vec<i32> {
+        self.get_light_iv(light.gl(), pname.gl())
+    }
+
+    /// glGetLightfv(light, GL_SPOT_DIRECTION) in eye space.
+    fn light_spot_direction_value(&mut self, light: LightId) -> Vec<f32> {
+        self.get_light_fv(light.gl(), gl::SPOT_DIRECTION)
+    }
+
+    /// glGetLightfv for a scalar parameter (`None` after an error).
+    fn light_scalar_value(&mut self, light: LightId, pname: LightScalarParam) -> Option<f32> {
+        self.get_light_fv(light.gl(), pname.gl()).first().copied()
+    }
+
     /// glLightModelfv(GL_LIGHT_MODEL_AMBIENT, rgba).
     fn light_model_ambient(&mut self, rgba: [f32; 4]) {
         self.light_model_fv(gl::LIGHT_MODEL_AMBIENT, &rgba);
@@ -523,6 +559,22 @@ pub trait TypedGl: Gl {
     /// glMaterialf(face, GL_SHININESS, value). INVALID_VALUE remains outside 0–128.
     fn material_shininess(&mut self, face: Face, value: f32) {
         self.material_f(face.gl(), gl::SHININESS, value);
+    }
+
+    /// glGetMaterialfv for a colour parameter. `Face::FrontAndBack` and
+    /// `AmbientAndDiffuse` remain INVALID_ENUM, as in GL.
+    fn material_color_value(&mut self, face: Face, pname: MaterialColor) -> Vec<f32> {
+        self.get_material_fv(face.gl(), pname.gl())
+    }
+
+    /// glGetMaterialiv for a colour parameter (scaled to the integer range).
+    fn material_color_ints(&mut self, face: Face, pname: MaterialColor) -> Vec<i32> {
+        self.get_material_iv(face.gl(), pname.gl())
+    }
+
+    /// glGetMaterialfv(face, GL_SHININESS) (`None` after an error).
+    fn material_shininess_value(&mut self, face: Face) -> Option<f32> {
+        self.get_material_fv(face.gl(), gl::SHININESS).first().copied()
     }
 
     /// glColorMaterial.

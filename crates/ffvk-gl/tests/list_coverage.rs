@@ -266,6 +266,12 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("renderbuffer_storage", Immediate, |g| { let s = with_rb(g); g.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, 1); s }, |g| { g.renderbuffer_storage(gl::RENDERBUFFER, gl::RGBA8, 4, 4); String::new() }),
     ("framebuffer_renderbuffer", Immediate, |g| { let s = with_rb(g); g.renderbuffer_storage(gl::RENDERBUFFER, gl::RGBA8, 4, 4); s }, |g| { g.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, 1); String::new() }),
     ("is_renderbuffer", ImmediateUnseen, with_rb, |g| format!("{}", g.is_renderbuffer(1))),
+    ("get_light_fv", ImmediateUnseen, lit, |g| format!("{:?}", g.get_light_fv(gl::LIGHT0, gl::POSITION))),
+    ("get_light_iv", ImmediateUnseen, lit, |g| format!("{:?}", g.get_light_iv(gl::LIGHT0, gl::DIFFUSE))),
+    ("get_material_fv", ImmediateUnseen, lit, |g| format!("{:?}", g.get_material_fv(gl::FRONT, gl::DIFFUSE))),
+    ("get_material_iv", ImmediateUnseen, lit, |g| format!("{:?}", g.get_material_iv(gl::BACK, gl::SHININESS))),
+    ("get_tex_gen_fv", ImmediateUnseen, none, |g| format!("{:?}", g.get_tex_gen_fv(gl::S, gl::EYE_PLANE))),
+    ("get_tex_gen_iv", ImmediateUnseen, none, |g| format!("{:?}", g.get_tex_gen_iv(gl::T, gl::TEXTURE_GEN_MODE))),
     ("get_tex_level_parameter_i", ImmediateUnseen, textured, |g| format!("{}", g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, gl::TEXTURE_WIDTH))),
 ];
 
@@ -439,6 +445,12 @@ const NOT_REPLAYED: &[(&str, &str)] = &[
     ("is_framebuffer", QUERY),
     ("is_renderbuffer", QUERY),
     ("get_tex_level_parameter_i", QUERY),
+    ("get_light_fv", QUERY),
+    ("get_light_iv", QUERY),
+    ("get_material_fv", QUERY),
+    ("get_material_iv", QUERY),
+    ("get_tex_gen_fv", QUERY),
+    ("get_tex_gen_iv", QUERY),
 ];
 /// Why the replayer skips queries.
 const QUERY: &str = "query: the trace holds its result and replaying it changes no image, so the \

@@ -34,8 +34,7 @@ macro_rules! stubs {
 
 stubs! {
     glPolygonStipple glBitmap glTexImage3D glTexSubImage3D glGetTexImage glGetTexParameteriv
-    glGetTexParameterfv glGetLightfv glGetLightiv glGetMaterialfv glGetMaterialiv glGetTexGenfv
-    glGetTexGeniv glEdgeFlag glEdgeFlagv glEdgeFlagPointer glIndexi glIndexf glIndexPointer
+    glGetTexParameterfv glEdgeFlag glEdgeFlagv glEdgeFlagPointer glIndexi glIndexf glIndexPointer
     glClearIndex glClearAccum glAccum glSelectBuffer glRenderMode glInitNames glPushName
     glPopName glLoadName glPassThrough glFeedbackBuffer glEvalCoord1f glEvalCoord2f glMap1f
     glMap2f glMapGrid1f glMapGrid2f glEvalMesh1 glEvalMesh2 glPixelTransferf glPixelTransferi

@@ -20,6 +20,15 @@ macro_rules! call {
     }};
 }
 
+/// How many values glGetLight/Material/TexGen return for `pname`.
+fn get_count(pname: GLenum) -> usize {
+    match pname {
+        c::AMBIENT | c::DIFFUSE | c::SPECULAR | c::EMISSION | c::POSITION | c::OBJECT_PLANE | c::EYE_PLANE => 4,
+        c::SPOT_DIRECTION | c::COLOR_INDEXES => 3,
+        _ => 1,
+    }
+}
+
 /// `params` copied into a fixed buffer, zero-filled, so GL may read the up to 4 values a
 /// `gl*fv` pname takes even when the caller passed fewer.
 fn padded(params: &[f32]) -> [f32; 16] {
@@ -410,6 +419,72 @@ impl Gl for RefGl {
             return Vec::new();
         }
         v.truncate(n);
+        v
+    }
+    fn get_light_fv(&mut self, light: GLenum, pname: GLenum) -> Vec<f32> {
+        let mut v = vec![f32::NAN; 16];
+        let g = self.current();
+        // SAFETY: context current; GL writes at most 4 values for a glGetLightfv pname.
+        unsafe { g.GetLightfv(light, pname, v.as_mut_ptr()) };
+        if v[0].is_nan() {
+            return Vec::new();
+        }
+        v.truncate(get_count(pname));
+        v
+    }
+    fn get_light_iv(&mut self, light: GLenum, pname: GLenum) -> Vec<i32> {
+        let mut v = vec![i32::MIN; 16];
+        let g = self.current();
+        // SAFETY: context current; GL writes at most 4 values for a glGetLightiv pname.
+        unsafe { g.GetLightiv(light, pname, v.as_mut_ptr()) };
+        if v[0] == i32::MIN {
+            return Vec::new();
+        }
+        v.truncate(get_count(pname));
+        v
+    }
+    fn get_material_fv(&mut self, face: GLenum, pname: GLenum) -> Vec<f32> {
+        let mut v = vec![f32::NAN; 16];
+        let g = self.current();
+        // SAFETY: context current; GL writes at most 4 values for a glGetMaterialfv pname.
+        unsafe { g.GetMaterialfv(face, pname, v.as_mut_ptr()) };
+        if v[0].is_nan() {
+            return Vec::new();
+        }
+        v.truncate(get_count(pname));
+        v
+    }
+    fn get_material_iv(&mut self, face: GLenum, pname: GLenum) -> Vec<i32> {
+        let mut v = vec![i32::MIN; 16];
+        let g = self.current();
+        // SAFETY: context current; GL writes at most 4 values for a glGetMaterialiv pname.
+        unsafe { g.GetMaterialiv(face, pname, v.as_mut_ptr()) };
+        if v[0] == i32::MIN {
+            return Vec::new();
+        }
+        v.truncate(get_count(pname));
+        v
+    }
+    fn get_tex_gen_fv(&mut self, coord: GLenum, pname: GLenum) -> Vec<f32> {
+        let mut v = vec![f32::NAN; 16];
+        let g = self.current();
+        // SAFETY: context current; GL writes at most 4 values for a glGetTexGenfv pname.
+        unsafe { g.GetTexGenfv(coord, pname, v.as_mut_ptr()) };
+        if v[0].is_nan() {
+            return Vec::new();
+        }
+        v.truncate(get_count(pname));
+        v
+    }
+    fn get_tex_gen_iv(&mut self, coord: GLenum, pname: GLenum) -> Vec<i32> {
+        let mut v = vec![i32::MIN; 16];
+        let g = self.current();
+        // SAFETY: context current; GL writes at most 4 values for a glGetTexGeniv pname.
+        unsafe { g.GetTexGeniv(coord, pname, v.as_mut_ptr()) };
+        if v[0] == i32::MIN {
+            return Vec::new();
+        }
+        v.truncate(get_count(pname));
         v
     }
     fn gen_buffers(&mut self, n: i32) -> Vec<u32> {

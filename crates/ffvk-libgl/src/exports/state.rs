@@ -193,4 +193,24 @@ exports! { procs_light;
             None => null(c, "glFogiv"),
         }
     };
+    glGetLightfv(l: u32, pname: u32, out: *mut f32) => |c| {
+        let v = c.gl.get_light_fv(l, pname);
+        // SAFETY: GL's contract: `out` has room for every value of `pname` (4 at most).
+        unsafe { crate::ffi::write(out, &v) }
+    };
+    glGetLightiv(l: u32, pname: u32, out: *mut i32) => |c| {
+        let v = c.gl.get_light_iv(l, pname);
+        // SAFETY: as glGetLightfv.
+        unsafe { crate::ffi::write(out, &v) }
+    };
+    glGetMaterialfv(face: u32, pname: u32, out: *mut f32) => |c| {
+        let v = c.gl.get_material_fv(face, pname);
+        // SAFETY: as glGetLightfv.
+        unsafe { crate::ffi::write(out, &v) }
+    };
+    glGetMaterialiv(face: u32, pname: u32, out: *mut i32) => |c| {
+        let v = c.gl.get_material_iv(face, pname);
+        // SAFETY: as glGetLightfv.
+        unsafe { crate::ffi::write(out, &v) }
+    };
 }

@@ -197,6 +197,22 @@ exports! { procs;
         // SAFETY: as glGetTexEnvfv.
         unsafe { crate::ffi::write(out, &v) }
     };
+    glGetTexGenfv(coord: u32, pname: u32, out: *mut f32) => |c| {
+        let v = c.gl.get_tex_gen_fv(coord, pname);
+        // SAFETY: GL's contract: `out` has room for every value of `pname` (4 at most).
+        unsafe { crate::ffi::write(out, &v) }
+    };
+    glGetTexGendv(coord: u32, pname: u32, out: *mut f64) => |c| {
+        // Planes are stored as floats; GL_TEXTURE_GEN_MODE is exact in either type.
+        let v: Vec<f64> = c.gl.get_tex_gen_fv(coord, pname).into_iter().map(f64::from).collect();
+        // SAFETY: as glGetTexGenfv.
+        unsafe { crate::ffi::write(out, &v) }
+    };
+    glGetTexGeniv(coord: u32, pname: u32, out: *mut i32) => |c| {
+        let v = c.gl.get_tex_gen_iv(coord, pname);
+        // SAFETY: as glGetTexGenfv.
+        unsafe { crate::ffi::write(out, &v) }
+    };
     glTexGeni(coord: u32, pname: u32, v: i32) => |c| c.gl.tex_gen_i(coord, pname, v);
     glTexGenf(coord: u32, pname: u32, v: f32) => |c| c.gl.tex_gen_i(coord, pname, v as i32);
     glTexGend(coord: u32, pname: u32, v: f64) => |c| c.gl.tex_gen_i(coord, pname, v as i32);
