@@ -312,6 +312,10 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("renderbuffer_storage", Immediate, |g| { let s = with_rb(g); g.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, 1); s }, |g| { g.renderbuffer_storage(gl::RENDERBUFFER, gl::RGBA8, 4, 4); String::new() }),
     ("framebuffer_renderbuffer", Immediate, |g| { let s = with_rb(g); g.renderbuffer_storage(gl::RENDERBUFFER, gl::RGBA8, 4, 4); s }, |g| { g.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::RENDERBUFFER, 1); String::new() }),
     ("is_renderbuffer", ImmediateUnseen, with_rb, |g| format!("{}", g.is_renderbuffer(1))),
+    ("get_light_fv", ImmediateUnseen, lit, |g| format!("{:?}", g.get_light_fv(gl::LIGHT0, gl::POSITION))),
+    ("get_light_iv", ImmediateUnseen, lit, |g| format!("{:?}", g.get_light_iv(gl::LIGHT0, gl::DIFFUSE))),
+    ("get_material_fv", ImmediateUnseen, lit, |g| format!("{:?}", g.get_material_fv(gl::FRONT, gl::DIFFUSE))),
+    ("get_material_iv", ImmediateUnseen, lit, |g| format!("{:?}", g.get_material_iv(gl::BACK, gl::SHININESS))),
     ("get_tex_level_parameter_i", ImmediateUnseen, textured, |g| format!("{}", g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, gl::TEXTURE_WIDTH))),
     ("stencil_func", Compiled, none, |g| { g.stencil_func(gl::EQUAL, 3, 7); String::new() }),
     ("stencil_func_separate", Compiled, none, |g| { g.stencil_func_separate(gl::BACK, gl::LESS, 2, 5); String::new() }),
@@ -583,6 +587,10 @@ const NOT_REPLAYED: &[(&str, &str)] = &[
     ("call_lists", "list names are remapped: glCallLists is replayed as glCallList of each mapped name"),
     ("list_base", "as call_lists: the base is applied while remapping"),
     ("polycube_image", POLYCUBE),
+    ("get_light_fv", QUERY),
+    ("get_light_iv", QUERY),
+    ("get_material_fv", QUERY),
+    ("get_material_iv", QUERY),
 ];
 /// Why ffvk's polycube call has no dispatch or export.
 const POLYCUBE: &str = "ffvk's own call (the polycube target), not a GL entry point";

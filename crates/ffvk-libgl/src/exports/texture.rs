@@ -217,6 +217,12 @@ exports! { procs;
         // SAFETY: as glGetTexEnvfv.
         unsafe { crate::ffi::write(out, &v) }
     };
+    glGetTexGendv(coord: u32, pname: u32, out: *mut f64) => |c| {
+        // Planes are stored as floats; GL_TEXTURE_GEN_MODE is exact in either type.
+        let v: Vec<f64> = c.gl.get_tex_gen_fv(coord, pname).into_iter().map(f64::from).collect();
+        // SAFETY: as glGetTexGenfv.
+        unsafe { crate::ffi::write(out, &v) }
+    };
     glTexGeni(coord: u32, pname: u32, v: i32) => |c| c.gl.tex_gen_i(coord, pname, v);
     glTexGenf(coord: u32, pname: u32, v: f32) => |c| c.gl.tex_gen_i(coord, pname, v as i32);
     glTexGend(coord: u32, pname: u32, v: f64) => |c| c.gl.tex_gen_i(coord, pname, v as i32);
