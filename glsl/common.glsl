@@ -29,6 +29,7 @@ layout(std140, set = 0, binding = 0) uniform Draw {
     vec4 point_atten;        // GL_POINT_DISTANCE_ATTENUATION a, b, c
     vec4 point_clamp;        // point size min, max
     vec4 viewport;           // x, y, width, height
+    uvec4 stipple[8];        // polygon stipple: row y is stipple[y / 4][y % 4], bit x drawn
 } u;
 
 // The named codes key fields are compared with (TARGET_*, GEN_*, ENV_RGB_*, ENV_A_*,

@@ -92,6 +92,16 @@ layout(set = 0, binding = 8) uniform samplerCube tex7;
 #endif
 
 void main() {
+#if POLYGON_STIPPLE
+    // GL 2.1 §3.5.2: window (x mod 32, y mod 32) selects the pattern bit (no y flip:
+    // gl_FragCoord.y is GL's window y).
+    {
+        uvec2 sp = uvec2(gl_FragCoord.xy) & 31u;
+        if (((u.stipple[sp.y >> 2u][sp.y & 3u] >> sp.x) & 1u) == 0u) {
+            discard;
+        }
+    }
+#endif
 #if TWO_SIDE_COLOR
     vec4 p = gl_FrontFacing ? v_color : v_color_back;
 #else

@@ -425,6 +425,8 @@ fn begin_end_cases(c: &mut Cases) {
         ("point_size", |g| g.point_size(2.0)),
         ("line_width", |g| g.line_width(2.0)),
         ("line_stipple", |g| g.line_stipple(2, 0x0F0F)),
+        ("polygon_stipple", |g| g.polygon_stipple(&[0x5A; 128])),
+        ("point_parameter_f", |g| g.point_parameter_f(ffvk_gl::points::POINT_SIZE_MIN, 2.0)),
         ("polygon_mode", |g| g.polygon_mode(gl::FRONT_AND_BACK, gl::LINE)),
         ("hint", |g| g.hint(gl::FOG_HINT, gl::NICEST)),
         ("push_attrib", |g| g.push_attrib(gl::ENABLE_BIT)),

@@ -119,6 +119,16 @@ pub trait Gl {
     fn point_parameter_iv(&mut self, pname: GLenum, params: &[i32]) {
         let _ = (pname, params);
     }
+    /// glPolygonStipple: a 32×32 bitmap read under the unpack pixel store (a slice shorter
+    /// than it spans is INVALID_OPERATION). The default does nothing.
+    fn polygon_stipple(&mut self, mask: &[u8]) {
+        let _ = mask;
+    }
+    /// glGetPolygonStipple: writes the pattern into `out` under the pack pixel store
+    /// (bytes outside the bitmap are kept). The default does nothing.
+    fn get_polygon_stipple(&mut self, out: &mut [u8]) {
+        let _ = out;
+    }
     /// glLineStipple (GL 1.0; `factor` is clamped to [1, 256]). The default does nothing.
     fn line_stipple(&mut self, factor: i32, pattern: u16) {
         let _ = (factor, pattern);

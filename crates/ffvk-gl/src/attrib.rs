@@ -60,6 +60,7 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
         r.fog.enabled = s.raster.fog.enabled;
         r.lines.pop_enable(&s.raster.lines);
         r.points.pop_enable(&s.raster.points);
+        r.stipple.enabled = s.raster.stipple.enabled;
         r.blend_ext.pop_enable(&s.raster.blend_ext);
         let l = &mut ctx.lighting;
         l.enabled = s.lighting.enabled;
@@ -92,11 +93,15 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
         r.fixed.depth_mask = s.raster.fixed.depth_mask;
         r.clear_depth = s.raster.clear_depth;
     }
+    if has(gl::POLYGON_STIPPLE_BIT) {
+        r.stipple.pattern = s.raster.stipple.pattern;
+    }
     if has(gl::POLYGON_BIT) {
         r.cull_enabled = s.raster.cull_enabled;
         r.cull_face = s.raster.cull_face;
         r.fixed.front_face = s.raster.fixed.front_face;
         r.fixed.polygon_mode = s.raster.fixed.polygon_mode;
+        r.stipple.enabled = s.raster.stipple.enabled;
         r.blend_ext.pop_polygon(&s.raster.blend_ext);
     }
     if has(gl::SCISSOR_BIT) {

@@ -85,6 +85,8 @@ pub struct DrawUniforms {
     pub point_clamp: [f32; 4],
     /// The viewport (x, y, width, height), for snapping aliased points to GL's centres.
     pub viewport: [f32; 4],
+    /// Polygon stipple rows: row y is word y % 4 of vector y / 4 (bit x: drawn).
+    pub stipple: [[u32; 4]; 8],
 }
 
 /// Primitive class after GL primitive assembly (quads, strips, fans, loops and polygons
@@ -219,6 +221,8 @@ pub struct DrawState {
     pub point_sprite: Option<(u8, bool)>,
     /// Point distance attenuation is not GL's initial (1, 0, 0).
     pub point_atten: bool,
+    /// GL_POLYGON_STIPPLE.
+    pub polygon_stipple: bool,
 }
 
 /// Where draws, clears, copies and reads go.

@@ -360,6 +360,7 @@ impl<B: Backend> GlContext<B> {
         (u.fog_color, u.fog_params) = self.raster.fog.uniforms();
         (u.point_atten, u.point_clamp) = crate::points::uniforms(&self.raster.points);
         u.viewport = self.transform.viewport.map(|v| v as f32);
+        u.stipple = crate::stipple::uniform(&self.raster.stipple.pattern);
         if let Some(c) = &self.capture {
             u.face_vp = c.face_vp.map(|m| m.to_cols_array());
             u.dp = c.dp;
@@ -406,6 +407,7 @@ impl<B: Backend> GlContext<B> {
                 )
             }),
             point_atten: r.points.attenuated(),
+            polygon_stipple: r.stipple.enabled,
         }
     }
 

@@ -78,6 +78,7 @@ impl<B: Backend> GlContext<B> {
             // Accepted, no effect on ffvk's output (single-sampled, no dithering, no fog yet).
             gl::DITHER | gl::MULTISAMPLE => {}
             c if crate::lines::set_cap(&mut r.lines, c, on) => {}
+            gl::POLYGON_STIPPLE => r.stipple.enabled = on,
             c if crate::points::set_cap(&mut r.points, c, on) => {
                 if on && c == gl::POINT_SMOOTH {
                     self.report(format_args!(
@@ -350,6 +351,14 @@ impl<B: Backend> Gl for GlContext<B> {
 
     fn point_parameter_iv(&mut self, pname: GLenum, params: &[i32]) {
         crate::points::point_parameter(self, crate::points::PointParam::Int(pname, params.to_vec()))
+    }
+
+    fn polygon_stipple(&mut self, mask: &[u8]) {
+        crate::stipple::polygon_stipple(self, mask)
+    }
+
+    fn get_polygon_stipple(&mut self, out: &mut [u8]) {
+        crate::stipple::get_polygon_stipple(self, out)
     }
 
     fn line_stipple(&mut self, factor: i32, pattern: u16) {

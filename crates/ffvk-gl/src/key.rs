@@ -162,6 +162,8 @@ pub struct FragmentKey {
     pub sprite_units: u8,
     /// GL_POINT_SPRITE_COORD_ORIGIN is GL_LOWER_LEFT.
     pub sprite_lower_left: bool,
+    /// GL_POLYGON_STIPPLE on a filled polygon: fragments outside the pattern are discarded.
+    pub polygon_stipple: bool,
 }
 
 impl VertexKey {
@@ -317,6 +319,7 @@ pub fn fragment_key_for(s: &DrawState, prim: Prim) -> FragmentKey {
     let tex2d = |i: usize| k.units[i].target == Some(TexTarget::Tex2D);
     k.dp_direct = s.dp_direct && tex2d(0) && tex2d(1);
     k.fog = s.fog;
+    k.polygon_stipple = s.polygon_stipple && prim == Prim::Triangles && s.raster.polygon_mode[0] == PolygonMode::Fill;
     if let Some((mask, lower)) = s.point_sprite.filter(|_| is_points(s, prim)) {
         // Only units that are on read coordinates.
         let on = (0..MAX_UNITS).fold(0u8, |m, i| if k.units[i].target.is_some() { m | 1 << i } else { m });

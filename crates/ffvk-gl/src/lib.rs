@@ -36,6 +36,7 @@ pub mod proxy;
 mod query;
 mod raster;
 pub mod state;
+pub mod stipple;
 mod texcalls;
 mod texcopy;
 mod texparams;

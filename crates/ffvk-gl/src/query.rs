@@ -45,6 +45,7 @@ pub(crate) fn is_enabled<B: Backend>(ctx: &GlContext<B>, cap: GLenum) -> Option<
         gl::POLYGON_OFFSET_POINT | gl::POLYGON_OFFSET_LINE | gl::POLYGON_OFFSET_FILL => {
             return crate::blend::is_enabled(&r.blend_ext, cap)
         }
+        gl::POLYGON_STIPPLE => r.stipple.enabled,
         gl::LINE_STIPPLE | gl::LINE_SMOOTH => return crate::lines::is_enabled(&r.lines, cap),
         gl::POINT_SMOOTH | crate::points::POINT_SPRITE => return crate::points::is_enabled(&r.points, cap),
         gl::TEXTURE_1D | gl::STENCIL_TEST => false,

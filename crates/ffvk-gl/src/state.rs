@@ -265,6 +265,8 @@ pub struct Raster {
     pub lines: crate::lines::LineState,
     /// Point parameters, sprites and smoothing.
     pub points: crate::points::PointState,
+    /// Polygon stipple.
+    pub stipple: crate::stipple::StippleState,
     /// GL_TEXTURE_CUBE_MAP_SEAMLESS.
     pub cube_seamless: bool,
     /// glFog* and GL_FOG.
@@ -306,6 +308,7 @@ impl Raster {
             line_width: 1.0,
             lines: crate::lines::LineState::default(),
             points: crate::points::PointState::default(),
+            stipple: crate::stipple::StippleState::default(),
             cube_seamless: false,
             fog: crate::fog::Fog::default(),
             blend_ext: crate::blend::BlendExt::default(),

@@ -155,6 +155,7 @@ const CAPS: &[(GLenum, GLbitfield)] = &[
     (gl::LINE_STIPPLE, gl::LINE_BIT),
     (gl::LINE_SMOOTH, gl::LINE_BIT),
     (gl::POINT_SMOOTH, gl::POINT_BIT),
+    (gl::POLYGON_STIPPLE, gl::POLYGON_BIT),
     (ffvk_gl::points::POINT_SPRITE, gl::POINT_BIT),
 ];
 

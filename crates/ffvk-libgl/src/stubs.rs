@@ -34,7 +34,7 @@ macro_rules! stubs {
 
 stubs! {
     glStencilFunc glStencilOp glStencilMask glClearStencil
-    glLogicOp glPolygonStipple glBitmap glClipPlane glGetClipPlane
+    glLogicOp glBitmap glClipPlane glGetClipPlane
     glTexImage1D glTexSubImage1D glCopyTexImage1D glCopyTexSubImage1D glTexImage3D glTexSubImage3D
     glGetTexImage glGetTexLevelParameteriv glGetTexLevelParameterfv glGetTexParameteriv
     glGetTexParameterfv glGetLightfv glGetLightiv glGetMaterialfv glGetMaterialiv glGetTexEnvfv

@@ -158,6 +158,22 @@ impl Gl for RefGl {
         // SAFETY: context current; GL reads at most 3 integers, `p` holds 16.
         unsafe { g.PointParameteriv(pname, p.as_ptr()) }
     }
+    fn polygon_stipple(&mut self, mask: &[u8]) {
+        // GL reads as much as the unpack state spans; a large zeroed copy keeps it inside.
+        let mut p = vec![0u8; mask.len().max(1 << 16)];
+        p[..mask.len()].copy_from_slice(mask);
+        let g = self.current();
+        // SAFETY: context current; the unpack state of the tests spans less than 64 KiB.
+        unsafe { g.PolygonStipple(p.as_ptr()) }
+    }
+    fn get_polygon_stipple(&mut self, out: &mut [u8]) {
+        let mut p = vec![0u8; out.len().max(1 << 16)];
+        p[..out.len()].copy_from_slice(out);
+        let g = self.current();
+        // SAFETY: context current; the pack state of the tests spans less than 64 KiB.
+        unsafe { g.GetPolygonStipple(p.as_mut_ptr()) };
+        out.copy_from_slice(&p[..out.len()]);
+    }
     fn line_stipple(&mut self, factor: i32, pattern: u16) {
         call!(self.LineStipple(factor, pattern))
     }

@@ -236,6 +236,7 @@ pub fn fragment_defines(k: &FragmentKey) -> Vec<(String, String)> {
     def("FOG_MODE".into(), fog_code(k.fog).1);
     def("SPRITE_UNITS".into(), k.sprite_units as u32);
     def("SPRITE_LOWER_LEFT".into(), k.sprite_lower_left as u32);
+    def("POLYGON_STIPPLE".into(), k.polygon_stipple as u32);
     d
 }
 

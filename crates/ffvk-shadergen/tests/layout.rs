@@ -22,7 +22,7 @@ fn glsl_block() -> Vec<(String, usize, usize)> {
             None => (name, 1),
         };
         let size = match ty {
-            "vec4" => 16,
+            "vec4" | "uvec4" => 16,
             "mat4" => 64,
             t => panic!("type {t} has no std140 rule here; add it"),
         };
@@ -74,6 +74,7 @@ fn draw_uniforms_match_the_glsl_block_std140() {
         point_atten,
         point_clamp,
         viewport,
+        stipple,
     );
     let glsl = glsl_block();
     assert_eq!(glsl, rust, "GLSL block (left) vs DrawUniforms (right)");

@@ -25,6 +25,19 @@ unsafe fn params_f(pname: u32, p: *const f32) -> Option<Vec<f32>> {
     unsafe { ffi::read(p, param_count(pname)) }
 }
 
+/// Bytes a 32×32 stipple bitmap spans under the unpack (or pack) pixel store.
+fn stipple_len(c: &mut crate::Ctx, pack: bool) -> usize {
+    let mut q =
+        |unpack: u32, packed: u32| c.gl.get_integer_v(if pack { packed } else { unpack }).first().copied().unwrap_or(0);
+    let store = ffvk_gl::pixels::PixelStore {
+        alignment: q(gl::UNPACK_ALIGNMENT, gl::PACK_ALIGNMENT),
+        row_length: q(gl::UNPACK_ROW_LENGTH, gl::PACK_ROW_LENGTH),
+        skip_rows: q(gl::UNPACK_SKIP_ROWS, gl::PACK_SKIP_ROWS),
+        skip_pixels: q(gl::UNPACK_SKIP_PIXELS, gl::PACK_SKIP_PIXELS),
+    };
+    ffvk_gl::stipple::bitmap_len(&store)
+}
+
 /// Reports a NULL params pointer and records the error in the current context.
 fn null(c: &mut crate::Ctx, name: &str) {
     crate::current::report_once(&format!("{name}: NULL pointer, GL_INVALID_VALUE recorded"));
@@ -91,6 +104,22 @@ exports! { procs;
     glPointSize(s: f32) => |c| c.gl.point_size(s);
     glLineWidth(w: f32) => |c| c.gl.line_width(w);
     glLineStipple(factor: i32, pattern: u16) => |c| c.gl.line_stipple(factor, pattern);
+    glPolygonStipple(mask: *const u8) => |c| match /* SAFETY: GL's contract: a 32×32 bitmap under the unpack state. */ unsafe { ffi::read(mask, stipple_len(c, false)) } {
+        Some(v) => c.gl.polygon_stipple(&v),
+        None => null(c, "glPolygonStipple"),
+    };
+    glGetPolygonStipple(out: *mut u8) => |c| {
+        let mut v = vec![0u8; stipple_len(c, true)];
+        if out.is_null() {
+            return null(c, "glGetPolygonStipple");
+        }
+        // SAFETY: GL's contract: `out` holds the bitmap under the pack state; bytes
+        // outside the bitmap are kept.
+        unsafe { std::ptr::copy_nonoverlapping(out, v.as_mut_ptr(), v.len()) };
+        c.gl.get_polygon_stipple(&mut v);
+        // SAFETY: as above.
+        unsafe { std::ptr::copy_nonoverlapping(v.as_ptr(), out, v.len()) };
+    };
     glPointParameterf(pname: u32, v: f32) => |c| c.gl.point_parameter_f(pname, v);
     glPointParameteri(pname: u32, v: i32) => |c| c.gl.point_parameter_i(pname, v);
     glPointParameterfv(pname: u32, p: *const f32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_f(pname, p) } {

@@ -121,6 +121,7 @@ pub fn is_harmless(name: &str) -> bool {
         "glGetStringi",
         "glGetIntegerv",
         "glGetFloatv",
+        "glGetPolygonStipple",
         "glGetDoublev",
         "glGetBooleanv",
         "glGetPointerv",

@@ -35,14 +35,16 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, _st: &mut GlState) -> Resu
         "glAlphaFunc" => g.alpha_func(a.u(0)?, a.f(1)?),
         "glPointSize" => g.point_size(a.f(0)?),
         "glLineWidth" => g.line_width(a.f(0)?),
-        "glPointParameterf" | "glPointParameterfARB" | "glPointParameterfEXT" => g.point_parameter_f(a.u(0)?, a.f(1)?),
+        "glPointParameterf" => g.point_parameter_f(a.u(0)?, a.f(1)?),
         "glPointParameteri" => g.point_parameter_i(a.u(0)?, a.i(1)?),
-        "glPointParameterfv" | "glPointParameterfvARB" | "glPointParameterfvEXT" => {
-            g.point_parameter_fv(a.u(0)?, &a.floats(1, 1)?)
-        }
+        "glPointParameterfv" => g.point_parameter_fv(a.u(0)?, &a.floats(1, 1)?),
         "glPointParameteriv" => {
             g.point_parameter_iv(a.u(0)?, &a.doubles(1)?.into_iter().map(|v| v as i32).collect::<Vec<_>>())
         }
+        "glPolygonStipple" => match a.blob(0) {
+            Ok(Some(mask)) => g.polygon_stipple(mask),
+            _ => return Ok(Some(super::unsupported_because(a, "a stipple mask not recorded as a blob"))),
+        },
         "glLineStipple" => g.line_stipple(a.i(0)?, a.u(1)? as u16),
         "glPolygonMode" => g.polygon_mode(a.u(0)?, a.u(1)?),
         "glHint" => g.hint(a.u(0)?, a.u(1)?),
