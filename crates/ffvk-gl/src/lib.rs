@@ -19,6 +19,7 @@ pub mod consts;
 mod context;
 pub mod debug;
 mod drawpix;
+mod edges;
 pub mod enums;
 pub mod envmap;
 mod facade;

@@ -5,7 +5,7 @@
 use glam::Vec4;
 
 use crate::assemble::assemble_stippled;
-use crate::cmd::Vertex;
+use crate::cmd::{Prim, Vertex};
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::enums::PrimitiveMode;
@@ -54,6 +54,9 @@ fn draw_vertices_from<B: Backend>(
         return;
     }
     let flat = ctx.raster.shade_model == crate::enums::ShadeModel::Flat;
+    if let Some((pm, facing)) = outline_facing(ctx, mode) {
+        return ctx.emit_with(|out| crate::edges::outline(mode, verts, pm, &facing, flat, out).unwrap_or(Prim::Lines));
+    }
     let stipple = ctx.raster.lines.stipple;
     ctx.emit_with(|out| assemble_stippled(mode, verts, flat, stipple, out));
 }
@@ -65,8 +68,49 @@ pub(crate) fn draw_listed<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMod
     if ctx.record_draw(mode, verts, 0) {
         return;
     }
+    if let Some((pm, facing)) = outline_facing(ctx, mode) {
+        let flat = ctx.raster.shade_model == crate::enums::ShadeModel::Flat;
+        return ctx.emit_with(|out| crate::edges::outline(mode, verts, pm, &facing, flat, out).unwrap_or(Prim::Lines));
+    }
     let stipple = ctx.raster.lines.stipple;
     ctx.emit_with(|out| assemble_stippled(mode, verts, true, stipple, out));
+}
+
+/// Quads, quad strips and polygons in polygon mode LINE or POINT (both faces alike) are
+/// outlined on the CPU (no triangulation diagonals): the mode and the facing test, or
+/// None where the triangle path stays — polygon offset (its depth slope is the
+/// triangle's), two-sided or flat lighting (colours chosen by the rasteriser's facing or
+/// provoking vertex), per-face modes and cube captures; there the diagonals show, and
+/// that is reported once.
+fn outline_facing<B: Backend>(
+    ctx: &mut GlContext<B>,
+    mode: PrimitiveMode,
+) -> Option<(crate::enums::PolygonMode, crate::edges::Facing)> {
+    use crate::enums::PolygonMode;
+    let r = &ctx.raster;
+    let pm = r.fixed.polygon_mode;
+    if pm == [PolygonMode::Fill; 2]
+        || !matches!(mode, PrimitiveMode::Quads | PrimitiveMode::QuadStrip | PrimitiveMode::Polygon)
+    {
+        return None;
+    }
+    let l = &ctx.lighting;
+    let lit_by_raster = l.enabled && (l.two_side || r.shade_model == crate::enums::ShadeModel::Flat);
+    let offset = pm.iter().any(|&m| m != PolygonMode::Fill && r.blend_ext.depth_bias(m).is_some());
+    if pm[0] != pm[1] || lit_by_raster || offset || ctx.capture.is_some() {
+        ctx.report(format_args!(
+            "glPolygonMode LINE/POINT on quads and polygons with per-face modes, polygon offset, \
+             two-sided or flat lighting draws the triangulation's diagonals too"
+        ));
+        return None;
+    }
+    let t = &ctx.transform;
+    let facing = crate::edges::Facing {
+        mvp: t.projection.top() * t.modelview.top(),
+        front_face: r.fixed.front_face,
+        cull: r.cull_enabled.then_some(r.cull_face),
+    };
+    Some((pm[0], facing))
 }
 
 /// Draws the enabled arrays at `indices`. Arrays that are disabled take the current value;

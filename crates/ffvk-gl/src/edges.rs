@@ -1,0 +1,130 @@
+//! Polygon mode LINE / POINT on quads, quad strips and polygons: GL draws only the
+//! boundary edges (or the vertices) of the original polygon, never the diagonals of the
+//! triangles it is split into (GL 2.1 §3.5.4; edge flags are all true here). Vulkan's
+//! polygon mode would outline each triangle, so these polygons are turned into line or
+//! point lists on the CPU, after the facing decision (culling) made per polygon from the
+//! current transform, as GL makes it in window coordinates.
+
+use glam::{Mat4, Vec4};
+
+use crate::cmd::{Prim, Vertex};
+use crate::enums::{Face, FrontFace, PolygonMode, PrimitiveMode};
+
+/// Facing and culling of the polygons of a draw.
+#[derive(Clone, Copy, Debug)]
+pub struct Facing {
+    /// Projection × modelview.
+    pub mvp: Mat4,
+    /// glFrontFace.
+    pub front_face: FrontFace,
+    /// glCullFace when GL_CULL_FACE is on.
+    pub cull: Option<Face>,
+}
+
+impl Facing {
+    /// Whether the polygon `v` (object coordinates) is front-facing: the sign of its
+    /// window-space area (GL 2.1 eq. 2.6; the viewport scale is positive in x and y).
+    fn front(&self, v: &[Vertex]) -> bool {
+        let p: Vec<_> = v
+            .iter()
+            .map(|v| {
+                let c = self.mvp * Vec4::from_array(v.position);
+                (c.x / c.w, c.y / c.w)
+            })
+            .collect();
+        let twice_area: f32 =
+            (0..p.len()).map(|i| p[i].0 * p[(i + 1) % p.len()].1 - p[(i + 1) % p.len()].0 * p[i].1).sum();
+        (twice_area > 0.0) == (self.front_face == FrontFace::Ccw)
+    }
+
+    fn culled(&self, v: &[Vertex]) -> bool {
+        match self.cull {
+            None => false,
+            Some(Face::FrontAndBack) => true,
+            Some(Face::Front) => self.front(v),
+            Some(Face::Back) => !self.front(v),
+        }
+    }
+}
+
+/// The polygons (vertex indices in GL order, provoking vertex) of a quads / quad strip /
+/// polygon draw; None for other modes.
+fn polygons(mode: PrimitiveMode, n: usize) -> Option<Vec<(Vec<usize>, usize)>> {
+    Some(match mode {
+        PrimitiveMode::Quads => (0..n / 4).map(|q| ((4 * q..4 * q + 4).collect(), 4 * q + 3)).collect(),
+        // Quad i of a strip is (2i, 2i+1, 2i+3, 2i+2); its provoking vertex is 2i+3.
+        PrimitiveMode::QuadStrip => {
+            (0..n.saturating_sub(2) / 2).map(|i| (vec![2 * i, 2 * i + 1, 2 * i + 3, 2 * i + 2], 2 * i + 3)).collect()
+        }
+        PrimitiveMode::Polygon if n >= 3 => vec![((0..n).collect(), 0)],
+        PrimitiveMode::Polygon => Vec::new(),
+        _ => return None,
+    })
+}
+
+/// Emits the boundary edges (LINE) or vertices (POINT) of the polygons of `v` that are
+/// not culled; `flat`: every emitted vertex takes the provoking vertex's colour. Returns
+/// None when `mode` is not a quad or polygon mode (the caller assembles triangles).
+pub fn outline(
+    mode: PrimitiveMode,
+    v: &[Vertex],
+    pm: PolygonMode,
+    facing: &Facing,
+    flat: bool,
+    out: &mut Vec<Vertex>,
+) -> Option<Prim> {
+    let polys = polygons(mode, v.len())?;
+    for (idx, provoking) in polys {
+        let pv: Vec<Vertex> = idx.iter().map(|&i| v[i]).collect();
+        if facing.culled(&pv) {
+            continue;
+        }
+        let take = |i: usize| {
+            let mut x = v[i];
+            if flat {
+                x.color = v[provoking].color;
+            }
+            x
+        };
+        match pm {
+            PolygonMode::Point => out.extend(idx.iter().map(|&i| take(i))),
+            _ => {
+                for k in 0..idx.len() {
+                    out.extend_from_slice(&[take(idx[k]), take(idx[(k + 1) % idx.len()])]);
+                }
+            }
+        }
+    }
+    Some(if pm == PolygonMode::Point { Prim::Points } else { Prim::Lines })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn quad() -> Vec<Vertex> {
+        [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]
+            .iter()
+            .enumerate()
+            .map(|(i, p)| Vertex { position: [p[0], p[1], 0.0, 1.0], color: [i as f32; 4], ..Vertex::default() })
+            .collect()
+    }
+
+    #[test]
+    fn quads_outline_without_diagonal_and_cull() {
+        let f = Facing { mvp: Mat4::IDENTITY, front_face: FrontFace::Ccw, cull: None };
+        let mut out = Vec::new();
+        assert_eq!(outline(PrimitiveMode::Quads, &quad(), PolygonMode::Line, &f, false, &mut out), Some(Prim::Lines));
+        let ids: Vec<f32> = out.iter().map(|v| v.color[0]).collect();
+        assert_eq!(ids, [0.0, 1.0, 1.0, 2.0, 2.0, 3.0, 3.0, 0.0]);
+        out.clear();
+        let back = Facing { cull: Some(Face::Back), ..f };
+        outline(PrimitiveMode::Quads, &quad(), PolygonMode::Line, &back, true, &mut out);
+        assert!(out.iter().all(|v| v.color[0] == 3.0), "flat: the provoking vertex's colour");
+        out.clear();
+        let front = Facing { cull: Some(Face::Front), ..f };
+        outline(PrimitiveMode::Quads, &quad(), PolygonMode::Point, &front, false, &mut out);
+        assert!(out.is_empty(), "a CCW quad is front-facing and culled");
+        assert_eq!(outline(PrimitiveMode::Triangles, &quad(), PolygonMode::Line, &f, false, &mut out), None);
+    }
+}
