@@ -25,13 +25,12 @@ const SAME_AS_LLVMPIPE: &[(u32, &str)] = &[
     (gl::MAX_ATTRIB_STACK_DEPTH, "MAX_ATTRIB_STACK_DEPTH"),
     (gl::MAX_TEXTURE_UNITS, "MAX_TEXTURE_UNITS"),
     (gl::MAX_TEXTURE_COORDS, "MAX_TEXTURE_COORDS"),
+    (gl::ALIASED_LINE_WIDTH_RANGE, "ALIASED_LINE_WIDTH_RANGE"),
+    (gl::SMOOTH_LINE_WIDTH_RANGE, "SMOOTH_LINE_WIDTH_RANGE"),
 ];
 
 /// Limits where ffvk does less than llvmpipe, with ffvk's value (docs/PORTING.md says why).
 const SMALLER_THAN_LLVMPIPE: &[(u32, &str, &[f32])] = &[
-    // Wide lines are not implemented (glLineWidth reports it).
-    (gl::ALIASED_LINE_WIDTH_RANGE, "ALIASED_LINE_WIDTH_RANGE", &[1.0, 1.0]),
-    (gl::SMOOTH_LINE_WIDTH_RANGE, "SMOOTH_LINE_WIDTH_RANGE", &[1.0, 1.0]),
     // No fragment programs: the image units are the eight fixed-function ones.
     (gl::MAX_TEXTURE_IMAGE_UNITS, "MAX_TEXTURE_IMAGE_UNITS", &[8.0]),
     (gl::MAX_COMBINED_TEXTURE_IMAGE_UNITS, "MAX_COMBINED_TEXTURE_IMAGE_UNITS", &[8.0]),
