@@ -124,3 +124,38 @@ fn point_mode_vertices() {
         &scene(gl::LINE, true, false, false),
     );
 }
+
+/// glEdgeFlag's state: glGet(GL_EDGE_FLAG), inside glBegin/glEnd, CURRENT_BIT and lists,
+/// as real GL.
+#[test]
+fn edge_flag_state_equals_llvmpipe() {
+    let run = |g: &mut dyn Gl| {
+        let mut seen = Vec::new();
+        let look = |g: &mut dyn Gl| (g.get_error(), g.get_integer_v(gl::EDGE_FLAG));
+        seen.push(look(g));
+        g.edge_flag(false);
+        seen.push(look(g));
+        g.push_attrib(gl::CURRENT_BIT);
+        g.edge_flag(true);
+        g.pop_attrib();
+        seen.push(look(g));
+        g.begin(gl::POLYGON);
+        g.edge_flag(true);
+        g.vertex2f(0.0, 0.0);
+        g.end();
+        seen.push(look(g));
+        let l = g.gen_lists(1);
+        g.new_list(l, gl::COMPILE);
+        g.edge_flag(false);
+        g.end_list();
+        seen.push(look(g));
+        g.call_list(l);
+        seen.push(look(g));
+        seen
+    };
+    let (mut ctx, log) = validated_context(32, 32);
+    let ours = run(&mut ctx);
+    teardown(ctx, &log);
+    let mut r = ref_gl(32, 32);
+    assert_eq!(ours, run(&mut r));
+}

@@ -10,7 +10,7 @@ const H: u32 = 120;
 
 /// A pattern with distinct rows and columns (no symmetry hides a flip or a shift).
 fn pattern(seed: u32) -> Vec<u8> {
-    (0..128u32).map(|i| ((i * 73 + seed * 29) ^ (i >> 2) * 5) as u8).collect()
+    (0..128u32).map(|i| ((i * 73 + seed * 29) ^ ((i >> 2) * 5)) as u8).collect()
 }
 
 fn scene(stipple: bool, seed: u32) -> impl Fn(&mut dyn Gl) {
@@ -62,7 +62,7 @@ fn polygon_stipple_unpack_lists_attrib() {
             g.clear_color(0.1, 0.1, 0.2, 1.0);
             g.clear(gl::COLOR_BUFFER_BIT);
             ortho_window(g, W, H);
-            let bytes: Vec<u8> = (0..1024u32).map(|i| (i * 151 + 7 ^ i >> 3) as u8).collect();
+            let bytes: Vec<u8> = (0..1024u32).map(|i| ((i * 151 + 7) ^ (i >> 3)) as u8).collect();
             if store {
                 g.pixel_store_i(gl::UNPACK_ALIGNMENT, 8);
                 g.pixel_store_i(gl::UNPACK_ROW_LENGTH, 40);

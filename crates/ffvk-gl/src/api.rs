@@ -186,6 +186,11 @@ pub trait Gl {
     fn vertex4f(&mut self, x: f32, y: f32, z: f32, w: f32);
     /// glNormal3f.
     fn normal3f(&mut self, x: f32, y: f32, z: f32);
+    /// glEdgeFlag (stored and queryable; GL_FALSE does not hide edges yet and is
+    /// reported). The default does nothing.
+    fn edge_flag(&mut self, flag: bool) {
+        let _ = flag;
+    }
     /// glColor3f.
     fn color3f(&mut self, r: f32, g: f32, b: f32);
     /// glColor4f.

@@ -10,6 +10,20 @@ use glam::{Mat4, Vec4};
 use crate::cmd::{Prim, Vertex};
 use crate::enums::{Face, FrontFace, PolygonMode, PrimitiveMode};
 
+/// glEdgeFlag (allowed between glBegin and glEnd). The flag is kept and queryable, but
+/// edges are not hidden by it yet: GL_FALSE is reported once.
+pub(crate) fn edge_flag<B: crate::context::Backend>(ctx: &mut crate::context::GlContext<B>, flag: bool) {
+    if ctx.record(|| crate::lists::ListOp::EdgeFlag(flag)) {
+        return;
+    }
+    ctx.current.edge_flag = flag;
+    if !flag {
+        ctx.report(format_args!(
+            "glEdgeFlag(GL_FALSE) is stored but not applied: polygon outlines still draw every boundary edge"
+        ));
+    }
+}
+
 /// Facing and culling of the polygons of a draw.
 #[derive(Clone, Copy, Debug)]
 pub struct Facing {

@@ -457,6 +457,10 @@ impl<B: Backend> Gl for GlContext<B> {
         crate::vertex::vertex4f(self, x, y, z, w)
     }
 
+    fn edge_flag(&mut self, flag: bool) {
+        crate::edges::edge_flag(self, flag)
+    }
+
     fn normal3f(&mut self, x: f32, y: f32, z: f32) {
         crate::vertex::normal3f(self, x, y, z)
     }

@@ -116,6 +116,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::MAX_ATTRIB_STACK_DEPTH => one(crate::attrib::MAX_DEPTH as f32),
         gl::CURRENT_COLOR => Some(ctx.current.color.to_vec()),
         gl::CURRENT_NORMAL => Some(ctx.current.normal.to_vec()),
+        gl::EDGE_FLAG => one(b(ctx.current.edge_flag)),
         gl::CURRENT_TEXTURE_COORDS => Some(ctx.current.tex[unit].to_vec()),
         gl::COLOR_CLEAR_VALUE => Some(r.clear_color.to_vec()),
         gl::DEPTH_CLEAR_VALUE => one(r.clear_depth),

@@ -365,11 +365,13 @@ pub struct Current {
     pub normal: [f32; 3],
     /// Texture coordinates per unit.
     pub tex: [[f32; 4]; UNITS],
+    /// glEdgeFlag (state only: see `edges.rs`).
+    pub edge_flag: bool,
 }
 
 impl Default for Current {
     fn default() -> Self {
-        Self { color: [1.0; 4], normal: [0.0, 0.0, 1.0], tex: [[0.0, 0.0, 0.0, 1.0]; UNITS] }
+        Self { color: [1.0; 4], normal: [0.0, 0.0, 1.0], tex: [[0.0, 0.0, 0.0, 1.0]; UNITS], edge_flag: true }
     }
 }
 

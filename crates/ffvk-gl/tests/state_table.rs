@@ -54,6 +54,7 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
         |g| g.point_parameter_i(ffvk_gl::points::POINT_SPRITE_COORD_ORIGIN, ffvk_gl::points::LOWER_LEFT as i32),
         gl::POINT_BIT,
     ),
+    ("glEdgeFlag", gl::EDGE_FLAG, |g| g.edge_flag(false), gl::CURRENT_BIT),
     ("glLineStipple pattern", gl::LINE_STIPPLE_PATTERN, |g| g.line_stipple(2, 0x0F0F), gl::LINE_BIT),
     ("glLineStipple repeat", gl::LINE_STIPPLE_REPEAT, |g| g.line_stipple(3, 0xFFFF), gl::LINE_BIT),
     ("glScissor", gl::SCISSOR_BOX, |g| g.scissor(1, 2, 3, 4), gl::SCISSOR_BIT),

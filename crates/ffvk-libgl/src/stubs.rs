@@ -38,7 +38,7 @@ stubs! {
     glTexImage1D glTexSubImage1D glCopyTexImage1D glCopyTexSubImage1D glTexImage3D glTexSubImage3D
     glGetTexImage glGetTexLevelParameteriv glGetTexLevelParameterfv glGetTexParameteriv
     glGetTexParameterfv glGetLightfv glGetLightiv glGetMaterialfv glGetMaterialiv glGetTexEnvfv
-    glGetTexEnviv glGetTexGenfv glGetTexGeniv glInterleavedArrays glEdgeFlag glEdgeFlagv
+    glGetTexEnviv glGetTexGenfv glGetTexGeniv glInterleavedArrays
     glEdgeFlagPointer glIndexi glIndexf glIndexPointer glClearIndex glClearAccum glAccum
     glSelectBuffer glRenderMode glInitNames glPushName glPopName glLoadName glPassThrough
     glFeedbackBuffer glEvalCoord1f glEvalCoord2f glMap1f glMap2f glMapGrid1f glMapGrid2f

@@ -174,6 +174,9 @@ impl Gl for RefGl {
         unsafe { g.GetPolygonStipple(p.as_mut_ptr()) };
         out.copy_from_slice(&p[..out.len()]);
     }
+    fn edge_flag(&mut self, flag: bool) {
+        call!(self.EdgeFlag(flag as u8))
+    }
     fn line_stipple(&mut self, factor: i32, pattern: u16) {
         call!(self.LineStipple(factor, pattern))
     }

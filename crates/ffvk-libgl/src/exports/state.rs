@@ -103,6 +103,11 @@ exports! { procs;
     glAlphaFunc(func: u32, r: f32) => |c| c.gl.alpha_func(func, r);
     glPointSize(s: f32) => |c| c.gl.point_size(s);
     glLineWidth(w: f32) => |c| c.gl.line_width(w);
+    glEdgeFlag(flag: u8) => |c| c.gl.edge_flag(flag != 0);
+    glEdgeFlagv(p: *const u8) => |c| match /* SAFETY: GL's contract: one GLboolean. */ unsafe { ffi::read(p, 1) } {
+        Some(v) => c.gl.edge_flag(v[0] != 0),
+        None => null(c, "glEdgeFlagv"),
+    };
     glLineStipple(factor: i32, pattern: u16) => |c| c.gl.line_stipple(factor, pattern);
     glPolygonStipple(mask: *const u8) => |c| match /* SAFETY: GL's contract: a 32×32 bitmap under the unpack state. */ unsafe { ffi::read(mask, stipple_len(c, false)) } {
         Some(v) => c.gl.polygon_stipple(&v),
