@@ -185,6 +185,16 @@ pub trait Gl {
     fn point_parameter_iv(&mut self, pname: GLenum, params: &[i32]) {
         let _ = (pname, params);
     }
+    /// glPolygonStipple: a 32×32 bitmap read under the unpack pixel store (a slice shorter
+    /// than it spans is INVALID_OPERATION). The default does nothing.
+    fn polygon_stipple(&mut self, mask: &[u8]) {
+        let _ = mask;
+    }
+    /// glGetPolygonStipple: writes the pattern into `out` under the pack pixel store
+    /// (bytes outside the bitmap are kept). The default does nothing.
+    fn get_polygon_stipple(&mut self, out: &mut [u8]) {
+        let _ = out;
+    }
     /// glLineStipple (GL 1.0; `factor` is clamped to [1, 256]). The default does nothing.
     fn line_stipple(&mut self, factor: i32, pattern: u16) {
         let _ = (factor, pattern);
@@ -242,6 +252,11 @@ pub trait Gl {
     fn vertex4f(&mut self, x: f32, y: f32, z: f32, w: f32);
     /// glNormal3f.
     fn normal3f(&mut self, x: f32, y: f32, z: f32);
+    /// glEdgeFlag (stored and queryable; GL_FALSE does not hide edges yet and is
+    /// reported). The default does nothing.
+    fn edge_flag(&mut self, flag: bool) {
+        let _ = flag;
+    }
     /// glColor3f.
     fn color3f(&mut self, r: f32, g: f32, b: f32);
     /// glColor4f.

@@ -18,8 +18,6 @@ use crate::{GLbitfield, GLenum};
 /// Flags of capabilities ffvk accepts, stores and reports, but does not act on yet.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct PendingCaps {
-    /// GL_POLYGON_STIPPLE.
-    pub polygon_stipple: bool,
     /// GL_COLOR_SUM.
     pub color_sum: bool,
     /// GL_POLYGON_SMOOTH.
@@ -159,7 +157,7 @@ fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) -> Effect 
         C::StencilTest => done(&mut r.stencil.enabled, on),
         C::ColorLogicOp => done(&mut r.buffers.logic_enabled, on),
         C::LineStipple => done(&mut r.lines.stipple, on),
-        C::PolygonStipple => pending(&mut p.polygon_stipple, on, NO_EFFECT),
+        C::PolygonStipple => done(&mut r.stipple.enabled, on),
         C::PointSprite => done(&mut r.points.sprite, on),
         C::ColorSum => pending(&mut p.color_sum, on, NO_EFFECT),
         C::PointSmooth => pending(&mut r.points.smooth, on, NO_ANTIALIASING),
@@ -222,7 +220,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, cap: Capability) -> bool {
         C::StencilTest => r.stencil.enabled,
         C::ColorLogicOp => r.buffers.logic_enabled,
         C::LineStipple => r.lines.stipple,
-        C::PolygonStipple => p.polygon_stipple,
+        C::PolygonStipple => r.stipple.enabled,
         C::PointSprite => r.points.sprite,
         C::ColorSum => p.color_sum,
         C::PointSmooth => r.points.smooth,

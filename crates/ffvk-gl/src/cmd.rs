@@ -89,6 +89,8 @@ pub struct DrawUniforms {
     pub viewport: [f32; 4],
     /// Polycube units: `[2 * unit]` = (index origin, tile), `[2 * unit + 1]` = (dims, gutter).
     pub polycube: [[f32; 4]; UNITS * 2],
+    /// Polygon stipple rows: row y is word y % 4 of vector y / 4 (bit x: drawn).
+    pub stipple: [[u32; 4]; 8],
 }
 
 /// Primitive class after GL primitive assembly (quads, strips, fans, loops and polygons
@@ -253,6 +255,8 @@ pub struct DrawState {
     pub point_sprite: Option<(u8, bool)>,
     /// Point distance attenuation is not GL's initial (1, 0, 0).
     pub point_atten: bool,
+    /// GL_POLYGON_STIPPLE.
+    pub polygon_stipple: bool,
 }
 
 /// Where draws, clears, copies and reads go.

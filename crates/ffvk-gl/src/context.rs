@@ -373,6 +373,7 @@ impl<B: Backend> GlContext<B> {
         u.clip_plane = self.raster.clip.uniforms();
         (u.point_atten, u.point_clamp) = crate::points::uniforms(&self.raster.points);
         u.viewport = self.transform.viewport.map(|v| v as f32);
+        u.stipple = crate::stipple::uniform(&self.raster.stipple.pattern);
         if let Some(c) = &self.capture {
             u.face_vp = c.face_vp.map(|m| m.to_cols_array());
             u.dp = c.dp;
@@ -432,6 +433,7 @@ impl<B: Backend> GlContext<B> {
                 )
             }),
             point_atten: r.points.attenuated(),
+            polygon_stipple: r.stipple.enabled,
         }
     }
 

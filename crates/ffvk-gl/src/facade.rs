@@ -189,6 +189,14 @@ impl<B: Backend> Gl for GlContext<B> {
         crate::points::point_parameter(self, crate::points::PointParam::Int(pname, params.to_vec()))
     }
 
+    fn polygon_stipple(&mut self, mask: &[u8]) {
+        crate::stipple::polygon_stipple(self, mask)
+    }
+
+    fn get_polygon_stipple(&mut self, out: &mut [u8]) {
+        crate::stipple::get_polygon_stipple(self, out)
+    }
+
     fn line_stipple(&mut self, factor: i32, pattern: u16) {
         crate::lines::line_stipple(self, factor, pattern)
     }
@@ -283,6 +291,10 @@ impl<B: Backend> Gl for GlContext<B> {
 
     fn vertex4f(&mut self, x: f32, y: f32, z: f32, w: f32) {
         crate::vertex::vertex4f(self, x, y, z, w)
+    }
+
+    fn edge_flag(&mut self, flag: bool) {
+        crate::edges::edge_flag(self, flag)
     }
 
     fn normal3f(&mut self, x: f32, y: f32, z: f32) {

@@ -204,8 +204,6 @@ pub(crate) enum IntConv {
     Trunc,
     /// Shininess and colour indexes: lroundf.
     Round,
-    /// An enum returned as its value.
-    Enum,
 }
 
 /// A float query's values and their integer conversion.
@@ -223,7 +221,7 @@ impl GetValue {
             .into_iter()
             .map(|v| match conv {
                 IntConv::Color => (2147483647.0 * f64::from(v)) as i32,
-                IntConv::Trunc | IntConv::Enum => v as i32,
+                IntConv::Trunc => v as i32,
                 IntConv::Round => v.round() as i32,
             })
             .collect()

@@ -173,6 +173,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::ATTRIB_STACK_DEPTH => one(ctx.attrib_stack.len() as f32),
         gl::CURRENT_COLOR => Some(ctx.current.color.to_vec()),
         gl::CURRENT_NORMAL => Some(ctx.current.normal.to_vec()),
+        gl::EDGE_FLAG => one(b(ctx.current.edge_flag)),
         gl::CURRENT_TEXTURE_COORDS => Some(ctx.current.tex[unit].to_vec()),
         gl::COLOR_CLEAR_VALUE => Some(r.clear_color.to_vec()),
         gl::DEPTH_CLEAR_VALUE => one(r.clear_depth),

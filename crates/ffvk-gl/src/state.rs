@@ -279,6 +279,8 @@ pub struct Raster {
     pub lines: crate::lines::LineState,
     /// Point parameters, sprites and smoothing.
     pub points: crate::points::PointState,
+    /// Polygon stipple.
+    pub stipple: crate::stipple::StippleState,
     /// GL_TEXTURE_CUBE_MAP_SEAMLESS.
     pub cube_seamless: bool,
     /// glFog* and GL_FOG.
@@ -330,6 +332,7 @@ impl Raster {
             line_width: 1.0,
             lines: crate::lines::LineState::default(),
             points: crate::points::PointState::default(),
+            stipple: crate::stipple::StippleState::default(),
             cube_seamless: false,
             fog: crate::fog::Fog::default(),
             blend_ext: crate::blend::BlendExt::default(),
@@ -440,11 +443,13 @@ pub struct Current {
     pub normal: [f32; 3],
     /// Texture coordinates per unit.
     pub tex: [[f32; 4]; UNITS],
+    /// glEdgeFlag (state only: see `edges.rs`).
+    pub edge_flag: bool,
 }
 
 impl Default for Current {
     fn default() -> Self {
-        Self { color: [1.0; 4], normal: [0.0, 0.0, 1.0], tex: [[0.0, 0.0, 0.0, 1.0]; UNITS] }
+        Self { color: [1.0; 4], normal: [0.0, 0.0, 1.0], tex: [[0.0, 0.0, 0.0, 1.0]; UNITS], edge_flag: true }
     }
 }
 
