@@ -740,8 +740,6 @@ impl<B: Backend> Gl for GlContext<B> {
         crate::lighting::get_material(self, face, pname).map(|v| v.ints()).unwrap_or_default()
     }
 
-
-
     fn get_tex_level_parameter_i(&mut self, target: GLenum, level: i32, pname: GLenum) -> i32 {
         crate::proxy::get_tex_level_parameter(self, target, level, pname)
     }
