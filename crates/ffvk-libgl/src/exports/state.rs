@@ -95,14 +95,22 @@ exports! { procs;
     glPointSize(s: f32) => |c| c.gl.point_size(s);
     glLineWidth(w: f32) => |c| c.gl.line_width(w);
     glEdgeFlag(flag: u8) => |c| c.gl.edge_flag(flag != 0);
-    glEdgeFlagv(p: *const u8) => |c| match /* SAFETY: GL's contract: one GLboolean. */ unsafe { ffi::read(p, 1) } {
-        Some(v) => c.gl.edge_flag(v[0] != 0),
-        None => null(c, "glEdgeFlagv"),
+    glEdgeFlagv(p: *const u8) => |c| {
+        // SAFETY: GL's contract: one GLboolean.
+        let read = unsafe { ffi::read(p, 1) };
+        match read {
+            Some(v) => c.gl.edge_flag(v[0] != 0),
+            None => null(c, "glEdgeFlagv"),
+        }
     };
     glLineStipple(factor: i32, pattern: u16) => |c| c.gl.line_stipple(factor, pattern);
-    glPolygonStipple(mask: *const u8) => |c| match /* SAFETY: GL's contract: a 32×32 bitmap under the unpack state. */ unsafe { ffi::read(mask, stipple_len(c, false)) } {
-        Some(v) => c.gl.polygon_stipple(&v),
-        None => null(c, "glPolygonStipple"),
+    glPolygonStipple(mask: *const u8) => |c| {
+        // SAFETY: GL's contract: a 32×32 bitmap under the unpack state.
+        let read = unsafe { ffi::read(mask, stipple_len(c, false)) };
+        match read {
+            Some(v) => c.gl.polygon_stipple(&v),
+            None => null(c, "glPolygonStipple"),
+        }
     };
     glGetPolygonStipple(out: *mut u8) => |c| {
         let mut v = vec![0u8; stipple_len(c, true)];
@@ -118,13 +126,21 @@ exports! { procs;
     };
     glPointParameterf(pname: u32, v: f32) => |c| c.gl.point_parameter_f(pname, v);
     glPointParameteri(pname: u32, v: i32) => |c| c.gl.point_parameter_i(pname, v);
-    glPointParameterfv(pname: u32, p: *const f32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_f(pname, p) } {
-        Some(v) => c.gl.point_parameter_fv(pname, &v),
-        None => null(c, "glPointParameterfv"),
+    glPointParameterfv(pname: u32, p: *const f32) => |c| {
+        // SAFETY: GL's contract (count by pname).
+        let read = unsafe { params_f(pname, p) };
+        match read {
+            Some(v) => c.gl.point_parameter_fv(pname, &v),
+            None => null(c, "glPointParameterfv"),
+        }
     };
-    glPointParameteriv(pname: u32, p: *const i32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { ffi::read(p, param_count(pname)) } {
-        Some(v) => c.gl.point_parameter_iv(pname, &v),
-        None => null(c, "glPointParameteriv"),
+    glPointParameteriv(pname: u32, p: *const i32) => |c| {
+        // SAFETY: GL's contract (count by pname).
+        let read = unsafe { ffi::read(p, param_count(pname)) };
+        match read {
+            Some(v) => c.gl.point_parameter_iv(pname, &v),
+            None => null(c, "glPointParameteriv"),
+        }
     };
     glPolygonMode(face: u32, mode: u32) => |c| c.gl.polygon_mode(face, mode);
     glHint(target: u32, mode: u32) => |c| c.gl.hint(target, mode);
@@ -138,9 +154,13 @@ exports! { procs;
     glStencilMaskSeparate(face: u32, mask: u32) => |c| c.gl.stencil_mask_separate(face, mask);
     glClearStencil(s: i32) => |c| c.gl.clear_stencil(s);
     glLogicOp(op: u32) => |c| c.gl.logic_op(op);
-    glClipPlane(plane: u32, eq: *const f64) => |c| match /* SAFETY: GL's contract: four doubles. */ unsafe { ffi::read(eq, 4) } {
-        Some(v) => c.gl.clip_plane(plane, [v[0], v[1], v[2], v[3]]),
-        None => null(c, "glClipPlane"),
+    glClipPlane(plane: u32, eq: *const f64) => |c| {
+        // SAFETY: GL's contract: four doubles.
+        let read = unsafe { ffi::read(eq, 4) };
+        match read {
+            Some(v) => c.gl.clip_plane(plane, [v[0], v[1], v[2], v[3]]),
+            None => null(c, "glClipPlane"),
+        }
     };
     glGetClipPlane(plane: u32, out: *mut f64) => |c| {
         let v = c.gl.get_clip_plane(plane);
