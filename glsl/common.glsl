@@ -26,6 +26,7 @@ layout(std140, set = 0, binding = 0) uniform Draw {
     vec4 dp;                 // paraboloid capture: near, far
     vec4 fog_color;          // GL_FOG_COLOR (clamped)
     vec4 fog_params;         // density, start, end, 1 / (end - start)
+    uvec4 uber[5];           // key fields of the general variant (ffvk-shadergen uber.rs)
 } u;
 
 // The named codes key fields are compared with (TARGET_*, GEN_*, ENV_RGB_*, ENV_A_*,

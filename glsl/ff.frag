@@ -44,7 +44,7 @@ layout(location = 12) in vec4 v_tex6;
 layout(location = 13) in vec4 v_tex7;
 #endif
 
-#if FOG_MODE != FOG_OFF
+#if FOG_VARYING
 layout(location = 15) in float v_fog;
 #endif
 
@@ -253,38 +253,35 @@ void main() {
 #endif
 #endif
 
-#if FOG_MODE != FOG_OFF
-    // Fog after texturing and the colour sum, before the alpha test (GL 2.1 §3.10); RGB only.
-#if FOG_MODE == FOG_LINEAR
-    float fog_f = (u.fog_params.z - v_fog) * u.fog_params.w;
-#elif FOG_MODE == FOG_EXP
-    float fog_f = exp(-u.fog_params.x * v_fog);
-#else
-    float fog_d = u.fog_params.x * v_fog;
-    float fog_f = exp(-fog_d * fog_d);
-#endif
-    p.rgb = mix(u.fog_color.rgb, p.rgb, clamp(fog_f, 0.0, 1.0));
+    // The fog mode and the alpha test are literals in the specialised variant, uniform
+    // reads in the general one (ffvk-shadergen uber.rs).
+#if FOG_VARYING
+    if (FOG_MODE != FOG_OFF) {
+        // Fog after texturing and the colour sum, before the alpha test (GL 2.1 §3.10); RGB only.
+        float fog_f;
+        if (FOG_MODE == FOG_LINEAR) {
+            fog_f = (u.fog_params.z - v_fog) * u.fog_params.w;
+        } else if (FOG_MODE == FOG_EXP) {
+            fog_f = exp(-u.fog_params.x * v_fog);
+        } else {
+            float fog_d = u.fog_params.x * v_fog;
+            fog_f = exp(-fog_d * fog_d);
+        }
+        p.rgb = mix(u.fog_color.rgb, p.rgb, clamp(fog_f, 0.0, 1.0));
+    }
 #endif
 
-#if ALPHA_FUNC != ALPHA_OFF
-    float ref = u.misc.x;
-    bool pass;
-#if ALPHA_FUNC == ALPHA_NEVER
-    pass = false;
-#elif ALPHA_FUNC == ALPHA_LESS
-    pass = p.a < ref;
-#elif ALPHA_FUNC == ALPHA_EQUAL
-    pass = p.a == ref;
-#elif ALPHA_FUNC == ALPHA_LEQUAL
-    pass = p.a <= ref;
-#elif ALPHA_FUNC == ALPHA_GREATER
-    pass = p.a > ref;
-#elif ALPHA_FUNC == ALPHA_NOTEQUAL
-    pass = p.a != ref;
-#else // ALPHA_GEQUAL
-    pass = p.a >= ref;
-#endif
-    if (!pass) discard;
-#endif
+    if (ALPHA_FUNC != ALPHA_OFF) {
+        float ref = u.misc.x;
+        bool pass;
+        if (ALPHA_FUNC == ALPHA_NEVER) pass = false;
+        else if (ALPHA_FUNC == ALPHA_LESS) pass = p.a < ref;
+        else if (ALPHA_FUNC == ALPHA_EQUAL) pass = p.a == ref;
+        else if (ALPHA_FUNC == ALPHA_LEQUAL) pass = p.a <= ref;
+        else if (ALPHA_FUNC == ALPHA_GREATER) pass = p.a > ref;
+        else if (ALPHA_FUNC == ALPHA_NOTEQUAL) pass = p.a != ref;
+        else pass = p.a >= ref;
+        if (!pass) discard;
+    }
     o_color = p;
 }

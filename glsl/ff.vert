@@ -123,30 +123,47 @@ void main() {
     // Eye-space normal as GL computes it: n·M⁻¹, then NORMALIZE or RESCALE_NORMAL.
 #if NEEDS_NORMAL
     vec3 n = mat3(u.normal_matrix) * a_normal;
-#if NORMALIZE
-    n = normalize(n);
-#elif RESCALE_NORMAL
-    n = n * u.misc.y;
-#endif
+    // Run-time tests of key fields: constant in the specialised variant (the driver drops
+    // the dead branch), read from u.uber in the general one (ffvk-shadergen uber.rs).
+    if (NORMALIZE != 0) {
+        n = normalize(n);
+    } else if (RESCALE_NORMAL != 0) {
+        n = n * u.misc.y;
+    }
     // Texgen inputs, shared by every unit.
     vec3 eye_dir = normalize(eye.xyz);
     vec3 refl = eye_dir - 2.0 * n * dot(n, eye_dir);
     float sphere_m = 2.0 * sqrt(refl.x * refl.x + refl.y * refl.y + (refl.z + 1.0) * (refl.z + 1.0));
 #endif
 
-#if LIGHTING
-    vec4 front, front_spec, back, back_spec;
-    light_vertex(eye, n, a_color, front, front_spec, back, back_spec);
-    v_color = front;
+#if LIGHTING_CODE
+    if (LIGHTING != 0) {
+        vec4 front, front_spec, back, back_spec;
+        light_vertex(eye, n, a_color, front, front_spec, back, back_spec);
+        v_color = front;
 #if TWO_SIDE_COLOR
-    v_color_back = back;
+        v_color_back = back;
 #endif
 #if SEPARATE_SPECULAR_COLOR
-    v_spec = front_spec;
+        v_spec = front_spec;
 #if TWO_SIDE_COLOR
-    v_spec_back = back_spec;
+        v_spec_back = back_spec;
 #endif
 #endif
+    } else {
+        // Only the general variant gets here (it always has the lighting code): unlit, the
+        // varyings of two-sided and separate-specular lighting carry what unlit GL draws.
+        v_color = a_color;
+#if TWO_SIDE_COLOR
+        v_color_back = a_color;
+#endif
+#if SEPARATE_SPECULAR_COLOR
+        v_spec = vec4(0.0);
+#if TWO_SIDE_COLOR
+        v_spec_back = vec4(0.0);
+#endif
+#endif
+    }
 #else
     v_color = a_color;
 #endif
@@ -161,6 +178,7 @@ void main() {
 #define U_GEN3 U0_GEN3
 #define U_TEXMAT U0_TEXMAT
 #define U_ENABLED U0_ENABLED
+#define U_USES_TEXCOORD U0_USES_TEXCOORD
 #include "texgen_unit.glsl"
 #undef UI
 #undef U_IN
@@ -171,6 +189,7 @@ void main() {
 #undef U_GEN3
 #undef U_TEXMAT
 #undef U_ENABLED
+#undef U_USES_TEXCOORD
 #define UI 1
 #define U_IN a_tex1
 #define U_OUT v_tex1
@@ -180,6 +199,7 @@ void main() {
 #define U_GEN3 U1_GEN3
 #define U_TEXMAT U1_TEXMAT
 #define U_ENABLED U1_ENABLED
+#define U_USES_TEXCOORD U1_USES_TEXCOORD
 #include "texgen_unit.glsl"
 #undef UI
 #undef U_IN
@@ -190,6 +210,7 @@ void main() {
 #undef U_GEN3
 #undef U_TEXMAT
 #undef U_ENABLED
+#undef U_USES_TEXCOORD
 #define UI 2
 #define U_IN a_tex2
 #define U_OUT v_tex2
@@ -199,6 +220,7 @@ void main() {
 #define U_GEN3 U2_GEN3
 #define U_TEXMAT U2_TEXMAT
 #define U_ENABLED U2_ENABLED
+#define U_USES_TEXCOORD U2_USES_TEXCOORD
 #include "texgen_unit.glsl"
 #undef UI
 #undef U_IN
@@ -209,6 +231,7 @@ void main() {
 #undef U_GEN3
 #undef U_TEXMAT
 #undef U_ENABLED
+#undef U_USES_TEXCOORD
 #define UI 3
 #define U_IN a_tex3
 #define U_OUT v_tex3
@@ -218,6 +241,7 @@ void main() {
 #define U_GEN3 U3_GEN3
 #define U_TEXMAT U3_TEXMAT
 #define U_ENABLED U3_ENABLED
+#define U_USES_TEXCOORD U3_USES_TEXCOORD
 #include "texgen_unit.glsl"
 #undef UI
 #undef U_IN
@@ -228,6 +252,7 @@ void main() {
 #undef U_GEN3
 #undef U_TEXMAT
 #undef U_ENABLED
+#undef U_USES_TEXCOORD
 #define UI 4
 #define U_IN a_tex4
 #define U_OUT v_tex4
@@ -237,6 +262,7 @@ void main() {
 #define U_GEN3 U4_GEN3
 #define U_TEXMAT U4_TEXMAT
 #define U_ENABLED U4_ENABLED
+#define U_USES_TEXCOORD U4_USES_TEXCOORD
 #include "texgen_unit.glsl"
 #undef UI
 #undef U_IN
@@ -247,6 +273,7 @@ void main() {
 #undef U_GEN3
 #undef U_TEXMAT
 #undef U_ENABLED
+#undef U_USES_TEXCOORD
 #define UI 5
 #define U_IN a_tex5
 #define U_OUT v_tex5
@@ -256,6 +283,7 @@ void main() {
 #define U_GEN3 U5_GEN3
 #define U_TEXMAT U5_TEXMAT
 #define U_ENABLED U5_ENABLED
+#define U_USES_TEXCOORD U5_USES_TEXCOORD
 #include "texgen_unit.glsl"
 #undef UI
 #undef U_IN
@@ -266,6 +294,7 @@ void main() {
 #undef U_GEN3
 #undef U_TEXMAT
 #undef U_ENABLED
+#undef U_USES_TEXCOORD
 #define UI 6
 #define U_IN a_tex6
 #define U_OUT v_tex6
@@ -275,6 +304,7 @@ void main() {
 #define U_GEN3 U6_GEN3
 #define U_TEXMAT U6_TEXMAT
 #define U_ENABLED U6_ENABLED
+#define U_USES_TEXCOORD U6_USES_TEXCOORD
 #include "texgen_unit.glsl"
 #undef UI
 #undef U_IN
@@ -285,6 +315,7 @@ void main() {
 #undef U_GEN3
 #undef U_TEXMAT
 #undef U_ENABLED
+#undef U_USES_TEXCOORD
 #define UI 7
 #define U_IN a_tex7
 #define U_OUT v_tex7
@@ -294,5 +325,6 @@ void main() {
 #define U_GEN3 U7_GEN3
 #define U_TEXMAT U7_TEXMAT
 #define U_ENABLED U7_ENABLED
+#define U_USES_TEXCOORD U7_USES_TEXCOORD
 #include "texgen_unit.glsl"
 }

@@ -2,12 +2,12 @@
 
 vec4 material(int side, int which, vec4 vertex_color) {
     // which: CM_AMBIENT, CM_DIFFUSE, CM_SPECULAR or CM_EMISSION (COLOR_MATERIAL replaces it)
-#if COLOR_MATERIAL != CM_OFF
-    bool face = ((COLOR_MATERIAL_FACES >> side) & 1) != 0;
-    bool hit = (COLOR_MATERIAL == which)
-        || (COLOR_MATERIAL == CM_AMBIENT_AND_DIFFUSE && (which == CM_AMBIENT || which == CM_DIFFUSE));
-    if (face && hit) return vertex_color;
-#endif
+    if (COLOR_MATERIAL != CM_OFF) {
+        bool face = ((COLOR_MATERIAL_FACES >> side) & 1) != 0;
+        bool hit = (COLOR_MATERIAL == which)
+            || (COLOR_MATERIAL == CM_AMBIENT_AND_DIFFUSE && (which == CM_AMBIENT || which == CM_DIFFUSE));
+        if (face && hit) return vertex_color;
+    }
     if (which == CM_AMBIENT) return u.mat_ambient[side];
     if (which == CM_DIFFUSE) return u.mat_diffuse[side];
     if (which == CM_SPECULAR) return u.mat_specular[side];
@@ -21,11 +21,7 @@ void light_side(int side, vec4 eye, vec3 n, vec4 vcol, out vec4 color, out vec4 
     float shininess = side == 0 ? u.mat_shininess.x : u.mat_shininess.y;
     vec3 c = material(side, CM_EMISSION, vcol).rgb + ambient.rgb * u.scene_ambient.rgb;
     vec3 s = vec3(0.0);
-#if LOCAL_VIEWER
-    vec3 to_eye = -normalize(eye.xyz);
-#else
-    vec3 to_eye = vec3(0.0, 0.0, 1.0);
-#endif
+    vec3 to_eye = LOCAL_VIEWER != 0 ? -normalize(eye.xyz) : vec3(0.0, 0.0, 1.0);
     // One block per enabled light, specialised by the key (positional, spot, specular):
     // llvmpipe runs every branch of a generic loop on every lane.
 #define LI 0

@@ -31,46 +31,28 @@
     }
 #endif
 #if U_TARGET != TARGET_NONE
-    // The texel as its base format defines it (GL 2.1 table 3.15).
-#if U_EXPAND == EXPAND_RGB
-    t.a = 1.0;
-#elif U_EXPAND == EXPAND_LUMINANCE
-    t = vec4(t.rrr, 1.0);
-#elif U_EXPAND == EXPAND_LUMINANCE_ALPHA
-    t = vec4(t.rrr, t.a);
-#elif U_EXPAND == EXPAND_INTENSITY
-    t = t.rrrr;
-#elif U_EXPAND == EXPAND_ALPHA
-    t = vec4(0.0, 0.0, 0.0, t.a);
-#endif
+    // The texel as its base format defines it (GL 2.1 table 3.15). The expansion and the
+    // environment are literals in the specialised variant, uniform reads in the general one.
+    if (U_EXPAND == EXPAND_RGB) t.a = 1.0;
+    else if (U_EXPAND == EXPAND_LUMINANCE) t = vec4(t.rrr, 1.0);
+    else if (U_EXPAND == EXPAND_LUMINANCE_ALPHA) t = vec4(t.rrr, t.a);
+    else if (U_EXPAND == EXPAND_INTENSITY) t = t.rrrr;
+    else if (U_EXPAND == EXPAND_ALPHA) t = vec4(0.0, 0.0, 0.0, t.a);
     {
         vec4 cc = u.env_color[UI];
         vec3 rgb;
         float a;
-#if U_ENV_RGB == ENV_RGB_PREV
-        rgb = p.rgb;
-#elif U_ENV_RGB == ENV_RGB_TEX
-        rgb = t.rgb;
-#elif U_ENV_RGB == ENV_RGB_MODULATE
-        rgb = p.rgb * t.rgb;
-#elif U_ENV_RGB == ENV_RGB_DECAL
-        rgb = mix(p.rgb, t.rgb, t.a);
-#elif U_ENV_RGB == ENV_RGB_BLEND
-        rgb = mix(p.rgb, cc.rgb, t.rgb);
-#else
-        rgb = min(p.rgb + t.rgb, vec3(1.0));
-#endif
-#if U_ENV_A == ENV_A_PREV
-        a = p.a;
-#elif U_ENV_A == ENV_A_TEX
-        a = t.a;
-#elif U_ENV_A == ENV_A_MODULATE
-        a = p.a * t.a;
-#elif U_ENV_A == ENV_A_BLEND
-        a = mix(p.a, cc.a, t.a);
-#else
-        a = min(p.a + t.a, 1.0);
-#endif
+        if (U_ENV_RGB == ENV_RGB_PREV) rgb = p.rgb;
+        else if (U_ENV_RGB == ENV_RGB_TEX) rgb = t.rgb;
+        else if (U_ENV_RGB == ENV_RGB_MODULATE) rgb = p.rgb * t.rgb;
+        else if (U_ENV_RGB == ENV_RGB_DECAL) rgb = mix(p.rgb, t.rgb, t.a);
+        else if (U_ENV_RGB == ENV_RGB_BLEND) rgb = mix(p.rgb, cc.rgb, t.rgb);
+        else rgb = min(p.rgb + t.rgb, vec3(1.0));
+        if (U_ENV_A == ENV_A_PREV) a = p.a;
+        else if (U_ENV_A == ENV_A_TEX) a = t.a;
+        else if (U_ENV_A == ENV_A_MODULATE) a = p.a * t.a;
+        else if (U_ENV_A == ENV_A_BLEND) a = mix(p.a, cc.a, t.a);
+        else a = min(p.a + t.a, 1.0);
         p = vec4(rgb, a);
     }
 #endif

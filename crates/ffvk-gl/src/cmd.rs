@@ -79,6 +79,10 @@ pub struct DrawUniforms {
     pub fog_color: [f32; 4],
     /// Fog density, start, end and 1 / (end − start).
     pub fog_params: [f32; 4],
+    /// The key fields the general (uber) shader variant reads at run time; zero here,
+    /// filled by the renderer only for draws it draws with that variant
+    /// (`ffvk_shadergen::uber_words`).
+    pub uber: [[u32; 4]; 5],
 }
 
 /// Primitive class after GL primitive assembly (quads, strips, fans, loops and polygons

@@ -10,12 +10,8 @@ use std::sync::Arc;
 
 use ffvk_gl::cmd::{BoundUnit, Cmd, CommandList, DrawState, Prim, RenderTarget, Vertex};
 use ffvk_gl::texture::TexTarget;
-use ffvk_shadergen::Stage;
 use ffvk_shadergen::MAX_UNITS;
-use ffvk_vk::{
-    vk, DescriptorWrite, GraphicsDesc, Load, Pipeline, Range, Recorder, Sampler, ShaderModule, Usage, VertexAttribute,
-    ViewKey,
-};
+use ffvk_vk::{vk, DescriptorWrite, Load, Range, Recorder, Sampler, Usage, ViewKey};
 
 use crate::keys::{shader_key, PipelineKey};
 use crate::{conv, RenderError, Renderer};
@@ -30,26 +26,10 @@ const _: () = assert!(MAX_UNITS < ffvk_vk::MAX_PUSH_WRITES);
 pub(crate) struct Bound {
     state: *const DrawState,
     pipeline: PipelineKey,
+    /// `pipeline` is a general-variant key (`Renderer::uber_pipelines`).
+    uber: bool,
     uniform_offset: u64,
     textures: [Option<(vk::ImageView, vk::Sampler)>; MAX_UNITS],
-}
-
-fn vertex_attributes(key: &ffvk_shadergen::ShaderKey) -> Vec<VertexAttribute> {
-    use std::mem::offset_of;
-    let f4 = vk::Format::R32G32B32A32_SFLOAT;
-    let at = |o: usize| o as u32;
-    let mut a = vec![
-        VertexAttribute { location: 0, format: f4, offset: at(offset_of!(Vertex, position)) },
-        VertexAttribute { location: 1, format: vk::Format::R32G32B32_SFLOAT, offset: at(offset_of!(Vertex, normal)) },
-        VertexAttribute { location: 2, format: f4, offset: at(offset_of!(Vertex, color)) },
-    ];
-    for i in 0..MAX_UNITS as u32 {
-        let offset = at(offset_of!(Vertex, tex)) + 16 * i;
-        a.push(VertexAttribute { location: 3 + i, format: f4, offset });
-    }
-    // Bind only what the shader reads: unread attributes draw a validation warning.
-    a.retain(|v| key.uses_attribute(v.location));
-    a
 }
 
 pub(crate) fn rect(x: i32, y: i32, w: i32, h: i32, fb: (u32, u32)) -> vk::Rect2D {
@@ -68,6 +48,8 @@ impl Renderer {
         if list.cmds.is_empty() {
             return Ok(());
         }
+        // Swap in what the compile thread finished since the last flush.
+        self.take_finished();
         let fresh = !self.frames.is_recording();
         let rec = self.frames.recorder()?;
         let slot = self.frames.slot();
@@ -204,7 +186,7 @@ impl Renderer {
 
         let slot = self.frames.slot();
         let mut bi = 0usize;
-        let mut current_pipeline: Option<PipelineKey> = None;
+        let mut current_pipeline: Option<(PipelineKey, bool)> = None;
         let mut current_state: *const DrawState = std::ptr::null();
         let mut vertex_bound = false;
         let mut i = skip;
@@ -235,10 +217,11 @@ impl Renderer {
                         bi += 1;
                     }
                     let b = &bound[bi];
-                    if current_pipeline != Some(b.pipeline) {
-                        let Some(p) = self.pipelines.get(&b.pipeline) else { return Ok(()) };
+                    if current_pipeline != Some((b.pipeline, b.uber)) {
+                        let table = if b.uber { &self.uber_pipelines } else { &self.pipelines };
+                        let Some(p) = table.get(&b.pipeline) else { return Ok(()) };
                         rec.bind_pipeline(p);
-                        current_pipeline = Some(b.pipeline);
+                        current_pipeline = Some((b.pipeline, b.uber));
                     }
                     if current_state != ptr {
                         let [vx, vy, vw, vh] = state.viewport;
@@ -289,22 +272,26 @@ impl Renderer {
         barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
     ) -> Result<Bound, RenderError> {
         let key = PipelineKey { shader: shader_key(state, prim), raster: state.raster, prim, depth };
-        if !self.pipelines.contains_key(&key) {
-            let p = self.create_pipeline(&key)?;
-            self.pipelines.insert(key, p);
-            self.stats.pipelines += 1;
-        }
+        let (pipeline, uber) = self.pipeline_for(key)?;
         let slot = self.frames.slot();
         let align = self.device.caps().ubo_align;
-        let bytes = bytemuck::bytes_of(&state.uniforms);
-        let uniform_offset = self.rings[slot].uniforms.push(&self.device, &mut self.frames, bytes, align)?;
+        let uniform_offset = if uber {
+            // The general variant reads the key's covered fields from the block.
+            self.stats.uber_binds += 1;
+            let mut u = state.uniforms;
+            u.uber = ffvk_shadergen::uber_words(&key.shader);
+            self.rings[slot].uniforms.push(&self.device, &mut self.frames, bytemuck::bytes_of(&u), align)?
+        } else {
+            let bytes = bytemuck::bytes_of(&state.uniforms);
+            self.rings[slot].uniforms.push(&self.device, &mut self.frames, bytes, align)?
+        };
         let mut tex = [None; MAX_UNITS];
         for (i, u) in state.units.iter().enumerate() {
             if let Some(u) = u {
                 tex[i] = self.bind_texture(u, barriers)?;
             }
         }
-        Ok(Bound { state, pipeline: key, uniform_offset, textures: tex })
+        Ok(Bound { state, pipeline, uber, uniform_offset, textures: tex })
     }
 
     fn bind_texture(
@@ -334,75 +321,6 @@ impl Renderer {
         }
         let sampler = self.samplers[&sd].handle();
         Ok(Some((view, sampler)))
-    }
-
-    fn create_pipeline(&mut self, key: &PipelineKey) -> Result<Pipeline, RenderError> {
-        if !self.vs_modules.contains_key(&key.shader.vs) {
-            let vk_key = key.shader.vs;
-            let defines = ffvk_shadergen::vertex_defines(&vk_key);
-            let vs = self.spirv(Stage::Vertex, &defines, |c| c.vertex_spirv(&vk_key))?;
-            self.vs_modules.insert(key.shader.vs, ShaderModule::new(&self.device, &vs)?);
-            self.stats.vertex_shaders += 1;
-        }
-        if !self.fs_modules.contains_key(&key.shader.fs) {
-            let fk = key.shader.fs;
-            let defines = ffvk_shadergen::fragment_defines(&fk);
-            let fs = self.spirv(Stage::Fragment, &defines, |c| c.fragment_spirv(&fk))?;
-            self.fs_modules.insert(key.shader.fs, ShaderModule::new(&self.device, &fs)?);
-            self.stats.fragment_shaders += 1;
-        }
-        let (vs, fs) = (&self.vs_modules[&key.shader.vs], &self.fs_modules[&key.shader.fs]);
-        let r = &key.raster;
-        let caps = self.device.caps();
-        let desc = GraphicsDesc {
-            topology: conv::topology(key.prim),
-            polygon_mode: if key.prim == Prim::Triangles { conv::polygon_mode(r) } else { vk::PolygonMode::FILL },
-            cull: if key.prim == Prim::Triangles { conv::cull(r.cull) } else { vk::CullModeFlags::NONE },
-            front_face: conv::front_face(r.front_face),
-            // GL: without a depth buffer the test always passes; with the test off, depth is
-            // not written either.
-            depth_test: r.depth_test && key.depth,
-            depth_write: r.depth_test && r.depth_mask && key.depth,
-            depth_compare: conv::compare(r.depth_func),
-            blend: conv::blend(r.blend),
-            color_write: conv::color_mask(r.color_mask),
-            color_format: crate::target::COLOR_FORMAT,
-            depth_format: if key.depth { self.target.depth_format() } else { vk::Format::UNDEFINED },
-            stride: std::mem::size_of::<Vertex>() as u32,
-            attributes: vertex_attributes(&key.shader),
-            provoking_last: caps.provoking_vertex_last,
-            negative_one_to_one: caps.depth_clip_control,
-            // GL offsets polygons only (in the mode its enable names), never line or point
-            // primitives.
-            depth_bias: if key.prim == Prim::Triangles {
-                r.depth_bias.map(|b| conv::depth_bias(b, self.target.depth_format()))
-            } else {
-                None
-            },
-            bresenham_lines: caps.bresenham_lines
-                && (key.prim == Prim::Lines
-                    || (key.prim == Prim::Triangles && r.polygon_mode[0] == ffvk_gl::enums::PolygonMode::Line)),
-        };
-        let cache = self.pipeline_cache.as_ref();
-        Ok(Pipeline::new(&self.device, &self.layout, vs, fs, &desc, cache)?)
-    }
-
-    /// SPIR-V of one stage, named in the disk cache by its `defines`: from the cache when it
-    /// has it (no shaderc), else from `compile` and saved there.
-    fn spirv(
-        &mut self,
-        stage: Stage,
-        defines: &[(String, String)],
-        compile: impl FnOnce(&mut ffvk_shadergen::ShaderCompiler) -> Result<Arc<[u32]>, ffvk_shadergen::ShaderError>,
-    ) -> Result<Arc<[u32]>, RenderError> {
-        let Some(cache) = self.disk_cache.as_mut() else { return Ok(compile(&mut self.compiler)?) };
-        let text = crate::disk_cache::spirv_key(stage, defines);
-        if let Some(words) = cache.spirv(&text) {
-            return Ok(words.into());
-        }
-        let words = compile(&mut self.compiler)?;
-        cache.put_spirv(&text, &words);
-        Ok(words)
     }
 
     /// Reads a rectangle of the colour buffer (after everything recorded), bottom row first.

@@ -13,18 +13,21 @@ mod conv;
 mod disk_cache;
 mod exec;
 mod keys;
+mod pipelines;
 mod present;
 mod stream;
 mod target;
 mod textures;
 mod transfer;
+mod worker;
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::sync::Arc;
 
 use ffvk_gl::cmd::CommandList;
 use ffvk_gl::{Backend, BackendError};
 use ffvk_shadergen::{FragmentKey, ShaderCompiler, ShaderError, VertexKey};
+pub use worker::UberMode;
 use ffvk_vk::{Device, Frames, Pipeline, PipelineLayout, Sampler, SamplerDesc, ShaderModule, VkError};
 
 pub use disk_cache::DiskCacheStats;
@@ -73,6 +76,16 @@ pub struct Stats {
     pub submits: u64,
     /// glCopyTexImage2D calls replaced by rendering straight into the texture.
     pub elided_copies: u64,
+    /// Nanoseconds spent in GLSL→SPIR-V (shaderc) on the drawing thread.
+    pub shaderc_ns: u64,
+    /// Nanoseconds spent in vkCreateShaderModule on the drawing thread.
+    pub module_ns: u64,
+    /// Nanoseconds spent in vkCreateGraphicsPipelines on the drawing thread.
+    pub pipeline_ns: u64,
+    /// Draw states drawn with the general (uber) variant while their own pipeline compiled.
+    pub uber_binds: u64,
+    /// Specialised pipelines compiled on the worker thread and swapped in.
+    pub async_pipelines: u64,
 }
 
 /// The Vulkan backend of a GL context.
@@ -80,10 +93,26 @@ pub struct Renderer {
     pub(crate) compiler: ShaderCompiler,
     /// Shader modules per stage half of the key: a change one stage does not see reuses
     /// the other stage's module.
-    pub(crate) vs_modules: HashMap<VertexKey, ShaderModule>,
+    pub(crate) vs_modules: HashMap<VertexKey, Arc<ShaderModule>>,
     /// Fragment shader modules.
-    pub(crate) fs_modules: HashMap<FragmentKey, ShaderModule>,
+    pub(crate) fs_modules: HashMap<FragmentKey, Arc<ShaderModule>>,
     pub(crate) pipelines: HashMap<PipelineKey, Pipeline>,
+    /// General-variant modules per structure half (`ffvk_shadergen::uber_structure`).
+    pub(crate) uber_vs_modules: HashMap<VertexKey, Arc<ShaderModule>>,
+    /// General-variant fragment modules.
+    pub(crate) uber_fs_modules: HashMap<FragmentKey, Arc<ShaderModule>>,
+    /// General-variant pipelines, keyed by the structure in place of the program key.
+    pub(crate) uber_pipelines: HashMap<PipelineKey, Pipeline>,
+    pub(crate) uber_mode: UberMode,
+    /// The compile thread (started on the first job).
+    pub(crate) worker: Option<worker::Worker>,
+    /// Specialised stage keys sent to the worker and not back yet (counted once).
+    pub(crate) pending_vs: HashSet<VertexKey>,
+    /// Fragment keys in flight.
+    pub(crate) pending_fs: HashSet<FragmentKey>,
+    /// Specialised pipelines the worker failed to build: compiled on first use (and their
+    /// error reported there).
+    pub(crate) uber_failed: HashSet<PipelineKey>,
     pub(crate) samplers: HashMap<SamplerDesc, Sampler>,
     pub(crate) textures: textures::TextureTable,
     pub(crate) rings: Vec<stream::SlotRings>,
@@ -108,7 +137,7 @@ pub struct Renderer {
     pub(crate) pipeline_cache: Option<ffvk_vk::PipelineCache>,
     /// Bytes of saved cache data the driver kept when the cache was opened.
     pub(crate) pipeline_cache_loaded: u64,
-    pub(crate) layout: PipelineLayout,
+    pub(crate) layout: Arc<PipelineLayout>,
     pub(crate) device: Arc<Device>,
 }
 
@@ -119,7 +148,7 @@ impl Renderer {
     /// A renderer drawing into an offscreen framebuffer of `width`×`height`.
     pub fn new(device: &Arc<Device>, width: u32, height: u32) -> Result<Self, RenderError> {
         let frames = Frames::new(device, FRAMES_IN_FLIGHT)?;
-        let layout = PipelineLayout::new(device, ffvk_shadergen::MAX_UNITS as u32)?;
+        let layout = Arc::new(PipelineLayout::new(device, ffvk_shadergen::MAX_UNITS as u32)?);
         let target = Target::new(device, width, height)?;
         let mut rings = Vec::new();
         for _ in 0..FRAMES_IN_FLIGHT {
@@ -135,6 +164,14 @@ impl Renderer {
             vs_modules: HashMap::new(),
             fs_modules: HashMap::new(),
             pipelines: HashMap::new(),
+            uber_vs_modules: HashMap::new(),
+            uber_fs_modules: HashMap::new(),
+            uber_pipelines: HashMap::new(),
+            uber_mode: UberMode::from_env(),
+            worker: None,
+            pending_vs: HashSet::new(),
+            pending_fs: HashSet::new(),
+            uber_failed: HashSet::new(),
             samplers: HashMap::new(),
             textures: textures::TextureTable::default(),
             rings,
@@ -163,6 +200,26 @@ impl Renderer {
     /// Counters.
     pub fn stats(&self) -> Stats {
         self.stats
+    }
+
+    /// How draws without a pipeline are drawn (initially from `FFVK_UBER`).
+    pub fn uber_mode(&self) -> UberMode {
+        self.uber_mode
+    }
+
+    /// Sets how draws without a pipeline are drawn from now on.
+    pub fn set_uber_mode(&mut self, mode: UberMode) {
+        self.uber_mode = mode;
+    }
+
+    /// Waits until every pipeline queued on the worker thread is built and swapped in
+    /// (tests and benchmarks; drawing never waits).
+    pub fn wait_for_pipelines(&mut self) {
+        while self.worker.as_ref().is_some_and(|w| !w.pending.is_empty()) {
+            if !self.take_finished() {
+                std::thread::sleep(std::time::Duration::from_millis(1));
+            }
+        }
     }
 
     /// Use of the on-disk cache so far (all zero when it is turned off: `FFVK_CACHE=0`).
@@ -232,6 +289,13 @@ impl Drop for Renderer {
         // device instead, which returns at once when it really is lost.
         if self.frames.finish().is_err() {
             let _ = self.device.wait_idle();
+        }
+        // Join the compile thread; what it finished is kept (its SPIR-V saved) and destroyed
+        // with the rest.
+        if let Some(mut w) = self.worker.take() {
+            for d in w.finish() {
+                self.integrate(d);
+            }
         }
         if let (Some(cache), Some(disk)) = (&self.pipeline_cache, self.disk_cache.as_mut()) {
             match cache.data() {

@@ -53,7 +53,7 @@ fn target_code(t: Option<TexTarget>) -> (&'static str, u32) {
     }
 }
 
-fn gen_code(g: Option<TexGenMode>) -> (&'static str, u32) {
+pub(crate) fn gen_code(g: Option<TexGenMode>) -> (&'static str, u32) {
     match g {
         None => ("GEN_OFF", 0),
         Some(TexGenMode::ObjectLinear) => ("GEN_OBJECT", 1),
@@ -64,7 +64,7 @@ fn gen_code(g: Option<TexGenMode>) -> (&'static str, u32) {
     }
 }
 
-fn env_rgb_code(e: EnvColor) -> (&'static str, u32) {
+pub(crate) fn env_rgb_code(e: EnvColor) -> (&'static str, u32) {
     match e {
         EnvColor::Prev => ("ENV_RGB_PREV", 0),
         EnvColor::Tex => ("ENV_RGB_TEX", 1),
@@ -75,7 +75,7 @@ fn env_rgb_code(e: EnvColor) -> (&'static str, u32) {
     }
 }
 
-fn env_a_code(e: EnvAlpha) -> (&'static str, u32) {
+pub(crate) fn env_a_code(e: EnvAlpha) -> (&'static str, u32) {
     match e {
         EnvAlpha::Prev => ("ENV_A_PREV", 0),
         EnvAlpha::Tex => ("ENV_A_TEX", 1),
@@ -85,7 +85,7 @@ fn env_a_code(e: EnvAlpha) -> (&'static str, u32) {
     }
 }
 
-fn expand_code(b: BaseFormat) -> (&'static str, u32) {
+pub(crate) fn expand_code(b: BaseFormat) -> (&'static str, u32) {
     match b {
         BaseFormat::Rgba => ("EXPAND_RGBA", 0),
         BaseFormat::Rgb => ("EXPAND_RGB", 1),
@@ -97,7 +97,7 @@ fn expand_code(b: BaseFormat) -> (&'static str, u32) {
 }
 
 /// ALWAYS is "no test" (0), like a disabled test.
-fn alpha_code(f: Option<CompareFunc>) -> (&'static str, u32) {
+pub(crate) fn alpha_code(f: Option<CompareFunc>) -> (&'static str, u32) {
     match f {
         None | Some(CompareFunc::Always) => ("ALPHA_OFF", 0),
         Some(CompareFunc::Never) => ("ALPHA_NEVER", 1),
@@ -110,7 +110,7 @@ fn alpha_code(f: Option<CompareFunc>) -> (&'static str, u32) {
     }
 }
 
-fn cm_code(m: Option<ColorMaterialMode>) -> (&'static str, u32) {
+pub(crate) fn cm_code(m: Option<ColorMaterialMode>) -> (&'static str, u32) {
     match m {
         None => ("CM_OFF", 0),
         Some(ColorMaterialMode::Ambient) => ("CM_AMBIENT", 1),
@@ -122,7 +122,7 @@ fn cm_code(m: Option<ColorMaterialMode>) -> (&'static str, u32) {
 }
 
 /// Colour-material faces as a bit mask over sides (bit 0 front, bit 1 back).
-fn cm_faces(f: Option<Face>) -> u32 {
+pub(crate) fn cm_faces(f: Option<Face>) -> u32 {
     match f {
         None => 0,
         Some(Face::Front) => 1,
@@ -139,7 +139,7 @@ fn paraboloid_code(p: Option<Paraboloid>) -> (&'static str, u32) {
     }
 }
 
-fn fog_code(m: Option<FogMode>) -> (&'static str, u32) {
+pub(crate) fn fog_code(m: Option<FogMode>) -> (&'static str, u32) {
     match m {
         None => ("FOG_OFF", 0),
         Some(FogMode::Linear) => ("FOG_LINEAR", 1),
@@ -195,6 +195,8 @@ pub fn vertex_defines(k: &VertexKey) -> Vec<(String, String)> {
     def("SEPARATE_SPECULAR_COLOR".into(), k.separate_specular_color() as u32);
     let l = &k.light;
     def("LIGHTING".into(), l.enabled as u32);
+    // Whether the lighting code is compiled at all (the general variant always has it).
+    def("LIGHTING_CODE".into(), l.enabled as u32);
     def("LIGHT_MASK".into(), l.lights as u32);
     def("TWO_SIDE".into(), l.two_side as u32);
     def("LOCAL_VIEWER".into(), l.local_viewer as u32);
@@ -232,6 +234,8 @@ pub fn fragment_defines(k: &FragmentKey) -> Vec<(String, String)> {
     def("FLAT".into(), k.flat as u32);
     def("DP_DIRECT".into(), k.dp_direct as u32);
     def("FOG_MODE".into(), fog_code(k.fog).1);
+    // Whether the fog distance varying is read (the general variant always reads it).
+    def("FOG_VARYING".into(), k.fog.is_some() as u32);
     d
 }
 

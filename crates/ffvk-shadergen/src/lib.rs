@@ -5,9 +5,14 @@
 
 mod compile;
 mod key;
+mod uber;
 
 pub use compile::{source, ShaderCompiler, ShaderError, Stage};
 pub use key::{
     codes, fragment_defines, vertex_defines, EnvAlpha, EnvColor, FragmentKey, FragmentUnitKey, LightKey, ShaderKey,
     VertexKey, VertexUnitKey, MAX_LIGHTS, MAX_UNITS,
+};
+pub use uber::{
+    uber_covers, uber_fragment_defines, uber_structure, uber_uses_attribute, uber_vertex_defines, uber_words, UberWords,
+    UBER_WORDS,
 };

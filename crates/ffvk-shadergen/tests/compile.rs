@@ -145,3 +145,35 @@ fn compile_error_names_file_and_line() {
     }
     assert!(c.compile("missing.frag", Stage::Fragment, &[]).is_err());
 }
+
+/// The general variant of every covered shape compiles, and its structure forgets exactly
+/// the covered fields: two keys that differ only in covered fields share a structure.
+#[test]
+fn general_variant_of_every_shape_compiles() {
+    let c = ShaderCompiler::new().expect("shaderc");
+    for k in all_keys() {
+        let s = uber_structure(&k).expect("these keys are covered");
+        for (file, stage, d) in
+            [("ff.vert", Stage::Vertex, uber_vertex_defines(&s)), ("ff.frag", Stage::Fragment, uber_fragment_defines(&s))]
+        {
+            let words = c.compile(file, stage, &d).unwrap_or_else(|e| panic!("{e}"));
+            assert_eq!(words[0], 0x0723_0203, "SPIR-V magic");
+        }
+    }
+    let mut a = ShaderKey::default();
+    a.vs.units[0].enabled = true;
+    a.fs.units[0].target = Some(TexTarget::Tex2D);
+    let mut b = a;
+    b.vs.units[0].texgen = [Some(TexGenMode::SphereMap), Some(TexGenMode::SphereMap), None, None];
+    b.vs.light.enabled = true;
+    b.vs.light.lights = 0b101;
+    b.fs.units[0].env_color = EnvColor::Decal;
+    b.fs.alpha_func = Some(CompareFunc::Less);
+    b.fs.fog = Some(ffvk_gl::enums::FogMode::Exp);
+    b.vs.fog = true;
+    assert_eq!(uber_structure(&a), uber_structure(&b));
+    assert_ne!(uber_words(&a), uber_words(&b));
+    let mut layered = a;
+    layered.vs.layered = true;
+    assert!(!uber_covers(&layered), "layered capture is not covered");
+}

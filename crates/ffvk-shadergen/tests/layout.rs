@@ -6,7 +6,7 @@ use std::mem::{offset_of, size_of};
 use ffvk_gl::cmd::DrawUniforms;
 
 /// (name, offset, size) of every member of the block, by std140 rules for the types the
-/// block uses (vec4 and mat4, and arrays of them: every element is 16-byte aligned).
+/// block uses (vec4, uvec4 and mat4, and arrays of them: every element is 16-byte aligned).
 fn glsl_block() -> Vec<(String, usize, usize)> {
     let text = ffvk_shadergen::source("common.glsl").expect("common.glsl");
     let start = text.find("uniform Draw {").expect("the Draw block") + "uniform Draw {".len();
@@ -22,7 +22,7 @@ fn glsl_block() -> Vec<(String, usize, usize)> {
             None => (name, 1),
         };
         let size = match ty {
-            "vec4" => 16,
+            "vec4" | "uvec4" => 16,
             "mat4" => 64,
             t => panic!("type {t} has no std140 rule here; add it"),
         };
@@ -71,6 +71,7 @@ fn draw_uniforms_match_the_glsl_block_std140() {
         dp,
         fog_color,
         fog_params,
+        uber,
     );
     let glsl = glsl_block();
     assert_eq!(glsl, rust, "GLSL block (left) vs DrawUniforms (right)");

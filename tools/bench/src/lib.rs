@@ -4,6 +4,7 @@
 pub mod chart;
 pub mod floor;
 pub mod scenes;
+pub mod stall;
 
 use ffvk::Gl;
 use scenes::{Scene, SceneId, H, W};

@@ -1,4 +1,6 @@
 //! `ffvk-bench [--reps 5] [--frames 20] [--scenes a,b,c,d,e] [--micro N] [--svg FILE]`
+//! `ffvk-bench --stall [--reps 3]`: frame times when new state combinations appear
+//! (`ffvk_bench::stall`), ffvk with a cold and a warm disk cache against llvmpipe and zink.
 //! (`--chart-from RUN.txt --svg FILE` draws the chart of a saved run's output again).
 //!
 //! Each (scene, backend) run is a child process (`--child BACKEND --scene X --frames N`),
@@ -9,6 +11,8 @@
 use ffvk_bench::scenes::SceneId;
 use ffvk_bench::{measure, median, Backend};
 use std::process::{Command, ExitCode};
+
+mod stall_cli;
 
 const WARMUP: u32 = 3;
 
@@ -21,6 +25,8 @@ struct Args {
     micro_child: Option<Backend>,
     svg: Option<String>,
     chart_from: Option<String>,
+    stall: bool,
+    stall_child: Option<Backend>,
 }
 
 fn parse_args() -> Result<Args, String> {
@@ -33,6 +39,8 @@ fn parse_args() -> Result<Args, String> {
         micro_child: None,
         svg: None,
         chart_from: None,
+        stall: false,
+        stall_child: None,
     };
     let mut it = std::env::args().skip(1);
     while let Some(flag) = it.next() {
@@ -53,6 +61,11 @@ fn parse_args() -> Result<Args, String> {
             "--child" | "--driver" => {
                 let v = value()?;
                 a.child = Some(Backend::parse(&v).ok_or_else(|| format!("unknown backend {v:?}"))?)
+            }
+            "--stall" => a.stall = true,
+            "--stall-child" => {
+                let v = value()?;
+                a.stall_child = Some(Backend::parse(&v).ok_or_else(|| format!("unknown backend {v:?}"))?)
             }
             "--micro-child" => {
                 let v = value()?;
@@ -123,6 +136,10 @@ fn main() -> ExitCode {
         child(b, &args.scenes, args.frames)
     } else if let Some(b) = args.micro_child {
         micro_child(b, args.micro)
+    } else if let Some(b) = args.stall_child {
+        stall_cli::child(b)
+    } else if args.stall {
+        stall_cli::parent(args.reps)
     } else {
         parent(&args)
     };
