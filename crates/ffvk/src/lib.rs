@@ -34,7 +34,7 @@ pub use ffvk_gl::debug::set_stderr_messages;
 /// no second dependency on `ffvk-gl`.
 pub use ffvk_gl::typed;
 pub use ffvk_gl::{enum_name, error_name, DebugMessage, DebugSeverity, DebugSource, DebugType, Gl, GlContext};
-pub use ffvk_render::{Renderer, Stats};
+pub use ffvk_render::{Renderer, Stats, UberMode};
 pub use ffvk_vk::{DeviceChoice, Message, MessageLog, Severity};
 /// The `image` crate [`snapshot`] returns images of (save them with `img.save("a.png")`).
 pub use image;
