@@ -24,10 +24,14 @@ use crate::RenderError;
 /// How draws without a pipeline are drawn (`FFVK_UBER`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum UberMode {
-    /// Compile every pipeline synchronously on first use (`FFVK_UBER=0`).
+    /// Compile every pipeline synchronously on first use (the default, `FFVK_UBER=0`).
+    /// On lavapipe the general variant's fragment shader runs several times slower than a
+    /// specialised one and every swapped-in pipeline is compiled by llvmpipe at its first
+    /// draw anyway (docs/PERFORMANCE.md, "New state combinations"), so hybrid is not the
+    /// default there yet.
     Off,
     /// Draw with the general variant while the specialised pipeline compiles on the
-    /// worker, then swap (the default).
+    /// worker, then swap (`FFVK_UBER=1`).
     Hybrid,
     /// Draw every covered key with the general variant, never compiling specialised ones
     /// for them (`FFVK_UBER=force`; for tests comparing the two variants).
@@ -35,12 +39,12 @@ pub enum UberMode {
 }
 
 impl UberMode {
-    /// The mode `FFVK_UBER` asks for (`0`/`off`, `force`, anything else or unset: hybrid).
+    /// The mode `FFVK_UBER` asks for (`1`/`hybrid`, `force`; anything else or unset: off).
     pub fn from_env() -> Self {
         match std::env::var("FFVK_UBER").as_deref() {
-            Ok("0" | "off") => UberMode::Off,
+            Ok("1" | "hybrid") => UberMode::Hybrid,
             Ok("force") => UberMode::Force,
-            _ => UberMode::Hybrid,
+            _ => UberMode::Off,
         }
     }
 }

@@ -4,7 +4,8 @@
 //! linear, sphere map, eye linear) × texture environment (modulate, replace, decal, add),
 //! with fog, the alpha test and blending mixed in — then the same 64 again, all seen before.
 //!
-//! The first pass's frame times show the stalls; the second pass is the steady reference.
+//! The first pass's frame times show the stalls, the second pass those of pipelines swapped
+//! in late (ffvk's compile thread), the third pass is the steady reference.
 //! Written against [`Gl`] so that ffvk, llvmpipe and zink run exactly the same calls.
 
 use ffvk::{gl, Gl};
@@ -117,35 +118,43 @@ pub fn frame(g: &mut dyn Gl) {
     g.end();
 }
 
-/// Per-frame milliseconds (wall, processor) of one run: `warmup` frames of the warm-up state, then the
-/// first pass (`COMBOS` new combinations) and the second pass (the same again). Each frame
-/// ends with `finish()`; `finish` is the caller's (it differs per backend only in type).
-pub fn run(g: &mut dyn Gl, warmup: u32, mut finish: impl FnMut(&mut dyn Gl)) -> (StallTimes, StallTimes) {
+/// Per-frame milliseconds of one run — wall, processor time of all threads, and processor
+/// time of all threads but ffvk's compile thread (the drawing path: what a frame waits for
+/// when spare cores run the compile thread) — for `warmup` frames of the warm-up state, then
+/// three passes over the `COMBOS` combinations. Each frame ends with `finish(g)`.
+pub fn run(g: &mut dyn Gl, warmup: u32, mut finish: impl FnMut(&mut dyn Gl)) -> [StallTimes; 3] {
     setup(g);
     let mut timed = |g: &mut dyn Gl, c: Option<usize>| {
-        let (t, cpu) = (std::time::Instant::now(), cpu_ns());
+        let (t, all, path) = (std::time::Instant::now(), cpu_ns(None), cpu_ns(Some(COMPILE_THREAD)));
         combination(g, c);
         frame(g);
         finish(g);
-        (t.elapsed().as_secs_f64() * 1e3, cpu_ns().saturating_sub(cpu) as f64 / 1e6)
+        let ms = |a: u64, b: u64| a.saturating_sub(b) as f64 / 1e6;
+        [t.elapsed().as_secs_f64() * 1e3, ms(cpu_ns(None), all), ms(cpu_ns(Some(COMPILE_THREAD)), path)]
     };
-    let (mut wall, mut cpu) = (StallTimes::default(), StallTimes::default());
-    for pass in 0..3 {
+    let mut out: [StallTimes; 3] = Default::default();
+    for pass in 0..4 {
         let n = if pass == 0 { warmup as usize } else { COMBOS };
         for i in 0..n {
-            let (w, c) = timed(g, (pass > 0).then_some(i));
-            [&mut wall.warm, &mut wall.first, &mut wall.second][pass].push(w);
-            [&mut cpu.warm, &mut cpu.first, &mut cpu.second][pass].push(c);
+            let v = timed(g, (pass > 0).then_some(i));
+            for (t, x) in out.iter_mut().zip(v) {
+                [&mut t.warm, &mut t.first, &mut t.second, &mut t.third][pass].push(x);
+            }
         }
     }
-    (wall, cpu)
+    out
 }
 
-/// Processor time of every thread of this process so far (the drivers' queue and JIT
-/// threads included), in nanoseconds: the machine is shared, so wall time alone is noisy.
-pub fn cpu_ns() -> u64 {
+/// The name of ffvk's pipeline compile thread (crates/ffvk-render/src/worker.rs).
+pub const COMPILE_THREAD: &str = "ffvk-pipelines";
+
+/// Processor time so far of every thread of this process (the drivers' queue, JIT and
+/// rasterizer threads included) but the one named `except`, in nanoseconds: the machine
+/// is shared, so wall time alone is noisy. Threads that ended are not counted.
+pub fn cpu_ns(except: Option<&str>) -> u64 {
     let Ok(dir) = std::fs::read_dir("/proc/self/task") else { return 0 };
     dir.flatten()
+        .filter(|e| except.is_none_or(|x| std::fs::read_to_string(e.path().join("comm")).is_ok_and(|c| c.trim() != x)))
         .filter_map(|e| std::fs::read_to_string(e.path().join("schedstat")).ok())
         .filter_map(|s| s.split_whitespace().next().and_then(|v| v.parse::<u64>().ok()))
         .sum()
@@ -158,15 +167,17 @@ pub struct StallTimes {
     pub warm: Vec<f64>,
     /// One new combination per frame.
     pub first: Vec<f64>,
-    /// The same combinations again (steady).
+    /// The same combinations again (pipelines compiled in the background swapped in).
     pub second: Vec<f64>,
+    /// And a third time (steady).
+    pub third: Vec<f64>,
 }
 
 impl StallTimes {
-    /// (median of the second pass, max of the first pass, median of the first pass).
+    /// (median of the third pass, max of the first two passes, median of the first pass).
     pub fn summary(&self) -> (f64, f64, f64) {
-        let steady = crate::median(&self.second);
-        let max = self.first.iter().copied().fold(f64::NAN, f64::max);
+        let steady = crate::median(&self.third);
+        let max = self.first.iter().chain(&self.second).copied().fold(f64::NAN, f64::max);
         (steady, max, crate::median(&self.first))
     }
 }
