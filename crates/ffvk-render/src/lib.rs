@@ -27,8 +27,8 @@ use std::sync::Arc;
 use ffvk_gl::cmd::CommandList;
 use ffvk_gl::{Backend, BackendError};
 use ffvk_shadergen::{FragmentKey, ShaderCompiler, ShaderError, VertexKey};
-pub use worker::UberMode;
 use ffvk_vk::{Device, Frames, Pipeline, PipelineLayout, Sampler, SamplerDesc, ShaderModule, VkError};
+pub use worker::UberMode;
 
 pub use disk_cache::DiskCacheStats;
 pub use keys::{lower_env, PipelineKey};

@@ -13,8 +13,8 @@ use std::sync::Arc;
 
 use ffvk_gl::cmd::{Prim, Vertex};
 use ffvk_shadergen::{
-    fragment_defines, uber_fragment_defines, uber_structure, uber_uses_attribute, uber_vertex_defines,
-    vertex_defines, Stage, MAX_UNITS,
+    fragment_defines, uber_fragment_defines, uber_structure, uber_uses_attribute, uber_vertex_defines, vertex_defines,
+    Stage, MAX_UNITS,
 };
 use ffvk_vk::{vk, GraphicsDesc, Pipeline, ShaderModule, VertexAttribute};
 
@@ -135,7 +135,12 @@ impl Renderer {
         self.worker.as_mut()
     }
 
-    fn source(&mut self, stage: Stage, defines: Vec<(String, String)>, ready: Option<&Arc<ShaderModule>>) -> ModuleSource {
+    fn source(
+        &mut self,
+        stage: Stage,
+        defines: Vec<(String, String)>,
+        ready: Option<&Arc<ShaderModule>>,
+    ) -> ModuleSource {
         if let Some(m) = ready {
             return ModuleSource::Ready(m.clone());
         }

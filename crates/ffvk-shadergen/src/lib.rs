@@ -13,6 +13,6 @@ pub use key::{
     VertexKey, VertexUnitKey, MAX_LIGHTS, MAX_UNITS,
 };
 pub use uber::{
-    uber_covers, uber_fragment_defines, uber_structure, uber_uses_attribute, uber_vertex_defines, uber_words, UberWords,
-    UBER_WORDS,
+    uber_covers, uber_fragment_defines, uber_structure, uber_uses_attribute, uber_vertex_defines, uber_words,
+    UberWords, UBER_WORDS,
 };

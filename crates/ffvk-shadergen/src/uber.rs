@@ -103,7 +103,8 @@ pub fn uber_words(key: &ShaderKey) -> UberWords {
         let gens = v.texgen.iter().enumerate().fold(0, |m, (c, g)| m | gen_code(*g).1 << (3 * c));
         w[i / 4][i % 4] = gens | (v.texmat as u32) << 12;
         let f = &key.fs.units[i];
-        w[2 + i / 4][i % 4] = env_rgb_code(f.env_color).1 | env_a_code(f.env_alpha).1 << 4 | expand_code(f.expand).1 << 8;
+        w[2 + i / 4][i % 4] =
+            env_rgb_code(f.env_color).1 | env_a_code(f.env_alpha).1 << 4 | expand_code(f.expand).1 << 8;
     }
     let l = &key.vs.light;
     w[4][0] = l.enabled as u32 | (l.lights as u32) << 8 | (l.positional as u32) << 16 | (l.spot as u32) << 24;

@@ -153,9 +153,10 @@ fn general_variant_of_every_shape_compiles() {
     let c = ShaderCompiler::new().expect("shaderc");
     for k in all_keys() {
         let s = uber_structure(&k).expect("these keys are covered");
-        for (file, stage, d) in
-            [("ff.vert", Stage::Vertex, uber_vertex_defines(&s)), ("ff.frag", Stage::Fragment, uber_fragment_defines(&s))]
-        {
+        for (file, stage, d) in [
+            ("ff.vert", Stage::Vertex, uber_vertex_defines(&s)),
+            ("ff.frag", Stage::Fragment, uber_fragment_defines(&s)),
+        ] {
             let words = c.compile(file, stage, &d).unwrap_or_else(|e| panic!("{e}"));
             assert_eq!(words[0], 0x0723_0203, "SPIR-V magic");
         }

@@ -23,7 +23,17 @@ pub fn setup(g: &mut dyn Gl) {
     g.bind_texture(gl::TEXTURE_2D, t);
     let size = 64;
     let v = checker(size, 8);
-    g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, size as i32, size as i32, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&v));
+    g.tex_image_2d(
+        gl::TEXTURE_2D,
+        0,
+        gl::RGBA as i32,
+        size as i32,
+        size as i32,
+        0,
+        gl::RGBA,
+        gl::UNSIGNED_BYTE,
+        Some(&v),
+    );
     g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32);
     g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
     g.light_fv(gl::LIGHT0, gl::POSITION, &[0.3, 0.5, 1.0, 0.0]);
@@ -58,7 +68,8 @@ fn set(g: &mut dyn Gl, cap: u32, on: bool) {
 /// Every combination is a distinct shader key; blending adds a second raster state.
 pub fn combination(g: &mut dyn Gl, i: Option<usize>) {
     let Some(i) = i else {
-        for cap in [gl::LIGHTING, gl::TEXTURE_2D, gl::FOG, gl::ALPHA_TEST, gl::BLEND, gl::TEXTURE_GEN_S, gl::TEXTURE_GEN_T]
+        for cap in
+            [gl::LIGHTING, gl::TEXTURE_2D, gl::FOG, gl::ALPHA_TEST, gl::BLEND, gl::TEXTURE_GEN_S, gl::TEXTURE_GEN_T]
         {
             g.disable(cap);
         }
@@ -154,7 +165,10 @@ pub const COMPILE_THREAD: &str = "ffvk-pipelines";
 pub fn cpu_ns(except: Option<&str>) -> u64 {
     let Ok(dir) = std::fs::read_dir("/proc/self/task") else { return 0 };
     dir.flatten()
-        .filter(|e| except.is_none_or(|x| std::fs::read_to_string(e.path().join("comm")).is_ok_and(|c| c.trim() != x)))
+        .filter(|e| match except {
+            Some(x) => std::fs::read_to_string(e.path().join("comm")).is_ok_and(|c| c.trim() != x),
+            None => true,
+        })
         .filter_map(|e| std::fs::read_to_string(e.path().join("schedstat")).ok())
         .filter_map(|s| s.split_whitespace().next().and_then(|v| v.parse::<u64>().ok()))
         .sum()
