@@ -115,6 +115,7 @@ pub fn uber_words(key: &ShaderKey) -> UberWords {
         | cm_code(l.color_material.map(|(_, m)| m)).1 << 4
         | cm_faces(l.color_material.map(|(f, _)| f)) << 8;
     w[4][2] = alpha_code(key.fs.alpha_func).1 | fog_code(key.fs.fog).1 << 4;
+    // w[4][3] stays 0: the run-time index offset of `field`.
     w
 }
 
@@ -126,9 +127,13 @@ fn set(d: &mut Vec<(String, String)>, name: &str, value: String) {
 }
 
 /// `bits` bits of word `w` (index into `u.uber`, component `c`) from bit `shift`, as an int.
+/// The index adds `u.uber[4].w`, always 0: lavapipe inlines uniforms read at constant
+/// offsets that decide branches and recompiles the shader for every new value (Mesa's
+/// `nir_inline_uniforms`), which would make each new combination a compile again; a
+/// run-time offset keeps the read a read.
 fn field(w: usize, c: usize, shift: u32, bits: u32) -> String {
     let comp = ["x", "y", "z", "w"][c];
-    format!("(int((u.uber[{w}].{comp} >> {shift}u) & {}u))", (1u32 << bits) - 1)
+    format!("(int((u.uber[{w} + int(u.uber[4].w)].{comp} >> {shift}u) & {}u))", (1u32 << bits) - 1)
 }
 
 /// The definitions of `ff.vert` for the general variant of a structure.

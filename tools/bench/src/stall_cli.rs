@@ -112,6 +112,10 @@ pub fn parent(reps: u32) -> Result<(), String> {
     let mut breakdown = vec![String::new(); CONFIGS.len()];
     for rep in 0..reps {
         for (ci, c) in CONFIGS.iter().enumerate() {
+            // `FFVK_STALL_ONLY=ffvk` runs only the configurations whose name starts so.
+            if std::env::var("FFVK_STALL_ONLY").is_ok_and(|p| !c.name.starts_with(&p)) {
+                continue;
+            }
             if c.warm {
                 let _ = std::fs::remove_dir_all(&dir);
                 run(c, &dir)?;
