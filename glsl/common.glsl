@@ -26,6 +26,11 @@ layout(std140, set = 0, binding = 0) uniform Draw {
     vec4 dp;                 // paraboloid capture: near, far
     vec4 fog_color;          // GL_FOG_COLOR (clamped)
     vec4 fog_params;         // density, start, end, 1 / (end - start)
+    vec4 clip_plane[8];      // user clip planes, eye space
+    vec4 point_atten;        // GL_POINT_DISTANCE_ATTENUATION a, b, c
+    vec4 point_clamp;        // point size min, max
+    vec4 viewport;           // x, y, width, height
+    vec4 polycube[16];       // polycube units: [2u] index origin, tile; [2u + 1] dims, gutter
     uvec4 uber[5];           // key fields of the general variant (ffvk-shadergen uber.rs)
 } u;
 

@@ -2,6 +2,8 @@
 // Fixed-function fragment stage: texture units with the lowered texture environment
 // (GL 2.1 §3.8.13, tables 3.20-3.22), colour sum and the alpha test (§4.1.4).
 #include "common.glsl"
+#include "combine.glsl"
+// TARGET_1D samples a 2D image of height 1 at t = 0.5 (see texsample_unit.glsl).
 
 #if FLAT
 #define SHADING flat
@@ -50,45 +52,75 @@ layout(location = 15) in float v_fog;
 
 layout(location = 0) out vec4 o_color;
 
-#if U0_TARGET == TARGET_2D
+#if U0_TARGET == TARGET_2D || U0_TARGET == TARGET_1D
 layout(set = 0, binding = 1) uniform sampler2D tex0;
 #elif U0_TARGET == TARGET_CUBE
 layout(set = 0, binding = 1) uniform samplerCube tex0;
 #endif
-#if U1_TARGET == TARGET_2D
+#if U1_TARGET == TARGET_2D || U1_TARGET == TARGET_1D
 layout(set = 0, binding = 2) uniform sampler2D tex1;
 #elif U1_TARGET == TARGET_CUBE
 layout(set = 0, binding = 2) uniform samplerCube tex1;
 #endif
-#if U2_TARGET == TARGET_2D
+#if U2_TARGET == TARGET_2D || U2_TARGET == TARGET_1D
 layout(set = 0, binding = 3) uniform sampler2D tex2;
 #elif U2_TARGET == TARGET_CUBE
 layout(set = 0, binding = 3) uniform samplerCube tex2;
 #endif
-#if U3_TARGET == TARGET_2D
+#if U3_TARGET == TARGET_2D || U3_TARGET == TARGET_1D
 layout(set = 0, binding = 4) uniform sampler2D tex3;
 #elif U3_TARGET == TARGET_CUBE
 layout(set = 0, binding = 4) uniform samplerCube tex3;
 #endif
-#if U4_TARGET == TARGET_2D
+#if U4_TARGET == TARGET_2D || U4_TARGET == TARGET_1D
 layout(set = 0, binding = 5) uniform sampler2D tex4;
 #elif U4_TARGET == TARGET_CUBE
 layout(set = 0, binding = 5) uniform samplerCube tex4;
 #endif
-#if U5_TARGET == TARGET_2D
+#if U5_TARGET == TARGET_2D || U5_TARGET == TARGET_1D
 layout(set = 0, binding = 6) uniform sampler2D tex5;
 #elif U5_TARGET == TARGET_CUBE
 layout(set = 0, binding = 6) uniform samplerCube tex5;
 #endif
-#if U6_TARGET == TARGET_2D
+#if U6_TARGET == TARGET_2D || U6_TARGET == TARGET_1D
 layout(set = 0, binding = 7) uniform sampler2D tex6;
 #elif U6_TARGET == TARGET_CUBE
 layout(set = 0, binding = 7) uniform samplerCube tex6;
 #endif
-#if U7_TARGET == TARGET_2D
+#if U7_TARGET == TARGET_2D || U7_TARGET == TARGET_1D
 layout(set = 0, binding = 8) uniform sampler2D tex7;
 #elif U7_TARGET == TARGET_CUBE
 layout(set = 0, binding = 8) uniform samplerCube tex7;
+#endif
+
+// ffvk's polycube units (a 2D texture with a polycube index): the index at binding 9 + unit;
+// only the cell classes some unit's index uses are compiled (PC_CLASSES).
+#if PC_CLASSES != 0
+#include "polycube.glsl"
+#endif
+#if U0_POLYCUBE != 0
+layout(set = 0, binding = 9) uniform usampler2D pcidx0;
+#endif
+#if U1_POLYCUBE != 0
+layout(set = 0, binding = 10) uniform usampler2D pcidx1;
+#endif
+#if U2_POLYCUBE != 0
+layout(set = 0, binding = 11) uniform usampler2D pcidx2;
+#endif
+#if U3_POLYCUBE != 0
+layout(set = 0, binding = 12) uniform usampler2D pcidx3;
+#endif
+#if U4_POLYCUBE != 0
+layout(set = 0, binding = 13) uniform usampler2D pcidx4;
+#endif
+#if U5_POLYCUBE != 0
+layout(set = 0, binding = 14) uniform usampler2D pcidx5;
+#endif
+#if U6_POLYCUBE != 0
+layout(set = 0, binding = 15) uniform usampler2D pcidx6;
+#endif
+#if U7_POLYCUBE != 0
+layout(set = 0, binding = 16) uniform usampler2D pcidx7;
 #endif
 
 void main() {
@@ -98,7 +130,161 @@ void main() {
     vec4 p = v_color;
 #endif
     vec4 t;
+    // GL_PRIMARY_COLOR of the combiners: the colour before texturing.
+    vec4 prim = p;
+#if SPRITE_UNITS != 0
+    // Vulkan's gl_PointCoord has t = 0 at the lowest framebuffer row, which is GL's bottom
+    // (ffvk renders without a y flip); GL's initial origin is UPPER_LEFT.
+#if SPRITE_LOWER_LEFT
+    vec2 sprite_coord = gl_PointCoord;
+#else
+    vec2 sprite_coord = vec2(gl_PointCoord.x, 1.0 - gl_PointCoord.y);
+#endif
+#endif
 
+    // Pass 1: every unit's texel (GL_COMBINE's crossbar reads any unit's).
+    for (int i = 0; i < 8; i++) {
+        tx[i] = vec4(0.0);
+    }
+#if !DP_DIRECT
+#define UI 0
+#define U_TARGET U0_TARGET
+#define U_CLAMP U0_CLAMP
+#define U_EXPAND U0_EXPAND
+#define U_SAMPLER tex0
+#define U_TC v_tex0
+#define U_POLYCUBE U0_POLYCUBE
+#define U_PCIDX pcidx0
+#include "texsample_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_CLAMP
+#undef U_EXPAND
+#undef U_SAMPLER
+#undef U_TC
+#undef U_POLYCUBE
+#undef U_PCIDX
+#define UI 1
+#define U_TARGET U1_TARGET
+#define U_CLAMP U1_CLAMP
+#define U_EXPAND U1_EXPAND
+#define U_SAMPLER tex1
+#define U_TC v_tex1
+#define U_POLYCUBE U1_POLYCUBE
+#define U_PCIDX pcidx1
+#include "texsample_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_CLAMP
+#undef U_EXPAND
+#undef U_SAMPLER
+#undef U_TC
+#undef U_POLYCUBE
+#undef U_PCIDX
+#endif
+#define UI 2
+#define U_TARGET U2_TARGET
+#define U_CLAMP U2_CLAMP
+#define U_EXPAND U2_EXPAND
+#define U_SAMPLER tex2
+#define U_TC v_tex2
+#define U_POLYCUBE U2_POLYCUBE
+#define U_PCIDX pcidx2
+#include "texsample_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_CLAMP
+#undef U_EXPAND
+#undef U_SAMPLER
+#undef U_TC
+#undef U_POLYCUBE
+#undef U_PCIDX
+#define UI 3
+#define U_TARGET U3_TARGET
+#define U_CLAMP U3_CLAMP
+#define U_EXPAND U3_EXPAND
+#define U_SAMPLER tex3
+#define U_TC v_tex3
+#define U_POLYCUBE U3_POLYCUBE
+#define U_PCIDX pcidx3
+#include "texsample_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_CLAMP
+#undef U_EXPAND
+#undef U_SAMPLER
+#undef U_TC
+#undef U_POLYCUBE
+#undef U_PCIDX
+#define UI 4
+#define U_TARGET U4_TARGET
+#define U_CLAMP U4_CLAMP
+#define U_EXPAND U4_EXPAND
+#define U_SAMPLER tex4
+#define U_TC v_tex4
+#define U_POLYCUBE U4_POLYCUBE
+#define U_PCIDX pcidx4
+#include "texsample_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_CLAMP
+#undef U_EXPAND
+#undef U_SAMPLER
+#undef U_TC
+#undef U_POLYCUBE
+#undef U_PCIDX
+#define UI 5
+#define U_TARGET U5_TARGET
+#define U_CLAMP U5_CLAMP
+#define U_EXPAND U5_EXPAND
+#define U_SAMPLER tex5
+#define U_TC v_tex5
+#define U_POLYCUBE U5_POLYCUBE
+#define U_PCIDX pcidx5
+#include "texsample_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_CLAMP
+#undef U_EXPAND
+#undef U_SAMPLER
+#undef U_TC
+#undef U_POLYCUBE
+#undef U_PCIDX
+#define UI 6
+#define U_TARGET U6_TARGET
+#define U_CLAMP U6_CLAMP
+#define U_EXPAND U6_EXPAND
+#define U_SAMPLER tex6
+#define U_TC v_tex6
+#define U_POLYCUBE U6_POLYCUBE
+#define U_PCIDX pcidx6
+#include "texsample_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_CLAMP
+#undef U_EXPAND
+#undef U_SAMPLER
+#undef U_TC
+#undef U_POLYCUBE
+#undef U_PCIDX
+#define UI 7
+#define U_TARGET U7_TARGET
+#define U_CLAMP U7_CLAMP
+#define U_EXPAND U7_EXPAND
+#define U_SAMPLER tex7
+#define U_TC v_tex7
+#define U_POLYCUBE U7_POLYCUBE
+#define U_PCIDX pcidx7
+#include "texsample_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_CLAMP
+#undef U_EXPAND
+#undef U_SAMPLER
+#undef U_TC
+#undef U_POLYCUBE
+#undef U_PCIDX
+    // Pass 2: the environments, in unit order.
 #if DP_DIRECT
     // ffvk's direct dual-paraboloid look-up: the exact paraboloid coordinates of the
     // per-fragment normalised reflection vector (unit 0's coordinates), front map on unit 0
@@ -117,131 +303,107 @@ void main() {
 #define U_TARGET U0_TARGET
 #define U_ENV_RGB U0_ENV_RGB
 #define U_ENV_A U0_ENV_A
-#define U_CLAMP U0_CLAMP
-#define U_EXPAND U0_EXPAND
-#define U_SAMPLER tex0
-#define U_TC v_tex0
+#define U_CMB U0_CMB
+#define U_CMB_KEY U0_CMB_KEY
 #include "texenv_unit.glsl"
 #undef UI
 #undef U_TARGET
 #undef U_ENV_RGB
 #undef U_ENV_A
-#undef U_CLAMP
-#undef U_EXPAND
-#undef U_SAMPLER
-#undef U_TC
+#undef U_CMB
+#undef U_CMB_KEY
 #define UI 1
 #define U_TARGET U1_TARGET
 #define U_ENV_RGB U1_ENV_RGB
 #define U_ENV_A U1_ENV_A
-#define U_CLAMP U1_CLAMP
-#define U_EXPAND U1_EXPAND
-#define U_SAMPLER tex1
-#define U_TC v_tex1
+#define U_CMB U1_CMB
+#define U_CMB_KEY U1_CMB_KEY
 #include "texenv_unit.glsl"
 #undef UI
 #undef U_TARGET
 #undef U_ENV_RGB
 #undef U_ENV_A
-#undef U_CLAMP
-#undef U_EXPAND
-#undef U_SAMPLER
-#undef U_TC
+#undef U_CMB
+#undef U_CMB_KEY
 #endif
 #define UI 2
 #define U_TARGET U2_TARGET
 #define U_ENV_RGB U2_ENV_RGB
 #define U_ENV_A U2_ENV_A
-#define U_CLAMP U2_CLAMP
-#define U_EXPAND U2_EXPAND
-#define U_SAMPLER tex2
-#define U_TC v_tex2
+#define U_CMB U2_CMB
+#define U_CMB_KEY U2_CMB_KEY
 #include "texenv_unit.glsl"
 #undef UI
 #undef U_TARGET
 #undef U_ENV_RGB
 #undef U_ENV_A
-#undef U_CLAMP
-#undef U_EXPAND
-#undef U_SAMPLER
-#undef U_TC
+#undef U_CMB
+#undef U_CMB_KEY
 #define UI 3
 #define U_TARGET U3_TARGET
 #define U_ENV_RGB U3_ENV_RGB
 #define U_ENV_A U3_ENV_A
-#define U_CLAMP U3_CLAMP
-#define U_EXPAND U3_EXPAND
-#define U_SAMPLER tex3
-#define U_TC v_tex3
+#define U_CMB U3_CMB
+#define U_CMB_KEY U3_CMB_KEY
 #include "texenv_unit.glsl"
 #undef UI
 #undef U_TARGET
 #undef U_ENV_RGB
 #undef U_ENV_A
-#undef U_CLAMP
-#undef U_EXPAND
-#undef U_SAMPLER
-#undef U_TC
+#undef U_CMB
+#undef U_CMB_KEY
 #define UI 4
 #define U_TARGET U4_TARGET
 #define U_ENV_RGB U4_ENV_RGB
 #define U_ENV_A U4_ENV_A
-#define U_CLAMP U4_CLAMP
-#define U_EXPAND U4_EXPAND
-#define U_SAMPLER tex4
-#define U_TC v_tex4
+#define U_CMB U4_CMB
+#define U_CMB_KEY U4_CMB_KEY
 #include "texenv_unit.glsl"
 #undef UI
 #undef U_TARGET
 #undef U_ENV_RGB
 #undef U_ENV_A
-#undef U_CLAMP
-#undef U_EXPAND
-#undef U_SAMPLER
-#undef U_TC
+#undef U_CMB
+#undef U_CMB_KEY
 #define UI 5
 #define U_TARGET U5_TARGET
 #define U_ENV_RGB U5_ENV_RGB
 #define U_ENV_A U5_ENV_A
-#define U_CLAMP U5_CLAMP
-#define U_EXPAND U5_EXPAND
-#define U_SAMPLER tex5
-#define U_TC v_tex5
+#define U_CMB U5_CMB
+#define U_CMB_KEY U5_CMB_KEY
 #include "texenv_unit.glsl"
 #undef UI
 #undef U_TARGET
 #undef U_ENV_RGB
 #undef U_ENV_A
-#undef U_CLAMP
-#undef U_EXPAND
-#undef U_SAMPLER
-#undef U_TC
+#undef U_CMB
+#undef U_CMB_KEY
 #define UI 6
 #define U_TARGET U6_TARGET
 #define U_ENV_RGB U6_ENV_RGB
 #define U_ENV_A U6_ENV_A
-#define U_CLAMP U6_CLAMP
-#define U_EXPAND U6_EXPAND
-#define U_SAMPLER tex6
-#define U_TC v_tex6
+#define U_CMB U6_CMB
+#define U_CMB_KEY U6_CMB_KEY
 #include "texenv_unit.glsl"
 #undef UI
 #undef U_TARGET
 #undef U_ENV_RGB
 #undef U_ENV_A
-#undef U_CLAMP
-#undef U_EXPAND
-#undef U_SAMPLER
-#undef U_TC
+#undef U_CMB
+#undef U_CMB_KEY
 #define UI 7
 #define U_TARGET U7_TARGET
 #define U_ENV_RGB U7_ENV_RGB
 #define U_ENV_A U7_ENV_A
-#define U_CLAMP U7_CLAMP
-#define U_EXPAND U7_EXPAND
-#define U_SAMPLER tex7
-#define U_TC v_tex7
+#define U_CMB U7_CMB
+#define U_CMB_KEY U7_CMB_KEY
 #include "texenv_unit.glsl"
+#undef UI
+#undef U_TARGET
+#undef U_ENV_RGB
+#undef U_ENV_A
+#undef U_CMB
+#undef U_CMB_KEY
 
 #if SEPARATE_SPECULAR_COLOR
     // Not clamped here: Mesa (the reference) fogs the unclamped sum; the fixed-point

@@ -2,7 +2,8 @@
 //! VIEWPORT, COLOR_BUFFER, DEPTH_BUFFER, POLYGON, SCISSOR and PIXEL_MODE groups.
 //!
 //! Each push stores a snapshot of the state structs the mask touches; pop restores those
-//! groups field-wise, leaving the others alone.
+//! groups field-wise, leaving the others alone. Capability flags are saved and restored
+//! through `caps.rs`, which knows each one's groups.
 
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
@@ -23,15 +24,42 @@ pub(crate) struct Saved {
     viewport: ([i32; 4], [f32; 2]),
     units: Vec<crate::state::TexUnit>,
     active: usize,
+    caps: crate::caps::SavedCaps,
+    /// GL_LIST_BASE (LIST_BIT).
+    list_base: u32,
 }
 
-/// glPushAttrib.
-pub(crate) fn push<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
+/// glPushAttrib: recorded into a list being compiled, else executed.
+pub(crate) fn push_attrib<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
+    if ctx.record(|| crate::lists::ListOp::PushAttrib(mask)) {
+        return;
+    }
+    if ctx.in_begin() {
+        return;
+    }
+    push(ctx, mask);
+}
+
+/// glPopAttrib: recorded into a list being compiled, else executed.
+pub(crate) fn pop_attrib<B: Backend>(ctx: &mut GlContext<B>) {
+    if ctx.record(|| crate::lists::ListOp::PopAttrib) {
+        return;
+    }
+    if ctx.in_begin() {
+        return;
+    }
+    pop(ctx);
+}
+
+/// Pushes the groups of `mask`.
+fn push<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
     if ctx.attrib_stack.len() >= MAX_DEPTH {
         return ctx.set_error(gl::STACK_OVERFLOW);
     }
+    let caps = crate::caps::save(ctx, mask);
     ctx.attrib_stack.push(Saved {
         mask,
+        caps,
         current: ctx.current,
         raster: ctx.raster.clone(),
         lighting: ctx.lighting.clone(),
@@ -39,45 +67,26 @@ pub(crate) fn push<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
         viewport: (ctx.transform.viewport, ctx.transform.depth_range),
         units: ctx.textures.units.to_vec(),
         active: ctx.textures.active,
+        list_base: ctx.lists.base,
     });
 }
 
-/// glPopAttrib.
-pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
+/// Pops the top entry, restoring its groups.
+fn pop<B: Backend>(ctx: &mut GlContext<B>) {
     let Some(s) = ctx.attrib_stack.pop() else { return ctx.set_error(gl::STACK_UNDERFLOW) };
     let m = s.mask;
     let has = |bit: GLbitfield| m & bit != 0;
     if has(gl::CURRENT_BIT) {
         ctx.current = s.current;
     }
-    let r = &mut ctx.raster;
-    if has(gl::ENABLE_BIT) {
-        r.fixed.depth_test = s.raster.fixed.depth_test;
-        r.blend_enabled = s.raster.blend_enabled;
-        r.cull_enabled = s.raster.cull_enabled;
-        r.alpha_test = s.raster.alpha_test;
-        r.scissor_test = s.raster.scissor_test;
-        r.fog.enabled = s.raster.fog.enabled;
-        r.blend_ext.pop_enable(&s.raster.blend_ext);
-        let l = &mut ctx.lighting;
-        l.enabled = s.lighting.enabled;
-        l.light_enabled = s.lighting.light_enabled;
-        l.color_material = s.lighting.color_material;
-        l.normalize = s.lighting.normalize;
-        l.rescale_normal = s.lighting.rescale_normal;
-        for (u, su) in ctx.textures.units.iter_mut().zip(&s.units) {
-            u.enabled_2d = su.enabled_2d;
-            u.enabled_cube = su.enabled_cube;
-            for (g, sg) in u.texgen.iter_mut().zip(&su.texgen) {
-                g.enabled = sg.enabled;
-            }
-        }
-    }
+    // Every capability flag the mask covers (ENABLE_BIT and each cap's own group).
+    crate::caps::restore(ctx, &s.caps);
     let r = &mut ctx.raster;
     if has(gl::COLOR_BUFFER_BIT) {
         r.blend_enabled = s.raster.blend_enabled;
         r.blend_func = s.raster.blend_func;
         r.blend_ext.pop_color(&s.raster.blend_ext);
+        r.buffers.pop_color(&s.raster.buffers);
         r.alpha_test = s.raster.alpha_test;
         r.alpha_func = s.raster.alpha_func;
         r.alpha_ref = s.raster.alpha_ref;
@@ -97,6 +106,9 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
         r.fixed.polygon_mode = s.raster.fixed.polygon_mode;
         r.blend_ext.pop_polygon(&s.raster.blend_ext);
     }
+    if has(gl::STENCIL_BUFFER_BIT) {
+        r.stencil.pop(&s.raster.stencil);
+    }
     if has(gl::SCISSOR_BIT) {
         r.scissor_test = s.raster.scissor_test;
         r.scissor = s.raster.scissor;
@@ -111,12 +123,15 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
     }
     if has(gl::POINT_BIT) {
         ctx.raster.point_size = s.raster.point_size;
+        ctx.raster.points.pop_point(&s.raster.points);
     }
     if has(gl::LINE_BIT) {
         ctx.raster.line_width = s.raster.line_width;
+        ctx.raster.lines.pop_line(&s.raster.lines);
     }
     if has(gl::TRANSFORM_BIT) {
         ctx.transform.mode = s.transform_mode;
+        ctx.raster.clip = s.raster.clip;
         ctx.lighting.normalize = s.lighting.normalize;
         ctx.lighting.rescale_normal = s.lighting.rescale_normal;
     }
@@ -128,6 +143,9 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
     if has(gl::HINT_BIT) {
         ctx.raster.fog.hint = s.raster.fog.hint;
     }
+    if has(gl::PIXEL_MODE_BIT) {
+        ctx.raster.buffers.pop_pixel(&s.raster.buffers);
+    }
     if has(gl::VIEWPORT_BIT) {
         (ctx.transform.viewport, ctx.transform.depth_range) = s.viewport;
     }
@@ -136,6 +154,9 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>) {
             *u = su;
         }
         ctx.textures.active = s.active;
+    }
+    if has(gl::LIST_BIT) {
+        ctx.lists.base = s.list_base;
     }
     ctx.dirty();
 }

@@ -79,6 +79,16 @@ pub struct DrawUniforms {
     pub fog_color: [f32; 4],
     /// Fog density, start, end and 1 / (end − start).
     pub fog_params: [f32; 4],
+    /// User clip planes in eye space (GL_CLIP_PLANE0..5).
+    pub clip_plane: [[f32; 4]; crate::clip::MAX_CLIP_PLANES],
+    /// GL_POINT_DISTANCE_ATTENUATION (a, b, c, unused).
+    pub point_atten: [f32; 4],
+    /// Point size clamp (min, max) and unused.
+    pub point_clamp: [f32; 4],
+    /// The viewport (x, y, width, height), for snapping aliased points to GL's centres.
+    pub viewport: [f32; 4],
+    /// Polycube units: `[2 * unit]` = (index origin, tile), `[2 * unit + 1]` = (dims, gutter).
+    pub polycube: [[f32; 4]; UNITS * 2],
     /// The key fields the general (uber) shader variant reads at run time; zero here,
     /// filled by the renderer only for draws it draws with that variant
     /// (`ffvk_shadergen::uber_words`).
@@ -93,6 +103,9 @@ pub enum Prim {
     Triangles,
     /// Line list.
     Lines,
+    /// One line strip per draw (stippled strips and loops, whose pattern runs on across
+    /// segments); never merged with the next draw.
+    LineStrip,
     /// Point list.
     Points,
 }
@@ -127,7 +140,32 @@ pub struct RasterState {
     pub polygon_mode: [PolygonMode; 2],
     /// glPolygonOffset (units, factor as `f32` bits) when enabled for the drawn mode.
     pub depth_bias: Option<[u32; 2]>,
+    /// Stencil functions and operations (front, back) when GL_STENCIL_TEST is on and the
+    /// target has a stencil buffer; masks and reference are in [`DrawState::stencil_dynamic`].
+    pub stencil: Option<StencilOpState>,
+    /// glLogicOp when GL_COLOR_LOGIC_OP is on (it replaces blending).
+    pub logic_op: Option<crate::enums::LogicOp>,
+    /// GL_LINE_STIPPLE (factor and pattern are dynamic: [`DrawState::line_stipple`]).
+    pub line_stipple: bool,
+    /// GL_LINE_SMOOTH.
+    pub line_smooth: bool,
 }
+
+/// One face's stencil function and operations as a pipeline bakes them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct StencilFace {
+    /// Comparison.
+    pub func: CompareFunc,
+    /// Operation when the stencil test fails.
+    pub fail: crate::enums::StencilOp,
+    /// Operation when it passes and the depth test fails.
+    pub depth_fail: crate::enums::StencilOp,
+    /// Operation when both pass.
+    pub pass: crate::enums::StencilOp,
+}
+
+/// Front and back stencil state.
+pub type StencilOpState = [StencilFace; 2];
 
 /// One texture unit as a draw sees it, after target precedence and completeness.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -142,6 +180,8 @@ pub struct BoundUnit {
     pub params: TexParams,
     /// GL_TEXTURE_ENV_MODE.
     pub env_mode: EnvMode,
+    /// The combiner when `env_mode` is GL_COMBINE.
+    pub combine: Option<crate::combine::CombineKey>,
     /// Texgen mode per coordinate where enabled.
     pub texgen: [Option<TexGenMode>; 4],
     /// The unit's texture matrix is not the identity.
@@ -150,6 +190,8 @@ pub struct BoundUnit {
     pub unit_lod_bias: f32,
     /// GL_TEXTURE_CUBE_MAP_SEAMLESS.
     pub seamless: bool,
+    /// A 2D texture with ffvk's polycube index: sampled through the polycube look-up.
+    pub polycube: Option<crate::polycube::PolycubeParams>,
 }
 
 /// Lighting shape of a draw.
@@ -202,6 +244,19 @@ pub struct DrawState {
     pub dp_direct: bool,
     /// GL_FOG_MODE when GL_FOG is on.
     pub fog: Option<crate::enums::FogMode>,
+    /// Stencil compare mask, write mask and reference (clamped) for front and back:
+    /// dynamic state, so changing them creates no pipeline.
+    pub stencil_dynamic: [[u32; 3]; 2],
+    /// Enabled user clip planes (bit i = GL_CLIP_PLANEi); the planes are in the uniforms.
+    pub clip_planes: u8,
+    /// Line width rasterised (dynamic state: changing it creates no pipeline).
+    pub line_width: f32,
+    /// glLineStipple factor and pattern (dynamic state).
+    pub line_stipple: (u32, u16),
+    /// GL_POINT_SPRITE on: (units with GL_COORD_REPLACE, origin is GL_LOWER_LEFT).
+    pub point_sprite: Option<(u8, bool)>,
+    /// Point distance attenuation is not GL's initial (1, 0, 0).
+    pub point_atten: bool,
 }
 
 /// Where draws, clears, copies and reads go.
@@ -216,8 +271,10 @@ pub enum RenderTarget {
         color: Option<(u64, u32, u32, (u32, u32))>,
         /// Colour renderbuffer: (id, size).
         color_rb: Option<(u64, (u32, u32))>,
-        /// Depth renderbuffer: (id, size).
+        /// Depth-stencil renderbuffer: (id, size).
         depth: Option<(u64, (u32, u32))>,
+        /// Which of its aspects are attached: depth, stencil.
+        aspects: [bool; 2],
     },
     /// Level 0 of a 2D texture as a paraboloid map (ffvk's paraboloid capture).
     Paraboloid {
@@ -246,6 +303,9 @@ pub enum Cmd {
         color: Option<[f32; 4]>,
         /// Depth value when DEPTH_BUFFER_BIT (and the depth mask is on).
         depth: Option<f32>,
+        /// Stencil value when STENCIL_BUFFER_BIT under a full write mask (partial masks
+        /// are drawn, see `stencil.rs`).
+        stencil: Option<u32>,
         /// Scissor rectangle when the scissor test is on.
         scissor: Option<[i32; 4]>,
         /// Colour mask.
@@ -331,8 +391,18 @@ pub enum Cmd {
         id: u64,
         /// Size.
         size: (u32, u32),
-        /// Depth (else RGBA8 colour).
+        /// Depth and/or stencil (one depth-stencil format), else RGBA8 colour.
         depth: bool,
+    },
+    /// (Re)places the polycube index image of a 2D texture (`Gl::polycube_image`):
+    /// `R16G16B16A16_UINT` texels, the volume's Z slices stacked in rows.
+    PolycubeIndex {
+        /// Texture.
+        id: u64,
+        /// Image size (dims x, dims y × dims z).
+        size: (u32, u32),
+        /// Little-endian texels.
+        data: Vec<u8>,
     },
     /// The texture's name was deleted: free its resources once unused.
     DeleteTexture {

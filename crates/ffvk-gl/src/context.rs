@@ -75,6 +75,7 @@ pub struct GlContext<B: Backend> {
     pub(crate) textures: Textures,
     pub(crate) current: Current,
     pub(crate) client: ClientState,
+    pub(crate) buffers: crate::buffers::Buffers,
     pub(crate) immediate: Immediate,
     pub(crate) list: CommandList,
     /// Draw state shared by draws until something changes (then rebuilt).
@@ -102,12 +103,16 @@ impl<B: Backend> GlContext<B> {
         let (w, h) = backend.framebuffer_size();
         let (w, h) = (w as i32, h as i32);
         // The default objects: backend ids 1 and 2.
-        let mut textures = Textures { next_id: 3, next_name: 1, ..Textures::default() };
+        let mut textures = Textures { next_id: 4, next_name: 1, ..Textures::default() };
         let (mut tex2d, mut cube) = (TextureObject::new(1), TextureObject::new(2));
         tex2d.set_target(TexTarget::Tex2D);
         cube.set_target(TexTarget::CubeMap);
         textures.objects.insert(0, tex2d);
         textures.default_cube = Some(cube);
+        // The default 1D object: backend id 3.
+        let mut tex1d = TextureObject::new(3);
+        tex1d.set_target(TexTarget::Tex1D);
+        textures.default_1d = Some(tex1d);
         Self {
             error: gl::NO_ERROR,
             transform: Transform::new(w, h),
@@ -116,6 +121,7 @@ impl<B: Backend> GlContext<B> {
             textures,
             current: Current::default(),
             client: ClientState::default(),
+            buffers: crate::buffers::Buffers::default(),
             immediate: Immediate::default(),
             list: CommandList::default(),
             draw_state: None,
@@ -279,6 +285,8 @@ impl<B: Backend> GlContext<B> {
     pub(crate) fn bound_object(&self, unit: usize, target: TexTarget) -> Option<&TextureObject> {
         let u = &self.textures.units[unit];
         let name = match target {
+            TexTarget::Tex1D if u.bound_1d == 0 => return self.textures.default_1d.as_ref(),
+            TexTarget::Tex1D => u.bound_1d,
             TexTarget::Tex2D => u.bound_2d,
             TexTarget::CubeMap if u.bound_cube == 0 => return self.textures.default_cube.as_ref(),
             TexTarget::CubeMap => u.bound_cube,
@@ -289,7 +297,9 @@ impl<B: Backend> GlContext<B> {
     /// Resolves a unit as Mesa does: the highest enabled *complete* target wins.
     fn resolve_unit(&self, i: usize) -> Option<BoundUnit> {
         let u = &self.textures.units[i];
-        let order = [(u.enabled_cube, TexTarget::CubeMap), (u.enabled_2d, TexTarget::Tex2D)];
+        // Mesa's precedence: cube > 3D > 2D > 1D.
+        let order =
+            [(u.enabled_cube, TexTarget::CubeMap), (u.enabled_2d, TexTarget::Tex2D), (u.enabled_1d, TexTarget::Tex1D)];
         for (enabled, target) in order {
             if !enabled {
                 continue;
@@ -303,10 +313,12 @@ impl<B: Backend> GlContext<B> {
                 levels,
                 params: obj.params,
                 env_mode: u.env_mode,
+                combine: (u.env_mode == crate::enums::EnvMode::Combine).then(|| u.combine.key()),
                 texgen,
                 texmat: !is_identity(&self.transform.texture[i].top()),
                 unit_lod_bias: u.lod_bias,
                 seamless: self.raster.cube_seamless,
+                polycube: obj.polycube.filter(|_| target == TexTarget::Tex2D),
             });
         }
         None
@@ -358,6 +370,9 @@ impl<B: Backend> GlContext<B> {
         let ps = if ps.is_nan() { 1.0 } else { ps.min(MAX_POINT_SIZE) };
         u.misc = [self.raster.alpha_ref, f, ps, 0.0];
         (u.fog_color, u.fog_params) = self.raster.fog.uniforms();
+        u.clip_plane = self.raster.clip.uniforms();
+        (u.point_atten, u.point_clamp) = crate::points::uniforms(&self.raster.points);
+        u.viewport = self.transform.viewport.map(|v| v as f32);
         if let Some(c) = &self.capture {
             u.face_vp = c.face_vp.map(|m| m.to_cols_array());
             u.dp = c.dp;
@@ -369,9 +384,22 @@ impl<B: Backend> GlContext<B> {
         fixed.blend = r.blend_enabled.then(|| r.blend_ext.pipeline(r.blend_func));
         fixed.depth_bias = r.blend_ext.depth_bias(r.fixed.polygon_mode[0]);
         fixed.cull = r.cull_enabled.then_some(r.cull_face);
+        let stencil_bits = self.stencil_bits();
+        fixed.stencil = r.stencil.pipeline(stencil_bits);
+        fixed.logic_op = r.buffers.logic_enabled.then_some(r.buffers.logic_op);
+        if !self.draws_color() {
+            // glDrawBuffer(NONE) (or an attachment ffvk does not render): no colour writes.
+            fixed.color_mask = [false; 4];
+        }
+        fixed.line_stipple = r.lines.stipple;
+        fixed.line_smooth = r.lines.smooth;
+        let units: [Option<BoundUnit>; UNITS] = std::array::from_fn(|i| self.resolve_unit(i));
+        for (i, p) in units.iter().enumerate().filter_map(|(i, b)| Some((i, b.as_ref()?.polycube?))) {
+            [u.polycube[2 * i], u.polycube[2 * i + 1]] = p.uniforms();
+        }
         DrawState {
             uniforms: u,
-            units: std::array::from_fn(|i| self.resolve_unit(i)),
+            units,
             lighting: LightingShape {
                 enabled: l.enabled,
                 mask,
@@ -392,6 +420,18 @@ impl<B: Backend> GlContext<B> {
             paraboloid: self.capture.as_ref().and_then(|c| c.paraboloid),
             dp_direct: self.dp_direct,
             fog: r.fog.enabled.then_some(r.fog.mode),
+            stencil_dynamic: r.stencil.dynamic(stencil_bits),
+            clip_planes: r.clip.mask(),
+            line_width: crate::lines::draw_width(r.line_width),
+            line_stipple: (r.lines.factor as u32, r.lines.pattern),
+            point_sprite: r.points.sprite.then(|| {
+                let p = &r.points;
+                (
+                    p.coord_replace.iter().enumerate().fold(0u8, |m, (i, &c)| if c { m | 1 << i } else { m }),
+                    p.origin_lower,
+                )
+            }),
+            point_atten: r.points.attenuated(),
         }
     }
 

@@ -14,11 +14,20 @@ use crate::GLenum;
 
 /// glRasterPos4f: object → window coordinates through the current matrices.
 pub(crate) fn raster_pos<B: Backend>(ctx: &mut GlContext<B>, p: Vec4) {
+    if ctx.record(|| crate::lists::ListOp::RasterPos([p.x, p.y, p.z])) {
+        return;
+    }
     if ctx.in_begin() {
         return;
     }
-    let clip = ctx.transform.projection.top() * ctx.transform.modelview.top() * p;
-    let inside = clip.x.abs() <= clip.w && clip.y.abs() <= clip.w && clip.z.abs() <= clip.w && clip.w > 0.0;
+    let eye = ctx.transform.modelview.top() * p;
+    let clip = ctx.transform.projection.top() * eye;
+    // User clip planes clip the raster position too (GL 2.1 §2.13).
+    let inside = clip.x.abs() <= clip.w
+        && clip.y.abs() <= clip.w
+        && clip.z.abs() <= clip.w
+        && clip.w > 0.0
+        && crate::clip::keeps(&ctx.raster.clip, eye);
     let ndc = clip.truncate() / clip.w;
     let [vx, vy, vw, vh] = ctx.transform.viewport;
     let [n, f] = ctx.transform.depth_range;
@@ -28,6 +37,14 @@ pub(crate) fn raster_pos<B: Backend>(ctx: &mut GlContext<B>, p: Vec4) {
         n + (ndc.z + 1.0) * (f - n) / 2.0,
     ];
     ctx.raster_pos.valid = inside;
+}
+
+/// glWindowPos2i.
+pub(crate) fn window_pos2i<B: Backend>(ctx: &mut GlContext<B>, x: i32, y: i32) {
+    if ctx.record(|| crate::lists::ListOp::WindowPos(x, y)) {
+        return;
+    }
+    window_pos(ctx, x as f32, y as f32)
 }
 
 /// glWindowPos2f.
@@ -86,8 +103,13 @@ pub(crate) fn draw_pixels<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, fo
     // IROUND does (floor would shift an image at x = 3.99998 by a whole pixel).
     let [x, y, _] = ctx.raster_pos.window;
     let (x, y) = ((x + 0.5).floor() as i32, (y + 0.5).floor() as i32);
-    if !ctx.framebuffer_complete() {
+    if !ctx.framebuffer_complete() || !ctx.draws_color() {
         return;
+    }
+    if ctx.raster.stencil.enabled || ctx.raster.buffers.logic_enabled {
+        ctx.report(format_args!(
+            "glDrawPixels: the stencil test and the logic op are not applied to its fragments (written as they are)"
+        ));
     }
     ctx.sync_target();
     ctx.list.cmds.push(Cmd::DrawPixels { x, y, w: w as u32, h: h as u32, data: rgba });

@@ -1,172 +1,29 @@
-//! The GL-named facade: [`crate::Gl`] for [`GlContext`], validating every call exactly as
-//! Mesa (the reference) does and recording GL errors; failing calls change nothing.
+//! The GL-named facade: [`crate::Gl`] for [`GlContext`]. Every method is one forward into
+//! its family module, which records it into a display list, validates it exactly as Mesa
+//! (the reference) does, records GL errors (a failing call changes nothing) and writes the
+//! state (docs/ARCHITECTURE.md lists the modules).
 
-use glam::{DVec3, Mat4, Vec4};
+use glam::{DVec3, Vec4};
 
-use crate::cmd::{Cmd, Prim, Vertex};
-use crate::consts as gl;
+use crate::arrays::Which;
 use crate::context::{Backend, GlContext};
-use crate::enums::PolygonMode;
-use crate::state::UNITS;
-use crate::{GLbitfield, GLenum, Gl};
+use crate::{ArrayData, GLbitfield, GLenum, Gl};
 
-pub(crate) fn clamp01(v: f32) -> f32 {
-    // NaN becomes 0, as in Mesa (no NaN reaches a Vulkan struct or a shader from here).
-    if v.is_nan() {
-        0.0
-    } else {
-        v.clamp(0.0, 1.0)
-    }
-}
-
-/// [`clamp01`] of a double, as glDepthRange and glClearDepth take them.
-pub(crate) fn clamp01_f64(v: f64) -> f32 {
-    clamp01(v as f32)
-}
-
-/// GL_MAX_VIEWPORT_DIMS (both dimensions).
-pub(crate) const MAX_VIEWPORT: i32 = crate::texture::MAX_TEXTURE_SIZE;
-
-/// The viewport bounds range glViewport clamps the corner to (Mesa's, on llvmpipe; larger
-/// than GL's minimum of [-2·max, 2·max - 1]).
-pub(crate) const VIEWPORT_BOUNDS: [i32; 2] = [-32768, 32767];
-
-impl<B: Backend> GlContext<B> {
-    fn set_cap(&mut self, cap: GLenum, on: bool) {
-        if self.in_begin() {
-            return;
-        }
-        if self.record(|| crate::lists::ListOp::Enable(cap, on)) {
-            return;
-        }
-        // Redundant enables keep the current draw state (and the batch) intact.
-        if crate::query::is_enabled(self, cap) == Some(on)
-            && !matches!(cap, gl::VERTEX_ARRAY | gl::NORMAL_ARRAY | gl::COLOR_ARRAY | gl::TEXTURE_COORD_ARRAY)
-        {
-            return;
-        }
-        let unit = self.textures.active;
-        let r = &mut self.raster;
-        let l = &mut self.lighting;
-        match cap {
-            gl::DEPTH_TEST => r.fixed.depth_test = on,
-            gl::BLEND => r.blend_enabled = on,
-            gl::CULL_FACE => r.cull_enabled = on,
-            gl::ALPHA_TEST => r.alpha_test = on,
-            gl::SCISSOR_TEST => r.scissor_test = on,
-            gl::LIGHTING => l.enabled = on,
-            c if (gl::LIGHT0..gl::LIGHT0 + 8).contains(&c) => l.light_enabled[(c - gl::LIGHT0) as usize] = on,
-            gl::COLOR_MATERIAL => l.color_material = on,
-            gl::NORMALIZE => l.normalize = on,
-            gl::RESCALE_NORMAL => l.rescale_normal = on,
-            gl::TEXTURE_2D => self.textures.units[unit].enabled_2d = on,
-            gl::TEXTURE_CUBE_MAP => self.textures.units[unit].enabled_cube = on,
-            gl::TEXTURE_GEN_S | gl::TEXTURE_GEN_T | gl::TEXTURE_GEN_R | gl::TEXTURE_GEN_Q => {
-                self.textures.units[unit].texgen[(cap - gl::TEXTURE_GEN_S) as usize].enabled = on
-            }
-            gl::TEXTURE_CUBE_MAP_SEAMLESS => r.cube_seamless = on,
-            gl::FOG => {
-                r.fog.enabled = on;
-                if on && r.fog.source == crate::enums::FogCoordSource::FogCoordinate {
-                    crate::fog::report_fog_coordinate(self);
-                }
-            }
-            // Mesa (compatibility profile) takes the client arrays as glEnable caps too.
-            gl::VERTEX_ARRAY | gl::NORMAL_ARRAY | gl::COLOR_ARRAY | gl::TEXTURE_COORD_ARRAY => {
-                return crate::vertex::client_state(self, cap, on)
-            }
-            // Accepted, no effect on ffvk's output (single-sampled, no dithering, no fog yet).
-            gl::DITHER | gl::MULTISAMPLE => {}
-            gl::POINT_SMOOTH | gl::LINE_SMOOTH | gl::POLYGON_SMOOTH => {
-                if on {
-                    self.report(format_args!(
-                        "glEnable({}) is accepted but not implemented (no antialiasing)",
-                        crate::debug::enum_label(cap)
-                    ))
-                }
-            }
-            gl::POLYGON_OFFSET_POINT | gl::POLYGON_OFFSET_LINE | gl::POLYGON_OFFSET_FILL => {
-                crate::blend::set_cap(&mut r.blend_ext, cap, on);
-            }
-            gl::TEXTURE_1D | gl::STENCIL_TEST | gl::COLOR_SUM => {
-                self.report(format_args!(
-                    "{}({}) is accepted but not implemented (no effect)",
-                    if on { "glEnable" } else { "glDisable" },
-                    crate::debug::enum_label(cap)
-                ));
-            }
-            _ => {
-                return self.set_error_why(
-                    gl::INVALID_ENUM,
-                    format_args!("cap {} is not a capability", crate::debug::enum_label(cap)),
-                )
-            }
-        }
-        self.dirty();
-    }
-
-    /// The colour part of glClear under a partial colour mask. Vulkan clears write every
-    /// channel, so it is drawn instead: a quad over the whole target in the clear colour,
-    /// honouring the mask and scissor, with every other fragment operation off.
-    pub(crate) fn masked_color_clear(&mut self, c: [f32; 4]) {
-        let mut s = self.build_draw_state();
-        let (w, h) = self.target_size();
-        s.uniforms.mvp = Mat4::IDENTITY.to_cols_array();
-        s.units = [None; UNITS];
-        s.lighting.enabled = false;
-        s.alpha_func = None;
-        s.fog = None;
-        s.flat = false;
-        let r = &mut s.raster;
-        (r.depth_test, r.depth_mask, r.blend, r.cull, r.polygon_mode) =
-            (false, false, None, None, [PolygonMode::Fill; 2]);
-        s.viewport = [0, 0, w as i32, h as i32];
-        s.depth_range = [0.0, 1.0];
-        let v = |x: f32, y: f32| Vertex { position: [x, y, 0.0, 1.0], color: c, ..Vertex::default() };
-        let verts = [v(-1.0, -1.0), v(1.0, -1.0), v(1.0, 1.0), v(-1.0, -1.0), v(1.0, 1.0), v(-1.0, 1.0)];
-        self.sync_target();
-        let first = self.list.vertices.len() as u32;
-        self.list.vertices.extend_from_slice(&verts);
-        let state = std::sync::Arc::new(s);
-        self.list.cmds.push(Cmd::Draw { prim: Prim::Triangles, first, count: verts.len() as u32, state });
-    }
-
-    pub(crate) fn mult(&mut self, m: Mat4) {
-        if self.in_begin() {
-            return;
-        }
-        if self.record(|| crate::lists::ListOp::MultMatrix(m)) {
-            return;
-        }
-        self.stack().mult(m);
-        self.dirty();
-    }
-}
+// These helpers live in raster.rs now; the old path stays for code written against it.
+#[allow(unused_imports)]
+pub(crate) use crate::raster::{clamp01, clamp01_f64, MAX_VIEWPORT, VIEWPORT_BOUNDS};
 
 impl<B: Backend> Gl for GlContext<B> {
     fn get_error(&mut self) -> GLenum {
-        if self.immediate.mode.is_some() {
-            // GL: GetError between Begin and End is itself an error and returns 0.
-            self.set_error(gl::INVALID_OPERATION);
-            return gl::NO_ERROR;
-        }
-        std::mem::replace(&mut self.error, gl::NO_ERROR)
+        crate::query::get_error(self)
     }
 
     fn finish(&mut self) {
-        if self.in_begin() || self.lost {
-            return;
-        }
-        let r = self.backend.finish(&mut self.list);
-        self.list.reset();
-        self.backend_result(r);
+        crate::query::finish(self)
     }
 
     fn flush(&mut self) {
-        if self.in_begin() {
-            return;
-        }
-        self.flush_commands();
+        crate::query::flush(self)
     }
 
     fn framebuffer_size(&mut self) -> Option<(u32, u32)> {
@@ -174,78 +31,31 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn enable(&mut self, cap: GLenum) {
-        self.set_cap(cap, true)
+        crate::caps::set_cap(self, cap, true)
     }
 
     fn disable(&mut self, cap: GLenum) {
-        self.set_cap(cap, false)
+        crate::caps::set_cap(self, cap, false)
     }
 
     fn is_enabled(&mut self, cap: GLenum) -> bool {
-        if self.in_begin() {
-            return false;
-        }
-        crate::query::is_enabled(self, cap).unwrap_or_else(|| {
-            self.set_error_why(
-                gl::INVALID_ENUM,
-                format_args!("cap {} is not a capability", crate::debug::enum_label(cap)),
-            );
-            false
-        })
+        crate::query::is_enabled(self, cap)
     }
 
     fn get_integer_v(&mut self, pname: GLenum) -> Vec<i32> {
-        if self.in_begin() {
-            return Vec::new();
-        }
-        match crate::query::get(self, pname) {
-            // Normalised values (colours, normals, depths) map [-1, 1] onto the integer
-            // range (GL 2.1 §6.1.2), truncating as Mesa's FLOAT_TO_INT does.
-            Some(v) if crate::query::is_normalized(pname) => {
-                v.iter().map(|&f| (2147483647.0 * f as f64) as i32).collect()
-            }
-            Some(v) => v.iter().map(|&f| f.round() as i32).collect(),
-            None => {
-                self.set_error_why(
-                    gl::INVALID_ENUM,
-                    format_args!("pname {} is not a state ffvk can query", crate::debug::enum_label(pname)),
-                );
-                Vec::new()
-            }
-        }
+        crate::query::get_integer_v(self, pname)
     }
 
     fn get_float_v(&mut self, pname: GLenum) -> Vec<f32> {
-        if self.in_begin() {
-            return Vec::new();
-        }
-        crate::query::get(self, pname).unwrap_or_else(|| {
-            self.set_error_why(
-                gl::INVALID_ENUM,
-                format_args!("pname {} is not a state ffvk can query", crate::debug::enum_label(pname)),
-            );
-            Vec::new()
-        })
+        crate::query::get_float_v(self, pname)
     }
 
     fn push_attrib(&mut self, mask: GLbitfield) {
-        if self.record(|| crate::lists::ListOp::PushAttrib(mask)) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        crate::attrib::push(self, mask);
+        crate::attrib::push_attrib(self, mask)
     }
 
     fn pop_attrib(&mut self) {
-        if self.record(|| crate::lists::ListOp::PopAttrib) {
-            return;
-        }
-        if self.in_begin() {
-            return;
-        }
-        crate::attrib::pop(self);
+        crate::attrib::pop_attrib(self)
     }
 
     fn clear_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
@@ -311,6 +121,42 @@ impl<B: Backend> Gl for GlContext<B> {
     fn blend_color(&mut self, r: f32, g: f32, b: f32, a: f32) {
         crate::blend::blend_color(self, r, g, b, a)
     }
+    fn stencil_func_separate(&mut self, face: GLenum, func: GLenum, reference: i32, mask: u32) {
+        crate::stencil::func_separate(self, face, func, reference, mask)
+    }
+
+    fn stencil_op_separate(&mut self, face: GLenum, sfail: GLenum, dpfail: GLenum, dppass: GLenum) {
+        crate::stencil::op_separate(self, face, sfail, dpfail, dppass)
+    }
+
+    fn stencil_mask_separate(&mut self, face: GLenum, mask: u32) {
+        crate::stencil::mask_separate(self, face, mask)
+    }
+
+    fn clear_stencil(&mut self, s: i32) {
+        crate::stencil::clear_stencil(self, s)
+    }
+
+    fn clip_plane(&mut self, plane: GLenum, equation: [f64; 4]) {
+        crate::clip::clip_plane(self, plane, equation)
+    }
+
+    fn get_clip_plane(&mut self, plane: GLenum) -> Vec<f64> {
+        crate::clip::get_clip_plane(self, plane)
+    }
+
+    fn logic_op(&mut self, op: GLenum) {
+        crate::drawbuf::logic_op(self, op)
+    }
+
+    fn draw_buffer(&mut self, buf: GLenum) {
+        crate::drawbuf::draw_buffer(self, buf)
+    }
+
+    fn read_buffer(&mut self, buf: GLenum) {
+        crate::drawbuf::read_buffer(self, buf)
+    }
+
     fn polygon_offset(&mut self, factor: f32, units: f32) {
         crate::blend::polygon_offset(self, factor, units)
     }
@@ -324,7 +170,27 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn line_width(&mut self, width: f32) {
-        crate::raster::line_width(self, width)
+        crate::lines::line_width(self, width)
+    }
+
+    fn point_parameter_f(&mut self, pname: GLenum, param: f32) {
+        crate::points::point_parameter(self, crate::points::PointParam::Float(pname, vec![param]))
+    }
+
+    fn point_parameter_fv(&mut self, pname: GLenum, params: &[f32]) {
+        crate::points::point_parameter(self, crate::points::PointParam::Float(pname, params.to_vec()))
+    }
+
+    fn point_parameter_i(&mut self, pname: GLenum, param: i32) {
+        crate::points::point_parameter(self, crate::points::PointParam::Int(pname, vec![param]))
+    }
+
+    fn point_parameter_iv(&mut self, pname: GLenum, params: &[i32]) {
+        crate::points::point_parameter(self, crate::points::PointParam::Int(pname, params.to_vec()))
+    }
+
+    fn line_stipple(&mut self, factor: i32, pattern: u16) {
+        crate::lines::line_stipple(self, factor, pattern)
     }
 
     fn polygon_mode(&mut self, face: GLenum, mode: GLenum) {
@@ -520,31 +386,19 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn light_fv(&mut self, light: GLenum, pname: GLenum, params: &[f32]) {
-        if self.record(|| crate::lists::ListOp::Light(light, pname, params.to_vec())) {
-            return;
-        }
         crate::lighting::light(self, light, pname, params)
     }
 
     fn light_f(&mut self, light: GLenum, pname: GLenum, param: f32) {
-        if self.record(|| crate::lists::ListOp::Light(light, pname, vec![param, 0.0, 0.0, 0.0])) {
-            return;
-        }
         // As Mesa: glLightf is glLightfv of (param, 0, 0, 0), so a vector pname is accepted.
         crate::lighting::light(self, light, pname, &[param, 0.0, 0.0, 0.0])
     }
 
     fn light_model_fv(&mut self, pname: GLenum, params: &[f32]) {
-        if self.record(|| crate::lists::ListOp::LightModel(pname, params.to_vec())) {
-            return;
-        }
         crate::lighting::light_model(self, pname, params)
     }
 
     fn light_model_i(&mut self, pname: GLenum, param: i32) {
-        if self.record(|| crate::lists::ListOp::LightModel(pname, vec![param as f32, 0.0, 0.0, 0.0])) {
-            return;
-        }
         // As Mesa: glLightModeli is glLightModeliv of (param, 0, 0, 0).
         crate::lighting::light_model(self, pname, &[param as f32, 0.0, 0.0, 0.0])
     }
@@ -566,24 +420,15 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn material_fv(&mut self, face: GLenum, pname: GLenum, params: &[f32]) {
-        if self.record(|| crate::lists::ListOp::Material(face, pname, params.to_vec())) {
-            return;
-        }
         crate::lighting::material(self, face, pname, params)
     }
 
     fn material_f(&mut self, face: GLenum, pname: GLenum, param: f32) {
-        if self.record(|| crate::lists::ListOp::Material(face, pname, vec![param, 0.0, 0.0, 0.0])) {
-            return;
-        }
         // As Mesa: glMaterialf is glMaterialfv of (param, 0, 0, 0).
         crate::lighting::material(self, face, pname, &[param, 0.0, 0.0, 0.0])
     }
 
     fn color_material(&mut self, face: GLenum, mode: GLenum) {
-        if self.record(|| crate::lists::ListOp::ColorMaterial(face, mode)) {
-            return;
-        }
         crate::lighting::color_material(self, face, mode)
     }
 
@@ -596,9 +441,6 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn bind_texture(&mut self, target: GLenum, name: u32) {
-        if self.record(|| crate::lists::ListOp::BindTexture(target, name)) {
-            return;
-        }
         crate::texcalls::bind_texture(self, target, name)
     }
 
@@ -626,7 +468,18 @@ impl<B: Backend> Gl for GlContext<B> {
         ty: GLenum,
         pixels: Option<&[u8]>,
     ) {
-        crate::texcalls::tex_image_2d(self, target, level, internal_format, (width, height), border, format, ty, pixels)
+        crate::texcalls::tex_image_2d(
+            self,
+            false,
+            target,
+            level,
+            internal_format,
+            (width, height),
+            border,
+            format,
+            ty,
+            pixels,
+        )
     }
 
     fn tex_sub_image_2d(
@@ -641,7 +494,17 @@ impl<B: Backend> Gl for GlContext<B> {
         ty: GLenum,
         pixels: &[u8],
     ) {
-        crate::texcalls::tex_sub_image_2d(self, target, level, (xoffset, yoffset), (width, height), format, ty, pixels)
+        crate::texcalls::tex_sub_image_2d(
+            self,
+            false,
+            target,
+            level,
+            (xoffset, yoffset),
+            (width, height),
+            format,
+            ty,
+            pixels,
+        )
     }
 
     fn copy_tex_image_2d(
@@ -655,7 +518,7 @@ impl<B: Backend> Gl for GlContext<B> {
         height: i32,
         border: i32,
     ) {
-        crate::texcopy::copy_tex_image_2d(self, target, level, internal_format, [x, y, width, height], border)
+        crate::texcopy::copy_tex_image_2d(self, false, target, level, internal_format, [x, y, width, height], border)
     }
 
     fn copy_tex_sub_image_2d(
@@ -669,28 +532,76 @@ impl<B: Backend> Gl for GlContext<B> {
         width: i32,
         height: i32,
     ) {
-        crate::texcopy::copy_tex_sub_image_2d(self, target, level, (xoffset, yoffset), [x, y, width, height])
+        crate::texcopy::copy_tex_sub_image_2d(self, false, target, level, (xoffset, yoffset), [x, y, width, height])
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn tex_image_1d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal_format: i32,
+        width: i32,
+        border: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: Option<&[u8]>,
+    ) {
+        crate::texcalls::with_1d_unpack(self, |g| {
+            crate::texcalls::tex_image_2d(
+                g,
+                true,
+                target,
+                level,
+                internal_format,
+                (width, 1),
+                border,
+                format,
+                ty,
+                pixels,
+            )
+        })
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn tex_sub_image_1d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        xoffset: i32,
+        width: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: &[u8],
+    ) {
+        crate::texcalls::with_1d_unpack(self, |g| {
+            crate::texcalls::tex_sub_image_2d(g, true, target, level, (xoffset, 0), (width, 1), format, ty, pixels)
+        })
+    }
+
+    fn copy_tex_image_1d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal_format: GLenum,
+        x: i32,
+        y: i32,
+        width: i32,
+        border: i32,
+    ) {
+        crate::texcopy::copy_tex_image_2d(self, true, target, level, internal_format, [x, y, width, 1], border)
+    }
+
+    fn copy_tex_sub_image_1d(&mut self, target: GLenum, level: i32, xoffset: i32, x: i32, y: i32, width: i32) {
+        crate::texcopy::copy_tex_sub_image_2d(self, true, target, level, (xoffset, 0), [x, y, width, 1])
     }
 
     fn tex_parameter_i(&mut self, target: GLenum, pname: GLenum, param: i32) {
-        if pname == gl::TEXTURE_BORDER_COLOR {
-            // Mesa: "glTexParameteri(non-scalar pname)".
-            if !self.in_begin() {
-                self.set_error(gl::INVALID_ENUM);
-            }
-            return;
-        }
-        crate::texparams::tex_parameter(self, target, pname, &[param as f32], Some(param))
+        crate::texparams::tex_parameter_scalar(self, target, pname, param as f32, Some(param))
     }
 
     fn tex_parameter_f(&mut self, target: GLenum, pname: GLenum, param: f32) {
-        if pname == gl::TEXTURE_BORDER_COLOR {
-            if !self.in_begin() {
-                self.set_error(gl::INVALID_ENUM);
-            }
-            return;
-        }
-        crate::texparams::tex_parameter(self, target, pname, &[param], None)
+        crate::texparams::tex_parameter_scalar(self, target, pname, param, None)
     }
 
     fn tex_parameter_fv(&mut self, target: GLenum, pname: GLenum, params: &[f32]) {
@@ -739,17 +650,11 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn raster_pos3f(&mut self, x: f32, y: f32, z: f32) {
-        if self.record(|| crate::lists::ListOp::RasterPos([x, y, z])) {
-            return;
-        }
         crate::drawpix::raster_pos(self, Vec4::new(x, y, z, 1.0))
     }
 
     fn window_pos2i(&mut self, x: i32, y: i32) {
-        if self.record(|| crate::lists::ListOp::WindowPos(x, y)) {
-            return;
-        }
-        crate::drawpix::window_pos(self, x as f32, y as f32)
+        crate::drawpix::window_pos2i(self, x, y)
     }
 
     fn draw_pixels(&mut self, w: i32, h: i32, format: GLenum, ty: GLenum, pixels: &[u8]) {
@@ -783,23 +688,108 @@ impl<B: Backend> Gl for GlContext<B> {
         crate::vertex::draw_elements_typed(self, mode, count, ty, indices)
     }
 
+    fn get_tex_env_fv(&mut self, target: GLenum, pname: GLenum) -> Vec<f32> {
+        crate::texparams::get_tex_env(self, target, pname).map(|v| v.floats()).unwrap_or_default()
+    }
+
+    fn get_tex_env_iv(&mut self, target: GLenum, pname: GLenum) -> Vec<i32> {
+        crate::texparams::get_tex_env(self, target, pname).map(|v| v.ints()).unwrap_or_default()
+    }
+
     fn get_tex_level_parameter_i(&mut self, target: GLenum, level: i32, pname: GLenum) -> i32 {
         crate::proxy::get_tex_level_parameter(self, target, level, pname)
     }
 
+    fn gen_buffers(&mut self, n: i32) -> Vec<u32> {
+        crate::buffers::gen(self, n)
+    }
+    fn delete_buffers(&mut self, names: &[u32]) {
+        crate::buffers::delete(self, names)
+    }
+    fn is_buffer(&mut self, name: u32) -> bool {
+        crate::buffers::is(self, name)
+    }
+    fn bind_buffer(&mut self, target: GLenum, buffer: u32) {
+        crate::buffers::bind(self, target, buffer)
+    }
+    fn buffer_data(&mut self, target: GLenum, size: isize, data: Option<&[u8]>, usage: GLenum) {
+        crate::buffers::data(self, target, size, data, usage)
+    }
+    fn buffer_sub_data(&mut self, target: GLenum, offset: isize, data: &[u8]) {
+        crate::buffers::sub_data(self, target, offset, data)
+    }
+    fn get_buffer_sub_data(&mut self, target: GLenum, offset: isize, size: isize) -> Vec<u8> {
+        crate::buffers::get_sub_data(self, target, offset, size)
+    }
+    fn map_buffer(&mut self, target: GLenum, access: GLenum) -> Option<Vec<u8>> {
+        crate::buffers::map(self, target, access)
+    }
+    fn unmap_buffer(&mut self, target: GLenum, written: Option<&[u8]>) -> bool {
+        crate::buffers::unmap(self, target, written)
+    }
+    fn get_buffer_parameter_i(&mut self, target: GLenum, pname: GLenum) -> i32 {
+        crate::buffers::parameter(self, target, pname)
+    }
+    fn vertex_pointer_data(&mut self, size: i32, ty: GLenum, stride: i32, data: ArrayData<'_>) {
+        crate::arrays::pointer(self, Which::Vertex, size, ty, stride, data)
+    }
+    fn normal_pointer_data(&mut self, ty: GLenum, stride: i32, data: ArrayData<'_>) {
+        crate::arrays::pointer(self, Which::Normal, 3, ty, stride, data)
+    }
+    fn color_pointer_data(&mut self, size: i32, ty: GLenum, stride: i32, data: ArrayData<'_>) {
+        crate::arrays::pointer(self, Which::Color, size, ty, stride, data)
+    }
+    fn tex_coord_pointer_data(&mut self, size: i32, ty: GLenum, stride: i32, data: ArrayData<'_>) {
+        crate::arrays::pointer(self, Which::TexCoord, size, ty, stride, data)
+    }
+    fn interleaved_arrays(&mut self, format: GLenum, stride: i32, data: ArrayData<'_>) {
+        crate::arrays::interleaved(self, format, stride, data)
+    }
+    fn array_element(&mut self, i: i32) {
+        crate::arrays::array_element(self, i)
+    }
+    fn draw_elements_data(&mut self, mode: GLenum, count: i32, ty: GLenum, indices: ArrayData<'_>) {
+        crate::arrays::draw_elements(self, mode, count, ty, indices)
+    }
+    fn draw_range_elements(
+        &mut self,
+        mode: GLenum,
+        start: u32,
+        end: u32,
+        count: i32,
+        ty: GLenum,
+        indices: ArrayData<'_>,
+    ) {
+        crate::arrays::draw_range_elements(self, mode, start, end, count, ty, indices)
+    }
+    fn multi_draw_arrays(&mut self, mode: GLenum, first: &[i32], count: &[i32]) {
+        crate::arrays::multi_draw_arrays(self, mode, first, count)
+    }
+    fn multi_draw_elements(&mut self, mode: GLenum, count: &[i32], ty: GLenum, indices: &[ArrayData<'_>]) {
+        crate::arrays::multi_draw_elements(self, mode, count, ty, indices)
+    }
+    fn get_pointer_v(&mut self, pname: GLenum) -> Option<usize> {
+        crate::arrays::get_pointer(self, pname)
+    }
+    fn rect_f(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) {
+        crate::vertex::rect(self, x1, y1, x2, y2)
+    }
+    fn call_lists(&mut self, n: i32, ty: GLenum, lists: &[u8]) {
+        crate::lists::call_lists(self, n, ty, lists)
+    }
+    fn list_base(&mut self, base: u32) {
+        crate::lists::list_base(self, base)
+    }
+    fn get_string(&mut self, name: GLenum) -> Option<String> {
+        crate::strings::get_string(self, name)
+    }
+
     fn check_framebuffer_status(&mut self, target: GLenum) -> GLenum {
-        if self.in_begin() {
-            return 0;
-        }
-        if !matches!(target, gl::FRAMEBUFFER | gl::DRAW_FRAMEBUFFER | gl::READ_FRAMEBUFFER) {
-            self.set_error(gl::INVALID_ENUM);
-            return 0;
-        }
-        self.fbo_status()
+        crate::fbo::check_framebuffer_status(self, target)
     }
 
     fn is_framebuffer(&mut self, fb: u32) -> bool {
-        matches!(self.fbo.fbos.get(&fb), Some(Some(_)))
+        crate::fbo::is_framebuffer(self, fb)
     }
 
     fn gen_renderbuffers(&mut self, n: i32) -> Vec<u32> {
@@ -823,6 +813,10 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     fn is_renderbuffer(&mut self, rb: u32) -> bool {
-        matches!(self.fbo.rbs.get(&rb), Some(Some(_)))
+        crate::fbo::is_renderbuffer(self, rb)
+    }
+
+    fn polycube_image(&mut self, index: Option<&crate::polycube::PolycubeIndex<'_>>) {
+        crate::polycube::polycube_image(self, index);
     }
 }

@@ -10,6 +10,7 @@
 //! branch on are generated from these enums by `ffvk-shadergen`.
 
 use crate::cmd::{BoundUnit, DrawState, Paraboloid, Prim};
+pub use crate::combine::CombineKey;
 use crate::enums::{ColorMaterialMode, CompareFunc, EnvMode, Face, FogMode, PolygonMode, TexGenMode, Wrap};
 use crate::pixels::BaseFormat;
 use crate::texture::TexTarget;
@@ -113,12 +114,18 @@ pub struct VertexKey {
     pub flat: bool,
     /// Points are drawn (the VS writes gl_PointSize).
     pub points: bool,
+    /// Aliased (non-sprite) points: the VS rounds the size and snaps the centre as GL.
+    pub point_legacy: bool,
+    /// GL_POINT_DISTANCE_ATTENUATION is not (1, 0, 0).
+    pub point_atten: bool,
     /// Layered cube capture: instance i renders face i (gl_Layer).
     pub layered: bool,
     /// Paraboloid capture of one hemisphere.
     pub paraboloid: Option<Paraboloid>,
     /// GL_FOG: the eye-space fog distance is a varying.
     pub fog: bool,
+    /// Enabled user clip planes (bit i = GL_CLIP_PLANEi): the VS writes gl_ClipDistance.
+    pub clip_planes: u8,
 }
 
 /// Fragment-stage part of one texture unit.
@@ -130,11 +137,21 @@ pub struct FragmentUnitKey {
     pub env_color: EnvColor,
     /// Lowered env alpha.
     pub env_alpha: EnvAlpha,
-    /// Legacy GL_CLAMP on s, t, r: those coordinates saturate in the shader.
+    /// Legacy GL_CLAMP (and MIRROR_CLAMP_EXT) on s, t, r: those coordinates saturate in
+    /// the shader.
     pub gl_clamp: [bool; 3],
+    /// The MIRROR_CLAMP*_EXT modes on s, t, r: the shader mirrors those coordinates once
+    /// (|s|, before any saturation); the sampler then clamps to the edge or the border.
+    pub mirror: [bool; 3],
     /// Base format the sampled RGBA is expanded from (images copied from the framebuffer
     /// keep all four channels).
     pub expand: BaseFormat,
+    /// GL_COMBINE's functions, arguments and scales (then `env_color`/`env_alpha` are
+    /// `Prev` and unused).
+    pub combine: Option<CombineKey>,
+    /// ffvk's polycube target (a 2D texture with a polycube index): bit `c` set for each
+    /// cell class the index uses, whose projection enters the shader; 0 = plain target.
+    pub polycube: u8,
 }
 
 /// Everything that selects a generated fragment shader.
@@ -154,6 +171,10 @@ pub struct FragmentKey {
     pub dp_direct: bool,
     /// GL_FOG_MODE when GL_FOG is on (the fog distance varying is read).
     pub fog: Option<FogMode>,
+    /// Point sprites: units whose coordinates GL_COORD_REPLACE replaces by gl_PointCoord.
+    pub sprite_units: u8,
+    /// GL_POINT_SPRITE_COORD_ORIGIN is GL_LOWER_LEFT.
+    pub sprite_lower_left: bool,
 }
 
 impl VertexKey {
@@ -220,6 +241,8 @@ pub fn lower_env(mode: EnvMode, base: BaseFormat) -> (EnvColor, EnvAlpha) {
         (EnvMode::Add, Luminance | Rgb) => (C::Add, A::Prev),
         (EnvMode::Add, Intensity) => (C::Add, A::Add),
         (EnvMode::Add, LuminanceAlpha | Rgba) => (C::Add, A::Modulate),
+        // The combiner reads the expanded texel whatever its base format.
+        (EnvMode::Combine, _) => (C::Prev, A::Prev),
     }
 }
 
@@ -230,11 +253,27 @@ fn vertex_unit(u: &BoundUnit) -> VertexUnitKey {
 fn fragment_unit(u: &BoundUnit) -> FragmentUnitKey {
     let (env_color, env_alpha) = lower_env(u.env_mode, u.levels.format);
     // GL_CLAMP on a cube map is handled by the sampler's per-face clamping.
-    let gl_clamp = match u.target {
-        TexTarget::Tex2D => u.params.wrap.map(|w| w == Wrap::Clamp),
-        TexTarget::CubeMap => [false; 3],
+    let st =
+        (u.params.wrap.map(|w| matches!(w, Wrap::Clamp | Wrap::MirrorClamp)), u.params.wrap.map(Wrap::mirrors_once));
+    let (gl_clamp, mirror) = match u.target {
+        TexTarget::Tex2D => st,
+        // A 1D texture reads s only.
+        TexTarget::Tex1D => ([st.0[0], false, false], [st.1[0], false, false]),
+        TexTarget::CubeMap => ([false; 3], [false; 3]),
     };
-    FragmentUnitKey { target: Some(u.target), env_color, env_alpha, gl_clamp, expand: u.levels.format }
+    // A polycube computes its own atlas coordinates: GL_CLAMP's saturation does not apply.
+    let polycube = u.polycube.map_or(0, |p| p.classes.max(1));
+    let gl_clamp = if polycube != 0 { [false; 3] } else { gl_clamp };
+    FragmentUnitKey {
+        target: Some(u.target),
+        env_color,
+        env_alpha,
+        gl_clamp,
+        mirror,
+        expand: u.levels.format,
+        combine: u.combine,
+        polycube,
+    }
 }
 
 /// The vertex half of a draw's key.
@@ -273,15 +312,29 @@ pub fn vertex_key(s: &DrawState, prim: Prim) -> VertexKey {
     k.flat = s.flat;
     // As before the split: the front polygon mode decides even for lines (harmless: the
     // VS then only also writes gl_PointSize).
-    k.points = prim == Prim::Points || s.raster.polygon_mode[0] == PolygonMode::Point;
+    k.points = is_points(s, prim);
+    k.point_legacy = k.points && s.point_sprite.is_none();
+    k.point_atten = k.points && s.point_atten;
     k.layered = s.layered;
     k.paraboloid = s.paraboloid;
     k.fog = s.fog.is_some();
+    k.clip_planes = s.clip_planes;
     k
 }
 
-/// The fragment half of a draw's key.
+/// Whether a draw rasterises points (point primitives or polygon mode POINT).
+fn is_points(s: &DrawState, prim: Prim) -> bool {
+    prim == Prim::Points || (prim == Prim::Triangles && s.raster.polygon_mode[0] == PolygonMode::Point)
+}
+
+/// The fragment half of a draw's key for a non-point primitive.
 pub fn fragment_key(s: &DrawState) -> FragmentKey {
+    fragment_key_for(s, Prim::Triangles)
+}
+
+/// The fragment half of a draw's key for primitive class `prim` (point sprites replace
+/// coordinates only on points).
+pub fn fragment_key_for(s: &DrawState, prim: Prim) -> FragmentKey {
     let mut k = FragmentKey::default();
     for (i, u) in s.units.iter().enumerate() {
         if let Some(u) = u {
@@ -296,5 +349,11 @@ pub fn fragment_key(s: &DrawState) -> FragmentKey {
     let tex2d = |i: usize| k.units[i].target == Some(TexTarget::Tex2D);
     k.dp_direct = s.dp_direct && tex2d(0) && tex2d(1);
     k.fog = s.fog;
+    if let Some((mask, lower)) = s.point_sprite.filter(|_| is_points(s, prim)) {
+        // Only units that are on read coordinates.
+        let on = (0..MAX_UNITS).fold(0u8, |m, i| if k.units[i].target.is_some() { m | 1 << i } else { m });
+        k.sprite_units = mask & on;
+        k.sprite_lower_left = lower && k.sprite_units != 0;
+    }
     k
 }

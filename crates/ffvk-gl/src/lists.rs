@@ -90,6 +90,11 @@ pub(crate) enum ListOp {
     /// attributes the list set (the others come from the current state at execution).
     Draw(crate::enums::PrimitiveMode, Vec<Vertex>, Vec<AttrMask>),
     CallList(u32),
+    /// glCallLists' arguments (the names' bytes; validated and offset by glListBase at
+    /// execution, as Mesa compiles the call without checking it).
+    CallLists(i32, GLenum, Vec<u8>),
+    /// glListBase.
+    ListBase(u32),
     Enable(GLenum, bool),
     MatrixMode(GLenum),
     LoadMatrix(Mat4),
@@ -112,12 +117,20 @@ pub(crate) enum ListOp {
     BlendFunc(GLenum, GLenum),
     /// Blend equation / colour / separate factors, polygon offset (`blend.rs`).
     Blend(crate::blend::BlendOp),
+    /// Stencil calls (`stencil.rs`).
+    Stencil(crate::stencil::StencilListOp),
+    /// glLogicOp, glDrawBuffer, glReadBuffer (`buffers.rs`).
+    Buffers(crate::drawbuf::BufferOp),
+    /// glClipPlane (the equation as given; transformed when executed).
+    ClipPlane(GLenum, [f64; 4]),
     AlphaFunc(GLenum, f32),
     ColorMask([bool; 4]),
     CullFace(GLenum),
     FrontFace(GLenum),
     PointSize(f32),
     LineWidth(f32),
+    LineStipple(i32, u16),
+    PointParameter(crate::points::PointParam),
     Clear(GLbitfield),
     ClearColor([f32; 4]),
     PushAttrib(GLbitfield),
@@ -127,6 +140,7 @@ pub(crate) enum ListOp {
     DepthRange(f64, f64),
     ClearDepth(f64),
     PolygonMode(GLenum, GLenum),
+    Hint(GLenum, GLenum),
     ActiveTexture(GLenum),
     /// glTexParameter / glTexEnv / glTexGen: (target or coord, pname, values, integer form).
     TexParameter(GLenum, GLenum, Vec<f32>, Option<i32>),
@@ -138,6 +152,15 @@ pub(crate) enum ListOp {
     TexSubImage2D(Box<TexImageOp>),
     CopyTexImage2D(GLenum, i32, GLenum, [i32; 4], i32),
     CopyTexSubImage2D(GLenum, i32, (i32, i32), [i32; 4]),
+    /// glTexImage1D / glTexSubImage1D / glCopyTexImage1D / glCopyTexSubImage1D, as the 2D
+    /// forms with height 1.
+    TexImage1D(Box<TexImageOp>),
+    /// See [`ListOp::TexImage1D`].
+    TexSubImage1D(Box<TexImageOp>),
+    /// See [`ListOp::TexImage1D`].
+    CopyTexImage1D(GLenum, i32, GLenum, [i32; 4], i32),
+    /// See [`ListOp::TexImage1D`].
+    CopyTexSubImage1D(GLenum, i32, (i32, i32), [i32; 4]),
     RasterPos([f32; 3]),
     WindowPos(i32, i32),
     DrawPixels(Box<TexImageOp>),
@@ -207,6 +230,8 @@ pub(crate) struct Lists {
     exhausted: bool,
     /// The outermost glCallList's list.
     outer: u32,
+    /// GL_LIST_BASE.
+    pub(crate) base: u32,
 }
 
 impl Lists {
@@ -301,6 +326,8 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
     match op {
         ListOp::Draw(mode, verts, set) => replay_draw(ctx, *mode, verts, set),
         ListOp::CallList(l) => ctx.call_list(*l),
+        ListOp::CallLists(n, ty, bytes) => call_lists(ctx, *n, *ty, bytes),
+        ListOp::ListBase(b) => list_base(ctx, *b),
         ListOp::Enable(cap, on) => {
             if *on {
                 ctx.enable(*cap)
@@ -327,12 +354,17 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
         ListOp::DepthMask(m) => ctx.depth_mask(*m),
         ListOp::BlendFunc(s, d) => ctx.blend_func(*s, *d),
         ListOp::Blend(op) => crate::blend::replay(ctx, op),
+        ListOp::Stencil(op) => crate::stencil::replay(ctx, op),
+        ListOp::Buffers(op) => crate::drawbuf::replay(ctx, op),
+        ListOp::ClipPlane(p, eq) => crate::clip::clip_plane(ctx, *p, *eq),
         ListOp::AlphaFunc(f, r) => ctx.alpha_func(*f, *r),
         ListOp::ColorMask([r, g, b, a]) => ctx.color_mask(*r, *g, *b, *a),
         ListOp::CullFace(m) => ctx.cull_face(*m),
         ListOp::FrontFace(m) => ctx.front_face(*m),
         ListOp::PointSize(s) => ctx.point_size(*s),
         ListOp::LineWidth(w) => ctx.line_width(*w),
+        ListOp::LineStipple(f, p) => ctx.line_stipple(*f, *p),
+        ListOp::PointParameter(op) => crate::points::point_parameter(ctx, op.clone()),
         ListOp::Clear(m) => ctx.clear(*m),
         ListOp::ClearColor([r, g, b, a]) => ctx.clear_color(*r, *g, *b, *a),
         ListOp::PushAttrib(m) => ctx.push_attrib(*m),
@@ -342,14 +374,16 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
         ListOp::DepthRange(n, f) => ctx.depth_range(*n, *f),
         ListOp::ClearDepth(d) => ctx.clear_depth(*d),
         ListOp::PolygonMode(f, m) => ctx.polygon_mode(*f, *m),
+        ListOp::Hint(t, m) => ctx.hint(*t, *m),
         ListOp::ActiveTexture(u) => ctx.active_texture(*u),
         ListOp::TexParameter(t, p, v, i) => crate::texparams::tex_parameter(ctx, *t, *p, v, *i),
         ListOp::TexEnv(t, p, v, i) => crate::texparams::tex_env(ctx, *t, *p, v, *i),
         ListOp::TexGen(c, p, v, i) => crate::texparams::tex_gen(ctx, *c, *p, v, *i),
-        ListOp::TexImage2D(op) => with_unpack(ctx, op.unpack, |ctx| {
-            let o = &**op;
+        ListOp::TexImage2D(img) | ListOp::TexImage1D(img) => with_unpack(ctx, img.unpack, |ctx| {
+            let o = &**img;
             crate::texcalls::tex_image_2d(
                 ctx,
+                matches!(op, ListOp::TexImage1D(_)),
                 o.target,
                 o.level,
                 o.internal_or_x,
@@ -360,11 +394,12 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
                 o.pixels.as_deref(),
             )
         }),
-        ListOp::TexSubImage2D(op) => with_unpack(ctx, op.unpack, |ctx| {
-            let o = &**op;
+        ListOp::TexSubImage2D(img) | ListOp::TexSubImage1D(img) => with_unpack(ctx, img.unpack, |ctx| {
+            let o = &**img;
             let px = o.pixels.as_deref().unwrap_or(&[]);
             crate::texcalls::tex_sub_image_2d(
                 ctx,
+                matches!(op, ListOp::TexSubImage1D(_)),
                 o.target,
                 o.level,
                 (o.internal_or_x, o.border_or_y),
@@ -374,8 +409,10 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
                 px,
             )
         }),
-        ListOp::CopyTexImage2D(t, l, i, r, b) => crate::texcopy::copy_tex_image_2d(ctx, *t, *l, *i, *r, *b),
-        ListOp::CopyTexSubImage2D(t, l, o, r) => crate::texcopy::copy_tex_sub_image_2d(ctx, *t, *l, *o, *r),
+        ListOp::CopyTexImage2D(t, lv, i, r, b) => crate::texcopy::copy_tex_image_2d(ctx, false, *t, *lv, *i, *r, *b),
+        ListOp::CopyTexSubImage2D(t, lv, o, r) => crate::texcopy::copy_tex_sub_image_2d(ctx, false, *t, *lv, *o, *r),
+        ListOp::CopyTexImage1D(t, lv, i, r, b) => crate::texcopy::copy_tex_image_2d(ctx, true, *t, *lv, *i, *r, *b),
+        ListOp::CopyTexSubImage1D(t, lv, o, r) => crate::texcopy::copy_tex_sub_image_2d(ctx, true, *t, *lv, *o, *r),
         ListOp::RasterPos([x, y, z]) => ctx.raster_pos3f(*x, *y, *z),
         ListOp::WindowPos(x, y) => ctx.window_pos2i(*x, *y),
         ListOp::DrawPixels(op) => with_unpack(ctx, op.unpack, |ctx| {
@@ -526,4 +563,52 @@ pub(crate) fn is_list<B: Backend>(ctx: &mut GlContext<B>, list: u32) -> bool {
         return false;
     }
     ctx.lists.lists.contains_key(&list) || ctx.lists.is_reserved(list)
+}
+
+/// glCallLists (GL 2.1 §5.4; Mesa's order: type, then `n`). Compiled unchecked.
+pub(crate) fn call_lists<B: Backend>(ctx: &mut GlContext<B>, n: i32, ty: GLenum, lists: &[u8]) {
+    let t = crate::enums::ListNameType::try_from(ty);
+    let want = t.map_or(0, |t| t.bytes()).saturating_mul(n.max(0) as usize);
+    if ctx.record(|| ListOp::CallLists(n, ty, lists[..want.min(lists.len())].to_vec())) {
+        return;
+    }
+    let Ok(t) = t else { return ctx.set_error(gl::INVALID_ENUM) };
+    if n < 0 {
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
+    let names = t.decode(n as usize, lists);
+    if names.len() < n as usize {
+        ctx.report(format_args!("glCallLists({n}): only {} names given; the rest are not called", names.len()));
+    }
+    run_lists(ctx, &names)
+}
+
+/// Executes `names` + GL_LIST_BASE; name 0 and names without a list do nothing.
+fn run_lists<B: Backend>(ctx: &mut GlContext<B>, names: &[u32]) {
+    for &id in names {
+        let list = ctx.lists.base.wrapping_add(id);
+        // As a nested call: the lists' commands are not recorded again (compile-and-execute).
+        if list != 0 && ctx.lists.lists.contains_key(&list) {
+            let outer = ctx.lists.replaying;
+            ctx.lists.replaying = outer.max(1);
+            if outer == 0 {
+                ctx.lists.executed = 0;
+                ctx.lists.exhausted = false;
+                ctx.lists.outer = list;
+            }
+            call_list(ctx, list);
+            ctx.lists.replaying = outer;
+        }
+    }
+}
+
+/// glListBase (compiled into lists).
+pub(crate) fn list_base<B: Backend>(ctx: &mut GlContext<B>, base: u32) {
+    if ctx.record(|| ListOp::ListBase(base)) {
+        return;
+    }
+    if ctx.in_begin() {
+        return;
+    }
+    ctx.lists.base = base;
 }

@@ -17,6 +17,8 @@ use crate::texture::TextureObject;
 pub const UNITS: usize = 8;
 /// Lights (GL_MAX_LIGHTS).
 pub const LIGHTS: usize = 8;
+/// User clip planes (GL_MAX_CLIP_PLANES; llvmpipe's value).
+pub const CLIP_PLANES: usize = 8;
 
 /// One light source (GL 2.1 table 6.10 defaults).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -150,10 +152,14 @@ pub struct TexGenCoord {
 /// One texture unit's server state.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TexUnit {
+    /// Name bound to TEXTURE_1D (0 = default object).
+    pub bound_1d: u32,
     /// Name bound to TEXTURE_2D (0 = default object).
     pub bound_2d: u32,
     /// Name bound to TEXTURE_CUBE_MAP.
     pub bound_cube: u32,
+    /// GL_TEXTURE_1D enabled.
+    pub enabled_1d: bool,
     /// GL_TEXTURE_2D enabled.
     pub enabled_2d: bool,
     /// GL_TEXTURE_CUBE_MAP enabled.
@@ -164,6 +170,8 @@ pub struct TexUnit {
     pub env_color: [f32; 4],
     /// GL_TEXTURE_LOD_BIAS of TEXTURE_FILTER_CONTROL.
     pub lod_bias: f32,
+    /// GL_COMBINE's functions, sources, operands and scales.
+    pub combine: crate::combine::Combine,
     /// s, t, r, q.
     pub texgen: [TexGenCoord; 4],
 }
@@ -185,13 +193,16 @@ impl Default for TexUnit {
             },
         };
         Self {
+            bound_1d: 0,
             bound_2d: 0,
             bound_cube: 0,
+            enabled_1d: false,
             enabled_2d: false,
             enabled_cube: false,
             env_mode: EnvMode::Modulate,
             env_color: [0.0; 4],
             lod_bias: 0.0,
+            combine: crate::combine::Combine::default(),
             texgen: std::array::from_fn(coord),
         }
     }
@@ -261,12 +272,24 @@ pub struct Raster {
     pub point_size: f32,
     /// glLineWidth.
     pub line_width: f32,
+    /// Line stipple and smoothing.
+    pub lines: crate::lines::LineState,
+    /// Point parameters, sprites and smoothing.
+    pub points: crate::points::PointState,
     /// GL_TEXTURE_CUBE_MAP_SEAMLESS.
     pub cube_seamless: bool,
     /// glFog* and GL_FOG.
     pub fog: crate::fog::Fog,
     /// Separate blend factors, equations, constant colour, polygon offset.
     pub blend_ext: crate::blend::BlendExt,
+    /// Capabilities ffvk stores but does not act on (see `caps.rs`).
+    pub caps: crate::caps::StoredCaps,
+    /// Stencil test and clear value.
+    pub stencil: crate::stencil::Stencil,
+    /// User clip planes (transform group; kept here to travel with the attrib snapshot).
+    pub clip: crate::clip::ClipPlanes,
+    /// Logic op and draw/read buffers.
+    pub buffers: crate::drawbuf::Buffers,
 }
 
 impl Raster {
@@ -283,6 +306,10 @@ impl Raster {
                 color_mask: [true; 4],
                 polygon_mode: [PolygonMode::Fill; 2],
                 depth_bias: None,
+                stencil: None,
+                logic_op: None,
+                line_stipple: false,
+                line_smooth: false,
             },
             blend_enabled: false,
             blend_func: (BlendFactor::One, BlendFactor::Zero),
@@ -298,35 +325,82 @@ impl Raster {
             clear_depth: 1.0,
             point_size: 1.0,
             line_width: 1.0,
+            lines: crate::lines::LineState::default(),
+            points: crate::points::PointState::default(),
             cube_seamless: false,
             fog: crate::fog::Fog::default(),
             blend_ext: crate::blend::BlendExt::default(),
+            caps: crate::caps::StoredCaps::default(),
+            stencil: crate::stencil::Stencil::default(),
+            clip: crate::clip::ClipPlanes::default(),
+            buffers: crate::drawbuf::Buffers::default(),
         }
     }
 }
 
-/// One client array (copied at the pointer call, see [`crate::api`]).
-#[derive(Clone, Debug, Default, PartialEq)]
+/// One vertex array: a copy of client memory made at the pointer call (see
+/// [`crate::api`]), or an offset into the buffer object bound to GL_ARRAY_BUFFER at the
+/// pointer call (its `*_ARRAY_BUFFER_BINDING`), read at draw time.
+#[derive(Clone, Debug, PartialEq)]
 pub struct ClientArray {
     /// Enabled with glEnableClientState.
     pub enabled: bool,
-    /// Components per element.
+    /// Components per element (`*_ARRAY_SIZE`).
     pub size: usize,
-    /// Stride in floats (0 = tightly packed).
+    /// Component type (`*_ARRAY_TYPE`).
+    pub ty: crate::enums::ArrayType,
+    /// Stride in bytes as given (`*_ARRAY_STRIDE`; 0 = tightly packed).
     pub stride: usize,
-    /// The data.
-    pub data: Vec<f32>,
+    /// Integer components map to [0, 1] / [-1, 1] (normals and colours, GL 2.1 §2.8).
+    pub normalized: bool,
+    /// The copied client bytes (when `buffer` is 0).
+    pub client: Vec<u8>,
+    /// `*_ARRAY_BUFFER_BINDING`: the buffer the pointer is an offset into (0 = client).
+    pub buffer: u32,
+    /// Byte offset into `buffer`.
+    pub offset: usize,
+}
+
+impl Default for ClientArray {
+    fn default() -> Self {
+        // GL's initial size and type (table 6.6).
+        Self {
+            enabled: false,
+            size: 4,
+            ty: crate::enums::ArrayType::Float,
+            stride: 0,
+            normalized: false,
+            client: Vec::new(),
+            buffer: 0,
+            offset: 0,
+        }
+    }
 }
 
 impl ClientArray {
-    /// Element `i` as up to 4 floats, or None past the end.
-    pub fn get(&self, i: usize, default: [f32; 4]) -> Option<[f32; 4]> {
-        let stride = if self.stride == 0 { self.size } else { self.stride };
-        let at = i.checked_mul(stride)?;
-        let s = self.data.get(at..at + self.size)?;
+    /// Element `i` as up to 4 floats over `default`, or None past the end of its data
+    /// (or when its buffer has no store).
+    pub(crate) fn get(&self, i: usize, default: [f32; 4], buffers: &crate::buffers::Buffers) -> Option<[f32; 4]> {
+        let tb = self.ty.bytes();
+        let elem = self.size * tb;
+        let stride = if self.stride == 0 { elem } else { self.stride };
+        let (src, base) =
+            if self.buffer == 0 { (self.client.as_slice(), 0) } else { (buffers.data(self.buffer)?, self.offset) };
+        let at = i.checked_mul(stride)?.checked_add(base)?;
+        let s = src.get(at..at.checked_add(elem)?)?;
         let mut out = default;
-        out[..self.size].copy_from_slice(s);
+        for (o, b) in out.iter_mut().zip(s.chunks_exact(tb)) {
+            *o = self.ty.decode(b, self.normalized);
+        }
         Some(out)
+    }
+
+    /// Forgets buffer `name` (deleted): GL resets the array's binding to 0.
+    pub(crate) fn unbind_buffer(&mut self, name: u32) {
+        if self.buffer == name {
+            self.buffer = 0;
+            self.client.clear();
+        }
     }
 }
 
@@ -343,6 +417,15 @@ pub struct ClientState {
     pub tex: [ClientArray; UNITS],
     /// glClientActiveTexture index.
     pub active: usize,
+}
+
+impl ClientState {
+    /// Calls `f` on every array.
+    pub(crate) fn for_each_array(&mut self, mut f: impl FnMut(&mut ClientArray)) {
+        for a in [&mut self.vertex, &mut self.normal, &mut self.color].into_iter().chain(self.tex.iter_mut()) {
+            f(a)
+        }
+    }
 }
 
 /// The current vertex attributes.
@@ -370,6 +453,8 @@ pub struct Textures {
     /// The default cube-map object (bound as name 0): kept outside `objects` so that every
     /// name a program may use, 2^32 - 1 included, stays free for it.
     pub default_cube: Option<TextureObject>,
+    /// The default 1D object (bound as name 0), outside `objects` as the cube map's.
+    pub default_1d: Option<TextureObject>,
     /// Units.
     pub units: [TexUnit; UNITS],
     /// glActiveTexture index.

@@ -149,6 +149,11 @@ pub trait TypedGl: Gl {
         self.tex_parameter_i(t, gl::GENERATE_MIPMAP, params.generate_mipmap as i32);
     }
 
+    /// glTexEnvi(GL_POINT_SPRITE, GL_COORD_REPLACE, on) on the active unit.
+    fn set_coord_replace(&mut self, on: bool) {
+        self.tex_env_i(crate::points::POINT_SPRITE, crate::points::COORD_REPLACE, on as i32);
+    }
+
     /// glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, mode) on the active unit.
     fn set_env_mode(&mut self, mode: EnvMode) {
         self.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, int(mode.gl()));
@@ -158,6 +163,47 @@ pub trait TypedGl: Gl {
     /// clamps it to [0, 1]).
     fn set_env_color(&mut self, rgba: [f32; 4]) {
         self.tex_env_fv(gl::TEXTURE_ENV, gl::TEXTURE_ENV_COLOR, &rgba);
+    }
+
+    /// glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, f) on the active unit (used when the mode
+    /// is [`EnvMode::Combine`]).
+    fn set_combine_rgb(&mut self, f: CombineFunc) {
+        self.tex_env_i(gl::TEXTURE_ENV, gl::COMBINE_RGB, int(f.gl()));
+    }
+
+    /// glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, f) (a DOT3 function records
+    /// INVALID_ENUM: they are RGB only).
+    fn set_combine_alpha(&mut self, f: CombineFunc) {
+        self.tex_env_i(gl::TEXTURE_ENV, gl::COMBINE_ALPHA, int(f.gl()));
+    }
+
+    /// glTexEnvi(GL_TEXTURE_ENV, GL_SOURCEn_RGB / GL_OPERANDn_RGB) of one RGB argument.
+    fn set_combine_rgb_arg(&mut self, arg: CombineArg, source: CombineSource, operand: CombineOperand) {
+        self.tex_env_i(gl::TEXTURE_ENV, gl::SOURCE0_RGB + arg.index(), int(source.gl()));
+        self.tex_env_i(gl::TEXTURE_ENV, gl::OPERAND0_RGB + arg.index(), int(operand.gl()));
+    }
+
+    /// glTexEnvi(GL_TEXTURE_ENV, GL_SOURCEn_ALPHA / GL_OPERANDn_ALPHA) of one alpha
+    /// argument (a COLOR operand records INVALID_ENUM).
+    fn set_combine_alpha_arg(&mut self, arg: CombineArg, source: CombineSource, operand: CombineOperand) {
+        self.tex_env_i(gl::TEXTURE_ENV, gl::SOURCE0_ALPHA + arg.index(), int(source.gl()));
+        self.tex_env_i(gl::TEXTURE_ENV, gl::OPERAND0_ALPHA + arg.index(), int(operand.gl()));
+    }
+
+    /// glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE / GL_ALPHA_SCALE).
+    fn set_combine_scale(&mut self, rgb: CombineScale, alpha: CombineScale) {
+        self.tex_env_f(gl::TEXTURE_ENV, gl::RGB_SCALE, rgb.value());
+        self.tex_env_f(gl::TEXTURE_ENV, gl::ALPHA_SCALE, alpha.value());
+    }
+
+    /// glGetTexEnvfv(GL_TEXTURE_ENV, pname) of the active unit.
+    fn tex_env_value(&mut self, pname: TexEnvParam) -> Vec<f32> {
+        self.get_tex_env_fv(gl::TEXTURE_ENV, pname.gl())
+    }
+
+    /// glGetTexEnviv(GL_TEXTURE_ENV, pname) of the active unit.
+    fn tex_env_ints(&mut self, pname: TexEnvParam) -> Vec<i32> {
+        self.get_tex_env_iv(gl::TEXTURE_ENV, pname.gl())
     }
 
     /// glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, bias): the active unit's
@@ -245,6 +291,56 @@ pub trait TypedGl: Gl {
     /// glBlendEquationSeparate.
     fn blend_eq_separate(&mut self, rgb: BlendEquation, alpha: BlendEquation) {
         self.blend_equation_separate(rgb.gl(), alpha.gl());
+    }
+
+    /// glStencilFunc.
+    fn stencil(&mut self, func: CompareFunc, reference: i32, mask: u32) {
+        self.stencil_func(func.gl(), reference, mask);
+    }
+
+    /// glStencilFuncSeparate.
+    fn stencil_separate(&mut self, face: Face, func: CompareFunc, reference: i32, mask: u32) {
+        self.stencil_func_separate(face.gl(), func.gl(), reference, mask);
+    }
+
+    /// glStencilOp.
+    fn stencil_ops(&mut self, sfail: StencilOp, dpfail: StencilOp, dppass: StencilOp) {
+        self.stencil_op(sfail.gl(), dpfail.gl(), dppass.gl());
+    }
+
+    /// glStencilOpSeparate.
+    fn stencil_ops_separate(&mut self, face: Face, sfail: StencilOp, dpfail: StencilOp, dppass: StencilOp) {
+        self.stencil_op_separate(face.gl(), sfail.gl(), dpfail.gl(), dppass.gl());
+    }
+
+    /// glStencilMaskSeparate.
+    fn stencil_mask_face(&mut self, face: Face, mask: u32) {
+        self.stencil_mask_separate(face.gl(), mask);
+    }
+
+    /// glClipPlane.
+    fn set_clip_plane(&mut self, plane: crate::clip::ClipPlaneId, equation: [f64; 4]) {
+        self.clip_plane(plane.gl(), equation);
+    }
+
+    /// glGetClipPlane.
+    fn clip_plane_of(&mut self, plane: crate::clip::ClipPlaneId) -> Vec<f64> {
+        self.get_clip_plane(plane.gl())
+    }
+
+    /// glLogicOp.
+    fn logic(&mut self, op: LogicOp) {
+        self.logic_op(op.gl());
+    }
+
+    /// glDrawBuffer.
+    fn draw_to(&mut self, buf: ColorBuffer) {
+        self.draw_buffer(buf.gl());
+    }
+
+    /// glReadBuffer.
+    fn read_from(&mut self, buf: ColorBuffer) {
+        self.read_buffer(buf.gl());
     }
 
     /// glCullFace.
@@ -377,6 +473,27 @@ pub trait TypedGl: Gl {
         self.fog_i(gl::FOG_COORDINATE_SOURCE, int(source.gl()));
     }
 
+    /// glPointParameterf(GL_POINT_SIZE_MIN, min) and (GL_POINT_SIZE_MAX, max).
+    fn point_size_clamp(&mut self, min: f32, max: f32) {
+        self.point_parameter_f(crate::points::POINT_SIZE_MIN, min);
+        self.point_parameter_f(crate::points::POINT_SIZE_MAX, max);
+    }
+
+    /// glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, [a, b, c]).
+    fn point_attenuation(&mut self, abc: [f32; 3]) {
+        self.point_parameter_fv(crate::points::POINT_DISTANCE_ATTENUATION, &abc);
+    }
+
+    /// glPointParameteriv(GL_POINT_DISTANCE_ATTENUATION, [a, b, c]).
+    fn point_attenuation_i(&mut self, abc: [i32; 3]) {
+        self.point_parameter_iv(crate::points::POINT_DISTANCE_ATTENUATION, &abc);
+    }
+
+    /// glPointParameteri(GL_POINT_SPRITE_COORD_ORIGIN, origin).
+    fn point_sprite_origin(&mut self, origin: SpriteOrigin) {
+        self.point_parameter_i(crate::points::POINT_SPRITE_COORD_ORIGIN, int(origin.gl()));
+    }
+
     /// glFogf(GL_FOG_DENSITY, density) (negative: INVALID_VALUE).
     fn fog_density(&mut self, density: f32) {
         self.fog_f(gl::FOG_DENSITY, density);
@@ -455,6 +572,52 @@ pub trait TypedGl: Gl {
     fn copy_tex_sub_image(&mut self, target: ImageTarget, level: u8, offset: (i32, i32), rect: [i32; 4]) {
         let [x, y, w, h] = rect;
         self.copy_tex_sub_image_2d(target.gl(), i32::from(level), offset.0, offset.1, x, y, w, h);
+    }
+
+    /// glTexImage1D(GL_TEXTURE_1D) with no border (`pixels` None = undefined contents).
+    fn tex_image_1d_as(
+        &mut self,
+        level: u8,
+        internal: InternalFormat,
+        width: u32,
+        format: PixelFormat,
+        ty: PixelType,
+        pixels: Option<&[u8]>,
+    ) {
+        let (l, w) = (i32::from(level), size_param(width));
+        self.tex_image_1d(gl::TEXTURE_1D, l, int(internal.gl()), w, 0, format.gl(), ty.gl(), pixels);
+    }
+
+    /// glTexSubImage1D(GL_TEXTURE_1D).
+    fn tex_sub_image_1d_as(
+        &mut self,
+        level: u8,
+        xoffset: i32,
+        width: u32,
+        format: PixelFormat,
+        ty: PixelType,
+        pixels: &[u8],
+    ) {
+        self.tex_sub_image_1d(
+            gl::TEXTURE_1D,
+            i32::from(level),
+            xoffset,
+            size_param(width),
+            format.gl(),
+            ty.gl(),
+            pixels,
+        );
+    }
+
+    /// glCopyTexImage1D(GL_TEXTURE_1D) with no border: `width` pixels of the read
+    /// framebuffer's row from `(x, y)`.
+    fn copy_tex_image_1d_as(&mut self, level: u8, internal: InternalFormat, (x, y): (i32, i32), width: i32) {
+        self.copy_tex_image_1d(gl::TEXTURE_1D, i32::from(level), internal.gl(), x, y, width, 0);
+    }
+
+    /// glCopyTexSubImage1D(GL_TEXTURE_1D).
+    fn copy_tex_sub_image_1d_as(&mut self, level: u8, xoffset: i32, (x, y): (i32, i32), width: i32) {
+        self.copy_tex_sub_image_1d(gl::TEXTURE_1D, i32::from(level), xoffset, x, y, width);
     }
 
     /// glTexParameterf(target, GL_TEXTURE_MIN_LOD, lod).
@@ -574,6 +737,121 @@ pub trait TypedGl: Gl {
     /// the raw call: they exist only to ask about sizes before allocating).
     fn tex_level_parameter(&mut self, target: ImageTarget, level: u8, pname: TexLevelParam) -> i32 {
         self.get_tex_level_parameter_i(target.gl(), i32::from(level), pname.gl())
+    }
+    /// glBindBuffer.
+    fn bind_buf(&mut self, target: BufferTarget, buffer: u32) {
+        self.bind_buffer(target.gl(), buffer);
+    }
+
+    /// glBufferData (`data` None = undefined contents of `size` bytes).
+    fn buffer_data_as(&mut self, target: BufferTarget, size: usize, data: Option<&[u8]>, usage: BufferUsage) {
+        self.buffer_data(target.gl(), isize::try_from(size).unwrap_or(isize::MAX), data, usage.gl());
+    }
+
+    /// glBufferSubData.
+    fn buffer_sub_data_as(&mut self, target: BufferTarget, offset: usize, data: &[u8]) {
+        self.buffer_sub_data(target.gl(), isize::try_from(offset).unwrap_or(isize::MAX), data);
+    }
+
+    /// glGetBufferSubData.
+    fn buffer_bytes(&mut self, target: BufferTarget, offset: usize, size: usize) -> Vec<u8> {
+        let c = |v: usize| isize::try_from(v).unwrap_or(isize::MAX);
+        self.get_buffer_sub_data(target.gl(), c(offset), c(size))
+    }
+
+    /// glMapBuffer (copy-in/copy-out, see [`Gl::map_buffer`]).
+    fn map_buf(&mut self, target: BufferTarget, access: BufferAccess) -> Option<Vec<u8>> {
+        self.map_buffer(target.gl(), access.gl())
+    }
+
+    /// glUnmapBuffer.
+    fn unmap_buf(&mut self, target: BufferTarget, written: Option<&[u8]>) -> bool {
+        self.unmap_buffer(target.gl(), written)
+    }
+
+    /// glGetBufferParameteriv.
+    fn buffer_parameter(&mut self, target: BufferTarget, pname: BufferParam) -> i32 {
+        self.get_buffer_parameter_i(target.gl(), pname.gl())
+    }
+
+    /// glVertexPointer of any type.
+    fn vertex_array(&mut self, size: u8, ty: VertexType, stride: u32, data: crate::ArrayData<'_>) {
+        self.vertex_pointer_data(i32::from(size), ty.gl(), size_param(stride), data);
+    }
+
+    /// glNormalPointer of any type.
+    fn normal_array(&mut self, ty: NormalType, stride: u32, data: crate::ArrayData<'_>) {
+        self.normal_pointer_data(ty.gl(), size_param(stride), data);
+    }
+
+    /// glColorPointer of any type.
+    fn color_array(&mut self, size: u8, ty: ArrayType, stride: u32, data: crate::ArrayData<'_>) {
+        self.color_pointer_data(i32::from(size), ty.gl(), size_param(stride), data);
+    }
+
+    /// glTexCoordPointer of any type.
+    fn tex_coord_array(&mut self, size: u8, ty: VertexType, stride: u32, data: crate::ArrayData<'_>) {
+        self.tex_coord_pointer_data(i32::from(size), ty.gl(), size_param(stride), data);
+    }
+
+    /// glInterleavedArrays.
+    fn interleaved(&mut self, format: InterleavedFormat, stride: u32, data: crate::ArrayData<'_>) {
+        self.interleaved_arrays(format.gl(), size_param(stride), data);
+    }
+
+    /// glDrawElements from client bytes or the element buffer.
+    fn draw_elements_at(&mut self, mode: PrimitiveMode, count: u32, ty: IndexType, indices: crate::ArrayData<'_>) {
+        self.draw_elements_data(mode.gl(), size_param(count), ty.gl(), indices);
+    }
+
+    /// glDrawRangeElements.
+    fn draw_range_elements_at(
+        &mut self,
+        mode: PrimitiveMode,
+        range: std::ops::RangeInclusive<u32>,
+        count: u32,
+        ty: IndexType,
+        indices: crate::ArrayData<'_>,
+    ) {
+        self.draw_range_elements(mode.gl(), *range.start(), *range.end(), size_param(count), ty.gl(), indices);
+    }
+
+    /// glMultiDrawArrays.
+    fn multi_draw_arrays_mode(&mut self, mode: PrimitiveMode, first: &[i32], count: &[i32]) {
+        self.multi_draw_arrays(mode.gl(), first, count);
+    }
+
+    /// glMultiDrawElements.
+    fn multi_draw_elements_mode(
+        &mut self,
+        mode: PrimitiveMode,
+        count: &[i32],
+        ty: IndexType,
+        indices: &[crate::ArrayData<'_>],
+    ) {
+        self.multi_draw_elements(mode.gl(), count, ty.gl(), indices);
+    }
+
+    /// glCallLists.
+    fn call_lists_of(&mut self, n: u32, ty: ListNameType, lists: &[u8]) {
+        self.call_lists(size_param(n), ty.gl(), lists);
+    }
+
+    /// glGetString.
+    fn string(&mut self, name: StringName) -> Option<String> {
+        self.get_string(name.gl())
+    }
+
+    /// glGetPointerv.
+    fn array_pointer(&mut self, array: ClientArray) -> Option<usize> {
+        let pname = match array {
+            ClientArray::VertexArray => gl::VERTEX_ARRAY_POINTER,
+            ClientArray::NormalArray => gl::NORMAL_ARRAY_POINTER,
+            ClientArray::ColorArray => gl::COLOR_ARRAY_POINTER,
+            ClientArray::TextureCoordArray => gl::TEXTURE_COORD_ARRAY_POINTER,
+            _ => gl::INDEX_ARRAY_POINTER,
+        };
+        self.get_pointer_v(pname)
     }
 }
 

@@ -87,9 +87,33 @@ const CHANGES: &[Change] = &[
         |_, f| (f.units[0].env_color, f.units[0].env_alpha) = (EnvColor::Tex, EnvAlpha::Tex),
     ),
     (
+        "env COMBINE (GL's initial combiner: MODULATE of texture and previous)",
+        |g| g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::COMBINE as i32),
+        |_, f| {
+            (f.units[0].env_color, f.units[0].env_alpha) = (EnvColor::Prev, EnvAlpha::Prev);
+            f.units[0].combine = Some(ffvk_gl::key::CombineKey::default());
+        },
+    ),
+    (
+        "combiner state while the mode is MODULATE (no key change)",
+        |g| g.tex_env_i(gl::TEXTURE_ENV, gl::COMBINE_RGB, gl::DOT3_RGB as i32),
+        |_, _| {},
+    ),
+    ("TEXTURE_1D beside a complete TEXTURE_2D (2D wins: no change)", |g| g.enable(gl::TEXTURE_1D), |_, _| {}),
+    (
         "wrap S CLAMP",
         |g| g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::CLAMP as i32),
         |_, f| f.units[0].gl_clamp[0] = true,
+    ),
+    (
+        "wrap T MIRROR_CLAMP_EXT",
+        |g| g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_T, gl::MIRROR_CLAMP_EXT as i32),
+        |_, f| (f.units[0].gl_clamp[1], f.units[0].mirror[1]) = (true, true),
+    ),
+    (
+        "wrap S MIRROR_CLAMP_TO_BORDER_EXT",
+        |g| g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::MIRROR_CLAMP_TO_BORDER_EXT as i32),
+        |_, f| f.units[0].mirror[0] = true,
     ),
     (
         "min filter (sampler state only)",
@@ -133,6 +157,24 @@ const CHANGES: &[Change] = &[
         |v, f| (v.fog, f.fog) = (true, Some(ffvk_gl::enums::FogMode::Linear)),
     ),
     ("fog values are uniforms", |g| g.fog_f(gl::FOG_DENSITY, 0.5), |_, _| {}),
+    (
+        "clip planes 0 and 5 (vertex half only)",
+        |g| {
+            g.enable(gl::CLIP_PLANE0);
+            g.enable(gl::CLIP_PLANE0 + 5);
+        },
+        |v, _| v.clip_planes = 0b10_0001,
+    ),
+    ("clip plane equations are uniforms", |g| g.clip_plane(gl::CLIP_PLANE0, [1.0, 0.0, 0.0, 0.0]), |_, _| {}),
+    (
+        "stencil is pipeline state",
+        |g| {
+            g.enable(gl::STENCIL_TEST);
+            g.stencil_func(gl::LESS, 1, 1);
+        },
+        |_, _| {},
+    ),
+    ("logic op is pipeline state", |g| g.enable(gl::COLOR_LOGIC_OP), |_, _| {}),
     (
         "lighting",
         |g| g.enable(gl::LIGHTING),
@@ -188,7 +230,31 @@ const CHANGES: &[Change] = &[
             v.normalize = true;
         },
     ),
-    ("polygon mode POINT", |g| g.polygon_mode(gl::FRONT_AND_BACK, gl::POINT), |v, _| v.points = true),
+    (
+        "polygon mode POINT",
+        |g| g.polygon_mode(gl::FRONT_AND_BACK, gl::POINT),
+        |v, _| {
+            v.points = true;
+            v.point_legacy = true;
+        },
+    ),
+    (
+        "point sprites and attenuation under polygon mode POINT",
+        |g| {
+            g.polygon_mode(gl::FRONT_AND_BACK, gl::POINT);
+            g.enable(ffvk_gl::points::POINT_SPRITE);
+            g.point_parameter_fv(ffvk_gl::points::POINT_DISTANCE_ATTENUATION, &[0.0, 1.0, 0.0]);
+        },
+        |v, _| {
+            v.points = true;
+            v.point_atten = true;
+        },
+    ),
+    (
+        "attenuation alone does not touch non-point draws",
+        |g| g.point_parameter_fv(ffvk_gl::points::POINT_DISTANCE_ATTENUATION, &[0.0, 1.0, 0.0]),
+        |_, _| {},
+    ),
     ("depth func (pipeline state only)", |g| g.depth_func(gl::LEQUAL), |_, _| {}),
     (
         "blend (pipeline state only)",

@@ -2,8 +2,8 @@
 //! One row per state; a state added without its query or attrib group fails here (set a
 //! non-default value inside a push: the query sees it, the pop restores the default).
 
-use ffvk_gl::blend;
 use ffvk_gl::consts as gl;
+use ffvk_gl::{blend, stencil};
 use ffvk_gl::{GLbitfield, GLenum, Gl, GlContext, NullBackend};
 
 type Set = fn(&mut GlContext<NullBackend>);
@@ -24,6 +24,38 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
     ("glShadeModel", gl::SHADE_MODEL, |g| g.shade_model(gl::FLAT), gl::LIGHTING_BIT),
     ("glPointSize", gl::POINT_SIZE, |g| g.point_size(3.0), gl::POINT_BIT),
     ("glLineWidth", gl::LINE_WIDTH, |g| g.line_width(2.0), gl::LINE_BIT),
+    (
+        "glPointParameter min",
+        ffvk_gl::points::POINT_SIZE_MIN,
+        |g| g.point_parameter_f(ffvk_gl::points::POINT_SIZE_MIN, 2.0),
+        gl::POINT_BIT,
+    ),
+    (
+        "glPointParameter max",
+        ffvk_gl::points::POINT_SIZE_MAX,
+        |g| g.point_parameter_f(ffvk_gl::points::POINT_SIZE_MAX, 9.0),
+        gl::POINT_BIT,
+    ),
+    (
+        "glPointParameter fade",
+        ffvk_gl::points::POINT_FADE_THRESHOLD_SIZE,
+        |g| g.point_parameter_f(ffvk_gl::points::POINT_FADE_THRESHOLD_SIZE, 3.0),
+        gl::POINT_BIT,
+    ),
+    (
+        "glPointParameter attenuation",
+        ffvk_gl::points::POINT_DISTANCE_ATTENUATION,
+        |g| g.point_parameter_fv(ffvk_gl::points::POINT_DISTANCE_ATTENUATION, &[0.0, 1.0, 0.0]),
+        gl::POINT_BIT,
+    ),
+    (
+        "glPointParameter origin",
+        ffvk_gl::points::POINT_SPRITE_COORD_ORIGIN,
+        |g| g.point_parameter_i(ffvk_gl::points::POINT_SPRITE_COORD_ORIGIN, ffvk_gl::points::LOWER_LEFT as i32),
+        gl::POINT_BIT,
+    ),
+    ("glLineStipple pattern", gl::LINE_STIPPLE_PATTERN, |g| g.line_stipple(2, 0x0F0F), gl::LINE_BIT),
+    ("glLineStipple repeat", gl::LINE_STIPPLE_REPEAT, |g| g.line_stipple(3, 0xFFFF), gl::LINE_BIT),
     ("glScissor", gl::SCISSOR_BOX, |g| g.scissor(1, 2, 3, 4), gl::SCISSOR_BIT),
     ("glViewport", gl::VIEWPORT, |g| g.viewport(1, 2, 3, 4), gl::VIEWPORT_BIT),
     ("glDepthRange", gl::DEPTH_RANGE, |g| g.depth_range(0.25, 0.75), gl::VIEWPORT_BIT),
@@ -49,6 +81,7 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
         |g| g.light_model_i(gl::LIGHT_MODEL_LOCAL_VIEWER, 1),
         gl::LIGHTING_BIT,
     ),
+    ("glBindTexture 1D", gl::TEXTURE_BINDING_1D, |g| g.bind_texture(gl::TEXTURE_1D, 7), gl::TEXTURE_BIT),
     ("glBindTexture 2D", gl::TEXTURE_BINDING_2D, |g| g.bind_texture(gl::TEXTURE_2D, 7), gl::TEXTURE_BIT),
     ("glFog mode", gl::FOG_MODE, |g| g.fog_i(gl::FOG_MODE, gl::LINEAR as i32), gl::FOG_BIT),
     ("glFog density", gl::FOG_DENSITY, |g| g.fog_f(gl::FOG_DENSITY, 0.5), gl::FOG_BIT),
@@ -62,6 +95,7 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
         |g| g.fog_i(gl::FOG_COORDINATE_SOURCE, gl::FOG_COORDINATE as i32),
         gl::FOG_BIT,
     ),
+    ("glListBase", gl::LIST_BASE, |g| g.list_base(5), gl::LIST_BIT),
     ("glHint fog", gl::FOG_HINT, |g| g.hint(gl::FOG_HINT, gl::NICEST), gl::HINT_BIT),
     ("glBlendColor", gl::BLEND_COLOR, |g| g.blend_color(0.5, 0.25, 1.0, 0.75), gl::COLOR_BUFFER_BIT),
     ("glBlendEquation", gl::BLEND_EQUATION, |g| g.blend_equation(gl::MAX), gl::COLOR_BUFFER_BIT),
@@ -97,6 +131,45 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
     ),
     ("glPolygonOffset factor", gl::POLYGON_OFFSET_FACTOR, |g| g.polygon_offset(2.0, 3.0), gl::POLYGON_BIT),
     ("glPolygonOffset units", gl::POLYGON_OFFSET_UNITS, |g| g.polygon_offset(2.0, 3.0), gl::POLYGON_BIT),
+    ("glStencilFunc func", gl::STENCIL_FUNC, |g| g.stencil_func(gl::LESS, 3, 7), gl::STENCIL_BUFFER_BIT),
+    ("glStencilFunc ref", gl::STENCIL_REF, |g| g.stencil_func(gl::LESS, 3, 7), gl::STENCIL_BUFFER_BIT),
+    ("glStencilFunc mask", gl::STENCIL_VALUE_MASK, |g| g.stencil_func(gl::LESS, 3, 7), gl::STENCIL_BUFFER_BIT),
+    ("glStencilOp fail", gl::STENCIL_FAIL, |g| g.stencil_op(gl::ZERO, gl::INCR, gl::DECR), gl::STENCIL_BUFFER_BIT),
+    (
+        "glStencilOp depth fail",
+        gl::STENCIL_PASS_DEPTH_FAIL,
+        |g| g.stencil_op(gl::ZERO, gl::INCR, gl::DECR),
+        gl::STENCIL_BUFFER_BIT,
+    ),
+    (
+        "glStencilOp pass",
+        gl::STENCIL_PASS_DEPTH_PASS,
+        |g| g.stencil_op(gl::ZERO, gl::INCR, gl::DECR),
+        gl::STENCIL_BUFFER_BIT,
+    ),
+    ("glStencilMask", gl::STENCIL_WRITEMASK, |g| g.stencil_mask(3), gl::STENCIL_BUFFER_BIT),
+    (
+        "glStencilFuncSeparate back",
+        stencil::STENCIL_BACK_FUNC,
+        |g| g.stencil_func_separate(gl::BACK, gl::GREATER, 1, 1),
+        gl::STENCIL_BUFFER_BIT,
+    ),
+    (
+        "glStencilOpSeparate back",
+        stencil::STENCIL_BACK_FAIL,
+        |g| g.stencil_op_separate(gl::BACK, gl::INVERT, gl::KEEP, gl::KEEP),
+        gl::STENCIL_BUFFER_BIT,
+    ),
+    (
+        "glStencilMaskSeparate back",
+        stencil::STENCIL_BACK_WRITEMASK,
+        |g| g.stencil_mask_separate(gl::BACK, 1),
+        gl::STENCIL_BUFFER_BIT,
+    ),
+    ("glClearStencil", gl::STENCIL_CLEAR_VALUE, |g| g.clear_stencil(9), gl::STENCIL_BUFFER_BIT),
+    ("glLogicOp", gl::LOGIC_OP_MODE, |g| g.logic_op(gl::XOR), gl::COLOR_BUFFER_BIT),
+    ("glDrawBuffer", gl::DRAW_BUFFER, |g| g.draw_buffer(gl::NONE), gl::COLOR_BUFFER_BIT),
+    ("glReadBuffer", gl::READ_BUFFER, |g| g.read_buffer(gl::FRONT), gl::PIXEL_MODE_BIT),
 ];
 
 /// Capabilities: glIsEnabled and the groups GL 2.1 table 6.x puts them in (ENABLE_BIT
@@ -112,6 +185,7 @@ const CAPS: &[(GLenum, GLbitfield)] = &[
     (gl::COLOR_MATERIAL, gl::LIGHTING_BIT),
     (gl::NORMALIZE, gl::TRANSFORM_BIT),
     (gl::RESCALE_NORMAL, gl::TRANSFORM_BIT),
+    (gl::TEXTURE_1D, gl::TEXTURE_BIT),
     (gl::TEXTURE_2D, gl::TEXTURE_BIT),
     (gl::TEXTURE_CUBE_MAP, gl::TEXTURE_BIT),
     (gl::TEXTURE_GEN_S, gl::TEXTURE_BIT),
@@ -120,7 +194,28 @@ const CAPS: &[(GLenum, GLbitfield)] = &[
     (gl::POLYGON_OFFSET_FILL, gl::POLYGON_BIT),
     (gl::POLYGON_OFFSET_LINE, gl::POLYGON_BIT),
     (gl::POLYGON_OFFSET_POINT, gl::POLYGON_BIT),
+    (gl::STENCIL_TEST, gl::STENCIL_BUFFER_BIT),
+    (gl::COLOR_LOGIC_OP, gl::COLOR_BUFFER_BIT),
+    (gl::INDEX_LOGIC_OP, gl::COLOR_BUFFER_BIT),
+    (gl::CLIP_PLANE0, gl::TRANSFORM_BIT),
+    (gl::CLIP_PLANE0 + 7, gl::TRANSFORM_BIT),
+    (gl::LINE_STIPPLE, gl::LINE_BIT),
+    (gl::LINE_SMOOTH, gl::LINE_BIT),
+    (gl::POINT_SMOOTH, gl::POINT_BIT),
+    (ffvk_gl::points::POINT_SPRITE, gl::POINT_BIT),
 ];
+
+/// glClipPlane: no glGet pname (glGetClipPlane), in TRANSFORM_BIT.
+#[test]
+fn clip_planes_are_in_the_transform_group() {
+    let mut g = GlContext::new(NullBackend);
+    g.push_attrib(gl::TRANSFORM_BIT);
+    g.clip_plane(gl::CLIP_PLANE0 + 2, [1.0, 2.0, 3.0, 4.0]);
+    assert_eq!(g.get_clip_plane(gl::CLIP_PLANE0 + 2), vec![1.0, 2.0, 3.0, 4.0]);
+    g.pop_attrib();
+    assert_eq!(g.get_clip_plane(gl::CLIP_PLANE0 + 2), vec![0.0; 4]);
+    assert_eq!(g.get_error(), gl::NO_ERROR);
+}
 
 fn get(g: &mut GlContext<NullBackend>, pname: GLenum) -> Vec<f32> {
     let v = g.get_float_v(pname);
@@ -163,4 +258,50 @@ fn every_capability_has_is_enabled_and_attrib_groups() {
             assert_eq!(g.get_error(), gl::NO_ERROR);
         }
     }
+}
+
+/// glTexEnv state has glGetTexEnv as its query and TEXTURE_BIT as its group: each value
+/// set inside a push reads back changed, and the pop restores the initial value.
+#[test]
+fn every_tex_env_value_has_a_query_and_the_texture_bit() {
+    let e = |v: GLenum| v as i32;
+    let rows: &[(GLenum, GLenum, i32)] = &[
+        (gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, e(gl::COMBINE)),
+        (gl::TEXTURE_ENV, gl::COMBINE_RGB, e(gl::DOT3_RGBA)),
+        (gl::TEXTURE_ENV, gl::COMBINE_ALPHA, e(gl::INTERPOLATE)),
+        (gl::TEXTURE_ENV, gl::SOURCE0_RGB, e(gl::CONSTANT)),
+        (gl::TEXTURE_ENV, gl::SOURCE1_RGB, e(gl::TEXTURE3)),
+        (gl::TEXTURE_ENV, gl::SOURCE2_RGB, e(gl::PRIMARY_COLOR)),
+        (gl::TEXTURE_ENV, gl::SOURCE0_ALPHA, e(gl::PREVIOUS)),
+        (gl::TEXTURE_ENV, gl::SOURCE1_ALPHA, e(gl::ONE)),
+        (gl::TEXTURE_ENV, gl::SOURCE2_ALPHA, e(gl::ZERO)),
+        (gl::TEXTURE_ENV, gl::OPERAND0_RGB, e(gl::ONE_MINUS_SRC_COLOR)),
+        (gl::TEXTURE_ENV, gl::OPERAND1_RGB, e(gl::SRC_ALPHA)),
+        (gl::TEXTURE_ENV, gl::OPERAND2_RGB, e(gl::ONE_MINUS_SRC_ALPHA)),
+        (gl::TEXTURE_ENV, gl::OPERAND0_ALPHA, e(gl::ONE_MINUS_SRC_ALPHA)),
+        (gl::TEXTURE_ENV, gl::OPERAND1_ALPHA, e(gl::ONE_MINUS_SRC_ALPHA)),
+        (gl::TEXTURE_ENV, gl::OPERAND2_ALPHA, e(gl::ONE_MINUS_SRC_ALPHA)),
+        (gl::TEXTURE_ENV, gl::RGB_SCALE, 2),
+        (gl::TEXTURE_ENV, gl::ALPHA_SCALE, 4),
+        (gl::TEXTURE_FILTER_CONTROL, gl::TEXTURE_LOD_BIAS, 3),
+    ];
+    for &(target, pname, v) in rows {
+        let mut g = GlContext::new(NullBackend);
+        g.active_texture(gl::TEXTURE5);
+        let initial = g.get_tex_env_iv(target, pname);
+        assert_eq!(initial.len(), 1, "0x{pname:04X} has a query");
+        g.push_attrib(gl::TEXTURE_BIT);
+        g.tex_env_i(target, pname, v);
+        assert_eq!(g.get_tex_env_iv(target, pname), [v], "0x{pname:04X} reads back");
+        assert_eq!(g.get_tex_env_fv(target, pname), [v as f32], "0x{pname:04X} as a float");
+        g.pop_attrib();
+        assert_eq!(g.get_tex_env_iv(target, pname), initial, "0x{pname:04X} restored by TEXTURE_BIT");
+        assert_eq!(g.get_error(), gl::NO_ERROR);
+    }
+    let mut g = GlContext::new(NullBackend);
+    g.push_attrib(gl::TEXTURE_BIT);
+    g.tex_env_fv(gl::TEXTURE_ENV, gl::TEXTURE_ENV_COLOR, &[0.5, 1.0, 0.0, 0.25]);
+    assert_eq!(g.get_tex_env_fv(gl::TEXTURE_ENV, gl::TEXTURE_ENV_COLOR), [0.5, 1.0, 0.0, 0.25]);
+    g.pop_attrib();
+    assert_eq!(g.get_tex_env_fv(gl::TEXTURE_ENV, gl::TEXTURE_ENV_COLOR), [0.0; 4]);
 }

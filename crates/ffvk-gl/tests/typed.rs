@@ -95,7 +95,11 @@ fn simple_enums_have_gl_values_and_round_trip() {
     check(StrCoord::ALL, &[(StrCoord::S, gl::S), (StrCoord::T, gl::T), (StrCoord::R, gl::R)], StrCoord::gl);
     check(
         TextureTarget::ALL,
-        &[(TextureTarget::Tex2D, gl::TEXTURE_2D), (TextureTarget::CubeMap, gl::TEXTURE_CUBE_MAP)],
+        &[
+            (TextureTarget::Tex1D, gl::TEXTURE_1D),
+            (TextureTarget::Tex2D, gl::TEXTURE_2D),
+            (TextureTarget::CubeMap, gl::TEXTURE_CUBE_MAP),
+        ],
         TextureTarget::gl,
     );
     use CubeFace as C;
@@ -122,12 +126,14 @@ fn simple_enums_have_gl_values_and_round_trip() {
     check(W::ALL, &[
         (W::Repeat, gl::REPEAT), (W::Clamp, gl::CLAMP), (W::ClampToEdge, gl::CLAMP_TO_EDGE),
         (W::ClampToBorder, gl::CLAMP_TO_BORDER), (W::MirroredRepeat, gl::MIRRORED_REPEAT),
+        (W::MirrorClamp, gl::MIRROR_CLAMP_EXT), (W::MirrorClampToEdge, gl::MIRROR_CLAMP_TO_EDGE_EXT),
+        (W::MirrorClampToBorder, gl::MIRROR_CLAMP_TO_BORDER_EXT),
     ], W::gl);
     use EnvMode as E;
     #[rustfmt::skip]
     check(E::ALL, &[
         (E::Modulate, gl::MODULATE), (E::Replace, gl::REPLACE), (E::Decal, gl::DECAL), (E::Blend, gl::BLEND),
-        (E::Add, gl::ADD),
+        (E::Add, gl::ADD), (E::Combine, gl::COMBINE),
     ], E::gl);
     use TexGenMode as G;
     #[rustfmt::skip]
@@ -233,6 +239,7 @@ fn families_have_gl_values_and_round_trip() {
         (C::ColorMaterial, gl::COLOR_MATERIAL),
         (C::Normalize, gl::NORMALIZE),
         (C::RescaleNormal, gl::RESCALE_NORMAL),
+        (C::Texture1D, gl::TEXTURE_1D),
         (C::Texture2D, gl::TEXTURE_2D),
         (C::TextureCubeMap, gl::TEXTURE_CUBE_MAP),
         (C::TextureGen(Coord::S), gl::TEXTURE_GEN_S),
@@ -246,8 +253,33 @@ fn families_have_gl_values_and_round_trip() {
         (C::LineSmooth, gl::LINE_SMOOTH),
         (C::PolygonSmooth, gl::POLYGON_SMOOTH),
         (C::Multisample, gl::MULTISAMPLE),
+        (C::ColorLogicOp, gl::COLOR_LOGIC_OP),
+        (C::IndexLogicOp, gl::INDEX_LOGIC_OP),
+        (C::StencilTest, gl::STENCIL_TEST),
+        (C::PolygonOffsetPoint, gl::POLYGON_OFFSET_POINT),
+        (C::PolygonOffsetLine, gl::POLYGON_OFFSET_LINE),
+        (C::PolygonOffsetFill, gl::POLYGON_OFFSET_FILL),
+        (C::LineStipple, gl::LINE_STIPPLE),
+        (C::PolygonStipple, gl::POLYGON_STIPPLE),
+        (C::PointSprite, 0x8861),
+        (C::SampleAlphaToCoverage, gl::SAMPLE_ALPHA_TO_COVERAGE),
+        (C::SampleAlphaToOne, gl::SAMPLE_ALPHA_TO_ONE),
+        (C::SampleCoverage, gl::SAMPLE_COVERAGE),
+        (C::ColorSum, gl::COLOR_SUM),
+        (C::AutoNormal, gl::AUTO_NORMAL),
+        (C::VertexProgramPointSize, 0x8642),
+        (C::VertexProgramTwoSide, 0x8643),
+        (C::Texture1D, gl::TEXTURE_1D),
+        (C::Texture3D, gl::TEXTURE_3D),
+        (C::TextureRectangle, 0x84F5),
     ];
     caps.extend((0..8).map(|i| (l(i), gl::LIGHT0 + i)));
+    caps.extend(ffvk_gl::enums::ClipPlaneId::ALL.map(|p| (C::ClipPlane(p), gl::CLIP_PLANE0 + p.index() as u32)));
+    for m in ffvk_gl::enums::MapTarget::ALL {
+        caps.push((C::Map1(*m), gl::MAP1_COLOR_4 + m.index() as u32));
+        caps.push((C::Map2(*m), gl::MAP2_COLOR_4 + m.index() as u32));
+    }
+    assert_eq!(C::Map2(ffvk_gl::enums::MapTarget::Vertex4).gl(), gl::MAP2_VERTEX_4);
     check(&C::ALL, &caps, C::gl);
     assert_eq!(C::light(8), None);
 }
@@ -290,28 +322,16 @@ fn texgen_admits_exactly_the_pairs_gl_accepts() {
 #[test]
 fn every_capability_toggles_without_error() {
     let mut ctx = context();
-    // ffvk accepts these without tracking them: glIsEnabled reports a constant (DITHER,
-    // POINT_SMOOTH, LINE_SMOOTH) or does not know them yet (POLYGON_SMOOTH, MULTISAMPLE).
-    let untracked = [
-        Capability::Dither,
-        Capability::PointSmooth,
-        Capability::LineSmooth,
-        Capability::PolygonSmooth,
-        Capability::Multisample,
-    ];
+    // Every capability is stored, implemented or not (caps.rs), so glIsEnabled sees each.
     for unit in TextureUnit::ALL {
         ctx.active_unit(unit);
         for cap in Capability::ALL {
             ctx.enable_cap(cap);
             assert_eq!(ctx.get_error(), gl::NO_ERROR, "enable {cap:?}");
-            if !untracked.contains(&cap) {
-                assert!(ctx.is_cap_enabled(cap), "{cap:?} on unit {}", unit.index());
-            }
+            assert!(ctx.is_cap_enabled(cap), "{cap:?} on unit {}", unit.index());
             ctx.disable_cap(cap);
             assert_eq!(ctx.get_error(), gl::NO_ERROR, "disable {cap:?}");
-            if !untracked.contains(&cap) {
-                assert!(!ctx.is_cap_enabled(cap), "{cap:?} on unit {}", unit.index());
-            }
+            assert!(!ctx.is_cap_enabled(cap), "{cap:?} on unit {}", unit.index());
         }
     }
 }
@@ -546,6 +566,24 @@ fn int_dyn(g: &mut dyn Gl, pname: GLenum) -> i32 {
 
 /// Every variant of the enums added for full coverage converts back from its GL value.
 #[test]
+fn array_layouts_and_list_names_decode_as_gl_specifies() {
+    // GL 2.1 table 2.5: T4F_C4F_N3F_V4F is 16 + 16 + 12 + 16 bytes; C4UB colours take 4.
+    assert_eq!(InterleavedFormat::T4fC4fN3fV4f.layout().offsets(), (16, 32, 44, 60));
+    assert_eq!(InterleavedFormat::T2fC4ubV3f.layout().offsets(), (8, 12, 12, 24));
+    assert_eq!(InterleavedFormat::V2f.layout().offsets(), (0, 0, 0, 8));
+    // GL 2.1 §5.4: multi-byte names are big-endian byte sequences.
+    assert_eq!(ListNameType::TwoBytes.decode(2, &[1, 2, 0, 5]), vec![258, 5]);
+    assert_eq!(ListNameType::ThreeBytes.decode(1, &[1, 0, 2]), vec![65538]);
+    assert_eq!(ListNameType::Byte.decode(1, &[0xFF]), vec![u32::MAX]);
+    assert_eq!(ListNameType::Float.decode(1, &7.0f32.to_ne_bytes()), vec![7]);
+    // GL 2.1 table 2.9: signed (2c+1)/(2^b-1), unsigned c/(2^b-1).
+    assert_eq!(ArrayType::UnsignedByte.decode(&[255], true), 1.0);
+    assert_eq!(ArrayType::Byte.decode(&[127], true), 1.0);
+    assert_eq!(ArrayType::Byte.decode(&[0x80], true), -1.0);
+    assert_eq!(ArrayType::Short.decode(&7i16.to_ne_bytes(), false), 7.0);
+}
+
+#[test]
 fn coverage_enums_round_trip() {
     fn round_trip<T>(all: &[T])
     where
@@ -557,6 +595,16 @@ fn coverage_enums_round_trip() {
         assert_eq!(T::try_from(u32::MAX), Err(UnknownEnum(u32::MAX)));
     }
     round_trip(ClientArray::ALL);
+    round_trip(BufferTarget::ALL);
+    round_trip(BufferUsage::ALL);
+    round_trip(BufferAccess::ALL);
+    round_trip(BufferParam::ALL);
+    round_trip(ArrayType::ALL);
+    round_trip(VertexType::ALL);
+    round_trip(NormalType::ALL);
+    round_trip(InterleavedFormat::ALL);
+    round_trip(ListNameType::ALL);
+    round_trip(StringName::ALL);
     round_trip(ListMode::ALL);
     round_trip(HintTarget::ALL);
     round_trip(HintMode::ALL);
@@ -911,4 +959,48 @@ fn every_typed_parameter_is_accepted() {
         assert_eq!(ctx.framebuffer_status(t), Some(FramebufferStatus::FramebufferComplete));
     }
     assert_eq!(ctx.get_error(), gl::NO_ERROR);
+}
+
+#[test]
+fn typed_combiner_calls_set_what_gl_tex_env_sets() {
+    let mut ctx = context();
+    ctx.active_unit(TextureUnit::ALL[3]);
+    ctx.set_env_mode(EnvMode::Combine);
+    ctx.set_combine_rgb(CombineFunc::Dot3Rgba);
+    ctx.set_combine_alpha(CombineFunc::Interpolate);
+    ctx.set_combine_rgb_arg(CombineArg::Arg1, CombineSource::Texture2, CombineOperand::OneMinusSrcAlpha);
+    ctx.set_combine_alpha_arg(CombineArg::Arg2, CombineSource::PrimaryColor, CombineOperand::OneMinusSrcAlpha);
+    ctx.set_combine_scale(CombineScale::Four, CombineScale::Two);
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    let f = |ctx: &mut GlContext<NullBackend>, p: TexEnvParam| ctx.tex_env_value(p);
+    assert_eq!(f(&mut ctx, TexEnvParam::EnvMode), [gl::COMBINE as f32]);
+    assert_eq!(f(&mut ctx, TexEnvParam::CombineRgb), [gl::DOT3_RGBA as f32]);
+    assert_eq!(f(&mut ctx, TexEnvParam::CombineAlpha), [gl::INTERPOLATE as f32]);
+    assert_eq!(f(&mut ctx, TexEnvParam::Source1Rgb), [gl::TEXTURE2 as f32]);
+    assert_eq!(f(&mut ctx, TexEnvParam::Operand1Rgb), [gl::ONE_MINUS_SRC_ALPHA as f32]);
+    assert_eq!(f(&mut ctx, TexEnvParam::Source2Alpha), [gl::PRIMARY_COLOR as f32]);
+    assert_eq!(f(&mut ctx, TexEnvParam::Operand2Alpha), [gl::ONE_MINUS_SRC_ALPHA as f32]);
+    assert_eq!(ctx.tex_env_ints(TexEnvParam::RgbScale), [4]);
+    assert_eq!(ctx.tex_env_ints(TexEnvParam::AlphaScale), [2]);
+    // What the types cannot rule out is still GL's error: DOT3 for alpha, a colour operand for alpha.
+    ctx.set_combine_alpha(CombineFunc::Dot3Rgb);
+    assert_eq!(ctx.get_error(), gl::INVALID_ENUM);
+    ctx.set_combine_alpha_arg(CombineArg::Arg0, CombineSource::Texture, CombineOperand::SrcColor);
+    assert_eq!(ctx.get_error(), gl::INVALID_ENUM);
+    assert_eq!(f(&mut ctx, TexEnvParam::CombineAlpha), [gl::INTERPOLATE as f32]);
+}
+
+#[test]
+fn typed_1d_calls_define_what_gl_tex_image_1d_defines() {
+    let mut ctx = context();
+    ctx.bind_tex(TextureTarget::Tex1D, 5);
+    ctx.tex_image_1d_as(0, InternalFormat::Rgba, 8, PixelFormat::Rgba, PixelType::UnsignedByte, Some(&[9; 32]));
+    ctx.tex_sub_image_1d_as(0, 2, 4, PixelFormat::Rgba, PixelType::UnsignedByte, &[1; 16]);
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    assert_eq!(ctx.tex_level_parameter(ImageTarget::Tex2D, 0, TexLevelParam::TextureWidth), 0);
+    assert_eq!(ctx.get_tex_level_parameter_i(gl::TEXTURE_1D, 0, gl::TEXTURE_WIDTH), 8);
+    assert_eq!(ctx.get_tex_level_parameter_i(gl::TEXTURE_1D, 0, gl::TEXTURE_HEIGHT), 1);
+    // Past the image's width: GL's INVALID_VALUE.
+    ctx.tex_sub_image_1d_as(0, 6, 4, PixelFormat::Rgba, PixelType::UnsignedByte, &[1; 16]);
+    assert_eq!(ctx.get_error(), gl::INVALID_VALUE);
 }

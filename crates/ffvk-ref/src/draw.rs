@@ -4,6 +4,7 @@
 use crate::client_arrays::{gl_accepts, ArrayKind, ClientArray};
 use crate::RefGl;
 use ffvk_gl::consts as c;
+use ffvk_gl::ArrayData;
 use std::ffi::c_void;
 
 /// Arrays the trait has no pointer call for: if a scene enables one, GL would read
@@ -24,22 +25,63 @@ impl RefGl {
     /// Copies `data`, points GL's `kind` array at the copy, and keeps whichever copy GL
     /// ends up holding (GL keeps its old pointer when it rejects the call).
     pub(crate) fn set_array(&mut self, kind: ArrayKind, size: i32, stride: i32, data: &[f32]) {
+        let bytes: Vec<u8> = data.iter().flat_map(|f| f.to_ne_bytes()).collect();
+        self.set_array_data(kind, size, c::FLOAT, stride, ArrayData::Client(&bytes))
+    }
+
+    /// [`Self::set_array`] for any type, from client bytes or an ARRAY_BUFFER offset.
+    pub(crate) fn set_array_data(&mut self, kind: ArrayKind, size: i32, ty: u32, stride: i32, data: ArrayData<'_>) {
         let kind = match kind {
             ArrayKind::TexCoord(_) if !self.in_begin_end => ArrayKind::TexCoord(self.client_unit()),
             other => other,
         };
-        let array = ClientArray::new(size, stride, data);
-        let ptr = array.ptr().cast::<c_void>();
+        let comp = match ty {
+            c::BYTE | c::UNSIGNED_BYTE => 1,
+            c::SHORT | c::UNSIGNED_SHORT => 2,
+            c::DOUBLE => 8,
+            _ => 4,
+        };
+        let elem = usize::try_from(size).unwrap_or(0) * comp;
+        let (array, ptr) = match data {
+            ArrayData::Client(b) => {
+                let a = ClientArray::from_bytes(elem, stride, b);
+                let p = a.ptr().cast::<c_void>();
+                (a, p)
+            }
+            // An offset is only an offset with a buffer bound; otherwise GL would take it
+            // as an address, so it gets a null pointer and an empty array (draws refused).
+            ArrayData::Offset(o) if !self.in_begin_end && self.get_int(c::ARRAY_BUFFER_BINDING) != 0 => {
+                (ClientArray::in_buffer(), o as *const c_void)
+            }
+            ArrayData::Offset(_) => (ClientArray::from_bytes(elem, stride, &[]), std::ptr::null()),
+        };
+        // Client bytes are client memory even while an ARRAY_BUFFER is bound (the trait's
+        // meaning): GL gets them with the binding set to 0 for the call.
+        let rebind = match data {
+            ArrayData::Client(_) if !self.in_begin_end => self.get_int(c::ARRAY_BUFFER_BINDING) as u32,
+            _ => 0,
+        };
+        if rebind != 0 {
+            let g = self.current();
+            // SAFETY: context current; scalar call.
+            unsafe { g.BindBuffer(c::ARRAY_BUFFER, 0) };
+        }
         let g = self.current();
         // SAFETY: context current; `ptr` addresses `array`'s heap block, which is stored in
-        // `self.arrays` below (or `retired`) for as long as GL may dereference it.
+        // `self.arrays` below (or `retired`) for as long as GL may dereference it, or is an
+        // offset into the bound ARRAY_BUFFER (GL reads the buffer, not client memory).
         unsafe {
             match kind {
-                ArrayKind::Vertex => g.VertexPointer(size, c::FLOAT, stride, ptr),
-                ArrayKind::Normal => g.NormalPointer(c::FLOAT, stride, ptr),
-                ArrayKind::Color => g.ColorPointer(size, c::FLOAT, stride, ptr),
-                ArrayKind::TexCoord(_) => g.TexCoordPointer(size, c::FLOAT, stride, ptr),
+                ArrayKind::Vertex => g.VertexPointer(size, ty, stride, ptr),
+                ArrayKind::Normal => g.NormalPointer(ty, stride, ptr),
+                ArrayKind::Color => g.ColorPointer(size, ty, stride, ptr),
+                ArrayKind::TexCoord(_) => g.TexCoordPointer(size, ty, stride, ptr),
             }
+        }
+        if rebind != 0 {
+            let g = self.current();
+            // SAFETY: context current; restores the binding.
+            unsafe { g.BindBuffer(c::ARRAY_BUFFER, rebind) };
         }
         let held = if self.in_begin_end {
             // Queries are errors inside glBegin/glEnd: trust the spec's rules, but keep
@@ -123,8 +165,34 @@ impl RefGl {
         unsafe { g.DrawArrays(mode, first, count) };
     }
 
-    /// glDrawElements with `ty` indices at `indices` (`len` of them, largest `max_index`).
+    /// glDrawElements with `ty` indices at `indices` (`len` of them, largest `max_index`)
+    /// in client memory: an ELEMENT_ARRAY_BUFFER bound meanwhile is unbound around the
+    /// draw, so GL takes the pointer as the client address the trait means.
     pub(crate) fn checked_draw_elements(
+        &mut self,
+        mode: u32,
+        ty: u32,
+        indices: *const c_void,
+        len: usize,
+        max_index: Option<u64>,
+    ) {
+        let bound = if self.in_begin_end { 0 } else { self.get_int(c::ELEMENT_ARRAY_BUFFER_BINDING) as u32 };
+        if bound != 0 {
+            let g = self.current();
+            // SAFETY: context current; scalar call.
+            unsafe { g.BindBuffer(c::ELEMENT_ARRAY_BUFFER, 0) };
+        }
+        self.checked_draw_elements_at(mode, ty, indices, len, max_index);
+        if bound != 0 {
+            let g = self.current();
+            // SAFETY: context current; restores the binding.
+            unsafe { g.BindBuffer(c::ELEMENT_ARRAY_BUFFER, bound) };
+        }
+    }
+
+    /// glDrawElements with `indices` as GL takes them (an address, or an offset into the
+    /// bound element buffer).
+    pub(crate) fn checked_draw_elements_at(
         &mut self,
         mode: u32,
         ty: u32,

@@ -129,6 +129,57 @@ impl Gl for RefGl {
     fn polygon_offset(&mut self, factor: f32, units: f32) {
         call!(self.PolygonOffset(factor, units))
     }
+    fn stencil_func(&mut self, func: GLenum, reference: i32, mask: u32) {
+        call!(self.StencilFunc(func, reference, mask))
+    }
+    fn stencil_func_separate(&mut self, face: GLenum, func: GLenum, reference: i32, mask: u32) {
+        call!(self.StencilFuncSeparate(face, func, reference, mask))
+    }
+    fn stencil_op(&mut self, sfail: GLenum, dpfail: GLenum, dppass: GLenum) {
+        call!(self.StencilOp(sfail, dpfail, dppass))
+    }
+    fn stencil_op_separate(&mut self, face: GLenum, sfail: GLenum, dpfail: GLenum, dppass: GLenum) {
+        call!(self.StencilOpSeparate(face, sfail, dpfail, dppass))
+    }
+    fn stencil_mask(&mut self, mask: u32) {
+        call!(self.StencilMask(mask))
+    }
+    fn stencil_mask_separate(&mut self, face: GLenum, mask: u32) {
+        call!(self.StencilMaskSeparate(face, mask))
+    }
+    fn clear_stencil(&mut self, s: i32) {
+        call!(self.ClearStencil(s))
+    }
+    fn clip_plane(&mut self, plane: GLenum, equation: [f64; 4]) {
+        let g = self.current();
+        // SAFETY: the context is current; GL reads four doubles from the live local array.
+        unsafe { g.ClipPlane(plane, equation.as_ptr()) }
+    }
+    fn get_clip_plane(&mut self, plane: GLenum) -> Vec<f64> {
+        let mut out = [0.0f64; 4];
+        let g = self.current();
+        // SAFETY: the context is current; GL writes at most four doubles into the local.
+        unsafe { g.GetClipPlane(plane, out.as_mut_ptr()) };
+        // As ffvk: nothing for a plane GL rejects (MAX_CLIP_PLANES is 8 on both).
+        let valid = plane.wrapping_sub(c::CLIP_PLANE0) < 8;
+        if valid {
+            out.to_vec()
+        } else {
+            Vec::new()
+        }
+    }
+    fn logic_op(&mut self, op: GLenum) {
+        call!(self.LogicOp(op))
+    }
+    /// Passed through as given: with the stand-in framebuffer object bound, real GL takes
+    /// only NONE and COLOR_ATTACHMENTi (window-system buffers are INVALID_OPERATION).
+    fn draw_buffer(&mut self, buf: GLenum) {
+        call!(self.DrawBuffer(buf))
+    }
+    /// As `draw_buffer`.
+    fn read_buffer(&mut self, buf: GLenum) {
+        call!(self.ReadBuffer(buf))
+    }
     fn alpha_func(&mut self, func: GLenum, reference: f32) {
         call!(self.AlphaFunc(func, reference))
     }
@@ -137,6 +188,29 @@ impl Gl for RefGl {
     }
     fn line_width(&mut self, width: f32) {
         call!(self.LineWidth(width))
+    }
+    fn point_parameter_f(&mut self, pname: GLenum, param: f32) {
+        call!(self.PointParameterf(pname, param))
+    }
+    fn point_parameter_i(&mut self, pname: GLenum, param: i32) {
+        call!(self.PointParameteri(pname, param))
+    }
+    fn point_parameter_fv(&mut self, pname: GLenum, params: &[f32]) {
+        let p = padded(params);
+        let g = self.current();
+        // SAFETY: context current; GL reads at most 3 floats, `p` holds 16.
+        unsafe { g.PointParameterfv(pname, p.as_ptr()) }
+    }
+    fn point_parameter_iv(&mut self, pname: GLenum, params: &[i32]) {
+        let mut p = [0i32; 16];
+        let n = params.len().min(p.len());
+        p[..n].copy_from_slice(&params[..n]);
+        let g = self.current();
+        // SAFETY: context current; GL reads at most 3 integers, `p` holds 16.
+        unsafe { g.PointParameteriv(pname, p.as_ptr()) }
+    }
+    fn line_stipple(&mut self, factor: i32, pattern: u16) {
+        call!(self.LineStipple(factor, pattern))
     }
     fn polygon_mode(&mut self, face: GLenum, mode: GLenum) {
         call!(self.PolygonMode(face, mode))
@@ -314,6 +388,160 @@ impl Gl for RefGl {
             .max();
         self.checked_draw_elements(mode, ty, indices.as_ptr().cast(), n, max)
     }
+    fn get_tex_env_fv(&mut self, target: GLenum, pname: GLenum) -> Vec<f32> {
+        let n = if pname == c::TEXTURE_ENV_COLOR { 4 } else { 1 };
+        let mut v = vec![f32::NAN; 16];
+        let g = self.current();
+        // SAFETY: context current; GL writes at most 4 floats for a glGetTexEnvfv pname.
+        unsafe { g.GetTexEnvfv(target, pname, v.as_mut_ptr()) };
+        if v[0].is_nan() {
+            return Vec::new();
+        }
+        v.truncate(n);
+        v
+    }
+    fn get_tex_env_iv(&mut self, target: GLenum, pname: GLenum) -> Vec<i32> {
+        let n = if pname == c::TEXTURE_ENV_COLOR { 4 } else { 1 };
+        let mut v = vec![i32::MIN; 16];
+        let g = self.current();
+        // SAFETY: context current; GL writes at most 4 integers for a glGetTexEnviv pname.
+        unsafe { g.GetTexEnviv(target, pname, v.as_mut_ptr()) };
+        if v[0] == i32::MIN {
+            return Vec::new();
+        }
+        v.truncate(n);
+        v
+    }
+    fn gen_buffers(&mut self, n: i32) -> Vec<u32> {
+        self.gen_buffers_impl(n)
+    }
+    fn delete_buffers(&mut self, names: &[u32]) {
+        self.delete_buffers_impl(names)
+    }
+    fn is_buffer(&mut self, name: u32) -> bool {
+        call!(self.IsBuffer(name)) != 0
+    }
+    fn bind_buffer(&mut self, target: GLenum, buffer: u32) {
+        call!(self.BindBuffer(target, buffer))
+    }
+    fn buffer_data(&mut self, target: GLenum, size: isize, data: Option<&[u8]>, usage: GLenum) {
+        self.buffer_data_impl(target, size, data, usage)
+    }
+    fn buffer_sub_data(&mut self, target: GLenum, offset: isize, data: &[u8]) {
+        self.buffer_sub_data_impl(target, offset, data)
+    }
+    fn get_buffer_sub_data(&mut self, target: GLenum, offset: isize, size: isize) -> Vec<u8> {
+        self.get_buffer_sub_data_impl(target, offset, size)
+    }
+    fn map_buffer(&mut self, target: GLenum, access: GLenum) -> Option<Vec<u8>> {
+        self.map_buffer_impl(target, access)
+    }
+    fn unmap_buffer(&mut self, target: GLenum, written: Option<&[u8]>) -> bool {
+        self.unmap_buffer_impl(target, written)
+    }
+    fn get_buffer_parameter_i(&mut self, target: GLenum, pname: GLenum) -> i32 {
+        self.buffer_param(target, pname)
+    }
+    fn vertex_pointer_data(&mut self, size: i32, ty: GLenum, stride: i32, data: ffvk_gl::ArrayData<'_>) {
+        self.set_array_data(ArrayKind::Vertex, size, ty, stride, data)
+    }
+    fn normal_pointer_data(&mut self, ty: GLenum, stride: i32, data: ffvk_gl::ArrayData<'_>) {
+        self.set_array_data(ArrayKind::Normal, 3, ty, stride, data)
+    }
+    fn color_pointer_data(&mut self, size: i32, ty: GLenum, stride: i32, data: ffvk_gl::ArrayData<'_>) {
+        self.set_array_data(ArrayKind::Color, size, ty, stride, data)
+    }
+    fn tex_coord_pointer_data(&mut self, size: i32, ty: GLenum, stride: i32, data: ffvk_gl::ArrayData<'_>) {
+        self.set_array_data(ArrayKind::TexCoord(self.client_unit_hint), size, ty, stride, data)
+    }
+    fn interleaved_arrays(&mut self, format: GLenum, stride: i32, data: ffvk_gl::ArrayData<'_>) {
+        self.interleaved_impl(format, stride, data)
+    }
+    fn array_element(&mut self, i: i32) {
+        // GL reads element `i` of each enabled array now: forwarded only when every copy
+        // held covers it (GL cannot be asked which arrays are enabled inside glBegin/glEnd;
+        // an enabled array never pointed at is not guarded).
+        if i < 0 || self.arrays.all_cover(i as usize + 1) {
+            call!(self.ArrayElement(i))
+        }
+    }
+    fn draw_elements_data(&mut self, mode: GLenum, count: i32, ty: GLenum, indices: ffvk_gl::ArrayData<'_>) {
+        match indices {
+            ffvk_gl::ArrayData::Client(b) => self.draw_elements_typed(mode, count, ty, b),
+            ffvk_gl::ArrayData::Offset(o) => self.draw_elements_offset(mode, count, ty, o),
+        }
+    }
+    fn draw_range_elements(
+        &mut self,
+        mode: GLenum,
+        start: u32,
+        end: u32,
+        count: i32,
+        ty: GLenum,
+        indices: ffvk_gl::ArrayData<'_>,
+    ) {
+        if end < start {
+            // GL's first check; nothing is read.
+            let g = self.current();
+            // SAFETY: context current; GL records INVALID_VALUE before reading indices.
+            return unsafe { g.DrawRangeElements(mode, start, end, count, ty, std::ptr::null()) };
+        }
+        self.draw_elements_data(mode, count, ty, indices)
+    }
+    fn multi_draw_arrays(&mut self, mode: GLenum, first: &[i32], count: &[i32]) {
+        let n = first.len().min(count.len());
+        if count[..n].iter().any(|&c| c < 0) {
+            let g = self.current();
+            // SAFETY: context current; GL checks the counts before drawing anything.
+            return unsafe { g.MultiDrawArrays(mode, first.as_ptr(), count.as_ptr(), n as i32) };
+        }
+        for (&f, &c) in first.iter().zip(count) {
+            self.draw_arrays(mode, f, c)
+        }
+    }
+    fn multi_draw_elements(&mut self, mode: GLenum, count: &[i32], ty: GLenum, indices: &[ffvk_gl::ArrayData<'_>]) {
+        let n = count.len().min(indices.len());
+        if count[..n].iter().any(|&c| c < 0) {
+            let nulls = vec![std::ptr::null::<std::ffi::c_void>(); n];
+            let g = self.current();
+            // SAFETY: context current; GL checks the counts before reading any index.
+            return unsafe { g.MultiDrawElements(mode, count.as_ptr(), ty, nulls.as_ptr(), n as i32) };
+        }
+        for (&c, &i) in count.iter().zip(indices) {
+            self.draw_elements_data(mode, c, ty, i)
+        }
+    }
+    fn get_pointer_v(&mut self, pname: GLenum) -> Option<usize> {
+        let binding = match pname {
+            c::VERTEX_ARRAY_POINTER => c::VERTEX_ARRAY_BUFFER_BINDING,
+            c::NORMAL_ARRAY_POINTER => c::NORMAL_ARRAY_BUFFER_BINDING,
+            c::COLOR_ARRAY_POINTER => c::COLOR_ARRAY_BUFFER_BINDING,
+            c::TEXTURE_COORD_ARRAY_POINTER => c::TEXTURE_COORD_ARRAY_BUFFER_BINDING,
+            _ => 0,
+        };
+        self.get_pointer_impl(pname, binding)
+    }
+    fn rect_f(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) {
+        call!(self.Rectf(x1, y1, x2, y2))
+    }
+    fn rect_d(&mut self, x1: f64, y1: f64, x2: f64, y2: f64) {
+        call!(self.Rectd(x1, y1, x2, y2))
+    }
+    fn call_lists(&mut self, n: i32, ty: GLenum, lists: &[u8]) {
+        self.call_lists_impl(n, ty, lists)
+    }
+    fn list_base(&mut self, base: u32) {
+        call!(self.ListBase(base))
+    }
+    fn get_string(&mut self, name: GLenum) -> Option<String> {
+        self.get_string_impl(name)
+    }
+    fn get_boolean_v(&mut self, pname: GLenum) -> Vec<bool> {
+        self.get_boolean_impl(pname)
+    }
+    fn get_double_v(&mut self, pname: GLenum) -> Vec<f64> {
+        self.get_double_impl(pname)
+    }
     fn get_tex_level_parameter_i(&mut self, target: GLenum, level: i32, pname: GLenum) -> i32 {
         let mut v = 0;
         let g = self.current();
@@ -485,6 +713,46 @@ impl Gl for RefGl {
         height: i32,
     ) {
         call!(self.CopyTexSubImage2D(target, level, xoffset, yoffset, x, y, width, height))
+    }
+    fn tex_image_1d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal_format: i32,
+        width: i32,
+        border: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: Option<&[u8]>,
+    ) {
+        self.tex_image_1d_impl(target, level, internal_format, width, border, format, ty, pixels)
+    }
+    fn tex_sub_image_1d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        xoffset: i32,
+        width: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: &[u8],
+    ) {
+        self.tex_sub_image_1d_impl(target, level, xoffset, width, format, ty, pixels)
+    }
+    fn copy_tex_image_1d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal_format: GLenum,
+        x: i32,
+        y: i32,
+        width: i32,
+        border: i32,
+    ) {
+        call!(self.CopyTexImage1D(target, level, internal_format, x, y, width, border))
+    }
+    fn copy_tex_sub_image_1d(&mut self, target: GLenum, level: i32, xoffset: i32, x: i32, y: i32, width: i32) {
+        call!(self.CopyTexSubImage1D(target, level, xoffset, x, y, width))
     }
     fn tex_parameter_i(&mut self, target: GLenum, pname: GLenum, param: i32) {
         call!(self.TexParameteri(target, pname, param))

@@ -2,9 +2,10 @@
 //! Every match is exhaustive with no catch-all arm, so a new GL variant does not compile
 //! until its Vulkan meaning is written here.
 
-use ffvk_gl::cmd::{BoundUnit, Prim, RasterState};
+use ffvk_gl::cmd::{BoundUnit, Prim, RasterState, StencilFace};
 use ffvk_gl::enums::{
-    BlendEquation, BlendFactor, CompareFunc, Face, FrontFace, MagFilter, MinFilter, PolygonMode, Wrap,
+    BlendEquation, BlendFactor, CompareFunc, Face, FrontFace, LogicOp, MagFilter, MinFilter, PolygonMode, StencilOp,
+    Wrap,
 };
 use ffvk_gl::texture::TexTarget;
 use ffvk_vk::{vk, Blend, SamplerDesc};
@@ -20,6 +21,55 @@ pub fn compare(func: CompareFunc) -> vk::CompareOp {
         CompareFunc::NotEqual => vk::CompareOp::NOT_EQUAL,
         CompareFunc::GreaterEqual => vk::CompareOp::GREATER_OR_EQUAL,
         CompareFunc::Always => vk::CompareOp::ALWAYS,
+    }
+}
+
+/// glStencilOp operation.
+pub fn stencil_op(op: StencilOp) -> vk::StencilOp {
+    match op {
+        StencilOp::Keep => vk::StencilOp::KEEP,
+        StencilOp::Zero => vk::StencilOp::ZERO,
+        StencilOp::Replace => vk::StencilOp::REPLACE,
+        StencilOp::Incr => vk::StencilOp::INCREMENT_AND_CLAMP,
+        StencilOp::Decr => vk::StencilOp::DECREMENT_AND_CLAMP,
+        StencilOp::Invert => vk::StencilOp::INVERT,
+        StencilOp::IncrWrap => vk::StencilOp::INCREMENT_AND_WRAP,
+        StencilOp::DecrWrap => vk::StencilOp::DECREMENT_AND_WRAP,
+    }
+}
+
+/// Front and back stencil state (masks and reference are dynamic, set per draw state).
+pub fn stencil(s: Option<[StencilFace; 2]>) -> Option<[ffvk_vk::StencilFace; 2]> {
+    s.map(|faces| {
+        faces.map(|f| ffvk_vk::StencilFace {
+            fail: stencil_op(f.fail),
+            pass: stencil_op(f.pass),
+            depth_fail: stencil_op(f.depth_fail),
+            compare: compare(f.func),
+        })
+    })
+}
+
+/// glLogicOp operation (GL's names and Vulkan's describe the same bit functions of
+/// source s and destination d).
+pub fn logic_op(op: LogicOp) -> vk::LogicOp {
+    match op {
+        LogicOp::Clear => vk::LogicOp::CLEAR,
+        LogicOp::And => vk::LogicOp::AND,
+        LogicOp::AndReverse => vk::LogicOp::AND_REVERSE,
+        LogicOp::Copy => vk::LogicOp::COPY,
+        LogicOp::AndInverted => vk::LogicOp::AND_INVERTED,
+        LogicOp::Noop => vk::LogicOp::NO_OP,
+        LogicOp::Xor => vk::LogicOp::XOR,
+        LogicOp::Or => vk::LogicOp::OR,
+        LogicOp::Nor => vk::LogicOp::NOR,
+        LogicOp::Equiv => vk::LogicOp::EQUIVALENT,
+        LogicOp::Invert => vk::LogicOp::INVERT,
+        LogicOp::OrReverse => vk::LogicOp::OR_REVERSE,
+        LogicOp::CopyInverted => vk::LogicOp::COPY_INVERTED,
+        LogicOp::OrInverted => vk::LogicOp::OR_INVERTED,
+        LogicOp::Nand => vk::LogicOp::NAND,
+        LogicOp::Set => vk::LogicOp::SET,
     }
 }
 
@@ -64,7 +114,7 @@ pub fn blend(b: Option<ffvk_gl::blend::Blend>) -> Option<Blend> {
 /// as large (2^(e-24) for depths of exponent e), so there the constant is doubled, which
 /// is exact for depths in [0.5, 1) and half GL's offset below. The slope maps 1:1.
 pub fn depth_bias([units, factor]: [u32; 2], format: vk::Format) -> [u32; 2] {
-    let scale = if format == vk::Format::D32_SFLOAT { 2.0 } else { 1.0 };
+    let scale = if matches!(format, vk::Format::D32_SFLOAT | vk::Format::D32_SFLOAT_S8_UINT) { 2.0 } else { 1.0 };
     [(scale * f32::from_bits(units)).to_bits(), factor]
 }
 
@@ -112,6 +162,7 @@ pub fn topology(p: Prim) -> vk::PrimitiveTopology {
     match p {
         Prim::Triangles => vk::PrimitiveTopology::TRIANGLE_LIST,
         Prim::Lines => vk::PrimitiveTopology::LINE_LIST,
+        Prim::LineStrip => vk::PrimitiveTopology::LINE_STRIP,
         Prim::Points => vk::PrimitiveTopology::POINT_LIST,
     }
 }
@@ -160,12 +211,17 @@ pub fn mag_filter(f: MagFilter) -> vk::Filter {
 }
 
 /// Wrap mode; legacy GL_CLAMP becomes CLAMP_TO_BORDER when both filters are linear, else
-/// CLAMP_TO_EDGE, with the shader saturating the coordinate (Mesa's lowering).
+/// CLAMP_TO_EDGE, with the shader saturating the coordinate (Mesa's lowering). The
+/// MIRROR_CLAMP*_EXT modes are mirrored once by the shader (|s|) and then clamp as
+/// GL_CLAMP, CLAMP_TO_EDGE and CLAMP_TO_BORDER do (llvmpipe's sampler does the same, so
+/// the linear filter reads the border next to s = 0 under MIRROR_CLAMP(_TO_BORDER)).
 pub fn address(wrap: Wrap, gl_clamp_border: bool) -> vk::SamplerAddressMode {
     match wrap {
-        Wrap::Clamp if gl_clamp_border => vk::SamplerAddressMode::CLAMP_TO_BORDER,
-        Wrap::Clamp | Wrap::ClampToEdge => vk::SamplerAddressMode::CLAMP_TO_EDGE,
-        Wrap::ClampToBorder => vk::SamplerAddressMode::CLAMP_TO_BORDER,
+        Wrap::Clamp | Wrap::MirrorClamp if gl_clamp_border => vk::SamplerAddressMode::CLAMP_TO_BORDER,
+        Wrap::Clamp | Wrap::MirrorClamp | Wrap::ClampToEdge | Wrap::MirrorClampToEdge => {
+            vk::SamplerAddressMode::CLAMP_TO_EDGE
+        }
+        Wrap::ClampToBorder | Wrap::MirrorClampToBorder => vk::SamplerAddressMode::CLAMP_TO_BORDER,
         Wrap::MirroredRepeat => vk::SamplerAddressMode::MIRRORED_REPEAT,
         Wrap::Repeat => vk::SamplerAddressMode::REPEAT,
     }
@@ -194,7 +250,13 @@ pub fn sampler(u: &BoundUnit, max_bias: f32) -> SamplerDesc {
     let bias = p.lod_bias + u.unit_lod_bias;
     let bias = if bias.is_nan() { 0.0 } else { bias.clamp(-max_bias, max_bias) };
     let border = u.levels.format.expand(p.border).map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) });
-    let wraps = [address(p.wrap[0], border_clamp), address(p.wrap[1], border_clamp), address(p.wrap[2], border_clamp)];
+    let mut wraps =
+        [address(p.wrap[0], border_clamp), address(p.wrap[1], border_clamp), address(p.wrap[2], border_clamp)];
+    if u.target == TexTarget::Tex1D {
+        // A 1D texture is a 2D image of height 1 read at t = 0.5: T must not reach a border.
+        wraps[1] = vk::SamplerAddressMode::CLAMP_TO_EDGE;
+        wraps[2] = vk::SamplerAddressMode::CLAMP_TO_EDGE;
+    }
     let needs_border = wraps.contains(&vk::SamplerAddressMode::CLAMP_TO_BORDER) && border != [0.0; 4];
     SamplerDesc {
         mag: mag_filter(p.mag_filter),
@@ -223,10 +285,12 @@ mod tests {
             levels: Completeness { base: 0, last: 3, format: BaseFormat::Rgba, size: (8, 8) },
             params,
             env_mode: EnvMode::Modulate,
+            combine: None,
             texgen: [None; 4],
             texmat: false,
             unit_lod_bias: 0.0,
             seamless: false,
+            polycube: None,
         }
     }
 

@@ -20,7 +20,7 @@ use crate::{conv, RenderError, Renderer};
 pub(crate) const ELIDE_DEPTH: u64 = u64::MAX;
 
 // The uniform block and every unit's texture go in one push (extra writes would be dropped).
-const _: () = assert!(MAX_UNITS < ffvk_vk::MAX_PUSH_WRITES);
+const _: () = assert!(2 * MAX_UNITS < ffvk_vk::MAX_PUSH_WRITES);
 
 /// A draw's resolved descriptors.
 pub(crate) struct Bound {
@@ -29,7 +29,8 @@ pub(crate) struct Bound {
     /// `pipeline` is a general-variant key (`Renderer::uber_pipelines`).
     uber: bool,
     uniform_offset: u64,
-    textures: [Option<(vk::ImageView, vk::Sampler)>; MAX_UNITS],
+    /// Units' textures, then their polycube indexes (binding = 1 + index).
+    textures: [Option<(vk::ImageView, vk::Sampler)>; 2 * MAX_UNITS],
 }
 
 pub(crate) fn rect(x: i32, y: i32, w: i32, h: i32, fb: (u32, u32)) -> vk::Rect2D {
@@ -113,11 +114,15 @@ impl Renderer {
         first_error.map_or(Ok(()), Err)
     }
 
-    /// Whether the current target has a depth attachment.
-    fn has_depth(&mut self) -> bool {
+    /// Whether the current target has a depth and a stencil attachment.
+    pub(crate) fn has_depth_stencil(&mut self) -> [bool; 2] {
         match self.current {
-            RenderTarget::Default | RenderTarget::LayeredCube { .. } | RenderTarget::Paraboloid { .. } => true,
-            RenderTarget::Fbo { depth, .. } => depth.is_some_and(|(id, _)| self.textures.get_mut(id).is_some()),
+            RenderTarget::Default => [true; 2],
+            RenderTarget::LayeredCube { .. } | RenderTarget::Paraboloid { .. } => [true, false],
+            RenderTarget::Fbo { depth, aspects, .. } => {
+                let live = depth.is_some_and(|(id, _)| self.textures.get_mut(id).is_some());
+                aspects.map(|a| a && live)
+            }
         }
     }
 
@@ -148,14 +153,14 @@ impl Renderer {
         barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
     ) -> Result<(), RenderError> {
         let layers = if matches!(self.current, RenderTarget::LayeredCube { .. }) { 6 } else { 1 };
-        let has_depth = self.has_depth();
+        let aspects = self.has_depth_stencil();
         for c in cmds {
             if let Cmd::Draw { prim, state, .. } = c {
                 let ptr = Arc::as_ptr(state);
                 if bound.last().is_some_and(|b| b.state == ptr && b.pipeline.prim == *prim) {
                     continue;
                 }
-                let b = self.bind(state, *prim, has_depth, barriers)?;
+                let b = self.bind(state, *prim, aspects, barriers)?;
                 bound.push(b);
             }
         }
@@ -168,8 +173,8 @@ impl Renderer {
         let full = rect(0, 0, fb.0 as i32, fb.1 as i32, fb);
 
         // A leading unscissored full clear becomes the load operation.
-        let (mut load_c, mut load_d, mut skip) = (Load::Keep, Load::Keep, 0);
-        if let Some(Cmd::Clear { color, depth, scissor: None, color_mask }) = cmds.first() {
+        let (mut load_c, mut load_d, mut load_s, mut skip) = (Load::Keep, Load::Keep, Load::Keep, 0);
+        if let Some(Cmd::Clear { color, depth, stencil, scissor: None, color_mask }) = cmds.first() {
             if color_mask.iter().all(|&m| m) || color.is_none() {
                 if let Some(c) = color {
                     load_c = Load::Clear(*c);
@@ -177,11 +182,15 @@ impl Renderer {
                 if let Some(d) = depth {
                     load_d = Load::Clear(*d);
                 }
+                if let Some(s) = stencil {
+                    load_s = Load::Clear(*s);
+                }
                 skip = 1;
             }
         }
-        let depth_att = depth_view.map(|v| (v, load_d));
-        rec.begin_rendering(color_view.map(|v| (v, load_c)), depth_att, full, layers);
+        let depth_att = depth_view.filter(|_| aspects[0]).map(|v| (v, load_d));
+        let stencil_att = depth_view.filter(|_| aspects[1]).map(|v| (v, load_s));
+        rec.begin_rendering(color_view.map(|v| (v, load_c)), depth_att, stencil_att, full, layers);
         self.stats.renderings += 1;
 
         let slot = self.frames.slot();
@@ -192,12 +201,13 @@ impl Renderer {
         let mut i = skip;
         while i < cmds.len() {
             match &cmds[i] {
-                Cmd::Clear { color, depth, scissor, color_mask } => {
+                Cmd::Clear { color, depth, stencil, scissor, color_mask } => {
                     if color.is_some() && !color_mask.iter().all(|&m| m) {
                         log::warn!("ffvk: glClear with a partial colour mask clears all channels");
                     }
                     let r = scissor.map_or(full, |[x, y, w, h]| rect(x, y, w, h, fb));
-                    rec.clear_attachments(*color, depth.filter(|_| depth_view.is_some()), r, layers);
+                    let depth = depth.filter(|_| depth_att.is_some());
+                    rec.clear_attachments(*color, depth, stencil.filter(|_| stencil_att.is_some()), r, layers);
                     i += 1;
                 }
                 Cmd::Draw { prim, first, count, state } => {
@@ -205,7 +215,7 @@ impl Renderer {
                     let (first, mut count) = (*first, *count);
                     let mut j = i + 1;
                     while let Some(Cmd::Draw { prim: p2, first: f2, count: c2, state: s2 }) = cmds.get(j) {
-                        if p2 != prim || !Arc::ptr_eq(s2, state) || *f2 != first + count {
+                        if p2 != prim || *prim == Prim::LineStrip || !Arc::ptr_eq(s2, state) || *f2 != first + count {
                             break;
                         }
                         count += c2;
@@ -228,12 +238,15 @@ impl Renderer {
                         let [n, f] = state.depth_range;
                         rec.set_viewport(vx as f32, vy as f32, vw as f32, vh as f32, n, f);
                         rec.set_scissor(state.scissor.map_or(full, |[x, y, w, h]| rect(x, y, w, h, fb)));
+                        rec.set_stencil(state.stencil_dynamic);
+                        rec.set_line_width(state.line_width);
+                        rec.set_line_stipple(state.line_stipple.0, state.line_stipple.1);
                         let ubo = self.rings[slot].uniforms.buffer();
                         let size = std::mem::size_of::<ffvk_gl::cmd::DrawUniforms>() as u64;
                         // A fixed array: no allocation per draw.
                         let uniform =
                             DescriptorWrite::Uniform { binding: 0, buffer: ubo, offset: b.uniform_offset, range: size };
-                        let mut writes = [uniform; MAX_UNITS + 1];
+                        let mut writes = [uniform; 2 * MAX_UNITS + 1];
                         let mut n = 1;
                         for (u, t) in b.textures.iter().enumerate() {
                             if let Some((view, sampler)) = t {
@@ -268,10 +281,18 @@ impl Renderer {
         &mut self,
         state: &DrawState,
         prim: Prim,
-        depth: bool,
+        [depth, stencil]: [bool; 2],
         barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
     ) -> Result<Bound, RenderError> {
-        let key = PipelineKey { shader: shader_key(state, prim), raster: state.raster, prim, depth };
+        let mut raster = state.raster;
+        if !stencil {
+            // GL: without a stencil buffer the test always passes and nothing is written.
+            raster.stencil = None;
+        }
+        if !self.device.caps().logic_op {
+            raster.logic_op = None;
+        }
+        let key = PipelineKey { shader: shader_key(state, prim), raster, prim, depth, stencil };
         let (pipeline, uber) = self.pipeline_for(key)?;
         let slot = self.frames.slot();
         let align = self.device.caps().ubo_align;
@@ -285,10 +306,13 @@ impl Renderer {
             let bytes = bytemuck::bytes_of(&state.uniforms);
             self.rings[slot].uniforms.push(&self.device, &mut self.frames, bytes, align)?
         };
-        let mut tex = [None; MAX_UNITS];
+        let mut tex = [None; 2 * MAX_UNITS];
         for (i, u) in state.units.iter().enumerate() {
             if let Some(u) = u {
                 tex[i] = self.bind_texture(u, barriers)?;
+                if u.polycube.is_some() {
+                    tex[MAX_UNITS + i] = self.bind_polycube_index(u.id, barriers)?;
+                }
             }
         }
         Ok(Bound { state, pipeline, uber, uniform_offset, textures: tex })
@@ -321,6 +345,33 @@ impl Renderer {
         }
         let sampler = self.samplers[&sd].handle();
         Ok(Some((view, sampler)))
+    }
+
+    /// The polycube index of texture `id` (integer texels, read with texelFetch).
+    fn bind_polycube_index(
+        &mut self,
+        id: u64,
+        barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
+    ) -> Result<Option<(vk::ImageView, vk::Sampler)>, RenderError> {
+        let Some(index) = self.textures.polycube_index(id) else { return Ok(None) };
+        index.transition(Range::one(0, 0), Usage::Sampled, barriers);
+        let view = index.view_2d(0, 0)?;
+        // texelFetch ignores the sampler; integer formats need a nearest one to be valid.
+        let sd = ffvk_vk::SamplerDesc {
+            mag: vk::Filter::NEAREST,
+            min: vk::Filter::NEAREST,
+            mipmap: vk::SamplerMipmapMode::NEAREST,
+            address: [vk::SamplerAddressMode::CLAMP_TO_EDGE; 3],
+            lod_bias: 0,
+            min_lod: 0,
+            max_lod: 0,
+            border: None,
+            non_seamless: false,
+        };
+        if !self.samplers.contains_key(&sd) {
+            self.samplers.insert(sd, Sampler::new(&self.device, &sd)?);
+        }
+        Ok(Some((view, self.samplers[&sd].handle())))
     }
 
     /// Reads a rectangle of the colour buffer (after everything recorded), bottom row first.

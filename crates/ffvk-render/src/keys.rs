@@ -18,9 +18,11 @@ pub struct PipelineKey {
     pub prim: Prim,
     /// The render target has a depth attachment.
     pub depth: bool,
+    /// The render target has a stencil attachment.
+    pub stencil: bool,
 }
 
 /// The program key of a draw: both halves, derived in [`ffvk_gl::key`] beside the state.
 pub fn shader_key(s: &DrawState, prim: Prim) -> ShaderKey {
-    ShaderKey { vs: key::vertex_key(s, prim), fs: key::fragment_key(s) }
+    ShaderKey { vs: key::vertex_key(s, prim), fs: key::fragment_key_for(s, prim) }
 }

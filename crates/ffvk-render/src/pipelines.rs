@@ -279,6 +279,8 @@ impl Renderer {
     fn graphics_desc(&self, key: &PipelineKey, uses: &dyn Fn(u32) -> bool) -> GraphicsDesc {
         let r = &key.raster;
         let caps = self.device.caps();
+        let lines = matches!(key.prim, Prim::Lines | Prim::LineStrip)
+            || (key.prim == Prim::Triangles && r.polygon_mode[0] == ffvk_gl::enums::PolygonMode::Line);
         GraphicsDesc {
             topology: conv::topology(key.prim),
             polygon_mode: if key.prim == Prim::Triangles { conv::polygon_mode(r) } else { vk::PolygonMode::FILL },
@@ -289,7 +291,11 @@ impl Renderer {
             depth_test: r.depth_test && key.depth,
             depth_write: r.depth_test && r.depth_mask && key.depth,
             depth_compare: conv::compare(r.depth_func),
-            blend: conv::blend(r.blend),
+            // GL: an enabled logic op replaces blending (GL 2.1 §4.1.10).
+            blend: if r.logic_op.is_some() { None } else { conv::blend(r.blend) },
+            logic_op: r.logic_op.map(conv::logic_op),
+            stencil: conv::stencil(r.stencil),
+            stencil_format: if key.stencil { self.target.depth_format() } else { vk::Format::UNDEFINED },
             color_write: conv::color_mask(r.color_mask),
             color_format: crate::target::COLOR_FORMAT,
             depth_format: if key.depth { self.target.depth_format() } else { vk::Format::UNDEFINED },
@@ -304,9 +310,9 @@ impl Renderer {
             } else {
                 None
             },
-            bresenham_lines: caps.bresenham_lines
-                && (key.prim == Prim::Lines
-                    || (key.prim == Prim::Triangles && r.polygon_mode[0] == ffvk_gl::enums::PolygonMode::Line)),
+            bresenham_lines: caps.bresenham_lines && lines,
+            stippled_lines: r.line_stipple && lines,
+            smooth_lines: r.line_smooth && lines,
         }
     }
 }

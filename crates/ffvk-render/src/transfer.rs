@@ -48,6 +48,10 @@ impl Renderer {
                 }
             }
             Cmd::DeleteTexture { id } => self.textures.delete(&mut self.frames, *id),
+            Cmd::PolycubeIndex { id, size, data } => {
+                let rings = &mut self.rings[slot];
+                self.textures.polycube_upload(&self.device, &mut self.frames, rings, rec, *id, *size, data)?;
+            }
             Cmd::DrawPixels { x, y, w, h, data } => self.draw_pixels(rec, (*x, *y), (*w, *h), data)?,
             Cmd::Clear { .. } | Cmd::Draw { .. } => {}
         }
@@ -83,10 +87,19 @@ impl Renderer {
         }
         let overwritten = matches!(
             cmds.get(j + 1),
-            Some(Cmd::Clear { color: Some(_), depth: Some(_), scissor: None, color_mask: [true, true, true, true] })
+            Some(Cmd::Clear {
+                color: Some(_),
+                depth: Some(_),
+                scissor: None,
+                color_mask: [true, true, true, true],
+                ..
+            })
         );
-        // Every draw must stay inside the copied region (its viewport and scissor).
+        // Every draw must stay inside the copied region (its viewport and scissor), and the
+        // stencil buffer stay out of it (the substitute depth image has none of its values).
         let inside = cmds[start..end].iter().all(|c| match c {
+            Cmd::Clear { stencil: Some(_), .. } => false,
+            Cmd::Draw { state, .. } if state.raster.stencil.is_some() => false,
             Cmd::Draw { state, .. } => {
                 let [x, y, vw, vh] = state.viewport;
                 let scissored =
@@ -115,6 +128,7 @@ impl Renderer {
             color: Some((id, face, level, size)),
             color_rb: None,
             depth: Some((ELIDE_DEPTH, size)),
+            aspects: [true, false],
         };
         let r = self.render_segment(rec, &cmds[start..end], vbase);
         self.current = RenderTarget::Default;

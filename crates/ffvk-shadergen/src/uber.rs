@@ -15,10 +15,12 @@
 //! expansion per unit; the alpha test; the fog mode (fog on or off).
 //! Structural (one general variant per value): which units sample which target, legacy
 //! GL_CLAMP per coordinate, flat shading, points, two-sided lighting and the separate
-//! specular colour (they add varyings).
+//! specular colour (they add varyings); the mirror-clamp coordinates per unit; the point
+//! kind (aliased/legacy, distance attenuation); point sprite units and their origin; the
+//! enabled user clip planes (gl_ClipDistance).
 //! Not covered (the draw compiles its specialised pipeline synchronously, as without the
 //! general variant): layered cube capture, paraboloid capture, the direct dual-paraboloid
-//! look-up — and every key fact added later until it is classified in [`uber_structure`]
+//! look-up, GL_COMBINE on any unit, polycube targets — and every key fact added later until it is classified in [`uber_structure`]
 //! (its exhaustive destructuring stops compiling when a field is added).
 
 use crate::key::{
@@ -45,9 +47,12 @@ pub fn uber_structure(key: &ShaderKey) -> Option<ShaderKey> {
         rescale_normal: _,
         flat,
         points,
+        point_legacy,
+        point_atten,
         layered,
         paraboloid,
         fog: _,
+        clip_planes,
     } = key.vs;
     let LightKey {
         enabled: _,
@@ -68,22 +73,36 @@ pub fn uber_structure(key: &ShaderKey) -> Option<ShaderKey> {
         separate_specular_color: _,
         dp_direct,
         fog: _,
+        sprite_units,
+        sprite_lower_left,
     } = key.fs;
     if layered || paraboloid.is_some() || dp_direct {
+        return None;
+    }
+    // GL_COMBINE and polycube targets declare their own code paths (crossbar, index samplers):
+    // not covered for now.
+    if fs_units.iter().any(|u| u.combine.is_some() || u.polycube != 0) {
         return None;
     }
     let mut s = ShaderKey::default();
     for i in 0..MAX_UNITS {
         let VertexUnitKey { enabled, texgen: _, texmat: _ } = vs_units[i];
-        let FragmentUnitKey { target, env_color: _, env_alpha: _, gl_clamp, expand: _ } = fs_units[i];
+        let FragmentUnitKey { target, env_color: _, env_alpha: _, gl_clamp, mirror, expand: _, combine: _, polycube: _ } =
+            fs_units[i];
         s.vs.units[i].enabled = enabled;
         s.fs.units[i].target = target;
         s.fs.units[i].gl_clamp = gl_clamp;
+        s.fs.units[i].mirror = mirror;
     }
     s.vs.light.two_side = two_side;
     s.vs.light.separate_specular = separate_specular;
     s.vs.flat = flat;
     s.vs.points = points;
+    s.vs.point_legacy = point_legacy;
+    s.vs.point_atten = point_atten;
+    s.vs.clip_planes = clip_planes;
+    s.fs.sprite_units = sprite_units;
+    s.fs.sprite_lower_left = sprite_lower_left;
     s.fs.flat = fs_flat;
     s.fs.two_side_color = two_side;
     s.fs.separate_specular_color = separate_specular;

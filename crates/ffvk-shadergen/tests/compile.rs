@@ -51,7 +51,24 @@ fn all_keys() -> Vec<ShaderKey> {
             env_color: EnvColor::ALL[i % 6],
             env_alpha: EnvAlpha::ALL[i % 5],
             gl_clamp: [true, true, false],
+            mirror: [i % 3 == 0, true, false],
             expand: bases[i % 6],
+            // Every other unit combines, with crossbar sources and scales.
+            combine: (i % 2 == 1).then(|| {
+                use ffvk_gl::enums::{CombineFunc as F, CombineOperand as O, CombineSource as S};
+                CombineKey {
+                    rgb: F::ALL[i % F::ALL.len()],
+                    alpha: [F::Interpolate, F::AddSigned, F::ModulateSubtractAti, F::Replace][i % 4],
+                    src_rgb: [S::Texture, S::ALL[(i + 6) % S::ALL.len()], S::Constant],
+                    op_rgb: [O::OneMinusSrcColor, O::SrcAlpha, O::OneMinusSrcAlpha],
+                    src_alpha: [S::PrimaryColor, S::Previous, S::Texture0],
+                    op_alpha: [O::SrcAlpha, O::OneMinusSrcAlpha, O::SrcAlpha],
+                    rgb_shift: (i % 3) as u8,
+                    alpha_shift: 2,
+                }
+            }),
+            // Units 2 and 5 sample a polycube (one class, then all seven).
+            polycube: [0, 0, 1, 0, 0, 127, 0, 0][i],
         };
         k.vs.rescale_normal = true;
         k.vs.points = true;
@@ -93,10 +110,18 @@ fn a_texgen_change_recompiles_only_the_vertex_shader() {
 fn glsl_codes_come_from_the_rust_enums() {
     let generated: Vec<&str> = codes().into_iter().map(|(n, _)| n).collect();
     let fields: Vec<String> = ShaderKey::default().defines().into_iter().map(|(n, _)| n).collect();
-    let prefixes = ["TARGET_", "GEN_", "ENV_RGB_", "ENV_A_", "EXPAND_", "ALPHA_", "CM_", "PARABOLOID_"];
-    for file in
-        ["ff.vert", "ff.frag", "common.glsl", "texgen_unit.glsl", "texenv_unit.glsl", "lighting.glsl", "light_one.glsl"]
-    {
+    let prefixes = ["TARGET_", "GEN_", "ENV_RGB_", "ENV_A_", "EXPAND_", "ALPHA_", "CM_", "PARABOLOID_", "CMB_"];
+    for file in [
+        "ff.vert",
+        "ff.frag",
+        "common.glsl",
+        "texgen_unit.glsl",
+        "texsample_unit.glsl",
+        "texenv_unit.glsl",
+        "combine.glsl",
+        "lighting.glsl",
+        "light_one.glsl",
+    ] {
         let text = source(file).expect("source");
         for line in text.lines() {
             let code = line.split("//").next().unwrap_or("");
@@ -151,7 +176,25 @@ fn compile_error_names_file_and_line() {
 #[test]
 fn general_variant_of_every_shape_compiles() {
     let c = ShaderCompiler::new().expect("shaderc");
-    for k in all_keys() {
+    let mut keys = all_keys();
+    // Structural facts from points, sprites and user clip planes.
+    let mut k = keys[2];
+    k.vs.point_legacy = true;
+    k.vs.point_atten = true;
+    k.vs.clip_planes = 0b100101;
+    k.fs.sprite_units = 0b1;
+    k.fs.sprite_lower_left = true;
+    keys.push(k);
+    for mut k in keys {
+        // GL_COMBINE and polycube targets are not covered: those draws compile their
+        // specialised pipeline synchronously. The rest of such a key is.
+        if k.fs.units.iter().any(|u| u.combine.is_some() || u.polycube != 0) {
+            assert_eq!(uber_structure(&k), None, "combine/polycube are not covered");
+            for u in &mut k.fs.units {
+                u.combine = None;
+                u.polycube = 0;
+            }
+        }
         let s = uber_structure(&k).expect("these keys are covered");
         for (file, stage, d) in [
             ("ff.vert", Stage::Vertex, uber_vertex_defines(&s)),

@@ -71,6 +71,11 @@ fn draw_uniforms_match_the_glsl_block_std140() {
         dp,
         fog_color,
         fog_params,
+        clip_plane,
+        point_atten,
+        point_clamp,
+        viewport,
+        polycube,
         uber,
     );
     let glsl = glsl_block();

@@ -199,9 +199,10 @@ impl Drop for Frames {
     }
 }
 
-/// Most descriptors one [`Recorder::push_descriptors`] call writes (ffvk's uniform block
-/// and eight texture units, with room to spare; lavapipe's maxPushDescriptors is 32).
-pub const MAX_PUSH_WRITES: usize = 16;
+/// Most descriptors one [`Recorder::push_descriptors`] call writes (ffvk's uniform block,
+/// eight texture units and their polycube indexes, with room to spare; lavapipe's
+/// maxPushDescriptors is 32).
+pub const MAX_PUSH_WRITES: usize = 24;
 
 /// A descriptor written with push descriptors.
 #[derive(Clone, Copy)]
@@ -295,6 +296,7 @@ impl Recorder {
         &self,
         color: Option<(vk::ImageView, Load<[f32; 4]>)>,
         depth: Option<(vk::ImageView, Load<f32>)>,
+        stencil: Option<(vk::ImageView, Load<u32>)>,
         area: vk::Rect2D,
         layers: u32,
     ) {
@@ -335,13 +337,44 @@ impl Recorder {
                     depth_stencil: vk::ClearDepthStencilValue { depth: unit(d), stencil: 0 },
                 })
         });
+        let stencil_info = stencil.map(|(view, load)| {
+            let s = match load {
+                Load::Clear(s) => s,
+                _ => 0,
+            };
+            vk::RenderingAttachmentInfo::default()
+                .image_view(view)
+                .image_layout(vk::ImageLayout::DEPTH_STENCIL_ATTACHMENT_OPTIMAL)
+                .load_op(ops(&load))
+                .store_op(vk::AttachmentStoreOp::STORE)
+                .clear_value(vk::ClearValue { depth_stencil: vk::ClearDepthStencilValue { depth: 1.0, stencil: s } })
+        });
         let mut info =
             vk::RenderingInfo::default().render_area(area).layer_count(layers).color_attachments(colors.as_slice());
         if let Some(d) = depth_info.as_ref() {
             info = info.depth_attachment(d);
         }
+        if let Some(s) = stencil_info.as_ref() {
+            info = info.stencil_attachment(s);
+        }
         // SAFETY: recording, outside a rendering; views are live and in the stated layouts.
         unsafe { self.d().cmd_begin_rendering(self.raw, &info) };
+    }
+
+    /// Sets the stencil compare mask, write mask and reference of the front and back faces
+    /// (the pipeline declares them dynamic).
+    pub fn set_stencil(&self, [front, back]: [[u32; 3]; 2]) {
+        let (f, b) = (vk::StencilFaceFlags::FRONT, vk::StencilFaceFlags::BACK);
+        // SAFETY: recording; plain values.
+        unsafe {
+            let d = self.d();
+            d.cmd_set_stencil_compare_mask(self.raw, f, front[0]);
+            d.cmd_set_stencil_compare_mask(self.raw, b, back[0]);
+            d.cmd_set_stencil_write_mask(self.raw, f, front[1]);
+            d.cmd_set_stencil_write_mask(self.raw, b, back[1]);
+            d.cmd_set_stencil_reference(self.raw, f, front[2]);
+            d.cmd_set_stencil_reference(self.raw, b, back[2]);
+        }
     }
 
     /// Ends dynamic rendering.
@@ -371,6 +404,31 @@ impl Recorder {
     pub fn set_scissor(&self, rect: vk::Rect2D) {
         // SAFETY: recording; scissor is dynamic state.
         unsafe { self.d().cmd_set_scissor(self.raw, 0, &[rect]) };
+    }
+
+    /// Sets the line width (dynamic state of every pipeline on a `wideLines` device; else a
+    /// no-op). The width is brought inside `lineWidthRange` (NaN as 1).
+    pub fn set_line_width(&self, width: f32) {
+        let caps = self.device.caps();
+        if !caps.wide_lines {
+            return;
+        }
+        let [lo, hi] = caps.line_width_range;
+        let w = if width.is_nan() { 1.0 } else { width.clamp(lo, hi) };
+        // SAFETY: recording; line width is dynamic state of every ffvk pipeline (wideLines).
+        unsafe { self.d().cmd_set_line_width(self.raw, w) };
+    }
+
+    /// Sets the line stipple factor (clamped to 1..=256) and pattern (dynamic state of every
+    /// pipeline on a device with stippled Bresenham lines; else a no-op).
+    pub fn set_line_stipple(&self, factor: u32, pattern: u16) {
+        let caps = self.device.caps();
+        if !caps.stippled_lines && !caps.stippled_smooth_lines {
+            return;
+        }
+        let Some(lr) = self.device.line_rasterization() else { return };
+        // SAFETY: recording; the extension is enabled and the state dynamic in every pipeline.
+        unsafe { (lr.fp().cmd_set_line_stipple_ext)(self.raw, factor.clamp(1, 256), pattern) };
     }
 
     /// Binds a graphics pipeline.
@@ -437,7 +495,14 @@ impl Recorder {
     }
 
     /// Clears parts of the current rendering's attachments (all `layers` layers).
-    pub fn clear_attachments(&self, color: Option<[f32; 4]>, depth: Option<f32>, rect: vk::Rect2D, layers: u32) {
+    pub fn clear_attachments(
+        &self,
+        color: Option<[f32; 4]>,
+        depth: Option<f32>,
+        stencil: Option<u32>,
+        rect: vk::Rect2D,
+        layers: u32,
+    ) {
         let mut atts = Vec::new();
         if let Some(c) = color {
             atts.push(vk::ClearAttachment {
@@ -453,6 +518,13 @@ impl Recorder {
                 clear_value: vk::ClearValue {
                     depth_stencil: vk::ClearDepthStencilValue { depth: unit(d), stencil: 0 },
                 },
+            });
+        }
+        if let Some(s) = stencil {
+            atts.push(vk::ClearAttachment {
+                aspect_mask: vk::ImageAspectFlags::STENCIL,
+                color_attachment: 0,
+                clear_value: vk::ClearValue { depth_stencil: vk::ClearDepthStencilValue { depth: 1.0, stencil: s } },
             });
         }
         if atts.is_empty() || rect.extent.width == 0 || rect.extent.height == 0 {

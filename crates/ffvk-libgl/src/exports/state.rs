@@ -1,7 +1,5 @@
 //! Errors, enables, queries, raster state and lighting.
 
-use std::ffi::c_void;
-
 use ffvk::{gl, Gl};
 
 use super::{exports, param_count};
@@ -49,23 +47,16 @@ exports! { procs;
         unsafe { ffi::write(out, &v) }
     };
     glGetDoublev(pname: u32, out: *mut f64) => |c| {
-        let v: Vec<f64> = c.gl.get_float_v(pname).into_iter().map(f64::from).collect();
+        let v = c.gl.get_double_v(pname);
         // SAFETY: as glGetIntegerv.
         unsafe { ffi::write(out, &v) }
     };
     glGetBooleanv(pname: u32, out: *mut u8) => |c| {
-        let v: Vec<u8> = c.gl.get_float_v(pname).into_iter().map(|x| u8::from(x != 0.0)).collect();
+        let v: Vec<u8> = c.gl.get_boolean_v(pname).into_iter().map(u8::from).collect();
         // SAFETY: as glGetIntegerv.
         unsafe { ffi::write(out, &v) }
     };
     glGetString(name: u32) -> *const u8 = std::ptr::null() => |c| crate::strings::get_string(c, name);
-    glGetPointerv(pname: u32, out: *mut *mut c_void) => |c| {
-        let _ = pname;
-        crate::current::report_once("glGetPointerv: not implemented, GL_INVALID_OPERATION recorded");
-        c.record(gl::INVALID_OPERATION);
-        // SAFETY: GL's contract: `out` has room for one pointer.
-        unsafe { ffi::write(out, &[std::ptr::null_mut()]) }
-    };
     glPushAttrib(mask: u32) => |c| c.gl.push_attrib(mask);
     glPopAttrib() => |c| c.gl.pop_attrib();
     glClearColor(r: f32, g: f32, b: f32, a: f32) => |c| c.gl.clear_color(r, g, b, a);
@@ -90,34 +81,58 @@ exports! { procs;
     glAlphaFunc(func: u32, r: f32) => |c| c.gl.alpha_func(func, r);
     glPointSize(s: f32) => |c| c.gl.point_size(s);
     glLineWidth(w: f32) => |c| c.gl.line_width(w);
+    glLineStipple(factor: i32, pattern: u16) => |c| c.gl.line_stipple(factor, pattern);
+    glPointParameterf(pname: u32, v: f32) => |c| c.gl.point_parameter_f(pname, v);
+    glPointParameteri(pname: u32, v: i32) => |c| c.gl.point_parameter_i(pname, v);
+    glPointParameterfv(pname: u32, p: *const f32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_f(pname, p) } {
+        Some(v) => c.gl.point_parameter_fv(pname, &v),
+        None => null(c, "glPointParameterfv"),
+    };
+    glPointParameteriv(pname: u32, p: *const i32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { ffi::read(p, param_count(pname)) } {
+        Some(v) => c.gl.point_parameter_iv(pname, &v),
+        None => null(c, "glPointParameteriv"),
+    };
     glPolygonMode(face: u32, mode: u32) => |c| c.gl.polygon_mode(face, mode);
     glHint(target: u32, mode: u32) => |c| c.gl.hint(target, mode);
-    glDrawBuffer(buf: u32) => |c| colour_buffer(c, "glDrawBuffer", buf);
-    glReadBuffer(buf: u32) => |c| colour_buffer(c, "glReadBuffer", buf);
-}
-
-/// glDrawBuffer/glReadBuffer: ffvk has one colour buffer per framebuffer, so the buffers
-/// that name it are accepted; any other choice is reported, not silently ignored.
-fn colour_buffer(c: &mut crate::Ctx, name: &str, buf: u32) {
-    const BACK_LEFT: u32 = 0x402;
-    const FRONT_LEFT: u32 = 0x400;
-    if !matches!(buf, gl::BACK | gl::FRONT | BACK_LEFT | FRONT_LEFT | gl::COLOR_ATTACHMENT0) {
-        crate::report::unsupported(&format!("{name} (0x{buf:04X})"));
-        crate::current::report_once(&format!("{name}(0x{buf:04X}) is not supported: GL_INVALID_OPERATION recorded"));
-        c.record(gl::INVALID_OPERATION);
-    }
+    glDrawBuffer(buf: u32) => |c| c.gl.draw_buffer(buf);
+    glReadBuffer(buf: u32) => |c| c.gl.read_buffer(buf);
+    glStencilFunc(func: u32, r: i32, mask: u32) => |c| c.gl.stencil_func(func, r, mask);
+    glStencilFuncSeparate(face: u32, func: u32, r: i32, mask: u32) => |c| c.gl.stencil_func_separate(face, func, r, mask);
+    glStencilOp(sfail: u32, dpfail: u32, dppass: u32) => |c| c.gl.stencil_op(sfail, dpfail, dppass);
+    glStencilOpSeparate(face: u32, sfail: u32, dpfail: u32, dppass: u32) => |c| c.gl.stencil_op_separate(face, sfail, dpfail, dppass);
+    glStencilMask(mask: u32) => |c| c.gl.stencil_mask(mask);
+    glStencilMaskSeparate(face: u32, mask: u32) => |c| c.gl.stencil_mask_separate(face, mask);
+    glClearStencil(s: i32) => |c| c.gl.clear_stencil(s);
+    glLogicOp(op: u32) => |c| c.gl.logic_op(op);
+    glClipPlane(plane: u32, eq: *const f64) => |c| match /* SAFETY: GL's contract: four doubles. */ unsafe { ffi::read(eq, 4) } {
+        Some(v) => c.gl.clip_plane(plane, [v[0], v[1], v[2], v[3]]),
+        None => null(c, "glClipPlane"),
+    };
+    glGetClipPlane(plane: u32, out: *mut f64) => |c| {
+        let v = c.gl.get_clip_plane(plane);
+        // SAFETY: GL's contract: `out` has room for four doubles.
+        unsafe { ffi::write(out, &v) }
+    };
 }
 
 exports! { procs_light;
     glLightf(l: u32, pname: u32, v: f32) => |c| c.gl.light_f(l, pname, v);
     glLighti(l: u32, pname: u32, v: i32) => |c| c.gl.light_f(l, pname, v as f32);
-    glLightfv(l: u32, pname: u32, p: *const f32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_f(pname, p) } {
-        Some(v) => c.gl.light_fv(l, pname, &v),
-        None => null(c, "glLightfv"),
+    glLightfv(l: u32, pname: u32, p: *const f32) => |c| {
+        // SAFETY: GL's contract (count by pname).
+        let read = unsafe { params_f(pname, p) };
+        match read {
+            Some(v) => c.gl.light_fv(l, pname, &v),
+            None => null(c, "glLightfv"),
+        }
     };
-    glLightiv(l: u32, pname: u32, p: *const i32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_i(pname, p) } {
-        Some(v) => c.gl.light_fv(l, pname, &v),
-        None => null(c, "glLightiv"),
+    glLightiv(l: u32, pname: u32, p: *const i32) => |c| {
+        // SAFETY: GL's contract (count by pname).
+        let read = unsafe { params_i(pname, p) };
+        match read {
+            Some(v) => c.gl.light_fv(l, pname, &v),
+            None => null(c, "glLightiv"),
+        }
     };
     glLightModelf(pname: u32, v: f32) => |c| if v.fract() == 0.0 {
         c.gl.light_model_i(pname, v as i32)
@@ -125,33 +140,57 @@ exports! { procs_light;
         c.gl.light_model_fv(pname, &[v])
     };
     glLightModeli(pname: u32, v: i32) => |c| c.gl.light_model_i(pname, v);
-    glLightModelfv(pname: u32, p: *const f32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_f(pname, p) } {
-        Some(v) => c.gl.light_model_fv(pname, &v),
-        None => null(c, "glLightModelfv"),
+    glLightModelfv(pname: u32, p: *const f32) => |c| {
+        // SAFETY: GL's contract (count by pname).
+        let read = unsafe { params_f(pname, p) };
+        match read {
+            Some(v) => c.gl.light_model_fv(pname, &v),
+            None => null(c, "glLightModelfv"),
+        }
     };
-    glLightModeliv(pname: u32, p: *const i32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_i(pname, p) } {
-        Some(v) => c.gl.light_model_fv(pname, &v),
-        None => null(c, "glLightModeliv"),
+    glLightModeliv(pname: u32, p: *const i32) => |c| {
+        // SAFETY: GL's contract (count by pname).
+        let read = unsafe { params_i(pname, p) };
+        match read {
+            Some(v) => c.gl.light_model_fv(pname, &v),
+            None => null(c, "glLightModeliv"),
+        }
     };
     glMaterialf(face: u32, pname: u32, v: f32) => |c| c.gl.material_f(face, pname, v);
     glMateriali(face: u32, pname: u32, v: i32) => |c| c.gl.material_f(face, pname, v as f32);
-    glMaterialfv(face: u32, pname: u32, p: *const f32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_f(pname, p) } {
-        Some(v) => c.gl.material_fv(face, pname, &v),
-        None => null(c, "glMaterialfv"),
+    glMaterialfv(face: u32, pname: u32, p: *const f32) => |c| {
+        // SAFETY: GL's contract (count by pname).
+        let read = unsafe { params_f(pname, p) };
+        match read {
+            Some(v) => c.gl.material_fv(face, pname, &v),
+            None => null(c, "glMaterialfv"),
+        }
     };
-    glMaterialiv(face: u32, pname: u32, p: *const i32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_i(pname, p) } {
-        Some(v) => c.gl.material_fv(face, pname, &v),
-        None => null(c, "glMaterialiv"),
+    glMaterialiv(face: u32, pname: u32, p: *const i32) => |c| {
+        // SAFETY: GL's contract (count by pname).
+        let read = unsafe { params_i(pname, p) };
+        match read {
+            Some(v) => c.gl.material_fv(face, pname, &v),
+            None => null(c, "glMaterialiv"),
+        }
     };
     glColorMaterial(face: u32, mode: u32) => |c| c.gl.color_material(face, mode);
     glFogf(pname: u32, v: f32) => |c| c.gl.fog_f(pname, v);
     glFogi(pname: u32, v: i32) => |c| c.gl.fog_i(pname, v);
-    glFogfv(pname: u32, p: *const f32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_f(pname, p) } {
-        Some(v) => c.gl.fog_fv(pname, &v),
-        None => null(c, "glFogfv"),
+    glFogfv(pname: u32, p: *const f32) => |c| {
+        // SAFETY: GL's contract (count by pname).
+        let read = unsafe { params_f(pname, p) };
+        match read {
+            Some(v) => c.gl.fog_fv(pname, &v),
+            None => null(c, "glFogfv"),
+        }
     };
-    glFogiv(pname: u32, p: *const i32) => |c| match /* SAFETY: GL's contract (count by pname). */ unsafe { params_i(pname, p) } {
-        Some(v) => c.gl.fog_fv(pname, &v),
-        None => null(c, "glFogiv"),
+    glFogiv(pname: u32, p: *const i32) => |c| {
+        // SAFETY: GL's contract (count by pname).
+        let read = unsafe { params_i(pname, p) };
+        match read {
+            Some(v) => c.gl.fog_fv(pname, &v),
+            None => null(c, "glFogiv"),
+        }
     };
 }

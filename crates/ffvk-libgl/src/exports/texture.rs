@@ -20,14 +20,25 @@ fn is_real(pname: u32) -> bool {
 
 /// Bytes behind a client image pointer under the unpack state (empty when the size is
 /// undefined: ffvk then records GL's error for the bad arguments).
-unsafe fn image<'a>(c: &Ctx, w: i32, h: i32, format: u32, ty: u32, p: *const c_void) -> Option<&'a [u8]> {
+/// With a PIXEL_UNPACK_BUFFER bound, `p` is an offset and the bytes come from the buffer.
+unsafe fn image<'a>(
+    c: &mut Ctx,
+    w: i32,
+    h: i32,
+    format: u32,
+    ty: u32,
+    p: *const c_void,
+) -> Option<std::borrow::Cow<'a, [u8]>> {
     let n = match (usize::try_from(w), usize::try_from(h)) {
         (Ok(w), Ok(h)) => image_size(&c.unpack, w, h, format, ty).unwrap_or(0),
         _ => 0,
     };
+    if let Some(v) = super::buffers::unpack_bytes(c, p, n) {
+        return Some(v.into());
+    }
     // SAFETY: GL's contract: a non-NULL image pointer holds the bytes the unpack state
     // says a w×h image of format/type occupies.
-    unsafe { ffi::bytes(p.cast(), n) }
+    unsafe { ffi::bytes(p.cast(), n) }.map(Into::into)
 }
 
 /// glPixelStore: tracked here (to size client memory) and forwarded.
@@ -98,9 +109,13 @@ exports! { procs;
         // SAFETY: GL's contract: `out` has room for `n` names (ffvk returns n or none).
         unsafe { ffi::write(out, &names) }
     };
-    glDeleteTextures(n: i32, p: *const u32) => |c| match /* SAFETY: `n` names. */ unsafe { ffi::read(p, n.max(0) as usize) } {
-        Some(v) if n >= 0 => c.gl.delete_textures(&v),
-        _ => c.record(gl::INVALID_VALUE),
+    glDeleteTextures(n: i32, p: *const u32) => |c| {
+        // SAFETY: `n` names.
+        let read = unsafe { ffi::read(p, n.max(0) as usize) };
+        match read {
+            Some(v) if n >= 0 => c.gl.delete_textures(&v),
+            _ => c.record(gl::INVALID_VALUE),
+        }
     };
     glBindTexture(target: u32, name: u32) => |c| c.gl.bind_texture(target, name);
     glIsTexture(name: u32) -> u8 = 0 => |c| u8::from(c.gl.is_texture(name));
@@ -111,32 +126,93 @@ exports! { procs;
     glTexImage2D(target: u32, level: i32, internal: i32, w: i32, h: i32, border: i32, format: u32, ty: u32, p: *const c_void) => |c| {
         // SAFETY: GL's contract, see `image`.
         let px = unsafe { image(c, w, h, format, ty, p) };
-        c.gl.tex_image_2d(target, level, internal, w, h, border, format, ty, px)
+        c.gl.tex_image_2d(target, level, internal, w, h, border, format, ty, px.as_deref())
     };
     glTexSubImage2D(target: u32, level: i32, x: i32, y: i32, w: i32, h: i32, format: u32, ty: u32, p: *const c_void) => |c| {
         // SAFETY: GL's contract, see `image`.
         match unsafe { image(c, w, h, format, ty, p) } {
-            Some(px) => c.gl.tex_sub_image_2d(target, level, x, y, w, h, format, ty, px),
+            Some(px) => c.gl.tex_sub_image_2d(target, level, x, y, w, h, format, ty, &px),
             None => c.record(gl::INVALID_VALUE),
         }
     };
     glCopyTexImage2D(target: u32, level: i32, internal: u32, x: i32, y: i32, w: i32, h: i32, border: i32) => |c| c.gl.copy_tex_image_2d(target, level, internal, x, y, w, h, border);
     glCopyTexSubImage2D(target: u32, level: i32, xo: i32, yo: i32, x: i32, y: i32, w: i32, h: i32) => |c| c.gl.copy_tex_sub_image_2d(target, level, xo, yo, x, y, w, h);
+    glTexImage1D(target: u32, level: i32, internal: i32, w: i32, border: i32, format: u32, ty: u32, p: *const c_void) => |c| {
+        // SAFETY: GL's contract, see `image` (a 1D image is one row).
+        let px = unsafe { image(c, w, 1, format, ty, p) };
+        c.gl.tex_image_1d(target, level, internal, w, border, format, ty, px.as_deref())
+    };
+    glTexSubImage1D(target: u32, level: i32, x: i32, w: i32, format: u32, ty: u32, p: *const c_void) => |c| {
+        // SAFETY: GL's contract, see `image`.
+        match unsafe { image(c, w, 1, format, ty, p) } {
+            Some(px) => c.gl.tex_sub_image_1d(target, level, x, w, format, ty, &px),
+            None => c.record(gl::INVALID_VALUE),
+        }
+    };
+    glCopyTexImage1D(target: u32, level: i32, internal: u32, x: i32, y: i32, w: i32, border: i32) => |c| c.gl.copy_tex_image_1d(target, level, internal, x, y, w, border);
+    glCopyTexSubImage1D(target: u32, level: i32, xo: i32, x: i32, y: i32, w: i32) => |c| c.gl.copy_tex_sub_image_1d(target, level, xo, x, y, w);
     glGenerateMipmap(target: u32) => |c| c.gl.generate_mipmap(target);
+    glGetTexLevelParameteriv(target: u32, level: i32, pname: u32, out: *mut i32) => |c| {
+        let v = c.gl.get_tex_level_parameter_i(target, level, pname);
+        // SAFETY: GL's contract: `out` has room for the one value these queries return.
+        unsafe { crate::ffi::write(out, &[v]) }
+    };
+    glGetTexLevelParameterfv(target: u32, level: i32, pname: u32, out: *mut f32) => |c| {
+        let v = c.gl.get_tex_level_parameter_i(target, level, pname) as f32;
+        // SAFETY: as glGetTexLevelParameteriv.
+        unsafe { crate::ffi::write(out, &[v]) }
+    };
     glGenerateMipmapEXT(target: u32) => |c| c.gl.generate_mipmap(target);
     glTexParameteri(target: u32, pname: u32, v: i32) => |c| tex_param(c, target, pname, f64::from(v));
     glTexParameterf(target: u32, pname: u32, v: f32) => |c| tex_param(c, target, pname, f64::from(v));
-    // SAFETY (the …v forms below): GL's contract, see `params`.
-    glTexParameteriv(target: u32, pname: u32, p: *const i32) => |c| tex_param_v(c, target, pname, unsafe { params(pname, p, true) });
-    glTexParameterfv(target: u32, pname: u32, p: *const f32) => |c| tex_param_v(c, target, pname, unsafe { params(pname, p, false) });
+    glTexParameteriv(target: u32, pname: u32, p: *const i32) => |c| {
+        // SAFETY: GL's contract, see `params`.
+        let read = unsafe { params(pname, p, true) };
+        tex_param_v(c, target, pname, read)
+    };
+    glTexParameterfv(target: u32, pname: u32, p: *const f32) => |c| {
+        // SAFETY: GL's contract, see `params`.
+        let read = unsafe { params(pname, p, false) };
+        tex_param_v(c, target, pname, read)
+    };
     glTexEnvi(target: u32, pname: u32, v: i32) => |c| c.gl.tex_env_i(target, pname, v);
     glTexEnvf(target: u32, pname: u32, v: f32) => |c| if is_real(pname) { c.gl.tex_env_f(target, pname, v) } else { c.gl.tex_env_i(target, pname, v as i32) };
-    glTexEnviv(target: u32, pname: u32, p: *const i32) => |c| tex_env_v(c, target, pname, unsafe { params(pname, p, true) });
-    glTexEnvfv(target: u32, pname: u32, p: *const f32) => |c| tex_env_v(c, target, pname, unsafe { params(pname, p, false) });
+    glTexEnviv(target: u32, pname: u32, p: *const i32) => |c| {
+        // SAFETY: GL's contract, see `params`.
+        let read = unsafe { params(pname, p, true) };
+        tex_env_v(c, target, pname, read)
+    };
+    glTexEnvfv(target: u32, pname: u32, p: *const f32) => |c| {
+        // SAFETY: GL's contract, see `params`.
+        let read = unsafe { params(pname, p, false) };
+        tex_env_v(c, target, pname, read)
+    };
+    glGetTexEnvfv(target: u32, pname: u32, out: *mut f32) => |c| {
+        let v = c.gl.get_tex_env_fv(target, pname);
+        // SAFETY: GL's contract: `out` has room for every value of `pname` (4 at most).
+        unsafe { crate::ffi::write(out, &v) }
+    };
+    glGetTexEnviv(target: u32, pname: u32, out: *mut i32) => |c| {
+        let v = c.gl.get_tex_env_iv(target, pname);
+        // SAFETY: as glGetTexEnvfv.
+        unsafe { crate::ffi::write(out, &v) }
+    };
     glTexGeni(coord: u32, pname: u32, v: i32) => |c| c.gl.tex_gen_i(coord, pname, v);
     glTexGenf(coord: u32, pname: u32, v: f32) => |c| c.gl.tex_gen_i(coord, pname, v as i32);
     glTexGend(coord: u32, pname: u32, v: f64) => |c| c.gl.tex_gen_i(coord, pname, v as i32);
-    glTexGeniv(coord: u32, pname: u32, p: *const i32) => |c| tex_gen_v(c, coord, pname, unsafe { params(pname, p, false) });
-    glTexGenfv(coord: u32, pname: u32, p: *const f32) => |c| tex_gen_v(c, coord, pname, unsafe { params(pname, p, false) });
-    glTexGendv(coord: u32, pname: u32, p: *const f64) => |c| tex_gen_v(c, coord, pname, unsafe { params(pname, p, false) });
+    glTexGeniv(coord: u32, pname: u32, p: *const i32) => |c| {
+        // SAFETY: GL's contract, see `params`.
+        let read = unsafe { params(pname, p, false) };
+        tex_gen_v(c, coord, pname, read)
+    };
+    glTexGenfv(coord: u32, pname: u32, p: *const f32) => |c| {
+        // SAFETY: GL's contract, see `params`.
+        let read = unsafe { params(pname, p, false) };
+        tex_gen_v(c, coord, pname, read)
+    };
+    glTexGendv(coord: u32, pname: u32, p: *const f64) => |c| {
+        // SAFETY: GL's contract, see `params`.
+        let read = unsafe { params(pname, p, false) };
+        tex_gen_v(c, coord, pname, read)
+    };
 }

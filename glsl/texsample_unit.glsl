@@ -1,0 +1,74 @@
+// One texture unit's texel: sample the unit's target and expand it per base format into
+// tx[UI] (read by this unit's environment and by GL_COMBINE's crossbar).
+// Included by ff.frag once per unit with UI, U_TARGET, U_CLAMP, U_EXPAND, U_SAMPLER, U_TC
+// (the unit's coordinate varying), U_POLYCUBE and U_PCIDX (its polycube index sampler).
+#if (SPRITE_UNITS & (1 << UI)) != 0
+// GL_COORD_REPLACE: the point sprite coordinate (s, t, 0, 1) replaces the unit's.
+#undef U_TC
+#define U_TC vec4(sprite_coord, 0.0, 1.0)
+#endif
+#if U_TARGET == TARGET_2D && U_POLYCUBE != 0
+    // PolyCube-Maps: (s, t, r) / q projected onto the polycube, the atlas sampled there with
+    // gradients of that 3D coordinate (glsl/polycube.glsl).
+    t = polycube_sample(U_PCIDX, ivec3(u.polycube[2 * UI].xyz), ivec3(u.polycube[2 * UI + 1].xyz), U_SAMPLER,
+                        U_TC.xyz / U_TC.w, u.polycube[2 * UI].w, u.polycube[2 * UI + 1].w);
+#elif U_TARGET == TARGET_2D
+    {
+        vec4 tc = U_TC;
+#if U_CLAMP != 0
+        // Legacy GL_CLAMP: saturate the projected coordinate, but take the LOD from the
+        // unclamped one (as Mesa's nir_lower_tex saturate_src does). MIRROR_CLAMP*_EXT
+        // mirror it once first (bits 4-5).
+        vec2 st = tc.xy / tc.w;
+        vec2 cst = st;
+#if (U_CLAMP & 16) != 0
+        cst.x = abs(cst.x);
+#endif
+#if (U_CLAMP & 32) != 0
+        cst.y = abs(cst.y);
+#endif
+#if (U_CLAMP & 1) != 0
+        cst.x = clamp(cst.x, 0.0, 1.0);
+#endif
+#if (U_CLAMP & 2) != 0
+        cst.y = clamp(cst.y, 0.0, 1.0);
+#endif
+        t = textureGrad(U_SAMPLER, cst, dFdx(st), dFdy(st));
+#else
+        t = textureProj(U_SAMPLER, tc);
+#endif
+    }
+#elif U_TARGET == TARGET_1D
+    {
+        // A 1D texture is a 2D image of height 1, read at its row's centre: no filter or
+        // wrap in t reaches another row, and the LOD comes from s alone (GL 2.1 §3.8.8).
+        float s = U_TC.x / U_TC.w;
+        float cs = s;
+#if (U_CLAMP & 16) != 0
+        cs = abs(cs);
+#endif
+#if (U_CLAMP & 1) != 0
+        cs = clamp(cs, 0.0, 1.0);
+#endif
+        t = textureGrad(U_SAMPLER, vec2(cs, 0.5), vec2(dFdx(s), 0.0), vec2(dFdy(s), 0.0));
+    }
+#elif U_TARGET == TARGET_CUBE
+    {
+        vec3 str = U_TC.xyz;
+#if U_CLAMP != 0
+        // GL_CLAMP on a cube map acts on the face coordinates, which the (non-seamless)
+        // sampler clamps per face; CLAMP_TO_BORDER/EDGE selection is done on the sampler.
+#endif
+        t = texture(U_SAMPLER, str);
+    }
+#endif
+#if U_TARGET != TARGET_NONE
+    // The texel as its base format defines it (GL 2.1 table 3.15). The expansion is a
+    // literal in the specialised variant, a uniform read in the general one.
+    if (U_EXPAND == EXPAND_RGB) t.a = 1.0;
+    else if (U_EXPAND == EXPAND_LUMINANCE) t = vec4(t.rrr, 1.0);
+    else if (U_EXPAND == EXPAND_LUMINANCE_ALPHA) t = vec4(t.rrr, t.a);
+    else if (U_EXPAND == EXPAND_INTENSITY) t = t.rrrr;
+    else if (U_EXPAND == EXPAND_ALPHA) t = vec4(0.0, 0.0, 0.0, t.a);
+    tx[UI] = t;
+#endif
