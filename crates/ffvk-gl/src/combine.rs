@@ -78,8 +78,8 @@ impl Default for CombineKey {
 
 fn shift(scale: f32) -> u8 {
     match scale {
-        s if s == 4.0 => 2,
-        s if s == 2.0 => 1,
+        4.0 => 2,
+        2.0 => 1,
         _ => 0,
     }
 }

@@ -96,25 +96,6 @@ pub(crate) fn draw_width(width: f32) -> f32 {
     }
 }
 
-/// glEnable/glDisable of a line cap; false if `cap` is not one.
-pub(crate) fn set_cap(l: &mut LineState, cap: GLenum, on: bool) -> bool {
-    match cap {
-        gl::LINE_STIPPLE => l.stipple = on,
-        gl::LINE_SMOOTH => l.smooth = on,
-        _ => return false,
-    }
-    true
-}
-
-/// glIsEnabled of a line cap.
-pub(crate) fn is_enabled(l: &LineState, cap: GLenum) -> Option<bool> {
-    match cap {
-        gl::LINE_STIPPLE => Some(l.stipple),
-        gl::LINE_SMOOTH => Some(l.smooth),
-        _ => None,
-    }
-}
-
 /// glGet of line state and limits.
 pub(crate) fn get(l: &LineState, width: f32, pname: GLenum) -> Option<Vec<f32>> {
     Some(match pname {

@@ -169,25 +169,6 @@ pub(crate) fn tex_env<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum, value: 
     }
 }
 
-/// glEnable/glDisable of a point cap; false if `cap` is not one.
-pub(crate) fn set_cap(p: &mut PointState, cap: GLenum, on: bool) -> bool {
-    match cap {
-        gl::POINT_SMOOTH => p.smooth = on,
-        POINT_SPRITE => p.sprite = on,
-        _ => return false,
-    }
-    true
-}
-
-/// glIsEnabled of a point cap.
-pub(crate) fn is_enabled(p: &PointState, cap: GLenum) -> Option<bool> {
-    match cap {
-        gl::POINT_SMOOTH => Some(p.smooth),
-        POINT_SPRITE => Some(p.sprite),
-        _ => None,
-    }
-}
-
 /// glGet of point state.
 pub(crate) fn get(p: &PointState, pname: GLenum) -> Option<Vec<f32>> {
     Some(match pname {

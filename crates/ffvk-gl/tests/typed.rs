@@ -269,7 +269,6 @@ fn families_have_gl_values_and_round_trip() {
         (C::AutoNormal, gl::AUTO_NORMAL),
         (C::VertexProgramPointSize, 0x8642),
         (C::VertexProgramTwoSide, 0x8643),
-        (C::Texture1D, gl::TEXTURE_1D),
         (C::Texture3D, gl::TEXTURE_3D),
         (C::TextureRectangle, 0x84F5),
     ];

@@ -87,8 +87,16 @@ pub fn uber_structure(key: &ShaderKey) -> Option<ShaderKey> {
     let mut s = ShaderKey::default();
     for i in 0..MAX_UNITS {
         let VertexUnitKey { enabled, texgen: _, texmat: _ } = vs_units[i];
-        let FragmentUnitKey { target, env_color: _, env_alpha: _, gl_clamp, mirror, expand: _, combine: _, polycube: _ } =
-            fs_units[i];
+        let FragmentUnitKey {
+            target,
+            env_color: _,
+            env_alpha: _,
+            gl_clamp,
+            mirror,
+            expand: _,
+            combine: _,
+            polycube: _,
+        } = fs_units[i];
         s.vs.units[i].enabled = enabled;
         s.fs.units[i].target = target;
         s.fs.units[i].gl_clamp = gl_clamp;
