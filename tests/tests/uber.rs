@@ -2,7 +2,8 @@
 //! "no stall when a new state combination first appears"): the same scene through ffvk
 //! forced onto the general variant (`UberMode::Force`) and with specialised pipelines only
 //! (`UberMode::Off`), over lighting, texgen, texture environments and base formats, the
-//! alpha test, fog, colour material and normal rescaling; and the default hybrid mode, whose
+//! alpha test, fog, colour material and normal rescaling, a user clip plane, mirror clamping
+//! and the stencil test; and the default hybrid mode, whose
 //! worker thread compiles specialised pipelines while the general one draws, validation
 //! clean (synchronization validation included) and leak-free at teardown.
 
@@ -159,6 +160,27 @@ const CASES: &[Case] = &[
         env(g, gl::MODULATE);
         g.enable(gl::ALPHA_TEST);
         g.alpha_func(gl::LEQUAL, 0.5);
+    }),
+    // Structural facts (their own general variant): a user clip plane (gl_ClipDistance);
+    // then mirror-clamped coordinates with the stencil test writing (pipeline state and the
+    // stencil attachment carried into the general pipeline).
+    ("clip_plane_modulate", |g| {
+        env(g, gl::MODULATE);
+        g.clip_plane(gl::CLIP_PLANE0, [1.0, 0.3, 0.0, 0.1]);
+        g.enable(gl::CLIP_PLANE0);
+    }),
+    ("mirror_clamp_stencil_replace", |g| {
+        env(g, gl::REPLACE);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::MIRROR_CLAMP_TO_EDGE_EXT as i32);
+        g.matrix_mode(gl::TEXTURE);
+        g.translate_f(-0.5, 0.0, 0.0);
+        g.scale_f(3.0, 1.0, 1.0);
+        g.matrix_mode(gl::MODELVIEW);
+        g.clear_stencil(0);
+        g.clear(gl::STENCIL_BUFFER_BIT);
+        g.enable(gl::STENCIL_TEST);
+        g.stencil_func(gl::ALWAYS, 1, 0xff);
+        g.stencil_op(gl::KEEP, gl::KEEP, gl::INCR);
     }),
 ];
 
