@@ -32,6 +32,7 @@ layout(std140, set = 0, binding = 0) uniform Draw {
     vec4 viewport;           // x, y, width, height
     vec4 polycube[16];       // polycube units: [2u] index origin, tile; [2u + 1] dims, gutter
     uvec4 stipple[8];        // polygon stipple: row y is stipple[y / 4][y % 4], bit x drawn
+    uvec4 uber[5];           // key fields of the general variant (ffvk-shadergen uber.rs)
 } u;
 
 // The named codes key fields are compared with (TARGET_*, GEN_*, ENV_RGB_*, ENV_A_*,

@@ -10,30 +10,17 @@
         vec4 cc = u.env_color[UI];
         vec3 rgb;
         float a;
-#if U_ENV_RGB == ENV_RGB_PREV
-        rgb = p.rgb;
-#elif U_ENV_RGB == ENV_RGB_TEX
-        rgb = t.rgb;
-#elif U_ENV_RGB == ENV_RGB_MODULATE
-        rgb = p.rgb * t.rgb;
-#elif U_ENV_RGB == ENV_RGB_DECAL
-        rgb = mix(p.rgb, t.rgb, t.a);
-#elif U_ENV_RGB == ENV_RGB_BLEND
-        rgb = mix(p.rgb, cc.rgb, t.rgb);
-#else
-        rgb = min(p.rgb + t.rgb, vec3(1.0));
-#endif
-#if U_ENV_A == ENV_A_PREV
-        a = p.a;
-#elif U_ENV_A == ENV_A_TEX
-        a = t.a;
-#elif U_ENV_A == ENV_A_MODULATE
-        a = p.a * t.a;
-#elif U_ENV_A == ENV_A_BLEND
-        a = mix(p.a, cc.a, t.a);
-#else
-        a = min(p.a + t.a, 1.0);
-#endif
+        if (U_ENV_RGB == ENV_RGB_PREV) rgb = p.rgb;
+        else if (U_ENV_RGB == ENV_RGB_TEX) rgb = t.rgb;
+        else if (U_ENV_RGB == ENV_RGB_MODULATE) rgb = p.rgb * t.rgb;
+        else if (U_ENV_RGB == ENV_RGB_DECAL) rgb = mix(p.rgb, t.rgb, t.a);
+        else if (U_ENV_RGB == ENV_RGB_BLEND) rgb = mix(p.rgb, cc.rgb, t.rgb);
+        else rgb = min(p.rgb + t.rgb, vec3(1.0));
+        if (U_ENV_A == ENV_A_PREV) a = p.a;
+        else if (U_ENV_A == ENV_A_TEX) a = t.a;
+        else if (U_ENV_A == ENV_A_MODULATE) a = p.a * t.a;
+        else if (U_ENV_A == ENV_A_BLEND) a = mix(p.a, cc.a, t.a);
+        else a = min(p.a + t.a, 1.0);
         p = vec4(rgb, a);
     }
 #endif

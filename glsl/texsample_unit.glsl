@@ -63,17 +63,12 @@
     }
 #endif
 #if U_TARGET != TARGET_NONE
-    // The texel as its base format defines it (GL 2.1 table 3.15).
-#if U_EXPAND == EXPAND_RGB
-    t.a = 1.0;
-#elif U_EXPAND == EXPAND_LUMINANCE
-    t = vec4(t.rrr, 1.0);
-#elif U_EXPAND == EXPAND_LUMINANCE_ALPHA
-    t = vec4(t.rrr, t.a);
-#elif U_EXPAND == EXPAND_INTENSITY
-    t = t.rrrr;
-#elif U_EXPAND == EXPAND_ALPHA
-    t = vec4(0.0, 0.0, 0.0, t.a);
-#endif
+    // The texel as its base format defines it (GL 2.1 table 3.15). The expansion is a
+    // literal in the specialised variant, a uniform read in the general one.
+    if (U_EXPAND == EXPAND_RGB) t.a = 1.0;
+    else if (U_EXPAND == EXPAND_LUMINANCE) t = vec4(t.rrr, 1.0);
+    else if (U_EXPAND == EXPAND_LUMINANCE_ALPHA) t = vec4(t.rrr, t.a);
+    else if (U_EXPAND == EXPAND_INTENSITY) t = t.rrrr;
+    else if (U_EXPAND == EXPAND_ALPHA) t = vec4(0.0, 0.0, 0.0, t.a);
     tx[UI] = t;
 #endif

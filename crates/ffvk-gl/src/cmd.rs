@@ -91,6 +91,10 @@ pub struct DrawUniforms {
     pub polycube: [[f32; 4]; UNITS * 2],
     /// Polygon stipple rows: row y is word y % 4 of vector y / 4 (bit x: drawn).
     pub stipple: [[u32; 4]; 8],
+    /// The key fields the general (uber) shader variant reads at run time; zero here,
+    /// filled by the renderer only for draws it draws with that variant
+    /// (`ffvk_shadergen::uber_words`).
+    pub uber: [[u32; 4]; 5],
 }
 
 /// Primitive class after GL primitive assembly (quads, strips, fans, loops and polygons
