@@ -334,6 +334,9 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("point_parameter_i", Compiled, none, |g| { g.point_parameter_i(ffvk_gl::points::POINT_SIZE_MAX, 8); String::new() }),
     ("point_parameter_iv", Compiled, none, |g| { g.point_parameter_iv(ffvk_gl::points::POINT_FADE_THRESHOLD_SIZE, &[2]); String::new() }),
     ("line_stipple", Compiled, none, |g| { g.line_stipple(3, 0x0f0f); String::new() }),
+    ("polygon_stipple", Compiled, |g| { g.enable(gl::POLYGON_STIPPLE); String::new() }, |g| { g.polygon_stipple(&[0xA5; 128]); String::new() }),
+    ("get_polygon_stipple", ImmediateUnseen, none, |g| { let mut v = [0u8; 128]; g.get_polygon_stipple(&mut v); format!("{:?}", &v[..8]) }),
+    ("edge_flag", Compiled, none, |g| { g.edge_flag(false); String::new() }),
     ("tex_image_1d", Compiled, unit_1d_on, |g| { g.tex_image_1d(gl::TEXTURE_1D, 0, gl::RGBA as i32, 2, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&[200; 8])); String::new() }),
     ("tex_sub_image_1d", Compiled, tex1d, |g| { g.tex_sub_image_1d(gl::TEXTURE_1D, 0, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE, &[9; 4]); String::new() }),
     ("copy_tex_image_1d", Compiled, tex1d, |g| { g.copy_tex_image_1d(gl::TEXTURE_1D, 0, gl::RGBA, 0, 0, 4, 0); String::new() }),
@@ -439,6 +442,7 @@ const PNAMES: &[GLenum] = &[
     gl::TEXTURE_BINDING_1D,
     gl::ARRAY_BUFFER_BINDING,
     gl::LIST_BASE,
+    gl::EDGE_FLAG,
 ];
 
 /// What a context shows: a draw's commands (with the state it captures), every value in
@@ -572,6 +576,7 @@ const NOT_REPLAYED: &[(&str, &str)] = &[
     ("get_tex_parameter_iv", QUERY),
     ("get_tex_gen_fv", QUERY),
     ("get_tex_gen_iv", QUERY),
+    ("get_polygon_stipple", QUERY),
     ("is_buffer", QUERY),
     ("get_buffer_sub_data", QUERY),
     ("get_buffer_parameter_i", QUERY),
