@@ -29,6 +29,29 @@ fn get_count(pname: GLenum) -> usize {
     }
 }
 
+/// A GL getter's first `n` values: `fill` writes into 16 slots preset to NaN; none written
+/// (GL recorded an error) gives an empty result.
+fn query_floats(n: usize, fill: impl FnOnce(*mut f32)) -> Vec<f32> {
+    let mut v = vec![f32::NAN; 16];
+    fill(v.as_mut_ptr());
+    if v[0].is_nan() {
+        return Vec::new();
+    }
+    v.truncate(n);
+    v
+}
+
+/// [`query_floats`] for integer getters (slots preset to `i32::MIN`).
+fn query_ints(n: usize, fill: impl FnOnce(*mut i32)) -> Vec<i32> {
+    let mut v = vec![i32::MIN; 16];
+    fill(v.as_mut_ptr());
+    if v[0] == i32::MIN {
+        return Vec::new();
+    }
+    v.truncate(n);
+    v
+}
+
 /// `params` copied into a fixed buffer, zero-filled, so GL may read the up to 4 values a
 /// `gl*fv` pname takes even when the caller passed fewer.
 fn padded(params: &[f32]) -> [f32; 16] {
@@ -417,120 +440,64 @@ impl Gl for RefGl {
         self.checked_draw_elements(mode, ty, indices.as_ptr().cast(), n, max)
     }
     fn get_tex_parameter_fv(&mut self, target: GLenum, pname: GLenum) -> Vec<f32> {
-        let n = if pname == c::TEXTURE_BORDER_COLOR { 4 } else { 1 };
-        let mut v = vec![f32::NAN; 16];
         let g = self.current();
         // SAFETY: context current; GL writes at most 4 floats for a texture parameter.
-        unsafe { g.GetTexParameterfv(target, pname, v.as_mut_ptr()) };
-        if v[0].is_nan() {
-            return Vec::new();
-        }
-        v.truncate(n);
-        v
+        query_floats(if pname == c::TEXTURE_BORDER_COLOR { 4 } else { 1 }, |out| unsafe {
+            g.GetTexParameterfv(target, pname, out)
+        })
     }
     fn get_tex_parameter_iv(&mut self, target: GLenum, pname: GLenum) -> Vec<i32> {
-        let n = if pname == c::TEXTURE_BORDER_COLOR { 4 } else { 1 };
-        let mut v = vec![i32::MIN; 16];
         let g = self.current();
         // SAFETY: context current; GL writes at most 4 integers for a texture parameter.
-        unsafe { g.GetTexParameteriv(target, pname, v.as_mut_ptr()) };
-        if v[0] == i32::MIN {
-            return Vec::new();
-        }
-        v.truncate(n);
-        v
+        query_ints(if pname == c::TEXTURE_BORDER_COLOR { 4 } else { 1 }, |out| unsafe {
+            g.GetTexParameteriv(target, pname, out)
+        })
     }
     fn get_tex_gen_fv(&mut self, coord: GLenum, pname: GLenum) -> Vec<f32> {
-        let n = if pname == c::TEXTURE_GEN_MODE { 1 } else { 4 };
-        let mut v = vec![f32::NAN; 16];
         let g = self.current();
         // SAFETY: context current; GL writes at most 4 floats for a texgen parameter.
-        unsafe { g.GetTexGenfv(coord, pname, v.as_mut_ptr()) };
-        if v[0].is_nan() {
-            return Vec::new();
-        }
-        v.truncate(n);
-        v
+        query_floats(if pname == c::TEXTURE_GEN_MODE { 1 } else { 4 }, |out| unsafe {
+            g.GetTexGenfv(coord, pname, out)
+        })
     }
     fn get_tex_gen_iv(&mut self, coord: GLenum, pname: GLenum) -> Vec<i32> {
-        let n = if pname == c::TEXTURE_GEN_MODE { 1 } else { 4 };
-        let mut v = vec![i32::MIN; 16];
         let g = self.current();
         // SAFETY: context current; GL writes at most 4 integers for a texgen parameter.
-        unsafe { g.GetTexGeniv(coord, pname, v.as_mut_ptr()) };
-        if v[0] == i32::MIN {
-            return Vec::new();
-        }
-        v.truncate(n);
-        v
+        query_ints(if pname == c::TEXTURE_GEN_MODE { 1 } else { 4 }, |out| unsafe { g.GetTexGeniv(coord, pname, out) })
     }
     fn get_tex_env_fv(&mut self, target: GLenum, pname: GLenum) -> Vec<f32> {
-        let n = if pname == c::TEXTURE_ENV_COLOR { 4 } else { 1 };
-        let mut v = vec![f32::NAN; 16];
         let g = self.current();
         // SAFETY: context current; GL writes at most 4 floats for a glGetTexEnvfv pname.
-        unsafe { g.GetTexEnvfv(target, pname, v.as_mut_ptr()) };
-        if v[0].is_nan() {
-            return Vec::new();
-        }
-        v.truncate(n);
-        v
+        query_floats(if pname == c::TEXTURE_ENV_COLOR { 4 } else { 1 }, |out| unsafe {
+            g.GetTexEnvfv(target, pname, out)
+        })
     }
     fn get_tex_env_iv(&mut self, target: GLenum, pname: GLenum) -> Vec<i32> {
-        let n = if pname == c::TEXTURE_ENV_COLOR { 4 } else { 1 };
-        let mut v = vec![i32::MIN; 16];
         let g = self.current();
         // SAFETY: context current; GL writes at most 4 integers for a glGetTexEnviv pname.
-        unsafe { g.GetTexEnviv(target, pname, v.as_mut_ptr()) };
-        if v[0] == i32::MIN {
-            return Vec::new();
-        }
-        v.truncate(n);
-        v
+        query_ints(if pname == c::TEXTURE_ENV_COLOR { 4 } else { 1 }, |out| unsafe {
+            g.GetTexEnviv(target, pname, out)
+        })
     }
     fn get_light_fv(&mut self, light: GLenum, pname: GLenum) -> Vec<f32> {
-        let mut v = vec![f32::NAN; 16];
         let g = self.current();
         // SAFETY: context current; GL writes at most 4 values for a glGetLightfv pname.
-        unsafe { g.GetLightfv(light, pname, v.as_mut_ptr()) };
-        if v[0].is_nan() {
-            return Vec::new();
-        }
-        v.truncate(get_count(pname));
-        v
+        query_floats(get_count(pname), |out| unsafe { g.GetLightfv(light, pname, out) })
     }
     fn get_light_iv(&mut self, light: GLenum, pname: GLenum) -> Vec<i32> {
-        let mut v = vec![i32::MIN; 16];
         let g = self.current();
         // SAFETY: context current; GL writes at most 4 values for a glGetLightiv pname.
-        unsafe { g.GetLightiv(light, pname, v.as_mut_ptr()) };
-        if v[0] == i32::MIN {
-            return Vec::new();
-        }
-        v.truncate(get_count(pname));
-        v
+        query_ints(get_count(pname), |out| unsafe { g.GetLightiv(light, pname, out) })
     }
     fn get_material_fv(&mut self, face: GLenum, pname: GLenum) -> Vec<f32> {
-        let mut v = vec![f32::NAN; 16];
         let g = self.current();
         // SAFETY: context current; GL writes at most 4 values for a glGetMaterialfv pname.
-        unsafe { g.GetMaterialfv(face, pname, v.as_mut_ptr()) };
-        if v[0].is_nan() {
-            return Vec::new();
-        }
-        v.truncate(get_count(pname));
-        v
+        query_floats(get_count(pname), |out| unsafe { g.GetMaterialfv(face, pname, out) })
     }
     fn get_material_iv(&mut self, face: GLenum, pname: GLenum) -> Vec<i32> {
-        let mut v = vec![i32::MIN; 16];
         let g = self.current();
         // SAFETY: context current; GL writes at most 4 values for a glGetMaterialiv pname.
-        unsafe { g.GetMaterialiv(face, pname, v.as_mut_ptr()) };
-        if v[0] == i32::MIN {
-            return Vec::new();
-        }
-        v.truncate(get_count(pname));
-        v
+        query_ints(get_count(pname), |out| unsafe { g.GetMaterialiv(face, pname, out) })
     }
     fn gen_buffers(&mut self, n: i32) -> Vec<u32> {
         self.gen_buffers_impl(n)
