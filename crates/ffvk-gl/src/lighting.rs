@@ -6,6 +6,7 @@ use glam::{Vec3, Vec4};
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::enums::{ColorMaterialMode, Face};
+use crate::query::Queried;
 use crate::GLenum;
 
 fn vec4(p: &[f32]) -> Option<Vec4> {
@@ -193,44 +194,9 @@ pub(crate) fn color_material<B: Backend>(ctx: &mut GlContext<B>, face: GLenum, m
     ctx.dirty();
 }
 
-/// How glGet*iv converts one float query's values to integers (Mesa's conversions, which
-/// llvmpipe returns: colours map [-1, 1] linearly onto the integer range, other values
-/// truncate or round as Mesa's getters do).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum IntConv {
-    /// Colours: Mesa's FLOAT_TO_INT (2³¹−1 · c, truncated).
-    Color,
-    /// Positions, directions, exponents, cutoffs, attenuations, planes: `(GLint)` truncation.
-    Trunc,
-    /// Shininess and colour indexes: lroundf.
-    Round,
-}
-
-/// A float query's values and their integer conversion.
-pub(crate) struct GetValue(pub(crate) Vec<f32>, pub(crate) IntConv);
-
-impl GetValue {
-    /// The glGet*fv values.
-    pub(crate) fn floats(self) -> Vec<f32> {
-        self.0
-    }
-    /// The glGet*iv values.
-    pub(crate) fn ints(self) -> Vec<i32> {
-        let conv = self.1;
-        self.0
-            .into_iter()
-            .map(|v| match conv {
-                IntConv::Color => (2147483647.0 * f64::from(v)) as i32,
-                IntConv::Trunc => v as i32,
-                IntConv::Round => v.round() as i32,
-            })
-            .collect()
-    }
-}
-
 /// glGetLight{f,i}v: INVALID_ENUM for a light or pname GL does not have. Position and spot
 /// direction are returned in eye space, as glLight stored them.
-pub(crate) fn get_light<B: Backend>(ctx: &mut GlContext<B>, light: GLenum, pname: GLenum) -> Option<GetValue> {
+pub(crate) fn get_light<B: Backend>(ctx: &mut GlContext<B>, light: GLenum, pname: GLenum) -> Option<Queried> {
     if ctx.in_begin() {
         return None;
     }
@@ -238,15 +204,15 @@ pub(crate) fn get_light<B: Backend>(ctx: &mut GlContext<B>, light: GLenum, pname
     let l = ctx.lighting.lights.get(i);
     let v = l.and_then(|l| {
         Some(match pname {
-            gl::AMBIENT => GetValue(l.ambient.to_array().to_vec(), IntConv::Color),
-            gl::DIFFUSE => GetValue(l.diffuse.to_array().to_vec(), IntConv::Color),
-            gl::SPECULAR => GetValue(l.specular.to_array().to_vec(), IntConv::Color),
-            gl::POSITION => GetValue(l.position.to_array().to_vec(), IntConv::Trunc),
-            gl::SPOT_DIRECTION => GetValue(l.spot_direction.to_array().to_vec(), IntConv::Trunc),
-            gl::SPOT_EXPONENT => GetValue(vec![l.spot_exponent], IntConv::Trunc),
-            gl::SPOT_CUTOFF => GetValue(vec![l.spot_cutoff], IntConv::Trunc),
+            gl::AMBIENT => Queried::Color(l.ambient.to_array().to_vec()),
+            gl::DIFFUSE => Queried::Color(l.diffuse.to_array().to_vec()),
+            gl::SPECULAR => Queried::Color(l.specular.to_array().to_vec()),
+            gl::POSITION => Queried::Floats(l.position.to_array().to_vec()),
+            gl::SPOT_DIRECTION => Queried::Floats(l.spot_direction.to_array().to_vec()),
+            gl::SPOT_EXPONENT => Queried::Floats(vec![l.spot_exponent]),
+            gl::SPOT_CUTOFF => Queried::Floats(vec![l.spot_cutoff]),
             gl::CONSTANT_ATTENUATION | gl::LINEAR_ATTENUATION | gl::QUADRATIC_ATTENUATION => {
-                GetValue(vec![l.attenuation[(pname - gl::CONSTANT_ATTENUATION) as usize]], IntConv::Trunc)
+                Queried::Floats(vec![l.attenuation[(pname - gl::CONSTANT_ATTENUATION) as usize]])
             }
             _ => return None,
         })
@@ -262,7 +228,7 @@ pub(crate) fn get_light<B: Backend>(ctx: &mut GlContext<B>, light: GLenum, pname
 
 /// glGetMaterial{f,i}v: face FRONT or BACK (FRONT_AND_BACK is INVALID_ENUM, as in GL).
 /// While COLOR_MATERIAL is enabled the tracked properties read as the current colour.
-pub(crate) fn get_material<B: Backend>(ctx: &mut GlContext<B>, face: GLenum, pname: GLenum) -> Option<GetValue> {
+pub(crate) fn get_material<B: Backend>(ctx: &mut GlContext<B>, face: GLenum, pname: GLenum) -> Option<Queried> {
     if ctx.in_begin() {
         return None;
     }
@@ -273,7 +239,7 @@ pub(crate) fn get_material<B: Backend>(ctx: &mut GlContext<B>, face: GLenum, pna
     };
     let mut m = ctx.lighting.clone();
     latch_color_material(&mut m, ctx.current.color);
-    let color = |v: Vec4| GetValue(v.to_array().to_vec(), IntConv::Color);
+    let color = |v: Vec4| Queried::Color(v.to_array().to_vec());
     let v = f.and_then(|f| {
         let m = &m.material[f];
         Some(match pname {
@@ -281,8 +247,8 @@ pub(crate) fn get_material<B: Backend>(ctx: &mut GlContext<B>, face: GLenum, pna
             gl::DIFFUSE => color(m.diffuse),
             gl::SPECULAR => color(m.specular),
             gl::EMISSION => color(m.emission),
-            gl::SHININESS => GetValue(vec![m.shininess], IntConv::Round),
-            gl::COLOR_INDEXES => GetValue(m.color_indexes.to_vec(), IntConv::Round),
+            gl::SHININESS => Queried::Rounded(vec![m.shininess]),
+            gl::COLOR_INDEXES => Queried::Rounded(m.color_indexes.to_vec()),
             _ => return None,
         })
     });

@@ -236,3 +236,43 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
             .or_else(|| enabled_state(ctx, pname).map(|v| vec![b(v)])),
     }
 }
+
+/// A glGet*{f,i}v value of a family query (texture parameters, texgen, lights, materials)
+/// before the float or integer conversion, which follows Mesa's getters (what llvmpipe
+/// returns).
+pub(crate) enum Queried {
+    /// Enums, integers and booleans (exact in both forms).
+    Ints(Vec<i32>),
+    /// Reals the integer form truncates (positions, directions, planes, cutoffs, ...).
+    Floats(Vec<f32>),
+    /// Reals the integer form rounds (LOD range and bias as Mesa's IROUND; shininess and
+    /// colour indexes as lroundf).
+    Rounded(Vec<f32>),
+    /// Colour components, and TEXTURE_PRIORITY: the integer form maps [-1, 1] onto the
+    /// integer range (Mesa's FLOAT_TO_INT, truncated, saturating).
+    Color(Vec<f32>),
+}
+
+fn float_to_int(v: f32) -> i32 {
+    (2147483647.0 * f64::from(v)) as i32
+}
+
+impl Queried {
+    /// The glGet…fv values.
+    pub(crate) fn floats(self) -> Vec<f32> {
+        match self {
+            Self::Ints(v) => v.into_iter().map(|i| i as f32).collect(),
+            Self::Floats(v) | Self::Rounded(v) | Self::Color(v) => v,
+        }
+    }
+
+    /// The glGet…iv values.
+    pub(crate) fn ints(self) -> Vec<i32> {
+        match self {
+            Self::Ints(v) => v,
+            Self::Floats(v) => v.into_iter().map(|f| f as i32).collect(),
+            Self::Rounded(v) => v.into_iter().map(|f| f.round() as i32).collect(),
+            Self::Color(v) => v.into_iter().map(float_to_int).collect(),
+        }
+    }
+}

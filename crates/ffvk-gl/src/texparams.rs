@@ -5,6 +5,7 @@ use glam::Vec4;
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::enums::{Coord, EnvMode, MagFilter, MinFilter, TexGen, TexGenMode, Wrap};
+use crate::query::Queried;
 use crate::texcalls::active_object;
 use crate::texture::TexTarget;
 use crate::GLenum;
@@ -265,47 +266,6 @@ pub(crate) fn tex_gen<B: Backend>(ctx: &mut GlContext<B>, coord: GLenum, pname: 
     }
 }
 
-/// A glGetTexParameter / glGetTexGen value before the float or integer conversion.
-pub(crate) enum Queried {
-    /// Enums, integers and booleans (exact in both forms).
-    Ints(Vec<i32>),
-    /// Reals (truncated by the integer form).
-    Floats(Vec<f32>),
-    /// Reals the integer form rounds (LOD range and bias, as Mesa's IROUND).
-    Rounded(f32),
-    /// A colour (the integer form maps [0, 1] onto [0, 2³¹−1], Mesa's FLOAT_TO_INT).
-    Color([f32; 4]),
-    /// One value in [0, 1] converted as a colour component (TEXTURE_PRIORITY).
-    Fraction(f32),
-}
-
-fn float_to_int(v: f32) -> i32 {
-    (2147483647.0 * f64::from(v)) as i32
-}
-
-impl Queried {
-    /// The glGet…fv values.
-    pub(crate) fn floats(self) -> Vec<f32> {
-        match self {
-            Self::Ints(v) => v.into_iter().map(|i| i as f32).collect(),
-            Self::Floats(v) => v,
-            Self::Color(c) => c.to_vec(),
-            Self::Fraction(f) | Self::Rounded(f) => vec![f],
-        }
-    }
-
-    /// The glGet…iv values.
-    pub(crate) fn ints(self) -> Vec<i32> {
-        match self {
-            Self::Ints(v) => v,
-            Self::Floats(v) => v.into_iter().map(|f| f as i32).collect(),
-            Self::Color(c) => c.iter().map(|&v| float_to_int(v)).collect(),
-            Self::Fraction(f) => vec![float_to_int(f)],
-            Self::Rounded(f) => vec![f.round() as i32],
-        }
-    }
-}
-
 /// glGetTexParameter{f,i}v of the object bound to `target` on the active unit
 /// (INVALID_ENUM for an unknown target or pname, INVALID_OPERATION inside glBegin/glEnd).
 pub(crate) fn get_tex_parameter<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, pname: GLenum) -> Option<Queried> {
@@ -325,15 +285,15 @@ pub(crate) fn get_tex_parameter<B: Backend>(ctx: &mut GlContext<B>, target: GLen
         gl::TEXTURE_WRAP_S => e(p.wrap[0].gl()),
         gl::TEXTURE_WRAP_T => e(p.wrap[1].gl()),
         gl::TEXTURE_WRAP_R => e(p.wrap[2].gl()),
-        gl::TEXTURE_BORDER_COLOR => Some(Queried::Color(p.border)),
-        gl::TEXTURE_MIN_LOD => Some(Queried::Rounded(p.min_lod)),
-        gl::TEXTURE_MAX_LOD => Some(Queried::Rounded(p.max_lod)),
+        gl::TEXTURE_BORDER_COLOR => Some(Queried::Color(p.border.to_vec())),
+        gl::TEXTURE_MIN_LOD => Some(Queried::Rounded(vec![p.min_lod])),
+        gl::TEXTURE_MAX_LOD => Some(Queried::Rounded(vec![p.max_lod])),
         gl::TEXTURE_BASE_LEVEL => int(p.base_level),
         gl::TEXTURE_MAX_LEVEL => int(p.max_level),
-        gl::TEXTURE_LOD_BIAS => Some(Queried::Rounded(p.lod_bias)),
+        gl::TEXTURE_LOD_BIAS => Some(Queried::Rounded(vec![p.lod_bias])),
         gl::GENERATE_MIPMAP => int(i32::from(p.generate_mipmap)),
         // glPrioritizeTextures/TEXTURE_PRIORITY are accepted and not kept: GL's initial 1.
-        gl::TEXTURE_PRIORITY => Some(Queried::Fraction(1.0)),
+        gl::TEXTURE_PRIORITY => Some(Queried::Color(vec![1.0])),
         gl::TEXTURE_RESIDENT => int(1),
         _ => None,
     };
