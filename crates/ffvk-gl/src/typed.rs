@@ -238,16 +238,6 @@ pub trait TypedGl: Gl {
         v.first().and_then(|&m| TexGenMode::try_from(m as GLenum).ok())
     }
 
-    /// glGetTexGenfv(coord, GL_EYE_PLANE) of the active unit, in eye space.
-    fn eye_plane_value(&mut self, coord: Coord) -> Vec<f32> {
-        self.get_tex_gen_fv(coord.gl(), gl::EYE_PLANE)
-    }
-
-    /// glGetTexGenfv(coord, GL_OBJECT_PLANE) of the active unit.
-    fn object_plane_value(&mut self, coord: Coord) -> Vec<f32> {
-        self.get_tex_gen_fv(coord.gl(), gl::OBJECT_PLANE)
-    }
-
     /// glTexGeni(coord, GL_TEXTURE_GEN_MODE, mode) on the active unit. Generation also
     /// needs [`Capability::TextureGen`] enabled.
     fn set_tex_gen(&mut self, gen: TexGen) {

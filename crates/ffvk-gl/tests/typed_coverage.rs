@@ -88,7 +88,7 @@ const TYPED: &[(&str, &[&str])] = &[
     ("get_tex_env_fv", &["tex_env_value"]),
     ("get_tex_parameter_fv", &["tex_parameter_value"]),
     ("get_tex_parameter_iv", &["tex_parameter_ints"]),
-    ("get_tex_gen_fv", &["tex_gen_value", "eye_plane_value", "object_plane_value"]),
+    ("get_tex_gen_fv", &["tex_gen_value"]),
     ("get_tex_gen_iv", &["tex_gen_ints", "tex_gen_mode_value"]),
     ("get_tex_env_iv", &["tex_env_ints"]),
     ("tex_env_fv", &["set_env_color"]),
