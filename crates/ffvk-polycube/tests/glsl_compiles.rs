@@ -2,8 +2,6 @@
 
 use ffvk_polycube::rotation::PERMS;
 use ffvk_polycube::Class;
-// Linked for its build script (the glslang and SPIRV-Tools archives shaderc needs).
-use ffvk_shadergen as _;
 
 const SOURCE: &str = include_str!("../../../glsl/polycube.glsl");
 
@@ -21,16 +19,16 @@ fn fragment_shader() -> String {
 
 #[test]
 fn polycube_glsl_compiles() {
-    let compiler = shaderc::Compiler::new().expect("shaderc");
-    let mut opts = shaderc::CompileOptions::new().expect("options");
-    opts.set_target_env(shaderc::TargetEnv::Vulkan, shaderc::EnvVersion::Vulkan1_2 as u32);
-    opts.set_optimization_level(shaderc::OptimizationLevel::Performance);
+    let compiler = ffvk_shaderc::Compiler::new().expect("shaderc");
+    let mut opts = ffvk_shaderc::Options::new().expect("options");
+    opts.set_target_vulkan(ffvk_shaderc::VulkanVersion::V1_2);
+    opts.set_optimization(ffvk_shaderc::Optimization::Performance);
     let out = compiler
-        .compile_into_spirv(&fragment_shader(), shaderc::ShaderKind::Fragment, "polycube.frag", "main", Some(&opts))
+        .compile(&fragment_shader(), ffvk_shaderc::ShaderKind::Fragment, "polycube.frag", "main", &opts)
         .unwrap_or_else(|e| panic!("{e}"));
-    assert!(out.get_num_warnings() == 0, "{}", out.get_warning_messages());
+    assert!(out.warnings.is_empty(), "{}", out.warnings);
     // Instruction count of the optimized module, for the cost comparison.
-    let words = out.as_binary();
+    let words = &out.words;
     let (mut i, mut n) = (5, 0);
     while i < words.len() {
         i += (words[i] >> 16).max(1) as usize;

@@ -11,8 +11,6 @@ use ffvk_vk::{
     vk, Buffer, DescriptorWrite, Device, DeviceChoice, Frames, GraphicsDesc, Image, ImageDesc, Instance,
     InstanceOptions, Load, Pipeline, PipelineLayout, Range, Sampler, SamplerDesc, ShaderModule, Usage,
 };
-// Linked for its build script (the glslang and SPIRV-Tools archives shaderc needs).
-use ffvk_shadergen as _;
 use glam::{IVec3, UVec2, Vec2, Vec3};
 use std::collections::{BTreeMap, BTreeSet};
 use std::sync::Arc;
@@ -49,12 +47,11 @@ fn fragment() -> String {
     )
 }
 
-fn compile(src: &str, kind: shaderc::ShaderKind) -> Vec<u32> {
-    let compiler = shaderc::Compiler::new().expect("shaderc");
-    let mut opts = shaderc::CompileOptions::new().expect("options");
-    opts.set_target_env(shaderc::TargetEnv::Vulkan, shaderc::EnvVersion::Vulkan1_2 as u32);
-    let out = compiler.compile_into_spirv(src, kind, "pc", "main", Some(&opts)).unwrap_or_else(|e| panic!("{e}"));
-    out.as_binary().to_vec()
+fn compile(src: &str, kind: ffvk_shaderc::ShaderKind) -> Vec<u32> {
+    let compiler = ffvk_shaderc::Compiler::new().expect("shaderc");
+    let mut opts = ffvk_shaderc::Options::new().expect("options");
+    opts.set_target_vulkan(ffvk_shaderc::VulkanVersion::V1_2);
+    compiler.compile(src, kind, "pc", "main", &opts).unwrap_or_else(|e| panic!("{e}")).words
 }
 
 /// Deterministic xorshift, so the test needs no extra crate.
@@ -125,8 +122,8 @@ impl Gpu {
         let instance = Instance::new(&InstanceOptions { validation: true, extensions: vec![] }).expect("instance");
         let device = Device::new(Arc::new(instance), &DeviceChoice::from_env()).expect("device");
         let layout = PipelineLayout::new(&device, 1).expect("layout");
-        let vs = ShaderModule::new(&device, &compile(VERT, shaderc::ShaderKind::Vertex)).expect("vs");
-        let fs = ShaderModule::new(&device, &compile(&fragment(), shaderc::ShaderKind::Fragment)).expect("fs");
+        let vs = ShaderModule::new(&device, &compile(VERT, ffvk_shaderc::ShaderKind::Vertex)).expect("vs");
+        let fs = ShaderModule::new(&device, &compile(&fragment(), ffvk_shaderc::ShaderKind::Fragment)).expect("fs");
         let desc = GraphicsDesc {
             topology: vk::PrimitiveTopology::TRIANGLE_LIST,
             polygon_mode: vk::PolygonMode::FILL,

@@ -65,7 +65,7 @@ pub fn source(name: &str) -> Option<String> {
 
 /// Compiles GLSL for keys and caches the SPIR-V per stage by that stage's key half.
 pub struct ShaderCompiler {
-    compiler: shaderc::Compiler,
+    compiler: ffvk_shaderc::Compiler,
     vertex: HashMap<VertexKey, Arc<[u32]>>,
     fragment: HashMap<FragmentKey, Arc<[u32]>>,
     /// Compilations done per stage (vertex, fragment).
@@ -75,7 +75,7 @@ pub struct ShaderCompiler {
 impl ShaderCompiler {
     /// Creates the compiler.
     pub fn new() -> Result<Self, ShaderError> {
-        let compiler = shaderc::Compiler::new().map_err(|_| ShaderError::NoCompiler)?;
+        let compiler = ffvk_shaderc::Compiler::new().map_err(|_| ShaderError::NoCompiler)?;
         Ok(Self { compiler, vertex: HashMap::new(), fragment: HashMap::new(), compiled: [0; 2] })
     }
 
@@ -132,25 +132,23 @@ impl ShaderCompiler {
             defines: defines_text.clone(),
         };
         let text = source(file).ok_or_else(|| fail(file.into(), 0, "no such GLSL source".into()))?;
-        let mut opts = shaderc::CompileOptions::new().map_err(|_| ShaderError::NoCompiler)?;
-        opts.set_target_env(shaderc::TargetEnv::Vulkan, shaderc::EnvVersion::Vulkan1_3 as u32);
+        let mut opts = ffvk_shaderc::Options::new().map_err(|_| ShaderError::NoCompiler)?;
+        opts.set_target_vulkan(ffvk_shaderc::VulkanVersion::V1_3);
         // No spirv-opt pass: it would strip unread interface variables, which the
         // validation layer then reports as unconsumed outputs; the driver optimises anyway.
-        opts.set_optimization_level(shaderc::OptimizationLevel::Zero);
-        opts.set_include_callback(|name, _ty, _from, _depth| {
-            source(name)
-                .map(|content| shaderc::ResolvedInclude { resolved_name: name.to_string(), content })
-                .ok_or_else(|| format!("cannot include {name}"))
+        opts.set_optimization(ffvk_shaderc::Optimization::Zero);
+        opts.set_include_resolver(|name| {
+            source(name).map(|content| (name.to_string(), content)).ok_or_else(|| format!("cannot include {name}"))
         });
         for (k, v) in defines {
-            opts.add_macro_definition(k, Some(v));
+            opts.add_macro(k, Some(v));
         }
         let kind = match stage {
-            Stage::Vertex => shaderc::ShaderKind::Vertex,
-            Stage::Fragment => shaderc::ShaderKind::Fragment,
+            Stage::Vertex => ffvk_shaderc::ShaderKind::Vertex,
+            Stage::Fragment => ffvk_shaderc::ShaderKind::Fragment,
         };
-        match self.compiler.compile_into_spirv(&text, kind, file, "main", Some(&opts)) {
-            Ok(a) => Ok(a.as_binary().to_vec()),
+        match self.compiler.compile(&text, kind, file, "main", &opts) {
+            Ok(out) => Ok(out.words),
             Err(e) => {
                 let msg = e.to_string();
                 Err(parse_location(&msg)

@@ -294,20 +294,17 @@ fn vk_err(what: &'static str) -> impl Fn(vk::Result) -> String {
 }
 
 fn compile(
-    compiler: &shaderc::Compiler,
+    compiler: &ffvk_shaderc::Compiler,
     src: &str,
-    kind: shaderc::ShaderKind,
+    kind: ffvk_shaderc::ShaderKind,
     layered: bool,
 ) -> Result<Vec<u32>, String> {
-    let mut opts = shaderc::CompileOptions::new().map_err(|e| e.to_string())?;
-    opts.set_target_env(shaderc::TargetEnv::Vulkan, shaderc::EnvVersion::Vulkan1_2 as u32);
+    let mut opts = ffvk_shaderc::Options::new().map_err(|e| e.to_string())?;
+    opts.set_target_vulkan(ffvk_shaderc::VulkanVersion::V1_2);
     if layered {
-        opts.add_macro_definition("LAYERED", None);
+        opts.add_macro("LAYERED", None);
     }
-    compiler
-        .compile_into_spirv(src, kind, "floor.glsl", "main", Some(&opts))
-        .map(|a| a.as_binary().to_vec())
-        .map_err(|e| e.to_string())
+    compiler.compile(src, kind, "floor.glsl", "main", &opts).map(|a| a.words).map_err(|e| e.to_string())
 }
 
 impl Floor {
@@ -533,8 +530,8 @@ impl Floor {
             ];
             device.update_descriptor_sets(&writes, &[]);
 
-            let compiler = shaderc::Compiler::new().map_err(|e| e.to_string())?;
-            use shaderc::ShaderKind::{Fragment, Vertex};
+            let compiler = ffvk_shaderc::Compiler::new().map_err(|e| e.to_string())?;
+            use ffvk_shaderc::ShaderKind::{Fragment, Vertex};
             let module = |code: Vec<u32>| {
                 device
                     .create_shader_module(&vk::ShaderModuleCreateInfo::default().code(&code), None)

@@ -1,7 +1,13 @@
-// The check itself, shared by this crate's build script (`include!`) and its library (for
-// ffvk-shadergen's build script, which runs it again before linking the archives).
+//! Links Debian's libshaderc and the glslang / SPIRV-Tools archives it needs, or stops the
+//! build with one error line naming the missing Debian packages.
+//!
+//! Why not the `shaderc` crate: its build script (shaderc-sys) falls back to building
+//! shaderc from source when it finds no library, and then panics without cmake instead of
+//! naming the packages; and Debian's `libshaderc.so` is under-linked (glslang's symbols are
+//! undefined without a NEEDED entry), so only the static archives link. Doing both here, in
+//! the one build script that links shaderc, leaves no other script to race.
 
-/// Debian package of each static archive ffvk links.
+/// Each static archive linked, in link order (dependents first), with its Debian package.
 const ARCHIVES: &[(&str, &str)] = &[
     ("shaderc_combined", "libshaderc-dev"),
     ("glslang", "glslang-dev"),
@@ -57,4 +63,16 @@ fn run_check() -> bool {
         println!("cargo::error={}", error_line(&dir, &missing));
     }
     missing.is_empty()
+}
+
+fn main() {
+    if !run_check() {
+        return;
+    }
+    println!("cargo:rustc-link-search=native={}", lib_dir());
+    for (lib, _) in ARCHIVES {
+        println!("cargo:rustc-link-lib=static={lib}");
+    }
+    // glslang and SPIRV-Tools are C++.
+    println!("cargo:rustc-link-lib=dylib=stdc++");
 }
