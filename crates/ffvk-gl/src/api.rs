@@ -813,6 +813,99 @@ pub trait Gl {
     fn get_double_v(&mut self, pname: GLenum) -> Vec<f64> {
         self.get_float_v(pname).into_iter().map(f64::from).collect()
     }
+
+    // Evaluators (GL 2.1 §5.1; `eval.rs`, `evalcoord.rs`).
+    /// glMap1f: `order` control points of `target`'s components, `stride` floats apart
+    /// (an empty slice is GL's NULL). The default does nothing.
+    fn map1_f(&mut self, target: GLenum, u1: f32, u2: f32, stride: i32, order: i32, points: &[f32]) {
+        let _ = (target, u1, u2, stride, order, points);
+    }
+    /// glMap1d (GL converts the values to floats). The default converts and calls
+    /// [`Gl::map1_f`].
+    fn map1_d(&mut self, target: GLenum, u1: f64, u2: f64, stride: i32, order: i32, points: &[f64]) {
+        let p: Vec<f32> = points.iter().map(|&v| v as f32).collect();
+        self.map1_f(target, u1 as f32, u2 as f32, stride, order, &p)
+    }
+    /// glMap2f: `uorder`×`vorder` control points, point (i, j) at `i·ustride + j·vstride`.
+    /// The default does nothing.
+    #[allow(clippy::too_many_arguments)]
+    fn map2_f(
+        &mut self,
+        target: GLenum,
+        u1: f32,
+        u2: f32,
+        ustride: i32,
+        uorder: i32,
+        v1: f32,
+        v2: f32,
+        vstride: i32,
+        vorder: i32,
+        points: &[f32],
+    ) {
+        let _ = (target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points);
+    }
+    /// glMap2d. The default converts and calls [`Gl::map2_f`].
+    #[allow(clippy::too_many_arguments)]
+    fn map2_d(
+        &mut self,
+        target: GLenum,
+        u1: f64,
+        u2: f64,
+        ustride: i32,
+        uorder: i32,
+        v1: f64,
+        v2: f64,
+        vstride: i32,
+        vorder: i32,
+        points: &[f64],
+    ) {
+        let p: Vec<f32> = points.iter().map(|&v| v as f32).collect();
+        let (u1, u2, v1, v2) = (u1 as f32, u2 as f32, v1 as f32, v2 as f32);
+        self.map2_f(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, &p)
+    }
+    /// glMapGrid1f (glMapGrid1d converts). The default does nothing.
+    fn map_grid1_f(&mut self, un: i32, u1: f32, u2: f32) {
+        let _ = (un, u1, u2);
+    }
+    /// glMapGrid2f (glMapGrid2d converts). The default does nothing.
+    fn map_grid2_f(&mut self, un: i32, u1: f32, u2: f32, vn: i32, v1: f32, v2: f32) {
+        let _ = (un, u1, u2, vn, v1, v2);
+    }
+    /// glEvalCoord1f (the d and v forms convert). The default does nothing.
+    fn eval_coord1_f(&mut self, u: f32) {
+        let _ = u;
+    }
+    /// glEvalCoord2f (the d and v forms convert). The default does nothing.
+    fn eval_coord2_f(&mut self, u: f32, v: f32) {
+        let _ = (u, v);
+    }
+    /// glEvalPoint1. The default does nothing.
+    fn eval_point1(&mut self, i: i32) {
+        let _ = i;
+    }
+    /// glEvalPoint2. The default does nothing.
+    fn eval_point2(&mut self, i: i32, j: i32) {
+        let _ = (i, j);
+    }
+    /// glEvalMesh1 (POINT, LINE). The default does nothing.
+    fn eval_mesh1(&mut self, mode: GLenum, i1: i32, i2: i32) {
+        let _ = (mode, i1, i2);
+    }
+    /// glEvalMesh2 (POINT, LINE, FILL). The default does nothing.
+    fn eval_mesh2(&mut self, mode: GLenum, i1: i32, i2: i32, j1: i32, j2: i32) {
+        let _ = (mode, i1, i2, j1, j2);
+    }
+    /// glGetMapfv (COEFF, ORDER, DOMAIN; glGetMapdv widens); empty on error. The default
+    /// returns nothing.
+    fn get_map_fv(&mut self, target: GLenum, query: GLenum) -> Vec<f32> {
+        let _ = (target, query);
+        Vec::new()
+    }
+    /// glGetMapiv (COEFF and DOMAIN rounded); empty on error. The default returns nothing.
+    fn get_map_iv(&mut self, target: GLenum, query: GLenum) -> Vec<i32> {
+        let _ = (target, query);
+        Vec::new()
+    }
 }
 
 /// Native-endian bytes as floats (the default pointer bodies' FLOAT path).

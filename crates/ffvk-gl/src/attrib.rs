@@ -167,5 +167,8 @@ fn pop<B: Backend>(ctx: &mut GlContext<B>) {
     if has(gl::LIST_BIT) {
         ctx.lists.base = s.list_base;
     }
+    if has(gl::EVAL_BIT) {
+        crate::eval::pop(&mut ctx.raster.eval, &s.raster.eval);
+    }
     ctx.dirty();
 }

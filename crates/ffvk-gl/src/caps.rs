@@ -26,12 +26,6 @@ pub struct PendingCaps {
     pub texture_3d: [bool; UNITS],
     /// GL_TEXTURE_RECTANGLE per unit.
     pub texture_rectangle: [bool; UNITS],
-    /// GL_AUTO_NORMAL.
-    pub auto_normal: bool,
-    /// GL_MAP1_x, by [`crate::enums::MapTarget::index`].
-    pub map1: [bool; 9],
-    /// GL_MAP2_x.
-    pub map2: [bool; 9],
 }
 
 /// Flags of capabilities whose effect is nothing in ffvk's configuration (single-sampled
@@ -85,7 +79,6 @@ fn pending(flag: &mut bool, on: bool, why: &'static str) -> Effect {
 const NO_EFFECT: &str = "no effect";
 const NO_ANTIALIASING: &str = "no antialiasing";
 const NO_TEXTURE_TARGET: &str = "ffvk has no textures of this target yet";
-const NO_EVALUATORS: &str = "no evaluators";
 
 fn coord(c: Coord) -> usize {
     (c.gl() - gl::S) as usize
@@ -184,9 +177,9 @@ fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) -> Effect 
         C::ClipPlane(n) => done(&mut r.clip.enabled[n.index() as usize], on),
         C::VertexProgramPointSize => done(&mut i.vertex_program[0], on),
         C::VertexProgramTwoSide => done(&mut i.vertex_program[1], on),
-        C::AutoNormal => pending(&mut p.auto_normal, on, NO_EVALUATORS),
-        C::Map1(m) => pending(&mut p.map1[m.index()], on, NO_EVALUATORS),
-        C::Map2(m) => pending(&mut p.map2[m.index()], on, NO_EVALUATORS),
+        C::AutoNormal => done(&mut r.eval.auto_normal, on),
+        C::Map1(m) => done(&mut r.eval.map1_on[m.index()], on),
+        C::Map2(m) => done(&mut r.eval.map2_on[m.index()], on),
         // Texturing, per unit.
         C::Texture2D => done(&mut u.enabled_2d, on),
         C::TextureCubeMap => done(&mut u.enabled_cube, on),
@@ -240,9 +233,9 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, cap: Capability) -> bool {
         C::ClipPlane(n) => r.clip.enabled[n.index() as usize],
         C::VertexProgramPointSize => i.vertex_program[0],
         C::VertexProgramTwoSide => i.vertex_program[1],
-        C::AutoNormal => p.auto_normal,
-        C::Map1(m) => p.map1[m.index()],
-        C::Map2(m) => p.map2[m.index()],
+        C::AutoNormal => r.eval.auto_normal,
+        C::Map1(m) => r.eval.map1_on[m.index()],
+        C::Map2(m) => r.eval.map2_on[m.index()],
         C::Texture2D => u.enabled_2d,
         C::TextureCubeMap => u.enabled_cube,
         C::TextureGen(c) => u.texgen[coord(c)].enabled,

@@ -863,4 +863,89 @@ impl<B: Backend> Gl for GlContext<B> {
     fn polycube_image(&mut self, index: Option<&crate::polycube::PolycubeIndex<'_>>) {
         crate::polycube::polycube_image(self, index);
     }
+
+    // Evaluators.
+    fn map1_f(&mut self, target: GLenum, u1: f32, u2: f32, stride: i32, order: i32, points: &[f32]) {
+        crate::eval::map(self, false, target, [u1, u2, 0.0, 1.0], [stride, 0], [order, 1], crate::eval::Points::F32(points))
+    }
+
+    fn map1_d(&mut self, target: GLenum, u1: f64, u2: f64, stride: i32, order: i32, points: &[f64]) {
+        let d = [u1 as f32, u2 as f32, 0.0, 1.0];
+        crate::eval::map(self, false, target, d, [stride, 0], [order, 1], crate::eval::Points::F64(points))
+    }
+
+    fn map2_f(
+        &mut self,
+        target: GLenum,
+        u1: f32,
+        u2: f32,
+        ustride: i32,
+        uorder: i32,
+        v1: f32,
+        v2: f32,
+        vstride: i32,
+        vorder: i32,
+        points: &[f32],
+    ) {
+        let p = crate::eval::Points::F32(points);
+        crate::eval::map(self, true, target, [u1, u2, v1, v2], [ustride, vstride], [uorder, vorder], p)
+    }
+
+    fn map2_d(
+        &mut self,
+        target: GLenum,
+        u1: f64,
+        u2: f64,
+        ustride: i32,
+        uorder: i32,
+        v1: f64,
+        v2: f64,
+        vstride: i32,
+        vorder: i32,
+        points: &[f64],
+    ) {
+        let d = [u1 as f32, u2 as f32, v1 as f32, v2 as f32];
+        let p = crate::eval::Points::F64(points);
+        crate::eval::map(self, true, target, d, [ustride, vstride], [uorder, vorder], p)
+    }
+
+    fn map_grid1_f(&mut self, un: i32, u1: f32, u2: f32) {
+        crate::eval::map_grid1(self, un, u1, u2)
+    }
+
+    fn map_grid2_f(&mut self, un: i32, u1: f32, u2: f32, vn: i32, v1: f32, v2: f32) {
+        crate::eval::map_grid2(self, un, u1, u2, vn, v1, v2)
+    }
+
+    fn eval_coord1_f(&mut self, u: f32) {
+        crate::evalcoord::eval_coord1(self, u)
+    }
+
+    fn eval_coord2_f(&mut self, u: f32, v: f32) {
+        crate::evalcoord::eval_coord2(self, u, v)
+    }
+
+    fn eval_point1(&mut self, i: i32) {
+        crate::evalcoord::eval_point1(self, i)
+    }
+
+    fn eval_point2(&mut self, i: i32, j: i32) {
+        crate::evalcoord::eval_point2(self, i, j)
+    }
+
+    fn eval_mesh1(&mut self, mode: GLenum, i1: i32, i2: i32) {
+        crate::evalcoord::eval_mesh1(self, mode, i1, i2)
+    }
+
+    fn eval_mesh2(&mut self, mode: GLenum, i1: i32, i2: i32, j1: i32, j2: i32) {
+        crate::evalcoord::eval_mesh2(self, mode, i1, i2, j1, j2)
+    }
+
+    fn get_map_fv(&mut self, target: GLenum, query: GLenum) -> Vec<f32> {
+        crate::eval::get_map(self, target, query).floats()
+    }
+
+    fn get_map_iv(&mut self, target: GLenum, query: GLenum) -> Vec<i32> {
+        crate::eval::get_map(self, target, query).ints()
+    }
 }

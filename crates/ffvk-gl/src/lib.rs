@@ -28,6 +28,8 @@ mod drawpix;
 mod edges;
 pub mod enums;
 pub mod envmap;
+pub mod eval;
+mod evalcoord;
 mod facade;
 pub mod fbo;
 pub mod fog;

@@ -233,6 +233,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
             .or_else(|| crate::blend::get(r, pname))
             .or_else(|| crate::stencil::get(&r.stencil, ctx.stencil_bits(), pname))
             .or_else(|| crate::drawbuf::get(&r.buffers, pname))
+            .or_else(|| crate::eval::get(&r.eval, pname))
             .or_else(|| enabled_state(ctx, pname).map(|v| vec![b(v)])),
     }
 }

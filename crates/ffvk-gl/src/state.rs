@@ -293,6 +293,8 @@ pub struct Raster {
     pub stencil: crate::stencil::Stencil,
     /// User clip planes (transform group; kept here to travel with the attrib snapshot).
     pub clip: crate::clip::ClipPlanes,
+    /// Evaluators (`eval.rs`).
+    pub eval: crate::eval::Eval,
     /// Logic op and draw/read buffers.
     pub buffers: crate::drawbuf::Buffers,
 }
@@ -339,6 +341,7 @@ impl Raster {
             caps: crate::caps::StoredCaps::default(),
             stencil: crate::stencil::Stencil::default(),
             clip: crate::clip::ClipPlanes::default(),
+            eval: crate::eval::Eval::default(),
             buffers: crate::drawbuf::Buffers::default(),
         }
     }

@@ -915,6 +915,59 @@ pub trait TypedGl: Gl {
         };
         self.get_pointer_v(pname)
     }
+
+    // Evaluators.
+    /// glMap1f.
+    fn map1(&mut self, target: MapTarget, u: [f32; 2], stride: i32, order: i32, points: &[f32]) {
+        self.map1_f(target.gl(), u[0], u[1], stride, order, points);
+    }
+
+    /// glMap1d.
+    fn map1_doubles(&mut self, target: MapTarget, u: [f64; 2], stride: i32, order: i32, points: &[f64]) {
+        self.map1_d(target.gl(), u[0], u[1], stride, order, points);
+    }
+
+    /// glMap2f: domain `[u1, u2, v1, v2]`, strides and orders in u and v.
+    fn map2(&mut self, target: MapTarget, domain: [f32; 4], stride: [i32; 2], order: [i32; 2], points: &[f32]) {
+        let [u1, u2, v1, v2] = domain;
+        self.map2_f(target.gl2(), u1, u2, stride[0], order[0], v1, v2, stride[1], order[1], points);
+    }
+
+    /// glMap2d.
+    fn map2_doubles(&mut self, target: MapTarget, domain: [f64; 4], stride: [i32; 2], order: [i32; 2], points: &[f64]) {
+        let [u1, u2, v1, v2] = domain;
+        self.map2_d(target.gl2(), u1, u2, stride[0], order[0], v1, v2, stride[1], order[1], points);
+    }
+
+    /// glEvalMesh1 (POINT or LINE; FILL is INVALID_ENUM).
+    fn eval_mesh1_mode(&mut self, mode: PolygonMode, i1: i32, i2: i32) {
+        self.eval_mesh1(mode.gl(), i1, i2);
+    }
+
+    /// glEvalMesh2.
+    fn eval_mesh2_mode(&mut self, mode: PolygonMode, i: [i32; 2], j: [i32; 2]) {
+        self.eval_mesh2(mode.gl(), i[0], i[1], j[0], j[1]);
+    }
+
+    /// glGetMapfv of a MAP1 target.
+    fn map1_values(&mut self, target: MapTarget, query: crate::eval::MapQuery) -> Vec<f32> {
+        self.get_map_fv(target.gl(), query.gl())
+    }
+
+    /// glGetMapfv of a MAP2 target.
+    fn map2_values(&mut self, target: MapTarget, query: crate::eval::MapQuery) -> Vec<f32> {
+        self.get_map_fv(target.gl2(), query.gl())
+    }
+
+    /// glGetMapiv of a MAP1 target.
+    fn map1_ints(&mut self, target: MapTarget, query: crate::eval::MapQuery) -> Vec<i32> {
+        self.get_map_iv(target.gl(), query.gl())
+    }
+
+    /// glGetMapiv of a MAP2 target.
+    fn map2_ints(&mut self, target: MapTarget, query: crate::eval::MapQuery) -> Vec<i32> {
+        self.get_map_iv(target.gl2(), query.gl())
+    }
 }
 
 impl<G: Gl + ?Sized> TypedGl for G {}

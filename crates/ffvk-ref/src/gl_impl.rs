@@ -974,4 +974,146 @@ impl Gl for RefGl {
     fn is_renderbuffer(&mut self, rb: u32) -> bool {
         call!(self.IsRenderbuffer(rb)) != 0
     }
+    // Evaluators: the control points are passed through (GL reads what order and stride
+    // say; an empty slice is passed as NULL, which GL refuses with INVALID_VALUE).
+    fn map1_f(&mut self, target: GLenum, u1: f32, u2: f32, stride: i32, order: i32, points: &[f32]) {
+        let p = map_points(points, map_len([stride, 0], [order, 1], target));
+        let g = self.current();
+        // SAFETY: context current; `p` is NULL or holds every value order and stride reach.
+        unsafe { g.Map1f(target, u1, u2, stride, order, p.map_or(std::ptr::null(), |p| p.as_ptr())) }
+    }
+    fn map1_d(&mut self, target: GLenum, u1: f64, u2: f64, stride: i32, order: i32, points: &[f64]) {
+        let p = map_points(points, map_len([stride, 0], [order, 1], target));
+        let g = self.current();
+        // SAFETY: as map1_f.
+        unsafe { g.Map1d(target, u1, u2, stride, order, p.map_or(std::ptr::null(), |p| p.as_ptr())) }
+    }
+    fn map2_f(
+        &mut self,
+        target: GLenum,
+        u1: f32,
+        u2: f32,
+        ustride: i32,
+        uorder: i32,
+        v1: f32,
+        v2: f32,
+        vstride: i32,
+        vorder: i32,
+        points: &[f32],
+    ) {
+        let p = map_points(points, map_len([ustride, vstride], [uorder, vorder], target));
+        let ptr = p.map_or(std::ptr::null(), |p| p.as_ptr());
+        let g = self.current();
+        // SAFETY: as map1_f.
+        unsafe { g.Map2f(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, ptr) }
+    }
+    fn map2_d(
+        &mut self,
+        target: GLenum,
+        u1: f64,
+        u2: f64,
+        ustride: i32,
+        uorder: i32,
+        v1: f64,
+        v2: f64,
+        vstride: i32,
+        vorder: i32,
+        points: &[f64],
+    ) {
+        let p = map_points(points, map_len([ustride, vstride], [uorder, vorder], target));
+        let ptr = p.map_or(std::ptr::null(), |p| p.as_ptr());
+        let g = self.current();
+        // SAFETY: as map1_f.
+        unsafe { g.Map2d(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, ptr) }
+    }
+    fn map_grid1_f(&mut self, un: i32, u1: f32, u2: f32) {
+        call!(self.MapGrid1f(un, u1, u2))
+    }
+    fn map_grid2_f(&mut self, un: i32, u1: f32, u2: f32, vn: i32, v1: f32, v2: f32) {
+        call!(self.MapGrid2f(un, u1, u2, vn, v1, v2))
+    }
+    fn eval_coord1_f(&mut self, u: f32) {
+        call!(self.EvalCoord1f(u))
+    }
+    fn eval_coord2_f(&mut self, u: f32, v: f32) {
+        call!(self.EvalCoord2f(u, v))
+    }
+    fn eval_point1(&mut self, i: i32) {
+        call!(self.EvalPoint1(i))
+    }
+    fn eval_point2(&mut self, i: i32, j: i32) {
+        call!(self.EvalPoint2(i, j))
+    }
+    fn eval_mesh1(&mut self, mode: GLenum, i1: i32, i2: i32) {
+        call!(self.EvalMesh1(mode, i1, i2))
+    }
+    fn eval_mesh2(&mut self, mode: GLenum, i1: i32, i2: i32, j1: i32, j2: i32) {
+        call!(self.EvalMesh2(mode, i1, i2, j1, j2))
+    }
+    fn get_map_fv(&mut self, target: GLenum, query: GLenum) -> Vec<f32> {
+        let n = self.map_count(target, query);
+        let mut v = vec![f32::NAN; n.max(1)];
+        let g = self.current();
+        // SAFETY: context current; `v` has room for every value the query returns.
+        unsafe { g.GetMapfv(target, query, v.as_mut_ptr()) };
+        if v[0].is_nan() {
+            return Vec::new();
+        }
+        v.truncate(n);
+        v
+    }
+    fn get_map_iv(&mut self, target: GLenum, query: GLenum) -> Vec<i32> {
+        let n = self.map_count(target, query);
+        let mut v = vec![i32::MIN; n.max(1)];
+        let g = self.current();
+        // SAFETY: context current; `v` has room for every value the query returns.
+        unsafe { g.GetMapiv(target, query, v.as_mut_ptr()) };
+        if v[0] == i32::MIN {
+            return Vec::new();
+        }
+        v.truncate(n);
+        v
+    }
+}
+
+/// Components of a glMap target (0: not one).
+fn map_components(target: GLenum) -> usize {
+    let t = ffvk_gl::enums::MapTarget::try_from(target).or_else(|_| ffvk_gl::enums::MapTarget::try_from_map2(target));
+    t.map_or(0, ffvk_gl::eval::components)
+}
+
+/// How many values GL reads for a map (0 where GL refuses the call before reading).
+fn map_len(stride: [i32; 2], order: [i32; 2], target: GLenum) -> usize {
+    let k = map_components(target);
+    let valid = (1..=30).contains(&order[0]) && (1..=30).contains(&order[1]) && stride.iter().all(|&s| s >= 0);
+    if k == 0 || !valid {
+        return 0;
+    }
+    (order[0] as usize - 1) * stride[0] as usize + (order[1] as usize - 1) * stride[1] as usize + k
+}
+
+/// `points` when it holds `need` values, else None (passed as NULL: GL's INVALID_VALUE
+/// where ffvk refuses a short slice the same way; no read past the caller's slice).
+fn map_points<T>(points: &[T], need: usize) -> Option<&[T]> {
+    (!points.is_empty() && points.len() >= need).then_some(points)
+}
+
+impl RefGl {
+    /// How many values glGetMap returns for `target` and `query` (from GL's own ORDER).
+    fn map_count(&mut self, target: GLenum, query: GLenum) -> usize {
+        let mut order = [i32::MIN; 2];
+        let g = self.current();
+        // SAFETY: context current; ORDER returns at most two integers.
+        unsafe { g.GetMapiv(target, c::ORDER, order.as_mut_ptr()) };
+        let two = (c::MAP2_COLOR_4..=c::MAP2_VERTEX_4).contains(&target);
+        let dims = if two { 2 } else { 1 };
+        match query {
+            c::ORDER => dims,
+            c::DOMAIN => 2 * dims,
+            c::COEFF if order[0] > 0 => {
+                order[0] as usize * if two { order[1].max(0) as usize } else { 1 } * map_components(target)
+            }
+            _ => 0,
+        }
+    }
 }
