@@ -147,7 +147,18 @@ fn rational(weight: f32) -> impl Fn(&mut dyn Gl) {
                 p.extend_from_slice(&[x * w, y * w * 0.8, 0.0, w]);
             }
         }
-        g.map2_d(gl::MAP2_VERTEX_4, 0.0, 2.0, 12, 3, -1.0, 1.0, 4, 3, &p.iter().map(|&v| f64::from(v)).collect::<Vec<_>>());
+        g.map2_d(
+            gl::MAP2_VERTEX_4,
+            0.0,
+            2.0,
+            12,
+            3,
+            -1.0,
+            1.0,
+            4,
+            3,
+            &p.iter().map(|&v| f64::from(v)).collect::<Vec<_>>(),
+        );
         let c = [1.0, 0.2, 0.2, 1.0, 0.2, 1.0, 0.2, 1.0, 0.2, 0.2, 1.0, 1.0, 1.0, 1.0, 0.2, 1.0];
         g.map2_f(gl::MAP2_COLOR_4, 0.0, 2.0, 8, 2, -1.0, 1.0, 4, 2, &c);
         g.enable(gl::MAP2_VERTEX_4);
@@ -176,7 +187,18 @@ fn in_begin(use_eval: bool) -> impl Fn(&mut dyn Gl) {
         g.color_mask(true, true, true, false);
         let p = [-0.9, -0.9, 0.0, 0.9, -0.9, 0.0, -0.9, 0.1, 0.0, 0.9, 0.1, 0.0];
         g.map2_f(gl::MAP2_VERTEX_3, 0.0, 1.0, 3, 2, 0.0, 1.0, 6, 2, &p);
-        g.map2_f(gl::MAP2_COLOR_4, 0.0, 1.0, 4, 2, 0.0, 1.0, 8, 2, &[1.0, 0.0, 0.0, 1.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0]);
+        g.map2_f(
+            gl::MAP2_COLOR_4,
+            0.0,
+            1.0,
+            4,
+            2,
+            0.0,
+            1.0,
+            8,
+            2,
+            &[1.0, 0.0, 0.0, 1.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0],
+        );
         g.enable(gl::MAP2_VERTEX_3);
         g.enable(gl::MAP2_COLOR_4);
         g.map_grid2_f(4, 0.0, 1.0, 1, 0.0, 1.0);
@@ -301,8 +323,13 @@ fn observe(g: &mut dyn Gl, steps: &[Step]) -> Vec<Seen> {
         gl::MAP2_TEXTURE_COORD_4,
         gl::AUTO_NORMAL,
     ];
-    let pnames =
-        [gl::MAP1_GRID_DOMAIN, gl::MAP1_GRID_SEGMENTS, gl::MAP2_GRID_DOMAIN, gl::MAP2_GRID_SEGMENTS, gl::MAX_EVAL_ORDER];
+    let pnames = [
+        gl::MAP1_GRID_DOMAIN,
+        gl::MAP1_GRID_SEGMENTS,
+        gl::MAP2_GRID_DOMAIN,
+        gl::MAP2_GRID_SEGMENTS,
+        gl::MAX_EVAL_ORDER,
+    ];
     let maps = [
         gl::MAP1_VERTEX_3,
         gl::MAP1_INDEX,
@@ -360,7 +387,20 @@ fn evaluator_state_and_errors_equal_llvmpipe() {
         &|g| g.map1_d(gl::MAP1_INDEX, 2.0, 4.0, 1, 3, &[1.4, 2.5, -3.5]),
         &|g| g.map1_f(gl::MAP1_TEXTURE_COORD_2, 0.0, 1.0, 3, 3, &[0.5, 1.5, 9.0, 2.5, -0.5, 9.0, 1.0, 1.0]),
         &|g| g.map2_f(gl::MAP2_NORMAL, 0.0, 1.0, 3, 2, -2.0, 2.0, 6, 2, &P3),
-        &|g| g.map2_d(gl::MAP2_VERTEX_4, 0.0, 1.0, 4, 2, 0.0, 1.0, 8, 2, &c4.iter().map(|&v| f64::from(v)).collect::<Vec<_>>()),
+        &|g| {
+            g.map2_d(
+                gl::MAP2_VERTEX_4,
+                0.0,
+                1.0,
+                4,
+                2,
+                0.0,
+                1.0,
+                8,
+                2,
+                &c4.iter().map(|&v| f64::from(v)).collect::<Vec<_>>(),
+            )
+        },
         &|g| g.map2_f(gl::MAP2_TEXTURE_COORD_3, 0.0, 1.0, 9, 2, 0.0, 1.0, 3, 3, &[1.5; 18]),
         // Errors: domain, order (0, 31, the v order), target, strides, ACTIVE_TEXTURE.
         &|g| g.map1_f(gl::MAP1_VERTEX_3, 1.0, 1.0, 3, 4, &P3),
@@ -526,7 +566,13 @@ fn evaluator_state_and_errors_equal_llvmpipe() {
     for (i, (a, b)) in ours.iter().zip(&theirs).enumerate() {
         let maps_close = a.4.len() == b.4.len() && a.4.iter().zip(&b.4).all(|(x, y)| close(x, y));
         assert!(
-            a.0 == b.0 && a.1 == b.1 && close(&a.2, &b.2) && a.3 == b.3 && maps_close && a.5 == b.5 && close(&a.6, &b.6),
+            a.0 == b.0
+                && a.1 == b.1
+                && close(&a.2, &b.2)
+                && a.3 == b.3
+                && maps_close
+                && a.5 == b.5
+                && close(&a.6, &b.6),
             "step {i}: ffvk {a:?}\n  llvmpipe {b:?}"
         );
     }

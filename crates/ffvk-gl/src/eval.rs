@@ -270,7 +270,8 @@ fn specify<B: Backend>(
     }
     for &o in &order[..dims] {
         if !(1..=MAX_EVAL_ORDER).contains(&o) {
-            return ctx.set_error_why(gl::INVALID_VALUE, format_args!("{name}: order {o} is not in 1..={MAX_EVAL_ORDER}"));
+            return ctx
+                .set_error_why(gl::INVALID_VALUE, format_args!("{name}: order {o} is not in 1..={MAX_EVAL_ORDER}"));
         }
     }
     let Some(points) = points else {
@@ -293,7 +294,8 @@ fn specify<B: Backend>(
     let (order, stride) = if two { (order, stride) } else { ([order[0], 1], [stride[0], 0]) };
     let Some(pts) = copy_points(points, k, order, stride) else {
         // Real GL would read past the client's array; refuse it as a NULL pointer.
-        return ctx.set_error_why(gl::INVALID_VALUE, format_args!("{name}: fewer control points than order and stride need"));
+        return ctx
+            .set_error_why(gl::INVALID_VALUE, format_args!("{name}: fewer control points than order and stride need"));
     };
     let domain = if two { domain } else { [domain[0], domain[1], 0.0, 1.0] };
     let maps = Arc::make_mut(&mut ctx.raster.eval.maps);
@@ -336,7 +338,10 @@ pub(crate) fn get_map<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, query:
         (Ok(t), _) => (t, false),
         (_, Ok(t)) => (t, true),
         _ => {
-            ctx.set_error_why(gl::INVALID_ENUM, format_args!("{} is not a map target", crate::debug::enum_label(target)));
+            ctx.set_error_why(
+                gl::INVALID_ENUM,
+                format_args!("{} is not a map target", crate::debug::enum_label(target)),
+            );
             return Queried::Ints(Vec::new());
         }
     };
@@ -348,7 +353,10 @@ pub(crate) fn get_map<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, query:
         gl::ORDER => Queried::Ints(m.order[..dims].to_vec()),
         gl::DOMAIN => Queried::Rounded(m.domain[..2 * dims].to_vec()),
         _ => {
-            ctx.set_error_why(gl::INVALID_ENUM, format_args!("{} is not COEFF, ORDER or DOMAIN", crate::debug::enum_label(query)));
+            ctx.set_error_why(
+                gl::INVALID_ENUM,
+                format_args!("{} is not COEFF, ORDER or DOMAIN", crate::debug::enum_label(query)),
+            );
             Queried::Ints(Vec::new())
         }
     }

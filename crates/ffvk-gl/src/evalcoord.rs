@@ -58,7 +58,15 @@ fn eval2(m: &Map, k: usize, u: f32, v: f32) -> ([f32; 4], [f32; 4], [f32; 4]) {
 
 /// `data` with the first `k` components evaluated and GL's defaults (0, 0, 0, 1) after.
 fn padded(v: [f32; 4], k: usize) -> [f32; 4] {
-    std::array::from_fn(|c| if c < k { v[c] } else if c == 3 { 1.0 } else { 0.0 })
+    std::array::from_fn(|c| {
+        if c < k {
+            v[c]
+        } else if c == 3 {
+            1.0
+        } else {
+            0.0
+        }
+    })
 }
 
 /// The enabled map of each attribute in `on` (by [`MapTarget::index`]): vertex,

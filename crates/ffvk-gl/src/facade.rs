@@ -866,7 +866,15 @@ impl<B: Backend> Gl for GlContext<B> {
 
     // Evaluators.
     fn map1_f(&mut self, target: GLenum, u1: f32, u2: f32, stride: i32, order: i32, points: &[f32]) {
-        crate::eval::map(self, false, target, [u1, u2, 0.0, 1.0], [stride, 0], [order, 1], crate::eval::Points::F32(points))
+        crate::eval::map(
+            self,
+            false,
+            target,
+            [u1, u2, 0.0, 1.0],
+            [stride, 0],
+            [order, 1],
+            crate::eval::Points::F32(points),
+        )
     }
 
     fn map1_d(&mut self, target: GLenum, u1: f64, u2: f64, stride: i32, order: i32, points: &[f64]) {

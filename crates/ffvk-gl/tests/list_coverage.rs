@@ -377,7 +377,46 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("get_string", ImmediateUnseen, none, |g| format!("{:?}", g.get_string(gl::VENDOR))),
     ("get_boolean_v", ImmediateUnseen, none, |g| format!("{:?}", g.get_boolean_v(gl::DEPTH_WRITEMASK))),
     ("get_double_v", ImmediateUnseen, none, |g| format!("{:?}", g.get_double_v(gl::DEPTH_RANGE))),
+    ("map1_f", Compiled, eval1, |g| { g.map1_f(gl::MAP1_VERTEX_3, 0.0, 1.0, 4, 2, &[0.0, 0.0, 0.0, 9.0, 1.0, 0.5, 0.0]); g.eval_mesh1(gl::LINE, 0, 1); String::new() }),
+    ("map1_d", Compiled, eval1, |g| { g.map1_d(gl::MAP1_VERTEX_3, 0.0, 1.0, 3, 2, &[0.0, 0.0, 0.0, 1.0, 0.5, 0.0]); g.eval_mesh1(gl::LINE, 0, 1); String::new() }),
+    ("map2_f", Compiled, eval2, |g| { g.map2_f(gl::MAP2_VERTEX_3, 0.0, 1.0, 3, 2, 0.0, 1.0, 6, 2, &[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0]); g.eval_mesh2(gl::FILL, 0, 1, 0, 1); String::new() }),
+    ("map2_d", Compiled, eval2, |g| { g.map2_d(gl::MAP2_VERTEX_3, 0.0, 1.0, 3, 2, 0.0, 1.0, 6, 2, &[0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0]); g.eval_mesh2(gl::FILL, 0, 1, 0, 1); String::new() }),
+    ("map_grid1_f", Compiled, none, |g| { g.map_grid1_f(3, 0.5, 2.0); String::new() }),
+    ("map_grid2_f", Compiled, none, |g| { g.map_grid2_f(3, 0.5, 2.0, 4, -1.0, 1.0); String::new() }),
+    ("eval_coord1_f", Compiled, eval1, |g| { g.begin(gl::POINTS); g.eval_coord1_f(0.5); g.end(); String::new() }),
+    ("eval_coord2_f", Compiled, eval2, |g| { g.begin(gl::POINTS); g.eval_coord2_f(0.5, 0.25); g.end(); String::new() }),
+    ("eval_point1", Compiled, eval1, |g| { g.begin(gl::POINTS); g.eval_point1(1); g.end(); String::new() }),
+    ("eval_point2", Compiled, eval2, |g| { g.begin(gl::POINTS); g.eval_point2(1, 0); g.end(); String::new() }),
+    ("eval_mesh1", Compiled, eval1, |g| { g.eval_mesh1(gl::LINE, 0, 2); String::new() }),
+    ("eval_mesh2", Compiled, eval2, |g| { g.eval_mesh2(gl::FILL, 0, 1, 0, 1); String::new() }),
+    ("get_map_fv", ImmediateUnseen, eval1, |g| format!("{:?}", g.get_map_fv(gl::MAP1_VERTEX_3, gl::COEFF))),
+    ("get_map_iv", ImmediateUnseen, eval1, |g| format!("{:?}", g.get_map_iv(gl::MAP2_VERTEX_3, gl::ORDER))),
 ];
+
+/// MAP1_VERTEX_3 enabled, a line as its map.
+fn eval1(g: &mut Ctx) -> String {
+    g.map1_f(gl::MAP1_VERTEX_3, 0.0, 1.0, 3, 2, &[-1.0, -1.0, 0.0, 1.0, 1.0, 0.0]);
+    g.enable(gl::MAP1_VERTEX_3);
+    String::new()
+}
+
+/// MAP2_VERTEX_3 enabled, a square as its map.
+fn eval2(g: &mut Ctx) -> String {
+    g.map2_f(
+        gl::MAP2_VERTEX_3,
+        0.0,
+        1.0,
+        3,
+        2,
+        0.0,
+        1.0,
+        6,
+        2,
+        &[-1.0, -1.0, 0.0, 1.0, -1.0, 0.0, -1.0, 1.0, 0.0, 1.0, 1.0, 0.0],
+    );
+    g.enable(gl::MAP2_VERTEX_3);
+    String::new()
+}
 
 /// Values every observation reads (state the calls above change).
 const PNAMES: &[GLenum] = &[
@@ -443,6 +482,10 @@ const PNAMES: &[GLenum] = &[
     gl::ARRAY_BUFFER_BINDING,
     gl::LIST_BASE,
     gl::EDGE_FLAG,
+    gl::MAP1_GRID_DOMAIN,
+    gl::MAP1_GRID_SEGMENTS,
+    gl::MAP2_GRID_DOMAIN,
+    gl::MAP2_GRID_SEGMENTS,
 ];
 
 /// What a context shows: a draw's commands (with the state it captures), every value in
@@ -584,6 +627,8 @@ const NOT_REPLAYED: &[(&str, &str)] = &[
     ("get_string", QUERY),
     ("get_boolean_v", QUERY),
     ("get_double_v", QUERY),
+    ("get_map_fv", QUERY),
+    ("get_map_iv", QUERY),
     ("vertex_pointer", "the dispatcher passes every array type through vertex_pointer_data"),
     ("normal_pointer", "as vertex_pointer: normal_pointer_data"),
     ("color_pointer", "as vertex_pointer: color_pointer_data"),

@@ -171,6 +171,10 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
     ("glLogicOp", gl::LOGIC_OP_MODE, |g| g.logic_op(gl::XOR), gl::COLOR_BUFFER_BIT),
     ("glDrawBuffer", gl::DRAW_BUFFER, |g| g.draw_buffer(gl::NONE), gl::COLOR_BUFFER_BIT),
     ("glReadBuffer", gl::READ_BUFFER, |g| g.read_buffer(gl::FRONT), gl::PIXEL_MODE_BIT),
+    ("glMapGrid1 segments", gl::MAP1_GRID_SEGMENTS, |g| g.map_grid1_f(5, 0.0, 1.0), gl::EVAL_BIT),
+    ("glMapGrid1 domain", gl::MAP1_GRID_DOMAIN, |g| g.map_grid1_f(1, -1.0, 2.0), gl::EVAL_BIT),
+    ("glMapGrid2 segments", gl::MAP2_GRID_SEGMENTS, |g| g.map_grid2_f(3, 0.0, 1.0, 4, 0.0, 1.0), gl::EVAL_BIT),
+    ("glMapGrid2 domain", gl::MAP2_GRID_DOMAIN, |g| g.map_grid2_f(1, 0.5, 1.0, 1, -1.0, 0.0), gl::EVAL_BIT),
 ];
 
 /// Capabilities: glIsEnabled and the groups GL 2.1 table 6.x puts them in (ENABLE_BIT
@@ -205,7 +209,26 @@ const CAPS: &[(GLenum, GLbitfield)] = &[
     (gl::POINT_SMOOTH, gl::POINT_BIT),
     (gl::POLYGON_STIPPLE, gl::POLYGON_BIT),
     (ffvk_gl::points::POINT_SPRITE, gl::POINT_BIT),
+    (gl::AUTO_NORMAL, gl::EVAL_BIT),
+    (gl::MAP1_VERTEX_3, gl::EVAL_BIT),
+    (gl::MAP1_INDEX, gl::EVAL_BIT),
+    (gl::MAP2_TEXTURE_COORD_2, gl::EVAL_BIT),
+    (gl::MAP2_VERTEX_4, gl::EVAL_BIT),
 ];
+
+/// glMap's control points, orders and domains: glGetMap, in no attribute group (GL 2.1
+/// table 6.37: "—"), so glPopAttrib of every group keeps a map set inside the push.
+#[test]
+fn evaluator_maps_are_in_no_attrib_group() {
+    let mut g = GlContext::new(NullBackend);
+    g.push_attrib(0xFFFF_FFFF);
+    g.map2_f(gl::MAP2_NORMAL, 0.0, 2.0, 3, 1, -1.0, 1.0, 3, 1, &[0.5, 0.25, 1.0]);
+    g.pop_attrib();
+    assert_eq!(g.get_map_fv(gl::MAP2_NORMAL, gl::COEFF), vec![0.5, 0.25, 1.0]);
+    assert_eq!(g.get_map_fv(gl::MAP2_NORMAL, gl::DOMAIN), vec![0.0, 2.0, -1.0, 1.0]);
+    assert_eq!(g.get_map_iv(gl::MAP2_NORMAL, gl::ORDER), vec![1, 1]);
+    assert_eq!(g.get_error(), gl::NO_ERROR);
+}
 
 /// glClipPlane: no glGet pname (glGetClipPlane), in TRANSFORM_BIT.
 #[test]

@@ -6,6 +6,7 @@
 
 pub mod arrays;
 pub mod buffers;
+pub mod eval;
 pub mod fbo;
 pub mod immediate;
 pub mod lists;
@@ -165,7 +166,7 @@ pub fn gl_call(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Result
 }
 
 /// The areas, in the order [`gl_call`] asks them.
-const AREAS: [AreaFn; 9] = [
+const AREAS: [AreaFn; 10] = [
     state::dispatch,
     transform::dispatch,
     immediate::dispatch,
@@ -175,6 +176,7 @@ const AREAS: [AreaFn; 9] = [
     pixels::dispatch,
     fbo::dispatch,
     buffers::dispatch,
+    eval::dispatch,
 ];
 
 /// [`gl_call`] with a memo of the area that took this name before: areas
