@@ -29,7 +29,7 @@ fn curve_points(stride: usize, lift: f32) -> Vec<f32> {
     let mut out = Vec::new();
     for q in p {
         out.extend_from_slice(&q);
-        out.extend(std::iter::repeat(9.0).take(stride - 3));
+        out.resize(out.len() + stride - 3, 9.0);
     }
     out
 }
@@ -303,6 +303,41 @@ fn evaluators_in_lists_and_the_attrib_stack() {
     let (c, _) = compare(&theirs, &immediate, &Tolerance::DEFAULT);
     assert!(within(&c, &Tolerance::DEFAULT), "llvmpipe's listed and immediate forms differ: {c:?}");
     let _ = ours;
+}
+
+/// glBegin / glEvalCoord2 / glEnd compiled into a list with a colour map (and AUTO_NORMAL
+/// under lighting), then called after the current colour and normal changed: the
+/// evaluated colours and normals are the list's, the current ones do not replace them.
+fn listed_in_begin(colour_map: bool) -> impl Fn(&mut dyn Gl) {
+    move |g: &mut dyn Gl| {
+        setup(g);
+        let p = [-0.9, -0.9, 0.0, 0.9, -0.9, 0.3, -0.9, 0.9, 0.3, 0.9, 0.9, 0.0];
+        g.map2_f(gl::MAP2_VERTEX_3, 0.0, 1.0, 3, 2, 0.0, 1.0, 6, 2, &p);
+        let c = [1.0, 0.0, 0.0, 1.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 0.0, 1.0];
+        g.map2_f(gl::MAP2_COLOR_4, 0.0, 1.0, 4, 2, 0.0, 1.0, 8, 2, &c);
+        g.enable(gl::MAP2_VERTEX_3);
+        if colour_map {
+            g.enable(gl::MAP2_COLOR_4);
+        }
+        let l = g.gen_lists(1);
+        g.new_list(l, gl::COMPILE);
+        for j in 0..4 {
+            g.begin(gl::QUAD_STRIP);
+            for i in 0..=4 {
+                g.eval_coord2_f(i as f32 / 4.0, j as f32 / 4.0);
+                g.eval_coord2_f(i as f32 / 4.0, (j + 1) as f32 / 4.0);
+            }
+            g.end();
+        }
+        g.end_list();
+        g.color3f(0.3, 0.3, 0.3);
+        g.call_list(l);
+    }
+}
+
+#[test]
+fn eval_coord_compiled_between_begin_and_end() {
+    judge("eval_listed_in_begin", W, H, Tolerance::DEFAULT, &listed_in_begin(true), &listed_in_begin(false));
 }
 
 type Step<'a> = &'a dyn Fn(&mut dyn Gl);

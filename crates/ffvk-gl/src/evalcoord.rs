@@ -43,14 +43,17 @@ fn eval1(m: &Map, k: usize, u: f32) -> [f32; 4] {
     curve(m.order[0] as usize, |i| point(m, k, i), uu).0
 }
 
-/// A 2D map at (u, v): the value and the partials in u and v.
-fn eval2(m: &Map, k: usize, u: f32, v: f32) -> ([f32; 4], [f32; 4], [f32; 4]) {
+/// A 2D map at (u, v): the value and (`partials`: else zero) the partials in u and v.
+fn eval2(m: &Map, k: usize, u: f32, v: f32, partials: bool) -> ([f32; 4], [f32; 4], [f32; 4]) {
     let uu = (u - m.domain[0]) * (1.0 / (m.domain[1] - m.domain[0]));
     let vv = (v - m.domain[2]) * (1.0 / (m.domain[3] - m.domain[2]));
     let (uo, vo) = (m.order[0] as usize, m.order[1] as usize);
     // Rows (fixed i) evaluated in v, then the curve through them in u; and the columns.
     let rows: Vec<[f32; 4]> = (0..uo).map(|i| curve(vo, |j| point(m, k, i * vo + j), vv).0).collect();
     let (value, du) = curve(uo, |i| rows[i], uu);
+    if !partials {
+        return (value, [0.0; 4], [0.0; 4]);
+    }
     let cols: Vec<[f32; 4]> = (0..vo).map(|j| curve(uo, |i| point(m, k, i * vo + j), uu).0).collect();
     let (_, dv) = curve(vo, |j| cols[j], vv);
     (value, du, dv)
@@ -103,19 +106,26 @@ fn issue<B: Backend>(
         return;
     }
     let saved = ctx.current;
+    let mut set = 0;
     if a.color {
+        set |= crate::lists::SET_COLOR;
         ctx.current.color = attr(MapTarget::Color4);
     }
     if a.normal {
+        set |= crate::lists::SET_NORMAL;
         let n = attr(MapTarget::Normal);
         ctx.current.normal = [n[0], n[1], n[2]];
     }
     if let Some(t) = a.tex {
+        set |= crate::lists::set_tex(0);
         ctx.current.tex[0] = padded(attr(t), components(t));
     }
     if let Some(n) = vertex.1 {
+        set |= crate::lists::SET_NORMAL;
         ctx.current.normal = n;
     }
+    let index = ctx.immediate.vertices.len();
+    ctx.note_evaluated(index, set);
     let v = ctx.vertex_at(glam::Vec4::from_array(vertex.0));
     ctx.immediate.vertices.push(v);
     ctx.current = saved;
@@ -150,7 +160,7 @@ pub(crate) fn eval_coord2<B: Backend>(ctx: &mut GlContext<B>, u: f32, v: f32) {
     let (maps, auto) = (e.maps.clone(), e.auto_normal);
     let m = |t: MapTarget| &maps.map2[t.index()];
     let k = components(vt);
-    let (p, mut du, mut dv) = eval2(m(vt), k, u, v);
+    let (p, mut du, mut dv) = eval2(m(vt), k, u, v, auto);
     let pos = padded(p, k);
     let normal = auto.then(|| {
         if k == 4 {
@@ -164,7 +174,7 @@ pub(crate) fn eval_coord2<B: Backend>(ctx: &mut GlContext<B>, u: f32, v: f32) {
         let len2 = n.length_squared();
         (if len2 > 0.0 { n / len2.sqrt() } else { n }).to_array()
     });
-    issue(ctx, &a, |t| eval2(m(t), components(t), u, v).0, (pos, normal));
+    issue(ctx, &a, |t| eval2(m(t), components(t), u, v, false).0, (pos, normal));
 }
 
 /// Reports once per list that an evaluation between glBegin and glEnd was compiled with

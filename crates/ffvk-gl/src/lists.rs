@@ -207,6 +207,9 @@ pub(crate) struct Compiling {
     first_set: [u64; ATTR_BITS],
     /// Attribute calls made between glBegin and glEnd: recorded after the primitive.
     pending: Vec<ListOp>,
+    /// Vertices of the open glBegin issued by an evaluation (`evalcoord.rs`), with the
+    /// attributes it supplied: compiled as set by the list.
+    evaluated: Vec<(usize, AttrMask)>,
 }
 
 impl Compiling {
@@ -285,6 +288,15 @@ impl<B: Backend> GlContext<B> {
         }
     }
 
+    /// While a list is compiled (not replayed): vertex `index` of the open glBegin got
+    /// the attributes `set` from an evaluation, so the list keeps them as its own.
+    pub(crate) fn note_evaluated(&mut self, index: usize, set: AttrMask) {
+        let l = &mut self.lists;
+        if let Some(c) = l.compiling.as_mut().filter(|_| l.replaying == 0) {
+            c.evaluated.push((index, set));
+        }
+    }
+
     /// [`Self::record`] for a draw of `verts`; `from_arrays`: the attributes enabled
     /// arrays supplied (compiled into the list like the list's own attribute calls).
     pub(crate) fn record_draw(
@@ -296,8 +308,13 @@ impl<B: Backend> GlContext<B> {
         let l = &mut self.lists;
         match &mut l.compiling {
             Some(c) if l.replaying == 0 => {
-                let set: Vec<AttrMask> =
+                let mut set: Vec<AttrMask> =
                     (0..verts.len() as u64).map(|i| from_arrays | c.set_at(c.vertices + i)).collect();
+                for (i, m) in c.evaluated.drain(..) {
+                    if let Some(s) = set.get_mut(i) {
+                        *s |= m;
+                    }
+                }
                 c.vertices += verts.len() as u64;
                 c.list.ops.push(ListOp::Draw(mode, verts.to_vec(), set));
                 let pending = std::mem::take(&mut c.pending);
@@ -484,6 +501,7 @@ pub(crate) fn new_list<B: Backend>(ctx: &mut GlContext<B>, list: u32, mode: GLen
         vertices: 0,
         first_set: [u64::MAX; ATTR_BITS],
         pending: Vec::new(),
+        evaluated: Vec::new(),
     });
 }
 
