@@ -228,6 +228,27 @@ fn strip<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, coords: impl IntoIter
     crate::vertex::end(ctx);
 }
 
+/// Most grid points one glEvalMesh evaluates. GL has no limit (nor an error): a hostile
+/// range such as 0..=i32::MAX would run for hours and exhaust memory, so a larger mesh is
+/// skipped and reported.
+pub const MAX_MESH_POINTS: u64 = 1 << 22;
+
+/// Whether a mesh of `points` grid points is within [`MAX_MESH_POINTS`] (else reported).
+fn mesh_fits<B: Backend>(ctx: &mut GlContext<B>, call: &str, points: u64) -> bool {
+    if points > MAX_MESH_POINTS {
+        ctx.report(format_args!(
+            "{call}: {points} grid points exceed ffvk's limit of {MAX_MESH_POINTS} per call; the mesh is skipped"
+        ));
+        return false;
+    }
+    true
+}
+
+/// Grid points from `a` to `b` inclusive (0 when `b < a`).
+fn span(a: i32, b: i32) -> u64 {
+    (i64::from(b) - i64::from(a) + 1).max(0) as u64
+}
+
 /// glEvalMesh1 (POINT: points, LINE: a line strip), Mesa's loop (u accumulated).
 pub(crate) fn eval_mesh1<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, i1: i32, i2: i32) {
     if ctx.record(|| crate::lists::ListOp::Eval(EvalOp::Mesh1(mode, i1, i2))) || ctx.in_begin() {
@@ -239,9 +260,10 @@ pub(crate) fn eval_mesh1<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, i1: i
         _ => return mesh_mode_error(ctx, "glEvalMesh1", mode),
     };
     let e = &ctx.raster.eval;
-    if active(&e.map1_on).vertex.is_none() {
+    if active(&e.map1_on).vertex.is_none() || !mesh_fits(ctx, "glEvalMesh1", span(i1, i2)) {
         return;
     }
+    let e = &ctx.raster.eval;
     let du = (e.grid.domain1[1] - e.grid.domain1[0]) / e.grid.n1 as f32;
     let u0 = e.grid.domain1[0] + i1 as f32 * du;
     executing(ctx, |ctx| {
@@ -265,9 +287,10 @@ pub(crate) fn eval_mesh2<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, i1: i
         return mesh_mode_error(ctx, "glEvalMesh2", mode);
     }
     let e = &ctx.raster.eval;
-    if active(&e.map2_on).vertex.is_none() {
+    if active(&e.map2_on).vertex.is_none() || !mesh_fits(ctx, "glEvalMesh2", span(i1, i2) * span(j1, j2)) {
         return;
     }
+    let e = &ctx.raster.eval;
     let d = e.grid.domain2;
     let du = (d[1] - d[0]) / e.grid.n2[0] as f32;
     let dv = (d[3] - d[2]) / e.grid.n2[1] as f32;
@@ -297,4 +320,40 @@ pub(crate) fn eval_mesh2<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, i1: i
 fn mesh_mode_error<B: Backend>(ctx: &mut GlContext<B>, call: &str, mode: GLenum) {
     let m = crate::debug::enum_label(mode);
     ctx.set_error_why(gl::INVALID_ENUM, format_args!("{call}: mode {m} is not POINT, LINE or FILL"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Gl, NullBackend};
+
+    /// de Casteljau's value and derivative against the Bernstein form of a cubic.
+    #[test]
+    fn curve_matches_bernstein() {
+        let p = [[0.0, 0.0, 0.0, 1.0], [1.0, 3.0, 0.0, 1.0], [2.0, -1.0, 0.5, 1.0], [4.0, 2.0, 1.0, 1.0]];
+        for t in [0.0f32, 0.2, 0.5, 0.9, 1.0] {
+            let s = 1.0 - t;
+            let b = [s * s * s, 3.0 * s * s * t, 3.0 * s * t * t, t * t * t];
+            let db = [-3.0 * s * s, 3.0 * s * s - 6.0 * s * t, 6.0 * s * t - 3.0 * t * t, 3.0 * t * t];
+            let (v, d) = curve(4, |i| p[i], t);
+            for c in 0..3 {
+                let want: f32 = (0..4).map(|i| b[i] * p[i][c]).sum();
+                let dwant: f32 = (0..4).map(|i| db[i] * p[i][c]).sum();
+                assert!((v[c] - want).abs() < 1e-5 && (d[c] - dwant).abs() < 1e-4, "t {t} c {c}");
+            }
+        }
+    }
+
+    /// A hostile mesh range is skipped (reported), not run for hours.
+    #[test]
+    fn huge_mesh_is_skipped() {
+        let mut g = GlContext::new(NullBackend);
+        g.map2_f(gl::MAP2_VERTEX_3, 0.0, 1.0, 3, 1, 0.0, 1.0, 3, 1, &[0.0; 3]);
+        g.enable(gl::MAP2_VERTEX_3);
+        g.map1_f(gl::MAP1_VERTEX_3, 0.0, 1.0, 3, 1, &[0.0; 3]);
+        g.enable(gl::MAP1_VERTEX_3);
+        g.eval_mesh2(gl::FILL, 0, i32::MAX, i32::MIN, i32::MAX);
+        g.eval_mesh1(gl::LINE, i32::MIN, i32::MAX);
+        assert_eq!(g.get_error(), gl::NO_ERROR);
+    }
 }
