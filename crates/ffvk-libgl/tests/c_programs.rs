@@ -145,3 +145,8 @@ fn cube_map_walls_clipped_quads_nonlinear_colours() {
 fn quad_crossing_the_view_volume() {
     judge("bigquad");
 }
+
+#[test]
+fn evaluators_patch_curve_points_and_list() {
+    judge("eval");
+}
