@@ -1,9 +1,10 @@
 //! Evaluators (GL 2.1 §5.1) against real GL (llvmpipe): a Bézier curve drawn as a LINE
 //! mesh with a colour map, a lit, textured Bézier patch with AUTO_NORMAL and
 //! MAP2_TEXTURE_COORD_2 as a FILL mesh, a rational (VERTEX_4) patch with a colour map,
-//! glEvalPoint/glEvalCoord between glBegin and glEnd, evaluators compiled into display
-//! lists and restored by glPopAttrib(EVAL_BIT), each with a negative control; and the
-//! maps' state, glGetMap, the grid values and every error as llvmpipe's.
+//! glEvalPoint/glEvalCoord between glBegin and glEnd (also compiled into a list), which
+//! map wins when several are enabled, evaluators compiled into display lists and restored
+//! by glPopAttrib(EVAL_BIT), each with a negative control; and the maps' state, glGetMap,
+//! the grid values and every error as llvmpipe's.
 
 use ffvk::{gl, Gl};
 use ffvk_tests::*;
@@ -338,6 +339,78 @@ fn listed_in_begin(colour_map: bool) -> impl Fn(&mut dyn Gl) {
 #[test]
 fn eval_coord_compiled_between_begin_and_end() {
     judge("eval_listed_in_begin", W, H, Tolerance::DEFAULT, &listed_in_begin(true), &listed_in_begin(false));
+}
+
+/// Which map wins: VERTEX_4 over VERTEX_3, TEXTURE_COORD_3 over _1, AUTO_NORMAL over
+/// MAP2_NORMAL (and MAP2_NORMAL over the current normal), MAP2_INDEX without effect;
+/// `lower` enables only the losing maps (the control).
+fn precedence(lower: bool) -> impl Fn(&mut dyn Gl) {
+    move |g: &mut dyn Gl| {
+        setup(g);
+        g.enable(gl::DEPTH_TEST);
+        light(g);
+        checker(g);
+        // A tilted square (VERTEX_3) and a bulging, smaller one (VERTEX_4, w = 1).
+        let v3 = [-0.9, -0.9, 0.0, 0.9, -0.9, 0.4, -0.9, 0.9, 0.4, 0.9, 0.9, 0.8];
+        let mut v4 = Vec::new();
+        for i in 0..3 {
+            for j in 0..3 {
+                let z = if i == 1 && j == 1 { 1.5 } else { 0.0 };
+                v4.extend_from_slice(&[-0.6 + 0.6 * j as f32, -0.6 + 0.6 * i as f32, z, 1.0]);
+            }
+        }
+        g.map2_f(gl::MAP2_VERTEX_3, 0.0, 1.0, 3, 2, 0.0, 1.0, 6, 2, &v3);
+        g.map2_f(gl::MAP2_VERTEX_4, 0.0, 1.0, 4, 3, 0.0, 1.0, 12, 3, &v4);
+        g.map2_f(gl::MAP2_TEXTURE_COORD_1, 0.0, 1.0, 1, 2, 0.0, 1.0, 2, 2, &[0.0, 0.5, 0.5, 1.0]);
+        let t3 = [0.0, 0.0, 0.0, 3.0, 0.0, 0.0, 0.0, 3.0, 0.0, 3.0, 3.0, 0.0];
+        g.map2_f(gl::MAP2_TEXTURE_COORD_3, 0.0, 1.0, 3, 2, 0.0, 1.0, 6, 2, &t3);
+        g.map2_f(
+            gl::MAP2_NORMAL,
+            0.0,
+            1.0,
+            3,
+            2,
+            0.0,
+            1.0,
+            6,
+            2,
+            &[0.0, 0.0, 1.0, 1.0, 0.0, 0.3, 0.0, 1.0, 0.3, -1.0, 0.0, 0.3],
+        );
+        g.map2_f(gl::MAP2_INDEX, 0.0, 1.0, 1, 2, 0.0, 1.0, 2, 2, &[3.0, 4.0, 5.0, 6.0]);
+        for cap in [gl::MAP2_VERTEX_3, gl::MAP2_TEXTURE_COORD_1, gl::MAP2_NORMAL, gl::MAP2_INDEX] {
+            g.enable(cap);
+        }
+        if !lower {
+            for cap in [gl::MAP2_VERTEX_4, gl::MAP2_TEXTURE_COORD_3] {
+                g.enable(cap);
+            }
+        }
+        g.map_grid2_f(10, 0.0, 1.0, 10, 0.0, 1.0);
+        g.eval_mesh2(gl::FILL, 0, 10, 0, 5);
+        // The upper half with AUTO_NORMAL (over MAP2_NORMAL).
+        g.enable(gl::AUTO_NORMAL);
+        g.eval_mesh2(gl::FILL, 0, 10, 5, 10);
+    }
+}
+
+#[test]
+fn the_highest_vertex_and_texture_maps_win() {
+    judge("eval_precedence", W, H, Tolerance::DEFAULT, &precedence(false), &precedence(true));
+}
+
+#[test]
+fn the_lower_maps_alone() {
+    // The control of the test above, itself against llvmpipe: VERTEX_3, TEXTURE_COORD_1,
+    // the MAP2_NORMAL normals below and AUTO_NORMAL above; control: MAP2_NORMAL off.
+    let off = |g: &mut dyn Gl| {
+        precedence(true)(g);
+        g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+        g.disable(gl::MAP2_NORMAL);
+        g.disable(gl::AUTO_NORMAL);
+        g.normal3f(0.0, -0.4, 1.0);
+        g.eval_mesh2(gl::FILL, 0, 10, 0, 10);
+    };
+    judge("eval_lower_maps", W, H, Tolerance::DEFAULT, &precedence(true), &off);
 }
 
 type Step<'a> = &'a dyn Fn(&mut dyn Gl);
