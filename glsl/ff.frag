@@ -3,7 +3,8 @@
 // (GL 2.1 §3.8.13, tables 3.20-3.22), colour sum and the alpha test (§4.1.4).
 #include "common.glsl"
 #include "combine.glsl"
-// TARGET_1D samples a 2D image of height 1 at t = 0.5 (see texsample_unit.glsl).
+// TARGET_1D samples a 2D image of height 1 at t = 0.5 (see texsample_unit.glsl); TARGET_3D a
+// sampler3D.
 
 #if FLAT
 #define SHADING flat
@@ -56,41 +57,57 @@ layout(location = 0) out vec4 o_color;
 layout(set = 0, binding = 1) uniform sampler2D tex0;
 #elif U0_TARGET == TARGET_CUBE
 layout(set = 0, binding = 1) uniform samplerCube tex0;
+#elif U0_TARGET == TARGET_3D
+layout(set = 0, binding = 1) uniform sampler3D tex0;
 #endif
 #if U1_TARGET == TARGET_2D || U1_TARGET == TARGET_1D
 layout(set = 0, binding = 2) uniform sampler2D tex1;
 #elif U1_TARGET == TARGET_CUBE
 layout(set = 0, binding = 2) uniform samplerCube tex1;
+#elif U1_TARGET == TARGET_3D
+layout(set = 0, binding = 2) uniform sampler3D tex1;
 #endif
 #if U2_TARGET == TARGET_2D || U2_TARGET == TARGET_1D
 layout(set = 0, binding = 3) uniform sampler2D tex2;
 #elif U2_TARGET == TARGET_CUBE
 layout(set = 0, binding = 3) uniform samplerCube tex2;
+#elif U2_TARGET == TARGET_3D
+layout(set = 0, binding = 3) uniform sampler3D tex2;
 #endif
 #if U3_TARGET == TARGET_2D || U3_TARGET == TARGET_1D
 layout(set = 0, binding = 4) uniform sampler2D tex3;
 #elif U3_TARGET == TARGET_CUBE
 layout(set = 0, binding = 4) uniform samplerCube tex3;
+#elif U3_TARGET == TARGET_3D
+layout(set = 0, binding = 4) uniform sampler3D tex3;
 #endif
 #if U4_TARGET == TARGET_2D || U4_TARGET == TARGET_1D
 layout(set = 0, binding = 5) uniform sampler2D tex4;
 #elif U4_TARGET == TARGET_CUBE
 layout(set = 0, binding = 5) uniform samplerCube tex4;
+#elif U4_TARGET == TARGET_3D
+layout(set = 0, binding = 5) uniform sampler3D tex4;
 #endif
 #if U5_TARGET == TARGET_2D || U5_TARGET == TARGET_1D
 layout(set = 0, binding = 6) uniform sampler2D tex5;
 #elif U5_TARGET == TARGET_CUBE
 layout(set = 0, binding = 6) uniform samplerCube tex5;
+#elif U5_TARGET == TARGET_3D
+layout(set = 0, binding = 6) uniform sampler3D tex5;
 #endif
 #if U6_TARGET == TARGET_2D || U6_TARGET == TARGET_1D
 layout(set = 0, binding = 7) uniform sampler2D tex6;
 #elif U6_TARGET == TARGET_CUBE
 layout(set = 0, binding = 7) uniform samplerCube tex6;
+#elif U6_TARGET == TARGET_3D
+layout(set = 0, binding = 7) uniform sampler3D tex6;
 #endif
 #if U7_TARGET == TARGET_2D || U7_TARGET == TARGET_1D
 layout(set = 0, binding = 8) uniform sampler2D tex7;
 #elif U7_TARGET == TARGET_CUBE
 layout(set = 0, binding = 8) uniform samplerCube tex7;
+#elif U7_TARGET == TARGET_3D
+layout(set = 0, binding = 8) uniform sampler3D tex7;
 #endif
 
 // ffvk's polycube units (a 2D texture with a polycube index): the index at binding 9 + unit;

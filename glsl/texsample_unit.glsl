@@ -52,6 +52,37 @@
 #endif
         t = textureGrad(U_SAMPLER, vec2(cs, 0.5), vec2(dFdx(s), 0.0), vec2(dFdy(s), 0.0));
     }
+#elif U_TARGET == TARGET_3D
+    {
+        vec4 tc = U_TC;
+#if U_CLAMP != 0
+        // Legacy GL_CLAMP (and MIRROR_CLAMP*) per coordinate, LOD from the unclamped
+        // coordinate, as for 2D.
+        vec3 str = tc.xyz / tc.w;
+        vec3 cstr = str;
+#if (U_CLAMP & 16) != 0
+        cstr.x = abs(cstr.x);
+#endif
+#if (U_CLAMP & 32) != 0
+        cstr.y = abs(cstr.y);
+#endif
+#if (U_CLAMP & 64) != 0
+        cstr.z = abs(cstr.z);
+#endif
+#if (U_CLAMP & 1) != 0
+        cstr.x = clamp(cstr.x, 0.0, 1.0);
+#endif
+#if (U_CLAMP & 2) != 0
+        cstr.y = clamp(cstr.y, 0.0, 1.0);
+#endif
+#if (U_CLAMP & 4) != 0
+        cstr.z = clamp(cstr.z, 0.0, 1.0);
+#endif
+        t = textureGrad(U_SAMPLER, cstr, dFdx(str), dFdy(str));
+#else
+        t = textureProj(U_SAMPLER, tc);
+#endif
+    }
 #elif U_TARGET == TARGET_CUBE
     {
         vec3 str = U_TC.xyz;

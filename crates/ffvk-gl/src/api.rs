@@ -465,6 +465,60 @@ pub trait Gl {
     fn copy_tex_sub_image_1d(&mut self, target: GLenum, level: i32, xoffset: i32, x: i32, y: i32, width: i32) {
         let _ = (target, level, xoffset, x, y, width);
     }
+    /// glTexImage3D: a GL_TEXTURE_3D (or PROXY_TEXTURE_3D) level of `depth` images of
+    /// `width`×`height`, read with UNPACK_IMAGE_HEIGHT and UNPACK_SKIP_IMAGES. The default
+    /// does nothing.
+    #[allow(clippy::too_many_arguments)]
+    fn tex_image_3d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal_format: i32,
+        width: i32,
+        height: i32,
+        depth: i32,
+        border: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: Option<&[u8]>,
+    ) {
+        let _ = (target, level, internal_format, width, height, depth, border, format, ty, pixels);
+    }
+    /// glTexSubImage3D. The default does nothing.
+    #[allow(clippy::too_many_arguments)]
+    fn tex_sub_image_3d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        xoffset: i32,
+        yoffset: i32,
+        zoffset: i32,
+        width: i32,
+        height: i32,
+        depth: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: &[u8],
+    ) {
+        let _ = (target, level, xoffset, yoffset, zoffset, width, height, depth, format, ty, pixels);
+    }
+    /// glCopyTexSubImage3D: a rectangle of the read framebuffer into slice `zoffset`. The
+    /// default does nothing.
+    #[allow(clippy::too_many_arguments)]
+    fn copy_tex_sub_image_3d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        xoffset: i32,
+        yoffset: i32,
+        zoffset: i32,
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+    ) {
+        let _ = (target, level, xoffset, yoffset, zoffset, x, y, width, height);
+    }
     /// glTexParameteri.
     fn tex_parameter_i(&mut self, target: GLenum, pname: GLenum, param: i32);
     /// glTexParameterf.

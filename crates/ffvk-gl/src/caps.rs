@@ -22,8 +22,6 @@ pub struct PendingCaps {
     pub color_sum: bool,
     /// GL_POLYGON_SMOOTH.
     pub polygon_smooth: bool,
-    /// GL_TEXTURE_3D per unit.
-    pub texture_3d: [bool; UNITS],
     /// GL_TEXTURE_RECTANGLE per unit.
     pub texture_rectangle: [bool; UNITS],
     /// GL_AUTO_NORMAL.
@@ -192,7 +190,7 @@ fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) -> Effect 
         C::TextureCubeMap => done(&mut u.enabled_cube, on),
         C::TextureGen(c) => done(&mut u.texgen[coord(c)].enabled, on),
         C::Texture1D => done(&mut u.enabled_1d, on),
-        C::Texture3D => pending(&mut p.texture_3d[unit], on, NO_TEXTURE_TARGET),
+        C::Texture3D => done(&mut u.enabled_3d, on),
         C::TextureRectangle => pending(&mut p.texture_rectangle[unit], on, NO_TEXTURE_TARGET),
     }
 }
@@ -247,7 +245,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, cap: Capability) -> bool {
         C::TextureCubeMap => u.enabled_cube,
         C::TextureGen(c) => u.texgen[coord(c)].enabled,
         C::Texture1D => u.enabled_1d,
-        C::Texture3D => p.texture_3d[unit],
+        C::Texture3D => u.enabled_3d,
         C::TextureRectangle => p.texture_rectangle[unit],
     }
 }

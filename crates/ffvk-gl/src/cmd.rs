@@ -334,12 +334,14 @@ pub enum Cmd {
         target: TexTarget,
         /// Level-0 size.
         size: (u32, u32),
+        /// Level-0 depth (a 3D texture's; 1 otherwise).
+        depth: u32,
     },
     /// Uploads RGBA8 storage texels (rows bottom-first) into a region of one level.
     TexUpload {
         /// Texture.
         id: u64,
-        /// Face (0 for 2D).
+        /// Face (0 for 2D; the z slice of a 3D texture).
         face: u32,
         /// Level.
         level: u32,

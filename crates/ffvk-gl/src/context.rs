@@ -113,6 +113,10 @@ impl<B: Backend> GlContext<B> {
         let mut tex1d = TextureObject::new(3);
         tex1d.set_target(TexTarget::Tex1D);
         textures.default_1d = Some(tex1d);
+        // The default 3D object: a backend id of its own, out of the counter's way.
+        let mut tex3d = TextureObject::new(crate::tex3d::DEFAULT_ID);
+        tex3d.set_target(TexTarget::Tex3D);
+        textures.default_3d = Some(tex3d);
         Self {
             error: gl::NO_ERROR,
             transform: Transform::new(w, h),
@@ -290,6 +294,8 @@ impl<B: Backend> GlContext<B> {
             TexTarget::Tex2D => u.bound_2d,
             TexTarget::CubeMap if u.bound_cube == 0 => return self.textures.default_cube.as_ref(),
             TexTarget::CubeMap => u.bound_cube,
+            TexTarget::Tex3D if u.bound_3d == 0 => return self.textures.default_3d.as_ref(),
+            TexTarget::Tex3D => u.bound_3d,
         };
         self.textures.objects.get(&name)
     }
@@ -298,8 +304,12 @@ impl<B: Backend> GlContext<B> {
     fn resolve_unit(&self, i: usize) -> Option<BoundUnit> {
         let u = &self.textures.units[i];
         // Mesa's precedence: cube > 3D > 2D > 1D.
-        let order =
-            [(u.enabled_cube, TexTarget::CubeMap), (u.enabled_2d, TexTarget::Tex2D), (u.enabled_1d, TexTarget::Tex1D)];
+        let order = [
+            (u.enabled_cube, TexTarget::CubeMap),
+            (u.enabled_3d, TexTarget::Tex3D),
+            (u.enabled_2d, TexTarget::Tex2D),
+            (u.enabled_1d, TexTarget::Tex1D),
+        ];
         for (enabled, target) in order {
             if !enabled {
                 continue;

@@ -643,6 +643,8 @@ gl_enum! {
         Tex2D = gl::TEXTURE_2D,
         /// GL_TEXTURE_CUBE_MAP.
         CubeMap = gl::TEXTURE_CUBE_MAP,
+        /// GL_TEXTURE_3D (GL 1.2; a Vulkan 3D image).
+        Tex3D = gl::TEXTURE_3D,
     }
 }
 
@@ -673,6 +675,8 @@ impl TextureTarget {
     pub const Texture2D: Self = Self::Tex2D;
     /// GL_TEXTURE_CUBE_MAP: the same value as [`TextureTarget::CubeMap`].
     pub const TextureCubeMap: Self = Self::CubeMap;
+    /// GL_TEXTURE_3D: the same value as [`TextureTarget::Tex3D`].
+    pub const Texture3D: Self = Self::Tex3D;
 }
 
 impl CubeFace {

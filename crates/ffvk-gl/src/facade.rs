@@ -608,6 +608,56 @@ impl<B: Backend> Gl for GlContext<B> {
         crate::texcopy::copy_tex_sub_image_2d(self, true, target, level, (xoffset, 0), [x, y, width, 1])
     }
 
+    fn tex_image_3d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal_format: i32,
+        width: i32,
+        height: i32,
+        depth: i32,
+        border: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: Option<&[u8]>,
+    ) {
+        let size = (width, height, depth);
+        crate::tex3d::tex_image_3d(self, target, level, internal_format, size, border, format, ty, pixels)
+    }
+
+    fn tex_sub_image_3d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        xoffset: i32,
+        yoffset: i32,
+        zoffset: i32,
+        width: i32,
+        height: i32,
+        depth: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: &[u8],
+    ) {
+        let (offset, size) = ((xoffset, yoffset, zoffset), (width, height, depth));
+        crate::tex3d::tex_sub_image_3d(self, target, level, offset, size, format, ty, pixels)
+    }
+
+    fn copy_tex_sub_image_3d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        xoffset: i32,
+        yoffset: i32,
+        zoffset: i32,
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+    ) {
+        crate::tex3d::copy_tex_sub_image_3d(self, target, level, (xoffset, yoffset, zoffset), [x, y, width, height])
+    }
+
     fn tex_parameter_i(&mut self, target: GLenum, pname: GLenum, param: i32) {
         crate::texparams::tex_parameter_scalar(self, target, pname, param as f32, Some(param))
     }

@@ -258,7 +258,7 @@ fn fragment_unit(u: &BoundUnit) -> FragmentUnitKey {
     let st =
         (u.params.wrap.map(|w| matches!(w, Wrap::Clamp | Wrap::MirrorClamp)), u.params.wrap.map(Wrap::mirrors_once));
     let (gl_clamp, mirror) = match u.target {
-        TexTarget::Tex2D => st,
+        TexTarget::Tex2D | TexTarget::Tex3D => st,
         // A 1D texture reads s only.
         TexTarget::Tex1D => ([st.0[0], false, false], [st.1[0], false, false]),
         TexTarget::CubeMap => ([false; 3], [false; 3]),

@@ -47,6 +47,7 @@ pub mod state;
 pub mod stencil;
 pub mod stipple;
 pub mod strings;
+pub mod tex3d;
 mod texcalls;
 mod texcopy;
 mod texparams;

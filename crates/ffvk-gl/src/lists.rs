@@ -166,6 +166,8 @@ pub(crate) enum ListOp {
     RasterPos([f32; 3]),
     WindowPos(i32, i32),
     DrawPixels(Box<TexImageOp>),
+    /// glTexImage3D / glTexSubImage3D / glCopyTexSubImage3D.
+    Tex3D(Box<crate::tex3d::Tex3DOp>),
 }
 
 /// A recorded pixel-upload call.
@@ -417,6 +419,7 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
         ListOp::CopyTexSubImage2D(t, lv, o, r) => crate::texcopy::copy_tex_sub_image_2d(ctx, false, *t, *lv, *o, *r),
         ListOp::CopyTexImage1D(t, lv, i, r, b) => crate::texcopy::copy_tex_image_2d(ctx, true, *t, *lv, *i, *r, *b),
         ListOp::CopyTexSubImage1D(t, lv, o, r) => crate::texcopy::copy_tex_sub_image_2d(ctx, true, *t, *lv, *o, *r),
+        ListOp::Tex3D(op) => crate::tex3d::replay(ctx, op),
         ListOp::RasterPos([x, y, z]) => ctx.raster_pos3f(*x, *y, *z),
         ListOp::WindowPos(x, y) => ctx.window_pos2i(*x, *y),
         ListOp::DrawPixels(op) => with_unpack(ctx, op.unpack, |ctx| {

@@ -8,7 +8,7 @@
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::pixels::BaseFormat;
-use crate::texture::{Level, MAX_LEVELS};
+use crate::texture::{Level, TexTarget, MAX_LEVELS};
 use crate::GLenum;
 
 /// The largest texture a proxy accepts, in bytes of its full mipmap chain laid out as
@@ -29,8 +29,11 @@ pub fn chain_bytes(mut w: u64, mut h: u64, faces: u64) -> u64 {
     }
 }
 
-/// Proxy level state: `[2D, cube][level]`.
-pub type ProxyLevels = [[Option<Level>; MAX_LEVELS]; 2];
+/// Proxy level state: `[2D, cube, 3D][level]`.
+pub type ProxyLevels = [[Option<Level>; MAX_LEVELS]; 3];
+
+/// The slot of PROXY_TEXTURE_3D (set by glTexImage3D only, see `tex3d.rs`).
+pub const PROXY_3D: usize = 2;
 
 /// The proxy slot of a proxy target.
 pub(crate) fn proxy_slot(target: GLenum) -> Option<usize> {
@@ -57,7 +60,7 @@ pub(crate) fn tex_image_proxy<B: Backend>(
     let faces = if slot == 0 { 1 } else { 6 };
     let fits = crate::texcalls::check_level(real, level as i32, w, h, border).is_ok()
         && chain_bytes(w.max(0) as u64, h.max(0) as u64, faces) <= MAX_IMAGE_BYTES;
-    ctx.textures.proxy[slot][level] = fits.then_some(Level { width: w as u32, height: h as u32, base, internal });
+    ctx.textures.proxy[slot][level] = fits.then_some(Level { width: w as u32, height: h as u32, depth: 1, base, internal });
 }
 
 /// glGetTexLevelParameteriv (one value).
@@ -71,13 +74,16 @@ pub(crate) fn get_tex_level_parameter<B: Backend>(
         return 0;
     }
     let level_ok = (0..MAX_LEVELS as i32).contains(&level);
-    let image = if let Some(slot) = proxy_slot(target) {
+    let slot = proxy_slot(target).or((target == gl::PROXY_TEXTURE_3D).then_some(PROXY_3D));
+    let image = if let Some(slot) = slot {
         if !level_ok {
             ctx.set_error(gl::INVALID_VALUE);
             return 0;
         }
         ctx.textures.proxy[slot][level as usize]
-    } else if let Some((t, face)) = crate::texture::image_target_any(target) {
+    } else if let Some((t, face)) =
+        crate::texture::image_target_any(target).or((target == gl::TEXTURE_3D).then_some((TexTarget::Tex3D, 0)))
+    {
         if !level_ok {
             ctx.set_error(gl::INVALID_VALUE);
             return 0;
@@ -95,7 +101,7 @@ pub(crate) fn get_tex_level_parameter<B: Backend>(
     match pname {
         gl::TEXTURE_WIDTH => image.map_or(0, |l| l.width as i32),
         gl::TEXTURE_HEIGHT => image.map_or(0, |l| l.height as i32),
-        gl::TEXTURE_DEPTH => i32::from(image.is_some()),
+        gl::TEXTURE_DEPTH => image.map_or(0, |l| l.depth as i32),
         gl::TEXTURE_BORDER => 0,
         // An undefined level reports RGBA, as Mesa does (GL 4.0's initial value; GL 2.1
         // said 1).

@@ -192,6 +192,12 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::TEXTURE_BINDING_1D => one(tex.units[unit].bound_1d as f32),
         gl::TEXTURE_BINDING_2D => one(tex.units[unit].bound_2d as f32),
         gl::TEXTURE_BINDING_CUBE_MAP => one(tex.units[unit].bound_cube as f32),
+        gl::TEXTURE_BINDING_3D
+        | gl::MAX_3D_TEXTURE_SIZE
+        | gl::UNPACK_IMAGE_HEIGHT
+        | gl::UNPACK_SKIP_IMAGES
+        | gl::PACK_IMAGE_HEIGHT
+        | gl::PACK_SKIP_IMAGES => crate::tex3d::get(ctx, pname),
         gl::ACTIVE_TEXTURE => one((gl::TEXTURE0 + unit as u32) as f32),
         gl::CLIENT_ACTIVE_TEXTURE => one((gl::TEXTURE0 + ctx.client.active as u32) as f32),
         gl::UNPACK_ALIGNMENT => one(tex.unpack.alignment as f32),

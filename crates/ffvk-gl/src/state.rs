@@ -161,6 +161,10 @@ pub struct TexUnit {
     pub bound_2d: u32,
     /// Name bound to TEXTURE_CUBE_MAP.
     pub bound_cube: u32,
+    /// Name bound to TEXTURE_3D (0 = default object).
+    pub bound_3d: u32,
+    /// GL_TEXTURE_3D enabled.
+    pub enabled_3d: bool,
     /// GL_TEXTURE_1D enabled.
     pub enabled_1d: bool,
     /// GL_TEXTURE_2D enabled.
@@ -199,6 +203,8 @@ impl Default for TexUnit {
             bound_1d: 0,
             bound_2d: 0,
             bound_cube: 0,
+            bound_3d: 0,
+            enabled_3d: false,
             enabled_1d: false,
             enabled_2d: false,
             enabled_cube: false,
@@ -463,6 +469,10 @@ pub struct Textures {
     pub default_cube: Option<TextureObject>,
     /// The default 1D object (bound as name 0), outside `objects` as the cube map's.
     pub default_1d: Option<TextureObject>,
+    /// The default 3D object (bound as name 0), outside `objects` as the cube map's.
+    pub default_3d: Option<TextureObject>,
+    /// UNPACK/PACK_IMAGE_HEIGHT and _SKIP_IMAGES (3D images).
+    pub images: crate::tex3d::ImageStore,
     /// Units.
     pub units: [TexUnit; UNITS],
     /// glActiveTexture index.

@@ -66,6 +66,9 @@ pub(crate) fn delete_textures<B: Backend>(ctx: &mut GlContext<B>, names: &[u32])
             if u.bound_cube == name {
                 u.bound_cube = 0;
             }
+            if u.bound_3d == name {
+                u.bound_3d = 0;
+            }
         }
         ctx.list.cmds.push(Cmd::DeleteTexture { id: obj.id });
     }
@@ -102,6 +105,7 @@ pub(crate) fn bind_texture<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, n
         TexTarget::Tex1D => u.bound_1d = name,
         TexTarget::Tex2D => u.bound_2d = name,
         TexTarget::CubeMap => u.bound_cube = name,
+        TexTarget::Tex3D => u.bound_3d = name,
     }
     ctx.dirty();
 }
@@ -115,6 +119,8 @@ pub(crate) fn active_object<B: Backend>(ctx: &mut GlContext<B>, t: TexTarget) ->
         TexTarget::Tex2D => u.bound_2d,
         TexTarget::CubeMap if u.bound_cube == 0 => return ctx.textures.default_cube.as_mut(),
         TexTarget::CubeMap => u.bound_cube,
+        TexTarget::Tex3D if u.bound_3d == 0 => return ctx.textures.default_3d.as_mut(),
+        TexTarget::Tex3D => u.bound_3d,
     };
     ctx.textures.objects.get_mut(&name)
 }
@@ -137,9 +143,7 @@ pub(crate) fn pixel_store<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum, par
             return;
         }
         gl::UNPACK_IMAGE_HEIGHT | gl::UNPACK_SKIP_IMAGES | gl::PACK_IMAGE_HEIGHT | gl::PACK_SKIP_IMAGES => {
-            if param < 0 {
-                ctx.set_error(gl::INVALID_VALUE);
-            }
+            crate::tex3d::pixel_store(ctx, pname, param);
             return;
         }
         _ => {
@@ -249,8 +253,8 @@ pub(crate) fn define_level<B: Backend>(
     obj.faces[face][level] = lvl;
     let after = obj.chain_anchor();
     let id = obj.id;
-    if let (Some(size), true) = (after, before != after) {
-        ctx.list.cmds.push(Cmd::TexAlloc { id, target: t, size });
+    if let (Some((w, h, depth)), true) = (after, before != after) {
+        ctx.list.cmds.push(Cmd::TexAlloc { id, target: t, size: (w, h), depth });
     }
     ctx.dirty();
     Some(id)
@@ -270,12 +274,13 @@ pub(crate) fn generate_levels<B: Backend>(ctx: &mut GlContext<B>, t: TexTarget) 
     let Some(obj) = active_object(ctx, t) else { return };
     let base = obj.params.base_level.max(0) as usize;
     let Some(b) = obj.level(0, base).copied() else { return };
-    let p = base + (b.width.max(b.height) as f32).log2().floor() as usize;
+    let p = base + (b.width.max(b.height).max(b.depth) as f32).log2().floor() as usize;
     let q = p.min(obj.params.max_level.max(0) as usize).min(MAX_LEVELS - 1);
     for face in 0..obj.faces.len() {
         for level in base + 1..=q {
             let s = level - base;
-            obj.faces[face][level] = Some(Level { width: (b.width >> s).max(1), height: (b.height >> s).max(1), ..b });
+            let (width, height, depth) = ((b.width >> s).max(1), (b.height >> s).max(1), (b.depth >> s).max(1));
+            obj.faces[face][level] = Some(Level { width, height, depth, ..b });
         }
     }
     let id = obj.id;
@@ -367,7 +372,7 @@ pub(crate) fn tex_image_2d<B: Backend>(
         }
         None => None,
     };
-    let lvl = (w > 0 && h > 0).then_some(Level { width: w as u32, height: h as u32, base, internal });
+    let lvl = (w > 0 && h > 0).then_some(Level { width: w as u32, height: h as u32, depth: 1, base, internal });
     let Some(id) = define_level(ctx, t, face, level as usize, lvl) else { return };
     if let (Some(data), Some(_)) = (data, lvl) {
         ctx.list.cmds.push(Cmd::TexUpload {

@@ -12,7 +12,7 @@ use crate::GLenum;
 
 /// Clips a source rect against the framebuffer; returns (dst offset delta, clipped rect).
 /// In i64: a corner near 2^31 plus the size must not overflow.
-fn clip(fb: (u32, u32), [x, y, w, h]: [i32; 4]) -> Option<((u32, u32), [i32; 4])> {
+pub(crate) fn clip(fb: (u32, u32), [x, y, w, h]: [i32; 4]) -> Option<((u32, u32), [i32; 4])> {
     let [x, y, w, h] = [x, y, w, h].map(i64::from);
     let (x0, y0) = (x.max(0), y.max(0));
     let (x1, y1) = ((x + w).min(i64::from(fb.0)), (y + h).min(i64::from(fb.1)));
@@ -66,7 +66,7 @@ pub(crate) fn copy_tex_image_2d<B: Backend>(
         Ok(v) => v,
         Err(e) => return ctx.set_error(e),
     };
-    let lvl = (w > 0 && h > 0).then_some(Level { width: w as u32, height: h as u32, base, internal: internal as i32 });
+    let lvl = (w > 0 && h > 0).then_some(Level { width: w as u32, height: h as u32, depth: 1, base, internal: internal as i32 });
     let Some(id) = define_level(ctx, t, face, level as usize, lvl) else { return };
     ctx.sync_target();
     if let Some((delta, src)) = clip(ctx.target_size(), rect) {

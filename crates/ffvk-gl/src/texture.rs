@@ -13,6 +13,11 @@ pub const MAX_LEVELS: usize = 15;
 pub const MAX_TEXTURE_SIZE: i32 = 1 << (MAX_LEVELS - 1);
 /// GL_MAX_CUBE_MAP_TEXTURE_SIZE.
 pub const MAX_CUBE_SIZE: i32 = MAX_TEXTURE_SIZE;
+/// Mip levels of a 3D texture: llvmpipe's (LP_MAX_TEXTURE_3D_LEVELS).
+pub const MAX_3D_LEVELS: usize = 12;
+/// GL_MAX_3D_TEXTURE_SIZE as llvmpipe reports it (lavapipe's maxImageDimension3D is the
+/// same 2048; a device with less fails the allocation, reported as GL_OUT_OF_MEMORY).
+pub const MAX_3D_TEXTURE_SIZE: i32 = 1 << (MAX_3D_LEVELS - 1);
 
 /// The kind of a texture object (fixed by its first bind): the GL enum itself.
 pub use crate::enums::TextureTarget as TexTarget;
@@ -25,7 +30,7 @@ impl TexTarget {
     /// Number of faces.
     pub fn faces(self) -> usize {
         match self {
-            Self::Tex1D | Self::Tex2D => 1,
+            Self::Tex1D | Self::Tex2D | Self::Tex3D => 1,
             Self::CubeMap => 6,
         }
     }
@@ -61,6 +66,8 @@ pub struct Level {
     pub width: u32,
     /// Height.
     pub height: u32,
+    /// Depth (1 unless a 3D texture's level).
+    pub depth: u32,
     /// Base internal format.
     pub base: BaseFormat,
     /// The internal format as given (for queries).
@@ -216,6 +223,8 @@ pub struct Completeness {
     pub format: BaseFormat,
     /// levelbase size.
     pub size: (u32, u32),
+    /// levelbase depth (1 unless 3D).
+    pub depth: u32,
 }
 
 impl TextureObject {
@@ -246,7 +255,7 @@ impl TextureObject {
         }
         let base = p.base_level as usize;
         let b = *self.level(0, base)?;
-        if b.width == 0 || b.height == 0 {
+        if b.width == 0 || b.height == 0 || b.depth == 0 {
             return None;
         }
         let nfaces = self.faces.len();
@@ -261,30 +270,39 @@ impl TextureObject {
         }
         let mut last = base;
         if p.mipmapped() {
-            let p_max = base + (b.width.max(b.height) as f32).log2().floor() as usize;
+            // A 3D chain halves the depth too: it ends when all three sizes reach 1.
+            let p_max = base + (b.width.max(b.height).max(b.depth) as f32).log2().floor() as usize;
             let q = p_max.min(p.max_level.max(0) as usize).min(MAX_LEVELS - 1);
             for level in base..=q {
                 let shift = level - base;
-                let (w, h) = ((b.width >> shift).max(1), (b.height >> shift).max(1));
+                let (w, h, d) = ((b.width >> shift).max(1), (b.height >> shift).max(1), (b.depth >> shift).max(1));
                 for f in 0..nfaces {
                     let l = self.level(f, level)?;
-                    if l.width != w || l.height != h || l.base != b.base {
+                    if l.width != w || l.height != h || l.depth != d || l.base != b.base {
                         return None;
                     }
                 }
             }
             last = q;
         }
-        Some(Completeness { base: base as u32, last: last as u32, format: b.base, size: (b.width, b.height) })
+        Some(Completeness {
+            base: base as u32,
+            last: last as u32,
+            format: b.base,
+            size: (b.width, b.height),
+            depth: b.depth,
+        })
     }
 
-    /// Size of level 0 of the backing image chain implied by a level image: the backend
-    /// allocates a full chain anchored there.
-    pub fn chain_anchor(&self) -> Option<(u32, u32)> {
+    /// Size (width, height, depth) of level 0 of the backing image chain implied by a level
+    /// image: the backend allocates a full chain anchored there.
+    pub fn chain_anchor(&self) -> Option<(u32, u32, u32)> {
         for face in &self.faces {
             for (level, l) in face.iter().enumerate() {
                 if let Some(l) = l {
-                    return Some((l.width << level, l.height << level));
+                    // Only a 3D chain halves its depth.
+                    let depth = if self.target == Some(TexTarget::Tex3D) { l.depth << level } else { 1 };
+                    return Some((l.width << level, l.height << level, depth));
                 }
             }
         }
@@ -297,7 +315,7 @@ mod tests {
     use super::*;
 
     fn lvl(w: u32, h: u32) -> Option<Level> {
-        Some(Level { width: w, height: h, base: BaseFormat::Rgba, internal: gl::RGBA as i32 })
+        Some(Level { width: w, height: h, depth: 1, base: BaseFormat::Rgba, internal: gl::RGBA as i32 })
     }
 
     #[test]

@@ -330,7 +330,11 @@ impl Renderer {
         let levels = (u.levels.last.min(desc.levels - 1) - base) + 1;
         let layers = desc.layers;
         tex.image.transition(Range { base_level: base, levels, base_layer: 0, layers }, Usage::Sampled, barriers);
-        let ty = if tex.target == TexTarget::CubeMap { vk::ImageViewType::CUBE } else { vk::ImageViewType::TYPE_2D };
+        let ty = match tex.target {
+            TexTarget::CubeMap => vk::ImageViewType::CUBE,
+            TexTarget::Tex3D => vk::ImageViewType::TYPE_3D,
+            TexTarget::Tex1D | TexTarget::Tex2D => vk::ImageViewType::TYPE_2D,
+        };
         let view = tex.image.view(ViewKey {
             ty,
             base_level: base,

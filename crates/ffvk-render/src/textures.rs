@@ -26,7 +26,7 @@ pub struct TextureTable {
     images: HashMap<u64, TexImage>,
     /// Chains whose allocation failed (out of memory), retried on the texture's next use so
     /// the GL object, which believes it has storage, gets it once memory is available.
-    failed: HashMap<u64, (TexTarget, (u32, u32))>,
+    failed: HashMap<u64, (TexTarget, (u32, u32, u32))>,
     /// Polycube index images (`R16G16B16A16_UINT`) of 2D textures, by texture id.
     polycube: HashMap<u64, Image>,
 }
@@ -37,16 +37,20 @@ impl TextureTable {
         self.images.get_mut(&id)
     }
 
-    /// (Re)allocates a texture's chain; the previous image is retired.
+    /// (Re)allocates a texture's chain of level-0 size `size` (width, height, depth: a 3D
+    /// texture's is a VK_IMAGE_TYPE_3D image whose levels halve the depth too, any other's
+    /// depth is 1); the previous image is retired.
     pub fn alloc(
         &mut self,
         device: &Arc<Device>,
         frames: &mut Frames,
         id: u64,
         target: TexTarget,
-        size: (u32, u32),
+        size: (u32, u32, u32),
     ) -> VkResult<()> {
-        let levels = 32 - size.0.max(size.1).max(1).leading_zeros();
+        let three_d = target == TexTarget::Tex3D;
+        let depth = if three_d { size.2.max(1) } else { 1 };
+        let levels = 32 - size.0.max(size.1).max(depth).max(1).leading_zeros();
         let desc = ImageDesc {
             format: TEXTURE_FORMAT,
             width: size.0.max(1),
@@ -59,7 +63,8 @@ impl TextureTable {
                 | vk::ImageUsageFlags::TRANSFER_SRC
                 | vk::ImageUsageFlags::COLOR_ATTACHMENT,
         };
-        let image = match Image::new(device, "texture", desc) {
+        let made = if three_d { Image::new_3d(device, "3D texture", desc, depth) } else { Image::new(device, "texture", desc) };
+        let image = match made {
             Ok(i) => i,
             Err(e) => {
                 // The old chain (wrong size now) goes; the new one is owed.
@@ -190,7 +195,9 @@ pub fn upload(
     data: &[u8],
 ) -> VkResult<()> {
     let (lw, lh) = tex.image.level_extent(level);
-    if level >= tex.image.desc().levels || offset.0 + size.0 > lw || offset.1 + size.1 > lh {
+    // `face` is the layer, or a 3D texture's z slice.
+    let layers = tex.image.desc().layers.max(tex.image.level_depth(level));
+    if level >= tex.image.desc().levels || offset.0 + size.0 > lw || offset.1 + size.1 > lh || face >= layers {
         log::warn!("ffvk: upload outside the texture's chain ignored");
         return Ok(());
     }

@@ -11,8 +11,8 @@ impl Renderer {
     pub(crate) fn transfer(&mut self, rec: &Recorder, cmd: &Cmd) -> Result<(), RenderError> {
         let slot = self.frames.slot();
         match cmd {
-            Cmd::TexAlloc { id, target, size } => {
-                self.textures.alloc(&self.device, &mut self.frames, *id, *target, *size)?;
+            Cmd::TexAlloc { id, target, size, depth } => {
+                self.textures.alloc(&self.device, &mut self.frames, *id, *target, (size.0, size.1, *depth))?;
             }
             Cmd::TexUpload { id, face, level, offset, size, data } => {
                 self.textures.ensure(&self.device, &mut self.frames, *id)?;
@@ -115,7 +115,9 @@ impl Renderer {
             self.transfer(rec, c)?;
         }
         let Some(tex) = self.textures.get_mut(id) else { return Ok(None) };
-        if level >= tex.image.desc().levels || tex.image.level_extent(level) != (w as u32, h as u32) {
+        // A 3D texture's slice is no 2D attachment: its copy stays a copy.
+        let mismatch = level >= tex.image.desc().levels || tex.image.level_extent(level) != (w as u32, h as u32);
+        if mismatch || tex.image.is_3d() {
             return Ok(None);
         }
         let size = (w as u32, h as u32);
@@ -187,7 +189,7 @@ impl Renderer {
         let (lw, lh) = dst.level_extent(level);
         let w = (src[2] as u32).min(lw.saturating_sub(offset.0));
         let h = (src[3] as u32).min(lh.saturating_sub(offset.1));
-        if level >= dst.desc().levels || w == 0 || h == 0 {
+        if level >= dst.desc().levels || w == 0 || h == 0 || face >= dst.desc().layers.max(dst.level_depth(level)) {
             return;
         }
         let b = &mut self.scratch_barriers;

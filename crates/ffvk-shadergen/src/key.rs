@@ -54,6 +54,7 @@ fn target_code(t: Option<TexTarget>) -> (&'static str, u32) {
         Some(TexTarget::Tex2D) => ("TARGET_2D", 1),
         Some(TexTarget::CubeMap) => ("TARGET_CUBE", 2),
         Some(TexTarget::Tex1D) => ("TARGET_1D", 3),
+        Some(TexTarget::Tex3D) => ("TARGET_3D", 4),
     }
 }
 

@@ -551,9 +551,9 @@ impl Recorder {
     ) {
         let region = vk::ImageCopy {
             src_subresource: layers(src, src_level, src_layer),
-            src_offset: vk::Offset3D { x: src_xy.0, y: src_xy.1, z: 0 },
+            src_offset: vk::Offset3D { x: src_xy.0, y: src_xy.1, z: src.place(src_layer).1 },
             dst_subresource: layers(dst, dst_level, dst_layer),
-            dst_offset: vk::Offset3D { x: dst_xy.0, y: dst_xy.1, z: 0 },
+            dst_offset: vk::Offset3D { x: dst_xy.0, y: dst_xy.1, z: dst.place(dst_layer).1 },
             extent: vk::Extent3D { width: extent.0, height: extent.1, depth: 1 },
         };
         // SAFETY: recording outside rendering; layouts tracked by the caller; region clipped.
@@ -573,6 +573,9 @@ impl Recorder {
     pub fn blit_level(&self, image: &Image, src_level: u32, dst_level: u32, base_layer: u32, layer_count: u32) {
         let (sw, sh) = image.level_extent(src_level);
         let (dw, dh) = image.level_extent(dst_level);
+        // A 3D level is blitted whole (its depth halves too); it has one layer.
+        let (sd, dd) = (image.level_depth(src_level) as i32, image.level_depth(dst_level) as i32);
+        let (base_layer, layer_count) = if image.is_3d() { (0, 1) } else { (base_layer, layer_count) };
         let sub = |level| vk::ImageSubresourceLayers {
             aspect_mask: image.aspect(),
             mip_level: level,
@@ -581,9 +584,9 @@ impl Recorder {
         };
         let region = vk::ImageBlit {
             src_subresource: sub(src_level),
-            src_offsets: [vk::Offset3D::default(), vk::Offset3D { x: sw as i32, y: sh as i32, z: 1 }],
+            src_offsets: [vk::Offset3D::default(), vk::Offset3D { x: sw as i32, y: sh as i32, z: sd }],
             dst_subresource: sub(dst_level),
-            dst_offsets: [vk::Offset3D::default(), vk::Offset3D { x: dw as i32, y: dh as i32, z: 1 }],
+            dst_offsets: [vk::Offset3D::default(), vk::Offset3D { x: dw as i32, y: dh as i32, z: dd }],
         };
         // SAFETY: recording; the levels are in TransferSrc / TransferDst (tracked by caller).
         unsafe {
@@ -616,7 +619,7 @@ impl Recorder {
             buffer_row_length: 0,
             buffer_image_height: 0,
             image_subresource: layers(image, level, layer),
-            image_offset: vk::Offset3D { x: xy.0, y: xy.1, z: 0 },
+            image_offset: vk::Offset3D { x: xy.0, y: xy.1, z: image.place(layer).1 },
             image_extent: vk::Extent3D { width: extent.0, height: extent.1, depth: 1 },
         };
         // SAFETY: recording outside rendering; image in TRANSFER_DST (tracked by caller).
@@ -649,7 +652,7 @@ impl Recorder {
             buffer_row_length: 0,
             buffer_image_height: 0,
             image_subresource: layers(image, level, layer),
-            image_offset: vk::Offset3D { x: xy.0, y: xy.1, z: 0 },
+            image_offset: vk::Offset3D { x: xy.0, y: xy.1, z: image.place(layer).1 },
             image_extent: vk::Extent3D { width: extent.0, height: extent.1, depth: 1 },
         };
         // SAFETY: recording outside rendering; image in TRANSFER_SRC (tracked by caller).
@@ -675,7 +678,7 @@ fn layers(image: &Image, level: u32, layer: u32) -> vk::ImageSubresourceLayers {
     vk::ImageSubresourceLayers {
         aspect_mask: image.aspect(),
         mip_level: level,
-        base_array_layer: layer,
+        base_array_layer: image.place(layer).0,
         layer_count: 1,
     }
 }

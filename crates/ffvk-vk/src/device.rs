@@ -59,6 +59,8 @@ pub struct Caps {
     pub ubo_align: u64,
     /// `maxImageDimension2D`.
     pub max_image_2d: u32,
+    /// `maxImageDimension3D` (GL_MAX_3D_TEXTURE_SIZE is bounded by it).
+    pub max_image_3d: u32,
     /// `maxViewportDimensions`.
     pub max_viewport: [u32; 2],
     /// `viewportBoundsRange`.
@@ -176,6 +178,7 @@ impl Device {
             max_sampler_lod_bias: props.limits.max_sampler_lod_bias,
             ubo_align: props.limits.min_uniform_buffer_offset_alignment.max(16),
             max_image_2d: props.limits.max_image_dimension2_d,
+            max_image_3d: props.limits.max_image_dimension3_d,
             max_viewport: props.limits.max_viewport_dimensions,
             viewport_bounds: props.limits.viewport_bounds_range,
             cpu: props.device_type == vk::PhysicalDeviceType::CPU,

@@ -162,6 +162,10 @@ pub struct Image {
     state: Vec<Usage>,
     views: Vec<(ViewKey, vk::ImageView)>,
     owned: bool,
+    /// Depth of level 0: above 1 only for a 3D image ([`Image::new_3d`]; one layer).
+    depth: u32,
+    /// Created as VK_IMAGE_TYPE_3D.
+    three_d: bool,
     device: Arc<Device>,
 }
 
@@ -215,16 +219,31 @@ fn aspect_of(format: vk::Format) -> vk::ImageAspectFlags {
 impl Image {
     /// Creates an image in device-local memory.
     pub fn new(device: &Arc<Device>, name: &str, desc: ImageDesc) -> VkResult<Self> {
-        let max = device.caps().max_image_2d;
-        if desc.width == 0 || desc.height == 0 || desc.width > max || desc.height > max || desc.levels == 0 {
-            return Err(VkError::Invalid(format!("image {name} of {}x{}", desc.width, desc.height)));
+        Self::create(device, name, desc, None)
+    }
+
+    /// Creates a VK_IMAGE_TYPE_3D image of `depth` slices at level 0 (one layer, not cube;
+    /// mip levels halve the depth too). Copies address a slice through their `layer`
+    /// argument, which becomes the z offset.
+    pub fn new_3d(device: &Arc<Device>, name: &str, desc: ImageDesc, depth: u32) -> VkResult<Self> {
+        Self::create(device, name, ImageDesc { layers: 1, cube: false, ..desc }, Some(depth))
+    }
+
+    fn create(device: &Arc<Device>, name: &str, desc: ImageDesc, depth: Option<u32>) -> VkResult<Self> {
+        let caps = device.caps();
+        let max = if depth.is_some() { caps.max_image_3d } else { caps.max_image_2d };
+        let d3 = depth.unwrap_or(1);
+        let bad = desc.width == 0 || desc.height == 0 || d3 == 0;
+        if bad || desc.width > max || desc.height > max || d3 > max || desc.levels == 0 {
+            return Err(VkError::Invalid(format!("image {name} of {}x{}x{d3}", desc.width, desc.height)));
         }
         let flags = if desc.cube { vk::ImageCreateFlags::CUBE_COMPATIBLE } else { vk::ImageCreateFlags::empty() };
+        let ty = if depth.is_some() { vk::ImageType::TYPE_3D } else { vk::ImageType::TYPE_2D };
         let info = vk::ImageCreateInfo::default()
             .flags(flags)
-            .image_type(vk::ImageType::TYPE_2D)
+            .image_type(ty)
             .format(desc.format)
-            .extent(vk::Extent3D { width: desc.width, height: desc.height, depth: 1 })
+            .extent(vk::Extent3D { width: desc.width, height: desc.height, depth: d3 })
             .mip_levels(desc.levels)
             .array_layers(desc.layers)
             .samples(vk::SampleCountFlags::TYPE_1)
@@ -259,6 +278,8 @@ impl Image {
             state: vec![Usage::Undefined; (desc.levels * desc.layers) as usize],
             views: Vec::new(),
             owned: true,
+            depth: d3,
+            three_d: depth.is_some(),
             device: device.clone(),
         })
     }
@@ -273,6 +294,8 @@ impl Image {
             state: vec![Usage::Undefined; (desc.levels * desc.layers) as usize],
             views: Vec::new(),
             owned: false,
+            depth: 1,
+            three_d: false,
             device: device.clone(),
         }
     }
@@ -287,6 +310,26 @@ impl Image {
         ((self.desc.width >> level).max(1), (self.desc.height >> level).max(1))
     }
 
+    /// Depth of a mip level (1 unless 3D).
+    pub fn level_depth(&self, level: u32) -> u32 {
+        (self.depth >> level).max(1)
+    }
+
+    /// Whether the image is VK_IMAGE_TYPE_3D.
+    pub fn is_3d(&self) -> bool {
+        self.three_d
+    }
+
+    /// The (array layer, z offset) a copy's `layer` argument addresses: a 3D image has one
+    /// layer and its slices at z.
+    pub(crate) fn place(&self, layer: u32) -> (u32, i32) {
+        if self.three_d {
+            (0, layer as i32)
+        } else {
+            (layer, 0)
+        }
+    }
+
     /// The whole image as a range.
     pub fn full(&self) -> Range {
         Range { base_level: 0, levels: self.desc.levels, base_layer: 0, layers: self.desc.layers }
@@ -299,6 +342,7 @@ impl Image {
 
     /// Forgets the contents of a range (next transition starts from UNDEFINED).
     pub fn discard(&mut self, r: Range) {
+        let r = if self.three_d { Range { base_layer: 0, layers: 1, ..r } } else { r };
         for layer in r.base_layer..r.base_layer + r.layers {
             for level in r.base_level..r.base_level + r.levels {
                 self.state[(layer * self.desc.levels + level) as usize] = Usage::Undefined;
@@ -308,6 +352,8 @@ impl Image {
 
     /// Appends the barriers that move `r` to `next`, and records the new state.
     pub fn transition(&mut self, r: Range, next: Usage, out: &mut Vec<vk::ImageMemoryBarrier2<'static>>) {
+        // A 3D image's slices share one subresource per level: a slice range is its layer 0.
+        let r = if self.three_d { Range { base_layer: 0, layers: 1, ..r } } else { r };
         let (new_layout, dst_stage, dst_access) = next.sync();
         for layer in r.base_layer..r.base_layer + r.layers {
             let mut level = r.base_level;
