@@ -841,6 +841,53 @@ impl Gl for RefGl {
     fn copy_tex_sub_image_1d(&mut self, target: GLenum, level: i32, xoffset: i32, x: i32, y: i32, width: i32) {
         call!(self.CopyTexSubImage1D(target, level, xoffset, x, y, width))
     }
+    fn tex_image_3d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal_format: i32,
+        width: i32,
+        height: i32,
+        depth: i32,
+        border: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: Option<&[u8]>,
+    ) {
+        let size = (width, height, depth);
+        self.tex_image_3d_impl(target, level, internal_format, size, border, format, ty, pixels)
+    }
+    fn tex_sub_image_3d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        xoffset: i32,
+        yoffset: i32,
+        zoffset: i32,
+        width: i32,
+        height: i32,
+        depth: i32,
+        format: GLenum,
+        ty: GLenum,
+        pixels: &[u8],
+    ) {
+        let (offset, size) = ((xoffset, yoffset, zoffset), (width, height, depth));
+        self.tex_sub_image_3d_impl(target, level, offset, size, format, ty, pixels)
+    }
+    fn copy_tex_sub_image_3d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        xoffset: i32,
+        yoffset: i32,
+        zoffset: i32,
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+    ) {
+        call!(self.CopyTexSubImage3D(target, level, xoffset, yoffset, zoffset, x, y, width, height))
+    }
     fn tex_parameter_i(&mut self, target: GLenum, pname: GLenum, param: i32) {
         call!(self.TexParameteri(target, pname, param))
     }
