@@ -682,6 +682,41 @@ pub trait TypedGl: Gl {
         self.copy_tex_sub_image_1d(gl::TEXTURE_1D, i32::from(level), xoffset, x, y, width);
     }
 
+    /// glTexImage3D(GL_TEXTURE_3D) with no border (`pixels` None = undefined contents).
+    fn tex_image_3d_as(
+        &mut self,
+        level: u8,
+        internal: InternalFormat,
+        (width, height, depth): (u32, u32, u32),
+        format: PixelFormat,
+        ty: PixelType,
+        pixels: Option<&[u8]>,
+    ) {
+        let (l, w, h, d) = (i32::from(level), size_param(width), size_param(height), size_param(depth));
+        self.tex_image_3d(gl::TEXTURE_3D, l, int(internal.gl()), w, h, d, 0, format.gl(), ty.gl(), pixels);
+    }
+
+    /// glTexSubImage3D(GL_TEXTURE_3D).
+    fn tex_sub_image_3d_as(
+        &mut self,
+        level: u8,
+        (x, y, z): (i32, i32, i32),
+        (width, height, depth): (u32, u32, u32),
+        format: PixelFormat,
+        ty: PixelType,
+        pixels: &[u8],
+    ) {
+        let (l, w, h, d) = (i32::from(level), size_param(width), size_param(height), size_param(depth));
+        self.tex_sub_image_3d(gl::TEXTURE_3D, l, x, y, z, w, h, d, format.gl(), ty.gl(), pixels);
+    }
+
+    /// glCopyTexSubImage3D(GL_TEXTURE_3D): `rect` of the read framebuffer to `offset`
+    /// (x, y, slice) in the level.
+    fn copy_tex_sub_image_3d_as(&mut self, level: u8, (xo, yo, zo): (i32, i32, i32), rect: [i32; 4]) {
+        let [x, y, w, h] = rect;
+        self.copy_tex_sub_image_3d(gl::TEXTURE_3D, i32::from(level), xo, yo, zo, x, y, w, h);
+    }
+
     /// glTexParameterf(target, GL_TEXTURE_MIN_LOD, lod).
     fn set_min_lod(&mut self, target: TextureTarget, lod: f32) {
         self.tex_parameter_f(target.gl(), gl::TEXTURE_MIN_LOD, lod);

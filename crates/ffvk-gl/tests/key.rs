@@ -100,6 +100,16 @@ const CHANGES: &[Change] = &[
         |_, _| {},
     ),
     ("TEXTURE_1D beside a complete TEXTURE_2D (2D wins: no change)", |g| g.enable(gl::TEXTURE_1D), |_, _| {}),
+    ("TEXTURE_3D with its default object incomplete (no change)", |g| g.enable(gl::TEXTURE_3D), |_, _| {}),
+    (
+        "a complete TEXTURE_3D beside TEXTURE_2D (3D wins)",
+        |g| {
+            g.tex_image_3d(gl::TEXTURE_3D, 0, gl::RGBA as i32, 1, 1, 1, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&[9; 4]));
+            g.tex_parameter_i(gl::TEXTURE_3D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+            g.enable(gl::TEXTURE_3D);
+        },
+        |_, f| f.units[0].target = Some(ffvk_gl::texture::TexTarget::Tex3D),
+    ),
     (
         "wrap S CLAMP",
         |g| g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::CLAMP as i32),

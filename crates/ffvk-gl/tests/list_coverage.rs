@@ -145,6 +145,20 @@ fn tex1d(g: &mut Ctx) -> String {
     String::new()
 }
 
+/// A 2×2×2 3D texture of unit 0, complete and enabled.
+fn tex3d(g: &mut Ctx) -> String {
+    g.tex_parameter_i(gl::TEXTURE_3D, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32);
+    g.enable(gl::TEXTURE_3D);
+    g.tex_image_3d(gl::TEXTURE_3D, 0, gl::RGBA as i32, 2, 2, 2, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&[200; 32]));
+    String::new()
+}
+
+fn unit_3d_on(g: &mut Ctx) -> String {
+    g.tex_parameter_i(gl::TEXTURE_3D, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32);
+    g.enable(gl::TEXTURE_3D);
+    String::new()
+}
+
 fn unit_1d_on(g: &mut Ctx) -> String {
     g.tex_parameter_i(gl::TEXTURE_1D, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32);
     g.enable(gl::TEXTURE_1D);
@@ -341,6 +355,9 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("tex_sub_image_1d", Compiled, tex1d, |g| { g.tex_sub_image_1d(gl::TEXTURE_1D, 0, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE, &[9; 4]); String::new() }),
     ("copy_tex_image_1d", Compiled, tex1d, |g| { g.copy_tex_image_1d(gl::TEXTURE_1D, 0, gl::RGBA, 0, 0, 4, 0); String::new() }),
     ("copy_tex_sub_image_1d", Compiled, tex1d, |g| { g.copy_tex_sub_image_1d(gl::TEXTURE_1D, 0, 0, 0, 0, 2); String::new() }),
+    ("tex_image_3d", Compiled, unit_3d_on, |g| { g.tex_image_3d(gl::TEXTURE_3D, 0, gl::RGBA as i32, 2, 2, 2, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&[200; 32])); String::new() }),
+    ("tex_sub_image_3d", Compiled, tex3d, |g| { g.tex_sub_image_3d(gl::TEXTURE_3D, 0, 1, 1, 1, 1, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE, &[9; 4]); String::new() }),
+    ("copy_tex_sub_image_3d", Compiled, tex3d, |g| { g.copy_tex_sub_image_3d(gl::TEXTURE_3D, 0, 0, 0, 1, 0, 0, 2, 2); String::new() }),
     // ffvk's own call (no GL entry point, so no display-list rule): executes at once.
     ("polycube_image", ImmediateUnseen, textured, |g| { g.polycube_image(None); format!("{}", g.get_error()) }),
     ("get_tex_env_fv", ImmediateUnseen, none, |g| format!("{:?}", g.get_tex_env_fv(gl::TEXTURE_ENV, gl::TEXTURE_ENV_COLOR))),
@@ -440,6 +457,7 @@ const PNAMES: &[GLenum] = &[
     ffvk_gl::points::POINT_FADE_THRESHOLD_SIZE,
     ffvk_gl::points::POINT_DISTANCE_ATTENUATION,
     gl::TEXTURE_BINDING_1D,
+    gl::TEXTURE_BINDING_3D,
     gl::ARRAY_BUFFER_BINDING,
     gl::LIST_BASE,
     gl::EDGE_FLAG,

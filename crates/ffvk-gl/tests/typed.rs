@@ -99,6 +99,7 @@ fn simple_enums_have_gl_values_and_round_trip() {
             (TextureTarget::Tex1D, gl::TEXTURE_1D),
             (TextureTarget::Tex2D, gl::TEXTURE_2D),
             (TextureTarget::CubeMap, gl::TEXTURE_CUBE_MAP),
+            (TextureTarget::Tex3D, gl::TEXTURE_3D),
         ],
         TextureTarget::gl,
     );
@@ -987,6 +988,21 @@ fn typed_combiner_calls_set_what_gl_tex_env_sets() {
     ctx.set_combine_alpha_arg(CombineArg::Arg0, CombineSource::Texture, CombineOperand::SrcColor);
     assert_eq!(ctx.get_error(), gl::INVALID_ENUM);
     assert_eq!(f(&mut ctx, TexEnvParam::CombineAlpha), [gl::INTERPOLATE as f32]);
+}
+
+#[test]
+fn typed_3d_calls_define_what_gl_tex_image_3d_defines() {
+    let mut ctx = context();
+    ctx.bind_tex(TextureTarget::Tex3D, 5);
+    let (rgba, ub) = (PixelFormat::Rgba, PixelType::UnsignedByte);
+    ctx.tex_image_3d_as(0, InternalFormat::Rgba, (4, 2, 3), rgba, ub, Some(&[9; 96]));
+    ctx.tex_sub_image_3d_as(0, (1, 0, 1), (2, 2, 2), rgba, ub, &[1; 32]);
+    ctx.copy_tex_sub_image_3d_as(0, (0, 0, 2), [0, 0, 2, 2]);
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    assert_eq!(ctx.get_tex_level_parameter_i(gl::TEXTURE_3D, 0, gl::TEXTURE_DEPTH), 3);
+    // Past the image's depth: GL's INVALID_VALUE.
+    ctx.tex_sub_image_3d_as(0, (0, 0, 2), (1, 1, 2), rgba, ub, &[1; 8]);
+    assert_eq!(ctx.get_error(), gl::INVALID_VALUE);
 }
 
 #[test]

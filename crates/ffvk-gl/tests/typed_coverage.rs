@@ -63,6 +63,9 @@ const TYPED: &[(&str, &[&str])] = &[
     ("tex_sub_image_1d", &["tex_sub_image_1d_as"]),
     ("copy_tex_image_1d", &["copy_tex_image_1d_as"]),
     ("copy_tex_sub_image_1d", &["copy_tex_sub_image_1d_as"]),
+    ("tex_image_3d", &["tex_image_3d_as"]),
+    ("tex_sub_image_3d", &["tex_sub_image_3d_as"]),
+    ("copy_tex_sub_image_3d", &["copy_tex_sub_image_3d_as"]),
     (
         "tex_parameter_i",
         &["set_min_filter", "set_mag_filter", "set_wrap", "set_base_level", "set_max_level", "set_generate_mipmap"],

@@ -41,6 +41,28 @@ unsafe fn image<'a>(
     unsafe { ffi::bytes(p.cast(), n) }.map(Into::into)
 }
 
+/// Bytes behind a client 3D image pointer: slice z starts (SKIP_IMAGES + z) images of
+/// IMAGE_HEIGHT (or `h`) rows in, so the image spans (SKIP_IMAGES + d − 1)·rows + `h` rows
+/// of a 2D image under the same unpack state.
+unsafe fn image_3d<'a>(
+    c: &mut Ctx,
+    (w, h, d): (i32, i32, i32),
+    format: u32,
+    ty: u32,
+    p: *const c_void,
+) -> Option<std::borrow::Cow<'a, [u8]>> {
+    let mut rows = 0;
+    if w > 0 && h > 0 && d > 0 {
+        let image_height = c.gl.get_integer_v(gl::UNPACK_IMAGE_HEIGHT).first().copied().unwrap_or(0);
+        let skip = c.gl.get_integer_v(gl::UNPACK_SKIP_IMAGES).first().copied().unwrap_or(0).max(0);
+        let per_image = if image_height > 0 { image_height } else { h };
+        // Past i32 the size is undefined (-1: no bytes, ffvk records GL's error).
+        rows = i32::try_from((i64::from(skip) + i64::from(d) - 1) * i64::from(per_image) + i64::from(h)).unwrap_or(-1);
+    }
+    // SAFETY: GL's contract, see `image`: the pointer holds the bytes of those rows.
+    unsafe { image(c, w, rows, format, ty, p) }
+}
+
 /// glPixelStore: tracked here (to size client memory) and forwarded.
 fn pixel_store(c: &mut Ctx, pname: u32, v: i32) {
     let store = match pname {
@@ -151,6 +173,19 @@ exports! { procs;
     };
     glCopyTexImage1D(target: u32, level: i32, internal: u32, x: i32, y: i32, w: i32, border: i32) => |c| c.gl.copy_tex_image_1d(target, level, internal, x, y, w, border);
     glCopyTexSubImage1D(target: u32, level: i32, xo: i32, x: i32, y: i32, w: i32) => |c| c.gl.copy_tex_sub_image_1d(target, level, xo, x, y, w);
+    glTexImage3D(target: u32, level: i32, internal: i32, w: i32, h: i32, d: i32, border: i32, format: u32, ty: u32, p: *const c_void) => |c| {
+        // SAFETY: GL's contract, see `image_3d`.
+        let px = unsafe { image_3d(c, (w, h, d), format, ty, p) };
+        c.gl.tex_image_3d(target, level, internal, w, h, d, border, format, ty, px.as_deref())
+    };
+    glTexSubImage3D(target: u32, level: i32, x: i32, y: i32, z: i32, w: i32, h: i32, d: i32, format: u32, ty: u32, p: *const c_void) => |c| {
+        // SAFETY: GL's contract, see `image_3d`.
+        match unsafe { image_3d(c, (w, h, d), format, ty, p) } {
+            Some(px) => c.gl.tex_sub_image_3d(target, level, x, y, z, w, h, d, format, ty, &px),
+            None => c.record(gl::INVALID_VALUE),
+        }
+    };
+    glCopyTexSubImage3D(target: u32, level: i32, xo: i32, yo: i32, zo: i32, x: i32, y: i32, w: i32, h: i32) => |c| c.gl.copy_tex_sub_image_3d(target, level, xo, yo, zo, x, y, w, h);
     glGenerateMipmap(target: u32) => |c| c.gl.generate_mipmap(target);
     glGetTexLevelParameteriv(target: u32, level: i32, pname: u32, out: *mut i32) => |c| {
         let v = c.gl.get_tex_level_parameter_i(target, level, pname);

@@ -134,6 +134,31 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             g.copy_tex_image_1d(target, level, internal, x, y, w, border);
         }
         "glCopyTexSubImage1D" => g.copy_tex_sub_image_1d(a.u(0)?, a.i(1)?, a.i(2)?, a.i(3)?, a.i(4)?, a.i(5)?),
+        "glTexImage3D" => {
+            let (target, level, internal) = (a.u(0)?, a.i(1)?, a.i(2)?);
+            let (w, h, d, border, format, ty) = (a.i(3)?, a.i(4)?, a.i(5)?, a.i(6)?, a.u(7)?, a.u(8)?);
+            let Ok(pixels) = a.blob(9) else { return Ok(Some(unsupported_because(a, "pixel buffer object"))) };
+            g.tex_image_3d(target, level, internal, w, h, d, border, format, ty, pixels);
+        }
+        "glTexSubImage3D" => {
+            let (target, level, x, y, z) = (a.u(0)?, a.i(1)?, a.i(2)?, a.i(3)?, a.i(4)?);
+            let (w, h, d, format, ty) = (a.i(5)?, a.i(6)?, a.i(7)?, a.u(8)?, a.u(9)?);
+            let Ok(pixels) = a.blob(10) else { return Ok(Some(unsupported_because(a, "pixel buffer object"))) };
+            match pixels {
+                Some(pixels) => g.tex_sub_image_3d(target, level, x, y, z, w, h, d, format, ty, pixels),
+                // NULL client memory: GL's checks only, as glTexSubImage2D above.
+                None if w > 0 && h > 0 && d > 0 => {
+                    g.tex_sub_image_3d(target, level, x, y, z, 0, 0, 0, format, ty, &[]);
+                    let (x2, y2, z2) = (x.saturating_add(w), y.saturating_add(h), z.saturating_add(d));
+                    g.tex_sub_image_3d(target, level, x2, y2, z2, 0, 0, 0, format, ty, &[]);
+                }
+                None => g.tex_sub_image_3d(target, level, x, y, z, w, h, d, format, ty, &[]),
+            }
+        }
+        "glCopyTexSubImage3D" => {
+            let (target, level, xo, yo, zo) = (a.u(0)?, a.i(1)?, a.i(2)?, a.i(3)?, a.i(4)?);
+            g.copy_tex_sub_image_3d(target, level, xo, yo, zo, a.i(5)?, a.i(6)?, a.i(7)?, a.i(8)?)
+        }
         "glGenerateMipmap" => g.generate_mipmap(a.u(0)?),
         "glTexParameteri" | "glTexParameterf" => {
             let (target, pname, v) = (a.u(0)?, a.u(1)?, a.d(2)?);
