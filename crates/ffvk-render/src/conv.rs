@@ -282,7 +282,7 @@ mod tests {
         BoundUnit {
             id: 1,
             target: TexTarget::Tex2D,
-            levels: Completeness { base: 0, last: 3, format: BaseFormat::Rgba, size: (8, 8) },
+            levels: Completeness { base: 0, last: 3, format: BaseFormat::Rgba, size: (8, 8), depth: 1 },
             params,
             env_mode: EnvMode::Modulate,
             combine: None,

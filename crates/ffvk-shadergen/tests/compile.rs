@@ -47,11 +47,11 @@ fn all_keys() -> Vec<ShaderKey> {
             texmat: true,
         };
         k.fs.units[i] = FragmentUnitKey {
-            target: Some([TexTarget::Tex2D, TexTarget::CubeMap, TexTarget::Tex1D][i % 3]),
+            target: Some([TexTarget::Tex2D, TexTarget::CubeMap, TexTarget::Tex1D, TexTarget::Tex3D][i % 4]),
             env_color: EnvColor::ALL[i % 6],
             env_alpha: EnvAlpha::ALL[i % 5],
-            gl_clamp: [true, true, false],
-            mirror: [i % 3 == 0, true, false],
+            gl_clamp: [true, true, i % 4 == 3],
+            mirror: [i % 3 == 0, true, i % 8 == 7],
             expand: bases[i % 6],
             // Every other unit combines, with crossbar sources and scales.
             combine: (i % 2 == 1).then(|| {
