@@ -253,6 +253,10 @@ fn texture_3d_state_and_errors_equal_llvmpipe() {
             }
         }
         e(g, &mut out);
+        out.push(i64::from(g.get_tex_level_parameter_i(gl::TEXTURE_3D, 12, gl::TEXTURE_WIDTH)));
+        e(g, &mut out);
+        out.push(i64::from(g.get_tex_level_parameter_i(gl::PROXY_TEXTURE_3D, 11, gl::TEXTURE_WIDTH)));
+        e(g, &mut out);
         for (size, level) in [((64, 32, 16), 0), ((1024, 1024, 1024), 0), ((300, 5, 7), 2), ((4096, 1, 1), 0)] {
             let (w, h, d) = size;
             g.tex_image_3d(gl::PROXY_TEXTURE_3D, level, rgba, w, h, d, 0, gl::RGBA, ub, None);

@@ -73,7 +73,10 @@ pub(crate) fn get_tex_level_parameter<B: Backend>(
     if ctx.in_begin() {
         return 0;
     }
-    let level_ok = (0..MAX_LEVELS as i32).contains(&level);
+    // A 3D texture has fewer levels (MAX_3D_TEXTURE_SIZE is smaller).
+    let three_d = matches!(target, gl::TEXTURE_3D | gl::PROXY_TEXTURE_3D);
+    let levels = if three_d { crate::texture::MAX_3D_LEVELS } else { MAX_LEVELS };
+    let level_ok = (0..levels as i32).contains(&level);
     let slot = proxy_slot(target).or((target == gl::PROXY_TEXTURE_3D).then_some(PROXY_3D));
     let image = if let Some(slot) = slot {
         if !level_ok {
