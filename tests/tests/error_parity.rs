@@ -953,6 +953,39 @@ fn spec_cases(c: &mut Cases) {
     }
     c.add("spec tex_image_2d(PROXY_TEXTURE_1D)", move |g| ti(g, gl::PROXY_TEXTURE_1D, 0, gl::RGBA as i32, 4, 4, 0));
     c.add("spec tex_image_2d(PROXY_TEXTURE_3D)", move |g| ti(g, gl::PROXY_TEXTURE_3D, 0, gl::RGBA as i32, 4, 4, 0));
+    // glTexImage3D / glTexSubImage3D / glCopyTexSubImage3D (GL 1.2, §3.8.1-2): sizes,
+    // levels, borders, internal formats, proxies, offsets and slices.
+    let ti3 = |g: &mut dyn Gl, target: u32, level: i32, internal: i32, (w, h, d): (i32, i32, i32), border: i32| {
+        g.tex_image_3d(target, level, internal, w, h, d, border, gl::RGBA, gl::UNSIGNED_BYTE, None)
+    };
+    let tex3d = move |g: &mut dyn Gl| ti3(g, gl::TEXTURE_3D, 0, gl::RGBA as i32, (4, 4, 4), 0);
+    for size in [(1 << 20, 1, 1), (1, 1, 1 << 20), (i32::MIN, 4, 4), (4, 4, -1), (2048, 1, 1), (2049, 1, 1), (0, 0, 0)] {
+        c.add(format!("spec tex_image_3d({size:?})"), move |g| ti3(g, gl::TEXTURE_3D, 0, gl::RGBA as i32, size, 0));
+        c.add(format!("spec tex_image_3d(PROXY_TEXTURE_3D, {size:?})"), move |g| { ti3(g, gl::PROXY_TEXTURE_3D, 0, gl::RGBA as i32, size, 0); e(g); let v = g.get_tex_level_parameter_i(gl::PROXY_TEXTURE_3D, 0, gl::TEXTURE_DEPTH); val("d", v as i64) });
+    }
+    for level in [-1, 11, 12, 14 + 2, i32::MAX] {
+        c.add(format!("spec tex_image_3d(level {level})"), move |g| ti3(g, gl::TEXTURE_3D, level, gl::RGBA as i32, (1, 1, 1), 0));
+        c.add(format!("spec tex_sub_image_3d(level {level})"), move |g| { tex3d(g); g.tex_sub_image_3d(gl::TEXTURE_3D, level, 0, 0, 0, 1, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE, &rgba(1, 1)) });
+        c.add(format!("spec copy_tex_sub_image_3d(level {level})"), move |g| { tex3d(g); g.copy_tex_sub_image_3d(gl::TEXTURE_3D, level, 0, 0, 0, 0, 0, 1, 1) });
+    }
+    for border in [-1, 2, i32::MAX] {
+        c.add(format!("spec tex_image_3d(border {border})"), move |g| ti3(g, gl::TEXTURE_3D, 0, gl::RGBA as i32, (4, 4, 4), border));
+    }
+    for internal in [3, gl::LUMINANCE_ALPHA as i32, gl::RGB5 as i32, -1, gl::DEPTH_COMPONENT as i32, gl::STENCIL_INDEX as i32] {
+        c.add(format!("spec tex_image_3d(internal 0x{internal:X})"), move |g| ti3(g, gl::TEXTURE_3D, 0, internal, (2, 2, 2), 0));
+    }
+    for target in [gl::TEXTURE_2D, gl::TEXTURE_CUBE_MAP, gl::PROXY_TEXTURE_2D, 0x1234] {
+        c.add(format!("spec tex_image_3d(target 0x{target:X})"), move |g| ti3(g, target, 0, gl::RGBA as i32, (2, 2, 2), 0));
+        c.add(format!("spec tex_sub_image_3d(target 0x{target:X})"), move |g| g.tex_sub_image_3d(target, 0, 0, 0, 0, 1, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE, &rgba(1, 1)));
+        c.add(format!("spec copy_tex_sub_image_3d(target 0x{target:X})"), move |g| g.copy_tex_sub_image_3d(target, 0, 0, 0, 0, 0, 0, 1, 1));
+    }
+    for (x, y, z, d) in [(0, 0, 4, 1), (0, 0, -1, 1), (3, 3, 3, 1), (0, 0, 3, 2), (4, 0, 0, 0), (1 << 20, 0, 0, 1)] {
+        c.add(format!("spec tex_sub_image_3d({x}, {y}, {z}, depth {d})"), move |g| { tex3d(g); g.tex_sub_image_3d(gl::TEXTURE_3D, 0, x, y, z, 1, 1, d, gl::RGBA, gl::UNSIGNED_BYTE, &[0; 64]) });
+        c.add(format!("spec copy_tex_sub_image_3d({x}, {y}, {z})"), move |g| { tex3d(g); g.copy_tex_sub_image_3d(gl::TEXTURE_3D, 0, x, y, z, 0, 0, 1, 1) });
+    }
+    c.add("spec tex_sub_image_3d without an image", |g| g.tex_sub_image_3d(gl::TEXTURE_3D, 0, 0, 0, 0, 1, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE, &[0; 4]));
+    c.add("spec tex_image_3d inside begin/end", move |g| { g.begin(gl::POINTS); tex3d(g); e(g); g.end() });
+    c.add("spec pixel_store(UNPACK_IMAGE_HEIGHT, -1)", |g| g.pixel_store_i(gl::UNPACK_IMAGE_HEIGHT, -1));
     c.add("spec tex_image_2d(PROXY, 64x64) then query", move |g| {
         ti(g, gl::PROXY_TEXTURE_2D, 0, gl::RGB8 as i32, 64, 32, 0);
         e(g);

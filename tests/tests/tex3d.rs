@@ -190,7 +190,8 @@ fn texture_3d_state_and_errors_equal_llvmpipe() {
         let mut out: Vec<i64> = Vec::new();
         let px = [7u8; 4 * 4 * 4 * 4];
         let e = |g: &mut dyn Gl, out: &mut Vec<i64>| out.push(i64::from(g.get_error()));
-        let ints = |g: &mut dyn Gl, out: &mut Vec<i64>, p: GLenum| out.extend(g.get_integer_v(p).into_iter().map(i64::from));
+        let ints =
+            |g: &mut dyn Gl, out: &mut Vec<i64>, p: GLenum| out.extend(g.get_integer_v(p).into_iter().map(i64::from));
         let (rgba, ub) = (gl::RGBA as i32, gl::UNSIGNED_BYTE);
         ints(g, &mut out, gl::MAX_3D_TEXTURE_SIZE);
         let t = g.gen_textures(2);

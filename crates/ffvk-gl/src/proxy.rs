@@ -60,7 +60,8 @@ pub(crate) fn tex_image_proxy<B: Backend>(
     let faces = if slot == 0 { 1 } else { 6 };
     let fits = crate::texcalls::check_level(real, level as i32, w, h, border).is_ok()
         && chain_bytes(w.max(0) as u64, h.max(0) as u64, faces) <= MAX_IMAGE_BYTES;
-    ctx.textures.proxy[slot][level] = fits.then_some(Level { width: w as u32, height: h as u32, depth: 1, base, internal });
+    ctx.textures.proxy[slot][level] =
+        fits.then_some(Level { width: w as u32, height: h as u32, depth: 1, base, internal });
 }
 
 /// glGetTexLevelParameteriv (one value).

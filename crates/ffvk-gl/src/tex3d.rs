@@ -128,6 +128,20 @@ fn chain_bytes_3d(mut w: u64, mut h: u64, mut d: u64) -> u64 {
     }
 }
 
+/// Whether the backend can hold the chain a 3D level implies (the image is anchored at
+/// level 0, so a small image at a high level implies a huge level 0). When it cannot, the
+/// level is stored (queries see it) but has no storage: reported once, sampled as absent.
+pub(crate) fn chain_allocatable<B: Backend>(ctx: &mut GlContext<B>, level: usize, (w, h, d): (u32, u32, u32)) -> bool {
+    let ok = chain_bytes_3d(w.into(), h.into(), d.into()) <= crate::proxy::MAX_IMAGE_BYTES;
+    if !ok {
+        ctx.report(format_args!(
+            "glTexImage3D: level {level} implies a {w}x{h}x{d} level 0, too large for ffvk's one-image chain; \
+             the texture has no storage until its level 0 is defined"
+        ));
+    }
+    ok
+}
+
 /// Whether a level's size and border are legal (Mesa's `_mesa_legal_texture_dimensions`
 /// for 3D, without borders: ffvk stores none).
 fn legal_size(level: i32, (w, h, d): (i32, i32, i32), border: i32) -> bool {
@@ -227,10 +241,15 @@ pub(crate) fn tex_image_3d<B: Backend>(
         return ctx.set_error_why(e, format_args!("{}", format_type_reason(format, ty)));
     }
     let Some(base) = BaseFormat::from_internal(internal) else {
-        // Mesa: a depth format is known but not for a 3D target.
+        // Mesa: depth and stencil formats are known but not for a 3D target.
         let depth = matches!(
             internal as u32,
-            gl::DEPTH_COMPONENT | gl::DEPTH_COMPONENT16 | gl::DEPTH_COMPONENT24 | gl::DEPTH_COMPONENT32
+            gl::DEPTH_COMPONENT
+                | gl::DEPTH_COMPONENT16
+                | gl::DEPTH_COMPONENT24
+                | gl::DEPTH_COMPONENT32
+                | gl::DEPTH24_STENCIL8
+                | gl::STENCIL_INDEX
         );
         return ctx.set_error(if depth { gl::INVALID_OPERATION } else { gl::INVALID_VALUE });
     };

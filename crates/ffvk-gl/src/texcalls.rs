@@ -254,6 +254,10 @@ pub(crate) fn define_level<B: Backend>(
     let after = obj.chain_anchor();
     let id = obj.id;
     if let (Some((w, h, depth)), true) = (after, before != after) {
+        if t == TexTarget::Tex3D && !crate::tex3d::chain_allocatable(ctx, level, (w, h, depth)) {
+            ctx.dirty();
+            return Some(id);
+        }
         ctx.list.cmds.push(Cmd::TexAlloc { id, target: t, size: (w, h), depth });
     }
     ctx.dirty();

@@ -66,7 +66,13 @@ pub(crate) fn copy_tex_image_2d<B: Backend>(
         Ok(v) => v,
         Err(e) => return ctx.set_error(e),
     };
-    let lvl = (w > 0 && h > 0).then_some(Level { width: w as u32, height: h as u32, depth: 1, base, internal: internal as i32 });
+    let lvl = (w > 0 && h > 0).then_some(Level {
+        width: w as u32,
+        height: h as u32,
+        depth: 1,
+        base,
+        internal: internal as i32,
+    });
     let Some(id) = define_level(ctx, t, face, level as usize, lvl) else { return };
     ctx.sync_target();
     if let Some((delta, src)) = clip(ctx.target_size(), rect) {

@@ -4,8 +4,8 @@
 use std::borrow::Cow;
 use std::ffi::c_void;
 
-use ffvk_gl::consts as c;
 use crate::RefGl;
+use ffvk_gl::consts as c;
 
 impl RefGl {
     /// `data` padded (with zeros) to what a `w`×`h`×`d` upload reads: slice z starts

@@ -63,7 +63,11 @@ impl TextureTable {
                 | vk::ImageUsageFlags::TRANSFER_SRC
                 | vk::ImageUsageFlags::COLOR_ATTACHMENT,
         };
-        let made = if three_d { Image::new_3d(device, "3D texture", desc, depth) } else { Image::new(device, "texture", desc) };
+        let made = if three_d {
+            Image::new_3d(device, "3D texture", desc, depth)
+        } else {
+            Image::new(device, "texture", desc)
+        };
         let image = match made {
             Ok(i) => i,
             Err(e) => {
