@@ -158,6 +158,27 @@ fn scene(enable_3d: bool) -> impl Fn(&mut dyn Gl) {
         quad(g, (80.0, 96.0, 40.0, 24.0), 1.0, (0.2, 0.9));
         g.disable(gl::TEXTURE_CUBE_MAP);
         g.disable(gl::TEXTURE_2D);
+        // An RGB client image as LUMINANCE_ALPHA, 3×3×2 under UNPACK_ROW_LENGTH 4,
+        // SKIP_PIXELS 1, SKIP_ROWS 1 and alignment 4 (rows of 12 bytes), IMAGE_HEIGHT 5.
+        let la = g.gen_textures(1)[0];
+        g.bind_texture(gl::TEXTURE_3D, la);
+        for (p, v) in [(gl::UNPACK_ROW_LENGTH, 4), (gl::UNPACK_SKIP_PIXELS, 1), (gl::UNPACK_SKIP_ROWS, 1)] {
+            g.pixel_store_i(p, v);
+        }
+        g.pixel_store_i(gl::UNPACK_IMAGE_HEIGHT, 5);
+        let rgb: Vec<u8> = (0..12 * 5 * 2).map(|i| (i * 37 % 251) as u8).collect();
+        let la_int = gl::LUMINANCE_ALPHA as i32;
+        g.tex_image_3d(gl::TEXTURE_3D, 0, la_int, 3, 3, 2, 0, gl::RGB, gl::UNSIGNED_BYTE, Some(&rgb));
+        for p in [gl::UNPACK_ROW_LENGTH, gl::UNPACK_SKIP_PIXELS, gl::UNPACK_SKIP_ROWS, gl::UNPACK_IMAGE_HEIGHT] {
+            g.pixel_store_i(p, 0);
+        }
+        params(g, gl::NEAREST, gl::NEAREST, gl::CLAMP_TO_EDGE);
+        g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
+        g.color3f(0.9, 0.6, 0.3);
+        quad(g, (120.0, 96.0, 40.0, 24.0), 1.0, (0.0, 1.0));
+        g.color3f(1.0, 1.0, 1.0);
+        g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+        g.bind_texture(gl::TEXTURE_3D, t);
         // Row 5: two units: unit 0 the 3D texture (REPLACE), unit 1 the 3D texture again
         // through another slice range, MODULATE.
         g.active_texture(gl::TEXTURE1);
