@@ -35,6 +35,11 @@ fn dynamic_cube_map_seven_passes() {
 }
 
 #[test]
+fn texture_3d_under_image_height_and_skip_images() {
+    judge("tex3d");
+}
+
+#[test]
 fn sphere_mapped_quad_surfaceless_fbo() {
     judge("spheremap");
 }
