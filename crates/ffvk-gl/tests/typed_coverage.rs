@@ -71,6 +71,9 @@ const TYPED: &[(&str, &[&str])] = &[
     ("eval_mesh2", &["eval_mesh2_mode"]),
     ("get_map_fv", &["map1_values", "map2_values"]),
     ("get_map_iv", &["map1_ints", "map2_ints"]),
+    ("tex_image_3d", &["tex_image_3d_as"]),
+    ("tex_sub_image_3d", &["tex_sub_image_3d_as"]),
+    ("copy_tex_sub_image_3d", &["copy_tex_sub_image_3d_as"]),
     (
         "tex_parameter_i",
         &["set_min_filter", "set_mag_filter", "set_wrap", "set_base_level", "set_max_level", "set_generate_mipmap"],

@@ -33,7 +33,7 @@ macro_rules! stubs {
 }
 
 stubs! {
-    glBitmap glTexImage3D glTexSubImage3D glGetTexImage glEdgeFlagPointer glIndexi glIndexf
+    glBitmap glGetTexImage glEdgeFlagPointer glIndexi glIndexf
     glIndexPointer glClearIndex glClearAccum glAccum glSelectBuffer glRenderMode glInitNames
     glPushName glPopName glLoadName glPassThrough glFeedbackBuffer glPixelTransferf
     glPixelTransferi glPixelMapfv glPixelZoom glCopyPixels glPrioritizeTextures
