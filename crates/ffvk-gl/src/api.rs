@@ -813,6 +813,70 @@ pub trait Gl {
     fn get_double_v(&mut self, pname: GLenum) -> Vec<f64> {
         self.get_float_v(pname).into_iter().map(f64::from).collect()
     }
+
+    // ---- small state completeness (colour index, positions, residency, ...) ------------
+    /// glIndexf (glIndexd/i/s/ub and the vector forms convert to float): CURRENT_INDEX.
+    /// State only in an RGBA context. The default does nothing.
+    fn index_f(&mut self, c: f32) {
+        let _ = c;
+    }
+    /// glClearIndex: INDEX_CLEAR_VALUE (state only in RGBA). The default does nothing.
+    fn clear_index(&mut self, c: f32) {
+        let _ = c;
+    }
+    /// glIndexMask: INDEX_WRITEMASK (state only in RGBA). The default does nothing.
+    fn index_mask(&mut self, mask: u32) {
+        let _ = mask;
+    }
+    /// glIndexPointer (UNSIGNED_BYTE, SHORT, INT, FLOAT, DOUBLE): the INDEX_ARRAY's type,
+    /// stride and data; nothing reads it in RGBA mode. The default does nothing.
+    fn index_pointer(&mut self, ty: GLenum, stride: i32, data: ArrayData<'_>) {
+        let _ = (ty, stride, data);
+    }
+    /// glRasterPos4f (the other glRasterPos4 forms convert). The default takes x/w, y/w,
+    /// z/w through [`Gl::raster_pos3f`].
+    fn raster_pos4f(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        self.raster_pos3f(x / w, y / w, z / w)
+    }
+    /// glWindowPos3f (the other glWindowPos3 forms convert): z is clamped to [0, 1] and
+    /// mapped through the depth range. The default drops z.
+    fn window_pos3f(&mut self, x: f32, y: f32, z: f32) {
+        let _ = z;
+        self.window_pos2i(x.round() as i32, y.round() as i32)
+    }
+    /// glPrioritizeTextures: the first `n` names' TEXTURE_PRIORITY. The default does nothing.
+    fn prioritize_textures(&mut self, n: i32, textures: &[u32], priorities: &[f32]) {
+        let _ = (n, textures, priorities);
+    }
+    /// glAreTexturesResident over the first `n` names: TRUE when all are resident (the
+    /// residences array is then left as it is). The default answers TRUE.
+    fn are_textures_resident(&mut self, n: i32, textures: &[u32]) -> bool {
+        let _ = (n, textures);
+        true
+    }
+    /// glSampleCoverage: SAMPLE_COVERAGE_VALUE (clamped) and SAMPLE_COVERAGE_INVERT. The
+    /// default does nothing.
+    fn sample_coverage(&mut self, value: f32, invert: bool) {
+        let _ = (value, invert);
+    }
+    /// glDrawBuffers over the first `n` of `bufs`. The default takes n = 1 as glDrawBuffer.
+    fn draw_buffers(&mut self, n: i32, bufs: &[GLenum]) {
+        if let (1, Some(&b)) = (n, bufs.first()) {
+            self.draw_buffer(b)
+        }
+    }
+    /// glPushClientAttrib (CLIENT_PIXEL_STORE_BIT, CLIENT_VERTEX_ARRAY_BIT); executed at
+    /// once, never compiled into lists. The default does nothing.
+    fn push_client_attrib(&mut self, mask: GLbitfield) {
+        let _ = mask;
+    }
+    /// glPopClientAttrib. The default does nothing.
+    fn pop_client_attrib(&mut self) {}
+    /// One call of the imaging subset, named by `call` (not in GL 2.1 without ARB_imaging:
+    /// Mesa records INVALID_OPERATION). The default does nothing.
+    fn imaging(&mut self, call: crate::imaging::ImagingCall) {
+        let _ = call;
+    }
 }
 
 /// Native-endian bytes as floats (the default pointer bodies' FLOAT path).

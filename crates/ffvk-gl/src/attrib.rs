@@ -27,6 +27,8 @@ pub(crate) struct Saved {
     caps: crate::caps::SavedCaps,
     /// GL_LIST_BASE (LIST_BIT).
     list_base: u32,
+    /// The raster position (CURRENT_BIT).
+    raster_pos: crate::state::RasterPos,
 }
 
 /// glPushAttrib: recorded into a list being compiled, else executed.
@@ -73,6 +75,7 @@ fn push<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
         units: ctx.textures.units.to_vec(),
         active: ctx.textures.active,
         list_base: ctx.lists.base,
+        raster_pos: ctx.raster_pos,
     });
 }
 
@@ -167,5 +170,6 @@ fn pop<B: Backend>(ctx: &mut GlContext<B>) {
     if has(gl::LIST_BIT) {
         ctx.lists.base = s.list_base;
     }
+    crate::statemore::pop(ctx, m, &s.raster, &s.raster_pos);
     ctx.dirty();
 }

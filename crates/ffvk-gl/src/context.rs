@@ -87,6 +87,8 @@ pub struct GlContext<B: Backend> {
     pub(crate) attrib_stack: Vec<crate::attrib::Saved>,
     pub(crate) lists: crate::lists::Lists,
     pub(crate) raster_pos: RasterPos,
+    /// glPushClientAttrib's stack (`clientattrib.rs`).
+    pub(crate) client_stack: Vec<crate::clientattrib::SavedClient>,
     pub(crate) fbo: crate::fbo::Framebuffers,
     pub(crate) capture: Option<crate::capture::Capture>,
     /// ffvk's direct dual-paraboloid look-up is on.
@@ -130,7 +132,8 @@ impl<B: Backend> GlContext<B> {
             last_backend_error: None,
             attrib_stack: Vec::new(),
             lists: crate::lists::Lists::default(),
-            raster_pos: RasterPos { window: [0.0; 3], valid: true },
+            raster_pos: RasterPos::default(),
+            client_stack: Vec::new(),
             fbo: crate::fbo::Framebuffers::default(),
             capture: None,
             dp_direct: false,

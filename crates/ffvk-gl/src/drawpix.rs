@@ -14,7 +14,7 @@ use crate::GLenum;
 
 /// glRasterPos4f: object → window coordinates through the current matrices.
 pub(crate) fn raster_pos<B: Backend>(ctx: &mut GlContext<B>, p: Vec4) {
-    if ctx.record(|| crate::lists::ListOp::RasterPos([p.x, p.y, p.z])) {
+    if ctx.record(|| crate::rasterpos::list_op(p)) {
         return;
     }
     if ctx.in_begin() {
@@ -37,6 +37,8 @@ pub(crate) fn raster_pos<B: Backend>(ctx: &mut GlContext<B>, p: Vec4) {
         n + (ndc.z + 1.0) * (f - n) / 2.0,
     ];
     ctx.raster_pos.valid = inside;
+    // GL 2.1 §2.13: w is the clip w; the distance is the eye coordinates' length.
+    (ctx.raster_pos.clip_w, ctx.raster_pos.distance) = (clip.w, eye.truncate().length());
 }
 
 /// glWindowPos2i.
@@ -49,11 +51,7 @@ pub(crate) fn window_pos2i<B: Backend>(ctx: &mut GlContext<B>, x: i32, y: i32) {
 
 /// glWindowPos2f.
 pub(crate) fn window_pos<B: Backend>(ctx: &mut GlContext<B>, x: f32, y: f32) {
-    if ctx.in_begin() {
-        return;
-    }
-    ctx.raster_pos.window = [x, y, ctx.transform.depth_range[0]];
-    ctx.raster_pos.valid = true;
+    crate::rasterpos::set_window(ctx, x, y, 0.0)
 }
 
 /// glDrawPixels.

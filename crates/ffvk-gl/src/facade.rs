@@ -14,6 +14,59 @@ use crate::{ArrayData, GLbitfield, GLenum, Gl};
 pub(crate) use crate::raster::{clamp01, clamp01_f64, MAX_VIEWPORT, VIEWPORT_BOUNDS};
 
 impl<B: Backend> Gl for GlContext<B> {
+    // ---- small state completeness ----------------------------------------------------
+    fn index_f(&mut self, c: f32) {
+        crate::index::index_f(self, c)
+    }
+
+    fn clear_index(&mut self, c: f32) {
+        crate::index::clear_index(self, c)
+    }
+
+    fn index_mask(&mut self, mask: u32) {
+        crate::index::index_mask(self, mask)
+    }
+
+    fn index_pointer(&mut self, ty: GLenum, stride: i32, data: ArrayData<'_>) {
+        crate::index::index_pointer(self, ty, stride, data)
+    }
+
+    fn raster_pos4f(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        crate::drawpix::raster_pos(self, Vec4::new(x, y, z, w))
+    }
+
+    fn window_pos3f(&mut self, x: f32, y: f32, z: f32) {
+        crate::rasterpos::window_pos3f(self, x, y, z)
+    }
+
+    fn prioritize_textures(&mut self, n: i32, textures: &[u32], priorities: &[f32]) {
+        crate::residency::prioritize_textures(self, n, textures, priorities)
+    }
+
+    fn are_textures_resident(&mut self, n: i32, textures: &[u32]) -> bool {
+        crate::residency::are_textures_resident(self, n, textures)
+    }
+
+    fn sample_coverage(&mut self, value: f32, invert: bool) {
+        crate::drawbufs::sample_coverage(self, value, invert)
+    }
+
+    fn draw_buffers(&mut self, n: i32, bufs: &[GLenum]) {
+        crate::drawbufs::draw_buffers(self, n, bufs)
+    }
+
+    fn push_client_attrib(&mut self, mask: GLbitfield) {
+        crate::clientattrib::push_client_attrib(self, mask)
+    }
+
+    fn pop_client_attrib(&mut self) {
+        crate::clientattrib::pop_client_attrib(self)
+    }
+
+    fn imaging(&mut self, call: crate::ImagingCall) {
+        crate::imaging::imaging(self, call)
+    }
+
     fn get_error(&mut self) -> GLenum {
         crate::query::get_error(self)
     }

@@ -55,7 +55,18 @@ mod transform;
 pub mod typed;
 mod vertex;
 
+// Small state completeness: colour index, raster/window positions, texture residency,
+// glDrawBuffers and sample coverage, the client attribute stack, the imaging subset.
+mod clientattrib;
+mod drawbufs;
+pub mod imaging;
+mod index;
+mod rasterpos;
+mod residency;
+mod statemore;
+
 pub use api::{ArrayData, GLbitfield, GLenum, Gl};
 pub use context::{Backend, BackendError, GlContext, NullBackend};
 pub use debug::{enum_name, error_name, DebugMessage, DebugSeverity, DebugSource, DebugType};
+pub use imaging::ImagingCall;
 pub use lists::MAX_LIST_COMMANDS;

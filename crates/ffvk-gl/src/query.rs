@@ -29,7 +29,8 @@ pub(crate) fn enabled_state<B: Backend>(ctx: &GlContext<B>, cap: GLenum) -> Opti
         ClientArray::ColorArray => c.color.enabled,
         ClientArray::TextureCoordArray => c.tex[c.active].enabled,
         // Accepted and ignored by glEnableClientState: ffvk draws neither.
-        ClientArray::IndexArray | ClientArray::EdgeFlagArray => false,
+        ClientArray::IndexArray => c.index.enabled,
+        ClientArray::EdgeFlagArray => false,
     })
 }
 
@@ -48,6 +49,9 @@ pub(crate) fn is_enabled<B: Backend>(ctx: &mut GlContext<B>, cap: GLenum) -> boo
 pub(crate) fn get_integer_v<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum) -> Vec<i32> {
     if ctx.in_begin() {
         return Vec::new();
+    }
+    if let Some(v) = crate::index::get_int(ctx, pname) {
+        return v;
     }
     match get(ctx, pname) {
         // Normalised values (colours, normals, depths) map [-1, 1] onto the integer
@@ -233,6 +237,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
             .or_else(|| crate::blend::get(r, pname))
             .or_else(|| crate::stencil::get(&r.stencil, ctx.stencil_bits(), pname))
             .or_else(|| crate::drawbuf::get(&r.buffers, pname))
+            .or_else(|| crate::statemore::get(ctx, pname))
             .or_else(|| enabled_state(ctx, pname).map(|v| vec![b(v)])),
     }
 }

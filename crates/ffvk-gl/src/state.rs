@@ -295,6 +295,10 @@ pub struct Raster {
     pub clip: crate::clip::ClipPlanes,
     /// Logic op and draw/read buffers.
     pub buffers: crate::drawbuf::Buffers,
+    /// Colour-index clear value and write mask (state only in RGBA mode).
+    pub index: crate::index::IndexState,
+    /// glSampleCoverage (state only: no multisample buffers).
+    pub coverage: crate::drawbufs::SampleCoverage,
 }
 
 impl Raster {
@@ -340,6 +344,8 @@ impl Raster {
             stencil: crate::stencil::Stencil::default(),
             clip: crate::clip::ClipPlanes::default(),
             buffers: crate::drawbuf::Buffers::default(),
+            index: crate::index::IndexState::default(),
+            coverage: crate::drawbufs::SampleCoverage::default(),
         }
     }
 }
@@ -423,12 +429,14 @@ pub struct ClientState {
     pub tex: [ClientArray; UNITS],
     /// glClientActiveTexture index.
     pub active: usize,
+    /// GL_INDEX_ARRAY (state only in RGBA mode: see `index.rs`).
+    pub index: ClientArray,
 }
 
 impl ClientState {
     /// Calls `f` on every array.
     pub(crate) fn for_each_array(&mut self, mut f: impl FnMut(&mut ClientArray)) {
-        for a in [&mut self.vertex, &mut self.normal, &mut self.color].into_iter().chain(self.tex.iter_mut()) {
+        for a in [&mut self.vertex, &mut self.normal, &mut self.color, &mut self.index].into_iter().chain(self.tex.iter_mut()) {
             f(a)
         }
     }
@@ -445,11 +453,13 @@ pub struct Current {
     pub tex: [[f32; 4]; UNITS],
     /// glEdgeFlag (state only: see `edges.rs`).
     pub edge_flag: bool,
+    /// GL_CURRENT_INDEX (state only in RGBA mode: see `index.rs`).
+    pub index: f32,
 }
 
 impl Default for Current {
     fn default() -> Self {
-        Self { color: [1.0; 4], normal: [0.0, 0.0, 1.0], tex: [[0.0, 0.0, 0.0, 1.0]; UNITS], edge_flag: true }
+        Self { color: [1.0; 4], normal: [0.0, 0.0, 1.0], tex: [[0.0, 0.0, 0.0, 1.0]; UNITS], edge_flag: true, index: 1.0 }
     }
 }
 
@@ -495,6 +505,16 @@ pub struct RasterPos {
     pub window: [f32; 3],
     /// Valid.
     pub valid: bool,
+    /// Clip w (the fourth value of GL_CURRENT_RASTER_POSITION).
+    pub clip_w: f32,
+    /// GL_CURRENT_RASTER_DISTANCE (eye distance; 0 after glWindowPos).
+    pub distance: f32,
+}
+
+impl Default for RasterPos {
+    fn default() -> Self {
+        Self { window: [0.0; 3], valid: true, clip_w: 1.0, distance: 0.0 }
+    }
 }
 
 /// Identity check used to keep texture matrices out of the key when they do nothing.

@@ -120,7 +120,11 @@ pub(crate) fn tex_parameter<B: Backend>(
             prm.generate_mipmap = first != 0.0;
             None
         }
-        gl::TEXTURE_PRIORITY => None,
+        gl::TEXTURE_PRIORITY => {
+            // Clamped, integers taken as they are (Mesa; measured: 2^30 reads back as 1).
+            obj.priority = crate::raster::clamp01(first);
+            None
+        }
         _ => Some(gl::INVALID_ENUM),
     };
     let changed = active_object(ctx, t).is_some_and(|o| o.params != before);
@@ -273,7 +277,7 @@ pub(crate) fn get_tex_parameter<B: Backend>(ctx: &mut GlContext<B>, target: GLen
         return None;
     }
     let obj = TexTarget::from_gl(target).and_then(|t| ctx.bound_object(ctx.textures.active, t));
-    let Some(p) = obj.map(|o| o.params) else {
+    let Some((p, priority)) = obj.map(|o| (o.params, o.priority)) else {
         ctx.set_error_why(gl::INVALID_ENUM, format_args!("target {} is not a texture target", label(target)));
         return None;
     };
@@ -292,8 +296,7 @@ pub(crate) fn get_tex_parameter<B: Backend>(ctx: &mut GlContext<B>, target: GLen
         gl::TEXTURE_MAX_LEVEL => int(p.max_level),
         gl::TEXTURE_LOD_BIAS => Some(Queried::Rounded(vec![p.lod_bias])),
         gl::GENERATE_MIPMAP => int(i32::from(p.generate_mipmap)),
-        // glPrioritizeTextures/TEXTURE_PRIORITY are accepted and not kept: GL's initial 1.
-        gl::TEXTURE_PRIORITY => Some(Queried::Color(vec![1.0])),
+        gl::TEXTURE_PRIORITY => Some(Queried::Color(vec![priority])),
         gl::TEXTURE_RESIDENT => int(1),
         _ => None,
     };

@@ -203,6 +203,8 @@ pub struct TextureObject {
     pub params: TexParams,
     /// ffvk's polycube index attached to a 2D texture (`Gl::polycube_image`; not GL).
     pub polycube: Option<crate::polycube::PolycubeParams>,
+    /// GL_TEXTURE_PRIORITY (state only: every texture stays resident; `residency.rs`).
+    pub priority: f32,
 }
 
 /// The level range a complete texture samples.
@@ -221,7 +223,7 @@ pub struct Completeness {
 impl TextureObject {
     /// A fresh object without a kind.
     pub fn new(id: u64) -> Self {
-        Self { id, target: None, faces: Vec::new(), params: TexParams::default(), polycube: None }
+        Self { id, target: None, faces: Vec::new(), params: TexParams::default(), polycube: None, priority: 1.0 }
     }
 
     /// Fixes the kind at first bind.

@@ -29,7 +29,8 @@ pub(crate) fn client_state<B: Backend>(ctx: &mut GlContext<B>, array: GLenum, on
         gl::NORMAL_ARRAY => c.normal.enabled = on,
         gl::COLOR_ARRAY => c.color.enabled = on,
         gl::TEXTURE_COORD_ARRAY => c.tex[c.active].enabled = on,
-        gl::INDEX_ARRAY | gl::EDGE_FLAG_ARRAY => {}
+        gl::INDEX_ARRAY => c.index.enabled = on,
+        gl::EDGE_FLAG_ARRAY => {}
         _ => ctx.set_error(gl::INVALID_ENUM),
     }
 }
