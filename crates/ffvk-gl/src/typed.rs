@@ -915,6 +915,25 @@ pub trait TypedGl: Gl {
         };
         self.get_pointer_v(pname)
     }
+
+    // ---- small state completeness ----------------------------------------------------
+    /// glIndexPointer.
+    fn index_array(&mut self, ty: IndexArrayType, stride: u32, data: crate::ArrayData<'_>) {
+        self.index_pointer(ty.gl(), size_param(stride), data);
+    }
+
+    /// glDrawBuffers. INVALID_VALUE for more than MAX_DRAW_BUFFERS (1) buffers; the
+    /// buffer rules of glDrawBuffers (INVALID_ENUM for FRONT, LEFT, FRONT_AND_BACK; a buffer
+    /// the framebuffer lacks is INVALID_OPERATION) remain.
+    fn draw_to_buffers(&mut self, bufs: &[ColorBuffer]) {
+        let bufs: Vec<GLenum> = bufs.iter().map(|b| b.gl()).collect();
+        self.draw_buffers(size_param(bufs.len() as u32), &bufs);
+    }
+
+    /// glPushClientAttrib. STACK_OVERFLOW remains when the client stack is full.
+    fn push_client_attribs(&mut self, mask: ClientAttribMask) {
+        self.push_client_attrib(mask.gl());
+    }
 }
 
 impl<G: Gl + ?Sized> TypedGl for G {}

@@ -377,6 +377,21 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("get_string", ImmediateUnseen, none, |g| format!("{:?}", g.get_string(gl::VENDOR))),
     ("get_boolean_v", ImmediateUnseen, none, |g| format!("{:?}", g.get_boolean_v(gl::DEPTH_WRITEMASK))),
     ("get_double_v", ImmediateUnseen, none, |g| format!("{:?}", g.get_double_v(gl::DEPTH_RANGE))),
+    // Small state completeness: colour index, positions, residency, draw buffers, coverage,
+    // the client attribute stack (never compiled), the imaging subset (an error at once).
+    ("index_f", Compiled, none, |g| { g.index_f(2.5); String::new() }),
+    ("clear_index", Compiled, none, |g| { g.clear_index(3.0); String::new() }),
+    ("index_mask", Compiled, none, |g| { g.index_mask(0xF0); String::new() }),
+    ("index_pointer", Immediate, none, |g| { g.index_pointer(gl::SHORT, 6, ffvk_gl::ArrayData::Client(&[0; 12])); String::new() }),
+    ("raster_pos4f", Compiled, none, |g| { g.raster_pos4f(0.5, 0.5, 0.0, 2.0); String::new() }),
+    ("window_pos3f", Compiled, none, |g| { g.window_pos3f(3.0, 4.0, 0.5); String::new() }),
+    ("prioritize_textures", Compiled, |g| { let t = g.gen_textures(1); g.bind_texture(gl::TEXTURE_2D, t[0]); String::new() }, |g| { g.prioritize_textures(1, &[1], &[0.25]); String::new() }),
+    ("are_textures_resident", ImmediateUnseen, |g| { g.gen_textures(1); String::new() }, |g| format!("{}", g.are_textures_resident(1, &[1]))),
+    ("sample_coverage", Compiled, none, |g| { g.sample_coverage(0.5, true); String::new() }),
+    ("draw_buffers", Compiled, none, |g| { g.draw_buffers(1, &[gl::NONE]); String::new() }),
+    ("push_client_attrib", Immediate, none, |g| { g.push_client_attrib(gl::CLIENT_PIXEL_STORE_BIT); String::new() }),
+    ("pop_client_attrib", Immediate, |g| { g.pixel_store_i(gl::UNPACK_ALIGNMENT, 2); g.push_client_attrib(gl::CLIENT_PIXEL_STORE_BIT); g.pixel_store_i(gl::UNPACK_ALIGNMENT, 8); String::new() }, |g| { g.pop_client_attrib(); String::new() }),
+    ("imaging", Immediate, none, |g| { g.imaging(ffvk_gl::ImagingCall::Histogram); String::new() }),
 ];
 
 /// Values every observation reads (state the calls above change).
@@ -432,6 +447,15 @@ const PNAMES: &[GLenum] = &[
     gl::STENCIL_CLEAR_VALUE,
     gl::LOGIC_OP_MODE,
     gl::DRAW_BUFFER,
+    gl::CURRENT_INDEX,
+    gl::INDEX_CLEAR_VALUE,
+    gl::INDEX_WRITEMASK,
+    gl::INDEX_ARRAY_TYPE,
+    gl::INDEX_ARRAY_STRIDE,
+    gl::CURRENT_RASTER_POSITION,
+    gl::SAMPLE_COVERAGE_VALUE,
+    gl::SAMPLE_COVERAGE_INVERT,
+    gl::CLIENT_ATTRIB_STACK_DEPTH,
     gl::READ_BUFFER,
     gl::LINE_STIPPLE_PATTERN,
     gl::LINE_STIPPLE_REPEAT,
@@ -464,6 +488,7 @@ fn observe(g: &mut Ctx) -> String {
     for cap in Capability::ALL.iter().map(|c| c.gl()).chain(arrays) {
         s.push(if g.is_enabled(cap) { '1' } else { '0' });
     }
+    let _ = write!(s, "|{:?}", g.get_tex_parameter_fv(gl::TEXTURE_2D, gl::TEXTURE_PRIORITY));
     let _ = write!(s, "|{}|{}|{}", g.check_framebuffer_status(gl::FRAMEBUFFER), g.is_list(INNER), g.get_error());
     s
 }

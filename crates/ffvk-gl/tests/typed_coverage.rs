@@ -134,6 +134,9 @@ const TYPED: &[(&str, &[&str])] = &[
     ("call_lists", &["call_lists_of"]),
     ("get_string", &["string"]),
     ("get_pointer_v", &["array_pointer"]),
+    ("index_pointer", &["index_array"]),
+    ("draw_buffers", &["draw_to_buffers"]),
+    ("push_client_attrib", &["push_client_attribs"]),
 ];
 
 /// Enum-taking `Gl` methods with no typed form, and why.

@@ -22,11 +22,17 @@ enum Class {
     Replayed,
     Accepted,
     Unsupported,
+    /// The imaging subset: not in GL 2.1 without GL_ARB_imaging (neither llvmpipe nor ffvk
+    /// exposes it); dispatched, and answered with INVALID_OPERATION exactly as Mesa does.
+    NoImaging,
     /// Stopped with an error other than a missing argument.
     Failed(String),
 }
 
 fn classify(name: &str) -> Class {
+    if ffvk_gl::ImagingCall::from_name(base_name(name)).is_some() {
+        return Class::NoImaging;
+    }
     let sig = Arc::new(FunctionSig { id: 0, name: name.into(), arg_names: Vec::new() });
     let call = Call {
         no: 0,
@@ -69,6 +75,7 @@ fn gl_1x_2x_fixed_function_coverage() {
             Class::Replayed => "replayed",
             Class::Accepted => "accepted",
             Class::Unsupported => "unsupported",
+            Class::NoImaging => "imaging",
             Class::Failed(why) => {
                 failed.push(why);
                 "failed"
@@ -78,10 +85,12 @@ fn gl_1x_2x_fixed_function_coverage() {
     }
     let count = |c: &str| by_class.get(c).map_or(0, Vec::len);
     println!(
-        "{} entry points: {} replayed, {} accepted (queries), {} unsupported",
+        "{} entry points: {} replayed, {} accepted (queries), {} imaging subset (not in GL 2.1 \
+         without ARB_imaging: INVALID_OPERATION as Mesa), {} unsupported",
         names.len(),
         count("replayed"),
         count("accepted"),
+        count("imaging"),
         count("unsupported")
     );
     println!("unsupported: {}", by_class.get("unsupported").map(|v| v.join(" ")).unwrap_or_default());
@@ -95,6 +104,12 @@ fn gl_1x_2x_fixed_function_coverage() {
     }
     for n in ["glBindBuffer", "glBufferData", "glMapBuffer", "glDrawRangeElements", "glInterleavedArrays"] {
         assert_eq!(classify(n), Class::Replayed, "{n}");
+    }
+    for n in ["glIndexi", "glClearIndex", "glRasterPos4f", "glWindowPos3fv", "glDrawBuffers", "glPushClientAttrib"] {
+        assert_eq!(classify(n), Class::Replayed, "{n}");
+    }
+    for n in ["glColorTable", "glHistogram", "glSeparableFilter2D"] {
+        assert_eq!(classify(n), Class::NoImaging, "{n}");
     }
     assert!(count("replayed") >= 230, "coverage regressed: {by_class:?}");
 }

@@ -378,3 +378,31 @@ gl_enum! {
         FragmentDepth = gl::FRAGMENT_DEPTH,
     }
 }
+
+// ---- small state completeness (index arrays, client attribute stack) --------------------
+
+gl_enum! {
+    /// glIndexPointer's component types (GL 2.1 table 2.4).
+    IndexArrayType {
+        /// GL_UNSIGNED_BYTE.
+        UnsignedByte = gl::UNSIGNED_BYTE,
+        /// GL_SHORT.
+        Short = gl::SHORT,
+        /// GL_INT.
+        Int = gl::INT,
+        /// GL_FLOAT.
+        Float = gl::FLOAT,
+        /// GL_DOUBLE.
+        Double = gl::DOUBLE,
+    }
+}
+
+gl_bits! {
+    /// glPushClientAttrib's attribute-group bits.
+    ClientAttribMask {
+        /// GL_CLIENT_PIXEL_STORE_BIT.
+        CLIENT_PIXEL_STORE_BIT = gl::CLIENT_PIXEL_STORE_BIT,
+        /// GL_CLIENT_VERTEX_ARRAY_BIT.
+        CLIENT_VERTEX_ARRAY_BIT = gl::CLIENT_VERTEX_ARRAY_BIT,
+    }
+}

@@ -15,7 +15,7 @@ use crate::args::{Args, ReplayError, Result};
 
 /// How many complete elements each client array holds (for bounds checks:
 /// a draw past the recorded bytes means the trace is corrupt).
-#[derive(Debug, Default)]
+#[derive(Clone, Debug, Default)]
 pub struct ClientArrays {
     /// Vertex array elements, when the array is enabled.
     vertex_enabled: bool,

@@ -11,6 +11,7 @@ pub mod immediate;
 pub mod lists;
 pub mod pixels;
 pub mod state;
+pub mod statemore;
 pub mod texture;
 pub mod transform;
 
@@ -83,6 +84,8 @@ pub struct GlState {
     /// snapshot (whose readback must not change it) and handed to the
     /// trace's next glGetError.
     pub saved_error: GLenum,
+    /// Bookkeeping saved by each glPushClientAttrib ffvk took.
+    pub client_stack: Vec<statemore::SavedClient>,
 }
 
 impl GlState {
@@ -165,8 +168,9 @@ pub fn gl_call(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Result
 }
 
 /// The areas, in the order [`gl_call`] asks them.
-const AREAS: [AreaFn; 9] = [
+const AREAS: [AreaFn; 10] = [
     state::dispatch,
+    statemore::dispatch,
     transform::dispatch,
     immediate::dispatch,
     arrays::dispatch,

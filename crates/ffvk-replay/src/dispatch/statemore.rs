@@ -1,0 +1,115 @@
+//! Colour index, glRasterPos4/glWindowPos3, texture priorities and residency,
+//! glDrawBuffers, glSampleCoverage, the client attribute stack and the imaging subset.
+
+use ffvk_gl::{consts as gl, ArrayData, Gl, ImagingCall};
+
+use super::{GlState, Outcome};
+use crate::args::{Args, ReplayError, Result};
+
+/// The replayer's own client-side bookkeeping saved by a glPushClientAttrib ffvk took.
+#[derive(Debug)]
+pub struct SavedClient {
+    mask: u32,
+    array: u32,
+    element: u32,
+    arrays: super::arrays::ClientArrays,
+    pack_store: std::collections::HashMap<u32, i32>,
+}
+
+fn client_depth(g: &mut dyn Gl) -> i32 {
+    g.get_integer_v(gl::CLIENT_ATTRIB_STACK_DEPTH).first().copied().unwrap_or(0)
+}
+
+/// The first value of a scalar or `…v` argument.
+fn first(a: &Args, i: usize) -> Result<f64> {
+    a.doubles(i)?.first().copied().ok_or_else(|| ReplayError::at(a.call, "an empty vector"))
+}
+
+/// `n` components of a `…v` argument.
+fn vector(a: &Args, n: usize) -> Result<Vec<f32>> {
+    let v = a.floats(0, n)?;
+    if v.len() < n {
+        return Err(ReplayError::at(a.call, format!("a vector of {} numbers, {n} needed", v.len())));
+    }
+    Ok(v)
+}
+
+/// Dispatches the area's calls (see the module docs).
+pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Result<Option<Outcome>> {
+    if let Some(call) = ImagingCall::from_name(name) {
+        g.imaging(call);
+        return Ok(Some(Outcome::Done));
+    }
+    match name {
+        "glIndexd" | "glIndexf" | "glIndexi" | "glIndexs" | "glIndexub" | "glIndexdv" | "glIndexfv" | "glIndexiv"
+        | "glIndexsv" | "glIndexubv" => g.index_f(first(a, 0)? as f32),
+        "glClearIndex" => g.clear_index(a.f(0)?),
+        "glIndexMask" => g.index_mask(a.u(0)?),
+        "glIndexPointer" => {
+            let (ty, stride) = (a.u(0)?, a.i(1)?);
+            // Nothing reads the index array in RGBA mode: the bytes are not needed.
+            let data = match a.value(2)?.as_pointer() {
+                Some(offset) if st.buffers.array != 0 => ArrayData::Offset(offset as usize),
+                _ => ArrayData::Client(&[]),
+            };
+            g.index_pointer(ty, stride, data)
+        }
+        "glRasterPos4d" | "glRasterPos4f" | "glRasterPos4i" | "glRasterPos4s" => {
+            g.raster_pos4f(a.f(0)?, a.f(1)?, a.f(2)?, a.f(3)?)
+        }
+        "glRasterPos4dv" | "glRasterPos4fv" | "glRasterPos4iv" | "glRasterPos4sv" => {
+            let v = vector(a, 4)?;
+            g.raster_pos4f(v[0], v[1], v[2], v[3])
+        }
+        "glWindowPos3d" | "glWindowPos3f" | "glWindowPos3i" | "glWindowPos3s" => {
+            g.window_pos3f(a.f(0)?, a.f(1)?, a.f(2)?)
+        }
+        "glWindowPos3dv" | "glWindowPos3fv" | "glWindowPos3iv" | "glWindowPos3sv" => {
+            let v = vector(a, 3)?;
+            g.window_pos3f(v[0], v[1], v[2])
+        }
+        "glPrioritizeTextures" => {
+            let n = a.i(0)?;
+            let names: Vec<u32> = a.uints(1)?.into_iter().map(|t| st.names.textures.get(t).unwrap_or(0)).collect();
+            g.prioritize_textures(n, &names, &a.floats(2, 0)?)
+        }
+        "glAreTexturesResident" => {
+            let n = a.i(0)?;
+            // A trace name ffvk never saw is no object there either: 0 gets the same error.
+            let names: Vec<u32> = a.uints(1)?.into_iter().map(|t| st.names.textures.get(t).unwrap_or(0)).collect();
+            g.are_textures_resident(n, &names);
+        }
+        "glSampleCoverage" => g.sample_coverage(a.f(0)?, a.b(1)?),
+        "glDrawBuffers" => g.draw_buffers(a.i(0)?, &a.uints(1)?),
+        "glPushClientAttrib" => {
+            let mask = a.u(0)?;
+            let before = client_depth(g);
+            g.push_client_attrib(mask);
+            if client_depth(g) > before {
+                st.client_stack.push(SavedClient {
+                    mask,
+                    array: st.buffers.array,
+                    element: st.buffers.element,
+                    arrays: st.arrays.clone(),
+                    pack_store: st.pack_store.clone(),
+                });
+            }
+        }
+        "glPopClientAttrib" => {
+            let before = client_depth(g);
+            g.pop_client_attrib();
+            if client_depth(g) < before {
+                if let Some(s) = st.client_stack.pop() {
+                    if s.mask & gl::CLIENT_VERTEX_ARRAY_BIT != 0 {
+                        (st.buffers.array, st.buffers.element, st.arrays) = (s.array, s.element, s.arrays);
+                    }
+                    if s.mask & gl::CLIENT_PIXEL_STORE_BIT != 0 {
+                        st.pack_store = s.pack_store;
+                    }
+                }
+            }
+        }
+        _ => return Ok(None),
+    }
+    Ok(Some(Outcome::Done))
+}
