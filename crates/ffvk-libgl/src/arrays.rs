@@ -19,7 +19,7 @@ pub struct Array {
 }
 
 /// Which arrays exist and are enabled.
-#[derive(Debug, Default)]
+#[derive(Clone, Debug, Default)]
 pub struct ClientArrays {
     vertex: Option<Array>,
     normal: Option<Array>,

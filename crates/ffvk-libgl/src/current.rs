@@ -32,6 +32,8 @@ pub struct Ctx {
     /// Default framebuffer size the context was created with.
     pub size: (u32, u32),
     messages: ffvk::MessageLog,
+    /// This layer's client state saved by each glPushClientAttrib ffvk took.
+    pub(crate) client_stack: Vec<crate::exports::SavedClient>,
 }
 
 impl Ctx {
@@ -56,6 +58,7 @@ impl Ctx {
             maps: Vec::new(),
             size,
             messages,
+            client_stack: Vec::new(),
         }
     }
 

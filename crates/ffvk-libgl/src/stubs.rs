@@ -33,20 +33,16 @@ macro_rules! stubs {
 }
 
 stubs! {
-    glBitmap glTexImage3D glTexSubImage3D glGetTexImage glEdgeFlagPointer glIndexi glIndexf
-    glIndexPointer glClearIndex glClearAccum glAccum glSelectBuffer glRenderMode glInitNames
-    glPushName glPopName glLoadName glPassThrough glFeedbackBuffer glEvalCoord1f glEvalCoord2f
-    glMap1f glMap2f glMapGrid1f glMapGrid2f glEvalMesh1 glEvalMesh2 glPixelTransferf
-    glPixelTransferi glPixelMapfv glPixelZoom glCopyPixels glPrioritizeTextures
-    glAreTexturesResident glColorTable glPushClientAttrib glPopClientAttrib glRasterPos4f
-    glRasterPos4d glWindowPos3f glWindowPos3i glSecondaryColor3f glSecondaryColor3ub
-    glSecondaryColorPointer glFogCoordf glFogCoordPointer glSampleCoverage
-    glCompressedTexImage2D glCompressedTexSubImage2D glGenQueries glBeginQuery glEndQuery
-    glGetQueryObjectuiv glDeleteQueries glCreateShader glShaderSource glCompileShader
+    glBitmap glTexImage3D glTexSubImage3D glGetTexImage glEdgeFlagPointer glClearAccum glAccum
+    glSelectBuffer glRenderMode glInitNames glPushName glPopName glLoadName glPassThrough
+    glFeedbackBuffer glEvalCoord1f glEvalCoord2f glMap1f glMap2f glMapGrid1f glMapGrid2f
+    glEvalMesh1 glEvalMesh2 glPixelTransferf glPixelTransferi glPixelMapfv glPixelZoom
+    glCopyPixels glSecondaryColor3f glSecondaryColor3ub glSecondaryColorPointer glFogCoordf
+    glFogCoordPointer glCompressedTexImage2D glCompressedTexSubImage2D glGenQueries glBeginQuery
+    glEndQuery glGetQueryObjectuiv glDeleteQueries glCreateShader glShaderSource glCompileShader
     glGetShaderiv glGetShaderInfoLog glDeleteShader glCreateProgram glAttachShader glLinkProgram
     glGetProgramiv glGetProgramInfoLog glUseProgram glDeleteProgram glGetUniformLocation
     glGetAttribLocation glBindAttribLocation glUniform1i glUniform1f glUniform2f glUniform3f
     glUniform4f glUniform4fv glUniformMatrix4fv glVertexAttribPointer glEnableVertexAttribArray
-    glDisableVertexAttribArray glVertexAttrib4f glDrawBuffers glTexImage2DMultisample
-    glGetStringi
+    glDisableVertexAttribArray glVertexAttrib4f glTexImage2DMultisample glGetStringi
 }

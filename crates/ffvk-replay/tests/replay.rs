@@ -308,11 +308,11 @@ fn unsupported_calls_are_reported_and_fail_strict() {
     let stderr = String::from_utf8_lossy(&lenient.stderr);
     assert_eq!(lenient.status.code(), Some(0), "{stderr}");
     // Listed once each, with counts, on stderr and in the report.
-    assert!(stderr.contains("2  glPassThrough") && stderr.contains("1  glIndexi"), "{stderr}");
+    assert!(stderr.contains("2  glUseProgram") && stderr.contains("1  glCreateShader"), "{stderr}");
     let json: serde_json::Value = serde_json::from_slice(&std::fs::read(&report).unwrap()).unwrap();
     assert_eq!(
         json["unsupported"],
-        serde_json::json!([{"call": "glIndexi", "count": 1}, {"call": "glPassThrough", "count": 2}])
+        serde_json::json!([{"call": "glCreateShader", "count": 1}, {"call": "glUseProgram", "count": 2}])
     );
     let strict = Command::new(REPLAY).arg(trace).arg("--strict").output().unwrap();
     assert_eq!(strict.status.code(), Some(3), "{}", String::from_utf8_lossy(&strict.stderr));

@@ -8,8 +8,11 @@ mod buffers;
 mod immediate;
 mod pixels;
 mod state;
+mod statemore;
 mod texture;
 mod transform;
+
+pub(crate) use statemore::SavedClient;
 
 /// Defines exports `name(args) [-> ret = fallback] => |ctx| body;` and `fn $procs()`.
 macro_rules! exports {
@@ -82,7 +85,10 @@ type Table = fn() -> Vec<(&'static str, usize)>;
 
 /// Every GL export by name.
 pub fn procs() -> Vec<(&'static str, usize)> {
-    let tables: [Table; 11] = [
+    let tables: [Table; 14] = [
+        statemore::procs,
+        statemore::procs_index,
+        statemore::procs_imaging,
         state::procs,
         state::procs_light,
         transform::procs,

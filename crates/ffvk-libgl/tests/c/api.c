@@ -27,9 +27,9 @@ int main(void) {
     expect(glGetError() == GL_NO_ERROR, "GLSL version query is valid");
     expect(glGetString(0x1234) == NULL && glGetError() == GL_INVALID_ENUM, "unknown string is INVALID_ENUM");
 
-    glPassThrough(1.0f);
-    expect(glGetError() == GL_INVALID_OPERATION, "glPassThrough stub records INVALID_OPERATION");
-    glPassThrough(1.0f);
+    glUseProgram(0);
+    expect(glGetError() == GL_INVALID_OPERATION, "glUseProgram stub records INVALID_OPERATION");
+    glUseProgram(0);
     expect(glGetError() == GL_INVALID_OPERATION, "stub records again (reported once only)");
 
     glLightfv(GL_LIGHT0, GL_DIFFUSE, NULL);
