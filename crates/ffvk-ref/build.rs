@@ -20,7 +20,9 @@ fn main() {
         (2, 1),
         Profile::Compatibility,
         Fallbacks::All,
-        ["GL_ARB_framebuffer_object", "GL_EXT_framebuffer_object"],
+        // ARB_imaging: only to call the imaging subset's entry points and measure Mesa's
+        // answer (llvmpipe does not expose the extension).
+        ["GL_ARB_framebuffer_object", "GL_EXT_framebuffer_object", "GL_ARB_imaging"],
     )
     .write_bindings(StructGenerator, &mut code)
     .expect("generating GL bindings");

@@ -18,9 +18,11 @@ pub(crate) enum ArrayKind {
 /// One owned array and the layout GL was told about, or the marker of an array that
 /// reads a buffer object (GL owns that memory; draws are not bounds-checked here —
 /// llvmpipe's vertex fetch clamps to the buffer's size).
-#[derive(Debug)]
+#[derive(Clone, Debug)]
 pub(crate) struct ClientArray {
-    data: Vec<u8>,
+    /// Shared, so that a glPushClientAttrib snapshot keeps alive the memory GL points at
+    /// again after glPopClientAttrib.
+    data: std::rc::Rc<[u8]>,
     /// Bytes of one element.
     elem: usize,
     stride: i32,
@@ -37,12 +39,12 @@ impl ClientArray {
 
     /// Copies `data`, elements of `elem` bytes `stride` bytes apart.
     pub(crate) fn from_bytes(elem: usize, stride: i32, data: &[u8]) -> Self {
-        ClientArray { data: data.to_vec(), elem, stride, in_buffer: false }
+        ClientArray { data: data.into(), elem, stride, in_buffer: false }
     }
 
     /// An array that reads the bound ARRAY_BUFFER.
     pub(crate) fn in_buffer() -> Self {
-        ClientArray { data: Vec::new(), elem: 0, stride: 0, in_buffer: true }
+        ClientArray { data: std::rc::Rc::new([]), elem: 0, stride: 0, in_buffer: true }
     }
 
     /// Address handed to GL; stays valid while `self` lives (the heap block never moves).
@@ -83,12 +85,14 @@ pub(crate) fn gl_accepts(kind: ArrayKind, size: i32, stride: i32) -> bool {
 }
 
 /// All owned arrays.
-#[derive(Debug, Default)]
+#[derive(Clone, Debug, Default)]
 pub(crate) struct ClientArrays {
     vertex: Option<ClientArray>,
     normal: Option<ClientArray>,
     color: Option<ClientArray>,
     tex_coords: Vec<Option<ClientArray>>,
+    /// The colour-index array (never read by draws in RGBA mode, but GL points at it).
+    pub(crate) index: Option<ClientArray>,
 }
 
 impl ClientArrays {

@@ -32,6 +32,7 @@ mod pixels;
 mod queries;
 mod ref_gl;
 mod state;
+mod statemore;
 
 pub use error::{RefError, REQUIRED_PACKAGES};
 pub use ref_gl::{Driver, RefGl};

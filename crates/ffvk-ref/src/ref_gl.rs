@@ -80,6 +80,9 @@ pub struct RefGl {
     pub(crate) in_begin_end: bool,
     /// Last valid glClientActiveTexture unit, for pointer calls where GL can't be queried.
     pub(crate) client_unit_hint: usize,
+    /// glPushClientAttrib snapshots of `arrays` and `client_unit_hint` (None: the entry
+    /// saved no vertex arrays), so popped pointers stay valid and bounds-checked.
+    pub(crate) client_stack: Vec<Option<(ClientArrays, usize)>>,
     width: u32,
     height: u32,
     /// Declared last: the context is destroyed after the fields above are dropped.
@@ -136,6 +139,7 @@ impl RefGl {
             max_tex_coords: u32::try_from(max_tex_coords).unwrap_or(0).min(32),
             in_begin_end: false,
             client_unit_hint: 0,
+            client_stack: Vec::new(),
             width,
             height,
             egl,

@@ -2,6 +2,7 @@
  * glGetString, unimplemented calls recording GL_INVALID_OPERATION, NULL arguments
  * recording GL_INVALID_VALUE instead of crashing, get-proc-address returning the very
  * functions the library exports (suffixed names too), and eglGetError. Prints "ok". */
+#define GL_GLEXT_PROTOTYPES 1
 #include "common.h"
 
 typedef void (*fnptr)(void);

@@ -1,0 +1,148 @@
+//! The small state calls on real GL: colour index, glIndexPointer, texture residency,
+//! glDrawBuffers, the client attribute stack (with this backend's own array copies) and
+//! the imaging subset (called with plausible arguments, to measure Mesa's answer).
+
+use std::ffi::c_void;
+
+use ffvk_gl::{ArrayData, GLenum, ImagingCall};
+
+use crate::bindings as c;
+use crate::client_arrays::ClientArray;
+use crate::RefGl;
+
+/// Room every imaging call may read or write (16-entry tables, 3×3 filters, RGBA bytes).
+const IMAGING_BYTES: usize = 4096;
+
+impl RefGl {
+    pub(crate) fn index_pointer_impl(&mut self, ty: GLenum, stride: i32, data: ArrayData<'_>) {
+        let (copy, ptr) = match data {
+            ArrayData::Client(b) => {
+                let a = ClientArray::from_bytes(1, stride, b);
+                let p = a.ptr().cast::<c_void>();
+                (Some(a), p)
+            }
+            ArrayData::Offset(o) => (None, o as *const c_void),
+        };
+        let g = self.current();
+        // SAFETY: context current; `ptr` is an offset into the bound ARRAY_BUFFER or the
+        // heap block of `copy`, kept alive below (the previous copy is retired, not freed:
+        // GL keeps pointing at it when it rejects this call). RGBA draws never read it.
+        unsafe { g.IndexPointer(ty, stride, ptr) };
+        if let Some(old) = std::mem::replace(&mut self.arrays.index, copy) {
+            self.retired.push(old);
+        }
+    }
+
+    pub(crate) fn prioritize_impl(&mut self, n: i32, textures: &[u32], priorities: &[f32]) {
+        let k = textures.len().min(priorities.len());
+        let n = n.min(k as i32);
+        let g = self.current();
+        // SAFETY: context current; GL reads `n` <= both lengths values (none for n < 0).
+        unsafe { g.PrioritizeTextures(n, textures.as_ptr(), priorities.as_ptr()) }
+    }
+
+    pub(crate) fn resident_impl(&mut self, n: i32, textures: &[u32]) -> bool {
+        let n = n.min(textures.len() as i32);
+        let mut residences = vec![0u8; textures.len().max(1)];
+        let g = self.current();
+        // SAFETY: context current; GL reads `n` names and writes at most `n` booleans.
+        unsafe { g.AreTexturesResident(n, textures.as_ptr(), residences.as_mut_ptr()) != 0 }
+    }
+
+    pub(crate) fn draw_buffers_impl(&mut self, n: i32, bufs: &[GLenum]) {
+        let n = n.min(bufs.len() as i32);
+        let g = self.current();
+        // SAFETY: context current; GL reads `n` <= bufs.len() buffers.
+        unsafe { g.DrawBuffers(n, bufs.as_ptr()) }
+    }
+
+    pub(crate) fn push_client_impl(&mut self, mask: u32) {
+        if self.in_begin_end {
+            let g = self.current();
+            // SAFETY: context current; scalar call (GL records INVALID_OPERATION).
+            return unsafe { g.PushClientAttrib(mask) };
+        }
+        let before = self.get_int(c::CLIENT_ATTRIB_STACK_DEPTH);
+        let g = self.current();
+        // SAFETY: context current; scalar call.
+        unsafe { g.PushClientAttrib(mask) };
+        if self.get_int(c::CLIENT_ATTRIB_STACK_DEPTH) == before {
+            return;
+        }
+        let arrays = mask & c::CLIENT_VERTEX_ARRAY_BIT != 0;
+        self.client_stack.push(arrays.then(|| (self.arrays.clone(), self.client_unit_hint)));
+    }
+
+    pub(crate) fn pop_client_impl(&mut self) {
+        if self.in_begin_end {
+            let g = self.current();
+            // SAFETY: context current; scalar call (GL records INVALID_OPERATION).
+            return unsafe { g.PopClientAttrib() };
+        }
+        let before = self.get_int(c::CLIENT_ATTRIB_STACK_DEPTH);
+        let g = self.current();
+        // SAFETY: context current; scalar call.
+        unsafe { g.PopClientAttrib() };
+        if self.get_int(c::CLIENT_ATTRIB_STACK_DEPTH) == before {
+            return;
+        }
+        if let Some(Some((arrays, unit))) = self.client_stack.pop() {
+            // GL points at the saved copies again (shared with the snapshot, so alive); the
+            // copies set since the push are no longer GL's.
+            self.arrays = arrays;
+            self.client_unit_hint = unit;
+        }
+    }
+
+    pub(crate) fn imaging_impl(&mut self, call: ImagingCall) {
+        use ImagingCall as I;
+        let src = [0u8; IMAGING_BYTES];
+        let (fsrc, isrc) = ([1.0f32; 4], [1i32; 4]);
+        let (mut d1, mut d2, mut d3) = ([0u8; IMAGING_BYTES], [0u8; IMAGING_BYTES], [0u8; IMAGING_BYTES]);
+        let (mut fd, mut id) = ([0f32; 16], [0i32; 16]);
+        let (src, fsrc, isrc) = (src.as_ptr().cast::<c_void>(), fsrc.as_ptr(), isrc.as_ptr());
+        let (dst, dst2, dst3) =
+            (d1.as_mut_ptr().cast::<c_void>(), d2.as_mut_ptr().cast::<c_void>(), d3.as_mut_ptr().cast::<c_void>());
+        let (fdst, idst) = (fd.as_mut_ptr(), id.as_mut_ptr());
+        let g = self.current();
+        // SAFETY: context current; every pointer addresses a buffer larger than anything the
+        // call could read or write with these sizes (16-entry RGBA tables, 3×3 RGBA filters,
+        // 16-wide histograms, up to 16 parameter values).
+        unsafe {
+            match call {
+                I::ColorTable => g.ColorTable(c::COLOR_TABLE, c::RGBA, 16, c::RGBA, c::UNSIGNED_BYTE, src),
+                I::ColorTableParameterfv => g.ColorTableParameterfv(c::COLOR_TABLE, c::COLOR_TABLE_SCALE, fsrc),
+                I::ColorTableParameteriv => g.ColorTableParameteriv(c::COLOR_TABLE, c::COLOR_TABLE_SCALE, isrc),
+                I::CopyColorTable => g.CopyColorTable(c::COLOR_TABLE, c::RGBA, 0, 0, 16),
+                I::GetColorTable => g.GetColorTable(c::COLOR_TABLE, c::RGBA, c::UNSIGNED_BYTE, dst),
+                I::GetColorTableParameterfv => g.GetColorTableParameterfv(c::COLOR_TABLE, c::COLOR_TABLE_SCALE, fdst),
+                I::GetColorTableParameteriv => g.GetColorTableParameteriv(c::COLOR_TABLE, c::COLOR_TABLE_WIDTH, idst),
+                I::ColorSubTable => g.ColorSubTable(c::COLOR_TABLE, 0, 4, c::RGBA, c::UNSIGNED_BYTE, src),
+                I::CopyColorSubTable => g.CopyColorSubTable(c::COLOR_TABLE, 0, 0, 0, 4),
+                I::ConvolutionFilter1D => g.ConvolutionFilter1D(c::CONVOLUTION_1D, c::RGBA, 3, c::RGBA, c::UNSIGNED_BYTE, src),
+                I::ConvolutionFilter2D => g.ConvolutionFilter2D(c::CONVOLUTION_2D, c::RGBA, 3, 3, c::RGBA, c::UNSIGNED_BYTE, src),
+                I::ConvolutionParameterf => g.ConvolutionParameterf(c::CONVOLUTION_2D, c::CONVOLUTION_BORDER_MODE, c::REDUCE as f32),
+                I::ConvolutionParameterfv => g.ConvolutionParameterfv(c::CONVOLUTION_2D, c::CONVOLUTION_FILTER_SCALE, fsrc),
+                I::ConvolutionParameteri => g.ConvolutionParameteri(c::CONVOLUTION_2D, c::CONVOLUTION_BORDER_MODE, c::REDUCE as i32),
+                I::ConvolutionParameteriv => g.ConvolutionParameteriv(c::CONVOLUTION_2D, c::CONVOLUTION_FILTER_SCALE, isrc),
+                I::CopyConvolutionFilter1D => g.CopyConvolutionFilter1D(c::CONVOLUTION_1D, c::RGBA, 0, 0, 3),
+                I::CopyConvolutionFilter2D => g.CopyConvolutionFilter2D(c::CONVOLUTION_2D, c::RGBA, 0, 0, 3, 3),
+                I::GetConvolutionFilter => g.GetConvolutionFilter(c::CONVOLUTION_2D, c::RGBA, c::UNSIGNED_BYTE, dst),
+                I::GetConvolutionParameterfv => g.GetConvolutionParameterfv(c::CONVOLUTION_2D, c::CONVOLUTION_BORDER_MODE, fdst),
+                I::GetConvolutionParameteriv => g.GetConvolutionParameteriv(c::CONVOLUTION_2D, c::CONVOLUTION_BORDER_MODE, idst),
+                I::SeparableFilter2D => g.SeparableFilter2D(c::SEPARABLE_2D, c::RGBA, 3, 3, c::RGBA, c::UNSIGNED_BYTE, src, src),
+                I::GetSeparableFilter => g.GetSeparableFilter(c::SEPARABLE_2D, c::RGBA, c::UNSIGNED_BYTE, dst, dst2, dst3),
+                I::Histogram => g.Histogram(c::HISTOGRAM, 16, c::RGBA, c::FALSE),
+                I::ResetHistogram => g.ResetHistogram(c::HISTOGRAM),
+                I::GetHistogram => g.GetHistogram(c::HISTOGRAM, c::FALSE, c::RGBA, c::UNSIGNED_BYTE, dst),
+                I::GetHistogramParameterfv => g.GetHistogramParameterfv(c::HISTOGRAM, c::HISTOGRAM_WIDTH, fdst),
+                I::GetHistogramParameteriv => g.GetHistogramParameteriv(c::HISTOGRAM, c::HISTOGRAM_WIDTH, idst),
+                I::Minmax => g.Minmax(c::MINMAX, c::RGBA, c::FALSE),
+                I::ResetMinmax => g.ResetMinmax(c::MINMAX),
+                I::GetMinmax => g.GetMinmax(c::MINMAX, c::FALSE, c::RGBA, c::UNSIGNED_BYTE, dst),
+                I::GetMinmaxParameterfv => g.GetMinmaxParameterfv(c::MINMAX, c::MINMAX_FORMAT, fdst),
+                I::GetMinmaxParameteriv => g.GetMinmaxParameteriv(c::MINMAX, c::MINMAX_FORMAT, idst),
+            }
+        }
+    }
+}
