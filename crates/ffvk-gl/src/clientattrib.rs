@@ -7,8 +7,9 @@
 //!   PIXEL_PACK/UNPACK_BUFFER bindings;
 //! - CLIENT_VERTEX_ARRAY_BIT: every vertex array (enable, size, type, stride, pointer and
 //!   its buffer binding), the client-active texture unit, ARRAY_BUFFER_BINDING and
-//!   ELEMENT_ARRAY_BUFFER_BINDING. A binding whose buffer was deleted meanwhile comes back
-//!   as 0; an array keeps the name it was set with (Mesa keeps the object alive).
+//!   ELEMENT_ARRAY_BUFFER_BINDING. Bindings come back as saved, also the name of a buffer
+//!   deleted since the push (Mesa keeps the object alive for the saved state; ffvk has no
+//!   object behind the name then, so draws read nothing from it).
 
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
@@ -68,17 +69,13 @@ pub(crate) fn pop_client_attrib<B: Backend>(ctx: &mut GlContext<B>) {
         return;
     }
     let Some(s) = ctx.client_stack.pop() else { return ctx.set_error(gl::STACK_UNDERFLOW) };
-    // A binding to a buffer deleted since the push is 0 (GL unbound it when it was deleted).
-    let live = |ctx: &GlContext<B>, name: u32| if ctx.buffers.data(name).is_some() { name } else { 0 };
     if let Some(p) = s.pixel {
         (ctx.textures.pack, ctx.textures.unpack) = (p.pack, p.unpack);
-        ctx.buffers.pack = live(ctx, p.pack_buffer);
-        ctx.buffers.unpack = live(ctx, p.unpack_buffer);
+        (ctx.buffers.pack, ctx.buffers.unpack) = (p.pack_buffer, p.unpack_buffer);
     }
     if let Some(a) = s.arrays {
         ctx.client = a.client;
-        ctx.buffers.array = live(ctx, a.array_buffer);
-        ctx.buffers.element = live(ctx, a.element_buffer);
+        (ctx.buffers.array, ctx.buffers.element) = (a.array_buffer, a.element_buffer);
     }
     ctx.dirty();
 }

@@ -28,6 +28,11 @@ pub(crate) fn raster_pos<B: Backend>(ctx: &mut GlContext<B>, p: Vec4) {
         && clip.z.abs() <= clip.w
         && clip.w > 0.0
         && crate::clip::keeps(&ctx.raster.clip, eye);
+    ctx.raster_pos.valid = inside;
+    if !inside {
+        // GL leaves the position undefined; Mesa (llvmpipe) keeps the previous one.
+        return;
+    }
     let ndc = clip.truncate() / clip.w;
     let [vx, vy, vw, vh] = ctx.transform.viewport;
     let [n, f] = ctx.transform.depth_range;
@@ -36,7 +41,6 @@ pub(crate) fn raster_pos<B: Backend>(ctx: &mut GlContext<B>, p: Vec4) {
         vy as f32 + (ndc.y + 1.0) * vh as f32 / 2.0,
         n + (ndc.z + 1.0) * (f - n) / 2.0,
     ];
-    ctx.raster_pos.valid = inside;
     // GL 2.1 §2.13: w is the clip w; the distance is the eye coordinates' length.
     (ctx.raster_pos.clip_w, ctx.raster_pos.distance) = (clip.w, eye.truncate().length());
 }
@@ -51,6 +55,9 @@ pub(crate) fn window_pos2i<B: Backend>(ctx: &mut GlContext<B>, x: i32, y: i32) {
 
 /// glWindowPos2f.
 pub(crate) fn window_pos<B: Backend>(ctx: &mut GlContext<B>, x: f32, y: f32) {
+    if ctx.in_begin() {
+        return;
+    }
     crate::rasterpos::set_window(ctx, x, y, 0.0)
 }
 

@@ -21,17 +21,14 @@ pub(crate) fn list_op(p: Vec4) -> ListOp {
 /// glWindowPos3f: the window position as given, z mapped through the depth range after
 /// clamping to [0, 1]; always valid; clip w 1 and distance 0 (Mesa; measured on llvmpipe).
 pub(crate) fn window_pos3f<B: Backend>(ctx: &mut GlContext<B>, x: f32, y: f32, z: f32) {
-    if ctx.record(|| ListOp::More(MoreOp::WindowPos3([x, y, z]))) {
+    if ctx.record(|| ListOp::More(MoreOp::WindowPos3([x, y, z]))) || ctx.in_begin() {
         return;
     }
     set_window(ctx, x, y, z)
 }
 
-/// The state write of every glWindowPos form.
+/// The state write of every glWindowPos form (outside glBegin/glEnd).
 pub(crate) fn set_window<B: Backend>(ctx: &mut GlContext<B>, x: f32, y: f32, z: f32) {
-    if ctx.in_begin() {
-        return;
-    }
     let [n, f] = ctx.transform.depth_range;
     let z = n + crate::raster::clamp01(z) * (f - n);
     let rp = &mut ctx.raster_pos;

@@ -9,8 +9,7 @@ use std::ffi::c_void;
 
 /// Arrays the trait has no pointer call for: if a scene enables one, GL would read
 /// through a null pointer, so such draws are refused.
-const UNSUPPORTED_ARRAYS: [u32; 4] = [
-    c::INDEX_ARRAY,
+const UNSUPPORTED_ARRAYS: [u32; 3] = [
     c::EDGE_FLAG_ARRAY,
     0x8457, // FOG_COORD_ARRAY
     c::SECONDARY_COLOR_ARRAY,
@@ -128,6 +127,12 @@ impl RefGl {
                 log::warn!("ffvk-ref: {kind:?} array too short for {vertices} vertices; draw skipped");
                 return false;
             }
+        }
+        // RGBA draws do not use the index array, but GL may fetch it: it must be covered too.
+        let index = self.arrays.index.as_ref().map_or(0, |a| a.vertex_capacity());
+        if is_enabled(c::INDEX_ARRAY) && index < vertices {
+            log::warn!("ffvk-ref: index array too short for {vertices} vertices; draw skipped");
+            return false;
         }
         if let Some(cap) = UNSUPPORTED_ARRAYS.into_iter().find(|&cap| is_enabled(cap)) {
             log::warn!("ffvk-ref: array 0x{cap:04X} enabled without data; draw skipped");

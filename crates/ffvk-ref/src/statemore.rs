@@ -17,11 +17,17 @@ impl RefGl {
     pub(crate) fn index_pointer_impl(&mut self, ty: GLenum, stride: i32, data: ArrayData<'_>) {
         let (copy, ptr) = match data {
             ArrayData::Client(b) => {
-                let a = ClientArray::from_bytes(1, stride, b);
+                let elem = match ty {
+                    c::UNSIGNED_BYTE => 1,
+                    c::SHORT => 2,
+                    c::DOUBLE => 8,
+                    _ => 4,
+                };
+                let a = ClientArray::from_bytes(elem, stride, b);
                 let p = a.ptr().cast::<c_void>();
                 (Some(a), p)
             }
-            ArrayData::Offset(o) => (None, o as *const c_void),
+            ArrayData::Offset(o) => (Some(ClientArray::in_buffer()), o as *const c_void),
         };
         let g = self.current();
         // SAFETY: context current; `ptr` is an offset into the bound ARRAY_BUFFER or the
