@@ -170,6 +170,16 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
     ("glClearStencil", gl::STENCIL_CLEAR_VALUE, |g| g.clear_stencil(9), gl::STENCIL_BUFFER_BIT),
     ("glLogicOp", gl::LOGIC_OP_MODE, |g| g.logic_op(gl::XOR), gl::COLOR_BUFFER_BIT),
     ("glDrawBuffer", gl::DRAW_BUFFER, |g| g.draw_buffer(gl::NONE), gl::COLOR_BUFFER_BIT),
+    // Small state completeness: colour index (state only in RGBA), raster position,
+    // draw buffers, sample coverage.
+    ("glIndex", gl::CURRENT_INDEX, |g| g.index_f(4.0), gl::CURRENT_BIT),
+    ("glClearIndex", gl::INDEX_CLEAR_VALUE, |g| g.clear_index(3.0), gl::COLOR_BUFFER_BIT),
+    ("glIndexMask", gl::INDEX_WRITEMASK, |g| g.index_mask(0x0F), gl::COLOR_BUFFER_BIT),
+    ("glRasterPos4", gl::CURRENT_RASTER_POSITION, |g| g.raster_pos4f(0.5, 0.5, 0.0, 2.0), gl::CURRENT_BIT),
+    ("glWindowPos3", gl::CURRENT_RASTER_POSITION, |g| g.window_pos3f(3.0, 4.0, 0.5), gl::CURRENT_BIT),
+    ("glDrawBuffers", 0x8825, |g| g.draw_buffers(1, &[gl::NONE]), gl::COLOR_BUFFER_BIT),
+    ("glSampleCoverage value", gl::SAMPLE_COVERAGE_VALUE, |g| g.sample_coverage(0.5, false), gl::MULTISAMPLE_BIT),
+    ("glSampleCoverage invert", gl::SAMPLE_COVERAGE_INVERT, |g| g.sample_coverage(1.0, true), gl::MULTISAMPLE_BIT),
     ("glReadBuffer", gl::READ_BUFFER, |g| g.read_buffer(gl::FRONT), gl::PIXEL_MODE_BIT),
 ];
 

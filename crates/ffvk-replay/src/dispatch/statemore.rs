@@ -16,9 +16,9 @@ pub struct SavedClient {
     pack_store: std::collections::HashMap<u32, i32>,
 }
 
-fn client_depth(g: &mut dyn Gl) -> i32 {
-    g.get_integer_v(gl::CLIENT_ATTRIB_STACK_DEPTH).first().copied().unwrap_or(0)
-}
+/// ffvk's GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: the bookkeeping follows exactly the pushes and
+/// pops GL takes (none between glBegin and glEnd, none past the limit or below empty).
+const MAX_CLIENT_DEPTH: usize = 16;
 
 /// The first value of a scalar or `…v` argument.
 fn first(a: &Args, i: usize) -> Result<f64> {
@@ -83,9 +83,8 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
         "glDrawBuffers" => g.draw_buffers(a.i(0)?, &a.uints(1)?),
         "glPushClientAttrib" => {
             let mask = a.u(0)?;
-            let before = client_depth(g);
             g.push_client_attrib(mask);
-            if client_depth(g) > before {
+            if !st.in_begin && st.client_stack.len() < MAX_CLIENT_DEPTH {
                 st.client_stack.push(SavedClient {
                     mask,
                     array: st.buffers.array,
@@ -96,9 +95,8 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             }
         }
         "glPopClientAttrib" => {
-            let before = client_depth(g);
             g.pop_client_attrib();
-            if client_depth(g) < before {
+            if !st.in_begin {
                 if let Some(s) = st.client_stack.pop() {
                     if s.mask & gl::CLIENT_VERTEX_ARRAY_BIT != 0 {
                         (st.buffers.array, st.buffers.element, st.arrays) = (s.array, s.element, s.arrays);
