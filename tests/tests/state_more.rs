@@ -180,7 +180,11 @@ fn colour_index_state_equals_llvmpipe() {
     ];
     steps_equal("colour index", steps, &|g| {
         let mut s = values(g, INDEX_PNAMES);
-        s.push_str(&format!(" enabled {} bool {:?}", g.is_enabled(gl::INDEX_ARRAY), g.get_boolean_v(gl::INDEX_WRITEMASK)));
+        s.push_str(&format!(
+            " enabled {} bool {:?}",
+            g.is_enabled(gl::INDEX_ARRAY),
+            g.get_boolean_v(gl::INDEX_WRITEMASK)
+        ));
         s
     });
 }
@@ -414,7 +418,9 @@ fn texture_priorities_and_residency_equal_llvmpipe() {
     let answers = |g: &mut dyn Gl| {
         let mut s = String::new();
         // Bound, generated-but-unbound, n = 0, unknown, 0, negative n, deleted, in glBegin.
-        for (n, names) in [(2, &[1u32, 2][..]), (1, &[3][..]), (0, &[][..]), (1, &[999][..]), (1, &[0][..]), (-1, &[1][..])] {
+        for (n, names) in
+            [(2, &[1u32, 2][..]), (1, &[3][..]), (0, &[][..]), (1, &[999][..]), (1, &[0][..]), (-1, &[1][..])]
+        {
             let r = g.are_textures_resident(n, names);
             s.push_str(&format!("{n} {names:?}: {r} {:#x}; ", g.get_error()));
         }
@@ -772,7 +778,8 @@ fn imaging_subset_answers_as_llvmpipe() {
     assert_eq!(ours.len(), 32);
     assert!(ours.iter().all(|a| a.1 == gl::INVALID_OPERATION), "{ours:x?}");
     // No imaging capability or extension either.
-    for g in [&mut ref_gl(W, H) as &mut dyn Gl] {
+    let mut ours = ffvk_gl::GlContext::new(ffvk_gl::NullBackend);
+    for g in [&mut ref_gl(W, H) as &mut dyn Gl, &mut ours] {
         assert!(!g.get_string(gl::EXTENSIONS).unwrap_or_default().contains("GL_ARB_imaging"));
     }
 }
@@ -791,6 +798,10 @@ fn imaging_calls_are_reported_by_name() {
     }
     let log = log.lock().unwrap();
     for c in ImagingCall::ALL {
-        assert!(log.iter().any(|t| t.contains(&format!("{}: ", c.name())) && t.contains("ARB_imaging")), "{}: {log:?}", c.name());
+        assert!(
+            log.iter().any(|t| t.contains(&format!("{}: ", c.name())) && t.contains("ARB_imaging")),
+            "{}: {log:?}",
+            c.name()
+        );
     }
 }

@@ -49,7 +49,7 @@ pub(crate) fn push_client_attrib<B: Backend>(ctx: &mut GlContext<B>, mask: GLbit
         return ctx.set_error(gl::STACK_OVERFLOW);
     }
     let (t, b) = (&ctx.textures, &ctx.buffers);
-    let pixel = (mask & gl::CLIENT_PIXEL_STORE_BIT != 0).then(|| PixelGroup {
+    let pixel = (mask & gl::CLIENT_PIXEL_STORE_BIT != 0).then_some(PixelGroup {
         pack: t.pack,
         unpack: t.unpack,
         pack_buffer: b.pack,

@@ -80,7 +80,40 @@ pub enum ImagingCall {
 
 impl ImagingCall {
     /// Every imaging entry point.
-    pub const ALL: [Self; 32] = [Self::ColorTable, Self::ColorTableParameterfv, Self::ColorTableParameteriv, Self::CopyColorTable, Self::GetColorTable, Self::GetColorTableParameterfv, Self::GetColorTableParameteriv, Self::ColorSubTable, Self::CopyColorSubTable, Self::ConvolutionFilter1D, Self::ConvolutionFilter2D, Self::ConvolutionParameterf, Self::ConvolutionParameterfv, Self::ConvolutionParameteri, Self::ConvolutionParameteriv, Self::CopyConvolutionFilter1D, Self::CopyConvolutionFilter2D, Self::GetConvolutionFilter, Self::GetConvolutionParameterfv, Self::GetConvolutionParameteriv, Self::SeparableFilter2D, Self::GetSeparableFilter, Self::Histogram, Self::ResetHistogram, Self::GetHistogram, Self::GetHistogramParameterfv, Self::GetHistogramParameteriv, Self::Minmax, Self::ResetMinmax, Self::GetMinmax, Self::GetMinmaxParameterfv, Self::GetMinmaxParameteriv];
+    pub const ALL: [Self; 32] = [
+        Self::ColorTable,
+        Self::ColorTableParameterfv,
+        Self::ColorTableParameteriv,
+        Self::CopyColorTable,
+        Self::GetColorTable,
+        Self::GetColorTableParameterfv,
+        Self::GetColorTableParameteriv,
+        Self::ColorSubTable,
+        Self::CopyColorSubTable,
+        Self::ConvolutionFilter1D,
+        Self::ConvolutionFilter2D,
+        Self::ConvolutionParameterf,
+        Self::ConvolutionParameterfv,
+        Self::ConvolutionParameteri,
+        Self::ConvolutionParameteriv,
+        Self::CopyConvolutionFilter1D,
+        Self::CopyConvolutionFilter2D,
+        Self::GetConvolutionFilter,
+        Self::GetConvolutionParameterfv,
+        Self::GetConvolutionParameteriv,
+        Self::SeparableFilter2D,
+        Self::GetSeparableFilter,
+        Self::Histogram,
+        Self::ResetHistogram,
+        Self::GetHistogram,
+        Self::GetHistogramParameterfv,
+        Self::GetHistogramParameteriv,
+        Self::Minmax,
+        Self::ResetMinmax,
+        Self::GetMinmax,
+        Self::GetMinmaxParameterfv,
+        Self::GetMinmaxParameteriv,
+    ];
 
     /// The GL name (`glColorTable`).
     pub fn name(self) -> &'static str {

@@ -436,7 +436,10 @@ pub struct ClientState {
 impl ClientState {
     /// Calls `f` on every array.
     pub(crate) fn for_each_array(&mut self, mut f: impl FnMut(&mut ClientArray)) {
-        for a in [&mut self.vertex, &mut self.normal, &mut self.color, &mut self.index].into_iter().chain(self.tex.iter_mut()) {
+        for a in [&mut self.vertex, &mut self.normal, &mut self.color, &mut self.index]
+            .into_iter()
+            .chain(self.tex.iter_mut())
+        {
             f(a)
         }
     }
@@ -459,7 +462,13 @@ pub struct Current {
 
 impl Default for Current {
     fn default() -> Self {
-        Self { color: [1.0; 4], normal: [0.0, 0.0, 1.0], tex: [[0.0, 0.0, 0.0, 1.0]; UNITS], edge_flag: true, index: 1.0 }
+        Self {
+            color: [1.0; 4],
+            normal: [0.0, 0.0, 1.0],
+            tex: [[0.0, 0.0, 0.0, 1.0]; UNITS],
+            edge_flag: true,
+            index: 1.0,
+        }
     }
 }
 

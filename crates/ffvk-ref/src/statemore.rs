@@ -125,19 +125,39 @@ impl RefGl {
                 I::GetColorTableParameteriv => g.GetColorTableParameteriv(c::COLOR_TABLE, c::COLOR_TABLE_WIDTH, idst),
                 I::ColorSubTable => g.ColorSubTable(c::COLOR_TABLE, 0, 4, c::RGBA, c::UNSIGNED_BYTE, src),
                 I::CopyColorSubTable => g.CopyColorSubTable(c::COLOR_TABLE, 0, 0, 0, 4),
-                I::ConvolutionFilter1D => g.ConvolutionFilter1D(c::CONVOLUTION_1D, c::RGBA, 3, c::RGBA, c::UNSIGNED_BYTE, src),
-                I::ConvolutionFilter2D => g.ConvolutionFilter2D(c::CONVOLUTION_2D, c::RGBA, 3, 3, c::RGBA, c::UNSIGNED_BYTE, src),
-                I::ConvolutionParameterf => g.ConvolutionParameterf(c::CONVOLUTION_2D, c::CONVOLUTION_BORDER_MODE, c::REDUCE as f32),
-                I::ConvolutionParameterfv => g.ConvolutionParameterfv(c::CONVOLUTION_2D, c::CONVOLUTION_FILTER_SCALE, fsrc),
-                I::ConvolutionParameteri => g.ConvolutionParameteri(c::CONVOLUTION_2D, c::CONVOLUTION_BORDER_MODE, c::REDUCE as i32),
-                I::ConvolutionParameteriv => g.ConvolutionParameteriv(c::CONVOLUTION_2D, c::CONVOLUTION_FILTER_SCALE, isrc),
+                I::ConvolutionFilter1D => {
+                    g.ConvolutionFilter1D(c::CONVOLUTION_1D, c::RGBA, 3, c::RGBA, c::UNSIGNED_BYTE, src)
+                }
+                I::ConvolutionFilter2D => {
+                    g.ConvolutionFilter2D(c::CONVOLUTION_2D, c::RGBA, 3, 3, c::RGBA, c::UNSIGNED_BYTE, src)
+                }
+                I::ConvolutionParameterf => {
+                    g.ConvolutionParameterf(c::CONVOLUTION_2D, c::CONVOLUTION_BORDER_MODE, c::REDUCE as f32)
+                }
+                I::ConvolutionParameterfv => {
+                    g.ConvolutionParameterfv(c::CONVOLUTION_2D, c::CONVOLUTION_FILTER_SCALE, fsrc)
+                }
+                I::ConvolutionParameteri => {
+                    g.ConvolutionParameteri(c::CONVOLUTION_2D, c::CONVOLUTION_BORDER_MODE, c::REDUCE as i32)
+                }
+                I::ConvolutionParameteriv => {
+                    g.ConvolutionParameteriv(c::CONVOLUTION_2D, c::CONVOLUTION_FILTER_SCALE, isrc)
+                }
                 I::CopyConvolutionFilter1D => g.CopyConvolutionFilter1D(c::CONVOLUTION_1D, c::RGBA, 0, 0, 3),
                 I::CopyConvolutionFilter2D => g.CopyConvolutionFilter2D(c::CONVOLUTION_2D, c::RGBA, 0, 0, 3, 3),
                 I::GetConvolutionFilter => g.GetConvolutionFilter(c::CONVOLUTION_2D, c::RGBA, c::UNSIGNED_BYTE, dst),
-                I::GetConvolutionParameterfv => g.GetConvolutionParameterfv(c::CONVOLUTION_2D, c::CONVOLUTION_BORDER_MODE, fdst),
-                I::GetConvolutionParameteriv => g.GetConvolutionParameteriv(c::CONVOLUTION_2D, c::CONVOLUTION_BORDER_MODE, idst),
-                I::SeparableFilter2D => g.SeparableFilter2D(c::SEPARABLE_2D, c::RGBA, 3, 3, c::RGBA, c::UNSIGNED_BYTE, src, src),
-                I::GetSeparableFilter => g.GetSeparableFilter(c::SEPARABLE_2D, c::RGBA, c::UNSIGNED_BYTE, dst, dst2, dst3),
+                I::GetConvolutionParameterfv => {
+                    g.GetConvolutionParameterfv(c::CONVOLUTION_2D, c::CONVOLUTION_BORDER_MODE, fdst)
+                }
+                I::GetConvolutionParameteriv => {
+                    g.GetConvolutionParameteriv(c::CONVOLUTION_2D, c::CONVOLUTION_BORDER_MODE, idst)
+                }
+                I::SeparableFilter2D => {
+                    g.SeparableFilter2D(c::SEPARABLE_2D, c::RGBA, 3, 3, c::RGBA, c::UNSIGNED_BYTE, src, src)
+                }
+                I::GetSeparableFilter => {
+                    g.GetSeparableFilter(c::SEPARABLE_2D, c::RGBA, c::UNSIGNED_BYTE, dst, dst2, dst3)
+                }
                 I::Histogram => g.Histogram(c::HISTOGRAM, 16, c::RGBA, c::FALSE),
                 I::ResetHistogram => g.ResetHistogram(c::HISTOGRAM),
                 I::GetHistogram => g.GetHistogram(c::HISTOGRAM, c::FALSE, c::RGBA, c::UNSIGNED_BYTE, dst),
