@@ -239,6 +239,14 @@ fn wrong_enum_cases(c: &mut Cases) {
         g.bind_framebuffer(gl::FRAMEBUFFER, fb);
         g.draw_buffer(gl::AUX0);
     });
+    // Small state calls (more in state_more.rs).
+    c.add("index_pointer(BYTE)", |g| g.index_pointer(gl::BYTE, 0, ffvk::ArrayData::Client(&[0; 4])));
+    c.add("draw_buffers(FRONT)", |g| g.draw_buffers(1, &[gl::FRONT]));
+    c.add("draw_buffers(-1)", |g| g.draw_buffers(-1, &[]));
+    c.add("pop_client_attrib() on an empty stack", |g| g.pop_client_attrib());
+    c.add("prioritize_textures(-1)", |g| g.prioritize_textures(-1, &[], &[]));
+    c.add("are_textures_resident(0 name)", |g| { g.are_textures_resident(1, &[0]); });
+    c.add("imaging(ColorTable)", |g| g.imaging(ffvk_gl::ImagingCall::ColorTable));
     c.add("depth_func(NEVER-1)", |g| g.depth_func(gl::NEVER - 1));
     c.add("depth_func(ALWAYS+1)", |g| g.depth_func(gl::ALWAYS + 1));
     c.add("alpha_func(LINEAR)", |g| g.alpha_func(gl::LINEAR, 0.0));
