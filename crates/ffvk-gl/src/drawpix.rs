@@ -14,7 +14,7 @@ use crate::GLenum;
 
 /// glRasterPos4f: object → window coordinates through the current matrices.
 pub(crate) fn raster_pos<B: Backend>(ctx: &mut GlContext<B>, p: Vec4) {
-    if ctx.record(|| crate::lists::ListOp::RasterPos([p.x, p.y, p.z])) {
+    if ctx.record(|| crate::rasterpos::list_op(p)) {
         return;
     }
     if ctx.in_begin() {
@@ -28,6 +28,11 @@ pub(crate) fn raster_pos<B: Backend>(ctx: &mut GlContext<B>, p: Vec4) {
         && clip.z.abs() <= clip.w
         && clip.w > 0.0
         && crate::clip::keeps(&ctx.raster.clip, eye);
+    ctx.raster_pos.valid = inside;
+    if !inside {
+        // GL leaves the position undefined; Mesa (llvmpipe) keeps the previous one.
+        return;
+    }
     let ndc = clip.truncate() / clip.w;
     let [vx, vy, vw, vh] = ctx.transform.viewport;
     let [n, f] = ctx.transform.depth_range;
@@ -36,7 +41,8 @@ pub(crate) fn raster_pos<B: Backend>(ctx: &mut GlContext<B>, p: Vec4) {
         vy as f32 + (ndc.y + 1.0) * vh as f32 / 2.0,
         n + (ndc.z + 1.0) * (f - n) / 2.0,
     ];
-    ctx.raster_pos.valid = inside;
+    // GL 2.1 §2.13: w is the clip w; the distance is the eye coordinates' length.
+    (ctx.raster_pos.clip_w, ctx.raster_pos.distance) = (clip.w, eye.truncate().length());
 }
 
 /// glWindowPos2i.
@@ -52,8 +58,7 @@ pub(crate) fn window_pos<B: Backend>(ctx: &mut GlContext<B>, x: f32, y: f32) {
     if ctx.in_begin() {
         return;
     }
-    ctx.raster_pos.window = [x, y, ctx.transform.depth_range[0]];
-    ctx.raster_pos.valid = true;
+    crate::rasterpos::set_window(ctx, x, y, 0.0)
 }
 
 /// glDrawPixels.

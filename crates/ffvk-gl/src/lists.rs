@@ -170,6 +170,8 @@ pub(crate) enum ListOp {
     Eval(crate::eval::EvalOp),
     /// glTexImage3D / glTexSubImage3D / glCopyTexSubImage3D.
     Tex3D(Box<crate::tex3d::Tex3DOp>),
+    /// The small state calls (`statemore.rs`).
+    More(crate::statemore::MoreOp),
 }
 
 /// A recorded pixel-upload call.
@@ -447,6 +449,7 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
             crate::drawpix::draw_pixels(ctx, o.size.0, o.size.1, o.format, o.ty, px)
         }),
         ListOp::Eval(op) => crate::eval::replay(ctx, op),
+        ListOp::More(op) => crate::statemore::replay(ctx, op),
     }
 }
 

@@ -33,19 +33,15 @@ macro_rules! stubs {
 }
 
 stubs! {
-    glBitmap glGetTexImage glEdgeFlagPointer glIndexi glIndexf
-    glIndexPointer glClearIndex glClearAccum glAccum glSelectBuffer glRenderMode glInitNames
-    glPushName glPopName glLoadName glPassThrough glFeedbackBuffer glPixelTransferf
-    glPixelTransferi glPixelMapfv glPixelZoom glCopyPixels glPrioritizeTextures
-    glAreTexturesResident glColorTable glPushClientAttrib glPopClientAttrib glRasterPos4f
-    glRasterPos4d glWindowPos3f glWindowPos3i glSecondaryColor3f glSecondaryColor3ub
-    glSecondaryColorPointer glFogCoordf glFogCoordPointer glSampleCoverage
+    glBitmap glGetTexImage glEdgeFlagPointer glClearAccum glAccum glSelectBuffer glRenderMode
+    glInitNames glPushName glPopName glLoadName glPassThrough glFeedbackBuffer glPixelTransferf
+    glPixelTransferi glPixelMapfv glPixelZoom glCopyPixels glSecondaryColor3f
+    glSecondaryColor3ub glSecondaryColorPointer glFogCoordf glFogCoordPointer
     glCompressedTexImage2D glCompressedTexSubImage2D glGenQueries glBeginQuery glEndQuery
     glGetQueryObjectuiv glDeleteQueries glCreateShader glShaderSource glCompileShader
     glGetShaderiv glGetShaderInfoLog glDeleteShader glCreateProgram glAttachShader glLinkProgram
     glGetProgramiv glGetProgramInfoLog glUseProgram glDeleteProgram glGetUniformLocation
     glGetAttribLocation glBindAttribLocation glUniform1i glUniform1f glUniform2f glUniform3f
     glUniform4f glUniform4fv glUniformMatrix4fv glVertexAttribPointer glEnableVertexAttribArray
-    glDisableVertexAttribArray glVertexAttrib4f glDrawBuffers glTexImage2DMultisample
-    glGetStringi
+    glDisableVertexAttribArray glVertexAttrib4f glTexImage2DMultisample glGetStringi
 }

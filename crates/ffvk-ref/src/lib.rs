@@ -33,6 +33,7 @@ mod queries;
 mod ref_gl;
 mod state;
 mod tex3d;
+mod statemore;
 
 pub use error::{RefError, REQUIRED_PACKAGES};
 pub use ref_gl::{Driver, RefGl};
