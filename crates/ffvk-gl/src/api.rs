@@ -959,6 +959,7 @@ pub trait Gl {
     fn get_map_iv(&mut self, target: GLenum, query: GLenum) -> Vec<i32> {
         let _ = (target, query);
         Vec::new()
+    }
     // ---- small state completeness (colour index, positions, residency, ...) ------------
     /// glIndexf (glIndexd/i/s/ub and the vector forms convert to float): CURRENT_INDEX.
     /// State only in an RGBA context. The default does nothing.

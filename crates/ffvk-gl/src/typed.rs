@@ -1002,6 +1002,8 @@ pub trait TypedGl: Gl {
     /// glGetMapiv of a MAP2 target.
     fn map2_ints(&mut self, target: MapTarget, query: crate::eval::MapQuery) -> Vec<i32> {
         self.get_map_iv(target.gl2(), query.gl())
+    }
+
     // ---- small state completeness ----------------------------------------------------
     /// glIndexPointer.
     fn index_array(&mut self, ty: IndexArrayType, stride: u32, data: crate::ArrayData<'_>) {

@@ -1121,6 +1121,47 @@ impl Gl for RefGl {
         v.truncate(n);
         v
     }
+
+    // ---- small state completeness (see statemore.rs) -----------------------------------
+    fn index_f(&mut self, c: f32) {
+        call!(self.Indexf(c))
+    }
+    fn clear_index(&mut self, c: f32) {
+        call!(self.ClearIndex(c))
+    }
+    fn index_mask(&mut self, mask: u32) {
+        call!(self.IndexMask(mask))
+    }
+    fn index_pointer(&mut self, ty: GLenum, stride: i32, data: ffvk_gl::ArrayData<'_>) {
+        self.index_pointer_impl(ty, stride, data)
+    }
+    fn raster_pos4f(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        call!(self.RasterPos4f(x, y, z, w))
+    }
+    fn window_pos3f(&mut self, x: f32, y: f32, z: f32) {
+        call!(self.WindowPos3f(x, y, z))
+    }
+    fn prioritize_textures(&mut self, n: i32, textures: &[u32], priorities: &[f32]) {
+        self.prioritize_impl(n, textures, priorities)
+    }
+    fn are_textures_resident(&mut self, n: i32, textures: &[u32]) -> bool {
+        self.resident_impl(n, textures)
+    }
+    fn sample_coverage(&mut self, value: f32, invert: bool) {
+        call!(self.SampleCoverage(value, u8::from(invert)))
+    }
+    fn draw_buffers(&mut self, n: i32, bufs: &[GLenum]) {
+        self.draw_buffers_impl(n, bufs)
+    }
+    fn push_client_attrib(&mut self, mask: GLbitfield) {
+        self.push_client_impl(mask)
+    }
+    fn pop_client_attrib(&mut self) {
+        self.pop_client_impl()
+    }
+    fn imaging(&mut self, call: ffvk_gl::ImagingCall) {
+        self.imaging_impl(call)
+    }
 }
 
 /// Components of a glMap target (0: not one).
@@ -1163,44 +1204,5 @@ impl RefGl {
             _ => 0,
         }
 
-    // ---- small state completeness (see statemore.rs) -----------------------------------
-    fn index_f(&mut self, c: f32) {
-        call!(self.Indexf(c))
-    }
-    fn clear_index(&mut self, c: f32) {
-        call!(self.ClearIndex(c))
-    }
-    fn index_mask(&mut self, mask: u32) {
-        call!(self.IndexMask(mask))
-    }
-    fn index_pointer(&mut self, ty: GLenum, stride: i32, data: ffvk_gl::ArrayData<'_>) {
-        self.index_pointer_impl(ty, stride, data)
-    }
-    fn raster_pos4f(&mut self, x: f32, y: f32, z: f32, w: f32) {
-        call!(self.RasterPos4f(x, y, z, w))
-    }
-    fn window_pos3f(&mut self, x: f32, y: f32, z: f32) {
-        call!(self.WindowPos3f(x, y, z))
-    }
-    fn prioritize_textures(&mut self, n: i32, textures: &[u32], priorities: &[f32]) {
-        self.prioritize_impl(n, textures, priorities)
-    }
-    fn are_textures_resident(&mut self, n: i32, textures: &[u32]) -> bool {
-        self.resident_impl(n, textures)
-    }
-    fn sample_coverage(&mut self, value: f32, invert: bool) {
-        call!(self.SampleCoverage(value, u8::from(invert)))
-    }
-    fn draw_buffers(&mut self, n: i32, bufs: &[GLenum]) {
-        self.draw_buffers_impl(n, bufs)
-    }
-    fn push_client_attrib(&mut self, mask: GLbitfield) {
-        self.push_client_impl(mask)
-    }
-    fn pop_client_attrib(&mut self) {
-        self.pop_client_impl()
-    }
-    fn imaging(&mut self, call: ffvk_gl::ImagingCall) {
-        self.imaging_impl(call)
     }
 }

@@ -169,7 +169,7 @@ pub fn gl_call(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Result
 }
 
 /// The areas, in the order [`gl_call`] asks them.
-const AREAS: [AreaFn; 10] = [
+const AREAS: [AreaFn; 11] = [
     state::dispatch,
     statemore::dispatch,
     transform::dispatch,
