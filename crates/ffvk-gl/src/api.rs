@@ -142,6 +142,14 @@ pub trait Gl {
     fn clear_stencil(&mut self, s: i32) {
         let _ = s;
     }
+    /// glClearAccum. The default does nothing.
+    fn clear_accum(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        let _ = (r, g, b, a);
+    }
+    /// glAccum. The default does nothing.
+    fn accum(&mut self, op: GLenum, value: f32) {
+        let _ = (op, value);
+    }
     /// glClipPlane. The default does nothing.
     fn clip_plane(&mut self, plane: GLenum, equation: [f64; 4]) {
         let _ = (plane, equation);

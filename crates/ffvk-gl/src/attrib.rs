@@ -164,6 +164,9 @@ fn pop<B: Backend>(ctx: &mut GlContext<B>) {
         }
         ctx.textures.active = s.active;
     }
+    if has(gl::ACCUM_BUFFER_BIT) {
+        ctx.raster.accum = s.raster.accum;
+    }
     if has(gl::LIST_BIT) {
         ctx.lists.base = s.list_base;
     }

@@ -408,6 +408,16 @@ pub enum Cmd {
         /// Little-endian texels.
         data: Vec<u8>,
     },
+    /// An accumulation-buffer operation on the default framebuffer (glAccum, and glClear
+    /// with ACCUM_BUFFER_BIT), restricted to the scissor box when the scissor test is on.
+    Accum {
+        /// What to do, in the accumulation buffer's 16-bit units.
+        op: crate::accum::AccumCmd,
+        /// Scissor rectangle when the scissor test is on.
+        scissor: Option<[i32; 4]>,
+        /// Colour mask (GL_RETURN writes only the enabled channels).
+        color_mask: [bool; 4],
+    },
     /// The texture's name was deleted: free its resources once unused.
     DeleteTexture {
         /// Texture.

@@ -1222,3 +1222,6 @@ pub use calls::*;
 // GL_COMBINE's functions, sources and operands.
 mod texenv;
 pub use texenv::*;
+// glAccum's operations.
+mod accum;
+pub use accum::*;

@@ -137,6 +137,14 @@ impl<B: Backend> Gl for GlContext<B> {
         crate::stencil::clear_stencil(self, s)
     }
 
+    fn clear_accum(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        crate::accum::clear_accum(self, r, g, b, a)
+    }
+
+    fn accum(&mut self, op: GLenum, value: f32) {
+        crate::accum::accum(self, op, value)
+    }
+
     fn clip_plane(&mut self, plane: GLenum, equation: [f64; 4]) {
         crate::clip::clip_plane(self, plane, equation)
     }

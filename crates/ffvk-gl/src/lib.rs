@@ -8,6 +8,7 @@
 //! - GLU helpers (matrices, gluBuild2DMipmaps) and pixel transfer.
 #![warn(missing_docs)]
 
+pub mod accum;
 mod alloc;
 pub mod api;
 mod arrays;

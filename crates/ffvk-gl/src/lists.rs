@@ -141,6 +141,9 @@ pub(crate) enum ListOp {
     Scissor([i32; 4]),
     DepthRange(f64, f64),
     ClearDepth(f64),
+    /// glAccum (op, value) and glClearAccum.
+    Accum(GLenum, f32),
+    ClearAccum([f32; 4]),
     PolygonMode(GLenum, GLenum),
     Hint(GLenum, GLenum),
     ActiveTexture(GLenum),
@@ -377,6 +380,8 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
         ListOp::Scissor([x, y, w, h]) => ctx.scissor(*x, *y, *w, *h),
         ListOp::DepthRange(n, f) => ctx.depth_range(*n, *f),
         ListOp::ClearDepth(d) => ctx.clear_depth(*d),
+        ListOp::Accum(op, v) => crate::accum::accum(ctx, *op, *v),
+        ListOp::ClearAccum([r, g, b, a]) => crate::accum::clear_accum(ctx, *r, *g, *b, *a),
         ListOp::PolygonMode(f, m) => ctx.polygon_mode(*f, *m),
         ListOp::Hint(t, m) => ctx.hint(*t, *m),
         ListOp::ActiveTexture(u) => ctx.active_texture(*u),

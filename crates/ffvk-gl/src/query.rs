@@ -121,6 +121,7 @@ pub(crate) fn is_normalized(pname: GLenum) -> bool {
             | gl::LIGHT_MODEL_AMBIENT
             | gl::FOG_COLOR
             | gl::BLEND_COLOR
+            | gl::ACCUM_CLEAR_VALUE
     )
 }
 
@@ -230,6 +231,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         | crate::points::POINT_DISTANCE_ATTENUATION
         | crate::points::POINT_SPRITE_COORD_ORIGIN => crate::points::get(&r.points, pname),
         _ => crate::arrays::get(ctx, pname)
+            .or_else(|| crate::accum::get(ctx, pname))
             .or_else(|| crate::blend::get(r, pname))
             .or_else(|| crate::stencil::get(&r.stencil, ctx.stencil_bits(), pname))
             .or_else(|| crate::drawbuf::get(&r.buffers, pname))

@@ -50,6 +50,9 @@ pub(crate) fn clear<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
     if !ctx.framebuffer_complete() {
         return;
     }
+    if mask & gl::ACCUM_BUFFER_BIT != 0 {
+        crate::accum::clear(ctx);
+    }
     let draws_color = ctx.draws_color();
     let bits = ctx.stencil_bits();
     let r = &ctx.raster;

@@ -295,6 +295,8 @@ pub struct Raster {
     pub clip: crate::clip::ClipPlanes,
     /// Logic op and draw/read buffers.
     pub buffers: crate::drawbuf::Buffers,
+    /// glClearAccum (ACCUM_BUFFER_BIT).
+    pub accum: crate::accum::AccumState,
 }
 
 impl Raster {
@@ -340,6 +342,7 @@ impl Raster {
             stencil: crate::stencil::Stencil::default(),
             clip: crate::clip::ClipPlanes::default(),
             buffers: crate::drawbuf::Buffers::default(),
+            accum: crate::accum::AccumState::default(),
         }
     }
 }

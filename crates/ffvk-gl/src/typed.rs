@@ -354,6 +354,10 @@ pub trait TypedGl: Gl {
         self.get_clip_plane(plane.gl())
     }
 
+    /// glAccum.
+    fn accum_op(&mut self, op: crate::enums::AccumOp, value: f32) {
+        self.accum(op.gl(), value);
+    }
     /// glLogicOp.
     fn logic(&mut self, op: LogicOp) {
         self.logic_op(op.gl());

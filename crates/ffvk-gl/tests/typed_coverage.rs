@@ -15,6 +15,7 @@ const TYPED: &[(&str, &[&str])] = &[
     ("is_enabled", &["is_cap_enabled"]),
     ("push_attrib", &["push_attribs"]),
     ("clear", &["clear_buffers"]),
+    ("accum", &["accum_op"]),
     ("depth_func", &["depth"]),
     ("cull_face", &["cull"]),
     ("front_face", &["front"]),

@@ -4,7 +4,7 @@
 //! (resizes rebuild the swapchain and the default framebuffer).
 //!
 //! Not implemented: shared display lists between contexts, pixmaps and pbuffers, colour
-//! index visuals, accumulation/multisample visuals, swap intervals other than
+//! index visuals, multisample visuals, swap intervals other than
 //! vsync (requests are accepted and reported). Contexts are per thread, as with EGL.
 
 use std::ffi::{c_char, c_int, c_void};
@@ -80,7 +80,8 @@ fn config_value(attrib: i32) -> Option<i32> {
         DEPTH_SIZE => 24,
         STENCIL_SIZE => 8,
         LEVEL | STEREO | AUX_BUFFERS | SAMPLE_BUFFERS | SAMPLES => 0,
-        ACCUM_RED_SIZE..=ACCUM_ALPHA_SIZE => 0,
+        // 16 bits per channel, as Mesa's visuals with an accumulation buffer.
+        ACCUM_RED_SIZE..=ACCUM_ALPHA_SIZE => ffvk_gl::accum::ACCUM_BITS as i32,
         X_VISUAL_TYPE => TRUE_COLOR,
         DRAWABLE_TYPE => WINDOW_BIT,
         RENDER_TYPE => RGBA_BIT,
@@ -99,7 +100,7 @@ fn satisfies(list: &[(i32, i32)], old_style: bool) -> bool {
         BUFFER_SIZE => v <= 32,
         STENCIL_SIZE => v <= 8,
         STEREO | SAMPLE_BUFFERS | SAMPLES | AUX_BUFFERS => v <= 0,
-        ACCUM_RED_SIZE..=ACCUM_ALPHA_SIZE => v <= 0,
+        ACCUM_RED_SIZE..=ACCUM_ALPHA_SIZE => v <= ffvk_gl::accum::ACCUM_BITS as i32,
         DRAWABLE_TYPE => v == -1 || v & !WINDOW_BIT == 0,
         RENDER_TYPE => v == -1 || v & RGBA_BIT != 0,
         DOUBLEBUFFER if !old_style => v != 0 || v == -1,

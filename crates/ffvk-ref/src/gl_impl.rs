@@ -182,6 +182,12 @@ impl Gl for RefGl {
     fn clear_stencil(&mut self, s: i32) {
         call!(self.ClearStencil(s))
     }
+    fn clear_accum(&mut self, r: f32, g: f32, b: f32, a: f32) {
+        call!(self.ClearAccum(r, g, b, a))
+    }
+    fn accum(&mut self, op: GLenum, value: f32) {
+        call!(self.Accum(op, value))
+    }
     fn clip_plane(&mut self, plane: GLenum, equation: [f64; 4]) {
         let g = self.current();
         // SAFETY: the context is current; GL reads four doubles from the live local array.

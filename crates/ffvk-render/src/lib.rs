@@ -8,6 +8,7 @@
 //! state.
 #![warn(missing_docs)]
 
+mod accum;
 mod attach;
 mod conv;
 mod disk_cache;
@@ -122,6 +123,8 @@ pub struct Renderer {
     /// Size of the depth image copy elision renders with.
     pub(crate) elide_depth: Option<(u32, u32)>,
     pub(crate) target: Target,
+    /// The default framebuffer's accumulation buffer (created at its first use).
+    pub(crate) accum: accum::AccumBuffer,
     pub(crate) stats: Stats,
     /// Scratch for segment recording (kept: no allocation per segment).
     pub(crate) scratch_bound: Vec<exec::Bound>,
@@ -180,6 +183,7 @@ impl Renderer {
             layered_depth: None,
             elide_depth: None,
             target,
+            accum: accum::AccumBuffer::default(),
             stats: Stats::default(),
             scratch_bound: Vec::new(),
             scratch_barriers: Vec::new(),

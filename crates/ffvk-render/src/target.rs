@@ -41,7 +41,9 @@ impl Target {
                 levels: 1,
                 layers: 1,
                 cube: false,
+                // SAMPLED: GL_ACCUM and GL_LOAD read it in a shader (accum.rs).
                 usage: vk::ImageUsageFlags::COLOR_ATTACHMENT
+                    | vk::ImageUsageFlags::SAMPLED
                     | vk::ImageUsageFlags::TRANSFER_SRC
                     | vk::ImageUsageFlags::TRANSFER_DST,
             },

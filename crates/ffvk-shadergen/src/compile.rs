@@ -22,6 +22,8 @@ const SOURCES: &[(&str, &str)] = &[
     ("lighting.glsl", include_str!("../glsl/lighting.glsl")),
     ("light_one.glsl", include_str!("../glsl/light_one.glsl")),
     ("polycube.glsl", include_str!("../glsl/polycube.glsl")),
+    ("accum.vert", include_str!("../glsl/accum.vert")),
+    ("accum.frag", include_str!("../glsl/accum.frag")),
 ];
 
 /// Shader stage.

@@ -153,6 +153,8 @@ exports! { procs;
     glStencilMask(mask: u32) => |c| c.gl.stencil_mask(mask);
     glStencilMaskSeparate(face: u32, mask: u32) => |c| c.gl.stencil_mask_separate(face, mask);
     glClearStencil(s: i32) => |c| c.gl.clear_stencil(s);
+    glClearAccum(r: f32, g: f32, b: f32, a: f32) => |c| c.gl.clear_accum(r, g, b, a);
+    glAccum(op: u32, value: f32) => |c| c.gl.accum(op, value);
     glLogicOp(op: u32) => |c| c.gl.logic_op(op);
     glClipPlane(plane: u32, eq: *const f64) => |c| {
         // SAFETY: GL's contract: four doubles.

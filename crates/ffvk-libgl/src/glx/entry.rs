@@ -72,7 +72,7 @@ entry! {
         // SAFETY: GLX's contract (None-terminated).
         let asked = unsafe { attribs(list, true) };
         if !satisfies(&asked, true) {
-            report_once("glXChooseVisual: no visual matches (ffvk has RGBA8, depth 24, stencil 8, no accum/multisample)");
+            report_once("glXChooseVisual: no visual matches (ffvk has RGBA8, depth 24, stencil 8, accum 16, no multisample)");
             return std::ptr::null_mut();
         }
         visual(dpy, screen)

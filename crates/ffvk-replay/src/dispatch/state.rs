@@ -39,6 +39,8 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, _st: &mut GlState) -> Resu
         "glStencilMask" => g.stencil_mask(a.u(0)?),
         "glStencilMaskSeparate" => g.stencil_mask_separate(a.u(0)?, a.u(1)?),
         "glClearStencil" => g.clear_stencil(a.i(0)?),
+        "glClearAccum" => g.clear_accum(a.f(0)?, a.f(1)?, a.f(2)?, a.f(3)?),
+        "glAccum" => g.accum(a.u(0)?, a.f(1)?),
         "glLogicOp" => g.logic_op(a.u(0)?),
         "glDrawBuffer" => g.draw_buffer(a.u(0)?),
         "glReadBuffer" => g.read_buffer(a.u(0)?),
