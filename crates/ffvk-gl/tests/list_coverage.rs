@@ -324,7 +324,7 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("stencil_mask", Compiled, none, |g| { g.stencil_mask(3); String::new() }),
     ("stencil_mask_separate", Compiled, none, |g| { g.stencil_mask_separate(gl::FRONT, 5); String::new() }),
     ("clear_stencil", Compiled, none, |g| { g.clear_stencil(4); String::new() }),
-    ("clear_accum", Compiled, none, |g| { g.clear_accum(0.5, -0.25, 1.0, 0.0); String::new() }),
+    ("clear_accum", Compiled, none, |g| { g.clear_accum(0.5, -0.25, 1.0, 0.0); g.clear(gl::ACCUM_BUFFER_BIT); String::new() }),
     ("accum", Compiled, none, |g| { g.accum(gl::LOAD, 0.5); String::new() }),
     ("clip_plane", Compiled, |g| { g.enable(gl::CLIP_PLANE0); String::new() }, |g| { g.clip_plane(gl::CLIP_PLANE0, [1.0, 0.0, 0.0, 0.5]); String::new() }),
     ("get_clip_plane", ImmediateUnseen, none, |g| format!("{:?}", g.get_clip_plane(gl::CLIP_PLANE0))),

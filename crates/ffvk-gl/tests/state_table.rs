@@ -15,6 +15,7 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
     ("glClearDepth", gl::DEPTH_CLEAR_VALUE, |g| g.clear_depth(0.25), gl::DEPTH_BUFFER_BIT),
     ("glColorMask", gl::COLOR_WRITEMASK, |g| g.color_mask(false, true, false, true), gl::COLOR_BUFFER_BIT),
     ("glClearColor", gl::COLOR_CLEAR_VALUE, |g| g.clear_color(0.5, 0.25, 1.0, 1.0), gl::COLOR_BUFFER_BIT),
+    ("glClearAccum", gl::ACCUM_CLEAR_VALUE, |g| g.clear_accum(0.5, -0.25, 1.0, 0.0), gl::ACCUM_BUFFER_BIT),
     ("glBlendFunc src", gl::BLEND_SRC, |g| g.blend_func(gl::SRC_ALPHA, gl::ONE), gl::COLOR_BUFFER_BIT),
     ("glBlendFunc dst", gl::BLEND_DST, |g| g.blend_func(gl::SRC_ALPHA, gl::ONE), gl::COLOR_BUFFER_BIT),
     ("glAlphaFunc func", gl::ALPHA_TEST_FUNC, |g| g.alpha_func(gl::LESS, 0.5), gl::COLOR_BUFFER_BIT),
