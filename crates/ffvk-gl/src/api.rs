@@ -150,6 +150,45 @@ pub trait Gl {
     fn accum(&mut self, op: GLenum, value: f32) {
         let _ = (op, value);
     }
+    /// glGenQueries. The default returns nothing.
+    fn gen_queries(&mut self, n: i32) -> Vec<u32> {
+        let _ = n;
+        Vec::new()
+    }
+    /// glDeleteQueries. The default does nothing.
+    fn delete_queries(&mut self, names: &[u32]) {
+        let _ = names;
+    }
+    /// glIsQuery. The default returns false.
+    fn is_query(&mut self, name: u32) -> bool {
+        let _ = name;
+        false
+    }
+    /// glBeginQuery. The default does nothing.
+    fn begin_query(&mut self, target: GLenum, id: u32) {
+        let _ = (target, id);
+    }
+    /// glEndQuery. The default does nothing.
+    fn end_query(&mut self, target: GLenum) {
+        let _ = target;
+    }
+    /// glGetQueryiv (0 after an error). The default returns 0.
+    fn get_query_iv(&mut self, target: GLenum, pname: GLenum) -> i32 {
+        let _ = (target, pname);
+        0
+    }
+    /// glGetQueryObjectiv (0 after an error; results clamped to i32::MAX). The default
+    /// returns 0.
+    fn get_query_object_iv(&mut self, id: u32, pname: GLenum) -> i32 {
+        let _ = (id, pname);
+        0
+    }
+    /// glGetQueryObjectuiv (0 after an error; results clamped to u32::MAX). The default
+    /// returns 0.
+    fn get_query_object_uiv(&mut self, id: u32, pname: GLenum) -> u32 {
+        let _ = (id, pname);
+        0
+    }
     /// glClipPlane. The default does nothing.
     fn clip_plane(&mut self, plane: GLenum, equation: [f64; 4]) {
         let _ = (plane, equation);

@@ -418,6 +418,8 @@ pub enum Cmd {
         /// Colour mask (GL_RETURN writes only the enabled channels).
         color_mask: [bool; 4],
     },
+    /// An occlusion-query event (glBeginQuery, glEndQuery, glDeleteQueries).
+    Query(crate::queries::QueryCmd),
     /// The texture's name was deleted: free its resources once unused.
     DeleteTexture {
         /// Texture.

@@ -43,6 +43,14 @@ pub trait Backend {
     fn finish(&mut self, list: &mut CommandList) -> Result<(), BackendError>;
     /// Size of the default framebuffer.
     fn framebuffer_size(&self) -> (u32, u32);
+    /// Executes pending work, then the samples counted by occlusion query `id`
+    /// (`Cmd::Query`); None while not available, unless `wait`, which waits for it. The
+    /// default counts nothing.
+    fn query_result(&mut self, list: &mut CommandList, id: u32, wait: bool) -> Result<Option<u64>, BackendError> {
+        let _ = (id, wait);
+        self.execute(list)?;
+        Ok(Some(0))
+    }
 }
 
 /// A backend that executes nothing and reads back black: enough to drive the GL
@@ -95,6 +103,8 @@ pub struct GlContext<B: Backend> {
     pub(crate) scratch: Vec<Vertex>,
     /// Where debug messages go.
     pub(crate) messages: crate::debug::Messages,
+    /// Occlusion query objects.
+    pub(crate) queries: crate::queries::Queries,
 }
 
 impl<B: Backend> GlContext<B> {
@@ -136,6 +146,7 @@ impl<B: Backend> GlContext<B> {
             dp_direct: false,
             scratch: Vec::new(),
             messages: crate::debug::Messages::default(),
+            queries: crate::queries::Queries::default(),
         }
     }
 

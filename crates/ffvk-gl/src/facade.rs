@@ -145,6 +145,38 @@ impl<B: Backend> Gl for GlContext<B> {
         crate::accum::accum(self, op, value)
     }
 
+    fn gen_queries(&mut self, n: i32) -> Vec<u32> {
+        crate::queries::gen_queries(self, n)
+    }
+
+    fn delete_queries(&mut self, names: &[u32]) {
+        crate::queries::delete_queries(self, names)
+    }
+
+    fn is_query(&mut self, name: u32) -> bool {
+        crate::queries::is_query(self, name)
+    }
+
+    fn begin_query(&mut self, target: GLenum, id: u32) {
+        crate::queries::begin_query(self, target, id)
+    }
+
+    fn end_query(&mut self, target: GLenum) {
+        crate::queries::end_query(self, target)
+    }
+
+    fn get_query_iv(&mut self, target: GLenum, pname: GLenum) -> i32 {
+        crate::queries::get_query_iv(self, target, pname).unwrap_or(0)
+    }
+
+    fn get_query_object_iv(&mut self, id: u32, pname: GLenum) -> i32 {
+        crate::queries::get_query_object(self, id, pname).map_or(0, |v| v.min(i32::MAX as u64) as i32)
+    }
+
+    fn get_query_object_uiv(&mut self, id: u32, pname: GLenum) -> u32 {
+        crate::queries::get_query_object(self, id, pname).map_or(0, |v| v.min(u32::MAX as u64) as u32)
+    }
+
     fn clip_plane(&mut self, plane: GLenum, equation: [f64; 4]) {
         crate::clip::clip_plane(self, plane, equation)
     }

@@ -43,6 +43,7 @@ pub mod points;
 pub mod polycube;
 pub mod proxy;
 mod query;
+pub mod queries;
 mod raster;
 pub mod state;
 pub mod stencil;

@@ -144,6 +144,9 @@ pub(crate) enum ListOp {
     /// glAccum (op, value) and glClearAccum.
     Accum(GLenum, f32),
     ClearAccum([f32; 4]),
+    /// glBeginQuery (target, id) and glEndQuery (target).
+    BeginQuery(GLenum, u32),
+    EndQuery(GLenum),
     PolygonMode(GLenum, GLenum),
     Hint(GLenum, GLenum),
     ActiveTexture(GLenum),
@@ -382,6 +385,8 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
         ListOp::ClearDepth(d) => ctx.clear_depth(*d),
         ListOp::Accum(op, v) => crate::accum::accum(ctx, *op, *v),
         ListOp::ClearAccum([r, g, b, a]) => crate::accum::clear_accum(ctx, *r, *g, *b, *a),
+        ListOp::BeginQuery(t, id) => crate::queries::begin_query(ctx, *t, *id),
+        ListOp::EndQuery(t) => crate::queries::end_query(ctx, *t),
         ListOp::PolygonMode(f, m) => ctx.polygon_mode(*f, *m),
         ListOp::Hint(t, m) => ctx.hint(*t, *m),
         ListOp::ActiveTexture(u) => ctx.active_texture(*u),

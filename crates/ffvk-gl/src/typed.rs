@@ -358,6 +358,26 @@ pub trait TypedGl: Gl {
     fn accum_op(&mut self, op: crate::enums::AccumOp, value: f32) {
         self.accum(op.gl(), value);
     }
+    /// glBeginQuery.
+    fn begin_query_of(&mut self, target: crate::enums::QueryTarget, id: u32) {
+        self.begin_query(target.gl(), id);
+    }
+    /// glEndQuery.
+    fn end_query_of(&mut self, target: crate::enums::QueryTarget) {
+        self.end_query(target.gl());
+    }
+    /// glGetQueryiv.
+    fn query_param(&mut self, target: crate::enums::QueryTarget, pname: crate::enums::QueryParam) -> i32 {
+        self.get_query_iv(target.gl(), pname.gl())
+    }
+    /// glGetQueryObjectiv.
+    fn query_object_i(&mut self, id: u32, pname: crate::enums::QueryObjectParam) -> i32 {
+        self.get_query_object_iv(id, pname.gl())
+    }
+    /// glGetQueryObjectuiv.
+    fn query_object_u(&mut self, id: u32, pname: crate::enums::QueryObjectParam) -> u32 {
+        self.get_query_object_uiv(id, pname.gl())
+    }
     /// glLogicOp.
     fn logic(&mut self, op: LogicOp) {
         self.logic_op(op.gl());

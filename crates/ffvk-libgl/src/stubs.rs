@@ -41,8 +41,7 @@ stubs! {
     glAreTexturesResident glColorTable glPushClientAttrib glPopClientAttrib glRasterPos4f
     glRasterPos4d glWindowPos3f glWindowPos3i glSecondaryColor3f glSecondaryColor3ub
     glSecondaryColorPointer glFogCoordf glFogCoordPointer glSampleCoverage
-    glCompressedTexImage2D glCompressedTexSubImage2D glGenQueries glBeginQuery glEndQuery
-    glGetQueryObjectuiv glDeleteQueries glCreateShader glShaderSource glCompileShader
+    glCompressedTexImage2D glCompressedTexSubImage2D glCreateShader glShaderSource glCompileShader
     glGetShaderiv glGetShaderInfoLog glDeleteShader glCreateProgram glAttachShader glLinkProgram
     glGetProgramiv glGetProgramInfoLog glUseProgram glDeleteProgram glGetUniformLocation
     glGetAttribLocation glBindAttribLocation glUniform1i glUniform1f glUniform2f glUniform3f

@@ -188,6 +188,48 @@ impl Gl for RefGl {
     fn accum(&mut self, op: GLenum, value: f32) {
         call!(self.Accum(op, value))
     }
+    fn gen_queries(&mut self, n: i32) -> Vec<u32> {
+        let mut v = vec![0u32; n.max(0) as usize];
+        let g = self.current();
+        // SAFETY: context current; GL writes `n` names into `v` (nothing for n < 0).
+        unsafe { g.GenQueries(n, v.as_mut_ptr()) };
+        v
+    }
+    fn delete_queries(&mut self, names: &[u32]) {
+        let g = self.current();
+        // SAFETY: context current; pointer and count describe `names`.
+        unsafe { g.DeleteQueries(names.len() as i32, names.as_ptr()) }
+    }
+    fn is_query(&mut self, name: u32) -> bool {
+        call!(self.IsQuery(name)) != 0
+    }
+    fn begin_query(&mut self, target: GLenum, id: u32) {
+        call!(self.BeginQuery(target, id))
+    }
+    fn end_query(&mut self, target: GLenum) {
+        call!(self.EndQuery(target))
+    }
+    fn get_query_iv(&mut self, target: GLenum, pname: GLenum) -> i32 {
+        let mut v = 0;
+        let g = self.current();
+        // SAFETY: context current; GL writes one value into the local.
+        unsafe { g.GetQueryiv(target, pname, &mut v) };
+        v
+    }
+    fn get_query_object_iv(&mut self, id: u32, pname: GLenum) -> i32 {
+        let mut v = 0;
+        let g = self.current();
+        // SAFETY: context current; GL writes one value into the local.
+        unsafe { g.GetQueryObjectiv(id, pname, &mut v) };
+        v
+    }
+    fn get_query_object_uiv(&mut self, id: u32, pname: GLenum) -> u32 {
+        let mut v = 0;
+        let g = self.current();
+        // SAFETY: context current; GL writes one value into the local.
+        unsafe { g.GetQueryObjectuiv(id, pname, &mut v) };
+        v
+    }
     fn clip_plane(&mut self, plane: GLenum, equation: [f64; 4]) {
         let g = self.current();
         // SAFETY: the context is current; GL reads four doubles from the live local array.

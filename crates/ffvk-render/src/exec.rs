@@ -190,7 +190,10 @@ impl Renderer {
         }
         let depth_att = depth_view.filter(|_| aspects[0]).map(|v| (v, load_d));
         let stencil_att = depth_view.filter(|_| aspects[1]).map(|v| (v, load_s));
+        // An active occlusion query counts this rendering in a slot of its own (queries.rs).
+        let query = self.query_slot_for_rendering(rec)?;
         rec.begin_rendering(color_view.map(|v| (v, load_c)), depth_att, stencil_att, full, layers);
+        self.query_in_rendering(rec, query, true);
         self.stats.renderings += 1;
 
         let slot = self.frames.slot();
@@ -272,6 +275,7 @@ impl Renderer {
                 _ => i += 1,
             }
         }
+        self.query_in_rendering(rec, query, false);
         rec.end_rendering();
         Ok(())
     }

@@ -16,6 +16,7 @@ mod exec;
 mod keys;
 mod pipelines;
 mod present;
+mod queries;
 mod stream;
 mod target;
 mod textures;
@@ -125,6 +126,8 @@ pub struct Renderer {
     pub(crate) target: Target,
     /// The default framebuffer's accumulation buffer (created at its first use).
     pub(crate) accum: accum::AccumBuffer,
+    /// Occlusion-query slots of the GL queries.
+    pub(crate) queries: queries::Queries,
     pub(crate) stats: Stats,
     /// Scratch for segment recording (kept: no allocation per segment).
     pub(crate) scratch_bound: Vec<exec::Bound>,
@@ -184,6 +187,7 @@ impl Renderer {
             elide_depth: None,
             target,
             accum: accum::AccumBuffer::default(),
+            queries: queries::Queries::default(),
             stats: Stats::default(),
             scratch_bound: Vec::new(),
             scratch_barriers: Vec::new(),
@@ -284,6 +288,19 @@ impl Backend for Renderer {
 
     fn framebuffer_size(&self) -> (u32, u32) {
         (self.target.width(), self.target.height())
+    }
+
+    fn query_result(&mut self, list: &mut CommandList, id: u32, wait: bool) -> Result<Option<u64>, BackendError> {
+        self.record(list)?;
+        // The slots' commands must be submitted before their results can become available.
+        if self.frames.is_recording() {
+            self.frames.submit(Default::default()).map_err(RenderError::from)?;
+            self.stats.submits += 1;
+        }
+        if wait {
+            self.frames.finish().map_err(RenderError::from)?;
+        }
+        Ok(self.query_sum(id, wait)?)
     }
 }
 

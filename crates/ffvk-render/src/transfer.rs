@@ -54,6 +54,7 @@ impl Renderer {
             }
             Cmd::DrawPixels { x, y, w, h, data } => self.draw_pixels(rec, (*x, *y), (*w, *h), data)?,
             Cmd::Accum { op, scissor, color_mask } => self.accum(rec, *op, *scissor, *color_mask)?,
+            Cmd::Query(q) => self.query_cmd(*q),
             Cmd::Clear { .. } | Cmd::Draw { .. } => {}
         }
         Ok(())

@@ -253,8 +253,8 @@ fn unit(d: f32) -> f32 {
 /// Records into the current frame's command buffer. All methods are safe: the arguments
 /// are Vulkan objects owned by live wrappers, and hazards are the caller's (validated).
 pub struct Recorder {
-    raw: vk::CommandBuffer,
-    device: Arc<Device>,
+    pub(crate) raw: vk::CommandBuffer,
+    pub(crate) device: Arc<Device>,
 }
 
 impl Recorder {

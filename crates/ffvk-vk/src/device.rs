@@ -91,6 +91,8 @@ pub struct Caps {
     pub pipeline_cache_uuid: [u8; 16],
     /// `driverVersion`, `vendorID`, `deviceID` (also part of on-disk cache keys).
     pub driver_version: [u32; 3],
+    /// `occlusionQueryPrecise`: occlusion queries count samples exactly (GL's SAMPLES_PASSED).
+    pub precise_occlusion: bool,
 }
 
 /// Fault injection for reliability tests.
@@ -219,6 +221,7 @@ impl Device {
         };
         caps.logic_op = base_features.logic_op != 0;
         caps.clip_distance = base_features.shader_clip_distance != 0;
+        caps.precise_occlusion = base_features.occlusion_query_precise != 0;
         if f13.dynamic_rendering == 0 || f13.synchronization2 == 0 {
             return Err(VkError::MissingFeature("dynamicRendering and synchronization2 (Vulkan 1.3)"));
         }
@@ -260,7 +263,8 @@ impl Device {
             .wide_lines(caps.wide_lines)
             .large_points(caps.large_points)
             .logic_op(caps.logic_op)
-            .shader_clip_distance(caps.clip_distance);
+            .shader_clip_distance(caps.clip_distance)
+            .occlusion_query_precise(caps.precise_occlusion);
 
         // SAFETY: valid physical device.
         let families = unsafe { vi.get_physical_device_queue_family_properties(physical) };

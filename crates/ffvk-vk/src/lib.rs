@@ -10,6 +10,7 @@ mod device;
 mod error;
 mod instance;
 mod pipeline;
+mod query;
 mod resource;
 pub mod swapchain;
 
@@ -22,6 +23,7 @@ pub use pipeline::{
     Blend, GraphicsDesc, Pipeline, PipelineCache, PipelineLayout, Sampler, SamplerDesc, ShaderModule, StencilFace,
     VertexAttribute,
 };
+pub use query::QueryPool;
 pub use resource::{Buffer, Image, ImageDesc, Range, Usage, ViewKey};
 
 /// Tells the C allocator (glibc) to keep freed memory in the process instead of returning

@@ -37,6 +37,20 @@ fn stipple_len(c: &mut crate::Ctx, pack: bool) -> usize {
 }
 
 /// Reports a NULL params pointer and records the error in the current context.
+fn gen_queries(c: &mut crate::Ctx, n: i32, out: *mut u32) {
+    let v = c.gl.gen_queries(n);
+    // SAFETY: GL's contract: `out` has room for `n` names.
+    unsafe { ffi::write(out, &v) }
+}
+
+fn delete_queries(c: &mut crate::Ctx, n: i32, p: *const u32) {
+    // SAFETY: GL's contract: `p` holds `n` names.
+    match unsafe { ffi::read(p, usize::try_from(n).unwrap_or(0)) } {
+        Some(v) if n >= 0 => c.gl.delete_queries(&v),
+        _ => c.record(gl::INVALID_VALUE),
+    }
+}
+
 fn null(c: &mut crate::Ctx, name: &str) {
     crate::current::report_once(&format!("{name}: NULL pointer, GL_INVALID_VALUE recorded"));
     c.record(gl::INVALID_VALUE);
@@ -155,6 +169,46 @@ exports! { procs;
     glClearStencil(s: i32) => |c| c.gl.clear_stencil(s);
     glClearAccum(r: f32, g: f32, b: f32, a: f32) => |c| c.gl.clear_accum(r, g, b, a);
     glAccum(op: u32, value: f32) => |c| c.gl.accum(op, value);
+    glGenQueries(n: i32, out: *mut u32) => |c| gen_queries(c, n, out);
+    glGenQueriesARB(n: i32, out: *mut u32) => |c| gen_queries(c, n, out);
+    glDeleteQueries(n: i32, p: *const u32) => |c| delete_queries(c, n, p);
+    glDeleteQueriesARB(n: i32, p: *const u32) => |c| delete_queries(c, n, p);
+    glIsQuery(id: u32) -> u8 = 0 => |c| u8::from(c.gl.is_query(id));
+    glIsQueryARB(id: u32) -> u8 = 0 => |c| u8::from(c.gl.is_query(id));
+    glBeginQuery(target: u32, id: u32) => |c| c.gl.begin_query(target, id);
+    glBeginQueryARB(target: u32, id: u32) => |c| c.gl.begin_query(target, id);
+    glEndQuery(target: u32) => |c| c.gl.end_query(target);
+    glEndQueryARB(target: u32) => |c| c.gl.end_query(target);
+    glGetQueryiv(target: u32, pname: u32, out: *mut i32) => |c| {
+        let v = c.gl.get_query_iv(target, pname);
+        // SAFETY: GL's contract: room for one value.
+        unsafe { ffi::write(out, &[v]) }
+    };
+    glGetQueryivARB(target: u32, pname: u32, out: *mut i32) => |c| {
+        let v = c.gl.get_query_iv(target, pname);
+        // SAFETY: GL's contract: room for one value.
+        unsafe { ffi::write(out, &[v]) }
+    };
+    glGetQueryObjectiv(id: u32, pname: u32, out: *mut i32) => |c| {
+        let v = c.gl.get_query_object_iv(id, pname);
+        // SAFETY: GL's contract: room for one value.
+        unsafe { ffi::write(out, &[v]) }
+    };
+    glGetQueryObjectivARB(id: u32, pname: u32, out: *mut i32) => |c| {
+        let v = c.gl.get_query_object_iv(id, pname);
+        // SAFETY: GL's contract: room for one value.
+        unsafe { ffi::write(out, &[v]) }
+    };
+    glGetQueryObjectuiv(id: u32, pname: u32, out: *mut u32) => |c| {
+        let v = c.gl.get_query_object_uiv(id, pname);
+        // SAFETY: GL's contract: room for one value.
+        unsafe { ffi::write(out, &[v]) }
+    };
+    glGetQueryObjectuivARB(id: u32, pname: u32, out: *mut u32) => |c| {
+        let v = c.gl.get_query_object_uiv(id, pname);
+        // SAFETY: GL's contract: room for one value.
+        unsafe { ffi::write(out, &[v]) }
+    };
     glLogicOp(op: u32) => |c| c.gl.logic_op(op);
     glClipPlane(plane: u32, eq: *const f64) => |c| {
         // SAFETY: GL's contract: four doubles.

@@ -41,6 +41,26 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, _st: &mut GlState) -> Resu
         "glClearStencil" => g.clear_stencil(a.i(0)?),
         "glClearAccum" => g.clear_accum(a.f(0)?, a.f(1)?, a.f(2)?, a.f(3)?),
         "glAccum" => g.accum(a.u(0)?, a.f(1)?),
+        // Occlusion queries keep the trace's names: glBeginQuery creates the object for a
+        // name not generated here (compatibility contexts do).
+        "glGenQueries" | "glGenQueriesARB" => {
+            g.gen_queries(a.i(0)?);
+        }
+        "glDeleteQueries" | "glDeleteQueriesARB" => g.delete_queries(&a.uints(1)?),
+        "glIsQuery" | "glIsQueryARB" => {
+            g.is_query(a.u(0)?);
+        }
+        "glBeginQuery" | "glBeginQueryARB" => g.begin_query(a.u(0)?, a.u(1)?),
+        "glEndQuery" | "glEndQueryARB" => g.end_query(a.u(0)?),
+        "glGetQueryiv" | "glGetQueryivARB" => {
+            g.get_query_iv(a.u(0)?, a.u(1)?);
+        }
+        "glGetQueryObjectiv" | "glGetQueryObjectivARB" => {
+            g.get_query_object_iv(a.u(0)?, a.u(1)?);
+        }
+        "glGetQueryObjectuiv" | "glGetQueryObjectuivARB" => {
+            g.get_query_object_uiv(a.u(0)?, a.u(1)?);
+        }
         "glLogicOp" => g.logic_op(a.u(0)?),
         "glDrawBuffer" => g.draw_buffer(a.u(0)?),
         "glReadBuffer" => g.read_buffer(a.u(0)?),
