@@ -156,7 +156,11 @@ fn judge_accum(name: &str, scene: Scene) -> u8 {
         c.mean,
         cc.bad_fraction * 100.0
     );
-    assert!(within(&c, &tol), "{name} differs from Mesa's accumulation of llvmpipe's frames: {c:?}; see {}", dir.display());
+    assert!(
+        within(&c, &tol),
+        "{name} differs from Mesa's accumulation of llvmpipe's frames: {c:?}; see {}",
+        dir.display()
+    );
     c.max_diff
 }
 
@@ -373,7 +377,15 @@ fn errors_match_real_gl() {
         bind_fbo(g);
         let bits = [gl::ACCUM_RED_BITS, gl::ACCUM_GREEN_BITS, gl::ACCUM_BLUE_BITS, gl::ACCUM_ALPHA_BITS];
         out.push(format!("fbo bits {:?}", bits.map(|b| g.get_integer_v(b))));
-        for (op, v) in [(gl::ACCUM, 0.5), (gl::LOAD, 1.0), (gl::RETURN, 1.0), (gl::MULT, 0.5), (gl::ADD, 0.0), (0x105, 1.0), (gl::ACCUM_BUFFER_BIT, 1.0)] {
+        for (op, v) in [
+            (gl::ACCUM, 0.5),
+            (gl::LOAD, 1.0),
+            (gl::RETURN, 1.0),
+            (gl::MULT, 0.5),
+            (gl::ADD, 0.0),
+            (0x105, 1.0),
+            (gl::ACCUM_BUFFER_BIT, 1.0),
+        ] {
             g.accum(op, v);
             out.push(format!("accum {op:#x} on an FBO: {:#x}", g.get_error()));
         }

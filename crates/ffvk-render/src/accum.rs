@@ -219,7 +219,9 @@ impl Renderer {
             ..add
         };
         let (blend, write, format) = match pass {
-            Pass::Read { add: true } | Pass::Value { mult: false } => (Some(add), vk::ColorComponentFlags::RGBA, FORMAT),
+            Pass::Read { add: true } | Pass::Value { mult: false } => {
+                (Some(add), vk::ColorComponentFlags::RGBA, FORMAT)
+            }
             Pass::Value { mult: true } => (Some(mult), vk::ColorComponentFlags::RGBA, FORMAT),
             Pass::Read { add: false } => (None, vk::ColorComponentFlags::RGBA, FORMAT),
             Pass::Return { mask } => (None, vk::ColorComponentFlags::from_raw(u32::from(mask)), COLOR_FORMAT),

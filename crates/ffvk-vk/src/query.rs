@@ -41,7 +41,8 @@ impl QueryPool {
             return Ok(None);
         }
         let mut out = [0u64; 1];
-        let flags = vk::QueryResultFlags::TYPE_64 | if wait { vk::QueryResultFlags::WAIT } else { vk::QueryResultFlags::empty() };
+        let flags = vk::QueryResultFlags::TYPE_64
+            | if wait { vk::QueryResultFlags::WAIT } else { vk::QueryResultFlags::empty() };
         // SAFETY: live pool of this device; one query in range; the output has room for one
         // 64-bit value.
         match unsafe { self.device.raw().get_query_pool_results(self.raw, index, &mut out, flags) } {
