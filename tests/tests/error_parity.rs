@@ -230,6 +230,14 @@ fn wrong_enum_cases(c: &mut Cases) {
     c.add("logic_op(LESS)", |g| g.logic_op(gl::LESS));
     c.add("logic_op(CLEAR-1)", |g| g.logic_op(gl::CLEAR - 1));
     c.add("logic_op(SET+1)", |g| g.logic_op(gl::SET + 1));
+    // glAccum checks the op before the buffer (real GL's surface has none; ffvk's does).
+    c.add("accum(ACCUM_BUFFER_BIT)", |g| g.accum(gl::ACCUM_BUFFER_BIT, 1.0));
+    c.add("accum(ADD+1)", |g| g.accum(gl::ADD + 1, 1.0));
+    c.add("begin_query(TEXTURE_2D)", |g| g.begin_query(gl::TEXTURE_2D, 1));
+    c.add("end_query(TEXTURE_2D)", |g| g.end_query(gl::TEXTURE_2D));
+    c.add("get_query_iv(SAMPLES_PASSED, QUERY_RESULT)", |g| {
+        g.get_query_iv(ffvk_gl::queries::SAMPLES_PASSED, ffvk_gl::queries::QUERY_RESULT);
+    });
     c.add("clip_plane(CLIP_PLANE0+8)", |g| g.clip_plane(gl::CLIP_PLANE0 + 8, [0.0; 4]));
     c.add("enable(CLIP_PLANE0+8)", |g| g.enable(gl::CLIP_PLANE0 + 8));
     c.add("draw_buffer(0x1234)", |g| g.draw_buffer(0x1234));
