@@ -212,5 +212,9 @@ mod tests {
         assert!(satisfies(&[(tok::RGBA, 1), (tok::STENCIL_SIZE, 8)], true));
         assert!(!satisfies(&[(tok::RGBA, 1), (tok::STENCIL_SIZE, 16)], true));
         assert_eq!(config_value(tok::DEPTH_SIZE), Some(24));
+        // The accumulation buffer of Mesa's visuals: 16 bits per channel.
+        assert!(satisfies(&[(tok::RGBA, 1), (tok::ACCUM_RED_SIZE, 16), (tok::ACCUM_ALPHA_SIZE, 8)], true));
+        assert!(!satisfies(&[(tok::RGBA, 1), (tok::ACCUM_RED_SIZE, 32)], true));
+        assert_eq!(config_value(tok::ACCUM_RED_SIZE + 1), Some(16));
     }
 }
