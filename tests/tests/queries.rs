@@ -56,10 +56,16 @@ fn counts(g: &mut dyn Gl) -> String {
     g.color_mask(true, true, true, true);
     g.depth_mask(true);
     g.disable(gl::DEPTH_TEST);
-    // 5. A query spanning a clear, a flush, a readback and two draws: their sum.
+    // 5. A query spanning clears (a colour- and a stencil-masked one too), a flush, a
+    // readback and two draws: the draws' sum (clears generate no fragments).
     g.begin_query(SAMPLES_PASSED, q[4]);
     quad(g, 0.0, 0.0, 12.0, 12.0, 0.0);
     g.clear(gl::DEPTH_BUFFER_BIT);
+    g.color_mask(true, false, true, true);
+    g.stencil_mask(0x0F);
+    g.clear(gl::COLOR_BUFFER_BIT | gl::STENCIL_BUFFER_BIT);
+    g.stencil_mask(0xFF);
+    g.color_mask(true, true, true, true);
     g.flush();
     let _ = g.read_pixels(0, 0, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE);
     quad(g, 60.0, 45.0, 80.0, 60.0, 0.0);

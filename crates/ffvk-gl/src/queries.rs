@@ -35,6 +35,10 @@ pub enum QueryCmd {
     End(u32),
     /// glDeleteQueries: free the name's resources.
     Delete(u32),
+    /// Stop counting for a while (ffvk's own draws: the quads of masked clears).
+    Pause,
+    /// Count for this active query again, adding to what it has.
+    Resume(u32),
 }
 
 /// A query object (exists from glGenQueries, "ever bound" from its first glBeginQuery).
@@ -57,6 +61,20 @@ pub(crate) struct Queries {
 impl Default for Queries {
     fn default() -> Self {
         Self { objects: HashMap::new(), next_name: 1, active: None }
+    }
+}
+
+/// Pauses the active query around a draw GL does not count; returns it for [`resume`].
+pub(crate) fn pause<B: Backend>(ctx: &mut GlContext<B>) -> Option<u32> {
+    let id = ctx.queries.active?;
+    ctx.list.cmds.push(Cmd::Query(QueryCmd::Pause));
+    Some(id)
+}
+
+/// Resumes the query [`pause`] returned.
+pub(crate) fn resume<B: Backend>(ctx: &mut GlContext<B>, paused: Option<u32>) {
+    if let Some(id) = paused {
+        ctx.list.cmds.push(Cmd::Query(QueryCmd::Resume(id)));
     }
 }
 

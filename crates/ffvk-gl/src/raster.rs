@@ -355,6 +355,9 @@ impl<B: Backend> GlContext<B> {
         let first = self.list.vertices.len() as u32;
         self.list.vertices.extend_from_slice(&verts);
         let state = std::sync::Arc::new(s);
+        // GL's clear generates no fragments: an active occlusion query does not count it.
+        let query = crate::queries::pause(self);
         self.list.cmds.push(Cmd::Draw { prim: Prim::Triangles, first, count: verts.len() as u32, state });
+        crate::queries::resume(self, query);
     }
 }

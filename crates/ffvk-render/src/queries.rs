@@ -56,6 +56,8 @@ impl Renderer {
                     qs.active = None;
                 }
             }
+            QueryCmd::Pause => qs.active = None,
+            QueryCmd::Resume(id) => qs.active = qs.owned.contains_key(&id).then_some(id),
             QueryCmd::Delete(id) => {
                 qs.release(id);
                 if qs.active == Some(id) {
