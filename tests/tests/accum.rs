@@ -440,6 +440,14 @@ fn default_framebuffer_has_an_accumulation_buffer() {
     assert_eq!(g.get_error(), gl::INVALID_ENUM);
     let img = ffvk::snapshot(&mut g, W, H).expect("readback");
     assert_color("GL_RETURN from a list", probe(&img, 10, 10), [255, 0, 0, 255], 0);
-    drop(img);
+    // Without a read buffer GL_LOAD reads nothing and changes nothing (Mesa), no error.
+    g.read_buffer(gl::NONE);
+    g.accum(gl::LOAD, 0.0);
+    assert_eq!(g.get_error(), gl::NO_ERROR);
+    g.read_buffer(gl::BACK);
+    g.clear(gl::COLOR_BUFFER_BIT);
+    g.accum(gl::RETURN, 1.0);
+    let img = ffvk::snapshot(&mut g, W, H).expect("readback");
+    assert_color("GL_LOAD without a read buffer", probe(&img, 10, 10), [255, 0, 0, 255], 0);
     teardown(g, &log);
 }

@@ -101,6 +101,8 @@ pub(crate) fn accum<B: Backend>(ctx: &mut GlContext<B>, op: GLenum, value: f32) 
         AccumOp::Add => AccumCmd::Add(((value * ACCUM_ONE) as i16).into()),
         AccumOp::Mult if value == 1.0 => return,
         AccumOp::Mult => AccumCmd::Mult(value),
+        // No read buffer (glReadBuffer(NONE)): nothing to read, no error (Mesa).
+        AccumOp::Accum | AccumOp::Load if !ctx.reads_color() => return,
         AccumOp::Accum if value == 0.0 => return,
         AccumOp::Accum => AccumCmd::Read { scale: value * ACCUM_ONE, add: true },
         AccumOp::Load => AccumCmd::Read { scale: value * ACCUM_ONE, add: false },
