@@ -8,6 +8,7 @@
 //! - GLU helpers (matrices, gluBuild2DMipmaps) and pixel transfer.
 #![warn(missing_docs)]
 
+pub mod accum;
 mod alloc;
 pub mod api;
 mod arrays;
@@ -43,6 +44,7 @@ pub mod pixels;
 pub mod points;
 pub mod polycube;
 pub mod proxy;
+pub mod queries;
 mod query;
 mod raster;
 pub mod state;

@@ -50,6 +50,9 @@ pub(crate) fn clear<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
     if !ctx.framebuffer_complete() {
         return;
     }
+    if mask & gl::ACCUM_BUFFER_BIT != 0 {
+        crate::accum::clear(ctx);
+    }
     let draws_color = ctx.draws_color();
     let bits = ctx.stencil_bits();
     let r = &ctx.raster;
@@ -352,6 +355,9 @@ impl<B: Backend> GlContext<B> {
         let first = self.list.vertices.len() as u32;
         self.list.vertices.extend_from_slice(&verts);
         let state = std::sync::Arc::new(s);
+        // GL's clear generates no fragments: an active occlusion query does not count it.
+        let query = crate::queries::pause(self);
         self.list.cmds.push(Cmd::Draw { prim: Prim::Triangles, first, count: verts.len() as u32, state });
+        crate::queries::resume(self, query);
     }
 }

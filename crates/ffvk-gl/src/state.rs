@@ -307,6 +307,8 @@ pub struct Raster {
     pub index: crate::index::IndexState,
     /// glSampleCoverage (state only: no multisample buffers).
     pub coverage: crate::drawbufs::SampleCoverage,
+    /// glClearAccum (ACCUM_BUFFER_BIT).
+    pub accum: crate::accum::AccumState,
 }
 
 impl Raster {
@@ -355,6 +357,7 @@ impl Raster {
             buffers: crate::drawbuf::Buffers::default(),
             index: crate::index::IndexState::default(),
             coverage: crate::drawbufs::SampleCoverage::default(),
+            accum: crate::accum::AccumState::default(),
         }
     }
 }

@@ -33,13 +33,12 @@ macro_rules! stubs {
 }
 
 stubs! {
-    glBitmap glGetTexImage glEdgeFlagPointer glClearAccum glAccum glSelectBuffer glRenderMode
-    glInitNames glPushName glPopName glLoadName glPassThrough glFeedbackBuffer glPixelTransferf
-    glPixelTransferi glPixelMapfv glPixelZoom glCopyPixels glSecondaryColor3f
-    glSecondaryColor3ub glSecondaryColorPointer glFogCoordf glFogCoordPointer
-    glCompressedTexImage2D glCompressedTexSubImage2D glGenQueries glBeginQuery glEndQuery
-    glGetQueryObjectuiv glDeleteQueries glCreateShader glShaderSource glCompileShader
-    glGetShaderiv glGetShaderInfoLog glDeleteShader glCreateProgram glAttachShader glLinkProgram
+    glBitmap glGetTexImage glEdgeFlagPointer glSelectBuffer glRenderMode glInitNames glPushName
+    glPopName glLoadName glPassThrough glFeedbackBuffer glPixelTransferf glPixelTransferi
+    glPixelMapfv glPixelZoom glCopyPixels glSecondaryColor3f glSecondaryColor3ub
+    glSecondaryColorPointer glFogCoordf glFogCoordPointer glCompressedTexImage2D
+    glCompressedTexSubImage2D glCreateShader glShaderSource glCompileShader glGetShaderiv
+    glGetShaderInfoLog glDeleteShader glCreateProgram glAttachShader glLinkProgram
     glGetProgramiv glGetProgramInfoLog glUseProgram glDeleteProgram glGetUniformLocation
     glGetAttribLocation glBindAttribLocation glUniform1i glUniform1f glUniform2f glUniform3f
     glUniform4f glUniform4fv glUniformMatrix4fv glVertexAttribPointer glEnableVertexAttribArray
