@@ -451,3 +451,26 @@ fn default_framebuffer_has_an_accumulation_buffer() {
     assert_color("GL_LOAD without a read buffer", probe(&img, 10, 10), [255, 0, 0, 255], 0);
     teardown(g, &log);
 }
+
+/// ffvk's cube capture renders into a texture in place of the default framebuffer: there is
+/// no accumulation buffer there, so glAccum is INVALID_OPERATION (not silently skipped) and
+/// the accumulation buffer outside the capture is untouched.
+#[test]
+fn no_accumulation_inside_a_cube_capture() {
+    let (mut ctx, log) = validated_context(W, H);
+    let tex = ffvk_scenes::empty_cube_texture(&mut ctx, 16);
+    ctx.clear_accum(0.25, 0.25, 0.25, 1.0);
+    ctx.clear(gl::ACCUM_BUFFER_BIT);
+    ctx.begin_cube_capture(tex, 0, [0.0; 3], 0.1, 20.0).expect("cube");
+    ctx.accum(gl::LOAD, 1.0);
+    let inside = ctx.get_error();
+    ctx.clear(gl::ACCUM_BUFFER_BIT | gl::COLOR_BUFFER_BIT);
+    ctx.end_cube_capture();
+    assert_eq!(inside, gl::INVALID_OPERATION);
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    ctx.accum(gl::RETURN, 1.0);
+    let img = ffvk::snapshot(&mut ctx, W, H).expect("snapshot");
+    let px = img.get_pixel(W / 2, H / 2).0;
+    assert!(px[..3].iter().all(|&c| (63..=64).contains(&c)), "the clear value survives the capture: {px:?}");
+    teardown(ctx, &log);
+}

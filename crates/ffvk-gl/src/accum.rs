@@ -49,9 +49,10 @@ pub enum AccumCmd {
     Return(f32),
 }
 
-/// Whether the current framebuffer has an accumulation buffer.
+/// Whether the current framebuffer has an accumulation buffer: the default one, and not
+/// while ffvk's cube/paraboloid capture renders into a texture in its place.
 fn has_accum<B: Backend>(ctx: &GlContext<B>) -> bool {
-    ctx.fbo.bound == 0
+    ctx.fbo.bound == 0 && ctx.capture.is_none()
 }
 
 /// glClearAccum.
@@ -85,6 +86,12 @@ pub(crate) fn accum<B: Backend>(ctx: &mut GlContext<B>, op: GLenum, value: f32) 
             format_args!("op {} is not an accumulation operation", crate::debug::enum_label(op)),
         );
     };
+    if ctx.capture.is_some() {
+        return ctx.set_error_why(
+            gl::INVALID_OPERATION,
+            format_args!("inside a cube or paraboloid capture: its texture target has no accumulation buffer"),
+        );
+    }
     if !has_accum(ctx) {
         let fbo = ctx.fbo.bound;
         return ctx.set_error_why(

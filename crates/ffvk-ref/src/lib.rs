@@ -32,8 +32,8 @@ mod pixels;
 mod queries;
 mod ref_gl;
 mod state;
-mod tex3d;
 mod statemore;
+mod tex3d;
 
 pub use error::{RefError, REQUIRED_PACKAGES};
 pub use ref_gl::{Driver, RefGl};

@@ -61,8 +61,8 @@ impl Renderer {
         scissor: Option<[i32; 4]>,
         color_mask: [bool; 4],
     ) -> Result<(), RenderError> {
-        // Only the default framebuffer has an accumulation buffer (ffvk-gl checks the
-        // binding; a capture that stands in for it has none).
+        // Only the default framebuffer has an accumulation buffer; ffvk-gl sends no
+        // accumulation command while an FBO or a capture is the target (INVALID_OPERATION).
         if self.current != RenderTarget::Default {
             return Ok(());
         }
