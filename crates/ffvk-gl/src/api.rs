@@ -772,6 +772,51 @@ pub trait Gl {
         None
     }
 
+    // ---- selection and feedback (GL 2.1 §5.2–5.3) -------------------------------------
+    /// glRenderMode: switches between RENDER, SELECT and FEEDBACK; returns the hit records
+    /// (SELECT) or values (FEEDBACK) written since the previous switch, -1 when the buffer
+    /// overflowed, 0 when leaving RENDER (and on error). The default does nothing.
+    fn render_mode(&mut self, mode: GLenum) -> i32 {
+        let _ = mode;
+        0
+    }
+    /// glSelectBuffer: the context owns the `size`-entry buffer; its contents after the
+    /// next glRenderMode are [`Gl::selection_buffer_data`]. The default does nothing.
+    fn select_buffer(&mut self, size: i32) {
+        let _ = size;
+    }
+    /// glFeedbackBuffer (`ty`: GL_2D, 3D, 3D_COLOR, 3D_COLOR_TEXTURE, 4D_COLOR_TEXTURE): the
+    /// context owns the buffer; see [`Gl::feedback_buffer_data`]. The default does nothing.
+    fn feedback_buffer(&mut self, size: i32, ty: GLenum) {
+        let _ = (size, ty);
+    }
+    /// glInitNames. The default does nothing.
+    fn init_names(&mut self) {}
+    /// glLoadName. The default does nothing.
+    fn load_name(&mut self, name: u32) {
+        let _ = name;
+    }
+    /// glPushName. The default does nothing.
+    fn push_name(&mut self, name: u32) {
+        let _ = name;
+    }
+    /// glPopName. The default does nothing.
+    fn pop_name(&mut self) {}
+    /// glPassThrough. The default does nothing.
+    fn pass_through(&mut self, token: f32) {
+        let _ = token;
+    }
+    /// The selection buffer's values written during the last SELECT period (what a C
+    /// program finds in its glSelectBuffer memory after glRenderMode). The default: none.
+    fn selection_buffer_data(&mut self) -> Vec<u32> {
+        Vec::new()
+    }
+    /// The feedback buffer's values written during the last FEEDBACK period. The default:
+    /// none.
+    fn feedback_buffer_data(&mut self) -> Vec<f32> {
+        Vec::new()
+    }
+
     // ---- lists, rectangles, strings and queries ----------------------------------------
     /// glRectf: the polygon (x1,y1) (x2,y1) (x2,y2) (x1,y2) at z = 0 (GL 2.1 §2.11).
     fn rect_f(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) {

@@ -95,6 +95,8 @@ pub struct GlContext<B: Backend> {
     pub(crate) scratch: Vec<Vertex>,
     /// Where debug messages go.
     pub(crate) messages: crate::debug::Messages,
+    /// glRenderMode, the selection and feedback buffers and the name stack.
+    pub(crate) select: crate::select::SelectState,
 }
 
 impl<B: Backend> GlContext<B> {
@@ -136,6 +138,7 @@ impl<B: Backend> GlContext<B> {
             dp_direct: false,
             scratch: Vec::new(),
             messages: crate::debug::Messages::default(),
+            select: crate::select::SelectState::default(),
         }
     }
 

@@ -37,6 +37,7 @@ pub(crate) fn raster_pos<B: Backend>(ctx: &mut GlContext<B>, p: Vec4) {
         n + (ndc.z + 1.0) * (f - n) / 2.0,
     ];
     ctx.raster_pos.valid = inside;
+    crate::feedback::note_raster_pos(ctx, Some(p));
 }
 
 /// glWindowPos2i.
@@ -54,6 +55,7 @@ pub(crate) fn window_pos<B: Backend>(ctx: &mut GlContext<B>, x: f32, y: f32) {
     }
     ctx.raster_pos.window = [x, y, ctx.transform.depth_range[0]];
     ctx.raster_pos.valid = true;
+    crate::feedback::note_raster_pos(ctx, None);
 }
 
 /// glDrawPixels.
@@ -89,7 +91,8 @@ pub(crate) fn draw_pixels<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, fo
     if let Err(e) = crate::texcalls::check_format_type(format, ty) {
         return ctx.set_error_why(e, format_args!("{}", crate::texcalls::format_type_reason(format, ty)));
     }
-    if !ctx.raster_pos.valid || w == 0 || h == 0 {
+    // GL_SELECT / GL_FEEDBACK: a hit or DRAW_PIXEL_TOKEN at a valid raster position.
+    if !ctx.raster_pos.valid || crate::feedback::pixel_token(ctx, gl::DRAW_PIXEL_TOKEN) || w == 0 || h == 0 {
         return;
     }
     let (wu, hu) = (w as usize, h as usize);

@@ -815,6 +815,36 @@ impl<B: Backend> Gl for GlContext<B> {
     fn get_pointer_v(&mut self, pname: GLenum) -> Option<usize> {
         crate::arrays::get_pointer(self, pname)
     }
+    fn render_mode(&mut self, mode: GLenum) -> i32 {
+        crate::select::render_mode(self, mode)
+    }
+    fn select_buffer(&mut self, size: i32) {
+        crate::select::select_buffer(self, size)
+    }
+    fn feedback_buffer(&mut self, size: i32, ty: GLenum) {
+        crate::select::feedback_buffer(self, size, ty)
+    }
+    fn init_names(&mut self) {
+        crate::select::init_names(self)
+    }
+    fn load_name(&mut self, name: u32) {
+        crate::select::load_name(self, name)
+    }
+    fn push_name(&mut self, name: u32) {
+        crate::select::push_name(self, name)
+    }
+    fn pop_name(&mut self) {
+        crate::select::pop_name(self)
+    }
+    fn pass_through(&mut self, token: f32) {
+        crate::select::pass_through(self, token)
+    }
+    fn selection_buffer_data(&mut self) -> Vec<u32> {
+        crate::select::selection_data(self)
+    }
+    fn feedback_buffer_data(&mut self) -> Vec<f32> {
+        crate::select::feedback_data(self)
+    }
     fn rect_f(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) {
         crate::vertex::rect(self, x1, y1, x2, y2)
     }

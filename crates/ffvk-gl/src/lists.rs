@@ -166,6 +166,8 @@ pub(crate) enum ListOp {
     RasterPos([f32; 3]),
     WindowPos(i32, i32),
     DrawPixels(Box<TexImageOp>),
+    /// glInitNames, glLoadName, glPushName, glPopName, glPassThrough.
+    Select(crate::select::NameOp),
 }
 
 /// A recorded pixel-upload call.
@@ -424,6 +426,7 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
             let px = o.pixels.as_deref().unwrap_or(&[]);
             crate::drawpix::draw_pixels(ctx, o.size.0, o.size.1, o.format, o.ty, px)
         }),
+        ListOp::Select(op) => crate::select::replay(ctx, *op),
     }
 }
 

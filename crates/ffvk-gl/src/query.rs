@@ -230,6 +230,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         | crate::points::POINT_DISTANCE_ATTENUATION
         | crate::points::POINT_SPRITE_COORD_ORIGIN => crate::points::get(&r.points, pname),
         _ => crate::arrays::get(ctx, pname)
+            .or_else(|| crate::select::get(&ctx.select, pname))
             .or_else(|| crate::blend::get(r, pname))
             .or_else(|| crate::stencil::get(&r.stencil, ctx.stencil_bits(), pname))
             .or_else(|| crate::drawbuf::get(&r.buffers, pname))

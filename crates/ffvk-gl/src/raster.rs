@@ -47,7 +47,8 @@ pub(crate) fn clear<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
         return ctx.set_error(gl::INVALID_VALUE);
     }
     // Checked before any part of the clear is recorded (the masked colour part too).
-    if !ctx.framebuffer_complete() {
+    // GL_SELECT / GL_FEEDBACK clear nothing (Mesa clears in GL_RENDER only).
+    if !ctx.framebuffer_complete() || ctx.select.diverts() {
         return;
     }
     let draws_color = ctx.draws_color();

@@ -54,6 +54,10 @@ fn draw_vertices_from<B: Backend>(
     if ctx.record_draw(mode, verts, from_arrays) {
         return;
     }
+    // GL_SELECT / GL_FEEDBACK: the primitives go to the CPU path, nothing is drawn.
+    if ctx.select.diverts() {
+        return crate::feedback::primitive(ctx, mode, verts);
+    }
     let flat = indexed || ctx.raster.shade_model == crate::enums::ShadeModel::Flat;
     if let Some((pm, facing)) = outline_facing(ctx, mode) {
         return ctx.emit_with(|out| crate::edges::outline(mode, verts, pm, &facing, flat, out).unwrap_or(Prim::Lines));
@@ -68,6 +72,9 @@ fn draw_vertices_from<B: Backend>(
 pub(crate) fn draw_listed<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMode, verts: &[Vertex]) {
     if ctx.record_draw(mode, verts, 0) {
         return;
+    }
+    if ctx.select.diverts() {
+        return crate::feedback::primitive(ctx, mode, verts);
     }
     if let Some((pm, facing)) = outline_facing(ctx, mode) {
         let flat = ctx.raster.shade_model == crate::enums::ShadeModel::Flat;

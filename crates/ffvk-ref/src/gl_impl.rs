@@ -608,6 +608,36 @@ impl Gl for RefGl {
         };
         self.get_pointer_impl(pname, binding)
     }
+    fn render_mode(&mut self, mode: GLenum) -> i32 {
+        self.render_mode_impl(mode)
+    }
+    fn select_buffer(&mut self, size: i32) {
+        self.select_buffer_impl(size)
+    }
+    fn feedback_buffer(&mut self, size: i32, ty: GLenum) {
+        self.feedback_buffer_impl(size, ty)
+    }
+    fn init_names(&mut self) {
+        call!(self.InitNames())
+    }
+    fn load_name(&mut self, name: u32) {
+        call!(self.LoadName(name))
+    }
+    fn push_name(&mut self, name: u32) {
+        call!(self.PushName(name))
+    }
+    fn pop_name(&mut self) {
+        call!(self.PopName())
+    }
+    fn pass_through(&mut self, token: f32) {
+        call!(self.PassThrough(token))
+    }
+    fn selection_buffer_data(&mut self) -> Vec<u32> {
+        self.selection_data()
+    }
+    fn feedback_buffer_data(&mut self) -> Vec<f32> {
+        self.feedback_data()
+    }
     fn rect_f(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) {
         call!(self.Rectf(x1, y1, x2, y2))
     }

@@ -31,6 +31,7 @@ mod pixel_layout;
 mod pixels;
 mod queries;
 mod ref_gl;
+mod select;
 mod state;
 
 pub use error::{RefError, REQUIRED_PACKAGES};

@@ -80,6 +80,8 @@ pub struct RefGl {
     pub(crate) in_begin_end: bool,
     /// Last valid glClientActiveTexture unit, for pointer calls where GL can't be queried.
     pub(crate) client_unit_hint: usize,
+    /// glSelectBuffer / glFeedbackBuffer memory and the last results.
+    pub(crate) select: crate::select::SelectBuffers,
     width: u32,
     height: u32,
     /// Declared last: the context is destroyed after the fields above are dropped.
@@ -136,6 +138,7 @@ impl RefGl {
             max_tex_coords: u32::try_from(max_tex_coords).unwrap_or(0).min(32),
             in_begin_end: false,
             client_unit_hint: 0,
+            select: crate::select::SelectBuffers::default(),
             width,
             height,
             egl,
