@@ -5,7 +5,8 @@
 //!
 //! Decomposition and clipping follow Mesa's draw module (the reference's path): polygons
 //! are fed back as triangles (POLYGON_TOKEN 3), a clipped triangle as the fan of its
-//! clipped polygon, lines with LINE_RESET_TOKEN where the stipple counter restarts.
+//! clipped polygon; outlines (polygon mode LINE) start each polygon with a
+//! LINE_RESET_TOKEN; colours are per vertex in flat shading too.
 
 use glam::Vec4;
 
@@ -34,55 +35,56 @@ impl Default for FeedVertex {
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Piece {
     Point(usize),
-    /// A segment; `true`: the stipple counter restarts (LINE_RESET_TOKEN).
-    Line(usize, usize, bool),
-    /// A triangle and which of its edges (a→b, b→c, c→a) are edges of the GL primitive.
-    Tri([usize; 3], [bool; 3]),
+    Line(usize, usize),
+    /// A triangle, which of its edges (a→b, b→c, c→a) are edges of the GL primitive, and
+    /// whether it starts a GL primitive (its first outline edge is a LINE_RESET_TOKEN).
+    Tri([usize; 3], [bool; 3], bool),
 }
 
 /// Splits `n` vertices drawn with `mode` as Mesa's draw module does (last vertex
-/// provoking).
+/// provoking; measured on llvmpipe: `tests/tests/select_feedback.rs`). Line primitives
+/// get no LINE_RESET_TOKEN there; polygon outlines (polygon mode LINE) do.
 fn decompose(mode: PrimitiveMode, n: usize, out: &mut Vec<Piece>) {
     use Piece::*;
     const ALL: [bool; 3] = [true; 3];
     match mode {
         PrimitiveMode::Points => out.extend((0..n).map(Point)),
-        PrimitiveMode::Lines => out.extend((0..n / 2).map(|i| Line(2 * i, 2 * i + 1, true))),
+        PrimitiveMode::Lines => out.extend((0..n / 2).map(|i| Line(2 * i, 2 * i + 1))),
         PrimitiveMode::LineStrip | PrimitiveMode::LineLoop => {
             if n < 2 {
                 return;
             }
-            out.extend((0..n - 1).map(|i| Line(i, i + 1, i == 0)));
+            out.extend((0..n - 1).map(|i| Line(i, i + 1)));
             if mode == PrimitiveMode::LineLoop {
-                out.push(Line(n - 1, 0, false));
+                out.push(Line(n - 1, 0));
             }
         }
-        PrimitiveMode::Triangles => out.extend((0..n / 3).map(|i| Tri([3 * i, 3 * i + 1, 3 * i + 2], ALL))),
+        PrimitiveMode::Triangles => out.extend((0..n / 3).map(|i| Tri([3 * i, 3 * i + 1, 3 * i + 2], ALL, true))),
         PrimitiveMode::TriangleStrip => out.extend((0..n.saturating_sub(2)).map(|i| {
             if i % 2 == 1 {
-                Tri([i + 1, i, i + 2], ALL)
+                Tri([i + 1, i, i + 2], ALL, true)
             } else {
-                Tri([i, i + 1, i + 2], ALL)
+                Tri([i, i + 1, i + 2], ALL, true)
             }
         })),
-        PrimitiveMode::TriangleFan => out.extend((1..n.saturating_sub(1)).map(|i| Tri([0, i, i + 1], ALL))),
+        PrimitiveMode::TriangleFan => out.extend((1..n.saturating_sub(1)).map(|i| Tri([0, i, i + 1], ALL, true))),
         PrimitiveMode::Quads => {
             for q in (0..n / 4).map(|i| 4 * i) {
-                out.push(Tri([q, q + 1, q + 3], [true, false, true]));
-                out.push(Tri([q + 1, q + 2, q + 3], [true, true, false]));
+                out.push(Tri([q, q + 1, q + 3], [true, false, true], true));
+                out.push(Tri([q + 1, q + 2, q + 3], [true, true, false], false));
             }
         }
         PrimitiveMode::QuadStrip => {
             let mut i = 0;
             while i + 3 < n {
-                out.push(Tri([i, i + 1, i + 3], [true, false, false]));
-                out.push(Tri([i + 2, i, i + 3], [false, false, true]));
+                out.push(Tri([i + 2, i, i + 3], [true, false, true], true));
+                out.push(Tri([i, i + 1, i + 3], [true, true, false], false));
                 i += 2;
             }
         }
         PrimitiveMode::Polygon => {
             let last = n.saturating_sub(3);
-            out.extend((0..n.saturating_sub(2)).map(|i| Tri([i + 1, i + 2, 0], [true, i == last, i == 0])));
+            out.extend((0..n.saturating_sub(2)).map(|i| Tri([i + 1, i + 2, 0], [true, i == last, i == 0], i == 0)));
         }
     }
 }
@@ -209,7 +211,8 @@ impl Sink<'_> {
         self.vertex(b, back);
     }
 
-    /// A clipped triangle: culling, facing and polygon mode.
+    /// A clipped triangle: culling, facing and polygon mode (`first`: its outline starts
+    /// with a LINE_RESET_TOKEN).
     fn triangle(&mut self, t: [&PolyVertex; 3], first: bool) {
         let w = t.map(|(v, _)| self.window(v));
         let area = (w[1].x - w[0].x) * (w[2].y - w[0].y) - (w[2].x - w[0].x) * (w[1].y - w[0].y);
@@ -236,8 +239,9 @@ impl Sink<'_> {
                 }
             }
             PolygonMode::Line => {
+                // The draw module's order: c→a, a→b, b→c.
                 let mut reset = first;
-                for i in 0..3 {
+                for i in [2, 0, 1] {
                     if t[i].1 {
                         self.line(&t[i].0, &t[(i + 1) % 3].0, reset, back);
                         reset = false;
@@ -300,12 +304,12 @@ pub(crate) fn primitive<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMode,
                     sink.point(&cv[i], false);
                 }
             }
-            Piece::Line(a, b, reset) => {
+            Piece::Line(a, b) => {
                 if let Some((a, b)) = clip_line(cv[a], cv[b], &user) {
-                    sink.line(&a, &b, reset, false);
+                    sink.line(&a, &b, false, false);
                 }
             }
-            Piece::Tri(ix, edges) => {
+            Piece::Tri(ix, edges, starts) => {
                 let poly = clip_polygon((0..3).map(|k| (cv[ix[k]], edges[k])).collect(), &user);
                 // The clipped polygon as a fan whose last vertex is the first one (the
                 // provoking position of the draw module's fan).
@@ -315,7 +319,7 @@ pub(crate) fn primitive<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMode,
                     let a = poly[i - 1];
                     let b = (poly[i].0, poly[i].1 && i == n - 1);
                     let c = (poly[0].0, poly[0].1 && i == 2);
-                    sink.triangle([&a, &b, &c], i == 2);
+                    sink.triangle([&a, &b, &c], starts && i == 2);
                 }
             }
         }

@@ -137,6 +137,8 @@ pub struct SelectState {
     pub(crate) feedback: Output<f32>,
     feedback_given: bool,
     pub(crate) feedback_type: FeedbackType,
+    /// SELECT / FEEDBACK periods ended so far (a C ABI copies the buffer when it grows).
+    periods: u64,
     /// What the last SELECT / FEEDBACK period left in the buffers.
     select_result: Vec<u32>,
     feedback_result: Vec<f32>,
@@ -210,6 +212,9 @@ pub(crate) fn render_mode<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum) -> i
         return 0;
     };
     let s = &mut ctx.select;
+    if s.mode != RenderMode::Render {
+        s.periods += 1;
+    }
     let result = match s.mode {
         RenderMode::Render => 0,
         RenderMode::Select => {
@@ -239,6 +244,15 @@ pub(crate) fn render_mode<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum) -> i
         ctx.set_error_why(gl::INVALID_OPERATION, format_args!("glRenderMode: no buffer was given for this mode"));
     }
     result
+}
+
+impl<B: Backend> GlContext<B> {
+    /// The render mode and how many SELECT / FEEDBACK periods have ended: after a
+    /// glRenderMode that ended one, the C ABI copies [`crate::Gl::selection_buffer_data`]
+    /// or [`crate::Gl::feedback_buffer_data`] into the program's memory.
+    pub fn render_mode_state(&self) -> (RenderMode, u64) {
+        (self.select.mode, self.select.periods)
+    }
 }
 
 /// glSelectBuffer.

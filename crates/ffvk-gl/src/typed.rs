@@ -904,6 +904,15 @@ pub trait TypedGl: Gl {
         self.get_string(name.gl())
     }
 
+    /// glRenderMode: the hit or value count of the mode left (-1 on overflow).
+    fn set_render_mode(&mut self, mode: crate::select::RenderMode) -> i32 {
+        self.render_mode(mode.gl())
+    }
+    /// glFeedbackBuffer.
+    fn feedback_buffer_of(&mut self, size: i32, ty: crate::select::FeedbackType) {
+        self.feedback_buffer(size, ty.gl());
+    }
+
     /// glGetPointerv.
     fn array_pointer(&mut self, array: ClientArray) -> Option<usize> {
         let pname = match array {

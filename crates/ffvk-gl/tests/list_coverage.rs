@@ -377,7 +377,24 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("get_string", ImmediateUnseen, none, |g| format!("{:?}", g.get_string(gl::VENDOR))),
     ("get_boolean_v", ImmediateUnseen, none, |g| format!("{:?}", g.get_boolean_v(gl::DEPTH_WRITEMASK))),
     ("get_double_v", ImmediateUnseen, none, |g| format!("{:?}", g.get_double_v(gl::DEPTH_RANGE))),
+    ("render_mode", Immediate, |g| { g.select_buffer(16); String::new() }, |g| format!("{}", g.render_mode(gl::SELECT))),
+    ("select_buffer", Immediate, none, |g| { g.select_buffer(16); String::new() }),
+    ("feedback_buffer", Immediate, none, |g| { g.feedback_buffer(16, gl::_3D); String::new() }),
+    ("init_names", Compiled, |g| { selecting(g); g.push_name(3); String::new() }, |g| { g.init_names(); String::new() }),
+    ("load_name", Compiled, |g| { selecting(g); g.push_name(3); String::new() }, |g| { g.load_name(5); String::new() }),
+    ("push_name", Compiled, selecting, |g| { g.push_name(1); String::new() }),
+    ("pop_name", Compiled, |g| { selecting(g); g.push_name(3); String::new() }, |g| { g.pop_name(); String::new() }),
+    ("pass_through", Compiled, |g| { g.feedback_buffer(64, gl::_2D); g.render_mode(gl::FEEDBACK); String::new() }, |g| { g.pass_through(2.0); String::new() }),
+    ("selection_buffer_data", ImmediateUnseen, none, |g| format!("{:?}", g.selection_buffer_data())),
+    ("feedback_buffer_data", ImmediateUnseen, none, |g| format!("{:?}", g.feedback_buffer_data())),
 ];
+
+/// GL_SELECT mode with a 64-entry buffer.
+fn selecting(g: &mut Ctx) -> String {
+    g.select_buffer(64);
+    g.render_mode(gl::SELECT);
+    String::new()
+}
 
 /// Values every observation reads (state the calls above change).
 const PNAMES: &[GLenum] = &[
@@ -443,6 +460,11 @@ const PNAMES: &[GLenum] = &[
     gl::ARRAY_BUFFER_BINDING,
     gl::LIST_BASE,
     gl::EDGE_FLAG,
+    gl::RENDER_MODE,
+    gl::NAME_STACK_DEPTH,
+    gl::SELECTION_BUFFER_SIZE,
+    gl::FEEDBACK_BUFFER_SIZE,
+    gl::FEEDBACK_BUFFER_TYPE,
 ];
 
 /// What a context shows: a draw's commands (with the state it captures), every value in
@@ -465,6 +487,11 @@ fn observe(g: &mut Ctx) -> String {
         s.push(if g.is_enabled(cap) { '1' } else { '0' });
     }
     let _ = write!(s, "|{}|{}|{}", g.check_framebuffer_status(gl::FRAMEBUFFER), g.is_list(INNER), g.get_error());
+    // In SELECT / FEEDBACK mode the draw above left hits or tokens: leaving the mode shows them.
+    if g.get_integer_v(gl::RENDER_MODE) != [gl::RENDER as i32] {
+        let n = g.render_mode(gl::RENDER);
+        let _ = write!(s, "|{n} {:?} {:?}", g.selection_buffer_data(), g.feedback_buffer_data());
+    }
     s
 }
 
@@ -596,7 +623,12 @@ const NOT_REPLAYED: &[(&str, &str)] = &[
     ("get_light_iv", QUERY),
     ("get_material_fv", QUERY),
     ("get_material_iv", QUERY),
+    ("selection_buffer_data", SELECT_DATA),
+    ("feedback_buffer_data", SELECT_DATA),
 ];
+/// Why the selection / feedback accessors have no dispatch.
+const SELECT_DATA: &str = "no GL entry point: ffvk's accessor of the buffer glRenderMode filled (a trace \
+                           holds the program's memory; the replayer replays the mode switches)";
 /// Why ffvk's polycube call has no dispatch or export.
 const POLYCUBE: &str = "ffvk's own call (the polycube target), not a GL entry point";
 /// Why the replayer skips queries.

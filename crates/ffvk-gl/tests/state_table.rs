@@ -307,3 +307,46 @@ fn every_tex_env_value_has_a_query_and_the_texture_bit() {
     g.pop_attrib();
     assert_eq!(g.get_tex_env_fv(gl::TEXTURE_ENV, gl::TEXTURE_ENV_COLOR), [0.0; 4]);
 }
+
+/// Selection and feedback state (GL 2.1 table 6.31): a glGet query each and no attrib
+/// group, so glPopAttrib(ALL_ATTRIB_BITS) leaves it as set.
+#[test]
+fn selection_and_feedback_state_has_queries_and_no_attrib_group() {
+    let rows: &[(&str, GLenum, Set, f32)] = &[
+        ("glSelectBuffer", gl::SELECTION_BUFFER_SIZE, |g| g.select_buffer(32), 32.0),
+        ("glFeedbackBuffer size", gl::FEEDBACK_BUFFER_SIZE, |g| g.feedback_buffer(24, gl::_3D_COLOR), 24.0),
+        ("glFeedbackBuffer type", gl::FEEDBACK_BUFFER_TYPE, |g| g.feedback_buffer(24, gl::_3D_COLOR), gl::_3D_COLOR as f32),
+        (
+            "glRenderMode",
+            gl::RENDER_MODE,
+            |g| {
+                g.select_buffer(8);
+                g.render_mode(gl::SELECT);
+            },
+            gl::SELECT as f32,
+        ),
+        (
+            "glPushName",
+            gl::NAME_STACK_DEPTH,
+            |g| {
+                g.select_buffer(8);
+                g.render_mode(gl::SELECT);
+                g.push_name(1);
+                g.push_name(2);
+            },
+            2.0,
+        ),
+    ];
+    for &(name, pname, set, want) in rows {
+        let mut g = GlContext::new(NullBackend);
+        g.push_attrib(gl::ALL_ATTRIB_BITS);
+        set(&mut g);
+        assert_eq!(get(&mut g, pname), [want], "{name}: glGet sees it");
+        g.pop_attrib();
+        assert_eq!(get(&mut g, pname), [want], "{name}: in no attrib group");
+    }
+    let mut g = GlContext::new(NullBackend);
+    assert_eq!(get(&mut g, gl::RENDER_MODE), [gl::RENDER as f32]);
+    assert_eq!(get(&mut g, gl::FEEDBACK_BUFFER_TYPE), [gl::_2D as f32]);
+    assert_eq!(get(&mut g, gl::MAX_NAME_STACK_DEPTH), [64.0]);
+}

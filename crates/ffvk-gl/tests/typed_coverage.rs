@@ -134,6 +134,8 @@ const TYPED: &[(&str, &[&str])] = &[
     ("call_lists", &["call_lists_of"]),
     ("get_string", &["string"]),
     ("get_pointer_v", &["array_pointer"]),
+    ("render_mode", &["set_render_mode"]),
+    ("feedback_buffer", &["feedback_buffer_of"]),
 ];
 
 /// Enum-taking `Gl` methods with no typed form, and why.

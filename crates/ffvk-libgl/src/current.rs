@@ -31,6 +31,8 @@ pub struct Ctx {
     pub maps: Vec<(u32, Vec<u8>)>,
     /// Default framebuffer size the context was created with.
     pub size: (u32, u32),
+    /// The program's glSelectBuffer / glFeedbackBuffer memory.
+    pub select: crate::exports::select::Pointers,
     messages: ffvk::MessageLog,
 }
 
@@ -55,6 +57,7 @@ impl Ctx {
             error: gl::NO_ERROR,
             maps: Vec::new(),
             size,
+            select: Default::default(),
             messages,
         }
     }

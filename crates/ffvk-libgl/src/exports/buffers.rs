@@ -172,6 +172,10 @@ fn multi_elements(c: &mut Ctx, mode: u32, count: *const i32, ty: u32, idx: *cons
 }
 
 fn get_pointer(c: &mut Ctx, pname: u32, out: *mut *mut c_void) {
+    if let Some(p) = super::select::pointer(c, pname) {
+        // SAFETY: GL's contract: `out` has room for one pointer.
+        return unsafe { ffi::write(out, &[p]) };
+    }
     match c.arrays.pointer_of(pname) {
         Some(p) => {
             // SAFETY: GL's contract: `out` has room for one pointer.

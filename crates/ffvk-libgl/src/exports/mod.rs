@@ -7,6 +7,7 @@ mod arrays;
 mod buffers;
 mod immediate;
 mod pixels;
+pub(crate) mod select;
 mod state;
 mod texture;
 mod transform;
@@ -82,7 +83,7 @@ type Table = fn() -> Vec<(&'static str, usize)>;
 
 /// Every GL export by name.
 pub fn procs() -> Vec<(&'static str, usize)> {
-    let tables: [Table; 11] = [
+    let tables: [Table; 12] = [
         state::procs,
         state::procs_light,
         transform::procs,
@@ -93,6 +94,7 @@ pub fn procs() -> Vec<(&'static str, usize)> {
         buffers::procs,
         texture::procs,
         pixels::procs,
+        select::procs,
         crate::stubs::procs,
     ];
     tables.iter().flat_map(|t| t()).collect()

@@ -88,6 +88,19 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, _st: &mut GlState) -> Resu
         "glFogi" => g.fog_i(a.u(0)?, a.i(1)?),
         "glFogfv" => g.fog_fv(a.u(0)?, &a.floats(1, 1)?),
         "glFogiv" => g.fog_iv(a.u(0)?, &a.doubles(1)?.into_iter().map(|v| v as i32).collect::<Vec<_>>()),
+        // Selection and feedback: the buffers are the program's memory (the trace holds
+        // what GL wrote); the mode switches are replayed so that drawing is suppressed
+        // in SELECT / FEEDBACK mode as in GL.
+        "glRenderMode" => {
+            g.render_mode(a.u(0)?);
+        }
+        "glSelectBuffer" => g.select_buffer(a.i(0)?),
+        "glFeedbackBuffer" => g.feedback_buffer(a.i(0)?, a.u(1)?),
+        "glInitNames" => g.init_names(),
+        "glLoadName" => g.load_name(a.u(0)?),
+        "glPushName" => g.push_name(a.u(0)?),
+        "glPopName" => g.pop_name(),
+        "glPassThrough" => g.pass_through(a.f(0)?),
         _ => return Ok(None),
     }
     Ok(Some(Outcome::Done))
