@@ -171,6 +171,10 @@ struct Sink<'a> {
     front_ccw: bool,
     polygon_mode: [PolygonMode; 2],
     two_side: bool,
+    /// The stipple counter was reset (a polygon outline started): the next segment is a
+    /// LINE_RESET_TOKEN, whichever primitive it comes from (as the draw module's
+    /// feedback stage keeps the flag).
+    reset: bool,
     s: &'a mut crate::select::SelectState,
 }
 
@@ -205,7 +209,8 @@ impl Sink<'_> {
         self.vertex(v, back);
     }
 
-    fn line(&mut self, a: &CpuVertex, b: &CpuVertex, reset: bool, back: bool) {
+    fn line(&mut self, a: &CpuVertex, b: &CpuVertex, back: bool) {
+        let reset = std::mem::take(&mut self.reset);
         self.token(if reset { gl::LINE_RESET_TOKEN } else { gl::LINE_TOKEN });
         self.vertex(a, back);
         self.vertex(b, back);
@@ -240,11 +245,10 @@ impl Sink<'_> {
             }
             PolygonMode::Line => {
                 // The draw module's order: c→a, a→b, b→c.
-                let mut reset = first;
+                self.reset |= first;
                 for i in [2, 0, 1] {
                     if t[i].1 {
-                        self.line(&t[i].0, &t[(i + 1) % 3].0, reset, back);
-                        reset = false;
+                        self.line(&t[i].0, &t[(i + 1) % 3].0, back);
                     }
                 }
             }
@@ -295,6 +299,7 @@ pub(crate) fn primitive<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMode,
         front_ccw: r.fixed.front_face == FrontFace::Ccw,
         polygon_mode: r.fixed.polygon_mode,
         two_side: ctx.lighting.enabled && ctx.lighting.two_side,
+        reset: false,
         s: &mut ctx.select,
     };
     for p in pieces {
@@ -306,20 +311,28 @@ pub(crate) fn primitive<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMode,
             }
             Piece::Line(a, b) => {
                 if let Some((a, b)) = clip_line(cv[a], cv[b], &user) {
-                    sink.line(&a, &b, false, false);
+                    sink.line(&a, &b, false);
                 }
             }
             Piece::Tri(ix, edges, starts) => {
-                let poly = clip_polygon((0..3).map(|k| (cv[ix[k]], edges[k])).collect(), &user);
+                let t = ix.map(|i| cv[i]);
+                if t.iter().all(|v| inside(v, &user)) {
+                    // Unclipped triangles keep their vertex order.
+                    let [a, b, c] = [0, 1, 2].map(|k| (t[k], edges[k]));
+                    sink.triangle([&a, &b, &c], starts);
+                    continue;
+                }
+                let poly = clip_polygon((0..3).map(|k| (t[k], edges[k])).collect(), &user);
                 // The clipped polygon as a fan whose last vertex is the first one (the
-                // provoking position of the draw module's fan).
+                // provoking position of the draw module's fan); its first triangle
+                // restarts the outline's stipple.
                 let n = poly.len();
                 for i in 2..n {
                     // Only the fan's outer edges are edges of the polygon.
                     let a = poly[i - 1];
                     let b = (poly[i].0, poly[i].1 && i == n - 1);
                     let c = (poly[0].0, poly[0].1 && i == 2);
-                    sink.triangle([&a, &b, &c], starts && i == 2);
+                    sink.triangle([&a, &b, &c], i == 2);
                 }
             }
         }
