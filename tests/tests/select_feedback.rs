@@ -90,7 +90,9 @@ fn assert_feedback(what: &str, ty: GLenum, ours: &(i32, Vec<f32>), theirs: &(i32
     // Show the first differing token and its neighbours.
     let (a, b) = (parse(&ours.1, ty), parse(&theirs.1, ty));
     let same = |x: &Token, y: &Token| {
-        x.0 == y.0 && x.1.len() == y.1.len() && x.1.iter().zip(&y.1).all(|(p, q)| p.len() == q.len() && p.iter().zip(q).all(|(u, v)| close(u, v)))
+        x.0 == y.0
+            && x.1.len() == y.1.len()
+            && x.1.iter().zip(&y.1).all(|(p, q)| p.len() == q.len() && p.iter().zip(q).all(|(u, v)| close(u, v)))
     };
     let i = a.iter().zip(&b).position(|(x, y)| !same(x, y)).unwrap_or(a.len().min(b.len()));
     let lo = i.saturating_sub(1);
@@ -273,7 +275,13 @@ fn clipping_culling_and_polygon_modes_match_real_gl() {
     ] {
         let (ours, theirs) = on_both(&|g| scene(g, pm, cull, plane));
         assert_eq!((ours.1, theirs.1), (gl::NO_ERROR, gl::NO_ERROR));
-        assert_feedback(&format!("mode 0x{pm:X} cull {cull:?} plane {plane}"), gl::_3D_COLOR_TEXTURE, &ours.0, &theirs.0, 2e-3);
+        assert_feedback(
+            &format!("mode 0x{pm:X} cull {cull:?} plane {plane}"),
+            gl::_3D_COLOR_TEXTURE,
+            &ours.0,
+            &theirs.0,
+            2e-3,
+        );
     }
 }
 
@@ -435,29 +443,101 @@ fn nothing_is_drawn_outside_render_mode() {
 fn queries_and_errors_match_real_gl() {
     type Step = fn(&mut dyn Gl) -> String;
     let steps: &[(&str, Step)] = &[
-        ("initial", |g| format!("{:?}", [gl::RENDER_MODE, gl::SELECTION_BUFFER_SIZE, gl::FEEDBACK_BUFFER_SIZE, gl::FEEDBACK_BUFFER_TYPE, gl::NAME_STACK_DEPTH, gl::MAX_NAME_STACK_DEPTH].map(|p| g.get_integer_v(p)))),
-        ("select without a buffer", |g| format!("{} {:?}", g.render_mode(gl::SELECT), g.get_integer_v(gl::RENDER_MODE))),
-        ("feedback without a buffer", |g| format!("{} {:?}", g.render_mode(gl::FEEDBACK), g.get_integer_v(gl::RENDER_MODE))),
+        ("initial", |g| {
+            format!(
+                "{:?}",
+                [
+                    gl::RENDER_MODE,
+                    gl::SELECTION_BUFFER_SIZE,
+                    gl::FEEDBACK_BUFFER_SIZE,
+                    gl::FEEDBACK_BUFFER_TYPE,
+                    gl::NAME_STACK_DEPTH,
+                    gl::MAX_NAME_STACK_DEPTH
+                ]
+                .map(|p| g.get_integer_v(p))
+            )
+        }),
+        ("select without a buffer", |g| {
+            format!("{} {:?}", g.render_mode(gl::SELECT), g.get_integer_v(gl::RENDER_MODE))
+        }),
+        ("feedback without a buffer", |g| {
+            format!("{} {:?}", g.render_mode(gl::FEEDBACK), g.get_integer_v(gl::RENDER_MODE))
+        }),
         ("bad mode", |g| format!("{} {:?}", g.render_mode(gl::POINTS), g.get_integer_v(gl::RENDER_MODE))),
         ("back to render", |g| format!("{}", g.render_mode(gl::RENDER))),
-        ("negative select size", |g| { g.select_buffer(-1); format!("{:?}", g.get_integer_v(gl::SELECTION_BUFFER_SIZE)) }),
-        ("negative feedback size", |g| { g.feedback_buffer(-1, gl::_3D); format!("{:?}", g.get_integer_v(gl::FEEDBACK_BUFFER_SIZE)) }),
-        ("bad feedback type", |g| { g.feedback_buffer(8, gl::RGBA); format!("{:?}", g.get_integer_v(gl::FEEDBACK_BUFFER_TYPE)) }),
-        ("names in render mode", |g| { g.push_name(1); g.load_name(2); g.pop_name(); g.pop_name(); g.init_names(); format!("{:?}", g.get_integer_v(gl::NAME_STACK_DEPTH)) }),
-        ("enter select", |g| { g.select_buffer(16); format!("{}", g.render_mode(gl::SELECT)) }),
-        ("select buffer in select", |g| { g.select_buffer(8); format!("{:?}", g.get_integer_v(gl::SELECTION_BUFFER_SIZE)) }),
-        ("load name on empty stack", |g| { g.load_name(3); format!("{:?}", g.get_integer_v(gl::NAME_STACK_DEPTH)) }),
-        ("pop empty", |g| { g.pop_name(); format!("{:?}", g.get_integer_v(gl::NAME_STACK_DEPTH)) }),
-        ("push past the maximum", |g| { for i in 0..70 { g.push_name(i) } format!("{:?}", g.get_integer_v(gl::NAME_STACK_DEPTH)) }),
-        ("names inside begin", |g| { g.begin(gl::POINTS); g.push_name(1); g.pass_through(1.0); g.end(); format!("{:?}", g.get_integer_v(gl::NAME_STACK_DEPTH)) }),
-        ("render mode inside begin", |g| { g.begin(gl::POINTS); let r = g.render_mode(gl::RENDER); g.end(); format!("{r} {:?}", g.get_integer_v(gl::RENDER_MODE)) }),
+        ("negative select size", |g| {
+            g.select_buffer(-1);
+            format!("{:?}", g.get_integer_v(gl::SELECTION_BUFFER_SIZE))
+        }),
+        ("negative feedback size", |g| {
+            g.feedback_buffer(-1, gl::_3D);
+            format!("{:?}", g.get_integer_v(gl::FEEDBACK_BUFFER_SIZE))
+        }),
+        ("bad feedback type", |g| {
+            g.feedback_buffer(8, gl::RGBA);
+            format!("{:?}", g.get_integer_v(gl::FEEDBACK_BUFFER_TYPE))
+        }),
+        ("names in render mode", |g| {
+            g.push_name(1);
+            g.load_name(2);
+            g.pop_name();
+            g.pop_name();
+            g.init_names();
+            format!("{:?}", g.get_integer_v(gl::NAME_STACK_DEPTH))
+        }),
+        ("enter select", |g| {
+            g.select_buffer(16);
+            format!("{}", g.render_mode(gl::SELECT))
+        }),
+        ("select buffer in select", |g| {
+            g.select_buffer(8);
+            format!("{:?}", g.get_integer_v(gl::SELECTION_BUFFER_SIZE))
+        }),
+        ("load name on empty stack", |g| {
+            g.load_name(3);
+            format!("{:?}", g.get_integer_v(gl::NAME_STACK_DEPTH))
+        }),
+        ("pop empty", |g| {
+            g.pop_name();
+            format!("{:?}", g.get_integer_v(gl::NAME_STACK_DEPTH))
+        }),
+        ("push past the maximum", |g| {
+            for i in 0..70 {
+                g.push_name(i)
+            }
+            format!("{:?}", g.get_integer_v(gl::NAME_STACK_DEPTH))
+        }),
+        ("names inside begin", |g| {
+            g.begin(gl::POINTS);
+            g.push_name(1);
+            g.pass_through(1.0);
+            g.end();
+            format!("{:?}", g.get_integer_v(gl::NAME_STACK_DEPTH))
+        }),
+        ("render mode inside begin", |g| {
+            g.begin(gl::POINTS);
+            let r = g.render_mode(gl::RENDER);
+            g.end();
+            format!("{r} {:?}", g.get_integer_v(gl::RENDER_MODE))
+        }),
         ("leave select", |g| format!("{} {:?}", g.render_mode(gl::RENDER), g.get_integer_v(gl::NAME_STACK_DEPTH))),
-        ("enter feedback", |g| { g.feedback_buffer(16, gl::_3D_COLOR); format!("{}", g.render_mode(gl::FEEDBACK)) }),
-        ("feedback buffer in feedback", |g| { g.feedback_buffer(8, gl::_2D); format!("{:?}", g.get_integer_v(gl::FEEDBACK_BUFFER_TYPE)) }),
-        ("select from feedback", |g| { g.select_buffer(4); format!("{} {:?}", g.render_mode(gl::SELECT), g.get_integer_v(gl::RENDER_MODE)) }),
+        ("enter feedback", |g| {
+            g.feedback_buffer(16, gl::_3D_COLOR);
+            format!("{}", g.render_mode(gl::FEEDBACK))
+        }),
+        ("feedback buffer in feedback", |g| {
+            g.feedback_buffer(8, gl::_2D);
+            format!("{:?}", g.get_integer_v(gl::FEEDBACK_BUFFER_TYPE))
+        }),
+        ("select from feedback", |g| {
+            g.select_buffer(4);
+            format!("{} {:?}", g.render_mode(gl::SELECT), g.get_integer_v(gl::RENDER_MODE))
+        }),
         ("leave", |g| format!("{}", g.render_mode(gl::RENDER))),
     ];
-    let run = |g: &mut dyn Gl| -> Vec<String> { steps.iter().map(|(name, f)| format!("{name}: {} -> 0x{:X}", f(g), g.get_error())).collect() };
+    let run = |g: &mut dyn Gl| -> Vec<String> {
+        steps.iter().map(|(name, f)| format!("{name}: {} -> 0x{:X}", f(g), g.get_error())).collect()
+    };
     let ((ours, _), (theirs, _)) = on_both(&run);
     for (a, b) in ours.iter().zip(&theirs) {
         assert_eq!(a, b, "ffvk vs llvmpipe");

@@ -147,7 +147,8 @@ impl<'a> VertexStage<'a> {
                 1.0
             };
             let ndl = n.dot(vp).max(0.0);
-            let term = ambient.truncate() * light.ambient.truncate() + ndl * diffuse.truncate() * light.diffuse.truncate();
+            let term =
+                ambient.truncate() * light.ambient.truncate() + ndl * diffuse.truncate() * light.diffuse.truncate();
             let mut spec = Vec3::ZERO;
             if ndl > 0.0 {
                 let h = (vp + to_eye).normalize_or_zero();

@@ -183,7 +183,12 @@ impl Sink<'_> {
         let [vx, vy, vw, vh] = self.viewport;
         let [n, f] = self.depth;
         let ndc = v.clip.truncate() / v.clip.w;
-        Vec4::new(vx + (ndc.x + 1.0) * vw / 2.0, vy + (ndc.y + 1.0) * vh / 2.0, n + (ndc.z + 1.0) * (f - n) / 2.0, v.clip.w)
+        Vec4::new(
+            vx + (ndc.x + 1.0) * vw / 2.0,
+            vy + (ndc.y + 1.0) * vh / 2.0,
+            n + (ndc.z + 1.0) * (f - n) / 2.0,
+            v.clip.w,
+        )
     }
 
     fn vertex(&mut self, v: &CpuVertex, back: bool) {

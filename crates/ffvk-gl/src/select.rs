@@ -208,7 +208,10 @@ pub(crate) fn render_mode<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum) -> i
         return 0;
     }
     let Some(new) = RenderMode::from_gl(mode) else {
-        ctx.set_error_why(gl::INVALID_ENUM, format_args!("mode {} is not a render mode", crate::debug::enum_label(mode)));
+        ctx.set_error_why(
+            gl::INVALID_ENUM,
+            format_args!("mode {} is not a render mode", crate::debug::enum_label(mode)),
+        );
         return 0;
     };
     let s = &mut ctx.select;
@@ -285,7 +288,10 @@ pub(crate) fn feedback_buffer<B: Backend>(ctx: &mut GlContext<B>, size: i32, ty:
         return ctx.set_error(gl::INVALID_VALUE);
     }
     let Some(t) = FeedbackType::from_gl(ty) else {
-        return ctx.set_error_why(gl::INVALID_ENUM, format_args!("type {} is not a feedback type", crate::debug::enum_label(ty)));
+        return ctx.set_error_why(
+            gl::INVALID_ENUM,
+            format_args!("type {} is not a feedback type", crate::debug::enum_label(ty)),
+        );
     };
     let s = &mut ctx.select;
     s.feedback.reset(size as usize);

@@ -315,7 +315,12 @@ fn selection_and_feedback_state_has_queries_and_no_attrib_group() {
     let rows: &[(&str, GLenum, Set, f32)] = &[
         ("glSelectBuffer", gl::SELECTION_BUFFER_SIZE, |g| g.select_buffer(32), 32.0),
         ("glFeedbackBuffer size", gl::FEEDBACK_BUFFER_SIZE, |g| g.feedback_buffer(24, gl::_3D_COLOR), 24.0),
-        ("glFeedbackBuffer type", gl::FEEDBACK_BUFFER_TYPE, |g| g.feedback_buffer(24, gl::_3D_COLOR), gl::_3D_COLOR as f32),
+        (
+            "glFeedbackBuffer type",
+            gl::FEEDBACK_BUFFER_TYPE,
+            |g| g.feedback_buffer(24, gl::_3D_COLOR),
+            gl::_3D_COLOR as f32,
+        ),
         (
             "glRenderMode",
             gl::RENDER_MODE,
