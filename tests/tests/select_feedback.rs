@@ -585,3 +585,28 @@ fn display_lists_compile_the_name_calls_only() {
     assert_eq!((ea, eb), (gl::NO_ERROR, gl::NO_ERROR));
     assert_eq!(ours, theirs);
 }
+
+/// glRasterPos and glDrawPixels in SELECT mode, as real GL records their hits.
+#[test]
+fn raster_positions_and_pixel_calls_hit_as_in_real_gl() {
+    let (ours, theirs) = on_both(&|g| {
+        camera(g);
+        g.select_buffer(64);
+        g.render_mode(gl::SELECT);
+        g.init_names();
+        g.push_name(1);
+        g.raster_pos3f(0.1, 0.2, 0.3);
+        g.load_name(2);
+        g.draw_pixels(1, 1, gl::RGBA, gl::UNSIGNED_BYTE, &[1, 2, 3, 4]);
+        g.load_name(3);
+        g.raster_pos3f(30.0, 0.0, 0.0);
+        g.draw_pixels(1, 1, gl::RGBA, gl::UNSIGNED_BYTE, &[1, 2, 3, 4]);
+        g.load_name(4);
+        g.window_pos2i(3, 4);
+        g.draw_pixels(1, 1, gl::RGBA, gl::UNSIGNED_BYTE, &[1, 2, 3, 4]);
+        let n = g.render_mode(gl::RENDER);
+        (n, g.selection_buffer_data())
+    });
+    assert_eq!((ours.1, theirs.1), (gl::NO_ERROR, gl::NO_ERROR));
+    assert_hits("raster positions", &ours.0, &theirs.0);
+}

@@ -356,10 +356,15 @@ pub(crate) fn note_raster_pos<B: Backend>(ctx: &mut GlContext<B>, object: Option
         None => FeedVertex { win: Vec4::W, color: Vec4::from_array(cur.color), tex: Vec4::from_array(cur.tex[0]) },
     };
     ctx.select.raster = v;
+    // GL 2.1 §5.2: a raster position inside the clip volume is a selection hit.
+    if ctx.select.mode == RenderMode::Select && ctx.raster_pos.valid {
+        ctx.select.note_hit(ctx.raster_pos.window[2]);
+    }
 }
 
-/// glBitmap / glDrawPixels / glCopyPixels outside GL_RENDER: the token (FEEDBACK) or hit
-/// (SELECT) of a valid raster position. True when the call must draw nothing.
+/// glBitmap / glDrawPixels / glCopyPixels outside GL_RENDER: the token of a valid raster
+/// position in FEEDBACK mode (in SELECT mode the raster position made the hit already).
+/// True when the call must draw nothing.
 pub(crate) fn pixel_token<B: Backend>(ctx: &mut GlContext<B>, token: u32) -> bool {
     if !ctx.select.diverts() {
         return false;
@@ -367,14 +372,10 @@ pub(crate) fn pixel_token<B: Backend>(ctx: &mut GlContext<B>, token: u32) -> boo
     if ctx.raster_pos.valid {
         let [x, y, z] = ctx.raster_pos.window;
         let s = &mut ctx.select;
-        match s.mode {
-            RenderMode::Select => s.note_hit(z),
-            RenderMode::Feedback => {
-                s.feedback.push(token as f32);
-                let v = FeedVertex { win: Vec4::new(x, y, z, s.raster.win.w), ..s.raster };
-                write_vertex(s, &v);
-            }
-            RenderMode::Render => {}
+        if s.mode == RenderMode::Feedback {
+            s.feedback.push(token as f32);
+            let v = FeedVertex { win: Vec4::new(x, y, z, s.raster.win.w), ..s.raster };
+            write_vertex(s, &v);
         }
     }
     true
