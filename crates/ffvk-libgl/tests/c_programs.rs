@@ -50,13 +50,13 @@ fn c_abi_contract() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     // Exactly the reports the program provokes, each once.
     let reports: Vec<&str> = stderr.lines().filter(|l| l.starts_with("ffvk-libgl:")).collect();
-    assert_eq!(reports.iter().filter(|l| l.contains("glPassThrough is not implemented")).count(), 1, "{stderr}");
+    assert_eq!(reports.iter().filter(|l| l.contains("glSampleCoverage is not implemented")).count(), 1, "{stderr}");
     assert!(reports.iter().any(|l| l.contains("glLightfv: NULL pointer")), "{stderr}");
     assert!(reports.iter().any(|l| l.contains("glDrawArrays: an enabled client array is NULL")), "{stderr}");
     assert!(!stderr.contains("validation"), "{stderr}");
-    // FFVK_REPORT: the replayer's coverage format; the two glPassThrough calls are listed.
+    // FFVK_REPORT: the replayer's coverage format; the two glSampleCoverage calls are listed.
     let json = std::fs::read_to_string(&report).expect("FFVK_REPORT written at eglTerminate");
-    assert!(json.contains("\"call\": \"glPassThrough\",\n      \"count\": 2"), "{json}");
+    assert!(json.contains("\"call\": \"glSampleCoverage\",\n      \"count\": 2"), "{json}");
     assert!(json.contains("\"validation_messages\": []"), "{json}");
     assert!(json.contains("\"replayed\": "), "{json}");
 }

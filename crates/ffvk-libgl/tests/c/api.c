@@ -27,10 +27,34 @@ int main(void) {
     expect(glGetError() == GL_NO_ERROR, "GLSL version query is valid");
     expect(glGetString(0x1234) == NULL && glGetError() == GL_INVALID_ENUM, "unknown string is INVALID_ENUM");
 
-    glPassThrough(1.0f);
-    expect(glGetError() == GL_INVALID_OPERATION, "glPassThrough stub records INVALID_OPERATION");
-    glPassThrough(1.0f);
+    glSampleCoverage(1.0f, GL_FALSE);
+    expect(glGetError() == GL_INVALID_OPERATION, "glSampleCoverage stub records INVALID_OPERATION");
+    glSampleCoverage(1.0f, GL_FALSE);
     expect(glGetError() == GL_INVALID_OPERATION, "stub records again (reported once only)");
+
+    /* Selection and feedback write the program's buffers at glRenderMode. */
+    GLuint hits[16] = {0};
+    glSelectBuffer(16, hits);
+    void *sel_ptr = NULL;
+    glGetPointerv(GL_SELECTION_BUFFER_POINTER, &sel_ptr);
+    expect(sel_ptr == (void *)hits, "SELECTION_BUFFER_POINTER is the program's buffer");
+    glRenderMode(GL_SELECT);
+    glInitNames();
+    glPushName(42);
+    glBegin(GL_TRIANGLES);
+    glVertex3f(0.0f, 0.0f, 0.5f);
+    glVertex3f(0.5f, 0.0f, 0.5f);
+    glVertex3f(0.0f, 0.5f, 0.5f);
+    glEnd();
+    expect(glRenderMode(GL_RENDER) == 1, "one hit record");
+    expect(hits[0] == 1 && hits[3] == 42 && hits[1] == hits[2], "the hit record is in the program's buffer");
+    GLfloat fb[8] = {0};
+    glFeedbackBuffer(8, GL_2D, fb);
+    glRenderMode(GL_FEEDBACK);
+    glPassThrough(7.0f);
+    expect(glRenderMode(GL_RENDER) == 2, "two feedback values");
+    expect(fb[0] == (GLfloat)GL_PASS_THROUGH_TOKEN && fb[1] == 7.0f, "PASS_THROUGH_TOKEN in the program's buffer");
+    expect(glGetError() == GL_NO_ERROR, "selection and feedback raise no error");
 
     glLightfv(GL_LIGHT0, GL_DIFFUSE, NULL);
     expect(glGetError() == GL_INVALID_VALUE, "glLightfv(NULL) records INVALID_VALUE");
