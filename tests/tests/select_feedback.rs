@@ -610,3 +610,26 @@ fn raster_positions_and_pixel_calls_hit_as_in_real_gl() {
     assert_eq!((ours.1, theirs.1), (gl::NO_ERROR, gl::NO_ERROR));
     assert_hits("raster positions", &ours.0, &theirs.0);
 }
+
+/// Line tokens with GL_LINE_STIPPLE on (the stipple counter restarts per GL line
+/// primitive, outlines per polygon), against real GL.
+#[test]
+fn line_tokens_with_stipple_match_real_gl() {
+    let (ours, theirs) = on_both(&|g| {
+        ortho_window(g, W, H);
+        g.enable(gl::LINE_STIPPLE);
+        g.line_stipple(2, 0x0F0F);
+        feedback(g, gl::_2D, 1024, &|g| {
+            for mode in [gl::LINES, gl::LINE_STRIP, gl::LINE_LOOP, gl::QUADS] {
+                g.polygon_mode(gl::FRONT_AND_BACK, gl::LINE);
+                g.begin(mode);
+                for (x, y) in [(1.0, 1.0), (20.0, 2.0), (21.0, 20.0), (2.0, 21.0), (5.0, 5.0), (9.0, 5.0), (9.0, 9.0), (5.0, 9.0)] {
+                    g.vertex2f(x, y);
+                }
+                g.end();
+            }
+        })
+    });
+    assert_eq!((ours.1, theirs.1), (gl::NO_ERROR, gl::NO_ERROR));
+    assert_feedback("stippled lines", gl::_2D, &ours.0, &theirs.0, 1e-3);
+}
