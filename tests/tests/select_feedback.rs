@@ -623,7 +623,9 @@ fn line_tokens_with_stipple_match_real_gl() {
             for mode in [gl::LINES, gl::LINE_STRIP, gl::LINE_LOOP, gl::QUADS] {
                 g.polygon_mode(gl::FRONT_AND_BACK, gl::LINE);
                 g.begin(mode);
-                for (x, y) in [(1.0, 1.0), (20.0, 2.0), (21.0, 20.0), (2.0, 21.0), (5.0, 5.0), (9.0, 5.0), (9.0, 9.0), (5.0, 9.0)] {
+                for (x, y) in
+                    [(1.0, 1.0), (20.0, 2.0), (21.0, 20.0), (2.0, 21.0), (5.0, 5.0), (9.0, 5.0), (9.0, 9.0), (5.0, 9.0)]
+                {
                     g.vertex2f(x, y);
                 }
                 g.end();
@@ -632,4 +634,37 @@ fn line_tokens_with_stipple_match_real_gl() {
     });
     assert_eq!((ours.1, theirs.1), (gl::NO_ERROR, gl::NO_ERROR));
     assert_feedback("stippled lines", gl::_2D, &ours.0, &theirs.0, 1e-3);
+}
+
+/// Polygon offset (fill, and line in polygon mode LINE) and flat shading in feedback,
+/// against real GL.
+#[test]
+fn offset_and_flat_shading_in_feedback_match_real_gl() {
+    for case in 0..3 {
+        let (ours, theirs) = on_both(&|g| {
+            camera(g);
+            match case {
+                0 => {
+                    g.enable(gl::POLYGON_OFFSET_FILL);
+                    g.polygon_offset(2.0, 4.0);
+                }
+                1 => g.shade_model(gl::FLAT),
+                _ => {
+                    g.polygon_mode(gl::FRONT_AND_BACK, gl::LINE);
+                    g.enable(gl::POLYGON_OFFSET_LINE);
+                    g.polygon_offset(-1.5, 8.0);
+                }
+            }
+            feedback(g, gl::_3D_COLOR, 1024, &|g| {
+                g.begin(gl::POLYGON);
+                for (i, (x, y)) in [(0.0, 0.0), (0.5, 0.1), (0.6, 0.5), (0.1, 0.6)].into_iter().enumerate() {
+                    g.color3f(i as f32 * 0.25, 1.0 - i as f32 * 0.25, 0.5);
+                    g.vertex3f(x, y, 0.2 * i as f32);
+                }
+                g.end();
+            })
+        });
+        assert_eq!((ours.1, theirs.1), (gl::NO_ERROR, gl::NO_ERROR));
+        assert_feedback(&format!("case {case}"), gl::_3D_COLOR, &ours.0, &theirs.0, 2e-3);
+    }
 }

@@ -171,6 +171,10 @@ struct Sink<'a> {
     front_ccw: bool,
     polygon_mode: [PolygonMode; 2],
     two_side: bool,
+    /// glPolygonOffset (units, factor) per polygon mode (POINT, LINE, FILL) where enabled.
+    offset: [Option<(f32, f32)>; 3],
+    /// The offset of the triangle being emitted, added to its window z.
+    zoff: f32,
     /// The stipple counter was reset (a polygon outline started): the next segment is a
     /// LINE_RESET_TOKEN, whichever primitive it comes from (as the draw module's
     /// feedback stage keeps the flag).
@@ -191,8 +195,25 @@ impl Sink<'_> {
         )
     }
 
+    /// GL 2.1 §3.5.5's offset of a triangle with window coordinates `w`: the larger depth
+    /// slope times the factor plus units times the minimum resolvable difference of a
+    /// 24-bit depth buffer (the reference's and ffvk's).
+    fn polygon_offset(w: &[Vec4; 3], (units, factor): (f32, f32)) -> f32 {
+        let (e, f) = (w[0] - w[2], w[1] - w[2]);
+        let det = e.x * f.y - e.y * f.x;
+        if det == 0.0 {
+            return units / 16_777_215.0;
+        }
+        let dzdx = ((e.y * f.z - e.z * f.y) / det).abs();
+        let dzdy = ((e.z * f.x - e.x * f.z) / det).abs();
+        units / 16_777_215.0 + dzdx.max(dzdy) * factor
+    }
+
     fn vertex(&mut self, v: &CpuVertex, back: bool) {
-        let win = self.window(v);
+        let mut win = self.window(v);
+        if self.zoff != 0.0 {
+            win.z = (win.z + self.zoff).clamp(0.0, 1.0);
+        }
         match self.s.mode {
             RenderMode::Select => self.s.note_hit(win.z),
             RenderMode::Feedback => {
@@ -238,7 +259,20 @@ impl Sink<'_> {
             }
         }
         let back = self.two_side && !front;
-        match self.polygon_mode[usize::from(!front)] {
+        let mode = self.polygon_mode[usize::from(!front)];
+        let slot = match mode {
+            PolygonMode::Point => 0,
+            PolygonMode::Line => 1,
+            PolygonMode::Fill => 2,
+        };
+        self.zoff = self.offset[slot].map_or(0.0, |o| Self::polygon_offset(&w, o));
+        self.emit_triangle(t, mode, first, back);
+        self.zoff = 0.0;
+    }
+
+    /// A visible triangle in its polygon mode.
+    fn emit_triangle(&mut self, t: [&PolyVertex; 3], mode: PolygonMode, first: bool, back: bool) {
+        match mode {
             PolygonMode::Fill => {
                 self.token(gl::POLYGON_TOKEN);
                 if self.s.mode == RenderMode::Feedback {
@@ -304,6 +338,9 @@ pub(crate) fn primitive<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMode,
         front_ccw: r.fixed.front_face == FrontFace::Ccw,
         polygon_mode: r.fixed.polygon_mode,
         two_side: ctx.lighting.enabled && ctx.lighting.two_side,
+        offset: [PolygonMode::Point, PolygonMode::Line, PolygonMode::Fill]
+            .map(|m| r.blend_ext.depth_bias(m).map(|[u, f]| (f32::from_bits(u), f32::from_bits(f)))),
+        zoff: 0.0,
         reset: false,
         s: &mut ctx.select,
     };
