@@ -668,3 +668,41 @@ fn offset_and_flat_shading_in_feedback_match_real_gl() {
         assert_feedback(&format!("case {case}"), gl::_3D_COLOR, &ours.0, &theirs.0, 2e-3);
     }
 }
+
+/// Client-array draws (glDrawArrays, glDrawElements) and display-list draws feed back as
+/// on real GL. (Each list holds one draw: llvmpipe feeds back nothing for a fan compiled
+/// after a quads draw in the same list, which GL does not allow; ffvk feeds both back.)
+#[test]
+fn array_and_list_draws_feed_back_as_real_gl() {
+    let (ours, theirs) = on_both(&|g| {
+        camera(g);
+        let pos = [0.0, 0.0, 0.0, 0.6, 0.1, 0.1, 0.7, 0.6, 0.2, 0.1, 0.7, 0.3, -0.5, 0.2, 0.0, -0.4, -0.6, 0.4];
+        let col = [
+            1.0, 0.0, 0.0, 1.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 0.0, 1.0, 0.0, 1.0, 1.0, 1.0, 1.0,
+            0.0, 1.0, 1.0,
+        ];
+        g.vertex_pointer(3, 0, &pos);
+        g.color_pointer(4, 0, &col);
+        g.enable_client_state(gl::VERTEX_ARRAY);
+        g.enable_client_state(gl::COLOR_ARRAY);
+        g.new_list(1, gl::COMPILE);
+        g.draw_arrays(gl::QUADS, 0, 4);
+        g.end_list();
+        g.new_list(2, gl::COMPILE);
+        g.draw_arrays(gl::TRIANGLE_FAN, 0, 6);
+        g.end_list();
+        let r = feedback(g, gl::_3D_COLOR, 2048, &|g| {
+            g.draw_arrays(gl::QUADS, 0, 4);
+            g.draw_elements_u16(gl::QUADS, &[3, 2, 1, 0]);
+            g.draw_elements_u32(gl::TRIANGLE_STRIP, &[0, 1, 3, 2, 4, 5]);
+            g.draw_arrays(gl::TRIANGLE_FAN, 0, 6);
+            g.call_list(1);
+            g.call_list(2);
+        });
+        g.disable_client_state(gl::COLOR_ARRAY);
+        g.disable_client_state(gl::VERTEX_ARRAY);
+        r
+    });
+    assert_eq!((ours.1, theirs.1), (gl::NO_ERROR, gl::NO_ERROR));
+    assert_feedback("arrays and lists", gl::_3D_COLOR, &ours.0, &theirs.0, 2e-3);
+}
