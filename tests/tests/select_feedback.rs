@@ -289,6 +289,12 @@ fn clipping_culling_and_polygon_modes_match_real_gl() {
 fn pass_through_pixel_tokens_and_overflow_match_real_gl() {
     let scene = |g: &mut dyn Gl, size: i32| {
         camera(g);
+        if size == 1000 {
+            // The raster position's texture coordinates are generated and transformed.
+            // (Its lit colour is not compared: llvmpipe's raster-position lighting gives
+            // the ambient term only where its vertex lighting and ffvk's agree.)
+            textured(g);
+        }
         feedback(g, gl::_4D_COLOR_TEXTURE, size, &|g| {
             g.pass_through(1.5);
             g.color3f(0.25, 0.5, 0.75);
@@ -308,7 +314,7 @@ fn pass_through_pixel_tokens_and_overflow_match_real_gl() {
             g.end();
         })
     };
-    for size in [4096, 20, 0] {
+    for size in [4096, 1000, 20, 0] {
         let (ours, theirs) = on_both(&|g| scene(g, size));
         assert_eq!(ours.1, theirs.1, "size {size}: error");
         assert_feedback(&format!("size {size}"), gl::_4D_COLOR_TEXTURE, &ours.0, &theirs.0, 2e-3);
