@@ -107,6 +107,8 @@ pub struct GlContext<B: Backend> {
     pub(crate) messages: crate::debug::Messages,
     /// Occlusion query objects.
     pub(crate) queries: crate::queries::Queries,
+    /// glRenderMode, the selection and feedback buffers and the name stack.
+    pub(crate) select: crate::select::SelectState,
 }
 
 impl<B: Backend> GlContext<B> {
@@ -154,6 +156,7 @@ impl<B: Backend> GlContext<B> {
             scratch: Vec::new(),
             messages: crate::debug::Messages::default(),
             queries: crate::queries::Queries::default(),
+            select: crate::select::SelectState::default(),
         }
     }
 

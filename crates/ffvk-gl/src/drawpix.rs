@@ -43,6 +43,7 @@ pub(crate) fn raster_pos<B: Backend>(ctx: &mut GlContext<B>, p: Vec4) {
     ];
     // GL 2.1 §2.13: w is the clip w; the distance is the eye coordinates' length.
     (ctx.raster_pos.clip_w, ctx.raster_pos.distance) = (clip.w, eye.truncate().length());
+    crate::feedback::note_raster_pos(ctx, Some(p));
 }
 
 /// glWindowPos2i.
@@ -94,7 +95,8 @@ pub(crate) fn draw_pixels<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, fo
     if let Err(e) = crate::texcalls::check_format_type(format, ty) {
         return ctx.set_error_why(e, format_args!("{}", crate::texcalls::format_type_reason(format, ty)));
     }
-    if !ctx.raster_pos.valid || w == 0 || h == 0 {
+    // GL_SELECT / GL_FEEDBACK: a hit or DRAW_PIXEL_TOKEN at a valid raster position.
+    if !ctx.raster_pos.valid || crate::feedback::pixel_token(ctx, gl::DRAW_PIXEL_TOKEN) || w == 0 || h == 0 {
         return;
     }
     let (wu, hu) = (w as usize, h as usize);

@@ -178,6 +178,8 @@ pub(crate) enum ListOp {
     Tex3D(Box<crate::tex3d::Tex3DOp>),
     /// The small state calls (`statemore.rs`).
     More(crate::statemore::MoreOp),
+    /// glInitNames, glLoadName, glPushName, glPopName, glPassThrough.
+    Select(crate::select::NameOp),
 }
 
 /// A recorded pixel-upload call.
@@ -460,6 +462,7 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
         }),
         ListOp::Eval(op) => crate::eval::replay(ctx, op),
         ListOp::More(op) => crate::statemore::replay(ctx, op),
+        ListOp::Select(op) => crate::select::replay(ctx, *op),
     }
 }
 

@@ -36,6 +36,7 @@ pub(crate) fn set_window<B: Backend>(ctx: &mut GlContext<B>, x: f32, y: f32, z: 
     rp.clip_w = 1.0;
     rp.distance = 0.0;
     rp.valid = true;
+    crate::feedback::note_raster_pos(ctx, None);
 }
 
 /// The raster-position glGet values (None: not one of them).

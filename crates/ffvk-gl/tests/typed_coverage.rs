@@ -154,6 +154,8 @@ const TYPED: &[(&str, &[&str])] = &[
     ("index_pointer", &["index_array"]),
     ("draw_buffers", &["draw_to_buffers"]),
     ("push_client_attrib", &["push_client_attribs"]),
+    ("render_mode", &["set_render_mode"]),
+    ("feedback_buffer", &["feedback_buffer_of"]),
 ];
 
 /// Enum-taking `Gl` methods with no typed form, and why.

@@ -33,14 +33,13 @@ macro_rules! stubs {
 }
 
 stubs! {
-    glBitmap glGetTexImage glEdgeFlagPointer glSelectBuffer glRenderMode glInitNames glPushName
-    glPopName glLoadName glPassThrough glFeedbackBuffer glPixelTransferf glPixelTransferi
-    glPixelMapfv glPixelZoom glCopyPixels glSecondaryColor3f glSecondaryColor3ub
-    glSecondaryColorPointer glFogCoordf glFogCoordPointer glCompressedTexImage2D
-    glCompressedTexSubImage2D glCreateShader glShaderSource glCompileShader glGetShaderiv
-    glGetShaderInfoLog glDeleteShader glCreateProgram glAttachShader glLinkProgram
-    glGetProgramiv glGetProgramInfoLog glUseProgram glDeleteProgram glGetUniformLocation
-    glGetAttribLocation glBindAttribLocation glUniform1i glUniform1f glUniform2f glUniform3f
-    glUniform4f glUniform4fv glUniformMatrix4fv glVertexAttribPointer glEnableVertexAttribArray
+    glBitmap glGetTexImage glEdgeFlagPointer glPixelTransferf glPixelTransferi glPixelMapfv
+    glPixelZoom glCopyPixels glSecondaryColor3f glSecondaryColor3ub glSecondaryColorPointer
+    glFogCoordf glFogCoordPointer glCompressedTexImage2D glCompressedTexSubImage2D
+    glCreateShader glShaderSource glCompileShader glGetShaderiv glGetShaderInfoLog
+    glDeleteShader glCreateProgram glAttachShader glLinkProgram glGetProgramiv
+    glGetProgramInfoLog glUseProgram glDeleteProgram glGetUniformLocation glGetAttribLocation
+    glBindAttribLocation glUniform1i glUniform1f glUniform2f glUniform3f glUniform4f
+    glUniform4fv glUniformMatrix4fv glVertexAttribPointer glEnableVertexAttribArray
     glDisableVertexAttribArray glVertexAttrib4f glTexImage2DMultisample glGetStringi
 }

@@ -83,6 +83,8 @@ pub struct RefGl {
     /// glPushClientAttrib snapshots of `arrays` and `client_unit_hint` (None: the entry
     /// saved no vertex arrays), so popped pointers stay valid and bounds-checked.
     pub(crate) client_stack: Vec<Option<(ClientArrays, usize)>>,
+    /// glSelectBuffer / glFeedbackBuffer memory and the last results.
+    pub(crate) select: crate::select::SelectBuffers,
     width: u32,
     height: u32,
     /// Declared last: the context is destroyed after the fields above are dropped.
@@ -140,6 +142,7 @@ impl RefGl {
             in_begin_end: false,
             client_unit_hint: 0,
             client_stack: Vec::new(),
+            select: crate::select::SelectBuffers::default(),
             width,
             height,
             egl,

@@ -8,6 +8,7 @@ mod buffers;
 mod eval;
 mod immediate;
 mod pixels;
+pub(crate) mod select;
 mod state;
 mod statemore;
 mod texture;
@@ -86,7 +87,7 @@ type Table = fn() -> Vec<(&'static str, usize)>;
 
 /// Every GL export by name.
 pub fn procs() -> Vec<(&'static str, usize)> {
-    let tables: [Table; 15] = [
+    let tables: [Table; 16] = [
         statemore::procs,
         statemore::procs_index,
         statemore::procs_imaging,
@@ -101,6 +102,7 @@ pub fn procs() -> Vec<(&'static str, usize)> {
         texture::procs,
         pixels::procs,
         eval::procs,
+        select::procs,
         crate::stubs::procs,
     ];
     tables.iter().flat_map(|t| t()).collect()
