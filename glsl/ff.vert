@@ -38,6 +38,13 @@ layout(location = 9) in vec4 a_tex6;
 #if U7_USES_TEXCOORD
 layout(location = 10) in vec4 a_tex7;
 #endif
+#if COLOR_SUM
+// GL 1.4 secondary colour (unlit GL_COLOR_SUM) and fog coordinate.
+layout(location = 11) in vec3 a_secondary;
+#endif
+#if FOG_COORD
+layout(location = 12) in float a_fog_coord;
+#endif
 
 #if FLAT
 #define SHADING flat
@@ -141,7 +148,9 @@ void main() {
 #endif
     gl_PointSize = psize;
 #endif
-#if FOG
+#if FOG_COORD
+    v_fog = abs(a_fog_coord);
+#elif FOG
     v_fog = abs(eye.z);
 #endif
 #if CLIP_MASK
@@ -196,6 +205,10 @@ void main() {
     }
 #else
     v_color = a_color;
+#if COLOR_SUM
+    // GL 2.1 §2.14.6: unlit colours are clamped to [0, 1]; the sum reads RGB only.
+    v_spec = vec4(clamp(a_secondary, 0.0, 1.0), 0.0);
+#endif
 #endif
 
     vec4 tc;

@@ -813,6 +813,27 @@ pub trait Gl {
     fn get_double_v(&mut self, pname: GLenum) -> Vec<f64> {
         self.get_float_v(pname).into_iter().map(f64::from).collect()
     }
+
+    // ---- secondary colour and fog coordinates (GL 1.4) --------------------------------
+    /// glSecondaryColor3f (CURRENT_SECONDARY_COLOR; integer forms normalise as glColor).
+    /// The default does nothing.
+    fn secondary_color3f(&mut self, r: f32, g: f32, b: f32) {
+        let _ = (r, g, b);
+    }
+    /// glSecondaryColorPointer of any GL type (integers normalised), from client bytes or
+    /// an ARRAY_BUFFER offset. The default does nothing.
+    fn secondary_color_pointer_data(&mut self, size: i32, ty: GLenum, stride: i32, data: ArrayData<'_>) {
+        let _ = (size, ty, stride, data);
+    }
+    /// glFogCoordf (CURRENT_FOG_COORDINATE). The default does nothing.
+    fn fog_coord_f(&mut self, coord: f32) {
+        let _ = coord;
+    }
+    /// glFogCoordPointer (FLOAT or DOUBLE), from client bytes or an ARRAY_BUFFER offset.
+    /// The default does nothing.
+    fn fog_coord_pointer_data(&mut self, ty: GLenum, stride: i32, data: ArrayData<'_>) {
+        let _ = (ty, stride, data);
+    }
 }
 
 /// Native-endian bytes as floats (the default pointer bodies' FLOAT path).

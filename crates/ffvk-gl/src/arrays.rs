@@ -19,6 +19,10 @@ pub(crate) enum Which {
     Color,
     /// The client-active unit's texture coordinates.
     TexCoord,
+    /// GL_SECONDARY_COLOR_ARRAY (GL 1.4).
+    Secondary,
+    /// GL_FOG_COORDINATE_ARRAY (GL 1.4).
+    FogCoord,
 }
 
 impl Which {
@@ -28,13 +32,17 @@ impl Which {
         let ty_ok = match self {
             Which::Vertex | Which::TexCoord => matches!(ty, T::Short | T::Int | T::Float | T::Double),
             Which::Normal => matches!(ty, T::Byte | T::Short | T::Int | T::Float | T::Double),
-            Which::Color => true,
+            Which::Color | Which::Secondary => true,
+            Which::FogCoord => matches!(ty, T::Float | T::Double),
         };
         let size_ok = match self {
             Which::Vertex => (2..=4).contains(&size),
             Which::Normal => size == 3,
             Which::Color => (3..=4).contains(&size),
             Which::TexCoord => (1..=4).contains(&size),
+            // Mesa takes 3 or 4 (GL 2.1 says 3; the fourth is never read).
+            Which::Secondary => (3..=4).contains(&size),
+            Which::FogCoord => size == 1,
         };
         (ty_ok, size_ok)
     }
@@ -47,6 +55,8 @@ fn array<B: Backend>(ctx: &mut GlContext<B>, which: Which) -> &mut ClientArray {
         Which::Normal => &mut c.normal,
         Which::Color => &mut c.color,
         Which::TexCoord => &mut c.tex[c.active],
+        Which::Secondary => &mut c.extra.secondary,
+        Which::FogCoord => &mut c.extra.fog,
     }
 }
 
@@ -84,7 +94,7 @@ pub(crate) fn pointer<B: Backend>(
     a.size = size as usize;
     a.ty = t;
     a.stride = stride as usize;
-    a.normalized = matches!(which, Which::Normal | Which::Color);
+    a.normalized = matches!(which, Which::Normal | Which::Color | Which::Secondary);
     a.client.clear();
     match data {
         ArrayData::Client(b) => {
@@ -146,6 +156,7 @@ pub(crate) fn report_mapped<B: Backend>(ctx: &mut GlContext<B>) {
     let b = &ctx.buffers;
     let c = &ctx.client;
     let arrays = [&c.vertex, &c.normal, &c.color].into_iter().chain(c.tex.iter());
+    let arrays = arrays.chain([&c.extra.secondary, &c.extra.fog]);
     let mapped = arrays.filter(|a| a.enabled && a.buffer != 0).any(|a| b.is_mapped(a.buffer));
     if mapped {
         ctx.report(format_args!(
@@ -168,6 +179,9 @@ pub(crate) fn array_element<B: Backend>(ctx: &mut GlContext<B>, i: i32) {
         .filter(|&u| c.tex[u].enabled)
         .filter_map(|u| Some((u, c.tex[u].get(i, [0.0, 0.0, 0.0, 1.0], b)?)))
         .collect();
+    let (sec, fog) = (&c.extra.secondary, &c.extra.fog);
+    let secondary = sec.enabled.then(|| sec.get(i, [0.0, 0.0, 0.0, 1.0], b)).flatten();
+    let fog = fog.enabled.then(|| fog.get(i, [0.0; 4], b)).flatten();
     let vertex = c.vertex.enabled.then(|| c.vertex.get(i, [0.0, 0.0, 0.0, 1.0], b));
     if let Some(None) = vertex {
         return ctx.report(format_args!("glArrayElement({i}) is past the end of the vertex array; skipped"));
@@ -180,6 +194,12 @@ pub(crate) fn array_element<B: Backend>(ctx: &mut GlContext<B>, i: i32) {
     }
     for (u, t) in tex {
         crate::vertex::multi_tex_coord4f(ctx, gl::TEXTURE0 + u as u32, t[0], t[1], t[2], t[3]);
+    }
+    if let Some(s) = secondary {
+        crate::seccolor::secondary_color3f(ctx, s[0], s[1], s[2]);
+    }
+    if let Some(f) = fog {
+        crate::seccolor::fog_coord_f(ctx, f[0]);
     }
     if let Some(Some(p)) = vertex {
         crate::vertex::vertex4f(ctx, p[0], p[1], p[2], p[3]);
@@ -290,11 +310,11 @@ pub(crate) fn get_pointer<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum) -> 
         gl::NORMAL_ARRAY_POINTER => &c.normal,
         gl::COLOR_ARRAY_POINTER => &c.color,
         gl::TEXTURE_COORD_ARRAY_POINTER => &c.tex[c.active],
+        gl::SECONDARY_COLOR_ARRAY_POINTER => &c.extra.secondary,
+        gl::FOG_COORDINATE_ARRAY_POINTER => &c.extra.fog,
         // Arrays and buffers ffvk accepts but never reads: their pointers stay GL's 0.
         gl::INDEX_ARRAY_POINTER
         | gl::EDGE_FLAG_ARRAY_POINTER
-        | gl::FOG_COORDINATE_ARRAY_POINTER
-        | gl::SECONDARY_COLOR_ARRAY_POINTER
         | gl::FEEDBACK_BUFFER_POINTER
         | gl::SELECTION_BUFFER_POINTER => return Some(0),
         _ => {

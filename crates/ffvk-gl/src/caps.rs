@@ -18,8 +18,6 @@ use crate::{GLbitfield, GLenum};
 /// Flags of capabilities ffvk accepts, stores and reports, but does not act on yet.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct PendingCaps {
-    /// GL_COLOR_SUM.
-    pub color_sum: bool,
     /// GL_POLYGON_SMOOTH.
     pub polygon_smooth: bool,
     /// GL_TEXTURE_3D per unit.
@@ -82,7 +80,6 @@ fn pending(flag: &mut bool, on: bool, why: &'static str) -> Effect {
     Effect::Pending(why)
 }
 
-const NO_EFFECT: &str = "no effect";
 const NO_ANTIALIASING: &str = "no antialiasing";
 const NO_TEXTURE_TARGET: &str = "ffvk has no textures of this target yet";
 const NO_EVALUATORS: &str = "no evaluators";
@@ -147,19 +144,13 @@ fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) -> Effect 
         C::PolygonOffsetLine => done(&mut r.blend_ext.offset_enabled[1], on),
         C::PolygonOffsetFill => done(&mut r.blend_ext.offset_enabled[2], on),
         C::TextureCubeMapSeamless => done(&mut r.cube_seamless, on),
-        C::Fog => {
-            r.fog.enabled = on;
-            if on && r.fog.source == crate::enums::FogCoordSource::FogCoordinate {
-                crate::fog::report_fog_coordinate(ctx);
-            }
-            Effect::Done
-        }
+        C::Fog => done(&mut r.fog.enabled, on),
         C::StencilTest => done(&mut r.stencil.enabled, on),
         C::ColorLogicOp => done(&mut r.buffers.logic_enabled, on),
         C::LineStipple => done(&mut r.lines.stipple, on),
         C::PolygonStipple => done(&mut r.stipple.enabled, on),
         C::PointSprite => done(&mut r.points.sprite, on),
-        C::ColorSum => pending(&mut p.color_sum, on, NO_EFFECT),
+        C::ColorSum => done(&mut r.color_sum, on),
         C::PointSmooth => pending(&mut r.points.smooth, on, NO_ANTIALIASING),
         C::LineSmooth => done(&mut r.lines.smooth, on),
         C::PolygonSmooth => pending(&mut p.polygon_smooth, on, NO_ANTIALIASING),
@@ -222,7 +213,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, cap: Capability) -> bool {
         C::LineStipple => r.lines.stipple,
         C::PolygonStipple => r.stipple.enabled,
         C::PointSprite => r.points.sprite,
-        C::ColorSum => p.color_sum,
+        C::ColorSum => r.color_sum,
         C::PointSmooth => r.points.smooth,
         C::LineSmooth => r.lines.smooth,
         C::PolygonSmooth => p.polygon_smooth,
@@ -280,7 +271,9 @@ pub(crate) fn groups(cap: Capability) -> (Scope, GLbitfield) {
         C::Multisample | C::SampleAlphaToCoverage | C::SampleAlphaToOne | C::SampleCoverage => {
             (Context, e | gl::MULTISAMPLE_BIT)
         }
-        C::Fog | C::ColorSum => (Context, e | gl::FOG_BIT),
+        C::Fog => (Context, e | gl::FOG_BIT),
+        // Mesa's glPopAttrib(FOG_BIT) leaves COLOR_SUM (measured on llvmpipe).
+        C::ColorSum => (Context, e),
         C::Lighting | C::Light(_) | C::ColorMaterial => (Context, e | gl::LIGHTING_BIT),
         C::Normalize | C::RescaleNormal | C::ClipPlane(_) => (Context, e | gl::TRANSFORM_BIT),
         C::AutoNormal | C::Map1(_) | C::Map2(_) => (Context, e | gl::EVAL_BIT),

@@ -13,7 +13,7 @@ use crate::pixels::BaseFormat;
 use crate::state::UNITS;
 use crate::texture::{Completeness, TexParams, TexTarget};
 
-/// The one vertex format every draw uses (interleaved, 172 bytes).
+/// The one vertex format every draw uses (interleaved, 188 bytes).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 pub struct Vertex {
@@ -25,6 +25,10 @@ pub struct Vertex {
     pub color: [f32; 4],
     /// Texture coordinates per unit.
     pub tex: [[f32; 4]; UNITS],
+    /// Secondary colour (RGB; GL 1.4 colour sum).
+    pub secondary: [f32; 3],
+    /// Fog coordinate (GL 1.4, read when FOG_COORDINATE_SOURCE is FOG_COORDINATE).
+    pub fog_coord: f32,
 }
 
 /// Per-draw uniform values, laid out exactly as `glsl/common.glsl`'s std140 block.
@@ -246,6 +250,12 @@ pub struct DrawState {
     pub dp_direct: bool,
     /// GL_FOG_MODE when GL_FOG is on.
     pub fog: Option<crate::enums::FogMode>,
+    /// GL_FOG on with FOG_COORDINATE_SOURCE = FOG_COORDINATE: the vertex's fog coordinate
+    /// is the fog distance.
+    pub fog_coord: bool,
+    /// GL_COLOR_SUM with lighting off: the vertex's secondary colour is added (GL 2.1
+    /// §3.9; lit, the sum always applies to the separate specular colour).
+    pub color_sum: bool,
     /// Stencil compare mask, write mask and reference (clamped) for front and back:
     /// dynamic state, so changing them creates no pipeline.
     pub stencil_dynamic: [[u32; 3]; 2],
@@ -469,6 +479,8 @@ mod tests {
         assert_eq!(offset_of!(Vertex, normal), 16);
         assert_eq!(offset_of!(Vertex, color), 28);
         assert_eq!(offset_of!(Vertex, tex), 44);
-        assert_eq!(size_of::<Vertex>(), 44 + 16 * crate::state::UNITS);
+        assert_eq!(offset_of!(Vertex, secondary), 44 + 16 * crate::state::UNITS);
+        assert_eq!(offset_of!(Vertex, fog_coord), 56 + 16 * crate::state::UNITS);
+        assert_eq!(size_of::<Vertex>(), 60 + 16 * crate::state::UNITS);
     }
 }

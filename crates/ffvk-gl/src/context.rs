@@ -421,6 +421,8 @@ impl<B: Backend> GlContext<B> {
             paraboloid: self.capture.as_ref().and_then(|c| c.paraboloid),
             dp_direct: self.dp_direct,
             fog: r.fog.enabled.then_some(r.fog.mode),
+            fog_coord: r.fog.enabled && r.fog.source == crate::enums::FogCoordSource::FogCoordinate,
+            color_sum: r.color_sum && !l.enabled,
             stencil_dynamic: r.stencil.dynamic(stencil_bits),
             clip_planes: r.clip.mask(),
             line_width: crate::lines::draw_width(r.line_width),
@@ -481,7 +483,16 @@ impl<B: Backend> GlContext<B> {
 
     /// The current vertex with the given position (immediate mode).
     pub(crate) fn vertex_at(&self, p: Vec4) -> Vertex {
-        Vertex { position: p.to_array(), normal: self.current.normal, color: self.current.color, tex: self.current.tex }
+        let c = &self.current;
+        let [r, g, b, _] = c.secondary;
+        Vertex {
+            position: p.to_array(),
+            normal: c.normal,
+            color: c.color,
+            tex: c.tex,
+            secondary: [r, g, b],
+            fog_coord: c.fog_coord,
+        }
     }
 
     /// Eye-space transform of a light position or plane at specification time.

@@ -792,6 +792,18 @@ impl<B: Backend> Gl for GlContext<B> {
     fn array_element(&mut self, i: i32) {
         crate::arrays::array_element(self, i)
     }
+    fn secondary_color3f(&mut self, r: f32, g: f32, b: f32) {
+        crate::seccolor::secondary_color3f(self, r, g, b)
+    }
+    fn secondary_color_pointer_data(&mut self, size: i32, ty: GLenum, stride: i32, data: ArrayData<'_>) {
+        crate::seccolor::secondary_color_pointer(self, size, ty, stride, data)
+    }
+    fn fog_coord_f(&mut self, coord: f32) {
+        crate::seccolor::fog_coord_f(self, coord)
+    }
+    fn fog_coord_pointer_data(&mut self, ty: GLenum, stride: i32, data: ArrayData<'_>) {
+        crate::seccolor::fog_coord_pointer(self, ty, stride, data)
+    }
     fn draw_elements_data(&mut self, mode: GLenum, count: i32, ty: GLenum, indices: ArrayData<'_>) {
         crate::arrays::draw_elements(self, mode, count, ty, indices)
     }

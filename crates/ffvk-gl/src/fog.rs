@@ -2,8 +2,9 @@
 //! values and the uniforms a draw packs from it.
 //!
 //! The fog coordinate is the absolute eye-space z of the vertex (FRAGMENT_DEPTH, as Mesa's
-//! fixed-function vertex program computes it), interpolated per fragment; the factor and
-//! the blend with the fog colour are computed in the fragment stage after the colour sum.
+//! fixed-function vertex program computes it) or the vertex's own fog coordinate
+//! (FOG_COORDINATE, `seccolor.rs`), interpolated per fragment; the factor and the blend
+//! with the fog colour are computed in the fragment stage after the colour sum.
 
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
@@ -118,9 +119,6 @@ fn fog<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum, p: [f32; 4]) {
             )
         }
     }
-    if f.source == FogCoordSource::FogCoordinate && f.enabled {
-        report_fog_coordinate(ctx);
-    }
     if f != ctx.raster.fog {
         ctx.raster.fog = f;
         ctx.dirty();
@@ -132,14 +130,6 @@ fn bad_value<B: Backend>(ctx: &mut GlContext<B>, pname: &str, token: GLenum) {
         gl::INVALID_ENUM,
         format_args!("glFog: {} is not a value of {pname}", crate::debug::enum_label(token)),
     )
-}
-
-/// Fog coordinates (glFogCoord, fog coordinate arrays) are not implemented: said once.
-pub(crate) fn report_fog_coordinate<B: Backend>(ctx: &mut GlContext<B>) {
-    ctx.report(format_args!(
-        "glFog(GL_FOG_COORDINATE_SOURCE, GL_FOG_COORDINATE) is accepted but fog coordinates are not \
-         implemented: fog uses the fragment depth"
-    ));
 }
 
 /// glGet of the fog state; None = not a fog pname.

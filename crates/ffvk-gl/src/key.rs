@@ -99,6 +99,11 @@ pub struct LightKey {
     pub specular: bool,
 }
 
+/// Vertex attribute location of the secondary colour (after the eight texcoords).
+pub const SECONDARY_LOCATION: u32 = 3 + MAX_UNITS as u32;
+/// Vertex attribute location of the fog coordinate.
+pub const FOG_COORD_LOCATION: u32 = 4 + MAX_UNITS as u32;
+
 /// Everything that selects a generated vertex shader.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct VertexKey {
@@ -126,6 +131,11 @@ pub struct VertexKey {
     pub fog: bool,
     /// Enabled user clip planes (bit i = GL_CLIP_PLANEi): the VS writes gl_ClipDistance.
     pub clip_planes: u8,
+    /// GL_COLOR_SUM with lighting off: the secondary colour attribute is the specular
+    /// varying the fragment stage adds.
+    pub color_sum: bool,
+    /// Fog from the fog coordinate attribute (FOG_COORDINATE_SOURCE = FOG_COORDINATE).
+    pub fog_coord: bool,
 }
 
 /// Fragment-stage part of one texture unit.
@@ -165,7 +175,8 @@ pub struct FragmentKey {
     pub flat: bool,
     /// Lighting is two-sided: a back colour varying is read.
     pub two_side_color: bool,
-    /// Lighting computes a separate specular colour varying.
+    /// A specular colour varying is added to the primary colour (lit with a separate
+    /// specular colour, or unlit with GL_COLOR_SUM: the secondary colour).
     pub separate_specular_color: bool,
     /// Direct dual-paraboloid look-up on units 0 (front) and 1 (back).
     pub dp_direct: bool,
@@ -199,11 +210,14 @@ impl VertexKey {
     }
 
     /// Whether the vertex shader reads attribute `location` (0 position, 1 normal,
-    /// 2 colour, 3.. texcoords): pipelines bind exactly these.
+    /// 2 colour, 3.. texcoords, then the secondary colour and the fog coordinate):
+    /// pipelines bind exactly these.
     pub fn uses_attribute(&self, location: u32) -> bool {
         match location {
             0 | 2 => true,
             1 => self.needs_normal(),
+            SECONDARY_LOCATION => self.color_sum,
+            FOG_COORD_LOCATION => self.fog_coord,
             l => self.uses_texcoord(l as usize - 3),
         }
     }
@@ -213,9 +227,9 @@ impl VertexKey {
         self.light.enabled && self.light.two_side
     }
 
-    /// A separate specular varying is written.
+    /// A separate specular varying is written (lit, or the unlit colour sum's).
     pub fn separate_specular_color(&self) -> bool {
-        self.light.enabled && self.light.separate_specular
+        self.light.enabled && self.light.separate_specular || self.color_sum
     }
 }
 
@@ -321,6 +335,8 @@ pub fn vertex_key(s: &DrawState, prim: Prim) -> VertexKey {
     k.paraboloid = s.paraboloid;
     k.fog = s.fog.is_some();
     k.clip_planes = s.clip_planes;
+    k.color_sum = s.color_sum;
+    k.fog_coord = s.fog_coord;
     k
 }
 
@@ -346,7 +362,7 @@ pub fn fragment_key_for(s: &DrawState, prim: Prim) -> FragmentKey {
     k.alpha_func = s.alpha_func.filter(|&f| f != CompareFunc::Always);
     k.flat = s.flat;
     k.two_side_color = s.lighting.enabled && s.lighting.two_side;
-    k.separate_specular_color = s.lighting.enabled && s.lighting.separate_specular;
+    k.separate_specular_color = s.lighting.enabled && s.lighting.separate_specular || s.color_sum;
     // The direct look-up needs both maps bound as 2D textures.
     let tex2d = |i: usize| k.units[i].target == Some(TexTarget::Tex2D);
     k.dp_direct = s.dp_direct && tex2d(0) && tex2d(1);

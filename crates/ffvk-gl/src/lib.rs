@@ -39,6 +39,7 @@ mod lists;
 pub mod matrix;
 pub mod pixels;
 pub mod points;
+pub mod seccolor;
 pub mod polycube;
 pub mod proxy;
 mod query;

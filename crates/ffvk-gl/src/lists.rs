@@ -45,11 +45,15 @@ pub(crate) type AttrMask = u16;
 pub(crate) const SET_COLOR: AttrMask = 1;
 /// The normal was set by the list.
 pub(crate) const SET_NORMAL: AttrMask = 2;
-/// Attribute bits: colour, normal and one per unit.
-const ATTR_BITS: usize = 2 + UNITS;
+/// The secondary colour was set by the list (GL 1.4, `seccolor.rs`).
+pub(crate) const SET_SECONDARY: AttrMask = 1 << (2 + UNITS);
+/// The fog coordinate was set by the list.
+pub(crate) const SET_FOG_COORD: AttrMask = 1 << (3 + UNITS);
+/// Attribute bits: colour, normal, one per unit, secondary colour, fog coordinate.
+const ATTR_BITS: usize = 4 + UNITS;
 const _: () = assert!(ATTR_BITS <= AttrMask::BITS as usize);
 /// Every attribute.
-const SET_ALL: AttrMask = SET_COLOR | SET_NORMAL | (((1 << UNITS) - 1) << 2);
+const SET_ALL: AttrMask = SET_COLOR | SET_NORMAL | (((1 << UNITS) - 1) << 2) | SET_SECONDARY | SET_FOG_COORD;
 
 /// The texture coordinates of `unit` were set by the list.
 pub(crate) const fn set_tex(unit: usize) -> AttrMask {
@@ -62,6 +66,8 @@ fn attr_bit(op: &ListOp) -> Option<AttrMask> {
         ListOp::Color(_) => Some(SET_COLOR),
         ListOp::Normal(_) => Some(SET_NORMAL),
         ListOp::TexCoord(u, _) => Some(set_tex(*u)),
+        ListOp::SecondaryColor(_) => Some(SET_SECONDARY),
+        ListOp::FogCoord(_) => Some(SET_FOG_COORD),
         _ => None,
     }
 }
@@ -79,6 +85,13 @@ fn fill(v: &Vertex, set: AttrMask, cur: &Current) -> Vertex {
         if set & set_tex(u) == 0 {
             out.tex[u] = cur.tex[u];
         }
+    }
+    if set & SET_SECONDARY == 0 {
+        let [r, g, b, _] = cur.secondary;
+        out.secondary = [r, g, b];
+    }
+    if set & SET_FOG_COORD == 0 {
+        out.fog_coord = cur.fog_coord;
     }
     out
 }
@@ -104,6 +117,10 @@ pub(crate) enum ListOp {
     Color([f32; 4]),
     Normal([f32; 3]),
     TexCoord(usize, [f32; 4]),
+    /// glSecondaryColor (RGBA, alpha 1).
+    SecondaryColor([f32; 4]),
+    /// glFogCoord.
+    FogCoord(f32),
     Material(GLenum, GLenum, Vec<f32>),
     Light(GLenum, GLenum, Vec<f32>),
     LightModel(GLenum, Vec<f32>),
@@ -345,6 +362,8 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
         ListOp::Color(c) => ctx.current.color = *c,
         ListOp::Normal(n) => ctx.current.normal = *n,
         ListOp::TexCoord(u, t) => ctx.current.tex[*u] = *t,
+        ListOp::SecondaryColor(c) => ctx.current.secondary = *c,
+        ListOp::FogCoord(f) => ctx.current.fog_coord = *f,
         ListOp::Material(f, p, v) => ctx.material_fv(*f, *p, v),
         ListOp::Light(l, p, v) => ctx.light_fv(*l, *p, v),
         ListOp::LightModel(p, v) => ctx.light_model_fv(*p, v),

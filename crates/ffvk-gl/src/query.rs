@@ -28,6 +28,8 @@ pub(crate) fn enabled_state<B: Backend>(ctx: &GlContext<B>, cap: GLenum) -> Opti
         ClientArray::NormalArray => c.normal.enabled,
         ClientArray::ColorArray => c.color.enabled,
         ClientArray::TextureCoordArray => c.tex[c.active].enabled,
+        ClientArray::SecondaryColorArray => c.extra.secondary.enabled,
+        ClientArray::FogCoordArray => c.extra.fog.enabled,
         // Accepted and ignored by glEnableClientState: ffvk draws neither.
         ClientArray::IndexArray | ClientArray::EdgeFlagArray => false,
     })
@@ -121,6 +123,7 @@ pub(crate) fn is_normalized(pname: GLenum) -> bool {
             | gl::LIGHT_MODEL_AMBIENT
             | gl::FOG_COLOR
             | gl::BLEND_COLOR
+            | gl::CURRENT_SECONDARY_COLOR
     )
 }
 
@@ -230,6 +233,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         | crate::points::POINT_DISTANCE_ATTENUATION
         | crate::points::POINT_SPRITE_COORD_ORIGIN => crate::points::get(&r.points, pname),
         _ => crate::arrays::get(ctx, pname)
+            .or_else(|| crate::seccolor::get(ctx, pname))
             .or_else(|| crate::blend::get(r, pname))
             .or_else(|| crate::stencil::get(&r.stencil, ctx.stencil_bits(), pname))
             .or_else(|| crate::drawbuf::get(&r.buffers, pname))

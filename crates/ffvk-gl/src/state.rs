@@ -285,6 +285,9 @@ pub struct Raster {
     pub cube_seamless: bool,
     /// glFog* and GL_FOG.
     pub fog: crate::fog::Fog,
+    /// GL_COLOR_SUM (GL 2.1 §3.9; saved by ENABLE_BIT only, as Mesa: FOG_BIT's pop
+    /// leaves it, measured on llvmpipe).
+    pub color_sum: bool,
     /// Separate blend factors, equations, constant colour, polygon offset.
     pub blend_ext: crate::blend::BlendExt,
     /// Capabilities ffvk stores but does not act on (see `caps.rs`).
@@ -335,6 +338,7 @@ impl Raster {
             stipple: crate::stipple::StippleState::default(),
             cube_seamless: false,
             fog: crate::fog::Fog::default(),
+            color_sum: false,
             blend_ext: crate::blend::BlendExt::default(),
             caps: crate::caps::StoredCaps::default(),
             stencil: crate::stencil::Stencil::default(),
@@ -423,12 +427,15 @@ pub struct ClientState {
     pub tex: [ClientArray; UNITS],
     /// glClientActiveTexture index.
     pub active: usize,
+    /// GL_SECONDARY_COLOR_ARRAY and GL_FOG_COORDINATE_ARRAY (GL 1.4, `seccolor.rs`).
+    pub extra: crate::seccolor::ExtraArrays,
 }
 
 impl ClientState {
     /// Calls `f` on every array.
     pub(crate) fn for_each_array(&mut self, mut f: impl FnMut(&mut ClientArray)) {
-        for a in [&mut self.vertex, &mut self.normal, &mut self.color].into_iter().chain(self.tex.iter_mut()) {
+        let extra = [&mut self.extra.secondary, &mut self.extra.fog];
+        for a in [&mut self.vertex, &mut self.normal, &mut self.color].into_iter().chain(self.tex.iter_mut()).chain(extra) {
             f(a)
         }
     }
@@ -445,11 +452,22 @@ pub struct Current {
     pub tex: [[f32; 4]; UNITS],
     /// glEdgeFlag (state only: see `edges.rs`).
     pub edge_flag: bool,
+    /// CURRENT_SECONDARY_COLOR (GL 1.4; alpha is 1, the colour sum reads RGB only).
+    pub secondary: [f32; 4],
+    /// CURRENT_FOG_COORDINATE (GL 1.4).
+    pub fog_coord: f32,
 }
 
 impl Default for Current {
     fn default() -> Self {
-        Self { color: [1.0; 4], normal: [0.0, 0.0, 1.0], tex: [[0.0, 0.0, 0.0, 1.0]; UNITS], edge_flag: true }
+        Self {
+            color: [1.0; 4],
+            normal: [0.0, 0.0, 1.0],
+            tex: [[0.0, 0.0, 0.0, 1.0]; UNITS],
+            edge_flag: true,
+            secondary: [0.0, 0.0, 0.0, 1.0],
+            fog_coord: 0.0,
+        }
     }
 }
 

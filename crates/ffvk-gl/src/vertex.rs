@@ -10,7 +10,7 @@ use crate::cmd::{Prim, Vertex};
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::enums::PrimitiveMode;
-use crate::lists::{set_tex, AttrMask, SET_COLOR, SET_NORMAL};
+use crate::lists::{set_tex, AttrMask, SET_COLOR, SET_FOG_COORD, SET_NORMAL, SET_SECONDARY};
 use crate::{ArrayData, GLenum, Gl};
 
 /// A FLOAT client array as bytes (the `&[f32]` pointer calls).
@@ -29,6 +29,8 @@ pub(crate) fn client_state<B: Backend>(ctx: &mut GlContext<B>, array: GLenum, on
         gl::NORMAL_ARRAY => c.normal.enabled = on,
         gl::COLOR_ARRAY => c.color.enabled = on,
         gl::TEXTURE_COORD_ARRAY => c.tex[c.active].enabled = on,
+        gl::SECONDARY_COLOR_ARRAY => c.extra.secondary.enabled = on,
+        gl::FOG_COORDINATE_ARRAY => c.extra.fog.enabled = on,
         gl::INDEX_ARRAY | gl::EDGE_FLAG_ARRAY => {}
         _ => ctx.set_error(gl::INVALID_ENUM),
     }
@@ -141,6 +143,13 @@ pub(crate) fn draw_indexed<B: Backend>(
             from_arrays |= set_tex(u);
         }
     }
+    let (sec, fog) = (&c.extra.secondary, &c.extra.fog);
+    if sec.enabled {
+        from_arrays |= SET_SECONDARY;
+    }
+    if fog.enabled {
+        from_arrays |= SET_FOG_COORD;
+    }
     // Reuse the context's scratch array: no allocation per draw in the steady state.
     let mut verts = std::mem::take(&mut ctx.scratch);
     verts.clear();
@@ -163,6 +172,13 @@ pub(crate) fn draw_indexed<B: Backend>(
             if t.enabled {
                 v.tex[u] = t.get(i, [0.0, 0.0, 0.0, 1.0], bufs).unwrap_or(cur.tex[u]);
             }
+        }
+        if sec.enabled {
+            let s = sec.get(i, cur.secondary, bufs).unwrap_or(cur.secondary);
+            v.secondary = [s[0], s[1], s[2]];
+        }
+        if fog.enabled {
+            v.fog_coord = fog.get(i, [cur.fog_coord; 4], bufs).map_or(cur.fog_coord, |f| f[0]);
         }
         verts.push(v);
     }

@@ -43,6 +43,8 @@ impl RefGl {
             (ArrayKind::Vertex, c::VERTEX_ARRAY_BUFFER_BINDING),
             (ArrayKind::Normal, c::NORMAL_ARRAY_BUFFER_BINDING),
             (ArrayKind::Color, c::COLOR_ARRAY_BUFFER_BINDING),
+            (ArrayKind::Secondary, c::SECONDARY_COLOR_ARRAY_BUFFER_BINDING),
+            (ArrayKind::FogCoord, c::FOG_COORDINATE_ARRAY_BUFFER_BINDING),
         ];
         for (kind, pname) in fixed {
             if self.get_int(pname) == 0 && self.arrays.capacity(kind) == usize::MAX {

@@ -13,6 +13,10 @@ pub(crate) enum ArrayKind {
     Color,
     /// Texture coordinates of the given client texture unit (0-based).
     TexCoord(usize),
+    /// GL_SECONDARY_COLOR_ARRAY (GL 1.4).
+    Secondary,
+    /// GL_FOG_COORDINATE_ARRAY (GL 1.4).
+    FogCoord,
 }
 
 /// One owned array and the layout GL was told about, or the marker of an array that
@@ -78,6 +82,8 @@ pub(crate) fn gl_accepts(kind: ArrayKind, size: i32, stride: i32) -> bool {
         ArrayKind::Normal => size == 3,
         ArrayKind::Color => (3..=4).contains(&size),
         ArrayKind::TexCoord(_) => (1..=4).contains(&size),
+        ArrayKind::Secondary => (3..=4).contains(&size),
+        ArrayKind::FogCoord => size == 1,
     };
     size_ok && stride >= 0
 }
@@ -89,6 +95,8 @@ pub(crate) struct ClientArrays {
     normal: Option<ClientArray>,
     color: Option<ClientArray>,
     tex_coords: Vec<Option<ClientArray>>,
+    secondary: Option<ClientArray>,
+    fog_coord: Option<ClientArray>,
 }
 
 impl ClientArrays {
@@ -99,6 +107,8 @@ impl ClientArrays {
             ArrayKind::Normal => self.normal.as_ref(),
             ArrayKind::Color => self.color.as_ref(),
             ArrayKind::TexCoord(unit) => self.tex_coords.get(unit).and_then(Option::as_ref),
+            ArrayKind::Secondary => self.secondary.as_ref(),
+            ArrayKind::FogCoord => self.fog_coord.as_ref(),
         }
     }
 
@@ -114,6 +124,8 @@ impl ClientArrays {
                 }
                 &mut self.tex_coords[unit]
             }
+            ArrayKind::Secondary => &mut self.secondary,
+            ArrayKind::FogCoord => &mut self.fog_coord,
         };
         *slot = Some(array);
     }
@@ -125,13 +137,15 @@ impl ClientArrays {
             ArrayKind::Normal => self.normal.take(),
             ArrayKind::Color => self.color.take(),
             ArrayKind::TexCoord(unit) => self.tex_coords.get_mut(unit).and_then(Option::take),
+            ArrayKind::Secondary => self.secondary.take(),
+            ArrayKind::FogCoord => self.fog_coord.take(),
         }
     }
 
     /// Whether every copy held (enabled or not: GL cannot be asked inside glBegin/glEnd)
     /// covers `vertices` vertices.
     pub(crate) fn all_cover(&self, vertices: usize) -> bool {
-        let fixed = [&self.vertex, &self.normal, &self.color].into_iter();
+        let fixed = [&self.vertex, &self.normal, &self.color, &self.secondary, &self.fog_coord].into_iter();
         fixed.chain(self.tex_coords.iter()).flatten().all(|a| a.vertex_capacity() >= vertices)
     }
 

@@ -9,12 +9,7 @@ use std::ffi::c_void;
 
 /// Arrays the trait has no pointer call for: if a scene enables one, GL would read
 /// through a null pointer, so such draws are refused.
-const UNSUPPORTED_ARRAYS: [u32; 4] = [
-    c::INDEX_ARRAY,
-    c::EDGE_FLAG_ARRAY,
-    0x8457, // FOG_COORD_ARRAY
-    c::SECONDARY_COLOR_ARRAY,
-];
+const UNSUPPORTED_ARRAYS: [u32; 2] = [c::INDEX_ARRAY, c::EDGE_FLAG_ARRAY];
 
 impl RefGl {
     /// Client texture unit (0-based) that glTexCoordPointer currently targets.
@@ -76,6 +71,8 @@ impl RefGl {
                 ArrayKind::Normal => g.NormalPointer(ty, stride, ptr),
                 ArrayKind::Color => g.ColorPointer(size, ty, stride, ptr),
                 ArrayKind::TexCoord(_) => g.TexCoordPointer(size, ty, stride, ptr),
+                ArrayKind::Secondary => g.SecondaryColorPointer(size, ty, stride, ptr),
+                ArrayKind::FogCoord => g.FogCoordPointer(ty, stride, ptr),
             }
         }
         if rebind != 0 {
@@ -93,6 +90,8 @@ impl RefGl {
                 ArrayKind::Normal => c::NORMAL_ARRAY_POINTER,
                 ArrayKind::Color => c::COLOR_ARRAY_POINTER,
                 ArrayKind::TexCoord(_) => c::TEXTURE_COORD_ARRAY_POINTER,
+                ArrayKind::Secondary => c::SECONDARY_COLOR_ARRAY_POINTER,
+                ArrayKind::FogCoord => c::FOG_COORDINATE_ARRAY_POINTER,
             };
             let mut got: *mut c_void = std::ptr::null_mut();
             let g = self.current();
@@ -122,6 +121,8 @@ impl RefGl {
             (c::VERTEX_ARRAY, ArrayKind::Vertex),
             (c::NORMAL_ARRAY, ArrayKind::Normal),
             (c::COLOR_ARRAY, ArrayKind::Color),
+            (c::SECONDARY_COLOR_ARRAY, ArrayKind::Secondary),
+            (c::FOG_COORDINATE_ARRAY, ArrayKind::FogCoord),
         ];
         for (cap, kind) in fixed {
             if is_enabled(cap) && self.arrays.capacity(kind) < vertices {

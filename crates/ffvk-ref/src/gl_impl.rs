@@ -544,6 +544,18 @@ impl Gl for RefGl {
     fn interleaved_arrays(&mut self, format: GLenum, stride: i32, data: ffvk_gl::ArrayData<'_>) {
         self.interleaved_impl(format, stride, data)
     }
+    fn secondary_color3f(&mut self, r: f32, g: f32, bl: f32) {
+        call!(self.SecondaryColor3f(r, g, bl))
+    }
+    fn secondary_color_pointer_data(&mut self, size: i32, ty: GLenum, stride: i32, data: ffvk_gl::ArrayData<'_>) {
+        self.set_array_data(ArrayKind::Secondary, size, ty, stride, data)
+    }
+    fn fog_coord_f(&mut self, coord: f32) {
+        call!(self.FogCoordf(coord))
+    }
+    fn fog_coord_pointer_data(&mut self, ty: GLenum, stride: i32, data: ffvk_gl::ArrayData<'_>) {
+        self.set_array_data(ArrayKind::FogCoord, 1, ty, stride, data)
+    }
     fn array_element(&mut self, i: i32) {
         // GL reads element `i` of each enabled array now: forwarded only when every copy
         // held covers it (GL cannot be asked which arrays are enabled inside glBegin/glEnd;

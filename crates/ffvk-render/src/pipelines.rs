@@ -35,6 +35,10 @@ fn vertex_attributes(uses: &dyn Fn(u32) -> bool) -> Vec<VertexAttribute> {
         let offset = at(offset_of!(Vertex, tex)) + 16 * i;
         a.push(VertexAttribute { location: 3 + i, format: f4, offset });
     }
+    use ffvk_gl::key::{FOG_COORD_LOCATION, SECONDARY_LOCATION};
+    let (f3, f1) = (vk::Format::R32G32B32_SFLOAT, vk::Format::R32_SFLOAT);
+    a.push(VertexAttribute { location: SECONDARY_LOCATION, format: f3, offset: at(offset_of!(Vertex, secondary)) });
+    a.push(VertexAttribute { location: FOG_COORD_LOCATION, format: f1, offset: at(offset_of!(Vertex, fog_coord)) });
     // Bind only what the shader reads: unread attributes draw a validation warning.
     a.retain(|v| uses(v.location));
     a

@@ -282,6 +282,8 @@ pub fn vertex_defines(k: &VertexKey) -> Vec<(String, String)> {
     def("PARABOLOID".into(), paraboloid_code(k.paraboloid).1);
     def("FOG".into(), k.fog as u32);
     def("CLIP_MASK".into(), k.clip_planes as u32);
+    def("COLOR_SUM".into(), k.color_sum as u32);
+    def("FOG_COORD".into(), k.fog_coord as u32);
     d
 }
 

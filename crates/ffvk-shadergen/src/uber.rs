@@ -20,7 +20,8 @@
 //! enabled user clip planes (gl_ClipDistance); polygon stipple on/off.
 //! Not covered (the draw compiles its specialised pipeline synchronously, as without the
 //! general variant): layered cube capture, paraboloid capture, the direct dual-paraboloid
-//! look-up, GL_COMBINE on any unit, polycube targets — and every key fact added later until it is classified in [`uber_structure`]
+//! look-up, GL_COMBINE on any unit, polycube targets, the unlit colour sum (GL_COLOR_SUM) and
+//! fog from the fog coordinate — and every key fact added later until it is classified in [`uber_structure`]
 //! (its exhaustive destructuring stops compiling when a field is added).
 
 use crate::key::{
@@ -53,6 +54,8 @@ pub fn uber_structure(key: &ShaderKey) -> Option<ShaderKey> {
         paraboloid,
         fog: _,
         clip_planes,
+        color_sum,
+        fog_coord,
     } = key.vs;
     let LightKey {
         enabled: _,
@@ -77,7 +80,8 @@ pub fn uber_structure(key: &ShaderKey) -> Option<ShaderKey> {
         sprite_lower_left,
         polygon_stipple,
     } = key.fs;
-    if layered || paraboloid.is_some() || dp_direct {
+    // The unlit colour sum and the fog coordinate add vertex inputs: not covered for now.
+    if layered || paraboloid.is_some() || dp_direct || color_sum || fog_coord {
         return None;
     }
     // GL_COMBINE and polycube targets declare their own code paths (crossbar, index samplers):

@@ -22,6 +22,10 @@ gl_enum! {
         IndexArray = gl::INDEX_ARRAY,
         /// GL_EDGE_FLAG_ARRAY (accepted, ignored).
         EdgeFlagArray = gl::EDGE_FLAG_ARRAY,
+        /// GL_SECONDARY_COLOR_ARRAY (GL 1.4).
+        SecondaryColorArray = gl::SECONDARY_COLOR_ARRAY,
+        /// GL_FOG_COORDINATE_ARRAY (GL 1.4).
+        FogCoordArray = gl::FOG_COORDINATE_ARRAY,
     }
 }
 
