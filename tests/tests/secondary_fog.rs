@@ -314,7 +314,8 @@ fn observe(g: &mut dyn Gl, steps: &[Step]) -> Vec<Seen> {
 }
 
 /// Negative strides are left out: llvmpipe records INVALID_VALUE for them and still
-/// stores the array's layout (measured), where GL says a failing call has no effect.
+/// stores the array's layout (measured), where GL says a failing call has no effect. So
+/// is glPopAttrib of COLOR_SUM: see [`pop_attrib_restores_color_sum_as_gl_specifies`].
 #[test]
 fn state_and_errors_equal_llvmpipe() {
     let bytes = [0u8; 64];
@@ -343,12 +344,6 @@ fn state_and_errors_equal_llvmpipe() {
             g.secondary_color3f(1.0, 0.0, 1.0);
             g.fog_coord_f(3.0);
         },
-        &|g| g.pop_attrib(),
-        &|g| g.push_attrib(gl::FOG_BIT),
-        &|g| g.disable(gl::COLOR_SUM),
-        &|g| g.pop_attrib(),
-        &|g| g.push_attrib(gl::ENABLE_BIT),
-        &|g| g.disable(gl::COLOR_SUM),
         &|g| g.pop_attrib(),
         &|g| {
             let l = g.gen_lists(1);
@@ -380,4 +375,25 @@ fn state_and_errors_equal_llvmpipe() {
             "step {i}: ffvk (error, enabled, floats, ints) {a:?}\n  llvmpipe {b:?}"
         );
     }
+}
+
+/// GL 2.1's state tables put COLOR_SUM in the fog and enable groups; Mesa's glPopAttrib
+/// of either leaves it as it is (measured: `tests/caps.rs` says so for ENABLE_BIT), ffvk
+/// restores it as GL specifies.
+#[test]
+fn pop_attrib_restores_color_sum_as_gl_specifies() {
+    let (mut ctx, log) = validated_context(8, 8);
+    for group in [gl::FOG_BIT, gl::ENABLE_BIT] {
+        ctx.enable(gl::COLOR_SUM);
+        ctx.push_attrib(group);
+        ctx.disable(gl::COLOR_SUM);
+        ctx.pop_attrib();
+        assert!(ctx.is_enabled(gl::COLOR_SUM), "group {group:#x}");
+        ctx.push_attrib(gl::CURRENT_BIT);
+        ctx.disable(gl::COLOR_SUM);
+        ctx.pop_attrib();
+        assert!(!ctx.is_enabled(gl::COLOR_SUM), "CURRENT_BIT holds no capability");
+    }
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    teardown(ctx, &log);
 }

@@ -271,9 +271,9 @@ pub(crate) fn groups(cap: Capability) -> (Scope, GLbitfield) {
         C::Multisample | C::SampleAlphaToCoverage | C::SampleAlphaToOne | C::SampleCoverage => {
             (Context, e | gl::MULTISAMPLE_BIT)
         }
-        C::Fog => (Context, e | gl::FOG_BIT),
-        // Mesa's glPopAttrib(FOG_BIT) leaves COLOR_SUM (measured on llvmpipe).
-        C::ColorSum => (Context, e),
+        // GL 2.1's tables put COLOR_SUM in fog/enable; Mesa's pops of either leave it
+        // (measured on llvmpipe; tests/tests/secondary_fog.rs).
+        C::Fog | C::ColorSum => (Context, e | gl::FOG_BIT),
         C::Lighting | C::Light(_) | C::ColorMaterial => (Context, e | gl::LIGHTING_BIT),
         C::Normalize | C::RescaleNormal | C::ClipPlane(_) => (Context, e | gl::TRANSFORM_BIT),
         C::AutoNormal | C::Map1(_) | C::Map2(_) => (Context, e | gl::EVAL_BIT),

@@ -285,8 +285,7 @@ pub struct Raster {
     pub cube_seamless: bool,
     /// glFog* and GL_FOG.
     pub fog: crate::fog::Fog,
-    /// GL_COLOR_SUM (GL 2.1 §3.9; saved by ENABLE_BIT only, as Mesa: FOG_BIT's pop
-    /// leaves it, measured on llvmpipe).
+    /// GL_COLOR_SUM (GL 2.1 §3.9; the attribute stack saves it with the capabilities).
     pub color_sum: bool,
     /// Separate blend factors, equations, constant colour, polygon offset.
     pub blend_ext: crate::blend::BlendExt,

@@ -856,6 +856,16 @@ pub trait TypedGl: Gl {
         self.tex_coord_pointer_data(i32::from(size), ty.gl(), size_param(stride), data);
     }
 
+    /// glSecondaryColorPointer of any type (integers normalised; size 3 or 4).
+    fn secondary_color_array(&mut self, size: u8, ty: ArrayType, stride: u32, data: crate::ArrayData<'_>) {
+        self.secondary_color_pointer_data(i32::from(size), ty.gl(), size_param(stride), data);
+    }
+
+    /// glFogCoordPointer.
+    fn fog_coord_array(&mut self, ty: FogCoordType, stride: u32, data: crate::ArrayData<'_>) {
+        self.fog_coord_pointer_data(ty.gl(), size_param(stride), data);
+    }
+
     /// glInterleavedArrays.
     fn interleaved(&mut self, format: InterleavedFormat, stride: u32, data: crate::ArrayData<'_>) {
         self.interleaved_arrays(format.gl(), size_param(stride), data);

@@ -377,6 +377,11 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("get_string", ImmediateUnseen, none, |g| format!("{:?}", g.get_string(gl::VENDOR))),
     ("get_boolean_v", ImmediateUnseen, none, |g| format!("{:?}", g.get_boolean_v(gl::DEPTH_WRITEMASK))),
     ("get_double_v", ImmediateUnseen, none, |g| format!("{:?}", g.get_double_v(gl::DEPTH_RANGE))),
+    // GL 1.4 secondary colour and fog coordinates (`seccolor.rs`).
+    ("secondary_color3f", Compiled, none, |g| { g.secondary_color3f(0.5, 0.25, 0.125); String::new() }),
+    ("fog_coord_f", Compiled, none, |g| { g.fog_coord_f(2.5); String::new() }),
+    ("secondary_color_pointer_data", Immediate, |g| arrays_with(g, gl::SECONDARY_COLOR_ARRAY), |g| { g.secondary_color_pointer_data(3, gl::UNSIGNED_BYTE, 0, ffvk_gl::ArrayData::Client(&[255, 0, 0, 0, 255, 0, 0, 0, 255])); String::new() }),
+    ("fog_coord_pointer_data", Immediate, |g| arrays_with(g, gl::FOG_COORDINATE_ARRAY), |g| { g.fog_coord_pointer_data(gl::FLOAT, 0, ffvk_gl::ArrayData::Client(&f32_bytes(&[1.0, 2.0, 3.0]))); String::new() }),
 ];
 
 /// Values every observation reads (state the calls above change).
@@ -391,6 +396,8 @@ const PNAMES: &[GLenum] = &[
     gl::CURRENT_COLOR,
     gl::CURRENT_NORMAL,
     gl::CURRENT_TEXTURE_COORDS,
+    gl::CURRENT_SECONDARY_COLOR,
+    gl::CURRENT_FOG_COORDINATE,
     gl::COLOR_CLEAR_VALUE,
     gl::DEPTH_CLEAR_VALUE,
     gl::DEPTH_FUNC,

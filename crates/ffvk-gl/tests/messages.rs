@@ -113,7 +113,7 @@ fn incomplete_framebuffer_names_its_status() {
 #[test]
 fn accepted_but_not_implemented_is_reported() {
     let (mut ctx, log) = context();
-    ctx.enable(gl::COLOR_SUM);
+    ctx.enable(gl::POLYGON_SMOOTH);
     ctx.enable(gl::POINT_SMOOTH);
     assert_eq!(ctx.get_error(), gl::NO_ERROR);
     let got: Vec<_> = log.lock().unwrap().drain(..).collect();
@@ -122,7 +122,7 @@ fn accepted_but_not_implemented_is_reported() {
     assert_eq!(
         got,
         [
-            "glEnable(GL_COLOR_SUM (0x8458)) is accepted but not implemented (no effect)",
+            "glEnable(GL_POLYGON_SMOOTH (0x0B41)) is accepted but not implemented (no antialiasing)",
             "glEnable(GL_POINT_SMOOTH (0x0B10)) is accepted but not implemented (no antialiasing)",
         ]
     );
@@ -149,7 +149,8 @@ fn print_once_child() {
     }
     ctx.viewport(0, 0, -1, -1);
     for _ in 0..2 {
-        ctx.enable(gl::COLOR_SUM);
+        ctx.enable(gl::POLYGON_SMOOTH);
+        ctx.disable(gl::POLYGON_SMOOTH);
     }
 }
 
@@ -173,6 +174,6 @@ fn stderr_prints_each_kind_once() {
     assert!(lines[0].starts_with("ffvk: glEnable/glDisable: GL_INVALID_ENUM: cap 0x1234"), "{}", lines[0]);
     assert!(lines[0].contains("FFVK_MESSAGES=0"), "says how to silence it: {}", lines[0]);
     assert!(lines[1].starts_with("ffvk: glViewport: GL_INVALID_VALUE"), "{}", lines[1]);
-    assert!(lines[2].starts_with("ffvk: glEnable(GL_COLOR_SUM"), "{}", lines[2]);
+    assert!(lines[2].starts_with("ffvk: glEnable(GL_POLYGON_SMOOTH"), "{}", lines[2]);
     assert!(child_stderr(Some("0")).is_empty(), "FFVK_MESSAGES=0 silences the stderr messages");
 }

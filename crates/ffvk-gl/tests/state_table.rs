@@ -55,6 +55,8 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
         gl::POINT_BIT,
     ),
     ("glEdgeFlag", gl::EDGE_FLAG, |g| g.edge_flag(false), gl::CURRENT_BIT),
+    ("glSecondaryColor", gl::CURRENT_SECONDARY_COLOR, |g| g.secondary_color3f(0.5, 0.25, 1.0), gl::CURRENT_BIT),
+    ("glFogCoord", gl::CURRENT_FOG_COORDINATE, |g| g.fog_coord_f(4.5), gl::CURRENT_BIT),
     ("glLineStipple pattern", gl::LINE_STIPPLE_PATTERN, |g| g.line_stipple(2, 0x0F0F), gl::LINE_BIT),
     ("glLineStipple repeat", gl::LINE_STIPPLE_REPEAT, |g| g.line_stipple(3, 0xFFFF), gl::LINE_BIT),
     ("glScissor", gl::SCISSOR_BOX, |g| g.scissor(1, 2, 3, 4), gl::SCISSOR_BIT),

@@ -125,6 +125,8 @@ const TYPED: &[(&str, &[&str])] = &[
     ("vertex_pointer_data", &["vertex_array"]),
     ("normal_pointer_data", &["normal_array"]),
     ("color_pointer_data", &["color_array"]),
+    ("secondary_color_pointer_data", &["secondary_color_array"]),
+    ("fog_coord_pointer_data", &["fog_coord_array"]),
     ("tex_coord_pointer_data", &["tex_coord_array"]),
     ("interleaved_arrays", &["interleaved"]),
     ("draw_elements_data", &["draw_elements_at"]),

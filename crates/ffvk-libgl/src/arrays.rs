@@ -2,7 +2,7 @@
 //! draw reads the elements it uses from the program's memory *at draw time*, converting
 //! them into the packed float arrays the [`Gl`] trait takes.
 
-use ffvk::{gl, Gl};
+use ffvk::{gl, ArrayData, Gl};
 
 /// Texture units whose coordinate arrays are tracked.
 pub const UNITS: usize = 8;
@@ -25,6 +25,11 @@ pub struct ClientArrays {
     normal: Option<Array>,
     color: Option<Array>,
     tex: [Option<Array>; UNITS],
+    /// GL 1.4 secondary colour and fog coordinate arrays.
+    secondary: Option<Array>,
+    fog_coord: Option<Array>,
+    on_secondary: bool,
+    on_fog_coord: bool,
     on_vertex: bool,
     on_normal: bool,
     on_color: bool,
@@ -63,6 +68,10 @@ pub enum Kind {
     Color,
     /// glTexCoordPointer (client-active unit).
     TexCoord,
+    /// glSecondaryColorPointer.
+    Secondary,
+    /// glFogCoordPointer.
+    FogCoord,
 }
 
 impl ClientArrays {
@@ -73,11 +82,14 @@ impl ClientArrays {
             Kind::Normal => 3..=3,
             Kind::Color => 3..=4,
             Kind::TexCoord => 1..=4,
+            Kind::Secondary => 3..=4,
+            Kind::FogCoord => 1..=1,
         };
         let ty_ok = match kind {
             Kind::Vertex | Kind::TexCoord => matches!(ty, gl::SHORT | gl::INT | gl::FLOAT | gl::DOUBLE),
             Kind::Normal => matches!(ty, gl::BYTE | gl::SHORT | gl::INT | gl::FLOAT | gl::DOUBLE),
-            Kind::Color => comp_size(ty).is_some(),
+            Kind::Color | Kind::Secondary => comp_size(ty).is_some(),
+            Kind::FogCoord => matches!(ty, gl::FLOAT | gl::DOUBLE),
         };
         if !sizes.contains(&size) || stride < 0 {
             return gl::INVALID_VALUE;
@@ -91,6 +103,8 @@ impl ClientArrays {
             Kind::Vertex => self.vertex = a,
             Kind::Normal => self.normal = a,
             Kind::Color => self.color = a,
+            Kind::Secondary => self.secondary = a,
+            Kind::FogCoord => self.fog_coord = a,
             Kind::TexCoord => {
                 if let Some(t) = self.tex.get_mut(self.unit) {
                     *t = a
@@ -106,6 +120,8 @@ impl ClientArrays {
             gl::VERTEX_ARRAY => self.on_vertex = on,
             gl::NORMAL_ARRAY => self.on_normal = on,
             gl::COLOR_ARRAY => self.on_color = on,
+            gl::SECONDARY_COLOR_ARRAY => self.on_secondary = on,
+            gl::FOG_COORDINATE_ARRAY => self.on_fog_coord = on,
             gl::TEXTURE_COORD_ARRAY => {
                 if let Some(t) = self.on_tex.get_mut(self.unit) {
                     *t = on
@@ -117,7 +133,11 @@ impl ClientArrays {
 
     fn enabled(&self) -> impl Iterator<Item = (Kind, usize, Array)> + '_ {
         let fixed = [(self.on_vertex, Kind::Vertex, self.vertex), (self.on_normal, Kind::Normal, self.normal)];
-        let fixed = fixed.into_iter().chain([(self.on_color, Kind::Color, self.color)]);
+        let fixed = fixed.into_iter().chain([
+            (self.on_color, Kind::Color, self.color),
+            (self.on_secondary, Kind::Secondary, self.secondary),
+            (self.on_fog_coord, Kind::FogCoord, self.fog_coord),
+        ]);
         let fixed = fixed.filter_map(|(on, k, a)| Some((k, 0, a.filter(|_| on)?)));
         let tex = (0..UNITS).filter_map(|u| Some((Kind::TexCoord, u, self.tex[u].filter(|_| self.on_tex[u])?)));
         // Arrays in buffer objects are ffvk's to read.
@@ -131,6 +151,8 @@ impl ClientArrays {
             gl::NORMAL_ARRAY_POINTER => self.normal,
             gl::COLOR_ARRAY_POINTER => self.color,
             gl::TEXTURE_COORD_ARRAY_POINTER => self.tex.get(self.unit).copied().flatten(),
+            gl::SECONDARY_COLOR_ARRAY_POINTER => self.secondary,
+            gl::FOG_COORDINATE_ARRAY_POINTER => self.fog_coord,
             _ => return None,
         };
         Some(a.map_or(std::ptr::null(), |a| a.ptr))
@@ -138,7 +160,13 @@ impl ClientArrays {
 
     /// Whether an enabled array reads a buffer object.
     pub fn buffer_enabled(&self) -> bool {
-        let fixed = [(self.on_vertex, self.vertex), (self.on_normal, self.normal), (self.on_color, self.color)];
+        let fixed = [
+            (self.on_vertex, self.vertex),
+            (self.on_normal, self.normal),
+            (self.on_color, self.color),
+            (self.on_secondary, self.secondary),
+            (self.on_fog_coord, self.fog_coord),
+        ];
         let tex = (0..UNITS).map(|u| (self.on_tex[u], self.tex[u]));
         fixed.into_iter().chain(tex).any(|(on, a)| on && a.is_some_and(|a| a.in_buffer))
     }
@@ -163,8 +191,7 @@ impl ClientArrays {
     /// Hands ffvk the first `n` elements of every enabled array, read now.
     pub fn upload(&self, g: &mut dyn Gl, n: usize) {
         for (kind, unit, a) in self.enabled() {
-            let data: Vec<f32> =
-                (0..n).flat_map(|i| element(&a, i, kind != Kind::Vertex && kind != Kind::TexCoord)).collect();
+            let data: Vec<f32> = (0..n).flat_map(|i| element(&a, i, normalised(kind))).collect();
             let size = a.size as i32;
             match kind {
                 Kind::Vertex => g.vertex_pointer(size, 0, &data),
@@ -173,6 +200,15 @@ impl ClientArrays {
                 Kind::TexCoord => {
                     g.client_active_texture(gl::TEXTURE0 + unit as u32);
                     g.tex_coord_pointer(size, 0, &data);
+                }
+                Kind::Secondary | Kind::FogCoord => {
+                    let b: Vec<u8> = data.iter().flat_map(|f| f.to_ne_bytes()).collect();
+                    let b = ArrayData::Client(&b);
+                    if kind == Kind::Secondary {
+                        g.secondary_color_pointer_data(size, gl::FLOAT, 0, b)
+                    } else {
+                        g.fog_coord_pointer_data(gl::FLOAT, 0, b)
+                    }
                 }
             }
         }
@@ -183,12 +219,14 @@ impl ClientArrays {
     pub fn array_element(&self, g: &mut dyn Gl, i: usize) {
         let mut vertex = None;
         for (kind, unit, a) in self.enabled() {
-            let v = element(&a, i, kind != Kind::Vertex && kind != Kind::TexCoord);
+            let v = element(&a, i, normalised(kind));
             match (kind, v.as_slice()) {
                 (Kind::Vertex, _) => vertex = Some(v),
                 (Kind::Normal, [x, y, z]) => g.normal3f(*x, *y, *z),
                 (Kind::Color, [r, gg, b]) => g.color3f(*r, *gg, *b),
                 (Kind::Color, [r, gg, b, al]) => g.color4f(*r, *gg, *b, *al),
+                (Kind::Secondary, [r, gg, b, ..]) => g.secondary_color3f(*r, *gg, *b),
+                (Kind::FogCoord, [f]) => g.fog_coord_f(*f),
                 (Kind::TexCoord, c) => {
                     let mut t = [0.0, 0.0, 0.0, 1.0];
                     t[..c.len()].copy_from_slice(c);
@@ -204,6 +242,11 @@ impl ClientArrays {
             _ => {}
         }
     }
+}
+
+/// Whether integer components of `kind` are normalised (colours and normals).
+fn normalised(kind: Kind) -> bool {
+    matches!(kind, Kind::Normal | Kind::Color | Kind::Secondary)
 }
 
 /// Element `i` of `a` as floats; integer colours and normals are normalised as GL does.

@@ -39,8 +39,7 @@ stubs! {
     glMap1f glMap2f glMapGrid1f glMapGrid2f glEvalMesh1 glEvalMesh2 glPixelTransferf
     glPixelTransferi glPixelMapfv glPixelZoom glCopyPixels glPrioritizeTextures
     glAreTexturesResident glColorTable glPushClientAttrib glPopClientAttrib glRasterPos4f
-    glRasterPos4d glWindowPos3f glWindowPos3i glSecondaryColor3f glSecondaryColor3ub
-    glSecondaryColorPointer glFogCoordf glFogCoordPointer glSampleCoverage
+    glRasterPos4d glWindowPos3f glWindowPos3i glSampleCoverage
     glCompressedTexImage2D glCompressedTexSubImage2D glGenQueries glBeginQuery glEndQuery
     glGetQueryObjectuiv glDeleteQueries glCreateShader glShaderSource glCompileShader
     glGetShaderiv glGetShaderInfoLog glDeleteShader glCreateProgram glAttachShader glLinkProgram

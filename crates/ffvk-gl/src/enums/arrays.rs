@@ -302,6 +302,16 @@ gl_enum! {
 }
 
 gl_enum! {
+    /// Types glFogCoordPointer takes (GL 1.4).
+    FogCoordType {
+        /// GL_FLOAT.
+        Float = gl::FLOAT,
+        /// GL_DOUBLE.
+        Double = gl::DOUBLE,
+    }
+}
+
+gl_enum! {
     /// Types glNormalPointer takes (integers normalised).
     NormalType {
         /// GL_BYTE.

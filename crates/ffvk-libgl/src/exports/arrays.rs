@@ -22,6 +22,8 @@ pub(super) fn pointer(c: &mut Ctx, kind: Kind, size: i32, ty: u32, stride: i32, 
             Kind::Normal => c.gl.normal_pointer_data(ty, stride, at),
             Kind::Color => c.gl.color_pointer_data(size, ty, stride, at),
             Kind::TexCoord => c.gl.tex_coord_pointer_data(size, ty, stride, at),
+            Kind::Secondary => c.gl.secondary_color_pointer_data(size, ty, stride, at),
+            Kind::FogCoord => c.gl.fog_coord_pointer_data(ty, stride, at),
         }
     }
 }
@@ -102,6 +104,10 @@ exports! { procs;
     glNormalPointer(ty: u32, stride: i32, p: *const c_void) => |c| pointer(c, Kind::Normal, 3, ty, stride, p);
     glColorPointer(size: i32, ty: u32, stride: i32, p: *const c_void) => |c| pointer(c, Kind::Color, size, ty, stride, p);
     glTexCoordPointer(size: i32, ty: u32, stride: i32, p: *const c_void) => |c| pointer(c, Kind::TexCoord, size, ty, stride, p);
+    glSecondaryColorPointer(size: i32, ty: u32, stride: i32, p: *const c_void) => |c| pointer(c, Kind::Secondary, size, ty, stride, p);
+    glSecondaryColorPointerEXT(size: i32, ty: u32, stride: i32, p: *const c_void) => |c| pointer(c, Kind::Secondary, size, ty, stride, p);
+    glFogCoordPointer(ty: u32, stride: i32, p: *const c_void) => |c| pointer(c, Kind::FogCoord, 1, ty, stride, p);
+    glFogCoordPointerEXT(ty: u32, stride: i32, p: *const c_void) => |c| pointer(c, Kind::FogCoord, 1, ty, stride, p);
     glDrawArrays(mode: u32, first: i32, count: i32) => |c| draw_arrays(c, mode, first, count);
     glDrawElements(mode: u32, count: i32, ty: u32, p: *const c_void) => |c| draw_elements(c, "glDrawElements", mode, count, ty, p);
     glDrawRangeElements(mode: u32, start: u32, end: u32, count: i32, ty: u32, p: *const c_void) => |c| {

@@ -108,6 +108,35 @@ forms! { procs;
     glColor4ui glColor4uiv: u32 [r, g, b, a] => |c, v| colour(c, &v, UI);
 }
 
+fn secondary(c: &mut Ctx, v: &[f64], n: Norm) {
+    if let [r, g, b] = *v {
+        c.gl.secondary_color3f(n(r) as f32, n(g) as f32, n(b) as f32)
+    }
+}
+
+forms! { procs_secondary;
+    glSecondaryColor3b glSecondaryColor3bv: i8 [r, g, b] => |c, v| secondary(c, &v, B);
+    glSecondaryColor3s glSecondaryColor3sv: i16 [r, g, b] => |c, v| secondary(c, &v, S);
+    glSecondaryColor3i glSecondaryColor3iv: i32 [r, g, b] => |c, v| secondary(c, &v, I);
+    glSecondaryColor3f glSecondaryColor3fv: f32 [r, g, b] => |c, v| secondary(c, &v, F);
+    glSecondaryColor3d glSecondaryColor3dv: f64 [r, g, b] => |c, v| secondary(c, &v, D);
+    glSecondaryColor3ub glSecondaryColor3ubv: u8 [r, g, b] => |c, v| secondary(c, &v, UB);
+    glSecondaryColor3us glSecondaryColor3usv: u16 [r, g, b] => |c, v| secondary(c, &v, US);
+    glSecondaryColor3ui glSecondaryColor3uiv: u32 [r, g, b] => |c, v| secondary(c, &v, UI);
+    glSecondaryColor3bEXT glSecondaryColor3bvEXT: i8 [r, g, b] => |c, v| secondary(c, &v, B);
+    glSecondaryColor3sEXT glSecondaryColor3svEXT: i16 [r, g, b] => |c, v| secondary(c, &v, S);
+    glSecondaryColor3iEXT glSecondaryColor3ivEXT: i32 [r, g, b] => |c, v| secondary(c, &v, I);
+    glSecondaryColor3fEXT glSecondaryColor3fvEXT: f32 [r, g, b] => |c, v| secondary(c, &v, F);
+    glSecondaryColor3dEXT glSecondaryColor3dvEXT: f64 [r, g, b] => |c, v| secondary(c, &v, D);
+    glSecondaryColor3ubEXT glSecondaryColor3ubvEXT: u8 [r, g, b] => |c, v| secondary(c, &v, UB);
+    glSecondaryColor3usEXT glSecondaryColor3usvEXT: u16 [r, g, b] => |c, v| secondary(c, &v, US);
+    glSecondaryColor3uiEXT glSecondaryColor3uivEXT: u32 [r, g, b] => |c, v| secondary(c, &v, UI);
+    glFogCoordf glFogCoordfv: f32 [f] => |c, v| c.gl.fog_coord_f(v[0] as f32);
+    glFogCoordd glFogCoorddv: f64 [f] => |c, v| c.gl.fog_coord_f(v[0] as f32);
+    glFogCoordfEXT glFogCoordfvEXT: f32 [f] => |c, v| c.gl.fog_coord_f(v[0] as f32);
+    glFogCoorddEXT glFogCoorddvEXT: f64 [f] => |c, v| c.gl.fog_coord_f(v[0] as f32);
+}
+
 forms! { procs_tex;
     glTexCoord1s glTexCoord1sv: i16 [s] => |c, v| tex_coord(c, &v);
     glTexCoord1i glTexCoord1iv: i32 [s] => |c, v| tex_coord(c, &v);

@@ -82,12 +82,13 @@ type Table = fn() -> Vec<(&'static str, usize)>;
 
 /// Every GL export by name.
 pub fn procs() -> Vec<(&'static str, usize)> {
-    let tables: [Table; 11] = [
+    let tables: [Table; 12] = [
         state::procs,
         state::procs_light,
         transform::procs,
         immediate::procs,
         immediate::procs_tex,
+        immediate::procs_secondary,
         immediate::procs_other,
         arrays::procs,
         buffers::procs,

@@ -66,6 +66,22 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
                 _ => g.tex_coord_pointer_data(size, ty, stride, data),
             }
         }
+        "glSecondaryColorPointer" | "glSecondaryColorPointerEXT" => {
+            let (size, ty, stride) = (a.i(0)?, a.u(1)?, a.i(2)?);
+            let data = match array_data(a, 3, st.buffers.array)? {
+                Ok(d) => d,
+                Err(why) => return Ok(Some(why)),
+            };
+            g.secondary_color_pointer_data(size, ty, stride, data);
+        }
+        "glFogCoordPointer" | "glFogCoordPointerEXT" => {
+            let (ty, stride) = (a.u(0)?, a.i(1)?);
+            let data = match array_data(a, 2, st.buffers.array)? {
+                Ok(d) => d,
+                Err(why) => return Ok(Some(why)),
+            };
+            g.fog_coord_pointer_data(ty, stride, data);
+        }
         "glNormalPointer" => {
             let (ty, stride) = (a.u(0)?, a.i(1)?);
             let data = match array_data(a, 2, st.buffers.array)? {

@@ -94,8 +94,15 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             };
             g.rect_d(x1, y1, x2, y2);
         }
+        // GL 1.4 fog coordinates (EXT_fog_coord's names too).
+        "glFogCoordf" | "glFogCoordd" | "glFogCoordfEXT" | "glFogCoorddEXT" => g.fog_coord_f(a.d(0)? as f32),
+        "glFogCoordfv" | "glFogCoorddv" | "glFogCoordfvEXT" | "glFogCoorddvEXT" => {
+            let f = Form { stem: "glFogCoord", n: 1, ty: "d", vector: true };
+            g.fog_coord_f(components(a, &f, 0)?[0] as f32)
+        }
         _ => {
-            let Some(f) = parse_form(name) else { return Ok(None) };
+            // EXT_secondary_color's names are the GL 1.4 ones with a suffix.
+            let Some(f) = parse_form(name.strip_suffix("EXT").unwrap_or(name)) else { return Ok(None) };
             match f.stem {
                 "glVertex" if f.n >= 2 => {
                     let c = components(a, &f, 0)?.map(|x| x as f32);
@@ -122,6 +129,10 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
                             g.color4f(c[0], c[1], c[2], c[3]);
                         }
                     }
+                }
+                "glSecondaryColor" if f.n == 3 => {
+                    let c = components(a, &f, 0)?.map(|x| normalise(f.ty, x) as f32);
+                    g.secondary_color3f(c[0], c[1], c[2]);
                 }
                 "glTexCoord" => {
                     let c = components(a, &f, 0)?.map(|x| x as f32);
