@@ -252,8 +252,8 @@ pub trait Gl {
     fn vertex4f(&mut self, x: f32, y: f32, z: f32, w: f32);
     /// glNormal3f.
     fn normal3f(&mut self, x: f32, y: f32, z: f32);
-    /// glEdgeFlag (stored and queryable; GL_FALSE does not hide edges yet and is
-    /// reported). The default does nothing.
+    /// glEdgeFlag (GL_FALSE hides the edges its vertex starts in polygon mode LINE/POINT).
+    /// The default does nothing.
     fn edge_flag(&mut self, flag: bool) {
         let _ = flag;
     }
@@ -833,6 +833,11 @@ pub trait Gl {
     /// The default does nothing.
     fn fog_coord_pointer_data(&mut self, ty: GLenum, stride: i32, data: ArrayData<'_>) {
         let _ = (ty, stride, data);
+    }
+    /// glEdgeFlagPointer (one GLboolean byte per element), from client bytes or an
+    /// ARRAY_BUFFER offset. The default does nothing.
+    fn edge_flag_pointer_data(&mut self, stride: i32, data: ArrayData<'_>) {
+        let _ = (stride, data);
     }
 }
 

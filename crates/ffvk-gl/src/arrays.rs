@@ -23,6 +23,8 @@ pub(crate) enum Which {
     Secondary,
     /// GL_FOG_COORDINATE_ARRAY (GL 1.4).
     FogCoord,
+    /// GL_EDGE_FLAG_ARRAY (GLboolean bytes).
+    EdgeFlag,
 }
 
 impl Which {
@@ -34,6 +36,7 @@ impl Which {
             Which::Normal => matches!(ty, T::Byte | T::Short | T::Int | T::Float | T::Double),
             Which::Color | Which::Secondary => true,
             Which::FogCoord => matches!(ty, T::Float | T::Double),
+            Which::EdgeFlag => ty == T::UnsignedByte,
         };
         let size_ok = match self {
             Which::Vertex => (2..=4).contains(&size),
@@ -42,7 +45,7 @@ impl Which {
             Which::TexCoord => (1..=4).contains(&size),
             // Mesa takes 3 or 4 (GL 2.1 says 3; the fourth is never read).
             Which::Secondary => (3..=4).contains(&size),
-            Which::FogCoord => size == 1,
+            Which::FogCoord | Which::EdgeFlag => size == 1,
         };
         (ty_ok, size_ok)
     }
@@ -57,6 +60,7 @@ fn array<B: Backend>(ctx: &mut GlContext<B>, which: Which) -> &mut ClientArray {
         Which::TexCoord => &mut c.tex[c.active],
         Which::Secondary => &mut c.extra.secondary,
         Which::FogCoord => &mut c.extra.fog,
+        Which::EdgeFlag => &mut c.extra.edge,
     }
 }
 
@@ -156,7 +160,7 @@ pub(crate) fn report_mapped<B: Backend>(ctx: &mut GlContext<B>) {
     let b = &ctx.buffers;
     let c = &ctx.client;
     let arrays = [&c.vertex, &c.normal, &c.color].into_iter().chain(c.tex.iter());
-    let arrays = arrays.chain([&c.extra.secondary, &c.extra.fog]);
+    let arrays = arrays.chain([&c.extra.secondary, &c.extra.fog, &c.extra.edge]);
     let mapped = arrays.filter(|a| a.enabled && a.buffer != 0).any(|a| b.is_mapped(a.buffer));
     if mapped {
         ctx.report(format_args!(
@@ -182,6 +186,8 @@ pub(crate) fn array_element<B: Backend>(ctx: &mut GlContext<B>, i: i32) {
     let (sec, fog) = (&c.extra.secondary, &c.extra.fog);
     let secondary = sec.enabled.then(|| sec.get(i, [0.0, 0.0, 0.0, 1.0], b)).flatten();
     let fog = fog.enabled.then(|| fog.get(i, [0.0; 4], b)).flatten();
+    let edge = &c.extra.edge;
+    let edge = edge.enabled.then(|| edge.get(i, [0.0; 4], b)).flatten();
     let vertex = c.vertex.enabled.then(|| c.vertex.get(i, [0.0, 0.0, 0.0, 1.0], b));
     if let Some(None) = vertex {
         return ctx.report(format_args!("glArrayElement({i}) is past the end of the vertex array; skipped"));
@@ -200,6 +206,9 @@ pub(crate) fn array_element<B: Backend>(ctx: &mut GlContext<B>, i: i32) {
     }
     if let Some(f) = fog {
         crate::seccolor::fog_coord_f(ctx, f[0]);
+    }
+    if let Some(e) = edge {
+        crate::edges::edge_flag(ctx, e[0] != 0.0);
     }
     if let Some(Some(p)) = vertex {
         crate::vertex::vertex4f(ctx, p[0], p[1], p[2], p[3]);
@@ -312,9 +321,9 @@ pub(crate) fn get_pointer<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum) -> 
         gl::TEXTURE_COORD_ARRAY_POINTER => &c.tex[c.active],
         gl::SECONDARY_COLOR_ARRAY_POINTER => &c.extra.secondary,
         gl::FOG_COORDINATE_ARRAY_POINTER => &c.extra.fog,
+        gl::EDGE_FLAG_ARRAY_POINTER => &c.extra.edge,
         // Arrays and buffers ffvk accepts but never reads: their pointers stay GL's 0.
         gl::INDEX_ARRAY_POINTER
-        | gl::EDGE_FLAG_ARRAY_POINTER
         | gl::FEEDBACK_BUFFER_POINTER
         | gl::SELECTION_BUFFER_POINTER => return Some(0),
         _ => {

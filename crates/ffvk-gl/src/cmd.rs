@@ -13,7 +13,7 @@ use crate::pixels::BaseFormat;
 use crate::state::UNITS;
 use crate::texture::{Completeness, TexParams, TexTarget};
 
-/// The one vertex format every draw uses (interleaved, 188 bytes).
+/// The one vertex format every draw uses (interleaved, 192 bytes).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 pub struct Vertex {
@@ -29,6 +29,9 @@ pub struct Vertex {
     pub secondary: [f32; 3],
     /// Fog coordinate (GL 1.4, read when FOG_COORDINATE_SOURCE is FOG_COORDINATE).
     pub fog_coord: f32,
+    /// glEdgeFlag (1: the edge starting here is a boundary edge); read on the CPU by the
+    /// polygon-mode outlines (`edges.rs`), never by a shader.
+    pub edge_flag: u32,
 }
 
 /// Per-draw uniform values, laid out exactly as `glsl/common.glsl`'s std140 block.
@@ -481,6 +484,6 @@ mod tests {
         assert_eq!(offset_of!(Vertex, tex), 44);
         assert_eq!(offset_of!(Vertex, secondary), 44 + 16 * crate::state::UNITS);
         assert_eq!(offset_of!(Vertex, fog_coord), 56 + 16 * crate::state::UNITS);
-        assert_eq!(size_of::<Vertex>(), 60 + 16 * crate::state::UNITS);
+        assert_eq!(size_of::<Vertex>(), 64 + 16 * crate::state::UNITS);
     }
 }

@@ -492,6 +492,7 @@ impl<B: Backend> GlContext<B> {
             tex: c.tex,
             secondary: [r, g, b],
             fog_coord: c.fog_coord,
+            edge_flag: c.edge_flag as u32,
         }
     }
 

@@ -1,6 +1,7 @@
-//! Polygon mode LINE / POINT on quads, quad strips and polygons: GL draws only the
-//! boundary edges (or the vertices) of the original polygon, never the diagonals of the
-//! triangles it is split into (GL 2.1 §3.5.4; edge flags are all true here). Vulkan's
+//! Polygon mode LINE / POINT on quads, quad strips and polygons, and on triangles with a
+//! GL_FALSE edge flag: GL draws only the boundary edges (or the vertices) of the original
+//! polygon whose starting vertex has its edge flag set, never the diagonals of the
+//! triangles it is split into (GL 2.1 §3.5.4, §2.6.2). Vulkan's
 //! polygon mode would outline each triangle, so these polygons are turned into line or
 //! point lists on the CPU, after the facing decision (culling) made per polygon from the
 //! current transform, as GL makes it in window coordinates.
@@ -10,18 +11,15 @@ use glam::{Mat4, Vec4};
 use crate::cmd::{Prim, Vertex};
 use crate::enums::{Face, FrontFace, PolygonMode, PrimitiveMode};
 
-/// glEdgeFlag (allowed between glBegin and glEnd). The flag is kept and queryable, but
-/// edges are not hidden by it yet: GL_FALSE is reported once.
+/// glEdgeFlag (allowed between glBegin and glEnd): each vertex carries the flag, and an
+/// edge (LINE) or vertex (POINT) whose starting vertex has GL_FALSE is not drawn for
+/// independent triangles, quads, quad strips (as llvmpipe) and polygons (GL 2.1 §2.6.2).
+/// Triangle strips and fans keep every edge (drawn by the GPU's polygon mode).
 pub(crate) fn edge_flag<B: crate::context::Backend>(ctx: &mut crate::context::GlContext<B>, flag: bool) {
-    if ctx.record(|| crate::lists::ListOp::EdgeFlag(flag)) {
-        return;
-    }
+    // Set while compiling too, as glColor: the list's vertices take it (glEndList of a
+    // GL_COMPILE list restores the current values).
+    ctx.record(|| crate::lists::ListOp::EdgeFlag(flag));
     ctx.current.edge_flag = flag;
-    if !flag {
-        ctx.report(format_args!(
-            "glEdgeFlag(GL_FALSE) is stored but not applied: polygon outlines still draw every boundary edge"
-        ));
-    }
 }
 
 /// Facing and culling of the polygons of a draw.
@@ -71,6 +69,7 @@ fn polygons(mode: PrimitiveMode, n: usize) -> Option<Vec<(Vec<usize>, usize)>> {
             (0..n.saturating_sub(2) / 2).map(|i| (vec![2 * i, 2 * i + 1, 2 * i + 3, 2 * i + 2], 2 * i + 3)).collect()
         }
         PrimitiveMode::Polygon if n >= 3 => vec![((0..n).collect(), 0)],
+        PrimitiveMode::Triangles => (0..n / 3).map(|t| ((3 * t..3 * t + 3).collect(), 3 * t + 2)).collect(),
         PrimitiveMode::Polygon => Vec::new(),
         _ => return None,
     })
@@ -88,6 +87,9 @@ pub fn outline(
     out: &mut Vec<Vertex>,
 ) -> Option<Prim> {
     let polys = polygons(mode, v.len())?;
+    // Quad strips too (GL 2.1 leaves them out; llvmpipe applies each quad's flags in the
+    // vertex order of `polygons`, measured in tests/tests/edge_flags.rs).
+    let shown = |i: usize| v[i].edge_flag != 0;
     for (idx, provoking) in polys {
         let pv: Vec<Vertex> = idx.iter().map(|&i| v[i]).collect();
         if facing.culled(&pv) {
@@ -97,14 +99,17 @@ pub fn outline(
             let mut x = v[i];
             if flat {
                 x.color = v[provoking].color;
+                x.secondary = v[provoking].secondary;
             }
             x
         };
         match pm {
-            PolygonMode::Point => out.extend(idx.iter().map(|&i| take(i))),
+            PolygonMode::Point => out.extend(idx.iter().filter(|&&i| shown(i)).map(|&i| take(i))),
             _ => {
                 for k in 0..idx.len() {
-                    out.extend_from_slice(&[take(idx[k]), take(idx[(k + 1) % idx.len()])]);
+                    if shown(idx[k]) {
+                        out.extend_from_slice(&[take(idx[k]), take(idx[(k + 1) % idx.len()])]);
+                    }
                 }
             }
         }
@@ -120,7 +125,12 @@ mod tests {
         [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]
             .iter()
             .enumerate()
-            .map(|(i, p)| Vertex { position: [p[0], p[1], 0.0, 1.0], color: [i as f32; 4], ..Vertex::default() })
+            .map(|(i, p)| Vertex {
+                position: [p[0], p[1], 0.0, 1.0],
+                color: [i as f32; 4],
+                edge_flag: 1,
+                ..Vertex::default()
+            })
             .collect()
     }
 
@@ -139,6 +149,23 @@ mod tests {
         let front = Facing { cull: Some(Face::Front), ..f };
         outline(PrimitiveMode::Quads, &quad(), PolygonMode::Point, &front, false, &mut out);
         assert!(out.is_empty(), "a CCW quad is front-facing and culled");
-        assert_eq!(outline(PrimitiveMode::Triangles, &quad(), PolygonMode::Line, &f, false, &mut out), None);
+        assert_eq!(outline(PrimitiveMode::TriangleStrip, &quad(), PolygonMode::Line, &f, false, &mut out), None);
+    }
+
+    #[test]
+    fn edge_flags_hide_the_edges_they_start() {
+        let f = Facing { mvp: Mat4::IDENTITY, front_face: FrontFace::Ccw, cull: None };
+        let mut v = quad();
+        v[1].edge_flag = 0;
+        let mut out = Vec::new();
+        outline(PrimitiveMode::Quads, &v, PolygonMode::Line, &f, false, &mut out);
+        let ids: Vec<f32> = out.iter().map(|v| v.color[0]).collect();
+        assert_eq!(ids, [0.0, 1.0, 2.0, 3.0, 3.0, 0.0]);
+        out.clear();
+        outline(PrimitiveMode::Polygon, &v, PolygonMode::Point, &f, false, &mut out);
+        assert_eq!(out.iter().map(|v| v.color[0]).collect::<Vec<_>>(), [0.0, 2.0, 3.0]);
+        out.clear();
+        outline(PrimitiveMode::QuadStrip, &v, PolygonMode::Point, &f, false, &mut out);
+        assert_eq!(out.len(), 3, "quad strips apply the flags, as llvmpipe");
     }
 }

@@ -804,6 +804,9 @@ impl<B: Backend> Gl for GlContext<B> {
     fn fog_coord_pointer_data(&mut self, ty: GLenum, stride: i32, data: ArrayData<'_>) {
         crate::seccolor::fog_coord_pointer(self, ty, stride, data)
     }
+    fn edge_flag_pointer_data(&mut self, stride: i32, data: ArrayData<'_>) {
+        crate::seccolor::edge_flag_pointer(self, stride, data)
+    }
     fn draw_elements_data(&mut self, mode: GLenum, count: i32, ty: GLenum, indices: ArrayData<'_>) {
         crate::arrays::draw_elements(self, mode, count, ty, indices)
     }

@@ -49,11 +49,13 @@ pub(crate) const SET_NORMAL: AttrMask = 2;
 pub(crate) const SET_SECONDARY: AttrMask = 1 << (2 + UNITS);
 /// The fog coordinate was set by the list.
 pub(crate) const SET_FOG_COORD: AttrMask = 1 << (3 + UNITS);
-/// Attribute bits: colour, normal, one per unit, secondary colour, fog coordinate.
-const ATTR_BITS: usize = 4 + UNITS;
+/// The edge flag was set by the list.
+pub(crate) const SET_EDGE_FLAG: AttrMask = 1 << (4 + UNITS);
+/// Attribute bits: colour, normal, one per unit, secondary colour, fog coordinate, edge flag.
+const ATTR_BITS: usize = 5 + UNITS;
 const _: () = assert!(ATTR_BITS <= AttrMask::BITS as usize);
 /// Every attribute.
-const SET_ALL: AttrMask = SET_COLOR | SET_NORMAL | (((1 << UNITS) - 1) << 2) | SET_SECONDARY | SET_FOG_COORD;
+const SET_ALL: AttrMask = SET_COLOR | SET_NORMAL | (((1 << UNITS) - 1) << 2) | SET_SECONDARY | SET_FOG_COORD | SET_EDGE_FLAG;
 
 /// The texture coordinates of `unit` were set by the list.
 pub(crate) const fn set_tex(unit: usize) -> AttrMask {
@@ -68,6 +70,7 @@ fn attr_bit(op: &ListOp) -> Option<AttrMask> {
         ListOp::TexCoord(u, _) => Some(set_tex(*u)),
         ListOp::SecondaryColor(_) => Some(SET_SECONDARY),
         ListOp::FogCoord(_) => Some(SET_FOG_COORD),
+        ListOp::EdgeFlag(_) => Some(SET_EDGE_FLAG),
         _ => None,
     }
 }
@@ -92,6 +95,9 @@ fn fill(v: &Vertex, set: AttrMask, cur: &Current) -> Vertex {
     }
     if set & SET_FOG_COORD == 0 {
         out.fog_coord = cur.fog_coord;
+    }
+    if set & SET_EDGE_FLAG == 0 {
+        out.edge_flag = cur.edge_flag as u32;
     }
     out
 }

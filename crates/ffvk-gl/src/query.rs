@@ -31,7 +31,8 @@ pub(crate) fn enabled_state<B: Backend>(ctx: &GlContext<B>, cap: GLenum) -> Opti
         ClientArray::SecondaryColorArray => c.extra.secondary.enabled,
         ClientArray::FogCoordArray => c.extra.fog.enabled,
         // Accepted and ignored by glEnableClientState: ffvk draws neither.
-        ClientArray::IndexArray | ClientArray::EdgeFlagArray => false,
+        ClientArray::EdgeFlagArray => c.extra.edge.enabled,
+        ClientArray::IndexArray => false,
     })
 }
 

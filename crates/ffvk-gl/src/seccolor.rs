@@ -6,6 +6,7 @@
 //! (GL 2.1 §3.9; lit, the sum adds the separate specular colour as before); the fog
 //! coordinate is the fog distance when GL_FOG_COORDINATE_SOURCE is GL_FOG_COORDINATE
 //! (§3.10). Which of them a draw reads is in the vertex key (`color_sum`, `fog_coord`).
+//! The edge-flag array lives here too (the flag itself is `edges.rs`'s).
 
 use crate::arrays::Which;
 use crate::consts as gl;
@@ -21,6 +22,8 @@ pub struct ExtraArrays {
     pub secondary: ClientArray,
     /// GL_FOG_COORDINATE_ARRAY.
     pub fog: ClientArray,
+    /// GL_EDGE_FLAG_ARRAY (GLboolean bytes; read by the polygon-mode outlines).
+    pub edge: ClientArray,
 }
 
 impl Default for ExtraArrays {
@@ -28,6 +31,7 @@ impl Default for ExtraArrays {
         Self {
             secondary: ClientArray { size: 3, ..ClientArray::default() },
             fog: ClientArray { size: 1, ..ClientArray::default() },
+            edge: ClientArray { size: 1, ty: crate::enums::ArrayType::UnsignedByte, ..ClientArray::default() },
         }
     }
 }
@@ -62,6 +66,11 @@ pub(crate) fn fog_coord_pointer<B: Backend>(ctx: &mut GlContext<B>, ty: GLenum, 
     crate::arrays::pointer(ctx, Which::FogCoord, 1, ty, stride, data)
 }
 
+/// glEdgeFlagPointer (GLboolean bytes, from client memory or an ARRAY_BUFFER offset).
+pub(crate) fn edge_flag_pointer<B: Backend>(ctx: &mut GlContext<B>, stride: i32, data: ArrayData<'_>) {
+    crate::arrays::pointer(ctx, Which::EdgeFlag, 1, gl::UNSIGNED_BYTE, stride, data)
+}
+
 /// The glGet values of this module (None: not one of them).
 pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f32>> {
     let (cur, x) = (&ctx.current, &ctx.client.extra);
@@ -76,6 +85,8 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::FOG_COORDINATE_ARRAY_TYPE => Some(vec![x.fog.ty.gl() as f32]),
         gl::FOG_COORDINATE_ARRAY_STRIDE => one(x.fog.stride),
         gl::FOG_COORDINATE_ARRAY_BUFFER_BINDING => one(x.fog.buffer as usize),
+        gl::EDGE_FLAG_ARRAY_STRIDE => one(x.edge.stride),
+        gl::EDGE_FLAG_ARRAY_BUFFER_BINDING => one(x.edge.buffer as usize),
         _ => None,
     }
 }

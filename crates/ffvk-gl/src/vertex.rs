@@ -10,7 +10,7 @@ use crate::cmd::{Prim, Vertex};
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::enums::PrimitiveMode;
-use crate::lists::{set_tex, AttrMask, SET_COLOR, SET_FOG_COORD, SET_NORMAL, SET_SECONDARY};
+use crate::lists::{set_tex, AttrMask, SET_COLOR, SET_EDGE_FLAG, SET_FOG_COORD, SET_NORMAL, SET_SECONDARY};
 use crate::{ArrayData, GLenum, Gl};
 
 /// A FLOAT client array as bytes (the `&[f32]` pointer calls).
@@ -31,7 +31,8 @@ pub(crate) fn client_state<B: Backend>(ctx: &mut GlContext<B>, array: GLenum, on
         gl::TEXTURE_COORD_ARRAY => c.tex[c.active].enabled = on,
         gl::SECONDARY_COLOR_ARRAY => c.extra.secondary.enabled = on,
         gl::FOG_COORDINATE_ARRAY => c.extra.fog.enabled = on,
-        gl::INDEX_ARRAY | gl::EDGE_FLAG_ARRAY => {}
+        gl::EDGE_FLAG_ARRAY => c.extra.edge.enabled = on,
+        gl::INDEX_ARRAY => {}
         _ => ctx.set_error(gl::INVALID_ENUM),
     }
 }
@@ -57,7 +58,7 @@ fn draw_vertices_from<B: Backend>(
         return;
     }
     let flat = indexed || ctx.raster.shade_model == crate::enums::ShadeModel::Flat;
-    if let Some((pm, facing)) = outline_facing(ctx, mode) {
+    if let Some((pm, facing)) = outline_facing(ctx, mode, verts) {
         return ctx.emit_with(|out| crate::edges::outline(mode, verts, pm, &facing, flat, out).unwrap_or(Prim::Lines));
     }
     let stipple = ctx.raster.lines.stipple;
@@ -71,7 +72,7 @@ pub(crate) fn draw_listed<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMod
     if ctx.record_draw(mode, verts, 0) {
         return;
     }
-    if let Some((pm, facing)) = outline_facing(ctx, mode) {
+    if let Some((pm, facing)) = outline_facing(ctx, mode, verts) {
         let flat = ctx.raster.shade_model == crate::enums::ShadeModel::Flat;
         return ctx.emit_with(|out| crate::edges::outline(mode, verts, pm, &facing, flat, out).unwrap_or(Prim::Lines));
     }
@@ -80,7 +81,8 @@ pub(crate) fn draw_listed<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMod
 }
 
 /// Quads, quad strips and polygons in polygon mode LINE or POINT (both faces alike) are
-/// outlined on the CPU (no triangulation diagonals): the mode and the facing test, or
+/// outlined on the CPU (no triangulation diagonals), and so are independent triangles with
+/// a GL_FALSE edge flag (the edges it starts are hidden): the mode and the facing test, or
 /// None where the triangle path stays — polygon offset (its depth slope is the
 /// triangle's), two-sided or flat lighting (colours chosen by the rasteriser's facing or
 /// provoking vertex), per-face modes and cube captures; there the diagonals show, and
@@ -88,12 +90,14 @@ pub(crate) fn draw_listed<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMod
 fn outline_facing<B: Backend>(
     ctx: &mut GlContext<B>,
     mode: PrimitiveMode,
+    verts: &[Vertex],
 ) -> Option<(crate::enums::PolygonMode, crate::edges::Facing)> {
     use crate::enums::PolygonMode;
     let r = &ctx.raster;
     let pm = r.fixed.polygon_mode;
+    let hidden_edge = mode == PrimitiveMode::Triangles && verts.iter().any(|v| v.edge_flag == 0);
     if pm == [PolygonMode::Fill; 2]
-        || !matches!(mode, PrimitiveMode::Quads | PrimitiveMode::QuadStrip | PrimitiveMode::Polygon)
+        || !(hidden_edge || matches!(mode, PrimitiveMode::Quads | PrimitiveMode::QuadStrip | PrimitiveMode::Polygon))
     {
         return None;
     }
@@ -103,7 +107,7 @@ fn outline_facing<B: Backend>(
     if pm[0] != pm[1] || lit_by_raster || offset || ctx.capture.is_some() {
         ctx.report(format_args!(
             "glPolygonMode LINE/POINT on quads and polygons with per-face modes, polygon offset, \
-             two-sided or flat lighting draws the triangulation's diagonals too"
+             two-sided or flat lighting draws the triangulation's diagonals (and edges a GL_FALSE edge flag hides) too"
         ));
         return None;
     }
@@ -150,6 +154,10 @@ pub(crate) fn draw_indexed<B: Backend>(
     if fog.enabled {
         from_arrays |= SET_FOG_COORD;
     }
+    let edge = &c.extra.edge;
+    if edge.enabled {
+        from_arrays |= SET_EDGE_FLAG;
+    }
     // Reuse the context's scratch array: no allocation per draw in the steady state.
     let mut verts = std::mem::take(&mut ctx.scratch);
     verts.clear();
@@ -179,6 +187,9 @@ pub(crate) fn draw_indexed<B: Backend>(
         }
         if fog.enabled {
             v.fog_coord = fog.get(i, [cur.fog_coord; 4], bufs).map_or(cur.fog_coord, |f| f[0]);
+        }
+        if edge.enabled {
+            v.edge_flag = edge.get(i, [0.0; 4], bufs).map_or(cur.edge_flag, |e| e[0] != 0.0) as u32;
         }
         verts.push(v);
     }

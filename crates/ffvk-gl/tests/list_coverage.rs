@@ -381,6 +381,7 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("secondary_color3f", Compiled, none, |g| { g.secondary_color3f(0.5, 0.25, 0.125); String::new() }),
     ("fog_coord_f", Compiled, none, |g| { g.fog_coord_f(2.5); String::new() }),
     ("secondary_color_pointer_data", Immediate, |g| arrays_with(g, gl::SECONDARY_COLOR_ARRAY), |g| { g.secondary_color_pointer_data(3, gl::UNSIGNED_BYTE, 0, ffvk_gl::ArrayData::Client(&[255, 0, 0, 0, 255, 0, 0, 0, 255])); String::new() }),
+    ("edge_flag_pointer_data", Immediate, |g| { g.polygon_mode(gl::FRONT_AND_BACK, gl::LINE); arrays_with(g, gl::EDGE_FLAG_ARRAY) }, |g| { g.edge_flag_pointer_data(0, ffvk_gl::ArrayData::Client(&[1, 0, 1])); String::new() }),
     ("fog_coord_pointer_data", Immediate, |g| arrays_with(g, gl::FOG_COORDINATE_ARRAY), |g| { g.fog_coord_pointer_data(gl::FLOAT, 0, ffvk_gl::ArrayData::Client(&f32_bytes(&[1.0, 2.0, 3.0]))); String::new() }),
 ];
 

@@ -28,8 +28,10 @@ pub struct ClientArrays {
     /// GL 1.4 secondary colour and fog coordinate arrays.
     secondary: Option<Array>,
     fog_coord: Option<Array>,
+    edge_flag: Option<Array>,
     on_secondary: bool,
     on_fog_coord: bool,
+    on_edge_flag: bool,
     on_vertex: bool,
     on_normal: bool,
     on_color: bool,
@@ -72,6 +74,8 @@ pub enum Kind {
     Secondary,
     /// glFogCoordPointer.
     FogCoord,
+    /// glEdgeFlagPointer (GLboolean bytes).
+    EdgeFlag,
 }
 
 impl ClientArrays {
@@ -83,13 +87,14 @@ impl ClientArrays {
             Kind::Color => 3..=4,
             Kind::TexCoord => 1..=4,
             Kind::Secondary => 3..=4,
-            Kind::FogCoord => 1..=1,
+            Kind::FogCoord | Kind::EdgeFlag => 1..=1,
         };
         let ty_ok = match kind {
             Kind::Vertex | Kind::TexCoord => matches!(ty, gl::SHORT | gl::INT | gl::FLOAT | gl::DOUBLE),
             Kind::Normal => matches!(ty, gl::BYTE | gl::SHORT | gl::INT | gl::FLOAT | gl::DOUBLE),
             Kind::Color | Kind::Secondary => comp_size(ty).is_some(),
             Kind::FogCoord => matches!(ty, gl::FLOAT | gl::DOUBLE),
+            Kind::EdgeFlag => ty == gl::UNSIGNED_BYTE,
         };
         if !sizes.contains(&size) || stride < 0 {
             return gl::INVALID_VALUE;
@@ -105,6 +110,7 @@ impl ClientArrays {
             Kind::Color => self.color = a,
             Kind::Secondary => self.secondary = a,
             Kind::FogCoord => self.fog_coord = a,
+            Kind::EdgeFlag => self.edge_flag = a,
             Kind::TexCoord => {
                 if let Some(t) = self.tex.get_mut(self.unit) {
                     *t = a
@@ -122,6 +128,7 @@ impl ClientArrays {
             gl::COLOR_ARRAY => self.on_color = on,
             gl::SECONDARY_COLOR_ARRAY => self.on_secondary = on,
             gl::FOG_COORDINATE_ARRAY => self.on_fog_coord = on,
+            gl::EDGE_FLAG_ARRAY => self.on_edge_flag = on,
             gl::TEXTURE_COORD_ARRAY => {
                 if let Some(t) = self.on_tex.get_mut(self.unit) {
                     *t = on
@@ -137,6 +144,7 @@ impl ClientArrays {
             (self.on_color, Kind::Color, self.color),
             (self.on_secondary, Kind::Secondary, self.secondary),
             (self.on_fog_coord, Kind::FogCoord, self.fog_coord),
+            (self.on_edge_flag, Kind::EdgeFlag, self.edge_flag),
         ]);
         let fixed = fixed.filter_map(|(on, k, a)| Some((k, 0, a.filter(|_| on)?)));
         let tex = (0..UNITS).filter_map(|u| Some((Kind::TexCoord, u, self.tex[u].filter(|_| self.on_tex[u])?)));
@@ -153,6 +161,7 @@ impl ClientArrays {
             gl::TEXTURE_COORD_ARRAY_POINTER => self.tex.get(self.unit).copied().flatten(),
             gl::SECONDARY_COLOR_ARRAY_POINTER => self.secondary,
             gl::FOG_COORDINATE_ARRAY_POINTER => self.fog_coord,
+            gl::EDGE_FLAG_ARRAY_POINTER => self.edge_flag,
             _ => return None,
         };
         Some(a.map_or(std::ptr::null(), |a| a.ptr))
@@ -166,6 +175,7 @@ impl ClientArrays {
             (self.on_color, self.color),
             (self.on_secondary, self.secondary),
             (self.on_fog_coord, self.fog_coord),
+            (self.on_edge_flag, self.edge_flag),
         ];
         let tex = (0..UNITS).map(|u| (self.on_tex[u], self.tex[u]));
         fixed.into_iter().chain(tex).any(|(on, a)| on && a.is_some_and(|a| a.in_buffer))
@@ -201,6 +211,10 @@ impl ClientArrays {
                     g.client_active_texture(gl::TEXTURE0 + unit as u32);
                     g.tex_coord_pointer(size, 0, &data);
                 }
+                Kind::EdgeFlag => {
+                    let b: Vec<u8> = data.iter().map(|&f| u8::from(f != 0.0)).collect();
+                    g.edge_flag_pointer_data(0, ArrayData::Client(&b))
+                }
                 Kind::Secondary | Kind::FogCoord => {
                     let b: Vec<u8> = data.iter().flat_map(|f| f.to_ne_bytes()).collect();
                     let b = ArrayData::Client(&b);
@@ -227,6 +241,7 @@ impl ClientArrays {
                 (Kind::Color, [r, gg, b, al]) => g.color4f(*r, *gg, *b, *al),
                 (Kind::Secondary, [r, gg, b, ..]) => g.secondary_color3f(*r, *gg, *b),
                 (Kind::FogCoord, [f]) => g.fog_coord_f(*f),
+                (Kind::EdgeFlag, [e]) => g.edge_flag(*e != 0.0),
                 (Kind::TexCoord, c) => {
                     let mut t = [0.0, 0.0, 0.0, 1.0];
                     t[..c.len()].copy_from_slice(c);

@@ -33,7 +33,7 @@ macro_rules! stubs {
 }
 
 stubs! {
-    glBitmap glTexImage3D glTexSubImage3D glGetTexImage glEdgeFlagPointer glIndexi glIndexf
+    glBitmap glTexImage3D glTexSubImage3D glGetTexImage glIndexi glIndexf
     glIndexPointer glClearIndex glClearAccum glAccum glSelectBuffer glRenderMode glInitNames
     glPushName glPopName glLoadName glPassThrough glFeedbackBuffer glEvalCoord1f glEvalCoord2f
     glMap1f glMap2f glMapGrid1f glMapGrid2f glEvalMesh1 glEvalMesh2 glPixelTransferf

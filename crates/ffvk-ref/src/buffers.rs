@@ -45,6 +45,7 @@ impl RefGl {
             (ArrayKind::Color, c::COLOR_ARRAY_BUFFER_BINDING),
             (ArrayKind::Secondary, c::SECONDARY_COLOR_ARRAY_BUFFER_BINDING),
             (ArrayKind::FogCoord, c::FOG_COORDINATE_ARRAY_BUFFER_BINDING),
+            (ArrayKind::EdgeFlag, c::EDGE_FLAG_ARRAY_BUFFER_BINDING),
         ];
         for (kind, pname) in fixed {
             if self.get_int(pname) == 0 && self.arrays.capacity(kind) == usize::MAX {

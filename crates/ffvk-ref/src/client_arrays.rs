@@ -17,6 +17,8 @@ pub(crate) enum ArrayKind {
     Secondary,
     /// GL_FOG_COORDINATE_ARRAY (GL 1.4).
     FogCoord,
+    /// GL_EDGE_FLAG_ARRAY.
+    EdgeFlag,
 }
 
 /// One owned array and the layout GL was told about, or the marker of an array that
@@ -83,7 +85,7 @@ pub(crate) fn gl_accepts(kind: ArrayKind, size: i32, stride: i32) -> bool {
         ArrayKind::Color => (3..=4).contains(&size),
         ArrayKind::TexCoord(_) => (1..=4).contains(&size),
         ArrayKind::Secondary => (3..=4).contains(&size),
-        ArrayKind::FogCoord => size == 1,
+        ArrayKind::FogCoord | ArrayKind::EdgeFlag => size == 1,
     };
     size_ok && stride >= 0
 }
@@ -97,6 +99,7 @@ pub(crate) struct ClientArrays {
     tex_coords: Vec<Option<ClientArray>>,
     secondary: Option<ClientArray>,
     fog_coord: Option<ClientArray>,
+    edge_flag: Option<ClientArray>,
 }
 
 impl ClientArrays {
@@ -109,6 +112,7 @@ impl ClientArrays {
             ArrayKind::TexCoord(unit) => self.tex_coords.get(unit).and_then(Option::as_ref),
             ArrayKind::Secondary => self.secondary.as_ref(),
             ArrayKind::FogCoord => self.fog_coord.as_ref(),
+            ArrayKind::EdgeFlag => self.edge_flag.as_ref(),
         }
     }
 
@@ -126,6 +130,7 @@ impl ClientArrays {
             }
             ArrayKind::Secondary => &mut self.secondary,
             ArrayKind::FogCoord => &mut self.fog_coord,
+            ArrayKind::EdgeFlag => &mut self.edge_flag,
         };
         *slot = Some(array);
     }
@@ -139,13 +144,15 @@ impl ClientArrays {
             ArrayKind::TexCoord(unit) => self.tex_coords.get_mut(unit).and_then(Option::take),
             ArrayKind::Secondary => self.secondary.take(),
             ArrayKind::FogCoord => self.fog_coord.take(),
+            ArrayKind::EdgeFlag => self.edge_flag.take(),
         }
     }
 
     /// Whether every copy held (enabled or not: GL cannot be asked inside glBegin/glEnd)
     /// covers `vertices` vertices.
     pub(crate) fn all_cover(&self, vertices: usize) -> bool {
-        let fixed = [&self.vertex, &self.normal, &self.color, &self.secondary, &self.fog_coord].into_iter();
+        let fixed = [&self.vertex, &self.normal, &self.color, &self.secondary, &self.fog_coord, &self.edge_flag];
+        let fixed = fixed.into_iter();
         fixed.chain(self.tex_coords.iter()).flatten().all(|a| a.vertex_capacity() >= vertices)
     }
 

@@ -9,7 +9,7 @@ use std::ffi::c_void;
 
 /// Arrays the trait has no pointer call for: if a scene enables one, GL would read
 /// through a null pointer, so such draws are refused.
-const UNSUPPORTED_ARRAYS: [u32; 2] = [c::INDEX_ARRAY, c::EDGE_FLAG_ARRAY];
+const UNSUPPORTED_ARRAYS: [u32; 1] = [c::INDEX_ARRAY];
 
 impl RefGl {
     /// Client texture unit (0-based) that glTexCoordPointer currently targets.
@@ -73,6 +73,7 @@ impl RefGl {
                 ArrayKind::TexCoord(_) => g.TexCoordPointer(size, ty, stride, ptr),
                 ArrayKind::Secondary => g.SecondaryColorPointer(size, ty, stride, ptr),
                 ArrayKind::FogCoord => g.FogCoordPointer(ty, stride, ptr),
+                ArrayKind::EdgeFlag => g.EdgeFlagPointer(stride, ptr),
             }
         }
         if rebind != 0 {
@@ -92,6 +93,7 @@ impl RefGl {
                 ArrayKind::TexCoord(_) => c::TEXTURE_COORD_ARRAY_POINTER,
                 ArrayKind::Secondary => c::SECONDARY_COLOR_ARRAY_POINTER,
                 ArrayKind::FogCoord => c::FOG_COORDINATE_ARRAY_POINTER,
+                ArrayKind::EdgeFlag => c::EDGE_FLAG_ARRAY_POINTER,
             };
             let mut got: *mut c_void = std::ptr::null_mut();
             let g = self.current();
@@ -123,6 +125,7 @@ impl RefGl {
             (c::COLOR_ARRAY, ArrayKind::Color),
             (c::SECONDARY_COLOR_ARRAY, ArrayKind::Secondary),
             (c::FOG_COORDINATE_ARRAY, ArrayKind::FogCoord),
+            (c::EDGE_FLAG_ARRAY, ArrayKind::EdgeFlag),
         ];
         for (cap, kind) in fixed {
             if is_enabled(cap) && self.arrays.capacity(kind) < vertices {

@@ -556,6 +556,9 @@ impl Gl for RefGl {
     fn fog_coord_pointer_data(&mut self, ty: GLenum, stride: i32, data: ffvk_gl::ArrayData<'_>) {
         self.set_array_data(ArrayKind::FogCoord, 1, ty, stride, data)
     }
+    fn edge_flag_pointer_data(&mut self, stride: i32, data: ffvk_gl::ArrayData<'_>) {
+        self.set_array_data(ArrayKind::EdgeFlag, 1, c::UNSIGNED_BYTE, stride, data)
+    }
     fn array_element(&mut self, i: i32) {
         // GL reads element `i` of each enabled array now: forwarded only when every copy
         // held covers it (GL cannot be asked which arrays are enabled inside glBegin/glEnd;

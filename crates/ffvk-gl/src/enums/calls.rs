@@ -7,8 +7,8 @@ use crate::consts as gl;
 use crate::GLenum;
 
 gl_enum! {
-    /// glEnableClientState/glDisableClientState's client arrays (INDEX and EDGE_FLAG are
-    /// accepted for ported code and ignored: ffvk draws neither).
+    /// glEnableClientState/glDisableClientState's client arrays (INDEX is accepted for
+    /// ported code and ignored: ffvk has no colour-index mode).
     ClientArray {
         /// GL_VERTEX_ARRAY.
         VertexArray = gl::VERTEX_ARRAY,
@@ -20,7 +20,7 @@ gl_enum! {
         TextureCoordArray = gl::TEXTURE_COORD_ARRAY,
         /// GL_INDEX_ARRAY (accepted, ignored).
         IndexArray = gl::INDEX_ARRAY,
-        /// GL_EDGE_FLAG_ARRAY (accepted, ignored).
+        /// GL_EDGE_FLAG_ARRAY.
         EdgeFlagArray = gl::EDGE_FLAG_ARRAY,
         /// GL_SECONDARY_COLOR_ARRAY (GL 1.4).
         SecondaryColorArray = gl::SECONDARY_COLOR_ARRAY,

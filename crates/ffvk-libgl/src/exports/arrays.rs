@@ -24,6 +24,7 @@ pub(super) fn pointer(c: &mut Ctx, kind: Kind, size: i32, ty: u32, stride: i32, 
             Kind::TexCoord => c.gl.tex_coord_pointer_data(size, ty, stride, at),
             Kind::Secondary => c.gl.secondary_color_pointer_data(size, ty, stride, at),
             Kind::FogCoord => c.gl.fog_coord_pointer_data(ty, stride, at),
+            Kind::EdgeFlag => c.gl.edge_flag_pointer_data(stride, at),
         }
     }
 }
@@ -106,6 +107,7 @@ exports! { procs;
     glTexCoordPointer(size: i32, ty: u32, stride: i32, p: *const c_void) => |c| pointer(c, Kind::TexCoord, size, ty, stride, p);
     glSecondaryColorPointer(size: i32, ty: u32, stride: i32, p: *const c_void) => |c| pointer(c, Kind::Secondary, size, ty, stride, p);
     glSecondaryColorPointerEXT(size: i32, ty: u32, stride: i32, p: *const c_void) => |c| pointer(c, Kind::Secondary, size, ty, stride, p);
+    glEdgeFlagPointer(stride: i32, p: *const c_void) => |c| pointer(c, Kind::EdgeFlag, 1, gl::UNSIGNED_BYTE, stride, p);
     glFogCoordPointer(ty: u32, stride: i32, p: *const c_void) => |c| pointer(c, Kind::FogCoord, 1, ty, stride, p);
     glFogCoordPointerEXT(ty: u32, stride: i32, p: *const c_void) => |c| pointer(c, Kind::FogCoord, 1, ty, stride, p);
     glDrawArrays(mode: u32, first: i32, count: i32) => |c| draw_arrays(c, mode, first, count);

@@ -74,6 +74,14 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             };
             g.secondary_color_pointer_data(size, ty, stride, data);
         }
+        "glEdgeFlagPointer" => {
+            let stride = a.i(0)?;
+            let data = match array_data(a, 1, st.buffers.array)? {
+                Ok(d) => d,
+                Err(why) => return Ok(Some(why)),
+            };
+            g.edge_flag_pointer_data(stride, data);
+        }
         "glFogCoordPointer" | "glFogCoordPointerEXT" => {
             let (ty, stride) = (a.u(0)?, a.i(1)?);
             let data = match array_data(a, 2, st.buffers.array)? {

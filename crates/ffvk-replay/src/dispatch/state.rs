@@ -61,6 +61,7 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, _st: &mut GlState) -> Resu
             _ => return Ok(Some(super::unsupported_because(a, "a stipple mask not recorded as a blob"))),
         },
         "glEdgeFlag" => g.edge_flag(a.b(0)?),
+        "glEdgeFlagv" => g.edge_flag(a.doubles(0)?.first().is_some_and(|&v| v != 0.0)),
         "glLineStipple" => g.line_stipple(a.i(0)?, a.u(1)? as u16),
         "glPolygonMode" => g.polygon_mode(a.u(0)?, a.u(1)?),
         "glHint" => g.hint(a.u(0)?, a.u(1)?),
