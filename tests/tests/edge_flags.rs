@@ -17,9 +17,8 @@ fn shapes(g: &mut dyn Gl, hide: bool) {
     let flag = |g: &mut dyn Gl, off: bool| g.edge_flag(!(hide && off));
     g.color3f(1.0, 0.9, 0.3);
     g.begin(gl::TRIANGLES);
-    for (i, (x, y)) in [(6.0, 6.0), (36.0, 6.0), (36.0, 36.0), (6.0, 6.0), (36.0, 36.0), (6.0, 36.0)]
-        .into_iter()
-        .enumerate()
+    for (i, (x, y)) in
+        [(6.0, 6.0), (36.0, 6.0), (36.0, 36.0), (6.0, 6.0), (36.0, 36.0), (6.0, 36.0)].into_iter().enumerate()
     {
         // Edges 2→0 of the first and 0→1 of the second are the shared diagonal.
         flag(g, i == 2 || i == 3);
@@ -51,7 +50,10 @@ fn shapes(g: &mut dyn Gl, hide: bool) {
     g.edge_flag(true);
 }
 
-fn scene(mode: u32, list: bool) -> impl Fn(bool) -> Box<dyn Fn(&mut dyn Gl)> {
+/// A scene drawn with every flag of `shapes` set, or with some GL_FALSE.
+type Scene = Box<dyn Fn(&mut dyn Gl)>;
+
+fn scene(mode: u32, list: bool) -> impl Fn(bool) -> Scene {
     move |hide: bool| {
         Box::new(move |g: &mut dyn Gl| {
             ortho_window(g, W, H);

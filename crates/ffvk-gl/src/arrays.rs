@@ -323,9 +323,7 @@ pub(crate) fn get_pointer<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum) -> 
         gl::FOG_COORDINATE_ARRAY_POINTER => &c.extra.fog,
         gl::EDGE_FLAG_ARRAY_POINTER => &c.extra.edge,
         // Arrays and buffers ffvk accepts but never reads: their pointers stay GL's 0.
-        gl::INDEX_ARRAY_POINTER
-        | gl::FEEDBACK_BUFFER_POINTER
-        | gl::SELECTION_BUFFER_POINTER => return Some(0),
+        gl::INDEX_ARRAY_POINTER | gl::FEEDBACK_BUFFER_POINTER | gl::SELECTION_BUFFER_POINTER => return Some(0),
         _ => {
             ctx.set_error(gl::INVALID_ENUM);
             return None;

@@ -55,7 +55,8 @@ pub(crate) const SET_EDGE_FLAG: AttrMask = 1 << (4 + UNITS);
 const ATTR_BITS: usize = 5 + UNITS;
 const _: () = assert!(ATTR_BITS <= AttrMask::BITS as usize);
 /// Every attribute.
-const SET_ALL: AttrMask = SET_COLOR | SET_NORMAL | (((1 << UNITS) - 1) << 2) | SET_SECONDARY | SET_FOG_COORD | SET_EDGE_FLAG;
+const SET_ALL: AttrMask =
+    SET_COLOR | SET_NORMAL | (((1 << UNITS) - 1) << 2) | SET_SECONDARY | SET_FOG_COORD | SET_EDGE_FLAG;
 
 /// The texture coordinates of `unit` were set by the list.
 pub(crate) const fn set_tex(unit: usize) -> AttrMask {

@@ -434,7 +434,9 @@ impl ClientState {
     /// Calls `f` on every array.
     pub(crate) fn for_each_array(&mut self, mut f: impl FnMut(&mut ClientArray)) {
         let extra = [&mut self.extra.secondary, &mut self.extra.fog, &mut self.extra.edge];
-        for a in [&mut self.vertex, &mut self.normal, &mut self.color].into_iter().chain(self.tex.iter_mut()).chain(extra) {
+        for a in
+            [&mut self.vertex, &mut self.normal, &mut self.color].into_iter().chain(self.tex.iter_mut()).chain(extra)
+        {
             f(a)
         }
     }

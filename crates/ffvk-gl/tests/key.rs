@@ -158,14 +158,22 @@ const CHANGES: &[Change] = &[
     ),
     ("fog values are uniforms", |g| g.fog_f(gl::FOG_DENSITY, 0.5), |_, _| {}),
     ("colour sum", |g| g.enable(gl::COLOR_SUM), |v, f| (v.color_sum, f.separate_specular_color) = (true, true)),
-    ("colour sum lit: the lighting key only", |g| {
-        g.enable(gl::COLOR_SUM);
-        g.enable(gl::LIGHTING);
-    }, |v, _| v.light.enabled = true),
-    ("secondary colour and fog coordinate values are vertex data", |g| {
-        g.secondary_color3f(1.0, 0.0, 0.0);
-        g.fog_coord_f(3.0);
-    }, |_, _| {}),
+    (
+        "colour sum lit: the lighting key only",
+        |g| {
+            g.enable(gl::COLOR_SUM);
+            g.enable(gl::LIGHTING);
+        },
+        |v, _| v.light.enabled = true,
+    ),
+    (
+        "secondary colour and fog coordinate values are vertex data",
+        |g| {
+            g.secondary_color3f(1.0, 0.0, 0.0);
+            g.fog_coord_f(3.0);
+        },
+        |_, _| {},
+    ),
     (
         "fog from the fog coordinate",
         |g| {
