@@ -299,8 +299,8 @@ pub trait Gl {
     fn vertex4f(&mut self, x: f32, y: f32, z: f32, w: f32);
     /// glNormal3f.
     fn normal3f(&mut self, x: f32, y: f32, z: f32);
-    /// glEdgeFlag (stored and queryable; GL_FALSE does not hide edges yet and is
-    /// reported). The default does nothing.
+    /// glEdgeFlag (GL_FALSE hides the edges its vertex starts in polygon mode LINE/POINT).
+    /// The default does nothing.
     fn edge_flag(&mut self, flag: bool) {
         let _ = flag;
     }
@@ -1114,6 +1114,31 @@ pub trait Gl {
     /// Mesa records INVALID_OPERATION). The default does nothing.
     fn imaging(&mut self, call: crate::imaging::ImagingCall) {
         let _ = call;
+    }
+    // ---- secondary colour and fog coordinates (GL 1.4) --------------------------------
+    /// glSecondaryColor3f (CURRENT_SECONDARY_COLOR; integer forms normalise as glColor).
+    /// The default does nothing.
+    fn secondary_color3f(&mut self, r: f32, g: f32, b: f32) {
+        let _ = (r, g, b);
+    }
+    /// glSecondaryColorPointer of any GL type (integers normalised), from client bytes or
+    /// an ARRAY_BUFFER offset. The default does nothing.
+    fn secondary_color_pointer_data(&mut self, size: i32, ty: GLenum, stride: i32, data: ArrayData<'_>) {
+        let _ = (size, ty, stride, data);
+    }
+    /// glFogCoordf (CURRENT_FOG_COORDINATE). The default does nothing.
+    fn fog_coord_f(&mut self, coord: f32) {
+        let _ = coord;
+    }
+    /// glFogCoordPointer (FLOAT or DOUBLE), from client bytes or an ARRAY_BUFFER offset.
+    /// The default does nothing.
+    fn fog_coord_pointer_data(&mut self, ty: GLenum, stride: i32, data: ArrayData<'_>) {
+        let _ = (ty, stride, data);
+    }
+    /// glEdgeFlagPointer (one GLboolean byte per element), from client bytes or an
+    /// ARRAY_BUFFER offset. The default does nothing.
+    fn edge_flag_pointer_data(&mut self, stride: i32, data: ArrayData<'_>) {
+        let _ = (stride, data);
     }
 }
 

@@ -50,6 +50,7 @@ pub mod queries;
 mod query;
 mod raster;
 pub mod select;
+pub mod seccolor;
 pub mod state;
 pub mod stencil;
 pub mod stipple;

@@ -28,9 +28,11 @@ pub(crate) fn enabled_state<B: Backend>(ctx: &GlContext<B>, cap: GLenum) -> Opti
         ClientArray::NormalArray => c.normal.enabled,
         ClientArray::ColorArray => c.color.enabled,
         ClientArray::TextureCoordArray => c.tex[c.active].enabled,
+        ClientArray::SecondaryColorArray => c.extra.secondary.enabled,
+        ClientArray::FogCoordArray => c.extra.fog.enabled,
         // Accepted and ignored by glEnableClientState: ffvk draws neither.
         ClientArray::IndexArray => c.index.enabled,
-        ClientArray::EdgeFlagArray => false,
+        ClientArray::EdgeFlagArray => c.extra.edge.enabled,
     })
 }
 
@@ -126,6 +128,7 @@ pub(crate) fn is_normalized(pname: GLenum) -> bool {
             | gl::FOG_COLOR
             | gl::BLEND_COLOR
             | gl::ACCUM_CLEAR_VALUE
+            | gl::CURRENT_SECONDARY_COLOR
     )
 }
 
@@ -243,6 +246,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         _ => crate::arrays::get(ctx, pname)
             .or_else(|| crate::accum::get(ctx, pname))
             .or_else(|| crate::select::get(&ctx.select, pname))
+            .or_else(|| crate::seccolor::get(ctx, pname))
             .or_else(|| crate::blend::get(r, pname))
             .or_else(|| crate::stencil::get(&r.stencil, ctx.stencil_bits(), pname))
             .or_else(|| crate::drawbuf::get(&r.buffers, pname))

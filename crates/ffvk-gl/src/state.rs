@@ -291,6 +291,8 @@ pub struct Raster {
     pub cube_seamless: bool,
     /// glFog* and GL_FOG.
     pub fog: crate::fog::Fog,
+    /// GL_COLOR_SUM (GL 2.1 §3.9; the attribute stack saves it with the capabilities).
+    pub color_sum: bool,
     /// Separate blend factors, equations, constant colour, polygon offset.
     pub blend_ext: crate::blend::BlendExt,
     /// Capabilities ffvk stores but does not act on (see `caps.rs`).
@@ -349,6 +351,7 @@ impl Raster {
             stipple: crate::stipple::StippleState::default(),
             cube_seamless: false,
             fog: crate::fog::Fog::default(),
+            color_sum: false,
             blend_ext: crate::blend::BlendExt::default(),
             caps: crate::caps::StoredCaps::default(),
             stencil: crate::stencil::Stencil::default(),
@@ -443,14 +446,18 @@ pub struct ClientState {
     pub active: usize,
     /// GL_INDEX_ARRAY (state only in RGBA mode: see `index.rs`).
     pub index: ClientArray,
+    /// GL_SECONDARY_COLOR_ARRAY and GL_FOG_COORDINATE_ARRAY (GL 1.4, `seccolor.rs`).
+    pub extra: crate::seccolor::ExtraArrays,
 }
 
 impl ClientState {
     /// Calls `f` on every array.
     pub(crate) fn for_each_array(&mut self, mut f: impl FnMut(&mut ClientArray)) {
+        let extra = [&mut self.extra.secondary, &mut self.extra.fog, &mut self.extra.edge];
         for a in [&mut self.vertex, &mut self.normal, &mut self.color, &mut self.index]
             .into_iter()
             .chain(self.tex.iter_mut())
+            .chain(extra)
         {
             f(a)
         }
@@ -470,6 +477,10 @@ pub struct Current {
     pub edge_flag: bool,
     /// GL_CURRENT_INDEX (state only in RGBA mode: see `index.rs`).
     pub index: f32,
+    /// CURRENT_SECONDARY_COLOR (GL 1.4; alpha is 1, the colour sum reads RGB only).
+    pub secondary: [f32; 4],
+    /// CURRENT_FOG_COORDINATE (GL 1.4).
+    pub fog_coord: f32,
 }
 
 impl Default for Current {
@@ -480,6 +491,8 @@ impl Default for Current {
             tex: [[0.0, 0.0, 0.0, 1.0]; UNITS],
             edge_flag: true,
             index: 1.0,
+            secondary: [0.0, 0.0, 0.0, 1.0],
+            fog_coord: 0.0,
         }
     }
 }

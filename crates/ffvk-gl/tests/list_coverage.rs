@@ -443,6 +443,12 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("pass_through", Compiled, |g| { g.feedback_buffer(64, gl::_2D); g.render_mode(gl::FEEDBACK); String::new() }, |g| { g.pass_through(2.0); String::new() }),
     ("selection_buffer_data", ImmediateUnseen, none, |g| format!("{:?}", g.selection_buffer_data())),
     ("feedback_buffer_data", ImmediateUnseen, none, |g| format!("{:?}", g.feedback_buffer_data())),
+    // GL 1.4 secondary colour and fog coordinates (`seccolor.rs`).
+    ("secondary_color3f", Compiled, none, |g| { g.secondary_color3f(0.5, 0.25, 0.125); String::new() }),
+    ("fog_coord_f", Compiled, none, |g| { g.fog_coord_f(2.5); String::new() }),
+    ("secondary_color_pointer_data", Immediate, |g| arrays_with(g, gl::SECONDARY_COLOR_ARRAY), |g| { g.secondary_color_pointer_data(3, gl::UNSIGNED_BYTE, 0, ffvk_gl::ArrayData::Client(&[255, 0, 0, 0, 255, 0, 0, 0, 255])); String::new() }),
+    ("edge_flag_pointer_data", Immediate, |g| { g.polygon_mode(gl::FRONT_AND_BACK, gl::LINE); arrays_with(g, gl::EDGE_FLAG_ARRAY) }, |g| { g.edge_flag_pointer_data(0, ffvk_gl::ArrayData::Client(&[1, 0, 1])); String::new() }),
+    ("fog_coord_pointer_data", Immediate, |g| arrays_with(g, gl::FOG_COORDINATE_ARRAY), |g| { g.fog_coord_pointer_data(gl::FLOAT, 0, ffvk_gl::ArrayData::Client(&f32_bytes(&[1.0, 2.0, 3.0]))); String::new() }),
 ];
 
 /// MAP1_VERTEX_3 enabled, a line as its map.
@@ -489,6 +495,8 @@ const PNAMES: &[GLenum] = &[
     gl::CURRENT_COLOR,
     gl::CURRENT_NORMAL,
     gl::CURRENT_TEXTURE_COORDS,
+    gl::CURRENT_SECONDARY_COLOR,
+    gl::CURRENT_FOG_COORDINATE,
     gl::COLOR_CLEAR_VALUE,
     gl::DEPTH_CLEAR_VALUE,
     gl::DEPTH_FUNC,

@@ -33,13 +33,12 @@ macro_rules! stubs {
 }
 
 stubs! {
-    glBitmap glGetTexImage glEdgeFlagPointer glPixelTransferf glPixelTransferi glPixelMapfv
-    glPixelZoom glCopyPixels glSecondaryColor3f glSecondaryColor3ub glSecondaryColorPointer
-    glFogCoordf glFogCoordPointer glCompressedTexImage2D glCompressedTexSubImage2D
-    glCreateShader glShaderSource glCompileShader glGetShaderiv glGetShaderInfoLog
-    glDeleteShader glCreateProgram glAttachShader glLinkProgram glGetProgramiv
-    glGetProgramInfoLog glUseProgram glDeleteProgram glGetUniformLocation glGetAttribLocation
-    glBindAttribLocation glUniform1i glUniform1f glUniform2f glUniform3f glUniform4f
-    glUniform4fv glUniformMatrix4fv glVertexAttribPointer glEnableVertexAttribArray
-    glDisableVertexAttribArray glVertexAttrib4f glTexImage2DMultisample glGetStringi
+    glBitmap glGetTexImage glPixelTransferf glPixelTransferi glPixelMapfv glPixelZoom
+    glCopyPixels glCompressedTexImage2D glCompressedTexSubImage2D glCreateShader glShaderSource
+    glCompileShader glGetShaderiv glGetShaderInfoLog glDeleteShader glCreateProgram
+    glAttachShader glLinkProgram glGetProgramiv glGetProgramInfoLog glUseProgram glDeleteProgram
+    glGetUniformLocation glGetAttribLocation glBindAttribLocation glUniform1i glUniform1f
+    glUniform2f glUniform3f glUniform4f glUniform4fv glUniformMatrix4fv glVertexAttribPointer
+    glEnableVertexAttribArray glDisableVertexAttribArray glVertexAttrib4f
+    glTexImage2DMultisample glGetStringi
 }

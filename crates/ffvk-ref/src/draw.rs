@@ -7,13 +7,6 @@ use ffvk_gl::consts as c;
 use ffvk_gl::ArrayData;
 use std::ffi::c_void;
 
-/// Arrays the trait has no pointer call for: if a scene enables one, GL would read
-/// through a null pointer, so such draws are refused.
-const UNSUPPORTED_ARRAYS: [u32; 3] = [
-    c::EDGE_FLAG_ARRAY,
-    0x8457, // FOG_COORD_ARRAY
-    c::SECONDARY_COLOR_ARRAY,
-];
 
 impl RefGl {
     /// Client texture unit (0-based) that glTexCoordPointer currently targets.
@@ -75,6 +68,9 @@ impl RefGl {
                 ArrayKind::Normal => g.NormalPointer(ty, stride, ptr),
                 ArrayKind::Color => g.ColorPointer(size, ty, stride, ptr),
                 ArrayKind::TexCoord(_) => g.TexCoordPointer(size, ty, stride, ptr),
+                ArrayKind::Secondary => g.SecondaryColorPointer(size, ty, stride, ptr),
+                ArrayKind::FogCoord => g.FogCoordPointer(ty, stride, ptr),
+                ArrayKind::EdgeFlag => g.EdgeFlagPointer(stride, ptr),
             }
         }
         if rebind != 0 {
@@ -92,6 +88,9 @@ impl RefGl {
                 ArrayKind::Normal => c::NORMAL_ARRAY_POINTER,
                 ArrayKind::Color => c::COLOR_ARRAY_POINTER,
                 ArrayKind::TexCoord(_) => c::TEXTURE_COORD_ARRAY_POINTER,
+                ArrayKind::Secondary => c::SECONDARY_COLOR_ARRAY_POINTER,
+                ArrayKind::FogCoord => c::FOG_COORDINATE_ARRAY_POINTER,
+                ArrayKind::EdgeFlag => c::EDGE_FLAG_ARRAY_POINTER,
             };
             let mut got: *mut c_void = std::ptr::null_mut();
             let g = self.current();
@@ -121,6 +120,9 @@ impl RefGl {
             (c::VERTEX_ARRAY, ArrayKind::Vertex),
             (c::NORMAL_ARRAY, ArrayKind::Normal),
             (c::COLOR_ARRAY, ArrayKind::Color),
+            (c::SECONDARY_COLOR_ARRAY, ArrayKind::Secondary),
+            (c::FOG_COORDINATE_ARRAY, ArrayKind::FogCoord),
+            (c::EDGE_FLAG_ARRAY, ArrayKind::EdgeFlag),
         ];
         for (cap, kind) in fixed {
             if is_enabled(cap) && self.arrays.capacity(kind) < vertices {
@@ -132,10 +134,6 @@ impl RefGl {
         let index = self.arrays.index.as_ref().map_or(0, |a| a.vertex_capacity());
         if is_enabled(c::INDEX_ARRAY) && index < vertices {
             log::warn!("ffvk-ref: index array too short for {vertices} vertices; draw skipped");
-            return false;
-        }
-        if let Some(cap) = UNSUPPORTED_ARRAYS.into_iter().find(|&cap| is_enabled(cap)) {
-            log::warn!("ffvk-ref: array 0x{cap:04X} enabled without data; draw skipped");
             return false;
         }
         let saved = self.get_int(c::CLIENT_ACTIVE_TEXTURE);

@@ -87,7 +87,7 @@ type Table = fn() -> Vec<(&'static str, usize)>;
 
 /// Every GL export by name.
 pub fn procs() -> Vec<(&'static str, usize)> {
-    let tables: [Table; 16] = [
+    let tables: [Table; 17] = [
         statemore::procs,
         statemore::procs_index,
         statemore::procs_imaging,
@@ -96,6 +96,7 @@ pub fn procs() -> Vec<(&'static str, usize)> {
         transform::procs,
         immediate::procs,
         immediate::procs_tex,
+        immediate::procs_secondary,
         immediate::procs_other,
         arrays::procs,
         buffers::procs,
