@@ -506,6 +506,53 @@ pub trait Gl {
     fn window_pos2i(&mut self, x: i32, y: i32);
     /// glDrawPixels.
     fn draw_pixels(&mut self, w: i32, h: i32, format: GLenum, ty: GLenum, pixels: &[u8]);
+    /// glBitmap: `bitmap` read under the unpack pixel store (None = NULL: only the raster
+    /// position moves; a slice shorter than the bitmap spans is INVALID_OPERATION). The
+    /// default does nothing.
+    #[allow(clippy::too_many_arguments)] // glBitmap's own parameters
+    fn bitmap(&mut self, w: i32, h: i32, xorig: f32, yorig: f32, xmove: f32, ymove: f32, bitmap: Option<&[u8]>) {
+        let _ = (w, h, xorig, yorig, xmove, ymove, bitmap);
+    }
+    /// glPixelZoom. The default does nothing.
+    fn pixel_zoom(&mut self, x: f32, y: f32) {
+        let _ = (x, y);
+    }
+    /// glPixelTransferf (glPixelTransferi passes its value as a float). The default does
+    /// nothing.
+    fn pixel_transfer_f(&mut self, pname: GLenum, param: f32) {
+        let _ = (pname, param);
+    }
+    /// glPixelMapfv with `mapsize` entries of `values` (fewer values than `mapsize` is
+    /// INVALID_OPERATION). The default does nothing.
+    fn pixel_map_fv(&mut self, map: GLenum, mapsize: i32, values: &[f32]) {
+        let _ = (map, mapsize, values);
+    }
+    /// glPixelMapuiv. The default converts as GL does and calls [`Gl::pixel_map_fv`].
+    fn pixel_map_uiv(&mut self, map: GLenum, mapsize: i32, values: &[u32]) {
+        self.pixel_map_fv(map, mapsize, &crate::pixelmap::map_from_uint(map, values));
+    }
+    /// glPixelMapusv. The default converts as GL does and calls [`Gl::pixel_map_fv`].
+    fn pixel_map_usv(&mut self, map: GLenum, mapsize: i32, values: &[u16]) {
+        self.pixel_map_fv(map, mapsize, &crate::pixelmap::map_from_ushort(map, values));
+    }
+    /// glGetPixelMapfv: the map's entries (its size is GL_PIXEL_MAP_x_SIZE). The default
+    /// returns nothing.
+    fn get_pixel_map_fv(&mut self, map: GLenum) -> Vec<f32> {
+        let _ = map;
+        Vec::new()
+    }
+    /// glGetPixelMapuiv. The default converts [`Gl::get_pixel_map_fv`] as Mesa does.
+    fn get_pixel_map_uiv(&mut self, map: GLenum) -> Vec<u32> {
+        crate::pixelmap::map_to_uint(map, &self.get_pixel_map_fv(map))
+    }
+    /// glGetPixelMapusv. The default converts [`Gl::get_pixel_map_fv`] as Mesa does.
+    fn get_pixel_map_usv(&mut self, map: GLenum) -> Vec<u16> {
+        crate::pixelmap::map_to_ushort(map, &self.get_pixel_map_fv(map))
+    }
+    /// glCopyPixels (`ty`: GL_COLOR, GL_DEPTH or GL_STENCIL). The default does nothing.
+    fn copy_pixels(&mut self, x: i32, y: i32, w: i32, h: i32, ty: GLenum) {
+        let _ = (x, y, w, h, ty);
+    }
 
     // ---- framebuffer objects (ARB/EXT_framebuffer_object) -------------------------------
     /// glGenFramebuffers.

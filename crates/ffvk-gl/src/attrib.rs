@@ -27,6 +27,8 @@ pub(crate) struct Saved {
     caps: crate::caps::SavedCaps,
     /// GL_LIST_BASE (LIST_BIT).
     list_base: u32,
+    /// The raster position, colour, texture coordinates and distance (CURRENT_BIT).
+    raster_pos: crate::state::RasterPos,
 }
 
 /// glPushAttrib: recorded into a list being compiled, else executed.
@@ -73,6 +75,7 @@ fn push<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
         units: ctx.textures.units.to_vec(),
         active: ctx.textures.active,
         list_base: ctx.lists.base,
+        raster_pos: ctx.raster_pos,
     });
 }
 
@@ -83,6 +86,7 @@ fn pop<B: Backend>(ctx: &mut GlContext<B>) {
     let has = |bit: GLbitfield| m & bit != 0;
     if has(gl::CURRENT_BIT) {
         ctx.current = s.current;
+        ctx.raster_pos = s.raster_pos;
     }
     // Every capability flag the mask covers (ENABLE_BIT and each cap's own group).
     crate::caps::restore(ctx, &s.caps);
@@ -154,6 +158,7 @@ fn pop<B: Backend>(ctx: &mut GlContext<B>) {
     }
     if has(gl::PIXEL_MODE_BIT) {
         ctx.raster.buffers.pop_pixel(&s.raster.buffers);
+        ctx.raster.pixel.pop(&s.raster.pixel);
     }
     if has(gl::VIEWPORT_BIT) {
         (ctx.transform.viewport, ctx.transform.depth_range) = s.viewport;

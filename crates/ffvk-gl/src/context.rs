@@ -130,7 +130,7 @@ impl<B: Backend> GlContext<B> {
             last_backend_error: None,
             attrib_stack: Vec::new(),
             lists: crate::lists::Lists::default(),
-            raster_pos: RasterPos { window: [0.0; 3], valid: true },
+            raster_pos: RasterPos::default(),
             fbo: crate::fbo::Framebuffers::default(),
             capture: None,
             dp_direct: false,

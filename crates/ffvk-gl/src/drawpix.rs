@@ -1,15 +1,17 @@
 //! glRasterPos, glWindowPos and glDrawPixels.
 //!
-//! DrawPixels writes the converted image straight into the colour buffer at the raster
-//! position (pixel zoom 1); fragment operations (depth test, texturing) are not applied
-//! to its fragments, which covers how legacy programs put images on screen.
+//! The raster position keeps its colour, texture coordinates and distance (GL 2.1 §2.13).
+//! DrawPixels unpacks the image on the CPU, applies the pixel transfer (`pixelmap.rs`) and
+//! draws its fragments through the per-fragment operations (`pixfrag.rs`); an image that
+//! no fragment operation would change (no zoom, tests, blending, fog, texturing or masks)
+//! is copied into the colour buffer directly, which gives the same pixels faster.
 
 use glam::Vec4;
 
 use crate::cmd::Cmd;
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
-use crate::pixels::{self, BaseFormat};
+use crate::pixels;
 use crate::GLenum;
 
 /// glRasterPos4f: object → window coordinates through the current matrices.
@@ -28,6 +30,11 @@ pub(crate) fn raster_pos<B: Backend>(ctx: &mut GlContext<B>, p: Vec4) {
         && clip.z.abs() <= clip.w
         && clip.w > 0.0
         && crate::clip::keeps(&ctx.raster.clip, eye);
+    ctx.raster_pos.valid = inside;
+    if !inside {
+        // GL keeps the other raster values of the last valid position (Mesa too).
+        return;
+    }
     let ndc = clip.truncate() / clip.w;
     let [vx, vy, vw, vh] = ctx.transform.viewport;
     let [n, f] = ctx.transform.depth_range;
@@ -36,7 +43,26 @@ pub(crate) fn raster_pos<B: Backend>(ctx: &mut GlContext<B>, p: Vec4) {
         vy as f32 + (ndc.y + 1.0) * vh as f32 / 2.0,
         n + (ndc.z + 1.0) * (f - n) / 2.0,
     ];
-    ctx.raster_pos.valid = inside;
+    ctx.raster_pos.w = clip.w;
+    latch_current(ctx, eye.truncate().length());
+}
+
+/// The raster colour and texture coordinates from the current ones (GL 2.1 §2.13): the
+/// texture matrices apply; lighting and texgen are reported, not applied.
+fn latch_current<B: Backend>(ctx: &mut GlContext<B>, distance: f32) {
+    let rp = &mut ctx.raster_pos;
+    rp.color = ctx.current.color.map(|c| c.clamp(0.0, 1.0));
+    for (i, t) in rp.tex.iter_mut().enumerate() {
+        *t = (ctx.transform.texture[i].top() * Vec4::from_array(ctx.current.tex[i])).to_array();
+    }
+    rp.distance = distance;
+    let texgen = ctx.textures.units.iter().any(|u| u.texgen.iter().any(|g| g.enabled));
+    if ctx.lighting.enabled || texgen {
+        ctx.report(format_args!(
+            "glRasterPos: lighting and texgen are not applied to the raster colour and texture coordinates \
+             (the current ones are used)"
+        ));
+    }
 }
 
 /// glWindowPos2i.
@@ -54,6 +80,8 @@ pub(crate) fn window_pos<B: Backend>(ctx: &mut GlContext<B>, x: f32, y: f32) {
     }
     ctx.raster_pos.window = [x, y, ctx.transform.depth_range[0]];
     ctx.raster_pos.valid = true;
+    ctx.raster_pos.w = 1.0;
+    latch_current(ctx, 0.0);
 }
 
 /// glDrawPixels.
@@ -86,31 +114,81 @@ pub(crate) fn draw_pixels<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, fo
     if ctx.fbo.bound != 0 && ctx.capture.is_none() && ctx.fbo_status() != gl::FRAMEBUFFER_COMPLETE {
         return ctx.set_error(gl::INVALID_OPERATION);
     }
-    if let Err(e) = crate::texcalls::check_format_type(format, ty) {
-        return ctx.set_error_why(e, format_args!("{}", crate::texcalls::format_type_reason(format, ty)));
+    let depth = format == gl::DEPTH_COMPONENT && pixels::type_size(ty).is_some();
+    if !depth {
+        if let Err(e) = crate::texcalls::check_format_type(format, ty) {
+            return ctx.set_error_why(e, format_args!("{}", crate::texcalls::format_type_reason(format, ty)));
+        }
     }
     if !ctx.raster_pos.valid || w == 0 || h == 0 {
         return;
     }
     let (wu, hu) = (w as usize, h as usize);
-    let need = pixels::image_size(&ctx.textures.unpack, wu, hu, format, ty).unwrap_or(usize::MAX);
+    let comps_format = if depth { gl::LUMINANCE } else { format };
+    let need = pixels::image_size(&ctx.textures.unpack, wu, hu, comps_format, ty).unwrap_or(usize::MAX);
     if px.len() < need {
         return ctx
             .set_error_why(gl::INVALID_OPERATION, format_args!("pixel slice has {} bytes, {need} needed", px.len()));
     }
-    let rgba = pixels::unpack_to_storage(&ctx.textures.unpack, wu, hu, format, ty, px, BaseFormat::Rgba);
-    // The first pixel whose centre lies inside the image rectangle, rounded as Mesa's
-    // IROUND does (floor would shift an image at x = 3.99998 by a whole pixel).
-    let [x, y, _] = ctx.raster_pos.window;
-    let (x, y) = ((x + 0.5).floor() as i32, (y + 0.5).floor() as i32);
-    if !ctx.framebuffer_complete() || !ctx.draws_color() {
+    if !ctx.framebuffer_complete() {
         return;
     }
-    if ctx.raster.stencil.enabled || ctx.raster.buffers.logic_enabled {
-        ctx.report(format_args!(
-            "glDrawPixels: the stencil test and the logic op are not applied to its fragments (written as they are)"
-        ));
+    // Mesa rounds the raster position to the image's corner (lroundf), then zooms.
+    let [x, y] = [ctx.raster_pos.window[0].round(), ctx.raster_pos.window[1].round()];
+    let zoom = ctx.raster.pixel.mode.zoom;
+    if depth {
+        let d: Vec<f32> = pixels::unpack_components(&ctx.textures.unpack, wu, hu, ty, px)
+            .into_iter()
+            .map(|v| ctx.raster.pixel.depth(v))
+            .collect();
+        return crate::pixfrag::emit(ctx, [x, y], zoom, wu, hu, crate::pixfrag::Source::Depth(&d));
     }
+    let mut rgba = pixels::unpack_rgba(&ctx.textures.unpack, wu, hu, format, ty, px);
+    if let Some(t) = ctx.raster.pixel.color_transfer() {
+        rgba.iter_mut().for_each(|c| *c = t.apply(*c));
+    }
+    rgba.iter_mut().for_each(|c| *c = c.map(|v| v.clamp(0.0, 1.0)));
+    draw_colors(ctx, [x, y], zoom, wu, hu, &rgba);
+}
+
+/// Colour fragments of a `w`×`h` image at `origin` (glDrawPixels, glCopyPixels).
+pub(crate) fn draw_colors<B: Backend>(
+    ctx: &mut GlContext<B>,
+    origin: [f32; 2],
+    zoom: [f32; 2],
+    w: usize,
+    h: usize,
+    rgba: &[[f32; 4]],
+) {
+    if !plain(ctx, zoom) {
+        return crate::pixfrag::emit(ctx, origin, zoom, w, h, crate::pixfrag::Source::Color(rgba));
+    }
+    if !ctx.draws_color() {
+        return;
+    }
+    // The first pixel whose centre lies inside the image rectangle (the rule of the
+    // fragment path; an image at x = 3.99998 starts at pixel 4).
+    let (x, y) = ((origin[0] - 0.5).ceil() as i32, (origin[1] - 0.5).ceil() as i32);
+    let data = rgba.iter().flat_map(|c| c.map(pixels::to_unorm8)).collect();
     ctx.sync_target();
-    ctx.list.cmds.push(Cmd::DrawPixels { x, y, w: w as u32, h: h as u32, data: rgba });
+    ctx.list.cmds.push(Cmd::DrawPixels { x, y, w: w as u32, h: h as u32, data });
+}
+
+/// Whether no fragment operation would change a colour image drawn at zoom 1: then a copy
+/// gives GL's pixels. Read from the draw state the fragment path would use.
+fn plain<B: Backend>(ctx: &GlContext<B>, zoom: [f32; 2]) -> bool {
+    if zoom != [1.0, 1.0] || ctx.capture.is_some() {
+        return false;
+    }
+    let s = ctx.build_draw_state();
+    let r = &s.raster;
+    !r.depth_test
+        && r.stencil.is_none()
+        && s.alpha_func.is_none()
+        && r.blend.is_none()
+        && s.fog.is_none()
+        && r.logic_op.is_none()
+        && s.scissor.is_none()
+        && r.color_mask == [true; 4]
+        && s.units.iter().all(Option::is_none)
 }

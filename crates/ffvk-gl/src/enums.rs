@@ -1222,3 +1222,5 @@ pub use calls::*;
 // GL_COMBINE's functions, sources and operands.
 mod texenv;
 pub use texenv::*;
+mod pixel;
+pub use pixel::*;

@@ -673,6 +673,30 @@ impl<B: Backend> Gl for GlContext<B> {
         crate::drawpix::draw_pixels(self, w, h, format, ty, pixels)
     }
 
+    fn bitmap(&mut self, w: i32, h: i32, xorig: f32, yorig: f32, xmove: f32, ymove: f32, bitmap: Option<&[u8]>) {
+        crate::bitmap::bitmap(self, w, h, [xorig, yorig], [xmove, ymove], bitmap)
+    }
+
+    fn pixel_zoom(&mut self, x: f32, y: f32) {
+        crate::pixelmap::pixel_zoom(self, x, y)
+    }
+
+    fn pixel_transfer_f(&mut self, pname: GLenum, param: f32) {
+        crate::pixelmap::pixel_transfer(self, pname, param)
+    }
+
+    fn pixel_map_fv(&mut self, map: GLenum, mapsize: i32, values: &[f32]) {
+        crate::pixelmap::pixel_map(self, map, mapsize, values)
+    }
+
+    fn get_pixel_map_fv(&mut self, map: GLenum) -> Vec<f32> {
+        crate::pixelmap::get_pixel_map(self, map)
+    }
+
+    fn copy_pixels(&mut self, x: i32, y: i32, w: i32, h: i32, ty: GLenum) {
+        crate::copypix::copy_pixels(self, [x, y, w, h], ty)
+    }
+
     fn gen_framebuffers(&mut self, n: i32) -> Vec<u32> {
         crate::fbo::gen(self, n, false)
     }

@@ -166,6 +166,8 @@ pub(crate) enum ListOp {
     RasterPos([f32; 3]),
     WindowPos(i32, i32),
     DrawPixels(Box<TexImageOp>),
+    /// glPixelTransfer, glPixelZoom, glPixelMap, glBitmap, glCopyPixels (`pixelmap.rs`).
+    Pixel(crate::pixelmap::PixelOp),
 }
 
 /// A recorded pixel-upload call.
@@ -358,6 +360,7 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
         ListOp::Blend(op) => crate::blend::replay(ctx, op),
         ListOp::Stencil(op) => crate::stencil::replay(ctx, op),
         ListOp::Buffers(op) => crate::drawbuf::replay(ctx, op),
+        ListOp::Pixel(op) => crate::pixelmap::replay(ctx, op),
         ListOp::ClipPlane(p, eq) => crate::clip::clip_plane(ctx, *p, *eq),
         ListOp::AlphaFunc(f, r) => ctx.alpha_func(*f, *r),
         ListOp::ColorMask([r, g, b, a]) => ctx.color_mask(*r, *g, *b, *a),

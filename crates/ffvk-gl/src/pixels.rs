@@ -188,19 +188,53 @@ pub fn unpack_to_storage(
     data: &[u8],
     base: BaseFormat,
 ) -> Vec<u8> {
-    let comps = format_components(format).unwrap_or(4);
-    let tsize = type_size(ty).unwrap_or(1);
+    unpack_to_storage_with(store, None, w, h, format, ty, data, base)
+}
+
+/// [`unpack_to_storage`] with the colour part of the pixel transfer applied to the RGBA
+/// values before the base-format conversion (GL 2.1 §3.6.5, §3.8.1).
+#[allow(clippy::too_many_arguments)] // glTexImage's own parameters
+pub fn unpack_to_storage_with(
+    store: &PixelStore,
+    transfer: Option<crate::pixelmap::ColorTransfer<'_>>,
+    w: usize,
+    h: usize,
+    format: GLenum,
+    ty: GLenum,
+    data: &[u8],
+    base: BaseFormat,
+) -> Vec<u8> {
+    let mut out = Vec::with_capacity(w * h * 4);
+    for c in unpack_rgba(store, w, h, format, ty, data) {
+        let c = transfer.map_or(c, |t| t.apply(c));
+        out.extend(base.expand(c).map(to_unorm8));
+    }
+    out
+}
+
+/// Byte offset of pixel (x, y) of a client image and the bytes per pixel.
+fn pixel_at(store: &PixelStore, w: usize, comps: usize, tsize: usize) -> impl Fn(usize, usize) -> usize {
     let px = comps * tsize;
     let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
     let align = store.alignment.max(1) as usize;
     let row_bytes = (row_len * px).div_ceil(align) * align;
-    let mut out = Vec::with_capacity(w * h * 4);
+    let (sr, sp) = (store.skip_rows.max(0) as usize, store.skip_pixels.max(0) as usize);
+    move |x, y| (sr + y) * row_bytes + (sp + x) * px
+}
+
+/// Unpacks a client image into RGBA floats (GL 2.1 §3.6.4: components converted to
+/// [0, 1] or [−1, 1], then expanded to RGBA), rows bottom-first as given. Missing bytes
+/// read as 0.
+pub fn unpack_rgba(store: &PixelStore, w: usize, h: usize, format: GLenum, ty: GLenum, data: &[u8]) -> Vec<[f32; 4]> {
+    let comps = format_components(format).unwrap_or(4);
+    let tsize = type_size(ty).unwrap_or(1);
+    let at = pixel_at(store, w, comps, tsize);
+    let mut out = Vec::with_capacity(w * h);
     for y in 0..h {
-        let row = (store.skip_rows as usize + y) * row_bytes + store.skip_pixels as usize * px;
         for x in 0..w {
-            let at = row + x * px;
+            let at = at(x, y);
             let c = |i: usize| component(data, at + i * tsize, ty);
-            let rgba = match format {
+            out.push(match format {
                 gl::RED => [c(0), 0.0, 0.0, 1.0],
                 gl::GREEN => [0.0, c(0), 0.0, 1.0],
                 gl::BLUE => [0.0, 0.0, c(0), 1.0],
@@ -211,11 +245,18 @@ pub fn unpack_to_storage(
                 gl::BGR => [c(2), c(1), c(0), 1.0],
                 gl::BGRA => [c(2), c(1), c(0), c(3)],
                 _ => [c(0), c(1), c(2), c(3)],
-            };
-            out.extend(base.expand(rgba).map(to_unorm8));
+            });
         }
     }
     out
+}
+
+/// Unpacks a one-component client image (DEPTH_COMPONENT) into floats in [0, 1] (signed
+/// types clamp at 0), rows bottom-first.
+pub fn unpack_components(store: &PixelStore, w: usize, h: usize, ty: GLenum, data: &[u8]) -> Vec<f32> {
+    let tsize = type_size(ty).unwrap_or(1);
+    let at = pixel_at(store, w, 1, tsize);
+    (0..h).flat_map(|y| (0..w).map(move |x| (x, y))).map(|(x, y)| component(data, at(x, y), ty)).collect()
 }
 
 /// Packs RGBA8 pixels (bottom-first rows) into the client format for glReadPixels.
@@ -223,6 +264,20 @@ pub fn unpack_to_storage(
 /// or when the packed image is too large to allocate.
 pub fn pack_from_rgba8(
     store: &PixelStore,
+    w: usize,
+    h: usize,
+    format: GLenum,
+    ty: GLenum,
+    rgba: &[u8],
+) -> Option<Vec<u8>> {
+    pack_from_rgba8_with(store, None, w, h, format, ty, rgba)
+}
+
+/// [`pack_from_rgba8`] with the colour part of the pixel transfer applied to each pixel
+/// read (GL 2.1 §4.3.2), the result clamped to [0, 1].
+pub fn pack_from_rgba8_with(
+    store: &PixelStore,
+    transfer: Option<crate::pixelmap::ColorTransfer<'_>>,
     w: usize,
     h: usize,
     format: GLenum,
@@ -241,7 +296,9 @@ pub fn pack_from_rgba8(
         let row = (store.skip_rows as usize + y) * row_bytes + store.skip_pixels as usize * px;
         for x in 0..w {
             let s = rgba.get((y * w + x) * 4..(y * w + x) * 4 + 4)?;
-            let f = |i: usize| s[i] as f32 / 255.0;
+            let c = [0, 1, 2, 3].map(|i| s[i] as f32 / 255.0);
+            let c = transfer.map_or(c, |t| t.apply(c).map(|v| v.clamp(0.0, 1.0)));
+            let f = |i: usize| c[i];
             let vals: Vec<f32> = match format {
                 gl::RED => vec![f(0)],
                 gl::GREEN => vec![f(1)],

@@ -121,6 +121,7 @@ pub(crate) fn is_normalized(pname: GLenum) -> bool {
             | gl::LIGHT_MODEL_AMBIENT
             | gl::FOG_COLOR
             | gl::BLEND_COLOR
+            | gl::CURRENT_RASTER_COLOR
     )
 }
 
@@ -233,6 +234,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
             .or_else(|| crate::blend::get(r, pname))
             .or_else(|| crate::stencil::get(&r.stencil, ctx.stencil_bits(), pname))
             .or_else(|| crate::drawbuf::get(&r.buffers, pname))
+            .or_else(|| crate::pixelmap::get_state(ctx, pname))
             .or_else(|| enabled_state(ctx, pname).map(|v| vec![b(v)])),
     }
 }

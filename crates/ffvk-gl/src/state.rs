@@ -295,6 +295,8 @@ pub struct Raster {
     pub clip: crate::clip::ClipPlanes,
     /// Logic op and draw/read buffers.
     pub buffers: crate::drawbuf::Buffers,
+    /// Pixel transfer, zoom and maps.
+    pub pixel: crate::pixelmap::PixelPath,
 }
 
 impl Raster {
@@ -340,6 +342,7 @@ impl Raster {
             stencil: crate::stencil::Stencil::default(),
             clip: crate::clip::ClipPlanes::default(),
             buffers: crate::drawbuf::Buffers::default(),
+            pixel: crate::pixelmap::PixelPath::default(),
         }
     }
 }
@@ -495,6 +498,20 @@ pub struct RasterPos {
     pub window: [f32; 3],
     /// Valid.
     pub valid: bool,
+    /// Clip w of the raster position (the fourth value of CURRENT_RASTER_POSITION).
+    pub w: f32,
+    /// GL_CURRENT_RASTER_COLOR (the current colour at glRasterPos/glWindowPos).
+    pub color: [f32; 4],
+    /// GL_CURRENT_RASTER_TEXTURE_COORDS per unit (after the texture matrix).
+    pub tex: [[f32; 4]; UNITS],
+    /// GL_CURRENT_RASTER_DISTANCE (eye distance; fog of pixel fragments).
+    pub distance: f32,
+}
+
+impl Default for RasterPos {
+    fn default() -> Self {
+        Self { window: [0.0; 3], valid: true, w: 1.0, color: [1.0; 4], tex: [[0.0, 0.0, 0.0, 1.0]; UNITS], distance: 0.0 }
+    }
 }
 
 /// Identity check used to keep texture matrices out of the key when they do nothing.

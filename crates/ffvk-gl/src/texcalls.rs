@@ -130,7 +130,12 @@ pub(crate) fn pixel_store<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum, par
             (&mut t.unpack, pname)
         }
         gl::PACK_ALIGNMENT | gl::PACK_ROW_LENGTH | gl::PACK_SKIP_ROWS | gl::PACK_SKIP_PIXELS => (&mut t.pack, pname),
-        gl::UNPACK_SWAP_BYTES | gl::UNPACK_LSB_FIRST | gl::PACK_SWAP_BYTES | gl::PACK_LSB_FIRST => {
+        gl::UNPACK_LSB_FIRST | gl::PACK_LSB_FIRST => {
+            // Read by glBitmap (`bitmap.rs`); kept with the pixel maps.
+            ctx.raster.pixel.lsb_first[usize::from(pname == gl::PACK_LSB_FIRST)] = param != 0;
+            return;
+        }
+        gl::UNPACK_SWAP_BYTES | gl::PACK_SWAP_BYTES => {
             if param != 0 {
                 ctx.report(format_args!("{} is not implemented (pixels are not swapped)", label(pname)));
             }
@@ -363,7 +368,7 @@ pub(crate) fn tex_image_2d<B: Backend>(
                     format_args!("pixel slice has {} bytes, {need} needed", p.len()),
                 );
             }
-            Some(pixels::unpack_to_storage(&ctx.textures.unpack, wu, hu, format, ty, p, base))
+            Some(pixels::unpack_to_storage_with(&ctx.textures.unpack, ctx.raster.pixel.color_transfer(), wu, hu, format, ty, p, base))
         }
         None => None,
     };
@@ -448,7 +453,7 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
             format_args!("pixel slice has {} bytes, {need} needed", pixels.len()),
         );
     }
-    let data = pixels::unpack_to_storage(&ctx.textures.unpack, wu, hu, format, ty, pixels, l.base);
+    let data = pixels::unpack_to_storage_with(&ctx.textures.unpack, ctx.raster.pixel.color_transfer(), wu, hu, format, ty, pixels, l.base);
     ctx.list.cmds.push(Cmd::TexUpload {
         id,
         face: face as u32,

@@ -751,6 +751,58 @@ pub trait TypedGl: Gl {
         self.draw_pixels(size_param(width), size_param(height), format.gl(), ty.gl(), pixels);
     }
 
+    /// glPixelTransferf of a scale or bias.
+    fn pixel_transfer(&mut self, pname: PixelTransferParam, value: f32) {
+        self.pixel_transfer_f(pname.gl(), value);
+    }
+
+    /// glPixelTransferi of INDEX_SHIFT or INDEX_OFFSET.
+    fn pixel_transfer_index(&mut self, pname: PixelTransferIndex, value: i32) {
+        self.pixel_transfer_f(pname.gl(), value as f32);
+    }
+
+    /// glPixelTransferi of MAP_COLOR or MAP_STENCIL.
+    fn pixel_transfer_flag(&mut self, pname: PixelTransferFlag, on: bool) {
+        self.pixel_transfer_f(pname.gl(), if on { 1.0 } else { 0.0 });
+    }
+
+    /// glPixelMapfv with all of `values` (INVALID_VALUE remains for a size outside
+    /// 1..=256 or, for S_TO_S and I_TO_R..I_TO_A, not a power of two).
+    fn pixel_map(&mut self, map: PixelMapName, values: &[f32]) {
+        self.pixel_map_fv(map.gl(), i32::try_from(values.len()).unwrap_or(i32::MAX), values);
+    }
+
+    /// glPixelMapuiv with all of `values`.
+    fn pixel_map_u32(&mut self, map: PixelMapName, values: &[u32]) {
+        self.pixel_map_uiv(map.gl(), i32::try_from(values.len()).unwrap_or(i32::MAX), values);
+    }
+
+    /// glPixelMapusv with all of `values`.
+    fn pixel_map_u16(&mut self, map: PixelMapName, values: &[u16]) {
+        self.pixel_map_usv(map.gl(), i32::try_from(values.len()).unwrap_or(i32::MAX), values);
+    }
+
+    /// glGetPixelMapfv.
+    fn pixel_map_values(&mut self, map: PixelMapName) -> Vec<f32> {
+        self.get_pixel_map_fv(map.gl())
+    }
+
+    /// glGetPixelMapuiv.
+    fn pixel_map_values_u32(&mut self, map: PixelMapName) -> Vec<u32> {
+        self.get_pixel_map_uiv(map.gl())
+    }
+
+    /// glGetPixelMapusv.
+    fn pixel_map_values_u16(&mut self, map: PixelMapName) -> Vec<u16> {
+        self.get_pixel_map_usv(map.gl())
+    }
+
+    /// glCopyPixels of `rect` (x, y, w, h) to the raster position.
+    fn copy_pixels_of(&mut self, rect: [i32; 4], ty: CopyPixelsType) {
+        let [x, y, w, h] = rect;
+        self.copy_pixels(x, y, w, h, ty.gl());
+    }
+
     /// glBindFramebuffer (0 = the default framebuffer).
     fn bind_fbo(&mut self, target: FramebufferTarget, fb: u32) {
         self.bind_framebuffer(target.gl(), fb);

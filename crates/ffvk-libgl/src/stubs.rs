@@ -33,11 +33,11 @@ macro_rules! stubs {
 }
 
 stubs! {
-    glBitmap glTexImage3D glTexSubImage3D glGetTexImage glEdgeFlagPointer glIndexi glIndexf
+    glTexImage3D glTexSubImage3D glGetTexImage glEdgeFlagPointer glIndexi glIndexf
     glIndexPointer glClearIndex glClearAccum glAccum glSelectBuffer glRenderMode glInitNames
     glPushName glPopName glLoadName glPassThrough glFeedbackBuffer glEvalCoord1f glEvalCoord2f
-    glMap1f glMap2f glMapGrid1f glMapGrid2f glEvalMesh1 glEvalMesh2 glPixelTransferf
-    glPixelTransferi glPixelMapfv glPixelZoom glCopyPixels glPrioritizeTextures
+    glMap1f glMap2f glMapGrid1f glMapGrid2f glEvalMesh1 glEvalMesh2
+    glPrioritizeTextures
     glAreTexturesResident glColorTable glPushClientAttrib glPopClientAttrib glRasterPos4f
     glRasterPos4d glWindowPos3f glWindowPos3i glSecondaryColor3f glSecondaryColor3ub
     glSecondaryColorPointer glFogCoordf glFogCoordPointer glSampleCoverage

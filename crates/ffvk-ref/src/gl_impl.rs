@@ -907,6 +907,85 @@ impl Gl for RefGl {
     fn draw_pixels(&mut self, w: i32, h: i32, format: GLenum, ty: GLenum, pixels: &[u8]) {
         self.draw_pixels_impl(w, h, format, ty, pixels)
     }
+    fn bitmap(&mut self, w: i32, h: i32, xorig: f32, yorig: f32, xmove: f32, ymove: f32, bitmap: Option<&[u8]>) {
+        let s = self.unpack_store();
+        let store = ffvk_gl::pixels::PixelStore {
+            alignment: s.alignment,
+            row_length: s.row_length,
+            skip_rows: s.skip_rows,
+            skip_pixels: s.skip_pixels,
+        };
+        let need = ffvk_gl::pixelmap::bitmap_bytes(&store, w.max(0) as usize, h.max(0) as usize);
+        // GL reads what the unpack state spans: a zero-padded copy keeps it inside.
+        let padded = bitmap.map(|b| {
+            let mut p = vec![0u8; need.max(b.len()).max(1)];
+            p[..b.len()].copy_from_slice(b);
+            p
+        });
+        let ptr = padded.as_ref().map_or(std::ptr::null(), |p| p.as_ptr());
+        let g = self.current();
+        // SAFETY: context current; `ptr` is null (GL only moves the raster position) or
+        // holds every byte the unpack state makes GL read.
+        unsafe { g.Bitmap(w, h, xorig, yorig, xmove, ymove, ptr) }
+    }
+    fn pixel_zoom(&mut self, x: f32, y: f32) {
+        call!(self.PixelZoom(x, y))
+    }
+    fn pixel_transfer_f(&mut self, pname: GLenum, param: f32) {
+        call!(self.PixelTransferf(pname, param))
+    }
+    fn pixel_map_fv(&mut self, map: GLenum, mapsize: i32, values: &[f32]) {
+        let mut v = values.to_vec();
+        v.resize(v.len().max(mapsize.clamp(0, 256) as usize), 0.0);
+        let g = self.current();
+        // SAFETY: context current; GL reads at most min(mapsize, 256) values (larger sizes
+        // are INVALID_VALUE before reading) and `v` holds that many.
+        unsafe { g.PixelMapfv(map, mapsize, v.as_ptr()) }
+    }
+    fn pixel_map_uiv(&mut self, map: GLenum, mapsize: i32, values: &[u32]) {
+        let mut v = values.to_vec();
+        v.resize(v.len().max(mapsize.clamp(0, 256) as usize), 0);
+        let g = self.current();
+        // SAFETY: as pixel_map_fv.
+        unsafe { g.PixelMapuiv(map, mapsize, v.as_ptr()) }
+    }
+    fn pixel_map_usv(&mut self, map: GLenum, mapsize: i32, values: &[u16]) {
+        let mut v = values.to_vec();
+        v.resize(v.len().max(mapsize.clamp(0, 256) as usize), 0);
+        let g = self.current();
+        // SAFETY: as pixel_map_fv.
+        unsafe { g.PixelMapusv(map, mapsize, v.as_ptr()) }
+    }
+    fn get_pixel_map_fv(&mut self, map: GLenum) -> Vec<f32> {
+        let mut out = vec![0f32; 256];
+        let n = self.pixel_map_size(map);
+        let g = self.current();
+        // SAFETY: context current; a map has at most MAX_PIXEL_MAP_TABLE (256) entries.
+        unsafe { g.GetPixelMapfv(map, out.as_mut_ptr()) };
+        out.truncate(n);
+        out
+    }
+    fn get_pixel_map_uiv(&mut self, map: GLenum) -> Vec<u32> {
+        let mut out = vec![0u32; 256];
+        let n = self.pixel_map_size(map);
+        let g = self.current();
+        // SAFETY: as get_pixel_map_fv.
+        unsafe { g.GetPixelMapuiv(map, out.as_mut_ptr()) };
+        out.truncate(n);
+        out
+    }
+    fn get_pixel_map_usv(&mut self, map: GLenum) -> Vec<u16> {
+        let mut out = vec![0u16; 256];
+        let n = self.pixel_map_size(map);
+        let g = self.current();
+        // SAFETY: as get_pixel_map_fv.
+        unsafe { g.GetPixelMapusv(map, out.as_mut_ptr()) };
+        out.truncate(n);
+        out
+    }
+    fn copy_pixels(&mut self, x: i32, y: i32, w: i32, h: i32, ty: GLenum) {
+        call!(self.CopyPixels(x, y, w, h, ty))
+    }
 
     fn gen_framebuffers(&mut self, n: i32) -> Vec<u32> {
         if gen_nothing(n) {

@@ -28,6 +28,20 @@ impl RefGl {
         out
     }
 
+    /// GL_PIXEL_MAP_x_SIZE of `map` (0 for a name that is not a map), read without
+    /// touching the error state GL's own call will set.
+    pub(crate) fn pixel_map_size(&mut self, map: u32) -> usize {
+        const I_TO_I: u32 = 0xC70;
+        if !(I_TO_I..=I_TO_I + 9).contains(&map) {
+            return 0;
+        }
+        let mut n = 0i32;
+        let g = self.current();
+        // SAFETY: context current; one integer is written.
+        unsafe { g.GetIntegerv(map - I_TO_I + 0xCB0, &mut n) };
+        n.clamp(0, 256) as usize
+    }
+
     /// glDrawPixels with `pixels` padded to what GL reads.
     pub(crate) fn draw_pixels_impl(&mut self, w: i32, h: i32, format: u32, ty: u32, pixels: &[u8]) {
         let Some(src) = self.unpack_source(pixels, format, ty, w, h) else {

@@ -43,6 +43,40 @@ fn draw_pixels(c: &mut Ctx, w: i32, h: i32, format: u32, ty: u32, p: *const c_vo
     }
 }
 
+#[allow(clippy::too_many_arguments)] // glBitmap's own parameters
+fn bitmap(c: &mut Ctx, w: i32, h: i32, xo: f32, yo: f32, xm: f32, ym: f32, p: *const u8) {
+    let n = ffvk_gl::pixelmap::bitmap_bytes(&c.unpack, w.max(0) as usize, h.max(0) as usize);
+    if let Some(px) = super::buffers::unpack_bytes(c, p.cast(), n) {
+        return c.gl.bitmap(w, h, xo, yo, xm, ym, Some(&px));
+    }
+    if p.is_null() {
+        return c.gl.bitmap(w, h, xo, yo, xm, ym, None);
+    }
+    // SAFETY: GL's contract: `p` holds the bitmap the unpack state describes.
+    match unsafe { ffi::bytes(p, n) } {
+        Some(px) => c.gl.bitmap(w, h, xo, yo, xm, ym, Some(px)),
+        None => c.record(gl::INVALID_VALUE),
+    }
+}
+
+/// glPixelMap*v: `mapsize` values read only when GL would accept the size.
+fn pixel_map<T: Copy>(c: &mut Ctx, map: u32, mapsize: i32, p: *const T, set: fn(&mut ffvk::Context, u32, i32, &[T])) {
+    let n = if (1..=ffvk_gl::pixelmap::MAX_PIXEL_MAP_TABLE as i32).contains(&mapsize) { mapsize as usize } else { 0 };
+    // SAFETY: GL's contract: `p` holds `mapsize` values.
+    let v = if n == 0 { Some(Vec::new()) } else { unsafe { ffi::read(p, n) } };
+    match v {
+        Some(v) => set(&mut c.gl, map, mapsize, &v),
+        None => c.record(gl::INVALID_VALUE),
+    }
+}
+
+/// glGetPixelMap*v: the map's entries written to `out`.
+fn get_pixel_map<T: Copy>(c: &mut Ctx, map: u32, out: *mut T, get: fn(&mut ffvk::Context, u32) -> Vec<T>) {
+    let v = get(&mut c.gl, map);
+    // SAFETY: GL's contract: `out` has room for GL_PIXEL_MAP_x_SIZE values.
+    unsafe { ffi::write(out, &v) }
+}
+
 fn names(c: &mut Ctx, n: i32, out: *mut u32, gen: fn(&mut ffvk::Context, i32) -> Vec<u32>) {
     let v = gen(&mut c.gl, n);
     // SAFETY: GL's contract: `out` has room for `n` names.
@@ -80,6 +114,17 @@ exports! { procs;
     glWindowPos2i(x: i32, y: i32) => |c| c.gl.window_pos2i(x, y);
     glWindowPos2f(x: f32, y: f32) => |c| c.gl.window_pos2i(x.round() as i32, y.round() as i32);
     glWindowPos2d(x: f64, y: f64) => |c| c.gl.window_pos2i(x.round() as i32, y.round() as i32);
+    glBitmap(w: i32, h: i32, xo: f32, yo: f32, xm: f32, ym: f32, p: *const u8) => |c| bitmap(c, w, h, xo, yo, xm, ym, p);
+    glPixelZoom(x: f32, y: f32) => |c| c.gl.pixel_zoom(x, y);
+    glPixelTransferf(pname: u32, v: f32) => |c| c.gl.pixel_transfer_f(pname, v);
+    glPixelTransferi(pname: u32, v: i32) => |c| c.gl.pixel_transfer_f(pname, v as f32);
+    glPixelMapfv(map: u32, n: i32, p: *const f32) => |c| pixel_map(c, map, n, p, |g, m, n, v| g.pixel_map_fv(m, n, v));
+    glPixelMapuiv(map: u32, n: i32, p: *const u32) => |c| pixel_map(c, map, n, p, |g, m, n, v| g.pixel_map_uiv(m, n, v));
+    glPixelMapusv(map: u32, n: i32, p: *const u16) => |c| pixel_map(c, map, n, p, |g, m, n, v| g.pixel_map_usv(m, n, v));
+    glGetPixelMapfv(map: u32, out: *mut f32) => |c| get_pixel_map(c, map, out, |g, m| g.get_pixel_map_fv(m));
+    glGetPixelMapuiv(map: u32, out: *mut u32) => |c| get_pixel_map(c, map, out, |g, m| g.get_pixel_map_uiv(m));
+    glGetPixelMapusv(map: u32, out: *mut u16) => |c| get_pixel_map(c, map, out, |g, m| g.get_pixel_map_usv(m));
+    glCopyPixels(x: i32, y: i32, w: i32, h: i32, ty: u32) => |c| c.gl.copy_pixels(x, y, w, h, ty);
     glGenLists(range: i32) -> u32 = 0 => |c| c.gl.gen_lists(range);
     glNewList(list: u32, mode: u32) => |c| c.gl.new_list(list, mode);
     glEndList() => |c| c.gl.end_list();

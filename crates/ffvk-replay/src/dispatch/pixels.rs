@@ -1,4 +1,5 @@
-//! Raster position, glDrawPixels and glReadPixels.
+//! Raster position, glDrawPixels, glReadPixels, glBitmap, glCopyPixels, pixel zoom,
+//! transfer and maps.
 
 use ffvk_gl::Gl;
 
@@ -39,6 +40,21 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
                 None => g.draw_pixels(w.min(0), h.min(0), format, ty, &[]),
             }
         }
+        "glBitmap" => {
+            let (w, h) = (a.i(0)?, a.i(1)?);
+            let (xo, yo, xm, ym) = (a.f(2)?, a.f(3)?, a.f(4)?, a.f(5)?);
+            let Ok(bits) = a.blob(6) else { return Ok(Some(unsupported_because(a, "pixel buffer object"))) };
+            g.bitmap(w, h, xo, yo, xm, ym, bits)
+        }
+        "glPixelZoom" => g.pixel_zoom(a.f(0)?, a.f(1)?),
+        "glPixelTransferf" | "glPixelTransferi" => g.pixel_transfer_f(a.u(0)?, a.f(1)?),
+        "glPixelMapfv" => g.pixel_map_fv(a.u(0)?, a.i(1)?, &a.floats(2, 0)?),
+        "glPixelMapuiv" => g.pixel_map_uiv(a.u(0)?, a.i(1)?, &a.uints(2)?),
+        "glPixelMapusv" => {
+            let v: Vec<u16> = a.uints(2)?.into_iter().map(|x| x as u16).collect();
+            g.pixel_map_usv(a.u(0)?, a.i(1)?, &v)
+        }
+        "glCopyPixels" => g.copy_pixels(a.i(0)?, a.i(1)?, a.i(2)?, a.i(3)?, a.u(4)?),
         "glReadPixels" => {
             // The result went to the program's memory; reading keeps ffvk's
             // error state and synchronisation the same as the program's.
