@@ -301,7 +301,7 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("window_pos2i", Compiled, none, |g| { g.window_pos2i(3, 4); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
     ("draw_pixels", Compiled, none, |g| { g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
     ("bitmap", Compiled, none, |g| { g.bitmap(8, 2, 0.0, 0.0, 3.0, 1.0, Some(&[0xA5; 8])); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
-    ("pixel_zoom", Compiled, none, |g| { g.pixel_zoom(2.0, -1.5); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
+    ("pixel_zoom", Compiled, none, |g| { g.window_pos2i(4, 8); g.pixel_zoom(2.0, -1.5); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
     ("pixel_transfer_f", Compiled, none, |g| { g.pixel_transfer_f(gl::RED_SCALE, 0.5); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
     ("pixel_map_fv", Compiled, |g| { g.pixel_transfer_f(gl::MAP_COLOR, 1.0); String::new() }, |g| { g.pixel_map_fv(gl::PIXEL_MAP_R_TO_R, 2, &[0.5, 0.25]); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
     ("pixel_map_uiv", Compiled, |g| { g.pixel_transfer_f(gl::MAP_COLOR, 1.0); String::new() }, |g| { g.pixel_map_uiv(gl::PIXEL_MAP_G_TO_G, 2, &[1 << 31, 7]); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
