@@ -120,8 +120,9 @@ fn draw_pixels_stencil_alpha_blend() {
     judge("draw_pixels_stencil_alpha_blend", W, H, Tolerance::DEFAULT, &s(true), &s(false));
 }
 
-/// Fog on DrawPixels and glBitmap fragments, and the raster distance it uses. Control:
-/// fog off.
+/// Fog on DrawPixels and glBitmap fragments (Mesa fogs them with coordinate 0, not the
+/// raster distance GL 2.1 §3.10 names: LINEAR from −10 to 10 halves every image).
+/// Control: fog off.
 #[test]
 fn draw_pixels_fog() {
     let s = |fog: bool| {
@@ -136,8 +137,8 @@ fn draw_pixels_fog() {
                 g.enable(gl::FOG);
             }
             g.fog_i(gl::FOG_MODE, gl::LINEAR as i32);
-            g.fog_f(gl::FOG_START, 1.0);
-            g.fog_f(gl::FOG_END, 12.0);
+            g.fog_f(gl::FOG_START, -10.0);
+            g.fog_f(gl::FOG_END, 10.0);
             g.fog_fv(gl::FOG_COLOR, &[0.8, 0.8, 0.8, 1.0]);
             let img = image(30, 24, 3);
             g.raster_pos3f(-0.9, -0.6, -2.0);
@@ -146,7 +147,7 @@ fn draw_pixels_fog() {
             g.draw_pixels(30, 24, gl::RGBA, gl::UNSIGNED_BYTE, &img);
             g.color3f(1.0, 0.0, 0.0);
             g.raster_pos3f(-3.0, 2.0, -9.0);
-            g.bitmap(16, 16, 0.0, 0.0, 0.0, 0.0, Some(&[0xF0; 32]));
+            g.bitmap(16, 16, 0.0, 0.0, 0.0, 0.0, Some(&[0xF0; 64]));
         }
     };
     judge("draw_pixels_fog", W, H, Tolerance::DEFAULT, &s(true), &s(false));
@@ -388,6 +389,7 @@ fn observe(g: &mut dyn Gl, steps: &[Step]) -> Vec<Seen> {
         gl::CURRENT_RASTER_POSITION_VALID,
         gl::CURRENT_RASTER_COLOR,
         gl::CURRENT_RASTER_TEXTURE_COORDS,
+        gl::CURRENT_RASTER_DISTANCE,
     ];
     pnames.extend(gl::PIXEL_MAP_I_TO_I_SIZE..=gl::PIXEL_MAP_A_TO_A_SIZE);
     let maps: Vec<u32> = (gl::PIXEL_MAP_I_TO_I..=gl::PIXEL_MAP_A_TO_A).collect();
@@ -462,7 +464,8 @@ fn pixel_state_and_errors_equal_llvmpipe() {
         &|g| g.draw_pixels(0, 0, gl::RED, gl::UNSIGNED_BYTE_3_3_2, &[]),
         &|g| g.draw_pixels(1, 1, gl::DEPTH_COMPONENT, gl::UNSIGNED_BYTE_3_3_2, &[0; 4]),
         &|g| g.draw_pixels(1, 1, gl::DEPTH_COMPONENT, gl::BITMAP, &[0; 4]),
-        &|g| g.draw_pixels(1, 1, gl::DEPTH_COMPONENT, gl::UNSIGNED_SHORT, &[0; 4]),
+        // (A valid depth image is left out here: with this zoom and transfer state llvmpipe
+        // records OUT_OF_MEMORY for it; draw_pixels_depth_component draws one.)
         &|g| {
             let l = g.gen_lists(1);
             g.new_list(l, gl::COMPILE);
@@ -471,10 +474,23 @@ fn pixel_state_and_errors_equal_llvmpipe() {
             g.pixel_map_fv(gl::PIXEL_MAP_G_TO_G, 2, &[0.5, 0.25]);
             g.pixel_map_fv(gl::PIXEL_MAP_G_TO_G, 3, &[0.5, 0.25, 1.0]);
             g.pixel_transfer_f(0x1234, 1.0);
-            g.bitmap(0, 0, 0.0, 0.0, 1.0, 2.0, None);
             g.end_list();
         },
         &|g| g.call_list(1),
+        // (A NULL glBitmap compiled into a list is left out: Mesa records OUT_OF_MEMORY for
+        // it at compile time; ffvk compiles the move.)
+        &|g| {
+            g.new_list(2, gl::COMPILE);
+            g.bitmap(0, 0, 0.0, 0.0, 1.0, 2.0, Some(&[]));
+            g.end_list();
+        },
+        &|g| {
+            g.new_list(3, gl::COMPILE);
+            g.bitmap(8, 1, 0.0, 0.0, 1.0, 2.0, Some(&[0x81]));
+            g.end_list();
+        },
+        &|g| g.call_list(2),
+        &|g| g.call_list(3),
         &|g| g.push_attrib(gl::PIXEL_MODE_BIT),
         &|g| {
             g.pixel_zoom(1.0, 1.0);
@@ -497,6 +513,8 @@ fn pixel_state_and_errors_equal_llvmpipe() {
     teardown(ctx, &log);
     let mut r = ref_gl(W, H);
     let theirs = observe(&mut r, steps);
+    let errors = |v: &[Seen]| v.iter().map(|s| s.0).collect::<Vec<_>>();
+    println!("errors per step: ffvk {:?}\n llvmpipe {:?}", errors(&ours), errors(&theirs));
     for (i, (a, b)) in ours.iter().zip(&theirs).enumerate() {
         let close = a.1.len() == b.1.len() && a.1.iter().zip(&b.1).all(|(x, y)| (x - y).abs() <= 1e-5);
         assert!(

@@ -240,11 +240,19 @@ pub(crate) fn get_pixel_map<B: Backend>(ctx: &mut GlContext<B>, map: GLenum) -> 
     }
 }
 
-/// glGetPixelMapuiv's conversion of glGetPixelMapfv values (Mesa: S_TO_S as integers,
-/// every other map, I_TO_I included, as FLOAT_TO_UINT).
+/// glGetPixelMapuiv's conversion of glGetPixelMapfv values, as measured on llvmpipe:
+/// S_TO_S is copied as the bits of its floats (Mesa memcpys the float table), every other
+/// map, I_TO_I included, goes through FLOAT_TO_UINT, which wraps beyond 1 (7.0 reads back
+/// as 2^32 − 7).
 pub fn map_to_uint(map: GLenum, v: &[f32]) -> Vec<u32> {
     v.iter()
-        .map(|&x| if map == gl::PIXEL_MAP_S_TO_S { x as u32 } else { (f64::from(x) * f64::from(u32::MAX)) as u32 })
+        .map(|&x| {
+            if map == gl::PIXEL_MAP_S_TO_S {
+                x.to_bits()
+            } else {
+                (f64::from(x) * f64::from(u32::MAX)) as i64 as u32
+            }
+        })
         .collect()
 }
 
@@ -324,6 +332,7 @@ mod tests {
         assert_eq!(map_from_uint(gl::PIXEL_MAP_I_TO_I, &[7]), vec![7.0]);
         assert_eq!(map_from_ushort(gl::PIXEL_MAP_R_TO_R, &[65535]), vec![1.0]);
         assert_eq!(map_to_ushort(gl::PIXEL_MAP_R_TO_R, &[0.5]), vec![32768]);
-        assert_eq!(map_to_uint(gl::PIXEL_MAP_S_TO_S, &[3.0]), vec![3]);
+        assert_eq!(map_to_uint(gl::PIXEL_MAP_S_TO_S, &[1.0]), vec![1.0f32.to_bits()]);
+        assert_eq!(map_to_uint(gl::PIXEL_MAP_I_TO_I, &[7.0]), vec![u32::MAX - 6]);
     }
 }

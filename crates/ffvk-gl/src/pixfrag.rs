@@ -2,8 +2,8 @@
 //! fragments into the framebuffer (GL 2.1 §3.6.4 "Final conversion" onwards, §3.7).
 //!
 //! Each fragment is a one-pixel point at its pixel centre in window coordinates, drawn with
-//! the current per-fragment state: texturing with the raster texture coordinates, fog with
-//! the raster distance, then the alpha, stencil and depth tests, blending, logic op and
+//! the current per-fragment state: texturing with the raster texture coordinates, fog (with
+//! coordinate 0, as Mesa), then the alpha, stencil and depth tests, blending, logic op and
 //! masks exactly as for geometry (the pipeline and fragment shader are the ordinary ones).
 //! Vertex-stage state that GL does not apply to pixel fragments is turned off: lighting,
 //! texgen and texture matrices (applied at glRasterPos), user clip planes, point size,
@@ -119,10 +119,12 @@ fn fragment_state<B: Backend>(ctx: &GlContext<B>, (tw, th): (u32, u32)) -> crate
         1.0,
     ])
     .to_cols_array();
-    // Eye z = −(raster distance): the fog stage reads |eye z|.
-    let d = ctx.raster_pos.distance;
+    // Eye z = 0: the fog stage reads |eye z|. GL 2.1 §3.10 fogs pixel fragments with the
+    // raster distance, but Mesa (llvmpipe, the reference, and every Gallium driver) draws
+    // them with fog coordinate 0 (measured: LINEAR fog from −10 to 10 gives f = 0.5 at any
+    // distance); ffvk matches the reference.
     u.modelview =
-        Mat4::from_cols_array(&[1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, -d, 1.0])
+        Mat4::from_cols_array(&[1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0])
             .to_cols_array();
     u.normal_matrix = Mat4::IDENTITY.to_cols_array();
     u.texmat = [Mat4::IDENTITY.to_cols_array(); UNITS];
