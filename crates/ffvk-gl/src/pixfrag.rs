@@ -11,7 +11,8 @@
 //!
 //! Zoom (§3.6.4): source pixel (n, m) covers the rectangle from (xr + zx·n, yr + zy·m) to
 //! (xr + zx·(n+1), yr + zy·(m+1)); a fragment is produced for every pixel whose centre lies
-//! in it (half-open: lower edges in, upper edges out).
+//! in the zoomed image (half-open: lower edges in, upper edges out) and takes the source
+//! pixel its centre falls in.
 
 use std::sync::Arc;
 
@@ -51,11 +52,14 @@ fn span(origin: f32, zoom: f32, n: usize, size: u32) -> (i64, Vec<Option<usize>>
     let (lo, hi) = if zoom > 0.0 { (origin as f64, end) } else { (end, origin as f64) };
     let first = (lo - 1.0).floor().max(0.0) as i64;
     let last = (hi + 1.0).ceil().min(f64::from(size)) as i64;
+    // Coverage by the pixel centre in [lo, hi); the source index from the same centre,
+    // clamped (a centre on the far edge of a mirrored image takes its last pixel, as
+    // llvmpipe's textured quad does).
     let idx = (first..last.max(first))
         .map(|p| {
-            let t = ((p as f64 + 0.5) - origin as f64) / zoom as f64;
-            let k = t.floor();
-            (k >= 0.0 && k < n as f64).then_some(k as usize)
+            let c = p as f64 + 0.5;
+            let t = (c - origin as f64) / zoom as f64;
+            (c >= lo && c < hi).then(|| t.floor().clamp(0.0, n as f64 - 1.0) as usize)
         })
         .collect();
     (first, idx)
@@ -167,5 +171,11 @@ mod tests {
         let (first, idx) = span(10.0, -1.0, 2, 100);
         let got: Vec<(i64, usize)> = idx.iter().enumerate().filter_map(|(i, k)| Some((first + i as i64, (*k)?))).collect();
         assert_eq!(got, vec![(8, 1), (9, 0)]);
+        // Zoom −1.5 from 40 over 9 pixels: [26.5, 40), pixel 26 (centre on the edge) takes
+        // the last source pixel.
+        let (first, idx) = span(40.0, -1.5, 9, 100);
+        let got: Vec<(i64, usize)> = idx.iter().enumerate().filter_map(|(i, k)| Some((first + i as i64, (*k)?))).collect();
+        assert_eq!(got.first(), Some(&(26, 8)));
+        assert_eq!(got.last(), Some(&(39, 0)));
     }
 }
