@@ -273,42 +273,43 @@ fn bitmap_fragment_ops() {
     judge("bitmap_fragment_ops", W, H, Tolerance::DEFAULT, &s(true), &s(false));
 }
 
-/// glPixelTransfer scale/bias and glPixelMap colour maps on DrawPixels, TexImage and
-/// CopyPixels. Control: the identity transfer.
+/// glPixelTransfer scale/bias on DrawPixels and CopyPixels; scale/bias and glPixelMap colour
+/// maps on TexImage. Control: the identity transfer. (Colour maps on DrawPixels are left
+/// out: llvmpipe applies them in a shader that truncates the index and leaves blue and
+/// alpha unmapped, measured; ffvk applies GL's rule there as Mesa's CPU paths do for
+/// TexImage and ReadPixels.)
 #[test]
 fn pixel_transfer_and_maps() {
     let s = |xfer: bool| {
         move |g: &mut dyn Gl| {
             background(g);
             let img = image(24, 16, 6);
-            let set = |g: &mut dyn Gl| {
-                g.pixel_transfer_f(gl::RED_SCALE, 0.5);
-                g.pixel_transfer_f(gl::GREEN_BIAS, 0.25);
-                g.pixel_transfer_f(gl::BLUE_SCALE, -1.0);
-                g.pixel_transfer_f(gl::BLUE_BIAS, 1.0);
-                g.pixel_transfer_f(gl::MAP_COLOR, 1.0);
-                g.pixel_map_fv(gl::PIXEL_MAP_R_TO_R, 4, &[0.0, 0.9, 0.3, 1.0]);
-                g.pixel_map_uiv(gl::PIXEL_MAP_A_TO_A, 2, &[u32::MAX, u32::MAX / 3]);
+            let scale_bias = |g: &mut dyn Gl, on: bool| {
+                let (s, b) = if on { (0.5, 0.25) } else { (1.0, 0.0) };
+                g.pixel_transfer_f(gl::RED_SCALE, s);
+                g.pixel_transfer_f(gl::GREEN_BIAS, b);
+                g.pixel_transfer_f(gl::BLUE_SCALE, if on { -1.0 } else { 1.0 });
+                g.pixel_transfer_f(gl::BLUE_BIAS, if on { 1.0 } else { 0.0 });
+                g.pixel_transfer_f(gl::ALPHA_SCALE, if on { 2.0 } else { 1.0 });
             };
-            let unset = |g: &mut dyn Gl| {
-                g.pixel_transfer_f(gl::RED_SCALE, 1.0);
-                g.pixel_transfer_f(gl::GREEN_BIAS, 0.0);
-                g.pixel_transfer_f(gl::BLUE_SCALE, 1.0);
-                g.pixel_transfer_f(gl::BLUE_BIAS, 0.0);
-                g.pixel_transfer_f(gl::MAP_COLOR, 0.0);
-            };
-            if xfer {
-                set(g);
-            }
+            scale_bias(g, xfer);
             g.window_pos2i(2, 2);
             g.draw_pixels(24, 16, gl::RGBA, gl::UNSIGNED_BYTE, &img);
             g.window_pos2i(30, 2);
             g.draw_pixels(24, 16, gl::LUMINANCE_ALPHA, gl::UNSIGNED_BYTE, &img);
-            // Through a texture image.
+            // Through a texture image, with the colour maps.
+            if xfer {
+                g.pixel_transfer_f(gl::MAP_COLOR, 1.0);
+                g.pixel_map_fv(gl::PIXEL_MAP_R_TO_R, 4, &[0.0, 0.9, 0.3, 1.0]);
+                g.pixel_map_usv(gl::PIXEL_MAP_G_TO_G, 3, &[65535, 0, 30000]);
+                g.pixel_map_fv(gl::PIXEL_MAP_B_TO_B, 2, &[0.2, 0.7]);
+                g.pixel_map_uiv(gl::PIXEL_MAP_A_TO_A, 2, &[u32::MAX, u32::MAX / 3]);
+            }
             g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 16, 16, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&img[..16 * 16 * 4]));
             g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
             g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
-            unset(g);
+            g.pixel_transfer_f(gl::MAP_COLOR, 0.0);
+            scale_bias(g, false);
             g.enable(gl::TEXTURE_2D);
             g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
             g.begin(gl::QUADS);
@@ -319,11 +320,11 @@ fn pixel_transfer_and_maps() {
             g.end();
             g.disable(gl::TEXTURE_2D);
             // Through glCopyPixels.
-            if xfer {
-                set(g);
-            }
+            scale_bias(g, xfer);
             g.window_pos2i(4, 40);
             g.copy_pixels(2, 2, 50, 16, gl::COLOR);
+            // The snapshot is read with glReadPixels: through the identity transfer.
+            scale_bias(g, false);
         }
     };
     judge("pixel_transfer", W, H, Tolerance::DEFAULT, &s(true), &s(false));
