@@ -70,9 +70,7 @@ fn draw_pixels_depth_component() {
             g.enable(gl::DEPTH_TEST);
             g.depth_func(gl::ALWAYS);
             let (w, h) = (40usize, 30usize);
-            let d: Vec<u8> = (0..w * h)
-                .flat_map(|i| (((i % w) as f32 / w as f32) * 0.8 + 0.1).to_ne_bytes())
-                .collect();
+            let d: Vec<u8> = (0..w * h).flat_map(|i| (((i % w) as f32 / w as f32) * 0.8 + 0.1).to_ne_bytes()).collect();
             g.color3f(0.2, 0.9, 0.4);
             g.window_pos2i(10, 10);
             if write {
@@ -163,7 +161,14 @@ fn pixel_zoom_draw_pixels() {
         move |g: &mut dyn Gl| {
             background(g);
             let img = image(12, 9, 4);
-            for (x, y, zx, zy) in [(2, 2, 2.0, 2.0), (40, 3, 3.0, 2.0), (90, 30, -2.0, 1.0), (40, 70, 2.0, -3.0), (60, 40, 0.5, 0.5), (94, 70, -1.0, -1.0)] {
+            for (x, y, zx, zy) in [
+                (2, 2, 2.0, 2.0),
+                (40, 3, 3.0, 2.0),
+                (90, 30, -2.0, 1.0),
+                (40, 70, 2.0, -3.0),
+                (60, 40, 0.5, 0.5),
+                (94, 70, -1.0, -1.0),
+            ] {
                 if zoom {
                     g.pixel_zoom(zx, zy);
                 }
@@ -305,7 +310,17 @@ fn pixel_transfer_and_maps() {
                 g.pixel_map_fv(gl::PIXEL_MAP_B_TO_B, 2, &[0.2, 0.7]);
                 g.pixel_map_uiv(gl::PIXEL_MAP_A_TO_A, 2, &[u32::MAX, u32::MAX / 3]);
             }
-            g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 16, 16, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&img[..16 * 16 * 4]));
+            g.tex_image_2d(
+                gl::TEXTURE_2D,
+                0,
+                gl::RGBA as i32,
+                16,
+                16,
+                0,
+                gl::RGBA,
+                gl::UNSIGNED_BYTE,
+                Some(&img[..16 * 16 * 4]),
+            );
             g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
             g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
             g.pixel_transfer_f(gl::MAP_COLOR, 0.0);
@@ -313,7 +328,9 @@ fn pixel_transfer_and_maps() {
             g.enable(gl::TEXTURE_2D);
             g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
             g.begin(gl::QUADS);
-            for (s, t, x, y) in [(0.0, 0.0, 60.0, 2.0), (1.0, 0.0, 92.0, 2.0), (1.0, 1.0, 92.0, 34.0), (0.0, 1.0, 60.0, 34.0)] {
+            for (s, t, x, y) in
+                [(0.0, 0.0, 60.0, 2.0), (1.0, 0.0, 92.0, 2.0), (1.0, 1.0, 92.0, 34.0), (0.0, 1.0, 60.0, 34.0)]
+            {
                 g.tex_coord2f(s, t);
                 g.vertex2f(x, y);
             }
@@ -356,7 +373,8 @@ fn read_pixels_through_the_transfer() {
     let rgba = 16 * 8 * 4;
     let bad = ours[..rgba].iter().zip(&theirs[..rgba]).filter(|(a, b)| a.abs_diff(**b) > 1).count();
     assert_eq!(bad, 0, "RGBA bytes differ beyond 1:\n ffvk {:?}\n llvmpipe {:?}", &ours[..32], &theirs[..32]);
-    let f = |v: &[u8]| -> Vec<f32> { v.chunks_exact(4).map(|c| f32::from_ne_bytes([c[0], c[1], c[2], c[3]])).collect() };
+    let f =
+        |v: &[u8]| -> Vec<f32> { v.chunks_exact(4).map(|c| f32::from_ne_bytes([c[0], c[1], c[2], c[3]])).collect() };
     let (a, b) = (f(&ours[rgba..ours.len() - 1]), f(&theirs[rgba..theirs.len() - 1]));
     assert!(a.iter().zip(&b).all(|(x, y)| (x - y).abs() <= 2.0 / 255.0), "LUMINANCE floats: {a:?}\n vs {b:?}");
     assert_eq!(ours.last(), theirs.last());
@@ -526,4 +544,3 @@ fn pixel_state_and_errors_equal_llvmpipe() {
         );
     }
 }
-

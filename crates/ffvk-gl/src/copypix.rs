@@ -31,7 +31,10 @@ pub(crate) fn copy_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], ty
         return ctx.set_error_why(gl::INVALID_OPERATION, format_args!("no colour read or draw buffer"));
     }
     if ty == DEPTH_STENCIL {
-        return ctx.set_error_why(gl::INVALID_OPERATION, format_args!("GL_DEPTH_STENCIL needs a packed depth-stencil buffer"));
+        return ctx.set_error_why(
+            gl::INVALID_OPERATION,
+            format_args!("GL_DEPTH_STENCIL needs a packed depth-stencil buffer"),
+        );
     }
     if !ctx.raster_pos.valid || w == 0 || h == 0 {
         return;

@@ -201,10 +201,8 @@ pub(crate) fn pixel_map<B: Backend>(ctx: &mut GlContext<B>, map: GLenum, size: i
     }
     let Some(slot) = map_slot(map) else { return ctx.set_error(gl::INVALID_ENUM) };
     if values.len() < size as usize {
-        return ctx.set_error_why(
-            gl::INVALID_OPERATION,
-            format_args!("values have {} entries, {size} needed", values.len()),
-        );
+        return ctx
+            .set_error_why(gl::INVALID_OPERATION, format_args!("values have {} entries, {size} needed", values.len()));
     }
     let v = &values[..size as usize];
     ctx.raster.pixel.maps[slot] = match slot {
@@ -246,13 +244,15 @@ pub(crate) fn get_pixel_map<B: Backend>(ctx: &mut GlContext<B>, map: GLenum) -> 
 /// as 2^32 − 7).
 pub fn map_to_uint(map: GLenum, v: &[f32]) -> Vec<u32> {
     v.iter()
-        .map(|&x| {
-            if map == gl::PIXEL_MAP_S_TO_S {
-                x.to_bits()
-            } else {
-                (f64::from(x) * f64::from(u32::MAX)) as i64 as u32
-            }
-        })
+        .map(
+            |&x| {
+                if map == gl::PIXEL_MAP_S_TO_S {
+                    x.to_bits()
+                } else {
+                    (f64::from(x) * f64::from(u32::MAX)) as i64 as u32
+                }
+            },
+        )
         .collect()
 }
 

@@ -67,7 +67,14 @@ fn span(origin: f32, zoom: f32, n: usize, size: u32) -> (i64, Vec<Option<usize>>
 
 /// Draws a `w`×`h` source image (rows bottom-first) with its lower-left corner at window
 /// `origin`, zoomed by `zoom`, through the current fragment state.
-pub(crate) fn emit<B: Backend>(ctx: &mut GlContext<B>, origin: [f32; 2], zoom: [f32; 2], w: usize, h: usize, src: Source) {
+pub(crate) fn emit<B: Backend>(
+    ctx: &mut GlContext<B>,
+    origin: [f32; 2],
+    zoom: [f32; 2],
+    w: usize,
+    h: usize,
+    src: Source,
+) {
     if ctx.lost || !ctx.framebuffer_complete() {
         return;
     }
@@ -161,20 +168,24 @@ mod tests {
     fn zoomed_spans_take_pixel_centres() {
         // Zoom 1 from 3.99998: pixels 4.. (not 3).
         let (first, idx) = span(3.99998, 1.0, 2, 100);
-        let hit: Vec<i64> = idx.iter().enumerate().filter(|(_, k)| k.is_some()).map(|(i, _)| first + i as i64).collect();
+        let hit: Vec<i64> =
+            idx.iter().enumerate().filter(|(_, k)| k.is_some()).map(|(i, _)| first + i as i64).collect();
         assert_eq!(hit, vec![4, 5]);
         // Zoom 2: each source pixel twice.
         let (first, idx) = span(10.0, 2.0, 2, 100);
-        let got: Vec<(i64, usize)> = idx.iter().enumerate().filter_map(|(i, k)| Some((first + i as i64, (*k)?))).collect();
+        let got: Vec<(i64, usize)> =
+            idx.iter().enumerate().filter_map(|(i, k)| Some((first + i as i64, (*k)?))).collect();
         assert_eq!(got, vec![(10, 0), (11, 0), (12, 1), (13, 1)]);
         // Zoom −1: mirrored to the left of the origin.
         let (first, idx) = span(10.0, -1.0, 2, 100);
-        let got: Vec<(i64, usize)> = idx.iter().enumerate().filter_map(|(i, k)| Some((first + i as i64, (*k)?))).collect();
+        let got: Vec<(i64, usize)> =
+            idx.iter().enumerate().filter_map(|(i, k)| Some((first + i as i64, (*k)?))).collect();
         assert_eq!(got, vec![(8, 1), (9, 0)]);
         // Zoom −1.5 from 40 over 9 pixels: [26.5, 40), pixel 26 (centre on the edge) takes
         // the last source pixel.
         let (first, idx) = span(40.0, -1.5, 9, 100);
-        let got: Vec<(i64, usize)> = idx.iter().enumerate().filter_map(|(i, k)| Some((first + i as i64, (*k)?))).collect();
+        let got: Vec<(i64, usize)> =
+            idx.iter().enumerate().filter_map(|(i, k)| Some((first + i as i64, (*k)?))).collect();
         assert_eq!(got.first(), Some(&(26, 8)));
         assert_eq!(got.last(), Some(&(39, 0)));
     }

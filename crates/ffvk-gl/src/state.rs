@@ -510,7 +510,14 @@ pub struct RasterPos {
 
 impl Default for RasterPos {
     fn default() -> Self {
-        Self { window: [0.0; 3], valid: true, w: 1.0, color: [1.0; 4], tex: [[0.0, 0.0, 0.0, 1.0]; UNITS], distance: 0.0 }
+        Self {
+            window: [0.0; 3],
+            valid: true,
+            w: 1.0,
+            color: [1.0; 4],
+            tex: [[0.0, 0.0, 0.0, 1.0]; UNITS],
+            distance: 0.0,
+        }
     }
 }
 

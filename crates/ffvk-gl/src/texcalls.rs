@@ -368,7 +368,16 @@ pub(crate) fn tex_image_2d<B: Backend>(
                     format_args!("pixel slice has {} bytes, {need} needed", p.len()),
                 );
             }
-            Some(pixels::unpack_to_storage_with(&ctx.textures.unpack, ctx.raster.pixel.color_transfer(), wu, hu, format, ty, p, base))
+            Some(pixels::unpack_to_storage_with(
+                &ctx.textures.unpack,
+                ctx.raster.pixel.color_transfer(),
+                wu,
+                hu,
+                format,
+                ty,
+                p,
+                base,
+            ))
         }
         None => None,
     };
@@ -453,7 +462,16 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
             format_args!("pixel slice has {} bytes, {need} needed", pixels.len()),
         );
     }
-    let data = pixels::unpack_to_storage_with(&ctx.textures.unpack, ctx.raster.pixel.color_transfer(), wu, hu, format, ty, pixels, l.base);
+    let data = pixels::unpack_to_storage_with(
+        &ctx.textures.unpack,
+        ctx.raster.pixel.color_transfer(),
+        wu,
+        hu,
+        format,
+        ty,
+        pixels,
+        l.base,
+    );
     ctx.list.cmds.push(Cmd::TexUpload {
         id,
         face: face as u32,

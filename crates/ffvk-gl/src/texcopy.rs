@@ -170,8 +170,9 @@ pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], fo
         }
         ctx.list.reset();
     }
-    pixels::pack_from_rgba8_with(&ctx.textures.pack, ctx.raster.pixel.color_transfer(), wu, hu, format, ty, &rgba).unwrap_or_else(|| {
-        ctx.set_error(gl::OUT_OF_MEMORY);
-        Vec::new()
-    })
+    pixels::pack_from_rgba8_with(&ctx.textures.pack, ctx.raster.pixel.color_transfer(), wu, hu, format, ty, &rgba)
+        .unwrap_or_else(|| {
+            ctx.set_error(gl::OUT_OF_MEMORY);
+            Vec::new()
+        })
 }

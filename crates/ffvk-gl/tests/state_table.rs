@@ -184,12 +184,33 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
     ("glPixelTransfer ALPHA_BIAS", gl::ALPHA_BIAS, |g| g.pixel_transfer_f(gl::ALPHA_BIAS, 0.5), gl::PIXEL_MODE_BIT),
     ("glPixelTransfer DEPTH_BIAS", gl::DEPTH_BIAS, |g| g.pixel_transfer_f(gl::DEPTH_BIAS, 0.5), gl::PIXEL_MODE_BIT),
     ("glPixelTransfer INDEX_SHIFT", gl::INDEX_SHIFT, |g| g.pixel_transfer_f(gl::INDEX_SHIFT, 1.0), gl::PIXEL_MODE_BIT),
-    ("glPixelTransfer INDEX_OFFSET", gl::INDEX_OFFSET, |g| g.pixel_transfer_f(gl::INDEX_OFFSET, 1.0), gl::PIXEL_MODE_BIT),
+    (
+        "glPixelTransfer INDEX_OFFSET",
+        gl::INDEX_OFFSET,
+        |g| g.pixel_transfer_f(gl::INDEX_OFFSET, 1.0),
+        gl::PIXEL_MODE_BIT,
+    ),
     ("glPixelTransfer MAP_COLOR", gl::MAP_COLOR, |g| g.pixel_transfer_f(gl::MAP_COLOR, 1.0), gl::PIXEL_MODE_BIT),
     ("glPixelTransfer MAP_STENCIL", gl::MAP_STENCIL, |g| g.pixel_transfer_f(gl::MAP_STENCIL, 1.0), gl::PIXEL_MODE_BIT),
     ("glRasterPos", gl::CURRENT_RASTER_POSITION, |g| g.window_pos2i(3, 4), gl::CURRENT_BIT),
-    ("glRasterPos colour", gl::CURRENT_RASTER_COLOR, |g| { g.color4f(0.5, 0.25, 0.0, 1.0); g.window_pos2i(3, 4) }, gl::CURRENT_BIT),
-    ("glRasterPos texcoord", gl::CURRENT_RASTER_TEXTURE_COORDS, |g| { g.tex_coord2f(0.5, 0.25); g.window_pos2i(3, 4) }, gl::CURRENT_BIT),
+    (
+        "glRasterPos colour",
+        gl::CURRENT_RASTER_COLOR,
+        |g| {
+            g.color4f(0.5, 0.25, 0.0, 1.0);
+            g.window_pos2i(3, 4)
+        },
+        gl::CURRENT_BIT,
+    ),
+    (
+        "glRasterPos texcoord",
+        gl::CURRENT_RASTER_TEXTURE_COORDS,
+        |g| {
+            g.tex_coord2f(0.5, 0.25);
+            g.window_pos2i(3, 4)
+        },
+        gl::CURRENT_BIT,
+    ),
 ];
 
 /// Capabilities: glIsEnabled and the groups GL 2.1 table 6.x puts them in (ENABLE_BIT
