@@ -473,6 +473,14 @@ fn pixel_state_and_errors_equal_llvmpipe() {
             g.color3f(1.0, 0.0, 0.5);
             g.raster_pos3f(10.0, 20.0, 0.5);
         },
+        &|g| g.raster_pos4f(40.0, 20.0, 0.25, 2.0),
+        &|g| g.window_pos3f(7.5, 9.25, 0.75),
+        &|g| {
+            g.depth_range(0.25, 0.5);
+            g.window_pos3f(3.0, 4.0, 2.0);
+            g.depth_range(0.0, 1.0);
+        },
+        &|g| g.raster_pos3f(10.0, 20.0, 0.5),
         // Outside the view volume: invalid; the other raster values stay.
         &|g| g.raster_pos3f(-10.0, 20.0, 0.5),
         &|g| g.bitmap(0, 0, 0.0, 0.0, 3.0, 3.0, None),

@@ -506,6 +506,16 @@ pub trait Gl {
     fn window_pos2i(&mut self, x: i32, y: i32);
     /// glDrawPixels.
     fn draw_pixels(&mut self, w: i32, h: i32, format: GLenum, ty: GLenum, pixels: &[u8]);
+    /// glRasterPos4f. The default calls [`Gl::raster_pos3f`] with x/w, y/w, z/w.
+    fn raster_pos4f(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        self.raster_pos3f(x / w, y / w, z / w);
+    }
+    /// glWindowPos3f (z in [0, 1] maps onto the depth range). The default calls
+    /// [`Gl::window_pos2i`] with the position rounded.
+    fn window_pos3f(&mut self, x: f32, y: f32, z: f32) {
+        let _ = z;
+        self.window_pos2i(x.round() as i32, y.round() as i32);
+    }
     /// glBitmap: `bitmap` read under the unpack pixel store (None = NULL: only the raster
     /// position moves; a slice shorter than the bitmap spans is INVALID_OPERATION). The
     /// default does nothing.

@@ -19,6 +19,11 @@ pub(crate) fn raster_pos<B: Backend>(ctx: &mut GlContext<B>, p: Vec4) {
     if ctx.record(|| crate::lists::ListOp::RasterPos([p.x, p.y, p.z])) {
         return;
     }
+    raster_pos_at(ctx, p)
+}
+
+/// The raster position of `p` (glRasterPos2/3/4 after list recording).
+pub(crate) fn raster_pos_at<B: Backend>(ctx: &mut GlContext<B>, p: Vec4) {
     if ctx.in_begin() {
         return;
     }

@@ -673,6 +673,14 @@ impl<B: Backend> Gl for GlContext<B> {
         crate::drawpix::draw_pixels(self, w, h, format, ty, pixels)
     }
 
+    fn raster_pos4f(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        crate::pixelmap::raster_pos4(self, Vec4::new(x, y, z, w))
+    }
+
+    fn window_pos3f(&mut self, x: f32, y: f32, z: f32) {
+        crate::pixelmap::window_pos3(self, [x, y, z])
+    }
+
     fn bitmap(&mut self, w: i32, h: i32, xorig: f32, yorig: f32, xmove: f32, ymove: f32, bitmap: Option<&[u8]>) {
         crate::bitmap::bitmap(self, w, h, [xorig, yorig], [xmove, ymove], bitmap)
     }

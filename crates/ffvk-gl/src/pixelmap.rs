@@ -140,6 +140,10 @@ pub(crate) enum PixelOp {
     Bitmap(Box<crate::bitmap::BitmapOp>),
     /// glCopyPixels.
     CopyPixels([i32; 4], GLenum),
+    /// glRasterPos4f.
+    RasterPos4([f32; 4]),
+    /// glWindowPos3f.
+    WindowPos3([f32; 3]),
 }
 
 /// Replays a compiled op.
@@ -150,7 +154,31 @@ pub(crate) fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &PixelOp) {
         PixelOp::Map(m, n, v) => pixel_map(ctx, *m, *n, v),
         PixelOp::Bitmap(b) => crate::bitmap::execute(ctx, b),
         PixelOp::CopyPixels(r, ty) => crate::copypix::copy_pixels(ctx, *r, *ty),
+        PixelOp::RasterPos4(p) => raster_pos4(ctx, glam::Vec4::from_array(*p)),
+        PixelOp::WindowPos3(p) => window_pos3(ctx, *p),
     }
+}
+
+/// glRasterPos4f (glRasterPos2/3 are the w = 1 case, `drawpix.rs`).
+pub(crate) fn raster_pos4<B: Backend>(ctx: &mut GlContext<B>, p: glam::Vec4) {
+    if ctx.record(|| crate::lists::ListOp::Pixel(PixelOp::RasterPos4(p.to_array()))) {
+        return;
+    }
+    crate::drawpix::raster_pos_at(ctx, p)
+}
+
+/// glWindowPos3f: window x, y as given, z in [0, 1] mapped onto the depth range (GL 2.1
+/// §2.13); the raster position is valid.
+pub(crate) fn window_pos3<B: Backend>(ctx: &mut GlContext<B>, [x, y, z]: [f32; 3]) {
+    if ctx.record(|| crate::lists::ListOp::Pixel(PixelOp::WindowPos3([x, y, z]))) {
+        return;
+    }
+    if ctx.in_begin() {
+        return;
+    }
+    let [n, f] = ctx.transform.depth_range;
+    crate::drawpix::window_pos(ctx, x, y);
+    ctx.raster_pos.window[2] = n + z.clamp(0.0, 1.0) * (f - n);
 }
 
 /// glPixelTransferf (glPixelTransferi converts its value to float first).

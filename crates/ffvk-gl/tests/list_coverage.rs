@@ -300,6 +300,8 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("raster_pos3f", Compiled, none, |g| { g.raster_pos3f(0.5, 0.5, 0.0); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
     ("window_pos2i", Compiled, none, |g| { g.window_pos2i(3, 4); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
     ("draw_pixels", Compiled, none, |g| { g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
+    ("raster_pos4f", Compiled, none, |g| { g.raster_pos4f(1.0, 1.0, 0.0, 2.0); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
+    ("window_pos3f", Compiled, none, |g| { g.window_pos3f(3.0, 4.0, 0.5); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
     ("bitmap", Compiled, none, |g| { g.bitmap(8, 2, 0.0, 0.0, 3.0, 1.0, Some(&[0xA5; 8])); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
     ("pixel_zoom", Compiled, none, |g| { g.window_pos2i(4, 8); g.pixel_zoom(2.0, -1.5); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
     ("pixel_transfer_f", Compiled, none, |g| { g.pixel_transfer_f(gl::RED_SCALE, 0.5); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),

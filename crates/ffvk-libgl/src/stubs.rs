@@ -38,8 +38,8 @@ stubs! {
     glPushName glPopName glLoadName glPassThrough glFeedbackBuffer glEvalCoord1f glEvalCoord2f
     glMap1f glMap2f glMapGrid1f glMapGrid2f glEvalMesh1 glEvalMesh2
     glPrioritizeTextures
-    glAreTexturesResident glColorTable glPushClientAttrib glPopClientAttrib glRasterPos4f
-    glRasterPos4d glWindowPos3f glWindowPos3i glSecondaryColor3f glSecondaryColor3ub
+    glAreTexturesResident glColorTable glPushClientAttrib glPopClientAttrib
+    glSecondaryColor3f glSecondaryColor3ub
     glSecondaryColorPointer glFogCoordf glFogCoordPointer glSampleCoverage
     glCompressedTexImage2D glCompressedTexSubImage2D glGenQueries glBeginQuery glEndQuery
     glGetQueryObjectuiv glDeleteQueries glCreateShader glShaderSource glCompileShader

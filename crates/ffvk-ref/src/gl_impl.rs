@@ -928,6 +928,12 @@ impl Gl for RefGl {
         // holds every byte the unpack state makes GL read.
         unsafe { g.Bitmap(w, h, xorig, yorig, xmove, ymove, ptr) }
     }
+    fn raster_pos4f(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        call!(self.RasterPos4f(x, y, z, w))
+    }
+    fn window_pos3f(&mut self, x: f32, y: f32, z: f32) {
+        call!(self.WindowPos3f(x, y, z))
+    }
     fn pixel_zoom(&mut self, x: f32, y: f32) {
         call!(self.PixelZoom(x, y))
     }

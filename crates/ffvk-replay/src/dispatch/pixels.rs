@@ -40,6 +40,20 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
                 None => g.draw_pixels(w.min(0), h.min(0), format, ty, &[]),
             }
         }
+        "glRasterPos4f" | "glRasterPos4i" | "glRasterPos4d" | "glRasterPos4s" => {
+            g.raster_pos4f(a.f(0)?, a.f(1)?, a.f(2)?, a.f(3)?)
+        }
+        "glRasterPos4fv" | "glRasterPos4iv" | "glRasterPos4dv" | "glRasterPos4sv" => {
+            let v = a.floats(0, 4)?;
+            g.raster_pos4f(v[0], v[1], v[2], v[3])
+        }
+        "glWindowPos3f" | "glWindowPos3i" | "glWindowPos3d" | "glWindowPos3s" => {
+            g.window_pos3f(a.f(0)?, a.f(1)?, a.f(2)?)
+        }
+        "glWindowPos3fv" | "glWindowPos3iv" | "glWindowPos3dv" | "glWindowPos3sv" => {
+            let v = a.floats(0, 3)?;
+            g.window_pos3f(v[0], v[1], v[2])
+        }
         "glBitmap" => {
             let (w, h) = (a.i(0)?, a.i(1)?);
             let (xo, yo, xm, ym) = (a.f(2)?, a.f(3)?, a.f(4)?, a.f(5)?);
