@@ -181,6 +181,16 @@ pub(crate) fn window_pos3<B: Backend>(ctx: &mut GlContext<B>, [x, y, z]: [f32; 3
     ctx.raster_pos.window[2] = n + z.clamp(0.0, 1.0) * (f - n);
 }
 
+/// glCopyTexImage*/glCopyTexSubImage* copy on the GPU without the pixel transfer: said
+/// once when the transfer is not the identity.
+pub(crate) fn report_gpu_copy<B: Backend>(ctx: &mut GlContext<B>) {
+    if ctx.raster.pixel.color_transfer().is_some() {
+        ctx.report(format_args!(
+            "glCopyTexImage: the pixel transfer (scale, bias, colour maps) is not applied to texture copies"
+        ));
+    }
+}
+
 /// glPixelTransferf (glPixelTransferi converts its value to float first).
 pub(crate) fn pixel_transfer<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum, v: f32) {
     if ctx.record(|| crate::lists::ListOp::Pixel(PixelOp::Transfer(pname, v))) || ctx.in_begin() {

@@ -69,6 +69,7 @@ pub(crate) fn copy_tex_image_2d<B: Backend>(
     let lvl = (w > 0 && h > 0).then_some(Level { width: w as u32, height: h as u32, base, internal: internal as i32 });
     let Some(id) = define_level(ctx, t, face, level as usize, lvl) else { return };
     ctx.sync_target();
+    crate::pixelmap::report_gpu_copy(ctx);
     if let Some((delta, src)) = clip(ctx.target_size(), rect) {
         ctx.list.cmds.push(Cmd::CopyTex { id, face: face as u32, level: level as u32, offset: delta, src, base });
     }
@@ -111,6 +112,7 @@ pub(crate) fn copy_tex_sub_image_2d<B: Backend>(
         return ctx.set_error(gl::INVALID_VALUE);
     }
     let id = obj.id;
+    crate::pixelmap::report_gpu_copy(ctx);
     if let Some(((dx, dy), src)) = clip(fb, rect) {
         let offset = (xo as u32 + dx, yo as u32 + dy);
         ctx.list.cmds.push(Cmd::CopyTex { id, face: face as u32, level: level as u32, offset, src, base: l.base });
