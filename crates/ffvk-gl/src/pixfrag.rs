@@ -78,6 +78,14 @@ pub(crate) fn emit<B: Backend>(
     if ctx.lost || !ctx.framebuffer_complete() {
         return;
     }
+    if ctx.capture.is_some() {
+        // The capture targets (cube faces, paraboloids) place vertices with their own
+        // transforms, not window coordinates.
+        return ctx.report(format_args!(
+            "glDrawPixels/glCopyPixels/glBitmap: not drawn into a cube-map or paraboloid capture \
+             (zoom, fragment operations or a bitmap need the fragment path)"
+        ));
+    }
     let (tw, th) = ctx.target_size();
     let (x0, xs) = span(origin[0], zoom[0], w, tw);
     let (y0, ys) = span(origin[1], zoom[1], h, th);
