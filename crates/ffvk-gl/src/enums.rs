@@ -1229,3 +1229,5 @@ pub use texenv::*;
 // glAccum's operations.
 mod accum;
 pub use accum::*;
+mod pixel;
+pub use pixel::*;

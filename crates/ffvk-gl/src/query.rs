@@ -129,6 +129,7 @@ pub(crate) fn is_normalized(pname: GLenum) -> bool {
             | gl::BLEND_COLOR
             | gl::ACCUM_CLEAR_VALUE
             | gl::CURRENT_SECONDARY_COLOR
+            | gl::CURRENT_RASTER_COLOR
     )
 }
 
@@ -252,6 +253,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
             .or_else(|| crate::drawbuf::get(&r.buffers, pname))
             .or_else(|| crate::eval::get(&r.eval, pname))
             .or_else(|| crate::statemore::get(ctx, pname))
+            .or_else(|| crate::pixelmap::get_state(ctx, pname))
             .or_else(|| enabled_state(ctx, pname).map(|v| vec![b(v)])),
     }
 }

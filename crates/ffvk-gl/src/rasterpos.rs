@@ -33,9 +33,9 @@ pub(crate) fn set_window<B: Backend>(ctx: &mut GlContext<B>, x: f32, y: f32, z: 
     let z = n + crate::raster::clamp01(z) * (f - n);
     let rp = &mut ctx.raster_pos;
     rp.window = [x, y, z];
-    rp.clip_w = 1.0;
-    rp.distance = 0.0;
+    rp.w = 1.0;
     rp.valid = true;
+    crate::drawpix::latch_current(ctx, 0.0);
     crate::feedback::note_raster_pos(ctx, None);
 }
 
@@ -43,8 +43,10 @@ pub(crate) fn set_window<B: Backend>(ctx: &mut GlContext<B>, x: f32, y: f32, z: 
 pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f32>> {
     let rp = &ctx.raster_pos;
     match pname {
-        gl::CURRENT_RASTER_POSITION => Some(vec![rp.window[0], rp.window[1], rp.window[2], rp.clip_w]),
+        gl::CURRENT_RASTER_POSITION => Some(vec![rp.window[0], rp.window[1], rp.window[2], rp.w]),
         gl::CURRENT_RASTER_POSITION_VALID => Some(vec![rp.valid as u32 as f32]),
+        gl::CURRENT_RASTER_COLOR => Some(rp.color.to_vec()),
+        gl::CURRENT_RASTER_TEXTURE_COORDS => Some(rp.tex[ctx.textures.active].to_vec()),
         gl::CURRENT_RASTER_DISTANCE => Some(vec![rp.distance]),
         // RGBA mode: Mesa never updates the raster index from its initial 1.
         gl::CURRENT_RASTER_INDEX => Some(vec![1.0]),

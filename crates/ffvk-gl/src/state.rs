@@ -311,6 +311,8 @@ pub struct Raster {
     pub coverage: crate::drawbufs::SampleCoverage,
     /// glClearAccum (ACCUM_BUFFER_BIT).
     pub accum: crate::accum::AccumState,
+    /// Pixel transfer, zoom and maps.
+    pub pixel: crate::pixelmap::PixelPath,
 }
 
 impl Raster {
@@ -361,6 +363,7 @@ impl Raster {
             index: crate::index::IndexState::default(),
             coverage: crate::drawbufs::SampleCoverage::default(),
             accum: crate::accum::AccumState::default(),
+            pixel: crate::pixelmap::PixelPath::default(),
         }
     }
 }
@@ -543,15 +546,26 @@ pub struct RasterPos {
     pub window: [f32; 3],
     /// Valid.
     pub valid: bool,
-    /// Clip w (the fourth value of GL_CURRENT_RASTER_POSITION).
-    pub clip_w: f32,
-    /// GL_CURRENT_RASTER_DISTANCE (eye distance; 0 after glWindowPos).
+    /// Clip w of the raster position (the fourth value of CURRENT_RASTER_POSITION).
+    pub w: f32,
+    /// GL_CURRENT_RASTER_COLOR (the current colour at glRasterPos/glWindowPos).
+    pub color: [f32; 4],
+    /// GL_CURRENT_RASTER_TEXTURE_COORDS per unit (after the texture matrix).
+    pub tex: [[f32; 4]; UNITS],
+    /// GL_CURRENT_RASTER_DISTANCE (eye distance; fog of pixel fragments).
     pub distance: f32,
 }
 
 impl Default for RasterPos {
     fn default() -> Self {
-        Self { window: [0.0; 3], valid: true, clip_w: 1.0, distance: 0.0 }
+        Self {
+            window: [0.0; 3],
+            valid: true,
+            w: 1.0,
+            color: [1.0; 4],
+            tex: [[0.0, 0.0, 0.0, 1.0]; UNITS],
+            distance: 0.0,
+        }
     }
 }
 

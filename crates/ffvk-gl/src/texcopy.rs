@@ -75,6 +75,7 @@ pub(crate) fn copy_tex_image_2d<B: Backend>(
     });
     let Some(id) = define_level(ctx, t, face, level as usize, lvl) else { return };
     ctx.sync_target();
+    crate::pixelmap::report_gpu_copy(ctx);
     if let Some((delta, src)) = clip(ctx.target_size(), rect) {
         ctx.list.cmds.push(Cmd::CopyTex { id, face: face as u32, level: level as u32, offset: delta, src, base });
     }
@@ -117,6 +118,7 @@ pub(crate) fn copy_tex_sub_image_2d<B: Backend>(
         return ctx.set_error(gl::INVALID_VALUE);
     }
     let id = obj.id;
+    crate::pixelmap::report_gpu_copy(ctx);
     if let Some(((dx, dy), src)) = clip(fb, rect) {
         let offset = (xo as u32 + dx, yo as u32 + dy);
         ctx.list.cmds.push(Cmd::CopyTex { id, face: face as u32, level: level as u32, offset, src, base: l.base });
@@ -176,8 +178,9 @@ pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], fo
         }
         ctx.list.reset();
     }
-    pixels::pack_from_rgba8(&ctx.textures.pack, wu, hu, format, ty, &rgba).unwrap_or_else(|| {
-        ctx.set_error(gl::OUT_OF_MEMORY);
-        Vec::new()
-    })
+    pixels::pack_from_rgba8_with(&ctx.textures.pack, ctx.raster.pixel.color_transfer(), wu, hu, format, ty, &rgba)
+        .unwrap_or_else(|| {
+            ctx.set_error(gl::OUT_OF_MEMORY);
+            Vec::new()
+        })
 }

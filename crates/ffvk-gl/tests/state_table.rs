@@ -189,6 +189,46 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
     ("glMapGrid1 domain", gl::MAP1_GRID_DOMAIN, |g| g.map_grid1_f(1, -1.0, 2.0), gl::EVAL_BIT),
     ("glMapGrid2 segments", gl::MAP2_GRID_SEGMENTS, |g| g.map_grid2_f(3, 0.0, 1.0, 4, 0.0, 1.0), gl::EVAL_BIT),
     ("glMapGrid2 domain", gl::MAP2_GRID_DOMAIN, |g| g.map_grid2_f(1, 0.5, 1.0, 1, -1.0, 0.0), gl::EVAL_BIT),
+    ("glPixelZoom x", gl::ZOOM_X, |g| g.pixel_zoom(2.0, 1.0), gl::PIXEL_MODE_BIT),
+    ("glPixelZoom y", gl::ZOOM_Y, |g| g.pixel_zoom(1.0, -3.0), gl::PIXEL_MODE_BIT),
+    ("glPixelTransfer RED_SCALE", gl::RED_SCALE, |g| g.pixel_transfer_f(gl::RED_SCALE, 0.5), gl::PIXEL_MODE_BIT),
+    ("glPixelTransfer GREEN_SCALE", gl::GREEN_SCALE, |g| g.pixel_transfer_f(gl::GREEN_SCALE, 0.5), gl::PIXEL_MODE_BIT),
+    ("glPixelTransfer BLUE_SCALE", gl::BLUE_SCALE, |g| g.pixel_transfer_f(gl::BLUE_SCALE, 0.5), gl::PIXEL_MODE_BIT),
+    ("glPixelTransfer ALPHA_SCALE", gl::ALPHA_SCALE, |g| g.pixel_transfer_f(gl::ALPHA_SCALE, 0.5), gl::PIXEL_MODE_BIT),
+    ("glPixelTransfer DEPTH_SCALE", gl::DEPTH_SCALE, |g| g.pixel_transfer_f(gl::DEPTH_SCALE, 0.5), gl::PIXEL_MODE_BIT),
+    ("glPixelTransfer RED_BIAS", gl::RED_BIAS, |g| g.pixel_transfer_f(gl::RED_BIAS, 0.5), gl::PIXEL_MODE_BIT),
+    ("glPixelTransfer GREEN_BIAS", gl::GREEN_BIAS, |g| g.pixel_transfer_f(gl::GREEN_BIAS, 0.5), gl::PIXEL_MODE_BIT),
+    ("glPixelTransfer BLUE_BIAS", gl::BLUE_BIAS, |g| g.pixel_transfer_f(gl::BLUE_BIAS, 0.5), gl::PIXEL_MODE_BIT),
+    ("glPixelTransfer ALPHA_BIAS", gl::ALPHA_BIAS, |g| g.pixel_transfer_f(gl::ALPHA_BIAS, 0.5), gl::PIXEL_MODE_BIT),
+    ("glPixelTransfer DEPTH_BIAS", gl::DEPTH_BIAS, |g| g.pixel_transfer_f(gl::DEPTH_BIAS, 0.5), gl::PIXEL_MODE_BIT),
+    ("glPixelTransfer INDEX_SHIFT", gl::INDEX_SHIFT, |g| g.pixel_transfer_f(gl::INDEX_SHIFT, 1.0), gl::PIXEL_MODE_BIT),
+    (
+        "glPixelTransfer INDEX_OFFSET",
+        gl::INDEX_OFFSET,
+        |g| g.pixel_transfer_f(gl::INDEX_OFFSET, 1.0),
+        gl::PIXEL_MODE_BIT,
+    ),
+    ("glPixelTransfer MAP_COLOR", gl::MAP_COLOR, |g| g.pixel_transfer_f(gl::MAP_COLOR, 1.0), gl::PIXEL_MODE_BIT),
+    ("glPixelTransfer MAP_STENCIL", gl::MAP_STENCIL, |g| g.pixel_transfer_f(gl::MAP_STENCIL, 1.0), gl::PIXEL_MODE_BIT),
+    ("glRasterPos", gl::CURRENT_RASTER_POSITION, |g| g.window_pos2i(3, 4), gl::CURRENT_BIT),
+    (
+        "glRasterPos colour",
+        gl::CURRENT_RASTER_COLOR,
+        |g| {
+            g.color4f(0.5, 0.25, 0.0, 1.0);
+            g.window_pos2i(3, 4)
+        },
+        gl::CURRENT_BIT,
+    ),
+    (
+        "glRasterPos texcoord",
+        gl::CURRENT_RASTER_TEXTURE_COORDS,
+        |g| {
+            g.tex_coord2f(0.5, 0.25);
+            g.window_pos2i(3, 4)
+        },
+        gl::CURRENT_BIT,
+    ),
 ];
 
 /// Capabilities: glIsEnabled and the groups GL 2.1 table 6.x puts them in (ENABLE_BIT

@@ -33,8 +33,7 @@ macro_rules! stubs {
 }
 
 stubs! {
-    glBitmap glGetTexImage glPixelTransferf glPixelTransferi glPixelMapfv glPixelZoom
-    glCopyPixels glCompressedTexImage2D glCompressedTexSubImage2D glCreateShader glShaderSource
+    glGetTexImage glCompressedTexImage2D glCompressedTexSubImage2D glCreateShader glShaderSource
     glCompileShader glGetShaderiv glGetShaderInfoLog glDeleteShader glCreateProgram
     glAttachShader glLinkProgram glGetProgramiv glGetProgramInfoLog glUseProgram glDeleteProgram
     glGetUniformLocation glGetAttribLocation glBindAttribLocation glUniform1i glUniform1f
