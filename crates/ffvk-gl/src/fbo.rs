@@ -35,6 +35,10 @@ pub struct Fbo {
     pub depth_rb: Option<u32>,
     /// STENCIL_ATTACHMENT renderbuffer (DEPTH_STENCIL_ATTACHMENT sets both).
     pub stencil_rb: Option<u32>,
+    /// DEPTH_ATTACHMENT depth texture (name, level): see `depthtex.rs`.
+    pub depth_tex: Option<(u32, i32)>,
+    /// STENCIL_ATTACHMENT depth-stencil texture (name, level).
+    pub stencil_tex: Option<(u32, i32)>,
 }
 
 /// A renderbuffer.
@@ -59,6 +63,9 @@ pub struct Framebuffers {
     next_rb: u32,
     /// The target last sent to the backend.
     pub(crate) sent: RenderTarget,
+    /// Depth and depth-stencil texture images by (texture name, level), stored as the
+    /// backend's depth-stencil images (`depthtex.rs`).
+    pub(crate) depth_textures: HashMap<(u32, i32), Renderbuffer>,
 }
 
 /// GL_DEPTH_STENCIL (EXT_packed_depth_stencil's unsized format).
@@ -111,8 +118,11 @@ impl<B: Backend> GlContext<B> {
             n.and_then(|n| self.fbo.rbs.get(&n).copied().flatten())
                 .filter(|r| r.internal != 0 && r.size.0 > 0 && r.size.1 > 0 && kind(r.internal))
         };
-        let depth = rb(f.depth_rb, is_depth_format);
-        let stencil = rb(f.stencil_rb, has_stencil);
+        let tex = |a: Option<(u32, i32)>, kind: fn(GLenum) -> bool| {
+            a.and_then(|k| self.fbo.depth_textures.get(&k).copied()).filter(|r| kind(r.internal))
+        };
+        let depth = rb(f.depth_rb, is_depth_format).or_else(|| tex(f.depth_tex, is_depth_format));
+        let stencil = rb(f.stencil_rb, has_stencil).or_else(|| tex(f.stencil_tex, has_stencil));
         let color_rb = rb(f.color_rb, |i| !is_depth_stencil_storage(i)).map(|r| (r.id, r.size));
         // One depth-stencil image serves both aspects; two different renderbuffers are
         // FRAMEBUFFER_UNSUPPORTED (as on llvmpipe), so no image is used then.
@@ -145,7 +155,8 @@ impl<B: Backend> GlContext<B> {
             RenderTarget::Fbo { .. } => {
                 let Some(Some(f)) = self.fbo.fbos.get(&self.fbo.bound) else { return 0 };
                 let rb = f.stencil_rb.and_then(|n| self.fbo.rbs.get(&n).copied().flatten());
-                if rb.is_some_and(|r| r.size.0 > 0 && r.size.1 > 0 && has_stencil(r.internal)) {
+                let tex = f.stencil_tex.and_then(|k| self.fbo.depth_textures.get(&k).copied());
+                if rb.or(tex).is_some_and(|r| r.size.0 > 0 && r.size.1 > 0 && has_stencil(r.internal)) {
                     crate::stencil::STENCIL_BITS
                 } else {
                     0
@@ -175,14 +186,20 @@ impl<B: Backend> GlContext<B> {
                 r.is_some_and(|r| r.internal != 0 && r.size.0 > 0 && r.size.1 > 0 && kind(r.internal))
             })
         };
+        let tex_ok = |a: Option<(u32, i32)>, kind: fn(GLenum) -> bool| {
+            a.is_none_or(|k| self.fbo.depth_textures.get(&k).is_some_and(|r| kind(r.internal)))
+        };
         if f.color.is_some() && color.is_none()
             || f.color_rb.is_some() && color_rb.is_none()
             || !kind_ok(f.depth_rb, is_depth_format)
             || !kind_ok(f.stencil_rb, has_stencil)
+            || !tex_ok(f.depth_tex, is_depth_format)
+            || !tex_ok(f.stencil_tex, has_stencil)
         {
             return gl::FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
         }
-        if depth.is_none() && (f.depth_rb.is_some() || f.stencil_rb.is_some()) && aspects == [false; 2] {
+        let ds_attached = f.depth_rb.is_some() || f.stencil_rb.is_some() || f.depth_tex.is_some() || f.stencil_tex.is_some();
+        if depth.is_none() && ds_attached && aspects == [false; 2] {
             // Depth and stencil in two different renderbuffers.
             return gl::FRAMEBUFFER_UNSUPPORTED;
         }
@@ -372,17 +389,23 @@ pub(crate) fn framebuffer_texture_2d<B: Backend>(
     if bound_fbo(ctx, target).is_none() {
         return;
     }
-    if !matches!(attachment, gl::COLOR_ATTACHMENT0 | gl::DEPTH_ATTACHMENT | gl::STENCIL_ATTACHMENT) {
+    if !matches!(
+        attachment,
+        gl::COLOR_ATTACHMENT0 | gl::DEPTH_ATTACHMENT | gl::STENCIL_ATTACHMENT | gl::DEPTH_STENCIL_ATTACHMENT
+    ) {
         return ctx.set_error(gl::INVALID_ENUM);
     }
     let Some(f) = bound_fbo(ctx, target) else { return };
-    if attachment == gl::COLOR_ATTACHMENT0 {
-        f.color = (texture != 0).then_some(TexAttachment { texture, target: textarget, level });
-        f.color_rb = None;
-    } else {
-        ctx.report(format_args!(
-            "depth/stencil textures as attachments are not supported (ignored); attach a renderbuffer"
-        ));
+    // A depth attachment is a depth texture image (depthtex.rs), by name and level.
+    let ds = (texture != 0).then_some((texture, level));
+    match attachment {
+        gl::COLOR_ATTACHMENT0 => {
+            f.color = (texture != 0).then_some(TexAttachment { texture, target: textarget, level });
+            f.color_rb = None;
+        }
+        gl::DEPTH_ATTACHMENT => (f.depth_tex, f.depth_rb) = (ds, None),
+        gl::STENCIL_ATTACHMENT => (f.stencil_tex, f.stencil_rb) = (ds, None),
+        _ => (f.depth_tex, f.depth_rb, f.stencil_tex, f.stencil_rb) = (ds, None, ds, None),
     }
     ctx.dirty();
 }
@@ -422,9 +445,9 @@ pub(crate) fn framebuffer_renderbuffer<B: Backend>(
             f.color_rb = v;
             f.color = None;
         }
-        gl::STENCIL_ATTACHMENT => f.stencil_rb = v,
-        gl::DEPTH_STENCIL_ATTACHMENT => (f.depth_rb, f.stencil_rb) = (v, v),
-        _ => f.depth_rb = v,
+        gl::STENCIL_ATTACHMENT => (f.stencil_rb, f.stencil_tex) = (v, None),
+        gl::DEPTH_STENCIL_ATTACHMENT => (f.depth_rb, f.stencil_rb, f.depth_tex, f.stencil_tex) = (v, v, None, None),
+        _ => (f.depth_rb, f.depth_tex) = (v, None),
     }
     ctx.dirty();
 }
@@ -475,6 +498,12 @@ pub(crate) fn detach_texture<B: Backend>(ctx: &mut GlContext<B>, name: u32) {
     if let Some(Some(f)) = ctx.fbo.fbos.get_mut(&bound) {
         if f.color.is_some_and(|c| c.texture == name) {
             f.color = None;
+        }
+        if f.depth_tex.is_some_and(|d| d.0 == name) {
+            f.depth_tex = None;
+        }
+        if f.stencil_tex.is_some_and(|d| d.0 == name) {
+            f.stencil_tex = None;
         }
     }
 }

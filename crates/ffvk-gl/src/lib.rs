@@ -23,6 +23,7 @@ pub mod combine;
 pub mod consts;
 mod context;
 pub mod debug;
+mod depthtex;
 pub mod drawbuf;
 mod drawpix;
 mod edges;

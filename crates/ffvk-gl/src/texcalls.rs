@@ -56,6 +56,7 @@ pub(crate) fn delete_textures<B: Backend>(ctx: &mut GlContext<B>, names: &[u32])
         }
         let Some(obj) = ctx.textures.objects.remove(&name) else { continue };
         crate::fbo::detach_texture(ctx, name);
+        crate::depthtex::delete(ctx, name);
         for u in ctx.textures.units.iter_mut() {
             if u.bound_1d == name {
                 u.bound_1d = 0;
@@ -117,6 +118,16 @@ pub(crate) fn active_object<B: Backend>(ctx: &mut GlContext<B>, t: TexTarget) ->
         TexTarget::CubeMap => u.bound_cube,
     };
     ctx.textures.objects.get_mut(&name)
+}
+
+/// GL name of the texture bound to `t` on the active unit (0: the default object).
+pub(crate) fn bound_name<B: Backend>(ctx: &GlContext<B>, t: TexTarget) -> u32 {
+    let u = &ctx.textures.units[ctx.textures.active];
+    match t {
+        TexTarget::Tex1D => u.bound_1d,
+        TexTarget::Tex2D => u.bound_2d,
+        TexTarget::CubeMap => u.bound_cube,
+    }
 }
 
 /// glPixelStorei.
@@ -334,6 +345,10 @@ pub(crate) fn tex_image_2d<B: Backend>(
     };
     if level < 0 || level as usize >= MAX_LEVELS || !(0..=1).contains(&border) || w < 0 || h < 0 {
         return ctx.set_error(gl::INVALID_VALUE);
+    }
+    if proxy.is_none() && crate::depthtex::is_depth_internal(internal) {
+        let px = pixels.is_some();
+        return crate::depthtex::tex_image(ctx, t, target, level, internal, (w, h), border, format, ty, px);
     }
     if let Err(e) = check_format_type(format, ty) {
         return ctx.set_error_why(e, format_args!("{}", format_type_reason(format, ty)));
