@@ -10,7 +10,8 @@
 #
 # Usage: tools/piglit/corpus.sh [OUT=target/piglit]
 # Env: JOBS (2) tests at once; TESTS (extended regex on test names, default all);
-#      RETRACE=1 traces again even where OUT holds a trace; TRACE_TIMEOUT (60 s per test);
+#      RETRACE=1 traces again even where OUT holds a trace, REJUDGE=1 judges again tests
+#      that have a result.json; TRACE_TIMEOUT (60 s per test);
 #      PIGLIT_REPLAY_TIMEOUT (120 s per replay); FFVK_REPLAY (target/debug/ffvk-replay:
 #      built with cargo if missing); PIGLIT_VALIDATION=1 replays ffvk under validation.
 # Installs piglit, apitrace and xvfb with apt-get when run as root and they are missing.
@@ -61,7 +62,10 @@ one() { # NAME<TAB>COMMAND ARGS
     (cd "$d" && LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe timeout -k 5 "$TRACE_TIMEOUT" \
       apitrace trace --api gl -o "$d/trace.trace" "$bin/"$cmd -auto -fbo > "$d/piglit.txt" 2>&1) || true
   fi
-  /usr/bin/python3 "$root/tools/piglit/judge.py" test "$d" || echo "$name: judge failed"
+  # A test judged before is judged again only with REJUDGE=1 (or a new trace).
+  if [ -n "${REJUDGE:-}${RETRACE:-}" ] || [ ! -e "$d/result.json" ]; then
+    /usr/bin/python3 "$root/tools/piglit/judge.py" test "$d" || echo "$name: judge failed"
+  fi
 }
 export -f one
 

@@ -29,7 +29,7 @@ import re
 import subprocess
 import sys
 
-from PIL import Image
+from PIL import Image, ImageChops
 
 TIMEOUT = int(os.environ.get("PIGLIT_REPLAY_TIMEOUT", "120"))
 MAX_SNAPSHOTS = int(os.environ.get("PIGLIT_MAX_SNAPSHOTS", "400"))
@@ -115,24 +115,26 @@ def compare(ref, img, rect):
     if x1 <= x0 or bottom <= top:
         return None
     box = (x0, top, x1, bottom)
-    a, b = ref.crop(box).tobytes(), img.crop(box).tobytes()
-    n = len(a) // 3
-    off = total = 0
-    worst, worst_i = -1, 0
-    for i in range(n):
-        d = max(abs(a[3 * i + c] - b[3 * i + c]) for c in range(3))
-        total += sum(abs(a[3 * i + c] - b[3 * i + c]) for c in range(3))
-        if d > 8:
-            off += 1
-        if d > worst:
-            worst, worst_i = d, i
-    within, mean = 1 - off / n, total / (3 * n)
+    ca, cb = ref.crop(box), img.crop(box)
+    diff = ImageChops.difference(ca, cb)
+    r, g, b = diff.split()
+    worst = ImageChops.lighter(ImageChops.lighter(r, g), b)  # per pixel: max over channels
+    n = (x1 - x0) * (bottom - top)
+    hist = worst.histogram()
+    off = n - sum(hist[:9])
+    h3 = diff.histogram()  # 3 x 256 bins
+    mean = sum(v * h3[c * 256 + v] for c in range(3) for v in range(256)) / (3 * n)
+    within = 1 - off / n
     if within >= 0.995 and mean <= 1.0:
         return None
-    i, bw = worst_i, x1 - x0
-    px, py = x0 + i % bw, H - 1 - (top + i // bw)
-    return (f"{off / n * 100:.1f}% off, mean {mean:.2f}; at ({px},{py}) llvmpipe "
-            f"{tuple(a[3 * i:3 * i + 3])} got {tuple(b[3 * i:3 * i + 3])}")
+    # One pixel off by more than 8, for the reason's text.
+    mask = worst.point(lambda v: 255 if v > 8 else 0)
+    bx = mask.getbbox() or (0, 0, 1, 1)
+    row = [mask.getpixel((i, bx[1])) for i in range(bx[0], bx[2])]
+    at = (bx[0] + next((i for i, v in enumerate(row) if v), 0), bx[1])
+    px, py = x0 + at[0], H - 1 - (top + at[1])
+    return (f"{off / n * 100:.1f}% off, mean {mean:.2f}; e.g. at ({px},{py}) llvmpipe "
+            f"{ca.getpixel(at)} got {cb.getpixel(at)}")
 
 
 def load(path):
@@ -198,11 +200,12 @@ def judge_test(d):
     ref = {s: load(os.path.join(d, f"llvmpipe_{s:010}.png")) for s in snaps}
     for tag in ("zink", "ffvk"):
         bad = []
+        imgs = {s: load(os.path.join(d, f"{tag}_{s:010}.png")) for s in snaps}
         for p in judged:
             r = ref[p["snap"]]
             if r is None:
                 continue  # the reference has no snapshot there: not judged
-            img = load(os.path.join(d, f"{tag}_{p['snap']:010}.png"))
+            img = imgs[p["snap"]]
             why = "no snapshot" if img is None else compare(r, img, p["rect"])
             if why:
                 bad.append({"call": p["call"], "rect": p["rect"], "why": why})

@@ -33,6 +33,12 @@ pub(crate) fn is_depth_internal(internal: i32) -> bool {
     )
 }
 
+/// Whether glTexImage2D goes through [`tex_image`]: a depth internal format, or the
+/// packed depth-stencil format or type (which only a depth internal format accepts).
+pub(crate) fn takes(internal: i32, format: GLenum, ty: GLenum) -> bool {
+    is_depth_internal(internal) || format == DEPTH_STENCIL || ty == UNSIGNED_INT_24_8
+}
+
 /// glTexImage2D (or 1D) with a depth internal format, after the display-list, Begin/End,
 /// target, level and border checks, with Mesa's errors.
 #[allow(clippy::too_many_arguments)]
@@ -61,7 +67,7 @@ pub(crate) fn tex_image<B: Backend>(
     if format == DEPTH_STENCIL && ty != UNSIGNED_INT_24_8 || ty == gl::BITMAP {
         return ctx.set_error(gl::INVALID_ENUM);
     }
-    if !matches!(format, gl::DEPTH_COMPONENT | DEPTH_STENCIL) {
+    if !matches!(format, gl::DEPTH_COMPONENT | DEPTH_STENCIL) || !is_depth_internal(internal) {
         return ctx.set_error(gl::INVALID_OPERATION);
     }
     if t == TexTarget::CubeMap {

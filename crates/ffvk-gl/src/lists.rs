@@ -89,6 +89,10 @@ pub(crate) enum ListOp {
     /// glBegin/glEnd or an array draw: the mode, the raw vertices and, per vertex, the
     /// attributes the list set (the others come from the current state at execution).
     Draw(crate::enums::PrimitiveMode, Vec<Vertex>, Vec<AttrMask>),
+    /// glVertex compiled outside a glBegin/glEnd of the list: at execution it is a vertex
+    /// of the primitive the caller has begun (glBegin; glCallList; glEnd), with the
+    /// current attributes of that moment, and nothing outside one.
+    Vertex([f32; 4]),
     CallList(u32),
     /// glCallLists' arguments (the names' bytes; validated and offset by glListBase at
     /// execution, as Mesa compiles the call without checking it).
@@ -327,6 +331,7 @@ fn replay_draw<B: Backend>(
 fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
     match op {
         ListOp::Draw(mode, verts, set) => replay_draw(ctx, *mode, verts, set),
+        ListOp::Vertex([x, y, z, w]) => ctx.vertex4f(*x, *y, *z, *w),
         ListOp::CallList(l) => ctx.call_list(*l),
         ListOp::CallLists(n, ty, bytes) => call_lists(ctx, *n, *ty, bytes),
         ListOp::ListBase(b) => list_base(ctx, *b),

@@ -346,7 +346,7 @@ pub(crate) fn tex_image_2d<B: Backend>(
     if level < 0 || level as usize >= MAX_LEVELS || !(0..=1).contains(&border) || w < 0 || h < 0 {
         return ctx.set_error(gl::INVALID_VALUE);
     }
-    if proxy.is_none() && crate::depthtex::is_depth_internal(internal) {
+    if proxy.is_none() && crate::depthtex::takes(internal, format, ty) {
         let px = pixels.is_some();
         return crate::depthtex::tex_image(ctx, t, target, level, internal, (w, h), border, format, ty, px);
     }

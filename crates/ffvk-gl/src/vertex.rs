@@ -256,10 +256,13 @@ pub(crate) fn vertex3f<B: Backend>(ctx: &mut GlContext<B>, x: f32, y: f32, z: f3
 
 /// glVertex4f.
 pub(crate) fn vertex4f<B: Backend>(ctx: &mut GlContext<B>, x: f32, y: f32, z: f32, w: f32) {
-    // Outside Begin/End a vertex is ignored (GL leaves it undefined; Mesa drops it).
+    // Outside Begin/End a vertex is ignored (GL leaves it undefined; Mesa drops it), but
+    // a list compiles it: the list may be called between glBegin and glEnd.
     if ctx.immediate.mode.is_some() {
         let v = ctx.vertex_at(Vec4::new(x, y, z, w));
         ctx.immediate.vertices.push(v);
+    } else {
+        ctx.record(|| crate::lists::ListOp::Vertex([x, y, z, w]));
     }
 }
 
