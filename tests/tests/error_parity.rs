@@ -761,9 +761,13 @@ fn order_cases(c: &mut Cases) {
     c.add("order tex_image: depth internal + width -1", move |g| ti(g, t2, 0, gl::DEPTH_COMPONENT as i32, -1, 4, 0, gl::RGBA, ub));
     c.add("order tex_image: RGB + UNSIGNED_SHORT_4_4_4_4", |g| g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 2, 2, 0, gl::RGB, gl::UNSIGNED_SHORT_4_4_4_4, Some(&[0; 64])));
     c.add("order tex_image: bad internal + RGB/4444", |g| g.tex_image_2d(gl::TEXTURE_2D, 0, 0x1234, 2, 2, 0, gl::RGB, gl::UNSIGNED_SHORT_4_4_4_4, Some(&[0; 64])));
-    // Excluded, features ffvk lacks (GL accepts them, ffvk reports an error): texture
-    // borders (border 1, also in CopyTexImage), depth textures, packed pixel types.
+    // Excluded, features ffvk lacks (GL accepts them, ffvk reports an error): packed pixel
+    // types. Borders are stripped as Mesa does (piglit_regressions.rs has depth textures).
     let ct = |g: &mut dyn Gl, target: u32, level: i32, internal: u32, w: i32, h: i32, border: i32| g.copy_tex_image_2d(target, level, internal, 0, 0, w, h, border);
+    c.add("tex_image: border 1", move |g| ti(g, t2, 0, rgba_, 6, 6, 1, gl::RGBA, ub));
+    c.add("tex_image: border 1, width 1", move |g| ti(g, t2, 0, rgba_, 1, 6, 1, gl::RGBA, ub));
+    c.add("copy_tex_image: border 1", move |g| ct(g, t2, 0, gl::RGBA, 6, 6, 1));
+    c.add("copy_tex_image: border 1, height 1", move |g| ct(g, t2, 0, gl::RGBA, 6, 1, 1));
     c.add("order copy_tex_image: level -1 + bad internal", move |g| ct(g, t2, -1, 0x1234, 4, 4, 0));
     c.add("order copy_tex_image: border 2 + bad internal", move |g| ct(g, t2, 0, 0x1234, 4, 4, 2));
     c.add("order copy_tex_image: width -1 + bad internal", move |g| ct(g, t2, 0, 0x1234, -1, 4, 0));

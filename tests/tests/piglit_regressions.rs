@@ -80,7 +80,14 @@ fn depth_texture_attachments_depthfunc() {
             &[gl::DEPTH_ATTACHMENT, gl::STENCIL_ATTACHMENT][..],
             true,
         ),
-        ("depth24_texture", gl::DEPTH_COMPONENT24, gl::DEPTH_COMPONENT, gl::UNSIGNED_INT, &[gl::DEPTH_ATTACHMENT][..], false),
+        (
+            "depth24_texture",
+            gl::DEPTH_COMPONENT24,
+            gl::DEPTH_COMPONENT,
+            gl::UNSIGNED_INT,
+            &[gl::DEPTH_ATTACHMENT][..],
+            false,
+        ),
     ] {
         let scene = |real: bool| {
             move |g: &mut dyn Gl| {
@@ -275,4 +282,53 @@ fn display_list_vertices_inside_caller_begin_end() {
         }
     };
     judge("dlist_vertices_in_begin_end", W, H, Tolerance::DEFAULT, &scene(true), &scene(false));
+}
+
+/// piglit `copyteximage-border`: glCopyTexImage2D and glTexImage2D with border 1. Mesa
+/// keeps no borders: it strips them and stores the inner image, so the texture shows the
+/// copied rectangle without its outer ring of texels. ffvk refused border 1
+/// (INVALID_VALUE, nothing drawn). The source pattern changes between the copies.
+/// Control: border 0 with the same rectangles (the texture then shows the ring).
+#[test]
+fn texture_border_is_stripped() {
+    let scene = |border: i32| {
+        move |g: &mut dyn Gl| {
+            ortho_window(g, W, H);
+            g.clear_color(0.5, 0.5, 0.5, 1.0);
+            g.clear(gl::COLOR_BUFFER_BIT);
+            // A 10×10 pattern of 1-pixel stripes at (9, 9): every texel differs from its
+            // neighbour, so a ring more or less shows.
+            for i in 0..10 {
+                let c = i as f32 / 9.0;
+                g.color3f(c, 1.0 - c, if i % 2 == 0 { 1.0 } else { 0.0 });
+                window_quad(g, 9.0 + i as f32, 9.0, 10.0 + i as f32, 19.0);
+            }
+            let tex = g.gen_textures(2);
+            g.bind_texture(gl::TEXTURE_2D, tex[0]);
+            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
+            g.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA, 9, 9, 10, 10, border);
+            // A client image of 10×10 texels, stripes along y.
+            let img: Vec<u8> = (0..10 * 10)
+                .flat_map(|i| {
+                    let (x, y) = (i % 10, i / 10);
+                    [(x * 25) as u8, (y * 25) as u8, ((x + y) % 2 * 255) as u8, 255]
+                })
+                .collect();
+            g.bind_texture(gl::TEXTURE_2D, tex[1]);
+            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
+            g.pixel_store_i(gl::UNPACK_ALIGNMENT, 1);
+            g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 10, 10, border, gl::RGBA, gl::UNSIGNED_BYTE, Some(&img));
+            g.enable(gl::TEXTURE_2D);
+            g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+            for (k, &t) in tex.iter().enumerate() {
+                g.bind_texture(gl::TEXTURE_2D, t);
+                let x = 30.0 + 64.0 * k as f32;
+                window_quad(g, x, 40.0, x + 56.0, 96.0);
+            }
+            g.disable(gl::TEXTURE_2D);
+        }
+    };
+    judge("texture_border_stripped", W, H, Tolerance::DEFAULT, &scene(1), &scene(0));
 }

@@ -198,7 +198,8 @@ impl<B: Backend> GlContext<B> {
         {
             return gl::FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
         }
-        let ds_attached = f.depth_rb.is_some() || f.stencil_rb.is_some() || f.depth_tex.is_some() || f.stencil_tex.is_some();
+        let ds_attached =
+            f.depth_rb.is_some() || f.stencil_rb.is_some() || f.depth_tex.is_some() || f.stencil_tex.is_some();
         if depth.is_none() && ds_attached && aspects == [false; 2] {
             // Depth and stencil in two different renderbuffers.
             return gl::FRAMEBUFFER_UNSUPPORTED;

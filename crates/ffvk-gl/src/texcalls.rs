@@ -364,13 +364,25 @@ pub(crate) fn tex_image_2d<B: Backend>(
     if let Some(slot) = proxy {
         return crate::proxy::tex_image_proxy(ctx, slot, level as usize, internal, base, (w, h), border);
     }
+    // Mesa (gallium) keeps no texture borders: it strips them and stores the inner image
+    // (GL_TEXTURE_BORDER then reads 0); the client image is read with its border.
+    let mut store = ctx.textures.unpack;
+    let full = (w as usize, h as usize);
+    let (w, h, border) = if border == 1 && w >= 2 && (one_d || h >= 2) {
+        store.row_length = if store.row_length > 0 { store.row_length } else { w };
+        store.skip_pixels += 1;
+        store.skip_rows += i32::from(!one_d);
+        (w - 2, if one_d { h } else { h - 2 }, 0)
+    } else {
+        (w, h, border)
+    };
     if let Err(e) = check_level(target, level, w, h, border) {
         return ctx.set_error_why(e, format_args!("{}", level_reason(target, level, w, h, border)));
     }
     let (wu, hu) = (w as usize, h as usize);
     let data = match pixels {
         Some(p) => {
-            let need = pixels::image_size(&ctx.textures.unpack, wu, hu, format, ty).unwrap_or(usize::MAX);
+            let need = pixels::image_size(&ctx.textures.unpack, full.0, full.1, format, ty).unwrap_or(usize::MAX);
             if p.len() < need {
                 // Real GL would read past the client's buffer; refuse instead.
                 return ctx.set_error_why(
@@ -378,7 +390,7 @@ pub(crate) fn tex_image_2d<B: Backend>(
                     format_args!("pixel slice has {} bytes, {need} needed", p.len()),
                 );
             }
-            Some(pixels::unpack_to_storage(&ctx.textures.unpack, wu, hu, format, ty, p, base))
+            Some(pixels::unpack_to_storage(&store, wu, hu, format, ty, p, base))
         }
         None => None,
     };

@@ -62,7 +62,19 @@ pub(crate) fn copy_tex_image_2d<B: Backend>(
         return ctx.set_error(gl::INVALID_OPERATION);
     }
     let [_, _, w, h] = rect;
-    let (t, face) = match check_level(target, level, w, h, border) {
+    // Mesa's size check counts the border.
+    if w < 2 * border || h < if one_d { 1 } else { 2 * border } {
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
+    // Mesa (gallium) keeps no texture borders: it strips them, copying the inner
+    // rectangle into a border-less image (the border texels are dropped).
+    let rect = if one_d {
+        [rect[0] + border, rect[1], w - 2 * border, h]
+    } else {
+        [rect[0] + border, rect[1] + border, w - 2 * border, h - 2 * border]
+    };
+    let [_, _, w, h] = rect;
+    let (t, face) = match check_level(target, level, w, h, 0) {
         Ok(v) => v,
         Err(e) => return ctx.set_error(e),
     };
