@@ -9,7 +9,8 @@
 # the Markdown table OUT/summary.md.
 #
 # Usage: tools/piglit/corpus.sh [OUT=target/piglit]
-# Env: JOBS (2) tests at once; TESTS (extended regex on test names, default all);
+# Env: JOBS (2) tests at once; TESTS (extended regex on test names, default all) or
+#      TESTS_FILE (a file of exact test names, one a line);
 #      RETRACE=1 traces again even where OUT holds a trace, REJUDGE=1 judges again tests
 #      that have a result.json; TRACE_TIMEOUT (60 s per test);
 #      PIGLIT_REPLAY_TIMEOUT (120 s per replay); FFVK_REPLAY (target/debug/ffvk-replay:
@@ -70,8 +71,14 @@ one() { # NAME<TAB>COMMAND ARGS
 export -f one
 
 start=$(date +%s)
-grep -E "^(${TESTS:-.*})"$'\t' "$root/tools/piglit/tests.txt" |
-  tr '\n' '\0' | xargs -0 -P "$jobs" -I{} bash -c 'one "$1"' _ {}
+select_tests() {
+  if [ -n "${TESTS_FILE:-}" ]; then
+    awk -F'\t' 'NR == FNR { want[$0]; next } ($1 in want)' "$TESTS_FILE" "$root/tools/piglit/tests.txt"
+  else
+    grep -E "^(${TESTS:-.*})"$'\t' "$root/tools/piglit/tests.txt"
+  fi
+}
+select_tests | tr '\n' '\0' | xargs -0 -P "$jobs" -I{} bash -c 'one "$1"' _ {}
 echo "corpus run: $(( $(date +%s) - start )) s with $jobs jobs" | tee "$out/time.txt"
 /usr/bin/python3 "$root/tools/piglit/judge.py" summary "$out" > "$out/summary.md"
 head -8 "$out/summary.md"
