@@ -232,6 +232,35 @@ def judge_test(d):
     return res
 
 
+# Unsupported calls by the feature they belong to (for the summary's cause column).
+FEATURES = [
+    (r"glBitmap", "glBitmap"), (r"glCopyPixels", "glCopyPixels"),
+    (r"glPixel(Map|Transfer|Zoom)", "pixel maps/transfer"), (r"(Tex|TexSub|CopyTexSub)Image3D", "3D textures"),
+    (r"glRenderMode|glSelectBuffer|Name|glFeedbackBuffer", "selection/feedback"),
+    (r"Accum", "accumulation"), (r"Quer", "occlusion queries"), (r"glEval|glMap[12]|glMapGrid", "evaluators"),
+    (r"SecondaryColor", "secondary colour"), (r"FogCoord", "fog coordinates"), (r"EdgeFlag", "edge flags"),
+    (r"glIndex|glClearIndex", "colour index"), (r"WindowPos|RasterPos", "raster/window pos"),
+    (r"glPolygonStipple", "polygon stipple (replay)"), (r"memcpy", "mapped-buffer writes (replay)"),
+]
+
+
+def cause(r):
+    """Short cause of an ffvk failure: the missing features, else what went wrong."""
+    un = sorted(r.get("unsupported", {}))
+    feats = []
+    for call in un:
+        f = next((name for pat, name in FEATURES if re.search(pat, call)), call)
+        if f not in feats:
+            feats.append(f)
+    if feats:
+        return "missing: " + ", ".join(feats)
+    f = r["ffvk"]
+    if any(x.startswith("replay exit") for x in f["reasons"]):
+        return "replay " + f["reasons"][0][7:]
+    kinds = [k for k, t in (("pixels", "wrong pixels"), ("errors", "glGetError")) if any(t in x for x in f["reasons"])]
+    return "all calls supported: " + " + ".join(kinds)
+
+
 def summary(out):
     rows = []
     for f in sorted(glob.glob(os.path.join(out, "tests", "*", "result.json"))):
@@ -245,7 +274,14 @@ def summary(out):
           f"not traced: {len(untraced)}; judged: {len(judged)}.\n")
     print(f"| replay | pass | fail |\n|---|---|---|\n| zink | {zp} | {len(judged) - zp} |\n"
           f"| ffvk | {fp} | {len(judged) - fp} |\n")
-    print("| test | probes judged | zink | ffvk | why ffvk fails |\n|---|---|---|---|---|")
+    causes = {}
+    for r in judged:
+        if not r["ffvk"]["pass"]:
+            c = cause(r)
+            key = c if c.startswith(("all", "replay")) else "missing feature(s)"
+            causes[key] = causes.get(key, 0) + 1
+    print("ffvk failures by cause: " + "; ".join(f"{k}: {v}" for k, v in sorted(causes.items())) + "\n")
+    print("| test | probes judged | zink | ffvk | cause | details |\n|---|---|---|---|---|---|")
     with open(os.path.join(out, "results.tsv"), "w") as tsv:
         tsv.write("name\tstatus\tprobes\tzink\tffvk\tffvk_reasons\tzink_reasons\n")
         for r in rows:
@@ -257,8 +293,9 @@ def summary(out):
                       f"{'; '.join(f['reasons'])}\t{'; '.join(z['reasons'])}\n")
             if not f["pass"] or not z["pass"]:
                 why = "; ".join(f["reasons"]).replace("|", "/") or "—"
+                c = "—" if f["pass"] else cause(r)
                 print(f"| {r['name']} | {r['judged_probes']} | {'pass' if z['pass'] else 'FAIL'} | "
-                      f"{'pass' if f['pass'] else 'FAIL'} | {why[:300]} |")
+                      f"{'pass' if f['pass'] else 'FAIL'} | {c} | {why[:200]} |")
     if untraced:
         print("\nNot traced (timed out or crashed on llvmpipe): " + ", ".join(r["name"] for r in untraced))
     if glsl:
