@@ -46,10 +46,12 @@ work=$(mktemp -d)
 trap 'kill ${xvfb_pid:-0} 2>/dev/null || true; rm -rf "$work"' EXIT
 export XDG_RUNTIME_DIR="$work/xdg"
 mkdir -p "$XDG_RUNTIME_DIR"
-display=":$((300 + $$ % 400))"
-Xvfb "$display" -screen 0 1280x1024x24 -nolisten tcp >/dev/null 2>&1 &
+# Xvfb picks a free display itself: a fixed number can be another session's server, which
+# may go away in the middle of the run.
+Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3>"$work/display" >/dev/null 2>&1 &
 xvfb_pid=$!
-sleep 1.5
+for _ in $(seq 100); do [ -s "$work/display" ] && break; sleep 0.1; done
+display=":$(head -1 "$work/display")"
 export DISPLAY=$display PIGLIT_PLATFORM=glx bin root out
 
 one() { # NAME<TAB>COMMAND ARGS
