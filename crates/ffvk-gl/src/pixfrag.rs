@@ -99,7 +99,15 @@ pub(crate) fn emit<B: Backend>(
             let Some(sx) = *sx else { continue };
             let Some((color, z)) = src.at(sy * w + sx, rp.color, z) else { continue };
             let (px, py) = ((x0 + dx as i64) as f32 + 0.5, (y0 + dy as i64) as f32 + 0.5);
-            ctx.list.vertices.push(Vertex { position: [px, py, z, 1.0], normal: [0.0, 0.0, 1.0], color, tex: rp.tex, secondary: [0.0; 3], fog_coord: 0.0, edge_flag: 1 });
+            ctx.list.vertices.push(Vertex {
+                position: [px, py, z, 1.0],
+                normal: [0.0, 0.0, 1.0],
+                color,
+                tex: rp.tex,
+                secondary: [0.0; 3],
+                fog_coord: 0.0,
+                edge_flag: 1,
+            });
         }
     }
     let count = ctx.list.vertices.len() - first;

@@ -196,8 +196,12 @@ fn unpack_slices<B: Backend>(
         return None;
     }
     let skip = images.unpack_skip_images.max(0) as usize;
+    // The pixel transfer (scale, bias, colour maps) applies to 3D images as to 2D ones.
+    let transfer = ctx.raster.pixel.color_transfer();
     let slices = (0..du)
-        .map(|z| pixels::unpack_to_storage(&unpack, wu, hu, format, ty, &data[(skip + z) * stride..], base))
+        .map(|z| {
+            pixels::unpack_to_storage_with(&unpack, transfer, wu, hu, format, ty, &data[(skip + z) * stride..], base)
+        })
         .collect();
     Some(slices)
 }

@@ -56,6 +56,7 @@ pub(crate) fn delete_textures<B: Backend>(ctx: &mut GlContext<B>, names: &[u32])
         }
         let Some(obj) = ctx.textures.objects.remove(&name) else { continue };
         crate::fbo::detach_texture(ctx, name);
+        crate::depthtex::delete(ctx, name);
         for u in ctx.textures.units.iter_mut() {
             if u.bound_1d == name {
                 u.bound_1d = 0;
@@ -123,6 +124,17 @@ pub(crate) fn active_object<B: Backend>(ctx: &mut GlContext<B>, t: TexTarget) ->
         TexTarget::Tex3D => u.bound_3d,
     };
     ctx.textures.objects.get_mut(&name)
+}
+
+/// GL name of the texture bound to `t` on the active unit (0: the default object).
+pub(crate) fn bound_name<B: Backend>(ctx: &GlContext<B>, t: TexTarget) -> u32 {
+    let u = &ctx.textures.units[ctx.textures.active];
+    match t {
+        TexTarget::Tex1D => u.bound_1d,
+        TexTarget::Tex2D => u.bound_2d,
+        TexTarget::CubeMap => u.bound_cube,
+        TexTarget::Tex3D => u.bound_3d,
+    }
 }
 
 /// glPixelStorei.
@@ -349,6 +361,10 @@ pub(crate) fn tex_image_2d<B: Backend>(
     if level < 0 || level as usize >= MAX_LEVELS || !(0..=1).contains(&border) || w < 0 || h < 0 {
         return ctx.set_error(gl::INVALID_VALUE);
     }
+    if proxy.is_none() && crate::depthtex::takes(internal, format, ty) {
+        let px = pixels.is_some();
+        return crate::depthtex::tex_image(ctx, t, target, level, internal, (w, h), border, format, ty, px);
+    }
     if let Err(e) = check_format_type(format, ty) {
         return ctx.set_error_why(e, format_args!("{}", format_type_reason(format, ty)));
     }
@@ -363,13 +379,25 @@ pub(crate) fn tex_image_2d<B: Backend>(
     if let Some(slot) = proxy {
         return crate::proxy::tex_image_proxy(ctx, slot, level as usize, internal, base, (w, h), border);
     }
+    // Mesa (gallium) keeps no texture borders: it strips them and stores the inner image
+    // (GL_TEXTURE_BORDER then reads 0); the client image is read with its border.
+    let mut store = ctx.textures.unpack;
+    let full = (w as usize, h as usize);
+    let (w, h, border) = if border == 1 && w >= 2 && (one_d || h >= 2) {
+        store.row_length = if store.row_length > 0 { store.row_length } else { w };
+        store.skip_pixels += 1;
+        store.skip_rows += i32::from(!one_d);
+        (w - 2, if one_d { h } else { h - 2 }, 0)
+    } else {
+        (w, h, border)
+    };
     if let Err(e) = check_level(target, level, w, h, border) {
         return ctx.set_error_why(e, format_args!("{}", level_reason(target, level, w, h, border)));
     }
     let (wu, hu) = (w as usize, h as usize);
     let data = match pixels {
         Some(p) => {
-            let need = pixels::image_size(&ctx.textures.unpack, wu, hu, format, ty).unwrap_or(usize::MAX);
+            let need = pixels::image_size(&ctx.textures.unpack, full.0, full.1, format, ty).unwrap_or(usize::MAX);
             if p.len() < need {
                 // Real GL would read past the client's buffer; refuse instead.
                 return ctx.set_error_why(
@@ -377,16 +405,7 @@ pub(crate) fn tex_image_2d<B: Backend>(
                     format_args!("pixel slice has {} bytes, {need} needed", p.len()),
                 );
             }
-            Some(pixels::unpack_to_storage_with(
-                &ctx.textures.unpack,
-                ctx.raster.pixel.color_transfer(),
-                wu,
-                hu,
-                format,
-                ty,
-                p,
-                base,
-            ))
+            Some(pixels::unpack_to_storage_with(&store, ctx.raster.pixel.color_transfer(), wu, hu, format, ty, p, base))
         }
         None => None,
     };

@@ -7,7 +7,6 @@ use ffvk_gl::consts as c;
 use ffvk_gl::ArrayData;
 use std::ffi::c_void;
 
-
 impl RefGl {
     /// Client texture unit (0-based) that glTexCoordPointer currently targets.
     fn client_unit(&self) -> usize {
