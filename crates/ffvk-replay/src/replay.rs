@@ -11,7 +11,7 @@ use crate::callset::{CallKind, CallSet};
 use crate::cli::Options;
 use crate::contexts::{Contexts, WsOutcome};
 use crate::dispatch::{self, Outcome};
-use crate::report::{Mismatch, Report};
+use crate::report::{Mismatch, QueryMismatch, Report};
 use crate::{drawable, snapshot};
 
 /// Size used when neither `--size` nor the trace says (glretrace's default window).
@@ -256,6 +256,24 @@ impl Replayer<'_> {
             Outcome::Done => self.count(|r| r.replayed += 1),
             Outcome::Harmless => self.count(|r| r.harmless += 1),
             Outcome::Unsupported(label) => self.count(|r| r.unsupported(label)),
+            Outcome::QueryCheck(diff) => {
+                let check = !self.opts.benchmark;
+                self.count(|r| {
+                    r.replayed += 1;
+                    if check {
+                        r.query_checks += 1;
+                        if let Some(d) = diff {
+                            r.query_mismatch(QueryMismatch {
+                                call_no: call.no,
+                                call: call.name.to_string(),
+                                pname: d.pname,
+                                trace: d.trace,
+                                ffvk: d.ffvk,
+                            });
+                        }
+                    }
+                });
+            }
             Outcome::ErrorCheck { traced, ours } => {
                 let check = !self.opts.benchmark;
                 self.count(|r| {

@@ -17,6 +17,32 @@ pub struct Mismatch {
     pub ours: u32,
 }
 
+/// A state query whose traced answer ffvk did not reproduce.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct QueryMismatch {
+    /// Call number of the first such query.
+    pub call_no: u32,
+    /// The query's name (`glGetIntegerv`).
+    pub call: String,
+    /// The pname queried, if the query takes one.
+    pub pname: Option<u32>,
+    /// The traced answer.
+    pub trace: String,
+    /// ffvk's answer.
+    pub ffvk: String,
+}
+
+/// `GL_VIEWPORT (0x0BA2)`, or the hex value of an unnamed token.
+fn pname_label(p: u32) -> String {
+    match ffvk_gl::enum_name(p) {
+        Some(n) => format!("{n} (0x{p:04X})"),
+        None => format!("0x{p:04X}"),
+    }
+}
+
+/// At most this many query mismatches are kept (each distinct (call, pname) once).
+pub const MAX_QUERY_MISMATCHES: usize = 64;
+
 /// Everything the replay observed.
 #[derive(Debug, Default)]
 pub struct Report {
@@ -32,6 +58,13 @@ pub struct Report {
     pub mismatches: Vec<Mismatch>,
     /// glGetError calls compared.
     pub error_checks: u64,
+    /// State queries executed and compared (first pass only).
+    pub query_checks: u64,
+    /// Queries that answered differently, each distinct (call, pname) once,
+    /// at most [`MAX_QUERY_MISMATCHES`].
+    pub query_mismatches: Vec<QueryMismatch>,
+    /// Query mismatches in all, repeats included.
+    pub query_mismatch_count: u64,
     /// Frames replayed (all passes).
     pub frames: u64,
     /// Snapshot files written.
@@ -49,6 +82,15 @@ impl Report {
     /// Counts an unsupported call.
     pub fn unsupported(&mut self, label: String) {
         *self.unsupported.entry(label).or_insert(0) += 1;
+    }
+
+    /// Records a query mismatch (once per (call, pname), capped).
+    pub fn query_mismatch(&mut self, m: QueryMismatch) {
+        self.query_mismatch_count += 1;
+        let seen = self.query_mismatches.iter().any(|q| q.call == m.call && q.pname == m.pname);
+        if !seen && self.query_mismatches.len() < MAX_QUERY_MISMATCHES {
+            self.query_mismatches.push(m);
+        }
     }
 
     /// Share of GL calls that were replayed or accepted.
@@ -78,6 +120,15 @@ impl Report {
                 "traced": format!("0x{:04x}", m.traced),
                 "ffvk": format!("0x{:04x}", m.ours),
             })).collect::<Vec<_>>(),
+            "query_checks": self.query_checks,
+            "query_mismatch_count": self.query_mismatch_count,
+            "query_mismatches": self.query_mismatches.iter().map(|m| json!({
+                "call_no": m.call_no,
+                "call": m.call,
+                "pname": m.pname.map(pname_label),
+                "trace": m.trace,
+                "ffvk": m.ffvk,
+            })).collect::<Vec<_>>(),
             "snapshots": self.snapshots,
             "validation_messages": self.validation,
             "validation": self.validated,
@@ -103,6 +154,13 @@ impl Report {
         )?;
         for m in &self.mismatches {
             writeln!(out, "error parity: call {} glGetError traced 0x{:04x}, ffvk 0x{:04x}", m.call, m.traced, m.ours)?;
+        }
+        if self.query_checks > 0 {
+            writeln!(out, "query parity: {} queries compared, {} mismatch(es)", self.query_checks, self.query_mismatch_count)?;
+        }
+        for m in &self.query_mismatches {
+            let pname = m.pname.map(|p| format!(" {}", pname_label(p))).unwrap_or_default();
+            writeln!(out, "query parity: call {} {}{pname} traced {}, ffvk {}", m.call_no, m.call, m.trace, m.ffvk)?;
         }
         for v in &self.validation {
             writeln!(out, "validation: {v}")?;

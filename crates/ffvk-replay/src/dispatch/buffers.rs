@@ -65,7 +65,6 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             }
             g.delete_buffers(&ours);
         }
-        "glIsBuffer" => return Ok(Some(Outcome::Harmless)),
         "glBufferData" => {
             let (target, size, usage) = (a.u(0)?, a.i64(1)? as isize, a.u(3)?);
             let data = a.blob(2).map_err(|_| ReplayError::at(a.call, "glBufferData data is not recorded"))?;
@@ -90,7 +89,7 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             let m = i.map(|i| st.buffers.maps.swap_remove(i));
             g.unmap_buffer(target, m.as_ref().map(|m| m.bytes.as_slice()));
         }
-        "glGetBufferSubData" | "glGetBufferParameteriv" | "glGetBufferPointerv" => return Ok(Some(Outcome::Harmless)),
+        "glGetBufferSubData" | "glGetBufferPointerv" => return Ok(Some(Outcome::Harmless)),
         _ => return Ok(None),
     }
     Ok(Some(Outcome::Done))

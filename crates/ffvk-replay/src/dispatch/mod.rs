@@ -11,6 +11,7 @@ pub mod fbo;
 pub mod immediate;
 pub mod lists;
 pub mod pixels;
+pub mod query;
 pub mod state;
 pub mod statemore;
 pub mod texture;
@@ -38,6 +39,9 @@ pub enum Outcome {
         /// Returned by ffvk.
         ours: GLenum,
     },
+    /// A state query executed on ffvk and compared with the trace's output:
+    /// `None` when the answers agree (or the value is the driver's own).
+    QueryCheck(Option<query::QueryMismatch>),
 }
 
 /// One attachment of a framebuffer object (enough to size snapshots).
@@ -169,7 +173,8 @@ pub fn gl_call(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Result
 }
 
 /// The areas, in the order [`gl_call`] asks them.
-const AREAS: [AreaFn; 11] = [
+const AREAS: [AreaFn; 12] = [
+    query::dispatch,
     state::dispatch,
     statemore::dispatch,
     transform::dispatch,

@@ -1,0 +1,230 @@
+//! State queries (glGet*, glIs*): executed on the ffvk context and compared
+//! with the output values the trace recorded.
+//!
+//! A query has no effect on GL state; its GL error (if any) flows to the
+//! context exactly as GL records it, so the trace's own glGetError calls judge
+//! errors. Values that legitimately differ between drivers are skipped by the
+//! table in [`skipped`].
+
+use ffvk_gl::{consts as gl, enum_name, GLenum, Gl};
+use ffvk_trace::Value;
+
+use super::{GlState, Outcome};
+use crate::args::{Args, Result};
+
+/// A query whose answer differs from the one the trace recorded.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct QueryMismatch {
+    /// The pname (or cap, string name, ...) queried; `None` for queries without one.
+    pub pname: Option<GLenum>,
+    /// The traced answer, formatted.
+    pub trace: String,
+    /// ffvk's answer, formatted.
+    pub ffvk: String,
+}
+
+/// How to compare one answer.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Cmp {
+    /// Integers, enums and booleans: equal.
+    Exact,
+    /// Floats: equal within a relative 1e-4 (matrices and colours are computed in
+    /// single precision on both sides, in different orders).
+    Near,
+}
+
+/// pnames whose values are the implementation's, not the program's: limits
+/// (GL_MAX_*, ffvk documents its own), framebuffer and texture component
+/// precisions (*_BITS, *_SIZE of an image), point/line ranges, object names
+/// (bindings: the replayer's names differ from the trace's), residency,
+/// multisampling and compressed-format lists.
+fn skipped(pname: GLenum) -> bool {
+    const EXACT: &[GLenum] = &[
+        gl::AUX_BUFFERS,
+        gl::SAMPLE_BUFFERS,
+        gl::SAMPLES,
+        gl::DOUBLEBUFFER,
+        gl::STEREO,
+        gl::NUM_COMPRESSED_TEXTURE_FORMATS,
+        gl::COMPRESSED_TEXTURE_FORMATS,
+        gl::TEXTURE_RESIDENT,
+        gl::LIST_INDEX,
+        0x8865, // GL_CURRENT_QUERY: a name
+        gl::TEXTURE_COMPRESSED_IMAGE_SIZE,
+        gl::TEXTURE_INTERNAL_FORMAT,
+        0x8B9A, // GL_IMPLEMENTATION_COLOR_READ_TYPE
+        0x8B9B, // GL_IMPLEMENTATION_COLOR_READ_FORMAT
+        gl::FEEDBACK_BUFFER_SIZE,
+        gl::SELECTION_BUFFER_SIZE,
+    ];
+    if EXACT.contains(&pname) {
+        return true;
+    }
+    let Some(name) = enum_name(pname) else { return false };
+    name.starts_with("GL_MAX_")
+        || name.ends_with("_BITS")
+        || name.contains("_BINDING")
+        || name.ends_with("_RANGE")
+        || name.ends_with("_GRANULARITY")
+        || (name.starts_with("GL_TEXTURE_") && name.ends_with("_SIZE") && pname != gl::TEXTURE_BORDER)
+        || (name.starts_with("GL_RENDERBUFFER_") && name.ends_with("_SIZE"))
+}
+
+/// The numbers of a traced output (an array, a blob of bytes or one value);
+/// `None` when the trace has none (an incomplete call, a NULL pointer).
+fn traced(v: Option<&Value>) -> Option<Vec<f64>> {
+    let num = |v: &Value| v.as_f64().or_else(|| v.as_i64().map(|i| i as f64));
+    match v? {
+        Value::Array(items) => items.iter().map(num).collect(),
+        Value::Blob(b) => Some(b.iter().map(|&x| f64::from(x)).collect()),
+        Value::Null | Value::Pointer(_) => None,
+        other => num(other).map(|x| vec![x]),
+    }
+}
+
+fn format(v: &[f64]) -> String {
+    let items: Vec<String> = v.iter().map(|x| if x.fract() == 0.0 { format!("{x:.0}") } else { format!("{x}") }).collect();
+    format!("[{}]", items.join(", "))
+}
+
+/// Compares the answers; apitrace sizes an output by its own table, so only the
+/// common prefix is compared (an empty answer from ffvk is a mismatch).
+fn compare(pname: Option<GLenum>, trace: Option<Vec<f64>>, ours: Vec<f64>, cmp: Cmp) -> Outcome {
+    let Some(trace) = trace else { return Outcome::QueryCheck(None) };
+    let differ = |(t, o): (&f64, &f64)| match cmp {
+        Cmp::Exact => t != o,
+        Cmp::Near => (t - o).abs() > 1e-4 * t.abs().max(o.abs()).max(1.0),
+    };
+    let bad = (ours.is_empty() && !trace.is_empty()) || trace.iter().zip(&ours).any(differ);
+    Outcome::QueryCheck(bad.then(|| QueryMismatch { pname, trace: format(&trace), ffvk: format(&ours) }))
+}
+
+fn ints<T: Into<f64>>(v: Vec<T>) -> Vec<f64> {
+    v.into_iter().map(Into::into).collect()
+}
+
+/// GL keeps only the first error: while one taken out by a snapshot is
+/// pending, an error of the query would not have been recorded.
+fn settle(g: &mut dyn Gl, st: &GlState) {
+    if st.saved_error != gl::NO_ERROR {
+        let _ = g.get_error();
+    }
+}
+
+/// The query table: `Ok(None)` for names outside it.
+pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Result<Option<Outcome>> {
+    // (pname, traced output, ffvk's answer, comparison)
+    let (pname, trace, ours, cmp): (Option<GLenum>, Option<Vec<f64>>, Vec<f64>, Cmp) = match name {
+        "glGetIntegerv" | "glGetFloatv" | "glGetDoublev" | "glGetBooleanv" => {
+            let p = a.u(0)?;
+            let ours = match name {
+                "glGetIntegerv" => ints(g.get_integer_v(p)),
+                "glGetFloatv" => ints(g.get_float_v(p)),
+                "glGetDoublev" => g.get_double_v(p),
+                _ => g.get_boolean_v(p).into_iter().map(|b| f64::from(u8::from(b))).collect(),
+            };
+            let cmp = if matches!(name, "glGetFloatv" | "glGetDoublev") { Cmp::Near } else { Cmp::Exact };
+            (Some(p), traced(a.call.arg(1)), ours, cmp)
+        }
+        "glIsEnabled" => {
+            let p = a.u(0)?;
+            let ours = g.is_enabled(p);
+            (Some(p), traced(a.call.ret.as_ref()), vec![f64::from(u8::from(ours))], Cmp::Exact)
+        }
+        "glIsTexture" | "glIsList" | "glIsBuffer" | "glIsFramebuffer" | "glIsRenderbuffer" => {
+            let n = a.u(0)?;
+            let ours = match name {
+                "glIsTexture" => st.names.textures.get(n).is_some_and(|o| g.is_texture(o)),
+                "glIsList" => st.names.lists.get(n).is_some_and(|o| g.is_list(o)),
+                "glIsBuffer" => st.names.buffers.get(n).is_some_and(|o| g.is_buffer(o)),
+                "glIsFramebuffer" => st.names.framebuffers.get(n).is_some_and(|o| g.is_framebuffer(o)),
+                _ => st.names.renderbuffers.get(n).is_some_and(|o| g.is_renderbuffer(o)),
+            };
+            (None, traced(a.call.ret.as_ref()), vec![f64::from(u8::from(ours))], Cmp::Exact)
+        }
+        "glGetString" => {
+            // Every string names the driver (vendor, renderer, versions, extensions):
+            // compared loosely, both present or both NULL.
+            let p = a.u(0)?;
+            let ours = g.get_string(p).is_some();
+            let trace = a.call.ret.as_ref().map(|v| vec![f64::from(u8::from(!matches!(v, Value::Null)))]);
+            (Some(p), trace, vec![f64::from(u8::from(ours))], Cmp::Exact)
+        }
+        "glGetLightfv" | "glGetLightiv" | "glGetMaterialfv" | "glGetMaterialiv" | "glGetTexEnvfv" | "glGetTexEnviv"
+        | "glGetTexGenfv" | "glGetTexGeniv" | "glGetTexGendv" | "glGetTexParameterfv" | "glGetTexParameteriv"
+        | "glGetMapfv" | "glGetMapiv" | "glGetMapdv" | "glGetBufferParameteriv" => {
+            let (t, p) = (a.u(0)?, a.u(1)?);
+            let (ours, cmp) = match name {
+                "glGetLightfv" => (ints(g.get_light_fv(t, p)), Cmp::Near),
+                "glGetLightiv" => (ints(g.get_light_iv(t, p)), Cmp::Exact),
+                "glGetMaterialfv" => (ints(g.get_material_fv(t, p)), Cmp::Near),
+                "glGetMaterialiv" => (ints(g.get_material_iv(t, p)), Cmp::Exact),
+                "glGetTexEnvfv" => (ints(g.get_tex_env_fv(t, p)), Cmp::Near),
+                "glGetTexEnviv" => (ints(g.get_tex_env_iv(t, p)), Cmp::Exact),
+                "glGetTexGenfv" | "glGetTexGendv" => (ints(g.get_tex_gen_fv(t, p)), Cmp::Near),
+                "glGetTexGeniv" => (ints(g.get_tex_gen_iv(t, p)), Cmp::Exact),
+                "glGetTexParameterfv" => (ints(g.get_tex_parameter_fv(t, p)), Cmp::Near),
+                "glGetTexParameteriv" => (ints(g.get_tex_parameter_iv(t, p)), Cmp::Exact),
+                "glGetMapfv" | "glGetMapdv" => (ints(g.get_map_fv(t, p)), Cmp::Near),
+                "glGetMapiv" => (ints(g.get_map_iv(t, p)), Cmp::Exact),
+                _ => (vec![f64::from(g.get_buffer_parameter_i(t, p))], Cmp::Exact),
+            };
+            (Some(p), traced(a.call.arg(2)), ours, cmp)
+        }
+        "glGetTexLevelParameteriv" | "glGetTexLevelParameterfv" => {
+            let (t, level, p) = (a.u(0)?, a.i(1)?, a.u(2)?);
+            let ours = vec![f64::from(g.get_tex_level_parameter_i(t, level, p))];
+            (Some(p), traced(a.call.arg(3)), ours, Cmp::Near)
+        }
+        "glGetClipPlane" => {
+            let p = a.u(0)?;
+            (Some(p), traced(a.call.arg(1)), g.get_clip_plane(p), Cmp::Near)
+        }
+        "glGetPixelMapfv" | "glGetPixelMapuiv" | "glGetPixelMapusv" => {
+            let p = a.u(0)?;
+            let (ours, cmp) = match name {
+                "glGetPixelMapfv" => (ints(g.get_pixel_map_fv(p)), Cmp::Near),
+                "glGetPixelMapuiv" => (ints(g.get_pixel_map_uiv(p)), Cmp::Exact),
+                _ => (ints(g.get_pixel_map_usv(p)), Cmp::Exact),
+            };
+            (Some(p), traced(a.call.arg(1)), ours, cmp)
+        }
+        "glGetPolygonStipple" => {
+            let mut mask = [0u8; 128];
+            g.get_polygon_stipple(&mut mask);
+            (None, traced(a.value(0).ok()), ints(mask.to_vec()), Cmp::Exact)
+        }
+        _ => return Ok(None),
+    };
+    settle(g, st);
+    if pname.is_some_and(skipped) {
+        return Ok(Some(Outcome::QueryCheck(None)));
+    }
+    Ok(Some(compare(pname, trace, ours, cmp)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn driver_values_are_skipped_program_state_is_not() {
+        for p in [gl::MAX_TEXTURE_SIZE, gl::RED_BITS, gl::TEXTURE_BINDING_2D, gl::LINE_WIDTH_RANGE, gl::SAMPLES] {
+            assert!(skipped(p), "0x{p:04x}");
+        }
+        for p in [gl::VIEWPORT, gl::MODELVIEW_MATRIX, gl::LIGHTING, gl::TEXTURE_WIDTH, gl::TEXTURE_BORDER, gl::BLEND_SRC]
+        {
+            assert!(!skipped(p), "0x{p:04x}");
+        }
+    }
+
+    #[test]
+    fn floats_near_ints_exact_prefix_only() {
+        let ok = |o: Outcome| o == Outcome::QueryCheck(None);
+        assert!(ok(compare(Some(1), Some(vec![1.0, 0.5]), vec![1.00001, 0.5, 9.0], Cmp::Near)));
+        assert!(!ok(compare(Some(1), Some(vec![2.0]), vec![3.0], Cmp::Exact)));
+        assert!(!ok(compare(Some(1), Some(vec![2.0]), vec![], Cmp::Exact)));
+        assert!(ok(compare(Some(1), None, vec![], Cmp::Exact)));
+        assert_eq!(format(&[1.0, 0.5]), "[1, 0.5]");
+    }
+}
