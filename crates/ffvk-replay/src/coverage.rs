@@ -94,6 +94,7 @@ fn gl_1x_2x_fixed_function_coverage() {
         count("unsupported")
     );
     println!("unsupported: {}", by_class.get("unsupported").map(|v| v.join(" ")).unwrap_or_default());
+    println!("accepted: {}", by_class.get("accepted").map(|v| v.join(" ")).unwrap_or_default());
     assert!(failed.is_empty(), "dispatch errors that are not a missing argument: {failed:#?}");
     assert!(is_missing_argument("glFoo: argument `#3` missing from the trace"));
     assert!(!is_missing_argument("glFoo: list name type 0x1 not supported"));

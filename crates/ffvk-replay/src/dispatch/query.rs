@@ -189,6 +189,20 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             };
             (Some(p), traced(a.call.arg(1)), ours, cmp)
         }
+        "glGetPointerv" => {
+            // Only a buffer offset (or 0, never set) is comparable: ffvk keeps no address for
+            // a client array (the replay copies it), where it answers None.
+            let p = a.u(0)?;
+            let ours = g.get_pointer_v(p);
+            settle(g, st);
+            let Some(ours) = ours else { return Ok(Some(Outcome::QueryCheck(None))) };
+            let first = |v: &Value| match v {
+                Value::Array(items) => items.first().and_then(Value::as_pointer),
+                other => other.as_pointer(),
+            };
+            let trace = a.call.arg(1).and_then(first).map(|v| vec![v as f64]);
+            (Some(p), trace, vec![ours as f64], Cmp::Exact)
+        }
         "glGetPolygonStipple" => {
             let mut mask = [0u8; 128];
             g.get_polygon_stipple(&mut mask);

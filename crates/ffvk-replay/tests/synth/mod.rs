@@ -12,6 +12,10 @@ pub enum V {
     Int(i64),
     Float(f32),
     Blob(Vec<u8>),
+    /// An array (e.g. the output values of a glGet*).
+    Array(Vec<V>),
+    /// A boolean (apitrace's GLboolean outputs).
+    Bool(bool),
 }
 
 /// Trace builder: each `call` is an enter and a leave event.
@@ -67,6 +71,14 @@ impl Trace {
                 self.bytes.push(0x08);
                 self.string(b);
             }
+            V::Array(items) => {
+                self.bytes.push(0x0b);
+                self.uint(items.len() as u64);
+                for v in items {
+                    self.value(v);
+                }
+            }
+            V::Bool(b) => self.bytes.push(if *b { 0x02 } else { 0x01 }),
         }
     }
 
