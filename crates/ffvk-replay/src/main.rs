@@ -2,8 +2,8 @@
 //! through ffvk, glretrace-style, and reports what ffvk could not replay.
 //!
 //! Exit status: 0 success, 1 usage or set-up error, 2 unreadable or corrupt
-//! trace, 3 checks failed (`--strict`: unsupported calls or glGetError
-//! mismatches; `--validation`: validation-layer messages).
+//! trace, 3 checks failed (`--strict`: unsupported calls, glGetError
+//! or query mismatches; `--validation`: validation-layer messages).
 
 mod args;
 mod callset;
@@ -52,7 +52,7 @@ fn main() -> ExitCode {
     let result = std::panic::catch_unwind(|| replay::run(&opts));
     let _ = std::panic::take_hook();
 
-    let report = match result {
+    let mut report = match result {
         Ok(Ok(report)) => report,
         Ok(Err(replay::Failure::Setup(msg))) => {
             eprintln!("ffvk-replay: {msg}");
@@ -70,6 +70,7 @@ fn main() -> ExitCode {
         }
     };
 
+    report.finish();
     let _ = report.print(&mut std::io::stderr());
     if let Some(path) = &opts.report {
         let text = serde_json::to_string_pretty(&report.to_json()).unwrap_or_default();

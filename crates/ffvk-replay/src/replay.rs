@@ -263,13 +263,18 @@ impl Replayer<'_> {
                     if check {
                         r.query_checks += 1;
                         if let Some(d) = diff {
-                            r.query_mismatch(QueryMismatch {
+                            let m = QueryMismatch {
                                 call_no: call.no,
                                 call: call.name.to_string(),
                                 pname: d.pname,
                                 trace: d.trace,
                                 ffvk: d.ffvk,
-                            });
+                            };
+                            if d.rejected {
+                                r.query_rejected(m);
+                            } else {
+                                r.query_mismatch(m);
+                            }
                         }
                     }
                 });
@@ -280,6 +285,7 @@ impl Replayer<'_> {
                     r.replayed += 1;
                     if check {
                         r.error_checks += 1;
+                        r.error_checked(traced);
                         if traced != ours {
                             r.mismatches.push(Mismatch { call: call.no, traced, ours });
                         }

@@ -65,6 +65,9 @@ pub struct Report {
     pub query_mismatches: Vec<QueryMismatch>,
     /// Query mismatches in all, repeats included.
     pub query_mismatch_count: u64,
+    /// Queries ffvk rejected with a GL error, waiting for the trace's next glGetError
+    /// to say whether GL rejected them too.
+    pub pending_rejected: Vec<QueryMismatch>,
     /// Frames replayed (all passes).
     pub frames: u64,
     /// Snapshot files written.
@@ -91,6 +94,29 @@ impl Report {
         if !seen && self.query_mismatches.len() < MAX_QUERY_MISMATCHES {
             self.query_mismatches.push(m);
         }
+    }
+
+    /// A query ffvk answered with a GL error: judged at the trace's next glGetError.
+    pub fn query_rejected(&mut self, m: QueryMismatch) {
+        if self.pending_rejected.len() < MAX_QUERY_MISMATCHES {
+            self.pending_rejected.push(m);
+        }
+    }
+
+    /// The trace's glGetError returned `traced`: an error means GL rejected the pending
+    /// queries too (the error itself is compared as error parity); none means GL
+    /// answered them, so ffvk's rejections were mismatches.
+    pub fn error_checked(&mut self, traced: u32) {
+        let pending = std::mem::take(&mut self.pending_rejected);
+        if traced == 0 {
+            pending.into_iter().for_each(|m| self.query_mismatch(m));
+        }
+    }
+
+    /// End of the replay: rejections no glGetError judged are mismatches (the trace
+    /// recorded GL's answer).
+    pub fn finish(&mut self) {
+        self.error_checked(0);
     }
 
     /// Share of GL calls that were replayed or accepted.

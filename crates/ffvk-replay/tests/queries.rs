@@ -68,8 +68,11 @@ fn matching_queries_pass_strict() {
     t.call("glGetIntegerv", &[int(MAX_TEXTURE_SIZE), ints(&[123_456])], None);
     t.call("glGetBooleanv", &[int(LIGHTING), V::Array(vec![V::Bool(true)])], None);
     t.get_error(0);
-    // An unknown pname: INVALID_ENUM, output untouched (not recorded).
+    // An unknown pname: INVALID_ENUM, output untouched (not recorded, or recorded as it was:
+    // GL's glGetError says the query was rejected, so the value is not compared).
     t.call("glGetIntegerv", &[int(0xFFFF), V::Null], None);
+    t.get_error(INVALID_ENUM);
+    t.call("glGetIntegerv", &[int(0xFFFF), ints(&[7])], None);
     t.get_error(INVALID_ENUM);
     t.get_error(0);
     let trace = dir.join("match.trace");
@@ -80,16 +83,16 @@ fn matching_queries_pass_strict() {
     assert_eq!(out.status.code(), Some(0), "{stderr}");
     let j = json(&rep);
     assert_eq!(j["query_mismatches"], serde_json::json!([]), "{stderr}");
-    assert_eq!(j["query_checks"], 8, "{stderr}");
+    assert_eq!(j["query_checks"], 9, "{stderr}");
     assert_eq!(j["error_mismatches"], serde_json::json!([]), "{stderr}");
-    assert!(stderr.contains("query parity: 8 queries compared, 0 mismatch(es)"), "{stderr}");
+    assert!(stderr.contains("query parity: 9 queries compared, 0 mismatch(es)"), "{stderr}");
     let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// A traced answer ffvk does not reproduce is reported with the call, pname
 /// and both values, once per (call, pname) though counted each time; the
-/// replay goes on (exit 0) unless `--strict` (exit 3). The query leaves the
-/// error flag alone.
+/// replay goes on (exit 0) unless `--strict` (exit 3). A rejected query's
+/// GL error it raises reaches the trace's glGetError as GL would record it.
 #[test]
 fn mismatching_query_is_reported_and_fails_strict() {
     let dir = work_dir("mismatch");
@@ -99,6 +102,9 @@ fn mismatching_query_is_reported_and_fails_strict() {
     t.call("glGetFloatv", &[int(COLOR_CLEAR_VALUE), floats(&[0.5, 0.5, 0.75, 1.0])], None);
     t.call("glGetFloatv", &[int(COLOR_CLEAR_VALUE), floats(&[0.25, 0.5, 0.75, 1.0])], None);
     t.get_error(0);
+    // ffvk rejects it (INVALID_ENUM) where the trace's glGetError says GL took it.
+    let rejected = t.call("glGetIntegerv", &[int(0xFFFF), ints(&[7])], None);
+    let check = t.get_error(0);
     let trace = dir.join("mismatch.trace");
     t.write(&trace);
     let rep = dir.join("mismatch.json");
@@ -114,13 +120,21 @@ fn mismatching_query_is_reported_and_fails_strict() {
             "pname": "GL_COLOR_CLEAR_VALUE (0x0C22)",
             "trace": "[0.5, 0.5, 0.75, 1]",
             "ffvk": "[0.25, 0.5, 0.75, 1]",
+        }, {
+            "call_no": rejected,
+            "call": "glGetIntegerv",
+            "pname": "0xFFFF",
+            "trace": "[7]",
+            "ffvk": "[]",
         }]),
         "{stderr}"
     );
-    assert_eq!(j["query_mismatch_count"], 2);
-    assert_eq!(j["query_checks"], 3);
-    assert_eq!(j["error_mismatches"], serde_json::json!([]), "{stderr}");
-    assert!(stderr.contains("query parity: 3 queries compared, 2 mismatch(es)"), "{stderr}");
+    assert_eq!(j["query_mismatch_count"], 3);
+    assert_eq!(j["query_checks"], 4);
+    // The rejection's error reaches the trace's glGetError (which says GL raised none).
+    let error = serde_json::json!([{"call": check, "traced": "0x0000", "ffvk": "0x0500"}]);
+    assert_eq!(j["error_mismatches"], error, "{stderr}");
+    assert!(stderr.contains("query parity: 4 queries compared, 3 mismatch(es)"), "{stderr}");
     assert!(stderr.contains(&format!("query parity: call {first} glGetFloatv GL_COLOR_CLEAR_VALUE")), "{stderr}");
     let strict = replay(&trace, &rep, true);
     assert_eq!(strict.status.code(), Some(3), "{}", String::from_utf8_lossy(&strict.stderr));

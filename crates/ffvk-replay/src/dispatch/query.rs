@@ -21,6 +21,10 @@ pub struct QueryMismatch {
     pub trace: String,
     /// ffvk's answer, formatted.
     pub ffvk: String,
+    /// ffvk answered nothing (it raised a GL error): a mismatch only if GL took the
+    /// query, which the trace's next glGetError tells (GL leaves the output as it was on
+    /// error, and apitrace records it anyway).
+    pub rejected: bool,
 }
 
 /// How to compare one answer.
@@ -37,7 +41,7 @@ enum Cmp {
 /// (GL_MAX_*, ffvk documents its own), framebuffer and texture component
 /// precisions (*_BITS, *_SIZE of an image), point/line ranges, object names
 /// (bindings: the replayer's names differ from the trace's), residency,
-/// multisampling and compressed-format lists.
+/// multisampling and compressed-format lists, and the version queries of GL 3.0.
 fn skipped(pname: GLenum) -> bool {
     const EXACT: &[GLenum] = &[
         gl::AUX_BUFFERS,
@@ -52,6 +56,13 @@ fn skipped(pname: GLenum) -> bool {
         0x8865, // GL_CURRENT_QUERY: a name
         gl::TEXTURE_COMPRESSED_IMAGE_SIZE,
         gl::TEXTURE_INTERNAL_FORMAT,
+        // GL 3.0 version identification (llvmpipe's compatibility context answers them,
+        // GL 2.1 ffvk does not): the driver's version and extension count.
+        0x821B, // GL_MAJOR_VERSION
+        0x821C, // GL_MINOR_VERSION
+        0x821D, // GL_NUM_EXTENSIONS
+        0x821E, // GL_CONTEXT_FLAGS
+        0x9126, // GL_CONTEXT_PROFILE_MASK
         0x8B9A, // GL_IMPLEMENTATION_COLOR_READ_TYPE
         0x8B9B, // GL_IMPLEMENTATION_COLOR_READ_FORMAT
         gl::FEEDBACK_BUFFER_SIZE,
@@ -95,8 +106,9 @@ fn compare(pname: Option<GLenum>, trace: Option<Vec<f64>>, ours: Vec<f64>, cmp: 
         Cmp::Exact => t != o,
         Cmp::Near => (t - o).abs() > 1e-4 * t.abs().max(o.abs()).max(1.0),
     };
-    let bad = (ours.is_empty() && !trace.is_empty()) || trace.iter().zip(&ours).any(differ);
-    Outcome::QueryCheck(bad.then(|| QueryMismatch { pname, trace: format(&trace), ffvk: format(&ours) }))
+    let rejected = ours.is_empty() && !trace.is_empty();
+    let bad = rejected || trace.iter().zip(&ours).any(differ);
+    Outcome::QueryCheck(bad.then(|| QueryMismatch { pname, trace: format(&trace), ffvk: format(&ours), rejected }))
 }
 
 fn ints<T: Into<f64>>(v: Vec<T>) -> Vec<f64> {
