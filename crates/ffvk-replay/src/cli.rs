@@ -17,7 +17,7 @@ options:
   -b, --benchmark   no snapshots, no error checks; print the frame rate
   --loop N          replay the trace N more times (frames repeat; snapshots only on the first pass)
   --report FILE     write the coverage / error-parity report as JSON
-  --strict          exit 3 on any unsupported call, error mismatch or validation message
+  --strict          exit 3 on any unsupported call, glGetError or query mismatch, or validation message
   --validation      run under the Vulkan validation layer with synchronization validation;
                     each message is printed to stderr as it happens and fails with exit 3
   --no-validation   run without it

@@ -85,7 +85,7 @@ fn gl_1x_2x_fixed_function_coverage() {
     }
     let count = |c: &str| by_class.get(c).map_or(0, Vec::len);
     println!(
-        "{} entry points: {} replayed, {} accepted (queries), {} imaging subset (not in GL 2.1 \
+        "{} entry points: {} replayed, {} accepted (queries not compared), {} imaging subset (not in GL 2.1 \
          without ARB_imaging: INVALID_OPERATION as Mesa), {} unsupported",
         names.len(),
         count("replayed"),
@@ -107,6 +107,11 @@ fn gl_1x_2x_fixed_function_coverage() {
         assert_eq!(classify(n), Class::Replayed, "{n}");
     }
     for n in ["glIndexi", "glClearIndex", "glRasterPos4f", "glWindowPos3fv", "glDrawBuffers", "glPushClientAttrib"] {
+        assert_eq!(classify(n), Class::Replayed, "{n}");
+    }
+    // Queries are executed and compared with the trace's answers (dispatch/query.rs).
+    for n in ["glGetIntegerv", "glIsEnabled", "glGetLightfv", "glGetTexLevelParameteriv", "glIsTexture", "glGetString"]
+    {
         assert_eq!(classify(n), Class::Replayed, "{n}");
     }
     for n in ["glColorTable", "glHistogram", "glSeparableFilter2D"] {

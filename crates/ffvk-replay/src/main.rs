@@ -79,7 +79,8 @@ fn main() -> ExitCode {
             return ExitCode::from(1);
         }
     }
-    let strict_failed = opts.strict && (!report.unsupported.is_empty() || !report.mismatches.is_empty() || report.query_mismatch_count > 0);
+    let strict_failed = opts.strict
+        && (!report.unsupported.is_empty() || !report.mismatches.is_empty() || report.query_mismatch_count > 0);
     if strict_failed {
         eprintln!("ffvk-replay: --strict: unsupported calls, glGetError or query mismatches (see above)");
     }

@@ -182,7 +182,11 @@ impl Report {
             writeln!(out, "error parity: call {} glGetError traced 0x{:04x}, ffvk 0x{:04x}", m.call, m.traced, m.ours)?;
         }
         if self.query_checks > 0 {
-            writeln!(out, "query parity: {} queries compared, {} mismatch(es)", self.query_checks, self.query_mismatch_count)?;
+            writeln!(
+                out,
+                "query parity: {} queries compared, {} mismatch(es)",
+                self.query_checks, self.query_mismatch_count
+            )?;
         }
         for m in &self.query_mismatches {
             let pname = m.pname.map(|p| format!(" {}", pname_label(p))).unwrap_or_default();

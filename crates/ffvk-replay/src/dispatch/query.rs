@@ -30,7 +30,9 @@ pub struct QueryMismatch {
 /// How to compare one answer.
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Cmp {
-    /// Integers, enums and booleans: equal.
+    /// Integers, enums and booleans: equal, but for the last bits of the values GL maps
+    /// from [0, 1] to the whole integer range (colours, depth: ffvk maps in single
+    /// precision, Mesa in double), a relative 1e-6 that leaves any enum or count exact.
     Exact,
     /// Floats: equal within a relative 1e-4 (matrices and colours are computed in
     /// single precision on both sides, in different orders).
@@ -41,7 +43,8 @@ enum Cmp {
 /// (GL_MAX_*, ffvk documents its own), framebuffer and texture component
 /// precisions (*_BITS, *_SIZE of an image), point/line ranges, object names
 /// (bindings: the replayer's names differ from the trace's), residency,
-/// multisampling and compressed-format lists, and the version queries of GL 3.0.
+/// multisampling and compressed-format lists, the version queries of GL 3.0, and
+/// what the trace or the replay itself makes differ (list base, client-array layout).
 fn skipped(pname: GLenum) -> bool {
     const EXACT: &[GLenum] = &[
         gl::AUX_BUFFERS,
@@ -63,6 +66,8 @@ fn skipped(pname: GLenum) -> bool {
         0x821D, // GL_NUM_EXTENSIONS
         0x821E, // GL_CONTEXT_FLAGS
         0x9126, // GL_CONTEXT_PROFILE_MASK
+        // The replayer applies glListBase itself (it maps the trace's list names).
+        gl::LIST_BASE,
         0x8B9A, // GL_IMPLEMENTATION_COLOR_READ_TYPE
         0x8B9B, // GL_IMPLEMENTATION_COLOR_READ_FORMAT
         gl::FEEDBACK_BUFFER_SIZE,
@@ -77,6 +82,11 @@ fn skipped(pname: GLenum) -> bool {
         || name.contains("_BINDING")
         || name.ends_with("_RANGE")
         || name.ends_with("_GRANULARITY")
+        // apitrace records a pointer call to user memory only as the fake call before a
+        // draw, so the client-array layout the program set is unknown until then.
+        || name.ends_with("_ARRAY_SIZE")
+        || name.ends_with("_ARRAY_TYPE")
+        || name.ends_with("_ARRAY_STRIDE")
         || (name.starts_with("GL_TEXTURE_") && name.ends_with("_SIZE") && pname != gl::TEXTURE_BORDER)
         || (name.starts_with("GL_RENDERBUFFER_") && name.ends_with("_SIZE"))
 }
@@ -94,7 +104,8 @@ fn traced(v: Option<&Value>) -> Option<Vec<f64>> {
 }
 
 fn format(v: &[f64]) -> String {
-    let items: Vec<String> = v.iter().map(|x| if x.fract() == 0.0 { format!("{x:.0}") } else { format!("{x}") }).collect();
+    let items: Vec<String> =
+        v.iter().map(|x| if x.fract() == 0.0 { format!("{x:.0}") } else { format!("{x}") }).collect();
     format!("[{}]", items.join(", "))
 }
 
@@ -103,7 +114,7 @@ fn format(v: &[f64]) -> String {
 fn compare(pname: Option<GLenum>, trace: Option<Vec<f64>>, ours: Vec<f64>, cmp: Cmp) -> Outcome {
     let Some(trace) = trace else { return Outcome::QueryCheck(None) };
     let differ = |(t, o): (&f64, &f64)| match cmp {
-        Cmp::Exact => t != o,
+        Cmp::Exact => (t - o).abs() > 1e-6 * t.abs().max(o.abs()),
         Cmp::Near => (t - o).abs() > 1e-4 * t.abs().max(o.abs()).max(1.0),
     };
     let rejected = ours.is_empty() && !trace.is_empty();
@@ -162,9 +173,21 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             let trace = a.call.ret.as_ref().map(|v| vec![f64::from(u8::from(!matches!(v, Value::Null)))]);
             (Some(p), trace, vec![f64::from(u8::from(ours))], Cmp::Exact)
         }
-        "glGetLightfv" | "glGetLightiv" | "glGetMaterialfv" | "glGetMaterialiv" | "glGetTexEnvfv" | "glGetTexEnviv"
-        | "glGetTexGenfv" | "glGetTexGeniv" | "glGetTexGendv" | "glGetTexParameterfv" | "glGetTexParameteriv"
-        | "glGetMapfv" | "glGetMapiv" | "glGetMapdv" | "glGetBufferParameteriv" => {
+        "glGetLightfv"
+        | "glGetLightiv"
+        | "glGetMaterialfv"
+        | "glGetMaterialiv"
+        | "glGetTexEnvfv"
+        | "glGetTexEnviv"
+        | "glGetTexGenfv"
+        | "glGetTexGeniv"
+        | "glGetTexGendv"
+        | "glGetTexParameterfv"
+        | "glGetTexParameteriv"
+        | "glGetMapfv"
+        | "glGetMapiv"
+        | "glGetMapdv"
+        | "glGetBufferParameteriv" => {
             let (t, p) = (a.u(0)?, a.u(1)?);
             let (ours, cmp) = match name {
                 "glGetLightfv" => (ints(g.get_light_fv(t, p)), Cmp::Near),
@@ -216,9 +239,16 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             (Some(p), trace, vec![ours as f64], Cmp::Exact)
         }
         "glGetPolygonStipple" => {
-            let mut mask = [0u8; 128];
+            // The program's memory holds the mask laid out by the pack state; apitrace
+            // records its first 128 bytes, the same layout's.
+            let store = |p| st.pack_store.get(&p).copied().unwrap_or(0).max(0) as usize;
+            let align = st.pack_store.get(&gl::PACK_ALIGNMENT).copied().unwrap_or(4).clamp(1, 8) as usize;
+            let row = store(gl::PACK_ROW_LENGTH).max(32).div_ceil(8).next_multiple_of(align);
+            let len = (store(gl::PACK_SKIP_ROWS) + 32) * row + store(gl::PACK_SKIP_PIXELS).div_ceil(8);
+            let mut mask = vec![0u8; len.min(1 << 24)];
             g.get_polygon_stipple(&mut mask);
-            (None, traced(a.value(0).ok()), ints(mask.to_vec()), Cmp::Exact)
+            mask.truncate(128);
+            (None, traced(a.value(0).ok()), ints(mask), Cmp::Exact)
         }
         _ => return Ok(None),
     };
@@ -238,7 +268,8 @@ mod tests {
         for p in [gl::MAX_TEXTURE_SIZE, gl::RED_BITS, gl::TEXTURE_BINDING_2D, gl::LINE_WIDTH_RANGE, gl::SAMPLES] {
             assert!(skipped(p), "0x{p:04x}");
         }
-        for p in [gl::VIEWPORT, gl::MODELVIEW_MATRIX, gl::LIGHTING, gl::TEXTURE_WIDTH, gl::TEXTURE_BORDER, gl::BLEND_SRC]
+        for p in
+            [gl::VIEWPORT, gl::MODELVIEW_MATRIX, gl::LIGHTING, gl::TEXTURE_WIDTH, gl::TEXTURE_BORDER, gl::BLEND_SRC]
         {
             assert!(!skipped(p), "0x{p:04x}");
         }
