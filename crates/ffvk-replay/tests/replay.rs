@@ -15,7 +15,7 @@ use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
 /// The programs traced; the first three are compared with eglretrace.
-const PROGRAMS: [&str; 4] = ["cubemap", "textures", "arrays_lists", "unsupported"];
+const PROGRAMS: [&str; 5] = ["cubemap", "textures", "arrays_lists", "unsupported", "queries"];
 const COMPARED: usize = 3;
 const REPLAY: &str = env!("CARGO_BIN_EXE_ffvk-replay");
 
@@ -316,6 +316,22 @@ fn unsupported_calls_are_reported_and_fail_strict() {
     );
     let strict = Command::new(REPLAY).arg(trace).arg("--strict").output().unwrap();
     assert_eq!(strict.status.code(), Some(3), "{}", String::from_utf8_lossy(&strict.stderr));
+}
+
+/// State queries traced from llvmpipe are executed on ffvk and answer the same
+/// (`--strict` fails on any query mismatch).
+#[test]
+fn queries_answer_as_llvmpipe() {
+    let Some((dir, traces)) = traces() else { return };
+    let trace = &traces.iter().find(|(n, _)| n == "queries").unwrap().1;
+    let report = dir.join("queries.json");
+    let out = Command::new(REPLAY).arg(trace).arg("--strict").arg("--report").arg(&report).output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    let json: serde_json::Value = serde_json::from_slice(&std::fs::read(&report).unwrap()).unwrap();
+    assert_eq!(json["query_mismatches"], serde_json::json!([]), "{stderr}");
+    assert_eq!(json["error_mismatches"], serde_json::json!([]), "{stderr}");
+    assert!(json["query_checks"].as_u64().unwrap() >= 500, "{stderr}");
 }
 
 #[test]

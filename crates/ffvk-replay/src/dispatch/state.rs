@@ -78,11 +78,16 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, _st: &mut GlState) -> Resu
         "glPointParameteriv" => {
             g.point_parameter_iv(a.u(0)?, &a.doubles(1)?.into_iter().map(|v| v as i32).collect::<Vec<_>>())
         }
-        // A mask the trace lacks is a missing argument; one not recorded as bytes is unsupported.
+        // A mask the trace lacks is a missing argument; one neither bytes nor an array is unsupported.
         "glPolygonStipple" => {
             a.value(0)?;
             match a.blob(0) {
                 Ok(Some(mask)) => g.polygon_stipple(mask),
+                // apitrace records the 128 bytes of glPolygonStipple as an array.
+                Err(_) if matches!(a.value(0)?, ffvk_trace::Value::Array(_)) => {
+                    let mask: Vec<u8> = a.uints(0)?.into_iter().map(|v| v as u8).collect();
+                    g.polygon_stipple(&mask)
+                }
                 _ => return Ok(Some(super::unsupported_because(a, "a stipple mask not recorded as a blob"))),
             }
         }
