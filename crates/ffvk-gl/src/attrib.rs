@@ -155,6 +155,7 @@ fn pop<B: Backend>(ctx: &mut GlContext<B>) {
     }
     if has(gl::HINT_BIT) {
         ctx.raster.fog.hint = s.raster.fog.hint;
+        ctx.raster.hints = s.raster.hints;
     }
     if has(gl::PIXEL_MODE_BIT) {
         ctx.raster.buffers.pop_pixel(&s.raster.buffers);

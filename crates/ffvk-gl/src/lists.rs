@@ -255,6 +255,13 @@ pub(crate) struct Compiling {
 }
 
 impl Compiling {
+    /// GL_LIST_MODE while compiling: COMPILE or COMPILE_AND_EXECUTE.
+    pub(crate) fn mode(&self) -> GLenum {
+        self.mode
+    }
+}
+
+impl Compiling {
     /// The attributes vertex `index` (counted over the whole list) has from the list.
     fn set_at(&self, index: u64) -> AttrMask {
         (0..ATTR_BITS).filter(|&b| self.first_set[b] <= index).fold(0, |m, b| m | 1 << b)

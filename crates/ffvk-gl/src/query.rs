@@ -220,6 +220,18 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::LIGHT_MODEL_AMBIENT => Some(ctx.lighting.model_ambient.to_array().to_vec()),
         gl::LIGHT_MODEL_TWO_SIDE => one(b(ctx.lighting.two_side)),
         gl::LIGHT_MODEL_LOCAL_VIEWER => one(b(ctx.lighting.local_viewer)),
+        gl::LIGHT_MODEL_COLOR_CONTROL => {
+            one(if ctx.lighting.separate_specular { gl::SEPARATE_SPECULAR_COLOR } else { gl::SINGLE_COLOR } as f32)
+        }
+        gl::COLOR_MATERIAL_FACE => one(ctx.lighting.color_material_face.gl() as f32),
+        gl::COLOR_MATERIAL_PARAMETER => one(ctx.lighting.color_material_mode.gl() as f32),
+        gl::POLYGON_MODE => Some(r.fixed.polygon_mode.iter().map(|m| m.gl() as f32).collect()),
+        gl::LIST_MODE => one(ctx.lists.compiling.as_ref().map_or(0, |c| c.mode()) as f32),
+        gl::PERSPECTIVE_CORRECTION_HINT
+        | gl::POINT_SMOOTH_HINT
+        | gl::LINE_SMOOTH_HINT
+        | gl::POLYGON_SMOOTH_HINT
+        | gl::GENERATE_MIPMAP_HINT => r.hints.get(pname).map(|m| vec![m as f32]),
         gl::FRAMEBUFFER_BINDING => one(ctx.fbo.bound as f32),
         gl::RENDERBUFFER_BINDING => one(ctx.fbo.bound_rb as f32),
         gl::LIST_INDEX => one(ctx.lists.compiling.as_ref().map_or(0, |c| c.name) as f32),

@@ -297,8 +297,42 @@ pub(crate) fn hint<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, mode: GLe
     if !targets.contains(&target) || !matches!(mode, gl::FASTEST | gl::NICEST | gl::DONT_CARE) {
         return ctx.set_error(gl::INVALID_ENUM);
     }
-    if target == gl::FOG_HINT {
-        ctx.raster.fog.hint = mode;
+    match target {
+        gl::FOG_HINT => ctx.raster.fog.hint = mode,
+        _ => ctx.raster.hints.set(target, mode),
+    }
+}
+
+/// The glHint targets other than FOG_HINT (GL 2.1 table 6.36), each DONT_CARE at first.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Hints {
+    /// (target, mode) pairs.
+    pub values: [(GLenum, GLenum); 5],
+}
+
+impl Default for Hints {
+    fn default() -> Self {
+        let t = [
+            gl::PERSPECTIVE_CORRECTION_HINT,
+            gl::POINT_SMOOTH_HINT,
+            gl::LINE_SMOOTH_HINT,
+            gl::POLYGON_SMOOTH_HINT,
+            gl::GENERATE_MIPMAP_HINT,
+        ];
+        Self { values: t.map(|t| (t, gl::DONT_CARE)) }
+    }
+}
+
+impl Hints {
+    fn set(&mut self, target: GLenum, mode: GLenum) {
+        if let Some(v) = self.values.iter_mut().find(|(t, _)| *t == target) {
+            v.1 = mode;
+        }
+    }
+
+    /// The mode of `target`, None when it is not one of these hints.
+    pub(crate) fn get(&self, target: GLenum) -> Option<GLenum> {
+        self.values.iter().find(|(t, _)| *t == target).map(|&(_, m)| m)
     }
 }
 

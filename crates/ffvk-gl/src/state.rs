@@ -253,6 +253,9 @@ impl Transform {
 pub struct Raster {
     /// Pipeline-baked state.
     pub fixed: RasterState,
+    /// glHint values other than FOG_HINT (which lives with the fog state): no effect on
+    /// ffvk's rendering, kept for glGet and GL_HINT_BIT.
+    pub hints: crate::raster::Hints,
     /// GL_DEPTH_TEST etc. are folded into `fixed`; GL_BLEND's factors are kept here.
     pub blend_enabled: bool,
     /// glBlendFunc.
@@ -319,6 +322,7 @@ impl Raster {
     /// Initial state for a framebuffer of `w`×`h`.
     pub fn new(w: i32, h: i32) -> Self {
         Self {
+            hints: crate::raster::Hints::default(),
             fixed: RasterState {
                 depth_test: false,
                 depth_func: CompareFunc::Less,

@@ -152,7 +152,11 @@ impl ShaderCompiler {
         match self.compiler.compile(&text, kind, file, "main", &opts) {
             Ok(out) => Ok(out.words),
             Err(e) => {
-                let msg = e.to_string();
+                // glslang's own text ("file:LINE: error: …" lines), not the wrapper's prefix.
+                let msg = match e {
+                    ffvk_shaderc::Error::Compile(m) => m,
+                    other => other.to_string(),
+                };
                 Err(parse_location(&msg)
                     .map_or_else(|| fail(file.into(), 0, msg.clone()), |(f, l)| fail(f, l, msg.clone())))
             }
