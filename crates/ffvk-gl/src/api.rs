@@ -794,6 +794,37 @@ pub trait Gl {
         let _ = (target, level, pname);
         0
     }
+
+    /// glCompressedTexImage2D: `data.len()` is imageSize (S3TC DXT1/3/5 and unsigned
+    /// RGTC1/2, decoded into the texture's storage). The default does nothing.
+    #[allow(clippy::too_many_arguments)]
+    fn compressed_tex_image_2d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal_format: GLenum,
+        width: i32,
+        height: i32,
+        border: i32,
+        data: &[u8],
+    ) {
+        let _ = (target, level, internal_format, width, height, border, data);
+    }
+    /// glCompressedTexSubImage2D: `data.len()` is imageSize. The default does nothing.
+    #[allow(clippy::too_many_arguments)]
+    fn compressed_tex_sub_image_2d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        xoffset: i32,
+        yoffset: i32,
+        width: i32,
+        height: i32,
+        format: GLenum,
+        data: &[u8],
+    ) {
+        let _ = (target, level, xoffset, yoffset, width, height, format, data);
+    }
     // ---- GL 1.5 buffer objects (defaults: no buffers) -----------------------------------
     /// glGenBuffers.
     fn gen_buffers(&mut self, n: i32) -> Vec<u32> {

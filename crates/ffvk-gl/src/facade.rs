@@ -907,6 +907,33 @@ impl<B: Backend> Gl for GlContext<B> {
         crate::lighting::get_material(self, face, pname).map(|v| v.ints()).unwrap_or_default()
     }
 
+    fn compressed_tex_image_2d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal_format: GLenum,
+        width: i32,
+        height: i32,
+        border: i32,
+        data: &[u8],
+    ) {
+        crate::compressed::tex_image_2d(self, target, level, internal_format, (width, height), border, data)
+    }
+
+    fn compressed_tex_sub_image_2d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        xoffset: i32,
+        yoffset: i32,
+        width: i32,
+        height: i32,
+        format: GLenum,
+        data: &[u8],
+    ) {
+        crate::compressed::tex_sub_image_2d(self, target, level, (xoffset, yoffset), (width, height), format, data)
+    }
+
     fn get_tex_level_parameter_i(&mut self, target: GLenum, level: i32, pname: GLenum) -> i32 {
         crate::proxy::get_tex_level_parameter(self, target, level, pname)
     }

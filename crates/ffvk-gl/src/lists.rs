@@ -186,6 +186,8 @@ pub(crate) enum ListOp {
     /// unpacks list pixel data when the list is compiled.
     TexImage2D(Box<TexImageOp>),
     TexSubImage2D(Box<TexImageOp>),
+    /// glCompressedTexImage2D / glCompressedTexSubImage2D.
+    Compressed(Box<crate::compressed::CompressedOp>),
     CopyTexImage2D(GLenum, i32, GLenum, [i32; 4], i32),
     CopyTexSubImage2D(GLenum, i32, (i32, i32), [i32; 4]),
     /// glTexImage1D / glTexSubImage1D / glCopyTexImage1D / glCopyTexSubImage1D, as the 2D
@@ -482,6 +484,7 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
                 px,
             )
         }),
+        ListOp::Compressed(o) => crate::compressed::replay(ctx, o),
         ListOp::CopyTexImage2D(t, lv, i, r, b) => crate::texcopy::copy_tex_image_2d(ctx, false, *t, *lv, *i, *r, *b),
         ListOp::CopyTexSubImage2D(t, lv, o, r) => crate::texcopy::copy_tex_sub_image_2d(ctx, false, *t, *lv, *o, *r),
         ListOp::CopyTexImage1D(t, lv, i, r, b) => crate::texcopy::copy_tex_image_2d(ctx, true, *t, *lv, *i, *r, *b),

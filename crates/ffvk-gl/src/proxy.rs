@@ -114,7 +114,16 @@ pub(crate) fn get_tex_level_parameter<B: Backend>(
         gl::TEXTURE_ALPHA_SIZE => bits(has(&[Alpha, LuminanceAlpha, Rgba])),
         gl::TEXTURE_LUMINANCE_SIZE => bits(has(&[Luminance, LuminanceAlpha])),
         gl::TEXTURE_INTENSITY_SIZE => bits(has(&[Intensity])),
-        gl::TEXTURE_DEPTH_SIZE | gl::TEXTURE_COMPRESSED => 0,
+        gl::TEXTURE_DEPTH_SIZE => 0,
+        gl::TEXTURE_COMPRESSED => i32::from(image.is_some_and(|l| crate::compressed::is_compressed(l.internal))),
+        // Mesa: INVALID_OPERATION for an image that is not compressed (or undefined).
+        gl::TEXTURE_COMPRESSED_IMAGE_SIZE => match image.as_ref().and_then(crate::compressed::image_size) {
+            Some(n) if slot.is_none() => n,
+            _ => {
+                ctx.set_error(gl::INVALID_OPERATION);
+                0
+            }
+        },
         _ => {
             ctx.set_error(gl::INVALID_ENUM);
             0

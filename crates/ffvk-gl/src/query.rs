@@ -253,6 +253,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
             .or_else(|| crate::drawbuf::get(&r.buffers, pname))
             .or_else(|| crate::eval::get(&r.eval, pname))
             .or_else(|| crate::statemore::get(ctx, pname))
+            .or_else(|| crate::compressed::get(pname))
             .or_else(|| crate::pixelmap::get_state(ctx, pname))
             .or_else(|| enabled_state(ctx, pname).map(|v| vec![b(v)])),
     }

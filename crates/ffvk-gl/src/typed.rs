@@ -660,6 +660,33 @@ pub trait TypedGl: Gl {
         self.copy_tex_sub_image_2d(target.gl(), i32::from(level), offset.0, offset.1, x, y, w, h);
     }
 
+    /// glCompressedTexImage2D with no border; `data.len()` is imageSize.
+    fn compressed_tex_image_as(
+        &mut self,
+        target: ImageTarget,
+        level: u8,
+        format: crate::texdecode::BlockFormat,
+        (width, height): (u32, u32),
+        data: &[u8],
+    ) {
+        let (w, h) = (size_param(width), size_param(height));
+        self.compressed_tex_image_2d(target.gl(), i32::from(level), format.gl(), w, h, 0, data);
+    }
+
+    /// glCompressedTexSubImage2D; `data.len()` is imageSize.
+    fn compressed_tex_sub_image_as(
+        &mut self,
+        target: ImageTarget,
+        level: u8,
+        (x, y): (i32, i32),
+        format: crate::texdecode::BlockFormat,
+        (width, height): (u32, u32),
+        data: &[u8],
+    ) {
+        let (w, h) = (size_param(width), size_param(height));
+        self.compressed_tex_sub_image_2d(target.gl(), i32::from(level), x, y, w, h, format.gl(), data);
+    }
+
     /// glTexImage1D(GL_TEXTURE_1D) with no border (`pixels` None = undefined contents).
     fn tex_image_1d_as(
         &mut self,

@@ -75,6 +75,8 @@ const TYPED: &[(&str, &[&str])] = &[
     ("copy_tex_sub_image_2d", &["copy_tex_sub_image"]),
     ("tex_image_1d", &["tex_image_1d_as"]),
     ("tex_sub_image_1d", &["tex_sub_image_1d_as"]),
+    ("compressed_tex_image_2d", &["compressed_tex_image_as"]),
+    ("compressed_tex_sub_image_2d", &["compressed_tex_sub_image_as"]),
     ("copy_tex_image_1d", &["copy_tex_image_1d_as"]),
     ("copy_tex_sub_image_1d", &["copy_tex_sub_image_1d_as"]),
     ("map1_f", &["map1"]),
