@@ -138,6 +138,14 @@ fn f32_bytes(v: &[f32]) -> Vec<u8> {
 }
 
 /// A 1D texture of unit 0, complete and enabled.
+/// A 4×4 DXT1 texture on unit 0, enabled.
+fn dxt1(g: &mut Ctx) -> String {
+    g.compressed_tex_image_2d(gl::TEXTURE_2D, 0, 0x83F1, 4, 4, 0, &[0x1f, 0, 0, 0xf8, 0xe4, 0, 0, 0]);
+    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32);
+    g.enable(gl::TEXTURE_2D);
+    String::new()
+}
+
 fn tex1d(g: &mut Ctx) -> String {
     g.tex_parameter_i(gl::TEXTURE_1D, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32);
     g.enable(gl::TEXTURE_1D);
@@ -300,6 +308,8 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("tex_sub_image_2d", Compiled, textured, |g| { g.tex_sub_image_2d(gl::TEXTURE_2D, 0, 0, 0, 2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
     ("copy_tex_image_2d", Compiled, none, |g| { g.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA, 0, 0, 4, 4, 0); String::new() }),
     ("copy_tex_sub_image_2d", Compiled, textured, |g| { g.copy_tex_sub_image_2d(gl::TEXTURE_2D, 0, 0, 0, 1, 1, 2, 2); String::new() }),
+    ("compressed_tex_image_2d", Compiled, none, |g| { g.compressed_tex_image_2d(gl::TEXTURE_2D, 0, 0x83F1, 4, 4, 0, &[0x1f, 0, 0, 0xf8, 0xe4, 0, 0, 0]); String::new() }),
+    ("compressed_tex_sub_image_2d", Compiled, dxt1, |g| { g.compressed_tex_sub_image_2d(gl::TEXTURE_2D, 0, 0, 0, 4, 4, 0x83F1, &[0, 0xf8, 0x1f, 0, 0x1b, 0, 0, 0]); String::new() }),
     ("tex_parameter_i", Compiled, textured, |g| { g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32); String::new() }),
     ("tex_parameter_f", Compiled, textured, |g| { g.tex_parameter_f(gl::TEXTURE_2D, gl::TEXTURE_MAX_LOD, 0.5); String::new() }),
     ("tex_parameter_fv", Compiled, textured, |g| { g.tex_parameter_fv(gl::TEXTURE_2D, gl::TEXTURE_BORDER_COLOR, &[0.5; 4]); String::new() }),

@@ -33,7 +33,7 @@ macro_rules! stubs {
 }
 
 stubs! {
-    glGetTexImage glCompressedTexImage2D glCompressedTexSubImage2D glCreateShader glShaderSource
+    glGetTexImage glCreateShader glShaderSource
     glCompileShader glGetShaderiv glGetShaderInfoLog glDeleteShader glCreateProgram
     glAttachShader glLinkProgram glGetProgramiv glGetProgramInfoLog glUseProgram glDeleteProgram
     glGetUniformLocation glGetAttribLocation glBindAttribLocation glUniform1i glUniform1f

@@ -868,6 +868,37 @@ impl Gl for RefGl {
     ) {
         self.tex_sub_image_2d_impl(target, level, xoffset, yoffset, width, height, format, ty, pixels)
     }
+    fn compressed_tex_image_2d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal_format: GLenum,
+        width: i32,
+        height: i32,
+        border: i32,
+        data: &[u8],
+    ) {
+        let g = self.current();
+        let n = i32::try_from(data.len()).unwrap_or(i32::MAX);
+        // SAFETY: context current; GL reads imageSize = `data.len()` bytes of `data`.
+        unsafe { g.CompressedTexImage2D(target, level, internal_format, width, height, border, n, data.as_ptr().cast()) };
+    }
+    fn compressed_tex_sub_image_2d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        xoffset: i32,
+        yoffset: i32,
+        width: i32,
+        height: i32,
+        format: GLenum,
+        data: &[u8],
+    ) {
+        let g = self.current();
+        let n = i32::try_from(data.len()).unwrap_or(i32::MAX);
+        // SAFETY: context current; GL reads imageSize = `data.len()` bytes of `data`.
+        unsafe { g.CompressedTexSubImage2D(target, level, xoffset, yoffset, width, height, format, n, data.as_ptr().cast()) };
+    }
     fn copy_tex_image_2d(
         &mut self,
         target: GLenum,

@@ -8,6 +8,17 @@ use ffvk_gl::pixels::image_size;
 use super::{exports, param_count};
 use crate::{ffi, Ctx};
 
+/// The imageSize bytes of a compressed image (NULL: undefined contents, given as zeros);
+/// None for a negative imageSize (INVALID_VALUE).
+fn compressed(size: i32, p: *const c_void) -> Option<Vec<u8>> {
+    let n = usize::try_from(size).ok()?;
+    if p.is_null() {
+        return Some(vec![0; n]);
+    }
+    // SAFETY: GL's contract: a non-null `p` holds imageSize bytes.
+    unsafe { ffi::bytes(p.cast(), n) }.map(<[u8]>::to_vec)
+}
+
 /// Parameters whose values are real numbers (the rest are enums or integers and go
 /// through the integer entry point so ffvk sees exact values).
 fn is_real(pname: u32) -> bool {
@@ -154,6 +165,30 @@ exports! { procs;
         // SAFETY: GL's contract, see `image`.
         match unsafe { image(c, w, h, format, ty, p) } {
             Some(px) => c.gl.tex_sub_image_2d(target, level, x, y, w, h, format, ty, &px),
+            None => c.record(gl::INVALID_VALUE),
+        }
+    };
+    glCompressedTexImage2D(target: u32, level: i32, internal: u32, w: i32, h: i32, border: i32, size: i32, p: *const c_void) => |c| {
+        match compressed(size, p) {
+            Some(d) => c.gl.compressed_tex_image_2d(target, level, internal, w, h, border, &d),
+            None => c.record(gl::INVALID_VALUE),
+        }
+    };
+    glCompressedTexImage2DARB(target: u32, level: i32, internal: u32, w: i32, h: i32, border: i32, size: i32, p: *const c_void) => |c| {
+        match compressed(size, p) {
+            Some(d) => c.gl.compressed_tex_image_2d(target, level, internal, w, h, border, &d),
+            None => c.record(gl::INVALID_VALUE),
+        }
+    };
+    glCompressedTexSubImage2D(target: u32, level: i32, x: i32, y: i32, w: i32, h: i32, format: u32, size: i32, p: *const c_void) => |c| {
+        match compressed(size, p) {
+            Some(d) => c.gl.compressed_tex_sub_image_2d(target, level, x, y, w, h, format, &d),
+            None => c.record(gl::INVALID_VALUE),
+        }
+    };
+    glCompressedTexSubImage2DARB(target: u32, level: i32, x: i32, y: i32, w: i32, h: i32, format: u32, size: i32, p: *const c_void) => |c| {
+        match compressed(size, p) {
+            Some(d) => c.gl.compressed_tex_sub_image_2d(target, level, x, y, w, h, format, &d),
             None => c.record(gl::INVALID_VALUE),
         }
     };

@@ -98,6 +98,25 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
                 None => g.tex_sub_image_2d(target, level, x, y, w, h, format, ty, &[]),
             }
         }
+        // imageSize bytes; NULL data (undefined contents) or a blob of another length is
+        // given as imageSize zero bytes, so GL's size check sees the traced imageSize.
+        "glCompressedTexImage2D" => {
+            let (target, level, internal) = (a.u(0)?, a.i(1)?, a.u(2)?);
+            let (w, h, border, size) = (a.i(3)?, a.i(4)?, a.i(5)?, a.i(6)?);
+            let Ok(data) = a.blob(7) else { return Ok(Some(unsupported_because(a, "pixel buffer object"))) };
+            let zeros = vec![0; size.max(0) as usize];
+            let data = data.filter(|d| d.len() == zeros.len()).unwrap_or(&zeros);
+            note_size(st, target, level, w, h);
+            g.compressed_tex_image_2d(target, level, internal, w, h, border, data);
+        }
+        "glCompressedTexSubImage2D" => {
+            let (target, level, x, y) = (a.u(0)?, a.i(1)?, a.i(2)?, a.i(3)?);
+            let (w, h, format, size) = (a.i(4)?, a.i(5)?, a.u(6)?, a.i(7)?);
+            let Ok(data) = a.blob(8) else { return Ok(Some(unsupported_because(a, "pixel buffer object"))) };
+            let zeros = vec![0; size.max(0) as usize];
+            let data = data.filter(|d| d.len() == zeros.len()).unwrap_or(&zeros);
+            g.compressed_tex_sub_image_2d(target, level, x, y, w, h, format, data);
+        }
         "glCopyTexImage2D" => {
             let (target, level, internal) = (a.u(0)?, a.i(1)?, a.u(2)?);
             let (x, y, w, h, border) = (a.i(3)?, a.i(4)?, a.i(5)?, a.i(6)?, a.i(7)?);
