@@ -25,10 +25,10 @@ pub const COMPRESSED_RED_RGTC1: GLenum = 0x8DBB;
 /// GL_COMPRESSED_RG_RGTC2.
 pub const COMPRESSED_RG_RGTC2: GLenum = 0x8DBD;
 
-/// The formats glGet(COMPRESSED_TEXTURE_FORMATS) lists: the S3TC ones (Mesa lists no
-/// RGTC format there: the RGTC spec excludes them).
-pub const LISTED_FORMATS: [GLenum; 4] =
-    [COMPRESSED_RGB_S3TC_DXT1, COMPRESSED_RGBA_S3TC_DXT1, COMPRESSED_RGBA_S3TC_DXT3, COMPRESSED_RGBA_S3TC_DXT5];
+/// The formats glGet(COMPRESSED_TEXTURE_FORMATS) lists, those of Mesa's list ffvk decodes:
+/// no RGTC format (the RGTC spec keeps them out) and not RGBA_DXT1 (Mesa leaves it out
+/// for its 1-bit alpha; llvmpipe lists FXT1 and ETC2 formats ffvk does not decode).
+pub const LISTED_FORMATS: [GLenum; 3] = [COMPRESSED_RGB_S3TC_DXT1, COMPRESSED_RGBA_S3TC_DXT3, COMPRESSED_RGBA_S3TC_DXT5];
 
 /// The block format and base format of a compressed internal format ffvk decodes.
 /// RGTC's RED/RG are stored as RGB with the missing channels 0 (GL's expansion of RED/RG
@@ -131,10 +131,17 @@ pub(crate) fn tex_image_2d<B: Backend>(
     let Some((f, base)) = block_format(internal) else { return unknown(ctx, "glCompressedTexImage2D", internal) };
     if let Some(slot) = proxy {
         let l = level.max(0) as usize;
-        if level < 0 || l >= MAX_LEVELS || border != 0 || w < 0 || h < 0 {
+        if border != 0 {
+            return ctx.set_error(gl::INVALID_OPERATION);
+        }
+        if level < 0 || l >= MAX_LEVELS || w < 0 || h < 0 {
             return ctx.set_error(gl::INVALID_VALUE);
         }
         return crate::proxy::tex_image_proxy(ctx, slot, l, internal as i32, base, (w, h), 0);
+    }
+    // Mesa on desktop GL: no compressed format has borders, INVALID_OPERATION.
+    if border != 0 {
+        return ctx.set_error_why(gl::INVALID_OPERATION, format_args!("glCompressedTexImage2D: border {border}"));
     }
     if let Err(e) = crate::texcalls::check_level(target, level, w, h, border) {
         return ctx.set_error(e);
@@ -181,7 +188,6 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
         return;
     }
     let Some((t, face)) = image_target(target) else { return ctx.set_error(gl::INVALID_ENUM) };
-    let Some((f, _)) = block_format(format) else { return unknown(ctx, "glCompressedTexSubImage2D", format) };
     if level < 0 || level as usize >= MAX_LEVELS {
         return ctx.set_error(gl::INVALID_VALUE);
     }
@@ -194,6 +200,8 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
             format_args!("glCompressedTexSubImage2D: format 0x{format:04X} is not the image's internal format"),
         );
     }
+    // The image's format is one ffvk decoded, so `format` (equal to it) is too.
+    let Some((f, _)) = block_format(format) else { return unknown(ctx, "glCompressedTexSubImage2D", format) };
     let (lw, lh) = (l.width as i32, l.height as i32);
     if w < 0 || h < 0 || x < 0 || y < 0 || x + w > lw || y + h > lh {
         return ctx.set_error(gl::INVALID_VALUE);
