@@ -98,7 +98,15 @@ fn scene(control: bool) -> impl Fn(&mut dyn Gl) {
         setup(g, tex[7]);
         let list = g.gen_lists(1);
         g.new_list(list, gl::COMPILE);
-        g.compressed_tex_image_2d(gl::TEXTURE_2D, 0, c::COMPRESSED_RG_RGTC2, 8, 8, 0, &image(c::COMPRESSED_RG_RGTC2, 7));
+        g.compressed_tex_image_2d(
+            gl::TEXTURE_2D,
+            0,
+            c::COMPRESSED_RG_RGTC2,
+            8,
+            8,
+            0,
+            &image(c::COMPRESSED_RG_RGTC2, 7),
+        );
         g.end_list();
         g.call_list(list);
         quad(g, 7);
@@ -126,7 +134,9 @@ fn queries_and_errors(g: &mut dyn Gl) -> Vec<i64> {
     out.extend(listed.iter().map(|&v| i64::from(v)));
     let err = |g: &mut dyn Gl, out: &mut Vec<i64>| out.push(i64::from(g.get_error()));
     let level = |g: &mut dyn Gl, out: &mut Vec<i64>, l: i32| {
-        for p in [gl::TEXTURE_COMPRESSED, gl::TEXTURE_INTERNAL_FORMAT, gl::TEXTURE_WIDTH, gl::TEXTURE_COMPRESSED_IMAGE_SIZE] {
+        for p in
+            [gl::TEXTURE_COMPRESSED, gl::TEXTURE_INTERNAL_FORMAT, gl::TEXTURE_WIDTH, gl::TEXTURE_COMPRESSED_IMAGE_SIZE]
+        {
             out.push(i64::from(g.get_tex_level_parameter_i(gl::TEXTURE_2D, l, p)));
             out.push(i64::from(g.get_error()));
         }

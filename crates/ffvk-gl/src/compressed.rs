@@ -28,7 +28,8 @@ pub const COMPRESSED_RG_RGTC2: GLenum = 0x8DBD;
 /// The formats glGet(COMPRESSED_TEXTURE_FORMATS) lists, those of Mesa's list ffvk decodes:
 /// no RGTC format (the RGTC spec keeps them out) and not RGBA_DXT1 (Mesa leaves it out
 /// for its 1-bit alpha; llvmpipe lists FXT1 and ETC2 formats ffvk does not decode).
-pub const LISTED_FORMATS: [GLenum; 3] = [COMPRESSED_RGB_S3TC_DXT1, COMPRESSED_RGBA_S3TC_DXT3, COMPRESSED_RGBA_S3TC_DXT5];
+pub const LISTED_FORMATS: [GLenum; 3] =
+    [COMPRESSED_RGB_S3TC_DXT1, COMPRESSED_RGBA_S3TC_DXT3, COMPRESSED_RGBA_S3TC_DXT5];
 
 /// The block format and base format of a compressed internal format ffvk decodes.
 /// RGTC's RED/RG are stored as RGB with the missing channels 0 (GL's expansion of RED/RG
@@ -90,7 +91,9 @@ fn record<B: Backend>(ctx: &mut GlContext<B>, op: impl FnOnce() -> CompressedOp)
 fn unknown<B: Backend>(ctx: &mut GlContext<B>, call: &str, format: GLenum) {
     ctx.set_error_why(
         gl::INVALID_ENUM,
-        format_args!("{call}: 0x{format:04X} is not a compressed format ffvk decodes (S3TC DXT1/3/5, RGTC1/2 unsigned)"),
+        format_args!(
+            "{call}: 0x{format:04X} is not a compressed format ffvk decodes (S3TC DXT1/3/5, RGTC1/2 unsigned)"
+        ),
     );
 }
 
@@ -154,7 +157,13 @@ pub(crate) fn tex_image_2d<B: Backend>(
         );
     }
     let t = image_target(target).map_or(TexTarget::Tex2D, |(t, _)| t);
-    let lvl = (w > 0 && h > 0).then_some(Level { width: w as u32, height: h as u32, depth: 1, base, internal: internal as i32 });
+    let lvl = (w > 0 && h > 0).then_some(Level {
+        width: w as u32,
+        height: h as u32,
+        depth: 1,
+        base,
+        internal: internal as i32,
+    });
     let Some(id) = crate::texcalls::define_level(ctx, t, face, level as usize, lvl) else { return };
     if lvl.is_some() {
         let texels = decode(f, w as usize, h as usize, data);
@@ -180,7 +189,16 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
     format: GLenum,
     data: &[u8],
 ) {
-    let rec = || CompressedOp { target, level, format, offset: (x, y), size: (w, h), border: 0, data: data.to_vec(), sub: true };
+    let rec = || CompressedOp {
+        target,
+        level,
+        format,
+        offset: (x, y),
+        size: (w, h),
+        border: 0,
+        data: data.to_vec(),
+        sub: true,
+    };
     if record(ctx, rec) {
         return;
     }

@@ -32,7 +32,13 @@ impl BaseFormat {
     pub fn from_internal(internal: i32) -> Option<Self> {
         use BaseFormat::*;
         Some(match internal as u32 {
-            1 | gl::LUMINANCE | gl::LUMINANCE4 | gl::LUMINANCE8 | gl::LUMINANCE12 | gl::LUMINANCE16 | gl::COMPRESSED_LUMINANCE => Luminance,
+            1
+            | gl::LUMINANCE
+            | gl::LUMINANCE4
+            | gl::LUMINANCE8
+            | gl::LUMINANCE12
+            | gl::LUMINANCE16
+            | gl::COMPRESSED_LUMINANCE => Luminance,
             2
             | gl::LUMINANCE_ALPHA
             | gl::LUMINANCE4_ALPHA4
@@ -42,12 +48,33 @@ impl BaseFormat {
             | gl::LUMINANCE12_ALPHA12
             | gl::LUMINANCE16_ALPHA16
             | gl::COMPRESSED_LUMINANCE_ALPHA => LuminanceAlpha,
-            3 | gl::RGB | gl::R3_G3_B2 | gl::RGB4 | gl::RGB5 | gl::RGB8 | gl::RGB10 | gl::RGB12 | gl::RGB16 | gl::COMPRESSED_RGB => Rgb,
-            4 | gl::RGBA | gl::RGBA2 | gl::RGBA4 | gl::RGB5_A1 | gl::RGBA8 | gl::RGB10_A2 | gl::RGBA12 | gl::RGBA16 | gl::COMPRESSED_RGBA => {
-                Rgba
-            }
+            3
+            | gl::RGB
+            | gl::R3_G3_B2
+            | gl::RGB4
+            | gl::RGB5
+            | gl::RGB8
+            | gl::RGB10
+            | gl::RGB12
+            | gl::RGB16
+            | gl::COMPRESSED_RGB => Rgb,
+            4
+            | gl::RGBA
+            | gl::RGBA2
+            | gl::RGBA4
+            | gl::RGB5_A1
+            | gl::RGBA8
+            | gl::RGB10_A2
+            | gl::RGBA12
+            | gl::RGBA16
+            | gl::COMPRESSED_RGBA => Rgba,
             gl::ALPHA | gl::ALPHA4 | gl::ALPHA8 | gl::ALPHA12 | gl::ALPHA16 | gl::COMPRESSED_ALPHA => Alpha,
-            gl::INTENSITY | gl::INTENSITY4 | gl::INTENSITY8 | gl::INTENSITY12 | gl::INTENSITY16 | gl::COMPRESSED_INTENSITY => Intensity,
+            gl::INTENSITY
+            | gl::INTENSITY4
+            | gl::INTENSITY8
+            | gl::INTENSITY12
+            | gl::INTENSITY16
+            | gl::COMPRESSED_INTENSITY => Intensity,
             _ => return None,
         })
     }

@@ -881,7 +881,9 @@ impl Gl for RefGl {
         let g = self.current();
         let n = i32::try_from(data.len()).unwrap_or(i32::MAX);
         // SAFETY: context current; GL reads imageSize = `data.len()` bytes of `data`.
-        unsafe { g.CompressedTexImage2D(target, level, internal_format, width, height, border, n, data.as_ptr().cast()) };
+        unsafe {
+            g.CompressedTexImage2D(target, level, internal_format, width, height, border, n, data.as_ptr().cast())
+        };
     }
     fn compressed_tex_sub_image_2d(
         &mut self,
@@ -897,7 +899,9 @@ impl Gl for RefGl {
         let g = self.current();
         let n = i32::try_from(data.len()).unwrap_or(i32::MAX);
         // SAFETY: context current; GL reads imageSize = `data.len()` bytes of `data`.
-        unsafe { g.CompressedTexSubImage2D(target, level, xoffset, yoffset, width, height, format, n, data.as_ptr().cast()) };
+        unsafe {
+            g.CompressedTexSubImage2D(target, level, xoffset, yoffset, width, height, format, n, data.as_ptr().cast())
+        };
     }
     fn copy_tex_image_2d(
         &mut self,
