@@ -241,3 +241,40 @@ fn compressed_queries_and_errors_equal_llvmpipe() {
     let theirs = queries_and_errors(&mut ref_gl(16, 16));
     assert_eq!(ours, theirs, "ffvk vs llvmpipe");
 }
+
+/// glCompressedTexImage1D/3D and their sub-image calls: no format ffvk decodes has a 1D
+/// or 3D form in a GL 2.1 context, on llvmpipe neither; the errors must be llvmpipe's.
+fn one_and_three_d(g: &mut dyn Gl) -> Vec<GLenum> {
+    let mut out = Vec::new();
+    let t = g.gen_textures(2);
+    g.bind_texture(gl::TEXTURE_1D, t[0]);
+    g.bind_texture(gl::TEXTURE_3D, t[1]);
+    g.tex_image_1d(gl::TEXTURE_1D, 0, gl::RGBA as i32, 8, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&[0; 32]));
+    g.tex_image_3d(gl::TEXTURE_3D, 0, gl::RGBA as i32, 4, 4, 4, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&[0; 256]));
+    out.push(g.get_error());
+    let blk = [0u8; 16];
+    for f in FORMATS.into_iter().chain([gl::RGBA, gl::COMPRESSED_RGBA, 0x1234]) {
+        for target in [gl::TEXTURE_1D, gl::TEXTURE_2D, gl::PROXY_TEXTURE_1D] {
+            g.compressed_tex_image_1d(target, 0, f, 4, 0, &blk[..block_bytes(f)]);
+            out.push(g.get_error());
+        }
+        g.compressed_tex_sub_image_1d(gl::TEXTURE_1D, 0, 0, 4, f, &blk[..block_bytes(f)]);
+        out.push(g.get_error());
+        for target in [gl::TEXTURE_3D, gl::TEXTURE_2D, gl::PROXY_TEXTURE_3D] {
+            g.compressed_tex_image_3d(target, 0, f, (4, 4, 1), 0, &blk[..block_bytes(f)]);
+            out.push(g.get_error());
+        }
+        g.compressed_tex_sub_image_3d(gl::TEXTURE_3D, 0, (0, 0, 0), (4, 4, 1), f, &blk[..block_bytes(f)]);
+        out.push(g.get_error());
+    }
+    out
+}
+
+#[test]
+fn compressed_1d_3d_errors_equal_llvmpipe() {
+    let (mut ctx, log) = validated_context(16, 16);
+    let ours = one_and_three_d(&mut ctx);
+    teardown(ctx, &log);
+    let theirs = one_and_three_d(&mut ref_gl(16, 16));
+    assert_eq!(ours, theirs, "ffvk vs llvmpipe");
+}

@@ -810,6 +810,52 @@ pub trait Gl {
     ) {
         let _ = (target, level, internal_format, width, height, border, data);
     }
+    /// glCompressedTexImage1D: `data.len()` is imageSize. No format ffvk decodes has a 1D
+    /// form (nor has one on llvmpipe): GL's errors only. The default does nothing.
+    fn compressed_tex_image_1d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal: GLenum,
+        w: i32,
+        border: i32,
+        data: &[u8],
+    ) {
+        let _ = (target, level, internal, w, border, data);
+    }
+    /// glCompressedTexSubImage1D: `data.len()` is imageSize; GL's errors only. The default
+    /// does nothing.
+    fn compressed_tex_sub_image_1d(&mut self, target: GLenum, level: i32, x: i32, w: i32, format: GLenum, data: &[u8]) {
+        let _ = (target, level, x, w, format, data);
+    }
+    /// glCompressedTexImage3D: `data.len()` is imageSize. S3TC and RGTC have no 3D form in
+    /// a GL 2.1 context (as on llvmpipe): GL's errors only. The default does nothing.
+    #[allow(clippy::too_many_arguments)]
+    fn compressed_tex_image_3d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal: GLenum,
+        size: (i32, i32, i32),
+        border: i32,
+        data: &[u8],
+    ) {
+        let _ = (target, level, internal, size, border, data);
+    }
+    /// glCompressedTexSubImage3D: `data.len()` is imageSize; GL's errors only. The default
+    /// does nothing.
+    #[allow(clippy::too_many_arguments)]
+    fn compressed_tex_sub_image_3d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        offset: (i32, i32, i32),
+        size: (i32, i32, i32),
+        format: GLenum,
+        data: &[u8],
+    ) {
+        let _ = (target, level, offset, size, format, data);
+    }
     /// glCompressedTexSubImage2D: `data.len()` is imageSize. The default does nothing.
     #[allow(clippy::too_many_arguments)]
     fn compressed_tex_sub_image_2d(

@@ -71,17 +71,58 @@ pub(crate) struct CompressedOp {
     /// Border (image; 0 for a sub-image).
     pub(crate) border: i32,
     pub(crate) data: Vec<u8>,
-    /// A sub-image.
-    pub(crate) sub: bool,
+    /// Which call.
+    pub(crate) call: Call,
+}
+
+/// The compressed-image calls.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Call {
+    Image2D,
+    SubImage2D,
+    /// glCompressedTexImage1D / SubImage1D / Image3D: GL's error only (no format of a
+    /// GL 2.1 context has a 1D or 3D form), so only the target is kept.
+    Image1D,
+    SubImage1D,
+    Image3D,
+    SubImage3D,
 }
 
 /// Replays a recorded call.
 pub(crate) fn replay<B: Backend>(ctx: &mut GlContext<B>, o: &CompressedOp) {
-    if o.sub {
-        tex_sub_image_2d(ctx, o.target, o.level, o.offset, o.size, o.format, &o.data);
-    } else {
-        tex_image_2d(ctx, o.target, o.level, o.format, o.size, o.border, &o.data);
+    match o.call {
+        Call::SubImage2D => tex_sub_image_2d(ctx, o.target, o.level, o.offset, o.size, o.format, &o.data),
+        Call::Image2D => tex_image_2d(ctx, o.target, o.level, o.format, o.size, o.border, &o.data),
+        other => no_1d_3d_form(ctx, other, o.target),
     }
+}
+
+/// glCompressedTexImage1D/3D and glCompressedTexSubImage1D/3D: as llvmpipe (Mesa 22.3)
+/// answers them in a GL 2.1 context for every format, known or not: INVALID_ENUM, but
+/// INVALID_OPERATION for a 3D sub-image of GL_TEXTURE_3D (the target is legal, and no
+/// 3D image can be compressed). Compiled into display lists as GL says.
+pub(crate) fn no_1d_3d_form<B: Backend>(ctx: &mut GlContext<B>, call: Call, target: GLenum) {
+    let rec = || CompressedOp {
+        target,
+        level: 0,
+        format: 0,
+        offset: (0, 0),
+        size: (0, 0),
+        border: 0,
+        data: Vec::new(),
+        call,
+    };
+    if record(ctx, rec) || ctx.in_begin() {
+        return;
+    }
+    let name = match call {
+        Call::Image1D => "glCompressedTexImage1D",
+        Call::SubImage1D => "glCompressedTexSubImage1D",
+        Call::Image3D => "glCompressedTexImage3D",
+        _ => "glCompressedTexSubImage3D",
+    };
+    let e = if call == Call::SubImage3D && target == gl::TEXTURE_3D { gl::INVALID_OPERATION } else { gl::INVALID_ENUM };
+    ctx.set_error_why(e, format_args!("{name}: no compressed format has a 1D or 3D form in a GL 2.1 context"));
 }
 
 fn record<B: Backend>(ctx: &mut GlContext<B>, op: impl FnOnce() -> CompressedOp) -> bool {
@@ -118,7 +159,7 @@ pub(crate) fn tex_image_2d<B: Backend>(
             size: (w, h),
             border,
             data: data.to_vec(),
-            sub: false,
+            call: Call::Image2D,
         })
     {
         return;
@@ -197,7 +238,7 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
         size: (w, h),
         border: 0,
         data: data.to_vec(),
-        sub: true,
+        call: Call::SubImage2D,
     };
     if record(ctx, rec) {
         return;

@@ -920,6 +920,30 @@ impl<B: Backend> Gl for GlContext<B> {
         crate::compressed::tex_image_2d(self, target, level, internal_format, (width, height), border, data)
     }
 
+    fn compressed_tex_image_1d(&mut self, target: GLenum, _: i32, _: GLenum, _: i32, _: i32, _: &[u8]) {
+        crate::compressed::no_1d_3d_form(self, crate::compressed::Call::Image1D, target)
+    }
+
+    fn compressed_tex_sub_image_1d(&mut self, target: GLenum, _: i32, _: i32, _: i32, _: GLenum, _: &[u8]) {
+        crate::compressed::no_1d_3d_form(self, crate::compressed::Call::SubImage1D, target)
+    }
+
+    fn compressed_tex_image_3d(&mut self, target: GLenum, _: i32, _: GLenum, _: (i32, i32, i32), _: i32, _: &[u8]) {
+        crate::compressed::no_1d_3d_form(self, crate::compressed::Call::Image3D, target)
+    }
+
+    fn compressed_tex_sub_image_3d(
+        &mut self,
+        target: GLenum,
+        _: i32,
+        _: (i32, i32, i32),
+        _: (i32, i32, i32),
+        _: GLenum,
+        _: &[u8],
+    ) {
+        crate::compressed::no_1d_3d_form(self, crate::compressed::Call::SubImage3D, target)
+    }
+
     fn compressed_tex_sub_image_2d(
         &mut self,
         target: GLenum,

@@ -309,6 +309,11 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("copy_tex_image_2d", Compiled, none, |g| { g.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA, 0, 0, 4, 4, 0); String::new() }),
     ("copy_tex_sub_image_2d", Compiled, textured, |g| { g.copy_tex_sub_image_2d(gl::TEXTURE_2D, 0, 0, 0, 1, 1, 2, 2); String::new() }),
     ("compressed_tex_image_2d", Compiled, none, |g| { g.compressed_tex_image_2d(gl::TEXTURE_2D, 0, 0x83F1, 4, 4, 0, &[0x1f, 0, 0, 0xf8, 0xe4, 0, 0, 0]); String::new() }),
+    // No 1D/3D compressed form in GL 2.1: compiled, the error comes at glCallList.
+    ("compressed_tex_image_1d", Compiled, none, |g| { g.compressed_tex_image_1d(gl::TEXTURE_1D, 0, 0x83F1, 4, 0, &[0; 8]); String::new() }),
+    ("compressed_tex_sub_image_1d", Compiled, tex1d, |g| { g.compressed_tex_sub_image_1d(gl::TEXTURE_1D, 0, 0, 4, 0x83F1, &[0; 8]); String::new() }),
+    ("compressed_tex_image_3d", Compiled, none, |g| { g.compressed_tex_image_3d(gl::TEXTURE_3D, 0, 0x83F1, (4, 4, 1), 0, &[0; 8]); String::new() }),
+    ("compressed_tex_sub_image_3d", Compiled, tex3d, |g| { g.compressed_tex_sub_image_3d(gl::TEXTURE_3D, 0, (0, 0, 0), (4, 4, 1), 0x83F1, &[0; 8]); String::new() }),
     ("compressed_tex_sub_image_2d", Compiled, dxt1, |g| { g.compressed_tex_sub_image_2d(gl::TEXTURE_2D, 0, 0, 0, 4, 4, 0x83F1, &[0, 0xf8, 0x1f, 0, 0x1b, 0, 0, 0]); String::new() }),
     ("tex_parameter_i", Compiled, textured, |g| { g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32); String::new() }),
     ("tex_parameter_f", Compiled, textured, |g| { g.tex_parameter_f(gl::TEXTURE_2D, gl::TEXTURE_MAX_LOD, 0.5); String::new() }),

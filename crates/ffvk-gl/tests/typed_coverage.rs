@@ -172,6 +172,10 @@ const TYPED: &[(&str, &[&str])] = &[
 
 /// Enum-taking `Gl` methods with no typed form, and why.
 const EXEMPT: &[(&str, &str)] = &[
+    ("compressed_tex_image_1d", "no compressed format has a 1D form in a GL 2.1 context: every call is GL's error"),
+    ("compressed_tex_sub_image_1d", "as compressed_tex_image_1d: GL's error only"),
+    ("compressed_tex_image_3d", "S3TC and RGTC have no 3D form in a GL 2.1 context: every call is GL's error"),
+    ("compressed_tex_sub_image_3d", "as compressed_tex_image_3d: GL's error only"),
     (
         "get_integer_v",
         "queries: hundreds of pnames with different result counts and meanings; a closed \

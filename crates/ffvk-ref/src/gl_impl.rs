@@ -885,6 +885,50 @@ impl Gl for RefGl {
             g.CompressedTexImage2D(target, level, internal_format, width, height, border, n, data.as_ptr().cast())
         };
     }
+    fn compressed_tex_image_1d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal: GLenum,
+        w: i32,
+        border: i32,
+        data: &[u8],
+    ) {
+        let (g, n) = (self.current(), i32::try_from(data.len()).unwrap_or(i32::MAX));
+        // SAFETY: context current; GL reads imageSize = `data.len()` bytes of `data`.
+        unsafe { g.CompressedTexImage1D(target, level, internal, w, border, n, data.as_ptr().cast()) };
+    }
+    fn compressed_tex_sub_image_1d(&mut self, target: GLenum, level: i32, x: i32, w: i32, format: GLenum, data: &[u8]) {
+        let (g, n) = (self.current(), i32::try_from(data.len()).unwrap_or(i32::MAX));
+        // SAFETY: context current; GL reads imageSize = `data.len()` bytes of `data`.
+        unsafe { g.CompressedTexSubImage1D(target, level, x, w, format, n, data.as_ptr().cast()) };
+    }
+    fn compressed_tex_image_3d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        internal: GLenum,
+        (w, h, d): (i32, i32, i32),
+        border: i32,
+        data: &[u8],
+    ) {
+        let (g, n) = (self.current(), i32::try_from(data.len()).unwrap_or(i32::MAX));
+        // SAFETY: context current; GL reads imageSize = `data.len()` bytes of `data`.
+        unsafe { g.CompressedTexImage3D(target, level, internal, w, h, d, border, n, data.as_ptr().cast()) };
+    }
+    fn compressed_tex_sub_image_3d(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        (x, y, z): (i32, i32, i32),
+        (w, h, d): (i32, i32, i32),
+        format: GLenum,
+        data: &[u8],
+    ) {
+        let (g, n) = (self.current(), i32::try_from(data.len()).unwrap_or(i32::MAX));
+        // SAFETY: context current; GL reads imageSize = `data.len()` bytes of `data`.
+        unsafe { g.CompressedTexSubImage3D(target, level, x, y, z, w, h, d, format, n, data.as_ptr().cast()) };
+    }
     fn compressed_tex_sub_image_2d(
         &mut self,
         target: GLenum,

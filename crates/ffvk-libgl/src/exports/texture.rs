@@ -180,6 +180,11 @@ exports! { procs;
             None => c.record(gl::INVALID_VALUE),
         }
     };
+    // No 1D/3D compressed form in GL 2.1: GL's error; the data is not read.
+    glCompressedTexImage1D(target: u32, level: i32, internal: u32, w: i32, border: i32, _size: i32, _p: *const c_void) => |c| c.gl.compressed_tex_image_1d(target, level, internal, w, border, &[]);
+    glCompressedTexSubImage1D(target: u32, level: i32, x: i32, w: i32, format: u32, _size: i32, _p: *const c_void) => |c| c.gl.compressed_tex_sub_image_1d(target, level, x, w, format, &[]);
+    glCompressedTexImage3D(target: u32, level: i32, internal: u32, w: i32, h: i32, d: i32, border: i32, _size: i32, _p: *const c_void) => |c| c.gl.compressed_tex_image_3d(target, level, internal, (w, h, d), border, &[]);
+    glCompressedTexSubImage3D(target: u32, level: i32, x: i32, y: i32, z: i32, w: i32, h: i32, d: i32, format: u32, _size: i32, _p: *const c_void) => |c| c.gl.compressed_tex_sub_image_3d(target, level, (x, y, z), (w, h, d), format, &[]);
     glCompressedTexSubImage2D(target: u32, level: i32, x: i32, y: i32, w: i32, h: i32, format: u32, size: i32, p: *const c_void) => |c| {
         match compressed(size, p) {
             Some(d) => c.gl.compressed_tex_sub_image_2d(target, level, x, y, w, h, format, &d),

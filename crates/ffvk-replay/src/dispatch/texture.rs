@@ -117,6 +117,17 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             let data = data.filter(|d| d.len() == zeros.len()).unwrap_or(&zeros);
             g.compressed_tex_sub_image_2d(target, level, x, y, w, h, format, data);
         }
+        // No 1D/3D compressed form in GL 2.1: the calls give GL's error; the data is not read.
+        "glCompressedTexImage1D" => g.compressed_tex_image_1d(a.u(0)?, a.i(1)?, a.u(2)?, a.i(3)?, a.i(4)?, &[]),
+        "glCompressedTexSubImage1D" => g.compressed_tex_sub_image_1d(a.u(0)?, a.i(1)?, a.i(2)?, a.i(3)?, a.u(4)?, &[]),
+        "glCompressedTexImage3D" => {
+            let size = (a.i(3)?, a.i(4)?, a.i(5)?);
+            g.compressed_tex_image_3d(a.u(0)?, a.i(1)?, a.u(2)?, size, a.i(6)?, &[])
+        }
+        "glCompressedTexSubImage3D" => {
+            let (offset, size) = ((a.i(2)?, a.i(3)?, a.i(4)?), (a.i(5)?, a.i(6)?, a.i(7)?));
+            g.compressed_tex_sub_image_3d(a.u(0)?, a.i(1)?, offset, size, a.u(8)?, &[])
+        }
         "glCopyTexImage2D" => {
             let (target, level, internal) = (a.u(0)?, a.i(1)?, a.u(2)?);
             let (x, y, w, h, border) = (a.i(3)?, a.i(4)?, a.i(5)?, a.i(6)?, a.i(7)?);
