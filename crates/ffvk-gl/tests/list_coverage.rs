@@ -717,34 +717,7 @@ const NOT_REPLAYED: &[(&str, &str)] = &[
     ("glu_look_at", "GLU: as glu_perspective"),
     ("glu_ortho_2d", "GLU: as glu_perspective"),
     ("glu_build_2d_mipmaps", "GLU: as glu_perspective"),
-    ("is_enabled", QUERY),
-    ("get_integer_v", QUERY),
-    ("get_float_v", QUERY),
-    ("is_list", QUERY),
-    ("is_texture", QUERY),
-    ("is_framebuffer", QUERY),
-    ("is_renderbuffer", QUERY),
-    ("get_tex_level_parameter_i", QUERY),
-    ("get_clip_plane", QUERY),
-    ("get_tex_env_fv", QUERY),
-    ("get_tex_env_iv", QUERY),
-    ("get_tex_parameter_fv", QUERY),
-    ("get_tex_parameter_iv", QUERY),
-    ("get_tex_gen_fv", QUERY),
-    ("get_tex_gen_iv", QUERY),
-    ("get_polygon_stipple", QUERY),
-    ("get_pixel_map_fv", QUERY),
-    ("get_pixel_map_uiv", QUERY),
-    ("get_pixel_map_usv", QUERY),
-    ("is_buffer", QUERY),
     ("get_buffer_sub_data", QUERY),
-    ("get_buffer_parameter_i", QUERY),
-    ("get_pointer_v", QUERY),
-    ("get_string", QUERY),
-    ("get_boolean_v", QUERY),
-    ("get_double_v", QUERY),
-    ("get_map_fv", QUERY),
-    ("get_map_iv", QUERY),
     ("vertex_pointer", "the dispatcher passes every array type through vertex_pointer_data"),
     ("normal_pointer", "as vertex_pointer: normal_pointer_data"),
     ("color_pointer", "as vertex_pointer: color_pointer_data"),
@@ -753,10 +726,6 @@ const NOT_REPLAYED: &[(&str, &str)] = &[
     ("call_lists", "list names are remapped: glCallLists is replayed as glCallList of each mapped name"),
     ("list_base", "as call_lists: the base is applied while remapping"),
     ("polycube_image", POLYCUBE),
-    ("get_light_fv", QUERY),
-    ("get_light_iv", QUERY),
-    ("get_material_fv", QUERY),
-    ("get_material_iv", QUERY),
     ("selection_buffer_data", SELECT_DATA),
     ("feedback_buffer_data", SELECT_DATA),
 ];
@@ -765,9 +734,9 @@ const SELECT_DATA: &str = "no GL entry point: ffvk's accessor of the buffer glRe
                            holds the program's memory; the replayer replays the mode switches)";
 /// Why ffvk's polycube call has no dispatch or export.
 const POLYCUBE: &str = "ffvk's own call (the polycube target), not a GL entry point";
-/// Why the replayer skips queries.
-const QUERY: &str = "query: the trace holds its result and replaying it changes no image, so the \
-                     dispatcher accepts it as harmless";
+/// Why the replayer skips these queries.
+const QUERY: &str = "query: the trace records no result to compare, so the dispatcher accepts it \
+                     without effect (the other glGet*/glIs* run and are compared: dispatch/query.rs)";
 /// `Gl` methods no libGL export calls, and why.
 const NOT_EXPORTED: &[(&str, &str)] = &[
     ("framebuffer_size", "no GL entry point: ffvk's own query for its callers"),
