@@ -552,3 +552,57 @@ fn pixel_state_and_errors_equal_llvmpipe() {
         );
     }
 }
+
+/// glCopyPixels inside a framebuffer object (piglit's `-fbo` framebuffer: a colour texture),
+/// of pixels just drawn by glClear and a quad: the copy sees that rendering. The FBO's texture
+/// is then drawn onto the window. Control: no copy.
+#[test]
+fn copy_pixels_in_a_framebuffer_object() {
+    let s = |copy: bool| {
+        move |g: &mut dyn Gl| {
+            let tex = g.gen_textures(1)[0];
+            g.bind_texture(gl::TEXTURE_2D, tex);
+            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
+            g.tex_image_2d(
+                gl::TEXTURE_2D,
+                0,
+                gl::RGBA as i32,
+                W as i32,
+                H as i32,
+                0,
+                gl::RGBA,
+                gl::UNSIGNED_BYTE,
+                None,
+            );
+            let fb = g.gen_framebuffers(1)[0];
+            g.bind_framebuffer(gl::FRAMEBUFFER, fb);
+            g.framebuffer_texture_2d(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::TEXTURE_2D, tex, 0);
+            g.viewport(0, 0, W as i32, H as i32);
+            g.clear_color(1.0, 0.0, 0.0, 1.0);
+            g.clear(gl::COLOR_BUFFER_BIT);
+            g.color3f(0.0, 1.0, 0.0);
+            g.begin(gl::QUADS);
+            for (x, y) in [(-1.0, -1.0), (-0.5, -1.0), (-0.5, 0.0), (-1.0, 0.0)] {
+                g.vertex2f(x, y);
+            }
+            g.end();
+            if copy {
+                g.window_pos2i(40, 30);
+                g.copy_pixels(0, 0, 30, 30, gl::COLOR);
+            }
+            g.bind_framebuffer(gl::FRAMEBUFFER, 0);
+            g.clear_color(0.0, 0.0, 0.0, 1.0);
+            g.clear(gl::COLOR_BUFFER_BIT);
+            g.enable(gl::TEXTURE_2D);
+            g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+            g.begin(gl::QUADS);
+            for (x, y) in [(-1.0f32, -1.0f32), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+                g.tex_coord2f((x + 1.0) / 2.0, (y + 1.0) / 2.0);
+                g.vertex2f(x, y);
+            }
+            g.end();
+        }
+    };
+    judge("copy_pixels_fbo", W, H, Tolerance::DEFAULT, &s(true), &s(false));
+}

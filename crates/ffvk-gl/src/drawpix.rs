@@ -181,7 +181,8 @@ pub(crate) fn draw_colors<B: Backend>(
 /// Whether no fragment operation would change a colour image drawn at zoom 1: then a copy
 /// gives GL's pixels. Read from the draw state the fragment path would use.
 fn plain<B: Backend>(ctx: &GlContext<B>, zoom: [f32; 2]) -> bool {
-    if zoom != [1.0, 1.0] {
+    // A capture's targets take no direct copy: the fragment path says so (`pixfrag::emit`).
+    if zoom != [1.0, 1.0] || ctx.capture.is_some() {
         return false;
     }
     let s = ctx.build_draw_state();

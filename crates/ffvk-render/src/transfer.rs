@@ -210,8 +210,13 @@ impl Renderer {
         (w, h): (u32, u32),
         data: &[u8],
     ) -> Result<(), RenderError> {
-        let fb = (self.target.width(), self.target.height());
-        let r = rect(x, y, w as i32, h as i32, fb);
+        // Into the current target's colour image: the window's, or a framebuffer object's
+        // colour attachment (ffvk-gl sends no direct copy while a capture is the target).
+        let size = match Self::read_source(&mut self.target, &mut self.textures, self.current, None, None) {
+            Some((img, level, _, _)) => img.level_extent(level),
+            None => return Ok(()),
+        };
+        let r = rect(x, y, w as i32, h as i32, size);
         if r.extent.width == 0 || r.extent.height == 0 {
             return Ok(());
         }
@@ -223,12 +228,17 @@ impl Renderer {
         }
         let slot = self.frames.slot();
         let at = self.rings[slot].staging.push(&self.device, &mut self.frames, &clipped, 16)?;
-        let mut b = Vec::new();
-        self.target.color.transition(Range::one(0, 0), Usage::TransferDst, &mut b);
-        rec.barriers(&b);
         let buf = self.rings[slot].staging.buffer();
+        let Some((img, level, layer, _)) =
+            Self::read_source(&mut self.target, &mut self.textures, self.current, None, None)
+        else {
+            return Ok(());
+        };
+        let mut b = Vec::new();
+        img.transition(Range::one(level, layer), Usage::TransferDst, &mut b);
+        rec.barriers(&b);
         let extent = (r.extent.width, r.extent.height);
-        rec.copy_buffer_to_image(buf, at, &self.target.color, 0, 0, (r.offset.x, r.offset.y), extent);
+        rec.copy_buffer_to_image(buf, at, img, level, layer, (r.offset.x, r.offset.y), extent);
         Ok(())
     }
 }
