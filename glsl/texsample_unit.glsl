@@ -12,52 +12,12 @@
     // gradients of that 3D coordinate (glsl/polycube.glsl).
     t = polycube_sample(U_PCIDX, ivec3(u.polycube[2 * UI].xyz), ivec3(u.polycube[2 * UI + 1].xyz), U_SAMPLER,
                         U_TC.xyz / U_TC.w, u.polycube[2 * UI].w, u.polycube[2 * UI + 1].w);
-#elif U_TARGET == TARGET_2D
+#elif U_TARGET == TARGET_2D || U_TARGET == TARGET_1D || U_TARGET == TARGET_3D
     {
+        // Legacy GL_CLAMP on the projected coordinate: MIRROR_CLAMP*_EXT mirror it once
+        // first (bits 4-6 for s, t, r), GL_CLAMP saturates it (bits 0-2); the LOD comes from
+        // the unclamped coordinate (as Mesa's nir_lower_tex saturate_src does).
         vec4 tc = U_TC;
-#if U_CLAMP != 0
-        // Legacy GL_CLAMP: saturate the projected coordinate, but take the LOD from the
-        // unclamped one (as Mesa's nir_lower_tex saturate_src does). MIRROR_CLAMP*_EXT
-        // mirror it once first (bits 4-5).
-        vec2 st = tc.xy / tc.w;
-        vec2 cst = st;
-#if (U_CLAMP & 16) != 0
-        cst.x = abs(cst.x);
-#endif
-#if (U_CLAMP & 32) != 0
-        cst.y = abs(cst.y);
-#endif
-#if (U_CLAMP & 1) != 0
-        cst.x = clamp(cst.x, 0.0, 1.0);
-#endif
-#if (U_CLAMP & 2) != 0
-        cst.y = clamp(cst.y, 0.0, 1.0);
-#endif
-        t = textureGrad(U_SAMPLER, cst, dFdx(st), dFdy(st));
-#else
-        t = textureProj(U_SAMPLER, tc);
-#endif
-    }
-#elif U_TARGET == TARGET_1D
-    {
-        // A 1D texture is a 2D image of height 1, read at its row's centre: no filter or
-        // wrap in t reaches another row, and the LOD comes from s alone (GL 2.1 §3.8.8).
-        float s = U_TC.x / U_TC.w;
-        float cs = s;
-#if (U_CLAMP & 16) != 0
-        cs = abs(cs);
-#endif
-#if (U_CLAMP & 1) != 0
-        cs = clamp(cs, 0.0, 1.0);
-#endif
-        t = textureGrad(U_SAMPLER, vec2(cs, 0.5), vec2(dFdx(s), 0.0), vec2(dFdy(s), 0.0));
-    }
-#elif U_TARGET == TARGET_3D
-    {
-        vec4 tc = U_TC;
-#if U_CLAMP != 0
-        // Legacy GL_CLAMP (and MIRROR_CLAMP*) per coordinate, LOD from the unclamped
-        // coordinate, as for 2D.
         vec3 str = tc.xyz / tc.w;
         vec3 cstr = str;
 #if (U_CLAMP & 16) != 0
@@ -78,9 +38,16 @@
 #if (U_CLAMP & 4) != 0
         cstr.z = clamp(cstr.z, 0.0, 1.0);
 #endif
-        t = textureGrad(U_SAMPLER, cstr, dFdx(str), dFdy(str));
-#else
+#if U_TARGET == TARGET_1D
+        // A 1D texture is a 2D image of height 1, read at its row's centre: no filter or
+        // wrap in t reaches another row, and the LOD comes from s alone (GL 2.1 §3.8.8).
+        t = textureGrad(U_SAMPLER, vec2(cstr.x, 0.5), vec2(dFdx(str.x), 0.0), vec2(dFdy(str.x), 0.0));
+#elif U_CLAMP == 0
         t = textureProj(U_SAMPLER, tc);
+#elif U_TARGET == TARGET_2D
+        t = textureGrad(U_SAMPLER, cstr.xy, dFdx(str.xy), dFdy(str.xy));
+#else
+        t = textureGrad(U_SAMPLER, cstr, dFdx(str), dFdy(str));
 #endif
     }
 #elif U_TARGET == TARGET_CUBE
