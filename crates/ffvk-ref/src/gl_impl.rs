@@ -53,9 +53,9 @@ fn query_ints(n: usize, fill: impl FnOnce(*mut i32)) -> Vec<i32> {
 }
 
 /// `params` copied into a fixed buffer, zero-filled, so GL may read the up to 4 values a
-/// `gl*fv` pname takes even when the caller passed fewer.
-fn padded(params: &[f32]) -> [f32; 16] {
-    let mut out = [0.0; 16];
+/// `gl*fv`/`gl*iv` pname takes even when the caller passed fewer.
+fn padded<T: Copy + Default>(params: &[T]) -> [T; 16] {
+    let mut out = [T::default(); 16];
     let n = params.len().min(out.len());
     out[..n].copy_from_slice(&params[..n]);
     out
@@ -282,9 +282,7 @@ impl Gl for RefGl {
         unsafe { g.PointParameterfv(pname, p.as_ptr()) }
     }
     fn point_parameter_iv(&mut self, pname: GLenum, params: &[i32]) {
-        let mut p = [0i32; 16];
-        let n = params.len().min(p.len());
-        p[..n].copy_from_slice(&params[..n]);
+        let p = padded(params);
         let g = self.current();
         // SAFETY: context current; GL reads at most 3 integers, `p` holds 16.
         unsafe { g.PointParameteriv(pname, p.as_ptr()) }
@@ -785,9 +783,7 @@ impl Gl for RefGl {
         unsafe { g.Fogfv(pname, p.as_ptr()) }
     }
     fn fog_iv(&mut self, pname: GLenum, params: &[i32]) {
-        let mut p = [0i32; 16];
-        let n = params.len().min(p.len());
-        p[..n].copy_from_slice(&params[..n]);
+        let p = padded(params);
         let g = self.current();
         // SAFETY: context current; GL reads at most 4 integers, `p` holds 16.
         unsafe { g.Fogiv(pname, p.as_ptr()) }
