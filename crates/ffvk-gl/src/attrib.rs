@@ -179,6 +179,6 @@ fn pop<B: Backend>(ctx: &mut GlContext<B>) {
     if has(gl::EVAL_BIT) {
         crate::eval::pop(&mut ctx.raster.eval, &s.raster.eval);
     }
-    crate::statemore::pop(ctx, m, &s.raster, &s.raster_pos);
+    crate::statemore::pop(ctx, m, &s.raster);
     ctx.dirty();
 }

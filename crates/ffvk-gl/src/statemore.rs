@@ -5,7 +5,7 @@
 
 use crate::context::{Backend, GlContext};
 use crate::lists::ListOp;
-use crate::state::{Raster, RasterPos};
+use crate::state::Raster;
 use crate::{GLbitfield, GLenum, Gl};
 
 /// The compiled calls of these modules.
@@ -50,18 +50,15 @@ pub(crate) fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &MoreOp) {
 }
 
 /// The glPopAttrib part of this state: the index clear value and write mask
-/// (COLOR_BUFFER_BIT), sample coverage (MULTISAMPLE_BIT) and the raster position
-/// (CURRENT_BIT; the current index comes back with the rest of `Current`).
-pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield, s: &Raster, raster_pos: &RasterPos) {
+/// (COLOR_BUFFER_BIT) and sample coverage (MULTISAMPLE_BIT); the raster position and the
+/// current index come back with CURRENT_BIT in `attrib.rs`.
+pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield, s: &Raster) {
     use crate::consts as gl;
     if mask & gl::COLOR_BUFFER_BIT != 0 {
         ctx.raster.index = s.index;
     }
     if mask & gl::MULTISAMPLE_BIT != 0 {
         ctx.raster.coverage = s.coverage;
-    }
-    if mask & gl::CURRENT_BIT != 0 {
-        ctx.raster_pos = *raster_pos;
     }
 }
 
