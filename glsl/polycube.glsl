@@ -289,3 +289,16 @@ vec4 polycube_sample(usampler2D index, ivec3 index_origin, ivec3 dims, sampler2D
     if (!h.hit) return vec4(0.0);
     return textureGrad(atlas, h.uv, h.ddx, h.ddy);
 }
+
+// The 2004 program's sampling, for comparisons (`PolycubeIndex::implicit_lod`, key bit
+// 0x80 of the unit's polycube byte): the same address, sampled with the implicit
+// derivatives of the 2D atlas coordinate, which jump where the address jumps (cell and
+// tile borders), so the LOD spikes there. texture() runs for every fragment (uniform
+// control flow); misses return transparent black.
+vec4 polycube_sample_implicit(usampler2D index, ivec3 index_origin, ivec3 dims, sampler2D atlas, vec3 tc,
+                              float tile, float gutter) {
+    uvec4 e = polycube_entry(index, index_origin, dims, tc);
+    PolycubeHit h = polycube_address(e, tc, vec3(0.0), vec3(0.0), tile, gutter, vec2(textureSize(atlas, 0)));
+    vec4 t = texture(atlas, h.uv);
+    return h.hit ? t : vec4(0.0);
+}

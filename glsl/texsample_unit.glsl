@@ -10,8 +10,14 @@
 #if U_TARGET == TARGET_2D && U_POLYCUBE != 0
     // PolyCube-Maps: (s, t, r) / q projected onto the polycube, the atlas sampled there with
     // gradients of that 3D coordinate (glsl/polycube.glsl).
+#if (U_POLYCUBE & 128) != 0
+    // The 2004 program's implicit level of detail (a comparison variant).
+    t = polycube_sample_implicit(U_PCIDX, ivec3(u.polycube[2 * UI].xyz), ivec3(u.polycube[2 * UI + 1].xyz),
+                                 U_SAMPLER, U_TC.xyz / U_TC.w, u.polycube[2 * UI].w, u.polycube[2 * UI + 1].w);
+#else
     t = polycube_sample(U_PCIDX, ivec3(u.polycube[2 * UI].xyz), ivec3(u.polycube[2 * UI + 1].xyz), U_SAMPLER,
                         U_TC.xyz / U_TC.w, u.polycube[2 * UI].w, u.polycube[2 * UI + 1].w);
+#endif
 #elif U_TARGET == TARGET_2D || U_TARGET == TARGET_1D || U_TARGET == TARGET_3D
     {
         // Legacy GL_CLAMP on the projected coordinate: MIRROR_CLAMP*_EXT mirror it once

@@ -78,6 +78,7 @@ fn scene(g: &mut dyn Gl, layouts: &[(Polycube, TileLayout)]) {
             texels: &ix.texels,
             tile: OPTS.tile,
             gutter: OPTS.gutter,
+            implicit_lod: false,
         }));
         g.matrix_mode(gl::TEXTURE);
         g.load_matrix_f(&texture_matrix(pc, k));
@@ -168,6 +169,7 @@ fn malformed_polycube_index_is_invalid_value() {
             texels: &texels,
             tile: 16,
             gutter: 2,
+            implicit_lod: false,
         }));
         window_quad(g, 0.0, 0.0, 8.0, 8.0);
     });

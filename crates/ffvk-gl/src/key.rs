@@ -160,7 +160,8 @@ pub struct FragmentUnitKey {
     /// `Prev` and unused).
     pub combine: Option<CombineKey>,
     /// ffvk's polycube target (a 2D texture with a polycube index): bit `c` set for each
-    /// cell class the index uses, whose projection enters the shader; 0 = plain target.
+    /// cell class the index uses, whose projection enters the shader, and
+    /// `polycube::IMPLICIT_LOD_BIT` for the 2004 level of detail; 0 = plain target.
     pub polycube: u8,
 }
 

@@ -32,7 +32,16 @@ pub struct PolycubeIndex<'a> {
     pub tile: u32,
     /// Gutter G around every tile in texels.
     pub gutter: u32,
+    /// The 2004 program's level of detail: the atlas is sampled with the implicit
+    /// derivatives of the 2D atlas address (which jump at cell borders), not with
+    /// gradients of the 3D coordinate. For comparisons (`docs/POLYCUBE.md`); `false` is
+    /// the better choice otherwise.
+    pub implicit_lod: bool,
 }
+
+/// Bit of [`PolycubeParams::classes`] (and of the shader key's polycube byte) that selects
+/// the implicit level of detail of [`PolycubeIndex::implicit_lod`].
+pub const IMPLICIT_LOD_BIT: u8 = 0x80;
 
 /// What a texture object keeps of its index (the texels went to the backend).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -45,7 +54,8 @@ pub struct PolycubeParams {
     pub tile: u32,
     /// Gutter.
     pub gutter: u32,
-    /// Bit `c` set when some cell has class `c`: only those projections enter the shader.
+    /// Bit `c` set when some cell has class `c`: only those projections enter the shader;
+    /// [`IMPLICIT_LOD_BIT`] set for [`PolycubeIndex::implicit_lod`].
     pub classes: u8,
 }
 
@@ -111,6 +121,9 @@ fn validate(ix: &PolycubeIndex<'_>) -> Result<PolycubeParams, String> {
     if ix.origin.iter().zip(ix.dims).any(|(&o, d)| o.checked_add(d as i32).is_none()) {
         return Err(format!("origin {:?} overflows", ix.origin));
     }
+    if ix.implicit_lod {
+        classes |= IMPLICIT_LOD_BIT;
+    }
     Ok(PolycubeParams { origin: ix.origin, dims: ix.dims, tile: ix.tile, gutter: ix.gutter, classes })
 }
 
@@ -119,7 +132,7 @@ mod tests {
     use super::*;
 
     fn index(texels: &[[u16; 4]], dims: [u32; 3]) -> PolycubeIndex<'_> {
-        PolycubeIndex { origin: [-1, 0, 2], dims, texels, tile: 16, gutter: 2 }
+        PolycubeIndex { origin: [-1, 0, 2], dims, texels, tile: 16, gutter: 2, implicit_lod: false }
     }
 
     #[test]
@@ -128,6 +141,8 @@ mod tests {
         let p = validate(&index(&texels, [2, 2, 1])).expect("valid");
         assert_eq!(p.classes, 0b100_0101);
         assert_eq!(p.uniforms(), [[-1.0, 0.0, 2.0, 16.0], [2.0, 2.0, 1.0, 2.0]]);
+        let implicit = validate(&PolycubeIndex { implicit_lod: true, ..index(&texels, [2, 2, 1]) }).expect("valid");
+        assert_eq!(implicit.classes, 0b100_0101 | IMPLICIT_LOD_BIT);
     }
 
     #[test]

@@ -109,6 +109,7 @@ fn main() -> ExitCode {
         texels: &ix.texels,
         tile: 16,
         gutter: 2,
+        implicit_lod: false,
     }));
 
     g.clear_color(0.1, 0.1, 0.12, 1.0);
