@@ -46,19 +46,15 @@ float pc_sign(uint code, int r) {
     return ((code >> (3u + uint(r))) & 1u) == 1u ? -1.0 : 1.0;
 }
 
-// Canonical -> cell frame: (R q)[r] = sign_r q[perm[r]].
-vec3 pc_rot(uint code, vec3 q) {
+// The rotation of `code` as a matrix built once per look-up, without run-time vector
+// indexing: row r of R is sign_r e_perm[r]. GLSL's mat3(a, b, c) takes columns, so this is
+// R transposed: Rt * s = R^-1 s (cell -> canonical) and q * Rt = R q (canonical -> cell).
+mat3 pc_rot_t(uint code) {
     int p = int(code & 7u);
-    return vec3(pc_sign(code, 0) * q[pc_perm(p, 0)], pc_sign(code, 1) * q[pc_perm(p, 1)],
-                pc_sign(code, 2) * q[pc_perm(p, 2)]);
-}
-
-// Cell -> canonical frame (R transposed): out[perm[r]] = sign_r s[r].
-vec3 pc_rot_inv(uint code, vec3 s) {
-    int p = int(code & 7u);
-    vec3 o;
-    for (int r = 0; r < 3; ++r) o[pc_perm(p, r)] = pc_sign(code, r) * s[r];
-    return o;
+    const ivec3 AXES = ivec3(0, 1, 2);
+    return mat3(vec3(equal(AXES, ivec3(pc_perm(p, 0)))) * pc_sign(code, 0),
+                vec3(equal(AXES, ivec3(pc_perm(p, 1)))) * pc_sign(code, 1),
+                vec3(equal(AXES, ivec3(pc_perm(p, 2)))) * pc_sign(code, 2));
 }
 
 // Result of the canonical projection: patch coordinates (tiles) and the canonical 3D
@@ -259,7 +255,8 @@ PolycubeHit polycube_address(uvec4 e, vec3 tc, vec3 dtc_dx, vec3 dtc_dy, float t
                              vec2 atlas_size) {
     PolycubeHit res = PolycubeHit(false, vec2(0.0), vec2(0.0), vec2(0.0));
     if (e.a == 0u) return res;
-    vec3 s = pc_rot_inv(e.b, tc - (floor(tc) + 0.5));
+    mat3 rt = pc_rot_t(e.b);
+    vec3 s = rt * (tc - (floor(tc) + 0.5));
     PcPatch p = pc_canonical(e.a, s);
     if (!p.hit) return res;
     float tiles = e.a >= PC_SADDLE ? 2.0 : 1.0;
@@ -271,8 +268,8 @@ PolycubeHit polycube_address(uvec4 e, vec3 tc, vec3 dtc_dx, vec3 dtc_dy, float t
     res.uv = texel / atlas_size;
     // The patch is an isometric unrolling of the facelet: project the 3D derivatives
     // onto the facelet's u and v directions (in the cell frame).
-    vec3 du = pc_rot(e.b, p.du);
-    vec3 dv = pc_rot(e.b, p.dv);
+    vec3 du = p.du * rt;
+    vec3 dv = p.dv * rt;
     res.ddx = vec2(dot(du, dtc_dx), dot(dv, dtc_dx)) * tile / atlas_size;
     res.ddy = vec2(dot(du, dtc_dy), dot(dv, dtc_dy)) * tile / atlas_size;
     return res;

@@ -5,8 +5,10 @@
 //! the view, then 2, 4 and 8 times farther) with LINEAR_MIPMAP_LINEAR, against a 16×
 //! (4×4 per pixel) supersampled CPU evaluation of the signal.
 //!
-//! `cargo run -p ffvk-atlas --example polycube_filtering -- [MESH.obj|ply|off|stl ...]`
-//! (without meshes: the sphere, torus and bent banana of the comparison table).
+//! `cargo run -p ffvk-atlas --example polycube_filtering -- [sphere|torus|banana|MESH.obj ...]`
+//! (default: the sphere, torus and bent banana of the comparison table; files: OBJ, PLY,
+//! OFF, STL, closed). `PCF_SAVE=DIR` also writes each render and its error (×8, band
+//! pixels tinted blue) as PNG; `PCF_GUTTER=G` changes the gutter of (c) (default 2).
 //!
 //! Reference per representation: the function its texture stores, evaluated per sample —
 //! for the atlas the signal at the mesh point, for the polycube the signal at the polycube
@@ -232,6 +234,10 @@ fn rasterize(positions: &[Vec3], mvp: Mat4) -> Samples {
 struct Reference {
     colour: Vec<Option<[f32; 3]>>,
     band: Vec<bool>,
+    /// Surface extent of the pixel (largest sample distance from the samples' mean, object
+    /// units): the same for every representation of the mesh, it separates the filter
+    /// footprint (distance, grazing angle) from the seams.
+    footprint: Vec<f32>,
 }
 
 /// Evaluates `eval(triangle, barycentrics) -> (colour, border id, 3D point)` per sample
@@ -306,24 +312,56 @@ fn reference(s: &Samples, eval: impl Fn(usize, Vec3) -> Option<([f32; 3], u64, V
             }
         }
     }
-    Reference { colour, band }
+    Reference { colour, band, footprint: span }
 }
 
-/// Mean error overall, in the band and in the interior (8-bit units), and scored pixels.
-fn score(img: &ffvk::image::RgbaImage, r: &Reference) -> [f64; 4] {
+/// Errors of one render (8-bit units).
+struct Score {
+    all: f64,
+    band: f64,
+    interior: f64,
+    pixels: usize,
+    band_pixels: usize,
+    /// Band ÷ interior with the pixels matched by footprint: per footprint bucket (half an
+    /// octave) with at least 20 interior pixels, band mean ÷ interior mean, averaged over
+    /// the band pixels. Where cells are small on screen (grazing angles, far away), the
+    /// band holds most pixels, and those have large footprints — errors any filter makes.
+    matched: Option<f64>,
+}
+
+fn score(img: &ffvk::image::RgbaImage, r: &Reference) -> Score {
     let (mut all, mut band, mut inner) = ((0.0, 0usize), (0.0, 0usize), (0.0, 0usize));
+    let mut buckets: std::collections::BTreeMap<i32, [(f64, usize); 2]> = Default::default();
     for y in 0..W {
         for x in 0..W {
-            let Some(c) = r.colour[y * W + x] else { continue };
+            let i = y * W + x;
+            let Some(c) = r.colour[i] else { continue };
             let p = img.get_pixel(x as u32, (W - 1 - y) as u32).0;
             let e = (0..3).map(|k| (f64::from(p[k]) - f64::from(c[k]) * 255.0).abs()).sum::<f64>() / 3.0;
             all = (all.0 + e, all.1 + 1);
-            let part = if r.band[y * W + x] { &mut band } else { &mut inner };
+            let part = if r.band[i] { &mut band } else { &mut inner };
             *part = (part.0 + e, part.1 + 1);
+            let b = (2.0 * r.footprint[i].max(1e-9).log2()).floor() as i32;
+            let slot = &mut buckets.entry(b).or_default()[usize::from(r.band[i])];
+            *slot = (slot.0 + e, slot.1 + 1);
         }
     }
     let m = |(s, k): (f64, usize)| if k == 0 { 0.0 } else { s / k as f64 };
-    [m(all), m(band), m(inner), all.1 as f64]
+    let (mut wsum, mut n) = (0.0, 0usize);
+    for [i, b] in buckets.values() {
+        if i.1 >= 20 && b.1 > 0 && i.0 > 0.0 {
+            wsum += b.1 as f64 * m(*b) / m(*i);
+            n += b.1;
+        }
+    }
+    Score {
+        all: m(all),
+        band: m(band),
+        interior: m(inner),
+        pixels: all.1,
+        band_pixels: band.1,
+        matched: (n * 2 > band.1).then(|| wsum / n as f64),
+    }
 }
 
 /// Draws `rep` with view `mvp` through ffvk and reads the image back.
@@ -412,8 +450,8 @@ fn run(g: &mut dyn Gl, name: &str, m: &TriMesh) -> Result<(), String> {
     );
     let (lo, hi) = m.positions.iter().fold((Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)), |(l, h), p| (l.min(*p), h.max(*p)));
     let (centre, radius) = ((lo + hi) * 0.5, (hi - lo).length() * 0.5);
-    println!("| mesh | distance | repr. | pixels | error | band | interior | band ÷ interior |");
-    println!("|---|---|---|---|---|---|---|---|");
+    println!("| mesh | distance | repr. | pixels | band | error | band error | interior error | band ÷ interior | matched |");
+    println!("|---|---|---|---|---|---|---|---|---|---|");
     for k in 0..4 {
         let mvp = view(centre, radius, (1 << k) as f32);
         let mut ratios = Vec::new();
@@ -441,41 +479,69 @@ fn run(g: &mut dyn Gl, name: &str, m: &TriMesh) -> Result<(), String> {
                 })
             };
             let img = render(g, rep, mvp)?;
-            let [all, band, inner, pixels] = score(&img, &r);
+            let sc = score(&img, &r);
             // No interior left (every pixel within 2 pixels of a border): no ratio.
-            let ratio = (inner > 0.0).then(|| band / inner);
-            ratios.push(ratio);
-            let shown = ratio.map_or("–".to_string(), |r| format!("{r:.2}"));
+            let ratio = (sc.interior > 0.0).then(|| sc.band / sc.interior);
+            ratios.push((ratio, sc.matched));
+            let show = |r: Option<f64>| r.map_or("–".to_string(), |r| format!("{r:.2}"));
             println!(
-                "| {name} | {} | {} | {pixels} | {all:.2} | {band:.2} | {inner:.2} | {shown} |",
+                "| {name} | {} | {} | {} | {:.0} % | {:.2} | {:.2} | {:.2} | {} | {} |",
                 1 << k,
-                rep.name
+                rep.name,
+                sc.pixels,
+                100.0 * sc.band_pixels as f64 / sc.pixels.max(1) as f64,
+                sc.all,
+                sc.band,
+                sc.interior,
+                show(ratio),
+                show(sc.matched)
             );
             if let Ok(dir) = std::env::var("PCF_SAVE") {
                 let file = format!("{dir}/{name}_{}_{}.png", 1 << k, rep.name.replace(' ', "_"));
                 img.save(&file).map_err(|e| format!("{file}: {e}"))?;
+                // Error ×8, band pixels tinted blue.
+                let err = ffvk::image::RgbaImage::from_fn(W as u32, W as u32, |x, y| {
+                    let i = (W - 1 - y as usize) * W + x as usize;
+                    let p = img.get_pixel(x, y).0;
+                    let e = r.colour[i].map_or(0.0, |c| {
+                        (0..3).map(|k| (f32::from(p[k]) - c[k] * 255.0).abs()).sum::<f32>() / 3.0
+                    });
+                    let v = (8.0 * e).min(255.0) as u8;
+                    ffvk::image::Rgba([v, v, if r.band[i] { v.max(60) } else { v }, 255])
+                });
+                let file = format!("{dir}/{name}_{}_{}_err.png", 1 << k, rep.name.replace(' ', "_"));
+                err.save(&file).map_err(|e| format!("{file}: {e}"))?;
             }
         }
-        let verdict = match (ratios[2], ratios[0]) {
+        let verdict = |p: Option<f64>, a: Option<f64>| match (p, a) {
             (Some(p), Some(a)) if p <= 0.5 * a => format!("{p:.2} ≤ half of the atlas's {a:.2}: met"),
             (Some(p), Some(a)) => format!("{p:.2} > half of the atlas's {a:.2}: missed"),
-            _ => "no interior pixels: not measurable".into(),
+            _ => "not measurable (no interior)".into(),
         };
+        let verdict = format!(
+            "{}; footprint-matched {}",
+            verdict(ratios[2].0, ratios[0].0),
+            verdict(ratios[2].1, ratios[0].1)
+        );
         println!("  distance {}: polycube seam visibility {verdict}", 1 << k);
     }
     Ok(())
 }
 
 fn main() -> ExitCode {
-    let files: Vec<String> = std::env::args().skip(1).collect();
-    let mut meshes: Vec<(String, TriMesh)> = Vec::new();
-    if files.is_empty() {
-        meshes.push(("sphere".into(), sphere(1.0, 32, 64)));
-        meshes.push(("torus".into(), torus(1.0, 0.4, 64, 32)));
-        meshes.push(("banana".into(), banana()));
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    if args.is_empty() {
+        args = ["sphere", "torus", "banana"].map(String::from).to_vec();
     }
-    for f in &files {
-        match read(f) {
+    let mut meshes: Vec<(String, TriMesh)> = Vec::new();
+    for f in &args {
+        let m = match f.as_str() {
+            "sphere" => Ok(sphere(1.0, 32, 64)),
+            "torus" => Ok(torus(1.0, 0.4, 64, 32)),
+            "banana" => Ok(banana()),
+            _ => read(f),
+        };
+        match m {
             Ok(m) => meshes.push((f.rsplit('/').next().unwrap_or(f).to_string(), m)),
             Err(e) => {
                 eprintln!("{f}: {e}");

@@ -7,7 +7,8 @@
 //!
 //! With `--time`: ms/frame of the textured banana filling a 400×400 view, the polycube
 //! texture against the same mesh and atlas as a plain 2D texture (coordinates s, t) and
-//! as a cube map (direction s, t, r), 3 alternating rounds of 20 frames, medians.
+//! as a cube map (direction s, t, r), and the polycube with the 2004 program's implicit
+//! LOD, 3 alternating rounds of 20 frames, medians.
 
 use ffvk::{gl, Gl};
 use ffvk_gl::polycube::PolycubeIndex;
@@ -154,7 +155,7 @@ fn main() -> ExitCode {
         return ExitCode::FAILURE;
     }
     if std::env::args().any(|a| a == "--time") {
-        time_targets(g, tex[0], &vp, &vt, &levels);
+        time_targets(g, tex[0], &vp, &vt, &levels, &layout.index);
     }
     println!(
         "banana: {} triangles, {} cubes, atlas {}x{} with {} levels; wrote {}",
@@ -169,8 +170,15 @@ fn main() -> ExitCode {
 }
 
 /// ms/frame of the banana drawn with unit 0 as polycube, 2D and cube map (see the header).
-fn time_targets(g: &mut dyn Gl, polycube_tex: u32, vp: &[f32], vt: &[f32], levels: &[(glam::UVec2, Vec<[f32; 4]>)]) {
-    let names = g.gen_textures(2);
+fn time_targets(
+    g: &mut dyn Gl,
+    polycube_tex: u32,
+    vp: &[f32],
+    vt: &[f32],
+    levels: &[(glam::UVec2, Vec<[f32; 4]>)],
+    ix: &ffvk_polycube::IndexVolume,
+) {
+    let names = g.gen_textures(3);
     g.bind_texture(gl::TEXTURE_2D, names[0]);
     for (l, (size, img)) in levels.iter().enumerate() {
         let bytes: Vec<u8> = img.iter().flatten().map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8).collect();
@@ -178,6 +186,22 @@ fn time_targets(g: &mut dyn Gl, polycube_tex: u32, vp: &[f32], vt: &[f32], level
         g.tex_image_2d(gl::TEXTURE_2D, l as i32, gl::RGBA as i32, w, h, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&bytes));
     }
     g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR_MIPMAP_LINEAR as i32);
+    // The same polycube sampled as the 2004 program does (implicit derivatives).
+    g.bind_texture(gl::TEXTURE_2D, names[2]);
+    for (l, (size, img)) in levels.iter().enumerate() {
+        let bytes: Vec<u8> = img.iter().flatten().map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8).collect();
+        let (w, h) = (size.x as i32, size.y as i32);
+        g.tex_image_2d(gl::TEXTURE_2D, l as i32, gl::RGBA as i32, w, h, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&bytes));
+    }
+    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR_MIPMAP_LINEAR as i32);
+    g.polycube_image(Some(&PolycubeIndex {
+        origin: ix.origin.to_array(),
+        dims: ix.dims.to_array(),
+        texels: &ix.texels,
+        tile: 16,
+        gutter: 2,
+        implicit_lod: true,
+    }));
     g.bind_texture(gl::TEXTURE_CUBE_MAP, names[1]);
     let face: Vec<u8> = (0..64 * 64).flat_map(|i| [(i % 256) as u8, 128, 64, 255]).collect();
     for f in 0..6 {
@@ -209,7 +233,7 @@ fn time_targets(g: &mut dyn Gl, polycube_tex: u32, vp: &[f32], vt: &[f32], level
     g.vertex_pointer(3, 0, vp);
     g.tex_coord_pointer(3, 0, vt);
     let n = vp.len() as i32 / 3;
-    let mut times: [Vec<f64>; 3] = Default::default();
+    let mut times: [Vec<f64>; 4] = Default::default();
     for _round in 0..3 {
         for (k, t) in times.iter_mut().enumerate() {
             g.disable(gl::TEXTURE_2D);
@@ -217,9 +241,10 @@ fn time_targets(g: &mut dyn Gl, polycube_tex: u32, vp: &[f32], vt: &[f32], level
             match k {
                 0 => g.bind_texture(gl::TEXTURE_2D, polycube_tex),
                 1 => g.bind_texture(gl::TEXTURE_2D, names[0]),
-                _ => g.enable(gl::TEXTURE_CUBE_MAP),
+                2 => g.enable(gl::TEXTURE_CUBE_MAP),
+                _ => g.bind_texture(gl::TEXTURE_2D, names[2]),
             }
-            if k < 2 {
+            if k != 2 {
                 g.enable(gl::TEXTURE_2D);
             }
             g.finish();
@@ -236,12 +261,12 @@ fn time_targets(g: &mut dyn Gl, polycube_tex: u32, vp: &[f32], vt: &[f32], level
         v.sort_by(f64::total_cmp);
         v[v.len() / 2]
     };
-    let [mut a, mut b, mut c] = times;
+    let [mut a, mut b, mut c, mut d] = times;
+    let (a, b, c, d) = (median(&mut a), median(&mut b), median(&mut c), median(&mut d));
     println!(
-        "ms/frame (400x400, {} triangles): polycube {:.2}, 2D {:.2}, cube map {:.2}",
+        "ms/frame (400x400, {} triangles): polycube {a:.2}, 2D {b:.2}, cube map {c:.2}, polycube with the 2004 \
+         implicit LOD {d:.2}; polycube / 2D = {:.2}",
         n / 3,
-        median(&mut a),
-        median(&mut b),
-        median(&mut c)
+        a / b
     );
 }
