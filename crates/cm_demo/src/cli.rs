@@ -8,7 +8,7 @@ use clap::{Parser, ValueEnum};
 ///
 /// Keys: s shape, space reflection/normal map, c clamp/repeat, m texture matrix ×(−1,−1,−1),
 /// a/z LOD bias ±0.5, f min filter, e environment, t atlas texturing, b atlas checker/normals,
-/// p screenshot, arrows orbit, Esc quits.
+/// y polycube texturing, p screenshot, arrows orbit, Esc quits.
 #[derive(Parser, Debug, Clone)]
 #[command(name = "cm_demo", version, about, long_about = None)]
 pub struct Args {
@@ -45,6 +45,10 @@ pub struct Args {
     /// Start in atlas mode (`t`): the shape textured through its ffvk-atlas UVs.
     #[arg(long)]
     pub atlas: bool,
+    /// Start in polycube mode (`y`): the shape textured through ffvk's PolyCube-Maps
+    /// texture inside its polycube's wireframe (an ffvk extension: `--reference` ignores it).
+    #[arg(long)]
+    pub polycube: bool,
     /// Edge of the dynamic cube map's faces (default min(512, width, height)).
     #[arg(long)]
     pub cube_size: Option<u32>,

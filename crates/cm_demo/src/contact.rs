@@ -63,6 +63,13 @@ pub fn cells(base: &DemoState) -> Vec<(String, DemoState)> {
         s.map_mode = MapMode::Normal;
         s.checker_cube = true;
     });
+    // The third representation: ffvk's polycube texture (an extension, not GL) inside the
+    // wireframe of its cubes, next to the atlas and cube-map cells.
+    with("polycube: torus", &|s| {
+        s.shape = Shape::Torus;
+        s.env = EnvKind::Static;
+        s.polycube = true;
+    });
     out
 }
 

@@ -173,6 +173,7 @@ pub fn run(args: &Args) -> Result<Report, DemoError> {
     let log = backend.messages();
     let mut state = DemoState::new(w, h, args.cube_size(), mesh.is_some());
     state.atlas = args.atlas;
+    state.polycube = args.polycube;
     let scene = Scene::new(backend.gl(), &state, &env, mesh);
 
     // Every key gets its own frame, and the last frame shows the state after all of them.

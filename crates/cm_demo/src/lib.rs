@@ -13,6 +13,7 @@ pub mod envmap;
 pub mod error;
 pub mod font;
 pub mod headless;
+pub mod polycube;
 pub mod scene;
 pub mod shapes;
 pub mod state;

@@ -16,6 +16,8 @@ use ffvk_gl::envmap as dp;
 use glam::{Mat3, Mat4, Vec3};
 
 use crate::atlas::{self, AtlasMesh};
+use crate::polycube::{self, PolycubeMesh};
+use ffvk_gl::polycube::PolycubeIndex;
 use crate::envmap::CubeImages;
 use crate::shapes::{self, Mesh};
 use crate::state::{is_mipmap_filter, AtlasBake, DemoState, EnvKind, MapMode, Shape};
@@ -68,6 +70,13 @@ struct AtlasEntry {
     normals_tex: u32,
 }
 
+/// One shape's polycube on this context: the mesh and its tile-atlas texture (with the
+/// index attached), or none when the shape has no polycube.
+struct PolycubeEntry {
+    mesh: PolycubeMesh,
+    tex: u32,
+}
+
 /// GL objects and meshes of one context (texture names are per context).
 pub struct Scene {
     meshes: Vec<(Shape, Mesh)>,
@@ -80,6 +89,8 @@ pub struct Scene {
     /// Atlases are made on first use, once per shape: charting a mesh takes far longer
     /// than a frame, and `draw_frame` only borrows the scene.
     atlases: RefCell<Vec<(Shape, Option<AtlasEntry>)>>,
+    /// Polycubes, made on first use like the atlases.
+    polycubes: RefCell<Vec<(Shape, Option<PolycubeEntry>)>>,
 }
 
 /// The camera position for an orbit state.
@@ -165,6 +176,7 @@ impl Scene {
             paraboloid_back,
             checker_cube,
             atlases: RefCell::new(Vec::new()),
+            polycubes: RefCell::new(Vec::new()),
         }
     }
 
@@ -205,6 +217,62 @@ impl Scene {
                     }
                     Err(e) => {
                         log::warn!("cm_demo: no atlas for the {}: {e}", shape.name());
+                        None
+                    }
+                };
+                cache.push((shape, entry));
+                cache.len() - 1
+            }
+        };
+        cache[i].1.as_ref().map(|e| f(g, e))
+    }
+}
+
+impl Scene {
+    /// The shape's polycube texture, made (CPU polycube, bake, upload) on first use.
+    fn with_polycube<R>(
+        &self,
+        g: &mut dyn Gl,
+        shape: Shape,
+        f: impl FnOnce(&mut dyn Gl, &PolycubeEntry) -> R,
+    ) -> Option<R> {
+        let mut cache = self.polycubes.borrow_mut();
+        let i = match cache.iter().position(|(s, _)| *s == shape) {
+            Some(i) => i,
+            None => {
+                let entry = match polycube::build_mesh(self.mesh(shape)) {
+                    Ok(mesh) => {
+                        log::info!("cm_demo: {} polycube: {} cubes", shape.name(), mesh.cubes);
+                        let tex = g.gen_textures(1)[0];
+                        g.bind_texture(gl::TEXTURE_2D, tex);
+                        for (l, (w, h, data)) in mesh.levels.iter().enumerate() {
+                            let (w, h) = (*w as i32, *h as i32);
+                            g.tex_image_2d(
+                                gl::TEXTURE_2D,
+                                l as i32,
+                                gl::RGBA as i32,
+                                w,
+                                h,
+                                0,
+                                gl::RGBA,
+                                gl::UNSIGNED_BYTE,
+                                Some(data),
+                            );
+                        }
+                        let ix = &mesh.index;
+                        g.polycube_image(Some(&PolycubeIndex {
+                            origin: ix.origin.to_array(),
+                            dims: ix.dims.to_array(),
+                            texels: &ix.texels,
+                            tile: polycube::TILE,
+                            gutter: polycube::GUTTER,
+                            implicit_lod: false,
+                        }));
+                        g.bind_texture(gl::TEXTURE_2D, 0);
+                        Some(PolycubeEntry { mesh, tex })
+                    }
+                    Err(e) => {
+                        log::warn!("cm_demo: no polycube for the {}: {e}", shape.name());
                         None
                     }
                 };
@@ -370,6 +438,41 @@ fn draw_atlas_textured(g: &mut dyn Gl, scene: &Scene, state: &DemoState, t: f32)
         .is_some()
 }
 
+/// The shape through its polycube texture (REPLACE, trilinear), inside the polycube drawn
+/// as a wireframe of cubes. False when it has no polycube.
+fn draw_polycube_textured(g: &mut dyn Gl, scene: &Scene, state: &DemoState, t: f32) -> bool {
+    scene
+        .with_polycube(g, state.shape, |g, p| {
+            g.bind_texture(gl::TEXTURE_2D, p.tex);
+            g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::CLAMP_TO_EDGE as i32);
+            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_T, gl::CLAMP_TO_EDGE as i32);
+            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
+            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR_MIPMAP_LINEAR as i32);
+            g.tex_env_f(gl::TEXTURE_FILTER_CONTROL, gl::TEXTURE_LOD_BIAS, state.lod_bias);
+            draw_spun(g, t, |g| {
+                g.enable(gl::TEXTURE_2D);
+                g.enable_client_state(gl::VERTEX_ARRAY);
+                g.enable_client_state(gl::TEXTURE_COORD_ARRAY);
+                g.vertex_pointer(3, 0, &p.mesh.positions);
+                g.tex_coord_pointer(3, 0, &p.mesh.coords);
+                g.draw_arrays(gl::TRIANGLES, 0, p.mesh.positions.len() as i32 / 3);
+                g.disable_client_state(gl::TEXTURE_COORD_ARRAY);
+                g.disable(gl::TEXTURE_2D);
+                g.color3f(1.0, 0.8, 0.2);
+                g.polygon_mode(gl::FRONT_AND_BACK, gl::LINE);
+                g.vertex_pointer(3, 0, &p.mesh.wire);
+                g.draw_arrays(gl::TRIANGLES, 0, p.mesh.wire.len() as i32 / 3);
+                g.polygon_mode(gl::FRONT_AND_BACK, gl::FILL);
+                g.disable_client_state(gl::VERTEX_ARRAY);
+                g.color3f(1.0, 1.0, 1.0);
+            });
+            g.tex_env_f(gl::TEXTURE_FILTER_CONTROL, gl::TEXTURE_LOD_BIAS, 0.0);
+            g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
+        })
+        .is_some()
+}
+
 /// The reflector with the dual-paraboloid look-up (one pass, two units).
 fn draw_dual_paraboloid(g: &mut dyn Gl, scene: &Scene, state: &DemoState, t: f32) {
     dp::setup_dual_paraboloid(g, scene.paraboloid_front, scene.paraboloid_back, eye_to_world(state));
@@ -393,6 +496,9 @@ fn draw_dual_paraboloid(g: &mut dyn Gl, scene: &Scene, state: &DemoState, t: f32
 /// The reflective object with the environment map (the slides' 7th pass), or through its
 /// atlas in atlas mode.
 fn draw_reflector(g: &mut dyn Gl, scene: &Scene, state: &DemoState, t: f32) {
+    if state.polycube && draw_polycube_textured(g, scene, state, t) {
+        return;
+    }
     if state.atlas && draw_atlas_textured(g, scene, state, t) {
         return;
     }

@@ -135,6 +135,8 @@ pub enum Key {
     Atlas,
     /// `b`: atlas checker / baked normals.
     Bake,
+    /// `y`: polycube texturing of the shape (ffvk's PolyCube-Maps) on / off.
+    Polycube,
     /// `p`: screenshot (handled by the runner; no state change).
     Screenshot,
     /// Arrow keys: orbit the camera.
@@ -163,6 +165,7 @@ impl Key {
             "e" => Key::Env,
             "t" => Key::Atlas,
             "b" => Key::Bake,
+            "y" => Key::Polycube,
             "p" => Key::Screenshot,
             "left" => Key::Left,
             "right" => Key::Right,
@@ -170,7 +173,7 @@ impl Key {
             "down" => Key::Down,
             "esc" | "escape" | "q" => Key::Quit,
             other => {
-                return Err(format!("unknown key {other:?} (known: s space c m a z f e t b p left right up down esc)"))
+                return Err(format!("unknown key {other:?} (known: s space c m a z f e t b y p left right up down esc)"))
             }
         })
     }
@@ -221,6 +224,9 @@ pub struct DemoState {
     pub atlas: bool,
     /// What the atlas holds.
     pub bake: AtlasBake,
+    /// Polycube mode: the shape is textured through ffvk's polycube texture (drawn inside
+    /// its cubes' wireframe); takes precedence over the atlas mode.
+    pub polycube: bool,
     /// Lens zoom: the field of view is 45° / zoom (the environment-map sheet's close-ups;
     /// no key).
     pub zoom: f32,
@@ -252,6 +258,7 @@ impl DemoState {
             cube_defined: false,
             atlas: false,
             bake: AtlasBake::Checker,
+            polycube: false,
             checker_cube: false,
             zoom: 1.0,
         }
@@ -289,6 +296,7 @@ impl DemoState {
                 }
             }
             Key::Atlas => self.atlas = !self.atlas,
+            Key::Polycube => self.polycube = !self.polycube,
             Key::Bake => {
                 self.bake = match self.bake {
                     AtlasBake::Checker => AtlasBake::Normals,
@@ -325,7 +333,9 @@ impl DemoState {
             MIN_FILTERS[self.filter % MIN_FILTERS.len()].1,
             self.env.name(),
         );
-        if self.atlas {
+        if self.polycube {
+            s.push_str(" | polycube");
+        } else if self.atlas {
             s.push_str(&format!(" | atlas: {}", self.bake.name()));
         }
         if let Some(fps) = fps {
@@ -349,7 +359,7 @@ mod tests {
     #[test]
     fn toggles_restore() {
         let s0 = DemoState::new(64, 64, 32, false);
-        for k in [Key::Wrap, Key::MapMode, Key::TexMatrix, Key::Atlas, Key::Bake] {
+        for k in [Key::Wrap, Key::MapMode, Key::TexMatrix, Key::Atlas, Key::Bake, Key::Polycube] {
             let mut s = s0.clone();
             s.apply(k);
             assert_ne!(s, s0);

@@ -130,6 +130,7 @@ impl App {
         let mut ctx = ffvk::GlContext::new(renderer);
         let mut state = DemoState::new(fw, fh, self.args.cube_size.unwrap_or(512), self.mesh.is_some());
         state.atlas = self.args.atlas;
+        state.polycube = self.args.polycube;
         let scene = Scene::new(&mut ctx, &state, &self.env, self.mesh.take());
         let log = Some(ctx.messages());
         self.run = Some(RunState {

@@ -114,6 +114,7 @@ fn every_key_changes_the_image() {
         ("f", "min filter"),
         ("e", "environment"),
         ("t", "atlas"),
+        ("y", "polycube"),
         ("left", "orbit"),
         ("up", "orbit"),
     ] {
@@ -206,6 +207,21 @@ fn atlas_key_textures_the_shape_and_toggles_back() {
 }
 
 #[test]
+fn polycube_key_textures_the_shape_and_toggles_back() {
+    // Validation-clean like every run here (`run` fails on any validation message).
+    let base = run(&[]).image;
+    let pc = keys("y");
+    assert!(pc.state.polycube && pc.state.title(None).contains("polycube"));
+    assert_changed(&base, &pc.image, "y");
+    // The torus (genus 1) too, and above the atlas mode.
+    let torus = keys("s y").image;
+    assert_changed(&keys("s").image, &torus, "y on the torus");
+    assert_eq!(diff_fraction(&keys("s t y").image, &torus, 0), 0.0, "polycube mode not above the atlas");
+    let flag = run(&["--polycube"]).image;
+    assert_eq!(diff_fraction(&pc.image, &flag, 0), 0.0, "--polycube differs from y");
+}
+
+#[test]
 fn lod_bias_blurs_a_mipmapped_map() {
     // The bias only matters where a mipmap filter reads the chain: the default, trilinear.
     let base = run(&[]).image;
@@ -218,7 +234,7 @@ fn lod_bias_blurs_a_mipmapped_map() {
 #[test]
 fn toggles_twice_restore_the_image() {
     let base = run(&[]).image;
-    for script in ["c c", "space space", "m m", "a z", "e e e e", "t t", "t b b t", "left right"] {
+    for script in ["c c", "space space", "m m", "a z", "e e e e", "t t", "t b b t", "y y", "left right"] {
         let img = keys(script).image;
         assert_eq!(diff_fraction(&base, &img, 0), 0.0, "{script} did not restore the image");
     }
@@ -234,11 +250,11 @@ fn contact_sheet_has_every_mode() {
     let cells = cm_demo::contact::cells(&base);
     assert_eq!(
         cells.len(),
-        20,
-        "default, 3 shapes, normal, repeat, texmat, bias, 5 filters, 3 envs, orbit, 2 atlas, cube checker"
+        21,
+        "default, 3 shapes, normal, repeat, texmat, bias, 5 filters, 3 envs, orbit, 2 atlas, cube checker, polycube"
     );
     let (cols, rows, w, h) = cm_demo::contact::layout(cells.len() as u32, 128, 96);
-    assert_eq!((cols, rows), (4, 5));
+    assert_eq!((cols, rows), (4, 6));
     // The "atlas vs cube map" pair sits side by side in one row.
     let pair = cells.iter().position(|(l, _)| l.starts_with("atlas checker")).expect("atlas cell");
     assert!(cells[pair + 1].0.starts_with("cube checker") && pair as u32 % cols != cols - 1);
@@ -390,6 +406,11 @@ fn contact_sheet_matches_real_gl_cell_by_cell() {
     let ch = h / rows;
     let mut failures = Vec::new();
     for (i, (label, _)) in cells.iter().enumerate() {
+        // The polycube texture is an ffvk extension (real GL ignores the index):
+        // `polycube_key_textures_the_shape_and_toggles_back` checks that cell's mode.
+        if label.starts_with("polycube") {
+            continue;
+        }
         let (x, y) = ((i as u32 % cols) * 128, (i as u32 / cols) * ch);
         let crop = |img: &RgbaImage| image::imageops::crop_imm(img, x, y, 128, ch).to_image();
         failures.extend(judge(&format!("sheet cell {label}"), &crop(&ours), &crop(&theirs)));
