@@ -16,11 +16,11 @@ use ffvk_gl::envmap as dp;
 use glam::{Mat3, Mat4, Vec3};
 
 use crate::atlas::{self, AtlasMesh};
-use crate::polycube::{self, PolycubeMesh};
-use ffvk_gl::polycube::PolycubeIndex;
 use crate::envmap::CubeImages;
+use crate::polycube::{self, PolycubeMesh};
 use crate::shapes::{self, Mesh};
 use crate::state::{is_mipmap_filter, AtlasBake, DemoState, EnvKind, MapMode, Shape};
+use ffvk_gl::polycube::PolycubeIndex;
 
 /// The slides' cube faces: (target, look direction, up), in the slides' order.
 pub const CUBE_FACES: [(u32, [f32; 3], [f32; 3]); 6] = [

@@ -173,7 +173,9 @@ impl Key {
             "down" => Key::Down,
             "esc" | "escape" | "q" => Key::Quit,
             other => {
-                return Err(format!("unknown key {other:?} (known: s space c m a z f e t b y p left right up down esc)"))
+                return Err(format!(
+                    "unknown key {other:?} (known: s space c m a z f e t b y p left right up down esc)"
+                ))
             }
         })
     }

@@ -195,7 +195,8 @@ fn rasterize(positions: &[Vec3], mvp: Mat4) -> Samples {
         if clip.iter().any(|v| v.w <= 1e-6) {
             continue;
         }
-        let win = clip.map(|v| Vec3::new((v.x / v.w + 1.0) * 0.5 * n as f32, (v.y / v.w + 1.0) * 0.5 * n as f32, v.z / v.w));
+        let win =
+            clip.map(|v| Vec3::new((v.x / v.w + 1.0) * 0.5 * n as f32, (v.y / v.w + 1.0) * 0.5 * n as f32, v.z / v.w));
         let e = |a: Vec3, b: Vec3, q: Vec2| (b.x - a.x) * (q.y - a.y) - (b.y - a.y) * (q.x - a.x);
         let area = e(win[0], win[1], win[2].truncate());
         if area.abs() < 1e-12 {
@@ -448,9 +449,12 @@ fn run(g: &mut dyn Gl, name: &str, m: &TriMesh) -> Result<(), String> {
         reps[1].levels[0].0.x,
         reps[1].levels[0].0.y,
     );
-    let (lo, hi) = m.positions.iter().fold((Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)), |(l, h), p| (l.min(*p), h.max(*p)));
+    let (lo, hi) =
+        m.positions.iter().fold((Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)), |(l, h), p| (l.min(*p), h.max(*p)));
     let (centre, radius) = ((lo + hi) * 0.5, (hi - lo).length() * 0.5);
-    println!("| mesh | distance | repr. | pixels | band | error | band error | interior error | band ÷ interior | matched |");
+    println!(
+        "| mesh | distance | repr. | pixels | band | error | band error | interior error | band ÷ interior | matched |"
+    );
     println!("|---|---|---|---|---|---|---|---|---|---|");
     for k in 0..4 {
         let mvp = view(centre, radius, (1 << k) as f32);
@@ -473,7 +477,10 @@ fn run(g: &mut dyn Gl, name: &str, m: &TriMesh) -> Result<(), String> {
                     let tiles = pc.vertex_config(hit.patch.cell).map_or(1, |cfg| cfg.class.patch_tiles());
                     let tile = (hit.patch.uv.x.floor().max(0.0) as u32).min(tiles - 1);
                     let cell = (hit.patch.cell + 512).as_uvec3();
-                    let id = (u64::from(cell.x) << 40) | (u64::from(cell.y) << 28) | (u64::from(cell.z) << 16) | u64::from(tile);
+                    let id = (u64::from(cell.x) << 40)
+                        | (u64::from(cell.y) << 28)
+                        | (u64::from(cell.z) << 16)
+                        | u64::from(tile);
                     let p = c[0] * b.x + c[1] * b.y + c[2] * b.z;
                     Some(([v[0], v[1], v[2]], id, p))
                 })
@@ -503,9 +510,8 @@ fn run(g: &mut dyn Gl, name: &str, m: &TriMesh) -> Result<(), String> {
                 let err = ffvk::image::RgbaImage::from_fn(W as u32, W as u32, |x, y| {
                     let i = (W - 1 - y as usize) * W + x as usize;
                     let p = img.get_pixel(x, y).0;
-                    let e = r.colour[i].map_or(0.0, |c| {
-                        (0..3).map(|k| (f32::from(p[k]) - c[k] * 255.0).abs()).sum::<f32>() / 3.0
-                    });
+                    let e = r.colour[i]
+                        .map_or(0.0, |c| (0..3).map(|k| (f32::from(p[k]) - c[k] * 255.0).abs()).sum::<f32>() / 3.0);
                     let v = (8.0 * e).min(255.0) as u8;
                     ffvk::image::Rgba([v, v, if r.band[i] { v.max(60) } else { v }, 255])
                 });
@@ -518,11 +524,8 @@ fn run(g: &mut dyn Gl, name: &str, m: &TriMesh) -> Result<(), String> {
             (Some(p), Some(a)) => format!("{p:.2} > half of the atlas's {a:.2}: missed"),
             _ => "not measurable (no interior)".into(),
         };
-        let verdict = format!(
-            "{}; footprint-matched {}",
-            verdict(ratios[2].0, ratios[0].0),
-            verdict(ratios[2].1, ratios[0].1)
-        );
+        let verdict =
+            format!("{}; footprint-matched {}", verdict(ratios[2].0, ratios[0].0), verdict(ratios[2].1, ratios[0].1));
         println!("  distance {}: polycube seam visibility {verdict}", 1 << k);
     }
     Ok(())
