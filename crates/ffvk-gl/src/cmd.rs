@@ -440,6 +440,45 @@ pub enum Cmd {
         /// Texture.
         id: u64,
     },
+    /// A draw of `count` vertices from a display list's compiled geometry (uploaded by the
+    /// backend once per geometry, not per call; `lists_compiled.rs`).
+    DrawList {
+        /// Primitive class.
+        prim: Prim,
+        /// The assembled vertices, owned by the list (the backend frees its copy once the
+        /// last reference is gone).
+        geometry: Arc<ListGeometry>,
+        /// State.
+        state: Arc<DrawState>,
+    },
+}
+
+/// Assembled vertices of one draw of a display list, in object space: the backend keeps
+/// them resident under [`ListGeometry::id`] while the `Arc` lives.
+#[derive(Debug)]
+pub struct ListGeometry {
+    /// Process-unique id (never reused).
+    pub id: u64,
+    /// The vertices, as the primitive assembly emitted them.
+    pub vertices: Vec<Vertex>,
+}
+
+impl ListGeometry {
+    /// Geometry with a fresh id.
+    pub fn new(vertices: Vec<Vertex>) -> Self {
+        static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+        Self { id: NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed), vertices }
+    }
+}
+
+impl Cmd {
+    /// The primitive class and state of a draw ([`Cmd::Draw`] or [`Cmd::DrawList`]).
+    pub fn draw_parts(&self) -> Option<(Prim, &Arc<DrawState>)> {
+        match self {
+            Cmd::Draw { prim, state, .. } | Cmd::DrawList { prim, state, .. } => Some((*prim, state)),
+            _ => None,
+        }
+    }
 }
 
 /// The commands and vertices of one frame.
@@ -473,7 +512,7 @@ impl CommandList {
     pub fn reset(&mut self) {
         let mut cmds = std::mem::take(&mut self.cmds);
         for c in cmds.drain(..) {
-            if let Cmd::Draw { state, .. } = c {
+            if let Cmd::Draw { state, .. } | Cmd::DrawList { state, .. } = c {
                 self.recycle(state);
             }
         }

@@ -488,6 +488,17 @@ impl<B: Backend> GlContext<B> {
         }
     }
 
+    /// Appends a draw of a display list's compiled geometry (`lists_compiled.rs`): the
+    /// vertices stay in the list's buffer, nothing is copied into the frame.
+    pub(crate) fn emit_geometry(&mut self, prim: Prim, geometry: &Arc<crate::cmd::ListGeometry>) {
+        if self.lost || !self.framebuffer_complete() || geometry.vertices.is_empty() {
+            return;
+        }
+        self.sync_target();
+        let state = self.current_state();
+        self.list.cmds.push(crate::cmd::Cmd::DrawList { prim, geometry: geometry.clone(), state });
+    }
+
     /// The shared draw state, rebuilt after a change into a recycled allocation.
     fn current_state(&mut self) -> Arc<DrawState> {
         if let Some(s) = &self.draw_state {

@@ -45,6 +45,7 @@ pub mod key;
 mod lighting;
 pub mod lines;
 mod lists;
+mod lists_compiled;
 pub mod matrix;
 pub mod pixelmap;
 pub mod pixels;

@@ -55,7 +55,7 @@ pub(crate) const SET_EDGE_FLAG: AttrMask = 1 << (4 + UNITS);
 const ATTR_BITS: usize = 5 + UNITS;
 const _: () = assert!(ATTR_BITS <= AttrMask::BITS as usize);
 /// Every attribute.
-const SET_ALL: AttrMask =
+pub(crate) const SET_ALL: AttrMask =
     SET_COLOR | SET_NORMAL | (((1 << UNITS) - 1) << 2) | SET_SECONDARY | SET_FOG_COORD | SET_EDGE_FLAG;
 
 /// The texture coordinates of `unit` were set by the list.
@@ -77,7 +77,7 @@ fn attr_bit(op: &ListOp) -> Option<AttrMask> {
 }
 
 /// `v` with the attributes not in `set` taken from `cur`.
-fn fill(v: &Vertex, set: AttrMask, cur: &Current) -> Vertex {
+pub(crate) fn fill(v: &Vertex, set: AttrMask, cur: &Current) -> Vertex {
     let mut out = *v;
     if set & SET_COLOR == 0 {
         out.color = cur.color;
@@ -234,6 +234,8 @@ pub(crate) struct TexImageOp {
 #[derive(Clone, Debug, Default)]
 pub(crate) struct List {
     pub(crate) ops: Vec<ListOp>,
+    /// Its draws' geometry, compiled at their first execution (`lists_compiled.rs`).
+    pub(crate) compiled: crate::lists_compiled::Compiled,
 }
 
 /// The list being compiled.
@@ -607,7 +609,7 @@ pub(crate) fn call_list<B: Backend>(ctx: &mut GlContext<B>, list: u32) {
         ctx.lists.outer = list;
     }
     ctx.lists.replaying += 1;
-    for op in &l.ops {
+    for (index, op) in l.ops.iter().enumerate() {
         let s = &mut ctx.lists;
         s.executed += 1;
         if s.executed > MAX_LIST_COMMANDS {
@@ -621,7 +623,11 @@ pub(crate) fn call_list<B: Backend>(ctx: &mut GlContext<B>, list: u32) {
             }
             break;
         }
-        replay(ctx, op);
+        match op {
+            ListOp::Draw(mode, verts, set)
+                if crate::lists_compiled::draw(ctx, &l.compiled, index, *mode, verts, set) => {}
+            _ => replay(ctx, op),
+        }
     }
     ctx.lists.replaying -= 1;
 }

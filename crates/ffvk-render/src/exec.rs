@@ -33,6 +33,15 @@ pub(crate) struct Bound {
     textures: [Option<(vk::ImageView, vk::Sampler)>; 2 * MAX_UNITS],
 }
 
+/// Where a segment's draw loop stands: the next resolved state, what is bound.
+struct DrawCursor {
+    bi: usize,
+    pipeline: Option<(PipelineKey, bool)>,
+    state: *const DrawState,
+    full: vk::Rect2D,
+    fb: (u32, u32),
+}
+
 pub(crate) fn rect(x: i32, y: i32, w: i32, h: i32, fb: (u32, u32)) -> vk::Rect2D {
     let (x0, y0) = (x.clamp(0, fb.0 as i32), y.clamp(0, fb.1 as i32));
     let x1 = x.saturating_add(w.max(0)).clamp(0, fb.0 as i32);
@@ -52,6 +61,8 @@ impl Renderer {
         // Swap in what the compile thread finished since the last flush.
         self.take_finished();
         let fresh = !self.frames.is_recording();
+        // Buffers of display-list geometry no list holds any more.
+        self.list_buffers.sweep(&mut self.frames);
         let rec = self.frames.recorder()?;
         let slot = self.frames.slot();
         if fresh {
@@ -66,6 +77,7 @@ impl Renderer {
         } else {
             let bytes: &[u8] = bytemuck::cast_slice(&list.vertices);
             let size = std::mem::size_of::<Vertex>() as u64;
+            self.stats.frame_vertex_bytes += bytes.len() as u64;
             match self.rings[slot].vertices.push(&self.device, &mut self.frames, bytes, size) {
                 Ok(v) => Some(v),
                 Err(e) => {
@@ -76,10 +88,10 @@ impl Renderer {
         };
         let mut i = 0;
         while i < list.cmds.len() {
-            let r = if matches!(list.cmds[i], Cmd::Clear { .. } | Cmd::Draw { .. }) {
+            let r = if matches!(list.cmds[i], Cmd::Clear { .. } | Cmd::Draw { .. } | Cmd::DrawList { .. }) {
                 let end = list.cmds[i..]
                     .iter()
-                    .position(|c| !matches!(c, Cmd::Clear { .. } | Cmd::Draw { .. }))
+                    .position(|c| !matches!(c, Cmd::Clear { .. } | Cmd::Draw { .. } | Cmd::DrawList { .. }))
                     .map_or(list.cmds.len(), |p| i + p);
                 // Without the frame's vertices no draw can run.
                 let Some(vbase) = vbase else {
@@ -155,12 +167,12 @@ impl Renderer {
         let layers = if matches!(self.current, RenderTarget::LayeredCube { .. }) { 6 } else { 1 };
         let aspects = self.has_depth_stencil();
         for c in cmds {
-            if let Cmd::Draw { prim, state, .. } = c {
+            if let Some((prim, state)) = c.draw_parts() {
                 let ptr = Arc::as_ptr(state);
-                if bound.last().is_some_and(|b| b.state == ptr && b.pipeline.prim == *prim) {
+                if bound.last().is_some_and(|b| b.state == ptr && b.pipeline.prim == prim) {
                     continue;
                 }
-                let b = self.bind(state, *prim, aspects, barriers)?;
+                let b = self.bind(state, prim, aspects, barriers)?;
                 bound.push(b);
             }
         }
@@ -197,9 +209,7 @@ impl Renderer {
         self.stats.renderings += 1;
 
         let slot = self.frames.slot();
-        let mut bi = 0usize;
-        let mut current_pipeline: Option<(PipelineKey, bool)> = None;
-        let mut current_state: *const DrawState = std::ptr::null();
+        let mut cur = DrawCursor { bi: 0, pipeline: None, state: std::ptr::null(), full, fb };
         let mut vertex_bound = false;
         let mut i = skip;
         while i < cmds.len() {
@@ -225,52 +235,43 @@ impl Renderer {
                         j += 1;
                     }
                     self.stats.gl_draws += (j - i) as u64;
-                    let ptr = Arc::as_ptr(state);
-                    while bound[bi].state != ptr || bound[bi].pipeline.prim != *prim {
-                        bi += 1;
-                    }
-                    let b = &bound[bi];
-                    if current_pipeline != Some((b.pipeline, b.uber)) {
-                        let table = if b.uber { &self.uber_pipelines } else { &self.pipelines };
-                        let Some(p) = table.get(&b.pipeline) else { return Ok(()) };
-                        rec.bind_pipeline(p);
-                        current_pipeline = Some((b.pipeline, b.uber));
-                    }
-                    if current_state != ptr {
-                        let [vx, vy, vw, vh] = state.viewport;
-                        let [n, f] = state.depth_range;
-                        rec.set_viewport(vx as f32, vy as f32, vw as f32, vh as f32, n, f);
-                        rec.set_scissor(state.scissor.map_or(full, |[x, y, w, h]| rect(x, y, w, h, fb)));
-                        rec.set_stencil(state.stencil_dynamic);
-                        rec.set_line_width(state.line_width);
-                        rec.set_line_stipple(state.line_stipple.0, state.line_stipple.1);
-                        let ubo = self.rings[slot].uniforms.buffer();
-                        let size = std::mem::size_of::<ffvk_gl::cmd::DrawUniforms>() as u64;
-                        // A fixed array: no allocation per draw.
-                        let uniform =
-                            DescriptorWrite::Uniform { binding: 0, buffer: ubo, offset: b.uniform_offset, range: size };
-                        let mut writes = [uniform; 2 * MAX_UNITS + 1];
-                        let mut n = 1;
-                        for (u, t) in b.textures.iter().enumerate() {
-                            if let Some((view, sampler)) = t {
-                                writes[n] =
-                                    DescriptorWrite::Texture { binding: 1 + u as u32, view: *view, sampler: *sampler };
-                                n += 1;
-                            }
-                        }
-                        rec.push_descriptors(&self.layout, &writes[..n]);
-                        current_state = ptr;
+                    if !self.bind_draw(rec, &mut cur, bound, *prim, state) {
+                        return Ok(());
                     }
                     if !vertex_bound {
                         rec.bind_vertex_buffer(self.rings[slot].vertices.buffer(), vbase);
                         vertex_bound = true;
                     }
-                    let scissor_empty = state.scissor.is_some_and(|[_, _, w, h]| w <= 0 || h <= 0);
-                    if state.viewport[2] > 0 && state.viewport[3] > 0 && !scissor_empty {
+                    if Self::visible(state) {
                         rec.draw(count, first, if state.layered { 6 } else { 1 });
                         self.stats.vk_draws += 1;
                     }
                     i = j;
+                }
+                Cmd::DrawList { prim, geometry, state } => {
+                    self.stats.gl_draws += 1;
+                    self.stats.list_draws += 1;
+                    if !self.bind_draw(rec, &mut cur, bound, *prim, state) {
+                        return Ok(());
+                    }
+                    let (buffer, uploaded) = match self.list_buffers.locate(&self.device, geometry) {
+                        Ok(b) => b,
+                        Err(e) => {
+                            // Out of memory for this geometry: only this draw is lost.
+                            log::error!("ffvk: display-list vertices: {e}");
+                            i += 1;
+                            continue;
+                        }
+                    };
+                    self.stats.list_vertex_bytes += uploaded;
+                    rec.bind_vertex_buffer(buffer, 0);
+                    // The next ring draw binds the ring again.
+                    vertex_bound = false;
+                    if Self::visible(state) {
+                        rec.draw(geometry.vertices.len() as u32, 0, if state.layered { 6 } else { 1 });
+                        self.stats.vk_draws += 1;
+                    }
+                    i += 1;
                 }
                 _ => i += 1,
             }
@@ -278,6 +279,60 @@ impl Renderer {
         self.query_in_rendering(rec, query, false);
         rec.end_rendering();
         Ok(())
+    }
+
+    /// Whether a draw with `state` reaches any pixel (an empty viewport or scissor draws nothing).
+    fn visible(state: &DrawState) -> bool {
+        let scissor_empty = state.scissor.is_some_and(|[_, _, w, h]| w <= 0 || h <= 0);
+        state.viewport[2] > 0 && state.viewport[3] > 0 && !scissor_empty
+    }
+
+    /// Binds the pipeline and, when the state changed, the dynamic state and descriptors of
+    /// the next draw (`bound` was resolved in the same order); false when its pipeline is missing.
+    fn bind_draw(
+        &mut self,
+        rec: &Recorder,
+        cur: &mut DrawCursor,
+        bound: &[Bound],
+        prim: Prim,
+        state: &Arc<DrawState>,
+    ) -> bool {
+        let ptr = Arc::as_ptr(state);
+        while bound[cur.bi].state != ptr || bound[cur.bi].pipeline.prim != prim {
+            cur.bi += 1;
+        }
+        let b = &bound[cur.bi];
+        if cur.pipeline != Some((b.pipeline, b.uber)) {
+            let table = if b.uber { &self.uber_pipelines } else { &self.pipelines };
+            let Some(p) = table.get(&b.pipeline) else { return false };
+            rec.bind_pipeline(p);
+            cur.pipeline = Some((b.pipeline, b.uber));
+        }
+        if cur.state != ptr {
+            let (full, fb) = (cur.full, cur.fb);
+            let [vx, vy, vw, vh] = state.viewport;
+            let [n, f] = state.depth_range;
+            rec.set_viewport(vx as f32, vy as f32, vw as f32, vh as f32, n, f);
+            rec.set_scissor(state.scissor.map_or(full, |[x, y, w, h]| rect(x, y, w, h, fb)));
+            rec.set_stencil(state.stencil_dynamic);
+            rec.set_line_width(state.line_width);
+            rec.set_line_stipple(state.line_stipple.0, state.line_stipple.1);
+            let ubo = self.rings[self.frames.slot()].uniforms.buffer();
+            let size = std::mem::size_of::<ffvk_gl::cmd::DrawUniforms>() as u64;
+            // A fixed array: no allocation per draw.
+            let uniform = DescriptorWrite::Uniform { binding: 0, buffer: ubo, offset: b.uniform_offset, range: size };
+            let mut writes = [uniform; 2 * MAX_UNITS + 1];
+            let mut n = 1;
+            for (u, t) in b.textures.iter().enumerate() {
+                if let Some((view, sampler)) = t {
+                    writes[n] = DescriptorWrite::Texture { binding: 1 + u as u32, view: *view, sampler: *sampler };
+                    n += 1;
+                }
+            }
+            rec.push_descriptors(&self.layout, &writes[..n]);
+            cur.state = ptr;
+        }
+        true
     }
 
     /// Resolves one draw state: pipeline (created on first use), uniforms, textures.

@@ -14,6 +14,7 @@ mod conv;
 mod disk_cache;
 mod exec;
 mod keys;
+mod listgeom;
 mod pipelines;
 mod present;
 mod queries;
@@ -88,6 +89,14 @@ pub struct Stats {
     pub uber_binds: u64,
     /// Specialised pipelines compiled on the worker thread and swapped in.
     pub async_pipelines: u64,
+    /// Vertex bytes copied into the per-frame vertex ring (immediate mode, arrays, and
+    /// display-list draws the compiled path does not cover).
+    pub frame_vertex_bytes: u64,
+    /// Vertex bytes of display-list geometry uploaded into its own buffers (once per
+    /// geometry, `Cmd::DrawList`).
+    pub list_vertex_bytes: u64,
+    /// Display-list draws drawn from resident geometry.
+    pub list_draws: u64,
 }
 
 /// The Vulkan backend of a GL context.
@@ -118,6 +127,8 @@ pub struct Renderer {
     pub(crate) samplers: HashMap<SamplerDesc, Sampler>,
     pub(crate) textures: textures::TextureTable,
     pub(crate) rings: Vec<stream::SlotRings>,
+    /// Resident display-list geometry (`listgeom.rs`).
+    pub(crate) list_buffers: listgeom::ListBuffers,
     pub(crate) readback: Option<ffvk_vk::Buffer>,
     /// Depth for layered cube captures (six layers, sized to the last captured face).
     pub(crate) layered_depth: Option<ffvk_vk::Image>,
@@ -182,6 +193,7 @@ impl Renderer {
             samplers: HashMap::new(),
             textures: textures::TextureTable::default(),
             rings,
+            list_buffers: listgeom::ListBuffers::default(),
             readback: None,
             layered_depth: None,
             elide_depth: None,
@@ -209,6 +221,12 @@ impl Renderer {
     /// Counters.
     pub fn stats(&self) -> Stats {
         self.stats
+    }
+
+    /// Display-list geometries with a resident buffer now (freed at the recording after
+    /// their list is deleted).
+    pub fn resident_list_geometries(&self) -> usize {
+        self.list_buffers.len()
     }
 
     /// How draws without a pipeline are drawn (initially from `FFVK_UBER`).

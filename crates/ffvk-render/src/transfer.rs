@@ -55,7 +55,7 @@ impl Renderer {
             Cmd::DrawPixels { x, y, w, h, data } => self.draw_pixels(rec, (*x, *y), (*w, *h), data)?,
             Cmd::Accum { op, scissor, color_mask } => self.accum(rec, *op, *scissor, *color_mask)?,
             Cmd::Query(q) => self.query_cmd(*q),
-            Cmd::Clear { .. } | Cmd::Draw { .. } => {}
+            Cmd::Clear { .. } | Cmd::Draw { .. } | Cmd::DrawList { .. } => {}
         }
         Ok(())
     }
@@ -101,8 +101,8 @@ impl Renderer {
         // stencil buffer stay out of it (the substitute depth image has none of its values).
         let inside = cmds[start..end].iter().all(|c| match c {
             Cmd::Clear { stencil: Some(_), .. } => false,
-            Cmd::Draw { state, .. } if state.raster.stencil.is_some() => false,
-            Cmd::Draw { state, .. } => {
+            Cmd::Draw { state, .. } | Cmd::DrawList { state, .. } if state.raster.stencil.is_some() => false,
+            Cmd::Draw { state, .. } | Cmd::DrawList { state, .. } => {
                 let [x, y, vw, vh] = state.viewport;
                 let scissored =
                     state.scissor.is_some_and(|[sx, sy, sw, sh]| sx >= 0 && sy >= 0 && sx + sw <= w && sy + sh <= h);

@@ -1,0 +1,62 @@
+//! Resident copies of display-list geometry (`Cmd::DrawList`): each `ListGeometry` is
+//! copied into a vertex buffer of its own the first time a draw references it, and drawn
+//! from there on every later call, so a list's vertices cross the CPU once, not per call.
+//! The copy lives while the list holds the geometry: after glDeleteLists (or a list
+//! recompiled, or its context gone) the next recording finds the `Weak` dead and retires
+//! the buffer through the frame ring (freed once the work that read it has completed).
+//! Host-visible memory: on lavapipe device-local is the same memory; a GPU would gain
+//! from a staged copy into device-local memory (not done).
+
+use std::collections::HashMap;
+use std::sync::{Arc, Weak};
+
+use ffvk_gl::cmd::{ListGeometry, Vertex};
+use ffvk_vk::{vk, Buffer, Device, Frames, VkResult};
+
+/// One geometry's buffer.
+struct Entry {
+    geometry: Weak<ListGeometry>,
+    buffer: Buffer,
+}
+
+/// The renderer's resident list geometry, by [`ListGeometry::id`].
+#[derive(Default)]
+pub(crate) struct ListBuffers {
+    entries: HashMap<u64, Entry>,
+    /// Scratch for [`ListBuffers::sweep`].
+    dead: Vec<u64>,
+}
+
+impl ListBuffers {
+    /// The buffer holding `g`'s vertices (uploaded now if it is new) and the bytes uploaded.
+    pub(crate) fn locate(&mut self, device: &Arc<Device>, g: &Arc<ListGeometry>) -> VkResult<(&Buffer, u64)> {
+        let mut uploaded = 0;
+        if !self.entries.contains_key(&g.id) {
+            let bytes: &[u8] = bytemuck::cast_slice(&g.vertices);
+            let size = (bytes.len() as u64).max(std::mem::size_of::<Vertex>() as u64);
+            let mut buffer = Buffer::new(device, "display-list vertices", size, vk::BufferUsageFlags::VERTEX_BUFFER, true)?;
+            if let Some(m) = buffer.mapped() {
+                m[..bytes.len()].copy_from_slice(bytes);
+            }
+            uploaded = bytes.len() as u64;
+            self.entries.insert(g.id, Entry { geometry: Arc::downgrade(g), buffer });
+        }
+        Ok((&self.entries[&g.id].buffer, uploaded))
+    }
+
+    /// Retires the buffers of geometry no list holds any more.
+    pub(crate) fn sweep(&mut self, frames: &mut Frames) {
+        self.dead.clear();
+        self.dead.extend(self.entries.iter().filter(|(_, e)| e.geometry.strong_count() == 0).map(|(&id, _)| id));
+        for id in &self.dead {
+            if let Some(e) = self.entries.remove(id) {
+                frames.retire(e.buffer);
+            }
+        }
+    }
+
+    /// Geometries resident now.
+    pub(crate) fn len(&self) -> usize {
+        self.entries.len()
+    }
+}
