@@ -7,6 +7,7 @@
 //! Host-visible memory: on lavapipe device-local is the same memory; a GPU would gain
 //! from a staged copy into device-local memory (not done).
 
+use std::collections::hash_map::Entry;
 use std::collections::HashMap;
 use std::sync::{Arc, Weak};
 
@@ -14,7 +15,7 @@ use ffvk_gl::cmd::{ListGeometry, Vertex};
 use ffvk_vk::{vk, Buffer, Device, Frames, VkResult};
 
 /// One geometry's buffer.
-struct Entry {
+struct Resident {
     geometry: Weak<ListGeometry>,
     buffer: Buffer,
 }
@@ -22,7 +23,7 @@ struct Entry {
 /// The renderer's resident list geometry, by [`ListGeometry::id`].
 #[derive(Default)]
 pub(crate) struct ListBuffers {
-    entries: HashMap<u64, Entry>,
+    entries: HashMap<u64, Resident>,
     /// Scratch for [`ListBuffers::sweep`].
     dead: Vec<u64>,
 }
@@ -30,18 +31,20 @@ pub(crate) struct ListBuffers {
 impl ListBuffers {
     /// The buffer holding `g`'s vertices (uploaded now if it is new) and the bytes uploaded.
     pub(crate) fn locate(&mut self, device: &Arc<Device>, g: &Arc<ListGeometry>) -> VkResult<(&Buffer, u64)> {
-        let mut uploaded = 0;
-        if !self.entries.contains_key(&g.id) {
-            let bytes: &[u8] = bytemuck::cast_slice(&g.vertices);
-            let size = (bytes.len() as u64).max(std::mem::size_of::<Vertex>() as u64);
-            let mut buffer = Buffer::new(device, "display-list vertices", size, vk::BufferUsageFlags::VERTEX_BUFFER, true)?;
-            if let Some(m) = buffer.mapped() {
-                m[..bytes.len()].copy_from_slice(bytes);
+        match self.entries.entry(g.id) {
+            Entry::Occupied(e) => Ok((&e.into_mut().buffer, 0)),
+            Entry::Vacant(slot) => {
+                let bytes: &[u8] = bytemuck::cast_slice(&g.vertices);
+                let size = (bytes.len() as u64).max(std::mem::size_of::<Vertex>() as u64);
+                let usage = vk::BufferUsageFlags::VERTEX_BUFFER;
+                let mut buffer = Buffer::new(device, "display-list vertices", size, usage, true)?;
+                if let Some(m) = buffer.mapped() {
+                    m[..bytes.len()].copy_from_slice(bytes);
+                }
+                let e = slot.insert(Resident { geometry: Arc::downgrade(g), buffer });
+                Ok((&e.buffer, bytes.len() as u64))
             }
-            uploaded = bytes.len() as u64;
-            self.entries.insert(g.id, Entry { geometry: Arc::downgrade(g), buffer });
         }
-        Ok((&self.entries[&g.id].buffer, uploaded))
     }
 
     /// Retires the buffers of geometry no list holds any more.
