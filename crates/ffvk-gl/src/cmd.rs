@@ -508,6 +508,30 @@ impl CommandList {
         }
     }
 
+    /// Rewrites every [`Cmd::DrawList`] into a [`Cmd::Draw`] of its geometry, with the
+    /// vertex array rebuilt in command order: for backends that keep no geometry resident,
+    /// and for tests comparing the command stream of a list call with the direct calls'.
+    pub fn inline_list_draws(&mut self) {
+        let mut vertices = Vec::with_capacity(self.vertices.len());
+        for c in &mut self.cmds {
+            match c {
+                Cmd::Draw { first, count, .. } => {
+                    let at = vertices.len() as u32;
+                    vertices.extend_from_slice(&self.vertices[*first as usize..(*first + *count) as usize]);
+                    *first = at;
+                }
+                Cmd::DrawList { prim, geometry, state } => {
+                    let first = vertices.len() as u32;
+                    vertices.extend_from_slice(&geometry.vertices);
+                    let count = geometry.vertices.len() as u32;
+                    *c = Cmd::Draw { prim: *prim, first, count, state: state.clone() };
+                }
+                _ => {}
+            }
+        }
+        self.vertices = vertices;
+    }
+
     /// Clears for reuse, keeping capacity and recycling unreferenced draw states.
     pub fn reset(&mut self) {
         let mut cmds = std::mem::take(&mut self.cmds);

@@ -27,6 +27,8 @@ struct Recorder(String);
 
 impl Backend for Recorder {
     fn execute(&mut self, list: &mut CommandList) -> Result<(), BackendError> {
+        // A list's draws reference its compiled geometry: compare them as the vertices they draw.
+        list.inline_list_draws();
         let _ = write!(self.0, "{:?}{:?}", list.cmds, list.vertices);
         *list = CommandList::default();
         Ok(())
