@@ -37,17 +37,19 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 def run_timed(cmd, env):
-    """Runs cmd; returns (wall seconds, peak RSS in MB, frames rendered)."""
+    """Runs cmd; returns (wall seconds, peak RSS in MB, frames rendered, CPU seconds of all
+    threads: user + sys, less sensitive to a loaded machine than the wall clock)."""
     with tempfile.NamedTemporaryFile("r", suffix=".time") as tf:
         t0 = time.perf_counter()
-        p = subprocess.run(["/usr/bin/time", "-f", "%M", "-o", tf.name] + cmd, env=env,
+        p = subprocess.run(["/usr/bin/time", "-f", "%M %U %S", "-o", tf.name] + cmd, env=env,
                            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
         wall = time.perf_counter() - t0
-        rss_kb = int((tf.read().strip().splitlines() or ["0"])[-1] or 0)
+        fields = ((tf.read().strip().splitlines() or ["0 0 0"])[-1] or "0 0 0").split()
+        rss_kb, cpu = int(fields[0]), float(fields[1]) + float(fields[2])
     m = re.search(r"Rendered (\d+) frames", p.stdout)
     if p.returncode != 0 or not m:
         raise RuntimeError(f"{' '.join(cmd)}: exit {p.returncode}, output {p.stdout[-300:]!r}")
-    return wall, rss_kb / 1024.0, int(m.group(1))
+    return wall, rss_kb / 1024.0, int(m.group(1)), cpu
 
 
 def replayers(args, display):
@@ -113,11 +115,13 @@ def main():
                     steady = (m["long"][0] - m["short"][0]) / max(frames, 1) * 1000.0
                     # first: warm for ffvk (the cold run just filled the cache); Mesa has no
                     # cold/warm distinction here (its own disk cache stays as the system has it).
-                    sample = (steady, m["1"][0], m["long"][1], m["long"][0], cold)
+                    steady_cpu = (m["long"][3] - m["short"][3]) / max(frames, 1) * 1000.0
+                    sample = (steady, m["1"][0], m["long"][1], m["long"][0], cold, steady_cpu)
                     results.setdefault((name, rname), []).append(sample)
                     print(f"{name} rep {rep} {rname}: steady {steady:.2f} ms/frame, first frame {m['1'][0]:.3f} s "
                           f"(cold {cold:.3f} s), "
-                          f"peak RSS {m['long'][1]:.0f} MB, long {m['long'][0]:.2f} s", flush=True)
+                          f"peak RSS {m['long'][1]:.0f} MB, long {m['long'][0]:.2f} s, "
+                          f"steady CPU {steady_cpu:.2f} ms/frame", flush=True)
     finally:
         xvfb.terminate()
 
@@ -139,6 +143,7 @@ def table(rows, names, results):
     head = ["trace"] + [f"{n} ms/frame" for n in names] + ["ffvk/zink", "ffvk/llvmpipe"]
     head += [f"{n} first s" for n in names] + ["ffvk first cold s", "first ffvk/zink warm", "cold"]
     head += [f"{n} RSS MB" for n in names]
+    head += [f"{n} CPU ms/frame" for n in names]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for name, *_ in rows:
         cells = [name]
@@ -149,6 +154,7 @@ def table(rows, names, results):
         cold = med([x[4] / y[1] for x, y in zip(results.get((name, "ffvk"), []), results.get((name, "zink"), []))])
         cells += [f"{ratio(name, 'ffvk', 'zink', 1):.2f}×", f"{cold:.2f}×"]
         cells += [f"{med([s[2] for s in results.get((name, n), [])]):.0f}" for n in names]
+        cells += [f"{med([s[5] for s in results.get((name, n), [])]):.2f}" for n in names]
         lines.append("| " + " | ".join(cells) + " |")
     return lines
 

@@ -99,6 +99,9 @@ pub struct Stats {
     pub list_draws: u64,
 }
 
+/// Pipelines by key, hashed with aHash (fixed keys): looked up once per draw state.
+pub(crate) type PipelineMap = HashMap<PipelineKey, Pipeline, std::hash::BuildHasherDefault<ahash::AHasher>>;
+
 /// The Vulkan backend of a GL context.
 pub struct Renderer {
     pub(crate) compiler: ShaderCompiler,
@@ -107,13 +110,13 @@ pub struct Renderer {
     pub(crate) vs_modules: HashMap<VertexKey, Arc<ShaderModule>>,
     /// Fragment shader modules.
     pub(crate) fs_modules: HashMap<FragmentKey, Arc<ShaderModule>>,
-    pub(crate) pipelines: HashMap<PipelineKey, Pipeline>,
+    pub(crate) pipelines: PipelineMap,
     /// General-variant modules per structure half (`ffvk_shadergen::uber_structure`).
     pub(crate) uber_vs_modules: HashMap<VertexKey, Arc<ShaderModule>>,
     /// General-variant fragment modules.
     pub(crate) uber_fs_modules: HashMap<FragmentKey, Arc<ShaderModule>>,
     /// General-variant pipelines, keyed by the structure in place of the program key.
-    pub(crate) uber_pipelines: HashMap<PipelineKey, Pipeline>,
+    pub(crate) uber_pipelines: PipelineMap,
     pub(crate) uber_mode: UberMode,
     /// The compile thread (started on the first job).
     pub(crate) worker: Option<worker::Worker>,
@@ -181,10 +184,10 @@ impl Renderer {
             compiler: ShaderCompiler::new()?,
             vs_modules: HashMap::new(),
             fs_modules: HashMap::new(),
-            pipelines: HashMap::new(),
+            pipelines: PipelineMap::default(),
             uber_vs_modules: HashMap::new(),
             uber_fs_modules: HashMap::new(),
-            uber_pipelines: HashMap::new(),
+            uber_pipelines: PipelineMap::default(),
             uber_mode: UberMode::from_env(),
             worker: None,
             pending_vs: HashSet::new(),
