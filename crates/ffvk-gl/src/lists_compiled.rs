@@ -27,7 +27,7 @@ use crate::lists::{set_tex, AttrMask, SET_ALL, SET_COLOR, SET_EDGE_FLAG, SET_FOG
 use crate::state::{Current, UNITS};
 
 /// Geometries kept per draw (one per distinct set of filled-in current values).
-pub(crate) const VARIANTS: usize = 4;
+pub(crate) const VARIANTS: usize = 8;
 /// Misses after which a draw whose filled-in values keep changing stays on the
 /// re-assembling path (when they also outnumber the hits).
 pub(crate) const DYNAMIC_MISSES: u32 = 16;
