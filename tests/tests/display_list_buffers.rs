@@ -286,3 +286,45 @@ fn a_second_call_uploads_no_vertices_and_deleting_frees_the_buffers() {
     assert_eq!(ctx.get_error(), gl::NO_ERROR);
     teardown(ctx, &log);
 }
+
+/// Two contexts with a list of the same name each: deleting it in one frees only that
+/// context's geometry; the other keeps drawing its own list from its resident buffer, and
+/// both tear down without leaks.
+#[test]
+fn deleting_a_list_in_one_context_leaves_the_other_drawing() {
+    let (mut a, log_a) = validated_context(W, H);
+    let (mut b, log_b) = validated_context(W, H);
+    let draw = |g: &mut ffvk::Context, l: u32, c: [f32; 3]| {
+        start(g);
+        g.color3f(c[0], c[1], c[2]);
+        g.translate_f(20.0, 20.0, 0.0);
+        g.call_list(l);
+        g.load_identity();
+        g.finish();
+    };
+    let la = bare_strip(&mut a);
+    let lb = bare_strip(&mut b);
+    assert_eq!(la, lb, "both contexts hand out the same first name");
+    draw(&mut a, la, [1.0, 0.0, 0.0]);
+    draw(&mut b, lb, [0.0, 1.0, 0.0]);
+    a.delete_lists(la, 1);
+    draw(&mut a, la, [1.0, 0.0, 0.0]);
+    let before = b.backend().stats();
+    draw(&mut b, lb, [0.0, 1.0, 0.0]);
+    let after = b.backend().stats();
+    assert_eq!(a.backend().resident_list_geometries(), 0, "the deleted list's geometry is freed");
+    assert_eq!(b.backend().resident_list_geometries(), 1, "the other context keeps its own");
+    assert_eq!(after.list_draws, before.list_draws + 1);
+    assert_eq!(after.list_vertex_bytes, before.list_vertex_bytes, "drawn from the resident buffer");
+    let at = ((26 * W + 26) * 4) as usize;
+    let img = ffvk::read_rgba(&mut b, W, H);
+    assert_color("context b's list", [img[at], img[at + 1], img[at + 2], img[at + 3]], [0, 255, 0, 255], 2);
+    let img = ffvk::read_rgba(&mut a, W, H);
+    let clear = [26, 26, 38, 255];
+    assert_color("context a draws nothing", [img[at], img[at + 1], img[at + 2], img[at + 3]], clear, 2);
+    for g in [&mut a, &mut b] {
+        assert_eq!(g.get_error(), gl::NO_ERROR);
+    }
+    teardown(a, &log_a);
+    teardown(b, &log_b);
+}
