@@ -14,6 +14,7 @@ mod conv;
 mod disk_cache;
 mod exec;
 mod keys;
+mod listgeom;
 mod pipelines;
 mod present;
 mod queries;
@@ -88,7 +89,18 @@ pub struct Stats {
     pub uber_binds: u64,
     /// Specialised pipelines compiled on the worker thread and swapped in.
     pub async_pipelines: u64,
+    /// Vertex bytes copied into the per-frame vertex ring (immediate mode, arrays, and
+    /// display-list draws the compiled path does not cover).
+    pub frame_vertex_bytes: u64,
+    /// Vertex bytes of display-list geometry uploaded into its own buffers (once per
+    /// geometry, `Cmd::DrawList`).
+    pub list_vertex_bytes: u64,
+    /// Display-list draws drawn from resident geometry.
+    pub list_draws: u64,
 }
+
+/// Pipelines by key, hashed with aHash (fixed keys): looked up once per draw state.
+pub(crate) type PipelineMap = HashMap<PipelineKey, Pipeline, std::hash::BuildHasherDefault<ahash::AHasher>>;
 
 /// The Vulkan backend of a GL context.
 pub struct Renderer {
@@ -98,13 +110,13 @@ pub struct Renderer {
     pub(crate) vs_modules: HashMap<VertexKey, Arc<ShaderModule>>,
     /// Fragment shader modules.
     pub(crate) fs_modules: HashMap<FragmentKey, Arc<ShaderModule>>,
-    pub(crate) pipelines: HashMap<PipelineKey, Pipeline>,
+    pub(crate) pipelines: PipelineMap,
     /// General-variant modules per structure half (`ffvk_shadergen::uber_structure`).
     pub(crate) uber_vs_modules: HashMap<VertexKey, Arc<ShaderModule>>,
     /// General-variant fragment modules.
     pub(crate) uber_fs_modules: HashMap<FragmentKey, Arc<ShaderModule>>,
     /// General-variant pipelines, keyed by the structure in place of the program key.
-    pub(crate) uber_pipelines: HashMap<PipelineKey, Pipeline>,
+    pub(crate) uber_pipelines: PipelineMap,
     pub(crate) uber_mode: UberMode,
     /// The compile thread (started on the first job).
     pub(crate) worker: Option<worker::Worker>,
@@ -118,6 +130,8 @@ pub struct Renderer {
     pub(crate) samplers: HashMap<SamplerDesc, Sampler>,
     pub(crate) textures: textures::TextureTable,
     pub(crate) rings: Vec<stream::SlotRings>,
+    /// Resident display-list geometry (`listgeom.rs`).
+    pub(crate) list_buffers: listgeom::ListBuffers,
     pub(crate) readback: Option<ffvk_vk::Buffer>,
     /// Depth for layered cube captures (six layers, sized to the last captured face).
     pub(crate) layered_depth: Option<ffvk_vk::Image>,
@@ -170,10 +184,10 @@ impl Renderer {
             compiler: ShaderCompiler::new()?,
             vs_modules: HashMap::new(),
             fs_modules: HashMap::new(),
-            pipelines: HashMap::new(),
+            pipelines: PipelineMap::default(),
             uber_vs_modules: HashMap::new(),
             uber_fs_modules: HashMap::new(),
-            uber_pipelines: HashMap::new(),
+            uber_pipelines: PipelineMap::default(),
             uber_mode: UberMode::from_env(),
             worker: None,
             pending_vs: HashSet::new(),
@@ -182,6 +196,7 @@ impl Renderer {
             samplers: HashMap::new(),
             textures: textures::TextureTable::default(),
             rings,
+            list_buffers: listgeom::ListBuffers::default(),
             readback: None,
             layered_depth: None,
             elide_depth: None,
@@ -209,6 +224,12 @@ impl Renderer {
     /// Counters.
     pub fn stats(&self) -> Stats {
         self.stats
+    }
+
+    /// Display-list geometries with a resident buffer now (freed at the recording after
+    /// their list is deleted).
+    pub fn resident_list_geometries(&self) -> usize {
+        self.list_buffers.len()
     }
 
     /// How draws without a pipeline are drawn (initially from `FFVK_UBER`).
