@@ -57,6 +57,7 @@ mod query;
 mod raster;
 pub mod seccolor;
 pub mod select;
+pub mod share;
 pub mod state;
 pub mod stencil;
 pub mod stipple;

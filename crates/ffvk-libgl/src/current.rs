@@ -36,6 +36,27 @@ pub struct Ctx {
     messages: ffvk::MessageLog,
     /// This layer's client state saved by each glPushClientAttrib ffvk took.
     pub(crate) client_stack: Vec<crate::exports::SavedClient>,
+    /// The GLX drawable the context was made for (0 for EGL).
+    pub drawable: std::ffi::c_ulong,
+    /// A GLX pixmap the context renders into: `(Display*, X pixmap)`; the framebuffer is
+    /// written into it at glFlush, glFinish, glXWaitGL and when the context is released.
+    pub pixmap: Option<(usize, std::ffi::c_ulong)>,
+    /// Share groups: the context (handle) whose own state is live in `gl` and this layer.
+    pub occupant: usize,
+    /// The own state of the group's other contexts while they are not current.
+    parked: Vec<(usize, Own)>,
+}
+
+/// A context's own state in a share group (GL's and this layer's C-side state).
+struct Own {
+    gl: ffvk_gl::share::PrivateState,
+    arrays: ClientArrays,
+    unpack: PixelStore,
+    pack: PixelStore,
+    error: u32,
+    maps: Vec<(u32, Vec<u8>)>,
+    select: crate::exports::select::Pointers,
+    client_stack: Vec<crate::exports::SavedClient>,
 }
 
 impl Ctx {
@@ -62,6 +83,66 @@ impl Ctx {
             select: Default::default(),
             messages,
             client_stack: Vec::new(),
+            drawable: 0,
+            pixmap: None,
+            occupant: 0,
+            parked: Vec::new(),
+        }
+    }
+
+    /// Makes context `id` of this share group the one whose own state is live: the
+    /// occupant's is parked, `id`'s taken from the park (or GL's initial state for a
+    /// context current for the first time).
+    pub fn switch_to(&mut self, id: usize) {
+        if self.occupant == id {
+            return;
+        }
+        let (w, h) = self.size;
+        let mut own = match self.parked.iter().position(|p| p.0 == id) {
+            Some(i) => self.parked.swap_remove(i).1,
+            None => Own {
+                gl: ffvk_gl::share::PrivateState::initial(w, h),
+                arrays: ClientArrays::default(),
+                unpack: PixelStore::default(),
+                pack: PixelStore::default(),
+                error: gl::NO_ERROR,
+                maps: Vec::new(),
+                select: Default::default(),
+                client_stack: Vec::new(),
+            },
+        };
+        self.gl.swap_private(&mut own.gl);
+        std::mem::swap(&mut self.arrays, &mut own.arrays);
+        std::mem::swap(&mut self.unpack, &mut own.unpack);
+        std::mem::swap(&mut self.pack, &mut own.pack);
+        std::mem::swap(&mut self.error, &mut own.error);
+        std::mem::swap(&mut self.maps, &mut own.maps);
+        std::mem::swap(&mut self.select, &mut own.select);
+        std::mem::swap(&mut self.client_stack, &mut own.client_stack);
+        let old = std::mem::replace(&mut self.occupant, id);
+        // 0: the occupant was destroyed; its state goes with it.
+        if old != 0 {
+            self.parked.push((old, own));
+        }
+    }
+
+    /// Forgets context `id` of the group (destroyed).
+    fn forget(&mut self, id: usize) {
+        self.parked.retain(|p| p.0 != id);
+        if self.occupant == id {
+            self.occupant = 0;
+        }
+    }
+
+    /// Writes the framebuffer into the context's GLX pixmap, if it renders into one.
+    pub fn update_pixmap(&mut self) {
+        let Some((dpy, pixmap)) = self.pixmap else { return };
+        let (w, h) = self.size;
+        match self.gl.read_framebuffer_rgba8() {
+            // SAFETY: GLX's contract: the display and the pixmap outlive the context's
+            // use of them.
+            Some(rgba) => unsafe { crate::glx::put_pixmap(dpy as *mut std::ffi::c_void, pixmap, w, h, &rgba) },
+            None => report_once("GLX pixmap: reading the framebuffer back failed"),
         }
     }
 
@@ -109,6 +190,9 @@ pub enum Slot {
     Pending,
     /// Live.
     Live(Box<Ctx>),
+    /// A context sharing objects with the group of the context (handle) named: it lives
+    /// in that context's `Ctx` (own state swapped in at make-current).
+    Shared(usize),
 }
 
 /// Hashes a handle (a small integer) as itself: every GL call looks the current context up,
@@ -146,6 +230,14 @@ pub struct Registry {
     pub current: Option<usize>,
     /// eglBindAPI(EGL_OPENGL_API) was called (EGL's default API is OpenGL ES).
     pub api_gl: bool,
+    /// The Xlib `Display*` EGL was given (eglGetDisplay / EGL_PLATFORM_X11), 0 if none.
+    pub egl_native_display: usize,
+    /// EGL window surfaces: their X window.
+    pub egl_windows: Handles<std::ffi::c_ulong>,
+    /// The current EGL draw and read surfaces.
+    pub egl_current_surfaces: (usize, usize),
+    /// GLX pbuffers and pixmaps by XID.
+    pub glx_offscreen: Handles<crate::glx::Offscreen>,
     /// The current GLX drawable and display (0 when none).
     pub glx_drawable: (std::ffi::c_ulong, usize),
     /// Last EGL error.
@@ -163,9 +255,71 @@ impl Registry {
     }
     /// The current live context.
     pub fn current_ctx(&mut self) -> Option<&mut Ctx> {
-        match self.contexts.get_mut(&self.current?)? {
+        let id = self.root(self.current?);
+        match self.contexts.get_mut(&id)? {
             Slot::Live(c) => Some(c),
-            Slot::Pending => None,
+            Slot::Pending | Slot::Shared(_) => None,
+        }
+    }
+
+    /// The handle whose slot holds context `id`'s share group (`id` itself unless shared).
+    pub fn root(&self, id: usize) -> usize {
+        match self.contexts.get(&id) {
+            Some(Slot::Shared(host)) => *host,
+            _ => id,
+        }
+    }
+
+    /// A new context, pending, in the share group of `share` (0: none). False when
+    /// `share` is not a context.
+    pub fn new_context(&mut self, share: usize) -> Option<usize> {
+        let slot = match share {
+            0 => Slot::Pending,
+            s if self.contexts.contains_key(&s) => Slot::Shared(self.root(s)),
+            _ => return None,
+        };
+        let id = self.handle();
+        self.contexts.insert(id, slot);
+        Some(id)
+    }
+
+    /// Removes context `id`; returns its `Ctx` when it was the last of its share group
+    /// (the caller destroys it). A group outlives its first context: the `Ctx` moves to
+    /// the next member's handle.
+    pub fn remove_context(&mut self, id: usize) -> Option<Box<Ctx>> {
+        if self.current == Some(id) {
+            self.current = None;
+        }
+        let slot = self.contexts.remove(&id)?;
+        let guests: Vec<usize> =
+            self.contexts.iter().filter(|(_, s)| matches!(s, Slot::Shared(h) if *h == id)).map(|(&g, _)| g).collect();
+        match slot {
+            Slot::Shared(host) => {
+                if let Some(Slot::Live(c)) = self.contexts.get_mut(&host) {
+                    c.forget(id);
+                }
+                None
+            }
+            slot => {
+                let Some(&heir) = guests.iter().min() else {
+                    return match slot {
+                        Slot::Live(c) => Some(c),
+                        _ => None,
+                    };
+                };
+                for g in guests.iter().filter(|&&g| g != heir) {
+                    self.contexts.insert(*g, Slot::Shared(heir));
+                }
+                let slot = match slot {
+                    Slot::Live(mut c) => {
+                        c.forget(id);
+                        Slot::Live(c)
+                    }
+                    other => other,
+                };
+                self.contexts.insert(heir, slot);
+                None
+            }
         }
     }
 }
@@ -216,6 +370,12 @@ pub fn with_ctx<R>(name: &str, fallback: R, f: impl FnOnce(&mut Ctx) -> R) -> R 
             fallback
         }
     }
+}
+
+/// Runs `f` on the current context if there is one (window-system work, not a GL call:
+/// nothing is counted or reported; a panic is caught).
+pub fn with_ctx_quiet(f: impl FnOnce(&mut Ctx)) {
+    let _ = catch_unwind(AssertUnwindSafe(|| with_registry(|r| r.current_ctx().map(f))));
 }
 
 #[cfg(test)]

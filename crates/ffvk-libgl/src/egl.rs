@@ -12,6 +12,7 @@ use crate::current::{destroy, report_once, with_registry, Ctx, Registry, Slot};
 
 mod consts;
 mod query;
+mod window;
 
 pub use consts::*;
 pub use query::{context_refusal, procs as query_procs};
@@ -58,17 +59,24 @@ fn display_ok(r: &mut Registry, dpy: Handle) -> bool {
     true
 }
 
-/// EGL entry point.
+/// EGL entry point: a native display other than EGL_DEFAULT_DISPLAY is an Xlib
+/// `Display*` (as in Mesa's X11 builds), kept for window surfaces.
 #[no_mangle]
-pub extern "C" fn eglGetDisplay(_native: Handle) -> Handle {
+pub extern "C" fn eglGetDisplay(native: Handle) -> Handle {
+    if !native.is_null() {
+        with_registry(|r| r.egl_native_display = native as usize);
+    }
     h(DISPLAY)
 }
 
-/// EGL entry point: the surfaceless (Mesa) and default platforms.
+/// EGL entry point: the surfaceless (Mesa), X11 and default platforms.
 #[no_mangle]
-pub unsafe extern "C" fn eglGetPlatformDisplay(platform: u32, _native: Handle, _attribs: *const isize) -> Handle {
+pub unsafe extern "C" fn eglGetPlatformDisplay(platform: u32, native: Handle, _attribs: *const isize) -> Handle {
     if platform == PLATFORM_SURFACELESS_MESA {
         return h(DISPLAY);
+    }
+    if platform == PLATFORM_X11 && !native.is_null() {
+        return eglGetDisplay(native);
     }
     report_once(&format!("eglGetPlatformDisplay: platform 0x{platform:04X} is not supported (only surfaceless)"));
     with_registry(|r| fail(r, BAD_PARAMETER, std::ptr::null_mut()))
@@ -107,6 +115,7 @@ pub extern "C" fn eglTerminate(dpy: Handle) -> u32 {
         }
         r.current = None;
         r.surfaces.clear();
+        r.egl_windows.clear();
         Some(std::mem::take(&mut r.contexts))
     });
     match live {
@@ -198,16 +207,11 @@ pub unsafe extern "C" fn eglCreateContext(dpy: Handle, config: Handle, share: Ha
             report_once("eglCreateContext: the bound API is OpenGL ES; ffvk is desktop GL only (call eglBindAPI(EGL_OPENGL_API))");
             return fail(r, BAD_MATCH, none);
         }
-        if !share.is_null() {
-            report_once("eglCreateContext: shared contexts are not supported");
-            return fail(r, BAD_MATCH, none);
-        }
         if let Some(why) = context_refusal(&asked) {
             report_once(&format!("eglCreateContext: {why}"));
             return fail(r, BAD_MATCH, none);
         }
-        let id = r.handle();
-        r.contexts.insert(id, Slot::Pending);
+        let Some(id) = r.new_context(share as usize) else { return fail(r, BAD_CONTEXT, none) };
         r.egl_error = SUCCESS;
         h(id)
     })
@@ -236,7 +240,7 @@ pub unsafe extern "C" fn eglCreatePbufferSurface(dpy: Handle, config: Handle, li
     })
 }
 
-/// EGL entry point: surfaceless (draw = EGL_NO_SURFACE) or pbuffer.
+/// EGL entry point: surfaceless (draw = EGL_NO_SURFACE), pbuffer or window surface.
 #[no_mangle]
 pub extern "C" fn eglMakeCurrent(dpy: Handle, draw: Handle, read: Handle, ctx: Handle) -> u32 {
     with_registry(|r| {
@@ -245,42 +249,65 @@ pub extern "C" fn eglMakeCurrent(dpy: Handle, draw: Handle, read: Handle, ctx: H
         }
         if ctx.is_null() {
             r.current = None;
+            r.egl_current_surfaces = (0, 0);
             return TRUE;
         }
         if draw != read {
             report_once("eglMakeCurrent: different draw and read surfaces are not supported");
             return fail(r, BAD_MATCH, FALSE);
         }
-        let size = if draw.is_null() { Some((1, 1)) } else { r.surfaces.get(&(draw as *const () as usize)).copied() };
+        let surface = draw as usize;
+        let size = if draw.is_null() { Some((1, 1)) } else { r.surfaces.get(&surface).copied() };
         let Some((w, hh)) = size else { return fail(r, BAD_SURFACE, FALSE) };
+        let window = r.egl_windows.get(&surface).copied();
         let id = ctx as usize;
-        match r.contexts.get_mut(&id) {
-            None => return fail(r, BAD_CONTEXT, FALSE),
-            Some(slot @ Slot::Pending) => match Ctx::new(w.max(1), hh.max(1)) {
-                Ok(c) => *slot = Slot::Live(Box::new(c)),
+        let host = r.root(id);
+        if matches!(r.contexts.get(&host), Some(Slot::Pending)) {
+            let made = match window {
+                Some(win) => window::make_context(r, win, (w, hh)),
+                None => Ctx::new(w.max(1), hh.max(1)).map_err(|e| e.to_string()),
+            };
+            match made {
+                Ok(mut c) => {
+                    c.occupant = host;
+                    r.contexts.insert(host, Slot::Live(Box::new(c)));
+                }
                 Err(e) => {
                     report_once(&format!("eglMakeCurrent: cannot create the Vulkan context: {e}"));
                     return fail(r, BAD_ALLOC, FALSE);
                 }
-            },
+            }
+        }
+        match r.contexts.get_mut(&host) {
             Some(Slot::Live(c)) => {
                 if !draw.is_null() && c.size != (w.max(1), hh.max(1)) {
                     report_once("eglMakeCurrent: a context keeps the default framebuffer size of its first surface");
                 }
+                if window.is_some_and(|win| c.drawable != win) {
+                    report_once("eglMakeCurrent: a context (share group) keeps presenting to its first window");
+                }
+                c.switch_to(id);
             }
+            _ => return fail(r, BAD_CONTEXT, FALSE),
         }
         r.current = Some(id);
+        r.egl_current_surfaces = (surface, surface);
         r.egl_error = SUCCESS;
         TRUE
     })
 }
 
-/// EGL entry point: pbuffers are single-buffered, so this flushes.
+/// EGL entry point: presents a window surface; pbuffers are single-buffered, so this
+/// flushes them.
 #[no_mangle]
-pub extern "C" fn eglSwapBuffers(dpy: Handle, _surface: Handle) -> u32 {
-    let ok = with_registry(|r| display_ok(r, dpy));
+pub extern "C" fn eglSwapBuffers(dpy: Handle, surface: Handle) -> u32 {
+    let (ok, window, native) =
+        with_registry(|r| (display_ok(r, dpy), r.egl_windows.get(&(surface as usize)).copied(), r.egl_native_display));
     if ok {
-        crate::current::with_ctx("eglSwapBuffers", (), |c| ffvk::Gl::flush(&mut c.gl));
+        match window {
+            Some(win) => window::swap(native, win),
+            None => crate::current::with_ctx("eglSwapBuffers", (), |c| ffvk::Gl::flush(&mut c.gl)),
+        }
         crate::report::frame();
     }
     u32::from(ok)
@@ -293,14 +320,15 @@ pub extern "C" fn eglDestroyContext(dpy: Handle, ctx: Handle) -> u32 {
         if !display_ok(r, dpy) {
             return Err(());
         }
-        if r.current == Some(ctx as *const () as usize) {
-            r.current = None;
+        if !r.contexts.contains_key(&(ctx as usize)) {
+            r.egl_error = BAD_CONTEXT;
+            return Err(());
         }
-        r.contexts.remove(&(ctx as *const () as usize)).ok_or_else(|| r.egl_error = BAD_CONTEXT)
+        Ok(r.remove_context(ctx as usize))
     });
     match slot {
-        Ok(Slot::Live(c)) => destroy(*c),
-        Ok(Slot::Pending) => {}
+        Ok(Some(c)) => destroy(*c),
+        Ok(None) => {}
         Err(()) => return FALSE,
     }
     TRUE
@@ -313,6 +341,7 @@ pub extern "C" fn eglDestroySurface(dpy: Handle, surface: Handle) -> u32 {
         if !display_ok(r, dpy) {
             return FALSE;
         }
+        r.egl_windows.remove(&(surface as usize));
         match r.surfaces.remove(&(surface as *const () as usize)) {
             Some(_) => TRUE,
             None => fail(r, BAD_SURFACE, FALSE),

@@ -3,16 +3,22 @@
 //! glXSwapBuffers presenting through a Vulkan swapchain on the program's own window
 //! (resizes rebuild the swapchain and the default framebuffer).
 //!
-//! Not implemented: shared display lists between contexts, pixmaps and pbuffers, colour
-//! index visuals, multisample visuals, swap intervals other than
-//! vsync (requests are accepted and reported). Contexts are per thread, as with EGL.
+//! Shared contexts are one ffvk context per share group (`current::Slot::Shared`): lists,
+//! textures and buffers shared, each context's own state swapped in at make-current.
+//! Pbuffers and pixmaps are offscreen framebuffers (a pixmap's is written into the X
+//! pixmap at glFlush/glFinish/glXWaitGL and when the context is released).
+//!
+//! Not implemented: colour index visuals, multisample visuals, swap intervals other than
+//! vsync (requests are accepted and reported), different draw and read drawables, a
+//! context (or share group) moving to another drawable. Contexts are per thread, as with
+//! EGL.
 
 use std::ffi::{c_char, c_int, c_void};
 
 use crate::current::{destroy, report_once, with_registry, Ctx, Slot};
 
 mod entry;
-mod x11;
+pub(crate) mod x11;
 
 pub use entry::procs;
 
@@ -41,7 +47,8 @@ mod tok {
     pub const X_RENDERABLE: i32 = 0x8012;
     pub const FBCONFIG_ID: i32 = 0x8013;
     pub const VISUAL_ID: i32 = 0x800B;
-    pub const WINDOW_BIT: i32 = 1;
+    /// Window, pixmap and pbuffer drawables.
+    pub const ALL_DRAWABLES: i32 = 7;
     pub const RGBA_BIT: i32 = 1;
     pub const SAMPLE_BUFFERS: i32 = 100000;
     pub const SAMPLES: i32 = 100001;
@@ -83,7 +90,10 @@ fn config_value(attrib: i32) -> Option<i32> {
         // 16 bits per channel, as Mesa's visuals with an accumulation buffer.
         ACCUM_RED_SIZE..=ACCUM_ALPHA_SIZE => ffvk_gl::accum::ACCUM_BITS as i32,
         X_VISUAL_TYPE => TRUE_COLOR,
-        DRAWABLE_TYPE => WINDOW_BIT,
+        DRAWABLE_TYPE => ALL_DRAWABLES,
+        // GLX_MAX_PBUFFER_WIDTH/HEIGHT/PIXELS.
+        0x8016 | 0x8017 => 16384,
+        0x8018 => 16384 * 16384,
         RENDER_TYPE => RGBA_BIT,
         FBCONFIG_ID => 1,
         _ => return None,
@@ -101,28 +111,86 @@ fn satisfies(list: &[(i32, i32)], old_style: bool) -> bool {
         STENCIL_SIZE => v <= 8,
         STEREO | SAMPLE_BUFFERS | SAMPLES | AUX_BUFFERS => v <= 0,
         ACCUM_RED_SIZE..=ACCUM_ALPHA_SIZE => v <= ffvk_gl::accum::ACCUM_BITS as i32,
-        DRAWABLE_TYPE => v == -1 || v & !WINDOW_BIT == 0,
+        DRAWABLE_TYPE => v == -1 || v & !ALL_DRAWABLES == 0,
         RENDER_TYPE => v == -1 || v & RGBA_BIT != 0,
         DOUBLEBUFFER if !old_style => v != 0 || v == -1,
         _ => true,
     })
 }
 
-/// A new pending context (made at its first glXMakeCurrent).
+/// A new pending context (made at its first glXMakeCurrent), in `share`'s share group
+/// when not NULL (display lists, texture and buffer objects shared).
 fn new_context(share: *mut c_void) -> *mut c_void {
-    if !share.is_null() {
-        report_once("glXCreateContext: sharing display lists/textures between contexts is not supported");
-        return std::ptr::null_mut();
+    match with_registry(|r| r.new_context(share as usize)) {
+        Some(id) => id as *mut c_void,
+        None => {
+            report_once("glXCreateContext: the share context is not a context (GLXBadContext)");
+            std::ptr::null_mut()
+        }
     }
+}
+
+/// GLX pbuffers and pixmaps: XIDs at or above this are ffvk's own (X server XIDs have
+/// their top three bits clear), so they never collide with a window's.
+const OFFSCREEN_BASE: std::ffi::c_ulong = 0x4000_0000;
+
+/// An offscreen GLX drawable: a pbuffer, or a GLX pixmap on an X pixmap.
+#[derive(Clone, Copy, Debug)]
+pub struct Offscreen {
+    /// Size.
+    pub size: (u32, u32),
+    /// The X pixmap (pixmaps only) the rendering is written into.
+    pub pixmap: Option<std::ffi::c_ulong>,
+}
+
+/// A new offscreen drawable's XID.
+fn new_offscreen(o: Offscreen) -> std::ffi::c_ulong {
     with_registry(|r| {
-        let id = r.handle();
-        r.contexts.insert(id, Slot::Pending);
-        id as *mut c_void
+        let id = OFFSCREEN_BASE + r.handle() as std::ffi::c_ulong;
+        r.glx_offscreen.insert(id as usize, o);
+        id
     })
+}
+
+/// glXCreateGLXPixmap / glXCreatePixmap: rendering goes to an offscreen framebuffer of
+/// the pixmap's size, written into the pixmap at glFlush, glFinish and glXWaitGL.
+///
+/// # Safety
+/// `dpy` is a live `Display*`.
+unsafe fn create_pixmap(dpy: *mut c_void, pixmap: std::ffi::c_ulong) -> std::ffi::c_ulong {
+    // SAFETY: the caller's contract.
+    match unsafe { x11::size(dpy, pixmap) } {
+        Some((w, h)) if w > 0 && h > 0 => new_offscreen(Offscreen { size: (w, h), pixmap: Some(pixmap) }),
+        _ => {
+            report_once("glXCreateGLXPixmap: not a pixmap (BadPixmap)");
+            0
+        }
+    }
+}
+
+/// glXCreatePbuffer: GLX_PBUFFER_WIDTH/HEIGHT (0x8041/0x8040), default 0×0.
+fn create_pbuffer(list: &[(i32, i32)]) -> std::ffi::c_ulong {
+    let get = |k: i32| list.iter().find(|a| a.0 == k).map_or(0, |a| a.1);
+    let (w, h) = (get(0x8041), get(0x8040));
+    if !(0..=16384).contains(&w) || !(0..=16384).contains(&h) {
+        report_once("glXCreatePbuffer: size out of range (BadValue)");
+        return 0;
+    }
+    new_offscreen(Offscreen { size: (w as u32, h as u32), pixmap: None })
+}
+
+/// glXDestroyPbuffer / glXDestroyGLXPixmap.
+fn destroy_offscreen(drawable: std::ffi::c_ulong) {
+    with_registry(|r| r.glx_offscreen.remove(&(drawable as usize)));
 }
 
 /// glXMakeCurrent's work.
 unsafe fn make_current(dpy: *mut c_void, drawable: std::ffi::c_ulong, ctx: *mut c_void) -> c_int {
+    // Releasing (or leaving) a context flushes it (GLX 1.4 §3.3.7): a pixmap gets its
+    // rendering.
+    if with_registry(|r| r.current) != Some(ctx as usize) || ctx.is_null() {
+        crate::current::with_ctx_quiet(|c| c.update_pixmap());
+    }
     with_registry(|r| {
         if ctx.is_null() {
             r.current = None;
@@ -130,8 +198,10 @@ unsafe fn make_current(dpy: *mut c_void, drawable: std::ffi::c_ulong, ctx: *mut 
             return 1;
         }
         let id = ctx as usize;
-        match r.contexts.get_mut(&id) {
-            None => {
+        let host = r.root(id);
+        let offscreen = r.glx_offscreen.get(&(drawable as usize)).copied();
+        match r.contexts.get_mut(&host) {
+            None | Some(Slot::Shared(_)) => {
                 report_once("glXMakeCurrent: unknown context");
                 return 0;
             }
@@ -140,11 +210,28 @@ unsafe fn make_current(dpy: *mut c_void, drawable: std::ffi::c_ulong, ctx: *mut 
                     report_once("glXMakeCurrent: a context without a drawable is not supported");
                     return 0;
                 }
-                // SAFETY: GLX's contract: a live display and a window on it.
-                let (w, h) = unsafe { x11::size(dpy, drawable) }.unwrap_or((1, 1));
-                // SAFETY: as above; the window outlives its current context (GLX's rule).
-                match unsafe { crate::window::create(dpy, drawable, w.max(1), h.max(1)) } {
-                    Ok((gl, win)) => *slot = Slot::Live(Box::new(Ctx::from_parts(gl, (w, h), Some(win)))),
+                let made = if let Some(o) = offscreen {
+                    let (w, h) = (o.size.0.max(1), o.size.1.max(1));
+                    Ctx::new(w, h)
+                        .map(|mut c| {
+                            c.pixmap = o.pixmap.map(|p| (dpy as usize, p));
+                            c
+                        })
+                        .map_err(|e| e.to_string())
+                } else {
+                    // SAFETY: GLX's contract: a live display and a window on it.
+                    let (w, h) = unsafe { x11::size(dpy, drawable) }.unwrap_or((1, 1));
+                    // SAFETY: as above; the window outlives its current context (GLX's rule).
+                    unsafe { crate::window::create(dpy, drawable, w.max(1), h.max(1)) }
+                        .map(|(gl, win)| Ctx::from_parts(gl, (w, h), Some(win)))
+                        .map_err(|e| e.to_string())
+                };
+                match made {
+                    Ok(mut c) => {
+                        c.drawable = drawable;
+                        c.occupant = host;
+                        *slot = Slot::Live(Box::new(c));
+                    }
                     Err(e) => {
                         report_once(&format!("glXMakeCurrent: cannot create the Vulkan context: {e}"));
                         return 0;
@@ -152,10 +239,13 @@ unsafe fn make_current(dpy: *mut c_void, drawable: std::ffi::c_ulong, ctx: *mut 
                 }
             }
             Some(Slot::Live(c)) => {
-                if c.window.as_ref().is_some_and(|w| w.drawable != drawable) {
-                    report_once("glXMakeCurrent: a context keeps presenting to its first window");
+                if c.drawable != drawable {
+                    report_once("glXMakeCurrent: a context (share group) keeps rendering to its first drawable");
                 }
             }
+        }
+        if let Some(Slot::Live(c)) = r.contexts.get_mut(&host) {
+            c.switch_to(id);
         }
         r.current = Some(id);
         r.glx_drawable = (drawable, dpy as usize);
@@ -163,8 +253,11 @@ unsafe fn make_current(dpy: *mut c_void, drawable: std::ffi::c_ulong, ctx: *mut 
     })
 }
 
-/// glXSwapBuffers' work.
+/// glXSwapBuffers' work (none for pbuffers and pixmaps: they are single-buffered).
 fn swap(dpy: *mut c_void, drawable: std::ffi::c_ulong) {
+    if with_registry(|r| r.glx_offscreen.contains_key(&(drawable as usize))) {
+        return;
+    }
     crate::current::with_ctx("glXSwapBuffers", (), |c| {
         let Some(win) = c.window.as_mut().filter(|w| w.drawable == drawable) else {
             return report_once("glXSwapBuffers: the drawable is not the current context's window");
@@ -180,14 +273,34 @@ fn swap(dpy: *mut c_void, drawable: std::ffi::c_ulong) {
 }
 
 fn destroy_context(ctx: *mut c_void) {
-    let slot = with_registry(|r| {
-        if r.current == Some(ctx as usize) {
-            r.current = None;
-        }
-        r.contexts.remove(&(ctx as usize))
-    });
-    if let Some(Slot::Live(c)) = slot {
+    if with_registry(|r| r.current) == Some(ctx as usize) {
+        crate::current::with_ctx_quiet(|c| c.update_pixmap());
+    }
+    if let Some(c) = with_registry(|r| r.remove_context(ctx as usize)) {
         destroy(*c);
+    }
+}
+
+/// The size of a GLX drawable (offscreen ones from the registry).
+///
+/// # Safety
+/// `dpy` is a live `Display*`.
+unsafe fn drawable_size(dpy: *mut c_void, drawable: std::ffi::c_ulong) -> Option<(u32, u32)> {
+    match with_registry(|r| r.glx_offscreen.get(&(drawable as usize)).copied()) {
+        Some(o) => Some(o.size),
+        // SAFETY: the caller's contract.
+        None => unsafe { x11::size(dpy, drawable) },
+    }
+}
+
+/// Writes bottom-first RGBA8 `rgba` of `w`×`h` into an X pixmap.
+///
+/// # Safety
+/// `dpy` is a live `Display*` and `pixmap` a pixmap on it.
+pub unsafe fn put_pixmap(dpy: *mut c_void, pixmap: std::ffi::c_ulong, w: u32, h: u32, rgba: &[u8]) {
+    // SAFETY: the caller's contract.
+    if !unsafe { x11::put_rgba(dpy, pixmap, w, h, rgba) } {
+        report_once("GLX pixmap: XPutImage failed (the pixmap is not 24/32-bit TrueColor)");
     }
 }
 

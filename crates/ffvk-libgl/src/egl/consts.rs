@@ -53,3 +53,9 @@ pub const CONTEXT_FLAGS_KHR: i32 = 0x30FC;
 pub const OPENGL_ES_API: u32 = 0x30A0;
 pub const OPENGL_API: u32 = 0x30A2;
 pub const PLATFORM_SURFACELESS_MESA: u32 = 0x31DD;
+/// EGL_WINDOW_BIT.
+pub const WINDOW_BIT: i32 = 0x0004;
+/// EGL_PLATFORM_X11_KHR (= _EXT).
+pub const PLATFORM_X11: u32 = 0x31D5;
+/// EGL_NATIVE_VISUAL_ID.
+pub const NATIVE_VISUAL_ID: i32 = 0x302E;

@@ -3,7 +3,7 @@
 use std::ffi::c_void;
 
 use super::*;
-use crate::current::{report_once, with_registry};
+use crate::current::with_registry;
 
 /// Whether the one config satisfies `attrib >= value` (or the exact/bitmask rules EGL
 /// defines for the non-size attributes). Unknown attributes are ignored.
@@ -18,7 +18,7 @@ pub fn config_satisfies(attrib: i32, v: i32) -> bool {
         DEPTH_SIZE => v <= 24,
         STENCIL_SIZE => v <= 8,
         SAMPLES | SAMPLE_BUFFERS => v <= 0,
-        SURFACE_TYPE => v & !PBUFFER_BIT == 0,
+        SURFACE_TYPE => v & !(PBUFFER_BIT | WINDOW_BIT) == 0,
         RENDERABLE_TYPE | CONFORMANT => v & !OPENGL_BIT == 0,
         CONFIG_ID => v == CONFIG as i32,
         COLOR_BUFFER_TYPE => v == RGB_BUFFER,
@@ -49,7 +49,7 @@ fn config_attrib(attrib: i32) -> Option<i32> {
         SAMPLES | SAMPLE_BUFFERS | NATIVE_RENDERABLE => 0,
         CONFIG_CAVEAT => NONE,
         CONFIG_ID => CONFIG as i32,
-        SURFACE_TYPE => PBUFFER_BIT,
+        SURFACE_TYPE => PBUFFER_BIT | WINDOW_BIT,
         RENDERABLE_TYPE | CONFORMANT => OPENGL_BIT,
         COLOR_BUFFER_TYPE => RGB_BUFFER,
         MAX_PBUFFER_WIDTH | MAX_PBUFFER_HEIGHT => 16384,
@@ -81,7 +81,15 @@ entry! {
             if config as usize != CONFIG {
                 return fail(r, BAD_CONFIG, FALSE);
             }
-            match config_attrib(attrib) {
+            let native_visual = || {
+                // SAFETY: the display the program gave eglGetDisplay is live (EGL's contract).
+                (r.egl_native_display != 0).then(|| unsafe {
+                    crate::glx::x11::true_colour_visual(r.egl_native_display as *mut c_void, 0)
+                        .map_or(0, |v| v.visualid as i32)
+                })
+            };
+            let v = if attrib == NATIVE_VISUAL_ID { native_visual().or(Some(0)) } else { config_attrib(attrib) };
+            match v {
                 // SAFETY: room for one EGLint (EGL's contract).
                 Some(v) => unsafe { crate::ffi::write(out, &[v]); TRUE },
                 None => fail(r, BAD_ATTRIBUTE, FALSE),
@@ -138,10 +146,11 @@ entry! {
     fn eglGetCurrentDisplay() -> *mut c_void {
         with_registry(|r| if r.current.is_some() { DISPLAY as *mut c_void } else { std::ptr::null_mut() })
     }
-    fn eglGetCurrentSurface(_which: i32) -> *mut c_void {
-        // Surfaces are not tracked per context; EGL_NO_SURFACE is right for surfaceless.
-        report_once("eglGetCurrentSurface: returns EGL_NO_SURFACE (not tracked)");
-        std::ptr::null_mut()
+    fn eglGetCurrentSurface(which: i32) -> *mut c_void {
+        with_registry(|r| {
+            let (draw, read) = r.egl_current_surfaces;
+            (if which == DRAW { draw } else { read }) as *mut c_void
+        })
     }
     fn eglSwapInterval(_dpy: *mut c_void, _interval: i32) -> u32 {
         TRUE
@@ -161,13 +170,20 @@ entry! {
         with_registry(|r| r.current = None);
         TRUE
     }
-    fn eglCreateWindowSurface(_dpy: *mut c_void, _config: *mut c_void, _win: usize, _attribs: *const i32) -> *mut c_void {
-        report_once("eglCreateWindowSurface: window surfaces are not implemented (use a pbuffer or surfaceless)");
-        with_registry(|r| fail(r, BAD_NATIVE_WINDOW, std::ptr::null_mut()))
+    fn eglCreateWindowSurface(dpy: *mut c_void, config: *mut c_void, win: usize, _attribs: *const i32) -> *mut c_void {
+        super::window::create_surface(dpy, config, win as std::ffi::c_ulong)
     }
-    fn eglCreatePlatformWindowSurface(_dpy: *mut c_void, _config: *mut c_void, _win: *mut c_void, _attribs: *const isize) -> *mut c_void {
-        report_once("eglCreatePlatformWindowSurface: window surfaces are not implemented");
-        with_registry(|r| fail(r, BAD_NATIVE_WINDOW, std::ptr::null_mut()))
+    fn eglCreatePlatformWindowSurface(dpy: *mut c_void, config: *mut c_void, win: *mut c_void, _attribs: *const isize) -> *mut c_void {
+        // EGL_KHR_platform_x11: the native window is a pointer to the Window XID.
+        // SAFETY: EGL's contract: NULL or a pointer to one Window.
+        match unsafe { crate::ffi::read(win.cast::<std::ffi::c_ulong>().cast_const(), 1) } {
+            Some(w) => super::window::create_surface(dpy, config, w[0]),
+            None => with_registry(|r| fail(r, BAD_NATIVE_WINDOW, std::ptr::null_mut())),
+        }
+    }
+    fn eglCreatePlatformWindowSurfaceEXT(dpy: *mut c_void, config: *mut c_void, win: *mut c_void, _attribs: *const i32) -> *mut c_void {
+        // SAFETY: as eglCreatePlatformWindowSurface (the attributes are not read).
+        unsafe { eglCreatePlatformWindowSurface(dpy, config, win, std::ptr::null()) }
     }
 }
 

@@ -58,8 +58,14 @@ fn null(c: &mut crate::Ctx, name: &str) {
 
 exports! { procs;
     glGetError() -> u32 = gl::NO_ERROR => |c| c.take_error();
-    glFinish() => |c| c.gl.finish();
-    glFlush() => |c| c.gl.flush();
+    glFinish() => |c| {
+        c.gl.finish();
+        c.update_pixmap();
+    };
+    glFlush() => |c| {
+        c.gl.flush();
+        c.update_pixmap();
+    };
     glEnable(cap: u32) => |c| c.gl.enable(cap);
     glDisable(cap: u32) => |c| c.gl.disable(cap);
     glIsEnabled(cap: u32) -> u8 = 0 => |c| u8::from(c.gl.is_enabled(cap));

@@ -1,6 +1,6 @@
 //! The exported GLX entry points (see the parent module for what they support).
 
-use std::ffi::{c_char, c_int, c_ulong, c_void};
+use std::ffi::{c_char, c_int, c_uint, c_ulong, c_void};
 
 use super::{attribs, config_value, satisfies, tok, x11};
 use crate::current::{report_once, with_registry};
@@ -151,7 +151,7 @@ entry! {
         unsafe { super::make_current(dpy, drawable, ctx) }
     }
     fn glXMakeContextCurrent(dpy: *mut c_void, draw: c_ulong, read: c_ulong, ctx: *mut c_void) -> c_int {
-        if draw != read {
+        if draw != read && read != 0 {
             report_once("glXMakeContextCurrent: different draw and read drawables are not supported");
             return 0;
         }
@@ -171,18 +171,46 @@ entry! {
     fn glXQueryDrawable(dpy: *mut c_void, drawable: c_ulong, attrib: c_int, value: *mut c_int) -> () {
         const WIDTH: c_int = 0x801D;
         const HEIGHT: c_int = 0x801E;
+        const PRESERVED_CONTENTS: c_int = 0x801B;
+        const LARGEST_PBUFFER: c_int = 0x801C;
+        const FBCONFIG_ID: c_int = 0x8013;
         const SWAP_INTERVAL: c_int = 0x20F1;
         const MAX_SWAP_INTERVAL: c_int = 0x20F2;
         // SAFETY: GLX's contract: a live display.
-        let size = unsafe { x11::size(dpy, drawable) }.unwrap_or((0, 0));
+        let size = unsafe { super::drawable_size(dpy, drawable) }.unwrap_or((0, 0));
         let v = match attrib {
             WIDTH => size.0 as c_int,
             HEIGHT => size.1 as c_int,
-            SWAP_INTERVAL | MAX_SWAP_INTERVAL => 1,
+            SWAP_INTERVAL | MAX_SWAP_INTERVAL | PRESERVED_CONTENTS | FBCONFIG_ID => 1,
+            LARGEST_PBUFFER => 0,
             _ => return report_once(&format!("glXQueryDrawable: attribute 0x{attrib:04X} is not supported")),
         };
         // SAFETY: room for one value.
         unsafe { ffi::write(value, &[v]) }
+    }
+    fn glXCreatePbuffer(_dpy: *mut c_void, _cfg: *mut c_void, list: *const c_int) -> c_ulong {
+        // SAFETY: GLX's contract (None-terminated).
+        super::create_pbuffer(&unsafe { attribs(list, false) })
+    }
+    fn glXCreateGLXPbufferSGIX(_dpy: *mut c_void, _cfg: *mut c_void, w: c_uint, h: c_uint, _list: *const c_int) -> c_ulong {
+        super::create_pbuffer(&[(0x8041, w.min(1 << 30) as c_int), (0x8040, h.min(1 << 30) as c_int)])
+    }
+    fn glXDestroyPbuffer(_dpy: *mut c_void, pbuf: c_ulong) -> () {
+        super::destroy_offscreen(pbuf)
+    }
+    fn glXCreateGLXPixmap(dpy: *mut c_void, _vis: *mut c_void, pixmap: c_ulong) -> c_ulong {
+        // SAFETY: GLX's contract: a live display.
+        unsafe { super::create_pixmap(dpy, pixmap) }
+    }
+    fn glXCreatePixmap(dpy: *mut c_void, _cfg: *mut c_void, pixmap: c_ulong, _list: *const c_int) -> c_ulong {
+        // SAFETY: GLX's contract: a live display.
+        unsafe { super::create_pixmap(dpy, pixmap) }
+    }
+    fn glXDestroyGLXPixmap(_dpy: *mut c_void, pixmap: c_ulong) -> () {
+        super::destroy_offscreen(pixmap)
+    }
+    fn glXDestroyPixmap(_dpy: *mut c_void, pixmap: c_ulong) -> () {
+        super::destroy_offscreen(pixmap)
     }
     fn glXIsDirect(_dpy: *mut c_void, _ctx: *mut c_void) -> c_int {
         1
@@ -197,10 +225,18 @@ entry! {
         with_registry(|r| r.glx_drawable.1 as *mut c_void)
     }
     fn glXWaitGL() -> c_int {
-        crate::current::with_ctx("glXWaitGL", (), |c| ffvk::Gl::finish(&mut c.gl));
+        crate::current::with_ctx("glXWaitGL", (), |c| {
+            ffvk::Gl::finish(&mut c.gl);
+            c.update_pixmap();
+        });
         0
     }
     fn glXWaitX() -> c_int {
+        let dpy = with_registry(|r| r.glx_drawable.1);
+        if dpy != 0 {
+            // SAFETY: the current display is live while a context is current on it.
+            unsafe { x11::sync(dpy as *mut c_void) };
+        }
         0
     }
     fn glXSwapIntervalEXT(_dpy: *mut c_void, _drawable: c_ulong, interval: c_int) -> c_int {

@@ -71,9 +71,49 @@ struct Xcb {
     _libs: (libloading::Library, libloading::Library),
 }
 
+type CreateImage = unsafe extern "C" fn(
+    *mut c_void,
+    *mut c_void,
+    c_uint,
+    c_int,
+    c_int,
+    *mut u8,
+    c_uint,
+    c_uint,
+    c_int,
+    c_int,
+) -> *mut c_void;
+type PutImage = unsafe extern "C" fn(
+    *mut c_void,
+    c_ulong,
+    *mut c_void,
+    *mut c_void,
+    c_int,
+    c_int,
+    c_int,
+    c_int,
+    c_uint,
+    c_uint,
+) -> c_int;
+type CreateGc = unsafe extern "C" fn(*mut c_void, c_ulong, c_ulong, *mut c_void) -> *mut c_void;
+type FreeGc = unsafe extern "C" fn(*mut c_void, *mut c_void) -> c_int;
+type Free = unsafe extern "C" fn(*mut c_void) -> c_int;
+type Sync = unsafe extern "C" fn(*mut c_void, c_int) -> c_int;
+
+/// What writing a pixmap takes.
+struct Images {
+    create_image: CreateImage,
+    put_image: PutImage,
+    create_gc: CreateGc,
+    free_gc: FreeGc,
+    free: Free,
+    sync: Sync,
+}
+
 struct Xlib {
     match_visual_info: MatchVisualInfo,
     get_geometry: GetGeometry,
+    images: Option<Images>,
     xcb: Option<Xcb>,
     _lib: libloading::Library,
 }
@@ -87,6 +127,16 @@ fn xlib() -> Option<&'static Xlib> {
             let lib = libloading::Library::new("libX11.so.6").ok()?;
             let match_visual_info = *lib.get::<MatchVisualInfo>(b"XMatchVisualInfo\0").ok()?;
             let get_geometry = *lib.get::<GetGeometry>(b"XGetGeometry\0").ok()?;
+            let images = (|| {
+                Some(Images {
+                    create_image: *lib.get::<CreateImage>(b"XCreateImage\0").ok()?,
+                    put_image: *lib.get::<PutImage>(b"XPutImage\0").ok()?,
+                    create_gc: *lib.get::<CreateGc>(b"XCreateGC\0").ok()?,
+                    free_gc: *lib.get::<FreeGc>(b"XFreeGC\0").ok()?,
+                    free: *lib.get::<Free>(b"XFree\0").ok()?,
+                    sync: *lib.get::<Sync>(b"XSync\0").ok()?,
+                })
+            })();
             let xcb = (|| {
                 let x11_xcb = libloading::Library::new("libX11-xcb.so.1").ok()?;
                 let xcb = libloading::Library::new("libxcb.so.1").ok()?;
@@ -97,7 +147,7 @@ fn xlib() -> Option<&'static Xlib> {
                     _libs: (x11_xcb, xcb),
                 })
             })();
-            Some(Xlib { match_visual_info, get_geometry, xcb, _lib: lib })
+            Some(Xlib { match_visual_info, get_geometry, images, xcb, _lib: lib })
         }
     })
     .as_ref()
@@ -122,13 +172,78 @@ pub unsafe fn true_colour_visual(dpy: *mut c_void, screen: c_int) -> Option<XVis
 /// # Safety
 /// `dpy` is a live `Display*`.
 pub unsafe fn size(dpy: *mut c_void, drawable: c_ulong) -> Option<(u32, u32)> {
+    // SAFETY: the caller's contract.
+    unsafe { geometry(dpy, drawable) }.map(|g| (g.0, g.1))
+}
+
+/// XSync(dpy, False): the X server has done every request sent so far (glXWaitX).
+///
+/// # Safety
+/// `dpy` is a live `Display*`.
+pub unsafe fn sync(dpy: *mut c_void) {
+    if let Some(i) = xlib().and_then(|x| x.images.as_ref()) {
+        // SAFETY: the caller's contract.
+        unsafe { (i.sync)(dpy, 0) };
+    }
+}
+
+/// Writes bottom-first RGBA8 `rgba` (`w`×`h`) into a 24- or 32-bit TrueColor pixmap;
+/// false when the pixmap is of another kind or Xlib lacks the calls.
+///
+/// # Safety
+/// `dpy` is a live `Display*` and `pixmap` a drawable on it.
+pub unsafe fn put_rgba(dpy: *mut c_void, pixmap: c_ulong, w: u32, h: u32, rgba: &[u8]) -> bool {
+    let Some(i) = xlib().and_then(|x| x.images.as_ref()) else { return false };
+    // SAFETY: the caller's contract.
+    let (Some((pw, ph, depth)), Some(vi)) = (unsafe { geometry(dpy, pixmap) }, unsafe { true_colour_visual(dpy, 0) })
+    else {
+        return false;
+    };
+    let (w, h) = (w.min(pw), h.min(ph));
+    if !(depth == 24 || depth == 32) || rgba.len() < (w * h * 4) as usize || w == 0 || h == 0 {
+        return false;
+    }
+    // Top-first 32-bit pixels in the visual's channel positions (its masks; BGRX on
+    // every little-endian server).
+    let shift = |mask: c_ulong| mask.trailing_zeros();
+    let (rs, gs, bs) = (shift(vi.red_mask), shift(vi.green_mask), shift(vi.blue_mask));
+    let mut data: Vec<u8> = Vec::with_capacity((w * h * 4) as usize);
+    for y in (0..h as usize).rev() {
+        for px in rgba[y * w as usize * 4..(y + 1) * w as usize * 4].chunks_exact(4) {
+            let v = (u32::from(px[0]) << rs) | (u32::from(px[1]) << gs) | (u32::from(px[2]) << bs);
+            data.extend_from_slice(&v.to_ne_bytes());
+        }
+    }
+    const Z_PIXMAP: c_int = 2;
+    // SAFETY: live display (caller); the image describes `data`, which outlives the
+    // XPutImage call; the XImage struct (not `data`) is released with XFree.
+    unsafe {
+        let image = (i.create_image)(dpy, vi.visual, depth, Z_PIXMAP, 0, data.as_mut_ptr(), w, h, 32, 0);
+        if image.is_null() {
+            return false;
+        }
+        let gc = (i.create_gc)(dpy, pixmap, 0, std::ptr::null_mut());
+        (i.put_image)(dpy, pixmap, gc, image, 0, 0, 0, 0, w, h);
+        (i.free_gc)(dpy, gc);
+        (i.free)(image);
+        // The image's memory is ours: the request must be sent before it is dropped.
+        (i.sync)(dpy, 0);
+    }
+    true
+}
+
+/// The drawable's size and depth.
+///
+/// # Safety
+/// `dpy` is a live `Display*`.
+unsafe fn geometry(dpy: *mut c_void, drawable: c_ulong) -> Option<(u32, u32, u32)> {
     let x = xlib()?;
     let (mut root, mut px, mut py, mut w, mut h, mut border, mut depth) = (0, 0, 0, 0, 0, 0, 0);
     // SAFETY: live display (caller); every out-pointer is a local.
     let ok = unsafe {
         (x.get_geometry)(dpy, drawable, &mut root, &mut px, &mut py, &mut w, &mut h, &mut border, &mut depth)
     };
-    (ok != 0).then_some((w, h))
+    (ok != 0).then_some((w, h, depth))
 }
 
 /// A drawable-size query in flight: sent with [`request_size`], answered by [`SizeRequest::reply`].

@@ -98,7 +98,12 @@ fn command(exe: &Path, lib: Lib) -> Command {
 /// Runs the GLX program `name` under a fresh Xvfb (xvfb-run -a) with `args`; None (with
 /// a loud note) without Xvfb locally; under CI a missing Xvfb fails.
 pub fn run_glx(name: &str, lib: Lib, args: &[&Path]) -> Option<std::process::Output> {
-    let exe = build_with(name, &["-lGL", "-lX11", "-lm"])?;
+    run_x11(name, &["-lGL", "-lX11", "-lm"], lib, args)
+}
+
+/// As [`run_glx`], the program linked with `libs`.
+pub fn run_x11(name: &str, libs: &[&str], lib: Lib, args: &[&Path]) -> Option<std::process::Output> {
+    let exe = build_with(name, libs)?;
     if Command::new("xvfb-run").arg("--help").output().is_err() {
         assert!(std::env::var_os("CI").is_none(), "CI: xvfb-run (package xvfb) is missing: GLX tests cannot run");
         eprintln!("\n*** NOTE: no xvfb-run: ffvk-libgl GLX test `{name}` SKIPPED ***\n");
