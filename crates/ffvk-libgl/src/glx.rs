@@ -19,6 +19,7 @@ use crate::current::{destroy, report_once, with_registry, Ctx, Slot};
 
 mod entry;
 pub(crate) mod x11;
+mod xfont;
 
 pub use entry::procs;
 

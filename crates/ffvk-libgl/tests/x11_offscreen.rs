@@ -65,3 +65,9 @@ fn egl_window_surface_presents() {
     compare("egl_window: ffvk shown vs read", &ffvk[1], &ffvk[0]);
     compare("egl_window: llvmpipe shown vs read", &mesa[1], &mesa[0]);
 }
+
+/// glXUseXFont: the X server's "fixed" font as glBitmap lists, drawn with glCallLists.
+#[test]
+fn glx_use_x_font_text() {
+    judge("glx_xfont", GLX, &["text"]);
+}

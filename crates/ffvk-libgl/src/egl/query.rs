@@ -19,12 +19,18 @@ pub fn config_satisfies(attrib: i32, v: i32) -> bool {
         STENCIL_SIZE => v <= 8,
         SAMPLES | SAMPLE_BUFFERS => v <= 0,
         SURFACE_TYPE => v & !(PBUFFER_BIT | WINDOW_BIT) == 0,
-        RENDERABLE_TYPE | CONFORMANT => v & !OPENGL_BIT == 0,
+        RENDERABLE_TYPE | CONFORMANT => v & !RENDERABLE == 0,
         CONFIG_ID => v == CONFIG as i32,
         COLOR_BUFFER_TYPE => v == RGB_BUFFER,
         _ => true,
     }
 }
+
+/// The config's EGL_RENDERABLE_TYPE: desktop GL, and the OpenGL ES 1.x bit, because
+/// programs such as Debian's xscreensaver GL hacks choose their config by
+/// EGL_OPENGL_ES_BIT and then bind EGL_OPENGL_API for a GL 1.3 context (Mesa's configs
+/// carry both bits). ES contexts themselves are refused (eglBindAPI).
+const RENDERABLE: i32 = OPENGL_BIT | 0x0001;
 
 /// Why a context with these attributes cannot be made, if it cannot.
 pub fn context_refusal(asked: &[(i64, i64)]) -> Option<String> {
@@ -50,7 +56,7 @@ fn config_attrib(attrib: i32) -> Option<i32> {
         CONFIG_CAVEAT => NONE,
         CONFIG_ID => CONFIG as i32,
         SURFACE_TYPE => PBUFFER_BIT | WINDOW_BIT,
-        RENDERABLE_TYPE | CONFORMANT => OPENGL_BIT,
+        RENDERABLE_TYPE | CONFORMANT => RENDERABLE,
         COLOR_BUFFER_TYPE => RGB_BUFFER,
         MAX_PBUFFER_WIDTH | MAX_PBUFFER_HEIGHT => 16384,
         MAX_PBUFFER_PIXELS => 16384 * 16384,
@@ -196,6 +202,7 @@ mod tests {
         assert!(config_satisfies(DEPTH_SIZE, 24) && !config_satisfies(DEPTH_SIZE, 32));
         assert!(config_satisfies(STENCIL_SIZE, 8) && !config_satisfies(STENCIL_SIZE, 16));
         assert!(config_satisfies(RENDERABLE_TYPE, OPENGL_BIT) && !config_satisfies(RENDERABLE_TYPE, 0x40));
+        assert!(config_satisfies(RENDERABLE_TYPE, 0x1) && !config_satisfies(RENDERABLE_TYPE, 0x4));
         assert!(config_satisfies(SAMPLES, -1));
         let v = |maj, min| vec![(i64::from(CONTEXT_MAJOR_VERSION), maj), (i64::from(CONTEXT_MINOR_VERSION), min)];
         assert!(context_refusal(&v(2, 1)).is_none());

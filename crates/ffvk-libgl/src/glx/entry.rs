@@ -212,6 +212,13 @@ entry! {
     fn glXDestroyPixmap(_dpy: *mut c_void, pixmap: c_ulong) -> () {
         super::destroy_offscreen(pixmap)
     }
+    fn glXUseXFont(font: c_ulong, first: c_int, count: c_int, list_base: c_int) -> () {
+        let dpy = with_registry(|r| r.glx_drawable.1) as *mut c_void;
+        crate::current::with_ctx("glXUseXFont", (), |c| {
+            // SAFETY: the display the context is current on is live (GLX's contract).
+            unsafe { super::xfont::use_x_font(c, dpy, font, first, count, list_base) }
+        })
+    }
     fn glXIsDirect(_dpy: *mut c_void, _ctx: *mut c_void) -> c_int {
         1
     }
