@@ -2,6 +2,8 @@
 //! programs (tests/c) run under Xvfb on ffvk's library (validation on) and on Mesa's
 //! llvmpipe; their images must meet the project bar and ffvk must report nothing.
 
+// Shared with c_programs.rs; this binary uses part of it.
+#[allow(dead_code)]
 mod harness;
 
 use std::path::PathBuf;
