@@ -123,3 +123,38 @@ impl<B: Backend> GlContext<B> {
         self.backend.read_rgba8(&mut self.list, [0, 0, w as i32, h as i32]).ok()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::consts as gl;
+    use crate::Gl;
+
+    /// Two contexts over one group: objects are seen by both, state is each one's own, and
+    /// swapping back restores the first context's state.
+    #[test]
+    fn objects_shared_state_private() {
+        let mut ctx = GlContext::new(NullBackend);
+        ctx.enable(gl::LIGHTING);
+        ctx.clear_color(0.5, 0.0, 0.0, 1.0);
+        let tex = ctx.gen_textures(1)[0];
+        ctx.bind_texture(gl::TEXTURE_2D, tex);
+        let list = ctx.gen_lists(1);
+        ctx.new_list(list, gl::COMPILE);
+        ctx.end_list();
+        // Context B, current for the first time: GL's initial state.
+        let mut other = PrivateState::initial(16, 16);
+        ctx.swap_private(&mut other);
+        assert!(!ctx.is_enabled(gl::LIGHTING));
+        assert_eq!(ctx.get_float_v(gl::COLOR_CLEAR_VALUE), vec![0.0; 4]);
+        assert_eq!(ctx.get_integer_v(gl::TEXTURE_BINDING_2D), vec![0]);
+        assert!(ctx.is_texture(tex) && ctx.is_list(list));
+        ctx.disable(gl::CULL_FACE);
+        // Back to A.
+        ctx.swap_private(&mut other);
+        assert!(ctx.is_enabled(gl::LIGHTING));
+        assert_eq!(ctx.get_float_v(gl::COLOR_CLEAR_VALUE), vec![0.5, 0.0, 0.0, 1.0]);
+        assert_eq!(ctx.get_integer_v(gl::TEXTURE_BINDING_2D), vec![tex as i32]);
+        assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    }
+}
