@@ -104,7 +104,7 @@ entry! {
     }
     fn eglQueryString(dpy: *mut c_void, name: i32) -> *const u8 {
         let s: &'static [u8] = match (dpy.is_null(), name) {
-            (true, EXTENSIONS) => b"EGL_EXT_client_extensions EGL_EXT_platform_base EGL_MESA_platform_surfaceless\0",
+            (true, EXTENSIONS) => b"EGL_EXT_client_extensions EGL_EXT_platform_base EGL_KHR_platform_x11 EGL_EXT_platform_x11 EGL_MESA_platform_surfaceless\0",
             (true, VERSION) => b"1.5\0",
             (false, EXTENSIONS) => b"EGL_KHR_create_context EGL_KHR_surfaceless_context\0",
             (false, VERSION) => b"1.5 ffvk\0",
