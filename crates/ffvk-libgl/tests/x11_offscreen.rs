@@ -58,7 +58,8 @@ fn glx_shared_contexts_on_a_pbuffer() {
 }
 
 /// eglCreateWindowSurface on an X window (EGL_PLATFORM_X11_KHR): eglSwapBuffers presents;
-/// the window shows the frame read back before the swap, on both libraries.
+/// the window shows the frame read back before the swap, on both libraries; a context
+/// created with the first as its share context sees its texture and keeps its own state.
 #[test]
 fn egl_window_surface_presents() {
     let Some((ffvk, mesa)) = judge("egl_window", &["-lEGL", "-lGL", "-lX11", "-lm"], &["read", "shown"]) else {

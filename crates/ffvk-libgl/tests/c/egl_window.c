@@ -1,7 +1,8 @@
 /* EGL on X11: eglGetPlatformDisplay(EGL_PLATFORM_X11_KHR, Display*), a window config,
  * eglCreateWindowSurface on a 160x120 X window, 4 frames presented with eglSwapBuffers.
  * The last frame is read with glReadPixels before its swap (argv[1]) and what the
- * window shows after it with XGetImage (argv[2]). Run under Xvfb. */
+ * window shows after it with XGetImage (argv[2]). Then a second context shares the first's
+ * texture (eglCreateContext with a share context) with its own state. Run under Xvfb. */
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
@@ -59,6 +60,17 @@ int main(int argc, char **argv) {
     }
     eglWaitGL();
     write_x_drawable(x, win, w, h, argv[2]);
+    /* A second context sharing the first's objects, on the same surface: the texture is
+     * shared, the clear colour is its own. */
+    EGLContext ctx2 = eglCreateContext(dpy, cfg, ctx, NULL);
+    if (ctx2 == EGL_NO_CONTEXT || !eglMakeCurrent(dpy, surf, surf, ctx2)) fail("shared eglCreateContext");
+    GLfloat cc[4];
+    glGetFloatv(GL_COLOR_CLEAR_VALUE, cc);
+    if (!glIsTexture(t) || cc[0] != 0 || cc[1] != 0) fail("shared context: texture not shared or state not its own");
+    if (!eglMakeCurrent(dpy, surf, surf, ctx)) fail("eglMakeCurrent back");
+    glGetFloatv(GL_COLOR_CLEAR_VALUE, cc);
+    if (cc[1] < 0.19f || cc[1] > 0.21f) fail("first context lost its clear colour");
+    eglDestroyContext(dpy, ctx2);
     eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroySurface(dpy, surf);
     eglDestroyContext(dpy, ctx);
