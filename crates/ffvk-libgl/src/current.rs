@@ -382,6 +382,23 @@ pub fn with_ctx_quiet(f: impl FnOnce(&mut Ctx)) {
 mod tests {
     use super::*;
 
+    /// Share groups outlive their first context: destroying it hands the group's slot to
+    /// the next member; an unknown share context is refused.
+    #[test]
+    fn share_group_handles() {
+        let mut r = Registry::default();
+        let a = r.new_context(0).unwrap();
+        let b = r.new_context(a).unwrap();
+        let c = r.new_context(b).unwrap();
+        assert_eq!((r.root(b), r.root(c)), (a, a), "a share context's group, not the context itself");
+        assert!(r.new_context(0xdead).is_none());
+        assert!(r.remove_context(a).is_none(), "b and c still use the group");
+        assert!(matches!(r.contexts.get(&b), Some(Slot::Pending)));
+        assert_eq!(r.root(c), b);
+        assert!(r.remove_context(c).is_none() && r.remove_context(b).is_none());
+        assert!(r.contexts.is_empty());
+    }
+
     /// A panic inside a GL call is caught (it must never unwind into C), the call returns
     /// its fallback, GL_INVALID_OPERATION is recorded, and the context stays usable.
     #[test]
