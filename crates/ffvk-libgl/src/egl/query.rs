@@ -3,7 +3,7 @@
 use std::ffi::c_void;
 
 use super::*;
-use crate::current::{report_once, with_registry};
+use crate::current::with_registry;
 
 /// Whether the one config satisfies `attrib >= value` (or the exact/bitmask rules EGL
 /// defines for the non-size attributes). Unknown attributes are ignored.
@@ -18,13 +18,19 @@ pub fn config_satisfies(attrib: i32, v: i32) -> bool {
         DEPTH_SIZE => v <= 24,
         STENCIL_SIZE => v <= 8,
         SAMPLES | SAMPLE_BUFFERS => v <= 0,
-        SURFACE_TYPE => v & !PBUFFER_BIT == 0,
-        RENDERABLE_TYPE | CONFORMANT => v & !OPENGL_BIT == 0,
+        SURFACE_TYPE => v & !(PBUFFER_BIT | WINDOW_BIT) == 0,
+        RENDERABLE_TYPE | CONFORMANT => v & !RENDERABLE == 0,
         CONFIG_ID => v == CONFIG as i32,
         COLOR_BUFFER_TYPE => v == RGB_BUFFER,
         _ => true,
     }
 }
+
+/// The config's EGL_RENDERABLE_TYPE: desktop GL, and the OpenGL ES 1.x bit, because
+/// programs such as Debian's xscreensaver GL hacks choose their config by
+/// EGL_OPENGL_ES_BIT and then bind EGL_OPENGL_API for a GL 1.3 context (Mesa's configs
+/// carry both bits). ES contexts themselves are refused (eglBindAPI).
+const RENDERABLE: i32 = OPENGL_BIT | 0x0001;
 
 /// Why a context with these attributes cannot be made, if it cannot.
 pub fn context_refusal(asked: &[(i64, i64)]) -> Option<String> {
@@ -49,8 +55,8 @@ fn config_attrib(attrib: i32) -> Option<i32> {
         SAMPLES | SAMPLE_BUFFERS | NATIVE_RENDERABLE => 0,
         CONFIG_CAVEAT => NONE,
         CONFIG_ID => CONFIG as i32,
-        SURFACE_TYPE => PBUFFER_BIT,
-        RENDERABLE_TYPE | CONFORMANT => OPENGL_BIT,
+        SURFACE_TYPE => PBUFFER_BIT | WINDOW_BIT,
+        RENDERABLE_TYPE | CONFORMANT => RENDERABLE,
         COLOR_BUFFER_TYPE => RGB_BUFFER,
         MAX_PBUFFER_WIDTH | MAX_PBUFFER_HEIGHT => 16384,
         MAX_PBUFFER_PIXELS => 16384 * 16384,
@@ -81,7 +87,15 @@ entry! {
             if config as usize != CONFIG {
                 return fail(r, BAD_CONFIG, FALSE);
             }
-            match config_attrib(attrib) {
+            let native_visual = || {
+                // SAFETY: the display the program gave eglGetDisplay is live (EGL's contract).
+                (r.egl_native_display != 0).then(|| unsafe {
+                    crate::glx::x11::true_colour_visual(r.egl_native_display as *mut c_void, 0)
+                        .map_or(0, |v| v.visualid as i32)
+                })
+            };
+            let v = if attrib == NATIVE_VISUAL_ID { native_visual().or(Some(0)) } else { config_attrib(attrib) };
+            match v {
                 // SAFETY: room for one EGLint (EGL's contract).
                 Some(v) => unsafe { crate::ffi::write(out, &[v]); TRUE },
                 None => fail(r, BAD_ATTRIBUTE, FALSE),
@@ -90,7 +104,7 @@ entry! {
     }
     fn eglQueryString(dpy: *mut c_void, name: i32) -> *const u8 {
         let s: &'static [u8] = match (dpy.is_null(), name) {
-            (true, EXTENSIONS) => b"EGL_EXT_client_extensions EGL_EXT_platform_base EGL_MESA_platform_surfaceless\0",
+            (true, EXTENSIONS) => b"EGL_EXT_client_extensions EGL_EXT_platform_base EGL_KHR_platform_x11 EGL_EXT_platform_x11 EGL_MESA_platform_surfaceless\0",
             (true, VERSION) => b"1.5\0",
             (false, EXTENSIONS) => b"EGL_KHR_create_context EGL_KHR_surfaceless_context\0",
             (false, VERSION) => b"1.5 ffvk\0",
@@ -138,10 +152,11 @@ entry! {
     fn eglGetCurrentDisplay() -> *mut c_void {
         with_registry(|r| if r.current.is_some() { DISPLAY as *mut c_void } else { std::ptr::null_mut() })
     }
-    fn eglGetCurrentSurface(_which: i32) -> *mut c_void {
-        // Surfaces are not tracked per context; EGL_NO_SURFACE is right for surfaceless.
-        report_once("eglGetCurrentSurface: returns EGL_NO_SURFACE (not tracked)");
-        std::ptr::null_mut()
+    fn eglGetCurrentSurface(which: i32) -> *mut c_void {
+        with_registry(|r| {
+            let (draw, read) = r.egl_current_surfaces;
+            (if which == DRAW { draw } else { read }) as *mut c_void
+        })
     }
     fn eglSwapInterval(_dpy: *mut c_void, _interval: i32) -> u32 {
         TRUE
@@ -161,13 +176,20 @@ entry! {
         with_registry(|r| r.current = None);
         TRUE
     }
-    fn eglCreateWindowSurface(_dpy: *mut c_void, _config: *mut c_void, _win: usize, _attribs: *const i32) -> *mut c_void {
-        report_once("eglCreateWindowSurface: window surfaces are not implemented (use a pbuffer or surfaceless)");
-        with_registry(|r| fail(r, BAD_NATIVE_WINDOW, std::ptr::null_mut()))
+    fn eglCreateWindowSurface(dpy: *mut c_void, config: *mut c_void, win: usize, _attribs: *const i32) -> *mut c_void {
+        super::window::create_surface(dpy, config, win as std::ffi::c_ulong)
     }
-    fn eglCreatePlatformWindowSurface(_dpy: *mut c_void, _config: *mut c_void, _win: *mut c_void, _attribs: *const isize) -> *mut c_void {
-        report_once("eglCreatePlatformWindowSurface: window surfaces are not implemented");
-        with_registry(|r| fail(r, BAD_NATIVE_WINDOW, std::ptr::null_mut()))
+    fn eglCreatePlatformWindowSurface(dpy: *mut c_void, config: *mut c_void, win: *mut c_void, _attribs: *const isize) -> *mut c_void {
+        // EGL_KHR_platform_x11: the native window is a pointer to the Window XID.
+        // SAFETY: EGL's contract: NULL or a pointer to one Window.
+        match unsafe { crate::ffi::read(win.cast::<std::ffi::c_ulong>().cast_const(), 1) } {
+            Some(w) => super::window::create_surface(dpy, config, w[0]),
+            None => with_registry(|r| fail(r, BAD_NATIVE_WINDOW, std::ptr::null_mut())),
+        }
+    }
+    fn eglCreatePlatformWindowSurfaceEXT(dpy: *mut c_void, config: *mut c_void, win: *mut c_void, _attribs: *const i32) -> *mut c_void {
+        // SAFETY: as eglCreatePlatformWindowSurface (the attributes are not read).
+        unsafe { eglCreatePlatformWindowSurface(dpy, config, win, std::ptr::null()) }
     }
 }
 
@@ -180,6 +202,7 @@ mod tests {
         assert!(config_satisfies(DEPTH_SIZE, 24) && !config_satisfies(DEPTH_SIZE, 32));
         assert!(config_satisfies(STENCIL_SIZE, 8) && !config_satisfies(STENCIL_SIZE, 16));
         assert!(config_satisfies(RENDERABLE_TYPE, OPENGL_BIT) && !config_satisfies(RENDERABLE_TYPE, 0x40));
+        assert!(config_satisfies(RENDERABLE_TYPE, 0x1) && !config_satisfies(RENDERABLE_TYPE, 0x4));
         assert!(config_satisfies(SAMPLES, -1));
         let v = |maj, min| vec![(i64::from(CONTEXT_MAJOR_VERSION), maj), (i64::from(CONTEXT_MINOR_VERSION), min)];
         assert!(context_refusal(&v(2, 1)).is_none());
