@@ -1264,6 +1264,29 @@ pub trait Gl {
     fn edge_flag_pointer_data(&mut self, stride: i32, data: ArrayData<'_>) {
         let _ = (stride, data);
     }
+    // ---- texture and buffer queries and maps (ARB_map_buffer_range, glGetTexImage) -----
+    /// glMapBufferRange, copy-in/copy-out like [`Gl::map_buffer`]: a copy of the range's
+    /// bytes (None on error); [`Gl::unmap_buffer`] writes the program's copy back at the
+    /// range's offset when `access` has MAP_WRITE_BIT. The default maps nothing.
+    fn map_buffer_range(&mut self, target: GLenum, offset: isize, length: isize, access: GLbitfield) -> Option<Vec<u8>> {
+        let _ = (target, offset, length, access);
+        None
+    }
+    /// glFlushMappedBufferRange: `[offset, offset + length)` of the mapping (relative to its
+    /// start) reaches the store now; `mapping` = the program's copy of the whole mapping.
+    /// The default does nothing.
+    fn flush_mapped_buffer_range(&mut self, target: GLenum, offset: isize, length: isize, mapping: Option<&[u8]>) {
+        let _ = (target, offset, length, mapping);
+    }
+    /// glGetTexImage: the level image of `target` (a 1D/2D/3D target or a cube face)
+    /// packed with the PACK_* state into a new vector (empty on error or without an
+    /// image), as glReadPixels returns it. With a PIXEL_PACK_BUFFER bound, `offset` is
+    /// GL's pointer argument: the image is written into the buffer there and nothing is
+    /// returned (`offset` is ignored otherwise). The default returns nothing.
+    fn get_tex_image(&mut self, target: GLenum, level: i32, format: GLenum, ty: GLenum, offset: usize) -> Vec<u8> {
+        let _ = (target, level, format, ty, offset);
+        Vec::new()
+    }
 }
 
 /// Native-endian bytes as floats (the default pointer bodies' FLOAT path).

@@ -29,6 +29,9 @@ pub(crate) struct BufferObject {
     pub(crate) access: BufferAccess,
     /// GL_BUFFER_MAPPED.
     pub(crate) mapped: bool,
+    /// The mapping's range (GL_BUFFER_MAP_OFFSET, GL_BUFFER_MAP_LENGTH) and
+    /// GL_BUFFER_ACCESS_FLAGS (ARB_map_buffer_range; 0 while unmapped).
+    pub(crate) map: crate::maprange::MapRange,
 }
 
 impl BufferObject {
@@ -40,7 +43,13 @@ impl BufferObject {
 
 impl Default for BufferObject {
     fn default() -> Self {
-        Self { data: Vec::new(), usage: BufferUsage::StaticDraw, access: BufferAccess::ReadWrite, mapped: false }
+        Self {
+            data: Vec::new(),
+            usage: BufferUsage::StaticDraw,
+            access: BufferAccess::ReadWrite,
+            mapped: false,
+            map: crate::maprange::MapRange::default(),
+        }
     }
 }
 
@@ -66,6 +75,11 @@ impl Buffers {
         self.objects.get(&name)?.as_ref().map(|o| o.data.as_slice())
     }
 
+    /// The store of buffer `name`, writable (glGetTexImage into a pack buffer).
+    pub(crate) fn data_mut(&mut self, name: u32) -> Option<&mut Vec<u8>> {
+        self.objects.get_mut(&name)?.as_mut().map(|o| &mut o.data)
+    }
+
     /// Whether `name` is a buffer that is mapped (a draw must not read it: INVALID_OPERATION).
     pub(crate) fn is_mapped(&self, name: u32) -> bool {
         self.objects.get(&name).and_then(Option::as_ref).is_some_and(|o| o.mapped)
@@ -83,7 +97,7 @@ impl Buffers {
 
 /// The object bound to `target` for a call that needs one: INVALID_ENUM for an unknown
 /// target, INVALID_OPERATION when 0 is bound.
-fn bound<B: Backend>(ctx: &mut GlContext<B>, target: GLenum) -> Option<&mut BufferObject> {
+pub(crate) fn bound<B: Backend>(ctx: &mut GlContext<B>, target: GLenum) -> Option<&mut BufferObject> {
     let Ok(t) = BufferTarget::try_from(target) else {
         ctx.set_error(gl::INVALID_ENUM);
         return None;
@@ -196,6 +210,7 @@ pub(crate) fn data<B: Backend>(
     // GL 2.1 §2.9.1: glBufferData on a mapped buffer unmaps it first.
     o.mapped = false;
     o.access = BufferAccess::ReadWrite;
+    o.map = crate::maprange::MapRange::default();
     o.data = store;
     if let Some(d) = data {
         o.data.copy_from_slice(&d[..size]);
@@ -204,12 +219,21 @@ pub(crate) fn data<B: Backend>(
 }
 
 /// The range `[offset, offset + len)` of the bound store for a sub-data call, with GL's
-/// errors (INVALID_VALUE outside the store, INVALID_OPERATION while mapped).
-fn range<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, offset: isize, len: isize) -> Option<&mut [u8]> {
+/// errors (INVALID_VALUE outside the store, INVALID_OPERATION while mapped — for a write,
+/// as Mesa, only while the mapping overlaps the range).
+fn range<B: Backend>(
+    ctx: &mut GlContext<B>,
+    target: GLenum,
+    offset: isize,
+    len: isize,
+    write: bool,
+) -> Option<&mut [u8]> {
     // Mesa's order: target, bound, then the range.
     let o = bound(ctx, target)?;
     let size = o.data.len();
-    let mapped = o.mapped;
+    let (m, end) = (o.map, offset.saturating_add(len).max(0) as usize);
+    let apart = write && (end <= m.offset || offset.max(0) as usize >= m.offset + m.length);
+    let mapped = o.mapped && !apart;
     if offset < 0 || len < 0 {
         ctx.set_error(gl::INVALID_VALUE);
         return None;
@@ -244,7 +268,7 @@ pub(crate) fn sub_data<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, offse
         return;
     }
     let len = isize::try_from(data.len()).unwrap_or(isize::MAX);
-    if let Some(dst) = range(ctx, target, offset, len) {
+    if let Some(dst) = range(ctx, target, offset, len, true) {
         dst.copy_from_slice(data);
     }
 }
@@ -254,7 +278,7 @@ pub(crate) fn get_sub_data<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, o
     if ctx.in_begin() {
         return Vec::new();
     }
-    range(ctx, target, offset, size).map(|s| s.to_vec()).unwrap_or_default()
+    range(ctx, target, offset, size, false).map(|s| s.to_vec()).unwrap_or_default()
 }
 
 /// glMapBuffer: a copy of the store (see the module docs).
@@ -274,6 +298,7 @@ pub(crate) fn map<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, access: GL
     }
     o.mapped = true;
     o.access = access;
+    o.map = crate::maprange::MapRange::whole(access, o.data.len());
     Some(o.data.clone())
 }
 
@@ -289,15 +314,15 @@ pub(crate) fn unmap<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, written:
         return false;
     }
     o.mapped = false;
-    let writes = o.access != BufferAccess::ReadOnly;
-    if let (true, Some(w)) = (writes, written) {
-        let n = w.len().min(o.data.len());
-        o.data[..n].copy_from_slice(&w[..n]);
-        if w.len() != o.data.len() {
-            let len = o.data.len();
+    let map = std::mem::take(&mut o.map);
+    if let (true, Some(w)) = (map.writes(), written) {
+        let n = w.len().min(map.length);
+        o.data[map.offset..map.offset + n].copy_from_slice(&w[..n]);
+        if w.len() != map.length {
             ctx.report(format_args!(
-                "glUnmapBuffer: {} bytes written back into a mapping of {len}; the rest is unchanged",
-                w.len()
+                "glUnmapBuffer: {} bytes written back into a mapping of {}; the rest is unchanged",
+                w.len(),
+                map.length
             ));
         }
     }
@@ -322,5 +347,8 @@ pub(crate) fn parameter<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, pnam
         BufferParam::Usage => o.usage.gl() as i32,
         BufferParam::Access => o.access.gl() as i32,
         BufferParam::Mapped => i32::from(o.mapped),
+        BufferParam::AccessFlags => o.map.flags as i32,
+        BufferParam::MapOffset => i32::try_from(o.map.offset).unwrap_or(i32::MAX),
+        BufferParam::MapLength => i32::try_from(o.map.length).unwrap_or(i32::MAX),
     }
 }

@@ -39,6 +39,21 @@ pub trait Backend {
     /// Executes pending work, then reads `[x, y, w, h]` of the colour buffer as RGBA8,
     /// rows bottom-first (GL order). The rectangle lies inside the framebuffer.
     fn read_rgba8(&mut self, list: &mut CommandList, rect: [i32; 4]) -> Result<Vec<u8>, BackendError>;
+    /// Reads `level`, `layer` (cube face or 3D slice) of texture `id` after everything in
+    /// `list`: `size` RGBA8 texels, bottom row first (glGetTexImage). None = the backend
+    /// holds no such colour image; the default executes `list` and reads none.
+    fn read_texture(
+        &mut self,
+        list: &mut CommandList,
+        id: u64,
+        level: u32,
+        layer: u32,
+        size: (u32, u32),
+    ) -> Result<Option<Vec<u8>>, BackendError> {
+        let _ = (id, level, layer, size);
+        self.execute(list)?;
+        Ok(None)
+    }
     /// Executes pending work and waits for the device.
     fn finish(&mut self, list: &mut CommandList) -> Result<(), BackendError>;
     /// Size of the default framebuffer.
@@ -58,6 +73,17 @@ pub trait Backend {
 pub struct NullBackend;
 
 impl Backend for NullBackend {
+    fn read_texture(
+        &mut self,
+        list: &mut CommandList,
+        _id: u64,
+        _level: u32,
+        _layer: u32,
+        (w, h): (u32, u32),
+    ) -> Result<Option<Vec<u8>>, BackendError> {
+        self.execute(list)?;
+        Ok(Some(vec![0; w as usize * h as usize * 4]))
+    }
     fn execute(&mut self, list: &mut CommandList) -> Result<(), BackendError> {
         *list = CommandList::default();
         Ok(())

@@ -1219,4 +1219,15 @@ impl<B: Backend> Gl for GlContext<B> {
     fn get_map_iv(&mut self, target: GLenum, query: GLenum) -> Vec<i32> {
         crate::eval::get_map(self, target, query).ints()
     }
+
+    // ---- texapi: buffer ranges, texture queries ----------------------------------------
+    fn map_buffer_range(&mut self, target: GLenum, offset: isize, length: isize, access: GLbitfield) -> Option<Vec<u8>> {
+        crate::maprange::map_range(self, target, offset, length, access)
+    }
+    fn flush_mapped_buffer_range(&mut self, target: GLenum, offset: isize, length: isize, mapping: Option<&[u8]>) {
+        crate::maprange::flush_range(self, target, offset, length, mapping)
+    }
+    fn get_tex_image(&mut self, target: GLenum, level: i32, format: GLenum, ty: GLenum, offset: usize) -> Vec<u8> {
+        crate::getteximage::get_tex_image(self, target, level, format, ty, offset)
+    }
 }

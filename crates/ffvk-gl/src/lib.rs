@@ -80,6 +80,9 @@ mod index;
 mod rasterpos;
 mod residency;
 mod statemore;
+mod maprange;
+mod getteximage;
+pub mod pack;
 
 pub use api::{ArrayData, GLbitfield, GLenum, Gl};
 pub use context::{Backend, BackendError, GlContext, NullBackend};

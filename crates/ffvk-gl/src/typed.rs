@@ -1144,6 +1144,37 @@ pub trait TypedGl: Gl {
     fn push_client_attribs(&mut self, mask: ClientAttribMask) {
         self.push_client_attrib(mask.gl());
     }
+
+    // ---- buffer ranges and texture images (texapi) -------------------------------------
+    /// glMapBufferRange (copy-in/copy-out, see [`Gl::map_buffer_range`]). INVALID_VALUE /
+    /// INVALID_OPERATION remain for a range outside the store or contradicting bits.
+    fn map_range(&mut self, target: BufferTarget, offset: usize, length: usize, access: MapAccess) -> Option<Vec<u8>> {
+        let p = |v: usize| isize::try_from(v).unwrap_or(isize::MAX);
+        self.map_buffer_range(target.gl(), p(offset), p(length), access.gl())
+    }
+
+    /// glFlushMappedBufferRange of `[offset, offset + length)` of the mapping `mapping`.
+    fn flush_range(&mut self, target: BufferTarget, offset: usize, length: usize, mapping: &[u8]) {
+        let p = |v: usize| isize::try_from(v).unwrap_or(isize::MAX);
+        self.flush_mapped_buffer_range(target.gl(), p(offset), p(length), Some(mapping))
+    }
+
+    /// glGetTexImage of `level` of the texture bound to `target` (for a cube map, of
+    /// `face`; a cube map without a face is GL's INVALID_ENUM) into client memory.
+    fn tex_image_of(
+        &mut self,
+        target: TextureTarget,
+        face: Option<CubeFace>,
+        level: u8,
+        format: PixelFormat,
+        ty: PixelType,
+    ) -> Vec<u8> {
+        let t = match (target, face) {
+            (TextureTarget::CubeMap, Some(f)) => f.gl(),
+            (t, _) => t.gl(),
+        };
+        self.get_tex_image(t, i32::from(level), format.gl(), ty.gl(), 0)
+    }
 }
 
 impl<G: Gl + ?Sized> TypedGl for G {}

@@ -33,7 +33,7 @@ macro_rules! stubs {
 }
 
 stubs! {
-    glGetTexImage glCreateShader glShaderSource
+    glCreateShader glShaderSource
     glCompileShader glGetShaderiv glGetShaderInfoLog glDeleteShader glCreateProgram
     glAttachShader glLinkProgram glGetProgramiv glGetProgramInfoLog glUseProgram glDeleteProgram
     glGetUniformLocation glGetAttribLocation glBindAttribLocation glUniform1i glUniform1f

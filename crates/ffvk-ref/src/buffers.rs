@@ -149,12 +149,13 @@ impl RefGl {
         if let Some(w) = written {
             let mut p: *mut c_void = std::ptr::null_mut();
             let mapped = self.buffer_param(target, c::BUFFER_MAPPED) != 0;
-            let access = self.buffer_param(target, c::BUFFER_ACCESS) as u32;
-            let n = self.buffer_param(target, c::BUFFER_SIZE).max(0) as usize;
+            // The mapping's own length and flags: glMapBufferRange maps part of the store.
+            let writes = self.buffer_param(target, c::BUFFER_ACCESS_FLAGS) as u32 & c::MAP_WRITE_BIT != 0;
+            let n = self.buffer_param(target, c::BUFFER_MAP_LENGTH).max(0) as usize;
             let g = self.current();
             // SAFETY: context current; GL writes one pointer.
             unsafe { g.GetBufferPointerv(target, c::BUFFER_MAP_POINTER, (&mut p as *mut *mut c_void).cast_const()) };
-            if mapped && access != c::READ_ONLY && !p.is_null() {
+            if mapped && writes && !p.is_null() {
                 let k = w.len().min(n);
                 // SAFETY: GL mapped `n` writable bytes at `p`; `k` <= `n`.
                 unsafe { std::ptr::copy_nonoverlapping(w.as_ptr(), p.cast::<u8>(), k) };

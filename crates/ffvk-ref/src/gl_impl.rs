@@ -572,6 +572,15 @@ impl Gl for RefGl {
     fn unmap_buffer(&mut self, target: GLenum, written: Option<&[u8]>) -> bool {
         self.unmap_buffer_impl(target, written)
     }
+    fn map_buffer_range(&mut self, target: GLenum, offset: isize, length: isize, access: GLbitfield) -> Option<Vec<u8>> {
+        self.map_buffer_range_impl(target, offset, length, access)
+    }
+    fn flush_mapped_buffer_range(&mut self, target: GLenum, offset: isize, length: isize, mapping: Option<&[u8]>) {
+        self.flush_mapped_buffer_range_impl(target, offset, length, mapping)
+    }
+    fn get_tex_image(&mut self, target: GLenum, level: i32, format: GLenum, ty: GLenum, offset: usize) -> Vec<u8> {
+        self.get_tex_image_impl(target, level, format, ty, offset)
+    }
     fn get_buffer_parameter_i(&mut self, target: GLenum, pname: GLenum) -> i32 {
         self.buffer_param(target, pname)
     }

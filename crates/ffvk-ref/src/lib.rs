@@ -35,6 +35,7 @@ mod select;
 mod state;
 mod statemore;
 mod tex3d;
+mod texapi;
 
 pub use error::{RefError, REQUIRED_PACKAGES};
 pub use ref_gl::{Driver, RefGl};

@@ -19,6 +19,7 @@ mod present;
 mod queries;
 mod stream;
 mod target;
+mod texread;
 mod textures;
 mod transfer;
 mod worker;
@@ -275,6 +276,18 @@ impl Backend for Renderer {
     fn read_rgba8(&mut self, list: &mut CommandList, rect: [i32; 4]) -> Result<Vec<u8>, BackendError> {
         self.record(list)?;
         Ok(self.read_back(rect)?)
+    }
+
+    fn read_texture(
+        &mut self,
+        list: &mut CommandList,
+        id: u64,
+        level: u32,
+        layer: u32,
+        size: (u32, u32),
+    ) -> Result<Option<Vec<u8>>, BackendError> {
+        self.record(list)?;
+        Ok(self.read_texture_back(id, level, layer, size)?)
     }
 
     fn finish(&mut self, list: &mut CommandList) -> Result<(), BackendError> {

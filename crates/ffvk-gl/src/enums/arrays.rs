@@ -66,6 +66,12 @@ gl_enum! {
         Access = gl::BUFFER_ACCESS,
         /// GL_BUFFER_MAPPED.
         Mapped = gl::BUFFER_MAPPED,
+        /// GL_BUFFER_ACCESS_FLAGS (ARB_map_buffer_range).
+        AccessFlags = gl::BUFFER_ACCESS_FLAGS,
+        /// GL_BUFFER_MAP_OFFSET (ARB_map_buffer_range).
+        MapOffset = gl::BUFFER_MAP_OFFSET,
+        /// GL_BUFFER_MAP_LENGTH (ARB_map_buffer_range).
+        MapLength = gl::BUFFER_MAP_LENGTH,
     }
 }
 

@@ -410,3 +410,21 @@ gl_bits! {
         CLIENT_VERTEX_ARRAY_BIT = gl::CLIENT_VERTEX_ARRAY_BIT,
     }
 }
+
+gl_bits! {
+    /// glMapBufferRange's access bits (ARB_map_buffer_range).
+    MapAccess {
+        /// GL_MAP_READ_BIT.
+        MAP_READ_BIT = gl::MAP_READ_BIT,
+        /// GL_MAP_WRITE_BIT.
+        MAP_WRITE_BIT = gl::MAP_WRITE_BIT,
+        /// GL_MAP_INVALIDATE_RANGE_BIT.
+        MAP_INVALIDATE_RANGE_BIT = gl::MAP_INVALIDATE_RANGE_BIT,
+        /// GL_MAP_INVALIDATE_BUFFER_BIT.
+        MAP_INVALIDATE_BUFFER_BIT = gl::MAP_INVALIDATE_BUFFER_BIT,
+        /// GL_MAP_FLUSH_EXPLICIT_BIT.
+        MAP_FLUSH_EXPLICIT_BIT = gl::MAP_FLUSH_EXPLICIT_BIT,
+        /// GL_MAP_UNSYNCHRONIZED_BIT.
+        MAP_UNSYNCHRONIZED_BIT = gl::MAP_UNSYNCHRONIZED_BIT,
+    }
+}

@@ -82,6 +82,27 @@ fn map(c: &mut Ctx, target: u32, access: u32) -> *mut c_void {
     }
 }
 
+fn map_range(c: &mut Ctx, target: u32, offset: isize, length: isize, access: u32) -> *mut c_void {
+    match c.gl.map_buffer_range(target, offset, length, access) {
+        Some(mut v) => {
+            let p = v.as_mut_ptr().cast::<c_void>();
+            c.maps.retain(|(t, _)| *t != target);
+            // As glMapBuffer: the heap block stays put while `maps` grows.
+            c.maps.push((target, v));
+            p
+        }
+        None => std::ptr::null_mut(),
+    }
+}
+
+fn flush_range(c: &mut Ctx, target: u32, offset: isize, length: isize) {
+    let i = c.maps.iter().position(|(t, _)| *t == target);
+    let m = i.map(|i| c.maps.swap_remove(i));
+    c.gl.flush_mapped_buffer_range(target, offset, length, m.as_ref().map(|(_, v)| v.as_slice()));
+    // The program keeps writing through the same pointer until glUnmapBuffer.
+    c.maps.extend(m);
+}
+
 fn unmap(c: &mut Ctx, target: u32) -> u8 {
     let i = c.maps.iter().position(|(t, _)| *t == target);
     let m = i.map(|i| c.maps.swap_remove(i));
@@ -208,6 +229,8 @@ exports! { procs;
     glMapBuffer(target: u32, access: u32) -> *mut c_void = std::ptr::null_mut() => |c| map(c, target, access);
     glMapBufferARB(target: u32, access: u32) -> *mut c_void = std::ptr::null_mut() => |c| map(c, target, access);
     glUnmapBuffer(target: u32) -> u8 = 0 => |c| unmap(c, target);
+    glMapBufferRange(target: u32, offset: isize, length: isize, access: u32) -> *mut c_void = std::ptr::null_mut() => |c| map_range(c, target, offset, length, access);
+    glFlushMappedBufferRange(target: u32, offset: isize, length: isize) => |c| flush_range(c, target, offset, length);
     glUnmapBufferARB(target: u32) -> u8 = 0 => |c| unmap(c, target);
     glGetBufferParameteriv(target: u32, pname: u32, out: *mut i32) => |c| param(c, target, pname, out);
     glGetBufferParameterivARB(target: u32, pname: u32, out: *mut i32) => |c| param(c, target, pname, out);

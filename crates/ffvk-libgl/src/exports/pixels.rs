@@ -28,6 +28,17 @@ fn read_pixels(c: &mut Ctx, x: i32, y: i32, w: i32, h: i32, format: u32, ty: u32
     unsafe { ffi::write(out.cast::<u8>(), &data[..data.len().min(room)]) }
 }
 
+fn get_tex_image(c: &mut Ctx, target: u32, level: i32, format: u32, ty: u32, out: *mut c_void) {
+    // With a PIXEL_PACK_BUFFER bound `out` is an offset and ffvk-gl writes the buffer.
+    let data = c.gl.get_tex_image(target, level, format, ty, out as usize);
+    if c.arrays.pack_buffer != 0 || out.is_null() || data.is_empty() {
+        return;
+    }
+    // SAFETY: GL's contract: `out` has room for the image the pack state describes, which
+    // is what `data` holds.
+    unsafe { ffi::write(out.cast::<u8>(), &data) }
+}
+
 fn draw_pixels(c: &mut Ctx, w: i32, h: i32, format: u32, ty: u32, p: *const c_void) {
     let n = match (usize::try_from(w), usize::try_from(h)) {
         (Ok(w), Ok(h)) => image_size(&c.unpack, w, h, format, ty).unwrap_or(0),
@@ -104,6 +115,7 @@ fn call_lists(c: &mut Ctx, n: i32, ty: u32, p: *const c_void) {
 exports! { procs;
     glReadPixels(x: i32, y: i32, w: i32, h: i32, format: u32, ty: u32, out: *mut c_void) => |c| read_pixels(c, x, y, w, h, format, ty, out);
     glDrawPixels(w: i32, h: i32, format: u32, ty: u32, p: *const c_void) => |c| draw_pixels(c, w, h, format, ty, p);
+    glGetTexImage(target: u32, level: i32, format: u32, ty: u32, out: *mut c_void) => |c| get_tex_image(c, target, level, format, ty, out);
     glRasterPos2i(x: i32, y: i32) => |c| c.gl.raster_pos3f(x as f32, y as f32, 0.0);
     glRasterPos2f(x: f32, y: f32) => |c| c.gl.raster_pos3f(x, y, 0.0);
     glRasterPos2d(x: f64, y: f64) => |c| c.gl.raster_pos3f(x as f32, y as f32, 0.0);

@@ -155,7 +155,7 @@ exports! { procs;
     glActiveTexture(unit: u32) => |c| c.gl.active_texture(unit);
     glActiveTextureARB(unit: u32) => |c| c.gl.active_texture(unit);
     glPixelStorei(pname: u32, v: i32) => |c| pixel_store(c, pname, v);
-    glPixelStoref(pname: u32, v: f32) => |c| pixel_store(c, pname, v as i32);
+    glPixelStoref(pname: u32, v: f32) => |c| pixel_store(c, pname, v.round() as i32); // Mesa rounds (IROUND)
     glTexImage2D(target: u32, level: i32, internal: i32, w: i32, h: i32, border: i32, format: u32, ty: u32, p: *const c_void) => |c| {
         // SAFETY: GL's contract, see `image`.
         let px = unsafe { image(c, w, h, format, ty, p) };

@@ -2,7 +2,8 @@
 //!
 //! apitrace records what a program writes into a mapped buffer as fake `memcpy` calls
 //! between glMapBuffer and glUnmapBuffer, addressed by the traced mapping's pointer:
-//! [`memcpy`] applies them to the mapping's copy, which glUnmapBuffer hands back.
+//! [`memcpy`] applies them to the mapping's copy, which glUnmapBuffer hands back
+//! (glMapBufferRange's mappings too: the traced pointer is the range's start).
 
 use ffvk_gl::{consts as gl, GLenum, Gl};
 
@@ -88,6 +89,18 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             let i = st.buffers.maps.iter().position(|m| m.target == target);
             let m = i.map(|i| st.buffers.maps.swap_remove(i));
             g.unmap_buffer(target, m.as_ref().map(|m| m.bytes.as_slice()));
+        }
+        "glMapBufferRange" => {
+            let (target, offset, length, access) = (a.u(0)?, a.i64(1)? as isize, a.i64(2)? as isize, a.u(3)?);
+            if let (Some(bytes), Some(traced)) = (g.map_buffer_range(target, offset, length, access), a.ret_handle()) {
+                st.buffers.maps.retain(|m| m.target != target);
+                st.buffers.maps.push(Mapping { target, traced, bytes });
+            }
+        }
+        "glFlushMappedBufferRange" => {
+            let (target, offset, length) = (a.u(0)?, a.i64(1)? as isize, a.i64(2)? as isize);
+            let m = st.buffers.maps.iter().find(|m| m.target == target);
+            g.flush_mapped_buffer_range(target, offset, length, m.map(|m| m.bytes.as_slice()));
         }
         "glGetBufferSubData" | "glGetBufferPointerv" => return Ok(Some(Outcome::Harmless)),
         _ => return Ok(None),

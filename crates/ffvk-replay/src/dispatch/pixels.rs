@@ -55,6 +55,14 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             g.pixel_map_usv(a.u(0)?, a.i(1)?, &v)
         }
         "glCopyPixels" => g.copy_pixels(a.i(0)?, a.i(1)?, a.i(2)?, a.i(3)?, a.u(4)?),
+        "glGetTexImage" => {
+            // The image went to the program's memory (or, as here, into a bound pack
+            // buffer at the pointer's offset); running it keeps errors and buffer
+            // contents the same as the program's.
+            let (target, level, format, ty) = (a.u(0)?, a.i(1)?, a.u(2)?, a.u(3)?);
+            let offset = a.handle(4).or_else(|_| a.i64(4).map(|v| v as u64)).unwrap_or(0);
+            let _ = g.get_tex_image(target, level, format, ty, usize::try_from(offset).unwrap_or(usize::MAX));
+        }
         "glReadPixels" => {
             // The result went to the program's memory; reading keeps ffvk's
             // error state and synchronisation the same as the program's.

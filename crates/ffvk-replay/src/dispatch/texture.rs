@@ -66,7 +66,8 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             g.active_texture(unit);
         }
         "glPixelStorei" | "glPixelStoref" => {
-            let (pname, param) = (a.u(0)?, a.d(1)? as i32);
+            // Mesa's glPixelStoref rounds to the nearest integer (IROUND), not toward 0.
+            let (pname, param) = (a.u(0)?, a.d(1)?.round() as i32);
             if (gl::PACK_SWAP_BYTES..=gl::PACK_ALIGNMENT).contains(&pname) {
                 st.pack_store.insert(pname, param);
             }
