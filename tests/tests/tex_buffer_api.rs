@@ -413,3 +413,81 @@ fn round_trip_scene(read_back: bool) -> impl Fn(&mut dyn Gl) {
 fn texture_round_trip_through_get_tex_image_draws_as_real_gl() {
     judge("get_tex_image_round_trip", W, H, Tolerance::DEFAULT, &round_trip_scene(true), &round_trip_scene(false));
 }
+
+#[test]
+fn tex_storage_errors_state_and_images_match_real_gl() {
+    parity("tex storage", &|g| {
+        let t = g.gen_textures(4);
+        let lp = |g: &mut dyn Gl, target: u32, what: &str| {
+            let v: Vec<i32> = (0..4)
+                .map(|l| g.get_tex_level_parameter_i(target, l, gl::TEXTURE_WIDTH) * 1000 + g.get_tex_level_parameter_i(target, l, gl::TEXTURE_HEIGHT))
+                .collect();
+            let imm = [gl::TEXTURE_IMMUTABLE_FORMAT, gl::TEXTURE_IMMUTABLE_LEVELS].map(|p| g.get_tex_parameter_iv(target, p));
+            log(format!("{what}: levels {v:?} immutable {imm:?}"));
+        };
+        g.bind_texture(gl::TEXTURE_2D, 0);
+        g.tex_storage_2d(gl::TEXTURE_2D, 1, gl::RGBA8, 4, 4);
+        e(g, "texture 0");
+        g.bind_texture(gl::TEXTURE_2D, t[0]);
+        lp(g, gl::TEXTURE_2D, "before");
+        for (what, target, levels, internal, w, h) in [
+            ("bad target", gl::TEXTURE_3D, 1, gl::RGBA8, 4, 4),
+            ("unsized format", gl::TEXTURE_2D, 1, gl::RGBA, 4, 4),
+            ("bad format", gl::TEXTURE_2D, 1, 0x1234, 4, 4),
+            ("zero width", gl::TEXTURE_2D, 1, gl::RGBA8, 0, 4),
+            ("zero levels", gl::TEXTURE_2D, 0, gl::RGBA8, 4, 4),
+            ("too many levels for the size", gl::TEXTURE_2D, 4, gl::RGBA8, 4, 4),
+            ("levels beyond the maximum", gl::TEXTURE_2D, 16, gl::RGBA8, 4, 4),
+            ("zero levels and bad format", gl::TEXTURE_2D, 0, 0x1234, 4, 4),
+            ("too big", gl::TEXTURE_2D, 1, gl::RGBA8, 1 << 20, 4),
+        ] {
+            g.tex_storage_2d(target, levels, internal, w, h);
+            e(g, what);
+        }
+        g.tex_image_2d(gl::TEXTURE_2D, 2, gl::RGBA as i32, 4, 4, 0, gl::RGBA, gl::UNSIGNED_BYTE, None);
+        g.tex_storage_2d(gl::TEXTURE_2D, 3, gl::RGBA8, 8, 4);
+        e(g, "storage 8x4, 3 levels");
+        lp(g, gl::TEXTURE_2D, "after");
+        g.tex_storage_2d(gl::TEXTURE_2D, 1, gl::RGBA8, 8, 4);
+        e(g, "storage again");
+        g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 8, 4, 0, gl::RGBA, gl::UNSIGNED_BYTE, None);
+        e(g, "glTexImage2D of an immutable texture");
+        g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, -1, 4, 0, gl::RGBA, gl::UNSIGNED_BYTE, None);
+        e(g, "glTexImage2D with a bad size of an immutable texture");
+        g.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA, 0, 0, 8, 4, 0);
+        e(g, "glCopyTexImage2D of an immutable texture");
+        g.tex_sub_image_2d(gl::TEXTURE_2D, 1, 0, 0, 4, 2, gl::RGBA, gl::UNSIGNED_BYTE, &texels(4, 2, 1, 4));
+        e(g, "glTexSubImage2D of a level");
+        read_all(g, "storage", gl::TEXTURE_2D, 1, &[(gl::RGBA, gl::UNSIGNED_BYTE)]);
+        g.generate_mipmap(gl::TEXTURE_2D);
+        e(g, "glGenerateMipmap");
+        // 1D, 3D, cube maps, a sized luminance format and the proxies.
+        g.bind_texture(gl::TEXTURE_1D, t[1]);
+        g.tex_storage_1d(gl::TEXTURE_1D, 3, gl::LUMINANCE8, 8);
+        e(g, "1d");
+        lp(g, gl::TEXTURE_1D, "1d");
+        g.tex_storage_1d(gl::TEXTURE_2D, 1, gl::RGBA8, 8);
+        e(g, "1d with a 2d target");
+        g.bind_texture(gl::TEXTURE_3D, t[2]);
+        g.tex_storage_3d(gl::TEXTURE_3D, 2, gl::RGB8, 4, 4, 2);
+        e(g, "3d");
+        lp(g, gl::TEXTURE_3D, "3d");
+        log(format!("3d depth of level 1: {}", g.get_tex_level_parameter_i(gl::TEXTURE_3D, 1, gl::TEXTURE_DEPTH)));
+        g.bind_texture(gl::TEXTURE_CUBE_MAP, t[3]);
+        g.tex_storage_2d(gl::TEXTURE_CUBE_MAP, 2, gl::RGBA8, 4, 8);
+        e(g, "cube not square");
+        g.tex_storage_2d(gl::TEXTURE_CUBE_MAP, 2, gl::RGBA8, 4, 4);
+        e(g, "cube");
+        lp(g, gl::TEXTURE_CUBE_MAP_NEGATIVE_Z, "cube -z");
+        g.tex_storage_2d(gl::PROXY_TEXTURE_2D, 2, gl::RGBA8, 16, 16);
+        e(g, "proxy");
+        lp(g, gl::PROXY_TEXTURE_2D, "proxy");
+        g.tex_storage_2d(gl::PROXY_TEXTURE_2D, 1, gl::RGBA8, 1 << 20, 16);
+        e(g, "proxy too big");
+        lp(g, gl::PROXY_TEXTURE_2D, "proxy too big");
+        g.delete_textures(&t);
+        let t = g.gen_textures(1);
+        g.bind_texture(gl::TEXTURE_2D, t[0]);
+        lp(g, gl::TEXTURE_2D, "new object");
+    });
+}

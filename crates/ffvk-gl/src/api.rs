@@ -1287,6 +1287,27 @@ pub trait Gl {
         let _ = (target, level, format, ty, offset);
         Vec::new()
     }
+    /// glTexStorage1D (ARB_texture_storage): `levels` levels of `width`, immutable. The
+    /// default does nothing.
+    fn tex_storage_1d(&mut self, target: GLenum, levels: i32, internal_format: GLenum, width: i32) {
+        let _ = (target, levels, internal_format, width);
+    }
+    /// glTexStorage2D (2D and cube-map targets). The default does nothing.
+    fn tex_storage_2d(&mut self, target: GLenum, levels: i32, internal_format: GLenum, width: i32, height: i32) {
+        let _ = (target, levels, internal_format, width, height);
+    }
+    /// glTexStorage3D. The default does nothing.
+    fn tex_storage_3d(
+        &mut self,
+        target: GLenum,
+        levels: i32,
+        internal_format: GLenum,
+        width: i32,
+        height: i32,
+        depth: i32,
+    ) {
+        let _ = (target, levels, internal_format, width, height, depth);
+    }
 }
 
 /// Native-endian bytes as floats (the default pointer bodies' FLOAT path).

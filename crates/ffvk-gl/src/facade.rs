@@ -1230,4 +1230,13 @@ impl<B: Backend> Gl for GlContext<B> {
     fn get_tex_image(&mut self, target: GLenum, level: i32, format: GLenum, ty: GLenum, offset: usize) -> Vec<u8> {
         crate::getteximage::get_tex_image(self, target, level, format, ty, offset)
     }
+    fn tex_storage_1d(&mut self, target: GLenum, levels: i32, internal_format: GLenum, width: i32) {
+        crate::texstorage::tex_storage(self, 1, target, levels, internal_format, (width, 1, 1))
+    }
+    fn tex_storage_2d(&mut self, target: GLenum, levels: i32, internal_format: GLenum, width: i32, height: i32) {
+        crate::texstorage::tex_storage(self, 2, target, levels, internal_format, (width, height, 1))
+    }
+    fn tex_storage_3d(&mut self, target: GLenum, levels: i32, internal: GLenum, width: i32, height: i32, depth: i32) {
+        crate::texstorage::tex_storage(self, 3, target, levels, internal, (width, height, depth))
+    }
 }

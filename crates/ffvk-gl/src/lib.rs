@@ -82,6 +82,7 @@ mod residency;
 mod statemore;
 mod maprange;
 mod getteximage;
+mod texstorage;
 pub mod pack;
 
 pub use api::{ArrayData, GLbitfield, GLenum, Gl};

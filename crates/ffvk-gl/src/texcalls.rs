@@ -266,6 +266,11 @@ pub(crate) fn define_level<B: Backend>(
     lvl: Option<Level>,
 ) -> Option<u64> {
     let obj = active_object(ctx, t)?;
+    // Mesa's last glTexImage check: an immutable (glTexStorage) object takes no new images.
+    if obj.immutable_levels > 0 {
+        ctx.set_error_why(gl::INVALID_OPERATION, format_args!("the texture is immutable (glTexStorage)"));
+        return None;
+    }
     let before = obj.chain_anchor();
     obj.faces[face][level] = lvl;
     let after = obj.chain_anchor();

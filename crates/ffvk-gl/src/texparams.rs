@@ -277,7 +277,7 @@ pub(crate) fn get_tex_parameter<B: Backend>(ctx: &mut GlContext<B>, target: GLen
         return None;
     }
     let obj = TexTarget::from_gl(target).and_then(|t| ctx.bound_object(ctx.textures.active, t));
-    let Some((p, priority)) = obj.map(|o| (o.params, o.priority)) else {
+    let Some((p, priority, immutable)) = obj.map(|o| (o.params, o.priority, o.immutable_levels)) else {
         ctx.set_error_why(gl::INVALID_ENUM, format_args!("target {} is not a texture target", label(target)));
         return None;
     };
@@ -298,6 +298,8 @@ pub(crate) fn get_tex_parameter<B: Backend>(ctx: &mut GlContext<B>, target: GLen
         gl::GENERATE_MIPMAP => int(i32::from(p.generate_mipmap)),
         gl::TEXTURE_PRIORITY => Some(Queried::Color(vec![priority])),
         gl::TEXTURE_RESIDENT => int(1),
+        gl::TEXTURE_IMMUTABLE_FORMAT => int(i32::from(immutable > 0)),
+        gl::TEXTURE_IMMUTABLE_LEVELS => int(immutable as i32),
         _ => None,
     };
     if v.is_none() {

@@ -212,6 +212,9 @@ pub struct TextureObject {
     pub polycube: Option<crate::polycube::PolycubeParams>,
     /// GL_TEXTURE_PRIORITY (state only: every texture stays resident; `residency.rs`).
     pub priority: f32,
+    /// GL_TEXTURE_IMMUTABLE_LEVELS: the level count glTexStorage gave (0 = mutable;
+    /// TEXTURE_IMMUTABLE_FORMAT is whether it is set). `texstorage.rs`.
+    pub immutable_levels: u32,
 }
 
 /// The level range a complete texture samples.
@@ -232,7 +235,15 @@ pub struct Completeness {
 impl TextureObject {
     /// A fresh object without a kind.
     pub fn new(id: u64) -> Self {
-        Self { id, target: None, faces: Vec::new(), params: TexParams::default(), polycube: None, priority: 1.0 }
+        Self {
+            id,
+            target: None,
+            faces: Vec::new(),
+            params: TexParams::default(),
+            polycube: None,
+            priority: 1.0,
+            immutable_levels: 0,
+        }
     }
 
     /// Fixes the kind at first bind.

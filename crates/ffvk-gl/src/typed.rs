@@ -1175,6 +1175,22 @@ pub trait TypedGl: Gl {
         };
         self.get_tex_image(t, i32::from(level), format.gl(), ty.gl(), 0)
     }
+
+    /// glTexStorage1D of TEXTURE_1D. INVALID_ENUM remains for an unsized `internal`.
+    fn storage_1d(&mut self, levels: u8, internal: InternalFormat, width: u32) {
+        self.tex_storage_1d(gl::TEXTURE_1D, i32::from(levels), internal.gl(), size_param(width))
+    }
+
+    /// glTexStorage2D of TEXTURE_2D or TEXTURE_CUBE_MAP (INVALID_ENUM for the others).
+    fn storage_2d(&mut self, target: TextureTarget, levels: u8, internal: InternalFormat, width: u32, height: u32) {
+        self.tex_storage_2d(target.gl(), i32::from(levels), internal.gl(), size_param(width), size_param(height))
+    }
+
+    /// glTexStorage3D of TEXTURE_3D.
+    fn storage_3d(&mut self, levels: u8, internal: InternalFormat, size: (u32, u32, u32)) {
+        let (w, h, d) = (size_param(size.0), size_param(size.1), size_param(size.2));
+        self.tex_storage_3d(gl::TEXTURE_3D, i32::from(levels), internal.gl(), w, h, d)
+    }
 }
 
 impl<G: Gl + ?Sized> TypedGl for G {}

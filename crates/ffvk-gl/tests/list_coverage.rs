@@ -181,6 +181,24 @@ fn with_buffer(g: &mut Ctx) -> String {
     format!("{b:?}")
 }
 
+fn named_texture(g: &mut Ctx) -> String {
+    let t = g.gen_textures(1);
+    g.bind_texture(gl::TEXTURE_2D, t[0]);
+    format!("{t:?}")
+}
+
+fn named_texture_1d(g: &mut Ctx) -> String {
+    let t = g.gen_textures(1);
+    g.bind_texture(gl::TEXTURE_1D, t[0]);
+    format!("{t:?}")
+}
+
+fn named_texture_3d(g: &mut Ctx) -> String {
+    let t = g.gen_textures(1);
+    g.bind_texture(gl::TEXTURE_3D, t[0]);
+    format!("{t:?}")
+}
+
 fn mapped(g: &mut Ctx) -> String {
     with_buffer(g);
     format!("{:?}", g.map_buffer(gl::ARRAY_BUFFER, gl::READ_WRITE).map(|v| v.len()))
@@ -415,6 +433,9 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("map_buffer_range", ImmediateUnseen, with_buffer, |g| { let m = g.map_buffer_range(gl::ARRAY_BUFFER, 4, 8, gl::MAP_READ_BIT | gl::MAP_WRITE_BIT); format!("{m:?} {}", g.get_buffer_parameter_i(gl::ARRAY_BUFFER, gl::BUFFER_MAP_OFFSET)) }),
     ("flush_mapped_buffer_range", ImmediateUnseen, with_buffer, |g| { let _ = g.map_buffer_range(gl::ARRAY_BUFFER, 4, 8, gl::MAP_WRITE_BIT | gl::MAP_FLUSH_EXPLICIT_BIT); g.flush_mapped_buffer_range(gl::ARRAY_BUFFER, 2, 2, Some(&[9; 8])); format!("{:?}", g.get_buffer_parameter_i(gl::ARRAY_BUFFER, gl::BUFFER_MAPPED)) }),
     ("get_tex_image", ImmediateUnseen, textured, |g| format!("{:?}", g.get_tex_image(gl::TEXTURE_2D, 0, gl::RGBA, gl::UNSIGNED_BYTE, 0))),
+    ("tex_storage_1d", Immediate, named_texture_1d, |g| { g.tex_storage_1d(gl::TEXTURE_1D, 2, gl::RGBA8, 4); String::new() }),
+    ("tex_storage_2d", Immediate, named_texture, |g| { g.tex_storage_2d(gl::TEXTURE_2D, 3, gl::RGBA8, 4, 4); String::new() }),
+    ("tex_storage_3d", Immediate, named_texture_3d, |g| { g.tex_storage_3d(gl::TEXTURE_3D, 2, gl::RGBA8, 4, 4, 2); String::new() }),
     ("get_buffer_parameter_i", ImmediateUnseen, with_buffer, buffer_size),
     ("vertex_pointer_data", Immediate, vertex_array_on, |g| { g.vertex_pointer_data(2, gl::FLOAT, 0, ffvk_gl::ArrayData::Client(&f32_bytes(&[0.0, 0.0, 1.0, 0.0, 0.0, 1.0]))); String::new() }),
     ("normal_pointer_data", Immediate, |g| arrays_with(g, gl::NORMAL_ARRAY), |g| { g.normal_pointer_data(gl::BYTE, 0, ffvk_gl::ArrayData::Client(&[0, 0, 127, 0, 127, 0, 127, 0, 0])); String::new() }),

@@ -581,6 +581,15 @@ impl Gl for RefGl {
     fn get_tex_image(&mut self, target: GLenum, level: i32, format: GLenum, ty: GLenum, offset: usize) -> Vec<u8> {
         self.get_tex_image_impl(target, level, format, ty, offset)
     }
+    fn tex_storage_1d(&mut self, target: GLenum, levels: i32, internal_format: GLenum, width: i32) {
+        call!(self.TexStorage1D(target, levels, internal_format, width))
+    }
+    fn tex_storage_2d(&mut self, target: GLenum, levels: i32, internal_format: GLenum, width: i32, height: i32) {
+        call!(self.TexStorage2D(target, levels, internal_format, width, height))
+    }
+    fn tex_storage_3d(&mut self, target: GLenum, levels: i32, internal: GLenum, width: i32, height: i32, depth: i32) {
+        call!(self.TexStorage3D(target, levels, internal, width, height, depth))
+    }
     fn get_buffer_parameter_i(&mut self, target: GLenum, pname: GLenum) -> i32 {
         self.buffer_param(target, pname)
     }

@@ -137,6 +137,9 @@ unsafe fn params<T: Copy + Into<f64>>(pname: u32, p: *const T, int_colour: bool)
 }
 
 exports! { procs;
+    glTexStorage1D(target: u32, levels: i32, internal: u32, w: i32) => |c| c.gl.tex_storage_1d(target, levels, internal, w);
+    glTexStorage2D(target: u32, levels: i32, internal: u32, w: i32, h: i32) => |c| c.gl.tex_storage_2d(target, levels, internal, w, h);
+    glTexStorage3D(target: u32, levels: i32, internal: u32, w: i32, h: i32, d: i32) => |c| c.gl.tex_storage_3d(target, levels, internal, w, h, d);
     glGenTextures(n: i32, out: *mut u32) => |c| {
         let names = c.gl.gen_textures(n);
         // SAFETY: GL's contract: `out` has room for `n` names (ffvk returns n or none).

@@ -65,6 +65,23 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             st.active_unit = unit_index(unit);
             g.active_texture(unit);
         }
+        "glTexStorage1D" => g.tex_storage_1d(a.u(0)?, a.i(1)?, a.u(2)?, a.i(3)?),
+        "glTexStorage2D" => {
+            let (target, levels, internal, w, h) = (a.u(0)?, a.i(1)?, a.u(2)?, a.i(3)?, a.i(4)?);
+            // Framebuffer snapshots need the levels' sizes, as after glTexImage2D.
+            let faces: Vec<GLenum> = if target == gl::TEXTURE_CUBE_MAP {
+                (0..6).map(|f| gl::TEXTURE_CUBE_MAP_POSITIVE_X + f).collect()
+            } else {
+                vec![target]
+            };
+            for level in 0..levels.clamp(0, 16) {
+                for &f in &faces {
+                    note_size(st, f, level, (w >> level).max(1), (h >> level).max(1));
+                }
+            }
+            g.tex_storage_2d(target, levels, internal, w, h)
+        }
+        "glTexStorage3D" => g.tex_storage_3d(a.u(0)?, a.i(1)?, a.u(2)?, a.i(3)?, a.i(4)?, a.i(5)?),
         "glPixelStorei" | "glPixelStoref" => {
             // Mesa's glPixelStoref rounds to the nearest integer (IROUND), not toward 0.
             let (pname, param) = (a.u(0)?, a.d(1)?.round() as i32);
