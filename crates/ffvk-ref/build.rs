@@ -22,7 +22,14 @@ fn main() {
         Fallbacks::All,
         // ARB_imaging: only to call the imaging subset's entry points and measure Mesa's
         // answer (llvmpipe does not expose the extension).
-        ["GL_ARB_framebuffer_object", "GL_EXT_framebuffer_object", "GL_ARB_imaging", "GL_ARB_map_buffer_range", "GL_ARB_texture_storage", "GL_ARB_sampler_objects"],
+        [
+            "GL_ARB_framebuffer_object",
+            "GL_EXT_framebuffer_object",
+            "GL_ARB_imaging",
+            "GL_ARB_map_buffer_range",
+            "GL_ARB_texture_storage",
+            "GL_ARB_sampler_objects",
+        ],
     )
     .write_bindings(StructGenerator, &mut code)
     .expect("generating GL bindings");

@@ -114,7 +114,8 @@ fn map_buffer_range_errors_and_state_match_real_gl() {
         }
         log(format!("store: {:?}", g.get_buffer_sub_data(gl::ARRAY_BUFFER, 0, 32)));
         // Explicit flushes: errors, then a flushed sub-range reaches the store at once.
-        let m = g.map_buffer_range(gl::ARRAY_BUFFER, 16, 16, w | gl::MAP_FLUSH_EXPLICIT_BIT | gl::MAP_UNSYNCHRONIZED_BIT);
+        let m =
+            g.map_buffer_range(gl::ARRAY_BUFFER, 16, 16, w | gl::MAP_FLUSH_EXPLICIT_BIT | gl::MAP_UNSYNCHRONIZED_BIT);
         e(g, "flush-explicit map");
         if let Some(mut m) = m {
             m.iter_mut().enumerate().for_each(|(i, b)| *b = 200 + i as u8);
@@ -273,12 +274,24 @@ fn get_tex_image_targets_levels_and_pack_state_match_real_gl() {
         g.bind_texture(gl::TEXTURE_2D, t[0]);
         for (level, (w, h)) in [(8, 4), (4, 2), (2, 1), (1, 1)].into_iter().enumerate() {
             let px = texels(w, h, 1, level as u8);
-            g.tex_image_2d(gl::TEXTURE_2D, level as i32, gl::RGBA as i32, w as i32, h as i32, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&px));
+            g.tex_image_2d(
+                gl::TEXTURE_2D,
+                level as i32,
+                gl::RGBA as i32,
+                w as i32,
+                h as i32,
+                0,
+                gl::RGBA,
+                gl::UNSIGNED_BYTE,
+                Some(&px),
+            );
         }
         for level in 0..5 {
             read_all(g, "2d", gl::TEXTURE_2D, level, &[(gl::RGBA, gl::UNSIGNED_BYTE)]);
         }
-        for (pname, v) in [(gl::PACK_ALIGNMENT, 8), (gl::PACK_ROW_LENGTH, 11), (gl::PACK_SKIP_ROWS, 2), (gl::PACK_SKIP_PIXELS, 3)] {
+        for (pname, v) in
+            [(gl::PACK_ALIGNMENT, 8), (gl::PACK_ROW_LENGTH, 11), (gl::PACK_SKIP_ROWS, 2), (gl::PACK_SKIP_PIXELS, 3)]
+        {
             g.pixel_store_i(pname, v);
             read_all(g, &format!("2d pack {pname:#x}={v}"), gl::TEXTURE_2D, 1, &[(gl::RGB, gl::UNSIGNED_BYTE)]);
         }
@@ -287,14 +300,54 @@ fn get_tex_image_targets_levels_and_pack_state_match_real_gl() {
         }
         // 1D.
         g.bind_texture(gl::TEXTURE_1D, t[1]);
-        g.tex_image_1d(gl::TEXTURE_1D, 0, gl::RGBA as i32, 8, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&texels(8, 1, 1, 5)));
-        g.tex_image_1d(gl::TEXTURE_1D, 1, gl::LUMINANCE as i32, 4, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&texels(4, 1, 1, 6)));
+        g.tex_image_1d(
+            gl::TEXTURE_1D,
+            0,
+            gl::RGBA as i32,
+            8,
+            0,
+            gl::RGBA,
+            gl::UNSIGNED_BYTE,
+            Some(&texels(8, 1, 1, 5)),
+        );
+        g.tex_image_1d(
+            gl::TEXTURE_1D,
+            1,
+            gl::LUMINANCE as i32,
+            4,
+            0,
+            gl::RGBA,
+            gl::UNSIGNED_BYTE,
+            Some(&texels(4, 1, 1, 6)),
+        );
         read_all(g, "1d", gl::TEXTURE_1D, 0, &[(gl::RGBA, gl::UNSIGNED_BYTE), (gl::BGR, gl::UNSIGNED_BYTE)]);
         read_all(g, "1d", gl::TEXTURE_1D, 1, &[(gl::RGBA, gl::UNSIGNED_BYTE), (gl::LUMINANCE, gl::UNSIGNED_BYTE)]);
         // 3D: every slice, then with PACK_IMAGE_HEIGHT and PACK_SKIP_IMAGES.
         g.bind_texture(gl::TEXTURE_3D, t[2]);
-        g.tex_image_3d(gl::TEXTURE_3D, 0, gl::RGBA as i32, 4, 2, 3, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&texels(4, 2, 3, 7)));
-        g.tex_image_3d(gl::TEXTURE_3D, 1, gl::RGB as i32, 2, 1, 1, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&texels(2, 1, 1, 8)));
+        g.tex_image_3d(
+            gl::TEXTURE_3D,
+            0,
+            gl::RGBA as i32,
+            4,
+            2,
+            3,
+            0,
+            gl::RGBA,
+            gl::UNSIGNED_BYTE,
+            Some(&texels(4, 2, 3, 7)),
+        );
+        g.tex_image_3d(
+            gl::TEXTURE_3D,
+            1,
+            gl::RGB as i32,
+            2,
+            1,
+            1,
+            0,
+            gl::RGBA,
+            gl::UNSIGNED_BYTE,
+            Some(&texels(2, 1, 1, 8)),
+        );
         read_all(g, "3d", gl::TEXTURE_3D, 0, &[(gl::RGBA, gl::UNSIGNED_BYTE), (gl::RED, gl::UNSIGNED_BYTE)]);
         read_all(g, "3d", gl::TEXTURE_3D, 1, &[(gl::RGBA, gl::UNSIGNED_BYTE)]);
         g.pixel_store_i(gl::PACK_IMAGE_HEIGHT, 3);
@@ -306,7 +359,17 @@ fn get_tex_image_targets_levels_and_pack_state_match_real_gl() {
         g.bind_texture(gl::TEXTURE_CUBE_MAP, t[3]);
         for f in 0..6 {
             let px = texels(2, 2, 1, 20 + f as u8);
-            g.tex_image_2d(gl::TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, gl::RGBA as i32, 2, 2, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&px));
+            g.tex_image_2d(
+                gl::TEXTURE_CUBE_MAP_POSITIVE_X + f,
+                0,
+                gl::RGBA as i32,
+                2,
+                2,
+                0,
+                gl::RGBA,
+                gl::UNSIGNED_BYTE,
+                Some(&px),
+            );
         }
         for f in 0..6 {
             read_all(g, "cube", gl::TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, &[(gl::RGBA, gl::UNSIGNED_BYTE)]);
@@ -322,7 +385,17 @@ fn get_tex_image_errors_and_pack_buffers_match_real_gl() {
     parity("get tex image errors", &|g| {
         let t = g.gen_textures(1);
         g.bind_texture(gl::TEXTURE_2D, t[0]);
-        g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 4, 4, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&texels(4, 4, 1, 3)));
+        g.tex_image_2d(
+            gl::TEXTURE_2D,
+            0,
+            gl::RGBA as i32,
+            4,
+            4,
+            0,
+            gl::RGBA,
+            gl::UNSIGNED_BYTE,
+            Some(&texels(4, 4, 1, 3)),
+        );
         let rgba = gl::RGBA;
         let ub = gl::UNSIGNED_BYTE;
         for (what, target, level, format, ty) in [
@@ -391,8 +464,22 @@ fn round_trip_scene(read_back: bool) -> impl Fn(&mut dyn Gl) {
         ortho_window(g, W, H);
         let t = g.gen_textures(2);
         g.bind_texture(gl::TEXTURE_2D, t[0]);
-        g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 8, 8, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&texels(8, 8, 1, 9)));
-        let lum = if read_back { g.get_tex_image(gl::TEXTURE_2D, 0, gl::LUMINANCE, gl::UNSIGNED_BYTE, 0) } else { vec![128; 64] };
+        g.tex_image_2d(
+            gl::TEXTURE_2D,
+            0,
+            gl::RGBA as i32,
+            8,
+            8,
+            0,
+            gl::RGBA,
+            gl::UNSIGNED_BYTE,
+            Some(&texels(8, 8, 1, 9)),
+        );
+        let lum = if read_back {
+            g.get_tex_image(gl::TEXTURE_2D, 0, gl::LUMINANCE, gl::UNSIGNED_BYTE, 0)
+        } else {
+            vec![128; 64]
+        };
         g.bind_texture(gl::TEXTURE_2D, t[1]);
         g.tex_image_2d(gl::TEXTURE_2D, 0, gl::LUMINANCE as i32, 8, 8, 0, gl::LUMINANCE, gl::UNSIGNED_BYTE, Some(&lum));
         for tex in [t[0], t[1]] {
@@ -420,9 +507,13 @@ fn tex_storage_errors_state_and_images_match_real_gl() {
         let t = g.gen_textures(4);
         let lp = |g: &mut dyn Gl, target: u32, what: &str| {
             let v: Vec<i32> = (0..4)
-                .map(|l| g.get_tex_level_parameter_i(target, l, gl::TEXTURE_WIDTH) * 1000 + g.get_tex_level_parameter_i(target, l, gl::TEXTURE_HEIGHT))
+                .map(|l| {
+                    g.get_tex_level_parameter_i(target, l, gl::TEXTURE_WIDTH) * 1000
+                        + g.get_tex_level_parameter_i(target, l, gl::TEXTURE_HEIGHT)
+                })
                 .collect();
-            let imm = [gl::TEXTURE_IMMUTABLE_FORMAT, gl::TEXTURE_IMMUTABLE_LEVELS].map(|p| g.get_tex_parameter_iv(target, p));
+            let imm =
+                [gl::TEXTURE_IMMUTABLE_FORMAT, gl::TEXTURE_IMMUTABLE_LEVELS].map(|p| g.get_tex_parameter_iv(target, p));
             log(format!("{what}: levels {v:?} immutable {imm:?}"));
         };
         g.bind_texture(gl::TEXTURE_2D, 0);

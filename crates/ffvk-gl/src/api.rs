@@ -1268,7 +1268,13 @@ pub trait Gl {
     /// glMapBufferRange, copy-in/copy-out like [`Gl::map_buffer`]: a copy of the range's
     /// bytes (None on error); [`Gl::unmap_buffer`] writes the program's copy back at the
     /// range's offset when `access` has MAP_WRITE_BIT. The default maps nothing.
-    fn map_buffer_range(&mut self, target: GLenum, offset: isize, length: isize, access: GLbitfield) -> Option<Vec<u8>> {
+    fn map_buffer_range(
+        &mut self,
+        target: GLenum,
+        offset: isize,
+        length: isize,
+        access: GLbitfield,
+    ) -> Option<Vec<u8>> {
         let _ = (target, offset, length, access);
         None
     }

@@ -1221,7 +1221,13 @@ impl<B: Backend> Gl for GlContext<B> {
     }
 
     // ---- texapi: buffer ranges, texture queries ----------------------------------------
-    fn map_buffer_range(&mut self, target: GLenum, offset: isize, length: isize, access: GLbitfield) -> Option<Vec<u8>> {
+    fn map_buffer_range(
+        &mut self,
+        target: GLenum,
+        offset: isize,
+        length: isize,
+        access: GLbitfield,
+    ) -> Option<Vec<u8>> {
         crate::maprange::map_range(self, target, offset, length, access)
     }
     fn flush_mapped_buffer_range(&mut self, target: GLenum, offset: isize, length: isize, mapping: Option<&[u8]>) {

@@ -119,7 +119,9 @@ pub(crate) fn get_tex_image<B: Backend>(
     let found = obj.and_then(|o| o.level(face, level as usize).copied().map(|l| (o.id, l)));
     let image_kind = match (found, depth_image) {
         (Some(_), _) => Kind::Color,
-        (None, Some((internal, _))) if internal == gl::DEPTH24_STENCIL8 || internal == crate::depthtex::DEPTH_STENCIL => {
+        (None, Some((internal, _)))
+            if internal == gl::DEPTH24_STENCIL8 || internal == crate::depthtex::DEPTH_STENCIL =>
+        {
             Kind::DepthStencil
         }
         (None, Some(_)) => Kind::Depth,
@@ -132,7 +134,10 @@ pub(crate) fn get_tex_image<B: Backend>(
         Kind::Stencil | Kind::DepthStencil => image_kind == Kind::DepthStencil,
     };
     if !compatible || kind == Kind::Index {
-        ctx.set_error_why(gl::INVALID_OPERATION, format_args!("format {format:#x} does not match the texture's format"));
+        ctx.set_error_why(
+            gl::INVALID_OPERATION,
+            format_args!("format {format:#x} does not match the texture's format"),
+        );
         return Vec::new();
     }
     let (w, h, d) = match (found, depth_image) {
@@ -159,7 +164,9 @@ pub(crate) fn get_tex_image<B: Backend>(
         return Vec::new();
     }
     let Some(((id, lv), Some(bytes))) = found.map(|f| (f, bytes)) else {
-        ctx.report(format_args!("glGetTexImage of a depth or stencil texture image is not implemented: nothing written"));
+        ctx.report(format_args!(
+            "glGetTexImage of a depth or stencil texture image is not implemented: nothing written"
+        ));
         return Vec::new();
     };
     let Some(texels) = read_texels(ctx, id, lv.base, level as u32, face, (w, h, d)) else { return Vec::new() };

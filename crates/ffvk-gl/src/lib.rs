@@ -75,15 +75,15 @@ mod vertex;
 // glDrawBuffers and sample coverage, the client attribute stack, the imaging subset.
 mod clientattrib;
 mod drawbufs;
+mod getteximage;
 pub mod imaging;
 mod index;
+mod maprange;
+pub mod pack;
 mod rasterpos;
 mod residency;
 mod statemore;
-mod maprange;
-mod getteximage;
 mod texstorage;
-pub mod pack;
 
 pub use api::{ArrayData, GLbitfield, GLenum, Gl};
 pub use context::{Backend, BackendError, GlContext, NullBackend};

@@ -54,7 +54,9 @@ fn components(format: GLenum) -> Option<usize> {
 /// count differs from the format's. Unknown enums are the caller's check.
 pub fn check_packed_pair(format: GLenum, ty: GLenum) -> Result<(), GLenum> {
     match (packed(ty), components(format)) {
-        (Some((_, fields, _)), Some(n)) if fields.len() != n || !matches!(format, gl::RGB | gl::BGR | gl::RGBA | gl::BGRA) => {
+        (Some((_, fields, _)), Some(n))
+            if fields.len() != n || !matches!(format, gl::RGB | gl::BGR | gl::RGBA | gl::BGRA) =>
+        {
             Err(gl::INVALID_OPERATION)
         }
         // GL 2.1: 3_3_2 and 5_6_5 pack RGB only; the four-field types RGBA and BGRA.
@@ -159,7 +161,8 @@ pub fn pack_rgba(
         return false;
     }
     let (row, img) = strides(l, w, h, px);
-    let base = l.skip_images.max(0) as usize * img + l.skip_rows.max(0) as usize * row + l.skip_pixels.max(0) as usize * px;
+    let base =
+        l.skip_images.max(0) as usize * img + l.skip_rows.max(0) as usize * row + l.skip_pixels.max(0) as usize * px;
     let layout = packed(ty);
     for z in 0..d {
         for y in 0..h {

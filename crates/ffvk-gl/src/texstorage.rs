@@ -82,7 +82,8 @@ pub(crate) fn tex_storage<B: Backend>(
         return ctx.set_error_why(gl::INVALID_ENUM, format_args!("target {target:#x} takes no glTexStorage{dims}D"));
     };
     let Some(base) = storage_format(internal) else {
-        return ctx.set_error_why(gl::INVALID_ENUM, format_args!("internal format {internal:#x} is not a sized format"));
+        return ctx
+            .set_error_why(gl::INVALID_ENUM, format_args!("internal format {internal:#x} is not a sized format"));
     };
     if w < 1 || h < 1 || d < 1 {
         return ctx.set_error_why(gl::INVALID_VALUE, format_args!("width, height or depth < 1"));
@@ -133,7 +134,8 @@ pub(crate) fn tex_storage<B: Backend>(
         let ld = (d >> level).max(1);
         match base {
             Some(base) => {
-                let lvl = Level { width: lw as u32, height: lh as u32, depth: ld as u32, base, internal: internal as i32 };
+                let lvl =
+                    Level { width: lw as u32, height: lh as u32, depth: ld as u32, base, internal: internal as i32 };
                 for face in 0..t.faces() {
                     crate::texcalls::define_level(ctx, t, face, level as usize, Some(lvl));
                 }

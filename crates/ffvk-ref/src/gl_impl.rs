@@ -572,7 +572,13 @@ impl Gl for RefGl {
     fn unmap_buffer(&mut self, target: GLenum, written: Option<&[u8]>) -> bool {
         self.unmap_buffer_impl(target, written)
     }
-    fn map_buffer_range(&mut self, target: GLenum, offset: isize, length: isize, access: GLbitfield) -> Option<Vec<u8>> {
+    fn map_buffer_range(
+        &mut self,
+        target: GLenum,
+        offset: isize,
+        length: isize,
+        access: GLbitfield,
+    ) -> Option<Vec<u8>> {
         self.map_buffer_range_impl(target, offset, length, access)
     }
     fn flush_mapped_buffer_range(&mut self, target: GLenum, offset: isize, length: isize, mapping: Option<&[u8]>) {

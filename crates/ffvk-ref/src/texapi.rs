@@ -65,7 +65,14 @@ impl RefGl {
 
     /// glGetTexImage into a buffer sized from the level's size and the PACK state, or
     /// into the bound pack buffer at `offset`.
-    pub(crate) fn get_tex_image_impl(&mut self, target: GLenum, level: i32, format: GLenum, ty: GLenum, offset: usize) -> Vec<u8> {
+    pub(crate) fn get_tex_image_impl(
+        &mut self,
+        target: GLenum,
+        level: i32,
+        format: GLenum,
+        ty: GLenum,
+        offset: usize,
+    ) -> Vec<u8> {
         if self.get_int(c::PIXEL_PACK_BUFFER_BINDING) != 0 {
             let g = self.current();
             // SAFETY: context current; with a pack buffer bound the pointer is an offset.
