@@ -14,6 +14,9 @@ use crate::pixels::BaseFormat;
 use crate::texture::{image_target, TexTarget, MAX_3D_LEVELS, MAX_LEVELS};
 use crate::GLenum;
 
+/// GL_FLOAT_32_UNSIGNED_INT_24_8_REV (ARB_depth_buffer_float).
+const FLOAT_32_UNSIGNED_INT_24_8_REV: GLenum = 0x8DAD;
+
 /// The object kind and face of a glGetTexImage target (a cube face, or any other bind
 /// target; GL_TEXTURE_CUBE_MAP itself is not an image). None = INVALID_ENUM.
 pub(crate) fn query_target(target: GLenum) -> Option<(TexTarget, usize)> {
@@ -55,14 +58,15 @@ fn check_format_type(format: GLenum, ty: GLenum) -> Result<Kind, GLenum> {
         f if crate::pixels::format_components(f).is_some() => Kind::Color,
         _ => return Err(gl::INVALID_ENUM),
     };
-    let ty_ok = crate::pixels::is_pixel_type(ty) || ty == crate::depthtex::UNSIGNED_INT_24_8;
-    if !ty_ok {
+    // The two depth-stencil types: EXT_packed_depth_stencil's and ARB_depth_buffer_float's.
+    let ds_type = matches!(ty, crate::depthtex::UNSIGNED_INT_24_8 | FLOAT_32_UNSIGNED_INT_24_8_REV);
+    if !crate::pixels::is_pixel_type(ty) && !ds_type {
         return Err(gl::INVALID_ENUM);
     }
     match kind {
         _ if ty == gl::BITMAP => (matches!(kind, Kind::Index | Kind::Stencil)).then_some(kind).ok_or(gl::INVALID_ENUM),
-        Kind::DepthStencil if ty != crate::depthtex::UNSIGNED_INT_24_8 => Err(gl::INVALID_ENUM),
-        _ if ty == crate::depthtex::UNSIGNED_INT_24_8 && kind != Kind::DepthStencil => Err(gl::INVALID_OPERATION),
+        Kind::DepthStencil if !ds_type => Err(gl::INVALID_ENUM),
+        _ if ds_type && kind != Kind::DepthStencil => Err(gl::INVALID_OPERATION),
         Kind::Color => pack::check_packed_pair(format, ty).map(|_| kind),
         _ if pack::pixel_bytes(gl::RGBA, ty).is_some() && crate::pixels::type_size(ty).is_none() => {
             // Packed colour types carry no depth, stencil or index values.
