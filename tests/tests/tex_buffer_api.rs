@@ -588,7 +588,17 @@ fn get_tex_image_depth_stencil_pairs_error_as_real_gl() {
     parity("get tex image depth-stencil types", &|g| {
         let t = g.gen_textures(1);
         g.bind_texture(gl::TEXTURE_2D, t[0]);
-        g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 2, 2, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&texels(2, 2, 1, 2)));
+        g.tex_image_2d(
+            gl::TEXTURE_2D,
+            0,
+            gl::RGBA as i32,
+            2,
+            2,
+            0,
+            gl::RGBA,
+            gl::UNSIGNED_BYTE,
+            Some(&texels(2, 2, 1, 2)),
+        );
         for (what, format, ty) in [
             ("DEPTH_STENCIL with FLOAT", 0x84F9, gl::FLOAT),
             ("RGBA with FLOAT_32_UNSIGNED_INT_24_8_REV", gl::RGBA, 0x8DAD),

@@ -30,6 +30,11 @@ fn vbo_offsets_map_interleaved_multidraw_call_lists() {
 }
 
 #[test]
+fn get_tex_image_storage_and_mapped_ranges() {
+    judge("texapi");
+}
+
+#[test]
 fn dynamic_cube_map_seven_passes() {
     judge("cubemap");
 }
