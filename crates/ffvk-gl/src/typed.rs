@@ -1144,6 +1144,53 @@ pub trait TypedGl: Gl {
     fn push_client_attribs(&mut self, mask: ClientAttribMask) {
         self.push_client_attrib(mask.gl());
     }
+
+    // ---- buffer ranges and texture images (texapi) -------------------------------------
+    /// glMapBufferRange (copy-in/copy-out, see [`Gl::map_buffer_range`]). INVALID_VALUE /
+    /// INVALID_OPERATION remain for a range outside the store or contradicting bits.
+    fn map_range(&mut self, target: BufferTarget, offset: usize, length: usize, access: MapAccess) -> Option<Vec<u8>> {
+        let p = |v: usize| isize::try_from(v).unwrap_or(isize::MAX);
+        self.map_buffer_range(target.gl(), p(offset), p(length), access.gl())
+    }
+
+    /// glFlushMappedBufferRange of `[offset, offset + length)` of the mapping `mapping`.
+    fn flush_range(&mut self, target: BufferTarget, offset: usize, length: usize, mapping: &[u8]) {
+        let p = |v: usize| isize::try_from(v).unwrap_or(isize::MAX);
+        self.flush_mapped_buffer_range(target.gl(), p(offset), p(length), Some(mapping))
+    }
+
+    /// glGetTexImage of `level` of the texture bound to `target` (for a cube map, of
+    /// `face`; a cube map without a face is GL's INVALID_ENUM) into client memory.
+    fn tex_image_of(
+        &mut self,
+        target: TextureTarget,
+        face: Option<CubeFace>,
+        level: u8,
+        format: PixelFormat,
+        ty: PixelType,
+    ) -> Vec<u8> {
+        let t = match (target, face) {
+            (TextureTarget::CubeMap, Some(f)) => f.gl(),
+            (t, _) => t.gl(),
+        };
+        self.get_tex_image(t, i32::from(level), format.gl(), ty.gl(), 0)
+    }
+
+    /// glTexStorage1D of TEXTURE_1D. INVALID_ENUM remains for an unsized `internal`.
+    fn storage_1d(&mut self, levels: u8, internal: InternalFormat, width: u32) {
+        self.tex_storage_1d(gl::TEXTURE_1D, i32::from(levels), internal.gl(), size_param(width))
+    }
+
+    /// glTexStorage2D of TEXTURE_2D or TEXTURE_CUBE_MAP (INVALID_ENUM for the others).
+    fn storage_2d(&mut self, target: TextureTarget, levels: u8, internal: InternalFormat, width: u32, height: u32) {
+        self.tex_storage_2d(target.gl(), i32::from(levels), internal.gl(), size_param(width), size_param(height))
+    }
+
+    /// glTexStorage3D of TEXTURE_3D.
+    fn storage_3d(&mut self, levels: u8, internal: InternalFormat, size: (u32, u32, u32)) {
+        let (w, h, d) = (size_param(size.0), size_param(size.1), size_param(size.2));
+        self.tex_storage_3d(gl::TEXTURE_3D, i32::from(levels), internal.gl(), w, h, d)
+    }
 }
 
 impl<G: Gl + ?Sized> TypedGl for G {}

@@ -137,6 +137,9 @@ unsafe fn params<T: Copy + Into<f64>>(pname: u32, p: *const T, int_colour: bool)
 }
 
 exports! { procs;
+    glTexStorage1D(target: u32, levels: i32, internal: u32, w: i32) => |c| c.gl.tex_storage_1d(target, levels, internal, w);
+    glTexStorage2D(target: u32, levels: i32, internal: u32, w: i32, h: i32) => |c| c.gl.tex_storage_2d(target, levels, internal, w, h);
+    glTexStorage3D(target: u32, levels: i32, internal: u32, w: i32, h: i32, d: i32) => |c| c.gl.tex_storage_3d(target, levels, internal, w, h, d);
     glGenTextures(n: i32, out: *mut u32) => |c| {
         let names = c.gl.gen_textures(n);
         // SAFETY: GL's contract: `out` has room for `n` names (ffvk returns n or none).
@@ -155,7 +158,7 @@ exports! { procs;
     glActiveTexture(unit: u32) => |c| c.gl.active_texture(unit);
     glActiveTextureARB(unit: u32) => |c| c.gl.active_texture(unit);
     glPixelStorei(pname: u32, v: i32) => |c| pixel_store(c, pname, v);
-    glPixelStoref(pname: u32, v: f32) => |c| pixel_store(c, pname, v as i32);
+    glPixelStoref(pname: u32, v: f32) => |c| pixel_store(c, pname, v.round() as i32); // Mesa rounds (IROUND)
     glTexImage2D(target: u32, level: i32, internal: i32, w: i32, h: i32, border: i32, format: u32, ty: u32, p: *const c_void) => |c| {
         // SAFETY: GL's contract, see `image`.
         let px = unsafe { image(c, w, h, format, ty, p) };
