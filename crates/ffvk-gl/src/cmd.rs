@@ -389,6 +389,24 @@ pub enum Cmd {
         /// Last level.
         last: u32,
     },
+    /// Depth values (24-bit unsigned normalized) or stencil values, rows bottom-first, for
+    /// the whole rectangle at (x, y) of the current target's depth-stencil image:
+    /// glDrawPixels/glCopyPixels of stencil indices and of DEPTH_STENCIL, merged with the
+    /// write masks, scissor and old values on the CPU first (`dspix.rs`).
+    WriteDepthStencil {
+        /// Which buffer.
+        aspect: crate::DepthStencilAspect,
+        /// Lower-left x.
+        x: i32,
+        /// Lower-left y.
+        y: i32,
+        /// Width.
+        w: u32,
+        /// Height.
+        h: u32,
+        /// One value per pixel.
+        data: Vec<u32>,
+    },
     /// glDrawPixels: RGBA8 rows bottom-first written at window position (x, y).
     DrawPixels {
         /// Lower-left x.

@@ -32,6 +32,15 @@ pub enum BackendError {
     Other(String),
 }
 
+/// Which buffer of a depth-stencil image [`Backend::read_depth_stencil`] reads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DepthStencilAspect {
+    /// The depth buffer.
+    Depth,
+    /// The stencil buffer.
+    Stencil,
+}
+
 /// The executor of command lists (ffvk's Vulkan renderer, or a null backend in tests).
 pub trait Backend {
     /// Executes and clears the recorded work (a flush point).
@@ -39,6 +48,20 @@ pub trait Backend {
     /// Executes pending work, then reads `[x, y, w, h]` of the colour buffer as RGBA8,
     /// rows bottom-first (GL order). The rectangle lies inside the framebuffer.
     fn read_rgba8(&mut self, list: &mut CommandList, rect: [i32; 4]) -> Result<Vec<u8>, BackendError>;
+    /// Executes pending work, then reads `[x, y, w, h]` of the current target's depth
+    /// buffer (`DepthStencilAspect::Depth`: 24-bit unsigned normalized values) or stencil
+    /// buffer (8-bit values), rows bottom-first; the rectangle lies inside the framebuffer.
+    /// The default reads zeros.
+    fn read_depth_stencil(
+        &mut self,
+        list: &mut CommandList,
+        rect: [i32; 4],
+        aspect: DepthStencilAspect,
+    ) -> Result<Vec<u32>, BackendError> {
+        let _ = aspect;
+        self.execute(list)?;
+        Ok(vec![0; (rect[2].max(0) * rect[3].max(0)) as usize])
+    }
     /// Executes pending work and waits for the device.
     fn finish(&mut self, list: &mut CommandList) -> Result<(), BackendError>;
     /// Size of the default framebuffer.

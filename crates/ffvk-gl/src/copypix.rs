@@ -3,8 +3,8 @@
 //! converted as glReadPixels converts RGBA (the pixel transfer applied), and drawn as
 //! glDrawPixels draws: at the raster position rounded as Mesa rounds it, zoomed, through
 //! the per-fragment operations. Source pixels outside the framebuffer produce no fragments
-//! (GL leaves them undefined). GL_DEPTH and GL_STENCIL copies need the depth/stencil
-//! buffer on the CPU, which the backend cannot read yet: they are reported and skipped.
+//! (GL leaves them undefined). GL_DEPTH, GL_STENCIL and GL_DEPTH_STENCIL copies are
+//! `dspix.rs`'s.
 
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
@@ -30,20 +30,12 @@ pub(crate) fn copy_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], ty
     if ty == gl::COLOR && !(ctx.reads_color() && ctx.draws_color()) {
         return ctx.set_error_why(gl::INVALID_OPERATION, format_args!("no colour read or draw buffer"));
     }
-    if ty == DEPTH_STENCIL {
-        return ctx.set_error_why(
-            gl::INVALID_OPERATION,
-            format_args!("GL_DEPTH_STENCIL needs a packed depth-stencil buffer"),
-        );
+    // Depth, stencil, depth-stencil: `dspix.rs`.
+    if ty != gl::COLOR {
+        return crate::dspix::copy_pixels(ctx, rect, ty);
     }
     if !ctx.raster_pos.valid || w == 0 || h == 0 {
         return;
-    }
-    if ty != gl::COLOR {
-        return ctx.report(format_args!(
-            "glCopyPixels({}) is not implemented (the depth and stencil buffers cannot be read back): nothing copied",
-            crate::debug::enum_label(ty)
-        ));
     }
     let (tw, th) = ctx.target_size();
     let clip = |v: i32, n: i32, size: u32| {

@@ -117,19 +117,31 @@ pub(crate) fn draw_pixels<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, fo
     if ctx.fbo.bound != 0 && ctx.capture.is_none() && ctx.fbo_status() != gl::FRAMEBUFFER_COMPLETE {
         return ctx.set_error(gl::INVALID_OPERATION);
     }
-    let depth = format == gl::DEPTH_COMPONENT && pixels::type_size(ty).is_some();
-    if !depth {
-        if let Err(e) = crate::texcalls::check_format_type(format, ty) {
-            return ctx.set_error_why(e, format_args!("{}", crate::texcalls::format_type_reason(format, ty)));
-        }
+    // Depth, stencil and depth-stencil images (`readdepth.rs` checks, `dspix.rs` draws):
+    // Mesa's format/type errors, then the buffers they go into must exist.
+    let ds = crate::readdepth::takes(format, ty);
+    let check = if ds { crate::readdepth::check(format, ty) } else { crate::texcalls::check_format_type(format, ty) };
+    if let Err(e) = check {
+        return ctx.set_error_why(e, format_args!("{}", crate::texcalls::format_type_reason(format, ty)));
     }
+    if ds && !ctx.has_buffers_for(format) {
+        return ctx.set_error_why(
+            gl::INVALID_OPERATION,
+            format_args!("the draw framebuffer has no buffer for {}", crate::debug::enum_label(format)),
+        );
+    }
+    let depth = format == gl::DEPTH_COMPONENT;
     // GL_SELECT / GL_FEEDBACK: a hit or DRAW_PIXEL_TOKEN at a valid raster position.
     if !ctx.raster_pos.valid || crate::feedback::pixel_token(ctx, gl::DRAW_PIXEL_TOKEN) || w == 0 || h == 0 {
         return;
     }
     let (wu, hu) = (w as usize, h as usize);
-    let comps_format = if depth { gl::LUMINANCE } else { format };
-    let need = pixels::image_size(&ctx.textures.unpack, wu, hu, comps_format, ty).unwrap_or(usize::MAX);
+    let need = if ds {
+        crate::readdepth::client_size(&ctx.textures.unpack, wu, hu, ty)
+    } else {
+        pixels::image_size(&ctx.textures.unpack, wu, hu, format, ty)
+    }
+    .unwrap_or(usize::MAX);
     if px.len() < need {
         return ctx
             .set_error_why(gl::INVALID_OPERATION, format_args!("pixel slice has {} bytes, {need} needed", px.len()));
@@ -146,6 +158,9 @@ pub(crate) fn draw_pixels<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, fo
             .map(|v| ctx.raster.pixel.depth(v))
             .collect();
         return crate::pixfrag::emit(ctx, [x, y], zoom, wu, hu, crate::pixfrag::Source::Depth(&d));
+    }
+    if ds {
+        return crate::dspix::draw_pixels(ctx, wu, hu, format, ty, px);
     }
     let mut rgba = pixels::unpack_rgba(&ctx.textures.unpack, wu, hu, format, ty, px);
     if let Some(t) = ctx.raster.pixel.color_transfer() {

@@ -204,14 +204,12 @@ impl<B: Backend> GlContext<B> {
             // Depth and stencil in two different renderbuffers.
             return gl::FRAMEBUFFER_UNSUPPORTED;
         }
-        if color.is_none() && color_rb.is_none() {
-            // The draw buffer (COLOR_ATTACHMENT0) has nothing attached.
-            return if depth.is_none() {
-                gl::FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT
-            } else {
-                gl::FRAMEBUFFER_UNSUPPORTED
-            };
+        if color.is_none() && color_rb.is_none() && depth.is_none() {
+            return gl::FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT;
         }
+        // Depth and/or stencil without colour is complete: Mesa checks no draw or read
+        // buffer under ARB_ES2_compatibility (a shadow map's set-up); the backend renders
+        // the pipelines' colour into a scratch image (ffvk-render `attach.rs`).
         gl::FRAMEBUFFER_COMPLETE
     }
 }

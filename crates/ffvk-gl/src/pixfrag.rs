@@ -44,7 +44,7 @@ impl Source<'_> {
 }
 
 /// The destination pixels of one axis: (first pixel, source index per pixel).
-fn span(origin: f32, zoom: f32, n: usize, size: u32) -> (i64, Vec<Option<usize>>) {
+pub(crate) fn span(origin: f32, zoom: f32, n: usize, size: u32) -> (i64, Vec<Option<usize>>) {
     if zoom == 0.0 || n == 0 || !origin.is_finite() || !zoom.is_finite() {
         return (0, Vec::new());
     }

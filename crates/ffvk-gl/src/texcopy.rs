@@ -152,6 +152,10 @@ pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], fo
     if !ctx.framebuffer_complete() {
         return Vec::new();
     }
+    // Depth, stencil and packed depth-stencil reads (`readdepth.rs`).
+    if crate::readdepth::takes(format, ty) {
+        return crate::readdepth::read_pixels(ctx, rect, format, ty);
+    }
     if let Err(e) = crate::texcalls::check_format_type(format, ty) {
         ctx.set_error(e);
         return Vec::new();

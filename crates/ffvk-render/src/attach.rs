@@ -5,6 +5,10 @@ use ffvk_gl::cmd::RenderTarget;
 use ffvk_vk::{vk, Range, Usage, ViewKey};
 
 use crate::exec::ELIDE_DEPTH;
+
+/// Backend id of the scratch colour image of depth/stencil-only framebuffer objects (never
+/// a GL object's id).
+const NO_COLOR: u64 = u64::MAX - 1;
 use crate::{textures, RenderError, Renderer};
 
 impl Renderer {
@@ -64,6 +68,22 @@ impl Renderer {
         if size.0 == u32::MAX {
             size = (0, 0);
         }
+        // Only depth/stencil attached (complete in GL, as on Mesa): the pipelines' colour
+        // output goes to a scratch image of the attachment's size that nothing reads.
+        let cv = match (cv, dv) {
+            (None, Some(_)) if color.is_none() && color_rb.is_none() => {
+                let stale = self.textures.get_mut(NO_COLOR).is_none_or(|t| t.image.level_extent(0) != size);
+                if stale {
+                    self.textures.alloc_renderbuffer(&self.device, &mut self.frames, NO_COLOR, size, None)?;
+                }
+                let t = self.textures.get_mut(NO_COLOR);
+                t.and_then(|t| {
+                    t.image.transition(Range::one(0, 0), Usage::ColorAttachment, barriers);
+                    t.image.view_2d(0, 0).ok()
+                })
+            }
+            (cv, _) => cv,
+        };
         Ok((cv, dv, size))
     }
 

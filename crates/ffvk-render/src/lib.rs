@@ -11,6 +11,7 @@
 mod accum;
 mod attach;
 mod conv;
+mod depthio;
 mod disk_cache;
 mod exec;
 mod keys;
@@ -275,6 +276,16 @@ impl Backend for Renderer {
     fn read_rgba8(&mut self, list: &mut CommandList, rect: [i32; 4]) -> Result<Vec<u8>, BackendError> {
         self.record(list)?;
         Ok(self.read_back(rect)?)
+    }
+
+    fn read_depth_stencil(
+        &mut self,
+        list: &mut CommandList,
+        rect: [i32; 4],
+        aspect: ffvk_gl::DepthStencilAspect,
+    ) -> Result<Vec<u32>, BackendError> {
+        self.record(list)?;
+        Ok(self.read_depth_stencil_back(rect, aspect)?)
     }
 
     fn finish(&mut self, list: &mut CommandList) -> Result<(), BackendError> {

@@ -29,7 +29,14 @@ impl Target {
         // captures) has this format, so each can hold stencil.
         let depth_format = [vk::Format::D24_UNORM_S8_UINT, vk::Format::D32_SFLOAT_S8_UINT]
             .into_iter()
-            .find(|&f| device.format_supports(f, vk::FormatFeatureFlags::DEPTH_STENCIL_ATTACHMENT))
+            .find(|&f| {
+                device.format_supports(
+                    f,
+                    vk::FormatFeatureFlags::DEPTH_STENCIL_ATTACHMENT
+                        | vk::FormatFeatureFlags::TRANSFER_SRC
+                        | vk::FormatFeatureFlags::TRANSFER_DST,
+                )
+            })
             .ok_or(VkError::MissingFeature("a depth-stencil attachment format"))?;
         let color = Image::new(
             device,
@@ -58,7 +65,10 @@ impl Target {
                 levels: 1,
                 layers: 1,
                 cube: false,
-                usage: vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT,
+                // Transfers: depth and stencil reads, stencil writes (`depthio.rs`).
+                usage: vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT
+                    | vk::ImageUsageFlags::TRANSFER_SRC
+                    | vk::ImageUsageFlags::TRANSFER_DST,
             },
         )?;
         Ok(Self { color, depth, depth_format })

@@ -104,7 +104,13 @@ impl TextureTable {
         depth_format: Option<vk::Format>,
     ) -> VkResult<()> {
         let (format, usage) = match depth_format {
-            Some(f) => (f, vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT),
+            // Transfers: glReadPixels/glCopyPixels of depth and stencil, stencil writes.
+            Some(f) => (
+                f,
+                vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT
+                    | vk::ImageUsageFlags::TRANSFER_SRC
+                    | vk::ImageUsageFlags::TRANSFER_DST,
+            ),
             None => (
                 TEXTURE_FORMAT,
                 vk::ImageUsageFlags::COLOR_ATTACHMENT

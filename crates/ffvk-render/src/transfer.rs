@@ -53,6 +53,9 @@ impl Renderer {
                 self.textures.polycube_upload(&self.device, &mut self.frames, rings, rec, *id, *size, data)?;
             }
             Cmd::DrawPixels { x, y, w, h, data } => self.draw_pixels(rec, (*x, *y), (*w, *h), data)?,
+            Cmd::WriteDepthStencil { aspect, x, y, w, h, data } => {
+                self.write_depth_stencil(rec, *aspect, (*x, *y), (*w, *h), data)?
+            }
             Cmd::Accum { op, scissor, color_mask } => self.accum(rec, *op, *scissor, *color_mask)?,
             Cmd::Query(q) => self.query_cmd(*q),
             Cmd::Clear { .. } | Cmd::Draw { .. } => {}

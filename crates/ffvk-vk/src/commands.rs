@@ -614,11 +614,28 @@ impl Recorder {
         xy: (i32, i32),
         extent: (u32, u32),
     ) {
+        self.copy_buffer_to_image_aspect(buffer, offset, image, image.aspect(), level, layer, xy, extent)
+    }
+
+    /// [`Self::copy_buffer_to_image`] into one aspect (`aspect`) of an image: a depth-stencil
+    /// image takes its depth and its stencil texels in separate copies.
+    #[allow(clippy::too_many_arguments)]
+    pub fn copy_buffer_to_image_aspect(
+        &self,
+        buffer: &Buffer,
+        offset: u64,
+        image: &Image,
+        aspect: vk::ImageAspectFlags,
+        level: u32,
+        layer: u32,
+        xy: (i32, i32),
+        extent: (u32, u32),
+    ) {
         let region = vk::BufferImageCopy {
             buffer_offset: offset,
             buffer_row_length: 0,
             buffer_image_height: 0,
-            image_subresource: layers(image, level, layer),
+            image_subresource: vk::ImageSubresourceLayers { aspect_mask: aspect, ..layers(image, level, layer) },
             image_offset: vk::Offset3D { x: xy.0, y: xy.1, z: image.place(layer).1 },
             image_extent: vk::Extent3D { width: extent.0, height: extent.1, depth: 1 },
         };
@@ -647,11 +664,28 @@ impl Recorder {
         buffer: &Buffer,
         offset: u64,
     ) {
+        self.copy_image_aspect_to_buffer(image, image.aspect(), level, layer, xy, extent, buffer, offset)
+    }
+
+    /// [`Self::copy_image_to_buffer`] of one aspect (`aspect`) of an image (a depth-stencil
+    /// image's depth or stencil texels).
+    #[allow(clippy::too_many_arguments)]
+    pub fn copy_image_aspect_to_buffer(
+        &self,
+        image: &Image,
+        aspect: vk::ImageAspectFlags,
+        level: u32,
+        layer: u32,
+        xy: (i32, i32),
+        extent: (u32, u32),
+        buffer: &Buffer,
+        offset: u64,
+    ) {
         let region = vk::BufferImageCopy {
             buffer_offset: offset,
             buffer_row_length: 0,
             buffer_image_height: 0,
-            image_subresource: layers(image, level, layer),
+            image_subresource: vk::ImageSubresourceLayers { aspect_mask: aspect, ..layers(image, level, layer) },
             image_offset: vk::Offset3D { x: xy.0, y: xy.1, z: image.place(layer).1 },
             image_extent: vk::Extent3D { width: extent.0, height: extent.1, depth: 1 },
         };
