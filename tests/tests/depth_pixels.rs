@@ -64,7 +64,7 @@ const NEAR: &str = " (depth ±1)";
 fn near_depth(a: &[u8], b: &[u8]) -> bool {
     let words =
         |v: &[u8]| -> Vec<u32> { v.chunks_exact(4).map(|c| u32::from_ne_bytes([c[0], c[1], c[2], c[3]])).collect() };
-    a.len() % 4 == 0
+    a.len().is_multiple_of(4)
         && words(a).iter().zip(words(b)).all(|(x, y)| (x & 0xFF) == (y & 0xFF) && (x >> 8).abs_diff(y >> 8) <= 1)
 }
 
@@ -311,8 +311,9 @@ fn draw_stencil_and_packed_pixels() {
         g.pixel_transfer_f(gl::INDEX_OFFSET, 0.0);
         error(g, t, "draw stencil");
         read(g, t, "stencil after", [0, 0, W as i32, H as i32], gl::STENCIL_INDEX, gl::UNSIGNED_BYTE);
-        let packed: Vec<u8> =
-            (0..10 * 7u32).flat_map(|i| (((i * 0x3_1415) & 0xFF_FFFF) << 8 | (i * 9 & 0xFF)).to_ne_bytes()).collect();
+        let packed: Vec<u8> = (0..10 * 7u32)
+            .flat_map(|i| ((((i * 0x3_1415) & 0xFF_FFFF) << 8) | ((i * 9) & 0xFF)).to_ne_bytes())
+            .collect();
         g.window_pos2i(50, 35);
         g.draw_pixels(10, 7, DEPTH_STENCIL, UNSIGNED_INT_24_8, &packed);
         error(g, t, "draw packed");
