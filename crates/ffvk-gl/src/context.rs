@@ -100,6 +100,9 @@ pub struct GlContext<B: Backend> {
     pub(crate) fbo: crate::fbo::Framebuffers,
     pub(crate) capture: Option<crate::capture::Capture>,
     /// ffvk's direct dual-paraboloid look-up is on.
+    /// The draws being emitted carry colours lit on the CPU (`matdraw.rs`): their state
+    /// is built unlit (the separate specular colour as the colour sum).
+    pub(crate) prelit: bool,
     pub(crate) dp_direct: bool,
     /// Scratch vertices for array draws (kept to avoid per-draw allocation).
     pub(crate) scratch: Vec<Vertex>,
@@ -153,6 +156,7 @@ impl<B: Backend> GlContext<B> {
             fbo: crate::fbo::Framebuffers::default(),
             capture: None,
             dp_direct: false,
+            prelit: false,
             scratch: Vec::new(),
             messages: crate::debug::Messages::default(),
             queries: crate::queries::Queries::default(),
@@ -429,7 +433,7 @@ impl<B: Backend> GlContext<B> {
             uniforms: u,
             units,
             lighting: LightingShape {
-                enabled: l.enabled,
+                enabled: l.enabled && !self.prelit,
                 mask,
                 two_side: l.two_side,
                 local_viewer: l.local_viewer,
@@ -449,7 +453,7 @@ impl<B: Backend> GlContext<B> {
             dp_direct: self.dp_direct,
             fog: r.fog.enabled.then_some(r.fog.mode),
             fog_coord: r.fog.enabled && r.fog.source == crate::enums::FogCoordSource::FogCoordinate,
-            color_sum: r.color_sum && !l.enabled,
+            color_sum: if self.prelit { l.separate_specular } else { r.color_sum && !l.enabled },
             stencil_dynamic: r.stencil.dynamic(stencil_bits),
             clip_planes: r.clip.mask(),
             line_width: crate::lines::draw_width(r.line_width),

@@ -7,7 +7,7 @@ use glam::{Mat3, Mat4, Vec3, Vec4};
 use crate::cmd::Vertex;
 use crate::context::{Backend, GlContext};
 use crate::enums::{ColorMaterialMode, Face, TexGenMode};
-use crate::state::{Lighting, TexUnit};
+use crate::state::{Lighting, Material, TexUnit};
 
 /// A vertex after the vertex stage: what clipping and the feedback tokens need.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -80,8 +80,9 @@ impl<'a> VertexStage<'a> {
         }
         let color = Vec4::from_array(v.color);
         let (front, back) = if self.lighting.enabled {
-            let front = self.light_side(0, eye, n, color);
-            let back = if self.lighting.two_side { self.light_side(1, eye, -n, color) } else { front };
+            let mats = &self.lighting.material;
+            let front = self.light_side(mats, 0, eye, n, color).0;
+            let back = if self.lighting.two_side { self.light_side(mats, 1, eye, -n, color).0 } else { front };
             (front, back)
         } else {
             (color, color)
@@ -89,9 +90,27 @@ impl<'a> VertexStage<'a> {
         CpuVertex { clip: self.proj * eye, eye, front, back, tex: self.texcoord(pos, eye, n, v.tex[0]) }
     }
 
-    /// The material colour `which` of `side` (0 front, 1 back), or the vertex colour
-    /// where GL_COLOR_MATERIAL replaces it.
-    fn material(&self, side: usize, which: ColorMaterialMode, vcol: Vec4) -> Vec4 {
+    /// The lit colours of `v` with the materials `mats` (glMaterial between glBegin and
+    /// glEnd, `matdraw.rs`): front primary and secondary, back primary and secondary (the
+    /// back pair is the front one without two-sided lighting). The secondary colour is the
+    /// specular sum under SEPARATE_SPECULAR_COLOR, zero otherwise (GL 2.1 §2.14.1).
+    pub(crate) fn lit(&self, v: &Vertex, mats: &[Material; 2]) -> [(Vec4, Vec3); 2] {
+        let eye = self.mv * Vec4::from_array(v.position);
+        let mut n = self.normal * Vec3::from_array(v.normal);
+        if self.normalize {
+            n = n.normalize_or_zero();
+        } else if let Some(f) = self.rescale {
+            n *= f;
+        }
+        let color = Vec4::from_array(v.color);
+        let front = self.light_side(mats, 0, eye, n, color);
+        let back = if self.lighting.two_side { self.light_side(mats, 1, eye, -n, color) } else { front };
+        [front, back]
+    }
+
+    /// The material colour `which` of `side` (0 front, 1 back) of `mats`, or the vertex
+    /// colour where GL_COLOR_MATERIAL replaces it.
+    fn material(&self, mats: &[Material; 2], side: usize, which: ColorMaterialMode, vcol: Vec4) -> Vec4 {
         let l = self.lighting;
         if l.color_material {
             let face = match l.color_material_face {
@@ -106,7 +125,7 @@ impl<'a> VertexStage<'a> {
                 return vcol;
             }
         }
-        let m = &l.material[side];
+        let m = &mats[side];
         match which {
             ColorMaterialMode::Ambient => m.ambient,
             ColorMaterialMode::Diffuse => m.diffuse,
@@ -116,14 +135,16 @@ impl<'a> VertexStage<'a> {
     }
 
     /// GL 2.1 equation 2.5 for one side: the primary colour (with the specular term
-    /// added, as the primary colour has it unless SEPARATE_SPECULAR_COLOR).
-    fn light_side(&self, side: usize, eye: Vec4, n: Vec3, vcol: Vec4) -> Vec4 {
+    /// added, as the primary colour has it unless SEPARATE_SPECULAR_COLOR) and the
+    /// secondary colour (the specular sum under SEPARATE_SPECULAR_COLOR, else zero).
+    fn light_side(&self, mats: &[Material; 2], side: usize, eye: Vec4, n: Vec3, vcol: Vec4) -> (Vec4, Vec3) {
         let l = self.lighting;
-        let ambient = self.material(side, ColorMaterialMode::Ambient, vcol);
-        let diffuse = self.material(side, ColorMaterialMode::Diffuse, vcol);
-        let specular = self.material(side, ColorMaterialMode::Specular, vcol);
-        let shininess = l.material[side].shininess;
-        let mut c = self.material(side, ColorMaterialMode::Emission, vcol).truncate()
+        let ambient = self.material(mats, side, ColorMaterialMode::Ambient, vcol);
+        let diffuse = self.material(mats, side, ColorMaterialMode::Diffuse, vcol);
+        let specular = self.material(mats, side, ColorMaterialMode::Specular, vcol);
+        let shininess = mats[side].shininess;
+        let mut secondary = Vec3::ZERO;
+        let mut c = self.material(mats, side, ColorMaterialMode::Emission, vcol).truncate()
             + ambient.truncate() * l.model_ambient.truncate();
         let to_eye = if l.local_viewer { -(eye.truncate() / eye.w).normalize_or_zero() } else { Vec3::Z };
         for (light, _) in l.lights.iter().zip(l.light_enabled).filter(|(_, on)| *on) {
@@ -156,9 +177,14 @@ impl<'a> VertexStage<'a> {
                 let f = if shininess == 0.0 { 1.0 } else { ndh.powf(shininess) };
                 spec = f * specular.truncate() * light.specular.truncate();
             }
-            c += att * spot * if l.separate_specular { term } else { term + spec };
+            if l.separate_specular {
+                c += att * spot * term;
+                secondary += att * spot * spec;
+            } else {
+                c += att * spot * (term + spec);
+            }
         }
-        c.clamp(Vec3::ZERO, Vec3::ONE).extend(diffuse.w.clamp(0.0, 1.0))
+        (c.clamp(Vec3::ZERO, Vec3::ONE).extend(diffuse.w.clamp(0.0, 1.0)), secondary.clamp(Vec3::ZERO, Vec3::ONE))
     }
 
     /// Unit 0's coordinates: texgen per enabled coordinate, then the texture matrix.

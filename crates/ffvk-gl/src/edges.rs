@@ -36,7 +36,7 @@ pub struct Facing {
 impl Facing {
     /// Whether the polygon `v` (object coordinates) is front-facing: the sign of its
     /// window-space area (GL 2.1 eq. 2.6; the viewport scale is positive in x and y).
-    fn front(&self, v: &[Vertex]) -> bool {
+    pub(crate) fn front(&self, v: &[Vertex]) -> bool {
         let p: Vec<_> = v
             .iter()
             .map(|v| {

@@ -45,6 +45,7 @@ pub mod key;
 mod lighting;
 pub mod lines;
 mod lists;
+mod matdraw;
 pub mod matrix;
 pub mod pixelmap;
 pub mod pixels;

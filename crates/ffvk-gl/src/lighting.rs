@@ -104,46 +104,45 @@ fn faces(face: GLenum) -> Option<&'static [usize]> {
     }
 }
 
-/// glMaterialfv (allowed inside Begin/End, as GL allows).
+/// glMaterialfv (allowed inside Begin/End, as GL allows: there the change applies to the
+/// vertices that follow it, `matdraw.rs`).
 pub(crate) fn material<B: Backend>(ctx: &mut GlContext<B>, face: GLenum, pname: GLenum, p: &[f32]) {
+    let parsed = parse_material(face, pname, p);
+    if let (Some(_), Ok(c)) = (ctx.immediate.mode, &parsed) {
+        let im = &mut ctx.immediate;
+        if im.materials.is_empty() {
+            im.material_start = ctx.lighting.material;
+        }
+        im.materials.push(crate::matdraw::MaterialChange { at: im.vertices.len() as u32, ..*c });
+    }
     if ctx.record(|| crate::lists::ListOp::Material(face, pname, p.to_vec())) {
         return;
     }
-    let Some(fs) = faces(face) else { return ctx.set_error(gl::INVALID_ENUM) };
-    let Some(&first) = p.first() else { return ctx.set_error(gl::INVALID_VALUE) };
-    if pname == gl::SHININESS && !(0.0..=128.0).contains(&first) {
-        return ctx.set_error(gl::INVALID_VALUE);
+    match parsed {
+        Ok(c) => c.apply(&mut ctx.lighting.material),
+        Err(e) => return ctx.set_error(e),
     }
-    if pname == gl::COLOR_INDEXES && p.len() < 3 {
-        return ctx.set_error(gl::INVALID_VALUE);
-    }
-    let v = vec4(p);
-    if pname != gl::SHININESS && pname != gl::COLOR_INDEXES && v.is_none() {
-        if matches!(pname, gl::AMBIENT | gl::DIFFUSE | gl::SPECULAR | gl::EMISSION | gl::AMBIENT_AND_DIFFUSE) {
-            return ctx.set_error(gl::INVALID_VALUE);
-        }
-        return ctx.set_error(gl::INVALID_ENUM);
-    }
-    let v = v.unwrap_or(Vec4::ZERO);
-    for &f in fs {
-        let m = &mut ctx.lighting.material[f];
-        match pname {
-            gl::AMBIENT => m.ambient = v,
-            gl::DIFFUSE => m.diffuse = v,
-            gl::SPECULAR => m.specular = v,
-            gl::EMISSION => m.emission = v,
-            gl::AMBIENT_AND_DIFFUSE => {
-                m.ambient = v;
-                m.diffuse = v
-            }
-            gl::SHININESS => m.shininess = first,
-            gl::COLOR_INDEXES => m.color_indexes = [p[0], p[1], p[2]],
-            _ => return ctx.set_error(gl::INVALID_ENUM),
-        }
-    }
-    // A material change inside Begin/End applies to following vertices; ffvk captures
-    // material per draw, so it takes effect from this primitive on.
     ctx.dirty();
+}
+
+/// glMaterial's arguments validated as GL does (the error it records otherwise).
+fn parse_material(face: GLenum, pname: GLenum, p: &[f32]) -> Result<crate::matdraw::MaterialChange, GLenum> {
+    let faces = match faces(face) {
+        Some(fs) => fs.iter().fold(0u8, |m, &f| m | 1 << f),
+        None => return Err(gl::INVALID_ENUM),
+    };
+    let Some(&first) = p.first() else { return Err(gl::INVALID_VALUE) };
+    let value = match pname {
+        gl::SHININESS if !(0.0..=128.0).contains(&first) => return Err(gl::INVALID_VALUE),
+        gl::SHININESS => Vec4::new(first, 0.0, 0.0, 0.0),
+        gl::COLOR_INDEXES if p.len() < 3 => return Err(gl::INVALID_VALUE),
+        gl::COLOR_INDEXES => Vec4::new(p[0], p[1], p[2], 0.0),
+        gl::AMBIENT | gl::DIFFUSE | gl::SPECULAR | gl::EMISSION | gl::AMBIENT_AND_DIFFUSE => {
+            vec4(p).ok_or(gl::INVALID_VALUE)?
+        }
+        _ => return Err(gl::INVALID_ENUM),
+    };
+    Ok(crate::matdraw::MaterialChange { at: 0, faces, pname, value })
 }
 
 /// While COLOR_MATERIAL is enabled the tracked material properties are the current colour

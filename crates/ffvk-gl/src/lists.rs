@@ -109,6 +109,9 @@ pub(crate) enum ListOp {
     /// glBegin/glEnd or an array draw: the mode, the raw vertices and, per vertex, the
     /// attributes the list set (the others come from the current state at execution).
     Draw(crate::enums::PrimitiveMode, Vec<Vertex>, Vec<AttrMask>),
+    /// [`ListOp::Draw`] of a glBegin/glEnd holding glMaterial calls (`matdraw.rs`): they
+    /// apply per vertex from the materials current when the list executes.
+    DrawMaterials(Box<(crate::enums::PrimitiveMode, Vec<Vertex>, Vec<AttrMask>, Vec<crate::matdraw::MaterialChange>)>),
     /// glVertex compiled outside a glBegin/glEnd of the list: at execution it is a vertex
     /// of the primitive the caller has begun (glBegin; glCallList; glEnd), with the
     /// current attributes of that moment, and nothing outside one.
@@ -330,7 +333,10 @@ impl<B: Backend> GlContext<B> {
                     c.first_set[b] = c.first_set[b].min(c.vertices + in_begin.unwrap_or(0));
                 }
                 match (attr_bit(&op), in_begin) {
+                    // glMaterial inside the list's glBegin/glEnd: the draw carries it per
+                    // vertex (`matdraw.rs`); replayed after it, it leaves GL's final state.
                     (Some(_), Some(_)) => c.pending.push(op),
+                    (None, Some(_)) if matches!(op, ListOp::Material(..)) => c.pending.push(op),
                     _ => c.list.ops.push(op),
                 }
                 c.mode == gl::COMPILE
@@ -377,6 +383,38 @@ impl<B: Backend> GlContext<B> {
     }
 }
 
+impl<B: Backend> GlContext<B> {
+    /// [`Self::record_draw`] for a glBegin/glEnd with glMaterial calls `changes`.
+    pub(crate) fn record_draw_materials(
+        &mut self,
+        mode: crate::enums::PrimitiveMode,
+        verts: &[Vertex],
+        changes: &[crate::matdraw::MaterialChange],
+    ) -> bool {
+        let at = self.lists.compiling.as_ref().filter(|_| self.lists.replaying == 0).map(|c| c.list.ops.len());
+        let compile = self.record_draw(mode, verts, 0);
+        if let (Some(i), Some(c)) = (at, self.lists.compiling.as_mut()) {
+            if let Some(ListOp::Draw(m, v, set)) = c.list.ops.get_mut(i) {
+                let draw = (*m, std::mem::take(v), std::mem::take(set), changes.to_vec());
+                c.list.ops[i] = ListOp::DrawMaterials(Box::new(draw));
+            }
+        }
+        compile
+    }
+}
+
+/// Executes a recorded draw with glMaterial calls between its vertices.
+fn replay_draw_materials<B: Backend>(
+    ctx: &mut GlContext<B>,
+    d: &(crate::enums::PrimitiveMode, Vec<Vertex>, Vec<AttrMask>, Vec<crate::matdraw::MaterialChange>),
+) {
+    let (mode, verts, set, changes) = d;
+    let cur = ctx.current;
+    let filled: Vec<Vertex> = verts.iter().zip(set).map(|(v, &m)| fill(v, m, &cur)).collect();
+    let start = ctx.lighting.material;
+    crate::matdraw::draw(ctx, *mode, &filled, changes, start, true)
+}
+
 /// Executes a recorded draw: attributes the list did not set come from the current state.
 fn replay_draw<B: Backend>(
     ctx: &mut GlContext<B>,
@@ -397,6 +435,7 @@ fn replay_draw<B: Backend>(
 fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
     match op {
         ListOp::Draw(mode, verts, set) => replay_draw(ctx, *mode, verts, set),
+        ListOp::DrawMaterials(d) => replay_draw_materials(ctx, d),
         ListOp::Vertex([x, y, z, w]) => ctx.vertex4f(*x, *y, *z, *w),
         ListOp::CallList(l) => ctx.call_list(*l),
         ListOp::CallLists(n, ty, bytes) => call_lists(ctx, *n, *ty, bytes),

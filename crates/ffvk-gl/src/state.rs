@@ -541,6 +541,11 @@ pub struct Immediate {
     pub mode: Option<PrimitiveMode>,
     /// Vertices of the current primitive.
     pub vertices: Vec<Vertex>,
+    /// glMaterial calls of the current primitive, each with the index of the vertex it
+    /// precedes (`matdraw.rs`).
+    pub(crate) materials: Vec<crate::matdraw::MaterialChange>,
+    /// The materials at the primitive's first glMaterial (before it applied).
+    pub(crate) material_start: [Material; 2],
 }
 
 /// glRasterPos state.

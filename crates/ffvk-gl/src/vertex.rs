@@ -57,6 +57,20 @@ fn draw_vertices_from<B: Backend>(
     if ctx.record_draw(mode, verts, from_arrays) {
         return;
     }
+    draw_now(ctx, mode, verts, indexed)
+}
+
+/// The draw of `verts` once recorded (or not compiled): `listed` draws as a display list
+/// executes it ([`draw_listed`]), otherwise as immediate mode does.
+pub(crate) fn draw_unrecorded<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMode, verts: &[Vertex], listed: bool) {
+    if listed {
+        listed_now(ctx, mode, verts)
+    } else {
+        draw_now(ctx, mode, verts, false)
+    }
+}
+
+fn draw_now<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMode, verts: &[Vertex], indexed: bool) {
     // GL_SELECT / GL_FEEDBACK: the primitives go to the CPU path, nothing is drawn.
     if ctx.select.diverts() {
         return crate::feedback::primitive(ctx, mode, verts);
@@ -76,6 +90,10 @@ pub(crate) fn draw_listed<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMod
     if ctx.record_draw(mode, verts, 0) {
         return;
     }
+    listed_now(ctx, mode, verts)
+}
+
+fn listed_now<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMode, verts: &[Vertex]) {
     if ctx.select.diverts() {
         return crate::feedback::primitive(ctx, mode, verts);
     }
@@ -109,7 +127,8 @@ fn outline_facing<B: Backend>(
         return None;
     }
     let l = &ctx.lighting;
-    let lit_by_raster = l.enabled && (l.two_side || r.shade_model == crate::enums::ShadeModel::Flat);
+    // Colours lit on the CPU (`matdraw.rs`) are the vertices' own.
+    let lit_by_raster = l.enabled && !ctx.prelit && (l.two_side || r.shade_model == crate::enums::ShadeModel::Flat);
     let offset = pm.iter().any(|&m| m != PolygonMode::Fill && r.blend_ext.depth_bias(m).is_some());
     if pm[0] != pm[1] || lit_by_raster || offset || ctx.capture.is_some() {
         ctx.report(format_args!(
@@ -266,6 +285,7 @@ pub(crate) fn begin<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum) {
     };
     ctx.immediate.mode = Some(mode);
     ctx.immediate.vertices.clear();
+    ctx.immediate.materials.clear();
 }
 
 /// glEnd.
@@ -274,7 +294,14 @@ pub(crate) fn end<B: Backend>(ctx: &mut GlContext<B>) {
         return ctx.set_error_why(gl::INVALID_OPERATION, format_args!("glEnd without glBegin"));
     };
     let verts = std::mem::take(&mut ctx.immediate.vertices);
-    crate::vertex::draw_vertices(ctx, mode, &verts);
+    if ctx.immediate.materials.is_empty() {
+        crate::vertex::draw_vertices(ctx, mode, &verts);
+    } else {
+        let (changes, start) = (std::mem::take(&mut ctx.immediate.materials), ctx.immediate.material_start);
+        crate::matdraw::end(ctx, mode, &verts, &changes, start);
+        ctx.immediate.materials = changes;
+        ctx.immediate.materials.clear();
+    }
     ctx.immediate.vertices = verts;
 }
 
