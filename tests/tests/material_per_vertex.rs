@@ -286,3 +286,76 @@ fn material_per_vertex_leaves_the_last_one() {
     let theirs = run(&mut r);
     assert_eq!(ours, theirs);
 }
+
+/// One frame of the bench: 23 lit glBegin/glEnd blocks (quad strips of 46 vertices),
+/// each with 92 glMaterialfv between its vertices (diffuse and specular per vertex), as
+/// issue #20's program draws a level.
+/// `inside` false: the reference frame with the materials set once per block, before
+/// glBegin (the GPU-lit path).
+fn bench_frame(g: &mut dyn Gl, inside: bool) {
+    g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+    for b in 0..23 {
+        if !inside {
+            g.material_fv(gl::FRONT_AND_BACK, gl::DIFFUSE, &[0.5, 0.5, 0.5, 1.0]);
+            g.material_fv(gl::FRONT_AND_BACK, gl::SPECULAR, &[0.2, 0.5, 0.2 * b as f32 / 23.0, 1.0]);
+        }
+        g.begin(gl::QUAD_STRIP);
+        for i in 0..23 {
+            let s = i as f32 / 22.0;
+            for k in 0..2 {
+                if !inside {
+                    g.normal3f(0.0, 0.3 * k as f32, 1.0);
+                    g.vertex3f(-1.0 + 2.0 * s, -1.0 + (b as f32 + k as f32) / 11.5, 0.0);
+                    continue;
+                }
+                g.material_fv(gl::FRONT_AND_BACK, gl::DIFFUSE, &[s, 0.5, 1.0 - s, 1.0]);
+                g.material_fv(gl::FRONT_AND_BACK, gl::SPECULAR, &[0.2, s, 0.2 * b as f32 / 23.0, 1.0]);
+                g.normal3f(0.0, 0.3 * k as f32, 1.0);
+                g.vertex3f(-1.0 + 2.0 * s, -1.0 + (b as f32 + k as f32) / 11.5, 0.0);
+            }
+        }
+        g.end();
+    }
+    g.finish();
+}
+
+/// Milliseconds per frame of [`bench_frame`] on `g` (warmed up first; best run).
+fn bench_ms(g: &mut dyn Gl, inside: bool) -> f64 {
+    g.viewport(0, 0, 256, 256);
+    g.enable(gl::LIGHTING);
+    g.enable(gl::LIGHT0);
+    g.enable(gl::DEPTH_TEST);
+    for _ in 0..20 {
+        bench_frame(g, inside);
+    }
+    // The best of 10 runs of 30 frames: the machine is shared.
+    (0..10)
+        .map(|_| {
+            let t = std::time::Instant::now();
+            for _ in 0..30 {
+                bench_frame(g, inside);
+            }
+            t.elapsed().as_secs_f64() * 1000.0 / 30.0
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// `cargo test -p ffvk-tests --release --test material_per_vertex -- --ignored --nocapture
+/// bench`: ffvk (no validation) and llvmpipe in-process, ms per frame.
+#[test]
+#[ignore = "benchmark"]
+fn material_per_vertex_bench() {
+    init_env();
+    let mut ctx = ffvk::create(&ffvk::Options::new(256, 256)).expect("ffvk context");
+    let ours = bench_ms(&mut ctx, true);
+    let ours_outside = bench_ms(&mut ctx, false);
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    drop(ctx);
+    let mut r = ref_gl(256, 256);
+    let theirs = bench_ms(&mut r, true);
+    let theirs_outside = bench_ms(&mut r, false);
+    println!(
+        "material bench (23 blocks x 92 glMaterialfv): ffvk {ours:.3} ms/frame, llvmpipe {theirs:.3}; \
+         materials once per block: ffvk {ours_outside:.3}, llvmpipe {theirs_outside:.3}"
+    );
+}
