@@ -414,7 +414,8 @@ impl<B: Backend> GlContext<B> {
         let r = &self.raster;
         let mut fixed = r.fixed;
         fixed.blend = r.blend_enabled.then(|| r.blend_ext.pipeline(r.blend_func));
-        fixed.depth_bias = r.blend_ext.depth_bias(r.fixed.polygon_mode[0]);
+        fixed.polygon_mode = crate::polymode::effective(r);
+        fixed.depth_bias = r.blend_ext.depth_bias(fixed.polygon_mode[0]);
         fixed.cull = r.cull_enabled.then_some(r.cull_face);
         let stencil_bits = self.stencil_bits();
         fixed.stencil = r.stencil.pipeline(stencil_bits);

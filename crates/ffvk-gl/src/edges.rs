@@ -49,7 +49,7 @@ impl Facing {
         (twice_area > 0.0) == (self.front_face == FrontFace::Ccw)
     }
 
-    fn culled(&self, v: &[Vertex]) -> bool {
+    pub(crate) fn culled(&self, v: &[Vertex]) -> bool {
         match self.cull {
             None => false,
             Some(Face::FrontAndBack) => true,
@@ -78,6 +78,7 @@ fn polygons(mode: PrimitiveMode, n: usize) -> Option<Vec<(Vec<usize>, usize)>> {
 /// Emits the boundary edges (LINE) or vertices (POINT) of the polygons of `v` that are
 /// not culled; `flat`: every emitted vertex takes the provoking vertex's colour. Returns
 /// None when `mode` is not a quad or polygon mode (the caller assembles triangles).
+#[cfg(test)]
 pub fn outline(
     mode: PrimitiveMode,
     v: &[Vertex],
@@ -86,35 +87,147 @@ pub fn outline(
     flat: bool,
     out: &mut Vec<Vertex>,
 ) -> Option<Prim> {
+    outline_offset(mode, v, pm, facing, flat, None, out)
+}
+
+/// [`outline`] with the polygon offset of `pm` applied to each polygon's edges or points.
+pub(crate) fn outline_offset(
+    mode: PrimitiveMode,
+    v: &[Vertex],
+    pm: PolygonMode,
+    facing: &Facing,
+    flat: bool,
+    offsets: Option<&Offsets>,
+    out: &mut Vec<Vertex>,
+) -> Option<Prim> {
     let polys = polygons(mode, v.len())?;
     // Quad strips too (GL 2.1 leaves them out; llvmpipe applies each quad's flags in the
     // vertex order of `polygons`, measured in tests/tests/edge_flags.rs).
-    let shown = |i: usize| v[i].edge_flag != 0;
     for (idx, provoking) in polys {
         let pv: Vec<Vertex> = idx.iter().map(|&i| v[i]).collect();
         if facing.culled(&pv) {
             continue;
         }
-        let take = |i: usize| {
-            let mut x = v[i];
-            if flat {
-                x.color = v[provoking].color;
-                x.secondary = v[provoking].secondary;
-            }
-            x
-        };
-        match pm {
-            PolygonMode::Point => out.extend(idx.iter().filter(|&&i| shown(i)).map(|&i| take(i))),
-            _ => {
-                for k in 0..idx.len() {
-                    if shown(idx[k]) {
-                        out.extend_from_slice(&[take(idx[k]), take(idx[(k + 1) % idx.len()])]);
-                    }
-                }
-            }
+        let first = out.len();
+        let at = idx.iter().position(|&i| i == provoking).unwrap_or(0);
+        outline_one(&pv, at, pm, true, flat, out);
+        if let Some(o) = offsets {
+            o.apply(pm, &pv, &mut out[first..]);
         }
     }
     Some(if pm == PolygonMode::Point { Prim::Points } else { Prim::Lines })
+}
+
+/// The boundary edges (LINE) or vertices (POINT) of one polygon `p` (vertices in GL
+/// order; `flags`: its edge flags hide edges and points); `flat`: each takes the colour
+/// of `p[provoking]`.
+pub(crate) fn outline_one(
+    p: &[Vertex],
+    provoking: usize,
+    pm: PolygonMode,
+    flags: bool,
+    flat: bool,
+    out: &mut Vec<Vertex>,
+) -> Prim {
+    let shown = |i: usize| !flags || p[i].edge_flag != 0;
+    let take = |i: usize| {
+        let mut x = p[i];
+        if flat {
+            x.color = p[provoking].color;
+            x.secondary = p[provoking].secondary;
+        }
+        x
+    };
+    let n = p.len();
+    match pm {
+        PolygonMode::Point => {
+            out.extend((0..n).filter(|&i| shown(i)).map(take));
+            Prim::Points
+        }
+        _ => {
+            for k in (0..n).filter(|&k| shown(k)) {
+                out.extend_from_slice(&[take(k), take((k + 1) % n)]);
+            }
+            Prim::Lines
+        }
+    }
+}
+
+/// GL's polygon offset for the edges and points of LINE / POINT polygons, applied on
+/// the CPU (Vulkan biases only polygons, and these are drawn as lines and points):
+/// o = m·factor + r·units per polygon (GL 2.1 §3.5.5), m the polygon's largest window-
+/// space depth slope, r 2⁻²⁴; the vertices move along clip z by o in window depth.
+pub(crate) struct Offsets {
+    /// (factor, units) for POINT and LINE polygons where that offset is enabled.
+    modes: [Option<(f32, f32)>; 2],
+    mvp: Mat4,
+    inv: Mat4,
+    viewport: [f32; 4],
+    depth_range: [f32; 2],
+}
+
+impl Offsets {
+    /// The offsets of `ctx`'s current state.
+    pub(crate) fn of<B: crate::context::Backend>(ctx: &crate::context::GlContext<B>) -> Self {
+        let b = &ctx.raster.blend_ext;
+        let get = |m: PolygonMode| b.depth_bias(m).map(|[u, f]| (f32::from_bits(f), f32::from_bits(u)));
+        let t = &ctx.transform;
+        let mvp = t.projection.top() * t.modelview.top();
+        Self {
+            modes: [get(PolygonMode::Point), get(PolygonMode::Line)],
+            mvp,
+            inv: mvp.inverse(),
+            viewport: t.viewport.map(|v| v as f32),
+            depth_range: t.depth_range,
+        }
+    }
+
+    /// Whether any LINE or POINT offset is enabled.
+    pub(crate) fn any(&self) -> bool {
+        self.modes.iter().any(Option::is_some)
+    }
+
+    /// Offsets `out` (the edges or points of polygon `poly`, drawn in mode `pm`).
+    pub(crate) fn apply(&self, pm: PolygonMode, poly: &[Vertex], out: &mut [Vertex]) {
+        let Some((factor, units)) = (match pm {
+            PolygonMode::Point => self.modes[0],
+            PolygonMode::Line => self.modes[1],
+            PolygonMode::Fill => None,
+        }) else {
+            return;
+        };
+        if !self.inv.is_finite() || poly.len() < 3 {
+            return;
+        }
+        let [vx, vy, vw, vh] = self.viewport;
+        let [n, f] = self.depth_range;
+        let win = |v: &Vertex| {
+            let c = self.mvp * Vec4::from_array(v.position);
+            let d = c.truncate() / c.w;
+            glam::Vec3::new(vx + (d.x + 1.0) * vw / 2.0, vy + (d.y + 1.0) * vh / 2.0, n + (d.z + 1.0) * (f - n) / 2.0)
+        };
+        let (p0, p1, p2) = (win(&poly[0]), win(&poly[1]), win(&poly[2]));
+        let (e1, e2) = (p1 - p0, p2 - p0);
+        let c = e1.x * e2.y - e1.y * e2.x;
+        let m = if c != 0.0 {
+            let a = e1.y * e2.z - e1.z * e2.y;
+            let b = e1.z * e2.x - e1.x * e2.z;
+            (a / c).abs().max((b / c).abs())
+        } else {
+            0.0
+        };
+        let o = m * factor + units / (1u32 << 24) as f32;
+        if !o.is_finite() || f == n {
+            return;
+        }
+        // Window depth o is 2o/(f-n) in NDC, times w in clip coordinates.
+        let dz_ndc = 2.0 * o / (f - n);
+        for v in out {
+            let clip = self.mvp * Vec4::from_array(v.position);
+            let moved = self.inv * (clip + Vec4::new(0.0, 0.0, dz_ndc * clip.w, 0.0));
+            v.position = moved.to_array();
+        }
+    }
 }
 
 #[cfg(test)]

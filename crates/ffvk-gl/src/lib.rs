@@ -51,6 +51,7 @@ pub mod pixelmap;
 pub mod pixels;
 mod pixfrag;
 pub mod points;
+mod polymode;
 pub mod polycube;
 pub mod proxy;
 pub mod queries;

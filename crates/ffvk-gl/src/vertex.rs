@@ -76,8 +76,8 @@ fn draw_now<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMode, verts: &[Ve
         return crate::feedback::primitive(ctx, mode, verts);
     }
     let flat = indexed || ctx.raster.shade_model == crate::enums::ShadeModel::Flat;
-    if let Some((pm, facing)) = outline_facing(ctx, mode, verts) {
-        return ctx.emit_with(|out| crate::edges::outline(mode, verts, pm, &facing, flat, out).unwrap_or(Prim::Lines));
+    if cpu_polygons(ctx, mode, verts, flat, flat) {
+        return;
     }
     let stipple = ctx.raster.lines.stipple;
     ctx.emit_with(|out| assemble_stippled(mode, verts, flat, stipple, out));
@@ -97,45 +97,54 @@ fn listed_now<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMode, verts: &[
     if ctx.select.diverts() {
         return crate::feedback::primitive(ctx, mode, verts);
     }
-    if let Some((pm, facing)) = outline_facing(ctx, mode, verts) {
-        let flat = ctx.raster.shade_model == crate::enums::ShadeModel::Flat;
-        return ctx.emit_with(|out| crate::edges::outline(mode, verts, pm, &facing, flat, out).unwrap_or(Prim::Lines));
+    let flat = ctx.raster.shade_model == crate::enums::ShadeModel::Flat;
+    if cpu_polygons(ctx, mode, verts, flat, true) {
+        return;
     }
     let stipple = ctx.raster.lines.stipple;
     ctx.emit_with(|out| assemble_stippled(mode, verts, true, stipple, out));
 }
 
-/// Quads, quad strips and polygons in polygon mode LINE or POINT (both faces alike) are
-/// outlined on the CPU (no triangulation diagonals), and so are independent triangles with
-/// a GL_FALSE edge flag (the edges it starts are hidden): the mode and the facing test, or
-/// None where the triangle path stays — polygon offset (its depth slope is the
-/// triangle's), two-sided or flat lighting (colours chosen by the rasteriser's facing or
-/// provoking vertex), per-face modes and cube captures; there the diagonals show, and
-/// that is reported once.
-fn outline_facing<B: Backend>(
+/// Polygons rasterised through the CPU front end: quads, quad strips and polygons in
+/// polygon mode LINE or POINT are outlined (no triangulation diagonals), and so are
+/// independent triangles with a GL_FALSE edge flag (the edges it starts are hidden), with
+/// their LINE/POINT polygon offset applied on the CPU; per-face modes (FRONT ≠ BACK) of
+/// any polygon primitive are split by facing (`polymode.rs`). Returns true when drawn.
+/// Two-sided or flat lighting (colours chosen by the rasteriser's facing or provoking
+/// vertex) and cube captures keep the triangle path, where the diagonals show (and every
+/// polygon takes the front mode); that is reported once. `flat`: outlines take the
+/// provoking vertex's colour; `flat_split`: quads split as flat and listed draws split
+/// them.
+fn cpu_polygons<B: Backend>(
     ctx: &mut GlContext<B>,
     mode: PrimitiveMode,
     verts: &[Vertex],
-) -> Option<(crate::enums::PolygonMode, crate::edges::Facing)> {
+    flat: bool,
+    flat_split: bool,
+) -> bool {
     use crate::enums::PolygonMode;
     let r = &ctx.raster;
-    let pm = r.fixed.polygon_mode;
+    let pm = crate::polymode::effective(r);
+    if pm == [PolygonMode::Fill; 2] {
+        return false;
+    }
     let hidden_edge = mode == PrimitiveMode::Triangles && verts.iter().any(|v| v.edge_flag == 0);
-    if pm == [PolygonMode::Fill; 2]
-        || !(hidden_edge || matches!(mode, PrimitiveMode::Quads | PrimitiveMode::QuadStrip | PrimitiveMode::Polygon))
-    {
-        return None;
+    let outlined = hidden_edge || matches!(mode, PrimitiveMode::Quads | PrimitiveMode::QuadStrip | PrimitiveMode::Polygon);
+    let polygonal =
+        !matches!(mode, PrimitiveMode::Points | PrimitiveMode::Lines | PrimitiveMode::LineStrip | PrimitiveMode::LineLoop);
+    let per_face = pm[0] != pm[1] && polygonal;
+    if !(outlined || per_face) {
+        return false;
     }
     let l = &ctx.lighting;
     // Colours lit on the CPU (`matdraw.rs`) are the vertices' own.
     let lit_by_raster = l.enabled && !ctx.prelit && (l.two_side || r.shade_model == crate::enums::ShadeModel::Flat);
-    let offset = pm.iter().any(|&m| m != PolygonMode::Fill && r.blend_ext.depth_bias(m).is_some());
-    if pm[0] != pm[1] || lit_by_raster || offset || ctx.capture.is_some() {
+    if lit_by_raster || ctx.capture.is_some() {
         ctx.report(format_args!(
-            "glPolygonMode LINE/POINT on quads and polygons with per-face modes, polygon offset, \
-             two-sided or flat lighting draws the triangulation's diagonals (and edges a GL_FALSE edge flag hides) too"
+            "glPolygonMode LINE/POINT (or per-face modes) on polygons with two-sided or flat lighting draws the \
+             triangulation's diagonals (and edges a GL_FALSE edge flag hides) too, every polygon in the front mode"
         ));
-        return None;
+        return false;
     }
     let t = &ctx.transform;
     let facing = crate::edges::Facing {
@@ -143,7 +152,15 @@ fn outline_facing<B: Backend>(
         front_face: r.fixed.front_face,
         cull: r.cull_enabled.then_some(r.cull_face),
     };
-    Some((pm[0], facing))
+    if per_face {
+        return crate::polymode::draw(ctx, mode, verts, pm, &facing, flat, flat_split);
+    }
+    let offsets = crate::edges::Offsets::of(ctx);
+    let offsets = offsets.any().then_some(offsets);
+    ctx.emit_with(|out| {
+        crate::edges::outline_offset(mode, verts, pm[0], &facing, flat, offsets.as_ref(), out).unwrap_or(Prim::Lines)
+    });
+    true
 }
 
 /// Draws the enabled arrays at `indices`. Arrays that are disabled take the current value;
