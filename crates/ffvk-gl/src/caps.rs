@@ -81,10 +81,8 @@ fn coord(c: Coord) -> usize {
 
 /// glEnable / glDisable (and their display-list replay): records, validates, writes.
 pub(crate) fn set_cap<B: Backend>(ctx: &mut GlContext<B>, cap: GLenum, on: bool) {
-    if ctx.in_begin() {
-        return;
-    }
-    if ctx.record(|| crate::lists::ListOp::Enable(cap, on)) {
+    // Compiled between a list's glBegin/glEnd, the error is the list's (at execution).
+    if ctx.record(|| crate::lists::ListOp::Enable(cap, on)) || ctx.in_begin() {
         return;
     }
     // Mesa (compatibility profile) takes the client arrays as glEnable caps too.

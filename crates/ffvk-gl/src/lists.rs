@@ -109,6 +109,9 @@ pub(crate) enum ListOp {
     /// glBegin/glEnd or an array draw: the mode, the raw vertices and, per vertex, the
     /// attributes the list set (the others come from the current state at execution).
     Draw(crate::enums::PrimitiveMode, Vec<Vertex>, Vec<AttrMask>),
+    /// A call compiled between glBegin and glEnd that GL does not allow there: executing
+    /// it records INVALID_OPERATION.
+    NotInBegin,
     /// [`ListOp::Draw`] of a glBegin/glEnd holding glMaterial calls (`matdraw.rs`): they
     /// apply per vertex from the materials current when the list executes.
     DrawMaterials(Box<(crate::enums::PrimitiveMode, Vec<Vertex>, Vec<AttrMask>, Vec<crate::matdraw::MaterialChange>)>),
@@ -327,7 +330,11 @@ impl<B: Backend> GlContext<B> {
         let l = &mut self.lists;
         match &mut l.compiling {
             Some(c) if l.replaying == 0 => {
-                let op = op();
+                let mut op = op();
+                if in_begin.is_some() && !allowed_in_begin(&op) {
+                    // Mesa compiles the error GL would record (OPCODE_ERROR), not the call.
+                    op = ListOp::NotInBegin;
+                }
                 if let Some(bit) = attr_bit(&op) {
                     let b = bit.trailing_zeros() as usize;
                     c.first_set[b] = c.first_set[b].min(c.vertices + in_begin.unwrap_or(0));
@@ -384,6 +391,11 @@ impl<B: Backend> GlContext<B> {
 }
 
 impl<B: Backend> GlContext<B> {
+    /// A list is being compiled (not replayed): calls are recorded by [`Self::record`].
+    pub(crate) fn compiling(&self) -> bool {
+        self.lists.compiling.is_some() && self.lists.replaying == 0
+    }
+
     /// [`Self::record_draw`] for a glBegin/glEnd with glMaterial calls `changes`.
     pub(crate) fn record_draw_materials(
         &mut self,
@@ -401,6 +413,23 @@ impl<B: Backend> GlContext<B> {
         }
         compile
     }
+}
+
+/// The calls GL allows between glBegin and glEnd (GL 2.1 §2.6.3): compiled there into a
+/// list, any other call is the INVALID_OPERATION it records at execution.
+fn allowed_in_begin(op: &ListOp) -> bool {
+    use crate::eval::EvalOp;
+    attr_bit(op).is_some()
+        || matches!(
+            op,
+            ListOp::Material(..)
+                | ListOp::Vertex(_)
+                | ListOp::CallList(_)
+                | ListOp::CallLists(..)
+                | ListOp::NotInBegin
+                | ListOp::More(crate::statemore::MoreOp::Index(_))
+                | ListOp::Eval(EvalOp::Coord1(_) | EvalOp::Coord2(..) | EvalOp::Point1(_) | EvalOp::Point2(..))
+        )
 }
 
 /// Executes a recorded draw with glMaterial calls between its vertices.
@@ -436,6 +465,10 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
     match op {
         ListOp::Draw(mode, verts, set) => replay_draw(ctx, *mode, verts, set),
         ListOp::DrawMaterials(d) => replay_draw_materials(ctx, d),
+        ListOp::NotInBegin => ctx.set_error_why(
+            gl::INVALID_OPERATION,
+            format_args!("a call compiled between glBegin and glEnd that GL does not allow there"),
+        ),
         ListOp::Vertex([x, y, z, w]) => ctx.vertex4f(*x, *y, *z, *w),
         ListOp::CallList(l) => ctx.call_list(*l),
         ListOp::CallLists(n, ty, bytes) => call_lists(ctx, *n, *ty, bytes),

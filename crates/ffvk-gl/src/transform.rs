@@ -88,7 +88,8 @@ pub(crate) fn scale_f<B: Backend>(ctx: &mut GlContext<B>, x: f32, y: f32, z: f32
 
 /// glFrustum.
 pub(crate) fn frustum<B: Backend>(ctx: &mut GlContext<B>, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
-    if ctx.in_begin() {
+    // Compiled between a list's glBegin/glEnd, the error is the list's (at execution).
+    if !ctx.compiling() && ctx.in_begin() {
         return;
     }
     match matrix::frustum(l, r, b, t, n, f) {
@@ -99,7 +100,8 @@ pub(crate) fn frustum<B: Backend>(ctx: &mut GlContext<B>, l: f64, r: f64, b: f64
 
 /// glOrtho.
 pub(crate) fn ortho<B: Backend>(ctx: &mut GlContext<B>, l: f64, r: f64, b: f64, t: f64, n: f64, f: f64) {
-    if ctx.in_begin() {
+    // Compiled between a list's glBegin/glEnd, the error is the list's (at execution).
+    if !ctx.compiling() && ctx.in_begin() {
         return;
     }
     match matrix::ortho(l, r, b, t, n, f) {
@@ -155,10 +157,7 @@ pub(crate) fn glu_ortho_2d<B: Backend>(ctx: &mut GlContext<B>, l: f64, r: f64, b
 impl<B: Backend> GlContext<B> {
     /// Multiplies the current matrix by `m` (glMultMatrix and the calls built on it).
     pub(crate) fn mult(&mut self, m: Mat4) {
-        if self.in_begin() {
-            return;
-        }
-        if self.record(|| crate::lists::ListOp::MultMatrix(m)) {
+        if self.record(|| crate::lists::ListOp::MultMatrix(m)) || self.in_begin() {
             return;
         }
         self.stack().mult(m);

@@ -140,6 +140,12 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
     let (pname, trace, ours, cmp): (Option<GLenum>, Option<Vec<f64>>, Vec<f64>, Cmp) = match name {
         "glGetIntegerv" | "glGetFloatv" | "glGetDoublev" | "glGetBooleanv" => {
             let p = a.u(0)?;
+            // GL 3.0's version queries (piglit's helpers ask GL_NUM_EXTENSIONS first):
+            // llvmpipe's compatibility context answers them, a GL 2.1 context records
+            // INVALID_ENUM, which would stand in for the program's own first error.
+            if matches!(p, 0x821B..=0x821E | 0x9126) {
+                return Ok(Some(Outcome::Harmless));
+            }
             let ours = match name {
                 "glGetIntegerv" => ints(g.get_integer_v(p)),
                 "glGetFloatv" => ints(g.get_float_v(p)),
