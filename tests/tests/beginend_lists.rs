@@ -43,6 +43,15 @@ const CALLS: &[Call] = &[
     ("glRasterPos3f", |g| g.raster_pos3f(0.5, 0.5, 0.0)),
     ("glPolygonOffset", |g| g.polygon_offset(1.0, 1.0)),
     ("glActiveTexture", |g| g.active_texture(gl::TEXTURE1)),
+    ("glRectf", |g| g.rect_f(0.0, 0.0, 1.0, 1.0)),
+    ("glBegin", |g| g.begin(gl::LINES)),
+    // Not compiled: executed at once, outside any primitive for GL (no error).
+    ("glGetFloatv", |g| {
+        g.get_float_v(gl::LINE_WIDTH);
+    }),
+    ("glIsEnabled", |g| {
+        g.is_enabled(gl::LIGHTING);
+    }),
     // Allowed between glBegin and glEnd: no error.
     ("glColor4f", |g| g.color4f(0.1, 0.2, 0.3, 0.4)),
     ("glNormal3f", |g| g.normal3f(0.0, 1.0, 0.0)),
@@ -85,6 +94,39 @@ fn run(g: &mut dyn Gl) -> Vec<(String, Vec<f32>)> {
         out.push((format!("{name}: compile 0x{compiled:04x}, execute 0x{executed:04x}"), state));
     }
     out
+}
+
+/// A list of a glRectf and one of a glBegin/glEnd, compiled outside any primitive and
+/// called between the caller's glBegin and glEnd: INVALID_OPERATION at the call.
+fn run_nested(g: &mut dyn Gl) -> Vec<u32> {
+    let list = g.gen_lists(2);
+    g.new_list(list, gl::COMPILE);
+    g.rect_f(-1.0, -1.0, 1.0, 1.0);
+    g.end_list();
+    g.new_list(list + 1, gl::COMPILE);
+    g.begin(gl::POINTS);
+    g.vertex2f(0.0, 0.0);
+    g.end();
+    g.end_list();
+    let mut out = vec![g.get_error()];
+    for l in [list, list + 1] {
+        g.begin(gl::POINTS);
+        g.call_list(l);
+        g.vertex2f(0.0, 0.0);
+        g.end();
+        out.push(g.get_error());
+    }
+    g.delete_lists(list, 2);
+    out
+}
+
+#[test]
+fn lists_drawing_inside_the_callers_begin() {
+    let (mut ctx, log) = validated_context(16, 16);
+    let ours = run_nested(&mut ctx);
+    teardown(ctx, &log);
+    let mut r = ref_gl(16, 16);
+    assert_eq!(ours, run_nested(&mut r));
 }
 
 #[test]

@@ -254,6 +254,12 @@ impl<B: Backend> GlContext<B> {
     /// Records INVALID_OPERATION and returns true inside glBegin/glEnd.
     #[track_caller]
     pub(crate) fn in_begin(&mut self) -> bool {
+        // A list's glBegin compiled in GL_COMPILE mode does not begin a primitive for the
+        // calls that execute (Mesa: queries are fine there); compiled calls record their
+        // error into the list (`lists::allowed_in_begin`).
+        if self.compile_only() {
+            return false;
+        }
         let Some(mode) = self.immediate.mode else { return false };
         let mode = crate::debug::mode_label(mode.gl());
         self.set_error_why(

@@ -369,8 +369,14 @@ impl<B: Backend> GlContext<B> {
         verts: &[Vertex],
         from_arrays: AttrMask,
     ) -> bool {
+        let inside = self.immediate.mode.is_some();
         let l = &mut self.lists;
         match &mut l.compiling {
+            // An array draw between the list's glBegin and glEnd: GL's error, compiled.
+            Some(c) if l.replaying == 0 && inside => {
+                c.list.ops.push(ListOp::NotInBegin);
+                c.mode == gl::COMPILE
+            }
             Some(c) if l.replaying == 0 => {
                 let mut set: Vec<AttrMask> =
                     (0..verts.len() as u64).map(|i| from_arrays | c.set_at(c.vertices + i)).collect();
@@ -391,6 +397,11 @@ impl<B: Backend> GlContext<B> {
 }
 
 impl<B: Backend> GlContext<B> {
+    /// A list is being compiled in GL_COMPILE mode (calls are recorded, not executed).
+    pub(crate) fn compile_only(&self) -> bool {
+        self.lists.compiling.as_ref().is_some_and(|c| c.mode == gl::COMPILE) && self.lists.replaying == 0
+    }
+
     /// A list is being compiled (not replayed): calls are recorded by [`Self::record`].
     pub(crate) fn compiling(&self) -> bool {
         self.lists.compiling.is_some() && self.lists.replaying == 0
@@ -463,6 +474,8 @@ fn replay_draw<B: Backend>(
 /// time, as GL specifies for list execution).
 fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
     match op {
+        // A list's glBegin/glEnd or array draw inside the caller's glBegin: an error.
+        ListOp::Draw(..) | ListOp::DrawMaterials(_) if ctx.in_begin() => {}
         ListOp::Draw(mode, verts, set) => replay_draw(ctx, *mode, verts, set),
         ListOp::DrawMaterials(d) => replay_draw_materials(ctx, d),
         ListOp::NotInBegin => ctx.set_error_why(

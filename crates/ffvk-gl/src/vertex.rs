@@ -284,6 +284,11 @@ pub(crate) fn draw_elements_typed<B: Backend>(
 
 /// glBegin.
 pub(crate) fn begin<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum) {
+    // A glBegin nested in a list's glBegin (GL_COMPILE): the error is compiled.
+    if ctx.immediate.mode.is_some() && ctx.compile_only() {
+        ctx.record(|| crate::lists::ListOp::NotInBegin);
+        return;
+    }
     if ctx.in_begin() {
         return;
     }
@@ -504,6 +509,11 @@ pub(crate) fn draw_elements_u16<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum
 /// glRect: glBegin(POLYGON), the four corners at z = 0, glEnd (GL 2.1 §2.11), so a list
 /// compiles it as that polygon; inside glBegin/glEnd it is INVALID_OPERATION.
 pub(crate) fn rect<B: Backend>(ctx: &mut GlContext<B>, x1: f32, y1: f32, x2: f32, y2: f32) {
+    // Inside a list's glBegin (GL_COMPILE) the error is compiled (the nested glBegin's).
+    if ctx.immediate.mode.is_some() && ctx.compile_only() {
+        ctx.record(|| crate::lists::ListOp::NotInBegin);
+        return;
+    }
     if ctx.in_begin() {
         return;
     }
