@@ -136,8 +136,12 @@ fn calls_compiled_between_begin_and_end() {
     teardown(ctx, &log);
     let mut r = ref_gl(16, 16);
     let theirs = run(&mut r);
-    let bad: Vec<String> =
-        ours.iter().zip(&theirs).filter(|(o, t)| o != t).map(|(o, t)| format!("ffvk {o:?}\n  llvmpipe {t:?}")).collect();
+    let bad: Vec<String> = ours
+        .iter()
+        .zip(&theirs)
+        .filter(|(o, t)| o != t)
+        .map(|(o, t)| format!("ffvk {o:?}\n  llvmpipe {t:?}"))
+        .collect();
     assert!(bad.is_empty(), "{} of {} differ:\n{}", bad.len(), CALLS.len(), bad.join("\n"));
     assert_eq!(ours.len(), theirs.len());
 }

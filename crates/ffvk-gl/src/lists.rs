@@ -103,6 +103,11 @@ fn fill(v: &Vertex, set: AttrMask, cur: &Current) -> Vertex {
     out
 }
 
+/// A [`ListOp::DrawMaterials`]: mode, raw vertices, the attributes the list set per
+/// vertex, the glMaterial calls between them.
+pub(crate) type MaterialDraw =
+    (crate::enums::PrimitiveMode, Vec<Vertex>, Vec<AttrMask>, Vec<crate::matdraw::MaterialChange>);
+
 /// One recorded command.
 #[derive(Clone, Debug)]
 pub(crate) enum ListOp {
@@ -114,7 +119,7 @@ pub(crate) enum ListOp {
     NotInBegin,
     /// [`ListOp::Draw`] of a glBegin/glEnd holding glMaterial calls (`matdraw.rs`): they
     /// apply per vertex from the materials current when the list executes.
-    DrawMaterials(Box<(crate::enums::PrimitiveMode, Vec<Vertex>, Vec<AttrMask>, Vec<crate::matdraw::MaterialChange>)>),
+    DrawMaterials(Box<MaterialDraw>),
     /// glVertex compiled outside a glBegin/glEnd of the list: at execution it is a vertex
     /// of the primitive the caller has begun (glBegin; glCallList; glEnd), with the
     /// current attributes of that moment, and nothing outside one.
@@ -444,10 +449,7 @@ fn allowed_in_begin(op: &ListOp) -> bool {
 }
 
 /// Executes a recorded draw with glMaterial calls between its vertices.
-fn replay_draw_materials<B: Backend>(
-    ctx: &mut GlContext<B>,
-    d: &(crate::enums::PrimitiveMode, Vec<Vertex>, Vec<AttrMask>, Vec<crate::matdraw::MaterialChange>),
-) {
+fn replay_draw_materials<B: Backend>(ctx: &mut GlContext<B>, d: &MaterialDraw) {
     let (mode, verts, set, changes) = d;
     let cur = ctx.current;
     let filled: Vec<Vertex> = verts.iter().zip(set).map(|(v, &m)| fill(v, m, &cur)).collect();

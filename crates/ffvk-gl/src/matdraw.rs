@@ -61,10 +61,7 @@ impl MaterialChange {
 
 /// Whether `mode` draws polygons (facing applies).
 fn polygons(mode: PrimitiveMode) -> bool {
-    !matches!(
-        mode,
-        PrimitiveMode::Points | PrimitiveMode::Lines | PrimitiveMode::LineStrip | PrimitiveMode::LineLoop
-    )
+    !matches!(mode, PrimitiveMode::Points | PrimitiveMode::Lines | PrimitiveMode::LineStrip | PrimitiveMode::LineLoop)
 }
 
 /// glEnd of a primitive that had glMaterial calls (`start`: the materials before the

@@ -47,7 +47,9 @@ fn polygons(mode: PrimitiveMode, v: &[Vertex], flat_split: bool) -> Option<Vec<P
         PrimitiveMode::Triangles => {
             v.chunks_exact(3).map(|t| sub(PrimitiveMode::Triangles, t, &[0, 1, 2], 2, true)).collect()
         }
-        PrimitiveMode::Quads => v.chunks_exact(4).map(|q| sub(PrimitiveMode::Quads, q, &[0, 1, 2, 3], 3, true)).collect(),
+        PrimitiveMode::Quads => {
+            v.chunks_exact(4).map(|q| sub(PrimitiveMode::Quads, q, &[0, 1, 2, 3], 3, true)).collect()
+        }
         // Quad i of a strip is (2i, 2i+1, 2i+3, 2i+2); its provoking vertex is 2i+3.
         PrimitiveMode::QuadStrip => (0..n.saturating_sub(2) / 2)
             .map(|i| sub(PrimitiveMode::QuadStrip, &v[2 * i..2 * i + 4], &[0, 1, 3, 2], 2, true))

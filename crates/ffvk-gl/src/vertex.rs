@@ -129,9 +129,12 @@ fn cpu_polygons<B: Backend>(
         return false;
     }
     let hidden_edge = mode == PrimitiveMode::Triangles && verts.iter().any(|v| v.edge_flag == 0);
-    let outlined = hidden_edge || matches!(mode, PrimitiveMode::Quads | PrimitiveMode::QuadStrip | PrimitiveMode::Polygon);
-    let polygonal =
-        !matches!(mode, PrimitiveMode::Points | PrimitiveMode::Lines | PrimitiveMode::LineStrip | PrimitiveMode::LineLoop);
+    let outlined =
+        hidden_edge || matches!(mode, PrimitiveMode::Quads | PrimitiveMode::QuadStrip | PrimitiveMode::Polygon);
+    let polygonal = !matches!(
+        mode,
+        PrimitiveMode::Points | PrimitiveMode::Lines | PrimitiveMode::LineStrip | PrimitiveMode::LineLoop
+    );
     let per_face = pm[0] != pm[1] && polygonal;
     if !(outlined || per_face) {
         return false;
