@@ -44,6 +44,7 @@ const CALLS: &[Call] = &[
     ("glPolygonOffset", |g| g.polygon_offset(1.0, 1.0)),
     ("glActiveTexture", |g| g.active_texture(gl::TEXTURE1)),
     ("glRectf", |g| g.rect_f(0.0, 0.0, 1.0, 1.0)),
+    ("glDrawArrays", |g| g.draw_arrays(gl::POINTS, 0, 1)),
     ("glBegin", |g| g.begin(gl::LINES)),
     // Not compiled: executed at once, outside any primitive for GL (no error).
     ("glGetFloatv", |g| {

@@ -175,6 +175,11 @@ pub(crate) fn draw_indexed<B: Backend>(
     indexed: bool,
     indices: impl IntoIterator<Item = u32>,
 ) {
+    // Inside a list's glBegin (GL_COMPILE): GL's error is compiled, whatever the arrays.
+    if ctx.immediate.mode.is_some() && ctx.compile_only() {
+        ctx.record(|| crate::lists::ListOp::NotInBegin);
+        return;
+    }
     crate::arrays::report_mapped(ctx);
     let (c, bufs) = (&ctx.client, &ctx.buffers);
     if !c.vertex.enabled {
