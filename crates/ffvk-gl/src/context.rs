@@ -149,6 +149,9 @@ pub struct GlContext<B: Backend> {
     pub(crate) fbo: crate::fbo::Framebuffers,
     pub(crate) capture: Option<crate::capture::Capture>,
     /// ffvk's direct dual-paraboloid look-up is on.
+    /// The draws being emitted carry colours lit on the CPU (`matdraw.rs`): their state
+    /// is built unlit (the separate specular colour as the colour sum).
+    pub(crate) prelit: bool,
     pub(crate) dp_direct: bool,
     /// Scratch vertices for array draws (kept to avoid per-draw allocation).
     pub(crate) scratch: Vec<Vertex>,
@@ -202,6 +205,7 @@ impl<B: Backend> GlContext<B> {
             fbo: crate::fbo::Framebuffers::default(),
             capture: None,
             dp_direct: false,
+            prelit: false,
             scratch: Vec::new(),
             messages: crate::debug::Messages::default(),
             queries: crate::queries::Queries::default(),
@@ -299,6 +303,12 @@ impl<B: Backend> GlContext<B> {
     /// Records INVALID_OPERATION and returns true inside glBegin/glEnd.
     #[track_caller]
     pub(crate) fn in_begin(&mut self) -> bool {
+        // A list's glBegin compiled in GL_COMPILE mode does not begin a primitive for the
+        // calls that execute (Mesa: queries are fine there); compiled calls record their
+        // error into the list (`lists::allowed_in_begin`).
+        if self.compile_only() {
+            return false;
+        }
         let Some(mode) = self.immediate.mode else { return false };
         let mode = crate::debug::mode_label(mode.gl());
         self.set_error_why(
@@ -459,7 +469,8 @@ impl<B: Backend> GlContext<B> {
         let r = &self.raster;
         let mut fixed = r.fixed;
         fixed.blend = r.blend_enabled.then(|| r.blend_ext.pipeline(r.blend_func));
-        fixed.depth_bias = r.blend_ext.depth_bias(r.fixed.polygon_mode[0]);
+        fixed.polygon_mode = crate::polymode::effective(r);
+        fixed.depth_bias = r.blend_ext.depth_bias(fixed.polygon_mode[0]);
         fixed.cull = r.cull_enabled.then_some(r.cull_face);
         let stencil_bits = self.stencil_bits();
         fixed.stencil = r.stencil.pipeline(stencil_bits);
@@ -478,7 +489,7 @@ impl<B: Backend> GlContext<B> {
             uniforms: u,
             units,
             lighting: LightingShape {
-                enabled: l.enabled,
+                enabled: l.enabled && !self.prelit,
                 mask,
                 two_side: l.two_side,
                 local_viewer: l.local_viewer,
@@ -498,7 +509,7 @@ impl<B: Backend> GlContext<B> {
             dp_direct: self.dp_direct,
             fog: r.fog.enabled.then_some(r.fog.mode),
             fog_coord: r.fog.enabled && r.fog.source == crate::enums::FogCoordSource::FogCoordinate,
-            color_sum: r.color_sum && !l.enabled,
+            color_sum: if self.prelit { l.separate_specular } else { r.color_sum && !l.enabled },
             stencil_dynamic: r.stencil.dynamic(stencil_bits),
             clip_planes: r.clip.mask(),
             line_width: crate::lines::draw_width(r.line_width),

@@ -103,12 +103,23 @@ pub(crate) fn fill(v: &Vertex, set: AttrMask, cur: &Current) -> Vertex {
     out
 }
 
+/// A [`ListOp::DrawMaterials`]: mode, raw vertices, the attributes the list set per
+/// vertex, the glMaterial calls between them.
+pub(crate) type MaterialDraw =
+    (crate::enums::PrimitiveMode, Vec<Vertex>, Vec<AttrMask>, Vec<crate::matdraw::MaterialChange>);
+
 /// One recorded command.
 #[derive(Clone, Debug)]
 pub(crate) enum ListOp {
     /// glBegin/glEnd or an array draw: the mode, the raw vertices and, per vertex, the
     /// attributes the list set (the others come from the current state at execution).
     Draw(crate::enums::PrimitiveMode, Vec<Vertex>, Vec<AttrMask>),
+    /// A call compiled between glBegin and glEnd that GL does not allow there: executing
+    /// it records INVALID_OPERATION.
+    NotInBegin,
+    /// [`ListOp::Draw`] of a glBegin/glEnd holding glMaterial calls (`matdraw.rs`): they
+    /// apply per vertex from the materials current when the list executes.
+    DrawMaterials(Box<MaterialDraw>),
     /// glVertex compiled outside a glBegin/glEnd of the list: at execution it is a vertex
     /// of the primitive the caller has begun (glBegin; glCallList; glEnd), with the
     /// current attributes of that moment, and nothing outside one.
@@ -326,13 +337,20 @@ impl<B: Backend> GlContext<B> {
         let l = &mut self.lists;
         match &mut l.compiling {
             Some(c) if l.replaying == 0 => {
-                let op = op();
+                let mut op = op();
+                if in_begin.is_some() && !allowed_in_begin(&op) {
+                    // Mesa compiles the error GL would record (OPCODE_ERROR), not the call.
+                    op = ListOp::NotInBegin;
+                }
                 if let Some(bit) = attr_bit(&op) {
                     let b = bit.trailing_zeros() as usize;
                     c.first_set[b] = c.first_set[b].min(c.vertices + in_begin.unwrap_or(0));
                 }
                 match (attr_bit(&op), in_begin) {
+                    // glMaterial inside the list's glBegin/glEnd: the draw carries it per
+                    // vertex (`matdraw.rs`); replayed after it, it leaves GL's final state.
                     (Some(_), Some(_)) => c.pending.push(op),
+                    (None, Some(_)) if matches!(op, ListOp::Material(..)) => c.pending.push(op),
                     _ => c.list.ops.push(op),
                 }
                 c.mode == gl::COMPILE
@@ -358,8 +376,14 @@ impl<B: Backend> GlContext<B> {
         verts: &[Vertex],
         from_arrays: AttrMask,
     ) -> bool {
+        let inside = self.immediate.mode.is_some();
         let l = &mut self.lists;
         match &mut l.compiling {
+            // An array draw between the list's glBegin and glEnd: GL's error, compiled.
+            Some(c) if l.replaying == 0 && inside => {
+                c.list.ops.push(ListOp::NotInBegin);
+                c.mode == gl::COMPILE
+            }
             Some(c) if l.replaying == 0 => {
                 let mut set: Vec<AttrMask> =
                     (0..verts.len() as u64).map(|i| from_arrays | c.set_at(c.vertices + i)).collect();
@@ -377,6 +401,62 @@ impl<B: Backend> GlContext<B> {
             _ => false,
         }
     }
+}
+
+impl<B: Backend> GlContext<B> {
+    /// A list is being compiled in GL_COMPILE mode (calls are recorded, not executed).
+    pub(crate) fn compile_only(&self) -> bool {
+        self.lists.compiling.as_ref().is_some_and(|c| c.mode == gl::COMPILE) && self.lists.replaying == 0
+    }
+
+    /// A list is being compiled (not replayed): calls are recorded by [`Self::record`].
+    pub(crate) fn compiling(&self) -> bool {
+        self.lists.compiling.is_some() && self.lists.replaying == 0
+    }
+
+    /// [`Self::record_draw`] for a glBegin/glEnd with glMaterial calls `changes`.
+    pub(crate) fn record_draw_materials(
+        &mut self,
+        mode: crate::enums::PrimitiveMode,
+        verts: &[Vertex],
+        changes: &[crate::matdraw::MaterialChange],
+    ) -> bool {
+        let at = self.lists.compiling.as_ref().filter(|_| self.lists.replaying == 0).map(|c| c.list.ops.len());
+        let compile = self.record_draw(mode, verts, 0);
+        if let (Some(i), Some(c)) = (at, self.lists.compiling.as_mut()) {
+            if let Some(ListOp::Draw(m, v, set)) = c.list.ops.get_mut(i) {
+                let draw = (*m, std::mem::take(v), std::mem::take(set), changes.to_vec());
+                c.list.ops[i] = ListOp::DrawMaterials(Box::new(draw));
+            }
+        }
+        compile
+    }
+}
+
+/// The calls GL allows between glBegin and glEnd (GL 2.1 §2.6.3): compiled there into a
+/// list, any other call is the INVALID_OPERATION it records at execution.
+fn allowed_in_begin(op: &ListOp) -> bool {
+    use crate::eval::EvalOp;
+    attr_bit(op).is_some()
+        || matches!(
+            op,
+            ListOp::Material(..)
+                | ListOp::Vertex(_)
+                | ListOp::CallList(_)
+                | ListOp::CallLists(..)
+                | ListOp::NotInBegin
+                | ListOp::More(crate::statemore::MoreOp::Index(_))
+                | ListOp::Eval(EvalOp::Coord1(_) | EvalOp::Coord2(..) | EvalOp::Point1(_) | EvalOp::Point2(..))
+        )
+}
+
+/// Executes a recorded draw with glMaterial calls between its vertices.
+fn replay_draw_materials<B: Backend>(ctx: &mut GlContext<B>, d: &MaterialDraw) {
+    let (mode, verts, set, changes) = d;
+    let cur = ctx.current;
+    let filled: Vec<Vertex> = verts.iter().zip(set).map(|(v, &m)| fill(v, m, &cur)).collect();
+    let start = ctx.lighting.material;
+    crate::matdraw::draw(ctx, *mode, &filled, changes, start, true)
 }
 
 /// Executes a recorded draw: attributes the list did not set come from the current state.
@@ -398,7 +478,14 @@ fn replay_draw<B: Backend>(
 /// time, as GL specifies for list execution).
 fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
     match op {
+        // A list's glBegin/glEnd or array draw inside the caller's glBegin: an error.
+        ListOp::Draw(..) | ListOp::DrawMaterials(_) if ctx.in_begin() => {}
         ListOp::Draw(mode, verts, set) => replay_draw(ctx, *mode, verts, set),
+        ListOp::DrawMaterials(d) => replay_draw_materials(ctx, d),
+        ListOp::NotInBegin => ctx.set_error_why(
+            gl::INVALID_OPERATION,
+            format_args!("a call compiled between glBegin and glEnd that GL does not allow there"),
+        ),
         ListOp::Vertex([x, y, z, w]) => ctx.vertex4f(*x, *y, *z, *w),
         ListOp::CallList(l) => ctx.call_list(*l),
         ListOp::CallLists(n, ty, bytes) => call_lists(ctx, *n, *ty, bytes),
