@@ -4,7 +4,16 @@
 #include "common.glsl"
 #include "combine.glsl"
 // TARGET_1D samples a 2D image of height 1 at t = 0.5 (see texsample_unit.glsl); TARGET_3D a
-// sampler3D.
+// sampler3D; TARGET_RECT a sampler2D at texel coordinates divided by its size.
+
+// GL_TEXTURE_SWIZZLE: each component of the result from r, g, b, a (codes 0-3), zero (4) or
+// one (5) of the expanded texel, 3 bits per component (U_SWZ, ffvk-shadergen key.rs).
+float swz1(vec4 t, uint c) {
+    return c < 4u ? t[c] : (c == 4u ? 0.0 : 1.0);
+}
+vec4 swz(vec4 t, uint code) {
+    return vec4(swz1(t, code & 7u), swz1(t, (code >> 3) & 7u), swz1(t, (code >> 6) & 7u), swz1(t, (code >> 9) & 7u));
+}
 
 #if FLAT
 #define SHADING flat
@@ -53,56 +62,56 @@ layout(location = 15) in float v_fog;
 
 layout(location = 0) out vec4 o_color;
 
-#if U0_TARGET == TARGET_2D || U0_TARGET == TARGET_1D
+#if U0_TARGET == TARGET_2D || U0_TARGET == TARGET_1D || U0_TARGET == TARGET_RECT
 layout(set = 0, binding = 1) uniform sampler2D tex0;
 #elif U0_TARGET == TARGET_CUBE
 layout(set = 0, binding = 1) uniform samplerCube tex0;
 #elif U0_TARGET == TARGET_3D
 layout(set = 0, binding = 1) uniform sampler3D tex0;
 #endif
-#if U1_TARGET == TARGET_2D || U1_TARGET == TARGET_1D
+#if U1_TARGET == TARGET_2D || U1_TARGET == TARGET_1D || U1_TARGET == TARGET_RECT
 layout(set = 0, binding = 2) uniform sampler2D tex1;
 #elif U1_TARGET == TARGET_CUBE
 layout(set = 0, binding = 2) uniform samplerCube tex1;
 #elif U1_TARGET == TARGET_3D
 layout(set = 0, binding = 2) uniform sampler3D tex1;
 #endif
-#if U2_TARGET == TARGET_2D || U2_TARGET == TARGET_1D
+#if U2_TARGET == TARGET_2D || U2_TARGET == TARGET_1D || U2_TARGET == TARGET_RECT
 layout(set = 0, binding = 3) uniform sampler2D tex2;
 #elif U2_TARGET == TARGET_CUBE
 layout(set = 0, binding = 3) uniform samplerCube tex2;
 #elif U2_TARGET == TARGET_3D
 layout(set = 0, binding = 3) uniform sampler3D tex2;
 #endif
-#if U3_TARGET == TARGET_2D || U3_TARGET == TARGET_1D
+#if U3_TARGET == TARGET_2D || U3_TARGET == TARGET_1D || U3_TARGET == TARGET_RECT
 layout(set = 0, binding = 4) uniform sampler2D tex3;
 #elif U3_TARGET == TARGET_CUBE
 layout(set = 0, binding = 4) uniform samplerCube tex3;
 #elif U3_TARGET == TARGET_3D
 layout(set = 0, binding = 4) uniform sampler3D tex3;
 #endif
-#if U4_TARGET == TARGET_2D || U4_TARGET == TARGET_1D
+#if U4_TARGET == TARGET_2D || U4_TARGET == TARGET_1D || U4_TARGET == TARGET_RECT
 layout(set = 0, binding = 5) uniform sampler2D tex4;
 #elif U4_TARGET == TARGET_CUBE
 layout(set = 0, binding = 5) uniform samplerCube tex4;
 #elif U4_TARGET == TARGET_3D
 layout(set = 0, binding = 5) uniform sampler3D tex4;
 #endif
-#if U5_TARGET == TARGET_2D || U5_TARGET == TARGET_1D
+#if U5_TARGET == TARGET_2D || U5_TARGET == TARGET_1D || U5_TARGET == TARGET_RECT
 layout(set = 0, binding = 6) uniform sampler2D tex5;
 #elif U5_TARGET == TARGET_CUBE
 layout(set = 0, binding = 6) uniform samplerCube tex5;
 #elif U5_TARGET == TARGET_3D
 layout(set = 0, binding = 6) uniform sampler3D tex5;
 #endif
-#if U6_TARGET == TARGET_2D || U6_TARGET == TARGET_1D
+#if U6_TARGET == TARGET_2D || U6_TARGET == TARGET_1D || U6_TARGET == TARGET_RECT
 layout(set = 0, binding = 7) uniform sampler2D tex6;
 #elif U6_TARGET == TARGET_CUBE
 layout(set = 0, binding = 7) uniform samplerCube tex6;
 #elif U6_TARGET == TARGET_3D
 layout(set = 0, binding = 7) uniform sampler3D tex6;
 #endif
-#if U7_TARGET == TARGET_2D || U7_TARGET == TARGET_1D
+#if U7_TARGET == TARGET_2D || U7_TARGET == TARGET_1D || U7_TARGET == TARGET_RECT
 layout(set = 0, binding = 8) uniform sampler2D tex7;
 #elif U7_TARGET == TARGET_CUBE
 layout(set = 0, binding = 8) uniform samplerCube tex7;
@@ -178,6 +187,7 @@ void main() {
 #define U_TARGET U0_TARGET
 #define U_CLAMP U0_CLAMP
 #define U_EXPAND U0_EXPAND
+#define U_SWZ U0_SWZ
 #define U_SAMPLER tex0
 #define U_TC v_tex0
 #define U_POLYCUBE U0_POLYCUBE
@@ -187,6 +197,7 @@ void main() {
 #undef U_TARGET
 #undef U_CLAMP
 #undef U_EXPAND
+#undef U_SWZ
 #undef U_SAMPLER
 #undef U_TC
 #undef U_POLYCUBE
@@ -195,6 +206,7 @@ void main() {
 #define U_TARGET U1_TARGET
 #define U_CLAMP U1_CLAMP
 #define U_EXPAND U1_EXPAND
+#define U_SWZ U1_SWZ
 #define U_SAMPLER tex1
 #define U_TC v_tex1
 #define U_POLYCUBE U1_POLYCUBE
@@ -204,6 +216,7 @@ void main() {
 #undef U_TARGET
 #undef U_CLAMP
 #undef U_EXPAND
+#undef U_SWZ
 #undef U_SAMPLER
 #undef U_TC
 #undef U_POLYCUBE
@@ -213,6 +226,7 @@ void main() {
 #define U_TARGET U2_TARGET
 #define U_CLAMP U2_CLAMP
 #define U_EXPAND U2_EXPAND
+#define U_SWZ U2_SWZ
 #define U_SAMPLER tex2
 #define U_TC v_tex2
 #define U_POLYCUBE U2_POLYCUBE
@@ -222,6 +236,7 @@ void main() {
 #undef U_TARGET
 #undef U_CLAMP
 #undef U_EXPAND
+#undef U_SWZ
 #undef U_SAMPLER
 #undef U_TC
 #undef U_POLYCUBE
@@ -230,6 +245,7 @@ void main() {
 #define U_TARGET U3_TARGET
 #define U_CLAMP U3_CLAMP
 #define U_EXPAND U3_EXPAND
+#define U_SWZ U3_SWZ
 #define U_SAMPLER tex3
 #define U_TC v_tex3
 #define U_POLYCUBE U3_POLYCUBE
@@ -239,6 +255,7 @@ void main() {
 #undef U_TARGET
 #undef U_CLAMP
 #undef U_EXPAND
+#undef U_SWZ
 #undef U_SAMPLER
 #undef U_TC
 #undef U_POLYCUBE
@@ -247,6 +264,7 @@ void main() {
 #define U_TARGET U4_TARGET
 #define U_CLAMP U4_CLAMP
 #define U_EXPAND U4_EXPAND
+#define U_SWZ U4_SWZ
 #define U_SAMPLER tex4
 #define U_TC v_tex4
 #define U_POLYCUBE U4_POLYCUBE
@@ -256,6 +274,7 @@ void main() {
 #undef U_TARGET
 #undef U_CLAMP
 #undef U_EXPAND
+#undef U_SWZ
 #undef U_SAMPLER
 #undef U_TC
 #undef U_POLYCUBE
@@ -264,6 +283,7 @@ void main() {
 #define U_TARGET U5_TARGET
 #define U_CLAMP U5_CLAMP
 #define U_EXPAND U5_EXPAND
+#define U_SWZ U5_SWZ
 #define U_SAMPLER tex5
 #define U_TC v_tex5
 #define U_POLYCUBE U5_POLYCUBE
@@ -273,6 +293,7 @@ void main() {
 #undef U_TARGET
 #undef U_CLAMP
 #undef U_EXPAND
+#undef U_SWZ
 #undef U_SAMPLER
 #undef U_TC
 #undef U_POLYCUBE
@@ -281,6 +302,7 @@ void main() {
 #define U_TARGET U6_TARGET
 #define U_CLAMP U6_CLAMP
 #define U_EXPAND U6_EXPAND
+#define U_SWZ U6_SWZ
 #define U_SAMPLER tex6
 #define U_TC v_tex6
 #define U_POLYCUBE U6_POLYCUBE
@@ -290,6 +312,7 @@ void main() {
 #undef U_TARGET
 #undef U_CLAMP
 #undef U_EXPAND
+#undef U_SWZ
 #undef U_SAMPLER
 #undef U_TC
 #undef U_POLYCUBE
@@ -298,6 +321,7 @@ void main() {
 #define U_TARGET U7_TARGET
 #define U_CLAMP U7_CLAMP
 #define U_EXPAND U7_EXPAND
+#define U_SWZ U7_SWZ
 #define U_SAMPLER tex7
 #define U_TC v_tex7
 #define U_POLYCUBE U7_POLYCUBE
@@ -307,6 +331,7 @@ void main() {
 #undef U_TARGET
 #undef U_CLAMP
 #undef U_EXPAND
+#undef U_SWZ
 #undef U_SAMPLER
 #undef U_TC
 #undef U_POLYCUBE

@@ -12,13 +12,18 @@
     // gradients of that 3D coordinate (glsl/polycube.glsl).
     t = polycube_sample(U_PCIDX, ivec3(u.polycube[2 * UI].xyz), ivec3(u.polycube[2 * UI + 1].xyz), U_SAMPLER,
                         U_TC.xyz / U_TC.w, u.polycube[2 * UI].w, u.polycube[2 * UI + 1].w);
-#elif U_TARGET == TARGET_2D || U_TARGET == TARGET_1D || U_TARGET == TARGET_3D
+#elif U_TARGET == TARGET_2D || U_TARGET == TARGET_1D || U_TARGET == TARGET_3D || U_TARGET == TARGET_RECT
     {
         // Legacy GL_CLAMP on the projected coordinate: MIRROR_CLAMP*_EXT mirror it once
         // first (bits 4-6 for s, t, r), GL_CLAMP saturates it (bits 0-2); the LOD comes from
         // the unclamped coordinate (as Mesa's nir_lower_tex saturate_src does).
         vec4 tc = U_TC;
         vec3 str = tc.xyz / tc.w;
+#if U_TARGET == TARGET_RECT
+        // A rectangle is addressed in texels (ARB_texture_rectangle): normalised by its
+        // size, GL_CLAMP's [0, w] becomes [0, 1] and the filters see the same texels.
+        str.xy /= vec2(textureSize(U_SAMPLER, 0));
+#endif
         vec3 cstr = str;
 #if (U_CLAMP & 16) != 0
         cstr.x = abs(cstr.x);
@@ -42,9 +47,11 @@
         // A 1D texture is a 2D image of height 1, read at its row's centre: no filter or
         // wrap in t reaches another row, and the LOD comes from s alone (GL 2.1 §3.8.8).
         t = textureGrad(U_SAMPLER, vec2(cstr.x, 0.5), vec2(dFdx(str.x), 0.0), vec2(dFdy(str.x), 0.0));
+#elif U_CLAMP == 0 && U_TARGET == TARGET_RECT
+        t = texture(U_SAMPLER, str.xy);
 #elif U_CLAMP == 0
         t = textureProj(U_SAMPLER, tc);
-#elif U_TARGET == TARGET_2D
+#elif U_TARGET == TARGET_2D || U_TARGET == TARGET_RECT
         t = textureGrad(U_SAMPLER, cstr.xy, dFdx(str.xy), dFdy(str.xy));
 #else
         t = textureGrad(U_SAMPLER, cstr, dFdx(str), dFdy(str));
@@ -68,5 +75,9 @@
     else if (U_EXPAND == EXPAND_LUMINANCE_ALPHA) t = vec4(t.rrr, t.a);
     else if (U_EXPAND == EXPAND_INTENSITY) t = t.rrrr;
     else if (U_EXPAND == EXPAND_ALPHA) t = vec4(0.0, 0.0, 0.0, t.a);
+    else if (U_EXPAND == EXPAND_RED) t = vec4(t.r, 0.0, 0.0, 1.0);
+    else if (U_EXPAND == EXPAND_RG) t = vec4(t.rg, 0.0, 1.0);
+    // GL_TEXTURE_SWIZZLE of the expanded texel (0 = identity; swz in ff.frag).
+    if (U_SWZ != 0) t = swz(t, uint(U_SWZ));
     tx[UI] = t;
 #endif

@@ -20,8 +20,6 @@ use crate::{GLbitfield, GLenum};
 pub struct PendingCaps {
     /// GL_POLYGON_SMOOTH.
     pub polygon_smooth: bool,
-    /// GL_TEXTURE_RECTANGLE per unit.
-    pub texture_rectangle: [bool; UNITS],
 }
 
 /// Flags of capabilities whose effect is nothing in ffvk's configuration (single-sampled
@@ -73,7 +71,6 @@ fn pending(flag: &mut bool, on: bool, why: &'static str) -> Effect {
 }
 
 const NO_ANTIALIASING: &str = "no antialiasing";
-const NO_TEXTURE_TARGET: &str = "ffvk has no textures of this target yet";
 
 fn coord(c: Coord) -> usize {
     (c.gl() - gl::S) as usize
@@ -175,7 +172,7 @@ fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) -> Effect 
         C::TextureGen(c) => done(&mut u.texgen[coord(c)].enabled, on),
         C::Texture1D => done(&mut u.enabled_1d, on),
         C::Texture3D => done(&mut u.enabled_3d, on),
-        C::TextureRectangle => pending(&mut p.texture_rectangle[unit], on, NO_TEXTURE_TARGET),
+        C::TextureRectangle => done(&mut u.enabled_rect, on),
     }
 }
 
@@ -230,7 +227,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, cap: Capability) -> bool {
         C::TextureGen(c) => u.texgen[coord(c)].enabled,
         C::Texture1D => u.enabled_1d,
         C::Texture3D => u.enabled_3d,
-        C::TextureRectangle => p.texture_rectangle[unit],
+        C::TextureRectangle => u.enabled_rect,
     }
 }
 

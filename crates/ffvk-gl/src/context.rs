@@ -131,6 +131,9 @@ impl<B: Backend> GlContext<B> {
         let mut tex3d = TextureObject::new(crate::tex3d::DEFAULT_ID);
         tex3d.set_target(TexTarget::Tex3D);
         textures.default_3d = Some(tex3d);
+        let mut rect = TextureObject::new(crate::texrect::DEFAULT_ID);
+        rect.set_target(TexTarget::Rect);
+        textures.default_rect = Some(rect);
         Self {
             error: gl::NO_ERROR,
             transform: Transform::new(w, h),
@@ -313,6 +316,8 @@ impl<B: Backend> GlContext<B> {
             TexTarget::CubeMap => u.bound_cube,
             TexTarget::Tex3D if u.bound_3d == 0 => return self.textures.default_3d.as_ref(),
             TexTarget::Tex3D => u.bound_3d,
+            TexTarget::Rect if u.bound_rect == 0 => return self.textures.default_rect.as_ref(),
+            TexTarget::Rect => u.bound_rect,
         };
         self.textures.objects.get(&name)
     }
@@ -320,10 +325,11 @@ impl<B: Backend> GlContext<B> {
     /// Resolves a unit as Mesa does: the highest enabled *complete* target wins.
     fn resolve_unit(&self, i: usize) -> Option<BoundUnit> {
         let u = &self.textures.units[i];
-        // Mesa's precedence: cube > 3D > 2D > 1D.
+        // Mesa's precedence: cube > 3D > rectangle > 2D > 1D.
         let order = [
             (u.enabled_cube, TexTarget::CubeMap),
             (u.enabled_3d, TexTarget::Tex3D),
+            (u.enabled_rect, TexTarget::Rect),
             (u.enabled_2d, TexTarget::Tex2D),
             (u.enabled_1d, TexTarget::Tex1D),
         ];

@@ -645,6 +645,9 @@ gl_enum! {
         CubeMap = gl::TEXTURE_CUBE_MAP,
         /// GL_TEXTURE_3D (GL 1.2; a Vulkan 3D image).
         Tex3D = gl::TEXTURE_3D,
+        /// GL_TEXTURE_RECTANGLE (ARB_texture_rectangle: one level, texel coordinates; stored
+        /// as a 2D image and sampled at coordinates divided by its size, `texrect.rs`).
+        Rect = TEXTURE_RECTANGLE,
     }
 }
 
@@ -677,6 +680,8 @@ impl TextureTarget {
     pub const TextureCubeMap: Self = Self::CubeMap;
     /// GL_TEXTURE_3D: the same value as [`TextureTarget::Tex3D`].
     pub const Texture3D: Self = Self::Tex3D;
+    /// GL_TEXTURE_RECTANGLE: the same value as [`TextureTarget::Rect`].
+    pub const TextureRectangle: Self = Self::Rect;
 }
 
 impl CubeFace {
@@ -690,10 +695,12 @@ gl_family_enum! {
     /// An image of a texture object: glTexImage2D's targets (a 2D texture, or one cube face).
     ///
     /// Not `#[repr(u32)]`: [`ImageTarget::CubeFace`] carries the face, whose value
-    /// [`ImageTarget::gl`] returns. [`ImageTarget::ALL`] is 2D, then the faces in GL's order.
+    /// [`ImageTarget::gl`] returns. [`ImageTarget::ALL`] is 2D, the rectangle, then the faces in GL's order.
     ImageTarget {
         /// GL_TEXTURE_2D.
         Tex2D = gl::TEXTURE_2D,
+        /// GL_TEXTURE_RECTANGLE (level 0 only).
+        Rect = TEXTURE_RECTANGLE,
     }
     families {
         /// GL_TEXTURE_CUBE_MAP_POSITIVE_X … NEGATIVE_Z.
@@ -706,6 +713,7 @@ impl ImageTarget {
     pub const fn texture_target(self) -> TextureTarget {
         match self {
             Self::Tex2D => TextureTarget::Tex2D,
+            Self::Rect => TextureTarget::Rect,
             Self::CubeFace(_) => TextureTarget::CubeMap,
         }
     }
@@ -716,6 +724,8 @@ impl ImageTarget {
 impl ImageTarget {
     /// GL_TEXTURE_2D: the same value as [`ImageTarget::Tex2D`].
     pub const Texture2D: Self = Self::Tex2D;
+    /// GL_TEXTURE_RECTANGLE: the same value as [`ImageTarget::Rect`].
+    pub const TextureRectangle: Self = Self::Rect;
 }
 
 impl From<CubeFace> for ImageTarget {
@@ -1229,5 +1239,8 @@ pub use texenv::*;
 // glAccum's operations.
 mod accum;
 pub use accum::*;
+// GL_TEXTURE_SWIZZLE_* values.
+mod swizzle;
+pub use swizzle::*;
 mod pixel;
 pub use pixel::*;

@@ -162,6 +162,8 @@ pub struct FragmentUnitKey {
     /// ffvk's polycube target (a 2D texture with a polycube index): bit `c` set for each
     /// cell class the index uses, whose projection enters the shader; 0 = plain target.
     pub polycube: u8,
+    /// GL_TEXTURE_SWIZZLE_R/G/B/A applied to the expanded texel; None = GL's identity.
+    pub swizzle: Option<[crate::enums::Swizzle; 4]>,
 }
 
 /// Everything that selects a generated fragment shader.
@@ -241,20 +243,20 @@ pub fn lower_env(mode: EnvMode, base: BaseFormat) -> (EnvColor, EnvAlpha) {
     use EnvColor as C;
     match (mode, base) {
         (EnvMode::Replace, Alpha) => (C::Prev, A::Tex),
-        (EnvMode::Replace, Luminance | Rgb) => (C::Tex, A::Prev),
+        (EnvMode::Replace, Luminance | Rgb | Red | Rg) => (C::Tex, A::Prev),
         (EnvMode::Replace, LuminanceAlpha | Intensity | Rgba) => (C::Tex, A::Tex),
         (EnvMode::Modulate, Alpha) => (C::Prev, A::Modulate),
-        (EnvMode::Modulate, Luminance | Rgb) => (C::Modulate, A::Prev),
+        (EnvMode::Modulate, Luminance | Rgb | Red | Rg) => (C::Modulate, A::Prev),
         (EnvMode::Modulate, LuminanceAlpha | Intensity | Rgba) => (C::Modulate, A::Modulate),
-        (EnvMode::Decal, Rgb) => (C::Tex, A::Prev),
+        (EnvMode::Decal, Rgb | Red | Rg) => (C::Tex, A::Prev),
         (EnvMode::Decal, Rgba) => (C::Decal, A::Prev),
         (EnvMode::Decal, Alpha | Luminance | LuminanceAlpha | Intensity) => (C::Prev, A::Prev),
         (EnvMode::Blend, Alpha) => (C::Prev, A::Modulate),
-        (EnvMode::Blend, Luminance | Rgb) => (C::Blend, A::Prev),
+        (EnvMode::Blend, Luminance | Rgb | Red | Rg) => (C::Blend, A::Prev),
         (EnvMode::Blend, Intensity) => (C::Blend, A::Blend),
         (EnvMode::Blend, LuminanceAlpha | Rgba) => (C::Blend, A::Modulate),
         (EnvMode::Add, Alpha) => (C::Prev, A::Modulate),
-        (EnvMode::Add, Luminance | Rgb) => (C::Add, A::Prev),
+        (EnvMode::Add, Luminance | Rgb | Red | Rg) => (C::Add, A::Prev),
         (EnvMode::Add, Intensity) => (C::Add, A::Add),
         (EnvMode::Add, LuminanceAlpha | Rgba) => (C::Add, A::Modulate),
         // The combiner reads the expanded texel whatever its base format.
@@ -275,6 +277,8 @@ fn fragment_unit(u: &BoundUnit) -> FragmentUnitKey {
         TexTarget::Tex2D | TexTarget::Tex3D => st,
         // A 1D texture reads s only.
         TexTarget::Tex1D => ([st.0[0], false, false], [st.1[0], false, false]),
+        // A rectangle reads s and t (its wraps are CLAMP, CLAMP_TO_EDGE, CLAMP_TO_BORDER).
+        TexTarget::Rect => ([st.0[0], st.0[1], false], [false; 3]),
         TexTarget::CubeMap => ([false; 3], [false; 3]),
     };
     // A polycube computes its own atlas coordinates: GL_CLAMP's saturation does not apply.
@@ -289,6 +293,7 @@ fn fragment_unit(u: &BoundUnit) -> FragmentUnitKey {
         expand: u.levels.format,
         combine: u.combine,
         polycube,
+        swizzle: crate::texswizzle::key(u.params.swizzle),
     }
 }
 

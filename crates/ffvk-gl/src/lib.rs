@@ -63,6 +63,8 @@ pub mod stipple;
 pub mod strings;
 pub mod tex3d;
 mod texcalls;
+mod texrect;
+pub mod texswizzle;
 mod texcopy;
 pub mod texdecode;
 mod texparams;

@@ -9,7 +9,74 @@
 use crate::consts as gl;
 use crate::GLenum;
 
-/// Base internal format of a texture image (GL 2.1 table 3.15).
+/// GL_RG (ARB_texture_rg).
+pub const RG: GLenum = 0x8227;
+/// GL_R8.
+pub const R8: GLenum = 0x8229;
+/// GL_R16.
+pub const R16: GLenum = 0x822A;
+/// GL_RG8.
+pub const RG8: GLenum = 0x822B;
+/// GL_RG16.
+pub const RG16: GLenum = 0x822C;
+
+/// GL_COMPRESSED_RED (ARB_texture_rg's generic compressed formats, stored uncompressed
+/// as Mesa may).
+pub const COMPRESSED_RED: GLenum = 0x8225;
+/// GL_COMPRESSED_RG.
+pub const COMPRESSED_RG: GLenum = 0x8226;
+/// GL_R16F (ARB_texture_rg with ARB_texture_float).
+pub const R16F: GLenum = 0x822D;
+/// GL_R32F.
+pub const R32F: GLenum = 0x822E;
+/// GL_RG16F.
+pub const RG16F: GLenum = 0x822F;
+/// GL_RG32F.
+pub const RG32F: GLenum = 0x8230;
+/// GL_RGBA32F (ARB_texture_float).
+pub const RGBA32F: GLenum = 0x8814;
+/// GL_RGB32F.
+pub const RGB32F: GLenum = 0x8815;
+/// GL_ALPHA32F.
+pub const ALPHA32F: GLenum = 0x8816;
+/// GL_INTENSITY32F.
+pub const INTENSITY32F: GLenum = 0x8817;
+/// GL_LUMINANCE32F.
+pub const LUMINANCE32F: GLenum = 0x8818;
+/// GL_LUMINANCE_ALPHA32F.
+pub const LUMINANCE_ALPHA32F: GLenum = 0x8819;
+/// GL_RGBA16F.
+pub const RGBA16F: GLenum = 0x881A;
+/// GL_RGB16F.
+pub const RGB16F: GLenum = 0x881B;
+/// GL_ALPHA16F.
+pub const ALPHA16F: GLenum = 0x881C;
+/// GL_INTENSITY16F.
+pub const INTENSITY16F: GLenum = 0x881D;
+/// GL_LUMINANCE16F.
+pub const LUMINANCE16F: GLenum = 0x881E;
+/// GL_LUMINANCE_ALPHA16F.
+pub const LUMINANCE_ALPHA16F: GLenum = 0x881F;
+
+/// A floating-point internal format (ARB_texture_float, ARB_texture_rg): ffvk stores it
+/// as 8-bit unsigned normalised texels, so values leave [0, 1] clamped and lose precision
+/// (reported at the call, `report_storage`).
+pub fn is_float_internal(internal: i32) -> bool {
+    matches!(internal as u32, R16F | R32F | RG16F | RG32F | RGBA32F..=LUMINANCE_ALPHA16F)
+}
+
+/// Reports once that a floating-point internal format is stored at 8 bits (no silent
+/// loss of range); nothing for other formats.
+pub(crate) fn report_storage<B: crate::context::Backend>(ctx: &mut crate::context::GlContext<B>, internal: i32) {
+    if is_float_internal(internal) {
+        ctx.report(format_args!(
+            "internal format {} is stored at 8 bits per component (values clamped to [0, 1])",
+            crate::debug::enum_label(internal as u32)
+        ));
+    }
+}
+
+/// Base internal format of a texture image (GL 2.1 table 3.15, plus ARB_texture_rg's).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum BaseFormat {
     /// ALPHA.
@@ -22,6 +89,10 @@ pub enum BaseFormat {
     Intensity,
     /// RGB.
     Rgb,
+    /// RED (ARB_texture_rg): (r, 0, 0, 1); the environments treat it as RGB (Mesa).
+    Red,
+    /// RG (ARB_texture_rg): (r, g, 0, 1); the environments treat it as RGB (Mesa).
+    Rg,
     /// RGBA (the default: a unit that is off expands nothing).
     #[default]
     Rgba,
@@ -75,6 +146,14 @@ impl BaseFormat {
             | gl::INTENSITY12
             | gl::INTENSITY16
             | gl::COMPRESSED_INTENSITY => Intensity,
+            gl::RED | R8 | R16 | COMPRESSED_RED | R16F | R32F => Red,
+            RG | RG8 | RG16 | COMPRESSED_RG | RG16F | RG32F => Rg,
+            RGBA32F | RGBA16F => Rgba,
+            RGB32F | RGB16F => Rgb,
+            ALPHA32F | ALPHA16F => Alpha,
+            INTENSITY32F | INTENSITY16F => Intensity,
+            LUMINANCE32F | LUMINANCE16F => Luminance,
+            LUMINANCE_ALPHA32F | LUMINANCE_ALPHA16F => LuminanceAlpha,
             _ => return None,
         })
     }
@@ -87,6 +166,8 @@ impl BaseFormat {
             BaseFormat::LuminanceAlpha => gl::LUMINANCE_ALPHA,
             BaseFormat::Intensity => gl::INTENSITY,
             BaseFormat::Rgb => gl::RGB,
+            BaseFormat::Red => gl::RED,
+            BaseFormat::Rg => RG,
             BaseFormat::Rgba => gl::RGBA,
         }
     }
@@ -101,6 +182,8 @@ impl BaseFormat {
             BaseFormat::LuminanceAlpha => [r, r, r, a],
             BaseFormat::Intensity => [r, r, r, r],
             BaseFormat::Rgb => [r, g, b, 1.0],
+            BaseFormat::Red => [r, 0.0, 0.0, 1.0],
+            BaseFormat::Rg => [r, g, 0.0, 1.0],
             BaseFormat::Rgba => [r, g, b, a],
         }
     }

@@ -29,8 +29,8 @@ pub fn chain_bytes(mut w: u64, mut h: u64, faces: u64) -> u64 {
     }
 }
 
-/// Proxy level state: `[2D, cube, 3D][level]`.
-pub type ProxyLevels = [[Option<Level>; MAX_LEVELS]; 3];
+/// Proxy level state: `[2D, cube, 3D, rectangle][level]`.
+pub type ProxyLevels = [[Option<Level>; MAX_LEVELS]; 4];
 
 /// The slot of PROXY_TEXTURE_3D (set by glTexImage3D only, see `tex3d.rs`).
 pub const PROXY_3D: usize = 2;
@@ -40,6 +40,7 @@ pub(crate) fn proxy_slot(target: GLenum) -> Option<usize> {
     match target {
         gl::PROXY_TEXTURE_2D => Some(0),
         gl::PROXY_TEXTURE_CUBE_MAP => Some(1),
+        crate::texrect::PROXY_TEXTURE_RECTANGLE => Some(3),
         _ => None,
     }
 }
@@ -55,9 +56,13 @@ pub(crate) fn tex_image_proxy<B: Backend>(
     (w, h): (i32, i32),
     border: i32,
 ) {
-    let real = if slot == 0 { gl::TEXTURE_2D } else { gl::TEXTURE_CUBE_MAP_POSITIVE_X };
+    let real = match slot {
+        0 => gl::TEXTURE_2D,
+        3 => crate::enums::TEXTURE_RECTANGLE,
+        _ => gl::TEXTURE_CUBE_MAP_POSITIVE_X,
+    };
     // A 0×0 request fits (its format is reported, as Mesa does); one too big clears the level.
-    let faces = if slot == 0 { 1 } else { 6 };
+    let faces = if slot == 1 { 6 } else { 1 };
     let fits = crate::texcalls::check_level(real, level as i32, w, h, border).is_ok()
         && chain_bytes(w.max(0) as u64, h.max(0) as u64, faces) <= MAX_IMAGE_BYTES;
     ctx.textures.proxy[slot][level] =
@@ -110,7 +115,9 @@ pub(crate) fn get_tex_level_parameter<B: Backend>(
         // An undefined level reports RGBA, as Mesa does (GL 4.0's initial value; GL 2.1
         // said 1).
         gl::TEXTURE_INTERNAL_FORMAT => image.map_or(gl::RGBA as i32, |l| l.internal),
-        gl::TEXTURE_RED_SIZE | gl::TEXTURE_GREEN_SIZE | gl::TEXTURE_BLUE_SIZE => bits(has(&[Rgb, Rgba])),
+        gl::TEXTURE_RED_SIZE => bits(has(&[Rgb, Rgba, Red, Rg])),
+        gl::TEXTURE_GREEN_SIZE => bits(has(&[Rgb, Rgba, Rg])),
+        gl::TEXTURE_BLUE_SIZE => bits(has(&[Rgb, Rgba])),
         gl::TEXTURE_ALPHA_SIZE => bits(has(&[Alpha, LuminanceAlpha, Rgba])),
         gl::TEXTURE_LUMINANCE_SIZE => bits(has(&[Luminance, LuminanceAlpha])),
         gl::TEXTURE_INTENSITY_SIZE => bits(has(&[Intensity])),

@@ -207,6 +207,15 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         | gl::UNPACK_SKIP_IMAGES
         | gl::PACK_IMAGE_HEIGHT
         | gl::PACK_SKIP_IMAGES => crate::tex3d::get(ctx, pname),
+        crate::texrect::TEXTURE_BINDING_RECTANGLE | crate::texrect::MAX_RECTANGLE_TEXTURE_SIZE => {
+            crate::texrect::get(ctx, pname)
+        }
+        // GL 3.0's count, which Mesa answers in every compatibility context (programs and
+        // piglit ask it before glGetStringi or glGetString).
+        gl::NUM_EXTENSIONS => one(crate::strings::EXTENSIONS.len() as f32),
+        // GL 2.0's GL_CURRENT_PROGRAM and the pipeline object binding Mesa answers in
+        // compatibility contexts: no program is ever current (fixed function only).
+        0x8B8D | 0x825A => one(0.0),
         gl::ACTIVE_TEXTURE => one((gl::TEXTURE0 + unit as u32) as f32),
         gl::CLIENT_ACTIVE_TEXTURE => one((gl::TEXTURE0 + ctx.client.active as u32) as f32),
         gl::UNPACK_ALIGNMENT => one(tex.unpack.alignment as f32),

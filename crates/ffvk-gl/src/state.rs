@@ -165,6 +165,10 @@ pub struct TexUnit {
     pub bound_3d: u32,
     /// GL_TEXTURE_3D enabled.
     pub enabled_3d: bool,
+    /// Name bound to TEXTURE_RECTANGLE (0 = default object).
+    pub bound_rect: u32,
+    /// GL_TEXTURE_RECTANGLE enabled.
+    pub enabled_rect: bool,
     /// GL_TEXTURE_1D enabled.
     pub enabled_1d: bool,
     /// GL_TEXTURE_2D enabled.
@@ -205,6 +209,8 @@ impl Default for TexUnit {
             bound_cube: 0,
             bound_3d: 0,
             enabled_3d: false,
+            bound_rect: 0,
+            enabled_rect: false,
             enabled_1d: false,
             enabled_2d: false,
             enabled_cube: false,
@@ -516,6 +522,8 @@ pub struct Textures {
     pub default_1d: Option<TextureObject>,
     /// The default 3D object (bound as name 0), outside `objects` as the cube map's.
     pub default_3d: Option<TextureObject>,
+    /// The default rectangle object (bound as name 0), outside `objects` as the cube map's.
+    pub default_rect: Option<TextureObject>,
     /// UNPACK/PACK_IMAGE_HEIGHT and _SKIP_IMAGES (3D images).
     pub images: crate::tex3d::ImageStore,
     /// Units.

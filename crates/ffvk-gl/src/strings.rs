@@ -20,6 +20,9 @@ pub const VERSION: &str = "2.1 ffvk 0.1 (fixed function, no GLSL)";
 pub const EXTENSIONS: &[&str] = &[
     "GL_ARB_multitexture",
     "GL_ARB_texture_cube_map",
+    "GL_ARB_texture_rectangle",
+    "GL_ARB_texture_rg",
+    "GL_ARB_texture_swizzle",
     "GL_ARB_vertex_buffer_object",
     "GL_EXT_blend_color",
     "GL_EXT_blend_equation_separate",
@@ -32,6 +35,7 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_EXT_multi_draw_arrays",
     "GL_EXT_secondary_color",
     "GL_EXT_texture_lod_bias",
+    "GL_EXT_texture_swizzle",
 ];
 
 /// The GL_EXTENSIONS string (names separated by spaces).

@@ -70,6 +70,9 @@ pub(crate) fn delete_textures<B: Backend>(ctx: &mut GlContext<B>, names: &[u32])
             if u.bound_3d == name {
                 u.bound_3d = 0;
             }
+            if u.bound_rect == name {
+                u.bound_rect = 0;
+            }
         }
         ctx.list.cmds.push(Cmd::DeleteTexture { id: obj.id });
     }
@@ -107,6 +110,7 @@ pub(crate) fn bind_texture<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, n
         TexTarget::Tex2D => u.bound_2d = name,
         TexTarget::CubeMap => u.bound_cube = name,
         TexTarget::Tex3D => u.bound_3d = name,
+        TexTarget::Rect => u.bound_rect = name,
     }
     ctx.dirty();
 }
@@ -122,6 +126,8 @@ pub(crate) fn active_object<B: Backend>(ctx: &mut GlContext<B>, t: TexTarget) ->
         TexTarget::CubeMap => u.bound_cube,
         TexTarget::Tex3D if u.bound_3d == 0 => return ctx.textures.default_3d.as_mut(),
         TexTarget::Tex3D => u.bound_3d,
+        TexTarget::Rect if u.bound_rect == 0 => return ctx.textures.default_rect.as_mut(),
+        TexTarget::Rect => u.bound_rect,
     };
     ctx.textures.objects.get_mut(&name)
 }
@@ -134,6 +140,7 @@ pub(crate) fn bound_name<B: Backend>(ctx: &GlContext<B>, t: TexTarget) -> u32 {
         TexTarget::Tex2D => u.bound_2d,
         TexTarget::CubeMap => u.bound_cube,
         TexTarget::Tex3D => u.bound_3d,
+        TexTarget::Rect => u.bound_rect,
     }
 }
 
@@ -221,6 +228,7 @@ pub(crate) fn level_reason(target: GLenum, level: i32, w: i32, h: i32, border: i
             format!("target {} is not a texture image target", label(target))
         }
         Err(_) if level < 0 || level as usize >= MAX_LEVELS => format!("level {level} is outside 0..{MAX_LEVELS}"),
+        Err(_) if target == crate::enums::TEXTURE_RECTANGLE => format!("a rectangle has level 0 only, not {level}"),
         Err(_) if w < 0 || h < 0 => format!("size {w}x{h} is negative"),
         Err(_) if border != 0 => format!("border {border} is not supported (only 0)"),
         Err(_) if w > max >> level || h > max >> level => format!(
@@ -254,6 +262,10 @@ pub(crate) fn check_level(
     if t == TexTarget::CubeMap && w != h {
         return Err(gl::INVALID_VALUE);
     }
+    // A rectangle has level 0 only (ARB_texture_rectangle).
+    if t == TexTarget::Rect && level != 0 {
+        return Err(gl::INVALID_VALUE);
+    }
     Ok((t, face))
 }
 
@@ -284,7 +296,8 @@ pub(crate) fn define_level<B: Backend>(
 /// Regenerates levels after a base-level change when GENERATE_MIPMAP is set.
 pub(crate) fn auto_mipmap<B: Backend>(ctx: &mut GlContext<B>, t: TexTarget, level: usize) {
     let Some(obj) = active_object(ctx, t) else { return };
-    if !obj.params.generate_mipmap || level != obj.params.base_level.max(0) as usize {
+    // A rectangle has no mipmaps: GENERATE_MIPMAP is stored and has no effect (Mesa).
+    if t == TexTarget::Rect || !obj.params.generate_mipmap || level != obj.params.base_level.max(0) as usize {
         return;
     }
     generate_levels(ctx, t);
@@ -361,6 +374,9 @@ pub(crate) fn tex_image_2d<B: Backend>(
     if level < 0 || level as usize >= MAX_LEVELS || !(0..=1).contains(&border) || w < 0 || h < 0 {
         return ctx.set_error(gl::INVALID_VALUE);
     }
+    if crate::texrect::is_rect_image(target) && (level != 0 || border != 0) {
+        return ctx.set_error_why(gl::INVALID_VALUE, format_args!("a rectangle has level 0 and no border only"));
+    }
     if proxy.is_none() && crate::depthtex::takes(internal, format, ty) {
         let px = pixels.is_some();
         return crate::depthtex::tex_image(ctx, t, target, level, internal, (w, h), border, format, ty, px);
@@ -379,6 +395,7 @@ pub(crate) fn tex_image_2d<B: Backend>(
     if let Some(slot) = proxy {
         return crate::proxy::tex_image_proxy(ctx, slot, level as usize, internal, base, (w, h), border);
     }
+    pixels::report_storage(ctx, internal);
     // Mesa (gallium) keeps no texture borders: it strips them and stores the inner image
     // (GL_TEXTURE_BORDER then reads 0); the client image is read with its border.
     let mut store = ctx.textures.unpack;
@@ -516,7 +533,9 @@ pub(crate) fn generate_mipmap<B: Backend>(ctx: &mut GlContext<B>, target: GLenum
     if ctx.in_begin() {
         return;
     }
-    let Some(t) = TexTarget::from_gl(target) else { return ctx.set_error(gl::INVALID_ENUM) };
+    let Some(t) = TexTarget::from_gl(target).filter(|&t| t != TexTarget::Rect) else {
+        return ctx.set_error(gl::INVALID_ENUM);
+    };
     let Some(obj) = active_object(ctx, t) else { return };
     if obj.level(0, obj.params.base_level.max(0) as usize).is_none() {
         return ctx.set_error(gl::INVALID_OPERATION);

@@ -41,14 +41,15 @@ pub(crate) fn copy_tex_image_2d<B: Backend>(
     if image_target_of(target, one_d).is_none() {
         return ctx.set_error(gl::INVALID_ENUM);
     }
-    if level < 0 || level as usize >= MAX_LEVELS {
+    let rect_target = crate::texrect::is_rect_image(target);
+    if level < 0 || level as usize >= MAX_LEVELS || (rect_target && level != 0) {
         return ctx.set_error(gl::INVALID_VALUE);
     }
     // Mesa's order: target, level, the read framebuffer's completeness, then the rest.
     if !ctx.framebuffer_complete() {
         return;
     }
-    if !(0..=1).contains(&border) {
+    if !(0..=1).contains(&border) || (rect_target && border != 0) {
         return ctx.set_error(gl::INVALID_VALUE);
     }
     // GL 2.1: internalformat may not be 1, 2, 3 or 4 here.
@@ -86,6 +87,7 @@ pub(crate) fn copy_tex_image_2d<B: Backend>(
         internal: internal as i32,
     });
     let Some(id) = define_level(ctx, t, face, level as usize, lvl) else { return };
+    crate::pixels::report_storage(ctx, internal as i32);
     ctx.sync_target();
     crate::pixelmap::report_gpu_copy(ctx);
     if let Some((delta, src)) = clip(ctx.target_size(), rect) {

@@ -23,7 +23,7 @@ pub(crate) fn tex_parameter_scalar<B: Backend>(
     p: f32,
     int: Option<i32>,
 ) {
-    if pname == gl::TEXTURE_BORDER_COLOR {
+    if pname == gl::TEXTURE_BORDER_COLOR || pname == crate::texswizzle::TEXTURE_SWIZZLE_RGBA {
         // Mesa: "glTexParameteri(non-scalar pname)".
         if !ctx.in_begin() {
             ctx.set_error(gl::INVALID_ENUM);
@@ -50,6 +50,11 @@ pub(crate) fn tex_parameter<B: Backend>(
     let Some(t) = TexTarget::from_gl(target) else { return ctx.set_error(gl::INVALID_ENUM) };
     let Some(&first) = p.first() else { return ctx.set_error(gl::INVALID_VALUE) };
     let e = enum_param(p, int);
+    if t == TexTarget::Rect {
+        if let Some(err) = crate::texrect::param_error(pname, e, first) {
+            return ctx.set_error_why(err, format_args!("pname {} on GL_TEXTURE_RECTANGLE", label(pname)));
+        }
+    }
     let Some(obj) = active_object(ctx, t) else { return };
     let before = obj.params;
     let prm = &mut obj.params;
@@ -119,6 +124,9 @@ pub(crate) fn tex_parameter<B: Backend>(
         gl::GENERATE_MIPMAP => {
             prm.generate_mipmap = first != 0.0;
             None
+        }
+        crate::texswizzle::TEXTURE_SWIZZLE_R..=crate::texswizzle::TEXTURE_SWIZZLE_RGBA => {
+            crate::texswizzle::set(&mut prm.swizzle, pname, p, int)
         }
         gl::TEXTURE_PRIORITY => {
             // Clamped, integers taken as they are (Mesa; measured: 2^30 reads back as 1).
@@ -293,6 +301,9 @@ pub(crate) fn get_tex_parameter<B: Backend>(ctx: &mut GlContext<B>, target: GLen
         gl::TEXTURE_MIN_LOD => Some(Queried::Rounded(vec![p.min_lod])),
         gl::TEXTURE_MAX_LOD => Some(Queried::Rounded(vec![p.max_lod])),
         gl::TEXTURE_BASE_LEVEL => int(p.base_level),
+        crate::texswizzle::TEXTURE_SWIZZLE_R..=crate::texswizzle::TEXTURE_SWIZZLE_RGBA => {
+            Some(Queried::Ints(crate::texswizzle::get(&p.swizzle, pname)))
+        }
         gl::TEXTURE_MAX_LEVEL => int(p.max_level),
         gl::TEXTURE_LOD_BIAS => Some(Queried::Rounded(vec![p.lod_bias])),
         gl::GENERATE_MIPMAP => int(i32::from(p.generate_mipmap)),

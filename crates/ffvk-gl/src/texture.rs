@@ -30,7 +30,7 @@ impl TexTarget {
     /// Number of faces.
     pub fn faces(self) -> usize {
         match self {
-            Self::Tex1D | Self::Tex2D | Self::Tex3D => 1,
+            Self::Tex1D | Self::Tex2D | Self::Tex3D | Self::Rect => 1,
             Self::CubeMap => 6,
         }
     }
@@ -40,6 +40,7 @@ impl TexTarget {
 pub fn image_target(target: GLenum) -> Option<(TexTarget, usize)> {
     match ImageTarget::try_from(target).ok()? {
         ImageTarget::Tex2D => Some((TexTarget::Tex2D, 0)),
+        ImageTarget::Rect => Some((TexTarget::Rect, 0)),
         ImageTarget::CubeFace(f) => Some((TexTarget::CubeMap, f.index())),
     }
 }
@@ -100,6 +101,8 @@ pub struct TexParams {
     pub lod_bias: f32,
     /// GL_GENERATE_MIPMAP.
     pub generate_mipmap: bool,
+    /// GL_TEXTURE_SWIZZLE_R, _G, _B, _A (EXT/ARB_texture_swizzle).
+    pub swizzle: [crate::enums::Swizzle; 4],
 }
 
 impl Default for TexParams {
@@ -132,6 +135,7 @@ impl TexParams {
             max_level: 1000,
             lod_bias: 0.0,
             generate_mipmap: false,
+            swizzle: crate::enums::Swizzle::IDENTITY,
         }
     }
 
@@ -240,6 +244,9 @@ impl TextureObject {
         if self.target.is_none() {
             self.target = Some(t);
             self.faces = vec![vec![None; MAX_LEVELS]; t.faces()];
+            if t == TexTarget::Rect {
+                self.params = crate::texrect::initial_params();
+            }
         }
     }
 

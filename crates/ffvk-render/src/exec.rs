@@ -337,7 +337,7 @@ impl Renderer {
         let ty = match tex.target {
             TexTarget::CubeMap => vk::ImageViewType::CUBE,
             TexTarget::Tex3D => vk::ImageViewType::TYPE_3D,
-            TexTarget::Tex1D | TexTarget::Tex2D => vk::ImageViewType::TYPE_2D,
+            TexTarget::Tex1D | TexTarget::Tex2D | TexTarget::Rect => vk::ImageViewType::TYPE_2D,
         };
         let view = tex.image.view(ViewKey {
             ty,

@@ -6,7 +6,7 @@
 
 use ffvk_gl::cmd::Paraboloid;
 use ffvk_gl::enums::{
-    ColorMaterialMode, CombineFunc, CombineOperand, CombineSource, CompareFunc, Face, FogMode, TexGenMode,
+    ColorMaterialMode, CombineFunc, CombineOperand, CombineSource, CompareFunc, Face, FogMode, Swizzle, TexGenMode,
 };
 pub use ffvk_gl::key::{
     CombineKey, EnvAlpha, EnvColor, FragmentKey, FragmentUnitKey, LightKey, VertexKey, VertexUnitKey, MAX_LIGHTS,
@@ -55,6 +55,7 @@ fn target_code(t: Option<TexTarget>) -> (&'static str, u32) {
         Some(TexTarget::CubeMap) => ("TARGET_CUBE", 2),
         Some(TexTarget::Tex1D) => ("TARGET_1D", 3),
         Some(TexTarget::Tex3D) => ("TARGET_3D", 4),
+        Some(TexTarget::Rect) => ("TARGET_RECT", 5),
     }
 }
 
@@ -149,6 +150,23 @@ fn cmb_args(k: &CombineKey) -> String {
     v.iter().map(u32::to_string).collect::<Vec<_>>().join(", ")
 }
 
+/// GL_TEXTURE_SWIZZLE_R/G/B/A packed 3 bits per component (0-3 = r, g, b, a of the
+/// expanded texel, 4 = zero, 5 = one); 0 = GL's identity (`swz()` in texsample_unit.glsl).
+pub(crate) fn swizzle_code(s: Option<[Swizzle; 4]>) -> u32 {
+    let Some(s) = s else { return 0 };
+    let c = |s: Swizzle| match s {
+        Swizzle::Red => 0,
+        Swizzle::Green => 1,
+        Swizzle::Blue => 2,
+        Swizzle::Alpha => 3,
+        Swizzle::Zero => 4,
+        Swizzle::One => 5,
+    };
+    // Bit 12 marks a swizzle, so that r, g, b, a (all codes 0 in their slots but not
+    // their positions) differs from the identity's 0.
+    s.iter().enumerate().fold(1 << 12, |m, (i, &v)| m | c(v) << (3 * i))
+}
+
 pub(crate) fn expand_code(b: BaseFormat) -> (&'static str, u32) {
     match b {
         BaseFormat::Rgba => ("EXPAND_RGBA", 0),
@@ -157,6 +175,8 @@ pub(crate) fn expand_code(b: BaseFormat) -> (&'static str, u32) {
         BaseFormat::LuminanceAlpha => ("EXPAND_LUMINANCE_ALPHA", 3),
         BaseFormat::Intensity => ("EXPAND_INTENSITY", 4),
         BaseFormat::Alpha => ("EXPAND_ALPHA", 5),
+        BaseFormat::Red => ("EXPAND_RED", 6),
+        BaseFormat::Rg => ("EXPAND_RG", 7),
     }
 }
 
@@ -225,6 +245,8 @@ pub fn codes() -> Codes {
         BaseFormat::LuminanceAlpha,
         BaseFormat::Intensity,
         BaseFormat::Alpha,
+        BaseFormat::Red,
+        BaseFormat::Rg,
     ];
     let mut c: Codes = some(TexTarget::ALL).map(target_code).collect();
     c.extend(some(TexGenMode::ALL).map(gen_code));
@@ -300,6 +322,7 @@ pub fn fragment_defines(k: &FragmentKey) -> Vec<(String, String)> {
         let bits = |b: &[bool; 3]| b.iter().enumerate().fold(0, |m, (c, &on)| if on { m | 1 << c } else { m });
         def(format!("U{i}_CLAMP"), bits(&u.gl_clamp) | bits(&u.mirror) << 4);
         def(format!("U{i}_EXPAND"), expand_code(u.expand).1);
+        def(format!("U{i}_SWZ"), swizzle_code(u.swizzle));
         def(format!("U{i}_CMB"), u.combine.is_some() as u32);
         def(format!("U{i}_POLYCUBE"), u32::from(u.polycube));
     }

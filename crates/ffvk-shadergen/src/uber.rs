@@ -11,8 +11,8 @@
 //!
 //! Covered (read from `u.uber`): texgen modes and texture matrices per unit; lighting on/off,
 //! the light mask, positional and spot masks, the specular term, the local viewer, colour
-//! material; NORMALIZE/RESCALE_NORMAL; the lowered texture environment and base-format
-//! expansion per unit; the alpha test; the fog mode (fog on or off).
+//! material; NORMALIZE/RESCALE_NORMAL; the lowered texture environment, base-format
+//! expansion and GL_TEXTURE_SWIZZLE per unit; the alpha test; the fog mode (fog on or off).
 //! Structural (one general variant per value): which units sample which target, legacy
 //! GL_CLAMP per coordinate, flat shading, points, two-sided lighting and the separate
 //! specular colour (they add varyings); the mirror-clamp coordinates per unit; the point
@@ -26,7 +26,7 @@
 
 use crate::key::{
     alpha_code, cm_code, cm_faces, env_a_code, env_rgb_code, expand_code, fog_code, fragment_defines, gen_code,
-    vertex_defines, FragmentKey, FragmentUnitKey, LightKey, ShaderKey, VertexKey, VertexUnitKey, MAX_UNITS,
+    swizzle_code, vertex_defines, FragmentKey, FragmentUnitKey, LightKey, ShaderKey, VertexKey, VertexUnitKey, MAX_UNITS,
 };
 
 /// Number of `uvec4` words in `u.uber` (common.glsl).
@@ -101,6 +101,7 @@ pub fn uber_structure(key: &ShaderKey) -> Option<ShaderKey> {
             expand: _,
             combine: _,
             polycube: _,
+            swizzle: _,
         } = fs_units[i];
         s.vs.units[i].enabled = enabled;
         s.fs.units[i].target = target;
@@ -137,7 +138,8 @@ pub fn uber_words(key: &ShaderKey) -> UberWords {
         w[i / 4][i % 4] = gens | (v.texmat as u32) << 12;
         let f = &key.fs.units[i];
         w[2 + i / 4][i % 4] =
-            env_rgb_code(f.env_color).1 | env_a_code(f.env_alpha).1 << 4 | expand_code(f.expand).1 << 8;
+            env_rgb_code(f.env_color).1 | env_a_code(f.env_alpha).1 << 4 | expand_code(f.expand).1 << 8
+                | swizzle_code(f.swizzle) << 12;
     }
     let l = &key.vs.light;
     w[4][0] = l.enabled as u32 | (l.lights as u32) << 8 | (l.positional as u32) << 16 | (l.spot as u32) << 24;
@@ -207,6 +209,7 @@ pub fn uber_fragment_defines(structure: &ShaderKey) -> Vec<(String, String)> {
         set(&mut d, &format!("U{i}_ENV_RGB"), field(2 + i / 4, i % 4, 0, 4));
         set(&mut d, &format!("U{i}_ENV_A"), field(2 + i / 4, i % 4, 4, 4));
         set(&mut d, &format!("U{i}_EXPAND"), field(2 + i / 4, i % 4, 8, 4));
+        set(&mut d, &format!("U{i}_SWZ"), field(2 + i / 4, i % 4, 12, 13));
     }
     set(&mut d, "ALPHA_FUNC", field(4, 2, 0, 4));
     set(&mut d, "FOG_MODE", field(4, 2, 4, 4));

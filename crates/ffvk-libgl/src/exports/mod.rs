@@ -119,6 +119,7 @@ pub fn param_count(pname: u32) -> usize {
         gl::FOG_COLOR => 4,
         gl::SPOT_DIRECTION | gl::COLOR_INDEXES => 3,
         ffvk_gl::points::POINT_DISTANCE_ATTENUATION => 3,
+        ffvk_gl::texswizzle::TEXTURE_SWIZZLE_RGBA => 4,
         _ => 1,
     }
 }

@@ -96,7 +96,9 @@ fn pixel_store(c: &mut Ctx, pname: u32, v: i32) {
 fn tex_param_v(c: &mut Ctx, target: u32, pname: u32, v: Option<Vec<f32>>) {
     match v {
         None => c.record(gl::INVALID_VALUE),
-        Some(v) if pname == gl::TEXTURE_BORDER_COLOR => c.gl.tex_parameter_fv(target, pname, &v),
+        Some(v) if pname == gl::TEXTURE_BORDER_COLOR || pname == ffvk_gl::texswizzle::TEXTURE_SWIZZLE_RGBA => {
+            c.gl.tex_parameter_fv(target, pname, &v)
+        }
         Some(v) => tex_param(c, target, pname, f64::from(v[0])),
     }
 }
@@ -130,7 +132,9 @@ fn tex_gen_v(c: &mut Ctx, coord: u32, pname: u32, v: Option<Vec<f32>>) {
 unsafe fn params<T: Copy + Into<f64>>(pname: u32, p: *const T, int_colour: bool) -> Option<Vec<f32>> {
     // SAFETY: GL's contract: `p` holds param_count(pname) values.
     let v = unsafe { ffi::read(p, param_count(pname)) }?;
-    let colour = int_colour && param_count(pname) == 4 && pname != gl::OBJECT_PLANE && pname != gl::EYE_PLANE;
+    let colour = int_colour
+        && param_count(pname) == 4
+        && !matches!(pname, gl::OBJECT_PLANE | gl::EYE_PLANE | ffvk_gl::texswizzle::TEXTURE_SWIZZLE_RGBA);
     Some(
         v.into_iter().map(|x| if colour { (x.into() / f64::from(i32::MAX)) as f32 } else { x.into() as f32 }).collect(),
     )

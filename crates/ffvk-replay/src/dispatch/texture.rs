@@ -201,7 +201,7 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
         "glTexParameteriv" | "glTexParameterfv" => {
             let (target, pname) = (a.u(0)?, a.u(1)?);
             let v = a.floats(2, 1)?;
-            if pname == gl::TEXTURE_BORDER_COLOR {
+            if pname == gl::TEXTURE_BORDER_COLOR || pname == ffvk_gl::texswizzle::TEXTURE_SWIZZLE_RGBA {
                 g.tex_parameter_fv(target, pname, &v)
             } else if is_real_param(pname) {
                 g.tex_parameter_f(target, pname, v[0])
