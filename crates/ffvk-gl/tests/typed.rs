@@ -100,6 +100,7 @@ fn simple_enums_have_gl_values_and_round_trip() {
             (TextureTarget::Tex2D, gl::TEXTURE_2D),
             (TextureTarget::CubeMap, gl::TEXTURE_CUBE_MAP),
             (TextureTarget::Tex3D, gl::TEXTURE_3D),
+            (TextureTarget::Rect, 0x84F5),
         ],
         TextureTarget::gl,
     );
@@ -216,6 +217,7 @@ fn families_have_gl_values_and_round_trip() {
     #[rustfmt::skip]
     check(&T::ALL, &[
         (T::Tex2D, gl::TEXTURE_2D),
+        (T::Rect, 0x84F5),
         (T::CubeFace(CubeFace::PositiveX), gl::TEXTURE_CUBE_MAP_POSITIVE_X),
         (T::CubeFace(CubeFace::NegativeX), gl::TEXTURE_CUBE_MAP_NEGATIVE_X),
         (T::CubeFace(CubeFace::PositiveY), gl::TEXTURE_CUBE_MAP_POSITIVE_Y),
@@ -403,7 +405,9 @@ fn texture_images_for_every_target_format_and_type() {
                     // 4×4 rows are 4-byte aligned for every format and type.
                     let data = vec![0x80u8; 4 * 4 * format.components() * ty.size()];
                     ctx.tex_image(target, 0, internal, 4, 4, format, ty, Some(&data));
-                    ctx.tex_image(target, 2, internal, 1, 1, format, ty, None);
+                    // A rectangle has level 0 only.
+                    let level = if target == ImageTarget::Rect { 0 } else { 2 };
+                    ctx.tex_image(target, level, internal, 1, 1, format, ty, None);
                     let err = ctx.get_error();
                     assert_eq!(err, gl::NO_ERROR, "{target:?} {internal:?} {format:?} {ty:?}");
                 }
