@@ -1,5 +1,5 @@
 //! Every shader shape compiles; errors name file and line; modules are cached per key.
-use ffvk_gl::enums::{ColorMaterialMode, CompareFunc, Face, TexGenMode};
+use ffvk_gl::enums::{ColorMaterialMode, CompareFunc, Face, Swizzle, TexGenMode};
 use ffvk_gl::pixels::BaseFormat;
 use ffvk_gl::texture::TexTarget;
 use ffvk_shadergen::*;
@@ -33,6 +33,8 @@ fn all_keys() -> Vec<ShaderKey> {
         BaseFormat::LuminanceAlpha,
         BaseFormat::Intensity,
         BaseFormat::Alpha,
+        BaseFormat::Red,
+        BaseFormat::Rg,
     ];
     for i in 0..MAX_UNITS {
         let mut k = ShaderKey::default();
@@ -47,12 +49,14 @@ fn all_keys() -> Vec<ShaderKey> {
             texmat: true,
         };
         k.fs.units[i] = FragmentUnitKey {
-            target: Some([TexTarget::Tex2D, TexTarget::CubeMap, TexTarget::Tex1D, TexTarget::Tex3D][i % 4]),
+            target: Some(
+                [TexTarget::Tex2D, TexTarget::CubeMap, TexTarget::Tex1D, TexTarget::Tex3D, TexTarget::Rect][i % 5],
+            ),
             env_color: EnvColor::ALL[i % 6],
             env_alpha: EnvAlpha::ALL[i % 5],
             gl_clamp: [true, true, i % 4 == 3],
             mirror: [i % 3 == 0, true, i % 8 == 7],
-            expand: bases[i % 6],
+            expand: bases[i % 8],
             // Every other unit combines, with crossbar sources and scales.
             combine: (i % 2 == 1).then(|| {
                 use ffvk_gl::enums::{CombineFunc as F, CombineOperand as O, CombineSource as S};
@@ -69,6 +73,8 @@ fn all_keys() -> Vec<ShaderKey> {
             }),
             // Units 2 and 5 sample a polycube (one class, then all seven).
             polycube: [0, 0, 1, 0, 0, 127, 0, 0][i],
+            // Every third unit swizzles, with zero and one.
+            swizzle: (i % 3 == 2).then_some([Swizzle::Alpha, Swizzle::One, Swizzle::Red, Swizzle::Zero]),
         };
         k.vs.rescale_normal = true;
         k.vs.points = true;
