@@ -152,7 +152,11 @@ fn state_run(g: &mut dyn Gl) -> Vec<i64> {
     // glTexParameteri cannot set the four at once.
     g.tex_parameter_i(gl::TEXTURE_2D, SWIZZLE_RGBA, gl::RED as i32);
     out.push(g.get_error() as i64);
-    g.tex_parameter_fv(gl::TEXTURE_2D, SWIZZLE_RGBA, &[gl::ALPHA as f32, gl::ZERO as f32, gl::RED as f32, gl::BLUE as f32]);
+    g.tex_parameter_fv(
+        gl::TEXTURE_2D,
+        SWIZZLE_RGBA,
+        &[gl::ALPHA as f32, gl::ZERO as f32, gl::RED as f32, gl::BLUE as f32],
+    );
     out.push(g.get_error() as i64);
     get(g, &mut out, SWIZZLE_RGBA);
     get(g, &mut out, SWIZZLE_A);
@@ -188,4 +192,136 @@ fn swizzle_and_rg_state_equal_llvmpipe() {
     teardown(ctx, &log);
     let theirs = state_run(&mut ref_gl(16, 16));
     assert_eq!(ours, theirs, "ffvk vs llvmpipe");
+}
+
+/// GL 1.2's packed types with the formats they go with: (type, its _REV twin, format).
+const PACKED: [(GLenum, GLenum, GLenum); 8] = [
+    (0x8032, 0x8362, gl::RGB),  // UNSIGNED_BYTE_3_3_2 / 2_3_3_REV
+    (0x8363, 0x8364, gl::RGB),  // UNSIGNED_SHORT_5_6_5 / _REV
+    (0x8033, 0x8365, gl::RGBA), // UNSIGNED_SHORT_4_4_4_4 / _REV
+    (0x8034, 0x8366, gl::BGRA), // UNSIGNED_SHORT_5_5_5_1 / 1_5_5_5_REV
+    (0x8035, 0x8367, gl::RGBA), // UNSIGNED_INT_8_8_8_8 / _REV
+    (0x8036, 0x8368, gl::BGRA), // UNSIGNED_INT_10_10_10_2 / 2_10_10_10_REV
+    (0x8367, 0x8035, gl::BGRA),
+    (0x8365, 0x8033, gl::BGRA),
+];
+
+/// Bytes per pixel of a packed type.
+fn packed_bytes(ty: GLenum) -> usize {
+    match ty {
+        0x8032 | 0x8362 => 1,
+        0x8035..=0x8036 | 0x8367..=0x8368 => 4,
+        _ => 2,
+    }
+}
+
+/// One quad per packed type (each type and then its _REV twin), texture images of 3×3
+/// pixels (odd rows: UNPACK_ALIGNMENT pads them) uploaded with glTexImage2D, one row
+/// replaced with glTexSubImage2D; `twin` reads every image with the other order (control).
+fn packed_scene(twin: bool) -> impl Fn(&mut dyn Gl) {
+    move |g: &mut dyn Gl| {
+        ortho_window(g, W, H);
+        g.clear_color(0.1, 0.1, 0.1, 1.0);
+        g.clear(gl::COLOR_BUFFER_BIT);
+        g.enable(gl::TEXTURE_2D);
+        g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+        let t = g.gen_textures(1)[0];
+        g.bind_texture(gl::TEXTURE_2D, t);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
+        for (i, &(ty, rev, format)) in PACKED.iter().enumerate() {
+            let n = packed_bytes(ty);
+            let row = (3 * n).div_ceil(4) * 4;
+            let data: Vec<u8> = (0..row * 3).map(|k| (k * 37 + i * 11) as u8 ^ 0x5a).collect();
+            let read_as = if twin { rev } else { ty };
+            g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 3, 3, 0, format, read_as, Some(&data));
+            let sub: Vec<u8> = (0..row).map(|k| (k * 91 + 7) as u8).collect();
+            g.tex_sub_image_2d(gl::TEXTURE_2D, 0, 0, 1, 3, 1, format, read_as, &sub);
+            quad(g, i as u32);
+        }
+    }
+}
+
+#[test]
+fn packed_pixel_types_match_llvmpipe() {
+    judge("tex_formats_packed", W, H, Tolerance::DEFAULT, &packed_scene(false), &packed_scene(true));
+}
+
+/// Packed types' errors (forbidden pairings) and glReadPixels into every packed type, as
+/// llvmpipe gives them.
+fn packed_run(g: &mut dyn Gl) -> Vec<i64> {
+    let mut out: Vec<i64> = Vec::new();
+    ortho_window(g, 16, 16);
+    g.clear_color(0.8, 0.35, 0.1, 0.6);
+    g.clear(gl::COLOR_BUFFER_BIT);
+    let t = g.gen_textures(1)[0];
+    g.bind_texture(gl::TEXTURE_2D, t);
+    for (ty, rev, format) in PACKED {
+        for f in [format, gl::RGB, gl::RGBA, gl::BGRA, gl::LUMINANCE] {
+            g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 2, 2, 0, f, ty, Some(&[0u8; 32]));
+            out.push(g.get_error() as i64);
+        }
+        for ty in [ty, rev] {
+            let px = g.read_pixels(2, 3, 2, 1, format, ty);
+            out.push(g.get_error() as i64);
+            // ffvk-ref's buffer may be longer (16 bytes a pixel for pairs it does not size).
+            out.extend(px.iter().take(2 * packed_bytes(ty)).map(|&b| i64::from(b)));
+        }
+    }
+    out
+}
+
+#[test]
+fn packed_pixel_errors_and_reads_equal_llvmpipe() {
+    let (mut ctx, log) = validated_context(16, 16);
+    let ours = packed_run(&mut ctx);
+    teardown(ctx, &log);
+    let theirs = packed_run(&mut ref_gl(16, 16));
+    assert_eq!(ours, theirs, "ffvk vs llvmpipe");
+}
+
+/// glTexSubImage2D of odd-sized rectangles under every UNPACK_ALIGNMENT, with row length
+/// and skips, in client formats of one, two and three components (RG included) onto RGB
+/// and RGBA textures. `aligned` false is the control: the data read with alignment 1.
+fn unpack_scene(aligned: bool) -> impl Fn(&mut dyn Gl) {
+    move |g: &mut dyn Gl| {
+        ortho_window(g, W, H);
+        g.clear_color(0.1, 0.1, 0.1, 1.0);
+        g.clear(gl::COLOR_BUFFER_BIT);
+        g.enable(gl::TEXTURE_2D);
+        g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+        let cases: [(GLenum, i32, i32, (i32, i32), (i32, i32)); 6] = [
+            (RG, 2, 0, (3, 1), (5, 3)),
+            (gl::ALPHA, 8, 0, (1, 2), (7, 5)),
+            (gl::LUMINANCE, 4, 9, (0, 0), (5, 7)),
+            (gl::RGB, 8, 0, (2, 2), (5, 5)),
+            (gl::LUMINANCE_ALPHA, 8, 7, (4, 1), (3, 6)),
+            (gl::BGR, 2, 0, (1, 1), (3, 3)),
+        ];
+        let base = pattern().repeat(4);
+        for (i, &(format, align, row_len, (x, y), (w, h))) in cases.iter().enumerate() {
+            let t = g.gen_textures(1)[0];
+            g.bind_texture(gl::TEXTURE_2D, t);
+            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
+            let internal = if i % 2 == 0 { gl::RGB } else { gl::RGBA };
+            g.pixel_store_i(gl::UNPACK_ALIGNMENT, 4);
+            g.tex_image_2d(gl::TEXTURE_2D, 0, internal as i32, 8, 8, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&base));
+            g.pixel_store_i(gl::UNPACK_ALIGNMENT, if aligned { align } else { 1 });
+            g.pixel_store_i(gl::UNPACK_ROW_LENGTH, row_len);
+            g.pixel_store_i(gl::UNPACK_SKIP_PIXELS, 1);
+            g.pixel_store_i(gl::UNPACK_SKIP_ROWS, 1);
+            let data: Vec<u8> = (0..1024).map(|k: usize| (k * 53 + i * 29) as u8).collect();
+            g.tex_sub_image_2d(gl::TEXTURE_2D, 0, x, y, w, h, format, gl::UNSIGNED_BYTE, &data);
+            g.pixel_store_i(gl::UNPACK_ROW_LENGTH, 0);
+            g.pixel_store_i(gl::UNPACK_SKIP_PIXELS, 0);
+            g.pixel_store_i(gl::UNPACK_SKIP_ROWS, 0);
+            quad(g, i as u32);
+        }
+    }
+}
+
+#[test]
+fn tex_sub_image_unpack_matches_llvmpipe() {
+    judge("tex_formats_unpack", W, H, Tolerance::DEFAULT, &unpack_scene(true), &unpack_scene(false));
 }

@@ -100,7 +100,18 @@ fn precedence(rect_on: bool) -> impl Fn(&mut dyn Gl) {
         solid_2d(g, gl::TEXTURE_2D, [250, 250, 0, 255]);
         let t3 = g.gen_textures(1)[0];
         g.bind_texture(gl::TEXTURE_3D, t3);
-        g.tex_image_3d(gl::TEXTURE_3D, 0, gl::RGBA as i32, 1, 1, 1, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&[0, 250, 250, 255]));
+        g.tex_image_3d(
+            gl::TEXTURE_3D,
+            0,
+            gl::RGBA as i32,
+            1,
+            1,
+            1,
+            0,
+            gl::RGBA,
+            gl::UNSIGNED_BYTE,
+            Some(&[0, 250, 250, 255]),
+        );
         g.tex_parameter_i(gl::TEXTURE_3D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
         let cube = g.gen_textures(1)[0];
         g.bind_texture(gl::TEXTURE_CUBE_MAP, cube);

@@ -62,11 +62,18 @@ pub struct PixelPath {
     pub maps: [Vec<f32>; MAPS],
     /// GL_UNPACK_LSB_FIRST, GL_PACK_LSB_FIRST (pixel-store state, read by glBitmap).
     pub lsb_first: [bool; 2],
+    /// GL_UNPACK_SWAP_BYTES, GL_PACK_SWAP_BYTES (applied to texture images, `packed.rs`).
+    pub swap_bytes: [bool; 2],
 }
 
 impl Default for PixelPath {
     fn default() -> Self {
-        Self { mode: PixelMode::default(), maps: std::array::from_fn(|_| vec![0.0]), lsb_first: [false; 2] }
+        Self {
+            mode: PixelMode::default(),
+            maps: std::array::from_fn(|_| vec![0.0]),
+            lsb_first: [false; 2],
+            swap_bytes: [false; 2],
+        }
     }
 }
 
@@ -304,6 +311,8 @@ pub(crate) fn get(p: &PixelPath, pname: GLenum) -> Option<Vec<f32>> {
         gl::MAX_PIXEL_MAP_TABLE => one(MAX_PIXEL_MAP_TABLE as f32),
         gl::UNPACK_LSB_FIRST => one(b(p.lsb_first[0])),
         gl::PACK_LSB_FIRST => one(b(p.lsb_first[1])),
+        gl::UNPACK_SWAP_BYTES => one(b(p.swap_bytes[0])),
+        gl::PACK_SWAP_BYTES => one(b(p.swap_bytes[1])),
         s if (gl::PIXEL_MAP_I_TO_I_SIZE..=gl::PIXEL_MAP_A_TO_A_SIZE).contains(&s) => {
             one(p.maps[(s - gl::PIXEL_MAP_I_TO_I_SIZE) as usize].len() as f32)
         }

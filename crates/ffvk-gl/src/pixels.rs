@@ -212,7 +212,7 @@ impl Default for PixelStore {
 pub fn format_components(format: GLenum) -> Option<usize> {
     Some(match format {
         gl::RED | gl::GREEN | gl::BLUE | gl::ALPHA | gl::LUMINANCE => 1,
-        gl::LUMINANCE_ALPHA => 2,
+        gl::LUMINANCE_ALPHA | RG => 2,
         gl::RGB | gl::BGR => 3,
         gl::RGBA | gl::BGRA => 4,
         _ => return None,
@@ -232,16 +232,25 @@ pub fn type_size(ty: GLenum) -> Option<usize> {
 /// Whether `ty` names a GL pixel type at all (else INVALID_ENUM).
 pub fn is_pixel_type(ty: GLenum) -> bool {
     // Packed and half-float types are GL enums (so wrong pairings are INVALID_OPERATION, as
-    // in Mesa) even though ffvk converts none of them.
+    // in Mesa); the packed ones are converted by `packed.rs`, half floats not.
     type_size(ty).is_some()
         || matches!(ty, gl::BITMAP | 0x140B /* HALF_FLOAT */)
         || (0x8032..=0x8036).contains(&ty) // UNSIGNED_BYTE_3_3_2 .. UNSIGNED_INT_10_10_10_2
         || (0x8362..=0x8368).contains(&ty) // UNSIGNED_BYTE_2_3_3_REV .. UNSIGNED_INT_2_10_10_10_REV
 }
 
+/// Bytes per pixel of a client image: the element of a packed type (`packed.rs`), else
+/// components × component size; None for an unknown or forbidden pairing.
+pub fn pixel_bytes(format: GLenum, ty: GLenum) -> Option<usize> {
+    match crate::packed::element_size(format, ty) {
+        Some(r) => r.ok(),
+        None => Some(format_components(format)? * type_size(ty)?),
+    }
+}
+
 /// Bytes a client image of w×h needs under `store` (for bounds checks).
 pub fn image_size(store: &PixelStore, w: usize, h: usize, format: GLenum, ty: GLenum) -> Option<usize> {
-    let px = format_components(format)? * type_size(ty)?;
+    let px = pixel_bytes(format, ty)?;
     let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
     let align = store.alignment.max(1) as usize;
     if w == 0 || h == 0 {
@@ -338,13 +347,22 @@ fn pixel_at(store: &PixelStore, w: usize, comps: usize, tsize: usize) -> impl Fn
 /// read as 0.
 pub fn unpack_rgba(store: &PixelStore, w: usize, h: usize, format: GLenum, ty: GLenum, data: &[u8]) -> Vec<[f32; 4]> {
     let comps = format_components(format).unwrap_or(4);
+    let packed = crate::packed::is_packed(ty);
     let tsize = type_size(ty).unwrap_or(1);
-    let at = pixel_at(store, w, comps, tsize);
+    let at = match crate::packed::element_size(format, ty) {
+        Some(bytes) => pixel_at(store, w, 1, bytes.unwrap_or(1)),
+        None => pixel_at(store, w, comps, tsize),
+    };
     let mut out = Vec::with_capacity(w * h);
     for y in 0..h {
         for x in 0..w {
             let at = at(x, y);
-            let c = |i: usize| component(data, at + i * tsize, ty);
+            let raw = if packed {
+                crate::packed::unpack(data, at, ty)
+            } else {
+                [0, 1, 2, 3].map(|i| if i < comps { component(data, at + i * tsize, ty) } else { 0.0 })
+            };
+            let c = |i: usize| raw[i];
             out.push(match format {
                 gl::RED => [c(0), 0.0, 0.0, 1.0],
                 gl::GREEN => [0.0, c(0), 0.0, 1.0],
@@ -352,6 +370,7 @@ pub fn unpack_rgba(store: &PixelStore, w: usize, h: usize, format: GLenum, ty: G
                 gl::ALPHA => [0.0, 0.0, 0.0, c(0)],
                 gl::LUMINANCE => [c(0), c(0), c(0), 1.0],
                 gl::LUMINANCE_ALPHA => [c(0), c(0), c(0), c(1)],
+                RG => [c(0), c(1), 0.0, 1.0],
                 gl::RGB => [c(0), c(1), c(2), 1.0],
                 gl::BGR => [c(2), c(1), c(0), 1.0],
                 gl::BGRA => [c(2), c(1), c(0), c(3)],
@@ -395,9 +414,9 @@ pub fn pack_from_rgba8_with(
     ty: GLenum,
     rgba: &[u8],
 ) -> Option<Vec<u8>> {
-    let comps = format_components(format)?;
-    let tsize = type_size(ty)?;
-    let px = comps * tsize;
+    let packed = crate::packed::is_packed(ty);
+    let tsize = if packed { 1 } else { type_size(ty)? };
+    let px = pixel_bytes(format, ty)?;
     let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
     let align = store.alignment.max(1) as usize;
     let row_bytes = (row_len * px).div_ceil(align) * align;
@@ -417,11 +436,19 @@ pub fn pack_from_rgba8_with(
                 gl::ALPHA => vec![f(3)],
                 gl::LUMINANCE => vec![(f(0) + f(1) + f(2)).min(1.0)],
                 gl::LUMINANCE_ALPHA => vec![(f(0) + f(1) + f(2)).min(1.0), f(3)],
+                RG => vec![f(0), f(1)],
                 gl::RGB => vec![f(0), f(1), f(2)],
                 gl::BGR => vec![f(2), f(1), f(0)],
                 gl::BGRA => vec![f(2), f(1), f(0), f(3)],
                 _ => vec![f(0), f(1), f(2), f(3)],
             };
+            if packed {
+                let at = row + x * px;
+                if !crate::packed::pack(&vals, ty, out.get_mut(at..at + px)?) {
+                    return None;
+                }
+                continue;
+            }
             for (i, v) in vals.iter().enumerate() {
                 let at = row + x * px + i * tsize;
                 let dst = out.get_mut(at..at + tsize)?;

@@ -158,7 +158,7 @@ fn slice_layout(
     format: GLenum,
     ty: GLenum,
 ) -> Option<(usize, usize)> {
-    let px = pixels::format_components(format)? * pixels::type_size(ty)?;
+    let px = pixels::pixel_bytes(format, ty)?;
     let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
     let align = store.alignment.max(1) as usize;
     let row_bytes = row_len.checked_mul(px)?.div_ceil(align).checked_mul(align)?;

@@ -161,8 +161,12 @@ pub(crate) fn pixel_store<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum, par
             return;
         }
         gl::UNPACK_SWAP_BYTES | gl::PACK_SWAP_BYTES => {
+            let pack = pname == gl::PACK_SWAP_BYTES;
+            ctx.raster.pixel.swap_bytes[usize::from(pack)] = param != 0;
+            // Texture images swap their elements (`packed::swapped`); other paths do not.
             if param != 0 {
-                ctx.report(format_args!("{} is not implemented (pixels are not swapped)", label(pname)));
+                let what = if pack { "glReadPixels" } else { "glDrawPixels and glBitmap" };
+                ctx.report(format_args!("{} is not applied by {what} (texture images only)", label(pname)));
             }
             return;
         }
@@ -200,8 +204,11 @@ pub(crate) fn check_format_type(format: GLenum, ty: GLenum) -> Result<(), GLenum
     if ty == gl::BITMAP && !matches!(format, gl::COLOR_INDEX | gl::STENCIL_INDEX) {
         return Err(gl::INVALID_ENUM);
     }
+    if let Some(r) = crate::packed::element_size(format, ty) {
+        return r.map(|_| ());
+    }
     if pixels::format_components(format).is_none() || pixels::type_size(ty).is_none() {
-        // Valid GL enums ffvk does not convert (packed types, depth, colour index).
+        // Valid GL enums ffvk does not convert (half floats, depth, colour index).
         return Err(gl::INVALID_OPERATION);
     }
     Ok(())
@@ -212,6 +219,9 @@ pub(crate) fn format_type_reason(format: GLenum, ty: GLenum) -> String {
     let (f, t) = (label(format), label(ty));
     match check_format_type(format, ty) {
         Ok(()) => String::new(),
+        Err(gl::INVALID_OPERATION) if crate::packed::is_packed(ty) => {
+            format!("packed type {t} does not go with format {f}")
+        }
         Err(gl::INVALID_OPERATION) => format!("format {f} with type {t} is valid GL that ffvk does not convert"),
         Err(_) if !pixels::is_pixel_type(ty) => format!("type {t} is not a pixel type"),
         Err(_) if ty == gl::BITMAP => format!("type GL_BITMAP needs an index format, not {f}"),
@@ -412,6 +422,8 @@ pub(crate) fn tex_image_2d<B: Backend>(
         return ctx.set_error_why(e, format_args!("{}", level_reason(target, level, w, h, border)));
     }
     let (wu, hu) = (w as usize, h as usize);
+    let swapped = pixels.and_then(|p| crate::packed::swapped(ctx.raster.pixel.swap_bytes[0], p, ty));
+    let pixels = swapped.as_deref().or(pixels);
     let data = match pixels {
         Some(p) => {
             let need = pixels::image_size(&ctx.textures.unpack, full.0, full.1, format, ty).unwrap_or(usize::MAX);
@@ -507,6 +519,7 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
             format_args!("pixel slice has {} bytes, {need} needed", pixels.len()),
         );
     }
+    let swapped = crate::packed::swapped(ctx.raster.pixel.swap_bytes[0], pixels, ty);
     let data = pixels::unpack_to_storage_with(
         &ctx.textures.unpack,
         ctx.raster.pixel.color_transfer(),
@@ -514,7 +527,7 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
         hu,
         format,
         ty,
-        pixels,
+        swapped.as_deref().unwrap_or(pixels),
         l.base,
     );
     ctx.list.cmds.push(Cmd::TexUpload {

@@ -26,7 +26,8 @@
 
 use crate::key::{
     alpha_code, cm_code, cm_faces, env_a_code, env_rgb_code, expand_code, fog_code, fragment_defines, gen_code,
-    swizzle_code, vertex_defines, FragmentKey, FragmentUnitKey, LightKey, ShaderKey, VertexKey, VertexUnitKey, MAX_UNITS,
+    swizzle_code, vertex_defines, FragmentKey, FragmentUnitKey, LightKey, ShaderKey, VertexKey, VertexUnitKey,
+    MAX_UNITS,
 };
 
 /// Number of `uvec4` words in `u.uber` (common.glsl).
@@ -137,9 +138,10 @@ pub fn uber_words(key: &ShaderKey) -> UberWords {
         let gens = v.texgen.iter().enumerate().fold(0, |m, (c, g)| m | gen_code(*g).1 << (3 * c));
         w[i / 4][i % 4] = gens | (v.texmat as u32) << 12;
         let f = &key.fs.units[i];
-        w[2 + i / 4][i % 4] =
-            env_rgb_code(f.env_color).1 | env_a_code(f.env_alpha).1 << 4 | expand_code(f.expand).1 << 8
-                | swizzle_code(f.swizzle) << 12;
+        w[2 + i / 4][i % 4] = env_rgb_code(f.env_color).1
+            | env_a_code(f.env_alpha).1 << 4
+            | expand_code(f.expand).1 << 8
+            | swizzle_code(f.swizzle) << 12;
     }
     let l = &key.vs.light;
     w[4][0] = l.enabled as u32 | (l.lights as u32) << 8 | (l.positional as u32) << 16 | (l.spot as u32) << 24;
