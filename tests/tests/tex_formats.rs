@@ -290,7 +290,9 @@ fn unpack_scene(aligned: bool) -> impl Fn(&mut dyn Gl) {
         g.clear(gl::COLOR_BUFFER_BIT);
         g.enable(gl::TEXTURE_2D);
         g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
-        let cases: [(GLenum, i32, i32, (i32, i32), (i32, i32)); 6] = [
+        // (client format, UNPACK_ALIGNMENT, UNPACK_ROW_LENGTH, offset, size).
+        type Case = (GLenum, i32, i32, (i32, i32), (i32, i32));
+        let cases: [Case; 6] = [
             (RG, 2, 0, (3, 1), (5, 3)),
             (gl::ALPHA, 8, 0, (1, 2), (7, 5)),
             (gl::LUMINANCE, 4, 9, (0, 0), (5, 7)),

@@ -135,8 +135,8 @@ mod tests {
     #[test]
     fn fields_in_gl_order() {
         // 3_3_2: red in the top three bits; 2_3_3_REV: red in the bottom three.
-        assert_eq!(unpack(&[0b111_000_00], 0, 0x8032), [1.0, 0.0, 0.0, 0.0]);
-        assert_eq!(unpack(&[0b00_000_111], 0, 0x8362), [1.0, 0.0, 0.0, 0.0]);
+        assert_eq!(unpack(&[0b1110_0000], 0, 0x8032), [1.0, 0.0, 0.0, 0.0]);
+        assert_eq!(unpack(&[0b0000_0111], 0, 0x8362), [1.0, 0.0, 0.0, 0.0]);
         // 1_5_5_5_REV: alpha in the top bit.
         assert_eq!(unpack(&0x8000u16.to_ne_bytes(), 0, 0x8366), [0.0, 0.0, 0.0, 1.0]);
         let mut b = [0u8; 4];

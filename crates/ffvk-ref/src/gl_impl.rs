@@ -494,9 +494,9 @@ impl Gl for RefGl {
     }
     fn get_tex_parameter_iv(&mut self, target: GLenum, pname: GLenum) -> Vec<i32> {
         let g = self.current();
-        // SAFETY: context current; GL writes at most 4 integers for a texture parameter.
         let n =
             if matches!(pname, c::TEXTURE_BORDER_COLOR | ffvk_gl::texswizzle::TEXTURE_SWIZZLE_RGBA) { 4 } else { 1 };
+        // SAFETY: context current; GL writes at most 4 integers for a texture parameter.
         query_ints(n, |out| unsafe { g.GetTexParameteriv(target, pname, out) })
     }
     fn get_tex_gen_fv(&mut self, coord: GLenum, pname: GLenum) -> Vec<f32> {
