@@ -1191,28 +1191,16 @@ fn spec_errors_match_real_gl() {
 }
 
 /// Entries of the spec-derived table where ffvk still differs from llvmpipe, each a
-/// missing feature rather than a wrong check: packed pixel types (3_3_2, 5_6_5, 8_8_8_8,
-/// 2_10_10_10_REV) and BGRA/RGB with them, depth reads,
+/// missing feature rather than a wrong check: an unknown format (0x1234) with each type,
+/// depth reads,
 /// the base internal format STENCIL_INDEX (0x1901), and glDrawArrays(QUADS+1 = POLYGON+1,
 /// which Mesa 22.3 accepts). The run fails on any other mismatch and on a listed entry that
 /// now matches, so the list shrinks as the features land.
 const SPEC_KNOWN_GAPS: &[&str] = &[
     "spec read_pixels(DEPTH_COMPONENT, each type)",
-    "spec read_pixels(RGB, each type)",
-    "spec read_pixels(RGBA, each type)",
-    "spec read_pixels(BGRA, each type)",
     "spec read_pixels(0x1234, each type)",
-    "spec tex_image_2d(RGB, each type)",
-    "spec tex_image_2d(RGBA, each type)",
-    "spec tex_image_2d(BGRA, each type)",
     "spec tex_image_2d(0x1234, each type)",
-    "spec tex_sub_image_2d(RGB, each type)",
-    "spec tex_sub_image_2d(RGBA, each type)",
-    "spec tex_sub_image_2d(BGRA, each type)",
     "spec tex_sub_image_2d(0x1234, each type)",
-    "spec draw_pixels(RGB, each type)",
-    "spec draw_pixels(RGBA, each type)",
-    "spec draw_pixels(BGRA, each type)",
     "spec draw_pixels(0x1234, each type)",
     "spec draw_arrays(QUADS+1)",
     "spec tex_image_2d(internal 0x1901)",

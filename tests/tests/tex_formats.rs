@@ -281,7 +281,7 @@ fn packed_pixel_errors_and_reads_equal_llvmpipe() {
 }
 
 /// glTexSubImage2D of odd-sized rectangles under every UNPACK_ALIGNMENT, with row length
-/// and skips, in client formats of one, two and three components (RG included) onto RGB
+/// and skips, in client formats of one to four components (RG and ABGR_EXT included) onto RGB
 /// and RGBA textures. `aligned` false is the control: the data read with alignment 1.
 fn unpack_scene(aligned: bool) -> impl Fn(&mut dyn Gl) {
     move |g: &mut dyn Gl| {
@@ -292,13 +292,14 @@ fn unpack_scene(aligned: bool) -> impl Fn(&mut dyn Gl) {
         g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
         // (client format, UNPACK_ALIGNMENT, UNPACK_ROW_LENGTH, offset, size).
         type Case = (GLenum, i32, i32, (i32, i32), (i32, i32));
-        let cases: [Case; 6] = [
+        let cases: [Case; 7] = [
             (RG, 2, 0, (3, 1), (5, 3)),
             (gl::ALPHA, 8, 0, (1, 2), (7, 5)),
             (gl::LUMINANCE, 4, 9, (0, 0), (5, 7)),
             (gl::RGB, 8, 0, (2, 2), (5, 5)),
             (gl::LUMINANCE_ALPHA, 8, 7, (4, 1), (3, 6)),
             (gl::BGR, 2, 0, (1, 1), (3, 3)),
+            (0x8000, 2, 0, (3, 2), (5, 5)), // GL_ABGR_EXT
         ];
         let base = pattern().repeat(4);
         for (i, &(format, align, row_len, (x, y), (w, h))) in cases.iter().enumerate() {

@@ -161,6 +161,14 @@ const CASES: &[Case] = &[
         g.enable(gl::ALPHA_TEST);
         g.alpha_func(gl::LEQUAL, 0.5);
     }),
+    ("swizzle_rg_modulate", |g| {
+        // ARB_texture_rg's expansion and GL_TEXTURE_SWIZZLE: covered (uniform words).
+        let px: Vec<u8> = (0..128).map(|i| (i * 7) as u8).collect();
+        g.tex_image_2d(gl::TEXTURE_2D, 0, 0x8227, 8, 8, 0, 0x8227, gl::UNSIGNED_BYTE, Some(&px));
+        let swz = [gl::GREEN, gl::ONE, gl::RED, gl::ALPHA].map(|c| c as f32);
+        g.tex_parameter_fv(gl::TEXTURE_2D, ffvk_gl::texswizzle::TEXTURE_SWIZZLE_RGBA, &swz);
+        env(g, gl::MODULATE);
+    }),
     // Structural facts (their own general variant): a user clip plane (gl_ClipDistance);
     // then mirror-clamped coordinates with the stencil test writing (pipeline state and the
     // stencil attachment carried into the general pipeline).

@@ -39,7 +39,7 @@ pub fn element_size(format: GLenum, ty: GLenum) -> Option<Result<usize, GLenum>>
     let (bytes, fields, _) = layout(ty)?;
     let ok = match fields.len() {
         3 => format == gl::RGB,
-        _ => matches!(format, gl::RGBA | gl::BGRA),
+        _ => matches!(format, gl::RGBA | gl::BGRA | crate::pixels::ABGR),
     };
     Some(if ok { Ok(bytes) } else { Err(gl::INVALID_OPERATION) })
 }

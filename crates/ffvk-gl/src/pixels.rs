@@ -9,6 +9,8 @@
 use crate::consts as gl;
 use crate::GLenum;
 
+/// GL_ABGR_EXT (EXT_abgr): a client format, components in A, B, G, R order.
+pub const ABGR: GLenum = 0x8000;
 /// GL_RG (ARB_texture_rg).
 pub const RG: GLenum = 0x8227;
 /// GL_R8.
@@ -214,7 +216,7 @@ pub fn format_components(format: GLenum) -> Option<usize> {
         gl::RED | gl::GREEN | gl::BLUE | gl::ALPHA | gl::LUMINANCE => 1,
         gl::LUMINANCE_ALPHA | RG => 2,
         gl::RGB | gl::BGR => 3,
-        gl::RGBA | gl::BGRA => 4,
+        gl::RGBA | gl::BGRA | ABGR => 4,
         _ => return None,
     })
 }
@@ -371,6 +373,7 @@ pub fn unpack_rgba(store: &PixelStore, w: usize, h: usize, format: GLenum, ty: G
                 gl::LUMINANCE => [c(0), c(0), c(0), 1.0],
                 gl::LUMINANCE_ALPHA => [c(0), c(0), c(0), c(1)],
                 RG => [c(0), c(1), 0.0, 1.0],
+                ABGR => [c(3), c(2), c(1), c(0)],
                 gl::RGB => [c(0), c(1), c(2), 1.0],
                 gl::BGR => [c(2), c(1), c(0), 1.0],
                 gl::BGRA => [c(2), c(1), c(0), c(3)],
@@ -437,6 +440,7 @@ pub fn pack_from_rgba8_with(
                 gl::LUMINANCE => vec![(f(0) + f(1) + f(2)).min(1.0)],
                 gl::LUMINANCE_ALPHA => vec![(f(0) + f(1) + f(2)).min(1.0), f(3)],
                 RG => vec![f(0), f(1)],
+                ABGR => vec![f(3), f(2), f(1), f(0)],
                 gl::RGB => vec![f(0), f(1), f(2)],
                 gl::BGR => vec![f(2), f(1), f(0)],
                 gl::BGRA => vec![f(2), f(1), f(0), f(3)],

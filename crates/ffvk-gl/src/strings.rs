@@ -24,6 +24,7 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_ARB_texture_rg",
     "GL_ARB_texture_swizzle",
     "GL_ARB_vertex_buffer_object",
+    "GL_EXT_abgr",
     "GL_EXT_blend_color",
     "GL_EXT_blend_equation_separate",
     "GL_EXT_blend_func_separate",
