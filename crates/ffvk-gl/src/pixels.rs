@@ -9,7 +9,76 @@
 use crate::consts as gl;
 use crate::GLenum;
 
-/// Base internal format of a texture image (GL 2.1 table 3.15).
+/// GL_ABGR_EXT (EXT_abgr): a client format, components in A, B, G, R order.
+pub const ABGR: GLenum = 0x8000;
+/// GL_RG (ARB_texture_rg).
+pub const RG: GLenum = 0x8227;
+/// GL_R8.
+pub const R8: GLenum = 0x8229;
+/// GL_R16.
+pub const R16: GLenum = 0x822A;
+/// GL_RG8.
+pub const RG8: GLenum = 0x822B;
+/// GL_RG16.
+pub const RG16: GLenum = 0x822C;
+
+/// GL_COMPRESSED_RED (ARB_texture_rg's generic compressed formats, stored uncompressed
+/// as Mesa may).
+pub const COMPRESSED_RED: GLenum = 0x8225;
+/// GL_COMPRESSED_RG.
+pub const COMPRESSED_RG: GLenum = 0x8226;
+/// GL_R16F (ARB_texture_rg with ARB_texture_float).
+pub const R16F: GLenum = 0x822D;
+/// GL_R32F.
+pub const R32F: GLenum = 0x822E;
+/// GL_RG16F.
+pub const RG16F: GLenum = 0x822F;
+/// GL_RG32F.
+pub const RG32F: GLenum = 0x8230;
+/// GL_RGBA32F (ARB_texture_float).
+pub const RGBA32F: GLenum = 0x8814;
+/// GL_RGB32F.
+pub const RGB32F: GLenum = 0x8815;
+/// GL_ALPHA32F.
+pub const ALPHA32F: GLenum = 0x8816;
+/// GL_INTENSITY32F.
+pub const INTENSITY32F: GLenum = 0x8817;
+/// GL_LUMINANCE32F.
+pub const LUMINANCE32F: GLenum = 0x8818;
+/// GL_LUMINANCE_ALPHA32F.
+pub const LUMINANCE_ALPHA32F: GLenum = 0x8819;
+/// GL_RGBA16F.
+pub const RGBA16F: GLenum = 0x881A;
+/// GL_RGB16F.
+pub const RGB16F: GLenum = 0x881B;
+/// GL_ALPHA16F.
+pub const ALPHA16F: GLenum = 0x881C;
+/// GL_INTENSITY16F.
+pub const INTENSITY16F: GLenum = 0x881D;
+/// GL_LUMINANCE16F.
+pub const LUMINANCE16F: GLenum = 0x881E;
+/// GL_LUMINANCE_ALPHA16F.
+pub const LUMINANCE_ALPHA16F: GLenum = 0x881F;
+
+/// A floating-point internal format (ARB_texture_float, ARB_texture_rg): ffvk stores it
+/// as 8-bit unsigned normalised texels, so values leave [0, 1] clamped and lose precision
+/// (reported at the call, `report_storage`).
+pub fn is_float_internal(internal: i32) -> bool {
+    matches!(internal as u32, R16F | R32F | RG16F | RG32F | RGBA32F..=LUMINANCE_ALPHA16F)
+}
+
+/// Reports once that a floating-point internal format is stored at 8 bits (no silent
+/// loss of range); nothing for other formats.
+pub(crate) fn report_storage<B: crate::context::Backend>(ctx: &mut crate::context::GlContext<B>, internal: i32) {
+    if is_float_internal(internal) {
+        ctx.report(format_args!(
+            "internal format {} is stored at 8 bits per component (values clamped to [0, 1])",
+            crate::debug::enum_label(internal as u32)
+        ));
+    }
+}
+
+/// Base internal format of a texture image (GL 2.1 table 3.15, plus ARB_texture_rg's).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum BaseFormat {
     /// ALPHA.
@@ -22,6 +91,10 @@ pub enum BaseFormat {
     Intensity,
     /// RGB.
     Rgb,
+    /// RED (ARB_texture_rg): (r, 0, 0, 1); the environments treat it as RGB (Mesa).
+    Red,
+    /// RG (ARB_texture_rg): (r, g, 0, 1); the environments treat it as RGB (Mesa).
+    Rg,
     /// RGBA (the default: a unit that is off expands nothing).
     #[default]
     Rgba,
@@ -75,6 +148,14 @@ impl BaseFormat {
             | gl::INTENSITY12
             | gl::INTENSITY16
             | gl::COMPRESSED_INTENSITY => Intensity,
+            gl::RED | R8 | R16 | COMPRESSED_RED | R16F | R32F => Red,
+            RG | RG8 | RG16 | COMPRESSED_RG | RG16F | RG32F => Rg,
+            RGBA32F | RGBA16F => Rgba,
+            RGB32F | RGB16F => Rgb,
+            ALPHA32F | ALPHA16F => Alpha,
+            INTENSITY32F | INTENSITY16F => Intensity,
+            LUMINANCE32F | LUMINANCE16F => Luminance,
+            LUMINANCE_ALPHA32F | LUMINANCE_ALPHA16F => LuminanceAlpha,
             _ => return None,
         })
     }
@@ -87,6 +168,8 @@ impl BaseFormat {
             BaseFormat::LuminanceAlpha => gl::LUMINANCE_ALPHA,
             BaseFormat::Intensity => gl::INTENSITY,
             BaseFormat::Rgb => gl::RGB,
+            BaseFormat::Red => gl::RED,
+            BaseFormat::Rg => RG,
             BaseFormat::Rgba => gl::RGBA,
         }
     }
@@ -101,6 +184,8 @@ impl BaseFormat {
             BaseFormat::LuminanceAlpha => [r, r, r, a],
             BaseFormat::Intensity => [r, r, r, r],
             BaseFormat::Rgb => [r, g, b, 1.0],
+            BaseFormat::Red => [r, 0.0, 0.0, 1.0],
+            BaseFormat::Rg => [r, g, 0.0, 1.0],
             BaseFormat::Rgba => [r, g, b, a],
         }
     }
@@ -129,9 +214,9 @@ impl Default for PixelStore {
 pub fn format_components(format: GLenum) -> Option<usize> {
     Some(match format {
         gl::RED | gl::GREEN | gl::BLUE | gl::ALPHA | gl::LUMINANCE => 1,
-        gl::LUMINANCE_ALPHA => 2,
+        gl::LUMINANCE_ALPHA | RG => 2,
         gl::RGB | gl::BGR => 3,
-        gl::RGBA | gl::BGRA => 4,
+        gl::RGBA | gl::BGRA | ABGR => 4,
         _ => return None,
     })
 }
@@ -149,16 +234,25 @@ pub fn type_size(ty: GLenum) -> Option<usize> {
 /// Whether `ty` names a GL pixel type at all (else INVALID_ENUM).
 pub fn is_pixel_type(ty: GLenum) -> bool {
     // Packed and half-float types are GL enums (so wrong pairings are INVALID_OPERATION, as
-    // in Mesa) even though ffvk converts none of them.
+    // in Mesa); the packed ones are converted by `packed.rs`, half floats not.
     type_size(ty).is_some()
         || matches!(ty, gl::BITMAP | 0x140B /* HALF_FLOAT */)
         || (0x8032..=0x8036).contains(&ty) // UNSIGNED_BYTE_3_3_2 .. UNSIGNED_INT_10_10_10_2
         || (0x8362..=0x8368).contains(&ty) // UNSIGNED_BYTE_2_3_3_REV .. UNSIGNED_INT_2_10_10_10_REV
 }
 
+/// Bytes per pixel of a client image: the element of a packed type (`packed.rs`), else
+/// components × component size; None for an unknown or forbidden pairing.
+pub fn pixel_bytes(format: GLenum, ty: GLenum) -> Option<usize> {
+    match crate::packed::element_size(format, ty) {
+        Some(r) => r.ok(),
+        None => Some(format_components(format)? * type_size(ty)?),
+    }
+}
+
 /// Bytes a client image of w×h needs under `store` (for bounds checks).
 pub fn image_size(store: &PixelStore, w: usize, h: usize, format: GLenum, ty: GLenum) -> Option<usize> {
-    let px = format_components(format)? * type_size(ty)?;
+    let px = pixel_bytes(format, ty)?;
     let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
     let align = store.alignment.max(1) as usize;
     if w == 0 || h == 0 {
@@ -255,13 +349,22 @@ fn pixel_at(store: &PixelStore, w: usize, comps: usize, tsize: usize) -> impl Fn
 /// read as 0.
 pub fn unpack_rgba(store: &PixelStore, w: usize, h: usize, format: GLenum, ty: GLenum, data: &[u8]) -> Vec<[f32; 4]> {
     let comps = format_components(format).unwrap_or(4);
+    let packed = crate::packed::is_packed(ty);
     let tsize = type_size(ty).unwrap_or(1);
-    let at = pixel_at(store, w, comps, tsize);
+    let at = match crate::packed::element_size(format, ty) {
+        Some(bytes) => pixel_at(store, w, 1, bytes.unwrap_or(1)),
+        None => pixel_at(store, w, comps, tsize),
+    };
     let mut out = Vec::with_capacity(w * h);
     for y in 0..h {
         for x in 0..w {
             let at = at(x, y);
-            let c = |i: usize| component(data, at + i * tsize, ty);
+            let raw = if packed {
+                crate::packed::unpack(data, at, ty)
+            } else {
+                [0, 1, 2, 3].map(|i| if i < comps { component(data, at + i * tsize, ty) } else { 0.0 })
+            };
+            let c = |i: usize| raw[i];
             out.push(match format {
                 gl::RED => [c(0), 0.0, 0.0, 1.0],
                 gl::GREEN => [0.0, c(0), 0.0, 1.0],
@@ -269,6 +372,8 @@ pub fn unpack_rgba(store: &PixelStore, w: usize, h: usize, format: GLenum, ty: G
                 gl::ALPHA => [0.0, 0.0, 0.0, c(0)],
                 gl::LUMINANCE => [c(0), c(0), c(0), 1.0],
                 gl::LUMINANCE_ALPHA => [c(0), c(0), c(0), c(1)],
+                RG => [c(0), c(1), 0.0, 1.0],
+                ABGR => [c(3), c(2), c(1), c(0)],
                 gl::RGB => [c(0), c(1), c(2), 1.0],
                 gl::BGR => [c(2), c(1), c(0), 1.0],
                 gl::BGRA => [c(2), c(1), c(0), c(3)],
@@ -312,9 +417,9 @@ pub fn pack_from_rgba8_with(
     ty: GLenum,
     rgba: &[u8],
 ) -> Option<Vec<u8>> {
-    let comps = format_components(format)?;
-    let tsize = type_size(ty)?;
-    let px = comps * tsize;
+    let packed = crate::packed::is_packed(ty);
+    let tsize = if packed { 1 } else { type_size(ty)? };
+    let px = pixel_bytes(format, ty)?;
     let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
     let align = store.alignment.max(1) as usize;
     let row_bytes = (row_len * px).div_ceil(align) * align;
@@ -334,11 +439,20 @@ pub fn pack_from_rgba8_with(
                 gl::ALPHA => vec![f(3)],
                 gl::LUMINANCE => vec![(f(0) + f(1) + f(2)).min(1.0)],
                 gl::LUMINANCE_ALPHA => vec![(f(0) + f(1) + f(2)).min(1.0), f(3)],
+                RG => vec![f(0), f(1)],
+                ABGR => vec![f(3), f(2), f(1), f(0)],
                 gl::RGB => vec![f(0), f(1), f(2)],
                 gl::BGR => vec![f(2), f(1), f(0)],
                 gl::BGRA => vec![f(2), f(1), f(0), f(3)],
                 _ => vec![f(0), f(1), f(2), f(3)],
             };
+            if packed {
+                let at = row + x * px;
+                if !crate::packed::pack(&vals, ty, out.get_mut(at..at + px)?) {
+                    return None;
+                }
+                continue;
+            }
             for (i, v) in vals.iter().enumerate() {
                 let at = row + x * px + i * tsize;
                 let dst = out.get_mut(at..at + tsize)?;

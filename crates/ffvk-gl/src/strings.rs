@@ -22,7 +22,11 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_ARB_multitexture",
     "GL_ARB_texture_cube_map",
     "GL_ARB_texture_storage",
+    "GL_ARB_texture_rectangle",
+    "GL_ARB_texture_rg",
+    "GL_ARB_texture_swizzle",
     "GL_ARB_vertex_buffer_object",
+    "GL_EXT_abgr",
     "GL_EXT_blend_color",
     "GL_EXT_blend_equation_separate",
     "GL_EXT_blend_func_separate",
@@ -34,6 +38,7 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_EXT_multi_draw_arrays",
     "GL_EXT_secondary_color",
     "GL_EXT_texture_lod_bias",
+    "GL_EXT_texture_swizzle",
 ];
 
 /// The GL_EXTENSIONS string (names separated by spaces).

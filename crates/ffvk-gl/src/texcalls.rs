@@ -70,6 +70,9 @@ pub(crate) fn delete_textures<B: Backend>(ctx: &mut GlContext<B>, names: &[u32])
             if u.bound_3d == name {
                 u.bound_3d = 0;
             }
+            if u.bound_rect == name {
+                u.bound_rect = 0;
+            }
         }
         ctx.list.cmds.push(Cmd::DeleteTexture { id: obj.id });
     }
@@ -107,6 +110,7 @@ pub(crate) fn bind_texture<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, n
         TexTarget::Tex2D => u.bound_2d = name,
         TexTarget::CubeMap => u.bound_cube = name,
         TexTarget::Tex3D => u.bound_3d = name,
+        TexTarget::Rect => u.bound_rect = name,
     }
     ctx.dirty();
 }
@@ -122,6 +126,8 @@ pub(crate) fn active_object<B: Backend>(ctx: &mut GlContext<B>, t: TexTarget) ->
         TexTarget::CubeMap => u.bound_cube,
         TexTarget::Tex3D if u.bound_3d == 0 => return ctx.textures.default_3d.as_mut(),
         TexTarget::Tex3D => u.bound_3d,
+        TexTarget::Rect if u.bound_rect == 0 => return ctx.textures.default_rect.as_mut(),
+        TexTarget::Rect => u.bound_rect,
     };
     ctx.textures.objects.get_mut(&name)
 }
@@ -134,6 +140,7 @@ pub(crate) fn bound_name<B: Backend>(ctx: &GlContext<B>, t: TexTarget) -> u32 {
         TexTarget::Tex2D => u.bound_2d,
         TexTarget::CubeMap => u.bound_cube,
         TexTarget::Tex3D => u.bound_3d,
+        TexTarget::Rect => u.bound_rect,
     }
 }
 
@@ -154,8 +161,12 @@ pub(crate) fn pixel_store<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum, par
             return;
         }
         gl::UNPACK_SWAP_BYTES | gl::PACK_SWAP_BYTES => {
+            let pack = pname == gl::PACK_SWAP_BYTES;
+            ctx.raster.pixel.swap_bytes[usize::from(pack)] = param != 0;
+            // Texture images swap their elements (`packed::swapped`); other paths do not.
             if param != 0 {
-                ctx.report(format_args!("{} is not implemented (pixels are not swapped)", label(pname)));
+                let what = if pack { "glReadPixels" } else { "glDrawPixels and glBitmap" };
+                ctx.report(format_args!("{} is not applied by {what} (texture images only)", label(pname)));
             }
             return;
         }
@@ -193,8 +204,11 @@ pub(crate) fn check_format_type(format: GLenum, ty: GLenum) -> Result<(), GLenum
     if ty == gl::BITMAP && !matches!(format, gl::COLOR_INDEX | gl::STENCIL_INDEX) {
         return Err(gl::INVALID_ENUM);
     }
+    if let Some(r) = crate::packed::element_size(format, ty) {
+        return r.map(|_| ());
+    }
     if pixels::format_components(format).is_none() || pixels::type_size(ty).is_none() {
-        // Valid GL enums ffvk does not convert (packed types, depth, colour index).
+        // Valid GL enums ffvk does not convert (half floats, depth, colour index).
         return Err(gl::INVALID_OPERATION);
     }
     Ok(())
@@ -205,6 +219,9 @@ pub(crate) fn format_type_reason(format: GLenum, ty: GLenum) -> String {
     let (f, t) = (label(format), label(ty));
     match check_format_type(format, ty) {
         Ok(()) => String::new(),
+        Err(gl::INVALID_OPERATION) if crate::packed::is_packed(ty) => {
+            format!("packed type {t} does not go with format {f}")
+        }
         Err(gl::INVALID_OPERATION) => format!("format {f} with type {t} is valid GL that ffvk does not convert"),
         Err(_) if !pixels::is_pixel_type(ty) => format!("type {t} is not a pixel type"),
         Err(_) if ty == gl::BITMAP => format!("type GL_BITMAP needs an index format, not {f}"),
@@ -221,6 +238,7 @@ pub(crate) fn level_reason(target: GLenum, level: i32, w: i32, h: i32, border: i
             format!("target {} is not a texture image target", label(target))
         }
         Err(_) if level < 0 || level as usize >= MAX_LEVELS => format!("level {level} is outside 0..{MAX_LEVELS}"),
+        Err(_) if target == crate::enums::TEXTURE_RECTANGLE => format!("a rectangle has level 0 only, not {level}"),
         Err(_) if w < 0 || h < 0 => format!("size {w}x{h} is negative"),
         Err(_) if border != 0 => format!("border {border} is not supported (only 0)"),
         Err(_) if w > max >> level || h > max >> level => format!(
@@ -252,6 +270,10 @@ pub(crate) fn check_level(
         return Err(gl::INVALID_VALUE);
     }
     if t == TexTarget::CubeMap && w != h {
+        return Err(gl::INVALID_VALUE);
+    }
+    // A rectangle has level 0 only (ARB_texture_rectangle).
+    if t == TexTarget::Rect && level != 0 {
         return Err(gl::INVALID_VALUE);
     }
     Ok((t, face))
@@ -289,7 +311,8 @@ pub(crate) fn define_level<B: Backend>(
 /// Regenerates levels after a base-level change when GENERATE_MIPMAP is set.
 pub(crate) fn auto_mipmap<B: Backend>(ctx: &mut GlContext<B>, t: TexTarget, level: usize) {
     let Some(obj) = active_object(ctx, t) else { return };
-    if !obj.params.generate_mipmap || level != obj.params.base_level.max(0) as usize {
+    // A rectangle has no mipmaps: GENERATE_MIPMAP is stored and has no effect (Mesa).
+    if t == TexTarget::Rect || !obj.params.generate_mipmap || level != obj.params.base_level.max(0) as usize {
         return;
     }
     generate_levels(ctx, t);
@@ -366,6 +389,9 @@ pub(crate) fn tex_image_2d<B: Backend>(
     if level < 0 || level as usize >= MAX_LEVELS || !(0..=1).contains(&border) || w < 0 || h < 0 {
         return ctx.set_error(gl::INVALID_VALUE);
     }
+    if crate::texrect::is_rect_image(target) && (level != 0 || border != 0) {
+        return ctx.set_error_why(gl::INVALID_VALUE, format_args!("a rectangle has level 0 and no border only"));
+    }
     if proxy.is_none() && crate::depthtex::takes(internal, format, ty) {
         let px = pixels.is_some();
         return crate::depthtex::tex_image(ctx, t, target, level, internal, (w, h), border, format, ty, px);
@@ -384,6 +410,7 @@ pub(crate) fn tex_image_2d<B: Backend>(
     if let Some(slot) = proxy {
         return crate::proxy::tex_image_proxy(ctx, slot, level as usize, internal, base, (w, h), border);
     }
+    pixels::report_storage(ctx, internal);
     // Mesa (gallium) keeps no texture borders: it strips them and stores the inner image
     // (GL_TEXTURE_BORDER then reads 0); the client image is read with its border.
     let mut store = ctx.textures.unpack;
@@ -400,6 +427,8 @@ pub(crate) fn tex_image_2d<B: Backend>(
         return ctx.set_error_why(e, format_args!("{}", level_reason(target, level, w, h, border)));
     }
     let (wu, hu) = (w as usize, h as usize);
+    let swapped = pixels.and_then(|p| crate::packed::swapped(ctx.raster.pixel.swap_bytes[0], p, ty));
+    let pixels = swapped.as_deref().or(pixels);
     let data = match pixels {
         Some(p) => {
             let need = pixels::image_size(&ctx.textures.unpack, full.0, full.1, format, ty).unwrap_or(usize::MAX);
@@ -495,6 +524,7 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
             format_args!("pixel slice has {} bytes, {need} needed", pixels.len()),
         );
     }
+    let swapped = crate::packed::swapped(ctx.raster.pixel.swap_bytes[0], pixels, ty);
     let data = pixels::unpack_to_storage_with(
         &ctx.textures.unpack,
         ctx.raster.pixel.color_transfer(),
@@ -502,7 +532,7 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
         hu,
         format,
         ty,
-        pixels,
+        swapped.as_deref().unwrap_or(pixels),
         l.base,
     );
     ctx.list.cmds.push(Cmd::TexUpload {
@@ -521,7 +551,9 @@ pub(crate) fn generate_mipmap<B: Backend>(ctx: &mut GlContext<B>, target: GLenum
     if ctx.in_begin() {
         return;
     }
-    let Some(t) = TexTarget::from_gl(target) else { return ctx.set_error(gl::INVALID_ENUM) };
+    let Some(t) = TexTarget::from_gl(target).filter(|&t| t != TexTarget::Rect) else {
+        return ctx.set_error(gl::INVALID_ENUM);
+    };
     let Some(obj) = active_object(ctx, t) else { return };
     if obj.level(0, obj.params.base_level.max(0) as usize).is_none() {
         return ctx.set_error(gl::INVALID_OPERATION);
