@@ -34,6 +34,8 @@ pub(crate) fn max_levels(t: TexTarget) -> usize {
     match t {
         TexTarget::Tex3D => MAX_3D_LEVELS,
         TexTarget::Tex1D | TexTarget::Tex2D | TexTarget::CubeMap => MAX_LEVELS,
+        // ARB_texture_rectangle: level 0 only.
+        TexTarget::Rect => 1,
     }
 }
 
@@ -82,6 +84,8 @@ fn texel(base: BaseFormat, s: &[u8]) -> [u8; 4] {
         BaseFormat::Alpha => [0, 0, 0, s[3]],
         BaseFormat::Luminance | BaseFormat::Intensity => [s[0], 0, 0, 255],
         BaseFormat::LuminanceAlpha => [s[0], 0, 0, s[3]],
+        BaseFormat::Red => [s[0], 0, 0, 255],
+        BaseFormat::Rg => [s[0], s[1], 0, 255],
         BaseFormat::Rgb => [s[0], s[1], s[2], 255],
         BaseFormat::Rgba => [s[0], s[1], s[2], s[3]],
     }

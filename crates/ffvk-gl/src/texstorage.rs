@@ -93,7 +93,7 @@ pub(crate) fn tex_storage<B: Backend>(
     }
     let dims_of = match t {
         TexTarget::Tex1D => (w, 1, 1),
-        TexTarget::Tex2D | TexTarget::CubeMap => (w, h, 1),
+        TexTarget::Tex2D | TexTarget::CubeMap | TexTarget::Rect => (w, h, 1),
         TexTarget::Tex3D => (w, h, d),
     };
     let max_levels = crate::getteximage::max_levels(t) as i32;
@@ -171,8 +171,10 @@ fn storage_proxy<B: Backend>(
     let slot = match t {
         TexTarget::Tex2D => 0,
         TexTarget::CubeMap => 1,
-        TexTarget::Tex1D | TexTarget::Tex3D => {
-            return ctx.report(format_args!("glTexStorage of PROXY_TEXTURE_1D/3D defines no proxy levels in ffvk"));
+        TexTarget::Tex1D | TexTarget::Tex3D | TexTarget::Rect => {
+            return ctx.report(format_args!(
+                "glTexStorage of PROXY_TEXTURE_1D/3D/RECTANGLE defines no proxy levels in ffvk"
+            ));
         }
     };
     let Some(base) = base else {
