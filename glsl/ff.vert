@@ -90,7 +90,8 @@ layout(location = 13) out vec4 v_tex7;
 #endif
 
 #if FOG
-// Fog distance (GL 2.1 §3.10, FRAGMENT_DEPTH): |z| in eye space, as Mesa computes it.
+// Fog distance (GL 2.1 §3.10, FRAGMENT_DEPTH): |z| in eye space, as Mesa computes it, or
+// NV_fog_distance's radial or signed eye-plane distance (FOG_DISTANCE).
 layout(location = 15) out float v_fog;
 #endif
 
@@ -150,6 +151,11 @@ void main() {
 #endif
 #if FOG_COORD
     v_fog = abs(a_fog_coord);
+#elif FOG && FOG_DISTANCE == FOG_DIST_RADIAL
+    v_fog = length(eye.xyz);
+#elif FOG && FOG_DISTANCE == FOG_DIST_PLANE
+    // The signed eye-plane distance as Mesa takes it: z itself (negative in front of the eye).
+    v_fog = eye.z;
 #elif FOG
     v_fog = abs(eye.z);
 #endif

@@ -22,7 +22,15 @@ fn main() {
         Fallbacks::All,
         // ARB_imaging: only to call the imaging subset's entry points and measure Mesa's
         // answer (llvmpipe does not expose the extension).
-        ["GL_ARB_framebuffer_object", "GL_EXT_framebuffer_object", "GL_ARB_imaging"],
+        // The other extensions: the Mesa entry points ffvk's extension calls are judged by.
+        [
+            "GL_ARB_framebuffer_object",
+            "GL_EXT_framebuffer_object",
+            "GL_ARB_imaging",
+            "GL_IBM_multimode_draw_arrays",
+            "GL_EXT_stencil_two_side",
+            "GL_ATI_separate_stencil",
+        ],
     )
     .write_bindings(StructGenerator, &mut code)
     .expect("generating GL bindings");

@@ -151,7 +151,10 @@ def judge_test(d):
         os.path.join(d, "piglit.txt")) else ""
     m = re.search(r'"result": "(\w+)"', piglit)
     res["llvmpipe_piglit"] = m.group(1) if m else "none"
-    if not os.path.exists(trace) or os.path.getsize(trace) == 0:
+    # A trace of a few bytes holds no call: apitrace wrote the container's magic and then
+    # crashed in its own wrapper (e.g. on NULL arrays in gl-1.4-multidrawarrays-errors and
+    # shadersource-errors); nothing can be judged on either driver.
+    if not os.path.exists(trace) or os.path.getsize(trace) < 16:
         res["status"] = "untraced"
         return res
     probes, programs = probes_of(trace)
@@ -297,7 +300,7 @@ def summary(out):
                 print(f"| {r['name']} | {r['judged_probes']} | {'pass' if z['pass'] else 'FAIL'} | "
                       f"{'pass' if f['pass'] else 'FAIL'} | {c} | {why[:200]} |")
     if untraced:
-        print("\nNot traced (timed out or crashed on llvmpipe): " + ", ".join(r["name"] for r in untraced))
+        print("\nNot traced (timed out or crashed on llvmpipe or in apitrace): " + ", ".join(r["name"] for r in untraced))
     if glsl:
         print("\nLeft out, use GLSL or ARB programs: " + ", ".join(r["name"] for r in glsl))
 

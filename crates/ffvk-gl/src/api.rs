@@ -989,6 +989,26 @@ pub trait Gl {
             self.draw_elements_data(mode, c, ty, i)
         }
     }
+    /// glMultiModeDrawArraysIBM (IBM_multimode_draw_arrays; `modes` already read with the
+    /// call's mode stride): draw i is glDrawArrays(modes\[i\], first\[i\], count\[i\]),
+    /// made only where count\[i\] > 0 (as Mesa: a non-positive count is no error), so
+    /// display lists compile the draws themselves.
+    fn multi_mode_draw_arrays(&mut self, modes: &[GLenum], first: &[i32], count: &[i32]) {
+        for ((&m, &f), &c) in modes.iter().zip(first).zip(count) {
+            if c > 0 {
+                self.draw_arrays(m, f, c)
+            }
+        }
+    }
+    /// glMultiModeDrawElementsIBM: draw i is glDrawElements(modes\[i\], count\[i\], ty,
+    /// indices\[i\]), made only where count\[i\] > 0 (as Mesa).
+    fn multi_mode_draw_elements(&mut self, modes: &[GLenum], count: &[i32], ty: GLenum, indices: &[ArrayData<'_>]) {
+        for ((&m, &c), &i) in modes.iter().zip(count).zip(indices) {
+            if c > 0 {
+                self.draw_elements_data(m, c, ty, i)
+            }
+        }
+    }
     /// glGetPointerv for the `*_ARRAY_POINTER` pnames: the offset of an array that reads a
     /// buffer object (or 0 when never set); None for a copied client array (ffvk keeps no
     /// program address) or an unknown pname (INVALID_ENUM).

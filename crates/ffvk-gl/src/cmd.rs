@@ -256,6 +256,8 @@ pub struct DrawState {
     /// GL_FOG on with FOG_COORDINATE_SOURCE = FOG_COORDINATE: the vertex's fog coordinate
     /// is the fog distance.
     pub fog_coord: bool,
+    /// GL_FOG_DISTANCE_MODE_NV (read when the fog distance is FRAGMENT_DEPTH's).
+    pub fog_distance: crate::enums::FogDistanceMode,
     /// GL_COLOR_SUM with lighting off: the vertex's secondary colour is added (GL 2.1
     /// §3.9; lit, the sum always applies to the separate specular colour).
     pub color_sum: bool,

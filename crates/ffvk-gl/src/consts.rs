@@ -875,3 +875,7 @@ pub const FOG_COORDINATE: u32 = 0x8451;
 pub const FRAGMENT_DEPTH: u32 = 0x8452;
 pub const CURRENT_FOG_COORDINATE: u32 = 0x8453;
 pub const CURRENT_SECONDARY_COLOR: u32 = 0x8459;
+// NV_fog_distance.
+pub const FOG_DISTANCE_MODE_NV: u32 = 0x855A;
+pub const EYE_RADIAL_NV: u32 = 0x855B;
+pub const EYE_PLANE_ABSOLUTE_NV: u32 = 0x855C;

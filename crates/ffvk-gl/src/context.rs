@@ -449,6 +449,7 @@ impl<B: Backend> GlContext<B> {
             dp_direct: self.dp_direct,
             fog: r.fog.enabled.then_some(r.fog.mode),
             fog_coord: r.fog.enabled && r.fog.source == crate::enums::FogCoordSource::FogCoordinate,
+            fog_distance: r.fog.distance,
             color_sum: r.color_sum && !l.enabled,
             stencil_dynamic: r.stencil.dynamic(stencil_bits),
             clip_planes: r.clip.mask(),

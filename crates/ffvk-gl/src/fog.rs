@@ -1,14 +1,16 @@
 //! glFog* (GL 2.1 §3.10): the fog state, its validation (Mesa's, the reference), its glGet
 //! values and the uniforms a draw packs from it.
 //!
-//! The fog coordinate is the absolute eye-space z of the vertex (FRAGMENT_DEPTH, as Mesa's
+//! The fog coordinate is by default the absolute eye-space z of the vertex (FRAGMENT_DEPTH, as Mesa's
 //! fixed-function vertex program computes it) or the vertex's own fog coordinate
 //! (FOG_COORDINATE, `seccolor.rs`), interpolated per fragment; the factor and the blend
 //! with the fog colour are computed in the fragment stage after the colour sum.
+//! NV_fog_distance's GL_FOG_DISTANCE_MODE_NV picks how FRAGMENT_DEPTH's distance is
+//! measured (radial, signed or absolute eye-plane distance).
 
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
-use crate::enums::{FogCoordSource, FogMode};
+use crate::enums::{FogCoordSource, FogDistanceMode, FogMode};
 use crate::GLenum;
 
 /// The fog group of GL's state (GL_FOG_BIT), with GL's initial values.
@@ -32,6 +34,8 @@ pub struct Fog {
     pub source: FogCoordSource,
     /// GL_FOG_HINT (part of GL_HINT_BIT; no effect: fog is computed per fragment).
     pub hint: GLenum,
+    /// GL_FOG_DISTANCE_MODE_NV (NV_fog_distance; part of GL_FOG_BIT as in Mesa).
+    pub distance: FogDistanceMode,
 }
 
 impl Default for Fog {
@@ -46,6 +50,7 @@ impl Default for Fog {
             color: [0.0; 4],
             source: FogCoordSource::FragmentDepth,
             hint: gl::DONT_CARE,
+            distance: FogDistanceMode::EyePlaneAbsolute,
         }
     }
 }
@@ -112,6 +117,10 @@ fn fog<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum, p: [f32; 4]) {
             Ok(s) => f.source = s,
             Err(_) => return bad_value(ctx, "GL_FOG_COORDINATE_SOURCE", token),
         },
+        gl::FOG_DISTANCE_MODE_NV => match FogDistanceMode::try_from(token) {
+            Ok(m) => f.distance = m,
+            Err(_) => return bad_value(ctx, "GL_FOG_DISTANCE_MODE_NV", token),
+        },
         _ => {
             return ctx.set_error_why(
                 gl::INVALID_ENUM,
@@ -144,6 +153,7 @@ pub(crate) fn get(f: &Fog, pname: GLenum) -> Option<Vec<f32>> {
         gl::FOG_COLOR => Some(f.color.to_vec()),
         gl::FOG_COORDINATE_SOURCE => one(f.source.gl() as f32),
         gl::FOG_HINT => one(f.hint as f32),
+        gl::FOG_DISTANCE_MODE_NV => one(f.distance.gl() as f32),
         _ => None,
     }
 }

@@ -11,7 +11,7 @@
 
 use crate::cmd::{BoundUnit, DrawState, Paraboloid, Prim};
 pub use crate::combine::CombineKey;
-use crate::enums::{ColorMaterialMode, CompareFunc, EnvMode, Face, FogMode, PolygonMode, TexGenMode, Wrap};
+use crate::enums::{ColorMaterialMode, CompareFunc, EnvMode, Face, FogDistanceMode, FogMode, PolygonMode, TexGenMode, Wrap};
 use crate::pixels::BaseFormat;
 use crate::texture::TexTarget;
 
@@ -136,6 +136,9 @@ pub struct VertexKey {
     pub color_sum: bool,
     /// Fog from the fog coordinate attribute (FOG_COORDINATE_SOURCE = FOG_COORDINATE).
     pub fog_coord: bool,
+    /// GL_FOG_DISTANCE_MODE_NV when the fog distance is computed from the eye position
+    /// (fog on, source FRAGMENT_DEPTH); the initial mode otherwise.
+    pub fog_distance: FogDistanceMode,
 }
 
 /// Fragment-stage part of one texture unit.
@@ -337,6 +340,9 @@ pub fn vertex_key(s: &DrawState, prim: Prim) -> VertexKey {
     k.clip_planes = s.clip_planes;
     k.color_sum = s.color_sum;
     k.fog_coord = s.fog_coord;
+    if k.fog && !k.fog_coord {
+        k.fog_distance = s.fog_distance;
+    }
     k
 }
 

@@ -244,6 +244,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         | gl::FOG_INDEX
         | gl::FOG_COLOR
         | gl::FOG_COORDINATE_SOURCE
+        | gl::FOG_DISTANCE_MODE_NV
         | gl::FOG_HINT => crate::fog::get(&r.fog, pname),
         gl::DRAW_BUFFER => one(ctx.draw_buffer_value() as f32),
         gl::READ_BUFFER => one(ctx.read_buffer_value() as f32),

@@ -32,6 +32,8 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_EXT_multi_draw_arrays",
     "GL_EXT_secondary_color",
     "GL_EXT_texture_lod_bias",
+    "GL_IBM_multimode_draw_arrays",
+    "GL_NV_fog_distance",
 ];
 
 /// The GL_EXTENSIONS string (names separated by spaces).

@@ -1042,6 +1042,24 @@ pub trait TypedGl: Gl {
         self.multi_draw_elements(mode.gl(), count, ty.gl(), indices);
     }
 
+    /// glMultiModeDrawArraysIBM.
+    fn multi_mode_draw_arrays_of(&mut self, modes: &[PrimitiveMode], first: &[i32], count: &[i32]) {
+        let modes: Vec<GLenum> = modes.iter().map(|m| m.gl()).collect();
+        self.multi_mode_draw_arrays(&modes, first, count);
+    }
+
+    /// glMultiModeDrawElementsIBM.
+    fn multi_mode_draw_elements_of(
+        &mut self,
+        modes: &[PrimitiveMode],
+        count: &[i32],
+        ty: IndexType,
+        indices: &[crate::ArrayData<'_>],
+    ) {
+        let modes: Vec<GLenum> = modes.iter().map(|m| m.gl()).collect();
+        self.multi_mode_draw_elements(&modes, count, ty.gl(), indices);
+    }
+
     /// glCallLists.
     fn call_lists_of(&mut self, n: u32, ty: ListNameType, lists: &[u8]) {
         self.call_lists(size_param(n), ty.gl(), lists);

@@ -194,6 +194,27 @@ const CHANGES: &[Change] = &[
     ),
     ("fog coordinate source without fog", |g| g.fog_i(gl::FOG_COORDINATE_SOURCE, gl::FOG_COORDINATE as i32), |_, _| {}),
     (
+        "fog distance mode radial (vertex half only)",
+        |g| {
+            g.enable(gl::FOG);
+            g.fog_i(gl::FOG_DISTANCE_MODE_NV, gl::EYE_RADIAL_NV as i32);
+        },
+        |v, f| {
+            (v.fog, f.fog) = (true, Some(ffvk_gl::enums::FogMode::Exp));
+            v.fog_distance = ffvk_gl::enums::FogDistanceMode::EyeRadial;
+        },
+    ),
+    ("fog distance mode without fog", |g| g.fog_i(gl::FOG_DISTANCE_MODE_NV, gl::EYE_RADIAL_NV as i32), |_, _| {}),
+    (
+        "fog distance mode under fog coordinates",
+        |g| {
+            g.enable(gl::FOG);
+            g.fog_i(gl::FOG_COORDINATE_SOURCE, gl::FOG_COORDINATE as i32);
+            g.fog_i(gl::FOG_DISTANCE_MODE_NV, gl::EYE_PLANE as i32);
+        },
+        |v, f| (v.fog, v.fog_coord, f.fog) = (true, true, Some(ffvk_gl::enums::FogMode::Exp)),
+    ),
+    (
         "clip planes 0 and 5 (vertex half only)",
         |g| {
             g.enable(gl::CLIP_PLANE0);

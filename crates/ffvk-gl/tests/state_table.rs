@@ -125,6 +125,12 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
         |g| g.fog_i(gl::FOG_COORDINATE_SOURCE, gl::FOG_COORDINATE as i32),
         gl::FOG_BIT,
     ),
+    (
+        "glFog distance mode (NV_fog_distance)",
+        gl::FOG_DISTANCE_MODE_NV,
+        |g| g.fog_i(gl::FOG_DISTANCE_MODE_NV, gl::EYE_RADIAL_NV as i32),
+        gl::FOG_BIT,
+    ),
     ("glListBase", gl::LIST_BASE, |g| g.list_base(5), gl::LIST_BIT),
     ("glHint fog", gl::FOG_HINT, |g| g.hint(gl::FOG_HINT, gl::NICEST), gl::HINT_BIT),
     ("glBlendColor", gl::BLEND_COLOR, |g| g.blend_color(0.5, 0.25, 1.0, 0.75), gl::COLOR_BUFFER_BIT),

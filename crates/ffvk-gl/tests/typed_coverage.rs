@@ -160,6 +160,8 @@ const TYPED: &[(&str, &[&str])] = &[
     ("draw_range_elements", &["draw_range_elements_at"]),
     ("multi_draw_arrays", &["multi_draw_arrays_mode"]),
     ("multi_draw_elements", &["multi_draw_elements_mode"]),
+    ("multi_mode_draw_arrays", &["multi_mode_draw_arrays_of"]),
+    ("multi_mode_draw_elements", &["multi_mode_draw_elements_of"]),
     ("call_lists", &["call_lists_of"]),
     ("get_string", &["string"]),
     ("get_pointer_v", &["array_pointer"]),

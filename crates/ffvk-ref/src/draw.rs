@@ -111,6 +111,11 @@ impl RefGl {
     }
 
     /// Whether a draw reading vertices `0..vertices` stays inside every enabled array.
+    /// Whether every enabled array covers `vertices` vertices, outside glBegin/glEnd.
+    pub(crate) fn checked_arrays_cover(&self, vertices: usize) -> bool {
+        !self.in_begin_end && self.arrays_cover(vertices)
+    }
+
     fn arrays_cover(&self, vertices: usize) -> bool {
         let g = self.current();
         // SAFETY: context current; scalar queries and client-unit switches only.

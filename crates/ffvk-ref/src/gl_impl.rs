@@ -659,6 +659,38 @@ impl Gl for RefGl {
             self.draw_elements_data(mode, c, ty, i)
         }
     }
+    fn multi_mode_draw_arrays(&mut self, modes: &[GLenum], first: &[i32], count: &[i32]) {
+        let n = modes.len().min(first.len()).min(count.len());
+        let end = (0..n).filter(|&i| count[i] > 0).map(|i| i64::from(first[i]) + i64::from(count[i])).max();
+        let safe = (0..n).all(|i| count[i] <= 0 || first[i] >= 0)
+            && end.map_or(true, |e| self.checked_arrays_cover(usize::try_from(e).unwrap_or(usize::MAX)));
+        if !safe {
+            // Mesa would read outside the arrays: draw each primitive through the checks.
+            for i in (0..n).filter(|&i| count[i] > 0) {
+                self.draw_arrays(modes[i], first[i], count[i]);
+            }
+            return;
+        }
+        let g = self.current();
+        // SAFETY: context current; every enabled array covers each drawn range (checked
+        // above); the three arrays hold `n` values, the modes 4 bytes apart.
+        unsafe { g.MultiModeDrawArraysIBM(modes.as_ptr(), first.as_ptr(), count.as_ptr(), n as i32, 4) };
+    }
+    fn multi_mode_draw_elements(
+        &mut self,
+        modes: &[GLenum],
+        count: &[i32],
+        ty: GLenum,
+        indices: &[ffvk_gl::ArrayData<'_>],
+    ) {
+        // Mesa's own definition of the call (one glDrawElements per positive count); the
+        // index reads go through the checked path.
+        for ((&m, &c), &i) in modes.iter().zip(count).zip(indices) {
+            if c > 0 {
+                self.draw_elements_data(m, c, ty, i)
+            }
+        }
+    }
     fn get_pointer_v(&mut self, pname: GLenum) -> Option<usize> {
         let binding = match pname {
             c::VERTEX_ARRAY_POINTER => c::VERTEX_ARRAY_BUFFER_BINDING,

@@ -6,7 +6,7 @@
 
 use ffvk_gl::cmd::Paraboloid;
 use ffvk_gl::enums::{
-    ColorMaterialMode, CombineFunc, CombineOperand, CombineSource, CompareFunc, Face, FogMode, TexGenMode,
+    ColorMaterialMode, CombineFunc, CombineOperand, CombineSource, CompareFunc, Face, FogDistanceMode, FogMode, TexGenMode,
 };
 pub use ffvk_gl::key::{
     CombineKey, EnvAlpha, EnvColor, FragmentKey, FragmentUnitKey, LightKey, VertexKey, VertexUnitKey, MAX_LIGHTS,
@@ -203,6 +203,14 @@ fn paraboloid_code(p: Option<Paraboloid>) -> (&'static str, u32) {
     }
 }
 
+pub(crate) fn fog_dist_code(m: FogDistanceMode) -> (&'static str, u32) {
+    match m {
+        FogDistanceMode::EyePlaneAbsolute => ("FOG_DIST_PLANE_ABS", 0),
+        FogDistanceMode::EyePlane => ("FOG_DIST_PLANE", 1),
+        FogDistanceMode::EyeRadial => ("FOG_DIST_RADIAL", 2),
+    }
+}
+
 pub(crate) fn fog_code(m: Option<FogMode>) -> (&'static str, u32) {
     match m {
         None => ("FOG_OFF", 0),
@@ -235,6 +243,7 @@ pub fn codes() -> Codes {
     c.extend(some(ColorMaterialMode::ALL).map(cm_code));
     c.extend(some(&[Paraboloid::Front, Paraboloid::Back]).map(paraboloid_code));
     c.extend(some(FogMode::ALL).map(fog_code));
+    c.extend(FogDistanceMode::ALL.iter().map(|&m| fog_dist_code(m)));
     c.extend(CombineFunc::ALL.iter().map(|&f| cmb_func_code(f)));
     c.extend(CombineSource::ALL.iter().map(|&s| cmb_src_code(s)));
     c.extend(CombineOperand::ALL.iter().map(|&o| cmb_op_code(o)));
@@ -285,6 +294,7 @@ pub fn vertex_defines(k: &VertexKey) -> Vec<(String, String)> {
     def("CLIP_MASK".into(), k.clip_planes as u32);
     def("COLOR_SUM".into(), k.color_sum as u32);
     def("FOG_COORD".into(), k.fog_coord as u32);
+    def("FOG_DISTANCE".into(), fog_dist_code(k.fog_distance).1);
     d
 }
 
@@ -344,6 +354,7 @@ mod tests {
         distinct("alpha", some(CompareFunc::ALL).filter(|f| *f != Some(CompareFunc::Always)).map(alpha_code));
         distinct("colour material", some(ColorMaterialMode::ALL).map(cm_code));
         distinct("fog", some(FogMode::ALL).map(fog_code));
+        distinct("fog distance", FogDistanceMode::ALL.iter().map(|&m| fog_dist_code(m)));
         distinct("combine function", CombineFunc::ALL.iter().map(|&f| cmb_func_code(f)));
         distinct("combine source", CombineSource::ALL.iter().map(|&s| cmb_src_code(s)));
         distinct("combine operand", CombineOperand::ALL.iter().map(|&o| cmb_op_code(o)));

@@ -56,6 +56,7 @@ pub fn uber_structure(key: &ShaderKey) -> Option<ShaderKey> {
         clip_planes,
         color_sum,
         fog_coord,
+        fog_distance,
     } = key.vs;
     let LightKey {
         enabled: _,
@@ -81,7 +82,9 @@ pub fn uber_structure(key: &ShaderKey) -> Option<ShaderKey> {
         polygon_stipple,
     } = key.fs;
     // The unlit colour sum and the fog coordinate add vertex inputs: not covered for now.
-    if layered || paraboloid.is_some() || dp_direct || color_sum || fog_coord {
+    // NV_fog_distance's non-initial modes: not covered for now.
+    let fog_distance = fog_distance != ffvk_gl::enums::FogDistanceMode::EyePlaneAbsolute;
+    if layered || paraboloid.is_some() || dp_direct || color_sum || fog_coord || fog_distance {
         return None;
     }
     // GL_COMBINE and polycube targets declare their own code paths (crossbar, index samplers):

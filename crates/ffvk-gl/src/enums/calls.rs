@@ -383,6 +383,27 @@ gl_enum! {
     }
 }
 
+gl_enum! {
+    /// GL_FOG_DISTANCE_MODE_NV's values (NV_fog_distance): how the fog distance of
+    /// GL_FRAGMENT_DEPTH is measured from the eye-space position.
+    FogDistanceMode {
+        /// GL_EYE_RADIAL_NV: the distance to the eye, |(x, y, z)|.
+        EyeRadial = gl::EYE_RADIAL_NV,
+        /// GL_EYE_PLANE: the signed distance to the eye plane, taken as z itself (Mesa's
+        /// reading: negative in front of the eye, so LINEAR fog from a positive start
+        /// leaves such geometry unfogged).
+        EyePlane = gl::EYE_PLANE,
+        /// GL_EYE_PLANE_ABSOLUTE_NV: |z| (the extension's, and Mesa's, initial mode).
+        EyePlaneAbsolute = gl::EYE_PLANE_ABSOLUTE_NV,
+    }
+}
+
+impl Default for FogDistanceMode {
+    fn default() -> Self {
+        Self::EyePlaneAbsolute
+    }
+}
+
 // ---- small state completeness (index arrays, client attribute stack) --------------------
 
 gl_enum! {

@@ -171,6 +171,57 @@ fn multi_elements(c: &mut Ctx, mode: u32, count: *const i32, ty: u32, idx: *cons
     }
 }
 
+/// The `n` modes of an IBM_multimode_draw_arrays call, `stride` bytes apart.
+fn modes_of(mode: *const u32, n: usize, stride: i32) -> Option<Vec<u32>> {
+    if mode.is_null() {
+        return None;
+    }
+    let stride = isize::try_from(stride).ok()?;
+    let at = |i: isize| {
+        // SAFETY: GL's contract: mode i lies `i * stride` bytes after `mode`.
+        unsafe { mode.cast::<u8>().offset(i * stride).cast::<u32>().read_unaligned() }
+    };
+    Some((0..n as isize).map(at).collect())
+}
+
+/// glMultiModeDrawArraysIBM: glDrawArrays per primitive with a positive count (as Mesa).
+fn multi_mode_arrays(c: &mut Ctx, mode: *const u32, first: *const i32, count: *const i32, n: i32, stride: i32) {
+    let k = usize::try_from(n).unwrap_or(0);
+    // SAFETY: GL's contract: both arrays hold `n` values.
+    if let (Some(m), Some(f), Some(cnt)) = (modes_of(mode, k, stride), unsafe { ffi::read(first, k) }, unsafe {
+        ffi::read(count, k)
+    }) {
+        for ((m, f), cnt) in m.into_iter().zip(f).zip(cnt) {
+            if cnt > 0 {
+                super::arrays::draw_arrays(c, m, f, cnt);
+            }
+        }
+    }
+}
+
+/// glMultiModeDrawElementsIBM: glDrawElements per primitive with a positive count.
+fn multi_mode_elements(
+    c: &mut Ctx,
+    mode: *const u32,
+    count: *const i32,
+    ty: u32,
+    idx: *const *const c_void,
+    n: i32,
+    stride: i32,
+) {
+    let k = usize::try_from(n).unwrap_or(0);
+    // SAFETY: GL's contract: both arrays hold `n` values.
+    if let (Some(m), Some(cnt), Some(ix)) = (modes_of(mode, k, stride), unsafe { ffi::read(count, k) }, unsafe {
+        ffi::read(idx, k)
+    }) {
+        for ((m, cnt), p) in m.into_iter().zip(cnt).zip(ix) {
+            if cnt > 0 {
+                super::arrays::draw_elements(c, "glMultiModeDrawElementsIBM", m, cnt, ty, p);
+            }
+        }
+    }
+}
+
 fn get_pointer(c: &mut Ctx, pname: u32, out: *mut *mut c_void) {
     if let Some(p) = super::select::pointer(c, pname) {
         // SAFETY: GL's contract: `out` has room for one pointer.
@@ -217,6 +268,8 @@ exports! { procs;
     glMultiDrawArrays(mode: u32, first: *const i32, count: *const i32, n: i32) => |c| multi_arrays(c, mode, first, count, n);
     glMultiDrawElements(mode: u32, count: *const i32, ty: u32, idx: *const *const c_void, n: i32) => |c| multi_elements(c, mode, count, ty, idx, n);
     glGetPointerv(pname: u32, out: *mut *mut c_void) => |c| get_pointer(c, pname, out);
+    glMultiModeDrawArraysIBM(mode: *const u32, first: *const i32, count: *const i32, n: i32, stride: i32) => |c| multi_mode_arrays(c, mode, first, count, n, stride);
+    glMultiModeDrawElementsIBM(mode: *const u32, count: *const i32, ty: u32, idx: *const *const c_void, n: i32, stride: i32) => |c| multi_mode_elements(c, mode, count, ty, idx, n, stride);
 }
 
 /// `n` bytes of the bound PIXEL_UNPACK_BUFFER from offset `p` (GL 2.1 §3.6: image

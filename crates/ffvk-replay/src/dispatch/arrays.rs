@@ -135,6 +135,35 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             let count: Vec<i32> = a.uints(2)?.into_iter().take(n).map(|v| v as i32).collect();
             g.multi_draw_arrays(mode, &first, &count);
         }
+        "glMultiModeDrawArraysIBM" => {
+            // (mode[], first[], count[], primcount, modestride): apitrace records the modes
+            // as primcount enums, read with the stride already.
+            let n = a.i(3)?.max(0) as usize;
+            let modes: Vec<GLenum> = a.uints(0)?.into_iter().take(n).collect();
+            let first: Vec<i32> = a.uints(1)?.into_iter().take(n).map(|v| v as i32).collect();
+            let count: Vec<i32> = a.uints(2)?.into_iter().take(n).map(|v| v as i32).collect();
+            g.multi_mode_draw_arrays(&modes, &first, &count);
+        }
+        "glMultiModeDrawElementsIBM" => {
+            // (mode[], count[], type, indices[], primcount, modestride).
+            let (ty, n) = (a.u(2)?, a.i(4)?.max(0) as usize);
+            let modes: Vec<GLenum> = a.uints(0)?.into_iter().take(n).collect();
+            let count: Vec<i32> = a.uints(1)?.into_iter().take(n).map(|v| v as i32).collect();
+            let Some(lists) = a.value(3)?.as_array() else {
+                return Ok(Some(unsupported_because(a, "index lists not recorded")));
+            };
+            let mut data = Vec::with_capacity(n);
+            for v in lists.iter().take(n) {
+                match v {
+                    ffvk_trace::Value::Blob(b) => data.push(ArrayData::Client(b)),
+                    other if st.buffers.element != 0 => {
+                        data.push(ArrayData::Offset(other.as_pointer().unwrap_or(0) as usize))
+                    }
+                    _ => return Ok(Some(unsupported_because(a, "index lists not recorded"))),
+                }
+            }
+            g.multi_mode_draw_elements(&modes, &count, ty, &data);
+        }
         "glDrawArrays" => {
             let (mode, first, count) = (a.u(0)?, a.i(1)?, a.i(2)?);
             if count > 0 && first >= 0 && st.arrays.vertex_enabled && st.arrays.vertex_len != usize::MAX {
