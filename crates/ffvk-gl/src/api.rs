@@ -142,6 +142,18 @@ pub trait Gl {
     fn clear_stencil(&mut self, s: i32) {
         let _ = s;
     }
+    /// glActiveStencilFaceEXT (EXT_stencil_two_side): GL_FRONT or GL_BACK, the face
+    /// glStencilFunc/Op/Mask set. The default does nothing.
+    fn active_stencil_face(&mut self, face: GLenum) {
+        let _ = face;
+    }
+    /// glStencilFuncSeparateATI (ATI_separate_stencil): front and back functions, one
+    /// reference and mask for both faces. The default forwards to glStencilFuncSeparate
+    /// per face (without the check of both functions first).
+    fn stencil_func_separate_ati(&mut self, front: GLenum, back: GLenum, reference: i32, mask: u32) {
+        self.stencil_func_separate(crate::consts::FRONT, front, reference, mask);
+        self.stencil_func_separate(crate::consts::BACK, back, reference, mask);
+    }
     /// glClearAccum. The default does nothing.
     fn clear_accum(&mut self, r: f32, g: f32, b: f32, a: f32) {
         let _ = (r, g, b, a);

@@ -875,6 +875,9 @@ pub const FOG_COORDINATE: u32 = 0x8451;
 pub const FRAGMENT_DEPTH: u32 = 0x8452;
 pub const CURRENT_FOG_COORDINATE: u32 = 0x8453;
 pub const CURRENT_SECONDARY_COLOR: u32 = 0x8459;
+// EXT_stencil_two_side.
+pub const STENCIL_TEST_TWO_SIDE_EXT: u32 = 0x8910;
+pub const ACTIVE_STENCIL_FACE_EXT: u32 = 0x8911;
 // NV_fog_distance.
 pub const FOG_DISTANCE_MODE_NV: u32 = 0x855A;
 pub const EYE_RADIAL_NV: u32 = 0x855B;

@@ -508,6 +508,8 @@ gl_family_enum! {
         ScissorTest = gl::SCISSOR_TEST,
         /// GL_STENCIL_TEST.
         StencilTest = gl::STENCIL_TEST,
+        /// GL_STENCIL_TEST_TWO_SIDE_EXT (EXT_stencil_two_side).
+        StencilTestTwoSide = gl::STENCIL_TEST_TWO_SIDE_EXT,
         /// GL_POLYGON_OFFSET_POINT.
         PolygonOffsetPoint = gl::POLYGON_OFFSET_POINT,
         /// GL_POLYGON_OFFSET_LINE.

@@ -178,6 +178,26 @@ impl<B: Backend> Gl for GlContext<B> {
         crate::stencil::func_separate(self, face, func, reference, mask)
     }
 
+    fn stencil_func(&mut self, func: GLenum, reference: i32, mask: u32) {
+        crate::stencil::func_faces(self, crate::stencil::Faces::Active, func, reference, mask)
+    }
+
+    fn stencil_op(&mut self, sfail: GLenum, dpfail: GLenum, dppass: GLenum) {
+        crate::stencil::op_faces(self, crate::stencil::Faces::Active, sfail, dpfail, dppass)
+    }
+
+    fn stencil_mask(&mut self, mask: u32) {
+        crate::stencil::mask_faces(self, crate::stencil::Faces::Active, mask)
+    }
+
+    fn active_stencil_face(&mut self, face: GLenum) {
+        crate::stencil::active_face(self, face)
+    }
+
+    fn stencil_func_separate_ati(&mut self, front: GLenum, back: GLenum, reference: i32, mask: u32) {
+        crate::stencil::func_separate_ati(self, front, back, reference, mask)
+    }
+
     fn stencil_op_separate(&mut self, face: GLenum, sfail: GLenum, dpfail: GLenum, dppass: GLenum) {
         crate::stencil::op_separate(self, face, sfail, dpfail, dppass)
     }

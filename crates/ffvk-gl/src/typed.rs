@@ -344,6 +344,16 @@ pub trait TypedGl: Gl {
         self.stencil_mask_separate(face.gl(), mask);
     }
 
+    /// glActiveStencilFaceEXT (FRONT or BACK; FRONT_AND_BACK is INVALID_ENUM).
+    fn active_stencil_face_of(&mut self, face: Face) {
+        self.active_stencil_face(face.gl());
+    }
+
+    /// glStencilFuncSeparateATI.
+    fn stencil_separate_ati(&mut self, front: CompareFunc, back: CompareFunc, reference: i32, mask: u32) {
+        self.stencil_func_separate_ati(front.gl(), back.gl(), reference, mask);
+    }
+
     /// glClipPlane.
     fn set_clip_plane(&mut self, plane: crate::clip::ClipPlaneId, equation: [f64; 4]) {
         self.clip_plane(plane.gl(), equation);

@@ -365,6 +365,8 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("stencil_mask", Compiled, none, |g| { g.stencil_mask(3); String::new() }),
     ("stencil_mask_separate", Compiled, none, |g| { g.stencil_mask_separate(gl::FRONT, 5); String::new() }),
     ("clear_stencil", Compiled, none, |g| { g.clear_stencil(4); String::new() }),
+    ("active_stencil_face", Compiled, none, |g| { g.active_stencil_face(gl::BACK); g.stencil_func(gl::LESS, 1, 3); String::new() }),
+    ("stencil_func_separate_ati", Compiled, none, |g| { g.stencil_func_separate_ati(gl::LESS, gl::GEQUAL, 2, 5); String::new() }),
     ("clear_accum", Compiled, none, |g| { g.clear_accum(0.5, -0.25, 1.0, 0.0); g.clear(gl::ACCUM_BUFFER_BIT); String::new() }),
     ("accum", Compiled, none, |g| { g.accum(gl::LOAD, 0.5); String::new() }),
     ("gen_queries", ImmediateUnseen, none, |g| format!("{:?}", g.gen_queries(2))),

@@ -167,6 +167,13 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
     ),
     ("glPolygonOffset factor", gl::POLYGON_OFFSET_FACTOR, |g| g.polygon_offset(2.0, 3.0), gl::POLYGON_BIT),
     ("glPolygonOffset units", gl::POLYGON_OFFSET_UNITS, |g| g.polygon_offset(2.0, 3.0), gl::POLYGON_BIT),
+    ("glActiveStencilFaceEXT", gl::ACTIVE_STENCIL_FACE_EXT, |g| g.active_stencil_face(gl::BACK), gl::STENCIL_BUFFER_BIT),
+    (
+        "glStencilFuncSeparateATI back func",
+        ffvk_gl::stencil::STENCIL_BACK_FUNC,
+        |g| g.stencil_func_separate_ati(gl::LESS, gl::GREATER, 1, 3),
+        gl::STENCIL_BUFFER_BIT,
+    ),
     ("glStencilFunc func", gl::STENCIL_FUNC, |g| g.stencil_func(gl::LESS, 3, 7), gl::STENCIL_BUFFER_BIT),
     ("glStencilFunc ref", gl::STENCIL_REF, |g| g.stencil_func(gl::LESS, 3, 7), gl::STENCIL_BUFFER_BIT),
     ("glStencilFunc mask", gl::STENCIL_VALUE_MASK, |g| g.stencil_func(gl::LESS, 3, 7), gl::STENCIL_BUFFER_BIT),

@@ -257,6 +257,7 @@ fn families_have_gl_values_and_round_trip() {
         (C::ColorLogicOp, gl::COLOR_LOGIC_OP),
         (C::IndexLogicOp, gl::INDEX_LOGIC_OP),
         (C::StencilTest, gl::STENCIL_TEST),
+        (C::StencilTestTwoSide, gl::STENCIL_TEST_TWO_SIDE_EXT),
         (C::PolygonOffsetPoint, gl::POLYGON_OFFSET_POINT),
         (C::PolygonOffsetLine, gl::POLYGON_OFFSET_LINE),
         (C::PolygonOffsetFill, gl::POLYGON_OFFSET_FILL),

@@ -134,6 +134,8 @@ const TYPED: &[(&str, &[&str])] = &[
     ("get_tex_level_parameter_i", &["tex_level_parameter"]),
     ("stencil_func", &["stencil"]),
     ("stencil_func_separate", &["stencil_separate"]),
+    ("active_stencil_face", &["active_stencil_face_of"]),
+    ("stencil_func_separate_ati", &["stencil_separate_ati"]),
     ("stencil_op", &["stencil_ops"]),
     ("stencil_op_separate", &["stencil_ops_separate"]),
     ("stencil_mask_separate", &["stencil_mask_face"]),

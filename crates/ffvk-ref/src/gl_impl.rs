@@ -167,6 +167,12 @@ impl Gl for RefGl {
     fn stencil_func_separate(&mut self, face: GLenum, func: GLenum, reference: i32, mask: u32) {
         call!(self.StencilFuncSeparate(face, func, reference, mask))
     }
+    fn active_stencil_face(&mut self, face: GLenum) {
+        call!(self.ActiveStencilFaceEXT(face))
+    }
+    fn stencil_func_separate_ati(&mut self, front: GLenum, back: GLenum, reference: i32, mask: u32) {
+        call!(self.StencilFuncSeparateATI(front, back, reference, mask))
+    }
     fn stencil_op(&mut self, sfail: GLenum, dpfail: GLenum, dppass: GLenum) {
         call!(self.StencilOp(sfail, dpfail, dppass))
     }

@@ -166,6 +166,8 @@ exports! { procs;
     glStencilOpSeparate(face: u32, sfail: u32, dpfail: u32, dppass: u32) => |c| c.gl.stencil_op_separate(face, sfail, dpfail, dppass);
     glStencilMask(mask: u32) => |c| c.gl.stencil_mask(mask);
     glStencilMaskSeparate(face: u32, mask: u32) => |c| c.gl.stencil_mask_separate(face, mask);
+    glActiveStencilFaceEXT(face: u32) => |c| c.gl.active_stencil_face(face);
+    glStencilFuncSeparateATI(front: u32, back: u32, r: i32, mask: u32) => |c| c.gl.stencil_func_separate_ati(front, back, r, mask);
     glClearStencil(s: i32) => |c| c.gl.clear_stencil(s);
     glClearAccum(r: f32, g: f32, b: f32, a: f32) => |c| c.gl.clear_accum(r, g, b, a);
     glAccum(op: u32, value: f32) => |c| c.gl.accum(op, value);

@@ -38,6 +38,8 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, _st: &mut GlState) -> Resu
         "glStencilOpSeparate" => g.stencil_op_separate(a.u(0)?, a.u(1)?, a.u(2)?, a.u(3)?),
         "glStencilMask" => g.stencil_mask(a.u(0)?),
         "glStencilMaskSeparate" => g.stencil_mask_separate(a.u(0)?, a.u(1)?),
+        "glActiveStencilFace" | "glActiveStencilFaceEXT" => g.active_stencil_face(a.u(0)?),
+        "glStencilFuncSeparateATI" => g.stencil_func_separate_ati(a.u(0)?, a.u(1)?, a.i(2)?, a.u(3)?),
         "glClearStencil" => g.clear_stencil(a.i(0)?),
         "glClearAccum" => g.clear_accum(a.f(0)?, a.f(1)?, a.f(2)?, a.f(3)?),
         "glAccum" => g.accum(a.u(0)?, a.f(1)?),
