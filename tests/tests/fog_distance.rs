@@ -73,9 +73,8 @@ fn tilted(mode: Option<GLenum>, fog_coords: bool) -> impl Fn(&mut dyn Gl) {
             g.fog_i(gl::FOG_COORDINATE_SOURCE, gl::FOG_COORDINATE as i32);
         }
         g.begin(gl::QUADS);
-        for (i, (x, y, z)) in [(-2.0, -1.0, 10.0), (2.0, -1.0, 10.0), (2.0, 1.0, -10.0), (-2.0, 1.0, -10.0)]
-            .into_iter()
-            .enumerate()
+        for (i, (x, y, z)) in
+            [(-2.0, -1.0, 10.0), (2.0, -1.0, 10.0), (2.0, 1.0, -10.0), (-2.0, 1.0, -10.0)].into_iter().enumerate()
         {
             g.color3f(0.2 + 0.2 * i as f32, 0.9, 0.3);
             g.fog_coord_f([2.0, 6.0, 12.0, 9.0][i]);

@@ -31,8 +31,9 @@ fn arrays(g: &mut dyn Gl, shift: f32) {
     .iter()
     .flat_map(|p| [p[0] + shift, p[1], 0.0])
     .collect();
-    let col: Vec<f32> =
-        (0..13).flat_map(|i| [(i % 3) as f32 * 0.45 + 0.1, ((i * 7) % 5) as f32 * 0.2 + 0.1, 0.9 - 0.06 * i as f32]).collect();
+    let col: Vec<f32> = (0..13)
+        .flat_map(|i| [(i % 3) as f32 * 0.45 + 0.1, ((i * 7) % 5) as f32 * 0.2 + 0.1, 0.9 - 0.06 * i as f32])
+        .collect();
     g.vertex_pointer(3, 0, &pos);
     g.color_pointer(3, 0, &col);
     g.enable_client_state(gl::VERTEX_ARRAY);

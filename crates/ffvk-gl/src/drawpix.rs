@@ -108,6 +108,11 @@ pub(crate) fn draw_pixels<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, fo
     if ctx.in_begin() {
         return;
     }
+    execute(ctx, w, h, format, ty, px)
+}
+
+/// glDrawPixels once recorded: the checks and the fragments.
+fn execute<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, format: GLenum, ty: GLenum, px: &[u8]) {
     if w < 0 || h < 0 {
         return ctx.set_error(gl::INVALID_VALUE);
     }
@@ -116,6 +121,18 @@ pub(crate) fn draw_pixels<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, fo
     // raster position.
     if ctx.fbo.bound != 0 && ctx.capture.is_none() && ctx.fbo_status() != gl::FRAMEBUFFER_COMPLETE {
         return ctx.set_error(gl::INVALID_OPERATION);
+    }
+    if format == gl::COLOR_INDEX && crate::cindex::index_type(ty) {
+        // Indices become RGBA through the pixel maps, then take the RGBA path.
+        let need = crate::cindex::image_size(&ctx.textures.unpack, w as usize, h as usize, ty).unwrap_or(usize::MAX);
+        if px.len() < need {
+            return ctx.set_error_why(
+                gl::INVALID_OPERATION,
+                format_args!("pixel slice has {} bytes, {need} needed", px.len()),
+            );
+        }
+        let rgba = crate::cindex::rgba_float_bytes(ctx, w as usize, h as usize, ty, px);
+        return crate::cindex::as_plain_rgba(ctx, |ctx| execute(ctx, w, h, gl::RGBA, gl::FLOAT, &rgba));
     }
     let depth = format == gl::DEPTH_COMPONENT && pixels::type_size(ty).is_some();
     if !depth {

@@ -11,7 +11,9 @@
 
 use crate::cmd::{BoundUnit, DrawState, Paraboloid, Prim};
 pub use crate::combine::CombineKey;
-use crate::enums::{ColorMaterialMode, CompareFunc, EnvMode, Face, FogDistanceMode, FogMode, PolygonMode, TexGenMode, Wrap};
+use crate::enums::{
+    ColorMaterialMode, CompareFunc, EnvMode, Face, FogDistanceMode, FogMode, PolygonMode, TexGenMode, Wrap,
+};
 use crate::pixels::BaseFormat;
 use crate::texture::TexTarget;
 

@@ -19,6 +19,7 @@ pub mod blend;
 mod buffers;
 pub mod caps;
 pub mod capture;
+mod cindex;
 pub mod clip;
 pub mod cmd;
 pub mod combine;

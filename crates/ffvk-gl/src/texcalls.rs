@@ -365,7 +365,9 @@ pub(crate) fn tex_image_2d<B: Backend>(
         let px = pixels.is_some();
         return crate::depthtex::tex_image(ctx, t, target, level, internal, (w, h), border, format, ty, px);
     }
-    if let Err(e) = check_format_type(format, ty) {
+    // COLOR_INDEX images are converted to RGBA through the pixel maps (`cindex.rs`).
+    let index = format == gl::COLOR_INDEX && crate::cindex::index_type(ty);
+    if let (false, Err(e)) = (index, check_format_type(format, ty)) {
         return ctx.set_error_why(e, format_args!("{}", format_type_reason(format, ty)));
     }
     let Some(base) = BaseFormat::from_internal(internal) else {
@@ -397,7 +399,12 @@ pub(crate) fn tex_image_2d<B: Backend>(
     let (wu, hu) = (w as usize, h as usize);
     let data = match pixels {
         Some(p) => {
-            let need = pixels::image_size(&ctx.textures.unpack, full.0, full.1, format, ty).unwrap_or(usize::MAX);
+            let need = if index {
+                crate::cindex::image_size(&ctx.textures.unpack, full.0, full.1, ty)
+            } else {
+                pixels::image_size(&ctx.textures.unpack, full.0, full.1, format, ty)
+            };
+            let need = need.unwrap_or(usize::MAX);
             if p.len() < need {
                 // Real GL would read past the client's buffer; refuse instead.
                 return ctx.set_error_why(
@@ -405,7 +412,29 @@ pub(crate) fn tex_image_2d<B: Backend>(
                     format_args!("pixel slice has {} bytes, {need} needed", p.len()),
                 );
             }
-            Some(pixels::unpack_to_storage_with(&store, ctx.raster.pixel.color_transfer(), wu, hu, format, ty, p, base))
+            if index {
+                // The full image as packed RGBA floats; the border (if any) is skipped as above.
+                let rgba = crate::cindex::rgba_float_bytes(ctx, full.0, full.1, ty, p);
+                let u = ctx.textures.unpack;
+                let plain = pixels::PixelStore {
+                    alignment: 1,
+                    row_length: full.0 as i32,
+                    skip_rows: store.skip_rows - u.skip_rows,
+                    skip_pixels: store.skip_pixels - u.skip_pixels,
+                };
+                Some(pixels::unpack_to_storage(&plain, wu, hu, gl::RGBA, gl::FLOAT, &rgba, base))
+            } else {
+                Some(pixels::unpack_to_storage_with(
+                    &store,
+                    ctx.raster.pixel.color_transfer(),
+                    wu,
+                    hu,
+                    format,
+                    ty,
+                    p,
+                    base,
+                ))
+            }
         }
         None => None,
     };

@@ -757,8 +757,14 @@ const NOT_EXPORTED: &[(&str, &str)] = &[
     ("draw_range_elements", "glDrawRangeElements checks the range, then draws through the glDrawElements path"),
     ("multi_draw_arrays", "glMultiDrawArrays reads the C arrays, then calls draw_arrays per draw"),
     ("multi_draw_elements", "glMultiDrawElements reads the C arrays, then draws each through the glDrawElements path"),
-    ("multi_mode_draw_arrays", "glMultiModeDrawArraysIBM reads the C arrays (with the mode stride), then calls draw_arrays per draw"),
-    ("multi_mode_draw_elements", "glMultiModeDrawElementsIBM reads the C arrays, then draws each through the glDrawElements path"),
+    (
+        "multi_mode_draw_arrays",
+        "glMultiModeDrawArraysIBM reads the C arrays (with the mode stride), then calls draw_arrays per draw",
+    ),
+    (
+        "multi_mode_draw_elements",
+        "glMultiModeDrawElementsIBM reads the C arrays, then draws each through the glDrawElements path",
+    ),
     ("rect_f", "glRect is exactly its polygon (GL 2.1 §2.10): the exports draw it with begin/vertex"),
     ("rect_d", "as rect_f"),
     ("polycube_image", POLYCUBE),

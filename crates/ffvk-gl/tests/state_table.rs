@@ -167,7 +167,12 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
     ),
     ("glPolygonOffset factor", gl::POLYGON_OFFSET_FACTOR, |g| g.polygon_offset(2.0, 3.0), gl::POLYGON_BIT),
     ("glPolygonOffset units", gl::POLYGON_OFFSET_UNITS, |g| g.polygon_offset(2.0, 3.0), gl::POLYGON_BIT),
-    ("glActiveStencilFaceEXT", gl::ACTIVE_STENCIL_FACE_EXT, |g| g.active_stencil_face(gl::BACK), gl::STENCIL_BUFFER_BIT),
+    (
+        "glActiveStencilFaceEXT",
+        gl::ACTIVE_STENCIL_FACE_EXT,
+        |g| g.active_stencil_face(gl::BACK),
+        gl::STENCIL_BUFFER_BIT,
+    ),
     (
         "glStencilFuncSeparateATI back func",
         ffvk_gl::stencil::STENCIL_BACK_FUNC,

@@ -6,7 +6,8 @@
 
 use ffvk_gl::cmd::Paraboloid;
 use ffvk_gl::enums::{
-    ColorMaterialMode, CombineFunc, CombineOperand, CombineSource, CompareFunc, Face, FogDistanceMode, FogMode, TexGenMode,
+    ColorMaterialMode, CombineFunc, CombineOperand, CombineSource, CompareFunc, Face, FogDistanceMode, FogMode,
+    TexGenMode,
 };
 pub use ffvk_gl::key::{
     CombineKey, EnvAlpha, EnvColor, FragmentKey, FragmentUnitKey, LightKey, VertexKey, VertexUnitKey, MAX_LIGHTS,
