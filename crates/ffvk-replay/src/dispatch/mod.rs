@@ -10,6 +10,7 @@ pub mod eval;
 pub mod fbo;
 pub mod immediate;
 pub mod lists;
+pub mod pbo;
 pub mod pixels;
 pub mod query;
 pub mod state;

@@ -31,6 +31,10 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
         }
         "glDrawPixels" => {
             let (w, h, format, ty) = (a.i(0)?, a.i(1)?, a.u(2)?, a.u(3)?);
+            if let Some(bytes) = super::pbo::unpack_bytes(a, 4, g)? {
+                g.draw_pixels(w, h, format, ty, &bytes);
+                return Ok(Some(Outcome::Done));
+            }
             let Ok(pixels) = a.blob(4) else { return Ok(Some(unsupported_because(a, "pixel buffer object"))) };
             match pixels {
                 Some(pixels) => g.draw_pixels(w, h, format, ty, pixels),
@@ -66,6 +70,9 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             // allocating 40 GB for pixels nobody looks at.
             let (cx, cw) = clip_span(x, w, st.target_size().0);
             let (cy, ch) = clip_span(y, h, st.target_size().1);
+            if super::pbo::read_into_pack_buffer(a, g, (x, y, w, h), format, ty)? {
+                return Ok(Some(Outcome::Done));
+            }
             let _ = g.read_pixels(cx, cy, cw, ch, format, ty);
         }
         _ => return Ok(None),

@@ -82,6 +82,10 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, _st: &mut GlState) -> Resu
         }
         // A mask the trace lacks is a missing argument; one neither bytes nor an array is unsupported.
         "glPolygonStipple" => {
+            if let Some(bytes) = super::pbo::unpack_bytes(a, 0, g)? {
+                g.polygon_stipple(&bytes);
+                return Ok(Some(Outcome::Done));
+            }
             a.value(0)?;
             match a.blob(0) {
                 Ok(Some(mask)) => g.polygon_stipple(mask),

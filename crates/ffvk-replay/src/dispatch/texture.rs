@@ -75,13 +75,21 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
         "glTexImage2D" => {
             let (target, level, internal) = (a.u(0)?, a.i(1)?, a.i(2)?);
             let (w, h, border, format, ty) = (a.i(3)?, a.i(4)?, a.i(5)?, a.u(6)?, a.u(7)?);
-            let Ok(pixels) = a.blob(8) else { return Ok(Some(unsupported_because(a, "pixel buffer object"))) };
             note_size(st, target, level, w, h);
+            if let Some(bytes) = super::pbo::unpack_bytes(a, 8, g)? {
+                g.tex_image_2d(target, level, internal, w, h, border, format, ty, Some(&bytes));
+                return Ok(Some(Outcome::Done));
+            }
+            let Ok(pixels) = a.blob(8) else { return Ok(Some(unsupported_because(a, "pixel buffer object"))) };
             g.tex_image_2d(target, level, internal, w, h, border, format, ty, pixels);
         }
         "glTexSubImage2D" => {
             let (target, level, x, y, w, h, format, ty) =
                 (a.u(0)?, a.i(1)?, a.i(2)?, a.i(3)?, a.i(4)?, a.i(5)?, a.u(6)?, a.u(7)?);
+            if let Some(bytes) = super::pbo::unpack_bytes(a, 8, g)? {
+                g.tex_sub_image_2d(target, level, x, y, w, h, format, ty, &bytes);
+                return Ok(Some(Outcome::Done));
+            }
             let Ok(pixels) = a.blob(8) else { return Ok(Some(unsupported_because(a, "pixel buffer object"))) };
             match pixels {
                 Some(pixels) => g.tex_sub_image_2d(target, level, x, y, w, h, format, ty, pixels),
