@@ -38,7 +38,7 @@ pub(crate) fn image_size(store: &PixelStore, w: usize, h: usize, ty: GLenum) -> 
 fn bitmap_row_bytes(store: &PixelStore, w: usize) -> Option<usize> {
     let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
     let align = store.alignment.max(1) as usize;
-    Some(row_len.div_ceil(8).div_ceil(align).checked_mul(align)?)
+    row_len.div_ceil(8).div_ceil(align).checked_mul(align)
 }
 
 /// The raw indices of the image, rows bottom-first. `data` holds [`image_size`] bytes.

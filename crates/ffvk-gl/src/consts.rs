@@ -875,6 +875,8 @@ pub const FOG_COORDINATE: u32 = 0x8451;
 pub const FRAGMENT_DEPTH: u32 = 0x8452;
 pub const CURRENT_FOG_COORDINATE: u32 = 0x8453;
 pub const CURRENT_SECONDARY_COLOR: u32 = 0x8459;
+// GL 2.0 program state (no program object can be current in ffvk).
+pub const CURRENT_PROGRAM: u32 = 0x8B8D;
 // EXT_stencil_two_side.
 pub const STENCIL_TEST_TWO_SIDE_EXT: u32 = 0x8910;
 pub const ACTIVE_STENCIL_FACE_EXT: u32 = 0x8911;

@@ -246,6 +246,8 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         | gl::FOG_COORDINATE_SOURCE
         | gl::FOG_DISTANCE_MODE_NV
         | gl::FOG_HINT => crate::fog::get(&r.fog, pname),
+        // GL 2.0's current program: ffvk has no program objects, so always 0.
+        gl::CURRENT_PROGRAM => one(0.0),
         gl::DRAW_BUFFER => one(ctx.draw_buffer_value() as f32),
         gl::READ_BUFFER => one(ctx.read_buffer_value() as f32),
         gl::DOUBLEBUFFER => one(b(ctx.fbo.bound == 0)),

@@ -386,6 +386,7 @@ gl_enum! {
 gl_enum! {
     /// GL_FOG_DISTANCE_MODE_NV's values (NV_fog_distance): how the fog distance of
     /// GL_FRAGMENT_DEPTH is measured from the eye-space position.
+    #[derive(Default)]
     FogDistanceMode {
         /// GL_EYE_RADIAL_NV: the distance to the eye, |(x, y, z)|.
         EyeRadial = gl::EYE_RADIAL_NV,
@@ -394,13 +395,8 @@ gl_enum! {
         /// leaves such geometry unfogged).
         EyePlane = gl::EYE_PLANE,
         /// GL_EYE_PLANE_ABSOLUTE_NV: |z| (the extension's, and Mesa's, initial mode).
+        #[default]
         EyePlaneAbsolute = gl::EYE_PLANE_ABSOLUTE_NV,
-    }
-}
-
-impl Default for FogDistanceMode {
-    fn default() -> Self {
-        Self::EyePlaneAbsolute
     }
 }
 

@@ -188,9 +188,8 @@ fn modes_of(mode: *const u32, n: usize, stride: i32) -> Option<Vec<u32>> {
 fn multi_mode_arrays(c: &mut Ctx, mode: *const u32, first: *const i32, count: *const i32, n: i32, stride: i32) {
     let k = usize::try_from(n).unwrap_or(0);
     // SAFETY: GL's contract: both arrays hold `n` values.
-    if let (Some(m), Some(f), Some(cnt)) =
-        (modes_of(mode, k, stride), unsafe { ffi::read(first, k) }, unsafe { ffi::read(count, k) })
-    {
+    let arrays = unsafe { (ffi::read(first, k), ffi::read(count, k)) };
+    if let (Some(m), (Some(f), Some(cnt))) = (modes_of(mode, k, stride), arrays) {
         for ((m, f), cnt) in m.into_iter().zip(f).zip(cnt) {
             if cnt > 0 {
                 super::arrays::draw_arrays(c, m, f, cnt);
@@ -211,9 +210,8 @@ fn multi_mode_elements(
 ) {
     let k = usize::try_from(n).unwrap_or(0);
     // SAFETY: GL's contract: both arrays hold `n` values.
-    if let (Some(m), Some(cnt), Some(ix)) =
-        (modes_of(mode, k, stride), unsafe { ffi::read(count, k) }, unsafe { ffi::read(idx, k) })
-    {
+    let arrays = unsafe { (ffi::read(count, k), ffi::read(idx, k)) };
+    if let (Some(m), (Some(cnt), Some(ix))) = (modes_of(mode, k, stride), arrays) {
         for ((m, cnt), p) in m.into_iter().zip(cnt).zip(ix) {
             if cnt > 0 {
                 super::arrays::draw_elements(c, "glMultiModeDrawElementsIBM", m, cnt, ty, p);

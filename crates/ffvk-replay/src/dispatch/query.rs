@@ -134,12 +134,26 @@ fn settle(g: &mut dyn Gl, st: &GlState) {
     }
 }
 
+/// GL 3.0's version identification (MAJOR/MINOR_VERSION, NUM_EXTENSIONS, CONTEXT_FLAGS,
+/// CONTEXT_PROFILE_MASK): a program asks only because the traced context reported GL 3.0
+/// or later (piglit's extension checks on llvmpipe's compatibility context do); on
+/// ffvk's GL 2.1 it would not ask, so the query is not run at all. Running it would
+/// record an INVALID_ENUM the program never saw (GL 2.1 has no such pnames). The same
+/// for GL 4.1's PROGRAM_PIPELINE_BINDING, which piglit's draw helpers query when the
+/// traced context has ARB_separate_shader_objects.
+fn context_version_query(pname: GLenum) -> bool {
+    matches!(pname, 0x821B..=0x821E | 0x9126 | 0x825A)
+}
+
 /// The query table: `Ok(None)` for names outside it.
 pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Result<Option<Outcome>> {
     // (pname, traced output, ffvk's answer, comparison)
     let (pname, trace, ours, cmp): (Option<GLenum>, Option<Vec<f64>>, Vec<f64>, Cmp) = match name {
         "glGetIntegerv" | "glGetFloatv" | "glGetDoublev" | "glGetBooleanv" => {
             let p = a.u(0)?;
+            if context_version_query(p) {
+                return Ok(Some(Outcome::Done));
+            }
             let ours = match name {
                 "glGetIntegerv" => ints(g.get_integer_v(p)),
                 "glGetFloatv" => ints(g.get_float_v(p)),
