@@ -5,7 +5,7 @@
 
 use std::sync::Arc;
 
-use ffvk_gl::{consts as gl, GlContext, NullBackend};
+use ffvk_gl::{consts as gl, Gl as _, GlContext, NullBackend};
 use ffvk_trace::{Arg, Call, CallFlags, FunctionSig, Value};
 
 use crate::args::Args;
@@ -193,4 +193,30 @@ fn snapshots_keep_the_programs_error_state() {
     r.run("glDeleteTextures", vec![i(-1), Value::Null]);
     assert_eq!(r.error(), gl::INVALID_ENUM);
     assert_eq!(r.error(), gl::NO_ERROR);
+}
+
+/// Pixel buffer objects: glPolygonStipple's pointer is an offset into the bound unpack
+/// buffer; glReadPixels writes into the bound pack buffer at its offset.
+#[test]
+fn pixel_buffer_objects_feed_image_calls() {
+    let mut r = Replay::new();
+    r.run("glGenBuffers", vec![i(1), Value::Array(vec![u(7)])]);
+    r.run("glBindBuffer", vec![u(gl::PIXEL_UNPACK_BUFFER), u(7)]);
+    let mask: Vec<u8> = (0..256u32).map(|v| (v * 13) as u8).collect();
+    r.run("glBufferData", vec![u(gl::PIXEL_UNPACK_BUFFER), i(256), Value::Blob(mask.clone()), u(gl::STREAM_DRAW)]);
+    r.run("glPolygonStipple", vec![Value::Pointer(16)]);
+    assert_eq!(r.error(), gl::NO_ERROR);
+    let mut out = [0u8; 128];
+    r.g.get_polygon_stipple(&mut out);
+    assert_eq!(&out[..], &mask[16..144], "the stipple is the buffer's bytes from offset 16");
+    r.run("glBindBuffer", vec![u(gl::PIXEL_UNPACK_BUFFER), u(0)]);
+    r.run("glBindBuffer", vec![u(gl::PIXEL_PACK_BUFFER), u(7)]);
+    r.run("glClearColor", vec![Value::Float(1.0), Value::Float(0.0), Value::Float(0.0), Value::Float(1.0)]);
+    r.run("glClear", vec![u(gl::COLOR_BUFFER_BIT)]);
+    let read = vec![i(0), i(0), i(2), i(1), u(gl::RGBA), u(gl::UNSIGNED_BYTE), Value::Pointer(4)];
+    assert_eq!(r.run("glReadPixels", read), Outcome::Done);
+    assert_eq!(r.error(), gl::NO_ERROR);
+    let got = r.g.get_buffer_sub_data(gl::PIXEL_PACK_BUFFER, 0, 12);
+    assert_eq!(got.len(), 12);
+    assert_eq!(&got[..4], &mask[..4], "bytes before the offset are kept");
 }

@@ -17,8 +17,11 @@ fn bound(g: &mut dyn Gl, binding: GLenum) -> u32 {
 /// The offset argument `i` of an image call, when a buffer of `binding` is bound and the
 /// argument is a number (a NULL pointer is offset 0).
 fn offset(a: &Args, i: usize, g: &mut dyn Gl, binding: GLenum) -> Result<Option<usize>> {
+    if bound(g, binding) == 0 {
+        return Ok(None);
+    }
     let v = a.value(i)?;
-    if matches!(v, ffvk_trace::Value::Blob(_) | ffvk_trace::Value::String(_)) || bound(g, binding) == 0 {
+    if matches!(v, ffvk_trace::Value::Blob(_) | ffvk_trace::Value::String(_)) {
         return Ok(None);
     }
     Ok(v.as_pointer().or_else(|| v.as_u64()).map(|o| o as usize))
