@@ -721,7 +721,6 @@ const NOT_REPLAYED: &[(&str, &str)] = &[
     ("glu_look_at", "GLU: as glu_perspective"),
     ("glu_ortho_2d", "GLU: as glu_perspective"),
     ("glu_build_2d_mipmaps", "GLU: as glu_perspective"),
-    ("get_buffer_sub_data", QUERY),
     ("vertex_pointer", "the dispatcher passes every array type through vertex_pointer_data"),
     ("normal_pointer", "as vertex_pointer: normal_pointer_data"),
     ("color_pointer", "as vertex_pointer: color_pointer_data"),
