@@ -737,9 +737,6 @@ const SELECT_DATA: &str = "no GL entry point: ffvk's accessor of the buffer glRe
                            holds the program's memory; the replayer replays the mode switches)";
 /// Why ffvk's polycube call has no dispatch or export.
 const POLYCUBE: &str = "ffvk's own call (the polycube target), not a GL entry point";
-/// Why the replayer skips these queries.
-const QUERY: &str = "query: the trace records no result to compare, so the dispatcher accepts it \
-                     without effect (the other glGet*/glIs* run and are compared: dispatch/query.rs)";
 /// `Gl` methods no libGL export calls, and why.
 const NOT_EXPORTED: &[(&str, &str)] = &[
     ("framebuffer_size", "no GL entry point: ffvk's own query for its callers"),
