@@ -22,6 +22,7 @@ fn main() {
         Fallbacks::All,
         // ARB_imaging: only to call the imaging subset's entry points and measure Mesa's
         // answer (llvmpipe does not expose the extension).
+        // The other extensions: the Mesa entry points ffvk's extension calls are judged by.
         [
             "GL_ARB_framebuffer_object",
             "GL_EXT_framebuffer_object",
@@ -29,6 +30,9 @@ fn main() {
             "GL_ARB_map_buffer_range",
             "GL_ARB_texture_storage",
             "GL_ARB_sampler_objects",
+            "GL_IBM_multimode_draw_arrays",
+            "GL_EXT_stencil_two_side",
+            "GL_ATI_separate_stencil",
         ],
     )
     .write_bindings(StructGenerator, &mut code)

@@ -142,6 +142,18 @@ pub trait Gl {
     fn clear_stencil(&mut self, s: i32) {
         let _ = s;
     }
+    /// glActiveStencilFaceEXT (EXT_stencil_two_side): GL_FRONT or GL_BACK, the face
+    /// glStencilFunc/Op/Mask set. The default does nothing.
+    fn active_stencil_face(&mut self, face: GLenum) {
+        let _ = face;
+    }
+    /// glStencilFuncSeparateATI (ATI_separate_stencil): front and back functions, one
+    /// reference and mask for both faces. The default forwards to glStencilFuncSeparate
+    /// per face (without the check of both functions first).
+    fn stencil_func_separate_ati(&mut self, front: GLenum, back: GLenum, reference: i32, mask: u32) {
+        self.stencil_func_separate(crate::consts::FRONT, front, reference, mask);
+        self.stencil_func_separate(crate::consts::BACK, back, reference, mask);
+    }
     /// glClearAccum. The default does nothing.
     fn clear_accum(&mut self, r: f32, g: f32, b: f32, a: f32) {
         let _ = (r, g, b, a);
@@ -987,6 +999,26 @@ pub trait Gl {
     fn multi_draw_elements(&mut self, mode: GLenum, count: &[i32], ty: GLenum, indices: &[ArrayData<'_>]) {
         for (&c, &i) in count.iter().zip(indices) {
             self.draw_elements_data(mode, c, ty, i)
+        }
+    }
+    /// glMultiModeDrawArraysIBM (IBM_multimode_draw_arrays; `modes` already read with the
+    /// call's mode stride): draw i is glDrawArrays(modes\[i\], first\[i\], count\[i\]),
+    /// made only where count\[i\] > 0 (as Mesa: a non-positive count is no error), so
+    /// display lists compile the draws themselves.
+    fn multi_mode_draw_arrays(&mut self, modes: &[GLenum], first: &[i32], count: &[i32]) {
+        for ((&m, &f), &c) in modes.iter().zip(first).zip(count) {
+            if c > 0 {
+                self.draw_arrays(m, f, c)
+            }
+        }
+    }
+    /// glMultiModeDrawElementsIBM: draw i is glDrawElements(modes\[i\], count\[i\], ty,
+    /// indices\[i\]), made only where count\[i\] > 0 (as Mesa).
+    fn multi_mode_draw_elements(&mut self, modes: &[GLenum], count: &[i32], ty: GLenum, indices: &[ArrayData<'_>]) {
+        for ((&m, &c), &i) in modes.iter().zip(count).zip(indices) {
+            if c > 0 {
+                self.draw_elements_data(m, c, ty, i)
+            }
         }
     }
     /// glGetPointerv for the `*_ARRAY_POINTER` pnames: the offset of an array that reads a

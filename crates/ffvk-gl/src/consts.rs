@@ -890,3 +890,12 @@ pub const BUFFER_MAP_OFFSET: u32 = 0x9121;
 pub const TEXTURE_IMMUTABLE_FORMAT: u32 = 0x912F;
 pub const TEXTURE_IMMUTABLE_LEVELS: u32 = 0x82DF;
 pub const SAMPLER_BINDING: u32 = 0x8919;
+// GL 2.0 program state (no program object can be current in ffvk).
+pub const CURRENT_PROGRAM: u32 = 0x8B8D;
+// EXT_stencil_two_side.
+pub const STENCIL_TEST_TWO_SIDE_EXT: u32 = 0x8910;
+pub const ACTIVE_STENCIL_FACE_EXT: u32 = 0x8911;
+// NV_fog_distance.
+pub const FOG_DISTANCE_MODE_NV: u32 = 0x855A;
+pub const EYE_RADIAL_NV: u32 = 0x855B;
+pub const EYE_PLANE_ABSOLUTE_NV: u32 = 0x855C;

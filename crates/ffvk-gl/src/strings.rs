@@ -21,11 +21,12 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_ARB_map_buffer_range",
     "GL_ARB_multitexture",
     "GL_ARB_texture_cube_map",
-    "GL_ARB_texture_storage",
     "GL_ARB_texture_rectangle",
     "GL_ARB_texture_rg",
+    "GL_ARB_texture_storage",
     "GL_ARB_texture_swizzle",
     "GL_ARB_vertex_buffer_object",
+    "GL_ATI_separate_stencil",
     "GL_EXT_abgr",
     "GL_EXT_blend_color",
     "GL_EXT_blend_equation_separate",
@@ -37,8 +38,11 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_EXT_framebuffer_object",
     "GL_EXT_multi_draw_arrays",
     "GL_EXT_secondary_color",
+    "GL_EXT_stencil_two_side",
     "GL_EXT_texture_lod_bias",
     "GL_EXT_texture_swizzle",
+    "GL_IBM_multimode_draw_arrays",
+    "GL_NV_fog_distance",
 ];
 
 /// The GL_EXTENSIONS string (names separated by spaces).

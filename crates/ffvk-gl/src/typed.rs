@@ -344,6 +344,16 @@ pub trait TypedGl: Gl {
         self.stencil_mask_separate(face.gl(), mask);
     }
 
+    /// glActiveStencilFaceEXT (FRONT or BACK; FRONT_AND_BACK is INVALID_ENUM).
+    fn active_stencil_face_of(&mut self, face: Face) {
+        self.active_stencil_face(face.gl());
+    }
+
+    /// glStencilFuncSeparateATI.
+    fn stencil_separate_ati(&mut self, front: CompareFunc, back: CompareFunc, reference: i32, mask: u32) {
+        self.stencil_func_separate_ati(front.gl(), back.gl(), reference, mask);
+    }
+
     /// glClipPlane.
     fn set_clip_plane(&mut self, plane: crate::clip::ClipPlaneId, equation: [f64; 4]) {
         self.clip_plane(plane.gl(), equation);
@@ -1040,6 +1050,24 @@ pub trait TypedGl: Gl {
         indices: &[crate::ArrayData<'_>],
     ) {
         self.multi_draw_elements(mode.gl(), count, ty.gl(), indices);
+    }
+
+    /// glMultiModeDrawArraysIBM.
+    fn multi_mode_draw_arrays_of(&mut self, modes: &[PrimitiveMode], first: &[i32], count: &[i32]) {
+        let modes: Vec<GLenum> = modes.iter().map(|m| m.gl()).collect();
+        self.multi_mode_draw_arrays(&modes, first, count);
+    }
+
+    /// glMultiModeDrawElementsIBM.
+    fn multi_mode_draw_elements_of(
+        &mut self,
+        modes: &[PrimitiveMode],
+        count: &[i32],
+        ty: IndexType,
+        indices: &[crate::ArrayData<'_>],
+    ) {
+        let modes: Vec<GLenum> = modes.iter().map(|m| m.gl()).collect();
+        self.multi_mode_draw_elements(&modes, count, ty.gl(), indices);
     }
 
     /// glCallLists.

@@ -385,6 +385,8 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("stencil_mask", Compiled, none, |g| { g.stencil_mask(3); String::new() }),
     ("stencil_mask_separate", Compiled, none, |g| { g.stencil_mask_separate(gl::FRONT, 5); String::new() }),
     ("clear_stencil", Compiled, none, |g| { g.clear_stencil(4); String::new() }),
+    ("active_stencil_face", Compiled, none, |g| { g.active_stencil_face(gl::BACK); g.stencil_func(gl::LESS, 1, 3); String::new() }),
+    ("stencil_func_separate_ati", Compiled, none, |g| { g.stencil_func_separate_ati(gl::LESS, gl::GEQUAL, 2, 5); String::new() }),
     ("clear_accum", Compiled, none, |g| { g.clear_accum(0.5, -0.25, 1.0, 0.0); g.clear(gl::ACCUM_BUFFER_BIT); String::new() }),
     ("accum", Compiled, none, |g| { g.accum(gl::LOAD, 0.5); String::new() }),
     ("gen_queries", ImmediateUnseen, none, |g| format!("{:?}", g.gen_queries(2))),
@@ -449,6 +451,8 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("draw_range_elements", Compiled, arrays, |g| { g.draw_range_elements(gl::TRIANGLES, 0, 2, 3, gl::UNSIGNED_BYTE, ffvk_gl::ArrayData::Client(&[1, 2, 0])); String::new() }),
     ("multi_draw_arrays", Compiled, arrays, |g| { g.multi_draw_arrays(gl::TRIANGLES, &[0], &[3]); String::new() }),
     ("multi_draw_elements", Compiled, arrays, |g| { g.multi_draw_elements(gl::TRIANGLES, &[3], gl::UNSIGNED_BYTE, &[ffvk_gl::ArrayData::Client(&[0, 2, 1])]); String::new() }),
+    ("multi_mode_draw_arrays", Compiled, arrays, |g| { g.multi_mode_draw_arrays(&[gl::POINTS, gl::TRIANGLES], &[0, 0], &[0, 3]); String::new() }),
+    ("multi_mode_draw_elements", Compiled, arrays, |g| { g.multi_mode_draw_elements(&[gl::TRIANGLES], &[3], gl::UNSIGNED_BYTE, &[ffvk_gl::ArrayData::Client(&[0, 2, 1])]); String::new() }),
     ("get_pointer_v", ImmediateUnseen, arrays, |g| format!("{:?}", g.get_pointer_v(gl::VERTEX_ARRAY_POINTER).is_some())),
     ("rect_f", Compiled, none, |g| { g.rect_f(0.0, 0.0, 0.5, 0.5); String::new() }),
     ("rect_d", Compiled, none, |g| { g.rect_d(-0.5, -0.5, 0.5, 0.25); String::new() }),
@@ -743,7 +747,6 @@ const NOT_REPLAYED: &[(&str, &str)] = &[
     ("glu_look_at", "GLU: as glu_perspective"),
     ("glu_ortho_2d", "GLU: as glu_perspective"),
     ("glu_build_2d_mipmaps", "GLU: as glu_perspective"),
-    ("get_buffer_sub_data", QUERY),
     ("vertex_pointer", "the dispatcher passes every array type through vertex_pointer_data"),
     ("normal_pointer", "as vertex_pointer: normal_pointer_data"),
     ("color_pointer", "as vertex_pointer: color_pointer_data"),
@@ -760,9 +763,6 @@ const SELECT_DATA: &str = "no GL entry point: ffvk's accessor of the buffer glRe
                            holds the program's memory; the replayer replays the mode switches)";
 /// Why ffvk's polycube call has no dispatch or export.
 const POLYCUBE: &str = "ffvk's own call (the polycube target), not a GL entry point";
-/// Why the replayer skips these queries.
-const QUERY: &str = "query: the trace records no result to compare, so the dispatcher accepts it \
-                     without effect (the other glGet*/glIs* run and are compared: dispatch/query.rs)";
 /// `Gl` methods no libGL export calls, and why.
 const NOT_EXPORTED: &[(&str, &str)] = &[
     ("framebuffer_size", "no GL entry point: ffvk's own query for its callers"),
@@ -779,6 +779,14 @@ const NOT_EXPORTED: &[(&str, &str)] = &[
     ("draw_range_elements", "glDrawRangeElements checks the range, then draws through the glDrawElements path"),
     ("multi_draw_arrays", "glMultiDrawArrays reads the C arrays, then calls draw_arrays per draw"),
     ("multi_draw_elements", "glMultiDrawElements reads the C arrays, then draws each through the glDrawElements path"),
+    (
+        "multi_mode_draw_arrays",
+        "glMultiModeDrawArraysIBM reads the C arrays (with the mode stride), then calls draw_arrays per draw",
+    ),
+    (
+        "multi_mode_draw_elements",
+        "glMultiModeDrawElementsIBM reads the C arrays, then draws each through the glDrawElements path",
+    ),
     ("rect_f", "glRect is exactly its polygon (GL 2.1 §2.10): the exports draw it with begin/vertex"),
     ("rect_d", "as rect_f"),
     ("polycube_image", POLYCUBE),
