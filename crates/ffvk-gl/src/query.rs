@@ -215,7 +215,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::NUM_EXTENSIONS => one(crate::strings::EXTENSIONS.len() as f32),
         // GL 2.0's GL_CURRENT_PROGRAM and the pipeline object binding Mesa answers in
         // compatibility contexts: no program is ever current (fixed function only).
-        0x8B8D | 0x825A => one(0.0),
+        gl::CURRENT_PROGRAM | 0x825A => one(0.0),
         gl::ACTIVE_TEXTURE => one((gl::TEXTURE0 + unit as u32) as f32),
         gl::CLIENT_ACTIVE_TEXTURE => one((gl::TEXTURE0 + ctx.client.active as u32) as f32),
         gl::UNPACK_ALIGNMENT => one(tex.unpack.alignment as f32),
@@ -255,8 +255,6 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         | gl::FOG_COORDINATE_SOURCE
         | gl::FOG_DISTANCE_MODE_NV
         | gl::FOG_HINT => crate::fog::get(&r.fog, pname),
-        // GL 2.0's current program: ffvk has no program objects, so always 0.
-        gl::CURRENT_PROGRAM => one(0.0),
         gl::DRAW_BUFFER => one(ctx.draw_buffer_value() as f32),
         gl::READ_BUFFER => one(ctx.read_buffer_value() as f32),
         gl::DOUBLEBUFFER => one(b(ctx.fbo.bound == 0)),
