@@ -163,6 +163,7 @@ pub(crate) fn call_at(loc: &Location<'_>) -> Option<&'static str> {
         "tex_parameter" => "glTexParameter",
         "client_state" => "glEnableClientState/glDisableClientState",
         "draw_indexed" => "glDrawArrays/glDrawElements",
+        "draw_pixels_image" => "glDrawPixels",
         _ => return None,
     })
 }

@@ -108,11 +108,11 @@ pub(crate) fn draw_pixels<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, fo
     if ctx.in_begin() {
         return;
     }
-    execute(ctx, w, h, format, ty, px)
+    draw_pixels_image(ctx, w, h, format, ty, px)
 }
 
 /// glDrawPixels once recorded: the checks and the fragments.
-fn execute<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, format: GLenum, ty: GLenum, px: &[u8]) {
+fn draw_pixels_image<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, format: GLenum, ty: GLenum, px: &[u8]) {
     if w < 0 || h < 0 {
         return ctx.set_error(gl::INVALID_VALUE);
     }
@@ -132,7 +132,7 @@ fn execute<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, format: GLenum, t
             );
         }
         let rgba = crate::cindex::rgba_float_bytes(ctx, w as usize, h as usize, ty, px);
-        return crate::cindex::as_plain_rgba(ctx, |ctx| execute(ctx, w, h, gl::RGBA, gl::FLOAT, &rgba));
+        return crate::cindex::as_plain_rgba(ctx, |ctx| draw_pixels_image(ctx, w, h, gl::RGBA, gl::FLOAT, &rgba));
     }
     // Depth, stencil and depth-stencil images (`readdepth.rs` checks, `dspix.rs` draws):
     // Mesa's format/type errors, then the buffers they go into must exist.
