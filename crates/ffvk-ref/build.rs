@@ -33,6 +33,7 @@ fn main() {
             "GL_IBM_multimode_draw_arrays",
             "GL_EXT_stencil_two_side",
             "GL_ATI_separate_stencil",
+            "GL_ARB_provoking_vertex",
         ],
     )
     .write_bindings(StructGenerator, &mut code)

@@ -92,6 +92,10 @@ pub trait Gl {
     fn front_face(&mut self, mode: GLenum);
     /// glShadeModel.
     fn shade_model(&mut self, mode: GLenum);
+    /// glProvokingVertex (GL 3.2 / EXT_provoking_vertex). The default does nothing.
+    fn provoking_vertex(&mut self, mode: GLenum) {
+        let _ = mode;
+    }
     /// glBlendFunc.
     fn blend_func(&mut self, sfactor: GLenum, dfactor: GLenum);
     /// glBlendFuncSeparate (GL 1.4). The default does nothing.

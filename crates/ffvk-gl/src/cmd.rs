@@ -158,6 +158,9 @@ pub struct RasterState {
     pub line_stipple: bool,
     /// GL_LINE_SMOOTH.
     pub line_smooth: bool,
+    /// glProvokingVertex(GL_FIRST_VERTEX_CONVENTION): the pipeline takes flat attributes
+    /// from each primitive's first vertex (assembly puts GL's provoking vertex there).
+    pub provoking_first: bool,
 }
 
 /// One face's stencil function and operations as a pipeline bakes them.

@@ -1053,6 +1053,16 @@ gl_enum! {
 }
 
 gl_enum! {
+    /// glProvokingVertex values (GL 3.2 / EXT_provoking_vertex).
+    ProvokingConvention {
+        /// GL_FIRST_VERTEX_CONVENTION.
+        First = gl::FIRST_VERTEX_CONVENTION,
+        /// GL_LAST_VERTEX_CONVENTION (GL's default).
+        Last = gl::LAST_VERTEX_CONVENTION,
+    }
+}
+
+gl_enum! {
     /// Client pixel formats ffvk converts in texture uploads.
     PixelFormat {
         /// GL_RGB.

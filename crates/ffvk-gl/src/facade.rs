@@ -159,6 +159,10 @@ impl<B: Backend> Gl for GlContext<B> {
         crate::raster::shade_model(self, mode)
     }
 
+    fn provoking_vertex(&mut self, mode: GLenum) {
+        crate::provoking::provoking_vertex(self, mode)
+    }
+
     fn blend_func(&mut self, sfactor: GLenum, dfactor: GLenum) {
         crate::raster::blend_func(self, sfactor, dfactor)
     }

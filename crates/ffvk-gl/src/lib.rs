@@ -90,6 +90,7 @@ pub mod imaging;
 mod index;
 mod maprange;
 pub mod pack;
+mod provoking;
 mod rasterpos;
 mod residency;
 mod statemore;

@@ -121,6 +121,8 @@ pub(crate) fn draw<B: Backend>(
         || ctx.immediate.mode.is_some()
         || ctx.select.diverts()
         || ctx.raster.fixed.polygon_mode != [PolygonMode::Fill; 2]
+        // Geometry is assembled for the last-vertex convention.
+        || ctx.raster.fixed.provoking_first
     {
         return false;
     }

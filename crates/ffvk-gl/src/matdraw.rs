@@ -156,9 +156,16 @@ fn two_sided<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMode, front: &[V
     };
     let mut back_tris = Vec::new();
     assemble(mode, back, flat, &mut back_tris);
+    let provoking_first = r.fixed.provoking_first;
+    if provoking_first {
+        crate::provoking::to_first(mode, &mut back_tris);
+    }
     ctx.emit_with(|out| {
         let first = out.len();
         let prim = assemble(mode, front, flat, out);
+        if provoking_first {
+            crate::provoking::to_first(mode, &mut out[first..]);
+        }
         if prim == Prim::Triangles {
             for (tri, b) in out[first..].chunks_exact_mut(3).zip(back_tris.chunks_exact(3)) {
                 if !facing.front(tri) {

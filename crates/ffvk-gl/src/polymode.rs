@@ -36,16 +36,21 @@ struct Polygon {
 
 /// The polygons of `v` drawn with `mode` (`flat_split`: quads split as flat shading and
 /// display lists split them, `assemble`); None for points and lines.
-fn polygons(mode: PrimitiveMode, v: &[Vertex], flat_split: bool) -> Option<Vec<Polygon>> {
+/// `first`: GL_FIRST_VERTEX_CONVENTION (fill triangles start with the provoking vertex).
+fn polygons(mode: PrimitiveMode, v: &[Vertex], flat_split: bool, first: bool) -> Option<Vec<Polygon>> {
     let n = v.len();
     let sub = |m: PrimitiveMode, s: &[Vertex], order: &[usize], provoking: usize, flags: bool| {
         let mut fill = Vec::new();
         assemble(m, s, flat_split, &mut fill);
+        if first {
+            crate::provoking::to_first(m, &mut fill);
+        }
         Polygon { verts: order.iter().map(|&i| s[i]).collect(), provoking, fill, flags }
     };
     Some(match mode {
         PrimitiveMode::Triangles => {
-            v.chunks_exact(3).map(|t| sub(PrimitiveMode::Triangles, t, &[0, 1, 2], 2, true)).collect()
+            let p = if first { 0 } else { 2 };
+            v.chunks_exact(3).map(|t| sub(PrimitiveMode::Triangles, t, &[0, 1, 2], p, true)).collect()
         }
         PrimitiveMode::Quads => {
             v.chunks_exact(4).map(|q| sub(PrimitiveMode::Quads, q, &[0, 1, 2, 3], 3, true)).collect()
@@ -63,7 +68,13 @@ fn polygons(mode: PrimitiveMode, v: &[Vertex], flat_split: bool) -> Option<Vec<P
         PrimitiveMode::TriangleStrip | PrimitiveMode::TriangleFan => {
             let mut tris = Vec::new();
             assemble(mode, v, flat_split, &mut tris);
-            tris.chunks_exact(3).map(|t| sub(PrimitiveMode::Triangles, t, &[0, 1, 2], 2, false)).collect()
+            let p = if first {
+                crate::provoking::to_first(mode, &mut tris);
+                0
+            } else {
+                2
+            };
+            tris.chunks_exact(3).map(|t| sub(PrimitiveMode::Triangles, t, &[0, 1, 2], p, false)).collect()
         }
         PrimitiveMode::Points | PrimitiveMode::Lines | PrimitiveMode::LineStrip | PrimitiveMode::LineLoop => {
             return None
@@ -87,7 +98,7 @@ pub(crate) fn draw<B: Backend>(
     // llvmpipe splits filled quads along q1–q3 whenever a face is unfilled (measured:
     // `tests/tests/polygon_faces.rs`), as in flat shading.
     let _ = flat_split;
-    let Some(polys) = polygons(mode, verts, true) else { return false };
+    let Some(polys) = polygons(mode, verts, true, ctx.raster.fixed.provoking_first) else { return false };
     let offsets = crate::edges::Offsets::of(ctx);
     let mut run: (Prim, Vec<Vertex>) = (Prim::Triangles, Vec::new());
     let saved = ctx.raster.fixed.polygon_mode;

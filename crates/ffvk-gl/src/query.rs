@@ -190,6 +190,8 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::DEPTH_WRITEMASK => one(b(r.fixed.depth_mask)),
         gl::COLOR_WRITEMASK => Some(r.fixed.color_mask.iter().map(|&m| b(m)).collect()),
         gl::SHADE_MODEL => one(r.shade_model.gl() as f32),
+        gl::PROVOKING_VERTEX => one(crate::provoking::convention(r).gl() as f32),
+        gl::QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION => one(crate::provoking::QUADS_FOLLOW as u8 as f32),
         gl::CULL_FACE_MODE => one(r.cull_face.gl() as f32),
         gl::FRONT_FACE => one(r.fixed.front_face.gl() as f32),
         gl::BLEND_SRC => one(r.blend_func.0.gl() as f32),

@@ -343,6 +343,7 @@ impl Raster {
                 logic_op: None,
                 line_stipple: false,
                 line_smooth: false,
+                provoking_first: false,
             },
             blend_enabled: false,
             blend_func: (BlendFactor::One, BlendFactor::Zero),

@@ -417,6 +417,11 @@ pub trait TypedGl: Gl {
     fn shade(&mut self, model: ShadeModel) {
         self.shade_model(model.gl());
     }
+
+    /// glProvokingVertex.
+    fn provoking(&mut self, convention: ProvokingConvention) {
+        self.provoking_vertex(convention.gl());
+    }
     /// glAlphaFunc.
     fn alpha(&mut self, func: CompareFunc, reference: f32) {
         self.alpha_func(func.gl(), reference);

@@ -70,6 +70,23 @@ pub(crate) fn draw_unrecorded<B: Backend>(ctx: &mut GlContext<B>, mode: Primitiv
     }
 }
 
+/// [`assemble_stippled`] with the triangles rotated for `first` (GL_FIRST_VERTEX_CONVENTION).
+fn assemble_provoking(
+    mode: PrimitiveMode,
+    verts: &[Vertex],
+    flat: bool,
+    stipple: bool,
+    first: bool,
+    out: &mut Vec<Vertex>,
+) -> crate::cmd::Prim {
+    let start = out.len();
+    let prim = assemble_stippled(mode, verts, flat, stipple, out);
+    if first {
+        crate::provoking::to_first(mode, &mut out[start..]);
+    }
+    prim
+}
+
 fn draw_now<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMode, verts: &[Vertex], indexed: bool) {
     // GL_SELECT / GL_FEEDBACK: the primitives go to the CPU path, nothing is drawn.
     if ctx.select.diverts() {
@@ -80,7 +97,8 @@ fn draw_now<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMode, verts: &[Ve
         return;
     }
     let stipple = ctx.raster.lines.stipple;
-    ctx.emit_with(|out| assemble_stippled(mode, verts, flat, stipple, out));
+    let first = ctx.raster.fixed.provoking_first;
+    ctx.emit_with(|out| assemble_provoking(mode, verts, flat, stipple, first, out));
 }
 
 /// A draw executed from a display list. Mesa compiles a listed GL_QUADS quad as the two
@@ -102,7 +120,8 @@ fn listed_now<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMode, verts: &[
         return;
     }
     let stipple = ctx.raster.lines.stipple;
-    ctx.emit_with(|out| assemble_stippled(mode, verts, true, stipple, out));
+    let first = ctx.raster.fixed.provoking_first;
+    ctx.emit_with(|out| assemble_provoking(mode, verts, true, stipple, first, out));
 }
 
 /// Polygons rasterised through the CPU front end: quads, quad strips and polygons in

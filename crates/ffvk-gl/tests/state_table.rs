@@ -330,6 +330,17 @@ fn evaluator_maps_are_in_no_attrib_group() {
     assert_eq!(g.get_error(), gl::NO_ERROR);
 }
 
+/// GL_PROVOKING_VERTEX: in no attribute group as Mesa keeps it (llvmpipe's glPopAttrib
+/// of every group leaves it; `tests/tests/provoking.rs` compares).
+#[test]
+fn provoking_vertex_is_in_no_attrib_group() {
+    let mut g = GlContext::new(NullBackend);
+    g.push_attrib(0xFFFF_FFFF);
+    g.provoking_vertex(gl::FIRST_VERTEX_CONVENTION);
+    g.pop_attrib();
+    assert_eq!(get(&mut g, gl::PROVOKING_VERTEX), vec![gl::FIRST_VERTEX_CONVENTION as f32]);
+}
+
 /// glClipPlane: no glGet pname (glGetClipPlane), in TRANSFORM_BIT.
 #[test]
 fn clip_planes_are_in_the_transform_group() {

@@ -25,6 +25,7 @@ const TYPED: &[(&str, &[&str])] = &[
     ("cull_face", &["cull"]),
     ("front_face", &["front"]),
     ("shade_model", &["shade"]),
+    ("provoking_vertex", &["provoking"]),
     ("blend_func", &["blend"]),
     ("blend_func_separate", &["blend_separate"]),
     ("blend_equation", &["blend_eq"]),

@@ -143,6 +143,9 @@ impl Gl for RefGl {
     fn shade_model(&mut self, mode: GLenum) {
         call!(self.ShadeModel(mode))
     }
+    fn provoking_vertex(&mut self, mode: GLenum) {
+        call!(self.ProvokingVertex(mode))
+    }
     fn blend_func(&mut self, sfactor: GLenum, dfactor: GLenum) {
         call!(self.BlendFunc(sfactor, dfactor))
     }

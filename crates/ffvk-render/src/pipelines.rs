@@ -305,7 +305,7 @@ impl Renderer {
             depth_format: if key.depth { self.target.depth_format() } else { vk::Format::UNDEFINED },
             stride: std::mem::size_of::<Vertex>() as u32,
             attributes: vertex_attributes(uses),
-            provoking_last: caps.provoking_vertex_last,
+            provoking_last: caps.provoking_vertex_last && !r.provoking_first,
             negative_one_to_one: caps.depth_clip_control,
             // GL offsets polygons only (in the mode its enable names), never line or point
             // primitives.

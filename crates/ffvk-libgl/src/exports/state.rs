@@ -105,6 +105,8 @@ exports! { procs;
     glCullFace(mode: u32) => |c| c.gl.cull_face(mode);
     glFrontFace(mode: u32) => |c| c.gl.front_face(mode);
     glShadeModel(mode: u32) => |c| c.gl.shade_model(mode);
+    glProvokingVertex(mode: u32) => |c| c.gl.provoking_vertex(mode);
+    glProvokingVertexEXT(mode: u32) => |c| c.gl.provoking_vertex(mode);
     glBlendFunc(s: u32, d: u32) => |c| c.gl.blend_func(s, d);
     glBlendFuncSeparate(sr: u32, dr: u32, sa: u32, da: u32) => |c| c.gl.blend_func_separate(sr, dr, sa, da);
     glBlendEquation(mode: u32) => |c| c.gl.blend_equation(mode);

@@ -26,6 +26,7 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, _st: &mut GlState) -> Resu
         "glCullFace" => g.cull_face(a.u(0)?),
         "glFrontFace" => g.front_face(a.u(0)?),
         "glShadeModel" => g.shade_model(a.u(0)?),
+        "glProvokingVertex" | "glProvokingVertexEXT" => g.provoking_vertex(a.u(0)?),
         "glBlendFunc" => g.blend_func(a.u(0)?, a.u(1)?),
         "glBlendFuncSeparate" => g.blend_func_separate(a.u(0)?, a.u(1)?, a.u(2)?, a.u(3)?),
         "glBlendEquation" => g.blend_equation(a.u(0)?),
