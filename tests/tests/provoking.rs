@@ -121,6 +121,35 @@ fn first_vertex_convention_with_per_face_modes() {
     judge("provoking_per_face", W, H, Tolerance::DEFAULT, &s, &scene(gl::LAST_VERTEX_CONVENTION));
 }
 
+/// Flat triangles in polygon mode LINE with a hidden edge (glEdgeFlag) are outlined on
+/// the CPU; each outline takes the provoking vertex's colour.
+#[test]
+fn outlined_triangles_with_edge_flags() {
+    let scene = |c: GLenum| {
+        move |g: &mut dyn Gl| {
+            g.clear_color(0.0, 0.0, 0.0, 1.0);
+            g.clear(gl::COLOR_BUFFER_BIT);
+            ortho_window(g, W, H);
+            g.shade_model(gl::FLAT);
+            g.provoking_vertex(c);
+            g.polygon_mode(gl::FRONT_AND_BACK, gl::LINE);
+            g.begin(gl::TRIANGLES);
+            for t in 0..6 {
+                let x = 5.0 + 32.0 * t as f32;
+                for (i, [px, py]) in [[0.0f32, 10.0], [28.0, 20.0], [8.0, 100.0]].into_iter().enumerate() {
+                    g.edge_flag(i != 1);
+                    color(g, t + i);
+                    g.vertex2f(x + px, py);
+                }
+            }
+            g.end();
+            g.polygon_mode(gl::FRONT_AND_BACK, gl::FILL);
+        }
+    };
+    let s = scene(gl::FIRST_VERTEX_CONVENTION);
+    judge("provoking_edge_flags", W, H, Tolerance::DEFAULT, &s, &scene(gl::LAST_VERTEX_CONVENTION));
+}
+
 /// Lit flat shading: the provoking vertex's normal lights the primitive.
 fn lit(convention: GLenum) -> impl Fn(&mut dyn Gl) {
     move |g: &mut dyn Gl| {

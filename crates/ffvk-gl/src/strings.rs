@@ -37,6 +37,7 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_EXT_fog_coord",
     "GL_EXT_framebuffer_object",
     "GL_EXT_multi_draw_arrays",
+    "GL_EXT_provoking_vertex",
     "GL_EXT_secondary_color",
     "GL_EXT_stencil_two_side",
     "GL_EXT_texture_lod_bias",

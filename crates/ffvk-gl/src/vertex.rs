@@ -179,6 +179,15 @@ fn cpu_polygons<B: Backend>(
     }
     let offsets = crate::edges::Offsets::of(ctx);
     let offsets = offsets.any().then_some(offsets);
+    // Outlined triangles take their last vertex's colour; under the first-vertex
+    // convention rotate each (edges keep their flags) so that its first vertex is last.
+    let rotated: Vec<Vertex>;
+    let verts = if flat && mode == PrimitiveMode::Triangles && ctx.raster.fixed.provoking_first {
+        rotated = verts.chunks_exact(3).flat_map(|t| [t[1], t[2], t[0]]).collect();
+        &rotated[..]
+    } else {
+        verts
+    };
     ctx.emit_with(|out| {
         crate::edges::outline_offset(mode, verts, pm[0], &facing, flat, offsets.as_ref(), out).unwrap_or(Prim::Lines)
     });
