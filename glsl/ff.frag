@@ -11,6 +11,20 @@
 float swz1(vec4 t, uint c) {
     return c < 4u ? t[c] : (c == 4u ? 0.0 : 1.0);
 }
+// ARB_shadow: 1.0 where r passes the comparison (code 1 + NEVER..ALWAYS, table 3.27) with
+// the texel's depth d, else 0.0.
+float shadow_cmp(float r, float d, int code) {
+    bool pass = code == 1 ? false
+              : code == 2 ? r < d
+              : code == 3 ? r == d
+              : code == 4 ? r <= d
+              : code == 5 ? r > d
+              : code == 6 ? r != d
+              : code == 7 ? r >= d
+              : true;
+    return pass ? 1.0 : 0.0;
+}
+
 vec4 swz(vec4 t, uint code) {
     return vec4(swz1(t, code & 7u), swz1(t, (code >> 3) & 7u), swz1(t, (code >> 6) & 7u), swz1(t, (code >> 9) & 7u));
 }
@@ -188,6 +202,7 @@ void main() {
 #define U_CLAMP U0_CLAMP
 #define U_EXPAND U0_EXPAND
 #define U_SWZ U0_SWZ
+#define U_SHADOW U0_SHADOW
 #define U_SAMPLER tex0
 #define U_TC v_tex0
 #define U_POLYCUBE U0_POLYCUBE
@@ -198,6 +213,7 @@ void main() {
 #undef U_CLAMP
 #undef U_EXPAND
 #undef U_SWZ
+#undef U_SHADOW
 #undef U_SAMPLER
 #undef U_TC
 #undef U_POLYCUBE
@@ -207,6 +223,7 @@ void main() {
 #define U_CLAMP U1_CLAMP
 #define U_EXPAND U1_EXPAND
 #define U_SWZ U1_SWZ
+#define U_SHADOW U1_SHADOW
 #define U_SAMPLER tex1
 #define U_TC v_tex1
 #define U_POLYCUBE U1_POLYCUBE
@@ -217,6 +234,7 @@ void main() {
 #undef U_CLAMP
 #undef U_EXPAND
 #undef U_SWZ
+#undef U_SHADOW
 #undef U_SAMPLER
 #undef U_TC
 #undef U_POLYCUBE
@@ -227,6 +245,7 @@ void main() {
 #define U_CLAMP U2_CLAMP
 #define U_EXPAND U2_EXPAND
 #define U_SWZ U2_SWZ
+#define U_SHADOW U2_SHADOW
 #define U_SAMPLER tex2
 #define U_TC v_tex2
 #define U_POLYCUBE U2_POLYCUBE
@@ -237,6 +256,7 @@ void main() {
 #undef U_CLAMP
 #undef U_EXPAND
 #undef U_SWZ
+#undef U_SHADOW
 #undef U_SAMPLER
 #undef U_TC
 #undef U_POLYCUBE
@@ -246,6 +266,7 @@ void main() {
 #define U_CLAMP U3_CLAMP
 #define U_EXPAND U3_EXPAND
 #define U_SWZ U3_SWZ
+#define U_SHADOW U3_SHADOW
 #define U_SAMPLER tex3
 #define U_TC v_tex3
 #define U_POLYCUBE U3_POLYCUBE
@@ -256,6 +277,7 @@ void main() {
 #undef U_CLAMP
 #undef U_EXPAND
 #undef U_SWZ
+#undef U_SHADOW
 #undef U_SAMPLER
 #undef U_TC
 #undef U_POLYCUBE
@@ -265,6 +287,7 @@ void main() {
 #define U_CLAMP U4_CLAMP
 #define U_EXPAND U4_EXPAND
 #define U_SWZ U4_SWZ
+#define U_SHADOW U4_SHADOW
 #define U_SAMPLER tex4
 #define U_TC v_tex4
 #define U_POLYCUBE U4_POLYCUBE
@@ -275,6 +298,7 @@ void main() {
 #undef U_CLAMP
 #undef U_EXPAND
 #undef U_SWZ
+#undef U_SHADOW
 #undef U_SAMPLER
 #undef U_TC
 #undef U_POLYCUBE
@@ -284,6 +308,7 @@ void main() {
 #define U_CLAMP U5_CLAMP
 #define U_EXPAND U5_EXPAND
 #define U_SWZ U5_SWZ
+#define U_SHADOW U5_SHADOW
 #define U_SAMPLER tex5
 #define U_TC v_tex5
 #define U_POLYCUBE U5_POLYCUBE
@@ -294,6 +319,7 @@ void main() {
 #undef U_CLAMP
 #undef U_EXPAND
 #undef U_SWZ
+#undef U_SHADOW
 #undef U_SAMPLER
 #undef U_TC
 #undef U_POLYCUBE
@@ -303,6 +329,7 @@ void main() {
 #define U_CLAMP U6_CLAMP
 #define U_EXPAND U6_EXPAND
 #define U_SWZ U6_SWZ
+#define U_SHADOW U6_SHADOW
 #define U_SAMPLER tex6
 #define U_TC v_tex6
 #define U_POLYCUBE U6_POLYCUBE
@@ -313,6 +340,7 @@ void main() {
 #undef U_CLAMP
 #undef U_EXPAND
 #undef U_SWZ
+#undef U_SHADOW
 #undef U_SAMPLER
 #undef U_TC
 #undef U_POLYCUBE
@@ -322,6 +350,7 @@ void main() {
 #define U_CLAMP U7_CLAMP
 #define U_EXPAND U7_EXPAND
 #define U_SWZ U7_SWZ
+#define U_SHADOW U7_SHADOW
 #define U_SAMPLER tex7
 #define U_TC v_tex7
 #define U_POLYCUBE U7_POLYCUBE
@@ -332,6 +361,7 @@ void main() {
 #undef U_CLAMP
 #undef U_EXPAND
 #undef U_SWZ
+#undef U_SHADOW
 #undef U_SAMPLER
 #undef U_TC
 #undef U_POLYCUBE

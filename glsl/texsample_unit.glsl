@@ -62,6 +62,35 @@
 #else
         t = textureGrad(U_SAMPLER, cstr, dFdx(str), dFdy(str));
 #endif
+#if U_SHADOW != 0 && U_TARGET != TARGET_3D
+        {
+            // ARB_shadow: the depth texture's texel compared with r (clamped to [0, 1] as
+            // for fixed-point depth), then expanded as DEPTH_TEXTURE_MODE like the depth.
+            float rr = clamp(str.z, 0.0, 1.0);
+#if (U_SHADOW & 16) != 0
+            // LINEAR: each of the four texels compared, the results weighted bilinearly
+            // (what llvmpipe and Mesa's GL do: percentage-closer filtering).
+#if U_TARGET == TARGET_1D
+            vec2 gc = vec2(cstr.x, 0.5);
+#else
+            vec2 gc = cstr.xy;
+#endif
+            vec2 sz = vec2(textureSize(U_SAMPLER, 0));
+            vec2 f = fract(gc * sz - 0.5);
+            vec4 g = textureGather(U_SAMPLER, gc, 0);
+            int fc = U_SHADOW & 15;
+            vec4 c = vec4(shadow_cmp(rr, g.x, fc), shadow_cmp(rr, g.y, fc), shadow_cmp(rr, g.z, fc),
+                          shadow_cmp(rr, g.w, fc));
+#if U_TARGET == TARGET_1D
+            t = vec4(mix(c.w, c.z, f.x));
+#else
+            t = vec4(mix(mix(c.w, c.z, f.x), mix(c.x, c.y, f.x), f.y));
+#endif
+#else
+            t = vec4(shadow_cmp(rr, t.r, U_SHADOW & 15));
+#endif
+        }
+#endif
     }
 #elif U_TARGET == TARGET_CUBE
     {

@@ -397,13 +397,20 @@ impl<B: Backend> GlContext<B> {
                 continue;
             }
             let Some(obj) = self.bound_object(i, target) else { continue };
-            let Some(levels) = obj.completeness() else { continue };
+            let Some(mut levels) = obj.completeness() else { continue };
+            // A depth image (stored (d, d, d, d)) expands as DEPTH_TEXTURE_MODE.
+            let base_internal = obj.faces.first().and_then(|f| f.get(levels.base as usize)).copied().flatten();
+            let mut params = obj.params;
+            match base_internal.and_then(|l| crate::shadow::mode_base(l.internal, &obj.params.depth)) {
+                Some(m) => levels.format = m,
+                None => params.depth.compare = false,
+            }
             let texgen = std::array::from_fn(|c| u.texgen[c].enabled.then_some(u.texgen[c].mode));
             return Some(BoundUnit {
                 id: obj.id,
                 target,
                 levels,
-                params: obj.params,
+                params,
                 env_mode: u.env_mode,
                 combine: (u.env_mode == crate::enums::EnvMode::Combine).then(|| u.combine.key()),
                 texgen,

@@ -54,27 +54,7 @@ pub(crate) fn tex_image<B: Backend>(
     ty: GLenum,
     has_pixels: bool,
 ) {
-    // Mesa's order: the type, the packed type's format, the format's types, then
-    // internal format against format.
-    let known_format = crate::pixels::format_components(format).is_some()
-        || matches!(format, gl::COLOR_INDEX | gl::DEPTH_COMPONENT | gl::STENCIL_INDEX | DEPTH_STENCIL);
-    if !known_format || !crate::pixels::is_pixel_type(ty) && ty != UNSIGNED_INT_24_8 {
-        return ctx.set_error(gl::INVALID_ENUM);
-    }
-    if ty == UNSIGNED_INT_24_8 && format != DEPTH_STENCIL {
-        return ctx.set_error(gl::INVALID_OPERATION);
-    }
-    if format == DEPTH_STENCIL && ty != UNSIGNED_INT_24_8 || ty == gl::BITMAP {
-        return ctx.set_error(gl::INVALID_ENUM);
-    }
-    if !matches!(format, gl::DEPTH_COMPONENT | DEPTH_STENCIL) || !is_depth_internal(internal) {
-        return ctx.set_error(gl::INVALID_OPERATION);
-    }
-    if t == TexTarget::CubeMap {
-        // GL 3.0 allows depth cube maps; GL 2.1 and Mesa's compatibility path do not.
-        return ctx.set_error(gl::INVALID_OPERATION);
-    }
-    if let Err(e) = crate::texcalls::check_level(target, level, w, h, border) {
+    if let Err(e) = check(t, target, level, internal, (w, h), border, format, ty) {
         return ctx.set_error(e);
     }
     if has_pixels {
@@ -96,6 +76,48 @@ pub(crate) fn tex_image<B: Backend>(
         ctx.fbo.depth_textures.insert(key, Renderbuffer { id, internal: internal as GLenum, size });
     }
     ctx.dirty();
+}
+
+/// glTexImage's checks of a depth internal format, format or type, in Mesa's order.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn check(
+    t: TexTarget,
+    target: GLenum,
+    level: i32,
+    internal: i32,
+    (w, h): (i32, i32),
+    border: i32,
+    format: GLenum,
+    ty: GLenum,
+) -> Result<(), GLenum> {
+    // Mesa's order: the type, the packed type's format, the format's types, then
+    // internal format against format.
+    let known_format = crate::pixels::format_components(format).is_some()
+        || matches!(format, gl::COLOR_INDEX | gl::DEPTH_COMPONENT | gl::STENCIL_INDEX | DEPTH_STENCIL);
+    if !known_format || !crate::pixels::is_pixel_type(ty) && ty != UNSIGNED_INT_24_8 {
+        return Err(gl::INVALID_ENUM);
+    }
+    if ty == UNSIGNED_INT_24_8 && format != DEPTH_STENCIL {
+        return Err(gl::INVALID_OPERATION);
+    }
+    if format == DEPTH_STENCIL && ty != UNSIGNED_INT_24_8 || ty == gl::BITMAP {
+        return Err(gl::INVALID_ENUM);
+    }
+    if !matches!(format, gl::DEPTH_COMPONENT | DEPTH_STENCIL) || !is_depth_internal(internal) {
+        return Err(gl::INVALID_OPERATION);
+    }
+    if t == TexTarget::CubeMap {
+        // GL 3.0 allows depth cube maps; GL 2.1 and Mesa's compatibility path do not.
+        return Err(gl::INVALID_OPERATION);
+    }
+    crate::texcalls::check_level(target, level, w, h, border).map(|_| ())
+}
+
+/// Drops the attachment image of (name, level) that a sampled redefinition replaces.
+pub(crate) fn forget<B: Backend>(ctx: &mut GlContext<B>, name: u32, level: i32) {
+    if let Some(old) = ctx.fbo.depth_textures.remove(&(name, level)) {
+        ctx.list.cmds.push(Cmd::DeleteTexture { id: old.id });
+    }
 }
 
 /// Frees the depth images of a deleted texture.

@@ -170,6 +170,10 @@ pub struct FragmentUnitKey {
     pub polycube: u8,
     /// GL_TEXTURE_SWIZZLE_R/G/B/A applied to the expanded texel; None = GL's identity.
     pub swizzle: Option<[crate::enums::Swizzle; 4]>,
+    /// ARB_shadow's comparison of a depth texture ([`crate::shadow::key`]): 0 off, else
+    /// 1 + the compare function (NEVER … ALWAYS), plus 16 for a bilinear (LINEAR, not
+    /// mip-mapped) filter, which compares the four texels before weighting them.
+    pub shadow: u8,
 }
 
 /// Everything that selects a generated fragment shader.
@@ -300,6 +304,7 @@ fn fragment_unit(u: &BoundUnit) -> FragmentUnitKey {
         combine: u.combine,
         polycube,
         swizzle: crate::texswizzle::key(u.params.swizzle),
+        shadow: crate::shadow::key(u),
     }
 }
 

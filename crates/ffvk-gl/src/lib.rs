@@ -75,6 +75,7 @@ mod texcopy;
 pub mod texdecode;
 mod texparams;
 mod texrect;
+pub mod shadow;
 pub mod texswizzle;
 pub mod texture;
 mod transform;

@@ -393,6 +393,11 @@ pub(crate) fn tex_image_2d<B: Backend>(
         return ctx.set_error_why(gl::INVALID_VALUE, format_args!("a rectangle has level 0 and no border only"));
     }
     if proxy.is_none() && crate::depthtex::takes(internal, format, ty) {
+        if let (Some(p), true, Some(tf)) =
+            (pixels, crate::shadow::uploads(internal, format), image_target_of(target, one_d))
+        {
+            return crate::shadow::tex_image(ctx, tf, target, level, internal, (w, h), border, ty, p);
+        }
         let px = pixels.is_some();
         return crate::depthtex::tex_image(ctx, t, target, level, internal, (w, h), border, format, ty, px);
     }

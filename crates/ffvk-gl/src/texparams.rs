@@ -128,6 +128,7 @@ pub(crate) fn tex_parameter<B: Backend>(
         crate::texswizzle::TEXTURE_SWIZZLE_R..=crate::texswizzle::TEXTURE_SWIZZLE_RGBA => {
             crate::texswizzle::set(&mut prm.swizzle, pname, p, int)
         }
+        p if crate::shadow::is_param(p) => crate::shadow::set(&mut prm.depth, pname, e),
         gl::TEXTURE_PRIORITY => {
             // Clamped, integers taken as they are (Mesa; measured: 2^30 reads back as 1).
             obj.priority = crate::raster::clamp01(first);
@@ -291,6 +292,7 @@ pub(crate) fn get_tex_parameter<B: Backend>(ctx: &mut GlContext<B>, target: GLen
     };
     let int = |v: i32| Some(Queried::Ints(vec![v]));
     let e = |v: GLenum| int(v as i32);
+    let p_depth = p.depth;
     let v = match pname {
         gl::TEXTURE_MIN_FILTER => e(p.min_filter.gl()),
         gl::TEXTURE_MAG_FILTER => e(p.mag_filter.gl()),
@@ -308,6 +310,7 @@ pub(crate) fn get_tex_parameter<B: Backend>(ctx: &mut GlContext<B>, target: GLen
         gl::TEXTURE_LOD_BIAS => Some(Queried::Rounded(vec![p.lod_bias])),
         gl::GENERATE_MIPMAP => int(i32::from(p.generate_mipmap)),
         gl::TEXTURE_PRIORITY => Some(Queried::Color(vec![priority])),
+        p if crate::shadow::is_param(p) => Some(crate::shadow::get(&p_depth, pname)),
         gl::TEXTURE_RESIDENT => int(1),
         gl::TEXTURE_IMMUTABLE_FORMAT => int(i32::from(immutable > 0)),
         gl::TEXTURE_IMMUTABLE_LEVELS => int(immutable as i32),

@@ -103,6 +103,8 @@ pub struct TexParams {
     pub generate_mipmap: bool,
     /// GL_TEXTURE_SWIZZLE_R, _G, _B, _A (EXT/ARB_texture_swizzle).
     pub swizzle: [crate::enums::Swizzle; 4],
+    /// DEPTH_TEXTURE_MODE, TEXTURE_COMPARE_MODE and _FUNC (ARB_depth_texture, ARB_shadow).
+    pub depth: crate::shadow::DepthParams,
 }
 
 impl Default for TexParams {
@@ -136,6 +138,7 @@ impl TexParams {
             lod_bias: 0.0,
             generate_mipmap: false,
             swizzle: crate::enums::Swizzle::IDENTITY,
+            depth: crate::shadow::DepthParams::new(),
         }
     }
 

@@ -334,6 +334,7 @@ pub fn fragment_defines(k: &FragmentKey) -> Vec<(String, String)> {
         def(format!("U{i}_CLAMP"), bits(&u.gl_clamp) | bits(&u.mirror) << 4);
         def(format!("U{i}_EXPAND"), expand_code(u.expand).1);
         def(format!("U{i}_SWZ"), swizzle_code(u.swizzle));
+        def(format!("U{i}_SHADOW"), u32::from(u.shadow));
         def(format!("U{i}_CMB"), u.combine.is_some() as u32);
         def(format!("U{i}_POLYCUBE"), u32::from(u.polycube));
     }

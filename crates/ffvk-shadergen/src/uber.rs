@@ -106,7 +106,12 @@ pub fn uber_structure(key: &ShaderKey) -> Option<ShaderKey> {
             combine: _,
             polycube: _,
             swizzle: _,
+            shadow,
         } = fs_units[i];
+        // ARB_shadow comparisons: not covered for now.
+        if shadow != 0 {
+            return None;
+        }
         s.vs.units[i].enabled = enabled;
         s.fs.units[i].target = target;
         s.fs.units[i].gl_clamp = gl_clamp;

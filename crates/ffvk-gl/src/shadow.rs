@@ -1,0 +1,189 @@
+//! Sampled depth textures (ARB_depth_texture, GL 1.4): glTexImage1D/2D of DEPTH_COMPONENT
+//! with client data, and the depth parameters DEPTH_TEXTURE_MODE, TEXTURE_COMPARE_MODE and
+//! TEXTURE_COMPARE_FUNC (ARB_shadow) of a texture object.
+//!
+//! The uploaded depth d is stored as (d, d, d, d) in the normal RGBA8 texel storage, so
+//! the draw's unit expands it as DEPTH_TEXTURE_MODE's base format (LUMINANCE, INTENSITY,
+//! ALPHA) without a new upload when the mode changes ([`mode_base`] in `resolve_unit`).
+//! Depth textures allocated without data stay FBO attachments (`depthtex.rs`).
+
+use crate::cmd::Cmd;
+use crate::consts as gl;
+use crate::context::{Backend, GlContext};
+use crate::enums::CompareFunc;
+use crate::pixels::{self, BaseFormat};
+use crate::query::Queried;
+use crate::texture::{Level, TexTarget};
+use crate::GLenum;
+
+/// GL_DEPTH_TEXTURE_MODE.
+pub const DEPTH_TEXTURE_MODE: GLenum = 0x884B;
+/// GL_TEXTURE_COMPARE_MODE.
+pub const TEXTURE_COMPARE_MODE: GLenum = 0x884C;
+/// GL_TEXTURE_COMPARE_FUNC.
+pub const TEXTURE_COMPARE_FUNC: GLenum = 0x884D;
+/// GL_COMPARE_R_TO_TEXTURE.
+pub const COMPARE_R_TO_TEXTURE: GLenum = 0x884E;
+
+/// A texture object's depth-texture parameters (GL 2.1 table 6.16; initial LUMINANCE,
+/// NONE, LEQUAL).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct DepthParams {
+    /// GL_DEPTH_TEXTURE_MODE as a base format: Luminance, Intensity or Alpha.
+    pub mode: BaseFormat,
+    /// GL_TEXTURE_COMPARE_MODE is COMPARE_R_TO_TEXTURE.
+    pub compare: bool,
+    /// GL_TEXTURE_COMPARE_FUNC.
+    pub func: CompareFunc,
+}
+
+impl DepthParams {
+    /// GL's initial values.
+    pub const fn new() -> Self {
+        Self { mode: BaseFormat::Luminance, compare: false, func: CompareFunc::Lequal }
+    }
+}
+
+impl Default for DepthParams {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// Whether `pname` is one of the depth parameters.
+pub(crate) fn is_param(pname: GLenum) -> bool {
+    matches!(pname, DEPTH_TEXTURE_MODE | TEXTURE_COMPARE_MODE | TEXTURE_COMPARE_FUNC)
+}
+
+/// glTexParameter of a depth parameter: Mesa's INVALID_ENUM for a value it does not take
+/// (nothing changed), else None.
+pub(crate) fn set(d: &mut DepthParams, pname: GLenum, e: GLenum) -> Option<GLenum> {
+    match pname {
+        DEPTH_TEXTURE_MODE => {
+            d.mode = match e {
+                gl::LUMINANCE => BaseFormat::Luminance,
+                gl::INTENSITY => BaseFormat::Intensity,
+                gl::ALPHA => BaseFormat::Alpha,
+                _ => return Some(gl::INVALID_ENUM),
+            }
+        }
+        TEXTURE_COMPARE_MODE => {
+            d.compare = match e {
+                gl::NONE => false,
+                COMPARE_R_TO_TEXTURE => true,
+                _ => return Some(gl::INVALID_ENUM),
+            }
+        }
+        _ => match CompareFunc::try_from(e) {
+            Ok(f) => d.func = f,
+            Err(_) => return Some(gl::INVALID_ENUM),
+        },
+    }
+    None
+}
+
+/// glGetTexParameter of a depth parameter.
+pub(crate) fn get(d: &DepthParams, pname: GLenum) -> Queried {
+    let v = match pname {
+        DEPTH_TEXTURE_MODE => match d.mode {
+            BaseFormat::Intensity => gl::INTENSITY,
+            BaseFormat::Alpha => gl::ALPHA,
+            _ => gl::LUMINANCE,
+        },
+        TEXTURE_COMPARE_MODE if d.compare => COMPARE_R_TO_TEXTURE,
+        TEXTURE_COMPARE_MODE => gl::NONE,
+        _ => d.func.gl(),
+    };
+    Queried::Ints(vec![v as i32])
+}
+
+/// Whether an image of `internal` is sampled as depth (the depth-only formats).
+pub(crate) fn is_depth_only(internal: i32) -> bool {
+    matches!(
+        internal as GLenum,
+        gl::DEPTH_COMPONENT | gl::DEPTH_COMPONENT16 | gl::DEPTH_COMPONENT24 | gl::DEPTH_COMPONENT32
+    )
+}
+
+/// Whether glTexImage with these arguments uploads a sampled depth image here.
+pub(crate) fn uploads(internal: i32, format: GLenum) -> bool {
+    format == gl::DEPTH_COMPONENT && is_depth_only(internal)
+}
+
+/// The base format a unit expands a depth texture's texel as: DEPTH_TEXTURE_MODE.
+pub(crate) fn mode_base(levels_internal: i32, d: &DepthParams) -> Option<BaseFormat> {
+    is_depth_only(levels_internal).then_some(d.mode)
+}
+
+/// The unit's comparison for the shader key ([`crate::key::FragmentUnitKey::shadow`]).
+/// `resolve_unit` clears `compare` for a texture that is not a depth texture (GL: the
+/// comparison applies to depth textures only).
+pub(crate) fn key(u: &crate::cmd::BoundUnit) -> u8 {
+    let d = &u.params.depth;
+    if !d.compare {
+        return 0;
+    }
+    let func = (d.func.gl() - gl::NEVER) as u8 + 1;
+    let bilinear = u.params.mag_filter == crate::enums::MagFilter::Linear
+        && u.params.min_filter == crate::enums::MinFilter::Linear;
+    func | if bilinear { 16 } else { 0 }
+}
+
+/// glTexImage1D/2D of DEPTH_COMPONENT data into a depth internal format, after the checks
+/// `texcalls::tex_image_2d` makes before the depth branch.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn tex_image<B: Backend>(
+    ctx: &mut GlContext<B>,
+    (t, face): (TexTarget, usize),
+    target: GLenum,
+    level: i32,
+    internal: i32,
+    (w, h): (i32, i32),
+    border: i32,
+    ty: GLenum,
+    p: &[u8],
+) {
+    if let Err(e) = crate::depthtex::check(t, target, level, internal, (w, h), border, gl::DEPTH_COMPONENT, ty) {
+        return ctx.set_error(e);
+    }
+    let one_d = t == TexTarget::Tex1D;
+    let full = (w as usize, h as usize);
+    // As for colour images: Mesa strips a border and keeps the inner image.
+    let mut store = ctx.textures.unpack;
+    let (w, h) = if border == 1 && w >= 2 && (one_d || h >= 2) {
+        store.row_length = if store.row_length > 0 { store.row_length } else { w };
+        store.skip_pixels += 1;
+        store.skip_rows += i32::from(!one_d);
+        (w - 2, if one_d { h } else { h - 2 })
+    } else {
+        (w, h)
+    };
+    let need = crate::readdepth::client_size(&ctx.textures.unpack, full.0, full.1, ty).unwrap_or(usize::MAX);
+    if p.len() < need {
+        return ctx.set_error_why(gl::INVALID_OPERATION, format_args!("pixel slice has {} bytes, {need} needed", p.len()));
+    }
+    let name = crate::texcalls::bound_name(ctx, t);
+    crate::depthtex::forget(ctx, name, level);
+    let (wu, hu) = (w.max(0) as usize, h.max(0) as usize);
+    let depth = pixels::unpack_components(&store, wu, hu, ty, p);
+    let data: Vec<u8> = depth.iter().flat_map(|&d| [pixels::to_unorm8(ctx.raster.pixel.depth(d)); 4]).collect();
+    let lvl = (w > 0 && h > 0).then_some(Level {
+        width: w as u32,
+        height: h as u32,
+        depth: 1,
+        base: BaseFormat::Intensity,
+        internal,
+    });
+    let Some(id) = crate::texcalls::define_level(ctx, t, face, level as usize, lvl) else { return };
+    if lvl.is_some() {
+        ctx.list.cmds.push(Cmd::TexUpload {
+            id,
+            face: face as u32,
+            level: level as u32,
+            offset: (0, 0),
+            size: (w as u32, h as u32),
+            data,
+        });
+    }
+    crate::texcalls::auto_mipmap(ctx, t, level as usize);
+}
