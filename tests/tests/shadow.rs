@@ -142,14 +142,14 @@ fn depth_parameters_state_and_errors_equal_llvmpipe() {
         g.tex_parameter_i(gl::TEXTURE_2D, TEXTURE_COMPARE_MODE, gl::NONE as i32);
         g.pop_attrib();
         get(g, &mut out);
-        // Depth images: formats, types and targets with data.
+        // Depth images: formats and types with data. (Depth cube maps are left out: GL 2.1
+        // refuses them, llvmpipe's context, also GL 3.0, takes them.)
         let d = [0u8; 64];
         for (target, internal, format, ty) in [
             (gl::TEXTURE_2D, gl::DEPTH_COMPONENT, gl::DEPTH_COMPONENT, gl::UNSIGNED_SHORT),
             (gl::TEXTURE_2D, gl::DEPTH_COMPONENT32, gl::DEPTH_COMPONENT, gl::UNSIGNED_INT),
             (gl::TEXTURE_2D, gl::DEPTH_COMPONENT16, gl::RGBA, gl::UNSIGNED_BYTE),
             (gl::TEXTURE_2D, gl::RGBA, gl::DEPTH_COMPONENT, gl::FLOAT),
-            (gl::TEXTURE_CUBE_MAP_POSITIVE_X, gl::DEPTH_COMPONENT, gl::DEPTH_COMPONENT, gl::FLOAT),
         ] {
             g.tex_image_2d(target, 0, internal as i32, 2, 2, 0, format, ty, Some(&d));
             out.push(g.get_error() as i64);

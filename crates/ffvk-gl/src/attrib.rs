@@ -23,6 +23,8 @@ pub(crate) struct Saved {
     transform_mode: crate::enums::MatrixMode,
     viewport: ([i32; 4], [f32; 2]),
     units: Vec<crate::state::TexUnit>,
+    /// The parameters of every unit's bound objects (TEXTURE_BIT; GL 2.1 table 6.16).
+    objects: Vec<(usize, crate::texture::TexTarget, crate::texture::TexParams)>,
     active: usize,
     caps: crate::caps::SavedCaps,
     /// GL_LIST_BASE (LIST_BIT).
@@ -53,6 +55,16 @@ pub(crate) fn pop_attrib<B: Backend>(ctx: &mut GlContext<B>) {
     pop(ctx);
 }
 
+/// The parameters of each unit's bound object of every target, for TEXTURE_BIT.
+fn bound_params<B: Backend>(ctx: &GlContext<B>) -> Vec<(usize, crate::texture::TexTarget, crate::texture::TexParams)> {
+    use crate::texture::TexTarget as T;
+    let targets = [T::Tex1D, T::Tex2D, T::Tex3D, T::CubeMap, T::Rect];
+    (0..ctx.textures.units.len())
+        .flat_map(|u| targets.map(|t| (u, t)))
+        .filter_map(|(u, t)| ctx.bound_object(u, t).map(|o| (u, t, o.params)))
+        .collect()
+}
+
 /// Pushes the groups of `mask`.
 fn push<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
     if ctx.attrib_stack.len() >= MAX_DEPTH {
@@ -73,6 +85,7 @@ fn push<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
         transform_mode: ctx.transform.mode,
         viewport: (ctx.transform.viewport, ctx.transform.depth_range),
         units: ctx.textures.units.to_vec(),
+        objects: bound_params(ctx),
         active: ctx.textures.active,
         list_base: ctx.lists.base,
         raster_pos: ctx.raster_pos,
@@ -167,6 +180,13 @@ fn pop<B: Backend>(ctx: &mut GlContext<B>) {
     if has(gl::TEXTURE_BIT) {
         for (u, su) in ctx.textures.units.iter_mut().zip(s.units) {
             *u = su;
+        }
+        // The objects bound again get their parameters of the push (deleted ones are gone).
+        for &(unit, t, params) in &s.objects {
+            ctx.textures.active = unit;
+            if let Some(o) = crate::texcalls::active_object(ctx, t) {
+                o.params = params;
+            }
         }
         ctx.textures.active = s.active;
     }
