@@ -109,6 +109,63 @@ fn compare_functions_match_llvmpipe() {
     judge("shadow_compare", CQ * 8, CQ * 2, Tolerance::DEFAULT, &compare_scene(true), &compare_scene(false));
 }
 
+const SM: u32 = 64;
+
+/// Shadow mapping as GL 1.4 programs do it: an occluder's depth rendered, copied with
+/// glCopyTexImage2D(DEPTH_COMPONENT24), then a receiver drawn with texgen EYE_LINEAR on
+/// s, t, r, q and the comparison on (left half NEAREST, right half LINEAR). `compare`
+/// false: the control (the depth shown as luminance).
+fn shadow_map_scene(compare: bool) -> impl Fn(&mut dyn Gl) {
+    move |g: &mut dyn Gl| {
+        ortho_window(g, SM, SM);
+        g.clear_color(0.0, 0.0, 0.0, 1.0);
+        g.clear_depth(1.0);
+        g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+        g.enable(gl::DEPTH_TEST);
+        g.begin(gl::TRIANGLES);
+        for (x, y, z) in [(6.0f32, 8.0f32, 0.6f32), (58.0, 14.0, -0.2), (30.0, 60.0, 0.1)] {
+            g.vertex3f(x, y, z);
+        }
+        g.end();
+        let t = g.gen_textures(1)[0];
+        g.bind_texture(gl::TEXTURE_2D, t);
+        g.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::DEPTH_COMPONENT24, 0, 0, SM as i32, SM as i32, 0);
+        g.disable(gl::DEPTH_TEST);
+        g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+        if compare {
+            g.tex_parameter_i(gl::TEXTURE_2D, TEXTURE_COMPARE_MODE, COMPARE_R_TO_TEXTURE as i32);
+        }
+        let inv = 1.0 / SM as f32;
+        for (c, plane) in [
+            (gl::S, [inv, 0.0, 0.0, 0.0]),
+            (gl::T, [0.0, inv, 0.0, 0.0]),
+            (gl::R, [0.3 * inv, 0.3 * inv, 0.0, 0.25]),
+            (gl::Q, [0.0, 0.0, 0.0, 1.0]),
+        ] {
+            g.tex_gen_i(c, gl::TEXTURE_GEN_MODE, gl::EYE_LINEAR as i32);
+            g.tex_gen_fv(c, gl::EYE_PLANE, &plane);
+        }
+        for c in [gl::TEXTURE_GEN_S, gl::TEXTURE_GEN_T, gl::TEXTURE_GEN_R, gl::TEXTURE_GEN_Q] {
+            g.enable(c);
+        }
+        g.enable(gl::TEXTURE_2D);
+        g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
+        g.color4f(0.9, 0.8, 0.3, 1.0);
+        let half = (SM / 2) as f32;
+        for (i, f) in [gl::NEAREST, gl::LINEAR].into_iter().enumerate() {
+            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, f as i32);
+            g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, f as i32);
+            let x0 = i as f32 * half;
+            g.rect_f(x0, 0.0, x0 + half, SM as f32);
+        }
+    }
+}
+
+#[test]
+fn shadow_map_from_copied_depth_matches_llvmpipe() {
+    judge("shadow_map", SM, SM, Tolerance::DEFAULT, &shadow_map_scene(true), &shadow_map_scene(false));
+}
+
 #[test]
 fn depth_parameters_state_and_errors_equal_llvmpipe() {
     let run = |g: &mut dyn Gl| {

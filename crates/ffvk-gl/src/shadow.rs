@@ -187,3 +187,56 @@ pub(crate) fn tex_image<B: Backend>(
     }
     crate::texcalls::auto_mipmap(ctx, t, level as usize);
 }
+
+/// glCopyTexImage1D/2D with a depth-only internal format: the read framebuffer's depth
+/// buffer (through DEPTH_SCALE/BIAS) into a sampled depth image, after the target, level,
+/// completeness and border checks `texcopy.rs` makes first.
+pub(crate) fn copy_tex_image<B: Backend>(
+    ctx: &mut GlContext<B>,
+    one_d: bool,
+    target: GLenum,
+    level: i32,
+    internal: i32,
+    rect: [i32; 4],
+    border: i32,
+) {
+    let Some((t, face)) = crate::texture::image_target_of(target, one_d) else {
+        return ctx.set_error(gl::INVALID_ENUM);
+    };
+    if t == TexTarget::CubeMap || !ctx.has_buffers_for(gl::DEPTH_COMPONENT) {
+        // GL 2.1 has no depth cube maps; a copy needs a depth buffer to read.
+        return ctx.set_error(gl::INVALID_OPERATION);
+    }
+    let [x, y, w, h] = rect;
+    if w < 2 * border || h < if one_d { 1 } else { 2 * border } {
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
+    // Borders are stripped as for colour copies (`texcopy.rs`).
+    let (b, bv) = (border, if one_d { 0 } else { border });
+    let rect = [x + b, y + bv, w - 2 * b, h - 2 * bv];
+    let (w, h) = (rect[2], rect[3]);
+    if let Err(e) = crate::texcalls::check_level(target, level, w, h, 0) {
+        return ctx.set_error(e);
+    }
+    let (wu, hu) = (w as usize, h as usize);
+    // Texels outside the framebuffer stay 0 (GL leaves them undefined).
+    let mut depth = vec![0.0f32; wu * hu];
+    if let Some(((dx, dy), src)) = crate::texcopy::clip(ctx.target_size(), rect).filter(|_| !ctx.lost) {
+        let Some(z) = ctx.read_aspect(src, crate::context::DepthStencilAspect::Depth) else { return };
+        let sw = src[2] as usize;
+        for (i, &v) in z.iter().enumerate() {
+            let (px, py) = (dx as usize + i % sw, dy as usize + i / sw);
+            depth[py * wu + px] = ctx.raster.pixel.depth(crate::readdepth::depth_float(v));
+        }
+    }
+    let name = crate::texcalls::bound_name(ctx, t);
+    crate::depthtex::forget(ctx, name, level);
+    let data: Vec<u8> = depth.iter().flat_map(|&d| [pixels::to_unorm8(d); 4]).collect();
+    let lvl = (w > 0 && h > 0).then_some(Level { width: w as u32, height: h as u32, depth: 1, base: BaseFormat::Intensity, internal });
+    let Some(id) = crate::texcalls::define_level(ctx, t, face, level as usize, lvl) else { return };
+    if lvl.is_some() {
+        let size = (w as u32, h as u32);
+        ctx.list.cmds.push(Cmd::TexUpload { id, face: face as u32, level: level as u32, offset: (0, 0), size, data });
+    }
+    crate::texcalls::auto_mipmap(ctx, t, level as usize);
+}

@@ -52,6 +52,9 @@ pub(crate) fn copy_tex_image_2d<B: Backend>(
     if !(0..=1).contains(&border) || (rect_target && border != 0) {
         return ctx.set_error(gl::INVALID_VALUE);
     }
+    if crate::shadow::is_depth_only(internal as i32) {
+        return crate::shadow::copy_tex_image(ctx, one_d, target, level, internal as i32, rect, border);
+    }
     // GL 2.1: internalformat may not be 1, 2, 3 or 4 here.
     let base = match internal {
         1..=4 => None,
