@@ -578,6 +578,7 @@ impl<B: Backend> GlContext<B> {
         if let Some(s) = &self.draw_state {
             return s.clone();
         }
+        crate::shadow::report_unsampled(self);
         let fresh = self.build_draw_state();
         let state = match self.list.state_pool.pop() {
             Some(mut a) => match Arc::get_mut(&mut a) {

@@ -4,9 +4,10 @@
 //!
 //! Programs render depth (and stencil) into such a texture through an FBO — piglit's own
 //! `-fbo` framebuffer is a colour texture plus a DEPTH_STENCIL texture. The image lives in
-//! the backend's depth-stencil image kind, exactly like a depth renderbuffer; sampling it
-//! (depth texture look-ups, shadow compare) is not implemented, and glTexImage2D's client
-//! depth data is not uploaded: both are reported once through the debug-message path.
+//! the backend's depth-stencil image kind, exactly like a depth renderbuffer. Such an image
+//! is not sampled (reported at the draw, `shadow::report_unsampled`); depth images given
+//! data (glTexImage) or copied from the depth buffer (glCopyTexImage) are sampled
+//! textures instead (`shadow.rs`). DEPTH_STENCIL data is not uploaded (reported).
 
 use crate::cmd::Cmd;
 use crate::consts as gl;
@@ -59,7 +60,7 @@ pub(crate) fn tex_image<B: Backend>(
     }
     if has_pixels {
         ctx.report(format_args!(
-            "depth texture contents are not uploaded (the image is only usable as a framebuffer attachment)"
+            "depth-stencil texture contents are not uploaded (the image is only usable as a framebuffer attachment)"
         ));
     }
     let name = crate::texcalls::bound_name(ctx, t);

@@ -240,3 +240,22 @@ pub(crate) fn copy_tex_image<B: Backend>(
     }
     crate::texcalls::auto_mipmap(ctx, t, level as usize);
 }
+
+/// Reports (once) a draw that would sample a depth texture whose image exists only as a
+/// framebuffer attachment (allocated without data, `depthtex.rs`): ffvk does not sample
+/// those, and the unit is then incomplete (off) where GL would sample the rendered depth.
+pub(crate) fn report_unsampled<B: Backend>(ctx: &mut GlContext<B>) {
+    if ctx.fbo.depth_textures.is_empty() {
+        return;
+    }
+    let hit = ctx.textures.units.iter().any(|u| {
+        let bound = [(u.enabled_2d, u.bound_2d), (u.enabled_1d, u.bound_1d)];
+        bound.iter().any(|&(on, name)| on && ctx.fbo.depth_textures.keys().any(|k| k.0 == name))
+    });
+    if hit {
+        ctx.report(format_args!(
+            "a depth texture rendered through a framebuffer object is not sampled (ffvk samples depth \
+             textures defined by glTexImage data or glCopyTexImage of the depth buffer)"
+        ));
+    }
+}

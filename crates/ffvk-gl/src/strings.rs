@@ -18,8 +18,10 @@ pub const RENDERER: &str = "ffvk (fixed-function GL on Vulkan)";
 pub const VERSION: &str = "2.1 ffvk 0.1 (fixed function, no GLSL)";
 /// GL_EXTENSIONS, one name per entry.
 pub const EXTENSIONS: &[&str] = &[
+    "GL_ARB_depth_texture",
     "GL_ARB_map_buffer_range",
     "GL_ARB_multitexture",
+    "GL_ARB_shadow",
     "GL_ARB_texture_cube_map",
     "GL_ARB_texture_rectangle",
     "GL_ARB_texture_rg",

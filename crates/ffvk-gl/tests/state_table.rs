@@ -478,3 +478,29 @@ fn selection_and_feedback_state_has_queries_and_no_attrib_group() {
     assert_eq!(get(&mut g, gl::FEEDBACK_BUFFER_TYPE), [gl::_2D as f32]);
     assert_eq!(get(&mut g, gl::MAX_NAME_STACK_DEPTH), [64.0]);
 }
+
+/// Texture object parameters (GL 2.1 table 6.16, ARB_depth_texture/ARB_shadow rows and a
+/// sampler one): glGetTexParameter sees each, glPopAttrib(TEXTURE_BIT) restores it on the
+/// object bound at the push.
+#[test]
+fn texture_object_parameters_have_queries_and_the_texture_group() {
+    use ffvk_gl::shadow::{COMPARE_R_TO_TEXTURE, DEPTH_TEXTURE_MODE, TEXTURE_COMPARE_FUNC, TEXTURE_COMPARE_MODE};
+    let rows = [
+        (DEPTH_TEXTURE_MODE, gl::LUMINANCE, gl::ALPHA),
+        (TEXTURE_COMPARE_MODE, gl::NONE, COMPARE_R_TO_TEXTURE),
+        (TEXTURE_COMPARE_FUNC, gl::LEQUAL, gl::GEQUAL),
+        (gl::TEXTURE_MIN_FILTER, gl::NEAREST_MIPMAP_LINEAR, gl::LINEAR),
+    ];
+    for (pname, initial, set) in rows {
+        let mut g = GlContext::new(NullBackend);
+        let t = g.gen_textures(1)[0];
+        g.bind_texture(gl::TEXTURE_2D, t);
+        assert_eq!(g.get_tex_parameter_iv(gl::TEXTURE_2D, pname), [initial as i32], "{pname:#x} initial");
+        g.push_attrib(gl::TEXTURE_BIT);
+        g.tex_parameter_i(gl::TEXTURE_2D, pname, set as i32);
+        assert_eq!(g.get_tex_parameter_iv(gl::TEXTURE_2D, pname), [set as i32], "{pname:#x} set");
+        g.pop_attrib();
+        assert_eq!(g.get_tex_parameter_iv(gl::TEXTURE_2D, pname), [initial as i32], "{pname:#x} popped");
+        assert_eq!(g.get_error(), gl::NO_ERROR);
+    }
+}
