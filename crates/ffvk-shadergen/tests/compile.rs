@@ -75,6 +75,8 @@ fn all_keys() -> Vec<ShaderKey> {
             polycube: [0, 0, 1, 0, 0, 127, 0, 0][i],
             // Every third unit swizzles, with zero and one.
             swizzle: (i % 3 == 2).then_some([Swizzle::Alpha, Swizzle::One, Swizzle::Red, Swizzle::Zero]),
+            // ARB_shadow: every func, nearest (units 0, 2, …) and bilinear (1, 3, …).
+            shadow: if i % 4 == 3 { 0 } else { (1 + i % 8) as u8 | if i % 2 == 1 { 16 } else { 0 } },
         };
         k.vs.rescale_normal = true;
         k.vs.points = true;
@@ -192,13 +194,15 @@ fn general_variant_of_every_shape_compiles() {
     k.fs.sprite_lower_left = true;
     keys.push(k);
     for mut k in keys {
-        // GL_COMBINE and polycube targets are not covered: those draws compile their
+        // GL_COMBINE, polycube targets and shadow comparisons are not covered: those draws compile their
         // specialised pipeline synchronously. The rest of such a key is.
-        if k.fs.units.iter().any(|u| u.combine.is_some() || u.polycube != 0) {
-            assert_eq!(uber_structure(&k), None, "combine/polycube are not covered");
+        // ARB_shadow comparisons are not covered either.
+        if k.fs.units.iter().any(|u| u.combine.is_some() || u.polycube != 0 || u.shadow != 0) {
+            assert_eq!(uber_structure(&k), None, "combine/polycube/shadow are not covered");
             for u in &mut k.fs.units {
                 u.combine = None;
                 u.polycube = 0;
+                u.shadow = 0;
             }
         }
         let s = uber_structure(&k).expect("these keys are covered");
