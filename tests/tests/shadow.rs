@@ -211,9 +211,35 @@ fn depth_parameters_state_and_errors_equal_llvmpipe() {
             g.tex_image_2d(target, 0, internal as i32, 2, 2, 0, format, ty, Some(&d));
             out.push(g.get_error() as i64);
         }
-        g.tex_image_2d(gl::TEXTURE_2D, 0, gl::DEPTH_COMPONENT24 as i32, 2, 2, 0, gl::DEPTH_COMPONENT, gl::FLOAT, Some(&d));
+        g.tex_image_2d(
+            gl::TEXTURE_2D,
+            0,
+            gl::DEPTH_COMPONENT24 as i32,
+            2,
+            2,
+            0,
+            gl::DEPTH_COMPONENT,
+            gl::FLOAT,
+            Some(&d),
+        );
         out.push(g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, gl::TEXTURE_INTERNAL_FORMAT) as i64);
         out.push(g.get_error() as i64);
+        // A depth proxy fits like a colour one.
+        g.tex_image_2d(
+            gl::PROXY_TEXTURE_2D,
+            0,
+            gl::DEPTH_COMPONENT24 as i32,
+            64,
+            32,
+            0,
+            gl::DEPTH_COMPONENT,
+            gl::FLOAT,
+            None,
+        );
+        out.push(g.get_error() as i64);
+        for p in [gl::TEXTURE_WIDTH, gl::TEXTURE_HEIGHT, gl::TEXTURE_INTERNAL_FORMAT] {
+            out.push(g.get_tex_level_parameter_i(gl::PROXY_TEXTURE_2D, 0, p) as i64);
+        }
         // Compiled into a display list: the parameter applies when the list runs.
         let l = g.gen_lists(1);
         g.new_list(l, gl::COMPILE);

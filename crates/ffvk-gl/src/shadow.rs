@@ -160,7 +160,8 @@ pub(crate) fn tex_image<B: Backend>(
     };
     let need = crate::readdepth::client_size(&ctx.textures.unpack, full.0, full.1, ty).unwrap_or(usize::MAX);
     if p.len() < need {
-        return ctx.set_error_why(gl::INVALID_OPERATION, format_args!("pixel slice has {} bytes, {need} needed", p.len()));
+        return ctx
+            .set_error_why(gl::INVALID_OPERATION, format_args!("pixel slice has {} bytes, {need} needed", p.len()));
     }
     let name = crate::texcalls::bound_name(ctx, t);
     crate::depthtex::forget(ctx, name, level);
@@ -232,7 +233,13 @@ pub(crate) fn copy_tex_image<B: Backend>(
     let name = crate::texcalls::bound_name(ctx, t);
     crate::depthtex::forget(ctx, name, level);
     let data: Vec<u8> = depth.iter().flat_map(|&d| [pixels::to_unorm8(d); 4]).collect();
-    let lvl = (w > 0 && h > 0).then_some(Level { width: w as u32, height: h as u32, depth: 1, base: BaseFormat::Intensity, internal });
+    let lvl = (w > 0 && h > 0).then_some(Level {
+        width: w as u32,
+        height: h as u32,
+        depth: 1,
+        base: BaseFormat::Intensity,
+        internal,
+    });
     let Some(id) = crate::texcalls::define_level(ctx, t, face, level as usize, lvl) else { return };
     if lvl.is_some() {
         let size = (w as u32, h as u32);

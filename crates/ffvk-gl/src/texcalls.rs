@@ -401,6 +401,22 @@ pub(crate) fn tex_image_2d<B: Backend>(
         let px = pixels.is_some();
         return crate::depthtex::tex_image(ctx, t, target, level, internal, (w, h), border, format, ty, px);
     }
+    if let (Some(slot), true) = (proxy, crate::shadow::uploads(internal, format)) {
+        // A depth proxy: the format and type checks of the real call, then the fit.
+        let t = if slot == 1 { TexTarget::CubeMap } else { TexTarget::Tex2D };
+        if let Err(e) = crate::depthtex::check(t, gl::TEXTURE_2D, 0, internal, (0, 0), 0, format, ty) {
+            return ctx.set_error(e);
+        }
+        return crate::proxy::tex_image_proxy(
+            ctx,
+            slot,
+            level as usize,
+            internal,
+            BaseFormat::Intensity,
+            (w, h),
+            border,
+        );
+    }
     // COLOR_INDEX images are converted to RGBA through the pixel maps (`cindex.rs`).
     let index = format == gl::COLOR_INDEX && crate::cindex::index_type(ty);
     if let (false, Err(e)) = (index, check_format_type(format, ty)) {
