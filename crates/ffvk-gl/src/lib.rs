@@ -64,6 +64,7 @@ mod raster;
 mod readdepth;
 pub mod seccolor;
 pub mod select;
+pub mod shadow;
 pub mod share;
 pub mod state;
 pub mod stencil;

@@ -393,8 +393,29 @@ pub(crate) fn tex_image_2d<B: Backend>(
         return ctx.set_error_why(gl::INVALID_VALUE, format_args!("a rectangle has level 0 and no border only"));
     }
     if proxy.is_none() && crate::depthtex::takes(internal, format, ty) {
+        if let (Some(p), true, Some(tf)) =
+            (pixels, crate::shadow::uploads(internal, format), image_target_of(target, one_d))
+        {
+            return crate::shadow::tex_image(ctx, tf, target, level, internal, (w, h), border, ty, p);
+        }
         let px = pixels.is_some();
         return crate::depthtex::tex_image(ctx, t, target, level, internal, (w, h), border, format, ty, px);
+    }
+    if let (Some(slot), true) = (proxy, crate::shadow::uploads(internal, format)) {
+        // A depth proxy: the format and type checks of the real call, then the fit.
+        let t = if slot == 1 { TexTarget::CubeMap } else { TexTarget::Tex2D };
+        if let Err(e) = crate::depthtex::check(t, gl::TEXTURE_2D, 0, internal, (0, 0), 0, format, ty) {
+            return ctx.set_error(e);
+        }
+        return crate::proxy::tex_image_proxy(
+            ctx,
+            slot,
+            level as usize,
+            internal,
+            BaseFormat::Intensity,
+            (w, h),
+            border,
+        );
     }
     // COLOR_INDEX images are converted to RGBA through the pixel maps (`cindex.rs`).
     let index = format == gl::COLOR_INDEX && crate::cindex::index_type(ty);
