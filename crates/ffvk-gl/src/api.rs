@@ -1346,6 +1346,51 @@ pub trait Gl {
     ) {
         let _ = (target, levels, internal_format, width, height, depth);
     }
+    // ---- sampler objects (GL 3.3 / ARB_sampler_objects) --------------------------------
+    /// glGenSamplers. The default returns no names.
+    fn gen_samplers(&mut self, n: i32) -> Vec<u32> {
+        let _ = n;
+        Vec::new()
+    }
+    /// glDeleteSamplers. The default does nothing.
+    fn delete_samplers(&mut self, names: &[u32]) {
+        let _ = names;
+    }
+    /// glIsSampler. The default answers false.
+    fn is_sampler(&mut self, name: u32) -> bool {
+        let _ = name;
+        false
+    }
+    /// glBindSampler: `sampler` (0 = none) on texture unit `unit`. The default does nothing.
+    fn bind_sampler(&mut self, unit: u32, sampler: u32) {
+        let _ = (unit, sampler);
+    }
+    /// glSamplerParameteri. The default does nothing.
+    fn sampler_parameter_i(&mut self, sampler: u32, pname: GLenum, param: i32) {
+        let _ = (sampler, pname, param);
+    }
+    /// glSamplerParameterf. The default does nothing.
+    fn sampler_parameter_f(&mut self, sampler: u32, pname: GLenum, param: f32) {
+        let _ = (sampler, pname, param);
+    }
+    /// glSamplerParameteriv. The default does nothing.
+    fn sampler_parameter_iv(&mut self, sampler: u32, pname: GLenum, params: &[i32]) {
+        let _ = (sampler, pname, params);
+    }
+    /// glSamplerParameterfv. The default does nothing.
+    fn sampler_parameter_fv(&mut self, sampler: u32, pname: GLenum, params: &[f32]) {
+        let _ = (sampler, pname, params);
+    }
+    /// glGetSamplerParameteriv. The default returns nothing.
+    fn get_sampler_parameter_iv(&mut self, sampler: u32, pname: GLenum) -> Vec<i32> {
+        let _ = (sampler, pname);
+        Vec::new()
+    }
+    /// glGetSamplerParameterfv. The default returns nothing.
+    fn get_sampler_parameter_fv(&mut self, sampler: u32, pname: GLenum) -> Vec<f32> {
+        let _ = (sampler, pname);
+        Vec::new()
+    }
 }
 
 /// Native-endian bytes as floats (the default pointer bodies' FLOAT path).

@@ -169,6 +169,7 @@ fn pop<B: Backend>(ctx: &mut GlContext<B>) {
             *u = su;
         }
         ctx.textures.active = s.active;
+        crate::samplers::pop_fixup(ctx);
     }
     if has(gl::ACCUM_BUFFER_BIT) {
         ctx.raster.accum = s.raster.accum;

@@ -397,13 +397,15 @@ impl<B: Backend> GlContext<B> {
                 continue;
             }
             let Some(obj) = self.bound_object(i, target) else { continue };
-            let Some(levels) = obj.completeness() else { continue };
+            // A bound sampler object replaces the texture's sampling state (`samplers.rs`).
+            let params = crate::samplers::merged(self, i, &obj.params);
+            let Some(levels) = obj.completeness_with(&params) else { continue };
             let texgen = std::array::from_fn(|c| u.texgen[c].enabled.then_some(u.texgen[c].mode));
             return Some(BoundUnit {
                 id: obj.id,
                 target,
                 levels,
-                params: obj.params,
+                params,
                 env_mode: u.env_mode,
                 combine: (u.env_mode == crate::enums::EnvMode::Combine).then(|| u.combine.key()),
                 texgen,

@@ -14,6 +14,47 @@ use crate::{ArrayData, GLbitfield, GLenum, Gl};
 pub(crate) use crate::raster::{clamp01, clamp01_f64, MAX_VIEWPORT, VIEWPORT_BOUNDS};
 
 impl<B: Backend> Gl for GlContext<B> {
+    // ---- sampler objects (samplers.rs) ----------------------------------------------
+    fn gen_samplers(&mut self, n: i32) -> Vec<u32> {
+        crate::samplers::gen(self, n)
+    }
+
+    fn delete_samplers(&mut self, names: &[u32]) {
+        crate::samplers::delete(self, names)
+    }
+
+    fn is_sampler(&mut self, name: u32) -> bool {
+        crate::samplers::is(self, name)
+    }
+
+    fn bind_sampler(&mut self, unit: u32, sampler: u32) {
+        crate::samplers::bind(self, unit, sampler)
+    }
+
+    fn sampler_parameter_i(&mut self, sampler: u32, pname: GLenum, param: i32) {
+        crate::samplers::parameter(self, sampler, pname, crate::samplers::Value::Ints(vec![param], false))
+    }
+
+    fn sampler_parameter_f(&mut self, sampler: u32, pname: GLenum, param: f32) {
+        crate::samplers::parameter(self, sampler, pname, crate::samplers::Value::Floats(vec![param], false))
+    }
+
+    fn sampler_parameter_iv(&mut self, sampler: u32, pname: GLenum, params: &[i32]) {
+        crate::samplers::parameter(self, sampler, pname, crate::samplers::Value::Ints(params.to_vec(), true))
+    }
+
+    fn sampler_parameter_fv(&mut self, sampler: u32, pname: GLenum, params: &[f32]) {
+        crate::samplers::parameter(self, sampler, pname, crate::samplers::Value::Floats(params.to_vec(), true))
+    }
+
+    fn get_sampler_parameter_iv(&mut self, sampler: u32, pname: GLenum) -> Vec<i32> {
+        crate::samplers::get(self, sampler, pname).map(|v| v.ints()).unwrap_or_default()
+    }
+
+    fn get_sampler_parameter_fv(&mut self, sampler: u32, pname: GLenum) -> Vec<f32> {
+        crate::samplers::get(self, sampler, pname).map(|v| v.floats()).unwrap_or_default()
+    }
+
     // ---- small state completeness ----------------------------------------------------
     fn index_f(&mut self, c: f32) {
         crate::index::index_f(self, c)

@@ -92,6 +92,7 @@ mod maprange;
 pub mod pack;
 mod rasterpos;
 mod residency;
+mod samplers;
 mod statemore;
 mod texstorage;
 

@@ -167,6 +167,8 @@ pub struct TexUnit {
     pub enabled_3d: bool,
     /// Name bound to TEXTURE_RECTANGLE (0 = default object).
     pub bound_rect: u32,
+    /// The sampler object bound with glBindSampler (0 = none: the texture's own state).
+    pub sampler: u32,
     /// GL_TEXTURE_RECTANGLE enabled.
     pub enabled_rect: bool,
     /// GL_TEXTURE_1D enabled.
@@ -210,6 +212,7 @@ impl Default for TexUnit {
             bound_3d: 0,
             enabled_3d: false,
             bound_rect: 0,
+            sampler: 0,
             enabled_rect: false,
             enabled_1d: false,
             enabled_2d: false,
@@ -540,6 +543,8 @@ pub struct Textures {
     pub pack: PixelStore,
     /// Proxy texture levels (PROXY_TEXTURE_2D, PROXY_TEXTURE_CUBE_MAP).
     pub proxy: crate::proxy::ProxyLevels,
+    /// Sampler objects (`samplers.rs`).
+    pub(crate) samplers: crate::samplers::Samplers,
 }
 
 /// Immediate-mode state between glBegin and glEnd.

@@ -27,6 +27,8 @@ pub(crate) enum MoreOp {
     SampleCoverage(f32, bool),
     /// glDrawBuffers (n as given, buffers).
     DrawBuffers(i32, Vec<GLenum>),
+    /// glBindSampler, glSamplerParameter* (`samplers.rs`).
+    Sampler(crate::samplers::SamplerOp),
 }
 
 impl From<MoreOp> for ListOp {
@@ -46,6 +48,7 @@ pub(crate) fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &MoreOp) {
         MoreOp::Prioritize(n, t, p) => ctx.prioritize_textures(*n, t, p),
         MoreOp::SampleCoverage(v, i) => ctx.sample_coverage(*v, *i),
         MoreOp::DrawBuffers(n, b) => ctx.draw_buffers(*n, b),
+        MoreOp::Sampler(op) => crate::samplers::replay(ctx, op),
     }
 }
 
@@ -68,4 +71,5 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         .or_else(|| crate::rasterpos::get(ctx, pname))
         .or_else(|| crate::drawbufs::get(ctx, pname))
         .or_else(|| crate::clientattrib::get(ctx, pname))
+        .or_else(|| crate::samplers::get_state(ctx, pname))
 }

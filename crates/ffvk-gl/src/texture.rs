@@ -269,7 +269,11 @@ impl TextureObject {
     /// GL 2.1 §3.8.10 completeness (cube completeness for cube maps) for the current
     /// parameters; None = incomplete (fixed function: the unit is disabled).
     pub fn completeness(&self) -> Option<Completeness> {
-        let p = &self.params;
+        self.completeness_with(&self.params)
+    }
+
+    /// [`Self::completeness`] sampled with `p` (a bound sampler object's merged state).
+    pub fn completeness_with(&self, p: &TexParams) -> Option<Completeness> {
         if p.base_level < 0 || p.base_level as usize >= MAX_LEVELS || p.base_level > p.max_level {
             return None;
         }

@@ -1219,6 +1219,57 @@ pub trait TypedGl: Gl {
         let (w, h, d) = (size_param(size.0), size_param(size.1), size_param(size.2));
         self.tex_storage_3d(gl::TEXTURE_3D, i32::from(levels), internal.gl(), w, h, d)
     }
+
+    // ---- sampler objects ---------------------------------------------------------------
+    /// glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, filter).
+    fn sampler_min_filter(&mut self, sampler: u32, filter: MinFilter) {
+        self.sampler_parameter_i(sampler, gl::TEXTURE_MIN_FILTER, int(filter.gl()));
+    }
+
+    /// glSamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, filter).
+    fn sampler_mag_filter(&mut self, sampler: u32, filter: MagFilter) {
+        self.sampler_parameter_i(sampler, gl::TEXTURE_MAG_FILTER, int(filter.gl()));
+    }
+
+    /// glSamplerParameteri(sampler, GL_TEXTURE_WRAP_{S,T,R}, wrap).
+    fn sampler_wrap(&mut self, sampler: u32, coord: StrCoord, wrap: Wrap) {
+        self.sampler_parameter_i(sampler, coord.wrap_pname(), int(wrap.gl()));
+    }
+
+    /// glSamplerParameterf(sampler, GL_TEXTURE_MIN_LOD, lod).
+    fn sampler_min_lod(&mut self, sampler: u32, lod: f32) {
+        self.sampler_parameter_f(sampler, gl::TEXTURE_MIN_LOD, lod);
+    }
+
+    /// glSamplerParameterf(sampler, GL_TEXTURE_MAX_LOD, lod).
+    fn sampler_max_lod(&mut self, sampler: u32, lod: f32) {
+        self.sampler_parameter_f(sampler, gl::TEXTURE_MAX_LOD, lod);
+    }
+
+    /// glSamplerParameterf(sampler, GL_TEXTURE_LOD_BIAS, bias).
+    fn sampler_lod_bias(&mut self, sampler: u32, bias: f32) {
+        self.sampler_parameter_f(sampler, gl::TEXTURE_LOD_BIAS, bias);
+    }
+
+    /// glSamplerParameteriv(sampler, GL_TEXTURE_BORDER_COLOR, rgba) (integers map [-1, 1]).
+    fn sampler_border_color_i(&mut self, sampler: u32, rgba: [i32; 4]) {
+        self.sampler_parameter_iv(sampler, gl::TEXTURE_BORDER_COLOR, &rgba);
+    }
+
+    /// glSamplerParameterfv(sampler, GL_TEXTURE_BORDER_COLOR, rgba).
+    fn sampler_border_color(&mut self, sampler: u32, rgba: [f32; 4]) {
+        self.sampler_parameter_fv(sampler, gl::TEXTURE_BORDER_COLOR, &rgba);
+    }
+
+    /// glGetSamplerParameterfv.
+    fn sampler_param_value(&mut self, sampler: u32, pname: TexParam) -> Vec<f32> {
+        self.get_sampler_parameter_fv(sampler, pname.gl())
+    }
+
+    /// glGetSamplerParameteriv.
+    fn sampler_param_ints(&mut self, sampler: u32, pname: TexParam) -> Vec<i32> {
+        self.get_sampler_parameter_iv(sampler, pname.gl())
+    }
 }
 
 impl<G: Gl + ?Sized> TypedGl for G {}

@@ -96,6 +96,12 @@ const TYPED: &[(&str, &[&str])] = &[
     ),
     ("tex_parameter_f", &["set_min_lod", "set_max_lod", "set_lod_bias"]),
     ("tex_parameter_fv", &["set_border_color"]),
+    ("sampler_parameter_i", &["sampler_min_filter", "sampler_mag_filter", "sampler_wrap"]),
+    ("sampler_parameter_f", &["sampler_min_lod", "sampler_max_lod", "sampler_lod_bias"]),
+    ("sampler_parameter_iv", &["sampler_border_color_i"]),
+    ("sampler_parameter_fv", &["sampler_border_color"]),
+    ("get_sampler_parameter_iv", &["sampler_param_ints"]),
+    ("get_sampler_parameter_fv", &["sampler_param_value"]),
     (
         "tex_env_i",
         &[
