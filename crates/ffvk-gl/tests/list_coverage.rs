@@ -105,6 +105,21 @@ fn arrays(g: &mut Ctx) -> String {
     String::new()
 }
 
+/// [`textured`] and sampler 1 (complete: NEAREST, not the texture's LINEAR) made, unbound.
+fn sampler_made(g: &mut Ctx) -> String {
+    textured(g);
+    let s = g.gen_samplers(1)[0];
+    g.sampler_parameter_i(s, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+    String::new()
+}
+
+/// [`sampler_made`] with the sampler bound to unit 0.
+fn sampled(g: &mut Ctx) -> String {
+    sampler_made(g);
+    g.bind_sampler(0, 1);
+    String::new()
+}
+
 fn with_list(g: &mut Ctx) -> String {
     g.new_list(INNER, gl::COMPILE);
     g.color3f(0.25, 0.5, 0.75);
@@ -484,6 +499,16 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("prioritize_textures", Compiled, |g| { let t = g.gen_textures(1); g.bind_texture(gl::TEXTURE_2D, t[0]); String::new() }, |g| { g.prioritize_textures(1, &[1], &[0.25]); String::new() }),
     ("are_textures_resident", ImmediateUnseen, |g| { g.gen_textures(1); String::new() }, |g| format!("{}", g.are_textures_resident(1, &[1]))),
     ("sample_coverage", Compiled, none, |g| { g.sample_coverage(0.5, true); String::new() }),
+    ("gen_samplers", ImmediateUnseen, none, |g| format!("{:?}", g.gen_samplers(2))),
+    ("delete_samplers", Immediate, sampled, |g| { g.delete_samplers(&[1]); String::new() }),
+    ("is_sampler", ImmediateUnseen, |g| { g.gen_samplers(1); String::new() }, |g| format!("{}", g.is_sampler(1))),
+    ("bind_sampler", Compiled, sampler_made, |g| { g.bind_sampler(0, 1); String::new() }),
+    ("sampler_parameter_i", Compiled, sampled, |g| { g.sampler_parameter_i(1, gl::TEXTURE_WRAP_T, gl::CLAMP_TO_EDGE as i32); String::new() }),
+    ("sampler_parameter_f", Compiled, sampled, |g| { g.sampler_parameter_f(1, gl::TEXTURE_MAX_LOD, 0.5); String::new() }),
+    ("sampler_parameter_iv", Compiled, sampled, |g| { g.sampler_parameter_iv(1, gl::TEXTURE_BORDER_COLOR, &[i32::MAX, 0, 0, i32::MAX]); String::new() }),
+    ("sampler_parameter_fv", Compiled, sampled, |g| { g.sampler_parameter_fv(1, gl::TEXTURE_BORDER_COLOR, &[0.0, 1.0, 0.0, 1.0]); String::new() }),
+    ("get_sampler_parameter_iv", ImmediateUnseen, sampled, |g| format!("{:?}", g.get_sampler_parameter_iv(1, gl::TEXTURE_MIN_FILTER))),
+    ("get_sampler_parameter_fv", ImmediateUnseen, sampled, |g| format!("{:?}", g.get_sampler_parameter_fv(1, gl::TEXTURE_MIN_FILTER))),
     ("draw_buffers", Compiled, none, |g| { g.draw_buffers(1, &[gl::NONE]); String::new() }),
     ("push_client_attrib", Immediate, none, |g| { g.push_client_attrib(gl::CLIENT_PIXEL_STORE_BIT); String::new() }),
     ("pop_client_attrib", Immediate, |g| { g.pixel_store_i(gl::UNPACK_ALIGNMENT, 2); g.push_client_attrib(gl::CLIENT_PIXEL_STORE_BIT); g.pixel_store_i(gl::UNPACK_ALIGNMENT, 8); String::new() }, |g| { g.pop_client_attrib(); String::new() }),

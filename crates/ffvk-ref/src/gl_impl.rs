@@ -602,6 +602,64 @@ impl Gl for RefGl {
     fn tex_storage_3d(&mut self, target: GLenum, levels: i32, internal: GLenum, width: i32, height: i32, depth: i32) {
         call!(self.TexStorage3D(target, levels, internal, width, height, depth))
     }
+    // ---- sampler objects (GL_ARB_sampler_objects) ----
+    fn gen_samplers(&mut self, n: i32) -> Vec<u32> {
+        if n <= 0 || n > 1 << 16 {
+            if n < 0 {
+                let g = self.current();
+                // SAFETY: context current; GL rejects a negative n and writes nothing.
+                unsafe { g.GenSamplers(n, std::ptr::null_mut()) };
+            }
+            return Vec::new();
+        }
+        let mut names = vec![0; n.max(0) as usize];
+        let g = self.current();
+        // SAFETY: context current; `names` holds `n` names for GL to write.
+        unsafe { g.GenSamplers(n, names.as_mut_ptr()) };
+        names
+    }
+    fn delete_samplers(&mut self, names: &[u32]) {
+        let n = i32::try_from(names.len()).unwrap_or(i32::MAX);
+        let g = self.current();
+        // SAFETY: context current; GL reads `n` <= names.len() names.
+        unsafe { g.DeleteSamplers(n, names.as_ptr()) }
+    }
+    fn is_sampler(&mut self, name: u32) -> bool {
+        call!(self.IsSampler(name)) != 0
+    }
+    fn bind_sampler(&mut self, unit: u32, sampler: u32) {
+        call!(self.BindSampler(unit, sampler))
+    }
+    fn sampler_parameter_i(&mut self, sampler: u32, pname: GLenum, param: i32) {
+        call!(self.SamplerParameteri(sampler, pname, param))
+    }
+    fn sampler_parameter_f(&mut self, sampler: u32, pname: GLenum, param: f32) {
+        call!(self.SamplerParameterf(sampler, pname, param))
+    }
+    fn sampler_parameter_iv(&mut self, sampler: u32, pname: GLenum, params: &[i32]) {
+        let p = padded(params);
+        let g = self.current();
+        // SAFETY: context current; GL reads at most 4 integers, `p` holds 16.
+        unsafe { g.SamplerParameteriv(sampler, pname, p.as_ptr()) }
+    }
+    fn sampler_parameter_fv(&mut self, sampler: u32, pname: GLenum, params: &[f32]) {
+        let p = padded(params);
+        let g = self.current();
+        // SAFETY: context current; GL reads at most 4 floats, `p` holds 16.
+        unsafe { g.SamplerParameterfv(sampler, pname, p.as_ptr()) }
+    }
+    fn get_sampler_parameter_iv(&mut self, sampler: u32, pname: GLenum) -> Vec<i32> {
+        let g = self.current();
+        let n = if pname == c::TEXTURE_BORDER_COLOR { 4 } else { 1 };
+        // SAFETY: context current; GL writes at most 4 integers for a sampler parameter.
+        query_ints(n, |out| unsafe { g.GetSamplerParameteriv(sampler, pname, out) })
+    }
+    fn get_sampler_parameter_fv(&mut self, sampler: u32, pname: GLenum) -> Vec<f32> {
+        let g = self.current();
+        let n = if pname == c::TEXTURE_BORDER_COLOR { 4 } else { 1 };
+        // SAFETY: context current; GL writes at most 4 floats for a sampler parameter.
+        query_floats(n, |out| unsafe { g.GetSamplerParameterfv(sampler, pname, out) })
+    }
     fn get_buffer_parameter_i(&mut self, target: GLenum, pname: GLenum) -> i32 {
         self.buffer_param(target, pname)
     }

@@ -64,6 +64,8 @@ pub struct Names {
     pub renderbuffers: NameMap,
     /// Buffer objects.
     pub buffers: NameMap,
+    /// Sampler objects.
+    pub samplers: NameMap,
 }
 
 #[cfg(test)]

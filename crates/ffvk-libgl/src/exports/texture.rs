@@ -141,6 +141,48 @@ unsafe fn params<T: Copy + Into<f64>>(pname: u32, p: *const T, int_colour: bool)
 }
 
 exports! { procs;
+    // ---- sampler objects (GL 3.3 / ARB_sampler_objects) ----
+    glGenSamplers(n: i32, out: *mut u32) => |c| {
+        let names = c.gl.gen_samplers(n);
+        // SAFETY: GL's contract: `out` has room for `n` names (ffvk returns n or none).
+        unsafe { ffi::write(out, &names) }
+    };
+    glDeleteSamplers(n: i32, p: *const u32) => |c| {
+        // SAFETY: `n` names.
+        let read = unsafe { ffi::read(p, n.max(0) as usize) };
+        match read {
+            Some(v) if n >= 0 => c.gl.delete_samplers(&v),
+            _ => c.record(gl::INVALID_VALUE),
+        }
+    };
+    glIsSampler(name: u32) -> u8 = 0 => |c| u8::from(c.gl.is_sampler(name));
+    glBindSampler(unit: u32, s: u32) => |c| c.gl.bind_sampler(unit, s);
+    glSamplerParameteri(s: u32, pname: u32, v: i32) => |c| c.gl.sampler_parameter_i(s, pname, v);
+    glSamplerParameterf(s: u32, pname: u32, v: f32) => |c| c.gl.sampler_parameter_f(s, pname, v);
+    glSamplerParameteriv(s: u32, pname: u32, p: *const i32) => |c| {
+        // SAFETY: GL's contract: `p` holds the pname's values (4 for the border colour).
+        match unsafe { ffi::read(p, param_count(pname)) } {
+            Some(v) => c.gl.sampler_parameter_iv(s, pname, &v),
+            None => c.record(gl::INVALID_VALUE),
+        }
+    };
+    glSamplerParameterfv(s: u32, pname: u32, p: *const f32) => |c| {
+        // SAFETY: as glSamplerParameteriv.
+        match unsafe { ffi::read(p, param_count(pname)) } {
+            Some(v) => c.gl.sampler_parameter_fv(s, pname, &v),
+            None => c.record(gl::INVALID_VALUE),
+        }
+    };
+    glGetSamplerParameteriv(s: u32, pname: u32, out: *mut i32) => |c| {
+        let v = c.gl.get_sampler_parameter_iv(s, pname);
+        // SAFETY: GL's contract: `out` has room for every value of `pname` (4 at most).
+        unsafe { crate::ffi::write(out, &v) }
+    };
+    glGetSamplerParameterfv(s: u32, pname: u32, out: *mut f32) => |c| {
+        let v = c.gl.get_sampler_parameter_fv(s, pname);
+        // SAFETY: as glGetSamplerParameteriv.
+        unsafe { crate::ffi::write(out, &v) }
+    };
     glTexStorage1D(target: u32, levels: i32, internal: u32, w: i32) => |c| c.gl.tex_storage_1d(target, levels, internal, w);
     glTexStorage2D(target: u32, levels: i32, internal: u32, w: i32, h: i32) => |c| c.gl.tex_storage_2d(target, levels, internal, w, h);
     glTexStorage3D(target: u32, levels: i32, internal: u32, w: i32, h: i32, d: i32) => |c| c.gl.tex_storage_3d(target, levels, internal, w, h, d);

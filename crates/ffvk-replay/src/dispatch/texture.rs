@@ -40,6 +40,55 @@ fn is_real_param(pname: GLenum) -> bool {
 /// Dispatches the area's calls.
 pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Result<Option<Outcome>> {
     match name {
+        // ---- sampler objects (GL 3.3 / ARB_sampler_objects), names mapped as textures' ----
+        "glGenSamplers" => {
+            let n = a.i(0)?;
+            let traced = a.uints(1).unwrap_or_default();
+            let ours = g.gen_samplers(n);
+            for (t, o) in traced.iter().zip(&ours) {
+                st.names.samplers.insert(*t, *o);
+            }
+        }
+        "glDeleteSamplers" => {
+            let n = a.i(0)?;
+            let mut traced = a.uints(1).unwrap_or_default();
+            traced.truncate(n.max(0) as usize);
+            let ours: Vec<u32> = traced.iter().filter_map(|t| st.names.samplers.remove(*t)).collect();
+            if n < 0 {
+                let _ = g.gen_samplers(n);
+            } else {
+                g.delete_samplers(&ours);
+            }
+        }
+        "glIsSampler" => {
+            let s = st.names.samplers.lookup(a.u(0)?);
+            let _ = g.is_sampler(s);
+        }
+        "glBindSampler" => g.bind_sampler(a.u(0)?, st.names.samplers.lookup(a.u(1)?)),
+        "glSamplerParameteri" | "glSamplerParameterf" => {
+            let (s, pname, v) = (st.names.samplers.lookup(a.u(0)?), a.u(1)?, a.d(2)?);
+            if is_real_param(pname) {
+                g.sampler_parameter_f(s, pname, v as f32)
+            } else {
+                g.sampler_parameter_i(s, pname, v as i32)
+            }
+        }
+        "glSamplerParameteriv" => {
+            let (s, pname) = (st.names.samplers.lookup(a.u(0)?), a.u(1)?);
+            let v: Vec<i32> = a.doubles(2)?.into_iter().map(|x| x as i32).collect();
+            g.sampler_parameter_iv(s, pname, &v)
+        }
+        "glSamplerParameterfv" => {
+            let (s, pname) = (st.names.samplers.lookup(a.u(0)?), a.u(1)?);
+            let v = a.floats(2, 1)?;
+            g.sampler_parameter_fv(s, pname, &v)
+        }
+        "glGetSamplerParameteriv" => {
+            let _ = g.get_sampler_parameter_iv(st.names.samplers.lookup(a.u(0)?), a.u(1)?);
+        }
+        "glGetSamplerParameterfv" => {
+            let _ = g.get_sampler_parameter_fv(st.names.samplers.lookup(a.u(0)?), a.u(1)?);
+        }
         "glGenTextures" => {
             let n = a.i(0)?;
             let traced = a.uints(1).unwrap_or_default();
