@@ -114,6 +114,18 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
     ("glBindTexture 2D", gl::TEXTURE_BINDING_2D, |g| g.bind_texture(gl::TEXTURE_2D, 7), gl::TEXTURE_BIT),
     ("glBindTexture 3D", gl::TEXTURE_BINDING_3D, |g| g.bind_texture(gl::TEXTURE_3D, 7), gl::TEXTURE_BIT),
     ("glBindTexture rectangle", 0x84F6, |g| g.bind_texture(0x84F5, 7), gl::TEXTURE_BIT),
+    (
+        "glBindSampler",
+        gl::SAMPLER_BINDING,
+        |g| {
+            // The same name on every call (the table sets a value more than once).
+            if !g.is_sampler(1) {
+                g.gen_samplers(1);
+            }
+            g.bind_sampler(0, 1)
+        },
+        gl::TEXTURE_BIT,
+    ),
     ("glFog mode", gl::FOG_MODE, |g| g.fog_i(gl::FOG_MODE, gl::LINEAR as i32), gl::FOG_BIT),
     ("glFog density", gl::FOG_DENSITY, |g| g.fog_f(gl::FOG_DENSITY, 0.5), gl::FOG_BIT),
     ("glFog start", gl::FOG_START, |g| g.fog_f(gl::FOG_START, 2.0), gl::FOG_BIT),
