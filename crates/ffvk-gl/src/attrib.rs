@@ -166,10 +166,10 @@ fn pop<B: Backend>(ctx: &mut GlContext<B>) {
     }
     if has(gl::TEXTURE_BIT) {
         for (u, su) in ctx.textures.units.iter_mut().zip(s.units) {
-            *u = su;
+            // Sampler bindings are in no attribute group (Mesa; `samplers.rs`).
+            *u = crate::state::TexUnit { sampler: u.sampler, ..su };
         }
         ctx.textures.active = s.active;
-        crate::samplers::pop_fixup(ctx);
     }
     if has(gl::ACCUM_BUFFER_BIT) {
         ctx.raster.accum = s.raster.accum;

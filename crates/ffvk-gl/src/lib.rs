@@ -92,7 +92,7 @@ mod maprange;
 pub mod pack;
 mod rasterpos;
 mod residency;
-mod samplers;
+pub mod samplers;
 mod statemore;
 mod texstorage;
 

@@ -2,7 +2,8 @@
 //! a unit replaces the sampling state of the texture bound there (filters, wraps, LOD
 //! range and bias, border colour); base and max level, swizzle and GENERATE_MIPMAP stay the
 //! texture's, and completeness follows from the merged parameters. The per-unit binding is
-//! `TexUnit::sampler` (so glPushAttrib(TEXTURE_BIT) saves it, as Mesa does).
+//! `TexUnit::sampler`; it is in no attribute group (llvmpipe keeps it across
+//! glPopAttrib(TEXTURE_BIT), measured), so `attrib.rs` leaves it as it is.
 
 use std::collections::HashMap;
 
@@ -142,6 +143,11 @@ pub(crate) fn bind<B: Backend>(ctx: &mut GlContext<B>, unit: u32, sampler: u32) 
     }
 }
 
+/// Mesa's INT_TO_FLOAT: [-2^31, 2^31 - 1] onto [-1, 1] as (2i + 1) / (2^32 - 1).
+fn int_to_float(i: i32) -> f32 {
+    ((2.0 * f64::from(i) + 1.0) / 4294967295.0) as f32
+}
+
 fn enum_of(v: &Value) -> GLenum {
     match v {
         Value::Ints(i, _) => i.first().copied().unwrap_or(-1) as u32,
@@ -206,7 +212,7 @@ pub(crate) fn parameter<B: Backend>(ctx: &mut GlContext<B>, sampler: u32, pname:
         gl::TEXTURE_BORDER_COLOR => {
             // The scalar forms take no vector pname (Mesa: INVALID_ENUM).
             let c = match &v {
-                Value::Ints(i, true) if i.len() >= 4 => [i[0], i[1], i[2], i[3]].map(|i| i as f32 / 2147483647.0),
+                Value::Ints(i, true) if i.len() >= 4 => [i[0], i[1], i[2], i[3]].map(int_to_float),
                 Value::Floats(f, true) if f.len() >= 4 => [f[0], f[1], f[2], f[3]],
                 _ => return ctx.set_error_why(gl::INVALID_ENUM, format_args!("pname GL_TEXTURE_BORDER_COLOR")),
             };
@@ -255,7 +261,10 @@ pub(crate) fn get<B: Backend>(ctx: &mut GlContext<B>, sampler: u32, pname: GLenu
         _ => None,
     };
     if v.is_none() {
-        ctx.set_error_why(gl::INVALID_ENUM, format_args!("pname {} is not a sampler parameter", crate::debug::enum_label(pname)));
+        ctx.set_error_why(
+            gl::INVALID_ENUM,
+            format_args!("pname {} is not a sampler parameter", crate::debug::enum_label(pname)),
+        );
     }
     v
 }
@@ -282,14 +291,4 @@ pub(crate) fn merged<B: Backend>(ctx: &GlContext<B>, unit: usize, tex: &TexParam
 /// glGet(SAMPLER_BINDING): the active unit's sampler.
 pub(crate) fn get_state<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f32>> {
     (pname == gl::SAMPLER_BINDING).then(|| vec![ctx.textures.units[ctx.textures.active].sampler as f32])
-}
-
-/// glPopAttrib(TEXTURE_BIT) restores names; one deleted since the push binds 0.
-pub(crate) fn pop_fixup<B: Backend>(ctx: &mut GlContext<B>) {
-    for i in 0..ctx.textures.units.len() {
-        let s = ctx.textures.units[i].sampler;
-        if s != 0 && !ctx.textures.samplers.objects.contains_key(&s) {
-            ctx.textures.units[i].sampler = 0;
-        }
-    }
 }

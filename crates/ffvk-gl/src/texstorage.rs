@@ -172,9 +172,8 @@ fn storage_proxy<B: Backend>(
         TexTarget::Tex2D => 0,
         TexTarget::CubeMap => 1,
         TexTarget::Tex1D | TexTarget::Tex3D | TexTarget::Rect => {
-            return ctx.report(format_args!(
-                "glTexStorage of PROXY_TEXTURE_1D/3D/RECTANGLE defines no proxy levels in ffvk"
-            ));
+            return ctx
+                .report(format_args!("glTexStorage of PROXY_TEXTURE_1D/3D/RECTANGLE defines no proxy levels in ffvk"));
         }
     };
     let Some(base) = base else {

@@ -114,18 +114,6 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
     ("glBindTexture 2D", gl::TEXTURE_BINDING_2D, |g| g.bind_texture(gl::TEXTURE_2D, 7), gl::TEXTURE_BIT),
     ("glBindTexture 3D", gl::TEXTURE_BINDING_3D, |g| g.bind_texture(gl::TEXTURE_3D, 7), gl::TEXTURE_BIT),
     ("glBindTexture rectangle", 0x84F6, |g| g.bind_texture(0x84F5, 7), gl::TEXTURE_BIT),
-    (
-        "glBindSampler",
-        gl::SAMPLER_BINDING,
-        |g| {
-            // The same name on every call (the table sets a value more than once).
-            if !g.is_sampler(1) {
-                g.gen_samplers(1);
-            }
-            g.bind_sampler(0, 1)
-        },
-        gl::TEXTURE_BIT,
-    ),
     ("glFog mode", gl::FOG_MODE, |g| g.fog_i(gl::FOG_MODE, gl::LINEAR as i32), gl::FOG_BIT),
     ("glFog density", gl::FOG_DENSITY, |g| g.fog_f(gl::FOG_DENSITY, 0.5), gl::FOG_BIT),
     ("glFog start", gl::FOG_START, |g| g.fog_f(gl::FOG_START, 2.0), gl::FOG_BIT),
@@ -352,6 +340,19 @@ fn clip_planes_are_in_the_transform_group() {
     g.pop_attrib();
     assert_eq!(g.get_clip_plane(gl::CLIP_PLANE0 + 2), vec![0.0; 4]);
     assert_eq!(g.get_error(), gl::NO_ERROR);
+}
+
+/// glBindSampler: SAMPLER_BINDING (per active unit) is in no attribute group — llvmpipe
+/// keeps the binding across glPopAttrib(TEXTURE_BIT) (measured, `tests/tests/samplers.rs`).
+#[test]
+fn sampler_bindings_are_in_no_attrib_group() {
+    let mut g = GlContext::new(NullBackend);
+    let s = g.gen_samplers(1)[0];
+    g.push_attrib(gl::ALL_ATTRIB_BITS);
+    g.bind_sampler(0, s);
+    assert_eq!(get(&mut g, gl::SAMPLER_BINDING), vec![s as f32]);
+    g.pop_attrib();
+    assert_eq!(get(&mut g, gl::SAMPLER_BINDING), vec![s as f32]);
 }
 
 fn get(g: &mut GlContext<NullBackend>, pname: GLenum) -> Vec<f32> {
