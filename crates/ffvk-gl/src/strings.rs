@@ -20,6 +20,7 @@ pub const VERSION: &str = "2.1 ffvk 0.1 (fixed function, no GLSL)";
 pub const EXTENSIONS: &[&str] = &[
     "GL_ARB_map_buffer_range",
     "GL_ARB_multitexture",
+    "GL_ARB_sampler_objects",
     "GL_ARB_texture_cube_map",
     "GL_ARB_texture_rectangle",
     "GL_ARB_texture_rg",
