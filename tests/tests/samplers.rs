@@ -202,6 +202,9 @@ fn state_log(g: &mut dyn Gl, f: &dyn Fn(&mut dyn Gl, &mut Snap<'_>)) -> Vec<Stri
     log
 }
 
+/// One call on sampler `s` (or on another name).
+type Call = fn(&mut dyn Gl, u32);
+
 fn state_script(g: &mut dyn Gl, snap: &mut Snap<'_>) {
     snap(g, "initial", 0);
     let s = g.gen_samplers(2);
@@ -241,7 +244,7 @@ fn state_script(g: &mut dyn Gl, snap: &mut Snap<'_>) {
     g.sampler_parameter_fv(b, gl::TEXTURE_MAG_FILTER, &[gl::NEAREST as f32]);
     g.sampler_parameter_f(b, gl::TEXTURE_WRAP_S, gl::CLAMP_TO_EDGE as f32);
     snap(g, "vector and float forms", b);
-    let bad: [(&str, fn(&mut dyn Gl, u32)); 10] = [
+    let bad: [(&str, Call); 10] = [
         ("min filter REPEAT", |g, s| g.sampler_parameter_i(s, gl::TEXTURE_MIN_FILTER, gl::REPEAT as i32)),
         ("mag filter mipmapped", |g, s| {
             g.sampler_parameter_i(s, gl::TEXTURE_MAG_FILTER, gl::LINEAR_MIPMAP_LINEAR as i32)

@@ -91,8 +91,8 @@ pub(crate) fn gen<B: Backend>(ctx: &mut GlContext<B>, n: i32) -> Vec<u32> {
     let mut out = Vec::with_capacity(n as usize);
     let mut name = s.next_name.max(1);
     while out.len() < n as usize {
-        if !s.objects.contains_key(&name) {
-            s.objects.insert(name, Sampler::default());
+        if let std::collections::hash_map::Entry::Vacant(e) = s.objects.entry(name) {
+            e.insert(Sampler::default());
             out.push(name);
         }
         name = name.wrapping_add(1).max(1);
