@@ -179,7 +179,8 @@ fn pop<B: Backend>(ctx: &mut GlContext<B>) {
     }
     if has(gl::TEXTURE_BIT) {
         for (u, su) in ctx.textures.units.iter_mut().zip(s.units) {
-            *u = su;
+            // Sampler bindings are in no attribute group (Mesa; `samplers.rs`).
+            *u = crate::state::TexUnit { sampler: u.sampler, ..su };
         }
         // The objects bound again get their parameters of the push (deleted ones are gone).
         for &(unit, t, params) in &s.objects {

@@ -397,10 +397,11 @@ impl<B: Backend> GlContext<B> {
                 continue;
             }
             let Some(obj) = self.bound_object(i, target) else { continue };
-            let Some(mut levels) = obj.completeness() else { continue };
+            // A bound sampler object replaces the texture's sampling state (`samplers.rs`).
+            let mut params = crate::samplers::merged(self, i, &obj.params);
+            let Some(mut levels) = obj.completeness_with(&params) else { continue };
             // A depth image (stored (d, d, d, d)) expands as DEPTH_TEXTURE_MODE.
             let base_internal = obj.faces.first().and_then(|f| f.get(levels.base as usize)).copied().flatten();
-            let mut params = obj.params;
             match base_internal.and_then(|l| crate::shadow::mode_base(l.internal, &obj.params.depth)) {
                 Some(m) => levels.format = m,
                 None => params.depth.compare = false,

@@ -94,6 +94,7 @@ pub mod pack;
 mod provoking;
 mod rasterpos;
 mod residency;
+pub mod samplers;
 mod statemore;
 mod texstorage;
 

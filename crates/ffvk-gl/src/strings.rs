@@ -21,6 +21,7 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_ARB_depth_texture",
     "GL_ARB_map_buffer_range",
     "GL_ARB_multitexture",
+    "GL_ARB_sampler_objects",
     "GL_ARB_shadow",
     "GL_ARB_texture_cube_map",
     "GL_ARB_texture_rectangle",

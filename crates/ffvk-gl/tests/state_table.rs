@@ -353,6 +353,19 @@ fn clip_planes_are_in_the_transform_group() {
     assert_eq!(g.get_error(), gl::NO_ERROR);
 }
 
+/// glBindSampler: SAMPLER_BINDING (per active unit) is in no attribute group — llvmpipe
+/// keeps the binding across glPopAttrib(TEXTURE_BIT) (measured, `tests/tests/samplers.rs`).
+#[test]
+fn sampler_bindings_are_in_no_attrib_group() {
+    let mut g = GlContext::new(NullBackend);
+    let s = g.gen_samplers(1)[0];
+    g.push_attrib(gl::ALL_ATTRIB_BITS);
+    g.bind_sampler(0, s);
+    assert_eq!(get(&mut g, gl::SAMPLER_BINDING), vec![s as f32]);
+    g.pop_attrib();
+    assert_eq!(get(&mut g, gl::SAMPLER_BINDING), vec![s as f32]);
+}
+
 fn get(g: &mut GlContext<NullBackend>, pname: GLenum) -> Vec<f32> {
     let v = g.get_float_v(pname);
     assert_eq!(g.get_error(), gl::NO_ERROR, "glGet(0x{pname:04X}) is answered");
