@@ -31,7 +31,7 @@ use crate::state::{Current, UNITS};
 use crate::{GLbitfield, GLenum, Gl};
 
 /// GL_MAX_LIST_NESTING (Mesa: 64): deeper glCallList chains are ignored.
-const MAX_NESTING: u32 = 64;
+pub(crate) const MAX_NESTING: u32 = 64;
 
 /// Most commands one outermost glCallList executes, nested lists included. Nesting alone
 /// does not bound the work: 40 lists that each call the next twice run 2^40 commands. Past

@@ -167,6 +167,10 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
             one(crate::state::UNITS as f32)
         }
         gl::MAX_LIGHTS => one(crate::state::LIGHTS as f32),
+        gl::MAX_LIST_NESTING => one(crate::lists::MAX_NESTING as f32),
+        // Vulkan snaps vertices to subPixelPrecisionBits, which ffvk-gl does not see; 8 is
+        // lavapipe's value and that of the common GPUs (Vulkan's minimum is 4).
+        gl::SUBPIXEL_BITS => one(8.0),
         gl::MAX_CLIP_PLANES => one(crate::state::CLIP_PLANES as f32),
         gl::MAX_TEXTURE_LOD_BIAS => one(16.0),
         gl::MAX_RENDERBUFFER_SIZE => one(MAX_TEXTURE_SIZE as f32),
