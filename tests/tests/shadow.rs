@@ -257,3 +257,47 @@ fn depth_parameters_state_and_errors_equal_llvmpipe() {
     let theirs = run(&mut ref_gl(16, 16));
     assert_eq!(ours, theirs, "ffvk vs llvmpipe");
 }
+
+/// The comparison set on a sampler object instead of the texture (GL 3.3 table 6.18: compare
+/// mode and function are sampler state): the texture compares nothing, the bound sampler
+/// compares with each function and filters LINEAR; the control binds no sampler.
+fn sampler_compare_scene(sampler: bool) -> impl Fn(&mut dyn Gl) {
+    move |g: &mut dyn Gl| {
+        ortho_window(g, CQ * 8, CQ);
+        g.clear_color(0.2, 0.6, 0.9, 1.0);
+        g.clear(gl::COLOR_BUFFER_BIT);
+        g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
+        g.color4f(1.0, 0.7, 0.4, 1.0);
+        depth_texture(g, gl::DEPTH_COMPONENT24);
+        let s = g.gen_samplers(1)[0];
+        g.sampler_parameter_i(s, TEXTURE_COMPARE_MODE, COMPARE_R_TO_TEXTURE as i32);
+        g.sampler_parameter_i(s, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32);
+        g.sampler_parameter_i(s, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
+        if sampler {
+            g.bind_sampler(0, s);
+        }
+        for c in 0..8u32 {
+            g.sampler_parameter_i(s, TEXTURE_COMPARE_FUNC, (gl::NEVER + c) as i32);
+            let x0 = (c * CQ) as f32;
+            g.begin(gl::QUADS);
+            for (u, v) in [(0.0f32, 0.0f32), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)] {
+                g.tex_coord4f(u, v, 0.05 + 0.9 * v, 1.0);
+                g.vertex2f(x0 + u * CQ as f32, v * CQ as f32);
+            }
+            g.end();
+        }
+        g.bind_sampler(0, 0);
+    }
+}
+
+#[test]
+fn sampler_object_comparison_matches_llvmpipe() {
+    judge(
+        "shadow_sampler_compare",
+        CQ * 8,
+        CQ,
+        Tolerance::DEFAULT,
+        &sampler_compare_scene(true),
+        &sampler_compare_scene(false),
+    );
+}
