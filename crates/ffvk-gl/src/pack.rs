@@ -24,26 +24,6 @@ pub struct PackLayout {
     pub skip_images: i32,
 }
 
-/// A packed pixel type: bytes per pixel, its fields' widths as the type's name lists them
-/// (most significant first), and whether it is a _REV type (first component lowest).
-fn packed(ty: GLenum) -> Option<(usize, &'static [u32], bool)> {
-    Some(match ty {
-        gl::UNSIGNED_BYTE_3_3_2 => (1, &[3, 3, 2], false),
-        gl::UNSIGNED_BYTE_2_3_3_REV => (1, &[2, 3, 3], true),
-        gl::UNSIGNED_SHORT_5_6_5 => (2, &[5, 6, 5], false),
-        gl::UNSIGNED_SHORT_5_6_5_REV => (2, &[5, 6, 5], true),
-        gl::UNSIGNED_SHORT_4_4_4_4 => (2, &[4, 4, 4, 4], false),
-        gl::UNSIGNED_SHORT_4_4_4_4_REV => (2, &[4, 4, 4, 4], true),
-        gl::UNSIGNED_SHORT_5_5_5_1 => (2, &[5, 5, 5, 1], false),
-        gl::UNSIGNED_SHORT_1_5_5_5_REV => (2, &[1, 5, 5, 5], true),
-        gl::UNSIGNED_INT_8_8_8_8 => (4, &[8, 8, 8, 8], false),
-        gl::UNSIGNED_INT_8_8_8_8_REV => (4, &[8, 8, 8, 8], true),
-        gl::UNSIGNED_INT_10_10_10_2 => (4, &[10, 10, 10, 2], false),
-        gl::UNSIGNED_INT_2_10_10_10_REV => (4, &[2, 10, 10, 10], true),
-        _ => return None,
-    })
-}
-
 /// Components of a colour client format glGetTexImage packs.
 fn components(format: GLenum) -> Option<usize> {
     crate::pixels::format_components(format)
@@ -53,7 +33,7 @@ fn components(format: GLenum) -> Option<usize> {
 /// for the types ffvk packs: Err(INVALID_OPERATION) for a packed type whose component
 /// count differs from the format's. Unknown enums are the caller's check.
 pub fn check_packed_pair(format: GLenum, ty: GLenum) -> Result<(), GLenum> {
-    match (packed(ty), components(format)) {
+    match (crate::packed::layout(ty), components(format)) {
         (Some((_, fields, _)), Some(n))
             if fields.len() != n || !matches!(format, gl::RGB | gl::BGR | gl::RGBA | gl::BGRA) =>
         {
@@ -68,7 +48,7 @@ pub fn check_packed_pair(format: GLenum, ty: GLenum) -> Result<(), GLenum> {
 /// Bytes per pixel of `format`/`ty` (None: not a colour format/type ffvk packs).
 pub fn pixel_bytes(format: GLenum, ty: GLenum) -> Option<usize> {
     let n = components(format)?;
-    match packed(ty) {
+    match crate::packed::layout(ty) {
         Some((bytes, ..)) => Some(bytes),
         None => Some(n * crate::pixels::type_size(ty)?),
     }
@@ -163,7 +143,7 @@ pub fn pack_rgba(
     let (row, img) = strides(l, w, h, px);
     let base =
         l.skip_images.max(0) as usize * img + l.skip_rows.max(0) as usize * row + l.skip_pixels.max(0) as usize * px;
-    let layout = packed(ty);
+    let layout = crate::packed::layout(ty);
     for z in 0..d {
         for y in 0..h {
             for x in 0..w {
@@ -176,8 +156,8 @@ pub fn pack_rgba(
                         let total: u32 = fields.iter().sum();
                         let mut shift = if rev { 0 } else { total };
                         for i in 0..n {
-                            // _REV types list their fields from the last component down.
-                            let s = if rev { fields[fields.len() - 1 - i] } else { fields[i] };
+                            // `layout` lists the widths first component first, _REV types too.
+                            let s = fields[i];
                             let q = unorm(vals[i], s);
                             if rev {
                                 word |= q << shift;

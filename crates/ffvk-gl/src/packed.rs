@@ -9,7 +9,7 @@ use crate::GLenum;
 
 /// A packed type's element size in bytes, its field widths (first component first) and
 /// whether the first component sits in the least significant bits (the _REV types).
-fn layout(ty: GLenum) -> Option<(usize, &'static [u32], bool)> {
+pub(crate) fn layout(ty: GLenum) -> Option<(usize, &'static [u32], bool)> {
     Some(match ty {
         0x8032 => (1, &[3, 3, 2], false),       // UNSIGNED_BYTE_3_3_2
         0x8362 => (1, &[3, 3, 2], true),        // UNSIGNED_BYTE_2_3_3_REV
