@@ -173,7 +173,9 @@ fn pack_in(charts: &[ChartInput], scale: &[f64], opt: &PackOptions, by: Order, p
     let mut order: Vec<usize> = (0..charts.len()).collect();
     order.sort_by(|&a, &b| key(b).total_cmp(&key(a)).then(a.cmp(&b)));
     let pad = opt.padding as usize;
-    let job = Job { charts, order, angles, scale };
+    // Outlines once per chart: every attempt rasterizes them.
+    let outlines: Vec<Option<Vec<[u32; 2]>>> = charts.iter().map(|c| crate::shape::outline(c.1)).collect();
+    let job = Job { charts, order, angles, scale, outlines };
     let kmax = opt.max_aspect;
     let mut guess = (0.65 * n as f64 * n as f64 / area).sqrt();
     let mut attempts = 0;
@@ -398,6 +400,8 @@ struct Job<'a> {
     angles: Vec<f64>,
     /// Per-chart scale.
     scale: &'a [f64],
+    /// Boundary edges per chart (None: rasterize its triangles).
+    outlines: Vec<Option<Vec<[u32; 2]>>>,
 }
 
 impl Job<'_> {
@@ -428,7 +432,10 @@ impl Job<'_> {
             let mut shapes: Vec<Shape> = (0..nrot.min(2))
                 .filter_map(|q| {
                     let angle = angles[c] + q as f64 * std::f64::consts::FRAC_PI_2;
-                    Shape::new(uv, t, angle, s * scale[c], k, 4 * n)
+                    match &self.outlines[c] {
+                        Some(o) => Shape::from_outline(uv, o, angle, s * scale[c], k, 4 * n),
+                        None => Shape::new(uv, t, angle, s * scale[c], k, 4 * n),
+                    }
                 })
                 .filter(|sh| sh.w <= n)
                 .collect();

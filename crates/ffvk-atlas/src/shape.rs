@@ -21,34 +21,57 @@ impl Shape {
     /// would be wider or taller than `max` texels (it cannot fit, and a
     /// sliver at a high density must not allocate millions of rows).
     pub fn new(uv: &[[f64; 2]], tris: &[[u32; 3]], angle: f64, s: f64, k: f64, max: usize) -> Option<Shape> {
-        let (c, si) = (angle.cos(), angle.sin());
-        let mut local: Vec<[f64; 2]> =
-            uv.iter().map(|p| [s * (c * p[0] - si * p[1]), k * s * (si * p[0] + c * p[1])]).collect();
-        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-        for p in &local {
-            for d in 0..2 {
-                lo[d] = lo[d].min(p[d]);
-                hi[d] = hi[d].max(p[d]);
-            }
-        }
-        // Start a hair inside texel 0 so the extreme vertex does not touch a
-        // texel boundary and add a whole column or row of footprint.
-        for p in &mut local {
-            p[0] -= lo[0] - 1e-6;
-            p[1] -= lo[1] - 1e-6;
-        }
-        let (wf, hf) = ((hi[0] - lo[0]) + 2e-6, (hi[1] - lo[1]) + 2e-6);
-        if !(wf < max as f64 && hf < max as f64) {
-            return None;
-        }
-        let (w, h) = (wf.floor() as i64 + 1, hf.floor() as i64 + 1);
+        let (local, w, h) = place(uv, angle, s, k, max)?;
         let mut rows: Vec<Vec<(i64, i64)>> = vec![Vec::new(); h as usize];
         for t in tris {
             conservative_rows(t.map(|v| local[v as usize]), w, h, |y, a, b| rows[y as usize].push((a, b)));
         }
-        for r in &mut rows {
-            merge(r);
+        rows.iter_mut().for_each(merge);
+        Some(Shape { w: w as usize, h: h as i32, rows, local })
+    }
+
+    /// The same footprint as [`Shape::new`], rasterized from the chart's
+    /// outline (`outline`: its boundary edges, see [`outline`]) instead of
+    /// its triangles.  The texels a closed region touches in a row are those
+    /// its boundary touches plus those between boundary crossings of the
+    /// row's two grid lines (even-odd rule; the chart's map is injective), so
+    /// the cost grows with the perimeter, not with the triangles times the
+    /// rows they span (most of a probe's or a fine chart's work).
+    pub fn from_outline(uv: &[[f64; 2]], outline: &[[u32; 2]], angle: f64, s: f64, k: f64, max: usize) -> Option<Shape> {
+        let (local, w, h) = place(uv, angle, s, k, max)?;
+        let mut rows: Vec<Vec<(i64, i64)>> = vec![Vec::new(); h as usize];
+        let mut cross: Vec<(i64, f64)> = Vec::with_capacity(2 * outline.len());
+        for e in outline {
+            let (a, b) = (local[e[0] as usize], local[e[1] as usize]);
+            segment_rows(a, b, w, h, |y, x0, x1| rows[y as usize].push((x0, x1)));
+            // Crossings of the grid lines y = j, half open so that a vertex
+            // on a line counts once for the two edges through it.
+            let (lo, hi) = if a[1] <= b[1] { (a, b) } else { (b, a) };
+            let j0 = (lo[1].floor() as i64 + 1).max(0);
+            let j1 = (hi[1].floor() as i64).min(h);
+            for j in j0..=j1 {
+                let y = j as f64;
+                if lo[1] < y && y <= hi[1] {
+                    cross.push((j, lo[0] + (hi[0] - lo[0]) * (y - lo[1]) / (hi[1] - lo[1])));
+                }
+            }
         }
+        cross.sort_unstable_by(|p, q| p.0.cmp(&q.0).then(p.1.total_cmp(&q.1)));
+        let eps = 1e-7;
+        for pair in cross.chunk_by(|p, q| p.0 == q.0) {
+            for inside in pair.chunks_exact(2) {
+                let (j, x0, x1) = (inside[0].0, inside[0].1, inside[1].1);
+                let a = ((x0 - eps).floor() as i64).max(0);
+                let b = ((x1 + eps).floor() as i64).min(w - 1);
+                // Line j is the top of row j − 1 and the bottom of row j.
+                for y in [j - 1, j] {
+                    if (0..h).contains(&y) && a <= b {
+                        rows[y as usize].push((a, b));
+                    }
+                }
+            }
+        }
+        rows.iter_mut().for_each(merge);
         Some(Shape { w: w as usize, h: h as i32, rows, local })
     }
 
@@ -98,15 +121,129 @@ impl Shape {
     }
 }
 
+/// Vertex positions rotated by `angle`, scaled (`s`, `k`·`s` vertically)
+/// and moved into the footprint frame, with the footprint's width and
+/// height; None when wider or taller than `max` texels.
+fn place(uv: &[[f64; 2]], angle: f64, s: f64, k: f64, max: usize) -> Option<(Vec<[f64; 2]>, i64, i64)> {
+    let (c, si) = (angle.cos(), angle.sin());
+    let mut local: Vec<[f64; 2]> =
+        uv.iter().map(|p| [s * (c * p[0] - si * p[1]), k * s * (si * p[0] + c * p[1])]).collect();
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for p in &local {
+        for d in 0..2 {
+            lo[d] = lo[d].min(p[d]);
+            hi[d] = hi[d].max(p[d]);
+        }
+    }
+    // Start a hair inside texel 0 so the extreme vertex does not touch a
+    // texel boundary and add a whole column or row of footprint.
+    for p in &mut local {
+        p[0] -= lo[0] - 1e-6;
+        p[1] -= lo[1] - 1e-6;
+    }
+    let (wf, hf) = ((hi[0] - lo[0]) + 2e-6, (hi[1] - lo[1]) + 2e-6);
+    if !(wf < max as f64 && hf < max as f64) {
+        return None;
+    }
+    Some((local, wf.floor() as i64 + 1, hf.floor() as i64 + 1))
+}
+
+/// Conservative rows of segment a–b: per texel row y, the closed range of
+/// texels whose square touches the segment (clipped to the row's strip,
+/// with the same margins as [`conservative_rows`]).
+fn segment_rows(a: [f64; 2], b: [f64; 2], w: i64, h: i64, mut emit: impl FnMut(i64, i64, i64)) {
+    let eps = 1e-7;
+    let (lo, hi) = if a[1] <= b[1] { (a, b) } else { (b, a) };
+    let y0 = ((lo[1] - eps).floor() as i64).max(0);
+    let y1 = ((hi[1] + eps).floor() as i64).min(h - 1);
+    let dy = hi[1] - lo[1];
+    let at = |y: f64| if dy > 0.0 { lo[0] + (hi[0] - lo[0]) * ((y - lo[1]) / dy).clamp(0.0, 1.0) } else { lo[0] };
+    for y in y0..=y1 {
+        let (s0, s1) = (y as f64 - eps, y as f64 + 1.0 + eps);
+        let (xa, xb) = if dy > 0.0 { (at(s0.max(lo[1])), at(s1.min(hi[1]))) } else { (a[0], b[0]) };
+        let (x0, x1) = (xa.min(xb), xa.max(xb));
+        let a = ((x0 - eps).floor() as i64).max(0);
+        let b = ((x1 + eps).floor() as i64).min(w - 1);
+        if a <= b {
+            emit(y, a, b);
+        }
+    }
+}
+
+/// Boundary edges of a chart (chart-vertex pairs of triangle edges whose
+/// reverse is in no other triangle), for [`Shape::from_outline`].  None
+/// when an edge is used twice in one direction (not an oriented manifold
+/// chart): then the even-odd rule does not hold and the triangles are
+/// rasterized instead.
+pub fn outline(tris: &[[u32; 3]]) -> Option<Vec<[u32; 2]>> {
+    let mut edges: Vec<(u32, u32)> = tris.iter().flat_map(|t| [0, 1, 2].map(|k| (t[k], t[(k + 1) % 3]))).collect();
+    edges.sort_unstable();
+    if edges.windows(2).any(|p| p[0] == p[1]) {
+        return None;
+    }
+    let out: Vec<[u32; 2]> =
+        edges.iter().filter(|&&(a, b)| edges.binary_search(&(b, a)).is_err()).map(|&(a, b)| [a, b]).collect();
+    Some(out)
+}
+
 /// Sorts and merges overlapping or adjacent runs in place.
 fn merge(runs: &mut Vec<(i64, i64)>) {
     runs.sort_unstable();
-    let mut out: Vec<(i64, i64)> = Vec::with_capacity(runs.len());
-    for &(a, b) in runs.iter() {
-        match out.last_mut() {
-            Some(l) if a <= l.1 + 1 => l.1 = l.1.max(b),
-            _ => out.push((a, b)),
+    let mut n = 0;
+    for i in 0..runs.len() {
+        let (a, b) = runs[i];
+        if n > 0 && a <= runs[n - 1].1 + 1 {
+            runs[n - 1].1 = runs[n - 1].1.max(b);
+        } else {
+            runs[n] = (a, b);
+            n += 1;
         }
     }
-    *runs = out;
+    runs.truncate(n);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A jittered grid with a notch and a hole cut out (concave, not a
+    /// disc): the outline footprint must equal the triangle footprint at
+    /// every rotation, density and stretch (the packer's disjointness and
+    /// its quality both rest on it).
+    #[test]
+    fn outline_footprint_equals_triangle_footprint() {
+        let mut seed = 99u64;
+        let mut rnd = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let n = 12u32;
+        let uv: Vec<[f64; 2]> = (0..=n)
+            .flat_map(|j| (0..=n).map(move |i| (i, j)))
+            .map(|(i, j)| [f64::from(i), f64::from(j)])
+            .collect();
+        let uv: Vec<[f64; 2]> = uv.iter().map(|p| [p[0] + 0.3 * rnd(), p[1] + 0.3 * rnd()]).collect();
+        let id = |i: u32, j: u32| j * (n + 1) + i;
+        let mut tris = Vec::new();
+        for j in 0..n {
+            for i in 0..n {
+                let notch = i >= 4 && j >= 7;
+                let hole = (2..4).contains(&i) && (2..5).contains(&j);
+                if !notch && !hole {
+                    tris.push([id(i, j), id(i + 1, j), id(i + 1, j + 1)]);
+                    tris.push([id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
+                }
+            }
+        }
+        let o = outline(&tris).expect("oriented chart");
+        for step in 0..40 {
+            let angle = f64::from(step) * 0.37;
+            let s = 0.3 + 0.2 * f64::from(step % 9);
+            let k = if step % 3 == 0 { 1.07 } else { 1.0 };
+            let a = Shape::new(&uv, &tris, angle, s, k, 1 << 20).unwrap();
+            let b = Shape::from_outline(&uv, &o, angle, s, k, 1 << 20).unwrap();
+            assert_eq!((a.w, a.h), (b.w, b.h));
+            assert_eq!(a.rows, b.rows, "angle {angle} s {s} k {k}");
+        }
+    }
 }

@@ -230,6 +230,7 @@ def main():
     ap.add_argument("--bin", default="target/release/ffvk-atlas")
     ap.add_argument("--padding", default="0,2")
     ap.add_argument("--only", default="", help="comma-separated name substrings")
+    ap.add_argument("--skip", default="", help="comma-separated name substrings to leave out")
     ap.add_argument("--out", default="/tmp/ffvk-atlas-compare")
     ap.add_argument("--reps", type=int, default=3, help="interleaved timed runs per tool (meshes >= 1k tris)")
     ap.add_argument("--table", action="store_true", help="also print every mesh")
@@ -246,6 +247,8 @@ def main():
         return
     only = [s for s in a.only.split(",") if s]
     meshes = atlas_meshes.meshes(os.path.join(a.out, "meshes"), only)
+    skip = [s for s in a.skip.split(",") if s]
+    meshes = [(n, p) for n, p in meshes if not any(s in n for s in skip)]
     results = []
     for name, path in meshes:
         for pad in [int(p) for p in a.padding.split(",")]:
