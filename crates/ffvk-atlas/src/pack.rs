@@ -66,6 +66,7 @@ pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<P
     // full resolution.  Small meshes (packing is cheap) pack all three.
     let tris: usize = charts.iter().map(|c| c.1.len()).sum();
     let cover = |p: &Packed| p.texel_density * p.texel_density * p.aspect;
+    let outlines = outlines(charts);
     // A few small charts: the minimum rectangle is not always the
     // orientation that fits the square best (a triangle, two triangles);
     // try eight base angles (and, for several charts, the other orders).
@@ -73,38 +74,38 @@ pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<P
         let mut best: Option<Packed> = None;
         let others = if charts.len() > 1 { &[Order::Rect, Order::Long][..] } else { &[] };
         for &by in (0..TURNS).map(Order::Turned).collect::<Vec<_>>().iter().chain(others) {
-            if let Ok(p) = pack_in(charts, scale, opt, by, false) {
+            if let Ok(p) = pack_in(charts, &outlines, scale, opt, by, false) {
                 if best.as_ref().is_none_or(|b| cover(&p) > cover(b) * (1.0 + 1e-9)) {
                     best = Some(Packed { attempts: p.attempts + best.as_ref().map_or(0, |b| b.attempts), ..p });
                 }
             }
         }
-        return best.map_or_else(|| pack_in(charts, scale, opt, Order::Area, false), Ok);
+        return best.map_or_else(|| pack_in(charts, &outlines, scale, opt, Order::Area, false), Ok);
     }
     if charts.len() <= 1 || charts.len() > FEW_CHARTS {
-        return pack_in(charts, scale, opt, Order::Area, false);
+        return pack_in(charts, &outlines, scale, opt, Order::Area, false);
     }
     let orders = [Order::Area, Order::Rect, Order::Long];
     if tris <= FEW_TRIS || opt.resolution < 256 {
         let mut best: Option<Packed> = None;
         for by in orders {
-            if let Ok(p) = pack_in(charts, scale, opt, by, false) {
+            if let Ok(p) = pack_in(charts, &outlines, scale, opt, by, false) {
                 if best.as_ref().is_none_or(|b| cover(&p) > cover(b) * (1.0 + 1e-9)) {
                     best = Some(Packed { attempts: p.attempts + best.as_ref().map_or(0, |b| b.attempts), ..p });
                 }
             }
         }
-        return best.map_or_else(|| pack_in(charts, scale, opt, Order::Area, false), Ok);
+        return best.map_or_else(|| pack_in(charts, &outlines, scale, opt, Order::Area, false), Ok);
     }
     let mut pick = (Order::Area, f64::NEG_INFINITY);
     for by in orders {
-        if let Ok(p) = pack_in(charts, scale, opt, by, true) {
+        if let Ok(p) = pack_in(charts, &outlines, scale, opt, by, true) {
             if cover(&p) > pick.1 * (1.0 + 1e-9) {
                 pick = (by, cover(&p));
             }
         }
     }
-    pack_in(charts, scale, opt, pick.0, false)
+    pack_in(charts, &outlines, scale, opt, pick.0, false)
 }
 
 /// How many texels a layout of `charts` would cover, estimated by the
@@ -116,9 +117,10 @@ pub fn probe_cover(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> f
     let few = charts.len() > 1 && charts.len() <= FEW_CHARTS;
     let orders: &[Order] = if few { &[Order::Area, Order::Rect, Order::Long] } else { &[Order::Area] };
     let probe_only = opt.resolution >= 256;
+    let outlines = outlines(charts);
     orders
         .iter()
-        .filter_map(|&by| pack_in(charts, scale, opt, by, probe_only).ok())
+        .filter_map(|&by| pack_in(charts, &outlines, scale, opt, by, probe_only).ok())
         .map(|p| if probe_only { cover(&p) } else { cover(&p) / 4.0 })
         .fold(0.0, f64::max)
 }
@@ -145,7 +147,23 @@ const TURN_TRIS: usize = 256;
 /// Packs in order `by`.  `probe_only`: stops after the half-resolution
 /// search and returns no UVs, only its best cover (texel_density² · aspect,
 /// in half-resolution units, with the stretch its empty rows allow).
-fn pack_in(charts: &[ChartInput], scale: &[f64], opt: &PackOptions, by: Order, probe_only: bool) -> Result<Packed> {
+/// Boundary edges of every chart (None: rasterize its triangles), once per
+/// chart set: every attempt of every order rasterizes them.
+fn outlines(charts: &[ChartInput]) -> Vec<Outline> {
+    charts.iter().map(|c| crate::shape::outline(c.1, c.0.len())).collect()
+}
+
+/// A chart's boundary edges, if it has a proper outline.
+type Outline = Option<Vec<[u32; 2]>>;
+
+fn pack_in(
+    charts: &[ChartInput],
+    outlines: &[Outline],
+    scale: &[f64],
+    opt: &PackOptions,
+    by: Order,
+    probe_only: bool,
+) -> Result<Packed> {
     let n = opt.resolution as i64;
     if !(1..=16384).contains(&n) {
         return Err(AtlasError::InvalidOption(format!("resolution {n} not in 1..=16384")));
@@ -173,8 +191,6 @@ fn pack_in(charts: &[ChartInput], scale: &[f64], opt: &PackOptions, by: Order, p
     let mut order: Vec<usize> = (0..charts.len()).collect();
     order.sort_by(|&a, &b| key(b).total_cmp(&key(a)).then(a.cmp(&b)));
     let pad = opt.padding as usize;
-    // Outlines once per chart: every attempt rasterizes them.
-    let outlines: Vec<Option<Vec<[u32; 2]>>> = charts.iter().map(|c| crate::shape::outline(c.1)).collect();
     let job = Job { charts, order, angles, scale, outlines };
     let kmax = opt.max_aspect;
     let mut guess = (0.65 * n as f64 * n as f64 / area).sqrt();
@@ -401,7 +417,7 @@ struct Job<'a> {
     /// Per-chart scale.
     scale: &'a [f64],
     /// Boundary edges per chart (None: rasterize its triangles).
-    outlines: Vec<Option<Vec<[u32; 2]>>>,
+    outlines: &'a [Outline],
 }
 
 impl Job<'_> {

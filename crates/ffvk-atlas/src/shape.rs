@@ -170,19 +170,45 @@ fn segment_rows(a: [f64; 2], b: [f64; 2], w: i64, h: i64, mut emit: impl FnMut(i
     }
 }
 
-/// Boundary edges of a chart (chart-vertex pairs of triangle edges whose
-/// reverse is in no other triangle), for [`Shape::from_outline`].  None
-/// when an edge is used twice in one direction (not an oriented manifold
+/// Boundary edges of a chart with `nv` vertices (chart-vertex pairs of
+/// triangle edges whose reverse is in no other triangle), for
+/// [`Shape::from_outline`].  None when an edge is used twice in one
+/// direction or a vertex index is out of range (not an oriented manifold
 /// chart): then the even-odd rule does not hold and the triangles are
 /// rasterized instead.
-pub fn outline(tris: &[[u32; 3]]) -> Option<Vec<[u32; 2]>> {
-    let mut edges: Vec<(u32, u32)> = tris.iter().flat_map(|t| [0, 1, 2].map(|k| (t[k], t[(k + 1) % 3]))).collect();
-    edges.sort_unstable();
-    if edges.windows(2).any(|p| p[0] == p[1]) {
-        return None;
+pub fn outline(tris: &[[u32; 3]], nv: usize) -> Option<Vec<[u32; 2]>> {
+    // Outgoing edges bucketed by their first vertex (counting sort).
+    let mut start = vec![0u32; nv + 1];
+    for t in tris {
+        for &v in t {
+            *start.get_mut(v as usize + 1)? += 1;
+        }
     }
-    let out: Vec<[u32; 2]> =
-        edges.iter().filter(|&&(a, b)| edges.binary_search(&(b, a)).is_err()).map(|&(a, b)| [a, b]).collect();
+    for i in 0..nv {
+        start[i + 1] += start[i];
+    }
+    let mut fill = start.clone();
+    let mut to = vec![0u32; 3 * tris.len()];
+    for t in tris {
+        for k in 0..3 {
+            let a = t[k] as usize;
+            to[fill[a] as usize] = t[(k + 1) % 3];
+            fill[a] += 1;
+        }
+    }
+    let out_of = |v: u32| &to[start[v as usize] as usize..start[v as usize + 1] as usize];
+    let mut out = Vec::new();
+    for a in 0..nv as u32 {
+        let outs = out_of(a);
+        for (i, &b) in outs.iter().enumerate() {
+            if outs[..i].contains(&b) {
+                return None;
+            }
+            if !out_of(b).contains(&a) {
+                out.push([a, b]);
+            }
+        }
+    }
     Some(out)
 }
 
@@ -235,7 +261,7 @@ mod tests {
                 }
             }
         }
-        let o = outline(&tris).expect("oriented chart");
+        let o = outline(&tris, uv.len()).expect("oriented chart");
         for step in 0..40 {
             let angle = f64::from(step) * 0.37;
             let s = 0.3 + 0.2 * f64::from(step % 9);

@@ -115,10 +115,12 @@ def layout_facts(v, f, vt, ft):
             "largest_aspect": max(bw, bh) / max(min(bw, bh), 1e-12)}
 
 
-def one(a, name, path, pad):
+def one(a, name, path, pad, old=None):
     stem = os.path.join(a.out, "%s.p%d" % (name, pad))
     ours = run_ffvk(a.bin, path, stem + ".ffvk.obj", stem + ".ffvk.json", pad)
     v64, faces, vt, ft = read_obj(stem + ".ffvk.obj")
+    if old is not None:
+        return one_reusing(a, path, stem, pad, ours, old, v64, faces, vt, ft)
     v32, f32 = np.array(v64, dtype=np.float32), np.array(faces, dtype=np.uint32)
     vmap, idx, uvs, dt, natlas, xcpu = run_xatlas(v32, f32, pad)
     ot, xt = [ours["time_ms"]], [dt]
@@ -146,6 +148,27 @@ def one(a, name, path, pad):
             os.remove(stem + ext)
     return {"name": name, "pad": pad, "tris": len(faces), "ffvk": ours["metrics"], "xatlas": xm,
             "t_ffvk": med(ot), "t_xatlas": med(xt), "cpu_ffvk": med(oc), "cpu_xatlas": med(xc), "reps": reps, "xatlas_atlases": natlas, "facts": facts}
+
+
+def one_reusing(a, path, stem, pad, ours, old, v64, faces, vt, ft):
+    """Like one(), with xatlas's metrics and times taken from an earlier
+    run's result `old` (same mesh and padding): only ffvk-atlas runs, its
+    timed runs interleaved with nothing else."""
+    reps = a.reps if len(faces) >= 1000 else 1
+    ot, oc = [ours["time_ms"]], [ours.get("cpu_ms") or float("nan")]
+    for _ in range(reps - 1):
+        rep = run_ffvk(a.bin, path, stem + ".ffvk.obj", stem + ".ffvk.json", pad)
+        ot.append(rep["time_ms"])
+        oc.append(rep.get("cpu_ms") or float("nan"))
+    med = lambda xs: sorted(xs)[len(xs) // 2]
+    facts = layout_facts(v64, faces, vt, ft)
+    if not a.keep:
+        for ext in (".ffvk.obj", ".ffvk.json"):
+            os.remove(stem + ext)
+    r = dict(old)
+    r.update({"ffvk": ours["metrics"], "t_ffvk": med(ot), "cpu_ffvk": med(oc), "reps": reps, "facts": facts,
+              "xatlas_reused": True})
+    return r
 
 
 TARGETS = [
@@ -236,6 +259,8 @@ def main():
     ap.add_argument("--table", action="store_true", help="also print every mesh")
     ap.add_argument("--keep", action="store_true", help="keep the OBJ/JSON outputs")
     ap.add_argument("--summary", action="store_true", help="only reprint the summary of OUT/results.json")
+    ap.add_argument("--reuse-xatlas", default="", help="results.json of an earlier run: take xatlas's metrics and "
+                    "times from it (same meshes and paddings) and run only ffvk-atlas")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     cache = os.path.join(a.out, "results.json")
@@ -250,9 +275,14 @@ def main():
     skip = [s for s in a.skip.split(",") if s]
     meshes = [(n, p) for n, p in meshes if not any(s in n for s in skip)]
     results = []
+    old = {}
+    if a.reuse_xatlas:
+        old = {(r["name"], r["pad"]): r for r in json.load(open(a.reuse_xatlas))}
     for name, path in meshes:
         for pad in [int(p) for p in a.padding.split(",")]:
-            r = one(a, name, path, pad)
+            if old and (name, pad) not in old:
+                continue
+            r = one(a, name, path, pad, old.get((name, pad)))
             print("%-36s p%d util %.3f/%.3f l2 %.4f/%.4f linf %.2f/%.2f seam %.3f/%.3f ms %.0f/%.0f" % (
                 name, pad, r["ffvk"]["utilization"], r["xatlas"]["utilization"], r["ffvk"]["stretch_l2"],
                 r["xatlas"]["stretch_l2"], r["ffvk"]["stretch_linf"], r["xatlas"]["stretch_linf"],
