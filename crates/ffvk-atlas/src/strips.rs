@@ -189,7 +189,10 @@ fn chart_area(c: &ChartUv) -> f64 {
 /// Cuts chart `c` into `k` slabs across direction `dir` (each face goes by
 /// its lowest vertex, so the two triangles of a quad stay together and cuts
 /// run along vertex columns), then into edge-connected pieces, each keeping
-/// its UVs from `c`.
+/// its UVs from `c`.  Each cut sits where the chart is narrowest (shortest
+/// seam, in 3D) within [`CUT_WINDOW`] of a slab's length from its even
+/// position: a crescent or a cap is cut at its waist, not across its widest
+/// part.
 fn cut(
     mesh: &Mesh,
     adj: &[[Option<u32>; 3]],
@@ -204,13 +207,84 @@ fn cut(
     let lo = c.uv.iter().enumerate().map(|(v, _)| proj(v as u32)).fold(f64::INFINITY, f64::min);
     let hi = c.uv.iter().enumerate().map(|(v, _)| proj(v as u32)).fold(f64::NEG_INFINITY, f64::max);
     let step = (hi - lo) / k as f64;
-    let slab: Vec<usize> = key.iter().map(|&x| (((x - lo) / step) as usize).min(k - 1)).collect();
+    let cuts = cut_positions(mesh, adj, c, &key, lo, step, k);
+    let slab: Vec<usize> = key.iter().map(|&x| cuts.iter().filter(|&&t| x >= t).count()).collect();
     let all: Vec<usize> = (0..c.topo.faces.len()).collect();
     let parts = components(mesh, adj, c, &all, |i| slab[i], scratch);
     if parts.len() < 2 {
         return Vec::new();
     }
     parts
+}
+
+/// A cut may move this fraction of a slab's length from its even position.
+const CUT_WINDOW: f64 = 0.2;
+/// ... and does only when its seam is this much shorter than there.
+const CUT_GAIN: f64 = 0.9;
+
+/// Thresholds (faces with key ≥ t go above cut t) for `k` slabs of length
+/// `step` from `lo`: each at the shortest cut within the window around
+/// lo + i·step.  A face pair sharing an edge is cut by t when their keys lie
+/// on either side (min < t ≤ max), so the cut length is a sum of intervals,
+/// swept once over the sorted keys.
+fn cut_positions(
+    mesh: &Mesh,
+    adj: &[[Option<u32>; 3]],
+    c: &ChartUv,
+    key: &[f64],
+    lo: f64,
+    step: f64,
+    k: usize,
+) -> Vec<f64> {
+    let even: Vec<f64> = (1..k).map(|i| lo + i as f64 * step).collect();
+    let local: std::collections::HashMap<u32, usize> = c.topo.faces.iter().enumerate().map(|(i, &f)| (f, i)).collect();
+    // (key where the pair starts being cut, where it stops, length).
+    let mut open: Vec<(f64, f64)> = Vec::new();
+    let mut close: Vec<(f64, f64)> = Vec::new();
+    for (i, &f) in c.topo.faces.iter().enumerate() {
+        for (e, nb) in adj[f as usize].iter().enumerate() {
+            if let Some(&j) = nb.and_then(|n| local.get(&n)) {
+                if j > i && key[i] != key[j] {
+                    let len = mesh.edge_len(f as usize, e);
+                    open.push((key[i].min(key[j]), len));
+                    close.push((key[i].max(key[j]), len));
+                }
+            }
+        }
+    }
+    open.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+    close.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+    // Candidate thresholds: the face keys (a threshold between two keys cuts
+    // as the next key does), and the even positions.
+    let mut cand: Vec<f64> = key.to_vec();
+    cand.extend(&even);
+    cand.sort_unstable_by(f64::total_cmp);
+    cand.dedup();
+    // Cut length at each candidate t: Σ over pairs with min < t ≤ max.
+    let (mut io, mut ic, mut len) = (0, 0, 0.0);
+    let mut at: Vec<(f64, f64)> = Vec::with_capacity(cand.len());
+    for &t in &cand {
+        while io < open.len() && open[io].0 < t {
+            len += open[io].1;
+            io += 1;
+        }
+        while ic < close.len() && close[ic].0 < t {
+            len -= close[ic].1;
+            ic += 1;
+        }
+        at.push((t, len));
+    }
+    even.iter()
+        .map(|&e| {
+            let here = at.iter().find(|p| p.0 == e).map_or(f64::INFINITY, |p| p.1);
+            let w = CUT_WINDOW * step;
+            at.iter()
+                .filter(|p| (p.0 - e).abs() <= w)
+                .min_by(|a, b| a.1.total_cmp(&b.1).then((a.0 - e).abs().total_cmp(&(b.0 - e).abs())))
+                .filter(|p| p.1 < CUT_GAIN * here)
+                .map_or(e, |p| p.0)
+        })
+        .collect()
 }
 
 /// The faces `subset` (indices into `c`'s faces) of chart `c`, as charts:
