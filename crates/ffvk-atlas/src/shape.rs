@@ -37,7 +37,14 @@ impl Shape {
     /// row's two grid lines (even-odd rule; the chart's map is injective), so
     /// the cost grows with the perimeter, not with the triangles times the
     /// rows they span (most of a probe's or a fine chart's work).
-    pub fn from_outline(uv: &[[f64; 2]], outline: &[[u32; 2]], angle: f64, s: f64, k: f64, max: usize) -> Option<Shape> {
+    pub fn from_outline(
+        uv: &[[f64; 2]],
+        outline: &[[u32; 2]],
+        angle: f64,
+        s: f64,
+        k: f64,
+        max: usize,
+    ) -> Option<Shape> {
         let (local, w, h) = place(uv, angle, s, k, max)?;
         let mut rows: Vec<Vec<(i64, i64)>> = vec![Vec::new(); h as usize];
         let mut cross: Vec<(i64, f64)> = Vec::with_capacity(2 * outline.len());
@@ -244,10 +251,8 @@ mod tests {
             (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
         };
         let n = 12u32;
-        let uv: Vec<[f64; 2]> = (0..=n)
-            .flat_map(|j| (0..=n).map(move |i| (i, j)))
-            .map(|(i, j)| [f64::from(i), f64::from(j)])
-            .collect();
+        let uv: Vec<[f64; 2]> =
+            (0..=n).flat_map(|j| (0..=n).map(move |i| (i, j))).map(|(i, j)| [f64::from(i), f64::from(j)]).collect();
         let uv: Vec<[f64; 2]> = uv.iter().map(|p| [p[0] + 0.3 * rnd(), p[1] + 0.3 * rnd()]).collect();
         let id = |i: u32, j: u32| j * (n + 1) + i;
         let mut tris = Vec::new();
