@@ -146,6 +146,14 @@ impl Ctx {
         }
     }
 
+    /// Waits until the window shows every frame swapped so far (glFinish, glXWaitGL,
+    /// eglWaitGL: the pipelined present has put them on the window).
+    pub fn settle_window(&mut self) {
+        if let Some(w) = &mut self.window {
+            w.settle();
+        }
+    }
+
     /// Records `e` unless an error is already pending (GL's first error is sticky).
     pub fn record(&mut self, e: u32) {
         if self.error == gl::NO_ERROR {

@@ -18,6 +18,7 @@ use std::ffi::{c_char, c_int, c_void};
 use crate::current::{destroy, report_once, with_registry, Ctx, Slot};
 
 mod entry;
+mod rebind;
 pub(crate) mod x11;
 mod xfont;
 
@@ -240,8 +241,9 @@ unsafe fn make_current(dpy: *mut c_void, drawable: std::ffi::c_ulong, ctx: *mut 
                 }
             }
             Some(Slot::Live(c)) => {
-                if c.drawable != drawable {
-                    report_once("glXMakeCurrent: a context (share group) keeps rendering to its first drawable");
+                // SAFETY: GLX's contract: a live display and a drawable on it.
+                if c.drawable != drawable && drawable != 0 && !unsafe { rebind::move_to(c, dpy, drawable, offscreen) } {
+                    report_once("glXMakeCurrent: a context on a GPU (share group) keeps rendering to its first window");
                 }
             }
         }

@@ -25,5 +25,6 @@ pub mod report;
 mod strings;
 mod stubs;
 mod window;
+mod xpresent;
 
 pub use current::Ctx;

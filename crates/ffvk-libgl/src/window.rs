@@ -1,17 +1,33 @@
-//! A context that presents into the program's own X11 window through a Vulkan swapchain
-//! (VK_KHR_xlib_surface): what glXSwapBuffers needs.
+//! A context that presents into the program's own X11 window: what glXSwapBuffers and
+//! eglSwapBuffers on a window need.
+//!
+//! On a CPU device (lavapipe) frames are pipelined through the host (`crate::xpresent`):
+//! the swap submits the frame with a copy of the framebuffer into a host ring buffer and
+//! returns, a present thread puts the pixels on the window (MIT-SHM) when the copy lands.
+//! Otherwise (GPUs, `FFVK_PRESENT=swapchain`, or a window the host path cannot write) the
+//! frame is blitted into a Vulkan swapchain on the window (VK_KHR_xlib_surface).
 
 use std::ffi::c_void;
 use std::sync::Arc;
 
 use ffvk_vk::swapchain::{required_extensions, PresentOutcome, PresentPreference, Surface, Swapchain, WindowHandles};
 
-/// The window a GLX context draws into, and its swapchain.
+use crate::xpresent::XPresent;
+
+/// The window a context draws into, and how frames reach it.
 pub struct Window {
-    /// The swapchain (owns the surface).
-    pub chain: Swapchain,
+    /// The pipelined host present (dropped first: its thread may hold a frame copy).
+    host: Option<Host>,
+    /// The Vulkan swapchain (owns the surface) when frames do not go through the host.
+    pub chain: Option<Swapchain>,
     /// The X drawable (Window XID).
     pub drawable: std::ffi::c_ulong,
+}
+
+/// The host path: the ring of framebuffer copies and the thread that shows them.
+struct Host {
+    present: XPresent,
+    copies: ffvk_render::FrameCopies,
 }
 
 /// Why a windowed context could not be made.
@@ -23,6 +39,12 @@ pub enum WindowError {
     /// Renderer set-up failed.
     #[error(transparent)]
     Render(#[from] ffvk_render::RenderError),
+}
+
+/// Whether the user asked for the Vulkan swapchain on CPU devices too
+/// (`FFVK_PRESENT=swapchain`: the present of earlier versions, for comparisons).
+fn swapchain_forced() -> bool {
+    std::env::var("FFVK_PRESENT").is_ok_and(|v| v == "swapchain")
 }
 
 /// Creates an ffvk context of `w`×`h` whose device can present to `window` on `display`.
@@ -40,33 +62,104 @@ pub unsafe fn create(
     let validation = ffvk::Options::new(w, h).validation;
     let opts = ffvk_vk::InstanceOptions { validation, extensions: required_extensions(&handles) };
     let instance = Arc::new(ffvk_vk::Instance::new(&opts)?);
-    // SAFETY: the caller guarantees live handles for the surface's lifetime.
-    let surface = unsafe { Surface::new(&instance, handles) }?;
-    let device =
-        ffvk_vk::Device::new_with_extensions(instance, &ffvk::DeviceChoice::from_env(), &[c"VK_KHR_swapchain"])?;
-    let chain = Swapchain::new(&device, surface, (w, h), PresentPreference::Vsync)?;
+    let device = ffvk_vk::Device::new_with_extensions(
+        instance.clone(),
+        &ffvk::DeviceChoice::from_env(),
+        &[c"VK_KHR_swapchain"],
+    )?;
+    let host = if device.caps().cpu && !swapchain_forced() {
+        // SAFETY: live display (caller).
+        unsafe { host_present(display, window) }
+    } else {
+        None
+    };
+    let chain = match host {
+        Some(_) => None,
+        None => {
+            // SAFETY: the caller guarantees live handles for the surface's lifetime.
+            let surface = unsafe { Surface::new(&instance, handles) }?;
+            Some(Swapchain::new(&device, surface, (w, h), PresentPreference::Vsync)?)
+        }
+    };
     let renderer = ffvk::Renderer::new(&device, w, h)?;
-    Ok((ffvk::GlContext::new(renderer), Window { chain, drawable: window }))
+    let host = host.map(|present| Host { present, copies: ffvk_render::FrameCopies::new() });
+    Ok((ffvk::GlContext::new(renderer), Window { host, chain, drawable: window }))
 }
 
-/// glXSwapBuffers: submits the frame and presents it. A swapchain that no longer fits
-/// the window (resize) is rebuilt for `size()` (the window's size, asked after the
-/// present) and the default framebuffer resized with it.
+/// The present thread for `window`, when the screen's 24-bit TrueColor visual stores
+/// pixels as BGRX words (every little-endian server's) and the display can be reached.
+///
+/// # Safety
+/// `display` is a live Xlib `Display*`.
+unsafe fn host_present(display: *mut c_void, window: u64) -> Option<XPresent> {
+    // SAFETY: the caller's contract.
+    let vi = unsafe { crate::glx::x11::true_colour_visual(display, 0) }?;
+    if (vi.red_mask, vi.green_mask, vi.blue_mask) != (0xFF_0000, 0xFF00, 0xFF) {
+        return None;
+    }
+    // SAFETY: the caller's contract.
+    let name = unsafe { crate::glx::x11::display_name(display) }?;
+    let p = XPresent::start(&name, window)?;
+    log::info!("ffvk-libgl: window 0x{window:x}: pipelined host present ({})", if p.shm { "MIT-SHM" } else { "XPutImage" });
+    Some(p)
+}
+
+/// glXSwapBuffers: submits the frame and presents it. A window whose size changed
+/// (`size()`: its size, asked before the present and collected after it) gets a new
+/// default framebuffer of its size (and swapchain).
 pub fn present(
     gl: &mut ffvk::Context,
     win: &mut Window,
     size: impl FnOnce() -> Option<(u32, u32)>,
 ) -> Result<(), WindowError> {
     gl.flush_commands();
-    let outcome = gl.backend_mut().present(&mut win.chain)?;
+    if let Some(host) = &mut win.host {
+        let copy = host.copies.submit(gl.backend_mut())?;
+        let shown = copy.size();
+        host.present.frame(copy);
+        if let Some((w, h)) = size().filter(|&s| s != shown) {
+            if w > 0 && h > 0 {
+                gl.backend_mut().resize_framebuffer(w, h)?;
+            }
+        }
+        return Ok(());
+    }
+    let Some(chain) = win.chain.as_mut() else { return Ok(()) };
+    let outcome = gl.backend_mut().present(chain)?;
     let size = size();
-    let resized = size.is_some_and(|s| s != win.chain.extent());
+    let resized = size.is_some_and(|s| s != chain.extent());
     if matches!(outcome, PresentOutcome::Suboptimal | PresentOutcome::OutOfDate) || resized {
-        win.chain.recreate(size.unwrap_or(win.chain.extent()))?;
-        let (w, h) = win.chain.extent();
+        chain.recreate(size.unwrap_or(chain.extent()))?;
+        let (w, h) = chain.extent();
         if w > 0 && h > 0 {
             gl.backend_mut().resize_framebuffer(w, h)?;
         }
     }
     Ok(())
+}
+
+impl Window {
+    /// Waits until every frame swapped so far is on the window (glFinish, glXWaitGL,
+    /// eglWaitGL: X requests after them see the last frame).
+    pub fn settle(&mut self) {
+        if let Some(h) = &mut self.host {
+            h.present.sync();
+        }
+    }
+}
+
+/// A context moving to another window (glXMakeCurrent with a drawable other than its
+/// first): a present for `window` on the context's own device, through the host (CPU
+/// devices). None when that is not possible (a GPU context keeps its first drawable).
+///
+/// # Safety
+/// `display` is a live Xlib `Display*` and `window` a window on it, both outliving the
+/// context's use of it.
+pub unsafe fn attach(gl: &ffvk::Context, display: *mut c_void, window: u64) -> Option<Window> {
+    if !gl.backend().device().caps().cpu || swapchain_forced() {
+        return None;
+    }
+    // SAFETY: the caller's contract.
+    let present = unsafe { host_present(display, window) }?;
+    Some(Window { host: Some(Host { present, copies: ffvk_render::FrameCopies::new() }), chain: None, drawable: window })
 }

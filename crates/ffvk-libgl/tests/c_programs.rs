@@ -99,6 +99,65 @@ fn glx_window_present_and_resize() {
     compare("glx_scene: ffvk vs llvmpipe", &images[0], &images[1]);
 }
 
+/// Pipelined presentation: 12 frames of changing content swapped back to back (ffvk's
+/// swap returns before the frame is on the window). After glXWaitGL the window must show
+/// the last frame — equal to the frame read back before its swap, and to what llvmpipe's
+/// window shows.
+#[test]
+fn glx_pipelined_swaps_show_the_last_frame() {
+    let mut shown_images = Vec::new();
+    for lib in [Lib::Ffvk, Lib::Mesa] {
+        let tag = if lib == Lib::Ffvk { "ffvk" } else { "mesa" };
+        let (read, shown) =
+            (harness::out_file(&format!("frames.{tag}.ppm")), harness::out_file(&format!("frameswin.{tag}.ppm")));
+        let _ = (std::fs::remove_file(&read), std::fs::remove_file(&shown));
+        let Some(out) = harness::run_glx("glx_frames", lib, &[&read, &shown]) else { return };
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success(), "glx_frames on {tag} failed:\n{stderr}");
+        if lib == Lib::Ffvk {
+            let reported: Vec<&str> = stderr.lines().filter(|l| l.starts_with("ffvk-libgl:")).collect();
+            assert!(reported.is_empty(), "glx_frames on ffvk reported problems:\n{}", reported.join("\n"));
+        }
+        let (read, shown) = (harness::read_image(&read), harness::read_image(&shown));
+        compare(&format!("glx_frames shown vs read ({tag})"), &shown, &read);
+        shown_images.push(shown);
+    }
+    harness::assert_not_blank("glx_frames", &shown_images[1]);
+    compare("glx_frames shown: ffvk vs llvmpipe", &shown_images[0], &shown_images[1]);
+}
+
+/// One context made current on window A, then window B of another size, back on A, then a
+/// pbuffer: the default framebuffer follows each drawable (size, where swaps go); each
+/// window shows the frame read back before its swap, and every frame matches llvmpipe's.
+#[test]
+fn glx_context_moves_between_drawables() {
+    let names = ["move_b", "move_b_win", "move_a", "move_a_win", "move_pb"];
+    let mut runs = Vec::new();
+    for lib in [Lib::Ffvk, Lib::Mesa] {
+        let tag = if lib == Lib::Ffvk { "ffvk" } else { "mesa" };
+        let files: Vec<_> = names.iter().map(|n| harness::out_file(&format!("{n}.{tag}.ppm"))).collect();
+        for f in &files {
+            let _ = std::fs::remove_file(f);
+        }
+        let args: Vec<&Path> = files.iter().map(|f| f.as_path()).collect();
+        let Some(out) = harness::run_glx("glx_move", lib, &args) else { return };
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success(), "glx_move on {tag} failed:\n{stderr}");
+        if lib == Lib::Ffvk {
+            let reported: Vec<&str> = stderr.lines().filter(|l| l.starts_with("ffvk-libgl:")).collect();
+            assert!(reported.is_empty(), "glx_move on ffvk reported problems:\n{}", reported.join("\n"));
+        }
+        let images: Vec<_> = files.iter().map(|f| harness::read_image(f)).collect();
+        compare(&format!("glx_move: B shown vs read ({tag})"), &images[1], &images[0]);
+        compare(&format!("glx_move: A shown vs read ({tag})"), &images[3], &images[2]);
+        runs.push(images);
+    }
+    for (i, n) in names.iter().enumerate() {
+        harness::assert_not_blank(n, &runs[1][i]);
+        compare(&format!("glx_move {n}: ffvk vs llvmpipe"), &runs[0][i], &runs[1][i]);
+    }
+}
+
 /// Debian's glxgears (mesa-utils), unmodified, under Xvfb on ffvk's libGL with validation:
 /// it must start, animate and present frames (its own FPS report) with nothing reported.
 /// Its frames depend on wall-clock time, so they are not compared with llvmpipe's.

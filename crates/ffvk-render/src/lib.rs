@@ -14,6 +14,7 @@ mod conv;
 mod depthio;
 mod disk_cache;
 mod exec;
+mod framecopy;
 mod keys;
 mod listgeom;
 mod pipelines;
@@ -36,6 +37,7 @@ use ffvk_vk::{Device, Frames, Pipeline, PipelineLayout, Sampler, SamplerDesc, Sh
 pub use worker::UberMode;
 
 pub use disk_cache::DiskCacheStats;
+pub use framecopy::{FrameCopies, FrameCopy, COPY_SLOTS};
 pub use keys::{lower_env, PipelineKey};
 pub use target::Target;
 

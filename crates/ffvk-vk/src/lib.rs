@@ -8,6 +8,7 @@
 mod commands;
 mod device;
 mod error;
+mod fence;
 mod instance;
 mod pipeline;
 mod query;
@@ -18,6 +19,7 @@ pub use ash::vk;
 pub use commands::{DescriptorWrite, Frames, Load, Recorder, SubmitSync, MAX_PUSH_WRITES};
 pub use device::{Caps, Device, DeviceChoice, Faults};
 pub use error::{VkError, VkResult};
+pub use fence::Fence;
 pub use instance::{message_echo, set_message_echo, Instance, InstanceOptions, Message, MessageLog, Severity};
 pub use pipeline::{
     Blend, GraphicsDesc, Pipeline, PipelineCache, PipelineLayout, Sampler, SamplerDesc, ShaderModule, StencilFace,

@@ -162,11 +162,17 @@ entry! {
         TRUE
     }
     fn eglWaitGL() -> u32 {
-        crate::current::with_ctx("eglWaitGL", (), |c| ffvk::Gl::finish(&mut c.gl));
+        crate::current::with_ctx("eglWaitGL", (), |c| {
+            ffvk::Gl::finish(&mut c.gl);
+            c.settle_window();
+        });
         TRUE
     }
     fn eglWaitClient() -> u32 {
-        crate::current::with_ctx("eglWaitClient", (), |c| ffvk::Gl::finish(&mut c.gl));
+        crate::current::with_ctx("eglWaitClient", (), |c| {
+            ffvk::Gl::finish(&mut c.gl);
+            c.settle_window();
+        });
         TRUE
     }
     fn eglWaitNative(_engine: i32) -> u32 {

@@ -61,6 +61,7 @@ exports! { procs;
     glFinish() => |c| {
         c.gl.finish();
         c.update_pixmap();
+        c.settle_window();
     };
     glFlush() => |c| {
         c.gl.flush();

@@ -235,6 +235,7 @@ entry! {
         crate::current::with_ctx("glXWaitGL", (), |c| {
             ffvk::Gl::finish(&mut c.gl);
             c.update_pixmap();
+            c.settle_window();
         });
         0
     }

@@ -309,3 +309,18 @@ pub fn malloc_copy(vi: &XVisualInfo) -> *mut XVisualInfo {
     }
     p
 }
+
+/// The name of `dpy`'s display (XDisplayString), to open a second connection to it.
+///
+/// # Safety
+/// `dpy` is a live `Display*`.
+pub unsafe fn display_name(dpy: *mut c_void) -> Option<std::ffi::CString> {
+    type DisplayString = unsafe extern "C" fn(*mut c_void) -> *const std::ffi::c_char;
+    let x = xlib()?;
+    // SAFETY: Xlib's documented type; the string belongs to the display and is copied.
+    unsafe {
+        let f = *x._lib.get::<DisplayString>(b"XDisplayString\0").ok()?;
+        let s = f(dpy);
+        (!s.is_null()).then(|| std::ffi::CStr::from_ptr(s).to_owned())
+    }
+}

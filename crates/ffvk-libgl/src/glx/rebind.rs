@@ -1,0 +1,44 @@
+//! A live context made current on another drawable (glXMakeCurrent / glXMakeContextCurrent
+//! with a drawable other than the one it renders to): the default framebuffer follows the
+//! new drawable — its size, and where swaps, glFlush (pixmaps) and glFinish deliver it.
+//!
+//! One default framebuffer per context (share group): the old drawable's back buffer is
+//! not kept (GLX leaves it undefined after a swap; a program that draws each frame from
+//! a clear sees no difference). A window needs the host present (CPU devices); a context
+//! on a GPU keeps its first drawable (reported).
+
+use std::ffi::{c_ulong, c_void};
+
+use super::{x11, Offscreen};
+use crate::current::Ctx;
+
+/// Moves `c` to `drawable` (`offscreen`: a pbuffer or GLX pixmap). False when it cannot.
+///
+/// # Safety
+/// `dpy` is a live `Display*` and `drawable` a drawable on it, outliving the context's use.
+pub(super) unsafe fn move_to(c: &mut Ctx, dpy: *mut c_void, drawable: c_ulong, offscreen: Option<Offscreen>) -> bool {
+    let (size, window, pixmap) = match offscreen {
+        Some(o) => ((o.size.0.max(1), o.size.1.max(1)), None, o.pixmap.map(|p| (dpy as usize, p))),
+        None => {
+            // SAFETY: the caller's contract.
+            let Some(size) = (unsafe { x11::size(dpy, drawable) }) else { return false };
+            // SAFETY: the caller's contract.
+            let Some(win) = (unsafe { crate::window::attach(&c.gl, dpy, drawable) }) else { return false };
+            ((size.0.max(1), size.1.max(1)), Some(win), None)
+        }
+    };
+    // What the old drawable is owed: a pixmap its rendering, a window its swapped frames.
+    c.update_pixmap();
+    c.settle_window();
+    // Commands recorded so far draw into the old framebuffer, before it is replaced.
+    c.gl.flush_commands();
+    if let Err(e) = c.gl.backend_mut().resize_framebuffer(size.0, size.1) {
+        crate::current::report_once(&format!("glXMakeCurrent: a framebuffer for the new drawable: {e}"));
+        return false;
+    }
+    c.window = window;
+    c.pixmap = pixmap;
+    c.drawable = drawable;
+    c.size = size;
+    true
+}

@@ -1,0 +1,204 @@
+//! Pipelined host copies of the default framebuffer, for a windowing layer that puts the
+//! pixels on screen itself (ffvk-libgl's X11 present on CPU devices).
+//!
+//! [`FrameCopies::submit`] records the framebuffer → host-buffer copy at the end of the
+//! frame, submits it and returns at once with a [`FrameCopy`] that another thread waits
+//! on: the rendering thread goes on with the next frame while the device finishes this one
+//! and the other thread shows it. A small ring of buffers, each with its own fence, bounds
+//! how far ahead the renderer gets; nothing is allocated per frame in the steady state.
+
+use std::sync::{Arc, Condvar, Mutex};
+
+use ffvk_vk::{vk, Buffer, Fence, Range, Usage};
+
+use crate::present::flip_to_bgra;
+use crate::{RenderError, Renderer};
+
+/// Frames whose copy may be in flight at once (one being rendered into, one being shown,
+/// one waiting).
+pub const COPY_SLOTS: usize = 3;
+
+struct Slot {
+    buffer: Buffer,
+    fence: Fence,
+    /// Whether the fence was submitted and not yet reset.
+    submitted: Mutex<bool>,
+    /// Whether a [`FrameCopy`] of this slot is alive (its reader has not finished).
+    busy: Mutex<bool>,
+    freed: Condvar,
+}
+
+/// The ring of host copies of one renderer's framebuffer.
+#[derive(Default)]
+pub struct FrameCopies {
+    slots: Vec<Arc<Slot>>,
+    next: usize,
+}
+
+/// One frame's pixels on their way to the host. `Send`: the reader may be another thread.
+pub struct FrameCopy {
+    slot: Arc<Slot>,
+    size: (u32, u32),
+}
+
+impl FrameCopies {
+    /// An empty ring (buffers are made at the first frame).
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Ends the frame: submits what is recorded plus a copy of the framebuffer into the
+    /// next ring buffer, and returns without waiting for the device. Waits only when that
+    /// buffer's previous frame is still being read (the ring is full).
+    pub fn submit(&mut self, renderer: &mut Renderer) -> Result<FrameCopy, RenderError> {
+        let (w, h) = (renderer.target.width(), renderer.target.height());
+        let bytes = w as u64 * h as u64 * 4;
+        if self.slots.len() < COPY_SLOTS {
+            self.slots.push(Arc::new(Slot::new(renderer, bytes)?));
+            self.next = self.slots.len() - 1;
+        }
+        let i = self.next;
+        self.next = (self.next + 1) % COPY_SLOTS;
+        self.slots[i].reclaim()?;
+        if self.slots[i].buffer.size() < bytes {
+            // Idle (reclaimed): the old buffer can go at once.
+            self.slots[i] = Arc::new(Slot::new(renderer, bytes)?);
+        }
+        let slot = self.slots[i].clone();
+        let rec = renderer.frames.recorder()?;
+        let mut barriers = std::mem::take(&mut renderer.scratch_barriers);
+        barriers.clear();
+        renderer.target.color.transition(Range::one(0, 0), Usage::TransferSrc, &mut barriers);
+        rec.barriers(&barriers);
+        renderer.scratch_barriers = barriers;
+        // Also makes the write visible to the host.
+        rec.copy_image_to_buffer(&renderer.target.color, 0, 0, (0, 0), (w, h), &slot.buffer, 0);
+        renderer.frames.submit(Default::default())?;
+        renderer.stats.submits += 1;
+        slot.fence.signal_after_queue()?;
+        *lock(&slot.submitted) = true;
+        *lock(&slot.busy) = true;
+        Ok(FrameCopy { slot, size: (w, h) })
+    }
+}
+
+impl Drop for FrameCopies {
+    fn drop(&mut self) {
+        // A fence must not be destroyed while pending, nor a buffer the device still writes.
+        for s in &self.slots {
+            let _ = s.reclaim();
+        }
+    }
+}
+
+impl Slot {
+    fn new(renderer: &Renderer, bytes: u64) -> Result<Self, RenderError> {
+        let usage = vk::BufferUsageFlags::TRANSFER_DST;
+        Ok(Self {
+            buffer: Buffer::new(&renderer.device, "frame copy", bytes.max(4), usage, true)?,
+            fence: Fence::new(&renderer.device)?,
+            submitted: Mutex::new(false),
+            busy: Mutex::new(false),
+            freed: Condvar::new(),
+        })
+    }
+
+    /// Waits until no reader holds the slot and its copy has completed, then unsignals the
+    /// fence for the next frame.
+    fn reclaim(&self) -> Result<(), RenderError> {
+        let mut busy = lock(&self.busy);
+        while *busy {
+            busy = self.freed.wait(busy).unwrap_or_else(|e| e.into_inner());
+        }
+        drop(busy);
+        let mut submitted = lock(&self.submitted);
+        if *submitted {
+            self.fence.wait()?;
+            self.fence.reset()?;
+            *submitted = false;
+        }
+        Ok(())
+    }
+}
+
+impl FrameCopy {
+    /// The framebuffer's size when the frame ended.
+    pub fn size(&self) -> (u32, u32) {
+        self.size
+    }
+
+    /// Waits for the copy, then writes the frame into `dst` (B8G8R8A8 words, top row
+    /// first, `dw`×`dh`; a different size is sampled by nearest neighbour).
+    pub fn write_bgra(&self, dst: &mut [u8], (dw, dh): (u32, u32)) -> Result<(), RenderError> {
+        self.slot.fence.wait()?;
+        let bytes = (self.size.0 as usize) * (self.size.1 as usize) * 4;
+        let src = self.slot.buffer.mapped_ref().map(|m| &m[..bytes.min(m.len())]).unwrap_or(&[]);
+        if src.len() < bytes {
+            dst.fill(0);
+            return Ok(());
+        }
+        flip_to_bgra(src, self.size, dst, (dw, dh));
+        Ok(())
+    }
+}
+
+impl Drop for FrameCopy {
+    fn drop(&mut self) {
+        *lock(&self.slot.busy) = false;
+        self.slot.freed.notify_all();
+    }
+}
+
+/// A poisoned lock still guards plain flags: take it.
+fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ffvk_gl::cmd::{Cmd, CommandList};
+    use ffvk_gl::Backend;
+
+    /// Frames copied through the ring come back in order with their own contents while the
+    /// renderer goes on (more frames than slots, read on another thread), and a ring can
+    /// be dropped with copies never read.
+    #[test]
+    fn ring_returns_each_frame_in_order() {
+        fn assert_send<T: Send>() {}
+        assert_send::<FrameCopy>();
+        let instance = match ffvk_vk::Instance::new(&ffvk_vk::InstanceOptions::default()) {
+            Ok(i) => Arc::new(i),
+            Err(e) => return eprintln!("no Vulkan: {e}"),
+        };
+        let device = ffvk_vk::Device::new(instance, &ffvk_vk::DeviceChoice::from_env()).expect("device");
+        let mut r = Renderer::new(&device, 8, 4).expect("renderer");
+        let mut copies = FrameCopies::new();
+        let (tx, rx) = std::sync::mpsc::sync_channel::<FrameCopy>(1);
+        let reader = std::thread::spawn(move || {
+            let mut firsts = Vec::new();
+            for c in rx {
+                let mut dst = vec![0u8; 8 * 4 * 4];
+                c.write_bgra(&mut dst, c.size()).expect("copy");
+                firsts.push(dst[2]);
+            }
+            firsts
+        });
+        for n in 0..7u8 {
+            let mut list = CommandList::default();
+            list.cmds.push(Cmd::Clear {
+                color: Some([n as f32 * 30.0 / 255.0, 0.0, 0.0, 1.0]),
+                depth: None,
+                stencil: None,
+                scissor: None,
+                color_mask: [true; 4],
+            });
+            r.execute(&mut list).expect("clear");
+            tx.send(copies.submit(&mut r).expect("submit")).expect("send");
+        }
+        drop(tx);
+        let firsts = reader.join().expect("reader");
+        assert_eq!(firsts, (0..7u8).map(|n| n * 30).collect::<Vec<_>>(), "red channel of each frame, in order");
+        let _unread = copies.submit(&mut r).expect("submit");
+    }
+}
