@@ -4,13 +4,17 @@
 #   tools/bench/scripts/glxgears_bench.sh [REPS=3] [SECONDS=11] [LIBDIR=target/release/ffvk-libgl] [NAME=DIR ...]
 # Each repetition runs every libGL in turn for SECONDS (glxgears prints FPS every 5 s; the
 # first report includes start-up and is dropped); prints one line per run and the medians.
-# Extra NAME=DIR arguments add other ffvk-libgl builds (before/after comparisons).
+# Extra NAME=DIR arguments add other ffvk-libgl builds (before/after comparisons);
+# NAME=DIR,VAR=VALUE[,VAR=VALUE] runs that build with extra environment (e.g.
+# swapchain=target/release/ffvk-libgl,FFVK_PRESENT=swapchain: the earlier present path).
 set -eu
 REPS=${1:-3}
 SECS=${2:-11}
 LIB=${3:-target/release/ffvk-libgl}
 if [ $# -ge 3 ]; then shift 3; else shift $#; fi
-for d in "$LIB" $(for e in "$@"; do echo "${e#*=}"; done); do
+dir_of() { r=${1#*=}; echo "${r%%,*}"; }
+env_of() { r=${1#*=}; case $r in *,*) echo "${r#*,}" | tr ',' ' ' ;; esac; }
+for d in "$LIB" $(for e in "$@"; do dir_of "$e"; done); do
     [ -e "$d/libGL.so.1" ] || { echo "no $d/libGL.so.1"; exit 1; }
 done
 [ -e "$LIB/libGL.so.1" ] || { echo "no $LIB/libGL.so.1 (cargo build --release -p ffvk-libgl, then the symlinks of docs/LIBGL.md)"; exit 1; }
@@ -32,7 +36,8 @@ while [ $r -lt "$REPS" ]; do
     run zink LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=zink
     run ffvk LD_LIBRARY_PATH="$(abs "$LIB")" FFVK_VALIDATION=0
     for extra in "$@"; do
-        run "${extra%%=*}" LD_LIBRARY_PATH="$(abs "${extra#*=}")" FFVK_VALIDATION=0
+        # shellcheck disable=SC2046
+        run "${extra%%=*}" LD_LIBRARY_PATH="$(abs "$(dir_of "$extra")")" FFVK_VALIDATION=0 $(env_of "$extra")
     done
     run llvmpipe LIBGL_ALWAYS_SOFTWARE=1 GALLIUM_DRIVER=llvmpipe
     r=$((r + 1))
