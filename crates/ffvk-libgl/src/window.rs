@@ -100,7 +100,10 @@ unsafe fn host_present(display: *mut c_void, window: u64) -> Option<XPresent> {
     // SAFETY: the caller's contract.
     let name = unsafe { crate::glx::x11::display_name(display) }?;
     let p = XPresent::start(&name, window)?;
-    log::info!("ffvk-libgl: window 0x{window:x}: pipelined host present ({})", if p.shm { "MIT-SHM" } else { "XPutImage" });
+    log::info!(
+        "ffvk-libgl: window 0x{window:x}: pipelined host present ({})",
+        if p.shm { "MIT-SHM" } else { "XPutImage" }
+    );
     Some(p)
 }
 
@@ -161,5 +164,9 @@ pub unsafe fn attach(gl: &ffvk::Context, display: *mut c_void, window: u64) -> O
     }
     // SAFETY: the caller's contract.
     let present = unsafe { host_present(display, window) }?;
-    Some(Window { host: Some(Host { present, copies: ffvk_render::FrameCopies::new() }), chain: None, drawable: window })
+    Some(Window {
+        host: Some(Host { present, copies: ffvk_render::FrameCopies::new() }),
+        chain: None,
+        drawable: window,
+    })
 }

@@ -69,24 +69,8 @@ struct Shm {
     attach_checked: unsafe extern "C" fn(Conn, u32, u32, u8) -> Cookie,
     detach: unsafe extern "C" fn(Conn, u32) -> Cookie,
     #[allow(clippy::type_complexity)]
-    put_image: unsafe extern "C" fn(
-        Conn,
-        u32,
-        u32,
-        u16,
-        u16,
-        u16,
-        u16,
-        u16,
-        u16,
-        i16,
-        i16,
-        u8,
-        u8,
-        u8,
-        u32,
-        u32,
-    ) -> Cookie,
+    put_image:
+        unsafe extern "C" fn(Conn, u32, u32, u16, u16, u16, u16, u16, u16, i16, i16, u8, u8, u8, u32, u32) -> Cookie,
 }
 
 extern "C" {
@@ -249,8 +233,18 @@ impl Presenter {
             }
             return None;
         }
-        let mut p =
-            Self { x, conn, window, gc: 0, depth: 0, segments: Vec::new(), next: 0, plain: Vec::new(), max_bytes: 0, pending: None };
+        let mut p = Self {
+            x,
+            conn,
+            window,
+            gc: 0,
+            depth: 0,
+            segments: Vec::new(),
+            next: 0,
+            plain: Vec::new(),
+            max_bytes: 0,
+            pending: None,
+        };
         // SAFETY: live connection; replies and errors are malloc'd by XCB and freed here.
         unsafe {
             let mut err = std::ptr::null_mut();
@@ -347,8 +341,22 @@ impl Presenter {
             // SAFETY: live connection, window and GC; the segment is attached.
             seg.pending = Some(unsafe {
                 (shm.put_image)(
-                    self.conn, self.window, self.gc, w as u16, h as u16, 0, 0, w as u16, h as u16, 0, 0, self.depth, 2, 0,
-                    seg_id, 0,
+                    self.conn,
+                    self.window,
+                    self.gc,
+                    w as u16,
+                    h as u16,
+                    0,
+                    0,
+                    w as u16,
+                    h as u16,
+                    0,
+                    0,
+                    self.depth,
+                    2,
+                    0,
+                    seg_id,
+                    0,
                 );
                 (self.x.get_input_focus)(self.conn)
             });

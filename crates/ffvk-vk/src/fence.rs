@@ -37,8 +37,7 @@ impl Fence {
         }
         // SAFETY: the queue is used from the submitting thread only (caller's contract); a
         // submission without batches still signals the fence after the earlier work.
-        unsafe { self.device.raw().queue_submit2(self.device.queue(), &[], self.raw) }
-            .map_err(check("vkQueueSubmit2"))
+        unsafe { self.device.raw().queue_submit2(self.device.queue(), &[], self.raw) }.map_err(check("vkQueueSubmit2"))
     }
 
     /// Waits until the fence is signalled (it must have been submitted).
