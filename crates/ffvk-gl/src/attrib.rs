@@ -23,6 +23,8 @@ pub(crate) struct Saved {
     transform_mode: crate::enums::MatrixMode,
     viewport: ([i32; 4], [f32; 2]),
     units: Vec<crate::state::TexUnit>,
+    /// The image units beyond the fixed-function ones (their bindings are TEXTURE_BIT state).
+    extra_units: crate::imageunits::ExtraUnits,
     /// The parameters of every unit's bound objects (TEXTURE_BIT; GL 2.1 table 6.16).
     objects: Vec<(usize, crate::texture::TexTarget, crate::texture::TexParams)>,
     active: usize,
@@ -85,6 +87,7 @@ fn push<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
         transform_mode: ctx.transform.mode,
         viewport: (ctx.transform.viewport, ctx.transform.depth_range),
         units: ctx.textures.units.to_vec(),
+        extra_units: ctx.textures.extra.clone(),
         objects: bound_params(ctx),
         active: ctx.textures.active,
         list_base: ctx.lists.base,
@@ -182,6 +185,7 @@ fn pop<B: Backend>(ctx: &mut GlContext<B>) {
             // Sampler bindings are in no attribute group (Mesa; `samplers.rs`).
             *u = crate::state::TexUnit { sampler: u.sampler, ..su };
         }
+        ctx.textures.extra.restore_bindings(&s.extra_units);
         // The objects bound again get their parameters of the push (deleted ones are gone).
         for &(unit, t, params) in &s.objects {
             ctx.textures.active = unit;

@@ -92,6 +92,15 @@ pub(crate) fn set_cap<B: Backend>(ctx: &mut GlContext<B>, cap: GLenum, on: bool)
             format_args!("cap {} is not a capability", crate::debug::enum_label(cap)),
         );
     };
+    // Per-unit capabilities are fixed-function state, which the image units beyond
+    // MAX_TEXTURE_UNITS lack (`imageunits.rs`): as Mesa, texgen is INVALID_OPERATION there
+    // and the texture targets are ignored.
+    if groups(c).0 == Scope::Unit && ctx.textures.active >= UNITS {
+        if matches!(c, Capability::TextureGen(_)) {
+            crate::imageunits::fixed_unit(ctx, "glEnable/glDisable(GL_TEXTURE_GEN_x)");
+        }
+        return;
+    }
     // Redundant enables keep the current draw state (and the batch) intact.
     if get(ctx, c) == on {
         return;
@@ -116,7 +125,8 @@ fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) -> Effect 
     let color = ctx.current.color;
     let r = &mut ctx.raster;
     let l = &mut ctx.lighting;
-    let u = &mut ctx.textures.units[unit];
+    // Units from MAX_TEXTURE_UNITS on have no flags (`set_cap` refused the call).
+    let u = ctx.textures.units.get_mut(unit);
     let p = &mut r.caps.pending;
     let i = &mut r.caps.inert;
     match cap {
@@ -166,13 +176,27 @@ fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) -> Effect 
         C::Map1(m) => done(&mut r.eval.map1_on[m.index()], on),
         C::Map2(m) => done(&mut r.eval.map2_on[m.index()], on),
         // Texturing, per unit.
-        C::Texture2D => done(&mut u.enabled_2d, on),
-        C::TextureCubeMap => done(&mut u.enabled_cube, on),
-        C::TextureGen(c) => done(&mut u.texgen[coord(c)].enabled, on),
-        C::Texture1D => done(&mut u.enabled_1d, on),
-        C::Texture3D => done(&mut u.enabled_3d, on),
-        C::TextureRectangle => done(&mut u.enabled_rect, on),
+        C::Texture2D | C::TextureCubeMap | C::TextureGen(_) | C::Texture1D | C::Texture3D | C::TextureRectangle => {
+            match u.map(|u| unit_flag(u, cap)) {
+                Some(Some(flag)) => done(flag, on),
+                _ => Effect::Done,
+            }
+        }
     }
+}
+
+/// The flag of per-unit capability `cap` in unit `u` (None for the other capabilities).
+fn unit_flag(u: &mut crate::state::TexUnit, cap: Capability) -> Option<&mut bool> {
+    use Capability as C;
+    Some(match cap {
+        C::Texture2D => &mut u.enabled_2d,
+        C::TextureCubeMap => &mut u.enabled_cube,
+        C::TextureGen(c) => &mut u.texgen[coord(c)].enabled,
+        C::Texture1D => &mut u.enabled_1d,
+        C::Texture3D => &mut u.enabled_3d,
+        C::TextureRectangle => &mut u.enabled_rect,
+        _ => return None,
+    })
 }
 
 /// `cap`'s flag (per-unit capabilities on the active unit): glIsEnabled.
@@ -181,7 +205,9 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, cap: Capability) -> bool {
     let unit = ctx.textures.active;
     let r = &ctx.raster;
     let l = &ctx.lighting;
-    let u = &ctx.textures.units[unit];
+    // Units from MAX_TEXTURE_UNITS on have no flags: all off.
+    let u = ctx.textures.units.get(unit);
+    let unit_flag = |f: fn(&crate::state::TexUnit) -> bool| u.is_some_and(f);
     let p = &r.caps.pending;
     let i = &r.caps.inert;
     match cap {
@@ -222,12 +248,12 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, cap: Capability) -> bool {
         C::AutoNormal => r.eval.auto_normal,
         C::Map1(m) => r.eval.map1_on[m.index()],
         C::Map2(m) => r.eval.map2_on[m.index()],
-        C::Texture2D => u.enabled_2d,
-        C::TextureCubeMap => u.enabled_cube,
-        C::TextureGen(c) => u.texgen[coord(c)].enabled,
-        C::Texture1D => u.enabled_1d,
-        C::Texture3D => u.enabled_3d,
-        C::TextureRectangle => u.enabled_rect,
+        C::Texture2D => unit_flag(|u| u.enabled_2d),
+        C::TextureCubeMap => unit_flag(|u| u.enabled_cube),
+        C::TextureGen(c) => u.is_some_and(|u| u.texgen[coord(c)].enabled),
+        C::Texture1D => unit_flag(|u| u.enabled_1d),
+        C::Texture3D => unit_flag(|u| u.enabled_3d),
+        C::TextureRectangle => unit_flag(|u| u.enabled_rect),
     }
 }
 

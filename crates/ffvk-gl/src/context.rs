@@ -355,30 +355,31 @@ impl<B: Backend> GlContext<B> {
         self.backend_result(r);
     }
 
-    /// The matrix stack selected by glMatrixMode (texture: the active unit's).
-    pub(crate) fn stack(&mut self) -> &mut crate::matrix::Stack {
-        match self.transform.mode {
+    /// The matrix stack selected by glMatrixMode (texture: the active unit's). None, with
+    /// INVALID_OPERATION, for the texture matrix of an image unit without coordinates
+    /// (GL 2.1 §2.11.2; `imageunits.rs`).
+    #[track_caller]
+    pub(crate) fn stack(&mut self) -> Option<&mut crate::matrix::Stack> {
+        Some(match self.transform.mode {
             MatrixMode::Projection => &mut self.transform.projection,
-            MatrixMode::Texture => &mut self.transform.texture[self.textures.active],
+            MatrixMode::Texture => {
+                let unit = crate::imageunits::fixed_unit(self, "the texture matrix")?;
+                &mut self.transform.texture[unit]
+            }
             MatrixMode::Modelview => &mut self.transform.modelview,
-        }
+        })
     }
 
     /// The texture object a unit has bound to `target`.
     pub(crate) fn bound_object(&self, unit: usize, target: TexTarget) -> Option<&TextureObject> {
-        let u = &self.textures.units[unit];
-        let name = match target {
-            TexTarget::Tex1D if u.bound_1d == 0 => return self.textures.default_1d.as_ref(),
-            TexTarget::Tex1D => u.bound_1d,
-            TexTarget::Tex2D => u.bound_2d,
-            TexTarget::CubeMap if u.bound_cube == 0 => return self.textures.default_cube.as_ref(),
-            TexTarget::CubeMap => u.bound_cube,
-            TexTarget::Tex3D if u.bound_3d == 0 => return self.textures.default_3d.as_ref(),
-            TexTarget::Tex3D => u.bound_3d,
-            TexTarget::Rect if u.bound_rect == 0 => return self.textures.default_rect.as_ref(),
-            TexTarget::Rect => u.bound_rect,
-        };
-        self.textures.objects.get(&name)
+        let tex = &self.textures;
+        match (target, crate::imageunits::binding(tex, unit, target)) {
+            (TexTarget::Tex1D, 0) => tex.default_1d.as_ref(),
+            (TexTarget::CubeMap, 0) => tex.default_cube.as_ref(),
+            (TexTarget::Tex3D, 0) => tex.default_3d.as_ref(),
+            (TexTarget::Rect, 0) => tex.default_rect.as_ref(),
+            (_, name) => tex.objects.get(&name),
+        }
     }
 
     /// Resolves a unit as Mesa does: the highest enabled *complete* target wins.

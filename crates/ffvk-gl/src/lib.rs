@@ -98,6 +98,10 @@ pub mod samplers;
 mod statemore;
 mod texstorage;
 
+// GL 2.0's limits and the texture image units beyond the fixed-function ones.
+pub mod imageunits;
+pub mod limits;
+
 pub use api::{ArrayData, GLbitfield, GLenum, Gl};
 pub use context::{Backend, BackendError, DepthStencilAspect, GlContext, NullBackend};
 pub use debug::{enum_name, error_name, DebugMessage, DebugSeverity, DebugSource, DebugType};

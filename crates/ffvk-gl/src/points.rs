@@ -157,12 +157,13 @@ pub(crate) fn tex_env<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum, value: 
             format_args!("pname {} with target GL_POINT_SPRITE", crate::debug::enum_label(pname)),
         );
     }
+    // Coordinate replacement is per coordinate set (Mesa checks the unit first).
+    let Some(unit) = crate::imageunits::fixed_unit(ctx, "glTexEnv(GL_COORD_REPLACE)") else { return };
     let on = match value {
         v if v == gl::TRUE as f32 => true,
         v if v == gl::FALSE as f32 => false,
         v => return ctx.set_error_why(gl::INVALID_VALUE, format_args!("GL_COORD_REPLACE {v} is not a boolean")),
     };
-    let unit = ctx.textures.active;
     if ctx.raster.points.coord_replace[unit] != on {
         ctx.raster.points.coord_replace[unit] = on;
         ctx.dirty();

@@ -8,7 +8,7 @@ use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::enums::{Capability, ClientArray};
 use crate::matrix::{MODELVIEW_DEPTH, PROJECTION_DEPTH, TEXTURE_DEPTH};
-use crate::texture::{MAX_CUBE_SIZE, MAX_TEXTURE_SIZE};
+use crate::texture::{TexTarget, MAX_CUBE_SIZE, MAX_TEXTURE_SIZE};
 use crate::GLenum;
 
 /// Largest point size (llvmpipe's; lavapipe's pointSizeRange is [0, 255]).
@@ -41,6 +41,12 @@ pub(crate) fn is_enabled<B: Backend>(ctx: &mut GlContext<B>, cap: GLenum) -> boo
     if ctx.in_begin() {
         return false;
     }
+    // Texgen is coordinate-set state: Mesa's INVALID_OPERATION on the image units beyond.
+    if (gl::TEXTURE_GEN_S..=gl::TEXTURE_GEN_Q).contains(&cap)
+        && crate::imageunits::fixed_unit(ctx, "glIsEnabled(GL_TEXTURE_GEN_x)").is_none()
+    {
+        return false;
+    }
     enabled_state(ctx, cap).unwrap_or_else(|| {
         ctx.set_error_why(gl::INVALID_ENUM, format_args!("cap {} is not a capability", crate::debug::enum_label(cap)));
         false
@@ -49,7 +55,7 @@ pub(crate) fn is_enabled<B: Backend>(ctx: &mut GlContext<B>, cap: GLenum) -> boo
 
 /// glGetIntegerv: [`get`]'s values converted as GL 2.1 §6.1.2 specifies.
 pub(crate) fn get_integer_v<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum) -> Vec<i32> {
-    if ctx.in_begin() {
+    if ctx.in_begin() || !coord_state_ok(ctx, pname) {
         return Vec::new();
     }
     if let Some(v) = crate::index::get_int(ctx, pname) {
@@ -69,13 +75,20 @@ pub(crate) fn get_integer_v<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum) -
 
 /// glGetFloatv.
 pub(crate) fn get_float_v<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum) -> Vec<f32> {
-    if ctx.in_begin() {
+    if ctx.in_begin() || !coord_state_ok(ctx, pname) {
         return Vec::new();
     }
     get(ctx, pname).unwrap_or_else(|| {
         unknown_pname(ctx, pname);
         Vec::new()
     })
+}
+
+/// False (with Mesa's INVALID_OPERATION) for a glGet of a coordinate set's state while the
+/// active unit is an image unit without one (`imageunits.rs`).
+#[track_caller]
+fn coord_state_ok<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum) -> bool {
+    !crate::imageunits::is_coord_state(pname) || crate::imageunits::fixed_unit(ctx, "glGet").is_some()
 }
 
 #[track_caller]
@@ -149,23 +162,23 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::DEPTH_RANGE => Some(t.depth_range.to_vec()),
         gl::MODELVIEW_MATRIX => Some(t.modelview.top().to_cols_array().to_vec()),
         gl::PROJECTION_MATRIX => Some(t.projection.top().to_cols_array().to_vec()),
-        gl::TEXTURE_MATRIX => Some(t.texture[unit].top().to_cols_array().to_vec()),
+        // Coordinate-set state: `get_*_v` refused image units beyond them.
+        gl::TEXTURE_MATRIX => t.texture.get(unit).map(|s| s.top().to_cols_array().to_vec()),
         gl::MATRIX_MODE => one(t.mode.gl() as f32),
         gl::MODELVIEW_STACK_DEPTH => one(t.modelview.depth() as f32),
         gl::PROJECTION_STACK_DEPTH => one(t.projection.depth() as f32),
-        gl::TEXTURE_STACK_DEPTH => one(t.texture[unit].depth() as f32),
+        gl::TEXTURE_STACK_DEPTH => t.texture.get(unit).map(|s| vec![s.depth() as f32]),
         gl::MAX_MODELVIEW_STACK_DEPTH => one(MODELVIEW_DEPTH as f32),
         gl::MAX_PROJECTION_STACK_DEPTH => one(PROJECTION_DEPTH as f32),
         gl::MAX_TEXTURE_STACK_DEPTH => one(TEXTURE_DEPTH as f32),
         gl::MAX_TEXTURE_SIZE => one(MAX_TEXTURE_SIZE as f32),
         gl::MAX_VIEWPORT_DIMS => Some(vec![crate::raster::MAX_VIEWPORT as f32; 2]),
         gl::MAX_CUBE_MAP_TEXTURE_SIZE => one(MAX_CUBE_SIZE as f32),
-        gl::MAX_TEXTURE_UNITS => one(crate::state::UNITS as f32),
-        // No programmable stages: every unit is a fixed-function one with its own
-        // coordinates, so glActiveTexture and glClientActiveTexture take the same range.
-        gl::MAX_TEXTURE_COORDS | gl::MAX_TEXTURE_IMAGE_UNITS | gl::MAX_COMBINED_TEXTURE_IMAGE_UNITS => {
-            one(crate::state::UNITS as f32)
-        }
+        gl::MAX_TEXTURE_UNITS
+        | gl::MAX_TEXTURE_COORDS
+        | gl::MAX_TEXTURE_IMAGE_UNITS
+        | gl::MAX_COMBINED_TEXTURE_IMAGE_UNITS
+        | gl::MAX_VERTEX_TEXTURE_IMAGE_UNITS => crate::imageunits::get_limit(pname),
         gl::MAX_LIGHTS => one(crate::state::LIGHTS as f32),
         gl::MAX_LIST_NESTING => one(crate::lists::MAX_NESTING as f32),
         // Vulkan snaps vertices to subPixelPrecisionBits, which ffvk-gl does not see; 8 is
@@ -187,7 +200,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::CURRENT_COLOR => Some(ctx.current.color.to_vec()),
         gl::CURRENT_NORMAL => Some(ctx.current.normal.to_vec()),
         gl::EDGE_FLAG => one(b(ctx.current.edge_flag)),
-        gl::CURRENT_TEXTURE_COORDS => Some(ctx.current.tex[unit].to_vec()),
+        gl::CURRENT_TEXTURE_COORDS => ctx.current.tex.get(unit).map(|c| c.to_vec()),
         gl::COLOR_CLEAR_VALUE => Some(r.clear_color.to_vec()),
         gl::DEPTH_CLEAR_VALUE => one(r.clear_depth),
         gl::DEPTH_FUNC => one(r.fixed.depth_func.gl() as f32),
@@ -204,9 +217,9 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::ALPHA_TEST_REF => one(r.alpha_ref),
         gl::SCISSOR_BOX => Some(r.scissor.iter().map(|&v| v as f32).collect()),
         gl::POINT_SIZE => one(r.point_size),
-        gl::TEXTURE_BINDING_1D => one(tex.units[unit].bound_1d as f32),
-        gl::TEXTURE_BINDING_2D => one(tex.units[unit].bound_2d as f32),
-        gl::TEXTURE_BINDING_CUBE_MAP => one(tex.units[unit].bound_cube as f32),
+        gl::TEXTURE_BINDING_1D => one(crate::imageunits::binding(tex, unit, TexTarget::Tex1D) as f32),
+        gl::TEXTURE_BINDING_2D => one(crate::imageunits::binding(tex, unit, TexTarget::Tex2D) as f32),
+        gl::TEXTURE_BINDING_CUBE_MAP => one(crate::imageunits::binding(tex, unit, TexTarget::CubeMap) as f32),
         gl::TEXTURE_BINDING_3D
         | gl::MAX_3D_TEXTURE_SIZE
         | gl::UNPACK_IMAGE_HEIGHT
@@ -283,6 +296,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
             .or_else(|| crate::statemore::get(ctx, pname))
             .or_else(|| crate::compressed::get(pname))
             .or_else(|| crate::pixelmap::get_state(ctx, pname))
+            .or_else(|| crate::limits::get(pname))
             .or_else(|| enabled_state(ctx, pname).map(|v| vec![b(v)])),
     }
 }

@@ -46,7 +46,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::CURRENT_RASTER_POSITION => Some(vec![rp.window[0], rp.window[1], rp.window[2], rp.w]),
         gl::CURRENT_RASTER_POSITION_VALID => Some(vec![rp.valid as u32 as f32]),
         gl::CURRENT_RASTER_COLOR => Some(rp.color.to_vec()),
-        gl::CURRENT_RASTER_TEXTURE_COORDS => Some(rp.tex[ctx.textures.active].to_vec()),
+        gl::CURRENT_RASTER_TEXTURE_COORDS => rp.tex.get(ctx.textures.active).map(|c| c.to_vec()),
         gl::CURRENT_RASTER_DISTANCE => Some(vec![rp.distance]),
         // RGBA mode: Mesa never updates the raster index from its initial 1.
         gl::CURRENT_RASTER_INDEX => Some(vec![1.0]),

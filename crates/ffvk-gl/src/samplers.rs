@@ -115,6 +115,7 @@ pub(crate) fn delete<B: Backend>(ctx: &mut GlContext<B>, names: &[u32]) {
                 changed = true;
             }
         }
+        ctx.textures.extra.unbind_sampler(name);
     }
     if changed {
         ctx.dirty();
@@ -131,15 +132,20 @@ pub(crate) fn bind<B: Backend>(ctx: &mut GlContext<B>, unit: u32, sampler: u32) 
     if ctx.record(|| SamplerOp::Bind(unit, sampler).into()) {
         return;
     }
-    let Some(u) = ctx.textures.units.get(unit as usize) else {
+    // Every image unit takes a sampler (`imageunits.rs`).
+    let unit = unit as usize;
+    if unit >= crate::imageunits::COMBINED_UNITS {
         return ctx.set_error_why(gl::INVALID_VALUE, format_args!("unit {unit}"));
-    };
+    }
     if sampler != 0 && !is(ctx, sampler) {
         return ctx.set_error_why(gl::INVALID_OPERATION, format_args!("sampler {sampler} is not a sampler object"));
     }
-    if u.sampler != sampler {
-        ctx.textures.units[unit as usize].sampler = sampler;
-        ctx.dirty();
+    if crate::imageunits::sampler(&ctx.textures, unit) != sampler {
+        crate::imageunits::set_sampler(&mut ctx.textures, unit, sampler);
+        // Only the fixed-function units are drawn with.
+        if unit < crate::imageunits::FIXED_UNITS {
+            ctx.dirty();
+        }
     }
 }
 
@@ -273,7 +279,7 @@ pub(crate) fn get<B: Backend>(ctx: &mut GlContext<B>, sampler: u32, pname: GLenu
 /// the sampler bound to the unit (base/max level, swizzle and GENERATE_MIPMAP stay the
 /// texture's).
 pub(crate) fn merged<B: Backend>(ctx: &GlContext<B>, unit: usize, tex: &TexParams) -> TexParams {
-    let name = ctx.textures.units[unit].sampler;
+    let name = crate::imageunits::sampler(&ctx.textures, unit);
     let Some(s) = (name != 0).then(|| ctx.textures.samplers.objects.get(&name)).flatten() else { return *tex };
     let p = &s.params;
     TexParams {
@@ -296,5 +302,5 @@ pub(crate) fn merged<B: Backend>(ctx: &GlContext<B>, unit: usize, tex: &TexParam
 
 /// glGet(SAMPLER_BINDING): the active unit's sampler.
 pub(crate) fn get_state<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f32>> {
-    (pname == gl::SAMPLER_BINDING).then(|| vec![ctx.textures.units[ctx.textures.active].sampler as f32])
+    (pname == gl::SAMPLER_BINDING).then(|| vec![crate::imageunits::sampler(&ctx.textures, ctx.textures.active) as f32])
 }

@@ -27,6 +27,7 @@ pub struct PrivateState {
     select: crate::select::SelectState,
     units: [TexUnit; UNITS],
     active_unit: usize,
+    extra_units: crate::imageunits::ExtraUnits,
     tex_unpack: crate::pixels::PixelStore,
     tex_pack: crate::pixels::PixelStore,
     images: crate::tex3d::ImageStore,
@@ -71,6 +72,7 @@ impl PrivateState {
             select: Default::default(),
             units: Default::default(),
             active_unit: 0,
+            extra_units: Default::default(),
             tex_unpack: Default::default(),
             tex_pack: Default::default(),
             images: Default::default(),
@@ -100,6 +102,7 @@ impl<B: Backend> GlContext<B> {
         swap(&mut self.select, &mut other.select);
         swap(&mut self.textures.units, &mut other.units);
         swap(&mut self.textures.active, &mut other.active_unit);
+        swap(&mut self.textures.extra, &mut other.extra_units);
         swap(&mut self.textures.unpack, &mut other.tex_unpack);
         swap(&mut self.textures.pack, &mut other.tex_pack);
         swap(&mut self.textures.images, &mut other.images);

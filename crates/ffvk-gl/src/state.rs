@@ -532,8 +532,11 @@ pub struct Textures {
     pub images: crate::tex3d::ImageStore,
     /// Units.
     pub units: [TexUnit; UNITS],
-    /// glActiveTexture index.
+    /// glActiveTexture index (below `imageunits::COMBINED_UNITS`; from `UNITS` on, an image
+    /// unit without fixed-function state).
     pub active: usize,
+    /// The image units beyond the fixed-function ones (`imageunits.rs`).
+    pub extra: crate::imageunits::ExtraUnits,
     /// Next backend id.
     pub next_id: u64,
     /// Next name glGenTextures hands out.

@@ -103,7 +103,7 @@ pub(crate) fn pixel_store<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum, par
 pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f32>> {
     let t = &ctx.textures;
     let v = match pname {
-        gl::TEXTURE_BINDING_3D => t.units[t.active].bound_3d as f32,
+        gl::TEXTURE_BINDING_3D => crate::imageunits::binding(t, t.active, TexTarget::Tex3D) as f32,
         gl::MAX_3D_TEXTURE_SIZE => MAX_3D_TEXTURE_SIZE as f32,
         gl::UNPACK_IMAGE_HEIGHT => t.images.unpack_image_height as f32,
         gl::UNPACK_SKIP_IMAGES => t.images.unpack_skip_images as f32,

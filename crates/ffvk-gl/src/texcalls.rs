@@ -57,6 +57,7 @@ pub(crate) fn delete_textures<B: Backend>(ctx: &mut GlContext<B>, names: &[u32])
         let Some(obj) = ctx.textures.objects.remove(&name) else { continue };
         crate::fbo::detach_texture(ctx, name);
         crate::depthtex::delete(ctx, name);
+        ctx.textures.extra.unbind_texture(name);
         for u in ctx.textures.units.iter_mut() {
             if u.bound_1d == name {
                 u.bound_1d = 0;
@@ -104,44 +105,30 @@ pub(crate) fn bind_texture<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, n
             _ => obj.set_target(t),
         }
     }
-    let u = &mut ctx.textures.units[ctx.textures.active];
-    match t {
-        TexTarget::Tex1D => u.bound_1d = name,
-        TexTarget::Tex2D => u.bound_2d = name,
-        TexTarget::CubeMap => u.bound_cube = name,
-        TexTarget::Tex3D => u.bound_3d = name,
-        TexTarget::Rect => u.bound_rect = name,
+    let unit = ctx.textures.active;
+    crate::imageunits::set_binding(&mut ctx.textures, unit, t, name);
+    // Only the fixed-function units are drawn with.
+    if unit < crate::imageunits::FIXED_UNITS {
+        ctx.dirty();
     }
-    ctx.dirty();
 }
 
 /// The object bound to `t` on the active unit (mutable).
 pub(crate) fn active_object<B: Backend>(ctx: &mut GlContext<B>, t: TexTarget) -> Option<&mut TextureObject> {
-    let u = &ctx.textures.units[ctx.textures.active];
-    let name = match t {
-        TexTarget::Tex1D if u.bound_1d == 0 => return ctx.textures.default_1d.as_mut(),
-        TexTarget::Tex1D => u.bound_1d,
-        TexTarget::Tex2D => u.bound_2d,
-        TexTarget::CubeMap if u.bound_cube == 0 => return ctx.textures.default_cube.as_mut(),
-        TexTarget::CubeMap => u.bound_cube,
-        TexTarget::Tex3D if u.bound_3d == 0 => return ctx.textures.default_3d.as_mut(),
-        TexTarget::Tex3D => u.bound_3d,
-        TexTarget::Rect if u.bound_rect == 0 => return ctx.textures.default_rect.as_mut(),
-        TexTarget::Rect => u.bound_rect,
-    };
-    ctx.textures.objects.get_mut(&name)
+    let name = bound_name(ctx, t);
+    let tex = &mut ctx.textures;
+    match t {
+        TexTarget::Tex1D if name == 0 => tex.default_1d.as_mut(),
+        TexTarget::CubeMap if name == 0 => tex.default_cube.as_mut(),
+        TexTarget::Tex3D if name == 0 => tex.default_3d.as_mut(),
+        TexTarget::Rect if name == 0 => tex.default_rect.as_mut(),
+        _ => tex.objects.get_mut(&name),
+    }
 }
 
 /// GL name of the texture bound to `t` on the active unit (0: the default object).
 pub(crate) fn bound_name<B: Backend>(ctx: &GlContext<B>, t: TexTarget) -> u32 {
-    let u = &ctx.textures.units[ctx.textures.active];
-    match t {
-        TexTarget::Tex1D => u.bound_1d,
-        TexTarget::Tex2D => u.bound_2d,
-        TexTarget::CubeMap => u.bound_cube,
-        TexTarget::Tex3D => u.bound_3d,
-        TexTarget::Rect => u.bound_rect,
-    }
+    crate::imageunits::binding(&ctx.textures, ctx.textures.active, t)
 }
 
 /// glPixelStorei.
@@ -635,8 +622,10 @@ pub(crate) fn active_texture<B: Backend>(ctx: &mut GlContext<B>, unit: GLenum) {
     if ctx.in_begin() {
         return;
     }
+    // Every image unit (GL 2.0): units from MAX_TEXTURE_COORDS on have no fixed-function
+    // state (`imageunits.rs`).
     let i = unit.wrapping_sub(gl::TEXTURE0) as usize;
-    if i >= crate::state::UNITS {
+    if i >= crate::imageunits::COMBINED_UNITS {
         return ctx.set_error(gl::INVALID_ENUM);
     }
     ctx.textures.active = i;

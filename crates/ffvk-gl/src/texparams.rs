@@ -164,6 +164,9 @@ pub(crate) fn tex_env<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, pname:
     if target == crate::points::POINT_SPRITE {
         return crate::points::tex_env(ctx, pname, first);
     }
+    if ctx.textures.active >= crate::imageunits::FIXED_UNITS {
+        return crate::imageunits::tex_env(ctx, target, pname, first);
+    }
     let before = ctx.textures.units[ctx.textures.active].clone();
     let unit = &mut ctx.textures.units[ctx.textures.active];
     // GL_COMBINE's pnames first; `None` = not a combiner pname.
@@ -219,7 +222,14 @@ pub(crate) fn get_tex_env<B: Backend>(
     if ctx.in_begin() {
         return None;
     }
-    let v = crate::combine::get(&ctx.textures.units[ctx.textures.active], target, pname);
+    if (target, pname) == (crate::points::POINT_SPRITE, crate::points::COORD_REPLACE) {
+        let unit = crate::imageunits::fixed_unit(ctx, "glGetTexEnv(GL_COORD_REPLACE)")?;
+        return Some(crate::combine::EnvValue::Enum(ctx.raster.points.coord_replace[unit] as GLenum));
+    }
+    let Some(unit) = ctx.textures.units.get(ctx.textures.active) else {
+        return crate::imageunits::get_tex_env(ctx, target, pname);
+    };
+    let v = crate::combine::get(unit, target, pname);
     if v.is_none() {
         ctx.set_error_why(
             gl::INVALID_ENUM,
@@ -234,7 +244,7 @@ pub(crate) fn tex_gen<B: Backend>(ctx: &mut GlContext<B>, coord: GLenum, pname: 
     if ctx.record(|| crate::lists::ListOp::TexGen(coord, pname, p.to_vec(), int)) {
         return;
     }
-    if ctx.in_begin() {
+    if ctx.in_begin() || crate::imageunits::fixed_unit(ctx, "glTexGen").is_none() {
         return;
     }
     let c = match coord {
@@ -328,6 +338,7 @@ pub(crate) fn get_tex_gen<B: Backend>(ctx: &mut GlContext<B>, coord: GLenum, pna
     if ctx.in_begin() {
         return None;
     }
+    let unit = crate::imageunits::fixed_unit(ctx, "glGetTexGen")?;
     let c = match coord {
         gl::S => 0,
         gl::T => 1,
@@ -338,7 +349,7 @@ pub(crate) fn get_tex_gen<B: Backend>(ctx: &mut GlContext<B>, coord: GLenum, pna
             return None;
         }
     };
-    let g = ctx.textures.units[ctx.textures.active].texgen[c];
+    let g = ctx.textures.units[unit].texgen[c];
     let v = match pname {
         gl::TEXTURE_GEN_MODE => Some(Queried::Ints(vec![g.mode.gl() as i32])),
         gl::OBJECT_PLANE => Some(Queried::Floats(g.object_plane.to_array().to_vec())),

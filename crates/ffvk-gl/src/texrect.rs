@@ -7,7 +7,7 @@
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::enums::{MinFilter, Wrap};
-use crate::texture::{TexParams, MAX_TEXTURE_SIZE};
+use crate::texture::{TexParams, TexTarget, MAX_TEXTURE_SIZE};
 use crate::GLenum;
 
 /// GL_TEXTURE_BINDING_RECTANGLE.
@@ -50,7 +50,7 @@ pub(crate) fn param_error(pname: GLenum, e: GLenum, first: f32) -> Option<GLenum
 pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f32>> {
     let t = &ctx.textures;
     let v = match pname {
-        TEXTURE_BINDING_RECTANGLE => t.units[t.active].bound_rect as f32,
+        TEXTURE_BINDING_RECTANGLE => crate::imageunits::binding(t, t.active, TexTarget::Rect) as f32,
         MAX_RECTANGLE_TEXTURE_SIZE => MAX_RECT_SIZE as f32,
         _ => return None,
     };

@@ -30,8 +30,10 @@ pub(crate) fn load_identity<B: Backend>(ctx: &mut GlContext<B>) {
     if ctx.in_begin() {
         return;
     }
-    ctx.stack().set(Mat4::IDENTITY);
-    ctx.dirty();
+    if let Some(s) = ctx.stack() {
+        s.set(Mat4::IDENTITY);
+        ctx.dirty();
+    }
 }
 
 /// glLoadMatrixf.
@@ -42,8 +44,10 @@ pub(crate) fn load_matrix_f<B: Backend>(ctx: &mut GlContext<B>, m: &[f32; 16]) {
     if ctx.in_begin() {
         return;
     }
-    ctx.stack().set(Mat4::from_cols_array(m));
-    ctx.dirty();
+    if let Some(s) = ctx.stack() {
+        s.set(Mat4::from_cols_array(m));
+        ctx.dirty();
+    }
 }
 
 /// glLoadMatrixd.
@@ -54,8 +58,10 @@ pub(crate) fn load_matrix_d<B: Backend>(ctx: &mut GlContext<B>, m: &[f64; 16]) {
     if ctx.in_begin() {
         return;
     }
-    ctx.stack().set(DMat4::from_cols_array(m).as_mat4());
-    ctx.dirty();
+    if let Some(s) = ctx.stack() {
+        s.set(DMat4::from_cols_array(m).as_mat4());
+        ctx.dirty();
+    }
 }
 
 /// glMultMatrixf.
@@ -118,7 +124,7 @@ pub(crate) fn push_matrix<B: Backend>(ctx: &mut GlContext<B>) {
     if ctx.in_begin() {
         return;
     }
-    if let Err(StackError::Overflow) = ctx.stack().push() {
+    if let Some(Err(StackError::Overflow)) = ctx.stack().map(|s| s.push()) {
         ctx.set_error(gl::STACK_OVERFLOW);
     }
 }
@@ -131,9 +137,10 @@ pub(crate) fn pop_matrix<B: Backend>(ctx: &mut GlContext<B>) {
     if ctx.in_begin() {
         return;
     }
-    match ctx.stack().pop() {
-        Err(_) => ctx.set_error(gl::STACK_UNDERFLOW),
-        Ok(()) => ctx.dirty(),
+    match ctx.stack().map(|s| s.pop()) {
+        Some(Err(_)) => ctx.set_error(gl::STACK_UNDERFLOW),
+        Some(Ok(())) => ctx.dirty(),
+        None => {}
     }
 }
 
@@ -160,7 +167,9 @@ impl<B: Backend> GlContext<B> {
         if self.record(|| crate::lists::ListOp::MultMatrix(m)) || self.in_begin() {
             return;
         }
-        self.stack().mult(m);
-        self.dirty();
+        if let Some(s) = self.stack() {
+            s.mult(m);
+            self.dirty();
+        }
     }
 }
