@@ -27,15 +27,23 @@ const SAME_AS_LLVMPIPE: &[(u32, &str)] = &[
     (gl::MAX_ATTRIB_STACK_DEPTH, "MAX_ATTRIB_STACK_DEPTH"),
     (gl::MAX_TEXTURE_UNITS, "MAX_TEXTURE_UNITS"),
     (gl::MAX_TEXTURE_COORDS, "MAX_TEXTURE_COORDS"),
+    // GL 2.0's image units (tests/tests/texunits.rs) and shader limits (no GLSL in ffvk:
+    // answered as llvmpipe, `ffvk-gl/src/limits.rs`).
+    (gl::MAX_TEXTURE_IMAGE_UNITS, "MAX_TEXTURE_IMAGE_UNITS"),
+    (gl::MAX_COMBINED_TEXTURE_IMAGE_UNITS, "MAX_COMBINED_TEXTURE_IMAGE_UNITS"),
+    (gl::MAX_VERTEX_TEXTURE_IMAGE_UNITS, "MAX_VERTEX_TEXTURE_IMAGE_UNITS"),
+    (gl::MAX_VERTEX_ATTRIBS, "MAX_VERTEX_ATTRIBS"),
+    (gl::MAX_VERTEX_UNIFORM_COMPONENTS, "MAX_VERTEX_UNIFORM_COMPONENTS"),
+    (gl::MAX_FRAGMENT_UNIFORM_COMPONENTS, "MAX_FRAGMENT_UNIFORM_COMPONENTS"),
+    (gl::MAX_VARYING_FLOATS, "MAX_VARYING_FLOATS"),
     (gl::ALIASED_LINE_WIDTH_RANGE, "ALIASED_LINE_WIDTH_RANGE"),
     (gl::SMOOTH_LINE_WIDTH_RANGE, "SMOOTH_LINE_WIDTH_RANGE"),
 ];
 
 /// Limits where ffvk does less than llvmpipe, with ffvk's value (docs/PORTING.md says why).
 const SMALLER_THAN_LLVMPIPE: &[(u32, &str, &[f32])] = &[
-    // No fragment programs: the image units are the eight fixed-function ones.
-    (gl::MAX_TEXTURE_IMAGE_UNITS, "MAX_TEXTURE_IMAGE_UNITS", &[8.0]),
-    (gl::MAX_COMBINED_TEXTURE_IMAGE_UNITS, "MAX_COMBINED_TEXTURE_IMAGE_UNITS", &[8.0]),
+    // One colour image per framebuffer (`ffvk-gl/src/drawbufs.rs`).
+    (gl::MAX_DRAW_BUFFERS, "MAX_DRAW_BUFFERS", &[1.0]),
 ];
 
 #[test]

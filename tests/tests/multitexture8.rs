@@ -164,17 +164,13 @@ fn unit_limits_and_errors_match_llvmpipe() {
     assert_eq!(answers[0], answers[1], "ffvk vs llvmpipe");
     assert_eq!(answers[0][0], [8]);
 
-    // glActiveTexture past the eighth unit: ffvk (no fragment programs, so no image
-    // units beyond the fixed-function ones) says INVALID_ENUM and keeps the unit; llvmpipe
-    // accepts up to its MAX_COMBINED_TEXTURE_IMAGE_UNITS.
-    ctx.active_texture(gl::TEXTURE0 + 8);
-    assert_eq!(ctx.get_error(), gl::INVALID_ENUM);
-    assert_eq!(ctx.get_integer_v(gl::ACTIVE_TEXTURE), [gl::TEXTURE7 as i32]);
-    let combined = real.get_integer_v(gl::MAX_COMBINED_TEXTURE_IMAGE_UNITS)[0];
-    real.active_texture(gl::TEXTURE0 + 8);
-    let real_err = real.get_error();
-    println!("llvmpipe: MAX_COMBINED_TEXTURE_IMAGE_UNITS {combined}, active_texture(TEXTURE8) error 0x{real_err:X}");
-    assert_eq!(real_err == gl::INVALID_ENUM, combined <= 8);
+    // glActiveTexture past the eighth unit: an image unit without fixed-function state on
+    // both (GL 2.0; tests/tests/texunits.rs compares those units call by call).
+    for g in [&mut ctx as &mut dyn Gl, &mut real] {
+        g.active_texture(gl::TEXTURE0 + 8);
+        assert_eq!(g.get_error(), gl::NO_ERROR);
+        assert_eq!(g.get_integer_v(gl::ACTIVE_TEXTURE), [gl::TEXTURE0 as i32 + 8]);
+    }
     ctx.finish();
     teardown(ctx, &log);
 }
