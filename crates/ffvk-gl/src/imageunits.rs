@@ -194,10 +194,7 @@ pub(crate) fn get_tex_env<B: Backend>(
 pub(crate) fn is_coord_state(pname: GLenum) -> bool {
     matches!(
         pname,
-        gl::TEXTURE_MATRIX
-            | gl::TEXTURE_STACK_DEPTH
-            | gl::CURRENT_TEXTURE_COORDS
-            | gl::CURRENT_RASTER_TEXTURE_COORDS
+        gl::TEXTURE_MATRIX | gl::TEXTURE_STACK_DEPTH | gl::CURRENT_TEXTURE_COORDS | gl::CURRENT_RASTER_TEXTURE_COORDS
     )
 }
 
