@@ -703,6 +703,11 @@ pub trait Gl {
     fn framebuffer_renderbuffer(&mut self, target: GLenum, attachment: GLenum, rbtarget: GLenum, rb: u32);
     /// glIsRenderbuffer.
     fn is_renderbuffer(&mut self, rb: u32) -> bool;
+    /// glBlitFramebuffer (GL 3.0 / EXT_framebuffer_blit): `src` and `dst` are
+    /// (x0, y0, x1, y1) of the read and draw framebuffers. The default does nothing.
+    fn blit_framebuffer(&mut self, src: [i32; 4], dst: [i32; 4], mask: GLbitfield, filter: GLenum) {
+        let _ = (src, dst, mask, filter);
+    }
 
     // ---- ffvk extensions: not GL calls (no GL implementation has them) ----
     /// ffvk's PolyCube-Maps texture (not GL; `docs/POLYCUBE.md`): attaches the index

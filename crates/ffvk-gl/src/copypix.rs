@@ -24,7 +24,7 @@ pub(crate) fn copy_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], ty
     if !matches!(ty, gl::COLOR | gl::DEPTH | gl::STENCIL | DEPTH_STENCIL) {
         return ctx.set_error(gl::INVALID_ENUM);
     }
-    if !ctx.framebuffer_complete() {
+    if !ctx.framebuffer_complete() || !ctx.read_framebuffer_complete() {
         return;
     }
     if ty == gl::COLOR && !(ctx.reads_color() && ctx.draws_color()) {
@@ -37,7 +37,7 @@ pub(crate) fn copy_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], ty
     if !ctx.raster_pos.valid || w == 0 || h == 0 {
         return;
     }
-    let (tw, th) = ctx.target_size();
+    let (tw, th) = ctx.read_size();
     let clip = |v: i32, n: i32, size: u32| {
         let lo = i64::from(v).clamp(0, i64::from(size));
         let hi = (i64::from(v) + i64::from(n)).clamp(0, i64::from(size));
@@ -49,7 +49,7 @@ pub(crate) fn copy_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], ty
     }
     // Within the framebuffer: i32 and usize are exact.
     let src = [x0 as i32, y0 as i32, (x1 - x0) as i32, (y1 - y0) as i32];
-    ctx.sync_target();
+    ctx.sync_read_target();
     let px = match ctx.backend.read_rgba8(&mut ctx.list, src) {
         Ok(px) => px,
         Err(e) => {

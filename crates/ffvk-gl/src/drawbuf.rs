@@ -176,7 +176,8 @@ pub(crate) fn read_buffer<B: Backend>(ctx: &mut GlContext<B>, buf: GLenum) {
     if !known(buf) {
         return ctx.set_error(gl::INVALID_ENUM);
     }
-    let fbo = ctx.fbo.bound != 0;
+    // glReadBuffer names a buffer of the read framebuffer.
+    let fbo = ctx.fbo.read_bound != 0;
     if !(if fbo { fbo_has(buf) } else { default_has(buf) }) {
         return ctx.set_error(gl::INVALID_OPERATION);
     }
@@ -202,10 +203,10 @@ impl<B: Backend> GlContext<B> {
         }
     }
 
-    /// The current framebuffer's read buffer.
+    /// The read framebuffer's read buffer.
     pub(crate) fn read_buffer_value(&self) -> GLenum {
         let b = &self.raster.buffers;
-        if self.fbo.bound != 0 {
+        if self.fbo.read_bound != 0 {
             b.fbo_read
         } else {
             b.read

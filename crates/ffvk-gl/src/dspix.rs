@@ -175,7 +175,7 @@ fn write<B: Backend>(
 /// glCopyPixels of DEPTH, STENCIL or DEPTH_STENCIL after copypix's checks of the size, the
 /// type and the framebuffers.
 pub(crate) fn copy_pixels<B: Backend>(ctx: &mut GlContext<B>, [x, y, w, h]: [i32; 4], ty: GLenum) {
-    if !ctx.has_buffers_for(ty) {
+    if !ctx.has_buffers_for(ty) || !ctx.read_has_buffers_for(ty) {
         return ctx.set_error_why(
             gl::INVALID_OPERATION,
             format_args!("no {} buffer to copy from and to", crate::debug::enum_label(ty)),
@@ -184,7 +184,7 @@ pub(crate) fn copy_pixels<B: Backend>(ctx: &mut GlContext<B>, [x, y, w, h]: [i32
     if !ctx.raster_pos.valid || w == 0 || h == 0 {
         return;
     }
-    let Some(((dx, dy), src)) = crate::texcopy::clip(ctx.target_size(), [x, y, w, h]).filter(|_| !ctx.lost) else {
+    let Some(((dx, dy), src)) = crate::texcopy::clip(ctx.read_size(), [x, y, w, h]).filter(|_| !ctx.lost) else {
         return;
     };
     let zoom = ctx.raster.pixel.mode.zoom;

@@ -1188,6 +1188,10 @@ impl<B: Backend> Gl for GlContext<B> {
         crate::fbo::is_renderbuffer(self, rb)
     }
 
+    fn blit_framebuffer(&mut self, src: [i32; 4], dst: [i32; 4], mask: GLbitfield, filter: GLenum) {
+        crate::blit::blit_framebuffer(self, crate::blit::Blit { src, dst, mask, filter })
+    }
+
     fn polycube_image(&mut self, index: Option<&crate::polycube::PolycubeIndex<'_>>) {
         crate::polycube::polycube_image(self, index);
     }

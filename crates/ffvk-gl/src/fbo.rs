@@ -1,9 +1,11 @@
 //! Framebuffer and renderbuffer objects (ARB/EXT_framebuffer_object): render to a 2D
 //! texture level or a cube face — the direct path for dynamic cube maps.
 //!
-//! One binding serves drawing and reading: FRAMEBUFFER, DRAW_FRAMEBUFFER and
-//! READ_FRAMEBUFFER all set it (legacy programs bind GL_FRAMEBUFFER; separate read and
-//! draw bindings matter only for glBlitFramebuffer, which ffvk does not offer).
+//! Two bindings, as GL 3.0 §4.4.1: DRAW_FRAMEBUFFER (`bound`: what draws, clears and
+//! glDrawPixels write) and READ_FRAMEBUFFER (`read_bound`: what glReadPixels, glCopyPixels,
+//! glCopyTex* and glBlitFramebuffer read); FRAMEBUFFER binds both. The backend has one
+//! current target: a read switches it to the read framebuffer (`sync_read_target`) and the
+//! next draw switches it back (`sync_target`), so equal bindings cost nothing.
 
 use std::collections::HashMap;
 
@@ -57,7 +59,10 @@ pub struct Renderbuffer {
 pub struct Framebuffers {
     pub(crate) fbos: HashMap<u32, Option<Fbo>>,
     pub(crate) rbs: HashMap<u32, Option<Renderbuffer>>,
+    /// DRAW_FRAMEBUFFER_BINDING.
     pub(crate) bound: u32,
+    /// READ_FRAMEBUFFER_BINDING.
+    pub(crate) read_bound: u32,
     pub(crate) bound_rb: u32,
     next_fbo: u32,
     next_rb: u32,
@@ -99,12 +104,25 @@ fn fb_target(t: GLenum) -> bool {
 }
 
 impl<B: Backend> GlContext<B> {
-    /// The render target GL's current binding describes.
+    /// The render target GL's draw binding describes.
     pub(crate) fn render_target(&self) -> RenderTarget {
         if let Some(c) = &self.capture {
             return c.target;
         }
-        let Some(Some(f)) = self.fbo.fbos.get(&self.fbo.bound) else { return RenderTarget::Default };
+        self.target_of(self.fbo.bound)
+    }
+
+    /// The render target GL's read binding describes (a capture replaces both).
+    pub(crate) fn read_target(&self) -> RenderTarget {
+        if let Some(c) = &self.capture {
+            return c.target;
+        }
+        self.target_of(self.fbo.read_bound)
+    }
+
+    /// The render target framebuffer `name` describes (0: the window).
+    pub(crate) fn target_of(&self, name: u32) -> RenderTarget {
+        let Some(Some(f)) = self.fbo.fbos.get(&name) else { return RenderTarget::Default };
         let color = f.color.and_then(|a| {
             let (t, face) = image_target(a.target)?;
             let obj = self.textures.objects.get(&a.texture)?;
@@ -133,9 +151,19 @@ impl<B: Backend> GlContext<B> {
         RenderTarget::Fbo { color, color_rb, depth: image, aspects }
     }
 
-    /// Size of the current draw/read framebuffer (attachment minimum, as GL 3.0 defines).
+    /// Size of the draw framebuffer (attachment minimum, as GL 3.0 defines).
     pub(crate) fn target_size(&self) -> (u32, u32) {
-        match self.render_target() {
+        self.size_of(self.render_target())
+    }
+
+    /// Size of the read framebuffer.
+    pub(crate) fn read_size(&self) -> (u32, u32) {
+        self.size_of(self.read_target())
+    }
+
+    /// Size of a target (attachment minimum).
+    pub(crate) fn size_of(&self, t: RenderTarget) -> (u32, u32) {
+        match t {
             RenderTarget::Default => self.backend.framebuffer_size(),
             RenderTarget::LayeredCube { size, .. } | RenderTarget::Paraboloid { size, .. } => (size, size),
             RenderTarget::Fbo { color, color_rb, depth, .. } => {
@@ -166,19 +194,66 @@ impl<B: Backend> GlContext<B> {
         }
     }
 
-    /// Sends the current target to the backend if it changed.
+    /// Sends the draw target to the backend if it changed.
     pub(crate) fn sync_target(&mut self) {
         let t = self.render_target();
+        self.send_target(t);
+    }
+
+    /// Sends the read target to the backend before a read (the next draw sends the draw
+    /// target again).
+    pub(crate) fn sync_read_target(&mut self) {
+        let t = self.read_target();
+        self.send_target(t);
+    }
+
+    fn send_target(&mut self, t: RenderTarget) {
         if t != self.fbo.sent {
             self.list.cmds.push(Cmd::SetTarget(t));
             self.fbo.sent = t;
         }
     }
 
-    /// glCheckFramebufferStatus for the current binding.
+    /// Whether the read framebuffer can be read from; records INVALID_FRAMEBUFFER_OPERATION
+    /// when it cannot (GL 3.0 §4.3.1).
+    #[track_caller]
+    pub(crate) fn read_framebuffer_complete(&mut self) -> bool {
+        let fbo = self.fbo.read_bound;
+        if fbo == 0 || self.capture.is_some() || self.status_of(fbo) == gl::FRAMEBUFFER_COMPLETE {
+            return true;
+        }
+        let status = crate::debug::enum_label(self.status_of(fbo));
+        self.set_error_why(
+            gl::INVALID_FRAMEBUFFER_OPERATION,
+            format_args!("read framebuffer {fbo} is incomplete: {status}"),
+        );
+        false
+    }
+
+    /// Whether the read framebuffer has the buffers a depth/stencil read of `format` needs
+    /// (as `has_buffers_for` for the draw framebuffer).
+    pub(crate) fn read_has_buffers_for(&self, format: GLenum) -> bool {
+        let [d, s] = match self.read_target() {
+            RenderTarget::Default => [true, true],
+            RenderTarget::Fbo { depth: Some(_), aspects, .. } => aspects,
+            _ => [false; 2],
+        };
+        match format {
+            gl::DEPTH_COMPONENT | gl::DEPTH => d,
+            gl::STENCIL_INDEX | gl::STENCIL => s,
+            _ => d && s,
+        }
+    }
+
+    /// glCheckFramebufferStatus of the draw binding.
     pub(crate) fn fbo_status(&self) -> GLenum {
-        let Some(Some(f)) = self.fbo.fbos.get(&self.fbo.bound) else { return gl::FRAMEBUFFER_COMPLETE };
-        let t = self.render_target();
+        self.status_of(self.fbo.bound)
+    }
+
+    /// glCheckFramebufferStatus of framebuffer `name`.
+    pub(crate) fn status_of(&self, name: u32) -> GLenum {
+        let Some(Some(f)) = self.fbo.fbos.get(&name) else { return gl::FRAMEBUFFER_COMPLETE };
+        let t = self.target_of(name);
         let RenderTarget::Fbo { color, color_rb, depth, aspects } = t else { return gl::FRAMEBUFFER_COMPLETE };
         let kind_ok = |n: Option<u32>, kind: fn(GLenum) -> bool| {
             n.is_none_or(|n| {
@@ -269,7 +344,11 @@ pub(crate) fn bind_framebuffer<B: Backend>(ctx: &mut GlContext<B>, target: GLenu
         e.get_or_insert_with(Fbo::default);
         ctx.fbo.next_fbo = ctx.fbo.next_fbo.max(name);
     }
-    ctx.fbo.bound = name;
+    match target {
+        gl::READ_FRAMEBUFFER => ctx.fbo.read_bound = name,
+        gl::DRAW_FRAMEBUFFER => ctx.fbo.bound = name,
+        _ => (ctx.fbo.bound, ctx.fbo.read_bound) = (name, name),
+    }
     ctx.dirty();
 }
 
@@ -336,7 +415,7 @@ fn bound_fbo<B: Backend>(ctx: &mut GlContext<B>, target: GLenum) -> Option<&mut 
         ctx.set_error(gl::INVALID_ENUM);
         return None;
     }
-    let bound = ctx.fbo.bound;
+    let bound = if target == gl::READ_FRAMEBUFFER { ctx.fbo.read_bound } else { ctx.fbo.bound };
     if bound == 0 || !matches!(ctx.fbo.fbos.get(&bound), Some(Some(_))) {
         ctx.set_error(gl::INVALID_OPERATION);
         return None;
@@ -457,8 +536,14 @@ pub(crate) fn delete_framebuffers<B: Backend>(ctx: &mut GlContext<B>, names: &[u
         return;
     }
     for n in names {
-        if *n != 0 && ctx.fbo.fbos.remove(n).is_some() && ctx.fbo.bound == *n {
-            ctx.fbo.bound = 0;
+        if *n != 0 && ctx.fbo.fbos.remove(n).is_some() {
+            // Deleting a bound framebuffer reverts that binding to the window.
+            if ctx.fbo.bound == *n {
+                ctx.fbo.bound = 0;
+            }
+            if ctx.fbo.read_bound == *n {
+                ctx.fbo.read_bound = 0;
+            }
         }
     }
     ctx.dirty();
@@ -474,8 +559,8 @@ pub(crate) fn delete_renderbuffers<B: Backend>(ctx: &mut GlContext<B>, names: &[
         if ctx.fbo.bound_rb == *n {
             ctx.fbo.bound_rb = 0;
         }
-        let bound = ctx.fbo.bound;
-        if let Some(Some(f)) = ctx.fbo.fbos.get_mut(&bound) {
+        for bound in [ctx.fbo.bound, ctx.fbo.read_bound] {
+            let Some(Some(f)) = ctx.fbo.fbos.get_mut(&bound) else { continue };
             if f.depth_rb == Some(*n) {
                 f.depth_rb = None;
             }
@@ -491,10 +576,10 @@ pub(crate) fn delete_renderbuffers<B: Backend>(ctx: &mut GlContext<B>, names: &[
     ctx.dirty();
 }
 
-/// Deleting a texture detaches it from the bound framebuffer (GL 3.0 §4.4.2).
+/// Deleting a texture detaches it from the bound draw and read framebuffers (GL 3.0 §4.4.2).
 pub(crate) fn detach_texture<B: Backend>(ctx: &mut GlContext<B>, name: u32) {
-    let bound = ctx.fbo.bound;
-    if let Some(Some(f)) = ctx.fbo.fbos.get_mut(&bound) {
+    for bound in [ctx.fbo.bound, ctx.fbo.read_bound] {
+        let Some(Some(f)) = ctx.fbo.fbos.get_mut(&bound) else { continue };
         if f.color.is_some_and(|c| c.texture == name) {
             f.color = None;
         }
@@ -516,7 +601,7 @@ pub(crate) fn check_framebuffer_status<B: Backend>(ctx: &mut GlContext<B>, targe
         ctx.set_error(gl::INVALID_ENUM);
         return 0;
     }
-    ctx.fbo_status()
+    ctx.status_of(if target == gl::READ_FRAMEBUFFER { ctx.fbo.read_bound } else { ctx.fbo.bound })
 }
 
 /// glIsFramebuffer.

@@ -16,6 +16,7 @@ mod assemble;
 mod attrib;
 mod bitmap;
 pub mod blend;
+mod blit;
 mod buffers;
 pub mod caps;
 pub mod capture;

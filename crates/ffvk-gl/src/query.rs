@@ -248,6 +248,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         | gl::POLYGON_SMOOTH_HINT
         | gl::GENERATE_MIPMAP_HINT => r.hints.get(pname).map(|m| vec![m as f32]),
         gl::FRAMEBUFFER_BINDING => one(ctx.fbo.bound as f32),
+        gl::READ_FRAMEBUFFER_BINDING => one(ctx.fbo.read_bound as f32),
         gl::RENDERBUFFER_BINDING => one(ctx.fbo.bound_rb as f32),
         gl::LIST_INDEX => one(ctx.lists.compiling.as_ref().map_or(0, |c| c.name) as f32),
         gl::RED_BITS | gl::GREEN_BITS | gl::BLUE_BITS | gl::ALPHA_BITS => one(8.0),

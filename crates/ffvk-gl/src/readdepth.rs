@@ -76,7 +76,7 @@ impl<B: Backend> GlContext<B> {
     /// Reads one aspect of `src` (inside the framebuffer); None after a backend failure
     /// (recorded).
     pub(crate) fn read_aspect(&mut self, src: [i32; 4], aspect: DepthStencilAspect) -> Option<Vec<u32>> {
-        self.sync_target();
+        self.sync_read_target();
         let r = self.backend.read_depth_stencil(&mut self.list, src, aspect);
         self.list.reset();
         match r {
@@ -194,7 +194,7 @@ pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], fo
         ctx.set_error_why(e, format_args!("{}", crate::texcalls::format_type_reason(format, ty)));
         return Vec::new();
     }
-    if !ctx.has_buffers_for(format) {
+    if !ctx.read_has_buffers_for(format) {
         ctx.set_error_why(
             gl::INVALID_OPERATION,
             format_args!("the read framebuffer has no buffer for {}", crate::debug::enum_label(format)),
@@ -210,7 +210,7 @@ pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], fo
         return Vec::new();
     };
     // Pixels outside the framebuffer are left as they are (zero): GL leaves them undefined.
-    let Some(((dx, dy), src)) = crate::texcopy::clip(ctx.target_size(), rect).filter(|_| !ctx.lost) else {
+    let Some(((dx, dy), src)) = crate::texcopy::clip(ctx.read_size(), rect).filter(|_| !ctx.lost) else {
         return out;
     };
     let need_depth = format != gl::STENCIL_INDEX;

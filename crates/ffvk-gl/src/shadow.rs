@@ -204,7 +204,7 @@ pub(crate) fn copy_tex_image<B: Backend>(
     let Some((t, face)) = crate::texture::image_target_of(target, one_d) else {
         return ctx.set_error(gl::INVALID_ENUM);
     };
-    if t == TexTarget::CubeMap || !ctx.has_buffers_for(gl::DEPTH_COMPONENT) {
+    if t == TexTarget::CubeMap || !ctx.read_has_buffers_for(gl::DEPTH_COMPONENT) {
         // GL 2.1 has no depth cube maps; a copy needs a depth buffer to read.
         return ctx.set_error(gl::INVALID_OPERATION);
     }
@@ -222,7 +222,7 @@ pub(crate) fn copy_tex_image<B: Backend>(
     let (wu, hu) = (w as usize, h as usize);
     // Texels outside the framebuffer stay 0 (GL leaves them undefined).
     let mut depth = vec![0.0f32; wu * hu];
-    if let Some(((dx, dy), src)) = crate::texcopy::clip(ctx.target_size(), rect).filter(|_| !ctx.lost) {
+    if let Some(((dx, dy), src)) = crate::texcopy::clip(ctx.read_size(), rect).filter(|_| !ctx.lost) {
         let Some(z) = ctx.read_aspect(src, crate::context::DepthStencilAspect::Depth) else { return };
         let sw = src[2] as usize;
         for (i, &v) in z.iter().enumerate() {

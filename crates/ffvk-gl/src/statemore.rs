@@ -29,6 +29,8 @@ pub(crate) enum MoreOp {
     DrawBuffers(i32, Vec<GLenum>),
     /// glBindSampler, glSamplerParameter* (`samplers.rs`).
     Sampler(crate::samplers::SamplerOp),
+    /// glBlitFramebuffer (`blit.rs`).
+    Blit(crate::blit::Blit),
 }
 
 impl From<MoreOp> for ListOp {
@@ -49,6 +51,7 @@ pub(crate) fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &MoreOp) {
         MoreOp::SampleCoverage(v, i) => ctx.sample_coverage(*v, *i),
         MoreOp::DrawBuffers(n, b) => ctx.draw_buffers(*n, b),
         MoreOp::Sampler(op) => crate::samplers::replay(ctx, op),
+        MoreOp::Blit(b) => crate::blit::blit_framebuffer(ctx, *b),
     }
 }
 

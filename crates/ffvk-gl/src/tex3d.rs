@@ -378,7 +378,7 @@ pub(crate) fn copy_tex_sub_image_3d<B: Backend>(
         return ctx.set_error(gl::INVALID_ENUM);
     }
     // Mesa checks the read framebuffer right after the target.
-    if !ctx.framebuffer_complete() {
+    if !ctx.read_framebuffer_complete() {
         return;
     }
     let Some((id, l)) = sub_target(ctx, target, level) else { return };
@@ -389,8 +389,8 @@ pub(crate) fn copy_tex_sub_image_3d<B: Backend>(
     if !inside(&l, offset, (w, h, 1)) {
         return ctx.set_error(gl::INVALID_VALUE);
     }
-    ctx.sync_target();
-    let fb = ctx.target_size();
+    ctx.sync_read_target();
+    let fb = ctx.read_size();
     if let Some(((dx, dy), src)) = crate::texcopy::clip(fb, rect) {
         let at = (offset.0 as u32 + dx, offset.1 as u32 + dy);
         let (face, level) = (offset.2 as u32, level as u32);

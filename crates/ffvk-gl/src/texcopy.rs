@@ -46,7 +46,7 @@ pub(crate) fn copy_tex_image_2d<B: Backend>(
         return ctx.set_error(gl::INVALID_VALUE);
     }
     // Mesa's order: target, level, the read framebuffer's completeness, then the rest.
-    if !ctx.framebuffer_complete() {
+    if !ctx.read_framebuffer_complete() {
         return;
     }
     if !(0..=1).contains(&border) || (rect_target && border != 0) {
@@ -91,9 +91,9 @@ pub(crate) fn copy_tex_image_2d<B: Backend>(
     });
     let Some(id) = define_level(ctx, t, face, level as usize, lvl) else { return };
     crate::pixels::report_storage(ctx, internal as i32);
-    ctx.sync_target();
+    ctx.sync_read_target();
     crate::pixelmap::report_gpu_copy(ctx);
-    if let Some((delta, src)) = clip(ctx.target_size(), rect) {
+    if let Some((delta, src)) = clip(ctx.read_size(), rect) {
         ctx.list.cmds.push(Cmd::CopyTex { id, face: face as u32, level: level as u32, offset: delta, src, base });
     }
     auto_mipmap(ctx, t, level as usize);
@@ -118,7 +118,7 @@ pub(crate) fn copy_tex_sub_image_2d<B: Backend>(
     let Some((t, face)) = image_target_of(target, one_d) else { return ctx.set_error(gl::INVALID_ENUM) };
     let [_, _, w, h] = rect;
     // Mesa checks the read framebuffer right after the target.
-    if !ctx.framebuffer_complete() {
+    if !ctx.read_framebuffer_complete() {
         return;
     }
     if level < 0 || level as usize >= MAX_LEVELS {
@@ -127,8 +127,8 @@ pub(crate) fn copy_tex_sub_image_2d<B: Backend>(
     if !ctx.reads_color() {
         return ctx.set_error(gl::INVALID_OPERATION);
     }
-    ctx.sync_target();
-    let fb = ctx.target_size();
+    ctx.sync_read_target();
+    let fb = ctx.read_size();
     let Some(obj) = active_object(ctx, t) else { return ctx.set_error(gl::INVALID_OPERATION) };
     let Some(l) = obj.level(face, level as usize).copied() else { return ctx.set_error(gl::INVALID_OPERATION) };
     if w < 0 || h < 0 || xo < 0 || yo < 0 || xo + w > l.width as i32 || yo + h > l.height as i32 {
@@ -154,7 +154,7 @@ pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], fo
         return Vec::new();
     }
     // Mesa checks the read framebuffer before the format and type.
-    if !ctx.framebuffer_complete() {
+    if !ctx.read_framebuffer_complete() {
         return Vec::new();
     }
     // Depth, stencil and packed depth-stencil reads (`readdepth.rs`).
@@ -180,9 +180,9 @@ pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], fo
         ctx.set_error(gl::OUT_OF_MEMORY);
         return Vec::new();
     };
-    ctx.sync_target();
+    ctx.sync_read_target();
     // After a device loss the backend is not called: the read returns zeros, silently.
-    if let Some(((dx, dy), src)) = clip(ctx.target_size(), rect).filter(|_| !ctx.lost) {
+    if let Some(((dx, dy), src)) = clip(ctx.read_size(), rect).filter(|_| !ctx.lost) {
         match ctx.backend.read_rgba8(&mut ctx.list, src) {
             Ok(px) => {
                 let sw = src[2] as usize;

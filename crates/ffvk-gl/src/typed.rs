@@ -922,6 +922,12 @@ pub trait TypedGl: Gl {
         self.framebuffer_texture_2d(target.gl(), attachment.gl(), image.gl(), texture, i32::from(level));
     }
 
+    /// glBlitFramebuffer. INVALID_OPERATION remains for depth or stencil with LINEAR and
+    /// mismatched depth formats, INVALID_FRAMEBUFFER_OPERATION for an incomplete framebuffer.
+    fn blit(&mut self, src: [i32; 4], dst: [i32; 4], mask: ClearMask, filter: MagFilter) {
+        self.blit_framebuffer(src, dst, mask.gl(), filter.gl());
+    }
+
     /// glCheckFramebufferStatus; None where GL returns 0 (the call recorded an error).
     fn framebuffer_status(&mut self, target: FramebufferTarget) -> Option<FramebufferStatus> {
         FramebufferStatus::try_from(self.check_framebuffer_status(target.gl())).ok()

@@ -383,6 +383,8 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("framebuffer_texture_2d", Immediate, with_fbo, |g| { g.framebuffer_texture_2d(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::TEXTURE_2D, 1, 0); String::new() }),
     ("check_framebuffer_status", ImmediateUnseen, with_fbo, |g| format!("{}", g.check_framebuffer_status(gl::FRAMEBUFFER))),
     ("is_framebuffer", ImmediateUnseen, with_fbo, |g| format!("{}", g.is_framebuffer(1))),
+    // Not in GL 3.0 §5.4's list of framebuffer calls executed at once: compiled, as Mesa.
+    ("blit_framebuffer", Compiled, none, |g| { g.blit_framebuffer([0, 0, 2, 2], [4, 4, 0, 0], gl::COLOR_BUFFER_BIT, gl::NEAREST); String::new() }),
     ("gen_renderbuffers", Immediate, none, |g| { let r = g.gen_renderbuffers(1); g.bind_renderbuffer(gl::RENDERBUFFER, r[0]); format!("{r:?}") }),
     ("delete_renderbuffers", Immediate, with_rb, |g| { g.delete_renderbuffers(&[1]); String::new() }),
     ("bind_renderbuffer", Immediate, with_rb, |g| { g.bind_renderbuffer(gl::RENDERBUFFER, 0); String::new() }),

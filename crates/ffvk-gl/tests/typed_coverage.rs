@@ -135,6 +135,7 @@ const TYPED: &[(&str, &[&str])] = &[
     ("bind_framebuffer", &["bind_fbo"]),
     ("framebuffer_texture_2d", &["framebuffer_texture"]),
     ("check_framebuffer_status", &["framebuffer_status"]),
+    ("blit_framebuffer", &["blit"]),
     ("bind_renderbuffer", &["bind_rbo"]),
     ("renderbuffer_storage", &["renderbuffer_storage_as"]),
     ("framebuffer_renderbuffer", &["framebuffer_rbo"]),

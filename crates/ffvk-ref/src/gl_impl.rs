@@ -1397,6 +1397,9 @@ impl Gl for RefGl {
     fn is_renderbuffer(&mut self, rb: u32) -> bool {
         call!(self.IsRenderbuffer(rb)) != 0
     }
+    fn blit_framebuffer(&mut self, s: [i32; 4], d: [i32; 4], mask: GLbitfield, filter: GLenum) {
+        call!(self.BlitFramebuffer(s[0], s[1], s[2], s[3], d[0], d[1], d[2], d[3], mask, filter))
+    }
     // Evaluators: the control points are passed through (GL reads what order and stride
     // say; an empty slice is passed as NULL, which GL refuses with INVALID_VALUE).
     fn map1_f(&mut self, target: GLenum, u1: f32, u2: f32, stride: i32, order: i32, points: &[f32]) {

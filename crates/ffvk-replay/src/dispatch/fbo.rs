@@ -41,6 +41,12 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             let ours = st.names.textures.lookup(traced);
             g.framebuffer_texture_2d(target, attachment, textarget, if traced == 0 { 0 } else { ours }, level);
         }
+        "glBlitFramebuffer" => {
+            let v = |i: usize| a.i(i);
+            let src = [v(0)?, v(1)?, v(2)?, v(3)?];
+            let dst = [v(4)?, v(5)?, v(6)?, v(7)?];
+            g.blit_framebuffer(src, dst, a.u(8)?, a.u(9)?);
+        }
         "glCheckFramebufferStatus" => {
             let _ = g.check_framebuffer_status(a.u(0)?);
         }
