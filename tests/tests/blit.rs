@@ -113,11 +113,14 @@ fn read_dst(g: &mut dyn Gl, t: &mut Trace, dst: u32, what: &str, tol: u8) {
 
 #[test]
 fn color_blits_nearest_scaled_mirrored_and_clipped_match_llvmpipe() {
+    // Source extents that are odd (or scale by powers of two) keep every destination
+    // pixel centre off a texel edge: where it falls exactly on one, GL leaves the choice to
+    // the implementation (llvmpipe's float interpolation picks either side).
     let blits: [(&str, [i32; 4], [i32; 4]); 6] = [
         ("1:1 offset", [0, 0, 16, 16], [5, 3, 21, 19]),
         ("scaled 2x", [0, 0, 16, 16], [0, 0, 32, 32]),
-        ("scaled 3:2 and shrunk", [2, 1, 14, 16], [1, 2, 19, 12]),
-        ("mirrored x and y", [0, 0, 16, 16], [28, 30, 4, 2]),
+        ("scaled up and down", [2, 1, 15, 16], [1, 2, 19, 12]),
+        ("mirrored x and y", [0, 0, 15, 15], [28, 30, 4, 2]),
         ("source reversed", [16, 0, 0, 16], [0, 0, 16, 32]),
         ("clipped to both framebuffers", [-4, 8, 20, 24], [20, -6, 44, 26]),
     ];
@@ -172,7 +175,7 @@ fn the_window_is_a_source_and_a_destination() {
         g.bind_framebuffer(gl::FRAMEBUFFER, 0);
         g.clear_color(0.0, 0.0, 0.5, 1.0);
         g.clear(gl::COLOR_BUFFER_BIT);
-        g.window_pos2f(4.0, 6.0);
+        g.window_pos2i(4, 6);
         g.draw_pixels(S, S, gl::RGBA, gl::UNSIGNED_BYTE, &pattern(S));
         let dst = color_fbo(g, D, None);
         g.bind_framebuffer(gl::READ_FRAMEBUFFER, 0);
@@ -182,7 +185,7 @@ fn the_window_is_a_source_and_a_destination() {
         // And back, mirrored, into another part of the window.
         g.bind_framebuffer(gl::READ_FRAMEBUFFER, dst);
         g.bind_framebuffer(gl::DRAW_FRAMEBUFFER, 0);
-        g.blit_framebuffer([0, 0, 32, 32], [47, 39, 23, 15], gl::COLOR_BUFFER_BIT, gl::NEAREST);
+        g.blit_framebuffer([0, 0, 31, 31], [47, 39, 23, 15], gl::COLOR_BUFFER_BIT, gl::NEAREST);
         error(g, t, "fbo to window");
         g.bind_framebuffer(gl::FRAMEBUFFER, 0);
         read_rgba(g, t, "window", [0, 0, W as i32, H as i32], 0);
@@ -258,7 +261,7 @@ fn reads_use_the_read_binding_and_draws_the_draw_binding() {
         g.copy_tex_sub_image_2d(gl::TEXTURE_2D, 0, 0, 0, 4, 4, 8, 8);
         error(g, t, "copy");
         // glCopyPixels reads the read framebuffer and draws into the draw framebuffer.
-        g.window_pos2f(20.0, 20.0);
+        g.window_pos2i(20, 20);
         g.copy_pixels(2, 2, 8, 8, gl::COLOR);
         error(g, t, "copy pixels");
         // Status per target: an incomplete read framebuffer, the draw one complete.
