@@ -62,8 +62,7 @@ pub(crate) fn blit_framebuffer<B: Backend>(ctx: &mut GlContext<B>, b: Blit) {
         }
         if !(ctx.read_has_buffers_for(format) && ctx.has_buffers_for(format)) {
             mask &= !bit;
-        } else if bit == gl::DEPTH_BUFFER_BIT && depth_bits(ctx, ctx.fbo.read_bound) != depth_bits(ctx, ctx.fbo.bound)
-        {
+        } else if bit == gl::DEPTH_BUFFER_BIT && depth_bits(ctx, ctx.fbo.read_bound) != depth_bits(ctx, ctx.fbo.bound) {
             return ctx.set_error_why(gl::INVALID_OPERATION, format_args!("depth attachment format mismatch"));
         }
     }
@@ -76,7 +75,8 @@ pub(crate) fn blit_framebuffer<B: Backend>(ctx: &mut GlContext<B>, b: Blit) {
     if mask & gl::COLOR_BUFFER_BIT != 0 {
         blit_color(ctx, &plan, b.filter == gl::LINEAR);
     }
-    for (bit, aspect) in [(gl::DEPTH_BUFFER_BIT, DepthStencilAspect::Depth), (gl::STENCIL_BUFFER_BIT, DepthStencilAspect::Stencil)]
+    for (bit, aspect) in
+        [(gl::DEPTH_BUFFER_BIT, DepthStencilAspect::Depth), (gl::STENCIL_BUFFER_BIT, DepthStencilAspect::Stencil)]
     {
         if mask & bit != 0 {
             blit_aspect(ctx, &plan, aspect);

@@ -45,11 +45,11 @@ impl<B: Backend> GlContext<B> {
         }
     }
 
-    /// Bits of the current depth buffer as GL stores them: 16 for a DEPTH_COMPONENT16
-    /// attachment (llvmpipe keeps it in 16 bits), else 24. ffvk's depth images are all
-    /// 24-bit; reads of a 16-bit buffer are brought to its precision.
+    /// Bits of the read framebuffer's depth buffer as GL stores them: 16 for a
+    /// DEPTH_COMPONENT16 attachment (llvmpipe keeps it in 16 bits), else 24. ffvk's depth
+    /// images are all 24-bit; reads of a 16-bit buffer are brought to its precision.
     pub(crate) fn depth_buffer_bits(&self) -> u32 {
-        let Some(Some(f)) = self.fbo.fbos.get(&self.fbo.bound) else { return 24 };
+        let Some(Some(f)) = self.fbo.fbos.get(&self.fbo.read_bound) else { return 24 };
         if self.capture.is_some() {
             return 24;
         }

@@ -38,6 +38,7 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_EXT_blend_subtract",
     "GL_EXT_draw_range_elements",
     "GL_EXT_fog_coord",
+    "GL_EXT_framebuffer_blit",
     "GL_EXT_framebuffer_object",
     "GL_EXT_multi_draw_arrays",
     "GL_EXT_provoking_vertex",
