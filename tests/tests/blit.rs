@@ -336,3 +336,37 @@ fn blits_compile_into_display_lists() {
         read_dst(g, t, dst, "after calling", 0);
     });
 }
+
+/// GL_DRAW_BUFFER and GL_READ_BUFFER now.
+fn look(g: &mut dyn Gl, t: &mut Trace, what: &str) {
+    let v = [gl::DRAW_BUFFER, gl::READ_BUFFER].map(|p| g.get_integer_v(p)[0] as u32);
+    error(g, t, what);
+    t.push((what.into(), v.iter().flat_map(|v| v.to_le_bytes()).collect(), 0));
+}
+
+#[test]
+fn draw_and_read_buffers_belong_to_each_framebuffer() {
+    same_on_both("per-framebuffer buffers", &|g, t| {
+        let (src, dst) = src_dst(g);
+        // READ = src, DRAW = dst: glDrawBuffer names dst's buffer, glReadBuffer src's.
+        g.draw_buffer(gl::NONE);
+        g.read_buffer(gl::NONE);
+        look(g, t, "both NONE");
+        g.bind_framebuffer(gl::FRAMEBUFFER, src);
+        look(g, t, "src: read NONE, draw its own");
+        g.bind_framebuffer(gl::FRAMEBUFFER, dst);
+        look(g, t, "dst: draw NONE, read its own");
+        // A blit into a framebuffer drawing to NONE writes no colour and is no error.
+        g.bind_framebuffer(gl::READ_FRAMEBUFFER, src);
+        g.read_buffer(gl::COLOR_ATTACHMENT0);
+        g.blit_framebuffer([0, 0, 16, 16], [0, 0, 16, 16], gl::COLOR_BUFFER_BIT, gl::NEAREST);
+        error(g, t, "blit to NONE");
+        g.draw_buffer(gl::COLOR_ATTACHMENT0);
+        read_dst(g, t, dst, "destination untouched", 0);
+        // glPopAttrib restores the draw buffer of the framebuffer bound then.
+        g.push_attrib(gl::COLOR_BUFFER_BIT);
+        g.draw_buffer(gl::NONE);
+        g.pop_attrib();
+        look(g, t, "after glPopAttrib");
+    });
+}

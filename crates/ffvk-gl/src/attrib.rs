@@ -53,6 +53,8 @@ pub(crate) fn pop_attrib<B: Backend>(ctx: &mut GlContext<B>) {
         return;
     }
     pop(ctx);
+    // The restored draw/read buffers are the bound framebuffer objects' (`fbo.rs`).
+    ctx.store_fbo_buffers();
 }
 
 /// The parameters of each unit's bound object of every target, for TEXTURE_BIT.

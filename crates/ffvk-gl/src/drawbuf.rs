@@ -32,9 +32,10 @@ pub struct Buffers {
     pub draw: GLenum,
     /// glReadBuffer of the default framebuffer.
     pub read: GLenum,
-    /// glDrawBuffer of framebuffer objects (one value: ffvk keeps it per context).
+    /// glDrawBuffer of the bound draw framebuffer object (a copy of its own value: `fbo.rs`
+    /// `load_fbo_buffers`/`store_fbo_buffers`).
     pub fbo_draw: GLenum,
-    /// glReadBuffer of framebuffer objects.
+    /// glReadBuffer of the bound read framebuffer object (a copy, as `fbo_draw`).
     pub fbo_read: GLenum,
 }
 
@@ -163,6 +164,7 @@ pub(crate) fn draw_buffer<B: Backend>(ctx: &mut GlContext<B>, buf: GLenum) {
         *slot = buf;
         ctx.dirty();
     }
+    ctx.store_fbo_buffers();
     if !fbo {
         report_front(ctx, "glDrawBuffer", buf);
     }
@@ -187,6 +189,7 @@ pub(crate) fn read_buffer<B: Backend>(ctx: &mut GlContext<B>, buf: GLenum) {
     } else {
         b.read = buf;
     }
+    ctx.store_fbo_buffers();
     if !fbo {
         report_front(ctx, "glReadBuffer", buf);
     }

@@ -41,6 +41,11 @@ pub struct Fbo {
     pub depth_tex: Option<(u32, i32)>,
     /// STENCIL_ATTACHMENT depth-stencil texture (name, level).
     pub stencil_tex: Option<(u32, i32)>,
+    /// glDrawBuffer of this framebuffer (GL 3.0: per framebuffer; None = the initial
+    /// COLOR_ATTACHMENT0).
+    pub draw_buffer: Option<GLenum>,
+    /// glReadBuffer of this framebuffer.
+    pub read_buffer: Option<GLenum>,
 }
 
 /// A renderbuffer.
@@ -191,6 +196,30 @@ impl<B: Backend> GlContext<B> {
                 }
             }
             _ => 0,
+        }
+    }
+
+    /// Loads the bound objects' draw and read buffers into the context's copy
+    /// (`Buffers::fbo_draw`/`fbo_read`, which glGet and glPushAttrib see), as Mesa mirrors
+    /// the bound framebuffer's buffers; after a bind.
+    pub(crate) fn load_fbo_buffers(&mut self) {
+        let of = |n: u32| self.fbo.fbos.get(&n).copied().flatten();
+        let draw = of(self.fbo.bound).and_then(|f| f.draw_buffer);
+        let read = of(self.fbo.read_bound).and_then(|f| f.read_buffer);
+        let b = &mut self.raster.buffers;
+        b.fbo_draw = draw.unwrap_or(gl::COLOR_ATTACHMENT0);
+        b.fbo_read = read.unwrap_or(gl::COLOR_ATTACHMENT0);
+    }
+
+    /// Stores the context's copy back into the bound objects: after glDrawBuffer(s),
+    /// glReadBuffer and glPopAttrib.
+    pub(crate) fn store_fbo_buffers(&mut self) {
+        let (draw, read) = (self.raster.buffers.fbo_draw, self.raster.buffers.fbo_read);
+        if let Some(Some(f)) = self.fbo.fbos.get_mut(&self.fbo.bound) {
+            f.draw_buffer = Some(draw);
+        }
+        if let Some(Some(f)) = self.fbo.fbos.get_mut(&self.fbo.read_bound) {
+            f.read_buffer = Some(read);
         }
     }
 
@@ -349,6 +378,7 @@ pub(crate) fn bind_framebuffer<B: Backend>(ctx: &mut GlContext<B>, target: GLenu
         gl::DRAW_FRAMEBUFFER => ctx.fbo.bound = name,
         _ => (ctx.fbo.bound, ctx.fbo.read_bound) = (name, name),
     }
+    ctx.load_fbo_buffers();
     ctx.dirty();
 }
 
@@ -546,6 +576,7 @@ pub(crate) fn delete_framebuffers<B: Backend>(ctx: &mut GlContext<B>, names: &[u
             }
         }
     }
+    ctx.load_fbo_buffers();
     ctx.dirty();
 }
 
