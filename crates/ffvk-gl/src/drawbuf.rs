@@ -32,9 +32,10 @@ pub struct Buffers {
     pub draw: GLenum,
     /// glReadBuffer of the default framebuffer.
     pub read: GLenum,
-    /// glDrawBuffer of framebuffer objects (one value: ffvk keeps it per context).
+    /// glDrawBuffer of the bound draw framebuffer object (a copy of its own value: `fbo.rs`
+    /// `load_fbo_buffers`/`store_fbo_buffers`).
     pub fbo_draw: GLenum,
-    /// glReadBuffer of framebuffer objects.
+    /// glReadBuffer of the bound read framebuffer object (a copy, as `fbo_draw`).
     pub fbo_read: GLenum,
 }
 
@@ -163,6 +164,7 @@ pub(crate) fn draw_buffer<B: Backend>(ctx: &mut GlContext<B>, buf: GLenum) {
         *slot = buf;
         ctx.dirty();
     }
+    ctx.store_fbo_buffers();
     if !fbo {
         report_front(ctx, "glDrawBuffer", buf);
     }
@@ -176,7 +178,8 @@ pub(crate) fn read_buffer<B: Backend>(ctx: &mut GlContext<B>, buf: GLenum) {
     if !known(buf) {
         return ctx.set_error(gl::INVALID_ENUM);
     }
-    let fbo = ctx.fbo.bound != 0;
+    // glReadBuffer names a buffer of the read framebuffer.
+    let fbo = ctx.fbo.read_bound != 0;
     if !(if fbo { fbo_has(buf) } else { default_has(buf) }) {
         return ctx.set_error(gl::INVALID_OPERATION);
     }
@@ -186,6 +189,7 @@ pub(crate) fn read_buffer<B: Backend>(ctx: &mut GlContext<B>, buf: GLenum) {
     } else {
         b.read = buf;
     }
+    ctx.store_fbo_buffers();
     if !fbo {
         report_front(ctx, "glReadBuffer", buf);
     }
@@ -202,10 +206,10 @@ impl<B: Backend> GlContext<B> {
         }
     }
 
-    /// The current framebuffer's read buffer.
+    /// The read framebuffer's read buffer.
     pub(crate) fn read_buffer_value(&self) -> GLenum {
         let b = &self.raster.buffers;
-        if self.fbo.bound != 0 {
+        if self.fbo.read_bound != 0 {
             b.fbo_read
         } else {
             b.read
