@@ -1,6 +1,8 @@
 #version 450
 // Fixed-function fragment stage: texture units with the lowered texture environment
 // (GL 2.1 §3.8.13, tables 3.20-3.22), colour sum and the alpha test (§4.1.4).
+// The fragment stage reads only its own block (common.glsl).
+#define FRAGMENT_BLOCK 1
 #include "common.glsl"
 #include "combine.glsl"
 // TARGET_1D samples a 2D image of height 1 at t = 0.5 (see texsample_unit.glsl); TARGET_3D a
@@ -516,7 +518,7 @@ void main() {
 #endif
 
     if (ALPHA_FUNC != ALPHA_OFF) {
-        float ref = u.misc.x;
+        float ref = u.alpha_ref.x;
         bool pass;
         if (ALPHA_FUNC == ALPHA_NEVER) pass = false;
         else if (ALPHA_FUNC == ALPHA_LESS) pass = p.a < ref;

@@ -50,8 +50,6 @@ pub struct DrawUniforms {
     pub obj_plane: [[f32; 4]; UNITS * 4],
     /// Eye planes (pre-transformed).
     pub eye_plane: [[f32; 4]; UNITS * 4],
-    /// TEXTURE_ENV_COLOR per unit.
-    pub env_color: [[f32; 4]; UNITS],
     /// Light ambient.
     pub light_ambient: [[f32; 4]; 8],
     /// Light diffuse.
@@ -76,16 +74,10 @@ pub struct DrawUniforms {
     pub mat_shininess: [f32; 4],
     /// Light-model ambient.
     pub scene_ambient: [f32; 4],
-    /// Alpha reference, rescale factor, point size.
-    pub misc: [f32; 4],
     /// Layered cube capture: projection × face view per cube face (instance = layer).
     pub face_vp: [[f32; 16]; 6],
     /// Paraboloid capture: near, far distance.
     pub dp: [f32; 4],
-    /// GL_FOG_COLOR (clamped).
-    pub fog_color: [f32; 4],
-    /// Fog density, start, end and 1 / (end − start).
-    pub fog_params: [f32; 4],
     /// User clip planes in eye space (GL_CLIP_PLANE0..5).
     pub clip_plane: [[f32; 4]; crate::clip::MAX_CLIP_PLANES],
     /// GL_POINT_DISTANCE_ATTENUATION (a, b, c, unused).
@@ -94,6 +86,18 @@ pub struct DrawUniforms {
     pub point_clamp: [f32; 4],
     /// The viewport (x, y, width, height), for snapping aliased points to GL's centres.
     pub viewport: [f32; 4],
+    /// Unused (x), rescale-normal factor (y), point size (z).
+    pub misc: [f32; 4],
+    // From here to the end: the fragment stage's block (`DrawFragment` in common.glsl),
+    // pushed on its own: see [`FRAGMENT_UNIFORMS_OFFSET`].
+    /// TEXTURE_ENV_COLOR per unit.
+    pub env_color: [[f32; 4]; UNITS],
+    /// GL_FOG_COLOR (clamped).
+    pub fog_color: [f32; 4],
+    /// Fog density, start, end and 1 / (end − start).
+    pub fog_params: [f32; 4],
+    /// Alpha-test reference (x; the rest unused).
+    pub alpha_ref: [f32; 4],
     /// Polycube units: `[2 * unit]` = (index origin, tile), `[2 * unit + 1]` = (dims, gutter).
     pub polycube: [[f32; 4]; UNITS * 2],
     /// Polygon stipple rows: row y is word y % 4 of vector y / 4 (bit x: drawn).
@@ -103,6 +107,14 @@ pub struct DrawUniforms {
     /// (`ffvk_shadergen::uber_words`).
     pub uber: [[u32; 4]; 5],
 }
+
+/// Byte offset in [`DrawUniforms`] of the fields the fragment stage reads (`env_color` to
+/// the end: texture-environment colours, fog, the alpha reference, polycube, stipple, the
+/// general variant's words). The renderer binds them as a block of their own, so a draw
+/// whose matrices, lights or material changed leaves the fragment stage's constants equal
+/// (lavapipe copies a fragment stage's changed constants, and with them its whole ≈ 30 KB
+/// rasteriser state, per draw).
+pub const FRAGMENT_UNIFORMS_OFFSET: usize = std::mem::offset_of!(DrawUniforms, env_color);
 
 /// Primitive class after GL primitive assembly (quads, strips, fans, loops and polygons
 /// are decomposed on the CPU with GL's provoking vertex kept last).

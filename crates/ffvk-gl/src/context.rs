@@ -468,7 +468,8 @@ impl<B: Backend> GlContext<B> {
         // finite one (Vulkan clamps it to the device's range).
         let ps = self.raster.point_size;
         let ps = if ps.is_nan() { 1.0 } else { ps.min(MAX_POINT_SIZE) };
-        u.misc = [self.raster.alpha_ref, f, ps, 0.0];
+        u.misc = [0.0, f, ps, 0.0];
+        u.alpha_ref = [self.raster.alpha_ref, 0.0, 0.0, 0.0];
         (u.fog_color, u.fog_params) = self.raster.fog.uniforms();
         u.clip_plane = self.raster.clip.uniforms();
         (u.point_atten, u.point_clamp) = crate::points::uniforms(&self.raster.points);

@@ -118,11 +118,26 @@ pub(crate) fn material<B: Backend>(ctx: &mut GlContext<B>, face: GLenum, pname: 
     if ctx.record(|| crate::lists::ListOp::Material(face, pname, p.to_vec())) {
         return;
     }
+    let before = ctx.lighting.material;
     match parsed {
         Ok(c) => c.apply(&mut ctx.lighting.material),
         Err(e) => return ctx.set_error(e),
     }
-    ctx.dirty();
+    // Programs repeat the same glMaterial before every primitive (xscreensaver's
+    // superquadrics: 625 a frame, all equal): an unchanged material keeps the draw state,
+    // so those primitives still share one state and merge into one draw.
+    if !same_bits(&before, &ctx.lighting.material) {
+        ctx.dirty();
+    }
+}
+
+/// Whether two materials are bit for bit equal (the uniforms the draws read would be).
+fn same_bits(a: &[crate::state::Material; 2], b: &[crate::state::Material; 2]) -> bool {
+    let bits = |m: &crate::state::Material| {
+        let v = [m.ambient, m.diffuse, m.specular, m.emission].map(|c| c.to_array().map(f32::to_bits));
+        (v, m.shininess.to_bits(), m.color_indexes.map(f32::to_bits))
+    };
+    a.iter().zip(b).all(|(x, y)| bits(x) == bits(y))
 }
 
 /// glMaterial's arguments validated as GL does (the error it records otherwise).

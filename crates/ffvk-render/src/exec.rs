@@ -8,7 +8,7 @@
 
 use std::sync::Arc;
 
-use ffvk_gl::cmd::{BoundUnit, Cmd, CommandList, DrawState, Prim, RenderTarget, Vertex};
+use ffvk_gl::cmd::{BoundUnit, Cmd, CommandList, DrawState, Prim, RenderTarget, Vertex, FRAGMENT_UNIFORMS_OFFSET};
 use ffvk_gl::texture::TexTarget;
 use ffvk_shadergen::MAX_UNITS;
 use ffvk_vk::{vk, DescriptorWrite, Load, Range, Recorder, Sampler, Usage, ViewKey};
@@ -19,8 +19,8 @@ use crate::{conv, RenderError, Renderer};
 /// Backend id of the depth image copy elision renders with (never a GL object's id).
 pub(crate) const ELIDE_DEPTH: u64 = u64::MAX;
 
-// The uniform block and every unit's texture go in one push (extra writes would be dropped).
-const _: () = assert!(2 * MAX_UNITS < ffvk_vk::MAX_PUSH_WRITES);
+// The two uniform blocks and every unit's texture go in one push (extra writes would be dropped).
+const _: () = assert!(2 * MAX_UNITS + 2 <= ffvk_vk::MAX_PUSH_WRITES);
 
 /// A draw's resolved descriptors.
 pub(crate) struct Bound {
@@ -29,6 +29,8 @@ pub(crate) struct Bound {
     /// `pipeline` is a general-variant key (`Renderer::uber_pipelines`).
     uber: bool,
     uniform_offset: u64,
+    /// Offset of the fragment stage's block (`DrawUniforms` from `FRAGMENT_UNIFORMS_OFFSET`).
+    fragment_offset: u64,
     /// Units' textures, then their polycube indexes (binding = 1 + index).
     textures: [Option<(vk::ImageView, vk::Sampler)>; 2 * MAX_UNITS],
 }
@@ -319,10 +321,17 @@ impl Renderer {
             rec.set_line_stipple(state.line_stipple.0, state.line_stipple.1);
             let ubo = self.rings[self.frames.slot()].uniforms.buffer();
             let size = std::mem::size_of::<ffvk_gl::cmd::DrawUniforms>() as u64;
+            let fragment_size = size - FRAGMENT_UNIFORMS_OFFSET as u64;
             // A fixed array: no allocation per draw.
             let uniform = DescriptorWrite::Uniform { binding: 0, buffer: ubo, offset: b.uniform_offset, range: size };
-            let mut writes = [uniform; 2 * MAX_UNITS + 1];
-            let mut n = 1;
+            let mut writes = [uniform; 2 * MAX_UNITS + 2];
+            writes[1] = DescriptorWrite::Uniform {
+                binding: ffvk_shadergen::FRAGMENT_UNIFORM_BINDING,
+                buffer: ubo,
+                offset: b.fragment_offset,
+                range: fragment_size,
+            };
+            let mut n = 2;
             for (u, t) in b.textures.iter().enumerate() {
                 if let Some((view, sampler)) = t {
                     writes[n] = DescriptorWrite::Texture { binding: 1 + u as u32, view: *view, sampler: *sampler };
@@ -355,16 +364,22 @@ impl Renderer {
         let (pipeline, uber) = self.pipeline_for(key)?;
         let slot = self.frames.slot();
         let align = self.device.caps().ubo_align;
-        let uniform_offset = if uber {
+        let general;
+        let uniforms = if uber {
             // The general variant reads the key's covered fields from the block.
             self.stats.uber_binds += 1;
             let mut u = state.uniforms;
             u.uber = ffvk_shadergen::uber_words(&key.shader);
-            self.rings[slot].uniforms.push(&self.device, &mut self.frames, bytemuck::bytes_of(&u), align)?
+            general = u;
+            &general
         } else {
-            let bytes = bytemuck::bytes_of(&state.uniforms);
-            self.rings[slot].uniforms.push(&self.device, &mut self.frames, bytes, align)?
+            &state.uniforms
         };
+        let bytes = bytemuck::bytes_of(uniforms);
+        let rings = &mut self.rings[slot];
+        let uniform_offset = rings.uniforms.push(&self.device, &mut self.frames, bytes, align)?;
+        let fragment = &bytes[FRAGMENT_UNIFORMS_OFFSET..];
+        let fragment_offset = rings.push_fragment(&self.device, &mut self.frames, fragment, align)?;
         let mut tex = [None; 2 * MAX_UNITS];
         for (i, u) in state.units.iter().enumerate() {
             if let Some(u) = u {
@@ -374,7 +389,7 @@ impl Renderer {
                 }
             }
         }
-        Ok(Bound { state, pipeline, uber, uniform_offset, textures: tex })
+        Ok(Bound { state, pipeline, uber, uniform_offset, fragment_offset, textures: tex })
     }
 
     fn bind_texture(

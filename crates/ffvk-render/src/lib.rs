@@ -170,8 +170,11 @@ impl Renderer {
     /// A renderer drawing into an offscreen framebuffer of `width`×`height`.
     pub fn new(device: &Arc<Device>, width: u32, height: u32) -> Result<Self, RenderError> {
         let frames = Frames::new(device, FRAMES_IN_FLIGHT)?;
-        // Bindings 1..=8: the units' textures; 9..=16: polycube indexes of those units.
-        let layout = Arc::new(PipelineLayout::new(device, 2 * ffvk_shadergen::MAX_UNITS as u32)?);
+        // Binding 0: the vertex stage's uniforms; 1..=8: the units' textures; 9..=16: polycube
+        // indexes of those units; 17: the fragment stage's uniforms.
+        let samplers = 2 * ffvk_shadergen::MAX_UNITS as u32;
+        const _: () = assert!(ffvk_shadergen::FRAGMENT_UNIFORM_BINDING == 1 + 2 * ffvk_shadergen::MAX_UNITS as u32);
+        let layout = Arc::new(PipelineLayout::with_fragment_block(device, samplers)?);
         let target = Target::new(device, width, height)?;
         let mut rings = Vec::new();
         for _ in 0..FRAMES_IN_FLIGHT {

@@ -66,6 +66,8 @@ pub struct SlotRings {
     pub uniforms: Ring,
     /// Texel uploads.
     pub staging: Ring,
+    /// The last fragment-stage block pushed into `uniforms` this frame: offset and bytes.
+    last_fragment: Option<(u64, Vec<u8>)>,
 }
 
 impl SlotRings {
@@ -75,6 +77,7 @@ impl SlotRings {
             vertices: Ring::new(device, "vertex ring", 1 << 20, vk::BufferUsageFlags::VERTEX_BUFFER)?,
             uniforms: Ring::new(device, "uniform ring", 1 << 18, vk::BufferUsageFlags::UNIFORM_BUFFER)?,
             staging: Ring::new(device, "staging ring", 1 << 20, vk::BufferUsageFlags::TRANSFER_SRC)?,
+            last_fragment: None,
         })
     }
 
@@ -83,5 +86,30 @@ impl SlotRings {
         self.vertices.rewind();
         self.uniforms.rewind();
         self.staging.rewind();
+        self.last_fragment = None;
+    }
+
+    /// Pushes a fragment-stage uniform block, or returns the offset of the last one pushed
+    /// when its bytes are the same: consecutive draws then bind the fragment stage the very
+    /// same constants (lavapipe compares and keeps them, instead of copying them and its
+    /// rasteriser state anew per draw).
+    pub fn push_fragment(
+        &mut self,
+        device: &Arc<Device>,
+        frames: &mut Frames,
+        bytes: &[u8],
+        align: u64,
+    ) -> VkResult<u64> {
+        if let Some((offset, last)) = &self.last_fragment {
+            if last.as_slice() == bytes {
+                return Ok(*offset);
+            }
+        }
+        let offset = self.uniforms.push(device, frames, bytes, align)?;
+        let mut kept = self.last_fragment.take().map(|(_, v)| v).unwrap_or_default();
+        kept.clear();
+        kept.extend_from_slice(bytes);
+        self.last_fragment = Some((offset, kept));
+        Ok(offset)
     }
 }

@@ -16,3 +16,7 @@ pub use uber::{
     uber_covers, uber_fragment_defines, uber_structure, uber_uses_attribute, uber_vertex_defines, uber_words,
     UberWords, UBER_WORDS,
 };
+
+/// Binding of the fragment stage's uniform block (`DrawFragment` in `glsl/common.glsl`):
+/// after the vertex stage's block (0) and the units' textures and polycube indexes.
+pub const FRAGMENT_UNIFORM_BINDING: u32 = 1 + 2 * MAX_UNITS as u32;

@@ -7,9 +7,10 @@ use ffvk_gl::cmd::DrawUniforms;
 
 /// (name, offset, size) of every member of the block, by std140 rules for the types the
 /// block uses (vec4, uvec4 and mat4, and arrays of them: every element is 16-byte aligned).
-fn glsl_block() -> Vec<(String, usize, usize)> {
+fn glsl_block(name: &str) -> Vec<(String, usize, usize)> {
     let text = ffvk_shadergen::source("common.glsl").expect("common.glsl");
-    let start = text.find("uniform Draw {").expect("the Draw block") + "uniform Draw {".len();
+    let open = format!("uniform {name} {{");
+    let start = text.find(&open).expect("the block") + open.len();
     let body = &text[start..start + text[start..].find('}').expect("block end")];
     let mut offset = 0usize;
     let mut out = Vec::new();
@@ -53,7 +54,6 @@ fn draw_uniforms_match_the_glsl_block_std140() {
         texmat,
         obj_plane,
         eye_plane,
-        env_color,
         light_ambient,
         light_diffuse,
         light_specular,
@@ -66,21 +66,38 @@ fn draw_uniforms_match_the_glsl_block_std140() {
         mat_specular,
         mat_shininess,
         scene_ambient,
-        misc,
         face_vp,
         dp,
-        fog_color,
-        fog_params,
         clip_plane,
         point_atten,
         point_clamp,
         viewport,
+        misc,
+        env_color,
+        fog_color,
+        fog_params,
+        alpha_ref,
         polycube,
         stipple,
         uber,
     );
-    let glsl = glsl_block();
+    let glsl = glsl_block("Draw");
     assert_eq!(glsl, rust, "GLSL block (left) vs DrawUniforms (right)");
     let end = glsl.last().map(|(_, o, s)| o + s).unwrap_or(0);
     assert_eq!(end, size_of::<DrawUniforms>(), "no member of DrawUniforms is missing from the block");
+}
+
+/// The fragment stage's block is `DrawUniforms` from `FRAGMENT_UNIFORMS_OFFSET` to the end:
+/// the same members at the same offsets less that one, at the binding the renderer pushes.
+#[test]
+fn fragment_block_is_the_tail_of_draw_uniforms() {
+    use ffvk_gl::cmd::FRAGMENT_UNIFORMS_OFFSET;
+    let whole = glsl_block("Draw");
+    let at = whole.iter().position(|(n, o, _)| n == "env_color" && *o == FRAGMENT_UNIFORMS_OFFSET).expect("env_color");
+    let tail: Vec<_> = whole[at..].iter().map(|(n, o, s)| (n.clone(), o - FRAGMENT_UNIFORMS_OFFSET, *s)).collect();
+    assert_eq!(glsl_block("DrawFragment"), tail, "DrawFragment (left) vs the tail of Draw (right)");
+    let text = ffvk_shadergen::source("common.glsl").expect("common.glsl");
+    let decl = format!("binding = {}) uniform DrawFragment", ffvk_shadergen::FRAGMENT_UNIFORM_BINDING);
+    assert!(text.contains(&decl), "common.glsl declares DrawFragment at FRAGMENT_UNIFORM_BINDING");
+    assert_eq!(FRAGMENT_UNIFORMS_OFFSET % 16, 0);
 }

@@ -46,11 +46,29 @@ impl PipelineLayout {
     /// Uniform block at binding 0 plus `samplers` combined image samplers at 1..=samplers.
     pub fn new(device: &Arc<Device>, samplers: u32) -> VkResult<Self> {
         let stages = vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT;
-        let mut bindings = vec![vk::DescriptorSetLayoutBinding::default()
-            .binding(0)
-            .descriptor_type(vk::DescriptorType::UNIFORM_BUFFER)
-            .descriptor_count(1)
-            .stage_flags(stages)];
+        Self::with_blocks(device, samplers, &[(0, stages)])
+    }
+
+    /// The vertex stage's uniform block at binding 0, `samplers` combined image samplers at
+    /// 1..=samplers and the fragment stage's uniform block at `samplers + 1`: each block
+    /// visible to its stage only, so a driver hands a stage only its own constants.
+    pub fn with_fragment_block(device: &Arc<Device>, samplers: u32) -> VkResult<Self> {
+        let blocks = [(0, vk::ShaderStageFlags::VERTEX), (samplers + 1, vk::ShaderStageFlags::FRAGMENT)];
+        Self::with_blocks(device, samplers, &blocks)
+    }
+
+    fn with_blocks(device: &Arc<Device>, samplers: u32, blocks: &[(u32, vk::ShaderStageFlags)]) -> VkResult<Self> {
+        let stages = vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT;
+        let mut bindings: Vec<_> = blocks
+            .iter()
+            .map(|&(binding, stages)| {
+                vk::DescriptorSetLayoutBinding::default()
+                    .binding(binding)
+                    .descriptor_type(vk::DescriptorType::UNIFORM_BUFFER)
+                    .descriptor_count(1)
+                    .stage_flags(stages)
+            })
+            .collect();
         for i in 0..samplers {
             bindings.push(
                 vk::DescriptorSetLayoutBinding::default()
