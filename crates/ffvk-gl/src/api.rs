@@ -1275,6 +1275,81 @@ pub trait Gl {
     fn imaging(&mut self, call: crate::imaging::ImagingCall) {
         let _ = call;
     }
+    // ---- convolution (GL_ARB_imaging, GL 2.1 §3.6.3) ------------------------------------
+    /// glConvolutionFilter1D: the CONVOLUTION_1D filter from `width` client pixels
+    /// (unpacked by the unpack state). The default does nothing.
+    fn convolution_filter_1d(&mut self, target: GLenum, internal: GLenum, width: i32, format: GLenum, ty: GLenum, data: &[u8]) {
+        let _ = (target, internal, width, format, ty, data);
+    }
+    /// glConvolutionFilter2D: the CONVOLUTION_2D filter from `width`×`height` client
+    /// pixels. The default does nothing.
+    #[allow(clippy::too_many_arguments)]
+    fn convolution_filter_2d(
+        &mut self,
+        target: GLenum,
+        internal: GLenum,
+        width: i32,
+        height: i32,
+        format: GLenum,
+        ty: GLenum,
+        data: &[u8],
+    ) {
+        let _ = (target, internal, width, height, format, ty, data);
+    }
+    /// glSeparableFilter2D: the SEPARABLE_2D filter from a `width`-pixel row image and a
+    /// `height`-pixel column image. The default does nothing.
+    #[allow(clippy::too_many_arguments)]
+    fn separable_filter_2d(
+        &mut self,
+        target: GLenum,
+        internal: GLenum,
+        width: i32,
+        height: i32,
+        format: GLenum,
+        ty: GLenum,
+        row: &[u8],
+        column: &[u8],
+    ) {
+        let _ = (target, internal, width, height, format, ty, row, column);
+    }
+    /// glCopyConvolutionFilter1D: the CONVOLUTION_1D filter from the read buffer. The
+    /// default does nothing.
+    fn copy_convolution_filter_1d(&mut self, target: GLenum, internal: GLenum, x: i32, y: i32, width: i32) {
+        let _ = (target, internal, x, y, width);
+    }
+    /// glCopyConvolutionFilter2D: the CONVOLUTION_2D filter from the read buffer. The
+    /// default does nothing.
+    fn copy_convolution_filter_2d(&mut self, target: GLenum, internal: GLenum, x: i32, y: i32, width: i32, height: i32) {
+        let _ = (target, internal, x, y, width, height);
+    }
+    /// glConvolutionParameterf (glConvolutionParameteri passes its value as a float):
+    /// CONVOLUTION_BORDER_MODE. The default does nothing.
+    fn convolution_parameter_f(&mut self, target: GLenum, pname: GLenum, param: f32) {
+        let _ = (target, pname, param);
+    }
+    /// glConvolutionParameterfv (glConvolutionParameteriv converts with
+    /// `imaging::convolution::params_from_int`). The default does nothing.
+    fn convolution_parameter_fv(&mut self, target: GLenum, pname: GLenum, params: &[f32]) {
+        let _ = (target, pname, params);
+    }
+    /// glGetConvolutionFilter: the CONVOLUTION_1D/2D filter packed by the pack state.
+    /// The default returns nothing.
+    fn get_convolution_filter(&mut self, target: GLenum, format: GLenum, ty: GLenum) -> Vec<u8> {
+        let _ = (target, format, ty);
+        Vec::new()
+    }
+    /// glGetSeparableFilter: the SEPARABLE_2D row and column images. The default returns
+    /// nothing.
+    fn get_separable_filter(&mut self, target: GLenum, format: GLenum, ty: GLenum) -> (Vec<u8>, Vec<u8>) {
+        let _ = (target, format, ty);
+        (Vec::new(), Vec::new())
+    }
+    /// glGetConvolutionParameterfv (glGetConvolutionParameteriv converts with
+    /// `imaging::convolution::params_to_int`). The default returns nothing.
+    fn get_convolution_parameter_fv(&mut self, target: GLenum, pname: GLenum) -> Vec<f32> {
+        let _ = (target, pname);
+        Vec::new()
+    }
     // ---- secondary colour and fog coordinates (GL 1.4) --------------------------------
     /// glSecondaryColor3f (CURRENT_SECONDARY_COLOR; integer forms normalise as glColor).
     /// The default does nothing.

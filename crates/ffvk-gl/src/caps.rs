@@ -172,6 +172,10 @@ fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) -> Effect 
         C::Texture1D => done(&mut u.enabled_1d, on),
         C::Texture3D => done(&mut u.enabled_3d, on),
         C::TextureRectangle => done(&mut u.enabled_rect, on),
+        // The imaging subset's pixel-path stages (`imaging/`).
+        C::Convolution1D => done(&mut r.pixel.conv.enabled[0], on),
+        C::Convolution2D => done(&mut r.pixel.conv.enabled[1], on),
+        C::Separable2D => done(&mut r.pixel.conv.enabled[2], on),
     }
 }
 
@@ -228,6 +232,9 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, cap: Capability) -> bool {
         C::Texture1D => u.enabled_1d,
         C::Texture3D => u.enabled_3d,
         C::TextureRectangle => u.enabled_rect,
+        C::Convolution1D => r.pixel.conv.enabled[0],
+        C::Convolution2D => r.pixel.conv.enabled[1],
+        C::Separable2D => r.pixel.conv.enabled[2],
     }
 }
 
@@ -267,6 +274,7 @@ pub(crate) fn groups(cap: Capability) -> (Scope, GLbitfield) {
         C::AutoNormal | C::Map1(_) | C::Map2(_) => (Context, e | gl::EVAL_BIT),
         C::VertexProgramPointSize | C::VertexProgramTwoSide => (Context, e),
         C::TextureCubeMapSeamless => (Context, 0),
+        C::Convolution1D | C::Convolution2D | C::Separable2D => (Context, e | gl::PIXEL_MODE_BIT),
         C::Texture1D | C::Texture2D | C::Texture3D | C::TextureCubeMap | C::TextureRectangle | C::TextureGen(_) => {
             (Unit, e | gl::TEXTURE_BIT)
         }

@@ -63,12 +63,18 @@ pub(crate) fn copy_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], ty
         .chunks_exact(4)
         .map(|p| {
             let c = [0, 1, 2, 3].map(|i| f32::from(p[i]) / 255.0);
-            transfer.map_or(c, |t| t.apply(c)).map(|v| v.clamp(0.0, 1.0))
+            transfer.map_or(c, |t| t.apply(c))
         })
         .collect();
+    // Convolution (ARB_imaging), then GL's clamp; REDUCE draws the smaller image.
+    let (cw, ch, mut rgba) = crate::imaging::convolution_calls::image_2d(ctx, src[2] as usize, src[3] as usize, rgba);
+    rgba.iter_mut().for_each(|c| *c = c.map(|v| v.clamp(0.0, 1.0)));
+    if cw == 0 || ch == 0 {
+        return;
+    }
     let zoom = ctx.raster.pixel.mode.zoom;
     let [rx, ry, _] = ctx.raster_pos.window;
     // The clipped-off part of the source moves the image as it would have been drawn.
     let origin = [rx.round() + (x0 - i64::from(x)) as f32 * zoom[0], ry.round() + (y0 - i64::from(y)) as f32 * zoom[1]];
-    crate::drawpix::draw_colors(ctx, origin, zoom, src[2] as usize, src[3] as usize, &rgba);
+    crate::drawpix::draw_colors(ctx, origin, zoom, cw, ch, &rgba);
 }

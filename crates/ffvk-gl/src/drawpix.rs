@@ -183,6 +183,11 @@ fn draw_pixels_image<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, format:
     if let Some(t) = ctx.raster.pixel.color_transfer() {
         rgba.iter_mut().for_each(|c| *c = t.apply(*c));
     }
+    // Convolution (ARB_imaging): REDUCE draws the smaller image.
+    let (wu, hu, mut rgba) = crate::imaging::convolution_calls::image_2d(ctx, wu, hu, rgba);
+    if wu == 0 || hu == 0 {
+        return;
+    }
     rgba.iter_mut().for_each(|c| *c = c.map(|v| v.clamp(0.0, 1.0)));
     draw_colors(ctx, [x, y], zoom, wu, hu, &rgba);
 }

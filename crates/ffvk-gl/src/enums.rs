@@ -566,6 +566,12 @@ gl_family_enum! {
         TextureRectangle = TEXTURE_RECTANGLE,
         /// GL_TEXTURE_CUBE_MAP_SEAMLESS.
         TextureCubeMapSeamless = gl::TEXTURE_CUBE_MAP_SEAMLESS,
+        /// GL_CONVOLUTION_1D (ARB_imaging: 1D texture images).
+        Convolution1D = gl::CONVOLUTION_1D,
+        /// GL_CONVOLUTION_2D (ARB_imaging: 2D images; before SEPARABLE_2D).
+        Convolution2D = gl::CONVOLUTION_2D,
+        /// GL_SEPARABLE_2D (ARB_imaging: 2D images while CONVOLUTION_2D is off).
+        Separable2D = gl::SEPARABLE_2D,
     }
     families {
         /// GL_LIGHTi.
@@ -1256,3 +1262,5 @@ mod swizzle;
 pub use swizzle::*;
 mod pixel;
 pub use pixel::*;
+mod convolution;
+pub use convolution::*;

@@ -8,6 +8,7 @@ use glam::{DVec3, Vec4};
 use crate::arrays::Which;
 use crate::context::{Backend, GlContext};
 use crate::{ArrayData, GLbitfield, GLenum, Gl};
+use crate::imaging::convolution_calls as conv;
 
 // These helpers live in raster.rs now; the old path stays for code written against it.
 #[allow(unused_imports)]
@@ -106,6 +107,37 @@ impl<B: Backend> Gl for GlContext<B> {
 
     fn imaging(&mut self, call: crate::ImagingCall) {
         crate::imaging::imaging(self, call)
+    }
+    fn convolution_filter_1d(&mut self, target: GLenum, internal: GLenum, width: i32, format: GLenum, ty: GLenum, data: &[u8]) {
+        conv::filter(self, conv::Kind::One, target, internal, (width, 1), (format, ty), data, None)
+    }
+    fn convolution_filter_2d(&mut self, target: GLenum, internal: GLenum, w: i32, h: i32, format: GLenum, ty: GLenum, data: &[u8]) {
+        conv::filter(self, conv::Kind::Two, target, internal, (w, h), (format, ty), data, None)
+    }
+    #[rustfmt::skip]
+    fn separable_filter_2d(&mut self, target: GLenum, internal: GLenum, w: i32, h: i32, format: GLenum, ty: GLenum, row: &[u8], column: &[u8]) {
+        conv::filter(self, conv::Kind::Separable, target, internal, (w, h), (format, ty), row, Some(column))
+    }
+    fn copy_convolution_filter_1d(&mut self, target: GLenum, internal: GLenum, x: i32, y: i32, width: i32) {
+        conv::copy_filter(self, conv::Kind::One, target, internal, [x, y, width, 1])
+    }
+    fn copy_convolution_filter_2d(&mut self, target: GLenum, internal: GLenum, x: i32, y: i32, w: i32, h: i32) {
+        conv::copy_filter(self, conv::Kind::Two, target, internal, [x, y, w, h])
+    }
+    fn convolution_parameter_f(&mut self, target: GLenum, pname: GLenum, param: f32) {
+        conv::parameter(self, target, pname, &[param], true)
+    }
+    fn convolution_parameter_fv(&mut self, target: GLenum, pname: GLenum, params: &[f32]) {
+        conv::parameter(self, target, pname, params, false)
+    }
+    fn get_convolution_filter(&mut self, target: GLenum, format: GLenum, ty: GLenum) -> Vec<u8> {
+        conv::get_filter(self, target, format, ty)
+    }
+    fn get_separable_filter(&mut self, target: GLenum, format: GLenum, ty: GLenum) -> (Vec<u8>, Vec<u8>) {
+        conv::get_separable_filter(self, target, format, ty)
+    }
+    fn get_convolution_parameter_fv(&mut self, target: GLenum, pname: GLenum) -> Vec<f32> {
+        conv::get_parameter(self, target, pname)
     }
 
     fn get_error(&mut self) -> GLenum {

@@ -224,6 +224,8 @@ pub(crate) enum ListOp {
     Select(crate::select::NameOp),
     /// glPixelTransfer, glPixelZoom, glPixelMap, glBitmap, glCopyPixels (`pixelmap.rs`).
     Pixel(crate::pixelmap::PixelOp),
+    /// The convolution calls (`imaging/convolution_calls.rs`).
+    Conv(crate::imaging::convolution_calls::ConvOp),
 }
 
 /// A recorded pixel-upload call.
@@ -408,6 +410,14 @@ impl<B: Backend> GlContext<B> {
     /// A list is being compiled in GL_COMPILE mode (calls are recorded, not executed).
     pub(crate) fn compile_only(&self) -> bool {
         self.lists.compiling.as_ref().is_some_and(|c| c.mode == gl::COMPILE) && self.lists.replaying == 0
+    }
+
+    /// Runs `f` with recording off: a call that re-enters the GL path with data it
+    /// converted (already recorded in its original form) executes without recording again.
+    pub(crate) fn unrecorded(&mut self, f: impl FnOnce(&mut Self)) {
+        self.lists.replaying += 1;
+        f(self);
+        self.lists.replaying -= 1;
     }
 
     /// A list is being compiled (not replayed): calls are recorded by [`Self::record`].
@@ -598,6 +608,7 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
         ListOp::Eval(op) => crate::eval::replay(ctx, op),
         ListOp::More(op) => crate::statemore::replay(ctx, op),
         ListOp::Select(op) => crate::select::replay(ctx, *op),
+        ListOp::Conv(op) => crate::imaging::convolution_calls::replay(ctx, op),
     }
 }
 

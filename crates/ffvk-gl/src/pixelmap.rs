@@ -64,6 +64,8 @@ pub struct PixelPath {
     pub lsb_first: [bool; 2],
     /// GL_UNPACK_SWAP_BYTES, GL_PACK_SWAP_BYTES (applied to texture images, `packed.rs`).
     pub swap_bytes: [bool; 2],
+    /// Convolution (ARB_imaging: filters, parameters, post-convolution scale and bias).
+    pub conv: crate::imaging::convolution::Convolution,
 }
 
 impl Default for PixelPath {
@@ -73,6 +75,7 @@ impl Default for PixelPath {
             maps: std::array::from_fn(|_| vec![0.0]),
             lsb_first: [false; 2],
             swap_bytes: [false; 2],
+            conv: Default::default(),
         }
     }
 }
@@ -122,6 +125,7 @@ impl PixelPath {
     /// The PIXEL_MODE_BIT part of a glPopAttrib.
     pub(crate) fn pop(&mut self, s: &Self) {
         self.mode = s.mode;
+        self.conv.pop(&s.conv);
     }
 }
 
@@ -191,6 +195,7 @@ pub(crate) fn pixel_transfer<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum, 
         gl::ALPHA_BIAS => m.bias[3] = v,
         gl::DEPTH_SCALE => m.depth[0] = v,
         gl::DEPTH_BIAS => m.depth[1] = v,
+        _ if ctx.raster.pixel.conv.set_transfer(pname, v) => {}
         _ => ctx.set_error(gl::INVALID_ENUM),
     }
 }
@@ -313,6 +318,7 @@ pub(crate) fn get(p: &PixelPath, pname: GLenum) -> Option<Vec<f32>> {
         gl::PACK_LSB_FIRST => one(b(p.lsb_first[1])),
         gl::UNPACK_SWAP_BYTES => one(b(p.swap_bytes[0])),
         gl::PACK_SWAP_BYTES => one(b(p.swap_bytes[1])),
+        _ if p.conv.get(pname).is_some() => p.conv.get(pname),
         s if (gl::PIXEL_MAP_I_TO_I_SIZE..=gl::PIXEL_MAP_A_TO_A_SIZE).contains(&s) => {
             one(p.maps[(s - gl::PIXEL_MAP_I_TO_I_SIZE) as usize].len() as f32)
         }

@@ -433,6 +433,15 @@ pub(crate) fn tex_image_2d<B: Backend>(
     if let Some(slot) = proxy {
         return crate::proxy::tex_image_proxy(ctx, slot, level as usize, internal, base, (w, h), border);
     }
+    // Convolution (ARB_imaging): the call again with the convolved (REDUCE: smaller) image.
+    if let Some(p) = pixels.filter(|_| !index) {
+        let again = |ctx: &mut GlContext<B>, size, px: &[u8]| {
+            tex_image_2d(ctx, one_d, target, level, internal, size, border, gl::RGBA, gl::FLOAT, Some(px))
+        };
+        if crate::imaging::convolution_calls::tex_image(ctx, one_d, (w, h), (format, ty), p, again) {
+            return;
+        }
+    }
     pixels::report_storage(ctx, internal);
     // Mesa (gallium) keeps no texture borders: it strips them and stores the inner image
     // (GL_TEXTURE_BORDER then reads 0); the client image is read with its border.
@@ -573,6 +582,13 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
             gl::INVALID_OPERATION,
             format_args!("pixel slice has {} bytes, {need} needed", pixels.len()),
         );
+    }
+    // Convolution (ARB_imaging): the convolved (REDUCE: smaller) image at (x, y).
+    let again = |ctx: &mut GlContext<B>, size, px: &[u8]| {
+        tex_sub_image_2d(ctx, one_d, target, level, (x, y), size, gl::RGBA, gl::FLOAT, px)
+    };
+    if crate::imaging::convolution_calls::tex_image(ctx, one_d, (w, h), (format, ty), pixels, again) {
+        return;
     }
     let swapped = crate::packed::swapped(ctx.raster.pixel.swap_bytes[0], pixels, ty);
     let data = pixels::unpack_to_storage_with(

@@ -199,6 +199,10 @@ pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], fo
         }
         ctx.list.reset();
     }
+    // Convolution (ARB_imaging) returns the convolved (for REDUCE smaller) image.
+    if let Some(out) = crate::imaging::convolution_calls::read_pixels(ctx, (wu, hu), format, ty, &rgba) {
+        return out;
+    }
     pixels::pack_from_rgba8_with(&ctx.textures.pack, ctx.raster.pixel.color_transfer(), wu, hu, format, ty, &rgba)
         .unwrap_or_else(|| {
             ctx.set_error(gl::OUT_OF_MEMORY);

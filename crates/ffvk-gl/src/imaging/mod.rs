@@ -1,10 +1,14 @@
 //! The imaging subset (GL 2.1 §3.6.2–3.6.3, §4.3: colour tables, convolution, histogram,
-//! minmax). GL 2.1 makes it optional: it exists only with GL_ARB_imaging, which neither
-//! llvmpipe nor ffvk exposes. Mesa answers every one of these calls with
+//! minmax). GL 2.1 makes it optional: it exists only with GL_ARB_imaging, which llvmpipe
+//! does not expose. ffvk implements convolution (`convolution.rs`, its calls in
+//! `convolution_calls.rs`). For the other calls, [`ImagingCall`]: Mesa answers every one with
 //! GL_INVALID_OPERATION ("unsupported function called"), whatever the arguments, also
 //! between glBegin and glEnd and while a list is compiled (nothing is compiled) — measured
 //! on llvmpipe, call by call. ffvk does exactly that, and says so through the
 //! debug-message path with the call's name.
+
+pub mod convolution;
+pub(crate) mod convolution_calls;
 
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
@@ -30,32 +34,6 @@ pub enum ImagingCall {
     ColorSubTable,
     /// glCopyColorSubTable.
     CopyColorSubTable,
-    /// glConvolutionFilter1D.
-    ConvolutionFilter1D,
-    /// glConvolutionFilter2D.
-    ConvolutionFilter2D,
-    /// glConvolutionParameterf.
-    ConvolutionParameterf,
-    /// glConvolutionParameterfv.
-    ConvolutionParameterfv,
-    /// glConvolutionParameteri.
-    ConvolutionParameteri,
-    /// glConvolutionParameteriv.
-    ConvolutionParameteriv,
-    /// glCopyConvolutionFilter1D.
-    CopyConvolutionFilter1D,
-    /// glCopyConvolutionFilter2D.
-    CopyConvolutionFilter2D,
-    /// glGetConvolutionFilter.
-    GetConvolutionFilter,
-    /// glGetConvolutionParameterfv.
-    GetConvolutionParameterfv,
-    /// glGetConvolutionParameteriv.
-    GetConvolutionParameteriv,
-    /// glSeparableFilter2D.
-    SeparableFilter2D,
-    /// glGetSeparableFilter.
-    GetSeparableFilter,
     /// glHistogram.
     Histogram,
     /// glResetHistogram.
@@ -80,7 +58,7 @@ pub enum ImagingCall {
 
 impl ImagingCall {
     /// Every imaging entry point.
-    pub const ALL: [Self; 32] = [
+    pub const ALL: [Self; 19] = [
         Self::ColorTable,
         Self::ColorTableParameterfv,
         Self::ColorTableParameteriv,
@@ -90,19 +68,6 @@ impl ImagingCall {
         Self::GetColorTableParameteriv,
         Self::ColorSubTable,
         Self::CopyColorSubTable,
-        Self::ConvolutionFilter1D,
-        Self::ConvolutionFilter2D,
-        Self::ConvolutionParameterf,
-        Self::ConvolutionParameterfv,
-        Self::ConvolutionParameteri,
-        Self::ConvolutionParameteriv,
-        Self::CopyConvolutionFilter1D,
-        Self::CopyConvolutionFilter2D,
-        Self::GetConvolutionFilter,
-        Self::GetConvolutionParameterfv,
-        Self::GetConvolutionParameteriv,
-        Self::SeparableFilter2D,
-        Self::GetSeparableFilter,
         Self::Histogram,
         Self::ResetHistogram,
         Self::GetHistogram,
@@ -127,19 +92,6 @@ impl ImagingCall {
             Self::GetColorTableParameteriv => "glGetColorTableParameteriv",
             Self::ColorSubTable => "glColorSubTable",
             Self::CopyColorSubTable => "glCopyColorSubTable",
-            Self::ConvolutionFilter1D => "glConvolutionFilter1D",
-            Self::ConvolutionFilter2D => "glConvolutionFilter2D",
-            Self::ConvolutionParameterf => "glConvolutionParameterf",
-            Self::ConvolutionParameterfv => "glConvolutionParameterfv",
-            Self::ConvolutionParameteri => "glConvolutionParameteri",
-            Self::ConvolutionParameteriv => "glConvolutionParameteriv",
-            Self::CopyConvolutionFilter1D => "glCopyConvolutionFilter1D",
-            Self::CopyConvolutionFilter2D => "glCopyConvolutionFilter2D",
-            Self::GetConvolutionFilter => "glGetConvolutionFilter",
-            Self::GetConvolutionParameterfv => "glGetConvolutionParameterfv",
-            Self::GetConvolutionParameteriv => "glGetConvolutionParameteriv",
-            Self::SeparableFilter2D => "glSeparableFilter2D",
-            Self::GetSeparableFilter => "glGetSeparableFilter",
             Self::Histogram => "glHistogram",
             Self::ResetHistogram => "glResetHistogram",
             Self::GetHistogram => "glGetHistogram",
