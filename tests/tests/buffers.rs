@@ -834,7 +834,9 @@ fn extensions_are_the_single_list() {
     assert!(ffvk_gl::strings::VERSION.starts_with("2.1 "));
     let mut r = ref_gl(W, H);
     let theirs = r.get_string(gl::EXTENSIONS).unwrap();
-    for ext in ffvk_gl::strings::EXTENSIONS {
+    // GL_ARB_imaging is the one exception: optional in GL 2.1, not in llvmpipe, implemented
+    // by ffvk (tested analytically, tests/tests/imaging_convolution.rs).
+    for ext in ffvk_gl::strings::EXTENSIONS.iter().filter(|e| **e != "GL_ARB_imaging") {
         assert!(theirs.split(' ').any(|t| t == *ext), "{ext} is not an extension llvmpipe has");
     }
 }

@@ -9,6 +9,11 @@ use ffvk_gl::enums::Capability;
 use ffvk_gl::GLenum;
 use ffvk_tests::*;
 
+/// The ARB_imaging capabilities, which llvmpipe does not have.
+fn imaging(c: Capability) -> bool {
+    matches!(c, Capability::Convolution1D | Capability::Convolution2D | Capability::Separable2D)
+}
+
 /// What a context answers for `cap`: (initial, error, after enable, error, after disable, error).
 fn probe(g: &mut dyn Gl, cap: GLenum) -> [u32; 6] {
     let initial = g.is_enabled(cap) as u32;
@@ -33,7 +38,10 @@ fn every_capability_behaves_as_on_llvmpipe() {
     let mut real = ref_gl(16, 16);
     let max_clip = real.get_integer_v(gl::MAX_CLIP_PLANES);
     assert_eq!(ctx.get_integer_v(gl::MAX_CLIP_PLANES), max_clip, "GL_MAX_CLIP_PLANES");
-    let mut caps: Vec<(String, GLenum)> = Capability::ALL.iter().map(|c| (format!("{c:?}"), c.gl())).collect();
+    // llvmpipe has no ARB_imaging (its stages' caps are INVALID_ENUM there): they are
+    // checked against GL 2.1's tables in tests/tests/imaging_convolution.rs.
+    let mut caps: Vec<(String, GLenum)> =
+        Capability::ALL.iter().filter(|c| !imaging(**c)).map(|c| (format!("{c:?}"), c.gl())).collect();
     // Next to the families, and client arrays (glEnable takes them in Mesa's
     // compatibility profile).
     for (name, cap) in [
@@ -74,7 +82,7 @@ fn push_attrib_enable_bit_restores_every_capability() {
     for g in [&mut ctx as &mut dyn Gl, &mut real] {
         g.active_texture(gl::TEXTURE2);
         g.push_attrib(gl::ENABLE_BIT);
-        for c in Capability::ALL {
+        for c in Capability::ALL.iter().copied().filter(|c| !imaging(*c)) {
             // Flip each one, so that on-by-default capabilities are tested too.
             if g.is_enabled(c.gl()) {
                 g.disable(c.gl());
@@ -91,7 +99,7 @@ fn push_attrib_enable_bit_restores_every_capability() {
         for g in [&mut ctx as &mut dyn Gl, &mut real] {
             g.active_texture(gl::TEXTURE0 + unit);
         }
-        for c in Capability::ALL {
+        for c in Capability::ALL.iter().copied().filter(|c| !imaging(*c)) {
             let (ours, theirs) = (ctx.is_enabled(c.gl()), real.is_enabled(c.gl()));
             // Mesa 22.3 leaves GL_LIGHTi and GL_COLOR_SUM as they were when it pops
             // GL_ENABLE_BIT (measured); GL 2.1 tables 6.11 and 6.12 put them in the enable

@@ -775,13 +775,11 @@ fn imaging_subset_answers_as_llvmpipe() {
     teardown(ctx, &log);
     let theirs = answers(&mut ref_gl(W, H));
     assert_eq!(ours, theirs);
-    assert_eq!(ours.len(), 32);
+    // Colour tables, histogram, minmax (convolution is implemented: imaging_convolution.rs).
+    assert_eq!(ours.len(), 19);
     assert!(ours.iter().all(|a| a.1 == gl::INVALID_OPERATION), "{ours:x?}");
-    // No imaging capability or extension either.
-    let mut ours = ffvk_gl::GlContext::new(ffvk_gl::NullBackend);
-    for g in [&mut ref_gl(W, H) as &mut dyn Gl, &mut ours] {
-        assert!(!g.get_string(gl::EXTENSIONS).unwrap_or_default().contains("GL_ARB_imaging"));
-    }
+    // llvmpipe has no ARB_imaging; ffvk lists it.
+    assert!(!ref_gl(W, H).get_string(gl::EXTENSIONS).unwrap_or_default().contains("GL_ARB_imaging"));
 }
 
 /// Each imaging call is reported through the debug-message path with its own name.

@@ -78,6 +78,14 @@ pub(crate) fn copy_tex_image_2d<B: Backend>(
         [rect[0] + border, rect[1] + border, w - 2 * border, h - 2 * border]
     };
     let [_, _, w, h] = rect;
+    // Convolution (ARB_imaging): the convolved (REDUCE: smaller) copy as a glTexImage.
+    let again = |ctx: &mut GlContext<B>, size, px: &[u8]| {
+        let f = (gl::RGBA, gl::FLOAT);
+        crate::texcalls::tex_image_2d(ctx, one_d, target, level, internal as i32, size, 0, f.0, f.1, Some(px))
+    };
+    if crate::imaging::convolution_calls::copy_tex_image(ctx, one_d, rect, again) {
+        return;
+    }
     let (t, face) = match check_level(target, level, w, h, 0) {
         Ok(v) => v,
         Err(e) => return ctx.set_error(e),
@@ -135,6 +143,13 @@ pub(crate) fn copy_tex_sub_image_2d<B: Backend>(
         return ctx.set_error(gl::INVALID_VALUE);
     }
     let id = obj.id;
+    // Convolution (ARB_imaging): the convolved (REDUCE: smaller) copy as a glTexSubImage.
+    let again = |ctx: &mut GlContext<B>, size, px: &[u8]| {
+        crate::texcalls::tex_sub_image_2d(ctx, one_d, target, level, (xo, yo), size, gl::RGBA, gl::FLOAT, px)
+    };
+    if crate::imaging::convolution_calls::copy_tex_image(ctx, one_d, rect, again) {
+        return;
+    }
     crate::pixelmap::report_gpu_copy(ctx);
     if let Some(((dx, dy), src)) = clip(fb, rect) {
         let offset = (xo as u32 + dx, yo as u32 + dy);

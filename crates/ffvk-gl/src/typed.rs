@@ -1275,6 +1275,83 @@ pub trait TypedGl: Gl {
     fn sampler_param_ints(&mut self, sampler: u32, pname: TexParam) -> Vec<i32> {
         self.get_sampler_parameter_iv(sampler, pname.gl())
     }
+
+    // ---- convolution (GL_ARB_imaging) -------------------------------------------------
+    /// glConvolutionFilter1D of CONVOLUTION_1D (INVALID_ENUM remains for an internal
+    /// format that is not a filter's).
+    fn convolution_filter_1d_as(
+        &mut self,
+        internal: InternalFormat,
+        width: u32,
+        format: PixelFormat,
+        ty: PixelType,
+        data: &[u8],
+    ) {
+        self.convolution_filter_1d(gl::CONVOLUTION_1D, internal.gl(), size_param(width), format.gl(), ty.gl(), data);
+    }
+
+    /// glConvolutionFilter2D of CONVOLUTION_2D.
+    fn convolution_filter_2d_as(
+        &mut self,
+        internal: InternalFormat,
+        (width, height): (u32, u32),
+        format: PixelFormat,
+        ty: PixelType,
+        data: &[u8],
+    ) {
+        let (w, h) = (size_param(width), size_param(height));
+        self.convolution_filter_2d(gl::CONVOLUTION_2D, internal.gl(), w, h, format.gl(), ty.gl(), data);
+    }
+
+    /// glSeparableFilter2D of SEPARABLE_2D: `row` of `width` pixels, `column` of `height`.
+    fn separable_filter_2d_as(
+        &mut self,
+        internal: InternalFormat,
+        (width, height): (u32, u32),
+        (format, ty): (PixelFormat, PixelType),
+        row: &[u8],
+        column: &[u8],
+    ) {
+        let (w, h) = (size_param(width), size_param(height));
+        self.separable_filter_2d(gl::SEPARABLE_2D, internal.gl(), w, h, format.gl(), ty.gl(), row, column);
+    }
+
+    /// glCopyConvolutionFilter1D of CONVOLUTION_1D from the read buffer at (x, y).
+    fn copy_convolution_filter_1d_as(&mut self, internal: InternalFormat, (x, y): (i32, i32), width: u32) {
+        self.copy_convolution_filter_1d(gl::CONVOLUTION_1D, internal.gl(), x, y, size_param(width));
+    }
+
+    /// glCopyConvolutionFilter2D of CONVOLUTION_2D from `rect` (x, y, w, h) of the read buffer.
+    fn copy_convolution_filter_2d_as(&mut self, internal: InternalFormat, rect: [i32; 4]) {
+        let [x, y, w, h] = rect;
+        self.copy_convolution_filter_2d(gl::CONVOLUTION_2D, internal.gl(), x, y, w, h);
+    }
+
+    /// glConvolutionParameteri of CONVOLUTION_BORDER_MODE.
+    fn convolution_border_mode(&mut self, target: ConvolutionTarget, mode: ConvolutionBorderMode) {
+        self.convolution_parameter_f(target.gl(), gl::CONVOLUTION_BORDER_MODE, mode.gl() as f32);
+    }
+
+    /// glConvolutionParameterfv of a border colour, filter scale or filter bias.
+    fn convolution_vector(&mut self, target: ConvolutionTarget, pname: ConvolutionVectorParam, v: [f32; 4]) {
+        self.convolution_parameter_fv(target.gl(), pname.gl(), &v);
+    }
+
+    /// glGetConvolutionFilter of CONVOLUTION_1D or CONVOLUTION_2D (INVALID_ENUM remains for
+    /// SEPARABLE_2D).
+    fn convolution_filter_image(&mut self, target: ConvolutionTarget, format: PixelFormat, ty: PixelType) -> Vec<u8> {
+        self.get_convolution_filter(target.gl(), format.gl(), ty.gl())
+    }
+
+    /// glGetSeparableFilter of SEPARABLE_2D: (row, column).
+    fn separable_filter_images(&mut self, format: PixelFormat, ty: PixelType) -> (Vec<u8>, Vec<u8>) {
+        self.get_separable_filter(gl::SEPARABLE_2D, format.gl(), ty.gl())
+    }
+
+    /// glGetConvolutionParameterfv of one of the vector parameters.
+    fn convolution_vector_value(&mut self, target: ConvolutionTarget, pname: ConvolutionVectorParam) -> Vec<f32> {
+        self.get_convolution_parameter_fv(target.gl(), pname.gl())
+    }
 }
 
 impl<G: Gl + ?Sized> TypedGl for G {}

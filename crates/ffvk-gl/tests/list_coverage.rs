@@ -72,6 +72,32 @@ fn none(_: &mut Ctx) -> String {
     String::new()
 }
 
+/// glEnable(`cap`).
+fn on(g: &mut Ctx, cap: GLenum) -> String {
+    g.enable(cap);
+    String::new()
+}
+
+/// CONVOLUTION_2D on with a 3×3 filter of ones (for the parameter probes).
+fn conv_3x3(g: &mut Ctx) -> String {
+    g.convolution_filter_2d(gl::CONVOLUTION_2D, gl::LUMINANCE, 3, 3, gl::LUMINANCE, gl::UNSIGNED_BYTE, &[28; 12]);
+    on(g, gl::CONVOLUTION_2D)
+}
+
+/// A 4×4 glDrawPixels whose pixels show the convolution state.
+fn conv_drawn(g: &mut Ctx) -> String {
+    let px: Vec<u8> = (0..64).map(|i| (i * 4) as u8).collect();
+    g.draw_pixels(4, 4, gl::RGBA, gl::UNSIGNED_BYTE, &px);
+    String::new()
+}
+
+/// A 4-texel glTexImage1D whose texels show the CONVOLUTION_1D state.
+fn conv_tex_1d(g: &mut Ctx) -> String {
+    let px: Vec<u8> = (0..16).map(|i| (i * 16) as u8).collect();
+    g.tex_image_1d(gl::TEXTURE_1D, 0, gl::RGBA as i32, 4, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&px));
+    String::new()
+}
+
 /// A complete 2×2 texture bound to unit 0 and enabled, so that draws show its parameters.
 fn textured(g: &mut Ctx) -> String {
     g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 2, 2, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&[200; 16]));
@@ -514,6 +540,17 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("push_client_attrib", Immediate, none, |g| { g.push_client_attrib(gl::CLIENT_PIXEL_STORE_BIT); String::new() }),
     ("pop_client_attrib", Immediate, |g| { g.pixel_store_i(gl::UNPACK_ALIGNMENT, 2); g.push_client_attrib(gl::CLIENT_PIXEL_STORE_BIT); g.pixel_store_i(gl::UNPACK_ALIGNMENT, 8); String::new() }, |g| { g.pop_client_attrib(); String::new() }),
     ("imaging", Immediate, none, |g| { g.imaging(ffvk_gl::ImagingCall::Histogram); String::new() }),
+    // ARB_imaging convolution: each filter or parameter shows in a compiled image after it.
+    ("convolution_filter_1d", Compiled, |g| on(g, gl::CONVOLUTION_1D), |g| { g.convolution_filter_1d(gl::CONVOLUTION_1D, gl::RGBA, 3, gl::RGBA, gl::UNSIGNED_BYTE, &[255; 12]); conv_tex_1d(g) }),
+    ("convolution_filter_2d", Compiled, |g| on(g, gl::CONVOLUTION_2D), |g| { g.convolution_filter_2d(gl::CONVOLUTION_2D, gl::RGBA, 2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &[64; 16]); conv_drawn(g) }),
+    ("separable_filter_2d", Compiled, |g| on(g, gl::SEPARABLE_2D), |g| { g.separable_filter_2d(gl::SEPARABLE_2D, gl::RGBA, 2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &[128; 8], &[128; 8]); conv_drawn(g) }),
+    ("copy_convolution_filter_1d", Compiled, |g| on(g, gl::CONVOLUTION_1D), |g| { g.copy_convolution_filter_1d(gl::CONVOLUTION_1D, gl::RGBA, 0, 0, 3); conv_tex_1d(g) }),
+    ("copy_convolution_filter_2d", Compiled, |g| on(g, gl::CONVOLUTION_2D), |g| { g.copy_convolution_filter_2d(gl::CONVOLUTION_2D, gl::RGBA, 0, 0, 2, 2); conv_drawn(g) }),
+    ("convolution_parameter_f", Compiled, conv_3x3, |g| { g.convolution_parameter_f(gl::CONVOLUTION_2D, gl::CONVOLUTION_BORDER_MODE, gl::REPLICATE_BORDER as f32); conv_drawn(g) }),
+    ("convolution_parameter_fv", Compiled, |g| { conv_3x3(g); g.convolution_parameter_f(gl::CONVOLUTION_2D, gl::CONVOLUTION_BORDER_MODE, gl::CONSTANT_BORDER as f32); String::new() }, |g| { g.convolution_parameter_fv(gl::CONVOLUTION_2D, gl::CONVOLUTION_BORDER_COLOR, &[1.0, 0.0, 0.0, 1.0]); conv_drawn(g) }),
+    ("get_convolution_filter", ImmediateUnseen, conv_3x3, |g| format!("{:?}", g.get_convolution_filter(gl::CONVOLUTION_2D, gl::RGBA, gl::FLOAT))),
+    ("get_separable_filter", ImmediateUnseen, none, |g| format!("{:?}", g.get_separable_filter(gl::SEPARABLE_2D, gl::RGBA, gl::UNSIGNED_BYTE))),
+    ("get_convolution_parameter_fv", ImmediateUnseen, none, |g| format!("{:?}", g.get_convolution_parameter_fv(gl::CONVOLUTION_1D, gl::MAX_CONVOLUTION_WIDTH))),
     ("render_mode", Immediate, |g| { g.select_buffer(16); String::new() }, |g| format!("{}", g.render_mode(gl::SELECT))),
     ("select_buffer", Immediate, none, |g| { g.select_buffer(16); String::new() }),
     ("feedback_buffer", Immediate, none, |g| { g.feedback_buffer(16, gl::_3D); String::new() }),

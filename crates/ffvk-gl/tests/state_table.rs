@@ -235,6 +235,15 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
     ("glMapGrid2 domain", gl::MAP2_GRID_DOMAIN, |g| g.map_grid2_f(1, 0.5, 1.0, 1, -1.0, 0.0), gl::EVAL_BIT),
     ("glPixelZoom x", gl::ZOOM_X, |g| g.pixel_zoom(2.0, 1.0), gl::PIXEL_MODE_BIT),
     ("glPixelZoom y", gl::ZOOM_Y, |g| g.pixel_zoom(1.0, -3.0), gl::PIXEL_MODE_BIT),
+    // ARB_imaging convolution (`imaging/convolution.rs`).
+    ("glPixelTransfer POST_CONVOLUTION_RED_SCALE", gl::POST_CONVOLUTION_RED_SCALE, |g| g.pixel_transfer_f(gl::POST_CONVOLUTION_RED_SCALE, 0.5), gl::PIXEL_MODE_BIT),
+    ("glPixelTransfer POST_CONVOLUTION_GREEN_SCALE", gl::POST_CONVOLUTION_GREEN_SCALE, |g| g.pixel_transfer_f(gl::POST_CONVOLUTION_GREEN_SCALE, 0.5), gl::PIXEL_MODE_BIT),
+    ("glPixelTransfer POST_CONVOLUTION_BLUE_SCALE", gl::POST_CONVOLUTION_BLUE_SCALE, |g| g.pixel_transfer_f(gl::POST_CONVOLUTION_BLUE_SCALE, 0.5), gl::PIXEL_MODE_BIT),
+    ("glPixelTransfer POST_CONVOLUTION_ALPHA_SCALE", gl::POST_CONVOLUTION_ALPHA_SCALE, |g| g.pixel_transfer_f(gl::POST_CONVOLUTION_ALPHA_SCALE, 0.5), gl::PIXEL_MODE_BIT),
+    ("glPixelTransfer POST_CONVOLUTION_RED_BIAS", gl::POST_CONVOLUTION_RED_BIAS, |g| g.pixel_transfer_f(gl::POST_CONVOLUTION_RED_BIAS, 0.5), gl::PIXEL_MODE_BIT),
+    ("glPixelTransfer POST_CONVOLUTION_GREEN_BIAS", gl::POST_CONVOLUTION_GREEN_BIAS, |g| g.pixel_transfer_f(gl::POST_CONVOLUTION_GREEN_BIAS, 0.5), gl::PIXEL_MODE_BIT),
+    ("glPixelTransfer POST_CONVOLUTION_BLUE_BIAS", gl::POST_CONVOLUTION_BLUE_BIAS, |g| g.pixel_transfer_f(gl::POST_CONVOLUTION_BLUE_BIAS, 0.5), gl::PIXEL_MODE_BIT),
+    ("glPixelTransfer POST_CONVOLUTION_ALPHA_BIAS", gl::POST_CONVOLUTION_ALPHA_BIAS, |g| g.pixel_transfer_f(gl::POST_CONVOLUTION_ALPHA_BIAS, 0.5), gl::PIXEL_MODE_BIT),
     ("glPixelTransfer RED_SCALE", gl::RED_SCALE, |g| g.pixel_transfer_f(gl::RED_SCALE, 0.5), gl::PIXEL_MODE_BIT),
     ("glPixelTransfer GREEN_SCALE", gl::GREEN_SCALE, |g| g.pixel_transfer_f(gl::GREEN_SCALE, 0.5), gl::PIXEL_MODE_BIT),
     ("glPixelTransfer BLUE_SCALE", gl::BLUE_SCALE, |g| g.pixel_transfer_f(gl::BLUE_SCALE, 0.5), gl::PIXEL_MODE_BIT),
@@ -314,7 +323,48 @@ const CAPS: &[(GLenum, GLbitfield)] = &[
     (gl::MAP1_INDEX, gl::EVAL_BIT),
     (gl::MAP2_TEXTURE_COORD_2, gl::EVAL_BIT),
     (gl::MAP2_VERTEX_4, gl::EVAL_BIT),
+    (gl::CONVOLUTION_1D, gl::PIXEL_MODE_BIT),
+    (gl::CONVOLUTION_2D, gl::PIXEL_MODE_BIT),
+    (gl::SEPARABLE_2D, gl::PIXEL_MODE_BIT),
 ];
+
+/// Convolution parameters (glGetConvolutionParameter) are in the pixel group (GL 2.1 table
+/// 6.19); the filters themselves are in no group (a filter defined inside a push stays).
+#[test]
+fn convolution_parameters_are_in_the_pixel_group_and_filters_in_none() {
+    let targets = [gl::CONVOLUTION_1D, gl::CONVOLUTION_2D, gl::SEPARABLE_2D];
+    let sets: [(GLenum, &[f32]); 4] = [
+        (gl::CONVOLUTION_BORDER_MODE, &[gl::REPLICATE_BORDER as f32]),
+        (gl::CONVOLUTION_BORDER_COLOR, &[0.5, 0.25, 1.0, 0.0]),
+        (gl::CONVOLUTION_FILTER_SCALE, &[2.0, 3.0, 4.0, 5.0]),
+        (gl::CONVOLUTION_FILTER_BIAS, &[-1.0, 0.5, 0.0, 1.0]),
+    ];
+    for target in targets {
+        for (pname, v) in sets {
+            let mut g = GlContext::new(NullBackend);
+            let initial = g.get_convolution_parameter_fv(target, pname);
+            assert!(!initial.is_empty() && initial != v, "0x{pname:04X} has a different initial value");
+            g.push_attrib(gl::PIXEL_MODE_BIT);
+            g.convolution_parameter_fv(target, pname, v);
+            assert_eq!(g.get_convolution_parameter_fv(target, pname), v, "0x{target:04X} 0x{pname:04X}");
+            g.pop_attrib();
+            assert_eq!(g.get_convolution_parameter_fv(target, pname), initial, "PIXEL_MODE_BIT restores it");
+            assert_eq!(g.get_error(), gl::NO_ERROR);
+        }
+        let mut g = GlContext::new(NullBackend);
+        g.push_attrib(gl::ALL_ATTRIB_BITS);
+        let px = [255u8; 12];
+        match target {
+            gl::CONVOLUTION_1D => g.convolution_filter_1d(target, gl::RGB, 3, gl::RGBA, gl::UNSIGNED_BYTE, &px),
+            gl::CONVOLUTION_2D => g.convolution_filter_2d(target, gl::RGB, 3, 1, gl::RGBA, gl::UNSIGNED_BYTE, &px),
+            _ => g.separable_filter_2d(target, gl::RGB, 3, 1, gl::RGBA, gl::UNSIGNED_BYTE, &px, &px),
+        }
+        g.pop_attrib();
+        assert_eq!(g.get_convolution_parameter_fv(target, gl::CONVOLUTION_WIDTH), [3.0], "0x{target:04X} kept");
+        assert_eq!(g.get_convolution_parameter_fv(target, gl::CONVOLUTION_FORMAT), [gl::RGB as f32]);
+        assert_eq!(g.get_error(), gl::NO_ERROR);
+    }
+}
 
 /// glMap's control points, orders and domains: glGetMap, in no attribute group (GL 2.1
 /// table 6.37: "—"), so glPopAttrib of every group keeps a map set inside the push.

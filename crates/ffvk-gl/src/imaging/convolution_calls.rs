@@ -451,7 +451,19 @@ pub(crate) fn tex_image<B: Backend>(
     if let Some(t) = ctx.raster.pixel.color_transfer() {
         img.iter_mut().for_each(|c| *c = t.apply(*c));
     }
-    let Some((nw, nh, img)) = ctx.raster.pixel.conv.convolve(dims, wu, hu, &img) else { return false };
+    upload(ctx, dims, (wu, hu), &img, call)
+}
+
+/// Convolves a transferred image and hands it to `call` as plain RGBA floats (see
+/// [`tex_image`]).
+fn upload<B: Backend>(
+    ctx: &mut GlContext<B>,
+    dims: Dims,
+    (w, h): (usize, usize),
+    img: &[[f32; 4]],
+    call: impl FnOnce(&mut GlContext<B>, (i32, i32), &[u8]),
+) -> bool {
+    let Some((nw, nh, img)) = ctx.raster.pixel.conv.convolve(dims, w, h, img) else { return false };
     let bytes: Vec<u8> = img.iter().flat_map(|c| c.map(|v| v.clamp(0.0, 1.0))).flat_map(f32::to_ne_bytes).collect();
     let conv = std::mem::take(&mut ctx.raster.pixel.conv);
     crate::cindex::as_plain_rgba(ctx, |ctx| {
@@ -459,4 +471,43 @@ pub(crate) fn tex_image<B: Backend>(
     });
     ctx.raster.pixel.conv = conv;
     true
+}
+
+/// glCopyTexImage1D/2D and glCopyTexSubImage1D/2D with a convolution that applies: the
+/// read buffer's `rect` (8-bit colour, pixels outside the framebuffer 0) through the colour
+/// transfer and convolution, then `call` as [`tex_image`] does. False = not convolved.
+pub(crate) fn copy_tex_image<B: Backend>(
+    ctx: &mut GlContext<B>,
+    one_d: bool,
+    rect: [i32; 4],
+    call: impl FnOnce(&mut GlContext<B>, (i32, i32), &[u8]),
+) -> bool {
+    let dims = if one_d { Dims::One } else { Dims::Two };
+    let [x, y, w, h] = rect;
+    if !ctx.raster.pixel.conv.applies(dims) || w <= 0 || h <= 0 {
+        return false;
+    }
+    let (wu, hu) = (w as usize, h as usize);
+    let mut img = vec![[0.0f32; 4]; wu * hu];
+    ctx.sync_target();
+    if let Some(((dx, dy), src)) = crate::texcopy::clip(ctx.target_size(), [x, y, w, h]).filter(|_| !ctx.lost) {
+        let read = ctx.backend.read_rgba8(&mut ctx.list, src);
+        ctx.list.reset();
+        match read {
+            Ok(px) => {
+                let sw = src[2] as usize;
+                for (i, p) in px.chunks_exact(4).enumerate() {
+                    img[(i / sw + dy as usize) * wu + i % sw + dx as usize] = [0, 1, 2, 3].map(|j| f32::from(p[j]) / 255.0);
+                }
+            }
+            Err(e) => {
+                ctx.backend_result(Err(e));
+                return true;
+            }
+        }
+    }
+    if let Some(t) = ctx.raster.pixel.color_transfer() {
+        img.iter_mut().for_each(|c| *c = t.apply(*c));
+    }
+    upload(ctx, dims, (wu, hu), &img, call)
 }

@@ -5,6 +5,7 @@
 
 mod arrays;
 mod buffers;
+mod convolution;
 mod eval;
 mod immediate;
 mod pixels;
@@ -87,7 +88,8 @@ type Table = fn() -> Vec<(&'static str, usize)>;
 
 /// Every GL export by name.
 pub fn procs() -> Vec<(&'static str, usize)> {
-    let tables: [Table; 17] = [
+    let tables: [Table; 18] = [
+        convolution::procs,
         statemore::procs,
         statemore::procs_index,
         statemore::procs_imaging,

@@ -6,6 +6,7 @@
 
 pub mod arrays;
 pub mod buffers;
+pub mod convolution;
 pub mod eval;
 pub mod fbo;
 pub mod immediate;

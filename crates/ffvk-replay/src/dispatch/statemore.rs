@@ -40,6 +40,9 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
         g.imaging(call);
         return Ok(Some(Outcome::Done));
     }
+    if let Some(done) = super::convolution::dispatch(name, a, g)? {
+        return Ok(Some(done));
+    }
     match name {
         "glIndexd" | "glIndexf" | "glIndexi" | "glIndexs" | "glIndexub" | "glIndexdv" | "glIndexfv" | "glIndexiv"
         | "glIndexsv" | "glIndexubv" => g.index_f(first(a, 0)? as f32),
