@@ -163,7 +163,16 @@ fn separable_filter_and_precedence() {
     let img = image(w, h);
     let row: Vec<Px> = vec![[0.25, 0.5, 0.125, 0.3], [0.5, 0.25, 0.75, 0.4], [0.25, 0.125, 0.0625, 0.2]];
     let col: Vec<Px> = vec![[0.5, 1.0, 0.5, 0.25], [0.5, 0.5, 1.5, 1.0]];
-    g.separable_filter_2d(gl::SEPARABLE_2D, gl::RGBA8, 3, 2, gl::RGBA, gl::FLOAT, &float_bytes(&row), &float_bytes(&col));
+    g.separable_filter_2d(
+        gl::SEPARABLE_2D,
+        gl::RGBA8,
+        3,
+        2,
+        gl::RGBA,
+        gl::FLOAT,
+        &float_bytes(&row),
+        &float_bytes(&col),
+    );
     g.enable(gl::SEPARABLE_2D);
     let k = |n: usize, m: usize| [0, 1, 2, 3].map(|j| row[n][j] * col[m][j]);
     for mode in [gl::REDUCE, gl::CONSTANT_BORDER, gl::REPLICATE_BORDER] {
@@ -260,7 +269,17 @@ fn reduce_changes_the_image_size() {
     g.enable(gl::CONVOLUTION_2D);
     let t = g.gen_textures(2);
     g.bind_texture(gl::TEXTURE_2D, t[0]);
-    g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, w as i32, h as i32, 0, gl::RGBA, gl::FLOAT, Some(&float_bytes(&img)));
+    g.tex_image_2d(
+        gl::TEXTURE_2D,
+        0,
+        gl::RGBA as i32,
+        w as i32,
+        h as i32,
+        0,
+        gl::RGBA,
+        gl::FLOAT,
+        Some(&float_bytes(&img)),
+    );
     assert_eq!(g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, gl::TEXTURE_WIDTH), 4);
     assert_eq!(g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, gl::TEXTURE_HEIGHT), 3);
     let (_, _, box3) = reference(&img, (w, h), (3, 3), &|_, _| [1.0 / 9.0; 4], [true; 4], gl::REDUCE, [0.0; 4]);
@@ -275,7 +294,8 @@ fn reduce_changes_the_image_size() {
     g.bind_texture(gl::TEXTURE_1D, t[1]);
     g.tex_image_1d(gl::TEXTURE_1D, 0, gl::RGBA as i32, w as i32, 0, gl::RGBA, gl::FLOAT, Some(&float_bytes(&img[..w])));
     assert_eq!(g.get_tex_level_parameter_i(gl::TEXTURE_1D, 0, gl::TEXTURE_WIDTH), 5);
-    let (_, _, row) = reference(&img[..w], (w, 1), (2, 1), &|n, _| [[0.5; 4], [0.25; 4]][n], [true; 4], gl::REDUCE, [0.0; 4]);
+    let (_, _, row) =
+        reference(&img[..w], (w, 1), (2, 1), &|n, _| [[0.5; 4], [0.25; 4]][n], [true; 4], gl::REDUCE, [0.0; 4]);
     g.disable(gl::CONVOLUTION_1D);
     let texels = g.get_tex_image(gl::TEXTURE_1D, 0, gl::RGBA, gl::UNSIGNED_BYTE, 0);
     assert_close("glTexImage1D convolved", &texels, &row.iter().flat_map(|p| p.map(unorm)).collect::<Vec<_>>());
@@ -307,7 +327,8 @@ fn copy_convolution_filter_and_copy_pixels() {
     let (mut g, log) = validated_context(W, H);
     let (w, h) = (4, 3);
     // Exact 8-bit values, so the filter read back is exactly n/255.
-    let src: Vec<Px> = (0..w * h).map(|i| [i as f32 * 8.0 / 255.0, 20.0 / 255.0, (100 - i) as f32 / 255.0, 1.0]).collect();
+    let src: Vec<Px> =
+        (0..w * h).map(|i| [i as f32 * 8.0 / 255.0, 20.0 / 255.0, (100 - i) as f32 / 255.0, 1.0]).collect();
     clear(&mut g);
     g.draw_pixels(w as i32, h as i32, gl::RGBA, gl::FLOAT, &float_bytes(&src));
     g.copy_convolution_filter_2d(gl::CONVOLUTION_2D, gl::RGB, AT.0 as i32, AT.1 as i32, 3, 2);
@@ -323,7 +344,8 @@ fn copy_convolution_filter_and_copy_pixels() {
     let back = g.get_convolution_filter(gl::CONVOLUTION_1D, gl::LUMINANCE, gl::UNSIGNED_BYTE);
     assert_eq!(back, (1..4).map(|i| unorm(src[i][0])).collect::<Vec<_>>(), "glCopyConvolutionFilter1D (L = R)");
     // glCopyPixels of the drawn image through a 2×2 REPLICATE_BORDER filter.
-    let f: Vec<Px> = vec![[0.25, 0.5, 0.25, 1.0], [0.5, 0.25, 0.25, 0.0], [0.125, 0.125, 0.25, 0.0], [0.125, 0.125, 0.25, 0.0]];
+    let f: Vec<Px> =
+        vec![[0.25, 0.5, 0.25, 1.0], [0.5, 0.25, 0.25, 0.0], [0.125, 0.125, 0.25, 0.0], [0.125, 0.125, 0.25, 0.0]];
     g.convolution_filter_2d(gl::CONVOLUTION_2D, gl::RGBA, 2, 2, gl::RGBA, gl::FLOAT, &float_bytes(&f));
     g.convolution_parameter_f(gl::CONVOLUTION_2D, gl::CONVOLUTION_BORDER_MODE, gl::REPLICATE_BORDER as f32);
     g.enable(gl::CONVOLUTION_2D);
@@ -343,7 +365,7 @@ fn copy_convolution_filter_and_copy_pixels() {
 fn errors() {
     let mut g = ffvk_gl::GlContext::new(ffvk_gl::NullBackend);
     let px = [0u8; 4096];
-    let mut expect = |g: &mut ffvk_gl::GlContext<ffvk_gl::NullBackend>, what: &str, e: GLenum| {
+    let expect = |g: &mut ffvk_gl::GlContext<ffvk_gl::NullBackend>, what: &str, e: GLenum| {
         assert_eq!(g.get_error(), e, "{what}");
     };
     g.convolution_filter_1d(gl::CONVOLUTION_2D, gl::RGBA, 3, gl::RGBA, gl::UNSIGNED_BYTE, &px);
@@ -457,7 +479,10 @@ fn display_lists_and_attribute_stack() {
     g.convolution_filter_1d(gl::CONVOLUTION_1D, gl::RGBA, 1, gl::RGBA, gl::FLOAT, &float_bytes(&[[1.0; 4]]));
     g.pop_attrib();
     assert!(g.is_enabled(gl::CONVOLUTION_1D) && !g.is_enabled(gl::SEPARABLE_2D));
-    assert_eq!(g.get_convolution_parameter_fv(gl::CONVOLUTION_1D, gl::CONVOLUTION_BORDER_MODE), [gl::CONSTANT_BORDER as f32]);
+    assert_eq!(
+        g.get_convolution_parameter_fv(gl::CONVOLUTION_1D, gl::CONVOLUTION_BORDER_MODE),
+        [gl::CONSTANT_BORDER as f32]
+    );
     assert_eq!(g.get_float_v(gl::POST_CONVOLUTION_RED_SCALE), [2.0]);
     assert_eq!(g.get_convolution_parameter_fv(gl::CONVOLUTION_1D, gl::CONVOLUTION_WIDTH), [1.0], "filters: no group");
     g.push_attrib(gl::ENABLE_BIT);

@@ -1278,7 +1278,15 @@ pub trait Gl {
     // ---- convolution (GL_ARB_imaging, GL 2.1 §3.6.3) ------------------------------------
     /// glConvolutionFilter1D: the CONVOLUTION_1D filter from `width` client pixels
     /// (unpacked by the unpack state). The default does nothing.
-    fn convolution_filter_1d(&mut self, target: GLenum, internal: GLenum, width: i32, format: GLenum, ty: GLenum, data: &[u8]) {
+    fn convolution_filter_1d(
+        &mut self,
+        target: GLenum,
+        internal: GLenum,
+        width: i32,
+        format: GLenum,
+        ty: GLenum,
+        data: &[u8],
+    ) {
         let _ = (target, internal, width, format, ty, data);
     }
     /// glConvolutionFilter2D: the CONVOLUTION_2D filter from `width`×`height` client
@@ -1319,7 +1327,15 @@ pub trait Gl {
     }
     /// glCopyConvolutionFilter2D: the CONVOLUTION_2D filter from the read buffer. The
     /// default does nothing.
-    fn copy_convolution_filter_2d(&mut self, target: GLenum, internal: GLenum, x: i32, y: i32, width: i32, height: i32) {
+    fn copy_convolution_filter_2d(
+        &mut self,
+        target: GLenum,
+        internal: GLenum,
+        x: i32,
+        y: i32,
+        width: i32,
+        height: i32,
+    ) {
         let _ = (target, internal, x, y, width, height);
     }
     /// glConvolutionParameterf (glConvolutionParameteri passes its value as a float):

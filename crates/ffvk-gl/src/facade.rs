@@ -7,8 +7,8 @@ use glam::{DVec3, Vec4};
 
 use crate::arrays::Which;
 use crate::context::{Backend, GlContext};
-use crate::{ArrayData, GLbitfield, GLenum, Gl};
 use crate::imaging::convolution_calls as conv;
+use crate::{ArrayData, GLbitfield, GLenum, Gl};
 
 // These helpers live in raster.rs now; the old path stays for code written against it.
 #[allow(unused_imports)]
@@ -108,10 +108,27 @@ impl<B: Backend> Gl for GlContext<B> {
     fn imaging(&mut self, call: crate::ImagingCall) {
         crate::imaging::imaging(self, call)
     }
-    fn convolution_filter_1d(&mut self, target: GLenum, internal: GLenum, width: i32, format: GLenum, ty: GLenum, data: &[u8]) {
+    fn convolution_filter_1d(
+        &mut self,
+        target: GLenum,
+        internal: GLenum,
+        width: i32,
+        format: GLenum,
+        ty: GLenum,
+        data: &[u8],
+    ) {
         conv::filter(self, conv::Kind::One, target, internal, (width, 1), (format, ty), data, None)
     }
-    fn convolution_filter_2d(&mut self, target: GLenum, internal: GLenum, w: i32, h: i32, format: GLenum, ty: GLenum, data: &[u8]) {
+    fn convolution_filter_2d(
+        &mut self,
+        target: GLenum,
+        internal: GLenum,
+        w: i32,
+        h: i32,
+        format: GLenum,
+        ty: GLenum,
+        data: &[u8],
+    ) {
         conv::filter(self, conv::Kind::Two, target, internal, (w, h), (format, ty), data, None)
     }
     #[rustfmt::skip]

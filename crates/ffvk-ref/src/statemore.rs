@@ -104,15 +104,14 @@ impl RefGl {
         use ImagingCall as I;
         let src = [0u8; IMAGING_BYTES];
         let (fsrc, isrc) = ([1.0f32; 4], [1i32; 4]);
-        let (mut d1, mut d2, mut d3) = ([0u8; IMAGING_BYTES], [0u8; IMAGING_BYTES], [0u8; IMAGING_BYTES]);
+        let mut d1 = [0u8; IMAGING_BYTES];
         let (mut fd, mut id) = ([0f32; 16], [0i32; 16]);
         let (src, fsrc, isrc) = (src.as_ptr().cast::<c_void>(), fsrc.as_ptr(), isrc.as_ptr());
-        let (dst, dst2, dst3) =
-            (d1.as_mut_ptr().cast::<c_void>(), d2.as_mut_ptr().cast::<c_void>(), d3.as_mut_ptr().cast::<c_void>());
+        let dst = d1.as_mut_ptr().cast::<c_void>();
         let (fdst, idst) = (fd.as_mut_ptr(), id.as_mut_ptr());
         let g = self.current();
         // SAFETY: context current; every pointer addresses a buffer larger than anything the
-        // call could read or write with these sizes (16-entry RGBA tables, 3×3 RGBA filters,
+        // call could read or write with these sizes (16-entry RGBA tables,
         // 16-wide histograms, up to 16 parameter values).
         unsafe {
             match call {
@@ -125,39 +124,6 @@ impl RefGl {
                 I::GetColorTableParameteriv => g.GetColorTableParameteriv(c::COLOR_TABLE, c::COLOR_TABLE_WIDTH, idst),
                 I::ColorSubTable => g.ColorSubTable(c::COLOR_TABLE, 0, 4, c::RGBA, c::UNSIGNED_BYTE, src),
                 I::CopyColorSubTable => g.CopyColorSubTable(c::COLOR_TABLE, 0, 0, 0, 4),
-                I::ConvolutionFilter1D => {
-                    g.ConvolutionFilter1D(c::CONVOLUTION_1D, c::RGBA, 3, c::RGBA, c::UNSIGNED_BYTE, src)
-                }
-                I::ConvolutionFilter2D => {
-                    g.ConvolutionFilter2D(c::CONVOLUTION_2D, c::RGBA, 3, 3, c::RGBA, c::UNSIGNED_BYTE, src)
-                }
-                I::ConvolutionParameterf => {
-                    g.ConvolutionParameterf(c::CONVOLUTION_2D, c::CONVOLUTION_BORDER_MODE, c::REDUCE as f32)
-                }
-                I::ConvolutionParameterfv => {
-                    g.ConvolutionParameterfv(c::CONVOLUTION_2D, c::CONVOLUTION_FILTER_SCALE, fsrc)
-                }
-                I::ConvolutionParameteri => {
-                    g.ConvolutionParameteri(c::CONVOLUTION_2D, c::CONVOLUTION_BORDER_MODE, c::REDUCE as i32)
-                }
-                I::ConvolutionParameteriv => {
-                    g.ConvolutionParameteriv(c::CONVOLUTION_2D, c::CONVOLUTION_FILTER_SCALE, isrc)
-                }
-                I::CopyConvolutionFilter1D => g.CopyConvolutionFilter1D(c::CONVOLUTION_1D, c::RGBA, 0, 0, 3),
-                I::CopyConvolutionFilter2D => g.CopyConvolutionFilter2D(c::CONVOLUTION_2D, c::RGBA, 0, 0, 3, 3),
-                I::GetConvolutionFilter => g.GetConvolutionFilter(c::CONVOLUTION_2D, c::RGBA, c::UNSIGNED_BYTE, dst),
-                I::GetConvolutionParameterfv => {
-                    g.GetConvolutionParameterfv(c::CONVOLUTION_2D, c::CONVOLUTION_BORDER_MODE, fdst)
-                }
-                I::GetConvolutionParameteriv => {
-                    g.GetConvolutionParameteriv(c::CONVOLUTION_2D, c::CONVOLUTION_BORDER_MODE, idst)
-                }
-                I::SeparableFilter2D => {
-                    g.SeparableFilter2D(c::SEPARABLE_2D, c::RGBA, 3, 3, c::RGBA, c::UNSIGNED_BYTE, src, src)
-                }
-                I::GetSeparableFilter => {
-                    g.GetSeparableFilter(c::SEPARABLE_2D, c::RGBA, c::UNSIGNED_BYTE, dst, dst2, dst3)
-                }
                 I::Histogram => g.Histogram(c::HISTOGRAM, 16, c::RGBA, c::FALSE),
                 I::ResetHistogram => g.ResetHistogram(c::HISTOGRAM),
                 I::GetHistogram => g.GetHistogram(c::HISTOGRAM, c::FALSE, c::RGBA, c::UNSIGNED_BYTE, dst),

@@ -118,7 +118,9 @@ fn gl_1x_2x_fixed_function_coverage() {
         assert_eq!(classify(n), Class::NoImaging, "{n}");
     }
     // ARB_imaging's convolution is implemented: replayed with its arguments.
-    for n in ["glConvolutionFilter2D", "glSeparableFilter2D", "glCopyConvolutionFilter1D", "glGetConvolutionParameteriv"] {
+    for n in
+        ["glConvolutionFilter2D", "glSeparableFilter2D", "glCopyConvolutionFilter1D", "glGetConvolutionParameteriv"]
+    {
         assert_eq!(classify(n), Class::Replayed, "{n}");
     }
     assert!(count("replayed") >= 230, "coverage regressed: {by_class:?}");

@@ -64,14 +64,9 @@ impl FilterBase {
             | gl::LUMINANCE16_ALPHA16 => Self::LuminanceAlpha,
             gl::INTENSITY | gl::INTENSITY4 | gl::INTENSITY8 | gl::INTENSITY12 | gl::INTENSITY16 => Self::Intensity,
             gl::R3_G3_B2 | gl::RGB | gl::RGB4 | gl::RGB5 | gl::RGB8 | gl::RGB10 | gl::RGB12 | gl::RGB16 => Self::Rgb,
-            gl::RGBA
-            | gl::RGBA2
-            | gl::RGBA4
-            | gl::RGB5_A1
-            | gl::RGBA8
-            | gl::RGB10_A2
-            | gl::RGBA12
-            | gl::RGBA16 => Self::Rgba,
+            gl::RGBA | gl::RGBA2 | gl::RGBA4 | gl::RGB5_A1 | gl::RGBA8 | gl::RGB10_A2 | gl::RGBA12 | gl::RGBA16 => {
+                Self::Rgba
+            }
             _ => return None,
         })
     }
@@ -337,7 +332,13 @@ impl Convolution {
 /// colour normalised as Mesa's INT_TO_FLOAT ((2i + 1) / (2^32 − 1)), the mode, scale and bias as numbers.
 pub fn params_from_int(pname: GLenum, v: &[i32]) -> Vec<f32> {
     v.iter()
-        .map(|&x| if pname == gl::CONVOLUTION_BORDER_COLOR { ((2.0 * f64::from(x) + 1.0) / 4294967295.0) as f32 } else { x as f32 })
+        .map(|&x| {
+            if pname == gl::CONVOLUTION_BORDER_COLOR {
+                ((2.0 * f64::from(x) + 1.0) / 4294967295.0) as f32
+            } else {
+                x as f32
+            }
+        })
         .collect()
 }
 

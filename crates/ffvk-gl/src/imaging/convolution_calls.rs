@@ -208,7 +208,13 @@ pub(crate) fn filter<B: Backend>(
 
 /// glCopyConvolutionFilter1D (`kind` One, h = 1) and glCopyConvolutionFilter2D: the filter
 /// from the read buffer's `rect` (pixels outside the framebuffer read as 0).
-pub(crate) fn copy_filter<B: Backend>(ctx: &mut GlContext<B>, kind: Kind, target: GLenum, internal: GLenum, rect: [i32; 4]) {
+pub(crate) fn copy_filter<B: Backend>(
+    ctx: &mut GlContext<B>,
+    kind: Kind,
+    target: GLenum,
+    internal: GLenum,
+    rect: [i32; 4],
+) {
     let [x, y, w, h] = rect;
     let h = if kind == Kind::One { 1 } else { h };
     if record(ctx, || ConvOp::Copy(kind, target, internal, [x, y, w, h])) {
@@ -299,7 +305,13 @@ pub(crate) fn get_parameter<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, 
 }
 
 /// The checks of the two image queries: target (one of `targets`), format, type.
-fn check_get<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, targets: &[GLenum], format: GLenum, ty: GLenum) -> bool {
+fn check_get<B: Backend>(
+    ctx: &mut GlContext<B>,
+    target: GLenum,
+    targets: &[GLenum],
+    format: GLenum,
+    ty: GLenum,
+) -> bool {
     if ctx.in_begin() {
         return false;
     }
@@ -341,7 +353,14 @@ pub(crate) fn get_separable_filter<B: Backend>(
 }
 
 /// Packs float RGBA by the pack state: FLOAT exactly, the other types from 8-bit colour.
-fn pack<B: Backend>(ctx: &mut GlContext<B>, w: usize, h: usize, format: GLenum, ty: GLenum, px: &[[f32; 4]]) -> Vec<u8> {
+fn pack<B: Backend>(
+    ctx: &mut GlContext<B>,
+    w: usize,
+    h: usize,
+    format: GLenum,
+    ty: GLenum,
+    px: &[[f32; 4]],
+) -> Vec<u8> {
     let store = ctx.textures.pack;
     let out = if ty == gl::FLOAT {
         pack_float(&store, w, h, format, px)
@@ -375,7 +394,8 @@ fn pack_float(store: &PixelStore, w: usize, h: usize, format: GLenum, px: &[[f32
                 gl::BGRA => vec![c[2], c[1], c[0], c[3]],
                 _ => c.to_vec(),
             };
-            let at = (store.skip_rows.max(0) as usize + y) * row_bytes + (store.skip_pixels.max(0) as usize + x) * n * 4;
+            let at =
+                (store.skip_rows.max(0) as usize + y) * row_bytes + (store.skip_pixels.max(0) as usize + x) * n * 4;
             for (i, v) in vals.iter().enumerate() {
                 out.get_mut(at + i * 4..at + i * 4 + 4)?.copy_from_slice(&v.to_ne_bytes());
             }
@@ -497,7 +517,8 @@ pub(crate) fn copy_tex_image<B: Backend>(
             Ok(px) => {
                 let sw = src[2] as usize;
                 for (i, p) in px.chunks_exact(4).enumerate() {
-                    img[(i / sw + dy as usize) * wu + i % sw + dx as usize] = [0, 1, 2, 3].map(|j| f32::from(p[j]) / 255.0);
+                    img[(i / sw + dy as usize) * wu + i % sw + dx as usize] =
+                        [0, 1, 2, 3].map(|j| f32::from(p[j]) / 255.0);
                 }
             }
             Err(e) => {

@@ -25,7 +25,17 @@ fn image(c: &mut Ctx, w: i32, h: i32, format: u32, ty: u32, p: *const c_void) ->
 }
 
 #[allow(clippy::too_many_arguments)] // glSeparableFilter2D's own parameters
-fn separable(c: &mut Ctx, target: u32, internal: u32, w: i32, h: i32, f: u32, ty: u32, r: *const c_void, col: *const c_void) {
+fn separable(
+    c: &mut Ctx,
+    target: u32,
+    internal: u32,
+    w: i32,
+    h: i32,
+    f: u32,
+    ty: u32,
+    r: *const c_void,
+    col: *const c_void,
+) {
     match (image(c, w, 1, f, ty, r), image(c, h, 1, f, ty, col)) {
         (Some(row), Some(column)) => c.gl.separable_filter_2d(target, internal, w, h, f, ty, &row, &column),
         _ => c.record(gl::INVALID_VALUE),
