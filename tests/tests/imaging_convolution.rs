@@ -17,6 +17,8 @@ const H: u32 = 16;
 const AT: (usize, usize) = (2, 3);
 
 type Px = [f32; 4];
+/// A filter internal format, the components it filters, its coefficients from RGBA.
+type FormatCase = (GLenum, [bool; 4], fn(Px) -> Px);
 
 /// A w×h image with distinct, non-saturating values in every component.
 fn image(w: usize, h: usize) -> Vec<Px> {
@@ -213,7 +215,7 @@ fn filter_formats_scales_and_biases() {
     let given: Vec<Px> = vec![[0.2, 0.9, 0.1, 0.3], [0.4, 0.1, 0.5, 0.2], [0.1, 0.3, 0.2, 0.4]];
     let (scale, bias) = ([1.5, 0.5, 2.0, 1.0], [0.05, 0.0, -0.02, 0.1]);
     let (post_scale, post_bias) = ([0.8, 1.2, 1.0, 0.9], [0.02, -0.03, 0.0, 0.05]);
-    let cases: [(GLenum, [bool; 4], fn(Px) -> Px); 6] = [
+    let cases: [FormatCase; 6] = [
         (gl::ALPHA, [false, false, false, true], |c| [0.0, 0.0, 0.0, c[3]]),
         (gl::LUMINANCE8, [true, true, true, false], |c| [c[0], c[0], c[0], 0.0]),
         (gl::LUMINANCE_ALPHA, [true; 4], |c| [c[0], c[0], c[0], c[3]]),
