@@ -293,8 +293,10 @@ pub enum RenderTarget {
         color: Option<(u64, u32, u32, (u32, u32))>,
         /// Colour renderbuffer: (id, size).
         color_rb: Option<(u64, (u32, u32))>,
-        /// Depth-stencil renderbuffer: (id, size).
+        /// Depth-stencil renderbuffer or depth texture: (id, size).
         depth: Option<(u64, (u32, u32))>,
+        /// Level of `depth` (a depth texture's attached level; 0 for a renderbuffer).
+        depth_level: u32,
         /// Which of its aspects are attached: depth, stencil.
         aspects: [bool; 2],
     },
@@ -354,8 +356,12 @@ pub enum Cmd {
         size: (u32, u32),
         /// Level-0 depth (a 3D texture's; 1 otherwise).
         depth: u32,
+        /// A depth texture's chain: stored in the depth-stencil format, sampled as its depth
+        /// (at full precision) and attachable as an FBO's depth/stencil buffer.
+        depth_stencil: bool,
     },
-    /// Uploads RGBA8 storage texels (rows bottom-first) into a region of one level.
+    /// Uploads RGBA8 storage texels (rows bottom-first) into a region of one level; into a
+    /// depth-stencil chain, one little-endian f32 depth value per texel.
     TexUpload {
         /// Texture.
         id: u64,

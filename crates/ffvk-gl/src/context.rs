@@ -49,8 +49,9 @@ pub trait Backend {
     /// rows bottom-first (GL order). The rectangle lies inside the framebuffer.
     fn read_rgba8(&mut self, list: &mut CommandList, rect: [i32; 4]) -> Result<Vec<u8>, BackendError>;
     /// Reads `level`, `layer` (cube face or 3D slice) of texture `id` after everything in
-    /// `list`: `size` RGBA8 texels, bottom row first (glGetTexImage). None = the backend
-    /// holds no such colour image; the default executes `list` and reads none.
+    /// `list`: `size` RGBA8 texels, bottom row first (glGetTexImage), or for a depth
+    /// texture's chain one f32 depth value (4 bytes) a texel. None = the backend holds no
+    /// such image; the default executes `list` and reads none.
     fn read_texture(
         &mut self,
         list: &mut CommandList,
@@ -400,7 +401,7 @@ impl<B: Backend> GlContext<B> {
             // A bound sampler object replaces the texture's sampling state (`samplers.rs`).
             let mut params = crate::samplers::merged(self, i, &obj.params);
             let Some(mut levels) = obj.completeness_with(&params) else { continue };
-            // A depth image (stored (d, d, d, d)) expands as DEPTH_TEXTURE_MODE.
+            // A depth image (sampled as (d, d, d, d)) expands as DEPTH_TEXTURE_MODE.
             let base_internal = obj.faces.first().and_then(|f| f.get(levels.base as usize)).copied().flatten();
             match base_internal.and_then(|l| crate::shadow::mode_base(l.internal, &obj.params.depth)) {
                 Some(m) => levels.format = m,
@@ -579,7 +580,6 @@ impl<B: Backend> GlContext<B> {
         if let Some(s) = &self.draw_state {
             return s.clone();
         }
-        crate::shadow::report_unsampled(self);
         let fresh = self.build_draw_state();
         let state = match self.list.state_pool.pop() {
             Some(mut a) => match Arc::get_mut(&mut a) {

@@ -1,15 +1,14 @@
-//! Depth and depth-stencil texture images as framebuffer attachments
-//! (ARB_depth_texture / EXT_packed_depth_stencil formats in glTexImage2D, attached with
-//! glFramebufferTexture2D to DEPTH_ATTACHMENT / STENCIL_ATTACHMENT).
+//! Depth and depth-stencil texture images (ARB_depth_texture / EXT_packed_depth_stencil
+//! formats in glTexImage2D), sampled and attached with glFramebufferTexture2D to
+//! DEPTH_ATTACHMENT / STENCIL_ATTACHMENT.
 //!
-//! Programs render depth (and stencil) into such a texture through an FBO — piglit's own
-//! `-fbo` framebuffer is a colour texture plus a DEPTH_STENCIL texture. The image lives in
-//! the backend's depth-stencil image kind, exactly like a depth renderbuffer. Such an image
-//! is not sampled (reported at the draw, `shadow::report_unsampled`); depth images given
-//! data (glTexImage) or copied from the depth buffer (glCopyTexImage) are sampled
-//! textures instead (`shadow.rs`). DEPTH_STENCIL data is not uploaded (reported).
+//! A texture whose chain is anchored by a depth level ([`crate::texture::TextureObject::chain_is_depth`])
+//! lives in the backend's depth-stencil format: one image that an FBO renders depth (and
+//! stencil) into at a level and that a unit samples as depth at full precision — piglit's
+//! own `-fbo` framebuffer is a colour texture plus such a DEPTH_STENCIL texture. Data from
+//! glTexImage/glTexSubImage is uploaded as depth floats (`shadow.rs`); the stencil half of
+//! DEPTH_STENCIL data is not uploaded (reported).
 
-use crate::cmd::Cmd;
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::fbo::Renderbuffer;
@@ -40,12 +39,13 @@ pub(crate) fn takes(internal: i32, format: GLenum, ty: GLenum) -> bool {
     is_depth_internal(internal) || format == DEPTH_STENCIL || ty == UNSIGNED_INT_24_8
 }
 
-/// glTexImage2D (or 1D) with a depth internal format, after the display-list, Begin/End,
-/// target, level and border checks, with Mesa's errors.
+/// glTexImage2D (or 1D) with a depth internal format and no data (data goes through
+/// `shadow::tex_image`), after the display-list, Begin/End, target, level and border
+/// checks, with Mesa's errors.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn tex_image<B: Backend>(
     ctx: &mut GlContext<B>,
-    t: TexTarget,
+    (t, face): (TexTarget, usize),
     target: GLenum,
     level: i32,
     internal: i32,
@@ -53,30 +53,37 @@ pub(crate) fn tex_image<B: Backend>(
     border: i32,
     format: GLenum,
     ty: GLenum,
-    has_pixels: bool,
 ) {
     if let Err(e) = check(t, target, level, internal, (w, h), border, format, ty) {
         return ctx.set_error(e);
     }
-    if has_pixels {
-        ctx.report(format_args!(
-            "depth-stencil texture contents are not uploaded (the image is only usable as a framebuffer attachment)"
-        ));
+    let level_def = (w > 0 && h > 0).then_some(crate::texture::Level {
+        width: w as u32,
+        height: h as u32,
+        depth: 1,
+        base: crate::pixels::BaseFormat::Intensity,
+        internal,
+    });
+    // No data: GL leaves the texels undefined until something renders into them.
+    if crate::texcalls::define_level(ctx, t, face, level as usize, level_def).is_some() {
+        crate::texcalls::auto_mipmap(ctx, t, level as usize);
     }
-    let name = crate::texcalls::bound_name(ctx, t);
-    let key = (name, level);
-    // A redefinition replaces the image; attachments follow the (name, level).
-    if let Some(old) = ctx.fbo.depth_textures.remove(&key) {
-        ctx.list.cmds.push(Cmd::DeleteTexture { id: old.id });
+}
+
+/// The depth (or depth-stencil) texture image attached as (texture name, level): the
+/// texture's backend chain, the level's internal format and size, when the chain is stored
+/// in the depth-stencil format (so the backend can attach it).
+pub(crate) fn attached<B: Backend>(ctx: &GlContext<B>, (name, level): (u32, i32)) -> Option<(Renderbuffer, u32)> {
+    let obj = ctx.textures.objects.get(&name)?;
+    // A depth cube map's faces are not attachable here (RenderTarget has no depth layer).
+    if !obj.chain_is_depth() || level < 0 || obj.target == Some(TexTarget::CubeMap) {
+        return None;
     }
-    if w > 0 && h > 0 {
-        let id = ctx.textures.next_id;
-        ctx.textures.next_id += 1;
-        let size = (w as u32, h as u32);
-        ctx.list.cmds.push(Cmd::RenderbufferAlloc { id, size, depth: true });
-        ctx.fbo.depth_textures.insert(key, Renderbuffer { id, internal: internal as GLenum, size });
+    let l = obj.level(0, level as usize)?;
+    if !is_depth_internal(l.internal) {
+        return None;
     }
-    ctx.dirty();
+    Some((Renderbuffer { id: obj.id, internal: l.internal as GLenum, size: (l.width, l.height) }, level as u32))
 }
 
 /// glTexImage's checks of a depth internal format, format or type, in Mesa's order.
@@ -91,8 +98,18 @@ pub(crate) fn check(
     format: GLenum,
     ty: GLenum,
 ) -> Result<(), GLenum> {
-    // Mesa's order: the type, the packed type's format, the format's types, then
-    // internal format against format.
+    check_format(internal, format, ty)?;
+    if t == TexTarget::Tex3D {
+        // Mesa: depth formats have no 3D images (cube maps they have, as GL 3.0).
+        return Err(gl::INVALID_OPERATION);
+    }
+    crate::texcalls::check_level(target, level, w, h, border).map(|_| ())
+}
+
+/// The format/type checks of a depth internal format, format or type, in Mesa's order:
+/// the type, the packed type's format, the format's types, then internal format against
+/// format.
+pub(crate) fn check_format(internal: i32, format: GLenum, ty: GLenum) -> Result<(), GLenum> {
     let known_format = crate::pixels::format_components(format).is_some()
         || matches!(format, gl::COLOR_INDEX | gl::DEPTH_COMPONENT | gl::STENCIL_INDEX | DEPTH_STENCIL);
     if !known_format || !crate::pixels::is_pixel_type(ty) && ty != UNSIGNED_INT_24_8 {
@@ -107,26 +124,5 @@ pub(crate) fn check(
     if !matches!(format, gl::DEPTH_COMPONENT | DEPTH_STENCIL) || !is_depth_internal(internal) {
         return Err(gl::INVALID_OPERATION);
     }
-    if t == TexTarget::CubeMap {
-        // GL 3.0 allows depth cube maps; GL 2.1 and Mesa's compatibility path do not.
-        return Err(gl::INVALID_OPERATION);
-    }
-    crate::texcalls::check_level(target, level, w, h, border).map(|_| ())
-}
-
-/// Drops the attachment image of (name, level) that a sampled redefinition replaces.
-pub(crate) fn forget<B: Backend>(ctx: &mut GlContext<B>, name: u32, level: i32) {
-    if let Some(old) = ctx.fbo.depth_textures.remove(&(name, level)) {
-        ctx.list.cmds.push(Cmd::DeleteTexture { id: old.id });
-    }
-}
-
-/// Frees the depth images of a deleted texture.
-pub(crate) fn delete<B: Backend>(ctx: &mut GlContext<B>, name: u32) {
-    let keys: Vec<_> = ctx.fbo.depth_textures.keys().filter(|k| k.0 == name).copied().collect();
-    for k in keys {
-        if let Some(img) = ctx.fbo.depth_textures.remove(&k) {
-            ctx.list.cmds.push(Cmd::DeleteTexture { id: img.id });
-        }
-    }
+    Ok(())
 }

@@ -63,9 +63,6 @@ pub struct Framebuffers {
     next_rb: u32,
     /// The target last sent to the backend.
     pub(crate) sent: RenderTarget,
-    /// Depth and depth-stencil texture images by (texture name, level), stored as the
-    /// backend's depth-stencil images (`depthtex.rs`).
-    pub(crate) depth_textures: HashMap<(u32, i32), Renderbuffer>,
 }
 
 /// GL_DEPTH_STENCIL (EXT_packed_depth_stencil's unsized format).
@@ -110,6 +107,8 @@ impl<B: Backend> GlContext<B> {
             let obj = self.textures.objects.get(&a.texture)?;
             (obj.target == Some(t)).then_some(())?;
             let l = obj.level(face, a.level as usize)?;
+            // A depth image on a colour attachment point attaches nothing (incomplete).
+            (!crate::depthtex::is_depth_internal(l.internal)).then_some(())?;
             Some((obj.id, face as u32, a.level as u32, (l.width, l.height)))
         });
         // Only storage of the attachment point's kind counts: a renderbuffer re-specified as
@@ -118,19 +117,23 @@ impl<B: Backend> GlContext<B> {
             n.and_then(|n| self.fbo.rbs.get(&n).copied().flatten())
                 .filter(|r| r.internal != 0 && r.size.0 > 0 && r.size.1 > 0 && kind(r.internal))
         };
+        // A depth texture's level of its depth-stencil chain (`depthtex.rs`).
         let tex = |a: Option<(u32, i32)>, kind: fn(GLenum) -> bool| {
-            a.and_then(|k| self.fbo.depth_textures.get(&k).copied()).filter(|r| kind(r.internal))
+            a.and_then(|k| crate::depthtex::attached(self, k)).filter(|r| kind(r.0.internal))
         };
-        let depth = rb(f.depth_rb, is_depth_format).or_else(|| tex(f.depth_tex, is_depth_format));
-        let stencil = rb(f.stencil_rb, has_stencil).or_else(|| tex(f.stencil_tex, has_stencil));
+        let depth = rb(f.depth_rb, is_depth_format).map(|r| (r, 0)).or_else(|| tex(f.depth_tex, is_depth_format));
+        let stencil = rb(f.stencil_rb, has_stencil).map(|r| (r, 0)).or_else(|| tex(f.stencil_tex, has_stencil));
         let color_rb = rb(f.color_rb, |i| !is_depth_stencil_storage(i)).map(|r| (r.id, r.size));
-        // One depth-stencil image serves both aspects; two different renderbuffers are
-        // FRAMEBUFFER_UNSUPPORTED (as on llvmpipe), so no image is used then.
-        let (image, aspects) = match (depth, stencil) {
-            (Some(d), Some(s)) if d.id != s.id => (None, [false; 2]),
-            (d, s) => (d.or(s).map(|r| (r.id, r.size)), [d.is_some(), s.is_some()]),
+        // One depth-stencil image serves both aspects; two different renderbuffers (or
+        // levels) are FRAMEBUFFER_UNSUPPORTED (as on llvmpipe), so no image is used then.
+        let (image, depth_level, aspects) = match (depth, stencil) {
+            (Some(d), Some(s)) if (d.0.id, d.1) != (s.0.id, s.1) => (None, 0, [false; 2]),
+            (d, s) => {
+                let one = d.or(s);
+                (one.map(|r| (r.0.id, r.0.size)), one.map_or(0, |r| r.1), [d.is_some(), s.is_some()])
+            }
         };
-        RenderTarget::Fbo { color, color_rb, depth: image, aspects }
+        RenderTarget::Fbo { color, color_rb, depth: image, depth_level, aspects }
     }
 
     /// Size of the current draw/read framebuffer (attachment minimum, as GL 3.0 defines).
@@ -155,7 +158,7 @@ impl<B: Backend> GlContext<B> {
             RenderTarget::Fbo { .. } => {
                 let Some(Some(f)) = self.fbo.fbos.get(&self.fbo.bound) else { return 0 };
                 let rb = f.stencil_rb.and_then(|n| self.fbo.rbs.get(&n).copied().flatten());
-                let tex = f.stencil_tex.and_then(|k| self.fbo.depth_textures.get(&k).copied());
+                let tex = f.stencil_tex.and_then(|k| crate::depthtex::attached(self, k)).map(|r| r.0);
                 if rb.or(tex).is_some_and(|r| r.size.0 > 0 && r.size.1 > 0 && has_stencil(r.internal)) {
                     crate::stencil::STENCIL_BITS
                 } else {
@@ -179,7 +182,7 @@ impl<B: Backend> GlContext<B> {
     pub(crate) fn fbo_status(&self) -> GLenum {
         let Some(Some(f)) = self.fbo.fbos.get(&self.fbo.bound) else { return gl::FRAMEBUFFER_COMPLETE };
         let t = self.render_target();
-        let RenderTarget::Fbo { color, color_rb, depth, aspects } = t else { return gl::FRAMEBUFFER_COMPLETE };
+        let RenderTarget::Fbo { color, color_rb, depth, aspects, .. } = t else { return gl::FRAMEBUFFER_COMPLETE };
         let kind_ok = |n: Option<u32>, kind: fn(GLenum) -> bool| {
             n.is_none_or(|n| {
                 let r = self.fbo.rbs.get(&n).copied().flatten();
@@ -187,7 +190,7 @@ impl<B: Backend> GlContext<B> {
             })
         };
         let tex_ok = |a: Option<(u32, i32)>, kind: fn(GLenum) -> bool| {
-            a.is_none_or(|k| self.fbo.depth_textures.get(&k).is_some_and(|r| kind(r.internal)))
+            a.is_none_or(|k| crate::depthtex::attached(self, k).is_some_and(|r| kind(r.0.internal)))
         };
         if f.color.is_some() && color.is_none()
             || f.color_rb.is_some() && color_rb.is_none()

@@ -121,20 +121,14 @@ pub(crate) fn get_tex_image<B: Backend>(
             return Vec::new();
         }
     };
-    let name = crate::texcalls::bound_name(ctx, t);
-    let depth_image = ctx.fbo.depth_textures.get(&(name, level)).map(|r| (r.internal, r.size));
     let obj = crate::texcalls::active_object(ctx, t);
     let found = obj.and_then(|o| o.level(face, level as usize).copied().map(|l| (o.id, l)));
-    let image_kind = match (found, depth_image) {
-        (Some(_), _) => Kind::Color,
-        (None, Some((internal, _)))
-            if internal == gl::DEPTH24_STENCIL8 || internal == crate::depthtex::DEPTH_STENCIL =>
-        {
-            Kind::DepthStencil
-        }
-        (None, Some(_)) => Kind::Depth,
-        // No image at that level: nothing is written, and GL records no error.
-        (None, None) => return Vec::new(),
+    // No image at that level: nothing is written, and GL records no error.
+    let Some((_, lv)) = found else { return Vec::new() };
+    let image_kind = match lv.internal as GLenum {
+        gl::DEPTH24_STENCIL8 | crate::depthtex::DEPTH_STENCIL => Kind::DepthStencil,
+        i if crate::depthtex::is_depth_internal(i as i32) => Kind::Depth,
+        _ => Kind::Color,
     };
     let compatible = match kind {
         Kind::Color | Kind::Index => image_kind == Kind::Color,
@@ -148,14 +142,14 @@ pub(crate) fn get_tex_image<B: Backend>(
         );
         return Vec::new();
     }
-    let (w, h, d) = match (found, depth_image) {
-        (Some((_, l)), _) => (l.width as usize, l.height as usize, l.depth.max(1) as usize),
-        (None, Some((_, (w, h)))) => (w as usize, h as usize, 1),
-        (None, None) => return Vec::new(),
-    };
+    let (w, h, d) = (lv.width as usize, lv.height as usize, lv.depth.max(1) as usize);
     let l = layout(ctx);
     let pbo = ctx.buffers.pack;
-    let bytes = pack::image_bytes(&l, w, h, d, format, ty);
+    let bytes = if image_kind == Kind::Color {
+        pack::image_bytes(&l, w, h, d, format, ty)
+    } else {
+        crate::readdepth::client_size(&ctx.textures.pack, w, h, ty)
+    };
     if pbo != 0 {
         let size = ctx.buffers.data(pbo).map_or(0, <[u8]>::len);
         let fits = bytes.and_then(|n| n.checked_add(offset)).is_some_and(|end| end <= size);
@@ -171,12 +165,20 @@ pub(crate) fn get_tex_image<B: Backend>(
     if w == 0 || h == 0 || d == 0 {
         return Vec::new();
     }
-    let Some(((id, lv), Some(bytes))) = found.map(|f| (f, bytes)) else {
-        ctx.report(format_args!(
-            "glGetTexImage of a depth or stencil texture image is not implemented: nothing written"
-        ));
+    let Some(((id, lv), Some(bytes))) = found.map(|f| (f, bytes)) else { return Vec::new() };
+    if image_kind != Kind::Color {
+        let Some(out) = crate::depthget::pack(ctx, (id, level as u32, face), &lv, format, ty) else {
+            ctx.set_error(gl::OUT_OF_MEMORY);
+            return Vec::new();
+        };
+        if pbo == 0 {
+            return out;
+        }
+        if let Some(dst) = ctx.buffers.data_mut(pbo).and_then(|s| s.get_mut(offset..offset + out.len())) {
+            dst.copy_from_slice(&out);
+        }
         return Vec::new();
-    };
+    }
     let Some(texels) = read_texels(ctx, id, lv.base, level as u32, face, (w, h, d)) else { return Vec::new() };
     // Mesa: L of a LUMINANCE(_ALPHA) query is R alone, not R + G + B.
     let texels: Vec<[u8; 4]> = if matches!(format, gl::LUMINANCE | gl::LUMINANCE_ALPHA) {

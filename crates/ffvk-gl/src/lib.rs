@@ -29,6 +29,7 @@ mod context;
 mod copypix;
 mod cpu_vertex;
 pub mod debug;
+mod depthget;
 mod depthtex;
 pub mod drawbuf;
 mod drawpix;

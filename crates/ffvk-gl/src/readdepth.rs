@@ -54,7 +54,7 @@ impl<B: Backend> GlContext<B> {
             return 24;
         }
         let rb = f.depth_rb.and_then(|n| self.fbo.rbs.get(&n).copied().flatten()).map(|r| r.internal);
-        let tex = f.depth_tex.and_then(|k| self.fbo.depth_textures.get(&k).copied()).map(|r| r.internal);
+        let tex = f.depth_tex.and_then(|k| crate::depthtex::attached(self, k)).map(|r| r.0.internal);
         if rb.or(tex) == Some(gl::DEPTH_COMPONENT16) {
             16
         } else {
@@ -161,7 +161,7 @@ enum Value {
 
 /// Mesa's float → integer conversions of `_mesa_pack_depth_span` (truncating, as its
 /// FLOAT_TO_UBYTE/BYTE/SHORT/UINT/INT macros; UNSIGNED_SHORT rounds).
-fn put_depth(dst: &mut [u8], ty: GLenum, d: f32, raw: Option<u32>) {
+pub(crate) fn put_depth(dst: &mut [u8], ty: GLenum, d: f32, raw: Option<u32>) {
     match ty {
         gl::UNSIGNED_BYTE => dst[0] = (d * 255.0) as i32 as u8,
         gl::BYTE => dst[0] = (((255.0 * d) as i32 - 1) / 2) as i8 as u8,

@@ -2,10 +2,11 @@
 //! with client data, and the depth parameters DEPTH_TEXTURE_MODE, TEXTURE_COMPARE_MODE and
 //! TEXTURE_COMPARE_FUNC (ARB_shadow) of a texture object.
 //!
-//! The uploaded depth d is stored as (d, d, d, d) in the normal RGBA8 texel storage, so
-//! the draw's unit expands it as DEPTH_TEXTURE_MODE's base format (LUMINANCE, INTENSITY,
-//! ALPHA) without a new upload when the mode changes ([`mode_base`] in `resolve_unit`).
-//! Depth textures allocated without data stay FBO attachments (`depthtex.rs`).
+//! A depth texture's chain is stored in the backend's depth-stencil format (`depthtex.rs`):
+//! uploads carry f32 depth values, the backend samples the depth aspect as (d, d, d, d) at
+//! the format's precision, and the draw's unit expands it as DEPTH_TEXTURE_MODE's base
+//! format (LUMINANCE, INTENSITY, ALPHA) without a new upload when the mode changes
+//! ([`mode_base`] in `resolve_unit`). The same image is what an FBO renders depth into.
 
 use crate::cmd::Cmd;
 use crate::consts as gl;
@@ -97,22 +98,34 @@ pub(crate) fn get(d: &DepthParams, pname: GLenum) -> Queried {
     Queried::Ints(vec![v as i32])
 }
 
-/// Whether an image of `internal` is sampled as depth (the depth-only formats).
-pub(crate) fn is_depth_only(internal: i32) -> bool {
-    matches!(
-        internal as GLenum,
-        gl::DEPTH_COMPONENT | gl::DEPTH_COMPONENT16 | gl::DEPTH_COMPONENT24 | gl::DEPTH_COMPONENT32
-    )
-}
-
-/// Whether glTexImage with these arguments uploads a sampled depth image here.
+/// Whether glTexImage with these arguments uploads depth data here (DEPTH_COMPONENT data
+/// into any depth format, DEPTH_STENCIL data's depth half).
 pub(crate) fn uploads(internal: i32, format: GLenum) -> bool {
-    format == gl::DEPTH_COMPONENT && is_depth_only(internal)
+    matches!(format, gl::DEPTH_COMPONENT | crate::depthtex::DEPTH_STENCIL) && crate::depthtex::is_depth_internal(internal)
 }
 
-/// The base format a unit expands a depth texture's texel as: DEPTH_TEXTURE_MODE.
+/// The base format a unit expands a depth (or depth-stencil: GL samples its depth)
+/// texture's texel as: DEPTH_TEXTURE_MODE.
 pub(crate) fn mode_base(levels_internal: i32, d: &DepthParams) -> Option<BaseFormat> {
-    is_depth_only(levels_internal).then_some(d.mode)
+    crate::depthtex::is_depth_internal(levels_internal).then_some(d.mode)
+}
+
+/// Client depth data (DEPTH_COMPONENT of any type, or DEPTH_STENCIL's UNSIGNED_INT_24_8
+/// whose depth is the high 24 bits) through DEPTH_SCALE/BIAS, as the f32 bytes a depth
+/// chain's upload carries.
+fn depth_bytes<B: Backend>(
+    ctx: &GlContext<B>,
+    store: &crate::pixels::PixelStore,
+    (w, h): (usize, usize),
+    ty: GLenum,
+    p: &[u8],
+) -> Vec<u8> {
+    // UNSIGNED_INT_24_8 read as one UNSIGNED_INT: the stencil byte moves the value by
+    // less than 2^-24.
+    let ty = if ty == crate::depthtex::UNSIGNED_INT_24_8 { gl::UNSIGNED_INT } else { ty };
+    let swapped = crate::packed::swapped(ctx.raster.pixel.swap_bytes[0], p, ty);
+    let depth = pixels::unpack_components(store, w, h, ty, swapped.as_deref().unwrap_or(p));
+    depth.iter().flat_map(|&d| ctx.raster.pixel.depth(d).clamp(0.0, 1.0).to_le_bytes()).collect()
 }
 
 /// The unit's comparison for the shader key ([`crate::key::FragmentUnitKey::shadow`]).
@@ -129,7 +142,7 @@ pub(crate) fn key(u: &crate::cmd::BoundUnit) -> u8 {
     func | if bilinear { 16 } else { 0 }
 }
 
-/// glTexImage1D/2D of DEPTH_COMPONENT data into a depth internal format, after the checks
+/// glTexImage1D/2D of DEPTH_COMPONENT (or DEPTH_STENCIL) data into a depth internal format, after the checks
 /// `texcalls::tex_image_2d` makes before the depth branch.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn tex_image<B: Backend>(
@@ -140,10 +153,10 @@ pub(crate) fn tex_image<B: Backend>(
     internal: i32,
     (w, h): (i32, i32),
     border: i32,
-    ty: GLenum,
+    (format, ty): (GLenum, GLenum),
     p: &[u8],
 ) {
-    if let Err(e) = crate::depthtex::check(t, target, level, internal, (w, h), border, gl::DEPTH_COMPONENT, ty) {
+    if let Err(e) = crate::depthtex::check(t, target, level, internal, (w, h), border, format, ty) {
         return ctx.set_error(e);
     }
     let one_d = t == TexTarget::Tex1D;
@@ -163,11 +176,13 @@ pub(crate) fn tex_image<B: Backend>(
         return ctx
             .set_error_why(gl::INVALID_OPERATION, format_args!("pixel slice has {} bytes, {need} needed", p.len()));
     }
-    let name = crate::texcalls::bound_name(ctx, t);
-    crate::depthtex::forget(ctx, name, level);
+    if format == crate::depthtex::DEPTH_STENCIL {
+        ctx.report(format_args!(
+            "the stencil indices of DEPTH_STENCIL texture data are not uploaded (the depth values are)"
+        ));
+    }
     let (wu, hu) = (w.max(0) as usize, h.max(0) as usize);
-    let depth = pixels::unpack_components(&store, wu, hu, ty, p);
-    let data: Vec<u8> = depth.iter().flat_map(|&d| [pixels::to_unorm8(ctx.raster.pixel.depth(d)); 4]).collect();
+    let data = depth_bytes(ctx, &store, (wu, hu), ty, p);
     let lvl = (w > 0 && h > 0).then_some(Level {
         width: w as u32,
         height: h as u32,
@@ -204,8 +219,8 @@ pub(crate) fn copy_tex_image<B: Backend>(
     let Some((t, face)) = crate::texture::image_target_of(target, one_d) else {
         return ctx.set_error(gl::INVALID_ENUM);
     };
-    if t == TexTarget::CubeMap || !ctx.has_buffers_for(gl::DEPTH_COMPONENT) {
-        // GL 2.1 has no depth cube maps; a copy needs a depth buffer to read.
+    if !ctx.has_buffers_for(gl::DEPTH_COMPONENT) {
+        // A copy needs a depth buffer to read.
         return ctx.set_error(gl::INVALID_OPERATION);
     }
     let [x, y, w, h] = rect;
@@ -230,9 +245,7 @@ pub(crate) fn copy_tex_image<B: Backend>(
             depth[py * wu + px] = ctx.raster.pixel.depth(crate::readdepth::depth_float(v));
         }
     }
-    let name = crate::texcalls::bound_name(ctx, t);
-    crate::depthtex::forget(ctx, name, level);
-    let data: Vec<u8> = depth.iter().flat_map(|&d| [pixels::to_unorm8(d); 4]).collect();
+    let data: Vec<u8> = depth.iter().flat_map(|&d| d.clamp(0.0, 1.0).to_le_bytes()).collect();
     let lvl = (w > 0 && h > 0).then_some(Level {
         width: w as u32,
         height: h as u32,
@@ -248,21 +261,78 @@ pub(crate) fn copy_tex_image<B: Backend>(
     crate::texcalls::auto_mipmap(ctx, t, level as usize);
 }
 
-/// Reports (once) a draw that would sample a depth texture whose image exists only as a
-/// framebuffer attachment (allocated without data, `depthtex.rs`): ffvk does not sample
-/// those, and the unit is then incomplete (off) where GL would sample the rendered depth.
-pub(crate) fn report_unsampled<B: Backend>(ctx: &mut GlContext<B>) {
-    if ctx.fbo.depth_textures.is_empty() {
+/// Whether glTexSubImage's format/type select the depth path ([`tex_sub_image`]).
+pub(crate) fn sub_takes(format: GLenum, ty: GLenum) -> bool {
+    matches!(format, gl::DEPTH_COMPONENT | crate::depthtex::DEPTH_STENCIL) || ty == crate::depthtex::UNSIGNED_INT_24_8
+}
+
+/// glTexSubImage1D/2D of DEPTH_COMPONENT (or DEPTH_STENCIL) data into level `l` of the
+/// bound texture, after the target, level and image checks `texcalls` makes; Mesa's
+/// order: format/type, the image's format against the data's, the region, the data size.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn tex_sub_image<B: Backend>(
+    ctx: &mut GlContext<B>,
+    (id, face, level): (u64, usize, u32),
+    l: &Level,
+    (x, y): (i32, i32),
+    (w, h): (i32, i32),
+    (format, ty): (GLenum, GLenum),
+    p: &[u8],
+) {
+    use crate::depthtex::{DEPTH_STENCIL, UNSIGNED_INT_24_8};
+    if !pixels::is_pixel_type(ty) && ty != UNSIGNED_INT_24_8 || ty == gl::BITMAP {
+        return ctx.set_error(gl::INVALID_ENUM);
+    }
+    if ty == UNSIGNED_INT_24_8 && format != DEPTH_STENCIL {
+        return ctx.set_error(gl::INVALID_OPERATION);
+    }
+    if format == DEPTH_STENCIL && ty != UNSIGNED_INT_24_8 || crate::packed::is_packed(ty) {
+        return ctx.set_error(gl::INVALID_ENUM);
+    }
+    let stencil_image = matches!(l.internal as GLenum, gl::DEPTH24_STENCIL8 | DEPTH_STENCIL);
+    if !crate::depthtex::is_depth_internal(l.internal) || format == DEPTH_STENCIL && !stencil_image {
+        return ctx.set_error_why(gl::INVALID_OPERATION, format_args!("the data's format does not match the image's"));
+    }
+    if x < 0 || y < 0 || x + w > l.width as i32 || y + h > l.height as i32 {
+        return ctx.set_error(gl::INVALID_VALUE);
+    }
+    if w == 0 || h == 0 {
         return;
     }
-    let hit = ctx.textures.units.iter().any(|u| {
-        let bound = [(u.enabled_2d, u.bound_2d), (u.enabled_1d, u.bound_1d)];
-        bound.iter().any(|&(on, name)| on && ctx.fbo.depth_textures.keys().any(|k| k.0 == name))
-    });
-    if hit {
+    let store = ctx.textures.unpack;
+    let (wu, hu) = (w as usize, h as usize);
+    let need = crate::readdepth::client_size(&store, wu, hu, ty).unwrap_or(usize::MAX);
+    if p.len() < need {
+        return ctx
+            .set_error_why(gl::INVALID_OPERATION, format_args!("pixel slice has {} bytes, {need} needed", p.len()));
+    }
+    if format == DEPTH_STENCIL {
         ctx.report(format_args!(
-            "a depth texture rendered through a framebuffer object is not sampled (ffvk samples depth \
-             textures defined by glTexImage data or glCopyTexImage of the depth buffer)"
+            "the stencil indices of DEPTH_STENCIL texture data are not uploaded (the depth values are)"
         ));
     }
+    let data = depth_bytes(ctx, &store, (wu, hu), ty, p);
+    let (offset, size) = ((x as u32, y as u32), (w as u32, h as u32));
+    ctx.list.cmds.push(Cmd::TexUpload { id, face: face as u32, level, offset, size, data });
+}
+
+/// glCopyTexSubImage1D/2D into a depth level: the read framebuffer's depth buffer (through
+/// DEPTH_SCALE/BIAS) into the region at `(xo, yo)`, after `texcopy`'s checks.
+pub(crate) fn copy_tex_sub_image<B: Backend>(
+    ctx: &mut GlContext<B>,
+    (id, face, level): (u64, usize, u32),
+    (xo, yo): (u32, u32),
+    rect: [i32; 4],
+) {
+    if !ctx.has_buffers_for(gl::DEPTH_COMPONENT) {
+        return ctx.set_error(gl::INVALID_OPERATION);
+    }
+    let Some(((dx, dy), src)) = crate::texcopy::clip(ctx.target_size(), rect).filter(|_| !ctx.lost) else { return };
+    let Some(z) = ctx.read_aspect(src, crate::context::DepthStencilAspect::Depth) else { return };
+    let data: Vec<u8> = z
+        .iter()
+        .flat_map(|&v| ctx.raster.pixel.depth(crate::readdepth::depth_float(v)).clamp(0.0, 1.0).to_le_bytes())
+        .collect();
+    let (offset, size) = ((xo + dx, yo + dy), (src[2] as u32, src[3] as u32));
+    ctx.list.cmds.push(Cmd::TexUpload { id, face: face as u32, level, offset, size, data });
 }

@@ -241,6 +241,11 @@ pub(crate) fn tex_image_3d<B: Backend>(
     if level < 0 || level as usize >= MAX_3D_LEVELS || !(0..=1).contains(&border) || w < 0 || h < 0 || d < 0 {
         return ctx.set_error(gl::INVALID_VALUE);
     }
+    if crate::depthtex::takes(internal, format, ty) {
+        // Mesa: depth and depth-stencil formats and data have no 3D images.
+        let e = crate::depthtex::check_format(internal, format, ty).err().unwrap_or(gl::INVALID_OPERATION);
+        return ctx.set_error_why(e, format_args!("depth formats have no 3D images"));
+    }
     if let Err(e) = check_format_type(format, ty) {
         return ctx.set_error_why(e, format_args!("{}", format_type_reason(format, ty)));
     }

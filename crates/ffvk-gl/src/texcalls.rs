@@ -56,7 +56,6 @@ pub(crate) fn delete_textures<B: Backend>(ctx: &mut GlContext<B>, names: &[u32])
         }
         let Some(obj) = ctx.textures.objects.remove(&name) else { continue };
         crate::fbo::detach_texture(ctx, name);
-        crate::depthtex::delete(ctx, name);
         for u in ctx.textures.units.iter_mut() {
             if u.bound_1d == name {
                 u.bound_1d = 0;
@@ -293,16 +292,17 @@ pub(crate) fn define_level<B: Backend>(
         ctx.set_error_why(gl::INVALID_OPERATION, format_args!("the texture is immutable (glTexStorage)"));
         return None;
     }
-    let before = obj.chain_anchor();
+    let before = (obj.chain_anchor(), obj.chain_is_depth());
     obj.faces[face][level] = lvl;
+    let depth_stencil = obj.chain_is_depth();
     let after = obj.chain_anchor();
     let id = obj.id;
-    if let (Some((w, h, depth)), true) = (after, before != after) {
+    if let (Some((w, h, depth)), true) = (after, before != (after, depth_stencil)) {
         if t == TexTarget::Tex3D && !crate::tex3d::chain_allocatable(ctx, level, (w, h, depth)) {
             ctx.dirty();
             return Some(id);
         }
-        ctx.list.cmds.push(Cmd::TexAlloc { id, target: t, size: (w, h), depth });
+        ctx.list.cmds.push(Cmd::TexAlloc { id, target: t, size: (w, h), depth, depth_stencil });
     }
     ctx.dirty();
     Some(id)
@@ -396,10 +396,9 @@ pub(crate) fn tex_image_2d<B: Backend>(
         if let (Some(p), true, Some(tf)) =
             (pixels, crate::shadow::uploads(internal, format), image_target_of(target, one_d))
         {
-            return crate::shadow::tex_image(ctx, tf, target, level, internal, (w, h), border, ty, p);
+            return crate::shadow::tex_image(ctx, tf, target, level, internal, (w, h), border, (format, ty), p);
         }
-        let px = pixels.is_some();
-        return crate::depthtex::tex_image(ctx, t, target, level, internal, (w, h), border, format, ty, px);
+        return crate::depthtex::tex_image(ctx, (t, face), target, level, internal, (w, h), border, format, ty);
     }
     if let (Some(slot), true) = (proxy, crate::shadow::uploads(internal, format)) {
         // A depth proxy: the format and type checks of the real call, then the fit.
@@ -555,8 +554,17 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
     }
     let Some(obj) = active_object(ctx, t) else { return ctx.set_error(gl::INVALID_OPERATION) };
     let Some(l) = obj.level(face, level as usize).copied() else { return ctx.set_error(gl::INVALID_OPERATION) };
+    let id = obj.id;
+    if crate::shadow::sub_takes(format, ty) {
+        crate::shadow::tex_sub_image(ctx, (id, face, level as u32), &l, (x, y), (w, h), (format, ty), pixels);
+        return auto_mipmap(ctx, t, level as usize);
+    }
     if let Err(e) = check_format_type(format, ty) {
         return ctx.set_error_why(e, format_args!("{}", format_type_reason(format, ty)));
+    }
+    if crate::depthtex::is_depth_internal(l.internal) {
+        // Colour data into a depth image.
+        return ctx.set_error_why(gl::INVALID_OPERATION, format_args!("the data's format does not match the image's"));
     }
     let Some(obj) = active_object(ctx, t) else { return };
     if x < 0 || y < 0 || x + w > l.width as i32 || y + h > l.height as i32 {

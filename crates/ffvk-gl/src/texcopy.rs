@@ -52,7 +52,7 @@ pub(crate) fn copy_tex_image_2d<B: Backend>(
     if !(0..=1).contains(&border) || (rect_target && border != 0) {
         return ctx.set_error(gl::INVALID_VALUE);
     }
-    if crate::shadow::is_depth_only(internal as i32) {
+    if crate::depthtex::is_depth_internal(internal as i32) {
         return crate::shadow::copy_tex_image(ctx, one_d, target, level, internal as i32, rect, border);
     }
     // GL 2.1: internalformat may not be 1, 2, 3 or 4 here.
@@ -124,9 +124,6 @@ pub(crate) fn copy_tex_sub_image_2d<B: Backend>(
     if level < 0 || level as usize >= MAX_LEVELS {
         return ctx.set_error(gl::INVALID_VALUE);
     }
-    if !ctx.reads_color() {
-        return ctx.set_error(gl::INVALID_OPERATION);
-    }
     ctx.sync_target();
     let fb = ctx.target_size();
     let Some(obj) = active_object(ctx, t) else { return ctx.set_error(gl::INVALID_OPERATION) };
@@ -135,6 +132,14 @@ pub(crate) fn copy_tex_sub_image_2d<B: Backend>(
         return ctx.set_error(gl::INVALID_VALUE);
     }
     let id = obj.id;
+    if crate::depthtex::is_depth_internal(l.internal) {
+        let at = (xo as u32, yo as u32);
+        crate::shadow::copy_tex_sub_image(ctx, (id, face, level as u32), at, rect);
+        return auto_mipmap(ctx, t, level as usize);
+    }
+    if !ctx.reads_color() {
+        return ctx.set_error(gl::INVALID_OPERATION);
+    }
     crate::pixelmap::report_gpu_copy(ctx);
     if let Some(((dx, dy), src)) = clip(fb, rect) {
         let offset = (xo as u32 + dx, yo as u32 + dy);

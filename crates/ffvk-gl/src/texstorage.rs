@@ -107,7 +107,7 @@ pub(crate) fn tex_storage<B: Backend>(
     if !proxy && immutable_levels(ctx, t) > 0 {
         return ctx.set_error_why(gl::INVALID_OPERATION, format_args!("the texture is already immutable"));
     }
-    if base.is_none() && matches!(t, TexTarget::Tex3D | TexTarget::CubeMap) {
+    if base.is_none() && t == TexTarget::Tex3D {
         return ctx.set_error_why(gl::INVALID_OPERATION, format_args!("depth formats have no {target:#x} images"));
     }
     let max = if t == TexTarget::Tex3D { MAX_3D_TEXTURE_SIZE } else { MAX_TEXTURE_SIZE };
@@ -146,8 +146,15 @@ pub(crate) fn tex_storage<B: Backend>(
                 } else {
                     (gl::DEPTH_COMPONENT, gl::FLOAT)
                 };
-                let image = if t == TexTarget::Tex1D { gl::TEXTURE_1D } else { gl::TEXTURE_2D };
-                crate::depthtex::tex_image(ctx, t, image, level, internal as i32, (lw, lh), 0, format, ty, false);
+                for face in 0..t.faces() {
+                    let image = match t {
+                        TexTarget::Tex1D => gl::TEXTURE_1D,
+                        TexTarget::CubeMap => gl::TEXTURE_CUBE_MAP_POSITIVE_X + face as GLenum,
+                        _ => gl::TEXTURE_2D,
+                    };
+                    let at = (t, face);
+                    crate::depthtex::tex_image(ctx, at, image, level, internal as i32, (lw, lh), 0, format, ty);
+                }
             }
         }
     }

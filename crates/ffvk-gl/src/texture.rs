@@ -335,6 +335,13 @@ impl TextureObject {
         }
         None
     }
+
+    /// Whether the chain is a depth texture's: the level that anchors it has a depth (or
+    /// depth-stencil) internal format, so the backend stores it in the depth-stencil format.
+    pub fn chain_is_depth(&self) -> bool {
+        let first = self.faces.iter().flat_map(|f| f.iter()).flatten().next();
+        first.is_some_and(|l| crate::depthtex::is_depth_internal(l.internal))
+    }
 }
 
 #[cfg(test)]

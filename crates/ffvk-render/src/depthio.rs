@@ -10,15 +10,19 @@ use ffvk_vk::{vk, Image, Range, Recorder, Usage};
 use crate::exec::rect;
 use crate::{textures, RenderError, Renderer, Target};
 
-/// The current target's depth-stencil image, if it has one.
+/// The current target's depth-stencil image and its attached level, if it has one.
 fn depth_image<'a>(
     target: &'a mut Target,
     textures: &'a mut textures::TextureTable,
     current: RenderTarget,
-) -> Option<&'a mut Image> {
+) -> Option<(&'a mut Image, u32)> {
     match current {
-        RenderTarget::Default => Some(&mut target.depth),
-        RenderTarget::Fbo { depth: Some((id, _)), .. } => textures.get_mut(id).map(|t| &mut t.image),
+        RenderTarget::Default => Some((&mut target.depth, 0)),
+        RenderTarget::Fbo { depth: Some((id, _)), depth_level, .. } => textures
+            .get_mut(id)
+            .map(|t| &mut t.image)
+            .filter(|i| i.has_depth() && depth_level < i.desc().levels)
+            .map(|i| (i, depth_level)),
         RenderTarget::Fbo { .. } | RenderTarget::LayeredCube { .. } | RenderTarget::Paraboloid { .. } => None,
     }
 }
@@ -41,17 +45,17 @@ impl Renderer {
         }
         let rec = self.frames.recorder()?;
         let mut format = None;
-        if let (Some(img), Some(buf)) =
+        if let (Some((img, level)), Some(buf)) =
             (depth_image(&mut self.target, &mut self.textures, self.current), &self.readback)
         {
             let mut barriers = Vec::new();
-            img.transition(Range::one(0, 0), Usage::TransferSrc, &mut barriers);
+            img.transition(Range::one(level, 0), Usage::TransferSrc, &mut barriers);
             rec.barriers(&barriers);
             let flag = match aspect {
                 DepthStencilAspect::Depth => vk::ImageAspectFlags::DEPTH,
                 DepthStencilAspect::Stencil => vk::ImageAspectFlags::STENCIL,
             };
-            rec.copy_image_aspect_to_buffer(img, flag, 0, 0, (x, y), (w as u32, h as u32), buf, 0);
+            rec.copy_image_aspect_to_buffer(img, flag, level, 0, (x, y), (w as u32, h as u32), buf, 0);
             format = Some(img.desc().format);
         }
         self.frames.submit(Default::default())?;
@@ -90,7 +94,7 @@ impl Renderer {
         data: &[u32],
     ) -> Result<(), RenderError> {
         let Some((size, format)) = depth_image(&mut self.target, &mut self.textures, self.current)
-            .map(|i| (i.level_extent(0), i.desc().format))
+            .map(|(i, level)| (i.level_extent(level), i.desc().format))
         else {
             return Ok(());
         };
@@ -118,18 +122,18 @@ impl Renderer {
         let slot = self.frames.slot();
         let at = self.rings[slot].staging.push(&self.device, &mut self.frames, &bytes, 16)?;
         let buf = self.rings[slot].staging.buffer();
-        let Some(img) = depth_image(&mut self.target, &mut self.textures, self.current) else {
+        let Some((img, level)) = depth_image(&mut self.target, &mut self.textures, self.current) else {
             return Ok(());
         };
         let mut b = Vec::new();
-        img.transition(Range::one(0, 0), Usage::TransferDst, &mut b);
+        img.transition(Range::one(level, 0), Usage::TransferDst, &mut b);
         rec.barriers(&b);
         let flag = match aspect {
             DepthStencilAspect::Depth => vk::ImageAspectFlags::DEPTH,
             DepthStencilAspect::Stencil => vk::ImageAspectFlags::STENCIL,
         };
         let extent = (r.extent.width, r.extent.height);
-        rec.copy_buffer_to_image_aspect(buf, at, img, flag, 0, 0, (r.offset.x, r.offset.y), extent);
+        rec.copy_buffer_to_image_aspect(buf, at, img, flag, level, 0, (r.offset.x, r.offset.y), extent);
         Ok(())
     }
 }

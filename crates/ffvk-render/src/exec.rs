@@ -394,14 +394,11 @@ impl Renderer {
             TexTarget::Tex3D => vk::ImageViewType::TYPE_3D,
             TexTarget::Tex1D | TexTarget::Tex2D | TexTarget::Rect => vk::ImageViewType::TYPE_2D,
         };
-        let view = tex.image.view(ViewKey {
-            ty,
-            base_level: base,
-            levels,
-            base_layer: 0,
-            layers,
-            swizzle: [vk::ComponentSwizzle::IDENTITY; 4],
-        })?;
+        // A depth texture samples its depth aspect as (d, d, d, d), the texel ffvk-gl's unit
+        // expands as DEPTH_TEXTURE_MODE and compares under ARB_shadow.
+        let depth_only = tex.image.has_depth();
+        let swizzle = if depth_only { [vk::ComponentSwizzle::R; 4] } else { [vk::ComponentSwizzle::IDENTITY; 4] };
+        let view = tex.image.view(ViewKey { ty, base_level: base, levels, base_layer: 0, layers, swizzle, depth_only })?;
         let sd = conv::sampler(u, self.device.caps().max_sampler_lod_bias);
         if !self.samplers.contains_key(&sd) {
             self.samplers.insert(sd, Sampler::new(&self.device, &sd)?);

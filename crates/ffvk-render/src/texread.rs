@@ -7,8 +7,9 @@ use crate::{textures, RenderError, Renderer};
 
 impl Renderer {
     /// RGBA8 texels of `level`, `layer` (cube face or z slice) of texture `id`, bottom row
-    /// first; `size` is the level's width and height. None when the backend has no colour
-    /// image of that size for it (never allocated, or a depth image).
+    /// first, or a depth texture's f32 depth values (4 bytes a texel, at its format's
+    /// precision); `size` is the level's width and height. None when the backend has no
+    /// image of that size for it.
     pub(crate) fn read_texture_back(
         &mut self,
         id: u64,
@@ -28,19 +29,34 @@ impl Renderer {
         let Some(tex) = self.textures.get_mut(id) else { return Ok(None) };
         let img = &mut tex.image;
         let fits = level < img.desc().levels && img.level_extent(level) == (w, h);
-        if img.desc().format != textures::TEXTURE_FORMAT || !fits {
+        let depth = img.has_depth();
+        if img.desc().format != textures::TEXTURE_FORMAT && !depth || !fits {
             return Ok(None);
         }
         let rec = self.frames.recorder()?;
         let mut barriers = Vec::new();
         img.transition(Range::one(level, layer), Usage::TransferSrc, &mut barriers);
         rec.barriers(&barriers);
+        let aspect = if depth { vk::ImageAspectFlags::DEPTH } else { vk::ImageAspectFlags::COLOR };
         if let Some(buf) = &self.readback {
-            rec.copy_image_to_buffer(img, level, layer, (0, 0), (w, h), buf, 0);
+            rec.copy_image_aspect_to_buffer(img, aspect, level, layer, (0, 0), (w, h), buf, 0);
         }
+        let format = img.desc().format;
         self.frames.submit(Default::default())?;
         self.stats.submits += 1;
         self.frames.finish()?;
-        Ok(self.readback.as_ref().and_then(|b| b.mapped_ref()).map(|m| m[..n].to_vec()))
+        let Some(m) = self.readback.as_ref().and_then(|b| b.mapped_ref()) else { return Ok(None) };
+        if !depth {
+            return Ok(Some(m[..n].to_vec()));
+        }
+        let word = |i: usize| u32::from_le_bytes([m[4 * i], m[4 * i + 1], m[4 * i + 2], m[4 * i + 3]]);
+        let texels = w as usize * h as usize;
+        let values = (0..texels).map(|i| match format {
+            vk::Format::D32_SFLOAT | vk::Format::D32_SFLOAT_S8_UINT => f32::from_bits(word(i)),
+            vk::Format::D16_UNORM => f32::from(u16::from_le_bytes([m[2 * i], m[2 * i + 1]])) / 65535.0,
+            // X8_D24: the depth in the low 24 bits.
+            _ => ((f64::from(word(i) & 0x00FF_FFFF)) / 16_777_215.0) as f32,
+        });
+        Ok(Some(values.flat_map(f32::to_le_bytes).collect()))
     }
 }

@@ -26,7 +26,7 @@ pub struct TextureTable {
     images: HashMap<u64, TexImage>,
     /// Chains whose allocation failed (out of memory), retried on the texture's next use so
     /// the GL object, which believes it has storage, gets it once memory is available.
-    failed: HashMap<u64, (TexTarget, (u32, u32, u32))>,
+    failed: HashMap<u64, (TexTarget, (u32, u32, u32), Option<vk::Format>)>,
     /// Polycube index images (`R16G16B16A16_UINT`) of 2D textures, by texture id.
     polycube: HashMap<u64, Image>,
 }
@@ -39,7 +39,9 @@ impl TextureTable {
 
     /// (Re)allocates a texture's chain of level-0 size `size` (width, height, depth: a 3D
     /// texture's is a VK_IMAGE_TYPE_3D image whose levels halve the depth too, any other's
-    /// depth is 1); the previous image is retired.
+    /// depth is 1); the previous image is retired. `depth_format`: a depth texture's chain,
+    /// in that depth-stencil format (sampled through its depth aspect, attachable as an
+    /// FBO's depth-stencil buffer at any level).
     pub fn alloc(
         &mut self,
         device: &Arc<Device>,
@@ -47,12 +49,17 @@ impl TextureTable {
         id: u64,
         target: TexTarget,
         size: (u32, u32, u32),
+        depth_format: Option<vk::Format>,
     ) -> VkResult<()> {
         let three_d = target == TexTarget::Tex3D;
         let depth = if three_d { size.2.max(1) } else { 1 };
         let levels = 32 - size.0.max(size.1).max(depth).max(1).leading_zeros();
+        let attach = match depth_format {
+            Some(_) => vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT,
+            None => vk::ImageUsageFlags::COLOR_ATTACHMENT,
+        };
         let desc = ImageDesc {
-            format: TEXTURE_FORMAT,
+            format: depth_format.unwrap_or(TEXTURE_FORMAT),
             width: size.0.max(1),
             height: size.1.max(1),
             levels,
@@ -61,7 +68,7 @@ impl TextureTable {
             usage: vk::ImageUsageFlags::SAMPLED
                 | vk::ImageUsageFlags::TRANSFER_DST
                 | vk::ImageUsageFlags::TRANSFER_SRC
-                | vk::ImageUsageFlags::COLOR_ATTACHMENT,
+                | attach,
         };
         let made = if three_d {
             Image::new_3d(device, "3D texture", desc, depth)
@@ -75,7 +82,7 @@ impl TextureTable {
                 if let Some(old) = self.images.remove(&id) {
                     frames.retire(old.image);
                 }
-                self.failed.insert(id, (target, size));
+                self.failed.insert(id, (target, size, depth_format));
                 return Err(e);
             }
         };
@@ -89,7 +96,9 @@ impl TextureTable {
     /// Retries the allocation of a texture whose chain failed to allocate (no-op otherwise).
     pub fn ensure(&mut self, device: &Arc<Device>, frames: &mut Frames, id: u64) -> VkResult<()> {
         match self.failed.get(&id) {
-            Some(&(target, size)) if !self.images.contains_key(&id) => self.alloc(device, frames, id, target, size),
+            Some(&(target, size, fmt)) if !self.images.contains_key(&id) => {
+                self.alloc(device, frames, id, target, size, fmt)
+            }
             _ => Ok(()),
         }
     }
@@ -211,6 +220,18 @@ pub fn upload(
         log::warn!("ffvk: upload outside the texture's chain ignored");
         return Ok(());
     }
+    if tex.image.has_depth() {
+        // A depth chain's upload is f32 depth values, written into the depth aspect in the
+        // layout of its format.
+        let bytes = depth_words(tex.image.desc().format, data);
+        let at = rings.staging.push(device, frames, &bytes, 16)?;
+        let mut barriers = Vec::new();
+        tex.image.transition(Range::one(level, face), Usage::TransferDst, &mut barriers);
+        rec.barriers(&barriers);
+        let (buf, o) = (rings.staging.buffer(), (offset.0 as i32, offset.1 as i32));
+        rec.copy_buffer_to_image_aspect(buf, at, &tex.image, vk::ImageAspectFlags::DEPTH, level, face, o, size);
+        return Ok(());
+    }
     let at = rings.staging.push(device, frames, data, 16)?;
     let mut barriers = Vec::new();
     tex.image.transition(Range::one(level, face), Usage::TransferDst, &mut barriers);
@@ -218,6 +239,17 @@ pub fn upload(
     let buf = rings.staging.buffer();
     rec.copy_buffer_to_image(buf, at, &tex.image, level, face, (offset.0 as i32, offset.1 as i32), size);
     Ok(())
+}
+
+/// f32 depth values (little-endian) as the buffer words a copy into `format`'s depth
+/// aspect reads: floats for D32_SFLOAT(_S8_UINT), 16-bit for D16, X8_D24 otherwise.
+pub fn depth_words(format: vk::Format, data: &[u8]) -> Vec<u8> {
+    let values = data.chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]).clamp(0.0, 1.0));
+    match format {
+        vk::Format::D32_SFLOAT | vk::Format::D32_SFLOAT_S8_UINT => data.to_vec(),
+        vk::Format::D16_UNORM => values.flat_map(|d| ((d * 65535.0).round() as u16).to_le_bytes()).collect(),
+        _ => values.flat_map(|d| ((f64::from(d) * 16_777_215.0).round() as u32).to_le_bytes()).collect(),
+    }
 }
 
 /// Records a GPU mip-chain generation (linear blits, level by level, all faces).

@@ -11,8 +11,9 @@ impl Renderer {
     pub(crate) fn transfer(&mut self, rec: &Recorder, cmd: &Cmd) -> Result<(), RenderError> {
         let slot = self.frames.slot();
         match cmd {
-            Cmd::TexAlloc { id, target, size, depth } => {
-                self.textures.alloc(&self.device, &mut self.frames, *id, *target, (size.0, size.1, *depth))?;
+            Cmd::TexAlloc { id, target, size, depth, depth_stencil } => {
+                let fmt = depth_stencil.then(|| self.target.depth_format());
+                self.textures.alloc(&self.device, &mut self.frames, *id, *target, (size.0, size.1, *depth), fmt)?;
             }
             Cmd::TexUpload { id, face, level, offset, size, data } => {
                 self.textures.ensure(&self.device, &mut self.frames, *id)?;
@@ -135,6 +136,7 @@ impl Renderer {
             color: Some((id, face, level, size)),
             color_rb: None,
             depth: Some((ELIDE_DEPTH, size)),
+            depth_level: 0,
             aspects: [true, false],
         };
         let r = self.render_segment(rec, &cmds[start..end], vbase);
@@ -194,7 +196,9 @@ impl Renderer {
         let (lw, lh) = dst.level_extent(level);
         let w = (src[2] as u32).min(lw.saturating_sub(offset.0));
         let h = (src[3] as u32).min(lh.saturating_sub(offset.1));
-        if level >= dst.desc().levels || w == 0 || h == 0 || face >= dst.desc().layers.max(dst.level_depth(level)) {
+        // ffvk-gl copies into depth images on the CPU (`shadow.rs`): a colour copy never lands there.
+        let outside = level >= dst.desc().levels || face >= dst.desc().layers.max(dst.level_depth(level));
+        if outside || w == 0 || h == 0 || dst.has_depth() || from.has_depth() {
             return;
         }
         let b = &mut self.scratch_barriers;

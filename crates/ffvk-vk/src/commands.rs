@@ -569,7 +569,8 @@ impl Recorder {
         };
     }
 
-    /// Blits one level to another (for mip generation): whole extents, linear filter.
+    /// Blits one level to another (for mip generation): whole extents, linear filter (nearest
+    /// for a depth image).
     pub fn blit_level(&self, image: &Image, src_level: u32, dst_level: u32, base_layer: u32, layer_count: u32) {
         let (sw, sh) = image.level_extent(src_level);
         let (dw, dh) = image.level_extent(dst_level);
@@ -597,7 +598,8 @@ impl Recorder {
                 image.raw(),
                 vk::ImageLayout::TRANSFER_DST_OPTIMAL,
                 &[region],
-                vk::Filter::LINEAR,
+                // Vulkan blits depth-stencil images with NEAREST only.
+                if image.has_depth() { vk::Filter::NEAREST } else { vk::Filter::LINEAR },
             )
         };
     }

@@ -184,6 +184,9 @@ pub struct ViewKey {
     pub layers: u32,
     /// Swizzle (for L/LA/I/A formats).
     pub swizzle: [vk::ComponentSwizzle; 4],
+    /// Only the depth aspect of a depth-stencil image (a sampled depth texture); attachment
+    /// views take every aspect.
+    pub depth_only: bool,
 }
 
 /// A range of subresources.
@@ -410,8 +413,8 @@ impl Image {
             .format(self.desc.format)
             .components(vk::ComponentMapping { r, g, b, a })
             .subresource_range(vk::ImageSubresourceRange {
-                // Depth-stencil images are only attached (never sampled): both aspects.
-                aspect_mask: self.aspect,
+                // A sampled view reads one aspect; attachments take both.
+                aspect_mask: if key.depth_only { vk::ImageAspectFlags::DEPTH } else { self.aspect },
                 base_mip_level: key.base_level,
                 level_count: key.levels,
                 base_array_layer: key.base_layer,
@@ -433,6 +436,7 @@ impl Image {
             base_layer: layer,
             layers: 1,
             swizzle: [vk::ComponentSwizzle::IDENTITY; 4],
+            depth_only: false,
         })
     }
 
@@ -442,6 +446,11 @@ impl Image {
 
     pub(crate) fn aspect(&self) -> vk::ImageAspectFlags {
         self.aspect
+    }
+
+    /// Whether the image has a depth aspect (a depth or depth-stencil format).
+    pub fn has_depth(&self) -> bool {
+        self.aspect.contains(vk::ImageAspectFlags::DEPTH)
     }
 }
 

@@ -1,0 +1,81 @@
+//! glGetTexImage of a depth texture's level (DEPTH_COMPONENT of every type, DEPTH_STENCIL
+//! of UNSIGNED_INT_24_8): the backend reads the depth aspect of the texture's depth-stencil
+//! chain at its precision (`Backend::read_texture` gives f32 values for it), packed as
+//! glReadPixels packs depth (`readdepth.rs`, Mesa's `_mesa_pack_depth_span`), with
+//! DEPTH_SCALE/BIAS and the PACK_* layout.
+
+use crate::consts as gl;
+use crate::context::{Backend, GlContext};
+use crate::texture::Level;
+use crate::GLenum;
+
+/// The level's depth values (after everything recorded), None after a backend failure.
+fn read_depth<B: Backend>(ctx: &mut GlContext<B>, id: u64, level: u32, face: usize, (w, h): (usize, usize)) -> Option<Vec<f32>> {
+    ctx.sync_target();
+    let px = if ctx.lost {
+        None
+    } else {
+        match ctx.backend.read_texture(&mut ctx.list, id, level, face as u32, (w as u32, h as u32)) {
+            Ok(px) => px,
+            Err(e) => {
+                ctx.list.reset();
+                ctx.backend_result(Err(e));
+                return None;
+            }
+        }
+    };
+    ctx.list.reset();
+    let px = px.unwrap_or_default();
+    let mut d: Vec<f32> = px.chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
+    d.resize(w * h, 0.0);
+    Some(d)
+}
+
+/// Packs level `lv` (face `face`) of texture `id` as `format`/`ty` into `out` (the client
+/// image or the pack buffer's bytes from the offset), after `getteximage`'s checks.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn pack<B: Backend>(
+    ctx: &mut GlContext<B>,
+    (id, level, face): (u64, u32, usize),
+    lv: &Level,
+    format: GLenum,
+    ty: GLenum,
+) -> Option<Vec<u8>> {
+    let (w, h) = (lv.width as usize, lv.height as usize);
+    let store = ctx.textures.pack;
+    let size = crate::readdepth::client_size(&store, w, h, ty)?;
+    let mut out = crate::alloc::try_zeroed(size).filter(|_| size <= crate::alloc::MAX_CLIENT_BYTES)?;
+    let depth = read_depth(ctx, id, level, face, (w, h))?;
+    if format == crate::depthtex::DEPTH_STENCIL {
+        ctx.report(format_args!(
+            "glGetTexImage(DEPTH_STENCIL): ffvk keeps no stencil indices in textures; they read as 0"
+        ));
+    }
+    // llvmpipe keeps DEPTH_COMPONENT16 textures in 16 bits: values come back at that precision.
+    let bits16 = lv.internal as GLenum == gl::DEPTH_COMPONENT16;
+    let p = &ctx.raster.pixel;
+    let scaled = p.mode.depth != [1.0, 0.0];
+    let tsize = crate::pixels::type_size(ty).unwrap_or(4);
+    let at = crate::readdepth::offset_of(&store, w, ty);
+    for y in 0..h {
+        for x in 0..w {
+            let d = depth[y * w + x].clamp(0.0, 1.0);
+            let o = at(x, y);
+            let Some(dst) = out.get_mut(o..o + tsize) else { continue };
+            if format == crate::depthtex::DEPTH_STENCIL {
+                let z = crate::readdepth::depth_u24(p.depth(d));
+                dst.copy_from_slice(&(z << 8).to_ne_bytes());
+                continue;
+            }
+            let (f, raw) = if bits16 {
+                let z = (f64::from(d) * 65_535.0).round() as u32;
+                (z as f32 / 65_535.0, z << 16 | z)
+            } else {
+                let z = (f64::from(d) * 16_777_215.0).round() as u32;
+                (crate::readdepth::depth_float(z), (z << 8) | (z >> 16))
+            };
+            crate::readdepth::put_depth(dst, ty, p.depth(f), (!scaled).then_some(raw));
+        }
+    }
+    Some(out)
+}
