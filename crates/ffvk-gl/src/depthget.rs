@@ -55,13 +55,18 @@ pub(crate) fn pack<B: Backend>(
     let bits16 = lv.internal as GLenum == gl::DEPTH_COMPONENT16;
     let p = &ctx.raster.pixel;
     let scaled = p.mode.depth != [1.0, 0.0];
-    let tsize = crate::pixels::type_size(ty).unwrap_or(4);
+    let tsize = crate::readdepth::pixel_size(ty);
     let at = crate::readdepth::offset_of(&store, w, ty);
     for y in 0..h {
         for x in 0..w {
             let d = depth[y * w + x].clamp(0.0, 1.0);
             let o = at(x, y);
             let Some(dst) = out.get_mut(o..o + tsize) else { continue };
+            if ty == crate::depthtex::FLOAT_32_UNSIGNED_INT_24_8_REV {
+                dst[..4].copy_from_slice(&p.depth(d).to_ne_bytes());
+                dst[4..].fill(0);
+                continue;
+            }
             if format == crate::depthtex::DEPTH_STENCIL {
                 let z = crate::readdepth::depth_u24(p.depth(d));
                 dst.copy_from_slice(&(z << 8).to_ne_bytes());

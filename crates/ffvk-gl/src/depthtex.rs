@@ -20,6 +20,24 @@ pub(crate) const DEPTH_STENCIL: GLenum = 0x84F9;
 /// GL_UNSIGNED_INT_24_8 (EXT_packed_depth_stencil).
 pub(crate) const UNSIGNED_INT_24_8: GLenum = 0x84FA;
 
+/// GL_DEPTH_COMPONENT32F (ARB_depth_buffer_float).
+pub(crate) const DEPTH_COMPONENT32F: GLenum = 0x8CAC;
+/// GL_DEPTH32F_STENCIL8 (ARB_depth_buffer_float).
+pub(crate) const DEPTH32F_STENCIL8: GLenum = 0x8CAD;
+/// GL_FLOAT_32_UNSIGNED_INT_24_8_REV (ARB_depth_buffer_float): an f32 depth, then a word
+/// with the stencil index in its low 8 bits.
+pub(crate) const FLOAT_32_UNSIGNED_INT_24_8_REV: GLenum = 0x8DAD;
+
+/// Whether `ty` is one of the two depth-stencil types (DEPTH_STENCIL data).
+pub(crate) fn is_ds_type(ty: GLenum) -> bool {
+    matches!(ty, UNSIGNED_INT_24_8 | FLOAT_32_UNSIGNED_INT_24_8_REV)
+}
+
+/// Whether `internal` has a stencil half (DEPTH_STENCIL data's stencil indices).
+pub(crate) fn has_stencil(internal: i32) -> bool {
+    matches!(internal as GLenum, gl::DEPTH24_STENCIL8 | DEPTH_STENCIL | DEPTH32F_STENCIL8)
+}
+
 /// Whether `internal` is a depth or depth-stencil texture internal format.
 pub(crate) fn is_depth_internal(internal: i32) -> bool {
     matches!(
@@ -30,13 +48,15 @@ pub(crate) fn is_depth_internal(internal: i32) -> bool {
             | gl::DEPTH_COMPONENT32
             | gl::DEPTH24_STENCIL8
             | DEPTH_STENCIL
+            | DEPTH_COMPONENT32F
+            | DEPTH32F_STENCIL8
     )
 }
 
 /// Whether glTexImage2D goes through [`tex_image`]: a depth internal format, or the
 /// packed depth-stencil format or type (which only a depth internal format accepts).
 pub(crate) fn takes(internal: i32, format: GLenum, ty: GLenum) -> bool {
-    is_depth_internal(internal) || format == DEPTH_STENCIL || ty == UNSIGNED_INT_24_8
+    is_depth_internal(internal) || format == DEPTH_STENCIL || is_ds_type(ty)
 }
 
 /// glTexImage2D (or 1D) with a depth internal format and no data (data goes through
@@ -112,13 +132,13 @@ pub(crate) fn check(
 pub(crate) fn check_format(internal: i32, format: GLenum, ty: GLenum) -> Result<(), GLenum> {
     let known_format = crate::pixels::format_components(format).is_some()
         || matches!(format, gl::COLOR_INDEX | gl::DEPTH_COMPONENT | gl::STENCIL_INDEX | DEPTH_STENCIL);
-    if !known_format || !crate::pixels::is_pixel_type(ty) && ty != UNSIGNED_INT_24_8 {
+    if !known_format || !crate::pixels::is_pixel_type(ty) && !is_ds_type(ty) {
         return Err(gl::INVALID_ENUM);
     }
-    if ty == UNSIGNED_INT_24_8 && format != DEPTH_STENCIL {
+    if is_ds_type(ty) && format != DEPTH_STENCIL {
         return Err(gl::INVALID_OPERATION);
     }
-    if format == DEPTH_STENCIL && ty != UNSIGNED_INT_24_8 || ty == gl::BITMAP {
+    if format == DEPTH_STENCIL && !is_ds_type(ty) || ty == gl::BITMAP {
         return Err(gl::INVALID_ENUM);
     }
     if !matches!(format, gl::DEPTH_COMPONENT | DEPTH_STENCIL) || !is_depth_internal(internal) {

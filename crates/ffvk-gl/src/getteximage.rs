@@ -14,8 +14,6 @@ use crate::pixels::BaseFormat;
 use crate::texture::{image_target, TexTarget, MAX_3D_LEVELS, MAX_LEVELS};
 use crate::GLenum;
 
-/// GL_FLOAT_32_UNSIGNED_INT_24_8_REV (ARB_depth_buffer_float).
-const FLOAT_32_UNSIGNED_INT_24_8_REV: GLenum = 0x8DAD;
 
 /// The object kind and face of a glGetTexImage target (a cube face, or any other bind
 /// target; GL_TEXTURE_CUBE_MAP itself is not an image). None = INVALID_ENUM.
@@ -61,7 +59,7 @@ fn check_format_type(format: GLenum, ty: GLenum) -> Result<Kind, GLenum> {
         _ => return Err(gl::INVALID_ENUM),
     };
     // The two depth-stencil types: EXT_packed_depth_stencil's and ARB_depth_buffer_float's.
-    let ds_type = matches!(ty, crate::depthtex::UNSIGNED_INT_24_8 | FLOAT_32_UNSIGNED_INT_24_8_REV);
+    let ds_type = crate::depthtex::is_ds_type(ty);
     if !crate::pixels::is_pixel_type(ty) && !ds_type {
         return Err(gl::INVALID_ENUM);
     }
@@ -126,7 +124,7 @@ pub(crate) fn get_tex_image<B: Backend>(
     // No image at that level: nothing is written, and GL records no error.
     let Some((_, lv)) = found else { return Vec::new() };
     let image_kind = match lv.internal as GLenum {
-        gl::DEPTH24_STENCIL8 | crate::depthtex::DEPTH_STENCIL => Kind::DepthStencil,
+        i if crate::depthtex::has_stencil(i as i32) => Kind::DepthStencil,
         i if crate::depthtex::is_depth_internal(i as i32) => Kind::Depth,
         _ => Kind::Color,
     };

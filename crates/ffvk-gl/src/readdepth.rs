@@ -136,13 +136,22 @@ pub(crate) fn client_size(store: &PixelStore, w: usize, h: usize, ty: GLenum) ->
     if w == 0 || h == 0 {
         return Some(0);
     }
-    let bits = if ty == gl::BITMAP { 1 } else { 8 * pixels::type_size(ty).unwrap_or(4) };
+    let bits = if ty == gl::BITMAP { 1 } else { 8 * pixel_size(ty) };
     layout(store, w, h, bits).map(|l| l.1)
+}
+
+/// Bytes of one client depth/stencil pixel of `ty` (FLOAT_32_UNSIGNED_INT_24_8_REV: 8).
+pub(crate) fn pixel_size(ty: GLenum) -> usize {
+    if ty == crate::depthtex::FLOAT_32_UNSIGNED_INT_24_8_REV {
+        8
+    } else {
+        pixels::type_size(ty).unwrap_or(4)
+    }
 }
 
 /// Byte offset of pixel (x, y) of a client image of `ty` (not BITMAP).
 pub(crate) fn offset_of(store: &PixelStore, w: usize, ty: GLenum) -> impl Fn(usize, usize) -> usize {
-    let tsize = pixels::type_size(ty).unwrap_or(4);
+    let tsize = pixel_size(ty);
     let (row_bytes, _) = layout(store, w, 1, 8 * tsize).unwrap_or((0, 0));
     let (sr, sp) = (store.skip_rows.max(0) as usize, store.skip_pixels.max(0) as usize);
     move |x, y| (sr + y) * row_bytes + (sp + x) * tsize

@@ -120,6 +120,16 @@ fn depth_bytes<B: Backend>(
     ty: GLenum,
     p: &[u8],
 ) -> Vec<u8> {
+    if ty == crate::depthtex::FLOAT_32_UNSIGNED_INT_24_8_REV {
+        // The f32 depth of each 8-byte pixel (the stencil word is not kept).
+        let at = crate::readdepth::offset_of(store, w, ty);
+        let value = |x, y| {
+            let o: usize = at(x, y);
+            p.get(o..o + 4).map_or(0.0, |b| f32::from_ne_bytes([b[0], b[1], b[2], b[3]]))
+        };
+        let depth = (0..h).flat_map(|y| (0..w).map(move |x| (x, y))).map(|(x, y)| value(x, y));
+        return depth.flat_map(|d| ctx.raster.pixel.depth(d).clamp(0.0, 1.0).to_le_bytes()).collect();
+    }
     // UNSIGNED_INT_24_8 read as one UNSIGNED_INT: the stencil byte moves the value by
     // less than 2^-24.
     let ty = if ty == crate::depthtex::UNSIGNED_INT_24_8 { gl::UNSIGNED_INT } else { ty };
@@ -263,7 +273,7 @@ pub(crate) fn copy_tex_image<B: Backend>(
 
 /// Whether glTexSubImage's format/type select the depth path ([`tex_sub_image`]).
 pub(crate) fn sub_takes(format: GLenum, ty: GLenum) -> bool {
-    matches!(format, gl::DEPTH_COMPONENT | crate::depthtex::DEPTH_STENCIL) || ty == crate::depthtex::UNSIGNED_INT_24_8
+    matches!(format, gl::DEPTH_COMPONENT | crate::depthtex::DEPTH_STENCIL) || crate::depthtex::is_ds_type(ty)
 }
 
 /// glTexSubImage1D/2D of DEPTH_COMPONENT (or DEPTH_STENCIL) data into level `l` of the
@@ -279,18 +289,18 @@ pub(crate) fn tex_sub_image<B: Backend>(
     (format, ty): (GLenum, GLenum),
     p: &[u8],
 ) {
-    use crate::depthtex::{DEPTH_STENCIL, UNSIGNED_INT_24_8};
-    if !pixels::is_pixel_type(ty) && ty != UNSIGNED_INT_24_8 || ty == gl::BITMAP {
+    use crate::depthtex::{is_ds_type, DEPTH_STENCIL};
+    if !pixels::is_pixel_type(ty) && !is_ds_type(ty) || ty == gl::BITMAP {
         return ctx.set_error(gl::INVALID_ENUM);
     }
-    if ty == UNSIGNED_INT_24_8 && format != DEPTH_STENCIL {
+    if is_ds_type(ty) && format != DEPTH_STENCIL {
         return ctx.set_error(gl::INVALID_OPERATION);
     }
-    if format == DEPTH_STENCIL && ty != UNSIGNED_INT_24_8 || crate::packed::is_packed(ty) {
+    if format == DEPTH_STENCIL && !is_ds_type(ty) || crate::packed::is_packed(ty) {
         return ctx.set_error(gl::INVALID_ENUM);
     }
-    let stencil_image = matches!(l.internal as GLenum, gl::DEPTH24_STENCIL8 | DEPTH_STENCIL);
-    if !crate::depthtex::is_depth_internal(l.internal) || format == DEPTH_STENCIL && !stencil_image {
+    // DEPTH_STENCIL data goes into depth-only images too (Mesa takes its depth).
+    if !crate::depthtex::is_depth_internal(l.internal) {
         return ctx.set_error_why(gl::INVALID_OPERATION, format_args!("the data's format does not match the image's"));
     }
     if x < 0 || y < 0 || x + w > l.width as i32 || y + h > l.height as i32 {
