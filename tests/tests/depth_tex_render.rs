@@ -96,8 +96,11 @@ fn scene(render: bool) -> impl Fn(&mut dyn Gl) {
         g.clear(gl::COLOR_BUFFER_BIT);
         g.enable(gl::TEXTURE_2D);
         g.color4f(1.0, 0.5, 0.25, 1.0);
-        let rows: [(GLenum, GLenum, bool); 3] =
-            [(gl::LUMINANCE, gl::REPLACE, false), (gl::ALPHA, gl::MODULATE, false), (gl::INTENSITY, gl::MODULATE, true)];
+        let rows: [(GLenum, GLenum, bool); 3] = [
+            (gl::LUMINANCE, gl::REPLACE, false),
+            (gl::ALPHA, gl::MODULATE, false),
+            (gl::INTENSITY, gl::MODULATE, true),
+        ];
         for (row, (mode, env, compare)) in rows.into_iter().enumerate() {
             g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, env as i32);
             if mode == gl::ALPHA {

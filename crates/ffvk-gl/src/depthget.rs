@@ -10,7 +10,13 @@ use crate::texture::Level;
 use crate::GLenum;
 
 /// The level's depth values (after everything recorded), None after a backend failure.
-fn read_depth<B: Backend>(ctx: &mut GlContext<B>, id: u64, level: u32, face: usize, (w, h): (usize, usize)) -> Option<Vec<f32>> {
+fn read_depth<B: Backend>(
+    ctx: &mut GlContext<B>,
+    id: u64,
+    level: u32,
+    face: usize,
+    (w, h): (usize, usize),
+) -> Option<Vec<f32>> {
     ctx.sync_target();
     let px = if ctx.lost {
         None

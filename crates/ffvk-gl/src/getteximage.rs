@@ -14,7 +14,6 @@ use crate::pixels::BaseFormat;
 use crate::texture::{image_target, TexTarget, MAX_3D_LEVELS, MAX_LEVELS};
 use crate::GLenum;
 
-
 /// The object kind and face of a glGetTexImage target (a cube face, or any other bind
 /// target; GL_TEXTURE_CUBE_MAP itself is not an image). None = INVALID_ENUM.
 pub(crate) fn query_target(target: GLenum) -> Option<(TexTarget, usize)> {

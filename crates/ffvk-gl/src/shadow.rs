@@ -101,7 +101,8 @@ pub(crate) fn get(d: &DepthParams, pname: GLenum) -> Queried {
 /// Whether glTexImage with these arguments uploads depth data here (DEPTH_COMPONENT data
 /// into any depth format, DEPTH_STENCIL data's depth half).
 pub(crate) fn uploads(internal: i32, format: GLenum) -> bool {
-    matches!(format, gl::DEPTH_COMPONENT | crate::depthtex::DEPTH_STENCIL) && crate::depthtex::is_depth_internal(internal)
+    matches!(format, gl::DEPTH_COMPONENT | crate::depthtex::DEPTH_STENCIL)
+        && crate::depthtex::is_depth_internal(internal)
 }
 
 /// The base format a unit expands a depth (or depth-stencil: GL samples its depth)

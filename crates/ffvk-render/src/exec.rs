@@ -398,7 +398,8 @@ impl Renderer {
         // expands as DEPTH_TEXTURE_MODE and compares under ARB_shadow.
         let depth_only = tex.image.has_depth();
         let swizzle = if depth_only { [vk::ComponentSwizzle::R; 4] } else { [vk::ComponentSwizzle::IDENTITY; 4] };
-        let view = tex.image.view(ViewKey { ty, base_level: base, levels, base_layer: 0, layers, swizzle, depth_only })?;
+        let view =
+            tex.image.view(ViewKey { ty, base_level: base, levels, base_layer: 0, layers, swizzle, depth_only })?;
         let sd = conv::sampler(u, self.device.caps().max_sampler_lod_bias);
         if !self.samplers.contains_key(&sd) {
             self.samplers.insert(sd, Sampler::new(&self.device, &sd)?);
