@@ -400,7 +400,20 @@ impl Renderer {
         let swizzle = if depth_only { [vk::ComponentSwizzle::R; 4] } else { [vk::ComponentSwizzle::IDENTITY; 4] };
         let view =
             tex.image.view(ViewKey { ty, base_level: base, levels, base_layer: 0, layers, swizzle, depth_only })?;
-        let sd = conv::sampler(u, self.device.caps().max_sampler_lod_bias);
+        let mut sd = conv::sampler(u, self.device.caps().max_sampler_lod_bias);
+        let format = tex.image.desc().format;
+        if depth_only && !self.device.format_supports(format, vk::FormatFeatureFlags::SAMPLED_IMAGE_FILTER_LINEAR) {
+            // The device filters no depth format linearly: texels are sampled nearest (the
+            // comparison's percentage-closer blend is the shader's own, unaffected).
+            let linear = sd.mag == vk::Filter::LINEAR
+                || sd.min == vk::Filter::LINEAR
+                || sd.mipmap == vk::SamplerMipmapMode::LINEAR;
+            if linear && !u.params.depth.compare && !self.warned_depth_linear {
+                self.warned_depth_linear = true;
+                log::warn!("ffvk: {format:?} has no linear filtering here: a LINEAR depth texture is sampled NEAREST");
+            }
+            (sd.mag, sd.min, sd.mipmap) = (vk::Filter::NEAREST, vk::Filter::NEAREST, vk::SamplerMipmapMode::NEAREST);
+        }
         if !self.samplers.contains_key(&sd) {
             self.samplers.insert(sd, Sampler::new(&self.device, &sd)?);
         }

@@ -139,6 +139,8 @@ pub struct Renderer {
     pub(crate) layered_depth: Option<ffvk_vk::Image>,
     /// Size of the depth image copy elision renders with.
     pub(crate) elide_depth: Option<(u32, u32)>,
+    /// A LINEAR depth texture was sampled NEAREST (reported once).
+    pub(crate) warned_depth_linear: bool,
     pub(crate) target: Target,
     /// The default framebuffer's accumulation buffer (created at its first use).
     pub(crate) accum: accum::AccumBuffer,
@@ -202,6 +204,7 @@ impl Renderer {
             readback: None,
             layered_depth: None,
             elide_depth: None,
+            warned_depth_linear: false,
             target,
             accum: accum::AccumBuffer::default(),
             queries: queries::Queries::default(),

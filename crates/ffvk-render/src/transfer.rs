@@ -2,17 +2,33 @@
 //! copies (and their elision into render-to-texture), mip generation, DrawPixels.
 
 use ffvk_gl::cmd::{Cmd, RenderTarget};
-use ffvk_vk::{Range, Recorder, Usage};
+use ffvk_vk::{vk, Range, Recorder, Usage};
 
 use crate::exec::{rect, ELIDE_DEPTH};
 use crate::{textures, RenderError, Renderer};
 
 impl Renderer {
+    /// The format of depth textures' chains: a depth-stencil format the device samples and
+    /// attaches, linearly filtered where one is (else the render target's, filtered nearest).
+    fn depth_texture_format(&self) -> vk::Format {
+        let need = vk::FormatFeatureFlags::DEPTH_STENCIL_ATTACHMENT
+            | vk::FormatFeatureFlags::SAMPLED_IMAGE
+            | vk::FormatFeatureFlags::TRANSFER_SRC
+            | vk::FormatFeatureFlags::TRANSFER_DST;
+        let linear = need | vk::FormatFeatureFlags::SAMPLED_IMAGE_FILTER_LINEAR;
+        let candidates = [self.target.depth_format(), vk::Format::D24_UNORM_S8_UINT, vk::Format::D32_SFLOAT_S8_UINT];
+        candidates
+            .into_iter()
+            .find(|&f| self.device.format_supports(f, linear))
+            .or_else(|| candidates.into_iter().find(|&f| self.device.format_supports(f, need)))
+            .unwrap_or(self.target.depth_format())
+    }
+
     pub(crate) fn transfer(&mut self, rec: &Recorder, cmd: &Cmd) -> Result<(), RenderError> {
         let slot = self.frames.slot();
         match cmd {
             Cmd::TexAlloc { id, target, size, depth, depth_stencil } => {
-                let fmt = depth_stencil.then(|| self.target.depth_format());
+                let fmt = depth_stencil.then(|| self.depth_texture_format());
                 self.textures.alloc(&self.device, &mut self.frames, *id, *target, (size.0, size.1, *depth), fmt)?;
             }
             Cmd::TexUpload { id, face, level, offset, size, data } => {
