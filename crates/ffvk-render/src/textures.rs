@@ -12,6 +12,9 @@ use crate::stream::SlotRings;
 /// Colour format of every texture (GL base formats are expanded, see `ffvk_gl::pixels`).
 pub const TEXTURE_FORMAT: vk::Format = vk::Format::R8G8B8A8_UNORM;
 
+/// A chain whose allocation failed: target, level-0 size, depth-stencil format.
+type OwedChain = (TexTarget, (u32, u32, u32), Option<vk::Format>);
+
 /// A texture object's Vulkan image.
 pub struct TexImage {
     /// The image (full mip chain; 6 layers for cubes).
@@ -26,7 +29,7 @@ pub struct TextureTable {
     images: HashMap<u64, TexImage>,
     /// Chains whose allocation failed (out of memory), retried on the texture's next use so
     /// the GL object, which believes it has storage, gets it once memory is available.
-    failed: HashMap<u64, (TexTarget, (u32, u32, u32), Option<vk::Format>)>,
+    failed: HashMap<u64, OwedChain>,
     /// Polycube index images (`R16G16B16A16_UINT`) of 2D textures, by texture id.
     polycube: HashMap<u64, Image>,
 }
