@@ -96,7 +96,7 @@ fn has_color(t: RenderTarget) -> bool {
 fn depth_bits<B: Backend>(ctx: &GlContext<B>, name: u32) -> u32 {
     let Some(Some(f)) = ctx.fbo.fbos.get(&name) else { return 24 };
     let rb = f.depth_rb.and_then(|n| ctx.fbo.rbs.get(&n).copied().flatten()).map(|r| r.internal);
-    let tex = f.depth_tex.and_then(|k| ctx.fbo.depth_textures.get(&k).copied()).map(|r| r.internal);
+    let tex = f.depth_tex.and_then(|k| crate::depthtex::attached(ctx, k)).map(|r| r.0.internal);
     match rb.or(tex) {
         Some(gl::DEPTH_COMPONENT16) => 16,
         Some(gl::DEPTH_COMPONENT32) => 32,

@@ -54,7 +54,7 @@ impl<B: Backend> GlContext<B> {
             return 24;
         }
         let rb = f.depth_rb.and_then(|n| self.fbo.rbs.get(&n).copied().flatten()).map(|r| r.internal);
-        let tex = f.depth_tex.and_then(|k| self.fbo.depth_textures.get(&k).copied()).map(|r| r.internal);
+        let tex = f.depth_tex.and_then(|k| crate::depthtex::attached(self, k)).map(|r| r.0.internal);
         if rb.or(tex) == Some(gl::DEPTH_COMPONENT16) {
             16
         } else {
@@ -136,13 +136,22 @@ pub(crate) fn client_size(store: &PixelStore, w: usize, h: usize, ty: GLenum) ->
     if w == 0 || h == 0 {
         return Some(0);
     }
-    let bits = if ty == gl::BITMAP { 1 } else { 8 * pixels::type_size(ty).unwrap_or(4) };
+    let bits = if ty == gl::BITMAP { 1 } else { 8 * pixel_size(ty) };
     layout(store, w, h, bits).map(|l| l.1)
+}
+
+/// Bytes of one client depth/stencil pixel of `ty` (FLOAT_32_UNSIGNED_INT_24_8_REV: 8).
+pub(crate) fn pixel_size(ty: GLenum) -> usize {
+    if ty == crate::depthtex::FLOAT_32_UNSIGNED_INT_24_8_REV {
+        8
+    } else {
+        pixels::type_size(ty).unwrap_or(4)
+    }
 }
 
 /// Byte offset of pixel (x, y) of a client image of `ty` (not BITMAP).
 pub(crate) fn offset_of(store: &PixelStore, w: usize, ty: GLenum) -> impl Fn(usize, usize) -> usize {
-    let tsize = pixels::type_size(ty).unwrap_or(4);
+    let tsize = pixel_size(ty);
     let (row_bytes, _) = layout(store, w, 1, 8 * tsize).unwrap_or((0, 0));
     let (sr, sp) = (store.skip_rows.max(0) as usize, store.skip_pixels.max(0) as usize);
     move |x, y| (sr + y) * row_bytes + (sp + x) * tsize
@@ -161,7 +170,7 @@ enum Value {
 
 /// Mesa's float → integer conversions of `_mesa_pack_depth_span` (truncating, as its
 /// FLOAT_TO_UBYTE/BYTE/SHORT/UINT/INT macros; UNSIGNED_SHORT rounds).
-fn put_depth(dst: &mut [u8], ty: GLenum, d: f32, raw: Option<u32>) {
+pub(crate) fn put_depth(dst: &mut [u8], ty: GLenum, d: f32, raw: Option<u32>) {
     match ty {
         gl::UNSIGNED_BYTE => dst[0] = (d * 255.0) as i32 as u8,
         gl::BYTE => dst[0] = (((255.0 * d) as i32 - 1) / 2) as i8 as u8,
