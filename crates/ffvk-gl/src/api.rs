@@ -1275,6 +1275,95 @@ pub trait Gl {
     fn imaging(&mut self, call: crate::imaging::ImagingCall) {
         let _ = call;
     }
+    // ---- GL_ARB_imaging: colour tables, histogram, minmax (`imaging/`) -----------------
+    /// glColorTable: `width` entries of `table` (format/type/unpack state as glDrawPixels).
+    /// The default does nothing.
+    fn color_table(&mut self, target: GLenum, internal: i32, width: i32, format: GLenum, ty: GLenum, table: &[u8]) {
+        let _ = (target, internal, width, format, ty, table);
+    }
+    /// glColorSubTable: entries `start..start + count`. The default does nothing.
+    fn color_sub_table(&mut self, target: GLenum, start: i32, count: i32, format: GLenum, ty: GLenum, data: &[u8]) {
+        let _ = (target, start, count, format, ty, data);
+    }
+    /// glCopyColorTable from the read buffer's row `y`. The default does nothing.
+    fn copy_color_table(&mut self, target: GLenum, internal: i32, x: i32, y: i32, width: i32) {
+        let _ = (target, internal, x, y, width);
+    }
+    /// glCopyColorSubTable. The default does nothing.
+    fn copy_color_sub_table(&mut self, target: GLenum, start: i32, x: i32, y: i32, width: i32) {
+        let _ = (target, start, x, y, width);
+    }
+    /// glColorTableParameterfv (COLOR_TABLE_SCALE, COLOR_TABLE_BIAS: 4 values). The default
+    /// does nothing.
+    fn color_table_parameter_fv(&mut self, target: GLenum, pname: GLenum, params: &[f32]) {
+        let _ = (target, pname, params);
+    }
+    /// glColorTableParameteriv. The default converts each value to float and calls
+    /// [`Gl::color_table_parameter_fv`].
+    fn color_table_parameter_iv(&mut self, target: GLenum, pname: GLenum, params: &[i32]) {
+        let v: Vec<f32> = params.iter().map(|&x| x as f32).collect();
+        self.color_table_parameter_fv(target, pname, &v);
+    }
+    /// glGetColorTable: the table packed under the pack state. The default returns nothing.
+    fn get_color_table(&mut self, target: GLenum, format: GLenum, ty: GLenum) -> Vec<u8> {
+        let _ = (target, format, ty);
+        Vec::new()
+    }
+    /// glGetColorTableParameterfv. The default returns nothing.
+    fn get_color_table_parameter_fv(&mut self, target: GLenum, pname: GLenum) -> Vec<f32> {
+        let _ = (target, pname);
+        Vec::new()
+    }
+    /// glGetColorTableParameteriv. The default rounds [`Gl::get_color_table_parameter_fv`].
+    fn get_color_table_parameter_iv(&mut self, target: GLenum, pname: GLenum) -> Vec<i32> {
+        self.get_color_table_parameter_fv(target, pname).into_iter().map(|v| v.round() as i32).collect()
+    }
+    /// glHistogram. The default does nothing.
+    fn histogram(&mut self, target: GLenum, width: i32, internal: i32, sink: bool) {
+        let _ = (target, width, internal, sink);
+    }
+    /// glResetHistogram. The default does nothing.
+    fn reset_histogram(&mut self, target: GLenum) {
+        let _ = target;
+    }
+    /// glGetHistogram: the counters packed under the pack state (`reset` zeroes them
+    /// afterwards). The default returns nothing.
+    fn get_histogram(&mut self, target: GLenum, reset: bool, format: GLenum, ty: GLenum) -> Vec<u8> {
+        let _ = (target, reset, format, ty);
+        Vec::new()
+    }
+    /// glGetHistogramParameterfv. The default returns nothing.
+    fn get_histogram_parameter_fv(&mut self, target: GLenum, pname: GLenum) -> Vec<f32> {
+        let _ = (target, pname);
+        Vec::new()
+    }
+    /// glGetHistogramParameteriv. The default rounds [`Gl::get_histogram_parameter_fv`].
+    fn get_histogram_parameter_iv(&mut self, target: GLenum, pname: GLenum) -> Vec<i32> {
+        self.get_histogram_parameter_fv(target, pname).into_iter().map(|v| v.round() as i32).collect()
+    }
+    /// glMinmax. The default does nothing.
+    fn minmax(&mut self, target: GLenum, internal: i32, sink: bool) {
+        let _ = (target, internal, sink);
+    }
+    /// glResetMinmax. The default does nothing.
+    fn reset_minmax(&mut self, target: GLenum) {
+        let _ = target;
+    }
+    /// glGetMinmax: the minimum and maximum groups packed under the pack state. The
+    /// default returns nothing.
+    fn get_minmax(&mut self, target: GLenum, reset: bool, format: GLenum, ty: GLenum) -> Vec<u8> {
+        let _ = (target, reset, format, ty);
+        Vec::new()
+    }
+    /// glGetMinmaxParameterfv. The default returns nothing.
+    fn get_minmax_parameter_fv(&mut self, target: GLenum, pname: GLenum) -> Vec<f32> {
+        let _ = (target, pname);
+        Vec::new()
+    }
+    /// glGetMinmaxParameteriv. The default rounds [`Gl::get_minmax_parameter_fv`].
+    fn get_minmax_parameter_iv(&mut self, target: GLenum, pname: GLenum) -> Vec<i32> {
+        self.get_minmax_parameter_fv(target, pname).into_iter().map(|v| v.round() as i32).collect()
+    }
     // ---- secondary colour and fog coordinates (GL 1.4) --------------------------------
     /// glSecondaryColor3f (CURRENT_SECONDARY_COLOR; integer forms normalise as glColor).
     /// The default does nothing.

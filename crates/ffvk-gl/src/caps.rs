@@ -172,6 +172,12 @@ fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) -> Effect 
         C::Texture1D => done(&mut u.enabled_1d, on),
         C::Texture3D => done(&mut u.enabled_3d, on),
         C::TextureRectangle => done(&mut u.enabled_rect, on),
+        // GL_ARB_imaging (`imaging/`).
+        C::ColorTable => done(&mut r.imaging.table_on[0], on),
+        C::PostConvolutionColorTable => done(&mut r.imaging.table_on[1], on),
+        C::PostColorMatrixColorTable => done(&mut r.imaging.table_on[2], on),
+        C::Histogram => done(&mut r.imaging.histogram_on, on),
+        C::Minmax => done(&mut r.imaging.minmax_on, on),
     }
 }
 
@@ -228,6 +234,11 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, cap: Capability) -> bool {
         C::Texture1D => u.enabled_1d,
         C::Texture3D => u.enabled_3d,
         C::TextureRectangle => u.enabled_rect,
+        C::ColorTable => r.imaging.table_on[0],
+        C::PostConvolutionColorTable => r.imaging.table_on[1],
+        C::PostColorMatrixColorTable => r.imaging.table_on[2],
+        C::Histogram => r.imaging.histogram_on,
+        C::Minmax => r.imaging.minmax_on,
     }
 }
 
@@ -267,6 +278,9 @@ pub(crate) fn groups(cap: Capability) -> (Scope, GLbitfield) {
         C::AutoNormal | C::Map1(_) | C::Map2(_) => (Context, e | gl::EVAL_BIT),
         C::VertexProgramPointSize | C::VertexProgramTwoSide => (Context, e),
         C::TextureCubeMapSeamless => (Context, 0),
+        C::ColorTable | C::PostConvolutionColorTable | C::PostColorMatrixColorTable | C::Histogram | C::Minmax => {
+            (Context, e | gl::PIXEL_MODE_BIT)
+        }
         C::Texture1D | C::Texture2D | C::Texture3D | C::TextureCubeMap | C::TextureRectangle | C::TextureGen(_) => {
             (Unit, e | gl::TEXTURE_BIT)
         }

@@ -361,6 +361,7 @@ impl<B: Backend> GlContext<B> {
             MatrixMode::Projection => &mut self.transform.projection,
             MatrixMode::Texture => &mut self.transform.texture[self.textures.active],
             MatrixMode::Modelview => &mut self.transform.modelview,
+            MatrixMode::Color => &mut self.raster.imaging.color_matrix,
         }
     }
 

@@ -59,16 +59,29 @@ pub(crate) fn copy_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], ty
     };
     ctx.list.reset();
     let transfer = ctx.raster.pixel.color_transfer();
-    let rgba: Vec<[f32; 4]> = px
+    let imaging = crate::imaging::pipeline::active(ctx);
+    let mut rgba: Vec<[f32; 4]> = px
         .chunks_exact(4)
         .map(|p| {
             let c = [0, 1, 2, 3].map(|i| f32::from(p[i]) / 255.0);
-            transfer.map_or(c, |t| t.apply(c)).map(|v| v.clamp(0.0, 1.0))
+            let c = transfer.map_or(c, |t| t.apply(c));
+            if imaging {
+                c
+            } else {
+                c.map(|v| v.clamp(0.0, 1.0))
+            }
         })
         .collect();
+    // GL_ARB_imaging's stages (`imaging/pipeline.rs`); a sink draws nothing.
+    let (mut sw, mut sh) = (src[2] as usize, src[3] as usize);
+    if imaging {
+        let Some((w, h, out)) = crate::imaging::pipeline::run(ctx, (sw, sh, rgba)) else { return };
+        (sw, sh) = (w, h);
+        rgba = out.into_iter().map(|c| c.map(|v| v.clamp(0.0, 1.0))).collect();
+    }
     let zoom = ctx.raster.pixel.mode.zoom;
     let [rx, ry, _] = ctx.raster_pos.window;
     // The clipped-off part of the source moves the image as it would have been drawn.
     let origin = [rx.round() + (x0 - i64::from(x)) as f32 * zoom[0], ry.round() + (y0 - i64::from(y)) as f32 * zoom[1]];
-    crate::drawpix::draw_colors(ctx, origin, zoom, src[2] as usize, src[3] as usize, &rgba);
+    crate::drawpix::draw_colors(ctx, origin, zoom, sw, sh, &rgba);
 }

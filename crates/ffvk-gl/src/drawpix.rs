@@ -183,6 +183,14 @@ fn draw_pixels_image<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, format:
     if let Some(t) = ctx.raster.pixel.color_transfer() {
         rgba.iter_mut().for_each(|c| *c = t.apply(*c));
     }
+    // GL_ARB_imaging's stages (`imaging/pipeline.rs`); a sink draws nothing.
+    let (wu, hu) = if crate::imaging::pipeline::active(ctx) {
+        let Some((w, h, px)) = crate::imaging::pipeline::run(ctx, (wu, hu, rgba)) else { return };
+        rgba = px;
+        (w, h)
+    } else {
+        (wu, hu)
+    };
     rgba.iter_mut().for_each(|c| *c = c.map(|v| v.clamp(0.0, 1.0)));
     draw_colors(ctx, [x, y], zoom, wu, hu, &rgba);
 }

@@ -185,6 +185,8 @@ gl_enum! {
         Projection = gl::PROJECTION,
         /// GL_TEXTURE (the active unit's texture matrix).
         Texture = gl::TEXTURE,
+        /// GL_COLOR (the colour matrix of GL_ARB_imaging, `imaging/`).
+        Color = gl::COLOR,
     }
 }
 
@@ -566,6 +568,17 @@ gl_family_enum! {
         TextureRectangle = TEXTURE_RECTANGLE,
         /// GL_TEXTURE_CUBE_MAP_SEAMLESS.
         TextureCubeMapSeamless = gl::TEXTURE_CUBE_MAP_SEAMLESS,
+        // GL_ARB_imaging's pixel-path stages (`imaging/`).
+        /// GL_COLOR_TABLE.
+        ColorTable = gl::COLOR_TABLE,
+        /// GL_POST_CONVOLUTION_COLOR_TABLE.
+        PostConvolutionColorTable = gl::POST_CONVOLUTION_COLOR_TABLE,
+        /// GL_POST_COLOR_MATRIX_COLOR_TABLE.
+        PostColorMatrixColorTable = gl::POST_COLOR_MATRIX_COLOR_TABLE,
+        /// GL_HISTOGRAM.
+        Histogram = gl::HISTOGRAM,
+        /// GL_MINMAX.
+        Minmax = gl::MINMAX,
     }
     families {
         /// GL_LIGHTi.

@@ -108,6 +108,53 @@ impl<B: Backend> Gl for GlContext<B> {
         crate::imaging::imaging(self, call)
     }
 
+    // GL_ARB_imaging (`imaging/`).
+    fn color_table(&mut self, target: GLenum, internal: i32, width: i32, format: GLenum, ty: GLenum, table: &[u8]) {
+        crate::imaging::tables::color_table(self, target, internal, width, format, ty, table)
+    }
+    fn color_sub_table(&mut self, target: GLenum, start: i32, count: i32, format: GLenum, ty: GLenum, data: &[u8]) {
+        crate::imaging::tables::color_sub_table(self, target, start, count, format, ty, data)
+    }
+    fn copy_color_table(&mut self, target: GLenum, internal: i32, x: i32, y: i32, width: i32) {
+        crate::imaging::tables::copy_color_table(self, target, internal, x, y, width)
+    }
+    fn copy_color_sub_table(&mut self, target: GLenum, start: i32, x: i32, y: i32, width: i32) {
+        crate::imaging::tables::copy_color_sub_table(self, target, start, x, y, width)
+    }
+    fn color_table_parameter_fv(&mut self, target: GLenum, pname: GLenum, params: &[f32]) {
+        crate::imaging::tables::color_table_parameter(self, target, pname, params)
+    }
+    fn get_color_table(&mut self, target: GLenum, format: GLenum, ty: GLenum) -> Vec<u8> {
+        crate::imaging::tables::get_color_table(self, target, format, ty)
+    }
+    fn get_color_table_parameter_fv(&mut self, target: GLenum, pname: GLenum) -> Vec<f32> {
+        crate::imaging::tables::get_color_table_parameter(self, target, pname)
+    }
+    fn histogram(&mut self, target: GLenum, width: i32, internal: i32, sink: bool) {
+        crate::imaging::histogram::histogram(self, target, width, internal, sink)
+    }
+    fn reset_histogram(&mut self, target: GLenum) {
+        crate::imaging::histogram::reset_histogram(self, target)
+    }
+    fn get_histogram(&mut self, target: GLenum, reset: bool, format: GLenum, ty: GLenum) -> Vec<u8> {
+        crate::imaging::histogram::get_histogram(self, target, reset, format, ty)
+    }
+    fn get_histogram_parameter_fv(&mut self, target: GLenum, pname: GLenum) -> Vec<f32> {
+        crate::imaging::histogram::get_histogram_parameter(self, target, pname)
+    }
+    fn minmax(&mut self, target: GLenum, internal: i32, sink: bool) {
+        crate::imaging::histogram::minmax(self, target, internal, sink)
+    }
+    fn reset_minmax(&mut self, target: GLenum) {
+        crate::imaging::histogram::reset_minmax(self, target)
+    }
+    fn get_minmax(&mut self, target: GLenum, reset: bool, format: GLenum, ty: GLenum) -> Vec<u8> {
+        crate::imaging::histogram::get_minmax(self, target, reset, format, ty)
+    }
+    fn get_minmax_parameter_fv(&mut self, target: GLenum, pname: GLenum) -> Vec<f32> {
+        crate::imaging::histogram::get_minmax_parameter(self, target, pname)
+    }
+
     fn get_error(&mut self) -> GLenum {
         crate::query::get_error(self)
     }

@@ -13,7 +13,7 @@ pub const PROJECTION_DEPTH: usize = 32;
 pub const TEXTURE_DEPTH: usize = 10;
 
 /// A matrix stack; `top` is the current matrix.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Stack {
     items: Vec<Mat4>,
     max: usize,

@@ -163,9 +163,10 @@ pub(crate) fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &PixelOp) {
 /// glCopyTexImage*/glCopyTexSubImage* copy on the GPU without the pixel transfer: said
 /// once when the transfer is not the identity.
 pub(crate) fn report_gpu_copy<B: Backend>(ctx: &mut GlContext<B>) {
-    if ctx.raster.pixel.color_transfer().is_some() {
+    if ctx.raster.pixel.color_transfer().is_some() || crate::imaging::pipeline::active(ctx) {
         ctx.report(format_args!(
-            "glCopyTexImage: the pixel transfer (scale, bias, colour maps) is not applied to texture copies"
+            "glCopyTexImage: the pixel transfer (scale, bias, colour maps, imaging stages) is not applied to \
+             texture copies"
         ));
     }
 }
@@ -191,7 +192,8 @@ pub(crate) fn pixel_transfer<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum, 
         gl::ALPHA_BIAS => m.bias[3] = v,
         gl::DEPTH_SCALE => m.depth[0] = v,
         gl::DEPTH_BIAS => m.depth[1] = v,
-        _ => ctx.set_error(gl::INVALID_ENUM),
+        // GL_ARB_imaging's POST_COLOR_MATRIX scales and biases, else INVALID_ENUM.
+        _ => crate::imaging::pixel_transfer(ctx, pname, v),
     }
 }
 

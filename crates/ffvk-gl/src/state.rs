@@ -325,6 +325,8 @@ pub struct Raster {
     pub accum: crate::accum::AccumState,
     /// Pixel transfer, zoom and maps.
     pub pixel: crate::pixelmap::PixelPath,
+    /// GL_ARB_imaging's colour tables, colour matrix, histogram and minmax (`imaging/`).
+    pub imaging: crate::imaging::Imaging,
 }
 
 impl Raster {
@@ -378,6 +380,7 @@ impl Raster {
             coverage: crate::drawbufs::SampleCoverage::default(),
             accum: crate::accum::AccumState::default(),
             pixel: crate::pixelmap::PixelPath::default(),
+            imaging: crate::imaging::Imaging::default(),
         }
     }
 }

@@ -29,6 +29,8 @@ pub(crate) enum MoreOp {
     DrawBuffers(i32, Vec<GLenum>),
     /// glBindSampler, glSamplerParameter* (`samplers.rs`).
     Sampler(crate::samplers::SamplerOp),
+    /// GL_ARB_imaging's compiled calls (`imaging/`).
+    Imaging(crate::imaging::ImagingOp),
 }
 
 impl From<MoreOp> for ListOp {
@@ -49,6 +51,7 @@ pub(crate) fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &MoreOp) {
         MoreOp::SampleCoverage(v, i) => ctx.sample_coverage(*v, *i),
         MoreOp::DrawBuffers(n, b) => ctx.draw_buffers(*n, b),
         MoreOp::Sampler(op) => crate::samplers::replay(ctx, op),
+        MoreOp::Imaging(op) => crate::imaging::replay(ctx, op),
     }
 }
 
@@ -63,6 +66,9 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield, s: &Rast
     if mask & gl::MULTISAMPLE_BIT != 0 {
         ctx.raster.coverage = s.coverage;
     }
+    if mask & gl::PIXEL_MODE_BIT != 0 {
+        ctx.raster.imaging.pop(&s.imaging);
+    }
 }
 
 /// The glGet values of these modules (None: not one of them).
@@ -72,4 +78,5 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         .or_else(|| crate::drawbufs::get(ctx, pname))
         .or_else(|| crate::clientattrib::get(ctx, pname))
         .or_else(|| crate::samplers::get_state(ctx, pname))
+        .or_else(|| crate::imaging::get(ctx, pname))
 }

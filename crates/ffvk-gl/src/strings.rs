@@ -19,6 +19,7 @@ pub const VERSION: &str = "2.1 ffvk 0.1 (fixed function, no GLSL)";
 /// GL_EXTENSIONS, one name per entry.
 pub const EXTENSIONS: &[&str] = &[
     "GL_ARB_depth_texture",
+    "GL_ARB_imaging",
     "GL_ARB_map_buffer_range",
     "GL_ARB_multitexture",
     "GL_ARB_sampler_objects",

@@ -196,13 +196,17 @@ fn unpack_slices<B: Backend>(
         return None;
     }
     let skip = images.unpack_skip_images.max(0) as usize;
-    // The pixel transfer (scale, bias, colour maps) applies to 3D images as to 2D ones.
-    let transfer = ctx.raster.pixel.color_transfer();
-    let slices = (0..du)
-        .map(|z| {
-            pixels::unpack_to_storage_with(&unpack, transfer, wu, hu, format, ty, &data[(skip + z) * stride..], base)
-        })
-        .collect();
+    // The pixel transfer (scale, bias, colour maps, GL_ARB_imaging's stages) applies to 3D
+    // images as to 2D ones, slice by slice; a sink stores nothing.
+    let mut slices = Vec::with_capacity(du);
+    for z in 0..du {
+        let slice = &data[(skip + z) * stride..];
+        let Some(s) = crate::imaging::pipeline::unpack_to_storage(ctx, &unpack, wu, hu, format, ty, slice, base)
+        else {
+            return Some(Vec::new());
+        };
+        slices.push(s);
+    }
     Some(slices)
 }
 

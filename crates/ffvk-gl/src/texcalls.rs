@@ -479,16 +479,8 @@ pub(crate) fn tex_image_2d<B: Backend>(
                 };
                 Some(pixels::unpack_to_storage(&plain, wu, hu, gl::RGBA, gl::FLOAT, &rgba, base))
             } else {
-                Some(pixels::unpack_to_storage_with(
-                    &store,
-                    ctx.raster.pixel.color_transfer(),
-                    wu,
-                    hu,
-                    format,
-                    ty,
-                    p,
-                    base,
-                ))
+                // The pixel transfer and GL_ARB_imaging's stages (None: a sink took them).
+                crate::imaging::pipeline::unpack_to_storage(ctx, &store, wu, hu, format, ty, p, base)
             }
         }
         None => None,
@@ -575,16 +567,20 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
         );
     }
     let swapped = crate::packed::swapped(ctx.raster.pixel.swap_bytes[0], pixels, ty);
-    let data = pixels::unpack_to_storage_with(
-        &ctx.textures.unpack,
-        ctx.raster.pixel.color_transfer(),
+    // The pixel transfer and GL_ARB_imaging's stages (a sink leaves the image as it was).
+    let store = ctx.textures.unpack;
+    let Some(data) = crate::imaging::pipeline::unpack_to_storage(
+        ctx,
+        &store,
         wu,
         hu,
         format,
         ty,
         swapped.as_deref().unwrap_or(pixels),
         l.base,
-    );
+    ) else {
+        return;
+    };
     ctx.list.cmds.push(Cmd::TexUpload {
         id,
         face: face as u32,

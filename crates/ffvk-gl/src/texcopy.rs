@@ -199,6 +199,10 @@ pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], fo
         }
         ctx.list.reset();
     }
+    // GL_ARB_imaging's stages (`imaging/pipeline.rs`); a sink returns nothing.
+    if crate::imaging::pipeline::active(ctx) {
+        return crate::imaging::pipeline::read_pixels(ctx, (wu, hu), format, ty, &rgba).unwrap_or_default();
+    }
     pixels::pack_from_rgba8_with(&ctx.textures.pack, ctx.raster.pixel.color_transfer(), wu, hu, format, ty, &rgba)
         .unwrap_or_else(|| {
             ctx.set_error(gl::OUT_OF_MEMORY);
