@@ -27,13 +27,28 @@ fn probe(g: &mut dyn Gl, cap: GLenum) -> [u32; 6] {
     [initial, e0, on, e1 | e2, off, e3]
 }
 
+/// GL_ARB_imaging's caps: llvmpipe has no ARB_imaging (INVALID_ENUM there); ffvk's are
+/// checked analytically in tests/tests/imaging_tables.rs (glIsEnabled, ENABLE_BIT and
+/// PIXEL_MODE_BIT included).
+fn imaging(c: Capability) -> bool {
+    matches!(
+        c,
+        Capability::ColorTable
+            | Capability::PostConvolutionColorTable
+            | Capability::PostColorMatrixColorTable
+            | Capability::Histogram
+            | Capability::Minmax
+    )
+}
+
 #[test]
 fn every_capability_behaves_as_on_llvmpipe() {
     let (mut ctx, log) = validated_context(16, 16);
     let mut real = ref_gl(16, 16);
     let max_clip = real.get_integer_v(gl::MAX_CLIP_PLANES);
     assert_eq!(ctx.get_integer_v(gl::MAX_CLIP_PLANES), max_clip, "GL_MAX_CLIP_PLANES");
-    let mut caps: Vec<(String, GLenum)> = Capability::ALL.iter().map(|c| (format!("{c:?}"), c.gl())).collect();
+    let mut caps: Vec<(String, GLenum)> =
+        Capability::ALL.iter().filter(|c| !imaging(**c)).map(|c| (format!("{c:?}"), c.gl())).collect();
     // Next to the families, and client arrays (glEnable takes them in Mesa's
     // compatibility profile).
     for (name, cap) in [
@@ -74,7 +89,7 @@ fn push_attrib_enable_bit_restores_every_capability() {
     for g in [&mut ctx as &mut dyn Gl, &mut real] {
         g.active_texture(gl::TEXTURE2);
         g.push_attrib(gl::ENABLE_BIT);
-        for c in Capability::ALL {
+        for c in Capability::ALL.into_iter().filter(|c| !imaging(*c)) {
             // Flip each one, so that on-by-default capabilities are tested too.
             if g.is_enabled(c.gl()) {
                 g.disable(c.gl());
@@ -91,7 +106,7 @@ fn push_attrib_enable_bit_restores_every_capability() {
         for g in [&mut ctx as &mut dyn Gl, &mut real] {
             g.active_texture(gl::TEXTURE0 + unit);
         }
-        for c in Capability::ALL {
+        for c in Capability::ALL.into_iter().filter(|c| !imaging(*c)) {
             let (ours, theirs) = (ctx.is_enabled(c.gl()), real.is_enabled(c.gl()));
             // Mesa 22.3 leaves GL_LIGHTi and GL_COLOR_SUM as they were when it pops
             // GL_ENABLE_BIT (measured); GL 2.1 tables 6.11 and 6.12 put them in the enable

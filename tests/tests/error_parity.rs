@@ -254,7 +254,10 @@ fn wrong_enum_cases(c: &mut Cases) {
     c.add("pop_client_attrib() on an empty stack", |g| g.pop_client_attrib());
     c.add("prioritize_textures(-1)", |g| g.prioritize_textures(-1, &[], &[]));
     c.add("are_textures_resident(0 name)", |g| { g.are_textures_resident(1, &[0]); });
-    c.add("imaging(ColorTable)", |g| g.imaging(ffvk_gl::ImagingCall::ColorTable));
+    // Convolution is still Mesa's INVALID_OPERATION; the colour tables, histogram and minmax
+    // are implemented (llvmpipe has no ARB_imaging): their errors are analytic, in
+    // tests/tests/imaging_tables.rs.
+    c.add("imaging(ConvolutionFilter1D)", |g| g.imaging(ffvk_gl::ImagingCall::ConvolutionFilter1D));
     c.add("depth_func(NEVER-1)", |g| g.depth_func(gl::NEVER - 1));
     c.add("depth_func(ALWAYS+1)", |g| g.depth_func(gl::ALWAYS + 1));
     c.add("alpha_func(LINEAR)", |g| g.alpha_func(gl::LINEAR, 0.0));

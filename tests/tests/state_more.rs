@@ -775,13 +775,14 @@ fn imaging_subset_answers_as_llvmpipe() {
     teardown(ctx, &log);
     let theirs = answers(&mut ref_gl(W, H));
     assert_eq!(ours, theirs);
-    assert_eq!(ours.len(), 32);
+    // Convolution only: the colour tables, histogram and minmax are implemented (their
+    // expectations are analytic, tests/tests/imaging_tables.rs).
+    assert_eq!(ours.len(), ImagingCall::ALL.len());
     assert!(ours.iter().all(|a| a.1 == gl::INVALID_OPERATION), "{ours:x?}");
-    // No imaging capability or extension either.
+    // llvmpipe has no GL_ARB_imaging; ffvk lists it.
     let mut ours = ffvk_gl::GlContext::new(ffvk_gl::NullBackend);
-    for g in [&mut ref_gl(W, H) as &mut dyn Gl, &mut ours] {
-        assert!(!g.get_string(gl::EXTENSIONS).unwrap_or_default().contains("GL_ARB_imaging"));
-    }
+    assert!(!ref_gl(W, H).get_string(gl::EXTENSIONS).unwrap_or_default().contains("GL_ARB_imaging"));
+    assert!(ours.get_string(gl::EXTENSIONS).unwrap_or_default().contains("GL_ARB_imaging"));
 }
 
 /// Each imaging call is reported through the debug-message path with its own name.

@@ -1269,3 +1269,6 @@ mod swizzle;
 pub use swizzle::*;
 mod pixel;
 pub use pixel::*;
+// GL_ARB_imaging's targets and parameter names.
+mod imaging;
+pub use imaging::*;

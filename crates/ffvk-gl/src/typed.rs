@@ -1275,6 +1275,119 @@ pub trait TypedGl: Gl {
     fn sampler_param_ints(&mut self, sampler: u32, pname: TexParam) -> Vec<i32> {
         self.get_sampler_parameter_iv(sampler, pname.gl())
     }
+
+    // ---- GL_ARB_imaging: colour tables, histogram, minmax -----------------------------
+    /// glColorTable (`internal`: a symbolic internal format; INVALID_VALUE remains for a
+    /// width that is not a power of two, TABLE_TOO_LARGE beyond 256).
+    fn color_table_of(
+        &mut self,
+        target: ColorTableTarget,
+        internal: GLenum,
+        width: u32,
+        format: PixelFormat,
+        ty: PixelType,
+        data: &[u8],
+    ) {
+        self.color_table(target.gl(), int(internal), size_param(width), format.gl(), ty.gl(), data);
+    }
+
+    /// glColorSubTable of entries `start..start + count` (INVALID_VALUE past the end).
+    fn color_sub_table_of(
+        &mut self,
+        target: ColorTableTarget,
+        start: u32,
+        count: u32,
+        format: PixelFormat,
+        ty: PixelType,
+        data: &[u8],
+    ) {
+        self.color_sub_table(target.gl(), size_param(start), size_param(count), format.gl(), ty.gl(), data);
+    }
+
+    /// glCopyColorTable of `width` pixels of the read buffer from (x, y).
+    fn copy_color_table_of(&mut self, target: ColorTableTarget, internal: GLenum, x: i32, y: i32, width: u32) {
+        self.copy_color_table(target.gl(), int(internal), x, y, size_param(width));
+    }
+
+    /// glCopyColorSubTable.
+    fn copy_color_sub_table_of(&mut self, target: ColorTableTarget, start: u32, x: i32, y: i32, width: u32) {
+        self.copy_color_sub_table(target.gl(), size_param(start), x, y, size_param(width));
+    }
+
+    /// glColorTableParameterfv (proxies remain INVALID_ENUM).
+    fn color_table_param(&mut self, target: ColorTableTarget, pname: ColorTableParam, rgba: [f32; 4]) {
+        self.color_table_parameter_fv(target.gl(), pname.gl(), &rgba);
+    }
+
+    /// glColorTableParameteriv.
+    fn color_table_param_i(&mut self, target: ColorTableTarget, pname: ColorTableParam, rgba: [i32; 4]) {
+        self.color_table_parameter_iv(target.gl(), pname.gl(), &rgba);
+    }
+
+    /// glGetColorTable.
+    fn color_table_data(&mut self, target: ColorTableTarget, format: PixelFormat, ty: PixelType) -> Vec<u8> {
+        self.get_color_table(target.gl(), format.gl(), ty.gl())
+    }
+
+    /// glGetColorTableParameterfv.
+    fn color_table_value(&mut self, target: ColorTableTarget, pname: ColorTableQuery) -> Vec<f32> {
+        self.get_color_table_parameter_fv(target.gl(), pname.gl())
+    }
+
+    /// glGetColorTableParameteriv.
+    fn color_table_ints(&mut self, target: ColorTableTarget, pname: ColorTableQuery) -> Vec<i32> {
+        self.get_color_table_parameter_iv(target.gl(), pname.gl())
+    }
+
+    /// glHistogram (`internal`: not INTENSITY).
+    fn histogram_of(&mut self, target: HistogramTarget, width: u32, internal: GLenum, sink: bool) {
+        self.histogram(target.gl(), size_param(width), int(internal), sink);
+    }
+
+    /// glResetHistogram(GL_HISTOGRAM).
+    fn reset_histogram_counts(&mut self) {
+        self.reset_histogram(gl::HISTOGRAM);
+    }
+
+    /// glGetHistogram(GL_HISTOGRAM, …).
+    fn histogram_data(&mut self, reset: bool, format: PixelFormat, ty: PixelType) -> Vec<u8> {
+        self.get_histogram(gl::HISTOGRAM, reset, format.gl(), ty.gl())
+    }
+
+    /// glGetHistogramParameterfv.
+    fn histogram_value(&mut self, target: HistogramTarget, pname: HistogramQuery) -> Vec<f32> {
+        self.get_histogram_parameter_fv(target.gl(), pname.gl())
+    }
+
+    /// glGetHistogramParameteriv.
+    fn histogram_ints(&mut self, target: HistogramTarget, pname: HistogramQuery) -> Vec<i32> {
+        self.get_histogram_parameter_iv(target.gl(), pname.gl())
+    }
+
+    /// glMinmax(GL_MINMAX, …) (`internal`: not INTENSITY).
+    fn minmax_of(&mut self, internal: GLenum, sink: bool) {
+        self.minmax(gl::MINMAX, int(internal), sink);
+    }
+
+    /// glResetMinmax(GL_MINMAX).
+    fn reset_minmax_values(&mut self) {
+        self.reset_minmax(gl::MINMAX);
+    }
+
+    /// glGetMinmax(GL_MINMAX, …): the minimum then the maximum.
+    fn minmax_data(&mut self, reset: bool, format: PixelFormat, ty: PixelType) -> Vec<u8> {
+        self.get_minmax(gl::MINMAX, reset, format.gl(), ty.gl())
+    }
+
+    /// glGetMinmaxParameterfv(GL_MINMAX, …).
+    fn minmax_value(&mut self, pname: MinmaxQuery) -> Vec<f32> {
+        self.get_minmax_parameter_fv(gl::MINMAX, pname.gl())
+    }
+
+    /// glGetMinmaxParameteriv(GL_MINMAX, …).
+    fn minmax_ints(&mut self, pname: MinmaxQuery) -> Vec<i32> {
+        self.get_minmax_parameter_iv(gl::MINMAX, pname.gl())
+    }
 }
 
 impl<G: Gl + ?Sized> TypedGl for G {}

@@ -513,7 +513,28 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("draw_buffers", Compiled, none, |g| { g.draw_buffers(1, &[gl::NONE]); String::new() }),
     ("push_client_attrib", Immediate, none, |g| { g.push_client_attrib(gl::CLIENT_PIXEL_STORE_BIT); String::new() }),
     ("pop_client_attrib", Immediate, |g| { g.pixel_store_i(gl::UNPACK_ALIGNMENT, 2); g.push_client_attrib(gl::CLIENT_PIXEL_STORE_BIT); g.pixel_store_i(gl::UNPACK_ALIGNMENT, 8); String::new() }, |g| { g.pop_client_attrib(); String::new() }),
-    ("imaging", Immediate, none, |g| { g.imaging(ffvk_gl::ImagingCall::Histogram); String::new() }),
+    ("imaging", Immediate, none, |g| { g.imaging(ffvk_gl::ImagingCall::ConvolutionFilter1D); String::new() }),
+    // GL_ARB_imaging's tables, histogram and minmax (`imaging/`): the probes draw pixels
+    // through the stage they change; the resets show through the error of a bad target.
+    ("color_table", Compiled, table_on, |g| { g.color_table(gl::COLOR_TABLE, gl::RGB as i32, 2, gl::RGBA, gl::UNSIGNED_BYTE, &[9; 8]); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
+    ("color_sub_table", Compiled, table_defined, |g| { g.color_sub_table(gl::COLOR_TABLE, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE, &[7; 4]); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
+    ("copy_color_table", Compiled, table_on, |g| { g.copy_color_table(gl::COLOR_TABLE, gl::RGB as i32, 0, 0, 2); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
+    ("copy_color_sub_table", Compiled, table_defined, |g| { g.copy_color_sub_table(gl::COLOR_TABLE, 0, 0, 0, 2); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
+    ("color_table_parameter_fv", Compiled, table_on, |g| { g.color_table_parameter_fv(gl::COLOR_TABLE, gl::COLOR_TABLE_BIAS, &[0.5; 4]); g.color_table(gl::COLOR_TABLE, gl::RGB as i32, 2, gl::RGBA, gl::UNSIGNED_BYTE, &[9; 8]); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
+    ("color_table_parameter_iv", Compiled, table_on, |g| { g.color_table_parameter_iv(gl::COLOR_TABLE, gl::COLOR_TABLE_SCALE, &[0; 4]); g.color_table(gl::COLOR_TABLE, gl::RGB as i32, 2, gl::RGBA, gl::UNSIGNED_BYTE, &[9; 8]); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
+    ("get_color_table", ImmediateUnseen, table_defined, |g| format!("{:?}", g.get_color_table(gl::COLOR_TABLE, gl::RGBA, gl::UNSIGNED_BYTE))),
+    ("get_color_table_parameter_fv", ImmediateUnseen, table_defined, |g| format!("{:?}", g.get_color_table_parameter_fv(gl::COLOR_TABLE, gl::COLOR_TABLE_WIDTH))),
+    ("get_color_table_parameter_iv", ImmediateUnseen, table_defined, |g| format!("{:?}", g.get_color_table_parameter_iv(gl::COLOR_TABLE, gl::COLOR_TABLE_FORMAT))),
+    ("histogram", Compiled, histogram_sink, |g| { g.histogram(gl::HISTOGRAM, 2, gl::RGB as i32, false); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
+    ("reset_histogram", Compiled, none, |g| { g.reset_histogram(gl::MINMAX); String::new() }),
+    ("get_histogram", ImmediateUnseen, histogram_sink, |g| format!("{:?}", g.get_histogram(gl::HISTOGRAM, true, gl::RGBA, gl::FLOAT))),
+    ("get_histogram_parameter_fv", ImmediateUnseen, histogram_sink, |g| format!("{:?}", g.get_histogram_parameter_fv(gl::HISTOGRAM, gl::HISTOGRAM_WIDTH))),
+    ("get_histogram_parameter_iv", ImmediateUnseen, histogram_sink, |g| format!("{:?}", g.get_histogram_parameter_iv(gl::HISTOGRAM, gl::HISTOGRAM_SINK))),
+    ("minmax", Compiled, minmax_sink, |g| { g.minmax(gl::MINMAX, gl::RGB as i32, false); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
+    ("reset_minmax", Compiled, none, |g| { g.reset_minmax(gl::HISTOGRAM); String::new() }),
+    ("get_minmax", ImmediateUnseen, minmax_sink, |g| format!("{:?}", g.get_minmax(gl::MINMAX, true, gl::RGBA, gl::FLOAT))),
+    ("get_minmax_parameter_fv", ImmediateUnseen, minmax_sink, |g| format!("{:?}", g.get_minmax_parameter_fv(gl::MINMAX, gl::MINMAX_FORMAT))),
+    ("get_minmax_parameter_iv", ImmediateUnseen, minmax_sink, |g| format!("{:?}", g.get_minmax_parameter_iv(gl::MINMAX, gl::MINMAX_SINK))),
     ("render_mode", Immediate, |g| { g.select_buffer(16); String::new() }, |g| format!("{}", g.render_mode(gl::SELECT))),
     ("select_buffer", Immediate, none, |g| { g.select_buffer(16); String::new() }),
     ("feedback_buffer", Immediate, none, |g| { g.feedback_buffer(16, gl::_3D); String::new() }),
@@ -531,6 +552,32 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("edge_flag_pointer_data", Immediate, |g| { g.polygon_mode(gl::FRONT_AND_BACK, gl::LINE); arrays_with(g, gl::EDGE_FLAG_ARRAY) }, |g| { g.edge_flag_pointer_data(0, ffvk_gl::ArrayData::Client(&[1, 0, 1])); String::new() }),
     ("fog_coord_pointer_data", Immediate, |g| arrays_with(g, gl::FOG_COORDINATE_ARRAY), |g| { g.fog_coord_pointer_data(gl::FLOAT, 0, ffvk_gl::ArrayData::Client(&f32_bytes(&[1.0, 2.0, 3.0]))); String::new() }),
 ];
+
+/// GL_COLOR_TABLE enabled (no table yet).
+fn table_on(g: &mut Ctx) -> String {
+    g.enable(gl::COLOR_TABLE);
+    String::new()
+}
+
+/// GL_COLOR_TABLE enabled with a 2-entry RGBA table.
+fn table_defined(g: &mut Ctx) -> String {
+    g.color_table(gl::COLOR_TABLE, gl::RGBA as i32, 2, gl::RGBA, gl::UNSIGNED_BYTE, &[40, 80, 120, 160, 200, 220, 240, 250]);
+    table_on(g)
+}
+
+/// A histogram that sinks every pixel, enabled (a glDrawPixels then draws nothing).
+fn histogram_sink(g: &mut Ctx) -> String {
+    g.histogram(gl::HISTOGRAM, 4, gl::RGBA as i32, true);
+    g.enable(gl::HISTOGRAM);
+    String::new()
+}
+
+/// A minmax that sinks every pixel, enabled.
+fn minmax_sink(g: &mut Ctx) -> String {
+    g.minmax(gl::MINMAX, gl::RGBA as i32, true);
+    g.enable(gl::MINMAX);
+    String::new()
+}
 
 /// MAP1_VERTEX_3 enabled, a line as its map.
 fn eval1(g: &mut Ctx) -> String {

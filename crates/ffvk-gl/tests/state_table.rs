@@ -56,6 +56,19 @@ const VALUES: &[(&str, GLenum, Set, GLbitfield)] = &[
         gl::POINT_BIT,
     ),
     ("glEdgeFlag", gl::EDGE_FLAG, |g| g.edge_flag(false), gl::CURRENT_BIT),
+    // GL_ARB_imaging's post-colour-matrix scale and bias (pixel mode).
+    (
+        "glPixelTransfer POST_COLOR_MATRIX_RED_SCALE",
+        gl::POST_COLOR_MATRIX_RED_SCALE,
+        |g| g.pixel_transfer_f(gl::POST_COLOR_MATRIX_RED_SCALE, 0.5),
+        gl::PIXEL_MODE_BIT,
+    ),
+    (
+        "glPixelTransfer POST_COLOR_MATRIX_ALPHA_BIAS",
+        gl::POST_COLOR_MATRIX_ALPHA_BIAS,
+        |g| g.pixel_transfer_f(gl::POST_COLOR_MATRIX_ALPHA_BIAS, 0.25),
+        gl::PIXEL_MODE_BIT,
+    ),
     // Found by the replayer's query comparison (glGet answered INVALID_ENUM for these).
     ("glPolygonMode", gl::POLYGON_MODE, |g| g.polygon_mode(gl::FRONT, gl::LINE), gl::POLYGON_BIT),
     ("glColorMaterial face", gl::COLOR_MATERIAL_FACE, |g| g.color_material(gl::FRONT, gl::DIFFUSE), gl::LIGHTING_BIT),
@@ -314,6 +327,12 @@ const CAPS: &[(GLenum, GLbitfield)] = &[
     (gl::MAP1_INDEX, gl::EVAL_BIT),
     (gl::MAP2_TEXTURE_COORD_2, gl::EVAL_BIT),
     (gl::MAP2_VERTEX_4, gl::EVAL_BIT),
+    // GL_ARB_imaging (pixel/enable in GL 2.1's tables).
+    (gl::COLOR_TABLE, gl::PIXEL_MODE_BIT),
+    (gl::POST_CONVOLUTION_COLOR_TABLE, gl::PIXEL_MODE_BIT),
+    (gl::POST_COLOR_MATRIX_COLOR_TABLE, gl::PIXEL_MODE_BIT),
+    (gl::HISTOGRAM, gl::PIXEL_MODE_BIT),
+    (gl::MINMAX, gl::PIXEL_MODE_BIT),
 ];
 
 /// glMap's control points, orders and domains: glGetMap, in no attribute group (GL 2.1

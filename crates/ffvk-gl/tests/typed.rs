@@ -89,7 +89,7 @@ fn simple_enums_have_gl_values_and_round_trip() {
         (P::Polygon, gl::POLYGON),
     ], P::gl);
     use MatrixMode as M;
-    check(M::ALL, &[(M::Modelview, gl::MODELVIEW), (M::Projection, gl::PROJECTION), (M::Texture, gl::TEXTURE)], M::gl);
+    check(M::ALL, &[(M::Modelview, gl::MODELVIEW), (M::Projection, gl::PROJECTION), (M::Texture, gl::TEXTURE), (M::Color, gl::COLOR)], M::gl);
     check(Coord::ALL, &[(Coord::S, gl::S), (Coord::T, gl::T), (Coord::R, gl::R), (Coord::Q, gl::Q)], Coord::gl);
     check(StCoord::ALL, &[(StCoord::S, gl::S), (StCoord::T, gl::T)], StCoord::gl);
     check(StrCoord::ALL, &[(StrCoord::S, gl::S), (StrCoord::T, gl::T), (StrCoord::R, gl::R)], StrCoord::gl);
@@ -250,6 +250,11 @@ fn families_have_gl_values_and_round_trip() {
         (C::TextureGen(Coord::R), gl::TEXTURE_GEN_R),
         (C::TextureGen(Coord::Q), gl::TEXTURE_GEN_Q),
         (C::TextureCubeMapSeamless, gl::TEXTURE_CUBE_MAP_SEAMLESS),
+        (C::ColorTable, gl::COLOR_TABLE),
+        (C::PostConvolutionColorTable, gl::POST_CONVOLUTION_COLOR_TABLE),
+        (C::PostColorMatrixColorTable, gl::POST_COLOR_MATRIX_COLOR_TABLE),
+        (C::Histogram, gl::HISTOGRAM),
+        (C::Minmax, gl::MINMAX),
         (C::Fog, gl::FOG),
         (C::Dither, gl::DITHER),
         (C::PointSmooth, gl::POINT_SMOOTH),

@@ -1532,6 +1532,74 @@ impl Gl for RefGl {
     fn imaging(&mut self, call: ffvk_gl::ImagingCall) {
         self.imaging_impl(call)
     }
+    // GL_ARB_imaging's colour tables, histogram and minmax: llvmpipe has none (its
+    // INVALID_OPERATION is what these record; the arguments do not matter to it).
+    fn color_table(&mut self, _: GLenum, _: i32, _: i32, _: GLenum, _: GLenum, _: &[u8]) {
+        self.imaging_table_impl("glColorTable")
+    }
+    fn color_sub_table(&mut self, _: GLenum, _: i32, _: i32, _: GLenum, _: GLenum, _: &[u8]) {
+        self.imaging_table_impl("glColorSubTable")
+    }
+    fn copy_color_table(&mut self, _: GLenum, _: i32, _: i32, _: i32, _: i32) {
+        self.imaging_table_impl("glCopyColorTable")
+    }
+    fn copy_color_sub_table(&mut self, _: GLenum, _: i32, _: i32, _: i32, _: i32) {
+        self.imaging_table_impl("glCopyColorSubTable")
+    }
+    fn color_table_parameter_fv(&mut self, _: GLenum, _: GLenum, _: &[f32]) {
+        self.imaging_table_impl("glColorTableParameterfv")
+    }
+    fn color_table_parameter_iv(&mut self, _: GLenum, _: GLenum, _: &[i32]) {
+        self.imaging_table_impl("glColorTableParameteriv")
+    }
+    fn get_color_table(&mut self, _: GLenum, _: GLenum, _: GLenum) -> Vec<u8> {
+        self.imaging_table_impl("glGetColorTable");
+        Vec::new()
+    }
+    fn get_color_table_parameter_fv(&mut self, _: GLenum, _: GLenum) -> Vec<f32> {
+        self.imaging_table_impl("glGetColorTableParameterfv");
+        Vec::new()
+    }
+    fn get_color_table_parameter_iv(&mut self, _: GLenum, _: GLenum) -> Vec<i32> {
+        self.imaging_table_impl("glGetColorTableParameteriv");
+        Vec::new()
+    }
+    fn histogram(&mut self, _: GLenum, _: i32, _: i32, _: bool) {
+        self.imaging_table_impl("glHistogram")
+    }
+    fn reset_histogram(&mut self, _: GLenum) {
+        self.imaging_table_impl("glResetHistogram")
+    }
+    fn get_histogram(&mut self, _: GLenum, _: bool, _: GLenum, _: GLenum) -> Vec<u8> {
+        self.imaging_table_impl("glGetHistogram");
+        Vec::new()
+    }
+    fn get_histogram_parameter_fv(&mut self, _: GLenum, _: GLenum) -> Vec<f32> {
+        self.imaging_table_impl("glGetHistogramParameterfv");
+        Vec::new()
+    }
+    fn get_histogram_parameter_iv(&mut self, _: GLenum, _: GLenum) -> Vec<i32> {
+        self.imaging_table_impl("glGetHistogramParameteriv");
+        Vec::new()
+    }
+    fn minmax(&mut self, _: GLenum, _: i32, _: bool) {
+        self.imaging_table_impl("glMinmax")
+    }
+    fn reset_minmax(&mut self, _: GLenum) {
+        self.imaging_table_impl("glResetMinmax")
+    }
+    fn get_minmax(&mut self, _: GLenum, _: bool, _: GLenum, _: GLenum) -> Vec<u8> {
+        self.imaging_table_impl("glGetMinmax");
+        Vec::new()
+    }
+    fn get_minmax_parameter_fv(&mut self, _: GLenum, _: GLenum) -> Vec<f32> {
+        self.imaging_table_impl("glGetMinmaxParameterfv");
+        Vec::new()
+    }
+    fn get_minmax_parameter_iv(&mut self, _: GLenum, _: GLenum) -> Vec<i32> {
+        self.imaging_table_impl("glGetMinmaxParameteriv");
+        Vec::new()
+    }
 }
 
 /// Components of a glMap target (0: not one).

@@ -116,15 +116,6 @@ impl RefGl {
         // 16-wide histograms, up to 16 parameter values).
         unsafe {
             match call {
-                I::ColorTable => g.ColorTable(c::COLOR_TABLE, c::RGBA, 16, c::RGBA, c::UNSIGNED_BYTE, src),
-                I::ColorTableParameterfv => g.ColorTableParameterfv(c::COLOR_TABLE, c::COLOR_TABLE_SCALE, fsrc),
-                I::ColorTableParameteriv => g.ColorTableParameteriv(c::COLOR_TABLE, c::COLOR_TABLE_SCALE, isrc),
-                I::CopyColorTable => g.CopyColorTable(c::COLOR_TABLE, c::RGBA, 0, 0, 16),
-                I::GetColorTable => g.GetColorTable(c::COLOR_TABLE, c::RGBA, c::UNSIGNED_BYTE, dst),
-                I::GetColorTableParameterfv => g.GetColorTableParameterfv(c::COLOR_TABLE, c::COLOR_TABLE_SCALE, fdst),
-                I::GetColorTableParameteriv => g.GetColorTableParameteriv(c::COLOR_TABLE, c::COLOR_TABLE_WIDTH, idst),
-                I::ColorSubTable => g.ColorSubTable(c::COLOR_TABLE, 0, 4, c::RGBA, c::UNSIGNED_BYTE, src),
-                I::CopyColorSubTable => g.CopyColorSubTable(c::COLOR_TABLE, 0, 0, 0, 4),
                 I::ConvolutionFilter1D => {
                     g.ConvolutionFilter1D(c::CONVOLUTION_1D, c::RGBA, 3, c::RGBA, c::UNSIGNED_BYTE, src)
                 }
@@ -158,16 +149,47 @@ impl RefGl {
                 I::GetSeparableFilter => {
                     g.GetSeparableFilter(c::SEPARABLE_2D, c::RGBA, c::UNSIGNED_BYTE, dst, dst2, dst3)
                 }
-                I::Histogram => g.Histogram(c::HISTOGRAM, 16, c::RGBA, c::FALSE),
-                I::ResetHistogram => g.ResetHistogram(c::HISTOGRAM),
-                I::GetHistogram => g.GetHistogram(c::HISTOGRAM, c::FALSE, c::RGBA, c::UNSIGNED_BYTE, dst),
-                I::GetHistogramParameterfv => g.GetHistogramParameterfv(c::HISTOGRAM, c::HISTOGRAM_WIDTH, fdst),
-                I::GetHistogramParameteriv => g.GetHistogramParameteriv(c::HISTOGRAM, c::HISTOGRAM_WIDTH, idst),
-                I::Minmax => g.Minmax(c::MINMAX, c::RGBA, c::FALSE),
-                I::ResetMinmax => g.ResetMinmax(c::MINMAX),
-                I::GetMinmax => g.GetMinmax(c::MINMAX, c::FALSE, c::RGBA, c::UNSIGNED_BYTE, dst),
-                I::GetMinmaxParameterfv => g.GetMinmaxParameterfv(c::MINMAX, c::MINMAX_FORMAT, fdst),
-                I::GetMinmaxParameteriv => g.GetMinmaxParameteriv(c::MINMAX, c::MINMAX_FORMAT, idst),
+            }
+        }
+    }
+
+    /// Real GL's colour-table, histogram and minmax call named `name` (llvmpipe has no
+    /// ARB_imaging and answers INVALID_OPERATION whatever the arguments, so fixed ones are
+    /// passed: buffers larger than anything the call could touch).
+    pub(crate) fn imaging_table_impl(&mut self, name: &str) {
+        let src = [0u8; IMAGING_BYTES];
+        let (fsrc, isrc) = ([1.0f32; 4], [1i32; 4]);
+        let mut d1 = [0u8; IMAGING_BYTES];
+        let (mut fd, mut id) = ([0f32; 16], [0i32; 16]);
+        let (src, fsrc, isrc) = (src.as_ptr().cast::<c_void>(), fsrc.as_ptr(), isrc.as_ptr());
+        let dst = d1.as_mut_ptr().cast::<c_void>();
+        let (fdst, idst) = (fd.as_mut_ptr(), id.as_mut_ptr());
+        let g = self.current();
+        // SAFETY: context current; every pointer addresses a buffer larger than anything the
+        // call could read or write with these sizes (16-entry RGBA tables, 3×3 RGBA filters,
+        // 16-wide histograms, up to 16 parameter values).
+        unsafe {
+            match name {
+                "glColorTable" => g.ColorTable(c::COLOR_TABLE, c::RGBA, 16, c::RGBA, c::UNSIGNED_BYTE, src),
+                "glColorTableParameterfv" => g.ColorTableParameterfv(c::COLOR_TABLE, c::COLOR_TABLE_SCALE, fsrc),
+                "glColorTableParameteriv" => g.ColorTableParameteriv(c::COLOR_TABLE, c::COLOR_TABLE_SCALE, isrc),
+                "glCopyColorTable" => g.CopyColorTable(c::COLOR_TABLE, c::RGBA, 0, 0, 16),
+                "glGetColorTable" => g.GetColorTable(c::COLOR_TABLE, c::RGBA, c::UNSIGNED_BYTE, dst),
+                "glGetColorTableParameterfv" => g.GetColorTableParameterfv(c::COLOR_TABLE, c::COLOR_TABLE_SCALE, fdst),
+                "glGetColorTableParameteriv" => g.GetColorTableParameteriv(c::COLOR_TABLE, c::COLOR_TABLE_WIDTH, idst),
+                "glColorSubTable" => g.ColorSubTable(c::COLOR_TABLE, 0, 4, c::RGBA, c::UNSIGNED_BYTE, src),
+                "glCopyColorSubTable" => g.CopyColorSubTable(c::COLOR_TABLE, 0, 0, 0, 4),
+                "glHistogram" => g.Histogram(c::HISTOGRAM, 16, c::RGBA, c::FALSE),
+                "glResetHistogram" => g.ResetHistogram(c::HISTOGRAM),
+                "glGetHistogram" => g.GetHistogram(c::HISTOGRAM, c::FALSE, c::RGBA, c::UNSIGNED_BYTE, dst),
+                "glGetHistogramParameterfv" => g.GetHistogramParameterfv(c::HISTOGRAM, c::HISTOGRAM_WIDTH, fdst),
+                "glGetHistogramParameteriv" => g.GetHistogramParameteriv(c::HISTOGRAM, c::HISTOGRAM_WIDTH, idst),
+                "glMinmax" => g.Minmax(c::MINMAX, c::RGBA, c::FALSE),
+                "glResetMinmax" => g.ResetMinmax(c::MINMAX),
+                "glGetMinmax" => g.GetMinmax(c::MINMAX, c::FALSE, c::RGBA, c::UNSIGNED_BYTE, dst),
+                "glGetMinmaxParameterfv" => g.GetMinmaxParameterfv(c::MINMAX, c::MINMAX_FORMAT, fdst),
+                "glGetMinmaxParameteriv" => g.GetMinmaxParameteriv(c::MINMAX, c::MINMAX_FORMAT, idst),
+                _ => {}
             }
         }
     }

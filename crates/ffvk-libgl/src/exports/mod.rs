@@ -87,10 +87,11 @@ type Table = fn() -> Vec<(&'static str, usize)>;
 
 /// Every GL export by name.
 pub fn procs() -> Vec<(&'static str, usize)> {
-    let tables: [Table; 17] = [
+    let tables: [Table; 18] = [
         statemore::procs,
         statemore::procs_index,
         statemore::procs_imaging,
+        statemore::procs_imaging_tables,
         state::procs,
         state::procs_light,
         transform::procs,

@@ -101,18 +101,9 @@ exports! { procs;
     glPopClientAttrib() => |c| pop_client(c);
 }
 
-// The imaging subset takes no parameters here: every call is INVALID_OPERATION whatever
+// Convolution takes no parameters here: every such call is INVALID_OPERATION whatever
 // its arguments (as on Mesa), and extra C arguments are harmless (see `crate::stubs`).
 exports! { procs_imaging;
-    glColorTable() => |c| c.gl.imaging(ImagingCall::ColorTable);
-    glColorTableParameterfv() => |c| c.gl.imaging(ImagingCall::ColorTableParameterfv);
-    glColorTableParameteriv() => |c| c.gl.imaging(ImagingCall::ColorTableParameteriv);
-    glCopyColorTable() => |c| c.gl.imaging(ImagingCall::CopyColorTable);
-    glGetColorTable() => |c| c.gl.imaging(ImagingCall::GetColorTable);
-    glGetColorTableParameterfv() => |c| c.gl.imaging(ImagingCall::GetColorTableParameterfv);
-    glGetColorTableParameteriv() => |c| c.gl.imaging(ImagingCall::GetColorTableParameteriv);
-    glColorSubTable() => |c| c.gl.imaging(ImagingCall::ColorSubTable);
-    glCopyColorSubTable() => |c| c.gl.imaging(ImagingCall::CopyColorSubTable);
     glConvolutionFilter1D() => |c| c.gl.imaging(ImagingCall::ConvolutionFilter1D);
     glConvolutionFilter2D() => |c| c.gl.imaging(ImagingCall::ConvolutionFilter2D);
     glConvolutionParameterf() => |c| c.gl.imaging(ImagingCall::ConvolutionParameterf);
@@ -126,14 +117,84 @@ exports! { procs_imaging;
     glGetConvolutionParameteriv() => |c| c.gl.imaging(ImagingCall::GetConvolutionParameteriv);
     glSeparableFilter2D() => |c| c.gl.imaging(ImagingCall::SeparableFilter2D);
     glGetSeparableFilter() => |c| c.gl.imaging(ImagingCall::GetSeparableFilter);
-    glHistogram() => |c| c.gl.imaging(ImagingCall::Histogram);
-    glResetHistogram() => |c| c.gl.imaging(ImagingCall::ResetHistogram);
-    glGetHistogram() => |c| c.gl.imaging(ImagingCall::GetHistogram);
-    glGetHistogramParameterfv() => |c| c.gl.imaging(ImagingCall::GetHistogramParameterfv);
-    glGetHistogramParameteriv() => |c| c.gl.imaging(ImagingCall::GetHistogramParameteriv);
-    glMinmax() => |c| c.gl.imaging(ImagingCall::Minmax);
-    glResetMinmax() => |c| c.gl.imaging(ImagingCall::ResetMinmax);
-    glGetMinmax() => |c| c.gl.imaging(ImagingCall::GetMinmax);
-    glGetMinmaxParameterfv() => |c| c.gl.imaging(ImagingCall::GetMinmaxParameterfv);
-    glGetMinmaxParameteriv() => |c| c.gl.imaging(ImagingCall::GetMinmaxParameteriv);
+}
+
+/// glColorTable / glColorSubTable: `n` entries read from `p` (or the bound unpack buffer).
+fn table_data(c: &mut Ctx, n: i32, format: u32, ty: u32, p: *const c_void) -> Option<Vec<u8>> {
+    let bytes = usize::try_from(n).ok().and_then(|n| ffvk_gl::pixels::image_size(&c.unpack, n, 1, format, ty)).unwrap_or(0);
+    if let Some(px) = super::buffers::unpack_bytes(c, p, bytes) {
+        return Some(px);
+    }
+    if bytes == 0 {
+        return Some(Vec::new());
+    }
+    // SAFETY: GL's contract: `p` holds the table the unpack state describes.
+    let v = unsafe { ffi::bytes(p.cast(), bytes) }.map(<[u8]>::to_vec);
+    if v.is_none() {
+        c.record(gl::INVALID_VALUE);
+    }
+    v
+}
+
+/// A query's image written to `out` (or the bound pack buffer at offset `out`).
+fn write_image(c: &mut Ctx, data: &[u8], out: *mut c_void) {
+    if c.arrays.pack_buffer != 0 {
+        return c.gl.buffer_sub_data(gl::PIXEL_PACK_BUFFER, out as isize, data);
+    }
+    if out.is_null() || data.is_empty() {
+        return;
+    }
+    // SAFETY: GL's contract: `out` has room for the image the pack state describes, which
+    // is what `data` holds.
+    unsafe { ffi::write(out.cast::<u8>(), data) }
+}
+
+/// A parameter query's values written to `out`.
+fn write_values<T: Copy>(out: *mut T, v: &[T]) {
+    // SAFETY: GL's contract: `out` has room for the parameter's values (4 for the scales
+    // and biases, else 1), which is what `v` holds.
+    unsafe { ffi::write(out, v) }
+}
+
+/// glColorTableParameter*v: 4 values for the two names that take them.
+fn table_params<T: Copy>(p: *const T, pname: u32) -> Vec<T> {
+    let n = if matches!(pname, gl::COLOR_TABLE_SCALE | gl::COLOR_TABLE_BIAS) { 4 } else { 0 };
+    // SAFETY: GL's contract: `p` holds the parameter's values.
+    unsafe { ffi::read(p, n) }.unwrap_or_default()
+}
+
+// GL_ARB_imaging's colour tables, histogram and minmax, with their arguments.
+exports! { procs_imaging_tables;
+    glColorTable(t: u32, i: u32, w: i32, f: u32, ty: u32, p: *const c_void) => |c| {
+        if let Some(d) = table_data(c, w, f, ty, p) { c.gl.color_table(t, i as i32, w, f, ty, &d) }
+    };
+    glColorSubTable(t: u32, s: i32, n: i32, f: u32, ty: u32, p: *const c_void) => |c| {
+        if let Some(d) = table_data(c, n, f, ty, p) { c.gl.color_sub_table(t, s, n, f, ty, &d) }
+    };
+    glCopyColorTable(t: u32, i: u32, x: i32, y: i32, w: i32) => |c| c.gl.copy_color_table(t, i as i32, x, y, w);
+    glCopyColorSubTable(t: u32, s: i32, x: i32, y: i32, w: i32) => |c| c.gl.copy_color_sub_table(t, s, x, y, w);
+    glColorTableParameterfv(t: u32, pn: u32, p: *const f32) => |c| c.gl.color_table_parameter_fv(t, pn, &table_params(p, pn));
+    glColorTableParameteriv(t: u32, pn: u32, p: *const i32) => |c| c.gl.color_table_parameter_iv(t, pn, &table_params(p, pn));
+    glGetColorTable(t: u32, f: u32, ty: u32, out: *mut c_void) => |c| {
+        let d = c.gl.get_color_table(t, f, ty);
+        write_image(c, &d, out)
+    };
+    glGetColorTableParameterfv(t: u32, pn: u32, out: *mut f32) => |c| write_values(out, &c.gl.get_color_table_parameter_fv(t, pn));
+    glGetColorTableParameteriv(t: u32, pn: u32, out: *mut i32) => |c| write_values(out, &c.gl.get_color_table_parameter_iv(t, pn));
+    glHistogram(t: u32, w: i32, i: u32, sink: u8) => |c| c.gl.histogram(t, w, i as i32, sink != 0);
+    glResetHistogram(t: u32) => |c| c.gl.reset_histogram(t);
+    glGetHistogram(t: u32, reset: u8, f: u32, ty: u32, out: *mut c_void) => |c| {
+        let d = c.gl.get_histogram(t, reset != 0, f, ty);
+        write_image(c, &d, out)
+    };
+    glGetHistogramParameterfv(t: u32, pn: u32, out: *mut f32) => |c| write_values(out, &c.gl.get_histogram_parameter_fv(t, pn));
+    glGetHistogramParameteriv(t: u32, pn: u32, out: *mut i32) => |c| write_values(out, &c.gl.get_histogram_parameter_iv(t, pn));
+    glMinmax(t: u32, i: u32, sink: u8) => |c| c.gl.minmax(t, i as i32, sink != 0);
+    glResetMinmax(t: u32) => |c| c.gl.reset_minmax(t);
+    glGetMinmax(t: u32, reset: u8, f: u32, ty: u32, out: *mut c_void) => |c| {
+        let d = c.gl.get_minmax(t, reset != 0, f, ty);
+        write_image(c, &d, out)
+    };
+    glGetMinmaxParameterfv(t: u32, pn: u32, out: *mut f32) => |c| write_values(out, &c.gl.get_minmax_parameter_fv(t, pn));
+    glGetMinmaxParameteriv(t: u32, pn: u32, out: *mut i32) => |c| write_values(out, &c.gl.get_minmax_parameter_iv(t, pn));
 }

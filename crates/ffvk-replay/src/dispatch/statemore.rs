@@ -1,5 +1,6 @@
 //! Colour index, glRasterPos4/glWindowPos3, texture priorities and residency,
-//! glDrawBuffers, glSampleCoverage, the client attribute stack and the imaging subset.
+//! glDrawBuffers, glSampleCoverage, the client attribute stack and the imaging subset
+//! (GL_ARB_imaging's tables, histogram and minmax replayed; convolution answered as Mesa).
 
 use ffvk_gl::{consts as gl, ArrayData, Gl, ImagingCall};
 
@@ -106,6 +107,60 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
                     }
                 }
             }
+        }
+        // GL_ARB_imaging's colour tables, histogram and minmax, with their arguments.
+        "glColorTable" | "glColorSubTable" => {
+            let (target, a1, a2, format, ty) = (a.u(0)?, a.i(1)?, a.i(2)?, a.u(3)?, a.u(4)?);
+            let sub = name.starts_with("glColorSub");
+            let bytes = match super::pbo::unpack_bytes(a, 5, g)? {
+                Some(b) => b,
+                None => a.blob(5).ok().flatten().map(<[u8]>::to_vec).unwrap_or_default(),
+            };
+            if sub {
+                g.color_sub_table(target, a1, a2, format, ty, &bytes)
+            } else {
+                g.color_table(target, a1, a2, format, ty, &bytes)
+            }
+        }
+        "glCopyColorTable" => g.copy_color_table(a.u(0)?, a.i(1)?, a.i(2)?, a.i(3)?, a.i(4)?),
+        "glCopyColorSubTable" => g.copy_color_sub_table(a.u(0)?, a.i(1)?, a.i(2)?, a.i(3)?, a.i(4)?),
+        "glColorTableParameterfv" => g.color_table_parameter_fv(a.u(0)?, a.u(1)?, &a.floats(2, 0)?),
+        "glColorTableParameteriv" => {
+            let v: Vec<i32> = a.doubles(2)?.into_iter().map(|x| x as i32).collect();
+            g.color_table_parameter_iv(a.u(0)?, a.u(1)?, &v)
+        }
+        // The queries' results went to the program's memory; running them keeps the
+        // error state (and GetHistogram/GetMinmax's reset) the program's.
+        "glGetColorTable" => {
+            let _ = g.get_color_table(a.u(0)?, a.u(1)?, a.u(2)?);
+        }
+        "glGetColorTableParameterfv" => {
+            let _ = g.get_color_table_parameter_fv(a.u(0)?, a.u(1)?);
+        }
+        "glGetColorTableParameteriv" => {
+            let _ = g.get_color_table_parameter_iv(a.u(0)?, a.u(1)?);
+        }
+        "glHistogram" => g.histogram(a.u(0)?, a.i(1)?, a.i(2)?, a.b(3)?),
+        "glResetHistogram" => g.reset_histogram(a.u(0)?),
+        "glGetHistogram" => {
+            let _ = g.get_histogram(a.u(0)?, a.b(1)?, a.u(2)?, a.u(3)?);
+        }
+        "glGetHistogramParameterfv" => {
+            let _ = g.get_histogram_parameter_fv(a.u(0)?, a.u(1)?);
+        }
+        "glGetHistogramParameteriv" => {
+            let _ = g.get_histogram_parameter_iv(a.u(0)?, a.u(1)?);
+        }
+        "glMinmax" => g.minmax(a.u(0)?, a.i(1)?, a.b(2)?),
+        "glResetMinmax" => g.reset_minmax(a.u(0)?),
+        "glGetMinmax" => {
+            let _ = g.get_minmax(a.u(0)?, a.b(1)?, a.u(2)?, a.u(3)?);
+        }
+        "glGetMinmaxParameterfv" => {
+            let _ = g.get_minmax_parameter_fv(a.u(0)?, a.u(1)?);
+        }
+        "glGetMinmaxParameteriv" => {
+            let _ = g.get_minmax_parameter_iv(a.u(0)?, a.u(1)?);
         }
         _ => return Ok(None),
     }
