@@ -31,7 +31,10 @@ fn draw_and_read(g: &mut dyn Gl, px: &[[f32; 4]], off: &dyn Fn(&mut dyn Gl)) -> 
     g.window_pos2i(0, 0);
     g.draw_pixels(px.len() as i32, 1, gl::RGBA, gl::FLOAT, &floats(px));
     off(g);
-    g.read_pixels(0, 0, px.len() as i32, 1, gl::RGBA, gl::UNSIGNED_BYTE).chunks_exact(4).map(|c| [c[0], c[1], c[2], c[3]]).collect()
+    g.read_pixels(0, 0, px.len() as i32, 1, gl::RGBA, gl::UNSIGNED_BYTE)
+        .chunks_exact(4)
+        .map(|c| [c[0], c[1], c[2], c[3]])
+        .collect()
 }
 
 fn near(ours: &[[u8; 4]], want: &[[f32; 4]], what: &str) {
@@ -43,8 +46,7 @@ fn near(ours: &[[u8; 4]], want: &[[f32; 4]], what: &str) {
 }
 
 /// The table entries used below (width 4, RGBA), distinct in every component.
-const TABLE: [[f32; 4]; 4] =
-    [[0.9, 0.1, 0.5, 0.2], [0.7, 0.3, 0.6, 0.4], [0.5, 0.5, 0.7, 0.6], [0.3, 0.7, 0.8, 0.8]];
+const TABLE: [[f32; 4]; 4] = [[0.9, 0.1, 0.5, 0.2], [0.7, 0.3, 0.6, 0.4], [0.5, 0.5, 0.7, 0.6], [0.3, 0.7, 0.8, 0.8]];
 /// Source pixels: components that index every entry (round(c × 3)).
 const SRC: [[f32; 4]; 4] = [[0.0, 0.4, 1.0, 0.7], [0.3, 0.0, 0.6, 1.0], [0.7, 1.0, 0.0, 0.3], [1.0, 0.6, 0.3, 0.0]];
 
@@ -77,7 +79,11 @@ fn each_table_and_format_looks_up_per_table_3_16() {
             assert_eq!(g.get_error(), gl::NO_ERROR);
             let ours = draw_and_read(&mut g, &SRC, &|g| g.disable(target));
             let want: Vec<[f32; 4]> = SRC.iter().map(|&c| spec_lookup(base, c)).collect();
-            near(&ours, &want, &format!("{} {}", ffvk_gl::enum_name(target).unwrap(), ffvk_gl::enum_name(base).unwrap()));
+            near(
+                &ours,
+                &want,
+                &format!("{} {}", ffvk_gl::enum_name(target).unwrap(), ffvk_gl::enum_name(base).unwrap()),
+            );
             assert_eq!(g.get_color_table_parameter_iv(target, gl::COLOR_TABLE_FORMAT), vec![base as i32]);
             assert_eq!(g.get_color_table_parameter_iv(target, gl::COLOR_TABLE_WIDTH), vec![4]);
         }
@@ -105,7 +111,14 @@ fn table_specification_scale_bias_sub_copy_and_paths() {
     }
     assert_eq!(g.get_color_table_parameter_fv(gl::COLOR_TABLE, gl::COLOR_TABLE_SCALE), vec![0.5, 1.0, 2.0, 1.0]);
     // A LUMINANCE table returns (L, 0, 0, 0); sizes name only its components.
-    g.color_table(gl::POST_COLOR_MATRIX_COLOR_TABLE, gl::LUMINANCE8 as i32, 2, gl::LUMINANCE, gl::UNSIGNED_BYTE, &[51, 204]);
+    g.color_table(
+        gl::POST_COLOR_MATRIX_COLOR_TABLE,
+        gl::LUMINANCE8 as i32,
+        2,
+        gl::LUMINANCE,
+        gl::UNSIGNED_BYTE,
+        &[51, 204],
+    );
     let l = g.get_color_table(gl::POST_COLOR_MATRIX_COLOR_TABLE, gl::RGBA, gl::UNSIGNED_BYTE);
     assert_eq!(l, vec![51, 0, 0, 0, 204, 0, 0, 0]);
     let size = |g: &mut ffvk::Context, p| g.get_color_table_parameter_iv(gl::POST_COLOR_MATRIX_COLOR_TABLE, p)[0];
@@ -128,7 +141,10 @@ fn table_specification_scale_bias_sub_copy_and_paths() {
     g.enable(gl::POST_CONVOLUTION_COLOR_TABLE);
     let read = g.read_pixels(0, 0, 4, 1, gl::RGBA, gl::FLOAT);
     g.disable(gl::POST_CONVOLUTION_COLOR_TABLE);
-    let fb: Vec<[f32; 4]> = bytes(&SRC).chunks_exact(4).map(|p| p.iter().map(|&v| f32::from(v) / 255.0).collect::<Vec<_>>().try_into().unwrap()).collect();
+    let fb: Vec<[f32; 4]> = bytes(&SRC)
+        .chunks_exact(4)
+        .map(|p| p.iter().map(|&v| f32::from(v) / 255.0).collect::<Vec<_>>().try_into().unwrap())
+        .collect();
     let read = to_floats(&read);
     for (i, c) in fb.iter().enumerate() {
         let want = spec_lookup(gl::RGB, *c);
@@ -213,7 +229,16 @@ fn histogram_counts_minmax_values_and_sinks() {
     // Minmax of an RGB minmax: alpha is not tracked (returned as 0).
     let mm = to_floats(&g.get_minmax(gl::MINMAX, false, gl::RGBA, gl::FLOAT));
     let comp = |k: usize, f: fn(f32, f32) -> f32| SRC.iter().map(|c| c[k]).reduce(f).unwrap();
-    let want_mm = [comp(0, f32::min), comp(1, f32::min), comp(2, f32::min), 0.0, comp(0, f32::max), comp(1, f32::max), comp(2, f32::max), 0.0];
+    let want_mm = [
+        comp(0, f32::min),
+        comp(1, f32::min),
+        comp(2, f32::min),
+        0.0,
+        comp(0, f32::max),
+        comp(1, f32::max),
+        comp(2, f32::max),
+        0.0,
+    ];
     assert_eq!(mm, want_mm.to_vec());
     // Parameters.
     assert_eq!(g.get_histogram_parameter_iv(gl::HISTOGRAM, gl::HISTOGRAM_WIDTH), vec![8]);
@@ -251,34 +276,69 @@ fn errors_per_spec() {
         f(&mut g);
         assert_eq!(g.get_error(), e, "{what}");
     };
-    check("bad target", gl::INVALID_ENUM, &|g| g.color_table(gl::TEXTURE_2D, gl::RGBA as i32, 4, gl::RGBA, gl::FLOAT, &t4));
+    check("bad target", gl::INVALID_ENUM, &|g| {
+        g.color_table(gl::TEXTURE_2D, gl::RGBA as i32, 4, gl::RGBA, gl::FLOAT, &t4)
+    });
     check("internal 4", gl::INVALID_ENUM, &|g| g.color_table(gl::COLOR_TABLE, 4, 4, gl::RGBA, gl::FLOAT, &t4));
-    check("internal depth", gl::INVALID_ENUM, &|g| g.color_table(gl::COLOR_TABLE, gl::DEPTH_COMPONENT as i32, 4, gl::RGBA, gl::FLOAT, &t4));
-    check("format index", gl::INVALID_ENUM, &|g| g.color_table(gl::COLOR_TABLE, gl::RGBA as i32, 4, gl::COLOR_INDEX, gl::FLOAT, &t4));
-    check("bad type", gl::INVALID_ENUM, &|g| g.color_table(gl::COLOR_TABLE, gl::RGBA as i32, 4, gl::RGBA, gl::RGBA, &t4));
-    check("packed mismatch", gl::INVALID_OPERATION, &|g| g.color_table(gl::COLOR_TABLE, gl::RGBA as i32, 4, gl::RGBA, gl::UNSIGNED_BYTE_3_3_2, &t4));
-    check("width 3", gl::INVALID_VALUE, &|g| g.color_table(gl::COLOR_TABLE, gl::RGBA as i32, 3, gl::RGBA, gl::FLOAT, &t4));
-    check("width -1", gl::INVALID_VALUE, &|g| g.color_table(gl::COLOR_TABLE, gl::RGBA as i32, -1, gl::RGBA, gl::FLOAT, &t4));
-    check("width 512", gl::TABLE_TOO_LARGE, &|g| g.color_table(gl::COLOR_TABLE, gl::RGBA as i32, 512, gl::RGBA, gl::UNSIGNED_BYTE, &[0; 2048]));
-    check("short data", gl::INVALID_OPERATION, &|g| g.color_table(gl::COLOR_TABLE, gl::RGBA as i32, 4, gl::RGBA, gl::FLOAT, &t4[..8]));
-    check("none defined", gl::NO_ERROR, &|g| assert_eq!(g.get_color_table_parameter_iv(gl::COLOR_TABLE, gl::COLOR_TABLE_WIDTH), vec![0]));
+    check("internal depth", gl::INVALID_ENUM, &|g| {
+        g.color_table(gl::COLOR_TABLE, gl::DEPTH_COMPONENT as i32, 4, gl::RGBA, gl::FLOAT, &t4)
+    });
+    check("format index", gl::INVALID_ENUM, &|g| {
+        g.color_table(gl::COLOR_TABLE, gl::RGBA as i32, 4, gl::COLOR_INDEX, gl::FLOAT, &t4)
+    });
+    check("bad type", gl::INVALID_ENUM, &|g| {
+        g.color_table(gl::COLOR_TABLE, gl::RGBA as i32, 4, gl::RGBA, gl::RGBA, &t4)
+    });
+    check("packed mismatch", gl::INVALID_OPERATION, &|g| {
+        g.color_table(gl::COLOR_TABLE, gl::RGBA as i32, 4, gl::RGBA, gl::UNSIGNED_BYTE_3_3_2, &t4)
+    });
+    check("width 3", gl::INVALID_VALUE, &|g| {
+        g.color_table(gl::COLOR_TABLE, gl::RGBA as i32, 3, gl::RGBA, gl::FLOAT, &t4)
+    });
+    check("width -1", gl::INVALID_VALUE, &|g| {
+        g.color_table(gl::COLOR_TABLE, gl::RGBA as i32, -1, gl::RGBA, gl::FLOAT, &t4)
+    });
+    check("width 512", gl::TABLE_TOO_LARGE, &|g| {
+        g.color_table(gl::COLOR_TABLE, gl::RGBA as i32, 512, gl::RGBA, gl::UNSIGNED_BYTE, &[0; 2048])
+    });
+    check("short data", gl::INVALID_OPERATION, &|g| {
+        g.color_table(gl::COLOR_TABLE, gl::RGBA as i32, 4, gl::RGBA, gl::FLOAT, &t4[..8])
+    });
+    check("none defined", gl::NO_ERROR, &|g| {
+        assert_eq!(g.get_color_table_parameter_iv(gl::COLOR_TABLE, gl::COLOR_TABLE_WIDTH), vec![0])
+    });
     // Proxies: no error, the answer in the proxy's state (width 0 when it would not fit).
-    check("proxy 512", gl::NO_ERROR, &|g| g.color_table(gl::PROXY_COLOR_TABLE, gl::RGBA as i32, 512, gl::RGBA, gl::FLOAT, &[]));
-    check("proxy 512 answer", gl::NO_ERROR, &|g| assert_eq!(g.get_color_table_parameter_iv(gl::PROXY_COLOR_TABLE, gl::COLOR_TABLE_WIDTH), vec![0]));
-    check("proxy 256", gl::NO_ERROR, &|g| g.color_table(gl::PROXY_COLOR_TABLE, gl::LUMINANCE_ALPHA as i32, 256, gl::RGBA, gl::FLOAT, &[]));
+    check("proxy 512", gl::NO_ERROR, &|g| {
+        g.color_table(gl::PROXY_COLOR_TABLE, gl::RGBA as i32, 512, gl::RGBA, gl::FLOAT, &[])
+    });
+    check("proxy 512 answer", gl::NO_ERROR, &|g| {
+        assert_eq!(g.get_color_table_parameter_iv(gl::PROXY_COLOR_TABLE, gl::COLOR_TABLE_WIDTH), vec![0])
+    });
+    check("proxy 256", gl::NO_ERROR, &|g| {
+        g.color_table(gl::PROXY_COLOR_TABLE, gl::LUMINANCE_ALPHA as i32, 256, gl::RGBA, gl::FLOAT, &[])
+    });
     check("proxy 256 answer", gl::NO_ERROR, &|g| {
         assert_eq!(g.get_color_table_parameter_iv(gl::PROXY_COLOR_TABLE, gl::COLOR_TABLE_WIDTH), vec![256]);
-        assert_eq!(g.get_color_table_parameter_iv(gl::PROXY_COLOR_TABLE, gl::COLOR_TABLE_FORMAT), vec![gl::LUMINANCE_ALPHA as i32]);
+        assert_eq!(
+            g.get_color_table_parameter_iv(gl::PROXY_COLOR_TABLE, gl::COLOR_TABLE_FORMAT),
+            vec![gl::LUMINANCE_ALPHA as i32]
+        );
         assert_eq!(g.get_color_table_parameter_iv(gl::COLOR_TABLE, gl::COLOR_TABLE_WIDTH), vec![0]);
     });
     check("proxy scale", gl::INVALID_ENUM, &|g| {
         g.get_color_table_parameter_fv(gl::PROXY_COLOR_TABLE, gl::COLOR_TABLE_SCALE);
     });
-    check("parameter on proxy", gl::INVALID_ENUM, &|g| g.color_table_parameter_fv(gl::PROXY_COLOR_TABLE, gl::COLOR_TABLE_SCALE, &[1.0; 4]));
-    check("bad parameter", gl::INVALID_ENUM, &|g| g.color_table_parameter_fv(gl::COLOR_TABLE, gl::COLOR_TABLE_WIDTH, &[1.0; 4]));
+    check("parameter on proxy", gl::INVALID_ENUM, &|g| {
+        g.color_table_parameter_fv(gl::PROXY_COLOR_TABLE, gl::COLOR_TABLE_SCALE, &[1.0; 4])
+    });
+    check("bad parameter", gl::INVALID_ENUM, &|g| {
+        g.color_table_parameter_fv(gl::COLOR_TABLE, gl::COLOR_TABLE_WIDTH, &[1.0; 4])
+    });
     check("define", gl::NO_ERROR, &|g| g.color_table(gl::COLOR_TABLE, gl::RGBA as i32, 4, gl::RGBA, gl::FLOAT, &t4));
     check("sub past end", gl::INVALID_VALUE, &|g| g.color_sub_table(gl::COLOR_TABLE, 2, 3, gl::RGBA, gl::FLOAT, &t4));
-    check("sub on proxy", gl::INVALID_ENUM, &|g| g.color_sub_table(gl::PROXY_COLOR_TABLE, 0, 1, gl::RGBA, gl::FLOAT, &t4));
+    check("sub on proxy", gl::INVALID_ENUM, &|g| {
+        g.color_sub_table(gl::PROXY_COLOR_TABLE, 0, 1, gl::RGBA, gl::FLOAT, &t4)
+    });
     check("get on proxy", gl::INVALID_ENUM, &|g| {
         g.get_color_table(gl::PROXY_COLOR_TABLE, gl::RGBA, gl::FLOAT);
     });
@@ -315,7 +375,13 @@ fn errors_per_spec() {
         g.end();
     });
     check("caps", gl::NO_ERROR, &|g| {
-        for cap in [gl::COLOR_TABLE, gl::POST_CONVOLUTION_COLOR_TABLE, gl::POST_COLOR_MATRIX_COLOR_TABLE, gl::HISTOGRAM, gl::MINMAX] {
+        for cap in [
+            gl::COLOR_TABLE,
+            gl::POST_CONVOLUTION_COLOR_TABLE,
+            gl::POST_COLOR_MATRIX_COLOR_TABLE,
+            gl::HISTOGRAM,
+            gl::MINMAX,
+        ] {
             assert!(!g.is_enabled(cap));
             g.enable(cap);
             assert!(g.is_enabled(cap));
@@ -387,7 +453,8 @@ fn defined_but_disabled_stages_draw_as_llvmpipe() {
         g.color_table(gl::COLOR_TABLE, gl::RGBA as i32, 4, gl::RGBA, gl::FLOAT, &floats(&TABLE));
         g.histogram(gl::HISTOGRAM, 8, gl::RGBA as i32, true);
         let _ = g.get_error();
-        let img: Vec<[f32; 4]> = (0..W * 4).map(|i| [(i % W) as f32 / W as f32, (i / W) as f32 / 4.0, 0.5, 1.0]).collect();
+        let img: Vec<[f32; 4]> =
+            (0..W * 4).map(|i| [(i % W) as f32 / W as f32, (i / W) as f32 / 4.0, 0.5, 1.0]).collect();
         g.window_pos2i(0, 2);
         g.draw_pixels(W as i32, 4, gl::RGBA, gl::FLOAT, &floats(&img));
     };

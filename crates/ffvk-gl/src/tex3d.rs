@@ -201,8 +201,7 @@ fn unpack_slices<B: Backend>(
     let mut slices = Vec::with_capacity(du);
     for z in 0..du {
         let slice = &data[(skip + z) * stride..];
-        let Some(s) = crate::imaging::pipeline::unpack_to_storage(ctx, &unpack, wu, hu, format, ty, slice, base)
-        else {
+        let Some(s) = crate::imaging::pipeline::unpack_to_storage(ctx, &unpack, wu, hu, format, ty, slice, base) else {
             return Some(Vec::new());
         };
         slices.push(s);

@@ -561,7 +561,14 @@ fn table_on(g: &mut Ctx) -> String {
 
 /// GL_COLOR_TABLE enabled with a 2-entry RGBA table.
 fn table_defined(g: &mut Ctx) -> String {
-    g.color_table(gl::COLOR_TABLE, gl::RGBA as i32, 2, gl::RGBA, gl::UNSIGNED_BYTE, &[40, 80, 120, 160, 200, 220, 240, 250]);
+    g.color_table(
+        gl::COLOR_TABLE,
+        gl::RGBA as i32,
+        2,
+        gl::RGBA,
+        gl::UNSIGNED_BYTE,
+        &[40, 80, 120, 160, 200, 220, 240, 250],
+    );
     table_on(g)
 }
 

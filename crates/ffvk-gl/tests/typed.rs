@@ -89,7 +89,16 @@ fn simple_enums_have_gl_values_and_round_trip() {
         (P::Polygon, gl::POLYGON),
     ], P::gl);
     use MatrixMode as M;
-    check(M::ALL, &[(M::Modelview, gl::MODELVIEW), (M::Projection, gl::PROJECTION), (M::Texture, gl::TEXTURE), (M::Color, gl::COLOR)], M::gl);
+    check(
+        M::ALL,
+        &[
+            (M::Modelview, gl::MODELVIEW),
+            (M::Projection, gl::PROJECTION),
+            (M::Texture, gl::TEXTURE),
+            (M::Color, gl::COLOR),
+        ],
+        M::gl,
+    );
     check(Coord::ALL, &[(Coord::S, gl::S), (Coord::T, gl::T), (Coord::R, gl::R), (Coord::Q, gl::Q)], Coord::gl);
     check(StCoord::ALL, &[(StCoord::S, gl::S), (StCoord::T, gl::T)], StCoord::gl);
     check(StrCoord::ALL, &[(StrCoord::S, gl::S), (StrCoord::T, gl::T), (StrCoord::R, gl::R)], StrCoord::gl);

@@ -22,8 +22,8 @@ enum Class {
     Replayed,
     Accepted,
     Unsupported,
-    /// The imaging subset: not in GL 2.1 without GL_ARB_imaging (neither llvmpipe nor ffvk
-    /// exposes it); dispatched, and answered with INVALID_OPERATION exactly as Mesa does.
+    /// The imaging subset's convolution calls (ffvk implements the rest of GL_ARB_imaging;
+    /// llvmpipe has none of it): dispatched, answered INVALID_OPERATION as Mesa does.
     NoImaging,
     /// Stopped with an error other than a missing argument.
     Failed(String),
@@ -114,7 +114,11 @@ fn gl_1x_2x_fixed_function_coverage() {
     {
         assert_eq!(classify(n), Class::Replayed, "{n}");
     }
-    for n in ["glColorTable", "glHistogram", "glSeparableFilter2D"] {
+    // GL_ARB_imaging's tables, histogram and minmax are replayed; convolution is not yet.
+    for n in ["glColorTable", "glGetColorTableParameteriv", "glHistogram", "glGetMinmax", "glResetHistogram"] {
+        assert_eq!(classify(n), Class::Replayed, "{n}");
+    }
+    for n in ["glConvolutionFilter2D", "glSeparableFilter2D"] {
         assert_eq!(classify(n), Class::NoImaging, "{n}");
     }
     assert!(count("replayed") >= 230, "coverage regressed: {by_class:?}");

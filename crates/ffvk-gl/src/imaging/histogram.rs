@@ -88,8 +88,7 @@ pub(crate) fn get_histogram<B: Backend>(
         return Vec::new();
     }
     let h = &mut ctx.raster.imaging.histogram;
-    let rgba: Vec<[f32; 4]> =
-        h.counts.iter().map(|c| super::tables::returned(h.base, c.map(|n| n as f32))).collect();
+    let rgba: Vec<[f32; 4]> = h.counts.iter().map(|c| super::tables::returned(h.base, c.map(|n| n as f32))).collect();
     if reset {
         h.counts.iter_mut().for_each(|c| *c = [0; 4]);
     }

@@ -133,7 +133,12 @@ pub struct ColorTable {
 
 impl Default for ColorTable {
     fn default() -> Self {
-        Self { internal: crate::consts::RGBA as i32, base: crate::pixels::BaseFormat::Rgba, entries: Vec::new(), proxy_width: 0 }
+        Self {
+            internal: crate::consts::RGBA as i32,
+            base: crate::pixels::BaseFormat::Rgba,
+            entries: Vec::new(),
+            proxy_width: 0,
+        }
     }
 }
 

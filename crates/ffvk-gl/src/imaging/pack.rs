@@ -79,10 +79,8 @@ pub(crate) fn pack_image(
     };
     let layout = crate::packed::layout(ty);
     let tsize = if layout.is_some() { px } else { pixels::type_size(ty).unwrap_or(1) };
-    let Some(mut out) = (total <= crate::alloc::MAX_CLIENT_BYTES).then(|| crate::alloc::try_zeroed(total)).flatten()
-    else {
-        return Vec::new();
-    };
+    // Bounded by the program's sizes: fallible, as every client-sized allocation.
+    let Some(mut out) = crate::alloc::try_zeroed(total) else { return Vec::new() };
     let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
     let align = store.alignment.max(1) as usize;
     let row_bytes = (row_len * px).div_ceil(align) * align;
@@ -121,6 +119,13 @@ pub(crate) fn pack_image(
 }
 
 /// One row of `n` groups (glGetColorTable, glGetHistogram, glGetMinmax).
-pub(crate) fn pack(store: &PixelStore, n: usize, format: GLenum, ty: GLenum, rgba: &[[f32; 4]], values: Values) -> Vec<u8> {
+pub(crate) fn pack(
+    store: &PixelStore,
+    n: usize,
+    format: GLenum,
+    ty: GLenum,
+    rgba: &[[f32; 4]],
+    values: Values,
+) -> Vec<u8> {
     pack_image(store, (n, 1), format, ty, rgba, values)
 }

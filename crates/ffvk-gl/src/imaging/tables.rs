@@ -64,7 +64,12 @@ pub(crate) fn check_color_format(format: GLenum, ty: GLenum) -> Result<(), GLenu
 
 /// `n` RGBA groups of a client image (one row), unpacked under `store`; Err with GL's
 /// error for a bad format or type or a short slice.
-fn unpack_row(store: &PixelStore, n: usize, (format, ty): (GLenum, GLenum), data: &[u8]) -> Result<Vec<[f32; 4]>, GLenum> {
+fn unpack_row(
+    store: &PixelStore,
+    n: usize,
+    (format, ty): (GLenum, GLenum),
+    data: &[u8],
+) -> Result<Vec<[f32; 4]>, GLenum> {
     check_color_format(format, ty)?;
     let need = pixels::image_size(store, n, 1, format, ty).unwrap_or(usize::MAX);
     if n > 0 && data.len() < need {
@@ -246,7 +251,14 @@ fn read_row<B: Backend>(ctx: &mut GlContext<B>, x: i32, y: i32, w: usize) -> Opt
 
 /// glCopyColorTable (from the read buffer, as glCopyPixels of one row would read it,
 /// stopping after the expansion to RGBA).
-pub(crate) fn copy_color_table<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, internal: i32, x: i32, y: i32, w: i32) {
+pub(crate) fn copy_color_table<B: Backend>(
+    ctx: &mut GlContext<B>,
+    target: GLenum,
+    internal: i32,
+    x: i32,
+    y: i32,
+    w: i32,
+) {
     if ctx.record(|| ImagingOp::CopyColorTable(target, internal, x, y, w).into()) || ctx.in_begin() {
         return;
     }
@@ -268,7 +280,14 @@ pub(crate) fn copy_color_table<B: Backend>(ctx: &mut GlContext<B>, target: GLenu
 }
 
 /// glCopyColorSubTable.
-pub(crate) fn copy_color_sub_table<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, start: i32, x: i32, y: i32, w: i32) {
+pub(crate) fn copy_color_sub_table<B: Backend>(
+    ctx: &mut GlContext<B>,
+    target: GLenum,
+    start: i32,
+    x: i32,
+    y: i32,
+    w: i32,
+) {
     if ctx.record(|| ImagingOp::CopyColorSubTable(target, start, x, y, w).into()) || ctx.in_begin() {
         return;
     }
@@ -312,7 +331,12 @@ pub(crate) fn returned(base: BaseFormat, e: [f32; 4]) -> [f32; 4] {
 }
 
 /// glGetColorTable: the table's entries packed under the pack state (no pixel transfer).
-pub(crate) fn get_color_table<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, format: GLenum, ty: GLenum) -> Vec<u8> {
+pub(crate) fn get_color_table<B: Backend>(
+    ctx: &mut GlContext<B>,
+    target: GLenum,
+    format: GLenum,
+    ty: GLenum,
+) -> Vec<u8> {
     if ctx.in_begin() {
         return Vec::new();
     }
@@ -356,7 +380,7 @@ pub(crate) fn get_color_table_parameter<B: Backend>(ctx: &mut GlContext<B>, targ
             0.0
         }
     };
-    let v = match pname {
+    match pname {
         gl::COLOR_TABLE_SCALE if !proxy => m.table_scale[i].to_vec(),
         gl::COLOR_TABLE_BIAS if !proxy => m.table_bias[i].to_vec(),
         gl::COLOR_TABLE_FORMAT => vec![t.internal as f32],
@@ -369,10 +393,9 @@ pub(crate) fn get_color_table_parameter<B: Backend>(ctx: &mut GlContext<B>, targ
         gl::COLOR_TABLE_INTENSITY_SIZE => vec![has(5)],
         _ => {
             ctx.set_error(gl::INVALID_ENUM);
-            return Vec::new();
+            Vec::new()
         }
-    };
-    v
+    }
 }
 
 /// The table look-up of GL 2.1 table 3.16: each component the table's base format

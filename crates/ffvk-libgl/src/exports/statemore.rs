@@ -121,7 +121,8 @@ exports! { procs_imaging;
 
 /// glColorTable / glColorSubTable: `n` entries read from `p` (or the bound unpack buffer).
 fn table_data(c: &mut Ctx, n: i32, format: u32, ty: u32, p: *const c_void) -> Option<Vec<u8>> {
-    let bytes = usize::try_from(n).ok().and_then(|n| ffvk_gl::pixels::image_size(&c.unpack, n, 1, format, ty)).unwrap_or(0);
+    let bytes =
+        usize::try_from(n).ok().and_then(|n| ffvk_gl::pixels::image_size(&c.unpack, n, 1, format, ty)).unwrap_or(0);
     if let Some(px) = super::buffers::unpack_bytes(c, p, bytes) {
         return Some(px);
     }
