@@ -254,7 +254,9 @@ fn wrong_enum_cases(c: &mut Cases) {
     c.add("pop_client_attrib() on an empty stack", |g| g.pop_client_attrib());
     c.add("prioritize_textures(-1)", |g| g.prioritize_textures(-1, &[], &[]));
     c.add("are_textures_resident(0 name)", |g| { g.are_textures_resident(1, &[0]); });
-    c.add("imaging(ColorTable)", |g| g.imaging(ffvk_gl::ImagingCall::ColorTable));
+    // GL_ARB_imaging is implemented (llvmpipe has none: every such call is INVALID_OPERATION
+    // there); its errors are analytic, in tests/tests/imaging_tables.rs and
+    // imaging_convolution.rs.
     c.add("depth_func(NEVER-1)", |g| g.depth_func(gl::NEVER - 1));
     c.add("depth_func(ALWAYS+1)", |g| g.depth_func(gl::ALWAYS + 1));
     c.add("alpha_func(LINEAR)", |g| g.alpha_func(gl::LINEAR, 0.0));

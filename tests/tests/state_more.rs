@@ -7,7 +7,7 @@
 //! steps; images where a call could change pixels (it must not, or it draws as GL does).
 
 use ffvk::{gl, ArrayData, Gl};
-use ffvk_gl::{GLenum, ImagingCall};
+use ffvk_gl::GLenum;
 use ffvk_tests::*;
 
 type Step<'a> = &'a dyn Fn(&mut dyn Gl);
@@ -750,56 +750,12 @@ fn popped_client_arrays_are_drawn_as_llvmpipe() {
     judge("state_more_client_arrays", W, H, Tolerance::DEFAULT, &scene(true), &scene(false));
 }
 
+/// GL_ARB_imaging: llvmpipe has none of it (its calls are INVALID_OPERATION there); ffvk
+/// implements it and lists it. The imaging values are checked analytically in
+/// tests/tests/imaging_tables.rs and imaging_convolution.rs.
 #[test]
-fn imaging_subset_answers_as_llvmpipe() {
-    let answers = |g: &mut dyn Gl| -> Vec<(&'static str, GLenum, GLenum, GLenum)> {
-        ImagingCall::ALL
-            .iter()
-            .map(|&c| {
-                g.imaging(c);
-                let direct = g.get_error();
-                g.begin(gl::POINTS);
-                g.imaging(c);
-                g.end();
-                let in_begin = g.get_error();
-                let l = compile(g, &|g| g.imaging(c));
-                let compiling = g.get_error();
-                g.call_list(l);
-                assert_eq!(g.get_error(), gl::NO_ERROR, "{}: nothing is compiled", c.name());
-                (c.name(), direct, in_begin, compiling)
-            })
-            .collect()
-    };
-    let (mut ctx, log) = validated_context(W, H);
-    let ours = answers(&mut ctx);
-    teardown(ctx, &log);
-    let theirs = answers(&mut ref_gl(W, H));
-    assert_eq!(ours, theirs);
-    // Colour tables, histogram, minmax (convolution is implemented: imaging_convolution.rs).
-    assert_eq!(ours.len(), 19);
-    assert!(ours.iter().all(|a| a.1 == gl::INVALID_OPERATION), "{ours:x?}");
-    // llvmpipe has no ARB_imaging; ffvk lists it.
+fn imaging_is_listed_by_ffvk_and_not_by_llvmpipe() {
+    let mut ours = ffvk_gl::GlContext::new(ffvk_gl::NullBackend);
     assert!(!ref_gl(W, H).get_string(gl::EXTENSIONS).unwrap_or_default().contains("GL_ARB_imaging"));
-}
-
-/// Each imaging call is reported through the debug-message path with its own name.
-#[test]
-fn imaging_calls_are_reported_by_name() {
-    use std::sync::{Arc, Mutex};
-    let mut g = ffvk_gl::GlContext::new(ffvk_gl::NullBackend);
-    let log: Arc<Mutex<Vec<String>>> = Arc::default();
-    let sink = log.clone();
-    g.set_debug_callback(Some(Box::new(move |m: &ffvk_gl::DebugMessage| sink.lock().unwrap().push(m.text.clone()))));
-    for c in ImagingCall::ALL {
-        g.imaging(c);
-        assert_eq!(g.get_error(), gl::INVALID_OPERATION);
-    }
-    let log = log.lock().unwrap();
-    for c in ImagingCall::ALL {
-        assert!(
-            log.iter().any(|t| t.contains(&format!("{}: ", c.name())) && t.contains("ARB_imaging")),
-            "{}: {log:?}",
-            c.name()
-        );
-    }
+    assert!(ours.get_string(gl::EXTENSIONS).unwrap_or_default().contains("GL_ARB_imaging"));
 }

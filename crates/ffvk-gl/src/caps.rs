@@ -186,6 +186,12 @@ fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) -> Effect 
         C::Convolution1D => done(&mut r.pixel.conv.enabled[0], on),
         C::Convolution2D => done(&mut r.pixel.conv.enabled[1], on),
         C::Separable2D => done(&mut r.pixel.conv.enabled[2], on),
+        // GL_ARB_imaging (`imaging/`).
+        C::ColorTable => done(&mut r.imaging.table_on[0], on),
+        C::PostConvolutionColorTable => done(&mut r.imaging.table_on[1], on),
+        C::PostColorMatrixColorTable => done(&mut r.imaging.table_on[2], on),
+        C::Histogram => done(&mut r.imaging.histogram_on, on),
+        C::Minmax => done(&mut r.imaging.minmax_on, on),
     }
 }
 
@@ -261,6 +267,11 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, cap: Capability) -> bool {
         C::Convolution1D => r.pixel.conv.enabled[0],
         C::Convolution2D => r.pixel.conv.enabled[1],
         C::Separable2D => r.pixel.conv.enabled[2],
+        C::ColorTable => r.imaging.table_on[0],
+        C::PostConvolutionColorTable => r.imaging.table_on[1],
+        C::PostColorMatrixColorTable => r.imaging.table_on[2],
+        C::Histogram => r.imaging.histogram_on,
+        C::Minmax => r.imaging.minmax_on,
     }
 }
 
@@ -301,6 +312,9 @@ pub(crate) fn groups(cap: Capability) -> (Scope, GLbitfield) {
         C::VertexProgramPointSize | C::VertexProgramTwoSide => (Context, e),
         C::TextureCubeMapSeamless => (Context, 0),
         C::Convolution1D | C::Convolution2D | C::Separable2D => (Context, e | gl::PIXEL_MODE_BIT),
+        C::ColorTable | C::PostConvolutionColorTable | C::PostColorMatrixColorTable | C::Histogram | C::Minmax => {
+            (Context, e | gl::PIXEL_MODE_BIT)
+        }
         C::Texture1D | C::Texture2D | C::Texture3D | C::TextureCubeMap | C::TextureRectangle | C::TextureGen(_) => {
             (Unit, e | gl::TEXTURE_BIT)
         }

@@ -368,6 +368,7 @@ impl<B: Backend> GlContext<B> {
                 &mut self.transform.texture[unit]
             }
             MatrixMode::Modelview => &mut self.transform.modelview,
+            MatrixMode::Color => &mut self.raster.imaging.color_matrix,
         })
     }
 

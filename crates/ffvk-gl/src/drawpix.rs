@@ -183,8 +183,15 @@ fn draw_pixels_image<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, format:
     if let Some(t) = ctx.raster.pixel.color_transfer() {
         rgba.iter_mut().for_each(|c| *c = t.apply(*c));
     }
-    // Convolution (ARB_imaging): REDUCE draws the smaller image.
-    let (wu, hu, mut rgba) = crate::imaging::convolution_calls::image_2d(ctx, wu, hu, rgba);
+    // GL_ARB_imaging's stages (`imaging/pipeline.rs`); a sink draws nothing.
+    let (wu, hu) = if crate::imaging::pipeline::active(ctx) {
+        let Some((w, h, px)) = crate::imaging::pipeline::run(ctx, (wu, hu, rgba)) else { return };
+        rgba = px;
+        (w, h)
+    } else {
+        (wu, hu)
+    };
+    // Convolution's REDUCE may leave nothing to draw.
     if wu == 0 || hu == 0 {
         return;
     }

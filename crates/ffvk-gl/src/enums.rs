@@ -185,6 +185,8 @@ gl_enum! {
         Projection = gl::PROJECTION,
         /// GL_TEXTURE (the active unit's texture matrix).
         Texture = gl::TEXTURE,
+        /// GL_COLOR (the colour matrix of GL_ARB_imaging, `imaging/`).
+        Color = gl::COLOR,
     }
 }
 
@@ -572,6 +574,17 @@ gl_family_enum! {
         Convolution2D = gl::CONVOLUTION_2D,
         /// GL_SEPARABLE_2D (ARB_imaging: 2D images while CONVOLUTION_2D is off).
         Separable2D = gl::SEPARABLE_2D,
+        // GL_ARB_imaging's pixel-path stages (`imaging/`).
+        /// GL_COLOR_TABLE.
+        ColorTable = gl::COLOR_TABLE,
+        /// GL_POST_CONVOLUTION_COLOR_TABLE.
+        PostConvolutionColorTable = gl::POST_CONVOLUTION_COLOR_TABLE,
+        /// GL_POST_COLOR_MATRIX_COLOR_TABLE.
+        PostColorMatrixColorTable = gl::POST_COLOR_MATRIX_COLOR_TABLE,
+        /// GL_HISTOGRAM.
+        Histogram = gl::HISTOGRAM,
+        /// GL_MINMAX.
+        Minmax = gl::MINMAX,
     }
     families {
         /// GL_LIGHTi.
@@ -1264,3 +1277,6 @@ mod pixel;
 pub use pixel::*;
 mod convolution;
 pub use convolution::*;
+// GL_ARB_imaging's targets and parameter names.
+mod imaging;
+pub use imaging::*;

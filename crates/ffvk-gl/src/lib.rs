@@ -107,5 +107,4 @@ pub mod limits;
 pub use api::{ArrayData, GLbitfield, GLenum, Gl};
 pub use context::{Backend, BackendError, DepthStencilAspect, GlContext, NullBackend};
 pub use debug::{enum_name, error_name, DebugMessage, DebugSeverity, DebugSource, DebugType};
-pub use imaging::ImagingCall;
 pub use lists::MAX_LIST_COMMANDS;

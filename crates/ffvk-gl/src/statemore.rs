@@ -31,6 +31,8 @@ pub(crate) enum MoreOp {
     Sampler(crate::samplers::SamplerOp),
     /// glBlitFramebuffer (`blit.rs`).
     Blit(crate::blit::Blit),
+    /// GL_ARB_imaging's compiled calls (`imaging/`).
+    Imaging(crate::imaging::ImagingOp),
 }
 
 impl From<MoreOp> for ListOp {
@@ -52,6 +54,7 @@ pub(crate) fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &MoreOp) {
         MoreOp::DrawBuffers(n, b) => ctx.draw_buffers(*n, b),
         MoreOp::Sampler(op) => crate::samplers::replay(ctx, op),
         MoreOp::Blit(b) => crate::blit::blit_framebuffer(ctx, *b),
+        MoreOp::Imaging(op) => crate::imaging::replay(ctx, op),
     }
 }
 
@@ -66,6 +69,9 @@ pub(crate) fn pop<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield, s: &Rast
     if mask & gl::MULTISAMPLE_BIT != 0 {
         ctx.raster.coverage = s.coverage;
     }
+    if mask & gl::PIXEL_MODE_BIT != 0 {
+        ctx.raster.imaging.pop(&s.imaging);
+    }
 }
 
 /// The glGet values of these modules (None: not one of them).
@@ -75,4 +81,5 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         .or_else(|| crate::drawbufs::get(ctx, pname))
         .or_else(|| crate::clientattrib::get(ctx, pname))
         .or_else(|| crate::samplers::get_state(ctx, pname))
+        .or_else(|| crate::imaging::get(ctx, pname))
 }

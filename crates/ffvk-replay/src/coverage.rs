@@ -22,17 +22,11 @@ enum Class {
     Replayed,
     Accepted,
     Unsupported,
-    /// The imaging subset: not in GL 2.1 without GL_ARB_imaging (neither llvmpipe nor ffvk
-    /// exposes it); dispatched, and answered with INVALID_OPERATION exactly as Mesa does.
-    NoImaging,
     /// Stopped with an error other than a missing argument.
     Failed(String),
 }
 
 fn classify(name: &str) -> Class {
-    if ffvk_gl::ImagingCall::from_name(base_name(name)).is_some() {
-        return Class::NoImaging;
-    }
     let sig = Arc::new(FunctionSig { id: 0, name: name.into(), arg_names: Vec::new() });
     let call = Call {
         no: 0,
@@ -75,7 +69,6 @@ fn gl_1x_2x_fixed_function_coverage() {
             Class::Replayed => "replayed",
             Class::Accepted => "accepted",
             Class::Unsupported => "unsupported",
-            Class::NoImaging => "imaging",
             Class::Failed(why) => {
                 failed.push(why);
                 "failed"
@@ -85,12 +78,10 @@ fn gl_1x_2x_fixed_function_coverage() {
     }
     let count = |c: &str| by_class.get(c).map_or(0, Vec::len);
     println!(
-        "{} entry points: {} replayed, {} accepted (queries not compared), {} imaging subset (not in GL 2.1 \
-         without ARB_imaging: INVALID_OPERATION as Mesa), {} unsupported",
+        "{} entry points: {} replayed, {} accepted (queries not compared), {} unsupported",
         names.len(),
         count("replayed"),
         count("accepted"),
-        count("imaging"),
         count("unsupported")
     );
     println!("unsupported: {}", by_class.get("unsupported").map(|v| v.join(" ")).unwrap_or_default());
@@ -114,8 +105,9 @@ fn gl_1x_2x_fixed_function_coverage() {
     {
         assert_eq!(classify(n), Class::Replayed, "{n}");
     }
-    for n in ["glColorTable", "glHistogram", "glMinmax"] {
-        assert_eq!(classify(n), Class::NoImaging, "{n}");
+    // GL_ARB_imaging (tables, histogram, minmax, convolution) is replayed with its arguments.
+    for n in ["glColorTable", "glGetColorTableParameteriv", "glHistogram", "glGetMinmax", "glResetHistogram"] {
+        assert_eq!(classify(n), Class::Replayed, "{n}");
     }
     // ARB_imaging's convolution is implemented: replayed with its arguments.
     for n in

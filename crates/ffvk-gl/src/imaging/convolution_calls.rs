@@ -406,45 +406,6 @@ fn pack_float(store: &PixelStore, w: usize, h: usize, format: GLenum, px: &[[f32
 
 // ---- hooks of the pixel paths ----------------------------------------------------------
 
-/// glDrawPixels / glCopyPixels: the image after the colour transfer, convolved (2D).
-pub(crate) fn image_2d<B: Backend>(
-    ctx: &GlContext<B>,
-    w: usize,
-    h: usize,
-    rgba: Vec<[f32; 4]>,
-) -> (usize, usize, Vec<[f32; 4]>) {
-    ctx.raster.pixel.conv.convolve(Dims::Two, w, h, &rgba).unwrap_or((w, h, rgba))
-}
-
-/// glReadPixels with convolution on: the 8-bit pixels read, through the colour transfer
-/// and convolution (REDUCE returns the smaller image), packed; None = convolution is off.
-pub(crate) fn read_pixels<B: Backend>(
-    ctx: &mut GlContext<B>,
-    (w, h): (usize, usize),
-    format: GLenum,
-    ty: GLenum,
-    rgba8: &[u8],
-) -> Option<Vec<u8>> {
-    if !ctx.raster.pixel.conv.applies(Dims::Two) {
-        return None;
-    }
-    let transfer = ctx.raster.pixel.color_transfer();
-    let img: Vec<[f32; 4]> = rgba8
-        .chunks_exact(4)
-        .map(|p| {
-            let c = [0, 1, 2, 3].map(|i| f32::from(p[i]) / 255.0);
-            transfer.map_or(c, |t| t.apply(c))
-        })
-        .collect();
-    let (nw, nh, img) = image_2d(ctx, w, h, img);
-    let out: Vec<u8> = img.iter().flat_map(|c| c.map(pixels::to_unorm8)).collect();
-    let packed = pixels::pack_from_rgba8(&ctx.textures.pack, nw, nh, format, ty, &out);
-    Some(packed.unwrap_or_else(|| {
-        ctx.set_error(gl::OUT_OF_MEMORY);
-        Vec::new()
-    }))
-}
-
 /// glTexImage1D/2D and glTexSubImage1D/2D with a convolution that applies: the client
 /// image is unpacked and transferred, convolved, and the call re-entered with the result
 /// (its new size) as plain RGBA floats, unrecorded and with convolution off. False = the
@@ -483,13 +444,25 @@ fn upload<B: Backend>(
     img: &[[f32; 4]],
     call: impl FnOnce(&mut GlContext<B>, (i32, i32), &[u8]),
 ) -> bool {
+    // GL 2.1 §3.6.5's order: the COLOR_TABLE look-up comes before convolution; the
+    // re-entered call runs the stages after it (`pipeline.rs`) with both turned off.
+    let looked_up: Vec<[f32; 4]>;
+    let img = if ctx.raster.imaging.table_on[0] {
+        let t = &ctx.raster.imaging.tables[0];
+        looked_up = img.iter().map(|&c| super::tables::lookup(t, c)).collect();
+        &looked_up[..]
+    } else {
+        img
+    };
     let Some((nw, nh, img)) = ctx.raster.pixel.conv.convolve(dims, w, h, img) else { return false };
     let bytes: Vec<u8> = img.iter().flat_map(|c| c.map(|v| v.clamp(0.0, 1.0))).flat_map(f32::to_ne_bytes).collect();
     let conv = std::mem::take(&mut ctx.raster.pixel.conv);
+    let table = std::mem::replace(&mut ctx.raster.imaging.table_on[0], false);
     crate::cindex::as_plain_rgba(ctx, |ctx| {
         ctx.unrecorded(|ctx| call(ctx, (nw as i32, nh as i32), &bytes));
     });
     ctx.raster.pixel.conv = conv;
+    ctx.raster.imaging.table_on[0] = table;
     true
 }
 

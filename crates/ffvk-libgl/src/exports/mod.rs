@@ -92,7 +92,7 @@ pub fn procs() -> Vec<(&'static str, usize)> {
         convolution::procs,
         statemore::procs,
         statemore::procs_index,
-        statemore::procs_imaging,
+        statemore::procs_imaging_tables,
         state::procs,
         state::procs_light,
         transform::procs,
