@@ -297,7 +297,12 @@ pub(crate) fn tex_sub_image<B: Backend>(
     if is_ds_type(ty) && format != DEPTH_STENCIL {
         return ctx.set_error(gl::INVALID_OPERATION);
     }
-    if format == DEPTH_STENCIL && !is_ds_type(ty) || crate::packed::is_packed(ty) {
+    // A GL 1.2 packed type with a depth format: Mesa's format/type check says
+    // INVALID_OPERATION (the pairing), before DEPTH_STENCIL's own type rule (INVALID_ENUM).
+    if crate::packed::is_packed(ty) {
+        return ctx.set_error(gl::INVALID_OPERATION);
+    }
+    if format == DEPTH_STENCIL && !is_ds_type(ty) {
         return ctx.set_error(gl::INVALID_ENUM);
     }
     // DEPTH_STENCIL data goes into depth-only images too (Mesa takes its depth).
