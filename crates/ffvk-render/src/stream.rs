@@ -67,7 +67,9 @@ pub struct SlotRings {
     /// Texel uploads.
     pub staging: Ring,
     /// The last fragment-stage block pushed into `uniforms` this frame: offset and bytes.
-    last_fragment: Option<(u64, Vec<u8>)>,
+    last_fragment: Option<u64>,
+    /// The bytes of the block at `last_fragment` (kept across frames: no per-frame allocation).
+    last_fragment_bytes: Vec<u8>,
 }
 
 impl SlotRings {
@@ -78,6 +80,7 @@ impl SlotRings {
             uniforms: Ring::new(device, "uniform ring", 1 << 18, vk::BufferUsageFlags::UNIFORM_BUFFER)?,
             staging: Ring::new(device, "staging ring", 1 << 20, vk::BufferUsageFlags::TRANSFER_SRC)?,
             last_fragment: None,
+            last_fragment_bytes: Vec::new(),
         })
     }
 
@@ -100,16 +103,15 @@ impl SlotRings {
         bytes: &[u8],
         align: u64,
     ) -> VkResult<u64> {
-        if let Some((offset, last)) = &self.last_fragment {
-            if last.as_slice() == bytes {
-                return Ok(*offset);
+        if let Some(offset) = self.last_fragment {
+            if self.last_fragment_bytes == bytes {
+                return Ok(offset);
             }
         }
         let offset = self.uniforms.push(device, frames, bytes, align)?;
-        let mut kept = self.last_fragment.take().map(|(_, v)| v).unwrap_or_default();
-        kept.clear();
-        kept.extend_from_slice(bytes);
-        self.last_fragment = Some((offset, kept));
+        self.last_fragment_bytes.clear();
+        self.last_fragment_bytes.extend_from_slice(bytes);
+        self.last_fragment = Some(offset);
         Ok(offset)
     }
 }

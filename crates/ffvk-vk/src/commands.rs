@@ -158,7 +158,15 @@ impl Frames {
 
     /// Keeps `object` alive until the work recorded so far has completed.
     pub fn retire<T: Any>(&mut self, object: T) {
-        self.slots[self.current].graveyard.push(Box::new(object));
+        // Between frames the current slot is the next one, whose graveyard is cleared when
+        // its recording starts (after waiting for its use frames ago, not for the frame just
+        // submitted): the object then belongs to the last submitted slot.
+        let n = self.slots.len();
+        let slot = if self.recording { self.current } else { (self.current + n.max(1) - 1) % n.max(1) };
+        // No slots: nothing was ever submitted, so the object may go at once.
+        if let Some(s) = self.slots.get_mut(slot) {
+            s.graveyard.push(Box::new(object));
+        }
     }
 
     fn wait_slot(&mut self, i: usize) -> VkResult<()> {
