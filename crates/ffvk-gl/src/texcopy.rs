@@ -10,6 +10,31 @@ use crate::texcalls::{active_object, auto_mipmap, check_level, define_level};
 use crate::texture::{image_target_of, Level, MAX_LEVELS};
 use crate::GLenum;
 
+/// The read framebuffer's `[x, y, w, h]` as RGBA floats in [0, 1], bottom row first; pixels
+/// outside the framebuffer are 0. None after a backend error (recorded) — the CPU copies of
+/// the imaging subset (glCopyColorTable, glCopyConvolutionFilter, convolved glCopyTexImage).
+pub(crate) fn read_rect_rgba<B: Backend>(ctx: &mut GlContext<B>, [x, y, w, h]: [i32; 4]) -> Option<Vec<[f32; 4]>> {
+    let (wu, hu) = (w.max(0) as usize, h.max(0) as usize);
+    let mut out = vec![[0.0f32; 4]; wu * hu];
+    ctx.sync_read_target();
+    let Some(((dx, dy), src)) = clip(ctx.read_size(), [x, y, w, h]).filter(|_| !ctx.lost) else { return Some(out) };
+    let read = ctx.backend.read_rgba8(&mut ctx.list, src);
+    ctx.list.reset();
+    match read {
+        Ok(px) => {
+            let sw = src[2] as usize;
+            for (i, p) in px.chunks_exact(4).enumerate() {
+                out[(i / sw + dy as usize) * wu + i % sw + dx as usize] = [0, 1, 2, 3].map(|j| f32::from(p[j]) / 255.0);
+            }
+            Some(out)
+        }
+        Err(e) => {
+            ctx.backend_result(Err(e));
+            None
+        }
+    }
+}
+
 /// Clips a source rect against the framebuffer; returns (dst offset delta, clipped rect).
 /// In i64: a corner near 2^31 plus the size must not overflow.
 pub(crate) fn clip(fb: (u32, u32), [x, y, w, h]: [i32; 4]) -> Option<((u32, u32), [i32; 4])> {

@@ -221,29 +221,14 @@ pub(crate) fn copy_filter<B: Backend>(
         return;
     }
     let Some((s, base)) = check_define(ctx, kind, target, internal, (w, h)) else { return };
-    if !ctx.framebuffer_complete() {
+    if !ctx.read_framebuffer_complete() {
         return;
     }
     if !ctx.reads_color() {
         return ctx.set_error_why(gl::INVALID_OPERATION, format_args!("no colour read buffer"));
     }
     let (wu, hu) = (w as usize, h as usize);
-    let mut rgba = vec![[0.0f32; 4]; wu * hu];
-    ctx.sync_target();
-    if let Some(((dx, dy), src)) = crate::texcopy::clip(ctx.target_size(), [x, y, w, h]).filter(|_| !ctx.lost) {
-        let read = ctx.backend.read_rgba8(&mut ctx.list, src);
-        ctx.list.reset();
-        match read {
-            Ok(px) => {
-                let sw = src[2] as usize;
-                for (i, p) in px.chunks_exact(4).enumerate() {
-                    let (cx, cy) = (i % sw + dx as usize, i / sw + dy as usize);
-                    rgba[cy * wu + cx] = [0, 1, 2, 3].map(|j| f32::from(p[j]) / 255.0);
-                }
-            }
-            Err(e) => return ctx.backend_result(Err(e)),
-        }
-    }
+    let Some(rgba) = crate::texcopy::read_rect_rgba(ctx, [x, y, w, h]) else { return };
     store(ctx, s, internal, base, (wu, hu), &rgba, &[]);
 }
 
@@ -481,25 +466,7 @@ pub(crate) fn copy_tex_image<B: Backend>(
         return false;
     }
     let (wu, hu) = (w as usize, h as usize);
-    let mut img = vec![[0.0f32; 4]; wu * hu];
-    ctx.sync_target();
-    if let Some(((dx, dy), src)) = crate::texcopy::clip(ctx.target_size(), [x, y, w, h]).filter(|_| !ctx.lost) {
-        let read = ctx.backend.read_rgba8(&mut ctx.list, src);
-        ctx.list.reset();
-        match read {
-            Ok(px) => {
-                let sw = src[2] as usize;
-                for (i, p) in px.chunks_exact(4).enumerate() {
-                    img[(i / sw + dy as usize) * wu + i % sw + dx as usize] =
-                        [0, 1, 2, 3].map(|j| f32::from(p[j]) / 255.0);
-                }
-            }
-            Err(e) => {
-                ctx.backend_result(Err(e));
-                return true;
-            }
-        }
-    }
+    let Some(mut img) = crate::texcopy::read_rect_rgba(ctx, [x, y, w, h]) else { return true };
     if let Some(t) = ctx.raster.pixel.color_transfer() {
         img.iter_mut().for_each(|c| *c = t.apply(*c));
     }

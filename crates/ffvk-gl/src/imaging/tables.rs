@@ -219,34 +219,14 @@ fn store_entries<B: Backend>(ctx: &mut GlContext<B>, i: usize, range: std::ops::
 /// `w` pixels of the read buffer's row `y` from `x`, as RGBA (outside the framebuffer: 0);
 /// None after an error (recorded) or with nothing to read.
 fn read_row<B: Backend>(ctx: &mut GlContext<B>, x: i32, y: i32, w: usize) -> Option<Vec<[f32; 4]>> {
-    if !ctx.framebuffer_complete() {
+    if !ctx.read_framebuffer_complete() {
         return None;
     }
     if !ctx.reads_color() {
         ctx.set_error_why(gl::INVALID_OPERATION, format_args!("no colour read buffer"));
         return None;
     }
-    let mut out = vec![[0.0; 4]; w];
-    let (tw, th) = ctx.target_size();
-    let x0 = i64::from(x).clamp(0, i64::from(tw));
-    let x1 = (i64::from(x) + w as i64).clamp(0, i64::from(tw));
-    if x1 <= x0 || y < 0 || y as u32 >= th || ctx.lost {
-        return Some(out);
-    }
-    ctx.sync_target();
-    let px = match ctx.backend.read_rgba8(&mut ctx.list, [x0 as i32, y, (x1 - x0) as i32, 1]) {
-        Ok(px) => px,
-        Err(e) => {
-            ctx.list.reset();
-            ctx.backend_result(Err(e));
-            return None;
-        }
-    };
-    ctx.list.reset();
-    for (k, p) in px.chunks_exact(4).enumerate() {
-        out[(x0 - i64::from(x)) as usize + k] = [0, 1, 2, 3].map(|i| f32::from(p[i]) / 255.0);
-    }
-    Some(out)
+    crate::texcopy::read_rect_rgba(ctx, [x, y, i32::try_from(w).unwrap_or(i32::MAX), 1])
 }
 
 /// glCopyColorTable (from the read buffer, as glCopyPixels of one row would read it,
