@@ -76,15 +76,7 @@ pub(crate) fn get_histogram<B: Backend>(
     format: GLenum,
     ty: GLenum,
 ) -> Vec<u8> {
-    if ctx.in_begin() {
-        return Vec::new();
-    }
-    if target != gl::HISTOGRAM {
-        ctx.set_error(gl::INVALID_ENUM);
-        return Vec::new();
-    }
-    if let Err(e) = super::tables::check_color_format(format, ty) {
-        ctx.set_error_why(e, format_args!("{}", crate::texcalls::format_type_reason(format, ty)));
+    if !get_allowed(ctx, target, gl::HISTOGRAM, format, ty) {
         return Vec::new();
     }
     let h = &mut ctx.raster.imaging.histogram;
@@ -162,15 +154,7 @@ pub(crate) fn get_minmax<B: Backend>(
     format: GLenum,
     ty: GLenum,
 ) -> Vec<u8> {
-    if ctx.in_begin() {
-        return Vec::new();
-    }
-    if target != gl::MINMAX {
-        ctx.set_error(gl::INVALID_ENUM);
-        return Vec::new();
-    }
-    if let Err(e) = super::tables::check_color_format(format, ty) {
-        ctx.set_error_why(e, format_args!("{}", crate::texcalls::format_type_reason(format, ty)));
+    if !get_allowed(ctx, target, gl::MINMAX, format, ty) {
         return Vec::new();
     }
     let m = &mut ctx.raster.imaging.minmax;
@@ -234,4 +218,21 @@ pub(crate) fn update(m: &mut Minmax, rgba: &[[f32; 4]]) -> bool {
         }
     }
     m.sink
+}
+
+/// glGetHistogram's and glGetMinmax's checks, in Mesa's order (none inside glBegin/glEnd,
+/// then the target, then the format/type pair); false = nothing is returned.
+fn get_allowed<B: Backend>(ctx: &mut GlContext<B>, target: GLenum, want: GLenum, format: GLenum, ty: GLenum) -> bool {
+    if ctx.in_begin() {
+        return false;
+    }
+    if target != want {
+        ctx.set_error(gl::INVALID_ENUM);
+        return false;
+    }
+    if let Err(e) = super::tables::check_color_format(format, ty) {
+        ctx.set_error_why(e, format_args!("{}", crate::texcalls::format_type_reason(format, ty)));
+        return false;
+    }
+    true
 }
