@@ -5,63 +5,11 @@
 //! Without Xvfb the test skips with a note, except under CI (`CI` set), where it fails.
 #![cfg(feature = "window")]
 
-use std::path::Path;
-use std::process::{Child, Command, Stdio};
-use std::time::{Duration, Instant};
-
-/// Kills the Xvfb it started when dropped.
-struct Xvfb(Child);
-
-impl Drop for Xvfb {
-    fn drop(&mut self) {
-        let _ = self.0.kill();
-        let _ = self.0.wait();
-    }
-}
-
-/// How long Xvfb may take to accept clients (it needs well under a second when idle).
-const XVFB_READY: Duration = Duration::from_secs(20);
-
-/// Starts Xvfb on a free display and waits until its socket exists; `Err` says why not.
-fn start_xvfb() -> Result<(Xvfb, String), String> {
-    // Display numbers unlikely to clash with other test runs; the next one when taken.
-    let first = 90 + std::process::id() % 800;
-    for n in first..first + 8 {
-        if Path::new(&format!("/tmp/.X11-unix/X{n}")).exists() || Path::new(&format!("/tmp/.X{n}-lock")).exists() {
-            continue;
-        }
-        let display = format!(":{n}");
-        let child = Command::new("Xvfb")
-            .args([display.as_str(), "-screen", "0", "640x480x24", "-nolisten", "tcp"])
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
-            .spawn()
-            .map_err(|e| format!("cannot run Xvfb: {e}"))?;
-        let mut xvfb = Xvfb(child);
-        let socket = format!("/tmp/.X11-unix/X{n}");
-        let start = Instant::now();
-        while start.elapsed() < XVFB_READY {
-            if let Ok(Some(status)) = xvfb.0.try_wait() {
-                // Lost a race for this display: try the next one.
-                eprintln!("Xvfb {display} exited ({status}), trying the next display");
-                break;
-            }
-            if Path::new(&socket).exists() {
-                println!("Xvfb {display} ready after {} ms", start.elapsed().as_millis());
-                return Ok((xvfb, display));
-            }
-            std::thread::sleep(Duration::from_millis(20));
-        }
-        if xvfb.0.try_wait().ok().flatten().is_none() {
-            return Err(format!("Xvfb {display} did not create {socket} within {XVFB_READY:?}"));
-        }
-    }
-    Err("no free X display for Xvfb".into())
-}
+use std::process::Command;
 
 #[test]
 fn scripted_window_run_exits_cleanly_and_matches_headless() {
-    let (_xvfb, display) = match start_xvfb() {
+    let xvfb = match ffvk_xvfb::Xvfb::start(640, 480) {
         Ok(x) => x,
         Err(e) if std::env::var_os("CI").is_some() => panic!("{e} (CI is set: Xvfb is required)"),
         Err(e) => {
@@ -77,7 +25,7 @@ fn scripted_window_run_exits_cleanly_and_matches_headless() {
         .args(common)
         .arg("--screenshot")
         .arg(&win)
-        .env("DISPLAY", &display)
+        .env("DISPLAY", xvfb.display())
         .env_remove("WAYLAND_DISPLAY")
         .current_dir(&dir)
         .output()

@@ -10,7 +10,7 @@
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Output, Stdio};
+use std::process::{Command, Output, Stdio};
 use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
@@ -136,57 +136,14 @@ fn remove_stale_dirs(tmp: &Path) {
     }
 }
 
-/// An Xvfb server for eglretrace, killed when dropped.
-struct Xvfb {
-    child: Child,
-    display: String,
-}
-
-impl Xvfb {
-    fn start() -> Result<Xvfb, String> {
-        for tool in ["Xvfb", "eglretrace"] {
-            if !have(tool) {
-                return Err(format!("`{tool}` not found"));
-            }
+/// An Xvfb server for eglretrace, once the tools it needs are known to be there.
+fn start_xvfb() -> Result<ffvk_xvfb::Xvfb, String> {
+    for tool in ["Xvfb", "eglretrace"] {
+        if !have(tool) {
+            return Err(format!("`{tool}` not found"));
         }
-        // A display number of our own, so concurrent runs do not collide.
-        for n in 0..10 {
-            let number = 150 + (std::process::id() % 500) + n * 7;
-            let socket = PathBuf::from(format!("/tmp/.X11-unix/X{number}"));
-            if socket.exists() {
-                continue;
-            }
-            let display = format!(":{number}");
-            let mut child = Command::new("Xvfb")
-                .args([&display, "-screen", "0", "256x256x24", "-nolisten", "tcp"])
-                .stdout(Stdio::null())
-                .stderr(Stdio::null())
-                .spawn()
-                .map_err(|e| format!("cannot start Xvfb: {e}"))?;
-            // Ready once it listens on its socket (polled, so a loaded
-            // machine only waits longer); an exit means the display was taken.
-            let started = Instant::now();
-            while started.elapsed() < Duration::from_secs(30) {
-                if let Ok(Some(_)) = child.try_wait() {
-                    break;
-                }
-                if socket.exists() {
-                    return Ok(Xvfb { child, display });
-                }
-                std::thread::sleep(Duration::from_millis(20));
-            }
-            let _ = child.kill();
-            let _ = child.wait();
-        }
-        Err("Xvfb would not start on any of 10 displays".into())
     }
-}
-
-impl Drop for Xvfb {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
+    ffvk_xvfb::Xvfb::start(256, 256).map_err(|e| e.to_string())
 }
 
 /// PNG snapshots written with `prefix`, by call number.
@@ -251,7 +208,7 @@ fn compare(a: &Path, b: &Path, diff: &Path) -> Result<(), String> {
 #[test]
 fn snapshots_match_eglretrace_on_llvmpipe() {
     let Some((dir, traces)) = traces() else { return };
-    let x = match Xvfb::start() {
+    let x = match start_xvfb() {
         Ok(x) => x,
         Err(why) => return skip("the eglretrace comparison", &why),
     };
@@ -264,7 +221,7 @@ fn snapshots_match_eglretrace_on_llvmpipe() {
             .args(["-S", "frame", "-s"])
             .arg(out.join("ref_"))
             .arg(trace)
-            .env("DISPLAY", &x.display)
+            .env("DISPLAY", x.display())
             .env("XDG_RUNTIME_DIR", dir.join("xdg-runtime")))
         .expect("eglretrace");
         let report = out.join("report.json");

@@ -5,7 +5,6 @@
 //! One test function: winit allows one event loop per process. Without Xvfb it skips with
 //! a note, except under CI (`CI` set), where it fails.
 
-use std::process::{Child, Command};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
@@ -23,44 +22,6 @@ use x11rb::protocol::xproto::{ConnectionExt, ImageFormat, ImageOrder};
 #[allow(dead_code, unreachable_pub)]
 #[path = "../examples/glut_port.rs"]
 mod glut_port;
-
-/// Kills the Xvfb it started when dropped.
-struct Xvfb(Child);
-
-impl Drop for Xvfb {
-    fn drop(&mut self) {
-        let _ = self.0.kill();
-        let _ = self.0.wait();
-    }
-}
-
-/// Starts Xvfb on a free display; `Err` says why not.
-fn start_xvfb() -> Result<(Xvfb, String), String> {
-    for n in 140..170 {
-        let display = format!(":{n}");
-        let socket = format!("/tmp/.X11-unix/X{n}");
-        if std::path::Path::new(&socket).exists() || std::path::Path::new(&format!("/tmp/.X{n}-lock")).exists() {
-            continue;
-        }
-        let child = Command::new("Xvfb")
-            .args([display.as_str(), "-screen", "0", "640x480x24", "-nolisten", "tcp"])
-            .stderr(std::process::Stdio::null())
-            .spawn()
-            .map_err(|e| format!("cannot run Xvfb: {e}"))?;
-        let mut xvfb = Xvfb(child);
-        let start = Instant::now();
-        while start.elapsed() < Duration::from_secs(10) {
-            if xvfb.0.try_wait().ok().flatten().is_some() {
-                break; // lost a race for this display: try the next
-            }
-            if std::path::Path::new(&socket).exists() {
-                return Ok((xvfb, display));
-            }
-            std::thread::sleep(Duration::from_millis(20));
-        }
-    }
-    Err("no free X display for Xvfb".into())
-}
 
 /// What the X server shows in `window` (XGetImage), as top-first RGB.
 fn window_pixels(window: &Window, w: u32, h: u32) -> Vec<u8> {
@@ -157,7 +118,7 @@ impl ApplicationHandler for Presented {
 
 #[test]
 fn window_presents_the_headless_frame() {
-    let (_xvfb, display) = match start_xvfb() {
+    let xvfb = match ffvk_xvfb::Xvfb::start(640, 480) {
         Ok(x) => x,
         Err(e) if std::env::var_os("CI").is_some() => panic!("{e} (CI is set: Xvfb is required)"),
         Err(e) => {
@@ -165,7 +126,7 @@ fn window_presents_the_headless_frame() {
             return;
         }
     };
-    std::env::set_var("DISPLAY", &display);
+    std::env::set_var("DISPLAY", xvfb.display());
     std::env::remove_var("WAYLAND_DISPLAY");
     std::env::set_var("FFVK_VALIDATION", "1");
     let dir = std::env::temp_dir().join(format!("ffvk_window_{}", std::process::id()));
