@@ -76,6 +76,10 @@ layout(location = 13) in vec4 v_tex7;
 layout(location = 15) in float v_fog;
 #endif
 
+#if POINT_SMOOTH
+layout(location = 8) flat in vec3 v_point;
+#endif
+
 layout(location = 0) out vec4 o_color;
 
 #if U0_TARGET == TARGET_2D || U0_TARGET == TARGET_1D || U0_TARGET == TARGET_RECT
@@ -166,6 +170,33 @@ layout(set = 0, binding = 16) uniform usampler2D pcidx7;
 #endif
 
 void main() {
+#if POINT_SMOOTH
+    // Antialiased points (ff.vert), as llvmpipe (the reference: Mesa's draw-module stage
+    // that draws each smooth point as a square of side 2r around the centre c): fragments
+    // whose centre is outside the square (left/bottom edges in, right/top out, on the
+    // 1/256-pixel grid) or outside the circle (d = |p - c|² / r² > 1) are discarded, and
+    // the alpha is scaled by the coverage factor: (1 - d) / (1 - k) where d <= k, 1 in the
+    // outer ring, k = (1 - 1/r)² the inner circle's d. Mesa 22.3 scales the inner disc
+    // rather than the rim (GL's coverage would fall off towards the rim); the factor
+    // exceeds 1 there and the fixed-point attachment clamps the alpha.
+    float point_cov;
+    {
+        vec2 c = v_point.xy;
+        float r = v_point.z;
+        vec2 lo = round((c - r) * 256.0) / 256.0;
+        vec2 hi = round((c + r) * 256.0) / 256.0;
+        if (any(lessThan(gl_FragCoord.xy, lo)) || any(greaterThanEqual(gl_FragCoord.xy, hi))) {
+            discard;
+        }
+        vec2 pd = gl_FragCoord.xy - c;
+        float d = dot(pd, pd) / (r * r);
+        if (d > 1.0) {
+            discard;
+        }
+        float k = (1.0 - 1.0 / r) * (1.0 - 1.0 / r);
+        point_cov = d <= k ? (1.0 - d) / (1.0 - k) : 1.0;
+    }
+#endif
 #if POLYGON_STIPPLE
     // GL 2.1 §3.5.2: window (x mod 32, y mod 32) selects the pattern bit (no y flip:
     // gl_FragCoord.y is GL's window y).
@@ -517,6 +548,10 @@ void main() {
     }
 #endif
 
+#if POINT_SMOOTH
+    // The coverage reaches the alpha before the alpha test, as in llvmpipe.
+    p.a *= point_cov;
+#endif
     if (ALPHA_FUNC != ALPHA_OFF) {
         float ref = u.alpha_ref.x;
         bool pass;

@@ -95,6 +95,11 @@ layout(location = 13) out vec4 v_tex7;
 layout(location = 15) out float v_fog;
 #endif
 
+#if POINT_SMOOTH
+// Antialiased points: the window-space centre (x, y) and the circle's radius (ff.frag).
+layout(location = 8) flat out vec3 v_point;
+#endif
+
 #if CLIP_MASK
 // User clip planes (GL 2.1 §2.12): plane · eye position, kept where ≥ 0.
 out float gl_ClipDistance[8];
@@ -146,6 +151,19 @@ void main() {
     vec2 centre = mod(pn, 2.0) == 1.0 ? floor(win) + 0.5 : floor(win + 0.5);
     gl_Position.xy = (centre - (u.viewport.xy + half_vp)) / half_vp * gl_Position.w;
     psize = pn;
+#endif
+#if POINT_SMOOTH
+    // GL 2.1 §3.4.2: a circle of diameter = the size around the vertex (at least 2 pixels,
+    // as llvmpipe draws it), centred on llvmpipe's 1/256-pixel grid; ff.frag computes the
+    // coverage. The square drawn covers the circle with a pixel to spare on every side.
+    {
+        vec2 half_vp = 0.5 * u.viewport.zw;
+        vec2 win = gl_Position.xy / gl_Position.w * half_vp + (u.viewport.xy + half_vp);
+        win = round(win * 256.0) / 256.0;
+        float radius = 0.5 * max(psize, 2.0);
+        v_point = vec3(win, radius);
+        psize = 2.0 * ceil(radius) + 2.0;
+    }
 #endif
     gl_PointSize = psize;
 #endif

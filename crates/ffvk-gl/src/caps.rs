@@ -148,7 +148,7 @@ fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) -> Effect 
         C::PolygonStipple => done(&mut r.stipple.enabled, on),
         C::PointSprite => done(&mut r.points.sprite, on),
         C::ColorSum => done(&mut r.color_sum, on),
-        C::PointSmooth => pending(&mut r.points.smooth, on, NO_ANTIALIASING),
+        C::PointSmooth => done(&mut r.points.smooth, on),
         C::LineSmooth => done(&mut r.lines.smooth, on),
         C::PolygonSmooth => pending(&mut p.polygon_smooth, on, NO_ANTIALIASING),
         C::Dither => done(&mut i.dither, on),

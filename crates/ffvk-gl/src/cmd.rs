@@ -289,6 +289,8 @@ pub struct DrawState {
     pub point_sprite: Option<(u8, bool)>,
     /// Point distance attenuation is not GL's initial (1, 0, 0).
     pub point_atten: bool,
+    /// GL_POINT_SMOOTH without GL_POINT_SPRITE (a sprite is never smoothed, GL 2.1 §3.4).
+    pub point_smooth: bool,
     /// GL_POLYGON_STIPPLE.
     pub polygon_stipple: bool,
 }

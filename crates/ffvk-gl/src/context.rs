@@ -541,6 +541,7 @@ impl<B: Backend> GlContext<B> {
                 )
             }),
             point_atten: r.points.attenuated(),
+            point_smooth: r.points.smooth && !r.points.sprite,
             polygon_stipple: r.stipple.enabled,
         }
     }

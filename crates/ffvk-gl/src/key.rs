@@ -125,6 +125,9 @@ pub struct VertexKey {
     pub point_legacy: bool,
     /// GL_POINT_DISTANCE_ATTENUATION is not (1, 0, 0).
     pub point_atten: bool,
+    /// Antialiased points (GL_POINT_SMOOTH, no sprite): the VS draws a square around the
+    /// circle and passes its centre and radius to the fragment stage (`FragmentKey::point_smooth`).
+    pub point_smooth: bool,
     /// Layered cube capture: instance i renders face i (gl_Layer).
     pub layered: bool,
     /// Paraboloid capture of one hemisphere.
@@ -200,6 +203,8 @@ pub struct FragmentKey {
     pub sprite_lower_left: bool,
     /// GL_POLYGON_STIPPLE on a filled polygon: fragments outside the pattern are discarded.
     pub polygon_stipple: bool,
+    /// Antialiased points: fragments outside the point's circle are discarded.
+    pub point_smooth: bool,
 }
 
 impl VertexKey {
@@ -345,7 +350,8 @@ pub fn vertex_key(s: &DrawState, prim: Prim) -> VertexKey {
     // As before the split: the front polygon mode decides even for lines (harmless: the
     // VS then only also writes gl_PointSize).
     k.points = is_points(s, prim);
-    k.point_legacy = k.points && s.point_sprite.is_none();
+    k.point_smooth = k.points && s.point_smooth;
+    k.point_legacy = k.points && s.point_sprite.is_none() && !s.point_smooth;
     k.point_atten = k.points && s.point_atten;
     k.layered = s.layered;
     k.paraboloid = s.paraboloid;
@@ -386,6 +392,7 @@ pub fn fragment_key_for(s: &DrawState, prim: Prim) -> FragmentKey {
     let tex2d = |i: usize| k.units[i].target == Some(TexTarget::Tex2D);
     k.dp_direct = s.dp_direct && tex2d(0) && tex2d(1);
     k.fog = s.fog;
+    k.point_smooth = s.point_smooth && is_points(s, prim);
     k.polygon_stipple = s.polygon_stipple && prim == Prim::Triangles && s.raster.polygon_mode[0] == PolygonMode::Fill;
     if let Some((mask, lower)) = s.point_sprite.filter(|_| is_points(s, prim)) {
         // Only units that are on read coordinates.

@@ -311,6 +311,7 @@ pub fn vertex_defines(k: &VertexKey) -> Vec<(String, String)> {
     def("POINTS".into(), k.points as u32);
     def("POINT_LEGACY".into(), k.point_legacy as u32);
     def("POINT_ATTEN".into(), k.point_atten as u32);
+    def("POINT_SMOOTH".into(), k.point_smooth as u32);
     def("LAYERED".into(), k.layered as u32);
     def("PARABOLOID".into(), paraboloid_code(k.paraboloid).1);
     def("FOG".into(), k.fog as u32);
@@ -351,6 +352,7 @@ pub fn fragment_defines(k: &FragmentKey) -> Vec<(String, String)> {
     def("SPRITE_UNITS".into(), k.sprite_units as u32);
     def("SPRITE_LOWER_LEFT".into(), k.sprite_lower_left as u32);
     def("POLYGON_STIPPLE".into(), k.polygon_stipple as u32);
+    def("POINT_SMOOTH".into(), k.point_smooth as u32);
     for (i, u) in k.units.iter().enumerate() {
         d.push((format!("U{i}_CMB_KEY"), cmb_args(&u.combine.unwrap_or_default())));
     }

@@ -16,7 +16,7 @@
 //! Structural (one general variant per value): which units sample which target, legacy
 //! GL_CLAMP per coordinate, flat shading, points, two-sided lighting and the separate
 //! specular colour (they add varyings); the mirror-clamp coordinates per unit; the point
-//! kind (aliased/legacy, distance attenuation); point sprite units and their origin; the
+//! kind (aliased/legacy, distance attenuation); point sprite units and their origin; point smoothing (a varying); the
 //! enabled user clip planes (gl_ClipDistance); polygon stipple on/off.
 //! Not covered (the draw compiles its specialised pipeline synchronously, as without the
 //! general variant): layered cube capture, paraboloid capture, the direct dual-paraboloid
@@ -51,6 +51,7 @@ pub fn uber_structure(key: &ShaderKey) -> Option<ShaderKey> {
         points,
         point_legacy,
         point_atten,
+        point_smooth,
         layered,
         paraboloid,
         fog: _,
@@ -81,6 +82,7 @@ pub fn uber_structure(key: &ShaderKey) -> Option<ShaderKey> {
         sprite_units,
         sprite_lower_left,
         polygon_stipple,
+        point_smooth: fs_point_smooth,
     } = key.fs;
     // The unlit colour sum and the fog coordinate add vertex inputs: not covered for now.
     // NV_fog_distance's non-initial modes: not covered for now.
@@ -123,10 +125,12 @@ pub fn uber_structure(key: &ShaderKey) -> Option<ShaderKey> {
     s.vs.points = points;
     s.vs.point_legacy = point_legacy;
     s.vs.point_atten = point_atten;
+    s.vs.point_smooth = point_smooth;
     s.vs.clip_planes = clip_planes;
     s.fs.sprite_units = sprite_units;
     s.fs.sprite_lower_left = sprite_lower_left;
     s.fs.polygon_stipple = polygon_stipple;
+    s.fs.point_smooth = fs_point_smooth;
     s.fs.flat = fs_flat;
     s.fs.two_side_color = two_side;
     s.fs.separate_specular_color = separate_specular;
