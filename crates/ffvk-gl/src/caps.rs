@@ -4,23 +4,16 @@
 //! compiler point here, and glIsEnabled (`query.rs`) and glPushAttrib (`attrib.rs`) follow
 //! from these three functions.
 //!
-//! Capabilities ffvk does not implement yet keep their flag in [`PendingCaps`] (so
-//! glIsEnabled and the attribute stack behave as GL's) and are reported through the debug
-//! path when enabled. Implementing one = point its arm at the real state and delete its
-//! field there.
+//! Every capability is implemented: its flag lives with the state it governs, or in
+//! [`InertCaps`] when its effect is nothing in ffvk's configuration. A capability added
+//! later without an implementation must be reported through the debug path when enabled
+//! (issue #15's rule: no accepted call is silently ignored).
 
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::enums::{Capability, ClientArray, Coord};
 use crate::state::UNITS;
 use crate::{GLbitfield, GLenum};
-
-/// Flags of capabilities ffvk accepts, stores and reports, but does not act on yet.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct PendingCaps {
-    /// GL_POLYGON_SMOOTH.
-    pub polygon_smooth: bool,
-}
 
 /// Flags of capabilities whose effect is nothing in ffvk's configuration (single-sampled
 /// RGBA framebuffers, no vertex programs, no dithering, which GL leaves optional): stored
@@ -43,34 +36,16 @@ impl Default for InertCaps {
     }
 }
 
-/// The capability flags that have no home in the implemented state (in `Raster`).
+/// The capability flags that have no home in the state they would govern (in `Raster`).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct StoredCaps {
-    /// Not implemented yet (reported when enabled).
-    pub pending: PendingCaps,
     /// Correct as no-ops.
     pub inert: InertCaps,
 }
 
-/// What enabling a capability did.
-enum Effect {
-    /// The state GL specifies changed.
-    Done,
-    /// Only the flag was stored: ffvk does not implement it yet (why, for the report).
-    Pending(&'static str),
-}
-
-fn done(flag: &mut bool, on: bool) -> Effect {
+fn done(flag: &mut bool, on: bool) {
     *flag = on;
-    Effect::Done
 }
-
-fn pending(flag: &mut bool, on: bool, why: &'static str) -> Effect {
-    *flag = on;
-    Effect::Pending(why)
-}
-
-const NO_ANTIALIASING: &str = "no antialiasing";
 
 fn coord(c: Coord) -> usize {
     (c.gl() - gl::S) as usize
@@ -105,21 +80,13 @@ pub(crate) fn set_cap<B: Backend>(ctx: &mut GlContext<B>, cap: GLenum, on: bool)
     if get(ctx, c) == on {
         return;
     }
-    if let Effect::Pending(why) = set(ctx, c, on) {
-        if on {
-            let name = match crate::debug::enum_name(cap) {
-                Some(_) => crate::debug::enum_label(cap),
-                None => format!("{c:?} (0x{cap:04X})"),
-            };
-            ctx.report(format_args!("glEnable({name}) is accepted but not implemented ({why})"));
-        }
-    }
+    set(ctx, c, on);
     ctx.dirty();
 }
 
 /// Writes `cap`'s flag (per-unit capabilities on the active unit). The caller marks the
 /// draw state dirty.
-fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) -> Effect {
+fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) {
     use Capability as C;
     let unit = ctx.textures.active;
     let color = ctx.current.color;
@@ -127,7 +94,6 @@ fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) -> Effect 
     let l = &mut ctx.lighting;
     // Units from MAX_TEXTURE_UNITS on have no flags (`set_cap` refused the call).
     let u = ctx.textures.units.get_mut(unit);
-    let p = &mut r.caps.pending;
     let i = &mut r.caps.inert;
     match cap {
         // Per-fragment operations and rasterization.
@@ -150,7 +116,7 @@ fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) -> Effect 
         C::ColorSum => done(&mut r.color_sum, on),
         C::PointSmooth => done(&mut r.points.smooth, on),
         C::LineSmooth => done(&mut r.lines.smooth, on),
-        C::PolygonSmooth => pending(&mut p.polygon_smooth, on, NO_ANTIALIASING),
+        C::PolygonSmooth => done(&mut r.polygon_smooth, on),
         C::Dither => done(&mut i.dither, on),
         C::Multisample => done(&mut i.multisample, on),
         C::SampleAlphaToCoverage => done(&mut i.sample[0], on),
@@ -179,7 +145,7 @@ fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) -> Effect 
         C::Texture2D | C::TextureCubeMap | C::TextureGen(_) | C::Texture1D | C::Texture3D | C::TextureRectangle => {
             match u.map(|u| unit_flag(u, cap)) {
                 Some(Some(flag)) => done(flag, on),
-                _ => Effect::Done,
+                _ => {}
             }
         }
         // The imaging subset's pixel-path stages (`imaging/`).
@@ -218,7 +184,6 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, cap: Capability) -> bool {
     // Units from MAX_TEXTURE_UNITS on have no flags: all off.
     let u = ctx.textures.units.get(unit);
     let unit_flag = |f: fn(&crate::state::TexUnit) -> bool| u.is_some_and(f);
-    let p = &r.caps.pending;
     let i = &r.caps.inert;
     match cap {
         C::AlphaTest => r.alpha_test,
@@ -240,7 +205,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, cap: Capability) -> bool {
         C::ColorSum => r.color_sum,
         C::PointSmooth => r.points.smooth,
         C::LineSmooth => r.lines.smooth,
-        C::PolygonSmooth => p.polygon_smooth,
+        C::PolygonSmooth => r.polygon_smooth,
         C::Dither => i.dither,
         C::Multisample => i.multisample,
         C::SampleAlphaToCoverage => i.sample[0],
@@ -348,7 +313,7 @@ pub(crate) fn restore<B: Backend>(ctx: &mut GlContext<B>, saved: &SavedCaps) {
     let active = ctx.textures.active;
     for &(cap, unit, on) in saved {
         ctx.textures.active = unit;
-        let _ = set(ctx, cap, on);
+        set(ctx, cap, on);
     }
     ctx.textures.active = active;
 }

@@ -299,6 +299,11 @@ pub struct Raster {
     pub points: crate::points::PointState,
     /// Polygon stipple.
     pub stipple: crate::stipple::StippleState,
+    /// GL_POLYGON_SMOOTH. Polygons are rasterised as llvmpipe (the reference) does with it
+    /// on: a fragment's coverage is 1 where its centre is inside the polygon and there is
+    /// no fragment elsewhere, the single-sample coverage of the aliased rule (GL 2.1 §3.5.6
+    /// leaves the coverage computation to the implementation; docs/PORTING.md).
+    pub polygon_smooth: bool,
     /// GL_TEXTURE_CUBE_MAP_SEAMLESS.
     pub cube_seamless: bool,
     /// glFog* and GL_FOG.
@@ -367,6 +372,7 @@ impl Raster {
             lines: crate::lines::LineState::default(),
             points: crate::points::PointState::default(),
             stipple: crate::stipple::StippleState::default(),
+            polygon_smooth: false,
             cube_seamless: false,
             fog: crate::fog::Fog::default(),
             color_sum: false,

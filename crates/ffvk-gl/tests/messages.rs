@@ -113,19 +113,17 @@ fn incomplete_framebuffer_names_its_status() {
 #[test]
 fn accepted_but_not_implemented_is_reported() {
     let (mut ctx, log) = context();
+    // Every capability is implemented: enabling the former pending ones reports nothing.
     ctx.enable(gl::POLYGON_SMOOTH);
     ctx.enable(gl::POINT_SMOOTH);
     assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    assert!(texts(&log).is_empty(), "{:?}", texts(&log));
+    // The GLSL token without a value ffvk can give is answered and reported.
+    assert_eq!(ctx.get_string(gl::SHADING_LANGUAGE_VERSION).as_deref(), Some(""));
     let got: Vec<_> = log.lock().unwrap().drain(..).collect();
     assert!(got.iter().all(|m| m.kind == DebugType::UndefinedBehavior && m.id == 0), "{got:?}");
     let got: Vec<_> = got.into_iter().map(|m| m.text).collect();
-    assert_eq!(
-        got,
-        [
-            "glEnable(GL_POLYGON_SMOOTH (0x0B41)) is accepted but not implemented (no antialiasing)",
-            "glEnable(GL_POINT_SMOOTH (0x0B10)) is accepted but not implemented (no antialiasing)",
-        ]
-    );
+    assert_eq!(got, ["GL_SHADING_LANGUAGE_VERSION: ffvk implements no GLSL; answered \"\""]);
     // A draw that reads past the client array is skipped, and says so.
     ctx.enable_client_state(gl::VERTEX_ARRAY);
     ctx.vertex_pointer(2, 0, &[0.0; 6]);
@@ -149,8 +147,7 @@ fn print_once_child() {
     }
     ctx.viewport(0, 0, -1, -1);
     for _ in 0..2 {
-        ctx.enable(gl::POLYGON_SMOOTH);
-        ctx.disable(gl::POLYGON_SMOOTH);
+        let _ = ctx.get_string(gl::SHADING_LANGUAGE_VERSION);
     }
 }
 
@@ -174,6 +171,6 @@ fn stderr_prints_each_kind_once() {
     assert!(lines[0].starts_with("ffvk: glEnable/glDisable: GL_INVALID_ENUM: cap 0x1234"), "{}", lines[0]);
     assert!(lines[0].contains("FFVK_MESSAGES=0"), "says how to silence it: {}", lines[0]);
     assert!(lines[1].starts_with("ffvk: glViewport: GL_INVALID_VALUE"), "{}", lines[1]);
-    assert!(lines[2].starts_with("ffvk: glEnable(GL_POLYGON_SMOOTH"), "{}", lines[2]);
+    assert!(lines[2].contains("GL_SHADING_LANGUAGE_VERSION: ffvk implements no GLSL"), "{}", lines[2]);
     assert!(child_stderr(Some("0")).is_empty(), "FFVK_MESSAGES=0 silences the stderr messages");
 }
