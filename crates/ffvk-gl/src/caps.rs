@@ -143,9 +143,8 @@ fn set<B: Backend>(ctx: &mut GlContext<B>, cap: Capability, on: bool) {
         C::Map2(m) => done(&mut r.eval.map2_on[m.index()], on),
         // Texturing, per unit.
         C::Texture2D | C::TextureCubeMap | C::TextureGen(_) | C::Texture1D | C::Texture3D | C::TextureRectangle => {
-            match u.map(|u| unit_flag(u, cap)) {
-                Some(Some(flag)) => done(flag, on),
-                _ => {}
+            if let Some(Some(flag)) = u.map(|u| unit_flag(u, cap)) {
+                done(flag, on);
             }
         }
         // The imaging subset's pixel-path stages (`imaging/`).

@@ -123,7 +123,7 @@ fn accepted_but_not_implemented_is_reported() {
     let got: Vec<_> = log.lock().unwrap().drain(..).collect();
     assert!(got.iter().all(|m| m.kind == DebugType::UndefinedBehavior && m.id == 0), "{got:?}");
     let got: Vec<_> = got.into_iter().map(|m| m.text).collect();
-    assert_eq!(got, ["GL_SHADING_LANGUAGE_VERSION: ffvk implements no GLSL; answered \"\""]);
+    assert_eq!(got, ["glGetString: GL_SHADING_LANGUAGE_VERSION: ffvk implements no GLSL; answered \"\""]);
     // A draw that reads past the client array is skipped, and says so.
     ctx.enable_client_state(gl::VERTEX_ARRAY);
     ctx.vertex_pointer(2, 0, &[0.0; 6]);
