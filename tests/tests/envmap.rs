@@ -803,6 +803,44 @@ fn the_slides_copies_are_elided_into_render_to_face() {
     assert!(within(&c, &Tolerance::DEFAULT), "{c:?}");
 }
 
+/// The slides' scene drawn into a framebuffer object (RGBA8 colour texture, DEPTH_COMPONENT24
+/// renderbuffer; the object stays bound, so the snapshot reads it) — how the benchmark
+/// trace's program draws (crates/ffvk-replay/tests/c/common.h).
+fn dynamic_cube_scene_in_fbo(g: &mut dyn Gl) {
+    let color = g.gen_textures(1)[0];
+    g.bind_texture(gl::TEXTURE_2D, color);
+    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+    g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA8 as i32, W as i32, H as i32, 0, gl::RGBA, gl::UNSIGNED_BYTE, None);
+    g.bind_texture(gl::TEXTURE_2D, 0);
+    let rb = g.gen_renderbuffers(1)[0];
+    g.bind_renderbuffer(gl::RENDERBUFFER, rb);
+    g.renderbuffer_storage(gl::RENDERBUFFER, gl::DEPTH_COMPONENT24, W as i32, H as i32);
+    let fbo = g.gen_framebuffers(1)[0];
+    g.bind_framebuffer(gl::FRAMEBUFFER, fbo);
+    g.framebuffer_texture_2d(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::TEXTURE_2D, color, 0);
+    g.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::DEPTH_ATTACHMENT, gl::RENDERBUFFER, rb);
+    assert_eq!(g.check_framebuffer_status(gl::FRAMEBUFFER), gl::FRAMEBUFFER_COMPLETE);
+    dynamic_cube_scene(g, 64);
+}
+
+#[test]
+fn the_slides_copies_from_a_framebuffer_object_are_elided_too() {
+    let (mut ctx, log) = validated_context(W, H);
+    dynamic_cube_scene_in_fbo(&mut ctx);
+    let img = ffvk::snapshot(&mut ctx, W, H).expect("snapshot");
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    let stats = ctx.backend().stats();
+    teardown(ctx, &log);
+    assert_eq!(stats.elided_copies, 6, "the six copies out of the FBO render straight into the faces: {stats:?}");
+    let reference = render_ref(W, H, &dynamic_cube_scene_in_fbo);
+    let (c, diff) = compare(&img, &reference, &Tolerance::DEFAULT);
+    if !within(&c, &Tolerance::DEFAULT) {
+        let dir = out_dir("dynamic_cube_fbo_elided");
+        let _ = (img.save(dir.join("ffvk.png")), reference.save(dir.join("ref.png")), diff.save(dir.join("diff.png")));
+    }
+    assert!(within(&c, &Tolerance::DEFAULT), "{c:?}");
+}
+
 #[test]
 fn incomplete_framebuffers_give_invalid_framebuffer_operation_like_real_gl() {
     let calls = |g: &mut dyn Gl| -> Vec<u32> {

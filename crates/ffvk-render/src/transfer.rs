@@ -80,11 +80,12 @@ impl Renderer {
         Ok(())
     }
 
-    /// Copy elision: a segment on the default framebuffer whose result is only ever read by
-    /// the CopyTex right after it (copying the region at the origin onto a whole texture
-    /// level), before a full colour+depth clear, is rendered straight into that level and
-    /// the copy dropped — the slides' `glCopyTexImage2D` per cube face becomes render-to-face.
-    /// Returns the index after the elided copy, or None when the pattern does not apply.
+    /// Copy elision: a segment on the default framebuffer or a framebuffer object whose
+    /// result is only ever read by the CopyTex right after it (copying the region at the
+    /// origin onto a whole texture level), before a full colour+depth clear, is rendered
+    /// straight into that level and the copy dropped — the slides' `glCopyTexImage2D` per
+    /// cube face becomes render-to-face. Returns the index after the elided copy, or None
+    /// when the pattern does not apply.
     pub(crate) fn render_into_copy_target(
         &mut self,
         rec: &Recorder,
@@ -93,9 +94,8 @@ impl Renderer {
         end: usize,
         vbase: u64,
     ) -> Result<Option<usize>, RenderError> {
-        if self.current != RenderTarget::Default {
-            return Ok(None);
-        }
+        let original = self.current;
+        let Some((source, has_depth)) = self.elidable_source() else { return Ok(None) };
         // Only allocations of the copy's own texture may sit between the segment and the copy.
         let mut j = end;
         while matches!(cmds.get(j), Some(Cmd::TexAlloc { .. })) {
@@ -139,11 +139,12 @@ impl Renderer {
         let Some(tex) = self.textures.get_mut(id) else { return Ok(None) };
         // A 3D texture's slice is no 2D attachment: its copy stays a copy.
         let mismatch = level >= tex.image.desc().levels || tex.image.level_extent(level) != (w as u32, h as u32);
-        if mismatch || tex.image.is_3d() {
+        // Rendering into the source itself is no copy to elide.
+        if mismatch || tex.image.is_3d() || source == Some(id) {
             return Ok(None);
         }
         let size = (w as u32, h as u32);
-        if self.elide_depth != Some(size) {
+        if has_depth && self.elide_depth != Some(size) {
             let fmt = Some(self.target.depth_format());
             self.textures.alloc_renderbuffer(&self.device, &mut self.frames, ELIDE_DEPTH, size, fmt)?;
             self.elide_depth = Some(size);
@@ -151,15 +152,45 @@ impl Renderer {
         self.current = RenderTarget::Fbo {
             color: Some((id, face, level, size)),
             color_rb: None,
-            depth: Some((ELIDE_DEPTH, size)),
+            depth: has_depth.then_some((ELIDE_DEPTH, size)),
             depth_level: 0,
-            aspects: [true, false],
+            aspects: [has_depth, false],
         };
         let r = self.render_segment(rec, &cmds[start..end], vbase);
-        self.current = RenderTarget::Default;
+        self.current = original;
         r?;
         self.stats.elided_copies += 1;
         Ok(Some(j + 1))
+    }
+
+    /// Whether the current target's rendering can move into a copy's texture level: the id
+    /// of its colour image (None: the window's) and whether it has a depth buffer. A
+    /// framebuffer object qualifies when its colour image has the textures' format and its
+    /// depth buffer, if any, the substitute depth image's (depth tests give the same results).
+    fn elidable_source(&mut self) -> Option<(Option<u64>, bool)> {
+        let (color, depth) = match self.current {
+            RenderTarget::Default => return Some((None, true)),
+            RenderTarget::Fbo { color: Some((id, ..)), color_rb: None, depth, aspects, .. } => {
+                (id, depth.filter(|_| aspects[0]))
+            }
+            RenderTarget::Fbo { color: None, color_rb: Some((id, _)), depth, aspects, .. } => {
+                (id, depth.filter(|_| aspects[0]))
+            }
+            _ => return None,
+        };
+        let format = |t: &mut textures::TextureTable, id| t.get_mut(id).map(|t| t.image.desc().format);
+        if format(&mut self.textures, color)? != textures::TEXTURE_FORMAT {
+            return None;
+        }
+        let has_depth = match depth {
+            Some((d, _)) => format(&mut self.textures, d)? == self.target.depth_format(),
+            None => false,
+        };
+        // A depth buffer in another format (a depth texture's) keeps the copy.
+        if depth.is_some() && !has_depth {
+            return None;
+        }
+        Some((Some(color), has_depth))
     }
 
     /// The colour image reads come from: (image, level, layer) of the current target.
