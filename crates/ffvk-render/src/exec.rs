@@ -202,6 +202,13 @@ impl Renderer {
                 skip = 1;
             }
         }
+        // The copy elision's depth image keeps no stencil values: clearing its stencil with
+        // the depth makes the clear a plain fill (a depth-only clear of a combined image
+        // preserves the stencil bits of every pixel, a read-modify-write in lavapipe).
+        let scratch_depth = matches!(self.current, RenderTarget::Fbo { depth: Some((ELIDE_DEPTH, _)), .. });
+        if scratch_depth && matches!(load_d, Load::Clear(_)) {
+            load_s = Load::Clear(0);
+        }
         let depth_att = depth_view.filter(|_| aspects[0]).map(|v| (v, load_d));
         let stencil_att = depth_view.filter(|_| aspects[1]).map(|v| (v, load_s));
         // An active occlusion query counts this rendering in a slot of its own (queries.rs).

@@ -154,7 +154,9 @@ impl Renderer {
             color_rb: None,
             depth: has_depth.then_some((ELIDE_DEPTH, size)),
             depth_level: 0,
-            aspects: [has_depth, false],
+            // The stencil aspect is attached only to be cleared with the depth (see
+            // `render_segment_with`): no draw here uses it (`inside`) and nothing reads it.
+            aspects: [has_depth, has_depth],
         };
         let r = self.render_segment(rec, &cmds[start..end], vbase);
         self.current = original;
