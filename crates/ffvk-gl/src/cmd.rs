@@ -502,14 +502,40 @@ pub struct ListGeometry {
     pub id: u64,
     /// The vertices, as the primitive assembly emitted them.
     pub vertices: Vec<Vertex>,
+    /// The same draw indexed: each distinct vertex once ([`ListGeometry::unique`]) and
+    /// `indices[i]` its place for `vertices[i]`. Strips and quads share most vertices
+    /// between triangles (a quad strip's assembly emits each about three times), so a
+    /// device that shades each index once (lavapipe's vertex cache) does a third of the
+    /// vertex work and reads a third of the 192-byte vertices.
+    pub indices: Vec<u32>,
+    /// The distinct vertices, in order of first use.
+    pub unique: Vec<Vertex>,
 }
 
 impl ListGeometry {
     /// Geometry with a fresh id.
     pub fn new(vertices: Vec<Vertex>) -> Self {
         static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
-        Self { id: NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed), vertices }
+        let (unique, indices) = dedupe(&vertices);
+        Self { id: NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed), vertices, indices, unique }
     }
+}
+
+/// Distinct vertices (equal bytes: the shaders then see the same inputs, so the indexed
+/// draw renders the same pixels) and the index of each input vertex among them.
+fn dedupe(vertices: &[Vertex]) -> (Vec<Vertex>, Vec<u32>) {
+    let mut seen: std::collections::HashMap<&[u8], u32> = std::collections::HashMap::with_capacity(vertices.len());
+    let mut unique = Vec::new();
+    let indices = vertices
+        .iter()
+        .map(|v| {
+            *seen.entry(bytemuck::bytes_of(v)).or_insert_with(|| {
+                unique.push(*v);
+                (unique.len() - 1) as u32
+            })
+        })
+        .collect();
+    (unique, indices)
 }
 
 impl Cmd {
@@ -590,7 +616,22 @@ impl CommandList {
 mod tests {
     use std::mem::{offset_of, size_of};
 
-    use super::Vertex;
+    use super::{ListGeometry, Vertex};
+
+    /// The indexed form draws the same vertices: indices into the distinct vertices give
+    /// back the assembled list, each distinct vertex is stored once.
+    #[test]
+    fn list_geometry_indices_rebuild_the_vertices() {
+        let v =
+            |x: f32, c: f32| Vertex { position: [x, 0.0, 0.0, 1.0], color: [c, 0.0, 0.0, 1.0], ..Default::default() };
+        // A quad strip's two quads as triangles: four of six vertices repeat.
+        let verts = vec![v(0.0, 1.0), v(1.0, 1.0), v(3.0, 1.0), v(2.0, 1.0), v(0.0, 1.0), v(3.0, 1.0), v(0.0, 0.5)];
+        let g = ListGeometry::new(verts.clone());
+        assert_eq!(g.unique.len(), 5);
+        assert_eq!(g.indices.len(), verts.len());
+        let rebuilt: Vec<Vertex> = g.indices.iter().map(|&i| g.unique[i as usize]).collect();
+        assert_eq!(rebuilt, verts);
+    }
 
     /// The renderer binds attributes at these offsets (taken with `offset_of!`); the shader
     /// reads position and colour as vec4, the normal as vec3: tightly packed, no padding.

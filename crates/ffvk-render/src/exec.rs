@@ -256,7 +256,7 @@ impl Renderer {
                     if !self.bind_draw(rec, &mut cur, bound, *prim, state) {
                         return Ok(());
                     }
-                    let (buffer, uploaded) = match self.list_buffers.locate(&self.device, geometry) {
+                    let (buffer, index_offset, uploaded) = match self.list_buffers.locate(&self.device, geometry) {
                         Ok(b) => b,
                         Err(e) => {
                             // Out of memory for this geometry: only this draw is lost.
@@ -267,10 +267,11 @@ impl Renderer {
                     };
                     self.stats.list_vertex_bytes += uploaded;
                     rec.bind_vertex_buffer(buffer, 0);
+                    rec.bind_index_buffer_u32(buffer, index_offset);
                     // The next ring draw binds the ring again.
                     vertex_bound = false;
                     if Self::visible(state) {
-                        rec.draw(geometry.vertices.len() as u32, 0, if state.layered { 6 } else { 1 });
+                        rec.draw_indexed(geometry.indices.len() as u32, 0, if state.layered { 6 } else { 1 });
                         self.stats.vk_draws += 1;
                     }
                     i += 1;

@@ -4,6 +4,8 @@
 //! The copy lives while the list holds the geometry: after glDeleteLists (or a list
 //! recompiled, or its context gone) the next recording finds the `Weak` dead and retires
 //! the buffer through the frame ring (freed once the work that read it has completed).
+//! The buffer holds the indexed form ([`ListGeometry::unique`] then its 32-bit
+//! [`ListGeometry::indices`]): drawn indexed, each shared vertex is shaded once.
 //! Host-visible memory: on lavapipe device-local is the same memory; a GPU would gain
 //! from a staged copy into device-local memory (not done).
 
@@ -29,20 +31,25 @@ pub(crate) struct ListBuffers {
 }
 
 impl ListBuffers {
-    /// The buffer holding `g`'s vertices (uploaded now if it is new) and the bytes uploaded.
-    pub(crate) fn locate(&mut self, device: &Arc<Device>, g: &Arc<ListGeometry>) -> VkResult<(&Buffer, u64)> {
+    /// The buffer holding `g`'s distinct vertices at offset 0 and its indices at the
+    /// returned offset (uploaded now if it is new), and the bytes uploaded.
+    pub(crate) fn locate(&mut self, device: &Arc<Device>, g: &Arc<ListGeometry>) -> VkResult<(&Buffer, u64, u64)> {
+        let index_offset = std::mem::size_of_val(g.unique.as_slice()) as u64;
         match self.entries.entry(g.id) {
-            Entry::Occupied(e) => Ok((&e.into_mut().buffer, 0)),
+            Entry::Occupied(e) => Ok((&e.into_mut().buffer, index_offset, 0)),
             Entry::Vacant(slot) => {
-                let bytes: &[u8] = bytemuck::cast_slice(&g.vertices);
-                let size = (bytes.len() as u64).max(std::mem::size_of::<Vertex>() as u64);
-                let usage = vk::BufferUsageFlags::VERTEX_BUFFER;
+                let vertices: &[u8] = bytemuck::cast_slice(&g.unique);
+                let indices: &[u8] = bytemuck::cast_slice(&g.indices);
+                let bytes = vertices.len() + indices.len();
+                let size = (bytes as u64).max(std::mem::size_of::<Vertex>() as u64);
+                let usage = vk::BufferUsageFlags::VERTEX_BUFFER | vk::BufferUsageFlags::INDEX_BUFFER;
                 let mut buffer = Buffer::new(device, "display-list vertices", size, usage, true)?;
                 if let Some(m) = buffer.mapped() {
-                    m[..bytes.len()].copy_from_slice(bytes);
+                    m[..vertices.len()].copy_from_slice(vertices);
+                    m[vertices.len()..bytes].copy_from_slice(indices);
                 }
                 let e = slot.insert(Resident { geometry: Arc::downgrade(g), buffer });
-                Ok((&e.buffer, bytes.len() as u64))
+                Ok((&e.buffer, index_offset, bytes as u64))
             }
         }
     }

@@ -496,6 +496,18 @@ impl Recorder {
         unsafe { self.d().cmd_bind_vertex_buffers(self.raw, 0, &[buffer.raw()], &[offset]) };
     }
 
+    /// Binds 32-bit indices at `offset` of `buffer` for [`Recorder::draw_indexed`].
+    pub fn bind_index_buffer_u32(&self, buffer: &Buffer, offset: u64) {
+        // SAFETY: recording; live buffer with INDEX_BUFFER usage, offset a multiple of 4.
+        unsafe { self.d().cmd_bind_index_buffer(self.raw, buffer.raw(), offset, vk::IndexType::UINT32) };
+    }
+
+    /// Indexed draw of `indices` indices from the bound index buffer, starting at `first`.
+    pub fn draw_indexed(&self, indices: u32, first: u32, instances: u32) {
+        // SAFETY: recording inside a rendering with a bound pipeline, vertex and index buffer.
+        unsafe { self.d().cmd_draw_indexed(self.raw, indices, instances, first, 0, 0) };
+    }
+
     /// Non-indexed draw.
     pub fn draw(&self, vertices: u32, first: u32, instances: u32) {
         // SAFETY: recording inside a rendering with a bound pipeline.
