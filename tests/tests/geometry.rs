@@ -474,6 +474,86 @@ fn cull_faces_with_both_windings() {
     judge("cull_faces", W, H, Tolerance::DEFAULT, &scene(false), &scene(true));
 }
 
+/// Consecutive draws of one frame alternating glFrontFace, glCullFace and GL_CULL_FACE, as
+/// glknots does: front face and cull mode are dynamic state in ffvk (one pipeline for both
+/// windings), so each draw must see its own values, not the previous draw's. The last row
+/// draws with two-sided lighting and culling off, the winding alternating per quad: the
+/// colour is `gl_FrontFacing`'s (front red, back blue), which follows the dynamic front face.
+/// A line loop between the triangles checks that lines are never culled.
+fn alternating_facing_scene(flip: bool) -> impl Fn(&mut dyn Gl) {
+    move |g: &mut dyn Gl| {
+        clear(g);
+        identity(g);
+        let ff = |g: &mut dyn Gl, f: GLenum| g.front_face(if flip { gl::CCW + gl::CW - f } else { f });
+        let culls = [gl::BACK, gl::FRONT, 0, gl::BACK, gl::FRONT_AND_BACK, gl::FRONT, gl::BACK, 0];
+        for (i, &cull) in culls.iter().enumerate() {
+            cell_viewport(g, i, 4, 3, W, H);
+            ff(g, if i % 2 == 0 { gl::CCW } else { gl::CW });
+            if cull == 0 {
+                g.disable(gl::CULL_FACE);
+            } else {
+                g.enable(gl::CULL_FACE);
+                g.cull_face(cull);
+            }
+            // Left: counter-clockwise; right: clockwise.
+            prim(g, gl::TRIANGLES, &[[-0.9, -0.8], [-0.1, -0.8], [-0.5, 0.8]], 0);
+            prim(g, gl::LINE_LOOP, &[[-0.95, -0.95], [0.95, -0.95], [0.95, 0.95]], 5);
+            prim(g, gl::TRIANGLES, &[[0.1, -0.8], [0.5, 0.8], [0.9, -0.8]], 3);
+        }
+        g.disable(gl::CULL_FACE);
+        g.enable(gl::LIGHTING);
+        g.enable(gl::LIGHT0);
+        g.light_model_i(gl::LIGHT_MODEL_TWO_SIDE, 1);
+        g.light_model_fv(gl::LIGHT_MODEL_AMBIENT, &[1.0, 1.0, 1.0, 1.0]);
+        g.material_fv(gl::FRONT, gl::AMBIENT, &[0.7, 0.1, 0.1, 1.0]);
+        g.material_fv(gl::BACK, gl::AMBIENT, &[0.1, 0.2, 0.8, 1.0]);
+        g.material_fv(gl::FRONT_AND_BACK, gl::DIFFUSE, &[0.3, 0.3, 0.3, 1.0]);
+        for i in 0..4 {
+            cell_viewport(g, 8 + i, 4, 3, W, H);
+            ff(g, if i % 2 == 0 { gl::CW } else { gl::CCW });
+            g.normal3f(0.0, 0.0, 1.0);
+            g.begin(gl::TRIANGLES);
+            g.vertex2f(-0.8, -0.7);
+            g.vertex2f(0.8, -0.7);
+            g.vertex2f(0.0, 0.7);
+            g.end();
+        }
+        g.disable(gl::LIGHTING);
+    }
+}
+
+#[test]
+fn cull_and_front_face_alternate_between_draws() {
+    // `flip`: every glFrontFace reversed (the control).
+    let (scene, control) = (alternating_facing_scene(false), alternating_facing_scene(true));
+    judge("cull_front_face_alternating", W, H, Tolerance::DEFAULT, &scene, &control);
+}
+
+/// glFrontFace and glCullFace are dynamic state: alternating them between draws (and
+/// between frames) creates no pipeline after the first frame has made the two it needs
+/// (triangles and lines).
+#[test]
+fn alternating_windings_share_one_pipeline() {
+    let (mut ctx, log) = validated_context(W, H);
+    let frame = |g: &mut ffvk::Context| {
+        alternating_facing_scene(false)(g);
+        g.finish();
+    };
+    frame(&mut ctx);
+    let before = ctx.backend().stats();
+    for _ in 0..3 {
+        frame(&mut ctx);
+        alternating_facing_scene(true)(&mut ctx);
+        ctx.finish();
+    }
+    let after = ctx.backend().stats();
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    teardown(ctx, &log);
+    assert_eq!(after.pipelines, before.pipelines, "windings and cull modes compile no pipelines");
+    // One frame: unlit triangles, lines and lit triangles (no pipeline per winding).
+    assert!(before.pipelines <= 3, "{} pipelines for one frame", before.pipelines);
+}
+
 #[test]
 fn viewports_depth_range_and_scissor() {
     // `plain`: the control, with the default depth range throughout and no scissor test.

@@ -127,8 +127,6 @@ impl Gpu {
         let desc = GraphicsDesc {
             topology: vk::PrimitiveTopology::TRIANGLE_LIST,
             polygon_mode: vk::PolygonMode::FILL,
-            cull: vk::CullModeFlags::NONE,
-            front_face: vk::FrontFace::COUNTER_CLOCKWISE,
             depth_test: false,
             depth_write: false,
             depth_compare: vk::CompareOp::ALWAYS,
@@ -255,6 +253,9 @@ impl Gpu {
         rec.set_viewport(0.0, 0.0, SIDE as f32, SIDE as f32, 0.0, 1.0);
         rec.set_scissor(area);
         rec.bind_pipeline(&self.pipeline);
+        // Cull mode and front face are dynamic state of every ffvk pipeline.
+        rec.set_cull_mode(vk::CullModeFlags::NONE);
+        rec.set_front_face(vk::FrontFace::COUNTER_CLOCKWISE);
         rec.bind_vertex_buffer(&self.ubo, 0);
         rec.push_descriptors(
             &self.layout,

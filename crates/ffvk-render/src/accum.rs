@@ -134,6 +134,8 @@ impl Renderer {
         rec.set_stencil([[0; 3]; 2]);
         rec.set_line_width(1.0);
         rec.set_line_stipple(1, 0xFFFF);
+        rec.set_cull_mode(vk::CullModeFlags::NONE);
+        rec.set_front_face(vk::FrontFace::COUNTER_CLOCKWISE);
         if let Some(view) = src_view {
             rec.push_descriptors(&self.layout, &[DescriptorWrite::Texture { binding: 1, view, sampler }]);
         }
@@ -229,8 +231,6 @@ impl Renderer {
         let desc = GraphicsDesc {
             topology: vk::PrimitiveTopology::TRIANGLE_LIST,
             polygon_mode: vk::PolygonMode::FILL,
-            cull: vk::CullModeFlags::NONE,
-            front_face: vk::FrontFace::COUNTER_CLOCKWISE,
             depth_test: false,
             depth_write: false,
             depth_compare: vk::CompareOp::ALWAYS,

@@ -13,7 +13,7 @@ use ffvk_gl::texture::TexTarget;
 use ffvk_shadergen::MAX_UNITS;
 use ffvk_vk::{vk, DescriptorWrite, Load, Range, Recorder, Sampler, Usage, ViewKey};
 
-use crate::keys::{shader_key, PipelineKey};
+use crate::keys::{baked_raster, shader_key, Facing, PipelineKey};
 use crate::{conv, RenderError, Renderer};
 
 /// Backend id of the depth image copy elision renders with (never a GL object's id).
@@ -28,6 +28,8 @@ pub(crate) struct Bound {
     pipeline: PipelineKey,
     /// `pipeline` is a general-variant key (`Renderer::uber_pipelines`).
     uber: bool,
+    /// Cull mode and front face (dynamic state, out of `pipeline`).
+    facing: Facing,
     uniform_offset: u64,
     /// Offset of the fragment stage's block (`DrawUniforms` from `FRAGMENT_UNIFORMS_OFFSET`).
     fragment_offset: u64,
@@ -40,6 +42,10 @@ struct DrawCursor {
     bi: usize,
     pipeline: Option<(PipelineKey, bool)>,
     state: *const DrawState,
+    /// Cull mode and front face set in this rendering (None: not yet), so that each is set
+    /// only where it changes.
+    cull: Option<vk::CullModeFlags>,
+    front: Option<vk::FrontFace>,
     full: vk::Rect2D,
     fb: (u32, u32),
 }
@@ -211,7 +217,7 @@ impl Renderer {
         self.stats.renderings += 1;
 
         let slot = self.frames.slot();
-        let mut cur = DrawCursor { bi: 0, pipeline: None, state: std::ptr::null(), full, fb };
+        let mut cur = DrawCursor { bi: 0, pipeline: None, state: std::ptr::null(), cull: None, front: None, full, fb };
         let mut vertex_bound = false;
         let mut i = skip;
         while i < cmds.len() {
@@ -310,6 +316,15 @@ impl Renderer {
             rec.bind_pipeline(p);
             cur.pipeline = Some((b.pipeline, b.uber));
         }
+        // Per draw, not per state: one state draws triangles (culled) and lines (never).
+        if cur.cull != Some(b.facing.cull) {
+            rec.set_cull_mode(b.facing.cull);
+            cur.cull = Some(b.facing.cull);
+        }
+        if cur.front != Some(b.facing.front) {
+            rec.set_front_face(b.facing.front);
+            cur.front = Some(b.facing.front);
+        }
         if cur.state != ptr {
             let (full, fb) = (cur.full, cur.fb);
             let [vx, vy, vw, vh] = state.viewport;
@@ -360,6 +375,8 @@ impl Renderer {
         if !self.device.caps().logic_op {
             raster.logic_op = None;
         }
+        let facing = Facing::of(&raster, prim);
+        let raster = baked_raster(raster);
         let key = PipelineKey { shader: shader_key(state, prim), raster, prim, depth, stencil };
         let (pipeline, uber) = self.pipeline_for(key)?;
         let slot = self.frames.slot();
@@ -389,7 +406,7 @@ impl Renderer {
                 }
             }
         }
-        Ok(Bound { state, pipeline, uber, uniform_offset, fragment_offset, textures: tex })
+        Ok(Bound { state, pipeline, uber, facing, uniform_offset, fragment_offset, textures: tex })
     }
 
     fn bind_texture(

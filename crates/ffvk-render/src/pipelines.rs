@@ -288,8 +288,6 @@ impl Renderer {
         GraphicsDesc {
             topology: conv::topology(key.prim),
             polygon_mode: if key.prim == Prim::Triangles { conv::polygon_mode(r) } else { vk::PolygonMode::FILL },
-            cull: if key.prim == Prim::Triangles { conv::cull(r.cull) } else { vk::CullModeFlags::NONE },
-            front_face: conv::front_face(r.front_face),
             // GL: without a depth buffer the test always passes; with the test off, depth is
             // not written either.
             depth_test: r.depth_test && key.depth,

@@ -439,6 +439,19 @@ impl Recorder {
         unsafe { (lr.fp().cmd_set_line_stipple_ext)(self.raw, factor.clamp(1, 256), pattern) };
     }
 
+    /// Sets the cull mode (dynamic state of every ffvk pipeline; core in Vulkan 1.3).
+    pub fn set_cull_mode(&self, cull: vk::CullModeFlags) {
+        // SAFETY: recording; cull mode is dynamic state of every ffvk pipeline.
+        unsafe { self.d().cmd_set_cull_mode(self.raw, cull) };
+    }
+
+    /// Sets the front face *in Vulkan framebuffer terms* (dynamic state of every ffvk
+    /// pipeline; core in Vulkan 1.3). It also decides `gl_FrontFacing` in fragment shaders.
+    pub fn set_front_face(&self, front: vk::FrontFace) {
+        // SAFETY: recording; front face is dynamic state of every ffvk pipeline.
+        unsafe { self.d().cmd_set_front_face(self.raw, front) };
+    }
+
     /// Binds a graphics pipeline.
     pub fn bind_pipeline(&self, p: &Pipeline) {
         // SAFETY: recording; live pipeline.

@@ -190,10 +190,6 @@ pub struct GraphicsDesc {
     pub topology: vk::PrimitiveTopology,
     /// Polygon mode.
     pub polygon_mode: vk::PolygonMode,
-    /// Cull mode.
-    pub cull: vk::CullModeFlags,
-    /// Front face *in Vulkan framebuffer terms*.
-    pub front_face: vk::FrontFace,
     /// Depth test enabled.
     pub depth_test: bool,
     /// Depth writes.
@@ -313,11 +309,8 @@ impl Pipeline {
         }
         let mut provoking = vk::PipelineRasterizationProvokingVertexStateCreateInfoEXT::default()
             .provoking_vertex_mode(vk::ProvokingVertexModeEXT::LAST_VERTEX);
-        let mut raster = vk::PipelineRasterizationStateCreateInfo::default()
-            .polygon_mode(desc.polygon_mode)
-            .cull_mode(desc.cull)
-            .front_face(desc.front_face)
-            .line_width(1.0);
+        let mut raster =
+            vk::PipelineRasterizationStateCreateInfo::default().polygon_mode(desc.polygon_mode).line_width(1.0);
         if let Some([constant, slope]) = desc.depth_bias {
             raster = raster
                 .depth_bias_enable(true)
@@ -371,15 +364,20 @@ impl Pipeline {
         if let Some(op) = desc.logic_op {
             blend = blend.logic_op_enable(true).logic_op(op);
         }
-        // Line width, stipple and the stencil masks/reference are dynamic so that GL's
-        // glLineWidth/glLineStipple/glStencilMask do not create pipelines; every pipeline has
-        // the same dynamic set, so values set once stay valid across pipeline binds.
+        // Line width, stipple, the stencil masks/reference, cull mode and front face are
+        // dynamic so that GL's glLineWidth/glLineStipple/glStencilMask/glCullFace/glFrontFace
+        // do not create pipelines (a program alternating windings between draws would
+        // otherwise alternate pipelines); every pipeline has the same dynamic set, so values
+        // set once stay valid across pipeline binds. Cull mode and front face are core in
+        // Vulkan 1.3, which ffvk requires.
         let mut dynamic = vec![
             vk::DynamicState::VIEWPORT,
             vk::DynamicState::SCISSOR,
             vk::DynamicState::STENCIL_COMPARE_MASK,
             vk::DynamicState::STENCIL_WRITE_MASK,
             vk::DynamicState::STENCIL_REFERENCE,
+            vk::DynamicState::CULL_MODE,
+            vk::DynamicState::FRONT_FACE,
         ];
         if caps.wide_lines {
             dynamic.push(vk::DynamicState::LINE_WIDTH);
