@@ -3,26 +3,110 @@
 //! padding), so a footprint fits exactly where each of its row runs lies
 //! inside a usable run of its row.  A search intersects the x offsets every
 //! run allows; a placement cuts its padded footprint out of the rows.
+//! Crowded rows are skipped through a max tree of each row's longest usable
+//! run ([`RowMax`]), so a search does not step through every full row below
+//! the free space.
+
+use std::collections::HashMap;
+
+use crate::core_rect::{core, Core};
+use crate::rowmax::RowMax;
+use crate::stacks::{tiles, Stacks, Tile};
 
 /// Usable runs per row (closed column ranges); rows past the end are
 /// entirely usable.
 pub struct FreeRuns {
     n: i64,
     rows: Vec<Vec<(i64, i64)>>,
-    /// Longest usable run per row: a cheap reject before intersecting.
-    longest: Vec<i64>,
+    /// Longest usable run per row: a cheap reject before intersecting, and
+    /// the skip to the next row that can hold a footprint row.
+    longest: RowMax,
+    /// Usable texels of stacked rows: the vertical part of the cheap reject
+    /// (None: not kept, see [`FreeRuns::with_stacks`]).
+    stacks: Option<Stacks>,
     cand: Vec<(i64, i64)>,
     next: Vec<(i64, i64)>,
+    /// Per core-block class (width, height): no block of it lies over
+    /// usable texels with its bottom below this row (see [`crate::core_rect`]).
+    floors: HashMap<(i64, i64), i64>,
+    /// A block's rows, reused by the floor searches.
+    block: Vec<Vec<(i64, i64)>>,
+    /// Work done by the searches so far (see [`FreeRuns::work`]).
+    work: Work,
+}
+
+/// What the searches of one [`FreeRuns`] examined: the measure of their cost
+/// that does not depend on the machine.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Work {
+    /// Candidate positions (chart origin rows) examined: every origin row at
+    /// which a search stopped, by the cheap filter or by the exact test.
+    pub positions: u64,
+    /// Footprint rows intersected with atlas rows by the exact test.
+    pub rows: u64,
 }
 
 impl FreeRuns {
-    /// An empty atlas `n` texels wide.
+    /// An empty atlas `n` texels wide, searched with the per-row filter only.
     pub fn new(n: usize) -> Self {
-        FreeRuns { n: n as i64, rows: Vec::new(), longest: Vec::new(), cand: Vec::new(), next: Vec::new() }
+        FreeRuns {
+            n: n as i64,
+            rows: Vec::new(),
+            longest: RowMax::new(n as i64),
+            stacks: None,
+            cand: Vec::new(),
+            next: Vec::new(),
+            floors: HashMap::new(),
+            block: Vec::new(),
+            work: Work::default(),
+        }
     }
 
-    fn longest(&self, y: usize) -> i64 {
-        self.longest.get(y).copied().unwrap_or(self.n)
+    /// An empty atlas `n` texels wide that also keeps stacked rows and core
+    /// block floors (the same first fits, found examining fewer origins).
+    /// Their upkeep costs more than it saves below about a thousand charts
+    /// (measured: +28 % instructions on regr01's 356 charts, −42 % on
+    /// parts_1000's 2,418), so the packer asks for them from
+    /// [`MANY_CHARTS`] up.
+    pub fn with_stacks(n: usize) -> Self {
+        FreeRuns { stacks: Some(Stacks::new(n as i64)), ..FreeRuns::new(n) }
+    }
+
+    /// The work of every search so far.
+    pub fn work(&self) -> Work {
+        self.work
+    }
+
+    /// The lowest origin row ≥ `y` at which each of the first `FILTER` rows
+    /// of `order` lies over an atlas row whose longest usable run is at
+    /// least that footprint row's widest run (a necessary condition of a
+    /// fit).  Each test that fails jumps to the next atlas row that passes
+    /// it (max tree, O(log rows)) instead of stepping one row.
+    fn skip(&self, order: &[(usize, i64)], tiles: &[Tile], mut y: i64) -> i64 {
+        loop {
+            let mut moved = false;
+            if let Some(stacks) = &self.stacks {
+                for t in tiles {
+                    if stacks.longest(t, y as usize) < t.need {
+                        y = stacks.next(t, y as usize) as i64;
+                        moved = true;
+                    }
+                }
+            }
+            for &(r, need) in order.iter().take(FILTER) {
+                let ay = y as usize + r;
+                if self.longest.get(ay) >= need {
+                    continue;
+                }
+                // need ≤ n: rows past the placed ones always qualify.
+                let next = self.longest.next_at_least(ay, need).unwrap_or(ay);
+                y = next as i64 - r as i64;
+                moved = true;
+            }
+            if !moved {
+                return y;
+            }
+        }
     }
 
     /// Lowest, then leftmost, origin where footprint `rows` (w wide;
@@ -33,17 +117,64 @@ impl FreeRuns {
         if w > self.n {
             return None;
         }
-        let mut y = 0i64;
+        let mut y = 0;
+        if self.stacks.is_none() {
+            return self.search(rows, order, &[], w, bound, y).ok();
+        }
+        if let Some(c) = core(rows) {
+            // The footprint's origin y puts its block's bottom at y + r0, so
+            // it fits below `bound` only if the block does below
+            // `bound − h + r0 + b`.
+            let floor = self.block_floor(c, bound - h + c.r0 + c.b)?;
+            y = (floor - c.r0).max(0);
+        }
+        let tiles = tiles(rows);
+        self.search(rows, order, &tiles, w, bound, y).ok()
+    }
+
+    /// The lowest row ≥ the class's last floor at which block `c` fits with
+    /// its top below `bound` (None when it does not); the class's floor
+    /// becomes that row, or the first row left unsearched.
+    fn block_floor(&mut self, c: Core, bound: i64) -> Option<i64> {
+        let from = self.floors.get(&(c.a, c.b)).copied().unwrap_or(0);
+        let mut block = std::mem::take(&mut self.block);
+        block.clear();
+        block.resize(c.b as usize, vec![(0, c.a - 1)]);
+        let order = spread(c.b as usize, c.a);
+        let tiles = tiles(&block);
+        let found = self.search(&block, &order, &tiles, c.a, bound, from);
+        self.block = block;
+        let floor = match found {
+            Ok((_, y)) | Err(y) => y,
+        };
+        self.floors.insert((c.a, c.b), floor);
+        found.ok().map(|(_, y)| y)
+    }
+
+    /// First fit of footprint `rows` from origin row `y` on: Ok(origin), or
+    /// Err(the first origin row left untested: none below it fits).
+    fn search(
+        &mut self,
+        rows: &[Vec<(i64, i64)>],
+        order: &[(usize, i64)],
+        tiles: &[Tile],
+        w: i64,
+        bound: i64,
+        mut y: i64,
+    ) -> Result<(i64, i64), i64> {
+        let h = rows.len() as i64;
         // The atlas rows that rejected recent offsets: they usually reject
         // the next offsets too, through the shape rows now over them.
         let mut blockers: [Option<i64>; 2] = [None; 2];
-        while y + h < bound {
+        loop {
             // Cheap reject on the most demanding rows only (the exact test
-            // below covers the rest).
-            if order.iter().take(4).any(|&(r, need)| self.longest(y as usize + r) < need) {
-                y += 1;
-                continue;
+            // below covers the rest): the same origins as testing every row,
+            // without visiting the rejected ones.
+            y = self.skip(order, tiles, y);
+            if y + h >= bound {
+                return Err(y);
             }
+            self.work.positions += 1;
             self.cand.clear();
             self.cand.push((0, self.n - w));
             let hot = blockers.map(|b| b.filter(|&b| b >= y && b < y + h).map(|b| (b - y) as usize));
@@ -57,17 +188,17 @@ impl FreeRuns {
                     }
                 }
             }
-            if alive {
-                return self.cand.first().map(|&(x, _)| (x, y));
+            if let Some(&(x, _)) = self.cand.first().filter(|_| alive) {
+                return Ok((x, y));
             }
             y += 1;
         }
-        None
     }
 
     /// Keeps the candidate offsets at which `runs` (one footprint row) lie
     /// inside usable runs of atlas row `ay`; false once none is left.
     fn narrow(&mut self, ay: usize, runs: &[(i64, i64)]) -> bool {
+        self.work.rows += 1;
         let full = [(0, self.n - 1)];
         let usable = self.rows.get(ay).map_or(&full[..], |v| v.as_slice());
         for &(c0, c1) in runs {
@@ -115,24 +246,60 @@ impl FreeRuns {
         let top = (y + rows.len() as i64 + pad) as usize;
         while self.rows.len() < top {
             self.rows.push(vec![(0, self.n - 1)]);
-            self.longest.push(self.n);
         }
         for (fy, runs) in rows.iter().enumerate() {
             for &(a, b) in runs {
                 let (ca, cb) = (x + a - pad, x + b + pad);
                 for ay in (y + fy as i64 - pad).max(0)..=y + fy as i64 + pad {
-                    cut(&mut self.rows[ay as usize], ca, cb);
+                    cut_run(&mut self.rows[ay as usize], ca, cb);
                 }
             }
         }
+        if let Some(stacks) = &mut self.stacks {
+            stacks.update(&self.rows, (y - pad).max(0) as usize, top);
+        }
         for ay in (y - pad).max(0) as usize..top {
-            self.longest[ay] = self.rows[ay].iter().map(|(a, b)| b - a + 1).max().unwrap_or(0);
+            let longest = self.rows[ay].iter().map(|(a, b)| b - a + 1).max().unwrap_or(0);
+            if longest != self.longest.get(ay) {
+                self.longest.set(ay, longest);
+            }
         }
     }
 }
 
+/// Chart count from which the packer keeps stacked rows
+/// ([`FreeRuns::with_stacks`]).
+pub const MANY_CHARTS: usize = 1000;
+
+/// Rows 0 .. h of a block `need` wide in test order: bottom, top, then the
+/// midpoints of ever finer halvings (as [`crate::shape::Shape::row_order`]).
+fn spread(h: usize, need: i64) -> Vec<(usize, i64)> {
+    let mut seen = vec![false; h];
+    let mut order = Vec::with_capacity(h);
+    let mut push = |r: usize| {
+        if r < h && !seen[r] {
+            seen[r] = true;
+            order.push((r, need));
+        }
+    };
+    push(0);
+    push(h.saturating_sub(1));
+    let mut step = h.next_power_of_two();
+    while step > 1 {
+        (step / 2..h).step_by(step).for_each(&mut push);
+        step /= 2;
+    }
+    (0..h).for_each(push);
+    order
+}
+
+/// Footprint rows (the widest first, then spread over the footprint) whose
+/// widest run each search checks against the atlas rows' longest runs before
+/// the exact test.
+const FILTER: usize = 4;
+
 /// Removes [ca, cb] from a sorted list of disjoint closed runs.
-fn cut(runs: &mut Vec<(i64, i64)>, ca: i64, cb: i64) {
+pub(crate) fn cut_run(runs: &mut Vec<(i64, i64)>, ca: i64, cb: i64) {
     let first = runs.partition_point(|r| r.1 < ca);
     let mut last = first;
     while last < runs.len() && runs[last].0 <= cb {
@@ -162,11 +329,11 @@ mod tests {
     #[test]
     fn cut_splits_and_trims() {
         let mut r = vec![(0, 9), (20, 29)];
-        cut(&mut r, 5, 22);
+        cut_run(&mut r, 5, 22);
         assert_eq!(r, vec![(0, 4), (23, 29)]);
-        cut(&mut r, 1, 2);
+        cut_run(&mut r, 1, 2);
         assert_eq!(r, vec![(0, 0), (3, 4), (23, 29)]);
-        cut(&mut r, -5, 100);
+        cut_run(&mut r, -5, 100);
         assert!(r.is_empty());
     }
 
@@ -182,5 +349,95 @@ mod tests {
         f.place(&square, 6, 0, 2);
         f.place(&square, 12, 0, 2);
         assert_eq!(f.find(&square, &order, 4, i64::MAX), Some((0, 6)));
+    }
+
+    /// Footprint rows of a small chart: a rectangle or a right triangle
+    /// (either orientation), 2–21 texels per side.
+    fn small_chart(x: &mut u64) -> Vec<Vec<(i64, i64)>> {
+        let mut next = || {
+            *x = x.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            *x >> 33
+        };
+        let (w, h, kind) = (2 + next() as i64 % 20, 2 + next() as usize % 20, next() % 3);
+        (0..h)
+            .map(|r| {
+                let cut = (w * r as i64) / h as i64;
+                match kind {
+                    0 => vec![(0, w - 1)],
+                    1 => vec![(0, (w - 1 - cut).max(0))],
+                    _ => vec![(cut.min(w - 1), w - 1)],
+                }
+            })
+            .collect()
+    }
+
+    fn order_of(rows: &[Vec<(i64, i64)>]) -> Vec<(usize, i64)> {
+        let widest = |r: usize| rows[r].iter().map(|(a, b)| b - a + 1).max().unwrap_or(0);
+        spread(rows.len(), 0).into_iter().map(|(r, _)| (r, widest(r))).collect()
+    }
+
+    /// Lowest, then leftmost fit on a texel bitmap (padding 0), by brute force.
+    fn brute_fit(used: &[Vec<bool>], n: i64, rows: &[Vec<(i64, i64)>], w: i64) -> (i64, i64) {
+        let free = |x: i64, y: usize| used.get(y).is_none_or(|r| !r[x as usize]);
+        for y in 0.. {
+            for x in 0..=n - w {
+                if rows
+                    .iter()
+                    .enumerate()
+                    .all(|(r, runs)| runs.iter().all(|&(a, b)| (a..=b).all(|c| free(x + c, y + r))))
+                {
+                    return (x, y as i64);
+                }
+            }
+        }
+        unreachable!()
+    }
+
+    #[test]
+    fn first_fit_equals_brute_force() {
+        let n = 96;
+        let mut f = FreeRuns::with_stacks(n as usize);
+        let mut used: Vec<Vec<bool>> = Vec::new();
+        let mut x = 99u64;
+        for _ in 0..150 {
+            let rows = small_chart(&mut x);
+            let w = rows.iter().flatten().map(|r| r.1 + 1).max().unwrap();
+            let want = brute_fit(&used, n, &rows, w);
+            assert_eq!(f.find(&rows, &order_of(&rows), w, i64::MAX), Some(want));
+            f.place(&rows, want.0, want.1, 0);
+            for (r, runs) in rows.iter().enumerate() {
+                let y = want.1 as usize + r;
+                while used.len() <= y {
+                    used.push(vec![false; n as usize]);
+                }
+                for &(a, b) in runs {
+                    (a..=b).for_each(|c| used[y][(want.0 + c) as usize] = true);
+                }
+            }
+        }
+    }
+
+    /// The many-chart case (as parts_1000): 2,000 small charts, most of them
+    /// fitted into holes of a crowded atlas.  Work, not time: the number of
+    /// candidate origins the searches examined exactly (83,063 today, 42 per
+    /// chart), against the 642,076 origin rows below the charts' places that
+    /// the search before the stacked-row skip stepped through one by one.
+    #[test]
+    fn many_small_charts_pack_within_a_work_bound() {
+        let n = 512;
+        let mut f = FreeRuns::with_stacks(n);
+        let mut x = 1u64;
+        let mut charts: Vec<Vec<Vec<(i64, i64)>>> = (0..2000).map(|_| small_chart(&mut x)).collect();
+        // Largest first, as the packer orders them.
+        charts.sort_by_key(|c| std::cmp::Reverse(c.iter().flatten().map(|r| r.1 - r.0 + 1).sum::<i64>()));
+        let mut below = 0u64;
+        for rows in &charts {
+            let w = rows.iter().flatten().map(|r| r.1 + 1).max().unwrap();
+            let (px, py) = f.find(&rows, &order_of(rows), w, i64::MAX).unwrap();
+            f.place(rows, px, py, 1);
+            below += py as u64 + 1;
+        }
+        let work = f.work();
+        assert!(work.positions < 120_000 && below > 5 * work.positions, "{work:?} (linear scan: {below} origins)");
     }
 }

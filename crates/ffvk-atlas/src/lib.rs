@@ -15,6 +15,7 @@
 
 pub mod arap;
 pub mod charts;
+pub mod core_rect;
 pub mod cut;
 pub mod error;
 pub mod freeruns;
@@ -29,8 +30,10 @@ pub mod pack;
 pub mod param;
 pub mod raster;
 pub mod report;
+pub mod rowmax;
 pub mod shape;
 pub mod solver;
+pub mod stacks;
 pub mod strips;
 pub mod topo;
 pub mod vec3;

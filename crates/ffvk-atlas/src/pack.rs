@@ -7,7 +7,7 @@
 //! search on the height used, first at half resolution.
 
 use crate::error::{AtlasError, Result};
-use crate::freeruns::FreeRuns;
+use crate::freeruns::{FreeRuns, MANY_CHARTS};
 use crate::hull::min_rect;
 use crate::shape::Shape;
 
@@ -428,7 +428,7 @@ impl Job<'_> {
     fn attempt(&self, n: usize, pad: usize, probe: Probe) -> Attempt {
         let Probe { s, k, flat: landscape } = probe;
         let (charts, angles, scale) = (self.charts, &self.angles, self.scale);
-        let mut free = FreeRuns::new(n);
+        let mut free = if charts.len() >= MANY_CHARTS { FreeRuns::with_stacks(n) } else { FreeRuns::new(n) };
         let mut out = vec![Vec::new(); charts.len()];
         let mut used = 0;
         // With many charts (> 64) the smaller half (packed last, mostly into

@@ -1,0 +1,180 @@
+//! Stacked rows: for 2, 4, 8 and 16 consecutive atlas rows, the texels usable
+//! in all of them and the longest run of those.  Per-row longest runs alone
+//! let a first-fit search stop at every origin where each footprint row has
+//! *some* hole wide enough — in a crowded atlas most of them, holes that do
+//! not line up vertically, so the exact test ran hundreds of times per
+//! chart.  A block of 2^k footprint rows needs a run usable in all 2^k atlas
+//! rows under it; checking that (and skipping to the next origin where it
+//! holds, through a max tree per level) is exact and rejects most of them.
+
+use crate::core_rect::intersect;
+use crate::rowmax::RowMax;
+
+/// Stacks of 2^1 ..= 2^LEVELS rows.
+pub const LEVELS: usize = 4;
+
+/// A block of footprint rows `r .. r + 2^k` (k = `level`) that needs a run of
+/// `need` texels usable in every atlas row under it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Tile {
+    /// k: the block has 2^k rows.
+    pub level: usize,
+    /// First footprint row.
+    pub r: usize,
+    /// Longest run of texels the footprint covers in all the block's rows.
+    pub need: i64,
+}
+
+/// The stacked rows of an atlas `n` wide (rows past the set ones are free).
+pub struct Stacks {
+    n: i64,
+    /// `runs[k − 1][ay]`: the texels usable in rows ay .. ay + 2^k.
+    runs: Vec<Vec<Vec<(i64, i64)>>>,
+    /// Longest run of `runs[k − 1][ay]`.
+    longest: Vec<RowMax>,
+    scratch: Vec<(i64, i64)>,
+}
+
+impl Stacks {
+    /// An empty atlas `n` texels wide.
+    pub fn new(n: i64) -> Self {
+        Stacks {
+            n,
+            runs: vec![Vec::new(); LEVELS],
+            longest: (0..LEVELS).map(|_| RowMax::new(n)).collect(),
+            scratch: Vec::new(),
+        }
+    }
+
+    /// The longest run usable in all atlas rows under `t` at origin row `y`.
+    pub fn longest(&self, t: &Tile, y: usize) -> i64 {
+        self.longest[t.level - 1].get(y + t.r)
+    }
+
+    /// The first origin row ≥ `y` at which tile `t` can lie over usable
+    /// texels.
+    pub fn next(&self, t: &Tile, y: usize) -> usize {
+        // need ≤ n: the free rows past the set ones always qualify.
+        let ay = y + t.r;
+        self.longest[t.level - 1].next_at_least(ay, t.need).unwrap_or(ay) - t.r
+    }
+
+    /// Recomputes the stacks over atlas rows `lo .. top` of `rows` (those a
+    /// placement changed; `rows` is at least `top` long).
+    pub fn update(&mut self, rows: &[Vec<(i64, i64)>], lo: usize, top: usize) {
+        let full = vec![(0, self.n - 1)];
+        // Entries of the level below that changed: [clo, chi).
+        let (mut clo, mut chi) = (lo, top);
+        for k in 1..=LEVELS {
+            let half = 1usize << (k - 1);
+            let (below, this) = self.runs.split_at_mut(k - 1);
+            let prev: &[Vec<(i64, i64)>] = if k == 1 { rows } else { &below[k - 2] };
+            let cur = &mut this[0];
+            if cur.len() < top {
+                cur.resize(top, full.clone());
+            }
+            // Entry ay stacks entries ay and ay + half of the level below.
+            let (start, end) = (clo.saturating_sub(half), chi.min(cur.len()));
+            let (mut nlo, mut nhi) = (usize::MAX, 0);
+            for ay in start..end {
+                let p = prev.get(ay).unwrap_or(&full);
+                let q = prev.get(ay + half).unwrap_or(&full);
+                intersect(p, q, &mut self.scratch);
+                if self.scratch == cur[ay] {
+                    continue;
+                }
+                std::mem::swap(&mut self.scratch, &mut cur[ay]);
+                (nlo, nhi) = (nlo.min(ay), ay + 1);
+                let longest = cur[ay].iter().map(|&(a, b)| b - a + 1).max().unwrap_or(0);
+                if longest != self.longest[k - 1].get(ay) {
+                    self.longest[k - 1].set(ay, longest);
+                }
+            }
+            if nhi == 0 {
+                return;
+            }
+            (clo, chi) = (nlo, nhi);
+        }
+    }
+}
+
+/// The tiles of footprint `rows`: blocks of the largest 2^k ≤ its height
+/// (k ≤ [`LEVELS`]) covering it, bottom to top (the last one flush with the
+/// top row); none for a one-row footprint.
+pub fn tiles(rows: &[Vec<(i64, i64)>]) -> Vec<Tile> {
+    let h = rows.len();
+    let level = (1..=LEVELS).take_while(|&k| 1 << k <= h).last().unwrap_or(0);
+    if level == 0 {
+        return Vec::new();
+    }
+    let size = 1usize << level;
+    let (mut cur, mut next) = (Vec::new(), Vec::new());
+    let mut need = |r: usize| {
+        cur.clear();
+        cur.extend_from_slice(&rows[r]);
+        for row in &rows[r + 1..r + size] {
+            intersect(&cur, row, &mut next);
+            std::mem::swap(&mut cur, &mut next);
+        }
+        cur.iter().map(|&(a, b)| b - a + 1).max().unwrap_or(0)
+    };
+    let mut starts: Vec<usize> = (0..=h - size).step_by(size).collect();
+    if (h - size) % size != 0 {
+        starts.push(h - size);
+    }
+    starts.into_iter().map(|r| Tile { level, r, need: need(r) }).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The longest run usable in all of `rows[y .. y + len]` (free past the end).
+    fn brute(rows: &[Vec<(i64, i64)>], n: i64, y: usize, len: usize) -> i64 {
+        let free = |x: i64, r: usize| rows.get(r).is_none_or(|v| v.iter().any(|&(a, b)| a <= x && x <= b));
+        let (mut best, mut run) = (0, 0);
+        for x in 0..n {
+            run = if (y..y + len).all(|r| free(x, r)) { run + 1 } else { 0 };
+            best = best.max(run);
+        }
+        best
+    }
+
+    #[test]
+    fn stacks_match_a_brute_force_intersection() {
+        let n = 40;
+        let mut rows: Vec<Vec<(i64, i64)>> = Vec::new();
+        let mut s = Stacks::new(n);
+        let mut x = 7u64;
+        for step in 0..60 {
+            x = x.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            let (ay, a) = ((x >> 40) as usize % 50, (x >> 20) as i64 % n);
+            let b = (a + (x >> 10) as i64 % 6).min(n - 1);
+            while rows.len() <= ay + 1 {
+                rows.push(vec![(0, n - 1)]);
+            }
+            for r in ay..=ay + 1 {
+                crate::freeruns::cut_run(&mut rows[r], a, b);
+            }
+            s.update(&rows, ay, ay + 2);
+            if step % 10 == 9 {
+                for k in 1..=LEVELS {
+                    for y in 0..rows.len() + 3 {
+                        let t = Tile { level: k, r: 0, need: 1 };
+                        assert_eq!(s.longest(&t, y), brute(&rows, n, y, 1 << k), "level {k} row {y}");
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn tiles_cover_the_footprint() {
+        // 11 rows: tiles of 8 at rows 0 and 3; a triangle's block of 8 rows.
+        let tri: Vec<Vec<(i64, i64)>> = (0..11).map(|r| vec![(0, 10 - r)]).collect();
+        let t = tiles(&tri);
+        assert_eq!(t, vec![Tile { level: 3, r: 0, need: 4 }, Tile { level: 3, r: 3, need: 1 }]);
+        assert!(tiles(&[vec![(0, 3)]]).is_empty());
+        assert_eq!(tiles(&vec![vec![(2, 5)]; 64]).len(), 64 >> LEVELS);
+    }
+}
