@@ -44,9 +44,9 @@ pub fn core(rows: &[Vec<(i64, i64)>]) -> Option<Core> {
     for r0 in (0..h).step_by(stride) {
         cur.clear();
         cur.extend_from_slice(&rows[r0]);
-        for r1 in r0..h {
+        for (r1, row) in rows.iter().enumerate().skip(r0) {
             if r1 > r0 {
-                intersect(&cur, &rows[r1], &mut next);
+                intersect(&cur, row, &mut next);
                 std::mem::swap(&mut cur, &mut next);
             }
             let Some(len) = cur.iter().map(|&(x0, x1)| x1 - x0 + 1).max() else {

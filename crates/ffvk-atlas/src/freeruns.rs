@@ -433,7 +433,7 @@ mod tests {
         let mut below = 0u64;
         for rows in &charts {
             let w = rows.iter().flatten().map(|r| r.1 + 1).max().unwrap();
-            let (px, py) = f.find(&rows, &order_of(rows), w, i64::MAX).unwrap();
+            let (px, py) = f.find(rows, &order_of(rows), w, i64::MAX).unwrap();
             f.place(rows, px, py, 1);
             below += py as u64 + 1;
         }

@@ -76,16 +76,16 @@ impl Stacks {
             // Entry ay stacks entries ay and ay + half of the level below.
             let (start, end) = (clo.saturating_sub(half), chi.min(cur.len()));
             let (mut nlo, mut nhi) = (usize::MAX, 0);
-            for ay in start..end {
+            for (ay, slot) in cur.iter_mut().enumerate().take(end).skip(start) {
                 let p = prev.get(ay).unwrap_or(&full);
                 let q = prev.get(ay + half).unwrap_or(&full);
                 intersect(p, q, &mut self.scratch);
-                if self.scratch == cur[ay] {
+                if self.scratch == *slot {
                     continue;
                 }
-                std::mem::swap(&mut self.scratch, &mut cur[ay]);
+                std::mem::swap(&mut self.scratch, slot);
                 (nlo, nhi) = (nlo.min(ay), ay + 1);
-                let longest = cur[ay].iter().map(|&(a, b)| b - a + 1).max().unwrap_or(0);
+                let longest = slot.iter().map(|&(a, b)| b - a + 1).max().unwrap_or(0);
                 if longest != self.longest[k - 1].get(ay) {
                     self.longest[k - 1].set(ay, longest);
                 }
@@ -119,7 +119,7 @@ pub fn tiles(rows: &[Vec<(i64, i64)>]) -> Vec<Tile> {
         cur.iter().map(|&(a, b)| b - a + 1).max().unwrap_or(0)
     };
     let mut starts: Vec<usize> = (0..=h - size).step_by(size).collect();
-    if (h - size) % size != 0 {
+    if !(h - size).is_multiple_of(size) {
         starts.push(h - size);
     }
     starts.into_iter().map(|r| Tile { level, r, need: need(r) }).collect()
@@ -153,8 +153,8 @@ mod tests {
             while rows.len() <= ay + 1 {
                 rows.push(vec![(0, n - 1)]);
             }
-            for r in ay..=ay + 1 {
-                crate::freeruns::cut_run(&mut rows[r], a, b);
+            for row in &mut rows[ay..=ay + 1] {
+                crate::freeruns::cut_run(row, a, b);
             }
             s.update(&rows, ay, ay + 2);
             if step % 10 == 9 {
