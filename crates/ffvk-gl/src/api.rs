@@ -617,6 +617,14 @@ pub trait Gl {
     /// glReadPixels into a new vector (rows bottom-first, as GL), honouring PACK_ALIGNMENT.
     #[allow(clippy::too_many_arguments)]
     fn read_pixels(&mut self, x: i32, y: i32, w: i32, h: i32, format: GLenum, ty: GLenum) -> Vec<u8>;
+    /// glReadPixels with a PIXEL_PACK_BUFFER bound (GL 2.1 §4.3.2): `offset` is GL's
+    /// pointer argument, an offset into the buffer, where the pixels are written (the bytes
+    /// the pack layout skips keep their values). Errors as GL's, and INVALID_OPERATION when
+    /// the image does not fit the buffer from `offset`, `offset` is not a multiple of the
+    /// type's size, or the buffer is mapped. Without a pack buffer bound the pointer would
+    /// be client memory: this is then [`Gl::read_pixels`] with its result dropped.
+    #[allow(clippy::too_many_arguments)] // glReadPixels' own parameters
+    fn read_pixels_to_pack_buffer(&mut self, x: i32, y: i32, w: i32, h: i32, format: GLenum, ty: GLenum, offset: usize);
     /// glRasterPos3f.
     fn raster_pos3f(&mut self, x: f32, y: f32, z: f32);
     /// glWindowPos2i.

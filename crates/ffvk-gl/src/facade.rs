@@ -962,6 +962,19 @@ impl<B: Backend> Gl for GlContext<B> {
         crate::texcopy::read_pixels(self, [x, y, w, h], format, ty)
     }
 
+    fn read_pixels_to_pack_buffer(
+        &mut self,
+        x: i32,
+        y: i32,
+        w: i32,
+        h: i32,
+        format: GLenum,
+        ty: GLenum,
+        offset: usize,
+    ) {
+        crate::packbuf::read_pixels(self, [x, y, w, h], format, ty, offset)
+    }
+
     fn raster_pos3f(&mut self, x: f32, y: f32, z: f32) {
         crate::drawpix::raster_pos(self, Vec4::new(x, y, z, 1.0))
     }

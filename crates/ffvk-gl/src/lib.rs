@@ -93,6 +93,7 @@ pub mod imaging;
 mod index;
 mod maprange;
 pub mod pack;
+mod packbuf;
 mod provoking;
 mod rasterpos;
 mod residency;

@@ -196,20 +196,27 @@ fn put_stencil(dst: &mut [u8], ty: GLenum, s: u32) {
     }
 }
 
-/// glReadPixels of DEPTH_COMPONENT, STENCIL_INDEX or DEPTH_STENCIL, after the Begin/End,
-/// size and framebuffer checks of `texcopy::read_pixels`.
-pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], format: GLenum, ty: GLenum) -> Vec<u8> {
+/// glReadPixels' format/type and buffer checks for DEPTH_COMPONENT, STENCIL_INDEX or
+/// DEPTH_STENCIL, after the Begin/End, size and framebuffer checks of
+/// `texcopy::read_checks`; false when one failed (recorded).
+pub(crate) fn read_checks<B: Backend>(ctx: &mut GlContext<B>, format: GLenum, ty: GLenum) -> bool {
     if let Err(e) = check(format, ty) {
         ctx.set_error_why(e, format_args!("{}", crate::texcalls::format_type_reason(format, ty)));
-        return Vec::new();
+        return false;
     }
     if !ctx.read_has_buffers_for(format) {
         ctx.set_error_why(
             gl::INVALID_OPERATION,
             format_args!("the read framebuffer has no buffer for {}", crate::debug::enum_label(format)),
         );
-        return Vec::new();
+        return false;
     }
+    true
+}
+
+/// glReadPixels of DEPTH_COMPONENT, STENCIL_INDEX or DEPTH_STENCIL, after
+/// `texcopy::read_checks` passed.
+pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], format: GLenum, ty: GLenum) -> Vec<u8> {
     let [_, _, w, h] = rect;
     let (wu, hu) = (w as usize, h as usize);
     let store = ctx.textures.pack;

@@ -190,30 +190,49 @@ pub(crate) fn copy_tex_sub_image_2d<B: Backend>(
 
 /// glReadPixels.
 pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], format: GLenum, ty: GLenum) -> Vec<u8> {
-    if ctx.in_begin() {
+    if !read_checks(ctx, rect, format, ty) {
         return Vec::new();
+    }
+    read_checked(ctx, rect, format, ty)
+}
+
+/// glReadPixels' checks before it reads, in Mesa's order: Begin/End, the size, the read
+/// framebuffer, then the format and type and the buffer they need; false when one failed
+/// (recorded).
+pub(crate) fn read_checks<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], format: GLenum, ty: GLenum) -> bool {
+    if ctx.in_begin() {
+        return false;
     }
     let [_, _, w, h] = rect;
     if w < 0 || h < 0 {
         ctx.set_error(gl::INVALID_VALUE);
-        return Vec::new();
+        return false;
     }
     // Mesa checks the read framebuffer before the format and type.
     if !ctx.read_framebuffer_complete() {
-        return Vec::new();
+        return false;
     }
     // Depth, stencil and packed depth-stencil reads (`readdepth.rs`).
     if crate::readdepth::takes(format, ty) {
-        return crate::readdepth::read_pixels(ctx, rect, format, ty);
+        return crate::readdepth::read_checks(ctx, format, ty);
     }
     if let Err(e) = crate::texcalls::check_format_type(format, ty) {
         ctx.set_error(e);
-        return Vec::new();
+        return false;
     }
     if !ctx.reads_color() {
         ctx.set_error(gl::INVALID_OPERATION);
-        return Vec::new();
+        return false;
     }
+    true
+}
+
+/// glReadPixels after [`read_checks`] passed: the packed client image.
+pub(crate) fn read_checked<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], format: GLenum, ty: GLenum) -> Vec<u8> {
+    if crate::readdepth::takes(format, ty) {
+        return crate::readdepth::read_pixels(ctx, rect, format, ty);
+    }
+    let [_, _, w, h] = rect;
     let (wu, hu) = (w as usize, h as usize);
     // The result is the caller's buffer GL would write into: sized by the program, so
     // bounded and fallible (OUT_OF_MEMORY, no effect) like every such allocation.

@@ -847,6 +847,12 @@ pub trait TypedGl: Gl {
         self.read_pixels(x, y, w, h, format.gl(), ty.gl())
     }
 
+    /// glReadPixels of `rect` into the bound PIXEL_PACK_BUFFER at `offset`.
+    fn read_pixels_to_pack_buffer_as(&mut self, rect: [i32; 4], format: PixelFormat, ty: PixelType, offset: usize) {
+        let [x, y, w, h] = rect;
+        self.read_pixels_to_pack_buffer(x, y, w, h, format.gl(), ty.gl(), offset)
+    }
+
     /// glDrawPixels at the raster position. INVALID_OPERATION remains for a short `pixels`.
     fn draw_pixels_as(&mut self, width: u32, height: u32, format: PixelFormat, ty: PixelType, pixels: &[u8]) {
         self.draw_pixels(size_param(width), size_param(height), format.gl(), ty.gl(), pixels);

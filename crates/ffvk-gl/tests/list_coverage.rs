@@ -388,6 +388,7 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("generate_mipmap", Immediate, textured, |g| { g.generate_mipmap(gl::TEXTURE_2D); String::new() }),
     ("glu_build_2d_mipmaps", Compiled, none, |g| { g.glu_build_2d_mipmaps(gl::TEXTURE_2D, gl::RGBA as i32, 2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
     ("read_pixels", ImmediateUnseen, none, |g| format!("{:?}", g.read_pixels(0, 0, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE))),
+    ("read_pixels_to_pack_buffer", ImmediateUnseen, none, |g| { g.read_pixels_to_pack_buffer(0, 0, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE, 0); String::new() }),
     ("raster_pos3f", Compiled, none, |g| { g.raster_pos3f(0.5, 0.5, 0.0); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
     ("window_pos2i", Compiled, none, |g| { g.window_pos2i(3, 4); g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),
     ("draw_pixels", Compiled, none, |g| { g.draw_pixels(2, 2, gl::RGBA, gl::UNSIGNED_BYTE, &PIXELS); String::new() }),

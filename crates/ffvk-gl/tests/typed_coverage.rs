@@ -141,6 +141,7 @@ const TYPED: &[(&str, &[&str])] = &[
     ("generate_mipmap", &["generate_mipmaps"]),
     ("glu_build_2d_mipmaps", &["glu_build_mipmaps"]),
     ("read_pixels", &["read_pixels_as"]),
+    ("read_pixels_to_pack_buffer", &["read_pixels_to_pack_buffer_as"]),
     ("draw_pixels", &["draw_pixels_as"]),
     ("bind_framebuffer", &["bind_fbo"]),
     ("framebuffer_texture_2d", &["framebuffer_texture"]),

@@ -1236,6 +1236,18 @@ impl Gl for RefGl {
     fn read_pixels(&mut self, x: i32, y: i32, w: i32, h: i32, format: GLenum, ty: GLenum) -> Vec<u8> {
         self.read_pixels_impl(x, y, w, h, format, ty)
     }
+    fn read_pixels_to_pack_buffer(
+        &mut self,
+        x: i32,
+        y: i32,
+        w: i32,
+        h: i32,
+        format: GLenum,
+        ty: GLenum,
+        offset: usize,
+    ) {
+        self.read_pixels_to_pack_buffer_impl(x, y, w, h, format, ty, offset)
+    }
     fn raster_pos3f(&mut self, x: f32, y: f32, z: f32) {
         call!(self.RasterPos3f(x, y, z))
     }

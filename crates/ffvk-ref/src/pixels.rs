@@ -28,6 +28,34 @@ impl RefGl {
         out
     }
 
+    /// glReadPixels with `offset` as its pointer while a PIXEL_PACK_BUFFER is bound (GL
+    /// writes the buffer); without one, a read into a buffer of our own, dropped.
+    #[allow(clippy::too_many_arguments)] // glReadPixels' own parameters
+    pub(crate) fn read_pixels_to_pack_buffer_impl(
+        &mut self,
+        x: i32,
+        y: i32,
+        w: i32,
+        h: i32,
+        format: u32,
+        ty: u32,
+        offset: usize,
+    ) {
+        const PIXEL_PACK_BUFFER_BINDING: u32 = 0x88ED;
+        let mut bound = 0i32;
+        let g = self.current();
+        // SAFETY: context current; one integer is written.
+        unsafe { g.GetIntegerv(PIXEL_PACK_BUFFER_BINDING, &mut bound) };
+        if bound == 0 {
+            let _ = self.read_pixels_impl(x, y, w, h, format, ty);
+            return;
+        }
+        let g = self.current();
+        // SAFETY: context current; with a pack buffer bound the pointer is an offset into
+        // it, which GL checks against the buffer's size (no client memory is written).
+        unsafe { g.ReadPixels(x, y, w, h, format, ty, offset as *mut c_void) };
+    }
+
     /// GL_PIXEL_MAP_x_SIZE of `map` (0 for a name that is not a map), read without
     /// touching the error state GL's own call will set.
     pub(crate) fn pixel_map_size(&mut self, map: u32) -> usize {

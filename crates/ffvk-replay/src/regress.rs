@@ -196,7 +196,8 @@ fn snapshots_keep_the_programs_error_state() {
 }
 
 /// Pixel buffer objects: glPolygonStipple's pointer is an offset into the bound unpack
-/// buffer; glReadPixels writes into the bound pack buffer at its offset.
+/// buffer; glReadPixels writes into the bound pack buffer at its offset, and one that
+/// does not fit is GL's INVALID_OPERATION.
 #[test]
 fn pixel_buffer_objects_feed_image_calls() {
     let mut r = Replay::new();
@@ -219,4 +220,12 @@ fn pixel_buffer_objects_feed_image_calls() {
     let got = r.g.get_buffer_sub_data(gl::PIXEL_PACK_BUFFER, 0, 12);
     assert_eq!(got.len(), 12);
     assert_eq!(&got[..4], &mask[..4], "bytes before the offset are kept");
+    // NullBackend reads zeros: the pixels at the offset replaced the buffer's bytes.
+    assert_eq!(&got[4..12], &[0; 8], "the pixels at the offset");
+    // An image that does not fit the buffer from its offset: GL's INVALID_OPERATION, the
+    // store unchanged (ARB_pixel_buffer_object; glBufferSubData would say INVALID_VALUE).
+    let read = vec![i(0), i(0), i(2), i(1), u(gl::RGBA), u(gl::UNSIGNED_BYTE), Value::Pointer(252)];
+    assert_eq!(r.run("glReadPixels", read), Outcome::Done);
+    assert_eq!(r.error(), gl::INVALID_OPERATION);
+    assert_eq!(r.g.get_buffer_sub_data(gl::PIXEL_PACK_BUFFER, 248, 8), &mask[248..256]);
 }

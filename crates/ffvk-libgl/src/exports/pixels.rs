@@ -10,16 +10,16 @@ use crate::{ffi, Ctx};
 
 #[allow(clippy::too_many_arguments)] // glReadPixels' own parameters
 fn read_pixels(c: &mut Ctx, x: i32, y: i32, w: i32, h: i32, format: u32, ty: u32, out: *mut c_void) {
+    if c.arrays.pack_buffer != 0 {
+        // `out` is an offset into the bound PIXEL_PACK_BUFFER (GL 2.1 §4.3.2), which
+        // ffvk-gl checks and writes.
+        return c.gl.read_pixels_to_pack_buffer(x, y, w, h, format, ty, out as usize);
+    }
     let data = c.gl.read_pixels(x, y, w, h, format, ty);
     let room = match (usize::try_from(w), usize::try_from(h)) {
         (Ok(w), Ok(h)) => image_size(&c.pack, w, h, format, ty).unwrap_or(0),
         _ => 0,
     };
-    if c.arrays.pack_buffer != 0 {
-        // `out` is an offset into the bound PIXEL_PACK_BUFFER (GL 2.1 §4.3.2).
-        let n = data.len().min(room);
-        return c.gl.buffer_sub_data(gl::PIXEL_PACK_BUFFER, out as isize, &data[..n]);
-    }
     if out.is_null() && !data.is_empty() {
         return c.record(gl::INVALID_VALUE);
     }

@@ -114,6 +114,15 @@ int main(int argc, char **argv) {
     glRasterPos2i(116, 110);
     glDrawPixels(8, 8, GL_RGBA, GL_UNSIGNED_BYTE, (const void *)0);
     glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+    check_gl("pack buffer");
+    /* The same read 4 bytes further in no longer fits: INVALID_OPERATION. */
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, pb[1]);
+    glReadPixels(4, 4, 8, 8, GL_RGBA, GL_UNSIGNED_BYTE, (void *)4);
+    if (glGetError() != GL_INVALID_OPERATION) {
+        fprintf(stderr, "vbo: glReadPixels past the pack buffer's end is not GL_INVALID_OPERATION\n");
+        return 1;
+    }
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
     glDeleteBuffers(2, pb);
     check_gl("draw");
     write_ppm(argv[1], 128, 128);

@@ -3,7 +3,7 @@
 //! buffer; the bytes from the offset to the buffer's end are read from ffvk's copy of the
 //! buffer and handed to the call as client memory, as the libGL export does. While
 //! GL_PIXEL_PACK_BUFFER is bound, glReadPixels writes its result into that buffer at the
-//! offset.
+//! offset (`Gl::read_pixels_to_pack_buffer`).
 
 use ffvk_gl::{consts as gl, GLenum, Gl};
 
@@ -36,7 +36,8 @@ pub fn unpack_bytes(a: &Args, i: usize, g: &mut dyn Gl) -> Result<Option<Vec<u8>
     Ok(Some(g.get_buffer_sub_data(gl::PIXEL_UNPACK_BUFFER, off as isize, n as isize)))
 }
 
-/// glReadPixels into the bound pack buffer at the offset of argument 6: true when done.
+/// glReadPixels into the bound pack buffer at the offset of argument 6 (ffvk-gl checks
+/// the buffer's size and writes it, as GL): true when done.
 pub fn read_into_pack_buffer(
     a: &Args,
     g: &mut dyn Gl,
@@ -45,14 +46,7 @@ pub fn read_into_pack_buffer(
     ty: GLenum,
 ) -> Result<bool> {
     let (x, y, w, h) = rect;
-    // The result's layout is the whole rectangle's; a huge one goes the client path.
-    if i64::from(w.max(0)) * i64::from(h.max(0)) > 1 << 24 {
-        return Ok(false);
-    }
     let Some(off) = offset(a, 6, g, gl::PIXEL_PACK_BUFFER_BINDING)? else { return Ok(false) };
-    let bytes = g.read_pixels(x, y, w, h, format, ty);
-    if !bytes.is_empty() {
-        g.buffer_sub_data(gl::PIXEL_PACK_BUFFER, off as isize, &bytes);
-    }
+    g.read_pixels_to_pack_buffer(x, y, w, h, format, ty, off);
     Ok(true)
 }
