@@ -38,8 +38,8 @@ pub(crate) fn read_pixels<B: Backend>(
     let Some(px_bits) = pixel_bits(format, ty) else { return };
     let end = end_offset(&store, wu, h as usize, px_bits).and_then(|n| n.checked_add(offset));
     let size = ctx.buffers.data(pbo).map_or(0, <[u8]>::len);
-    let aligned = ty == gl::BITMAP || offset % datum_size(ty) == 0;
-    if !aligned || !end.is_some_and(|e| e <= size) || size == 0 {
+    let aligned = ty == gl::BITMAP || offset.is_multiple_of(datum_size(ty));
+    if !aligned || end.is_none_or(|e| e > size) || size == 0 {
         return ctx.set_error_why(
             gl::INVALID_OPERATION,
             format_args!("glReadPixels: the image does not fit the pixel pack buffer at offset {offset}"),
