@@ -1,13 +1,14 @@
-//! Fixed-function vertex processing on the CPU, for selection and feedback: the same
-//! formulas as `glsl/ff.vert` (eye and clip position, GL 2.1 §2.14.1 lighting, unit 0's
-//! texgen and texture matrix), evaluated per vertex of a diverted primitive.
+//! Fixed-function vertex processing on the CPU, for selection and feedback and for
+//! glRasterPos: the same formulas as `glsl/ff.vert` (eye and clip position, GL 2.1 §2.14.1
+//! lighting, texgen and the texture matrices), evaluated per vertex of a diverted primitive
+//! (unit 0's coordinates) or for the raster position (every unit's, `raster_values`).
 
 use glam::{Mat3, Mat4, Vec3, Vec4};
 
 use crate::cmd::Vertex;
 use crate::context::{Backend, GlContext};
 use crate::enums::{ColorMaterialMode, Face, TexGenMode};
-use crate::state::{Lighting, Material, TexUnit};
+use crate::state::{Lighting, Material, TexUnit, UNITS};
 
 /// A vertex after the vertex stage: what clipping and the feedback tokens need.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -71,13 +72,7 @@ impl<'a> VertexStage<'a> {
     /// One vertex through the stage.
     pub(crate) fn run(&self, v: &Vertex) -> CpuVertex {
         let pos = Vec4::from_array(v.position);
-        let eye = self.mv * pos;
-        let mut n = self.normal * Vec3::from_array(v.normal);
-        if self.normalize {
-            n = n.normalize_or_zero();
-        } else if let Some(f) = self.rescale {
-            n *= f;
-        }
+        let (eye, n) = self.eye_normal(v);
         let color = Vec4::from_array(v.color);
         let (front, back) = if self.lighting.enabled {
             let mats = &self.lighting.material;
@@ -87,14 +82,13 @@ impl<'a> VertexStage<'a> {
         } else {
             (color, color)
         };
-        CpuVertex { clip: self.proj * eye, eye, front, back, tex: self.texcoord(pos, eye, n, v.tex[0]) }
+        let tex = texcoord(self.unit, self.texmat, pos, eye, n, v.tex[0]);
+        CpuVertex { clip: self.proj * eye, eye, front, back, tex }
     }
 
-    /// The lit colours of `v` with the materials `mats` (glMaterial between glBegin and
-    /// glEnd, `matdraw.rs`): front primary and secondary, back primary and secondary (the
-    /// back pair is the front one without two-sided lighting). The secondary colour is the
-    /// specular sum under SEPARATE_SPECULAR_COLOR, zero otherwise (GL 2.1 §2.14.1).
-    pub(crate) fn lit(&self, v: &Vertex, mats: &[Material; 2]) -> [(Vec4, Vec3); 2] {
+    /// The eye position and the eye normal (normalized or rescaled as GL_NORMALIZE and
+    /// GL_RESCALE_NORMAL say) of `v`.
+    fn eye_normal(&self, v: &Vertex) -> (Vec4, Vec3) {
         let eye = self.mv * Vec4::from_array(v.position);
         let mut n = self.normal * Vec3::from_array(v.normal);
         if self.normalize {
@@ -102,6 +96,15 @@ impl<'a> VertexStage<'a> {
         } else if let Some(f) = self.rescale {
             n *= f;
         }
+        (eye, n)
+    }
+
+    /// The lit colours of `v` with the materials `mats` (glMaterial between glBegin and
+    /// glEnd, `matdraw.rs`): front primary and secondary, back primary and secondary (the
+    /// back pair is the front one without two-sided lighting). The secondary colour is the
+    /// specular sum under SEPARATE_SPECULAR_COLOR, zero otherwise (GL 2.1 §2.14.1).
+    pub(crate) fn lit(&self, v: &Vertex, mats: &[Material; 2]) -> [(Vec4, Vec3); 2] {
+        let (eye, n) = self.eye_normal(v);
         let color = Vec4::from_array(v.color);
         let front = self.light_side(mats, 0, eye, n, color);
         let back = if self.lighting.two_side { self.light_side(mats, 1, eye, -n, color) } else { front };
@@ -186,24 +189,45 @@ impl<'a> VertexStage<'a> {
         }
         (c.clamp(Vec3::ZERO, Vec3::ONE).extend(diffuse.w.clamp(0.0, 1.0)), secondary.clamp(Vec3::ZERO, Vec3::ONE))
     }
+}
 
-    /// Unit 0's coordinates: texgen per enabled coordinate, then the texture matrix.
-    fn texcoord(&self, pos: Vec4, eye: Vec4, n: Vec3, input: [f32; 4]) -> Vec4 {
-        let gens = &self.unit.texgen;
-        let all = gens.iter().all(|g| g.enabled);
-        let mut tc = if all { Vec4::W } else { Vec4::from_array(input) };
-        let eye_dir = eye.truncate().normalize_or_zero();
-        let refl = eye_dir - 2.0 * n * n.dot(eye_dir);
-        let m = 2.0 * (refl.x * refl.x + refl.y * refl.y + (refl.z + 1.0) * (refl.z + 1.0)).sqrt();
-        for (c, g) in gens.iter().enumerate().filter(|(_, g)| g.enabled) {
-            tc[c] = match g.mode {
-                TexGenMode::ObjectLinear => g.object_plane.dot(pos),
-                TexGenMode::EyeLinear => g.eye_plane.dot(eye),
-                TexGenMode::SphereMap => refl[c] / m + 0.5,
-                TexGenMode::ReflectionMap => refl[c],
-                TexGenMode::NormalMap => n[c],
-            };
-        }
-        self.texmat * tc
+/// The raster values of glRasterPos at object position `p` (GL 2.1 §2.13: the raster
+/// position is processed as a vertex is): the front primary colour, lit when lighting is on
+/// (the raster position has no back colour, even with two-sided lighting), the current
+/// colour clamped otherwise; and every unit's coordinates through its texgen and texture
+/// matrix.
+pub(crate) fn raster_values<B: Backend>(ctx: &GlContext<B>, p: Vec4) -> ([f32; 4], [[f32; 4]; UNITS]) {
+    let stage = VertexStage::new(ctx);
+    let v = ctx.vertex_at(p);
+    let (eye, n) = stage.eye_normal(&v);
+    let color = if ctx.lighting.enabled {
+        stage.light_side(&ctx.lighting.material, 0, eye, n, Vec4::from_array(v.color)).0.to_array()
+    } else {
+        v.color.map(|c| c.clamp(0.0, 1.0))
+    };
+    let tex = std::array::from_fn(|i| {
+        let texmat = ctx.transform.texture[i].top();
+        texcoord(&ctx.textures.units[i], texmat, p, eye, n, v.tex[i]).to_array()
+    });
+    (color, tex)
+}
+
+/// One unit's coordinates: texgen per enabled coordinate, then the texture matrix.
+fn texcoord(unit: &TexUnit, texmat: Mat4, pos: Vec4, eye: Vec4, n: Vec3, input: [f32; 4]) -> Vec4 {
+    let gens = &unit.texgen;
+    let all = gens.iter().all(|g| g.enabled);
+    let mut tc = if all { Vec4::W } else { Vec4::from_array(input) };
+    let eye_dir = eye.truncate().normalize_or_zero();
+    let refl = eye_dir - 2.0 * n * n.dot(eye_dir);
+    let m = 2.0 * (refl.x * refl.x + refl.y * refl.y + (refl.z + 1.0) * (refl.z + 1.0)).sqrt();
+    for (c, g) in gens.iter().enumerate().filter(|(_, g)| g.enabled) {
+        tc[c] = match g.mode {
+            TexGenMode::ObjectLinear => g.object_plane.dot(pos),
+            TexGenMode::EyeLinear => g.eye_plane.dot(eye),
+            TexGenMode::SphereMap => refl[c] / m + 0.5,
+            TexGenMode::ReflectionMap => refl[c],
+            TexGenMode::NormalMap => n[c],
+        };
     }
+    texmat * tc
 }

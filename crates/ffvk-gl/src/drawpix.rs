@@ -1,6 +1,7 @@
 //! glRasterPos, glWindowPos and glDrawPixels.
 //!
-//! The raster position keeps its colour, texture coordinates and distance (GL 2.1 §2.13).
+//! The raster position keeps its colour, texture coordinates and distance (GL 2.1 §2.13;
+//! glRasterPos lights and generates them in `cpu_vertex::raster_values`).
 //! DrawPixels unpacks the image on the CPU, applies the pixel transfer (`pixelmap.rs`) and
 //! draws its fragments through the per-fragment operations (`pixfrag.rs`); an image that
 //! no fragment operation would change (no zoom, tests, blending, fog, texturing or masks)
@@ -49,26 +50,21 @@ pub(crate) fn raster_pos_at<B: Backend>(ctx: &mut GlContext<B>, p: Vec4) {
         n + (ndc.z + 1.0) * (f - n) / 2.0,
     ];
     ctx.raster_pos.w = clip.w;
-    latch_current(ctx, eye.truncate().length());
+    let (color, tex) = crate::cpu_vertex::raster_values(ctx, p);
+    let rp = &mut ctx.raster_pos;
+    rp.color = color;
+    rp.tex = tex;
+    rp.distance = eye.truncate().length();
     crate::feedback::note_raster_pos(ctx, Some(p));
 }
 
-/// The raster colour and texture coordinates from the current ones (GL 2.1 §2.13): the
-/// texture matrices apply; lighting and texgen are reported, not applied.
+/// glWindowPos's raster values (GL 2.1 §2.13.1): the current colour (clamped) and texture
+/// coordinates as they are — no lighting, texgen or texture matrix.
 pub(crate) fn latch_current<B: Backend>(ctx: &mut GlContext<B>, distance: f32) {
     let rp = &mut ctx.raster_pos;
     rp.color = ctx.current.color.map(|c| c.clamp(0.0, 1.0));
-    for (i, t) in rp.tex.iter_mut().enumerate() {
-        *t = (ctx.transform.texture[i].top() * Vec4::from_array(ctx.current.tex[i])).to_array();
-    }
+    rp.tex = ctx.current.tex;
     rp.distance = distance;
-    let texgen = ctx.textures.units.iter().any(|u| u.texgen.iter().any(|g| g.enabled));
-    if ctx.lighting.enabled || texgen {
-        ctx.report(format_args!(
-            "glRasterPos: lighting and texgen are not applied to the raster colour and texture coordinates \
-             (the current ones are used)"
-        ));
-    }
 }
 
 /// glWindowPos2i.
