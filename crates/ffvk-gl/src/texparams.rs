@@ -102,7 +102,9 @@ pub(crate) fn tex_parameter<B: Backend>(
             None
         }
         gl::TEXTURE_BASE_LEVEL => {
-            if first < 0.0 {
+            // NaN too: Mesa converts with a C cast, which gives NaN the most negative
+            // int on x86 (llvmpipe answers INVALID_VALUE).
+            if first.is_nan() || first < 0.0 {
                 Some(gl::INVALID_VALUE)
             } else {
                 prm.base_level = first as i32;
@@ -110,7 +112,9 @@ pub(crate) fn tex_parameter<B: Backend>(
             }
         }
         gl::TEXTURE_MAX_LEVEL => {
-            if first < 0.0 {
+            // NaN too: Mesa converts with a C cast, which gives NaN the most negative
+            // int on x86 (llvmpipe answers INVALID_VALUE).
+            if first.is_nan() || first < 0.0 {
                 Some(gl::INVALID_VALUE)
             } else {
                 prm.max_level = first as i32;

@@ -301,8 +301,11 @@ impl Device {
             info = info.push_next(&mut en_lines);
         }
         info = info.enabled_extension_names(&exts);
-        // SAFETY: all pointers in `info` borrow locals alive across the call.
-        let raw = unsafe { vi.create_device(physical, &info, None) }.map_err(check("vkCreateDevice"))?;
+        let raw = {
+            let _lifecycle = crate::lifecycle::guard();
+            // SAFETY: all pointers in `info` borrow locals alive across the call.
+            unsafe { vi.create_device(physical, &info, None) }.map_err(check("vkCreateDevice"))?
+        };
         // SAFETY: family/index exist (one queue requested).
         let queue = unsafe { raw.get_device_queue(queue_family, 0) };
         let allocator = Allocator::new(&AllocatorCreateDesc {
@@ -440,6 +443,7 @@ impl Drop for Device {
         unsafe {
             let _ = self.raw.device_wait_idle();
             ManuallyDrop::drop(&mut self.allocator);
+            let _lifecycle = crate::lifecycle::guard();
             self.raw.destroy_device(None);
         }
     }

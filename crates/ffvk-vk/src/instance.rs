@@ -186,6 +186,8 @@ impl Instance {
         if opts.validation {
             info = info.push_next(&mut features).push_next(&mut messenger_info);
         }
+        // Held until the messenger exists (to the end of this function).
+        let _lifecycle = crate::lifecycle::guard();
         // SAFETY: every pointer in `info` borrows locals that outlive the call.
         let raw = unsafe { entry.create_instance(&info, None) }.map_err(|r| match r {
             vk::Result::ERROR_INCOMPATIBLE_DRIVER => VkError::NoDevice("no Vulkan 1.3 driver".into()),
@@ -259,6 +261,7 @@ fn messenger_create_info(log: &MessageLog) -> vk::DebugUtilsMessengerCreateInfoE
 
 impl Drop for Instance {
     fn drop(&mut self) {
+        let _lifecycle = crate::lifecycle::guard();
         // SAFETY: all child objects (devices) are owned by values that borrow or Arc this
         // instance and are dropped first; the messenger goes last so it sees destroy-time reports.
         unsafe {

@@ -10,6 +10,7 @@ mod device;
 mod error;
 mod fence;
 mod instance;
+mod lifecycle;
 mod pipeline;
 mod query;
 mod resource;
