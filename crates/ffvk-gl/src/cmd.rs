@@ -502,13 +502,12 @@ pub enum Cmd {
 pub struct ListGeometry {
     /// Process-unique id (never reused).
     pub id: u64,
-    /// The vertices, as the primitive assembly emitted them.
-    pub vertices: Vec<Vertex>,
-    /// The same draw indexed: each distinct vertex once ([`ListGeometry::unique`]) and
-    /// `indices[i]` its place for `vertices[i]`. Strips and quads share most vertices
+    /// The draw indexed: `indices[i]` is the place in [`ListGeometry::unique`] of the
+    /// i-th vertex the primitive assembly emitted. Strips and quads share most vertices
     /// between triangles (a quad strip's assembly emits each about three times), so a
     /// device that shades each index once (lavapipe's vertex cache) does a third of the
-    /// vertex work and reads a third of the 192-byte vertices.
+    /// vertex work and reads a third of the 192-byte vertices; the assembled list itself
+    /// is not kept (it would double the list's memory).
     pub indices: Vec<u32>,
     /// The distinct vertices, in order of first use.
     pub unique: Vec<Vertex>,
@@ -519,7 +518,17 @@ impl ListGeometry {
     pub fn new(vertices: Vec<Vertex>) -> Self {
         static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
         let (unique, indices) = dedupe(&vertices);
-        Self { id: NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed), vertices, indices, unique }
+        Self { id: NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed), indices, unique }
+    }
+
+    /// Whether the draw has no vertices.
+    pub fn is_empty(&self) -> bool {
+        self.indices.is_empty()
+    }
+
+    /// The vertices as the primitive assembly emitted them (rebuilt from the indexed form).
+    pub fn vertices(&self) -> impl Iterator<Item = &Vertex> + '_ {
+        self.indices.iter().filter_map(|&i| self.unique.get(i as usize))
     }
 }
 
@@ -591,8 +600,8 @@ impl CommandList {
                 }
                 Cmd::DrawList { prim, geometry, state } => {
                     let first = vertices.len() as u32;
-                    vertices.extend_from_slice(&geometry.vertices);
-                    let count = geometry.vertices.len() as u32;
+                    vertices.extend(geometry.vertices().copied());
+                    let count = vertices.len() as u32 - first;
                     *c = Cmd::Draw { prim: *prim, first, count, state: state.clone() };
                 }
                 _ => {}
@@ -631,8 +640,9 @@ mod tests {
         let g = ListGeometry::new(verts.clone());
         assert_eq!(g.unique.len(), 5);
         assert_eq!(g.indices.len(), verts.len());
-        let rebuilt: Vec<Vertex> = g.indices.iter().map(|&i| g.unique[i as usize]).collect();
+        let rebuilt: Vec<Vertex> = g.vertices().copied().collect();
         assert_eq!(rebuilt, verts);
+        assert!(!g.is_empty() && ListGeometry::new(Vec::new()).is_empty());
     }
 
     /// The renderer binds attributes at these offsets (taken with `offset_of!`); the shader

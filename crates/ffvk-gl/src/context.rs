@@ -571,7 +571,7 @@ impl<B: Backend> GlContext<B> {
     /// Appends a draw of a display list's compiled geometry (`lists_compiled.rs`): the
     /// vertices stay in the list's buffer, nothing is copied into the frame.
     pub(crate) fn emit_geometry(&mut self, prim: Prim, geometry: &Arc<crate::cmd::ListGeometry>) {
-        if self.lost || !self.framebuffer_complete() || geometry.vertices.is_empty() {
+        if self.lost || !self.framebuffer_complete() || geometry.is_empty() {
             return;
         }
         self.sync_target();
