@@ -7,7 +7,7 @@
 
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
-use crate::pixels::{self, PixelStore};
+use crate::pixels;
 use crate::texcopy::{read_checked, read_checks};
 use crate::GLenum;
 
@@ -36,7 +36,9 @@ pub(crate) fn read_pixels<B: Backend>(
     let wu = w as usize;
     let store = ctx.textures.pack;
     let Some(px_bits) = pixel_bits(format, ty) else { return };
-    let end = end_offset(&store, wu, h as usize, px_bits).and_then(|n| n.checked_add(offset));
+    // Mesa's `_mesa_image_offset` of the pixel just past the last one: a bitmap's end is
+    // the byte holding the bit past the last (rounded down).
+    let end = pixels::image_end_bits(&store, wu, h as usize, px_bits).and_then(|b| (b / 8).checked_add(offset));
     let size = ctx.buffers.data(pbo).map_or(0, <[u8]>::len);
     let aligned = ty == gl::BITMAP || offset.is_multiple_of(datum_size(ty));
     if !aligned || end.is_none_or(|e| e > size) || size == 0 {
@@ -54,7 +56,7 @@ pub(crate) fn read_pixels<B: Backend>(
     let Some(((dx, dy), src)) = crate::texcopy::clip(ctx.read_size(), rect) else { return };
     let (dx, dy, sw, sh) = (dx as usize, dy as usize, src[2] as usize, src[3] as usize);
     let Some(dst) = ctx.buffers.data_mut(pbo) else { return };
-    let row = row_bytes(&store, wu, px_bits);
+    let Some(row) = pixels::row_stride(&store, wu, px_bits) else { return };
     let (sr, sp) = (store.skip_rows.max(0) as usize, store.skip_pixels.max(0) as usize);
     // Each row's pixels inside the framebuffer; a BITMAP row is written whole (its bits
     // start at the byte of SKIP_PIXELS, as Mesa packs it).
@@ -77,26 +79,6 @@ fn pixel_bits(format: GLenum, ty: GLenum) -> Option<usize> {
         return Some(8 * crate::readdepth::pixel_size(ty));
     }
     pixels::pixel_bytes(format, ty).map(|n| 8 * n)
-}
-
-/// Bytes from one row's start to the next's under `store`.
-fn row_bytes(store: &PixelStore, w: usize, bits: usize) -> usize {
-    let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
-    let align = store.alignment.max(1) as usize;
-    (row_len * bits).div_ceil(8).div_ceil(align) * align
-}
-
-/// Mesa's `_mesa_image_offset` of the pixel just past the last one: the bytes the image
-/// reaches from its pointer (the last row's alignment padding not included).
-fn end_offset(store: &PixelStore, w: usize, h: usize, bits: usize) -> Option<usize> {
-    let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
-    let align = store.alignment.max(1) as usize;
-    let row = row_len.checked_mul(bits)?.div_ceil(8).div_ceil(align).checked_mul(align)?;
-    let skip_rows = usize::try_from(store.skip_rows.max(0)).ok()?;
-    let skip_pixels = usize::try_from(store.skip_pixels.max(0)).ok()?;
-    let last_row = row.checked_mul(skip_rows.checked_add(h - 1)?)?;
-    // Mesa: a bitmap's end is the byte holding the bit past the last (rounded down).
-    last_row.checked_add(skip_pixels.checked_add(w)?.checked_mul(bits)? / 8)
 }
 
 /// Mesa's `_mesa_sizeof_packed_type`: the bytes of one datum of `ty`, which a pack buffer

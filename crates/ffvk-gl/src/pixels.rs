@@ -253,17 +253,32 @@ pub fn pixel_bytes(format: GLenum, ty: GLenum) -> Option<usize> {
 /// Bytes a client image of w×h needs under `store` (for bounds checks).
 pub fn image_size(store: &PixelStore, w: usize, h: usize, format: GLenum, ty: GLenum) -> Option<usize> {
     let px = pixel_bytes(format, ty)?;
-    let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
-    let align = store.alignment.max(1) as usize;
     if w == 0 || h == 0 {
         return Some(0);
     }
-    // Checked throughout: sizes and pixel-store values come from the program (None when
-    // the image would not fit the address space).
-    let row_bytes = row_len.checked_mul(px)?.div_ceil(align).checked_mul(align)?;
+    // Whole bytes per pixel: the end falls on a byte.
+    image_end_bits(store, w, h, 8 * px).map(|bits| bits / 8)
+}
+
+/// Bytes from one row's start to the next of a client image `w` pixels wide of `bits`-bit
+/// pixels (BITMAP: 1) under `store`'s ROW_LENGTH and ALIGNMENT; None past the address space
+/// (sizes and pixel-store values come from the program).
+pub fn row_stride(store: &PixelStore, w: usize, bits: usize) -> Option<usize> {
+    let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
+    let align = store.alignment.max(1) as usize;
+    row_len.checked_mul(bits)?.div_ceil(8).div_ceil(align).checked_mul(align)
+}
+
+/// Where a `w`×`h` client image of `bits`-bit pixels ends under `store`, in bits from its
+/// pointer: the last row's start (SKIP_ROWS counted) plus SKIP_PIXELS and the row's `w`
+/// pixels, the last row's alignment padding not included. Callers round to bytes: up for
+/// the bytes a bitmap touches, down for Mesa's `_mesa_image_offset` (pack buffer checks).
+pub fn image_end_bits(store: &PixelStore, w: usize, h: usize, bits: usize) -> Option<usize> {
+    let row = row_stride(store, w, bits)?;
     let skip_rows = usize::try_from(store.skip_rows.max(0)).ok()?;
     let skip_pixels = usize::try_from(store.skip_pixels.max(0)).ok()?;
-    row_bytes.checked_mul(skip_rows.checked_add(h - 1)?)?.checked_add(skip_pixels.checked_add(w)?.checked_mul(px)?)
+    let last_row = row.checked_mul(skip_rows.checked_add(h.saturating_sub(1))?)?;
+    last_row.checked_mul(8)?.checked_add(skip_pixels.checked_add(w)?.checked_mul(bits)?)
 }
 
 fn component(data: &[u8], at: usize, ty: GLenum) -> f32 {
@@ -337,9 +352,8 @@ pub fn unpack_to_storage_with(
 /// Byte offset of pixel (x, y) of a client image and the bytes per pixel.
 fn pixel_at(store: &PixelStore, w: usize, comps: usize, tsize: usize) -> impl Fn(usize, usize) -> usize {
     let px = comps * tsize;
-    let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
-    let align = store.alignment.max(1) as usize;
-    let row_bytes = (row_len * px).div_ceil(align) * align;
+    // The callers checked the image against `image_size`, so the stride exists.
+    let row_bytes = row_stride(store, w, 8 * px).unwrap_or(0);
     let (sr, sp) = (store.skip_rows.max(0) as usize, store.skip_pixels.max(0) as usize);
     move |x, y| (sr + y) * row_bytes + (sp + x) * px
 }
@@ -420,9 +434,7 @@ pub fn pack_from_rgba8_with(
     let packed = crate::packed::is_packed(ty);
     let tsize = if packed { 1 } else { type_size(ty)? };
     let px = pixel_bytes(format, ty)?;
-    let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
-    let align = store.alignment.max(1) as usize;
-    let row_bytes = (row_len * px).div_ceil(align) * align;
+    let row_bytes = row_stride(store, w, 8 * px)?;
     let total = image_size(store, w, h, format, ty)?;
     let mut out = crate::alloc::try_zeroed(total)?;
     for y in 0..h {

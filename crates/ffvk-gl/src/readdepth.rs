@@ -117,18 +117,12 @@ pub(crate) fn stencil_transfer(p: &crate::pixelmap::PixelPath, s: u32) -> u32 {
     u32::from(v)
 }
 
-/// Bytes per row and the row count a packed `w`×`h` image of `bits`-bit pixels spans
-/// (BITMAP: one bit each) under `store`; None when it would not fit the address space.
+/// Bytes per row and the bytes a packed `w`×`h` image of `bits`-bit pixels spans (BITMAP:
+/// one bit each, the last byte counted when partly used) under `store`; None when it would
+/// not fit the address space.
 fn layout(store: &PixelStore, w: usize, h: usize, bits: usize) -> Option<(usize, usize)> {
-    let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
-    let align = store.alignment.max(1) as usize;
-    let row_bytes = row_len.checked_mul(bits)?.div_ceil(8).div_ceil(align).checked_mul(align)?;
-    let skip_rows = usize::try_from(store.skip_rows.max(0)).ok()?;
-    let skip_pixels = usize::try_from(store.skip_pixels.max(0)).ok()?;
-    let total = row_bytes
-        .checked_mul(skip_rows.checked_add(h.saturating_sub(1))?)?
-        .checked_add(skip_pixels.checked_add(w)?.checked_mul(bits)?.div_ceil(8))?;
-    Some((row_bytes, total))
+    let row_bytes = crate::pixels::row_stride(store, w, bits)?;
+    Some((row_bytes, crate::pixels::image_end_bits(store, w, h, bits)?.div_ceil(8)))
 }
 
 /// Bytes of a client depth/stencil image (the size glReadPixels writes, glDrawPixels reads).
