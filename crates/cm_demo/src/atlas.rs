@@ -117,7 +117,7 @@ pub fn build(mesh: &Mesh) -> Result<AtlasMesh, DemoError> {
             (BACKGROUND, BACKGROUND)
         } else {
             let (x, y) = (i % n, i / n);
-            let light = (x / cell + y / cell) % 2 == 0;
+            let light = (x / cell + y / cell).is_multiple_of(2);
             let c = if light { [235, 235, 225, 255] } else { [50, 90, 170, 255] };
             (c, [(l >> 16) as u8, (l >> 8) as u8, l as u8, 255])
         };

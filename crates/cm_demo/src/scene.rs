@@ -151,7 +151,7 @@ impl Scene {
         let cell = n / CHECKER_CUBE_CHECKS;
         let face: Vec<u8> = (0..n * n)
             .flat_map(|i| {
-                let light = ((i % n) / cell + (i / n) / cell) % 2 == 0;
+                let light = ((i % n) / cell + (i / n) / cell).is_multiple_of(2);
                 if light {
                     [235u8, 235, 225]
                 } else {

@@ -223,7 +223,7 @@ pub fn load_obj(path: &Path) -> Result<Mesh, DemoError> {
         if mesh.normals.len() == count * 3 {
             m.normals.extend_from_slice(&mesh.normals);
         } else {
-            m.normals.extend(std::iter::repeat(0.0).take(count * 3));
+            m.normals.extend(std::iter::repeat_n(0.0, count * 3));
         }
         for &i in &mesh.indices {
             if i as usize >= count {

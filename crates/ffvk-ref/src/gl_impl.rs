@@ -754,7 +754,7 @@ impl Gl for RefGl {
         let n = modes.len().min(first.len()).min(count.len());
         let end = (0..n).filter(|&i| count[i] > 0).map(|i| i64::from(first[i]) + i64::from(count[i])).max();
         let safe = (0..n).all(|i| count[i] <= 0 || first[i] >= 0)
-            && end.map_or(true, |e| self.checked_arrays_cover(usize::try_from(e).unwrap_or(usize::MAX)));
+            && end.is_none_or(|e| self.checked_arrays_cover(usize::try_from(e).unwrap_or(usize::MAX)));
         if !safe {
             // Mesa would read outside the arrays: draw each primitive through the checks.
             for i in (0..n).filter(|&i| count[i] > 0) {

@@ -79,7 +79,7 @@ impl CallSet {
     /// Whether call `no` of the given kind is in the set.
     pub fn contains(&self, no: u32, kind: CallKind) -> bool {
         self.items.iter().any(|it| match *it {
-            Item::Range { first, last, step } => no >= first && no <= last && (no - first) % step == 0,
+            Item::Range { first, last, step } => no >= first && no <= last && (no - first).is_multiple_of(step),
             Item::Frame => kind.frame,
             Item::Draw => kind.draw,
             Item::Fbo => kind.fbo,

@@ -206,7 +206,7 @@ pub fn checker(size: u32, cell: u32) -> Vec<u8> {
     let mut v = Vec::with_capacity((size * size * 4) as usize);
     for y in 0..size {
         for x in 0..size {
-            let on = ((x / cell) + (y / cell)) % 2 == 0;
+            let on = ((x / cell) + (y / cell)).is_multiple_of(2);
             let r = (x * 255 / size.max(1)) as u8;
             let px = if on { [r, 220, 40, 255] } else { [30, r, 220, 255] };
             v.extend_from_slice(&px);
