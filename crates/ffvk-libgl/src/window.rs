@@ -81,7 +81,12 @@ pub unsafe fn create(
             Some(Swapchain::new(&device, surface, (w, h), PresentPreference::Vsync)?)
         }
     };
-    let renderer = ffvk::Renderer::new(&device, w, h)?;
+    // The host present's framebuffer is stored in the X server's BGRX order: each frame
+    // reaches the window by row copies (`ffvk_render::Renderer::new_for_window`).
+    let renderer = match host {
+        Some(_) => ffvk::Renderer::new_for_window(&device, w, h)?,
+        None => ffvk::Renderer::new(&device, w, h)?,
+    };
     let host = host.map(|present| Host { present, copies: ffvk_render::FrameCopies::new() });
     Ok((ffvk::GlContext::new(renderer), Window { host, chain, drawable: window }))
 }

@@ -219,3 +219,30 @@ fn quad_crossing_the_view_volume() {
 fn evaluators_patch_curve_points_and_list() {
     judge("eval");
 }
+
+/// A window's framebuffer read and written in GL's order, whatever order it is stored in
+/// (ffvk's host present keeps it BGRA, the X server's): glCopyTexImage2D, glDrawPixels,
+/// glCopyPixels, the accumulation buffer and glReadPixels on a GLX window match llvmpipe,
+/// and the window shows what glReadPixels read.
+#[test]
+fn glx_window_reads_and_writes_in_gl_order() {
+    let mut images = Vec::new();
+    for lib in [Lib::Ffvk, Lib::Mesa] {
+        let tag = if lib == Lib::Ffvk { "ffvk" } else { "mesa" };
+        let (read, shown) =
+            (harness::out_file(&format!("reads.{tag}.ppm")), harness::out_file(&format!("readswin.{tag}.ppm")));
+        let _ = (std::fs::remove_file(&read), std::fs::remove_file(&shown));
+        let Some(out) = harness::run_glx("glx_reads", lib, &[&read, &shown]) else { return };
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success(), "glx_reads on {tag} failed:\n{stderr}");
+        if lib == Lib::Ffvk {
+            let reported: Vec<&str> = stderr.lines().filter(|l| l.starts_with("ffvk-libgl:")).collect();
+            assert!(reported.is_empty(), "glx_reads on ffvk reported problems:\n{}", reported.join("\n"));
+        }
+        let (read, shown) = (harness::read_image(&read), harness::read_image(&shown));
+        compare(&format!("glx_reads shown vs read ({tag})"), &shown, &read);
+        images.push(read);
+    }
+    harness::assert_not_blank("glx_reads", &images[1]);
+    compare("glx_reads: ffvk vs llvmpipe", &images[0], &images[1]);
+}

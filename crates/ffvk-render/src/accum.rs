@@ -26,7 +26,6 @@ use ffvk_vk::{vk, Blend, DescriptorWrite, GraphicsDesc, Image, ImageDesc, Load, 
 use ffvk_vk::{SamplerDesc, ShaderModule, Usage, VertexAttribute};
 
 use crate::exec::rect;
-use crate::target::COLOR_FORMAT;
 use crate::{RenderError, Renderer};
 
 /// Format of the accumulation image: float, so Mesa's 16-bit integer values are exact.
@@ -226,7 +225,10 @@ impl Renderer {
             }
             Pass::Value { mult: true } => (Some(mult), vk::ColorComponentFlags::RGBA, FORMAT),
             Pass::Read { add: false } => (None, vk::ColorComponentFlags::RGBA, FORMAT),
-            Pass::Return { mask } => (None, vk::ColorComponentFlags::from_raw(u32::from(mask)), COLOR_FORMAT),
+            // Into the window's framebuffer, in its format (fixed for the renderer's life).
+            Pass::Return { mask } => {
+                (None, vk::ColorComponentFlags::from_raw(u32::from(mask)), self.target.color_format())
+            }
         };
         let desc = GraphicsDesc {
             topology: vk::PrimitiveTopology::TRIANGLE_LIST,

@@ -14,7 +14,7 @@ use ffvk_shadergen::MAX_UNITS;
 use ffvk_vk::{vk, DescriptorWrite, Load, Range, Recorder, Sampler, Usage, ViewKey};
 
 use crate::keys::{baked_raster, shader_key, Facing, PipelineKey};
-use crate::{conv, RenderError, Renderer};
+use crate::{conv, target, RenderError, Renderer};
 
 /// Backend id of the depth image copy elision renders with (never a GL object's id).
 pub(crate) const ELIDE_DEPTH: u64 = u64::MAX;
@@ -385,7 +385,8 @@ impl Renderer {
         }
         let facing = Facing::of(&raster, prim);
         let raster = baked_raster(raster);
-        let key = PipelineKey { shader: shader_key(state, prim), raster, prim, depth, stencil };
+        let bgra = self.current == RenderTarget::Default && self.target.color_format() == target::WINDOW_FORMAT;
+        let key = PipelineKey { shader: shader_key(state, prim), raster, prim, depth, stencil, bgra };
         let (pipeline, uber) = self.pipeline_for(key)?;
         let slot = self.frames.slot();
         let align = self.device.caps().ubo_align;
@@ -500,6 +501,8 @@ impl Renderer {
         let rec = self.frames.recorder()?;
         let mut barriers = Vec::new();
         let src = Self::read_source(&mut self.target, &mut self.textures, self.current, None, None);
+        // GL's RGBA order whatever the image's (a window's framebuffer may be BGRA).
+        let format = src.as_ref().map_or(vk::Format::UNDEFINED, |(img, ..)| img.desc().format);
         if let (Some((img, level, layer, _)), Some(buf)) = (src, &self.readback) {
             img.transition(Range::one(level, layer), Usage::TransferSrc, &mut barriers);
             rec.barriers(&barriers);
@@ -509,6 +512,9 @@ impl Renderer {
         self.stats.submits += 1;
         self.frames.finish()?;
         let n = (w.max(0) * h.max(0) * 4) as usize;
-        Ok(self.readback.as_ref().and_then(|b| b.mapped_ref()).map(|m| m[..n].to_vec()).unwrap_or_default())
+        let mut pixels =
+            self.readback.as_ref().and_then(|b| b.mapped_ref()).map(|m| m[..n].to_vec()).unwrap_or_default();
+        target::swap_red_blue(format, &mut pixels);
+        Ok(pixels)
     }
 }

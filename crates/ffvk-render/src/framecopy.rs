@@ -39,6 +39,8 @@ pub struct FrameCopies {
 pub struct FrameCopy {
     slot: Arc<Slot>,
     size: (u32, u32),
+    /// The framebuffer's colour format (B8G8R8A8 for a window's: no swizzle on the way).
+    format: vk::Format,
 }
 
 impl FrameCopies {
@@ -78,7 +80,7 @@ impl FrameCopies {
         slot.fence.signal_after_queue()?;
         *lock(&slot.submitted) = true;
         *lock(&slot.busy) = true;
-        Ok(FrameCopy { slot, size: (w, h) })
+        Ok(FrameCopy { slot, size: (w, h), format: renderer.target.color_format() })
     }
 }
 
@@ -137,7 +139,7 @@ impl FrameCopy {
             dst.fill(0);
             return Ok(());
         }
-        flip_to_bgra(src, self.size, dst, (dw, dh));
+        flip_to_bgra(src, self.format, self.size, dst, (dw, dh));
         Ok(())
     }
 }
@@ -165,6 +167,17 @@ mod tests {
     /// be dropped with copies never read.
     #[test]
     fn ring_returns_each_frame_in_order() {
+        ring_in_order(false);
+    }
+
+    /// The same through a window's framebuffer (B8G8R8A8 on lavapipe): the frames come out
+    /// in the same BGRA bytes.
+    #[test]
+    fn ring_of_a_window_framebuffer_returns_each_frame_in_order() {
+        ring_in_order(true);
+    }
+
+    fn ring_in_order(window: bool) {
         fn assert_send<T: Send>() {}
         assert_send::<FrameCopy>();
         let instance = match ffvk_vk::Instance::new(&ffvk_vk::InstanceOptions::default()) {
@@ -172,7 +185,8 @@ mod tests {
             Err(e) => return eprintln!("no Vulkan: {e}"),
         };
         let device = ffvk_vk::Device::new(instance, &ffvk_vk::DeviceChoice::from_env()).expect("device");
-        let mut r = Renderer::new(&device, 8, 4).expect("renderer");
+        let mut r = if window { Renderer::new_for_window(&device, 8, 4) } else { Renderer::new(&device, 8, 4) }
+            .expect("renderer");
         let mut copies = FrameCopies::new();
         let (tx, rx) = std::sync::mpsc::sync_channel::<FrameCopy>(1);
         let reader = std::thread::spawn(move || {

@@ -24,6 +24,9 @@ pub struct PipelineKey {
     pub depth: bool,
     /// The render target has a stencil attachment.
     pub stencil: bool,
+    /// The colour attachment is B8G8R8A8 (a window's framebuffer, `target.rs`), not
+    /// R8G8B8A8: a pipeline names its attachment's format.
+    pub bgra: bool,
 }
 
 /// The raster state a pipeline bakes: `r` without cull mode and front face, which every

@@ -173,13 +173,42 @@ pub const FRAMES_IN_FLIGHT: usize = 2;
 impl Renderer {
     /// A renderer drawing into an offscreen framebuffer of `width`×`height`.
     pub fn new(device: &Arc<Device>, width: u32, height: u32) -> Result<Self, RenderError> {
+        Self::with_color_format(device, width, height, target::COLOR_FORMAT)
+    }
+
+    /// A renderer whose default framebuffer is a window's on the host present
+    /// ([`FrameCopies`]): B8G8R8A8 where the device renders, blends, samples and copies that
+    /// format (the X server's BGRX words: frames reach the window by row copies), else as
+    /// [`Renderer::new`]. GL sees the same pixels either way (`target.rs`).
+    pub fn new_for_window(device: &Arc<Device>, width: u32, height: u32) -> Result<Self, RenderError> {
+        use ffvk_vk::vk::FormatFeatureFlags as F;
+        let need = F::COLOR_ATTACHMENT
+            | F::COLOR_ATTACHMENT_BLEND
+            | F::SAMPLED_IMAGE
+            | F::TRANSFER_SRC
+            | F::TRANSFER_DST
+            | F::BLIT_SRC;
+        let format = if device.format_supports(target::WINDOW_FORMAT, need) {
+            target::WINDOW_FORMAT
+        } else {
+            target::COLOR_FORMAT
+        };
+        Self::with_color_format(device, width, height, format)
+    }
+
+    fn with_color_format(
+        device: &Arc<Device>,
+        width: u32,
+        height: u32,
+        color_format: ffvk_vk::vk::Format,
+    ) -> Result<Self, RenderError> {
         let frames = Frames::new(device, FRAMES_IN_FLIGHT)?;
         // Binding 0: the vertex stage's uniforms; 1..=8: the units' textures; 9..=16: polycube
         // indexes of those units; 17: the fragment stage's uniforms.
         let samplers = 2 * ffvk_shadergen::MAX_UNITS as u32;
         const _: () = assert!(ffvk_shadergen::FRAGMENT_UNIFORM_BINDING == 1 + 2 * ffvk_shadergen::MAX_UNITS as u32);
         let layout = Arc::new(PipelineLayout::with_fragment_block(device, samplers)?);
-        let target = Target::new(device, width, height)?;
+        let target = Target::with_format(device, width, height, color_format)?;
         let mut rings = Vec::new();
         for _ in 0..FRAMES_IN_FLIGHT {
             rings.push(stream::SlotRings::new(device)?);

@@ -20,17 +20,27 @@ fn host_copy(renderer: &Renderer, chain: &Swapchain) -> bool {
     !force_blit && renderer.device.caps().cpu && chain.format() == vk::Format::B8G8R8A8_UNORM
 }
 
-/// Writes `src` (RGBA8, `sw`×`sh`, bottom row first) into `dst` (B8G8R8A8, `dw`×`dh`, top
-/// row first), flipped; a size mismatch (mid-resize) is stretched by nearest neighbour as
-/// the blit does.
-pub(crate) fn flip_to_bgra(src: &[u8], (sw, sh): (u32, u32), dst: &mut [u8], (dw, dh): (u32, u32)) {
+/// Writes `src` (8-bit pixels of `format`, `sw`×`sh`, bottom row first) into `dst`
+/// (B8G8R8A8, `dw`×`dh`, top row first), flipped; a size mismatch (mid-resize) is
+/// stretched by nearest neighbour as the blit does. A B8G8R8A8 source (a window's
+/// framebuffer, `target.rs`) is copied row by row; R8G8B8A8 is swizzled.
+pub(crate) fn flip_to_bgra(src: &[u8], format: vk::Format, (sw, sh): (u32, u32), dst: &mut [u8], (dw, dh): (u32, u32)) {
     let (sw, sh, dw, dh) = (sw as usize, sh as usize, dw as usize, dh as usize);
     if sw == 0 || sh == 0 {
         dst.fill(0);
         return;
     }
+    if format == vk::Format::B8G8R8A8_UNORM && (sw, sh) == (dw, dh) {
+        // The X server's order already: only the rows reverse (one memcpy each).
+        let row = sw * 4;
+        for (d, s) in dst.chunks_exact_mut(row).zip(src.chunks_exact(row).take(sh).rev()) {
+            d.copy_from_slice(s);
+        }
+        return;
+    }
+    let bgra = format == vk::Format::B8G8R8A8_UNORM;
     // RGBA and BGRA as little-endian words: swap bytes 0 and 2.
-    let swz = |x: u32| (x & 0xFF00_FF00) | ((x >> 16) & 0xFF) | ((x & 0xFF) << 16);
+    let swz = |x: u32| if bgra { x } else { (x & 0xFF00_FF00) | ((x >> 16) & 0xFF) | ((x & 0xFF) << 16) };
     // Word views when both are 4-aligned (mapped memory is): the row loop vectorises.
     if let (Ok(src), Ok(dst)) = (bytemuck::try_cast_slice::<u8, u32>(src), bytemuck::try_cast_slice_mut::<u8, u32>(dst))
     {
@@ -101,7 +111,8 @@ impl Renderer {
         if src.len() < size as usize {
             return Ok(PresentOutcome::Skipped);
         }
-        Ok(chain.present_pixels(&mut |dst, dw, dh| flip_to_bgra(src, (w, h), dst, (dw, dh)))?)
+        let format = self.target.color_format();
+        Ok(chain.present_pixels(&mut |dst, dw, dh| flip_to_bgra(src, format, (w, h), dst, (dw, dh)))?)
     }
 
     /// Replaces the framebuffer with one of `width`×`height` (contents undefined). The old
@@ -111,7 +122,7 @@ impl Renderer {
         if (width, height) == (self.target.width(), self.target.height()) {
             return Ok(());
         }
-        let fresh = Target::new(&self.device, width, height)?;
+        let fresh = Target::with_format(&self.device, width, height, self.target.color_format())?;
         let old = std::mem::replace(&mut self.target, fresh);
         self.frames.retire(old);
         Ok(())
@@ -121,6 +132,7 @@ impl Renderer {
 #[cfg(test)]
 mod tests {
     use super::flip_to_bgra;
+    use ffvk_vk::vk::Format;
 
     /// Rows flip (GL's bottom row becomes the window's bottom row), R and B swap, and a
     /// smaller destination samples the source by nearest neighbour.
@@ -129,11 +141,25 @@ mod tests {
         // 2×2 RGBA, bottom row first: bottom = red, green; top = blue, white.
         let src = [255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 128];
         let mut dst = [0u8; 16];
-        flip_to_bgra(&src, (2, 2), &mut dst, (2, 2));
+        flip_to_bgra(&src, Format::R8G8B8A8_UNORM, (2, 2), &mut dst, (2, 2));
         // Top row first, BGRA: blue, white; then red, green.
         assert_eq!(dst, [255, 0, 0, 255, 255, 255, 255, 128, 0, 0, 255, 255, 0, 255, 0, 255]);
         let mut small = [0u8; 4];
-        flip_to_bgra(&src, (2, 2), &mut small, (1, 1));
+        flip_to_bgra(&src, Format::R8G8B8A8_UNORM, (2, 2), &mut small, (1, 1));
+        assert_eq!(small, [255, 0, 0, 255]);
+    }
+
+    /// A BGRA source (a window's framebuffer) only has its rows reversed, at its size and
+    /// stretched.
+    #[test]
+    fn host_present_of_a_bgra_framebuffer_only_flips() {
+        // 2×2 BGRA, bottom row first: bottom = red, green; top = blue, white.
+        let src = [0, 0, 255, 255, 0, 255, 0, 255, 255, 0, 0, 255, 255, 255, 255, 128];
+        let mut dst = [0u8; 16];
+        flip_to_bgra(&src, Format::B8G8R8A8_UNORM, (2, 2), &mut dst, (2, 2));
+        assert_eq!(dst, [255, 0, 0, 255, 255, 255, 255, 128, 0, 0, 255, 255, 0, 255, 0, 255]);
+        let mut small = [0u8; 4];
+        flip_to_bgra(&src, Format::B8G8R8A8_UNORM, (2, 2), &mut small, (1, 1));
         assert_eq!(small, [255, 0, 0, 255]);
     }
 }

@@ -1,8 +1,16 @@
-//! The default framebuffer: an RGBA8 colour image and a depth-stencil image.
+//! The default framebuffer: an 8-bit RGBA colour image and a depth-stencil image.
 //!
 //! Row convention: framebuffer row y *is* GL window row y (no Y flip in the viewport), so
 //! memory row 0 is GL's bottom row. CopyTexImage, ReadPixels and render-to-texture carry
 //! over 1:1; only presentation and top-first PNGs flip.
+//!
+//! Channel order: R8G8B8A8 ([`COLOR_FORMAT`]), except a window's framebuffer on the host
+//! present (ffvk-libgl on lavapipe), which is B8G8R8A8 ([`WINDOW_FORMAT`], the X server's
+//! BGRX words): its frames then reach the window by plain row copies, no swizzle pass.
+//! Rendering does not see the difference (clears, blending, masks and logic ops are per
+//! channel); every byte-level read or write of the colour image consults
+//! [`Target::color_format`] and converts with [`swap_red_blue`] (ReadPixels, DrawPixels,
+//! the host frame copy), and CopyTexImage blits where the formats differ.
 
 use std::sync::Arc;
 
@@ -10,6 +18,20 @@ use ffvk_vk::{vk, Device, Image, ImageDesc, VkError, VkResult};
 
 /// Colour format of the framebuffer.
 pub const COLOR_FORMAT: vk::Format = vk::Format::R8G8B8A8_UNORM;
+
+/// Colour format of a window's framebuffer on the host present (`Renderer::new_for_window`).
+pub const WINDOW_FORMAT: vk::Format = vk::Format::B8G8R8A8_UNORM;
+
+/// Converts 8-bit pixels between RGBA and an image of `format` in place: B8G8R8A8 swaps
+/// bytes 0 and 2 of each pixel (the same swap both ways), every other format is unchanged.
+pub fn swap_red_blue(format: vk::Format, pixels: &mut [u8]) {
+    if format != vk::Format::B8G8R8A8_UNORM {
+        return;
+    }
+    for p in pixels.chunks_exact_mut(4) {
+        p.swap(0, 2);
+    }
+}
 
 /// Colour + depth render target.
 pub struct Target {
@@ -21,8 +43,14 @@ pub struct Target {
 }
 
 impl Target {
-    /// Creates the images.
+    /// Creates the images ([`COLOR_FORMAT`] colour).
     pub fn new(device: &Arc<Device>, width: u32, height: u32) -> VkResult<Self> {
+        Self::with_format(device, width, height, COLOR_FORMAT)
+    }
+
+    /// Creates the images with a colour image of `color_format` ([`COLOR_FORMAT`] or
+    /// [`WINDOW_FORMAT`]).
+    pub fn with_format(device: &Arc<Device>, width: u32, height: u32, color_format: vk::Format) -> VkResult<Self> {
         // 24-bit unorm depth with 8-bit stencil first, as GL reports (DEPTH_BITS 24,
         // STENCIL_BITS 8) and llvmpipe uses: polygon offset units and depth precision then
         // match the reference at every depth. Every depth image ffvk makes (renderbuffers,
@@ -42,7 +70,7 @@ impl Target {
             device,
             "framebuffer colour",
             ImageDesc {
-                format: COLOR_FORMAT,
+                format: color_format,
                 width,
                 height,
                 levels: 1,
@@ -82,6 +110,11 @@ impl Target {
     /// Height.
     pub fn height(&self) -> u32 {
         self.color.desc().height
+    }
+
+    /// Colour format ([`COLOR_FORMAT`], or [`WINDOW_FORMAT`] for a window's framebuffer).
+    pub fn color_format(&self) -> vk::Format {
+        self.color.desc().format
     }
 
     /// Depth-stencil format (of every depth image the renderer makes).

@@ -256,7 +256,13 @@ impl Renderer {
         dst.transition(Range::one(level, face), Usage::TransferDst, b);
         rec.barriers(b);
         let at = (offset.0 as i32, offset.1 as i32);
-        rec.copy_image(from, slevel, slayer, (src[0], src[1]), dst, level, face, at, (w, h));
+        if from.desc().format == dst.desc().format {
+            rec.copy_image(from, slevel, slayer, (src[0], src[1]), dst, level, face, at, (w, h));
+        } else {
+            // A window's BGRA framebuffer into an RGBA texture: a copy would move the bytes
+            // as they are; the blit converts (same size, so no filtering).
+            rec.blit_image(from, slevel, slayer, (src[0], src[1]), dst, level, face, at, (w, h));
+        }
     }
 
     pub(crate) fn draw_pixels(
@@ -268,8 +274,8 @@ impl Renderer {
     ) -> Result<(), RenderError> {
         // Into the current target's colour image: the window's, or a framebuffer object's
         // colour attachment (ffvk-gl sends no direct copy while a capture is the target).
-        let size = match Self::read_source(&mut self.target, &mut self.textures, self.current, None, None) {
-            Some((img, level, _, _)) => img.level_extent(level),
+        let (size, format) = match Self::read_source(&mut self.target, &mut self.textures, self.current, None, None) {
+            Some((img, level, _, _)) => (img.level_extent(level), img.desc().format),
             None => return Ok(()),
         };
         let r = rect(x, y, w as i32, h as i32, size);
@@ -282,6 +288,8 @@ impl Renderer {
             let start = ((row + dy) * w as usize + dx) * 4;
             clipped.extend_from_slice(&data[start..start + r.extent.width as usize * 4]);
         }
+        // GL's RGBA into the image's order (a window's framebuffer may be BGRA).
+        crate::target::swap_red_blue(format, &mut clipped);
         let slot = self.frames.slot();
         let at = self.rings[slot].staging.push(&self.device, &mut self.frames, &clipped, 16)?;
         let buf = self.rings[slot].staging.buffer();

@@ -602,6 +602,47 @@ impl Recorder {
         };
     }
 
+    /// [`Self::copy_image`] between colour images of different formats: a blit of the same
+    /// size (no filtering), converting each texel (TransferSrc / TransferDst, tracked by the
+    /// caller; both formats blittable).
+    #[allow(clippy::too_many_arguments)]
+    pub fn blit_image(
+        &self,
+        src: &Image,
+        src_level: u32,
+        src_layer: u32,
+        src_xy: (i32, i32),
+        dst: &Image,
+        dst_level: u32,
+        dst_layer: u32,
+        dst_xy: (i32, i32),
+        extent: (u32, u32),
+    ) {
+        let corners = |image: &Image, layer: u32, (x, y): (i32, i32)| {
+            let z = image.place(layer).1;
+            [vk::Offset3D { x, y, z }, vk::Offset3D { x: x + extent.0 as i32, y: y + extent.1 as i32, z: z + 1 }]
+        };
+        let region = vk::ImageBlit {
+            src_subresource: layers(src, src_level, src_layer),
+            src_offsets: corners(src, src_layer, src_xy),
+            dst_subresource: layers(dst, dst_level, dst_layer),
+            dst_offsets: corners(dst, dst_layer, dst_xy),
+        };
+        // SAFETY: recording outside rendering; layouts tracked by the caller; region clipped
+        // by the caller to both images.
+        unsafe {
+            self.d().cmd_blit_image(
+                self.raw,
+                src.raw(),
+                vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+                dst.raw(),
+                vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+                &[region],
+                vk::Filter::NEAREST,
+            )
+        };
+    }
+
     /// Blits one level to another (for mip generation): whole extents, linear filter (nearest
     /// for a depth image).
     pub fn blit_level(&self, image: &Image, src_level: u32, dst_level: u32, base_layer: u32, layer_count: u32) {
