@@ -122,3 +122,47 @@ impl Target {
         self.depth_format
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use std::sync::Arc;
+
+    use ffvk_gl::cmd::{Cmd, CommandList};
+    use ffvk_gl::Backend;
+
+    use super::WINDOW_FORMAT;
+    use crate::Renderer;
+
+    /// A window's framebuffer (B8G8R8A8) keeps GL's RGBA order: a clear and glDrawPixels
+    /// read back with glReadPixels give the bytes an R8G8B8A8 framebuffer gives.
+    #[test]
+    fn window_framebuffer_reads_and_writes_in_rgba_order() {
+        let instance = match ffvk_vk::Instance::new(&ffvk_vk::InstanceOptions::default()) {
+            Ok(i) => Arc::new(i),
+            Err(e) => return eprintln!("no Vulkan: {e}"),
+        };
+        let device = ffvk_vk::Device::new(instance, &ffvk_vk::DeviceChoice::from_env()).expect("device");
+        let mut results = Vec::new();
+        for window in [false, true] {
+            let mut r = if window { Renderer::new_for_window(&device, 4, 2) } else { Renderer::new(&device, 4, 2) }
+                .expect("renderer");
+            if window {
+                assert_eq!(r.target.color_format(), WINDOW_FORMAT, "the device renders B8G8R8A8");
+            }
+            let mut list = CommandList::default();
+            list.cmds.push(Cmd::Clear {
+                color: Some([1.0, 0.0, 0.2, 1.0]),
+                depth: None,
+                stencil: None,
+                scissor: None,
+                color_mask: [true; 4],
+            });
+            list.cmds.push(Cmd::DrawPixels { x: 2, y: 0, w: 2, h: 1, data: vec![10, 20, 30, 40, 50, 60, 70, 80] });
+            r.execute(&mut list).expect("execute");
+            results.push(r.read_back([0, 0, 4, 2]).expect("read"));
+        }
+        assert_eq!(&results[1][..4], &[255, 0, 51, 255], "cleared pixel, RGBA");
+        assert_eq!(&results[1][8..16], &[10, 20, 30, 40, 50, 60, 70, 80], "drawn pixels, RGBA");
+        assert_eq!(results[0], results[1], "RGBA and BGRA framebuffers read the same");
+    }
+}
