@@ -1,6 +1,6 @@
 // The accumulation buffer's passes (ffvk-render accum.rs): one triangle over the target,
 // the operation's value in the vertex colour.
-#version 450
+#version 440
 
 layout(location = 0) in vec4 a_position;
 layout(location = 1) in vec4 a_value;

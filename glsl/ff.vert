@@ -1,4 +1,4 @@
-#version 450
+#version 440
 #if LAYERED
 // gl_Layer from the vertex stage: all six cube faces in one instanced draw.
 #extension GL_ARB_shader_viewport_layer_array : require

@@ -26,6 +26,15 @@ const SOURCES: &[(&str, &str)] = &[
     ("accum.frag", include_str!("../glsl/accum.frag")),
 ];
 
+/// The `#version` of every template: 440, not 450. glslang builds its built-in symbol
+/// tables once per process and version, and from 450 on it builds them for the ray-tracing,
+/// mesh and task stages too: the first compilation of a process cost 314 M instructions at
+/// 450 and 161 M at 440 (a trivial vertex + fragment shader, Vulkan 1.3 target), about half
+/// of what shaderc cost a cold one-frame replay. The templates use nothing of 450, and their
+/// SPIR-V is the same but for `OpSource`'s version operand (test `compile.rs::
+/// templates_at_440_give_the_spirv_of_450`).
+pub const GLSL_VERSION: u32 = 440;
+
 /// Shader stage.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Stage {

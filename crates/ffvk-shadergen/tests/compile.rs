@@ -231,3 +231,93 @@ fn general_variant_of_every_shape_compiles() {
     layered.vs.layered = true;
     assert!(!uber_covers(&layered), "layered capture is not covered");
 }
+
+/// `source(file)` with its `#version` line replaced by `#version {version}`.
+fn source_at(file: &str, version: u32) -> String {
+    let text = source(file).expect("template");
+    let line = format!("#version {GLSL_VERSION}\n");
+    assert_eq!(text.matches("#version").count(), 1, "{file}: one #version");
+    assert!(text.contains(&line), "{file}: at GLSL_VERSION");
+    text.replace(&line, &format!("#version {version}\n"))
+}
+
+/// Compiles `file` as ShaderCompiler::compile does, the sources at `#version {version}`.
+fn compile_at(file: &str, stage: Stage, defines: &[(String, String)], version: u32) -> Vec<u32> {
+    let mut o = ffvk_shaderc::Options::new().expect("shaderc");
+    o.set_target_vulkan(ffvk_shaderc::VulkanVersion::V1_3);
+    o.set_optimization(ffvk_shaderc::Optimization::Zero);
+    o.set_include_resolver(|name| source(name).map(|t| (name.to_string(), t)).ok_or_else(|| name.to_string()));
+    for (k, v) in defines {
+        o.add_macro(k, Some(v));
+    }
+    let kind = match stage {
+        Stage::Vertex => ffvk_shaderc::ShaderKind::Vertex,
+        Stage::Fragment => ffvk_shaderc::ShaderKind::Fragment,
+    };
+    let c = ffvk_shaderc::Compiler::new().expect("shaderc");
+    c.compile(&source_at(file, version), kind, file, "main", &o).unwrap_or_else(|e| panic!("{file}: {e}")).words
+}
+
+/// SPIR-V of `#version 450` as `#version 440` gives it: OpSource's version operand 440, and
+/// `gl_PerVertex` without its fourth member, `gl_CullDistance` (450 declares it in every
+/// vertex shader's output block; nothing writes it). Nothing else is touched.
+fn as_at_440(words: &[u32]) -> Vec<u32> {
+    const OP_SOURCE: u32 = 3;
+    const OP_NAME: u32 = 5;
+    const OP_MEMBER_NAME: u32 = 6;
+    const OP_TYPE_STRUCT: u32 = 30;
+    const OP_MEMBER_DECORATE: u32 = 72;
+    let instructions = || {
+        let mut i = 5; // past the header
+        std::iter::from_fn(move || {
+            let count = (*words.get(i)? >> 16) as usize;
+            let ins = &words[i..i + count.max(1)];
+            i += count.max(1);
+            Some(ins)
+        })
+    };
+    let name = |ins: &[u32]| ins[2..].iter().flat_map(|w| w.to_le_bytes()).take_while(|&b| b != 0).collect::<Vec<u8>>();
+    let per_vertex = instructions().find(|ins| ins[0] & 0xffff == OP_NAME && name(ins) == b"gl_PerVertex").map(|ins| ins[1]);
+    let mut out = words[..5].to_vec();
+    for ins in instructions() {
+        let (opcode, mut ins) = (ins[0] & 0xffff, ins.to_vec());
+        let cull_member = Some(ins.get(1).copied()) == Some(per_vertex) && ins.get(2) == Some(&3);
+        match opcode {
+            OP_SOURCE => ins[2] = GLSL_VERSION,
+            OP_MEMBER_NAME | OP_MEMBER_DECORATE if cull_member => continue,
+            OP_TYPE_STRUCT if Some(ins[1]) == per_vertex && ins.len() == 6 => {
+                ins.pop();
+                ins[0] -= 1 << 16;
+            }
+            _ => {}
+        }
+        out.extend(ins);
+    }
+    out
+}
+
+/// The templates' `#version` (GLSL_VERSION, 440 for glslang's cheaper start) changes nothing
+/// that executes: every shape and its general variant give word for word the SPIR-V of
+/// `#version 450` but for OpSource's version and the unwritten `gl_CullDistance` member of
+/// the vertex output block, which 440 does not declare.
+#[test]
+fn templates_at_440_give_the_spirv_of_450() {
+    let c = ShaderCompiler::new().expect("shaderc");
+    let mut cases = Vec::new();
+    for k in all_keys() {
+        cases.push(("ff.vert", Stage::Vertex, vertex_defines(&k.vs)));
+        cases.push(("ff.frag", Stage::Fragment, fragment_defines(&k.fs)));
+        if let Some(s) = uber_structure(&k) {
+            cases.push(("ff.vert", Stage::Vertex, uber_vertex_defines(&s)));
+            cases.push(("ff.frag", Stage::Fragment, uber_fragment_defines(&s)));
+        }
+    }
+    cases.push(("accum.vert", Stage::Vertex, vec![]));
+    cases.push(("accum.frag", Stage::Fragment, vec![]));
+    for (file, stage, d) in &cases {
+        let now = c.compile(file, *stage, d).unwrap_or_else(|e| panic!("{e}"));
+        let at_450 = compile_at(file, *stage, d, 450);
+        assert_eq!(as_at_440(&at_450), now, "{file} with {d:?}");
+    }
+    assert!(cases.len() > 20, "{} cases", cases.len());
+}
