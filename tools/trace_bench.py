@@ -18,8 +18,10 @@ and reports, as medians over the repetitions:
 and the ratios ffvk/zink and ffvk/llvmpipe as medians of the per-repetition ratios.
 
 Usage: tools/trace_bench.py CORPUS [--reps 3] [--only a,b] [--ffvk PATH] [--extra NAME=PATH]
-                                   [--markdown FILE]
+                                   [--markdown FILE] [--first-only]
 --extra adds another ffvk-replay binary as a further replayer (before/after comparisons).
+--first-only replays only the one-frame traces (cold and warm for each ffvk replayer) and
+reports time to first frame as wall and CPU (user + sys) seconds, medians and ratios to zink.
 Needs Xvfb (GLX traces and eglretrace's X11 platform), apitrace's retracers, /usr/bin/time.
 """
 
@@ -83,6 +85,7 @@ def main():
                                                    "release", "ffvk-replay"))
     ap.add_argument("--extra", action="append", default=[])
     ap.add_argument("--markdown")
+    ap.add_argument("--first-only", action="store_true")
     args = ap.parse_args()
 
     with open(os.path.join(args.corpus, "corpus.tsv")) as f:
@@ -98,7 +101,8 @@ def main():
         reps = replayers(args, display)
         results = {}  # (program, replayer) -> list of (steady ms, first s, rss MB, wall long s)
         for name, api, *_ in rows:
-            traces = {k: os.path.join(args.corpus, f"{name}.{k}.trace") for k in ("1", "short", "long")}
+            kinds = ("1",) if args.first_only else ("1", "short", "long")
+            traces = {k: os.path.join(args.corpus, f"{name}.{k}.trace") for k in kinds}
             for rep in range(args.reps):
                 for rname, make in reps.items():
                     argv, env = make(traces["1"], api)
@@ -106,10 +110,18 @@ def main():
                     try:
                         if cache:
                             shutil.rmtree(cache, ignore_errors=True)
-                        cold = run_timed(argv, env)[0]
+                        cold_run = run_timed(argv, env)
+                        cold = cold_run[0]
                         m = {k: run_timed(*make(t, api)) for k, t in traces.items()}
                     except RuntimeError as e:
                         print(f"{name} {rname}: {e}", file=sys.stderr)
+                        continue
+                    if args.first_only:
+                        # (wall warm, CPU warm, wall cold, CPU cold); Mesa's "cold" is a first run.
+                        sample = (m["1"][0], m["1"][3], cold, cold_run[3])
+                        results.setdefault((name, rname), []).append(sample)
+                        print(f"{name} rep {rep} {rname}: first frame {m['1'][0]:.3f} s, CPU {m['1'][3]:.3f} s "
+                              f"(cold {cold:.3f} s, CPU {cold_run[3]:.3f} s)", flush=True)
                         continue
                     frames = m["long"][2] - m["short"][2]
                     steady = (m["long"][0] - m["short"][0]) / max(frames, 1) * 1000.0
@@ -125,7 +137,7 @@ def main():
     finally:
         xvfb.terminate()
 
-    lines = table(rows, list(reps), results)
+    lines = (first_table if args.first_only else table)(rows, list(reps), results)
     print("\n".join(lines))
     if args.markdown:
         with open(args.markdown, "w") as f:
@@ -155,6 +167,36 @@ def table(rows, names, results):
         cells += [f"{ratio(name, 'ffvk', 'zink', 1):.2f}×", f"{cold:.2f}×"]
         cells += [f"{med([s[2] for s in results.get((name, n), [])]):.0f}" for n in names]
         cells += [f"{med([s[5] for s in results.get((name, n), [])]):.2f}" for n in names]
+        lines.append("| " + " | ".join(cells) + " |")
+    return lines
+
+
+def first_table(rows, names, results):
+    """--first-only: per trace, each replayer's median wall and CPU s (cold and warm for
+    ffvk replayers; zink and llvmpipe once, their second run), and each ffvk replayer's
+    per-repetition ratios to zink's run of the same repetition, medians."""
+    def med(xs):
+        return statistics.median(xs) if xs else float("nan")
+
+    ffvks = [n for n in names if n not in ("zink", "llvmpipe")]
+    head = ["trace"]
+    for n in ffvks:
+        head += [f"{n} cold s (CPU)", f"{n} warm s (CPU)"]
+    head += ["zink s (CPU)", "llvmpipe s (CPU)"]
+    for n in ffvks:
+        head += [f"{n} cold/zink (CPU)", f"{n} warm/zink (CPU)"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for name, *_ in rows:
+        res = {n: results.get((name, n), []) for n in names}
+        cell = lambda xs, i, j: f"{med([s[i] for s in xs]):.2f} ({med([s[j] for s in xs]):.2f})"
+        cells = [name]
+        for n in ffvks:
+            cells += [cell(res[n], 2, 3), cell(res[n], 0, 1)]
+        cells += [cell(res["zink"], 0, 1), cell(res["llvmpipe"], 0, 1)]
+        for n in ffvks:
+            pairs = list(zip(res[n], res["zink"]))
+            r = lambda i, j: med([x[i] / y[j] for x, y in pairs if y[j] > 0])
+            cells += [f"{r(2, 0):.2f}× ({r(3, 1):.2f}×)", f"{r(0, 0):.2f}× ({r(1, 1):.2f}×)"]
         lines.append("| " + " | ".join(cells) + " |")
     return lines
 
