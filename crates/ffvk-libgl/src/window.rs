@@ -61,8 +61,6 @@ pub unsafe fn create(
     let handles = WindowHandles::Xlib { display, window };
     let validation = ffvk::Options::new(w, h).validation;
     let opts = ffvk_vk::InstanceOptions { validation, extensions: required_extensions(&handles) };
-    // Before the instance: glslang's set-up then runs beside instance and device creation.
-    ffvk_render::warm_up_shader_compiler();
     let instance = Arc::new(ffvk_vk::Instance::new(&opts)?);
     let device = ffvk_vk::Device::new_with_extensions(
         instance.clone(),

@@ -51,49 +51,25 @@ fn hex(bytes: &[u8]) -> String {
     bytes.iter().map(|b| format!("{b:02x}")).collect()
 }
 
-/// This build's version: the first part of its directories' names.
-const VERSION: &str = env!("CARGO_PKG_VERSION");
-
-/// The cache's root directory, or None when the cache is turned off or has no place.
-fn root() -> Option<PathBuf> {
-    if std::env::var_os("FFVK_CACHE").is_some_and(|v| v == "0" || v == "off") {
-        return None;
-    }
-    let var = |n: &str| std::env::var_os(n).filter(|v| !v.is_empty()).map(PathBuf::from);
-    var("FFVK_CACHE_DIR")
-        .or_else(|| var("FFVK_PIPELINE_CACHE_DIR"))
-        .or_else(|| var("XDG_CACHE_HOME").map(|d| d.join("ffvk")))
-        .or_else(|| var("HOME").map(|d| d.join(".cache").join("ffvk")))
-}
-
-/// Whether this process will probably run shaderc: the cache is off, the sources come from
-/// disk, or no directory of this ffvk version (for any device: the device is not known
-/// yet when this is asked) holds SPIR-V. A cache that has SPIR-V but not the keys a
-/// program draws with still compiles them; that start sets glslang up on its first compile.
-pub(crate) fn probably_compiles() -> bool {
-    no_spirv_under(root().filter(|_| sources_built_in()).as_deref())
-}
-
-/// Whether `root` (None: no cache) has no directory of this version holding SPIR-V.
-fn no_spirv_under(root: Option<&Path>) -> bool {
-    let Some(root) = root else { return true };
-    let Ok(dirs) = std::fs::read_dir(root) else { return true };
-    let ours = |e: &std::fs::DirEntry| e.file_name().to_string_lossy().starts_with(&format!("{VERSION}-"));
-    !dirs.flatten().filter(ours).any(|d| {
-        std::fs::read_dir(d.path().join("spv")).is_ok_and(|mut spv| {
-            spv.any(|f| f.is_ok_and(|f| f.file_name().to_string_lossy().ends_with(".spv")))
-        })
-    })
-}
-
 impl DiskCache {
     /// Opens (creates) the cache directory for `device`, or None when turned off or not
     /// creatable (reported once per renderer through the log).
     pub(crate) fn open(device: &Device) -> Option<Self> {
-        let root = root()?;
+        if std::env::var_os("FFVK_CACHE").is_some_and(|v| v == "0" || v == "off") {
+            return None;
+        }
+        let var = |n: &str| std::env::var_os(n).filter(|v| !v.is_empty()).map(PathBuf::from);
+        let root = var("FFVK_CACHE_DIR")
+            .or_else(|| var("FFVK_PIPELINE_CACHE_DIR"))
+            .or_else(|| var("XDG_CACHE_HOME").map(|d| d.join("ffvk")))
+            .or_else(|| var("HOME").map(|d| d.join(".cache").join("ffvk")))?;
         let caps = device.caps();
         let [driver, vendor, id] = caps.driver_version;
-        let key = format!("{}-{}-{driver:08x}-{vendor:04x}-{id:04x}", VERSION, hex(&caps.pipeline_cache_uuid));
+        let key = format!(
+            "{}-{}-{driver:08x}-{vendor:04x}-{id:04x}",
+            env!("CARGO_PKG_VERSION"),
+            hex(&caps.pipeline_cache_uuid)
+        );
         let dir = root.join(key);
         if let Err(e) = std::fs::create_dir_all(dir.join("spv")) {
             log::warn!("ffvk: shader cache {} disabled: {e}", dir.display());
@@ -277,24 +253,6 @@ mod tests {
         c.put_spirv("a", &[1, 2]);
         assert_eq!(c.spirv("a"), Some(vec![1, 2]));
         let _ = std::fs::remove_dir_all(&dir);
-    }
-
-    #[test]
-    fn a_start_compiles_unless_this_version_has_spirv() {
-        let root = std::env::temp_dir().join(format!("ffvk-disk-cache-cold-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&root);
-        assert!(no_spirv_under(None), "no cache: shaderc runs");
-        assert!(no_spirv_under(Some(&root)), "no directory yet");
-        let ours = root.join(format!("{VERSION}-0123-00000001-10005-0000"));
-        std::fs::create_dir_all(ours.join("spv")).unwrap();
-        std::fs::create_dir_all(root.join("0.0.0-other-version").join("spv")).unwrap();
-        std::fs::write(root.join("0.0.0-other-version/spv/0000000000000001.spv"), b"x").unwrap();
-        std::fs::write(ours.join("pipelines.bin"), b"x").unwrap();
-        assert!(no_spirv_under(Some(&root)), "another version's SPIR-V and a pipeline file do not count");
-        let mut c = DiskCache { dir: ours, max_bytes: 1 << 20, stats: DiskCacheStats::default() };
-        c.put_spirv("a", &[0x0723_0203]);
-        assert!(!no_spirv_under(Some(&root)), "this version's SPIR-V: a warm start");
-        let _ = std::fs::remove_dir_all(&root);
     }
 
     #[test]

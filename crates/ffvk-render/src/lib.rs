@@ -170,24 +170,9 @@ pub struct Renderer {
 /// Frames in flight.
 pub const FRAMES_IN_FLIGHT: usize = 2;
 
-/// Starts glslang's one-time set-up on a thread of its own ([`ffvk_shadergen::warm_up`])
-/// when this process will probably compile shaders: the disk cache is off or holds no
-/// SPIR-V of this version (a cold start). Call it before creating the Vulkan instance, so
-/// the set-up runs beside instance and device creation; a warm start skips it (no CPU
-/// spent). [`Renderer::new`] calls it too, for processes that did not.
-pub fn warm_up_shader_compiler() {
-    static ASKED: std::sync::Once = std::sync::Once::new();
-    ASKED.call_once(|| {
-        if disk_cache::probably_compiles() {
-            ffvk_shadergen::warm_up();
-        }
-    });
-}
-
 impl Renderer {
     /// A renderer drawing into an offscreen framebuffer of `width`×`height`.
     pub fn new(device: &Arc<Device>, width: u32, height: u32) -> Result<Self, RenderError> {
-        warm_up_shader_compiler();
         let frames = Frames::new(device, FRAMES_IN_FLIGHT)?;
         // Binding 0: the vertex stage's uniforms; 1..=8: the units' textures; 9..=16: polycube
         // indexes of those units; 17: the fragment stage's uniforms.

@@ -143,8 +143,11 @@ impl ShaderCompiler {
             defines: defines_text.clone(),
         };
         let text = source(file).ok_or_else(|| fail(file.into(), 0, "no such GLSL source".into()))?;
-        crate::warmup::wait();
-        let mut opts = shaderc_options().map_err(|_| ShaderError::NoCompiler)?;
+        let mut opts = ffvk_shaderc::Options::new().map_err(|_| ShaderError::NoCompiler)?;
+        opts.set_target_vulkan(ffvk_shaderc::VulkanVersion::V1_3);
+        // No spirv-opt pass: it would strip unread interface variables, which the
+        // validation layer then reports as unconsumed outputs; the driver optimises anyway.
+        opts.set_optimization(ffvk_shaderc::Optimization::Zero);
         opts.set_include_resolver(|name| {
             source(name).map(|content| (name.to_string(), content)).ok_or_else(|| format!("cannot include {name}"))
         });
@@ -168,25 +171,6 @@ impl ShaderCompiler {
             }
         }
     }
-}
-
-impl Drop for ShaderCompiler {
-    fn drop(&mut self) {
-        // The warm-up thread must not be inside glslang when the process exits.
-        crate::warmup::wait();
-    }
-}
-
-/// The options every template compilation (and the warm-up) uses: Vulkan 1.3 target, no
-/// spirv-opt pass.
-pub(crate) fn shaderc_options() -> Result<ffvk_shaderc::Options, ffvk_shaderc::Error> {
-    let mut opts = ffvk_shaderc::Options::new()?;
-    opts.set_target_vulkan(ffvk_shaderc::VulkanVersion::V1_3);
-    // No spirv-opt pass: it would strip unread interface variables, which the
-    // validation layer then reports as unconsumed outputs; the driver optimises anyway.
-    // (Level zero is also the cheapest: a cold start pays no optimiser.)
-    opts.set_optimization(ffvk_shaderc::Optimization::Zero);
-    Ok(opts)
 }
 
 /// Extracts `file:line` from glslang's "file:LINE: error: ..." message.

@@ -6,7 +6,6 @@
 mod compile;
 mod key;
 mod uber;
-mod warmup;
 
 pub use compile::{source, ShaderCompiler, ShaderError, Stage, GLSL_VERSION};
 pub use key::{
@@ -17,7 +16,6 @@ pub use uber::{
     uber_covers, uber_fragment_defines, uber_structure, uber_uses_attribute, uber_vertex_defines, uber_words,
     UberWords, UBER_WORDS,
 };
-pub use warmup::warm_up;
 
 /// Binding of the fragment stage's uniform block (`DrawFragment` in `glsl/common.glsl`):
 /// after the vertex stage's block (0) and the units' textures and polycube indexes.

@@ -127,8 +127,6 @@ impl Options {
 /// Creates the instance `opts` asks for, with `extensions`; without the validation layer
 /// and `require_validation` off, warns once and goes on without it.
 pub(crate) fn instance(opts: &Options, extensions: Vec<std::ffi::CString>) -> Result<Arc<ffvk_vk::Instance>, Error> {
-    // Before the instance: glslang's set-up then runs beside instance and device creation.
-    ffvk_render::warm_up_shader_compiler();
     let make =
         |validation| ffvk_vk::Instance::new(&ffvk_vk::InstanceOptions { validation, extensions: extensions.clone() });
     match make(opts.validation) {
