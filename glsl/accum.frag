@@ -2,7 +2,8 @@
 // ACCUM_PASS 0 reads the colour buffer (GL_LOAD, GL_ACCUM: trunc(colour × value × 32767),
 // added by blending for GL_ACCUM), 1 writes the vertex value (clear, GL_ADD, GL_MULT by
 // blending), 2 returns the accumulation × value / 32767 into the colour buffer.
-#version 440
+#version 410
+#extension GL_ARB_shading_language_420pack : require
 
 layout(location = 0) flat in vec4 v_value;
 layout(location = 0) out vec4 o_color;

@@ -1,6 +1,7 @@
 // The accumulation buffer's passes (ffvk-render accum.rs): one triangle over the target,
 // the operation's value in the vertex colour.
-#version 440
+#version 410
+#extension GL_ARB_shading_language_420pack : require
 
 layout(location = 0) in vec4 a_position;
 layout(location = 1) in vec4 a_value;

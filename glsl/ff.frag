@@ -1,4 +1,5 @@
-#version 440
+#version 410
+#extension GL_ARB_shading_language_420pack : require
 // Fixed-function fragment stage: texture units with the lowered texture environment
 // (GL 2.1 §3.8.13, tables 3.20-3.22), colour sum and the alpha test (§4.1.4).
 // The fragment stage reads only its own block (common.glsl).

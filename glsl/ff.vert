@@ -1,4 +1,5 @@
-#version 440
+#version 410
+#extension GL_ARB_shading_language_420pack : require
 #if LAYERED
 // gl_Layer from the vertex stage: all six cube faces in one instanced draw.
 #extension GL_ARB_shader_viewport_layer_array : require

@@ -26,14 +26,16 @@ const SOURCES: &[(&str, &str)] = &[
     ("accum.frag", include_str!("../glsl/accum.frag")),
 ];
 
-/// The `#version` of every template: 440, not 450. glslang builds its built-in symbol
-/// tables once per process and version, and from 450 on it builds them for the ray-tracing,
-/// mesh and task stages too: the first compilation of a process cost 314 M instructions at
-/// 450 and 161 M at 440 (a trivial vertex + fragment shader, Vulkan 1.3 target), about half
-/// of what shaderc cost a cold one-frame replay. The templates use nothing of 450, and their
-/// SPIR-V is the same but for `OpSource`'s version operand (test `compile.rs::
-/// templates_at_440_give_the_spirv_of_450`).
-pub const GLSL_VERSION: u32 = 440;
+/// The `#version` of every template: 410 (with GL_ARB_shading_language_420pack for
+/// `binding`), not 450. glslang builds its built-in symbol tables once per process and
+/// version, and their size grows with the version: from 450 on it builds them for the
+/// ray-tracing, mesh and task stages too, from 420 on for image load/store and atomic
+/// counters. A cold one-frame replay of glxgears ran 557 M instructions at 450, 404 M at
+/// 440, 370 M at 410 (warm, without shaderc: 160 M). The templates use nothing above 410,
+/// and their SPIR-V is the same as at 450 but for `OpSource`'s version and the unwritten
+/// `gl_CullDistance` member of the vertex output block (test `compile.rs::
+/// templates_give_the_spirv_of_450`), so no pixel can change.
+pub const GLSL_VERSION: u32 = 410;
 
 /// Shader stage.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

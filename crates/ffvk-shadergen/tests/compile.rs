@@ -258,10 +258,11 @@ fn compile_at(file: &str, stage: Stage, defines: &[(String, String)], version: u
     c.compile(&source_at(file, version), kind, file, "main", &o).unwrap_or_else(|e| panic!("{file}: {e}")).words
 }
 
-/// SPIR-V of `#version 450` as `#version 440` gives it: OpSource's version operand 440, and
-/// `gl_PerVertex` without its fourth member, `gl_CullDistance` (450 declares it in every
-/// vertex shader's output block; nothing writes it). Nothing else is touched.
-fn as_at_440(words: &[u32]) -> Vec<u32> {
+/// SPIR-V of `#version 450` as the templates' version gives it: OpSource's version operand
+/// GLSL_VERSION, and `gl_PerVertex` without its fourth member, `gl_CullDistance` (450
+/// declares it in every vertex shader's output block; nothing writes it). Nothing else is
+/// touched.
+fn as_at_ours(words: &[u32]) -> Vec<u32> {
     const OP_SOURCE: u32 = 3;
     const OP_NAME: u32 = 5;
     const OP_MEMBER_NAME: u32 = 6;
@@ -296,12 +297,12 @@ fn as_at_440(words: &[u32]) -> Vec<u32> {
     out
 }
 
-/// The templates' `#version` (GLSL_VERSION, 440 for glslang's cheaper start) changes nothing
+/// The templates' `#version` (GLSL_VERSION, 410 for glslang's cheaper start) changes nothing
 /// that executes: every shape and its general variant give word for word the SPIR-V of
 /// `#version 450` but for OpSource's version and the unwritten `gl_CullDistance` member of
-/// the vertex output block, which 440 does not declare.
+/// the vertex output block, which versions below 450 do not declare.
 #[test]
-fn templates_at_440_give_the_spirv_of_450() {
+fn templates_give_the_spirv_of_450() {
     let c = ShaderCompiler::new().expect("shaderc");
     let mut cases = Vec::new();
     for k in all_keys() {
@@ -317,7 +318,7 @@ fn templates_at_440_give_the_spirv_of_450() {
     for (file, stage, d) in &cases {
         let now = c.compile(file, *stage, d).unwrap_or_else(|e| panic!("{e}"));
         let at_450 = compile_at(file, *stage, d, 450);
-        assert_eq!(as_at_440(&at_450), now, "{file} with {d:?}");
+        assert_eq!(as_at_ours(&at_450), now, "{file} with {d:?}");
     }
     assert!(cases.len() > 20, "{} cases", cases.len());
 }
