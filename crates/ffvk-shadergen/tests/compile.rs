@@ -278,7 +278,8 @@ fn as_at_ours(words: &[u32]) -> Vec<u32> {
         })
     };
     let name = |ins: &[u32]| ins[2..].iter().flat_map(|w| w.to_le_bytes()).take_while(|&b| b != 0).collect::<Vec<u8>>();
-    let per_vertex = instructions().find(|ins| ins[0] & 0xffff == OP_NAME && name(ins) == b"gl_PerVertex").map(|ins| ins[1]);
+    let per_vertex =
+        instructions().find(|ins| ins[0] & 0xffff == OP_NAME && name(ins) == b"gl_PerVertex").map(|ins| ins[1]);
     let mut out = words[..5].to_vec();
     for ins in instructions() {
         let (opcode, mut ins) = (ins[0] & 0xffff, ins.to_vec());
