@@ -33,7 +33,8 @@ const SOURCES: &[(&str, &str)] = &[
 /// counters. A cold one-frame replay of glxgears ran 557 M instructions at 450, 404 M at
 /// 440, 370 M at 410 (warm, without shaderc: 160 M). The templates use nothing above 410,
 /// and their SPIR-V is the same as at 450 but for `OpSource`'s version and the unwritten
-/// `gl_CullDistance` member of the vertex output block (test `compile.rs::
+/// `gl_CullDistance` member of the vertex output block (with its array type, when nothing
+/// else used it: the ids after it are one less; test `compile.rs::
 /// templates_give_the_spirv_of_450`), so no pixel can change.
 pub const GLSL_VERSION: u32 = 410;
 

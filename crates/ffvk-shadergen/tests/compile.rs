@@ -260,12 +260,14 @@ fn compile_at(file: &str, stage: Stage, defines: &[(String, String)], version: u
 
 /// SPIR-V of `#version 450` as the templates' version gives it: OpSource's version operand
 /// GLSL_VERSION, and `gl_PerVertex` without its fourth member, `gl_CullDistance` (450
-/// declares it in every vertex shader's output block; nothing writes it). Nothing else is
-/// touched.
-fn as_at_ours(words: &[u32]) -> Vec<u32> {
+/// declares it in every vertex shader's output block; nothing writes it), nor the array type
+/// only that member used (then also the id of that type: every later id is one less below
+/// 450). Nothing else is touched.
+fn as_at_ours(words: &[u32]) -> (Vec<u32>, Option<u32>) {
     const OP_SOURCE: u32 = 3;
     const OP_NAME: u32 = 5;
     const OP_MEMBER_NAME: u32 = 6;
+    const OP_TYPE_ARRAY: u32 = 28;
     const OP_TYPE_STRUCT: u32 = 30;
     const OP_MEMBER_DECORATE: u32 = 72;
     let instructions = || {
@@ -280,6 +282,14 @@ fn as_at_ours(words: &[u32]) -> Vec<u32> {
     let name = |ins: &[u32]| ins[2..].iter().flat_map(|w| w.to_le_bytes()).take_while(|&b| b != 0).collect::<Vec<u8>>();
     let per_vertex =
         instructions().find(|ins| ins[0] & 0xffff == OP_NAME && name(ins) == b"gl_PerVertex").map(|ins| ins[1]);
+    let struct_of = |ins: &&[u32]| ins[0] & 0xffff == OP_TYPE_STRUCT && Some(ins[1]) == per_vertex && ins.len() == 6;
+    // The cull distance's array type, when nothing but that member refers to it.
+    let cull_type = instructions().find(struct_of).map(|ins| ins[5]);
+    let dead_type = cull_type.filter(|&t| {
+        let uses =
+            instructions().filter(|ins| ins[0] & 0xffff != OP_NAME).flat_map(|ins| &ins[1..]).filter(|&&w| w == t);
+        uses.count() == 2 // its definition and the member
+    });
     let mut out = words[..5].to_vec();
     for ins in instructions() {
         let (opcode, mut ins) = (ins[0] & 0xffff, ins.to_vec());
@@ -287,6 +297,7 @@ fn as_at_ours(words: &[u32]) -> Vec<u32> {
         match opcode {
             OP_SOURCE => ins[2] = GLSL_VERSION,
             OP_MEMBER_NAME | OP_MEMBER_DECORATE if cull_member => continue,
+            OP_TYPE_ARRAY if Some(ins[1]) == dead_type => continue,
             OP_TYPE_STRUCT if Some(ins[1]) == per_vertex && ins.len() == 6 => {
                 ins.pop();
                 ins[0] -= 1 << 16;
@@ -295,7 +306,18 @@ fn as_at_ours(words: &[u32]) -> Vec<u32> {
         }
         out.extend(ins);
     }
-    out
+    if dead_type.is_some() {
+        out[3] -= 1; // the id bound
+    }
+    (out, dead_type)
+}
+
+/// Whether `ours` is `expected` word for word, but for ids above `dropped` (an id the
+/// templates' version does not define), each one less. (Only a literal that differed by
+/// exactly one could pass for a shifted id; literals do not depend on the version.)
+fn same_but_ids_after(expected: &[u32], ours: &[u32], dropped: Option<u32>) -> bool {
+    expected.len() == ours.len()
+        && expected.iter().zip(ours).all(|(&e, &o)| e == o || dropped.is_some_and(|d| e > d && o == e - 1))
 }
 
 /// The templates' `#version` (GLSL_VERSION, 410 for glslang's cheaper start) changes nothing
@@ -306,7 +328,26 @@ fn as_at_ours(words: &[u32]) -> Vec<u32> {
 fn templates_give_the_spirv_of_450() {
     let c = ShaderCompiler::new().expect("shaderc");
     let mut cases = Vec::new();
-    for k in all_keys() {
+    let mut keys = all_keys();
+    // Paths all_keys leaves out: layered and paraboloid capture (an extension of their
+    // own), smooth and attenuated points with sprites, user clip planes, fog coordinates,
+    // colour sum, stipple and smooth-point fragments.
+    let base = keys[1];
+    for layered in [false, true] {
+        for paraboloid in [None, Some(ffvk_gl::cmd::Paraboloid::Front), Some(ffvk_gl::cmd::Paraboloid::Back)] {
+            let mut k = base;
+            k.vs.layered = layered;
+            k.vs.paraboloid = paraboloid;
+            keys.push(k);
+        }
+    }
+    let mut k = base;
+    (k.vs.points, k.vs.point_legacy, k.vs.point_atten, k.vs.point_smooth) = (true, true, true, true);
+    (k.vs.clip_planes, k.vs.fog, k.vs.color_sum, k.vs.fog_coord) = (0b10_0101, true, true, true);
+    (k.fs.sprite_units, k.fs.sprite_lower_left, k.fs.point_smooth) = (0b1, true, true);
+    k.fs.polygon_stipple = true;
+    keys.push(k);
+    for k in keys {
         cases.push(("ff.vert", Stage::Vertex, vertex_defines(&k.vs)));
         cases.push(("ff.frag", Stage::Fragment, fragment_defines(&k.fs)));
         if let Some(s) = uber_structure(&k) {
@@ -319,7 +360,8 @@ fn templates_give_the_spirv_of_450() {
     for (file, stage, d) in &cases {
         let now = c.compile(file, *stage, d).unwrap_or_else(|e| panic!("{e}"));
         let at_450 = compile_at(file, *stage, d, 450);
-        assert_eq!(as_at_ours(&at_450), now, "{file} with {d:?}");
+        let (expected, dropped) = as_at_ours(&at_450);
+        assert!(same_but_ids_after(&expected, &now, dropped), "{file} with {d:?}");
     }
     assert!(cases.len() > 20, "{} cases", cases.len());
 }
