@@ -26,6 +26,18 @@ const SOURCES: &[(&str, &str)] = &[
     ("accum.frag", include_str!("../glsl/accum.frag")),
 ];
 
+/// The `#version` of every template: 410 (with GL_ARB_shading_language_420pack for
+/// `binding`), not 450. glslang builds its built-in symbol tables once per process and
+/// version, and their size grows with the version: from 450 on it builds them for the
+/// ray-tracing, mesh and task stages too, from 420 on for image load/store and atomic
+/// counters. A cold one-frame replay of glxgears ran 557 M instructions at 450, 404 M at
+/// 440, 370 M at 410 (warm, without shaderc: 160 M). The templates use nothing above 410,
+/// and their SPIR-V is the same as at 450 but for `OpSource`'s version and the unwritten
+/// `gl_CullDistance` member of the vertex output block (with its array type, when nothing
+/// else used it: the ids after it are one less; test `compile.rs::
+/// templates_give_the_spirv_of_450`), so no pixel can change.
+pub const GLSL_VERSION: u32 = 410;
+
 /// Shader stage.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Stage {
