@@ -236,7 +236,8 @@ fn pack_in(
             let k = room(p, used, n, kmax);
             if k > p.k * 1.02 {
                 let denser = Probe { s: p.s * (k / p.k).sqrt() * 0.997, ..p };
-                fine.round([denser, Probe { k, ..p }]);
+                let heights = fine.round([denser, Probe { k, ..p }]);
+                retry_stretch(&mut fine, p, k, heights[1]);
             }
         }
         if let Some(best) = fine.best.take() {
@@ -259,8 +260,13 @@ fn pack_in(
     // into its empty rows.
     let step = fine.around(0.002)[1];
     match fine.roomiest.map(|(p, used)| (p, room(p, used, n, kmax))) {
-        Some((p, k)) if k > p.k * 1.005 => fine.round([step, Probe { k, ..p }]),
-        _ => fine.round(fine.around(0.002)),
+        Some((p, k)) if k > p.k * 1.005 => {
+            let heights = fine.round([step, Probe { k, ..p }]);
+            retry_stretch(&mut fine, p, k, heights[1]);
+        }
+        _ => {
+            fine.round(fine.around(0.002));
+        }
     }
     // Nothing fit (e.g. a chart wider than the atlas at the guess): back off.
     while fine.best.is_none() && fine.rounds < 24 && fine.guess > 1e-12 {
@@ -271,6 +277,30 @@ fn pack_in(
         return Err(AtlasError::PackFailed { charts: charts.len(), resolution: opt.resolution, padding: opt.padding });
     };
     Ok(Packed { uv: best.uv, texel_density: best.probe.s, aspect: best.probe.k, attempts })
+}
+
+/// After the layout `p` stretched by `k` into its empty rows came back
+/// `height` rows tall: when that overflowed the square (a chart dropped to
+/// a new row, as in assimp's empty_mat at padding 2: 1,028 of 1,024 rows),
+/// tries smaller stretches, so the rows stay used: k shrunk by the
+/// overflow and the midpoint to p's stretch, then (both overflowing) the
+/// quarter and the overflow shrink squared.  At most two rounds, and only
+/// after an overflow.
+fn retry_stretch<F: Fn(Probe) -> Attempt + Sync>(fine: &mut Search<F>, p: Probe, k: f64, height: Option<i64>) {
+    let n = fine.n as f64;
+    let Some(used) = height.filter(|&u| u > fine.n) else { return };
+    let shrink = n / used as f64;
+    let rounds = [[k * shrink, p.k + 0.5 * (k - p.k)], [k * shrink * shrink, p.k + 0.25 * (k - p.k)]];
+    for ks in rounds {
+        let ks = ks.map(|x| x.max(p.k));
+        if ks.iter().all(|&x| x <= p.k * 1.002) {
+            return;
+        }
+        let heights = fine.round(ks.map(|k| Probe { k, ..p }));
+        if heights.iter().any(|h| h.is_some_and(|h| h <= fine.n)) {
+            return;
+        }
+    }
 }
 
 /// One packing setting: density, vertical stretch, and whether every chart
@@ -354,8 +384,9 @@ impl<F: Fn(Probe) -> Attempt + Sync> Search<F> {
     }
 
     /// Packs both probes in parallel and updates the best layout, the
-    /// bracket and the guess.
-    fn round(&mut self, probes: [Probe; 2]) {
+    /// bracket and the guess; returns the heights used (None: a chart did
+    /// not fit at all).
+    fn round(&mut self, probes: [Probe; 2]) -> [Option<i64>; 2] {
         let f = &self.try_pack;
         let outcomes = std::thread::scope(|sc| {
             let other = sc.spawn(|| f(probes[1]));
@@ -368,6 +399,7 @@ impl<F: Fn(Probe) -> Attempt + Sync> Search<F> {
             eprintln!("  pack {}²: {probes:?} → height {used:?} ({:?})", self.n, self.t0.elapsed());
         }
         let n = self.n;
+        let heights = [0, 1].map(|i| outcomes[i].as_ref().map(|o| o.0));
         // The plain probe whose height is closest to N steers the guess.
         let mut steer: Option<(f64, f64)> = None;
         for (p, outcome) in probes.into_iter().zip(outcomes) {
@@ -404,6 +436,7 @@ impl<F: Fn(Probe) -> Attempt + Sync> Search<F> {
         if self.bracketed() {
             self.guess = self.guess.clamp(self.lo, self.hi);
         }
+        heights
     }
 }
 
