@@ -10,6 +10,8 @@ use crate::error::{AtlasError, Result};
 use crate::freeruns::{FreeRuns, MANY_CHARTS};
 use crate::hull::min_rect;
 use crate::shape::Shape;
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex};
 
 /// Packing parameters.
 #[derive(Debug, Clone, Copy)]
@@ -67,6 +69,7 @@ pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<P
     let tris: usize = charts.iter().map(|c| c.1.len()).sum();
     let cover = |p: &Packed| p.texel_density * p.texel_density * p.aspect;
     let outlines = outlines(charts);
+    let cache = shape_cache(charts);
     // A few small charts: the minimum rectangle is not always the
     // orientation that fits the square best (a triangle, two triangles);
     // try eight base angles (and, for several charts, the other orders).
@@ -74,38 +77,38 @@ pub fn pack(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> Result<P
         let mut best: Option<Packed> = None;
         let others = if charts.len() > 1 { &[Order::Rect, Order::Long][..] } else { &[] };
         for &by in (0..TURNS).map(Order::Turned).collect::<Vec<_>>().iter().chain(others) {
-            if let Ok(p) = pack_in(charts, &outlines, scale, opt, by, false) {
+            if let Ok(p) = pack_in(charts, &outlines, cache.as_ref(), scale, opt, by, false) {
                 if best.as_ref().is_none_or(|b| cover(&p) > cover(b) * (1.0 + 1e-9)) {
                     best = Some(Packed { attempts: p.attempts + best.as_ref().map_or(0, |b| b.attempts), ..p });
                 }
             }
         }
-        return best.map_or_else(|| pack_in(charts, &outlines, scale, opt, Order::Area, false), Ok);
+        return best.map_or_else(|| pack_in(charts, &outlines, cache.as_ref(), scale, opt, Order::Area, false), Ok);
     }
     if charts.len() <= 1 || charts.len() > FEW_CHARTS {
-        return pack_in(charts, &outlines, scale, opt, Order::Area, false);
+        return pack_in(charts, &outlines, cache.as_ref(), scale, opt, Order::Area, false);
     }
     let orders = [Order::Area, Order::Rect, Order::Long];
     if tris <= FEW_TRIS || opt.resolution < 256 {
         let mut best: Option<Packed> = None;
         for by in orders {
-            if let Ok(p) = pack_in(charts, &outlines, scale, opt, by, false) {
+            if let Ok(p) = pack_in(charts, &outlines, cache.as_ref(), scale, opt, by, false) {
                 if best.as_ref().is_none_or(|b| cover(&p) > cover(b) * (1.0 + 1e-9)) {
                     best = Some(Packed { attempts: p.attempts + best.as_ref().map_or(0, |b| b.attempts), ..p });
                 }
             }
         }
-        return best.map_or_else(|| pack_in(charts, &outlines, scale, opt, Order::Area, false), Ok);
+        return best.map_or_else(|| pack_in(charts, &outlines, cache.as_ref(), scale, opt, Order::Area, false), Ok);
     }
     let mut pick = (Order::Area, f64::NEG_INFINITY);
     for by in orders {
-        if let Ok(p) = pack_in(charts, &outlines, scale, opt, by, true) {
+        if let Ok(p) = pack_in(charts, &outlines, cache.as_ref(), scale, opt, by, true) {
             if cover(&p) > pick.1 * (1.0 + 1e-9) {
                 pick = (by, cover(&p));
             }
         }
     }
-    pack_in(charts, &outlines, scale, opt, pick.0, false)
+    pack_in(charts, &outlines, cache.as_ref(), scale, opt, pick.0, false)
 }
 
 /// How many texels a layout of `charts` would cover, estimated by the
@@ -118,9 +121,10 @@ pub fn probe_cover(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> f
     let orders: &[Order] = if few { &[Order::Area, Order::Rect, Order::Long] } else { &[Order::Area] };
     let probe_only = opt.resolution >= 256;
     let outlines = outlines(charts);
+    let cache = shape_cache(charts);
     orders
         .iter()
-        .filter_map(|&by| pack_in(charts, &outlines, scale, opt, by, probe_only).ok())
+        .filter_map(|&by| pack_in(charts, &outlines, cache.as_ref(), scale, opt, by, probe_only).ok())
         .map(|p| if probe_only { cover(&p) } else { cover(&p) / 4.0 })
         .fold(0.0, f64::max)
 }
@@ -159,6 +163,7 @@ type Outline = Option<Vec<[u32; 2]>>;
 fn pack_in(
     charts: &[ChartInput],
     outlines: &[Outline],
+    cache: Option<&ShapeCache>,
     scale: &[f64],
     opt: &PackOptions,
     by: Order,
@@ -191,7 +196,7 @@ fn pack_in(
     let mut order: Vec<usize> = (0..charts.len()).collect();
     order.sort_by(|&a, &b| key(b).total_cmp(&key(a)).then(a.cmp(&b)));
     let pad = opt.padding as usize;
-    let job = Job { charts, order, angles, scale, outlines };
+    let job = Job { charts, order, angles, scale, outlines, cache };
     let kmax = opt.max_aspect;
     let mut guess = (0.65 * n as f64 * n as f64 / area).sqrt();
     let mut attempts = 0;
@@ -236,8 +241,11 @@ fn pack_in(
             let k = room(p, used, n, kmax);
             if k > p.k * 1.02 {
                 let denser = Probe { s: p.s * (k / p.k).sqrt() * 0.997, ..p };
-                let heights = fine.round([denser, Probe { k, ..p }]);
-                retry_stretch(&mut fine, p, k, heights[1]);
+                // No smaller stretch after an overflow here: measured on the
+                // wide set, +1 to +2.6 points on three meshes, −0.14 on regr01,
+                // and an extra full-resolution round (+28 % processor time on
+                // regr01).
+                fine.round([denser, Probe { k, ..p }]);
             }
         }
         if let Some(best) = fine.best.take() {
@@ -285,7 +293,7 @@ fn pack_in(
 /// tries smaller stretches, so the rows stay used: k shrunk by the
 /// overflow and the midpoint to p's stretch, then (both overflowing) the
 /// quarter and the overflow shrink squared.  At most two rounds, and only
-/// after an overflow.
+/// after an overflow (few charts: the last round of [`pack_in`]).
 fn retry_stretch<F: Fn(Probe) -> Attempt + Sync>(fine: &mut Search<F>, p: Probe, k: f64, height: Option<i64>) {
     let n = fine.n as f64;
     let Some(used) = height.filter(|&u| u > fine.n) else { return };
@@ -451,6 +459,29 @@ struct Job<'a> {
     scale: &'a [f64],
     /// Boundary edges per chart (None: rasterize its triangles).
     outlines: &'a [Outline],
+    /// Footprints already rasterized (few charts only), see [`ShapeCache`].
+    cache: Option<&'a ShapeCache>,
+}
+
+/// Footprints of one chart at one density, stretch, base angle and atlas
+/// width: its rotations, filtered and sorted as [`Job::attempt`] tries them.
+type Rotations = Arc<Vec<Shape>>;
+
+/// (chart, atlas width, rotations, base angle, density, stretch bits).
+type ShapeKey = (usize, usize, usize, u64, u64, u64);
+
+/// Footprints shared by the packing orders of one [`pack`] or
+/// [`probe_cover`] call with few charts: each order's density search starts
+/// with the same two densities, so the first round's footprints are the
+/// same for every order (rasterizing them is most of a few-chart probe).
+/// Footprints are a pure function of the key, so the layouts are the same
+/// as without the cache.
+type ShapeCache = Mutex<HashMap<ShapeKey, Rotations>>;
+
+/// A cache for a set of charts when it pays: with few charts (with many,
+/// one order is packed and no density repeats).
+fn shape_cache(charts: &[ChartInput]) -> Option<ShapeCache> {
+    (charts.len() <= FEW_CHARTS).then(|| Mutex::new(HashMap::new()))
 }
 
 impl Job<'_> {
@@ -460,7 +491,7 @@ impl Job<'_> {
     /// its four rotations (`flat`: only those lying flat).
     fn attempt(&self, n: usize, pad: usize, probe: Probe) -> Attempt {
         let Probe { s, k, flat: landscape } = probe;
-        let (charts, angles, scale) = (self.charts, &self.angles, self.scale);
+        let charts = self.charts;
         let mut free = if charts.len() >= MANY_CHARTS { FreeRuns::with_stacks(n) } else { FreeRuns::new(n) };
         let mut out = vec![Vec::new(); charts.len()];
         let mut used = 0;
@@ -469,30 +500,11 @@ impl Job<'_> {
         // chart's first fit, and they cost a quarter of the search.
         let half = if self.order.len() > 64 { self.order.len().div_ceil(2) } else { usize::MAX };
         for (rank, &c) in self.order.iter().enumerate() {
-            let (uv, t) = charts[c];
             let nrot = if rank < half { 4 } else { 2 };
             // (top edge, x, y, shape)
-            let mut best: Option<(i64, i64, i64, Shape)> = None;
-            // Flattest rotations first: they tend to give the lowest top
-            // edge, so the bound prunes the searches of the others.
-            // Taller than 4 N cannot fit either: the attempt would overflow.
-            // Quarter turns 2 and 3 are turns 0 and 1 turned by a half
-            // turn (exact on the texel grid, and half the rasterization).
-            let mut shapes: Vec<Shape> = (0..nrot.min(2))
-                .filter_map(|q| {
-                    let angle = angles[c] + q as f64 * std::f64::consts::FRAC_PI_2;
-                    match &self.outlines[c] {
-                        Some(o) => Shape::from_outline(uv, o, angle, s * scale[c], k, 4 * n),
-                        None => Shape::new(uv, t, angle, s * scale[c], k, 4 * n),
-                    }
-                })
-                .filter(|sh| sh.w <= n)
-                .collect();
-            if nrot == 4 {
-                let turned: Vec<Shape> = shapes.iter().map(Shape::half_turned).collect();
-                shapes.extend(turned);
-            }
-            shapes.sort_by_key(|sh| sh.h);
+            let mut best: Option<(i64, i64, i64, &Shape)> = None;
+            let rotations = self.rotations(c, n, nrot, s, k);
+            let mut shapes: Vec<&Shape> = rotations.iter().collect();
             if landscape {
                 let flat = shapes.iter().filter(|sh| sh.w as i32 >= sh.h).count().max(1);
                 shapes.truncate(flat);
@@ -513,5 +525,80 @@ impl Job<'_> {
             out[c] = sh.local.iter().map(|v| [(v[0] + x as f64) / n as f64, (v[1] + y as f64) / n as f64]).collect();
         }
         Some((used, out))
+    }
+
+    /// Chart `c`'s footprints at density `s` and stretch `k` for an atlas
+    /// `n` wide: `nrot` quarter turns (flattest first, wider than the atlas
+    /// left out), from the cache when another order rasterized them.
+    fn rotations(&self, c: usize, n: usize, nrot: usize, s: f64, k: f64) -> Rotations {
+        let (uv, t) = self.charts[c];
+        let key = (c, n, nrot, self.angles[c].to_bits(), s.to_bits(), k.to_bits());
+        let cached = |cache: &ShapeCache| cache.lock().ok().and_then(|m| m.get(&key).cloned());
+        if let Some(hit) = self.cache.and_then(cached) {
+            return hit;
+        }
+        // Taller than 4 N cannot fit either: the attempt would overflow.
+        // Quarter turns 2 and 3 are turns 0 and 1 turned by a half turn
+        // (exact on the texel grid, and half the rasterization).
+        let mut shapes: Vec<Shape> = (0..nrot.min(2))
+            .filter_map(|q| {
+                let angle = self.angles[c] + q as f64 * std::f64::consts::FRAC_PI_2;
+                match &self.outlines[c] {
+                    Some(o) => Shape::from_outline(uv, o, angle, s * self.scale[c], k, 4 * n),
+                    None => Shape::new(uv, t, angle, s * self.scale[c], k, 4 * n),
+                }
+            })
+            .filter(|sh| sh.w <= n)
+            .collect();
+        if nrot == 4 {
+            let turned: Vec<Shape> = shapes.iter().map(Shape::half_turned).collect();
+            shapes.extend(turned);
+        }
+        // Flattest rotations first: they tend to give the lowest top edge,
+        // so the bound prunes the searches of the others.
+        shapes.sort_by_key(|sh| sh.h);
+        let shapes = Arc::new(shapes);
+        if let Some(mut m) = self.cache.and_then(|c| c.lock().ok()) {
+            m.insert(key, Arc::clone(&shapes));
+        }
+        shapes
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A few charts of different shapes: squares, a long strip and
+    /// triangles, as (vertex UVs, triangles).
+    fn charts() -> Vec<(Vec<[f64; 2]>, Vec<[u32; 3]>)> {
+        let rect = |w: f64, h: f64| (vec![[0.0, 0.0], [w, 0.0], [w, h], [0.0, h]], vec![[0, 1, 2], [0, 2, 3]]);
+        let tri = |a: f64| (vec![[0.0, 0.0], [a, 0.0], [0.3 * a, 0.8 * a]], vec![[0, 1, 2]]);
+        vec![rect(1.0, 1.0), rect(3.0, 0.4), rect(0.7, 0.7), tri(1.2), tri(0.5), rect(0.5, 1.1)]
+    }
+
+    #[test]
+    fn shared_footprints_give_the_same_layouts() {
+        // The cache only skips rasterizing a footprint another order made at
+        // the same key: every order, probe or full, packs the same UVs with
+        // and without it, including after the other orders filled it.
+        let cs = charts();
+        let inputs: Vec<ChartInput> = cs.iter().map(|(uv, t)| (uv.as_slice(), t.as_slice())).collect();
+        let scale = vec![1.0; inputs.len()];
+        let out = outlines(&inputs);
+        let cache = shape_cache(&inputs).expect("few charts are cached");
+        for padding in [0, 2] {
+            let opt = PackOptions { resolution: 512, padding, max_aspect: 1.1 };
+            for by in [Order::Area, Order::Rect, Order::Long, Order::Turned(3)] {
+                for probe_only in [true, false] {
+                    let plain = pack_in(&inputs, &out, None, &scale, &opt, by, probe_only).unwrap();
+                    let shared = pack_in(&inputs, &out, Some(&cache), &scale, &opt, by, probe_only).unwrap();
+                    assert_eq!(plain.uv, shared.uv);
+                    assert_eq!(plain.texel_density.to_bits(), shared.texel_density.to_bits());
+                    assert_eq!(plain.aspect.to_bits(), shared.aspect.to_bits());
+                }
+            }
+        }
+        assert!(cache.lock().unwrap().len() > inputs.len(), "the orders shared footprints");
     }
 }

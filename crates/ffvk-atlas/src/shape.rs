@@ -46,11 +46,15 @@ impl Shape {
         max: usize,
     ) -> Option<Shape> {
         let (local, w, h) = place(uv, angle, s, k, max)?;
-        let mut rows: Vec<Vec<(i64, i64)>> = vec![Vec::new(); h as usize];
+        // Every run goes into one list (row, first, last), bucketed by row
+        // afterwards: each row then gets one allocation of its merged size
+        // instead of growing a vector per row (the allocator was a fifth of
+        // few-chart meshes' profile).
+        let mut runs: Vec<(i64, i64, i64)> = Vec::with_capacity(4 * outline.len());
         let mut cross: Vec<(i64, f64)> = Vec::with_capacity(2 * outline.len());
         for e in outline {
             let (a, b) = (local[e[0] as usize], local[e[1] as usize]);
-            segment_rows(a, b, w, h, |y, x0, x1| rows[y as usize].push((x0, x1)));
+            segment_rows(a, b, w, h, |y, x0, x1| runs.push((y, x0, x1)));
             // Crossings of the grid lines y = j, half open so that a vertex
             // on a line counts once for the two edges through it.
             let (lo, hi) = if a[1] <= b[1] { (a, b) } else { (b, a) };
@@ -73,13 +77,12 @@ impl Shape {
                 // Line j is the top of row j − 1 and the bottom of row j.
                 for y in [j - 1, j] {
                     if (0..h).contains(&y) && a <= b {
-                        rows[y as usize].push((a, b));
+                        runs.push((y, a, b));
                     }
                 }
             }
         }
-        rows.iter_mut().for_each(merge);
-        Some(Shape { w: w as usize, h: h as i32, rows, local })
+        Some(Shape { w: w as usize, h: h as i32, rows: bucket_rows(&runs, h as usize), local })
     }
 
     /// The same chart turned by a half turn.  The texel grid is symmetric
@@ -219,8 +222,40 @@ pub fn outline(tris: &[[u32; 3]], nv: usize) -> Option<Vec<[u32; 2]>> {
     Some(out)
 }
 
+/// Runs (row, first, last) with rows in 0..h, bucketed by row (counting
+/// sort), each row sorted and merged into a vector of its final size.
+fn bucket_rows(runs: &[(i64, i64, i64)], h: usize) -> Vec<Vec<(i64, i64)>> {
+    let mut start = vec![0usize; h + 1];
+    for r in runs {
+        start[r.0 as usize + 1] += 1;
+    }
+    for i in 0..h {
+        start[i + 1] += start[i];
+    }
+    let mut fill = start.clone();
+    let mut flat = vec![(0i64, 0i64); runs.len()];
+    for &(y, a, b) in runs {
+        flat[fill[y as usize]] = (a, b);
+        fill[y as usize] += 1;
+    }
+    (0..h)
+        .map(|y| {
+            let row = &mut flat[start[y]..start[y + 1]];
+            let n = merge_slice(row);
+            row[..n].to_vec()
+        })
+        .collect()
+}
+
 /// Sorts and merges overlapping or adjacent runs in place.
 fn merge(runs: &mut Vec<(i64, i64)>) {
+    let n = merge_slice(runs);
+    runs.truncate(n);
+}
+
+/// Sorts and merges overlapping or adjacent runs to the front of `runs`;
+/// returns how many there are.
+fn merge_slice(runs: &mut [(i64, i64)]) -> usize {
     runs.sort_unstable();
     let mut n = 0;
     for i in 0..runs.len() {
@@ -232,7 +267,7 @@ fn merge(runs: &mut Vec<(i64, i64)>) {
             n += 1;
         }
     }
-    runs.truncate(n);
+    n
 }
 
 #[cfg(test)]

@@ -218,3 +218,24 @@ fn two_small_charts_are_turned_too() {
         assert!(m.utilization >= 0.3, "padding {pad}: {m:?}");
     }
 }
+
+#[test]
+fn an_overflowing_stretch_is_retried_smaller() {
+    // assimp's OBJ/empty_mat.obj at padding 2: the best layout leaves 9 %
+    // of the rows empty and stretching it into them overflowed by 4 rows
+    // (1,028 of 1,024), so no stretch was used: 0.620, xatlas 0.662.  A
+    // smaller stretch is now tried after an overflow: 0.678.
+    let path = std::path::Path::new("/usr/share/assimp/models/OBJ/empty_mat.obj");
+    if !path.exists() {
+        eprintln!("note: {} missing (apt-get install assimp-testmodels); skipped", path.display());
+        return;
+    }
+    let raw = ffvk_atlas::io::read_mesh(path).expect("readable");
+    let mesh = Mesh::new(&raw).expect("valid mesh");
+    let opt = Options { resolution: 1024, padding: 2, ..Options::default() };
+    let atlas = generate(&mesh, &opt).expect("atlas");
+    let m = score(&mesh.positions, &mesh.triangles, &atlas.corner_uv, 1024).unwrap();
+    assert_valid(&m, "empty_mat");
+    assert!(atlas.aspect > 1.02 && atlas.aspect <= 1.1, "stretch {}", atlas.aspect);
+    assert!(m.utilization >= 0.665, "{m:?}");
+}
