@@ -475,13 +475,19 @@ type ShapeKey = (usize, usize, usize, u64, u64, u64);
 /// with the same two densities, so the first round's footprints are the
 /// same for every order (rasterizing them is most of a few-chart probe).
 /// Footprints are a pure function of the key, so the layouts are the same
-/// as without the cache.
-type ShapeCache = Mutex<HashMap<ShapeKey, Rotations>>;
+/// as without the cache.  With the footprint rows it holds (at most
+/// [`CACHE_ROWS`]).
+type ShapeCache = Mutex<(HashMap<ShapeKey, Rotations>, usize)>;
+
+/// Footprint rows a [`ShapeCache`] keeps at most (some 40 MB; `pack` at
+/// 1024² kept 0.16 M on a hemisphere, 0.76 M on the ten turned orders of a
+/// small mesh).
+const CACHE_ROWS: usize = 1 << 20;
 
 /// A cache for a set of charts when it pays: with few charts (with many,
 /// one order is packed and no density repeats).
 fn shape_cache(charts: &[ChartInput]) -> Option<ShapeCache> {
-    (charts.len() <= FEW_CHARTS).then(|| Mutex::new(HashMap::new()))
+    (charts.len() <= FEW_CHARTS).then(|| Mutex::new((HashMap::new(), 0)))
 }
 
 impl Job<'_> {
@@ -533,7 +539,7 @@ impl Job<'_> {
     fn rotations(&self, c: usize, n: usize, nrot: usize, s: f64, k: f64) -> Rotations {
         let (uv, t) = self.charts[c];
         let key = (c, n, nrot, self.angles[c].to_bits(), s.to_bits(), k.to_bits());
-        let cached = |cache: &ShapeCache| cache.lock().ok().and_then(|m| m.get(&key).cloned());
+        let cached = |cache: &ShapeCache| cache.lock().ok().and_then(|m| m.0.get(&key).cloned());
         if let Some(hit) = self.cache.and_then(cached) {
             return hit;
         }
@@ -559,7 +565,11 @@ impl Job<'_> {
         shapes.sort_by_key(|sh| sh.h);
         let shapes = Arc::new(shapes);
         if let Some(mut m) = self.cache.and_then(|c| c.lock().ok()) {
-            m.insert(key, Arc::clone(&shapes));
+            let rows: usize = shapes.iter().map(|sh| sh.rows.len()).sum();
+            if m.1 + rows <= CACHE_ROWS {
+                m.1 += rows;
+                m.0.insert(key, Arc::clone(&shapes));
+            }
         }
         shapes
     }
@@ -569,9 +579,12 @@ impl Job<'_> {
 mod tests {
     use super::*;
 
+    /// A chart as (vertex UVs, triangles).
+    type Chart = (Vec<[f64; 2]>, Vec<[u32; 3]>);
+
     /// A few charts of different shapes: squares, a long strip and
-    /// triangles, as (vertex UVs, triangles).
-    fn charts() -> Vec<(Vec<[f64; 2]>, Vec<[u32; 3]>)> {
+    /// triangles.
+    fn charts() -> Vec<Chart> {
         let rect = |w: f64, h: f64| (vec![[0.0, 0.0], [w, 0.0], [w, h], [0.0, h]], vec![[0, 1, 2], [0, 2, 3]]);
         let tri = |a: f64| (vec![[0.0, 0.0], [a, 0.0], [0.3 * a, 0.8 * a]], vec![[0, 1, 2]]);
         vec![rect(1.0, 1.0), rect(3.0, 0.4), rect(0.7, 0.7), tri(1.2), tri(0.5), rect(0.5, 1.1)]
@@ -599,6 +612,6 @@ mod tests {
                 }
             }
         }
-        assert!(cache.lock().unwrap().len() > inputs.len(), "the orders shared footprints");
+        assert!(cache.lock().unwrap().0.len() > inputs.len(), "the orders shared footprints");
     }
 }
