@@ -332,6 +332,30 @@ pub enum RenderTarget {
     },
 }
 
+/// How a texture's image chain is stored, chosen by its first level's internal format
+/// ([`crate::texture::TextureObject::chain_storage`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ChainStorage {
+    /// RGBA8, the base format expanded (`pixels.rs`).
+    #[default]
+    Rgba8,
+    /// RGBA16 unsigned normalised (`wide.rs`): uploads and read-backs carry 8 bytes a texel.
+    Rgba16,
+    /// A depth texture's chain in the depth-stencil format: sampled as its depth (at full
+    /// precision), attachable as an FBO's depth/stencil buffer.
+    DepthStencil,
+    /// DEPTH_COMPONENT32 / DEPTH_COMPONENT (llvmpipe's 32-bit depth): a 32-bit float depth
+    /// chain (Vulkan has no 32-bit unorm depth), attachable as an FBO's depth buffer.
+    Depth32,
+}
+
+impl ChainStorage {
+    /// Whether the chain holds depth.
+    pub fn is_depth(self) -> bool {
+        matches!(self, Self::DepthStencil | Self::Depth32)
+    }
+}
+
 /// A recorded command.
 #[derive(Clone, Debug)]
 pub enum Cmd {
@@ -370,12 +394,13 @@ pub enum Cmd {
         size: (u32, u32),
         /// Level-0 depth (a 3D texture's; 1 otherwise).
         depth: u32,
-        /// A depth texture's chain: stored in the depth-stencil format, sampled as its depth
-        /// (at full precision) and attachable as an FBO's depth/stencil buffer.
-        depth_stencil: bool,
+        /// How the chain is stored (by its first level's internal format).
+        storage: ChainStorage,
     },
-    /// Uploads RGBA8 storage texels (rows bottom-first) into a region of one level; into a
-    /// depth-stencil chain, one little-endian f32 depth value per texel.
+    /// Uploads RGBA8 storage texels (rows bottom-first) into a region of one level (RGBA16,
+    /// four little-endian u16 a texel, for a level of a 16-bit format, `wide.rs`; the
+    /// backend converts texels of the other width to its chain's); into a depth-stencil
+    /// chain, one little-endian f32 depth value per texel.
     TexUpload {
         /// Texture.
         id: u64,

@@ -4,7 +4,6 @@
 //! glReadPixels packs depth (`readdepth.rs`, Mesa's `_mesa_pack_depth_span`), with
 //! DEPTH_SCALE/BIAS and the PACK_* layout.
 
-use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::texture::Level;
 use crate::GLenum;
@@ -57,8 +56,11 @@ pub(crate) fn pack<B: Backend>(
             "glGetTexImage(DEPTH_STENCIL): ffvk keeps no stencil indices in textures; they read as 0"
         ));
     }
-    // llvmpipe keeps DEPTH_COMPONENT16 textures in 16 bits: values come back at that precision.
-    let bits16 = lv.internal as GLenum == gl::DEPTH_COMPONENT16;
+    // llvmpipe keeps DEPTH_COMPONENT16 textures in 16 bits, DEPTH_COMPONENT32 and
+    // DEPTH_COMPONENT in 32 (Z32_UNORM; ffvk: D32_SFLOAT, whose 24-bit mantissa holds
+    // values near 1 to about 2^-24, so the low bits of UNSIGNED_INT reads can differ), the
+    // rest in 24: values come back at that precision.
+    let bits = crate::depthtex::depth_bits(lv.internal);
     let p = &ctx.raster.pixel;
     let scaled = p.mode.depth != [1.0, 0.0];
     let tsize = crate::readdepth::pixel_size(ty);
@@ -78,9 +80,11 @@ pub(crate) fn pack<B: Backend>(
                 dst.copy_from_slice(&(z << 8).to_ne_bytes());
                 continue;
             }
-            let (f, raw) = if bits16 {
+            let (f, raw) = if bits == 16 {
                 let z = (f64::from(d) * 65_535.0).round() as u32;
                 (z as f32 / 65_535.0, z << 16 | z)
+            } else if bits == 32 {
+                (d, (f64::from(d) * 4_294_967_295.0).round() as u32)
             } else {
                 let z = (f64::from(d) * 16_777_215.0).round() as u32;
                 (crate::readdepth::depth_float(z), (z << 8) | (z >> 16))

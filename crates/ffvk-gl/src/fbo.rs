@@ -130,8 +130,10 @@ impl<B: Backend> GlContext<B> {
             let obj = self.textures.objects.get(&a.texture)?;
             (obj.target == Some(t)).then_some(())?;
             let l = obj.level(face, a.level as usize)?;
-            // A depth image on a colour attachment point attaches nothing (incomplete).
+            // A depth image on a colour attachment point attaches nothing (incomplete), nor
+            // does a 16-bit chain (FRAMEBUFFER_UNSUPPORTED, `wide_color`).
             (!crate::depthtex::is_depth_internal(l.internal)).then_some(())?;
+            (obj.chain_storage() != crate::cmd::ChainStorage::Rgba16).then_some(())?;
             Some((obj.id, face as u32, a.level as u32, (l.width, l.height)))
         });
         // Only storage of the attachment point's kind counts: a renderbuffer re-specified as
@@ -296,6 +298,16 @@ impl<B: Backend> GlContext<B> {
         let tex_ok = |a: Option<(u32, i32)>, kind: fn(GLenum) -> bool| {
             a.is_none_or(|k| crate::depthtex::attached(self, k).is_some_and(|r| kind(r.0.internal)))
         };
+        // ffvk renders into RGBA8 colour images only: a texture stored at 16 bits a
+        // component (`wide.rs`; llvmpipe renders into it) makes the framebuffer unsupported,
+        // which GL allows and the draw's INVALID_FRAMEBUFFER_OPERATION reports.
+        let wide_color = f.color.is_some_and(|a| {
+            let obj = self.textures.objects.get(&a.texture);
+            obj.is_some_and(|o| o.chain_storage() == crate::cmd::ChainStorage::Rgba16)
+        });
+        if wide_color {
+            return gl::FRAMEBUFFER_UNSUPPORTED;
+        }
         if f.color.is_some() && color.is_none()
             || f.color_rb.is_some() && color_rb.is_none()
             || !kind_ok(f.depth_rb, is_depth_format)

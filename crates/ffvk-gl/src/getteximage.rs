@@ -75,15 +75,17 @@ fn check_format_type(format: GLenum, ty: GLenum) -> Result<Kind, GLenum> {
     }
 }
 
-/// Table 6.1: the RGBA a texel of `base` returns, from its expanded RGBA8 storage.
-fn texel(base: BaseFormat, s: &[u8]) -> [u8; 4] {
+/// Table 6.1: the RGBA a texel of `base` returns, from its expanded RGBA8 (or RGBA16,
+/// `one` = 65535) storage.
+fn texel<T: Copy + Default>(base: BaseFormat, s: &[T], one: T) -> [T; 4] {
+    let z = T::default();
     match base {
-        BaseFormat::Alpha => [0, 0, 0, s[3]],
-        BaseFormat::Luminance | BaseFormat::Intensity => [s[0], 0, 0, 255],
-        BaseFormat::LuminanceAlpha => [s[0], 0, 0, s[3]],
-        BaseFormat::Red => [s[0], 0, 0, 255],
-        BaseFormat::Rg => [s[0], s[1], 0, 255],
-        BaseFormat::Rgb => [s[0], s[1], s[2], 255],
+        BaseFormat::Alpha => [z, z, z, s[3]],
+        BaseFormat::Luminance | BaseFormat::Intensity => [s[0], z, z, one],
+        BaseFormat::LuminanceAlpha => [s[0], z, z, s[3]],
+        BaseFormat::Red => [s[0], z, z, one],
+        BaseFormat::Rg => [s[0], s[1], z, one],
+        BaseFormat::Rgb => [s[0], s[1], s[2], one],
         BaseFormat::Rgba => [s[0], s[1], s[2], s[3]],
     }
 }
@@ -176,24 +178,35 @@ pub(crate) fn get_tex_image<B: Backend>(
         }
         return Vec::new();
     }
-    let Some(texels) = read_texels(ctx, id, lv.base, level as u32, face, (w, h, d)) else { return Vec::new() };
+    let Some(mut texels) = read_texels(ctx, id, lv.base, level as u32, face, (w, h, d)) else { return Vec::new() };
     // Mesa: L of a LUMINANCE(_ALPHA) query is R alone, not R + G + B.
-    let texels: Vec<[u8; 4]> = if matches!(format, gl::LUMINANCE | gl::LUMINANCE_ALPHA) {
-        texels.into_iter().map(|[r, _, _, a]| [r, 0, 0, a]).collect()
-    } else {
-        texels
+    if matches!(format, gl::LUMINANCE | gl::LUMINANCE_ALPHA) {
+        match &mut texels {
+            Texels::Narrow(t) => t.iter_mut().for_each(|[_, g, b, _]| (*g, *b) = (0, 0)),
+            Texels::Wide(t) => t.iter_mut().for_each(|[_, g, b, _]| (*g, *b) = (0, 0)),
+        }
+    }
+    let pack_into = |out: &mut [u8]| match &texels {
+        Texels::Narrow(t) => pack::pack_rgba(out, &l, (w, h, d), format, ty, t),
+        Texels::Wide(t) => crate::wide::pack(out, &l, (w, h, d), format, ty, t, lv.internal),
     };
     if pbo != 0 {
         let Some(store) = ctx.buffers.data_mut(pbo) else { return Vec::new() };
-        pack::pack_rgba(&mut store[offset..], &l, (w, h, d), format, ty, &texels);
+        pack_into(&mut store[offset..]);
         return Vec::new();
     }
     let Some(mut out) = crate::alloc::try_zeroed(bytes).filter(|_| bytes <= crate::alloc::MAX_CLIENT_BYTES) else {
         ctx.set_error(gl::OUT_OF_MEMORY);
         return Vec::new();
     };
-    pack::pack_rgba(&mut out, &l, (w, h, d), format, ty, &texels);
+    pack_into(&mut out);
     out
+}
+
+/// A level's texels as glGetTexImage sees them: 8 or 16 bits a component (`wide.rs`).
+enum Texels {
+    Narrow(Vec<[u8; 4]>),
+    Wide(Vec<[u16; 4]>),
 }
 
 /// The context's PACK_* state.
@@ -218,8 +231,9 @@ fn read_texels<B: Backend>(
     level: u32,
     face: usize,
     (w, h, d): (usize, usize, usize),
-) -> Option<Vec<[u8; 4]>> {
+) -> Option<Texels> {
     let mut texels = Vec::new();
+    let mut wide = Vec::new();
     if texels.try_reserve(w * h * d).is_err() {
         ctx.set_error(gl::OUT_OF_MEMORY);
         return None;
@@ -244,7 +258,14 @@ fn read_texels<B: Backend>(
             ctx.report(format_args!("glGetTexImage: the backend holds no colour image for the level; zeros returned"));
             vec![0; w * h * 4]
         });
-        texels.extend(px.chunks_exact(4).take(w * h).map(|s| texel(base, s)));
+        if px.len() == w * h * crate::wide::TEXEL_BYTES {
+            // A 16-bit chain: its texels at full precision (the texels wide.rs stored).
+            let words = px.chunks_exact(8).map(|c| [0, 1, 2, 3].map(|i| u16::from_le_bytes([c[2 * i], c[2 * i + 1]])));
+            wide.extend(words.map(|s| texel(base, &s, u16::MAX)));
+        } else {
+            texels.extend(px.chunks_exact(4).take(w * h).map(|s| texel(base, s, 255)));
+        }
     }
-    Some(texels)
+    // A chain is stored at one width, so its slices are all narrow or all wide.
+    Some(if wide.is_empty() { Texels::Narrow(texels) } else { Texels::Wide(wide) })
 }

@@ -83,6 +83,7 @@ pub mod texture;
 mod transform;
 pub mod typed;
 mod vertex;
+pub mod wide;
 
 // Small state completeness: colour index, raster/window positions, texture residency,
 // glDrawBuffers and sample coverage, the client attribute stack, the imaging subset.

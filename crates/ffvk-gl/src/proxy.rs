@@ -105,9 +105,21 @@ pub(crate) fn get_tex_level_parameter<B: Backend>(
     };
     let bits = |has: bool| if has { 8 } else { 0 };
     use BaseFormat::*;
-    let base = image.map(|l| l.base);
+    // A depth texture has depth bits only (its base format here is its sampling's).
+    let internal = image.map_or(0, |l| l.internal);
+    let depth = crate::depthtex::is_depth_internal(internal);
+    let base = image.map(|l| l.base).filter(|_| !depth);
     let has = |fs: &[BaseFormat]| base.is_some_and(|b| fs.contains(&b));
+    // Formats stored above 8 bits report llvmpipe's sizes (`wide.rs`).
+    let wide = crate::wide::sizes(internal);
+    let size_of = |i: usize| wide.map(|s| s[i]);
     match pname {
+        gl::TEXTURE_RED_SIZE if wide.is_some() => size_of(0).unwrap_or(0),
+        gl::TEXTURE_GREEN_SIZE if wide.is_some() => size_of(1).unwrap_or(0),
+        gl::TEXTURE_BLUE_SIZE if wide.is_some() => size_of(2).unwrap_or(0),
+        gl::TEXTURE_ALPHA_SIZE if wide.is_some() => size_of(3).unwrap_or(0),
+        gl::TEXTURE_LUMINANCE_SIZE if wide.is_some() => size_of(4).unwrap_or(0),
+        gl::TEXTURE_INTENSITY_SIZE if wide.is_some() => size_of(5).unwrap_or(0),
         gl::TEXTURE_WIDTH => image.map_or(0, |l| l.width as i32),
         gl::TEXTURE_HEIGHT => image.map_or(0, |l| l.height as i32),
         gl::TEXTURE_DEPTH => image.map_or(0, |l| l.depth as i32),
@@ -121,7 +133,7 @@ pub(crate) fn get_tex_level_parameter<B: Backend>(
         gl::TEXTURE_ALPHA_SIZE => bits(has(&[Alpha, LuminanceAlpha, Rgba])),
         gl::TEXTURE_LUMINANCE_SIZE => bits(has(&[Luminance, LuminanceAlpha])),
         gl::TEXTURE_INTENSITY_SIZE => bits(has(&[Intensity])),
-        gl::TEXTURE_DEPTH_SIZE => 0,
+        gl::TEXTURE_DEPTH_SIZE => crate::depthtex::depth_bits(internal),
         gl::TEXTURE_COMPRESSED => i32::from(image.is_some_and(|l| crate::compressed::is_compressed(l.internal))),
         // Mesa: INVALID_OPERATION for an image that is not compressed (or undefined).
         gl::TEXTURE_COMPRESSED_IMAGE_SIZE => match image.as_ref().and_then(crate::compressed::image_size) {

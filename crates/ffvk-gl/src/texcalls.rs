@@ -279,17 +279,17 @@ pub(crate) fn define_level<B: Backend>(
         ctx.set_error_why(gl::INVALID_OPERATION, format_args!("the texture is immutable (glTexStorage)"));
         return None;
     }
-    let before = (obj.chain_anchor(), obj.chain_is_depth());
+    let before = (obj.chain_anchor(), obj.chain_storage());
     obj.faces[face][level] = lvl;
-    let depth_stencil = obj.chain_is_depth();
+    let storage = obj.chain_storage();
     let after = obj.chain_anchor();
     let id = obj.id;
-    if let (Some((w, h, depth)), true) = (after, before != (after, depth_stencil)) {
+    if let (Some((w, h, depth)), true) = (after, before != (after, storage)) {
         if t == TexTarget::Tex3D && !crate::tex3d::chain_allocatable(ctx, level, (w, h, depth)) {
             ctx.dirty();
             return Some(id);
         }
-        ctx.list.cmds.push(Cmd::TexAlloc { id, target: t, size: (w, h), depth, depth_stencil });
+        ctx.list.cmds.push(Cmd::TexAlloc { id, target: t, size: (w, h), depth, storage });
     }
     ctx.dirty();
     Some(id)
@@ -472,10 +472,14 @@ pub(crate) fn tex_image_2d<B: Backend>(
                     skip_rows: store.skip_rows - u.skip_rows,
                     skip_pixels: store.skip_pixels - u.skip_pixels,
                 };
-                Some(pixels::unpack_to_storage(&plain, wu, hu, gl::RGBA, gl::FLOAT, &rgba, base))
+                Some(if crate::wide::is_wide(internal) {
+                    crate::wide::unpack(&plain, None, wu, hu, gl::RGBA, gl::FLOAT, &rgba, base, internal)
+                } else {
+                    pixels::unpack_to_storage(&plain, wu, hu, gl::RGBA, gl::FLOAT, &rgba, base)
+                })
             } else {
                 // The pixel transfer and GL_ARB_imaging's stages (None: a sink took them).
-                crate::imaging::pipeline::unpack_to_storage(ctx, &store, wu, hu, format, ty, p, base)
+                crate::wide::unpack_level(ctx, internal, (&store, wu, hu), (format, ty), p, base)
             }
         }
         None => None,
@@ -580,13 +584,11 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
     let swapped = crate::packed::swapped(ctx.raster.pixel.swap_bytes[0], pixels, ty);
     // The pixel transfer and GL_ARB_imaging's stages (a sink leaves the image as it was).
     let store = ctx.textures.unpack;
-    let Some(data) = crate::imaging::pipeline::unpack_to_storage(
+    let Some(data) = crate::wide::unpack_level(
         ctx,
-        &store,
-        wu,
-        hu,
-        format,
-        ty,
+        l.internal,
+        (&store, wu, hu),
+        (format, ty),
         swapped.as_deref().unwrap_or(pixels),
         l.base,
     ) else {

@@ -18,7 +18,9 @@ impl Renderer {
         (w, h): (u32, u32),
     ) -> Result<Option<Vec<u8>>, RenderError> {
         self.textures.ensure(&self.device, &mut self.frames, id)?;
-        let n = w as usize * h as usize * 4;
+        // 4 bytes a texel (RGBA8 or a depth word), 8 for a 16-bit chain.
+        let wide = self.textures.get_mut(id).is_some_and(|t| t.image.desc().format == textures::WIDE_FORMAT);
+        let n = w as usize * h as usize * if wide { 8 } else { 4 };
         let size = (n as u64).max(4);
         if self.readback.as_ref().is_none_or(|b| b.size() < size) {
             let b = ffvk_vk::Buffer::new(&self.device, "readback", size, vk::BufferUsageFlags::TRANSFER_DST, true)?;
@@ -30,7 +32,7 @@ impl Renderer {
         let img = &mut tex.image;
         let fits = level < img.desc().levels && img.level_extent(level) == (w, h);
         let depth = img.has_depth();
-        if img.desc().format != textures::TEXTURE_FORMAT && !depth || !fits {
+        if !matches!(img.desc().format, textures::TEXTURE_FORMAT | textures::WIDE_FORMAT) && !depth || !fits {
             return Ok(None);
         }
         let rec = self.frames.recorder()?;

@@ -11,6 +11,10 @@ use crate::stream::SlotRings;
 
 /// Colour format of every texture (GL base formats are expanded, see `ffvk_gl::pixels`).
 pub const TEXTURE_FORMAT: vk::Format = vk::Format::R8G8B8A8_UNORM;
+/// Storage of colour textures whose internal format has more than 8 bits a component
+/// (RGBA16, LUMINANCE16, …; `ffvk_gl::wide`): sampled, copied into and read back, not
+/// attached (ffvk-gl reports such framebuffer objects unsupported).
+pub const WIDE_FORMAT: vk::Format = vk::Format::R16G16B16A16_UNORM;
 
 /// A chain whose allocation failed: target, level-0 size, depth-stencil format.
 type OwedChain = (TexTarget, (u32, u32, u32), Option<vk::Format>);
@@ -44,7 +48,8 @@ impl TextureTable {
     /// texture's is a VK_IMAGE_TYPE_3D image whose levels halve the depth too, any other's
     /// depth is 1); the previous image is retired. `depth_format`: a depth texture's chain,
     /// in that depth-stencil format (sampled through its depth aspect, attachable as an
-    /// FBO's depth-stencil buffer at any level).
+    /// FBO's depth-stencil buffer at any level); [`WIDE_FORMAT`]: a 16-bit colour chain
+    /// (not attachable); None: [`TEXTURE_FORMAT`].
     pub fn alloc(
         &mut self,
         device: &Arc<Device>,
@@ -52,17 +57,18 @@ impl TextureTable {
         id: u64,
         target: TexTarget,
         size: (u32, u32, u32),
-        depth_format: Option<vk::Format>,
+        chain_format: Option<vk::Format>,
     ) -> VkResult<()> {
         let three_d = target == TexTarget::Tex3D;
         let depth = if three_d { size.2.max(1) } else { 1 };
         let levels = 32 - size.0.max(size.1).max(depth).max(1).leading_zeros();
-        let attach = match depth_format {
-            Some(_) => vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT,
+        let attach = match chain_format {
             None => vk::ImageUsageFlags::COLOR_ATTACHMENT,
+            Some(WIDE_FORMAT) => vk::ImageUsageFlags::empty(),
+            Some(_) => vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT,
         };
         let desc = ImageDesc {
-            format: depth_format.unwrap_or(TEXTURE_FORMAT),
+            format: chain_format.unwrap_or(TEXTURE_FORMAT),
             width: size.0.max(1),
             height: size.1.max(1),
             levels,
@@ -85,7 +91,7 @@ impl TextureTable {
                 if let Some(old) = self.images.remove(&id) {
                     frames.retire(old.image);
                 }
-                self.failed.insert(id, (target, size, depth_format));
+                self.failed.insert(id, (target, size, chain_format));
                 return Err(e);
             }
         };
@@ -202,7 +208,8 @@ impl TextureTable {
     }
 }
 
-/// Records an upload of tightly packed RGBA8 texels into one level region.
+/// Records an upload of tightly packed RGBA8 texels (RGBA16, 8 bytes a texel, for a
+/// 16-bit level) into one level region.
 #[allow(clippy::too_many_arguments)]
 pub fn upload(
     device: &Arc<Device>,
@@ -235,7 +242,19 @@ pub fn upload(
         rec.copy_buffer_to_image_aspect(buf, at, &tex.image, vk::ImageAspectFlags::DEPTH, level, face, o, size);
         return Ok(());
     }
-    let at = rings.staging.push(device, frames, data, 16)?;
+    // ffvk-gl sends 8 bytes a texel for a 16-bit level and 4 for any other; a chain of the
+    // other width (a level whose format differs from the chain's) gets them converted.
+    let texels = size.0 as usize * size.1 as usize;
+    let converted = match (tex.image.desc().format == WIDE_FORMAT, data.len() == texels * 8) {
+        (true, false) => Some(data.iter().flat_map(|&v| (u16::from(v) * 257).to_le_bytes()).collect::<Vec<u8>>()),
+        (false, true) => Some(
+            data.chunks_exact(2)
+                .map(|c| ((u32::from(u16::from_le_bytes([c[0], c[1]])) * 255 + 32767) / 65535) as u8)
+                .collect(),
+        ),
+        _ => None,
+    };
+    let at = rings.staging.push(device, frames, converted.as_deref().unwrap_or(data), 16)?;
     let mut barriers = Vec::new();
     tex.image.transition(Range::one(level, face), Usage::TransferDst, &mut barriers);
     rec.barriers(&barriers);

@@ -1,7 +1,7 @@
 //! Transfer commands between renderings: texture allocation and uploads, framebuffer
 //! copies (and their elision into render-to-texture), mip generation, DrawPixels.
 
-use ffvk_gl::cmd::{Cmd, RenderTarget};
+use ffvk_gl::cmd::{ChainStorage, Cmd, RenderTarget};
 use ffvk_vk::{vk, Range, Recorder, Usage};
 
 use crate::exec::{rect, ELIDE_DEPTH};
@@ -24,11 +24,31 @@ impl Renderer {
             .unwrap_or(self.target.depth_format())
     }
 
+    /// The format of 32-bit depth textures' chains (DEPTH_COMPONENT32): D32_SFLOAT where
+    /// the device samples and attaches it, else [`Self::depth_texture_format`]'s.
+    fn depth32_texture_format(&self) -> vk::Format {
+        let need = vk::FormatFeatureFlags::DEPTH_STENCIL_ATTACHMENT
+            | vk::FormatFeatureFlags::SAMPLED_IMAGE
+            | vk::FormatFeatureFlags::SAMPLED_IMAGE_FILTER_LINEAR
+            | vk::FormatFeatureFlags::TRANSFER_SRC
+            | vk::FormatFeatureFlags::TRANSFER_DST;
+        if self.device.format_supports(vk::Format::D32_SFLOAT, need) {
+            vk::Format::D32_SFLOAT
+        } else {
+            self.depth_texture_format()
+        }
+    }
+
     pub(crate) fn transfer(&mut self, rec: &Recorder, cmd: &Cmd) -> Result<(), RenderError> {
         let slot = self.frames.slot();
         match cmd {
-            Cmd::TexAlloc { id, target, size, depth, depth_stencil } => {
-                let fmt = depth_stencil.then(|| self.depth_texture_format());
+            Cmd::TexAlloc { id, target, size, depth, storage } => {
+                let fmt = match storage {
+                    ChainStorage::DepthStencil => Some(self.depth_texture_format()),
+                    ChainStorage::Depth32 => Some(self.depth32_texture_format()),
+                    ChainStorage::Rgba16 => Some(textures::WIDE_FORMAT),
+                    ChainStorage::Rgba8 => None,
+                };
                 self.textures.alloc(&self.device, &mut self.frames, *id, *target, (size.0, size.1, *depth), fmt)?;
             }
             Cmd::TexUpload { id, face, level, offset, size, data } => {
@@ -138,7 +158,10 @@ impl Renderer {
         }
         let Some(tex) = self.textures.get_mut(id) else { return Ok(None) };
         // A 3D texture's slice is no 2D attachment: its copy stays a copy.
-        let mismatch = level >= tex.image.desc().levels || tex.image.level_extent(level) != (w as u32, h as u32);
+        // A 16-bit chain is no colour attachment either.
+        let mismatch = level >= tex.image.desc().levels
+            || tex.image.level_extent(level) != (w as u32, h as u32)
+            || tex.image.desc().format != textures::TEXTURE_FORMAT;
         // Rendering into the source itself is no copy to elide.
         if mismatch || tex.image.is_3d() || source == Some(id) {
             return Ok(None);
@@ -256,7 +279,12 @@ impl Renderer {
         dst.transition(Range::one(level, face), Usage::TransferDst, b);
         rec.barriers(b);
         let at = (offset.0 as i32, offset.1 as i32);
-        rec.copy_image(from, slevel, slayer, (src[0], src[1]), dst, level, face, at, (w, h));
+        if from.desc().format == dst.desc().format {
+            rec.copy_image(from, slevel, slayer, (src[0], src[1]), dst, level, face, at, (w, h));
+        } else {
+            // Into a 16-bit chain: a blit converts (8-bit unorm → 16-bit, exact).
+            rec.convert_image(from, slevel, slayer, (src[0], src[1]), dst, level, face, at, (w, h));
+        }
     }
 
     pub(crate) fn draw_pixels(

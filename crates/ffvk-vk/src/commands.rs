@@ -602,6 +602,46 @@ impl Recorder {
         };
     }
 
+    /// Copies a region between images of different colour formats (a 1:1 nearest blit, which
+    /// converts the texels; both already in TransferSrc/TransferDst).
+    #[allow(clippy::too_many_arguments)]
+    pub fn convert_image(
+        &self,
+        src: &Image,
+        src_level: u32,
+        src_layer: u32,
+        src_xy: (i32, i32),
+        dst: &Image,
+        dst_level: u32,
+        dst_layer: u32,
+        dst_xy: (i32, i32),
+        extent: (u32, u32),
+    ) {
+        let (w, h) = (extent.0 as i32, extent.1 as i32);
+        let corners = |img: &Image, layer: u32, (x, y): (i32, i32)| {
+            let z = img.place(layer).1;
+            [vk::Offset3D { x, y, z }, vk::Offset3D { x: x + w, y: y + h, z: z + 1 }]
+        };
+        let region = vk::ImageBlit {
+            src_subresource: layers(src, src_level, src_layer),
+            src_offsets: corners(src, src_layer, src_xy),
+            dst_subresource: layers(dst, dst_level, dst_layer),
+            dst_offsets: corners(dst, dst_layer, dst_xy),
+        };
+        // SAFETY: recording outside rendering; layouts tracked by the caller; region clipped.
+        unsafe {
+            self.d().cmd_blit_image(
+                self.raw,
+                src.raw(),
+                vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+                dst.raw(),
+                vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+                &[region],
+                vk::Filter::NEAREST,
+            )
+        };
+    }
+
     /// Blits one level to another (for mip generation): whole extents, linear filter (nearest
     /// for a depth image).
     pub fn blit_level(&self, image: &Image, src_level: u32, dst_level: u32, base_layer: u32, layer_count: u32) {
