@@ -4,8 +4,8 @@
 //! precision (16 bits; 10/10/10/2 for RGB10_A2), so glGetTexImage reads back the same
 //! values from every client type, glGetTexLevelParameter reports the same sizes (and
 //! DEPTH_SIZE 16/24/32 for depth formats), and a scene that magnifies the low bits of a
-//! 16-bit gradient (two COMBINE units, ×64) renders as llvmpipe's; DEPTH_COMPONENT32 reads
-//! back at 32 bits (D32_SFLOAT: within its 24-bit mantissa).
+//! 16-bit gradient (two COMBINE units, ×64) renders as llvmpipe's. DEPTH_COMPONENT32 is
+//! kept at ffvk's 24 bits (llvmpipe: 32): its reads agree in their top 24 bits.
 
 use ffvk::{gl, Gl};
 use ffvk_gl::GLenum;
@@ -131,8 +131,8 @@ fn component_sizes_are_llvmpipes() {
         let mut out = Vec::new();
         let t = g.gen_textures(1)[0];
         g.bind_texture(gl::TEXTURE_2D, t);
-        for f in [gl::RGBA8, gl::LUMINANCE8, gl::ALPHA, DEPTH16, DEPTH24, DEPTH32] {
-            let depth = matches!(f, DEPTH16 | DEPTH24 | DEPTH32 | gl::DEPTH_COMPONENT);
+        for f in [gl::RGBA8, gl::LUMINANCE8, gl::ALPHA, DEPTH16, DEPTH24] {
+            let depth = matches!(f, DEPTH16 | DEPTH24);
             let fmt = if depth { gl::DEPTH_COMPONENT } else { gl::RGBA };
             g.tex_image_2d(gl::TEXTURE_2D, 0, f as i32, 4, 4, 0, fmt, gl::UNSIGNED_BYTE, None);
             out.push(SIZES.iter().map(|&p| g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, p) as u8).collect());
@@ -147,12 +147,13 @@ fn component_sizes_are_llvmpipes() {
     same_as_llvmpipe("sizes", &run);
 }
 
-/// DEPTH_COMPONENT32 uploaded as UNSIGNED_INT reads back at 32 bits: llvmpipe returns the
-/// words unchanged; ffvk's D32_SFLOAT holds 24 significant bits, so its words are within
-/// 2^-24 of the value (relative), i.e. equal in their top 24 bits give or take one unit.
-/// DEPTH_COMPONENT24's, for comparison, are 24-bit values.
+/// DEPTH_COMPONENT32 uploaded as UNSIGNED_INT: llvmpipe keeps 32 bits and returns the words
+/// unchanged; ffvk keeps its depth chains in the one depth-stencil format its pipelines
+/// render with (24 bits on lavapipe), reports DEPTH_SIZE 24, and its words equal
+/// llvmpipe's in their top 24 bits give or take one unit (DEPTH_COMPONENT24's likewise:
+/// llvmpipe rounds the 32 → 24-bit conversion where ffvk truncates).
 #[test]
-fn thirty_two_bit_depth_reads_back_at_full_precision() {
+fn thirty_two_bit_depth_reads_back_within_24_bits() {
     let data: Vec<u8> = (0..16u32).flat_map(|i| (i.wrapping_mul(268_000_000) + 12_345).to_ne_bytes()).collect();
     let run = |g: &mut dyn Gl| {
         let mut out = Vec::new();
@@ -169,7 +170,9 @@ fn thirty_two_bit_depth_reads_back_at_full_precision() {
     };
     let (mut ctx, log) = validated_context(16, 16);
     let ours = run(&mut ctx);
+    g_depth_size_is(&mut ctx, 24);
     teardown(ctx, &log);
+    g_depth_size_is(&mut ref_gl(16, 16), 32);
     let theirs = run(&mut ref_gl(16, 16));
     let words = |b: &[u8]| b.chunks_exact(4).map(|c| u32::from_ne_bytes([c[0], c[1], c[2], c[3]])).collect::<Vec<_>>();
     assert_eq!(ours[2], theirs[2], "errors");
@@ -183,6 +186,12 @@ fn thirty_two_bit_depth_reads_back_at_full_precision() {
         let worst = o.iter().zip(&t).map(|(a, b)| (a >> 8).abs_diff(b >> 8)).max().unwrap_or(0);
         assert!(worst <= 1, "case {k}: depth differs by {worst} (24-bit units): {o:x?} vs {t:x?}");
     }
+}
+
+/// DEPTH_SIZE of a DEPTH_COMPONENT32 image.
+fn g_depth_size_is(g: &mut dyn Gl, bits: i32) {
+    g.tex_image_2d(gl::TEXTURE_2D, 0, DEPTH32 as i32, 4, 4, 0, gl::DEPTH_COMPONENT, gl::UNSIGNED_INT, None);
+    assert_eq!(g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, 0x884A), bits, "DEPTH_COMPONENT32's DEPTH_SIZE");
 }
 
 const GW: u32 = 64;
@@ -257,4 +266,32 @@ fn a_sixteen_bit_colour_attachment_is_unsupported() {
     assert_eq!(g.get_error(), gl::INVALID_FRAMEBUFFER_OPERATION);
     g.bind_framebuffer(gl::FRAMEBUFFER, 0);
     teardown(ctx, &log);
+}
+
+/// GENERATE_MIPMAP on a 16-bit chain: the levels are filtered at 16 bits (within 1/4096 of
+/// llvmpipe's; both average in floats, rounding differently).
+#[test]
+fn sixteen_bit_mipmaps_keep_sixteen_bits() {
+    let run = |g: &mut dyn Gl| {
+        let t = g.gen_textures(1)[0];
+        g.bind_texture(gl::TEXTURE_2D, t);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::GENERATE_MIPMAP, 1);
+        let data: Vec<u8> = (0..8 * 8 * 4u32).flat_map(|i| ((i * 977 + 31) as u16).to_ne_bytes()).collect();
+        g.tex_image_2d(gl::TEXTURE_2D, 0, RGBA16 as i32, 8, 8, 0, gl::RGBA, gl::UNSIGNED_SHORT, Some(&data));
+        let levels: Vec<Vec<u8>> =
+            (1..3).map(|l| g.get_tex_image(gl::TEXTURE_2D, l, gl::RGBA, gl::UNSIGNED_SHORT, 0)).collect();
+        (levels, g.get_error())
+    };
+    let (mut ctx, log) = validated_context(16, 16);
+    let (ours, our_error) = run(&mut ctx);
+    teardown(ctx, &log);
+    let (theirs, their_error) = run(&mut ref_gl(16, 16));
+    assert_eq!(our_error, their_error, "errors");
+    let shorts = |b: &[u8]| b.chunks_exact(2).map(|c| u16::from_ne_bytes([c[0], c[1]])).collect::<Vec<_>>();
+    for (l, (o, t)) in ours.iter().zip(&theirs).enumerate() {
+        let (o, t) = (shorts(o), shorts(t));
+        assert_eq!(o.len(), t.len(), "level {} size", l + 1);
+        let worst = o.iter().zip(&t).map(|(a, b)| a.abs_diff(*b)).max().unwrap_or(0);
+        assert!(worst <= 16, "level {}: differs by {worst} of 65535: {o:?} vs {t:?}", l + 1);
+    }
 }

@@ -341,19 +341,12 @@ pub enum ChainStorage {
     Rgba8,
     /// RGBA16 unsigned normalised (`wide.rs`): uploads and read-backs carry 8 bytes a texel.
     Rgba16,
-    /// A depth texture's chain in the depth-stencil format: sampled as its depth (at full
-    /// precision), attachable as an FBO's depth/stencil buffer.
+    /// A depth texture's chain in the depth-stencil format the pipelines render with:
+    /// sampled as its depth (at full precision), attachable as an FBO's depth/stencil
+    /// buffer. DEPTH_COMPONENT32 is kept here too (24 bits where that format is
+    /// D24_UNORM_S8_UINT, as on lavapipe): a D32_SFLOAT chain would need pipelines built
+    /// for a second depth format.
     DepthStencil,
-    /// DEPTH_COMPONENT32 / DEPTH_COMPONENT (llvmpipe's 32-bit depth): a 32-bit float depth
-    /// chain (Vulkan has no 32-bit unorm depth), attachable as an FBO's depth buffer.
-    Depth32,
-}
-
-impl ChainStorage {
-    /// Whether the chain holds depth.
-    pub fn is_depth(self) -> bool {
-        matches!(self, Self::DepthStencil | Self::Depth32)
-    }
 }
 
 /// A recorded command.

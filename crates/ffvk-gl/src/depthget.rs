@@ -56,10 +56,8 @@ pub(crate) fn pack<B: Backend>(
             "glGetTexImage(DEPTH_STENCIL): ffvk keeps no stencil indices in textures; they read as 0"
         ));
     }
-    // llvmpipe keeps DEPTH_COMPONENT16 textures in 16 bits, DEPTH_COMPONENT32 and
-    // DEPTH_COMPONENT in 32 (Z32_UNORM; ffvk: D32_SFLOAT, whose 24-bit mantissa holds
-    // values near 1 to about 2^-24, so the low bits of UNSIGNED_INT reads can differ), the
-    // rest in 24: values come back at that precision.
+    // llvmpipe keeps DEPTH_COMPONENT16 textures in 16 bits: values come back at that
+    // precision; the rest at ffvk's 24 (`depthtex::depth_bits`).
     let bits = crate::depthtex::depth_bits(lv.internal);
     let p = &ctx.raster.pixel;
     let scaled = p.mode.depth != [1.0, 0.0];
@@ -83,8 +81,6 @@ pub(crate) fn pack<B: Backend>(
             let (f, raw) = if bits == 16 {
                 let z = (f64::from(d) * 65_535.0).round() as u32;
                 (z as f32 / 65_535.0, z << 16 | z)
-            } else if bits == 32 {
-                (d, (f64::from(d) * 4_294_967_295.0).round() as u32)
             } else {
                 let z = (f64::from(d) * 16_777_215.0).round() as u32;
                 (crate::readdepth::depth_float(z), (z << 8) | (z >> 16))

@@ -38,19 +38,14 @@ pub(crate) fn has_stencil(internal: i32) -> bool {
     matches!(internal as GLenum, gl::DEPTH24_STENCIL8 | DEPTH_STENCIL | DEPTH32F_STENCIL8)
 }
 
-/// Whether `internal` is stored at 32 bits of depth: DEPTH_COMPONENT32 (llvmpipe's
-/// Z32_UNORM; ffvk's D32_SFLOAT) and DEPTH_COMPONENT32F. (llvmpipe picks 32 bits for the
-/// unsized DEPTH_COMPONENT too when the data is UNSIGNED_INT, 24 otherwise; ffvk keeps it
-/// at 24.)
-pub(crate) fn is_depth32(internal: i32) -> bool {
-    matches!(internal as GLenum, gl::DEPTH_COMPONENT32 | DEPTH_COMPONENT32F)
-}
-
-/// GL_TEXTURE_DEPTH_SIZE of a depth internal format as llvmpipe reports it (0 for others).
+/// GL_TEXTURE_DEPTH_SIZE of a depth internal format: the bits ffvk keeps and reads back
+/// (0 for other formats). DEPTH_COMPONENT16 keeps 16 as on llvmpipe; everything else 24,
+/// also DEPTH_COMPONENT32 and DEPTH_COMPONENT with UNSIGNED_INT data, which llvmpipe keeps
+/// at 32 (Z32_UNORM): ffvk's depth chains are in the one depth-stencil format its
+/// pipelines render with (`cmd::ChainStorage::DepthStencil`).
 pub(crate) fn depth_bits(internal: i32) -> i32 {
     match internal as GLenum {
         gl::DEPTH_COMPONENT16 => 16,
-        _ if is_depth32(internal) || internal as GLenum == DEPTH32F_STENCIL8 => 32,
         _ if is_depth_internal(internal) => 24,
         _ => 0,
     }

@@ -280,10 +280,17 @@ pub(crate) fn define_level<B: Backend>(
         return None;
     }
     let before = (obj.chain_anchor(), obj.chain_storage());
+    // tex3d.rs unpacks slices at 8 bits: a 16-bit 3D image keeps 8 bits of its data.
+    let wide_3d = t == TexTarget::Tex3D && lvl.is_some_and(|l| crate::wide::is_wide(l.internal));
     obj.faces[face][level] = lvl;
     let storage = obj.chain_storage();
     let after = obj.chain_anchor();
     let id = obj.id;
+    if wide_3d {
+        ctx.report(format_args!(
+            "glTexImage3D: a 16-bit internal format's 3D image is stored from 8-bit values (2D, 1D and cube images keep 16)"
+        ));
+    }
     if let (Some((w, h, depth)), true) = (after, before != (after, storage)) {
         if t == TexTarget::Tex3D && !crate::tex3d::chain_allocatable(ctx, level, (w, h, depth)) {
             ctx.dirty();

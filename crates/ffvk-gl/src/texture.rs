@@ -345,12 +345,11 @@ impl TextureObject {
 
     /// How the chain is stored, by its first level's internal format (as
     /// [`Self::chain_is_depth`] decides the depth chain): 16 bits a component for
-    /// `wide.rs`'s formats, 32-bit depth for DEPTH_COMPONENT32 and DEPTH_COMPONENT.
+    /// `wide.rs`'s formats, the depth-stencil format for depth formats.
     pub fn chain_storage(&self) -> crate::cmd::ChainStorage {
         use crate::cmd::ChainStorage;
         let first = self.faces.iter().flat_map(|f| f.iter()).flatten().next();
         match first.map(|l| l.internal) {
-            Some(i) if crate::depthtex::is_depth32(i) => ChainStorage::Depth32,
             Some(i) if crate::depthtex::is_depth_internal(i) => ChainStorage::DepthStencil,
             Some(i) if crate::wide::is_wide(i) => ChainStorage::Rgba16,
             _ => ChainStorage::Rgba8,

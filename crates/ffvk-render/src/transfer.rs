@@ -24,28 +24,12 @@ impl Renderer {
             .unwrap_or(self.target.depth_format())
     }
 
-    /// The format of 32-bit depth textures' chains (DEPTH_COMPONENT32): D32_SFLOAT where
-    /// the device samples and attaches it, else [`Self::depth_texture_format`]'s.
-    fn depth32_texture_format(&self) -> vk::Format {
-        let need = vk::FormatFeatureFlags::DEPTH_STENCIL_ATTACHMENT
-            | vk::FormatFeatureFlags::SAMPLED_IMAGE
-            | vk::FormatFeatureFlags::SAMPLED_IMAGE_FILTER_LINEAR
-            | vk::FormatFeatureFlags::TRANSFER_SRC
-            | vk::FormatFeatureFlags::TRANSFER_DST;
-        if self.device.format_supports(vk::Format::D32_SFLOAT, need) {
-            vk::Format::D32_SFLOAT
-        } else {
-            self.depth_texture_format()
-        }
-    }
-
     pub(crate) fn transfer(&mut self, rec: &Recorder, cmd: &Cmd) -> Result<(), RenderError> {
         let slot = self.frames.slot();
         match cmd {
             Cmd::TexAlloc { id, target, size, depth, storage } => {
                 let fmt = match storage {
                     ChainStorage::DepthStencil => Some(self.depth_texture_format()),
-                    ChainStorage::Depth32 => Some(self.depth32_texture_format()),
                     ChainStorage::Rgba16 => Some(textures::WIDE_FORMAT),
                     ChainStorage::Rgba8 => None,
                 };
