@@ -44,6 +44,10 @@ pub enum CaptureError {
     /// A capture is already active, or glBegin is open.
     #[error("a capture is already active or glBegin is open")]
     Busy,
+    /// The texture is stored in a format ffvk does not render into (16 bits a component,
+    /// `wide.rs`, or depth).
+    #[error("the texture is stored in a format ffvk does not render into (16-bit or depth)")]
+    NotRenderable,
 }
 
 /// The slides' face directions and up vectors, in GL face order (+X, −X, +Y, −Y, +Z, −Z).
@@ -72,6 +76,9 @@ impl<B: Backend> GlContext<B> {
         let obj = self.textures.objects.get(&texture).ok_or(CaptureError::NotACube)?;
         if obj.target != Some(TexTarget::CubeMap) {
             return Err(CaptureError::NotACube);
+        }
+        if obj.chain_storage() != crate::cmd::ChainStorage::Rgba8 {
+            return Err(CaptureError::NotRenderable);
         }
         let l0 = obj.level(0, level as usize).copied().ok_or(CaptureError::NotACube)?;
         if l0.width != l0.height || (1..6).any(|f| obj.level(f, level as usize).copied() != Some(l0)) {
@@ -116,6 +123,9 @@ impl<B: Backend> GlContext<B> {
         let obj = self.textures.objects.get(&texture).ok_or(CaptureError::NotACube)?;
         if obj.target != Some(TexTarget::Tex2D) {
             return Err(CaptureError::NotACube);
+        }
+        if obj.chain_storage() != crate::cmd::ChainStorage::Rgba8 {
+            return Err(CaptureError::NotRenderable);
         }
         let l0 = obj.level(0, 0).copied().ok_or(CaptureError::NotACube)?;
         if l0.width != l0.height {

@@ -49,8 +49,9 @@ pub trait Backend {
     /// rows bottom-first (GL order). The rectangle lies inside the framebuffer.
     fn read_rgba8(&mut self, list: &mut CommandList, rect: [i32; 4]) -> Result<Vec<u8>, BackendError>;
     /// Reads `level`, `layer` (cube face or 3D slice) of texture `id` after everything in
-    /// `list`: `size` RGBA8 texels, bottom row first (glGetTexImage), or for a depth
-    /// texture's chain one f32 depth value (4 bytes) a texel. None = the backend holds no
+    /// `list`: `size` RGBA8 texels, bottom row first (glGetTexImage; RGBA16, 8 bytes a
+    /// texel, for a 16-bit chain, `wide.rs`), or for a depth texture's chain one f32 depth
+    /// value (4 bytes) a texel. None = the backend holds no
     /// such image; the default executes `list` and reads none.
     fn read_texture(
         &mut self,

@@ -97,7 +97,9 @@ impl Renderer {
         barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
     ) -> Result<(Option<vk::ImageView>, Option<vk::ImageView>, (u32, u32)), RenderError> {
         let Some(tex) = self.textures.get_mut(id) else { return Ok((None, None, (0, 0))) };
-        if level >= tex.image.desc().levels || tex.image.desc().layers != 6 {
+        // A 16-bit chain (or a depth one) is no colour attachment: ffvk-gl captures none.
+        let attachable = tex.image.desc().usage.contains(vk::ImageUsageFlags::COLOR_ATTACHMENT);
+        if level >= tex.image.desc().levels || tex.image.desc().layers != 6 || !attachable {
             return Ok((None, None, (0, 0)));
         }
         let faces = Range { base_level: level, levels: 1, base_layer: 0, layers: 6 };
