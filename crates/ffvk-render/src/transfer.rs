@@ -1,7 +1,7 @@
 //! Transfer commands between renderings: texture allocation and uploads, framebuffer
 //! copies (and their elision into render-to-texture), mip generation, DrawPixels.
 
-use ffvk_gl::cmd::{Cmd, RenderTarget};
+use ffvk_gl::cmd::{ChainStorage, Cmd, RenderTarget};
 use ffvk_vk::{vk, Range, Recorder, Usage};
 
 use crate::exec::{rect, ELIDE_DEPTH};
@@ -27,8 +27,12 @@ impl Renderer {
     pub(crate) fn transfer(&mut self, rec: &Recorder, cmd: &Cmd) -> Result<(), RenderError> {
         let slot = self.frames.slot();
         match cmd {
-            Cmd::TexAlloc { id, target, size, depth, depth_stencil } => {
-                let fmt = depth_stencil.then(|| self.depth_texture_format());
+            Cmd::TexAlloc { id, target, size, depth, storage } => {
+                let fmt = match storage {
+                    ChainStorage::DepthStencil => Some(self.depth_texture_format()),
+                    ChainStorage::Rgba16 => Some(textures::WIDE_FORMAT),
+                    ChainStorage::Rgba8 => None,
+                };
                 self.textures.alloc(&self.device, &mut self.frames, *id, *target, (size.0, size.1, *depth), fmt)?;
             }
             Cmd::TexUpload { id, face, level, offset, size, data } => {
@@ -138,7 +142,10 @@ impl Renderer {
         }
         let Some(tex) = self.textures.get_mut(id) else { return Ok(None) };
         // A 3D texture's slice is no 2D attachment: its copy stays a copy.
-        let mismatch = level >= tex.image.desc().levels || tex.image.level_extent(level) != (w as u32, h as u32);
+        // A 16-bit chain is no colour attachment either.
+        let mismatch = level >= tex.image.desc().levels
+            || tex.image.level_extent(level) != (w as u32, h as u32)
+            || tex.image.desc().format != textures::TEXTURE_FORMAT;
         // Rendering into the source itself is no copy to elide.
         if mismatch || tex.image.is_3d() || source == Some(id) {
             return Ok(None);
@@ -259,8 +266,9 @@ impl Renderer {
         if from.desc().format == dst.desc().format {
             rec.copy_image(from, slevel, slayer, (src[0], src[1]), dst, level, face, at, (w, h));
         } else {
-            // A window's BGRA framebuffer into an RGBA texture: a copy would move the bytes
-            // as they are; the blit converts (same size, so no filtering).
+            // A window's BGRA framebuffer into an RGBA texture, or into a 16-bit chain: a copy
+            // would move the bytes as they are; the blit converts (same size, so no filtering;
+            // 8-bit unorm → 16-bit is exact).
             rec.blit_image(from, slevel, slayer, (src[0], src[1]), dst, level, face, at, (w, h));
         }
     }
