@@ -10,7 +10,7 @@ use crate::args::{Args, ReplayError};
 use crate::callset::{CallKind, CallSet};
 use crate::cli::Options;
 use crate::contexts::{Contexts, WsOutcome};
-use crate::dispatch::{self, Outcome};
+use crate::dispatch::{self, immediate, Outcome};
 use crate::report::{Mismatch, QueryMismatch, Report};
 use crate::{drawable, snapshot};
 
@@ -63,9 +63,11 @@ enum Route {
     Window,
     /// Not GL (apitrace's own fake calls).
     NotGl,
-    /// A GL call: the length of its suffix-free name, its snapshot kind and
-    /// the dispatch area that took it last ([`dispatch::gl_call_hinted`]).
-    Gl { base_len: usize, kind: CallKind, area: Option<u8> },
+    /// A GL call: the length of its suffix-free name, its snapshot kind, the
+    /// dispatch area that took it last ([`dispatch::gl_call_hinted`]) and, for
+    /// the per-vertex attribute calls, their parsed form (replayed without
+    /// going through the name tables).
+    Gl { base_len: usize, kind: CallKind, area: Option<u8>, attr: Option<immediate::Form> },
 }
 
 impl Route {
@@ -78,7 +80,7 @@ impl Route {
         }
         let base = dispatch::base_name(name);
         let kind = CallKind { frame: false, draw: is_draw(base), fbo: base == "glBindFramebuffer" };
-        Route::Gl { base_len: base.len(), kind, area: None }
+        Route::Gl { base_len: base.len(), kind, area: None, attr: immediate::form_of(base) }
     }
 }
 
@@ -141,13 +143,12 @@ impl Replayer<'_> {
     fn passes(&mut self) -> Result<(), Failure> {
         for pass in 0..=self.opts.loops {
             self.first_pass = pass == 0;
-            let reader = TraceReader::open(&self.opts.trace)
+            let mut reader = TraceReader::open(&self.opts.trace)
                 .map_err(|e| Failure::Trace(format!("{}: {e}", self.opts.trace.display())))?;
             let mut last = None;
-            for call in reader {
-                // The reader's errors name the call and byte offset; one
-                // between calls gets the last call read, for orientation.
-                let call = call.map_err(|e| Failure::Trace(trace_error(&e, last)))?;
+            // The reader's errors name the call and byte offset; one
+            // between calls gets the last call read, for orientation.
+            while let Some(call) = reader.next_call().map_err(|e| Failure::Trace(trace_error(&e, last)))? {
                 last = Some(call.no);
                 if call.flags.is_incomplete() && self.first_pass {
                     self.incomplete += 1;
@@ -163,6 +164,8 @@ impl Replayer<'_> {
                     Some(_) => Failure::Trace(e.to_string()),
                     None => Failure::Setup(e.what),
                 })?;
+                // Its argument vector serves the next call (no allocation per call).
+                reader.recycle(call);
             }
             if self.first_pass && self.incomplete > 3 {
                 eprintln!("ffvk-replay: note: {} calls in all have no leave event", self.incomplete);
@@ -224,7 +227,7 @@ impl Replayer<'_> {
         let a = Args::new(call);
         self.contexts.thread = call.thread;
         let route = self.route(call);
-        let (base_len, kind, mut area) = match route {
+        let (base_len, kind, mut area, attr) = match route {
             Route::Window => return self.window_step(call, &a),
             Route::NotGl => {
                 // apitrace's own fake calls: memcpy into mapped buffers is replayed.
@@ -238,7 +241,7 @@ impl Replayer<'_> {
                 self.count(|r| r.unsupported(call.name.to_string()));
                 return Ok(());
             }
-            Route::Gl { base_len, kind, area } => (base_len, kind, area),
+            Route::Gl { base_len, kind, area, attr } => (base_len, kind, area, attr),
         };
         let base = &call.name[..base_len];
         let snap = self.snapshot_wanted(call.no, kind);
@@ -248,10 +251,16 @@ impl Replayer<'_> {
             self.snapshot(call.no.saturating_sub(1))?;
         }
         let (g, st) = self.contexts.current()?;
-        let out = dispatch::gl_call_hinted(base, &mut area, &a, g, st);
-        if let Some(Some(Route::Gl { area: cached, .. })) = self.routes.get_mut(call.sig.id as usize) {
-            *cached = area;
-        }
+        let out = match attr {
+            Some(f) => immediate::attribute(f, &a, g),
+            None => {
+                let out = dispatch::gl_call_hinted(base, &mut area, &a, g, st);
+                if let Some(Some(Route::Gl { area: cached, .. })) = self.routes.get_mut(call.sig.id as usize) {
+                    *cached = area;
+                }
+                out
+            }
+        };
         match out? {
             Outcome::Done => self.count(|r| r.replayed += 1),
             Outcome::Harmless => self.count(|r| r.harmless += 1),
@@ -346,8 +355,11 @@ mod tests {
         assert!(matches!(Route::of("glXMakeCurrent"), Route::Window));
         assert!(matches!(Route::of("glFrameTerminatorGREMEDY"), Route::Window));
         assert!(matches!(Route::of("memcpy"), Route::NotGl));
-        let Route::Gl { base_len, kind, area } = Route::of("glBindFramebufferEXT") else { panic!() };
-        assert_eq!((base_len, kind.fbo, kind.draw, area), ("glBindFramebuffer".len(), true, false, None));
+        let Route::Gl { base_len, kind, area, attr } = Route::of("glBindFramebufferEXT") else { panic!() };
+        assert_eq!((base_len, kind.fbo, kind.draw, area, attr), ("glBindFramebuffer".len(), true, false, None, None));
+        let Route::Gl { attr, kind, .. } = Route::of("glTexCoord2fv") else { panic!() };
+        assert_eq!((attr, kind.draw), (immediate::form_of("glTexCoord2fv"), false));
+        assert!(attr.is_some());
         let Route::Gl { kind, .. } = Route::of("glEnd") else { panic!() };
         assert!(kind.draw && !kind.fbo && !kind.frame);
         let Route::Gl { kind, .. } = Route::of("glRectf") else { panic!() };

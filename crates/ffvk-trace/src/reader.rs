@@ -28,6 +28,9 @@ const CALL_THREAD: u8 = 0x03;
 const CALL_BACKTRACE: u8 = 0x04;
 const CALL_FLAGS: u8 = 0x05;
 
+/// Signature ids below this keep a recycled argument vector ([`TraceReader::recycle`]).
+const SPARE_IDS: u64 = 1 << 14;
+
 /// Bit of the `CALL_FLAGS` detail marking tracer-generated calls.
 const TRACE_FLAG_FAKE: u64 = 1 << 0;
 
@@ -69,6 +72,10 @@ pub struct TraceReader {
     state: State,
     /// Stand-in signature for leave events of unknown calls.
     unknown_sig: Arc<FunctionSig>,
+    /// Argument vectors of calls handed back by [`TraceReader::recycle`], by signature id
+    /// (ids below [`SPARE_IDS`]), each with the signature it was made for: the next call
+    /// of that function reuses it, names and all.
+    spare_args: Vec<Option<(Arc<FunctionSig>, Vec<Arg>)>>,
 }
 
 impl TraceReader {
@@ -136,6 +143,7 @@ impl TraceReader {
             next_call_no: 0,
             state: State::Events,
             unknown_sig: Arc::new(FunctionSig { id: u64::MAX, name: Arc::from("<unknown>"), arg_names: Vec::new() }),
+            spare_args: Vec::new(),
         })
     }
 
@@ -207,6 +215,39 @@ impl TraceReader {
         }
     }
 
+    /// Hands a call back once its consumer is done with it: the next call of the same
+    /// function reuses its argument vector (names included), so a loop that recycles
+    /// every call allocates and reference-counts nothing per argument in the steady
+    /// state. Optional; dropping calls is fine too.
+    pub fn recycle(&mut self, call: Call) {
+        let id = call.sig.id;
+        // Only signatures of a modest size and a dense id are kept (one vector each).
+        if id >= SPARE_IDS || call.args.len() != call.sig.arg_names.len() || call.args.len() > 64 {
+            return;
+        }
+        let mut args = call.args;
+        // The values go now (a blob must not stay alive until the next call of its
+        // function); the names stay for that call.
+        for a in &mut args {
+            a.value = None;
+        }
+        let i = id as usize;
+        if self.spare_args.len() <= i {
+            self.spare_args.resize_with(i + 1, || None);
+        }
+        self.spare_args[i] = Some((call.sig, args));
+    }
+
+    /// A new call of `sig`: a recycled call's slots when one of the same signature waits
+    /// (names set, values empty), else fresh ones.
+    fn new_call(&mut self, no: u32, thread: u32, sig: Arc<FunctionSig>) -> Call {
+        let spare = self.spare_args.get_mut(sig.id as usize).and_then(Option::take);
+        match spare {
+            Some((s, args)) if Arc::ptr_eq(&s, &sig) => Call::with_args(no, thread, sig, args),
+            _ => Call::new(no, thread, sig),
+        }
+    }
+
     /// Decode one event; returns a call when a leave event completes one.
     fn event(&mut self) -> Result<Option<Call>> {
         self.parser.stream.call = None;
@@ -226,7 +267,7 @@ impl TraceReader {
                 self.parser.call_budget = self.parser.limits.max_call_bytes;
                 let slots = sig.arg_names.len() as u64 * std::mem::size_of::<Arg>() as u64;
                 self.parser.charge_call(slots + std::mem::size_of::<Call>() as u64)?;
-                let mut call = Call::new(no, thread, sig);
+                let mut call = self.new_call(no, thread, sig);
                 self.details(&mut call, true)?;
                 let used = self.parser.limits.max_call_bytes - self.parser.call_budget;
                 self.pending.insert(no, (call, used));

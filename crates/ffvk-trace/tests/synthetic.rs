@@ -168,6 +168,22 @@ fn chunking_and_gzip_do_not_change_the_result() {
     assert!(matches!(err, Some(Error::Truncated { .. })), "{err:?}");
 }
 
+/// Handing every call back (`TraceReader::recycle`, the replayer's loop: the next call
+/// reuses its argument vector) yields the same calls as dropping them.
+#[test]
+fn recycled_calls_decode_the_same() {
+    let stream = rich_stream();
+    let (reference, err) = read_all(snappy(&stream, 1 << 20));
+    assert!(err.is_none());
+    let mut reader = TraceReader::from_bytes(snappy(&stream, 7)).unwrap();
+    let mut calls = Vec::new();
+    while let Some(c) = reader.next_call().unwrap() {
+        calls.push(c.clone());
+        reader.recycle(c);
+    }
+    assert_eq!(calls, reference);
+}
+
 /// The same two calls in each older layout.
 #[test]
 fn older_versions() {

@@ -10,15 +10,58 @@ use ffvk_gl::Gl;
 use super::{GlState, Outcome};
 use crate::args::{Args, ReplayError, Result};
 
-/// A parsed attribute call name: `glColor3ubv` → ("glColor", 3, "ub", true).
-struct Form<'n> {
-    stem: &'n str,
+/// An attribute call's stem (what the call sets).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stem {
+    /// glVertex.
+    Vertex,
+    /// glNormal.
+    Normal,
+    /// glColor.
+    Color,
+    /// glSecondaryColor.
+    SecondaryColor,
+    /// glTexCoord.
+    TexCoord,
+    /// glMultiTexCoord (the unit first).
+    MultiTexCoord,
+    /// glFogCoord.
+    FogCoord,
+}
+
+/// An attribute call's component type (the name's type suffix).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Ty {
+    /// `b`: GLbyte.
+    B,
+    /// `s`: GLshort.
+    S,
+    /// `i`: GLint.
+    I,
+    /// `f`: GLfloat.
+    F,
+    /// `d`: GLdouble.
+    D,
+    /// `ub`: GLubyte.
+    Ub,
+    /// `us`: GLushort.
+    Us,
+    /// `ui`: GLuint.
+    Ui,
+}
+
+/// A parsed attribute call name: `glColor3ubv` → (Color, 3, Ub, vector). The replayer
+/// parses it once per function signature ([`form_of`]), so the per-vertex calls of an
+/// immediate-mode trace go straight to [`attribute`] without matching names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Form {
+    stem: Stem,
     n: usize,
-    ty: &'n str,
+    ty: Ty,
     vector: bool,
 }
 
-fn parse_form(name: &str) -> Option<Form<'_>> {
+fn parse_form(name: &str) -> Option<Form> {
     let stem_end = name.find(|c: char| c.is_ascii_digit())?;
     let (stem, rest) = name.split_at(stem_end);
     let n: usize = rest[..1].parse().ok()?;
@@ -30,7 +73,44 @@ fn parse_form(name: &str) -> Option<Form<'_>> {
         Some(t) => (t, true),
         None => (rest, false),
     };
-    matches!(ty, "b" | "s" | "i" | "f" | "d" | "ub" | "us" | "ui").then_some(Form { stem, n, ty, vector })
+    let ty = match ty {
+        "b" => Ty::B,
+        "s" => Ty::S,
+        "i" => Ty::I,
+        "f" => Ty::F,
+        "d" => Ty::D,
+        "ub" => Ty::Ub,
+        "us" => Ty::Us,
+        "ui" => Ty::Ui,
+        _ => return None,
+    };
+    // Only the forms GL has (and the trait takes) are attribute calls.
+    let stem = match stem {
+        "glVertex" if n >= 2 => Stem::Vertex,
+        "glNormal" if n == 3 => Stem::Normal,
+        "glColor" if n == 3 || n == 4 => Stem::Color,
+        "glSecondaryColor" if n == 3 => Stem::SecondaryColor,
+        "glTexCoord" => Stem::TexCoord,
+        "glMultiTexCoord" => Stem::MultiTexCoord,
+        _ => return None,
+    };
+    Some(Form { stem, n, ty, vector })
+}
+
+/// The attribute form of the suffix-free GL name `name`, if it is an attribute call
+/// (glVertex2f, glColor4ubv, glFogCoordd, ...) that [`attribute`] replays.
+pub fn form_of(name: &str) -> Option<Form> {
+    match name {
+        // GL 1.4 fog coordinates (EXT_fog_coord's names too).
+        "glFogCoordf" | "glFogCoordd" | "glFogCoordfEXT" | "glFogCoorddEXT" => {
+            Some(Form { stem: Stem::FogCoord, n: 1, ty: Ty::D, vector: false })
+        }
+        "glFogCoordfv" | "glFogCoorddv" | "glFogCoordfvEXT" | "glFogCoorddvEXT" => {
+            Some(Form { stem: Stem::FogCoord, n: 1, ty: Ty::D, vector: true })
+        }
+        // EXT_secondary_color's names are the GL 1.4 ones with a suffix.
+        _ => parse_form(name.strip_suffix("EXT").unwrap_or(name)),
+    }
 }
 
 /// Components of an attribute call starting at argument `first` (the first
@@ -53,16 +133,70 @@ fn components(a: &Args, f: &Form, first: usize) -> Result<[f64; 4]> {
 }
 
 /// GL's integer → [0,1] / [-1,1] conversion (GL 2.1 table 2.9).
-fn normalise(ty: &str, x: f64) -> f64 {
+fn normalise(ty: Ty, x: f64) -> f64 {
     match ty {
-        "ub" => x / 255.0,
-        "us" => x / 65535.0,
-        "ui" => x / f64::from(u32::MAX),
-        "b" => (2.0 * x + 1.0) / 255.0,
-        "s" => (2.0 * x + 1.0) / 65535.0,
-        "i" => (2.0 * x + 1.0) / f64::from(u32::MAX),
-        _ => x,
+        Ty::Ub => x / 255.0,
+        Ty::Us => x / 65535.0,
+        Ty::Ui => x / f64::from(u32::MAX),
+        Ty::B => (2.0 * x + 1.0) / 255.0,
+        Ty::S => (2.0 * x + 1.0) / 65535.0,
+        Ty::I => (2.0 * x + 1.0) / f64::from(u32::MAX),
+        Ty::F | Ty::D => x,
     }
+}
+
+/// Replays an attribute call of form `f` (from [`form_of`]).
+pub fn attribute(f: Form, a: &Args, g: &mut dyn Gl) -> Result<Outcome> {
+    match f.stem {
+        Stem::Vertex => {
+            let c = components(a, &f, 0)?.map(|x| x as f32);
+            match f.n {
+                2 => g.vertex2f(c[0], c[1]),
+                3 => g.vertex3f(c[0], c[1], c[2]),
+                _ => g.vertex4f(c[0], c[1], c[2], c[3]),
+            }
+        }
+        Stem::Normal => {
+            let c = components(a, &f, 0)?.map(|x| normalise(f.ty, x) as f32);
+            g.normal3f(c[0], c[1], c[2]);
+        }
+        Stem::Color => {
+            let c = components(a, &f, 0)?;
+            if f.ty == Ty::Ub && f.n == 4 {
+                // Exact: no round trip through float.
+                g.color4ub(c[0] as u8, c[1] as u8, c[2] as u8, c[3] as u8);
+            } else {
+                let c = c.map(|x| normalise(f.ty, x) as f32);
+                if f.n == 3 {
+                    g.color3f(c[0], c[1], c[2]);
+                } else {
+                    g.color4f(c[0], c[1], c[2], c[3]);
+                }
+            }
+        }
+        Stem::SecondaryColor => {
+            let c = components(a, &f, 0)?.map(|x| normalise(f.ty, x) as f32);
+            g.secondary_color3f(c[0], c[1], c[2]);
+        }
+        Stem::TexCoord => {
+            let c = components(a, &f, 0)?.map(|x| x as f32);
+            match f.n {
+                1 => g.tex_coord1f(c[0]),
+                2 => g.tex_coord2f(c[0], c[1]),
+                3 => g.tex_coord3f(c[0], c[1], c[2]),
+                _ => g.tex_coord4f(c[0], c[1], c[2], c[3]),
+            }
+        }
+        Stem::MultiTexCoord => {
+            let unit = a.u(0)?;
+            let c = components(a, &f, 1)?.map(|x| x as f32);
+            let mut v = [0.0, 0.0, 0.0, 1.0];
+            v[..f.n].copy_from_slice(&c[..f.n]);
+            g.multi_tex_coord4f(unit, v[0], v[1], v[2], v[3]);
+        }
+        Stem::FogCoord => g.fog_coord_f(components(a, &f, 0)?[0] as f32),
+    }
+    Ok(Outcome::Done)
 }
 
 /// Dispatches the area's calls.
@@ -94,64 +228,9 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             };
             g.rect_d(x1, y1, x2, y2);
         }
-        // GL 1.4 fog coordinates (EXT_fog_coord's names too).
-        "glFogCoordf" | "glFogCoordd" | "glFogCoordfEXT" | "glFogCoorddEXT" => g.fog_coord_f(a.d(0)? as f32),
-        "glFogCoordfv" | "glFogCoorddv" | "glFogCoordfvEXT" | "glFogCoorddvEXT" => {
-            let f = Form { stem: "glFogCoord", n: 1, ty: "d", vector: true };
-            g.fog_coord_f(components(a, &f, 0)?[0] as f32)
-        }
         _ => {
-            // EXT_secondary_color's names are the GL 1.4 ones with a suffix.
-            let Some(f) = parse_form(name.strip_suffix("EXT").unwrap_or(name)) else { return Ok(None) };
-            match f.stem {
-                "glVertex" if f.n >= 2 => {
-                    let c = components(a, &f, 0)?.map(|x| x as f32);
-                    match f.n {
-                        2 => g.vertex2f(c[0], c[1]),
-                        3 => g.vertex3f(c[0], c[1], c[2]),
-                        _ => g.vertex4f(c[0], c[1], c[2], c[3]),
-                    }
-                }
-                "glNormal" if f.n == 3 => {
-                    let c = components(a, &f, 0)?.map(|x| normalise(f.ty, x) as f32);
-                    g.normal3f(c[0], c[1], c[2]);
-                }
-                "glColor" if f.n == 3 || f.n == 4 => {
-                    let c = components(a, &f, 0)?;
-                    if f.ty == "ub" && f.n == 4 {
-                        // Exact: no round trip through float.
-                        g.color4ub(c[0] as u8, c[1] as u8, c[2] as u8, c[3] as u8);
-                    } else {
-                        let c = c.map(|x| normalise(f.ty, x) as f32);
-                        if f.n == 3 {
-                            g.color3f(c[0], c[1], c[2]);
-                        } else {
-                            g.color4f(c[0], c[1], c[2], c[3]);
-                        }
-                    }
-                }
-                "glSecondaryColor" if f.n == 3 => {
-                    let c = components(a, &f, 0)?.map(|x| normalise(f.ty, x) as f32);
-                    g.secondary_color3f(c[0], c[1], c[2]);
-                }
-                "glTexCoord" => {
-                    let c = components(a, &f, 0)?.map(|x| x as f32);
-                    match f.n {
-                        1 => g.tex_coord1f(c[0]),
-                        2 => g.tex_coord2f(c[0], c[1]),
-                        3 => g.tex_coord3f(c[0], c[1], c[2]),
-                        _ => g.tex_coord4f(c[0], c[1], c[2], c[3]),
-                    }
-                }
-                "glMultiTexCoord" => {
-                    let unit = a.u(0)?;
-                    let c = components(a, &f, 1)?.map(|x| x as f32);
-                    let mut v = [0.0, 0.0, 0.0, 1.0];
-                    v[..f.n].copy_from_slice(&c[..f.n]);
-                    g.multi_tex_coord4f(unit, v[0], v[1], v[2], v[3]);
-                }
-                _ => return Ok(None),
-            }
+            let Some(f) = form_of(name) else { return Ok(None) };
+            return attribute(f, a, g).map(Some);
         }
     }
     Ok(Some(Outcome::Done))
@@ -163,13 +242,19 @@ mod tests {
 
     #[test]
     fn forms() {
-        let f = parse_form("glColor4ubv").unwrap();
-        assert_eq!((f.stem, f.n, f.ty, f.vector), ("glColor", 4, "ub", true));
-        let f = parse_form("glMultiTexCoord2f").unwrap();
-        assert_eq!((f.stem, f.n, f.ty, f.vector), ("glMultiTexCoord", 2, "f", false));
-        assert!(parse_form("glTexImage2D").is_none());
-        assert!(parse_form("glVertexPointer").is_none());
-        assert!((normalise("ub", 255.0) - 1.0).abs() < 1e-9);
-        assert!((normalise("b", -128.0) + 1.0).abs() < 1e-9);
+        let f = form_of("glColor4ubv").unwrap();
+        assert_eq!((f.stem, f.n, f.ty, f.vector), (Stem::Color, 4, Ty::Ub, true));
+        let f = form_of("glMultiTexCoord2f").unwrap();
+        assert_eq!((f.stem, f.n, f.ty, f.vector), (Stem::MultiTexCoord, 2, Ty::F, false));
+        let f = form_of("glSecondaryColor3ubEXT").unwrap();
+        assert_eq!((f.stem, f.n, f.ty), (Stem::SecondaryColor, 3, Ty::Ub));
+        let f = form_of("glFogCoordfv").unwrap();
+        assert_eq!((f.stem, f.vector), (Stem::FogCoord, true));
+        assert!(form_of("glTexImage2D").is_none());
+        assert!(form_of("glVertexPointer").is_none());
+        // Forms GL does not have are no attribute calls.
+        assert!(form_of("glVertex1f").is_none() && form_of("glNormal2f").is_none() && form_of("glColor2f").is_none());
+        assert!((normalise(Ty::Ub, 255.0) - 1.0).abs() < 1e-9);
+        assert!((normalise(Ty::B, -128.0) + 1.0).abs() < 1e-9);
     }
 }
