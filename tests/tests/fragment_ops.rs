@@ -320,6 +320,94 @@ fn stencil_in_framebuffer_objects() {
     judge("stencil_fbo", W, H, Tolerance::DEFAULT, &scene(true), &scene(false));
 }
 
+/// Depth-only framebuffer objects (DEPTH_COMPONENT24 / 16 / unsized renderbuffers: ffvk
+/// gives them a stencil-less image where the device has one): the depth test after a
+/// leading and a mid-frame depth-only clear, polygon offset on coplanar quads (the same
+/// depth bits as the combined format), and an enabled stencil test that GL says always
+/// passes without a stencil buffer (STENCIL_BITS 0). Control: the depth test off.
+#[test]
+fn depth_only_framebuffer_objects() {
+    let scene = |depth: bool| {
+        move |g: &mut dyn Gl| {
+            g.clear_color(0.1, 0.12, 0.2, 1.0);
+            g.clear(gl::COLOR_BUFFER_BIT);
+            for (k, fmt) in [gl::DEPTH_COMPONENT24, gl::DEPTH_COMPONENT16, gl::DEPTH_COMPONENT].into_iter().enumerate()
+            {
+                let tex = g.gen_textures(1)[0];
+                g.bind_texture(gl::TEXTURE_2D, tex);
+                g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+                g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
+                g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 48, 48, 0, gl::RGBA, gl::UNSIGNED_BYTE, None);
+                let fb = g.gen_framebuffers(1)[0];
+                g.bind_framebuffer(gl::FRAMEBUFFER, fb);
+                g.framebuffer_texture_2d(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::TEXTURE_2D, tex, 0);
+                let rb = g.gen_renderbuffers(1)[0];
+                g.bind_renderbuffer(gl::RENDERBUFFER, rb);
+                g.renderbuffer_storage(gl::RENDERBUFFER, fmt, 48, 48);
+                g.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::DEPTH_ATTACHMENT, gl::RENDERBUFFER, rb);
+                assert_eq!(g.check_framebuffer_status(gl::FRAMEBUFFER), gl::FRAMEBUFFER_COMPLETE);
+                assert_eq!(g.get_integer_v(gl::STENCIL_BITS), [0], "0x{fmt:04X}: no stencil buffer");
+                assert!(g.get_integer_v(gl::DEPTH_BITS)[0] >= 16, "0x{fmt:04X}: a depth buffer");
+                g.viewport(0, 0, 48, 48);
+                g.matrix_mode(gl::PROJECTION);
+                g.load_identity();
+                g.ortho(0.0, 48.0, 0.0, 48.0, -1.0, 1.0);
+                g.matrix_mode(gl::MODELVIEW);
+                g.load_identity();
+                g.clear_color(0.0, 0.0, 0.3, 1.0);
+                g.clear_depth(1.0);
+                g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+                if depth {
+                    g.enable(gl::DEPTH_TEST);
+                }
+                let at = |g: &mut dyn Gl, [x0, y0, x1, y1]: [f32; 4], z: f32, c: [f32; 3]| {
+                    g.color3f(c[0], c[1], c[2]);
+                    g.begin(gl::QUADS);
+                    g.vertex3f(x0, y0, z);
+                    g.vertex3f(x1, y0, z);
+                    g.vertex3f(x1, y1, z);
+                    g.vertex3f(x0, y1, z);
+                    g.end();
+                };
+                // Near red on the left, then a far quad that only a depth-only clear lets
+                // through; without the mid-frame clear it would stay behind the red.
+                at(g, [0.0, 0.0, 24.0, 48.0], 0.5, [1.0, 0.0, 0.0]);
+                g.clear(gl::DEPTH_BUFFER_BIT);
+                at(g, [0.0, 0.0, 48.0, 30.0], -0.5, [0.0, 0.8, 0.1]);
+                at(g, [20.0, 10.0, 44.0, 44.0], 0.0, [0.1, 0.3, 1.0]);
+                // Coplanar with the blue quad: passes GL_LESS only through the offset.
+                g.enable(gl::POLYGON_OFFSET_FILL);
+                g.polygon_offset(0.0, 4.0);
+                at(g, [14.0, 16.0, 40.0, 24.0], 0.0, [1.0, 1.0, 0.0]);
+                g.polygon_offset(0.0, -4.0);
+                at(g, [14.0, 30.0, 40.0, 38.0], 0.0, [1.0, 0.5, 0.0]);
+                g.disable(gl::POLYGON_OFFSET_FILL);
+                // No stencil buffer: the stencil test passes whatever its function.
+                g.enable(gl::STENCIL_TEST);
+                g.stencil_func(gl::NEVER, 1, 0xFF);
+                g.stencil_op(gl::REPLACE, gl::REPLACE, gl::REPLACE);
+                at(g, [4.0, 36.0, 12.0, 44.0], 0.9, [1.0, 1.0, 1.0]);
+                g.disable(gl::STENCIL_TEST);
+                g.disable(gl::DEPTH_TEST);
+                g.bind_framebuffer(gl::FRAMEBUFFER, 0);
+                g.viewport(0, 0, W as i32, H as i32);
+                ortho(g);
+                g.enable(gl::TEXTURE_2D);
+                g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+                let x0 = 4.0 + 52.0 * k as f32;
+                g.begin(gl::QUADS);
+                for (s, t) in [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)] {
+                    g.tex_coord2f(s, t);
+                    g.vertex2f(x0 + 48.0 * s, 30.0 + 48.0 * t);
+                }
+                g.end();
+                g.disable(gl::TEXTURE_2D);
+            }
+        }
+    };
+    judge("depth_only_fbo", W, H, Tolerance::DEFAULT, &scene(true), &scene(false));
+}
+
 /// Two user clip planes given under a rotated and translated modelview (stored in eye
 /// space), a third enabled and then disabled, clipping a perspective quad grid. Control:
 /// planes disabled.

@@ -453,8 +453,11 @@ pub enum Cmd {
         id: u64,
         /// Size.
         size: (u32, u32),
-        /// Depth and/or stencil (one depth-stencil format), else RGBA8 colour.
+        /// Depth and/or stencil, else RGBA8 colour.
         depth: bool,
+        /// The internal format has stencil (with `depth`: a combined depth-stencil image;
+        /// without, the backend may give a depth-only renderbuffer a stencil-less one).
+        stencil: bool,
     },
     /// (Re)places the polycube index image of a 2D texture (`Gl::polycube_image`):
     /// `R16G16B16A16_UINT` texels, the volume's Z slices stacked in rows.

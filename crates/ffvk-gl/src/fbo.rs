@@ -7,7 +7,7 @@
 //! current target: a read switches it to the read framebuffer (`sync_read_target`) and the
 //! next draw switches it back (`sync_target`), so equal bindings cost nothing.
 
-use std::collections::HashMap;
+use crate::names::NameMap;
 
 use crate::cmd::{Cmd, RenderTarget};
 use crate::consts as gl;
@@ -62,8 +62,8 @@ pub struct Renderbuffer {
 /// Framebuffer-object state of a context.
 #[derive(Clone, Debug, Default)]
 pub struct Framebuffers {
-    pub(crate) fbos: HashMap<u32, Option<Fbo>>,
-    pub(crate) rbs: HashMap<u32, Option<Renderbuffer>>,
+    pub(crate) fbos: NameMap<Option<Fbo>>,
+    pub(crate) rbs: NameMap<Option<Renderbuffer>>,
     /// DRAW_FRAMEBUFFER_BINDING.
     pub(crate) bound: u32,
     /// READ_FRAMEBUFFER_BINDING.
@@ -343,7 +343,7 @@ pub(crate) fn gen<B: Backend>(ctx: &mut GlContext<B>, n: i32, renderbuffers: boo
 }
 
 /// `n` unused names, reserved in `map` (None: over the cap, or out of memory).
-fn gen_names<T>(map: &mut HashMap<u32, Option<T>>, next: &mut u32, n: i32) -> Option<Vec<u32>> {
+fn gen_names<T>(map: &mut NameMap<Option<T>>, next: &mut u32, n: i32) -> Option<Vec<u32>> {
     let n = n as usize;
     // The cap is checked before anything is reserved.
     if !crate::alloc::room_for(map.len(), n) {
@@ -438,7 +438,8 @@ pub(crate) fn renderbuffer_storage<B: Backend>(
     rb.size = (w as u32, h as u32);
     let (id, size) = (rb.id, rb.size);
     if w > 0 && h > 0 {
-        ctx.list.cmds.push(Cmd::RenderbufferAlloc { id, size, depth });
+        let stencil = has_stencil(internal);
+        ctx.list.cmds.push(Cmd::RenderbufferAlloc { id, size, depth, stencil });
     }
     ctx.dirty();
 }

@@ -52,6 +52,7 @@ mod lists;
 mod lists_compiled;
 mod matdraw;
 pub mod matrix;
+pub mod names;
 mod packed;
 pub mod pixelmap;
 pub mod pixels;

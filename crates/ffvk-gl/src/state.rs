@@ -1,7 +1,5 @@
 //! The fixed-function state a GL context keeps, with GL 2.1's initial values.
 
-use std::collections::HashMap;
-
 use glam::{Mat4, Vec4};
 
 use crate::cmd::{RasterState, Vertex};
@@ -527,7 +525,7 @@ impl Default for Current {
 #[derive(Clone, Debug, Default)]
 pub struct Textures {
     /// Named objects; name 0 holds the default 2D object (GL's name 0 is never a program's).
-    pub objects: HashMap<u32, TextureObject>,
+    pub objects: crate::names::NameMap<TextureObject>,
     /// The default cube-map object (bound as name 0): kept outside `objects` so that every
     /// name a program may use, 2^32 - 1 included, stays free for it.
     pub default_cube: Option<TextureObject>,

@@ -146,6 +146,19 @@ impl Renderer {
         }
     }
 
+    /// Format of the current target's depth/stencil image (`UNDEFINED` without one): what
+    /// the pipelines that render into it are built for.
+    pub(crate) fn depth_stencil_format(&mut self) -> vk::Format {
+        match self.current {
+            RenderTarget::Default | RenderTarget::LayeredCube { .. } | RenderTarget::Paraboloid { .. } => {
+                self.target.depth_format()
+            }
+            RenderTarget::Fbo { depth, .. } => depth
+                .and_then(|(id, _)| self.textures.get_mut(id))
+                .map_or(vk::Format::UNDEFINED, |t| t.image.desc().format),
+        }
+    }
+
     pub(crate) fn render_segment(&mut self, rec: &Recorder, cmds: &[Cmd], vbase: u64) -> Result<(), RenderError> {
         // Resolve every distinct draw state first: texture transitions must precede the rendering.
         // Scratch vectors live in the renderer: no allocation per segment in the steady state.
@@ -174,13 +187,14 @@ impl Renderer {
     ) -> Result<(), RenderError> {
         let layers = if matches!(self.current, RenderTarget::LayeredCube { .. }) { 6 } else { 1 };
         let aspects = self.has_depth_stencil();
+        let ds_format = self.depth_stencil_format();
         for c in cmds {
             if let Some((prim, state)) = c.draw_parts() {
                 let ptr = Arc::as_ptr(state);
                 if bound.last().is_some_and(|b| b.state == ptr && b.pipeline.prim == prim) {
                     continue;
                 }
-                let b = self.bind(state, prim, aspects, barriers)?;
+                let b = self.bind(state, prim, aspects, ds_format, barriers)?;
                 bound.push(b);
             }
         }
@@ -373,6 +387,7 @@ impl Renderer {
         state: &DrawState,
         prim: Prim,
         [depth, stencil]: [bool; 2],
+        ds_format: vk::Format,
         barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
     ) -> Result<Bound, RenderError> {
         let mut raster = state.raster;
@@ -385,7 +400,8 @@ impl Renderer {
         }
         let facing = Facing::of(&raster, prim);
         let raster = baked_raster(raster);
-        let key = PipelineKey { shader: shader_key(state, prim), raster, prim, depth, stencil };
+        let ds_format = if depth || stencil { ds_format } else { vk::Format::UNDEFINED };
+        let key = PipelineKey { shader: shader_key(state, prim), raster, prim, depth, stencil, ds_format };
         let (pipeline, uber) = self.pipeline_for(key)?;
         let slot = self.frames.slot();
         let align = self.device.caps().ubo_align;

@@ -24,6 +24,9 @@ pub struct PipelineKey {
     pub depth: bool,
     /// The render target has a stencil attachment.
     pub stencil: bool,
+    /// Format of the target's depth/stencil image (`UNDEFINED` without one): depth-only
+    /// renderbuffers are stencil-less (`Target::depth_only_format`), the others combined.
+    pub ds_format: vk::Format,
 }
 
 /// The raster state a pipeline bakes: `r` without cull mode and front face, which every

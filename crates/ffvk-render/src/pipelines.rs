@@ -297,10 +297,10 @@ impl Renderer {
             blend: if r.logic_op.is_some() { None } else { conv::blend(r.blend) },
             logic_op: r.logic_op.map(conv::logic_op),
             stencil: conv::stencil(r.stencil),
-            stencil_format: if key.stencil { self.target.depth_format() } else { vk::Format::UNDEFINED },
+            stencil_format: if key.stencil { key.ds_format } else { vk::Format::UNDEFINED },
             color_write: conv::color_mask(r.color_mask),
             color_format: crate::target::COLOR_FORMAT,
-            depth_format: if key.depth { self.target.depth_format() } else { vk::Format::UNDEFINED },
+            depth_format: if key.depth { key.ds_format } else { vk::Format::UNDEFINED },
             stride: std::mem::size_of::<Vertex>() as u32,
             attributes: vertex_attributes(uses),
             provoking_last: caps.provoking_vertex_last && !r.provoking_first,
@@ -308,7 +308,7 @@ impl Renderer {
             // GL offsets polygons only (in the mode its enable names), never line or point
             // primitives.
             depth_bias: if key.prim == Prim::Triangles {
-                r.depth_bias.map(|b| conv::depth_bias(b, self.target.depth_format()))
+                r.depth_bias.map(|b| conv::depth_bias(b, key.ds_format))
             } else {
                 None
             },

@@ -18,6 +18,7 @@ pub struct Target {
     /// Depth image.
     pub depth: Image,
     depth_format: vk::Format,
+    depth_only_format: vk::Format,
 }
 
 impl Target {
@@ -25,8 +26,8 @@ impl Target {
     pub fn new(device: &Arc<Device>, width: u32, height: u32) -> VkResult<Self> {
         // 24-bit unorm depth with 8-bit stencil first, as GL reports (DEPTH_BITS 24,
         // STENCIL_BITS 8) and llvmpipe uses: polygon offset units and depth precision then
-        // match the reference at every depth. Every depth image ffvk makes (renderbuffers,
-        // captures) has this format, so each can hold stencil.
+        // match the reference at every depth. Every depth image ffvk makes (renderbuffers
+        // with stencil, captures) has this format, so each can hold stencil.
         let depth_format = [vk::Format::D24_UNORM_S8_UINT, vk::Format::D32_SFLOAT_S8_UINT]
             .into_iter()
             .find(|&f| {
@@ -38,6 +39,19 @@ impl Target {
                 )
             })
             .ok_or(VkError::MissingFeature("a depth-stencil attachment format"))?;
+        // Depth-only renderbuffers: the same 24 unorm depth bits without stencil where the
+        // device has them (identical depth tests and polygon offsets), else the combined one.
+        let depth_only_format = if depth_format == vk::Format::D24_UNORM_S8_UINT
+            && device.format_supports(
+                vk::Format::X8_D24_UNORM_PACK32,
+                vk::FormatFeatureFlags::DEPTH_STENCIL_ATTACHMENT
+                    | vk::FormatFeatureFlags::TRANSFER_SRC
+                    | vk::FormatFeatureFlags::TRANSFER_DST,
+            ) {
+            vk::Format::X8_D24_UNORM_PACK32
+        } else {
+            depth_format
+        };
         let color = Image::new(
             device,
             "framebuffer colour",
@@ -71,7 +85,7 @@ impl Target {
                     | vk::ImageUsageFlags::TRANSFER_DST,
             },
         )?;
-        Ok(Self { color, depth, depth_format })
+        Ok(Self { color, depth, depth_format, depth_only_format })
     }
 
     /// Width.
@@ -84,8 +98,15 @@ impl Target {
         self.color.desc().height
     }
 
-    /// Depth-stencil format (of every depth image the renderer makes).
+    /// Depth-stencil format (of every depth image the renderer makes but the depth-only
+    /// renderbuffers).
     pub fn depth_format(&self) -> vk::Format {
         self.depth_format
+    }
+
+    /// Format of depth-only renderbuffers (GL_DEPTH_COMPONENT*): `X8_D24_UNORM_PACK32`
+    /// where supported beside a D24S8 [`Self::depth_format`], else that format.
+    pub fn depth_only_format(&self) -> vk::Format {
+        self.depth_only_format
     }
 }

@@ -54,8 +54,12 @@ impl Renderer {
                 self.copy_tex(rec, *id, *face, *level, *offset, *src)
             }
             Cmd::SetTarget(t) => self.current = *t,
-            Cmd::RenderbufferAlloc { id, size, depth } => {
-                let fmt = depth.then(|| self.target.depth_format());
+            Cmd::RenderbufferAlloc { id, size, depth, stencil } => {
+                // A depth-only renderbuffer gets a stencil-less image: its depth-only clears
+                // are plain fills (on a combined image they must keep every stencil value, a
+                // read-modify-write in lavapipe), with the same 24-bit depth.
+                let fmt =
+                    depth.then(|| if *stencil { self.target.depth_format() } else { self.target.depth_only_format() });
                 self.textures.alloc_renderbuffer(&self.device, &mut self.frames, *id, *size, fmt)?;
             }
             Cmd::GenerateMipmap { id, base, last } => {
@@ -185,7 +189,11 @@ impl Renderer {
             return None;
         }
         let has_depth = match depth {
-            Some((d, _)) => format(&mut self.textures, d)? == self.target.depth_format(),
+            // The stencil-less format has the same depth bits.
+            Some((d, _)) => {
+                let f = format(&mut self.textures, d)?;
+                f == self.target.depth_format() || f == self.target.depth_only_format()
+            }
             None => false,
         };
         // A depth buffer in another format (a depth texture's) keeps the copy.
