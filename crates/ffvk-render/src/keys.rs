@@ -27,6 +27,9 @@ pub struct PipelineKey {
     /// The colour attachment is B8G8R8A8 (a window's framebuffer, `target.rs`), not
     /// R8G8B8A8: a pipeline names its attachment's format.
     pub bgra: bool,
+    /// Format of the target's depth/stencil image (`UNDEFINED` without one): depth-only
+    /// renderbuffers are stencil-less (`Target::depth_only_format`), the others combined.
+    pub ds_format: vk::Format,
 }
 
 /// The raster state a pipeline bakes: `r` without cull mode and front face, which every
