@@ -34,11 +34,11 @@ const uint PC_TWIST_RIGHT = 6u;
 const uint PC_TWIST_LEFT = 7u;
 
 // PC_PERMS[p * 3 + r] without indexing a const array at run time (unoptimized SPIR-V copies
-// such an array into private memory on every call): 2 bits per entry, permutations 0-2 in
-// the first word, 3-5 in the second.
+// such an array into private memory on every call): one word per row r, 2 bits per
+// permutation p.
 int pc_perm(int p, int r) {
-    uint word = p < 3 ? 0x21624u : 0x6489u;
-    return int((word >> uint(2 * ((p % 3) * 3 + r))) & 3u);
+    uint word = r == 0 ? 0xA50u : (r == 1 ? 0x489u : 0x126u);
+    return int((word >> uint(2 * p)) & 3u);
 }
 
 // Sign of row r of rotation `code`.
@@ -125,111 +125,135 @@ vec3 pc_face_term(vec4 r, int axis, float side, vec3 s) {
     return dir / (len * max(delta * delta, 1e-12));
 }
 
-// Casts s along d onto one quarter; keeps the nearest hit in best / bt.
-void pc_quarter_hit(int axis, vec3 quad, vec3 du, vec3 dv, vec2 origin, vec3 s, vec3 d, inout PcPatch best,
-                    inout float bt) {
-    if (axis > 2 || abs(d[axis]) <= 1e-9) return;
-    float t = -s[axis] / d[axis];
-    vec3 h = s + d * t;
-    h[axis] = 0.0;
+// One quarter of a blended class: h is the cast's hit on the quarter's plane (parameter t;
+// ok: the line is not parallel to the plane), shared by every quarter on that plane. Keeps
+// it in best / bt when it lies on the quarter and is the nearest hit so far.
+void pc_quarter_keep(bool ok, float t, vec3 h, vec3 quad, vec3 du, vec3 dv, vec2 origin, inout PcPatch best,
+                     inout float bt) {
     // Distance from the quarter's square (0 along the normal axis, where quad is 0).
     vec3 m = h * quad;
     vec3 o = max(max(-m, m - 0.5), vec3(0.0));
-    if (max(o.x, max(o.y, o.z)) < 1e-5 && abs(t) < bt) {
+    if (ok && max(o.x, max(o.y, o.z)) < 1e-5 && abs(t) < bt) {
         bt = abs(t);
         best = pc_patch(h, du, dv, origin);
     }
 }
 
-#define PC_FACE_TERM(B, F) pc_face_term(PC_FACE[(B) * 6 + (F)], (F) / 2, ((F) & 1) == 1 ? 1.0 : -1.0, s)
-#define PC_QUARTER(B, I) \
-    pc_quarter_hit(PC_QAXIS[(B) * 6 + (I)], PC_QQUAD[(B) * 6 + (I)], PC_QU[(B) * 6 + (I)], PC_QV[(B) * 6 + (I)], \
-                   PC_QORIGIN[(B) * 6 + (I)], s, d, best, bt)
+// Entry I of table T for the blended class b (0 = saddle … 3 = twist left), chosen among
+// the compiled blended classes by selects on constants: every table index is a literal
+// (unoptimized SPIR-V copies a const array indexed at run time into private memory on every
+// call), and one code path serves every compiled blended class (lavapipe runs both sides
+// of a divergent branch, so one blend per class would cost each fragment every blend).
+#if (PC_CLASSES & 64) != 0
+#define PC_TOP 3
+#elif (PC_CLASSES & 32) != 0
+#define PC_TOP 2
+#elif (PC_CLASSES & 16) != 0
+#define PC_TOP 1
+#else
+#define PC_TOP 0
+#endif
+#if (PC_CLASSES & 8) != 0 && PC_TOP > 0
+#define PC_SEL0(T, I, E) (b == 0u ? T[I] : E)
+#else
+#define PC_SEL0(T, I, E) E
+#endif
+#if (PC_CLASSES & 16) != 0 && PC_TOP > 1
+#define PC_SEL1(T, I, E) (b == 1u ? T[6 + (I)] : E)
+#else
+#define PC_SEL1(T, I, E) E
+#endif
+#if (PC_CLASSES & 32) != 0 && PC_TOP > 2
+#define PC_SEL2(T, I, E) (b == 2u ? T[12 + (I)] : E)
+#else
+#define PC_SEL2(T, I, E) E
+#endif
+#define PC_PICK(T, I) PC_SEL0(T, I, PC_SEL1(T, I, PC_SEL2(T, I, T[PC_TOP * 6 + (I)])))
+
+#define PC_FACE_TERM(F) pc_face_term(PC_PICK(PC_FACE, F), (F) / 2, ((F) & 1) == 1 ? 1.0 : -1.0, s)
+// Quarter I of class b (axis 3 = unused slot).
+#define PC_QUARTER(I) \
+    { \
+        int axis = PC_PICK(PC_QAXIS, I); \
+        if (axis < 3) \
+            pc_quarter_keep(axis == 0 ? ok.x : (axis == 1 ? ok.y : ok.z), axis == 0 ? t.x : (axis == 1 ? t.y : t.z), \
+                            axis == 0 ? hx : (axis == 1 ? hy : hz), PC_PICK(PC_QQUAD, I), PC_PICK(PC_QU, I), \
+                            PC_PICK(PC_QV, I), PC_PICK(PC_QORIGIN, I), best, bt); \
+    }
 // Saddle and the 6-quarter classes: blend the rules of the faces the surface crosses
 // (weights 1/distance^2, so on each face exactly its own rule holds), then cast the line
-// through s along the blended direction onto the quarters and take the nearest hit. Every
-// table index is a constant (B is a literal), so no table is copied per fragment.
-#define PC_BLEND(B, NAME) \
-    PcPatch NAME(vec3 s) { \
-        vec3 d = PC_FACE_TERM(B, 0) + PC_FACE_TERM(B, 1) + PC_FACE_TERM(B, 2) + PC_FACE_TERM(B, 3) + \
-                 PC_FACE_TERM(B, 4) + PC_FACE_TERM(B, 5); \
-        PcPatch best = PcPatch(false, vec2(0.0), vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0)); \
-        float bt = 1e30; \
-        PC_QUARTER(B, 0); PC_QUARTER(B, 1); PC_QUARTER(B, 2); \
-        PC_QUARTER(B, 3); PC_QUARTER(B, 4); PC_QUARTER(B, 5); \
-        return best; \
-    }
-#if (PC_CLASSES & 8) != 0
-PC_BLEND(0, pc_blend_saddle)
-#endif
-#if (PC_CLASSES & 16) != 0
-PC_BLEND(1, pc_blend_tripod)
-#endif
-#if (PC_CLASSES & 32) != 0
-PC_BLEND(2, pc_blend_twist_right)
-#endif
-#if (PC_CLASSES & 64) != 0
-PC_BLEND(3, pc_blend_twist_left)
-#endif
+// through s along the blended direction onto the quarters and take the nearest hit. The
+// quarters lie on the three coordinate planes, so the line is cast onto each plane once
+// (3 divisions instead of one per quarter).
+PcPatch pc_blend(uint b, vec3 s) {
+    vec3 d = PC_FACE_TERM(0) + PC_FACE_TERM(1) + PC_FACE_TERM(2) + PC_FACE_TERM(3) + PC_FACE_TERM(4) +
+             PC_FACE_TERM(5);
+    bvec3 ok = greaterThan(abs(d), vec3(1e-9));
+    vec3 t = -s / mix(vec3(1.0), d, ok);
+    vec3 hx = s + d * t.x;
+    vec3 hy = s + d * t.y;
+    vec3 hz = s + d * t.z;
+    hx.x = 0.0;
+    hy.y = 0.0;
+    hz.z = 0.0;
+    PcPatch best = PcPatch(false, vec2(0.0), vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0));
+    float bt = 1e30;
+    PC_QUARTER(0)
+    PC_QUARTER(1)
+    PC_QUARTER(2)
+    PC_QUARTER(3)
+    PC_QUARTER(4)
+    PC_QUARTER(5)
+    return best;
+}
 #endif
 
-// Central projection of canonical cell coordinates s (in [-0.5, 0.5]^3) onto the quarter
-// facelets of class `cls`, unrolled into the cell's patch.
-PcPatch pc_canonical(uint cls, vec3 s) {
+#if (PC_CLASSES & 7) != 0
+// Flat, crease and corner in one code path: the corner's central projection from the cube
+// centre (-0.5, -0.5, -0.5), with the axes along which the class's centre lies at infinity
+// taken out — crease: x (central from the edge line y = z = -0.5), flat: x and y
+// (orthogonal onto z = 0). The arithmetic per class is that of its own projection (the
+// taken-out components compare below every other one and keep s), so the pixels do not
+// change; the fragment pays for one projection instead of one per compiled class. Flags
+// whose value the compiled classes fix are constants.
+PcPatch pc_closed(uint cls, vec3 s) {
     const vec3 X = vec3(1.0, 0.0, 0.0);
     const vec3 Y = vec3(0.0, 1.0, 0.0);
     const vec3 Z = vec3(0.0, 0.0, 1.0);
-#if (PC_CLASSES & 1) != 0
-    if (cls == PC_FLAT) {
-        // Orthogonal onto z = 0.
-        return pc_patch(vec3(s.xy, 0.0), X, Y, vec2(0.5));
+    bool out_x = (PC_CLASSES & 4) == 0 ? true : ((PC_CLASSES & 3) == 0 ? false : cls != PC_CORNER);
+    bool out_y = (PC_CLASSES & 6) == 0 ? true : ((PC_CLASSES & 1) == 0 ? false : cls == PC_FLAT);
+    vec3 d = s + 0.5;
+    d.x = out_x ? -1.0 : d.x;
+    d.y = out_y ? -1.0 : d.y;
+    float m = max(d.x, max(d.y, d.z));
+    if (!out_y && m <= 1e-7) return PcPatch(false, vec2(0.0), X, Y);
+    vec3 q = d * (0.5 / m) - 0.5;
+    q.x = out_x ? s.x : q.x;
+    q.y = out_y ? s.y : q.y;
+    if (d.x >= d.y && d.x >= d.z) {
+        q.x = 0.0;
+        return pc_patch(q, -Z, Y, vec2(0.5));
     }
+    if (d.y >= d.z) {
+        q.y = 0.0;
+        return pc_patch(q, X, -Z, vec2(0.5));
+    }
+    q.z = 0.0;
+    return pc_patch(q, X, Y, vec2(0.5));
+}
 #endif
-#if (PC_CLASSES & 2) != 0
-    if (cls == PC_CREASE) {
-        // Central from the edge line y = z = -0.5.
-        vec2 d = s.yz + 0.5;
-        float m = max(d.x, d.y);
-        if (m <= 1e-7) return PcPatch(false, vec2(0.0), X, Y);
-        vec2 p = d * (0.5 / m) - 0.5;
-        if (d.x >= d.y) return pc_patch(vec3(s.x, 0.0, p.y), X, -Z, vec2(0.5));
-        return pc_patch(vec3(s.x, p.x, 0.0), X, Y, vec2(0.5));
-    }
-#endif
-#if (PC_CLASSES & 4) != 0
-    if (cls == PC_CORNER) {
-        // Central from the cube centre (-0.5, -0.5, -0.5): a cube map.
-        vec3 d = s + 0.5;
-        float m = max(d.x, max(d.y, d.z));
-        if (m <= 1e-7) return PcPatch(false, vec2(0.0), X, Y);
-        vec3 q = d * (0.5 / m) - 0.5;
-        if (d.x >= d.y && d.x >= d.z) {
-            q.x = 0.0;
-            return pc_patch(q, -Z, Y, vec2(0.5));
-        }
-        if (d.y >= d.z) {
-            q.y = 0.0;
-            return pc_patch(q, X, -Z, vec2(0.5));
-        }
-        q.z = 0.0;
-        return pc_patch(q, X, Y, vec2(0.5));
-    }
+
+// Projection of canonical cell coordinates s (in [-0.5, 0.5]^3) onto the quarter facelets
+// of class `cls`, unrolled into the cell's patch; classes not compiled miss.
+PcPatch pc_canonical(uint cls, vec3 s) {
+#if (PC_CLASSES & 7) != 0
+    if (cls >= PC_FLAT && cls <= PC_CORNER && ((uint(PC_CLASSES) >> (cls - 1u)) & 1u) == 1u) return pc_closed(cls, s);
 #endif
 #if (PC_CLASSES & 120) != 0
-#if (PC_CLASSES & 8) != 0
-    if (cls == PC_SADDLE) return pc_blend_saddle(s);
+    if (cls >= PC_SADDLE && cls <= PC_TWIST_LEFT && ((uint(PC_CLASSES) >> (cls - 1u)) & 1u) == 1u)
+        return pc_blend(cls - PC_SADDLE, s);
 #endif
-#if (PC_CLASSES & 16) != 0
-    if (cls == PC_TRIPOD) return pc_blend_tripod(s);
-#endif
-#if (PC_CLASSES & 32) != 0
-    if (cls == PC_TWIST_RIGHT) return pc_blend_twist_right(s);
-#endif
-#if (PC_CLASSES & 64) != 0
-    if (cls == PC_TWIST_LEFT) return pc_blend_twist_left(s);
-#endif
-#endif
-    return PcPatch(false, vec2(0.0), X, Y);
+    return PcPatch(false, vec2(0.0), vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0));
 }
 
 // Where texture coordinate tc samples the atlas.

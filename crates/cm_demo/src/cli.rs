@@ -36,6 +36,10 @@ pub struct Args {
     /// the same environment, from the start view and from the side (each cell of --size).
     #[arg(long)]
     pub envmap_sheet: Option<PathBuf>,
+    /// Write the texture representations side by side as PNG: per shape (torus, teapot,
+    /// --mesh) one row of atlas, cube map and polycube with its cubes (each cell of --size).
+    #[arg(long)]
+    pub polycube_sheet: Option<PathBuf>,
     /// A Wavefront OBJ file to use as an extra reflective shape.
     #[arg(long)]
     pub mesh: Option<PathBuf>,

@@ -73,6 +73,50 @@ pub fn cells(base: &DemoState) -> Vec<(String, DemoState)> {
     out
 }
 
+/// The representations of one shape's texture in a row (docs/POLYCUBE.md): its
+/// `ffvk-atlas` atlas (a checkerboard in chart UVs: seams where charts meet), a single cube
+/// map (the same checkerboard through NORMAL_MAP texgen: no seams, but only star-shaped
+/// shapes map one to one) and its polycube texture (no seams, the stripes baked per mip
+/// level) inside the wireframe of its cubes. Rows: the torus and the mesh when one was
+/// loaded (e.g. a non-star-shaped closed mesh; the teapot is not one closed surface, so it
+/// has no polycube).
+pub fn representation_cells(base: &DemoState) -> Vec<(String, DemoState)> {
+    let mut shapes = vec![Shape::Torus];
+    if base.has_mesh {
+        shapes.push(Shape::Mesh);
+    }
+    let mut out = Vec::new();
+    for shape in shapes {
+        let mut s = base.clone();
+        s.shape = shape;
+        s.env = EnvKind::Static;
+        let name = shape.name();
+        let mut atlas = s.clone();
+        (atlas.atlas, atlas.bake) = (true, AtlasBake::Checker);
+        out.push((format!("atlas: {name}"), atlas));
+        let mut cube = s.clone();
+        (cube.map_mode, cube.checker_cube) = (MapMode::Normal, true);
+        out.push((format!("cube map: {name}"), cube));
+        let mut poly = s;
+        poly.polycube = true;
+        out.push((format!("polycube + cubes: {name}"), poly));
+    }
+    out
+}
+
+/// Columns of the representations sheet (atlas, cube map, polycube).
+pub const REPRESENTATION_COLUMNS: u32 = 3;
+
+/// Renders the representations comparison ([`representation_cells`]).
+pub fn render_representations(
+    g: &mut dyn Gl,
+    scene: &Scene,
+    state: &DemoState,
+) -> Result<RgbaImage, ffvk::SnapshotError> {
+    let base = DemoState::new(state.width, state.height, state.cube_size, state.has_mesh);
+    render_cells(g, scene, state, representation_cells(&base), REPRESENTATION_COLUMNS)
+}
+
 /// The environment-map comparison (docs/ENVMAPS.md), close-ups of the reflector: the
 /// static environment as cube map and as sphere map (top row), the moving scene as dynamic
 /// cube map and as dual-paraboloid maps (bottom row), each from the start view and from

@@ -145,6 +145,7 @@ pub fn run(args: &Args) -> Result<Report, DemoError> {
         ("--screenshot", &args.screenshot),
         ("--contact-sheet", &args.contact_sheet),
         ("--envmap-sheet", &args.envmap_sheet),
+        ("--polycube-sheet", &args.polycube_sheet),
     ];
     for (flag, path) in outputs {
         if let Some(p) = path {
@@ -209,6 +210,10 @@ pub fn run(args: &Args) -> Result<Report, DemoError> {
     }
     if let Some(path) = &args.envmap_sheet {
         let sheet = contact::render_envmaps(backend.gl(), &scene, &state)?;
+        save_png(&sheet, path)?;
+    }
+    if let Some(path) = &args.polycube_sheet {
+        let sheet = contact::render_representations(backend.gl(), &scene, &state)?;
         save_png(&sheet, path)?;
     }
     let gl_error = backend.gl().get_error();

@@ -19,7 +19,7 @@ fn main() -> ExitCode {
 }
 
 fn run(args: &Args) -> Result<(), DemoError> {
-    if args.headless || args.contact_sheet.is_some() {
+    if args.headless || args.contact_sheet.is_some() || args.polycube_sheet.is_some() {
         let report = headless::run(args)?;
         println!("{}", report.state.title(Some(report.fps)));
         println!(

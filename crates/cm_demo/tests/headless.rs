@@ -308,6 +308,31 @@ fn envmap_sheet_compares_the_three_maps() {
 }
 
 #[test]
+fn polycube_sheet_shows_atlas_cube_map_and_polycube_in_a_row() {
+    let dir = tempdir("representations");
+    let path = dir.join("representations.png");
+    run(&["--polycube-sheet", path.to_str().unwrap()]);
+    let sheet = image::open(&path).expect("sheet written").to_rgba8();
+    let base = cm_demo::state::DemoState::new(128, 96, 64, false);
+    let cells = cm_demo::contact::representation_cells(&base);
+    let labels: Vec<&str> = cells.iter().map(|(l, _)| l.as_str()).collect();
+    assert_eq!(labels, ["atlas: torus", "cube map: torus", "polycube + cubes: torus"]);
+    let (cols, rows, w, h) = cm_demo::contact::layout_in(cm_demo::contact::REPRESENTATION_COLUMNS, 3, 128, 96);
+    assert_eq!((cols, rows), (3, 1));
+    assert_eq!(sheet.dimensions(), (w, h));
+    let cell =
+        |i: u32| image::imageops::crop_imm(&sheet, (i % cols) * 128, (i / cols) * (h / rows), 128, 96).to_image();
+    // Each row: the same shape through three different textures.
+    for row in 0..rows {
+        let [a, c, p] = [0, 1, 2].map(|k| cell(row * cols + k));
+        assert_changed(&a, &c, &format!("row {row}: atlas vs cube map"));
+        assert_changed(&a, &p, &format!("row {row}: atlas vs polycube"));
+        assert_changed(&c, &p, &format!("row {row}: cube map vs polycube"));
+    }
+    std::fs::remove_dir_all(dir).ok();
+}
+
+#[test]
 fn bad_paths_give_clear_errors() {
     let e = headless::run(&args(&["--mesh", "/nonexistent/x.obj"])).unwrap_err().to_string();
     assert!(e.contains("--mesh") && e.contains("x.obj"), "{e}");

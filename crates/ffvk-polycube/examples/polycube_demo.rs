@@ -8,7 +8,10 @@
 //! With `--time`: ms/frame of the textured banana filling a 400×400 view, the polycube
 //! texture against the same mesh and atlas as a plain 2D texture (coordinates s, t) and
 //! as a cube map (direction s, t, r), and the polycube with the 2004 program's implicit
-//! LOD, 3 alternating rounds of 20 frames, medians.
+//! LOD, 5 alternating rounds of 20 frames, medians of wall and of CPU time (user + sys of
+//! the process, lavapipe's threads included), and the same draws in a 1×1 viewport (the cost
+//! outside the fragment shader). To compare shader versions, run one binary with
+//! `FFVK_GLSL_DIR=DIR FFVK_CACHE=0` per source folder (docs/POLYCUBE.md, Cost).
 
 use ffvk::{gl, Gl};
 use ffvk_gl::polycube::PolycubeIndex;
@@ -178,6 +181,12 @@ fn time_targets(
     levels: &[(glam::UVec2, Vec<[f32; 4]>)],
     ix: &ffvk_polycube::IndexVolume,
 ) {
+    // Cells per class (index channel 3 = class + 1): the look-up compiles only these.
+    let mut classes = [0usize; 8];
+    for t in &ix.texels {
+        classes[usize::from(t[3]).min(7)] += 1;
+    }
+    println!("cells per class (none, flat, crease, corner, saddle, tripod, twist right, twist left): {classes:?}");
     let names = g.gen_textures(3);
     g.bind_texture(gl::TEXTURE_2D, names[0]);
     for (l, (size, img)) in levels.iter().enumerate() {
@@ -233,40 +242,89 @@ fn time_targets(
     g.vertex_pointer(3, 0, vp);
     g.tex_coord_pointer(3, 0, vt);
     let n = vp.len() as i32 / 3;
+    // Each target with the full view and with a 1×1 viewport (the same draws with almost no
+    // fragments: the per-frame cost outside the fragment shader), alternating.
+    let mut rows = Vec::new();
+    for edge in [H as i32, 1] {
+        g.viewport(0, 0, edge, edge);
+        let (wall, cpu) = time_rounds(g, polycube_tex, names[0], names[2], n);
+        rows.push((edge, wall, cpu));
+    }
+    for (what, i) in [("wall", 0), ("CPU", 1)] {
+        let [full, tiny] = [&rows[0], &rows[1]].map(|r| if i == 0 { r.1 } else { r.2 });
+        let [a, b, c, d] = full;
+        println!(
+            "{what} ms/frame ({H}x{H}, {} triangles, {ROUNDS} rounds of {FRAMES}, medians): polycube {a:.2}, 2D {b:.2}, \
+             cube map {c:.2}, polycube with the 2004 implicit LOD {d:.2}; polycube / 2D = {:.2}",
+            n / 3,
+            a / b
+        );
+        let f = |k: usize| full[k] - tiny[k];
+        println!(
+            "  1x1 viewport: {:.2} / {:.2} / {:.2} / {:.2}; fragment part (full - 1x1): polycube {:.2}, 2D {:.2}, \
+             cube map {:.2}, 2004 {:.2}; polycube / 2D = {:.2}",
+            tiny[0],
+            tiny[1],
+            tiny[2],
+            tiny[3],
+            f(0),
+            f(1),
+            f(2),
+            f(3),
+            f(0) / f(1)
+        );
+    }
+}
+
+/// Medians of wall and CPU ms/frame of the four targets (polycube, 2D, cube map, 2004
+/// polycube), alternating within each round.
+fn time_rounds(g: &mut dyn Gl, polycube_tex: u32, plain_tex: u32, implicit_tex: u32, n: i32) -> ([f64; 4], [f64; 4]) {
     let mut times: [Vec<f64>; 4] = Default::default();
-    for _round in 0..3 {
-        for (k, t) in times.iter_mut().enumerate() {
+    let mut cpu: [Vec<f64>; 4] = Default::default();
+    for _round in 0..ROUNDS {
+        for (k, (t, c)) in times.iter_mut().zip(cpu.iter_mut()).enumerate() {
             g.disable(gl::TEXTURE_2D);
             g.disable(gl::TEXTURE_CUBE_MAP);
             match k {
                 0 => g.bind_texture(gl::TEXTURE_2D, polycube_tex),
-                1 => g.bind_texture(gl::TEXTURE_2D, names[0]),
+                1 => g.bind_texture(gl::TEXTURE_2D, plain_tex),
                 2 => g.enable(gl::TEXTURE_CUBE_MAP),
-                _ => g.bind_texture(gl::TEXTURE_2D, names[2]),
+                _ => g.bind_texture(gl::TEXTURE_2D, implicit_tex),
             }
             if k != 2 {
                 g.enable(gl::TEXTURE_2D);
             }
+            // One frame outside the timing: pipeline creation for this key.
+            g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+            g.draw_arrays(gl::TRIANGLES, 0, n);
             g.finish();
-            let t0 = std::time::Instant::now();
-            for _ in 0..20 {
+            let (t0, c0) = (std::time::Instant::now(), cpu_ms());
+            for _ in 0..FRAMES {
                 g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
                 g.draw_arrays(gl::TRIANGLES, 0, n);
                 g.finish();
             }
-            t.push(t0.elapsed().as_secs_f64() * 1e3 / 20.0);
+            t.push(t0.elapsed().as_secs_f64() * 1e3 / f64::from(FRAMES));
+            c.push((cpu_ms() - c0) / f64::from(FRAMES));
         }
     }
-    let median = |v: &mut Vec<f64>| {
+    let median = |mut v: Vec<f64>| {
         v.sort_by(f64::total_cmp);
         v[v.len() / 2]
     };
-    let [mut a, mut b, mut c, mut d] = times;
-    let (a, b, c, d) = (median(&mut a), median(&mut b), median(&mut c), median(&mut d));
-    println!(
-        "ms/frame (400x400, {} triangles): polycube {a:.2}, 2D {b:.2}, cube map {c:.2}, polycube with the 2004 \
-         implicit LOD {d:.2}; polycube / 2D = {:.2}",
-        n / 3,
-        a / b
-    );
+    (times.map(median), cpu.map(median))
+}
+
+/// Timed rounds (the four targets alternate within each) and frames per round.
+const ROUNDS: usize = 5;
+const FRAMES: u32 = 20;
+
+/// CPU time (user + sys) of the whole process so far, in ms (Linux: /proc/self/stat,
+/// clock ticks of 10 ms; 0 elsewhere).
+fn cpu_ms() -> f64 {
+    let Ok(stat) = std::fs::read_to_string("/proc/self/stat") else { return 0.0 };
+    // Fields after the parenthesised command name: state is field 3, utime 14, stime 15.
+    let Some(rest) = stat.rfind(')').map(|i| &stat[i + 2..]) else { return 0.0 };
+    let f: Vec<f64> = rest.split(' ').skip(11).take(2).filter_map(|v| v.parse().ok()).collect();
+    f.iter().sum::<f64>() * 10.0
 }

@@ -47,6 +47,16 @@ fn glsl_permutation_table_matches_rotation_codes() {
     let nums: Vec<usize> = inner.split(',').map(|s| s.trim().parse().unwrap()).collect();
     let expected: Vec<usize> = PERMS.iter().flatten().copied().collect();
     assert_eq!(nums, expected);
+    // pc_perm's packed words (one per row r, 2 bits per permutation p) hold the same table.
+    let line = SOURCE.lines().find(|l| l.contains("uint word = r == 0 ?")).expect("pc_perm");
+    let words: Vec<u32> =
+        line.split("0x").skip(1).map(|w| u32::from_str_radix(&w[..w.find('u').unwrap()], 16).unwrap()).collect();
+    assert_eq!(words.len(), 3, "{line}");
+    for (p, perm) in PERMS.iter().enumerate() {
+        for (r, &axis) in perm.iter().enumerate() {
+            assert_eq!(((words[r] >> (2 * p)) & 3) as usize, axis, "permutation {p}, row {r}");
+        }
+    }
 }
 
 #[test]
