@@ -90,6 +90,8 @@ pub fn representation_cells(base: &DemoState) -> Vec<(String, DemoState)> {
         let mut s = base.clone();
         s.shape = shape;
         s.env = EnvKind::Static;
+        // Close-ups (as the environment-map sheet's): the textures, not the sky, fill the cell.
+        s.zoom = 2.2;
         let name = shape.name();
         let mut atlas = s.clone();
         (atlas.atlas, atlas.bake) = (true, AtlasBake::Checker);
