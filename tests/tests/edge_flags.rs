@@ -14,7 +14,23 @@ const H: u32 = 80;
 /// A triangulated square (the diagonal hidden as real programs do), a quad, a polygon
 /// and a quad strip, with the flags of `hide` (vertex index → GL_FALSE).
 fn shapes(g: &mut dyn Gl, hide: bool) {
-    let flag = |g: &mut dyn Gl, off: bool| g.edge_flag(!(hide && off));
+    shapes_with(g, hide, false)
+}
+
+/// [`shapes`] where each vertex gets its own normal (for the lit scenes) and, with
+/// `material`, its own specular material set between glBegin and glEnd.
+fn shapes_with(g: &mut dyn Gl, hide: bool, material: bool) {
+    let count = std::cell::Cell::new(0u32);
+    let flag = |g: &mut dyn Gl, off: bool| {
+        let k = count.replace(count.get() + 1) as f32;
+        let a = k * 0.9;
+        g.normal3f(0.6 * a.cos(), 0.6 * a.sin(), 1.0);
+        if material {
+            let s = (k * 0.37).fract();
+            g.material_fv(gl::FRONT_AND_BACK, gl::SPECULAR, &[s, 0.8 * s, 0.2, 1.0]);
+        }
+        g.edge_flag(!(hide && off))
+    };
     g.color3f(1.0, 0.9, 0.3);
     g.begin(gl::TRIANGLES);
     for (i, (x, y)) in
@@ -88,6 +104,70 @@ fn edge_flags_hide_lines_in_immediate_mode_and_lists() {
 fn edge_flags_hide_points() {
     let s = scene(gl::POINT, false);
     judge("edge_flags_point", W, H, Tolerance::DEFAULT, &*s(true), &*s(false));
+}
+
+/// Lighting the rasteriser would finish (two-sided: colours by facing; flat: the
+/// provoking vertex's) on outlined polygons, with a glMaterial between glBegin and glEnd
+/// (`per_vertex`) or not: `shapes` drawn as they are (front-facing) and mirrored in y
+/// (back-facing) in polygon mode `mode`, from a list or not. The back material differs.
+fn lit_scene(mode: u32, two_side: bool, per_vertex: bool, list: bool) -> impl Fn(bool) -> Scene {
+    move |hide: bool| {
+        Box::new(move |g: &mut dyn Gl| {
+            ortho_window(g, W, 2 * H);
+            g.clear_color(0.05, 0.05, 0.1, 1.0);
+            g.clear(gl::COLOR_BUFFER_BIT);
+            g.polygon_mode(gl::FRONT_AND_BACK, mode);
+            g.point_size(3.0);
+            g.enable(gl::LIGHTING);
+            g.enable(gl::LIGHT0);
+            g.enable(gl::NORMALIZE);
+            g.light_fv(gl::LIGHT0, gl::POSITION, &[0.3, 0.4, 1.0, 0.0]);
+            g.light_model_i(gl::LIGHT_MODEL_TWO_SIDE, i32::from(two_side));
+            if !two_side {
+                g.shade_model(gl::FLAT);
+            }
+            g.material_fv(gl::FRONT, gl::DIFFUSE, &[1.0, 0.5, 0.2, 1.0]);
+            g.material_fv(gl::BACK, gl::DIFFUSE, &[0.2, 0.5, 1.0, 1.0]);
+            g.material_fv(gl::BACK, gl::EMISSION, &[0.1, 0.6, 0.2, 1.0]);
+            let draw = |g: &mut dyn Gl| {
+                shapes_with(g, hide, per_vertex);
+                g.push_matrix();
+                g.translate_f(0.0, (2 * H) as f32, 0.0);
+                g.scale_f(1.0, -1.0, 1.0);
+                shapes_with(g, hide, per_vertex);
+                g.pop_matrix();
+            };
+            g.material_f(gl::FRONT_AND_BACK, gl::SHININESS, 8.0);
+            if list {
+                let l = g.gen_lists(1);
+                g.new_list(l, gl::COMPILE);
+                draw(g);
+                g.end_list();
+                g.call_list(l);
+                g.delete_lists(l, 1);
+            } else {
+                draw(g);
+            }
+        })
+    }
+}
+
+#[test]
+fn edge_flags_with_two_sided_and_flat_lighting() {
+    for (mode, two_side, list) in [(gl::LINE, true, false), (gl::POINT, true, true), (gl::LINE, false, true)] {
+        let s = lit_scene(mode, two_side, false, list);
+        let name = format!("edge_flags_lit_{mode:x}_{two_side}_{list}");
+        judge(&name, W, 2 * H, Tolerance::DEFAULT, &*s(true), &*s(false));
+    }
+}
+
+#[test]
+fn edge_flags_with_materials_between_begin_and_end() {
+    for (mode, two_side, list) in [(gl::LINE, true, false), (gl::LINE, true, true), (gl::POINT, false, false)] {
+        let s = lit_scene(mode, two_side, true, list);
+        let name = format!("edge_flags_material_{mode:x}_{two_side}_{list}");
+        judge(&name, W, 2 * H, Tolerance::DEFAULT, &*s(true), &*s(false));
+    }
 }
 
 /// The triangulated square and the quad from arrays: positions and GLboolean flags, in

@@ -87,13 +87,16 @@ pub fn outline(
     flat: bool,
     out: &mut Vec<Vertex>,
 ) -> Option<Prim> {
-    outline_offset(mode, v, pm, facing, flat, None, out)
+    outline_offset(mode, v, None, pm, facing, flat, None, out)
 }
 
-/// [`outline`] with the polygon offset of `pm` applied to each polygon's edges or points.
+/// [`outline`] with the polygon offset of `pm` applied to each polygon's edges or points;
+/// `back`: the vertices back-facing polygons take (two-sided lighting lit on the CPU).
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn outline_offset(
     mode: PrimitiveMode,
     v: &[Vertex],
+    back: Option<&[Vertex]>,
     pm: PolygonMode,
     facing: &Facing,
     flat: bool,
@@ -104,9 +107,12 @@ pub(crate) fn outline_offset(
     // Quad strips too (GL 2.1 leaves them out; llvmpipe applies each quad's flags in the
     // vertex order of `polygons`, measured in tests/tests/edge_flags.rs).
     for (idx, provoking) in polys {
-        let pv: Vec<Vertex> = idx.iter().map(|&i| v[i]).collect();
+        let mut pv: Vec<Vertex> = idx.iter().map(|&i| v[i]).collect();
         if facing.culled(&pv) {
             continue;
+        }
+        if let Some(b) = back.filter(|_| !facing.front(&pv)) {
+            pv = idx.iter().map(|&i| b[i]).collect();
         }
         let first = out.len();
         let at = idx.iter().position(|&i| i == provoking).unwrap_or(0);

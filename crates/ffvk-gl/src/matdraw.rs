@@ -18,7 +18,7 @@ use crate::cmd::{Prim, Vertex};
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::cpu_vertex::VertexStage;
-use crate::enums::{PolygonMode, PrimitiveMode, ShadeModel};
+use crate::enums::{PrimitiveMode, ShadeModel};
 use crate::state::Material;
 use crate::GLenum;
 
@@ -100,25 +100,7 @@ pub(crate) fn draw<B: Backend>(
         }
         return crate::vertex::draw_unrecorded(ctx, mode, verts, listed);
     }
-    let (front, back) = {
-        let stage = VertexStage::new(ctx);
-        let two_side = ctx.lighting.two_side && polygons(mode);
-        let mut mats = start;
-        let mut next = changes.iter().peekable();
-        let mut front = Vec::with_capacity(verts.len());
-        let mut back = Vec::with_capacity(if two_side { verts.len() } else { 0 });
-        for (i, v) in verts.iter().enumerate() {
-            while let Some(c) = next.next_if(|c| c.at as usize <= i) {
-                c.apply(&mut mats);
-            }
-            let [f, b] = stage.lit(v, &mats);
-            front.push(with_colors(v, f));
-            if two_side {
-                back.push(with_colors(v, b));
-            }
-        }
-        (front, back)
-    };
+    let (front, back) = light(ctx, mode, verts, changes, start);
     ctx.prelit = true;
     ctx.dirty();
     if back.is_empty() {
@@ -130,6 +112,35 @@ pub(crate) fn draw<B: Backend>(
     ctx.dirty();
 }
 
+/// `verts` lit on the CPU, each with the materials in effect at it (`start`, then
+/// `changes` from their vertex on): the front-lit vertices and, with two-sided lighting
+/// of polygons, the back-lit ones (empty otherwise).
+pub(crate) fn light<B: Backend>(
+    ctx: &GlContext<B>,
+    mode: PrimitiveMode,
+    verts: &[Vertex],
+    changes: &[MaterialChange],
+    start: [Material; 2],
+) -> (Vec<Vertex>, Vec<Vertex>) {
+    let stage = VertexStage::new(ctx);
+    let two_side = ctx.lighting.two_side && polygons(mode);
+    let mut mats = start;
+    let mut next = changes.iter().peekable();
+    let mut front = Vec::with_capacity(verts.len());
+    let mut back = Vec::with_capacity(if two_side { verts.len() } else { 0 });
+    for (i, v) in verts.iter().enumerate() {
+        while let Some(c) = next.next_if(|c| c.at as usize <= i) {
+            c.apply(&mut mats);
+        }
+        let [f, b] = stage.lit(v, &mats);
+        front.push(with_colors(v, f));
+        if two_side {
+            back.push(with_colors(v, b));
+        }
+    }
+    (front, back)
+}
+
 /// `v` with the lit primary and secondary colours.
 fn with_colors(v: &Vertex, (primary, secondary): (Vec4, Vec3)) -> Vertex {
     Vertex { color: primary.to_array(), secondary: secondary.to_array(), ..*v }
@@ -138,16 +149,14 @@ fn with_colors(v: &Vertex, (primary, secondary): (Vec4, Vec3)) -> Vertex {
 /// Polygons of two-sided lighting: assembled into triangles, each taking the back
 /// colours where it faces back.
 fn two_sided<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMode, front: &[Vertex], back: &[Vertex], listed: bool) {
-    if ctx.raster.fixed.polygon_mode != [PolygonMode::Fill; 2]
-        && matches!(mode, PrimitiveMode::Quads | PrimitiveMode::QuadStrip | PrimitiveMode::Polygon)
-    {
-        ctx.report(format_args!(
-            "glPolygonMode LINE/POINT on quads and polygons with glMaterial between glBegin and glEnd and \
-             two-sided lighting draws the triangulation's diagonals too"
-        ));
+    let flat = ctx.raster.shade_model == ShadeModel::Flat;
+    // Outlined polygons (LINE/POINT on quads and polygons, edge flags, per-face modes)
+    // take each polygon's front or back colours on the CPU as well.
+    if crate::vertex::cpu_polygons_sided(ctx, mode, front, Some(back), flat, listed || flat) {
+        return;
     }
     let r = &ctx.raster;
-    let flat = listed || r.shade_model == ShadeModel::Flat;
+    let flat = listed || flat;
     let t = &ctx.transform;
     let facing = crate::edges::Facing {
         mvp: t.projection.top() * t.modelview.top(),

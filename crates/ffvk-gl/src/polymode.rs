@@ -83,13 +83,16 @@ fn polygons(mode: PrimitiveMode, v: &[Vertex], flat_split: bool, first: bool) ->
 }
 
 /// Draws `verts` with the per-face modes `pm` ([front, back]); false when `mode` has no
-/// polygons (nothing drawn). `flat`: SHADE_MODEL is FLAT (outlines take the provoking
+/// polygons (nothing drawn). `back`: the vertices back-facing polygons take (two-sided
+/// lighting lit on the CPU). `flat`: SHADE_MODEL is FLAT (outlines take the provoking
 /// vertex's colour); `flat_split`: quads split as `assemble` does for flat and listed
 /// draws.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn draw<B: Backend>(
     ctx: &mut GlContext<B>,
     mode: PrimitiveMode,
     verts: &[Vertex],
+    back: Option<&[Vertex]>,
     pm: [PolygonMode; 2],
     facing: &Facing,
     flat: bool,
@@ -98,7 +101,10 @@ pub(crate) fn draw<B: Backend>(
     // llvmpipe splits filled quads along q1–q3 whenever a face is unfilled (measured:
     // `tests/tests/polygon_faces.rs`), as in flat shading.
     let _ = flat_split;
-    let Some(polys) = polygons(mode, verts, true, ctx.raster.fixed.provoking_first) else { return false };
+    let first = ctx.raster.fixed.provoking_first;
+    let Some(polys) = polygons(mode, verts, true, first) else { return false };
+    // The back-lit polygons, one for one with `polys` (the same positions).
+    let mut backs = back.and_then(|b| polygons(mode, b, true, first)).map(Vec::into_iter);
     let offsets = crate::edges::Offsets::of(ctx);
     let mut run: (Prim, Vec<Vertex>) = (Prim::Triangles, Vec::new());
     let saved = ctx.raster.fixed.polygon_mode;
@@ -106,10 +112,16 @@ pub(crate) fn draw<B: Backend>(
     ctx.raster.fixed.polygon_mode = [PolygonMode::Fill; 2];
     ctx.dirty();
     for p in polys {
+        let b = backs.as_mut().and_then(Iterator::next);
         if facing.culled(&p.verts) {
             continue;
         }
-        let m = pm[usize::from(!facing.front(&p.verts))];
+        let front = facing.front(&p.verts);
+        let p = match b {
+            Some(b) if !front => b,
+            _ => p,
+        };
+        let m = pm[usize::from(!front)];
         let (prim, out) = match m {
             PolygonMode::Fill => (Prim::Triangles, p.fill),
             PolygonMode::Line | PolygonMode::Point => {

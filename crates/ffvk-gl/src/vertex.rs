@@ -129,15 +129,28 @@ fn listed_now<B: Backend>(ctx: &mut GlContext<B>, mode: PrimitiveMode, verts: &[
 /// independent triangles with a GL_FALSE edge flag (the edges it starts are hidden), with
 /// their LINE/POINT polygon offset applied on the CPU; per-face modes (FRONT ≠ BACK) of
 /// any polygon primitive are split by facing (`polymode.rs`). Returns true when drawn.
-/// Two-sided or flat lighting (colours chosen by the rasteriser's facing or provoking
-/// vertex) and cube captures keep the triangle path, where the diagonals show (and every
-/// polygon takes the front mode); that is reported once. `flat`: outlines take the
-/// provoking vertex's colour; `flat_split`: quads split as flat and listed draws split
-/// them.
+/// `flat`: outlines take the provoking vertex's colour; `flat_split`: quads split as flat
+/// and listed draws split them.
 fn cpu_polygons<B: Backend>(
     ctx: &mut GlContext<B>,
     mode: PrimitiveMode,
     verts: &[Vertex],
+    flat: bool,
+    flat_split: bool,
+) -> bool {
+    cpu_polygons_sided(ctx, mode, verts, None, flat, flat_split)
+}
+
+/// [`cpu_polygons`] where `back` (two-sided lighting lit on the CPU, `matdraw.rs`) holds
+/// the back-lit `verts`: each back-facing polygon takes those. Colours the rasteriser
+/// would choose (two-sided lighting by facing, flat lighting by the provoking vertex)
+/// cannot follow polygons drawn as lines and points, so such draws are lit on the CPU
+/// here first.
+pub(crate) fn cpu_polygons_sided<B: Backend>(
+    ctx: &mut GlContext<B>,
+    mode: PrimitiveMode,
+    verts: &[Vertex],
+    back: Option<&[Vertex]>,
     flat: bool,
     flat_split: bool,
 ) -> bool {
@@ -158,15 +171,24 @@ fn cpu_polygons<B: Backend>(
     if !(outlined || per_face) {
         return false;
     }
-    let l = &ctx.lighting;
-    // Colours lit on the CPU (`matdraw.rs`) are the vertices' own.
-    let lit_by_raster = l.enabled && !ctx.prelit && (l.two_side || r.shade_model == crate::enums::ShadeModel::Flat);
-    if lit_by_raster || ctx.capture.is_some() {
+    if ctx.capture.is_some() {
         ctx.report(format_args!(
-            "glPolygonMode LINE/POINT (or per-face modes) on polygons with two-sided or flat lighting draws the \
+            "glPolygonMode LINE/POINT (or per-face modes) on polygons inside a cube capture draws the \
              triangulation's diagonals (and edges a GL_FALSE edge flag hides) too, every polygon in the front mode"
         ));
         return false;
+    }
+    let l = &ctx.lighting;
+    let lit_by_raster = l.enabled && !ctx.prelit && (l.two_side || r.shade_model == crate::enums::ShadeModel::Flat);
+    if lit_by_raster {
+        let (front, back) = crate::matdraw::light(ctx, mode, verts, &[], ctx.lighting.material);
+        ctx.prelit = true;
+        ctx.dirty();
+        let back = (!back.is_empty()).then_some(&back[..]);
+        let drawn = cpu_polygons_sided(ctx, mode, &front, back, flat, flat_split);
+        ctx.prelit = false;
+        ctx.dirty();
+        return drawn;
     }
     let t = &ctx.transform;
     let facing = crate::edges::Facing {
@@ -175,21 +197,23 @@ fn cpu_polygons<B: Backend>(
         cull: r.cull_enabled.then_some(r.cull_face),
     };
     if per_face {
-        return crate::polymode::draw(ctx, mode, verts, pm, &facing, flat, flat_split);
+        return crate::polymode::draw(ctx, mode, verts, back, pm, &facing, flat, flat_split);
     }
     let offsets = crate::edges::Offsets::of(ctx);
     let offsets = offsets.any().then_some(offsets);
     // Outlined triangles take their last vertex's colour; under the first-vertex
     // convention rotate each (edges keep their flags) so that its first vertex is last.
-    let rotated: Vec<Vertex>;
-    let verts = if flat && mode == PrimitiveMode::Triangles && ctx.raster.fixed.provoking_first {
-        rotated = verts.chunks_exact(3).flat_map(|t| [t[1], t[2], t[0]]).collect();
-        &rotated[..]
-    } else {
-        verts
+    let rotate = |v: &[Vertex]| -> Vec<Vertex> { v.chunks_exact(3).flat_map(|t| [t[1], t[2], t[0]]).collect() };
+    let rotated: Option<(Vec<Vertex>, Option<Vec<Vertex>>)> =
+        (flat && mode == PrimitiveMode::Triangles && ctx.raster.fixed.provoking_first)
+            .then(|| (rotate(verts), back.map(rotate)));
+    let (verts, back) = match &rotated {
+        Some((v, b)) => (&v[..], b.as_deref()),
+        None => (verts, back),
     };
     ctx.emit_with(|out| {
-        crate::edges::outline_offset(mode, verts, pm[0], &facing, flat, offsets.as_ref(), out).unwrap_or(Prim::Lines)
+        crate::edges::outline_offset(mode, verts, back, pm[0], &facing, flat, offsets.as_ref(), out)
+            .unwrap_or(Prim::Lines)
     });
     true
 }
