@@ -341,6 +341,57 @@ fn eval_coord_compiled_between_begin_and_end() {
     judge("eval_listed_in_begin", W, H, Tolerance::DEFAULT, &listed_in_begin(true), &listed_in_begin(false));
 }
 
+/// glEvalCoord1 and glEvalPoint1 between glBegin and glEnd of a list, among glVertex and
+/// glColor calls, are evaluated when the list executes (GL 2.1 §5.4: the commands are
+/// compiled, not their results): called once, then (`change`) after the vertex map, the
+/// grid and the colour map's enable changed, again. Where the colour map is off, the
+/// evaluated vertices take the list's glColor after it and the current colour before.
+/// The control keeps the maps of compile time (what evaluating at compile time draws).
+fn listed_evaluations(change: bool) -> impl Fn(&mut dyn Gl) {
+    move |g: &mut dyn Gl| {
+        setup(g);
+        g.line_width(3.0);
+        g.point_size(5.0);
+        g.map1_f(gl::MAP1_VERTEX_3, 0.0, 1.0, 3, 4, &curve_points(3, 0.0));
+        let cols = [1.0, 0.1, 0.1, 1.0, 0.1, 0.9, 0.9, 1.0];
+        g.map1_f(gl::MAP1_COLOR_4, 0.0, 1.0, 4, 2, &cols);
+        g.enable(gl::MAP1_VERTEX_3);
+        g.enable(gl::MAP1_COLOR_4);
+        g.map_grid1_f(16, 0.0, 1.0);
+        let l = g.gen_lists(1);
+        g.new_list(l, gl::COMPILE);
+        for mode in [gl::LINE_STRIP, gl::POINTS] {
+            g.begin(mode);
+            g.vertex2f(-0.95, 0.95);
+            for i in 0..=8 {
+                g.eval_coord1_f(i as f32 / 16.0);
+            }
+            g.color3f(1.0, 1.0, 0.0);
+            for i in 8..=16 {
+                g.eval_point1(i);
+            }
+            g.vertex2f(0.95, 0.95);
+            g.end();
+        }
+        g.end_list();
+        g.color3f(0.2, 1.0, 0.2);
+        g.call_list(l);
+        g.translate_f(0.0, -0.2, 0.0);
+        if change {
+            g.map1_f(gl::MAP1_VERTEX_3, 0.0, 1.0, 3, 4, &curve_points(3, -1.2));
+            g.map_grid1_f(16, 0.2, 1.0);
+            g.disable(gl::MAP1_COLOR_4);
+        }
+        g.color3f(0.9, 0.3, 1.0);
+        g.call_list(l);
+    }
+}
+
+#[test]
+fn listed_evaluations_use_the_maps_of_execution() {
+    judge("eval_listed_at_execution", W, H, Tolerance::DEFAULT, &listed_evaluations(true), &listed_evaluations(false));
+}
+
 /// Which map wins: VERTEX_4 over VERTEX_3, TEXTURE_COORD_3 over _1, AUTO_NORMAL over
 /// MAP2_NORMAL (and MAP2_NORMAL over the current normal), MAP2_INDEX without effect;
 /// `lower` enables only the losing maps (the control).

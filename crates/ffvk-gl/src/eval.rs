@@ -122,8 +122,6 @@ pub struct Eval {
     pub grid: Grid,
     /// Control points.
     pub maps: Arc<Maps>,
-    /// An evaluation compiled between glBegin and glEnd was reported (see `evalcoord.rs`).
-    pub reported_in_begin: bool,
 }
 
 /// An evaluator call compiled into a display list. glMap copies the control points at

@@ -138,7 +138,11 @@ pub(crate) fn eval_coord1<B: Backend>(ctx: &mut GlContext<B>, u: f32) {
     if ctx.immediate.mode.is_none() && ctx.record(|| crate::lists::ListOp::Eval(EvalOp::Coord1(u))) {
         return;
     }
-    note_compiled_in_begin(ctx);
+    noted(ctx, EvalOp::Coord1(u), |ctx| coord1(ctx, u))
+}
+
+/// glEvalCoord1 between glBegin and glEnd (or outside, where its vertex is dropped).
+fn coord1<B: Backend>(ctx: &mut GlContext<B>, u: f32) {
     let e = &ctx.raster.eval;
     let a = active(&e.map1_on);
     let Some(vt) = a.vertex else { return };
@@ -153,7 +157,11 @@ pub(crate) fn eval_coord2<B: Backend>(ctx: &mut GlContext<B>, u: f32, v: f32) {
     if ctx.immediate.mode.is_none() && ctx.record(|| crate::lists::ListOp::Eval(EvalOp::Coord2(u, v))) {
         return;
     }
-    note_compiled_in_begin(ctx);
+    noted(ctx, EvalOp::Coord2(u, v), |ctx| coord2(ctx, u, v))
+}
+
+/// glEvalCoord2 between glBegin and glEnd (or outside, where its vertex is dropped).
+fn coord2<B: Backend>(ctx: &mut GlContext<B>, u: f32, v: f32) {
     let e = &ctx.raster.eval;
     let a = active(&e.map2_on);
     let Some(vt) = a.vertex else { return };
@@ -177,16 +185,16 @@ pub(crate) fn eval_coord2<B: Backend>(ctx: &mut GlContext<B>, u: f32, v: f32) {
     issue(ctx, &a, |t| eval2(m(t), components(t), u, v, false).0, (pos, normal));
 }
 
-/// Reports once per list that an evaluation between glBegin and glEnd was compiled with
-/// the maps of compile time (GL evaluates the compiled glEvalCoord when the list runs).
-fn note_compiled_in_begin<B: Backend>(ctx: &mut GlContext<B>) {
-    let in_list = ctx.immediate.mode.is_some() && ctx.lists.compiling.is_some();
-    if in_list && !ctx.raster.eval.reported_in_begin {
-        ctx.raster.eval.reported_in_begin = true;
-        ctx.report(format_args!(
-            "glEvalCoord/glEvalPoint between glBegin and glEnd in a display list is evaluated when \
-             the list is compiled (GL evaluates it when the list executes)"
-        ));
+/// Runs the evaluation `f` (the call `op`); between the glBegin and glEnd of a list being
+/// compiled it is also compiled as the call, so that it is evaluated again, with the maps
+/// of that moment, whenever the list executes (`lists::EvalItem`).
+fn noted<B: Backend>(ctx: &mut GlContext<B>, op: EvalOp, f: impl FnOnce(&mut GlContext<B>)) {
+    let at = ctx.immediate.vertices.len();
+    let note = (ctx.immediate.mode.is_some() && ctx.compiling()).then(|| ctx.vertex_at(glam::Vec4::ZERO));
+    f(ctx);
+    if let Some(base) = note {
+        let issued = ctx.immediate.vertices.len() > at;
+        ctx.note_eval(at, issued, op, base);
     }
 }
 
@@ -195,9 +203,11 @@ pub(crate) fn eval_point1<B: Backend>(ctx: &mut GlContext<B>, i: i32) {
     if ctx.immediate.mode.is_none() && ctx.record(|| crate::lists::ListOp::Eval(EvalOp::Point1(i))) {
         return;
     }
-    let g = ctx.raster.eval.grid;
-    let du = (g.domain1[1] - g.domain1[0]) / g.n1 as f32;
-    eval_coord1(ctx, i as f32 * du + g.domain1[0])
+    noted(ctx, EvalOp::Point1(i), |ctx| {
+        let g = ctx.raster.eval.grid;
+        let du = (g.domain1[1] - g.domain1[0]) / g.n1 as f32;
+        coord1(ctx, i as f32 * du + g.domain1[0])
+    })
 }
 
 /// glEvalPoint2.
@@ -205,10 +215,12 @@ pub(crate) fn eval_point2<B: Backend>(ctx: &mut GlContext<B>, i: i32, j: i32) {
     if ctx.immediate.mode.is_none() && ctx.record(|| crate::lists::ListOp::Eval(EvalOp::Point2(i, j))) {
         return;
     }
-    let g = ctx.raster.eval.grid;
-    let du = (g.domain2[1] - g.domain2[0]) / g.n2[0] as f32;
-    let dv = (g.domain2[3] - g.domain2[2]) / g.n2[1] as f32;
-    eval_coord2(ctx, i as f32 * du + g.domain2[0], j as f32 * dv + g.domain2[2])
+    noted(ctx, EvalOp::Point2(i, j), |ctx| {
+        let g = ctx.raster.eval.grid;
+        let du = (g.domain2[1] - g.domain2[0]) / g.n2[0] as f32;
+        let dv = (g.domain2[3] - g.domain2[2]) / g.n2[1] as f32;
+        coord2(ctx, i as f32 * du + g.domain2[0], j as f32 * dv + g.domain2[2])
+    })
 }
 
 /// Runs `f` (glBegin … glEnd of a mesh) without compiling what it issues: the mesh is

@@ -108,6 +108,28 @@ pub(crate) fn fill(v: &Vertex, set: AttrMask, cur: &Current) -> Vertex {
 pub(crate) type MaterialDraw =
     (crate::enums::PrimitiveMode, Vec<Vertex>, Vec<AttrMask>, Vec<crate::matdraw::MaterialChange>);
 
+/// One vertex-issuing call of a [`ListOp::DrawEval`].
+#[derive(Clone, Debug)]
+pub(crate) enum EvalItem {
+    /// A glVertex: the raw vertex and the attributes the list set.
+    Vertex(Vertex, AttrMask),
+    /// A glEvalCoord/glEvalPoint, and the current values it starts from (those in the
+    /// mask set by the list, the others current at execution).
+    Eval(crate::eval::EvalOp, Vertex, AttrMask),
+}
+
+/// An evaluation compiled between the list's glBegin and glEnd (see [`EvalItem::Eval`]).
+#[derive(Clone, Debug)]
+struct EvalAt {
+    /// Vertices of the primitive before it.
+    at: usize,
+    /// Whether it issued a vertex at compile time (vertex `at`, replaced at execution).
+    issued: bool,
+    op: crate::eval::EvalOp,
+    base: Vertex,
+    set: AttrMask,
+}
+
 /// One recorded command.
 #[derive(Clone, Debug)]
 pub(crate) enum ListOp {
@@ -120,6 +142,10 @@ pub(crate) enum ListOp {
     /// [`ListOp::Draw`] of a glBegin/glEnd holding glMaterial calls (`matdraw.rs`): they
     /// apply per vertex from the materials current when the list executes.
     DrawMaterials(Box<MaterialDraw>),
+    /// A glBegin/glEnd holding glEvalCoord/glEvalPoint calls: its vertices and
+    /// evaluations in call order, evaluated with the maps of execution (GL 2.1 §5.4: the
+    /// commands are compiled, not their results).
+    DrawEval(crate::enums::PrimitiveMode, Box<[EvalItem]>),
     /// glVertex compiled outside a glBegin/glEnd of the list: at execution it is a vertex
     /// of the primitive the caller has begun (glBegin; glCallList; glEnd), with the
     /// current attributes of that moment, and nothing outside one.
@@ -270,6 +296,8 @@ pub(crate) struct Compiling {
     /// Vertices of the open glBegin issued by an evaluation (`evalcoord.rs`), with the
     /// attributes it supplied: compiled as set by the list.
     evaluated: Vec<(usize, AttrMask)>,
+    /// Evaluations of the open glBegin (`evalcoord.rs`), compiled as calls.
+    evals: Vec<EvalAt>,
 }
 
 impl Compiling {
@@ -371,6 +399,17 @@ impl<B: Backend> GlContext<B> {
         }
     }
 
+    /// While a list is compiled (not replayed), between its glBegin and glEnd: the
+    /// evaluation `op` made with the current values `base` when the primitive had `at`
+    /// vertices; `issued`: it added vertex `at`.
+    pub(crate) fn note_eval(&mut self, at: usize, issued: bool, op: crate::eval::EvalOp, base: Vertex) {
+        let l = &mut self.lists;
+        if let Some(c) = l.compiling.as_mut().filter(|_| l.replaying == 0) {
+            let set = c.set_at(c.vertices + at as u64);
+            c.evals.push(EvalAt { at, issued, op, base, set });
+        }
+    }
+
     /// [`Self::record`] for a draw of `verts`; `from_arrays`: the attributes enabled
     /// arrays supplied (compiled into the list like the list's own attribute calls).
     pub(crate) fn record_draw(
@@ -379,15 +418,56 @@ impl<B: Backend> GlContext<B> {
         verts: &[Vertex],
         from_arrays: AttrMask,
     ) -> bool {
+        self.record_draw_as(mode, verts, from_arrays, true)
+    }
+
+    /// [`Self::record_draw`]; `calls`: evaluations between glBegin and glEnd are
+    /// compiled as calls ([`ListOp::DrawEval`]), else as the vertices they issued.
+    fn record_draw_as(
+        &mut self,
+        mode: crate::enums::PrimitiveMode,
+        verts: &[Vertex],
+        from_arrays: AttrMask,
+        calls: bool,
+    ) -> bool {
         let inside = self.immediate.mode.is_some();
+        let mut report_materials_eval = false;
         let l = &mut self.lists;
-        match &mut l.compiling {
+        let compile = match &mut l.compiling {
             // An array draw between the list's glBegin and glEnd: GL's error, compiled.
             Some(c) if l.replaying == 0 && inside => {
                 c.list.ops.push(ListOp::NotInBegin);
                 c.mode == gl::COMPILE
             }
+            Some(c) if l.replaying == 0 && calls && !c.evals.is_empty() => {
+                c.evaluated.clear();
+                let mut items = Vec::with_capacity(verts.len() + c.evals.len());
+                let mut vi = 0;
+                let plain =
+                    |c: &Compiling, i: usize| EvalItem::Vertex(verts[i], from_arrays | c.set_at(c.vertices + i as u64));
+                for e in std::mem::take(&mut c.evals) {
+                    while vi < e.at.min(verts.len()) {
+                        items.push(plain(c, vi));
+                        vi += 1;
+                    }
+                    items.push(EvalItem::Eval(e.op, e.base, e.set));
+                    vi += usize::from(e.issued);
+                }
+                while vi < verts.len() {
+                    items.push(plain(c, vi));
+                    vi += 1;
+                }
+                c.vertices += verts.len() as u64;
+                c.list.ops.push(ListOp::DrawEval(mode, items.into()));
+                let pending = std::mem::take(&mut c.pending);
+                c.list.ops.extend(pending);
+                c.mode == gl::COMPILE
+            }
             Some(c) if l.replaying == 0 => {
+                if !c.evals.is_empty() {
+                    c.evals.clear();
+                    report_materials_eval = true;
+                }
                 let mut set: Vec<AttrMask> =
                     (0..verts.len() as u64).map(|i| from_arrays | c.set_at(c.vertices + i)).collect();
                 for (i, m) in c.evaluated.drain(..) {
@@ -402,7 +482,14 @@ impl<B: Backend> GlContext<B> {
                 c.mode == gl::COMPILE
             }
             _ => false,
+        };
+        if report_materials_eval {
+            self.report(format_args!(
+                "glEvalCoord/glEvalPoint between glBegin and glEnd with glMaterial there too, in a display list: \
+                 evaluated when the list is compiled (GL evaluates it when the list executes)"
+            ));
         }
+        compile
     }
 }
 
@@ -433,7 +520,7 @@ impl<B: Backend> GlContext<B> {
         changes: &[crate::matdraw::MaterialChange],
     ) -> bool {
         let at = self.lists.compiling.as_ref().filter(|_| self.lists.replaying == 0).map(|c| c.list.ops.len());
-        let compile = self.record_draw(mode, verts, 0);
+        let compile = self.record_draw_as(mode, verts, 0, false);
         if let (Some(i), Some(c)) = (at, self.lists.compiling.as_mut()) {
             if let Some(ListOp::Draw(m, v, set)) = c.list.ops.get_mut(i) {
                 let draw = (*m, std::mem::take(v), std::mem::take(set), changes.to_vec());
@@ -459,6 +546,41 @@ fn allowed_in_begin(op: &ListOp) -> bool {
                 | ListOp::More(crate::statemore::MoreOp::Index(_))
                 | ListOp::Eval(EvalOp::Coord1(_) | EvalOp::Coord2(..) | EvalOp::Point1(_) | EvalOp::Point2(..))
         )
+}
+
+/// Executes a recorded glBegin/glEnd with evaluations: the primitive is rebuilt with the
+/// maps, grid and enables of now, then drawn as a listed draw.
+fn replay_draw_eval<B: Backend>(ctx: &mut GlContext<B>, mode: crate::enums::PrimitiveMode, items: &[EvalItem]) {
+    let cur = ctx.current;
+    ctx.immediate.mode = Some(mode);
+    ctx.immediate.vertices.clear();
+    for item in items {
+        match item {
+            EvalItem::Vertex(v, set) => {
+                let v = fill(v, *set, &cur);
+                ctx.immediate.vertices.push(v);
+            }
+            EvalItem::Eval(op, base, set) => {
+                let b = fill(base, *set, &cur);
+                let [r, g, bl] = b.secondary;
+                ctx.current = Current {
+                    color: b.color,
+                    normal: b.normal,
+                    tex: b.tex,
+                    secondary: [r, g, bl, cur.secondary[3]],
+                    fog_coord: b.fog_coord,
+                    edge_flag: b.edge_flag != 0,
+                    ..cur
+                };
+                crate::eval::replay(ctx, op);
+                ctx.current = cur;
+            }
+        }
+    }
+    ctx.immediate.mode = None;
+    let verts = std::mem::take(&mut ctx.immediate.vertices);
+    crate::vertex::draw_listed(ctx, mode, &verts);
+    ctx.immediate.vertices = verts;
 }
 
 /// Executes a recorded draw with glMaterial calls between its vertices.
@@ -490,8 +612,9 @@ fn replay_draw<B: Backend>(
 fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
     match op {
         // A list's glBegin/glEnd or array draw inside the caller's glBegin: an error.
-        ListOp::Draw(..) | ListOp::DrawMaterials(_) if ctx.in_begin() => {}
+        ListOp::Draw(..) | ListOp::DrawMaterials(_) | ListOp::DrawEval(..) if ctx.in_begin() => {}
         ListOp::Draw(mode, verts, set) => replay_draw(ctx, *mode, verts, set),
+        ListOp::DrawEval(mode, items) => replay_draw_eval(ctx, *mode, items),
         ListOp::DrawMaterials(d) => replay_draw_materials(ctx, d),
         ListOp::NotInBegin => ctx.set_error_why(
             gl::INVALID_OPERATION,
@@ -667,6 +790,7 @@ pub(crate) fn new_list<B: Backend>(ctx: &mut GlContext<B>, list: u32, mode: GLen
         first_set: [u64::MAX; ATTR_BITS],
         pending: Vec::new(),
         evaluated: Vec::new(),
+        evals: Vec::new(),
     });
 }
 
