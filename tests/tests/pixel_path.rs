@@ -347,6 +347,78 @@ fn pixel_transfer_and_maps() {
     judge("pixel_transfer", W, H, Tolerance::DEFAULT, &s(true), &s(false));
 }
 
+/// glCopyTexImage2D (into RGBA and LUMINANCE) and glCopyTexSubImage2D take the copy
+/// through the pixel transfer, as glCopyPixels does (GL 2.1 §3.8.2): RED_SCALE/BIAS,
+/// GREEN_BIAS and MAP_COLOR with R/G/B/A maps; each texture drawn with REPLACE. Control:
+/// the identity transfer (the copy as it was before).
+#[test]
+fn copy_tex_image_through_the_transfer() {
+    let s = |xfer: bool| {
+        move |g: &mut dyn Gl| {
+            background(g);
+            g.window_pos2i(2, 2);
+            g.draw_pixels(24, 16, gl::RGBA, gl::UNSIGNED_BYTE, &image(24, 16, 3));
+            g.window_pos2i(2, 18);
+            g.draw_pixels(24, 16, gl::RGBA, gl::UNSIGNED_BYTE, &image(24, 16, 9));
+            let tex = g.gen_textures(3);
+            let nearest = |g: &mut dyn Gl| {
+                g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+                g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
+            };
+            // The sub-image's texture is defined before the transfer is set.
+            g.bind_texture(gl::TEXTURE_2D, tex[2]);
+            g.tex_image_2d(
+                gl::TEXTURE_2D,
+                0,
+                gl::RGBA as i32,
+                16,
+                16,
+                0,
+                gl::RGBA,
+                gl::UNSIGNED_BYTE,
+                Some(&image(16, 16, 1)),
+            );
+            nearest(g);
+            if xfer {
+                g.pixel_transfer_f(gl::RED_SCALE, 0.5);
+                g.pixel_transfer_f(gl::RED_BIAS, 0.3);
+                g.pixel_transfer_f(gl::GREEN_BIAS, -0.2);
+                g.pixel_transfer_f(gl::MAP_COLOR, 1.0);
+                g.pixel_map_fv(gl::PIXEL_MAP_G_TO_G, 4, &[0.0, 0.9, 0.3, 1.0]);
+                g.pixel_map_fv(gl::PIXEL_MAP_B_TO_B, 2, &[0.8, 0.1]);
+                g.pixel_map_fv(gl::PIXEL_MAP_A_TO_A, 2, &[1.0, 1.0]);
+                g.pixel_map_fv(gl::PIXEL_MAP_R_TO_R, 3, &[0.1, 1.0, 0.5]);
+            }
+            g.bind_texture(gl::TEXTURE_2D, tex[0]);
+            g.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA, 2, 2, 16, 16, 0);
+            nearest(g);
+            g.bind_texture(gl::TEXTURE_2D, tex[1]);
+            g.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::LUMINANCE, 6, 10, 16, 16, 0);
+            nearest(g);
+            g.bind_texture(gl::TEXTURE_2D, tex[2]);
+            g.copy_tex_sub_image_2d(gl::TEXTURE_2D, 0, 4, 2, 3, 12, 10, 12);
+            g.pixel_transfer_f(gl::MAP_COLOR, 0.0);
+            for (p, v) in [(gl::RED_SCALE, 1.0), (gl::RED_BIAS, 0.0), (gl::GREEN_BIAS, 0.0)] {
+                g.pixel_transfer_f(p, v);
+            }
+            g.enable(gl::TEXTURE_2D);
+            g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+            for (t, x, y) in [(tex[0], 30.0, 2.0), (tex[1], 62.0, 2.0), (tex[2], 30.0, 36.0)] {
+                g.bind_texture(gl::TEXTURE_2D, t);
+                g.begin(gl::QUADS);
+                for (s, tc) in [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)] {
+                    g.tex_coord2f(s, tc);
+                    g.vertex2f(x + 32.0 * s, y + 32.0 * tc);
+                }
+                g.end();
+            }
+            g.disable(gl::TEXTURE_2D);
+            g.delete_textures(&tex);
+        }
+    };
+    judge("copy_tex_image_transfer", W, H, Tolerance::DEFAULT, &s(true), &s(false));
+}
+
 /// glReadPixels with scale/bias and maps applied: the bytes equal llvmpipe's.
 #[test]
 fn read_pixels_through_the_transfer() {

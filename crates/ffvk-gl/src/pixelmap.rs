@@ -164,17 +164,6 @@ pub(crate) fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &PixelOp) {
     }
 }
 
-/// glCopyTexImage*/glCopyTexSubImage* copy on the GPU without the pixel transfer: said
-/// once when the transfer is not the identity.
-pub(crate) fn report_gpu_copy<B: Backend>(ctx: &mut GlContext<B>) {
-    if ctx.raster.pixel.color_transfer().is_some() || crate::imaging::pipeline::active(ctx) {
-        ctx.report(format_args!(
-            "glCopyTexImage: the pixel transfer (scale, bias, colour maps, imaging stages) is not applied to \
-             texture copies"
-        ));
-    }
-}
-
 /// glPixelTransferf (glPixelTransferi converts its value to float first).
 pub(crate) fn pixel_transfer<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum, v: f32) {
     if ctx.record(|| crate::lists::ListOp::Pixel(PixelOp::Transfer(pname, v))) || ctx.in_begin() {

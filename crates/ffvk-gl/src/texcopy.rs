@@ -108,7 +108,8 @@ pub(crate) fn copy_tex_image_2d<B: Backend>(
         let f = (gl::RGBA, gl::FLOAT);
         crate::texcalls::tex_image_2d(ctx, one_d, target, level, internal as i32, size, 0, f.0, f.1, Some(px))
     };
-    if crate::imaging::convolution_calls::copy_tex_image(ctx, one_d, rect, again) {
+    if crate::imaging::convolution_calls::copy_tex_image(ctx, one_d, rect, again) || transferred_copy(ctx, rect, again)
+    {
         return;
     }
     let (t, face) = match check_level(target, level, w, h, 0) {
@@ -125,7 +126,6 @@ pub(crate) fn copy_tex_image_2d<B: Backend>(
     let Some(id) = define_level(ctx, t, face, level as usize, lvl) else { return };
     crate::pixels::report_storage(ctx, internal as i32);
     ctx.sync_read_target();
-    crate::pixelmap::report_gpu_copy(ctx);
     if let Some((delta, src)) = clip(ctx.read_size(), rect) {
         ctx.list.cmds.push(Cmd::CopyTex { id, face: face as u32, level: level as u32, offset: delta, src, base });
     }
@@ -177,15 +177,41 @@ pub(crate) fn copy_tex_sub_image_2d<B: Backend>(
     let again = |ctx: &mut GlContext<B>, size, px: &[u8]| {
         crate::texcalls::tex_sub_image_2d(ctx, one_d, target, level, (xo, yo), size, gl::RGBA, gl::FLOAT, px)
     };
-    if crate::imaging::convolution_calls::copy_tex_image(ctx, one_d, rect, again) {
+    if crate::imaging::convolution_calls::copy_tex_image(ctx, one_d, rect, again) || transferred_copy(ctx, rect, again)
+    {
         return;
     }
-    crate::pixelmap::report_gpu_copy(ctx);
     if let Some(((dx, dy), src)) = clip(fb, rect) {
         let offset = (xo as u32 + dx, yo as u32 + dy);
         ctx.list.cmds.push(Cmd::CopyTex { id, face: face as u32, level: level as u32, offset, src, base: l.base });
     }
     auto_mipmap(ctx, t, level as usize);
+}
+
+/// glCopyTexImage*/glCopyTexSubImage* where the pixel transfer is not the identity
+/// (scale and bias, MAP_COLOR, the imaging stages): GL takes the copy "exactly as if"
+/// by glCopyPixels, through the transfer, then as glTexImage converts it (GL 2.1
+/// §3.8.2), so `rect` of the read buffer is read back and handed to `call` (glTexImage
+/// or glTexSubImage of RGBA floats, unpacked with the default store) whose unpack applies
+/// the transfer once. False when the transfer is the identity (the GPU copies) or `rect`
+/// is empty.
+fn transferred_copy<B: Backend>(
+    ctx: &mut GlContext<B>,
+    rect: [i32; 4],
+    call: impl FnOnce(&mut GlContext<B>, (i32, i32), &[u8]),
+) -> bool {
+    let identity = ctx.raster.pixel.color_transfer().is_none() && !crate::imaging::pipeline::active(ctx);
+    let [_, _, w, h] = rect;
+    if identity || w <= 0 || h <= 0 {
+        return false;
+    }
+    let Some(img) = read_rect_rgba(ctx, rect) else { return true };
+    let bytes: Vec<u8> = img.iter().flatten().flat_map(|v| v.to_ne_bytes()).collect();
+    let store = ctx.textures.unpack;
+    ctx.textures.unpack = pixels::PixelStore { alignment: 1, ..pixels::PixelStore::default() };
+    ctx.unrecorded(|ctx| call(ctx, (w, h), &bytes));
+    ctx.textures.unpack = store;
+    true
 }
 
 /// glReadPixels.

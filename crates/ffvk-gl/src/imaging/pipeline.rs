@@ -8,8 +8,8 @@
 //! RGBA component groups only. The pixel paths (glDrawPixels, glCopyPixels, glReadPixels,
 //! glTexImage*/glTexSubImage*) call [`run`] or one of its wrappers only when
 //! [`active`] says a stage would act, so their fast paths are unchanged otherwise.
-//! glCopyTexImage*/glCopyTexSubImage* copy on the GPU: with a stage active they are
-//! reported (`pixelmap::report_gpu_copy`), not converted.
+//! glCopyTexImage*/glCopyTexSubImage* copy on the GPU; with a stage active they read the
+//! rectangle back and re-enter glTexImage/glTexSubImage (`texcopy::transferred_copy`).
 
 use glam::{Mat4, Vec4};
 
