@@ -31,19 +31,17 @@ pub(crate) struct BitmapOp {
 /// Bit index of (0, 0) and bits per row of a `w`-wide bitmap under `s` (§3.6.4: rows of
 /// ceil(l / 8) bytes padded to the alignment, SKIP_PIXELS counting bits).
 fn layout(s: &PixelStore, w: usize) -> (usize, usize) {
-    let l = if s.row_length > 0 { s.row_length as usize } else { w };
-    let a = s.alignment.max(1) as usize;
-    let row = l.div_ceil(8).div_ceil(a) * a * 8;
+    let row = crate::pixels::row_stride(s, w, 1).unwrap_or(0) * 8;
     (s.skip_rows.max(0) as usize * row + s.skip_pixels.max(0) as usize, row)
 }
 
-/// Bytes a `w`×`h` bitmap spans under `s`.
+/// Bytes a `w`×`h` bitmap spans under `s` (usize::MAX where that overflows: no client
+/// array is that long).
 pub fn bitmap_bytes(s: &PixelStore, w: usize, h: usize) -> usize {
     if w == 0 || h == 0 {
         return 0;
     }
-    let (first, row) = layout(s, w);
-    (first + (h - 1) * row + w).div_ceil(8)
+    crate::pixels::image_end_bits(s, w, h, 1).map_or(usize::MAX, |bits| bits.div_ceil(8))
 }
 
 /// Unpacks a bitmap (most significant bit first unless `lsb_first`).

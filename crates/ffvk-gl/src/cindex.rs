@@ -29,23 +29,15 @@ pub(crate) fn image_size(store: &PixelStore, w: usize, h: usize, ty: GLenum) -> 
     if w == 0 || h == 0 {
         return Some(0);
     }
-    let row = bitmap_row_bytes(store, w)?;
-    let skip_rows = usize::try_from(store.skip_rows.max(0)).ok()?;
-    let skip_bits = usize::try_from(store.skip_pixels.max(0)).ok()?;
-    row.checked_mul(skip_rows.checked_add(h - 1)?)?.checked_add(skip_bits.checked_add(w)?.div_ceil(8))
-}
-
-fn bitmap_row_bytes(store: &PixelStore, w: usize) -> Option<usize> {
-    let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
-    let align = store.alignment.max(1) as usize;
-    row_len.div_ceil(8).div_ceil(align).checked_mul(align)
+    // The bytes the bits touch: the end rounded up.
+    pixels::image_end_bits(store, w, h, 1).map(|bits| bits.div_ceil(8))
 }
 
 /// The raw indices of the image, rows bottom-first. `data` holds [`image_size`] bytes.
 fn indices(store: &PixelStore, lsb_first: bool, w: usize, h: usize, ty: GLenum, data: &[u8]) -> Vec<i64> {
     let mut out = Vec::with_capacity(w * h);
     if ty == gl::BITMAP {
-        let row = bitmap_row_bytes(store, w).unwrap_or(0);
+        let row = pixels::row_stride(store, w, 1).unwrap_or(0);
         let (sr, sp) = (store.skip_rows.max(0) as usize, store.skip_pixels.max(0) as usize);
         for y in 0..h {
             for x in 0..w {
@@ -58,9 +50,7 @@ fn indices(store: &PixelStore, lsb_first: bool, w: usize, h: usize, ty: GLenum, 
         return out;
     }
     let size = pixels::type_size(ty).unwrap_or(1);
-    let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
-    let align = store.alignment.max(1) as usize;
-    let row = (row_len * size).div_ceil(align) * align;
+    let row = pixels::row_stride(store, w, 8 * size).unwrap_or(0);
     let (sr, sp) = (store.skip_rows.max(0) as usize, store.skip_pixels.max(0) as usize);
     for y in 0..h {
         for x in 0..w {

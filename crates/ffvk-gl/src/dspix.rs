@@ -51,9 +51,7 @@ fn unpack_stencil(
 ) -> Vec<u32> {
     let mut out = Vec::with_capacity(w * h);
     if ty == gl::BITMAP {
-        let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
-        let align = store.alignment.max(1) as usize;
-        let row_bytes = row_len.div_ceil(8).div_ceil(align) * align;
+        let row_bytes = crate::pixels::row_stride(store, w, 1).unwrap_or(0);
         let (sr, sp) = (store.skip_rows.max(0) as usize, store.skip_pixels.max(0) as usize);
         let lsb = p.lsb_first[0];
         for y in 0..h {

@@ -54,13 +54,13 @@ pub fn pixel_bytes(format: GLenum, ty: GLenum) -> Option<usize> {
     }
 }
 
-/// (row stride, image stride) in bytes for a `w`×`h` image of `px`-byte pixels.
-fn strides(l: &PackLayout, w: usize, h: usize, px: usize) -> (usize, usize) {
-    let row_len = if l.row_length > 0 { l.row_length as usize } else { w };
-    let align = l.alignment.max(1) as usize;
-    let row = (row_len * px).div_ceil(align) * align;
+/// (row stride, image stride) in bytes for a `w`×`h` image of `px`-byte pixels; None
+/// past the address space.
+fn strides(l: &PackLayout, w: usize, h: usize, px: usize) -> Option<(usize, usize)> {
+    let store = crate::pixels::PixelStore { alignment: l.alignment, row_length: l.row_length, ..Default::default() };
+    let row = crate::pixels::row_stride(&store, w, 8 * px)?;
     let rows = if l.image_height > 0 { l.image_height as usize } else { h };
-    (row, row * rows)
+    Some((row, row.checked_mul(rows)?))
 }
 
 /// Bytes from the start of the client image to the end of its last pixel (what a
@@ -70,7 +70,7 @@ pub fn image_bytes(l: &PackLayout, w: usize, h: usize, d: usize, format: GLenum,
     if w == 0 || h == 0 || d == 0 {
         return Some(0);
     }
-    let (row, img) = strides(l, w, h, px);
+    let (row, img) = strides(l, w, h, px)?;
     let skip = |v: i32| v.max(0) as usize;
     (skip(l.skip_images) + d - 1)
         .checked_mul(img)?
@@ -140,7 +140,8 @@ pub fn pack_rgba(
     if out.len() < need || texels.len() < w * h * d {
         return false;
     }
-    let (row, img) = strides(l, w, h, px);
+    // image_bytes computed the same strides without overflow.
+    let Some((row, img)) = strides(l, w, h, px) else { return false };
     let base =
         l.skip_images.max(0) as usize * img + l.skip_rows.max(0) as usize * row + l.skip_pixels.max(0) as usize * px;
     let layout = crate::packed::layout(ty);

@@ -31,16 +31,15 @@ impl Default for StippleState {
 /// §3.6.4 for GL_BITMAP: rows of ceil(l / 8) bytes rounded up to the alignment, l =
 /// ROW_LENGTH or the width; SKIP_PIXELS counts bits).
 fn layout(s: &PixelStore) -> (usize, usize) {
-    let l = if s.row_length > 0 { s.row_length as usize } else { 32 };
-    let a = s.alignment.max(1) as usize;
-    let row = l.div_ceil(8).div_ceil(a) * a;
+    // One-bit pixels of a 32-wide image: no overflow from i32 pixel-store values.
+    let row = crate::pixels::row_stride(s, 32, 1).unwrap_or(0);
     (row, s.skip_rows.max(0) as usize * row * 8 + s.skip_pixels.max(0) as usize)
 }
 
-/// Bytes a 32×32 bitmap spans under `s`.
+/// Bytes a 32×32 bitmap spans under `s` (usize::MAX where that overflows: no client
+/// array is that long).
 pub fn bitmap_len(s: &PixelStore) -> usize {
-    let (row, first) = layout(s);
-    (first + 31 * row * 8 + 32).div_ceil(8)
+    crate::pixels::image_end_bits(s, 32, 32, 1).map_or(usize::MAX, |bits| bits.div_ceil(8))
 }
 
 /// Reads a pattern from client bytes (most significant bit first, as GL with

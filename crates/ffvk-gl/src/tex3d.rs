@@ -159,9 +159,7 @@ fn slice_layout(
     ty: GLenum,
 ) -> Option<(usize, usize)> {
     let px = pixels::pixel_bytes(format, ty)?;
-    let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
-    let align = store.alignment.max(1) as usize;
-    let row_bytes = row_len.checked_mul(px)?.div_ceil(align).checked_mul(align)?;
+    let row_bytes = pixels::row_stride(store, w, 8 * px)?;
     let rows = if images.unpack_image_height > 0 { images.unpack_image_height as usize } else { h };
     let stride = row_bytes.checked_mul(rows)?;
     let skip = usize::try_from(images.unpack_skip_images.max(0)).ok()?;

@@ -361,8 +361,7 @@ fn pack<B: Backend>(
 
 fn pack_float(store: &PixelStore, w: usize, h: usize, format: GLenum, px: &[[f32; 4]]) -> Option<Vec<u8>> {
     let n = pixels::format_components(format)?;
-    let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
-    let row_bytes = (row_len * n * 4).div_ceil(store.alignment.max(1) as usize) * store.alignment.max(1) as usize;
+    let row_bytes = pixels::row_stride(store, w, 8 * n * 4)?;
     let mut out = crate::alloc::try_zeroed(pixels::image_size(store, w, h, format, gl::FLOAT)?)?;
     for y in 0..h {
         for x in 0..w {

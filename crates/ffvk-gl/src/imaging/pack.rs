@@ -77,13 +77,11 @@ pub(crate) fn pack_image(
     let (Some(px), Some(total)) = (pixels::pixel_bytes(format, ty), pixels::image_size(store, w, h, format, ty)) else {
         return Vec::new();
     };
+    let Some(row_bytes) = pixels::row_stride(store, w, 8 * px) else { return Vec::new() };
     let layout = crate::packed::layout(ty);
     let tsize = if layout.is_some() { px } else { pixels::type_size(ty).unwrap_or(1) };
     // Bounded by the program's sizes: fallible, as every client-sized allocation.
     let Some(mut out) = crate::alloc::try_zeroed(total) else { return Vec::new() };
-    let row_len = if store.row_length > 0 { store.row_length as usize } else { w };
-    let align = store.alignment.max(1) as usize;
-    let row_bytes = (row_len * px).div_ceil(align) * align;
     for y in 0..h {
         let row = (store.skip_rows.max(0) as usize + y) * row_bytes + store.skip_pixels.max(0) as usize * px;
         for x in 0..w {
