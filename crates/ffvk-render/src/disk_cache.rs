@@ -6,8 +6,9 @@
 //! device id), so another driver or ffvk build never reads these files:
 //!
 //! - `spv/<hash>.spv`: the SPIR-V of one (stage, shader key), keyed by the text of its
-//!   defines plus a hash of the GLSL sources and the generator (build.rs), so a warm start
-//!   skips shaderc entirely (on lavapipe that is most of the time to first frame);
+//!   defines plus a hash of the GLSL sources and the generator as embedded in this binary
+//!   (`ffvk_shadergen::sources_hash`), so a warm start skips shaderc entirely (on lavapipe
+//!   that is most of the time to first frame);
 //! - `pipelines.bin`: the VkPipelineCache data, loaded at start and saved at drop.
 //!
 //! Every file carries a magic, its full key and an FNV-1a checksum of its payload: a
@@ -211,9 +212,14 @@ fn sources_built_in() -> bool {
     std::env::var_os("FFVK_GLSL_DIR").is_none()
 }
 
-/// The cache key of one stage's SPIR-V: the stage, the sources' hash and the defines.
+/// The cache key of one stage's SPIR-V: the stage, the hash of the GLSL sources and
+/// generator compiled into this binary ([`ffvk_shadergen::sources_hash`]) and the defines.
 pub(crate) fn spirv_key(stage: ffvk_shadergen::Stage, defines: &[(String, String)]) -> String {
-    let mut key = format!("{stage:?}\nsources {}\n", env!("FFVK_SHADER_SOURCES_HASH"));
+    key_text(ffvk_shadergen::sources_hash(), stage, defines)
+}
+
+fn key_text(sources_hash: u64, stage: ffvk_shadergen::Stage, defines: &[(String, String)]) -> String {
+    let mut key = format!("{stage:?}\nsources {sources_hash:016x}\n");
     for (k, v) in defines {
         key.push_str(k);
         key.push('=');
@@ -253,6 +259,21 @@ mod tests {
         c.put_spirv("a", &[1, 2]);
         assert_eq!(c.spirv("a"), Some(vec![1, 2]));
         let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn the_key_carries_the_embedded_sources_hash() {
+        use ffvk_shadergen::Stage;
+        let defines = vec![("FOG".to_string(), "1".to_string())];
+        let key = spirv_key(Stage::Fragment, &defines);
+        assert!(key.contains(&format!("sources {:016x}\n", ffvk_shadergen::sources_hash())), "{key}");
+        // Other sources (an edited GLSL file changes the hash), another stage or other
+        // defines: another key, so another file name and never the old SPIR-V.
+        let other = key_text(ffvk_shadergen::sources_hash() ^ 1, Stage::Fragment, &defines);
+        assert_ne!(other, key);
+        assert_ne!(fnv1a(other.as_bytes()), fnv1a(key.as_bytes()));
+        assert_ne!(spirv_key(Stage::Vertex, &defines), key);
+        assert_ne!(spirv_key(Stage::Fragment, &[]), key);
     }
 
     #[test]

@@ -26,6 +26,47 @@ const SOURCES: &[(&str, &str)] = &[
     ("accum.frag", include_str!("../glsl/accum.frag")),
 ];
 
+/// FNV-1a hashes of the generator's own code, which decides the SPIR-V as much as the GLSL
+/// does (defines, `#include` resolution, compile options). Computed by rustc from the text
+/// it compiles (one constant per file: const evaluation has a step budget); the text itself
+/// is not kept in the binary.
+const GENERATOR: [u64; 4] = [GEN_LIB, GEN_COMPILE, GEN_KEY, GEN_UBER];
+const GEN_LIB: u64 = fnv1a(FNV_OFFSET, include_bytes!("lib.rs"));
+const GEN_COMPILE: u64 = fnv1a(FNV_OFFSET, include_bytes!("compile.rs"));
+const GEN_KEY: u64 = fnv1a(FNV_OFFSET, include_bytes!("key.rs"));
+const GEN_UBER: u64 = fnv1a(FNV_OFFSET, include_bytes!("uber.rs"));
+
+const FNV_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
+
+/// FNV-1a (64 bits) of `bytes`, continuing from `h`.
+const fn fnv1a(mut h: u64, bytes: &[u8]) -> u64 {
+    let mut i = 0;
+    while i < bytes.len() {
+        h = (h ^ bytes[i] as u64).wrapping_mul(0x0100_0000_01b3);
+        i += 1;
+    }
+    h
+}
+
+/// The hash of a generator and a source table: (name, NUL, text, NUL) of every source.
+fn hash_sources(generator: &[u64], sources: &[(&str, &str)]) -> u64 {
+    let h = generator.iter().fold(FNV_OFFSET, |h, g| fnv1a(h, &g.to_le_bytes()));
+    sources
+        .iter()
+        .fold(h, |h, (name, text)| fnv1a(fnv1a(fnv1a(fnv1a(h, name.as_bytes()), &[0]), text.as_bytes()), &[0]))
+}
+
+/// A hash of everything that decides the SPIR-V for a list of defines: the embedded GLSL
+/// sources and the generator's code, as compiled into this binary (stable across builds
+/// and platforms). On-disk SPIR-V caches key by it. It is computed from the embedded text
+/// itself, not from a build script's view of the source tree: when the two disagreed (a
+/// stale build of this crate beside a fresh hash), old SPIR-V could be saved under the new
+/// sources' key, and a later correct build would still read it (issue #20).
+pub fn sources_hash() -> u64 {
+    static HASH: std::sync::OnceLock<u64> = std::sync::OnceLock::new();
+    *HASH.get_or_init(|| hash_sources(&GENERATOR, SOURCES))
+}
+
 /// The `#version` of every template: 410 (with GL_ARB_shading_language_420pack for
 /// `binding`), not 450. glslang builds its built-in symbol tables once per process and
 /// version, and their size grows with the version: from 450 on it builds them for the
@@ -184,4 +225,38 @@ fn parse_location(msg: &str) -> Option<(String, u32)> {
         let line = parts.next()?.trim().parse().ok()?;
         parts.next()?.contains("error").then_some((file, line))
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_sources_hash_follows_every_byte_of_the_table() {
+        assert_eq!(sources_hash(), hash_sources(&GENERATOR, SOURCES));
+        let base = hash_sources(&GENERATOR, SOURCES);
+        // One byte of one source (the edit issue #20's stub made), a renamed source, a
+        // source moved between name and text, a dropped source, another generator.
+        let mut edited: Vec<(&str, String)> = SOURCES.iter().map(|(n, t)| (*n, t.to_string())).collect();
+        let pc = edited.iter_mut().find(|(n, _)| *n == "polycube.glsl").unwrap();
+        pc.1 = pc.1.replacen("vec4(0.0)", "vec4(1.0)", 1);
+        let table = |v: &[(&str, String)]| {
+            hash_sources(&GENERATOR, &v.iter().map(|(n, t)| (*n, t.as_str())).collect::<Vec<_>>())
+        };
+        assert_ne!(table(&edited), base);
+        let mut renamed = SOURCES.to_vec();
+        renamed[0].0 = "ff2.vert";
+        assert_ne!(hash_sources(&GENERATOR, &renamed), base);
+        assert_ne!(hash_sources(&GENERATOR, &[("ab", "c")]), hash_sources(&GENERATOR, &[("a", "bc")]));
+        assert_ne!(hash_sources(&GENERATOR, &SOURCES[1..]), base);
+        let mut generator = GENERATOR;
+        generator[2] ^= 1;
+        assert_ne!(hash_sources(&generator, SOURCES), base);
+    }
+
+    #[test]
+    fn the_generator_hashes_are_of_its_files() {
+        assert_eq!(GEN_COMPILE, fnv1a(FNV_OFFSET, include_str!("compile.rs").as_bytes()));
+        assert_ne!(GEN_COMPILE, GEN_KEY);
+    }
 }

@@ -7,7 +7,7 @@ mod compile;
 mod key;
 mod uber;
 
-pub use compile::{source, ShaderCompiler, ShaderError, Stage, GLSL_VERSION};
+pub use compile::{source, sources_hash, ShaderCompiler, ShaderError, Stage, GLSL_VERSION};
 pub use key::{
     codes, fragment_defines, vertex_defines, CombineKey, EnvAlpha, EnvColor, FragmentKey, FragmentUnitKey, LightKey,
     ShaderKey, VertexKey, VertexUnitKey, MAX_LIGHTS, MAX_UNITS,
