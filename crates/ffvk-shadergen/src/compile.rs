@@ -258,5 +258,13 @@ mod tests {
     fn the_generator_hashes_are_of_its_files() {
         assert_eq!(GEN_COMPILE, fnv1a(FNV_OFFSET, include_str!("compile.rs").as_bytes()));
         assert_ne!(GEN_COMPILE, GEN_KEY);
+        // A new module of the generator must enter GENERATOR too.
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+        let mut files: Vec<String> = std::fs::read_dir(dir)
+            .expect("src")
+            .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+            .collect();
+        files.sort();
+        assert_eq!(files, ["compile.rs", "key.rs", "lib.rs", "uber.rs"], "every file of src/ is hashed");
     }
 }
