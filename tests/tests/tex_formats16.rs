@@ -54,7 +54,8 @@ const WIDE: [GLenum; 17] = [
 ];
 
 /// TEXTURE_RED/GREEN/BLUE/ALPHA/LUMINANCE/INTENSITY/DEPTH_SIZE.
-const SIZES: [GLenum; 7] = [0x805C, 0x805D, 0x805E, 0x805F, 0x8060, 0x8061, 0x884A];
+/// RED…INTENSITY_SIZE, DEPTH_SIZE and STENCIL_SIZE (EXT_packed_depth_stencil).
+const SIZES: [GLenum; 8] = [0x805C, 0x805D, 0x805E, 0x805F, 0x8060, 0x8061, 0x884A, 0x88F1];
 
 /// A 4×4 client image of `ty` (four components a pixel), values spread over the range
 /// with low bits set (so 8-bit storage would lose them).
@@ -137,6 +138,9 @@ fn component_sizes_are_llvmpipes() {
             g.tex_image_2d(gl::TEXTURE_2D, 0, f as i32, 4, 4, 0, fmt, gl::UNSIGNED_BYTE, None);
             out.push(SIZES.iter().map(|&p| g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, p) as u8).collect());
         }
+        // DEPTH24_STENCIL8 (EXT_packed_depth_stencil): DEPTH_STENCIL data, UNSIGNED_INT_24_8.
+        g.tex_image_2d(gl::TEXTURE_2D, 0, 0x88F0, 4, 4, 0, 0x84F9, 0x84FA, None);
+        out.push(SIZES.iter().map(|&p| g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, p) as u8).collect());
         for f in [RGBA16, LUMINANCE12_ALPHA4, RGB10_A2] {
             g.tex_image_2d(gl::PROXY_TEXTURE_2D, 0, f as i32, 8, 8, 0, gl::RGBA, gl::UNSIGNED_BYTE, None);
             out.push(SIZES.iter().map(|&p| g.get_tex_level_parameter_i(gl::PROXY_TEXTURE_2D, 0, p) as u8).collect());

@@ -20,6 +20,9 @@ pub(crate) const DEPTH_STENCIL: GLenum = 0x84F9;
 /// GL_UNSIGNED_INT_24_8 (EXT_packed_depth_stencil).
 pub(crate) const UNSIGNED_INT_24_8: GLenum = 0x84FA;
 
+/// GL_TEXTURE_STENCIL_SIZE (EXT_packed_depth_stencil), a glGetTexLevelParameter pname.
+pub(crate) const TEXTURE_STENCIL_SIZE: GLenum = 0x88F1;
+
 /// GL_DEPTH_COMPONENT32F (ARB_depth_buffer_float).
 pub(crate) const DEPTH_COMPONENT32F: GLenum = 0x8CAC;
 /// GL_DEPTH32F_STENCIL8 (ARB_depth_buffer_float).

@@ -134,6 +134,8 @@ pub(crate) fn get_tex_level_parameter<B: Backend>(
         gl::TEXTURE_LUMINANCE_SIZE => bits(has(&[Luminance, LuminanceAlpha])),
         gl::TEXTURE_INTENSITY_SIZE => bits(has(&[Intensity])),
         gl::TEXTURE_DEPTH_SIZE => crate::depthtex::depth_bits(internal),
+        // The stencil half of a DEPTH_STENCIL image: 8 bits as on llvmpipe (the storage's).
+        crate::depthtex::TEXTURE_STENCIL_SIZE => bits(crate::depthtex::has_stencil(internal)),
         gl::TEXTURE_COMPRESSED => i32::from(image.is_some_and(|l| crate::compressed::is_compressed(l.internal))),
         // Mesa: INVALID_OPERATION for an image that is not compressed (or undefined).
         gl::TEXTURE_COMPRESSED_IMAGE_SIZE => match image.as_ref().and_then(crate::compressed::image_size) {
