@@ -26,7 +26,16 @@ fn profile_dir() -> PathBuf {
 }
 
 /// The directory to put on LD_LIBRARY_PATH: libGL.so.1 and libEGL.so.1 → the cdylib.
+/// Made once per test process, and each link replaced by a rename: the tests run in
+/// parallel, and a link removed and made again while another test's program starts lets
+/// its loader fall back to the system's libEGL/libGL for a moment (a flaky failure: the
+/// system's eglMakeCurrent, then ffvk's glGetString without a current context).
 pub fn lib_dir() -> PathBuf {
+    static DIR: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    DIR.get_or_init(make_lib_dir).clone()
+}
+
+fn make_lib_dir() -> PathBuf {
     let profile = profile_dir();
     // `cargo test` builds the cdylib beside the rlib in deps/ (and copies it up to the
     // profile folder only for `cargo build`): take the newer of the two.
@@ -42,8 +51,14 @@ pub fn lib_dir() -> PathBuf {
     std::fs::create_dir_all(&dir).expect("lib dir");
     for name in ["libGL.so.1", "libEGL.so.1"] {
         let link = dir.join(name);
-        let _ = std::fs::remove_file(&link);
-        std::os::unix::fs::symlink(&so, &link).expect("symlink");
+        if std::fs::read_link(&link).is_ok_and(|t| t == so) {
+            continue;
+        }
+        // Another test process may be loading the old link: replace it atomically.
+        let tmp = dir.join(format!("{name}.{}", std::process::id()));
+        let _ = std::fs::remove_file(&tmp);
+        std::os::unix::fs::symlink(&so, &tmp).expect("symlink");
+        std::fs::rename(&tmp, &link).expect("rename the symlink into place");
     }
     dir
 }
