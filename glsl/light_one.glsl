@@ -2,6 +2,17 @@
 // LIGHT_MASK, POSITIONAL_MASK, SPOT_MASK and SPECULAR come from the shader key: literals in the
 // specialised variant (the driver keeps only the enabled lights' code), uniform reads in the
 // general one.
+// The specialised variant drops a disabled light's block in the preprocessor: its `if` of a
+// literal false would be removed by the driver anyway, but glslang compiled it first and
+// lavapipe translated it to NIR and optimised it away at every pipeline creation (with one
+// light, 7 dead blocks: half the vertex SPIR-V, a fifth of a warm first frame's instructions;
+// docs/PERFORMANCE.md). The general variant keeps all eight.
+#ifndef UBER
+#if ((LIGHT_MASK >> LI) & 1) == 0
+#define FF_LIGHT_OFF
+#endif
+#endif
+#ifndef FF_LIGHT_OFF
     if (((LIGHT_MASK >> LI) & 1) != 0) {
         vec4 lp = u.light_position[LI];
         vec3 vp;
@@ -39,3 +50,5 @@
         c += att * spot * (term + spec_term);
 #endif
     }
+#endif
+#undef FF_LIGHT_OFF

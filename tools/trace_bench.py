@@ -11,17 +11,23 @@ replayers alternating inside each repetition:
 
 and reports, as medians over the repetitions:
   steady ms/frame  (wall(long) - wall(short)) / (frames(long) - frames(short)), whole processes
-  first frame s    whole-process wall time of the one-frame trace; for ffvk twice: with an
-                   empty shader/pipeline disk cache (cold) and right after (warm); each ffvk
-                   replayer has its own cache directory (FFVK_CACHE_DIR) under a temp dir
+  first frame s    whole-process wall time of the one-frame trace, twice per replayer: with
+                   empty caches (cold) and right after (warm). Every replayer has its own
+                   Mesa shader cache (MESA_SHADER_CACHE_DIR: llvmpipe keeps its JIT code
+                   there, for lavapipe under ffvk and zink too, and zink and llvmpipe their
+                   GLSL; a shared one would be warm for everybody), ffvk replayers also their
+                   own FFVK_CACHE_DIR; both are emptied before the cold run. With
+                   --system-mesa-cache the Mesa cache is the user's (warm from earlier runs),
+                   as this script measured before.
   peak RSS MB      /usr/bin/time's maximum resident set size of the long replay
 and the ratios ffvk/zink and ffvk/llvmpipe as medians of the per-repetition ratios.
 
 Usage: tools/trace_bench.py CORPUS [--reps 3] [--only a,b] [--ffvk PATH] [--extra NAME=PATH]
-                                   [--markdown FILE] [--first-only]
+                                   [--markdown FILE] [--first-only] [--system-mesa-cache]
 --extra adds another ffvk-replay binary as a further replayer (before/after comparisons).
---first-only replays only the one-frame traces (cold and warm for each ffvk replayer) and
-reports time to first frame as wall and CPU (user + sys) seconds, medians and ratios to zink.
+--first-only replays only the one-frame traces (cold and warm for each replayer) and
+reports time to first frame as wall and CPU (user + sys) seconds, medians and ratios to zink
+(cold to zink's cold, warm to zink's warm).
 Needs Xvfb (GLX traces and eglretrace's X11 platform), apitrace's retracers, /usr/bin/time.
 """
 
@@ -59,12 +65,18 @@ def replayers(args, display):
     base = dict(os.environ)
     base.setdefault("XDG_RUNTIME_DIR", tempfile.mkdtemp(prefix="xdg-"))
 
+    def mesa_cache(env):
+        if not args.system_mesa_cache:
+            env["MESA_SHADER_CACHE_DIR"] = tempfile.mkdtemp(prefix="mesa-cache-")
+            env.pop("MESA_SHADER_CACHE_DISABLE", None)
+        return env
+
     def ffvk(path):
-        env = dict(base, FFVK_CACHE_DIR=tempfile.mkdtemp(prefix="ffvk-cache-"))
+        env = mesa_cache(dict(base, FFVK_CACHE_DIR=tempfile.mkdtemp(prefix="ffvk-cache-")))
         return lambda trace, api: ([path, "-b", "--no-validation", trace], env)
 
     def mesa(driver):
-        env = dict(base, DISPLAY=display, LIBGL_ALWAYS_SOFTWARE="1", GALLIUM_DRIVER=driver)
+        env = mesa_cache(dict(base, DISPLAY=display, LIBGL_ALWAYS_SOFTWARE="1", GALLIUM_DRIVER=driver))
         return lambda trace, api: (["eglretrace" if api == "egl" else "glretrace", "-b", trace], env)
 
     out = {"ffvk": ffvk(args.ffvk)}
@@ -86,6 +98,8 @@ def main():
     ap.add_argument("--extra", action="append", default=[])
     ap.add_argument("--markdown")
     ap.add_argument("--first-only", action="store_true")
+    ap.add_argument("--system-mesa-cache", action="store_true",
+                    help="leave Mesa's shader cache as the user has it (not emptied, shared)")
     args = ap.parse_args()
 
     with open(os.path.join(args.corpus, "corpus.tsv")) as f:
@@ -106,10 +120,11 @@ def main():
             for rep in range(args.reps):
                 for rname, make in reps.items():
                     argv, env = make(traces["1"], api)
-                    cache = env.get("FFVK_CACHE_DIR")
                     try:
-                        if cache:
-                            shutil.rmtree(cache, ignore_errors=True)
+                        for var in ("FFVK_CACHE_DIR", "MESA_SHADER_CACHE_DIR"):
+                            if env.get(var):
+                                shutil.rmtree(env[var], ignore_errors=True)
+                                os.makedirs(env[var])
                         cold_run = run_timed(argv, env)
                         cold = cold_run[0]
                         m = {k: run_timed(*make(t, api)) for k, t in traces.items()}
@@ -117,7 +132,7 @@ def main():
                         print(f"{name} {rname}: {e}", file=sys.stderr)
                         continue
                     if args.first_only:
-                        # (wall warm, CPU warm, wall cold, CPU cold); Mesa's "cold" is a first run.
+                        # (wall warm, CPU warm, wall cold, CPU cold).
                         sample = (m["1"][0], m["1"][3], cold, cold_run[3])
                         results.setdefault((name, rname), []).append(sample)
                         print(f"{name} rep {rep} {rname}: first frame {m['1'][0]:.3f} s, CPU {m['1'][3]:.3f} s "
@@ -125,8 +140,7 @@ def main():
                         continue
                     frames = m["long"][2] - m["short"][2]
                     steady = (m["long"][0] - m["short"][0]) / max(frames, 1) * 1000.0
-                    # first: warm for ffvk (the cold run just filled the cache); Mesa has no
-                    # cold/warm distinction here (its own disk cache stays as the system has it).
+                    # first: warm (the cold run just filled the caches).
                     steady_cpu = (m["long"][3] - m["short"][3]) / max(frames, 1) * 1000.0
                     sample = (steady, m["1"][0], m["long"][1], m["long"][0], cold, steady_cpu)
                     results.setdefault((name, rname), []).append(sample)
@@ -153,7 +167,7 @@ def table(rows, names, results):
         return med([x[i] / y[i] for x, y in zip(pa, pb) if y[i] > 0])
 
     head = ["trace"] + [f"{n} ms/frame" for n in names] + ["ffvk/zink", "ffvk/llvmpipe"]
-    head += [f"{n} first s" for n in names] + ["ffvk first cold s", "first ffvk/zink warm", "cold"]
+    head += [f"{n} first s" for n in names] + ["ffvk first cold s", "first ffvk/zink warm", "cold/zink cold"]
     head += [f"{n} RSS MB" for n in names]
     head += [f"{n} CPU ms/frame" for n in names]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
@@ -163,7 +177,7 @@ def table(rows, names, results):
         cells += [f"{ratio(name, 'ffvk', 'zink', 0):.2f}×", f"{ratio(name, 'ffvk', 'llvmpipe', 0):.2f}×"]
         cells += [f"{med([s[1] for s in results.get((name, n), [])]):.2f}" for n in names]
         cells += [f"{med([s[4] for s in results.get((name, 'ffvk'), [])]):.2f}"]
-        cold = med([x[4] / y[1] for x, y in zip(results.get((name, "ffvk"), []), results.get((name, "zink"), []))])
+        cold = med([x[4] / y[4] for x, y in zip(results.get((name, "ffvk"), []), results.get((name, "zink"), []))])
         cells += [f"{ratio(name, 'ffvk', 'zink', 1):.2f}×", f"{cold:.2f}×"]
         cells += [f"{med([s[2] for s in results.get((name, n), [])]):.0f}" for n in names]
         cells += [f"{med([s[5] for s in results.get((name, n), [])]):.2f}" for n in names]
@@ -172,31 +186,29 @@ def table(rows, names, results):
 
 
 def first_table(rows, names, results):
-    """--first-only: per trace, each replayer's median wall and CPU s (cold and warm for
-    ffvk replayers; zink and llvmpipe once, their second run), and each ffvk replayer's
-    per-repetition ratios to zink's run of the same repetition, medians."""
+    """--first-only: per trace, each replayer's median wall and CPU s, cold and warm, and
+    each ffvk replayer's per-repetition ratios to zink's run of the same repetition (cold to
+    cold, warm to warm), medians."""
     def med(xs):
         return statistics.median(xs) if xs else float("nan")
 
     ffvks = [n for n in names if n not in ("zink", "llvmpipe")]
     head = ["trace"]
-    for n in ffvks:
+    for n in names:
         head += [f"{n} cold s (CPU)", f"{n} warm s (CPU)"]
-    head += ["zink s (CPU)", "llvmpipe s (CPU)"]
     for n in ffvks:
-        head += [f"{n} cold/zink (CPU)", f"{n} warm/zink (CPU)"]
+        head += [f"{n} cold/zink cold (CPU)", f"{n} warm/zink warm (CPU)"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for name, *_ in rows:
         res = {n: results.get((name, n), []) for n in names}
         cell = lambda xs, i, j: f"{med([s[i] for s in xs]):.2f} ({med([s[j] for s in xs]):.2f})"
         cells = [name]
-        for n in ffvks:
+        for n in names:
             cells += [cell(res[n], 2, 3), cell(res[n], 0, 1)]
-        cells += [cell(res["zink"], 0, 1), cell(res["llvmpipe"], 0, 1)]
         for n in ffvks:
             pairs = list(zip(res[n], res["zink"]))
-            r = lambda i, j: med([x[i] / y[j] for x, y in pairs if y[j] > 0])
-            cells += [f"{r(2, 0):.2f}× ({r(3, 1):.2f}×)", f"{r(0, 0):.2f}× ({r(1, 1):.2f}×)"]
+            r = lambda i: med([x[i] / y[i] for x, y in pairs if y[i] > 0])
+            cells += [f"{r(2):.2f}× ({r(3):.2f}×)", f"{r(0):.2f}× ({r(1):.2f}×)"]
         lines.append("| " + " | ".join(cells) + " |")
     return lines
 

@@ -365,3 +365,90 @@ fn templates_give_the_spirv_of_450() {
     }
     assert!(cases.len() > 20, "{} cases", cases.len());
 }
+
+/// Compiles `file` at the templates' version with spirv-opt's performance recipe.
+fn compile_optimised(file: &str, stage: Stage, defines: &[(String, String)]) -> Vec<u32> {
+    let mut o = ffvk_shaderc::Options::new().expect("shaderc");
+    o.set_target_vulkan(ffvk_shaderc::VulkanVersion::V1_3);
+    o.set_optimization(ffvk_shaderc::Optimization::Performance);
+    o.set_include_resolver(|name| source(name).map(|t| (name.to_string(), t)).ok_or_else(|| name.to_string()));
+    for (k, v) in defines {
+        o.add_macro(k, Some(v));
+    }
+    let kind = match stage {
+        Stage::Vertex => ffvk_shaderc::ShaderKind::Vertex,
+        Stage::Fragment => ffvk_shaderc::ShaderKind::Fragment,
+    };
+    let c = ffvk_shaderc::Compiler::new().expect("shaderc");
+    c.compile(&source(file).expect("template"), kind, file, "main", &o).unwrap_or_else(|e| panic!("{file}: {e}")).words
+}
+
+/// Whether two modules are the same but for the numbering of their ids: the same header but
+/// the id bound, the same instructions (opcode and length words equal), and every operand
+/// that differs is one id of `a` consistently renumbered to one id of `b` (a bijection).
+/// (The dead code the optimiser removes from `b` used ids, so `b`'s later ids are higher.)
+fn same_up_to_ids(a: &[u32], b: &[u32]) -> bool {
+    use std::collections::HashMap;
+    if a.len() != b.len() || a.len() < 5 || a[..3] != b[..3] || a[4] != b[4] {
+        return false;
+    }
+    let (mut ab, mut ba) = (HashMap::new(), HashMap::new());
+    let mut i = 5;
+    while i < a.len() {
+        let n = (a[i] >> 16) as usize;
+        if a[i] != b[i] || n == 0 || i + n > a.len() {
+            return false;
+        }
+        for j in i + 1..i + n {
+            if a[j] != b[j] && (*ab.entry(a[j]).or_insert(b[j]) != b[j] || *ba.entry(b[j]).or_insert(a[j]) != a[j]) {
+                return false;
+            }
+        }
+        i += n;
+    }
+    true
+}
+
+/// The specialised vertex shader leaves a disabled light's block out in the preprocessor
+/// (light_one.glsl; a cold and warm first frame's cost, docs/PERFORMANCE.md). That can change
+/// no pixel: with the optimiser removing the literal-false branches, the SPIR-V equals the
+/// SPIR-V of the same key with every block kept (`UBER` defined turns the pruning off; the
+/// vertex template reads it nowhere else), word for word but for the numbering of ids, over
+/// light masks, positional and
+/// spot lights, two-sided, local-viewer and colour-material keys. And the pruning is real:
+/// unoptimised, one light of eight gives at most half the words.
+#[test]
+fn disabled_lights_are_left_out_of_the_specialised_vertex_shader() {
+    let c = ShaderCompiler::new().expect("shaderc");
+    let mut keys = Vec::new();
+    for (lights, positional, spot) in [(0b1, 0, 0), (0b101, 0b100, 0), (0b1000_0010, 0b10, 0b10), (0xff, 0x0f, 0x81)] {
+        for two_side in [false, true] {
+            let mut k = VertexKey::default();
+            k.light =
+                LightKey { enabled: true, lights, positional, spot, two_side, specular: true, ..LightKey::default() };
+            k.light.local_viewer = two_side;
+            k.light.separate_specular = two_side;
+            if two_side {
+                k.light.color_material = Some((Face::Front, ColorMaterialMode::Diffuse));
+            }
+            keys.push(k);
+        }
+    }
+    for k in &keys {
+        let d = vertex_defines(k);
+        let mut all = d.clone();
+        all.push(("UBER".into(), "1".into()));
+        let (pruned, kept) =
+            (compile_optimised("ff.vert", Stage::Vertex, &d), compile_optimised("ff.vert", Stage::Vertex, &all));
+        assert!(
+            same_up_to_ids(&pruned, &kept),
+            "lights {:#b}: the pruned shader is the unpruned one once optimised",
+            k.light.lights
+        );
+    }
+    let one = c.compile("ff.vert", Stage::Vertex, &vertex_defines(&keys[0])).expect("compiles");
+    let mut all = vertex_defines(&keys[0]);
+    all.push(("UBER".into(), "1".into()));
+    let kept = c.compile("ff.vert", Stage::Vertex, &all).expect("compiles");
+    assert!(one.len() * 2 <= kept.len(), "one light: {} words, all blocks kept: {}", one.len(), kept.len());
+}
