@@ -24,6 +24,7 @@ and the ratios ffvk/zink and ffvk/llvmpipe as medians of the per-repetition rati
 
 Usage: tools/trace_bench.py CORPUS [--reps 3] [--only a,b] [--ffvk PATH] [--extra NAME=PATH]
                                    [--markdown FILE] [--first-only] [--system-mesa-cache]
+                                   [--instructions]
 --extra adds another ffvk-replay binary as a further replayer (before/after comparisons).
 --first-only replays only the one-frame traces (cold and warm for each replayer) and
 reports time to first frame as wall and CPU (user + sys) seconds, medians and ratios to zink
@@ -44,16 +45,27 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
+# --instructions: the CPU column counts user-space instructions of all threads (perf stat), in
+# units of 1e9, instead of seconds: a machine shared with other builds does not change them.
+INSTRUCTIONS = False
+
+
 def run_timed(cmd, env):
     """Runs cmd; returns (wall seconds, peak RSS in MB, frames rendered, CPU seconds of all
-    threads: user + sys, less sensitive to a loaded machine than the wall clock)."""
-    with tempfile.NamedTemporaryFile("r", suffix=".time") as tf:
+    threads: user + sys, less sensitive to a loaded machine than the wall clock; or with
+    --instructions, user-space instructions in billions)."""
+    with tempfile.NamedTemporaryFile("r", suffix=".time") as tf, \
+            tempfile.NamedTemporaryFile("r", suffix=".perf") as pf:
+        perf = ["perf", "stat", "-x,", "-e", "instructions:u", "-o", pf.name] if INSTRUCTIONS else []
         t0 = time.perf_counter()
-        p = subprocess.run(["/usr/bin/time", "-f", "%M %U %S", "-o", tf.name] + cmd, env=env,
+        p = subprocess.run(["/usr/bin/time", "-f", "%M %U %S", "-o", tf.name] + perf + cmd, env=env,
                            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
         wall = time.perf_counter() - t0
         fields = ((tf.read().strip().splitlines() or ["0 0 0"])[-1] or "0 0 0").split()
         rss_kb, cpu = int(fields[0]), float(fields[1]) + float(fields[2])
+        if INSTRUCTIONS:
+            counts = [l.split(",")[0] for l in pf.read().splitlines() if "instructions" in l]
+            cpu = int(counts[0]) / 1e9 if counts and counts[0].isdigit() else float("nan")
     m = re.search(r"Rendered (\d+) frames", p.stdout)
     if p.returncode != 0 or not m:
         raise RuntimeError(f"{' '.join(cmd)}: exit {p.returncode}, output {p.stdout[-300:]!r}")
@@ -98,9 +110,13 @@ def main():
     ap.add_argument("--extra", action="append", default=[])
     ap.add_argument("--markdown")
     ap.add_argument("--first-only", action="store_true")
+    ap.add_argument("--instructions", action="store_true",
+                    help="CPU columns in billions of user-space instructions (perf stat)")
     ap.add_argument("--system-mesa-cache", action="store_true",
                     help="leave Mesa's shader cache as the user has it (not emptied, shared)")
     args = ap.parse_args()
+    global INSTRUCTIONS
+    INSTRUCTIONS = args.instructions
 
     with open(os.path.join(args.corpus, "corpus.tsv")) as f:
         rows = [line.rstrip("\n").split("\t") for line in f][1:]

@@ -423,15 +423,18 @@ fn disabled_lights_are_left_out_of_the_specialised_vertex_shader() {
     let mut keys = Vec::new();
     for (lights, positional, spot) in [(0b1, 0, 0), (0b101, 0b100, 0), (0b1000_0010, 0b10, 0b10), (0xff, 0x0f, 0x81)] {
         for two_side in [false, true] {
-            let mut k = VertexKey::default();
-            k.light =
-                LightKey { enabled: true, lights, positional, spot, two_side, specular: true, ..LightKey::default() };
-            k.light.local_viewer = two_side;
-            k.light.separate_specular = two_side;
-            if two_side {
-                k.light.color_material = Some((Face::Front, ColorMaterialMode::Diffuse));
-            }
-            keys.push(k);
+            let light = LightKey {
+                enabled: true,
+                lights,
+                positional,
+                spot,
+                two_side,
+                specular: true,
+                local_viewer: two_side,
+                separate_specular: two_side,
+                color_material: two_side.then_some((Face::Front, ColorMaterialMode::Diffuse)),
+            };
+            keys.push(VertexKey { light, ..VertexKey::default() });
         }
     }
     for k in &keys {
