@@ -8,6 +8,8 @@
 //! shared by every chart and rotation of the attempt, which is what keeps a
 //! many-chart search from re-examining the crowded rows for every chart.
 
+use crate::rows::Footprint;
+
 /// A block `a` texels wide and `b` rows tall covered by the footprint in
 /// rows `r0 .. r0 + b`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -35,16 +37,16 @@ pub fn class(v: i64) -> i64 {
 /// (sorted, disjoint closed runs per row); None for an empty footprint.
 /// Block bottoms are tried at up to 8 rows spread over the footprint, so
 /// the cost stays ∝ rows × runs for tall charts.
-pub fn core(rows: &[Vec<(i64, i64)>]) -> Option<Core> {
-    let h = rows.len();
+pub fn core<R: Footprint + ?Sized>(rows: &R) -> Option<Core> {
+    let h = rows.rows();
     let stride = h.div_ceil(8).max(1);
     let mut best: Option<(i64, Core)> = None;
     let mut cur: Vec<(i64, i64)> = Vec::new();
     let mut next: Vec<(i64, i64)> = Vec::new();
     for r0 in (0..h).step_by(stride) {
         cur.clear();
-        cur.extend_from_slice(&rows[r0]);
-        for (r1, row) in rows.iter().enumerate().skip(r0) {
+        cur.extend_from_slice(rows.row(r0));
+        for (r1, row) in (r0..h).map(|r| (r, rows.row(r))) {
             if r1 > r0 {
                 intersect(&cur, row, &mut next);
                 std::mem::swap(&mut cur, &mut next);

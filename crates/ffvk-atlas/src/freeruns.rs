@@ -11,6 +11,7 @@ use std::collections::HashMap;
 
 use crate::core_rect::{core, Core};
 use crate::rowmax::RowMax;
+use crate::rows::Footprint;
 use crate::stacks::{tiles, Stacks, Tile};
 
 /// Usable runs per row (closed column ranges); rows past the end are
@@ -112,8 +113,14 @@ impl FreeRuns {
     /// Lowest, then leftmost, origin where footprint `rows` (w wide;
     /// `order`: row indices in test order with their widest run) fits, with
     /// its top edge below `bound`.
-    pub fn find(&mut self, rows: &[Vec<(i64, i64)>], order: &[(usize, i64)], w: i64, bound: i64) -> Option<(i64, i64)> {
-        let h = rows.len() as i64;
+    pub fn find<R: Footprint + ?Sized>(
+        &mut self,
+        rows: &R,
+        order: &[(usize, i64)],
+        w: i64,
+        bound: i64,
+    ) -> Option<(i64, i64)> {
+        let h = rows.rows() as i64;
         if w > self.n {
             return None;
         }
@@ -153,16 +160,16 @@ impl FreeRuns {
 
     /// First fit of footprint `rows` from origin row `y` on: Ok(origin), or
     /// Err(the first origin row left untested: none below it fits).
-    fn search(
+    fn search<R: Footprint + ?Sized>(
         &mut self,
-        rows: &[Vec<(i64, i64)>],
+        rows: &R,
         order: &[(usize, i64)],
         tiles: &[Tile],
         w: i64,
         bound: i64,
         mut y: i64,
     ) -> Result<(i64, i64), i64> {
-        let h = rows.len() as i64;
+        let h = rows.rows() as i64;
         // The atlas rows that rejected recent offsets: they usually reject
         // the next offsets too, through the shape rows now over them.
         let mut blockers: [Option<i64>; 2] = [None; 2];
@@ -178,10 +185,10 @@ impl FreeRuns {
             self.cand.clear();
             self.cand.push((0, self.n - w));
             let hot = blockers.map(|b| b.filter(|&b| b >= y && b < y + h).map(|b| (b - y) as usize));
-            let mut alive = hot.iter().flatten().all(|&r| self.narrow(y as usize + r, &rows[r]));
+            let mut alive = hot.iter().flatten().all(|&r| self.narrow(y as usize + r, rows.row(r)));
             if alive {
                 for &(r, _) in order {
-                    if !hot.contains(&Some(r)) && !self.narrow(y as usize + r, &rows[r]) {
+                    if !hot.contains(&Some(r)) && !self.narrow(y as usize + r, rows.row(r)) {
                         blockers = [Some(y + r as i64), blockers[0]];
                         alive = false;
                         break;
@@ -216,12 +223,20 @@ impl FreeRuns {
             let mut i = 0;
             while i < self.cand.len() && j < usable.len() {
                 let (a, b) = usable[j];
+                let (cl, ch) = self.cand[i];
+                // Usable runs that end before the candidate's reach add
+                // nothing: gallop past them instead of stepping (a crowded
+                // row has dozens of runs and, after the first rows, a few
+                // candidates are left).
+                if b - c1 < cl {
+                    j = gallop(usable, j + 1, |r| r.1 - c1 < cl);
+                    continue;
+                }
                 if b - a < len {
                     j += 1;
                     continue;
                 }
                 let (lo, hi) = (a - c0, b - c1);
-                let (cl, ch) = self.cand[i];
                 let (l, h) = (cl.max(lo), ch.min(hi));
                 if l <= h {
                     self.next.push((l, h));
@@ -242,12 +257,12 @@ impl FreeRuns {
 
     /// Marks footprint `rows` at (x, y) occupied: its runs widened by `pad`
     /// leave the usable runs of the rows within `pad`.
-    pub fn place(&mut self, rows: &[Vec<(i64, i64)>], x: i64, y: i64, pad: i64) {
-        let top = (y + rows.len() as i64 + pad) as usize;
+    pub fn place<R: Footprint + ?Sized>(&mut self, rows: &R, x: i64, y: i64, pad: i64) {
+        let top = (y + rows.rows() as i64 + pad) as usize;
         while self.rows.len() < top {
             self.rows.push(vec![(0, self.n - 1)]);
         }
-        for (fy, runs) in rows.iter().enumerate() {
+        for (fy, runs) in (0..rows.rows()).map(|r| (r, rows.row(r))) {
             for &(a, b) in runs {
                 let (ca, cb) = (x + a - pad, x + b + pad);
                 for ay in (y + fy as i64 - pad).max(0)..=y + fy as i64 + pad {
@@ -256,7 +271,11 @@ impl FreeRuns {
             }
         }
         if let Some(stacks) = &mut self.stacks {
-            stacks.update(&self.rows, (y - pad).max(0) as usize, top);
+            // The columns the padded footprint covers: the only ones changed.
+            let row = |r: usize| rows.row(r);
+            let xa = (0..rows.rows()).filter_map(|r| row(r).first()).map(|r| r.0).min().unwrap_or(0);
+            let xb = (0..rows.rows()).filter_map(|r| row(r).last()).map(|r| r.1).max().unwrap_or(-1);
+            stacks.update(&self.rows, (y - pad).max(0) as usize, top, x + xa - pad, x + xb + pad);
         }
         for ay in (y - pad).max(0) as usize..top {
             let longest = self.rows[ay].iter().map(|(a, b)| b - a + 1).max().unwrap_or(0);
@@ -265,6 +284,19 @@ impl FreeRuns {
             }
         }
     }
+}
+
+/// The first index ≥ `lo` of sorted `v` where `before` is false (`before`
+/// holds on a prefix), by exponential then binary search: O(log distance).
+fn gallop(v: &[(i64, i64)], mut lo: usize, before: impl Fn(&(i64, i64)) -> bool) -> usize {
+    let (mut hi, mut step) = (lo, 1);
+    while hi < v.len() && before(&v[hi]) {
+        lo = hi + 1;
+        hi += step;
+        step *= 2;
+    }
+    let hi = hi.min(v.len());
+    lo + v[lo..hi].partition_point(before)
 }
 
 /// Chart count from which the packer keeps stacked rows
@@ -325,6 +357,17 @@ pub(crate) fn cut_run(runs: &mut Vec<(i64, i64)>, ca: i64, cb: i64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn gallop_finds_the_first_index_past_the_prefix() {
+        let v: Vec<(i64, i64)> = (0..40).map(|i| (3 * i, 3 * i + 1)).collect();
+        for lo in 0..=v.len() {
+            for t in -2..125 {
+                let want = lo + v[lo..].iter().position(|r| r.1 >= t).unwrap_or(v.len() - lo);
+                assert_eq!(gallop(&v, lo, |r| r.1 < t), want, "lo {lo} t {t}");
+            }
+        }
+    }
 
     #[test]
     fn cut_splits_and_trims() {

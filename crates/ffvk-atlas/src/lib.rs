@@ -31,6 +31,7 @@ pub mod param;
 pub mod raster;
 pub mod report;
 pub mod rowmax;
+pub mod rows;
 pub mod shape;
 pub mod solver;
 pub mod stacks;

@@ -204,7 +204,8 @@ fn pack_in(
     let mut coarse_room = None;
     if n >= 256 {
         let nc = n / 2;
-        let mut coarse = Search::new(nc, guess / 2.0, |p: Probe| job.attempt(nc as usize, pad.div_ceil(2), p));
+        // Only the heights of the half-resolution layouts are read: no UVs.
+        let mut coarse = Search::new(nc, guess / 2.0, |p: Probe| job.attempt(nc as usize, pad.div_ceil(2), p, false));
         coarse.round(coarse.around(0.03));
         coarse.round(coarse.around(0.01));
         // The steered guess (kept inside the bracket once there is one) is
@@ -226,7 +227,7 @@ fn pack_in(
             return Ok(Packed { uv: Vec::new(), texel_density: s, aspect: k, attempts });
         }
     }
-    let mut fine = Search::new(n, guess, |p: Probe| job.attempt(n as usize, pad, p));
+    let mut fine = Search::new(n, guess, |p: Probe| job.attempt(n as usize, pad, p, true));
     // Many charts (> 64): the height grows nearly continuously with the
     // density, so the half-resolution result carries over and one full
     // round (the plain density and the same stretched into the rows the
@@ -494,8 +495,9 @@ impl Job<'_> {
     /// Packs every chart at density `s`, stretched by `k` vertically, into a
     /// strip `n` wide with gutter `pad`; returns the height used and the UVs.
     /// Each chart takes the first fit (lowest top edge, then leftmost) over
-    /// its four rotations (`flat`: only those lying flat).
-    fn attempt(&self, n: usize, pad: usize, probe: Probe) -> Attempt {
+    /// its four rotations (`flat`: only those lying flat).  Without `uvs`
+    /// the layout's UVs are left empty (searches that read only heights).
+    fn attempt(&self, n: usize, pad: usize, probe: Probe, uvs: bool) -> Attempt {
         let Probe { s, k, flat: landscape } = probe;
         let charts = self.charts;
         let mut free = if charts.len() >= MANY_CHARTS { FreeRuns::with_stacks(n) } else { FreeRuns::new(n) };
@@ -528,6 +530,9 @@ impl Job<'_> {
             let (top, x, y, sh) = best?;
             free.place(&sh.rows, x, y, pad as i64);
             used = used.max(top);
+            if !uvs {
+                continue;
+            }
             out[c] = sh.local.iter().map(|v| [(v[0] + x as f64) / n as f64, (v[1] + y as f64) / n as f64]).collect();
         }
         Some((used, out))

@@ -2,6 +2,7 @@
 //! the row runs of its conservative footprint.
 
 use crate::raster::conservative_rows;
+use crate::rows::Rows;
 
 /// One chart at one rotation and density.
 pub struct Shape {
@@ -10,7 +11,7 @@ pub struct Shape {
     /// Footprint height in texels.
     pub h: i32,
     /// Footprint runs per row (closed column ranges), merged.
-    pub rows: Vec<Vec<(i64, i64)>>,
+    pub rows: Rows,
     /// Vertex positions in texels, footprint frame.
     pub local: Vec<[f64; 2]>,
 }
@@ -27,7 +28,7 @@ impl Shape {
             conservative_rows(t.map(|v| local[v as usize]), w, h, |y, a, b| rows[y as usize].push((a, b)));
         }
         rows.iter_mut().for_each(merge);
-        Some(Shape { w: w as usize, h: h as i32, rows, local })
+        Some(Shape { w: w as usize, h: h as i32, rows: Rows::from(&rows[..]), local })
     }
 
     /// The same footprint as [`Shape::new`], rasterized from the chart's
@@ -58,8 +59,8 @@ impl Shape {
             // Crossings of the grid lines y = j, half open so that a vertex
             // on a line counts once for the two edges through it.
             let (lo, hi) = if a[1] <= b[1] { (a, b) } else { (b, a) };
-            let j0 = (lo[1].floor() as i64 + 1).max(0);
-            let j1 = (hi[1].floor() as i64).min(h);
+            let j0 = (ifloor(lo[1]) + 1).max(0);
+            let j1 = ifloor(hi[1]).min(h);
             for j in j0..=j1 {
                 let y = j as f64;
                 if lo[1] < y && y <= hi[1] {
@@ -67,13 +68,16 @@ impl Shape {
                 }
             }
         }
-        cross.sort_unstable_by(|p, q| p.0.cmp(&q.0).then(p.1.total_cmp(&q.1)));
+        // By grid line, then x: a counting sort by line and a sort of each
+        // line's few crossings (sorting the whole list was a tenth of a
+        // few-chart mesh's profile).
+        sort_by_line(&mut cross, h as usize + 1);
         let eps = 1e-7;
         for pair in cross.chunk_by(|p, q| p.0 == q.0) {
             for inside in pair.chunks_exact(2) {
                 let (j, x0, x1) = (inside[0].0, inside[0].1, inside[1].1);
-                let a = ((x0 - eps).floor() as i64).max(0);
-                let b = ((x1 + eps).floor() as i64).min(w - 1);
+                let a = ifloor(x0 - eps).max(0);
+                let b = ifloor(x1 + eps).min(w - 1);
                 // Line j is the top of row j − 1 and the bottom of row j.
                 for y in [j - 1, j] {
                     if (0..h).contains(&y) && a <= b {
@@ -91,8 +95,14 @@ impl Shape {
     /// no second rasterization.
     pub fn half_turned(&self) -> Shape {
         let w = self.w as i64;
-        let rows =
-            self.rows.iter().rev().map(|r| r.iter().rev().map(|&(a, b)| (w - 1 - b, w - 1 - a)).collect()).collect();
+        let mut runs = Vec::with_capacity(self.rows.iter().map(<[_]>::len).sum());
+        let mut start = Vec::with_capacity(self.rows.len() + 1);
+        start.push(0);
+        for r in self.rows.iter().rev() {
+            runs.extend(r.iter().rev().map(|&(a, b)| (w - 1 - b, w - 1 - a)));
+            start.push(runs.len() as u32);
+        }
+        let rows = Rows::from_parts(runs, start);
         let (wf, hf) = (self.w as f64, f64::from(self.h));
         let local = self.local.iter().map(|p| [wf - p[0], hf - p[1]]).collect();
         Shape { w: self.w, h: self.h, rows, local }
@@ -164,16 +174,16 @@ fn place(uv: &[[f64; 2]], angle: f64, s: f64, k: f64, max: usize) -> Option<(Vec
 fn segment_rows(a: [f64; 2], b: [f64; 2], w: i64, h: i64, mut emit: impl FnMut(i64, i64, i64)) {
     let eps = 1e-7;
     let (lo, hi) = if a[1] <= b[1] { (a, b) } else { (b, a) };
-    let y0 = ((lo[1] - eps).floor() as i64).max(0);
-    let y1 = ((hi[1] + eps).floor() as i64).min(h - 1);
+    let y0 = ifloor(lo[1] - eps).max(0);
+    let y1 = ifloor(hi[1] + eps).min(h - 1);
     let dy = hi[1] - lo[1];
     let at = |y: f64| if dy > 0.0 { lo[0] + (hi[0] - lo[0]) * ((y - lo[1]) / dy).clamp(0.0, 1.0) } else { lo[0] };
     for y in y0..=y1 {
         let (s0, s1) = (y as f64 - eps, y as f64 + 1.0 + eps);
         let (xa, xb) = if dy > 0.0 { (at(s0.max(lo[1])), at(s1.min(hi[1]))) } else { (a[0], b[0]) };
         let (x0, x1) = (xa.min(xb), xa.max(xb));
-        let a = ((x0 - eps).floor() as i64).max(0);
-        let b = ((x1 + eps).floor() as i64).min(w - 1);
+        let a = ifloor(x0 - eps).max(0);
+        let b = ifloor(x1 + eps).min(w - 1);
         if a <= b {
             emit(y, a, b);
         }
@@ -223,8 +233,8 @@ pub fn outline(tris: &[[u32; 3]], nv: usize) -> Option<Vec<[u32; 2]>> {
 }
 
 /// Runs (row, first, last) with rows in 0..h, bucketed by row (counting
-/// sort), each row sorted and merged into a vector of its final size.
-fn bucket_rows(runs: &[(i64, i64, i64)], h: usize) -> Vec<Vec<(i64, i64)>> {
+/// sort), each row sorted and merged, into one flat list.
+fn bucket_rows(runs: &[(i64, i64, i64)], h: usize) -> Rows {
     let mut start = vec![0usize; h + 1];
     for r in runs {
         start[r.0 as usize + 1] += 1;
@@ -238,13 +248,51 @@ fn bucket_rows(runs: &[(i64, i64, i64)], h: usize) -> Vec<Vec<(i64, i64)>> {
         flat[fill[y as usize]] = (a, b);
         fill[y as usize] += 1;
     }
-    (0..h)
-        .map(|y| {
-            let row = &mut flat[start[y]..start[y + 1]];
-            let n = merge_slice(row);
-            row[..n].to_vec()
-        })
-        .collect()
+    // Merge each row, then move it down over what earlier rows' merging
+    // freed (a row never grows, so the write position stays behind).
+    let mut out_start = Vec::with_capacity(h + 1);
+    out_start.push(0u32);
+    let mut end = 0;
+    for y in 0..h {
+        let n = merge_slice(&mut flat[start[y]..start[y + 1]]);
+        flat.copy_within(start[y]..start[y] + n, end);
+        end += n;
+        out_start.push(end as u32);
+    }
+    flat.truncate(end);
+    Rows::from_parts(flat, out_start)
+}
+
+/// ⌊v⌋ as an integer, as `v.floor() as i64` for every v: truncation
+/// for v ≥ 0 (the footprint frame's coordinates are positive), which
+/// compiles to one conversion instead of a call to libm's floor.
+fn ifloor(v: f64) -> i64 {
+    if v >= 0.0 {
+        v as i64
+    } else {
+        v.floor() as i64
+    }
+}
+
+/// Sorts crossings (line in 0..=lines, x) by line, then x.
+fn sort_by_line(cross: &mut Vec<(i64, f64)>, lines: usize) {
+    let mut start = vec![0usize; lines + 2];
+    for c in cross.iter() {
+        start[c.0 as usize + 1] += 1;
+    }
+    for i in 0..=lines {
+        start[i + 1] += start[i];
+    }
+    let mut fill = start.clone();
+    let mut sorted = vec![(0i64, 0.0f64); cross.len()];
+    for &c in cross.iter() {
+        sorted[fill[c.0 as usize]] = c;
+        fill[c.0 as usize] += 1;
+    }
+    for w in start.windows(2) {
+        sorted[w[0]..w[1]].sort_unstable_by(|p, q| p.1.total_cmp(&q.1));
+    }
+    *cross = sorted;
 }
 
 /// Sorts and merges overlapping or adjacent runs in place.
@@ -273,6 +321,22 @@ fn merge_slice(runs: &mut [(i64, i64)]) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn ifloor_is_floor() {
+        for v in [-3.5, -1.0, -1e-9, -0.0, 0.0, 1e-9, 0.999_999, 1.0, 2.5, 1e12, f64::NAN, f64::INFINITY] {
+            assert_eq!(ifloor(v), v.floor() as i64, "{v}");
+        }
+    }
+
+    #[test]
+    fn crossings_sort_by_line_then_x() {
+        let mut c: Vec<(i64, f64)> = vec![(2, 0.5), (0, 3.0), (2, -1.0), (1, 0.0), (0, 1.0), (2, 0.25)];
+        let mut want = c.clone();
+        want.sort_by(|p, q| p.0.cmp(&q.0).then(p.1.total_cmp(&q.1)));
+        sort_by_line(&mut c, 3);
+        assert_eq!(c, want);
+    }
 
     /// A jittered grid with a notch and a hole cut out (concave, not a
     /// disc): the outline footprint must equal the triangle footprint at
@@ -310,6 +374,8 @@ mod tests {
             let b = Shape::from_outline(&uv, &o, angle, s, k, 1 << 20).unwrap();
             assert_eq!((a.w, a.h), (b.w, b.h));
             assert_eq!(a.rows, b.rows, "angle {angle} s {s} k {k}");
+            // The flat rows turned twice come back unchanged.
+            assert_eq!(b.half_turned().half_turned().rows, b.rows);
         }
     }
 }

@@ -9,6 +9,7 @@
 
 use crate::core_rect::intersect;
 use crate::rowmax::RowMax;
+use crate::rows::Footprint;
 
 /// Stacks of 2^1 ..= 2^LEVELS rows.
 pub const LEVELS: usize = 4;
@@ -60,9 +61,19 @@ impl Stacks {
     }
 
     /// Recomputes the stacks over atlas rows `lo .. top` of `rows` (those a
-    /// placement changed; `rows` is at least `top` long).
-    pub fn update(&mut self, rows: &[Vec<(i64, i64)>], lo: usize, top: usize) {
-        let full = vec![(0, self.n - 1)];
+    /// placement changed, only in columns `xa ..= xb`; `rows` is at least
+    /// `top` long).
+    ///
+    /// Usable texels only ever shrink and outside the window nothing
+    /// changed, so an entry keeps its runs left and right of the window and
+    /// only the runs over it are re-intersected (the two rows' runs there):
+    /// the cost grows with the placed chart's width, not with the runs of a
+    /// crowded atlas row (recomputing whole rows was a fifth of parts_1000's
+    /// profile).  A run reaching past the window keeps its outside part: the
+    /// window widens to the runs it touches, which end at texels unusable
+    /// before the placement and hence after it.
+    pub fn update(&mut self, rows: &[Vec<(i64, i64)>], lo: usize, top: usize, xa: i64, xb: i64) {
+        let full = [(0, self.n - 1)];
         // Entries of the level below that changed: [clo, chi).
         let (mut clo, mut chi) = (lo, top);
         for k in 1..=LEVELS {
@@ -71,19 +82,27 @@ impl Stacks {
             let prev: &[Vec<(i64, i64)>] = if k == 1 { rows } else { &below[k - 2] };
             let cur = &mut this[0];
             if cur.len() < top {
-                cur.resize(top, full.clone());
+                cur.resize(top, full.to_vec());
             }
             // Entry ay stacks entries ay and ay + half of the level below.
             let (start, end) = (clo.saturating_sub(half), chi.min(cur.len()));
             let (mut nlo, mut nhi) = (usize::MAX, 0);
             for (ay, slot) in cur.iter_mut().enumerate().take(end).skip(start) {
-                let p = prev.get(ay).unwrap_or(&full);
-                let q = prev.get(ay + half).unwrap_or(&full);
-                intersect(p, q, &mut self.scratch);
-                if self.scratch == *slot {
+                let i0 = slot.partition_point(|r| r.1 < xa);
+                let i1 = i0 + slot[i0..].partition_point(|r| r.0 <= xb);
+                if i0 == i1 {
+                    // Nothing usable over the window: nothing to lose.
                     continue;
                 }
-                std::mem::swap(&mut self.scratch, slot);
+                let (wa, wb) = (xa.min(slot[i0].0), xb.max(slot[i1 - 1].1));
+                let p = prev.get(ay).map_or(&full[..], |v| v.as_slice());
+                let q = prev.get(ay + half).map_or(&full[..], |v| v.as_slice());
+                intersect(window(p, wa, wb), window(q, wa, wb), &mut self.scratch);
+                clip(&mut self.scratch, wa, wb);
+                if self.scratch[..] == slot[i0..i1] {
+                    continue;
+                }
+                slot.splice(i0..i1, self.scratch.iter().copied());
                 (nlo, nhi) = (nlo.min(ay), ay + 1);
                 let longest = slot.iter().map(|&(a, b)| b - a + 1).max().unwrap_or(0);
                 if longest != self.longest[k - 1].get(ay) {
@@ -98,11 +117,28 @@ impl Stacks {
     }
 }
 
+/// The runs of `runs` that overlap columns `a ..= b`.
+fn window(runs: &[(i64, i64)], a: i64, b: i64) -> &[(i64, i64)] {
+    let i0 = runs.partition_point(|r| r.1 < a);
+    let i1 = i0 + runs[i0..].partition_point(|r| r.0 <= b);
+    &runs[i0..i1]
+}
+
+/// Clips sorted disjoint runs (all overlapping `a ..= b`) to `a ..= b`.
+fn clip(runs: &mut [(i64, i64)], a: i64, b: i64) {
+    if let Some(r) = runs.first_mut() {
+        r.0 = r.0.max(a);
+    }
+    if let Some(r) = runs.last_mut() {
+        r.1 = r.1.min(b);
+    }
+}
+
 /// The tiles of footprint `rows`: blocks of the largest 2^k ≤ its height
 /// (k ≤ [`LEVELS`]) covering it, bottom to top (the last one flush with the
 /// top row); none for a one-row footprint.
-pub fn tiles(rows: &[Vec<(i64, i64)>]) -> Vec<Tile> {
-    let h = rows.len();
+pub fn tiles<R: Footprint + ?Sized>(rows: &R) -> Vec<Tile> {
+    let h = rows.rows();
     let level = (1..=LEVELS).take_while(|&k| 1 << k <= h).last().unwrap_or(0);
     if level == 0 {
         return Vec::new();
@@ -111,8 +147,8 @@ pub fn tiles(rows: &[Vec<(i64, i64)>]) -> Vec<Tile> {
     let (mut cur, mut next) = (Vec::new(), Vec::new());
     let mut need = |r: usize| {
         cur.clear();
-        cur.extend_from_slice(&rows[r]);
-        for row in &rows[r + 1..r + size] {
+        cur.extend_from_slice(rows.row(r));
+        for row in (r + 1..r + size).map(|r| rows.row(r)) {
             intersect(&cur, row, &mut next);
             std::mem::swap(&mut cur, &mut next);
         }
@@ -156,7 +192,7 @@ mod tests {
             for row in &mut rows[ay..=ay + 1] {
                 crate::freeruns::cut_run(row, a, b);
             }
-            s.update(&rows, ay, ay + 2);
+            s.update(&rows, ay, ay + 2, a, b);
             if step % 10 == 9 {
                 for k in 1..=LEVELS {
                     for y in 0..rows.len() + 3 {
@@ -164,6 +200,37 @@ mod tests {
                         assert_eq!(s.longest(&t, y), brute(&rows, n, y, 1 << k), "level {k} row {y}");
                     }
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn windowed_update_equals_whole_rows() {
+        // Cuts of up to 20 texels over up to 3 rows, each spanning several
+        // runs: the update that re-intersects only the cut's columns keeps
+        // the same stacks as one re-intersecting whole rows.
+        let n = 64;
+        let mut rows: Vec<Vec<(i64, i64)>> = Vec::new();
+        let (mut win, mut whole) = (Stacks::new(n), Stacks::new(n));
+        let mut x = 11u64;
+        for _ in 0..300 {
+            x = x.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            let (ay, a) = ((x >> 40) as usize % 70, (x >> 20) as i64 % n);
+            let (b, hgt) = ((a + (x >> 10) as i64 % 20).min(n - 1), 1 + (x >> 5) as usize % 3);
+            while rows.len() < ay + hgt {
+                rows.push(vec![(0, n - 1)]);
+            }
+            for row in &mut rows[ay..ay + hgt] {
+                crate::freeruns::cut_run(row, a, b);
+            }
+            win.update(&rows, ay, ay + hgt, a, b);
+            whole.update(&rows, ay, ay + hgt, 0, n - 1);
+            assert_eq!(win.runs, whole.runs);
+        }
+        for k in 1..=LEVELS {
+            for y in 0..rows.len() + 3 {
+                let t = Tile { level: k, r: 0, need: 1 };
+                assert_eq!(win.longest(&t, y), brute(&rows, n, y, 1 << k), "level {k} row {y}");
             }
         }
     }
