@@ -332,6 +332,27 @@ pub enum RenderTarget {
     },
 }
 
+/// The default framebuffer's buffers in use (GL 2.1 §4.2.1; ffvk's is double-buffered,
+/// mono): draws go to `front` and/or `back` (neither: glDrawBuffer(NONE), no colour is
+/// written anyway), reads come from the front buffer when `read_front`, else the back.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DefaultBuffers {
+    /// Draws write the front buffer.
+    pub front: bool,
+    /// Draws write the back buffer.
+    pub back: bool,
+    /// Reads (glReadPixels, glCopyPixels, glCopyTexImage, glAccum's LOAD/ACCUM) come from
+    /// the front buffer.
+    pub read_front: bool,
+}
+
+impl Default for DefaultBuffers {
+    /// GL's initial choice on a double-buffered framebuffer: BACK for both.
+    fn default() -> Self {
+        Self { front: false, back: true, read_front: false }
+    }
+}
+
 /// How a texture's image chain is stored, chosen by its first level's internal format
 /// ([`crate::texture::TextureObject::chain_storage`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -465,6 +486,9 @@ pub enum Cmd {
     },
     /// Following commands render into and read from this target.
     SetTarget(RenderTarget),
+    /// Which buffers of the default framebuffer following commands draw into and read
+    /// from (glDrawBuffer / glReadBuffer; sent only when it changes, `drawbuf.rs`).
+    DefaultBuffers(DefaultBuffers),
     /// (Re)allocates a renderbuffer.
     RenderbufferAlloc {
         /// Backend id.

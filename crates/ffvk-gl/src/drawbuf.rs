@@ -2,10 +2,16 @@
 //! §4.3.2, Mesa's rules) and glLogicOp with GL_COLOR_LOGIC_OP (§4.1.10), with their
 //! glGet / glIsEnabled / PushAttrib (COLOR_BUFFER_BIT, PIXEL_MODE_BIT) / list handling.
 //!
-//! ffvk's default framebuffer is double-buffered, not stereo, with no aux buffers; it has
-//! one colour image, so FRONT and BACK name the same pixels (reported once when a program
-//! chooses FRONT). A framebuffer object has COLOR_ATTACHMENT0 only.
+//! ffvk's default framebuffer is double-buffered, not stereo, with no aux buffers. Its front
+//! buffer is a second colour image the backend makes when a program first selects it
+//! (`ffvk-render` frontback.rs); the choice reaches the backend as `Cmd::DefaultBuffers`
+//! beside the render target (`fbo.rs` `send_target`), so a program that never names the
+//! front pays one compare a draw. GL 2.1 §4.2.1's aliases on such a framebuffer: FRONT,
+//! FRONT_LEFT and (for reads) LEFT/FRONT_AND_BACK name the front; BACK and BACK_LEFT the
+//! back; LEFT and FRONT_AND_BACK draw into both. A framebuffer object has
+//! COLOR_ATTACHMENT0 only.
 
+use crate::cmd::DefaultBuffers;
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
 use crate::enums::LogicOp;
@@ -135,13 +141,13 @@ fn fbo_has(buf: GLenum) -> bool {
     buf == gl::NONE || (gl::COLOR_ATTACHMENT0..gl::COLOR_ATTACHMENT0 + COLOR_ATTACHMENTS).contains(&buf)
 }
 
-fn report_front<B: Backend>(ctx: &mut GlContext<B>, call: &str, buf: GLenum) {
-    if matches!(buf, gl::FRONT | gl::FRONT_LEFT | gl::FRONT_AND_BACK) {
-        ctx.report(format_args!(
-            "{call}({}): the default framebuffer has one colour image; front and back are the same pixels",
-            crate::debug::enum_label(buf)
-        ));
-    }
+/// The default framebuffer's buffers `draw` and `read` select (GL 2.1 §4.2.1, Table 4.4;
+/// Mesa reads the front-left buffer for LEFT and FRONT_AND_BACK).
+pub(crate) fn default_buffers(draw: GLenum, read: GLenum) -> DefaultBuffers {
+    let front = matches!(draw, gl::FRONT | gl::FRONT_LEFT | gl::LEFT | gl::FRONT_AND_BACK);
+    let back = matches!(draw, gl::BACK | gl::BACK_LEFT | gl::LEFT | gl::FRONT_AND_BACK);
+    let read_front = matches!(read, gl::FRONT | gl::FRONT_LEFT | gl::LEFT | gl::FRONT_AND_BACK);
+    DefaultBuffers { front, back, read_front }
 }
 
 /// glDrawBuffer.
@@ -165,9 +171,6 @@ pub(crate) fn draw_buffer<B: Backend>(ctx: &mut GlContext<B>, buf: GLenum) {
         ctx.dirty();
     }
     ctx.store_fbo_buffers();
-    if !fbo {
-        report_front(ctx, "glDrawBuffer", buf);
-    }
 }
 
 /// glReadBuffer (Mesa: FRONT_AND_BACK reads the front-left buffer).
@@ -190,12 +193,15 @@ pub(crate) fn read_buffer<B: Backend>(ctx: &mut GlContext<B>, buf: GLenum) {
         b.read = buf;
     }
     ctx.store_fbo_buffers();
-    if !fbo {
-        report_front(ctx, "glReadBuffer", buf);
-    }
 }
 
 impl<B: Backend> GlContext<B> {
+    /// The default framebuffer's buffer choice (whatever is bound: the backend applies it
+    /// only while the default framebuffer is the target).
+    pub(crate) fn default_buffers(&self) -> DefaultBuffers {
+        default_buffers(self.raster.buffers.draw, self.raster.buffers.read)
+    }
+
     /// The current framebuffer's draw buffer.
     pub(crate) fn draw_buffer_value(&self) -> GLenum {
         let b = &self.raster.buffers;

@@ -88,11 +88,6 @@ pub(crate) fn draw_buffers<B: Backend>(ctx: &mut GlContext<B>, n: i32, bufs: &[G
         ctx.dirty();
     }
     ctx.store_fbo_buffers();
-    if !fbo && buf == gl::FRONT_LEFT {
-        ctx.report(format_args!(
-            "glDrawBuffers(GL_FRONT_LEFT): the default framebuffer has one colour image; front and back are the same pixels"
-        ));
-    }
 }
 
 /// The glGet values of this module (None: not one of them).

@@ -73,6 +73,8 @@ pub struct Framebuffers {
     next_rb: u32,
     /// The target last sent to the backend.
     pub(crate) sent: RenderTarget,
+    /// The default framebuffer's buffer choice last sent to the backend.
+    pub(crate) sent_buffers: crate::cmd::DefaultBuffers,
 }
 
 /// GL_DEPTH_STENCIL (EXT_packed_depth_stencil's unsized format).
@@ -242,6 +244,12 @@ impl<B: Backend> GlContext<B> {
     }
 
     fn send_target(&mut self, t: RenderTarget) {
+        // One compare a draw: programs that never select the front send nothing.
+        let b = self.default_buffers();
+        if b != self.fbo.sent_buffers {
+            self.list.cmds.push(Cmd::DefaultBuffers(b));
+            self.fbo.sent_buffers = b;
+        }
         if t != self.fbo.sent {
             self.list.cmds.push(Cmd::SetTarget(t));
             self.fbo.sent = t;

@@ -146,6 +146,15 @@ impl Ctx {
         }
     }
 
+    /// glFlush / glFinish: a window shows the front buffer where the program draws into it.
+    pub fn show_front(&mut self) {
+        if let Some(w) = &mut self.window {
+            if let Err(e) = crate::window::show_front(&mut self.gl, w) {
+                report_once(&format!("glFlush: showing the front buffer failed: {e}"));
+            }
+        }
+    }
+
     /// Waits until the window shows every frame swapped so far (glFinish, glXWaitGL,
     /// eglWaitGL: the pipelined present has put them on the window).
     pub fn settle_window(&mut self) {

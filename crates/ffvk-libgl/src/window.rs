@@ -125,6 +125,8 @@ pub fn present(
         let copy = host.copies.submit(gl.backend_mut())?;
         let shown = copy.size();
         host.present.frame(copy);
+        // The front buffer holds what the swap showed.
+        gl.backend_mut().swapped()?;
         if let Some((w, h)) = size().filter(|&s| s != shown) {
             if w > 0 && h > 0 {
                 gl.backend_mut().resize_framebuffer(w, h)?;
@@ -134,6 +136,7 @@ pub fn present(
     }
     let Some(chain) = win.chain.as_mut() else { return Ok(()) };
     let outcome = gl.backend_mut().present(chain)?;
+    gl.backend_mut().swapped()?;
     let size = size();
     let resized = size.is_some_and(|s| s != chain.extent());
     if matches!(outcome, PresentOutcome::Suboptimal | PresentOutcome::OutOfDate) || resized {
@@ -144,6 +147,24 @@ pub fn present(
         }
     }
     Ok(())
+}
+
+/// glFlush / glFinish while the program draws into the front buffer: the window shows the
+/// front (Mesa's GLX writes its front buffer to the window then). Nothing otherwise.
+pub fn show_front(gl: &mut ffvk::Context, win: &mut Window) -> Result<(), WindowError> {
+    if !gl.backend().draws_front() {
+        return Ok(());
+    }
+    gl.flush_commands();
+    let r = gl.backend_mut();
+    r.exchange_front();
+    let shown = match (&mut win.host, win.chain.as_mut()) {
+        (Some(host), _) => host.copies.submit(r).map(|copy| host.present.frame(copy)),
+        (None, Some(chain)) => r.present(chain).map(|_| ()),
+        (None, None) => Ok(()),
+    };
+    r.exchange_front();
+    Ok(shown?)
 }
 
 impl Window {

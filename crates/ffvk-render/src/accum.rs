@@ -94,7 +94,9 @@ impl Renderer {
         };
         self.accum_pipeline(pass)?;
         let sampler = self.nearest_sampler()?;
-        let (Some(img), color) = (self.accum.image.as_mut(), &mut self.target.color) else { return Ok(()) };
+        // GL_RETURN writes the buffer this pass draws; the others read the read buffer.
+        let color = if matches!(pass, Pass::Return { .. }) { self.target.drawn() } else { self.target.read() };
+        let (Some(img), color) = (self.accum.image.as_mut(), color) else { return Ok(()) };
         // Source (sampled) and destination (attached) of the pass.
         let (src, dst) = match pass {
             Pass::Return { .. } => (img, color),

@@ -20,11 +20,11 @@ impl Renderer {
     ) -> Result<(Option<vk::ImageView>, Option<vk::ImageView>, (u32, u32)), RenderError> {
         let (color, color_rb, depth, depth_level) = match self.current {
             RenderTarget::Default => {
-                let t = &mut self.target;
-                t.color.transition(Range::one(0, 0), Usage::ColorAttachment, barriers);
-                t.depth.transition(Range::one(0, 0), Usage::DepthAttachment, barriers);
-                let size = (t.width(), t.height());
-                return Ok((Some(t.color.view_2d(0, 0)?), Some(t.depth.view_2d(0, 0)?), size));
+                let size = (self.target.width(), self.target.height());
+                let (color, depth) = self.target.attachments();
+                color.transition(Range::one(0, 0), Usage::ColorAttachment, barriers);
+                depth.transition(Range::one(0, 0), Usage::DepthAttachment, barriers);
+                return Ok((Some(color.view_2d(0, 0)?), Some(depth.view_2d(0, 0)?), size));
             }
             RenderTarget::Fbo { color, color_rb, depth, depth_level, .. } => (color, color_rb, depth, depth_level),
             RenderTarget::LayeredCube { id, level, size } => {

@@ -111,6 +111,11 @@ impl Renderer {
                         i = next;
                         continue;
                     }
+                    Ok(None) if self.draws_both() => {
+                        let r = self.render_segment_both(&rec, &list.cmds[i..end], vbase);
+                        i = end;
+                        r
+                    }
                     Ok(None) => {
                         let r = self.render_segment(&rec, &list.cmds[i..end], vbase);
                         i = end;
@@ -516,7 +521,7 @@ impl Renderer {
         }
         let rec = self.frames.recorder()?;
         let mut barriers = Vec::new();
-        let src = Self::read_source(&mut self.target, &mut self.textures, self.current, None, None);
+        let src = Self::read_source(&mut self.target, &mut self.textures, self.current, None, None, false);
         // GL's RGBA order whatever the image's (a window's framebuffer may be BGRA).
         let format = src.as_ref().map_or(vk::Format::UNDEFINED, |(img, ..)| img.desc().format);
         if let (Some((img, level, layer, _)), Some(buf)) = (src, &self.readback) {

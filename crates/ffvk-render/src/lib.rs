@@ -15,6 +15,7 @@ mod depthio;
 mod disk_cache;
 mod exec;
 mod framecopy;
+mod frontback;
 mod keys;
 mod listgeom;
 mod pipelines;

@@ -124,8 +124,10 @@ impl Renderer {
         }
         let fresh = Target::with_format(&self.device, width, height, self.target.color_format())?;
         let old = std::mem::replace(&mut self.target, fresh);
+        let buffers = old.buffers.buffers;
         self.frames.retire(old);
-        Ok(())
+        // The front buffer comes back (contents undefined) where the program uses it.
+        self.select_buffers(buffers)
     }
 }
 

@@ -35,12 +35,18 @@ pub fn swap_red_blue(format: vk::Format, pixels: &mut [u8]) {
 
 /// Colour + depth render target.
 pub struct Target {
-    /// Colour image.
+    /// Colour image: the back buffer (what a swap shows and the frame copies read).
     pub color: Image,
     /// Depth image.
     pub depth: Image,
     depth_format: vk::Format,
     depth_only_format: vk::Format,
+    /// The front buffer, made when a program first selects it (`frontback.rs`).
+    pub(crate) front: Option<Image>,
+    /// A depth-stencil image a FRONT_AND_BACK segment's second pass starts from.
+    pub(crate) depth_saved: Option<Image>,
+    /// Which buffers draws go to and reads come from (`frontback.rs`).
+    pub(crate) buffers: crate::frontback::Selection,
 }
 
 impl Target {
@@ -113,7 +119,15 @@ impl Target {
                     | vk::ImageUsageFlags::TRANSFER_DST,
             },
         )?;
-        Ok(Self { color, depth, depth_format, depth_only_format })
+        Ok(Self {
+            color,
+            depth,
+            depth_format,
+            depth_only_format,
+            front: None,
+            depth_saved: None,
+            buffers: Default::default(),
+        })
     }
 
     /// Width.

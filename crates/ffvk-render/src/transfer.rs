@@ -58,6 +58,7 @@ impl Renderer {
                 self.copy_tex(rec, *id, *face, *level, *offset, *src)
             }
             Cmd::SetTarget(t) => self.current = *t,
+            Cmd::DefaultBuffers(b) => self.select_buffers(*b)?,
             Cmd::RenderbufferAlloc { id, size, depth, stencil } => {
                 // A depth-only renderbuffer gets a stencil-less image: its depth-only clears
                 // are plain fills (on a combined image they must keep every stencil value, a
@@ -77,9 +78,15 @@ impl Renderer {
                 let rings = &mut self.rings[slot];
                 self.textures.polycube_upload(&self.device, &mut self.frames, rings, rec, *id, *size, data)?;
             }
-            Cmd::DrawPixels { x, y, w, h, data } => self.draw_pixels(rec, (*x, *y), (*w, *h), data)?,
+            Cmd::DrawPixels { x, y, w, h, data } => {
+                self.each_drawn(|r| r.draw_pixels(rec, (*x, *y), (*w, *h), data))?
+            }
             Cmd::WriteDepthStencil { aspect, x, y, w, h, data } => {
                 self.write_depth_stencil(rec, *aspect, (*x, *y), (*w, *h), data)?
+            }
+            // GL_RETURN writes every drawn buffer; the other operations read one.
+            Cmd::Accum { op: op @ ffvk_gl::accum::AccumCmd::Return(_), scissor, color_mask } => {
+                self.each_drawn(|r| r.accum(rec, *op, *scissor, *color_mask))?
             }
             Cmd::Accum { op, scissor, color_mask } => self.accum(rec, *op, *scissor, *color_mask)?,
             Cmd::Query(q) => self.query_cmd(*q),
@@ -182,7 +189,8 @@ impl Renderer {
     /// depth buffer, if any, the substitute depth image's (depth tests give the same results).
     fn elidable_source(&mut self) -> Option<(Option<u64>, bool)> {
         let (color, depth) = match self.current {
-            RenderTarget::Default => return Some((None, true)),
+            // Front-buffer drawing or reading keeps its copies.
+            RenderTarget::Default if self.target.back_only() => return Some((None, true)),
             RenderTarget::Fbo { color: Some((id, ..)), color_rb: None, depth, aspects, .. } => {
                 (id, depth.filter(|_| aspects[0]))
             }
@@ -210,18 +218,22 @@ impl Renderer {
         Some((Some(color), has_depth))
     }
 
-    /// The colour image reads come from: (image, level, layer) of the current target.
+    /// The colour image reads come from (`draw`: the one this pass draws into; they differ
+    /// on the default framebuffer only, front vs back): (image, level, layer) of the
+    /// current target.
     pub(crate) fn read_source<'a>(
         target: &'a mut crate::Target,
         textures: &'a mut textures::TextureTable,
         current: RenderTarget,
         exclude: Option<u64>,
         other: Option<u64>,
+        draw: bool,
     ) -> Option<(&'a mut ffvk_vk::Image, u32, u32, Option<&'a mut ffvk_vk::Image>)> {
         let (sid, level, layer) = match current {
             RenderTarget::Default => {
                 let dst = other.and_then(|o| textures.get_mut(o)).map(|t| &mut t.image);
-                return Some((&mut target.color, 0, 0, dst));
+                let img = if draw { target.drawn() } else { target.read() };
+                return Some((img, 0, 0, dst));
             }
             RenderTarget::Fbo { color: Some((id, face, level, _)), .. } => (id, level, face),
             RenderTarget::Fbo { color_rb: Some((id, _)), .. } => (id, 0, 0),
@@ -253,7 +265,7 @@ impl Renderer {
         src: [i32; 4],
     ) {
         let Some((from, slevel, slayer, Some(dst))) =
-            Self::read_source(&mut self.target, &mut self.textures, self.current, Some(id), Some(id))
+            Self::read_source(&mut self.target, &mut self.textures, self.current, Some(id), Some(id), false)
         else {
             return;
         };
@@ -290,7 +302,7 @@ impl Renderer {
     ) -> Result<(), RenderError> {
         // Into the current target's colour image: the window's, or a framebuffer object's
         // colour attachment (ffvk-gl sends no direct copy while a capture is the target).
-        let (size, format) = match Self::read_source(&mut self.target, &mut self.textures, self.current, None, None) {
+        let (size, format) = match Self::read_source(&mut self.target, &mut self.textures, self.current, None, None, true) {
             Some((img, level, _, _)) => (img.level_extent(level), img.desc().format),
             None => return Ok(()),
         };
@@ -310,7 +322,7 @@ impl Renderer {
         let at = self.rings[slot].staging.push(&self.device, &mut self.frames, &clipped, 16)?;
         let buf = self.rings[slot].staging.buffer();
         let Some((img, level, layer, _)) =
-            Self::read_source(&mut self.target, &mut self.textures, self.current, None, None)
+            Self::read_source(&mut self.target, &mut self.textures, self.current, None, None, true)
         else {
             return Ok(());
         };

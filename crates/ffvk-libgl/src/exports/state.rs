@@ -61,11 +61,13 @@ exports! { procs;
     glFinish() => |c| {
         c.gl.finish();
         c.update_pixmap();
+        c.show_front();
         c.settle_window();
     };
     glFlush() => |c| {
         c.gl.flush();
         c.update_pixmap();
+        c.show_front();
     };
     glEnable(cap: u32) => |c| c.gl.enable(cap);
     glDisable(cap: u32) => |c| c.gl.disable(cap);
