@@ -1,11 +1,12 @@
 //! The default framebuffer's front and back buffers (GL 2.1 §4.2.1, §4.3.2): glDrawBuffer
 //! and glReadBuffer of FRONT, BACK, FRONT_AND_BACK and LEFT, with clears, draws,
-//! glDrawPixels, glCopyPixels, glCopyTexImage2D, glAccum and the swap.
+//! glDrawPixels, glCopyPixels, glCopyTexImage2D and glAccum.
 //!
 //! The reference: the surfaceless EGL contexts real GL runs in here have no default
 //! framebuffer (and Mesa's pbuffers are single-buffered), so these are analytic checks of
 //! what GL specifies; the same operations are compared with llvmpipe on a double-buffered
-//! GLX window in `crates/ffvk-libgl/tests/x11_offscreen.rs` (`glx_frontback`).
+//! GLX window in `crates/ffvk-libgl/tests/x11_offscreen.rs` (`glx_frontback`), with the
+//! window at glFlush and what a swap leaves in each buffer.
 
 use ffvk::{gl, Gl};
 use ffvk_tests::*;
@@ -167,20 +168,6 @@ fn accumulation_from_the_front() {
     g.accum(gl::RETURN, 2.0);
     assert_eq!(pixel(g, gl::FRONT, 6, 6), RED);
     assert_eq!(pixel(g, gl::BACK, 6, 6), RED);
-    assert_eq!(g.get_error(), gl::NO_ERROR);
-    teardown(ctx, &log);
-}
-
-/// A swap shows the back; the front then holds it (as on Mesa), the back keeps its pixels.
-#[test]
-fn swap_moves_the_back_into_the_front() {
-    let (mut ctx, log) = validated_context(W, H);
-    two_buffers(&mut ctx);
-    ctx.flush_commands();
-    ctx.backend_mut().swapped().expect("swap");
-    let g: &mut dyn Gl = &mut ctx;
-    assert_eq!(pixel(g, gl::FRONT, 6, 6), RED, "the front holds what was shown");
-    assert_eq!(pixel(g, gl::BACK, 6, 6), RED, "the back keeps its pixels");
     assert_eq!(g.get_error(), gl::NO_ERROR);
     teardown(ctx, &log);
 }

@@ -217,6 +217,8 @@ unsafe fn make_current(dpy: *mut c_void, drawable: std::ffi::c_ulong, ctx: *mut 
                     Ctx::new(w, h)
                         .map(|mut c| {
                             c.pixmap = o.pixmap.map(|p| (dpy as usize, p));
+                            // A GLX pixmap is single-buffered: FRONT and BACK are its image.
+                            c.gl.backend_mut().set_single_buffered(c.pixmap.is_some());
                             c
                         })
                         .map_err(|e| e.to_string())

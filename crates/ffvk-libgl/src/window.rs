@@ -125,8 +125,6 @@ pub fn present(
         let copy = host.copies.submit(gl.backend_mut())?;
         let shown = copy.size();
         host.present.frame(copy);
-        // The front buffer holds what the swap showed.
-        gl.backend_mut().swapped()?;
         if let Some((w, h)) = size().filter(|&s| s != shown) {
             if w > 0 && h > 0 {
                 gl.backend_mut().resize_framebuffer(w, h)?;
@@ -136,7 +134,6 @@ pub fn present(
     }
     let Some(chain) = win.chain.as_mut() else { return Ok(()) };
     let outcome = gl.backend_mut().present(chain)?;
-    gl.backend_mut().swapped()?;
     let size = size();
     let resized = size.is_some_and(|s| s != chain.extent());
     if matches!(outcome, PresentOutcome::Suboptimal | PresentOutcome::OutOfDate) || resized {

@@ -74,3 +74,20 @@ fn egl_window_surface_presents() {
 fn glx_use_x_font_text() {
     judge("glx_xfont", GLX, &["text"]);
 }
+
+/// Front and back of a double-buffered GLX window: each buffer's own pixels, the window
+/// at glFlush while the front is drawn, glCopyPixels and glAccum from the front, the
+/// FRONT_AND_BACK draws (depth, blending, stencil once per fragment), and what the front,
+/// the back and the window hold after a swap — every output against llvmpipe's.
+#[test]
+fn glx_front_and_back_buffers() {
+    let outputs =
+        ["back", "front", "flushed", "copied", "both_front", "both_back", "swap_front", "swap_back", "swap_shown"];
+    let Some(ffvk) = run("glx_frontback", GLX, Lib::Ffvk, &outputs) else { return };
+    let mesa = run("glx_frontback", GLX, Lib::Mesa, &outputs).expect("Mesa run");
+    harness::assert_not_blank("glx_frontback front", &mesa[1]);
+    for ((o, f), m) in outputs.iter().zip(&ffvk).zip(&mesa) {
+        compare(&format!("glx_frontback {o}: ffvk vs llvmpipe"), f, m);
+    }
+    assert!(ffvk[0].rgb != ffvk[1].rgb, "front and back differ");
+}

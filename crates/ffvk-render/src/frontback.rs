@@ -3,8 +3,10 @@
 //! The back buffer is `Target::color`: what a swap shows and the frame copies read. The
 //! front buffer is a second image of the same format, made when a program first selects it
 //! (`Cmd::DefaultBuffers`), so a program that never does has one image and no extra work.
-//! A swap copies the back into the front (what it showed is then the front, as on Mesa's
-//! GLX, where the front is the window; the back keeps its contents there too).
+//! A swap shows the back and leaves both images as they are: GL leaves the back undefined,
+//! and llvmpipe on a GLX window (Mesa's software winsys: the front is a fake front beside
+//! the window) keeps both, the front unchanged by the swap (measured:
+//! `crates/ffvk-libgl/tests/x11_offscreen.rs` `glx_front_and_back_buffers`).
 //!
 //! FRONT_AND_BACK (and LEFT) draws each segment twice, once into each image, with the same
 //! attachments otherwise: one pipeline (no key change), no per-draw cost. The depth and
@@ -24,6 +26,9 @@ pub(crate) struct Selection {
     pub buffers: DefaultBuffers,
     /// During the front pass of a FRONT_AND_BACK segment.
     pub front_pass: bool,
+    /// The framebuffer is single-buffered (a GLX pixmap's): FRONT and BACK name its one
+    /// image, no front is made.
+    pub single: bool,
 }
 
 impl Target {
@@ -80,11 +85,25 @@ fn twin(device: &std::sync::Arc<ffvk_vk::Device>, like: &Image, name: &str) -> R
 impl Renderer {
     /// `Cmd::DefaultBuffers`: the front buffer is made on its first use.
     pub(crate) fn select_buffers(&mut self, b: DefaultBuffers) -> Result<(), RenderError> {
-        self.target.buffers = Selection { buffers: b, front_pass: false };
-        if (b.front || b.read_front) && self.target.front.is_none() {
+        let single = self.target.buffers.single;
+        self.target.buffers = Selection { buffers: b, front_pass: false, single };
+        if (b.front || b.read_front) && self.target.front.is_none() && !single {
             self.target.front = Some(twin(&self.device, &self.target.color, "framebuffer front")?);
         }
         Ok(())
+    }
+
+    /// Makes the default framebuffer single-buffered (one image for FRONT and BACK: a GLX
+    /// pixmap's) or double-buffered again; a front image made before is dropped.
+    pub fn set_single_buffered(&mut self, single: bool) {
+        self.target.buffers.single = single;
+        if single {
+            if let Some(f) = self.target.front.take() {
+                self.frames.retire(f);
+            }
+        } else if let Err(e) = self.select_buffers(self.target.buffers.buffers) {
+            log::error!("ffvk: {e}");
+        }
     }
 
     /// Whether colour writes to the current target go to two images.
@@ -144,19 +163,5 @@ impl Renderer {
         if let Some(f) = self.target.front.as_mut() {
             std::mem::swap(&mut self.target.color, f);
         }
-    }
-
-    /// After a swap: the front buffer holds what it showed (the back's contents), where a
-    /// front buffer exists. The caller presents first.
-    pub fn swapped(&mut self) -> Result<(), RenderError> {
-        let (w, h) = (self.target.width(), self.target.height());
-        let Some(front) = self.target.front.as_mut() else { return Ok(()) };
-        let rec = self.frames.recorder()?;
-        let mut barriers = Vec::new();
-        self.target.color.transition(Range::one(0, 0), Usage::TransferSrc, &mut barriers);
-        front.transition(Range::one(0, 0), Usage::TransferDst, &mut barriers);
-        rec.barriers(&barriers);
-        rec.copy_image(&self.target.color, 0, 0, (0, 0), front, 0, 0, (0, 0), (w, h));
-        Ok(())
     }
 }

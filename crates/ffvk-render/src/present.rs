@@ -124,8 +124,9 @@ impl Renderer {
         }
         let fresh = Target::with_format(&self.device, width, height, self.target.color_format())?;
         let old = std::mem::replace(&mut self.target, fresh);
-        let buffers = old.buffers.buffers;
+        let (buffers, single) = (old.buffers.buffers, old.buffers.single);
         self.frames.retire(old);
+        self.target.buffers.single = single;
         // The front buffer comes back (contents undefined) where the program uses it.
         self.select_buffers(buffers)
     }

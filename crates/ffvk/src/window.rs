@@ -101,8 +101,6 @@ impl WindowContext {
             PresentOutcome::Presented | PresentOutcome::Skipped => {}
             PresentOutcome::Suboptimal | PresentOutcome::OutOfDate => self.stale = true,
         }
-        // The front buffer holds what the swap showed.
-        self.ctx.backend_mut().swapped()?;
         Ok(())
     }
 

@@ -38,6 +38,7 @@ pub(super) unsafe fn move_to(c: &mut Ctx, dpy: *mut c_void, drawable: c_ulong, o
     }
     c.window = window;
     c.pixmap = pixmap;
+    c.gl.backend_mut().set_single_buffered(pixmap.is_some());
     c.drawable = drawable;
     c.size = size;
     true
