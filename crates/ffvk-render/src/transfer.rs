@@ -302,10 +302,11 @@ impl Renderer {
     ) -> Result<(), RenderError> {
         // Into the current target's colour image: the window's, or a framebuffer object's
         // colour attachment (ffvk-gl sends no direct copy while a capture is the target).
-        let (size, format) = match Self::read_source(&mut self.target, &mut self.textures, self.current, None, None, true) {
-            Some((img, level, _, _)) => (img.level_extent(level), img.desc().format),
-            None => return Ok(()),
-        };
+        let (size, format) =
+            match Self::read_source(&mut self.target, &mut self.textures, self.current, None, None, true) {
+                Some((img, level, _, _)) => (img.level_extent(level), img.desc().format),
+                None => return Ok(()),
+            };
         let r = rect(x, y, w as i32, h as i32, size);
         if r.extent.width == 0 || r.extent.height == 0 {
             return Ok(());
