@@ -146,6 +146,24 @@ pub fn present(
     Ok(())
 }
 
+/// glFlush / glFinish while the program draws into the front buffer: the window shows the
+/// front (Mesa's GLX writes its front buffer to the window then). Nothing otherwise.
+pub fn show_front(gl: &mut ffvk::Context, win: &mut Window) -> Result<(), WindowError> {
+    if !gl.backend().draws_front() {
+        return Ok(());
+    }
+    gl.flush_commands();
+    let r = gl.backend_mut();
+    r.exchange_front();
+    let shown = match (&mut win.host, win.chain.as_mut()) {
+        (Some(host), _) => host.copies.submit(r).map(|copy| host.present.frame(copy)),
+        (None, Some(chain)) => r.present(chain).map(|_| ()),
+        (None, None) => Ok(()),
+    };
+    r.exchange_front();
+    Ok(shown?)
+}
+
 impl Window {
     /// Waits until every frame swapped so far is on the window (glFinish, glXWaitGL,
     /// eglWaitGL: X requests after them see the last frame).
