@@ -14,6 +14,7 @@
 //! cannot flip or overlap.
 
 pub mod arap;
+pub mod bake;
 pub mod charts;
 pub mod core_rect;
 pub mod cut;

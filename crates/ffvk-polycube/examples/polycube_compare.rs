@@ -2,10 +2,11 @@
 //! torus and a bent (non-star-shaped) banana, the true map of each representation (every
 //! triangle subdivided 4×, corners sent through the projection) scored as Sander's
 //! L2 / L∞ stretch (normalized: a uniform scale scores 1), mean angle error and flips, plus
-//! the polycube's texel use. Writes the meshes as OBJ to the directory given (for the
-//! atlas rows: `ffvk-atlas IN OUT --report`).
+//! the texel use (sampled ÷ allocated) of the polycube and of the cube map. Writes the
+//! meshes as OBJ to the directory given (for the atlas rows: `ffvk-atlas IN OUT --report`);
+//! further closed meshes can follow as OBJ files (e.g. the Collada duck, converted).
 //!
-//! `cargo run --release -p ffvk-polycube --example polycube_compare -- /tmp/pc`
+//! `cargo run --release -p ffvk-polycube --example polycube_compare -- /tmp/pc [MESH.obj…]`
 
 use ffvk_polycube::shapes::{sphere, torus, TriMesh};
 use ffvk_polycube::{build, relax, split_out_of_band, BuildOptions, LayoutOptions, TileLayout};
@@ -165,7 +166,40 @@ fn run(name: &str, m: &TriMesh, dir: &std::path::Path) {
         layout.size.x,
         layout.size.y
     );
-    println!("  cube map: L2 {cl2:.3}  Linf {clinf:.2}  angle {cang:.2} deg  folds {cflip}/{}", cube.triangles);
+    // Texel use of the cube map: texels whose direction from the centroid meets the mesh
+    // (64² faces; the rest is never sampled).
+    let used = ffvk_polycube::central::bake_cube(&m.positions, &m.triangles, c, 64, |_, _| [1.0; 4], [0.0; 4]);
+    println!(
+        "  cube map: L2 {cl2:.3}  Linf {clinf:.2}  angle {cang:.2} deg  folds {cflip}/{}  texel use {:.3}",
+        cube.triangles,
+        used.texel_use()
+    );
+}
+
+/// A closed mesh from an OBJ file (`v` and `f` lines; polygons fanned), for the real meshes
+/// of the comparison (the Collada duck converted to OBJ).
+fn read_obj(path: &std::path::Path) -> TriMesh {
+    let text = std::fs::read_to_string(path).expect("read mesh");
+    let mut m = TriMesh::default();
+    for line in text.lines() {
+        let mut w = line.split_whitespace();
+        match w.next() {
+            Some("v") => {
+                let c: Vec<f32> = w.take(3).map(|x| x.parse().expect("vertex coordinate")).collect();
+                m.positions.push(Vec3::new(c[0], c[1], c[2]));
+            }
+            Some("f") => {
+                let f: Vec<u32> = w
+                    .map(|x| x.split('/').next().and_then(|i| i.parse::<u32>().ok()).expect("face index") - 1)
+                    .collect();
+                for k in 1..f.len().saturating_sub(1) {
+                    m.triangles.push([f[0], f[k], f[k + 1]]);
+                }
+            }
+            _ => {}
+        }
+    }
+    m
 }
 
 fn main() {
@@ -174,4 +208,10 @@ fn main() {
     run("sphere", &sphere(1.0, 32, 64), &dir);
     run("torus", &torus(1.0, 0.4, 64, 32), &dir);
     run("banana", &banana(), &dir);
+    // Further closed meshes from OBJ files (about 2 units across, as the signal expects).
+    for path in std::env::args().skip(2) {
+        let path = std::path::PathBuf::from(path);
+        let name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
+        run(&name, &read_obj(&path), &dir);
+    }
 }

@@ -16,6 +16,7 @@
 //! See `docs/POLYCUBE.md`.
 
 pub mod build;
+pub mod central;
 pub mod config;
 pub mod error;
 pub mod glsl;
@@ -24,6 +25,7 @@ pub mod polycube;
 pub mod project;
 pub mod relax;
 pub mod repair;
+pub mod resample;
 pub mod rotation;
 pub mod shapes;
 pub mod split;
@@ -35,5 +37,6 @@ pub use error::PolycubeError;
 pub use layout::{IndexVolume, LayoutOptions, PatchSlot, TileLayout};
 pub use polycube::Polycube;
 pub use project::{Hit, PatchPoint};
+pub use resample::{bake_levels_from_mesh, stripes, SurfaceValues};
 pub use rotation::Rotation;
 pub use split::{split_out_of_band, FittedMesh, SplitReport};
