@@ -34,6 +34,9 @@ pub struct AtlasMesh {
     pub checker: Vec<u8>,
     /// The baked normals texture, RGBA8, [`RESOLUTION`]².
     pub normals: Vec<u8>,
+    /// The 3D signal (`ffvk_polycube::stripes`) baked at each texel's mesh point, RGBA8,
+    /// [`RESOLUTION`]² (`ffvk_atlas::bake`; the representations sheet's atlas cell).
+    pub signal: Vec<u8>,
     /// Charts the atlas has.
     pub charts: usize,
 }
@@ -67,6 +70,19 @@ pub fn build(mesh: &Mesh) -> Result<AtlasMesh, DemoError> {
             uvs.extend_from_slice(&[uv[k][0] as f32, uv[k][1] as f32]);
         }
     }
+
+    let v3 = |p: [f64; 3]| glam::Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32);
+    let grey = [0.5, 0.5, 0.5, 1.0];
+    let baked = ffvk_atlas::bake::bake(
+        &atlas,
+        &raw.positions,
+        &raw.triangles,
+        RESOLUTION,
+        PADDING,
+        |p| ffvk_polycube::stripes(v3(p)),
+        grey,
+    );
+    let signal = baked.texels.iter().flatten().map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8).collect();
 
     let n = RESOLUTION as usize;
     let normal_rgb = |v: u32, w: f64| -> [f64; 3] {
@@ -124,7 +140,7 @@ pub fn build(mesh: &Mesh) -> Result<AtlasMesh, DemoError> {
         checker[4 * i..4 * i + 4].copy_from_slice(&c);
         normals[4 * i..4 * i + 4].copy_from_slice(&m);
     }
-    Ok(AtlasMesh { positions, uvs, checker, normals, charts: atlas.charts })
+    Ok(AtlasMesh { positions, uvs, checker, normals, signal, charts: atlas.charts })
 }
 
 #[cfg(test)]

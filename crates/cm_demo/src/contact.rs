@@ -73,13 +73,14 @@ pub fn cells(base: &DemoState) -> Vec<(String, DemoState)> {
     out
 }
 
-/// The representations of one shape's texture in a row (docs/POLYCUBE.md): its
-/// `ffvk-atlas` atlas (a checkerboard in chart UVs: seams where charts meet), a single cube
-/// map (the same checkerboard through NORMAL_MAP texgen: no seams, but only star-shaped
-/// shapes map one to one) and its polycube texture (no seams, the stripes baked per mip
-/// level) inside the wireframe of its cubes. Rows: the torus and the mesh when one was
-/// loaded (e.g. a non-star-shaped closed mesh; the teapot is not one closed surface, so it
-/// has no polycube).
+/// The representations of one shape's texture in a row (docs/POLYCUBE.md), all showing
+/// one 3D signal on the mesh (`ffvk_polycube::stripes`): its `ffvk-atlas` atlas (the
+/// signal baked at each texel's mesh point, dilated into the gutter), a single cube map
+/// (texture coordinate = position − centroid, the signal where each direction leaves the
+/// mesh: no seams, but only star-shaped shapes map one to one) and its polycube texture
+/// (no seams, the signal at the mesh points, baked per mip level) inside the wireframe of
+/// its cubes. Rows: the torus and the mesh when one was loaded (e.g. a non-star-shaped
+/// closed mesh; the teapot is not one closed surface, so it has no polycube).
 pub fn representation_cells(base: &DemoState) -> Vec<(String, DemoState)> {
     let mut shapes = vec![Shape::Torus];
     if base.has_mesh {
@@ -94,10 +95,10 @@ pub fn representation_cells(base: &DemoState) -> Vec<(String, DemoState)> {
         s.zoom = 2.2;
         let name = shape.name();
         let mut atlas = s.clone();
-        (atlas.atlas, atlas.bake) = (true, AtlasBake::Checker);
+        (atlas.atlas, atlas.atlas_signal) = (true, true);
         out.push((format!("atlas: {name}"), atlas));
         let mut cube = s.clone();
-        (cube.map_mode, cube.checker_cube) = (MapMode::Normal, true);
+        cube.central_cube = true;
         out.push((format!("cube map: {name}"), cube));
         let mut poly = s;
         poly.polycube = true;

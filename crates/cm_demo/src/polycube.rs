@@ -3,12 +3,18 @@
 //! with the polycube drawn around it as a wireframe of cubes.
 //!
 //! The polycube is a coarse voxelization of the welded shape; the tiles hold a 3D
-//! procedural signal (stripes in three directions, object space) baked per mip level with
-//! gutters from the neighbouring facelets, sampled trilinearly with the gradients of the 3D
-//! coordinate. Not GL: the real-GL reference (`--reference`) ignores the index
+//! procedural signal (`ffvk_polycube::stripes`, object space) taken at the mesh point each
+//! texel shows (`SurfaceValues`), baked per mip level with gutters from the neighbouring
+//! facelets, sampled trilinearly with the gradients of the 3D coordinate. The same signal
+//! goes into a cube map by central projection from the centroid (`ffvk_polycube::central`)
+//! for the representations sheet's cube-map cell. Not GL: the real-GL reference (`--reference`) ignores the index
 //! (`Gl::polycube_image` is an ffvk extension), so this mode is ffvk-only.
 
-use ffvk_polycube::{build, relax, split_out_of_band, BuildOptions, IndexVolume, LayoutOptions, TileLayout};
+use ffvk_polycube::central::{bake_cube, surface_centroid};
+use ffvk_polycube::{
+    bake_levels_from_mesh, build, relax, split_out_of_band, stripes, BuildOptions, IndexVolume, LayoutOptions,
+    SurfaceValues, TileLayout,
+};
 use glam::Vec3;
 
 use crate::error::DemoError;
@@ -18,6 +24,8 @@ use crate::shapes::Mesh;
 pub const TILE: u32 = 16;
 /// Gutter around each tile (protects bilinear filtering up to level 1).
 pub const GUTTER: u32 = 2;
+/// Face edge of the centrally projected cube map.
+pub const CUBE_SIZE: u32 = 64;
 /// Cubes along the longest side tried in turn until one keeps the shape's genus.
 const CELLS: [u32; 5] = [8, 7, 9, 10, 6];
 
@@ -36,13 +44,15 @@ pub struct PolycubeMesh {
     pub index: IndexVolume,
     /// Cubes of the polycube.
     pub cubes: usize,
+    /// s, t, r per corner for the central cube map: the position minus the centroid.
+    pub central: Vec<f32>,
+    /// The signal baked into a cube map by central projection: RGBA8 faces of
+    /// [`CUBE_SIZE`]², GL order.
+    pub cube: [Vec<u8>; 6],
 }
 
-/// The baked signal (the same stripes as `ffvk-atlas polycube`), in object units of a
-/// shape about 2 across.
-fn signal(p: Vec3) -> [f32; 4] {
-    let w = |d: Vec3| 0.5 + 0.5 * (d.dot(p) * std::f32::consts::TAU).sin();
-    [w(Vec3::new(2.0, 0.5, 0.0)), w(Vec3::new(0.0, 2.0, 0.7)), w(Vec3::new(0.6, 0.0, 2.0)), 1.0]
+fn rgba8(img: &[[f32; 4]]) -> Vec<u8> {
+    img.iter().flatten().map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8).collect()
 }
 
 /// Welds the shape, builds its polycube and bakes the tiles.
@@ -84,14 +94,28 @@ pub fn build_mesh(mesh: &Mesh) -> Result<PolycubeMesh, DemoError> {
             }
         };
         let to_object = |p: Vec3| fit.origin + (p - Vec3::splat(0.5)) * fit.cell_size;
-        let levels = layout
-            .bake_levels(&fit.polycube, |p| signal(to_object(p)), [0.5, 0.5, 0.5, 1.0])
+        let at = |t: &[u32; 3], b: Vec3, v: &[Vec3]| {
+            v[t[0] as usize] * b.x + v[t[1] as usize] * b.y + v[t[2] as usize] * b.z
+        };
+        let values = SurfaceValues::from_mesh(&fit.polycube, &layout, &fm.texcoords, &fm.triangles, |t, b| {
+            stripes(at(&fm.triangles[t], b, &fm.positions))
+        });
+        let grey = [0.5, 0.5, 0.5, 1.0];
+        // Surface no mesh sample reached (none on these shapes) shows the signal at the
+        // polycube point.
+        let levels = bake_levels_from_mesh(&fit.polycube, &layout, &values, |p| stripes(to_object(p)), grey)
             .into_iter()
-            .map(|(size, img)| {
-                let bytes = img.iter().flatten().map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8).collect();
-                (size.x, size.y, bytes)
-            })
+            .map(|(size, img)| (size.x, size.y, rgba8(&img)))
             .collect();
+        let centre = surface_centroid(&positions, &triangles);
+        let cube = bake_cube(
+            &positions,
+            &triangles,
+            centre,
+            CUBE_SIZE,
+            |t, b| stripes(at(&triangles[t], b, &positions)),
+            grey,
+        );
         let corners = |v: &[Vec3]| -> Vec<f32> {
             fm.triangles.iter().flatten().flat_map(|&i| v[i as usize].to_array()).collect()
         };
@@ -109,6 +133,8 @@ pub fn build_mesh(mesh: &Mesh) -> Result<PolycubeMesh, DemoError> {
             levels,
             index: layout.index,
             cubes: fit.polycube.len(),
+            central: corners(&fm.positions.iter().map(|&p| p - centre).collect::<Vec<_>>()),
+            cube: cube.faces.map(|f| rgba8(&f)),
         });
     }
     Err(DemoError::new(format!("polycube: {}", last.map_or("no cell count tried".into(), |e| e.to_string()))))

@@ -68,6 +68,7 @@ struct AtlasEntry {
     mesh: AtlasMesh,
     checker_tex: u32,
     normals_tex: u32,
+    signal_tex: u32,
 }
 
 /// One shape's polycube on this context: the mesh and its tile-atlas texture (with the
@@ -75,6 +76,8 @@ struct AtlasEntry {
 struct PolycubeEntry {
     mesh: PolycubeMesh,
     tex: u32,
+    /// The same signal in a cube map by central projection (the sheet's cube-map cell).
+    cube_tex: u32,
 }
 
 /// GL objects and meshes of one context (texture names are per context).
@@ -193,9 +196,11 @@ impl Scene {
                 let entry = match atlas::build(self.mesh(shape)) {
                     Ok(mesh) => {
                         log::info!("cm_demo: {} atlas: {} charts", shape.name(), mesh.charts);
-                        let names = g.gen_textures(2);
+                        let names = g.gen_textures(3);
                         let n = atlas::RESOLUTION as i32;
-                        for (tex, data) in [(names[0], &mesh.checker), (names[1], &mesh.normals)] {
+                        for (tex, data) in
+                            [(names[0], &mesh.checker), (names[1], &mesh.normals), (names[2], &mesh.signal)]
+                        {
                             g.bind_texture(gl::TEXTURE_2D, tex);
                             g.tex_image_2d(
                                 gl::TEXTURE_2D,
@@ -213,7 +218,7 @@ impl Scene {
                             g.generate_mipmap(gl::TEXTURE_2D);
                         }
                         g.bind_texture(gl::TEXTURE_2D, 0);
-                        Some(AtlasEntry { mesh, checker_tex: names[0], normals_tex: names[1] })
+                        Some(AtlasEntry { mesh, checker_tex: names[0], normals_tex: names[1], signal_tex: names[2] })
                     }
                     Err(e) => {
                         log::warn!("cm_demo: no atlas for the {}: {e}", shape.name());
@@ -269,7 +274,25 @@ impl Scene {
                             implicit_lod: false,
                         }));
                         g.bind_texture(gl::TEXTURE_2D, 0);
-                        Some(PolycubeEntry { mesh, tex })
+                        let cube_tex = g.gen_textures(1)[0];
+                        g.bind_texture(gl::TEXTURE_CUBE_MAP, cube_tex);
+                        let n = polycube::CUBE_SIZE as i32;
+                        for (target, face) in GL_ORDER.into_iter().zip(&mesh.cube) {
+                            g.tex_image_2d(
+                                target,
+                                0,
+                                gl::RGBA as i32,
+                                n,
+                                n,
+                                0,
+                                gl::RGBA,
+                                gl::UNSIGNED_BYTE,
+                                Some(face),
+                            );
+                        }
+                        g.generate_mipmap(gl::TEXTURE_CUBE_MAP);
+                        g.bind_texture(gl::TEXTURE_CUBE_MAP, 0);
+                        Some(PolycubeEntry { mesh, tex, cube_tex })
                     }
                     Err(e) => {
                         log::warn!("cm_demo: no polycube for the {}: {e}", shape.name());
@@ -410,6 +433,7 @@ fn draw_atlas_textured(g: &mut dyn Gl, scene: &Scene, state: &DemoState, t: f32)
     scene
         .with_atlas(g, state.shape, |g, a| {
             let tex = match state.bake {
+                _ if state.atlas_signal => a.signal_tex,
                 AtlasBake::Checker => a.checker_tex,
                 AtlasBake::Normals => a.normals_tex,
             };
@@ -473,6 +497,33 @@ fn draw_polycube_textured(g: &mut dyn Gl, scene: &Scene, state: &DemoState, t: f
         .is_some()
 }
 
+/// The shape through the cube map of its polycube's signal, looked up by the direction
+/// from the centroid (REPLACE, trilinear, seamless). False when it has no polycube.
+fn draw_central_cube(g: &mut dyn Gl, scene: &Scene, state: &DemoState, t: f32) -> bool {
+    scene
+        .with_polycube(g, state.shape, |g, p| {
+            g.bind_texture(gl::TEXTURE_CUBE_MAP, p.cube_tex);
+            g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+            g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
+            g.tex_parameter_i(gl::TEXTURE_CUBE_MAP, gl::TEXTURE_MIN_FILTER, gl::LINEAR_MIPMAP_LINEAR as i32);
+            g.enable(gl::TEXTURE_CUBE_MAP_SEAMLESS);
+            g.enable(gl::TEXTURE_CUBE_MAP);
+            draw_spun(g, t, |g| {
+                g.enable_client_state(gl::VERTEX_ARRAY);
+                g.enable_client_state(gl::TEXTURE_COORD_ARRAY);
+                g.vertex_pointer(3, 0, &p.mesh.positions);
+                g.tex_coord_pointer(3, 0, &p.mesh.central);
+                g.draw_arrays(gl::TRIANGLES, 0, p.mesh.positions.len() as i32 / 3);
+                g.disable_client_state(gl::TEXTURE_COORD_ARRAY);
+                g.disable_client_state(gl::VERTEX_ARRAY);
+            });
+            g.disable(gl::TEXTURE_CUBE_MAP);
+            g.disable(gl::TEXTURE_CUBE_MAP_SEAMLESS);
+            g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
+        })
+        .is_some()
+}
+
 /// The reflector with the dual-paraboloid look-up (one pass, two units).
 fn draw_dual_paraboloid(g: &mut dyn Gl, scene: &Scene, state: &DemoState, t: f32) {
     dp::setup_dual_paraboloid(g, scene.paraboloid_front, scene.paraboloid_back, eye_to_world(state));
@@ -500,6 +551,9 @@ fn draw_reflector(g: &mut dyn Gl, scene: &Scene, state: &DemoState, t: f32) {
         return;
     }
     if state.atlas && draw_atlas_textured(g, scene, state, t) {
+        return;
+    }
+    if state.central_cube && draw_central_cube(g, scene, state, t) {
         return;
     }
     if state.env == EnvKind::DualParaboloid && !state.checker_cube {

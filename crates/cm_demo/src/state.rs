@@ -235,6 +235,13 @@ pub struct DemoState {
     /// Reflector looks up a checkerboard cube map instead of the environment (the contact
     /// sheet's "atlas vs cube map" comparison; no key).
     pub checker_cube: bool,
+    /// The representations sheet's one signal (`ffvk_polycube::stripes` on the mesh): the
+    /// atlas shows it baked into its charts instead of [`DemoState::bake`] (no key).
+    pub atlas_signal: bool,
+    /// The representations sheet's cube map: the shape's texture coordinate is its
+    /// position minus the centroid, the cube map holds the signal where each direction
+    /// leaves the mesh (`ffvk_polycube::central`; no key).
+    pub central_cube: bool,
 }
 
 impl DemoState {
@@ -262,6 +269,8 @@ impl DemoState {
             bake: AtlasBake::Checker,
             polycube: false,
             checker_cube: false,
+            atlas_signal: false,
+            central_cube: false,
             zoom: 1.0,
         }
     }
