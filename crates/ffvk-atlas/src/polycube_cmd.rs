@@ -7,7 +7,10 @@
 
 use clap::Parser;
 use ffvk_atlas::{io, mesh::Mesh, AtlasError};
-use ffvk_polycube::{build, relax, split_out_of_band, BuildOptions, LayoutOptions, PolycubeError, TileLayout};
+use ffvk_polycube::{
+    bake_levels_from_mesh, build, relax, split_out_of_band, BuildOptions, LayoutOptions, PolycubeError, SurfaceValues,
+    TileLayout,
+};
 use glam::Vec3;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -35,6 +38,11 @@ struct PolycubeCli {
     /// Write the tile layout (tiles coloured by cell class, gutters darker) as PNG.
     #[arg(long)]
     layout: Option<PathBuf>,
+    /// Bake the tiles from this texture (PNG, …; top row first) sampled bilinearly at the
+    /// input's own texture coordinates (`vt` on every face, e.g. an `ffvk-atlas` atlas)
+    /// instead of the procedural signal.
+    #[arg(long)]
+    texture: Option<PathBuf>,
 }
 
 /// Why the subcommand failed.
@@ -66,6 +74,37 @@ fn write(path: &Path, data: &[u8]) -> Result<()> {
 pub fn signal(p: Vec3) -> [f32; 4] {
     let w = |d: Vec3| 0.5 + 0.5 * (d.dot(p) * std::f32::consts::TAU).sin();
     [w(Vec3::new(2.0, 0.5, 0.0)), w(Vec3::new(0.0, 2.0, 0.7)), w(Vec3::new(0.6, 0.0, 2.0)), 1.0]
+}
+
+/// The texture coordinates of every corner of the input, or why `--texture` cannot use them.
+fn corner_uvs(raw: &io::RawMesh) -> Result<Vec<[[f64; 2]; 3]>> {
+    raw.uv_triangles
+        .iter()
+        .map(|t| {
+            t.and_then(|t| {
+                Some(
+                    [raw.uvs.get(t[0] as usize)?, raw.uvs.get(t[1] as usize)?, raw.uvs.get(t[2] as usize)?]
+                        .map(|uv| *uv),
+                )
+            })
+        })
+        .collect::<Option<Vec<_>>>()
+        .ok_or_else(|| err("--texture needs texture coordinates (vt) on every face of the input"))
+}
+
+/// Bilinear sample of a top-row-first image at OBJ texture coordinates (v = 0 at the
+/// bottom), texel centres at half-integers, clamped at the edges.
+fn bilinear(img: &image::RgbaImage, uv: [f64; 2]) -> [f32; 4] {
+    let (w, h) = (i64::from(img.width()), i64::from(img.height()));
+    let (x, y) = (uv[0] * w as f64 - 0.5, (1.0 - uv[1]) * h as f64 - 0.5);
+    let (x0, y0) = (x.floor(), y.floor());
+    let (fx, fy) = ((x - x0) as f32, (y - y0) as f32);
+    let at = |i: i64, j: i64| {
+        img.get_pixel(i.clamp(0, w - 1) as u32, j.clamp(0, h - 1) as u32).0.map(|c| f32::from(c) / 255.0)
+    };
+    let (i, j) = (x0 as i64, y0 as i64);
+    let (a, b, c, d) = (at(i, j), at(i + 1, j), at(i, j + 1), at(i + 1, j + 1));
+    std::array::from_fn(|k| (a[k] * (1.0 - fx) + b[k] * fx) * (1.0 - fy) + (c[k] * (1.0 - fx) + d[k] * fx) * fy)
 }
 
 fn to_png(size: glam::UVec2, img: &[[f32; 4]]) -> image::RgbaImage {
@@ -103,7 +142,22 @@ pub fn main(args: impl Iterator<Item = String>) -> Result<()> {
     // within the band of it).
     let to_object = |p: Vec3| fit.origin + (p - Vec3::splat(0.5)) * fit.cell_size;
     let t1 = Instant::now();
-    let levels = layout.bake_levels(&fit.polycube, |p| signal(to_object(p)), [0.0; 4]);
+    let levels = match &cli.texture {
+        None => layout.bake_levels(&fit.polycube, |p| signal(to_object(p)), [0.0; 4]),
+        Some(path) => {
+            let uvs = corner_uvs(&raw)?;
+            let tex = image::open(path).map_err(|e| err(format!("{}: {e}", path.display())))?.to_rgba8();
+            // The mesh's own texture at each tile texel's mesh point (relaxed coordinates of
+            // the input triangles: the UVs are theirs); surface no mesh sample reached keeps
+            // the procedural signal.
+            let values = SurfaceValues::from_mesh(&fit.polycube, &layout, &fit.texcoords, &triangles, |t, b| {
+                let w = [b.x, b.y, b.z].map(f64::from);
+                let uv = uvs[t];
+                bilinear(&tex, std::array::from_fn(|d| uv[0][d] * w[0] + uv[1][d] * w[1] + uv[2][d] * w[2]))
+            });
+            bake_levels_from_mesh(&fit.polycube, &layout, &values, |p| signal(to_object(p)), [0.0; 4])
+        }
+    };
     let bake_ms = t1.elapsed().as_secs_f64() * 1e3;
 
     let mut obj = String::new();
@@ -147,6 +201,7 @@ pub fn main(args: impl Iterator<Item = String>) -> Result<()> {
         "tile": cli.tile, "gutter": cli.gutter, "mip_levels": levels.len(),
         "gutter_protects_box_filtered_levels_up_to": layout.gutter_protects_up_to_level(),
         "gutters_baked_per_level": true,
+        "baked_from": cli.texture.as_ref().map_or("signal".to_string(), |p| p.display().to_string()),
         "texel_use": used,
         "time_ms": { "fit": fit_ms, "bake": bake_ms },
     });

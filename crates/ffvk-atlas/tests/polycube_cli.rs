@@ -74,3 +74,86 @@ fn polycube_cli_writes_mesh_index_atlas_and_report() {
     assert!(err.contains("error: polycube: the mesh is not closed"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `--texture`: the tiles come from the input's own texture at its `vt` (here the torus
+/// parametrized by its two angles, u along the big circle, and a texture whose left half
+/// is red and right half blue), not from the procedural signal; an input without `vt` is
+/// a clear error.
+#[test]
+fn polycube_cli_bakes_the_tiles_from_the_input_texture() {
+    let dir = std::env::temp_dir().join(format!("ffvk-atlas-polycube-tex-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("tmp dir");
+    let input = dir.join("torus.obj");
+    torus_obj(&input);
+    // Texture coordinates: vertex (i, j) at (i / n, j / m); the seam column i = n reuses
+    // vertex i = 0 with u = 1.
+    let (n, m) = (24usize, 12usize);
+    let mut s = String::new();
+    for line in std::fs::read_to_string(&input).expect("read").lines().filter(|l| l.starts_with("v ")) {
+        s.push_str(line);
+        s.push('\n');
+    }
+    for i in 0..=n {
+        for j in 0..=m {
+            s.push_str(&format!("vt {} {}\n", i as f64 / n as f64, j as f64 / m as f64));
+        }
+    }
+    for i in 0..n {
+        for j in 0..m {
+            let v = |a: usize, b: usize| (a % n) * m + b % m + 1;
+            let t = |a: usize, b: usize| a * (m + 1) + b + 1;
+            let (a, b, c, d) = ((i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1));
+            let f = |p: (usize, usize)| format!("{}/{}", v(p.0, p.1), t(p.0, p.1));
+            s.push_str(&format!("f {} {} {}\nf {} {} {}\n", f(a), f(b), f(c), f(a), f(c), f(d)));
+        }
+    }
+    let textured = dir.join("textured.obj");
+    std::fs::write(&textured, s).expect("write");
+    let tex = dir.join("tex.png");
+    image::RgbaImage::from_fn(64, 8, |x, _| {
+        if x < 32 {
+            image::Rgba([220, 20, 20, 255])
+        } else {
+            image::Rgba([20, 20, 220, 255])
+        }
+    })
+    .save(&tex)
+    .expect("texture");
+    let out = dir.join("pc.obj");
+    let r = Command::new(env!("CARGO_BIN_EXE_ffvk-atlas"))
+        .arg("polycube")
+        .args([&textured, &out])
+        .args(["--cells", "6", "--tile", "8", "--gutter", "2", "--texture"])
+        .arg(&tex)
+        .arg("--report")
+        .arg(dir.join("r.json"))
+        .output()
+        .expect("run ffvk-atlas");
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let level0 = image::open(dir.join("pc.atlas.0.png")).expect("level 0").to_rgba8();
+    let (mut red, mut blue, mut other) = (0, 0, 0);
+    for p in level0.pixels().filter(|p| p[3] > 0) {
+        match (p[0], p[2]) {
+            (r, b) if r > 200 && b < 40 => red += 1,
+            (r, b) if b > 200 && r < 40 => blue += 1,
+            _ => other += 1,
+        }
+    }
+    // Both halves of the torus, in about equal parts; mixed texels only along the two
+    // lines where the texture switches (and the u seam).
+    let all = red + blue + other;
+    assert!(red > all / 3 && blue > all / 3, "red {red}, blue {blue}, other {other}");
+    assert!(other < all / 5, "red {red}, blue {blue}, other {other}");
+    // Without texture coordinates: a clear error.
+    let r = Command::new(env!("CARGO_BIN_EXE_ffvk-atlas"))
+        .arg("polycube")
+        .args([&input, &dir.join("o.obj")])
+        .arg("--texture")
+        .arg(&tex)
+        .output()
+        .expect("run");
+    assert!(!r.status.success());
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(err.contains("--texture needs texture coordinates"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
