@@ -148,7 +148,9 @@ impl Replayer<'_> {
             let mut last = None;
             // The reader's errors name the call and byte offset; one
             // between calls gets the last call read, for orientation.
-            while let Some(call) = reader.next_call().map_err(|e| Failure::Trace(trace_error(&e, last)))? {
+            // Calls are lent (`next_call_ref`): the reader recycles each when the next is
+            // read, so the loop moves and allocates nothing per call.
+            while let Some(call) = reader.next_call_ref().map_err(|e| Failure::Trace(trace_error(&e, last)))? {
                 last = Some(call.no);
                 if call.flags.is_incomplete() && self.first_pass {
                     self.incomplete += 1;
@@ -160,12 +162,10 @@ impl Replayer<'_> {
                     }
                 }
                 CURRENT_CALL.store(call.no, Ordering::Relaxed);
-                self.step(&call).map_err(|e| match e.call {
+                self.step(call).map_err(|e| match e.call {
                     Some(_) => Failure::Trace(e.to_string()),
                     None => Failure::Setup(e.what),
                 })?;
-                // Its argument vector serves the next call (no allocation per call).
-                reader.recycle(call);
             }
             if self.first_pass && self.incomplete > 3 {
                 eprintln!("ffvk-replay: note: {} calls in all have no leave event", self.incomplete);

@@ -88,14 +88,6 @@ pub struct Call {
 impl Call {
     pub(crate) fn new(no: u32, thread: u32, sig: Arc<FunctionSig>) -> Self {
         let args = sig.arg_names.iter().map(|name| Arg { name: name.clone(), value: None }).collect();
-        Self::with_args(no, thread, sig, args)
-    }
-
-    /// A call of `sig` with the argument slots `args`: those of an earlier call of the
-    /// same signature handed back through [`crate::TraceReader::recycle`] (names set,
-    /// values empty), so the steady state allocates and reference-counts nothing per
-    /// argument.
-    pub(crate) fn with_args(no: u32, thread: u32, sig: Arc<FunctionSig>, args: Vec<Arg>) -> Self {
         Call { no, thread, name: sig.name.clone(), sig, args, ret: None, flags: CallFlags::NONE, backtrace: None }
     }
 

@@ -9,8 +9,9 @@ use std::collections::BTreeMap;
 
 use crate::call::Call;
 
-/// A waiting call and the bytes it has taken of its budget.
-pub(crate) type Entry = (Call, u64);
+/// A waiting call (boxed: it moves between the reader's slots by pointer) and the bytes
+/// it has taken of its budget.
+pub(crate) type Entry = (Box<Call>, u64);
 
 /// Open calls by call number.
 #[derive(Default)]
@@ -26,9 +27,20 @@ impl Pending {
         self.rest.len() + usize::from(self.last.is_some())
     }
 
-    pub(crate) fn insert(&mut self, no: u32, entry: Entry) {
-        if let Some((old, e)) = self.last.replace((no, entry)) {
+    /// Adds call `no` and hands back its slot, so that the caller decodes the call's
+    /// details where it waits (no move of the call after decoding).
+    pub(crate) fn insert(&mut self, no: u32, entry: Entry) -> &mut Entry {
+        if let Some((old, e)) = self.last.take() {
             self.rest.insert(old, e);
+        }
+        &mut self.last.insert((no, entry)).1
+    }
+
+    /// The waiting call `no`, to decode its leave event in place.
+    pub(crate) fn get_mut(&mut self, no: u32) -> Option<&mut Entry> {
+        match &mut self.last {
+            Some((n, e)) if *n == no => Some(e),
+            _ => self.rest.get_mut(&no),
         }
     }
 
@@ -62,7 +74,7 @@ mod tests {
 
     fn call(no: u32) -> Entry {
         let sig = Arc::new(FunctionSig { id: 0, name: Arc::from("f"), arg_names: Vec::new() });
-        (Call::new(no, 0, sig), u64::from(no))
+        (Box::new(Call::new(no, 0, sig)), u64::from(no))
     }
 
     #[test]
@@ -74,6 +86,10 @@ mod tests {
         assert_eq!(p.len(), 4);
         assert_eq!(p.remove(7).map(|e| e.1), Some(7));
         assert!(p.remove(7).is_none());
+        assert_eq!(p.get_mut(3).map(|e| e.1), Some(3));
+        assert!(p.get_mut(7).is_none());
+        p.insert(9, call(9)).1 = 90;
+        assert_eq!(p.remove(9).map(|e| e.1), Some(90));
         p.insert(0, call(0));
         let order: Vec<u32> = std::iter::from_fn(|| p.pop_first().map(|(n, _)| n)).collect();
         assert_eq!(order, [0, 1, 3, 5]);

@@ -28,7 +28,7 @@ const CALL_THREAD: u8 = 0x03;
 const CALL_BACKTRACE: u8 = 0x04;
 const CALL_FLAGS: u8 = 0x05;
 
-/// Signature ids below this keep a recycled argument vector ([`TraceReader::recycle`]).
+/// Signature ids below this keep a recycled call ([`TraceReader::recycle`]).
 const SPARE_IDS: u64 = 1 << 14;
 
 /// Bit of the `CALL_FLAGS` detail marking tracer-generated calls.
@@ -63,7 +63,7 @@ pub struct TraceReader {
     pending: Pending,
     /// Calls ready to be handed out before the next event is decoded
     /// (pending calls flushed as incomplete).
-    ready: VecDeque<Call>,
+    ready: VecDeque<Box<Call>>,
     /// Bytes the pending calls take together.
     pending_bytes: u64,
     /// Number of calls handed out incomplete before the end of the trace.
@@ -72,10 +72,13 @@ pub struct TraceReader {
     state: State,
     /// Stand-in signature for leave events of unknown calls.
     unknown_sig: Arc<FunctionSig>,
-    /// Argument vectors of calls handed back by [`TraceReader::recycle`], by signature id
-    /// (ids below [`SPARE_IDS`]), each with the signature it was made for: the next call
-    /// of that function reuses it, names and all.
-    spare_args: Vec<Option<(Arc<FunctionSig>, Vec<Arg>)>>,
+    /// Calls handed back by [`TraceReader::recycle`], by signature id (ids below
+    /// [`SPARE_IDS`]), values emptied: the next call of that function reuses the whole
+    /// call, its argument vector, names and signature, without touching a reference count
+    /// (a signature id keeps its signature for the whole trace).
+    spare: Vec<Option<Box<Call>>>,
+    /// The call [`TraceReader::next_call_ref`] handed out last: recycled on the next call.
+    out: Option<Box<Call>>,
 }
 
 impl TraceReader {
@@ -143,7 +146,8 @@ impl TraceReader {
             next_call_no: 0,
             state: State::Events,
             unknown_sig: Arc::new(FunctionSig { id: u64::MAX, name: Arc::from("<unknown>"), arg_names: Vec::new() }),
-            spare_args: Vec::new(),
+            spare: Vec::new(),
+            out: None,
         })
     }
 
@@ -187,6 +191,22 @@ impl TraceReader {
     /// The next complete (or, at the end, incomplete) call; `Ok(None)` at
     /// the end of the trace.  After an error, returns `Ok(None)`.
     pub fn next_call(&mut self) -> Result<Option<Call>> {
+        Ok(self.next_boxed()?.map(|c| *c))
+    }
+
+    /// [`next_call`](Self::next_call) lent rather than given: the call stays in the
+    /// reader and is recycled ([`recycle`](Self::recycle)) when the next one is asked
+    /// for, so a loop over a trace moves no call and allocates nothing per call in the
+    /// steady state (the replayer's loop).
+    pub fn next_call_ref(&mut self) -> Result<Option<&Call>> {
+        if let Some(c) = self.out.take() {
+            self.recycle_boxed(c);
+        }
+        self.out = self.next_boxed()?;
+        Ok(self.out.as_deref())
+    }
+
+    fn next_boxed(&mut self) -> Result<Option<Box<Call>>> {
         loop {
             if let Some(call) = self.ready.pop_front() {
                 return Ok(Some(call));
@@ -216,40 +236,55 @@ impl TraceReader {
     }
 
     /// Hands a call back once its consumer is done with it: the next call of the same
-    /// function reuses its argument vector (names included), so a loop that recycles
-    /// every call allocates and reference-counts nothing per argument in the steady
-    /// state. Optional; dropping calls is fine too.
+    /// function reuses it (argument vector, names and signature), so a loop that recycles
+    /// every call allocates and reference-counts nothing per call in the steady state.
+    /// Optional; dropping calls is fine too.
     pub fn recycle(&mut self, call: Call) {
-        let id = call.sig.id;
-        // Only signatures of a modest size and a dense id are kept (one vector each).
-        if id >= SPARE_IDS || call.args.len() != call.sig.arg_names.len() || call.args.len() > 64 {
-            return;
-        }
-        let mut args = call.args;
-        // The values go now (a blob must not stay alive until the next call of its
-        // function); the names stay for that call.
-        for a in &mut args {
-            a.value = None;
-        }
-        let i = id as usize;
-        if self.spare_args.len() <= i {
-            self.spare_args.resize_with(i + 1, || None);
-        }
-        self.spare_args[i] = Some((call.sig, args));
+        self.recycle_boxed(Box::new(call))
     }
 
-    /// A new call of `sig`: a recycled call's slots when one of the same signature waits
-    /// (names set, values empty), else fresh ones.
-    fn new_call(&mut self, no: u32, thread: u32, sig: Arc<FunctionSig>) -> Call {
-        let spare = self.spare_args.get_mut(sig.id as usize).and_then(Option::take);
-        match spare {
-            Some((s, args)) if Arc::ptr_eq(&s, &sig) => Call::with_args(no, thread, sig, args),
-            _ => Call::new(no, thread, sig),
+    fn recycle_boxed(&mut self, mut call: Box<Call>) {
+        let id = call.sig.id;
+        // Only signatures of a modest size and a dense id are kept (one call each), and
+        // only calls of the reader's own signatures (a caller could hand back any call):
+        // the next call of that id must get that signature.
+        let ours = self.parser.functions.get(&id).is_some_and(|s| Arc::ptr_eq(s, &call.sig));
+        if id >= SPARE_IDS || call.args.len() != call.sig.arg_names.len() || call.args.len() > 64 || !ours {
+            return;
         }
+        // The values go now (a blob must not stay alive until the next call of its
+        // function); the names stay for that call.
+        for a in &mut call.args {
+            a.value = None;
+        }
+        call.ret = None;
+        call.backtrace = None;
+        call.flags = CallFlags::NONE;
+        if !Arc::ptr_eq(&call.name, &call.sig.name) {
+            call.name = call.sig.name.clone();
+        }
+        let i = id as usize;
+        if self.spare.len() <= i {
+            self.spare.resize_with(i + 1, || None);
+        }
+        self.spare[i] = Some(call);
+    }
+
+    /// A new call of the signature `id` (just read): a recycled call of that signature
+    /// when one waits (values empty), else a fresh one of the signature, read from the
+    /// stream on its first use.
+    fn new_call(&mut self, no: u32, thread: u32, id: u64) -> Result<Box<Call>> {
+        if let Some(mut call) = self.spare.get_mut(id as usize).and_then(Option::take) {
+            call.no = no;
+            call.thread = thread;
+            return Ok(call);
+        }
+        let sig = self.parser.function_sig_of(id)?;
+        Ok(Box::new(Call::new(no, thread, sig)))
     }
 
     /// Decode one event; returns a call when a leave event completes one.
-    fn event(&mut self) -> Result<Option<Call>> {
+    fn event(&mut self) -> Result<Option<Box<Call>>> {
         self.parser.stream.call = None;
         let at = self.parser.stream.loc();
         let Some(kind) = self.parser.stream.try_byte()? else {
@@ -263,14 +298,20 @@ impl TraceReader {
                 self.parser.stream.call = Some(no);
                 self.next_call_no =
                     no.checked_add(1).ok_or_else(|| self.parser.stream.corrupt("more than 2^32 calls"))?;
-                let sig = self.parser.function_sig()?;
+                let id = self.parser.stream.uint("function signature id")?;
+                let call = self.new_call(no, thread, id)?;
                 self.parser.call_budget = self.parser.limits.max_call_bytes;
-                let slots = sig.arg_names.len() as u64 * std::mem::size_of::<Arg>() as u64;
+                let slots = call.args.len() as u64 * std::mem::size_of::<Arg>() as u64;
                 self.parser.charge_call(slots + std::mem::size_of::<Call>() as u64)?;
-                let mut call = self.new_call(no, thread, sig);
-                self.details(&mut call, true)?;
+                // Decoded where it waits for its leave event: no move of the call.
+                let entry = self.pending.insert(no, (call, 0));
+                if let Err(e) = details(&mut self.parser, &mut entry.0, true) {
+                    // A call that fails while entering is not handed out.
+                    self.pending.remove(no);
+                    return Err(e);
+                }
                 let used = self.parser.limits.max_call_bytes - self.parser.call_budget;
-                self.pending.insert(no, (call, used));
+                entry.1 = used;
                 self.pending_bytes += used;
                 self.flush_pending();
                 Ok(None)
@@ -278,20 +319,15 @@ impl TraceReader {
             EVENT_LEAVE => {
                 let no = self.parser.stream.uint32("call number")?;
                 self.parser.stream.call = Some(no);
-                match self.pending.remove(no) {
-                    Some((mut call, used)) => {
+                match self.pending.get_mut(no) {
+                    Some((call, used)) => {
+                        self.parser.call_budget = self.parser.limits.max_call_bytes.saturating_sub(*used);
+                        // On an error the call keeps waiting with what the enter event
+                        // recorded: it is handed out as incomplete before the error.
+                        details(&mut self.parser, call, true)?;
+                        let (call, used) = self.pending.remove(no).expect("the call just decoded waits");
                         self.pending_bytes -= used;
-                        self.parser.call_budget = self.parser.limits.max_call_bytes.saturating_sub(used);
-                        match self.details(&mut call, true) {
-                            Ok(()) => Ok(Some(call)),
-                            Err(e) => {
-                                // Keep what the enter event recorded: the call is
-                                // handed out as incomplete before the error.
-                                self.pending.insert(no, (call, used));
-                                self.pending_bytes += used;
-                                Err(e)
-                            }
-                        }
+                        Ok(Some(call))
                     }
                     None => {
                         // apitrace tolerates this too (it happens when a trace
@@ -301,7 +337,7 @@ impl TraceReader {
                         log::warn!("trace: leave event for unknown call {no}");
                         self.parser.call_budget = self.parser.limits.max_call_bytes;
                         let mut dummy = Call::new(no, 0, self.unknown_sig.clone());
-                        self.details(&mut dummy, false)?;
+                        details(&mut self.parser, &mut dummy, false)?;
                         Ok(None)
                     }
                 }
@@ -333,50 +369,49 @@ impl TraceReader {
             self.ready.push_back(call);
         }
     }
+}
 
-    /// `call_detail*` up to and including the terminator.  With `keep`
-    /// false (a leave event of a call not seen) the details are decoded and
-    /// dropped.
-    fn details(&mut self, call: &mut Call, keep: bool) -> Result<()> {
-        let p = &mut self.parser;
-        loop {
-            let at = p.stream.loc();
-            match p.stream.byte("call detail")? {
-                CALL_END => return Ok(()),
-                CALL_ARG => {
-                    let index = p.stream.uint("argument index")?;
-                    // apitrace's writer numbers arguments by the signature, so
-                    // an index past it is damage, and storing it would let one
-                    // byte allocate up to `index` argument slots.
-                    if keep && index >= call.args.len() as u64 {
-                        return Err(Error::Corrupt {
-                            at,
-                            what: format!(
-                                "argument index {index} out of range: {} has {} arguments",
-                                call.name,
-                                call.args.len()
-                            ),
-                        });
-                    }
-                    let value = p.value(0)?;
-                    if keep {
-                        // Checked against args.len() above.
-                        call.args[index as usize].value = Some(value);
-                    }
+/// `call_detail*` up to and including the terminator.  With `keep` false (a leave event
+/// of a call not seen) the details are decoded and dropped.  A free function over the
+/// parser, so that a call can be decoded where it waits in the reader's pending slot.
+fn details(p: &mut Parser, call: &mut Call, keep: bool) -> Result<()> {
+    loop {
+        let at = p.stream.loc();
+        match p.stream.byte("call detail")? {
+            CALL_END => return Ok(()),
+            CALL_ARG => {
+                let index = p.stream.uint("argument index")?;
+                // apitrace's writer numbers arguments by the signature, so
+                // an index past it is damage, and storing it would let one
+                // byte allocate up to `index` argument slots.
+                if keep && index >= call.args.len() as u64 {
+                    return Err(Error::Corrupt {
+                        at,
+                        what: format!(
+                            "argument index {index} out of range: {} has {} arguments",
+                            call.name,
+                            call.args.len()
+                        ),
+                    });
                 }
-                CALL_RET => call.ret = Some(p.value(0)?),
-                // Before version 4 the thread came as a detail; accept it in
-                // any version.
-                CALL_THREAD => call.thread = p.stream.uint32("thread number")?,
-                CALL_BACKTRACE => call.backtrace = Some(p.backtrace()?),
-                CALL_FLAGS => {
-                    let flags = p.stream.uint("call flags")?;
-                    if flags & TRACE_FLAG_FAKE != 0 {
-                        call.flags |= CallFlags::FAKE;
-                    }
+                let value = p.value(0)?;
+                if keep {
+                    // Checked against args.len() above.
+                    call.args[index as usize].value = Some(value);
                 }
-                other => return Err(Error::Corrupt { at, what: format!("unknown call detail 0x{other:02x}") }),
             }
+            CALL_RET => call.ret = Some(p.value(0)?),
+            // Before version 4 the thread came as a detail; accept it in
+            // any version.
+            CALL_THREAD => call.thread = p.stream.uint32("thread number")?,
+            CALL_BACKTRACE => call.backtrace = Some(p.backtrace()?),
+            CALL_FLAGS => {
+                let flags = p.stream.uint("call flags")?;
+                if flags & TRACE_FLAG_FAKE != 0 {
+                    call.flags |= CallFlags::FAKE;
+                }
+            }
+            other => return Err(Error::Corrupt { at, what: format!("unknown call detail 0x{other:02x}") }),
         }
     }
 }

@@ -8,9 +8,9 @@ use crate::value::{BitmaskSig, EnumSig, FunctionSig, StackFrame, StructSig};
 use crate::Result;
 
 impl Parser {
-    /// `call_sig = id (function_name count arg_name*)?`
-    pub(crate) fn function_sig(&mut self) -> Result<Arc<FunctionSig>> {
-        let id = self.stream.uint("function signature id")?;
+    /// `call_sig = id (function_name count arg_name*)?` once the caller has read the id:
+    /// the known signature, or the definition that follows the id on its first use.
+    pub(crate) fn function_sig_of(&mut self, id: u64) -> Result<Arc<FunctionSig>> {
         if let Some(sig) = self.functions.get(&id) {
             return Ok(sig.clone());
         }

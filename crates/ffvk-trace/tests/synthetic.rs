@@ -184,6 +184,64 @@ fn recycled_calls_decode_the_same() {
     assert_eq!(calls, reference);
 }
 
+/// Lent calls (`TraceReader::next_call_ref`, the replayer's loop: each is recycled when
+/// the next is read) are the calls `next_call` gives, incomplete ones and a truncated
+/// stream's error included.
+#[test]
+fn lent_calls_decode_the_same() {
+    let stream = rich_stream();
+    let whole = snappy(&stream, 7);
+    for file in [whole.clone(), whole[..whole.len() - 3].to_vec()] {
+        let (reference, ref_err) = read_all(file.clone());
+        let mut reader = TraceReader::from_bytes(file).unwrap();
+        let mut calls = Vec::new();
+        let err = loop {
+            match reader.next_call_ref() {
+                Ok(Some(c)) => calls.push(c.clone()),
+                Ok(None) => break None,
+                Err(e) => break Some(e),
+            }
+        };
+        assert_eq!(calls, reference);
+        assert_eq!(err.map(|e| e.to_string()), ref_err.map(|e| e.to_string()));
+        // After the end (or the error), nothing more.
+        assert!(reader.next_call_ref().unwrap().is_none());
+    }
+}
+
+/// The reader reuses a handed-back call whole (signature, name, argument slots): a call
+/// its consumer changed, or one of another reader's signatures, must still come back as
+/// the trace says.
+#[test]
+fn recycled_calls_survive_what_the_consumer_did() {
+    let stream = rich_stream();
+    let (reference, err) = read_all(snappy(&stream, 1 << 20));
+    assert!(err.is_none());
+    // Another trace whose signature 0 is another function.
+    let mut o = Stream::new(6, &[]);
+    o.enter(0, 0, Some(("glOther", &["z"]))).end().leave(0).end();
+    for i in 1..20 {
+        o.enter(0, 0, None).end().leave(i).end();
+    }
+    let mut other = TraceReader::from_bytes(snappy(&o.bytes, 1 << 20)).unwrap();
+    let mut reader = TraceReader::from_bytes(snappy(&stream, 7)).unwrap();
+    let mut calls = Vec::new();
+    while let Some(mut c) = reader.next_call().unwrap() {
+        calls.push(c.clone());
+        // A renamed call, with a return value, flags and a backtrace left on it.
+        c.name = "renamed".into();
+        c.ret = Some(ffvk_trace::Value::UInt(7));
+        c.flags |= ffvk_trace::CallFlags::FAKE;
+        c.backtrace = Some(Vec::new());
+        reader.recycle(c);
+        // Another reader's call of signature id 0: not this reader's signature 0.
+        if let Some(o) = other.next_call().unwrap() {
+            reader.recycle(o);
+        }
+    }
+    assert_eq!(calls, reference);
+}
+
 /// The same two calls in each older layout.
 #[test]
 fn older_versions() {

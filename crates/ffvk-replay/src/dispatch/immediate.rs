@@ -121,8 +121,14 @@ fn components(a: &Args, f: &Form, first: usize) -> Result<[f64; 4]> {
     let found = if f.vector {
         a.doubles_into(first, &mut v[..f.n])?
     } else {
+        let args = a.call.args.get(first..first + f.n).unwrap_or_default();
         for (i, x) in v[..f.n].iter_mut().enumerate() {
-            *x = a.d(first + i)?;
+            // Nearly every traced component is a float: read it without the general
+            // conversions (which also handle the rest, and the errors).
+            *x = match args.get(i).and_then(|arg| arg.value.as_ref()) {
+                Some(ffvk_trace::Value::Float(f)) => f64::from(*f),
+                _ => a.d(first + i)?,
+            };
         }
         f.n
     };
