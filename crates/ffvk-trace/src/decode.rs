@@ -39,6 +39,19 @@ impl Parser {
         }
     }
 
+    /// A call argument: [`value`](Self::value), with the float that makes up most
+    /// immediate-mode arguments (glVertex, glTexCoord, glNormal) read inline.
+    #[inline]
+    pub(crate) fn arg_value(&mut self) -> Result<Value> {
+        if self.stream.peek() == Some(TYPE_FLOAT) {
+            if let Some(f) = self.stream.tagged_f32() {
+                self.charge_call(std::mem::size_of::<Value>() as u64)?;
+                return Ok(Value::Float(f));
+            }
+        }
+        self.value(0)
+    }
+
     /// One value; `depth` counts enclosing arrays/structs/reprs so that a
     /// forged deeply nested value cannot overflow the stack.
     pub(crate) fn value(&mut self, depth: u32) -> Result<Value> {

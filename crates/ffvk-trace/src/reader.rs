@@ -394,7 +394,7 @@ fn details(p: &mut Parser, call: &mut Call, keep: bool) -> Result<()> {
                         ),
                     });
                 }
-                let value = p.value(0)?;
+                let value = p.arg_value()?;
                 if keep {
                     // Checked against args.len() above.
                     call.args[index as usize].value = Some(value);

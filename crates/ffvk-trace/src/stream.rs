@@ -136,10 +136,39 @@ impl Stream {
     }
 
     /// A varint that must fit a `u32` (call and thread numbers).
+    #[inline]
     pub(crate) fn uint32(&mut self, what: &'static str) -> Result<u32> {
-        let at = self.loc();
         let v = self.uint(what)?;
-        u32::try_from(v).map_err(|_| Error::Corrupt { at, what: format!("{what} {v} does not fit 32 bits") })
+        match u32::try_from(v) {
+            Ok(v) => Ok(v),
+            Err(_) => Err(self.not_u32(what, v)),
+        }
+    }
+
+    /// The error of [`uint32`](Self::uint32), located at the varint just read (its
+    /// offset follows from its value: it was read in full). Out of line: the read
+    /// itself runs twice per call.
+    #[cold]
+    fn not_u32(&self, what: &'static str, v: u64) -> Error {
+        let len = u64::from((64 - v.leading_zeros()).div_ceil(7).max(1));
+        let at = Location { call: self.call, offset: self.offset() - len, space: Space::Stream };
+        Error::Corrupt { at, what: format!("{what} {v} does not fit 32 bits") }
+    }
+
+    /// The next byte without consuming it, when it is in the current chunk.
+    #[inline]
+    pub(crate) fn peek(&self) -> Option<u8> {
+        self.buf.get(self.pos).copied()
+    }
+
+    /// A float's four bytes right after the next byte (its tag), when the current chunk
+    /// holds all five: consumes them.
+    #[inline]
+    pub(crate) fn tagged_f32(&mut self) -> Option<f32> {
+        let b = self.buf.get(self.pos + 1..self.pos + 5)?;
+        let f = f32::from_le_bytes([b[0], b[1], b[2], b[3]]);
+        self.pos += 5;
+        Some(f)
     }
 
     /// Fill `out` exactly.

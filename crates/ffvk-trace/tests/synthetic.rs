@@ -184,6 +184,25 @@ fn recycled_calls_decode_the_same() {
     assert_eq!(calls, reference);
 }
 
+/// A call number past 32 bits is corrupt, located at the varint that holds it (the
+/// error is built after the read, from the value's length).
+#[test]
+fn call_numbers_past_32_bits_are_located() {
+    let mut s = Stream::new(6, &[]);
+    s.enter(0, 0, Some(("glFlush", &[]))).end();
+    let at = s.bytes.len() as u64 + 1; // after the leave event's type byte
+    s.leave(1 << 33).end();
+    let (calls, err) = read_all(snappy(&s.bytes, 5));
+    assert_eq!(calls.len(), 1, "the open call is handed out incomplete");
+    match err {
+        Some(Error::Corrupt { at: loc, what }) => {
+            assert_eq!(loc.offset, at, "{what}");
+            assert!(what.contains("does not fit 32 bits"), "{what}");
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
 /// Lent calls (`TraceReader::next_call_ref`, the replayer's loop: each is recycled when
 /// the next is read) are the calls `next_call` gives, incomplete ones and a truncated
 /// stream's error included.
