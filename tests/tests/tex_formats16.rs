@@ -4,8 +4,8 @@
 //! precision (16 bits; 10/10/10/2 for RGB10_A2), so glGetTexImage reads back the same
 //! values from every client type, glGetTexLevelParameter reports the same sizes (and
 //! DEPTH_SIZE 16/24/32 for depth formats), and a scene that magnifies the low bits of a
-//! 16-bit gradient (two COMBINE units, ×64) renders as llvmpipe's. DEPTH_COMPONENT32 is
-//! kept at ffvk's 24 bits (llvmpipe: 32): its reads agree in their top 24 bits.
+//! 16-bit gradient (two COMBINE units, ×64) renders as llvmpipe's. 32-bit depth:
+//! `depth32.rs`.
 
 use ffvk::{gl, Gl};
 use ffvk_gl::GLenum;
@@ -132,8 +132,8 @@ fn component_sizes_are_llvmpipes() {
         let mut out = Vec::new();
         let t = g.gen_textures(1)[0];
         g.bind_texture(gl::TEXTURE_2D, t);
-        for f in [gl::RGBA8, gl::LUMINANCE8, gl::ALPHA, DEPTH16, DEPTH24] {
-            let depth = matches!(f, DEPTH16 | DEPTH24);
+        for f in [gl::RGBA8, gl::LUMINANCE8, gl::ALPHA, DEPTH16, DEPTH24, DEPTH32] {
+            let depth = matches!(f, DEPTH16 | DEPTH24 | DEPTH32);
             let fmt = if depth { gl::DEPTH_COMPONENT } else { gl::RGBA };
             g.tex_image_2d(gl::TEXTURE_2D, 0, f as i32, 4, 4, 0, fmt, gl::UNSIGNED_BYTE, None);
             out.push(SIZES.iter().map(|&p| g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, p) as u8).collect());
@@ -151,51 +151,30 @@ fn component_sizes_are_llvmpipes() {
     same_as_llvmpipe("sizes", &run);
 }
 
-/// DEPTH_COMPONENT32 uploaded as UNSIGNED_INT: llvmpipe keeps 32 bits and returns the words
-/// unchanged; ffvk keeps its depth chains in the one depth-stencil format its pipelines
-/// render with (24 bits on lavapipe), reports DEPTH_SIZE 24, and its words equal
-/// llvmpipe's in their top 24 bits give or take one unit (DEPTH_COMPONENT24's likewise:
-/// llvmpipe rounds the 32 → 24-bit conversion where ffvk truncates).
+/// DEPTH_COMPONENT24 uploaded as UNSIGNED_INT reads back within one 24-bit unit of
+/// llvmpipe (its 32 → 24-bit conversion rounds where ffvk's truncates); DEPTH_COMPONENT32
+/// reads back at 32 bits: `depth32.rs`.
 #[test]
-fn thirty_two_bit_depth_reads_back_within_24_bits() {
+fn twenty_four_bit_depth_reads_back_within_one_unit() {
     let data: Vec<u8> = (0..16u32).flat_map(|i| (i.wrapping_mul(268_000_000) + 12_345).to_ne_bytes()).collect();
     let run = |g: &mut dyn Gl| {
-        let mut out = Vec::new();
         let t = g.gen_textures(1)[0];
         g.bind_texture(gl::TEXTURE_2D, t);
-        for f in [DEPTH32, DEPTH24] {
-            g.tex_image_2d(gl::TEXTURE_2D, 0, f as i32, 4, 4, 0, gl::DEPTH_COMPONENT, gl::UNSIGNED_INT, Some(&data));
-            let mut v = g.get_tex_image(gl::TEXTURE_2D, 0, gl::DEPTH_COMPONENT, gl::UNSIGNED_INT, 0);
-            v.truncate(64);
-            out.push(v);
-        }
-        out.push(vec![g.get_error() as u8]);
-        out
+        g.tex_image_2d(gl::TEXTURE_2D, 0, DEPTH24 as i32, 4, 4, 0, gl::DEPTH_COMPONENT, gl::UNSIGNED_INT, Some(&data));
+        let mut v = g.get_tex_image(gl::TEXTURE_2D, 0, gl::DEPTH_COMPONENT, gl::UNSIGNED_INT, 0);
+        v.truncate(64);
+        (v, g.get_error())
     };
     let (mut ctx, log) = validated_context(16, 16);
     let ours = run(&mut ctx);
-    g_depth_size_is(&mut ctx, 24);
     teardown(ctx, &log);
-    g_depth_size_is(&mut ref_gl(16, 16), 32);
     let theirs = run(&mut ref_gl(16, 16));
     let words = |b: &[u8]| b.chunks_exact(4).map(|c| u32::from_ne_bytes([c[0], c[1], c[2], c[3]])).collect::<Vec<_>>();
-    assert_eq!(ours[2], theirs[2], "errors");
-    for (k, (o, t)) in ours[..2].iter().zip(&theirs[..2]).enumerate() {
-        let (o, t) = (words(o), words(t));
-        assert_eq!(o.len(), 16, "case {k}: size");
-        if k == 0 {
-            assert_eq!(t, words(&data), "llvmpipe keeps DEPTH_COMPONENT32's words");
-        }
-        // DEPTH_COMPONENT24: llvmpipe's 24-bit conversion rounds where ffvk's truncates.
-        let worst = o.iter().zip(&t).map(|(a, b)| (a >> 8).abs_diff(b >> 8)).max().unwrap_or(0);
-        assert!(worst <= 1, "case {k}: depth differs by {worst} (24-bit units): {o:x?} vs {t:x?}");
-    }
-}
-
-/// DEPTH_SIZE of a DEPTH_COMPONENT32 image.
-fn g_depth_size_is(g: &mut dyn Gl, bits: i32) {
-    g.tex_image_2d(gl::TEXTURE_2D, 0, DEPTH32 as i32, 4, 4, 0, gl::DEPTH_COMPONENT, gl::UNSIGNED_INT, None);
-    assert_eq!(g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, 0x884A), bits, "DEPTH_COMPONENT32's DEPTH_SIZE");
+    assert_eq!(ours.1, theirs.1, "errors");
+    let (o, t) = (words(&ours.0), words(&theirs.0));
+    assert_eq!(o.len(), 16, "size");
+    let worst = o.iter().zip(&t).map(|(a, b)| (a >> 8).abs_diff(b >> 8)).max().unwrap_or(0);
+    assert!(worst <= 1, "depth differs by {worst} (24-bit units): {o:x?} vs {t:x?}");
 }
 
 const GW: u32 = 64;

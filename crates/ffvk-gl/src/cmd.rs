@@ -311,6 +311,8 @@ pub enum RenderTarget {
         depth: Option<(u64, (u32, u32))>,
         /// Level of `depth` (a depth texture's attached level; 0 for a renderbuffer).
         depth_level: u32,
+        /// Layer of `depth`: a depth cube map's attached face (0 otherwise).
+        depth_layer: u32,
         /// Which of its aspects are attached: depth, stencil.
         aspects: [bool; 2],
     },
@@ -343,10 +345,13 @@ pub enum ChainStorage {
     Rgba16,
     /// A depth texture's chain in the depth-stencil format the pipelines render with:
     /// sampled as its depth (at full precision), attachable as an FBO's depth/stencil
-    /// buffer. DEPTH_COMPONENT32 is kept here too (24 bits where that format is
-    /// D24_UNORM_S8_UINT, as on lavapipe): a D32_SFLOAT chain would need pipelines built
-    /// for a second depth format.
+    /// buffer.
     DepthStencil,
+    /// A DEPTH_COMPONENT32 / DEPTH_COMPONENT32F chain: 32-bit float depth (D32_SFLOAT)
+    /// where the backend has it ([`crate::Backend::depth32`]), else as `DepthStencil`.
+    /// Sampled and attached as that one; pipelines rendering into it are keyed by its
+    /// format.
+    Depth32,
 }
 
 /// A recorded command.
@@ -476,6 +481,9 @@ pub enum Cmd {
         /// The internal format has stencil (with `depth`: a combined depth-stencil image;
         /// without, the backend may give a depth-only renderbuffer a stencil-less one).
         stencil: bool,
+        /// DEPTH_COMPONENT32(F): 32-bit float depth where the backend has it
+        /// ([`crate::Backend::depth32`]).
+        depth32: bool,
     },
     /// (Re)places the polycube index image of a 2D texture (`Gl::polycube_image`):
     /// `R16G16B16A16_UINT` texels, the volume's Z slices stacked in rows.

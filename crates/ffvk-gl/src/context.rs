@@ -39,6 +39,9 @@ pub enum DepthStencilAspect {
     Depth,
     /// The stencil buffer.
     Stencil,
+    /// The depth buffer as the bits of f32 values: a 32-bit depth buffer's values at full
+    /// precision (reads only; `Backend::depth32`).
+    DepthFloat,
 }
 
 /// The executor of command lists (ffvk's Vulkan renderer, or a null backend in tests).
@@ -66,8 +69,9 @@ pub trait Backend {
         Ok(None)
     }
     /// Executes pending work, then reads `[x, y, w, h]` of the current target's depth
-    /// buffer (`DepthStencilAspect::Depth`: 24-bit unsigned normalized values) or stencil
-    /// buffer (8-bit values), rows bottom-first; the rectangle lies inside the framebuffer.
+    /// buffer (`DepthStencilAspect::Depth`: 24-bit unsigned normalized values; `DepthFloat`:
+    /// f32 bits) or stencil buffer (8-bit values), rows bottom-first; the rectangle lies
+    /// inside the framebuffer.
     /// The default reads zeros.
     fn read_depth_stencil(
         &mut self,
@@ -78,6 +82,12 @@ pub trait Backend {
         let _ = aspect;
         self.execute(list)?;
         Ok(vec![0; (rect[2].max(0) * rect[3].max(0)) as usize])
+    }
+    /// Whether DEPTH_COMPONENT32(F) textures and renderbuffers are stored in 32 bits
+    /// (`ChainStorage::Depth32`, `Cmd::RenderbufferAlloc::depth32`; GL reports the bits
+    /// kept: 32, else 24). The default keeps 24.
+    fn depth32(&self) -> bool {
+        false
     }
     /// Executes pending work and waits for the device.
     fn finish(&mut self, list: &mut CommandList) -> Result<(), BackendError>;

@@ -57,8 +57,9 @@ pub(crate) fn pack<B: Backend>(
         ));
     }
     // llvmpipe keeps DEPTH_COMPONENT16 textures in 16 bits: values come back at that
-    // precision; the rest at ffvk's 24 (`depthtex::depth_bits`).
-    let bits = crate::depthtex::depth_bits(lv.internal);
+    // precision; DEPTH_COMPONENT32(F) at the float the chain holds; the rest at ffvk's 24
+    // (`depthtex::depth_bits`).
+    let bits = crate::depthtex::depth_bits(lv.internal, ctx.backend.depth32());
     let p = &ctx.raster.pixel;
     let scaled = p.mode.depth != [1.0, 0.0];
     let tsize = crate::readdepth::pixel_size(ty);
@@ -78,14 +79,17 @@ pub(crate) fn pack<B: Backend>(
                 dst.copy_from_slice(&(z << 8).to_ne_bytes());
                 continue;
             }
-            let (f, raw) = if bits == 16 {
+            let (f, raw) = if bits == 32 {
+                // A 32-bit float chain: the value itself (UNSIGNED_INT by Mesa's conversion).
+                (d, None)
+            } else if bits == 16 {
                 let z = (f64::from(d) * 65_535.0).round() as u32;
-                (z as f32 / 65_535.0, z << 16 | z)
+                (z as f32 / 65_535.0, Some(z << 16 | z))
             } else {
                 let z = (f64::from(d) * 16_777_215.0).round() as u32;
-                (crate::readdepth::depth_float(z), (z << 8) | (z >> 16))
+                (crate::readdepth::depth_float(z), Some((z << 8) | (z >> 16)))
             };
-            crate::readdepth::put_depth(dst, ty, p.depth(f), (!scaled).then_some(raw));
+            crate::readdepth::put_depth(dst, ty, p.depth(f), raw.filter(|_| !scaled));
         }
     }
     Some(out)

@@ -42,16 +42,24 @@ pub(crate) fn has_stencil(internal: i32) -> bool {
 }
 
 /// GL_TEXTURE_DEPTH_SIZE of a depth internal format: the bits ffvk keeps and reads back
-/// (0 for other formats). DEPTH_COMPONENT16 keeps 16 as on llvmpipe; everything else 24,
-/// also DEPTH_COMPONENT32 and DEPTH_COMPONENT with UNSIGNED_INT data, which llvmpipe keeps
-/// at 32 (Z32_UNORM): ffvk's depth chains are in the one depth-stencil format its
-/// pipelines render with (`cmd::ChainStorage::DepthStencil`).
-pub(crate) fn depth_bits(internal: i32) -> i32 {
+/// (0 for other formats). DEPTH_COMPONENT16 keeps 16 as on llvmpipe; DEPTH_COMPONENT32
+/// and DEPTH_COMPONENT32F 32 where the backend stores them so (`depth32`, D32_SFLOAT;
+/// llvmpipe: Z32_UNORM / Z32_FLOAT), else 24; everything else 24, also DEPTH_COMPONENT
+/// with UNSIGNED_INT data, which llvmpipe keeps at 32 (Z32_UNORM) and ffvk in the one
+/// depth-stencil format of its other depth chains (`cmd::ChainStorage::DepthStencil`).
+pub(crate) fn depth_bits(internal: i32, depth32: bool) -> i32 {
     match internal as GLenum {
         gl::DEPTH_COMPONENT16 => 16,
+        _ if depth32 && is_depth32(internal) => 32,
         _ if is_depth_internal(internal) => 24,
         _ => 0,
     }
+}
+
+/// Whether `internal` is a 32-bit depth format (DEPTH_COMPONENT32 or 32F): stored as
+/// `cmd::ChainStorage::Depth32`.
+pub(crate) fn is_depth32(internal: i32) -> bool {
+    matches!(internal as GLenum, gl::DEPTH_COMPONENT32 | DEPTH_COMPONENT32F)
 }
 
 /// Whether `internal` is a depth or depth-stencil texture internal format.
@@ -106,20 +114,24 @@ pub(crate) fn tex_image<B: Backend>(
     }
 }
 
-/// The depth (or depth-stencil) texture image attached as (texture name, level): the
-/// texture's backend chain, the level's internal format and size, when the chain is stored
-/// in the depth-stencil format (so the backend can attach it).
-pub(crate) fn attached<B: Backend>(ctx: &GlContext<B>, (name, level): (u32, i32)) -> Option<(Renderbuffer, u32)> {
+/// The depth (or depth-stencil) texture image attached as (texture name, level, cube
+/// face; 0 for other targets): the texture's backend chain, the image's internal format
+/// and size, its level and face, when the chain is stored in a depth format (so the
+/// backend can attach it).
+pub(crate) fn attached<B: Backend>(
+    ctx: &GlContext<B>,
+    (name, level, face): (u32, i32, u32),
+) -> Option<(Renderbuffer, u32, u32)> {
     let obj = ctx.textures.objects.get(&name)?;
-    // A depth cube map's faces are not attachable here (RenderTarget has no depth layer).
-    if !obj.chain_is_depth() || level < 0 || obj.target == Some(TexTarget::CubeMap) {
+    if !obj.chain_is_depth() || level < 0 {
         return None;
     }
-    let l = obj.level(0, level as usize)?;
+    let l = obj.level(face as usize, level as usize)?;
     if !is_depth_internal(l.internal) {
         return None;
     }
-    Some((Renderbuffer { id: obj.id, internal: l.internal as GLenum, size: (l.width, l.height) }, level as u32))
+    let rb = Renderbuffer { id: obj.id, internal: l.internal as GLenum, size: (l.width, l.height) };
+    Some((rb, level as u32, face))
 }
 
 /// glTexImage's checks of a depth internal format, format or type, in Mesa's order.

@@ -37,10 +37,10 @@ pub struct Fbo {
     pub depth_rb: Option<u32>,
     /// STENCIL_ATTACHMENT renderbuffer (DEPTH_STENCIL_ATTACHMENT sets both).
     pub stencil_rb: Option<u32>,
-    /// DEPTH_ATTACHMENT depth texture (name, level): see `depthtex.rs`.
-    pub depth_tex: Option<(u32, i32)>,
-    /// STENCIL_ATTACHMENT depth-stencil texture (name, level).
-    pub stencil_tex: Option<(u32, i32)>,
+    /// DEPTH_ATTACHMENT depth texture (name, level, cube face or 0): see `depthtex.rs`.
+    pub depth_tex: Option<(u32, i32, u32)>,
+    /// STENCIL_ATTACHMENT depth-stencil texture (name, level, cube face or 0).
+    pub stencil_tex: Option<(u32, i32, u32)>,
     /// glDrawBuffer of this framebuffer (GL 3.0: per framebuffer; None = the initial
     /// COLOR_ATTACHMENT0).
     pub draw_buffer: Option<GLenum>,
@@ -86,6 +86,7 @@ fn is_depth_format(internal: GLenum) -> bool {
             | gl::DEPTH_COMPONENT16
             | gl::DEPTH_COMPONENT24
             | gl::DEPTH_COMPONENT32
+            | crate::depthtex::DEPTH_COMPONENT32F
             | gl::DEPTH24_STENCIL8
             | DEPTH_STENCIL
     )
@@ -143,22 +144,22 @@ impl<B: Backend> GlContext<B> {
                 .filter(|r| r.internal != 0 && r.size.0 > 0 && r.size.1 > 0 && kind(r.internal))
         };
         // A depth texture's level of its depth-stencil chain (`depthtex.rs`).
-        let tex = |a: Option<(u32, i32)>, kind: fn(GLenum) -> bool| {
+        let tex = |a: Option<(u32, i32, u32)>, kind: fn(GLenum) -> bool| {
             a.and_then(|k| crate::depthtex::attached(self, k)).filter(|r| kind(r.0.internal))
         };
-        let depth = rb(f.depth_rb, is_depth_format).map(|r| (r, 0)).or_else(|| tex(f.depth_tex, is_depth_format));
-        let stencil = rb(f.stencil_rb, has_stencil).map(|r| (r, 0)).or_else(|| tex(f.stencil_tex, has_stencil));
+        let depth = rb(f.depth_rb, is_depth_format).map(|r| (r, 0, 0)).or_else(|| tex(f.depth_tex, is_depth_format));
+        let stencil = rb(f.stencil_rb, has_stencil).map(|r| (r, 0, 0)).or_else(|| tex(f.stencil_tex, has_stencil));
         let color_rb = rb(f.color_rb, |i| !is_depth_stencil_storage(i)).map(|r| (r.id, r.size));
         // One depth-stencil image serves both aspects; two different renderbuffers (or
         // levels) are FRAMEBUFFER_UNSUPPORTED (as on llvmpipe), so no image is used then.
-        let (image, depth_level, aspects) = match (depth, stencil) {
-            (Some(d), Some(s)) if (d.0.id, d.1) != (s.0.id, s.1) => (None, 0, [false; 2]),
+        let (image, (depth_level, depth_layer), aspects) = match (depth, stencil) {
+            (Some(d), Some(s)) if (d.0.id, d.1, d.2) != (s.0.id, s.1, s.2) => (None, (0, 0), [false; 2]),
             (d, s) => {
                 let one = d.or(s);
-                (one.map(|r| (r.0.id, r.0.size)), one.map_or(0, |r| r.1), [d.is_some(), s.is_some()])
+                (one.map(|r| (r.0.id, r.0.size)), one.map_or((0, 0), |r| (r.1, r.2)), [d.is_some(), s.is_some()])
             }
         };
-        RenderTarget::Fbo { color, color_rb, depth: image, depth_level, aspects }
+        RenderTarget::Fbo { color, color_rb, depth: image, depth_level, depth_layer, aspects }
     }
 
     /// Size of the draw framebuffer (attachment minimum, as GL 3.0 defines).
@@ -201,6 +202,21 @@ impl<B: Backend> GlContext<B> {
                 }
             }
             _ => 0,
+        }
+    }
+
+    /// GL_DEPTH_BITS of the current draw framebuffer: the window's 24, or the bits the
+    /// attached depth image keeps (0 without one), as Mesa reports them.
+    pub(crate) fn depth_bits(&self) -> u32 {
+        if !matches!(self.render_target(), RenderTarget::Fbo { .. }) {
+            return 24;
+        }
+        let Some(Some(f)) = self.fbo.fbos.get(&self.fbo.bound) else { return 0 };
+        let rb = f.depth_rb.and_then(|n| self.fbo.rbs.get(&n).copied().flatten());
+        let tex = f.depth_tex.and_then(|k| crate::depthtex::attached(self, k)).map(|r| r.0);
+        match rb.or(tex).filter(|r| r.size.0 > 0 && r.size.1 > 0 && is_depth_format(r.internal)) {
+            Some(r) => crate::depthtex::depth_bits(r.internal as i32, self.backend.depth32()) as u32,
+            None => 0,
         }
     }
 
@@ -295,7 +311,7 @@ impl<B: Backend> GlContext<B> {
                 r.is_some_and(|r| r.internal != 0 && r.size.0 > 0 && r.size.1 > 0 && kind(r.internal))
             })
         };
-        let tex_ok = |a: Option<(u32, i32)>, kind: fn(GLenum) -> bool| {
+        let tex_ok = |a: Option<(u32, i32, u32)>, kind: fn(GLenum) -> bool| {
             a.is_none_or(|k| crate::depthtex::attached(self, k).is_some_and(|r| kind(r.0.internal)))
         };
         // ffvk renders into RGBA8 colour images only: a texture stored at 16 bits a
@@ -451,7 +467,8 @@ pub(crate) fn renderbuffer_storage<B: Backend>(
     let (id, size) = (rb.id, rb.size);
     if w > 0 && h > 0 {
         let stencil = has_stencil(internal);
-        ctx.list.cmds.push(Cmd::RenderbufferAlloc { id, size, depth, stencil });
+        let depth32 = crate::depthtex::is_depth32(internal as i32);
+        ctx.list.cmds.push(Cmd::RenderbufferAlloc { id, size, depth, stencil, depth32 });
     }
     ctx.dirty();
 }
@@ -520,8 +537,9 @@ pub(crate) fn framebuffer_texture_2d<B: Backend>(
         return ctx.set_error(gl::INVALID_ENUM);
     }
     let Some(f) = bound_fbo(ctx, target) else { return };
-    // A depth attachment is a depth texture image (depthtex.rs), by name and level.
-    let ds = (texture != 0).then_some((texture, level));
+    // A depth attachment is a depth texture image (depthtex.rs), by name, level and face.
+    let face = image_target(textarget).map_or(0, |(_, face)| face as u32);
+    let ds = (texture != 0).then_some((texture, level, face));
     match attachment {
         gl::COLOR_ATTACHMENT0 => {
             f.color = (texture != 0).then_some(TexAttachment { texture, target: textarget, level });

@@ -265,7 +265,7 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::RENDERBUFFER_BINDING => one(ctx.fbo.bound_rb as f32),
         gl::LIST_INDEX => one(ctx.lists.compiling.as_ref().map_or(0, |c| c.name) as f32),
         gl::RED_BITS | gl::GREEN_BITS | gl::BLUE_BITS | gl::ALPHA_BITS => one(8.0),
-        gl::DEPTH_BITS => one(24.0),
+        gl::DEPTH_BITS => one(ctx.depth_bits() as f32),
         gl::FOG_MODE
         | gl::FOG_DENSITY
         | gl::FOG_START

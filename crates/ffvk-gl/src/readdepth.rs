@@ -46,8 +46,9 @@ impl<B: Backend> GlContext<B> {
     }
 
     /// Bits of the read framebuffer's depth buffer as GL stores them: 16 for a
-    /// DEPTH_COMPONENT16 attachment (llvmpipe keeps it in 16 bits), else 24. ffvk's depth
-    /// images are all 24-bit; reads of a 16-bit buffer are brought to its precision.
+    /// DEPTH_COMPONENT16 attachment (llvmpipe keeps it in 16 bits; ffvk's image has 24,
+    /// reads are brought to 16), 32 for a DEPTH_COMPONENT32(F) one the backend keeps in 32
+    /// (read as floats, [`Self::read_depth_floats`]), else 24.
     pub(crate) fn depth_buffer_bits(&self) -> u32 {
         let Some(Some(f)) = self.fbo.fbos.get(&self.fbo.read_bound) else { return 24 };
         if self.capture.is_some() {
@@ -55,11 +56,22 @@ impl<B: Backend> GlContext<B> {
         }
         let rb = f.depth_rb.and_then(|n| self.fbo.rbs.get(&n).copied().flatten()).map(|r| r.internal);
         let tex = f.depth_tex.and_then(|k| crate::depthtex::attached(self, k)).map(|r| r.0.internal);
-        if rb.or(tex) == Some(gl::DEPTH_COMPONENT16) {
-            16
-        } else {
-            24
+        match rb.or(tex) {
+            Some(gl::DEPTH_COMPONENT16) => 16,
+            Some(i) if crate::depthtex::is_depth32(i as i32) && self.backend.depth32() => 32,
+            _ => 24,
         }
+    }
+
+    /// The read framebuffer's depth values in `src` as floats in [0, 1]: a 32-bit depth
+    /// buffer's at full precision, the others from their 24-bit values; None after a
+    /// backend failure (recorded).
+    pub(crate) fn read_depth_floats(&mut self, src: [i32; 4]) -> Option<Vec<f32>> {
+        if self.depth_buffer_bits() == 32 {
+            let v = self.read_aspect(src, DepthStencilAspect::DepthFloat)?;
+            return Some(v.into_iter().map(|b| f32::from_bits(b).clamp(0.0, 1.0)).collect());
+        }
+        Some(self.read_aspect(src, DepthStencilAspect::Depth)?.into_iter().map(depth_float).collect())
     }
 
     /// Whether the buffers `format` (DEPTH_COMPONENT, STENCIL_INDEX, DEPTH_STENCIL or the
@@ -225,10 +237,14 @@ pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], fo
     };
     let need_depth = format != gl::STENCIL_INDEX;
     let need_stencil = format != gl::DEPTH_COMPONENT;
-    let depth = if need_depth { ctx.read_aspect(src, DepthStencilAspect::Depth) } else { Some(Vec::new()) };
+    let bits = ctx.depth_buffer_bits();
+    // A 32-bit depth buffer's DEPTH_COMPONENT values are read as floats (`floats`).
+    let float_read = bits == 32 && format == gl::DEPTH_COMPONENT;
+    let aspect = if float_read { DepthStencilAspect::DepthFloat } else { DepthStencilAspect::Depth };
+    let depth = if need_depth { ctx.read_aspect(src, aspect) } else { Some(Vec::new()) };
     let stencil = if need_stencil { ctx.read_aspect(src, DepthStencilAspect::Stencil) } else { Some(Vec::new()) };
     let (Some(mut depth), Some(stencil)) = (depth, stencil) else { return out };
-    let bits = ctx.depth_buffer_bits();
+    let floats = float_read.then(|| std::mem::take(&mut depth));
     if bits == 16 {
         // The 16-bit value, widened back by bit replication: the float and UNSIGNED_INT
         // conversions below then give what a 16-bit buffer gives.
@@ -242,6 +258,10 @@ pub(crate) fn read_pixels<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], fo
     let index_ops = p.mode.index != [0, 0] || p.mode.map_stencil;
     let sw = src[2] as usize;
     let value = |i: usize| match format {
+        gl::DEPTH_COMPONENT if floats.is_some() => {
+            let f = floats.as_ref().map_or(0.0, |v| f32::from_bits(v[i]).clamp(0.0, 1.0));
+            Value::Depth(p.depth(f), None)
+        }
         gl::DEPTH_COMPONENT => {
             let z = depth[i];
             let f = if bits == 16 { ((z >> 8) as f32) / 65_535.0 } else { depth_float(z) };

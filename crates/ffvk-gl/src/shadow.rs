@@ -249,11 +249,11 @@ pub(crate) fn copy_tex_image<B: Backend>(
     // Texels outside the framebuffer stay 0 (GL leaves them undefined).
     let mut depth = vec![0.0f32; wu * hu];
     if let Some(((dx, dy), src)) = crate::texcopy::clip(ctx.read_size(), rect).filter(|_| !ctx.lost) {
-        let Some(z) = ctx.read_aspect(src, crate::context::DepthStencilAspect::Depth) else { return };
+        let Some(z) = ctx.read_depth_floats(src) else { return };
         let sw = src[2] as usize;
         for (i, &v) in z.iter().enumerate() {
             let (px, py) = (dx as usize + i % sw, dy as usize + i / sw);
-            depth[py * wu + px] = ctx.raster.pixel.depth(crate::readdepth::depth_float(v));
+            depth[py * wu + px] = ctx.raster.pixel.depth(v);
         }
     }
     let data: Vec<u8> = depth.iter().flat_map(|&d| d.clamp(0.0, 1.0).to_le_bytes()).collect();
@@ -344,11 +344,8 @@ pub(crate) fn copy_tex_sub_image<B: Backend>(
         return ctx.set_error(gl::INVALID_OPERATION);
     }
     let Some(((dx, dy), src)) = crate::texcopy::clip(ctx.target_size(), rect).filter(|_| !ctx.lost) else { return };
-    let Some(z) = ctx.read_aspect(src, crate::context::DepthStencilAspect::Depth) else { return };
-    let data: Vec<u8> = z
-        .iter()
-        .flat_map(|&v| ctx.raster.pixel.depth(crate::readdepth::depth_float(v)).clamp(0.0, 1.0).to_le_bytes())
-        .collect();
+    let Some(z) = ctx.read_depth_floats(src) else { return };
+    let data: Vec<u8> = z.iter().flat_map(|&v| ctx.raster.pixel.depth(v).clamp(0.0, 1.0).to_le_bytes()).collect();
     let (offset, size) = ((xo + dx, yo + dy), (src[2] as u32, src[3] as u32));
     ctx.list.cmds.push(Cmd::TexUpload { id, face: face as u32, level, offset, size, data });
 }

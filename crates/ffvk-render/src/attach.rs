@@ -18,7 +18,7 @@ impl Renderer {
         &mut self,
         barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
     ) -> Result<(Option<vk::ImageView>, Option<vk::ImageView>, (u32, u32)), RenderError> {
-        let (color, color_rb, depth, depth_level) = match self.current {
+        let (color, color_rb, depth, depth_level, depth_layer) = match self.current {
             RenderTarget::Default => {
                 let t = &mut self.target;
                 t.color.transition(Range::one(0, 0), Usage::ColorAttachment, barriers);
@@ -26,7 +26,9 @@ impl Renderer {
                 let size = (t.width(), t.height());
                 return Ok((Some(t.color.view_2d(0, 0)?), Some(t.depth.view_2d(0, 0)?), size));
             }
-            RenderTarget::Fbo { color, color_rb, depth, depth_level, .. } => (color, color_rb, depth, depth_level),
+            RenderTarget::Fbo { color, color_rb, depth, depth_level, depth_layer, .. } => {
+                (color, color_rb, depth, depth_level, depth_layer)
+            }
             RenderTarget::LayeredCube { id, level, size } => {
                 return self.layered_attachments(id, level, size, barriers)
             }
@@ -38,7 +40,7 @@ impl Renderer {
                     self.textures.alloc_renderbuffer(&self.device, &mut self.frames, ELIDE_DEPTH, dims, fmt)?;
                     self.elide_depth = Some(dims);
                 }
-                (Some((id, 0, 0, dims)), None, Some((ELIDE_DEPTH, dims)), 0)
+                (Some((id, 0, 0, dims)), None, Some((ELIDE_DEPTH, dims)), 0, 0)
             }
         };
         let mut size = (u32::MAX, u32::MAX);
@@ -64,7 +66,8 @@ impl Renderer {
             (None, Some((id, _))) => attach(self.textures.get_mut(id), 0, 0, Usage::ColorAttachment),
             _ => None,
         };
-        let dv = depth.and_then(|(id, _)| attach(self.textures.get_mut(id), depth_level, 0, Usage::DepthAttachment));
+        let dv = depth
+            .and_then(|(id, _)| attach(self.textures.get_mut(id), depth_level, depth_layer, Usage::DepthAttachment));
         if size.0 == u32::MAX {
             size = (0, 0);
         }

@@ -15,14 +15,14 @@ fn depth_image<'a>(
     target: &'a mut Target,
     textures: &'a mut textures::TextureTable,
     current: RenderTarget,
-) -> Option<(&'a mut Image, u32)> {
+) -> Option<(&'a mut Image, u32, u32)> {
     match current {
-        RenderTarget::Default => Some((&mut target.depth, 0)),
-        RenderTarget::Fbo { depth: Some((id, _)), depth_level, .. } => textures
+        RenderTarget::Default => Some((&mut target.depth, 0, 0)),
+        RenderTarget::Fbo { depth: Some((id, _)), depth_level, depth_layer, .. } => textures
             .get_mut(id)
             .map(|t| &mut t.image)
-            .filter(|i| i.has_depth() && depth_level < i.desc().levels)
-            .map(|i| (i, depth_level)),
+            .filter(|i| i.has_depth() && depth_level < i.desc().levels && depth_layer < i.desc().layers)
+            .map(|i| (i, depth_level, depth_layer)),
         RenderTarget::Fbo { .. } | RenderTarget::LayeredCube { .. } | RenderTarget::Paraboloid { .. } => None,
     }
 }
@@ -45,17 +45,17 @@ impl Renderer {
         }
         let rec = self.frames.recorder()?;
         let mut format = None;
-        if let (Some((img, level)), Some(buf)) =
+        if let (Some((img, level, layer)), Some(buf)) =
             (depth_image(&mut self.target, &mut self.textures, self.current), &self.readback)
         {
             let mut barriers = Vec::new();
-            img.transition(Range::one(level, 0), Usage::TransferSrc, &mut barriers);
+            img.transition(Range::one(level, layer), Usage::TransferSrc, &mut barriers);
             rec.barriers(&barriers);
             let flag = match aspect {
-                DepthStencilAspect::Depth => vk::ImageAspectFlags::DEPTH,
+                DepthStencilAspect::Depth | DepthStencilAspect::DepthFloat => vk::ImageAspectFlags::DEPTH,
                 DepthStencilAspect::Stencil => vk::ImageAspectFlags::STENCIL,
             };
-            rec.copy_image_aspect_to_buffer(img, flag, level, 0, (x, y), (w as u32, h as u32), buf, 0);
+            rec.copy_image_aspect_to_buffer(img, flag, level, layer, (x, y), (w as u32, h as u32), buf, 0);
             format = Some(img.desc().format);
         }
         self.frames.submit(Default::default())?;
@@ -67,6 +67,16 @@ impl Renderer {
         let word = |i: usize| u32::from_le_bytes([m[4 * i], m[4 * i + 1], m[4 * i + 2], m[4 * i + 3]]);
         Ok(match (aspect, format) {
             (DepthStencilAspect::Stencil, _) => m[..n].iter().map(|&s| u32::from(s)).collect(),
+            // Floats as they are (a 32-bit depth buffer), else the unorm value as one.
+            (DepthStencilAspect::DepthFloat, vk::Format::D32_SFLOAT | vk::Format::D32_SFLOAT_S8_UINT) => {
+                (0..n).map(word).collect()
+            }
+            (DepthStencilAspect::DepthFloat, vk::Format::D16_UNORM) => {
+                (0..n).map(|i| (f32::from(u16::from_le_bytes([m[2 * i], m[2 * i + 1]])) / 65_535.0).to_bits()).collect()
+            }
+            (DepthStencilAspect::DepthFloat, _) => {
+                (0..n).map(|i| ((f64::from(word(i) & 0x00FF_FFFF) / 16_777_215.0) as f32).to_bits()).collect()
+            }
             // D32_SFLOAT(_S8_UINT) depth copies as floats: brought to the 24 bits GL reports.
             (DepthStencilAspect::Depth, vk::Format::D32_SFLOAT | vk::Format::D32_SFLOAT_S8_UINT) => (0..n)
                 .map(|i| (f64::from(f32::from_bits(word(i)).clamp(0.0, 1.0)) * 16_777_215.0).round() as u32)
@@ -94,7 +104,7 @@ impl Renderer {
         data: &[u32],
     ) -> Result<(), RenderError> {
         let Some((size, format)) = depth_image(&mut self.target, &mut self.textures, self.current)
-            .map(|(i, level)| (i.level_extent(level), i.desc().format))
+            .map(|(i, level, _)| (i.level_extent(level), i.desc().format))
         else {
             return Ok(());
         };
@@ -109,6 +119,17 @@ impl Renderer {
             for &v in &data[start..start + r.extent.width as usize] {
                 match (aspect, format) {
                     (DepthStencilAspect::Stencil, _) => bytes.push(v as u8),
+                    (DepthStencilAspect::DepthFloat, vk::Format::D32_SFLOAT | vk::Format::D32_SFLOAT_S8_UINT) => {
+                        bytes.extend_from_slice(&v.to_le_bytes())
+                    }
+                    (DepthStencilAspect::DepthFloat, vk::Format::D16_UNORM) => {
+                        let d = f64::from(f32::from_bits(v).clamp(0.0, 1.0));
+                        bytes.extend_from_slice(&((d * 65_535.0).round() as u16).to_le_bytes())
+                    }
+                    (DepthStencilAspect::DepthFloat, _) => {
+                        let d = f64::from(f32::from_bits(v).clamp(0.0, 1.0));
+                        bytes.extend_from_slice(&((d * 16_777_215.0).round() as u32).to_le_bytes())
+                    }
                     (DepthStencilAspect::Depth, vk::Format::D32_SFLOAT | vk::Format::D32_SFLOAT_S8_UINT) => {
                         bytes.extend_from_slice(&((f64::from(v) / 16_777_215.0) as f32).to_le_bytes())
                     }
@@ -122,18 +143,18 @@ impl Renderer {
         let slot = self.frames.slot();
         let at = self.rings[slot].staging.push(&self.device, &mut self.frames, &bytes, 16)?;
         let buf = self.rings[slot].staging.buffer();
-        let Some((img, level)) = depth_image(&mut self.target, &mut self.textures, self.current) else {
+        let Some((img, level, layer)) = depth_image(&mut self.target, &mut self.textures, self.current) else {
             return Ok(());
         };
         let mut b = Vec::new();
-        img.transition(Range::one(level, 0), Usage::TransferDst, &mut b);
+        img.transition(Range::one(level, layer), Usage::TransferDst, &mut b);
         rec.barriers(&b);
         let flag = match aspect {
-            DepthStencilAspect::Depth => vk::ImageAspectFlags::DEPTH,
+            DepthStencilAspect::Depth | DepthStencilAspect::DepthFloat => vk::ImageAspectFlags::DEPTH,
             DepthStencilAspect::Stencil => vk::ImageAspectFlags::STENCIL,
         };
         let extent = (r.extent.width, r.extent.height);
-        rec.copy_buffer_to_image_aspect(buf, at, img, flag, level, 0, (r.offset.x, r.offset.y), extent);
+        rec.copy_buffer_to_image_aspect(buf, at, img, flag, level, layer, (r.offset.x, r.offset.y), extent);
         Ok(())
     }
 }

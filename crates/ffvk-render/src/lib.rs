@@ -325,6 +325,10 @@ impl Renderer {
 }
 
 impl Backend for Renderer {
+    fn depth32(&self) -> bool {
+        self.depth32_format().is_some()
+    }
+
     fn execute(&mut self, list: &mut CommandList) -> Result<(), BackendError> {
         self.record(list)?;
         self.frames.submit(Default::default()).map_err(RenderError::from)?;

@@ -24,12 +24,28 @@ impl Renderer {
             .unwrap_or(self.target.depth_format())
     }
 
+    /// The format of DEPTH_COMPONENT32(F) textures and renderbuffers: D32_SFLOAT where the
+    /// device samples it, attaches it and copies it, and filters it linearly if it filters
+    /// the other depth chains so (lavapipe filters no depth format); None keeps them in
+    /// the 24-bit formats.
+    pub(crate) fn depth32_format(&self) -> Option<vk::Format> {
+        let need = vk::FormatFeatureFlags::DEPTH_STENCIL_ATTACHMENT
+            | vk::FormatFeatureFlags::SAMPLED_IMAGE
+            | vk::FormatFeatureFlags::TRANSFER_SRC
+            | vk::FormatFeatureFlags::TRANSFER_DST;
+        let linear = |f| self.device.format_supports(f, vk::FormatFeatureFlags::SAMPLED_IMAGE_FILTER_LINEAR);
+        let d32 = vk::Format::D32_SFLOAT;
+        let ok = self.device.format_supports(d32, need) && (linear(d32) || !linear(self.depth_texture_format()));
+        ok.then_some(d32)
+    }
+
     pub(crate) fn transfer(&mut self, rec: &Recorder, cmd: &Cmd) -> Result<(), RenderError> {
         let slot = self.frames.slot();
         match cmd {
             Cmd::TexAlloc { id, target, size, depth, storage } => {
                 let fmt = match storage {
                     ChainStorage::DepthStencil => Some(self.depth_texture_format()),
+                    ChainStorage::Depth32 => Some(self.depth32_format().unwrap_or(self.depth_texture_format())),
                     ChainStorage::Rgba16 => Some(textures::WIDE_FORMAT),
                     ChainStorage::Rgba8 => None,
                 };
@@ -58,12 +74,16 @@ impl Renderer {
                 self.copy_tex(rec, *id, *face, *level, *offset, *src)
             }
             Cmd::SetTarget(t) => self.current = *t,
-            Cmd::RenderbufferAlloc { id, size, depth, stencil } => {
+            Cmd::RenderbufferAlloc { id, size, depth, stencil, depth32 } => {
                 // A depth-only renderbuffer gets a stencil-less image: its depth-only clears
                 // are plain fills (on a combined image they must keep every stencil value, a
-                // read-modify-write in lavapipe), with the same 24-bit depth.
-                let fmt =
-                    depth.then(|| if *stencil { self.target.depth_format() } else { self.target.depth_only_format() });
+                // read-modify-write in lavapipe), with the same 24-bit depth; a 32-bit one
+                // (DEPTH_COMPONENT32(F)) 32-bit float depth where the device has it.
+                let fmt = depth.then(|| match (*stencil, *depth32) {
+                    (true, _) => self.target.depth_format(),
+                    (false, true) => self.depth32_format().unwrap_or(self.target.depth_only_format()),
+                    (false, false) => self.target.depth_only_format(),
+                });
                 self.textures.alloc_renderbuffer(&self.device, &mut self.frames, *id, *size, fmt)?;
             }
             Cmd::GenerateMipmap { id, base, last } => {
@@ -165,6 +185,7 @@ impl Renderer {
             color_rb: None,
             depth: has_depth.then_some((ELIDE_DEPTH, size)),
             depth_level: 0,
+            depth_layer: 0,
             // The stencil aspect is attached only to be cleared with the depth (see
             // `render_segment_with`): no draw here uses it (`inside`) and nothing reads it.
             aspects: [has_depth, has_depth],
