@@ -281,8 +281,8 @@ fn thirty_two_bit_depth_takes_copies_and_renderings_as_llvmpipe() {
         assert!(worst <= tol, "{what}: depth differs by {worst:e}");
         if rendered && ty == gl::FLOAT {
             // The strip clears near 0 kept their 32-bit values.
-            for x in 1..S as usize / 2 {
-                let (v, want) = (a[x], x as f64 * 3.0e-9);
+            for (x, &v) in a.iter().enumerate().take(S as usize / 2).skip(1) {
+                let want = x as f64 * 3.0e-9;
                 assert!((v - want).abs() <= want * 1.0e-6, "{what}: strip {x}: {v:e}, cleared {want:e}");
             }
         }
