@@ -400,9 +400,12 @@ impl Renderer {
         }
         let facing = Facing::of(&raster, prim);
         let raster = baked_raster(raster);
-        let bgra = self.current == RenderTarget::Default && self.target.color_format() == target::WINDOW_FORMAT;
+        // The window's framebuffer has its own colour format; every other target R8G8B8A8.
+        let color_format =
+            if self.current == RenderTarget::Default { self.target.color_format() } else { target::COLOR_FORMAT };
         let ds_format = if depth || stencil { ds_format } else { vk::Format::UNDEFINED };
-        let key = PipelineKey { shader: shader_key(state, prim), raster, prim, depth, stencil, bgra, ds_format };
+        let key =
+            PipelineKey { shader: shader_key(state, prim), raster, prim, depth, stencil, color_format, ds_format };
         let (pipeline, uber) = self.pipeline_for(key)?;
         let slot = self.frames.slot();
         let align = self.device.caps().ubo_align;

@@ -24,9 +24,10 @@ pub struct PipelineKey {
     pub depth: bool,
     /// The render target has a stencil attachment.
     pub stencil: bool,
-    /// The colour attachment is B8G8R8A8 (a window's framebuffer, `target.rs`), not
-    /// R8G8B8A8: a pipeline names its attachment's format.
-    pub bgra: bool,
+    /// Format of the colour attachment (a pipeline names it): R8G8B8A8, or B8G8R8A8 for
+    /// a window's framebuffer (`target.rs`). One field for every colour format a target
+    /// can have.
+    pub color_format: vk::Format,
     /// Format of the target's depth/stencil image (`UNDEFINED` without one): depth-only
     /// renderbuffers are stencil-less (`Target::depth_only_format`), the others combined.
     pub ds_format: vk::Format,

@@ -299,7 +299,7 @@ impl Renderer {
             stencil: conv::stencil(r.stencil),
             stencil_format: if key.stencil { key.ds_format } else { vk::Format::UNDEFINED },
             color_write: conv::color_mask(r.color_mask),
-            color_format: if key.bgra { crate::target::WINDOW_FORMAT } else { crate::target::COLOR_FORMAT },
+            color_format: key.color_format,
             depth_format: if key.depth { key.ds_format } else { vk::Format::UNDEFINED },
             stride: std::mem::size_of::<Vertex>() as u32,
             attributes: vertex_attributes(uses),
