@@ -83,6 +83,12 @@ pub trait Backend {
     fn finish(&mut self, list: &mut CommandList) -> Result<(), BackendError>;
     /// Size of the default framebuffer.
     fn framebuffer_size(&self) -> (u32, u32);
+    /// Bits of the default framebuffer's stencil buffer: 0 for a window whose GLX/EGL
+    /// config has none (the stencil test then passes, GL 2.1 §4.1.5). The default has
+    /// [`crate::stencil::STENCIL_BITS`].
+    fn default_stencil_bits(&self) -> u32 {
+        crate::stencil::STENCIL_BITS
+    }
     /// Executes pending work, then the samples counted by occlusion query `id`
     /// (`Cmd::Query`); None while not available, unless `wait`, which waits for it. The
     /// default counts nothing.

@@ -188,7 +188,7 @@ impl<B: Backend> GlContext<B> {
     /// GL_STENCIL_BITS of the current draw framebuffer.
     pub(crate) fn stencil_bits(&self) -> u32 {
         match self.render_target() {
-            RenderTarget::Default => crate::stencil::STENCIL_BITS,
+            RenderTarget::Default => self.backend.default_stencil_bits(),
             // The attached stencil renderbuffer's bits, complete framebuffer or not (Mesa).
             RenderTarget::Fbo { .. } => {
                 let Some(Some(f)) = self.fbo.fbos.get(&self.fbo.bound) else { return 0 };

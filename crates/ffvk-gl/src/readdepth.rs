@@ -39,7 +39,7 @@ impl<B: Backend> GlContext<B> {
     /// Whether the current framebuffer has a depth buffer and a stencil buffer.
     pub(crate) fn depth_stencil_buffers(&self) -> [bool; 2] {
         match self.render_target() {
-            RenderTarget::Default => [true, true],
+            RenderTarget::Default => [true, self.backend.default_stencil_bits() > 0],
             RenderTarget::Fbo { depth: Some(_), aspects, .. } => aspects,
             RenderTarget::Fbo { .. } | RenderTarget::Paraboloid { .. } | RenderTarget::LayeredCube { .. } => [false; 2],
         }

@@ -62,8 +62,14 @@ struct Own {
 impl Ctx {
     /// Creates a context with a default framebuffer of `w`×`h` (ffvk::Options from env).
     pub fn new(w: u32, h: u32) -> Result<Self, ffvk::Error> {
+        Self::with_stencil(w, h, true)
+    }
+
+    /// As [`Ctx::new`], with a stencil buffer or without one (a config of no stencil bits).
+    pub fn with_stencil(w: u32, h: u32, stencil: bool) -> Result<Self, ffvk::Error> {
         crate::logger::install();
-        Ok(Self::from_parts(ffvk::create(&ffvk::Options::new(w, h))?, (w, h), None))
+        let opts = ffvk::Options { stencil, ..ffvk::Options::new(w, h) };
+        Ok(Self::from_parts(ffvk::create(&opts)?, (w, h), None))
     }
 
     /// Wraps a made context (`size`: its default framebuffer's).
@@ -248,6 +254,8 @@ pub struct Registry {
     pub glx_offscreen: Handles<crate::glx::Offscreen>,
     /// The current GLX drawable and display (0 when none).
     pub glx_drawable: (std::ffi::c_ulong, usize),
+    /// Whether each context's config has a stencil buffer (absent: it has).
+    pub stencil: Handles<bool>,
     /// Last EGL error.
     pub egl_error: i32,
     /// Calls already reported (report once).
@@ -298,6 +306,7 @@ impl Registry {
         if self.current == Some(id) {
             self.current = None;
         }
+        self.stencil.remove(&id);
         let slot = self.contexts.remove(&id)?;
         let guests: Vec<usize> =
             self.contexts.iter().filter(|(_, s)| matches!(s, Slot::Shared(h) if *h == id)).map(|(&g, _)| g).collect();

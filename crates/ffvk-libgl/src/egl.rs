@@ -19,8 +19,15 @@ pub use query::{context_refusal, procs as query_procs};
 
 /// The one display (any native display maps to it).
 pub const DISPLAY: usize = 1;
-/// The one config.
+/// The config with an 8-bit stencil buffer.
 pub const CONFIG: usize = 1;
+/// The config without a stencil buffer (GL_STENCIL_BITS 0, a stencil-less depth buffer).
+pub const CONFIG_NO_STENCIL: usize = 2;
+
+/// Whether `config` is one of ffvk's EGLConfigs.
+fn is_config(config: Handle) -> bool {
+    matches!(config as usize, CONFIG | CONFIG_NO_STENCIL)
+}
 
 type Handle = *mut c_void;
 
@@ -131,7 +138,8 @@ pub extern "C" fn eglTerminate(dpy: Handle) -> u32 {
     }
 }
 
-/// EGL entry point: one config, RGBA8 + depth 24, pbuffer, desktop GL.
+/// EGL entry point: two configs, RGBA8 + depth 24 without stencil and with stencil 8
+/// (EGL's order: fewer stencil bits first), pbuffer and window, desktop GL.
 #[no_mangle]
 pub unsafe extern "C" fn eglChooseConfig(
     dpy: Handle,
@@ -149,14 +157,18 @@ pub unsafe extern "C" fn eglChooseConfig(
         if n.is_null() {
             return fail(r, BAD_PARAMETER, FALSE);
         }
-        let fits = wanted.iter().all(|&(k, v)| query::config_satisfies(k as i32, v as i32));
-        let found = if fits { 1 } else { 0 };
+        let fits: Vec<Handle> = [CONFIG_NO_STENCIL, CONFIG]
+            .into_iter()
+            .filter(|&id| wanted.iter().all(|&(k, v)| query::config_satisfies(k as i32, v as i32, id)))
+            .map(h)
+            .collect();
+        let found = fits.len() as i32;
         let written = if out.is_null() { found } else { found.min(size.max(0)) };
         // SAFETY: `n` has room for one EGLint; `out` (when not NULL) for `size` configs.
         unsafe {
             crate::ffi::write(n, &[written]);
-            if written > 0 {
-                crate::ffi::write(out, &[h(CONFIG)]);
+            if !out.is_null() {
+                crate::ffi::write(out, &fits[..written as usize]);
             }
         }
         TRUE
@@ -200,7 +212,7 @@ pub unsafe extern "C" fn eglCreateContext(dpy: Handle, config: Handle, share: Ha
         if !display_ok(r, dpy) {
             return none;
         }
-        if config as usize != CONFIG {
+        if !is_config(config) {
             return fail(r, BAD_CONFIG, none);
         }
         if !r.api_gl {
@@ -212,6 +224,7 @@ pub unsafe extern "C" fn eglCreateContext(dpy: Handle, config: Handle, share: Ha
             return fail(r, BAD_MATCH, none);
         }
         let Some(id) = r.new_context(share as usize) else { return fail(r, BAD_CONTEXT, none) };
+        r.stencil.insert(id, config as usize != CONFIG_NO_STENCIL);
         r.egl_error = SUCCESS;
         h(id)
     })
@@ -226,7 +239,7 @@ pub unsafe extern "C" fn eglCreatePbufferSurface(dpy: Handle, config: Handle, li
         if !display_ok(r, dpy) {
             return std::ptr::null_mut();
         }
-        if config as usize != CONFIG {
+        if !is_config(config) {
             return fail(r, BAD_CONFIG, std::ptr::null_mut());
         }
         let get = |k: i32| asked.iter().find(|a| a.0 == i64::from(k)).map_or(0, |a| a.1);
@@ -263,9 +276,10 @@ pub extern "C" fn eglMakeCurrent(dpy: Handle, draw: Handle, read: Handle, ctx: H
         let id = ctx as usize;
         let host = r.root(id);
         if matches!(r.contexts.get(&host), Some(Slot::Pending)) {
+            let stencil = r.stencil.get(&host).copied().unwrap_or(true);
             let made = match window {
-                Some(win) => window::make_context(r, win, (w, hh)),
-                None => Ctx::new(w.max(1), hh.max(1)).map_err(|e| e.to_string()),
+                Some(win) => window::make_context(r, win, (w, hh), stencil),
+                None => Ctx::with_stencil(w.max(1), hh.max(1), stencil).map_err(|e| e.to_string()),
             };
             match made {
                 Ok(mut c) => {

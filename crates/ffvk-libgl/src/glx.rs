@@ -1,5 +1,5 @@
-//! GLX 1.4 on X11: one RGBA8/depth-24/stencil-8 double-buffered visual (the screen's 24-bit
-//! TrueColor visual), contexts made at their first glXMakeCurrent on a window, and
+//! GLX 1.4 on X11: RGBA8/depth-24 double-buffered visuals with and without stencil 8
+//! (`config`: 24-bit TrueColor visuals of the screen), contexts made at their first glXMakeCurrent on a window, and
 //! glXSwapBuffers presenting through a Vulkan swapchain on the program's own window
 //! (resizes rebuild the swapchain and the default framebuffer).
 //!
@@ -17,6 +17,7 @@ use std::ffi::{c_char, c_int, c_void};
 
 use crate::current::{destroy, report_once, with_registry, Ctx, Slot};
 
+mod config;
 mod entry;
 mod rebind;
 pub(crate) mod x11;
@@ -79,51 +80,15 @@ unsafe fn attribs(p: *const c_int, old_style: bool) -> Vec<(i32, i32)> {
     out
 }
 
-/// The one configuration's value of `attrib`.
-fn config_value(attrib: i32) -> Option<i32> {
-    use tok::*;
-    Some(match attrib {
-        USE_GL | RGBA | DOUBLEBUFFER | X_RENDERABLE => 1,
-        BUFFER_SIZE => 32,
-        RED_SIZE | GREEN_SIZE | BLUE_SIZE | ALPHA_SIZE => 8,
-        DEPTH_SIZE => 24,
-        STENCIL_SIZE => 8,
-        LEVEL | STEREO | AUX_BUFFERS | SAMPLE_BUFFERS | SAMPLES => 0,
-        // 16 bits per channel, as Mesa's visuals with an accumulation buffer.
-        ACCUM_RED_SIZE..=ACCUM_ALPHA_SIZE => ffvk_gl::accum::ACCUM_BITS as i32,
-        X_VISUAL_TYPE => TRUE_COLOR,
-        DRAWABLE_TYPE => ALL_DRAWABLES,
-        // GLX_MAX_PBUFFER_WIDTH/HEIGHT/PIXELS.
-        0x8016 | 0x8017 => 16384,
-        0x8018 => 16384 * 16384,
-        RENDER_TYPE => RGBA_BIT,
-        FBCONFIG_ID => 1,
-        _ => return None,
-    })
-}
-
-/// Whether the one configuration satisfies a request (minimum sizes, exact booleans).
-fn satisfies(list: &[(i32, i32)], old_style: bool) -> bool {
-    use tok::*;
-    let rgba = !old_style || list.iter().any(|&(k, _)| k == RGBA);
-    rgba && list.iter().all(|&(k, v)| match k {
-        RED_SIZE | GREEN_SIZE | BLUE_SIZE | ALPHA_SIZE => v <= 8,
-        DEPTH_SIZE => v <= 24,
-        BUFFER_SIZE => v <= 32,
-        STENCIL_SIZE => v <= 8,
-        STEREO | SAMPLE_BUFFERS | SAMPLES | AUX_BUFFERS => v <= 0,
-        ACCUM_RED_SIZE..=ACCUM_ALPHA_SIZE => v <= ffvk_gl::accum::ACCUM_BITS as i32,
-        DRAWABLE_TYPE => v == -1 || v & !ALL_DRAWABLES == 0,
-        RENDER_TYPE => v == -1 || v & RGBA_BIT != 0,
-        DOUBLEBUFFER if !old_style => v != 0 || v == -1,
-        _ => true,
-    })
-}
-
-/// A new pending context (made at its first glXMakeCurrent), in `share`'s share group
-/// when not NULL (display lists, texture and buffer objects shared).
-fn new_context(share: *mut c_void) -> *mut c_void {
-    match with_registry(|r| r.new_context(share as usize)) {
+/// A new pending context (made at its first glXMakeCurrent) of GLX config `config`, in
+/// `share`'s share group when not NULL (display lists, texture and buffer objects shared).
+fn new_context(share: *mut c_void, config: usize) -> *mut c_void {
+    let made = with_registry(|r| {
+        let id = r.new_context(share as usize)?;
+        r.stencil.insert(id, config::has_stencil(config));
+        Some(id)
+    });
+    match made {
         Some(id) => id as *mut c_void,
         None => {
             report_once("glXCreateContext: the share context is not a context (GLXBadContext)");
@@ -202,6 +167,7 @@ unsafe fn make_current(dpy: *mut c_void, drawable: std::ffi::c_ulong, ctx: *mut 
         let id = ctx as usize;
         let host = r.root(id);
         let offscreen = r.glx_offscreen.get(&(drawable as usize)).copied();
+        let stencil = r.stencil.get(&host).copied().unwrap_or(true);
         match r.contexts.get_mut(&host) {
             None | Some(Slot::Shared(_)) => {
                 report_once("glXMakeCurrent: unknown context");
@@ -214,7 +180,7 @@ unsafe fn make_current(dpy: *mut c_void, drawable: std::ffi::c_ulong, ctx: *mut 
                 }
                 let made = if let Some(o) = offscreen {
                     let (w, h) = (o.size.0.max(1), o.size.1.max(1));
-                    Ctx::new(w, h)
+                    Ctx::with_stencil(w, h, stencil)
                         .map(|mut c| {
                             c.pixmap = o.pixmap.map(|p| (dpy as usize, p));
                             c
@@ -224,7 +190,7 @@ unsafe fn make_current(dpy: *mut c_void, drawable: std::ffi::c_ulong, ctx: *mut 
                     // SAFETY: GLX's contract: a live display and a window on it.
                     let (w, h) = unsafe { x11::size(dpy, drawable) }.unwrap_or((1, 1));
                     // SAFETY: as above; the window outlives its current context (GLX's rule).
-                    unsafe { crate::window::create(dpy, drawable, w.max(1), h.max(1)) }
+                    unsafe { crate::window::create(dpy, drawable, (w.max(1), h.max(1)), stencil) }
                         .map(|(gl, win)| Ctx::from_parts(gl, (w, h), Some(win)))
                         .map_err(|e| e.to_string())
                 };
@@ -319,18 +285,19 @@ mod tests {
 
     #[test]
     fn visual_requests() {
+        use config::{satisfies, value, STENCIL};
         let list = [tok::RGBA, tok::DEPTH_SIZE, 16, tok::DOUBLEBUFFER, 0];
         // SAFETY: a None-terminated list.
         let parsed = unsafe { attribs(list.as_ptr(), true) };
         assert_eq!(parsed, vec![(tok::RGBA, 1), (tok::DEPTH_SIZE, 16), (tok::DOUBLEBUFFER, 1)]);
-        assert!(satisfies(&parsed, true));
-        assert!(!satisfies(&[(tok::DEPTH_SIZE, 16)], true), "colour index visuals are not offered");
-        assert!(satisfies(&[(tok::RGBA, 1), (tok::STENCIL_SIZE, 8)], true));
-        assert!(!satisfies(&[(tok::RGBA, 1), (tok::STENCIL_SIZE, 16)], true));
-        assert_eq!(config_value(tok::DEPTH_SIZE), Some(24));
+        assert!(satisfies(&parsed, true, STENCIL));
+        assert!(!satisfies(&[(tok::DEPTH_SIZE, 16)], true, STENCIL), "colour index visuals are not offered");
+        assert!(satisfies(&[(tok::RGBA, 1), (tok::STENCIL_SIZE, 8)], true, STENCIL));
+        assert!(!satisfies(&[(tok::RGBA, 1), (tok::STENCIL_SIZE, 16)], true, STENCIL));
+        assert_eq!(value(tok::DEPTH_SIZE, STENCIL), Some(24));
         // The accumulation buffer of Mesa's visuals: 16 bits per channel.
-        assert!(satisfies(&[(tok::RGBA, 1), (tok::ACCUM_RED_SIZE, 16), (tok::ACCUM_ALPHA_SIZE, 8)], true));
-        assert!(!satisfies(&[(tok::RGBA, 1), (tok::ACCUM_RED_SIZE, 32)], true));
-        assert_eq!(config_value(tok::ACCUM_RED_SIZE + 1), Some(16));
+        assert!(satisfies(&[(tok::RGBA, 1), (tok::ACCUM_RED_SIZE, 16), (tok::ACCUM_ALPHA_SIZE, 8)], true, STENCIL));
+        assert!(!satisfies(&[(tok::RGBA, 1), (tok::ACCUM_RED_SIZE, 32)], true, STENCIL));
+        assert_eq!(value(tok::ACCUM_RED_SIZE + 1, STENCIL), Some(16));
     }
 }

@@ -47,7 +47,8 @@ fn swapchain_forced() -> bool {
     std::env::var("FFVK_PRESENT").is_ok_and(|v| v == "swapchain")
 }
 
-/// Creates an ffvk context of `w`×`h` whose device can present to `window` on `display`.
+/// Creates an ffvk context of `w`×`h` whose device can present to `window` on `display`,
+/// with a stencil buffer or without one (`stencil`: the config's).
 ///
 /// # Safety
 /// `display` is a live Xlib `Display*` and `window` a window on it; both outlive the
@@ -55,8 +56,8 @@ fn swapchain_forced() -> bool {
 pub unsafe fn create(
     display: *mut c_void,
     window: u64,
-    w: u32,
-    h: u32,
+    (w, h): (u32, u32),
+    stencil: bool,
 ) -> Result<(ffvk::Context, Window), WindowError> {
     let handles = WindowHandles::Xlib { display, window };
     let validation = ffvk::Options::new(w, h).validation;
@@ -83,10 +84,8 @@ pub unsafe fn create(
     };
     // The host present's framebuffer is stored in the X server's BGRX order: each frame
     // reaches the window by row copies (`ffvk_render::Renderer::new_for_window`).
-    let renderer = match host {
-        Some(_) => ffvk::Renderer::new_for_window(&device, w, h)?,
-        None => ffvk::Renderer::new(&device, w, h)?,
-    };
+    let fb = ffvk_render::Framebuffer { window: host.is_some(), stencil };
+    let renderer = ffvk::Renderer::with_framebuffer(&device, w, h, fb)?;
     let host = host.map(|present| Host { present, copies: ffvk_render::FrameCopies::new() });
     Ok((ffvk::GlContext::new(renderer), Window { host, chain, drawable: window }))
 }

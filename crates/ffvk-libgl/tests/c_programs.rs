@@ -220,6 +220,41 @@ fn evaluators_patch_curve_points_and_list() {
     judge("eval");
 }
 
+/// A GLX visual without stencil (glxgears's request: no GLX_STENCIL_SIZE) reaches the
+/// context: glXGetConfig, the first glXChooseFBConfig config and GL_STENCIL_BITS say 0 (as
+/// llvmpipe) and the stencil test passes everywhere; a visual asking for 8 keeps its
+/// stencil buffer. Both windows' frames vs llvmpipe (`glx_stencil.c`).
+#[test]
+fn glx_visual_stencil_bits_reach_the_context() {
+    let mut mesa = Vec::new();
+    for stencil in ["0", "8"] {
+        let mut images = Vec::new();
+        for lib in [Lib::Ffvk, Lib::Mesa] {
+            let tag = if lib == Lib::Ffvk { "ffvk" } else { "mesa" };
+            let read = harness::out_file(&format!("stencil{stencil}.{tag}.ppm"));
+            let _ = std::fs::remove_file(&read);
+            let Some(out) = harness::run_glx("glx_stencil", lib, &[Path::new(stencil), &read]) else { return };
+            let stderr = String::from_utf8_lossy(&out.stderr);
+            assert!(out.status.success(), "glx_stencil {stencil} on {tag} failed:\n{stderr}");
+            if lib == Lib::Ffvk {
+                let reported: Vec<&str> = stderr.lines().filter(|l| l.starts_with("ffvk-libgl:")).collect();
+                assert!(reported.is_empty(), "glx_stencil on ffvk reported problems:\n{}", reported.join("\n"));
+            }
+            // Depth bits differ (llvmpipe picks a 32-bit depth visual for the stencil-less
+            // request, ffvk has 24); the stencil sizes must agree.
+            let stdout = String::from_utf8_lossy(&out.stdout);
+            let want = format!("config stencil {stencil}, fbconfig stencil {stencil}, GL_STENCIL_BITS {stencil},");
+            assert!(stdout.starts_with(&want), "glx_stencil {stencil} on {tag}: {stdout}");
+            images.push(harness::read_image(&read));
+        }
+        compare(&format!("glx_stencil {stencil}: ffvk vs llvmpipe"), &images[0], &images[1]);
+        mesa.push(images.pop());
+    }
+    // With a stencil buffer only the marked square is blue; without, the whole window.
+    let rgb = |i: usize| mesa[i].as_ref().map(|m| m.rgb.clone());
+    assert!(rgb(0) != rgb(1), "the scene shows whether the window has a stencil buffer");
+}
+
 /// A window's framebuffer read and written in GL's order, whatever order it is stored in
 /// (ffvk's host present keeps it BGRA, the X server's): glCopyTexImage2D, glDrawPixels,
 /// glCopyPixels, the accumulation buffer and glReadPixels on a GLX window match llvmpipe,

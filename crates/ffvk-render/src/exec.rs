@@ -137,7 +137,7 @@ impl Renderer {
     /// Whether the current target has a depth and a stencil attachment.
     pub(crate) fn has_depth_stencil(&mut self) -> [bool; 2] {
         match self.current {
-            RenderTarget::Default => [true; 2],
+            RenderTarget::Default => [true, self.target.has_stencil()],
             RenderTarget::LayeredCube { .. } | RenderTarget::Paraboloid { .. } => [true, false],
             RenderTarget::Fbo { depth, aspects, .. } => {
                 let live = depth.is_some_and(|(id, _)| self.textures.get_mut(id).is_some());
@@ -150,9 +150,9 @@ impl Renderer {
     /// the pipelines that render into it are built for.
     pub(crate) fn depth_stencil_format(&mut self) -> vk::Format {
         match self.current {
-            RenderTarget::Default | RenderTarget::LayeredCube { .. } | RenderTarget::Paraboloid { .. } => {
-                self.target.depth_format()
-            }
+            // A stencil-less window's depth image is depth-only (`Target::with_formats`).
+            RenderTarget::Default => self.target.depth.desc().format,
+            RenderTarget::LayeredCube { .. } | RenderTarget::Paraboloid { .. } => self.target.depth_format(),
             RenderTarget::Fbo { depth, .. } => depth
                 .and_then(|(id, _)| self.textures.get_mut(id))
                 .map_or(vk::Format::UNDEFINED, |t| t.image.desc().format),

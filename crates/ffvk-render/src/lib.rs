@@ -167,13 +167,51 @@ pub struct Renderer {
     pub(crate) device: Arc<Device>,
 }
 
+/// What a renderer's default framebuffer is ([`Renderer::with_framebuffer`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Framebuffer {
+    /// A window's on the host present: B8G8R8A8 where the device has it
+    /// ([`Renderer::new_for_window`]).
+    pub window: bool,
+    /// Whether it has a stencil buffer (GL_STENCIL_BITS 8); without one its depth image is
+    /// stencil-less ([`Target::with_formats`]).
+    pub stencil: bool,
+}
+
+impl Default for Framebuffer {
+    /// Offscreen, with stencil.
+    fn default() -> Self {
+        Self { window: false, stencil: true }
+    }
+}
+
+/// The colour format of a window's framebuffer on the host present: B8G8R8A8 where the
+/// device renders, blends, samples and copies it, else [`target::COLOR_FORMAT`].
+fn window_color_format(device: &Device) -> ffvk_vk::vk::Format {
+    use ffvk_vk::vk::FormatFeatureFlags as F;
+    let need =
+        F::COLOR_ATTACHMENT | F::COLOR_ATTACHMENT_BLEND | F::SAMPLED_IMAGE | F::TRANSFER_SRC | F::TRANSFER_DST | F::BLIT_SRC;
+    if device.format_supports(target::WINDOW_FORMAT, need) {
+        target::WINDOW_FORMAT
+    } else {
+        target::COLOR_FORMAT
+    }
+}
+
 /// Frames in flight.
 pub const FRAMES_IN_FLIGHT: usize = 2;
 
 impl Renderer {
     /// A renderer drawing into an offscreen framebuffer of `width`×`height`.
     pub fn new(device: &Arc<Device>, width: u32, height: u32) -> Result<Self, RenderError> {
-        Self::with_color_format(device, width, height, target::COLOR_FORMAT)
+        Self::with_framebuffer(device, width, height, Framebuffer::default())
+    }
+
+    /// A renderer whose default framebuffer is as `fb` describes (a window's on the host
+    /// present, with or without stencil: what the program's GLX/EGL config asked for).
+    pub fn with_framebuffer(device: &Arc<Device>, width: u32, height: u32, fb: Framebuffer) -> Result<Self, RenderError> {
+        let format = if fb.window { window_color_format(device) } else { target::COLOR_FORMAT };
+        Self::with_formats(device, width, height, format, fb.stencil)
     }
 
     /// A renderer whose default framebuffer is a window's on the host present
@@ -181,26 +219,15 @@ impl Renderer {
     /// format (the X server's BGRX words: frames reach the window by row copies), else as
     /// [`Renderer::new`]. GL sees the same pixels either way (`target.rs`).
     pub fn new_for_window(device: &Arc<Device>, width: u32, height: u32) -> Result<Self, RenderError> {
-        use ffvk_vk::vk::FormatFeatureFlags as F;
-        let need = F::COLOR_ATTACHMENT
-            | F::COLOR_ATTACHMENT_BLEND
-            | F::SAMPLED_IMAGE
-            | F::TRANSFER_SRC
-            | F::TRANSFER_DST
-            | F::BLIT_SRC;
-        let format = if device.format_supports(target::WINDOW_FORMAT, need) {
-            target::WINDOW_FORMAT
-        } else {
-            target::COLOR_FORMAT
-        };
-        Self::with_color_format(device, width, height, format)
+        Self::with_framebuffer(device, width, height, Framebuffer { window: true, stencil: true })
     }
 
-    fn with_color_format(
+    fn with_formats(
         device: &Arc<Device>,
         width: u32,
         height: u32,
         color_format: ffvk_vk::vk::Format,
+        stencil: bool,
     ) -> Result<Self, RenderError> {
         let frames = Frames::new(device, FRAMES_IN_FLIGHT)?;
         // Binding 0: the vertex stage's uniforms; 1..=8: the units' textures; 9..=16: polycube
@@ -208,7 +235,7 @@ impl Renderer {
         let samplers = 2 * ffvk_shadergen::MAX_UNITS as u32;
         const _: () = assert!(ffvk_shadergen::FRAGMENT_UNIFORM_BINDING == 1 + 2 * ffvk_shadergen::MAX_UNITS as u32);
         let layout = Arc::new(PipelineLayout::with_fragment_block(device, samplers)?);
-        let target = Target::with_format(device, width, height, color_format)?;
+        let target = Target::with_formats(device, width, height, color_format, stencil)?;
         let mut rings = Vec::new();
         for _ in 0..FRAMES_IN_FLIGHT {
             rings.push(stream::SlotRings::new(device)?);
@@ -370,6 +397,14 @@ impl Backend for Renderer {
 
     fn framebuffer_size(&self) -> (u32, u32) {
         (self.target.width(), self.target.height())
+    }
+
+    fn default_stencil_bits(&self) -> u32 {
+        if self.target.has_stencil() {
+            ffvk_gl::stencil::STENCIL_BITS
+        } else {
+            0
+        }
     }
 
     fn query_result(&mut self, list: &mut CommandList, id: u32, wait: bool) -> Result<Option<u64>, BackendError> {

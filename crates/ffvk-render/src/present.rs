@@ -122,7 +122,8 @@ impl Renderer {
         if (width, height) == (self.target.width(), self.target.height()) {
             return Ok(());
         }
-        let fresh = Target::with_format(&self.device, width, height, self.target.color_format())?;
+        let (format, stencil) = (self.target.color_format(), self.target.has_stencil());
+        let fresh = Target::with_formats(&self.device, width, height, format, stencil)?;
         let old = std::mem::replace(&mut self.target, fresh);
         self.frames.retire(old);
         Ok(())

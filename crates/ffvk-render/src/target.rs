@@ -41,6 +41,8 @@ pub struct Target {
     pub depth: Image,
     depth_format: vk::Format,
     depth_only_format: vk::Format,
+    /// Whether GL sees a stencil buffer in this framebuffer (its GLX/EGL config has one).
+    stencil: bool,
 }
 
 impl Target {
@@ -52,6 +54,20 @@ impl Target {
     /// Creates the images with a colour image of `color_format` ([`COLOR_FORMAT`] or
     /// [`WINDOW_FORMAT`]).
     pub fn with_format(device: &Arc<Device>, width: u32, height: u32, color_format: vk::Format) -> VkResult<Self> {
+        Self::with_formats(device, width, height, color_format, true)
+    }
+
+    /// As [`Self::with_format`]; without `stencil` (a GLX/EGL config without stencil bits)
+    /// the depth image is [`Self::depth_only_format`]'s: its depth clears are plain fills
+    /// rather than lavapipe's stencil-keeping read-modify-write, and GL sees no stencil
+    /// buffer ([`Self::has_stencil`]).
+    pub fn with_formats(
+        device: &Arc<Device>,
+        width: u32,
+        height: u32,
+        color_format: vk::Format,
+        stencil: bool,
+    ) -> VkResult<Self> {
         // 24-bit unorm depth with 8-bit stencil first, as GL reports (DEPTH_BITS 24,
         // STENCIL_BITS 8) and llvmpipe uses: polygon offset units and depth precision then
         // match the reference at every depth. Every depth image ffvk makes (renderbuffers
@@ -101,7 +117,7 @@ impl Target {
             device,
             "framebuffer depth",
             ImageDesc {
-                format: depth_format,
+                format: if stencil { depth_format } else { depth_only_format },
                 width,
                 height,
                 levels: 1,
@@ -113,7 +129,7 @@ impl Target {
                     | vk::ImageUsageFlags::TRANSFER_DST,
             },
         )?;
-        Ok(Self { color, depth, depth_format, depth_only_format })
+        Ok(Self { color, depth, depth_format, depth_only_format, stencil })
     }
 
     /// Width.
@@ -141,6 +157,14 @@ impl Target {
     /// where supported beside a D24S8 [`Self::depth_format`], else that format.
     pub fn depth_only_format(&self) -> vk::Format {
         self.depth_only_format
+    }
+
+    /// Whether the framebuffer has a stencil buffer GL sees (GL_STENCIL_BITS 8, else 0 and
+    /// the stencil test passes). Its depth image ([`Self::depth`]) has the
+    /// combined format with stencil, else the depth-only one (combined where the device
+    /// has no depth-only format; its stencil aspect then goes unused).
+    pub fn has_stencil(&self) -> bool {
+        self.stencil
     }
 }
 

@@ -98,6 +98,10 @@ pub struct Options {
     pub device: DeviceChoice,
     /// How a [`WindowContext`] presents (default FIFO, i.e. vsync); unused headless.
     pub present_mode: PresentMode,
+    /// Whether the default framebuffer has a stencil buffer (default: yes). Without one
+    /// (an EGL/GLX config of no stencil bits) GL_STENCIL_BITS is 0 and the depth buffer
+    /// is stencil-less.
+    pub stencil: bool,
 }
 
 impl Options {
@@ -115,6 +119,7 @@ impl Options {
             require_validation,
             device: DeviceChoice::from_env(),
             present_mode: PresentMode::default(),
+            stencil: true,
         }
     }
 
@@ -155,7 +160,8 @@ pub fn create(opts: &Options) -> Result<Context, Error> {
         return Err(Error::Size { width, height, max });
     }
     let device = ffvk_vk::Device::new(instance(opts, vec![])?, &opts.device)?;
-    let renderer = Renderer::new(&device, width, height)?;
+    let fb = ffvk_render::Framebuffer { window: false, stencil: opts.stencil };
+    let renderer = Renderer::with_framebuffer(&device, width, height, fb)?;
     Ok(GlContext::new(renderer))
 }
 

@@ -5,9 +5,9 @@ use std::ffi::c_void;
 use super::*;
 use crate::current::with_registry;
 
-/// Whether the one config satisfies `attrib >= value` (or the exact/bitmask rules EGL
+/// Whether config `id` satisfies `attrib >= value` (or the exact/bitmask rules EGL
 /// defines for the non-size attributes). Unknown attributes are ignored.
-pub fn config_satisfies(attrib: i32, v: i32) -> bool {
+pub fn config_satisfies(attrib: i32, v: i32, id: usize) -> bool {
     const DONT_CARE: i32 = -1;
     if v == DONT_CARE {
         return true;
@@ -16,11 +16,11 @@ pub fn config_satisfies(attrib: i32, v: i32) -> bool {
         RED_SIZE | GREEN_SIZE | BLUE_SIZE | ALPHA_SIZE => v <= 8,
         BUFFER_SIZE => v <= 32,
         DEPTH_SIZE => v <= 24,
-        STENCIL_SIZE => v <= 8,
+        STENCIL_SIZE => v <= stencil_bits(id),
         SAMPLES | SAMPLE_BUFFERS => v <= 0,
         SURFACE_TYPE => v & !(PBUFFER_BIT | WINDOW_BIT) == 0,
         RENDERABLE_TYPE | CONFORMANT => v & !RENDERABLE == 0,
-        CONFIG_ID => v == CONFIG as i32,
+        CONFIG_ID => v == id as i32,
         COLOR_BUFFER_TYPE => v == RGB_BUFFER,
         _ => true,
     }
@@ -46,15 +46,24 @@ pub fn context_refusal(asked: &[(i64, i64)]) -> Option<String> {
     }
 }
 
-fn config_attrib(attrib: i32) -> Option<i32> {
+/// Stencil bits of config `id` (CONFIG_NO_STENCIL has none).
+fn stencil_bits(id: usize) -> i32 {
+    if id == CONFIG_NO_STENCIL {
+        0
+    } else {
+        8
+    }
+}
+
+fn config_attrib(attrib: i32, id: usize) -> Option<i32> {
     Some(match attrib {
         RED_SIZE | GREEN_SIZE | BLUE_SIZE | ALPHA_SIZE => 8,
         BUFFER_SIZE => 32,
         DEPTH_SIZE => 24,
-        STENCIL_SIZE => 8,
+        STENCIL_SIZE => stencil_bits(id),
         SAMPLES | SAMPLE_BUFFERS | NATIVE_RENDERABLE => 0,
         CONFIG_CAVEAT => NONE,
-        CONFIG_ID => CONFIG as i32,
+        CONFIG_ID => id as i32,
         SURFACE_TYPE => PBUFFER_BIT | WINDOW_BIT,
         RENDERABLE_TYPE | CONFORMANT => RENDERABLE,
         COLOR_BUFFER_TYPE => RGB_BUFFER,
@@ -84,7 +93,7 @@ entry! {
             if dpy as usize != DISPLAY {
                 return fail(r, BAD_DISPLAY, FALSE);
             }
-            if config as usize != CONFIG {
+            if !is_config(config) {
                 return fail(r, BAD_CONFIG, FALSE);
             }
             let native_visual = || {
@@ -94,7 +103,7 @@ entry! {
                         .map_or(0, |v| v.visualid as i32)
                 })
             };
-            let v = if attrib == NATIVE_VISUAL_ID { native_visual().or(Some(0)) } else { config_attrib(attrib) };
+            let v = if attrib == NATIVE_VISUAL_ID { native_visual().or(Some(0)) } else { config_attrib(attrib, config as usize) };
             match v {
                 // SAFETY: room for one EGLint (EGL's contract).
                 Some(v) => unsafe { crate::ffi::write(out, &[v]); TRUE },
@@ -137,7 +146,10 @@ entry! {
                 return fail(r, BAD_CONTEXT, FALSE);
             }
             let v = match attrib {
-                CONFIG_ID => CONFIG as i32,
+                CONFIG_ID => match r.stencil.get(&(ctx as *const () as usize)) {
+                    Some(false) => CONFIG_NO_STENCIL as i32,
+                    _ => CONFIG as i32,
+                },
                 CONTEXT_CLIENT_TYPE => OPENGL_API as i32,
                 _ => return fail(r, BAD_ATTRIBUTE, FALSE),
             };
@@ -205,11 +217,15 @@ mod tests {
 
     #[test]
     fn config_matching_and_context_refusals() {
-        assert!(config_satisfies(DEPTH_SIZE, 24) && !config_satisfies(DEPTH_SIZE, 32));
-        assert!(config_satisfies(STENCIL_SIZE, 8) && !config_satisfies(STENCIL_SIZE, 16));
-        assert!(config_satisfies(RENDERABLE_TYPE, OPENGL_BIT) && !config_satisfies(RENDERABLE_TYPE, 0x40));
-        assert!(config_satisfies(RENDERABLE_TYPE, 0x1) && !config_satisfies(RENDERABLE_TYPE, 0x4));
-        assert!(config_satisfies(SAMPLES, -1));
+        let sat = |k, v| config_satisfies(k, v, CONFIG);
+        assert!(sat(DEPTH_SIZE, 24) && !sat(DEPTH_SIZE, 32));
+        assert!(sat(STENCIL_SIZE, 8) && !sat(STENCIL_SIZE, 16));
+        assert!(sat(RENDERABLE_TYPE, OPENGL_BIT) && !sat(RENDERABLE_TYPE, 0x40));
+        assert!(sat(RENDERABLE_TYPE, 0x1) && !sat(RENDERABLE_TYPE, 0x4));
+        assert!(sat(SAMPLES, -1));
+        assert!(config_satisfies(STENCIL_SIZE, 0, CONFIG_NO_STENCIL) && !config_satisfies(STENCIL_SIZE, 1, CONFIG_NO_STENCIL));
+        assert_eq!(config_attrib(STENCIL_SIZE, CONFIG_NO_STENCIL), Some(0));
+        assert_eq!(config_attrib(CONFIG_ID, CONFIG_NO_STENCIL), Some(CONFIG_NO_STENCIL as i32));
         let v = |maj, min| vec![(i64::from(CONTEXT_MAJOR_VERSION), maj), (i64::from(CONTEXT_MINOR_VERSION), min)];
         assert!(context_refusal(&v(2, 1)).is_none());
         assert!(context_refusal(&v(3, 0)).is_some());

@@ -13,7 +13,7 @@ pub fn create_surface(dpy: Handle, config: Handle, win: c_ulong) -> Handle {
         if !display_ok(r, dpy) {
             return std::ptr::null_mut();
         }
-        if config as usize != CONFIG {
+        if !is_config(config) {
             return fail(r, BAD_CONFIG, std::ptr::null_mut());
         }
         if r.egl_native_display == 0 {
@@ -34,12 +34,12 @@ pub fn create_surface(dpy: Handle, config: Handle, win: c_ulong) -> Handle {
 }
 
 /// Makes the pending context in `slot` for window surface `win` (`size`): a device that
-/// presents to it.
-pub fn make_context(r: &Registry, win: c_ulong, size: (u32, u32)) -> Result<Ctx, String> {
+/// presents to it, with a stencil buffer or without (`stencil`: the context's config).
+pub fn make_context(r: &Registry, win: c_ulong, size: (u32, u32), stencil: bool) -> Result<Ctx, String> {
     let dpy = r.egl_native_display as *mut c_void;
     // SAFETY: EGL's contract: the native display and the window outlive the surface.
     let (gl, window) =
-        unsafe { crate::window::create(dpy, win, size.0.max(1), size.1.max(1)) }.map_err(|e| e.to_string())?;
+        unsafe { crate::window::create(dpy, win, (size.0.max(1), size.1.max(1)), stencil) }.map_err(|e| e.to_string())?;
     let mut c = Ctx::from_parts(gl, size, Some(window));
     c.drawable = win;
     Ok(c)

@@ -2,12 +2,9 @@
 
 use std::ffi::{c_char, c_int, c_uint, c_ulong, c_void};
 
-use super::{attribs, config_value, satisfies, tok, x11};
+use super::{attribs, config, tok, x11};
 use crate::current::{report_once, with_registry};
 use crate::ffi;
-
-/// The one GLXFBConfig (an opaque non-NULL handle).
-const FBCONFIG: usize = 1;
 
 macro_rules! entry {
     ($(fn $name:ident($($a:ident: $t:ty),*) -> $r:ty $body:block)*) => {
@@ -23,9 +20,10 @@ macro_rules! entry {
     };
 }
 
-fn visual(dpy: *mut c_void, screen: c_int) -> *mut x11::XVisualInfo {
+/// Config `id`'s visual, malloc'd for the program.
+fn visual(dpy: *mut c_void, screen: c_int, id: usize) -> *mut x11::XVisualInfo {
     // SAFETY: GLX's contract: a live display.
-    match unsafe { x11::true_colour_visual(dpy, screen) } {
+    match unsafe { config::visual(dpy, screen, id) } {
         Some(vi) => x11::malloc_copy(&vi),
         None => {
             report_once("GLX: the X screen has no 24-bit TrueColor visual");
@@ -71,38 +69,44 @@ entry! {
     fn glXChooseVisual(dpy: *mut c_void, screen: c_int, list: *const c_int) -> *mut x11::XVisualInfo {
         // SAFETY: GLX's contract (None-terminated).
         let asked = unsafe { attribs(list, true) };
-        if !satisfies(&asked, true) {
-            report_once("glXChooseVisual: no visual matches (ffvk has RGBA8, depth 24, stencil 8, accum 16, no multisample)");
+        // SAFETY: a live display.
+        let Some(&id) = unsafe { config::matching(dpy, screen, &asked, true) }.first() else {
+            report_once("glXChooseVisual: no visual matches (ffvk has RGBA8, depth 24, stencil 0 or 8, accum 16, no multisample)");
             return std::ptr::null_mut();
-        }
-        visual(dpy, screen)
+        };
+        visual(dpy, screen, id)
     }
-    fn glXGetConfig(_dpy: *mut c_void, _vis: *mut c_void, attrib: c_int, value: *mut c_int) -> c_int {
-        match config_value(attrib) {
+    fn glXGetConfig(dpy: *mut c_void, vis: *mut x11::XVisualInfo, attrib: c_int, value: *mut c_int) -> c_int {
+        // SAFETY: a live display; `vis` is NULL or the program's XVisualInfo.
+        let id = unsafe { config::of_visual(dpy, vis) };
+        match config::value(attrib, id) {
             // SAFETY: room for one int.
             Some(v) => unsafe { ffi::write(value, &[v]); 0 },
             None => tok::BAD_ATTRIBUTE,
         }
     }
-    fn glXChooseFBConfig(_dpy: *mut c_void, _screen: c_int, list: *const c_int, n: *mut c_int) -> *mut usize {
+    fn glXChooseFBConfig(dpy: *mut c_void, screen: c_int, list: *const c_int, n: *mut c_int) -> *mut usize {
         // SAFETY: GLX's contract (None-terminated).
         let asked = unsafe { attribs(list, false) };
-        let ok = satisfies(&asked, false);
+        // SAFETY: a live display.
+        let ids = unsafe { config::matching(dpy, screen, &asked, false) };
         // SAFETY: room for one int.
-        unsafe { ffi::write(n, &[c_int::from(ok)]) };
-        if ok { config_list() } else { std::ptr::null_mut() }
+        unsafe { ffi::write(n, &[ids.len() as c_int]) };
+        config_list(&ids)
     }
-    fn glXGetFBConfigs(_dpy: *mut c_void, _screen: c_int, n: *mut c_int) -> *mut usize {
+    fn glXGetFBConfigs(dpy: *mut c_void, screen: c_int, n: *mut c_int) -> *mut usize {
+        // SAFETY: a live display.
+        let ids = unsafe { config::matching(dpy, screen, &[], false) };
         // SAFETY: room for one int.
-        unsafe { ffi::write(n, &[1]) };
-        config_list()
+        unsafe { ffi::write(n, &[ids.len() as c_int]) };
+        config_list(&ids)
     }
-    fn glXGetFBConfigAttrib(dpy: *mut c_void, _config: *mut c_void, attrib: c_int, value: *mut c_int) -> c_int {
+    fn glXGetFBConfigAttrib(dpy: *mut c_void, cfg: *mut c_void, attrib: c_int, value: *mut c_int) -> c_int {
         let v = if attrib == tok::VISUAL_ID {
             // SAFETY: a live display.
-            unsafe { x11::true_colour_visual(dpy, 0) }.map(|vi| vi.visualid as c_int)
+            unsafe { config::visual(dpy, 0, cfg as usize) }.map(|vi| vi.visualid as c_int)
         } else {
-            config_value(attrib)
+            config::value(attrib, cfg as usize)
         };
         match v {
             // SAFETY: room for one int.
@@ -110,16 +114,17 @@ entry! {
             None => tok::BAD_ATTRIBUTE,
         }
     }
-    fn glXGetVisualFromFBConfig(dpy: *mut c_void, _config: *mut c_void) -> *mut x11::XVisualInfo {
-        visual(dpy, 0)
+    fn glXGetVisualFromFBConfig(dpy: *mut c_void, cfg: *mut c_void) -> *mut x11::XVisualInfo {
+        visual(dpy, 0, cfg as usize)
     }
-    fn glXCreateContext(_dpy: *mut c_void, _vis: *mut c_void, share: *mut c_void, _direct: c_int) -> *mut c_void {
-        super::new_context(share)
+    fn glXCreateContext(dpy: *mut c_void, vis: *mut x11::XVisualInfo, share: *mut c_void, _direct: c_int) -> *mut c_void {
+        // SAFETY: a live display; `vis` is NULL or the program's XVisualInfo.
+        super::new_context(share, unsafe { config::of_visual(dpy, vis) })
     }
-    fn glXCreateNewContext(_dpy: *mut c_void, _cfg: *mut c_void, _ty: c_int, share: *mut c_void, _direct: c_int) -> *mut c_void {
-        super::new_context(share)
+    fn glXCreateNewContext(_dpy: *mut c_void, cfg: *mut c_void, _ty: c_int, share: *mut c_void, _direct: c_int) -> *mut c_void {
+        super::new_context(share, cfg as usize)
     }
-    fn glXCreateContextAttribsARB(_dpy: *mut c_void, _cfg: *mut c_void, share: *mut c_void, _direct: c_int, list: *const c_int) -> *mut c_void {
+    fn glXCreateContextAttribsARB(_dpy: *mut c_void, cfg: *mut c_void, share: *mut c_void, _direct: c_int, list: *const c_int) -> *mut c_void {
         // SAFETY: GLX's contract (None-terminated).
         let asked = unsafe { attribs(list, false) };
         // GLX_CONTEXT_{MAJOR,MINOR}_VERSION_ARB and _PROFILE_MASK_ARB → the EGL tokens
@@ -140,7 +145,7 @@ entry! {
             report_once(&format!("glXCreateContextAttribsARB: {why}"));
             return std::ptr::null_mut();
         }
-        super::new_context(share)
+        super::new_context(share, cfg as usize)
     }
     fn glXDestroyContext(_dpy: *mut c_void, ctx: *mut c_void) -> c_int {
         super::destroy_context(ctx);
@@ -271,16 +276,19 @@ fn client_string(name: c_int) -> *const c_char {
     s.as_ptr().cast()
 }
 
-/// A malloc'd one-element GLXFBConfig array (the program XFree()s it).
-fn config_list() -> *mut usize {
+/// A malloc'd GLXFBConfig array of `ids` (the program XFree()s it); NULL when empty.
+fn config_list(ids: &[usize]) -> *mut usize {
     extern "C" {
         fn malloc(n: usize) -> *mut c_void;
     }
+    if ids.is_empty() {
+        return std::ptr::null_mut();
+    }
     // SAFETY: malloc has no preconditions.
-    let p = unsafe { malloc(std::mem::size_of::<usize>()) }.cast::<usize>();
+    let p = unsafe { malloc(std::mem::size_of_val(ids)) }.cast::<usize>();
     if !p.is_null() {
-        // SAFETY: fresh allocation of one pointer-sized element.
-        unsafe { p.write(FBCONFIG) };
+        // SAFETY: fresh allocation of `ids.len()` pointer-sized elements.
+        unsafe { p.copy_from_nonoverlapping(ids.as_ptr(), ids.len()) };
     }
     p
 }
