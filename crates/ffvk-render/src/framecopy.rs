@@ -4,12 +4,17 @@
 //! [`FrameCopies::submit`] records the framebuffer → host-buffer copy at the end of the
 //! frame, submits it and returns at once with a [`FrameCopy`] that another thread waits
 //! on: the rendering thread goes on with the next frame while the device finishes this one
-//! and the other thread shows it. A small ring of buffers, each with its own fence, bounds
+//! and the other thread shows it. A small ring of buffers, each with its own completion signal, bounds
 //! how far ahead the renderer gets; nothing is allocated per frame in the steady state.
+//!
+//! The frame's own submission signals its copy's completion (a timeline semaphore value),
+//! where the device has timeline semaphores; otherwise a fence per buffer, signalled by
+//! an empty submission after the frame's.
 
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Condvar, Mutex};
 
-use ffvk_vk::{vk, Buffer, Fence, Range, Usage};
+use ffvk_vk::{vk, Buffer, Fence, Range, SubmitSync, Timeline, Usage};
 
 use crate::present::flip_to_bgra;
 use crate::{RenderError, Renderer};
@@ -20,12 +25,20 @@ pub const COPY_SLOTS: usize = 3;
 
 struct Slot {
     buffer: Buffer,
-    fence: Fence,
-    /// Whether the fence was submitted and not yet reset.
+    done: Done,
+    /// Whether the copy was submitted and not yet reclaimed.
     submitted: Mutex<bool>,
     /// Whether a [`FrameCopy`] of this slot is alive (its reader has not finished).
     busy: Mutex<bool>,
     freed: Condvar,
+}
+
+/// How a slot's copy is known to have landed.
+enum Done {
+    /// The ring's timeline reaches the value (set by the frame's submission).
+    Timeline(Arc<Timeline>, AtomicU64),
+    /// The fence is signalled (an empty submission after the frame's).
+    Fence(Fence),
 }
 
 /// The ring of host copies of one renderer's framebuffer.
@@ -33,6 +46,9 @@ struct Slot {
 pub struct FrameCopies {
     slots: Vec<Arc<Slot>>,
     next: usize,
+    /// The ring's timeline (None: fences) and its last value, once the first slot is made.
+    timeline: Option<Option<Arc<Timeline>>>,
+    value: u64,
 }
 
 /// One frame's pixels on their way to the host. `Send`: the reader may be another thread.
@@ -55,8 +71,12 @@ impl FrameCopies {
     pub fn submit(&mut self, renderer: &mut Renderer) -> Result<FrameCopy, RenderError> {
         let (w, h) = (renderer.target.width(), renderer.target.height());
         let bytes = w as u64 * h as u64 * 4;
+        if self.timeline.is_none() {
+            self.timeline = Some(Timeline::new(&renderer.device)?.map(Arc::new));
+        }
+        let timeline = self.timeline.clone().flatten();
         if self.slots.len() < COPY_SLOTS {
-            self.slots.push(Arc::new(Slot::new(renderer, bytes)?));
+            self.slots.push(Arc::new(Slot::new(renderer, bytes, timeline.clone())?));
             self.next = self.slots.len() - 1;
         }
         let i = self.next;
@@ -64,7 +84,7 @@ impl FrameCopies {
         self.slots[i].reclaim()?;
         if self.slots[i].buffer.size() < bytes {
             // Idle (reclaimed): the old buffer can go at once.
-            self.slots[i] = Arc::new(Slot::new(renderer, bytes)?);
+            self.slots[i] = Arc::new(Slot::new(renderer, bytes, timeline)?);
         }
         let slot = self.slots[i].clone();
         let rec = renderer.frames.recorder()?;
@@ -75,9 +95,19 @@ impl FrameCopies {
         renderer.scratch_barriers = barriers;
         // Also makes the write visible to the host.
         rec.copy_image_to_buffer(&renderer.target.color, 0, 0, (0, 0), (w, h), &slot.buffer, 0);
-        renderer.frames.submit(Default::default())?;
+        let sync = match &slot.done {
+            Done::Timeline(t, value) => {
+                self.value += 1;
+                value.store(self.value, Ordering::Release);
+                SubmitSync { timeline: Some((t.raw(), self.value)), ..Default::default() }
+            }
+            Done::Fence(_) => SubmitSync::default(),
+        };
+        renderer.frames.submit(sync)?;
         renderer.stats.submits += 1;
-        slot.fence.signal_after_queue()?;
+        if let Done::Fence(f) = &slot.done {
+            f.signal_after_queue()?;
+        }
         *lock(&slot.submitted) = true;
         *lock(&slot.busy) = true;
         Ok(FrameCopy { slot, size: (w, h), format: renderer.target.color_format() })
@@ -94,19 +124,32 @@ impl Drop for FrameCopies {
 }
 
 impl Slot {
-    fn new(renderer: &Renderer, bytes: u64) -> Result<Self, RenderError> {
+    fn new(renderer: &Renderer, bytes: u64, timeline: Option<Arc<Timeline>>) -> Result<Self, RenderError> {
         let usage = vk::BufferUsageFlags::TRANSFER_DST;
+        let done = match timeline {
+            Some(t) => Done::Timeline(t, AtomicU64::new(0)),
+            None => Done::Fence(Fence::new(&renderer.device)?),
+        };
         Ok(Self {
             buffer: Buffer::new(&renderer.device, "frame copy", bytes.max(4), usage, true)?,
-            fence: Fence::new(&renderer.device)?,
+            done,
             submitted: Mutex::new(false),
             busy: Mutex::new(false),
             freed: Condvar::new(),
         })
     }
 
+    /// Waits for the submitted copy.
+    fn wait(&self) -> Result<(), RenderError> {
+        match &self.done {
+            Done::Timeline(t, value) => t.wait(value.load(Ordering::Acquire))?,
+            Done::Fence(f) => f.wait()?,
+        }
+        Ok(())
+    }
+
     /// Waits until no reader holds the slot and its copy has completed, then unsignals the
-    /// fence for the next frame.
+    /// fence (if it has one) for the next frame.
     fn reclaim(&self) -> Result<(), RenderError> {
         let mut busy = lock(&self.busy);
         while *busy {
@@ -115,8 +158,10 @@ impl Slot {
         drop(busy);
         let mut submitted = lock(&self.submitted);
         if *submitted {
-            self.fence.wait()?;
-            self.fence.reset()?;
+            self.wait()?;
+            if let Done::Fence(f) = &self.done {
+                f.reset()?;
+            }
             *submitted = false;
         }
         Ok(())
@@ -132,7 +177,7 @@ impl FrameCopy {
     /// Waits for the copy, then writes the frame into `dst` (B8G8R8A8 words, top row
     /// first, `dw`×`dh`; a different size is sampled by nearest neighbour).
     pub fn write_bgra(&self, dst: &mut [u8], (dw, dh): (u32, u32)) -> Result<(), RenderError> {
-        self.slot.fence.wait()?;
+        self.slot.wait()?;
         let bytes = (self.size.0 as usize) * (self.size.1 as usize) * 4;
         let src = self.slot.buffer.mapped_ref().map(|m| &m[..bytes.min(m.len())]).unwrap_or(&[]);
         if src.len() < bytes {

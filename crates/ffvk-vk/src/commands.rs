@@ -38,6 +38,8 @@ pub struct SubmitSync {
     pub wait: Option<vk::Semaphore>,
     /// Signalled when the work is done (the present semaphore).
     pub signal: Option<vk::Semaphore>,
+    /// A timeline semaphore ([`crate::Timeline`]) set to this value when the work is done.
+    pub timeline: Option<(vk::Semaphore, u64)>,
 }
 
 impl Frames {
@@ -132,7 +134,11 @@ impl Frames {
         let signals: Vec<_> = sync
             .signal
             .iter()
-            .map(|&s| vk::SemaphoreSubmitInfo::default().semaphore(s).stage_mask(vk::PipelineStageFlags2::ALL_COMMANDS))
+            .map(|&s| (s, 0))
+            .chain(sync.timeline)
+            .map(|(s, value)| {
+                vk::SemaphoreSubmitInfo::default().semaphore(s).value(value).stage_mask(vk::PipelineStageFlags2::ALL_COMMANDS)
+            })
             .collect();
         let info = [vk::SubmitInfo2::default()
             .command_buffer_infos(&cmds)

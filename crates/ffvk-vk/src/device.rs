@@ -67,6 +67,9 @@ pub struct Caps {
     pub viewport_bounds: [f32; 2],
     /// Vulkan 1.2 `shaderOutputLayer`: gl_Layer from the vertex shader (layered cube capture).
     pub shader_output_layer: bool,
+    /// Vulkan 1.2 `timelineSemaphore` ([`crate::Timeline`]: a frame's submission signals
+    /// what another thread waits for, without a submission of its own).
+    pub timeline_semaphore: bool,
     /// VK_EXT_line_rasterization `bresenhamLines`: GL's diamond-exit-like line pixels.
     pub bresenham_lines: bool,
     /// VK_EXT_line_rasterization `stippledBresenhamLines` (GL's line stipple).
@@ -233,6 +236,7 @@ impl Device {
         caps.provoking_vertex_last = provoking.provoking_vertex_last != 0;
         caps.depth_clip_control = clip.depth_clip_control != 0;
         caps.shader_output_layer = f12.shader_output_layer != 0;
+        caps.timeline_semaphore = f12.timeline_semaphore != 0;
         caps.bresenham_lines = lines.bresenham_lines != 0;
         caps.stippled_lines = caps.bresenham_lines && lines.stippled_bresenham_lines != 0;
         caps.smooth_lines = caps.bresenham_lines && lines.smooth_lines != 0;
@@ -260,7 +264,9 @@ impl Device {
             .smooth_lines(caps.smooth_lines)
             .stippled_smooth_lines(caps.stippled_smooth_lines);
         let mut en13 = vk::PhysicalDeviceVulkan13Features::default().dynamic_rendering(true).synchronization2(true);
-        let mut en12 = vk::PhysicalDeviceVulkan12Features::default().shader_output_layer(caps.shader_output_layer);
+        let mut en12 = vk::PhysicalDeviceVulkan12Features::default()
+            .shader_output_layer(caps.shader_output_layer)
+            .timeline_semaphore(caps.timeline_semaphore);
         let base = vk::PhysicalDeviceFeatures::default()
             .fill_mode_non_solid(true)
             .wide_lines(caps.wide_lines)

@@ -63,3 +63,50 @@ impl Drop for Fence {
         unsafe { self.device.raw().destroy_fence(self.raw, None) };
     }
 }
+
+/// A timeline semaphore: submissions set it to increasing values
+/// ([`crate::SubmitSync::timeline`]), any thread waits for a value ([`Timeline::wait`]).
+/// Unlike a [`Fence`] it needs no reset, so a waiting thread and the submitting one never
+/// contend for it, and the signal rides on the submission of the work itself.
+pub struct Timeline {
+    raw: vk::Semaphore,
+    device: Arc<Device>,
+}
+
+impl Timeline {
+    /// A timeline at 0; None without the `timelineSemaphore` feature.
+    pub fn new(device: &Arc<Device>) -> VkResult<Option<Self>> {
+        if !device.caps().timeline_semaphore {
+            return Ok(None);
+        }
+        let mut ty = vk::SemaphoreTypeCreateInfo::default().semaphore_type(vk::SemaphoreType::TIMELINE).initial_value(0);
+        let info = vk::SemaphoreCreateInfo::default().push_next(&mut ty);
+        // SAFETY: valid device with the feature enabled; destroyed in drop.
+        let raw = unsafe { device.raw().create_semaphore(&info, None) }.map_err(check("vkCreateSemaphore"))?;
+        Ok(Some(Self { raw, device: device.clone() }))
+    }
+
+    /// The semaphore (for [`crate::SubmitSync::timeline`]).
+    pub fn raw(&self) -> vk::Semaphore {
+        self.raw
+    }
+
+    /// Waits until the timeline reaches `value` (a submitted signal's).
+    pub fn wait(&self, value: u64) -> VkResult<()> {
+        if self.device.faults.device_lost.load(Ordering::SeqCst) {
+            return Err(VkError::DeviceLost);
+        }
+        let (sems, values) = ([self.raw], [value]);
+        let info = vk::SemaphoreWaitInfo::default().semaphores(&sems).values(&values);
+        // SAFETY: the semaphore belongs to this device; waiting from any thread is allowed.
+        unsafe { self.device.raw().wait_semaphores(&info, u64::MAX) }.map_err(check("vkWaitSemaphores"))
+    }
+}
+
+impl Drop for Timeline {
+    fn drop(&mut self) {
+        // SAFETY: owners drop a timeline only after waiting for its last signal, so no
+        // queue operation references it.
+        unsafe { self.device.raw().destroy_semaphore(self.raw, None) };
+    }
+}

@@ -20,7 +20,7 @@ pub use ash::vk;
 pub use commands::{DescriptorWrite, Frames, Load, Recorder, SubmitSync, MAX_PUSH_WRITES};
 pub use device::{Caps, Device, DeviceChoice, Faults};
 pub use error::{VkError, VkResult};
-pub use fence::Fence;
+pub use fence::{Fence, Timeline};
 pub use instance::{message_echo, set_message_echo, Instance, InstanceOptions, Message, MessageLog, Severity};
 pub use pipeline::{
     Blend, GraphicsDesc, Pipeline, PipelineCache, PipelineLayout, Sampler, SamplerDesc, ShaderModule, StencilFace,
