@@ -189,8 +189,12 @@ impl Default for Framebuffer {
 /// device renders, blends, samples and copies it, else [`target::COLOR_FORMAT`].
 fn window_color_format(device: &Device) -> ffvk_vk::vk::Format {
     use ffvk_vk::vk::FormatFeatureFlags as F;
-    let need =
-        F::COLOR_ATTACHMENT | F::COLOR_ATTACHMENT_BLEND | F::SAMPLED_IMAGE | F::TRANSFER_SRC | F::TRANSFER_DST | F::BLIT_SRC;
+    let need = F::COLOR_ATTACHMENT
+        | F::COLOR_ATTACHMENT_BLEND
+        | F::SAMPLED_IMAGE
+        | F::TRANSFER_SRC
+        | F::TRANSFER_DST
+        | F::BLIT_SRC;
     if device.format_supports(target::WINDOW_FORMAT, need) {
         target::WINDOW_FORMAT
     } else {
@@ -209,7 +213,12 @@ impl Renderer {
 
     /// A renderer whose default framebuffer is as `fb` describes (a window's on the host
     /// present, with or without stencil: what the program's GLX/EGL config asked for).
-    pub fn with_framebuffer(device: &Arc<Device>, width: u32, height: u32, fb: Framebuffer) -> Result<Self, RenderError> {
+    pub fn with_framebuffer(
+        device: &Arc<Device>,
+        width: u32,
+        height: u32,
+        fb: Framebuffer,
+    ) -> Result<Self, RenderError> {
         let format = if fb.window { window_color_format(device) } else { target::COLOR_FORMAT };
         Self::with_formats(device, width, height, format, fb.stencil)
     }

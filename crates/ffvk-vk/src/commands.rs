@@ -137,7 +137,10 @@ impl Frames {
             .map(|&s| (s, 0))
             .chain(sync.timeline)
             .map(|(s, value)| {
-                vk::SemaphoreSubmitInfo::default().semaphore(s).value(value).stage_mask(vk::PipelineStageFlags2::ALL_COMMANDS)
+                vk::SemaphoreSubmitInfo::default()
+                    .semaphore(s)
+                    .value(value)
+                    .stage_mask(vk::PipelineStageFlags2::ALL_COMMANDS)
             })
             .collect();
         let info = [vk::SubmitInfo2::default()

@@ -79,7 +79,8 @@ impl Timeline {
         if !device.caps().timeline_semaphore {
             return Ok(None);
         }
-        let mut ty = vk::SemaphoreTypeCreateInfo::default().semaphore_type(vk::SemaphoreType::TIMELINE).initial_value(0);
+        let mut ty =
+            vk::SemaphoreTypeCreateInfo::default().semaphore_type(vk::SemaphoreType::TIMELINE).initial_value(0);
         let info = vk::SemaphoreCreateInfo::default().push_next(&mut ty);
         // SAFETY: valid device with the feature enabled; destroyed in drop.
         let raw = unsafe { device.raw().create_semaphore(&info, None) }.map_err(check("vkCreateSemaphore"))?;

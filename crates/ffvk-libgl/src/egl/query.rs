@@ -223,7 +223,10 @@ mod tests {
         assert!(sat(RENDERABLE_TYPE, OPENGL_BIT) && !sat(RENDERABLE_TYPE, 0x40));
         assert!(sat(RENDERABLE_TYPE, 0x1) && !sat(RENDERABLE_TYPE, 0x4));
         assert!(sat(SAMPLES, -1));
-        assert!(config_satisfies(STENCIL_SIZE, 0, CONFIG_NO_STENCIL) && !config_satisfies(STENCIL_SIZE, 1, CONFIG_NO_STENCIL));
+        assert!(
+            config_satisfies(STENCIL_SIZE, 0, CONFIG_NO_STENCIL)
+                && !config_satisfies(STENCIL_SIZE, 1, CONFIG_NO_STENCIL)
+        );
         assert_eq!(config_attrib(STENCIL_SIZE, CONFIG_NO_STENCIL), Some(0));
         assert_eq!(config_attrib(CONFIG_ID, CONFIG_NO_STENCIL), Some(CONFIG_NO_STENCIL as i32));
         let v = |maj, min| vec![(i64::from(CONTEXT_MAJOR_VERSION), maj), (i64::from(CONTEXT_MINOR_VERSION), min)];

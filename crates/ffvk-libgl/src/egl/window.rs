@@ -38,8 +38,8 @@ pub fn create_surface(dpy: Handle, config: Handle, win: c_ulong) -> Handle {
 pub fn make_context(r: &Registry, win: c_ulong, size: (u32, u32), stencil: bool) -> Result<Ctx, String> {
     let dpy = r.egl_native_display as *mut c_void;
     // SAFETY: EGL's contract: the native display and the window outlive the surface.
-    let (gl, window) =
-        unsafe { crate::window::create(dpy, win, (size.0.max(1), size.1.max(1)), stencil) }.map_err(|e| e.to_string())?;
+    let (gl, window) = unsafe { crate::window::create(dpy, win, (size.0.max(1), size.1.max(1)), stencil) }
+        .map_err(|e| e.to_string())?;
     let mut c = Ctx::from_parts(gl, size, Some(window));
     c.drawable = win;
     Ok(c)
