@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 # Steady-state CPU (user+sys, all threads) per frame of glxgears: CPU read from /proc at
+# each of glxgears' 5-s reports; the first report (start-up) is dropped.
 # Usage (under an X server, DISPLAY set): glxgears_cpu.py REPS SECONDS FFVK_LIBDIR [NAME=LIBDIR ...]
 # (SECONDS is unused: each run ends after its third report, about 15 s.)
-# each of glxgears' 5-s reports; the first report (start-up) is dropped.
 import os, subprocess, sys, time, statistics
 reps, secs, lib = int(sys.argv[1]), float(sys.argv[2]), sys.argv[3]
 tick = os.sysconf('SC_CLK_TCK')
