@@ -167,6 +167,43 @@ pub unsafe fn true_colour_visual(dpy: *mut c_void, screen: c_int) -> Option<XVis
     (found != 0).then(|| unsafe { vi.assume_init() })
 }
 
+/// A second 24-bit TrueColor visual of `screen` with the channel masks of
+/// [`true_colour_visual`]'s (X servers with GLX list many), for the stencil-less GLX
+/// config: its visual id tells glXCreateContext and glXGetConfig which config a
+/// program's XVisualInfo is. None when the screen has only one.
+///
+/// # Safety
+/// `dpy` is a live `Display*`.
+pub unsafe fn second_true_colour_visual(dpy: *mut c_void, screen: c_int) -> Option<XVisualInfo> {
+    type GetVisualInfo =
+        unsafe extern "C" fn(*mut c_void, std::ffi::c_long, *mut XVisualInfo, *mut c_int) -> *mut XVisualInfo;
+    const SCREEN_DEPTH_CLASS: std::ffi::c_long = 0x2 | 0x4 | 0x8;
+    let x = xlib()?;
+    let free = x.images.as_ref()?.free;
+    // SAFETY: the caller's contract.
+    let first = unsafe { true_colour_visual(dpy, screen) }?;
+    let mut template = XVisualInfo { visual: std::ptr::null_mut(), visualid: 0, ..first };
+    let mut n: c_int = 0;
+    // SAFETY: Xlib's documented type; live display (caller); the template and count are
+    // writable; the list (n entries, or NULL) is XFree'd below after copying one entry.
+    unsafe {
+        let f = *x._lib.get::<GetVisualInfo>(b"XGetVisualInfo\0").ok()?;
+        let list = f(dpy, SCREEN_DEPTH_CLASS, &mut template, &mut n);
+        if list.is_null() {
+            return None;
+        }
+        let found = std::slice::from_raw_parts(list, n.max(0) as usize)
+            .iter()
+            .find(|v| {
+                v.visualid != first.visualid
+                    && (v.red_mask, v.green_mask, v.blue_mask) == (first.red_mask, first.green_mask, first.blue_mask)
+            })
+            .copied();
+        free(list.cast());
+        found
+    }
+}
+
 /// The drawable's size.
 ///
 /// # Safety
