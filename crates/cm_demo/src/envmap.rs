@@ -25,18 +25,9 @@ pub struct CubeImages {
 }
 
 /// The direction through texel centre (s, t) ∈ [0,1]² of face `face` (GL order): the
-/// inverse of the face-selection table.
-pub fn face_dir(face: usize, s: f32, t: f32) -> Vec3 {
-    let (sc, tc) = (2.0 * s - 1.0, 2.0 * t - 1.0);
-    match face {
-        0 => Vec3::new(1.0, -tc, -sc),
-        1 => Vec3::new(-1.0, -tc, sc),
-        2 => Vec3::new(sc, 1.0, tc),
-        3 => Vec3::new(sc, -1.0, -tc),
-        4 => Vec3::new(sc, -tc, 1.0),
-        _ => Vec3::new(-sc, -tc, -1.0),
-    }
-}
+/// inverse of the face-selection table (one implementation, shared with the polycube
+/// comparison's cube-map bake).
+pub use ffvk_polycube::central::cube_direction as face_dir;
 
 /// GL's face selection: (face, s, t) for a direction.
 pub fn dir_to_face(d: Vec3) -> (usize, f32, f32) {
