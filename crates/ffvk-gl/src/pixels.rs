@@ -342,15 +342,30 @@ pub fn unpack_to_storage_with(
     base: BaseFormat,
 ) -> Vec<u8> {
     let mut out = Vec::with_capacity(w * h * 4);
-    for c in unpack_rgba(store, w, h, format, ty, data) {
-        let c = transfer.map_or(c, |t| t.apply(c));
-        out.extend(base.expand(c).map(to_unorm8));
+    for c in unpack_expanded(store, transfer, w, h, format, ty, data, base) {
+        out.extend(c.map(to_unorm8));
     }
     out
 }
 
+/// A client image's RGBA values with the colour part of the pixel transfer applied, then
+/// expanded to `base` (the float path of every texture upload, at any stored width).
+#[allow(clippy::too_many_arguments)] // glTexImage's own parameters
+pub(crate) fn unpack_expanded<'t>(
+    store: &PixelStore,
+    transfer: Option<crate::pixelmap::ColorTransfer<'t>>,
+    w: usize,
+    h: usize,
+    format: GLenum,
+    ty: GLenum,
+    data: &[u8],
+    base: BaseFormat,
+) -> impl Iterator<Item = [f32; 4]> + 't {
+    unpack_rgba(store, w, h, format, ty, data).into_iter().map(move |c| base.expand(transfer.map_or(c, |t| t.apply(c))))
+}
+
 /// Byte offset of pixel (x, y) of a client image and the bytes per pixel.
-fn pixel_at(store: &PixelStore, w: usize, comps: usize, tsize: usize) -> impl Fn(usize, usize) -> usize {
+pub(crate) fn pixel_at(store: &PixelStore, w: usize, comps: usize, tsize: usize) -> impl Fn(usize, usize) -> usize {
     let px = comps * tsize;
     // The callers checked the image against `image_size`, so the stride exists.
     let row_bytes = row_stride(store, w, 8 * px).unwrap_or(0);

@@ -181,8 +181,7 @@ pub fn unpack(
     let direct =
         transfer.is_none() && !crate::packed::is_packed(ty) && pixels::type_size(ty).is_some() && layout_direct;
     if !direct {
-        for c in pixels::unpack_rgba(store, w, h, format, ty, data) {
-            let c = base.expand(transfer.map_or(c, |t| t.apply(c)));
+        for c in pixels::unpack_expanded(store, transfer, w, h, format, ty, data, base) {
             let t = [0, 1, 2, 3].map(|i| stored16(float_to_unorm(c[i], bits[i]), bits[i]));
             out.extend(t.iter().flat_map(|v| v.to_le_bytes()));
         }
@@ -190,12 +189,11 @@ pub fn unpack(
     }
     let comps = pixels::format_components(format).unwrap_or(4);
     let tsize = pixels::type_size(ty).unwrap_or(1);
-    let row = pixels::row_stride(store, w, 8 * comps * tsize).unwrap_or(0);
-    let (sr, sp) = (store.skip_rows.max(0) as usize, store.skip_pixels.max(0) as usize);
+    let pixel_at = pixels::pixel_at(store, w, comps, tsize);
     const ONE: u16 = u16::MAX;
     for y in 0..h {
         for x in 0..w {
-            let at = (sr + y) * row + (sp + x) * comps * tsize;
+            let at = pixel_at(x, y);
             // Client component `i` stored in channel `ch`.
             let c = |i: usize, ch: usize| stored16(component_n(data, at + i * tsize, ty, bits[ch]), bits[ch]);
             let rgba = match format {
