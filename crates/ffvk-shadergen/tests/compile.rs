@@ -243,9 +243,21 @@ fn source_at(file: &str, version: u32) -> String {
 
 /// Compiles `file` as ShaderCompiler::compile does, the sources at `#version {version}`.
 fn compile_at(file: &str, stage: Stage, defines: &[(String, String)], version: u32) -> Vec<u32> {
+    compile_text(file, &source_at(file, version), stage, defines, ffvk_shaderc::Optimization::Zero)
+}
+
+/// Compiles `text` (template `file`, its includes from the embedded sources) with `defines`
+/// at `level`.
+fn compile_text(
+    file: &str,
+    text: &str,
+    stage: Stage,
+    defines: &[(String, String)],
+    level: ffvk_shaderc::Optimization,
+) -> Vec<u32> {
     let mut o = ffvk_shaderc::Options::new().expect("shaderc");
     o.set_target_vulkan(ffvk_shaderc::VulkanVersion::V1_3);
-    o.set_optimization(ffvk_shaderc::Optimization::Zero);
+    o.set_optimization(level);
     o.set_include_resolver(|name| source(name).map(|t| (name.to_string(), t)).ok_or_else(|| name.to_string()));
     for (k, v) in defines {
         o.add_macro(k, Some(v));
@@ -255,7 +267,7 @@ fn compile_at(file: &str, stage: Stage, defines: &[(String, String)], version: u
         Stage::Fragment => ffvk_shaderc::ShaderKind::Fragment,
     };
     let c = ffvk_shaderc::Compiler::new().expect("shaderc");
-    c.compile(&source_at(file, version), kind, file, "main", &o).unwrap_or_else(|e| panic!("{file}: {e}")).words
+    c.compile(text, kind, file, "main", &o).unwrap_or_else(|e| panic!("{file}: {e}")).words
 }
 
 /// SPIR-V of `#version 450` as the templates' version gives it: OpSource's version operand
@@ -368,19 +380,7 @@ fn templates_give_the_spirv_of_450() {
 
 /// Compiles `file` at the templates' version with spirv-opt's performance recipe.
 fn compile_optimised(file: &str, stage: Stage, defines: &[(String, String)]) -> Vec<u32> {
-    let mut o = ffvk_shaderc::Options::new().expect("shaderc");
-    o.set_target_vulkan(ffvk_shaderc::VulkanVersion::V1_3);
-    o.set_optimization(ffvk_shaderc::Optimization::Performance);
-    o.set_include_resolver(|name| source(name).map(|t| (name.to_string(), t)).ok_or_else(|| name.to_string()));
-    for (k, v) in defines {
-        o.add_macro(k, Some(v));
-    }
-    let kind = match stage {
-        Stage::Vertex => ffvk_shaderc::ShaderKind::Vertex,
-        Stage::Fragment => ffvk_shaderc::ShaderKind::Fragment,
-    };
-    let c = ffvk_shaderc::Compiler::new().expect("shaderc");
-    c.compile(&source(file).expect("template"), kind, file, "main", &o).unwrap_or_else(|e| panic!("{file}: {e}")).words
+    compile_text(file, &source(file).expect("template"), stage, defines, ffvk_shaderc::Optimization::Performance)
 }
 
 /// Whether two modules are the same but for the numbering of their ids: the same header but
