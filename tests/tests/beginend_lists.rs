@@ -146,3 +146,57 @@ fn calls_compiled_between_begin_and_end() {
     assert!(bad.is_empty(), "{} of {} differ:\n{}", bad.len(), CALLS.len(), bad.join("\n"));
     assert_eq!(ours.len(), theirs.len());
 }
+
+/// Three lists compiled apart: one leaves a glBegin(QUADS) open at glEndList, the next
+/// holds a colour and four vertices, the last a glEnd alone (GL 2.1 §5.4 compiles glBegin
+/// and glEnd as any other call). `caller_begin`: called between the caller's own
+/// glBegin(QUADS) and nothing else: the first list's glBegin is then the
+/// INVALID_OPERATION, the caller's primitive takes the vertices and the third list ends
+/// it (piglit's gl-1.0-dlist-beginend).
+fn split_primitive(g: &mut dyn Gl, caller_begin: bool) {
+    g.clear_color(0.0, 0.0, 0.0, 1.0);
+    g.clear(gl::COLOR_BUFFER_BIT);
+    let l = g.gen_lists(3);
+    g.new_list(l, gl::COMPILE);
+    g.begin(gl::QUADS);
+    g.end_list();
+    g.new_list(l + 1, gl::COMPILE);
+    g.color4f(0.0, 1.0, 0.0, 1.0);
+    for (x, y) in [(-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)] {
+        g.vertex2f(x, y);
+    }
+    g.end_list();
+    g.new_list(l + 2, gl::COMPILE);
+    g.end();
+    g.end_list();
+    assert_eq!(g.get_error(), gl::NO_ERROR, "compiling the three lists");
+    g.color4f(1.0, 0.0, 0.0, 1.0);
+    if caller_begin {
+        g.begin(gl::QUADS);
+    }
+    for n in l..l + 3 {
+        g.call_list(n);
+    }
+}
+
+#[test]
+fn a_primitive_begun_in_one_list_and_ended_in_another() {
+    let t = Tolerance::DEFAULT;
+    judge("lists_split_primitive", 32, 32, t, &|g| split_primitive(g, false), &|g| {
+        g.clear_color(0.0, 0.0, 0.0, 1.0);
+        g.clear(gl::COLOR_BUFFER_BIT);
+    });
+    judge_expecting(
+        "lists_split_primitive_in_callers_begin",
+        32,
+        32,
+        t,
+        gl::INVALID_OPERATION,
+        &|g| split_primitive(g, true),
+        &|g| {
+            g.clear_color(0.0, 0.0, 0.0, 1.0);
+            g.clear(gl::COLOR_BUFFER_BIT);
+            g.end();
+        },
+    );
+}

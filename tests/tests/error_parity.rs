@@ -548,6 +548,147 @@ fn begin_end_cases(c: &mut Cases) {
     c.add("begin(POLYGON+5) rejected", |g| { g.begin(gl::POLYGON + 5); e(g); g.end() });
 }
 
+/// Calls GL does not allow between glBegin and glEnd, in and around display lists (GL 2.1
+/// §2.6.3, §5.4): compiled between a list's glBegin and glEnd, executed from a list inside
+/// the caller's glBegin/glEnd, and compiled with COMPILE_AND_EXECUTE (error now and again
+/// at each execution). The four shapes of piglit's gl-1.0-beginend-coverage.
+#[rustfmt::skip]
+fn list_begin_end_cases(c: &mut Cases) {
+    type F = fn(&mut dyn Gl);
+    // Calls GL compiles into display lists.
+    let compiled: &[(&str, F)] = &[
+        ("enable", |g| g.enable(gl::DEPTH_TEST)),
+        ("translate_f", |g| g.translate_f(1.0, 2.0, 3.0)),
+        ("rotate_f(0)", |g| g.rotate_f(0.0, 0.0, 0.0, 1.0)),
+        ("viewport", |g| g.viewport(0, 0, 1, 1)),
+        ("list_base", |g| g.list_base(0)),
+        ("rect_d", |g| g.rect_d(0.0, 0.0, 0.0, 0.0)),
+        ("draw_arrays", |g| g.draw_arrays(gl::POINTS, 0, 1)),
+        ("clear_color", |g| g.clear_color(0.0, 0.0, 0.0, 0.0)),
+        ("tex_parameter_i", |g| g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32)),
+        ("tex_parameter_f(BORDER_COLOR)", |g| g.tex_parameter_f(gl::TEXTURE_2D, gl::TEXTURE_BORDER_COLOR, 0.0)),
+        ("tex_parameter_i(BORDER_COLOR)", |g| g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_BORDER_COLOR, 0)),
+        ("tex_image_2d", |g| g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA as i32, 1, 1, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&[0; 4]))),
+        ("push_attrib/pop_attrib", |g| { g.push_attrib(gl::COLOR_BUFFER_BIT); g.pop_attrib() }),
+        ("push_matrix/pop_matrix", |g| { g.push_matrix(); g.pop_matrix() }),
+        ("begin", |g| g.begin(gl::POINTS)),
+        // Allowed there: no error in any shape.
+        ("color3f (legal)", |g| g.color3f(0.0, 0.0, 0.0)),
+        ("call_list (legal)", |g| g.call_list(7)),
+    ];
+    for (name, f) in compiled {
+        let f = *f;
+        c.add(format!("list COMPILE begin/end: {name}"), move |g| {
+            g.new_list(7, gl::COMPILE);
+            g.end_list();
+            g.new_list(1, gl::COMPILE);
+            g.begin(gl::POINTS);
+            f(g);
+            g.end();
+            g.end_list();
+            e(g);
+            g.call_list(1);
+            e(g);
+        });
+        c.add(format!("list executed inside begin/end: {name}"), move |g| {
+            g.new_list(7, gl::COMPILE);
+            g.end_list();
+            g.new_list(1, gl::COMPILE);
+            f(g);
+            g.end_list();
+            e(g);
+            g.begin(gl::POINTS);
+            g.call_list(1);
+            g.end();
+            e(g);
+        });
+        c.add(format!("list COMPILE_AND_EXECUTE begin/end: {name}"), move |g| {
+            g.new_list(7, gl::COMPILE);
+            g.end_list();
+            g.new_list(1, gl::COMPILE_AND_EXECUTE);
+            g.begin(gl::POINTS);
+            f(g);
+            g.end();
+            g.end_list();
+            e(g);
+            g.call_list(1);
+            e(g);
+        });
+        c.add(format!("list COMPILE_AND_EXECUTE after end: {name}"), move |g| {
+            g.new_list(7, gl::COMPILE);
+            g.end_list();
+            g.new_list(1, gl::COMPILE_AND_EXECUTE);
+            g.begin(gl::POINTS);
+            g.end();
+            f(g);
+            g.end_list();
+            e(g);
+            g.call_list(1);
+            e(g);
+        });
+    }
+    c.add("list COMPILE begin/end: state unchanged at execution", |g| {
+        g.new_list(1, gl::COMPILE);
+        g.begin(gl::POINTS);
+        g.enable(gl::DEPTH_TEST);
+        g.translate_f(1.0, 0.0, 0.0);
+        g.viewport(0, 0, 3, 3);
+        g.end();
+        g.end_list();
+        same(g, &[DEPTH_TEST, MV, VIEWPORT], |g| g.call_list(1));
+    });
+    c.add("list executed inside begin/end: state unchanged", |g| {
+        g.new_list(1, gl::COMPILE);
+        g.enable(gl::DEPTH_TEST);
+        g.translate_f(1.0, 0.0, 0.0);
+        g.viewport(0, 0, 3, 3);
+        g.end_list();
+        same(g, &[DEPTH_TEST, MV, VIEWPORT], |g| { g.begin(gl::POINTS); g.call_list(1); g.end() });
+    });
+    c.add("end_list inside begin/end of a COMPILE_AND_EXECUTE list", |g| {
+        g.new_list(1, gl::COMPILE_AND_EXECUTE);
+        g.begin(gl::POINTS);
+        g.end_list();
+        g.end();
+        e(g);
+        g.end_list();
+        e(g);
+        let v = g.is_list(1);
+        val("is", v as i64);
+    });
+    // Calls GL never compiles: executed at once (an error only in the caller's glBegin).
+    let immediate: &[(&str, F)] = &[
+        ("get_pointer_v", |g| { g.get_pointer_v(gl::VERTEX_ARRAY_POINTER); }),
+        ("is_enabled", |g| { g.is_enabled(gl::DEPTH_TEST); }),
+        ("pixel_store_i", |g| g.pixel_store_i(gl::UNPACK_ROW_LENGTH, 0)),
+        ("finish", |g| g.finish()),
+    ];
+    for (name, f) in immediate {
+        let f = *f;
+        c.add(format!("inside begin/end: {name} (not compiled)"), move |g| { g.begin(gl::POINTS); f(g); g.end(); e(g) });
+        c.add(format!("list COMPILE_AND_EXECUTE begin/end: {name} (not compiled)"), move |g| {
+            g.new_list(1, gl::COMPILE_AND_EXECUTE);
+            g.begin(gl::POINTS);
+            f(g);
+            g.end();
+            g.end_list();
+            e(g);
+            g.call_list(1);
+            e(g);
+        });
+        c.add(format!("list COMPILE begin/end: {name} (not compiled)"), move |g| {
+            g.new_list(1, gl::COMPILE);
+            g.begin(gl::POINTS);
+            f(g);
+            g.end();
+            g.end_list();
+            e(g);
+            g.call_list(1);
+            e(g);
+        });
+    }
+}
+
 #[rustfmt::skip]
 fn stack_cases(c: &mut Cases) {
     c.add("modelview push 32 (overflow)", |g| {
@@ -1137,6 +1278,7 @@ fn all_cases() -> Cases {
     wrong_enum_cases(&mut c);
     value_cases(&mut c);
     begin_end_cases(&mut c);
+    list_begin_end_cases(&mut c);
     stack_cases(&mut c);
     texture_cases(&mut c);
     texgen_env_cases(&mut c);

@@ -268,7 +268,7 @@ pub(crate) fn draw_range_elements<B: Backend>(
     ty: GLenum,
     indices: ArrayData<'_>,
 ) {
-    if ctx.in_begin() {
+    if ctx.refuse_in_begin() {
         return;
     }
     if end < start {
@@ -279,7 +279,7 @@ pub(crate) fn draw_range_elements<B: Backend>(
 
 /// glMultiDrawArrays: every count is checked before anything is drawn (as Mesa).
 pub(crate) fn multi_draw_arrays<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, first: &[i32], count: &[i32]) {
-    if ctx.in_begin() {
+    if ctx.refuse_in_begin() {
         return;
     }
     let n = first.len().min(count.len());
@@ -299,7 +299,7 @@ pub(crate) fn multi_draw_elements<B: Backend>(
     ty: GLenum,
     indices: &[ArrayData<'_>],
 ) {
-    if ctx.in_begin() {
+    if ctx.refuse_in_begin() {
         return;
     }
     let n = count.len().min(indices.len());
@@ -313,6 +313,9 @@ pub(crate) fn multi_draw_elements<B: Backend>(
 
 /// glGetPointerv.
 pub(crate) fn get_pointer<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum) -> Option<usize> {
+    if ctx.in_begin() {
+        return None;
+    }
     let c = &ctx.client;
     let a = match pname {
         gl::VERTEX_ARRAY_POINTER => &c.vertex,

@@ -324,10 +324,11 @@ impl<B: Backend> GlContext<B> {
     /// Records INVALID_OPERATION and returns true inside glBegin/glEnd.
     #[track_caller]
     pub(crate) fn in_begin(&mut self) -> bool {
-        // A list's glBegin compiled in GL_COMPILE mode does not begin a primitive for the
-        // calls that execute (Mesa: queries are fine there); compiled calls record their
-        // error into the list (`lists::allowed_in_begin`).
-        if self.compile_only() {
+        // While a list is compiled its glBegin (COMPILE or COMPILE_AND_EXECUTE) begins no
+        // primitive for the calls GL does not compile (Mesa: queries, glFinish and pixel
+        // store are fine there); compiled calls are refused by `record` instead, which
+        // compiles GL's error (`lists::allowed_in_begin`).
+        if self.compiling() {
             return false;
         }
         let Some(mode) = self.immediate.mode else { return false };
@@ -337,6 +338,20 @@ impl<B: Backend> GlContext<B> {
             format_args!("not allowed between glBegin({mode}) and glEnd (only vertex attributes, glMaterial, glCallList and glEvalCoord are)"),
         );
         true
+    }
+
+    /// [`Self::in_begin`] for a call GL compiles into display lists but ffvk does not
+    /// record as itself at this point (it is validated first, or turned into other
+    /// calls): between the glBegin and glEnd of a list being compiled the list gets GL's
+    /// error instead of the call (Mesa's OPCODE_ERROR), and the call is refused
+    /// (COMPILE: not executed; COMPILE_AND_EXECUTE: INVALID_OPERATION now too).
+    #[track_caller]
+    pub(crate) fn refuse_in_begin(&mut self) -> bool {
+        if self.immediate.mode.is_some() && self.compiling() {
+            self.refuse_compiled();
+            return true;
+        }
+        self.in_begin()
     }
 
     /// Any state that draws capture changed.

@@ -64,6 +64,7 @@ pub mod proxy;
 pub mod queries;
 mod query;
 mod raster;
+mod readbase;
 mod readdepth;
 pub mod seccolor;
 pub mod select;

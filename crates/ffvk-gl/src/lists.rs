@@ -139,6 +139,13 @@ pub(crate) enum ListOp {
     /// A call compiled between glBegin and glEnd that GL does not allow there: executing
     /// it records INVALID_OPERATION.
     NotInBegin,
+    /// A glBegin the list leaves open at glEndList, with the vertices (and the attributes
+    /// the list set per vertex) it issued: executing it begins the primitive (GL 2.1 §5.4
+    /// compiles glBegin and glEnd as any call), which a later glEnd may close.
+    Begin(crate::enums::PrimitiveMode, Vec<Vertex>, Vec<AttrMask>),
+    /// A glEnd compiled without the list's own glBegin: it ends the primitive open when the
+    /// list executes (the caller's, or another list's).
+    End,
     /// [`ListOp::Draw`] of a glBegin/glEnd holding glMaterial calls (`matdraw.rs`): they
     /// apply per vertex from the materials current when the list executes.
     DrawMaterials(Box<MaterialDraw>),
@@ -365,14 +372,17 @@ impl<B: Backend> GlContext<B> {
     /// list), appends `op()`; returns true when the call must not execute now (COMPILE).
     pub(crate) fn record(&mut self, op: impl FnOnce() -> ListOp) -> bool {
         let in_begin = self.immediate.mode.is_some().then_some(self.immediate.vertices.len() as u64);
+        if !self.compiling() {
+            return false;
+        }
+        let op = op();
+        if in_begin.is_some() && !allowed_in_begin(&op) {
+            self.refuse_compiled();
+            return true;
+        }
         let l = &mut self.lists;
         match &mut l.compiling {
-            Some(c) if l.replaying == 0 => {
-                let mut op = op();
-                if in_begin.is_some() && !allowed_in_begin(&op) {
-                    // Mesa compiles the error GL would record (OPCODE_ERROR), not the call.
-                    op = ListOp::NotInBegin;
-                }
+            Some(c) => {
                 if let Some(bit) = attr_bit(&op) {
                     let b = bit.trailing_zeros() as usize;
                     c.first_set[b] = c.first_set[b].min(c.vertices + in_begin.unwrap_or(0));
@@ -387,6 +397,21 @@ impl<B: Backend> GlContext<B> {
                 c.mode == gl::COMPILE
             }
             _ => false,
+        }
+    }
+
+    /// A call GL compiles, made between the glBegin and glEnd of a list being compiled:
+    /// Mesa compiles the error GL records at execution (OPCODE_ERROR), not the call, and
+    /// with COMPILE_AND_EXECUTE records it now too; the call does nothing.
+    #[track_caller]
+    pub(crate) fn refuse_compiled(&mut self) {
+        let Some(c) = self.lists.compiling.as_mut().filter(|_| self.lists.replaying == 0) else { return };
+        c.list.ops.push(ListOp::NotInBegin);
+        if c.mode == gl::COMPILE_AND_EXECUTE {
+            self.set_error_why(
+                gl::INVALID_OPERATION,
+                format_args!("not allowed between the glBegin and glEnd of a list being compiled"),
+            );
         }
     }
 
@@ -543,9 +568,18 @@ fn allowed_in_begin(op: &ListOp) -> bool {
                 | ListOp::CallList(_)
                 | ListOp::CallLists(..)
                 | ListOp::NotInBegin
+                | ListOp::End
                 | ListOp::More(crate::statemore::MoreOp::Index(_))
                 | ListOp::Eval(EvalOp::Coord1(_) | EvalOp::Coord2(..) | EvalOp::Point1(_) | EvalOp::Point2(..))
         )
+}
+
+/// A listed call executed inside the caller's glBegin/glEnd that GL does not allow there.
+fn not_in_begin<B: Backend>(ctx: &mut GlContext<B>) {
+    ctx.set_error_why(
+        gl::INVALID_OPERATION,
+        format_args!("a listed call executed between glBegin and glEnd that GL does not allow there"),
+    )
 }
 
 /// Executes a recorded glBegin/glEnd with evaluations: the primitive is rebuilt with the
@@ -616,6 +650,14 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
         ListOp::Draw(mode, verts, set) => replay_draw(ctx, *mode, verts, set),
         ListOp::DrawEval(mode, items) => replay_draw_eval(ctx, *mode, items),
         ListOp::DrawMaterials(d) => replay_draw_materials(ctx, d),
+        ListOp::Begin(mode, verts, set) => {
+            ctx.begin(mode.gl());
+            if ctx.immediate.mode.is_some() {
+                let cur = ctx.current;
+                ctx.immediate.vertices.extend(verts.iter().zip(set).map(|(v, &m)| fill(v, m, &cur)));
+            }
+        }
+        ListOp::End => ctx.end(),
         ListOp::NotInBegin => ctx.set_error_why(
             gl::INVALID_OPERATION,
             format_args!("a call compiled between glBegin and glEnd that GL does not allow there"),
@@ -798,6 +840,19 @@ pub(crate) fn end_list<B: Backend>(ctx: &mut GlContext<B>) {
     if ctx.in_begin() {
         return;
     }
+    // A glBegin of the list still open: the list keeps it (and its vertices) open for a
+    // later list or the caller to end, and ends without an error (as on Mesa: a glEnd
+    // after it is then the error, COMPILE_AND_EXECUTE included).
+    if let (Some(mode), true) = (ctx.immediate.mode, ctx.compiling()) {
+        let verts = std::mem::take(&mut ctx.immediate.vertices);
+        ctx.immediate.mode = None;
+        ctx.immediate.materials.clear();
+        if let Some(c) = ctx.lists.compiling.as_mut() {
+            let set: Vec<AttrMask> = (0..verts.len() as u64).map(|i| c.set_at(c.vertices + i)).collect();
+            c.vertices += verts.len() as u64;
+            c.list.ops.push(ListOp::Begin(mode, verts, set));
+        }
+    }
     match ctx.lists.compiling.take() {
         Some(mut c) => {
             // Attribute calls of a glBegin that never reached glEnd are still the list's.
@@ -846,6 +901,13 @@ pub(crate) fn call_list<B: Backend>(ctx: &mut GlContext<B>, list: u32) {
                 ));
             }
             break;
+        }
+        // The one rule of GL 2.1 §2.6.3 for listed calls: executed inside the caller's
+        // glBegin/glEnd, a call GL does not allow there records INVALID_OPERATION and does
+        // nothing, whatever its own checks would say (they run only outside Begin/End).
+        if ctx.immediate.mode.is_some() && !allowed_in_begin(op) {
+            not_in_begin(ctx);
+            continue;
         }
         match op {
             ListOp::Draw(mode, verts, set)

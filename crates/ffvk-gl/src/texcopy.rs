@@ -289,6 +289,9 @@ pub(crate) fn read_checked<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], f
         }
         ctx.list.reset();
     }
+    if let Some(base) = ctx.read_color_base() {
+        crate::readbase::remap(base, &mut rgba);
+    }
     // GL_ARB_imaging's stages (`imaging/pipeline.rs`); a sink returns nothing.
     if crate::imaging::pipeline::active(ctx) {
         return crate::imaging::pipeline::read_pixels(ctx, (wu, hu), format, ty, &rgba).unwrap_or_default();

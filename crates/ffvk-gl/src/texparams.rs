@@ -24,6 +24,12 @@ pub(crate) fn tex_parameter_scalar<B: Backend>(
     int: Option<i32>,
 ) {
     if pname == gl::TEXTURE_BORDER_COLOR || pname == crate::texswizzle::TEXTURE_SWIZZLE_RGBA {
+        // Compiled into a list, Mesa stores the scalar call as the vector one with
+        // (param, 0, 0, 0) (its save_TexParameterf/i), which is then valid wherever it
+        // runs (COMPILE_AND_EXECUTE included); GL 2.1 does not say otherwise.
+        if ctx.compiling() {
+            return tex_parameter(ctx, target, pname, &[p, 0.0, 0.0, 0.0], None);
+        }
         // Mesa: "glTexParameteri(non-scalar pname)".
         if !ctx.in_begin() {
             ctx.set_error(gl::INVALID_ENUM);

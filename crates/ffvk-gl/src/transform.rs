@@ -82,7 +82,9 @@ pub(crate) fn translate_f<B: Backend>(ctx: &mut GlContext<B>, x: f32, y: f32, z:
 /// glRotatef.
 pub(crate) fn rotate_f<B: Backend>(ctx: &mut GlContext<B>, angle: f32, x: f32, y: f32, z: f32) {
     if angle == 0.0 {
-        return if ctx.in_begin() {};
+        // No rotation (and no axis to normalise), but still a call GL compiles into a
+        // list and refuses between glBegin and glEnd: the identity, multiplied.
+        return ctx.mult(Mat4::IDENTITY);
     }
     ctx.mult(matrix::rotate(angle, x, y, z))
 }

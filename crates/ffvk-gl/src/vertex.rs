@@ -235,6 +235,11 @@ pub(crate) fn draw_indexed<B: Backend>(
     crate::arrays::report_mapped(ctx);
     let (c, bufs) = (&ctx.client, &ctx.buffers);
     if !c.vertex.enabled {
+        // No vertices, but GL still compiles the call (its glBegin/glEnd pair, GL 2.1
+        // §5.4): executed inside the caller's glBegin it is that glBegin's error.
+        if ctx.compiling() {
+            ctx.record_draw(mode, &[], 0);
+        }
         return;
     }
     let cur = ctx.current;
@@ -309,7 +314,7 @@ pub(crate) fn draw_elements_typed<B: Backend>(
     ty: GLenum,
     bytes: &[u8],
 ) {
-    if ctx.in_begin() {
+    if ctx.refuse_in_begin() {
         return;
     }
     if count < 0 {
@@ -344,12 +349,8 @@ pub(crate) fn draw_elements_typed<B: Backend>(
 
 /// glBegin.
 pub(crate) fn begin<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum) {
-    // A glBegin nested in a list's glBegin (GL_COMPILE): the error is compiled.
-    if ctx.immediate.mode.is_some() && ctx.compile_only() {
-        ctx.record(|| crate::lists::ListOp::NotInBegin);
-        return;
-    }
-    if ctx.in_begin() {
+    // A glBegin nested in a list's glBegin: the error is compiled.
+    if ctx.refuse_in_begin() {
         return;
     }
     // Mesa's order: an unknown mode, the draw framebuffer (checked at glBegin; the
@@ -373,6 +374,11 @@ pub(crate) fn begin<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum) {
 /// glEnd.
 pub(crate) fn end<B: Backend>(ctx: &mut GlContext<B>) {
     let Some(mode) = ctx.immediate.mode.take() else {
+        // Compiled without the list's own glBegin, it ends whatever primitive is open when
+        // the list executes (GL_COMPILE: no error now).
+        if ctx.record(|| crate::lists::ListOp::End) {
+            return;
+        }
         return ctx.set_error_why(gl::INVALID_OPERATION, format_args!("glEnd without glBegin"));
     };
     let verts = std::mem::take(&mut ctx.immediate.vertices);
@@ -519,7 +525,7 @@ fn mode_error<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, e: GLenum) {
 
 /// glDrawArrays.
 pub(crate) fn draw_arrays<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, first: i32, count: i32) {
-    if ctx.in_begin() {
+    if ctx.refuse_in_begin() {
         return;
     }
     if first < 0 || count < 0 {
@@ -538,7 +544,7 @@ pub(crate) fn draw_arrays<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, firs
 
 /// glDrawElements (GL_UNSIGNED_INT indices).
 pub(crate) fn draw_elements_u32<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, indices: &[u32]) {
-    if ctx.in_begin() {
+    if ctx.refuse_in_begin() {
         return;
     }
     let mode = match crate::assemble::check_mode(mode) {
@@ -553,7 +559,7 @@ pub(crate) fn draw_elements_u32<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum
 
 /// glDrawElements (GL_UNSIGNED_SHORT indices).
 pub(crate) fn draw_elements_u16<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum, indices: &[u16]) {
-    if ctx.in_begin() {
+    if ctx.refuse_in_begin() {
         return;
     }
     let mode = match crate::assemble::check_mode(mode) {
@@ -569,12 +575,8 @@ pub(crate) fn draw_elements_u16<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum
 /// glRect: glBegin(POLYGON), the four corners at z = 0, glEnd (GL 2.1 §2.11), so a list
 /// compiles it as that polygon; inside glBegin/glEnd it is INVALID_OPERATION.
 pub(crate) fn rect<B: Backend>(ctx: &mut GlContext<B>, x1: f32, y1: f32, x2: f32, y2: f32) {
-    // Inside a list's glBegin (GL_COMPILE) the error is compiled (the nested glBegin's).
-    if ctx.immediate.mode.is_some() && ctx.compile_only() {
-        ctx.record(|| crate::lists::ListOp::NotInBegin);
-        return;
-    }
-    if ctx.in_begin() {
+    // Inside a list's glBegin the error is compiled (the nested glBegin's).
+    if ctx.refuse_in_begin() {
         return;
     }
     ctx.begin(gl::POLYGON);

@@ -873,7 +873,6 @@ const NOT_REPLAYED: &[(&str, &str)] = &[
     ("tex_coord_pointer", "as vertex_pointer: tex_coord_pointer_data"),
     ("rect_f", "every glRect* variant is replayed through rect_d"),
     ("call_lists", "list names are remapped: glCallLists is replayed as glCallList of each mapped name"),
-    ("list_base", "as call_lists: the base is applied while remapping"),
     ("polycube_image", POLYCUBE),
     ("selection_buffer_data", SELECT_DATA),
     ("feedback_buffer_data", SELECT_DATA),

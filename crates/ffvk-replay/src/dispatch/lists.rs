@@ -30,7 +30,14 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
         }
         "glEndList" => g.end_list(),
         "glCallList" => g.call_list(lists.lookup(a.u(0)?)),
-        "glListBase" => st.list_base = a.u(0)?,
+        "glListBase" => {
+            // The replay maps glCallLists' names itself (trace names are not ffvk's), but
+            // ffvk gets the call too: it is compiled into lists and refused between
+            // glBegin and glEnd as GL does.
+            let base = a.u(0)?;
+            st.list_base = base;
+            g.list_base(base);
+        }
         "glCallLists" => {
             let (n, ty) = (a.i(0)?, a.u(1)?);
             let names = call_lists_names(a, ty)?;
