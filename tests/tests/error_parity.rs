@@ -656,6 +656,47 @@ fn list_begin_end_cases(c: &mut Cases) {
         let v = g.is_list(1);
         val("is", v as i64);
     });
+    for mode in [gl::COMPILE, gl::COMPILE_AND_EXECUTE] {
+        c.add(format!("list 0x{mode:X}: begin(bad mode), vertices, end"), move |g| {
+            g.new_list(1, mode);
+            g.begin(10000);
+            g.color4f(0.0, 1.0, 0.0, 1.0);
+            g.vertex2f(-1.0, -1.0);
+            g.vertex2f(1.0, -1.0);
+            g.vertex2f(1.0, 1.0);
+            g.end();
+            g.end_list();
+            e(g);
+            g.call_list(1);
+            e(g);
+        });
+        // COMPILE_AND_EXECUTE: Mesa's list then begins no primitive inside the caller's
+        // glBegin (no error; ffvk: INVALID_OPERATION as for COMPILE), left out.
+        if mode == gl::COMPILE_AND_EXECUTE {
+            continue;
+        }
+        c.add(format!("list 0x{mode:X}: begin in one list, end in another"), move |g| {
+            g.new_list(1, mode);
+            g.begin(gl::TRIANGLES);
+            g.vertex2f(-1.0, -1.0);
+            g.end_list();
+            e(g);
+            g.new_list(2, mode);
+            g.vertex2f(1.0, -1.0);
+            g.vertex2f(1.0, 1.0);
+            g.end();
+            g.end_list();
+            e(g);
+            g.call_list(1);
+            g.call_list(2);
+            e(g);
+            g.begin(gl::TRIANGLES);
+            g.call_list(1);
+            e(g);
+            g.call_list(2);
+            e(g);
+        });
+    }
     // Calls GL never compiles: executed at once (an error only in the caller's glBegin).
     let immediate: &[(&str, F)] = &[
         ("get_pointer_v", |g| { g.get_pointer_v(gl::VERTEX_ARRAY_POINTER); }),

@@ -146,6 +146,9 @@ pub(crate) enum ListOp {
     /// A glEnd compiled without the list's own glBegin: it ends the primitive open when the
     /// list executes (the caller's, or another list's).
     End,
+    /// A glBegin with an invalid mode: Mesa compiles its INVALID_ENUM (as an error node)
+    /// instead of the call, recorded when the list executes.
+    BadBegin(GLenum),
     /// [`ListOp::Draw`] of a glBegin/glEnd holding glMaterial calls (`matdraw.rs`): they
     /// apply per vertex from the materials current when the list executes.
     DrawMaterials(Box<MaterialDraw>),
@@ -658,6 +661,7 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
             }
         }
         ListOp::End => ctx.end(),
+        ListOp::BadBegin(mode) => ctx.begin(*mode),
         ListOp::NotInBegin => ctx.set_error_why(
             gl::INVALID_OPERATION,
             format_args!("a call compiled between glBegin and glEnd that GL does not allow there"),

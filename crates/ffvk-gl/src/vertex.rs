@@ -357,6 +357,10 @@ pub(crate) fn begin<B: Backend>(ctx: &mut GlContext<B>, mode: GLenum) {
     // primitive is then not begun), then GL_PATCHES' INVALID_OPERATION.
     let valid = crate::assemble::check_mode(mode);
     if valid == Err(gl::INVALID_ENUM) {
+        // Compiled, the error is the list's (and, COMPILE_AND_EXECUTE, now too).
+        if ctx.record(|| crate::lists::ListOp::BadBegin(mode)) {
+            return;
+        }
         return mode_error(ctx, mode, gl::INVALID_ENUM);
     }
     if !ctx.draw_framebuffer_ok() {

@@ -218,6 +218,7 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             g.begin(mode)
         }
         "glEnd" => {
+            st.list_prims.end(st.in_begin);
             st.in_begin = false;
             g.end()
         }

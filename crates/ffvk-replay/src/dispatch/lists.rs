@@ -8,6 +8,39 @@ use crate::args::{Args, ReplayError, Result};
 /// Largest list range walked by glDeleteLists (a corrupt range must not hang the replay).
 const MAX_RANGE: u32 = 1 << 20;
 
+/// What glCallList does to the open primitive, per trace list: a list may leave its
+/// glBegin open or hold a glEnd alone (GL 2.1 §5.4), so a glEnd of the trace is not the
+/// only call that ends a primitive (snapshots must know: no readback between Begin/End).
+#[derive(Debug, Default)]
+pub struct Prims {
+    /// Lists that begin a primitive and leave it open (true) or end one they did not begin.
+    effect: std::collections::HashMap<u32, bool>,
+    /// The list being compiled: its name, `in_begin` outside it, and whether it ended a
+    /// primitive it did not begin.
+    compiling: Option<(u32, bool, bool)>,
+}
+
+impl Prims {
+    /// A glEnd of the trace (the replay's `in_begin` before it).
+    pub fn end(&mut self, in_begin: bool) {
+        if let Some(c) = self.compiling.as_mut().filter(|_| !in_begin) {
+            c.2 = true;
+        }
+    }
+
+    /// `in_begin` after glCallList(`list`) from `in_begin`.
+    fn call(&mut self, list: u32, in_begin: bool) -> bool {
+        match self.effect.get(&list) {
+            Some(&true) => true,
+            Some(&false) => {
+                self.end(in_begin);
+                false
+            }
+            None => in_begin,
+        }
+    }
+}
+
 /// Dispatches the area's calls.
 pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Result<Option<Outcome>> {
     let lists = &mut st.names.lists;
@@ -25,11 +58,32 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             }
         }
         "glNewList" => {
-            let ours = lists.get_or_gen(a.u(0)?, || g.gen_lists(1));
+            let name = a.u(0)?;
+            let ours = lists.get_or_gen(name, || g.gen_lists(1));
             g.new_list(ours, a.u(1)?);
+            if st.list_prims.compiling.is_none() {
+                st.list_prims.compiling = Some((name, st.in_begin, false));
+                st.in_begin = false;
+            }
         }
-        "glEndList" => g.end_list(),
-        "glCallList" => g.call_list(lists.lookup(a.u(0)?)),
+        "glEndList" => {
+            g.end_list();
+            if let Some((name, outside, ends)) = st.list_prims.compiling.take() {
+                let p = &mut st.list_prims.effect;
+                match (st.in_begin, ends) {
+                    (true, _) => p.insert(name, true),
+                    (false, true) => p.insert(name, false),
+                    (false, false) => p.remove(&name),
+                };
+                // The list's open glBegin stays the list's (ffvk ends no primitive then).
+                st.in_begin = outside;
+            }
+        }
+        "glCallList" => {
+            let name = a.u(0)?;
+            g.call_list(lists.lookup(name));
+            st.in_begin = st.list_prims.call(name, st.in_begin);
+        }
         "glListBase" => {
             // The replay maps glCallLists' names itself (trace names are not ffvk's), but
             // ffvk gets the call too: it is compiled into lists and refused between
@@ -45,8 +99,10 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
                 return Err(ReplayError::at(a.call, "fewer list names recorded than n"));
             }
             for &name in &names[..n.max(0) as usize] {
-                let ours = st.names.lists.lookup(st.list_base.wrapping_add(name));
+                let traced = st.list_base.wrapping_add(name);
+                let ours = st.names.lists.lookup(traced);
                 g.call_list(ours);
+                st.in_begin = st.list_prims.call(traced, st.in_begin);
             }
         }
         "glDeleteLists" => {

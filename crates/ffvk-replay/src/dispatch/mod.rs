@@ -85,8 +85,11 @@ pub struct GlState {
     pub arrays: arrays::ClientArrays,
     /// Default framebuffer size (clips glReadPixels to what exists).
     pub default_size: (i32, i32),
-    /// Between a successful glBegin and its glEnd.
+    /// Between a successful glBegin and its glEnd (while a list is compiled: the list's
+    /// own glBegin).
     pub in_begin: bool,
+    /// The primitives of lists: see [`lists::Prims`].
+    pub list_prims: lists::Prims,
     /// The program's pending GL error, taken out of the context before a
     /// snapshot (whose readback must not change it) and handed to the
     /// trace's next glGetError.
