@@ -5,7 +5,7 @@
 //! values from every client type, glGetTexLevelParameter reports the same sizes (and
 //! DEPTH_SIZE 16/24/32 for depth formats), and a scene that magnifies the low bits of a
 //! 16-bit gradient (two COMBINE units, ×64) renders as llvmpipe's. 32-bit depth:
-//! `depth32.rs`.
+//! `depth32.rs`; 16-bit textures as framebuffer-object colour buffers: `fbo16.rs`.
 
 use ffvk::{gl, Gl};
 use ffvk_gl::GLenum;
@@ -229,26 +229,6 @@ fn sixteen_bit_gradients_render_as_llvmpipe() {
     let narrow =
         [gl::RGBA8, gl::RGB8, gl::LUMINANCE8, gl::LUMINANCE8_ALPHA8, gl::INTENSITY8, gl::RGB8, gl::RGB8, gl::RGBA8];
     judge("tex_formats16", GW, ROW * 9, Tolerance::DEFAULT, &gradient_scene(wide), &gradient_scene(narrow));
-}
-
-/// A framebuffer object with a 16-bit colour texture is FRAMEBUFFER_UNSUPPORTED on ffvk
-/// (it renders into RGBA8 images only; GL allows the answer), complete on llvmpipe:
-/// checked on ffvk alone, so the difference is known.
-#[test]
-fn a_sixteen_bit_colour_attachment_is_unsupported() {
-    let (mut ctx, log) = validated_context(16, 16);
-    let g = &mut ctx;
-    let t = g.gen_textures(1)[0];
-    g.bind_texture(gl::TEXTURE_2D, t);
-    g.tex_image_2d(gl::TEXTURE_2D, 0, RGBA16 as i32, 8, 8, 0, gl::RGBA, gl::UNSIGNED_BYTE, None);
-    let fb = g.gen_framebuffers(1)[0];
-    g.bind_framebuffer(gl::FRAMEBUFFER, fb);
-    g.framebuffer_texture_2d(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, gl::TEXTURE_2D, t, 0);
-    assert_eq!(g.check_framebuffer_status(gl::FRAMEBUFFER), gl::FRAMEBUFFER_UNSUPPORTED);
-    g.clear(gl::COLOR_BUFFER_BIT);
-    assert_eq!(g.get_error(), gl::INVALID_FRAMEBUFFER_OPERATION);
-    g.bind_framebuffer(gl::FRAMEBUFFER, 0);
-    teardown(ctx, &log);
 }
 
 /// GENERATE_MIPMAP on a 16-bit chain: the levels are filtered at 16 bits (within 1/4096 of

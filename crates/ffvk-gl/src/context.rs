@@ -89,6 +89,12 @@ pub trait Backend {
     fn depth32(&self) -> bool {
         false
     }
+    /// Whether textures stored at 16 bits a component (`ChainStorage::Rgba16`, `wide.rs`)
+    /// can be a framebuffer object's colour buffer, rendered, blended and cleared at 16
+    /// bits; else such framebuffers are FRAMEBUFFER_UNSUPPORTED. The default: no.
+    fn wide_color_attachments(&self) -> bool {
+        false
+    }
     /// Executes pending work and waits for the device.
     fn finish(&mut self, list: &mut CommandList) -> Result<(), BackendError>;
     /// Size of the default framebuffer.
@@ -514,6 +520,9 @@ impl<B: Backend> GlContext<B> {
             // glDrawBuffer(NONE) (or an attachment ffvk does not render): no colour writes.
             fixed.color_mask = [false; 4];
         }
+        // A 16-bit colour attachment keeps its base format's expanded channels (`fbowide.rs`).
+        let kept = self.wide_write_mask();
+        fixed.color_mask = std::array::from_fn(|i| fixed.color_mask[i] && kept[i]);
         fixed.line_stipple = r.lines.stipple;
         fixed.line_smooth = r.lines.smooth;
         let units: [Option<BoundUnit>; UNITS] = std::array::from_fn(|i| self.resolve_unit(i));

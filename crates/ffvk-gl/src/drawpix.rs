@@ -222,7 +222,8 @@ pub(crate) fn draw_colors<B: Backend>(
 /// gives GL's pixels. Read from the draw state the fragment path would use.
 fn plain<B: Backend>(ctx: &GlContext<B>, zoom: [f32; 2]) -> bool {
     // A capture's targets take no direct copy: the fragment path says so (`pixfrag::emit`).
-    if zoom != [1.0, 1.0] || ctx.capture.is_some() {
+    // A 16-bit colour buffer takes the fragments' colours at 16 bits (the copy has 8).
+    if zoom != [1.0, 1.0] || ctx.capture.is_some() || ctx.wide_draw_base().is_some() {
         return false;
     }
     let s = ctx.build_draw_state();

@@ -134,9 +134,11 @@ impl<B: Backend> GlContext<B> {
             (obj.target == Some(t)).then_some(())?;
             let l = obj.level(face, a.level as usize)?;
             // A depth image on a colour attachment point attaches nothing (incomplete), nor
-            // does a 16-bit chain (FRAMEBUFFER_UNSUPPORTED, `wide_color`).
+            // does a 16-bit chain the backend cannot render into (FRAMEBUFFER_UNSUPPORTED,
+            // `wide_unsupported`).
             (!crate::depthtex::is_depth_internal(l.internal)).then_some(())?;
-            (obj.chain_storage() != crate::cmd::ChainStorage::Rgba16).then_some(())?;
+            let wide = obj.chain_storage() == crate::cmd::ChainStorage::Rgba16;
+            (!wide || self.wide_attachable(l.internal, l.base)).then_some(())?;
             Some((obj.id, face as u32, a.level as u32, (l.width, l.height)))
         });
         // Only storage of the attachment point's kind counts: a renderbuffer re-specified as
@@ -322,14 +324,17 @@ impl<B: Backend> GlContext<B> {
         let tex_ok = |a: Option<(u32, i32, u32)>, kind: fn(GLenum) -> bool| {
             a.is_none_or(|k| crate::depthtex::attached(self, k).is_some_and(|r| kind(r.0.internal)))
         };
-        // ffvk renders into RGBA8 colour images only: a texture stored at 16 bits a
-        // component (`wide.rs`; llvmpipe renders into it) makes the framebuffer unsupported,
-        // which GL allows and the draw's INVALID_FRAMEBUFFER_OPERATION reports.
-        let wide_color = f.color.is_some_and(|a| {
+        // A texture stored at 16 bits a component (`wide.rs`; llvmpipe renders into it)
+        // that ffvk cannot render at its precision makes the framebuffer unsupported, which
+        // GL allows and the draw's INVALID_FRAMEBUFFER_OPERATION reports.
+        let wide_unsupported = f.color.is_some_and(|a| {
             let obj = self.textures.objects.get(&a.texture);
-            obj.is_some_and(|o| o.chain_storage() == crate::cmd::ChainStorage::Rgba16)
+            let level = obj.and_then(|o| Some((o, o.level(image_target(a.target)?.1, a.level as usize)?)));
+            level.is_some_and(|(o, l)| {
+                o.chain_storage() == crate::cmd::ChainStorage::Rgba16 && !self.wide_attachable(l.internal, l.base)
+            })
         });
-        if wide_color {
+        if wide_unsupported {
             return gl::FRAMEBUFFER_UNSUPPORTED;
         }
         if f.color.is_some() && color.is_none()

@@ -77,7 +77,7 @@ fn check_format_type(format: GLenum, ty: GLenum) -> Result<Kind, GLenum> {
 
 /// Table 6.1: the RGBA a texel of `base` returns, from its expanded RGBA8 (or RGBA16,
 /// `one` = 65535) storage.
-fn texel<T: Copy + Default>(base: BaseFormat, s: &[T], one: T) -> [T; 4] {
+pub(crate) fn texel<T: Copy + Default>(base: BaseFormat, s: &[T], one: T) -> [T; 4] {
     let z = T::default();
     match base {
         BaseFormat::Alpha => [z, z, z, s[3]],

@@ -42,6 +42,7 @@ pub mod eval;
 mod evalcoord;
 mod facade;
 pub mod fbo;
+mod fbowide;
 mod feedback;
 pub mod fog;
 mod glu;

@@ -264,7 +264,11 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::READ_FRAMEBUFFER_BINDING => one(ctx.fbo.read_bound as f32),
         gl::RENDERBUFFER_BINDING => one(ctx.fbo.bound_rb as f32),
         gl::LIST_INDEX => one(ctx.lists.compiling.as_ref().map_or(0, |c| c.name) as f32),
-        gl::RED_BITS | gl::GREEN_BITS | gl::BLUE_BITS | gl::ALPHA_BITS => one(8.0),
+        gl::RED_BITS | gl::GREEN_BITS | gl::BLUE_BITS | gl::ALPHA_BITS => {
+            // A 16-bit colour attachment's sizes (`fbowide.rs`), else 8.
+            let i = (pname - gl::RED_BITS) as usize;
+            one(ctx.wide_color_bits().map_or(8.0, |b| b[i] as f32))
+        }
         gl::DEPTH_BITS => one(ctx.depth_bits() as f32),
         gl::FOG_MODE
         | gl::FOG_DENSITY

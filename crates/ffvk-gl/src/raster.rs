@@ -56,9 +56,14 @@ pub(crate) fn clear<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
     }
     let draws_color = ctx.draws_color();
     let bits = ctx.stencil_bits();
+    let wide = ctx.wide_draw_base();
     let r = &ctx.raster;
     let mut color = (mask & gl::COLOR_BUFFER_BIT != 0 && draws_color && r.fixed.color_mask.iter().any(|&m| m))
         .then_some(r.clear_color);
+    // A 16-bit colour attachment keeps its base format's expanded channels (`fbowide.rs`).
+    if let Some(base) = wide {
+        color = color.map(|c| crate::fbowide::expanded_clear(base, c));
+    }
     let depth = (mask & gl::DEPTH_BUFFER_BIT != 0 && r.fixed.depth_mask).then_some(r.clear_depth);
     let mut stencil =
         if mask & gl::STENCIL_BUFFER_BIT != 0 { crate::stencil::clear_value(&r.stencil, bits) } else { None };

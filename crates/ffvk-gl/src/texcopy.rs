@@ -18,6 +18,14 @@ pub(crate) fn read_rect_rgba<B: Backend>(ctx: &mut GlContext<B>, [x, y, w, h]: [
     let mut out = vec![[0.0f32; 4]; wu * hu];
     ctx.sync_read_target();
     let Some(((dx, dy), src)) = clip(ctx.read_size(), [x, y, w, h]).filter(|_| !ctx.lost) else { return Some(out) };
+    // A 16-bit colour buffer at its precision (`fbowide.rs`).
+    if let Some((px, _)) = ctx.read_wide_rect(src) {
+        let sw = src[2] as usize;
+        for (i, p) in px.iter().enumerate() {
+            out[(i / sw + dy as usize) * wu + i % sw + dx as usize] = p.map(|v| f32::from(v) / 65535.0);
+        }
+        return Some(out);
+    }
     let read = ctx.backend.read_rgba8(&mut ctx.list, src);
     ctx.list.reset();
     match read {
@@ -271,6 +279,10 @@ pub(crate) fn read_checked<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], f
         return Vec::new();
     };
     ctx.sync_read_target();
+    // A 16-bit colour buffer reads at 16 bits (`fbowide.rs`).
+    if let Some(out) = crate::fbowide::read_pixels(ctx, rect, format, ty) {
+        return out;
+    }
     // After a device loss the backend is not called: the read returns zeros, silently.
     if let Some(((dx, dy), src)) = clip(ctx.read_size(), rect).filter(|_| !ctx.lost) {
         match ctx.backend.read_rgba8(&mut ctx.list, src) {

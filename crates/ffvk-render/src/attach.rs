@@ -90,6 +90,20 @@ impl Renderer {
         Ok((cv, dv, size))
     }
 
+    /// Format of the current target's colour image: what the pipelines that render into it
+    /// are built for (`PipelineKey::color_format`) — the window's (R8G8B8A8 or B8G8R8A8),
+    /// a texture's chain (R8G8B8A8, or R16G16B16A16 for a 16-bit one) or R8G8B8A8 (colour
+    /// renderbuffers, the scratch image of depth-only framebuffer objects).
+    pub(crate) fn color_attachment_format(&mut self) -> vk::Format {
+        let id = match self.current {
+            RenderTarget::Default => return self.target.color_format(),
+            RenderTarget::Fbo { color: Some((id, ..)), .. } => id,
+            RenderTarget::LayeredCube { id, .. } | RenderTarget::Paraboloid { id, .. } => id,
+            RenderTarget::Fbo { .. } => return textures::TEXTURE_FORMAT,
+        };
+        self.textures.get_mut(id).map_or(textures::TEXTURE_FORMAT, |t| t.image.desc().format)
+    }
+
     /// A 2D-array view over the six faces of a cube level plus a matching layered depth image.
     #[allow(clippy::type_complexity)]
     pub(crate) fn layered_attachments(
@@ -100,7 +114,8 @@ impl Renderer {
         barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
     ) -> Result<(Option<vk::ImageView>, Option<vk::ImageView>, (u32, u32)), RenderError> {
         let Some(tex) = self.textures.get_mut(id) else { return Ok((None, None, (0, 0))) };
-        // A 16-bit chain (or a depth one) is no colour attachment: ffvk-gl captures none.
+        // A depth chain is no colour attachment (nor a 16-bit one where the device cannot
+        // render into it; ffvk-gl captures into 8-bit chains only).
         let attachable = tex.image.desc().usage.contains(vk::ImageUsageFlags::COLOR_ATTACHMENT);
         if level >= tex.image.desc().levels || tex.image.desc().layers != 6 || !attachable {
             return Ok((None, None, (0, 0)));

@@ -405,9 +405,8 @@ impl Renderer {
         }
         let facing = Facing::of(&raster, prim);
         let raster = baked_raster(raster);
-        // The window's framebuffer has its own colour format; every other target R8G8B8A8.
-        let color_format =
-            if self.current == RenderTarget::Default { self.target.color_format() } else { target::COLOR_FORMAT };
+        // The window's framebuffer has its own colour format, a 16-bit texture's its own.
+        let color_format = self.color_attachment_format();
         let ds_format = if depth || stencil { ds_format } else { vk::Format::UNDEFINED };
         let key =
             PipelineKey { shader: shader_key(state, prim), raster, prim, depth, stencil, color_format, ds_format };
@@ -513,9 +512,16 @@ impl Renderer {
         Ok(Some((view, self.samplers[&sd].handle())))
     }
 
-    /// Reads a rectangle of the colour buffer (after everything recorded), bottom row first.
+    /// Reads a rectangle of the colour buffer (after everything recorded), bottom row first,
+    /// as RGBA8 (a 16-bit colour image's values rounded to 8 bits as Mesa rounds them;
+    /// ffvk-gl reads such an image at 16 bits through `read_texture` where it can).
     pub(crate) fn read_back(&mut self, [x, y, w, h]: [i32; 4]) -> Result<Vec<u8>, RenderError> {
-        let size = (w.max(0) as u64 * h.max(0) as u64 * 4).max(4);
+        let src = Self::read_source(&mut self.target, &mut self.textures, self.current, None, None, false);
+        // GL's RGBA order whatever the image's (a window's framebuffer may be BGRA).
+        let format = src.as_ref().map_or(vk::Format::UNDEFINED, |(img, ..)| img.desc().format);
+        let texel = if format == crate::textures::WIDE_FORMAT { 8 } else { 4 };
+        let n = w.max(0) as usize * h.max(0) as usize * texel;
+        let size = (n as u64).max(4);
         if self.readback.as_ref().is_none_or(|b| b.size() < size) {
             let b = ffvk_vk::Buffer::new(&self.device, "readback", size, vk::BufferUsageFlags::TRANSFER_DST, true)?;
             if let Some(old) = self.readback.replace(b) {
@@ -525,8 +531,6 @@ impl Renderer {
         let rec = self.frames.recorder()?;
         let mut barriers = Vec::new();
         let src = Self::read_source(&mut self.target, &mut self.textures, self.current, None, None, false);
-        // GL's RGBA order whatever the image's (a window's framebuffer may be BGRA).
-        let format = src.as_ref().map_or(vk::Format::UNDEFINED, |(img, ..)| img.desc().format);
         if let (Some((img, level, layer, _)), Some(buf)) = (src, &self.readback) {
             img.transition(Range::one(level, layer), Usage::TransferSrc, &mut barriers);
             rec.barriers(&barriers);
@@ -535,9 +539,13 @@ impl Renderer {
         self.frames.submit(Default::default())?;
         self.stats.submits += 1;
         self.frames.finish()?;
-        let n = (w.max(0) * h.max(0) * 4) as usize;
-        let mut pixels =
-            self.readback.as_ref().and_then(|b| b.mapped_ref()).map(|m| m[..n].to_vec()).unwrap_or_default();
+        let mapped = self.readback.as_ref().and_then(|b| b.mapped_ref()).map(|m| &m[..n]).unwrap_or_default();
+        let mut pixels = if texel == 8 {
+            let words = |c: &[u8]| [0, 1, 2, 3].map(|i| u16::from_le_bytes([c[2 * i], c[2 * i + 1]]));
+            mapped.chunks_exact(8).flat_map(|c| ffvk_gl::wide::narrow8(words(c))).collect()
+        } else {
+            mapped.to_vec()
+        };
         target::swap_red_blue(format, &mut pixels);
         Ok(pixels)
     }

@@ -144,6 +144,8 @@ pub struct Renderer {
     pub(crate) elide_depth: Option<(u32, u32)>,
     /// A LINEAR depth texture was sampled NEAREST (reported once).
     pub(crate) warned_depth_linear: bool,
+    /// The device renders into 16-bit chains (`textures::wide_attachable`, asked once).
+    wide_attachable: bool,
     pub(crate) target: Target,
     /// The default framebuffer's accumulation buffer (created at its first use).
     pub(crate) accum: accum::AccumBuffer,
@@ -276,6 +278,7 @@ impl Renderer {
             layered_depth: None,
             elide_depth: None,
             warned_depth_linear: false,
+            wide_attachable: textures::wide_attachable(device),
             target,
             accum: accum::AccumBuffer::default(),
             queries: queries::Queries::default(),
@@ -364,6 +367,10 @@ impl Renderer {
 impl Backend for Renderer {
     fn depth32(&self) -> bool {
         self.depth32_format().is_some()
+    }
+
+    fn wide_color_attachments(&self) -> bool {
+        self.wide_attachable
     }
 
     fn execute(&mut self, list: &mut CommandList) -> Result<(), BackendError> {

@@ -12,9 +12,19 @@ use crate::stream::SlotRings;
 /// Colour format of every texture (GL base formats are expanded, see `ffvk_gl::pixels`).
 pub const TEXTURE_FORMAT: vk::Format = vk::Format::R8G8B8A8_UNORM;
 /// Storage of colour textures whose internal format has more than 8 bits a component
-/// (RGBA16, LUMINANCE16, …; `ffvk_gl::wide`): sampled, copied into and read back, not
-/// attached (ffvk-gl reports such framebuffer objects unsupported).
+/// (RGBA16, LUMINANCE16, …; `ffvk_gl::wide`): sampled, copied into and read back, and
+/// attached as an FBO's colour buffer where the device renders and blends into it
+/// ([`wide_attachable`]; else ffvk-gl reports such framebuffer objects unsupported).
 pub const WIDE_FORMAT: vk::Format = vk::Format::R16G16B16A16_UNORM;
+
+/// Whether the device renders and blends into [`WIDE_FORMAT`] (lavapipe does): 16-bit
+/// chains then get colour-attachment usage and framebuffer objects render at 16 bits.
+pub fn wide_attachable(device: &Device) -> bool {
+    device.format_supports(
+        WIDE_FORMAT,
+        vk::FormatFeatureFlags::COLOR_ATTACHMENT | vk::FormatFeatureFlags::COLOR_ATTACHMENT_BLEND,
+    )
+}
 
 /// A chain whose allocation failed: target, level-0 size, depth-stencil format.
 type OwedChain = (TexTarget, (u32, u32, u32), Option<vk::Format>);
@@ -49,7 +59,7 @@ impl TextureTable {
     /// depth is 1); the previous image is retired. `depth_format`: a depth texture's chain,
     /// in that depth-stencil format (sampled through its depth aspect, attachable as an
     /// FBO's depth-stencil buffer at any level); [`WIDE_FORMAT`]: a 16-bit colour chain
-    /// (not attachable); None: [`TEXTURE_FORMAT`].
+    /// (attachable where [`wide_attachable`]); None: [`TEXTURE_FORMAT`].
     pub fn alloc(
         &mut self,
         device: &Arc<Device>,
@@ -64,6 +74,7 @@ impl TextureTable {
         let levels = 32 - size.0.max(size.1).max(depth).max(1).leading_zeros();
         let attach = match chain_format {
             None => vk::ImageUsageFlags::COLOR_ATTACHMENT,
+            Some(WIDE_FORMAT) if wide_attachable(device) => vk::ImageUsageFlags::COLOR_ATTACHMENT,
             Some(WIDE_FORMAT) => vk::ImageUsageFlags::empty(),
             Some(_) => vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT,
         };

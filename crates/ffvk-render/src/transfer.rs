@@ -338,8 +338,13 @@ impl Renderer {
             let start = ((row + dy) * w as usize + dx) * 4;
             clipped.extend_from_slice(&data[start..start + r.extent.width as usize * 4]);
         }
-        // GL's RGBA into the image's order (a window's framebuffer may be BGRA).
+        // GL's RGBA into the image's order (a window's framebuffer may be BGRA); into a
+        // 16-bit image widened exactly (×257; ffvk-gl draws into such images through the
+        // fragment path, this keeps a direct copy right should one come).
         crate::target::swap_red_blue(format, &mut clipped);
+        if format == textures::WIDE_FORMAT {
+            clipped = clipped.iter().flat_map(|&v| (u16::from(v) * 257).to_le_bytes()).collect();
+        }
         let slot = self.frames.slot();
         let at = self.rings[slot].staging.push(&self.device, &mut self.frames, &clipped, 16)?;
         let buf = self.rings[slot].staging.buffer();

@@ -1,0 +1,177 @@
+//! Framebuffer objects whose colour buffer is a texture stored at 16 bits a component
+//! (`wide.rs`: RGBA16, RGB16, RGBA12, RGB12, ALPHA16, ALPHA12, R16, RG16): rendered,
+//! blended and cleared at 16 bits by the backend (`Backend::wide_color_attachments`), read
+//! back at 16 bits by glReadPixels, glCopyPixels and the transferred glCopyTex* path.
+//!
+//! The chain keeps GL's expanded texels (`pixels.rs`: RGB's alpha 1, ALPHA's colour 0, R
+//! and RG's missing channels 0 and alpha 1), which sampling, copies and glGetTexImage rely
+//! on; rendering keeps them so by writing only the channels the base format has (the
+//! draw's colour mask, [`Self::wide_write_mask`]) and clearing with the expanded colour
+//! ([`expanded_clear`]). LUMINANCE, LUMINANCE_ALPHA and INTENSITY chains (which would need
+//! their one component replicated on write) and the 10/10/10/2 formats (llvmpipe rounds
+//! them at 10 bits) stay FRAMEBUFFER_UNSUPPORTED, as GL allows.
+
+use crate::cmd::{ChainStorage, RenderTarget};
+use crate::consts as gl;
+use crate::context::{Backend, GlContext};
+use crate::pixels::BaseFormat;
+use crate::texture::image_target;
+use crate::GLenum;
+
+/// Channels (RGBA) a chain of `base` keeps when rendered into; None for the bases rendered
+/// into at 16 bits nowhere.
+fn kept_channels(base: BaseFormat) -> Option<[bool; 4]> {
+    match base {
+        BaseFormat::Rgba => Some([true; 4]),
+        BaseFormat::Rgb => Some([true, true, true, false]),
+        BaseFormat::Alpha => Some([false, false, false, true]),
+        BaseFormat::Red => Some([true, false, false, false]),
+        BaseFormat::Rg => Some([true, true, false, false]),
+        BaseFormat::Luminance | BaseFormat::LuminanceAlpha | BaseFormat::Intensity => None,
+    }
+}
+
+/// A clear colour as the chain of `base` stores it (the channels it lacks at their
+/// expanded values), so a full clear leaves GL's texels.
+pub(crate) fn expanded_clear(base: BaseFormat, [r, g, b, a]: [f32; 4]) -> [f32; 4] {
+    match base {
+        BaseFormat::Rgb => [r, g, b, 1.0],
+        BaseFormat::Alpha => [0.0, 0.0, 0.0, a],
+        BaseFormat::Red => [r, 0.0, 0.0, 1.0],
+        BaseFormat::Rg => [r, g, 0.0, 1.0],
+        _ => [r, g, b, a],
+    }
+}
+
+/// A 16-bit colour attachment: backend id, face, level, size and the level's format.
+#[derive(Clone, Copy)]
+struct WideAttachment {
+    id: u64,
+    face: u32,
+    level: u32,
+    size: (u32, u32),
+    base: BaseFormat,
+    internal: i32,
+}
+
+impl<B: Backend> GlContext<B> {
+    /// Whether a level of `internal` and `base`, stored at 16 bits a component, renders
+    /// as llvmpipe renders into it (see the module comment).
+    pub(crate) fn wide_attachable(&self, internal: i32, base: BaseFormat) -> bool {
+        let packed = matches!(internal as GLenum, gl::RGB10_A2 | gl::RGB10);
+        self.backend.wide_color_attachments() && !packed && kept_channels(base).is_some()
+    }
+
+    /// The 16-bit colour attachment of framebuffer object `name`, if it has one.
+    fn wide_attachment_of(&self, name: u32) -> Option<WideAttachment> {
+        if name == 0 || self.capture.is_some() {
+            return None;
+        }
+        let a = self.fbo.fbos.get(&name).copied().flatten()?.color?;
+        let (_, face) = image_target(a.target)?;
+        let obj = self.textures.objects.get(&a.texture)?;
+        if obj.chain_storage() != ChainStorage::Rgba16 {
+            return None;
+        }
+        let l = obj.level(face, a.level as usize)?;
+        let (face, level, size) = (face as u32, a.level as u32, (l.width, l.height));
+        Some(WideAttachment { id: obj.id, face, level, size, base: l.base, internal: l.internal })
+    }
+
+    /// The base format of the draw framebuffer's 16-bit colour attachment, if it has one.
+    pub(crate) fn wide_draw_base(&self) -> Option<BaseFormat> {
+        self.wide_attachment_of(self.fbo.bound).map(|a| a.base)
+    }
+
+    /// GL_RED_BITS…ALPHA_BITS of the draw framebuffer's 16-bit colour attachment (its
+    /// internal format's sizes, as llvmpipe reports them), if it has one.
+    pub(crate) fn wide_color_bits(&self) -> Option<[i32; 4]> {
+        let a = self.wide_attachment_of(self.fbo.bound)?;
+        let [r, g, b, alpha, ..] = crate::wide::sizes(a.internal)?;
+        Some([r, g, b, alpha])
+    }
+
+    /// The channels a draw into the draw framebuffer's 16-bit colour attachment may
+    /// write (all four elsewhere).
+    pub(crate) fn wide_write_mask(&self) -> [bool; 4] {
+        self.wide_draw_base().and_then(kept_channels).unwrap_or([true; 4])
+    }
+
+    /// `src` (inside the read framebuffer) of the read framebuffer's 16-bit colour
+    /// attachment, as 16-bit RGBA texels of its base format (glReadPixels' RGBA of it:
+    /// missing colour channels 0, missing alpha 1), rows bottom-first; None when the read
+    /// framebuffer has no such attachment or the read failed (recorded).
+    pub(crate) fn read_wide_rect(&mut self, src: [i32; 4]) -> Option<(Vec<[u16; 4]>, i32)> {
+        let a = self.wide_attachment_of(self.fbo.read_bound)?;
+        if !matches!(self.read_target(), RenderTarget::Fbo { color: Some(_), .. }) || self.lost {
+            return None;
+        }
+        self.sync_read_target();
+        let read = self.backend.read_texture(&mut self.list, a.id, a.level, a.face, a.size);
+        self.list.reset();
+        let px = match read {
+            Ok(Some(px)) if px.len() == a.size.0 as usize * a.size.1 as usize * crate::wide::TEXEL_BYTES => px,
+            Ok(_) => return None,
+            Err(e) => {
+                self.backend_result(Err(e));
+                return None;
+            }
+        };
+        let [x, y, w, h] = src.map(|v| v.max(0) as usize);
+        let stride = a.size.0 as usize;
+        let mut out = Vec::with_capacity(w * h);
+        for row in y..y + h {
+            for col in x..x + w {
+                let at = (row * stride + col) * crate::wide::TEXEL_BYTES;
+                let c = &px[at..at + crate::wide::TEXEL_BYTES];
+                let s = [0, 1, 2, 3].map(|i| u16::from_le_bytes([c[2 * i], c[2 * i + 1]]));
+                out.push(crate::getteximage::texel(a.base, &s, u16::MAX));
+            }
+        }
+        Some((out, a.internal))
+    }
+}
+
+/// glReadPixels of `rect` (its size already checked and allocatable) from the read
+/// framebuffer's 16-bit colour attachment, converted from the 16 bits as llvmpipe converts
+/// (`wide::pack`, glGetTexImage's conversions); None where the read framebuffer has no
+/// such attachment or the read failed, and where a pixel transfer, the imaging subset or
+/// a LUMINANCE(_ALPHA) read (R + G + B) applies: those read the 8-bit values (reported).
+pub(crate) fn read_pixels<B: Backend>(
+    ctx: &mut GlContext<B>,
+    rect: [i32; 4],
+    format: GLenum,
+    ty: GLenum,
+) -> Option<Vec<u8>> {
+    let internal = ctx.wide_attachment_of(ctx.fbo.read_bound)?.internal;
+    let transfer = ctx.raster.pixel.color_transfer().is_some() || crate::imaging::pipeline::active(ctx);
+    if transfer || matches!(format, gl::LUMINANCE | gl::LUMINANCE_ALPHA) {
+        let what = if transfer { "with a pixel transfer".to_string() } else { crate::debug::enum_label(format) };
+        ctx.report(format_args!("glReadPixels: {what} from a 16-bit colour buffer reads its values rounded to 8 bits"));
+        return None;
+    }
+    let (w, h) = (rect[2].max(0) as usize, rect[3].max(0) as usize);
+    let p = ctx.textures.pack;
+    let l = crate::pack::PackLayout {
+        alignment: p.alignment,
+        row_length: p.row_length,
+        skip_rows: p.skip_rows,
+        skip_pixels: p.skip_pixels,
+        image_height: 0,
+        skip_images: 0,
+    };
+    // The caller's buffer as the 8-bit path sizes it (whole rows), at least what is packed.
+    let packed = crate::pack::image_bytes(&l, w, h, 1, format, ty)?;
+    let bytes = crate::pixels::image_size(&p, w, h, format, ty).unwrap_or(packed).max(packed);
+    let mut texels = crate::alloc::try_with_capacity(w * h, crate::alloc::MAX_CLIENT_BYTES)?;
+    texels.resize(w * h, [0u16; 4]);
+    if let Some(((dx, dy), src)) = crate::texcopy::clip(ctx.read_size(), rect) {
+        let (px, _) = ctx.read_wide_rect(src)?;
+        let sw = src[2] as usize;
+        for (i, t) in px.into_iter().enumerate() {
+            texels[(i / sw + dy as usize) * w + i % sw + dx as usize] = t;
+        }
+    }
+    let mut out = crate::alloc::try_zeroed(bytes)?;
+    crate::wide::pack(&mut out, &l, (w, h, 1), format, ty, &texels, internal).then_some(out)
+}
