@@ -7,10 +7,10 @@
 //! The LUMINANCE/LUMINANCE_ALPHA/INTENSITY 16- and 12-bit formats and RGB10_A2/RGB10 are
 //! FRAMEBUFFER_UNSUPPORTED on ffvk (complete on llvmpipe; GL allows the answer).
 //!
-//! Exactness: clears, copies and glDrawPixels of UNSIGNED_SHORT data read back bit for bit
-//! as llvmpipe's; rendered gradients and blends within a few 16-bit units (the two
-//! rasterisers interpolate colours in f32 from different vertex programs), far below the
-//! 257 units of one 8-bit step.
+//! Every read-back is compared bit for bit with llvmpipe's (clears, gradients, blends,
+//! masked draws, copies, glDrawPixels of UNSIGNED_SHORT and FLOAT data): lavapipe and
+//! llvmpipe round the same; a scene that magnifies the low bits is judged at the project
+//! bar besides.
 
 use ffvk::{gl, Gl};
 use ffvk_gl::GLenum;
@@ -201,6 +201,12 @@ fn gradient_values(g: &mut dyn Gl, internal: GLenum) -> Vec<u16> {
     g.blend_func(gl::SRC_ALPHA, gl::ONE_MINUS_SRC_ALPHA);
     g.color4f(0.001_3, 0.500_7, 0.250_3, 0.37);
     window_quad(g, 0.0, 2.0, 64.0, 4.0);
+    // The destination's alpha (1 where the format has none) scales a colour-masked quad.
+    g.blend_func(gl::DST_ALPHA, gl::ONE_MINUS_DST_ALPHA);
+    g.color_mask(true, false, true, false);
+    g.color4f(0.000_9, 0.7, 0.003_1, 0.1);
+    window_quad(g, 40.0, 1.0, 64.0, 3.0);
+    g.color_mask(true, true, true, true);
     g.disable(gl::BLEND);
     g.pixel_store_i(gl::PACK_ALIGNMENT, 1);
     let v = shorts(&g.read_pixels(0, 0, 64, 4, gl::RGBA, gl::UNSIGNED_SHORT));
@@ -208,8 +214,9 @@ fn gradient_values(g: &mut dyn Gl, internal: GLenum) -> Vec<u16> {
     v
 }
 
-/// Rendered gradients and blends at 16 bits: within 4 of 65535 of llvmpipe's values,
-/// and with many more distinct values than an 8-bit target holds.
+/// Rendered gradients, blends (with the source's and the destination's alpha) and a
+/// colour-masked draw at 16 bits: llvmpipe's values bit for bit, with many more distinct
+/// values than an 8-bit target holds.
 #[test]
 fn gradients_and_blends_render_at_sixteen_bits() {
     let (mut ctx, log) = validated_context(16, 16);
@@ -221,7 +228,7 @@ fn gradients_and_blends_render_at_sixteen_bits() {
         let worst = ours.iter().zip(&theirs).map(|(a, b)| a.abs_diff(*b)).max().unwrap_or(0);
         let at = ours.iter().zip(&theirs).position(|(a, b)| a.abs_diff(*b) == worst).unwrap_or(0);
         println!("{f:#x}: worst difference {worst} of 65535 at component {at}");
-        assert!(worst <= 4, "{f:#x}: differs by {worst} of 65535 at component {at}");
+        assert_eq!(worst, 0, "{f:#x}: differs by {worst} of 65535 at component {at}");
         if f == RGBA16 {
             let red: std::collections::BTreeSet<u16> = ours.chunks_exact(4).take(64).map(|p| p[0]).collect();
             assert!(red.len() >= 60, "the gradient has {} distinct 16-bit values (8 bits: 5)", red.len());
