@@ -565,5 +565,11 @@ void main() {
         else pass = p.a >= ref;
         if (!pass) discard;
     }
+#if REPLICATE_RED
+    // A LUMINANCE(_ALPHA) colour buffer (`DrawState::replicate_red`): L in red, green and
+    // blue, as its texels keep it (alpha stays the fragment's, which blending reads).
+    o_color = vec4(p.rrr, p.a);
+#else
     o_color = p;
+#endif
 }

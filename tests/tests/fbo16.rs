@@ -1,11 +1,12 @@
 //! 16-bit colour textures as framebuffer-object colour buffers against real GL
-//! (llvmpipe): RGBA16, RGB16, RGBA12, RGB12, ALPHA16, ALPHA12, R16 and RG16 are complete,
+//! (llvmpipe): RGBA16, RGB16, RGBA12, RGB12, the 16- and 12-bit ALPHA, LUMINANCE and
+//! LUMINANCE_ALPHA formats, R16 and RG16 are complete,
 //! rendered, blended and cleared at 16 bits (clear colours quantised at 16 bits, colour
 //! masks and scissors kept), and read back at 16 bits: glReadPixels as UNSIGNED_SHORT,
 //! FLOAT and UNSIGNED_BYTE, glCopyTexImage2D / glCopyTexSubImage2D into 16- and 8-bit
 //! textures, glGetTexImage afterwards; glDrawPixels writes its fragments at 16 bits.
-//! The LUMINANCE/LUMINANCE_ALPHA/INTENSITY 16- and 12-bit formats and RGB10_A2/RGB10 are
-//! FRAMEBUFFER_UNSUPPORTED on ffvk (complete on llvmpipe; GL allows the answer).
+//! INTENSITY16/12, RGB10_A2 and RGB10 are FRAMEBUFFER_UNSUPPORTED on ffvk (complete on
+//! llvmpipe; GL allows the answer).
 //!
 //! Every read-back is compared bit for bit with llvmpipe's (clears, gradients, blends,
 //! masked draws, copies, glDrawPixels of UNSIGNED_SHORT and FLOAT data): lavapipe and
@@ -36,10 +37,22 @@ const RED: GLenum = 0x1903;
 const RG: GLenum = 0x8227;
 
 /// The formats rendered at 16 bits.
-const RENDERED: [GLenum; 8] = [RGBA16, RGB16, RGBA12, RGB12, ALPHA16, ALPHA12, R16, RG16];
+const RENDERED: [GLenum; 12] = [
+    RGBA16,
+    RGB16,
+    RGBA12,
+    RGB12,
+    ALPHA16,
+    ALPHA12,
+    R16,
+    RG16,
+    LUMINANCE16,
+    LUMINANCE12,
+    LUMINANCE16_ALPHA16,
+    LUMINANCE12_ALPHA12,
+];
 /// The formats ffvk keeps FRAMEBUFFER_UNSUPPORTED.
-const UNSUPPORTED: [GLenum; 8] =
-    [LUMINANCE16, LUMINANCE12, LUMINANCE16_ALPHA16, LUMINANCE12_ALPHA12, INTENSITY16, INTENSITY12, RGB10_A2, RGB10];
+const UNSUPPORTED: [GLenum; 4] = [INTENSITY16, INTENSITY12, RGB10_A2, RGB10];
 
 const S: i32 = 16;
 
@@ -103,7 +116,9 @@ fn same_as_llvmpipe(what: &str, run: &dyn Fn(&mut dyn Gl) -> Vec<Vec<u8>>) {
         .zip(&theirs)
         .enumerate()
         .filter(|(_, (o, t))| o != t)
-        .map(|(i, (o, t))| format!("result {i} ({} vs {} bytes):\n  ffvk     {o:?}\n  llvmpipe {t:?}", o.len(), t.len()))
+        .map(|(i, (o, t))| {
+            format!("result {i} ({} vs {} bytes):\n  ffvk     {o:?}\n  llvmpipe {t:?}", o.len(), t.len())
+        })
         .collect();
     assert!(bad.is_empty(), "{what}: {} results differ from llvmpipe's:\n{}", bad.len(), bad.join("\n"));
 }
@@ -131,10 +146,12 @@ fn sixteen_bit_colour_attachments_are_complete_as_on_llvmpipe() {
     assert_eq!(ours, run(&mut ref_gl(16, 16)), "statuses, bits and errors (ffvk vs llvmpipe)");
 }
 
-/// The formats ffvk does not render at their precision are FRAMEBUFFER_UNSUPPORTED (a
-/// draw records INVALID_FRAMEBUFFER_OPERATION); llvmpipe calls them complete.
+/// INTENSITY (its texels keep I in alpha, which blending must read as the fragment's) and
+/// the 10/10/10/2 formats (ffvk would round at 16 bits where llvmpipe rounds at 10) are
+/// FRAMEBUFFER_UNSUPPORTED (a draw records INVALID_FRAMEBUFFER_OPERATION); llvmpipe calls
+/// them complete.
 #[test]
-fn luminance_intensity_and_ten_bit_attachments_are_unsupported() {
+fn intensity_and_ten_bit_attachments_are_unsupported() {
     let (mut ctx, log) = validated_context(16, 16);
     let mut reference = ref_gl(16, 16);
     for f in UNSUPPORTED {
@@ -170,6 +187,11 @@ fn clears_read_back_as_llvmpipes() {
             g.clear(gl::COLOR_BUFFER_BIT);
             g.disable(gl::SCISSOR_TEST);
             read_all(g, t, &mut out);
+            // A copy shows every channel the texels keep (LUMINANCE's replicas too).
+            let copy = g.gen_textures(1)[0];
+            g.bind_texture(gl::TEXTURE_2D, copy);
+            g.copy_tex_image_2d(gl::TEXTURE_2D, 0, RGBA16, 0, 0, S, S, 0);
+            out.push(g.get_tex_image(gl::TEXTURE_2D, 0, gl::RGBA, gl::UNSIGNED_SHORT, 0));
             g.bind_framebuffer(gl::FRAMEBUFFER, 0);
         }
         out
@@ -292,7 +314,7 @@ fn a_sixteen_bit_framebuffer_object_shows_its_low_bits_as_llvmpipe() {
 fn copies_from_a_sixteen_bit_framebuffer_are_llvmpipes() {
     same_as_llvmpipe("copies", &|g| {
         let mut out = Vec::new();
-        for src in [RGBA16, RGB16, RG16] {
+        for src in [RGBA16, RGB16, RG16, ALPHA16, LUMINANCE16, LUMINANCE16_ALPHA16] {
             let (_, _) = fbo_with(g, src, S, S);
             g.clear_color(0.123_456, 0.654_321, 0.333_3, 0.777_7);
             g.clear(gl::COLOR_BUFFER_BIT);

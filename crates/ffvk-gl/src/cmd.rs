@@ -293,6 +293,9 @@ pub struct DrawState {
     pub point_smooth: bool,
     /// GL_POLYGON_STIPPLE.
     pub polygon_stipple: bool,
+    /// The colour buffer keeps its one colour component replicated (a 16-bit LUMINANCE or
+    /// LUMINANCE_ALPHA attachment, `fbowide.rs`): red is written to green and blue too.
+    pub replicate_red: bool,
 }
 
 /// Where draws, clears, copies and reads go.

@@ -521,8 +521,7 @@ impl<B: Backend> GlContext<B> {
             fixed.color_mask = [false; 4];
         }
         // A 16-bit colour attachment keeps its base format's expanded channels (`fbowide.rs`).
-        let kept = self.wide_write_mask();
-        fixed.color_mask = std::array::from_fn(|i| fixed.color_mask[i] && kept[i]);
+        fixed.color_mask = self.wide_write_mask(fixed.color_mask);
         fixed.line_stipple = r.lines.stipple;
         fixed.line_smooth = r.lines.smooth;
         let units: [Option<BoundUnit>; UNITS] = std::array::from_fn(|i| self.resolve_unit(i));
@@ -569,6 +568,7 @@ impl<B: Backend> GlContext<B> {
             point_atten: r.points.attenuated(),
             point_smooth: r.points.smooth && !r.points.sprite,
             polygon_stipple: r.stipple.enabled,
+            replicate_red: self.wide_replicate(),
         }
     }
 

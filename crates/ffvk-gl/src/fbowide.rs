@@ -1,15 +1,18 @@
 //! Framebuffer objects whose colour buffer is a texture stored at 16 bits a component
-//! (`wide.rs`: RGBA16, RGB16, RGBA12, RGB12, ALPHA16, ALPHA12, R16, RG16): rendered,
-//! blended and cleared at 16 bits by the backend (`Backend::wide_color_attachments`), read
-//! back at 16 bits by glReadPixels, glCopyPixels and the transferred glCopyTex* path.
+//! (`wide.rs`: RGBA16, RGB16, RGBA12, RGB12, the 16- and 12-bit LUMINANCE,
+//! LUMINANCE_ALPHA and ALPHA formats, R16, RG16): rendered, blended and cleared
+//! at 16 bits by the backend (`Backend::wide_color_attachments`), read back at 16 bits by
+//! glReadPixels, glCopyPixels and the transferred glCopyTex* path.
 //!
 //! The chain keeps GL's expanded texels (`pixels.rs`: RGB's alpha 1, ALPHA's colour 0, R
-//! and RG's missing channels 0 and alpha 1), which sampling, copies and glGetTexImage rely
-//! on; rendering keeps them so by writing only the channels the base format has (the
-//! draw's colour mask, [`Self::wide_write_mask`]) and clearing with the expanded colour
-//! ([`expanded_clear`]). LUMINANCE, LUMINANCE_ALPHA and INTENSITY chains (which would need
-//! their one component replicated on write) and the 10/10/10/2 formats (llvmpipe rounds
-//! them at 10 bits) stay FRAMEBUFFER_UNSUPPORTED, as GL allows.
+//! and RG's missing channels 0 and alpha 1, LUMINANCE as (L, L, L, 1), INTENSITY as
+//! (I, I, I, I)), which sampling, copies (llvmpipe's copies out of such buffers give those
+//! texels) and glGetTexImage rely on; rendering keeps them so: draws write only the
+//! channels the base format has ([`GlContext::wide_write_mask`]), the fragment shader
+//! replicates red where the texels do ([`GlContext::wide_replicate`]), clears write the
+//! expanded colour ([`expanded_clear`]). INTENSITY levels (whose texels keep I in alpha,
+//! where blending must read the fragment's alpha) and the 10/10/10/2 formats (llvmpipe
+//! rounds them at 10 bits) stay FRAMEBUFFER_UNSUPPORTED, as GL allows.
 
 use crate::cmd::{ChainStorage, RenderTarget};
 use crate::consts as gl;
@@ -18,16 +21,19 @@ use crate::pixels::BaseFormat;
 use crate::texture::image_target;
 use crate::GLenum;
 
-/// Channels (RGBA) a chain of `base` keeps when rendered into; None for the bases rendered
-/// into at 16 bits nowhere.
+/// Channels (RGBA) a draw into a chain of `base` writes: those the base format has, and
+/// for LUMINANCE(_ALPHA) the replicas of red their texels keep (the fragment shader
+/// writes them, `DrawState::replicate_red`); None for INTENSITY, rendered at 16 bits
+/// nowhere (its texels keep I in alpha too, which blending must not read as the
+/// fragment's alpha).
 fn kept_channels(base: BaseFormat) -> Option<[bool; 4]> {
     match base {
-        BaseFormat::Rgba => Some([true; 4]),
-        BaseFormat::Rgb => Some([true, true, true, false]),
+        BaseFormat::Rgba | BaseFormat::LuminanceAlpha => Some([true; 4]),
+        BaseFormat::Rgb | BaseFormat::Luminance => Some([true, true, true, false]),
         BaseFormat::Alpha => Some([false, false, false, true]),
         BaseFormat::Red => Some([true, false, false, false]),
         BaseFormat::Rg => Some([true, true, false, false]),
-        BaseFormat::Luminance | BaseFormat::LuminanceAlpha | BaseFormat::Intensity => None,
+        BaseFormat::Intensity => None,
     }
 }
 
@@ -39,7 +45,9 @@ pub(crate) fn expanded_clear(base: BaseFormat, [r, g, b, a]: [f32; 4]) -> [f32; 
         BaseFormat::Alpha => [0.0, 0.0, 0.0, a],
         BaseFormat::Red => [r, 0.0, 0.0, 1.0],
         BaseFormat::Rg => [r, g, 0.0, 1.0],
-        _ => [r, g, b, a],
+        BaseFormat::Luminance => [r, r, r, 1.0],
+        BaseFormat::LuminanceAlpha => [r, r, r, a],
+        BaseFormat::Intensity | BaseFormat::Rgba => [r, g, b, a],
     }
 }
 
@@ -91,10 +99,20 @@ impl<B: Backend> GlContext<B> {
         Some([r, g, b, alpha])
     }
 
-    /// The channels a draw into the draw framebuffer's 16-bit colour attachment may
-    /// write (all four elsewhere).
-    pub(crate) fn wide_write_mask(&self) -> [bool; 4] {
-        self.wide_draw_base().and_then(kept_channels).unwrap_or([true; 4])
+    /// `DrawState::replicate_red` of draws into the draw framebuffer: whether its colour
+    /// attachment is a 16-bit LUMINANCE(_ALPHA) level.
+    pub(crate) fn wide_replicate(&self) -> bool {
+        matches!(self.wide_draw_base(), Some(BaseFormat::Luminance | BaseFormat::LuminanceAlpha))
+    }
+
+    /// The channels of GL colour mask `mask` a draw into the draw framebuffer's 16-bit
+    /// colour attachment writes: those its base format keeps, a LUMINANCE's replicas
+    /// with its red (`mask` elsewhere).
+    pub(crate) fn wide_write_mask(&self, mask: [bool; 4]) -> [bool; 4] {
+        let Some(base) = self.wide_draw_base() else { return mask };
+        let [r, g, b, a] = if self.wide_replicate() { [mask[0], mask[0], mask[0], mask[3]] } else { mask };
+        let kept = kept_channels(base).unwrap_or([true; 4]);
+        [r && kept[0], g && kept[1], b && kept[2], a && kept[3]]
     }
 
     /// `src` (inside the read framebuffer) of the read framebuffer's 16-bit colour

@@ -205,6 +205,8 @@ pub struct FragmentKey {
     pub polygon_stipple: bool,
     /// Antialiased points: fragments outside the point's circle are discarded.
     pub point_smooth: bool,
+    /// The output's red is written to green and blue too (`DrawState::replicate_red`).
+    pub replicate_red: bool,
 }
 
 impl VertexKey {
@@ -393,6 +395,7 @@ pub fn fragment_key_for(s: &DrawState, prim: Prim) -> FragmentKey {
     k.dp_direct = s.dp_direct && tex2d(0) && tex2d(1);
     k.fog = s.fog;
     k.point_smooth = s.point_smooth && is_points(s, prim);
+    k.replicate_red = s.replicate_red;
     k.polygon_stipple = s.polygon_stipple && prim == Prim::Triangles && s.raster.polygon_mode[0] == PolygonMode::Fill;
     if let Some((mask, lower)) = s.point_sprite.filter(|_| is_points(s, prim)) {
         // Only units that are on read coordinates.

@@ -353,6 +353,7 @@ pub fn fragment_defines(k: &FragmentKey) -> Vec<(String, String)> {
     def("SPRITE_LOWER_LEFT".into(), k.sprite_lower_left as u32);
     def("POLYGON_STIPPLE".into(), k.polygon_stipple as u32);
     def("POINT_SMOOTH".into(), k.point_smooth as u32);
+    def("REPLICATE_RED".into(), k.replicate_red as u32);
     for (i, u) in k.units.iter().enumerate() {
         d.push((format!("U{i}_CMB_KEY"), cmb_args(&u.combine.unwrap_or_default())));
     }

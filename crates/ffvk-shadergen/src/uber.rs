@@ -83,11 +83,13 @@ pub fn uber_structure(key: &ShaderKey) -> Option<ShaderKey> {
         sprite_lower_left,
         polygon_stipple,
         point_smooth: fs_point_smooth,
+        replicate_red,
     } = key.fs;
     // The unlit colour sum and the fog coordinate add vertex inputs: not covered for now.
     // NV_fog_distance's non-initial modes: not covered for now.
     let fog_distance = fog_distance != ffvk_gl::enums::FogDistanceMode::EyePlaneAbsolute;
-    if layered || paraboloid.is_some() || dp_direct || color_sum || fog_coord || fog_distance {
+    // A replicated output (16-bit LUMINANCE/INTENSITY colour buffers): not covered for now.
+    if layered || paraboloid.is_some() || dp_direct || color_sum || fog_coord || fog_distance || replicate_red {
         return None;
     }
     // GL_COMBINE and polycube targets declare their own code paths (crossbar, index samplers):
