@@ -403,3 +403,31 @@ fn attachments_of_both_widths_alternate_as_on_llvmpipe() {
         out
     });
 }
+
+/// glBlitFramebuffer between a 16-bit framebuffer object and the window, both ways (the
+/// blit carries 8-bit values: reported), the 16-bit one LUMINANCE_ALPHA and RGB16.
+#[test]
+fn blits_with_a_sixteen_bit_framebuffer_are_llvmpipes() {
+    same_as_llvmpipe("blits", &|g| {
+        let mut out = Vec::new();
+        for f in [RGB16, LUMINANCE16_ALPHA16] {
+            g.bind_framebuffer(gl::FRAMEBUFFER, 0);
+            g.clear_color(0.2, 0.4, 0.6, 0.8);
+            g.clear(gl::COLOR_BUFFER_BIT);
+            let (fb, t) = fbo_with(g, f, S, S);
+            g.clear_color(0.9, 0.1, 0.5, 0.3);
+            g.clear(gl::COLOR_BUFFER_BIT);
+            g.bind_framebuffer(gl::READ_FRAMEBUFFER, 0);
+            g.blit_framebuffer([0, 0, 8, 8], [4, 4, 12, 12], gl::COLOR_BUFFER_BIT, gl::NEAREST);
+            g.bind_framebuffer(gl::READ_FRAMEBUFFER, fb);
+            read_all(g, t, &mut out);
+            g.bind_framebuffer(gl::READ_FRAMEBUFFER, fb);
+            g.bind_framebuffer(gl::DRAW_FRAMEBUFFER, 0);
+            g.blit_framebuffer([2, 2, 10, 10], [0, 0, 8, 8], gl::COLOR_BUFFER_BIT, gl::NEAREST);
+            g.bind_framebuffer(gl::FRAMEBUFFER, 0);
+            out.push(g.read_pixels(0, 0, S, S, gl::RGBA, gl::UNSIGNED_BYTE));
+            out.push(vec![g.get_error() as u8]);
+        }
+        out
+    });
+}

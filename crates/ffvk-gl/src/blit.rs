@@ -217,6 +217,10 @@ fn read_color<B: Backend>(ctx: &mut GlContext<B>, src: [i32; 4]) -> Option<Vec<u
 }
 
 fn blit_color<B: Backend>(ctx: &mut GlContext<B>, p: &Plan, linear: bool) {
+    let wide = ctx.wide_draw_base();
+    if wide.is_some() || ctx.wide_read() {
+        ctx.report(format_args!("glBlitFramebuffer: a 16-bit colour buffer is blitted through 8-bit values"));
+    }
     let src = p.src_rect();
     let Some(px) = read_color(ctx, src) else { return };
     let sw = src[2] as usize;
@@ -237,6 +241,14 @@ fn blit_color<B: Backend>(ctx: &mut GlContext<B>, p: &Plan, linear: bool) {
                 lerp(bottom, top, fy).map(|v| v.round().clamp(0.0, 255.0) as u8)
             } else {
                 texel(p.x.nearest(x), p.y.nearest(y)).map(|v| v as u8)
+            };
+            // Into a 16-bit colour buffer as its texels keep the base format (`fbowide.rs`).
+            let c = match wide {
+                Some(base) => {
+                    let e = crate::fbowide::expanded(base, c.map(|v| f32::from(v) / 255.0));
+                    e.map(crate::pixels::to_unorm8)
+                }
+                None => c,
             };
             out.extend_from_slice(&c);
         }

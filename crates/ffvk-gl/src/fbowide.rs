@@ -10,7 +10,7 @@
 //! texels) and glGetTexImage rely on; rendering keeps them so: draws write only the
 //! channels the base format has ([`GlContext::wide_write_mask`]), the fragment shader
 //! replicates red where the texels do ([`GlContext::wide_replicate`]), clears write the
-//! expanded colour ([`expanded_clear`]). INTENSITY levels (whose texels keep I in alpha,
+//! expanded colour ([`expanded`]). INTENSITY levels (whose texels keep I in alpha,
 //! where blending must read the fragment's alpha) and the 10/10/10/2 formats (llvmpipe
 //! rounds them at 10 bits) stay FRAMEBUFFER_UNSUPPORTED, as GL allows.
 
@@ -37,9 +37,9 @@ fn kept_channels(base: BaseFormat) -> Option<[bool; 4]> {
     }
 }
 
-/// A clear colour as the chain of `base` stores it (the channels it lacks at their
-/// expanded values), so a full clear leaves GL's texels.
-pub(crate) fn expanded_clear(base: BaseFormat, [r, g, b, a]: [f32; 4]) -> [f32; 4] {
+/// A colour as the chain of `base` stores it (the channels it lacks at their expanded
+/// values): what a full clear or a blit writes, so either leaves GL's texels.
+pub(crate) fn expanded(base: BaseFormat, [r, g, b, a]: [f32; 4]) -> [f32; 4] {
     match base {
         BaseFormat::Rgb => [r, g, b, 1.0],
         BaseFormat::Alpha => [0.0, 0.0, 0.0, a],
@@ -84,6 +84,11 @@ impl<B: Backend> GlContext<B> {
         let l = obj.level(face, a.level as usize)?;
         let (face, level, size) = (face as u32, a.level as u32, (l.width, l.height));
         Some(WideAttachment { id: obj.id, face, level, size, base: l.base, internal: l.internal })
+    }
+
+    /// Whether the read framebuffer's colour buffer is a 16-bit texture level.
+    pub(crate) fn wide_read(&self) -> bool {
+        self.wide_attachment_of(self.fbo.read_bound).is_some()
     }
 
     /// The base format of the draw framebuffer's 16-bit colour attachment, if it has one.

@@ -62,7 +62,7 @@ pub(crate) fn clear<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
         .then_some(r.clear_color);
     // A 16-bit colour attachment keeps its base format's expanded channels (`fbowide.rs`).
     if let Some(base) = wide {
-        color = color.map(|c| crate::fbowide::expanded_clear(base, c));
+        color = color.map(|c| crate::fbowide::expanded(base, c));
     }
     let depth = (mask & gl::DEPTH_BUFFER_BIT != 0 && r.fixed.depth_mask).then_some(r.clear_depth);
     let mut stencil =

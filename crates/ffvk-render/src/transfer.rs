@@ -172,8 +172,8 @@ impl Renderer {
             self.transfer(rec, c)?;
         }
         let Some(tex) = self.textures.get_mut(id) else { return Ok(None) };
-        // A 3D texture's slice is no 2D attachment: its copy stays a copy.
-        // A 16-bit chain is no colour attachment either.
+        // A 3D texture's slice is no 2D attachment: its copy stays a copy; so does a copy
+        // into a 16-bit chain (the elision renders into R8G8B8A8 levels only).
         let mismatch = level >= tex.image.desc().levels
             || tex.image.level_extent(level) != (w as u32, h as u32)
             || tex.image.desc().format != textures::TEXTURE_FORMAT;
@@ -339,8 +339,8 @@ impl Renderer {
             clipped.extend_from_slice(&data[start..start + r.extent.width as usize * 4]);
         }
         // GL's RGBA into the image's order (a window's framebuffer may be BGRA); into a
-        // 16-bit image widened exactly (×257; ffvk-gl draws into such images through the
-        // fragment path, this keeps a direct copy right should one come).
+        // 16-bit image widened exactly (×257: glBlitFramebuffer's 8-bit values; ffvk-gl
+        // draws glDrawPixels into such images through the fragment path).
         crate::target::swap_red_blue(format, &mut clipped);
         if format == textures::WIDE_FORMAT {
             clipped = clipped.iter().flat_map(|&v| (u16::from(v) * 257).to_le_bytes()).collect();
