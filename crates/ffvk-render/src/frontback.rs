@@ -12,7 +12,8 @@
 //! attachments otherwise: one pipeline (no key change), no per-draw cost. The depth and
 //! stencil buffers must see each fragment once, so the second pass starts from a copy of
 //! the depth-stencil image taken before the first: both passes then test against the same
-//! values and leave the same result (the saved image becomes the live one).
+//! values and leave the same result (the saved image becomes the live one). An occlusion
+//! query counts the first pass alone.
 
 use ffvk_gl::cmd::{Cmd, DefaultBuffers, RenderTarget};
 use ffvk_vk::{Image, Range, Recorder, Usage};
@@ -146,7 +147,12 @@ impl Renderer {
             std::mem::swap(&mut t.depth, saved);
         }
         t.buffers.front_pass = true;
+        // The front pass repeats the back pass's fragments against the same depth-stencil
+        // values: an active occlusion query has counted them once already (GL counts each
+        // fragment once, whatever the draw buffers), so it gets no slot in this pass.
+        let counting = self.queries.pause_counting();
         let r2 = self.render_segment(rec, cmds, vbase);
+        self.queries.resume_counting(counting);
         self.target.buffers.front_pass = false;
         r.and(r2)
     }

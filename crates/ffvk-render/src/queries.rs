@@ -36,6 +36,17 @@ impl Queries {
         }
     }
 
+    /// Stops counting renderings for the active GL query (none gets a slot) until
+    /// [`Self::resume_counting`] with what this returns.
+    pub(crate) fn pause_counting(&mut self) -> Option<u32> {
+        self.active.take()
+    }
+
+    /// Counts renderings for `active` again (what [`Self::pause_counting`] returned).
+    pub(crate) fn resume_counting(&mut self, active: Option<u32>) {
+        self.active = active;
+    }
+
     fn slot(&self, slot: u32) -> Option<(&QueryPool, u32)> {
         self.pools.get((slot / POOL) as usize).map(|p| (p, slot % POOL))
     }
