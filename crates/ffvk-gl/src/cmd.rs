@@ -434,6 +434,24 @@ pub enum Cmd {
         /// Texels.
         data: Vec<u8>,
     },
+    /// Uploads stencil indices (one byte a texel, rows bottom-first) into a region of one
+    /// level of a depth-stencil chain's stencil aspect: the stencil half of DEPTH_STENCIL
+    /// texture data (glTexImage/glTexSubImage/glCopyTexImage; the depth half is a
+    /// [`Cmd::TexUpload`]). A chain without a stencil aspect ignores it.
+    StencilUpload {
+        /// Texture.
+        id: u64,
+        /// Face (0 for 2D).
+        face: u32,
+        /// Level.
+        level: u32,
+        /// Offset of the region.
+        offset: (u32, u32),
+        /// Size of the region.
+        size: (u32, u32),
+        /// Stencil indices.
+        data: Vec<u8>,
+    },
     /// glCopyTex(Sub)Image2D from the framebuffer.
     CopyTex {
         /// Texture.

@@ -68,6 +68,22 @@ pub trait Backend {
         self.execute(list)?;
         Ok(None)
     }
+    /// Reads the stencil indices (one byte a texel, bottom row first) of `level`, `layer`
+    /// of a depth-stencil texture chain `id` after everything in `list` (glGetTexImage of
+    /// DEPTH_STENCIL). None = the backend holds no such image or it has no stencil; the
+    /// default executes `list` and reads none.
+    fn read_texture_stencil(
+        &mut self,
+        list: &mut CommandList,
+        id: u64,
+        level: u32,
+        layer: u32,
+        size: (u32, u32),
+    ) -> Result<Option<Vec<u8>>, BackendError> {
+        let _ = (id, level, layer, size);
+        self.execute(list)?;
+        Ok(None)
+    }
     /// Executes pending work, then reads `[x, y, w, h]` of the current target's depth
     /// buffer (`DepthStencilAspect::Depth`: 24-bit unsigned normalized values; `DepthFloat`:
     /// f32 bits) or stencil buffer (8-bit values), rows bottom-first; the rectangle lies

@@ -1,6 +1,8 @@
 //! glGetTexImage of a depth texture's level (DEPTH_COMPONENT of every type, DEPTH_STENCIL
-//! of UNSIGNED_INT_24_8): the backend reads the depth aspect of the texture's depth-stencil
-//! chain at its precision (`Backend::read_texture` gives f32 values for it), packed as
+//! of UNSIGNED_INT_24_8 and FLOAT_32_UNSIGNED_INT_24_8_REV): the backend reads the depth
+//! aspect of the texture's depth-stencil chain at its precision (`Backend::read_texture`
+//! gives f32 values for it) and, for DEPTH_STENCIL, its stencil aspect
+//! (`Backend::read_texture_stencil`), packed as
 //! glReadPixels packs depth (`readdepth.rs`, Mesa's `_mesa_pack_depth_span`), with
 //! DEPTH_SCALE/BIAS and the PACK_* layout.
 
@@ -36,6 +38,34 @@ fn read_depth<B: Backend>(
     Some(d)
 }
 
+/// The level's stencil indices (after everything recorded); zeros where the backend keeps
+/// none, None after a backend failure.
+fn read_stencil<B: Backend>(
+    ctx: &mut GlContext<B>,
+    id: u64,
+    level: u32,
+    face: usize,
+    (w, h): (usize, usize),
+) -> Option<Vec<u8>> {
+    ctx.sync_target();
+    let px = if ctx.lost {
+        None
+    } else {
+        match ctx.backend.read_texture_stencil(&mut ctx.list, id, level, face as u32, (w as u32, h as u32)) {
+            Ok(px) => px,
+            Err(e) => {
+                ctx.list.reset();
+                ctx.backend_result(Err(e));
+                return None;
+            }
+        }
+    };
+    ctx.list.reset();
+    let mut s = px.unwrap_or_default();
+    s.resize(w * h, 0);
+    Some(s)
+}
+
 /// Packs level `lv` (face `face`) of texture `id` as `format`/`ty` into `out` (the client
 /// image or the pack buffer's bytes from the offset), after `getteximage`'s checks.
 #[allow(clippy::too_many_arguments)]
@@ -51,11 +81,8 @@ pub(crate) fn pack<B: Backend>(
     let size = crate::readdepth::client_size(&store, w, h, ty)?;
     let mut out = crate::alloc::try_zeroed(size).filter(|_| size <= crate::alloc::MAX_CLIENT_BYTES)?;
     let depth = read_depth(ctx, id, level, face, (w, h))?;
-    if format == crate::depthtex::DEPTH_STENCIL {
-        ctx.report(format_args!(
-            "glGetTexImage(DEPTH_STENCIL): ffvk keeps no stencil indices in textures; they read as 0"
-        ));
-    }
+    let stencil =
+        if format == crate::depthtex::DEPTH_STENCIL { read_stencil(ctx, id, level, face, (w, h))? } else { Vec::new() };
     // llvmpipe keeps DEPTH_COMPONENT16 textures in 16 bits: values come back at that
     // precision; DEPTH_COMPONENT32(F) at the float the chain holds; the rest at ffvk's 24
     // (`depthtex::depth_bits`).
@@ -69,14 +96,20 @@ pub(crate) fn pack<B: Backend>(
             let d = depth[y * w + x].clamp(0.0, 1.0);
             let o = at(x, y);
             let Some(dst) = out.get_mut(o..o + tsize) else { continue };
+            let s = u32::from(stencil.get(y * w + x).copied().unwrap_or(0));
             if ty == crate::depthtex::FLOAT_32_UNSIGNED_INT_24_8_REV {
                 dst[..4].copy_from_slice(&p.depth(d).to_ne_bytes());
-                dst[4..].fill(0);
+                dst[4..].copy_from_slice(&s.to_ne_bytes());
                 continue;
             }
             if format == crate::depthtex::DEPTH_STENCIL {
-                let z = crate::readdepth::depth_u24(p.depth(d));
-                dst.copy_from_slice(&(z << 8).to_ne_bytes());
+                // Without transfer the stored 24-bit value itself (Mesa copies the words).
+                let z = if scaled {
+                    crate::readdepth::depth_u24(p.depth(d))
+                } else {
+                    (f64::from(d) * 16_777_215.0).round() as u32
+                };
+                dst.copy_from_slice(&(z << 8 | s).to_ne_bytes());
                 continue;
             }
             let (f, raw) = if bits == 32 {

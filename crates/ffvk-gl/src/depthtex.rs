@@ -7,7 +7,9 @@
 //! stencil) into at a level and that a unit samples as depth at full precision — piglit's
 //! own `-fbo` framebuffer is a colour texture plus such a DEPTH_STENCIL texture. Data from
 //! glTexImage/glTexSubImage is uploaded as depth floats (`shadow.rs`); the stencil half of
-//! DEPTH_STENCIL data is not uploaded (reported).
+//! DEPTH_STENCIL data goes into the chain's stencil aspect ([`push_stencil`], for images
+//! whose internal format has stencil), and glGetTexImage(DEPTH_STENCIL) reads it back
+//! (`depthget.rs`). Units sample the depth (GL 2.1 has no stencil texturing).
 
 use crate::consts as gl;
 use crate::context::{Backend, GlContext};
@@ -75,6 +77,44 @@ pub(crate) fn is_depth_internal(internal: i32) -> bool {
             | DEPTH_COMPONENT32F
             | DEPTH32F_STENCIL8
     )
+}
+
+/// The stencil indices of client DEPTH_STENCIL data (`w`×`h` under `store`, rows
+/// bottom-first): the low 8 bits of each UNSIGNED_INT_24_8 word, or of the second word of
+/// each FLOAT_32_UNSIGNED_INT_24_8_REV pixel, after UNPACK_SWAP_BYTES. As Mesa's
+/// `_mesa_texstore_z24_s8` on its direct path (identity depth transfer), no INDEX_SHIFT,
+/// INDEX_OFFSET or stencil map applies.
+pub(crate) fn stencil_indices(
+    store: &crate::pixels::PixelStore,
+    swap: bool,
+    (w, h): (usize, usize),
+    ty: GLenum,
+    p: &[u8],
+) -> Vec<u8> {
+    let swapped = crate::packed::swapped(swap, p, gl::UNSIGNED_INT);
+    let p = swapped.as_deref().unwrap_or(p);
+    let at = crate::readdepth::offset_of(store, w, ty);
+    let word = if ty == FLOAT_32_UNSIGNED_INT_24_8_REV { 4 } else { 0 };
+    let index = |x, y| {
+        let o = at(x, y) + word;
+        p.get(o..o + 4).map_or(0, |b| u32::from_ne_bytes([b[0], b[1], b[2], b[3]]) as u8)
+    };
+    (0..h).flat_map(|y| (0..w).map(move |x| (x, y))).map(|(x, y)| index(x, y)).collect()
+}
+
+/// Records the upload of stencil indices into the region at `offset` of a level whose
+/// internal format is `internal`: only a format with stencil keeps them (DEPTH_STENCIL
+/// data into a depth-only image gives its depth alone, as Mesa).
+pub(crate) fn push_stencil<B: Backend>(
+    ctx: &mut GlContext<B>,
+    (id, face, level): (u64, u32, u32),
+    internal: i32,
+    (offset, size): ((u32, u32), (u32, u32)),
+    data: Vec<u8>,
+) {
+    if has_stencil(internal) && size.0 > 0 && size.1 > 0 {
+        ctx.list.cmds.push(crate::cmd::Cmd::StencilUpload { id, face, level, offset, size, data });
+    }
 }
 
 /// Whether glTexImage2D goes through [`tex_image`]: a depth internal format, or the

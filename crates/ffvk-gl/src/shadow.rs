@@ -131,9 +131,20 @@ fn depth_bytes<B: Backend>(
         let depth = (0..h).flat_map(|y| (0..w).map(move |x| (x, y))).map(|(x, y)| value(x, y));
         return depth.flat_map(|d| ctx.raster.pixel.depth(d).clamp(0.0, 1.0).to_le_bytes()).collect();
     }
-    // UNSIGNED_INT_24_8 read as one UNSIGNED_INT: the stencil byte moves the value by
-    // less than 2^-24.
-    let ty = if ty == crate::depthtex::UNSIGNED_INT_24_8 { gl::UNSIGNED_INT } else { ty };
+    if ty == crate::depthtex::UNSIGNED_INT_24_8 {
+        // The high 24 bits of each word as the float of that 24-bit value, which the
+        // backend's 24-bit depth takes back exactly (as Mesa copies the words).
+        let swapped = crate::packed::swapped(ctx.raster.pixel.swap_bytes[0], p, gl::UNSIGNED_INT);
+        let p = swapped.as_deref().unwrap_or(p);
+        let at = crate::readdepth::offset_of(store, w, ty);
+        let word = |x, y| {
+            let o: usize = at(x, y);
+            p.get(o..o + 4).map_or(0, |b| u32::from_ne_bytes([b[0], b[1], b[2], b[3]]))
+        };
+        let depth = (0..h).flat_map(|y| (0..w).map(move |x| (x, y))).map(|(x, y)| word(x, y) >> 8);
+        let p = &ctx.raster.pixel;
+        return depth.flat_map(|z| p.depth(crate::readdepth::depth_float(z)).clamp(0.0, 1.0).to_le_bytes()).collect();
+    }
     let swapped = crate::packed::swapped(ctx.raster.pixel.swap_bytes[0], p, ty);
     let depth = pixels::unpack_components(store, w, h, ty, swapped.as_deref().unwrap_or(p));
     depth.iter().flat_map(|&d| ctx.raster.pixel.depth(d).clamp(0.0, 1.0).to_le_bytes()).collect()
@@ -187,13 +198,11 @@ pub(crate) fn tex_image<B: Backend>(
         return ctx
             .set_error_why(gl::INVALID_OPERATION, format_args!("pixel slice has {} bytes, {need} needed", p.len()));
     }
-    if format == crate::depthtex::DEPTH_STENCIL {
-        ctx.report(format_args!(
-            "the stencil indices of DEPTH_STENCIL texture data are not uploaded (the depth values are)"
-        ));
-    }
     let (wu, hu) = (w.max(0) as usize, h.max(0) as usize);
     let data = depth_bytes(ctx, &store, (wu, hu), ty, p);
+    let swap = ctx.raster.pixel.swap_bytes[0];
+    let stencil = (format == crate::depthtex::DEPTH_STENCIL)
+        .then(|| crate::depthtex::stencil_indices(&store, swap, (wu, hu), ty, p));
     let lvl = (w > 0 && h > 0).then_some(Level {
         width: w as u32,
         height: h as u32,
@@ -211,6 +220,10 @@ pub(crate) fn tex_image<B: Backend>(
             size: (w as u32, h as u32),
             data,
         });
+        if let Some(s) = stencil {
+            let region = ((0, 0), (w as u32, h as u32));
+            crate::depthtex::push_stencil(ctx, (id, face as u32, level as u32), internal, region, s);
+        }
     }
     crate::texcalls::auto_mipmap(ctx, t, level as usize);
 }
@@ -230,8 +243,10 @@ pub(crate) fn copy_tex_image<B: Backend>(
     let Some((t, face)) = crate::texture::image_target_of(target, one_d) else {
         return ctx.set_error(gl::INVALID_ENUM);
     };
-    if !ctx.read_has_buffers_for(gl::DEPTH_COMPONENT) {
-        // A copy needs a depth buffer to read.
+    // A copy needs a depth buffer to read, and into a depth-stencil format a stencil
+    // buffer too (Mesa's copytexture_error_check).
+    let stencil = crate::depthtex::has_stencil(internal);
+    if !ctx.read_has_buffers_for(if stencil { crate::depthtex::DEPTH_STENCIL } else { gl::DEPTH_COMPONENT }) {
         return ctx.set_error(gl::INVALID_OPERATION);
     }
     let [x, y, w, h] = rect;
@@ -248,12 +263,17 @@ pub(crate) fn copy_tex_image<B: Backend>(
     let (wu, hu) = (w as usize, h as usize);
     // Texels outside the framebuffer stay 0 (GL leaves them undefined).
     let mut depth = vec![0.0f32; wu * hu];
+    let mut indices = vec![0u8; if stencil { wu * hu } else { 0 }];
     if let Some(((dx, dy), src)) = crate::texcopy::clip(ctx.read_size(), rect).filter(|_| !ctx.lost) {
         let Some(z) = ctx.read_depth_floats(src) else { return };
         let sw = src[2] as usize;
+        let to = |i: usize| (dy as usize + i / sw) * wu + dx as usize + i % sw;
         for (i, &v) in z.iter().enumerate() {
-            let (px, py) = (dx as usize + i % sw, dy as usize + i / sw);
-            depth[py * wu + px] = ctx.raster.pixel.depth(v);
+            depth[to(i)] = ctx.raster.pixel.depth(v);
+        }
+        if stencil {
+            let Some(s) = ctx.read_aspect(src, crate::context::DepthStencilAspect::Stencil) else { return };
+            s.iter().enumerate().for_each(|(i, &v)| indices[to(i)] = v as u8);
         }
     }
     let data: Vec<u8> = depth.iter().flat_map(|&d| d.clamp(0.0, 1.0).to_le_bytes()).collect();
@@ -268,6 +288,7 @@ pub(crate) fn copy_tex_image<B: Backend>(
     if lvl.is_some() {
         let size = (w as u32, h as u32);
         ctx.list.cmds.push(Cmd::TexUpload { id, face: face as u32, level: level as u32, offset: (0, 0), size, data });
+        crate::depthtex::push_stencil(ctx, (id, face as u32, level as u32), internal, ((0, 0), size), indices);
     }
     crate::texcalls::auto_mipmap(ctx, t, level as usize);
 }
@@ -322,30 +343,39 @@ pub(crate) fn tex_sub_image<B: Backend>(
         return ctx
             .set_error_why(gl::INVALID_OPERATION, format_args!("pixel slice has {} bytes, {need} needed", p.len()));
     }
-    if format == DEPTH_STENCIL {
-        ctx.report(format_args!(
-            "the stencil indices of DEPTH_STENCIL texture data are not uploaded (the depth values are)"
-        ));
-    }
     let data = depth_bytes(ctx, &store, (wu, hu), ty, p);
     let (offset, size) = ((x as u32, y as u32), (w as u32, h as u32));
     ctx.list.cmds.push(Cmd::TexUpload { id, face: face as u32, level, offset, size, data });
+    if format == DEPTH_STENCIL {
+        let s = crate::depthtex::stencil_indices(&store, ctx.raster.pixel.swap_bytes[0], (wu, hu), ty, p);
+        crate::depthtex::push_stencil(ctx, (id, face as u32, level), l.internal, (offset, size), s);
+    }
 }
 
-/// glCopyTexSubImage1D/2D into a depth level: the read framebuffer's depth buffer (through
-/// DEPTH_SCALE/BIAS) into the region at `(xo, yo)`, after `texcopy`'s checks.
+/// glCopyTexSubImage1D/2D into a depth level of internal format `internal`: the read
+/// framebuffer's depth buffer (through DEPTH_SCALE/BIAS), and into a depth-stencil level
+/// its stencil buffer too, into the region at `(xo, yo)`, after `texcopy`'s checks.
 pub(crate) fn copy_tex_sub_image<B: Backend>(
     ctx: &mut GlContext<B>,
     (id, face, level): (u64, usize, u32),
+    internal: i32,
     (xo, yo): (u32, u32),
     rect: [i32; 4],
 ) {
-    if !ctx.has_buffers_for(gl::DEPTH_COMPONENT) {
+    let stencil = crate::depthtex::has_stencil(internal);
+    if !ctx.read_has_buffers_for(if stencil { crate::depthtex::DEPTH_STENCIL } else { gl::DEPTH_COMPONENT }) {
         return ctx.set_error(gl::INVALID_OPERATION);
     }
-    let Some(((dx, dy), src)) = crate::texcopy::clip(ctx.target_size(), rect).filter(|_| !ctx.lost) else { return };
+    let Some(((dx, dy), src)) = crate::texcopy::clip(ctx.read_size(), rect).filter(|_| !ctx.lost) else { return };
     let Some(z) = ctx.read_depth_floats(src) else { return };
+    let indices = if stencil {
+        let Some(s) = ctx.read_aspect(src, crate::context::DepthStencilAspect::Stencil) else { return };
+        s.into_iter().map(|v| v as u8).collect()
+    } else {
+        Vec::new()
+    };
     let data: Vec<u8> = z.iter().flat_map(|&v| ctx.raster.pixel.depth(v).clamp(0.0, 1.0).to_le_bytes()).collect();
     let (offset, size) = ((xo + dx, yo + dy), (src[2] as u32, src[3] as u32));
     ctx.list.cmds.push(Cmd::TexUpload { id, face: face as u32, level, offset, size, data });
+    crate::depthtex::push_stencil(ctx, (id, face as u32, level), internal, (offset, size), indices);
 }

@@ -167,7 +167,7 @@ pub(crate) fn copy_tex_sub_image_2d<B: Backend>(
     let id = obj.id;
     if crate::depthtex::is_depth_internal(l.internal) {
         let at = (xo as u32, yo as u32);
-        crate::shadow::copy_tex_sub_image(ctx, (id, face, level as u32), at, rect);
+        crate::shadow::copy_tex_sub_image(ctx, (id, face, level as u32), l.internal, at, rect);
         return auto_mipmap(ctx, t, level as usize);
     }
     if !ctx.reads_color() {

@@ -390,6 +390,18 @@ impl Backend for Renderer {
         Ok(self.read_texture_back(id, level, layer, size)?)
     }
 
+    fn read_texture_stencil(
+        &mut self,
+        list: &mut CommandList,
+        id: u64,
+        level: u32,
+        layer: u32,
+        size: (u32, u32),
+    ) -> Result<Option<Vec<u8>>, BackendError> {
+        self.record(list)?;
+        Ok(self.read_texture_stencil_back(id, level, layer, size)?)
+    }
+
     fn read_depth_stencil(
         &mut self,
         list: &mut CommandList,

@@ -21,13 +21,7 @@ impl Renderer {
         // 4 bytes a texel (RGBA8 or a depth word), 8 for a 16-bit chain.
         let wide = self.textures.get_mut(id).is_some_and(|t| t.image.desc().format == textures::WIDE_FORMAT);
         let n = w as usize * h as usize * if wide { 8 } else { 4 };
-        let size = (n as u64).max(4);
-        if self.readback.as_ref().is_none_or(|b| b.size() < size) {
-            let b = ffvk_vk::Buffer::new(&self.device, "readback", size, vk::BufferUsageFlags::TRANSFER_DST, true)?;
-            if let Some(old) = self.readback.replace(b) {
-                self.frames.retire(old);
-            }
-        }
+        self.ensure_readback(n)?;
         let Some(tex) = self.textures.get_mut(id) else { return Ok(None) };
         let img = &mut tex.image;
         let fits = level < img.desc().levels && img.level_extent(level) == (w, h);
@@ -60,5 +54,48 @@ impl Renderer {
             _ => ((f64::from(word(i) & 0x00FF_FFFF)) / 16_777_215.0) as f32,
         });
         Ok(Some(values.flat_map(f32::to_le_bytes).collect()))
+    }
+
+    /// The stencil indices (one byte a texel, bottom row first) of `level`, `layer` of the
+    /// depth-stencil texture chain `id`; None when it has no stencil aspect or no image of
+    /// that size.
+    pub(crate) fn read_texture_stencil_back(
+        &mut self,
+        id: u64,
+        level: u32,
+        layer: u32,
+        (w, h): (u32, u32),
+    ) -> Result<Option<Vec<u8>>, RenderError> {
+        self.textures.ensure(&self.device, &mut self.frames, id)?;
+        let n = w as usize * h as usize;
+        self.ensure_readback(n)?;
+        let Some(tex) = self.textures.get_mut(id) else { return Ok(None) };
+        let img = &mut tex.image;
+        if !img.has_stencil() || level >= img.desc().levels || img.level_extent(level) != (w, h) {
+            return Ok(None);
+        }
+        let rec = self.frames.recorder()?;
+        let mut barriers = Vec::new();
+        img.transition(Range::one(level, layer), Usage::TransferSrc, &mut barriers);
+        rec.barriers(&barriers);
+        if let Some(buf) = &self.readback {
+            rec.copy_image_aspect_to_buffer(img, vk::ImageAspectFlags::STENCIL, level, layer, (0, 0), (w, h), buf, 0);
+        }
+        self.frames.submit(Default::default())?;
+        self.stats.submits += 1;
+        self.frames.finish()?;
+        Ok(self.readback.as_ref().and_then(|b| b.mapped_ref()).map(|m| m[..n].to_vec()))
+    }
+
+    /// Makes the host-visible read-back buffer hold at least `n` bytes.
+    fn ensure_readback(&mut self, n: usize) -> Result<(), RenderError> {
+        let size = (n as u64).max(4);
+        if self.readback.as_ref().is_none_or(|b| b.size() < size) {
+            let b = ffvk_vk::Buffer::new(&self.device, "readback", size, vk::BufferUsageFlags::TRANSFER_DST, true)?;
+            if let Some(old) = self.readback.replace(b) {
+                self.frames.retire(old);
+            }
+        }
+        Ok(())
     }
 }

@@ -263,6 +263,40 @@ pub fn upload(
     Ok(())
 }
 
+/// Records an upload of stencil indices (one byte a texel, tightly packed) into one level
+/// region of a depth-stencil chain's stencil aspect (`Cmd::StencilUpload`); a chain without
+/// one takes nothing.
+#[allow(clippy::too_many_arguments)]
+pub fn upload_stencil(
+    device: &Arc<Device>,
+    frames: &mut Frames,
+    rings: &mut SlotRings,
+    rec: &Recorder,
+    tex: &mut TexImage,
+    (face, level): (u32, u32),
+    offset: (u32, u32),
+    size: (u32, u32),
+    data: &[u8],
+) -> VkResult<()> {
+    let (lw, lh) = tex.image.level_extent(level);
+    let fits = level < tex.image.desc().levels
+        && offset.0 + size.0 <= lw
+        && offset.1 + size.1 <= lh
+        && face < tex.image.desc().layers
+        && data.len() >= size.0 as usize * size.1 as usize;
+    if !tex.image.has_stencil() || !fits {
+        log::warn!("ffvk: stencil upload outside a depth-stencil chain ignored");
+        return Ok(());
+    }
+    let at = rings.staging.push(device, frames, data, 16)?;
+    let mut barriers = Vec::new();
+    tex.image.transition(Range::one(level, face), Usage::TransferDst, &mut barriers);
+    rec.barriers(&barriers);
+    let (buf, o) = (rings.staging.buffer(), (offset.0 as i32, offset.1 as i32));
+    rec.copy_buffer_to_image_aspect(buf, at, &tex.image, vk::ImageAspectFlags::STENCIL, level, face, o, size);
+    Ok(())
+}
+
 /// f32 depth values (little-endian) as the buffer words a copy into `format`'s depth
 /// aspect reads: floats for D32_SFLOAT(_S8_UINT), 16-bit for D16, X8_D24 otherwise.
 pub fn depth_words(format: vk::Format, data: &[u8]) -> Vec<u8> {

@@ -69,6 +69,14 @@ impl Renderer {
                     )?;
                 }
             }
+            Cmd::StencilUpload { id, face, level, offset, size, data } => {
+                self.textures.ensure(&self.device, &mut self.frames, *id)?;
+                if let Some(tex) = self.textures.get_mut(*id) {
+                    let rings = &mut self.rings[slot];
+                    let (dev, frames) = (&self.device, &mut self.frames);
+                    textures::upload_stencil(dev, frames, rings, rec, tex, (*face, *level), *offset, *size, data)?;
+                }
+            }
             Cmd::CopyTex { id, face, level, offset, src, .. } => {
                 self.textures.ensure(&self.device, &mut self.frames, *id)?;
                 self.copy_tex(rec, *id, *face, *level, *offset, *src)

@@ -452,6 +452,11 @@ impl Image {
     pub fn has_depth(&self) -> bool {
         self.aspect.contains(vk::ImageAspectFlags::DEPTH)
     }
+
+    /// Whether the image has a stencil aspect (a stencil or depth-stencil format).
+    pub fn has_stencil(&self) -> bool {
+        self.aspect.contains(vk::ImageAspectFlags::STENCIL)
+    }
 }
 
 impl Drop for Image {
