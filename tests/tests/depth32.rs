@@ -336,3 +336,110 @@ fn scene(func: GLenum) -> impl Fn(&mut dyn Gl) {
 fn thirty_two_bit_depth_is_sampled_as_llvmpipe() {
     judge("depth32_sampled", W, H, Tolerance::DEFAULT, &scene(gl::LEQUAL), &scene(gl::GREATER));
 }
+
+/// glBlitFramebuffer of depth from a rendered DEPTH_COMPONENT32F texture into another (1:1,
+/// then scaled 2× and mirrored in x), each destination read back as FLOAT, after the
+/// source itself.
+fn blits(g: &mut dyn Gl) -> Vec<Vec<u8>> {
+    let mut out = Vec::new();
+    let read = |g: &mut dyn Gl, t: u32| {
+        g.bind_texture(gl::TEXTURE_2D, t);
+        let mut v = g.get_tex_image(gl::TEXTURE_2D, 0, gl::DEPTH_COMPONENT, gl::FLOAT, 0);
+        v.truncate((S * S * 4) as usize);
+        v
+    };
+    let src = rendered(g, DEPTH32F);
+    out.push(read(g, src));
+    let fbs = g.gen_framebuffers(2);
+    for (k, (s, d)) in [([0, 0, S, S], [0, 0, S, S]), ([0, 0, S / 2, S], [S, 0, 0, S])].into_iter().enumerate() {
+        let dst = g.gen_textures(1)[0];
+        g.bind_texture(gl::TEXTURE_2D, dst);
+        let n = S as i32;
+        g.tex_image_2d(gl::TEXTURE_2D, 0, DEPTH32F as i32, n, n, 0, gl::DEPTH_COMPONENT, gl::FLOAT, None);
+        for (fb, target, t) in [(fbs[0], gl::READ_FRAMEBUFFER, src), (fbs[1], gl::DRAW_FRAMEBUFFER, dst)] {
+            g.bind_framebuffer(target, fb);
+            g.draw_buffer(gl::NONE);
+            g.read_buffer(gl::NONE);
+            g.framebuffer_texture_2d(target, gl::DEPTH_ATTACHMENT, gl::TEXTURE_2D, t, 0);
+        }
+        g.clear_depth(1.0);
+        g.clear(gl::DEPTH_BUFFER_BIT);
+        let [s, d] = [s, d].map(|r| r.map(|v| v as i32));
+        g.blit_framebuffer(s, d, gl::DEPTH_BUFFER_BIT, gl::NEAREST);
+        g.bind_framebuffer(gl::FRAMEBUFFER, 0);
+        out.push(read(g, dst));
+        out.push(vec![k as u8, g.get_error() as u8]);
+    }
+    g.delete_framebuffers(&fbs);
+    out
+}
+
+#[test]
+fn thirty_two_bit_depth_blits_at_float_precision() {
+    let (mut ctx, log) = validated_context(S, S);
+    let ours = blits(&mut ctx);
+    teardown(ctx, &log);
+    let theirs = blits(&mut ref_gl(S, S));
+    assert_eq!([&ours[2], &ours[4]], [&theirs[2], &theirs[4]], "errors");
+    // 1:1, the source's own floats bit for bit (the strip clears near 0 included).
+    let src = as_fractions(&ours[0], gl::FLOAT);
+    let one = as_fractions(&ours[1], gl::FLOAT);
+    if let Some(i) = src.iter().zip(&one).position(|(a, b)| a.to_bits() != b.to_bits()) {
+        panic!("1:1 blit at texel {i}: {:e}, the source holds {:e}", one[i], src[i]);
+    }
+    let mirrored = as_fractions(&ours[3], gl::FLOAT);
+    for y in 0..S as usize {
+        for x in 0..S as usize {
+            let want = src[y * S as usize + (S as usize - 1 - x) / 2];
+            let got = mirrored[y * S as usize + x];
+            assert!(got.to_bits() == want.to_bits(), "scaled, mirrored blit at ({x}, {y}): {got:e}, want {want:e}");
+        }
+    }
+    // Against llvmpipe: within the renderings' tolerance (2^-22, see the copies test).
+    for (k, what) in [(1, "1:1"), (3, "scaled, mirrored")] {
+        let (a, b) = (as_fractions(&ours[k], gl::FLOAT), as_fractions(&theirs[k], gl::FLOAT));
+        let worst = a.iter().zip(&b).map(|(x, y)| (x - y).abs()).fold(0.0f64, f64::max);
+        assert!(worst <= 1.0 / 4_194_304.0, "{what}: depth differs from llvmpipe by {worst:e}");
+    }
+}
+
+/// glCopyPixels(DEPTH) inside a rendered DEPTH_COMPONENT32F texture's framebuffer: the
+/// triangle's half (x ≥ S/2) copied over the strip clears (x < S/2), read back as FLOAT.
+fn copied_pixels(g: &mut dyn Gl) -> Vec<u8> {
+    let t = rendered(g, DEPTH32F);
+    let fb = g.gen_framebuffers(1)[0];
+    g.bind_framebuffer(gl::FRAMEBUFFER, fb);
+    g.draw_buffer(gl::NONE);
+    g.read_buffer(gl::NONE);
+    g.framebuffer_texture_2d(gl::FRAMEBUFFER, gl::DEPTH_ATTACHMENT, gl::TEXTURE_2D, t, 0);
+    g.enable(gl::DEPTH_TEST);
+    g.depth_func(gl::ALWAYS);
+    g.window_pos2i(0, 0);
+    g.copy_pixels(S as i32 / 2, 0, S as i32 / 2, S as i32, gl::DEPTH);
+    g.depth_func(gl::LESS);
+    g.disable(gl::DEPTH_TEST);
+    g.bind_framebuffer(gl::FRAMEBUFFER, 0);
+    g.bind_texture(gl::TEXTURE_2D, t);
+    let mut v = g.get_tex_image(gl::TEXTURE_2D, 0, gl::DEPTH_COMPONENT, gl::FLOAT, 0);
+    v.truncate((S * S * 4) as usize);
+    v.push(g.get_error() as u8);
+    v
+}
+
+/// glCopyPixels(DEPTH) of a 32-bit buffer reads its floats; its fragments carry depth as
+/// the window z through the vertex stage (f32 clip space), so the copy agrees with
+/// llvmpipe's (which writes fragment depth) within 2^-26 here (measured; read through
+/// 24 bits, as before, it was 2^-25).
+#[test]
+fn thirty_two_bit_depth_copy_pixels_is_close_to_llvmpipe() {
+    let (mut ctx, log) = validated_context(S, S);
+    let ours = copied_pixels(&mut ctx);
+    teardown(ctx, &log);
+    let theirs = copied_pixels(&mut ref_gl(S, S));
+    assert_eq!(ours.last(), theirs.last(), "errors");
+    let n = (S * S * 4) as usize;
+    let (a, b) = (as_fractions(&ours[..n], gl::FLOAT), as_fractions(&theirs[..n], gl::FLOAT));
+    let worst = a.iter().zip(&b).map(|(x, y)| (x - y).abs()).fold(0.0f64, f64::max);
+    println!("glCopyPixels(DEPTH) of 32F: worst difference from llvmpipe {worst:e}");
+    assert!(worst <= 1.01 / 67_108_864.0, "depth differs from llvmpipe by {worst:e}");
+}

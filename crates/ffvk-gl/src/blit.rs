@@ -246,6 +246,12 @@ fn blit_color<B: Backend>(ctx: &mut GlContext<B>, p: &Plan, linear: bool) {
 }
 
 fn blit_aspect<B: Backend>(ctx: &mut GlContext<B>, p: &Plan, aspect: DepthStencilAspect) {
+    // A 32-bit depth buffer's values move as floats, at full precision (the destination
+    // converts them to its own format).
+    let aspect = match aspect {
+        DepthStencilAspect::Depth if ctx.depth_buffer_bits() == 32 => DepthStencilAspect::DepthFloat,
+        a => a,
+    };
     let src = p.src_rect();
     // read_aspect reads the read framebuffer.
     let Some(v) = ctx.read_aspect(src, aspect) else { return };

@@ -476,10 +476,11 @@ pub enum Cmd {
         /// Last level.
         last: u32,
     },
-    /// Depth values (24-bit unsigned normalized) or stencil values, rows bottom-first, for
+    /// Depth values (24-bit unsigned normalized; `DepthFloat`: f32 bits, glBlitFramebuffer
+    /// from a 32-bit depth buffer) or stencil values, rows bottom-first, for
     /// the whole rectangle at (x, y) of the current target's depth-stencil image:
     /// glDrawPixels/glCopyPixels of stencil indices and of DEPTH_STENCIL, merged with the
-    /// write masks, scissor and old values on the CPU first (`dspix.rs`).
+    /// write masks, scissor and old values on the CPU first (`dspix.rs`), and blits.
     WriteDepthStencil {
         /// Which buffer.
         aspect: crate::DepthStencilAspect,

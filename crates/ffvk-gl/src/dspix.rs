@@ -190,16 +190,17 @@ pub(crate) fn copy_pixels<B: Backend>(ctx: &mut GlContext<B>, [x, y, w, h]: [i32
     // The clipped-off part of the source moves the image as it would have been drawn.
     let origin = [rx.round() + dx as f32 * zoom[0], ry.round() + dy as f32 * zoom[1]];
     let (sw, sh) = (src[2] as usize, src[3] as usize);
+    if ty == gl::DEPTH {
+        // As floats: a 32-bit depth buffer's at full precision (`read_depth_floats`).
+        let Some(z) = ctx.read_depth_floats(src) else { return };
+        let d: Vec<f32> = z.into_iter().map(|v| ctx.raster.pixel.depth(v)).collect();
+        return crate::pixfrag::emit(ctx, origin, zoom, sw, sh, crate::pixfrag::Source::Depth(&d));
+    }
     let depth = if ty == gl::STENCIL { None } else { ctx.read_aspect(src, DepthStencilAspect::Depth) };
-    let stencil = if ty == gl::DEPTH { None } else { ctx.read_aspect(src, DepthStencilAspect::Stencil) };
+    let stencil = ctx.read_aspect(src, DepthStencilAspect::Stencil);
     let p = &ctx.raster.pixel;
     let stencil: Option<Vec<u32>> = stencil.map(|s| s.into_iter().map(|v| stencil_transfer(p, v)).collect());
     match ty {
-        gl::DEPTH => {
-            let Some(depth) = depth else { return };
-            let d: Vec<f32> = depth.into_iter().map(|z| p.depth(depth_float(z))).collect();
-            crate::pixfrag::emit(ctx, origin, zoom, sw, sh, crate::pixfrag::Source::Depth(&d))
-        }
         gl::STENCIL => write(ctx, origin, zoom, (sw, sh), None, stencil.as_deref()),
         _ => {
             let scaled = p.mode.depth != [1.0, 0.0];
