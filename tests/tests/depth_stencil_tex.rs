@@ -416,3 +416,23 @@ fn occlusion_query_counts_front_and_back_draws_once() {
     assert_eq!(reference, analytic, "llvmpipe's count");
     assert_eq!([back, both, left, front], [analytic; 4], "BACK, FRONT_AND_BACK, LEFT, FRONT");
 }
+
+/// A window without a stencil buffer (a stencil-less GLX/EGL config) has no stencil to
+/// copy: glCopyTexImage2D into DEPTH24_STENCIL8 is INVALID_OPERATION (Mesa's
+/// copytexture_error_check), into DEPTH_COMPONENT24 it copies.
+#[test]
+fn copies_into_depth_stencil_need_a_stencil_buffer() {
+    init_env();
+    let mut opts = ffvk::Options::validated(8, 8);
+    opts.stencil = false;
+    let mut ctx = ffvk::create(&opts).unwrap_or_else(|e| panic!("ffvk context: {e}"));
+    let log = ffvk::ContextExt::messages(&ctx);
+    let g: &mut dyn Gl = &mut ctx;
+    let t = g.gen_textures(1)[0];
+    g.bind_texture(gl::TEXTURE_2D, t);
+    g.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::DEPTH24_STENCIL8, 0, 0, 8, 8, 0);
+    assert_eq!(g.get_error(), gl::INVALID_OPERATION, "into DEPTH24_STENCIL8");
+    g.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::DEPTH_COMPONENT24, 0, 0, 8, 8, 0);
+    assert_eq!(g.get_error(), gl::NO_ERROR, "into DEPTH_COMPONENT24");
+    teardown(ctx, &log);
+}

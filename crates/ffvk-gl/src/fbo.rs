@@ -292,7 +292,8 @@ impl<B: Backend> GlContext<B> {
     /// (as `has_buffers_for` for the draw framebuffer).
     pub(crate) fn read_has_buffers_for(&self, format: GLenum) -> bool {
         let [d, s] = match self.read_target() {
-            RenderTarget::Default => [true, true],
+            // A window whose config has no stencil has no stencil buffer to read.
+            RenderTarget::Default => [true, self.backend.default_stencil_bits() > 0],
             RenderTarget::Fbo { depth: Some(_), aspects, .. } => aspects,
             _ => [false; 2],
         };
