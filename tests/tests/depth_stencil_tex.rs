@@ -97,6 +97,58 @@ fn depth_stencil_uploads_read_back_as_llvmpipe() {
     // The stencil indices came back (the low byte of each word).
     let first = as_words(&ours[0]);
     assert_eq!(first[1] & 0xFF, (37 + 11) & 0xFF, "stencil of texel 1");
+    assert_eq!(as_words(&ours[1]), [8, 24], "TEXTURE_STENCIL_SIZE, TEXTURE_DEPTH_SIZE");
+}
+
+/// FLOAT_32_UNSIGNED_INT_24_8_REV data (ARB_depth_buffer_float) into DEPTH24_STENCIL8,
+/// read back as UNSIGNED_INT_24_8 and as FLOAT_32_UNSIGNED_INT_24_8_REV, and the errors.
+fn float_uploads(g: &mut dyn Gl) -> Vec<Vec<u8>> {
+    const FLOAT_32_UNSIGNED_INT_24_8_REV: GLenum = 0x8DAD;
+    g.pixel_store_i(gl::PACK_ALIGNMENT, 1);
+    g.pixel_store_i(gl::UNPACK_ALIGNMENT, 1);
+    let n = 37usize;
+    let data: Vec<u8> = (0..n as u32)
+        .flat_map(|i| {
+            let d = (i as f32 / (n - 1) as f32).powi(2);
+            let s = (i * 53 + 7) & 0xFF | 0xABCD00;
+            d.to_ne_bytes().into_iter().chain(s.to_ne_bytes())
+        })
+        .collect();
+    let t = g.gen_textures(1)[0];
+    g.bind_texture(gl::TEXTURE_2D, t);
+    let (i, ty) = (gl::DEPTH24_STENCIL8 as i32, FLOAT_32_UNSIGNED_INT_24_8_REV);
+    g.tex_image_2d(gl::TEXTURE_2D, 0, i, n as i32, 1, 0, DEPTH_STENCIL, ty, Some(&data));
+    let mut out = Vec::new();
+    for (ty, size) in [(UNSIGNED_INT_24_8, 4), (FLOAT_32_UNSIGNED_INT_24_8_REV, 8)] {
+        let mut v = g.get_tex_image(gl::TEXTURE_2D, 0, DEPTH_STENCIL, ty, 0);
+        v.truncate(n * size);
+        out.push(v);
+    }
+    out.push(vec![g.get_error() as u8]);
+    out
+}
+
+#[test]
+fn float_depth_stencil_data_goes_in_and_out_as_llvmpipe() {
+    let (mut ctx, log) = validated_context(16, 16);
+    let ours = float_uploads(&mut ctx);
+    teardown(ctx, &log);
+    let theirs = float_uploads(&mut ref_gl(16, 16));
+    assert_eq!(ours[2], theirs[2], "errors");
+    let (a, b) = (as_words(&ours[0]), as_words(&theirs[0]));
+    for (k, (x, y)) in a.iter().zip(&b).enumerate() {
+        // The stencil exactly; the depth (rounded from a float into 24 bits) within a unit.
+        assert_eq!(x & 0xFF, y & 0xFF, "texel {k}: stencil");
+        assert!((i64::from(x >> 8) - i64::from(y >> 8)).abs() <= 1, "texel {k}: depth {x:#x} vs {y:#x}");
+    }
+    let (a, b) = (as_words(&ours[1]), as_words(&theirs[1]));
+    for (k, (x, y)) in a.chunks(2).zip(b.chunks(2)).enumerate() {
+        assert_eq!(x[1] & 0xFF, y[1] & 0xFF, "texel {k}: stencil word");
+        let (dx, dy) = (f32::from_bits(x[0]), f32::from_bits(y[0]));
+        // Rounded into 24 bits and back: llvmpipe's conversions round differently (its
+        // 0.0625 comes back as 0.062499944, ffvk's as 0.06250001), within two units.
+        assert!((dx - dy).abs() <= 2.0 / 16_777_215.0, "texel {k}: depth {dx} vs {dy}");
+    }
 }
 
 fn ortho(g: &mut dyn Gl) {
@@ -315,6 +367,7 @@ fn depth_stencil_texture_keeps_its_stencil_between_binds() {
     teardown(ctx, &log);
     let theirs = kept(&mut ref_gl(S, S));
     assert_eq!(ours, theirs, "statuses, sizes, images (ffvk vs llvmpipe)");
+    assert_eq!(ours[1..3], [vec![8], vec![8]], "STENCIL_BITS, TEXTURE_STENCIL_SIZE");
     // The second pass saw the first's stencil: red where reference 3 was drawn.
     let img = &ours[3];
     let at = |x: usize, y: usize| &img[(y * S as usize + x) * 4..][..4];
