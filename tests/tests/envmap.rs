@@ -1161,3 +1161,79 @@ fn a_texgen_change_reuses_the_fragment_shader() {
     assert_eq!(after.fragment_shaders, before.fragment_shaders, "and reuses the fragment shader");
     assert_eq!(after.pipelines, before.pipelines + 1);
 }
+
+/// A copy whose source region was not cleared at the start of the rendering before it: a
+/// texture upload between the glClear and the draws ends that rendering, so the draws that
+/// the copy reads start from the cleared framebuffer (red, depth 0.3), not from a clear
+/// inside their own rendering. Rendering them straight into the texture (copy elision)
+/// would start from the texture's old contents and the elision's own depth image instead.
+/// `first`: the first clear's colour and depth (the control clears black at depth 1.0).
+fn copy_of_an_uncleared_segment(g: &mut dyn Gl, first: ([f32; 3], f64)) {
+    let (other, tex) = {
+        let t = g.gen_textures(2);
+        (t[0], t[1])
+    };
+    g.matrix_mode(gl::PROJECTION);
+    g.load_identity();
+    g.matrix_mode(gl::MODELVIEW);
+    g.load_identity();
+    g.enable(gl::DEPTH_TEST);
+    let ([r, gr, b], d) = first;
+    g.clear_color(r, gr, b, 1.0);
+    g.clear_depth(d);
+    g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+    // The upload is a transfer: the draws below form a rendering of their own.
+    g.bind_texture(gl::TEXTURE_2D, other);
+    g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA8 as i32, 1, 1, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&[255; 4]));
+    g.viewport(0, 0, 64, 64);
+    // Green passes the depth test (window depth 0.1 < 0.3), blue fails it (0.5).
+    for (x0, y0, z, c) in [(-1.0f32, -1.0f32, -0.8f32, [0.0, 1.0, 0.0]), (0.0, 0.0, 0.0, [0.0, 0.0, 1.0])] {
+        g.color3f(c[0], c[1], c[2]);
+        g.begin(gl::QUADS);
+        for (x, y) in [(x0, y0), (x0 + 1.0, y0), (x0 + 1.0, y0 + 1.0), (x0, y0 + 1.0)] {
+            g.vertex3f(x, y, z);
+        }
+        g.end();
+    }
+    g.bind_texture(gl::TEXTURE_2D, tex);
+    g.copy_tex_image_2d(gl::TEXTURE_2D, 0, gl::RGB, 0, 0, 64, 64, 0);
+    // A full clear right after the copy: the pattern the elision looks for.
+    g.clear_color(0.0, 0.0, 0.0, 1.0);
+    g.clear_depth(1.0);
+    g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
+    g.viewport(0, 0, W as i32, H as i32);
+    g.disable(gl::DEPTH_TEST);
+    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
+    g.enable(gl::TEXTURE_2D);
+    g.color3f(1.0, 1.0, 1.0);
+    g.begin(gl::QUADS);
+    for (x, y) in [(-1.0f32, -1.0f32), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+        g.tex_coord2f((x + 1.0) / 2.0, (y + 1.0) / 2.0);
+        g.vertex3f(x * 0.9, y * 0.9, 0.0);
+    }
+    g.end();
+    g.disable(gl::TEXTURE_2D);
+}
+
+#[test]
+fn a_copy_of_draws_without_their_own_clear_keeps_the_framebuffer_contents() {
+    let (img, _) = judge(
+        "copy_uncleared_segment",
+        W,
+        H,
+        Tolerance::DEFAULT,
+        &|g| copy_of_an_uncleared_segment(g, ([1.0, 0.0, 0.0], 0.3)),
+        &|g| copy_of_an_uncleared_segment(g, ([0.0, 0.0, 0.0], 1.0)),
+    );
+    // Under validation (sync validation on), the copy is not elided: the draws' rendering
+    // did not begin with the clear.
+    let (mut ctx, log) = validated_context(W, H);
+    copy_of_an_uncleared_segment(&mut ctx, ([1.0, 0.0, 0.0], 0.3));
+    let again = ffvk::snapshot(&mut ctx, W, H).expect("snapshot");
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    let stats = ctx.backend().stats();
+    teardown(ctx, &log);
+    assert_eq!(stats.elided_copies, 0, "{stats:?}");
+    assert_eq!(img, again);
+}

@@ -211,21 +211,27 @@ impl Renderer {
         }
         let full = rect(0, 0, fb.0 as i32, fb.1 as i32, fb);
 
-        // A leading unscissored full clear becomes the load operation.
+        // A leading clear of the whole framebuffer (no scissor, or one that contains it)
+        // becomes the load operation: what zink makes of a glClear at the start of a pass
+        // (lavapipe then clears in its binned fast path).
         let (mut load_c, mut load_d, mut load_s, mut skip) = (Load::Keep, Load::Keep, Load::Keep, 0);
-        if let Some(Cmd::Clear { color, depth, stencil, scissor: None, color_mask }) = cmds.first() {
-            if color_mask.iter().all(|&m| m) || color.is_none() {
-                if let Some(c) = color {
-                    load_c = Load::Clear(*c);
-                }
-                if let Some(d) = depth {
-                    load_d = Load::Clear(*d);
-                }
-                if let Some(s) = stencil {
-                    load_s = Load::Clear(*s);
-                }
-                skip = 1;
+        // Consecutive ones (glClear(COLOR) then glClear(DEPTH)) all do: the last value of
+        // each buffer wins, as when they run one after the other.
+        while let Some(Cmd::Clear { color, depth, stencil, scissor, color_mask }) = cmds.get(skip) {
+            let whole = scissor.is_none_or(|[x, y, w, h]| rect(x, y, w, h, fb) == full);
+            if !whole || !(color_mask.iter().all(|&m| m) || color.is_none()) {
+                break;
             }
+            if let Some(c) = color {
+                load_c = Load::Clear(*c);
+            }
+            if let Some(d) = depth {
+                load_d = Load::Clear(*d);
+            }
+            if let Some(s) = stencil {
+                load_s = Load::Clear(*s);
+            }
+            skip += 1;
         }
         // The copy elision's depth image keeps no stencil values: clearing its stencil with
         // the depth makes the clear a plain fill (a depth-only clear of a combined image
@@ -255,6 +261,7 @@ impl Renderer {
                     let r = scissor.map_or(full, |[x, y, w, h]| rect(x, y, w, h, fb));
                     let depth = depth.filter(|_| depth_att.is_some());
                     rec.clear_attachments(*color, depth, stencil.filter(|_| stencil_att.is_some()), r, layers);
+                    self.stats.attachment_clears += 1;
                     i += 1;
                 }
                 Cmd::Draw { prim, first, count, state } => {

@@ -84,6 +84,9 @@ pub struct Stats {
     pub submits: u64,
     /// glCopyTexImage2D calls replaced by rendering straight into the texture.
     pub elided_copies: u64,
+    /// glClears recorded as vkCmdClearAttachments inside a rendering (the others are the
+    /// load operations of the rendering they begin).
+    pub attachment_clears: u64,
     /// Nanoseconds spent in GLSL→SPIR-V (shaderc) on the drawing thread.
     pub shaderc_ns: u64,
     /// Nanoseconds spent in vkCreateShaderModule on the drawing thread.

@@ -165,7 +165,24 @@ impl Renderer {
             }
             _ => true,
         });
-        if !overwritten || !inside || w <= 0 || h <= 0 {
+        // The segment must begin by clearing the copied region (colour, and depth where the
+        // source has it): its draws then start from the same values in the texture level as
+        // in the source. Without that clear they would start from the level's old texels and
+        // the substitute depth image's stale values (a texture upload between the glClear and
+        // the draws ends the clear's rendering, for one).
+        let covers =
+            |s: Option<[i32; 4]>| s.is_none_or(|[sx, sy, sw, sh]| sx <= 0 && sy <= 0 && sx + sw >= w && sy + sh >= h);
+        let (mut color_cleared, mut depth_cleared) = (false, !has_depth);
+        for c in cmds[start..end].iter().take_while(|c| matches!(c, Cmd::Clear { .. })) {
+            if let Cmd::Clear { color, depth, scissor, color_mask, .. } = c {
+                if covers(*scissor) {
+                    color_cleared |= color.is_some() && color_mask.iter().all(|&m| m);
+                    depth_cleared |= depth.is_some();
+                }
+            }
+        }
+        let cleared = color_cleared && depth_cleared;
+        if !overwritten || !inside || !cleared || w <= 0 || h <= 0 {
             return Ok(None);
         }
         for c in &cmds[end..j] {
