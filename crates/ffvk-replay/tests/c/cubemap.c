@@ -7,7 +7,10 @@
  */
 #include "common.h"
 
-/* Overridable (-DW=1024 ...) for the benchmark corpus (tools/trace_corpus.sh). */
+/* Overridable (-DW=1024 ...) for the benchmark corpus (tools/trace_corpus.sh). For the
+ * per-pass cost breakdown (tools/bench/scripts/cubemap_passes.sh): -DNO_FACE_DRAWS leaves
+ * the six capture passes' environment out, -DNO_VIEW_ENV the 7th pass's, -DNO_SPHERE the
+ * mirror sphere; the clears and copies stay. */
 #ifndef W
 #define W 128
 #endif
@@ -116,7 +119,9 @@ int main(int argc, char **argv)
             glLoadIdentity();
             look_at(0, 0, 0, dirs[i].dir[0], dirs[i].dir[1], dirs[i].dir[2], dirs[i].up[0], dirs[i].up[1],
                     dirs[i].up[2]);
+#ifndef NO_FACE_DRAWS
             environment();
+#endif
             glCopyTexImage2D(dirs[i].face, 0, GL_RGB, 0, 0, CM, CM, 0);
         }
         check("faces");
@@ -130,7 +135,9 @@ int main(int argc, char **argv)
         glMatrixMode(GL_MODELVIEW);
         glLoadIdentity();
         look_at(0, 1, 7, 0, 0, 0, 0, 1, 0);
+#ifndef NO_VIEW_ENV
         environment();
+#endif
         glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
         glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP);
         glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP);
@@ -144,7 +151,9 @@ int main(int argc, char **argv)
         glEnable(GL_TEXTURE_GEN_R);
         glEnable(GL_TEXTURE_CUBE_MAP);
         glColor3f(1, 1, 1);
+#ifndef NO_SPHERE
         sphere(1.8f, 48, 24);
+#endif
         glDisable(GL_TEXTURE_GEN_S);
         glDisable(GL_TEXTURE_GEN_T);
         glDisable(GL_TEXTURE_GEN_R);
