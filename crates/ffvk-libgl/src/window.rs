@@ -30,6 +30,18 @@ struct Host {
     copies: ffvk_render::FrameCopies,
 }
 
+impl Host {
+    /// The ring copies frames straight into MIT-SHM segments where the device can import
+    /// them (`XPresent::host_memory`), else into buffers the present thread copies from.
+    fn new(present: XPresent) -> Self {
+        let copies = match present.host_memory() {
+            Some(alloc) => ffvk_render::FrameCopies::with_host_memory(alloc),
+            None => ffvk_render::FrameCopies::new(),
+        };
+        Self { present, copies }
+    }
+}
+
 /// Why a windowed context could not be made.
 #[derive(Debug, thiserror::Error)]
 pub enum WindowError {
@@ -86,7 +98,7 @@ pub unsafe fn create(
     // reaches the window by row copies (`ffvk_render::Renderer::new_for_window`).
     let fb = ffvk_render::Framebuffer { window: host.is_some(), stencil };
     let renderer = ffvk::Renderer::with_framebuffer(&device, w, h, fb)?;
-    let host = host.map(|present| Host { present, copies: ffvk_render::FrameCopies::new() });
+    let host = host.map(Host::new);
     Ok((ffvk::GlContext::new(renderer), Window { host, chain, drawable: window }))
 }
 
@@ -186,9 +198,5 @@ pub unsafe fn attach(gl: &ffvk::Context, display: *mut c_void, window: u64) -> O
     }
     // SAFETY: the caller's contract.
     let present = unsafe { host_present(display, window) }?;
-    Some(Window {
-        host: Some(Host { present, copies: ffvk_render::FrameCopies::new() }),
-        chain: None,
-        drawable: window,
-    })
+    Some(Window { host: Some(Host::new(present)), chain: None, drawable: window })
 }

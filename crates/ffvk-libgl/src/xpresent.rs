@@ -1,7 +1,12 @@
 //! The pipelined X11 present of CPU devices (lavapipe): a thread of its own, with its own
-//! XCB connection, waits for each frame's host copy (`ffvk_render::FrameCopy`), writes it
-//! upright as BGRX into a MIT-SHM segment (XPutImage bands when the server offers no
-//! shared memory) and puts it on the window, while the GL thread renders the next frame.
+//! XCB connection, waits for each frame's host copy (`ffvk_render::FrameCopy`) and puts it
+//! on the window, while the GL thread renders the next frame.
+//!
+//! Where the device imports host memory (VK_EXT_external_memory_host) the ring's buffers
+//! are MIT-SHM segments ([`ShmMemory`], made by [`XPresent::host_memory`]): the device
+//! writes the frame upright as BGRX straight into the segment and the thread only sends
+//! ShmPutImage. Otherwise the thread writes the frame upright into a segment of its own
+//! (two alternate), or into XPutImage bands when the server offers no shared memory.
 //!
 //! glXSwapBuffers therefore returns without waiting for the device; at most
 //! `ffvk_render::COPY_SLOTS` frames are in flight. glXWaitGL / glFinish / eglWaitGL wait
@@ -14,9 +19,11 @@
 
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
 use std::sync::mpsc::{self, Receiver, SyncSender};
+use std::sync::{Arc, Weak};
 use std::thread::JoinHandle;
 
 use ffvk_render::FrameCopy;
+use ffvk_vk::HostMemory;
 
 #[repr(C)]
 #[derive(Clone, Copy)]
@@ -59,11 +66,14 @@ struct Xcb {
     poll_for_event: unsafe extern "C" fn(Conn) -> *mut c_void,
     request_check: unsafe extern "C" fn(Conn, Cookie) -> *mut c_void,
     flush: unsafe extern "C" fn(Conn) -> c_int,
+    get_extension_data: unsafe extern "C" fn(Conn, *mut c_void) -> *const u8,
     shm: Option<Shm>,
     _libs: Vec<libloading::Library>,
 }
 
 struct Shm {
+    /// `xcb_shm_id`, the extension's `xcb_extension_t`.
+    id: *mut c_void,
     query_version: unsafe extern "C" fn(Conn) -> Cookie,
     query_version_reply: unsafe extern "C" fn(Conn, Cookie, *mut *mut c_void) -> *mut c_void,
     attach_checked: unsafe extern "C" fn(Conn, u32, u32, u8) -> Cookie,
@@ -81,6 +91,69 @@ extern "C" {
     fn shmctl(id: c_int, cmd: c_int, buf: *mut c_void) -> c_int;
 }
 
+const IPC_PRIVATE: c_int = 0;
+const IPC_CREAT: c_int = 0o1000;
+const IPC_RMID: c_int = 0;
+
+/// A SysV shared-memory segment mapped into this process, for the device to copy frames
+/// into and the X server to read (attached to the server by the present thread).
+pub struct ShmMemory {
+    id: c_int,
+    addr: *mut u8,
+    len: usize,
+}
+
+// SAFETY: the mapping is process-wide; the pointer is only handed out through HostMemory.
+unsafe impl Send for ShmMemory {}
+// SAFETY: as above.
+unsafe impl Sync for ShmMemory {}
+
+impl ShmMemory {
+    /// A new segment of `len` bytes (a multiple of the page size: shmat maps it page
+    /// aligned). None when the system refuses.
+    fn new(len: usize) -> Option<Self> {
+        // SAFETY: plain SysV calls; a segment that cannot be mapped is removed at once.
+        unsafe {
+            let id = shmget(IPC_PRIVATE, len, IPC_CREAT | 0o600);
+            if id < 0 {
+                return None;
+            }
+            let addr = shmat(id, std::ptr::null(), 0);
+            if addr as isize == -1 {
+                shmctl(id, IPC_RMID, std::ptr::null_mut());
+                return None;
+            }
+            Some(Self { id, addr: addr.cast(), len })
+        }
+    }
+}
+
+// SAFETY: shmat's mapping is page aligned (the allocator asks for the device's alignment,
+// 4096 on lavapipe, and checks it), `len` bytes long, and unmapped only in drop.
+unsafe impl HostMemory for ShmMemory {
+    fn ptr(&self) -> *mut u8 {
+        self.addr
+    }
+    fn len(&self) -> usize {
+        self.len
+    }
+    fn as_any(&self) -> &dyn std::any::Any {
+        self
+    }
+}
+
+impl Drop for ShmMemory {
+    fn drop(&mut self) {
+        // SAFETY: our own mapping; the segment is marked for removal (again, if the
+        // present thread did it when the server attached it) and goes when the server
+        // detaches too.
+        unsafe {
+            shmctl(self.id, IPC_RMID, std::ptr::null_mut());
+            shmdt(self.addr.cast());
+        }
+    }
+}
+
 fn load() -> Option<Xcb> {
     // SAFETY: libxcb's initialisers are safe to run; the symbols are looked up with the
     // types of xcb.h / shm.h (cookies are structs of one unsigned int, passed by value).
@@ -89,6 +162,7 @@ fn load() -> Option<Xcb> {
         let shm_lib = libloading::Library::new("libxcb-shm.so.0").ok();
         let shm = shm_lib.as_ref().and_then(|l| {
             Some(Shm {
+                id: *l.get::<*mut c_void>(b"xcb_shm_id\0").ok()?,
                 query_version: *l.get(b"xcb_shm_query_version\0").ok()?,
                 query_version_reply: *l.get(b"xcb_shm_query_version_reply\0").ok()?,
                 attach_checked: *l.get(b"xcb_shm_attach_checked\0").ok()?,
@@ -112,12 +186,19 @@ fn load() -> Option<Xcb> {
             poll_for_event: *lib.get(b"xcb_poll_for_event\0").ok()?,
             request_check: *lib.get(b"xcb_request_check\0").ok()?,
             flush: *lib.get(b"xcb_flush\0").ok()?,
+            get_extension_data: *lib.get(b"xcb_get_extension_data\0").ok()?,
             shm,
             _libs: [Some(lib), shm_lib].into_iter().flatten().collect(),
         };
         Some(x)
     }
 }
+
+/// How frames reach the server, as reported (`FFVK_GL_ERRORS=1` prints info messages).
+const IN_PLACE: &str = "in place: ShmPutImage of the MIT-SHM segment the device copied into";
+const BANDS_OF_HOST_MEMORY: &str = "as XPutImage bands of the host memory the device copied into";
+const COPIED_SHM: &str = "copied by the present thread into its MIT-SHM segment";
+const COPIED_BANDS: &str = "copied by the present thread into XPutImage bands";
 
 /// What the GL thread sends the present thread.
 enum Job {
@@ -159,6 +240,13 @@ struct Presenter {
     max_bytes: usize,
     /// A round trip in flight after a plain put (Sync collects it).
     pending: Option<Cookie>,
+    /// Ring segments ([`ShmMemory`]) attached to the server: detached once the ring
+    /// dropped them.
+    attached: Vec<(Weak<dyn HostMemory>, u32)>,
+    /// The last frame put from its own segment, held until the server has read it.
+    shown: Option<(FrameCopy, Cookie)>,
+    /// The way the last frame reached the server (reported when it changes).
+    path: Option<&'static str>,
 }
 
 impl XPresent {
@@ -196,6 +284,22 @@ impl XPresent {
         if let Some(j) = &self.jobs {
             let _ = j.send(Job::Frame(copy));
         }
+    }
+
+    /// The allocator of a frame-copy ring whose buffers are MIT-SHM segments the device
+    /// writes frames into (None: the server has no MIT-SHM, or `FFVK_HOST_IMPORT=0`).
+    pub fn host_memory(&self) -> Option<ffvk_render::HostAllocator> {
+        if !self.shm || std::env::var("FFVK_HOST_IMPORT").is_ok_and(|v| v == "0") {
+            return None;
+        }
+        Some(Box::new(|len, align| {
+            const PAGE: u64 = 4096;
+            if PAGE % align != 0 {
+                return None;
+            }
+            let m = ShmMemory::new(len.checked_next_multiple_of(PAGE)? as usize)?;
+            Some(Arc::new(m) as Arc<dyn HostMemory>)
+        }))
     }
 
     /// Waits until every frame queued so far is on the window (processed by the server).
@@ -244,6 +348,9 @@ impl Presenter {
             plain: Vec::new(),
             max_bytes: 0,
             pending: None,
+            attached: Vec::new(),
+            shown: None,
+            path: None,
         };
         // SAFETY: live connection; replies and errors are malloc'd by XCB and freed here.
         unsafe {
@@ -263,6 +370,15 @@ impl Presenter {
             p.max_bytes = (p.x.max_request)(conn) as usize * 4;
             p.gc = (p.x.generate_id)(conn);
             (p.x.create_gc)(conn, p.gc, window, 0, std::ptr::null());
+            // A request of an extension the server lacks would close the connection
+            // (XCB_CONN_CLOSED_EXT_NOTSUPPORTED): ask whether MIT-SHM is there first
+            // (`xcb_query_extension_reply_t`: `present` at byte 8).
+            if let Some(shm) = &p.x.shm {
+                let ext = (p.x.get_extension_data)(conn, shm.id);
+                if ext.is_null() || *ext.add(8) == 0 {
+                    p.x.shm = None;
+                }
+            }
             if let Some(shm) = &p.x.shm {
                 let mut err = std::ptr::null_mut();
                 let v = (shm.query_version_reply)(conn, (shm.query_version)(conn), &mut err);
@@ -293,12 +409,16 @@ impl Presenter {
 
     /// Collects every round trip in flight: the server has processed every put.
     fn settle(&mut self) {
+        if let Some((copy, c)) = self.shown.take() {
+            self.round_trip_reply(c);
+            drop(copy);
+        }
         let pending: Vec<Cookie> =
             self.segments.iter_mut().filter_map(|s| s.pending.take()).chain(self.pending.take()).collect();
         for c in pending {
             self.round_trip_reply(c);
         }
-        if self.segments.is_empty() && self.pending.is_none() {
+        if self.segments.is_empty() && self.pending.is_none() && self.attached.is_empty() {
             // SAFETY: live connection.
             let c = unsafe { (self.x.get_input_focus)(self.conn) };
             self.round_trip_reply(c);
@@ -327,16 +447,133 @@ impl Presenter {
         if w == 0 || h == 0 || w > u16::MAX as u32 || h > u16::MAX as u32 {
             return;
         }
+        let path = match copy.in_host_memory() {
+            Err(_) => return,
+            Ok(Some(mem)) => {
+                let mem = mem.clone();
+                self.show_in_place(copy, &mem, (w, h))
+            }
+            Ok(None) => self.show_copied(copy, (w, h), bytes),
+        };
+        if self.path != Some(path) {
+            self.path = Some(path);
+            log::info!("window 0x{:x}: frames reach the server {path}", self.window);
+        }
+        // SAFETY: live connection; events (errors of a window the program destroyed) are
+        // malloc'd and dropped here.
+        unsafe {
+            (self.x.flush)(self.conn);
+            loop {
+                let e = (self.x.poll_for_event)(self.conn);
+                if e.is_null() {
+                    break;
+                }
+                free(e);
+            }
+        }
+    }
+
+    /// A frame the device wrote upright into `mem`, a ring segment: ShmPutImage from it
+    /// (the copy is held until the server has read it), or XPutImage bands of it.
+    /// Returns how (for the report).
+    fn show_in_place(&mut self, copy: FrameCopy, mem: &Arc<dyn HostMemory>, (w, h): (u32, u32)) -> &'static str {
+        match self.attached_segment(mem) {
+            Some(seg) => {
+                let put = self.x.shm.as_ref().map(|s| s.put_image);
+                let Some(put) = put else { return IN_PLACE };
+                // SAFETY: live connection, window and GC; the segment is attached and holds
+                // the frame (the device's copy completed: `in_host_memory` waited).
+                let c = unsafe {
+                    put(
+                        self.conn,
+                        self.window,
+                        self.gc,
+                        w as u16,
+                        h as u16,
+                        0,
+                        0,
+                        w as u16,
+                        h as u16,
+                        0,
+                        0,
+                        self.depth,
+                        2,
+                        0,
+                        seg,
+                        0,
+                    );
+                    (self.x.get_input_focus)(self.conn)
+                };
+                if let Some((old, c)) = self.shown.replace((copy, c)) {
+                    self.round_trip_reply(c);
+                    drop(old);
+                }
+                IN_PLACE
+            }
+            None => {
+                let bytes = w as usize * h as usize * 4;
+                // SAFETY: HostMemory's contract: `len()` ≥ the frame's bytes (the ring's
+                // buffer size), readable while `copy` holds the slot.
+                let src = unsafe { std::slice::from_raw_parts(mem.ptr().cast_const(), bytes.min(mem.len())) };
+                if let Some(c) = self.pending.take() {
+                    self.round_trip_reply(c);
+                }
+                self.put_bands(src, (w, h));
+                drop(copy);
+                // SAFETY: live connection.
+                self.pending = Some(unsafe { (self.x.get_input_focus)(self.conn) });
+                BANDS_OF_HOST_MEMORY
+            }
+        }
+    }
+
+    /// The server's id of ring segment `mem` (attached at its first frame); ring segments
+    /// dropped since are detached. None: not a segment, or the server refused it.
+    fn attached_segment(&mut self, mem: &Arc<dyn HostMemory>) -> Option<u32> {
+        let shm = self.x.shm.as_ref()?;
+        let (detach, attach_checked) = (shm.detach, shm.attach_checked);
+        let conn = self.conn;
+        self.attached.retain(|(m, seg)| {
+            let alive = m.strong_count() > 0;
+            if !alive {
+                // SAFETY: live connection; the ring dropped the segment, so no frame in
+                // flight uses it (`shown` holds its frame's copy).
+                unsafe { detach(conn, *seg) };
+            }
+            alive
+        });
+        if let Some((_, seg)) = self.attached.iter().find(|(m, _)| std::ptr::addr_eq(m.as_ptr(), Arc::as_ptr(mem))) {
+            return Some(*seg);
+        }
+        let id = mem.as_any().downcast_ref::<ShmMemory>()?.id;
+        // SAFETY: live connection; the segment exists (`mem` maps it). Once the server has
+        // attached it, it is marked for removal so it goes with both sides' detach.
+        unsafe {
+            let seg = (self.x.generate_id)(conn);
+            let err = (self.x.request_check)(conn, attach_checked(conn, seg, id as u32, 1));
+            if !err.is_null() {
+                free(err);
+                return None;
+            }
+            shmctl(id, IPC_RMID, std::ptr::null_mut());
+            self.attached.push((Arc::downgrade(mem), seg));
+            Some(seg)
+        }
+    }
+
+    /// A frame the thread writes out itself: into a segment of its own, or bands. Returns
+    /// how (for the report).
+    fn show_copied(&mut self, copy: FrameCopy, (w, h): (u32, u32), bytes: usize) -> &'static str {
         if let Some(i) = self.segment(bytes) {
             let seg = &mut self.segments[i];
             // SAFETY: the segment maps `size` ≥ `bytes` bytes, and the server finished
             // reading it (its round trip was collected in `segment`).
             let dst = unsafe { std::slice::from_raw_parts_mut(seg.addr, bytes) };
             if copy.write_bgra(dst, (w, h)).is_err() {
-                return;
+                return COPIED_SHM;
             }
             drop(copy);
-            let Some(shm) = self.x.shm.as_ref() else { return };
+            let Some(shm) = self.x.shm.as_ref() else { return COPIED_SHM };
             let seg_id = seg.seg;
             // SAFETY: live connection, window and GC; the segment is attached.
             seg.pending = Some(unsafe {
@@ -360,54 +597,52 @@ impl Presenter {
                 );
                 (self.x.get_input_focus)(self.conn)
             });
+            COPIED_SHM
         } else {
-            self.plain.resize(bytes, 0);
-            if copy.write_bgra(&mut self.plain, (w, h)).is_err() {
-                return;
+            let mut plain = std::mem::take(&mut self.plain);
+            plain.resize(bytes, 0);
+            if copy.write_bgra(&mut plain, (w, h)).is_err() {
+                self.plain = plain;
+                return COPIED_BANDS;
             }
             drop(copy);
             if let Some(c) = self.pending.take() {
                 self.round_trip_reply(c);
             }
-            // Bands that fit a request (its header is 24 bytes).
-            let row = w as usize * 4;
-            let rows = ((self.max_bytes.saturating_sub(64)) / row).clamp(1, h as usize);
-            for y0 in (0..h as usize).step_by(rows) {
-                let n = rows.min(h as usize - y0);
-                let band = &self.plain[y0 * row..(y0 + n) * row];
-                // SAFETY: live connection, window and GC; XCB has sent or copied `band`
-                // when the call returns.
-                unsafe {
-                    (self.x.put_image)(
-                        self.conn,
-                        2,
-                        self.window,
-                        self.gc,
-                        w as u16,
-                        n as u16,
-                        0,
-                        y0 as i16,
-                        0,
-                        self.depth,
-                        band.len() as u32,
-                        band.as_ptr(),
-                    )
-                };
-            }
+            self.put_bands(&plain, (w, h));
+            self.plain = plain;
             // SAFETY: live connection.
             self.pending = Some(unsafe { (self.x.get_input_focus)(self.conn) });
+            COPIED_BANDS
         }
-        // SAFETY: live connection; events (errors of a window the program destroyed) are
-        // malloc'd and dropped here.
-        unsafe {
-            (self.x.flush)(self.conn);
-            loop {
-                let e = (self.x.poll_for_event)(self.conn);
-                if e.is_null() {
-                    break;
-                }
-                free(e);
-            }
+    }
+
+    /// XPutImage of `src` (upright BGRX rows of `w`×`h`) in bands that fit a request.
+    fn put_bands(&self, src: &[u8], (w, h): (u32, u32)) {
+        // Bands that fit a request (its header is 24 bytes).
+        let row = w as usize * 4;
+        let rows = ((self.max_bytes.saturating_sub(64)) / row).clamp(1, h as usize);
+        for y0 in (0..h as usize).step_by(rows) {
+            let n = rows.min(h as usize - y0);
+            let Some(band) = src.get(y0 * row..(y0 + n) * row) else { return };
+            // SAFETY: live connection, window and GC; XCB has sent or copied `band`
+            // when the call returns.
+            unsafe {
+                (self.x.put_image)(
+                    self.conn,
+                    2,
+                    self.window,
+                    self.gc,
+                    w as u16,
+                    n as u16,
+                    0,
+                    y0 as i16,
+                    0,
+                    self.depth,
+                    band.len() as u32,
+                    band.as_ptr(),
+                )
+            };
         }
     }
 
@@ -440,9 +675,6 @@ impl Presenter {
     /// A new segment of `bytes`, attached (None: the server refused it, then MIT-SHM is
     /// not used again).
     fn attach(&mut self, bytes: usize) -> Option<Segment> {
-        const IPC_PRIVATE: c_int = 0;
-        const IPC_CREAT: c_int = 0o1000;
-        const IPC_RMID: c_int = 0;
         let attach_checked = self.x.shm.as_ref()?.attach_checked;
         // SAFETY: plain SysV calls; the id is marked for removal once both sides attached,
         // so the segment goes away with the process even if it dies.
@@ -478,6 +710,11 @@ impl Drop for Presenter {
         // SAFETY: the server has processed every put (settle); segments are detached on
         // both sides, then the connection is closed.
         unsafe {
+            for (_, seg) in self.attached.drain(..) {
+                if let Some(shm) = &self.x.shm {
+                    (shm.detach)(self.conn, seg);
+                }
+            }
             for s in self.segments.drain(..) {
                 if let Some(shm) = &self.x.shm {
                     (shm.detach)(self.conn, s.seg);

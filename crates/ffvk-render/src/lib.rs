@@ -38,7 +38,7 @@ use ffvk_vk::{Device, Frames, Pipeline, PipelineLayout, Sampler, SamplerDesc, Sh
 pub use worker::UberMode;
 
 pub use disk_cache::DiskCacheStats;
-pub use framecopy::{FrameCopies, FrameCopy, COPY_SLOTS};
+pub use framecopy::{FrameCopies, FrameCopy, HostAllocator, COPY_SLOTS};
 pub use keys::{lower_env, PipelineKey};
 pub use target::Target;
 

@@ -791,6 +791,52 @@ impl Recorder {
             vk::AccessFlags2::HOST_READ,
         );
     }
+
+    /// Copies `extent` of level 0, layer 0 of `image` (from its origin, in TRANSFER_SRC)
+    /// into `buffer` as rows of `row` bytes (a texel's size × width: tightly packed), the
+    /// image's last row first: a bottom-up GL
+    /// framebuffer lands top row first, as a window system stores it. One region per row;
+    /// `regions` is the caller's scratch (no allocation once it has grown). The write is
+    /// made visible to the host.
+    pub fn copy_image_to_buffer_flipped(
+        &self,
+        image: &Image,
+        extent: (u32, u32),
+        row: u64,
+        buffer: &Buffer,
+        regions: &mut Vec<vk::BufferImageCopy>,
+    ) {
+        let (w, h) = extent;
+        regions.clear();
+        regions.extend((0..h).map(|y| vk::BufferImageCopy {
+            buffer_offset: (h - 1 - y) as u64 * row,
+            buffer_row_length: 0,
+            buffer_image_height: 0,
+            image_subresource: layers(image, 0, 0),
+            image_offset: vk::Offset3D { x: 0, y: y as i32, z: image.place(0).1 },
+            image_extent: vk::Extent3D { width: w, height: 1, depth: 1 },
+        }));
+        if regions.is_empty() {
+            return;
+        }
+        // SAFETY: recording outside rendering; image in TRANSFER_SRC (tracked by caller);
+        // every region lies in the image and, row by row, in the buffer (caller's size).
+        unsafe {
+            self.d().cmd_copy_image_to_buffer(
+                self.raw,
+                image.raw(),
+                vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+                buffer.raw(),
+                regions,
+            )
+        };
+        self.memory_barrier(
+            vk::PipelineStageFlags2::ALL_TRANSFER,
+            vk::AccessFlags2::TRANSFER_WRITE,
+            vk::PipelineStageFlags2::HOST,
+            vk::AccessFlags2::HOST_READ,
+        );
+    }
 }
 
 fn layers(image: &Image, level: u32, layer: u32) -> vk::ImageSubresourceLayers {

@@ -98,6 +98,10 @@ pub struct Caps {
     pub driver_version: [u32; 3],
     /// `occlusionQueryPrecise`: occlusion queries count samples exactly (GL's SAMPLES_PASSED).
     pub precise_occlusion: bool,
+    /// VK_EXT_external_memory_host's `minImportedHostPointerAlignment` (None: the extension
+    /// is missing): host memory of this alignment and size granule can back a buffer
+    /// ([`crate::Buffer::import_host`]), e.g. a MIT-SHM segment the device copies frames into.
+    pub host_import_align: Option<u64>,
 }
 
 /// Fault injection for reliability tests.
@@ -118,6 +122,7 @@ pub struct Device {
     allocator: ManuallyDrop<Mutex<Allocator>>,
     push_descriptor: khr::push_descriptor::Device,
     line_rasterization: Option<ext::line_rasterization::Device>,
+    external_memory_host: Option<ext::external_memory_host::Device>,
     caps: Caps,
     name: String,
     /// Fault injection switches.
@@ -306,6 +311,14 @@ impl Device {
             exts.push(ext::line_rasterization::NAME.as_ptr());
             info = info.push_next(&mut en_lines);
         }
+        if has(ext::external_memory_host::NAME) {
+            let mut host = vk::PhysicalDeviceExternalMemoryHostPropertiesEXT::default();
+            let mut p2 = vk::PhysicalDeviceProperties2::default().push_next(&mut host);
+            // SAFETY: valid physical device; the chain borrows a local.
+            unsafe { vi.get_physical_device_properties2(physical, &mut p2) };
+            caps.host_import_align = Some(host.min_imported_host_pointer_alignment.max(1));
+            exts.push(ext::external_memory_host::NAME.as_ptr());
+        }
         info = info.enabled_extension_names(&exts);
         let raw = {
             let _lifecycle = crate::lifecycle::guard();
@@ -332,6 +345,8 @@ impl Device {
         };
         let push_descriptor = khr::push_descriptor::Device::new(vi, &raw);
         let line_rasterization = caps.bresenham_lines.then(|| ext::line_rasterization::Device::new(vi, &raw));
+        let external_memory_host =
+            caps.host_import_align.is_some().then(|| ext::external_memory_host::Device::new(vi, &raw));
         log::info!("ffvk: using Vulkan device {name}");
         Ok(Arc::new(Self {
             raw,
@@ -341,6 +356,7 @@ impl Device {
             allocator: ManuallyDrop::new(Mutex::new(allocator)),
             push_descriptor,
             line_rasterization,
+            external_memory_host,
             caps,
             name,
             faults: Faults::default(),
@@ -399,6 +415,10 @@ impl Device {
     /// VK_EXT_line_rasterization's commands, when the extension is enabled.
     pub(crate) fn line_rasterization(&self) -> Option<&ext::line_rasterization::Device> {
         self.line_rasterization.as_ref()
+    }
+
+    pub(crate) fn external_memory_host(&self) -> Option<&ext::external_memory_host::Device> {
+        self.external_memory_host.as_ref()
     }
 
     pub(crate) fn allocate(

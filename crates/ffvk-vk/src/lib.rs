@@ -9,6 +9,7 @@ mod commands;
 mod device;
 mod error;
 mod fence;
+mod host;
 mod instance;
 mod lifecycle;
 mod pipeline;
@@ -21,6 +22,7 @@ pub use commands::{DescriptorWrite, Frames, Load, Recorder, SubmitSync, MAX_PUSH
 pub use device::{Caps, Device, DeviceChoice, Faults};
 pub use error::{VkError, VkResult};
 pub use fence::{Fence, Timeline};
+pub use host::{AlignedHostMemory, HostMemory};
 pub use instance::{message_echo, set_message_echo, Instance, InstanceOptions, Message, MessageLog, Severity};
 pub use pipeline::{
     Blend, GraphicsDesc, Pipeline, PipelineCache, PipelineLayout, Sampler, SamplerDesc, ShaderModule, StencilFace,

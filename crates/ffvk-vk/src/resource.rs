@@ -14,6 +14,7 @@ use gpu_allocator::MemoryLocation;
 
 use crate::device::Device;
 use crate::error::{check, VkError, VkResult};
+use crate::host::HostMemory;
 
 /// How a subresource is used next (or was used last).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -68,6 +69,9 @@ impl Usage {
 pub struct Buffer {
     raw: vk::Buffer,
     allocation: Option<Allocation>,
+    /// Memory imported from the host ([`Buffer::import_host`]), freed before the host
+    /// memory it holds is released.
+    imported: Option<(vk::DeviceMemory, Arc<dyn HostMemory>)>,
     size: u64,
     device: Arc<Device>,
 }
@@ -100,7 +104,81 @@ impl Buffer {
             unsafe { d.destroy_buffer(raw, None) };
             return Err(check("vkBindBufferMemory")(r));
         }
-        Ok(Self { raw, allocation: Some(allocation), size, device: device.clone() })
+        Ok(Self { raw, allocation: Some(allocation), imported: None, size, device: device.clone() })
+    }
+
+    /// A buffer of `size` bytes bound to `memory` (imported host memory; the device must
+    /// have VK_EXT_external_memory_host, [`crate::Caps::host_import_align`]). The buffer
+    /// keeps `memory` alive until its device memory is freed.
+    pub fn import_host(
+        device: &Arc<Device>,
+        name: &str,
+        memory: Arc<dyn HostMemory>,
+        size: u64,
+        usage: vk::BufferUsageFlags,
+    ) -> VkResult<Self> {
+        let (Some(ext), Some(align)) = (device.external_memory_host(), device.caps().host_import_align) else {
+            return Err(VkError::MissingFeature("VK_EXT_external_memory_host"));
+        };
+        let (ptr, len) = (memory.ptr(), memory.len() as u64);
+        if size == 0 || size > len || len % align != 0 || (ptr as u64) % align != 0 {
+            return Err(VkError::Invalid(format!(
+                "{name}: host memory of {len} bytes at {ptr:p} cannot back {size} bytes (alignment {align})"
+            )));
+        }
+        let handle = vk::ExternalMemoryHandleTypeFlags::HOST_ALLOCATION_EXT;
+        let mut external = vk::ExternalMemoryBufferCreateInfo::default().handle_types(handle);
+        let info = vk::BufferCreateInfo::default()
+            .size(size)
+            .usage(usage)
+            .sharing_mode(vk::SharingMode::EXCLUSIVE)
+            .push_next(&mut external);
+        let d = device.raw();
+        // SAFETY: valid device and create info (the chain borrows a local).
+        let raw = unsafe { d.create_buffer(&info, None) }.map_err(check("vkCreateBuffer"))?;
+        // SAFETY: raw is a live buffer of this device.
+        let req = unsafe { d.get_buffer_memory_requirements(raw) };
+        let mut host = vk::MemoryHostPointerPropertiesEXT::default();
+        // SAFETY: the extension is enabled; `ptr` is valid host memory (HostMemory's contract).
+        let r = unsafe {
+            (ext.fp().get_memory_host_pointer_properties_ext)(d.handle(), handle, ptr.cast_const().cast(), &mut host)
+        };
+        let types = host.memory_type_bits & req.memory_type_bits;
+        if r != vk::Result::SUCCESS || types == 0 || req.size > len {
+            // SAFETY: unbound, unused buffer.
+            unsafe { d.destroy_buffer(raw, None) };
+            return Err(VkError::Invalid(format!("{name}: the device cannot import this host memory ({r:?})")));
+        }
+        let mut import = vk::ImportMemoryHostPointerInfoEXT::default().handle_type(handle).host_pointer(ptr.cast());
+        let alloc = vk::MemoryAllocateInfo::default()
+            .allocation_size(len)
+            .memory_type_index(types.trailing_zeros())
+            .push_next(&mut import);
+        // SAFETY: the pointer is aligned, its size a multiple of the alignment, and the
+        // memory outlives the allocation (`memory` is held until after vkFreeMemory).
+        let mem = match unsafe { d.allocate_memory(&alloc, None) } {
+            Ok(m) => m,
+            Err(r) => {
+                // SAFETY: unbound, unused buffer.
+                unsafe { d.destroy_buffer(raw, None) };
+                return Err(check("vkAllocateMemory (host pointer)")(r));
+            }
+        };
+        // SAFETY: memory of an allowed type, large enough for `req`, offset 0.
+        if let Err(r) = unsafe { d.bind_buffer_memory(raw, mem, 0) } {
+            // SAFETY: unused buffer and memory.
+            unsafe {
+                d.destroy_buffer(raw, None);
+                d.free_memory(mem, None);
+            }
+            return Err(check("vkBindBufferMemory")(r));
+        }
+        Ok(Self { raw, allocation: None, imported: Some((mem, memory)), size, device: device.clone() })
+    }
+
+    /// The host memory the buffer is bound to (None: memory of ffvk's allocator).
+    pub fn host_memory(&self) -> Option<&Arc<dyn HostMemory>> {
+        self.imported.as_ref().map(|(_, m)| m)
     }
 
     /// Size in bytes.
@@ -113,8 +191,13 @@ impl Buffer {
         self.allocation.as_mut().and_then(|a| a.mapped_slice_mut())
     }
 
-    /// Read-only view of a host-visible buffer.
+    /// Read-only view of a host-visible buffer (imported host memory included).
     pub fn mapped_ref(&self) -> Option<&[u8]> {
+        if let Some((_, m)) = &self.imported {
+            // SAFETY: HostMemory's contract: `len()` ≥ `size` readable bytes for as long as
+            // `m` (held by self) lives.
+            return Some(unsafe { std::slice::from_raw_parts(m.ptr(), self.size as usize) });
+        }
         self.allocation.as_ref().and_then(|a| a.mapped_slice())
     }
 
@@ -129,6 +212,12 @@ impl Drop for Buffer {
         unsafe { self.device.raw().destroy_buffer(self.raw, None) };
         if let Some(a) = self.allocation.take() {
             self.device.free(a);
+        }
+        if let Some((mem, host)) = self.imported.take() {
+            // SAFETY: the buffer bound to it is gone and no pending work uses it; the host
+            // memory is released only after (`host` dropped last).
+            unsafe { self.device.raw().free_memory(mem, None) };
+            drop(host);
         }
     }
 }
