@@ -63,7 +63,7 @@ struct Xcb {
     get_geometry_reply: unsafe extern "C" fn(Conn, Cookie, *mut *mut c_void) -> *mut GeometryReply,
     get_input_focus: unsafe extern "C" fn(Conn) -> Cookie,
     get_input_focus_reply: unsafe extern "C" fn(Conn, Cookie, *mut *mut c_void) -> *mut c_void,
-    poll_for_event: unsafe extern "C" fn(Conn) -> *mut c_void,
+    poll_for_queued_event: unsafe extern "C" fn(Conn) -> *mut c_void,
     request_check: unsafe extern "C" fn(Conn, Cookie) -> *mut c_void,
     flush: unsafe extern "C" fn(Conn) -> c_int,
     get_extension_data: unsafe extern "C" fn(Conn, *mut c_void) -> *const u8,
@@ -183,7 +183,7 @@ fn load() -> Option<Xcb> {
             get_geometry_reply: *lib.get(b"xcb_get_geometry_reply\0").ok()?,
             get_input_focus: *lib.get(b"xcb_get_input_focus\0").ok()?,
             get_input_focus_reply: *lib.get(b"xcb_get_input_focus_reply\0").ok()?,
-            poll_for_event: *lib.get(b"xcb_poll_for_event\0").ok()?,
+            poll_for_queued_event: *lib.get(b"xcb_poll_for_queued_event\0").ok()?,
             request_check: *lib.get(b"xcb_request_check\0").ok()?,
             flush: *lib.get(b"xcb_flush\0").ok()?,
             get_extension_data: *lib.get(b"xcb_get_extension_data\0").ok()?,
@@ -294,7 +294,7 @@ impl XPresent {
         }
         Some(Box::new(|len, align| {
             const PAGE: u64 = 4096;
-            if PAGE % align != 0 {
+            if !PAGE.is_multiple_of(align) {
                 return None;
             }
             let m = ShmMemory::new(len.checked_next_multiple_of(PAGE)? as usize)?;
@@ -460,11 +460,12 @@ impl Presenter {
             log::info!("window 0x{:x}: frames reach the server {path}", self.window);
         }
         // SAFETY: live connection; events (errors of a window the program destroyed) are
-        // malloc'd and dropped here.
+        // malloc'd and dropped here. Only those already read: every frame waits for a
+        // round trip's reply, which reads whatever came before it, so no read per frame.
         unsafe {
             (self.x.flush)(self.conn);
             loop {
-                let e = (self.x.poll_for_event)(self.conn);
+                let e = (self.x.poll_for_queued_event)(self.conn);
                 if e.is_null() {
                     break;
                 }

@@ -126,6 +126,47 @@ fn glx_pipelined_swaps_show_the_last_frame() {
     compare("glx_frames shown: ffvk vs llvmpipe", &shown_images[0], &shown_images[1]);
 }
 
+/// The pipelined present's three ways to the window, each with the same frames: the device
+/// copying into the MIT-SHM segment itself (VK_EXT_external_memory_host, lavapipe's
+/// default), the present thread copying into its own segment (`FFVK_HOST_IMPORT=0`, as on a
+/// device without the extension), and XPutImage bands (a server without MIT-SHM, as a
+/// remote display). After glXWaitGL the window shows the last frame, as llvmpipe's does.
+#[test]
+fn glx_present_paths_show_the_last_frame() {
+    let (read, shown) = (harness::out_file("paths.mesa.ppm"), harness::out_file("pathswin.mesa.ppm"));
+    let Some(out) = harness::run_glx("glx_frames", Lib::Mesa, &[&read, &shown]) else { return };
+    assert!(out.status.success(), "glx_frames on llvmpipe failed:\n{}", String::from_utf8_lossy(&out.stderr));
+    let mesa = harness::read_image(&shown);
+    harness::assert_not_blank("glx_frames (llvmpipe)", &mesa);
+    let paths = [
+        ("in place", "", "0", "in place: ShmPutImage of the MIT-SHM segment the device copied into"),
+        ("copied", "", "1", "copied by the present thread into its MIT-SHM segment"),
+        ("bands", "-extension MIT-SHM", "0", "copied by the present thread into XPutImage bands"),
+    ];
+    for (tag, server, no_import, how) in paths {
+        let (read, shown) =
+            (harness::out_file(&format!("paths.{tag}.ppm")), harness::out_file(&format!("pathswin.{tag}.ppm")));
+        let _ = (std::fs::remove_file(&read), std::fs::remove_file(&shown));
+        let mut env = vec![("FFVK_GL_ERRORS", "1")];
+        if no_import == "1" {
+            env.push(("FFVK_HOST_IMPORT", "0"));
+        }
+        let libs = ["-lGL", "-lX11", "-lm"];
+        let Some(out) = harness::run_x11_with("glx_frames", &libs, Lib::Ffvk, &[&read, &shown], server, &env) else {
+            return;
+        };
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success(), "glx_frames ({tag}) failed:\n{stderr}");
+        assert!(stderr.contains(&format!("frames reach the server {how}")), "glx_frames ({tag}): not {how}:\n{stderr}");
+        let problems: Vec<&str> =
+            stderr.lines().filter(|l| l.starts_with("ffvk-libgl:") && !l.contains("INFO")).collect();
+        assert!(problems.is_empty(), "glx_frames ({tag}) reported problems:\n{}", problems.join("\n"));
+        let (read, shown) = (harness::read_image(&read), harness::read_image(&shown));
+        compare(&format!("glx_frames {tag}: shown vs read"), &shown, &read);
+        compare(&format!("glx_frames {tag}: shown, ffvk vs llvmpipe"), &shown, &mesa);
+    }
+}
+
 /// One context made current on window A, then window B of another size, back on A, then a
 /// pbuffer: the default framebuffer follows each drawable (size, where swaps go); each
 /// window shows the frame read back before its swap, and every frame matches llvmpipe's.

@@ -36,9 +36,17 @@ struct Slot {
     done: Done,
     /// Whether the copy was submitted and not yet reclaimed.
     submitted: Mutex<bool>,
-    /// Whether a [`FrameCopy`] of this slot is alive (its reader has not finished).
-    busy: Mutex<bool>,
+    /// Whether a [`FrameCopy`] of this slot is alive (its reader has not finished), and
+    /// whether the renderer waits for it to go (only then is `freed` notified: a notify
+    /// is a futex system call even without waiters).
+    busy: Mutex<Busy>,
     freed: Condvar,
+}
+
+#[derive(Default)]
+struct Busy {
+    held: bool,
+    waited: bool,
 }
 
 /// How a slot's copy is known to have landed.
@@ -142,7 +150,7 @@ impl FrameCopies {
             f.signal_after_queue()?;
         }
         *lock(&slot.submitted) = true;
-        *lock(&slot.busy) = true;
+        lock(&slot.busy).held = true;
         Ok(FrameCopy { slot, size: (w, h), format })
     }
 }
@@ -186,7 +194,7 @@ impl Slot {
             upright: Default::default(),
             done,
             submitted: Mutex::new(false),
-            busy: Mutex::new(false),
+            busy: Mutex::new(Busy::default()),
             freed: Condvar::new(),
         })
     }
@@ -204,9 +212,11 @@ impl Slot {
     /// fence (if it has one) for the next frame.
     fn reclaim(&self) -> Result<(), RenderError> {
         let mut busy = lock(&self.busy);
-        while *busy {
+        while busy.held {
+            busy.waited = true;
             busy = self.freed.wait(busy).unwrap_or_else(|e| e.into_inner());
         }
+        busy.waited = false;
         drop(busy);
         let mut submitted = lock(&self.submitted);
         if *submitted {
@@ -278,8 +288,11 @@ fn copy_upright(src: &[u8], (sw, sh): (u32, u32), dst: &mut [u8], (dw, dh): (u32
 
 impl Drop for FrameCopy {
     fn drop(&mut self) {
-        *lock(&self.slot.busy) = false;
-        self.slot.freed.notify_all();
+        let mut busy = lock(&self.slot.busy);
+        busy.held = false;
+        if busy.waited {
+            self.slot.freed.notify_all();
+        }
     }
 }
 

@@ -121,7 +121,7 @@ impl Buffer {
             return Err(VkError::MissingFeature("VK_EXT_external_memory_host"));
         };
         let (ptr, len) = (memory.ptr(), memory.len() as u64);
-        if size == 0 || size > len || len % align != 0 || (ptr as u64) % align != 0 {
+        if size == 0 || size > len || !len.is_multiple_of(align) || !(ptr as u64).is_multiple_of(align) {
             return Err(VkError::Invalid(format!(
                 "{name}: host memory of {len} bytes at {ptr:p} cannot back {size} bytes (alignment {align})"
             )));

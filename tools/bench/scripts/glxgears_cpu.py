@@ -1,14 +1,17 @@
 #!/usr/bin/python3
 # Steady-state CPU (user+sys, all threads) per frame of glxgears: CPU read from /proc at
 # each of glxgears' 5-s reports; the first report (start-up) is dropped.
-# Usage (under an X server, DISPLAY set): glxgears_cpu.py REPS SECONDS FFVK_LIBDIR [NAME=LIBDIR ...]
+# Usage (under an X server, DISPLAY set): glxgears_cpu.py REPS SECONDS FFVK_LIBDIR [NAME=LIBDIR[:VAR=VALUE,...] ...]
+# (e.g. copy=target/release/ffvk-libgl:FFVK_HOST_IMPORT=0: the same library, another setting)
 # (SECONDS is unused: each run ends after its third report, about 15 s.)
 import os, subprocess, sys, time, statistics
 reps, secs, lib = int(sys.argv[1]), float(sys.argv[2]), sys.argv[3]
 tick = os.sysconf('SC_CLK_TCK')
 cfgs = [('zink', {'LIBGL_ALWAYS_SOFTWARE': '1', 'GALLIUM_DRIVER': 'zink'}),
         ('ffvk', {'LD_LIBRARY_PATH': lib, 'FFVK_VALIDATION': '0'}),
-        *[(a.split('=')[0], {'LD_LIBRARY_PATH': a.split('=')[1], 'FFVK_VALIDATION': '0'}) for a in sys.argv[4:]],
+        *[(a.split('=', 1)[0], {'LD_LIBRARY_PATH': a.split('=', 1)[1].split(':')[0], 'FFVK_VALIDATION': '0',
+           **dict(kv.split('=', 1) for kv in (a.split(':', 1)[1].split(',') if ':' in a else []))})
+          for a in sys.argv[4:]],
         ('llvmpipe', {'LIBGL_ALWAYS_SOFTWARE': '1', 'GALLIUM_DRIVER': 'llvmpipe'})]
 res = {n: [] for n, _ in cfgs}
 def cpu(pid):

@@ -118,6 +118,19 @@ pub fn run_glx(name: &str, lib: Lib, args: &[&Path]) -> Option<std::process::Out
 
 /// As [`run_glx`], the program linked with `libs`.
 pub fn run_x11(name: &str, libs: &[&str], lib: Lib, args: &[&Path]) -> Option<std::process::Output> {
+    run_x11_with(name, libs, lib, args, "", &[])
+}
+
+/// As [`run_x11`], the X server started with `server` options added (e.g. `-extension
+/// MIT-SHM`) and the program given `env` too.
+pub fn run_x11_with(
+    name: &str,
+    libs: &[&str],
+    lib: Lib,
+    args: &[&Path],
+    server: &str,
+    env: &[(&str, &str)],
+) -> Option<std::process::Output> {
     let exe = build_with(name, libs)?;
     if Command::new("xvfb-run").arg("--help").output().is_err() {
         assert!(std::env::var_os("CI").is_none(), "CI: xvfb-run (package xvfb) is missing: GLX tests cannot run");
@@ -126,11 +139,14 @@ pub fn run_x11(name: &str, libs: &[&str], lib: Lib, args: &[&Path]) -> Option<st
     }
     // The X server keeps the default environment; only the program gets the library.
     let mut cmd = Command::new("xvfb-run");
-    cmd.args(["-a", "-s", "-screen 0 640x480x24", "env"]).env_remove("LD_LIBRARY_PATH");
+    cmd.args(["-a", "-s", &format!("-screen 0 640x480x24 {server}"), "env"]).env_remove("LD_LIBRARY_PATH");
     match lib {
         Lib::Ffvk => cmd.arg(format!("LD_LIBRARY_PATH={}", lib_dir().display())).arg("FFVK_VALIDATION=1"),
         Lib::Mesa => cmd.args(["LIBGL_ALWAYS_SOFTWARE=1", "GALLIUM_DRIVER=llvmpipe"]),
     };
+    for (k, v) in env {
+        cmd.arg(format!("{k}={v}"));
+    }
     let out = cmd.arg(&exe).args(args).output().expect("run xvfb-run");
     eprintln!("--- {name} (GLX): {}\n{}", out.status, String::from_utf8_lossy(&out.stderr));
     Some(out)
