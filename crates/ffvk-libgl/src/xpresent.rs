@@ -553,7 +553,9 @@ impl Presenter {
             let seg = (self.x.generate_id)(conn);
             let err = (self.x.request_check)(conn, attach_checked(conn, seg, id as u32, 1));
             if !err.is_null() {
+                // Refused (e.g. a server on another host): MIT-SHM is not tried again.
                 free(err);
+                self.x.shm = None;
                 return None;
             }
             shmctl(id, IPC_RMID, std::ptr::null_mut());
