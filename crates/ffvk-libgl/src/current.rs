@@ -240,6 +240,15 @@ impl Hasher for HandleHasher {
 /// A map keyed by handle.
 pub type Handles<V> = HashMap<usize, V, BuildHasherDefault<HandleHasher>>;
 
+/// What eglQuerySurface answers of a surface besides its size.
+#[derive(Clone, Copy, Debug)]
+pub struct SurfaceInfo {
+    /// EGL config (1: stencil, 2: none).
+    pub config: usize,
+    /// EGL_LARGEST_PBUFFER as given (pbuffers); None for a window surface.
+    pub largest: Option<bool>,
+}
+
 /// The thread's EGL objects.
 #[derive(Default)]
 pub struct Registry {
@@ -265,6 +274,13 @@ pub struct Registry {
     pub glx_drawable: (std::ffi::c_ulong, usize),
     /// Whether each context's config has a stencil buffer (absent: it has).
     pub stencil: Handles<bool>,
+    /// Each GLX drawable's config (XID → GLX config): given to glXCreateWindow,
+    /// glXCreatePixmap, glXCreatePbuffer, or, for a plain X window, the config of the first
+    /// context made current on it (as the X server's GLX does). glXQueryDrawable answers
+    /// GLX_FBCONFIG_ID from it and the default framebuffer follows it (stencil or none).
+    pub glx_configs: Handles<usize>,
+    /// Each EGL surface's config and attributes.
+    pub surface_info: Handles<SurfaceInfo>,
     /// Last EGL error.
     pub egl_error: i32,
     /// Calls already reported (report once).

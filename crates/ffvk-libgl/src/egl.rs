@@ -8,7 +8,7 @@
 
 use std::ffi::{c_char, c_void};
 
-use crate::current::{destroy, report_once, with_registry, Ctx, Registry, Slot};
+use crate::current::{destroy, report_once, with_registry, Ctx, Registry, Slot, SurfaceInfo};
 
 mod consts;
 mod query;
@@ -249,6 +249,7 @@ pub unsafe extern "C" fn eglCreatePbufferSurface(dpy: Handle, config: Handle, li
         }
         let id = r.handle();
         r.surfaces.insert(id, (w as u32, hh as u32));
+        r.surface_info.insert(id, SurfaceInfo { config: config as usize, largest: Some(get(LARGEST_PBUFFER) != 0) });
         h(id)
     })
 }
@@ -266,7 +267,9 @@ pub extern "C" fn eglMakeCurrent(dpy: Handle, draw: Handle, read: Handle, ctx: H
             return TRUE;
         }
         if draw != read {
-            report_once("eglMakeCurrent: different draw and read surfaces are not supported");
+            // EGL 1.5 section 3.7.3: reads from `read`, draws to `draw`. A context has one
+            // default framebuffer; a second for reads is not built.
+            report_once("eglMakeCurrent: a read surface other than the draw surface is not supported (EGL_BAD_MATCH)");
             return fail(r, BAD_MATCH, FALSE);
         }
         let surface = draw as usize;
@@ -275,8 +278,12 @@ pub extern "C" fn eglMakeCurrent(dpy: Handle, draw: Handle, read: Handle, ctx: H
         let window = r.egl_windows.get(&surface).copied();
         let id = ctx as usize;
         let host = r.root(id);
+        // The surface's config decides the framebuffer (surfaceless: the context's).
+        let stencil = match r.surface_info.get(&surface) {
+            Some(s) => s.config != CONFIG_NO_STENCIL,
+            None => r.stencil.get(&id).copied().unwrap_or(true),
+        };
         if matches!(r.contexts.get(&host), Some(Slot::Pending)) {
-            let stencil = r.stencil.get(&host).copied().unwrap_or(true);
             let made = match window {
                 Some(win) => window::make_context(r, win, (w, hh), stencil),
                 None => Ctx::with_stencil(w.max(1), hh.max(1), stencil).map_err(|e| e.to_string()),
@@ -294,11 +301,23 @@ pub extern "C" fn eglMakeCurrent(dpy: Handle, draw: Handle, read: Handle, ctx: H
         }
         match r.contexts.get_mut(&host) {
             Some(Slot::Live(c)) => {
-                if !draw.is_null() && c.size != (w.max(1), hh.max(1)) {
-                    report_once("eglMakeCurrent: a context keeps the default framebuffer size of its first surface");
-                }
-                if window.is_some_and(|win| c.drawable != win) {
-                    report_once("eglMakeCurrent: a context (share group) keeps presenting to its first window");
+                // The default framebuffer follows the surface (its size, its config's
+                // stencil, where swaps go), as GLX's (`glx::rebind`).
+                let native = r.egl_native_display as *mut c_void;
+                let pbuffer = crate::glx::Offscreen { size: (w, hh), pixmap: None };
+                let moved = match window {
+                    Some(win) if c.drawable == win => true,
+                    // SAFETY: EGL's contract: the native display and the window outlive the
+                    // surface.
+                    Some(win) => unsafe { crate::glx::rebind::move_to(c, native, win, None, stencil) },
+                    None if draw.is_null() => true,
+                    // SAFETY: a pbuffer: the display is not used.
+                    None => unsafe { crate::glx::rebind::move_to(c, native, 0, Some(pbuffer), stencil) },
+                };
+                if !moved {
+                    report_once(
+                        "eglMakeCurrent: a context on a GPU (share group) keeps presenting to its first window",
+                    );
                 }
                 c.switch_to(id);
             }
@@ -356,6 +375,7 @@ pub extern "C" fn eglDestroySurface(dpy: Handle, surface: Handle) -> u32 {
             return FALSE;
         }
         r.egl_windows.remove(&(surface as usize));
+        r.surface_info.remove(&(surface as usize));
         match r.surfaces.remove(&(surface as *const () as usize)) {
             Some(_) => TRUE,
             None => fail(r, BAD_SURFACE, FALSE),

@@ -8,18 +8,25 @@
 //! Pbuffers and pixmaps are offscreen framebuffers (a pixmap's is written into the X
 //! pixmap at glFlush/glFinish/glXWaitGL and when the context is released).
 //!
+//! Every GLX drawable has a config (`Registry::glx_configs`): the one given to
+//! glXCreateWindow / glXCreatePixmap / glXCreatePbuffer, or for a plain X window the
+//! config of the first context made current on it (what the X server's GLX does). The
+//! default framebuffer follows the drawable's config (stencil buffer or none), also when
+//! contexts of one share group with different configs take turns (`rebind`).
+//!
 //! Not implemented: colour index visuals, multisample visuals, swap intervals other than
-//! vsync (requests are accepted and reported), different draw and read drawables, a
-//! context (or share group) moving to another drawable. Contexts are per thread, as with
-//! EGL.
+//! vsync (requests are accepted and reported), different draw and read drawables
+//! (glXMakeContextCurrent / glXMakeCurrentReadSGI refuse them, reported: a context has
+//! one default framebuffer), a context on a GPU moving to another window. Contexts are
+//! per thread, as with EGL.
 
 use std::ffi::{c_char, c_int, c_void};
 
-use crate::current::{destroy, report_once, with_registry, Ctx, Slot};
+use crate::current::{destroy, report_once, with_registry, Ctx, Registry, Slot};
 
 mod config;
 mod entry;
-mod rebind;
+pub(crate) mod rebind;
 pub(crate) mod x11;
 mod xfont;
 
@@ -97,6 +104,14 @@ fn new_context(share: *mut c_void, config: usize) -> *mut c_void {
     }
 }
 
+/// The GLX config of context `id` (config 1 or 2, [`config::STENCIL`] for unknown ones).
+fn context_config(r: &Registry, id: usize) -> usize {
+    match r.stencil.get(&id) {
+        Some(false) => config::NO_STENCIL,
+        _ => config::STENCIL,
+    }
+}
+
 /// GLX pbuffers and pixmaps: XIDs at or above this are ffvk's own (X server XIDs have
 /// their top three bits clear), so they never collide with a window's.
 const OFFSCREEN_BASE: std::ffi::c_ulong = 0x4000_0000;
@@ -110,12 +125,44 @@ pub struct Offscreen {
     pub pixmap: Option<std::ffi::c_ulong>,
 }
 
-/// A new offscreen drawable's XID.
-fn new_offscreen(o: Offscreen) -> std::ffi::c_ulong {
+/// A new offscreen drawable's XID, of GLX config `config`.
+fn new_offscreen(o: Offscreen, config: usize) -> std::ffi::c_ulong {
     with_registry(|r| {
         let id = OFFSCREEN_BASE + r.handle() as std::ffi::c_ulong;
         r.glx_offscreen.insert(id as usize, o);
+        r.glx_configs.insert(id as usize, config);
         id
+    })
+}
+
+/// glXCreateWindow: the window's config is `config` from now on.
+fn create_window(win: std::ffi::c_ulong, config: usize) -> std::ffi::c_ulong {
+    with_registry(|r| r.glx_configs.insert(win as usize, config));
+    win
+}
+
+/// GLX_FBCONFIG_ID of a drawable (None: not a GLX drawable yet, GLXBadDrawable).
+fn drawable_config(drawable: std::ffi::c_ulong) -> Option<usize> {
+    with_registry(|r| r.glx_configs.get(&(drawable as usize)).copied())
+}
+
+/// glXQueryContext's answer for GLX_FBCONFIG_ID, GLX_RENDER_TYPE and GLX_SCREEN; Err is
+/// the GLX error (GLX_BAD_CONTEXT, GLX_BAD_ATTRIBUTE).
+fn query_context(ctx: *mut c_void, attrib: c_int) -> Result<c_int, c_int> {
+    const BAD_CONTEXT: c_int = 5;
+    const RGBA_TYPE: c_int = 0x8014;
+    const SCREEN: c_int = 0x800C;
+    with_registry(|r| {
+        if !r.contexts.contains_key(&(ctx as usize)) {
+            return Err(BAD_CONTEXT);
+        }
+        match attrib {
+            tok::FBCONFIG_ID => Ok(context_config(r, ctx as usize) as c_int),
+            tok::RENDER_TYPE => Ok(RGBA_TYPE),
+            // The screen of ffvk's configs' visuals (config::visual is asked for screen 0).
+            SCREEN => Ok(0),
+            _ => Err(tok::BAD_ATTRIBUTE),
+        }
     })
 }
 
@@ -124,10 +171,10 @@ fn new_offscreen(o: Offscreen) -> std::ffi::c_ulong {
 ///
 /// # Safety
 /// `dpy` is a live `Display*`.
-unsafe fn create_pixmap(dpy: *mut c_void, pixmap: std::ffi::c_ulong) -> std::ffi::c_ulong {
+unsafe fn create_pixmap(dpy: *mut c_void, pixmap: std::ffi::c_ulong, config: usize) -> std::ffi::c_ulong {
     // SAFETY: the caller's contract.
     match unsafe { x11::size(dpy, pixmap) } {
-        Some((w, h)) if w > 0 && h > 0 => new_offscreen(Offscreen { size: (w, h), pixmap: Some(pixmap) }),
+        Some((w, h)) if w > 0 && h > 0 => new_offscreen(Offscreen { size: (w, h), pixmap: Some(pixmap) }, config),
         _ => {
             report_once("glXCreateGLXPixmap: not a pixmap (BadPixmap)");
             0
@@ -136,19 +183,22 @@ unsafe fn create_pixmap(dpy: *mut c_void, pixmap: std::ffi::c_ulong) -> std::ffi
 }
 
 /// glXCreatePbuffer: GLX_PBUFFER_WIDTH/HEIGHT (0x8041/0x8040), default 0×0.
-fn create_pbuffer(list: &[(i32, i32)]) -> std::ffi::c_ulong {
+fn create_pbuffer(list: &[(i32, i32)], config: usize) -> std::ffi::c_ulong {
     let get = |k: i32| list.iter().find(|a| a.0 == k).map_or(0, |a| a.1);
     let (w, h) = (get(0x8041), get(0x8040));
     if !(0..=16384).contains(&w) || !(0..=16384).contains(&h) {
         report_once("glXCreatePbuffer: size out of range (BadValue)");
         return 0;
     }
-    new_offscreen(Offscreen { size: (w as u32, h as u32), pixmap: None })
+    new_offscreen(Offscreen { size: (w as u32, h as u32), pixmap: None }, config)
 }
 
-/// glXDestroyPbuffer / glXDestroyGLXPixmap.
-fn destroy_offscreen(drawable: std::ffi::c_ulong) {
-    with_registry(|r| r.glx_offscreen.remove(&(drawable as usize)));
+/// glXDestroyPbuffer / glXDestroyGLXPixmap / glXDestroyWindow.
+fn destroy_drawable(drawable: std::ffi::c_ulong) {
+    with_registry(|r| {
+        r.glx_offscreen.remove(&(drawable as usize));
+        r.glx_configs.remove(&(drawable as usize));
+    });
 }
 
 /// glXMakeCurrent's work.
@@ -167,7 +217,14 @@ unsafe fn make_current(dpy: *mut c_void, drawable: std::ffi::c_ulong, ctx: *mut 
         let id = ctx as usize;
         let host = r.root(id);
         let offscreen = r.glx_offscreen.get(&(drawable as usize)).copied();
-        let stencil = r.stencil.get(&host).copied().unwrap_or(true);
+        // The drawable's config decides its framebuffer; a plain X window takes the
+        // config of the first context made current on it.
+        let own = context_config(r, id);
+        let stencil = config::has_stencil(if drawable == 0 {
+            own
+        } else {
+            *r.glx_configs.entry(drawable as usize).or_insert(own)
+        });
         match r.contexts.get_mut(&host) {
             None | Some(Slot::Shared(_)) => {
                 report_once("glXMakeCurrent: unknown context");
@@ -210,7 +267,10 @@ unsafe fn make_current(dpy: *mut c_void, drawable: std::ffi::c_ulong, ctx: *mut 
             }
             Some(Slot::Live(c)) => {
                 // SAFETY: GLX's contract: a live display and a drawable on it.
-                if c.drawable != drawable && drawable != 0 && !unsafe { rebind::move_to(c, dpy, drawable, offscreen) } {
+                if c.drawable != drawable
+                    && drawable != 0
+                    && !unsafe { rebind::move_to(c, dpy, drawable, offscreen, stencil) }
+                {
                     report_once("glXMakeCurrent: a context on a GPU (share group) keeps rendering to its first window");
                 }
             }

@@ -118,11 +118,18 @@ impl Renderer {
     /// Replaces the framebuffer with one of `width`×`height` (contents undefined). The old
     /// images stay alive until the work recorded so far has completed.
     pub fn resize_framebuffer(&mut self, width: u32, height: u32) -> Result<(), RenderError> {
+        self.refit_framebuffer(width, height, self.target.has_stencil())
+    }
+
+    /// As [`Self::resize_framebuffer`], with a stencil buffer or without one (a GLX
+    /// drawable's or EGL surface's config: contexts of one share group take turns on
+    /// drawables of different configs). Nothing happens when size and stencil are the same.
+    pub fn refit_framebuffer(&mut self, width: u32, height: u32, stencil: bool) -> Result<(), RenderError> {
         let (width, height) = (width.max(1), height.max(1));
-        if (width, height) == (self.target.width(), self.target.height()) {
+        if (width, height, stencil) == (self.target.width(), self.target.height(), self.target.has_stencil()) {
             return Ok(());
         }
-        let (format, stencil) = (self.target.color_format(), self.target.has_stencil());
+        let format = self.target.color_format();
         let fresh = Target::with_formats(&self.device, width, height, format, stencil)?;
         let old = std::mem::replace(&mut self.target, fresh);
         let (buffers, single) = (old.buffers.buffers, old.buffers.single);

@@ -59,3 +59,17 @@ pub const WINDOW_BIT: i32 = 0x0004;
 pub const PLATFORM_X11: u32 = 0x31D5;
 /// EGL_NATIVE_VISUAL_ID.
 pub const NATIVE_VISUAL_ID: i32 = 0x302E;
+/// EGL_LARGEST_PBUFFER.
+pub const LARGEST_PBUFFER: i32 = 0x3058;
+/// EGL_RENDER_BUFFER (surface and context attribute).
+pub const RENDER_BUFFER: i32 = 0x3086;
+/// EGL_BACK_BUFFER.
+pub const BACK_BUFFER: i32 = 0x3084;
+/// EGL_TEXTURE_FORMAT, EGL_TEXTURE_TARGET, EGL_MIPMAP_TEXTURE (pbuffers bound as textures).
+pub const TEXTURE_FORMAT: i32 = 0x3080;
+pub const TEXTURE_TARGET: i32 = 0x3081;
+pub const MIPMAP_TEXTURE: i32 = 0x3082;
+/// EGL_NO_TEXTURE.
+pub const NO_TEXTURE: i32 = 0x305C;
+/// EGL_READ.
+pub const READ: i32 = 0x305A;

@@ -128,11 +128,21 @@ entry! {
             if dpy as usize != DISPLAY {
                 return fail(r, BAD_DISPLAY, FALSE);
             }
-            let Some(&(w, h)) = r.surfaces.get(&(surface as *const () as usize)) else { return fail(r, BAD_SURFACE, FALSE) };
-            let v = match attrib {
-                WIDTH => w as i32,
-                HEIGHT => h as i32,
-                CONFIG_ID => CONFIG as i32,
+            let id = surface as *const () as usize;
+            let Some(&(w, h)) = r.surfaces.get(&id) else { return fail(r, BAD_SURFACE, FALSE) };
+            let info = r.surface_info.get(&id).copied();
+            let pbuffer = info.and_then(|s| s.largest);
+            let v = match (attrib, pbuffer) {
+                (WIDTH, _) => w as i32,
+                (HEIGHT, _) => h as i32,
+                (CONFIG_ID, _) => info.map_or(CONFIG, |s| s.config) as i32,
+                // Pbuffers and windows are double-buffered (as Mesa's).
+                (RENDER_BUFFER, _) => BACK_BUFFER,
+                (LARGEST_PBUFFER, Some(largest)) => i32::from(largest),
+                (TEXTURE_FORMAT | TEXTURE_TARGET, Some(_)) => NO_TEXTURE,
+                (MIPMAP_TEXTURE, Some(_)) => 0,
+                // Pbuffer attributes of a window: `out` is left as it is (EGL 1.5 §3.5.6).
+                (LARGEST_PBUFFER | TEXTURE_FORMAT | TEXTURE_TARGET | MIPMAP_TEXTURE, None) => return TRUE,
                 _ => return fail(r, BAD_ATTRIBUTE, FALSE),
             };
             // SAFETY: room for one EGLint.
@@ -145,12 +155,17 @@ entry! {
             if dpy as usize != DISPLAY || !r.contexts.contains_key(&(ctx as *const () as usize)) {
                 return fail(r, BAD_CONTEXT, FALSE);
             }
+            let id = ctx as *const () as usize;
             let v = match attrib {
-                CONFIG_ID => match r.stencil.get(&(ctx as *const () as usize)) {
+                CONFIG_ID => match r.stencil.get(&id) {
                     Some(false) => CONFIG_NO_STENCIL as i32,
                     _ => CONFIG as i32,
                 },
                 CONTEXT_CLIENT_TYPE => OPENGL_API as i32,
+                // A context bound to a surface renders to its back buffer (EGL_NONE while
+                // not current, or surfaceless).
+                RENDER_BUFFER if r.current == Some(id) && r.egl_current_surfaces.0 != 0 => BACK_BUFFER,
+                RENDER_BUFFER => NONE,
                 _ => return fail(r, BAD_ATTRIBUTE, FALSE),
             };
             // SAFETY: room for one EGLint.
@@ -167,7 +182,11 @@ entry! {
     fn eglGetCurrentSurface(which: i32) -> *mut c_void {
         with_registry(|r| {
             let (draw, read) = r.egl_current_surfaces;
-            (if which == DRAW { draw } else { read }) as *mut c_void
+            match which {
+                DRAW => draw as *mut c_void,
+                READ => read as *mut c_void,
+                _ => fail(r, BAD_PARAMETER, std::ptr::null_mut()),
+            }
         })
     }
     fn eglSwapInterval(_dpy: *mut c_void, _interval: i32) -> u32 {

@@ -28,6 +28,7 @@ pub fn create_surface(dpy: Handle, config: Handle, win: c_ulong) -> Handle {
         };
         let id = r.handle();
         r.surfaces.insert(id, size);
+        r.surface_info.insert(id, SurfaceInfo { config: config as usize, largest: None });
         r.egl_windows.insert(id, win);
         h(id)
     })

@@ -156,21 +156,22 @@ entry! {
         unsafe { super::make_current(dpy, drawable, ctx) }
     }
     fn glXMakeContextCurrent(dpy: *mut c_void, draw: c_ulong, read: c_ulong, ctx: *mut c_void) -> c_int {
-        if draw != read && read != 0 {
-            report_once("glXMakeContextCurrent: different draw and read drawables are not supported");
-            return 0;
-        }
         // SAFETY: GLX's contract.
-        unsafe { super::make_current(dpy, draw, ctx) }
+        unsafe { make_context_current("glXMakeContextCurrent", dpy, draw, read, ctx) }
+    }
+    fn glXMakeCurrentReadSGI(dpy: *mut c_void, draw: c_ulong, read: c_ulong, ctx: *mut c_void) -> c_int {
+        // SAFETY: GLX's contract.
+        unsafe { make_context_current("glXMakeCurrentReadSGI", dpy, draw, read, ctx) }
     }
     fn glXSwapBuffers(dpy: *mut c_void, drawable: c_ulong) -> c_int {
         super::swap(dpy, drawable);
         0
     }
-    fn glXCreateWindow(_dpy: *mut c_void, _cfg: *mut c_void, win: c_ulong, _list: *const c_int) -> c_ulong {
-        win
+    fn glXCreateWindow(_dpy: *mut c_void, cfg: *mut c_void, win: c_ulong, _list: *const c_int) -> c_ulong {
+        super::create_window(win, cfg as usize)
     }
-    fn glXDestroyWindow(_dpy: *mut c_void, _win: c_ulong) -> c_int {
+    fn glXDestroyWindow(_dpy: *mut c_void, win: c_ulong) -> c_int {
+        super::destroy_drawable(win);
         0
     }
     fn glXQueryDrawable(dpy: *mut c_void, drawable: c_ulong, attrib: c_int, value: *mut c_int) -> () {
@@ -186,36 +187,51 @@ entry! {
         let v = match attrib {
             WIDTH => size.0 as c_int,
             HEIGHT => size.1 as c_int,
-            SWAP_INTERVAL | MAX_SWAP_INTERVAL | PRESERVED_CONTENTS | FBCONFIG_ID => 1,
+            FBCONFIG_ID => match super::drawable_config(drawable) {
+                Some(id) => id as c_int,
+                None => return report_once("glXQueryDrawable(GLX_FBCONFIG_ID): not a GLX drawable (GLXBadDrawable)"),
+            },
+            // FIFO presents only: interval 1 (glXSwapInterval reports other requests).
+            SWAP_INTERVAL | MAX_SWAP_INTERVAL => 1,
+            // What Mesa and the X server answer for every drawable, whatever a pbuffer's
+            // attribute list asked (measured: `glx_queries.c`).
+            PRESERVED_CONTENTS => 1,
             LARGEST_PBUFFER => 0,
             _ => return report_once(&format!("glXQueryDrawable: attribute 0x{attrib:04X} is not supported")),
         };
         // SAFETY: room for one value.
         unsafe { ffi::write(value, &[v]) }
     }
-    fn glXCreatePbuffer(_dpy: *mut c_void, _cfg: *mut c_void, list: *const c_int) -> c_ulong {
-        // SAFETY: GLX's contract (None-terminated).
-        super::create_pbuffer(&unsafe { attribs(list, false) })
+    fn glXQueryContext(_dpy: *mut c_void, ctx: *mut c_void, attrib: c_int, value: *mut c_int) -> c_int {
+        match super::query_context(ctx, attrib) {
+            // SAFETY: room for one int.
+            Ok(v) => unsafe { ffi::write(value, &[v]); 0 },
+            Err(e) => e,
+        }
     }
-    fn glXCreateGLXPbufferSGIX(_dpy: *mut c_void, _cfg: *mut c_void, w: c_uint, h: c_uint, _list: *const c_int) -> c_ulong {
-        super::create_pbuffer(&[(0x8041, w.min(1 << 30) as c_int), (0x8040, h.min(1 << 30) as c_int)])
+    fn glXCreatePbuffer(_dpy: *mut c_void, cfg: *mut c_void, list: *const c_int) -> c_ulong {
+        // SAFETY: GLX's contract (None-terminated).
+        super::create_pbuffer(&unsafe { attribs(list, false) }, cfg as usize)
+    }
+    fn glXCreateGLXPbufferSGIX(_dpy: *mut c_void, cfg: *mut c_void, w: c_uint, h: c_uint, _list: *const c_int) -> c_ulong {
+        super::create_pbuffer(&[(0x8041, w.min(1 << 30) as c_int), (0x8040, h.min(1 << 30) as c_int)], cfg as usize)
     }
     fn glXDestroyPbuffer(_dpy: *mut c_void, pbuf: c_ulong) -> () {
-        super::destroy_offscreen(pbuf)
+        super::destroy_drawable(pbuf)
     }
-    fn glXCreateGLXPixmap(dpy: *mut c_void, _vis: *mut c_void, pixmap: c_ulong) -> c_ulong {
-        // SAFETY: GLX's contract: a live display.
-        unsafe { super::create_pixmap(dpy, pixmap) }
+    fn glXCreateGLXPixmap(dpy: *mut c_void, vis: *mut x11::XVisualInfo, pixmap: c_ulong) -> c_ulong {
+        // SAFETY: GLX's contract: a live display; `vis` is NULL or the program's XVisualInfo.
+        unsafe { super::create_pixmap(dpy, pixmap, config::of_visual(dpy, vis)) }
     }
-    fn glXCreatePixmap(dpy: *mut c_void, _cfg: *mut c_void, pixmap: c_ulong, _list: *const c_int) -> c_ulong {
+    fn glXCreatePixmap(dpy: *mut c_void, cfg: *mut c_void, pixmap: c_ulong, _list: *const c_int) -> c_ulong {
         // SAFETY: GLX's contract: a live display.
-        unsafe { super::create_pixmap(dpy, pixmap) }
+        unsafe { super::create_pixmap(dpy, pixmap, cfg as usize) }
     }
     fn glXDestroyGLXPixmap(_dpy: *mut c_void, pixmap: c_ulong) -> () {
-        super::destroy_offscreen(pixmap)
+        super::destroy_drawable(pixmap)
     }
     fn glXDestroyPixmap(_dpy: *mut c_void, pixmap: c_ulong) -> () {
-        super::destroy_offscreen(pixmap)
+        super::destroy_drawable(pixmap)
     }
     fn glXUseXFont(font: c_ulong, first: c_int, count: c_int, list_base: c_int) -> () {
         let dpy = with_registry(|r| r.glx_drawable.1) as *mut c_void;
@@ -231,6 +247,13 @@ entry! {
         with_registry(|r| r.current.map_or(std::ptr::null_mut(), |c| c as *mut c_void))
     }
     fn glXGetCurrentDrawable() -> c_ulong {
+        with_registry(|r| r.glx_drawable.0)
+    }
+    fn glXGetCurrentReadDrawable() -> c_ulong {
+        // Read and draw drawables are one (glXMakeContextCurrent refuses others).
+        with_registry(|r| r.glx_drawable.0)
+    }
+    fn glXGetCurrentReadDrawableSGI() -> c_ulong {
         with_registry(|r| r.glx_drawable.0)
     }
     fn glXGetCurrentDisplay() -> *mut c_void {
@@ -291,6 +314,22 @@ fn config_list(ids: &[usize]) -> *mut usize {
         unsafe { p.copy_from_nonoverlapping(ids.as_ptr(), ids.len()) };
     }
     p
+}
+
+/// glXMakeContextCurrent / glXMakeCurrentReadSGI (`name`): only `read` = `draw` (or None).
+///
+/// # Safety
+/// GLX's contract: a live display, drawables on it.
+unsafe fn make_context_current(name: &str, dpy: *mut c_void, draw: c_ulong, read: c_ulong, ctx: *mut c_void) -> c_int {
+    if draw != read && read != 0 {
+        // GLX 1.3 section 3.3.7: reads (glReadPixels, glCopyPixels, glCopyTexImage) from
+        // `read`, draws to `draw`. A context has one default framebuffer (one Vulkan
+        // colour/depth image pair); a second for reads is not built.
+        report_once(&format!("{name}: a read drawable other than the draw drawable is not supported (refused)"));
+        return 0;
+    }
+    // SAFETY: the caller's contract.
+    unsafe { super::make_current(dpy, draw, ctx) }
 }
 
 /// Swaps always wait for vertical blank (FIFO): other intervals are reported.

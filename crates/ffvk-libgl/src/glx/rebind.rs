@@ -1,6 +1,7 @@
 //! A live context made current on another drawable (glXMakeCurrent / glXMakeContextCurrent
-//! with a drawable other than the one it renders to): the default framebuffer follows the
-//! new drawable — its size, and where swaps, glFlush (pixmaps) and glFinish deliver it.
+//! / eglMakeCurrent with a drawable or surface other than the one it renders to): the default framebuffer follows the
+//! new drawable — its size, its config's stencil buffer (or none), and where swaps,
+//! glFlush (pixmaps) and glFinish deliver it.
 //!
 //! One default framebuffer per context (share group): the old drawable's back buffer is
 //! not kept (GLX leaves it undefined after a swap; a program that draws each frame from
@@ -12,11 +13,18 @@ use std::ffi::{c_ulong, c_void};
 use super::{x11, Offscreen};
 use crate::current::Ctx;
 
-/// Moves `c` to `drawable` (`offscreen`: a pbuffer or GLX pixmap). False when it cannot.
+/// Moves `c` to `drawable` (`offscreen`: a pbuffer or GLX pixmap; `stencil`: whether its
+/// config has a stencil buffer). False when it cannot.
 ///
 /// # Safety
 /// `dpy` is a live `Display*` and `drawable` a drawable on it, outliving the context's use.
-pub(super) unsafe fn move_to(c: &mut Ctx, dpy: *mut c_void, drawable: c_ulong, offscreen: Option<Offscreen>) -> bool {
+pub(crate) unsafe fn move_to(
+    c: &mut Ctx,
+    dpy: *mut c_void,
+    drawable: c_ulong,
+    offscreen: Option<Offscreen>,
+    stencil: bool,
+) -> bool {
     let (size, window, pixmap) = match offscreen {
         Some(o) => ((o.size.0.max(1), o.size.1.max(1)), None, o.pixmap.map(|p| (dpy as usize, p))),
         None => {
@@ -30,10 +38,8 @@ pub(super) unsafe fn move_to(c: &mut Ctx, dpy: *mut c_void, drawable: c_ulong, o
     // What the old drawable is owed: a pixmap its rendering, a window its swapped frames.
     c.update_pixmap();
     c.settle_window();
-    // Commands recorded so far draw into the old framebuffer, before it is replaced.
-    c.gl.flush_commands();
-    if let Err(e) = c.gl.backend_mut().resize_framebuffer(size.0, size.1) {
-        crate::current::report_once(&format!("glXMakeCurrent: a framebuffer for the new drawable: {e}"));
+    if let Err(e) = refit(c, size, stencil) {
+        crate::current::report_once(&format!("make-current: a framebuffer for the new drawable: {e}"));
         return false;
     }
     c.window = window;
@@ -42,4 +48,14 @@ pub(super) unsafe fn move_to(c: &mut Ctx, dpy: *mut c_void, drawable: c_ulong, o
     c.drawable = drawable;
     c.size = size;
     true
+}
+
+/// Gives `c` a default framebuffer of `size` with a stencil buffer or without one (a new
+/// drawable's or surface's config); nothing happens when it has that one already.
+pub(crate) fn refit(c: &mut Ctx, size: (u32, u32), stencil: bool) -> Result<(), String> {
+    // Commands recorded so far draw into the old framebuffer, before it is replaced.
+    c.gl.flush_commands();
+    c.gl.backend_mut().refit_framebuffer(size.0, size.1, stencil).map_err(|e| e.to_string())?;
+    c.size = size;
+    Ok(())
 }

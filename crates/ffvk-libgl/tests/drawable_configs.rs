@@ -1,0 +1,95 @@
+//! Drawables and their configs: glXQueryDrawable / glXQueryContext and eglQuerySurface /
+//! eglQueryContext answers, and share groups whose contexts have different configs. C
+//! programs (tests/c) run under Xvfb on ffvk's library (validation on) and on Mesa's
+//! llvmpipe; each prints one line per answer (config ids as the config they name, since
+//! the numbers differ between implementations) and the lines must be Mesa's; frames meet
+//! the project bar; ffvk must report nothing.
+
+// Shared with c_programs.rs; this binary uses part of it.
+#[allow(dead_code)]
+mod harness;
+
+use std::path::Path;
+
+use harness::{compare, Lib};
+
+const GLX: &[&str] = &["-lGL", "-lX11", "-lm"];
+const EGL: &[&str] = &["-lEGL", "-lGL", "-lX11", "-lm"];
+
+/// Runs `name` (`args`) on both libraries; their stdout lines, ffvk's first. None without
+/// Xvfb (locally).
+fn both(name: &str, libs: &[&str], args: &[&[&Path]; 2]) -> Option<[Vec<String>; 2]> {
+    let mut lines = Vec::new();
+    for (lib, args) in [Lib::Ffvk, Lib::Mesa].into_iter().zip(args) {
+        let tag = if lib == Lib::Ffvk { "ffvk" } else { "mesa" };
+        let out = harness::run_x11(name, libs, lib, args)?;
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success(), "{name} on {tag} failed:\n{stderr}");
+        if lib == Lib::Ffvk {
+            let reported: Vec<&str> = stderr.lines().filter(|l| l.starts_with("ffvk-libgl:")).collect();
+            assert!(reported.is_empty(), "{name} on ffvk reported problems:\n{}", reported.join("\n"));
+        }
+        lines.push(String::from_utf8_lossy(&out.stdout).lines().map(str::to_owned).collect());
+    }
+    lines.try_into().ok()
+}
+
+/// glXQueryDrawable's GLX_FBCONFIG_ID names the config a drawable was made with — a
+/// glXCreateWindow window, two pbuffers, a glXCreatePixmap pixmap, and a plain X window
+/// (the config of the context first made current on it) — with GLX_WIDTH/HEIGHT,
+/// GLX_PRESERVED_CONTENTS and GLX_LARGEST_PBUFFER as Mesa answers them (1 and 0 whatever
+/// the pbuffer asked: the X server keeps neither); glXQueryContext's FBCONFIG_ID,
+/// RENDER_TYPE and SCREEN; GL_STENCIL_BITS follows each drawable's config;
+/// glXGetCurrentReadDrawable is the current drawable (`glx_queries.c`).
+/// GLX_MAX_SWAP_INTERVAL_EXT is the one known difference: ffvk presents with FIFO and says
+/// 1, Mesa's software GLX has no swap control and says 0.
+#[test]
+fn glx_drawables_and_contexts_answer_their_configs() {
+    let Some([ffvk, mesa]) = both("glx_queries", GLX, &[&[], &[]]) else { return };
+    let swap = |l: &String| l.contains("MAX_SWAP_INTERVAL_EXT");
+    assert!(mesa.iter().any(|l| l.starts_with("plain window: FBCONFIG_ID its own config")), "{mesa:?}");
+    assert_eq!(
+        ffvk.iter().filter(|l| !swap(l)).collect::<Vec<_>>(),
+        mesa.iter().filter(|l| !swap(l)).collect::<Vec<_>>(),
+        "glx_queries: ffvk's answers vs Mesa's"
+    );
+    assert!(ffvk.iter().any(|l| l == "plain window: MAX_SWAP_INTERVAL_EXT 1"), "{ffvk:?}");
+}
+
+/// eglQuerySurface's EGL_CONFIG_ID names each surface's config (a window of the
+/// stencil-less config, pbuffers of both), EGL_LARGEST_PBUFFER as given, RENDER_BUFFER,
+/// TEXTURE_FORMAT/TARGET and MIPMAP_TEXTURE (pbuffer attributes leave a window's value
+/// alone); eglQueryContext's CONFIG_ID and RENDER_BUFFER (EGL_NONE until current); a share
+/// group whose contexts have different configs gets each surface's stencil buffer (or none),
+/// on pbuffers and a window, and shares texture and list (`egl_queries.c`).
+#[test]
+fn egl_surfaces_and_contexts_answer_their_configs() {
+    let Some([ffvk, mesa]) = both("egl_queries", EGL, &[&[], &[]]) else { return };
+    assert!(mesa.iter().any(|l| l.starts_with("B on the nostencil pbuffer: GL_STENCIL_BITS 0")), "{mesa:?}");
+    assert_eq!(ffvk, mesa, "egl_queries: ffvk's answers vs Mesa's");
+}
+
+/// Contexts of one share group with different configs (A: stencil 8 on window 1, B: no
+/// stencil on window 2, then A again): each gets its own drawable's framebuffer
+/// (GL_STENCIL_BITS 8 / 0 / 8, and a scene whose stencil veil shows it), and B draws with
+/// A's texture and display list. The three frames vs llvmpipe (`glx_share_configs.c`).
+#[test]
+fn glx_share_group_contexts_keep_their_configs() {
+    let names = ["a", "b", "a_again"];
+    let files: Vec<Vec<_>> = ["ffvk", "mesa"]
+        .iter()
+        .map(|tag| names.iter().map(|n| harness::out_file(&format!("share_configs.{n}.{tag}.ppm"))).collect())
+        .collect();
+    for f in files.iter().flatten() {
+        let _ = std::fs::remove_file(f);
+    }
+    let args: Vec<Vec<&Path>> = files.iter().map(|fs| fs.iter().map(|f| f.as_path()).collect()).collect();
+    let Some([ffvk, mesa]) = both("glx_share_configs", GLX, &[&args[0], &args[1]]) else { return };
+    assert_eq!(ffvk, mesa, "glx_share_configs: ffvk's answers vs Mesa's");
+    assert!(mesa.iter().any(|l| l == "B on window 2: GL_STENCIL_BITS 0"), "{mesa:?}");
+    for (i, n) in names.iter().enumerate() {
+        let (f, m) = (harness::read_image(&files[0][i]), harness::read_image(&files[1][i]));
+        harness::assert_not_blank(n, &m);
+        compare(&format!("glx_share_configs {n}: ffvk vs llvmpipe"), &f, &m);
+    }
+}
