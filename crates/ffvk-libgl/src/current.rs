@@ -272,6 +272,8 @@ pub struct Registry {
     pub glx_offscreen: Handles<crate::glx::Offscreen>,
     /// The current GLX drawable and display (0 when none).
     pub glx_drawable: (std::ffi::c_ulong, usize),
+    /// The current GLX read drawable (0 when none).
+    pub glx_read: std::ffi::c_ulong,
     /// Whether each context's config has a stencil buffer (absent: it has).
     pub stencil: Handles<bool>,
     /// Each GLX drawable's config (XID → GLX config): given to glXCreateWindow,
@@ -300,6 +302,15 @@ impl Registry {
         match self.contexts.get_mut(&id)? {
             Slot::Live(c) => Some(c),
             Slot::Pending | Slot::Shared(_) => None,
+        }
+    }
+
+    /// Drops the framebuffers every live context parked for drawable (or surface) `key`.
+    pub fn forget_framebuffers(&mut self, key: std::ffi::c_ulong) {
+        for slot in self.contexts.values_mut() {
+            if let Slot::Live(c) = slot {
+                c.gl.backend_mut().forget_framebuffer(key);
+            }
         }
     }
 

@@ -266,10 +266,8 @@ pub extern "C" fn eglMakeCurrent(dpy: Handle, draw: Handle, read: Handle, ctx: H
             r.egl_current_surfaces = (0, 0);
             return TRUE;
         }
-        if draw != read {
-            // EGL 1.5 section 3.7.3: reads from `read`, draws to `draw`. A context has one
-            // default framebuffer; a second for reads is not built.
-            report_once("eglMakeCurrent: a read surface other than the draw surface is not supported (EGL_BAD_MATCH)");
+        // EGL 1.5 section 3.7.3: reads from `read`, draws to `draw`: both surfaces or neither.
+        if draw.is_null() != read.is_null() || !(read.is_null() || r.surfaces.contains_key(&(read as usize))) {
             return fail(r, BAD_MATCH, FALSE);
         }
         let surface = draw as usize;
@@ -291,6 +289,11 @@ pub extern "C" fn eglMakeCurrent(dpy: Handle, draw: Handle, read: Handle, ctx: H
             match made {
                 Ok(mut c) => {
                     c.occupant = host;
+                    // A pbuffer's framebuffer is known by its surface handle (windows by
+                    // their XID; handles are far below X's client XID ranges).
+                    if window.is_none() {
+                        c.drawable = surface as std::ffi::c_ulong;
+                    }
                     r.contexts.insert(host, Slot::Live(Box::new(c)));
                 }
                 Err(e) => {
@@ -299,32 +302,44 @@ pub extern "C" fn eglMakeCurrent(dpy: Handle, draw: Handle, read: Handle, ctx: H
                 }
             }
         }
-        match r.contexts.get_mut(&host) {
+        let read_bound = match r.contexts.get_mut(&host) {
             Some(Slot::Live(c)) => {
                 // The default framebuffer follows the surface (its size, its config's
                 // stencil, where swaps go), as GLX's (`glx::rebind`).
                 let native = r.egl_native_display as *mut c_void;
                 let pbuffer = crate::glx::Offscreen { size: (w, hh), pixmap: None };
+                let key = surface as std::ffi::c_ulong;
                 let moved = match window {
                     Some(win) if c.drawable == win => true,
                     // SAFETY: EGL's contract: the native display and the window outlive the
                     // surface.
                     Some(win) => unsafe { crate::glx::rebind::move_to(c, native, win, None, stencil) },
-                    None if draw.is_null() => true,
+                    None if draw.is_null() || c.drawable == key => true,
                     // SAFETY: a pbuffer: the display is not used.
-                    None => unsafe { crate::glx::rebind::move_to(c, native, 0, Some(pbuffer), stencil) },
+                    None => unsafe { crate::glx::rebind::move_to(c, native, key, Some(pbuffer), stencil) },
                 };
                 if !moved {
                     report_once(
                         "eglMakeCurrent: a context on a GPU (share group) keeps presenting to its first window",
                     );
                 }
+                let read_key = r.egl_windows.get(&(read as usize)).copied().unwrap_or(read as std::ffi::c_ulong);
+                let bound = crate::glx::rebind::bind_read(c, Some(read_key));
                 c.switch_to(id);
+                bound
             }
             _ => return fail(r, BAD_CONTEXT, FALSE),
-        }
+        };
         r.current = Some(id);
-        r.egl_current_surfaces = (surface, surface);
+        if !read_bound {
+            report_once(
+                "eglMakeCurrent: the read surface has no framebuffer of the draw surface's size in this context \
+                 (draw into it first; reads stay on the draw surface)",
+            );
+            r.egl_current_surfaces = (surface, surface);
+            return fail(r, BAD_MATCH, FALSE);
+        }
+        r.egl_current_surfaces = (surface, read as usize);
         r.egl_error = SUCCESS;
         TRUE
     })
@@ -374,7 +389,10 @@ pub extern "C" fn eglDestroySurface(dpy: Handle, surface: Handle) -> u32 {
         if !display_ok(r, dpy) {
             return FALSE;
         }
-        r.egl_windows.remove(&(surface as usize));
+        if let Some(win) = r.egl_windows.remove(&(surface as usize)) {
+            r.forget_framebuffers(win);
+        }
+        r.forget_framebuffers(surface as std::ffi::c_ulong);
         r.surface_info.remove(&(surface as usize));
         match r.surfaces.remove(&(surface as *const () as usize)) {
             Some(_) => TRUE,

@@ -125,19 +125,29 @@ pub struct Offscreen {
     pub pixmap: Option<std::ffi::c_ulong>,
 }
 
+/// One of ffvk's two configs for a GLXFBConfig handle a program passes (anything but
+/// the stencil-less one is the stencil one, as `config::has_stencil` reads it).
+fn known_config(config: usize) -> usize {
+    if config::has_stencil(config) {
+        config::STENCIL
+    } else {
+        config::NO_STENCIL
+    }
+}
+
 /// A new offscreen drawable's XID, of GLX config `config`.
 fn new_offscreen(o: Offscreen, config: usize) -> std::ffi::c_ulong {
     with_registry(|r| {
         let id = OFFSCREEN_BASE + r.handle() as std::ffi::c_ulong;
         r.glx_offscreen.insert(id as usize, o);
-        r.glx_configs.insert(id as usize, config);
+        r.glx_configs.insert(id as usize, known_config(config));
         id
     })
 }
 
 /// glXCreateWindow: the window's config is `config` from now on.
 fn create_window(win: std::ffi::c_ulong, config: usize) -> std::ffi::c_ulong {
-    with_registry(|r| r.glx_configs.insert(win as usize, config));
+    with_registry(|r| r.glx_configs.insert(win as usize, known_config(config)));
     win
 }
 
@@ -193,16 +203,47 @@ fn create_pbuffer(list: &[(i32, i32)], config: usize) -> std::ffi::c_ulong {
     new_offscreen(Offscreen { size: (w as u32, h as u32), pixmap: None }, config)
 }
 
-/// glXDestroyPbuffer / glXDestroyGLXPixmap / glXDestroyWindow.
+/// glXDestroyPbuffer / glXDestroyGLXPixmap / glXDestroyWindow: its framebuffers parked in
+/// contexts go too.
 fn destroy_drawable(drawable: std::ffi::c_ulong) {
     with_registry(|r| {
         r.glx_offscreen.remove(&(drawable as usize));
         r.glx_configs.remove(&(drawable as usize));
+        r.forget_framebuffers(drawable);
     });
 }
 
-/// glXMakeCurrent's work.
-unsafe fn make_current(dpy: *mut c_void, drawable: std::ffi::c_ulong, ctx: *mut c_void) -> c_int {
+/// glXMakeCurrent / glXMakeContextCurrent's work (`name`): draws go to `drawable`, reads
+/// come from `read` (GLX 1.3 §3.3.7).
+unsafe fn make_current(
+    name: &str,
+    dpy: *mut c_void,
+    drawable: std::ffi::c_ulong,
+    read: std::ffi::c_ulong,
+    ctx: *mut c_void,
+) -> c_int {
+    // SAFETY: the caller's contract.
+    if unsafe { bind_draw(dpy, drawable, ctx) } == 0 {
+        return 0;
+    }
+    let read = if ctx.is_null() || read == 0 { drawable } else { read };
+    let bound = with_registry(|r| {
+        r.glx_read = read;
+        r.current_ctx().is_none_or(|c| rebind::bind_read(c, Some(read)))
+    });
+    if !bound {
+        report_once(&format!(
+            "{name}: the read drawable has no framebuffer of the draw drawable's size in this context \
+             (draw into it first; reads stay on the draw drawable)"
+        ));
+        with_registry(|r| r.glx_read = drawable);
+        return 0;
+    }
+    1
+}
+
+/// Makes `ctx` current on draw drawable `drawable` (reads from it too).
+unsafe fn bind_draw(dpy: *mut c_void, drawable: std::ffi::c_ulong, ctx: *mut c_void) -> c_int {
     // Releasing (or leaving) a context flushes it (GLX 1.4 §3.3.7): a pixmap gets its
     // rendering.
     if with_registry(|r| r.current) != Some(ctx as usize) || ctx.is_null() {
@@ -212,6 +253,7 @@ unsafe fn make_current(dpy: *mut c_void, drawable: std::ffi::c_ulong, ctx: *mut 
         if ctx.is_null() {
             r.current = None;
             r.glx_drawable = (0, 0);
+            r.glx_read = 0;
             return 1;
         }
         let id = ctx as usize;
@@ -266,11 +308,9 @@ unsafe fn make_current(dpy: *mut c_void, drawable: std::ffi::c_ulong, ctx: *mut 
                 }
             }
             Some(Slot::Live(c)) => {
+                let moves = c.drawable != drawable && drawable != 0;
                 // SAFETY: GLX's contract: a live display and a drawable on it.
-                if c.drawable != drawable
-                    && drawable != 0
-                    && !unsafe { rebind::move_to(c, dpy, drawable, offscreen, stencil) }
-                {
+                if moves && !unsafe { rebind::move_to(c, dpy, drawable, offscreen, stencil) } {
                     report_once("glXMakeCurrent: a context on a GPU (share group) keeps rendering to its first window");
                 }
             }
@@ -344,6 +384,35 @@ unsafe fn proc_address(name: *const c_char) -> *const c_void {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// glXQueryContext answers the context's own config (not its share group's first),
+    /// and GLX's errors for an unknown context or attribute.
+    #[test]
+    fn query_context_answers_the_contexts_config() {
+        let a = new_context(std::ptr::null_mut(), config::STENCIL);
+        let b = new_context(a, config::NO_STENCIL);
+        assert_eq!(query_context(a, tok::FBCONFIG_ID), Ok(config::STENCIL as c_int));
+        assert_eq!(query_context(b, tok::FBCONFIG_ID), Ok(config::NO_STENCIL as c_int));
+        assert_eq!(query_context(b, tok::RENDER_TYPE), Ok(0x8014));
+        assert_eq!(query_context(b, 0x800C), Ok(0), "GLX_SCREEN");
+        assert_eq!(query_context(b, tok::DEPTH_SIZE), Err(tok::BAD_ATTRIBUTE));
+        assert_eq!(query_context(0xdead as *mut c_void, tok::FBCONFIG_ID), Err(5), "GLX_BAD_CONTEXT");
+        destroy_context(b);
+        destroy_context(a);
+    }
+
+    /// Drawables keep the config they were made with (normalised to ffvk's two) until
+    /// destroyed.
+    #[test]
+    fn drawables_keep_their_configs() {
+        let pb = create_pbuffer(&[(0x8041, 4), (0x8040, 4)], config::NO_STENCIL);
+        assert_eq!(drawable_config(pb), Some(config::NO_STENCIL));
+        assert_eq!(create_window(0x1234, 77), 0x1234);
+        assert_eq!(drawable_config(0x1234), Some(config::STENCIL), "an unknown handle is the stencil config");
+        destroy_drawable(pb);
+        destroy_drawable(0x1234);
+        assert_eq!((drawable_config(pb), drawable_config(0x1234)), (None, None));
+    }
 
     #[test]
     fn visual_requests() {

@@ -1,5 +1,6 @@
 //! Drawables and their configs: glXQueryDrawable / glXQueryContext and eglQuerySurface /
-//! eglQueryContext answers, and share groups whose contexts have different configs. C
+//! eglQueryContext answers, share groups whose contexts have different configs, and reads
+//! from a read drawable other than the draw drawable. C
 //! programs (tests/c) run under Xvfb on ffvk's library (validation on) and on Mesa's
 //! llvmpipe; each prints one line per answer (config ids as the config they name, since
 //! the numbers differ between implementations) and the lines must be Mesa's; frames meet
@@ -61,7 +62,8 @@ fn glx_drawables_and_contexts_answer_their_configs() {
 /// TEXTURE_FORMAT/TARGET and MIPMAP_TEXTURE (pbuffer attributes leave a window's value
 /// alone); eglQueryContext's CONFIG_ID and RENDER_BUFFER (EGL_NONE until current); a share
 /// group whose contexts have different configs gets each surface's stencil buffer (or none),
-/// on pbuffers and a window, and shares texture and list (`egl_queries.c`).
+/// on pbuffers and a window, and shares texture and list; eglMakeCurrent with read ≠ draw
+/// reads the read pbuffer (`egl_queries.c`).
 #[test]
 fn egl_surfaces_and_contexts_answer_their_configs() {
     let Some([ffvk, mesa]) = both("egl_queries", EGL, &[&[], &[]]) else { return };
@@ -92,4 +94,33 @@ fn glx_share_group_contexts_keep_their_configs() {
         harness::assert_not_blank(n, &m);
         compare(&format!("glx_share_configs {n}: ffvk vs llvmpipe"), &f, &m);
     }
+}
+
+/// Different draw and read drawables (GLX 1.3 §3.3.7): scene A in pbuffer P1, scene B in
+/// P2 (P1 keeps its pixels), then glXMakeContextCurrent(draw P2, read P1): glReadPixels reads
+/// P1, glCopyPixels and glCopyTexImage2D copy from P1 into P2; glXMakeCurrentReadSGI(draw
+/// P1, read P2) reads what they drew; P1 current again is unchanged. glXGetCurrentDrawable
+/// and glXGetCurrentReadDrawable as Mesa answers them; the three images vs llvmpipe
+/// (`glx_read_draw.c`).
+#[test]
+fn glx_reads_come_from_the_read_drawable() {
+    let names = ["read_p1", "p2_after_copies", "p1_again"];
+    let files: Vec<Vec<_>> = ["ffvk", "mesa"]
+        .iter()
+        .map(|tag| names.iter().map(|n| harness::out_file(&format!("read_draw.{n}.{tag}.ppm"))).collect())
+        .collect();
+    for f in files.iter().flatten() {
+        let _ = std::fs::remove_file(f);
+    }
+    let args: Vec<Vec<&Path>> = files.iter().map(|fs| fs.iter().map(|f| f.as_path()).collect()).collect();
+    let Some([ffvk, mesa]) = both("glx_read_draw", GLX, &[&args[0], &args[1]]) else { return };
+    assert_eq!(ffvk, mesa, "glx_read_draw: ffvk's answers vs Mesa's");
+    assert!(mesa.iter().any(|l| l == "draw P2 read P1: draw P2, read P1"), "{mesa:?}");
+    let images: Vec<Vec<_>> = files.iter().map(|fs| fs.iter().map(|f| harness::read_image(f)).collect()).collect();
+    for (i, n) in names.iter().enumerate() {
+        harness::assert_not_blank(n, &images[1][i]);
+        compare(&format!("glx_read_draw {n}: ffvk vs llvmpipe"), &images[0][i], &images[1][i]);
+    }
+    // The read drawable's pixels are not the draw drawable's.
+    assert!(images[1][0].rgb != images[1][1].rgb, "P1 and P2 differ");
 }

@@ -95,7 +95,11 @@ impl Renderer {
         self.accum_pipeline(pass)?;
         let sampler = self.nearest_sampler()?;
         // GL_RETURN writes the buffer this pass draws; the others read the read buffer.
-        let color = if matches!(pass, Pass::Return { .. }) { self.target.drawn() } else { self.target.read() };
+        let color = if matches!(pass, Pass::Return { .. }) {
+            self.target.drawn()
+        } else {
+            crate::drawables::read_target(&mut self.target, &mut self.drawables).read()
+        };
         let (Some(img), color) = (self.accum.image.as_mut(), color) else { return Ok(()) };
         // Source (sampled) and destination (attached) of the pass.
         let (src, dst) = match pass {

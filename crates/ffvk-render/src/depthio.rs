@@ -45,9 +45,14 @@ impl Renderer {
         }
         let rec = self.frames.recorder()?;
         let mut format = None;
-        if let (Some((img, level, layer)), Some(buf)) =
-            (depth_image(&mut self.target, &mut self.textures, self.current), &self.readback)
-        {
+        if let (Some((img, level, layer)), Some(buf)) = (
+            depth_image(
+                crate::drawables::read_target(&mut self.target, &mut self.drawables),
+                &mut self.textures,
+                self.current,
+            ),
+            &self.readback,
+        ) {
             let mut barriers = Vec::new();
             img.transition(Range::one(level, layer), Usage::TransferSrc, &mut barriers);
             rec.barriers(&barriers);

@@ -524,7 +524,8 @@ impl Renderer {
         }
         let rec = self.frames.recorder()?;
         let mut barriers = Vec::new();
-        let src = Self::read_source(&mut self.target, &mut self.textures, self.current, None, None, false);
+        let target = crate::drawables::read_target(&mut self.target, &mut self.drawables);
+        let src = Self::read_source(target, &mut self.textures, self.current, None, None, false);
         // GL's RGBA order whatever the image's (a window's framebuffer may be BGRA).
         let format = src.as_ref().map_or(vk::Format::UNDEFINED, |(img, ..)| img.desc().format);
         if let (Some((img, level, layer, _)), Some(buf)) = (src, &self.readback) {

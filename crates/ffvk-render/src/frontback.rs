@@ -87,6 +87,8 @@ impl Renderer {
     pub(crate) fn select_buffers(&mut self, b: DefaultBuffers) -> Result<(), RenderError> {
         let single = self.target.buffers.single;
         self.target.buffers = Selection { buffers: b, front_pass: false, single };
+        // A read drawable's framebuffer reads the buffer GL selects (its front where it has one).
+        crate::drawables::read_target(&mut self.target, &mut self.drawables).buffers.buffers = b;
         if (b.front || b.read_front) && self.target.front.is_none() && !single {
             self.target.front = Some(twin(&self.device, &self.target.color, "framebuffer front")?);
         }

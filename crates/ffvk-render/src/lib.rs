@@ -13,6 +13,7 @@ mod attach;
 mod conv;
 mod depthio;
 mod disk_cache;
+mod drawables;
 mod exec;
 mod framecopy;
 mod frontback;
@@ -145,6 +146,8 @@ pub struct Renderer {
     /// A LINEAR depth texture was sampled NEAREST (reported once).
     pub(crate) warned_depth_linear: bool,
     pub(crate) target: Target,
+    /// Other drawables' framebuffers, and the read drawable (`drawables.rs`).
+    pub(crate) drawables: drawables::Drawables,
     /// The default framebuffer's accumulation buffer (created at its first use).
     pub(crate) accum: accum::AccumBuffer,
     /// Occlusion-query slots of the GL queries.
@@ -277,6 +280,7 @@ impl Renderer {
             elide_depth: None,
             warned_depth_linear: false,
             target,
+            drawables: drawables::Drawables::default(),
             accum: accum::AccumBuffer::default(),
             queries: queries::Queries::default(),
             stats: Stats::default(),

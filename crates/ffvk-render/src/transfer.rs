@@ -130,6 +130,10 @@ impl Renderer {
         vbase: u64,
     ) -> Result<Option<usize>, RenderError> {
         let original = self.current;
+        // A copy from another (read) drawable reads what this segment did not draw.
+        if self.reads_elsewhere() {
+            return Ok(None);
+        }
         let Some((source, has_depth)) = self.elidable_source() else { return Ok(None) };
         // Only allocations of the copy's own texture may sit between the segment and the copy.
         let mut j = end;
@@ -285,9 +289,14 @@ impl Renderer {
         offset: (u32, u32),
         src: [i32; 4],
     ) {
-        let Some((from, slevel, slayer, Some(dst))) =
-            Self::read_source(&mut self.target, &mut self.textures, self.current, Some(id), Some(id), false)
-        else {
+        let Some((from, slevel, slayer, Some(dst))) = Self::read_source(
+            crate::drawables::read_target(&mut self.target, &mut self.drawables),
+            &mut self.textures,
+            self.current,
+            Some(id),
+            Some(id),
+            false,
+        ) else {
             return;
         };
         let (lw, lh) = dst.level_extent(level);

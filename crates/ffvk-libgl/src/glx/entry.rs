@@ -153,15 +153,15 @@ entry! {
     }
     fn glXMakeCurrent(dpy: *mut c_void, drawable: c_ulong, ctx: *mut c_void) -> c_int {
         // SAFETY: GLX's contract.
-        unsafe { super::make_current(dpy, drawable, ctx) }
+        unsafe { super::make_current("glXMakeCurrent", dpy, drawable, drawable, ctx) }
     }
     fn glXMakeContextCurrent(dpy: *mut c_void, draw: c_ulong, read: c_ulong, ctx: *mut c_void) -> c_int {
         // SAFETY: GLX's contract.
-        unsafe { make_context_current("glXMakeContextCurrent", dpy, draw, read, ctx) }
+        unsafe { super::make_current("glXMakeContextCurrent", dpy, draw, read, ctx) }
     }
     fn glXMakeCurrentReadSGI(dpy: *mut c_void, draw: c_ulong, read: c_ulong, ctx: *mut c_void) -> c_int {
         // SAFETY: GLX's contract.
-        unsafe { make_context_current("glXMakeCurrentReadSGI", dpy, draw, read, ctx) }
+        unsafe { super::make_current("glXMakeCurrentReadSGI", dpy, draw, read, ctx) }
     }
     fn glXSwapBuffers(dpy: *mut c_void, drawable: c_ulong) -> c_int {
         super::swap(dpy, drawable);
@@ -250,11 +250,10 @@ entry! {
         with_registry(|r| r.glx_drawable.0)
     }
     fn glXGetCurrentReadDrawable() -> c_ulong {
-        // Read and draw drawables are one (glXMakeContextCurrent refuses others).
-        with_registry(|r| r.glx_drawable.0)
+        with_registry(|r| r.glx_read)
     }
     fn glXGetCurrentReadDrawableSGI() -> c_ulong {
-        with_registry(|r| r.glx_drawable.0)
+        with_registry(|r| r.glx_read)
     }
     fn glXGetCurrentDisplay() -> *mut c_void {
         with_registry(|r| r.glx_drawable.1 as *mut c_void)
@@ -314,22 +313,6 @@ fn config_list(ids: &[usize]) -> *mut usize {
         unsafe { p.copy_from_nonoverlapping(ids.as_ptr(), ids.len()) };
     }
     p
-}
-
-/// glXMakeContextCurrent / glXMakeCurrentReadSGI (`name`): only `read` = `draw` (or None).
-///
-/// # Safety
-/// GLX's contract: a live display, drawables on it.
-unsafe fn make_context_current(name: &str, dpy: *mut c_void, draw: c_ulong, read: c_ulong, ctx: *mut c_void) -> c_int {
-    if draw != read && read != 0 {
-        // GLX 1.3 section 3.3.7: reads (glReadPixels, glCopyPixels, glCopyTexImage) from
-        // `read`, draws to `draw`. A context has one default framebuffer (one Vulkan
-        // colour/depth image pair); a second for reads is not built.
-        report_once(&format!("{name}: a read drawable other than the draw drawable is not supported (refused)"));
-        return 0;
-    }
-    // SAFETY: the caller's contract.
-    unsafe { super::make_current(dpy, draw, ctx) }
 }
 
 /// Swaps always wait for vertical blank (FIFO): other intervals are reported.

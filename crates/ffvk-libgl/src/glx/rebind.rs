@@ -3,10 +3,11 @@
 //! new drawable — its size, its config's stencil buffer (or none), and where swaps,
 //! glFlush (pixmaps) and glFinish deliver it.
 //!
-//! One default framebuffer per context (share group): the old drawable's back buffer is
-//! not kept (GLX leaves it undefined after a swap; a program that draws each frame from
-//! a clear sees no difference). A window needs the host present (CPU devices); a context
-//! on a GPU keeps its first drawable (reported).
+//! The framebuffer of the drawable left is parked in the renderer (`switch_framebuffer`)
+//! and taken back when the context returns, so each drawable keeps its pixels, as GLX
+//! drawables keep their buffers; a parked framebuffer is also where reads come from while
+//! it is the read drawable (`bind_read`). A window needs the host present (CPU devices); a
+//! context on a GPU keeps its first drawable (reported).
 
 use std::ffi::{c_ulong, c_void};
 
@@ -38,7 +39,10 @@ pub(crate) unsafe fn move_to(
     // What the old drawable is owed: a pixmap its rendering, a window its swapped frames.
     c.update_pixmap();
     c.settle_window();
-    if let Err(e) = refit(c, size, stencil) {
+    // Commands recorded so far draw into the old framebuffer, before it is parked.
+    c.gl.flush_commands();
+    let switched = c.gl.backend_mut().switch_framebuffer(c.drawable, drawable, size.0, size.1, stencil);
+    if let Err(e) = switched {
         crate::current::report_once(&format!("make-current: a framebuffer for the new drawable: {e}"));
         return false;
     }
@@ -50,12 +54,13 @@ pub(crate) unsafe fn move_to(
     true
 }
 
-/// Gives `c` a default framebuffer of `size` with a stencil buffer or without one (a new
-/// drawable's or surface's config); nothing happens when it has that one already.
-pub(crate) fn refit(c: &mut Ctx, size: (u32, u32), stencil: bool) -> Result<(), String> {
-    // Commands recorded so far draw into the old framebuffer, before it is replaced.
+/// Binds `read` as the drawable reads of the default framebuffer come from (None or the
+/// draw drawable: the draw framebuffer). False when the context holds no framebuffer of
+/// `read` of the draw framebuffer's size (it was never drawn by this context's share group,
+/// or differs in size: the GL layer clips reads to the draw framebuffer).
+pub(crate) fn bind_read(c: &mut Ctx, read: Option<c_ulong>) -> bool {
+    // Reads recorded so far come from the old read framebuffer.
     c.gl.flush_commands();
-    c.gl.backend_mut().refit_framebuffer(size.0, size.1, stencil).map_err(|e| e.to_string())?;
-    c.size = size;
-    Ok(())
+    let key = read.filter(|&r| r != c.drawable && r != 0);
+    c.gl.backend_mut().read_from(key)
 }

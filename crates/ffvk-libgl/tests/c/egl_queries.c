@@ -2,7 +2,8 @@
  * sections 3.5.6, 3.7.4) of a window surface of a stencil-less config and pbuffers of a
  * stencil config (EGL_LARGEST_PBUFFER given) and the stencil-less one; then a share group
  * whose contexts have different configs, each current on its own config's pbuffer (its
- * GL_STENCIL_BITS, the shared texture and list). Config ids differ between
+ * GL_STENCIL_BITS, the shared texture and list), and reads from another pbuffer than the
+ * one drawn (eglMakeCurrent with read != draw). Config ids differ between
  * implementations, so an id is printed as the config it names. One line per answer; the
  * test compares ffvk's lines with Mesa's. Run under Xvfb. */
 #include <EGL/egl.h>
@@ -123,6 +124,25 @@ int main(void) {
     eglSwapBuffers(dpy, ws);
     if (!eglMakeCurrent(dpy, ps, ps, a)) fail("eglMakeCurrent(A again)");
     print_current("A on the stencil pbuffer again", ps);
+
+    /* Read != draw (EGL 1.5 section 3.7.3): draw a second pbuffer, read the first. */
+    glClearColor(1, 0.5f, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    EGLSurface ps2 = eglCreatePbufferSurface(dpy, cs, pa);
+    if (!eglMakeCurrent(dpy, ps2, ps2, a)) fail("eglMakeCurrent(A, second pbuffer)");
+    glClearColor(0, 0, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    if (!eglMakeCurrent(dpy, ps2, ps, a)) fail("eglMakeCurrent(draw second, read first)");
+    GLubyte px[4] = {0};
+    glReadPixels(3, 3, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    printf("draw the second pbuffer, read the first: read surface %s, pixel %d %d %d\n",
+           eglGetCurrentSurface(EGL_READ) == ps ? "the first" : "another", px[0], px[1], px[2]);
+    if (!eglMakeCurrent(dpy, ps2, ps2, a)) fail("eglMakeCurrent(A, second pbuffer again)");
+    glReadPixels(3, 3, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    printf("the second pbuffer: pixel %d %d %d\n", px[0], px[1], px[2]);
+    check_gl("read != draw");
+    eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    eglDestroySurface(dpy, ps2);
     eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(dpy, b);
     eglDestroyContext(dpy, a);
