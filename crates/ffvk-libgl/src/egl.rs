@@ -267,8 +267,11 @@ pub extern "C" fn eglMakeCurrent(dpy: Handle, draw: Handle, read: Handle, ctx: H
             return TRUE;
         }
         // EGL 1.5 section 3.7.3: reads from `read`, draws to `draw`: both surfaces or neither.
-        if draw.is_null() != read.is_null() || !(read.is_null() || r.surfaces.contains_key(&(read as usize))) {
+        if draw.is_null() != read.is_null() {
             return fail(r, BAD_MATCH, FALSE);
+        }
+        if !read.is_null() && !r.surfaces.contains_key(&(read as usize)) {
+            return fail(r, BAD_SURFACE, FALSE);
         }
         let surface = draw as usize;
         let size = if draw.is_null() { Some((1, 1)) } else { r.surfaces.get(&surface).copied() };

@@ -14,11 +14,14 @@
 //! default framebuffer follows the drawable's config (stencil buffer or none), also when
 //! contexts of one share group with different configs take turns (`rebind`).
 //!
+//! A read drawable other than the draw drawable (glXMakeContextCurrent,
+//! glXMakeCurrentReadSGI) serves the context's reads from its framebuffer, kept since the
+//! group last drew it (`rebind::bind_read`).
+//!
 //! Not implemented: colour index visuals, multisample visuals, swap intervals other than
-//! vsync (requests are accepted and reported), different draw and read drawables
-//! (glXMakeContextCurrent / glXMakeCurrentReadSGI refuse them, reported: a context has
-//! one default framebuffer), a context on a GPU moving to another window. Contexts are
-//! per thread, as with EGL.
+//! vsync (requests are accepted and reported), a read drawable the group never drew or of
+//! another size than the draw drawable (refused, reported), a context on a GPU moving to
+//! another window. Contexts are per thread, as with EGL.
 
 use std::ffi::{c_char, c_int, c_void};
 

@@ -104,3 +104,57 @@ impl Renderer {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use std::sync::Arc;
+
+    use ffvk_gl::cmd::{Cmd, CommandList};
+    use ffvk_gl::Backend;
+
+    use crate::Renderer;
+
+    fn clear(r: &mut Renderer, rgba: [f32; 4]) {
+        let mut list = CommandList::default();
+        list.cmds.push(Cmd::Clear {
+            color: Some(rgba),
+            depth: None,
+            stencil: None,
+            scissor: None,
+            color_mask: [true; 4],
+        });
+        r.execute(&mut list).expect("execute");
+    }
+
+    /// A drawable left keeps its pixels and comes back with them; reads follow the read
+    /// drawable while it has a framebuffer of the draw one's size, and not after it is
+    /// forgotten.
+    #[test]
+    fn parked_framebuffers_keep_their_pixels_and_serve_reads() {
+        let instance = match ffvk_vk::Instance::new(&ffvk_vk::InstanceOptions::default()) {
+            Ok(i) => Arc::new(i),
+            Err(e) => return eprintln!("no Vulkan: {e}"),
+        };
+        let device = ffvk_vk::Device::new(instance, &ffvk_vk::DeviceChoice::from_env()).expect("device");
+        let mut r = Renderer::new(&device, 4, 2).expect("renderer");
+        let (red, blue) = ([255, 0, 0, 255], [0, 0, 255, 255]);
+        let pixel = |r: &mut Renderer| r.read_back([1, 1, 1, 1]).expect("read")[..4].to_vec();
+        clear(&mut r, [1.0, 0.0, 0.0, 1.0]);
+        r.switch_framebuffer(1, 2, 4, 2, true).expect("switch");
+        clear(&mut r, [0.0, 0.0, 1.0, 1.0]);
+        assert_eq!(pixel(&mut r), blue);
+        assert!(r.read_from(Some(1)));
+        assert_eq!(pixel(&mut r), red, "reads come from drawable 1");
+        assert!(!r.read_from(Some(3)), "drawable 3 has no framebuffer");
+        r.switch_framebuffer(2, 1, 4, 2, true).expect("switch back");
+        assert_eq!(pixel(&mut r), red, "drawable 1 kept its pixels");
+        assert!(r.read_from(Some(2)));
+        assert_eq!(pixel(&mut r), blue);
+        r.switch_framebuffer(1, 3, 8, 8, false).expect("a third drawable");
+        assert!(!r.read_from(Some(1)), "another size than the draw framebuffer");
+        r.forget_framebuffer(2);
+        r.switch_framebuffer(3, 2, 4, 2, true).expect("drawable 2 again");
+        assert!(r.read_from(Some(1)));
+        assert_eq!(pixel(&mut r), red);
+    }
+}
