@@ -25,9 +25,11 @@
 
 use std::ffi::{c_char, c_int, c_void};
 
-use crate::current::{destroy, report_once, with_registry, Ctx, Registry, Slot};
+use crate::current::{destroy, report_once, with_registry, Ctx, Slot};
+use drawable::{context_config, known_config};
 
 mod config;
+mod drawable;
 mod entry;
 pub(crate) mod rebind;
 pub(crate) mod x11;
@@ -107,14 +109,6 @@ fn new_context(share: *mut c_void, config: usize) -> *mut c_void {
     }
 }
 
-/// The GLX config of context `id` (config 1 or 2, [`config::STENCIL`] for unknown ones).
-fn context_config(r: &Registry, id: usize) -> usize {
-    match r.stencil.get(&id) {
-        Some(false) => config::NO_STENCIL,
-        _ => config::STENCIL,
-    }
-}
-
 /// GLX pbuffers and pixmaps: XIDs at or above this are ffvk's own (X server XIDs have
 /// their top three bits clear), so they never collide with a window's.
 const OFFSCREEN_BASE: std::ffi::c_ulong = 0x4000_0000;
@@ -128,16 +122,6 @@ pub struct Offscreen {
     pub pixmap: Option<std::ffi::c_ulong>,
 }
 
-/// One of ffvk's two configs for a GLXFBConfig handle a program passes (anything but
-/// the stencil-less one is the stencil one, as `config::has_stencil` reads it).
-fn known_config(config: usize) -> usize {
-    if config::has_stencil(config) {
-        config::STENCIL
-    } else {
-        config::NO_STENCIL
-    }
-}
-
 /// A new offscreen drawable's XID, of GLX config `config`.
 fn new_offscreen(o: Offscreen, config: usize) -> std::ffi::c_ulong {
     with_registry(|r| {
@@ -145,37 +129,6 @@ fn new_offscreen(o: Offscreen, config: usize) -> std::ffi::c_ulong {
         r.glx_offscreen.insert(id as usize, o);
         r.glx_configs.insert(id as usize, known_config(config));
         id
-    })
-}
-
-/// glXCreateWindow: the window's config is `config` from now on.
-fn create_window(win: std::ffi::c_ulong, config: usize) -> std::ffi::c_ulong {
-    with_registry(|r| r.glx_configs.insert(win as usize, known_config(config)));
-    win
-}
-
-/// GLX_FBCONFIG_ID of a drawable (None: not a GLX drawable yet, GLXBadDrawable).
-fn drawable_config(drawable: std::ffi::c_ulong) -> Option<usize> {
-    with_registry(|r| r.glx_configs.get(&(drawable as usize)).copied())
-}
-
-/// glXQueryContext's answer for GLX_FBCONFIG_ID, GLX_RENDER_TYPE and GLX_SCREEN; Err is
-/// the GLX error (GLX_BAD_CONTEXT, GLX_BAD_ATTRIBUTE).
-fn query_context(ctx: *mut c_void, attrib: c_int) -> Result<c_int, c_int> {
-    const BAD_CONTEXT: c_int = 5;
-    const RGBA_TYPE: c_int = 0x8014;
-    const SCREEN: c_int = 0x800C;
-    with_registry(|r| {
-        if !r.contexts.contains_key(&(ctx as usize)) {
-            return Err(BAD_CONTEXT);
-        }
-        match attrib {
-            tok::FBCONFIG_ID => Ok(context_config(r, ctx as usize) as c_int),
-            tok::RENDER_TYPE => Ok(RGBA_TYPE),
-            // The screen of ffvk's configs' visuals (config::visual is asked for screen 0).
-            SCREEN => Ok(0),
-            _ => Err(tok::BAD_ATTRIBUTE),
-        }
     })
 }
 
@@ -229,7 +182,10 @@ unsafe fn make_current(
     if unsafe { bind_draw(dpy, drawable, ctx) } == 0 {
         return 0;
     }
-    let read = if ctx.is_null() || read == 0 { drawable } else { read };
+    if ctx.is_null() {
+        return 1;
+    }
+    let read = if read == 0 { drawable } else { read };
     let bound = with_registry(|r| {
         r.glx_read = read;
         r.current_ctx().is_none_or(|c| rebind::bind_read(c, Some(read)))
@@ -387,35 +343,6 @@ unsafe fn proc_address(name: *const c_char) -> *const c_void {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// glXQueryContext answers the context's own config (not its share group's first),
-    /// and GLX's errors for an unknown context or attribute.
-    #[test]
-    fn query_context_answers_the_contexts_config() {
-        let a = new_context(std::ptr::null_mut(), config::STENCIL);
-        let b = new_context(a, config::NO_STENCIL);
-        assert_eq!(query_context(a, tok::FBCONFIG_ID), Ok(config::STENCIL as c_int));
-        assert_eq!(query_context(b, tok::FBCONFIG_ID), Ok(config::NO_STENCIL as c_int));
-        assert_eq!(query_context(b, tok::RENDER_TYPE), Ok(0x8014));
-        assert_eq!(query_context(b, 0x800C), Ok(0), "GLX_SCREEN");
-        assert_eq!(query_context(b, tok::DEPTH_SIZE), Err(tok::BAD_ATTRIBUTE));
-        assert_eq!(query_context(0xdead as *mut c_void, tok::FBCONFIG_ID), Err(5), "GLX_BAD_CONTEXT");
-        destroy_context(b);
-        destroy_context(a);
-    }
-
-    /// Drawables keep the config they were made with (normalised to ffvk's two) until
-    /// destroyed.
-    #[test]
-    fn drawables_keep_their_configs() {
-        let pb = create_pbuffer(&[(0x8041, 4), (0x8040, 4)], config::NO_STENCIL);
-        assert_eq!(drawable_config(pb), Some(config::NO_STENCIL));
-        assert_eq!(create_window(0x1234, 77), 0x1234);
-        assert_eq!(drawable_config(0x1234), Some(config::STENCIL), "an unknown handle is the stencil config");
-        destroy_drawable(pb);
-        destroy_drawable(0x1234);
-        assert_eq!((drawable_config(pb), drawable_config(0x1234)), (None, None));
-    }
 
     #[test]
     fn visual_requests() {

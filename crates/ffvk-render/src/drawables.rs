@@ -64,7 +64,8 @@ impl Renderer {
         let old = std::mem::replace(&mut self.target, t);
         let buffers = old.buffers.buffers;
         self.drawables.parked.push((current, old));
-        // The accumulation buffer and elision depth are sized to the draw framebuffer.
+        // The accumulation buffer stays the renderer's one (remade at its next use where the
+        // size changed): drawables do not keep accumulation contents of their own.
         self.select_buffers(buffers)
     }
 

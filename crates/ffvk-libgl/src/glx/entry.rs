@@ -168,7 +168,7 @@ entry! {
         0
     }
     fn glXCreateWindow(_dpy: *mut c_void, cfg: *mut c_void, win: c_ulong, _list: *const c_int) -> c_ulong {
-        super::create_window(win, cfg as usize)
+        super::drawable::create_window(win, cfg as usize)
     }
     fn glXDestroyWindow(_dpy: *mut c_void, win: c_ulong) -> c_int {
         super::destroy_drawable(win);
@@ -187,7 +187,7 @@ entry! {
         let v = match attrib {
             WIDTH => size.0 as c_int,
             HEIGHT => size.1 as c_int,
-            FBCONFIG_ID => match super::drawable_config(drawable) {
+            FBCONFIG_ID => match super::drawable::drawable_config(drawable) {
                 Some(id) => id as c_int,
                 None => return report_once("glXQueryDrawable(GLX_FBCONFIG_ID): not a GLX drawable (GLXBadDrawable)"),
             },
@@ -203,7 +203,7 @@ entry! {
         unsafe { ffi::write(value, &[v]) }
     }
     fn glXQueryContext(_dpy: *mut c_void, ctx: *mut c_void, attrib: c_int, value: *mut c_int) -> c_int {
-        match super::query_context(ctx, attrib) {
+        match super::drawable::query_context(ctx, attrib) {
             // SAFETY: room for one int.
             Ok(v) => unsafe { ffi::write(value, &[v]); 0 },
             Err(e) => e,
