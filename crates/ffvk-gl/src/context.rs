@@ -93,6 +93,12 @@ pub trait Backend {
     fn finish(&mut self, list: &mut CommandList) -> Result<(), BackendError>;
     /// Size of the default framebuffer.
     fn framebuffer_size(&self) -> (u32, u32);
+    /// Size of the default framebuffer reads come from: another drawable's than the draw
+    /// one while a window system binds a read drawable (GLX 1.3 §3.3.7); reads are clipped
+    /// to it. The default is [`Self::framebuffer_size`].
+    fn read_framebuffer_size(&self) -> (u32, u32) {
+        self.framebuffer_size()
+    }
     /// Bits of the default framebuffer's stencil buffer: 0 for a window whose GLX/EGL
     /// config has none (the stencil test then passes, GL 2.1 §4.1.5). The default has
     /// [`crate::stencil::STENCIL_BITS`].

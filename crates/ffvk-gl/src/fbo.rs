@@ -169,9 +169,12 @@ impl<B: Backend> GlContext<B> {
         self.size_of(self.render_target())
     }
 
-    /// Size of the read framebuffer.
+    /// Size of the read framebuffer (the default one's may be a read drawable's).
     pub(crate) fn read_size(&self) -> (u32, u32) {
-        self.size_of(self.read_target())
+        match self.read_target() {
+            RenderTarget::Default => self.backend.read_framebuffer_size(),
+            t => self.size_of(t),
+        }
     }
 
     /// Size of a target (attachment minimum).

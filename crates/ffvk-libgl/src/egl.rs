@@ -336,8 +336,8 @@ pub extern "C" fn eglMakeCurrent(dpy: Handle, draw: Handle, read: Handle, ctx: H
         r.current = Some(id);
         if !read_bound {
             report_once(
-                "eglMakeCurrent: the read surface has no framebuffer of the draw surface's size in this context \
-                 (draw into it first; reads stay on the draw surface)",
+                "eglMakeCurrent: the read surface was never drawn by this context's share group, ffvk holds \
+                 no pixels of it (draw into it first; reads stay on the draw surface)",
             );
             r.egl_current_surfaces = (surface, surface);
             return fail(r, BAD_MATCH, FALSE);

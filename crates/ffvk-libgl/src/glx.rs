@@ -19,9 +19,8 @@
 //! group last drew it (`rebind::bind_read`).
 //!
 //! Not implemented: colour index visuals, multisample visuals, swap intervals other than
-//! vsync (requests are accepted and reported), a read drawable the group never drew or of
-//! another size than the draw drawable (refused, reported), a context on a GPU moving to
-//! another window. Contexts are per thread, as with EGL.
+//! vsync (requests are accepted and reported), a read drawable the group never drew
+//! (refused, reported), a context on a GPU moving to another window. Contexts are per thread, as with EGL.
 
 use std::ffi::{c_char, c_int, c_void};
 
@@ -192,8 +191,8 @@ unsafe fn make_current(
     });
     if !bound {
         report_once(&format!(
-            "{name}: the read drawable has no framebuffer of the draw drawable's size in this context \
-             (draw into it first; reads stay on the draw drawable)"
+            "{name}: the read drawable was never drawn by this context's share group, ffvk holds no \
+             pixels of it (draw into it first; reads stay on the draw drawable)"
         ));
         with_registry(|r| r.glx_read = drawable);
         return 0;

@@ -70,23 +70,21 @@ impl Renderer {
     }
 
     /// Reads of the default framebuffer come from drawable `key`'s parked framebuffer (None:
-    /// from the draw framebuffer). False, and reads unchanged, when `key` has none of the
-    /// draw framebuffer's size (the GL layer clips reads to that size).
+    /// from the draw framebuffer). False, and reads unchanged, when `key` has none.
     pub fn read_from(&mut self, key: Option<u64>) -> bool {
-        let size = (self.target.width(), self.target.height());
-        match key {
-            None => {
-                self.drawables.read = None;
-                true
-            }
-            Some(k) => {
-                let fits = self.drawables.parked.iter().any(|p| p.0 == k && (p.1.width(), p.1.height()) == size);
-                if fits {
-                    self.drawables.read = Some(k);
-                }
-                fits
-            }
+        let known = key.is_none_or(|k| self.drawables.parked.iter().any(|p| p.0 == k));
+        if known {
+            self.drawables.read = key;
         }
+        known
+    }
+
+    /// Size of the framebuffer reads of the default framebuffer come from (GL clips
+    /// reads to it).
+    pub(crate) fn read_size(&self) -> (u32, u32) {
+        let key = self.drawables.read;
+        let t = self.drawables.parked.iter().find(|p| Some(p.0) == key).map_or(&self.target, |p| &p.1);
+        (t.width(), t.height())
     }
 
     /// Whether reads come from another drawable's framebuffer than the draw one.
@@ -128,8 +126,7 @@ mod tests {
     }
 
     /// A drawable left keeps its pixels and comes back with them; reads follow the read
-    /// drawable while it has a framebuffer of the draw one's size, and not after it is
-    /// forgotten.
+    /// drawable (at its own size), and not after it is forgotten.
     #[test]
     fn parked_framebuffers_keep_their_pixels_and_serve_reads() {
         let instance = match ffvk_vk::Instance::new(&ffvk_vk::InstanceOptions::default()) {
@@ -152,8 +149,11 @@ mod tests {
         assert!(r.read_from(Some(2)));
         assert_eq!(pixel(&mut r), blue);
         r.switch_framebuffer(1, 3, 8, 8, false).expect("a third drawable");
-        assert!(!r.read_from(Some(1)), "another size than the draw framebuffer");
+        assert!(r.read_from(Some(1)), "another size than the draw framebuffer");
+        assert_eq!((ffvk_gl::Backend::framebuffer_size(&r), r.read_size()), ((8, 8), (4, 2)));
+        assert_eq!(pixel(&mut r), red);
         r.forget_framebuffer(2);
+        assert!(!r.read_from(Some(2)), "forgotten");
         r.switch_framebuffer(3, 2, 4, 2, true).expect("drawable 2 again");
         assert!(r.read_from(Some(1)));
         assert_eq!(pixel(&mut r), red);

@@ -417,6 +417,10 @@ impl Backend for Renderer {
         (self.target.width(), self.target.height())
     }
 
+    fn read_framebuffer_size(&self) -> (u32, u32) {
+        self.read_size()
+    }
+
     fn default_stencil_bits(&self) -> u32 {
         if self.target.has_stencil() {
             ffvk_gl::stencil::STENCIL_BITS

@@ -55,9 +55,8 @@ pub(crate) unsafe fn move_to(
 }
 
 /// Binds `read` as the drawable reads of the default framebuffer come from (None or the
-/// draw drawable: the draw framebuffer). False when the context holds no framebuffer of
-/// `read` of the draw framebuffer's size (it was never drawn by this context's share group,
-/// or differs in size: the GL layer clips reads to the draw framebuffer).
+/// draw drawable: the draw framebuffer; reads are clipped to the read drawable's size).
+/// False when the context holds no framebuffer of `read` (its share group never drew it).
 pub(crate) fn bind_read(c: &mut Ctx, read: Option<c_ulong>) -> bool {
     // Reads recorded so far come from the old read framebuffer.
     c.gl.flush_commands();

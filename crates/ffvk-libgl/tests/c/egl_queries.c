@@ -141,8 +141,24 @@ int main(void) {
     glReadPixels(3, 3, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
     printf("the second pbuffer: pixel %d %d %d\n", px[0], px[1], px[2]);
     check_gl("read != draw");
+
+    /* A smaller read surface (24x16, of A's config): a read across its corner is clipped
+     * to it (GL leaves the pixels outside undefined: Mesa keeps the buffer's bytes, ffvk
+     * writes zeros; not printed). */
+    EGLSurface small = eglCreatePbufferSurface(dpy, cs, pd);
+    if (!eglMakeCurrent(dpy, small, small, a)) fail("eglMakeCurrent(A, small pbuffer)");
+    glClearColor(0, 1, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    if (!eglMakeCurrent(dpy, ps2, small, a)) fail("eglMakeCurrent(draw 40x30, read 24x16)");
+    GLubyte block[4 * 4 * 4];
+    memset(block, 7, sizeof block);
+    glReadPixels(22, 14, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, block);
+    printf("read across the smaller read surface's corner: inside %d %d %d, at its corner %d %d %d\n", block[0],
+           block[1], block[2], block[4 * 4 + 4], block[4 * 4 + 5], block[4 * 4 + 6]);
+    check_gl("smaller read surface");
     eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroySurface(dpy, ps2);
+    eglDestroySurface(dpy, small);
     eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(dpy, b);
     eglDestroyContext(dpy, a);
