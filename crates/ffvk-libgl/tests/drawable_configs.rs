@@ -99,8 +99,9 @@ fn glx_share_group_contexts_keep_their_configs() {
 /// Different draw and read drawables (GLX 1.3 §3.3.7): scene A in pbuffer P1, scene B in
 /// P2 (P1 keeps its pixels), then glXMakeContextCurrent(draw P2, read P1): glReadPixels reads
 /// P1, glCopyPixels and glCopyTexImage2D copy from P1 into P2; glXMakeCurrentReadSGI(draw
-/// P1, read P2) reads what they drew; P1 current again is unchanged. glXGetCurrentDrawable
-/// and glXGetCurrentReadDrawable as Mesa answers them; the three images vs llvmpipe
+/// P1, read P2) reads what they drew; P1 current again is unchanged; glAccum is
+/// GL_INVALID_OPERATION while read ≠ draw (as Mesa). glXGetCurrentDrawable and
+/// glXGetCurrentReadDrawable as Mesa answers them; the three images vs llvmpipe
 /// (`glx_read_draw.c`).
 #[test]
 fn glx_reads_come_from_the_read_drawable() {

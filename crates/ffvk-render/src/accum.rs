@@ -66,7 +66,17 @@ impl Renderer {
             return Ok(());
         }
         let fb = (self.target.width(), self.target.height());
-        let area = scissor.map_or(rect(0, 0, fb.0 as i32, fb.1 as i32, fb), |[x, y, w, h]| rect(x, y, w, h, fb));
+        // GL_LOAD / GL_ACCUM read a read drawable (`drawables.rs`) only where it has pixels:
+        // the pass fetches texels at the fragment's position.
+        let within = match op {
+            AccumCmd::Read { .. } => {
+                let r = self.read_size();
+                (r.0.min(fb.0), r.1.min(fb.1))
+            }
+            _ => fb,
+        };
+        let area =
+            scissor.map_or(rect(0, 0, fb.0 as i32, fb.1 as i32, within), |[x, y, w, h]| rect(x, y, w, h, within));
         if area.extent.width == 0 || area.extent.height == 0 {
             return Ok(());
         }

@@ -1,8 +1,8 @@
 //! Default framebuffers kept per drawable: a GLX/EGL context moving between drawables
 //! parks the one it leaves and takes back the one it returns to (their pixels kept, as each
 //! GLX drawable has its own buffers), and reads of the default framebuffer (glReadPixels,
-//! glCopyPixels, glCopyTexImage, glAccum LOAD/ACCUM, depth and stencil reads) come from a
-//! parked one while a read drawable other than the draw drawable is bound (GLX 1.3
+//! glCopyPixels, glCopyTexImage, depth and stencil reads; glAccum LOAD/ACCUM, which
+//! ffvk-libgl refuses then, as Mesa) come from a parked one while a read drawable other than the draw drawable is bound (GLX 1.3
 //! §3.3.7, EGL 1.5 §3.7.3). Keys are the window system's drawable handles.
 
 use crate::{RenderError, Renderer, Target};
@@ -87,8 +87,9 @@ impl Renderer {
         (t.width(), t.height())
     }
 
-    /// Whether reads come from another drawable's framebuffer than the draw one.
-    pub(crate) fn reads_elsewhere(&self) -> bool {
+    /// Whether reads come from another drawable's framebuffer than the draw one (glAccum is
+    /// then GL_INVALID_OPERATION, as Mesa makes it after GLX_SGI_make_current_read).
+    pub fn reads_elsewhere(&self) -> bool {
         self.drawables.read.is_some()
     }
 

@@ -23,6 +23,17 @@ unsafe fn params_f(pname: u32, p: *const f32) -> Option<Vec<f32>> {
     unsafe { ffi::read(p, param_count(pname)) }
 }
 
+/// glAccum: GL_INVALID_OPERATION while the read drawable is not the draw drawable (what
+/// Mesa does, after GLX_SGI_make_current_read: the accumulation buffer is the draw
+/// drawable's), else ffvk's.
+fn accum(c: &mut crate::Ctx, op: u32, value: f32) {
+    if c.gl.backend().reads_elsewhere() {
+        c.record(gl::INVALID_OPERATION);
+        return;
+    }
+    c.gl.accum(op, value);
+}
+
 /// Bytes a 32×32 stipple bitmap spans under the unpack (or pack) pixel store.
 fn stipple_len(c: &mut crate::Ctx, pack: bool) -> usize {
     let mut q =
@@ -181,7 +192,7 @@ exports! { procs;
     glStencilFuncSeparateATI(front: u32, back: u32, r: i32, mask: u32) => |c| c.gl.stencil_func_separate_ati(front, back, r, mask);
     glClearStencil(s: i32) => |c| c.gl.clear_stencil(s);
     glClearAccum(r: f32, g: f32, b: f32, a: f32) => |c| c.gl.clear_accum(r, g, b, a);
-    glAccum(op: u32, value: f32) => |c| c.gl.accum(op, value);
+    glAccum(op: u32, value: f32) => |c| accum(c, op, value);
     glGenQueries(n: i32, out: *mut u32) => |c| gen_queries(c, n, out);
     glGenQueriesARB(n: i32, out: *mut u32) => |c| gen_queries(c, n, out);
     glDeleteQueries(n: i32, p: *const u32) => |c| delete_queries(c, n, p);

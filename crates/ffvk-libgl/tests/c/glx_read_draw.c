@@ -4,7 +4,7 @@
  * (argv[1]); glCopyPixels copies a block of P1 into P2; glCopyTexImage2D takes a texture
  * from P1 that is drawn into P2. Then glXMakeCurrentReadSGI(P1, P2) and glReadPixels of
  * P2 (argv[2]: B with A's block and texture), and draw = read = P1 again: P1 unchanged by
- * all that (argv[3]). Prints what glXGetCurrentDrawable/ReadDrawable answer. Run under
+ * all that (argv[3]); glAccum's error with read = draw and read != draw. Prints what glXGetCurrentDrawable/ReadDrawable answer. Run under
  * Xvfb. */
 #include <GL/glx.h>
 
@@ -65,7 +65,8 @@ int main(int argc, char **argv) {
     dpy = XOpenDisplay(NULL);
     if (!dpy) fail("no X display");
     int attrs[] = {GLX_DRAWABLE_TYPE, GLX_PBUFFER_BIT, GLX_RENDER_TYPE, GLX_RGBA_BIT, GLX_RED_SIZE, 8,
-                   GLX_GREEN_SIZE, 8, GLX_BLUE_SIZE, 8, GLX_DEPTH_SIZE, 16, None};
+                   GLX_GREEN_SIZE, 8, GLX_BLUE_SIZE, 8, GLX_DEPTH_SIZE, 16, GLX_ACCUM_RED_SIZE, 8,
+                   GLX_ACCUM_GREEN_SIZE, 8, GLX_ACCUM_BLUE_SIZE, 8, None};
     int n = 0;
     GLXFBConfig *cfg = glXChooseFBConfig(dpy, DefaultScreen(dpy), attrs, &n);
     if (!cfg || n < 1) fail("glXChooseFBConfig");
@@ -117,6 +118,14 @@ int main(int argc, char **argv) {
     if (!glXMakeContextCurrent(dpy, p1, p1, ctx)) fail("current on P1 again");
     print_current("P1 again", p1, p2);
     write_read_pixels(argv[3], W, H);
+
+    /* glAccum: GL_INVALID_OPERATION while read != draw (Mesa, after GLX_SGI_make_current_read),
+     * none with one drawable. */
+    glAccum(GL_LOAD, 0.5f);
+    printf("glAccum, read = draw: error 0x%x\n", glGetError());
+    if (!glXMakeContextCurrent(dpy, p2, p1, ctx)) fail("glXMakeContextCurrent(draw P2, read P1) again");
+    glAccum(GL_LOAD, 0.5f);
+    printf("glAccum, read != draw: error 0x%x\n", glGetError());
 
     glXMakeContextCurrent(dpy, None, None, NULL);
     print_current("released", p1, p2);
