@@ -2,8 +2,9 @@
 //! parks the one it leaves and takes back the one it returns to (their pixels kept, as each
 //! GLX drawable has its own buffers), and reads of the default framebuffer (glReadPixels,
 //! glCopyPixels, glCopyTexImage, depth and stencil reads; glAccum LOAD/ACCUM, which
-//! ffvk-libgl refuses then, as Mesa) come from a parked one while a read drawable other than the draw drawable is bound (GLX 1.3
-//! §3.3.7, EGL 1.5 §3.7.3). Keys are the window system's drawable handles.
+//! ffvk-libgl refuses then, as Mesa) come from a parked one while a read drawable other
+//! than the draw drawable is bound (GLX 1.3 §3.3.7, EGL 1.5 §3.7.3). Keys are the window
+//! system's drawable handles.
 
 use crate::{RenderError, Renderer, Target};
 

@@ -286,7 +286,7 @@ entry! {
 }
 
 const EXTENSIONS: &[u8] =
-    b"GLX_ARB_get_proc_address GLX_ARB_create_context GLX_ARB_create_context_profile GLX_EXT_swap_control GLX_MESA_swap_control GLX_SGI_swap_control\0";
+    b"GLX_ARB_get_proc_address GLX_ARB_create_context GLX_ARB_create_context_profile GLX_EXT_swap_control GLX_MESA_swap_control GLX_SGI_swap_control GLX_SGI_make_current_read\0";
 
 fn client_string(name: c_int) -> *const c_char {
     let s: &'static [u8] = match name {
