@@ -240,6 +240,15 @@ impl Hasher for HandleHasher {
 /// A map keyed by handle.
 pub type Handles<V> = HashMap<usize, V, BuildHasherDefault<HandleHasher>>;
 
+/// What eglQuerySurface answers of a surface besides its size.
+#[derive(Clone, Copy, Debug)]
+pub struct SurfaceInfo {
+    /// EGL config (1: stencil, 2: none).
+    pub config: usize,
+    /// EGL_LARGEST_PBUFFER as given (pbuffers); None for a window surface.
+    pub largest: Option<bool>,
+}
+
 /// The thread's EGL objects.
 #[derive(Default)]
 pub struct Registry {
@@ -263,8 +272,17 @@ pub struct Registry {
     pub glx_offscreen: Handles<crate::glx::Offscreen>,
     /// The current GLX drawable and display (0 when none).
     pub glx_drawable: (std::ffi::c_ulong, usize),
+    /// The current GLX read drawable (0 when none).
+    pub glx_read: std::ffi::c_ulong,
     /// Whether each context's config has a stencil buffer (absent: it has).
     pub stencil: Handles<bool>,
+    /// Each GLX drawable's config (XID → GLX config): given to glXCreateWindow,
+    /// glXCreatePixmap, glXCreatePbuffer, or, for a plain X window, the config of the first
+    /// context made current on it (as the X server's GLX does). glXQueryDrawable answers
+    /// GLX_FBCONFIG_ID from it and the default framebuffer follows it (stencil or none).
+    pub glx_configs: Handles<usize>,
+    /// Each EGL surface's config and attributes.
+    pub surface_info: Handles<SurfaceInfo>,
     /// Last EGL error.
     pub egl_error: i32,
     /// Calls already reported (report once).
@@ -284,6 +302,15 @@ impl Registry {
         match self.contexts.get_mut(&id)? {
             Slot::Live(c) => Some(c),
             Slot::Pending | Slot::Shared(_) => None,
+        }
+    }
+
+    /// Drops the framebuffers every live context parked for drawable (or surface) `key`.
+    pub fn forget_framebuffers(&mut self, key: std::ffi::c_ulong) {
+        for slot in self.contexts.values_mut() {
+            if let Slot::Live(c) = slot {
+                c.gl.backend_mut().forget_framebuffer(key);
+            }
         }
     }
 

@@ -8,7 +8,7 @@
 
 use std::ffi::{c_char, c_void};
 
-use crate::current::{destroy, report_once, with_registry, Ctx, Registry, Slot};
+use crate::current::{destroy, report_once, with_registry, Ctx, Registry, Slot, SurfaceInfo};
 
 mod consts;
 mod query;
@@ -249,6 +249,7 @@ pub unsafe extern "C" fn eglCreatePbufferSurface(dpy: Handle, config: Handle, li
         }
         let id = r.handle();
         r.surfaces.insert(id, (w as u32, hh as u32));
+        r.surface_info.insert(id, SurfaceInfo { config: config as usize, largest: Some(get(LARGEST_PBUFFER) != 0) });
         h(id)
     })
 }
@@ -265,9 +266,12 @@ pub extern "C" fn eglMakeCurrent(dpy: Handle, draw: Handle, read: Handle, ctx: H
             r.egl_current_surfaces = (0, 0);
             return TRUE;
         }
-        if draw != read {
-            report_once("eglMakeCurrent: different draw and read surfaces are not supported");
+        // EGL 1.5 section 3.7.3: reads from `read`, draws to `draw`: both surfaces or neither.
+        if draw.is_null() != read.is_null() {
             return fail(r, BAD_MATCH, FALSE);
+        }
+        if !read.is_null() && !r.surfaces.contains_key(&(read as usize)) {
+            return fail(r, BAD_SURFACE, FALSE);
         }
         let surface = draw as usize;
         let size = if draw.is_null() { Some((1, 1)) } else { r.surfaces.get(&surface).copied() };
@@ -275,8 +279,12 @@ pub extern "C" fn eglMakeCurrent(dpy: Handle, draw: Handle, read: Handle, ctx: H
         let window = r.egl_windows.get(&surface).copied();
         let id = ctx as usize;
         let host = r.root(id);
+        // The surface's config decides the framebuffer (surfaceless: the context's).
+        let stencil = match r.surface_info.get(&surface) {
+            Some(s) => s.config != CONFIG_NO_STENCIL,
+            None => r.stencil.get(&id).copied().unwrap_or(true),
+        };
         if matches!(r.contexts.get(&host), Some(Slot::Pending)) {
-            let stencil = r.stencil.get(&host).copied().unwrap_or(true);
             let made = match window {
                 Some(win) => window::make_context(r, win, (w, hh), stencil),
                 None => Ctx::with_stencil(w.max(1), hh.max(1), stencil).map_err(|e| e.to_string()),
@@ -284,6 +292,11 @@ pub extern "C" fn eglMakeCurrent(dpy: Handle, draw: Handle, read: Handle, ctx: H
             match made {
                 Ok(mut c) => {
                     c.occupant = host;
+                    // A pbuffer's framebuffer is known by its surface handle (windows by
+                    // their XID; handles are far below X's client XID ranges).
+                    if window.is_none() {
+                        c.drawable = surface as std::ffi::c_ulong;
+                    }
                     r.contexts.insert(host, Slot::Live(Box::new(c)));
                 }
                 Err(e) => {
@@ -292,20 +305,44 @@ pub extern "C" fn eglMakeCurrent(dpy: Handle, draw: Handle, read: Handle, ctx: H
                 }
             }
         }
-        match r.contexts.get_mut(&host) {
+        let read_bound = match r.contexts.get_mut(&host) {
             Some(Slot::Live(c)) => {
-                if !draw.is_null() && c.size != (w.max(1), hh.max(1)) {
-                    report_once("eglMakeCurrent: a context keeps the default framebuffer size of its first surface");
+                // The default framebuffer follows the surface (its size, its config's
+                // stencil, where swaps go), as GLX's (`glx::rebind`).
+                let native = r.egl_native_display as *mut c_void;
+                let pbuffer = crate::glx::Offscreen { size: (w, hh), pixmap: None };
+                let key = surface as std::ffi::c_ulong;
+                let moved = match window {
+                    Some(win) if c.drawable == win => true,
+                    // SAFETY: EGL's contract: the native display and the window outlive the
+                    // surface.
+                    Some(win) => unsafe { crate::glx::rebind::move_to(c, native, win, None, stencil) },
+                    None if draw.is_null() || c.drawable == key => true,
+                    // SAFETY: a pbuffer: the display is not used.
+                    None => unsafe { crate::glx::rebind::move_to(c, native, key, Some(pbuffer), stencil) },
+                };
+                if !moved {
+                    report_once(
+                        "eglMakeCurrent: a context on a GPU (share group) keeps presenting to its first window",
+                    );
                 }
-                if window.is_some_and(|win| c.drawable != win) {
-                    report_once("eglMakeCurrent: a context (share group) keeps presenting to its first window");
-                }
+                let read_key = r.egl_windows.get(&(read as usize)).copied().unwrap_or(read as std::ffi::c_ulong);
+                let bound = crate::glx::rebind::bind_read(c, Some(read_key));
                 c.switch_to(id);
+                bound
             }
             _ => return fail(r, BAD_CONTEXT, FALSE),
-        }
+        };
         r.current = Some(id);
-        r.egl_current_surfaces = (surface, surface);
+        if !read_bound {
+            report_once(
+                "eglMakeCurrent: the read surface was never drawn by this context's share group, ffvk holds \
+                 no pixels of it (draw into it first; reads stay on the draw surface)",
+            );
+            r.egl_current_surfaces = (surface, surface);
+            return fail(r, BAD_MATCH, FALSE);
+        }
+        r.egl_current_surfaces = (surface, read as usize);
         r.egl_error = SUCCESS;
         TRUE
     })
@@ -355,7 +392,11 @@ pub extern "C" fn eglDestroySurface(dpy: Handle, surface: Handle) -> u32 {
         if !display_ok(r, dpy) {
             return FALSE;
         }
-        r.egl_windows.remove(&(surface as usize));
+        if let Some(win) = r.egl_windows.remove(&(surface as usize)) {
+            r.forget_framebuffers(win);
+        }
+        r.forget_framebuffers(surface as std::ffi::c_ulong);
+        r.surface_info.remove(&(surface as usize));
         match r.surfaces.remove(&(surface as *const () as usize)) {
             Some(_) => TRUE,
             None => fail(r, BAD_SURFACE, FALSE),

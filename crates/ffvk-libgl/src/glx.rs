@@ -8,18 +8,29 @@
 //! Pbuffers and pixmaps are offscreen framebuffers (a pixmap's is written into the X
 //! pixmap at glFlush/glFinish/glXWaitGL and when the context is released).
 //!
+//! Every GLX drawable has a config (`Registry::glx_configs`): the one given to
+//! glXCreateWindow / glXCreatePixmap / glXCreatePbuffer, or for a plain X window the
+//! config of the first context made current on it (what the X server's GLX does). The
+//! default framebuffer follows the drawable's config (stencil buffer or none), also when
+//! contexts of one share group with different configs take turns (`rebind`).
+//!
+//! A read drawable other than the draw drawable (glXMakeContextCurrent,
+//! glXMakeCurrentReadSGI) serves the context's reads from its framebuffer, kept since the
+//! group last drew it (`rebind::bind_read`).
+//!
 //! Not implemented: colour index visuals, multisample visuals, swap intervals other than
-//! vsync (requests are accepted and reported), different draw and read drawables, a
-//! context (or share group) moving to another drawable. Contexts are per thread, as with
-//! EGL.
+//! vsync (requests are accepted and reported), a read drawable the group never drew
+//! (refused, reported), a context on a GPU moving to another window. Contexts are per thread, as with EGL.
 
 use std::ffi::{c_char, c_int, c_void};
 
 use crate::current::{destroy, report_once, with_registry, Ctx, Slot};
+use drawable::{context_config, known_config};
 
 mod config;
+mod drawable;
 mod entry;
-mod rebind;
+pub(crate) mod rebind;
 pub(crate) mod x11;
 mod xfont;
 
@@ -110,11 +121,12 @@ pub struct Offscreen {
     pub pixmap: Option<std::ffi::c_ulong>,
 }
 
-/// A new offscreen drawable's XID.
-fn new_offscreen(o: Offscreen) -> std::ffi::c_ulong {
+/// A new offscreen drawable's XID, of GLX config `config`.
+fn new_offscreen(o: Offscreen, config: usize) -> std::ffi::c_ulong {
     with_registry(|r| {
         let id = OFFSCREEN_BASE + r.handle() as std::ffi::c_ulong;
         r.glx_offscreen.insert(id as usize, o);
+        r.glx_configs.insert(id as usize, known_config(config));
         id
     })
 }
@@ -124,10 +136,10 @@ fn new_offscreen(o: Offscreen) -> std::ffi::c_ulong {
 ///
 /// # Safety
 /// `dpy` is a live `Display*`.
-unsafe fn create_pixmap(dpy: *mut c_void, pixmap: std::ffi::c_ulong) -> std::ffi::c_ulong {
+unsafe fn create_pixmap(dpy: *mut c_void, pixmap: std::ffi::c_ulong, config: usize) -> std::ffi::c_ulong {
     // SAFETY: the caller's contract.
     match unsafe { x11::size(dpy, pixmap) } {
-        Some((w, h)) if w > 0 && h > 0 => new_offscreen(Offscreen { size: (w, h), pixmap: Some(pixmap) }),
+        Some((w, h)) if w > 0 && h > 0 => new_offscreen(Offscreen { size: (w, h), pixmap: Some(pixmap) }, config),
         _ => {
             report_once("glXCreateGLXPixmap: not a pixmap (BadPixmap)");
             0
@@ -136,23 +148,60 @@ unsafe fn create_pixmap(dpy: *mut c_void, pixmap: std::ffi::c_ulong) -> std::ffi
 }
 
 /// glXCreatePbuffer: GLX_PBUFFER_WIDTH/HEIGHT (0x8041/0x8040), default 0×0.
-fn create_pbuffer(list: &[(i32, i32)]) -> std::ffi::c_ulong {
+fn create_pbuffer(list: &[(i32, i32)], config: usize) -> std::ffi::c_ulong {
     let get = |k: i32| list.iter().find(|a| a.0 == k).map_or(0, |a| a.1);
     let (w, h) = (get(0x8041), get(0x8040));
     if !(0..=16384).contains(&w) || !(0..=16384).contains(&h) {
         report_once("glXCreatePbuffer: size out of range (BadValue)");
         return 0;
     }
-    new_offscreen(Offscreen { size: (w as u32, h as u32), pixmap: None })
+    new_offscreen(Offscreen { size: (w as u32, h as u32), pixmap: None }, config)
 }
 
-/// glXDestroyPbuffer / glXDestroyGLXPixmap.
-fn destroy_offscreen(drawable: std::ffi::c_ulong) {
-    with_registry(|r| r.glx_offscreen.remove(&(drawable as usize)));
+/// glXDestroyPbuffer / glXDestroyGLXPixmap / glXDestroyWindow: its framebuffers parked in
+/// contexts go too.
+fn destroy_drawable(drawable: std::ffi::c_ulong) {
+    with_registry(|r| {
+        r.glx_offscreen.remove(&(drawable as usize));
+        r.glx_configs.remove(&(drawable as usize));
+        r.forget_framebuffers(drawable);
+    });
 }
 
-/// glXMakeCurrent's work.
-unsafe fn make_current(dpy: *mut c_void, drawable: std::ffi::c_ulong, ctx: *mut c_void) -> c_int {
+/// glXMakeCurrent / glXMakeContextCurrent's work (`name`): draws go to `drawable`, reads
+/// come from `read` (GLX 1.3 §3.3.7).
+unsafe fn make_current(
+    name: &str,
+    dpy: *mut c_void,
+    drawable: std::ffi::c_ulong,
+    read: std::ffi::c_ulong,
+    ctx: *mut c_void,
+) -> c_int {
+    // SAFETY: the caller's contract.
+    if unsafe { bind_draw(dpy, drawable, ctx) } == 0 {
+        return 0;
+    }
+    if ctx.is_null() {
+        return 1;
+    }
+    let read = if read == 0 { drawable } else { read };
+    let bound = with_registry(|r| {
+        r.glx_read = read;
+        r.current_ctx().is_none_or(|c| rebind::bind_read(c, Some(read)))
+    });
+    if !bound {
+        report_once(&format!(
+            "{name}: the read drawable was never drawn by this context's share group, ffvk holds no \
+             pixels of it (draw into it first; reads stay on the draw drawable)"
+        ));
+        with_registry(|r| r.glx_read = drawable);
+        return 0;
+    }
+    1
+}
+
+/// Makes `ctx` current on draw drawable `drawable` (reads from it too).
+unsafe fn bind_draw(dpy: *mut c_void, drawable: std::ffi::c_ulong, ctx: *mut c_void) -> c_int {
     // Releasing (or leaving) a context flushes it (GLX 1.4 §3.3.7): a pixmap gets its
     // rendering.
     if with_registry(|r| r.current) != Some(ctx as usize) || ctx.is_null() {
@@ -162,12 +211,20 @@ unsafe fn make_current(dpy: *mut c_void, drawable: std::ffi::c_ulong, ctx: *mut 
         if ctx.is_null() {
             r.current = None;
             r.glx_drawable = (0, 0);
+            r.glx_read = 0;
             return 1;
         }
         let id = ctx as usize;
         let host = r.root(id);
         let offscreen = r.glx_offscreen.get(&(drawable as usize)).copied();
-        let stencil = r.stencil.get(&host).copied().unwrap_or(true);
+        // The drawable's config decides its framebuffer; a plain X window takes the
+        // config of the first context made current on it.
+        let own = context_config(r, id);
+        let stencil = config::has_stencil(if drawable == 0 {
+            own
+        } else {
+            *r.glx_configs.entry(drawable as usize).or_insert(own)
+        });
         match r.contexts.get_mut(&host) {
             None | Some(Slot::Shared(_)) => {
                 report_once("glXMakeCurrent: unknown context");
@@ -209,8 +266,9 @@ unsafe fn make_current(dpy: *mut c_void, drawable: std::ffi::c_ulong, ctx: *mut 
                 }
             }
             Some(Slot::Live(c)) => {
+                let moves = c.drawable != drawable && drawable != 0;
                 // SAFETY: GLX's contract: a live display and a drawable on it.
-                if c.drawable != drawable && drawable != 0 && !unsafe { rebind::move_to(c, dpy, drawable, offscreen) } {
+                if moves && !unsafe { rebind::move_to(c, dpy, drawable, offscreen, stencil) } {
                     report_once("glXMakeCurrent: a context on a GPU (share group) keeps rendering to its first window");
                 }
             }

@@ -523,7 +523,8 @@ impl Renderer {
     /// as RGBA8 (a 16-bit colour image's values rounded to 8 bits as Mesa rounds them;
     /// ffvk-gl reads such an image at 16 bits through `read_texture` where it can).
     pub(crate) fn read_back(&mut self, [x, y, w, h]: [i32; 4]) -> Result<Vec<u8>, RenderError> {
-        let src = Self::read_source(&mut self.target, &mut self.textures, self.current, None, None, false);
+        let target = crate::drawables::read_target(&mut self.target, &mut self.drawables);
+        let src = Self::read_source(target, &mut self.textures, self.current, None, None, false);
         // GL's RGBA order whatever the image's (a window's framebuffer may be BGRA).
         let format = src.as_ref().map_or(vk::Format::UNDEFINED, |(img, ..)| img.desc().format);
         let texel = if format == crate::textures::WIDE_FORMAT { 8 } else { 4 };
@@ -537,7 +538,8 @@ impl Renderer {
         }
         let rec = self.frames.recorder()?;
         let mut barriers = Vec::new();
-        let src = Self::read_source(&mut self.target, &mut self.textures, self.current, None, None, false);
+        let target = crate::drawables::read_target(&mut self.target, &mut self.drawables);
+        let src = Self::read_source(target, &mut self.textures, self.current, None, None, false);
         if let (Some((img, level, layer, _)), Some(buf)) = (src, &self.readback) {
             img.transition(Range::one(level, layer), Usage::TransferSrc, &mut barriers);
             rec.barriers(&barriers);

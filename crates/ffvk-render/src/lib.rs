@@ -13,6 +13,7 @@ mod attach;
 mod conv;
 mod depthio;
 mod disk_cache;
+mod drawables;
 mod exec;
 mod framecopy;
 mod frontback;
@@ -150,6 +151,8 @@ pub struct Renderer {
     /// The device renders into 16-bit chains (`textures::wide_attachable`, asked once).
     wide_attachable: bool,
     pub(crate) target: Target,
+    /// Other drawables' framebuffers, and the read drawable (`drawables.rs`).
+    pub(crate) drawables: drawables::Drawables,
     /// The default framebuffer's accumulation buffer (created at its first use).
     pub(crate) accum: accum::AccumBuffer,
     /// Occlusion-query slots of the GL queries.
@@ -283,6 +286,7 @@ impl Renderer {
             warned_depth_linear: false,
             wide_attachable: textures::wide_attachable(device),
             target,
+            drawables: drawables::Drawables::default(),
             accum: accum::AccumBuffer::default(),
             queries: queries::Queries::default(),
             stats: Stats::default(),
@@ -433,6 +437,10 @@ impl Backend for Renderer {
 
     fn framebuffer_size(&self) -> (u32, u32) {
         (self.target.width(), self.target.height())
+    }
+
+    fn read_framebuffer_size(&self) -> (u32, u32) {
+        self.read_size()
     }
 
     fn default_stencil_bits(&self) -> u32 {
