@@ -193,6 +193,9 @@ fn unpack_slices<B: Backend>(
         ctx.set_error_why(gl::INVALID_OPERATION, format_args!("pixel slice has {n} bytes, {need} needed"));
         return None;
     }
+    // UNPACK_SWAP_BYTES reverses each element's bytes, as for 1D and 2D images.
+    let swapped = crate::packed::swapped(ctx.raster.pixel.swap_bytes[0], data, ty);
+    let data = swapped.as_deref().unwrap_or(data);
     let skip = images.unpack_skip_images.max(0) as usize;
     // The pixel transfer (scale, bias, colour maps, GL_ARB_imaging's stages) applies to 3D
     // images as to 2D ones, slice by slice; a sink stores nothing.

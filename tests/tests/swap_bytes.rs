@@ -1,0 +1,102 @@
+//! GL_UNPACK_SWAP_BYTES for texture images against real GL (llvmpipe): client images of
+//! packed 16- and 32-bit types and of plain UNSIGNED_SHORT / UNSIGNED_INT / FLOAT elements,
+//! stored byte-swapped, uploaded with swapping on through glTexImage2D, glTexImage3D and
+//! glTexSubImage3D (GL 2.1 §3.6.4: each element's bytes are reversed before unpacking).
+
+use ffvk::{gl, Gl};
+use ffvk_gl::GLenum;
+use ffvk_tests::*;
+
+const CELL: u32 = 16;
+/// 2D image, 3D image, 3D sub-image.
+const COLS: u32 = 3;
+const W: u32 = CELL * COLS;
+
+/// Client (format, type, element size in bytes, elements per texel) of each row.
+const ROWS: [(GLenum, GLenum, usize, usize); 10] = [
+    (gl::RGBA, gl::UNSIGNED_INT_8_8_8_8, 4, 1),
+    (gl::RGBA, gl::UNSIGNED_INT_8_8_8_8_REV, 4, 1),
+    (gl::RGBA, gl::UNSIGNED_INT_10_10_10_2, 4, 1),
+    (gl::BGRA, gl::UNSIGNED_INT_2_10_10_10_REV, 4, 1),
+    (gl::RGB, gl::UNSIGNED_SHORT_5_6_5, 2, 1),
+    (gl::RGBA, gl::UNSIGNED_SHORT_4_4_4_4, 2, 1),
+    (gl::BGRA, gl::UNSIGNED_SHORT_1_5_5_5_REV, 2, 1),
+    (gl::RGBA, gl::UNSIGNED_SHORT, 2, 4),
+    (gl::RGB, gl::UNSIGNED_INT, 4, 3),
+    (gl::RGBA, gl::FLOAT, 4, 4),
+];
+const H: u32 = CELL * ROWS.len() as u32;
+
+/// A 4×4 image of `size`-byte elements, `per` per texel, every byte different, each
+/// element's bytes reversed (the order a client of the other endianness holds). FLOAT
+/// elements are values in [0, 1].
+fn swapped_image(ty: GLenum, size: usize, per: usize) -> Vec<u8> {
+    let mut v = Vec::new();
+    for i in 0..16 * per {
+        let mut e: Vec<u8> = if ty == gl::FLOAT {
+            (((i * 37) % 101) as f32 / 100.0).to_ne_bytes().to_vec()
+        } else {
+            (0..size).map(|b| (i * 53 + b * 97 + 11) as u8).collect()
+        };
+        e.reverse();
+        v.extend(e);
+    }
+    v
+}
+
+/// A textured cell quad at column `col` of row `row` (r = 0.5: the middle 3D slice).
+fn cell(g: &mut dyn Gl, row: u32, col: u32) {
+    let (x0, y0) = ((col * CELL) as f32, (row * CELL) as f32);
+    g.begin(gl::QUADS);
+    for (s, t) in [(0.0f32, 0.0f32), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)] {
+        g.tex_coord3f(s, t, 0.5);
+        g.vertex2f(x0 + s * CELL as f32, y0 + t * CELL as f32);
+    }
+    g.end();
+}
+
+fn nearest(g: &mut dyn Gl, target: GLenum) {
+    g.tex_parameter_i(target, gl::TEXTURE_MIN_FILTER, gl::NEAREST as i32);
+    g.tex_parameter_i(target, gl::TEXTURE_MAG_FILTER, gl::NEAREST as i32);
+}
+
+/// Each row's image three ways; `swap` sets UNPACK_SWAP_BYTES (the control leaves it off).
+fn scene(swap: bool) -> impl Fn(&mut dyn Gl) {
+    move |g: &mut dyn Gl| {
+        ortho_window(g, W, H);
+        g.clear_color(0.1, 0.2, 0.3, 1.0);
+        g.clear(gl::COLOR_BUFFER_BIT);
+        g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::REPLACE as i32);
+        g.pixel_store_i(gl::UNPACK_SWAP_BYTES, i32::from(swap));
+        g.pixel_store_i(gl::UNPACK_ALIGNMENT, 1);
+        for (row, &(format, ty, size, per)) in ROWS.iter().enumerate() {
+            let row = row as u32;
+            let img = swapped_image(ty, size, per);
+            let t = g.gen_textures(3);
+            g.bind_texture(gl::TEXTURE_2D, t[0]);
+            g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA8 as i32, 4, 4, 0, format, ty, Some(&img));
+            nearest(g, gl::TEXTURE_2D);
+            g.enable(gl::TEXTURE_2D);
+            cell(g, row, 0);
+            g.disable(gl::TEXTURE_2D);
+            // 4×4×1 image: slice 0 is the image.
+            g.bind_texture(gl::TEXTURE_3D, t[1]);
+            g.tex_image_3d(gl::TEXTURE_3D, 0, gl::RGBA8 as i32, 4, 4, 1, 0, format, ty, Some(&img));
+            nearest(g, gl::TEXTURE_3D);
+            g.enable(gl::TEXTURE_3D);
+            cell(g, row, 1);
+            // 4×4×1 level of undefined texels, then the image as a sub-image.
+            g.bind_texture(gl::TEXTURE_3D, t[2]);
+            g.tex_image_3d(gl::TEXTURE_3D, 0, gl::RGBA8 as i32, 4, 4, 1, 0, format, ty, None);
+            g.tex_sub_image_3d(gl::TEXTURE_3D, 0, 0, 0, 0, 4, 4, 1, format, ty, &img);
+            nearest(g, gl::TEXTURE_3D);
+            cell(g, row, 2);
+            g.disable(gl::TEXTURE_3D);
+        }
+    }
+}
+
+#[test]
+fn unpack_swap_bytes_matches_llvmpipe() {
+    judge("unpack_swap_bytes", W, H, Tolerance::DEFAULT, &scene(true), &scene(false));
+}
