@@ -1,6 +1,7 @@
 //! GL_COMBINE state of a texture unit (GL 2.1 §3.8.13, tables 3.23–3.24, with
-//! ARB_texture_env_crossbar, EXT/ARB_texture_env_dot3 and ATI_texture_env_combine3 as Mesa
-//! exposes them): its glTexEnv validation, its glGetTexEnv values and its shader key.
+//! ARB_texture_env_crossbar, EXT/ARB_texture_env_dot3, ATI_texture_env_combine3 and
+//! NV_texture_env_combine4 as Mesa exposes them): its glTexEnv validation, its glGetTexEnv
+//! values and its shader key.
 
 use crate::consts as gl;
 use crate::enums::{CombineFunc, CombineOperand, CombineSource, EnvMode};
@@ -14,14 +15,14 @@ pub struct Combine {
     pub rgb: CombineFunc,
     /// GL_COMBINE_ALPHA.
     pub alpha: CombineFunc,
-    /// GL_SOURCE0..2_RGB.
-    pub src_rgb: [CombineSource; 3],
-    /// GL_SOURCE0..2_ALPHA.
-    pub src_alpha: [CombineSource; 3],
-    /// GL_OPERAND0..2_RGB.
-    pub op_rgb: [CombineOperand; 3],
-    /// GL_OPERAND0..2_ALPHA (alpha operands only).
-    pub op_alpha: [CombineOperand; 3],
+    /// GL_SOURCE0..2_RGB and GL_SOURCE3_RGB_NV.
+    pub src_rgb: [CombineSource; 4],
+    /// GL_SOURCE0..2_ALPHA and GL_SOURCE3_ALPHA_NV.
+    pub src_alpha: [CombineSource; 4],
+    /// GL_OPERAND0..2_RGB and GL_OPERAND3_RGB_NV.
+    pub op_rgb: [CombineOperand; 4],
+    /// GL_OPERAND0..2_ALPHA and GL_OPERAND3_ALPHA_NV (alpha operands only).
+    pub op_alpha: [CombineOperand; 4],
     /// GL_RGB_SCALE: 1, 2 or 4.
     pub rgb_scale: f32,
     /// GL_ALPHA_SCALE: 1, 2 or 4.
@@ -29,17 +30,18 @@ pub struct Combine {
 }
 
 impl Default for Combine {
-    /// GL's initial values (GL 2.1 table 6.21).
+    /// GL's initial values (GL 2.1 table 6.21; the fourth argument's, which the extension
+    /// leaves to the implementation, as llvmpipe reports them: the third's).
     fn default() -> Self {
         use CombineOperand::{SrcAlpha, SrcColor};
         use CombineSource::{Constant, Previous, Texture};
         Self {
             rgb: CombineFunc::Modulate,
             alpha: CombineFunc::Modulate,
-            src_rgb: [Texture, Previous, Constant],
-            src_alpha: [Texture, Previous, Constant],
-            op_rgb: [SrcColor, SrcColor, SrcAlpha],
-            op_alpha: [SrcAlpha; 3],
+            src_rgb: [Texture, Previous, Constant, Constant],
+            src_alpha: [Texture, Previous, Constant, Constant],
+            op_rgb: [SrcColor, SrcColor, SrcAlpha, SrcAlpha],
+            op_alpha: [SrcAlpha; 4],
             rgb_scale: 1.0,
             alpha_scale: 1.0,
         }
@@ -47,8 +49,8 @@ impl Default for Combine {
 }
 
 /// What the generated code needs of a unit's combiner: functions, the arguments they read
-/// (unread ones are normalised away so equal programs share a shader) and the scales as
-/// shifts (0, 1, 2).
+/// (unread ones are normalised away so equal programs share a shader), whether ADD and
+/// ADD_SIGNED take four arguments (COMBINE4_NV) and the scales as shifts (0, 1, 2).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct CombineKey {
     /// RGB function.
@@ -56,13 +58,16 @@ pub struct CombineKey {
     /// Alpha function (REPLACE of ZERO under DOT3_RGBA, which writes alpha itself).
     pub alpha: CombineFunc,
     /// RGB sources.
-    pub src_rgb: [CombineSource; 3],
+    pub src_rgb: [CombineSource; 4],
     /// RGB operands.
-    pub op_rgb: [CombineOperand; 3],
+    pub op_rgb: [CombineOperand; 4],
     /// Alpha sources.
-    pub src_alpha: [CombineSource; 3],
+    pub src_alpha: [CombineSource; 4],
     /// Alpha operands.
-    pub op_alpha: [CombineOperand; 3],
+    pub op_alpha: [CombineOperand; 4],
+    /// TEXTURE_ENV_MODE is COMBINE4_NV and one of the functions is ADD or ADD_SIGNED
+    /// (the other functions read their arguments as under COMBINE, as Mesa's).
+    pub four: bool,
     /// log2 of RGB_SCALE (0 for the EXT DOT3 functions, which do not scale).
     pub rgb_shift: u8,
     /// log2 of ALPHA_SCALE (0 under DOT3_RGBA_EXT, whose alpha is the unscaled dot product,
@@ -72,7 +77,7 @@ pub struct CombineKey {
 
 impl Default for CombineKey {
     fn default() -> Self {
-        Combine::default().key()
+        Combine::default().key(false)
     }
 }
 
@@ -87,10 +92,11 @@ fn shift(scale: f32) -> u8 {
 }
 
 impl Combine {
-    /// The shader key of this state.
-    pub fn key(&self) -> CombineKey {
-        let norm = |f: CombineFunc, src: [CombineSource; 3], op: [CombineOperand; 3], unread: CombineOperand| {
-            let n = f.args();
+    /// The shader key of this state, under COMBINE4_NV when `four`.
+    pub fn key(&self, four: bool) -> CombineKey {
+        let products = |f: CombineFunc| four && matches!(f, CombineFunc::Add | CombineFunc::AddSigned);
+        let norm = |f: CombineFunc, src: [CombineSource; 4], op: [CombineOperand; 4], unread: CombineOperand| {
+            let n = if products(f) { 4 } else { f.args() };
             (
                 std::array::from_fn(|i| if i < n { src[i] } else { CombineSource::Zero }),
                 std::array::from_fn(|i| if i < n { op[i] } else { unread }),
@@ -110,17 +116,19 @@ impl Combine {
             op_rgb,
             src_alpha,
             op_alpha,
+            four: products(self.rgb) || products(alpha),
             rgb_shift: if ext_dot3 { 0 } else { shift(self.rgb_scale) },
             alpha_shift: if self.rgb == CombineFunc::Dot3RgbaExt { 0 } else { shift(self.alpha_scale) },
         }
     }
 }
 
-/// Index of SOURCEn_x / OPERANDn_x and whether it is the alpha one.
+/// Index of SOURCEn_x / OPERANDn_x (n = 3: NV_texture_env_combine4's, whose tokens follow
+/// the others) and whether it is the alpha one.
 fn slot(pname: GLenum, rgb0: GLenum, alpha0: GLenum) -> Option<(usize, bool)> {
     match pname {
-        p if (rgb0..rgb0 + 3).contains(&p) => Some(((p - rgb0) as usize, false)),
-        p if (alpha0..alpha0 + 3).contains(&p) => Some(((p - alpha0) as usize, true)),
+        p if (rgb0..rgb0 + 4).contains(&p) => Some(((p - rgb0) as usize, false)),
+        p if (alpha0..alpha0 + 4).contains(&p) => Some(((p - alpha0) as usize, true)),
         _ => None,
     }
 }

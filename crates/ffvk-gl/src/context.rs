@@ -433,7 +433,7 @@ impl<B: Backend> GlContext<B> {
                 levels,
                 params,
                 env_mode: u.env_mode,
-                combine: (u.env_mode == crate::enums::EnvMode::Combine).then(|| u.combine.key()),
+                combine: u.env_mode.combines().then(|| u.combine.key(u.env_mode == crate::enums::EnvMode::Combine4Nv)),
                 texgen,
                 texmat: !is_identity(&self.transform.texture[i].top()),
                 unit_lod_bias: u.lod_bias,

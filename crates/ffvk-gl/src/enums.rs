@@ -834,6 +834,16 @@ gl_enum! {
         Add = gl::ADD,
         /// GL_COMBINE (ARB_texture_env_combine): the unit's [`crate::combine::Combine`] state.
         Combine = gl::COMBINE,
+        /// GL_COMBINE4_NV (NV_texture_env_combine4): the same state with a fourth argument;
+        /// ADD and ADD_SIGNED become Arg0·Arg1+Arg2·Arg3 (−½).
+        Combine4Nv = gl::COMBINE4_NV,
+    }
+}
+
+impl EnvMode {
+    /// GL_COMBINE or GL_COMBINE4_NV: the unit's combiner state applies.
+    pub const fn combines(self) -> bool {
+        matches!(self, Self::Combine | Self::Combine4Nv)
     }
 }
 

@@ -275,7 +275,7 @@ pub fn lower_env(mode: EnvMode, base: BaseFormat) -> (EnvColor, EnvAlpha) {
         (EnvMode::Add, Intensity) => (C::Add, A::Add),
         (EnvMode::Add, LuminanceAlpha | Rgba) => (C::Add, A::Modulate),
         // The combiner reads the expanded texel whatever its base format.
-        (EnvMode::Combine, _) => (C::Prev, A::Prev),
+        (EnvMode::Combine | EnvMode::Combine4Nv, _) => (C::Prev, A::Prev),
     }
 }
 

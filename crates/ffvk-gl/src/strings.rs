@@ -49,6 +49,7 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_EXT_texture_swizzle",
     "GL_IBM_multimode_draw_arrays",
     "GL_NV_fog_distance",
+    "GL_NV_texture_env_combine4",
 ];
 
 /// The GL_EXTENSIONS string (names separated by spaces).

@@ -381,3 +381,28 @@ fn env_lowering_covers_every_mode_and_base() {
     assert_eq!(lower_env(EnvMode::Decal, BaseFormat::Rgba), (EnvColor::Decal, EnvAlpha::Prev));
     assert_eq!(lower_env(EnvMode::Blend, BaseFormat::Intensity), (EnvColor::Blend, EnvAlpha::Blend));
 }
+
+/// COMBINE4_NV changes only ADD and ADD_SIGNED (to sums of two products): they alone read
+/// the fourth argument, and every other function keys as under GL_COMBINE.
+#[test]
+fn combine4_keys_four_arguments_only_for_its_sums_of_products() {
+    use ffvk_gl::combine::Combine;
+    use ffvk_gl::enums::{CombineFunc, CombineSource};
+    let mut c = Combine { rgb: CombineFunc::Add, ..Combine::default() };
+    c.src_rgb[3] = CombineSource::Texture0;
+    c.src_alpha[3] = CombineSource::PrimaryColor;
+    let four = c.key(true);
+    assert!(four.four);
+    assert_eq!(four.src_rgb[3], CombineSource::Texture0);
+    // Alpha is MODULATE: its third and fourth arguments are not read.
+    assert_eq!(four.src_alpha[2..], [CombineSource::Zero; 2]);
+    let two = c.key(false);
+    assert!(!two.four);
+    assert_eq!(two.src_rgb[2..], [CombineSource::Zero; 2]);
+    c.alpha = CombineFunc::AddSigned;
+    assert_eq!(c.key(true).src_alpha[3], CombineSource::PrimaryColor);
+    for f in [CombineFunc::Modulate, CombineFunc::Interpolate, CombineFunc::Dot3Rgba, CombineFunc::ModulateAddAti] {
+        let c = Combine { rgb: f, alpha: CombineFunc::Replace, ..c };
+        assert_eq!(c.key(true), c.key(false), "{f:?}");
+    }
+}

@@ -144,7 +144,7 @@ fn simple_enums_have_gl_values_and_round_trip() {
     #[rustfmt::skip]
     check(E::ALL, &[
         (E::Modulate, gl::MODULATE), (E::Replace, gl::REPLACE), (E::Decal, gl::DECAL), (E::Blend, gl::BLEND),
-        (E::Add, gl::ADD), (E::Combine, gl::COMBINE),
+        (E::Add, gl::ADD), (E::Combine, gl::COMBINE), (E::Combine4Nv, gl::COMBINE4_NV),
     ], E::gl);
     use TexGenMode as G;
     #[rustfmt::skip]
@@ -1010,6 +1010,16 @@ fn typed_combiner_calls_set_what_gl_tex_env_sets() {
     ctx.set_combine_alpha_arg(CombineArg::Arg0, CombineSource::Texture, CombineOperand::SrcColor);
     assert_eq!(ctx.get_error(), gl::INVALID_ENUM);
     assert_eq!(f(&mut ctx, TexEnvParam::CombineAlpha), [gl::INTERPOLATE as f32]);
+    // NV_texture_env_combine4's fourth argument.
+    ctx.set_env_mode(EnvMode::Combine4Nv);
+    ctx.set_combine_rgb_arg(CombineArg::Arg3, CombineSource::Zero, CombineOperand::OneMinusSrcColor);
+    ctx.set_combine_alpha_arg(CombineArg::Arg3, CombineSource::Texture1, CombineOperand::SrcAlpha);
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    assert_eq!(f(&mut ctx, TexEnvParam::EnvMode), [gl::COMBINE4_NV as f32]);
+    assert_eq!(f(&mut ctx, TexEnvParam::Source3RgbNv), [gl::ZERO as f32]);
+    assert_eq!(f(&mut ctx, TexEnvParam::Operand3RgbNv), [gl::ONE_MINUS_SRC_COLOR as f32]);
+    assert_eq!(f(&mut ctx, TexEnvParam::Source3AlphaNv), [gl::TEXTURE1 as f32]);
+    assert_eq!(f(&mut ctx, TexEnvParam::Operand3AlphaNv), [gl::SRC_ALPHA as f32]);
 }
 
 #[test]

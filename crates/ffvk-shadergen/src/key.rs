@@ -140,14 +140,15 @@ fn cmb_op_code(o: CombineOperand) -> (&'static str, u32) {
 }
 
 /// A combiner as `cmb_apply`'s integer arguments (after its four colours): functions, RGB
-/// sources and operands, alpha sources and operands, shifts.
+/// sources and operands, alpha sources and operands (four of each), shifts, and whether
+/// ADD / ADD_SIGNED are COMBINE4_NV's sums of products.
 fn cmb_args(k: &CombineKey) -> String {
     let mut v = vec![cmb_func_code(k.rgb).1, cmb_func_code(k.alpha).1];
     v.extend(k.src_rgb.iter().map(|&s| cmb_src_code(s).1));
     v.extend(k.op_rgb.iter().map(|&o| cmb_op_code(o).1));
     v.extend(k.src_alpha.iter().map(|&s| cmb_src_code(s).1));
     v.extend(k.op_alpha.iter().map(|&o| cmb_op_code(o).1));
-    v.extend([u32::from(k.rgb_shift), u32::from(k.alpha_shift)]);
+    v.extend([u32::from(k.rgb_shift), u32::from(k.alpha_shift), u32::from(k.four)]);
     v.iter().map(u32::to_string).collect::<Vec<_>>().join(", ")
 }
 

@@ -63,12 +63,14 @@ fn all_keys() -> Vec<ShaderKey> {
                 CombineKey {
                     rgb: F::ALL[i % F::ALL.len()],
                     alpha: [F::Interpolate, F::AddSigned, F::ModulateSubtractAti, F::Replace][i % 4],
-                    src_rgb: [S::Texture, S::ALL[(i + 6) % S::ALL.len()], S::Constant],
-                    op_rgb: [O::OneMinusSrcColor, O::SrcAlpha, O::OneMinusSrcAlpha],
-                    src_alpha: [S::PrimaryColor, S::Previous, S::Texture0],
-                    op_alpha: [O::SrcAlpha, O::OneMinusSrcAlpha, O::SrcAlpha],
+                    src_rgb: [S::Texture, S::ALL[(i + 6) % S::ALL.len()], S::Constant, S::ALL[i % S::ALL.len()]],
+                    op_rgb: [O::OneMinusSrcColor, O::SrcAlpha, O::OneMinusSrcAlpha, O::SrcColor],
+                    src_alpha: [S::PrimaryColor, S::Previous, S::Texture0, S::Zero],
+                    op_alpha: [O::SrcAlpha, O::OneMinusSrcAlpha, O::SrcAlpha, O::OneMinusSrcAlpha],
                     rgb_shift: (i % 3) as u8,
                     alpha_shift: 2,
+                    // COMBINE4_NV's sums of products on every other unit.
+                    four: i % 2 == 1,
                 }
             }),
             // Units 2 and 5 sample a polycube (one class, then all seven).

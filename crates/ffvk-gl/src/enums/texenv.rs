@@ -1,5 +1,6 @@
 //! Token families of GL_COMBINE (ARB/EXT_texture_env_combine, ARB_texture_env_dot3,
-//! ARB_texture_env_crossbar and ATI_texture_env_combine3, as Mesa exposes them to GL 2.1),
+//! ARB_texture_env_crossbar, ATI_texture_env_combine3 and NV_texture_env_combine4, as Mesa
+//! exposes them to GL 2.1),
 //! and the pnames of the texture queries (glGetTexEnv, glGetTexParameter, glGetTexGen).
 
 use super::UnknownEnum;
@@ -149,24 +150,32 @@ gl_enum! {
         Source1Rgb = gl::SOURCE1_RGB,
         /// GL_SOURCE2_RGB.
         Source2Rgb = gl::SOURCE2_RGB,
+        /// GL_SOURCE3_RGB_NV (NV_texture_env_combine4).
+        Source3RgbNv = gl::SOURCE3_RGB_NV,
         /// GL_SOURCE0_ALPHA.
         Source0Alpha = gl::SOURCE0_ALPHA,
         /// GL_SOURCE1_ALPHA.
         Source1Alpha = gl::SOURCE1_ALPHA,
         /// GL_SOURCE2_ALPHA.
         Source2Alpha = gl::SOURCE2_ALPHA,
+        /// GL_SOURCE3_ALPHA_NV.
+        Source3AlphaNv = gl::SOURCE3_ALPHA_NV,
         /// GL_OPERAND0_RGB.
         Operand0Rgb = gl::OPERAND0_RGB,
         /// GL_OPERAND1_RGB.
         Operand1Rgb = gl::OPERAND1_RGB,
         /// GL_OPERAND2_RGB.
         Operand2Rgb = gl::OPERAND2_RGB,
+        /// GL_OPERAND3_RGB_NV.
+        Operand3RgbNv = gl::OPERAND3_RGB_NV,
         /// GL_OPERAND0_ALPHA.
         Operand0Alpha = gl::OPERAND0_ALPHA,
         /// GL_OPERAND1_ALPHA.
         Operand1Alpha = gl::OPERAND1_ALPHA,
         /// GL_OPERAND2_ALPHA.
         Operand2Alpha = gl::OPERAND2_ALPHA,
+        /// GL_OPERAND3_ALPHA_NV.
+        Operand3AlphaNv = gl::OPERAND3_ALPHA_NV,
         /// GL_RGB_SCALE.
         RgbScale = gl::RGB_SCALE,
         /// GL_ALPHA_SCALE.
@@ -174,7 +183,7 @@ gl_enum! {
     }
 }
 
-/// One of GL_COMBINE's three arguments (the n of SOURCEn/OPERANDn).
+/// One of GL_COMBINE's three arguments, or COMBINE4_NV's fourth (the n of SOURCEn/OPERANDn).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum CombineArg {
     /// Arg0.
@@ -183,10 +192,12 @@ pub enum CombineArg {
     Arg1,
     /// Arg2.
     Arg2,
+    /// Arg3 (NV_texture_env_combine4: SOURCE3_RGB_NV, OPERAND3_RGB_NV, ...).
+    Arg3,
 }
 
 impl CombineArg {
-    /// 0, 1 or 2.
+    /// 0, 1, 2 or 3.
     pub const fn index(self) -> u32 {
         self as u32
     }
