@@ -1,15 +1,17 @@
-//! GL_UNPACK_SWAP_BYTES for texture images against real GL (llvmpipe): client images of
-//! packed 16- and 32-bit types and of plain UNSIGNED_SHORT / UNSIGNED_INT / FLOAT elements,
-//! stored byte-swapped, uploaded with swapping on through glTexImage2D, glTexImage3D and
-//! glTexSubImage3D (GL 2.1 §3.6.4: each element's bytes are reversed before unpacking).
+//! GL_UNPACK_SWAP_BYTES against real GL (llvmpipe): client images of packed 16- and 32-bit
+//! types and of plain UNSIGNED_SHORT / UNSIGNED_INT / FLOAT elements, stored byte-swapped,
+//! unpacked with swapping on by glTexImage2D, glTexImage3D, glTexSubImage3D and
+//! glDrawPixels, and by a glDrawPixels compiled into a display list and called with
+//! swapping off (GL 2.1 §3.6.4: each element's bytes are reversed before unpacking; a list
+//! unpacks at compile time).
 
 use ffvk::{gl, Gl};
 use ffvk_gl::GLenum;
 use ffvk_tests::*;
 
 const CELL: u32 = 16;
-/// 2D image, 3D image, 3D sub-image.
-const COLS: u32 = 3;
+/// 2D image, 3D image, 3D sub-image, glDrawPixels, glDrawPixels in a list.
+const COLS: u32 = 5;
 const W: u32 = CELL * COLS;
 
 /// Client (format, type, element size in bytes, elements per texel) of each row.
@@ -92,6 +94,19 @@ fn scene(swap: bool) -> impl Fn(&mut dyn Gl) {
             nearest(g, gl::TEXTURE_3D);
             cell(g, row, 2);
             g.disable(gl::TEXTURE_3D);
+            // The image zoomed to the cell, directly and from a list compiled now.
+            g.pixel_zoom(4.0, 4.0);
+            g.window_pos2i((3 * CELL) as i32, (row * CELL) as i32);
+            g.draw_pixels(4, 4, format, ty, &img);
+            let l = g.gen_lists(1);
+            g.new_list(l, gl::COMPILE);
+            g.window_pos2i((4 * CELL) as i32, (row * CELL) as i32);
+            g.draw_pixels(4, 4, format, ty, &img);
+            g.end_list();
+            g.pixel_store_i(gl::UNPACK_SWAP_BYTES, 0);
+            g.call_list(l);
+            g.pixel_store_i(gl::UNPACK_SWAP_BYTES, i32::from(swap));
+            g.pixel_zoom(1.0, 1.0);
         }
     }
 }

@@ -85,6 +85,10 @@ pub(crate) fn window_pos<B: Backend>(ctx: &mut GlContext<B>, x: f32, y: f32) {
 
 /// glDrawPixels.
 pub(crate) fn draw_pixels<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, format: GLenum, ty: GLenum, px: &[u8]) {
+    // UNPACK_SWAP_BYTES reverses each element's bytes (GL 2.1 §3.6.4), at compile time in a
+    // list as the rest of the unpacking: a list holds the swapped image.
+    let swapped = crate::packed::swapped(ctx.raster.pixel.swap_bytes[0], px, ty);
+    let px = swapped.as_deref().unwrap_or(px);
     let unpack = ctx.textures.unpack;
     if ctx.record(|| {
         crate::lists::ListOp::DrawPixels(Box::new(crate::lists::TexImageOp {
@@ -101,6 +105,18 @@ pub(crate) fn draw_pixels<B: Backend>(ctx: &mut GlContext<B>, w: i32, h: i32, fo
     }) {
         return;
     }
+    draw_pixels_unpacked(ctx, w, h, format, ty, px)
+}
+
+/// glDrawPixels of an image whose bytes are already in the host's order (a compiled one).
+pub(crate) fn draw_pixels_unpacked<B: Backend>(
+    ctx: &mut GlContext<B>,
+    w: i32,
+    h: i32,
+    format: GLenum,
+    ty: GLenum,
+    px: &[u8],
+) {
     if ctx.in_begin() {
         return;
     }

@@ -726,7 +726,7 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
         ListOp::DrawPixels(op) => with_unpack(ctx, op.unpack, |ctx| {
             let o = &**op;
             let px = o.pixels.as_deref().unwrap_or(&[]);
-            crate::drawpix::draw_pixels(ctx, o.size.0, o.size.1, o.format, o.ty, px)
+            crate::drawpix::draw_pixels_unpacked(ctx, o.size.0, o.size.1, o.format, o.ty, px)
         }),
         ListOp::Eval(op) => crate::eval::replay(ctx, op),
         ListOp::More(op) => crate::statemore::replay(ctx, op),

@@ -149,10 +149,15 @@ pub(crate) fn pixel_store<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum, par
         gl::UNPACK_SWAP_BYTES | gl::PACK_SWAP_BYTES => {
             let pack = pname == gl::PACK_SWAP_BYTES;
             ctx.raster.pixel.swap_bytes[usize::from(pack)] = param != 0;
-            // Texture images swap their elements (`packed::swapped`); other paths do not.
+            // Texture images and glDrawPixels swap their elements (`packed::swapped`; bitmaps
+            // have none); the pack side and ARB_imaging's tables do not.
             if param != 0 {
-                let what = if pack { "glReadPixels" } else { "glDrawPixels and glBitmap" };
-                ctx.report(format_args!("{} is not applied by {what} (texture images only)", label(pname)));
+                let what = if pack {
+                    "glReadPixels and glGetTexImage"
+                } else {
+                    "glColorTable and the convolution filters (texture images and glDrawPixels only)"
+                };
+                ctx.report(format_args!("{} is not applied by {what}", label(pname)));
             }
             return;
         }
