@@ -142,6 +142,9 @@ pub struct Renderer {
     pub(crate) layered_depth: Option<ffvk_vk::Image>,
     /// Size of the depth image copy elision renders with.
     pub(crate) elide_depth: Option<(u32, u32)>,
+    /// A 2D image in a 3D texture's format that converting copies into a slice go through
+    /// (`transfer.rs`, `copy_tex`), kept for the next such copy.
+    pub(crate) slice_scratch: Option<ffvk_vk::Image>,
     /// A LINEAR depth texture was sampled NEAREST (reported once).
     pub(crate) warned_depth_linear: bool,
     pub(crate) target: Target,
@@ -275,6 +278,7 @@ impl Renderer {
             readback: None,
             layered_depth: None,
             elide_depth: None,
+            slice_scratch: None,
             warned_depth_linear: false,
             target,
             accum: accum::AccumBuffer::default(),

@@ -71,7 +71,7 @@ impl Renderer {
             }
             Cmd::CopyTex { id, face, level, offset, src, .. } => {
                 self.textures.ensure(&self.device, &mut self.frames, *id)?;
-                self.copy_tex(rec, *id, *face, *level, *offset, *src)
+                self.copy_tex(rec, *id, *face, *level, *offset, *src)?
             }
             Cmd::SetTarget(t) => self.current = *t,
             Cmd::DefaultBuffers(b) => self.select_buffers(*b)?,
@@ -284,11 +284,11 @@ impl Renderer {
         level: u32,
         offset: (u32, u32),
         src: [i32; 4],
-    ) {
+    ) -> Result<(), RenderError> {
         let Some((from, slevel, slayer, Some(dst))) =
             Self::read_source(&mut self.target, &mut self.textures, self.current, Some(id), Some(id), false)
         else {
-            return;
+            return Ok(());
         };
         let (lw, lh) = dst.level_extent(level);
         let w = (src[2] as u32).min(lw.saturating_sub(offset.0));
@@ -296,7 +296,7 @@ impl Renderer {
         // ffvk-gl copies into depth images on the CPU (`shadow.rs`): a colour copy never lands there.
         let outside = level >= dst.desc().levels || face >= dst.desc().layers.max(dst.level_depth(level));
         if outside || w == 0 || h == 0 || dst.has_depth() || from.has_depth() {
-            return;
+            return Ok(());
         }
         let b = &mut self.scratch_barriers;
         b.clear();
@@ -306,12 +306,48 @@ impl Renderer {
         let at = (offset.0 as i32, offset.1 as i32);
         if from.desc().format == dst.desc().format {
             rec.copy_image(from, slevel, slayer, (src[0], src[1]), dst, level, face, at, (w, h));
+        } else if dst.is_3d() && !from.is_3d() {
+            // A converting copy into a slice of a 3D texture: blitted into a 2D image of the
+            // texture's format, then copied into the slice. (lavapipe's blit places a 2D
+            // source's rectangle at the destination's array layer, which is 0 for a 3D
+            // image, whatever its z offset.)
+            let fmt = dst.desc().format;
+            let fits = |i: &ffvk_vk::Image| {
+                let d = i.desc();
+                d.format == fmt && d.width >= w && d.height >= h
+            };
+            if !self.slice_scratch.as_ref().is_some_and(fits) {
+                let (sw, sh) = self.slice_scratch.as_ref().map_or((0, 0), |i| (i.desc().width, i.desc().height));
+                let desc = ffvk_vk::ImageDesc {
+                    format: fmt,
+                    width: w.max(sw),
+                    height: h.max(sh),
+                    levels: 1,
+                    layers: 1,
+                    cube: false,
+                    usage: vk::ImageUsageFlags::TRANSFER_SRC | vk::ImageUsageFlags::TRANSFER_DST,
+                };
+                let made = ffvk_vk::Image::new(&self.device, "3D slice copy", desc)?;
+                if let Some(old) = self.slice_scratch.replace(made) {
+                    self.frames.retire(old);
+                }
+            }
+            let Some(tmp) = self.slice_scratch.as_mut() else { return Ok(()) };
+            b.clear();
+            tmp.transition(Range::one(0, 0), Usage::TransferDst, b);
+            rec.barriers(b);
+            rec.blit_image(from, slevel, slayer, (src[0], src[1]), tmp, 0, 0, (0, 0), (w, h));
+            b.clear();
+            tmp.transition(Range::one(0, 0), Usage::TransferSrc, b);
+            rec.barriers(b);
+            rec.copy_image(tmp, 0, 0, (0, 0), dst, level, face, at, (w, h));
         } else {
             // A window's BGRA framebuffer into an RGBA texture, or into a 16-bit chain: a copy
             // would move the bytes as they are; the blit converts (same size, so no filtering;
             // 8-bit unorm → 16-bit is exact).
             rec.blit_image(from, slevel, slayer, (src[0], src[1]), dst, level, face, at, (w, h));
         }
+        Ok(())
     }
 
     pub(crate) fn draw_pixels(
