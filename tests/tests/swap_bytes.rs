@@ -1,17 +1,18 @@
 //! GL_UNPACK_SWAP_BYTES against real GL (llvmpipe): client images of packed 16- and 32-bit
 //! types and of plain UNSIGNED_SHORT / UNSIGNED_INT / FLOAT elements, stored byte-swapped,
 //! unpacked with swapping on by glTexImage2D, glTexImage3D, glTexSubImage3D and
-//! glDrawPixels, and by a glDrawPixels compiled into a display list and called with
-//! swapping off (GL 2.1 §3.6.4: each element's bytes are reversed before unpacking; a list
-//! unpacks at compile time).
+//! glDrawPixels, and by glDrawPixels, glTexImage2D and glTexImage3D compiled into display
+//! lists and called with swapping off (GL 2.1 §3.6.4: each element's bytes are reversed
+//! before unpacking; a list unpacks at compile time).
 
 use ffvk::{gl, Gl};
 use ffvk_gl::GLenum;
 use ffvk_tests::*;
 
 const CELL: u32 = 16;
-/// 2D image, 3D image, 3D sub-image, glDrawPixels, glDrawPixels in a list.
-const COLS: u32 = 5;
+/// 2D image, 3D image, 3D sub-image, glDrawPixels, glDrawPixels in a list, 2D image in a
+/// list, 3D image in a list.
+const COLS: u32 = 7;
 const W: u32 = CELL * COLS;
 
 /// Client (format, type, element size in bytes, elements per texel) of each row.
@@ -74,7 +75,7 @@ fn scene(swap: bool) -> impl Fn(&mut dyn Gl) {
         for (row, &(format, ty, size, per)) in ROWS.iter().enumerate() {
             let row = row as u32;
             let img = swapped_image(ty, size, per);
-            let t = g.gen_textures(3);
+            let t = g.gen_textures(5);
             g.bind_texture(gl::TEXTURE_2D, t[0]);
             g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA8 as i32, 4, 4, 0, format, ty, Some(&img));
             nearest(g, gl::TEXTURE_2D);
@@ -102,11 +103,24 @@ fn scene(swap: bool) -> impl Fn(&mut dyn Gl) {
             g.new_list(l, gl::COMPILE);
             g.window_pos2i((4 * CELL) as i32, (row * CELL) as i32);
             g.draw_pixels(4, 4, format, ty, &img);
+            // Texture images compiled now (into textures bound now), defined at the call.
+            g.bind_texture(gl::TEXTURE_2D, t[3]);
+            g.bind_texture(gl::TEXTURE_3D, t[4]);
+            g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA8 as i32, 4, 4, 0, format, ty, Some(&img));
+            g.tex_image_3d(gl::TEXTURE_3D, 0, gl::RGBA8 as i32, 4, 4, 1, 0, format, ty, Some(&img));
             g.end_list();
             g.pixel_store_i(gl::UNPACK_SWAP_BYTES, 0);
             g.call_list(l);
             g.pixel_store_i(gl::UNPACK_SWAP_BYTES, i32::from(swap));
             g.pixel_zoom(1.0, 1.0);
+            nearest(g, gl::TEXTURE_3D);
+            g.enable(gl::TEXTURE_3D);
+            cell(g, row, 6);
+            g.disable(gl::TEXTURE_3D);
+            nearest(g, gl::TEXTURE_2D);
+            g.enable(gl::TEXTURE_2D);
+            cell(g, row, 5);
+            g.disable(gl::TEXTURE_2D);
         }
     }
 }

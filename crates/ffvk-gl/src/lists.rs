@@ -735,15 +735,18 @@ fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &ListOp) {
     }
 }
 
-/// Runs `f` with the unpack state a pixel call had when it was compiled.
+/// Runs `f` with the unpack state a pixel call had when it was compiled; its image is kept
+/// in the host's byte order (`packed::host_order`), so UNPACK_SWAP_BYTES is off meanwhile.
 fn with_unpack<B: Backend>(
     ctx: &mut GlContext<B>,
     unpack: crate::pixels::PixelStore,
     f: impl FnOnce(&mut GlContext<B>),
 ) {
     let saved = std::mem::replace(&mut ctx.textures.unpack, unpack);
+    let saved_swap = std::mem::replace(&mut ctx.raster.pixel.swap_bytes[0], false);
     f(ctx);
     ctx.textures.unpack = saved;
+    ctx.raster.pixel.swap_bytes[0] = saved_swap;
 }
 
 pub(crate) fn gen_lists<B: Backend>(ctx: &mut GlContext<B>, range: i32) -> u32 {

@@ -128,6 +128,13 @@ pub fn swapped(on: bool, data: &[u8], ty: GLenum) -> Option<Vec<u8>> {
     Some(out)
 }
 
+/// A copy of the client image in the host's byte order: what a display list keeps of a
+/// pixel call compiled with UNPACK_SWAP_BYTES `on` (GL unpacks at compile time), replayed
+/// with swapping off.
+pub fn host_order(on: bool, data: &[u8], ty: GLenum) -> Vec<u8> {
+    swapped(on, data, ty).unwrap_or_else(|| data.to_vec())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -64,9 +64,11 @@ pub(crate) enum Tex3DOp {
     },
 }
 
-/// Runs a compiled 3D call with its compile-time unpack state.
+/// Runs a compiled 3D call with its compile-time unpack state (its image already in the
+/// host's byte order: swapping off).
 pub(crate) fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &Tex3DOp) {
     let (saved, saved_images) = (ctx.textures.unpack, ctx.textures.images);
+    let saved_swap = std::mem::replace(&mut ctx.raster.pixel.swap_bytes[0], false);
     match op {
         Tex3DOp::Image { target, level, internal, size, border, format, ty, pixels, unpack, images } => {
             (ctx.textures.unpack, ctx.textures.images) = (*unpack, *images);
@@ -79,6 +81,7 @@ pub(crate) fn replay<B: Backend>(ctx: &mut GlContext<B>, op: &Tex3DOp) {
         Tex3DOp::CopySub { target, level, offset, rect } => copy_tex_sub_image_3d(ctx, *target, *level, *offset, *rect),
     }
     (ctx.textures.unpack, ctx.textures.images) = (saved, saved_images);
+    ctx.raster.pixel.swap_bytes[0] = saved_swap;
 }
 
 /// glPixelStore of the four image values; false = not one of them.
@@ -224,11 +227,11 @@ pub(crate) fn tex_image_3d<B: Backend>(
     pixels: Option<&[u8]>,
 ) {
     let proxy = target == gl::PROXY_TEXTURE_3D;
-    let (unpack, images) = (ctx.textures.unpack, ctx.textures.images);
+    let (unpack, images, swap) = (ctx.textures.unpack, ctx.textures.images, ctx.raster.pixel.swap_bytes[0]);
     // Proxy requests execute immediately, also while compiling (GL 2.1 §5.4).
     if !proxy
         && ctx.record(|| {
-            let pixels = pixels.map(|p| p.to_vec());
+            let pixels = pixels.map(|p| crate::packed::host_order(swap, p, ty));
             let op = Tex3DOp::Image { target, level, internal, size, border, format, ty, pixels, unpack, images };
             crate::lists::ListOp::Tex3D(Box::new(op))
         })
@@ -338,9 +341,9 @@ pub(crate) fn tex_sub_image_3d<B: Backend>(
     ty: GLenum,
     pixels: &[u8],
 ) {
-    let (unpack, images) = (ctx.textures.unpack, ctx.textures.images);
+    let (unpack, images, swap) = (ctx.textures.unpack, ctx.textures.images, ctx.raster.pixel.swap_bytes[0]);
     if ctx.record(|| {
-        let pixels = pixels.to_vec();
+        let pixels = crate::packed::host_order(swap, pixels, ty);
         let op = Tex3DOp::SubImage { target, level, offset, size, format, ty, pixels, unpack, images };
         crate::lists::ListOp::Tex3D(Box::new(op))
     }) {

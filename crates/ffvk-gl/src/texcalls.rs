@@ -352,7 +352,7 @@ pub(crate) fn tex_image_2d<B: Backend>(
     ty: GLenum,
     pixels: Option<&[u8]>,
 ) {
-    let unpack = ctx.textures.unpack;
+    let (unpack, swap) = (ctx.textures.unpack, ctx.raster.pixel.swap_bytes[0]);
     let proxy = crate::proxy::proxy_slot(target);
     // Proxy requests execute immediately, also while compiling (GL 2.1 §5.4).
     if proxy.is_none()
@@ -365,7 +365,7 @@ pub(crate) fn tex_image_2d<B: Backend>(
                 size: (w, h),
                 format,
                 ty,
-                pixels: pixels.map(|p| p.to_vec()),
+                pixels: pixels.map(|p| crate::packed::host_order(swap, p, ty)),
                 unpack,
             });
             if one_d {
@@ -524,7 +524,7 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
     ty: GLenum,
     pixels: &[u8],
 ) {
-    let unpack = ctx.textures.unpack;
+    let (unpack, swap) = (ctx.textures.unpack, ctx.raster.pixel.swap_bytes[0]);
     let proxy = crate::proxy::proxy_slot(target);
     // Proxy requests execute immediately, also while compiling (GL 2.1 §5.4).
     if proxy.is_none()
@@ -537,7 +537,7 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
                 size: (w, h),
                 format,
                 ty,
-                pixels: Some(pixels.to_vec()),
+                pixels: Some(crate::packed::host_order(swap, pixels, ty)),
                 unpack,
             });
             if one_d {
