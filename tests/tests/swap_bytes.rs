@@ -129,3 +129,42 @@ fn scene(swap: bool) -> impl Fn(&mut dyn Gl) {
 fn unpack_swap_bytes_matches_llvmpipe() {
     judge("unpack_swap_bytes", W, H, Tolerance::DEFAULT, &scene(true), &scene(false));
 }
+
+/// glReadPixels with PACK_SWAP_BYTES: the drawn scene read back in packed and plain types
+/// of 2 and 4 bytes (and one-byte ones, which it leaves alone), into client memory, as
+/// llvmpipe writes them.
+#[test]
+fn pack_swap_bytes_reads_as_llvmpipe() {
+    const TYPES: [(GLenum, GLenum); 7] = [
+        (gl::RGBA, gl::UNSIGNED_INT_8_8_8_8),
+        (gl::BGRA, gl::UNSIGNED_INT_2_10_10_10_REV),
+        (gl::RGB, gl::UNSIGNED_SHORT_5_6_5),
+        (gl::RGBA, gl::UNSIGNED_SHORT_4_4_4_4_REV),
+        (gl::RGBA, gl::UNSIGNED_SHORT),
+        (gl::RGB, gl::FLOAT),
+        (gl::RGBA, gl::UNSIGNED_BYTE),
+    ];
+    let read = |g: &mut dyn Gl| -> Vec<(Vec<u8>, u32)> {
+        scene(true)(g);
+        g.pixel_store_i(gl::PACK_ALIGNMENT, 2);
+        let mut out = Vec::new();
+        for swap in [1, 0] {
+            g.pixel_store_i(gl::PACK_SWAP_BYTES, swap);
+            for (format, ty) in TYPES {
+                let px = g.read_pixels(3, 5, 13, 9, format, ty);
+                out.push((px, g.get_error()));
+            }
+        }
+        out
+    };
+    let (mut ctx, log) = validated_context(W, H);
+    let ours = read(&mut ctx);
+    teardown(ctx, &log);
+    let mut r = ref_gl(W, H);
+    let theirs = read(&mut r);
+    for (i, (a, b)) in ours.iter().zip(&theirs).enumerate() {
+        assert_eq!(a.1, b.1, "read {i}: error");
+        let far = a.0.iter().zip(&b.0).filter(|(x, y)| x.abs_diff(**y) > 1).count();
+        assert!(a.0.len() == b.0.len() && far * 200 <= a.0.len(), "read {i}: {far} of {} bytes differ", a.0.len());
+    }
+}

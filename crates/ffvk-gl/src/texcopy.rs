@@ -253,8 +253,14 @@ pub(crate) fn read_checks<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], fo
     true
 }
 
-/// glReadPixels after [`read_checks`] passed: the packed client image.
+/// glReadPixels after [`read_checks`] passed: the packed client image, each element's
+/// bytes reversed under PACK_SWAP_BYTES (GL 2.1 §4.3.2).
 pub(crate) fn read_checked<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], format: GLenum, ty: GLenum) -> Vec<u8> {
+    let image = read_in_host_order(ctx, rect, format, ty);
+    crate::packed::swapped(ctx.raster.pixel.swap_bytes[1], &image, ty).unwrap_or(image)
+}
+
+fn read_in_host_order<B: Backend>(ctx: &mut GlContext<B>, rect: [i32; 4], format: GLenum, ty: GLenum) -> Vec<u8> {
     if crate::readdepth::takes(format, ty) {
         return crate::readdepth::read_pixels(ctx, rect, format, ty);
     }
