@@ -130,9 +130,9 @@ fn unpack_swap_bytes_matches_llvmpipe() {
     judge("unpack_swap_bytes", W, H, Tolerance::DEFAULT, &scene(true), &scene(false));
 }
 
-/// glReadPixels with PACK_SWAP_BYTES: the drawn scene read back in packed and plain types
-/// of 2 and 4 bytes (and one-byte ones, which it leaves alone), into client memory, as
-/// llvmpipe writes them.
+/// glReadPixels and glGetTexImage with PACK_SWAP_BYTES: the drawn scene and a texture read
+/// back in packed and plain types of 2 and 4 bytes (and one-byte ones, which it leaves
+/// alone), into client memory, as llvmpipe writes them.
 #[test]
 fn pack_swap_bytes_reads_as_llvmpipe() {
     const TYPES: [(GLenum, GLenum); 7] = [
@@ -157,6 +157,25 @@ fn pack_swap_bytes_reads_as_llvmpipe() {
         }
         out
     };
+    // glGetTexImage of the last row's 2D texture: with swapping, each element of the image
+    // it writes without (whose packing is compared elsewhere) reversed.
+    let (mut ctx, log) = validated_context(W, H);
+    scene(true)(&mut ctx);
+    for (format, ty) in TYPES {
+        ctx.pixel_store_i(gl::PACK_SWAP_BYTES, 0);
+        let plain = ctx.get_tex_image(gl::TEXTURE_2D, 0, format, ty, 0);
+        ctx.pixel_store_i(gl::PACK_SWAP_BYTES, 1);
+        let swapped = ctx.get_tex_image(gl::TEXTURE_2D, 0, format, ty, 0);
+        let n = match ty {
+            gl::UNSIGNED_BYTE => 1,
+            gl::UNSIGNED_SHORT | gl::UNSIGNED_SHORT_5_6_5 | gl::UNSIGNED_SHORT_4_4_4_4_REV => 2,
+            _ => 4,
+        };
+        let want: Vec<u8> = plain.chunks(n).flat_map(|e| e.iter().rev().copied()).collect();
+        assert!(!plain.is_empty() && swapped == want, "glGetTexImage {ty:#x}: elements not reversed");
+    }
+    assert_eq!(ctx.get_error(), gl::NO_ERROR);
+    teardown(ctx, &log);
     let (mut ctx, log) = validated_context(W, H);
     let ours = read(&mut ctx);
     teardown(ctx, &log);

@@ -165,11 +165,14 @@ pub(crate) fn get_tex_image<B: Backend>(
         return Vec::new();
     }
     let Some(((id, lv), Some(bytes))) = found.map(|f| (f, bytes)) else { return Vec::new() };
+    // PACK_SWAP_BYTES reverses each element's bytes of what is written (GL 2.1 §4.3.2).
+    let swap = ctx.raster.pixel.swap_bytes[1];
     if image_kind != Kind::Color {
-        let Some(out) = crate::depthget::pack(ctx, (id, level as u32, face), &lv, format, ty) else {
+        let Some(mut out) = crate::depthget::pack(ctx, (id, level as u32, face), &lv, format, ty) else {
             ctx.set_error(gl::OUT_OF_MEMORY);
             return Vec::new();
         };
+        crate::packed::swap_in_place(swap, &mut out, ty);
         if pbo == 0 {
             return out;
         }
@@ -193,6 +196,7 @@ pub(crate) fn get_tex_image<B: Backend>(
     if pbo != 0 {
         let Some(store) = ctx.buffers.data_mut(pbo) else { return Vec::new() };
         pack_into(&mut store[offset..]);
+        crate::packed::swap_in_place(swap, &mut store[offset..offset + bytes], ty);
         return Vec::new();
     }
     let Some(mut out) = crate::alloc::try_zeroed(bytes).filter(|_| bytes <= crate::alloc::MAX_CLIENT_BYTES) else {
@@ -200,6 +204,7 @@ pub(crate) fn get_tex_image<B: Backend>(
         return Vec::new();
     };
     pack_into(&mut out);
+    crate::packed::swap_in_place(swap, &mut out, ty);
     out
 }
 

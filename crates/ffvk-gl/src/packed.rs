@@ -128,6 +128,17 @@ pub fn swapped(on: bool, data: &[u8], ty: GLenum) -> Option<Vec<u8>> {
     Some(out)
 }
 
+/// Reverses the bytes of each element of `ty` in a packed image, for PACK_SWAP_BYTES (`on`).
+pub fn swap_in_place(on: bool, data: &mut [u8], ty: GLenum) {
+    let n = match layout(ty) {
+        Some((bytes, _, _)) => bytes,
+        None => crate::pixels::type_size(ty).unwrap_or(1),
+    };
+    if on && n > 1 {
+        data.chunks_exact_mut(n).for_each(<[u8]>::reverse);
+    }
+}
+
 /// A copy of the client image in the host's byte order: what a display list keeps of a
 /// pixel call compiled with UNPACK_SWAP_BYTES `on` (GL unpacks at compile time), replayed
 /// with swapping off.

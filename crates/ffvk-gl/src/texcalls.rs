@@ -153,7 +153,7 @@ pub(crate) fn pixel_store<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum, par
             // have none); the pack side and ARB_imaging's tables do not.
             if param != 0 {
                 let what = if pack {
-                    "glGetTexImage and ARB_imaging's queries (glReadPixels only)"
+                    "ARB_imaging's queries (glReadPixels and glGetTexImage only)"
                 } else {
                     "glColorTable and the convolution filters (texture images and glDrawPixels only)"
                 };
