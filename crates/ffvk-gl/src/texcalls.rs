@@ -149,10 +149,15 @@ pub(crate) fn pixel_store<B: Backend>(ctx: &mut GlContext<B>, pname: GLenum, par
         gl::UNPACK_SWAP_BYTES | gl::PACK_SWAP_BYTES => {
             let pack = pname == gl::PACK_SWAP_BYTES;
             ctx.raster.pixel.swap_bytes[usize::from(pack)] = param != 0;
-            // Texture images swap their elements (`packed::swapped`); other paths do not.
+            // Texture images and glDrawPixels swap their elements (`packed::swapped`; bitmaps
+            // have none); the pack side and ARB_imaging's tables do not.
             if param != 0 {
-                let what = if pack { "glReadPixels" } else { "glDrawPixels and glBitmap" };
-                ctx.report(format_args!("{} is not applied by {what} (texture images only)", label(pname)));
+                let what = if pack {
+                    "ARB_imaging's queries (glReadPixels and glGetTexImage only)"
+                } else {
+                    "glColorTable and the convolution filters (texture images and glDrawPixels only)"
+                };
+                ctx.report(format_args!("{} is not applied by {what}", label(pname)));
             }
             return;
         }
@@ -347,7 +352,7 @@ pub(crate) fn tex_image_2d<B: Backend>(
     ty: GLenum,
     pixels: Option<&[u8]>,
 ) {
-    let unpack = ctx.textures.unpack;
+    let (unpack, swap) = (ctx.textures.unpack, ctx.raster.pixel.swap_bytes[0]);
     let proxy = crate::proxy::proxy_slot(target);
     // Proxy requests execute immediately, also while compiling (GL 2.1 §5.4).
     if proxy.is_none()
@@ -360,7 +365,7 @@ pub(crate) fn tex_image_2d<B: Backend>(
                 size: (w, h),
                 format,
                 ty,
-                pixels: pixels.map(|p| p.to_vec()),
+                pixels: pixels.map(|p| crate::packed::host_order(swap, p, ty)),
                 unpack,
             });
             if one_d {
@@ -519,7 +524,7 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
     ty: GLenum,
     pixels: &[u8],
 ) {
-    let unpack = ctx.textures.unpack;
+    let (unpack, swap) = (ctx.textures.unpack, ctx.raster.pixel.swap_bytes[0]);
     let proxy = crate::proxy::proxy_slot(target);
     // Proxy requests execute immediately, also while compiling (GL 2.1 §5.4).
     if proxy.is_none()
@@ -532,7 +537,7 @@ pub(crate) fn tex_sub_image_2d<B: Backend>(
                 size: (w, h),
                 format,
                 ty,
-                pixels: Some(pixels.to_vec()),
+                pixels: Some(crate::packed::host_order(swap, pixels, ty)),
                 unpack,
             });
             if one_d {

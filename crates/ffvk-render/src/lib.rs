@@ -146,6 +146,9 @@ pub struct Renderer {
     pub(crate) layered_depth: Option<ffvk_vk::Image>,
     /// Size of the depth image copy elision renders with.
     pub(crate) elide_depth: Option<(u32, u32)>,
+    /// A 2D image in a 3D texture's format that converting copies into a slice go through
+    /// (`transfer.rs`, `copy_tex`), kept for the next such copy.
+    pub(crate) slice_scratch: Option<ffvk_vk::Image>,
     /// A LINEAR depth texture was sampled NEAREST (reported once).
     pub(crate) warned_depth_linear: bool,
     /// The device renders into 16-bit chains (`textures::wide_attachable`, asked once).
@@ -283,6 +286,7 @@ impl Renderer {
             readback: None,
             layered_depth: None,
             elide_depth: None,
+            slice_scratch: None,
             warned_depth_linear: false,
             wide_attachable: textures::wide_attachable(device),
             target,
