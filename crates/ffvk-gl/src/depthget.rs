@@ -6,23 +6,22 @@
 //! glReadPixels packs depth (`readdepth.rs`, Mesa's `_mesa_pack_depth_span`), with
 //! DEPTH_SCALE/BIAS and the PACK_* layout.
 
-use crate::context::{Backend, GlContext};
+use crate::cmd::CommandList;
+use crate::context::{Backend, BackendError, GlContext};
 use crate::texture::Level;
 use crate::GLenum;
 
-/// The level's depth values (after everything recorded), None after a backend failure.
-fn read_depth<B: Backend>(
+/// What `read` gives back after everything recorded (`Some(vec![])` where the backend
+/// holds no such image or the context is lost), None after a backend failure.
+fn read_after_recorded<B: Backend>(
     ctx: &mut GlContext<B>,
-    id: u64,
-    level: u32,
-    face: usize,
-    (w, h): (usize, usize),
-) -> Option<Vec<f32>> {
+    read: impl FnOnce(&mut B, &mut CommandList) -> Result<Option<Vec<u8>>, BackendError>,
+) -> Option<Vec<u8>> {
     ctx.sync_target();
     let px = if ctx.lost {
         None
     } else {
-        match ctx.backend.read_texture(&mut ctx.list, id, level, face as u32, (w as u32, h as u32)) {
+        match read(&mut ctx.backend, &mut ctx.list) {
             Ok(px) => px,
             Err(e) => {
                 ctx.list.reset();
@@ -32,7 +31,19 @@ fn read_depth<B: Backend>(
         }
     };
     ctx.list.reset();
-    let px = px.unwrap_or_default();
+    Some(px.unwrap_or_default())
+}
+
+/// The level's depth values (after everything recorded), None after a backend failure.
+fn read_depth<B: Backend>(
+    ctx: &mut GlContext<B>,
+    id: u64,
+    level: u32,
+    face: usize,
+    (w, h): (usize, usize),
+) -> Option<Vec<f32>> {
+    let size = (w as u32, h as u32);
+    let px = read_after_recorded(ctx, |b, list| b.read_texture(list, id, level, face as u32, size))?;
     let mut d: Vec<f32> = px.chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
     d.resize(w * h, 0.0);
     Some(d)
@@ -47,21 +58,8 @@ fn read_stencil<B: Backend>(
     face: usize,
     (w, h): (usize, usize),
 ) -> Option<Vec<u8>> {
-    ctx.sync_target();
-    let px = if ctx.lost {
-        None
-    } else {
-        match ctx.backend.read_texture_stencil(&mut ctx.list, id, level, face as u32, (w as u32, h as u32)) {
-            Ok(px) => px,
-            Err(e) => {
-                ctx.list.reset();
-                ctx.backend_result(Err(e));
-                return None;
-            }
-        }
-    };
-    ctx.list.reset();
-    let mut s = px.unwrap_or_default();
+    let size = (w as u32, h as u32);
+    let mut s = read_after_recorded(ctx, |b, list| b.read_texture_stencil(list, id, level, face as u32, size))?;
     s.resize(w * h, 0);
     Some(s)
 }

@@ -480,31 +480,8 @@ impl Presenter {
     fn show_in_place(&mut self, copy: FrameCopy, mem: &Arc<dyn HostMemory>, (w, h): (u32, u32)) -> &'static str {
         match self.attached_segment(mem) {
             Some(seg) => {
-                let put = self.x.shm.as_ref().map(|s| s.put_image);
-                let Some(put) = put else { return IN_PLACE };
-                // SAFETY: live connection, window and GC; the segment is attached and holds
-                // the frame (the device's copy completed: `in_host_memory` waited).
-                let c = unsafe {
-                    put(
-                        self.conn,
-                        self.window,
-                        self.gc,
-                        w as u16,
-                        h as u16,
-                        0,
-                        0,
-                        w as u16,
-                        h as u16,
-                        0,
-                        0,
-                        self.depth,
-                        2,
-                        0,
-                        seg,
-                        0,
-                    );
-                    (self.x.get_input_focus)(self.conn)
-                };
+                // The segment holds the frame: the device's copy completed (`in_host_memory` waited).
+                let Some(c) = self.put_segment(seg, (w, h)) else { return IN_PLACE };
                 if let Some((old, c)) = self.shown.replace((copy, c)) {
                     self.round_trip_reply(c);
                     drop(old);
@@ -526,6 +503,20 @@ impl Presenter {
                 BANDS_OF_HOST_MEMORY
             }
         }
+    }
+
+    /// ShmPutImage of a whole `w`×`h` frame from attached segment `seg` (ZPixmap, no
+    /// completion event), then the request whose reply shows the server has read it.
+    /// None: the server has no MIT-SHM.
+    fn put_segment(&self, seg: u32, (w, h): (u32, u32)) -> Option<Cookie> {
+        let put = self.x.shm.as_ref()?.put_image;
+        let (w, h) = (w as u16, h as u16);
+        // SAFETY: live connection, window and GC; the caller's segment is attached and
+        // holds at least a `w`×`h` BGRX frame.
+        Some(unsafe {
+            put(self.conn, self.window, self.gc, w, h, 0, 0, w, h, 0, 0, self.depth, 2, 0, seg, 0);
+            (self.x.get_input_focus)(self.conn)
+        })
     }
 
     /// The server's id of ring segment `mem` (attached at its first frame); ring segments
@@ -576,30 +567,9 @@ impl Presenter {
                 return COPIED_SHM;
             }
             drop(copy);
-            let Some(shm) = self.x.shm.as_ref() else { return COPIED_SHM };
             let seg_id = seg.seg;
-            // SAFETY: live connection, window and GC; the segment is attached.
-            seg.pending = Some(unsafe {
-                (shm.put_image)(
-                    self.conn,
-                    self.window,
-                    self.gc,
-                    w as u16,
-                    h as u16,
-                    0,
-                    0,
-                    w as u16,
-                    h as u16,
-                    0,
-                    0,
-                    self.depth,
-                    2,
-                    0,
-                    seg_id,
-                    0,
-                );
-                (self.x.get_input_focus)(self.conn)
-            });
+            let Some(c) = self.put_segment(seg_id, (w, h)) else { return COPIED_SHM };
+            self.segments[i].pending = Some(c);
             COPIED_SHM
         } else {
             let mut plain = std::mem::take(&mut self.plain);
