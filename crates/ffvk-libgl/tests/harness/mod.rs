@@ -88,14 +88,21 @@ fn build_from(name: &str, src_name: &str, libs: &[&str]) -> Option<PathBuf> {
     let out_dir = profile_dir().join("ffvk-libgl-tests");
     std::fs::create_dir_all(&out_dir).expect("out dir");
     let exe = out_dir.join(name.replace('+', "_"));
+    // Tests running at once may build the same program while another runs it: each
+    // compiles into a file of its own, renamed into place whole (a running program keeps
+    // its own copy), so none ever executes a half-written file.
+    static BUILDS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let n = BUILDS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let tmp = exe.with_extension(format!("{}-{n}.tmp", std::process::id()));
     let status = Command::new(&cc)
         .args(["-O1", "-Wall", "-Werror", "-o"])
-        .arg(&exe)
+        .arg(&tmp)
         .arg(src.join(format!("{src_name}.c")))
         .args(libs)
         .status()
         .expect("run cc");
     assert!(status.success(), "cc failed for {name}.c (needs EGL/GL headers and libraries)");
+    std::fs::rename(&tmp, &exe).expect("rename the program into place");
     Some(exe)
 }
 
