@@ -37,6 +37,11 @@ fn kept_channels(base: BaseFormat) -> Option<[bool; 4]> {
     }
 }
 
+/// Whether a chain of `base` keeps red in green and blue too (LUMINANCE(_ALPHA) texels).
+fn replicates_red(base: BaseFormat) -> bool {
+    matches!(base, BaseFormat::Luminance | BaseFormat::LuminanceAlpha)
+}
+
 /// A colour as the chain of `base` stores it (the channels it lacks at their expanded
 /// values): what a full clear or a blit writes, so either leaves GL's texels.
 pub(crate) fn expanded(base: BaseFormat, [r, g, b, a]: [f32; 4]) -> [f32; 4] {
@@ -107,7 +112,7 @@ impl<B: Backend> GlContext<B> {
     /// `DrawState::replicate_red` of draws into the draw framebuffer: whether its colour
     /// attachment is a 16-bit LUMINANCE(_ALPHA) level.
     pub(crate) fn wide_replicate(&self) -> bool {
-        matches!(self.wide_draw_base(), Some(BaseFormat::Luminance | BaseFormat::LuminanceAlpha))
+        self.wide_draw_base().is_some_and(replicates_red)
     }
 
     /// The channels of GL colour mask `mask` a draw into the draw framebuffer's 16-bit
@@ -115,7 +120,7 @@ impl<B: Backend> GlContext<B> {
     /// with its red (`mask` elsewhere).
     pub(crate) fn wide_write_mask(&self, mask: [bool; 4]) -> [bool; 4] {
         let Some(base) = self.wide_draw_base() else { return mask };
-        let [r, g, b, a] = if self.wide_replicate() { [mask[0], mask[0], mask[0], mask[3]] } else { mask };
+        let [r, g, b, a] = if replicates_red(base) { [mask[0], mask[0], mask[0], mask[3]] } else { mask };
         let kept = kept_channels(base).unwrap_or([true; 4]);
         [r && kept[0], g && kept[1], b && kept[2], a && kept[3]]
     }

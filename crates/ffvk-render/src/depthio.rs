@@ -36,13 +36,7 @@ impl Renderer {
         aspect: DepthStencilAspect,
     ) -> Result<Vec<u32>, RenderError> {
         let n = (w.max(0) as usize) * (h.max(0) as usize);
-        let size = (n as u64 * 4).max(4);
-        if self.readback.as_ref().is_none_or(|b| b.size() < size) {
-            let b = ffvk_vk::Buffer::new(&self.device, "readback", size, vk::BufferUsageFlags::TRANSFER_DST, true)?;
-            if let Some(old) = self.readback.replace(b) {
-                self.frames.retire(old);
-            }
-        }
+        self.ensure_readback(n * 4)?;
         let rec = self.frames.recorder()?;
         let mut format = None;
         if let (Some((img, level, layer)), Some(buf)) = (

@@ -529,13 +529,7 @@ impl Renderer {
         let format = src.as_ref().map_or(vk::Format::UNDEFINED, |(img, ..)| img.desc().format);
         let texel = if format == crate::textures::WIDE_FORMAT { 8 } else { 4 };
         let n = w.max(0) as usize * h.max(0) as usize * texel;
-        let size = (n as u64).max(4);
-        if self.readback.as_ref().is_none_or(|b| b.size() < size) {
-            let b = ffvk_vk::Buffer::new(&self.device, "readback", size, vk::BufferUsageFlags::TRANSFER_DST, true)?;
-            if let Some(old) = self.readback.replace(b) {
-                self.frames.retire(old);
-            }
-        }
+        self.ensure_readback(n)?;
         let rec = self.frames.recorder()?;
         let mut barriers = Vec::new();
         let target = crate::drawables::read_target(&mut self.target, &mut self.drawables);

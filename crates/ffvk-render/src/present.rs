@@ -88,14 +88,8 @@ impl Renderer {
     /// into the swapchain's staging buffer, copied into the image.
     fn present_by_host(&mut self, chain: &mut Swapchain) -> Result<PresentOutcome, RenderError> {
         let (w, h) = (self.target.width(), self.target.height());
-        let size = w as u64 * h as u64 * 4;
-        if self.readback.as_ref().is_none_or(|b| b.size() < size) {
-            let usage = vk::BufferUsageFlags::TRANSFER_DST;
-            let b = ffvk_vk::Buffer::new(&self.device, "readback", size, usage, true)?;
-            if let Some(old) = self.readback.replace(b) {
-                self.frames.retire(old);
-            }
-        }
+        let size = w as usize * h as usize * 4;
+        self.ensure_readback(size)?;
         let rec = self.frames.recorder()?;
         let mut barriers = std::mem::take(&mut self.scratch_barriers);
         barriers.clear();
@@ -108,7 +102,7 @@ impl Renderer {
         self.frames.finish()?;
         self.stats.submits += 1;
         let src = self.readback.as_ref().and_then(|b| b.mapped_ref()).unwrap_or(&[]);
-        if src.len() < size as usize {
+        if src.len() < size {
             return Ok(PresentOutcome::Skipped);
         }
         let format = self.target.color_format();

@@ -87,8 +87,9 @@ impl Renderer {
         Ok(self.readback.as_ref().and_then(|b| b.mapped_ref()).map(|m| m[..n].to_vec()))
     }
 
-    /// Makes the host-visible read-back buffer hold at least `n` bytes.
-    fn ensure_readback(&mut self, n: usize) -> Result<(), RenderError> {
+    /// Makes the host-visible read-back buffer hold at least `n` bytes (the old one retired
+    /// with the frame that may still read it).
+    pub(crate) fn ensure_readback(&mut self, n: usize) -> Result<(), RenderError> {
         let size = (n as u64).max(4);
         if self.readback.as_ref().is_none_or(|b| b.size() < size) {
             let b = ffvk_vk::Buffer::new(&self.device, "readback", size, vk::BufferUsageFlags::TRANSFER_DST, true)?;

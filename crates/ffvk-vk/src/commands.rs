@@ -774,22 +774,7 @@ impl Recorder {
             image_offset: vk::Offset3D { x: xy.0, y: xy.1, z: image.place(layer).1 },
             image_extent: vk::Extent3D { width: extent.0, height: extent.1, depth: 1 },
         };
-        // SAFETY: recording outside rendering; image in TRANSFER_SRC (tracked by caller).
-        unsafe {
-            self.d().cmd_copy_image_to_buffer(
-                self.raw,
-                image.raw(),
-                vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
-                buffer.raw(),
-                &[region],
-            )
-        };
-        self.memory_barrier(
-            vk::PipelineStageFlags2::ALL_TRANSFER,
-            vk::AccessFlags2::TRANSFER_WRITE,
-            vk::PipelineStageFlags2::HOST,
-            vk::AccessFlags2::HOST_READ,
-        );
+        self.copy_regions_for_host(image, buffer, &[region]);
     }
 
     /// Copies `extent` of level 0, layer 0 of `image` (from its origin, in TRANSFER_SRC)
@@ -819,8 +804,14 @@ impl Recorder {
         if regions.is_empty() {
             return;
         }
+        self.copy_regions_for_host(image, buffer, regions);
+    }
+
+    /// `regions` of `image` (in TRANSFER_SRC) into `buffer`, the write made visible to the
+    /// host: the read-backs' common tail.
+    fn copy_regions_for_host(&self, image: &Image, buffer: &Buffer, regions: &[vk::BufferImageCopy]) {
         // SAFETY: recording outside rendering; image in TRANSFER_SRC (tracked by caller);
-        // every region lies in the image and, row by row, in the buffer (caller's size).
+        // every region lies in the image and in the buffer (the callers' sizes).
         unsafe {
             self.d().cmd_copy_image_to_buffer(
                 self.raw,
