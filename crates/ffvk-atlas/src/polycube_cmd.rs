@@ -1,6 +1,6 @@
 //! `ffvk-atlas polycube IN OUT [--cells N] [--tile S] [--gutter G] [--report r.json]
-//! [--layout l.png]`: PolyCube-Maps for a closed mesh through `ffvk-polycube` (fit,
-//! relaxation, out-of-band splitting, tile layout, per-level bake of a 3D procedural
+//! [--layout l.png] [--stretch K]`: PolyCube-Maps for a closed mesh through `ffvk-polycube` (fit,
+//! Laplacian and stretch-aware relaxation, out-of-band splitting, tile layout, per-level bake of a 3D procedural
 //! signal). Writes OUT (OBJ with 3-component `vt`: the 3D texture coordinates), next to it
 //! `<OUT stem>.pcindex.json` (the index volume) and `<OUT stem>.atlas.<level>.png` (the
 //! baked mip levels).
@@ -8,8 +8,8 @@
 use clap::Parser;
 use ffvk_atlas::{io, mesh::Mesh, AtlasError};
 use ffvk_polycube::{
-    bake_levels_from_mesh, build, relax, split_out_of_band, BuildOptions, LayoutOptions, PolycubeError, SurfaceValues,
-    TileLayout,
+    bake_levels_from_mesh, build, relax, split_out_of_band, stretch, BuildOptions, LayoutOptions, PolycubeError,
+    SurfaceValues, TileLayout,
 };
 use glam::Vec3;
 use std::path::{Path, PathBuf};
@@ -43,6 +43,11 @@ struct PolycubeCli {
     /// instead of the procedural signal.
     #[arg(long)]
     texture: Option<PathBuf>,
+    /// Sweeps of stretch-aware relaxation (`ffvk_polycube::stretch`) after the Laplacian
+    /// one, and again on the split mesh (not with `--texture`: its tiles are sampled
+    /// through the input triangles' coordinates, which the output must keep); 0: none.
+    #[arg(long, default_value_t = 10)]
+    stretch: usize,
 }
 
 /// Why the subcommand failed.
@@ -135,7 +140,14 @@ pub fn main(args: impl Iterator<Item = String>) -> Result<()> {
     let triangles: Vec<[u32; 3]> = mesh.triangles.iter().map(|t| t.map(|v| mesh.weld[v as usize])).collect();
     let mut fit = build(&positions, &triangles, &BuildOptions { cells: cli.cells })?;
     let relaxed = relax::relax(&fit.polycube, &positions, &triangles, &mut fit.texcoords, 5, 0.5)?;
-    let (fitted, split) = split_out_of_band(&fit, &positions, &triangles, 6)?;
+    let stretched = stretch::relax_stretch(&fit.polycube, &positions, &triangles, &mut fit.texcoords, cli.stretch)?;
+    let (mut fitted, split) = split_out_of_band(&fit, &positions, &triangles, 6)?;
+    let after_split = if cli.texture.is_none() {
+        let f = &mut fitted;
+        stretch::relax_stretch(&fit.polycube, &f.positions, &f.triangles, &mut f.texcoords, cli.stretch)?
+    } else {
+        stretch::StretchReport::default()
+    };
     let layout = TileLayout::new(&fit.polycube, LayoutOptions { tile: cli.tile, gutter: cli.gutter })?;
     let fit_ms = t0.elapsed().as_secs_f64() * 1e3;
     // Texture space → object space (the signal lives on the mesh; polycube points are
@@ -193,6 +205,11 @@ pub fn main(args: impl Iterator<Item = String>) -> Result<()> {
         "euler": r.euler, "vertex_distance_max": r.max_distance, "vertex_distance_mean": r.mean_distance,
         "relax": { "flipped_before": relaxed.flipped_before, "flipped_after": relaxed.flipped_after,
                    "outside_band_before": relaxed.outside_before, "outside_band_after": relaxed.outside_after },
+        "stretch": { "sweeps": cli.stretch,
+                     "l2_before": stretched.l2_before, "l2_after": stretched.l2_after,
+                     "flips_before": stretched.flips_before, "flips_after": stretched.flips_after,
+                     "after_split": { "l2_before": after_split.l2_before, "l2_after": after_split.l2_after,
+                                      "flips_before": after_split.flips_before, "flips_after": after_split.flips_after } },
         "split": { "rounds": split.rounds, "added_vertices": split.added_vertices,
                    "outside_band_after": split.outside_after },
         "vertices_out": fitted.positions.len(), "triangles_out": fitted.triangles.len(),

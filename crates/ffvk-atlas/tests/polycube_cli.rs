@@ -47,6 +47,13 @@ fn polycube_cli_writes_mesh_index_atlas_and_report() {
     assert_eq!(report["euler"], 0, "a torus stays a torus: {report}");
     assert_eq!(report["seam_edges"], 0);
     assert!(report["texel_use"].as_f64().is_some_and(|u| u > 0.3 && u < 1.0), "{report}");
+    // The stretch-aware relaxation (default 10 sweeps) lowers the true map's L2, before
+    // and after splitting, without adding flips.
+    for s in [&report["stretch"], &report["stretch"]["after_split"]] {
+        let f = |k: &str| s[k].as_f64().expect("stretch report");
+        assert!(f("l2_after") < f("l2_before") && f("l2_after") >= 1.0, "{report}");
+        assert!(f("flips_after") <= f("flips_before"), "{report}");
+    }
     let obj = std::fs::read_to_string(&out).expect("obj");
     let vt3 = obj.lines().filter(|l| l.starts_with("vt ") && l.split_whitespace().count() == 4).count();
     let v = obj.lines().filter(|l| l.starts_with("v ")).count();

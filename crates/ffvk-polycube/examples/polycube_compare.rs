@@ -107,7 +107,7 @@ fn cube_project(p: Vec3, c: Vec3) -> (Vec3, Vec3) {
     (d / m, n)
 }
 
-fn run(name: &str, m: &TriMesh, dir: &std::path::Path) {
+fn run(name: &str, m: &TriMesh, dir: &std::path::Path, (stretch, after): (usize, usize)) {
     let mut obj = String::new();
     for p in &m.positions {
         obj.push_str(&format!("v {} {} {}\n", p.x, p.y, p.z));
@@ -117,8 +117,38 @@ fn run(name: &str, m: &TriMesh, dir: &std::path::Path) {
     }
     std::fs::write(dir.join(format!("{name}.obj")), obj).expect("write obj");
     let mut fit = build(&m.positions, &m.triangles, &BuildOptions { cells: 8 }).expect("polycube");
+    let t0 = std::time::Instant::now();
     relax::relax(&fit.polycube, &m.positions, &m.triangles, &mut fit.texcoords, 5, 0.5).expect("relax");
-    let (fm, split) = split_out_of_band(&fit, &m.positions, &m.triangles, 6).expect("split");
+    if stretch > 0 {
+        let r = ffvk_polycube::stretch::relax_stretch(
+            &fit.polycube,
+            &m.positions,
+            &m.triangles,
+            &mut fit.texcoords,
+            stretch,
+        )
+        .expect("stretch");
+        println!(
+            "{name}: stretch relaxation ({stretch} sweeps, {} moves): L2 {:.4} -> {:.4}, flips {} -> {}, out of band {} -> {}",
+            r.moves, r.l2_before, r.l2_after, r.flips_before, r.flips_after, r.outside_before, r.outside_after
+        );
+    }
+    println!("{name}: relaxation {:.0} ms", t0.elapsed().as_secs_f64() * 1e3);
+    let (mut fm, split) = split_out_of_band(&fit, &m.positions, &m.triangles, 6).expect("split");
+    if after > 0 {
+        let r = ffvk_polycube::stretch::relax_stretch(
+            &fit.polycube,
+            &fm.positions,
+            &fm.triangles,
+            &mut fm.texcoords,
+            after,
+        )
+        .expect("stretch");
+        println!(
+            "{name}: after splitting ({after} sweeps, {} moves): L2 {:.4} -> {:.4}, flips {} -> {}, out of band {} -> {}",
+            r.moves, r.l2_before, r.l2_after, r.flips_before, r.flips_after, r.outside_before, r.outside_after
+        );
+    }
     let layout = TileLayout::new(&fit.polycube, LayoutOptions { tile: 16, gutter: 2 }).expect("layout");
     let pc = &fit.polycube;
     let mut poly = Stretch::default();
@@ -166,6 +196,37 @@ fn run(name: &str, m: &TriMesh, dir: &std::path::Path) {
         layout.size.x,
         layout.size.y
     );
+    // PC_LAYOUTS="S:G,…": texel use of other tile sizes and gutters, beside two bounds —
+    // every tile full (S² / (S + 2G)²) and every unused quadrant packed by another patch's
+    // quadrants (used quadrants × (S/2)² over whole tiles that hold them).
+    if let Ok(list) = std::env::var("PC_LAYOUTS") {
+        let quarters: usize =
+            layout.patches.iter().map(|p| ffvk_polycube::project::quarter_maps(p.config.class).len()).sum();
+        let tiles: u32 = layout.patches.iter().map(|p| p.config.class.patch_tiles()).sum();
+        println!(
+            "  quadrants: {quarters} used of {} allocated ({:.3})",
+            4 * tiles,
+            quarters as f64 / (4 * tiles) as f64
+        );
+        for sg in list.split(',') {
+            let Some((s, g)) =
+                sg.split_once(':').and_then(|(s, g)| Some((s.parse::<u32>().ok()?, g.parse::<u32>().ok()?)))
+            else {
+                continue;
+            };
+            let l = TileLayout::new(pc, LayoutOptions { tile: s, gutter: g }).expect("layout");
+            let full = (s * s) as f64 / ((s + 2 * g) * (s + 2 * g)) as f64;
+            let packed = quarters as f64 * (s * s / 4) as f64
+                / (quarters.div_ceil(4) as f64 * ((s + 2 * g) * (s + 2 * g)) as f64);
+            println!(
+                "  S {s} G {g}: texel use {:.3}  atlas {}x{}  bound full tiles {full:.3}  bound quadrants packed {packed:.3}  gutter protects level {:?}",
+                l.texel_use(pc),
+                l.size.x,
+                l.size.y,
+                l.gutter_protects_up_to_level()
+            );
+        }
+    }
     // Texel use of the cube map: texels whose direction from the centroid meets the mesh
     // (64² faces; the rest is never sampled).
     let used = ffvk_polycube::central::bake_cube(&m.positions, &m.triangles, c, 64, |_, _| [1.0; 4], [0.0; 4]);
@@ -203,15 +264,20 @@ fn read_obj(path: &std::path::Path) -> TriMesh {
 }
 
 fn main() {
+    // PC_STRETCH=K: sweeps of stretch-aware relaxation after the Laplacian one (default
+    // 0 = the Laplacian relaxation alone, for the before/after rows).
+    // PC_STRETCH_AFTER=K: sweeps of it again on the split mesh.
+    let sweeps = |v: &str| std::env::var(v).ok().and_then(|s| s.parse().ok()).unwrap_or(0);
+    let stretch = (sweeps("PC_STRETCH"), sweeps("PC_STRETCH_AFTER"));
     let dir = std::path::PathBuf::from(std::env::args().nth(1).unwrap_or_else(|| "/tmp/polycube_compare".into()));
     std::fs::create_dir_all(&dir).expect("output dir");
-    run("sphere", &sphere(1.0, 32, 64), &dir);
-    run("torus", &torus(1.0, 0.4, 64, 32), &dir);
-    run("banana", &banana(), &dir);
+    run("sphere", &sphere(1.0, 32, 64), &dir, stretch);
+    run("torus", &torus(1.0, 0.4, 64, 32), &dir, stretch);
+    run("banana", &banana(), &dir, stretch);
     // Further closed meshes from OBJ files (about 2 units across, as the signal expects).
     for path in std::env::args().skip(2) {
         let path = std::path::PathBuf::from(path);
         let name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-        run(&name, &read_obj(&path), &dir);
+        run(&name, &read_obj(&path), &dir, stretch);
     }
 }

@@ -29,6 +29,7 @@ pub mod resample;
 pub mod rotation;
 pub mod shapes;
 pub mod split;
+pub mod stretch;
 pub mod voxel;
 
 pub use build::{build, BuildOptions, BuildReport, PolycubeFit};
