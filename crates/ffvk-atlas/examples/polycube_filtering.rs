@@ -8,7 +8,8 @@
 //! `cargo run -p ffvk-atlas --example polycube_filtering -- [sphere|torus|banana|MESH.obj ...]`
 //! (default: the sphere, torus and bent banana of the comparison table; files: OBJ, PLY,
 //! OFF, STL, closed). `PCF_SAVE=DIR` also writes each render and its error (×8, band
-//! pixels tinted blue) as PNG; `PCF_GUTTER=G` changes the gutter of (c) (default 2).
+//! pixels tinted blue) as PNG; `PCF_GUTTER=G` changes the gutter of (c) (default 2);
+//! `PCF_STRETCH=K` the sweeps of stretch-aware relaxation (default 10, as the CLI).
 //!
 //! Reference per representation: the function its texture stores, evaluated per sample —
 //! for the atlas the signal at the mesh point, for the polycube the signal at the polycube
@@ -24,7 +25,7 @@ use ffvk::{gl, Gl};
 use ffvk_atlas::io::RawMesh;
 use ffvk_gl::polycube::PolycubeIndex;
 use ffvk_polycube::shapes::{sphere, torus, TriMesh};
-use ffvk_polycube::{build, relax, split_out_of_band, BuildOptions, LayoutOptions, Polycube, TileLayout};
+use ffvk_polycube::{build, relax, split_out_of_band, stretch, BuildOptions, LayoutOptions, Polycube, TileLayout};
 use glam::{Mat4, UVec2, Vec2, Vec3};
 use std::process::ExitCode;
 
@@ -421,7 +422,12 @@ fn run(g: &mut dyn Gl, name: &str, m: &TriMesh) -> Result<(), String> {
     let e = |e: ffvk_polycube::PolycubeError| e.to_string();
     let mut fit = build(&m.positions, &m.triangles, &BuildOptions { cells: CELLS }).map_err(e)?;
     relax::relax(&fit.polycube, &m.positions, &m.triangles, &mut fit.texcoords, 5, 0.5).map_err(e)?;
-    let (fm, _) = split_out_of_band(&fit, &m.positions, &m.triangles, 6).map_err(e)?;
+    // The CLI's stretch-aware relaxation before and after splitting (`PCF_STRETCH=K`
+    // sweeps, default the CLI's 10; 0 = Laplacian relaxation only).
+    let sweeps = std::env::var("PCF_STRETCH").ok().and_then(|s| s.parse().ok()).unwrap_or(10);
+    stretch::relax_stretch(&fit.polycube, &m.positions, &m.triangles, &mut fit.texcoords, sweeps).map_err(e)?;
+    let (mut fm, _) = split_out_of_band(&fit, &m.positions, &m.triangles, 6).map_err(e)?;
+    stretch::relax_stretch(&fit.polycube, &fm.positions, &fm.triangles, &mut fm.texcoords, sweeps).map_err(e)?;
     let pc: &Polycube = &fit.polycube;
     let to_object = |p: Vec3| fit.origin + (p - Vec3::splat(0.5)) * fit.cell_size;
     let corners = |v: &[Vec3]| -> Vec<Vec3> { fm.triangles.iter().flatten().map(|&i| v[i as usize]).collect() };
