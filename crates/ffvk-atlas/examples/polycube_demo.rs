@@ -1,9 +1,14 @@
-//! A non-star-shaped mesh (a banana bent by 195°, which a single cube map folds on)
-//! textured with PolyCube-Maps through ffvk, rendered into a PNG: left, the baked 3D signal
-//! through the polycube texture (trilinear, every mip level's gutters baked); right, the
-//! polycube itself as a wireframe of cubes around the shaded mesh.
+//! A non-star-shaped mesh (a banana bent by 195°, which a single cube map folds on) with
+//! one signal on the mesh (`ffvk_polycube::stripes`) through three representations, rendered
+//! through ffvk into a PNG of four panels: its ffvk-atlas atlas (`ffvk_atlas::bake`, the
+//! signal at each texel's mesh point), a single cube map (texture coordinate = position −
+//! centroid, `central::bake_cube`: the signal where each direction leaves the mesh — the
+//! folds show), the polycube texture (`SurfaceValues`: the signal at the mesh points, every
+//! mip level's gutters baked), and the polycube itself as a wireframe of cubes around the
+//! shaded mesh. All trilinear, modulated by the lighting. (In ffvk-atlas because the atlas
+//! panel needs it; ffvk-atlas depends on ffvk-polycube.)
 //!
-//! `cargo run --release -p ffvk-polycube --example polycube_demo -- out.png [--time]`
+//! `cargo run --release -p ffvk-atlas --example polycube_demo -- out.png [--time]`
 //!
 //! With `--time`: ms/frame of the textured banana filling a 400×400 view, the polycube
 //! texture against the same mesh and atlas as a plain 2D texture (coordinates s, t) and
@@ -15,32 +20,74 @@
 
 use ffvk::{gl, Gl};
 use ffvk_gl::polycube::PolycubeIndex;
+use ffvk_polycube::central::{bake_cube, surface_centroid};
 use ffvk_polycube::shapes::sphere;
-use ffvk_polycube::{build, relax, split_out_of_band, BuildOptions, LayoutOptions, TileLayout};
+use ffvk_polycube::{
+    bake_levels_from_mesh, build, relax, split_out_of_band, stretch, stripes, BuildOptions, LayoutOptions,
+    SurfaceValues, TileLayout,
+};
 use glam::Vec3;
 use std::process::ExitCode;
 
-const W: u32 = 800;
-const H: u32 = 400;
+/// Panel edge in pixels; four panels side by side.
+const P: u32 = 400;
+const W: u32 = 4 * P;
+const H: u32 = P;
+const GREY: [f32; 4] = [0.5, 0.5, 0.5, 1.0];
+/// Atlas texels per side and chart padding (as cm_demo's atlas mode).
+const ATLAS: u32 = 512;
+const PADDING: u32 = 4;
+const CUBE: u32 = 128;
 
-fn signal(p: Vec3) -> [f32; 4] {
-    let w = |d: Vec3| 0.5 + 0.5 * (d.dot(p) * std::f32::consts::TAU).sin();
-    [w(Vec3::new(2.0, 0.5, 0.0)), w(Vec3::new(0.0, 2.0, 0.7)), w(Vec3::new(0.6, 0.0, 2.0)), 1.0]
-}
-
-fn view(g: &mut dyn Gl, x: i32) {
-    g.viewport(x, 0, (W / 2) as i32, H as i32);
+fn view(g: &mut dyn Gl, panel: u32) {
+    g.viewport((panel * P) as i32, 0, P as i32, H as i32);
     g.matrix_mode(gl::PROJECTION);
     g.load_identity();
-    g.glu_perspective(40.0, f64::from(W / 2) / f64::from(H), 0.1, 20.0);
+    g.glu_perspective(40.0, f64::from(P) / f64::from(H), 0.1, 20.0);
     g.matrix_mode(gl::MODELVIEW);
     g.load_identity();
     g.glu_look_at(0.4, -1.2, 2.6, 0.0, 0.2, 0.0, 0.0, 1.0, 0.0);
 }
 
+fn rgba8(img: &[[f32; 4]]) -> Vec<u8> {
+    img.iter().flatten().map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8).collect()
+}
+
+/// Per-corner arrays (positions, normals) of `triangles`, area-weighted vertex normals.
+fn corners(positions: &[Vec3], triangles: &[[u32; 3]]) -> (Vec<f32>, Vec<f32>) {
+    let mut normals = vec![Vec3::ZERO; positions.len()];
+    for t in triangles {
+        let [a, b, c] = t.map(|v| positions[v as usize]);
+        for v in t {
+            normals[*v as usize] += (b - a).cross(c - a);
+        }
+    }
+    let (mut vp, mut vn) = (Vec::new(), Vec::new());
+    for &v in triangles.iter().flatten() {
+        vp.extend(positions[v as usize].to_array());
+        vn.extend(normals[v as usize].normalize_or_zero().to_array());
+    }
+    (vp, vn)
+}
+
+/// The signal at barycentrics `b` of triangle `t`.
+fn at(positions: &[Vec3], t: [u32; 3], b: Vec3) -> [f32; 4] {
+    stripes(positions[t[0] as usize] * b.x + positions[t[1] as usize] * b.y + positions[t[2] as usize] * b.z)
+}
+
+/// Draws `n` corners of the bound arrays with unit 0's target `target` enabled.
+fn draw_textured(g: &mut dyn Gl, target: u32, comps: i32, coords: &[f32], n: i32) {
+    g.enable(target);
+    g.enable_client_state(gl::TEXTURE_COORD_ARRAY);
+    g.tex_coord_pointer(comps, 0, coords);
+    g.draw_arrays(gl::TRIANGLES, 0, n);
+    g.disable_client_state(gl::TEXTURE_COORD_ARRAY);
+    g.disable(target);
+}
+
 fn main() -> ExitCode {
     let Some(out) = std::env::args_os().nth(1) else {
-        eprintln!("usage: polycube_demo OUT.png");
+        eprintln!("usage: polycube_demo OUT.png [--time]");
         return ExitCode::from(2);
     };
     let mut m = sphere(1.0, 32, 64);
@@ -48,9 +95,12 @@ fn main() -> ExitCode {
         let (x, y, z) = (p.x, 0.28 * p.y, 0.28 * p.z);
         *p = Vec3::new((0.7 + y) * (1.7 * x).sin(), (0.7 + y) * (1.7 * x).cos(), z);
     }
+    // The CLI's pipeline: Laplacian and stretch-aware relaxation, split, stretch again.
     let fitted = build(&m.positions, &m.triangles, &BuildOptions { cells: 8 }).and_then(|mut fit| {
         relax::relax(&fit.polycube, &m.positions, &m.triangles, &mut fit.texcoords, 5, 0.5)?;
-        let (fm, _) = split_out_of_band(&fit, &m.positions, &m.triangles, 6)?;
+        stretch::relax_stretch(&fit.polycube, &m.positions, &m.triangles, &mut fit.texcoords, 10)?;
+        let (mut fm, _) = split_out_of_band(&fit, &m.positions, &m.triangles, 6)?;
+        stretch::relax_stretch(&fit.polycube, &fm.positions, &fm.triangles, &mut fm.texcoords, 10)?;
         let layout = TileLayout::new(&fit.polycube, LayoutOptions { tile: 16, gutter: 2 })?;
         Ok((fit, fm, layout))
     });
@@ -62,28 +112,52 @@ fn main() -> ExitCode {
         }
     };
     let to_object = |p: Vec3| fit.origin + (p - Vec3::splat(0.5)) * fit.cell_size;
-    let levels = layout.bake_levels(&fit.polycube, |p| signal(to_object(p)), [0.0; 4]);
-    // Un-indexed arrays, with area-weighted vertex normals.
-    let mut normals = vec![Vec3::ZERO; fm.positions.len()];
-    for t in &fm.triangles {
-        let [a, b, c] = t.map(|v| fm.positions[v as usize]);
-        for v in t {
-            normals[*v as usize] += (b - a).cross(c - a);
+    let values = SurfaceValues::from_mesh(&fit.polycube, &layout, &fm.texcoords, &fm.triangles, |t, b| {
+        at(&fm.positions, fm.triangles[t], b)
+    });
+    let levels = bake_levels_from_mesh(&fit.polycube, &layout, &values, |p| stripes(to_object(p)), GREY);
+    let (vp, vn) = corners(&fm.positions, &fm.triangles);
+    let vt: Vec<f32> = fm.triangles.iter().flatten().flat_map(|&v| fm.texcoords[v as usize].to_array()).collect();
+    let n = vp.len() as i32 / 3;
+
+    // The atlas of the input mesh and the single cube map, same signal.
+    let raw = ffvk_atlas::io::RawMesh {
+        positions: m.positions.iter().map(|p| p.to_array().map(f64::from)).collect(),
+        triangles: m.triangles.clone(),
+        uvs: Vec::new(),
+        uv_triangles: vec![None; m.triangles.len()],
+    };
+    let atlas = ffvk_atlas::mesh::Mesh::new(&raw).and_then(|am| {
+        ffvk_atlas::generate(&am, &ffvk_atlas::Options { resolution: ATLAS, padding: PADDING, ..Default::default() })
+    });
+    let atlas = match atlas {
+        Ok(a) => a,
+        Err(e) => {
+            eprintln!("atlas: {e}");
+            return ExitCode::FAILURE;
         }
-    }
-    let (mut vp, mut vn, mut vt) = (Vec::new(), Vec::new(), Vec::new());
-    for t in &fm.triangles {
-        for &v in t {
-            vp.extend(fm.positions[v as usize].to_array());
-            vn.extend(normals[v as usize].normalize_or_zero().to_array());
-            vt.extend(fm.texcoords[v as usize].to_array());
-        }
-    }
-    let cube = fit.polycube.surface_mesh();
-    let wire: Vec<f32> = cube
+    };
+    let baked = ffvk_atlas::bake::bake(
+        &atlas,
+        &raw.positions,
+        &raw.triangles,
+        ATLAS,
+        PADDING,
+        |p| stripes(Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32)),
+        GREY,
+    );
+    let (ap, an) = corners(&m.positions, &m.triangles);
+    let auv: Vec<f32> = atlas.corner_uv.iter().flatten().flat_map(|q| [q[0] as f32, q[1] as f32]).collect();
+    let centre = surface_centroid(&m.positions, &m.triangles);
+    let cube = bake_cube(&m.positions, &m.triangles, centre, CUBE, |t, b| at(&m.positions, m.triangles[t], b), GREY);
+    let dirs: Vec<f32> =
+        m.triangles.iter().flatten().flat_map(|&v| (m.positions[v as usize] - centre).to_array()).collect();
+
+    let surface = fit.polycube.surface_mesh();
+    let wire: Vec<f32> = surface
         .triangles
         .iter()
-        .flat_map(|t| t.map(|v| fit.origin + cube.positions[v as usize] * fit.cell_size))
+        .flat_map(|t| t.map(|v| fit.origin + surface.positions[v as usize] * fit.cell_size))
         .flat_map(|p| p.to_array())
         .collect();
 
@@ -95,17 +169,22 @@ fn main() -> ExitCode {
         }
     };
     let g: &mut dyn Gl = &mut ctx;
-    let tex = g.gen_textures(1);
+    let tex = g.gen_textures(3);
     g.bind_texture(gl::TEXTURE_2D, tex[0]);
     for (l, (size, img)) in levels.iter().enumerate() {
-        let bytes: Vec<u8> = img.iter().flatten().map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8).collect();
         let (w, h) = (size.x as i32, size.y as i32);
-        g.tex_image_2d(gl::TEXTURE_2D, l as i32, gl::RGBA as i32, w, h, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&bytes));
+        g.tex_image_2d(
+            gl::TEXTURE_2D,
+            l as i32,
+            gl::RGBA as i32,
+            w,
+            h,
+            0,
+            gl::RGBA,
+            gl::UNSIGNED_BYTE,
+            Some(&rgba8(img)),
+        );
     }
-    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR_MIPMAP_LINEAR as i32);
-    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
-    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::CLAMP_TO_EDGE as i32);
-    g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_T, gl::CLAMP_TO_EDGE as i32);
     let ix = &layout.index;
     g.polycube_image(Some(&PolycubeIndex {
         origin: ix.origin.to_array(),
@@ -115,6 +194,34 @@ fn main() -> ExitCode {
         gutter: 2,
         implicit_lod: false,
     }));
+    g.bind_texture(gl::TEXTURE_2D, tex[1]);
+    let a = ATLAS as i32;
+    g.tex_image_2d(
+        gl::TEXTURE_2D,
+        0,
+        gl::RGBA as i32,
+        a,
+        a,
+        0,
+        gl::RGBA,
+        gl::UNSIGNED_BYTE,
+        Some(&rgba8(&baked.texels)),
+    );
+    g.generate_mipmap(gl::TEXTURE_2D);
+    g.bind_texture(gl::TEXTURE_CUBE_MAP, tex[2]);
+    let c = CUBE as i32;
+    for (f, face) in cube.faces.iter().enumerate() {
+        let target = gl::TEXTURE_CUBE_MAP_POSITIVE_X + f as u32;
+        g.tex_image_2d(target, 0, gl::RGBA as i32, c, c, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&rgba8(face)));
+    }
+    g.generate_mipmap(gl::TEXTURE_CUBE_MAP);
+    for (target, name) in [(gl::TEXTURE_2D, tex[0]), (gl::TEXTURE_2D, tex[1]), (gl::TEXTURE_CUBE_MAP, tex[2])] {
+        g.bind_texture(target, name);
+        g.tex_parameter_i(target, gl::TEXTURE_MIN_FILTER, gl::LINEAR_MIPMAP_LINEAR as i32);
+        g.tex_parameter_i(target, gl::TEXTURE_MAG_FILTER, gl::LINEAR as i32);
+        g.tex_parameter_i(target, gl::TEXTURE_WRAP_S, gl::CLAMP_TO_EDGE as i32);
+        g.tex_parameter_i(target, gl::TEXTURE_WRAP_T, gl::CLAMP_TO_EDGE as i32);
+    }
 
     g.clear_color(0.1, 0.1, 0.12, 1.0);
     g.clear(gl::COLOR_BUFFER_BIT | gl::DEPTH_BUFFER_BIT);
@@ -124,24 +231,32 @@ fn main() -> ExitCode {
     g.enable(gl::NORMALIZE);
     g.enable_client_state(gl::VERTEX_ARRAY);
     g.enable_client_state(gl::NORMAL_ARRAY);
-    let n = vp.len() as i32 / 3;
-
-    // Left: the polycube texture, modulated by the lighting.
-    view(g, 0);
-    g.light_fv(gl::LIGHT0, gl::POSITION, &[0.3, 0.5, 1.0, 0.0]);
-    g.enable(gl::TEXTURE_2D);
     g.tex_env_i(gl::TEXTURE_ENV, gl::TEXTURE_ENV_MODE, gl::MODULATE as i32);
-    g.enable_client_state(gl::TEXTURE_COORD_ARRAY);
+    let light = |g: &mut dyn Gl| g.light_fv(gl::LIGHT0, gl::POSITION, &[0.3, 0.5, 1.0, 0.0]);
+
+    // 1: the atlas; 2: the cube map (seamless filtering across faces).
+    g.vertex_pointer(3, 0, &ap);
+    g.normal_pointer(0, &an);
+    let an_count = ap.len() as i32 / 3;
+    view(g, 0);
+    light(g);
+    g.bind_texture(gl::TEXTURE_2D, tex[1]);
+    draw_textured(g, gl::TEXTURE_2D, 2, &auv, an_count);
+    view(g, 1);
+    light(g);
+    g.enable(gl::TEXTURE_CUBE_MAP_SEAMLESS);
+    draw_textured(g, gl::TEXTURE_CUBE_MAP, 3, &dirs, an_count);
+    g.disable(gl::TEXTURE_CUBE_MAP_SEAMLESS);
+    // 3: the polycube texture.
     g.vertex_pointer(3, 0, &vp);
     g.normal_pointer(0, &vn);
-    g.tex_coord_pointer(3, 0, &vt);
-    g.draw_arrays(gl::TRIANGLES, 0, n);
-    g.disable_client_state(gl::TEXTURE_COORD_ARRAY);
-    g.disable(gl::TEXTURE_2D);
-
-    // Right: the shaded mesh inside the polycube's wireframe.
-    view(g, (W / 2) as i32);
-    g.light_fv(gl::LIGHT0, gl::POSITION, &[0.3, 0.5, 1.0, 0.0]);
+    view(g, 2);
+    light(g);
+    g.bind_texture(gl::TEXTURE_2D, tex[0]);
+    draw_textured(g, gl::TEXTURE_2D, 3, &vt, n);
+    // 4: the shaded mesh inside the polycube's wireframe.
+    view(g, 3);
+    light(g);
     g.draw_arrays(gl::TRIANGLES, 0, n);
     g.disable_client_state(gl::NORMAL_ARRAY);
     g.disable(gl::LIGHTING);
@@ -152,21 +267,31 @@ fn main() -> ExitCode {
     g.polygon_mode(gl::FRONT_AND_BACK, gl::FILL);
     g.disable_client_state(gl::VERTEX_ARRAY);
 
+    if g.get_error() != gl::NO_ERROR {
+        eprintln!("a GL error while drawing");
+        return ExitCode::FAILURE;
+    }
     let img = ffvk::snapshot(g, W, H).expect("snapshot");
     if let Err(e) = img.save(&out) {
         eprintln!("cannot write {}: {e}", std::path::Path::new(&out).display());
         return ExitCode::FAILURE;
     }
     if std::env::args().any(|a| a == "--time") {
+        g.bind_texture(gl::TEXTURE_2D, tex[0]);
         time_targets(g, tex[0], &vp, &vt, &levels, &layout.index);
     }
     println!(
-        "banana: {} triangles, {} cubes, atlas {}x{} with {} levels; wrote {}",
+        "banana: {} triangles, {} cubes, polycube atlas {}x{} with {} levels, atlas {} charts {}², cube map {}² \
+         (texel use {:.3}); wrote {}",
         fm.triangles.len(),
         fit.polycube.len(),
         layout.size.x,
         layout.size.y,
         levels.len(),
+        atlas.charts,
+        ATLAS,
+        CUBE,
+        cube.texel_use(),
         std::path::Path::new(&out).display()
     );
     ExitCode::SUCCESS
