@@ -8,7 +8,7 @@
 //! shaded mesh. All trilinear, modulated by the lighting. (In ffvk-atlas because the atlas
 //! panel needs it; ffvk-atlas depends on ffvk-polycube.)
 //!
-//! `cargo run --release -p ffvk-atlas --example polycube_demo -- out.png [--time]`
+//! `cargo run --release -p ffvk-atlas --example polycube_demo -- out.png [--time] [--mesh M]`
 //!
 //! With `--time`: ms/frame of the textured banana filling a 400×400 view, the polycube
 //! texture against the same mesh and atlas as a plain 2D texture (coordinates s, t) and
@@ -21,7 +21,7 @@
 use ffvk::{gl, Gl};
 use ffvk_gl::polycube::PolycubeIndex;
 use ffvk_polycube::central::{bake_cube, surface_centroid};
-use ffvk_polycube::shapes::sphere;
+use ffvk_polycube::shapes::{sphere, TriMesh};
 use ffvk_polycube::{
     bake_levels_from_mesh, build, relax, split_out_of_band, stretch, stripes, BuildOptions, LayoutOptions,
     SurfaceValues, TileLayout,
@@ -85,16 +85,37 @@ fn draw_textured(g: &mut dyn Gl, target: u32, comps: i32, coords: &[f32], n: i32
     g.disable(target);
 }
 
-fn main() -> ExitCode {
-    let Some(out) = std::env::args_os().nth(1) else {
-        eprintln!("usage: polycube_demo OUT.png [--time]");
-        return ExitCode::from(2);
-    };
+/// The comparison's non-star-shaped mesh: an ellipsoid bent by 195° around z.
+fn banana() -> TriMesh {
     let mut m = sphere(1.0, 32, 64);
     for p in &mut m.positions {
         let (x, y, z) = (p.x, 0.28 * p.y, 0.28 * p.z);
         *p = Vec3::new((0.7 + y) * (1.7 * x).sin(), (0.7 + y) * (1.7 * x).cos(), z);
     }
+    m
+}
+
+fn main() -> ExitCode {
+    let Some(out) = std::env::args_os().nth(1) else {
+        eprintln!("usage: polycube_demo OUT.png [--time] [--mesh MESH]");
+        return ExitCode::from(2);
+    };
+    // `--mesh PATH`: a closed mesh of about 2 units (OBJ, PLY, OFF, STL) instead of the banana.
+    let args: Vec<String> = std::env::args().collect();
+    let mesh_path = args.iter().position(|a| a == "--mesh").and_then(|i| args.get(i + 1));
+    let (name, m) = match mesh_path {
+        None => ("banana".to_string(), banana()),
+        Some(path) => match ffvk_atlas::io::read_mesh(std::path::Path::new(path)) {
+            Ok(raw) => {
+                let positions = raw.positions.iter().map(|p| Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32));
+                (path.clone(), TriMesh { positions: positions.collect(), triangles: raw.triangles })
+            }
+            Err(e) => {
+                eprintln!("{path}: {e}");
+                return ExitCode::FAILURE;
+            }
+        },
+    };
     // The CLI's pipeline: Laplacian and stretch-aware relaxation, split, stretch again.
     let fitted = build(&m.positions, &m.triangles, &BuildOptions { cells: 8 }).and_then(|mut fit| {
         relax::relax(&fit.polycube, &m.positions, &m.triangles, &mut fit.texcoords, 5, 0.5)?;
@@ -281,7 +302,7 @@ fn main() -> ExitCode {
         time_targets(g, tex[0], &vp, &vt, &levels, &layout.index);
     }
     println!(
-        "banana: {} triangles, {} cubes, polycube atlas {}x{} with {} levels, atlas {} charts {}², cube map {}² \
+        "{name}: {} triangles, {} cubes, polycube atlas {}x{} with {} levels, atlas {} charts {}², cube map {}² \
          (texel use {:.3}); wrote {}",
         fm.triangles.len(),
         fit.polycube.len(),
