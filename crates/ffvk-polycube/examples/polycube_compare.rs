@@ -7,6 +7,10 @@
 //! further closed meshes can follow as OBJ files (e.g. the Collada duck, converted).
 //!
 //! `cargo run --release -p ffvk-polycube --example polycube_compare -- /tmp/pc [MESH.obj…]`
+//!
+//! `PC_STRETCH=K` / `PC_STRETCH_AFTER=K`: sweeps of `stretch::relax_stretch` before / after
+//! splitting (docs/POLYCUBE.md's rows: 10 and 10, as the CLI; unset: Laplacian only).
+//! `PC_LAYOUTS=S:G,…`: texel use of other tile sizes and gutters, with their bounds.
 
 use ffvk_polycube::shapes::{sphere, torus, TriMesh};
 use ffvk_polycube::{build, relax, split_out_of_band, BuildOptions, LayoutOptions, TileLayout};
