@@ -367,6 +367,10 @@ pub enum ChainStorage {
     Rgba8,
     /// RGBA16 unsigned normalised (`wide.rs`): uploads and read-backs carry 8 bytes a texel.
     Rgba16,
+    /// GL 2.1's sRGB formats (`srgb.rs`): RGBA8 bytes as [`Self::Rgba8`] (the base format
+    /// expanded, stored encoded and copied, attached and read back as they are), sampled
+    /// decoded to linear.
+    Srgb8,
     /// A depth texture's chain in the depth-stencil format the pipelines render with:
     /// sampled as its depth (at full precision), attachable as an FBO's depth/stencil
     /// buffer.
@@ -478,6 +482,11 @@ pub enum Cmd {
         base: u32,
         /// Last level.
         last: u32,
+        /// An sRGB chain whose texels are averaged decoded (linear) and encoded again, as
+        /// llvmpipe generates SRGB8/SRGB8_ALPHA8 levels; false averages the stored values
+        /// (every other chain, and sRGB luminance ones: Mesa's CPU fallback for formats it
+        /// cannot render into averages them as stored).
+        decode_srgb: bool,
     },
     /// Depth values (24-bit unsigned normalized; `DepthFloat`: f32 bits, glBlitFramebuffer
     /// from a 32-bit depth buffer) or stencil values, rows bottom-first, for

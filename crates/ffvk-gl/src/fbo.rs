@@ -134,9 +134,10 @@ impl<B: Backend> GlContext<B> {
             (obj.target == Some(t)).then_some(())?;
             let l = obj.level(face, a.level as usize)?;
             // A depth image on a colour attachment point attaches nothing (incomplete), nor
-            // does a 16-bit chain the backend cannot render into (FRAMEBUFFER_UNSUPPORTED,
-            // `wide_unsupported`).
+            // does a 16-bit chain the backend cannot render into, nor an sRGB luminance image
+            // (llvmpipe renders into neither; FRAMEBUFFER_UNSUPPORTED, `unsupported`).
             (!crate::depthtex::is_depth_internal(l.internal)).then_some(())?;
+            (!crate::srgb::is_luminance(l.internal)).then_some(())?;
             let wide = obj.chain_storage() == crate::cmd::ChainStorage::Rgba16;
             (!wide || self.wide_attachable(l.internal, l.base)).then_some(())?;
             Some((obj.id, face as u32, a.level as u32, (l.width, l.height)))
@@ -330,15 +331,17 @@ impl<B: Backend> GlContext<B> {
         };
         // A texture stored at 16 bits a component (`wide.rs`; llvmpipe renders into it)
         // that ffvk cannot render at its precision makes the framebuffer unsupported, which
-        // GL allows and the draw's INVALID_FRAMEBUFFER_OPERATION reports.
-        let wide_unsupported = f.color.is_some_and(|a| {
+        // GL allows and the draw's INVALID_FRAMEBUFFER_OPERATION reports; so does an sRGB
+        // luminance(-alpha) image, as on llvmpipe (`srgb.rs`).
+        let unsupported = f.color.is_some_and(|a| {
             let obj = self.textures.objects.get(&a.texture);
             let level = obj.and_then(|o| Some((o, o.level(image_target(a.target)?.1, a.level as usize)?)));
             level.is_some_and(|(o, l)| {
                 o.chain_storage() == crate::cmd::ChainStorage::Rgba16 && !self.wide_attachable(l.internal, l.base)
+                    || crate::srgb::is_luminance(l.internal)
             })
         });
-        if wide_unsupported {
+        if unsupported {
             return gl::FRAMEBUFFER_UNSUPPORTED;
         }
         if f.color.is_some() && color.is_none()

@@ -71,6 +71,7 @@ pub mod seccolor;
 pub mod select;
 pub mod shadow;
 pub mod share;
+pub mod srgb;
 pub mod state;
 pub mod stencil;
 pub mod stipple;

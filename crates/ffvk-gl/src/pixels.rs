@@ -103,6 +103,7 @@ pub enum BaseFormat {
 impl BaseFormat {
     /// The base format of a glTexImage internal format; None = INVALID_VALUE/ENUM.
     pub fn from_internal(internal: i32) -> Option<Self> {
+        use crate::srgb;
         use BaseFormat::*;
         Some(match internal as u32 {
             1
@@ -111,7 +112,10 @@ impl BaseFormat {
             | gl::LUMINANCE8
             | gl::LUMINANCE12
             | gl::LUMINANCE16
-            | gl::COMPRESSED_LUMINANCE => Luminance,
+            | gl::COMPRESSED_LUMINANCE
+            | srgb::SLUMINANCE
+            | srgb::SLUMINANCE8
+            | srgb::COMPRESSED_SLUMINANCE => Luminance,
             2
             | gl::LUMINANCE_ALPHA
             | gl::LUMINANCE4_ALPHA4
@@ -120,7 +124,10 @@ impl BaseFormat {
             | gl::LUMINANCE12_ALPHA4
             | gl::LUMINANCE12_ALPHA12
             | gl::LUMINANCE16_ALPHA16
-            | gl::COMPRESSED_LUMINANCE_ALPHA => LuminanceAlpha,
+            | gl::COMPRESSED_LUMINANCE_ALPHA
+            | srgb::SLUMINANCE_ALPHA
+            | srgb::SLUMINANCE8_ALPHA8
+            | srgb::COMPRESSED_SLUMINANCE_ALPHA => LuminanceAlpha,
             3
             | gl::RGB
             | gl::R3_G3_B2
@@ -130,7 +137,10 @@ impl BaseFormat {
             | gl::RGB10
             | gl::RGB12
             | gl::RGB16
-            | gl::COMPRESSED_RGB => Rgb,
+            | gl::COMPRESSED_RGB
+            | srgb::SRGB
+            | srgb::SRGB8
+            | srgb::COMPRESSED_SRGB => Rgb,
             4
             | gl::RGBA
             | gl::RGBA2
@@ -140,7 +150,10 @@ impl BaseFormat {
             | gl::RGB10_A2
             | gl::RGBA12
             | gl::RGBA16
-            | gl::COMPRESSED_RGBA => Rgba,
+            | gl::COMPRESSED_RGBA
+            | srgb::SRGB_ALPHA
+            | srgb::SRGB8_ALPHA8
+            | srgb::COMPRESSED_SRGB_ALPHA => Rgba,
             gl::ALPHA | gl::ALPHA4 | gl::ALPHA8 | gl::ALPHA12 | gl::ALPHA16 | gl::COMPRESSED_ALPHA => Alpha,
             gl::INTENSITY
             | gl::INTENSITY4

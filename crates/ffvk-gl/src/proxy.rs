@@ -126,7 +126,7 @@ pub(crate) fn get_tex_level_parameter<B: Backend>(
         gl::TEXTURE_BORDER => 0,
         // An undefined level reports RGBA, as Mesa does (GL 4.0's initial value; GL 2.1
         // said 1).
-        gl::TEXTURE_INTERNAL_FORMAT => image.map_or(gl::RGBA as i32, |l| l.internal),
+        gl::TEXTURE_INTERNAL_FORMAT => image.map_or(gl::RGBA as i32, |l| crate::srgb::reported_internal(l.internal)),
         gl::TEXTURE_RED_SIZE => bits(has(&[Rgb, Rgba, Red, Rg])),
         gl::TEXTURE_GREEN_SIZE => bits(has(&[Rgb, Rgba, Rg])),
         gl::TEXTURE_BLUE_SIZE => bits(has(&[Rgb, Rgba])),

@@ -332,8 +332,9 @@ pub(crate) fn generate_levels<B: Backend>(ctx: &mut GlContext<B>, t: TexTarget) 
         }
     }
     let id = obj.id;
+    let decode_srgb = crate::srgb::mipmaps_decoded(b.internal);
     if q > base {
-        ctx.list.cmds.push(Cmd::GenerateMipmap { id, base: base as u32, last: q as u32 });
+        ctx.list.cmds.push(Cmd::GenerateMipmap { id, base: base as u32, last: q as u32, decode_srgb });
     }
     ctx.dirty();
 }

@@ -48,7 +48,7 @@ fn storage_format(internal: GLenum) -> Option<Option<BaseFormat>> {
             | gl::COMPRESSED_RGB
             | gl::COMPRESSED_RGBA
     );
-    if generic {
+    if generic || crate::srgb::is_unsized(internal) {
         return None;
     }
     if crate::depthtex::is_depth_internal(internal as i32) {

@@ -353,6 +353,7 @@ impl TextureObject {
             Some(i) if crate::depthtex::is_depth32(i) => ChainStorage::Depth32,
             Some(i) if crate::depthtex::is_depth_internal(i) => ChainStorage::DepthStencil,
             Some(i) if crate::wide::is_wide(i) => ChainStorage::Rgba16,
+            Some(i) if crate::srgb::is_srgb(i) => ChainStorage::Srgb8,
             _ => ChainStorage::Rgba8,
         }
     }

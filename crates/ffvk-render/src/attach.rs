@@ -130,6 +130,7 @@ impl Renderer {
             layers: 6,
             swizzle: [vk::ComponentSwizzle::IDENTITY; 4],
             depth_only: false,
+            srgb: false,
         };
         let cv = tex.image.view(key)?;
         let stale = self.layered_depth.as_ref().is_none_or(|d| d.desc().width != size);

@@ -469,8 +469,11 @@ impl Renderer {
         // expands as DEPTH_TEXTURE_MODE and compares under ARB_shadow.
         let depth_only = tex.image.has_depth();
         let swizzle = if depth_only { [vk::ComponentSwizzle::R; 4] } else { [vk::ComponentSwizzle::IDENTITY; 4] };
-        let view =
-            tex.image.view(ViewKey { ty, base_level: base, levels, base_layer: 0, layers, swizzle, depth_only })?;
+        // An sRGB chain is sampled through its sRGB view: texels decode to linear before
+        // filtering, as llvmpipe does per texel (GL 2.1 §3.8.15).
+        let srgb = tex.image.is_srgb_viewable();
+        let key = ViewKey { ty, base_level: base, levels, base_layer: 0, layers, swizzle, depth_only, srgb };
+        let view = tex.image.view(key)?;
         let mut sd = conv::sampler(u, self.device.caps().max_sampler_lod_bias);
         let format = tex.image.desc().format;
         if depth_only && !self.device.format_supports(format, vk::FormatFeatureFlags::SAMPLED_IMAGE_FILTER_LINEAR) {

@@ -22,6 +22,7 @@ mod listgeom;
 mod pipelines;
 mod present;
 mod queries;
+mod srgbmip;
 mod stream;
 mod target;
 mod texread;

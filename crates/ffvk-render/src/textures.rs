@@ -17,6 +17,14 @@ pub const TEXTURE_FORMAT: vk::Format = vk::Format::R8G8B8A8_UNORM;
 /// ([`wide_attachable`]; else ffvk-gl reports such framebuffer objects unsupported).
 pub const WIDE_FORMAT: vk::Format = vk::Format::R16G16B16A16_UNORM;
 
+/// Marks an sRGB chain (GL 2.1's SRGB8, SRGB8_ALPHA8, SLUMINANCE8…) in [`TextureTable::alloc`]:
+/// the image is [`TEXTURE_FORMAT`] (uploads, copies, attachments and read-backs move the
+/// encoded bytes as they are, as GL 2.1 without FRAMEBUFFER_SRGB does) and sampled through
+/// this format's view, so texels decode to linear before filtering. L/LA/A chains are
+/// expanded into RGBA as for [`TEXTURE_FORMAT`]: the sRGB view decodes R, G, B and leaves A
+/// linear, which is what sRGB luminance-alpha formats say of their alpha.
+pub const SRGB_FORMAT: vk::Format = vk::Format::R8G8B8A8_SRGB;
+
 /// Whether the device renders and blends into [`WIDE_FORMAT`] (lavapipe does): 16-bit
 /// chains then get colour-attachment usage and framebuffer objects render at 16 bits.
 pub fn wide_attachable(device: &Device) -> bool {
@@ -59,7 +67,8 @@ impl TextureTable {
     /// depth is 1); the previous image is retired. `depth_format`: a depth texture's chain,
     /// in that depth-stencil format (sampled through its depth aspect, attachable as an
     /// FBO's depth-stencil buffer at any level); [`WIDE_FORMAT`]: a 16-bit colour chain
-    /// (attachable where [`wide_attachable`]); None: [`TEXTURE_FORMAT`].
+    /// (attachable where [`wide_attachable`]); [`SRGB_FORMAT`]: an sRGB chain; None:
+    /// [`TEXTURE_FORMAT`].
     pub fn alloc(
         &mut self,
         device: &Arc<Device>,
@@ -72,14 +81,15 @@ impl TextureTable {
         let three_d = target == TexTarget::Tex3D;
         let depth = if three_d { size.2.max(1) } else { 1 };
         let levels = 32 - size.0.max(size.1).max(depth).max(1).leading_zeros();
+        let srgb = chain_format == Some(SRGB_FORMAT);
         let attach = match chain_format {
-            None => vk::ImageUsageFlags::COLOR_ATTACHMENT,
+            None | Some(SRGB_FORMAT) => vk::ImageUsageFlags::COLOR_ATTACHMENT,
             Some(WIDE_FORMAT) if wide_attachable(device) => vk::ImageUsageFlags::COLOR_ATTACHMENT,
             Some(WIDE_FORMAT) => vk::ImageUsageFlags::empty(),
             Some(_) => vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT,
         };
         let desc = ImageDesc {
-            format: chain_format.unwrap_or(TEXTURE_FORMAT),
+            format: chain_format.filter(|_| !srgb).unwrap_or(TEXTURE_FORMAT),
             width: size.0.max(1),
             height: size.1.max(1),
             levels,
@@ -90,7 +100,9 @@ impl TextureTable {
                 | vk::ImageUsageFlags::TRANSFER_SRC
                 | attach,
         };
-        let made = if three_d {
+        let made = if srgb {
+            Image::new_srgb_viewable(device, "sRGB texture", desc, three_d.then_some(depth))
+        } else if three_d {
             Image::new_3d(device, "3D texture", desc, depth)
         } else {
             Image::new(device, "texture", desc)
@@ -322,19 +334,19 @@ pub fn depth_words(format: vk::Format, data: &[u8]) -> Vec<u8> {
 /// Records a GPU mip-chain generation (linear blits, level by level, all faces).
 pub fn generate_mipmaps(
     rec: &Recorder,
-    tex: &mut TexImage,
+    image: &mut Image,
     base: u32,
     last: u32,
     barriers: &mut Vec<vk::ImageMemoryBarrier2<'static>>,
 ) {
-    let layers = tex.image.desc().layers;
-    let last = last.min(tex.image.desc().levels - 1);
+    let layers = image.desc().layers;
+    let last = last.min(image.desc().levels - 1);
     for level in base + 1..=last {
         barriers.clear();
         let all = |l| Range { base_level: l, levels: 1, base_layer: 0, layers };
-        tex.image.transition(all(level - 1), Usage::TransferSrc, barriers);
-        tex.image.transition(all(level), Usage::TransferDst, barriers);
+        image.transition(all(level - 1), Usage::TransferSrc, barriers);
+        image.transition(all(level), Usage::TransferDst, barriers);
         rec.barriers(barriers);
-        rec.blit_level(&tex.image, level - 1, level, 0, layers);
+        rec.blit_level(image, level - 1, level, 0, layers);
     }
 }

@@ -47,6 +47,7 @@ impl Renderer {
                     ChainStorage::DepthStencil => Some(self.depth_texture_format()),
                     ChainStorage::Depth32 => Some(self.depth32_format().unwrap_or(self.depth_texture_format())),
                     ChainStorage::Rgba16 => Some(textures::WIDE_FORMAT),
+                    ChainStorage::Srgb8 => Some(textures::SRGB_FORMAT),
                     ChainStorage::Rgba8 => None,
                 };
                 self.textures.alloc(&self.device, &mut self.frames, *id, *target, (size.0, size.1, *depth), fmt)?;
@@ -95,10 +96,22 @@ impl Renderer {
                 });
                 self.textures.alloc_renderbuffer(&self.device, &mut self.frames, *id, *size, fmt)?;
             }
-            Cmd::GenerateMipmap { id, base, last } => {
+            Cmd::GenerateMipmap { id, base, last, decode_srgb } => {
                 self.textures.ensure(&self.device, &mut self.frames, *id)?;
                 if let Some(tex) = self.textures.get_mut(*id) {
-                    textures::generate_mipmaps(rec, tex, *base, *last, &mut self.scratch_barriers);
+                    let b = &mut self.scratch_barriers;
+                    if *decode_srgb && tex.image.is_srgb_viewable() {
+                        crate::srgbmip::generate(
+                            &self.device,
+                            &mut self.frames,
+                            rec,
+                            &mut tex.image,
+                            (*base, *last),
+                            b,
+                        )?;
+                    } else {
+                        textures::generate_mipmaps(rec, &mut tex.image, *base, *last, b);
+                    }
                 }
             }
             Cmd::DeleteTexture { id } => self.textures.delete(&mut self.frames, *id),

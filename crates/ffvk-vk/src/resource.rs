@@ -255,6 +255,8 @@ pub struct Image {
     depth: u32,
     /// Created as VK_IMAGE_TYPE_3D.
     three_d: bool,
+    /// The sRGB format views with [`ViewKey::srgb`] use (MUTABLE_FORMAT image).
+    srgb_view: Option<vk::Format>,
     device: Arc<Device>,
 }
 
@@ -276,6 +278,10 @@ pub struct ViewKey {
     /// Only the depth aspect of a depth-stencil image (a sampled depth texture); attachment
     /// views take every aspect.
     pub depth_only: bool,
+    /// View the texels through the image's sRGB format ([`Image::new_srgb_viewable`]):
+    /// sampling decodes them to linear. Ignored for other images. Every other use (copies,
+    /// attachments, read-backs) sees the creation format's bytes as they are.
+    pub srgb: bool,
 }
 
 /// A range of subresources.
@@ -298,6 +304,15 @@ impl Range {
     }
 }
 
+/// The sRGB form of an 8-bit UNORM colour format.
+fn srgb_of(format: vk::Format) -> Option<vk::Format> {
+    match format {
+        vk::Format::R8G8B8A8_UNORM => Some(vk::Format::R8G8B8A8_SRGB),
+        vk::Format::B8G8R8A8_UNORM => Some(vk::Format::B8G8R8A8_SRGB),
+        _ => None,
+    }
+}
+
 fn aspect_of(format: vk::Format) -> vk::ImageAspectFlags {
     match format {
         vk::Format::D16_UNORM | vk::Format::D32_SFLOAT | vk::Format::X8_D24_UNORM_PACK32 => vk::ImageAspectFlags::DEPTH,
@@ -311,17 +326,35 @@ fn aspect_of(format: vk::Format) -> vk::ImageAspectFlags {
 impl Image {
     /// Creates an image in device-local memory.
     pub fn new(device: &Arc<Device>, name: &str, desc: ImageDesc) -> VkResult<Self> {
-        Self::create(device, name, desc, None)
+        Self::create(device, name, desc, None, None)
     }
 
     /// Creates a VK_IMAGE_TYPE_3D image of `depth` slices at level 0 (one layer, not cube;
     /// mip levels halve the depth too). Copies address a slice through their `layer`
     /// argument, which becomes the z offset.
     pub fn new_3d(device: &Arc<Device>, name: &str, desc: ImageDesc, depth: u32) -> VkResult<Self> {
-        Self::create(device, name, ImageDesc { layers: 1, cube: false, ..desc }, Some(depth))
+        Self::create(device, name, ImageDesc { layers: 1, cube: false, ..desc }, Some(depth), None)
     }
 
-    fn create(device: &Arc<Device>, name: &str, desc: ImageDesc, depth: Option<u32>) -> VkResult<Self> {
+    /// [`Self::new`] (or [`Self::new_3d`] with `depth`) of a UNORM image that sampled views
+    /// may also read as its sRGB form (R8G8B8A8_UNORM / R8G8B8A8_SRGB; VK_IMAGE_CREATE_
+    /// MUTABLE_FORMAT): GL 2.1's sRGB textures, whose bytes are copied and rendered as they
+    /// are and decoded only when sampled.
+    pub fn new_srgb_viewable(device: &Arc<Device>, name: &str, desc: ImageDesc, depth: Option<u32>) -> VkResult<Self> {
+        let Some(srgb) = srgb_of(desc.format) else {
+            return Err(VkError::Invalid(format!("image {name}: {:?} has no sRGB form", desc.format)));
+        };
+        let desc = if depth.is_some() { ImageDesc { layers: 1, cube: false, ..desc } } else { desc };
+        Self::create(device, name, desc, depth, Some(srgb))
+    }
+
+    fn create(
+        device: &Arc<Device>,
+        name: &str,
+        desc: ImageDesc,
+        depth: Option<u32>,
+        srgb_view: Option<vk::Format>,
+    ) -> VkResult<Self> {
         let caps = device.caps();
         let max = if depth.is_some() { caps.max_image_3d } else { caps.max_image_2d };
         let d3 = depth.unwrap_or(1);
@@ -329,7 +362,10 @@ impl Image {
         if bad || desc.width > max || desc.height > max || d3 > max || desc.levels == 0 {
             return Err(VkError::Invalid(format!("image {name} of {}x{}x{d3}", desc.width, desc.height)));
         }
-        let flags = if desc.cube { vk::ImageCreateFlags::CUBE_COMPATIBLE } else { vk::ImageCreateFlags::empty() };
+        let mut flags = if desc.cube { vk::ImageCreateFlags::CUBE_COMPATIBLE } else { vk::ImageCreateFlags::empty() };
+        if srgb_view.is_some() {
+            flags |= vk::ImageCreateFlags::MUTABLE_FORMAT;
+        }
         let ty = if depth.is_some() { vk::ImageType::TYPE_3D } else { vk::ImageType::TYPE_2D };
         let info = vk::ImageCreateInfo::default()
             .flags(flags)
@@ -372,6 +408,7 @@ impl Image {
             owned: true,
             depth: d3,
             three_d: depth.is_some(),
+            srgb_view,
             device: device.clone(),
         })
     }
@@ -388,6 +425,7 @@ impl Image {
             owned: false,
             depth: 1,
             three_d: false,
+            srgb_view: None,
             device: device.clone(),
         }
     }
@@ -499,7 +537,7 @@ impl Image {
         let info = vk::ImageViewCreateInfo::default()
             .image(self.raw)
             .view_type(key.ty)
-            .format(self.desc.format)
+            .format(if key.srgb { self.srgb_view.unwrap_or(self.desc.format) } else { self.desc.format })
             .components(vk::ComponentMapping { r, g, b, a })
             .subresource_range(vk::ImageSubresourceRange {
                 // A sampled view reads one aspect; attachments take both.
@@ -526,7 +564,13 @@ impl Image {
             layers: 1,
             swizzle: [vk::ComponentSwizzle::IDENTITY; 4],
             depth_only: false,
+            srgb: false,
         })
+    }
+
+    /// Whether sampled views may read the image as sRGB ([`Self::new_srgb_viewable`]).
+    pub fn is_srgb_viewable(&self) -> bool {
+        self.srgb_view.is_some()
     }
 
     pub(crate) fn raw(&self) -> vk::Image {
