@@ -125,6 +125,16 @@ fn images_copies_and_queries_match_llvmpipe() {
 /// COMPRESSED_RGB(A) (GL allows it; llvmpipe compresses them with S3TC DXT1/DXT3, so its
 /// read-backs are lossy): the level reports the requested format, 8 bits a component, not
 /// compressed, and reads back exactly what was uploaded (alpha 1 for COMPRESSED_SRGB).
+/// GL_EXT_texture_sRGB is listed, as by llvmpipe's GL 2.1 context (whose sRGB formats
+/// ffvk now implements; its S3TC forms only come with EXT_texture_compression_s3tc,
+/// which neither ffvk nor this list advertises).
+#[test]
+fn ext_texture_srgb_is_listed_as_by_llvmpipe() {
+    let mut ours = ffvk_gl::GlContext::new(ffvk_gl::NullBackend);
+    assert!(ref_gl(4, 4).get_string(gl::EXTENSIONS).unwrap_or_default().contains("GL_EXT_texture_sRGB"));
+    assert!(ours.get_string(gl::EXTENSIONS).unwrap_or_default().contains("GL_EXT_texture_sRGB"));
+}
+
 #[test]
 fn generic_compressed_srgb_formats_are_stored_uncompressed() {
     let (mut g, log) = validated_context(16, 16);
@@ -221,7 +231,7 @@ fn draw_quad(g: &mut dyn Gl, col: u32, row: u32, repeat: f32) {
 }
 
 /// Rows: NEAREST magnified, LINEAR magnified, LINEAR_MIPMAP_LINEAR minified (GENERATE_MIPMAP),
-/// and 1D / 3D / cube images; columns: the four sized formats (and their unsized twins),
+/// and 1D / 3D / cube images and a border colour; columns: the four sized formats (and their unsized twins),
 /// under MODULATE with blending. `formats` replaces the internal formats (the control's
 /// linear ones).
 fn sample_scene(formats: [GLenum; 6]) -> impl Fn(&mut dyn Gl) {
@@ -302,6 +312,20 @@ fn sample_scene(formats: [GLenum; 6]) -> impl Fn(&mut dyn Gl) {
         }
         g.end();
         g.disable(gl::TEXTURE_CUBE_MAP);
+        // Row 3, column 3: CLAMP_TO_BORDER with a border colour (linear: not decoded).
+        g.enable(gl::TEXTURE_2D);
+        g.bind_texture(gl::TEXTURE_2D, t[1]);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR as i32);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_S, gl::CLAMP_TO_BORDER as i32);
+        g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_WRAP_T, gl::CLAMP_TO_BORDER as i32);
+        g.tex_parameter_fv(gl::TEXTURE_2D, gl::TEXTURE_BORDER_COLOR, &[0.2, 0.5, 0.8, 0.9]);
+        let (x0, y0) = ((3 * Q) as f32, (3 * Q) as f32);
+        g.begin(gl::QUADS);
+        for (u, v) in [(0.0f32, 0.0f32), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)] {
+            g.tex_coord2f(-0.5 + 2.0 * u, -0.5 + 2.0 * v);
+            g.vertex2f(x0 + u * Q as f32, y0 + v * Q as f32);
+        }
+        g.end();
     }
 }
 

@@ -46,6 +46,7 @@ pub const EXTENSIONS: &[&str] = &[
     "GL_EXT_secondary_color",
     "GL_EXT_stencil_two_side",
     "GL_EXT_texture_lod_bias",
+    "GL_EXT_texture_sRGB",
     "GL_EXT_texture_swizzle",
     "GL_IBM_multimode_draw_arrays",
     "GL_NV_fog_distance",
