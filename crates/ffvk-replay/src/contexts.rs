@@ -169,33 +169,45 @@ impl Contexts {
                 i
             }
         };
-        let slot = &mut self.slots[index].1;
-        if slot.ctx.is_none() {
-            let started = Instant::now();
-            // A flag wins; otherwise Options::new's default stands, which is
-            // FFVK_VALIDATION=0/1 or, without it, the build profile (README).
-            let mut opts = ffvk::Options::new(self.size.0, self.size.1);
-            if let Some(v) = self.validation {
-                opts.validation = v;
-                opts.require_validation = v;
-            }
-            if opts.validation && self.validated.is_none() {
-                // Messages are recorded for the report and also printed the
-                // moment they arrive, so a crash later keeps them.
-                ffvk_vk::set_message_echo(true);
-                eprintln!("ffvk-replay: running under the Vulkan validation layer (synchronization validation on)");
-            }
-            self.validated = Some(opts.validation);
-            let ctx = ffvk::create(&opts)
-                .map_err(|e| ReplayError { call: None, what: format!("cannot create an ffvk context: {e}") })?;
-            self.logs.push(ctx.messages());
-            slot.ctx = Some(ctx);
-            self.setup_time += started.elapsed();
+        if self.slots[index].1.ctx.is_none() {
+            self.create(index)?;
         }
+        let slot = &mut self.slots[index].1;
         let Slot { ctx, st } = slot;
         st.default_size = (self.size.0 as i32, self.size.1 as i32);
         let ctx = ctx.as_mut().ok_or_else(|| ReplayError { call: None, what: "no ffvk context".into() })?;
         Ok((ctx as &mut dyn Gl, st))
+    }
+
+    /// Creates the context of slot `index`. Out of line and cold: inlined, its locals (the
+    /// context's options and creation) gave [`current`](Self::current), which runs for
+    /// every call, a frame of several pages, probed page by page on each call.
+    #[cold]
+    #[inline(never)]
+    fn create(&mut self, index: usize) -> Result<()> {
+        let slot = &mut self.slots[index].1;
+        let started = Instant::now();
+        // A flag wins; otherwise Options::new's default stands, which is
+        // FFVK_VALIDATION=0/1 or, without it, the build profile (README).
+        let mut opts = ffvk::Options::new(self.size.0, self.size.1);
+        if let Some(v) = self.validation {
+            opts.validation = v;
+            opts.require_validation = v;
+        }
+        if opts.validation && self.validated.is_none() {
+            // Messages are recorded for the report and also printed the
+            // moment they arrive, so a crash later keeps them.
+            ffvk_vk::set_message_echo(true);
+            eprintln!("ffvk-replay: running under the Vulkan validation layer (synchronization validation on)");
+        }
+        self.validated = Some(opts.validation);
+        let ctx = ffvk::create(&opts)
+            .map_err(|e| ReplayError { call: None, what: format!("cannot create an ffvk context: {e}") })?;
+        self.logs.push(ctx.messages());
+        slot.ctx = Some(ctx);
+        self.setup_time += started.elapsed();
+
+        Ok(())
     }
 
     /// Whether the current thread has a context current.

@@ -252,7 +252,7 @@ impl Replayer<'_> {
         }
         let (g, st) = self.contexts.current()?;
         let out = match attr {
-            Some(f) => immediate::attribute(f, &a, g),
+            Some(f) => immediate::attribute(f, &a, g).map(|()| Outcome::Done),
             None => {
                 let out = dispatch::gl_call_hinted(base, &mut area, &a, g, st);
                 if let Some(Some(Route::Gl { area: cached, .. })) = self.routes.get_mut(call.sig.id as usize) {

@@ -52,6 +52,23 @@ impl Parser {
         self.value(0)
     }
 
+    /// [`arg_value`](Self::arg_value) stored into `slot` (left as it was on an error).
+    /// A float is written into the slot itself: built in a temporary and copied, the value
+    /// was read back wider than it was written, a store-forwarding stall per argument that
+    /// made up most of the decoding time of an immediate-mode trace.
+    #[inline]
+    pub(crate) fn arg_into(&mut self, slot: &mut Option<Value>) -> Result<()> {
+        if self.stream.peek() == Some(TYPE_FLOAT) {
+            if let Some(f) = self.stream.tagged_f32() {
+                self.charge_call(std::mem::size_of::<Value>() as u64)?;
+                *slot = Some(Value::Float(f));
+                return Ok(());
+            }
+        }
+        *slot = Some(self.value(0)?);
+        Ok(())
+    }
+
     /// One value; `depth` counts enclosing arrays/structs/reprs so that a
     /// forged deeply nested value cannot overflow the stack.
     pub(crate) fn value(&mut self, depth: u32) -> Result<Value> {

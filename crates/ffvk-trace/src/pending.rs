@@ -36,6 +36,12 @@ impl Pending {
         &mut self.last.insert((no, entry)).1
     }
 
+    /// Whether `no` is the call inserted last and still waiting.
+    #[inline]
+    pub(crate) fn is_last(&self, no: u32) -> bool {
+        matches!(&self.last, Some((n, _)) if *n == no)
+    }
+
     /// The waiting call `no`, to decode its leave event in place.
     pub(crate) fn get_mut(&mut self, no: u32) -> Option<&mut Entry> {
         match &mut self.last {

@@ -314,21 +314,19 @@ impl TraceReader {
                 entry.1 = used;
                 self.pending_bytes += used;
                 self.flush_pending();
+                // Nearly always (one thread, no nesting) the call's leave event comes
+                // next: decoded now, the call skips a round through the event loop and
+                // the lookup of its pending slot. Same steps and errors as EVENT_LEAVE.
+                if self.pending.is_last(no) && self.parser.stream.take_tagged_uint(EVENT_LEAVE, u64::from(no)) {
+                    return self.leave(no).map(Some);
+                }
                 Ok(None)
             }
             EVENT_LEAVE => {
                 let no = self.parser.stream.uint32("call number")?;
                 self.parser.stream.call = Some(no);
                 match self.pending.get_mut(no) {
-                    Some((call, used)) => {
-                        self.parser.call_budget = self.parser.limits.max_call_bytes.saturating_sub(*used);
-                        // On an error the call keeps waiting with what the enter event
-                        // recorded: it is handed out as incomplete before the error.
-                        details(&mut self.parser, call, true)?;
-                        let (call, used) = self.pending.remove(no).expect("the call just decoded waits");
-                        self.pending_bytes -= used;
-                        Ok(Some(call))
-                    }
+                    Some(_) => self.leave(no).map(Some),
                     None => {
                         // apitrace tolerates this too (it happens when a trace
                         // is cut between an enter and its leave, or after the
@@ -344,6 +342,19 @@ impl TraceReader {
             }
             other => Err(Error::Corrupt { at, what: format!("unknown event type 0x{other:02x}") }),
         }
+    }
+
+    /// The details of the leave event of call `no` (waiting in `pending`; its number
+    /// read), and the call, now complete, out of its slot.
+    fn leave(&mut self, no: u32) -> Result<Box<Call>> {
+        let (call, used) = self.pending.get_mut(no).expect("the caller found the call waiting");
+        self.parser.call_budget = self.parser.limits.max_call_bytes.saturating_sub(*used);
+        // On an error the call keeps waiting with what the enter event
+        // recorded: it is handed out as incomplete before the error.
+        details(&mut self.parser, call, true)?;
+        let (call, used) = self.pending.remove(no).expect("the call just decoded waits");
+        self.pending_bytes -= used;
+        Ok(call)
     }
 
     /// Hands out the oldest open calls while more than
@@ -381,10 +392,14 @@ fn details(p: &mut Parser, call: &mut Call, keep: bool) -> Result<()> {
             CALL_END => return Ok(()),
             CALL_ARG => {
                 let index = p.stream.uint("argument index")?;
+                if !keep {
+                    p.arg_value()?;
+                    continue;
+                }
                 // apitrace's writer numbers arguments by the signature, so
                 // an index past it is damage, and storing it would let one
                 // byte allocate up to `index` argument slots.
-                if keep && index >= call.args.len() as u64 {
+                let Some(arg) = usize::try_from(index).ok().and_then(|i| call.args.get_mut(i)) else {
                     return Err(Error::Corrupt {
                         at,
                         what: format!(
@@ -393,12 +408,8 @@ fn details(p: &mut Parser, call: &mut Call, keep: bool) -> Result<()> {
                             call.args.len()
                         ),
                     });
-                }
-                let value = p.arg_value()?;
-                if keep {
-                    // Checked against args.len() above.
-                    call.args[index as usize].value = Some(value);
-                }
+                };
+                p.arg_into(&mut arg.value)?;
             }
             CALL_RET => call.ret = Some(p.value(0)?),
             // Before version 4 the thread came as a detail; accept it in

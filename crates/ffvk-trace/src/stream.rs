@@ -155,6 +155,28 @@ impl Stream {
         Error::Corrupt { at, what: format!("{what} {v} does not fit 32 bits") }
     }
 
+    /// Consumes the byte `tag` followed by the varint `value` when the current chunk holds
+    /// exactly those next (a leave event of the call just entered); else consumes nothing.
+    #[inline]
+    pub(crate) fn take_tagged_uint(&mut self, tag: u8, value: u64) -> bool {
+        let rest = self.buf.get(self.pos..).unwrap_or_default();
+        if rest.first() != Some(&tag) {
+            return false;
+        }
+        let mut v = 0u64;
+        for (i, &b) in rest[1..].iter().take(9).enumerate() {
+            v |= u64::from(b & 0x7f) << (7 * i);
+            if b & 0x80 == 0 {
+                if v != value {
+                    return false;
+                }
+                self.pos += i + 2;
+                return true;
+            }
+        }
+        false
+    }
+
     /// The next byte without consuming it, when it is in the current chunk.
     #[inline]
     pub(crate) fn peek(&self) -> Option<u8> {

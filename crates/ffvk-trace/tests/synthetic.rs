@@ -228,6 +228,43 @@ fn lent_calls_decode_the_same() {
     }
 }
 
+/// A leave event right after its call's enter is decoded in the same step (the reader's
+/// fast path); a leave of another open call there, a leave split from its enter by a chunk
+/// boundary, and damage in such a leave's details take the general path or end as it does:
+/// every chunking gives the same calls and the same error.
+#[test]
+fn a_leave_right_after_its_enter_decodes_like_any_other() {
+    let mut s = Stream::new(6, &[]);
+    // 0: the common case.
+    s.enter(0, 0, Some(("glVertex2f", &["x", "y"])));
+    s.arg(0).v_float(1.0).arg(1).v_float(2.0).end().leave(0).end();
+    // 1 stays open while 2 enters; 1 leaves right after 2's enter, then 2.
+    s.enter(0, 1, Some(("glGenTextures", &["n", "textures"])));
+    s.arg(0).v_uint(1).end();
+    s.enter(0, 0, None);
+    s.arg(0).v_float(3.0).arg(1).v_float(4.0).end();
+    s.leave(1).arg(1).v_array(1).v_uint(7).end();
+    s.leave(2).end();
+    // 3: its leave right after the enter carries an unknown detail.
+    s.enter(0, 0, None);
+    s.arg(0).v_float(5.0).arg(1).v_float(6.0).end();
+    s.leave(3).byte(0x7f);
+    let (reference, ref_err) = read_all(snappy(&s.bytes, 1));
+    let nos: Vec<u32> = reference.iter().map(|c| c.no).collect();
+    assert_eq!(nos, [0, 1, 2, 3]);
+    assert_eq!(reference[1].arg(1), Some(&Value::Array(vec![Value::UInt(7)])));
+    assert_eq!(reference[2].arg(1), Some(&Value::Float(4.0)));
+    assert!(!reference[2].flags.is_incomplete() && reference[3].flags.is_incomplete());
+    assert_eq!(reference[3].arg(0), Some(&Value::Float(5.0)));
+    let ref_err = ref_err.map(|e| e.to_string());
+    assert!(ref_err.as_deref().is_some_and(|e| e.contains("unknown call detail 0x7f")), "{ref_err:?}");
+    for chunk in [2, 3, 5, 7, 1 << 20] {
+        let (calls, err) = read_all(snappy(&s.bytes, chunk));
+        assert_eq!(calls, reference, "chunk {chunk}");
+        assert_eq!(err.map(|e| e.to_string()), ref_err, "chunk {chunk}");
+    }
+}
+
 /// The reader reuses a handed-back call whole (signature, name, argument slots): a call
 /// its consumer changed, or one of another reader's signatures, must still come back as
 /// the trace says.

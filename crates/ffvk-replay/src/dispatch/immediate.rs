@@ -115,7 +115,11 @@ pub fn form_of(name: &str) -> Option<Form> {
 
 /// Components of an attribute call starting at argument `first` (the first
 /// `f.n` entries are set). A fixed array: this runs for every vertex of an
-/// immediate-mode trace, where allocating showed in profiles.
+/// immediate-mode trace, where allocating showed in profiles. Inlined into each
+/// arm of [`attribute`]: out of line, the array came back through memory and was
+/// read wider than it was written (a store-forwarding stall per call, half the
+/// function's samples).
+#[inline(always)]
 fn components(a: &Args, f: &Form, first: usize) -> Result<[f64; 4]> {
     let mut v = [0.0; 4];
     let found = if f.vector {
@@ -133,9 +137,14 @@ fn components(a: &Args, f: &Form, first: usize) -> Result<[f64; 4]> {
         f.n
     };
     if found < f.n {
-        return Err(ReplayError::at(a.call, format!("expected {} components, found {found}", f.n)));
+        return Err(too_few(a, f, found));
     }
     Ok(v)
+}
+
+#[cold]
+fn too_few(a: &Args, f: &Form, found: usize) -> ReplayError {
+    ReplayError::at(a.call, format!("expected {} components, found {found}", f.n))
 }
 
 /// GL's integer → [0,1] / [-1,1] conversion (GL 2.1 table 2.9).
@@ -151,8 +160,10 @@ fn normalise(ty: Ty, x: f64) -> f64 {
     }
 }
 
-/// Replays an attribute call of form `f` (from [`form_of`]).
-pub fn attribute(f: Form, a: &Args, g: &mut dyn Gl) -> Result<Outcome> {
+/// Replays an attribute call of form `f` (from [`form_of`]); its outcome is
+/// [`Outcome::Done`]. No outcome is returned: the replayer's per-vertex path then reads
+/// nothing back through memory but the error's presence.
+pub fn attribute(f: Form, a: &Args, g: &mut dyn Gl) -> Result<()> {
     match f.stem {
         Stem::Vertex => {
             let c = components(a, &f, 0)?.map(|x| x as f32);
@@ -202,7 +213,7 @@ pub fn attribute(f: Form, a: &Args, g: &mut dyn Gl) -> Result<Outcome> {
         }
         Stem::FogCoord => g.fog_coord_f(components(a, &f, 0)?[0] as f32),
     }
-    Ok(Outcome::Done)
+    Ok(())
 }
 
 /// Dispatches the area's calls.
@@ -237,7 +248,7 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
         }
         _ => {
             let Some(f) = form_of(name) else { return Ok(None) };
-            return attribute(f, a, g).map(Some);
+            return attribute(f, a, g).map(|()| Some(Outcome::Done));
         }
     }
     Ok(Some(Outcome::Done))
