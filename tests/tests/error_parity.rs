@@ -1308,6 +1308,37 @@ fn spec_cases(c: &mut Cases) {
         // glCopyTexImage2D here is left out: Mesa 22.3's llvmpipe (the reference) crashes
         // in it; ffvk records INVALID_OPERATION (no colour read buffer).
     });
+    // COLOR_ATTACHMENT1…7 (MAX_COLOR_ATTACHMENTS 8), 8…15 and 16…31 beyond it.
+    for n in [1u32, 7, 8, 15, 16, 31, 32] {
+        let a = gl::COLOR_ATTACHMENT0 + n;
+        c.add(&format!("spec COLOR_ATTACHMENT{n}: attach, draw and read buffers"), move |g| {
+            let fb = g.gen_framebuffers(1)[0];
+            g.bind_framebuffer(gl::FRAMEBUFFER, fb);
+            let rb = g.gen_renderbuffers(1)[0];
+            g.bind_renderbuffer(gl::RENDERBUFFER, rb);
+            g.renderbuffer_storage(gl::RENDERBUFFER, gl::RGBA8, 4, 4);
+            g.framebuffer_renderbuffer(gl::FRAMEBUFFER, a, gl::RENDERBUFFER, rb);
+            val("framebuffer_renderbuffer", g.get_error() as i64);
+            let t = g.gen_textures(1)[0];
+            g.bind_texture(gl::TEXTURE_2D, t);
+            g.tex_image_2d(gl::TEXTURE_2D, 0, gl::RGBA8 as i32, 4, 4, 0, gl::RGBA, gl::UNSIGNED_BYTE, None);
+            g.framebuffer_texture_2d(gl::FRAMEBUFFER, a, gl::TEXTURE_2D, t, 0);
+            val("framebuffer_texture_2d", g.get_error() as i64);
+            val("status", g.check_framebuffer_status(gl::FRAMEBUFFER) as i64);
+            g.draw_buffer(a);
+            val("draw_buffer", g.get_error() as i64);
+            g.draw_buffers(1, &[a]);
+            val("draw_buffers", g.get_error() as i64);
+            val("DRAW_BUFFER", g.get_integer_v(gl::DRAW_BUFFER).first().copied().unwrap_or(-1) as i64);
+            g.read_buffer(a);
+            val("read_buffer", g.get_error() as i64);
+            val("READ_BUFFER", g.get_integer_v(gl::READ_BUFFER).first().copied().unwrap_or(-1) as i64);
+            g.clear(gl::COLOR_BUFFER_BIT);
+            let _ = g.read_pixels(0, 0, 1, 1, gl::RGBA, gl::UNSIGNED_BYTE);
+            val("clear, read_pixels", g.get_error() as i64);
+        });
+    }
+    c.add("spec MAX_COLOR_ATTACHMENTS", |g| val("v", g.get_integer_v(0x8CDF).first().copied().unwrap_or(-1) as i64));
     c.add("spec draw_buffer(BACK) on an FBO", |g| { let fb = g.gen_framebuffers(1)[0]; g.bind_framebuffer(gl::FRAMEBUFFER, fb); g.draw_buffer(gl::BACK) });
     c.add("spec clip_plane inside begin", |g| { g.begin(gl::POINTS); g.clip_plane(gl::CLIP_PLANE0, [1.0; 4]); g.end() });
     c.add("spec get_clip_plane(CLIP_PLANE0-1)", |g| { let v = g.get_clip_plane(gl::CLIP_PLANE0 - 1); val("n", v.len() as i64) });

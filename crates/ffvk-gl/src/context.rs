@@ -559,6 +559,11 @@ impl<B: Backend> GlContext<B> {
         }
         // A 16-bit colour attachment keeps its base format's expanded channels (`fbowide.rs`).
         fixed.color_mask = self.wide_write_mask(fixed.color_mask);
+        if self.draw_lacks_alpha() {
+            // An RGB attachment: destination alpha reads 1 and is never written (`noalpha.rs`).
+            fixed.blend = fixed.blend.map(crate::noalpha::opaque_blend);
+            fixed.color_mask[3] = false;
+        }
         fixed.line_stipple = r.lines.stipple;
         fixed.line_smooth = r.lines.smooth;
         let units: [Option<BoundUnit>; UNITS] = std::array::from_fn(|i| self.resolve_unit(i));

@@ -9,7 +9,8 @@
 //! front pays one compare a draw. GL 2.1 §4.2.1's aliases on such a framebuffer: FRONT,
 //! FRONT_LEFT and (for reads) LEFT/FRONT_AND_BACK name the front; BACK and BACK_LEFT the
 //! back; LEFT and FRONT_AND_BACK draw into both. A framebuffer object has
-//! COLOR_ATTACHMENT0 only.
+//! COLOR_ATTACHMENT0…7 (`fbo.rs`); its draw and read buffers select which one draws and
+//! reads write and read.
 
 use crate::cmd::DefaultBuffers;
 use crate::consts as gl;
@@ -21,8 +22,8 @@ use crate::GLenum;
 pub const BACK_RIGHT: GLenum = 0x403;
 /// GL_MAX_COLOR_ATTACHMENTS (llvmpipe: 8).
 pub const MAX_COLOR_ATTACHMENTS: GLenum = 0x8CDF;
-/// The COLOR_ATTACHMENTi tokens GL accepts (ffvk renders attachment 0 only).
-const COLOR_ATTACHMENTS: u32 = 8;
+/// The COLOR_ATTACHMENTi tokens GL accepts.
+const COLOR_ATTACHMENTS: u32 = crate::fbo::MAX_COLOR as u32;
 
 /// Colour-buffer and logic-op state (logic op in COLOR_BUFFER_BIT, read buffer in
 /// PIXEL_MODE_BIT).
@@ -71,9 +72,9 @@ impl Buffers {
         (self.read, self.fbo_read) = (s.read, s.fbo_read);
     }
 
-    /// Whether a buffer choice names ffvk's one colour image of the framebuffer.
+    /// Whether a buffer choice names a colour buffer at all (not NONE).
     pub fn names_color(buf: GLenum) -> bool {
-        buf != gl::NONE && !(gl::COLOR_ATTACHMENT0 + 1..gl::COLOR_ATTACHMENT0 + COLOR_ATTACHMENTS).contains(&buf)
+        buf != gl::NONE
     }
 }
 
@@ -128,7 +129,9 @@ fn known(buf: GLenum) -> bool {
             | gl::RIGHT
             | gl::FRONT_AND_BACK
     ) || (gl::AUX0..gl::AUX0 + 4).contains(&buf)
-        || (gl::COLOR_ATTACHMENT0..gl::COLOR_ATTACHMENT0 + 16).contains(&buf)
+        // COLOR_ATTACHMENT0…31: Mesa knows them all (those beyond MAX_COLOR_ATTACHMENTS
+        // are INVALID_OPERATION).
+        || (gl::COLOR_ATTACHMENT0..gl::COLOR_ATTACHMENT0 + 32).contains(&buf)
 }
 
 /// Whether the default framebuffer (double-buffered, mono, no aux) has a buffer `buf` names.
@@ -222,14 +225,26 @@ impl<B: Backend> GlContext<B> {
         }
     }
 
-    /// Whether draws write colour at all (the draw buffer names the colour image).
+    /// Whether draws write colour at all: the draw buffer names a colour buffer the draw
+    /// framebuffer has (a framebuffer object's attachment with an image).
     pub(crate) fn draws_color(&self) -> bool {
-        Buffers::names_color(self.draw_buffer_value())
+        Buffers::names_color(self.draw_buffer_value()) && self.fbo_has_image(self.fbo.bound, false)
     }
 
     /// Whether reads have a colour source (glReadPixels / glCopyTex* of colour).
     pub(crate) fn reads_color(&self) -> bool {
-        Buffers::names_color(self.read_buffer_value())
+        Buffers::names_color(self.read_buffer_value()) && self.fbo_has_image(self.fbo.read_bound, true)
+    }
+
+    /// Whether framebuffer `name`'s draw (or `read`) buffer has an image attached (true for
+    /// the window and a capture, whose buffers always exist).
+    fn fbo_has_image(&self, name: u32, read: bool) -> bool {
+        if name == 0 || self.capture.is_some() {
+            return true;
+        }
+        let Some(Some(f)) = self.fbo.fbos.get(&name) else { return true };
+        let index = if read { f.read_index() } else { f.draw_index() };
+        index.is_some_and(|i| f.has_color(i))
     }
 }
 

@@ -47,7 +47,7 @@ pub(crate) fn sample_coverage<B: Backend>(ctx: &mut GlContext<B>, value: f32, in
 
 /// The error glDrawBuffers records for `buf` as one of `n` outputs, if any.
 fn check(fbo: bool, n: usize, buf: GLenum) -> Option<GLenum> {
-    let attachment = (gl::COLOR_ATTACHMENT0..gl::COLOR_ATTACHMENT0 + 16).contains(&buf);
+    let attachment = (gl::COLOR_ATTACHMENT0..gl::COLOR_ATTACHMENT0 + 32).contains(&buf);
     let aux = (gl::AUX0..gl::AUX0 + 4).contains(&buf);
     Some(match buf {
         gl::NONE => return None,

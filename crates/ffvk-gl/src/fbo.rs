@@ -26,13 +26,22 @@ pub struct TexAttachment {
     pub level: i32,
 }
 
+/// GL_MAX_COLOR_ATTACHMENTS: COLOR_ATTACHMENT0…7, as llvmpipe.
+pub const MAX_COLOR: usize = 8;
+
+/// The attachment index `buf` (a draw or read buffer) names on a framebuffer object.
+pub(crate) fn color_index(buf: GLenum) -> Option<usize> {
+    let i = buf.wrapping_sub(gl::COLOR_ATTACHMENT0) as usize;
+    (i < MAX_COLOR).then_some(i)
+}
+
 /// A framebuffer object.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Fbo {
-    /// COLOR_ATTACHMENT0.
-    pub color: Option<TexAttachment>,
-    /// COLOR_ATTACHMENT0 as a renderbuffer.
-    pub color_rb: Option<u32>,
+    /// COLOR_ATTACHMENT0…7 as texture images.
+    pub colors: [Option<TexAttachment>; MAX_COLOR],
+    /// COLOR_ATTACHMENT0…7 as renderbuffers (an index has a texture or a renderbuffer).
+    pub color_rbs: [Option<u32>; MAX_COLOR],
     /// DEPTH_ATTACHMENT renderbuffer.
     pub depth_rb: Option<u32>,
     /// STENCIL_ATTACHMENT renderbuffer (DEPTH_STENCIL_ATTACHMENT sets both).
@@ -46,6 +55,33 @@ pub struct Fbo {
     pub draw_buffer: Option<GLenum>,
     /// glReadBuffer of this framebuffer.
     pub read_buffer: Option<GLenum>,
+}
+
+impl Fbo {
+    /// The attachment index draws write: the draw buffer's (None for NONE).
+    pub(crate) fn draw_index(&self) -> Option<usize> {
+        color_index(self.draw_buffer.unwrap_or(gl::COLOR_ATTACHMENT0))
+    }
+
+    /// The attachment index reads read: the read buffer's (None for NONE).
+    pub(crate) fn read_index(&self) -> Option<usize> {
+        color_index(self.read_buffer.unwrap_or(gl::COLOR_ATTACHMENT0))
+    }
+
+    /// Whether colour attachment `i` has an image attached (of whatever kind).
+    pub(crate) fn has_color(&self, i: usize) -> bool {
+        self.colors[i].is_some() || self.color_rbs[i].is_some()
+    }
+
+    /// The colour texture attachment draws write, if the draw buffer names one.
+    pub(crate) fn draw_color(&self) -> Option<TexAttachment> {
+        self.colors[self.draw_index()?]
+    }
+
+    /// The colour texture attachment reads read, if the read buffer names one.
+    pub(crate) fn read_color(&self) -> Option<TexAttachment> {
+        self.colors[self.read_index()?]
+    }
 }
 
 /// A renderbuffer.
@@ -114,7 +150,7 @@ impl<B: Backend> GlContext<B> {
         if let Some(c) = &self.capture {
             return c.target;
         }
-        self.target_of(self.fbo.bound)
+        self.target_of(self.fbo.bound, false)
     }
 
     /// The render target GL's read binding describes (a capture replaces both).
@@ -122,13 +158,13 @@ impl<B: Backend> GlContext<B> {
         if let Some(c) = &self.capture {
             return c.target;
         }
-        self.target_of(self.fbo.read_bound)
+        self.target_of(self.fbo.read_bound, true)
     }
 
-    /// The render target framebuffer `name` describes (0: the window).
-    pub(crate) fn target_of(&self, name: u32) -> RenderTarget {
-        let Some(Some(f)) = self.fbo.fbos.get(&name) else { return RenderTarget::Default };
-        let color = f.color.and_then(|a| {
+    /// The backend image of colour attachment `i` of `f` as a texture level (id, face,
+    /// level, size), if a usable one is attached there.
+    fn color_texture(&self, f: &Fbo, i: usize) -> Option<(u64, u32, u32, (u32, u32))> {
+        f.colors[i].and_then(|a| {
             let (t, face) = image_target(a.target)?;
             let obj = self.textures.objects.get(&a.texture)?;
             (obj.target == Some(t)).then_some(())?;
@@ -140,7 +176,27 @@ impl<B: Backend> GlContext<B> {
             let wide = obj.chain_storage() == crate::cmd::ChainStorage::Rgba16;
             (!wide || self.wide_attachable(l.internal, l.base)).then_some(())?;
             Some((obj.id, face as u32, a.level as u32, (l.width, l.height)))
-        });
+        })
+    }
+
+    /// Colour renderbuffer `i` of `f` (id, size), if one with colour storage is attached.
+    fn color_renderbuffer(&self, f: &Fbo, i: usize) -> Option<(u64, (u32, u32))> {
+        let r = f.color_rbs[i].and_then(|n| self.fbo.rbs.get(&n).copied().flatten())?;
+        (r.internal != 0 && r.size.0 > 0 && r.size.1 > 0 && !is_depth_stencil_storage(r.internal))
+            .then_some((r.id, r.size))
+    }
+
+    /// The render target framebuffer `name` describes (0: the window), with the colour
+    /// attachment its draw buffer (or, for `read`, its read buffer) selects. ffvk renders
+    /// one colour attachment at a time: where the buffer is NONE or names an empty index,
+    /// the lowest attached index stands in (its size and format shape the pass;
+    /// `draws_color`/`reads_color` then keep colour out of it).
+    pub(crate) fn target_of(&self, name: u32, read: bool) -> RenderTarget {
+        let Some(Some(f)) = self.fbo.fbos.get(&name) else { return RenderTarget::Default };
+        let selected = if read { f.read_index() } else { f.draw_index() };
+        let index = selected.filter(|&i| f.has_color(i)).or_else(|| (0..MAX_COLOR).find(|&i| f.has_color(i)));
+        let color = index.and_then(|i| self.color_texture(f, i));
+        let color_rb = index.and_then(|i| self.color_renderbuffer(f, i));
         // Only storage of the attachment point's kind counts: a renderbuffer re-specified as
         // depth while attached as colour (or the reverse) is no attachment the backend sees.
         let rb = |n: Option<u32>, kind: fn(GLenum) -> bool| {
@@ -153,7 +209,6 @@ impl<B: Backend> GlContext<B> {
         };
         let depth = rb(f.depth_rb, is_depth_format).map(|r| (r, 0, 0)).or_else(|| tex(f.depth_tex, is_depth_format));
         let stencil = rb(f.stencil_rb, has_stencil).map(|r| (r, 0, 0)).or_else(|| tex(f.stencil_tex, has_stencil));
-        let color_rb = rb(f.color_rb, |i| !is_depth_stencil_storage(i)).map(|r| (r.id, r.size));
         // One depth-stencil image serves both aspects; two different renderbuffers (or
         // levels) are FRAMEBUFFER_UNSUPPORTED (as on llvmpipe), so no image is used then.
         let (image, (depth_level, depth_layer), aspects) = match (depth, stencil) {
@@ -317,8 +372,8 @@ impl<B: Backend> GlContext<B> {
     /// glCheckFramebufferStatus of framebuffer `name`.
     pub(crate) fn status_of(&self, name: u32) -> GLenum {
         let Some(Some(f)) = self.fbo.fbos.get(&name) else { return gl::FRAMEBUFFER_COMPLETE };
-        let t = self.target_of(name);
-        let RenderTarget::Fbo { color, color_rb, depth, aspects, .. } = t else { return gl::FRAMEBUFFER_COMPLETE };
+        let t = self.target_of(name, false);
+        let RenderTarget::Fbo { depth, aspects, .. } = t else { return gl::FRAMEBUFFER_COMPLETE };
         let kind_ok = |n: Option<u32>, kind: fn(GLenum) -> bool| {
             n.is_none_or(|n| {
                 let r = self.fbo.rbs.get(&n).copied().flatten();
@@ -331,7 +386,7 @@ impl<B: Backend> GlContext<B> {
         // A texture stored at 16 bits a component (`wide.rs`; llvmpipe renders into it)
         // that ffvk cannot render at its precision makes the framebuffer unsupported, which
         // GL allows and the draw's INVALID_FRAMEBUFFER_OPERATION reports.
-        let wide_unsupported = f.color.is_some_and(|a| {
+        let wide_unsupported = f.colors.iter().flatten().any(|a| {
             let obj = self.textures.objects.get(&a.texture);
             let level = obj.and_then(|o| Some((o, o.level(image_target(a.target)?.1, a.level as usize)?)));
             level.is_some_and(|(o, l)| {
@@ -341,8 +396,11 @@ impl<B: Backend> GlContext<B> {
         if wide_unsupported {
             return gl::FRAMEBUFFER_UNSUPPORTED;
         }
-        if f.color.is_some() && color.is_none()
-            || f.color_rb.is_some() && color_rb.is_none()
+        let colors_ok = (0..MAX_COLOR).all(|i| {
+            (f.colors[i].is_none() || self.color_texture(f, i).is_some())
+                && (f.color_rbs[i].is_none() || self.color_renderbuffer(f, i).is_some())
+        });
+        if !colors_ok
             || !kind_ok(f.depth_rb, is_depth_format)
             || !kind_ok(f.stencil_rb, has_stencil)
             || !tex_ok(f.depth_tex, is_depth_format)
@@ -356,12 +414,16 @@ impl<B: Backend> GlContext<B> {
             // Depth and stencil in two different renderbuffers.
             return gl::FRAMEBUFFER_UNSUPPORTED;
         }
-        if color.is_none() && color_rb.is_none() && depth.is_none() {
+        let any_color =
+            (0..MAX_COLOR).any(|i| self.color_texture(f, i).is_some() || self.color_renderbuffer(f, i).is_some());
+        if !any_color && depth.is_none() {
             return gl::FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT;
         }
-        // Depth and/or stencil without colour is complete: Mesa checks no draw or read
-        // buffer under ARB_ES2_compatibility (a shadow map's set-up); the backend renders
-        // the pipelines' colour into a scratch image (ffvk-render `attach.rs`).
+        // Depth and/or stencil without colour is complete, and so is a draw or read buffer
+        // naming an empty attachment: Mesa checks neither (no INCOMPLETE_DRAW_BUFFER /
+        // READ_BUFFER) under ARB_ES2_compatibility, which llvmpipe has (a shadow map's
+        // set-up); the backend renders the pipelines' colour into a scratch image
+        // (ffvk-render `attach.rs`).
         gl::FRAMEBUFFER_COMPLETE
     }
 }
@@ -510,6 +572,23 @@ fn known_textarget(t: GLenum) -> bool {
         || matches!(t, 0x0DE0 | 0x806F | 0x84F5 | 0x8513 | 0x8C18 | 0x8C1A | 0x9009 | 0x9100 | 0x9102)
 }
 
+/// Whether `attachment` is an attachment point of a framebuffer object; records Mesa's
+/// error when not: COLOR_ATTACHMENT8…15 (beyond MAX_COLOR_ATTACHMENTS) are
+/// INVALID_OPERATION, anything else INVALID_ENUM.
+fn attachment_known<B: Backend>(ctx: &mut GlContext<B>, attachment: GLenum) -> bool {
+    if color_index(attachment).is_some()
+        || matches!(attachment, gl::DEPTH_ATTACHMENT | gl::STENCIL_ATTACHMENT | gl::DEPTH_STENCIL_ATTACHMENT)
+    {
+        return true;
+    }
+    if (gl::COLOR_ATTACHMENT0..gl::COLOR_ATTACHMENT0 + 16).contains(&attachment) {
+        ctx.set_error_why(gl::INVALID_OPERATION, format_args!("MAX_COLOR_ATTACHMENTS is {MAX_COLOR}"));
+    } else {
+        ctx.set_error(gl::INVALID_ENUM);
+    }
+    false
+}
+
 /// glFramebufferTexture2D.
 pub(crate) fn framebuffer_texture_2d<B: Backend>(
     ctx: &mut GlContext<B>,
@@ -547,20 +626,18 @@ pub(crate) fn framebuffer_texture_2d<B: Backend>(
     if bound_fbo(ctx, target).is_none() {
         return;
     }
-    if !matches!(
-        attachment,
-        gl::COLOR_ATTACHMENT0 | gl::DEPTH_ATTACHMENT | gl::STENCIL_ATTACHMENT | gl::DEPTH_STENCIL_ATTACHMENT
-    ) {
-        return ctx.set_error(gl::INVALID_ENUM);
+    if !attachment_known(ctx, attachment) {
+        return;
     }
     let Some(f) = bound_fbo(ctx, target) else { return };
     // A depth attachment is a depth texture image (depthtex.rs), by name, level and face.
     let face = image_target(textarget).map_or(0, |(_, face)| face as u32);
     let ds = (texture != 0).then_some((texture, level, face));
     match attachment {
-        gl::COLOR_ATTACHMENT0 => {
-            f.color = (texture != 0).then_some(TexAttachment { texture, target: textarget, level });
-            f.color_rb = None;
+        _ if color_index(attachment).is_some() => {
+            let i = attachment as usize - gl::COLOR_ATTACHMENT0 as usize;
+            f.colors[i] = (texture != 0).then_some(TexAttachment { texture, target: textarget, level });
+            f.color_rbs[i] = None;
         }
         gl::DEPTH_ATTACHMENT => (f.depth_tex, f.depth_rb) = (ds, None),
         gl::STENCIL_ATTACHMENT => (f.stencil_tex, f.stencil_rb) = (ds, None),
@@ -591,18 +668,16 @@ pub(crate) fn framebuffer_renderbuffer<B: Backend>(
     if bound_fbo(ctx, target).is_none() {
         return;
     }
-    if !matches!(
-        attachment,
-        gl::COLOR_ATTACHMENT0 | gl::DEPTH_ATTACHMENT | gl::STENCIL_ATTACHMENT | gl::DEPTH_STENCIL_ATTACHMENT
-    ) {
-        return ctx.set_error(gl::INVALID_ENUM);
+    if !attachment_known(ctx, attachment) {
+        return;
     }
     let Some(f) = bound_fbo(ctx, target) else { return };
     let v = (rb != 0).then_some(rb);
     match attachment {
-        gl::COLOR_ATTACHMENT0 => {
-            f.color_rb = v;
-            f.color = None;
+        _ if color_index(attachment).is_some() => {
+            let i = attachment as usize - gl::COLOR_ATTACHMENT0 as usize;
+            f.color_rbs[i] = v;
+            f.colors[i] = None;
         }
         gl::STENCIL_ATTACHMENT => (f.stencil_rb, f.stencil_tex) = (v, None),
         gl::DEPTH_STENCIL_ATTACHMENT => (f.depth_rb, f.stencil_rb, f.depth_tex, f.stencil_tex) = (v, v, None, None),
@@ -649,8 +724,8 @@ pub(crate) fn delete_renderbuffers<B: Backend>(ctx: &mut GlContext<B>, names: &[
             if f.stencil_rb == Some(*n) {
                 f.stencil_rb = None;
             }
-            if f.color_rb == Some(*n) {
-                f.color_rb = None;
+            for c in f.color_rbs.iter_mut().filter(|c| **c == Some(*n)) {
+                *c = None;
             }
         }
         ctx.list.cmds.push(Cmd::DeleteTexture { id: rb.id });
@@ -662,8 +737,8 @@ pub(crate) fn delete_renderbuffers<B: Backend>(ctx: &mut GlContext<B>, names: &[
 pub(crate) fn detach_texture<B: Backend>(ctx: &mut GlContext<B>, name: u32) {
     for bound in [ctx.fbo.bound, ctx.fbo.read_bound] {
         let Some(Some(f)) = ctx.fbo.fbos.get_mut(&bound) else { continue };
-        if f.color.is_some_and(|c| c.texture == name) {
-            f.color = None;
+        for c in f.colors.iter_mut().filter(|c| c.is_some_and(|c| c.texture == name)) {
+            *c = None;
         }
         if f.depth_tex.is_some_and(|d| d.0 == name) {
             f.depth_tex = None;

@@ -75,12 +75,14 @@ impl<B: Backend> GlContext<B> {
         self.backend.wide_color_attachments() && !packed && kept_channels(base).is_some()
     }
 
-    /// The 16-bit colour attachment of framebuffer object `name`, if it has one.
-    fn wide_attachment_of(&self, name: u32) -> Option<WideAttachment> {
+    /// The 16-bit colour attachment draws into framebuffer object `name` write (`read`:
+    /// reads read), if it is one.
+    fn wide_attachment_of(&self, name: u32, read: bool) -> Option<WideAttachment> {
         if name == 0 || self.capture.is_some() {
             return None;
         }
-        let a = self.fbo.fbos.get(&name).copied().flatten()?.color?;
+        let f = self.fbo.fbos.get(&name).copied().flatten()?;
+        let a = if read { f.read_color() } else { f.draw_color() }?;
         let (_, face) = image_target(a.target)?;
         let obj = self.textures.objects.get(&a.texture)?;
         if obj.chain_storage() != ChainStorage::Rgba16 {
@@ -93,18 +95,18 @@ impl<B: Backend> GlContext<B> {
 
     /// Whether the read framebuffer's colour buffer is a 16-bit texture level.
     pub(crate) fn wide_read(&self) -> bool {
-        self.wide_attachment_of(self.fbo.read_bound).is_some()
+        self.wide_attachment_of(self.fbo.read_bound, true).is_some()
     }
 
     /// The base format of the draw framebuffer's 16-bit colour attachment, if it has one.
     pub(crate) fn wide_draw_base(&self) -> Option<BaseFormat> {
-        self.wide_attachment_of(self.fbo.bound).map(|a| a.base)
+        self.wide_attachment_of(self.fbo.bound, false).map(|a| a.base)
     }
 
     /// GL_RED_BITS…ALPHA_BITS of the draw framebuffer's 16-bit colour attachment (its
     /// internal format's sizes, as llvmpipe reports them), if it has one.
     pub(crate) fn wide_color_bits(&self) -> Option<[i32; 4]> {
-        let a = self.wide_attachment_of(self.fbo.bound)?;
+        let a = self.wide_attachment_of(self.fbo.bound, false)?;
         let [r, g, b, alpha, ..] = crate::wide::sizes(a.internal)?;
         Some([r, g, b, alpha])
     }
@@ -130,7 +132,7 @@ impl<B: Backend> GlContext<B> {
     /// missing colour channels 0, missing alpha 1), rows bottom-first; None when the read
     /// framebuffer has no such attachment or the read failed (recorded).
     pub(crate) fn read_wide_rect(&mut self, src: [i32; 4]) -> Option<(Vec<[u16; 4]>, i32)> {
-        let a = self.wide_attachment_of(self.fbo.read_bound)?;
+        let a = self.wide_attachment_of(self.fbo.read_bound, true)?;
         if !matches!(self.read_target(), RenderTarget::Fbo { color: Some(_), .. }) || self.lost {
             return None;
         }
@@ -171,7 +173,7 @@ pub(crate) fn read_pixels<B: Backend>(
     format: GLenum,
     ty: GLenum,
 ) -> Option<Vec<u8>> {
-    let internal = ctx.wide_attachment_of(ctx.fbo.read_bound)?.internal;
+    let internal = ctx.wide_attachment_of(ctx.fbo.read_bound, true)?.internal;
     let transfer = ctx.raster.pixel.color_transfer().is_some() || crate::imaging::pipeline::active(ctx);
     if transfer || matches!(format, gl::LUMINANCE | gl::LUMINANCE_ALPHA) {
         let what = if transfer { "with a pixel transfer".to_string() } else { crate::debug::enum_label(format) };

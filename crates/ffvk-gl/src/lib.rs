@@ -54,6 +54,7 @@ mod lists_compiled;
 mod matdraw;
 pub mod matrix;
 pub mod names;
+mod noalpha;
 mod packed;
 pub mod pixelmap;
 pub mod pixels;

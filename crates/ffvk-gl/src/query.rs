@@ -267,7 +267,9 @@ pub(crate) fn get<B: Backend>(ctx: &GlContext<B>, pname: GLenum) -> Option<Vec<f
         gl::RED_BITS | gl::GREEN_BITS | gl::BLUE_BITS | gl::ALPHA_BITS => {
             // A 16-bit colour attachment's sizes (`fbowide.rs`), else 8.
             let i = (pname - gl::RED_BITS) as usize;
-            one(ctx.wide_color_bits().map_or(8.0, |b| b[i] as f32))
+            // An RGB attachment has no alpha bits (`noalpha.rs`).
+            let bits = ctx.wide_color_bits().map_or(8.0, |b| b[i] as f32);
+            one(if pname == gl::ALPHA_BITS && ctx.draw_lacks_alpha() { 0.0 } else { bits })
         }
         gl::DEPTH_BITS => one(ctx.depth_bits() as f32),
         gl::FOG_MODE

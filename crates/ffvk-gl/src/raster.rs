@@ -64,6 +64,10 @@ pub(crate) fn clear<B: Backend>(ctx: &mut GlContext<B>, mask: GLbitfield) {
     if let Some(base) = wide {
         color = color.map(|c| crate::fbowide::expanded(base, c));
     }
+    // An RGB attachment stores alpha 1 (`noalpha.rs`).
+    if ctx.draw_lacks_alpha() {
+        color = color.map(|[r, g, b, _]| [r, g, b, 1.0]);
+    }
     let depth = (mask & gl::DEPTH_BUFFER_BIT != 0 && r.fixed.depth_mask).then_some(r.clear_depth);
     let mut stencil =
         if mask & gl::STENCIL_BUFFER_BIT != 0 { crate::stencil::clear_value(&r.stencil, bits) } else { None };

@@ -18,7 +18,7 @@ impl<B: Backend> GlContext<B> {
             return None;
         }
         let f = self.fbo.fbos.get(&self.fbo.read_bound)?.as_ref()?;
-        let a = f.color?;
+        let a = f.read_color()?;
         let (t, face) = crate::texture::image_target(a.target)?;
         let obj = self.textures.objects.get(&a.texture)?;
         (obj.target == Some(t)).then_some(())?;

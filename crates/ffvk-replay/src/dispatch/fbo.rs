@@ -35,9 +35,7 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
         }
         "glFramebufferTexture2D" => {
             let (target, attachment, textarget, traced, level) = (a.u(0)?, a.u(1)?, a.u(2)?, a.u(3)?, a.i(4)?);
-            if attachment == gl::COLOR_ATTACHMENT0 {
-                st.fb_color.insert(st.draw_framebuffer, Attachment::Texture(traced, textarget, level));
-            }
+            st.note_color(attachment, Attachment::Texture(traced, textarget, level));
             let ours = st.names.textures.lookup(traced);
             g.framebuffer_texture_2d(target, attachment, textarget, if traced == 0 { 0 } else { ours }, level);
         }
@@ -75,9 +73,7 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
         }
         "glFramebufferRenderbuffer" => {
             let (target, attachment, rbtarget, traced) = (a.u(0)?, a.u(1)?, a.u(2)?, a.u(3)?);
-            if attachment == gl::COLOR_ATTACHMENT0 {
-                st.fb_color.insert(st.draw_framebuffer, Attachment::Renderbuffer(traced));
-            }
+            st.note_color(attachment, Attachment::Renderbuffer(traced));
             let ours = if traced == 0 { 0 } else { st.names.renderbuffers.lookup(traced) };
             g.framebuffer_renderbuffer(target, attachment, rbtarget, ours);
         }

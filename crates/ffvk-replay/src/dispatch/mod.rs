@@ -99,6 +99,17 @@ pub struct GlState {
 }
 
 impl GlState {
+    /// Notes a colour attachment of the bound draw framebuffer for `fbo_size`: attachment 0,
+    /// or another of COLOR_ATTACHMENT1…7 while 0 has none (a framebuffer drawing into
+    /// attachment 1 only has its size).
+    pub fn note_color(&mut self, attachment: u32, a: Attachment) {
+        if attachment == gl::COLOR_ATTACHMENT0 {
+            self.fb_color.insert(self.draw_framebuffer, a);
+        } else if (gl::COLOR_ATTACHMENT0 + 1..gl::COLOR_ATTACHMENT0 + 8).contains(&attachment) {
+            self.fb_color.entry(self.draw_framebuffer).or_insert(a);
+        }
+    }
+
     /// Size of the bound draw framebuffer: the FBO's colour attachment when
     /// known, else the default framebuffer's.
     pub fn target_size(&self) -> (i32, i32) {
