@@ -1311,7 +1311,7 @@ fn spec_cases(c: &mut Cases) {
     // COLOR_ATTACHMENT1…7 (MAX_COLOR_ATTACHMENTS 8), 8…15 and 16…31 beyond it.
     for n in [1u32, 7, 8, 15, 16, 31, 32] {
         let a = gl::COLOR_ATTACHMENT0 + n;
-        c.add(&format!("spec COLOR_ATTACHMENT{n}: attach, draw and read buffers"), move |g| {
+        c.add(format!("spec COLOR_ATTACHMENT{n}: attach, draw and read buffers"), move |g| {
             let fb = g.gen_framebuffers(1)[0];
             g.bind_framebuffer(gl::FRAMEBUFFER, fb);
             let rb = g.gen_renderbuffers(1)[0];
