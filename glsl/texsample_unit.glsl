@@ -99,7 +99,12 @@
         // GL_CLAMP on a cube map acts on the face coordinates, which the (non-seamless)
         // sampler clamps per face; CLAMP_TO_BORDER/EDGE selection is done on the sampler.
 #endif
-        t = texture(U_SAMPLER, str);
+        // The implicit derivatives passed explicitly (Vulkan defines implicit LOD as these
+        // gradients): lavapipe then filters in floating point with a per-pixel LOD, where an
+        // implicit LOD with MIN != MAG and no mip-maps (the capture demos' NEAREST/LINEAR
+        // cube maps) takes its 8-bit path split into two 4-wide halves, measured 1.6x the
+        // cost of the sphere's shader (docs/PERFORMANCE.md, "Cube-map sampling on lavapipe").
+        t = textureGrad(U_SAMPLER, str, dFdx(str), dFdy(str));
     }
 #endif
 #if U_TARGET != TARGET_NONE
