@@ -27,6 +27,8 @@ pub struct FreeRuns {
     stacks: Option<Stacks>,
     cand: Vec<(i64, i64)>,
     next: Vec<(i64, i64)>,
+    /// The longest runs of the rows a placement changed.
+    scratch: Vec<i64>,
     /// Per core-block class (width, height): no block of it lies over
     /// usable texels with its bottom below this row (see [`crate::core_rect`]).
     floors: HashMap<(i64, i64), i64>,
@@ -57,6 +59,7 @@ impl FreeRuns {
             stacks: None,
             cand: Vec::new(),
             next: Vec::new(),
+            scratch: Vec::new(),
             floors: HashMap::new(),
             block: Vec::new(),
             work: Work::default(),
@@ -277,12 +280,13 @@ impl FreeRuns {
             let xb = (0..rows.rows()).filter_map(|r| row(r).last()).map(|r| r.1).max().unwrap_or(-1);
             stacks.update(&self.rows, (y - pad).max(0) as usize, top, x + xa - pad, x + xb + pad);
         }
-        for ay in (y - pad).max(0) as usize..top {
-            let longest = self.rows[ay].iter().map(|(a, b)| b - a + 1).max().unwrap_or(0);
-            if longest != self.longest.get(ay) {
-                self.longest.set(ay, longest);
-            }
-        }
+        // The changed rows' longest runs, updated in the max tree at once.
+        let lo = (y - pad).max(0) as usize;
+        let mut longest = std::mem::take(&mut self.scratch);
+        longest.clear();
+        longest.extend(self.rows[lo..top].iter().map(|r| r.iter().map(|(a, b)| b - a + 1).max().unwrap_or(0)));
+        self.longest.set_range(lo, &longest);
+        self.scratch = longest;
     }
 }
 
@@ -351,7 +355,15 @@ pub(crate) fn cut_run(runs: &mut Vec<(i64, i64)>, ca: i64, cb: i64) {
         keep[k] = (cb + 1, r.1);
         k += 1;
     }
-    runs.splice(first..last, keep[..k].iter().copied());
+    // In place: overwrite, then drop or open the difference (`splice`'s
+    // general machinery was a third of placing a chart).
+    let m = last - first;
+    runs[first..first + k.min(m)].copy_from_slice(&keep[..k.min(m)]);
+    if k < m {
+        runs.drain(first + k..last);
+    } else if k > m {
+        runs.insert(last, keep[1]);
+    }
 }
 
 #[cfg(test)]
@@ -378,6 +390,42 @@ mod tests {
         assert_eq!(r, vec![(0, 0), (3, 4), (23, 29)]);
         cut_run(&mut r, -5, 100);
         assert!(r.is_empty());
+    }
+
+    #[test]
+    fn cuts_equal_a_texel_bitmap() {
+        // Random cuts (inside, across and past several runs) against a
+        // bitmap: every run list stays the bitmap's sorted maximal runs.
+        let n = 80i64;
+        let mut x = 7u64;
+        let mut next = |m: i64| {
+            x = x.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (x >> 33) as i64 % m
+        };
+        for _ in 0..40 {
+            let mut runs = vec![(0, n - 1)];
+            let mut free = vec![true; n as usize];
+            for _ in 0..30 {
+                let ca = next(n + 10) - 5;
+                let cb = ca + next(12);
+                cut_run(&mut runs, ca, cb);
+                (ca.max(0)..=cb.min(n - 1)).for_each(|c| free[c as usize] = false);
+                let mut want = Vec::new();
+                let mut c = 0;
+                while c < n {
+                    if free[c as usize] {
+                        let a = c;
+                        while c < n && free[c as usize] {
+                            c += 1;
+                        }
+                        want.push((a, c - 1));
+                    } else {
+                        c += 1;
+                    }
+                }
+                assert_eq!(runs, want, "cut {ca}..={cb}");
+            }
+        }
     }
 
     #[test]

@@ -34,9 +34,22 @@ impl RowMax {
 
     /// Sets row `i` to `v` (growing the array; new rows hold `fill`).
     pub fn set(&mut self, i: usize, v: i64) {
-        if i >= self.size {
+        self.set_range(i, &[v]);
+    }
+
+    /// Sets rows `lo .. lo + vals.len()` to `vals` (growing the array; new
+    /// rows hold `fill`).  The leaves are written first and each level's
+    /// maxima recomputed once over the range's parents: a placement changes
+    /// a block of consecutive rows, and setting them one by one climbed the
+    /// whole tree for each (a few percent of the few-chart profiles).
+    pub fn set_range(&mut self, lo: usize, vals: &[i64]) {
+        if vals.is_empty() {
+            return;
+        }
+        let hi = lo + vals.len() - 1;
+        if hi >= self.size {
             let mut size = self.size;
-            while size <= i {
+            while size <= hi {
                 size *= 2;
             }
             let mut t = vec![self.fill; 2 * size];
@@ -47,12 +60,14 @@ impl RowMax {
             self.t = t;
             self.size = size;
         }
-        self.len = self.len.max(i + 1);
-        let mut k = i + self.size;
-        self.t[k] = v;
-        while k > 1 {
-            k /= 2;
-            self.t[k] = self.t[2 * k].max(self.t[2 * k + 1]);
+        self.len = self.len.max(hi + 1);
+        self.t[lo + self.size..=hi + self.size].copy_from_slice(vals);
+        let (mut a, mut b) = (lo + self.size, hi + self.size);
+        while a > 1 {
+            (a, b) = (a / 2, b / 2);
+            for k in a..=b {
+                self.t[k] = self.t[2 * k].max(self.t[2 * k + 1]);
+            }
         }
     }
 
@@ -121,6 +136,31 @@ mod tests {
                     }
                 }
             }
+        }
+        assert_eq!(m.len(), 300);
+        // Ranges (growing past the end too) equal setting row by row.
+        let mut by_rows = RowMax::new(100);
+        for (i, &v) in plain.iter().enumerate() {
+            by_rows.set(i, v);
+        }
+        for (lo, len) in [(0, 1), (7, 40), (250, 90), (299, 600), (1000, 3)] {
+            let vals: Vec<i64> = (0..len).map(|i| ((lo + 7 * i) % 97) as i64).collect();
+            m.set_range(lo, &vals);
+            for (i, &v) in vals.iter().enumerate() {
+                by_rows.set(lo + i, v);
+            }
+            assert_eq!(m.t[m.size..], by_rows.t[by_rows.size..]);
+            assert_eq!(m.len(), by_rows.len());
+            for from in (0..m.len() + 5).step_by(3) {
+                for need in [0, 50, 96, 100, 101] {
+                    assert_eq!(m.next_at_least(from, need), by_rows.next_at_least(from, need), "{from} {need}");
+                }
+            }
+        }
+        // Restore the mix for the checks below.
+        m = RowMax::new(100);
+        for (i, &v) in plain.iter().enumerate() {
+            m.set(i, v);
         }
         assert_eq!(m.len(), 300);
         assert_eq!(m.get(5), plain[5]);
