@@ -465,8 +465,10 @@ struct Job<'a> {
 }
 
 /// Footprints of one chart at one density, stretch, base angle and atlas
-/// width: its rotations, filtered and sorted as [`Job::attempt`] tries them.
-type Rotations = Arc<Vec<Shape>>;
+/// width: its rotations, filtered and sorted as [`Job::attempt`] tries them,
+/// each with its rows in search order ([`Shape::row_order`], computed once
+/// with the footprint: cached footprints are searched again by every order).
+type Rotations = Arc<Vec<(Shape, Vec<(usize, i64)>)>>;
 
 /// (chart, atlas width, rotations, base angle, density, stretch bits).
 type ShapeKey = (usize, usize, usize, u64, u64, u64);
@@ -512,15 +514,14 @@ impl Job<'_> {
             // (top edge, x, y, shape)
             let mut best: Option<(i64, i64, i64, &Shape)> = None;
             let rotations = self.rotations(c, n, nrot, s, k);
-            let mut shapes: Vec<&Shape> = rotations.iter().collect();
+            let mut shapes: Vec<&(Shape, _)> = rotations.iter().collect();
             if landscape {
-                let flat = shapes.iter().filter(|sh| sh.w as i32 >= sh.h).count().max(1);
+                let flat = shapes.iter().filter(|(sh, _)| sh.w as i32 >= sh.h).count().max(1);
                 shapes.truncate(flat);
             }
-            for sh in shapes {
-                let (_, rows) = sh.row_order();
+            for (sh, rows) in shapes {
                 let bound = best.as_ref().map_or(i64::MAX, |b| b.0 + 1);
-                if let Some((x, y)) = free.find(&sh.rows, &rows, sh.w as i64, bound) {
+                if let Some((x, y)) = free.find(&sh.rows, rows, sh.w as i64, bound) {
                     let top = y + sh.h as i64;
                     if best.as_ref().is_none_or(|b| (top, x) < (b.0, b.1)) {
                         best = Some((top, x, y, sh));
@@ -568,9 +569,17 @@ impl Job<'_> {
         // Flattest rotations first: they tend to give the lowest top edge,
         // so the bound prunes the searches of the others.
         shapes.sort_by_key(|sh| sh.h);
-        let shapes = Arc::new(shapes);
+        let shapes: Rotations = Arc::new(
+            shapes
+                .into_iter()
+                .map(|sh| {
+                    let order = sh.row_order().1;
+                    (sh, order)
+                })
+                .collect(),
+        );
         if let Some(mut m) = self.cache.and_then(|c| c.lock().ok()) {
-            let rows: usize = shapes.iter().map(|sh| sh.rows.len()).sum();
+            let rows: usize = shapes.iter().map(|(sh, _)| sh.rows.len()).sum();
             if m.1 + rows <= CACHE_ROWS {
                 m.1 += rows;
                 m.0.insert(key, Arc::clone(&shapes));
