@@ -8,6 +8,7 @@
 //! the free space.
 
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 
 use crate::core_rect::{core, Core};
 use crate::rowmax::RowMax;
@@ -32,6 +33,12 @@ pub struct FreeRuns {
     /// Per core-block class (width, height): no block of it lies over
     /// usable texels with its bottom below this row (see [`crate::core_rect`]).
     floors: HashMap<(i64, i64), i64>,
+    /// Per footprint searched so far ([`footprint_key`]): no origin row
+    /// below this one fits it (None: not kept, see
+    /// [`FreeRuns::with_footprint_floors`]).
+    seen: Option<HashMap<Vec<i64>, i64, BuildHasherDefault<KeyHasher>>>,
+    /// The key of the footprint being searched.
+    key: Vec<i64>,
     /// A block's rows, reused by the floor searches.
     block: Vec<Vec<(i64, i64)>>,
     /// Work done by the searches so far (see [`FreeRuns::work`]).
@@ -61,6 +68,8 @@ impl FreeRuns {
             next: Vec::new(),
             scratch: Vec::new(),
             floors: HashMap::new(),
+            seen: None,
+            key: Vec::new(),
             block: Vec::new(),
             work: Work::default(),
         }
@@ -74,6 +83,17 @@ impl FreeRuns {
     /// [`MANY_CHARTS`] up.
     pub fn with_stacks(n: usize) -> Self {
         FreeRuns { stacks: Some(Stacks::new(n as i64)), ..FreeRuns::new(n) }
+    }
+
+    /// Also remembers where each footprint's search stopped, so a search of
+    /// an identical footprint (another rotation of a symmetric chart, an
+    /// identical chart) starts there: usable texels only shrink, so nothing
+    /// below fits it.  The same first fits; worth its keys with many charts
+    /// (measured, instructions: regr01 −29 %, parts_1000 −14 % / −3 % at
+    /// padding 0 / 2), not with a few large ones, whose long keys find no
+    /// repeats (hemisphere +26 % with SipHash).
+    pub fn with_footprint_floors(self) -> Self {
+        FreeRuns { seen: Some(HashMap::default()), ..self }
     }
 
     /// The work of every search so far.
@@ -127,19 +147,44 @@ impl FreeRuns {
         if w > self.n {
             return None;
         }
+        // A footprint searched before (another rotation of a symmetric
+        // chart, or an identical chart) fits nowhere below where that
+        // search stopped: usable texels only shrink.
+        let mut key = std::mem::take(&mut self.key);
         let mut y = 0;
-        if self.stacks.is_none() {
-            return self.search(rows, order, &[], w, bound, y).ok();
+        if let Some(seen) = &self.seen {
+            footprint_key(rows, w, &mut key);
+            y = seen.get(&key[..]).copied().unwrap_or(0);
         }
-        if let Some(c) = core(rows) {
-            // The footprint's origin y puts its block's bottom at y + r0, so
-            // it fits below `bound` only if the block does below
-            // `bound − h + r0 + b`.
-            let floor = self.block_floor(c, bound - h + c.r0 + c.b)?;
-            y = (floor - c.r0).max(0);
+        let found = if self.stacks.is_none() {
+            self.search(rows, order, &[], w, bound, y)
+        } else {
+            if let Some(c) = core(rows) {
+                // The footprint's origin y puts its block's bottom at y + r0,
+                // so it fits below `bound` only if the block does below
+                // `bound − h + r0 + b`.
+                let Some(floor) = self.block_floor(c, bound - h + c.r0 + c.b) else {
+                    self.key = key;
+                    return None;
+                };
+                y = y.max(floor - c.r0);
+            }
+            let tiles = tiles(rows);
+            self.search(rows, order, &tiles, w, bound, y)
+        };
+        let floor = match found {
+            Ok((_, y)) | Err(y) => y,
+        };
+        if let Some(seen) = &mut self.seen {
+            match seen.get_mut(&key[..]) {
+                Some(f) => *f = (*f).max(floor),
+                None => {
+                    seen.insert(key.clone(), floor);
+                }
+            }
         }
-        let tiles = tiles(rows);
-        self.search(rows, order, &tiles, w, bound, y).ok()
+        self.key = key;
+        found.ok()
     }
 
     /// The lowest row ≥ the class's last floor at which block `c` fits with
@@ -301,6 +346,51 @@ fn gallop(v: &[(i64, i64)], mut lo: usize, before: impl Fn(&(i64, i64)) -> bool)
     }
     let hi = hi.min(v.len());
     lo + v[lo..hi].partition_point(before)
+}
+
+/// A multiply-rotate hash (as FxHash) for the footprint keys: SipHash over
+/// keys of thousands of words cost more than the searches they saved.
+#[derive(Default)]
+struct KeyHasher(u64);
+
+impl KeyHasher {
+    fn add(&mut self, w: u64) {
+        self.0 = (self.0.rotate_left(5) ^ w).wrapping_mul(0x517c_c1b7_2722_0a95);
+    }
+}
+
+impl Hasher for KeyHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        let words = bytes.chunks_exact(8);
+        let rest = words.remainder();
+        for w in words {
+            self.add(u64::from_le_bytes(w.try_into().unwrap_or_default()));
+        }
+        if !rest.is_empty() {
+            let mut b = [0u8; 8];
+            b[..rest.len()].copy_from_slice(rest);
+            self.add(u64::from_le_bytes(b));
+        }
+    }
+
+    fn write_usize(&mut self, n: usize) {
+        self.add(n as u64);
+    }
+
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
+/// A footprint as a key: its width, then per row the run count and runs.
+fn footprint_key<R: Footprint + ?Sized>(rows: &R, w: i64, key: &mut Vec<i64>) {
+    key.clear();
+    key.push(w);
+    for r in 0..rows.rows() {
+        let runs = rows.row(r);
+        key.push(runs.len() as i64);
+        key.extend(runs.iter().flat_map(|&(a, b)| [a, b]));
+    }
 }
 
 /// Chart count from which the packer keeps stacked rows
@@ -484,10 +574,20 @@ mod tests {
         unreachable!()
     }
 
+    /// Both searches (with and without stacked rows) against brute force;
+    /// the random charts repeat (2–21 texels a side, three kinds), so
+    /// searches also start at an identical footprint's last stop.
     #[test]
     fn first_fit_equals_brute_force() {
+        first_fit_equals_brute_force_with(FreeRuns::with_stacks);
+        first_fit_equals_brute_force_with(FreeRuns::new);
+        first_fit_equals_brute_force_with(|n| FreeRuns::with_stacks(n).with_footprint_floors());
+        first_fit_equals_brute_force_with(|n| FreeRuns::new(n).with_footprint_floors());
+    }
+
+    fn first_fit_equals_brute_force_with(make: fn(usize) -> FreeRuns) {
         let n = 96;
-        let mut f = FreeRuns::with_stacks(n as usize);
+        let mut f = make(n as usize);
         let mut used: Vec<Vec<bool>> = Vec::new();
         let mut x = 99u64;
         for _ in 0..150 {

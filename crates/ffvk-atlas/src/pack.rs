@@ -129,6 +129,10 @@ pub fn probe_cover(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> f
         .fold(0.0, f64::max)
 }
 
+/// Chart count above which an attempt remembers where each footprint's
+/// search stopped ([`FreeRuns::with_footprint_floors`]).
+const FLOOR_CHARTS: usize = 64;
+
 /// Charts and triangles up to which [`pack`] tries three packing orders.
 const FEW_CHARTS: usize = 8;
 const FEW_TRIS: usize = 2000;
@@ -503,6 +507,9 @@ impl Job<'_> {
         let Probe { s, k, flat: landscape } = probe;
         let charts = self.charts;
         let mut free = if charts.len() >= MANY_CHARTS { FreeRuns::with_stacks(n) } else { FreeRuns::new(n) };
+        if charts.len() > FLOOR_CHARTS {
+            free = free.with_footprint_floors();
+        }
         let mut out = vec![Vec::new(); charts.len()];
         let mut used = 0;
         // With many charts (> 64) the smaller half (packed last, mostly into
