@@ -89,7 +89,7 @@ impl FreeRuns {
     /// an identical footprint (another rotation of a symmetric chart, an
     /// identical chart) starts there: usable texels only shrink, so nothing
     /// below fits it.  The same first fits; worth its keys with many charts
-    /// (measured, instructions: regr01 −29 %, parts_1000 −14 % / −3 % at
+    /// (measured, instructions: regr01 −34 %, parts_1000 −16 % / −5 % at
     /// padding 0 / 2), not with a few large ones, whose long keys find no
     /// repeats (hemisphere +26 % with SipHash).
     pub fn with_footprint_floors(self) -> Self {

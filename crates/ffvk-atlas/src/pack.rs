@@ -130,8 +130,11 @@ pub fn probe_cover(charts: &[ChartInput], scale: &[f64], opt: &PackOptions) -> f
 }
 
 /// Chart count above which an attempt remembers where each footprint's
-/// search stopped ([`FreeRuns::with_footprint_floors`]).
-const FLOOR_CHARTS: usize = 64;
+/// search stopped ([`FreeRuns::with_footprint_floors`]).  Measured
+/// (instructions, padding 0 / 2): box_longline's 936 charts −60 % / −50 %,
+/// regr01's 375 −34 % / −33 %, spider's 152 ±0.4 %, but 3DSMaxExport's 89
+/// +3 % and Wuson's 95 +1 % (few repeats, the keys cost more).
+const FLOOR_CHARTS: usize = 128;
 
 /// Charts and triangles up to which [`pack`] tries three packing orders.
 const FEW_CHARTS: usize = 8;
