@@ -3,8 +3,10 @@
 //! LUMINANCE_ALPHA formats, R16 and RG16 are complete,
 //! rendered, blended and cleared at 16 bits (clear colours quantised at 16 bits, colour
 //! masks and scissors kept), and read back at 16 bits: glReadPixels as UNSIGNED_SHORT,
-//! FLOAT and UNSIGNED_BYTE, glCopyTexImage2D / glCopyTexSubImage2D into 16- and 8-bit
-//! textures, glGetTexImage afterwards; glDrawPixels writes its fragments at 16 bits.
+//! FLOAT and UNSIGNED_BYTE (LUMINANCE(_ALPHA) and with pixel transfers at five types),
+//! glCopyTexImage2D / glCopyTexSubImage2D into 16- and 8-bit textures, glBlitFramebuffer
+//! from and into them, glGetTexImage afterwards; glDrawPixels writes its fragments at 16
+//! bits.
 //! INTENSITY16/12, RGB10_A2 and RGB10 are FRAMEBUFFER_UNSUPPORTED on ffvk (complete on
 //! llvmpipe; GL allows the answer).
 //!
@@ -404,8 +406,8 @@ fn attachments_of_both_widths_alternate_as_on_llvmpipe() {
     });
 }
 
-/// glBlitFramebuffer between a 16-bit framebuffer object and the window, both ways (the
-/// blit carries 8-bit values: reported), the 16-bit one LUMINANCE_ALPHA and RGB16.
+/// glBlitFramebuffer between a 16-bit framebuffer object and the window, both ways, the
+/// 16-bit one LUMINANCE_ALPHA and RGB16.
 #[test]
 fn blits_with_a_sixteen_bit_framebuffer_are_llvmpipes() {
     same_as_llvmpipe("blits", &|g| {
@@ -430,4 +432,138 @@ fn blits_with_a_sixteen_bit_framebuffer_are_llvmpipes() {
         }
         out
     });
+}
+
+/// Fills the bound 16-bit framebuffer object (S×S) with a gradient whose low bits an
+/// 8-bit buffer loses, each channel different, and a blended quad over part of it.
+fn fine_gradient(g: &mut dyn Gl) {
+    ortho_window(g, S as u32, S as u32);
+    g.clear_color(0.0, 0.0, 0.0, 0.0);
+    g.clear(gl::COLOR_BUFFER_BIT);
+    g.shade_model(gl::SMOOTH);
+    g.begin(gl::QUADS);
+    for (x, y) in [(0.0, 0.0), (S as f32, 0.0), (S as f32, S as f32), (0.0, S as f32)] {
+        let (u, v) = (x / S as f32 / 97.0, y / S as f32 / 61.0);
+        g.color4f(0.2 + u, 0.31 + v, 0.4 + u + v, 0.5 - u);
+        g.vertex2f(x, y);
+    }
+    g.end();
+}
+
+/// glReadPixels from 16-bit colour buffers of LUMINANCE and LUMINANCE_ALPHA (R + G + B,
+/// through floats) and of every format with a pixel transfer (scale and bias, then colour
+/// maps) at UNSIGNED_SHORT, FLOAT, UNSIGNED_INT and UNSIGNED_BYTE: llvmpipe's bytes.
+#[test]
+fn luminance_and_transferred_reads_keep_sixteen_bits() {
+    same_as_llvmpipe("luminance and transfer reads", &|g| {
+        let mut out = Vec::new();
+        g.pixel_store_i(gl::PACK_ALIGNMENT, 1);
+        let types = [gl::UNSIGNED_SHORT, gl::FLOAT, gl::UNSIGNED_INT, gl::UNSIGNED_BYTE, gl::INT];
+        for f in [RGBA16, RGB16, LUMINANCE16, LUMINANCE16_ALPHA16, ALPHA16, RG16, R16] {
+            let (fb, _) = fbo_with(g, f, S, S);
+            fine_gradient(g);
+            for ty in types {
+                for format in [gl::LUMINANCE, gl::LUMINANCE_ALPHA] {
+                    out.push(g.read_pixels(0, 0, S, S, format, ty));
+                }
+            }
+            g.pixel_transfer_f(gl::RED_SCALE, 0.75);
+            g.pixel_transfer_f(gl::GREEN_BIAS, 0.125);
+            g.pixel_transfer_f(gl::ALPHA_SCALE, 1.5);
+            for ty in types {
+                for format in [gl::RGBA, gl::LUMINANCE_ALPHA, gl::RGB] {
+                    out.push(g.read_pixels(0, 0, S, S, format, ty));
+                }
+            }
+            // Maps of 256 entries (index: round(c × 255)) after the scale and bias.
+            let ramp: Vec<f32> = (0..256).map(|i| (i as f32 / 255.0).powf(0.8)).collect();
+            for map in [gl::PIXEL_MAP_R_TO_R, gl::PIXEL_MAP_G_TO_G, gl::PIXEL_MAP_B_TO_B, gl::PIXEL_MAP_A_TO_A] {
+                g.pixel_map_fv(map, ramp.len() as i32, &ramp);
+            }
+            g.pixel_transfer_f(gl::MAP_COLOR, 1.0);
+            for ty in [gl::UNSIGNED_SHORT, gl::FLOAT] {
+                out.push(g.read_pixels(0, 0, S, S, gl::RGBA, ty));
+            }
+            g.pixel_transfer_f(gl::MAP_COLOR, 0.0);
+            g.pixel_transfer_f(gl::RED_SCALE, 1.0);
+            g.pixel_transfer_f(gl::GREEN_BIAS, 0.0);
+            g.pixel_transfer_f(gl::ALPHA_SCALE, 1.0);
+            out.push(vec![g.get_error() as u8]);
+            g.bind_framebuffer(gl::FRAMEBUFFER, 0);
+            g.delete_framebuffers(&[fb]);
+        }
+        out
+    });
+}
+
+/// glBlitFramebuffer between two 16-bit framebuffer objects (NEAREST, moved and scaled),
+/// from the window into one and from one into the window, scissored: every read-back
+/// llvmpipe's at UNSIGNED_SHORT. (A mirrored blit picks the neighbouring source column
+/// at a few pixels on llvmpipe: its blit quad's coordinates; left out.)
+#[test]
+fn blits_keep_sixteen_bits() {
+    same_as_llvmpipe("16-bit blits", &|g| {
+        let mut out = Vec::new();
+        g.pixel_store_i(gl::PACK_ALIGNMENT, 1);
+        for (from, to) in [(RGBA16, RGBA16), (RGBA16, RGB16), (LUMINANCE16_ALPHA16, RGBA16), (RGBA16, LUMINANCE16)] {
+            let (src, _) = fbo_with(g, from, S, S);
+            fine_gradient(g);
+            let (dst, t) = fbo_with(g, to, S, S);
+            g.clear_color(0.1, 0.2, 0.3, 0.4);
+            g.clear(gl::COLOR_BUFFER_BIT);
+            g.bind_framebuffer(gl::READ_FRAMEBUFFER, src);
+            g.blit_framebuffer([0, 0, 8, 8], [8, 0, 16, 8], gl::COLOR_BUFFER_BIT, gl::NEAREST);
+            g.blit_framebuffer([3, 1, 11, 9], [0, 8, 8, 16], gl::COLOR_BUFFER_BIT, gl::NEAREST);
+            g.blit_framebuffer([2, 3, 6, 7], [0, 0, 8, 8], gl::COLOR_BUFFER_BIT, gl::NEAREST);
+            g.enable(gl::SCISSOR_TEST);
+            g.scissor(9, 9, 5, 5);
+            g.blit_framebuffer([0, 0, 16, 16], [8, 8, 16, 16], gl::COLOR_BUFFER_BIT, gl::NEAREST);
+            g.disable(gl::SCISSOR_TEST);
+            g.bind_framebuffer(gl::READ_FRAMEBUFFER, dst);
+            out.push(g.read_pixels(0, 0, S, S, gl::RGBA, gl::UNSIGNED_SHORT));
+            g.bind_texture(gl::TEXTURE_2D, t);
+            out.push(g.get_tex_image(gl::TEXTURE_2D, 0, gl::RGBA, gl::UNSIGNED_SHORT, 0));
+            // From the window (8 bits) into the 16-bit one, and back out.
+            g.bind_framebuffer(gl::FRAMEBUFFER, 0);
+            g.clear_color(0.2, 0.4, 0.6, 0.8);
+            g.clear(gl::COLOR_BUFFER_BIT);
+            g.bind_framebuffer(gl::DRAW_FRAMEBUFFER, dst);
+            g.blit_framebuffer([0, 0, 4, 4], [12, 0, 16, 4], gl::COLOR_BUFFER_BIT, gl::NEAREST);
+            g.bind_framebuffer(gl::READ_FRAMEBUFFER, dst);
+            out.push(g.read_pixels(0, 0, S, S, gl::RGBA, gl::UNSIGNED_SHORT));
+            g.bind_framebuffer(gl::READ_FRAMEBUFFER, src);
+            g.bind_framebuffer(gl::DRAW_FRAMEBUFFER, 0);
+            g.blit_framebuffer([0, 0, 16, 16], [0, 0, 16, 16], gl::COLOR_BUFFER_BIT, gl::NEAREST);
+            g.bind_framebuffer(gl::FRAMEBUFFER, 0);
+            out.push(g.read_pixels(0, 0, S, S, gl::RGBA, gl::UNSIGNED_BYTE));
+            out.push(vec![g.get_error() as u8]);
+        }
+        out
+    });
+}
+
+/// A LINEAR magnifying blit between 16-bit framebuffer objects: close to llvmpipe's (its
+/// filter weights are fixed point, ffvk's floats) and finer than an 8-bit blit could be.
+#[test]
+fn linear_blits_filter_at_sixteen_bits() {
+    let run = |g: &mut dyn Gl| {
+        let (src, _) = fbo_with(g, RGBA16, S, S);
+        fine_gradient(g);
+        let (dst, _) = fbo_with(g, RGBA16, S, S);
+        g.bind_framebuffer(gl::READ_FRAMEBUFFER, src);
+        g.blit_framebuffer([2, 2, 6, 6], [0, 0, 16, 16], gl::COLOR_BUFFER_BIT, gl::LINEAR);
+        g.bind_framebuffer(gl::READ_FRAMEBUFFER, dst);
+        g.pixel_store_i(gl::PACK_ALIGNMENT, 1);
+        let v = shorts(&g.read_pixels(0, 0, S, S, gl::RGBA, gl::UNSIGNED_SHORT));
+        g.bind_framebuffer(gl::FRAMEBUFFER, 0);
+        (v, g.get_error())
+    };
+    let (mut ctx, log) = validated_context(S as u32, S as u32);
+    let (ours, e) = run(&mut ctx);
+    teardown(ctx, &log);
+    let (theirs, e_ref) = run(&mut ref_gl(S as u32, S as u32));
+    assert_eq!((ours.len(), e), (theirs.len(), e_ref), "sizes and errors");
+    let worst = ours.iter().zip(&theirs).map(|(a, b)| a.abs_diff(*b)).max().unwrap_or(0);
+    println!("linear blit: worst difference {worst} of 65535");
+    assert!(worst <= 64, "the linear blit differs from llvmpipe's by {worst} of 65535");
 }

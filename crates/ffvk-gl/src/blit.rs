@@ -219,7 +219,7 @@ fn read_color<B: Backend>(ctx: &mut GlContext<B>, src: [i32; 4]) -> Option<Vec<u
 fn blit_color<B: Backend>(ctx: &mut GlContext<B>, p: &Plan, linear: bool) {
     let wide = ctx.wide_draw_base();
     if wide.is_some() || ctx.wide_read() {
-        ctx.report(format_args!("glBlitFramebuffer: a 16-bit colour buffer is blitted through 8-bit values"));
+        return blit_wide(ctx, p, linear);
     }
     let src = p.src_rect();
     let Some(px) = read_color(ctx, src) else { return };
@@ -255,6 +255,62 @@ fn blit_color<B: Backend>(ctx: &mut GlContext<B>, p: &Plan, linear: bool) {
     }
     ctx.sync_target();
     ctx.list.cmds.push(Cmd::DrawPixels { x: p.x.lo, y: p.y.lo, w: w as u32, h: h as u32, data: out });
+}
+
+/// A colour blit from or into a 16-bit colour buffer (`fbowide.rs`), at 16 bits: the
+/// source's stored texels (an 8-bit source's widened by bit replication), filtered in
+/// 16-bit units; into a 16-bit texture level as an upload of the destination rectangle
+/// (a blit bypasses the fragment operations but the scissor, which the plan applied),
+/// into an 8-bit buffer rounded to 8 bits as the copy of one.
+fn blit_wide<B: Backend>(ctx: &mut GlContext<B>, p: &Plan, linear: bool) {
+    let src = p.src_rect();
+    let texels: Vec<[u16; 4]> = if ctx.wide_read() {
+        let Some(t) = ctx.read_wide_texels(src) else { return };
+        t
+    } else {
+        let Some(px) = read_color(ctx, src) else { return };
+        px.chunks_exact(4).map(|c| [0, 1, 2, 3].map(|i| u16::from(c[i]) * 257)).collect()
+    };
+    let sw = src[2] as usize;
+    let texel = |x: usize, y: usize| -> [f32; 4] { texels[y * sw + x].map(f32::from) };
+    let (w, h) = p.size();
+    let dst = ctx.wide_draw_image();
+    let mut out = Vec::with_capacity(w * h * if dst.is_some() { crate::wide::TEXEL_BYTES } else { 4 });
+    for y in p.y.lo..p.y.hi {
+        for x in p.x.lo..p.x.hi {
+            let c = if linear {
+                let (x0, x1, fx) = p.x.linear(x);
+                let (y0, y1, fy) = p.y.linear(y);
+                let lerp = |a: [f32; 4], b: [f32; 4], t: f32| [0, 1, 2, 3].map(|i| a[i] + (b[i] - a[i]) * t);
+                let bottom = lerp(texel(x0, y0), texel(x1, y0), fx);
+                let top = lerp(texel(x0, y1), texel(x1, y1), fx);
+                lerp(bottom, top, fy).map(|v| v.round().clamp(0.0, 65535.0) as u16)
+            } else {
+                texels[p.y.nearest(y) * sw + p.x.nearest(x)]
+            };
+            match dst {
+                // As the destination's texels keep its base format.
+                Some((.., base)) => {
+                    let e = crate::fbowide::expanded(base, c.map(|v| f32::from(v) / 65535.0));
+                    out.extend(e.iter().flat_map(|&v| ((v * 65535.0).round() as u16).to_le_bytes()));
+                }
+                None => out.extend_from_slice(&crate::wide::narrow8(c)),
+            }
+        }
+    }
+    ctx.sync_target();
+    let (x, y) = (p.x.lo, p.y.lo);
+    match dst {
+        Some((id, face, level, _)) => ctx.list.cmds.push(Cmd::TexUpload {
+            id,
+            face,
+            level,
+            offset: (x as u32, y as u32),
+            size: (w as u32, h as u32),
+            data: out,
+        }),
+        None => ctx.list.cmds.push(Cmd::DrawPixels { x, y, w: w as u32, h: h as u32, data: out }),
+    }
 }
 
 fn blit_aspect<B: Backend>(ctx: &mut GlContext<B>, p: &Plan, aspect: DepthStencilAspect) {

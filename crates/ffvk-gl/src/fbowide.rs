@@ -2,7 +2,8 @@
 //! (`wide.rs`: RGBA16, RGB16, RGBA12, RGB12, the 16- and 12-bit LUMINANCE,
 //! LUMINANCE_ALPHA and ALPHA formats, R16, RG16): rendered, blended and cleared
 //! at 16 bits by the backend (`Backend::wide_color_attachments`), read back at 16 bits by
-//! glReadPixels, glCopyPixels and the transferred glCopyTex* path.
+//! glReadPixels (LUMINANCE and pixel transfers included), glCopyPixels, glBlitFramebuffer
+//! (`blit.rs`) and the transferred glCopyTex* path.
 //!
 //! The chain keeps GL's expanded texels (`pixels.rs`: RGB's alpha 1, ALPHA's colour 0, R
 //! and RG's missing channels 0 and alpha 1, LUMINANCE as (L, L, L, 1), INTENSITY as
@@ -130,6 +131,15 @@ impl<B: Backend> GlContext<B> {
     /// missing colour channels 0, missing alpha 1), rows bottom-first; None when the read
     /// framebuffer has no such attachment or the read failed (recorded).
     pub(crate) fn read_wide_rect(&mut self, src: [i32; 4]) -> Option<(Vec<[u16; 4]>, i32)> {
+        let (mut px, a) = self.read_wide_stored(src)?;
+        px.iter_mut().for_each(|t| *t = crate::getteximage::texel(a.base, &t[..], u16::MAX));
+        Some((px, a.internal))
+    }
+
+    /// `src` of the read framebuffer's 16-bit colour attachment as stored (GL's expanded
+    /// texels, what copies and blits out of it carry), rows bottom-first, with the
+    /// attachment; None as [`Self::read_wide_rect`].
+    fn read_wide_stored(&mut self, src: [i32; 4]) -> Option<(Vec<[u16; 4]>, WideAttachment)> {
         let a = self.wide_attachment_of(self.fbo.read_bound)?;
         if !matches!(self.read_target(), RenderTarget::Fbo { color: Some(_), .. }) || self.lost {
             return None;
@@ -152,30 +162,43 @@ impl<B: Backend> GlContext<B> {
             for col in x..x + w {
                 let at = (row * stride + col) * crate::wide::TEXEL_BYTES;
                 let c = &px[at..at + crate::wide::TEXEL_BYTES];
-                let s = [0, 1, 2, 3].map(|i| u16::from_le_bytes([c[2 * i], c[2 * i + 1]]));
-                out.push(crate::getteximage::texel(a.base, &s, u16::MAX));
+                out.push([0, 1, 2, 3].map(|i| u16::from_le_bytes([c[2 * i], c[2 * i + 1]])));
             }
         }
-        Some((out, a.internal))
+        Some((out, a))
+    }
+
+    /// `src` of the read framebuffer's 16-bit colour attachment as stored (see
+    /// [`Self::read_wide_stored`]); None without one.
+    pub(crate) fn read_wide_texels(&mut self, src: [i32; 4]) -> Option<Vec<[u16; 4]>> {
+        self.read_wide_stored(src).map(|(px, _)| px)
+    }
+
+    /// The draw framebuffer's 16-bit colour attachment as (texture id, face, level, base
+    /// format), the level a blit into it uploads to; None without one.
+    pub(crate) fn wide_draw_image(&self) -> Option<(u64, u32, u32, BaseFormat)> {
+        self.wide_attachment_of(self.fbo.bound).map(|a| (a.id, a.face, a.level, a.base))
     }
 }
 
 /// glReadPixels of `rect` (its size already checked and allocatable) from the read
 /// framebuffer's 16-bit colour attachment, converted from the 16 bits as llvmpipe converts
-/// (`wide::pack`, glGetTexImage's conversions); None where the read framebuffer has no
-/// such attachment or the read failed, and where a pixel transfer, the imaging subset or
-/// a LUMINANCE(_ALPHA) read (R + G + B) applies: those read the 8-bit values (reported).
+/// (`wide::pack`, glGetTexImage's conversions; through floats where a pixel transfer or a
+/// LUMINANCE(_ALPHA) sum applies, `wide::pack_floats`); None where the read framebuffer
+/// has no such attachment or the read failed, and where the imaging subset applies: that
+/// reads the 8-bit values (reported).
 pub(crate) fn read_pixels<B: Backend>(
     ctx: &mut GlContext<B>,
     rect: [i32; 4],
     format: GLenum,
     ty: GLenum,
 ) -> Option<Vec<u8>> {
-    let internal = ctx.wide_attachment_of(ctx.fbo.read_bound)?.internal;
-    let transfer = ctx.raster.pixel.color_transfer().is_some() || crate::imaging::pipeline::active(ctx);
-    if transfer || matches!(format, gl::LUMINANCE | gl::LUMINANCE_ALPHA) {
-        let what = if transfer { "with a pixel transfer".to_string() } else { crate::debug::enum_label(format) };
-        ctx.report(format_args!("glReadPixels: {what} from a 16-bit colour buffer reads its values rounded to 8 bits"));
+    let a = ctx.wide_attachment_of(ctx.fbo.read_bound)?;
+    let (internal, base) = (a.internal, a.base);
+    if crate::imaging::pipeline::active(ctx) {
+        ctx.report(format_args!(
+            "glReadPixels: the imaging subset reads a 16-bit colour buffer's values rounded to 8 bits"
+        ));
         return None;
     }
     let (w, h) = (rect[2].max(0) as usize, rect[3].max(0) as usize);
@@ -201,5 +224,36 @@ pub(crate) fn read_pixels<B: Backend>(
         }
     }
     let mut out = crate::alloc::try_zeroed(bytes)?;
-    crate::wide::pack(&mut out, &l, (w, h, 1), format, ty, &texels, internal).then_some(out)
+    let transfer = ctx.raster.pixel.color_transfer();
+    let luminance = matches!(format, gl::LUMINANCE | gl::LUMINANCE_ALPHA);
+    // Mesa sums R + G + B for a luminance read only from an RGB-like buffer; a
+    // LUMINANCE(_ALPHA), ALPHA or RED buffer's luminance is its red (its L).
+    let sums = luminance && matches!(base, BaseFormat::Rgba | BaseFormat::Rgb | BaseFormat::Rg);
+    if transfer.is_none() && !sums {
+        // A luminance read of a buffer without the sum converts as integers, as RED and
+        // (R, A) as RG would.
+        let (format, texels) = match format {
+            gl::LUMINANCE => (gl::RED, texels),
+            gl::LUMINANCE_ALPHA => (crate::pixels::RG, texels.into_iter().map(|[r, _, _, a]| [r, a, 0, 0]).collect()),
+            f => (f, texels),
+        };
+        return crate::wide::pack(&mut out, &l, (w, h, 1), format, ty, &texels, internal).then_some(out);
+    }
+    // Mesa's read path with transfer operations or a luminance sum: RGBA floats, the
+    // transfer, packed from floats. Found by comparison with llvmpipe: a summed luminance
+    // read is clamped and converted as the format conversion converts (1.0 wraps at
+    // UNSIGNED_INT); other reads with a transfer keep FLOAT unclamped and saturate.
+    let mut colors = crate::alloc::try_with_capacity(w * h, crate::alloc::MAX_CLIENT_BYTES)?;
+    colors.extend(texels.iter().map(|t| {
+        let c = t.map(crate::wide::to_float);
+        let c = transfer.as_ref().map_or(c, |t| t.apply(c));
+        let c = if ty == gl::FLOAT && !sums { c } else { c.map(|v| v.clamp(0.0, 1.0)) };
+        // Without the sum, luminance is the (transferred) red alone.
+        if luminance && !sums {
+            [c[0], 0.0, 0.0, c[3]]
+        } else {
+            c
+        }
+    }));
+    crate::wide::pack_floats(&mut out, &l, (w, h), format, ty, &colors, !sums).then_some(out)
 }

@@ -346,6 +346,91 @@ pub fn pack(
     true
 }
 
+/// The components glReadPixels of `format` packs from one RGBA colour (GL 2.1 §4.3.2:
+/// LUMINANCE is R + G + B, clamped).
+fn read_components(format: GLenum, [r, g, b, a]: [f32; 4]) -> ([f32; 4], usize) {
+    let l = (r + g + b).min(1.0);
+    match format {
+        gl::RED => ([r, 0.0, 0.0, 0.0], 1),
+        gl::GREEN => ([g, 0.0, 0.0, 0.0], 1),
+        gl::BLUE => ([b, 0.0, 0.0, 0.0], 1),
+        gl::ALPHA => ([a, 0.0, 0.0, 0.0], 1),
+        gl::LUMINANCE => ([l, 0.0, 0.0, 0.0], 1),
+        gl::LUMINANCE_ALPHA => ([l, a, 0.0, 0.0], 2),
+        pixels::RG => ([r, g, 0.0, 0.0], 2),
+        gl::RGB => ([r, g, b, 0.0], 3),
+        gl::BGR => ([b, g, r, 0.0], 3),
+        gl::BGRA => ([b, g, r, a], 4),
+        pixels::ABGR => ([a, b, g, r], 4),
+        _ => ([r, g, b, a], 4),
+    }
+}
+
+/// A 16-bit component as Mesa's float read path sees it (`_mesa_unorm_to_float`).
+pub fn to_float(k: u16) -> f32 {
+    unorm_to_float(u32::from(k), 16)
+}
+
+/// Packs colours in [0, 1] (`w`×`h`, rows bottom-first) as glReadPixels' `format`/`ty`
+/// under `l` into `out`, converted from floats as Mesa's read path converts them once a
+/// pixel transfer or a LUMINANCE sum made them floats (`_mesa_format_convert` from
+/// RGBA_FLOAT: rounded to nearest even; packed types through [`crate::packed::pack`]).
+/// FLOAT values are stored as they are (the caller clamps others). `saturate`: the
+/// transfer path (`_mesa_pack_rgba_span_float`), whose UNSIGNED_INT/INT conversions
+/// saturate at 1.0 where the format conversion's wrap. False when `out` is too small or
+/// the pair is unknown.
+pub fn pack_floats(
+    out: &mut [u8],
+    l: &crate::pack::PackLayout,
+    (w, h): (usize, usize),
+    format: GLenum,
+    ty: GLenum,
+    colors: &[[f32; 4]],
+    saturate: bool,
+) -> bool {
+    let packed = crate::packed::is_packed(ty);
+    let (Some(px), Some(need)) =
+        (crate::pack::pixel_bytes(format, ty), crate::pack::image_bytes(l, w, h, 1, format, ty))
+    else {
+        return false;
+    };
+    let Some(tsize) = (if packed { Some(1) } else { pixels::type_size(ty) }) else { return false };
+    if out.len() < need || colors.len() < w * h {
+        return false;
+    }
+    let store = PixelStore { alignment: l.alignment, row_length: l.row_length, skip_rows: 0, skip_pixels: 0 };
+    let Some(row) = pixels::row_stride(&store, w, 8 * px) else { return false };
+    let start = l.skip_rows.max(0) as usize * row + l.skip_pixels.max(0) as usize * px;
+    for y in 0..h {
+        for x in 0..w {
+            let (vals, n) = read_components(format, colors[y * w + x]);
+            let at = start + y * row + x * px;
+            if packed {
+                let Some(dst) = out.get_mut(at..at + px) else { return false };
+                if !crate::packed::pack(&vals[..n], ty, dst) {
+                    return false;
+                }
+                continue;
+            }
+            for (i, &v) in vals[..n].iter().enumerate() {
+                let Some(dst) = out.get_mut(at + i * tsize..at + (i + 1) * tsize) else { return false };
+                match ty {
+                    gl::FLOAT => dst.copy_from_slice(&v.to_ne_bytes()),
+                    // `as` saturates: 1.0 gives the maximum.
+                    gl::UNSIGNED_INT if saturate => dst.copy_from_slice(
+                        &((v.clamp(0.0, 1.0) * 4_294_967_295.0).round_ties_even() as u32).to_ne_bytes(),
+                    ),
+                    gl::INT if saturate => dst.copy_from_slice(
+                        &((v.clamp(0.0, 1.0) * 2_147_483_647.0).round_ties_even() as i32).to_ne_bytes(),
+                    ),
+                    _ => put_float(dst, ty, v),
+                }
+            }
+        }
+    }
+    true
+}
+
 /// glGetTexLevelParameter's component sizes (RED, GREEN, BLUE, ALPHA, LUMINANCE,
 /// INTENSITY) of a 16-bit-stored internal format, as llvmpipe reports them; None for
 /// other formats.
