@@ -426,12 +426,12 @@ fn copied_pixels(g: &mut dyn Gl) -> Vec<u8> {
     v
 }
 
-/// glCopyPixels(DEPTH) of a 32-bit buffer reads its floats; its fragments carry depth as
-/// the window z through the vertex stage (f32 clip space), so the copy agrees with
-/// llvmpipe's (which writes fragment depth) within 2^-26 here (measured; read through
-/// 24 bits, as before, it was 2^-25).
+/// glCopyPixels(DEPTH) of a 32-bit buffer reads its floats and, with every fragment
+/// passing (depth test ALWAYS), writes them exactly: llvmpipe's floats bit for bit (the
+/// fragments alone, carrying depth through the vertex stage, were 2^-26 off; read
+/// through 24 bits, as before, 2^-25).
 #[test]
-fn thirty_two_bit_depth_copy_pixels_is_close_to_llvmpipe() {
+fn thirty_two_bit_depth_copy_pixels_is_llvmpipes() {
     let (mut ctx, log) = validated_context(S, S);
     let ours = copied_pixels(&mut ctx);
     teardown(ctx, &log);
@@ -441,5 +441,6 @@ fn thirty_two_bit_depth_copy_pixels_is_close_to_llvmpipe() {
     let (a, b) = (as_fractions(&ours[..n], gl::FLOAT), as_fractions(&theirs[..n], gl::FLOAT));
     let worst = a.iter().zip(&b).map(|(x, y)| (x - y).abs()).fold(0.0f64, f64::max);
     println!("glCopyPixels(DEPTH) of 32F: worst difference from llvmpipe {worst:e}");
-    assert!(worst <= 1.01 / 67_108_864.0, "depth differs from llvmpipe by {worst:e}");
+    assert!(worst == 0.0, "depth differs from llvmpipe by {worst:e}");
+    assert_eq!(ours, theirs, "the copied floats' bits");
 }

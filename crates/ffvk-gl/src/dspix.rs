@@ -110,9 +110,23 @@ fn write<B: Backend>(
     ctx: &mut GlContext<B>,
     origin: [f32; 2],
     zoom: [f32; 2],
+    size: (usize, usize),
+    depth: Option<&[u32]>,
+    stencil: Option<&[u32]>,
+) {
+    write_with(ctx, origin, zoom, size, depth, stencil, false)
+}
+
+/// [`write`], the depth values 24-bit unsigned normalised or (`float_depth`, a 32-bit
+/// depth buffer's) f32 bits.
+fn write_with<B: Backend>(
+    ctx: &mut GlContext<B>,
+    origin: [f32; 2],
+    zoom: [f32; 2],
     (w, h): (usize, usize),
     depth: Option<&[u32]>,
     stencil: Option<&[u32]>,
+    float_depth: bool,
 ) {
     let (tw, th) = ctx.target_size();
     let (fx, xs) = crate::pixfrag::span(origin[0], zoom[0], w, tw);
@@ -135,13 +149,15 @@ fn write<B: Backend>(
     let full = (0..rh).all(|r| ys[(lo[1] - fy) as usize + r].is_some())
         && (0..rw).all(|c| xs[(lo[0] - fx) as usize + c].is_some());
     let stencil_mask = ctx.raster.stencil.faces[0].write_mask & 0xFF;
+    let (depth_aspect, depth_bits) =
+        if float_depth { (DepthStencilAspect::DepthFloat, u32::MAX) } else { (DepthStencilAspect::Depth, 0x00FF_FFFF) };
     let parts = [
-        (DepthStencilAspect::Depth, depth.filter(|_| ctx.raster.fixed.depth_mask), 0x00FF_FFFF),
+        (depth_aspect, depth.filter(|_| ctx.raster.fixed.depth_mask), depth_bits),
         (DepthStencilAspect::Stencil, stencil.filter(|_| stencil_mask != 0), stencil_mask),
     ];
     for (aspect, values, mask) in parts {
         let Some(values) = values else { continue };
-        let full_mask = if aspect == DepthStencilAspect::Depth { 0x00FF_FFFF } else { 0xFF };
+        let full_mask = if aspect == DepthStencilAspect::Stencil { 0xFF } else { depth_bits };
         // Old values where a pixel is kept in part (write mask) or in whole (not covered).
         let mut data = if mask != full_mask || !full {
             match ctx.read_aspect(rect, aspect) {
@@ -194,7 +210,16 @@ pub(crate) fn copy_pixels<B: Backend>(ctx: &mut GlContext<B>, [x, y, w, h]: [i32
         // As floats: a 32-bit depth buffer's at full precision (`read_depth_floats`).
         let Some(z) = ctx.read_depth_floats(src) else { return };
         let d: Vec<f32> = z.into_iter().map(|v| ctx.raster.pixel.depth(v)).collect();
-        return crate::pixfrag::emit(ctx, origin, zoom, sw, sh, crate::pixfrag::Source::Depth(&d));
+        crate::pixfrag::emit(ctx, origin, zoom, sw, sh, crate::pixfrag::Source::Depth(&d));
+        // The fragments carry depth through the vertex stage (f32 clip space: within
+        // 2^-25 of the value). Where every fragment passes and writes its depth, the
+        // values themselves are written over them, exactly (Mesa's copy writes fragment
+        // depth from a fetch of the source).
+        if every_fragment_writes_depth(ctx) && ctx.depth_buffer_bits() == 32 {
+            let bits: Vec<u32> = d.iter().map(|v| v.to_bits()).collect();
+            write_with(ctx, origin, zoom, (sw, sh), Some(&bits), None, true);
+        }
+        return;
     }
     let depth = if ty == gl::STENCIL { None } else { ctx.read_aspect(src, DepthStencilAspect::Depth) };
     let stencil = ctx.read_aspect(src, DepthStencilAspect::Stencil);
@@ -211,4 +236,20 @@ pub(crate) fn copy_pixels<B: Backend>(ctx: &mut GlContext<B>, [x, y, w, h]: [i32
             }
         }
     }
+}
+
+/// Whether every fragment of a glCopyPixels(DEPTH) writes its depth value unchanged: the
+/// depth test on with ALWAYS, depth writes on, no stencil or alpha test (which could
+/// discard some), no capture target (the fragment path does not draw there).
+fn every_fragment_writes_depth<B: Backend>(ctx: &GlContext<B>) -> bool {
+    if ctx.capture.is_some() || ctx.lost {
+        return false;
+    }
+    let s = ctx.build_draw_state();
+    let r = &s.raster;
+    r.depth_test
+        && r.depth_func == crate::enums::CompareFunc::Always
+        && r.depth_mask
+        && r.stencil.is_none()
+        && s.alpha_func.is_none()
 }
