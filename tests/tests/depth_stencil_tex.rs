@@ -489,3 +489,90 @@ fn copies_into_depth_stencil_need_a_stencil_buffer() {
     assert_eq!(g.get_error(), gl::NO_ERROR, "into DEPTH_COMPONENT24");
     teardown(ctx, &log);
 }
+
+const DEPTH32F_STENCIL8: GLenum = 0x8CAD;
+const FLOAT_32_UNSIGNED_INT_24_8_REV: GLenum = 0x8DAD;
+
+/// DEPTH32F_STENCIL8 (ARB_depth_buffer_float): FLOAT_32_UNSIGNED_INT_24_8_REV data with
+/// depths a 24-bit format would lose (down to 2^-40), read back both ways, the sizes; then
+/// the texture as a framebuffer object's depth and stencil buffer, rendered (the scene
+/// of `draw_depth_stencil`), its status and bits, read with glReadPixels and
+/// glGetTexImage. Returns (exact results, rendered depth as floats).
+fn depth32f_stencil8(g: &mut dyn Gl) -> (Vec<Vec<u8>>, Vec<f32>) {
+    g.pixel_store_i(gl::PACK_ALIGNMENT, 1);
+    g.pixel_store_i(gl::UNPACK_ALIGNMENT, 1);
+    let n = 41usize;
+    let data: Vec<u8> = (0..n as u32)
+        .flat_map(|i| {
+            let d = if i < 20 { 2f32.powi(-(i as i32 * 2)) * 0.987_654_3 } else { (i as f32 / 40.0).powi(3) };
+            let s = (i * 53 + 7) & 0xFF | 0xABCD00;
+            d.to_ne_bytes().into_iter().chain(s.to_ne_bytes())
+        })
+        .collect();
+    let t = g.gen_textures(1)[0];
+    g.bind_texture(gl::TEXTURE_2D, t);
+    let i = DEPTH32F_STENCIL8 as i32;
+    g.tex_image_2d(gl::TEXTURE_2D, 0, i, n as i32, 1, 0, DEPTH_STENCIL, FLOAT_32_UNSIGNED_INT_24_8_REV, Some(&data));
+    let mut out = Vec::new();
+    let mut v = g.get_tex_image(gl::TEXTURE_2D, 0, DEPTH_STENCIL, FLOAT_32_UNSIGNED_INT_24_8_REV, 0);
+    v.truncate(n * 8);
+    // The second word's unused bits are undefined: the stencil byte and the depth.
+    out.push(v.chunks_exact(8).flat_map(|c| [c[0], c[1], c[2], c[3], c[4]]).collect());
+    let mut v = g.get_tex_image(gl::TEXTURE_2D, 0, gl::DEPTH_COMPONENT, gl::FLOAT, 0);
+    v.truncate(n * 4);
+    out.push(v);
+    let sizes = [TEXTURE_STENCIL_SIZE, TEXTURE_DEPTH_SIZE].map(|p| g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, p));
+    out.push(sizes.iter().flat_map(|v| v.to_ne_bytes()).collect());
+    out.push(vec![g.get_error() as u8]);
+    // Rendered into as a framebuffer object's depth and stencil.
+    let r = g.gen_textures(1)[0];
+    g.bind_texture(gl::TEXTURE_2D, r);
+    let s = S as i32;
+    g.tex_image_2d(gl::TEXTURE_2D, 0, i, s, s, 0, DEPTH_STENCIL, FLOAT_32_UNSIGNED_INT_24_8_REV, None);
+    let fb = g.gen_framebuffers(1)[0];
+    g.bind_framebuffer(gl::FRAMEBUFFER, fb);
+    g.draw_buffer(gl::NONE);
+    g.read_buffer(gl::NONE);
+    g.framebuffer_texture_2d(gl::FRAMEBUFFER, gl::DEPTH_ATTACHMENT, gl::TEXTURE_2D, r, 0);
+    g.framebuffer_texture_2d(gl::FRAMEBUFFER, gl::STENCIL_ATTACHMENT, gl::TEXTURE_2D, r, 0);
+    out.push(vec![g.check_framebuffer_status(gl::FRAMEBUFFER) as u8]);
+    out.push([gl::DEPTH_BITS, gl::STENCIL_BITS].iter().flat_map(|&p| g.get_integer_v(p)).map(|v| v as u8).collect());
+    draw_depth_stencil(g, 0);
+    // A scissored clear to a depth 24 bits cannot hold, in one corner.
+    g.enable(gl::SCISSOR_TEST);
+    g.scissor(0, 0, 2, 2);
+    g.clear_depth(0.123_456_78);
+    g.clear(gl::DEPTH_BUFFER_BIT);
+    g.disable(gl::SCISSOR_TEST);
+    let mut v = g.read_pixels(0, 0, s, s, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE);
+    v.truncate((S * S) as usize);
+    out.push(v);
+    let mut d = g.read_pixels(0, 0, s, s, gl::DEPTH_COMPONENT, gl::FLOAT);
+    d.truncate((S * S * 4) as usize);
+    g.bind_framebuffer(gl::FRAMEBUFFER, 0);
+    out.push(vec![g.get_error() as u8]);
+    (out, d.chunks_exact(4).map(|c| f32::from_ne_bytes([c[0], c[1], c[2], c[3]])).collect())
+}
+
+/// DEPTH32F_STENCIL8 keeps float depth (D32_SFLOAT_S8_UINT; llvmpipe:
+/// Z32_FLOAT_S8X24_UINT): uploaded floats (down to 2^-40) come back bit for bit, stencil
+/// exactly, DEPTH_SIZE / DEPTH_BITS 32; rendered depth within 2^-22 of llvmpipe's (the
+/// renderings' tolerance, `depth32.rs`). A scissored clear to 0.12345678 keeps that float
+/// (llvmpipe's clear rounds it one unit of f32 lower, and 3e-9 to 0: measured).
+#[test]
+fn depth32f_stencil8_keeps_float_depth_as_llvmpipe() {
+    let (mut ctx, log) = validated_context(16, 16);
+    let (ours, od) = depth32f_stencil8(&mut ctx);
+    teardown(ctx, &log);
+    let (theirs, td) = depth32f_stencil8(&mut ref_gl(16, 16));
+    let names = ["DEPTH_STENCIL floats", "DEPTH_COMPONENT floats", "sizes", "errors", "status", "bits"];
+    let names = names.iter().chain(&["stencil rendered", "errors after"]);
+    for ((o, t), what) in ours.iter().zip(&theirs).zip(names) {
+        assert_eq!(o, t, "{what}: ffvk vs llvmpipe");
+    }
+    assert_eq!(od.len(), td.len(), "rendered depth: size");
+    let worst = od.iter().zip(&td).map(|(a, b)| (a - b).abs()).fold(0.0f32, f32::max);
+    println!("DEPTH32F_STENCIL8 rendered depth: worst difference {worst:e}");
+    assert_eq!(od[0].to_bits(), 0.123_456_78f32.to_bits(), "the cleared corner keeps the float");
+    assert!(worst <= 1.0 / 4_194_304.0, "rendered depth differs from llvmpipe by {worst:e}");
+}

@@ -376,6 +376,10 @@ pub enum ChainStorage {
     /// Sampled and attached as that one; pipelines rendering into it are keyed by its
     /// format.
     Depth32,
+    /// A DEPTH32F_STENCIL8 chain: 32-bit float depth and 8-bit stencil
+    /// (D32_SFLOAT_S8_UINT) where the backend has it ([`crate::Backend::depth32_stencil`]),
+    /// else as `DepthStencil`.
+    Depth32Stencil,
 }
 
 /// A recorded command.

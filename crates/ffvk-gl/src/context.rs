@@ -105,6 +105,12 @@ pub trait Backend {
     fn depth32(&self) -> bool {
         false
     }
+    /// Whether DEPTH32F_STENCIL8 textures are stored with 32-bit float depth
+    /// (`ChainStorage::Depth32Stencil`; GL reports 32 depth bits, else 24). The default
+    /// keeps 24.
+    fn depth32_stencil(&self) -> bool {
+        false
+    }
     /// Whether textures stored at 16 bits a component (`ChainStorage::Rgba16`, `wide.rs`)
     /// can be a framebuffer object's colour buffer, rendered, blended and cleared at 16
     /// bits; else such framebuffers are FRAMEBUFFER_UNSUPPORTED. The default: no.

@@ -84,7 +84,7 @@ pub(crate) fn pack<B: Backend>(
     // llvmpipe keeps DEPTH_COMPONENT16 textures in 16 bits: values come back at that
     // precision; DEPTH_COMPONENT32(F) at the float the chain holds; the rest at ffvk's 24
     // (`depthtex::depth_bits`).
-    let bits = crate::depthtex::depth_bits(lv.internal, ctx.backend.depth32());
+    let bits = crate::depthtex::depth_bits(lv.internal, (ctx.backend.depth32(), ctx.backend.depth32_stencil()));
     let p = &ctx.raster.pixel;
     let scaled = p.mode.depth != [1.0, 0.0];
     let tsize = crate::readdepth::pixel_size(ty);

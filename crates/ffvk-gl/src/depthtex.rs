@@ -46,13 +46,15 @@ pub(crate) fn has_stencil(internal: i32) -> bool {
 /// GL_TEXTURE_DEPTH_SIZE of a depth internal format: the bits ffvk keeps and reads back
 /// (0 for other formats). DEPTH_COMPONENT16 keeps 16 as on llvmpipe; DEPTH_COMPONENT32
 /// and DEPTH_COMPONENT32F 32 where the backend stores them so (`depth32`, D32_SFLOAT;
-/// llvmpipe: Z32_UNORM / Z32_FLOAT), else 24; everything else 24, also DEPTH_COMPONENT
+/// llvmpipe: Z32_UNORM / Z32_FLOAT), DEPTH32F_STENCIL8 32 where it has D32_SFLOAT_S8_UINT
+/// (`depth32_stencil`; llvmpipe: Z32_FLOAT_S8X24_UINT), else 24; everything else 24, also DEPTH_COMPONENT
 /// with UNSIGNED_INT data, which llvmpipe keeps at 32 (Z32_UNORM) and ffvk in the one
 /// depth-stencil format of its other depth chains (`cmd::ChainStorage::DepthStencil`).
-pub(crate) fn depth_bits(internal: i32, depth32: bool) -> i32 {
+pub(crate) fn depth_bits(internal: i32, (depth32, depth32_stencil): (bool, bool)) -> i32 {
     match internal as GLenum {
         gl::DEPTH_COMPONENT16 => 16,
         _ if depth32 && is_depth32(internal) => 32,
+        DEPTH32F_STENCIL8 if depth32_stencil => 32,
         _ if is_depth_internal(internal) => 24,
         _ => 0,
     }

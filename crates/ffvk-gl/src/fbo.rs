@@ -99,6 +99,17 @@ fn has_stencil(internal: GLenum) -> bool {
     matches!(internal, gl::DEPTH24_STENCIL8 | DEPTH_STENCIL) || crate::stencil::is_stencil_format(internal)
 }
 
+/// Whether a texture level of `internal` attached as depth has depth: the renderbuffer
+/// formats and ARB_depth_buffer_float's DEPTH32F_STENCIL8 (a texture format only here).
+fn tex_has_depth(internal: GLenum) -> bool {
+    is_depth_format(internal) || internal == crate::depthtex::DEPTH32F_STENCIL8
+}
+
+/// Whether a texture level of `internal` attached as stencil has stencil.
+fn tex_has_stencil(internal: GLenum) -> bool {
+    has_stencil(internal) || internal == crate::depthtex::DEPTH32F_STENCIL8
+}
+
 /// Whether the backend stores a renderbuffer format in its depth-stencil image kind.
 fn is_depth_stencil_storage(internal: GLenum) -> bool {
     is_depth_format(internal) || has_stencil(internal)
@@ -151,8 +162,8 @@ impl<B: Backend> GlContext<B> {
         let tex = |a: Option<(u32, i32, u32)>, kind: fn(GLenum) -> bool| {
             a.and_then(|k| crate::depthtex::attached(self, k)).filter(|r| kind(r.0.internal))
         };
-        let depth = rb(f.depth_rb, is_depth_format).map(|r| (r, 0, 0)).or_else(|| tex(f.depth_tex, is_depth_format));
-        let stencil = rb(f.stencil_rb, has_stencil).map(|r| (r, 0, 0)).or_else(|| tex(f.stencil_tex, has_stencil));
+        let depth = rb(f.depth_rb, is_depth_format).map(|r| (r, 0, 0)).or_else(|| tex(f.depth_tex, tex_has_depth));
+        let stencil = rb(f.stencil_rb, has_stencil).map(|r| (r, 0, 0)).or_else(|| tex(f.stencil_tex, tex_has_stencil));
         let color_rb = rb(f.color_rb, |i| !is_depth_stencil_storage(i)).map(|r| (r.id, r.size));
         // One depth-stencil image serves both aspects; two different renderbuffers (or
         // levels) are FRAMEBUFFER_UNSUPPORTED (as on llvmpipe), so no image is used then.
@@ -202,7 +213,7 @@ impl<B: Backend> GlContext<B> {
                 let Some(Some(f)) = self.fbo.fbos.get(&self.fbo.bound) else { return 0 };
                 let rb = f.stencil_rb.and_then(|n| self.fbo.rbs.get(&n).copied().flatten());
                 let tex = f.stencil_tex.and_then(|k| crate::depthtex::attached(self, k)).map(|r| r.0);
-                if rb.or(tex).is_some_and(|r| r.size.0 > 0 && r.size.1 > 0 && has_stencil(r.internal)) {
+                if rb.or(tex).is_some_and(|r| r.size.0 > 0 && r.size.1 > 0 && tex_has_stencil(r.internal)) {
                     crate::stencil::STENCIL_BITS
                 } else {
                     0
@@ -221,8 +232,11 @@ impl<B: Backend> GlContext<B> {
         let Some(Some(f)) = self.fbo.fbos.get(&self.fbo.bound) else { return 0 };
         let rb = f.depth_rb.and_then(|n| self.fbo.rbs.get(&n).copied().flatten());
         let tex = f.depth_tex.and_then(|k| crate::depthtex::attached(self, k)).map(|r| r.0);
-        match rb.or(tex).filter(|r| r.size.0 > 0 && r.size.1 > 0 && is_depth_format(r.internal)) {
-            Some(r) => crate::depthtex::depth_bits(r.internal as i32, self.backend.depth32()) as u32,
+        match rb.or(tex).filter(|r| r.size.0 > 0 && r.size.1 > 0 && tex_has_depth(r.internal)) {
+            Some(r) => {
+                crate::depthtex::depth_bits(r.internal as i32, (self.backend.depth32(), self.backend.depth32_stencil()))
+                    as u32
+            }
             None => 0,
         }
     }
@@ -345,8 +359,8 @@ impl<B: Backend> GlContext<B> {
             || f.color_rb.is_some() && color_rb.is_none()
             || !kind_ok(f.depth_rb, is_depth_format)
             || !kind_ok(f.stencil_rb, has_stencil)
-            || !tex_ok(f.depth_tex, is_depth_format)
-            || !tex_ok(f.stencil_tex, has_stencil)
+            || !tex_ok(f.depth_tex, tex_has_depth)
+            || !tex_ok(f.stencil_tex, tex_has_stencil)
         {
             return gl::FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
         }

@@ -133,7 +133,9 @@ pub(crate) fn get_tex_level_parameter<B: Backend>(
         gl::TEXTURE_ALPHA_SIZE => bits(has(&[Alpha, LuminanceAlpha, Rgba])),
         gl::TEXTURE_LUMINANCE_SIZE => bits(has(&[Luminance, LuminanceAlpha])),
         gl::TEXTURE_INTENSITY_SIZE => bits(has(&[Intensity])),
-        gl::TEXTURE_DEPTH_SIZE => crate::depthtex::depth_bits(internal, ctx.backend.depth32()),
+        gl::TEXTURE_DEPTH_SIZE => {
+            crate::depthtex::depth_bits(internal, (ctx.backend.depth32(), ctx.backend.depth32_stencil()))
+        }
         // The stencil half of a DEPTH_STENCIL image: 8 bits as on llvmpipe (the storage's).
         crate::depthtex::TEXTURE_STENCIL_SIZE => bits(crate::depthtex::has_stencil(internal)),
         gl::TEXTURE_COMPRESSED => i32::from(image.is_some_and(|l| crate::compressed::is_compressed(l.internal))),

@@ -59,6 +59,7 @@ impl<B: Backend> GlContext<B> {
         match rb.or(tex) {
             Some(gl::DEPTH_COMPONENT16) => 16,
             Some(i) if crate::depthtex::is_depth32(i as i32) && self.backend.depth32() => 32,
+            Some(crate::depthtex::DEPTH32F_STENCIL8) if self.backend.depth32_stencil() => 32,
             _ => 24,
         }
     }

@@ -351,6 +351,7 @@ impl TextureObject {
         let first = self.faces.iter().flat_map(|f| f.iter()).flatten().next();
         match first.map(|l| l.internal) {
             Some(i) if crate::depthtex::is_depth32(i) => ChainStorage::Depth32,
+            Some(i) if i as crate::GLenum == crate::depthtex::DEPTH32F_STENCIL8 => ChainStorage::Depth32Stencil,
             Some(i) if crate::depthtex::is_depth_internal(i) => ChainStorage::DepthStencil,
             Some(i) if crate::wide::is_wide(i) => ChainStorage::Rgba16,
             _ => ChainStorage::Rgba8,

@@ -380,6 +380,10 @@ impl Backend for Renderer {
         self.depth32_format().is_some()
     }
 
+    fn depth32_stencil(&self) -> bool {
+        self.depth32_stencil_format().is_some()
+    }
+
     fn wide_color_attachments(&self) -> bool {
         self.wide_attachable
     }

@@ -39,6 +39,19 @@ impl Renderer {
         ok.then_some(d32)
     }
 
+    /// D32_SFLOAT_S8_UINT where the device renders into, samples and copies it (and filters
+    /// it linearly if it filters the 24-bit formats): DEPTH32F_STENCIL8's storage.
+    pub(crate) fn depth32_stencil_format(&self) -> Option<vk::Format> {
+        let need = vk::FormatFeatureFlags::DEPTH_STENCIL_ATTACHMENT
+            | vk::FormatFeatureFlags::SAMPLED_IMAGE
+            | vk::FormatFeatureFlags::TRANSFER_SRC
+            | vk::FormatFeatureFlags::TRANSFER_DST;
+        let linear = |f| self.device.format_supports(f, vk::FormatFeatureFlags::SAMPLED_IMAGE_FILTER_LINEAR);
+        let f = vk::Format::D32_SFLOAT_S8_UINT;
+        let ok = self.device.format_supports(f, need) && (linear(f) || !linear(self.depth_texture_format()));
+        ok.then_some(f)
+    }
+
     pub(crate) fn transfer(&mut self, rec: &Recorder, cmd: &Cmd) -> Result<(), RenderError> {
         let slot = self.frames.slot();
         match cmd {
@@ -46,6 +59,9 @@ impl Renderer {
                 let fmt = match storage {
                     ChainStorage::DepthStencil => Some(self.depth_texture_format()),
                     ChainStorage::Depth32 => Some(self.depth32_format().unwrap_or(self.depth_texture_format())),
+                    ChainStorage::Depth32Stencil => {
+                        Some(self.depth32_stencil_format().unwrap_or(self.depth_texture_format()))
+                    }
                     ChainStorage::Rgba16 => Some(textures::WIDE_FORMAT),
                     ChainStorage::Rgba8 => None,
                 };
