@@ -12,7 +12,7 @@
 
 use ffvk_polycube::central::{bake_cube, surface_centroid};
 use ffvk_polycube::{
-    bake_levels_from_mesh, build, relax, split_out_of_band, stripes, BuildOptions, IndexVolume, LayoutOptions,
+    bake_levels_from_mesh, build, relax, split_out_of_band, stretch, stripes, BuildOptions, IndexVolume, LayoutOptions,
     SurfaceValues, TileLayout,
 };
 use glam::Vec3;
@@ -81,8 +81,11 @@ pub fn build_mesh(mesh: &Mesh) -> Result<PolycubeMesh, DemoError> {
     let mut last = None;
     for cells in CELLS {
         let made = build(&positions, &triangles, &BuildOptions { cells }).and_then(|mut fit| {
+            // The CLI's pipeline: Laplacian and stretch-aware relaxation, split, stretch again.
             relax::relax(&fit.polycube, &positions, &triangles, &mut fit.texcoords, 5, 0.5)?;
-            let (fm, _) = split_out_of_band(&fit, &positions, &triangles, 6)?;
+            stretch::relax_stretch(&fit.polycube, &positions, &triangles, &mut fit.texcoords, 10)?;
+            let (mut fm, _) = split_out_of_band(&fit, &positions, &triangles, 6)?;
+            stretch::relax_stretch(&fit.polycube, &fm.positions, &fm.triangles, &mut fm.texcoords, 10)?;
             let layout = TileLayout::new(&fit.polycube, LayoutOptions { tile: TILE, gutter: GUTTER })?;
             Ok((fit, fm, layout))
         });
