@@ -116,6 +116,8 @@ pub(crate) enum EvalItem {
     /// A glEvalCoord/glEvalPoint, and the current values it starts from (those in the
     /// mask set by the list, the others current at execution).
     Eval(crate::eval::EvalOp, Vertex, AttrMask),
+    /// A glMaterial: the material of the vertices after it (`at` unused; GL 2.1 §2.14.2).
+    Material(crate::matdraw::MaterialChange),
 }
 
 /// An evaluation compiled between the list's glBegin and glEnd (see [`EvalItem::Eval`]).
@@ -128,6 +130,8 @@ struct EvalAt {
     op: crate::eval::EvalOp,
     base: Vertex,
     set: AttrMask,
+    /// glMaterial calls of the primitive before it.
+    materials: usize,
 }
 
 /// One recorded command.
@@ -431,10 +435,11 @@ impl<B: Backend> GlContext<B> {
     /// evaluation `op` made with the current values `base` when the primitive had `at`
     /// vertices; `issued`: it added vertex `at`.
     pub(crate) fn note_eval(&mut self, at: usize, issued: bool, op: crate::eval::EvalOp, base: Vertex) {
+        let materials = self.immediate.materials.len();
         let l = &mut self.lists;
         if let Some(c) = l.compiling.as_mut().filter(|_| l.replaying == 0) {
             let set = c.set_at(c.vertices + at as u64);
-            c.evals.push(EvalAt { at, issued, op, base, set });
+            c.evals.push(EvalAt { at, issued, op, base, set, materials });
         }
     }
 
@@ -446,20 +451,20 @@ impl<B: Backend> GlContext<B> {
         verts: &[Vertex],
         from_arrays: AttrMask,
     ) -> bool {
-        self.record_draw_as(mode, verts, from_arrays, true)
+        self.record_draw_as(mode, verts, from_arrays, &[])
     }
 
-    /// [`Self::record_draw`]; `calls`: evaluations between glBegin and glEnd are
-    /// compiled as calls ([`ListOp::DrawEval`]), else as the vertices they issued.
+    /// [`Self::record_draw`] of a glBegin/glEnd with the glMaterial calls `changes`:
+    /// evaluations between glBegin and glEnd are compiled as calls ([`ListOp::DrawEval`],
+    /// the glMaterial calls among them in their order), else the vertices as drawn.
     fn record_draw_as(
         &mut self,
         mode: crate::enums::PrimitiveMode,
         verts: &[Vertex],
         from_arrays: AttrMask,
-        calls: bool,
+        changes: &[crate::matdraw::MaterialChange],
     ) -> bool {
         let inside = self.immediate.mode.is_some();
-        let mut report_materials_eval = false;
         let l = &mut self.lists;
         let compile = match &mut l.compiling {
             // An array draw between the list's glBegin and glEnd: GL's error, compiled.
@@ -467,24 +472,37 @@ impl<B: Backend> GlContext<B> {
                 c.list.ops.push(ListOp::NotInBegin);
                 c.mode == gl::COMPILE
             }
-            Some(c) if l.replaying == 0 && calls && !c.evals.is_empty() => {
+            Some(c) if l.replaying == 0 && !c.evals.is_empty() => {
                 c.evaluated.clear();
-                let mut items = Vec::with_capacity(verts.len() + c.evals.len());
-                let mut vi = 0;
+                let mut items = Vec::with_capacity(verts.len() + c.evals.len() + changes.len());
+                let (mut vi, mut mi) = (0, 0);
                 let plain =
                     |c: &Compiling, i: usize| EvalItem::Vertex(verts[i], from_arrays | c.set_at(c.vertices + i as u64));
+                // Each glMaterial goes before the first vertex after it and before the
+                // evaluations made after it (an evaluation may issue no vertex now and
+                // one at execution).
+                let materials_to = |items: &mut Vec<EvalItem>, mi: &mut usize, upto: usize, vertex: usize| {
+                    while let Some(m) = changes.get(*mi).filter(|m| *mi < upto && m.at as usize <= vertex) {
+                        items.push(EvalItem::Material(*m));
+                        *mi += 1;
+                    }
+                };
                 for e in std::mem::take(&mut c.evals) {
                     while vi < e.at.min(verts.len()) {
+                        materials_to(&mut items, &mut mi, changes.len(), vi);
                         items.push(plain(c, vi));
                         vi += 1;
                     }
+                    materials_to(&mut items, &mut mi, e.materials, usize::MAX);
                     items.push(EvalItem::Eval(e.op, e.base, e.set));
                     vi += usize::from(e.issued);
                 }
                 while vi < verts.len() {
+                    materials_to(&mut items, &mut mi, changes.len(), vi);
                     items.push(plain(c, vi));
                     vi += 1;
                 }
+                materials_to(&mut items, &mut mi, changes.len(), usize::MAX);
                 c.vertices += verts.len() as u64;
                 c.list.ops.push(ListOp::DrawEval(mode, items.into()));
                 let pending = std::mem::take(&mut c.pending);
@@ -492,10 +510,6 @@ impl<B: Backend> GlContext<B> {
                 c.mode == gl::COMPILE
             }
             Some(c) if l.replaying == 0 => {
-                if !c.evals.is_empty() {
-                    c.evals.clear();
-                    report_materials_eval = true;
-                }
                 let mut set: Vec<AttrMask> =
                     (0..verts.len() as u64).map(|i| from_arrays | c.set_at(c.vertices + i)).collect();
                 for (i, m) in c.evaluated.drain(..) {
@@ -511,12 +525,6 @@ impl<B: Backend> GlContext<B> {
             }
             _ => false,
         };
-        if report_materials_eval {
-            self.report(format_args!(
-                "glEvalCoord/glEvalPoint between glBegin and glEnd with glMaterial there too, in a display list: \
-                 evaluated when the list is compiled (GL evaluates it when the list executes)"
-            ));
-        }
         compile
     }
 }
@@ -548,7 +556,7 @@ impl<B: Backend> GlContext<B> {
         changes: &[crate::matdraw::MaterialChange],
     ) -> bool {
         let at = self.lists.compiling.as_ref().filter(|_| self.lists.replaying == 0).map(|c| c.list.ops.len());
-        let compile = self.record_draw_as(mode, verts, 0, false);
+        let compile = self.record_draw_as(mode, verts, 0, changes);
         if let (Some(i), Some(c)) = (at, self.lists.compiling.as_mut()) {
             if let Some(ListOp::Draw(m, v, set)) = c.list.ops.get_mut(i) {
                 let draw = (*m, std::mem::take(v), std::mem::take(set), changes.to_vec());
@@ -591,8 +599,14 @@ fn replay_draw_eval<B: Backend>(ctx: &mut GlContext<B>, mode: crate::enums::Prim
     let cur = ctx.current;
     ctx.immediate.mode = Some(mode);
     ctx.immediate.vertices.clear();
+    ctx.immediate.materials.clear();
+    let start = ctx.lighting.material;
     for item in items {
         match item {
+            EvalItem::Material(m) => {
+                let at = ctx.immediate.vertices.len() as u32;
+                ctx.immediate.materials.push(crate::matdraw::MaterialChange { at, ..*m });
+            }
             EvalItem::Vertex(v, set) => {
                 let v = fill(v, *set, &cur);
                 ctx.immediate.vertices.push(v);
@@ -616,8 +630,15 @@ fn replay_draw_eval<B: Backend>(ctx: &mut GlContext<B>, mode: crate::enums::Prim
     }
     ctx.immediate.mode = None;
     let verts = std::mem::take(&mut ctx.immediate.vertices);
-    crate::vertex::draw_listed(ctx, mode, &verts);
+    let changes = std::mem::take(&mut ctx.immediate.materials);
+    if changes.is_empty() {
+        crate::vertex::draw_listed(ctx, mode, &verts);
+    } else {
+        crate::matdraw::draw(ctx, mode, &verts, &changes, start, true);
+    }
     ctx.immediate.vertices = verts;
+    ctx.immediate.materials = changes;
+    ctx.immediate.materials.clear();
 }
 
 /// Executes a recorded draw with glMaterial calls between its vertices.
