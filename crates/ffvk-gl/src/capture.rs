@@ -32,6 +32,8 @@ pub(crate) struct Capture {
     /// Paraboloid near, far.
     pub(crate) dp: [f32; 4],
     saved_viewport: [i32; 4],
+    /// Of a cube capture, the one face drawn into now ([`each_face`]); None: all six.
+    pub(crate) face: Option<u32>,
 }
 
 /// Why a capture could not begin.
@@ -91,8 +93,14 @@ impl<B: Backend> GlContext<B> {
         });
         let size = l0.width;
         let target = RenderTarget::LayeredCube { id: obj.id, level, size };
-        self.capture =
-            Some(Capture { target, face_vp, paraboloid: None, dp: [0.0; 4], saved_viewport: self.transform.viewport });
+        self.capture = Some(Capture {
+            target,
+            face_vp,
+            paraboloid: None,
+            dp: [0.0; 4],
+            saved_viewport: self.transform.viewport,
+            face: None,
+        });
         self.transform.viewport = [0, 0, size as i32, size as i32];
         self.transform.modelview.push().ok();
         self.transform.modelview.set(Mat4::from_translation(-Vec3::from(center)));
@@ -139,6 +147,7 @@ impl<B: Backend> GlContext<B> {
             paraboloid: Some(if front { Paraboloid::Front } else { Paraboloid::Back }),
             dp: [near, far, 0.0, 0.0],
             saved_viewport: self.transform.viewport,
+            face: None,
         });
         self.transform.viewport = [0, 0, size as i32, size as i32];
         self.transform.modelview.push().ok();
@@ -172,4 +181,31 @@ impl<B: Backend> GlContext<B> {
             self.set_error(gl::INVALID_OPERATION);
         }
     }
+}
+
+/// Runs `draw` once per face of the active layered cube capture, each run drawing into
+/// that face only with the face's projection × view as the projection matrix: primitives
+/// the CPU builds from window-space positions (outlined polygons, per-face polygon modes,
+/// facing, LINE/POINT offsets) are then built for each face as GL builds them when the
+/// face is rendered on its own. Without such a capture (or inside a run) `draw` runs
+/// once. Returns whether any run drew.
+pub(crate) fn each_face<B: Backend>(ctx: &mut GlContext<B>, mut draw: impl FnMut(&mut GlContext<B>) -> bool) -> bool {
+    let Some(c) = ctx.capture.filter(|c| c.paraboloid.is_none() && c.face.is_none()) else { return draw(ctx) };
+    let projection = ctx.transform.projection.top();
+    let mut drawn = false;
+    for (face, vp) in (0..).zip(c.face_vp) {
+        set_face(ctx, Some(face), vp);
+        drawn |= draw(ctx);
+    }
+    set_face(ctx, None, projection);
+    drawn
+}
+
+/// Selects the face (None: all six) and the projection matrix of a capture's draws.
+fn set_face<B: Backend>(ctx: &mut GlContext<B>, face: Option<u32>, projection: Mat4) {
+    if let Some(c) = ctx.capture.as_mut() {
+        c.face = face;
+    }
+    ctx.transform.projection.set(projection);
+    ctx.dirty();
 }

@@ -262,6 +262,9 @@ pub struct DrawState {
     pub scissor: Option<[i32; 4]>,
     /// Drawn into all six faces of a layered cube capture (instanced ×6).
     pub layered: bool,
+    /// Of a layered capture, the one face drawn into (its instance only): primitives the
+    /// CPU built for that face's projection (`capture::each_face`).
+    pub capture_face: Option<u32>,
     /// Paraboloid capture of one hemisphere.
     pub paraboloid: Option<Paraboloid>,
     /// ffvk's direct dual-paraboloid look-up (units 0 and 1 hold the front and back maps).
@@ -296,6 +299,18 @@ pub struct DrawState {
     /// The colour buffer keeps its one colour component replicated (a 16-bit LUMINANCE or
     /// LUMINANCE_ALPHA attachment, `fbowide.rs`): red is written to green and blue too.
     pub replicate_red: bool,
+}
+
+impl DrawState {
+    /// The instances a draw with this state makes: (first, count) — the six faces of a
+    /// layered capture, one of them, or the one instance of any other draw.
+    pub fn instances(&self) -> (u32, u32) {
+        match (self.layered, self.capture_face) {
+            (true, Some(face)) => (face, 1),
+            (true, None) => (0, 6),
+            (false, _) => (0, 1),
+        }
+    }
 }
 
 /// Where draws, clears, copies and reads go.

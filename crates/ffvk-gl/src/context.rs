@@ -585,6 +585,7 @@ impl<B: Backend> GlContext<B> {
             depth_range: self.transform.depth_range,
             scissor: r.scissor_test.then_some(r.scissor),
             layered: self.capture.as_ref().is_some_and(|c| c.paraboloid.is_none()),
+            capture_face: self.capture.as_ref().and_then(|c| c.face),
             paraboloid: self.capture.as_ref().and_then(|c| c.paraboloid),
             dp_direct: self.dp_direct,
             fog: r.fog.enabled.then_some(r.fog.mode),

@@ -106,7 +106,11 @@ pub(crate) fn draw<B: Backend>(
     if back.is_empty() {
         crate::vertex::draw_unrecorded(ctx, mode, &front, listed);
     } else {
-        two_sided(ctx, mode, &front, &back, listed);
+        // Facing is decided on the CPU: per face inside a cube capture.
+        crate::capture::each_face(ctx, |ctx| {
+            two_sided(ctx, mode, &front, &back, listed);
+            true
+        });
     }
     ctx.prelit = false;
     ctx.dirty();

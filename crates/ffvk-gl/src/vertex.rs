@@ -171,12 +171,18 @@ pub(crate) fn cpu_polygons_sided<B: Backend>(
     if !(outlined || per_face) {
         return false;
     }
-    if ctx.capture.is_some() {
-        ctx.report(format_args!(
-            "glPolygonMode LINE/POINT (or per-face modes) on polygons inside a cube capture draws the \
-             triangulation's diagonals (and edges a GL_FALSE edge flag hides) too, every polygon in the front mode"
-        ));
-        return false;
+    if let Some(c) = ctx.capture {
+        if c.paraboloid.is_some() {
+            ctx.report(format_args!(
+                "glPolygonMode LINE/POINT (or per-face modes) on polygons inside a paraboloid capture draws the \
+                 triangulation's diagonals (and edges a GL_FALSE edge flag hides) too, every polygon in the front mode"
+            ));
+            return false;
+        }
+        if c.face.is_none() {
+            // Facing and outlines are decided per face, each face drawn on its own.
+            return crate::capture::each_face(ctx, |ctx| cpu_polygons_sided(ctx, mode, verts, back, flat, flat_split));
+        }
     }
     let l = &ctx.lighting;
     let lit_by_raster = l.enabled && !ctx.prelit && (l.two_side || r.shade_model == crate::enums::ShadeModel::Flat);

@@ -284,7 +284,8 @@ impl Renderer {
                         vertex_bound = true;
                     }
                     if Self::visible(state) {
-                        rec.draw(count, first, if state.layered { 6 } else { 1 });
+                        let (first_instance, instances) = state.instances();
+                        rec.draw_instances(count, first, first_instance, instances);
                         self.stats.vk_draws += 1;
                     }
                     i = j;
@@ -310,7 +311,8 @@ impl Renderer {
                     // The next ring draw binds the ring again.
                     vertex_bound = false;
                     if Self::visible(state) {
-                        rec.draw_indexed(geometry.indices.len() as u32, 0, if state.layered { 6 } else { 1 });
+                        let (first_instance, instances) = state.instances();
+                        rec.draw_indexed_instances(geometry.indices.len() as u32, 0, first_instance, instances);
                         self.stats.vk_draws += 1;
                     }
                     i += 1;

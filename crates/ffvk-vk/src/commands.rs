@@ -536,6 +536,18 @@ impl Recorder {
         unsafe { self.d().cmd_draw(self.raw, vertices, instances, first, 0) };
     }
 
+    /// Non-indexed draw of instances `first_instance`… (`gl_InstanceIndex` counts from it).
+    pub fn draw_instances(&self, vertices: u32, first: u32, first_instance: u32, instances: u32) {
+        // SAFETY: recording inside a rendering with a bound pipeline.
+        unsafe { self.d().cmd_draw(self.raw, vertices, instances, first, first_instance) };
+    }
+
+    /// [`Recorder::draw_indexed`] of instances `first_instance`….
+    pub fn draw_indexed_instances(&self, indices: u32, first: u32, first_instance: u32, instances: u32) {
+        // SAFETY: recording inside a rendering with a bound pipeline, vertex and index buffer.
+        unsafe { self.d().cmd_draw_indexed(self.raw, indices, instances, first, 0, first_instance) };
+    }
+
     /// Clears parts of the current rendering's attachments (all `layers` layers).
     pub fn clear_attachments(
         &self,
