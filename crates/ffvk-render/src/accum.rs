@@ -51,6 +51,14 @@ pub(crate) struct AccumBuffer {
     pipelines: HashMap<Pass, Pipeline>,
 }
 
+impl AccumBuffer {
+    /// Puts `image` (another drawable's accumulation buffer, or None) in place of this
+    /// one's, which is returned (`drawables.rs` parks it with its framebuffer).
+    pub(crate) fn swap_image(&mut self, image: Option<Image>) -> Option<Image> {
+        std::mem::replace(&mut self.image, image)
+    }
+}
+
 impl Renderer {
     /// Executes one accumulation command (outside a rendering).
     pub(crate) fn accum(

@@ -4,15 +4,25 @@
 //! glCopyPixels, glCopyTexImage, depth and stencil reads; glAccum LOAD/ACCUM, which
 //! ffvk-libgl refuses then, as Mesa) come from a parked one while a read drawable other
 //! than the draw drawable is bound (GLX 1.3 §3.3.7, EGL 1.5 §3.7.3). Keys are the window
-//! system's drawable handles.
+//! system's drawable handles. The accumulation buffer parks with its framebuffer: GLX
+//! gives each drawable its own ancillary buffers, so a context moving between windows
+//! accumulates into each window's own (Mesa keeps it in the drawable's framebuffer).
 
 use crate::{RenderError, Renderer, Target};
+
+/// A drawable's buffers while the context draws elsewhere.
+struct Parked {
+    key: u64,
+    target: Target,
+    /// Its accumulation buffer (None until glAccum or glClear(ACCUM) used it).
+    accum: Option<ffvk_vk::Image>,
+}
 
 /// The parked framebuffers and the read drawable.
 #[derive(Default)]
 pub(crate) struct Drawables {
-    /// Framebuffers of drawables not drawn to now, by key.
-    parked: Vec<(u64, Target)>,
+    /// Framebuffers of drawables not drawn to now.
+    parked: Vec<Parked>,
     /// The drawable reads come from, when not the draw drawable (parked under that key).
     read: Option<u64>,
 }
@@ -21,8 +31,8 @@ pub(crate) struct Drawables {
 /// is bound, else the draw framebuffer.
 pub(crate) fn read_target<'a>(target: &'a mut Target, drawables: &'a mut Drawables) -> &'a mut Target {
     let key = drawables.read;
-    match drawables.parked.iter_mut().find(|p| Some(p.0) == key) {
-        Some(p) => &mut p.1,
+    match drawables.parked.iter_mut().find(|p| Some(p.key) == key) {
+        Some(p) => &mut p.target,
         None => target,
     }
 }
@@ -30,8 +40,9 @@ pub(crate) fn read_target<'a>(target: &'a mut Target, drawables: &'a mut Drawabl
 impl Renderer {
     /// Leaves the draw framebuffer parked under `current` and makes drawable `next`'s the
     /// draw framebuffer: its parked one when it has one of `width`×`height` with that stencil
-    /// choice, else a new one (contents undefined). The draw/read buffer selection carries
-    /// over. Reads come from the new draw framebuffer afterwards ([`Self::read_from`]).
+    /// choice, else a new one (contents undefined), each with its own accumulation buffer.
+    /// The draw/read buffer selection carries over. Reads come from the new draw
+    /// framebuffer afterwards ([`Self::read_from`]).
     pub fn switch_framebuffer(
         &mut self,
         current: u64,
@@ -46,34 +57,48 @@ impl Renderer {
         }
         let (width, height) = (width.max(1), height.max(1));
         let fits = |t: &Target| (t.width(), t.height(), t.has_stencil()) == (width, height, stencil);
-        let Some(i) = self.drawables.parked.iter().position(|p| p.0 == next) else {
-            let parked = Target::with_formats(&self.device, width, height, self.target.color_format(), stencil)?;
-            return self.install(current, parked);
+        let Some(i) = self.drawables.parked.iter().position(|p| p.key == next) else {
+            let target = Target::with_formats(&self.device, width, height, self.target.color_format(), stencil)?;
+            return self.install(current, target, None);
         };
-        let (_, parked) = self.drawables.parked.swap_remove(i);
-        if !fits(&parked) {
-            self.frames.retire(parked);
-            let fresh = Target::with_formats(&self.device, width, height, self.target.color_format(), stencil)?;
-            return self.install(current, fresh);
+        let parked = self.drawables.parked.swap_remove(i);
+        if !fits(&parked.target) {
+            self.retire_parked(parked);
+            let target = Target::with_formats(&self.device, width, height, self.target.color_format(), stencil)?;
+            return self.install(current, target, None);
         }
-        self.install(current, parked)
+        self.install(current, parked.target, parked.accum)
     }
 
-    /// `t` becomes the draw framebuffer; the old one is parked under `current`.
-    fn install(&mut self, current: u64, mut t: Target) -> Result<(), RenderError> {
+    /// `t` (with its accumulation buffer `accum`) becomes the draw framebuffer; the old
+    /// one is parked under `current` with the accumulation buffer drawn into until now.
+    fn install(&mut self, current: u64, mut t: Target, accum: Option<ffvk_vk::Image>) -> Result<(), RenderError> {
         t.buffers.single = self.target.buffers.single;
         let old = std::mem::replace(&mut self.target, t);
         let buffers = old.buffers.buffers;
-        self.drawables.parked.push((current, old));
-        // The accumulation buffer stays the renderer's one (remade at its next use where the
-        // size changed): drawables do not keep accumulation contents of their own.
+        let old_accum = self.accum.swap_image(accum);
+        self.drawables.parked.push(Parked { key: current, target: old, accum: old_accum });
         self.select_buffers(buffers)
+    }
+
+    /// Retires a parked drawable's images (pending frames may still use them).
+    fn retire_parked(&mut self, p: Parked) {
+        self.frames.retire(p.target);
+        if let Some(a) = p.accum {
+            self.frames.retire(a);
+        }
+    }
+
+    /// How many drawables' framebuffers are parked (a context's drawables but the current
+    /// one): what `forget_framebuffer` frees.
+    pub fn parked_framebuffers(&self) -> usize {
+        self.drawables.parked.len()
     }
 
     /// Reads of the default framebuffer come from drawable `key`'s parked framebuffer (None:
     /// from the draw framebuffer). False, and reads unchanged, when `key` has none.
     pub fn read_from(&mut self, key: Option<u64>) -> bool {
-        let known = key.is_none_or(|k| self.drawables.parked.iter().any(|p| p.0 == k));
+        let known = key.is_none_or(|k| self.drawables.parked.iter().any(|p| p.key == k));
         if known {
             self.drawables.read = key;
         }
@@ -84,7 +109,7 @@ impl Renderer {
     /// reads to it).
     pub(crate) fn read_size(&self) -> (u32, u32) {
         let key = self.drawables.read;
-        let t = self.drawables.parked.iter().find(|p| Some(p.0) == key).map_or(&self.target, |p| &p.1);
+        let t = self.drawables.parked.iter().find(|p| Some(p.key) == key).map_or(&self.target, |p| &p.target);
         (t.width(), t.height())
     }
 
@@ -94,14 +119,15 @@ impl Renderer {
         self.drawables.read.is_some()
     }
 
-    /// Drops drawable `key`'s parked framebuffer (the drawable was destroyed).
+    /// Drops drawable `key`'s parked framebuffer and accumulation buffer (the drawable was
+    /// destroyed).
     pub fn forget_framebuffer(&mut self, key: u64) {
-        if let Some(i) = self.drawables.parked.iter().position(|p| p.0 == key) {
-            let (_, t) = self.drawables.parked.swap_remove(i);
+        if let Some(i) = self.drawables.parked.iter().position(|p| p.key == key) {
+            let p = self.drawables.parked.swap_remove(i);
             if self.drawables.read == Some(key) {
                 self.drawables.read = None;
             }
-            self.frames.retire(t);
+            self.retire_parked(p);
         }
     }
 }
@@ -154,7 +180,9 @@ mod tests {
         assert!(r.read_from(Some(1)), "another size than the draw framebuffer");
         assert_eq!((ffvk_gl::Backend::framebuffer_size(&r), r.read_size()), ((8, 8), (4, 2)));
         assert_eq!(pixel(&mut r), red);
+        assert_eq!(r.parked_framebuffers(), 2, "drawables 1 and 2 parked");
         r.forget_framebuffer(2);
+        assert_eq!(r.parked_framebuffers(), 1);
         assert!(!r.read_from(Some(2)), "forgotten");
         r.switch_framebuffer(3, 2, 4, 2, true).expect("drawable 2 again");
         assert!(r.read_from(Some(1)));
