@@ -314,6 +314,11 @@ impl Registry {
         }
     }
 
+    /// Whether a live context draws into drawable `key` now.
+    pub fn draws_to(&self, key: std::ffi::c_ulong) -> bool {
+        self.contexts.values().any(|s| matches!(s, Slot::Live(c) if c.drawable == key))
+    }
+
     /// The handle whose slot holds context `id`'s share group (`id` itself unless shared).
     pub fn root(&self, id: usize) -> usize {
         match self.contexts.get(&id) {

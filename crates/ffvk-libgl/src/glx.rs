@@ -31,6 +31,7 @@ mod config;
 mod drawable;
 mod entry;
 pub(crate) mod rebind;
+mod watch;
 pub(crate) mod x11;
 mod xfont;
 
@@ -184,6 +185,18 @@ unsafe fn make_current(
     if ctx.is_null() {
         return 1;
     }
+    if !with_registry(|r| r.glx_offscreen.contains_key(&(drawable as usize))) {
+        // SAFETY: the caller's contract: a live display.
+        unsafe { watch::watch(dpy, drawable) };
+    }
+    // Windows the program destroyed since: their parked framebuffers go.
+    with_registry(|r| {
+        watch::collect(|w| {
+            r.forget_framebuffers(w);
+            r.glx_configs.remove(&(w as usize));
+            r.draws_to(w)
+        })
+    });
     let read = if read == 0 { drawable } else { read };
     let bound = with_registry(|r| {
         r.glx_read = read;

@@ -125,3 +125,60 @@ fn glx_reads_come_from_the_read_drawable() {
     // The read drawable's pixels are not the draw drawable's.
     assert!(images[1][0].rgb != images[1][1].rgb, "P1 and P2 differ");
 }
+
+/// The accumulation buffer belongs to the drawable (GLX gives each drawable its ancillary
+/// buffers): one context loads a red scene on window 1, a blue one on window 2, then adds
+/// half a green scene on window 1 and returns — red + green/2 there (GL 2.1 §4.2.4:
+/// centre (1, 0.5, 0), outside the rectangle (0.25, 0.125, 0)), blue on window 2
+/// (`glx_accum_windows.c`). Mesa (llvmpipe) keeps window 2's buffer apart too (its frame is
+/// compared), but its window 1 is not GL's arithmetic (measured: centre green 188 where
+/// 0.5 gives 128, 44 outside where 0.125 gives 32, red 64 inside the rectangle at (10, 10)),
+/// so window 1 is checked against GL's values.
+#[test]
+fn glx_each_window_has_its_own_accumulation_buffer() {
+    let names = ["win1", "win2"];
+    let files: Vec<Vec<_>> = ["ffvk", "mesa"]
+        .iter()
+        .map(|tag| names.iter().map(|n| harness::out_file(&format!("accum_windows.{n}.{tag}.ppm"))).collect())
+        .collect();
+    for f in files.iter().flatten() {
+        let _ = std::fs::remove_file(f);
+    }
+    let args: Vec<Vec<&Path>> = files.iter().map(|fs| fs.iter().map(|f| f.as_path()).collect()).collect();
+    let Some([ffvk, mesa]) = both("glx_accum_windows", GLX, &[&args[0], &args[1]]) else { return };
+    let gl = ["GL_ACCUM_RED_BITS >= 16", "window 1 returns: 16 8 0", "window 2 returns: 0 0 16"];
+    assert_eq!(ffvk, gl, "glx_accum_windows: ffvk's answers vs GL's");
+    assert!(mesa.iter().any(|l| l == gl[2]), "{mesa:?}");
+    // (A flat scene of two colours: the printed centre says it is not blank.)
+    let (f, m) = (harness::read_image(&files[0][1]), harness::read_image(&files[1][1]));
+    compare("glx_accum_windows win2: ffvk vs llvmpipe", &f, &m);
+    // Window 1 against GL's values (window coordinates; the PPM's top row first): inside
+    // the rectangle and in the clear around it.
+    let win1 = harness::read_image(&files[0][0]);
+    for ((x, y), want) in [((32, 24), [255, 128, 0]), ((10, 10), [255, 128, 0]), ((2, 2), [64, 32, 0])] {
+        let i = 3 * ((win1.h - 1 - y) * win1.w + x) as usize;
+        let got = &win1.rgb[i..i + 3];
+        assert!(got.iter().zip(want).all(|(&g, w)| g.abs_diff(w) <= 2), "window 1 at ({x}, {y}): {got:?}, GL {want:?}");
+    }
+}
+
+/// Plain X windows destroyed with XDestroyWindow (never wrapped in a GLXWindow) while a
+/// context moves from each to the next: the framebuffers parked for them are freed when
+/// ffvk reads their DestroyNotify (at the next glXMakeCurrent), not when the context goes.
+/// 56 windows of 384² (about 1.2 MiB of colour and depth each, ~65 MiB kept before):
+/// the resident set grows by less than 24 MiB from the 8th window to the last
+/// (`glx_many_windows.c`).
+#[test]
+fn glx_destroyed_windows_free_their_framebuffers() {
+    let count = Path::new("56");
+    let Some(out) = harness::run_x11("glx_many_windows", GLX, harness::Lib::Ffvk, &[count]) else { return };
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "glx_many_windows failed:\n{}", String::from_utf8_lossy(&out.stderr));
+    println!("{stdout}");
+    let growth: i64 = stdout
+        .lines()
+        .find_map(|l| l.strip_prefix("growth MiB "))
+        .and_then(|v| v.trim().parse().ok())
+        .expect("growth line");
+    assert!(growth < 24, "the resident set grew by {growth} MiB over 48 destroyed windows:\n{stdout}");
+}
