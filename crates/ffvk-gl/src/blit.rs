@@ -191,6 +191,17 @@ impl Plan {
         Some(Plan { x, y })
     }
 
+    /// LINEAR: destination pixel (`x`, `y`) filtered from the source's `texel`s (indices
+    /// relative to the source rectangle), unrounded.
+    fn bilinear(&self, x: i32, y: i32, texel: impl Fn(usize, usize) -> [f32; 4]) -> [f32; 4] {
+        let (x0, x1, fx) = self.x.linear(x);
+        let (y0, y1, fy) = self.y.linear(y);
+        let lerp = |a: [f32; 4], b: [f32; 4], t: f32| [0, 1, 2, 3].map(|i| a[i] + (b[i] - a[i]) * t);
+        let bottom = lerp(texel(x0, y0), texel(x1, y0), fx);
+        let top = lerp(texel(x0, y1), texel(x1, y1), fx);
+        lerp(bottom, top, fy)
+    }
+
     /// The source rectangle read back.
     fn src_rect(&self) -> [i32; 4] {
         [self.x.src_lo, self.y.src_lo, self.x.src_hi - self.x.src_lo, self.y.src_hi - self.y.src_lo]
@@ -233,12 +244,7 @@ fn blit_color<B: Backend>(ctx: &mut GlContext<B>, p: &Plan, linear: bool) {
     for y in p.y.lo..p.y.hi {
         for x in p.x.lo..p.x.hi {
             let c = if linear {
-                let (x0, x1, fx) = p.x.linear(x);
-                let (y0, y1, fy) = p.y.linear(y);
-                let lerp = |a: [f32; 4], b: [f32; 4], t: f32| [0, 1, 2, 3].map(|i| a[i] + (b[i] - a[i]) * t);
-                let bottom = lerp(texel(x0, y0), texel(x1, y0), fx);
-                let top = lerp(texel(x0, y1), texel(x1, y1), fx);
-                lerp(bottom, top, fy).map(|v| v.round().clamp(0.0, 255.0) as u8)
+                p.bilinear(x, y, &texel).map(|v| v.round().clamp(0.0, 255.0) as u8)
             } else {
                 texel(p.x.nearest(x), p.y.nearest(y)).map(|v| v as u8)
             };
@@ -279,12 +285,7 @@ fn blit_wide<B: Backend>(ctx: &mut GlContext<B>, p: &Plan, linear: bool) {
     for y in p.y.lo..p.y.hi {
         for x in p.x.lo..p.x.hi {
             let c = if linear {
-                let (x0, x1, fx) = p.x.linear(x);
-                let (y0, y1, fy) = p.y.linear(y);
-                let lerp = |a: [f32; 4], b: [f32; 4], t: f32| [0, 1, 2, 3].map(|i| a[i] + (b[i] - a[i]) * t);
-                let bottom = lerp(texel(x0, y0), texel(x1, y0), fx);
-                let top = lerp(texel(x0, y1), texel(x1, y1), fx);
-                lerp(bottom, top, fy).map(|v| v.round().clamp(0.0, 65535.0) as u16)
+                p.bilinear(x, y, &texel).map(|v| v.round().clamp(0.0, 65535.0) as u16)
             } else {
                 texels[p.y.nearest(y) * sw + p.x.nearest(x)]
             };

@@ -111,19 +111,11 @@ fn time_targets(
     println!("cells per class (none, flat, crease, corner, saddle, tripod, twist right, twist left): {classes:?}");
     let names = g.gen_textures(3);
     g.bind_texture(gl::TEXTURE_2D, names[0]);
-    for (l, (size, img)) in levels.iter().enumerate() {
-        let bytes: Vec<u8> = img.iter().flatten().map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8).collect();
-        let (w, h) = (size.x as i32, size.y as i32);
-        g.tex_image_2d(gl::TEXTURE_2D, l as i32, gl::RGBA as i32, w, h, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&bytes));
-    }
+    scene::upload_levels(g, levels);
     g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR_MIPMAP_LINEAR as i32);
     // The same polycube sampled as the 2004 program does (implicit derivatives).
     g.bind_texture(gl::TEXTURE_2D, names[2]);
-    for (l, (size, img)) in levels.iter().enumerate() {
-        let bytes: Vec<u8> = img.iter().flatten().map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8).collect();
-        let (w, h) = (size.x as i32, size.y as i32);
-        g.tex_image_2d(gl::TEXTURE_2D, l as i32, gl::RGBA as i32, w, h, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&bytes));
-    }
+    scene::upload_levels(g, levels);
     g.tex_parameter_i(gl::TEXTURE_2D, gl::TEXTURE_MIN_FILTER, gl::LINEAR_MIPMAP_LINEAR as i32);
     g.polycube_image(Some(&PolycubeIndex {
         origin: ix.origin.to_array(),

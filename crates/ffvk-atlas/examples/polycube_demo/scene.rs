@@ -37,6 +37,14 @@ fn rgba8(img: &[[f32; 4]]) -> Vec<u8> {
     img.iter().flatten().map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8).collect()
 }
 
+/// The polycube atlas's baked mip levels into the bound TEXTURE_2D, level by level.
+pub fn upload_levels(g: &mut dyn Gl, levels: &[(glam::UVec2, Vec<[f32; 4]>)]) {
+    for (l, (size, img)) in levels.iter().enumerate() {
+        let (w, h) = (size.x as i32, size.y as i32);
+        g.tex_image_2d(gl::TEXTURE_2D, l as i32, gl::RGBA as i32, w, h, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&rgba8(img)));
+    }
+}
+
 /// Per-corner arrays (positions, normals) of `triangles`, area-weighted vertex normals.
 fn corners(positions: &[Vec3], triangles: &[[u32; 3]]) -> (Vec<f32>, Vec<f32>) {
     let mut normals = vec![Vec3::ZERO; positions.len()];
@@ -194,20 +202,7 @@ impl Demo {
         let n = vp.len() as i32 / 3;
         let tex = g.gen_textures(3);
         g.bind_texture(gl::TEXTURE_2D, tex[0]);
-        for (l, (size, img)) in levels.iter().enumerate() {
-            let (w, h) = (size.x as i32, size.y as i32);
-            g.tex_image_2d(
-                gl::TEXTURE_2D,
-                l as i32,
-                gl::RGBA as i32,
-                w,
-                h,
-                0,
-                gl::RGBA,
-                gl::UNSIGNED_BYTE,
-                Some(&rgba8(img)),
-            );
-        }
+        upload_levels(g, levels);
         let ix = &layout.index;
         g.polycube_image(Some(&PolycubeIndex {
             origin: ix.origin.to_array(),
