@@ -711,6 +711,18 @@ pub trait Gl {
     fn framebuffer_renderbuffer(&mut self, target: GLenum, attachment: GLenum, rbtarget: GLenum, rb: u32);
     /// glIsRenderbuffer.
     fn is_renderbuffer(&mut self, rb: u32) -> bool;
+    /// glGetFramebufferAttachmentParameteriv for one value (OBJECT_TYPE, OBJECT_NAME,
+    /// TEXTURE_LEVEL, TEXTURE_CUBE_MAP_FACE, TEXTURE_3D_ZOFFSET); None where GL records
+    /// an error (it writes nothing then). The default returns None.
+    fn get_framebuffer_attachment_parameter_i(
+        &mut self,
+        target: GLenum,
+        attachment: GLenum,
+        pname: GLenum,
+    ) -> Option<i32> {
+        let _ = (target, attachment, pname);
+        None
+    }
     /// glBlitFramebuffer (GL 3.0 / EXT_framebuffer_blit): `src` and `dst` are
     /// (x0, y0, x1, y1) of the read and draw framebuffers. The default does nothing.
     fn blit_framebuffer(&mut self, src: [i32; 4], dst: [i32; 4], mask: GLbitfield, filter: GLenum) {

@@ -1293,6 +1293,14 @@ impl<B: Backend> Gl for GlContext<B> {
     fn is_renderbuffer(&mut self, rb: u32) -> bool {
         crate::fbo::is_renderbuffer(self, rb)
     }
+    fn get_framebuffer_attachment_parameter_i(
+        &mut self,
+        target: GLenum,
+        attachment: GLenum,
+        pname: GLenum,
+    ) -> Option<i32> {
+        crate::fbquery::get(self, target, attachment, pname)
+    }
 
     fn blit_framebuffer(&mut self, src: [i32; 4], dst: [i32; 4], mask: GLbitfield, filter: GLenum) {
         crate::blit::blit_framebuffer(self, crate::blit::Blit { src, dst, mask, filter })

@@ -151,7 +151,7 @@ fn is_depth_stencil_storage(internal: GLenum) -> bool {
     is_depth_format(internal) || has_stencil(internal)
 }
 
-fn fb_target(t: GLenum) -> bool {
+pub(crate) fn fb_target(t: GLenum) -> bool {
     matches!(t, gl::FRAMEBUFFER | gl::DRAW_FRAMEBUFFER | gl::READ_FRAMEBUFFER)
 }
 

@@ -43,6 +43,7 @@ mod evalcoord;
 mod facade;
 pub mod fbo;
 mod fbowide;
+mod fbquery;
 mod feedback;
 pub mod fog;
 mod glu;

@@ -960,6 +960,19 @@ pub trait TypedGl: Gl {
         self.framebuffer_renderbuffer(target.gl(), attachment.gl(), rb_target.gl(), rb);
     }
 
+    /// glGetFramebufferAttachmentParameteriv for one value (None where GL records an
+    /// error). INVALID_OPERATION remains for
+    /// a texture pname of an empty attachment point, INVALID_ENUM for one of a
+    /// renderbuffer.
+    fn framebuffer_attachment_parameter(
+        &mut self,
+        target: FramebufferTarget,
+        attachment: Attachment,
+        pname: FramebufferAttachmentParam,
+    ) -> Option<i32> {
+        self.get_framebuffer_attachment_parameter_i(target.gl(), attachment.gl(), pname.gl())
+    }
+
     /// glGetTexLevelParameteriv for one value of a texture image (proxy targets stay on
     /// the raw call: they exist only to ask about sizes before allocating).
     fn tex_level_parameter(&mut self, target: ImageTarget, level: u8, pname: TexLevelParam) -> i32 {

@@ -422,6 +422,7 @@ const CALLS: &[(&str, Mode, Step, Step)] = &[
     ("get_light_iv", ImmediateUnseen, lit, |g| format!("{:?}", g.get_light_iv(gl::LIGHT0, gl::DIFFUSE))),
     ("get_material_fv", ImmediateUnseen, lit, |g| format!("{:?}", g.get_material_fv(gl::FRONT, gl::DIFFUSE))),
     ("get_material_iv", ImmediateUnseen, lit, |g| format!("{:?}", g.get_material_iv(gl::BACK, gl::SHININESS))),
+    ("get_framebuffer_attachment_parameter_i", ImmediateUnseen, with_fbo, |g| format!("{:?}", g.get_framebuffer_attachment_parameter_i(gl::FRAMEBUFFER, gl::COLOR_ATTACHMENT0, 0x8CD0))),
     ("get_tex_level_parameter_i", ImmediateUnseen, textured, |g| format!("{}", g.get_tex_level_parameter_i(gl::TEXTURE_2D, 0, gl::TEXTURE_WIDTH))),
     ("stencil_func", Compiled, none, |g| { g.stencil_func(gl::EQUAL, 3, 7); String::new() }),
     ("stencil_func_separate", Compiled, none, |g| { g.stencil_func_separate(gl::BACK, gl::LESS, 2, 5); String::new() }),

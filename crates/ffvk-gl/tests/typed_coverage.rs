@@ -151,6 +151,7 @@ const TYPED: &[(&str, &[&str])] = &[
     ("renderbuffer_storage", &["renderbuffer_storage_as"]),
     ("framebuffer_renderbuffer", &["framebuffer_rbo"]),
     ("get_tex_level_parameter_i", &["tex_level_parameter"]),
+    ("get_framebuffer_attachment_parameter_i", &["framebuffer_attachment_parameter"]),
     ("stencil_func", &["stencil"]),
     ("stencil_func_separate", &["stencil_separate"]),
     ("active_stencil_face", &["active_stencil_face_of"]),

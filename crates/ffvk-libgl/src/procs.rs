@@ -50,6 +50,7 @@ mod tests {
         // Not exported with the suffix: found through the core name.
         assert_eq!(lookup("glDrawArraysEXT"), lookup("glDrawArrays"));
         assert!(lookup("glBindFramebufferEXT").is_some());
+        assert!(lookup("glGetFramebufferAttachmentParameterivEXT").is_some());
         assert!(lookup("glActiveTextureARB").is_some());
         assert!(lookup("eglGetProcAddress").is_some() && lookup("glXSwapBuffers").is_some());
         assert_eq!(lookup("glNoSuchCall"), None);

@@ -1409,6 +1409,19 @@ impl Gl for RefGl {
     fn is_renderbuffer(&mut self, rb: u32) -> bool {
         call!(self.IsRenderbuffer(rb)) != 0
     }
+    fn get_framebuffer_attachment_parameter_i(
+        &mut self,
+        target: GLenum,
+        attachment: GLenum,
+        pname: GLenum,
+    ) -> Option<i32> {
+        // GL writes nothing where it records an error: a value no answer has tells.
+        let mut v = i32::MIN;
+        let g = self.current();
+        // SAFETY: context current; GL writes at most one integer for these pnames.
+        unsafe { g.GetFramebufferAttachmentParameteriv(target, attachment, pname, &mut v) };
+        (v != i32::MIN).then_some(v)
+    }
     fn blit_framebuffer(&mut self, s: [i32; 4], d: [i32; 4], mask: GLbitfield, filter: GLenum) {
         call!(self.BlitFramebuffer(s[0], s[1], s[2], s[3], d[0], d[1], d[2], d[3], mask, filter))
     }

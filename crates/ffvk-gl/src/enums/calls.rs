@@ -181,6 +181,22 @@ gl_enum! {
 }
 
 gl_enum! {
+    /// glGetFramebufferAttachmentParameteriv's parameters.
+    FramebufferAttachmentParam {
+        /// GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE.
+        ObjectType = crate::fbquery::OBJECT_TYPE,
+        /// GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME.
+        ObjectName = crate::fbquery::OBJECT_NAME,
+        /// GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL.
+        TextureLevel = crate::fbquery::TEXTURE_LEVEL,
+        /// GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE.
+        TextureCubeMapFace = crate::fbquery::TEXTURE_CUBE_MAP_FACE,
+        /// GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_3D_ZOFFSET.
+        Texture3dZoffset = crate::fbquery::TEXTURE_3D_ZOFFSET,
+    }
+}
+
+gl_enum! {
     /// Framebuffer binding points (glBindFramebuffer and the attachment calls).
     FramebufferTarget {
         /// GL_FRAMEBUFFER (draw and read).

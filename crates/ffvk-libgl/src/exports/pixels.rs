@@ -169,6 +169,18 @@ exports! { procs;
     glFramebufferRenderbufferEXT(t: u32, a: u32, rt: u32, rb: u32) => |c| c.gl.framebuffer_renderbuffer(t, a, rt, rb);
     glIsRenderbuffer(rb: u32) -> u8 = 0 => |c| u8::from(c.gl.is_renderbuffer(rb));
     glIsRenderbufferEXT(rb: u32) -> u8 = 0 => |c| u8::from(c.gl.is_renderbuffer(rb));
+    glGetFramebufferAttachmentParameteriv(t: u32, a: u32, p: u32, out: *mut i32) => |c| {
+        if let Some(v) = c.gl.get_framebuffer_attachment_parameter_i(t, a, p) {
+            // SAFETY: GL's contract: `out` has room for the one value these queries return.
+            unsafe { crate::ffi::write(out, &[v]) }
+        }
+    };
+    glGetFramebufferAttachmentParameterivEXT(t: u32, a: u32, p: u32, out: *mut i32) => |c| {
+        if let Some(v) = c.gl.get_framebuffer_attachment_parameter_i(t, a, p) {
+            // SAFETY: as glGetFramebufferAttachmentParameteriv.
+            unsafe { crate::ffi::write(out, &[v]) }
+        }
+    };
     glBlitFramebuffer(sx0: i32, sy0: i32, sx1: i32, sy1: i32, dx0: i32, dy0: i32, dx1: i32, dy1: i32, m: u32, f: u32) => |c| c.gl.blit_framebuffer([sx0, sy0, sx1, sy1], [dx0, dy0, dx1, dy1], m, f);
     glBlitFramebufferEXT(sx0: i32, sy0: i32, sx1: i32, sy1: i32, dx0: i32, dy0: i32, dx1: i32, dy1: i32, m: u32, f: u32) => |c| c.gl.blit_framebuffer([sx0, sy0, sx1, sy1], [dx0, dy0, dx1, dy1], m, f);
 }

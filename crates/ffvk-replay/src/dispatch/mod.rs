@@ -157,7 +157,6 @@ pub fn is_harmless(name: &str) -> bool {
         "glIsList",
         "glIsFramebuffer",
         "glIsRenderbuffer",
-        "glGetFramebufferAttachmentParameteriv",
         "glGetRenderbufferParameteriv",
         "glPushDebugGroup",
         "glPopDebugGroup",

@@ -225,6 +225,16 @@ pub fn dispatch(name: &str, a: &Args, g: &mut dyn Gl, st: &mut GlState) -> Resul
             let ours = vec![f64::from(g.get_tex_level_parameter_i(t, level, p))];
             (Some(p), traced(a.call.arg(3)), ours, Cmp::Near)
         }
+        "glGetFramebufferAttachmentParameteriv" => {
+            let (t, at, p) = (a.u(0)?, a.u(1)?, a.u(2)?);
+            let ours = g.get_framebuffer_attachment_parameter_i(t, at, p);
+            // OBJECT_NAME answers a name: the replayer's differ from the trace's.
+            if p == 0x8CD1 {
+                settle(g, st);
+                return Ok(Some(Outcome::QueryCheck(None)));
+            }
+            (Some(p), traced(a.call.arg(3)), ours.into_iter().map(f64::from).collect(), Cmp::Exact)
+        }
         "glGetClipPlane" => {
             let p = a.u(0)?;
             (Some(p), traced(a.call.arg(1)), g.get_clip_plane(p), Cmp::Near)
