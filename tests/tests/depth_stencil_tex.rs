@@ -576,3 +576,57 @@ fn depth32f_stencil8_keeps_float_depth_as_llvmpipe() {
     assert_eq!(od[0].to_bits(), 0.123_456_78f32.to_bits(), "the cleared corner keeps the float");
     assert!(worst <= 1.0 / 4_194_304.0, "rendered depth differs from llvmpipe by {worst:e}");
 }
+
+/// A DEPTH32F_STENCIL8 renderbuffer on DEPTH_STENCIL_ATTACHMENT: status, bits, the scene
+/// of `draw_depth_stencil` and a scissored clear, read back with glReadPixels. Returns
+/// (exact results, rendered depth as floats).
+fn depth32f_stencil8_renderbuffer(g: &mut dyn Gl) -> (Vec<Vec<u8>>, Vec<f32>) {
+    g.pixel_store_i(gl::PACK_ALIGNMENT, 1);
+    let s = S as i32;
+    let rb = g.gen_renderbuffers(1)[0];
+    g.bind_renderbuffer(gl::RENDERBUFFER, rb);
+    g.renderbuffer_storage(gl::RENDERBUFFER, DEPTH32F_STENCIL8, s, s);
+    let mut out = vec![vec![g.get_error() as u8]];
+    let fb = g.gen_framebuffers(1)[0];
+    g.bind_framebuffer(gl::FRAMEBUFFER, fb);
+    g.draw_buffer(gl::NONE);
+    g.read_buffer(gl::NONE);
+    g.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::DEPTH_STENCIL_ATTACHMENT, gl::RENDERBUFFER, rb);
+    out.push(vec![g.check_framebuffer_status(gl::FRAMEBUFFER) as u8]);
+    out.push([gl::DEPTH_BITS, gl::STENCIL_BITS].iter().flat_map(|&p| g.get_integer_v(p)).map(|v| v as u8).collect());
+    draw_depth_stencil(g, 0);
+    g.enable(gl::SCISSOR_TEST);
+    g.scissor(0, 0, 2, 2);
+    g.clear_depth(0.123_456_78);
+    g.clear(gl::DEPTH_BUFFER_BIT);
+    g.disable(gl::SCISSOR_TEST);
+    let mut v = g.read_pixels(0, 0, s, s, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE);
+    v.truncate((S * S) as usize);
+    out.push(v);
+    let mut d = g.read_pixels(0, 0, s, s, gl::DEPTH_COMPONENT, gl::FLOAT);
+    d.truncate((S * S * 4) as usize);
+    g.bind_framebuffer(gl::FRAMEBUFFER, 0);
+    out.push(vec![g.get_error() as u8]);
+    (out, d.chunks_exact(4).map(|c| f32::from_ne_bytes([c[0], c[1], c[2], c[3]])).collect())
+}
+
+/// glRenderbufferStorage(DEPTH32F_STENCIL8) is taken as on llvmpipe (ARB_depth_buffer_float)
+/// and keeps float depth like the texture form: status, DEPTH_BITS 32 / STENCIL_BITS 8 and
+/// stencil exactly as llvmpipe, rendered depth within 2^-22 of llvmpipe's, the cleared
+/// corner's float kept (as `depth32f_stencil8_keeps_float_depth_as_llvmpipe`).
+#[test]
+fn depth32f_stencil8_renderbuffer_keeps_float_depth_as_llvmpipe() {
+    let (mut ctx, log) = validated_context(16, 16);
+    let (ours, od) = depth32f_stencil8_renderbuffer(&mut ctx);
+    teardown(ctx, &log);
+    let (theirs, td) = depth32f_stencil8_renderbuffer(&mut ref_gl(16, 16));
+    for ((o, t), what) in ours.iter().zip(&theirs).zip(["storage error", "status", "bits", "stencil", "errors after"]) {
+        assert_eq!(o, t, "{what}: ffvk vs llvmpipe");
+    }
+    assert_eq!(ours[2], [32, 8], "DEPTH_BITS, STENCIL_BITS");
+    assert_eq!(od.len(), td.len(), "rendered depth: size");
+    let worst = od.iter().zip(&td).map(|(a, b)| (a - b).abs()).fold(0.0f32, f32::max);
+    println!("DEPTH32F_STENCIL8 renderbuffer depth: worst difference {worst:e}");
+    assert_eq!(od[0].to_bits(), 0.123_456_78f32.to_bits(), "the cleared corner keeps the float");
+    assert!(worst <= 1.0 / 4_194_304.0, "rendered depth differs from llvmpipe by {worst:e}");
+}

@@ -555,8 +555,9 @@ pub enum Cmd {
         /// The internal format has stencil (with `depth`: a combined depth-stencil image;
         /// without, the backend may give a depth-only renderbuffer a stencil-less one).
         stencil: bool,
-        /// DEPTH_COMPONENT32(F): 32-bit float depth where the backend has it
-        /// ([`crate::Backend::depth32`]).
+        /// DEPTH_COMPONENT32(F) or DEPTH32F_STENCIL8: 32-bit float depth where the
+        /// backend has it ([`crate::Backend::depth32`], with `stencil`
+        /// [`crate::Backend::depth32_stencil`]).
         depth32: bool,
     },
     /// (Re)places the polycube index image of a 2D texture (`Gl::polycube_image`):

@@ -126,24 +126,26 @@ fn is_depth_format(internal: GLenum) -> bool {
             | gl::DEPTH_COMPONENT32
             | crate::depthtex::DEPTH_COMPONENT32F
             | gl::DEPTH24_STENCIL8
+            | crate::depthtex::DEPTH32F_STENCIL8
             | DEPTH_STENCIL
     )
 }
 
 /// Whether a renderbuffer internal format has stencil.
 fn has_stencil(internal: GLenum) -> bool {
-    matches!(internal, gl::DEPTH24_STENCIL8 | DEPTH_STENCIL) || crate::stencil::is_stencil_format(internal)
+    matches!(internal, gl::DEPTH24_STENCIL8 | crate::depthtex::DEPTH32F_STENCIL8 | DEPTH_STENCIL)
+        || crate::stencil::is_stencil_format(internal)
 }
 
-/// Whether a texture level of `internal` attached as depth has depth: the renderbuffer
-/// formats and ARB_depth_buffer_float's DEPTH32F_STENCIL8 (a texture format only here).
+/// Whether a texture level of `internal` attached as depth has depth (the renderbuffer
+/// formats').
 fn tex_has_depth(internal: GLenum) -> bool {
-    is_depth_format(internal) || internal == crate::depthtex::DEPTH32F_STENCIL8
+    is_depth_format(internal)
 }
 
 /// Whether a texture level of `internal` attached as stencil has stencil.
 fn tex_has_stencil(internal: GLenum) -> bool {
-    has_stencil(internal) || internal == crate::depthtex::DEPTH32F_STENCIL8
+    has_stencil(internal)
 }
 
 /// Whether the backend stores a renderbuffer format in its depth-stencil image kind.
@@ -563,7 +565,8 @@ pub(crate) fn renderbuffer_storage<B: Backend>(
     let (id, size) = (rb.id, rb.size);
     if w > 0 && h > 0 {
         let stencil = has_stencil(internal);
-        let depth32 = crate::depthtex::is_depth32(internal as i32);
+        // DEPTH32F_STENCIL8 (ARB_depth_buffer_float, as llvmpipe): float depth with stencil.
+        let depth32 = crate::depthtex::is_depth32(internal as i32) || internal == crate::depthtex::DEPTH32F_STENCIL8;
         ctx.list.cmds.push(Cmd::RenderbufferAlloc { id, size, depth, stencil, depth32 });
     }
     ctx.dirty();

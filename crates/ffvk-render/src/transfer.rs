@@ -104,9 +104,11 @@ impl Renderer {
                 // A depth-only renderbuffer gets a stencil-less image: its depth-only clears
                 // are plain fills (on a combined image they must keep every stencil value, a
                 // read-modify-write in lavapipe), with the same 24-bit depth; a 32-bit one
-                // (DEPTH_COMPONENT32(F)) 32-bit float depth where the device has it.
+                // (DEPTH_COMPONENT32(F), DEPTH32F_STENCIL8) 32-bit float depth where the
+                // device has it.
                 let fmt = depth.then(|| match (*stencil, *depth32) {
-                    (true, _) => self.target.depth_format(),
+                    (true, true) => self.depth32_stencil_format().unwrap_or(self.target.depth_format()),
+                    (true, false) => self.target.depth_format(),
                     (false, true) => self.depth32_format().unwrap_or(self.target.depth_only_format()),
                     (false, false) => self.target.depth_only_format(),
                 });
