@@ -41,7 +41,17 @@ fn rgba8(img: &[[f32; 4]]) -> Vec<u8> {
 pub fn upload_levels(g: &mut dyn Gl, levels: &[(glam::UVec2, Vec<[f32; 4]>)]) {
     for (l, (size, img)) in levels.iter().enumerate() {
         let (w, h) = (size.x as i32, size.y as i32);
-        g.tex_image_2d(gl::TEXTURE_2D, l as i32, gl::RGBA as i32, w, h, 0, gl::RGBA, gl::UNSIGNED_BYTE, Some(&rgba8(img)));
+        g.tex_image_2d(
+            gl::TEXTURE_2D,
+            l as i32,
+            gl::RGBA as i32,
+            w,
+            h,
+            0,
+            gl::RGBA,
+            gl::UNSIGNED_BYTE,
+            Some(&rgba8(img)),
+        );
     }
 }
 
