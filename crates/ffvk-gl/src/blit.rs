@@ -244,7 +244,7 @@ fn blit_color<B: Backend>(ctx: &mut GlContext<B>, p: &Plan, linear: bool) {
     for y in p.y.lo..p.y.hi {
         for x in p.x.lo..p.x.hi {
             let c = if linear {
-                p.bilinear(x, y, &texel).map(|v| v.round().clamp(0.0, 255.0) as u8)
+                p.bilinear(x, y, texel).map(|v| v.round().clamp(0.0, 255.0) as u8)
             } else {
                 texel(p.x.nearest(x), p.y.nearest(y)).map(|v| v as u8)
             };
@@ -285,7 +285,7 @@ fn blit_wide<B: Backend>(ctx: &mut GlContext<B>, p: &Plan, linear: bool) {
     for y in p.y.lo..p.y.hi {
         for x in p.x.lo..p.x.hi {
             let c = if linear {
-                p.bilinear(x, y, &texel).map(|v| v.round().clamp(0.0, 65535.0) as u16)
+                p.bilinear(x, y, texel).map(|v| v.round().clamp(0.0, 65535.0) as u16)
             } else {
                 texels[p.y.nearest(y) * sw + p.x.nearest(x)]
             };
