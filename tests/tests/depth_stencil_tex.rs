@@ -535,6 +535,15 @@ fn depth32f_stencil8(g: &mut dyn Gl) -> (Vec<Vec<u8>>, Vec<f32>) {
     g.read_buffer(gl::NONE);
     g.framebuffer_texture_2d(gl::FRAMEBUFFER, gl::DEPTH_ATTACHMENT, gl::TEXTURE_2D, r, 0);
     g.framebuffer_texture_2d(gl::FRAMEBUFFER, gl::STENCIL_ATTACHMENT, gl::TEXTURE_2D, r, 0);
+    float_depth_scene(g, out)
+}
+
+/// The part both DEPTH32F_STENCIL8 checks share, on the bound framebuffer with the float
+/// depth-stencil image attached: status, bits, the scene of `draw_depth_stencil`, a
+/// scissored clear to a depth 24 bits cannot hold (one corner), stencil and depth read
+/// back, errors after. Returns (exact results, rendered depth as floats).
+fn float_depth_scene(g: &mut dyn Gl, mut out: Vec<Vec<u8>>) -> (Vec<Vec<u8>>, Vec<f32>) {
+    let s = S as i32;
     out.push(vec![g.check_framebuffer_status(gl::FRAMEBUFFER) as u8]);
     out.push([gl::DEPTH_BITS, gl::STENCIL_BITS].iter().flat_map(|&p| g.get_integer_v(p)).map(|v| v as u8).collect());
     draw_depth_stencil(g, 0);
@@ -586,28 +595,13 @@ fn depth32f_stencil8_renderbuffer(g: &mut dyn Gl) -> (Vec<Vec<u8>>, Vec<f32>) {
     let rb = g.gen_renderbuffers(1)[0];
     g.bind_renderbuffer(gl::RENDERBUFFER, rb);
     g.renderbuffer_storage(gl::RENDERBUFFER, DEPTH32F_STENCIL8, s, s);
-    let mut out = vec![vec![g.get_error() as u8]];
+    let out = vec![vec![g.get_error() as u8]];
     let fb = g.gen_framebuffers(1)[0];
     g.bind_framebuffer(gl::FRAMEBUFFER, fb);
     g.draw_buffer(gl::NONE);
     g.read_buffer(gl::NONE);
     g.framebuffer_renderbuffer(gl::FRAMEBUFFER, gl::DEPTH_STENCIL_ATTACHMENT, gl::RENDERBUFFER, rb);
-    out.push(vec![g.check_framebuffer_status(gl::FRAMEBUFFER) as u8]);
-    out.push([gl::DEPTH_BITS, gl::STENCIL_BITS].iter().flat_map(|&p| g.get_integer_v(p)).map(|v| v as u8).collect());
-    draw_depth_stencil(g, 0);
-    g.enable(gl::SCISSOR_TEST);
-    g.scissor(0, 0, 2, 2);
-    g.clear_depth(0.123_456_78);
-    g.clear(gl::DEPTH_BUFFER_BIT);
-    g.disable(gl::SCISSOR_TEST);
-    let mut v = g.read_pixels(0, 0, s, s, gl::STENCIL_INDEX, gl::UNSIGNED_BYTE);
-    v.truncate((S * S) as usize);
-    out.push(v);
-    let mut d = g.read_pixels(0, 0, s, s, gl::DEPTH_COMPONENT, gl::FLOAT);
-    d.truncate((S * S * 4) as usize);
-    g.bind_framebuffer(gl::FRAMEBUFFER, 0);
-    out.push(vec![g.get_error() as u8]);
-    (out, d.chunks_exact(4).map(|c| f32::from_ne_bytes([c[0], c[1], c[2], c[3]])).collect())
+    float_depth_scene(g, out)
 }
 
 /// glRenderbufferStorage(DEPTH32F_STENCIL8) is taken as on llvmpipe (ARB_depth_buffer_float)
